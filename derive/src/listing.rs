@@ -1,0 +1,177 @@
+//! Human-readable listings of everything derived, in plain text and in LaTeX, so that an
+//! engineer can audit each term against its source.
+
+use symbolica::atom::{Atom, AtomCore};
+use symbolica::printer::PrintOptions;
+
+use crate::emit::Emitted;
+use crate::lagrange::Derived;
+use crate::model::Model;
+
+/// Plain-text printing of an expression.
+pub fn text(e: &Atom) -> String {
+    let opts = PrintOptions {
+        hide_all_namespaces: true,
+        color_namespace: false,
+        ..PrintOptions::file()
+    };
+    format!("{}", e.printer(opts))
+}
+
+/// LaTeX printing of an expression.
+pub fn latex(e: &Atom) -> String {
+    let opts = PrintOptions {
+        hide_all_namespaces: true,
+        ..PrintOptions::latex()
+    };
+    format!("{}", e.printer(opts))
+}
+
+/// What a listing is printed with.
+struct Style {
+    heading: fn(&str) -> String,
+    item: fn(&str, &str) -> String,
+    expr: fn(&Atom) -> String,
+}
+
+fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &Style) -> String {
+    let mut o = String::new();
+    let mut push = |line: String| {
+        o.push_str(&line);
+        o.push('\n');
+    };
+    push(header.to_string());
+    push((s.heading)("Coordinates"));
+    for c in &model.coordinates {
+        push((s.item)(&format!("{} (velocity d{})", c.key, c.key), &c.description));
+    }
+    push((s.heading)("Parameters"));
+    for p in &model.parameters {
+        push((s.item)(
+            &format!("{} = {}", p.symbol.get_stripped_name(), p.key),
+            &p.description,
+        ));
+    }
+    if !model.shorthands.is_empty() {
+        push((s.heading)("Shorthands"));
+        for sh in &model.shorthands {
+            push((s.item)(
+                &format!("{} = {}", sh.symbol.get_stripped_name(), text(&sh.definition)),
+                &sh.description,
+            ));
+        }
+    }
+    push((s.heading)("Inputs"));
+    for u in &model.inputs {
+        push((s.item)(&u.key, &u.description));
+    }
+    push((s.heading)("Kinetic energy terms, as stated and integrated"));
+    for t in &d.kinetic_terms {
+        push((s.item)(&format!("{} [{}]", t.term.label, t.term.source), &t.term.description));
+        push((s.expr)(&t.expanded));
+    }
+    push((s.heading)("Potential energy terms, as stated and integrated"));
+    for t in &d.potential_terms {
+        push((s.item)(&format!("{} [{}]", t.term.label, t.term.source), &t.term.description));
+        push((s.expr)(&t.expanded));
+    }
+    if !d.coincidences.is_empty() {
+        push((s.heading)("Regimes compared symbolically"));
+        for c in &d.coincidences {
+            let verdict = if c.coincides() {
+                "the same expression (difference expands to 0)"
+            } else {
+                "different expressions; difference:"
+            };
+            push((s.item)(
+                &c.label,
+                &format!("{} versus {}: {verdict}", c.conditions.0, c.conditions.1),
+            ));
+            if !c.coincides() {
+                push((s.expr)(&c.difference));
+            }
+        }
+    }
+    push((s.heading)("T, kinetic energy"));
+    push((s.expr)(&d.kinetic));
+    push((s.heading)("V, potential energy"));
+    push((s.expr)(&d.potential));
+    let keys: Vec<&str> = model.coordinates.iter().map(|c| c.key.as_str()).collect();
+    push((s.heading)("Q_i, generalised non-conservative forces"));
+    for (i, q) in d.forces.iter().enumerate() {
+        push((s.item)(&format!("Q[{i}]"), &format!("along {}", keys[i])));
+        push((s.expr)(q));
+    }
+    push((s.heading)("M_ij, mass matrix (symmetric; upper triangle)"));
+    for (i, row) in d.mass.iter().enumerate() {
+        for (j, m) in row.iter().enumerate().skip(i) {
+            push((s.item)(&format!("M[{i}][{j}]"), &format!("d2T/dd{}dd{}", keys[i], keys[j])));
+            push((s.expr)(m));
+        }
+    }
+    push((s.heading)("f_i, right-hand side (M q'' = f)"));
+    for (i, f) in d.rhs.iter().enumerate() {
+        push((s.item)(&format!("f[{i}]"), &format!("equation of {}", keys[i])));
+        push((s.expr)(f));
+    }
+    if !d.outputs.is_empty() {
+        push((s.heading)("Outputs"));
+        for t in &d.outputs {
+            push((s.item)(&format!("{} [{}]", t.term.label, t.term.source), &t.term.description));
+            push((s.expr)(&t.expanded));
+        }
+    }
+    push((s.heading)("Cost of the emitted functions (operations)"));
+    for e in emitted {
+        push((s.item)(
+            &e.name,
+            &format!(
+                "{} in the expression trees; {} after common-subexpression elimination, of which {} per call and {} once per launch",
+                e.cost.tree_ops, e.cost.optimised_ops, e.cost.per_call_ops, e.cost.per_launch_ops
+            ),
+        ));
+    }
+    o
+}
+
+/// The plain-text listing.
+pub fn text_listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str) -> String {
+    let style = Style {
+        heading: |h| format!("\n== {h} =="),
+        item: |name, what| format!("\n{name}: {what}"),
+        expr: |e| format!("  {}", text(e)),
+    };
+    listing(model, d, emitted, header, &style)
+}
+
+/// The LaTeX listing, a complete document.
+pub fn latex_listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str) -> String {
+    let style = Style {
+        heading: |h| format!("\n\\section*{{{}}}", escape(h)),
+        item: |name, what| format!("\n\\paragraph{{{}}} {}", escape(name), escape(what)),
+        expr: |e| format!("\\begin{{dmath*}}\n{}\n\\end{{dmath*}}", latex(e)),
+    };
+    let body = listing(model, d, emitted, &escape(header), &style);
+    format!(
+        "\\documentclass{{article}}\n\\usepackage{{amsmath,breqn}}\n\\begin{{document}}\n\\title{{{}}}\n\\maketitle\n{body}\n\\end{{document}}\n",
+        escape(&model.title)
+    )
+}
+
+fn escape(s: &str) -> String {
+    s.replace('\\', "\\textbackslash{}")
+        .replace('_', "\\_")
+        .replace('&', "\\&")
+        .replace('%', "\\%")
+        .replace('#', "\\#")
+        .replace('^', "\\^{}")
+}
+
+/// The optimised instruction lists of every function (the second snapshot layer).
+pub fn instructions(emitted: &[Emitted]) -> String {
+    emitted
+        .iter()
+        .map(|e| format!("== {} ==\n{}", e.name, e.instructions))
+        .collect::<Vec<_>>()
+        .join("\n")
+}

@@ -1,0 +1,55 @@
+//! The stamp that ties generated code to the sources it was derived from.
+//!
+//! Shared, by `#[path]`, between the derivation (which writes the stamp into every generated
+//! file) and the runtime's `build.rs` (which recomputes it and refuses stale files). It uses
+//! only `std`, so `build.rs` stays free of symbolica.
+
+use std::path::{Path, PathBuf};
+
+/// The files, relative to the workspace root, whose content determines the generated code.
+pub fn stamped_files(workspace: &Path) -> Vec<PathBuf> {
+    let mut files = vec![PathBuf::from("derive/Cargo.toml")];
+    let mut stack = vec![workspace.join("derive/src")];
+    while let Some(dir) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&dir) else { continue };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                if let Ok(rel) = path.strip_prefix(workspace) {
+                    files.push(rel.to_path_buf());
+                }
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+/// FNV-1a over the stamped files' paths and contents (line endings normalised), as hex.
+pub fn stamp(workspace: &Path) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut feed = |bytes: &[u8]| {
+        for b in bytes {
+            hash ^= u64::from(*b);
+            hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    };
+    for rel in stamped_files(workspace) {
+        let text = std::fs::read_to_string(workspace.join(&rel)).unwrap_or_default();
+        feed(rel.to_string_lossy().replace('\\', "/").as_bytes());
+        feed(&[0]);
+        feed(text.replace("\r\n", "\n").as_bytes());
+        feed(&[0]);
+    }
+    format!("{hash:016x}")
+}
+
+/// The stamp written in a generated file's `// stamp: ` line, if it has one.
+pub fn stamp_in(generated: &str) -> Option<&str> {
+    generated
+        .lines()
+        .find_map(|l| l.strip_prefix("// stamp: "))
+        .map(str::trim)
+}
