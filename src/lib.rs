@@ -1,1 +1,27 @@
+//! Dynamic stability analysis of rocket launchers.
+//!
+//! The equations of motion are derived symbolically at build time (`derive/`, with symbolica)
+//! and compiled here from the checked-in `generated/` code; this crate never runs symbolica.
+//!
+//! - [`parameters`]: the launcher, its TOML file and validation;
+//! - [`thrust`]: the paper's thrust fits and measured tables;
+//! - [`equations`]: the generated M(q) q̈ = f(q, q̇, t) of each model;
+//! - [`equilibrium`]: the static state before ignition;
+//! - [`integrator`]: Dormand–Prince 5(4) with dense output and event location;
+//! - [`launch`]: one launch, hold, release, slide and exit;
+//! - [`criteria`]: the stability criteria and the launch summary.
 
+pub mod criteria;
+pub mod equations;
+pub mod equilibrium;
+pub mod error;
+pub mod integrator;
+pub mod launch;
+pub mod parameters;
+pub mod thrust;
+
+pub use equations::{Equations, ModelKind};
+pub use error::Error;
+pub use launch::{simulate, AfterLiftOff, Launch, Settings};
+pub use parameters::Launcher;
+pub use thrust::Thrust;
