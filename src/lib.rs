@@ -11,15 +11,18 @@
 //! - [`launch`]: one launch, hold, release, slide and exit;
 //! - [`criteria`]: the stability criteria and the launch summary.
 
+pub mod case;
 pub mod criteria;
 pub mod equations;
 pub mod equilibrium;
 pub mod error;
 pub mod integrator;
 pub mod launch;
+pub mod output;
 pub mod parameters;
 pub mod thrust;
 
+pub use case::Case;
 pub use equations::{Equations, ModelKind};
 pub use error::Error;
 pub use launch::{simulate, AfterLiftOff, Launch, Settings};

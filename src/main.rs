@@ -1,12 +1,192 @@
-use launcher::*;
-fn main() {
-    let l = Launcher::default();
-    for engines in [3, 4] {
-        let t = Thrust::paper_fit(engines).unwrap();
-        let r = simulate(&l, &t, &Settings::default());
-        match r {
-            Ok(r) => println!("{}", serde_json::to_string_pretty(&r.summary).unwrap()),
-            Err(e) => println!("error: {e}"),
+//! `launcher`: the command line of the dynamic-stability tool.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+use launcher::output::{summary_text, write_file, write_series};
+use launcher::{simulate, AfterLiftOff, Case, Equations, Error, ModelKind, Settings};
+
+/// Dynamic stability of a rocket launcher during launch.
+#[derive(Parser)]
+#[command(name = "launcher", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate one launch and judge its stability.
+    Simulate(SimulateArgs),
+    /// Evaluate M, f, q̈, T and V at one state, for auditing the derived terms.
+    Eval(EvalArgs),
+    /// Print a launcher file with every key (the reference, or the given case).
+    Params(CaseArgs),
+}
+
+/// Which launcher, which rocket, which thrust.
+#[derive(Args, Clone)]
+struct CaseArgs {
+    /// A launcher file (TOML, every key; see `launcher params`).
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Override one key, e.g. `--set rocket_mass=450` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+    /// A thrust table, CSV of t [s], F [N]; replaces the paper's fit.
+    #[arg(long, value_name = "FILE")]
+    thrust_table: Option<PathBuf>,
+}
+
+impl CaseArgs {
+    fn load(&self) -> Result<Case, Error> {
+        Case::load(self.config.as_deref(), &self.set, self.thrust_table.as_deref())
+    }
+}
+
+/// How to integrate.
+#[derive(Args, Clone)]
+struct SolverArgs {
+    /// Model: the paper's four degrees of freedom, or the rigid one-degree model.
+    #[arg(long, value_enum, default_value = "paper")]
+    model: ModelKind,
+    /// Relative tolerance.
+    #[arg(long, default_value_t = 1e-10)]
+    rtol: f64,
+    /// Absolute tolerance.
+    #[arg(long, default_value_t = 1e-12)]
+    atol: f64,
+    /// Give up if the rocket has not left the ramp by this time [s].
+    #[arg(long, default_value_t = 5.0)]
+    t_max: f64,
+    /// At lift-off, stop, or continue (results past lift-off are outside the model).
+    #[arg(long, value_enum, default_value = "continue")]
+    after_lift_off: AfterLiftOff,
+}
+
+impl SolverArgs {
+    fn settings(&self, output_step: Option<f64>) -> Settings {
+        Settings {
+            model: self.model,
+            rtol: self.rtol,
+            atol: self.atol,
+            output_step,
+            t_max: self.t_max,
+            after_lift_off: self.after_lift_off,
         }
     }
+}
+
+#[derive(Args)]
+struct SimulateArgs {
+    #[command(flatten)]
+    case: CaseArgs,
+    #[command(flatten)]
+    solver: SolverArgs,
+    /// Write `series.csv` and `summary.json` (and the text summary) into this folder.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Time step of the written series [s].
+    #[arg(long, default_value_t = 1e-4)]
+    output_step: f64,
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+struct EvalArgs {
+    #[command(flatten)]
+    case: CaseArgs,
+    /// Model to evaluate.
+    #[arg(long, value_enum, default_value = "paper")]
+    model: ModelKind,
+    /// xi0,xi1,xi2,xi3,dxi0,dxi1,dxi2,dxi3,t
+    #[arg(long, value_name = "STATE", allow_hyphen_values = true)]
+    state: String,
+    /// Print JSON (the only format).
+    #[arg(long)]
+    json: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Simulate(a) => run_simulate(a),
+        Command::Eval(a) => run_eval(a),
+        Command::Params(a) => a.load().map(|c| print!("{}", c.launcher.to_toml())),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run_simulate(a: SimulateArgs) -> Result<(), Error> {
+    let case = a.case.load()?;
+    let output_step = a.out.as_ref().map(|_| a.output_step);
+    let launch = simulate(&case.launcher, &case.thrust, &a.solver.settings(output_step))?;
+    let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
+    let text = summary_text(&launch.summary, case.launcher.allowable_tip_deflection);
+    if let Some(dir) = &a.out {
+        write_file(&dir.join("summary.json"), &json)?;
+        write_series(&dir.join("series.csv"), &launch.series, launch.summary.outside_model_after_s)?;
+        write_file(&dir.join("summary.txt"), &text)?;
+        write_file(&dir.join("launcher.toml"), &case.launcher.to_toml())?;
+    }
+    if a.json {
+        println!("{json}");
+    } else {
+        print!("{text}");
+        if let Some(dir) = &a.out {
+            println!("wrote {}/series.csv, summary.json, summary.txt, launcher.toml", dir.display());
+        }
+    }
+    Ok(())
+}
+
+fn run_eval(a: EvalArgs) -> Result<(), Error> {
+    let case = a.case.load()?;
+    let values: Vec<f64> = a
+        .state
+        .split(',')
+        .map(|v| v.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| Error::Usage(format!("--state: `{}` is not a list of numbers", a.state)))?;
+    if values.len() != 9 || !values.iter().all(|v| v.is_finite()) {
+        return Err(Error::Usage(format!(
+            "--state takes 9 finite numbers xi0,xi1,xi2,xi3,dxi0,dxi1,dxi2,dxi3,t; got {}",
+            values.len()
+        )));
+    }
+    let q = [values[0], values[1], values[2], values[3]];
+    let dq = [values[4], values[5], values[6], values[7]];
+    let t = values[8];
+    let eq = Equations::new(a.model, &case.launcher);
+    let sliding = if dq[2] > 0.0 { 1.0 } else { 0.0 };
+    let u = [case.thrust.at(t), sliding];
+    let (m, f) = eq.dynamics(&q, &dq, &u);
+    let acc = m.cholesky().map(|c| c.solve(&f)).ok_or_else(|| Error::Integration {
+        time: t,
+        reason: "the mass matrix is not positive definite at this state".into(),
+    })?;
+    let (kinetic, potential) = eq.energies(&q, &dq);
+    let rows: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|j| m[(i, j)]).collect()).collect();
+    let out = serde_json::json!({
+        "model": a.model.name(),
+        "thrust_n": u[0],
+        "sliding": sliding == 1.0,
+        "mass_matrix": rows,
+        "rhs": f.as_slice(),
+        "accelerations": acc.as_slice(),
+        "kinetic_energy_j": kinetic,
+        "potential_energy_j": potential,
+    });
+    let _ = a.json;
+    println!("{}", serde_json::to_string_pretty(&out).expect("serialises"));
+    Ok(())
 }
