@@ -202,7 +202,8 @@ impl<const D: usize, F: FnMut(f64, &SVector<f64, D>) -> SVector<f64, D>> Dopri5<
                 return Err(Failure::TooManySteps(self.opts.max_steps));
             }
             let mut h = self.h.min(self.opts.max_step);
-            let last = self.x + h >= x_end;
+            // Stretch to the end rather than leave a sliver of a step behind.
+            let last = x_end - (self.x + h) <= 100.0 * f64::EPSILON * x_end.abs().max(1.0);
             if last {
                 h = x_end - self.x;
             }

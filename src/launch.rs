@@ -221,6 +221,11 @@ pub fn simulate(launcher: &Launcher, thrust: &Thrust, settings: &Settings) -> Re
     let mut counters = Counters::default();
     let mut mode = Mode::Held;
     let mut s = 0.0;
+    // A thrust that already overcomes weight and friction at ignition releases at once.
+    if ctx.release_margin(0.0, &y) >= 0.0 {
+        mode = Mode::Sliding;
+        summary.release_time_s = Some(0.0);
+    }
 
     'segments: loop {
         let mut integrator = {
