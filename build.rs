@@ -54,7 +54,15 @@ fn main() {
         // A separate target directory: the outer build holds the lock on `target/`.
         let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
             .current_dir(root)
-            .args(["run", "-p", "launcher-derive", "--target-dir", "target/derive", "--", "write"])
+            .args([
+                "run",
+                "-p",
+                "launcher-derive",
+                "--target-dir",
+                "target/derive",
+                "--",
+                "write",
+            ])
             .env("SYMBOLICA_HIDE_BANNER", "1")
             .env_remove("CARGO_TARGET_DIR")
             .status();

@@ -25,7 +25,11 @@ impl Case {
     }
 
     /// Load: a launcher file (or the reference), then `KEY=VALUE` overrides, then a thrust table.
-    pub fn load(config: Option<&Path>, sets: &[String], thrust_table: Option<&Path>) -> Result<Case, Error> {
+    pub fn load(
+        config: Option<&Path>,
+        sets: &[String],
+        thrust_table: Option<&Path>,
+    ) -> Result<Case, Error> {
         let mut launcher = match config {
             Some(path) => Launcher::from_toml(&read_file(path)?).map_err(|e| match e {
                 Error::Parameter { key, reason } => Error::Parameter {
@@ -60,7 +64,11 @@ impl Case {
             Some(t) => t,
             None => Thrust::paper_fit(launcher.engines as u32)?,
         };
-        Ok(Case { launcher, thrust, has_table })
+        Ok(Case {
+            launcher,
+            thrust,
+            has_table,
+        })
     }
 
     /// The same case with one key changed (re-validated; the fit follows `engines`).

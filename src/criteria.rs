@@ -95,7 +95,14 @@ pub struct Summary {
 
 impl Summary {
     /// A summary at the resting state, to be completed by the launch.
-    pub fn new(model: ModelKind, l: &Launcher, thrust: &Thrust, q: [f64; 4], da: f64, dd: f64) -> Summary {
+    pub fn new(
+        model: ModelKind,
+        l: &Launcher,
+        thrust: &Thrust,
+        q: [f64; 4],
+        da: f64,
+        dd: f64,
+    ) -> Summary {
         Summary {
             model: model.name(),
             thrust: thrust.describe(),
@@ -162,7 +169,11 @@ impl Summary {
             self.tip_deflection_at_exit_m,
             self.tip_velocity_at_exit_m_s,
         ];
-        if values.iter().chain(optional.iter().flatten()).all(|v| v.is_finite()) {
+        if values
+            .iter()
+            .chain(optional.iter().flatten())
+            .all(|v| v.is_finite())
+        {
             Ok(())
         } else {
             Err(Error::Integration {
@@ -207,11 +218,23 @@ impl Extremes {
     /// Start at the resting state.
     pub fn new(y: &State, da: f64, dd: f64) -> Extremes {
         Extremes {
-            min_a: Extreme { value: da, time: 0.0 },
-            min_d: Extreme { value: dd, time: 0.0 },
-            max_tip: Extreme { value: y[3].abs(), time: 0.0 },
+            min_a: Extreme {
+                value: da,
+                time: 0.0,
+            },
+            min_d: Extreme {
+                value: dd,
+                time: 0.0,
+            },
+            max_tip: Extreme {
+                value: y[3].abs(),
+                time: 0.0,
+            },
             lift_off: if da < 0.0 || dd < 0.0 {
-                Some(LiftOff { time_s: 0.0, support: if da < 0.0 { "A" } else { "D" } })
+                Some(LiftOff {
+                    time_s: 0.0,
+                    support: if da < 0.0 { "A" } else { "D" },
+                })
             } else {
                 None
             },
@@ -228,20 +251,35 @@ impl Extremes {
         // Δ is linear in q, so dΔ/dt is Δ evaluated at q̇.
         let delta = |y: &State, i: usize| {
             let (a, d) = eq.ground_compression(&q(y));
-            if i == 0 { a } else { d }
+            if i == 0 {
+                a
+            } else {
+                d
+            }
         };
         let delta_rate = |y: &State, i: usize| {
             let (a, d) = eq.ground_compression(&dq(y));
-            if i == 0 { a } else { d }
+            if i == 0 {
+                a
+            } else {
+                d
+            }
         };
         for i in 0..2 {
             let (v0, v1) = (delta(&step.y0, i), delta(&y_end, i));
             let support = if i == 0 { "A" } else { "D" };
             if self.lift_off.is_none() && v0 >= 0.0 && v1 < 0.0 {
                 let s = locate(step, |_, y| delta(y, i), v0, (s_end, v1), tol);
-                self.lift_off = Some(LiftOff { time_s: t_of(s), support });
+                self.lift_off = Some(LiftOff {
+                    time_s: t_of(s),
+                    support,
+                });
             }
-            let extreme = if i == 0 { &mut self.min_a } else { &mut self.min_d };
+            let extreme = if i == 0 {
+                &mut self.min_a
+            } else {
+                &mut self.min_d
+            };
             extreme.offer_min(v1, t_of(s_end));
             let (r0, r1) = (delta_rate(&step.y0, i), delta_rate(&y_end, i));
             if r0 < 0.0 && r1 >= 0.0 {
@@ -251,7 +289,8 @@ impl Extremes {
         }
         let (x0, x1) = (step.y0[3], y_end[3]);
         if (x0 < 0.0) != (x1 < 0.0) && x0 != 0.0 {
-            self.sign_changes.push(t_of(locate(step, |_, y| y[3], x0, (s_end, x1), tol)));
+            self.sign_changes
+                .push(t_of(locate(step, |_, y| y[3], x0, (s_end, x1), tol)));
         }
         self.max_tip.offer_max(x1.abs(), t_of(s_end));
         let (v0, v1) = (step.y0[7], y_end[7]);

@@ -94,11 +94,19 @@ impl Equations {
 
     /// M(q) and f(q, q̇, u) with M q̈ = f.
     #[inline]
-    pub fn dynamics(&self, q: &[f64; 4], dq: &[f64; 4], u: &Inputs) -> (Matrix4<f64>, Vector4<f64>) {
+    pub fn dynamics(
+        &self,
+        q: &[f64; 4],
+        dq: &[f64; 4],
+        u: &Inputs,
+    ) -> (Matrix4<f64>, Vector4<f64>) {
         match self {
             Equations::Paper(pre) => {
                 let o = paper::dynamics(pre, q, dq, u);
-                (Matrix4::from_row_slice(&o[..16]), Vector4::new(o[16], o[17], o[18], o[19]))
+                (
+                    Matrix4::from_row_slice(&o[..16]),
+                    Vector4::new(o[16], o[17], o[18], o[19]),
+                )
             }
             Equations::OneDof(pre) => {
                 let o = one_dof::dynamics(pre, &[q[2]], &[dq[2]], u);

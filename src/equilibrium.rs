@@ -21,7 +21,8 @@ pub fn static_state(eq: &Equations) -> Result<[f64; 4], Error> {
         let f3 = Vector3::from_fn(|i, _| f[FREE[i]]);
         let chol = k3.cholesky().ok_or_else(|| {
             Error::Equilibrium(
-                "the stiffness of ξ0, ξ1, ξ3 is not positive definite: no stable resting state".into(),
+                "the stiffness of ξ0, ξ1, ξ3 is not positive definite: no stable resting state"
+                    .into(),
             )
         })?;
         // ∇V(q + Δ) ≈ ∇V + KΔ = 0 and f = −∇V at rest, so KΔ = f.
@@ -33,12 +34,17 @@ pub fn static_state(eq: &Equations) -> Result<[f64; 4], Error> {
             q[j] += delta[i];
         }
         let size = delta.amax();
-        let scale = FREE.iter().map(|&j| q[j].abs()).fold(f64::MIN_POSITIVE, f64::max);
+        let scale = FREE
+            .iter()
+            .map(|&j| q[j].abs())
+            .fold(f64::MIN_POSITIVE, f64::max);
         // Converged when the step is at rounding level, or stops shrinking there.
         if size <= 4.0 * f64::EPSILON * scale || (size >= last_step && size <= 1e-12 * scale) {
             return Ok(q);
         }
         last_step = size;
     }
-    Err(Error::Equilibrium("Newton's method did not converge in 100 iterations".into()))
+    Err(Error::Equilibrium(
+        "Newton's method did not converge in 100 iterations".into(),
+    ))
 }

@@ -43,7 +43,10 @@ pub enum Failure {
 impl std::fmt::Display for Failure {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         match self {
-            Failure::StepSizeUnderflow(h) => write!(f, "step size underflow (h = {h:e}): the equations are too stiff or singular here"),
+            Failure::StepSizeUnderflow(h) => write!(
+                f,
+                "step size underflow (h = {h:e}): the equations are too stiff or singular here"
+            ),
             Failure::TooManySteps(n) => write!(f, "more than {n} steps"),
             Failure::NonFinite => write!(f, "the state or its derivative became non-finite"),
         }
@@ -71,7 +74,8 @@ impl<const D: usize> Step<D> {
         let h = self.x1 - self.x0;
         let theta = if h == 0.0 { 1.0 } else { (x - self.x0) / h };
         let theta1 = 1.0 - theta;
-        self.y0 + (self.r[0] + (self.r[1] + (self.r[2] + self.r[3] * theta1) * theta) * theta1) * theta
+        self.y0
+            + (self.r[0] + (self.r[1] + (self.r[2] + self.r[3] * theta1) * theta) * theta1) * theta
     }
 }
 
@@ -139,7 +143,13 @@ pub struct Dopri5<const D: usize, F: FnMut(f64, &SVector<f64, D>) -> SVector<f64
 
 impl<const D: usize, F: FnMut(f64, &SVector<f64, D>) -> SVector<f64, D>> Dopri5<D, F> {
     /// Start at (x0, y0); `x_end` only sets the direction and scale of the first step.
-    pub fn new(mut f: F, x0: f64, y0: SVector<f64, D>, x_end: f64, opts: Options) -> Result<Self, Failure> {
+    pub fn new(
+        mut f: F,
+        x0: f64,
+        y0: SVector<f64, D>,
+        x_end: f64,
+        opts: Options,
+    ) -> Result<Self, Failure> {
         let k1 = f(x0, &y0);
         if !k1.iter().all(|v| v.is_finite()) {
             return Err(Failure::NonFinite);
@@ -152,7 +162,10 @@ impl<const D: usize, F: FnMut(f64, &SVector<f64, D>) -> SVector<f64, D>> Dopri5<
             h: 0.0,
             fac_old: 1e-4,
             opts,
-            counters: Counters { evaluations: 1, ..Counters::default() },
+            counters: Counters {
+                evaluations: 1,
+                ..Counters::default()
+            },
         };
         s.h = s.initial_step(x_end);
         Ok(s)
@@ -181,14 +194,22 @@ impl<const D: usize, F: FnMut(f64, &SVector<f64, D>) -> SVector<f64, D>> Dopri5<
         let span = (x_end - self.x).abs().max(f64::MIN_POSITIVE);
         let d0 = self.norm(&self.y, &self.y, &self.y);
         let d1 = self.norm(&self.k1, &self.y, &self.y);
-        let mut h = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 } else { 0.01 * d0 / d1 };
+        let mut h = if d0 < 1e-10 || d1 < 1e-10 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         h = h.min(self.opts.max_step).min(span);
         let y1 = self.y + self.k1 * h;
         let k2 = (self.f)(self.x + h, &y1);
         self.counters.evaluations += 1;
         let d2 = self.norm(&(k2 - self.k1), &self.y, &self.y) / h;
         let dm = d1.max(d2);
-        let h1 = if dm <= 1e-15 { (h * 1e-3).max(1e-6) } else { (0.01 / dm).powf(0.2) };
+        let h1 = if dm <= 1e-15 {
+            (h * 1e-3).max(1e-6)
+        } else {
+            (0.01 / dm).powf(0.2)
+        };
         (100.0 * h).min(h1).min(self.opts.max_step).min(span)
     }
 
@@ -215,7 +236,10 @@ impl<const D: usize, F: FnMut(f64, &SVector<f64, D>) -> SVector<f64, D>> Dopri5<
             let k2 = f(x + C2 * h, &(y + k1 * (h * A21)));
             let k3 = f(x + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
             let k4 = f(x + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
-            let k5 = f(x + C5 * h, &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h));
+            let k5 = f(
+                x + C5 * h,
+                &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
+            );
             let y6 = y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h;
             let x_new = if last { x_end } else { x + h };
             let k6 = f(x_new, &y6);
@@ -247,7 +271,13 @@ impl<const D: usize, F: FnMut(f64, &SVector<f64, D>) -> SVector<f64, D>> Dopri5<
                     ydiff - k7 * h - bspl,
                     (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
                 ];
-                let step = Step { x0: x, x1: x_new, y0: y, y1: y_new, r };
+                let step = Step {
+                    x0: x,
+                    x1: x_new,
+                    y0: y,
+                    y1: y_new,
+                    r,
+                };
                 self.x = x_new;
                 self.y = y_new;
                 self.k1 = k7;

@@ -167,16 +167,28 @@ fn q_of(y: &State) -> [f64; 4] {
 }
 
 /// Simulate one launch.
-pub fn simulate(launcher: &Launcher, thrust: &Thrust, settings: &Settings) -> Result<Launch, Error> {
+pub fn simulate(
+    launcher: &Launcher,
+    thrust: &Thrust,
+    settings: &Settings,
+) -> Result<Launch, Error> {
     if !(settings.rtol > 0.0 && settings.rtol < 1.0) {
-        return Err(Error::Usage(format!("rtol must lie in (0, 1), got {}", settings.rtol)));
+        return Err(Error::Usage(format!(
+            "rtol must lie in (0, 1), got {}",
+            settings.rtol
+        )));
     }
     if !(settings.atol > 0.0 && settings.atol.is_finite()) {
-        return Err(Error::Usage(format!("atol must be positive, got {}", settings.atol)));
+        return Err(Error::Usage(format!(
+            "atol must be positive, got {}",
+            settings.atol
+        )));
     }
     if let Some(dt) = settings.output_step {
         if !(dt > 0.0 && dt.is_finite()) {
-            return Err(Error::Usage(format!("the output step must be positive, got {dt}")));
+            return Err(Error::Usage(format!(
+                "the output step must be positive, got {dt}"
+            )));
         }
     }
     let ctx = Context {
@@ -241,23 +253,41 @@ pub fn simulate(launcher: &Launcher, thrust: &Thrust, settings: &Settings) -> Re
                 Ok(step) => step,
                 Err(e) => {
                     let reason = match ctx.singular.get() {
-                        Some(t) => format!("the mass matrix is not positive definite at t = {t:.9} s"),
+                        Some(t) => {
+                            format!("the mass matrix is not positive definite at t = {t:.9} s")
+                        }
                         None => e.to_string(),
                     };
-                    return Err(Error::Integration { time: integrator.x().powi(2), reason });
+                    return Err(Error::Integration {
+                        time: integrator.x().powi(2),
+                        reason,
+                    });
                 }
             };
             // The first event that ends this segment: the exit, or a change of mode.
             let ending = match mode {
                 Mode::Sliding if step.y1[2] >= ctx.ramp_length => {
                     let exit = |y: &State| y[2] - ctx.ramp_length;
-                    let s_exit = locate(&step, |_, y| exit(y), exit(&step.y0), (step.x1, exit(&step.y1)), event_tol);
+                    let s_exit = locate(
+                        &step,
+                        |_, y| exit(y),
+                        exit(&step.y0),
+                        (step.x1, exit(&step.y1)),
+                        event_tol,
+                    );
                     Some((s_exit, true))
                 }
                 // The rocket cannot slide back behind the pivot.
-                Mode::Sliding if step.y1[2] < 0.0 => {
-                    Some((locate(&step, |_, y| y[2], step.y0[2], (step.x1, step.y1[2]), event_tol), false))
-                }
+                Mode::Sliding if step.y1[2] < 0.0 => Some((
+                    locate(
+                        &step,
+                        |_, y| y[2],
+                        step.y0[2],
+                        (step.x1, step.y1[2]),
+                        event_tol,
+                    ),
+                    false,
+                )),
                 Mode::Sliding => None,
                 Mode::Held | Mode::HeldAgain => {
                     // Held first by the thrust balance; after sliding back, by the free acceleration.
@@ -266,7 +296,8 @@ pub fn simulate(launcher: &Launcher, thrust: &Thrust, settings: &Settings) -> Re
                         _ => ctx.free_rocket_acceleration(s, y),
                     };
                     let (g0, g1) = (g(step.x0, &step.y0), g(step.x1, &step.y1));
-                    (g0 < 0.0 && g1 >= 0.0).then(|| (locate(&step, g, g0, (step.x1, g1), event_tol), false))
+                    (g0 < 0.0 && g1 >= 0.0)
+                        .then(|| (locate(&step, g, g0, (step.x1, g1), event_tol), false))
                 }
             };
             let s_end = ending.map_or(step.x1, |e| e.0);
@@ -293,7 +324,8 @@ pub fn simulate(launcher: &Launcher, thrust: &Thrust, settings: &Settings) -> Re
                 counters = add(counters, integrator.counters);
                 if is_exit {
                     let t_exit = s_event * s_event;
-                    if settings.output_step.is_some() && series.last().is_none_or(|p| p.t < t_exit) {
+                    if settings.output_step.is_some() && series.last().is_none_or(|p| p.t < t_exit)
+                    {
                         record(&mut series, t_exit, &y_event);
                     }
                     summary.finish_at_exit(t_exit, &y_event);
@@ -318,16 +350,26 @@ pub fn simulate(launcher: &Launcher, thrust: &Thrust, settings: &Settings) -> Re
             }
             if step.x1 >= s_max {
                 let reason = if summary.release_time_s.is_none() {
-                    "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released".to_string()
+                    "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released"
+                        .to_string()
                 } else {
-                    format!("the rocket has not left the ramp by t_max = {} s", settings.t_max)
+                    format!(
+                        "the rocket has not left the ramp by t_max = {} s",
+                        settings.t_max
+                    )
                 };
-                return Err(Error::Integration { time: settings.t_max, reason });
+                return Err(Error::Integration {
+                    time: settings.t_max,
+                    reason,
+                });
             }
         }
     }
     extremes.write_into(&mut summary, launcher.allowable_tip_deflection);
-    let t_end = summary.exit_time_s.or(summary.lift_off.map(|l| l.time_s)).unwrap_or(0.0);
+    let t_end = summary
+        .exit_time_s
+        .or(summary.lift_off.map(|l| l.time_s))
+        .unwrap_or(0.0);
     summary.thrust_clamped = thrust.clamps_before(t_end);
     summary.counters = counters;
     summary.check_finite()?;

@@ -41,7 +41,11 @@ struct CaseArgs {
 
 impl CaseArgs {
     fn load(&self) -> Result<Case, Error> {
-        Case::load(self.config.as_deref(), &self.set, self.thrust_table.as_deref())
+        Case::load(
+            self.config.as_deref(),
+            &self.set,
+            self.thrust_table.as_deref(),
+        )
     }
 }
 
@@ -129,12 +133,20 @@ fn main() -> ExitCode {
 fn run_simulate(a: SimulateArgs) -> Result<(), Error> {
     let case = a.case.load()?;
     let output_step = a.out.as_ref().map(|_| a.output_step);
-    let launch = simulate(&case.launcher, &case.thrust, &a.solver.settings(output_step))?;
+    let launch = simulate(
+        &case.launcher,
+        &case.thrust,
+        &a.solver.settings(output_step),
+    )?;
     let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
     let text = summary_text(&launch.summary, case.launcher.allowable_tip_deflection);
     if let Some(dir) = &a.out {
         write_file(&dir.join("summary.json"), &json)?;
-        write_series(&dir.join("series.csv"), &launch.series, launch.summary.outside_model_after_s)?;
+        write_series(
+            &dir.join("series.csv"),
+            &launch.series,
+            launch.summary.outside_model_after_s,
+        )?;
         write_file(&dir.join("summary.txt"), &text)?;
         write_file(&dir.join("launcher.toml"), &case.launcher.to_toml())?;
     }
@@ -143,7 +155,10 @@ fn run_simulate(a: SimulateArgs) -> Result<(), Error> {
     } else {
         print!("{text}");
         if let Some(dir) = &a.out {
-            println!("wrote {}/series.csv, summary.json, summary.txt, launcher.toml", dir.display());
+            println!(
+                "wrote {}/series.csv, summary.json, summary.txt, launcher.toml",
+                dir.display()
+            );
         }
     }
     Ok(())
@@ -170,12 +185,17 @@ fn run_eval(a: EvalArgs) -> Result<(), Error> {
     let sliding = if dq[2] > 0.0 { 1.0 } else { 0.0 };
     let u = [case.thrust.at(t), sliding];
     let (m, f) = eq.dynamics(&q, &dq, &u);
-    let acc = m.cholesky().map(|c| c.solve(&f)).ok_or_else(|| Error::Integration {
-        time: t,
-        reason: "the mass matrix is not positive definite at this state".into(),
-    })?;
+    let acc = m
+        .cholesky()
+        .map(|c| c.solve(&f))
+        .ok_or_else(|| Error::Integration {
+            time: t,
+            reason: "the mass matrix is not positive definite at this state".into(),
+        })?;
     let (kinetic, potential) = eq.energies(&q, &dq);
-    let rows: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|j| m[(i, j)]).collect()).collect();
+    let rows: Vec<Vec<f64>> = (0..4)
+        .map(|i| (0..4).map(|j| m[(i, j)]).collect())
+        .collect();
     let out = serde_json::json!({
         "model": a.model.name(),
         "thrust_n": u[0],
@@ -187,6 +207,9 @@ fn run_eval(a: EvalArgs) -> Result<(), Error> {
         "potential_energy_j": potential,
     });
     let _ = a.json;
-    println!("{}", serde_json::to_string_pretty(&out).expect("serialises"));
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&out).expect("serialises")
+    );
     Ok(())
 }

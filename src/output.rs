@@ -9,8 +9,20 @@ use crate::launch::Sample;
 
 /// The header of the time-series CSV.
 pub const SERIES_HEADER: [&str; 14] = [
-    "t_s", "xi0_m", "xi1_rad", "xi2_m", "xi3_m", "dxi0_m_s", "dxi1_rad_s", "dxi2_m_s", "dxi3_m_s",
-    "ground_compression_a_m", "ground_compression_d_m", "thrust_n", "sag_m", "in_model",
+    "t_s",
+    "xi0_m",
+    "xi1_rad",
+    "xi2_m",
+    "xi3_m",
+    "dxi0_m_s",
+    "dxi1_rad_s",
+    "dxi2_m_s",
+    "dxi3_m_s",
+    "ground_compression_a_m",
+    "ground_compression_d_m",
+    "thrust_n",
+    "sag_m",
+    "in_model",
 ];
 
 fn opt(v: Option<f64>, unit: &str, scale: f64, digits: usize) -> String {
@@ -29,7 +41,11 @@ fn verdict(ok: bool) -> &'static str {
 /// A short human-readable summary with the verdicts.
 pub fn summary_text(s: &Summary, allowable_tip_deflection: f64) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "Launch ({} model, {}, rocket {} kg)", s.model, s.thrust, s.rocket_mass_kg);
+    let _ = writeln!(
+        o,
+        "Launch ({} model, {}, rocket {} kg)",
+        s.model, s.thrust, s.rocket_mass_kg
+    );
     let st = &s.static_state;
     let _ = writeln!(
         o,
@@ -40,7 +56,11 @@ pub fn summary_text(s: &Summary, allowable_tip_deflection: f64) -> String {
         st.ground_compression_a_m * 1e3,
         st.ground_compression_d_m * 1e3
     );
-    let _ = writeln!(o, "  release           t = {}", opt(s.release_time_s, "ms", 1e3, 6));
+    let _ = writeln!(
+        o,
+        "  release           t = {}",
+        opt(s.release_time_s, "ms", 1e3, 6)
+    );
     let _ = writeln!(
         o,
         "  exit              t = {}, speed {}",
@@ -80,17 +100,36 @@ pub fn summary_text(s: &Summary, allowable_tip_deflection: f64) -> String {
         );
     }
     if s.thrust_clamped {
-        let _ = writeln!(o, "  note              the thrust fit went negative and was clamped to 0");
+        let _ = writeln!(
+            o,
+            "  note              the thrust fit went negative and was clamped to 0"
+        );
     }
     let _ = writeln!(o, "Verdicts");
-    let _ = writeln!(o, "  launcher stable (Δ_A, Δ_D ≥ 0 throughout)     {}", verdict(s.stable));
-    let _ = writeln!(o, "  ramp within allowable tip deflection          {}", verdict(s.ramp_within_allowable));
-    let _ = writeln!(o, "  tip not moving towards the ground at exit     {}", verdict(s.tip_rising_at_exit));
+    let _ = writeln!(
+        o,
+        "  launcher stable (Δ_A, Δ_D ≥ 0 throughout)     {}",
+        verdict(s.stable)
+    );
+    let _ = writeln!(
+        o,
+        "  ramp within allowable tip deflection          {}",
+        verdict(s.ramp_within_allowable)
+    );
+    let _ = writeln!(
+        o,
+        "  tip not moving towards the ground at exit     {}",
+        verdict(s.tip_rising_at_exit)
+    );
     o
 }
 
 /// Write the time series as CSV.
-pub fn write_series(path: &Path, series: &[Sample], outside_after: Option<f64>) -> Result<(), Error> {
+pub fn write_series(
+    path: &Path,
+    series: &[Sample],
+    outside_after: Option<f64>,
+) -> Result<(), Error> {
     let file_err = |e: &dyn std::fmt::Display| Error::File {
         path: path.display().to_string(),
         reason: e.to_string(),

@@ -82,18 +82,30 @@ enum Kind {
 /// Every key: name, kind, unit, meaning.
 pub const KEYS: &[(&str, &str, &str)] = &[
     ("gravity", "m/s²", "gravitational acceleration g"),
-    ("chassis_mass", "kg", "G1/g: chassis, cab, driving aggregates"),
+    (
+        "chassis_mass",
+        "kg",
+        "G1/g: chassis, cab, driving aggregates",
+    ),
     ("stabilizer_mass", "kg", "G6/g: each of A and D"),
     ("turret_mass", "kg", "G2/g: top construction"),
     ("carriage_mass", "kg", "G3/g: carriage"),
     ("ramp_mass_per_length", "kg/m", "q4/g: launch ramp"),
     ("rocket_mass", "kg", "G5/g: rocket"),
     ("ground_stiffness", "N/m", "c: each support"),
-    ("girder_stiffness", "N/m", "cs: chassis–stabilizer girder connection"),
+    (
+        "girder_stiffness",
+        "N/m",
+        "cs: chassis–stabilizer girder connection",
+    ),
     ("girder_arm", "m", "l5"),
     ("ramp_modulus", "Pa", "E"),
     ("ramp_area_moment", "m⁴", "I_y,r"),
-    ("ramp_rotary_inertia", "kg m²", "J_r; q4·l10³/(3g) unless given"),
+    (
+        "ramp_rotary_inertia",
+        "kg m²",
+        "J_r; q4·l10³/(3g) unless given",
+    ),
     ("friction", "–", "μ"),
     ("elevation_deg", "°", "α, in (0°, 90°)"),
     ("pivot_x", "m", "l1: P offset from C, along x"),
@@ -104,10 +116,18 @@ pub const KEYS: &[(&str, &str, &str)] = &[
     ("support_a", "m", "l3: C to A"),
     ("support_d", "m", "l4: C to D"),
     ("cm_height", "m", "l6: C above the ground"),
-    ("ramp_support", "m", "l9: pivot to the elevating cylinder, along the ramp, in (0, l10)"),
+    (
+        "ramp_support",
+        "m",
+        "l9: pivot to the elevating cylinder, along the ramp, in (0, l10)",
+    ),
     ("ramp_length", "m", "l10"),
     ("engines", "–", "3 or 4, unless a thrust table is given"),
-    ("allowable_tip_deflection", "m", "allowable |ξ3| of the ramp tip"),
+    (
+        "allowable_tip_deflection",
+        "m",
+        "allowable |ξ3| of the ramp tip",
+    ),
 ];
 
 fn kind(key: &str) -> Kind {
@@ -252,10 +272,12 @@ impl Launcher {
 
     /// Read a complete launcher from TOML text: every key of the table (J_r may be left out).
     pub fn from_toml(text: &str) -> Result<Launcher, Error> {
-        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| Error::Parameter {
-            key: "(file)".into(),
-            reason: format!("not valid TOML: {}", e.message()),
-        })?;
+        let table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| Error::Parameter {
+                key: "(file)".into(),
+                reason: format!("not valid TOML: {}", e.message()),
+            })?;
         let mut launcher = Launcher::default();
         for (key, value) in &table {
             let v = match value {
@@ -274,7 +296,9 @@ impl Launcher {
             if *key != "ramp_rotary_inertia" && !table.contains_key(*key) {
                 return Err(Error::Parameter {
                     key: (*key).into(),
-                    reason: "missing value: a launcher file gives every key (see `launcher params`)".into(),
+                    reason:
+                        "missing value: a launcher file gives every key (see `launcher params`)"
+                            .into(),
                 });
             }
         }

@@ -37,7 +37,10 @@ impl Thrust {
                 })
             }
         };
-        Ok(Thrust::Fit { engines, coefficients })
+        Ok(Thrust::Fit {
+            engines,
+            coefficients,
+        })
     }
 
     /// Read a CSV table of `t, F` (seconds, newtons), with or without a header line.
@@ -54,16 +57,30 @@ impl Thrust {
                 line: e.position().map(|p| p.line() as usize),
                 reason: e.to_string(),
             })?;
-            let line = record.position().map(|p| p.line() as usize).unwrap_or(index + 1);
-            let err = |reason: String| Error::ThrustTable { line: Some(line), reason };
+            let line = record
+                .position()
+                .map(|p| p.line() as usize)
+                .unwrap_or(index + 1);
+            let err = |reason: String| Error::ThrustTable {
+                line: Some(line),
+                reason,
+            };
             if record.len() != 2 {
-                return Err(err(format!("expected 2 columns (t, F), found {}", record.len())));
+                return Err(err(format!(
+                    "expected 2 columns (t, F), found {}",
+                    record.len()
+                )));
             }
             let (t, f) = (record[0].parse::<f64>(), record[1].parse::<f64>());
             let (t, f) = match (t, f) {
                 (Ok(t), Ok(f)) => (t, f),
                 _ if index == 0 && points.is_empty() => continue, // a header line
-                _ => return Err(err(format!("`{}`, `{}` is not a pair of numbers", &record[0], &record[1]))),
+                _ => {
+                    return Err(err(format!(
+                        "`{}`, `{}` is not a pair of numbers",
+                        &record[0], &record[1]
+                    )))
+                }
             };
             if !t.is_finite() || !f.is_finite() {
                 return Err(err("time and thrust must be finite".into()));
@@ -79,7 +96,9 @@ impl Thrust {
                     return Err(err(format!("duplicate time {t} s")));
                 }
                 if t < last {
-                    return Err(err(format!("time {t} s is before the previous {last} s: sort the table")));
+                    return Err(err(format!(
+                        "time {t} s is before the previous {last} s: sort the table"
+                    )));
                 }
             }
             points.push((t, f));
@@ -97,7 +116,9 @@ impl Thrust {
     #[inline]
     pub fn at_sqrt_time(&self, s: f64) -> f64 {
         match self {
-            Thrust::Fit { coefficients: c, .. } => {
+            Thrust::Fit {
+                coefficients: c, ..
+            } => {
                 let t = s * s;
                 let f = c[0] + s * (c[4] + s * (c[1] + s * c[2])) + c[3] * t * t * t;
                 f.max(0.0)
@@ -114,7 +135,9 @@ impl Thrust {
     /// Whether the raw fit would be negative somewhere in [0, t_end] (then it is clamped to 0).
     pub fn clamps_before(&self, t_end: f64) -> bool {
         match self {
-            Thrust::Fit { coefficients: c, .. } => (0..=2000).any(|k| {
+            Thrust::Fit {
+                coefficients: c, ..
+            } => (0..=2000).any(|k| {
                 let t = t_end * k as f64 / 2000.0;
                 let s = t.sqrt();
                 c[0] + c[1] * t + c[2] * t * s + c[3] * t * t * t + c[4] * s < 0.0

@@ -24,12 +24,21 @@ fn relative(a: f64, b: f64) -> f64 {
 
 /// Largest relative disagreement over `n` random states covering 0 ≤ ξ2 ≤ l10 on both sides
 /// of l9, sliding and held.
-fn worst_disagreement(kind: ModelKind, which: Which, launcher: &Launcher, n: usize) -> (f64, f64, f64) {
+fn worst_disagreement(
+    kind: ModelKind,
+    which: Which,
+    launcher: &Launcher,
+    n: usize,
+) -> (f64, f64, f64) {
     let p = P::new(launcher);
     let eq = Equations::new(kind, launcher);
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     let (mut worst_m, mut worst_f, mut worst_e) = (0.0f64, 0.0f64, 0.0f64);
-    let moving: Vec<usize> = if which == Which::OneDof { vec![2] } else { vec![0, 1, 2, 3] };
+    let moving: Vec<usize> = if which == Which::OneDof {
+        vec![2]
+    } else {
+        vec![0, 1, 2, 3]
+    };
     for k in 0..n {
         let mut q = [
             rng.uniform(-0.02, 0.01),
@@ -41,7 +50,12 @@ fn worst_disagreement(kind: ModelKind, which: Which, launcher: &Launcher, n: usi
         if k % 10 == 0 {
             q[2] = [0.0, launcher.ramp_support, launcher.ramp_length][(k / 10) % 3];
         }
-        let mut v = [rng.uniform(-0.5, 0.5), rng.uniform(-0.2, 0.2), rng.uniform(0.0, 90.0), rng.uniform(-1.0, 1.0)];
+        let mut v = [
+            rng.uniform(-0.5, 0.5),
+            rng.uniform(-0.2, 0.2),
+            rng.uniform(0.0, 90.0),
+            rng.uniform(-1.0, 1.0),
+        ];
         let sliding = if k % 2 == 0 { 1.0 } else { 0.0 };
         if sliding == 0.0 {
             v[2] = 0.0;
@@ -53,7 +67,11 @@ fn worst_disagreement(kind: ModelKind, which: Which, launcher: &Launcher, n: usi
         }
         let (m_num, f_num) = mass_and_rhs(&p, &q, &v, u, which);
         let (m_gen, f_gen) = eq.dynamics(&q, &v, &u);
-        let scale = moving.iter().flat_map(|&i| moving.iter().map(move |&j| (i, j))).map(|(i, j)| m_num[i][j].abs()).fold(0.0, f64::max);
+        let scale = moving
+            .iter()
+            .flat_map(|&i| moving.iter().map(move |&j| (i, j)))
+            .map(|(i, j)| m_num[i][j].abs())
+            .fold(0.0, f64::max);
         for &i in &moving {
             for &j in &moving {
                 worst_m = worst_m.max((m_gen[(i, j)] - m_num[i][j]).abs() / scale);
@@ -62,7 +80,9 @@ fn worst_disagreement(kind: ModelKind, which: Which, launcher: &Launcher, n: usi
         }
         let (t_num, v_num) = energies(&p, &q, &v, which);
         let (t_gen, v_gen) = eq.energies(&q, &v);
-        worst_e = worst_e.max(relative(t_gen, t_num)).max(relative(v_gen, v_num));
+        worst_e = worst_e
+            .max(relative(t_gen, t_num))
+            .max(relative(v_gen, v_num));
     }
     (worst_m, worst_f, worst_e)
 }
@@ -79,11 +99,19 @@ fn paper_model_agrees_with_the_numerical_lagrangian() {
 #[test]
 fn paper_model_agrees_on_other_launchers() {
     // Ramp lengths and elevations of the paper's studies, and a heavier rocket.
-    for (key, value) in [("ramp_length", 3.5), ("ramp_length", 10.0), ("elevation_deg", 20.0), ("rocket_mass", 600.0)] {
+    for (key, value) in [
+        ("ramp_length", 3.5),
+        ("ramp_length", 10.0),
+        ("elevation_deg", 20.0),
+        ("rocket_mass", 600.0),
+    ] {
         let mut l = Launcher::default();
         l.set(key, value).unwrap();
         let (m, f, e) = worst_disagreement(ModelKind::Paper, Which::Paper, &l, 60);
-        assert!(m < 1e-10 && f < 1e-8 && e < 1e-10, "{key} = {value}: M {m:e}, f {f:e}, E {e:e}");
+        assert!(
+            m < 1e-10 && f < 1e-8 && e < 1e-10,
+            "{key} = {value}: M {m:e}, f {f:e}, E {e:e}"
+        );
     }
 }
 
@@ -91,5 +119,8 @@ fn paper_model_agrees_on_other_launchers() {
 fn one_dof_model_agrees_with_the_numerical_lagrangian() {
     let (m, f, e) = worst_disagreement(ModelKind::OneDof, Which::OneDof, &Launcher::default(), 100);
     println!("one-dof model, 100 states: M {m:.2e}, f {f:.2e}, T and V {e:.2e} (relative)");
-    assert!(m < 1e-12 && f < 1e-10 && e < 1e-12, "M {m:e}, f {f:e}, E {e:e}");
+    assert!(
+        m < 1e-12 && f < 1e-10 && e < 1e-12,
+        "M {m:e}, f {f:e}, E {e:e}"
+    );
 }

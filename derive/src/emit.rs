@@ -97,12 +97,20 @@ fn instruction_ops(i: &Instruction) -> usize {
 pub fn emit_function(model: &Model, f: &Function) -> Result<Emitted, String> {
     let n_params = model.parameters.len();
     let n = model.coordinates.len();
-    let mut inputs: Vec<Atom> = model.parameters.iter().map(|p| Atom::var(p.symbol)).collect();
+    let mut inputs: Vec<Atom> = model
+        .parameters
+        .iter()
+        .map(|p| Atom::var(p.symbol))
+        .collect();
     inputs.extend(model.coordinates.iter().map(|c| Atom::var(c.q)));
     inputs.extend(model.coordinates.iter().map(|c| Atom::var(c.v)));
     inputs.extend(model.inputs.iter().map(|u| Atom::var(u.symbol)));
 
-    let exprs: Vec<Atom> = f.outputs.iter().map(|(_, e)| expand_shorthands(model, e)).collect();
+    let exprs: Vec<Atom> = f
+        .outputs
+        .iter()
+        .map(|(_, e)| expand_shorthands(model, e))
+        .collect();
     let tree: usize = exprs.iter().map(|e| tree_ops(e.as_view())).sum();
 
     let evaluator = Atom::evaluator_multiple(&exprs, &inputs)
@@ -157,7 +165,11 @@ pub fn emit_function(model: &Model, f: &Function) -> Result<Emitted, String> {
             match s {
                 Slot::Param(i) if *i < n_params => {
                     let i = Literal::usize_unsuffixed(*i);
-                    if in_prepare { quote!(p[#i]) } else { quote!(pre.p[#i]) }
+                    if in_prepare {
+                        quote!(p[#i])
+                    } else {
+                        quote!(pre.p[#i])
+                    }
                 }
                 Slot::Param(i) => {
                     let j = i - n_params;
@@ -176,7 +188,11 @@ pub fn emit_function(model: &Model, f: &Function) -> Result<Emitted, String> {
                     Some(k) => {
                         let k = Literal::usize_unsuffixed(k);
                         let field = format_ident!("{}", f.name);
-                        if in_prepare { quote!(c[#k]) } else { quote!(pre.#field[#k]) }
+                        if in_prepare {
+                            quote!(c[#k])
+                        } else {
+                            quote!(pre.#field[#k])
+                        }
                     }
                     None => local(s),
                 },
@@ -264,7 +280,11 @@ pub fn emit_function(model: &Model, f: &Function) -> Result<Emitted, String> {
     let name = format_ident!("{}", f.name);
     let n_out = Literal::usize_unsuffixed(exported.output_count);
     let n_temp = Literal::usize_unsuffixed(exported.temporary_count.max(1));
-    let mut doc = vec![f.doc.clone(), String::new(), "Outputs, by index:".to_string()];
+    let mut doc = vec![
+        f.doc.clone(),
+        String::new(),
+        "Outputs, by index:".to_string(),
+    ];
     for (i, (label, _)) in f.outputs.iter().enumerate() {
         doc.push(format!("- `{i}`: {label}"));
     }

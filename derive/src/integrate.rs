@@ -10,7 +10,12 @@ use symbolica::atom::{Atom, AtomCore, Symbol};
 const MAX_DEGREE: u32 = 32;
 
 /// ∫_lower^upper integrand d(var), for an integrand polynomial in `var`.
-pub fn integrate(integrand: &Atom, var: Symbol, lower: &Atom, upper: &Atom) -> Result<Atom, String> {
+pub fn integrate(
+    integrand: &Atom,
+    var: Symbol,
+    lower: &Atom,
+    upper: &Atom,
+) -> Result<Atom, String> {
     let x = Atom::var(var);
     let expanded = integrand.expand();
     let mut result = Atom::num(0);

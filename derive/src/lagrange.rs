@@ -83,11 +83,7 @@ pub fn derive(model: &Model) -> Derived {
     let kinetic_terms = expand_terms(&model.kinetic);
     let potential_terms = expand_terms(&model.potential);
     let sum = |terms: &[DerivedTerm]| {
-        simplify(
-            &terms
-                .iter()
-                .fold(Atom::num(0), |acc, t| acc + &t.expanded),
-        )
+        simplify(&terms.iter().fold(Atom::num(0), |acc, t| acc + &t.expanded))
     };
     let kinetic = sum(&kinetic_terms);
     let potential = sum(&potential_terms);
@@ -106,7 +102,12 @@ pub fn derive(model: &Model) -> Derived {
     let momenta: Vec<Atom> = coords.iter().map(|c| kinetic.derivative(c.v)).collect();
     let mass: Vec<Vec<Atom>> = momenta
         .iter()
-        .map(|p| coords.iter().map(|c| simplify(&p.derivative(c.v))).collect())
+        .map(|p| {
+            coords
+                .iter()
+                .map(|c| simplify(&p.derivative(c.v)))
+                .collect()
+        })
         .collect();
     let rhs: Vec<Atom> = coords
         .iter()
@@ -115,14 +116,19 @@ pub fn derive(model: &Model) -> Derived {
             let convective = coords.iter().fold(Atom::num(0), |acc, k| {
                 acc + momenta[i].derivative(k.q) * Atom::var(k.v)
             });
-            simplify(&(&forces[i] + kinetic.derivative(c.q) - potential.derivative(c.q) - convective))
+            simplify(
+                &(&forces[i] + kinetic.derivative(c.q) - potential.derivative(c.q) - convective),
+            )
         })
         .collect();
     let stiffness: Vec<Vec<Atom>> = coords
         .iter()
         .map(|a| {
             let grad = potential.derivative(a.q);
-            coords.iter().map(|b| simplify(&grad.derivative(b.q))).collect()
+            coords
+                .iter()
+                .map(|b| simplify(&grad.derivative(b.q)))
+                .collect()
         })
         .collect();
 

@@ -49,7 +49,10 @@ pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> 
             // Both regimes would have to be emitted with a runtime switch; no model needs it yet.
             return Err(format!(
                 "{}: the regimes {} and {} differ ({}); emitting both is not implemented",
-                c.label, c.conditions.0, c.conditions.1, listing::text(&c.difference)
+                c.label,
+                c.conditions.0,
+                c.conditions.1,
+                listing::text(&c.difference)
             ));
         }
     }
@@ -69,7 +72,10 @@ pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> 
         ],
         instructions: listing::instructions(&emitted),
         listing,
-        costs: emitted.iter().map(|e| (e.name.clone(), e.cost.clone())).collect(),
+        costs: emitted
+            .iter()
+            .map(|e| (e.name.clone(), e.cost.clone()))
+            .collect(),
         coincidences: derived
             .coincidences
             .iter()

@@ -43,7 +43,10 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
     push(header.to_string());
     push((s.heading)("Coordinates"));
     for c in &model.coordinates {
-        push((s.item)(&format!("{} (velocity d{})", c.key, c.key), &c.description));
+        push((s.item)(
+            &format!("{} (velocity d{})", c.key, c.key),
+            &c.description,
+        ));
     }
     push((s.heading)("Parameters"));
     for p in &model.parameters {
@@ -56,7 +59,11 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
         push((s.heading)("Shorthands"));
         for sh in &model.shorthands {
             push((s.item)(
-                &format!("{} = {}", sh.symbol.get_stripped_name(), text(&sh.definition)),
+                &format!(
+                    "{} = {}",
+                    sh.symbol.get_stripped_name(),
+                    text(&sh.definition)
+                ),
                 &sh.description,
             ));
         }
@@ -65,14 +72,24 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
     for u in &model.inputs {
         push((s.item)(&u.key, &u.description));
     }
-    push((s.heading)("Kinetic energy terms, as stated and integrated"));
+    push((s.heading)(
+        "Kinetic energy terms, as stated and integrated",
+    ));
     for t in &d.kinetic_terms {
-        push((s.item)(&format!("{} [{}]", t.term.label, t.term.source), &t.term.description));
+        push((s.item)(
+            &format!("{} [{}]", t.term.label, t.term.source),
+            &t.term.description,
+        ));
         push((s.expr)(&t.expanded));
     }
-    push((s.heading)("Potential energy terms, as stated and integrated"));
+    push((s.heading)(
+        "Potential energy terms, as stated and integrated",
+    ));
     for t in &d.potential_terms {
-        push((s.item)(&format!("{} [{}]", t.term.label, t.term.source), &t.term.description));
+        push((s.item)(
+            &format!("{} [{}]", t.term.label, t.term.source),
+            &t.term.description,
+        ));
         push((s.expr)(&t.expanded));
     }
     if !d.coincidences.is_empty() {
@@ -105,19 +122,28 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
     push((s.heading)("M_ij, mass matrix (symmetric; upper triangle)"));
     for (i, row) in d.mass.iter().enumerate() {
         for (j, m) in row.iter().enumerate().skip(i) {
-            push((s.item)(&format!("M[{i}][{j}]"), &format!("d2T/dd{}dd{}", keys[i], keys[j])));
+            push((s.item)(
+                &format!("M[{i}][{j}]"),
+                &format!("d2T/dd{}dd{}", keys[i], keys[j]),
+            ));
             push((s.expr)(m));
         }
     }
     push((s.heading)("f_i, right-hand side (M q'' = f)"));
     for (i, f) in d.rhs.iter().enumerate() {
-        push((s.item)(&format!("f[{i}]"), &format!("equation of {}", keys[i])));
+        push((s.item)(
+            &format!("f[{i}]"),
+            &format!("equation of {}", keys[i]),
+        ));
         push((s.expr)(f));
     }
     if !d.outputs.is_empty() {
         push((s.heading)("Outputs"));
         for t in &d.outputs {
-            push((s.item)(&format!("{} [{}]", t.term.label, t.term.source), &t.term.description));
+            push((s.item)(
+                &format!("{} [{}]", t.term.label, t.term.source),
+                &t.term.description,
+            ));
             push((s.expr)(&t.expanded));
         }
     }

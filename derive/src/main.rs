@@ -35,7 +35,9 @@ fn main() -> ExitCode {
             }
             match mode.as_str() {
                 "write" => {
-                    if let Err(e) = std::fs::create_dir_all(&dir).and_then(|_| std::fs::write(&path, content)) {
+                    if let Err(e) =
+                        std::fs::create_dir_all(&dir).and_then(|_| std::fs::write(&path, content))
+                    {
                         eprintln!("error: cannot write {}: {e}", path.display());
                         return ExitCode::FAILURE;
                     }
@@ -53,12 +55,18 @@ fn main() -> ExitCode {
                 );
             }
             for (label, same) in &g.coincidences {
-                println!("  {label}: regimes {}", if *same { "coincide" } else { "differ" });
+                println!(
+                    "  {label}: regimes {}",
+                    if *same { "coincide" } else { "differ" }
+                );
             }
         }
     }
     if mode == "stats" {
-        println!("derivation, emission and listing of all models: {:.2} s", elapsed.as_secs_f64());
+        println!(
+            "derivation, emission and listing of all models: {:.2} s",
+            elapsed.as_secs_f64()
+        );
     }
     if mode == "check" && !stale.is_empty() {
         eprintln!("error: generated/ is stale:");
@@ -69,7 +77,11 @@ fn main() -> ExitCode {
         return ExitCode::FAILURE;
     }
     if mode == "check" {
-        println!("generated/ is fresh ({} models, {:.2} s)", generated.len(), elapsed.as_secs_f64());
+        println!(
+            "generated/ is fresh ({} models, {:.2} s)",
+            generated.len(),
+            elapsed.as_secs_f64()
+        );
     }
     ExitCode::SUCCESS
 }

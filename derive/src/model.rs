@@ -207,7 +207,13 @@ impl Model {
     }
 
     /// Declare a shorthand symbol for an expression of parameters.
-    pub fn shorthand(&mut self, name: &str, latex: &str, definition: Atom, description: &str) -> Atom {
+    pub fn shorthand(
+        &mut self,
+        name: &str,
+        latex: &str,
+        definition: Atom,
+        description: &str,
+    ) -> Atom {
         let symbol = symbol!(name);
         self.shorthands.push(Shorthand {
             symbol,
@@ -259,7 +265,14 @@ impl Model {
     }
 
     /// Add a force acting at a point.
-    pub fn force(&mut self, label: &str, source: &str, description: &str, force: Vec2, point: Vec2) {
+    pub fn force(
+        &mut self,
+        label: &str,
+        source: &str,
+        description: &str,
+        force: Vec2,
+        point: Vec2,
+    ) {
         self.forces.push(PointForce {
             label: label.into(),
             source: source.into(),

@@ -11,7 +11,9 @@ pub fn stamped_files(workspace: &Path) -> Vec<PathBuf> {
     let mut files = vec![PathBuf::from("derive/Cargo.toml")];
     let mut stack = vec![workspace.join("derive/src")];
     while let Some(dir) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&dir) else { continue };
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
         for entry in entries.flatten() {
             let path = entry.path();
             if path.is_dir() {

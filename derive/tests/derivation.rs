@@ -31,7 +31,10 @@ fn generated_folder_is_fresh() {
                 }
             }
         }
-        assert!(stale.is_empty(), "generated/ is stale ({stale:?}): run `{REGENERATE}` and commit");
+        assert!(
+            stale.is_empty(),
+            "generated/ is stale ({stale:?}): run `{REGENERATE}` and commit"
+        );
     });
 }
 

@@ -12,7 +12,12 @@ use launcher::Launcher;
 
 /// A number type the energies can be evaluated in.
 pub trait Scalar:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     fn c(x: f64) -> Self;
     fn sin(self) -> Self;
@@ -51,42 +56,66 @@ impl<T: Scalar> Dual<T> {
 impl<T: Scalar> Add for Dual<T> {
     type Output = Self;
     fn add(self, o: Self) -> Self {
-        Dual { re: self.re + o.re, eps: self.eps + o.eps }
+        Dual {
+            re: self.re + o.re,
+            eps: self.eps + o.eps,
+        }
     }
 }
 impl<T: Scalar> Sub for Dual<T> {
     type Output = Self;
     fn sub(self, o: Self) -> Self {
-        Dual { re: self.re - o.re, eps: self.eps - o.eps }
+        Dual {
+            re: self.re - o.re,
+            eps: self.eps - o.eps,
+        }
     }
 }
 impl<T: Scalar> Mul for Dual<T> {
     type Output = Self;
     fn mul(self, o: Self) -> Self {
-        Dual { re: self.re * o.re, eps: self.re * o.eps + self.eps * o.re }
+        Dual {
+            re: self.re * o.re,
+            eps: self.re * o.eps + self.eps * o.re,
+        }
     }
 }
 impl<T: Scalar> Div for Dual<T> {
     type Output = Self;
     fn div(self, o: Self) -> Self {
-        Dual { re: self.re / o.re, eps: (self.eps * o.re - self.re * o.eps) / (o.re * o.re) }
+        Dual {
+            re: self.re / o.re,
+            eps: (self.eps * o.re - self.re * o.eps) / (o.re * o.re),
+        }
     }
 }
 impl<T: Scalar> Neg for Dual<T> {
     type Output = Self;
     fn neg(self) -> Self {
-        Dual { re: -self.re, eps: -self.eps }
+        Dual {
+            re: -self.re,
+            eps: -self.eps,
+        }
     }
 }
 impl<T: Scalar> Scalar for Dual<T> {
     fn c(x: f64) -> Self {
-        Dual { re: T::c(x), eps: T::c(0.0) }
+        Dual {
+            re: T::c(x),
+            eps: T::c(0.0),
+        }
     }
     fn sin(self) -> Self {
-        Dual { re: self.re.sin(), eps: self.eps * self.re.cos() }
+        Dual {
+            re: self.re.sin(),
+            eps: self.eps * self.re.cos(),
+        }
     }
     fn cos(self) -> Self {
-        Dual { re: self.re.cos(), eps: -(self.eps * self.re.sin()) }
+        Dual {
+            re: self.re.cos(),
+            eps: -(self.eps * self.re.sin()),
+        }
     }
     fn value(self) -> f64 {
         self.re.value()
@@ -200,7 +229,10 @@ type V2<S> = (S, S);
 
 /// A body point at offset (dx, dz) from C, linearised in ξ1.
 fn body<S: Scalar>(p: &P, q: &[S; 4], dx: f64, dz: f64) -> V2<S> {
-    (S::c(dx) - S::c(dz) * q[1], S::c(p.l6) + q[0] + S::c(dz) + S::c(dx) * q[1])
+    (
+        S::c(dx) - S::c(dz) * q[1],
+        S::c(p.l6) + q[0] + S::c(dz) + S::c(dx) * q[1],
+    )
 }
 
 fn phi<S: Scalar>(p: &P, lam: S) -> S {
@@ -217,7 +249,10 @@ fn rocket<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> V2<S> {
     let (e, n) = ((-beta.cos(), beta.sin()), (beta.sin(), beta.cos()));
     let pivot = body(p, q, p.l1, p.l7);
     let eta = q[3] * phi(p, q[2]);
-    (pivot.0 + q[2] * e.0 + eta * n.0, pivot.1 + q[2] * e.1 + eta * n.1)
+    (
+        pivot.0 + q[2] * e.0 + eta * n.0,
+        pivot.1 + q[2] * e.1 + eta * n.1,
+    )
 }
 
 /// Kinetic energy (4), velocities by differentiating positions along q + τ q̇.
@@ -254,7 +289,8 @@ pub fn potential<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> S {
     }
     let c = S::c;
     let (x0, x1, x2, x3) = (q[0], q[1], q[2], q[3]);
-    let ep1 = c(0.5 * p.c) * ((x0 + c(p.l3) * x1) * (x0 + c(p.l3) * x1) + (x0 - c(p.l4) * x1) * (x0 - c(p.l4) * x1));
+    let ep1 = c(0.5 * p.c)
+        * ((x0 + c(p.l3) * x1) * (x0 + c(p.l3) * x1) + (x0 - c(p.l4) * x1) * (x0 - c(p.l4) * x1));
     let ep2 = c(p.m1 * p.g) * (c(p.l6) + x0);
     let ep3 = c(0.5 * p.cs * p.l5 * p.l5) * x1 * x1;
     let ep4 = c(p.m6 * p.g) * (c(2.0) * (c(p.l6) + x0) + c(p.l3 - p.l4) * x1);
@@ -278,9 +314,13 @@ pub fn potential<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> S {
     let ft4 = |l: S| ft1(l) - fk;
     let w = |l: S| x3 * (l - c(p.l9)) / c(span) * c(0.5); // (η/λ)/2
     let ep73 = if x2.value() <= p.l9 {
-        quad(c(0.0), x2, |l| ft3(l) * w(l)) + quad(x2, c(p.l9), |l| ft4(l) * w(l)) + quad(c(p.l9), c(p.l10), |l| ft1(l) * w(l))
+        quad(c(0.0), x2, |l| ft3(l) * w(l))
+            + quad(x2, c(p.l9), |l| ft4(l) * w(l))
+            + quad(c(p.l9), c(p.l10), |l| ft1(l) * w(l))
     } else {
-        quad(c(0.0), c(p.l9), |l| ft3(l) * w(l)) + quad(c(p.l9), x2, |l| ft2(l) * w(l)) + quad(x2, c(p.l10), |l| ft1(l) * w(l))
+        quad(c(0.0), c(p.l9), |l| ft3(l) * w(l))
+            + quad(c(p.l9), x2, |l| ft2(l) * w(l))
+            + quad(x2, c(p.l10), |l| ft1(l) * w(l))
     };
     let ep8 = c(g5) * rocket(p, q, which).1;
     ep1 + ep2 + ep3 + ep4 + ep5 + ep6 + ep71 + ep72 + ep73 + ep8
@@ -288,11 +328,16 @@ pub fn potential<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> S {
 
 /// Q_i = (F_p − s μ G5 cos β) e · ∂S/∂ξ_i (21).
 pub fn forces(p: &P, q: &[f64; 4], thrust: f64, sliding: f64, which: Which) -> [f64; 4] {
-    let beta = if which == Which::OneDof { p.alpha } else { p.alpha - q[1] };
+    let beta = if which == Which::OneDof {
+        p.alpha
+    } else {
+        p.alpha - q[1]
+    };
     let axial = thrust - sliding * p.mu * p.m5 * p.g * beta.cos();
     let e = (-beta.cos(), beta.sin());
     std::array::from_fn(|i| {
-        let qd: [Dual<f64>; 4] = std::array::from_fn(|k| Dual::var(q[k], if k == i { 1.0 } else { 0.0 }));
+        let qd: [Dual<f64>; 4] =
+            std::array::from_fn(|k| Dual::var(q[k], if k == i { 1.0 } else { 0.0 }));
         let s = rocket(p, &qd, which);
         axial * (e.0 * s.0.eps + e.1 * s.1.eps)
     })
@@ -301,11 +346,26 @@ pub fn forces(p: &P, q: &[f64; 4], thrust: f64, sliding: f64, which: Which) -> [
 type H = Dual<Dual<f64>>;
 
 fn seed(x: f64, inner: bool, outer: bool) -> H {
-    Dual { re: Dual { re: x, eps: if inner { 1.0 } else { 0.0 } }, eps: Dual { re: if outer { 1.0 } else { 0.0 }, eps: 0.0 } }
+    Dual {
+        re: Dual {
+            re: x,
+            eps: if inner { 1.0 } else { 0.0 },
+        },
+        eps: Dual {
+            re: if outer { 1.0 } else { 0.0 },
+            eps: 0.0,
+        },
+    }
 }
 
 /// M and f of M q̈ = f from the numerical Lagrangian, for the coordinates that move.
-pub fn mass_and_rhs(p: &P, q: &[f64; 4], v: &[f64; 4], u: [f64; 2], which: Which) -> ([[f64; 4]; 4], [f64; 4]) {
+pub fn mass_and_rhs(
+    p: &P,
+    q: &[f64; 4],
+    v: &[f64; 4],
+    u: [f64; 2],
+    which: Which,
+) -> ([[f64; 4]; 4], [f64; 4]) {
     let mut m = [[0.0; 4]; 4];
     let mut f = [0.0; 4];
     // ∂²T/∂v_i∂v_j and ∂²T/∂v_i∂q_k from hyper-dual evaluations.
@@ -324,7 +384,8 @@ pub fn mass_and_rhs(p: &P, q: &[f64; 4], v: &[f64; 4], u: [f64; 2], which: Which
             let qh: [H; 4] = std::array::from_fn(|n| seed(q[n], false, n == k));
             convective += kinetic(p, &qh, &vh, which).eps.eps * v[k];
         }
-        let qd: [Dual<f64>; 4] = std::array::from_fn(|n| Dual::var(q[n], if n == i { 1.0 } else { 0.0 }));
+        let qd: [Dual<f64>; 4] =
+            std::array::from_fn(|n| Dual::var(q[n], if n == i { 1.0 } else { 0.0 }));
         let vd: [Dual<f64>; 4] = std::array::from_fn(|n| Dual::var(v[n], 0.0));
         let dt_dq = kinetic(p, &qd, &vd, which).eps;
         let dv_dq = potential(p, &qd, which).eps;

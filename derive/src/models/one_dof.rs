@@ -12,14 +12,27 @@ pub fn model() -> Result<Model, String> {
         "Rocket on a rigid ramp, one degree of freedom (MODEL.md)",
         "derive/src/models/one_dof.rs",
     );
-    let (xi2, _) = m.coordinate("xi2", "\\xi_2", "rocket travel along the ramp from the pivot P [m]");
+    let (xi2, _) = m.coordinate(
+        "xi2",
+        "\\xi_2",
+        "rocket travel along the ramp from the pivot P [m]",
+    );
     let g = m.parameter("gravity", "g", "g", "gravitational acceleration [m/s^2]");
     let m5 = m.parameter("rocket_mass", "m5", "m_5", "rocket [kg]");
-    let mu = m.parameter("friction", "mu", "\\mu", "rocket-ramp friction coefficient [-]");
+    let mu = m.parameter(
+        "friction",
+        "mu",
+        "\\mu",
+        "rocket-ramp friction coefficient [-]",
+    );
     let alpha = m.parameter("elevation", "alpha", "\\alpha", "elevation angle [rad]");
     let g5 = m.shorthand("G5", "G_5", &m5 * &g, "rocket weight");
     let thrust = m.input("thrust", "F_p", "rocket thrust along the ramp [N]");
-    let sliding = m.input("sliding", "s", "1 while the rocket slides (friction on), 0 while held");
+    let sliding = m.input(
+        "sliding",
+        "s",
+        "1 while the rocket slides (friction on), 0 while held",
+    );
 
     // The rocket on the rigid ramp, from the pivot, along e = (-cos alpha, sin alpha).
     let tangent = Vec2::new(-alpha.cos(), alpha.sin());
@@ -36,7 +49,17 @@ pub fn model() -> Result<Model, String> {
         tangent.scaled(&axial),
         point_s.clone(),
     );
-    m.output("rocket_x", "MODEL.md", "horizontal position of the rocket S [m]", point_s.x.clone());
-    m.output("rocket_z", "MODEL.md", "height of the rocket S [m]", point_s.z.clone());
+    m.output(
+        "rocket_x",
+        "MODEL.md",
+        "horizontal position of the rocket S [m]",
+        point_s.x.clone(),
+    );
+    m.output(
+        "rocket_z",
+        "MODEL.md",
+        "height of the rocket S [m]",
+        point_s.z.clone(),
+    );
     Ok(m)
 }

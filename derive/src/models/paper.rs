@@ -16,27 +16,83 @@ pub fn model() -> Result<Model, String> {
     );
 
     // Generalised coordinates (paper, "Mechanical model").
-    let (xi0, _) = m.coordinate("xi0", "\\xi_0", "heave of C, up positive, from the unloaded configuration [m]");
-    let (xi1, _) = m.coordinate("xi1", "\\xi_1", "pitch of the bottom construction, small angle [rad]");
-    let (xi2, _) = m.coordinate("xi2", "\\xi_2", "rocket travel along the ramp from the pivot P [m]");
-    let (xi3, dxi3) = m.coordinate("xi3", "\\xi_3", "ramp-tip deflection normal to the ramp, away from the ground [m]");
+    let (xi0, _) = m.coordinate(
+        "xi0",
+        "\\xi_0",
+        "heave of C, up positive, from the unloaded configuration [m]",
+    );
+    let (xi1, _) = m.coordinate(
+        "xi1",
+        "\\xi_1",
+        "pitch of the bottom construction, small angle [rad]",
+    );
+    let (xi2, _) = m.coordinate(
+        "xi2",
+        "\\xi_2",
+        "rocket travel along the ramp from the pivot P [m]",
+    );
+    let (xi3, dxi3) = m.coordinate(
+        "xi3",
+        "\\xi_3",
+        "ramp-tip deflection normal to the ramp, away from the ground [m]",
+    );
     let dxi1 = Atom::var(m.coordinates[1].v);
 
     // Parameters: the keys of MODEL.md's reference table.
     let g = m.parameter("gravity", "g", "g", "gravitational acceleration [m/s^2]");
-    let m1 = m.parameter("chassis_mass", "m1", "m_1", "chassis, cab, driving aggregates [kg]");
-    let m6 = m.parameter("stabilizer_mass", "m6", "m_6", "each stabilizer A and D [kg]");
+    let m1 = m.parameter(
+        "chassis_mass",
+        "m1",
+        "m_1",
+        "chassis, cab, driving aggregates [kg]",
+    );
+    let m6 = m.parameter(
+        "stabilizer_mass",
+        "m6",
+        "m_6",
+        "each stabilizer A and D [kg]",
+    );
     let m2 = m.parameter("turret_mass", "m2", "m_2", "top construction [kg]");
     let m3 = m.parameter("carriage_mass", "m3", "m_3", "carriage [kg]");
-    let rho_a = m.parameter("ramp_mass_per_length", "rhoA", "\\rho A_r", "ramp mass per length q4/g [kg/m]");
+    let rho_a = m.parameter(
+        "ramp_mass_per_length",
+        "rhoA",
+        "\\rho A_r",
+        "ramp mass per length q4/g [kg/m]",
+    );
     let m5 = m.parameter("rocket_mass", "m5", "m_5", "rocket [kg]");
-    let c = m.parameter("ground_stiffness", "c", "c", "ground stiffness under each support [N/m]");
-    let cs = m.parameter("girder_stiffness", "cs", "c_s", "chassis-stabilizer girder connection [N/m]");
+    let c = m.parameter(
+        "ground_stiffness",
+        "c",
+        "c",
+        "ground stiffness under each support [N/m]",
+    );
+    let cs = m.parameter(
+        "girder_stiffness",
+        "cs",
+        "c_s",
+        "chassis-stabilizer girder connection [N/m]",
+    );
     let l5 = m.parameter("girder_arm", "l5", "l_5", "girder arm [m]");
     let e_mod = m.parameter("ramp_modulus", "E", "E", "ramp elasticity modulus [Pa]");
-    let i_y = m.parameter("ramp_area_moment", "Iy", "I_{y,r}", "ramp area moment [m^4]");
-    let j_r = m.parameter("ramp_rotary_inertia", "Jr", "J_r", "ramp rotary inertia about P [kg m^2]");
-    let mu = m.parameter("friction", "mu", "\\mu", "rocket-ramp friction coefficient [-]");
+    let i_y = m.parameter(
+        "ramp_area_moment",
+        "Iy",
+        "I_{y,r}",
+        "ramp area moment [m^4]",
+    );
+    let j_r = m.parameter(
+        "ramp_rotary_inertia",
+        "Jr",
+        "J_r",
+        "ramp rotary inertia about P [kg m^2]",
+    );
+    let mu = m.parameter(
+        "friction",
+        "mu",
+        "\\mu",
+        "rocket-ramp friction coefficient [-]",
+    );
     let alpha = m.parameter("elevation", "alpha", "\\alpha", "elevation angle [rad]");
     let l1 = m.parameter("pivot_x", "l1", "l_1", "P offset from C along x [m]");
     let l7 = m.parameter("pivot_z", "l7", "l_7", "P height above C [m]");
@@ -46,7 +102,12 @@ pub fn model() -> Result<Model, String> {
     let l3 = m.parameter("support_a", "l3", "l_3", "C to support A [m]");
     let l4 = m.parameter("support_d", "l4", "l_4", "C to support D [m]");
     let l6 = m.parameter("cm_height", "l6", "l_6", "C above the ground [m]");
-    let l9 = m.parameter("ramp_support", "l9", "l_9", "pivot to the elevating cylinder, along the ramp [m]");
+    let l9 = m.parameter(
+        "ramp_support",
+        "l9",
+        "l_9",
+        "pivot to the elevating cylinder, along the ramp [m]",
+    );
     let l10 = m.parameter("ramp_length", "l10", "l_{10}", "ramp length [m]");
 
     // Weights, as the paper writes its potential energies.
@@ -60,12 +121,15 @@ pub fn model() -> Result<Model, String> {
 
     // Inputs: the thrust F_p(t) and whether the rocket slides (1) or is held (0).
     let thrust = m.input("thrust", "F_p", "rocket thrust along the ramp [N]");
-    let sliding = m.input("sliding", "s", "1 while the rocket slides (friction on), 0 while held");
+    let sliding = m.input(
+        "sliding",
+        "s",
+        "1 while the rocket slides (friction on), 0 while held",
+    );
 
     // Kinematics (MODEL.md): body points linearised in xi1.
-    let body = |dx: &Atom, dz: &Atom| -> Vec2 {
-        Vec2::new(dx - dz * &xi1, &l6 + &xi0 + dz + dx * &xi1)
-    };
+    let body =
+        |dx: &Atom, dz: &Atom| -> Vec2 { Vec2::new(dx - dz * &xi1, &l6 + &xi0 + dz + dx * &xi1) };
     let zero = Atom::num(0);
     let point_c = body(&zero, &zero);
     let point_a = body(&l3, &zero);
@@ -104,10 +168,18 @@ pub fn model() -> Result<Model, String> {
         &half * mass * v.dot(&v)
     };
     let ek = [
-        ("Ek1", "bottom construction C", kinetic_point(&m, &m1, &point_c)),
+        (
+            "Ek1",
+            "bottom construction C",
+            kinetic_point(&m, &m1, &point_c),
+        ),
         ("Ek2", "stabilizer A", kinetic_point(&m, &m6, &point_a)),
         ("Ek2", "stabilizer D", kinetic_point(&m, &m6, &point_d)),
-        ("Ek3", "top construction E", kinetic_point(&m, &m2, &point_e)),
+        (
+            "Ek3",
+            "top construction E",
+            kinetic_point(&m, &m2, &point_e),
+        ),
         ("Ek4", "carriage L", kinetic_point(&m, &m3, &point_l)),
         ("Ek6", "rocket S", kinetic_point(&m, &m5, &point_s)),
     ];
@@ -115,35 +187,69 @@ pub fn model() -> Result<Model, String> {
         m.kinetic(label, "paper (4)", what, expr);
     }
     let ramp_vibration = &half * &rho_a * integrate(&(&eta_rate * &eta_rate), lambda, &zero, &l10)?;
-    m.kinetic("Ek5", "paper (4)", "ramp vibration (rhoA/2) int eta_dot^2", ramp_vibration);
-    m.kinetic("Ek5", "paper (4)", "ramp rotation (1/2) Jr xi1_dot^2", &half * &j_r * &dxi1 * &dxi1);
+    m.kinetic(
+        "Ek5",
+        "paper (4)",
+        "ramp vibration (rhoA/2) int eta_dot^2",
+        ramp_vibration,
+    );
+    m.kinetic(
+        "Ek5",
+        "paper (4)",
+        "ramp rotation (1/2) Jr xi1_dot^2",
+        &half * &j_r * &dxi1 * &dxi1,
+    );
 
     // Potential energy (5)-(20).
     m.potential(
         "Ep1",
         "paper (6)",
         "ground deformation under A and D",
-        &half * &c * ((&xi0 + &l3 * &xi1).pow(Atom::num(2)) + (&xi0 - &l4 * &xi1).pow(Atom::num(2))),
+        &half
+            * &c
+            * ((&xi0 + &l3 * &xi1).pow(Atom::num(2)) + (&xi0 - &l4 * &xi1).pow(Atom::num(2))),
     );
-    m.potential("Ep2", "paper (7)", "bottom construction", &g1 * (&l6 + &xi0));
-    m.potential("Ep3", "paper (8)", "chassis-stabilizer girder", &half * &cs * &l5 * &l5 * &xi1 * &xi1);
+    m.potential(
+        "Ep2",
+        "paper (7)",
+        "bottom construction",
+        &g1 * (&l6 + &xi0),
+    );
+    m.potential(
+        "Ep3",
+        "paper (8)",
+        "chassis-stabilizer girder",
+        &half * &cs * &l5 * &l5 * &xi1 * &xi1,
+    );
     m.potential(
         "Ep4",
         "paper (9)",
         "stabilizers",
         &g6 * (Atom::num(2) * (&l6 + &xi0) + (&l3 - &l4) * &xi1),
     );
-    m.potential("Ep5", "paper (10)", "top construction", &g2 * (&l6 + &xi0 + &l2 * &xi1 + &l11));
-    m.potential("Ep6", "paper (11)", "carriage", &g3 * (&l6 + &l8 + &xi0 + &l2 * &xi1));
+    m.potential(
+        "Ep5",
+        "paper (10)",
+        "top construction",
+        &g2 * (&l6 + &xi0 + &l2 * &xi1 + &l11),
+    );
+    m.potential(
+        "Ep6",
+        "paper (11)",
+        "carriage",
+        &g3 * (&l6 + &l8 + &xi0 + &l2 * &xi1),
+    );
 
-    let ep71 = &e_mod * &i_y / Atom::num(2) * integrate(&(&eta_curvature * &eta_curvature), lambda, &zero, &l10)?;
+    let ep71 = &e_mod * &i_y / Atom::num(2)
+        * integrate(&(&eta_curvature * &eta_curvature), lambda, &zero, &l10)?;
     m.potential("Ep7,1", "paper (13)", "ramp bending", ep71);
 
     // Axial force (15)-(16): N2 below the rocket, N1 above it.
     let n1 = &q4 * &sin_b * (&l10 - &lam);
     let n2 = &n1 + &g5 * &mu * &cos_b + &g5 * &sin_b;
     let slope2 = &eta_slope * &eta_slope / Atom::num(2);
-    let ep72 = integrate(&(&n2 * &slope2), lambda, &zero, &xi2)? + integrate(&(&n1 * &slope2), lambda, &xi2, &l10)?;
+    let ep72 = integrate(&(&n2 * &slope2), lambda, &zero, &xi2)?
+        + integrate(&(&n1 * &slope2), lambda, &xi2, &l10)?;
     m.potential("Ep7,2", "paper (14)-(16)", "ramp axial force", ep72);
 
     // Transversal force (17)-(19), MODEL.md's reading of the case table; both regimes.
@@ -161,7 +267,12 @@ pub fn model() -> Result<Model, String> {
         ("0 <= xi2 <= l9", ep73_within.clone()),
         ("l9 < xi2 <= l10", ep73_beyond),
     );
-    m.potential("Ep7,3", "paper (17)-(19)", "ramp transversal force (regime 0 <= xi2 <= l9)", ep73_within);
+    m.potential(
+        "Ep7,3",
+        "paper (17)-(19)",
+        "ramp transversal force (regime 0 <= xi2 <= l9)",
+        ep73_within,
+    );
     m.potential("Ep8", "paper (20)", "rocket weight", &g5 * &point_s.z);
 
     // Thrust minus friction along e, at S (21); friction only while sliding.
@@ -175,9 +286,29 @@ pub fn model() -> Result<Model, String> {
     );
 
     // Stability criteria: ground compression under the supports.
-    m.output("ground_compression_a", "MODEL.md", "Delta_A = -(xi0 + l3 xi1)", -(&xi0 + &l3 * &xi1));
-    m.output("ground_compression_d", "MODEL.md", "Delta_D = -(xi0 - l4 xi1)", -(&xi0 - &l4 * &xi1));
-    m.output("rocket_x", "MODEL.md", "horizontal position of the rocket S [m]", point_s.x.clone());
-    m.output("rocket_z", "MODEL.md", "height of the rocket S [m]", point_s.z.clone());
+    m.output(
+        "ground_compression_a",
+        "MODEL.md",
+        "Delta_A = -(xi0 + l3 xi1)",
+        -(&xi0 + &l3 * &xi1),
+    );
+    m.output(
+        "ground_compression_d",
+        "MODEL.md",
+        "Delta_D = -(xi0 - l4 xi1)",
+        -(&xi0 - &l4 * &xi1),
+    );
+    m.output(
+        "rocket_x",
+        "MODEL.md",
+        "horizontal position of the rocket S [m]",
+        point_s.x.clone(),
+    );
+    m.output(
+        "rocket_z",
+        "MODEL.md",
+        "height of the rocket S [m]",
+        point_s.z.clone(),
+    );
     Ok(m)
 }
