@@ -29,7 +29,8 @@ pub fn stamped_files(workspace: &Path) -> Vec<PathBuf> {
     files
 }
 
-/// FNV-1a over the stamped files' paths and contents (line endings normalised), as hex.
+/// FNV-1a over the stamped files' paths and contents, as hex. White space is left out, so
+/// that reformatting (`cargo fmt`) does not make the generated code stale.
 pub fn stamp(workspace: &Path) -> String {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
     let mut feed = |bytes: &[u8]| {
@@ -42,7 +43,8 @@ pub fn stamp(workspace: &Path) -> String {
         let text = std::fs::read_to_string(workspace.join(&rel)).unwrap_or_default();
         feed(rel.to_string_lossy().replace('\\', "/").as_bytes());
         feed(&[0]);
-        feed(text.replace("\r\n", "\n").as_bytes());
+        let compact: String = text.chars().filter(|c| !c.is_whitespace()).collect();
+        feed(compact.as_bytes());
         feed(&[0]);
     }
     format!("{hash:016x}")
