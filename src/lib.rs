@@ -20,6 +20,9 @@ pub mod integrator;
 pub mod launch;
 pub mod output;
 pub mod parameters;
+pub mod plots;
+pub mod report;
+pub mod studies;
 pub mod thrust;
 
 pub use case::Case;

@@ -23,6 +23,43 @@ enum Command {
     Eval(EvalArgs),
     /// Print a launcher file with every key (the reference, or the given case).
     Params(CaseArgs),
+    /// Launch every combination of the varied keys, in parallel; one CSV row per case.
+    Sweep(SweepArgs),
+    /// Run every study of the paper, draw its figures 4–16 and write a Markdown report.
+    Report(ReportArgs),
+}
+
+#[derive(Args)]
+struct SweepArgs {
+    /// A key and its values: `KEY=V1,V2,...` or `KEY=START:STOP:COUNT` (repeatable).
+    #[arg(long, value_name = "KEY=VALUES", required = true)]
+    vary: Vec<String>,
+    #[command(flatten)]
+    case: CaseArgs,
+    #[command(flatten)]
+    solver: SolverArgs,
+    /// Folder for `summary.csv` (and `case-NNNNN.csv` with --series).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Also write each case's time series.
+    #[arg(long)]
+    series: bool,
+    /// Time step of the written series [s].
+    #[arg(long, default_value_t = 1e-4)]
+    output_step: f64,
+    /// Draw a family of curves over the first varied key (with --series).
+    #[arg(long)]
+    plot: bool,
+}
+
+#[derive(Args)]
+struct ReportArgs {
+    /// Folder for `report.md` and the figures.
+    #[arg(long, value_name = "DIR", default_value = "report")]
+    out: PathBuf,
+    /// Models to report side by side (repeatable).
+    #[arg(long = "model", value_enum, default_values = ["paper"])]
+    models: Vec<ModelKind>,
 }
 
 /// Which launcher, which rocket, which thrust.
@@ -120,6 +157,8 @@ fn main() -> ExitCode {
         Command::Simulate(a) => run_simulate(a),
         Command::Eval(a) => run_eval(a),
         Command::Params(a) => a.load().map(|c| print!("{}", c.launcher.to_toml())),
+        Command::Sweep(a) => run_sweep(a),
+        Command::Report(a) => run_report(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -211,5 +250,39 @@ fn run_eval(a: EvalArgs) -> Result<(), Error> {
         "{}",
         serde_json::to_string_pretty(&out).expect("serialises")
     );
+    Ok(())
+}
+
+fn run_sweep(a: SweepArgs) -> Result<(), Error> {
+    use std::io::IsTerminal;
+    let case = a.case.load()?;
+    let varies = a.vary.iter().map(|v| launcher::studies::Vary::parse(v)).collect::<Result<Vec<_>, _>>()?;
+    let want_series = a.series || a.plot;
+    let settings = a.solver.settings(want_series.then_some(a.output_step));
+    let start = std::time::Instant::now();
+    let outcomes = launcher::studies::run(&case, &varies, &settings, std::io::stderr().is_terminal());
+    let elapsed = start.elapsed().as_secs_f64();
+    launcher::studies::write(&a.out, &varies, &outcomes, a.series)?;
+    let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
+    if a.plot {
+        launcher::studies::plot(&a.out, &varies[0], &outcomes)?;
+    }
+    println!(
+        "{} launches in {elapsed:.3} s ({} failed, see the error column); wrote {}/summary.csv",
+        outcomes.len(),
+        failed,
+        a.out.display()
+    );
+    Ok(())
+}
+
+fn run_report(a: ReportArgs) -> Result<(), Error> {
+    let start = std::time::Instant::now();
+    let reports = launcher::report::write_report(&a.out, &a.models)?;
+    for r in &reports {
+        let agree = r.findings.iter().filter(|f| f.agrees).count();
+        println!("{} model: {agree} of {} findings of the paper reproduced", r.model.name(), r.findings.len());
+    }
+    println!("wrote {}/report.md and its figures in {:.1} s", a.out.display(), start.elapsed().as_secs_f64());
     Ok(())
 }
