@@ -15,6 +15,7 @@ use crate::equilibrium::static_state;
 use crate::error::Error;
 use crate::integrator::{locate, Counters, Dopri5, Options, Step};
 use crate::parameters::Launcher;
+use crate::spd;
 use crate::thrust::Thrust;
 
 /// The state [ξ0, ξ1, ξ2, ξ3, ξ̇0, ξ̇1, ξ̇2, ξ̇3].
@@ -52,8 +53,9 @@ impl Default for Settings {
     fn default() -> Self {
         Settings {
             model: ModelKind::Paper,
-            rtol: 1e-10,
-            atol: 1e-12,
+            // Exit time to ~1e-12 relative, extremes to ~1e-9 (see tests/physics.rs).
+            rtol: 1e-9,
+            atol: 1e-11,
             output_step: None,
             t_max: 5.0,
             after_lift_off: AfterLiftOff::Continue,
@@ -124,15 +126,12 @@ impl Context<'_> {
         out[2] = dq[2];
         out[3] = dq[3];
         let acc = if mode == Mode::Sliding {
-            m.cholesky().map(|c| c.solve(&f))
+            spd::solve(&m, &f)
         } else {
             const FREE: [usize; 3] = [0, 1, 3];
             let m3 = Matrix3::from_fn(|i, j| m[(FREE[i], FREE[j])]);
             let f3 = Vector3::from_fn(|i, _| f[FREE[i]]);
-            m3.cholesky().map(|c| {
-                let a = c.solve(&f3);
-                nalgebra::Vector4::new(a[0], a[1], 0.0, a[2])
-            })
+            spd::solve(&m3, &f3).map(|a| nalgebra::Vector4::new(a[0], a[1], 0.0, a[2]))
         };
         match acc {
             Some(a) => {

@@ -22,6 +22,7 @@ pub mod output;
 pub mod parameters;
 pub mod plots;
 pub mod report;
+pub mod spd;
 pub mod studies;
 pub mod thrust;
 

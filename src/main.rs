@@ -93,10 +93,10 @@ struct SolverArgs {
     #[arg(long, value_enum, default_value = "paper")]
     model: ModelKind,
     /// Relative tolerance.
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = 1e-9)]
     rtol: f64,
     /// Absolute tolerance.
-    #[arg(long, default_value_t = 1e-12)]
+    #[arg(long, default_value_t = 1e-11)]
     atol: f64,
     /// Give up if the rocket has not left the ramp by this time [s].
     #[arg(long, default_value_t = 5.0)]
