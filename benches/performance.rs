@@ -32,12 +32,20 @@ fn main() {
         per_call("dynamics: M and f, one evaluation", 2_000_000, |i| {
             let x = i as f64 * 1e-7;
             let q = [-0.005 + x * 1e-3, 0.0002, 3.0 + x, -0.0004];
-            black_box(eq.dynamics(black_box(&q), black_box(&[0.0, 0.0, 40.0, 0.01]), &[9e4, 1.0]));
+            black_box(eq.dynamics(
+                black_box(&q),
+                black_box(&[0.0, 0.0, 40.0, 0.01]),
+                &[9e4, 1.0],
+            ));
         });
         per_call("dynamics + Cholesky solve for q''", 2_000_000, |i| {
             let x = i as f64 * 1e-7;
             let q = [-0.005 + x * 1e-3, 0.0002, 3.0 + x, -0.0004];
-            let (m, f) = eq.dynamics(black_box(&q), black_box(&[0.0, 0.0, 40.0, 0.01]), &[9e4, 1.0]);
+            let (m, f) = eq.dynamics(
+                black_box(&q),
+                black_box(&[0.0, 0.0, 40.0, 0.01]),
+                &[9e4, 1.0],
+            );
             black_box(m.cholesky().map(|c| c.solve(&f)));
         });
     }
@@ -47,7 +55,11 @@ fn main() {
             black_box(simulate(black_box(&case.launcher), &case.thrust, &settings).unwrap());
         });
         println!("RESULT rust_launch_seconds {t:e}");
-        let loose = Settings { rtol: 1e-6, atol: 1e-9, ..Settings::default() };
+        let loose = Settings {
+            rtol: 1e-6,
+            atol: 1e-9,
+            ..Settings::default()
+        };
         per_call("full reference launch (rtol 1e-6)", 2_000, |_| {
             black_box(simulate(black_box(&case.launcher), &case.thrust, &loose).unwrap());
         });

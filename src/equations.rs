@@ -11,6 +11,10 @@ use crate::parameters::Launcher;
 #[path = "../generated/paper.rs"]
 pub mod paper;
 
+/// Code generated from `derive/src/models/complete.rs`.
+#[path = "../generated/complete.rs"]
+pub mod complete;
+
 /// Code generated from `derive/src/models/one_dof.rs`.
 #[path = "../generated/one_dof.rs"]
 pub mod one_dof;
@@ -21,6 +25,8 @@ pub mod one_dof;
 pub enum ModelKind {
     /// The paper's four-degree-of-freedom model, as MODEL.md states it.
     Paper,
+    /// The paper model with the corrections of docs/audit.md.
+    Complete,
     /// The paper's one-degree-of-freedom model: rocket on a rigid ramp.
     OneDof,
 }
@@ -30,6 +36,7 @@ impl ModelKind {
     pub fn name(self) -> &'static str {
         match self {
             ModelKind::Paper => "paper",
+            ModelKind::Complete => "complete",
             ModelKind::OneDof => "one-dof",
         }
     }
@@ -44,6 +51,8 @@ impl ModelKind {
 pub enum Equations {
     /// The paper model.
     Paper(paper::Prepared),
+    /// The complete model.
+    Complete(complete::Prepared),
     /// The one-degree-of-freedom model.
     OneDof(one_dof::Prepared),
 }
@@ -83,6 +92,35 @@ impl Equations {
                 ramp_support: l.ramp_support,
                 ramp_length: l.ramp_length,
             })),
+            ModelKind::Complete => {
+                Equations::Complete(complete::Prepared::new(&complete::Parameters {
+                    gravity: l.gravity,
+                    chassis_mass: l.chassis_mass,
+                    stabilizer_mass: l.stabilizer_mass,
+                    turret_mass: l.turret_mass,
+                    carriage_mass: l.carriage_mass,
+                    ramp_mass_per_length: l.ramp_mass_per_length,
+                    rocket_mass: l.rocket_mass,
+                    ground_stiffness: l.ground_stiffness,
+                    girder_stiffness: l.girder_stiffness,
+                    girder_arm: l.girder_arm,
+                    ramp_modulus: l.ramp_modulus,
+                    ramp_area_moment: l.ramp_area_moment,
+                    chassis_pitch_inertia: l.chassis_pitch_inertia(),
+                    friction: l.friction,
+                    elevation: alpha,
+                    pivot_x: l.pivot_x,
+                    pivot_z: l.pivot_z,
+                    turret_x: l.turret_x,
+                    turret_z: l.turret_z,
+                    carriage_z: l.carriage_z,
+                    support_a: l.support_a,
+                    support_d: l.support_d,
+                    cm_height: l.cm_height,
+                    ramp_support: l.ramp_support,
+                    ramp_length: l.ramp_length,
+                }))
+            }
             ModelKind::OneDof => Equations::OneDof(one_dof::Prepared::new(&one_dof::Parameters {
                 gravity: l.gravity,
                 rocket_mass: l.rocket_mass,
@@ -101,13 +139,8 @@ impl Equations {
         u: &Inputs,
     ) -> (Matrix4<f64>, Vector4<f64>) {
         match self {
-            Equations::Paper(pre) => {
-                let o = paper::dynamics(pre, q, dq, u);
-                (
-                    Matrix4::from_row_slice(&o[..16]),
-                    Vector4::new(o[16], o[17], o[18], o[19]),
-                )
-            }
+            Equations::Paper(pre) => split(&paper::dynamics(pre, q, dq, u)),
+            Equations::Complete(pre) => split(&complete::dynamics(pre, q, dq, u)),
             Equations::OneDof(pre) => {
                 let o = one_dof::dynamics(pre, &[q[2]], &[dq[2]], u);
                 (
@@ -122,6 +155,7 @@ impl Equations {
     pub fn energies(&self, q: &[f64; 4], dq: &[f64; 4]) -> (f64, f64) {
         let o = match self {
             Equations::Paper(pre) => paper::energies(pre, q, dq, &[0.0, 0.0]),
+            Equations::Complete(pre) => complete::energies(pre, q, dq, &[0.0, 0.0]),
             Equations::OneDof(pre) => one_dof::energies(pre, &[q[2]], &[dq[2]], &[0.0, 0.0]),
         };
         (o[0], o[1])
@@ -131,6 +165,7 @@ impl Equations {
     pub fn generalised_forces(&self, q: &[f64; 4], dq: &[f64; 4], u: &Inputs) -> Vector4<f64> {
         match self {
             Equations::Paper(pre) => Vector4::from(paper::generalised_forces(pre, q, dq, u)),
+            Equations::Complete(pre) => Vector4::from(complete::generalised_forces(pre, q, dq, u)),
             Equations::OneDof(pre) => {
                 let o = one_dof::generalised_forces(pre, &[q[2]], &[dq[2]], u);
                 Vector4::new(0.0, 0.0, o[0], 0.0)
@@ -144,6 +179,9 @@ impl Equations {
             Equations::Paper(pre) => {
                 Matrix4::from_row_slice(&paper::stiffness(pre, q, &[0.0; 4], &[0.0, 0.0]))
             }
+            Equations::Complete(pre) => {
+                Matrix4::from_row_slice(&complete::stiffness(pre, q, &[0.0; 4], &[0.0, 0.0]))
+            }
             Equations::OneDof(_) => Matrix4::identity(),
         }
     }
@@ -156,6 +194,10 @@ impl Equations {
                 let o = paper::outputs(pre, q, &[0.0; 4], &[0.0, 0.0]);
                 (o[0], o[1])
             }
+            Equations::Complete(pre) => {
+                let o = complete::outputs(pre, q, &[0.0; 4], &[0.0, 0.0]);
+                (o[0], o[1])
+            }
             Equations::OneDof(_) => (0.0, 0.0),
         }
     }
@@ -164,7 +206,17 @@ impl Equations {
     pub fn stamp(&self) -> &'static str {
         match self {
             Equations::Paper(_) => paper::STAMP,
+            Equations::Complete(_) => complete::STAMP,
             Equations::OneDof(_) => one_dof::STAMP,
         }
     }
+}
+
+/// M (row-major, first 16) and f (last 4) of a four-coordinate model's `dynamics`.
+#[inline]
+fn split(o: &[f64; 20]) -> (Matrix4<f64>, Vector4<f64>) {
+    (
+        Matrix4::from_row_slice(&o[..16]),
+        Vector4::new(o[16], o[17], o[18], o[19]),
+    )
 }

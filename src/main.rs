@@ -256,11 +256,16 @@ fn run_eval(a: EvalArgs) -> Result<(), Error> {
 fn run_sweep(a: SweepArgs) -> Result<(), Error> {
     use std::io::IsTerminal;
     let case = a.case.load()?;
-    let varies = a.vary.iter().map(|v| launcher::studies::Vary::parse(v)).collect::<Result<Vec<_>, _>>()?;
+    let varies = a
+        .vary
+        .iter()
+        .map(|v| launcher::studies::Vary::parse(v))
+        .collect::<Result<Vec<_>, _>>()?;
     let want_series = a.series || a.plot;
     let settings = a.solver.settings(want_series.then_some(a.output_step));
     let start = std::time::Instant::now();
-    let outcomes = launcher::studies::run(&case, &varies, &settings, std::io::stderr().is_terminal());
+    let outcomes =
+        launcher::studies::run(&case, &varies, &settings, std::io::stderr().is_terminal());
     let elapsed = start.elapsed().as_secs_f64();
     launcher::studies::write(&a.out, &varies, &outcomes, a.series)?;
     let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
@@ -281,8 +286,16 @@ fn run_report(a: ReportArgs) -> Result<(), Error> {
     let reports = launcher::report::write_report(&a.out, &a.models)?;
     for r in &reports {
         let agree = r.findings.iter().filter(|f| f.agrees).count();
-        println!("{} model: {agree} of {} findings of the paper reproduced", r.model.name(), r.findings.len());
+        println!(
+            "{} model: {agree} of {} findings of the paper reproduced",
+            r.model.name(),
+            r.findings.len()
+        );
     }
-    println!("wrote {}/report.md and its figures in {:.1} s", a.out.display(), start.elapsed().as_secs_f64());
+    println!(
+        "wrote {}/report.md and its figures in {:.1} s",
+        a.out.display(),
+        start.elapsed().as_secs_f64()
+    );
     Ok(())
 }

@@ -32,8 +32,11 @@ pub struct Launcher {
     pub ramp_modulus: f64,
     /// I_y,r, ramp area moment [m⁴].
     pub ramp_area_moment: f64,
-    /// J_r, ramp rotary inertia about P [kg m²]; q4·l10³/(3g) when not given.
+    /// J_r, ramp rotary inertia about P [kg m²]; q4·l10³/(3g) when not given (paper model).
     pub ramp_rotary_inertia: Option<f64>,
+    /// J_C, pitch inertia of the bottom construction about C [kg m²]; m1·(l3 + l4)²/12 when
+    /// not given (complete model; the paper has none).
+    pub chassis_pitch_inertia: Option<f64>,
     /// μ, rocket–ramp friction coefficient.
     pub friction: f64,
     /// α, elevation angle [degrees].
@@ -157,6 +160,7 @@ impl Default for Launcher {
             ramp_modulus: 2.1e11,
             ramp_area_moment: 1.2e-4,
             ramp_rotary_inertia: None,
+            chassis_pitch_inertia: None,
             friction: 0.05,
             elevation_deg: 45.0,
             pivot_x: -0.2,
@@ -192,6 +196,7 @@ impl Launcher {
             "ramp_modulus" => self.ramp_modulus,
             "ramp_area_moment" => self.ramp_area_moment,
             "ramp_rotary_inertia" => self.ramp_rotary_inertia(),
+            "chassis_pitch_inertia" => self.chassis_pitch_inertia(),
             "friction" => self.friction,
             "elevation_deg" => self.elevation_deg,
             "pivot_x" => self.pivot_x,
@@ -227,6 +232,10 @@ impl Launcher {
             "ramp_area_moment" => &mut self.ramp_area_moment,
             "ramp_rotary_inertia" => {
                 self.ramp_rotary_inertia = Some(value);
+                return Ok(());
+            }
+            "chassis_pitch_inertia" => {
+                self.chassis_pitch_inertia = Some(value);
                 return Ok(());
             }
             "friction" => &mut self.friction,
@@ -293,7 +302,8 @@ impl Launcher {
             launcher.set(key, v)?;
         }
         for (key, _, _) in KEYS {
-            if *key != "ramp_rotary_inertia" && !table.contains_key(*key) {
+            let optional = matches!(*key, "ramp_rotary_inertia" | "chassis_pitch_inertia");
+            if !optional && !table.contains_key(*key) {
                 return Err(Error::Parameter {
                     key: (*key).into(),
                     reason:
@@ -319,6 +329,12 @@ impl Launcher {
     pub fn ramp_rotary_inertia(&self) -> f64 {
         self.ramp_rotary_inertia
             .unwrap_or(self.ramp_mass_per_length * self.ramp_length.powi(3) / 3.0)
+    }
+
+    /// J_C, given or as a uniform beam over the supports: m1·(l3 + l4)²/12.
+    pub fn chassis_pitch_inertia(&self) -> f64 {
+        self.chassis_pitch_inertia
+            .unwrap_or(self.chassis_mass * (self.support_a + self.support_d).powi(2) / 12.0)
     }
 
     /// Check every value; `has_thrust_table` lifts the 3-or-4-engines rule.

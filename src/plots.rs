@@ -51,11 +51,17 @@ const COLOURS: [RGBColor; 6] = [
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     if !lo.is_finite() {
         return (0.0, 1.0);
     }
-    let pad = if hi > lo { 0.05 * (hi - lo) } else { lo.abs().max(1e-12) * 0.1 };
+    let pad = if hi > lo {
+        0.05 * (hi - lo)
+    } else {
+        lo.abs().max(1e-12) * 0.1
+    };
     (lo - pad, hi + pad)
 }
 
@@ -73,8 +79,18 @@ fn tick(v: &f64) -> String {
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Result<(), String> {
     let err = |e: &dyn std::fmt::Debug| format!("{e:?}");
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (x0, x1) = range(chart.curves.iter().flat_map(|c| c.points.iter().map(|p| p.0)));
-    let (y0, y1) = range(chart.curves.iter().flat_map(|c| c.points.iter().map(|p| p.1)));
+    let (x0, x1) = range(
+        chart
+            .curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| p.0)),
+    );
+    let (y0, y1) = range(
+        chart
+            .curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| p.1)),
+    );
     let mut ctx = ChartBuilder::on(&root)
         .caption(&chart.title, ("sans-serif", 22))
         .margin(16)
@@ -92,10 +108,13 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
         .map_err(|e| err(&e))?;
     for (i, curve) in chart.curves.iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
-        ctx.draw_series(LineSeries::new(curve.points.iter().copied(), colour.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(curve.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2)));
+        ctx.draw_series(LineSeries::new(
+            curve.points.iter().copied(),
+            colour.stroke_width(2),
+        ))
+        .map_err(|e| err(&e))?
+        .label(curve.label.clone())
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2)));
     }
     ctx.configure_series_labels()
         .background_style(WHITE.mix(0.85))

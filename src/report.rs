@@ -23,7 +23,11 @@ struct Study {
     label: fn(f64) -> String,
 }
 
-const ENGINES: Study = Study { key: "engines", values: &[3.0, 4.0], label: |v| format!("{v} engines") };
+const ENGINES: Study = Study {
+    key: "engines",
+    values: &[3.0, 4.0],
+    label: |v| format!("{v} engines"),
+};
 const MASS: Study = Study {
     key: "rocket_mass",
     values: &[274.0, 450.0, 600.0],
@@ -121,7 +125,12 @@ pub struct Finding {
 }
 
 fn finding(claim: &str, measured: String, rule: &str, agrees: bool) -> Finding {
-    Finding { claim: claim.into(), measured, rule: rule.into(), agrees }
+    Finding {
+        claim: claim.into(),
+        measured,
+        rule: rule.into(),
+        agrees,
+    }
 }
 
 fn exit(l: &Launch) -> f64 {
@@ -134,10 +143,14 @@ fn max_tip(l: &Launch) -> f64 {
     l.summary.max_abs_tip_deflection_m
 }
 fn monotonic(v: &[f64], increasing: bool) -> bool {
-    v.windows(2).all(|w| if increasing { w[1] > w[0] } else { w[1] < w[0] })
+    v.windows(2)
+        .all(|w| if increasing { w[1] > w[0] } else { w[1] < w[0] })
 }
 fn mm(v: &[f64]) -> String {
-    v.iter().map(|x| format!("{:.3}", x * 1e3)).collect::<Vec<_>>().join(", ")
+    v.iter()
+        .map(|x| format!("{:.3}", x * 1e3))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Everything computed for one model.
@@ -166,7 +179,11 @@ fn table(title: &str, r: &Results) -> String {
             s.tip_deflection_at_exit_m.unwrap_or(f64::NAN) * 1e3,
             s.tip_velocity_at_exit_m_s.unwrap_or(f64::NAN),
             if s.stable { "yes" } else { "**no**" },
-            if s.ramp_within_allowable { "yes" } else { "**no**" },
+            if s.ramp_within_allowable {
+                "yes"
+            } else {
+                "**no**"
+            },
         );
     }
     o
@@ -180,41 +197,156 @@ fn model_report(dir: &Path, model: ModelKind) -> Result<ModelReport, Error> {
     let length = run_study(&LENGTH, model)?;
     let elevation = run_study(&ELEVATION, model)?;
     let friction = run_study(&FRICTION, model)?;
-    let suffix = if model == ModelKind::Paper { String::new() } else { format!("-{}", model.name()) };
+    let suffix = if model == ModelKind::Paper {
+        String::new()
+    } else {
+        format!("-{}", model.name())
+    };
     let name = model.name();
-    let fig = |n: u32, what: &str, c: Chart| save(&dir.join(format!("fig{n:02}-{what}{suffix}")), &c);
+    let fig =
+        |n: u32, what: &str, c: Chart| save(&dir.join(format!("fig{n:02}-{what}{suffix}")), &c);
     let ramp = Case::reference().launcher.ramp_length;
 
     let xi2 = |p: &Sample| p.q[2];
     let sag_mm = |p: &Sample| -p.q[3] * 1e3;
     let tip_rate = |p: &Sample| p.dq[3];
     let da_mm = |p: &Sample| p.delta_a * 1e3;
-    fig(4, "rocket-travel", chart(&format!("Fig. 4: rocket travel along the ramp ({name} model)"), "ξ2 [m]", family(&engines, xi2)))?;
+    fig(
+        4,
+        "rocket-travel",
+        chart(
+            &format!("Fig. 4: rocket travel along the ramp ({name} model)"),
+            "ξ2 [m]",
+            family(&engines, xi2),
+        ),
+    )?;
     let errors = engines
         .labels
         .iter()
         .zip(engines.launches.iter().zip(&rigid.launches))
-        .map(|(l, (a, b))| Curve { label: l.clone(), points: travel_error(&a.series, &b.series, ramp) })
+        .map(|(l, (a, b))| Curve {
+            label: l.clone(),
+            points: travel_error(&a.series, &b.series, ramp),
+        })
         .collect();
-    fig(5, "one-dof-error", chart(&format!("Fig. 5: one-degree model error in rocket travel vs the {name} model"), "(ξ2,1dof − ξ2)/ξ2 [%]", errors))?;
+    fig(
+        5,
+        "one-dof-error",
+        chart(
+            &format!("Fig. 5: one-degree model error in rocket travel vs the {name} model"),
+            "(ξ2,1dof − ξ2)/ξ2 [%]",
+            errors,
+        ),
+    )?;
     let mut ground = family(&engines, da_mm);
     for c in &mut ground {
         c.label = format!("Δ_A, {}", c.label);
     }
     for c in family(&engines, |p| p.delta_d * 1e3) {
-        ground.push(Curve { label: format!("Δ_D, {}", c.label), points: c.points });
+        ground.push(Curve {
+            label: format!("Δ_D, {}", c.label),
+            points: c.points,
+        });
     }
-    fig(6, "ground-compression", chart(&format!("Fig. 6: ground compression under the supports ({name} model)"), "Δ [mm]", ground))?;
-    fig(7, "tip-deflection", chart(&format!("Fig. 7: ramp-tip deflection ({name} model)"), "sag −ξ3 [mm]", family(&engines, sag_mm)))?;
-    fig(8, "tip-velocity", chart(&format!("Fig. 8: ramp-tip deflection velocity ({name} model)"), "ξ̇3 [m/s]", family(&engines, tip_rate)))?;
-    fig(9, "tip-velocity-ramp-length", chart(&format!("Fig. 9: tip deflection velocity for ramp lengths ({name} model)"), "ξ̇3 [m/s]", family(&length, tip_rate)))?;
-    fig(10, "tip-deflection-ramp-length", chart(&format!("Fig. 10: tip deflection for ramp lengths ({name} model)"), "sag −ξ3 [mm]", family(&length, sag_mm)))?;
-    fig(11, "ground-compression-a-ramp-length", chart(&format!("Fig. 11: ground compression under A for ramp lengths ({name} model)"), "Δ_A [mm]", family(&length, da_mm)))?;
-    fig(12, "rocket-travel-mass", chart(&format!("Fig. 12: rocket travel for rocket masses ({name} model)"), "ξ2 [m]", family(&mass, xi2)))?;
-    fig(13, "ground-compression-a-mass", chart(&format!("Fig. 13: ground compression under A for rocket masses ({name} model)"), "Δ_A [mm]", family(&mass, da_mm)))?;
-    fig(14, "tip-deflection-mass", chart(&format!("Fig. 14: tip deflection for rocket masses ({name} model)"), "sag −ξ3 [mm]", family(&mass, sag_mm)))?;
-    fig(15, "ground-compression-a-elevation", chart(&format!("Fig. 15: ground compression under A for elevation angles ({name} model)"), "Δ_A [mm]", family(&elevation, da_mm)))?;
-    fig(16, "tip-deflection-elevation", chart(&format!("Fig. 16: tip deflection for elevation angles ({name} model)"), "sag −ξ3 [mm]", family(&elevation, sag_mm)))?;
+    fig(
+        6,
+        "ground-compression",
+        chart(
+            &format!("Fig. 6: ground compression under the supports ({name} model)"),
+            "Δ [mm]",
+            ground,
+        ),
+    )?;
+    fig(
+        7,
+        "tip-deflection",
+        chart(
+            &format!("Fig. 7: ramp-tip deflection ({name} model)"),
+            "sag −ξ3 [mm]",
+            family(&engines, sag_mm),
+        ),
+    )?;
+    fig(
+        8,
+        "tip-velocity",
+        chart(
+            &format!("Fig. 8: ramp-tip deflection velocity ({name} model)"),
+            "ξ̇3 [m/s]",
+            family(&engines, tip_rate),
+        ),
+    )?;
+    fig(
+        9,
+        "tip-velocity-ramp-length",
+        chart(
+            &format!("Fig. 9: tip deflection velocity for ramp lengths ({name} model)"),
+            "ξ̇3 [m/s]",
+            family(&length, tip_rate),
+        ),
+    )?;
+    fig(
+        10,
+        "tip-deflection-ramp-length",
+        chart(
+            &format!("Fig. 10: tip deflection for ramp lengths ({name} model)"),
+            "sag −ξ3 [mm]",
+            family(&length, sag_mm),
+        ),
+    )?;
+    fig(
+        11,
+        "ground-compression-a-ramp-length",
+        chart(
+            &format!("Fig. 11: ground compression under A for ramp lengths ({name} model)"),
+            "Δ_A [mm]",
+            family(&length, da_mm),
+        ),
+    )?;
+    fig(
+        12,
+        "rocket-travel-mass",
+        chart(
+            &format!("Fig. 12: rocket travel for rocket masses ({name} model)"),
+            "ξ2 [m]",
+            family(&mass, xi2),
+        ),
+    )?;
+    fig(
+        13,
+        "ground-compression-a-mass",
+        chart(
+            &format!("Fig. 13: ground compression under A for rocket masses ({name} model)"),
+            "Δ_A [mm]",
+            family(&mass, da_mm),
+        ),
+    )?;
+    fig(
+        14,
+        "tip-deflection-mass",
+        chart(
+            &format!("Fig. 14: tip deflection for rocket masses ({name} model)"),
+            "sag −ξ3 [mm]",
+            family(&mass, sag_mm),
+        ),
+    )?;
+    fig(
+        15,
+        "ground-compression-a-elevation",
+        chart(
+            &format!("Fig. 15: ground compression under A for elevation angles ({name} model)"),
+            "Δ_A [mm]",
+            family(&elevation, da_mm),
+        ),
+    )?;
+    fig(
+        16,
+        "tip-deflection-elevation",
+        chart(
+            &format!("Fig. 16: tip deflection for elevation angles ({name} model)"),
+            "sag −ξ3 [mm]",
+            family(&elevation, sag_mm),
+        ),
+    )?;
 
     // The findings, each with its rule.
     let e = &engines.launches;
@@ -242,7 +374,9 @@ fn model_report(dir: &Path, model: ModelKind) -> Result<ModelReport, Error> {
     let elev_a: Vec<f64> = elevation.launches.iter().map(min_a).collect();
     let elev_tip: Vec<f64> = elevation.launches.iter().map(max_tip).collect();
     let elev_exit: Vec<f64> = elevation.launches.iter().map(exit).collect();
-    let elev_spread = (elev_exit.iter().cloned().fold(f64::MIN, f64::max) - elev_exit.iter().cloned().fold(f64::MAX, f64::min)) / exit(&e[0]);
+    let elev_spread = (elev_exit.iter().cloned().fold(f64::MIN, f64::max)
+        - elev_exit.iter().cloned().fold(f64::MAX, f64::min))
+        / exit(&e[0]);
     let stable_274 = e[0].summary.stable;
     let exit_tip = |l: &Launch| l.summary.tip_deflection_at_exit_m.unwrap_or(f64::NAN);
     let exit_rate = |l: &Launch| l.summary.tip_velocity_at_exit_m_s.unwrap_or(f64::NAN);
@@ -303,8 +437,15 @@ fn model_report(dir: &Path, model: ModelKind) -> Result<ModelReport, Error> {
     tables.push_str(&table("Ramp length", &length));
     tables.push_str(&table("Elevation angle", &elevation));
     tables.push_str(&table("Friction", &friction));
-    tables.push_str(&table("One-degree-of-freedom model (rigid launcher)", &rigid));
-    Ok(ModelReport { model, findings, tables })
+    tables.push_str(&table(
+        "One-degree-of-freedom model (rigid launcher)",
+        &rigid,
+    ));
+    Ok(ModelReport {
+        model,
+        findings,
+        tables,
+    })
 }
 
 /// Run the studies for each model, draw the figures and write `DIR/report.md`.
@@ -313,7 +454,8 @@ pub fn write_report(dir: &Path, models: &[ModelKind]) -> Result<Vec<ModelReport>
         .iter()
         .map(|&m| model_report(dir, m))
         .collect::<Result<Vec<_>, _>>()?;
-    let mut md = String::from("# Dynamic stability of the reference launcher: the paper's studies\n\n");
+    let mut md =
+        String::from("# Dynamic stability of the reference launcher: the paper's studies\n\n");
     md.push_str(
         "Generated by `launcher report`. The launcher is MODEL.md's reference launcher (assumed \
          values: the paper gives none); the thrust is the paper's fit. Each finding the paper \
@@ -334,17 +476,31 @@ pub fn write_report(dir: &Path, models: &[ModelKind]) -> Result<Vec<ModelReport>
         let _ = write!(md, "| {} | {} |", cell(&f.claim), cell(&f.rule));
         for r in &reports {
             let g = &r.findings[i];
-            let _ = write!(md, " {} | {} |", cell(&g.measured), if g.agrees { "yes" } else { "**no**" });
+            let _ = write!(
+                md,
+                " {} | {} |",
+                cell(&g.measured),
+                if g.agrees { "yes" } else { "**no**" }
+            );
         }
         md.push('\n');
     }
     for r in &reports {
-        let suffix = if r.model == ModelKind::Paper { String::new() } else { format!("-{}", r.model.name()) };
+        let suffix = if r.model == ModelKind::Paper {
+            String::new()
+        } else {
+            format!("-{}", r.model.name())
+        };
         let _ = write!(md, "\n## Figures, {} model\n\n", r.model.name());
         for (n, what, caption) in FIGURES {
             let _ = writeln!(md, "![Fig. {n}: {caption}](fig{n:02}-{what}{suffix}.png)\n");
         }
-        let _ = write!(md, "\n## Summary tables, {} model\n{}", r.model.name(), r.tables);
+        let _ = write!(
+            md,
+            "\n## Summary tables, {} model\n{}",
+            r.model.name(),
+            r.tables
+        );
     }
     write_file(&dir.join("report.md"), &md)?;
     Ok(reports)
@@ -352,16 +508,48 @@ pub fn write_report(dir: &Path, models: &[ModelKind]) -> Result<Vec<ModelReport>
 
 const FIGURES: [(u32, &str, &str); 13] = [
     (4, "rocket-travel", "rocket travel, 3 and 4 engines"),
-    (5, "one-dof-error", "error of the one-degree model in rocket travel"),
+    (
+        5,
+        "one-dof-error",
+        "error of the one-degree model in rocket travel",
+    ),
     (6, "ground-compression", "ground compression under A and D"),
     (7, "tip-deflection", "ramp-tip deflection"),
     (8, "tip-velocity", "ramp-tip deflection velocity"),
-    (9, "tip-velocity-ramp-length", "tip velocity for ramp lengths"),
-    (10, "tip-deflection-ramp-length", "tip deflection for ramp lengths"),
-    (11, "ground-compression-a-ramp-length", "ground compression under A for ramp lengths"),
+    (
+        9,
+        "tip-velocity-ramp-length",
+        "tip velocity for ramp lengths",
+    ),
+    (
+        10,
+        "tip-deflection-ramp-length",
+        "tip deflection for ramp lengths",
+    ),
+    (
+        11,
+        "ground-compression-a-ramp-length",
+        "ground compression under A for ramp lengths",
+    ),
     (12, "rocket-travel-mass", "rocket travel for rocket masses"),
-    (13, "ground-compression-a-mass", "ground compression under A for rocket masses"),
-    (14, "tip-deflection-mass", "tip deflection for rocket masses"),
-    (15, "ground-compression-a-elevation", "ground compression under A for elevation angles"),
-    (16, "tip-deflection-elevation", "tip deflection for elevation angles"),
+    (
+        13,
+        "ground-compression-a-mass",
+        "ground compression under A for rocket masses",
+    ),
+    (
+        14,
+        "tip-deflection-mass",
+        "tip deflection for rocket masses",
+    ),
+    (
+        15,
+        "ground-compression-a-elevation",
+        "ground compression under A for elevation angles",
+    ),
+    (
+        16,
+        "tip-deflection-elevation",
+        "tip deflection for elevation angles",
+    ),
 ];

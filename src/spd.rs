@@ -5,7 +5,10 @@ use nalgebra::{SMatrix, SVector};
 
 /// x with M x = b, or `None` when M is not positive definite.
 #[inline]
-pub fn solve<const N: usize>(m: &SMatrix<f64, N, N>, b: &SVector<f64, N>) -> Option<SVector<f64, N>> {
+pub fn solve<const N: usize>(
+    m: &SMatrix<f64, N, N>,
+    b: &SVector<f64, N>,
+) -> Option<SVector<f64, N>> {
     let mut l = [[0.0f64; N]; N];
     for j in 0..N {
         let mut d = m[(j, j)];

@@ -167,7 +167,11 @@ pub fn write(dir: &Path, varies: &[Vary], outcomes: &[Outcome], series: bool) ->
                     String::new(),
                 ]);
                 if series {
-                    write_series(&dir.join(format!("case-{i:05}.csv")), &l.series, s.outside_model_after_s)?;
+                    write_series(
+                        &dir.join(format!("case-{i:05}.csv")),
+                        &l.series,
+                        s.outside_model_after_s,
+                    )?;
                 }
             }
             Err(e) => {

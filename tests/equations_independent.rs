@@ -116,6 +116,29 @@ fn paper_model_agrees_on_other_launchers() {
 }
 
 #[test]
+fn complete_model_agrees_with_the_numerical_lagrangian() {
+    let (m, f, e) = worst_disagreement(
+        ModelKind::Complete,
+        Which::Complete,
+        &Launcher::default(),
+        300,
+    );
+    println!("complete model, 300 states: M {m:.2e}, f {f:.2e}, T and V {e:.2e} (relative)");
+    assert!(m < 1e-10, "mass matrix disagrees by {m:e}");
+    assert!(f < 1e-8, "right-hand side disagrees by {f:e}");
+    assert!(e < 1e-10, "energies disagree by {e:e}");
+    for (key, value) in [("ramp_length", 10.0), ("elevation_deg", 20.0)] {
+        let mut l = Launcher::default();
+        l.set(key, value).unwrap();
+        let (m, f, e) = worst_disagreement(ModelKind::Complete, Which::Complete, &l, 60);
+        assert!(
+            m < 1e-10 && f < 1e-8 && e < 1e-10,
+            "{key} = {value}: M {m:e}, f {f:e}, E {e:e}"
+        );
+    }
+}
+
+#[test]
 fn one_dof_model_agrees_with_the_numerical_lagrangian() {
     let (m, f, e) = worst_disagreement(ModelKind::OneDof, Which::OneDof, &Launcher::default(), 100);
     println!("one-dof model, 100 states: M {m:.2e}, f {f:.2e}, T and V {e:.2e} (relative)");

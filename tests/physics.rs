@@ -21,8 +21,14 @@ fn held_rate(eq: &Equations, y: &SVector<f64, 8>) -> SVector<f64, 8> {
 
 #[test]
 fn energy_is_conserved_with_thrust_and_friction_off() {
+    for model in [ModelKind::Paper, ModelKind::Complete] {
+        energy_is_conserved(model);
+    }
+}
+
+fn energy_is_conserved(model: ModelKind) {
     let launcher = Launcher::default();
-    let eq = Equations::new(ModelKind::Paper, &launcher);
+    let eq = Equations::new(model, &launcher);
     // Off equilibrium: pushed down, pitched, the tip bent, the rocket held part-way up.
     let y0 = SVector::from([-0.008, 0.001, 3.7, 0.004, 0.05, -0.02, 0.0, 0.3]);
     let energy = |y: &SVector<f64, 8>| {
@@ -51,14 +57,22 @@ fn energy_is_conserved_with_thrust_and_friction_off() {
         worst = worst.max(((energy(&step.y1) - e0) / e0).abs());
     }
     // The oscillation is real: the state moved.
-    println!("T + V over 2 s: worst relative drift {worst:.2e}");
+    println!("{model:?}: T + V over 2 s, worst relative drift {worst:.2e}");
     assert!(worst < 1e-9, "energy drifted by {worst:e}");
 }
 
 #[test]
 fn energy_balance_closes_with_thrust_and_friction() {
-    let launcher = Launcher::default();
-    let eq = Equations::new(ModelKind::Paper, &launcher);
+    energy_balance_closes(ModelKind::Paper, Launcher::default());
+    // The complete model's axial-force term depends on whether the rocket slides (friction
+    // tension), so its V is conservative only at a fixed sliding state: check it without friction.
+    let mut frictionless = Launcher::default();
+    frictionless.friction = 0.0;
+    energy_balance_closes(ModelKind::Complete, frictionless);
+}
+
+fn energy_balance_closes(model: ModelKind, launcher: Launcher) {
+    let eq = Equations::new(model, &launcher);
     let thrust = Thrust::paper_fit(3).unwrap();
     // State plus the work W of the non-conservative forces: dW/dt = Q · q̇.
     let rate = |t: f64, y: &SVector<f64, 9>| {
@@ -113,12 +127,14 @@ proptest! {
         l.elevation_deg = elevation;
         l.chassis_mass = chassis;
         l.ramp_mass_per_length = per_length;
-        let eq = Equations::new(ModelKind::Paper, &l);
-        let q = [xi0, xi1, frac * ramp, xi3];
-        let (m, _) = eq.dynamics(&q, &[0.0; 4], &[0.0, 0.0]);
-        prop_assert!((m - m.transpose()).amax() <= 1e-12 * m.amax());
-        let eigen = m.symmetric_eigenvalues();
-        prop_assert!(eigen.min() > 0.0, "eigenvalues {:?}", eigen);
+        for model in [ModelKind::Paper, ModelKind::Complete] {
+            let eq = Equations::new(model, &l);
+            let q = [xi0, xi1, frac * ramp, xi3];
+            let (m, _) = eq.dynamics(&q, &[0.0; 4], &[0.0, 0.0]);
+            prop_assert!((m - m.transpose()).amax() <= 1e-12 * m.amax());
+            let eigen = m.symmetric_eigenvalues();
+            prop_assert!(eigen.min() > 0.0, "{:?}: eigenvalues {:?}", model, eigen);
+        }
     }
 }
 

@@ -26,11 +26,19 @@ fn lifting_case() -> Case {
 #[test]
 fn lift_off_is_reported_and_stops_the_launch_on_request() {
     let case = lifting_case();
-    let stop = Settings { after_lift_off: AfterLiftOff::Stop, output_step: Some(1e-3), ..Settings::default() };
+    let stop = Settings {
+        after_lift_off: AfterLiftOff::Stop,
+        output_step: Some(1e-3),
+        ..Settings::default()
+    };
     let r = simulate(&case.launcher, &case.thrust, &stop).unwrap();
     let lift = r.summary.lift_off.expect("lifts off");
     assert_eq!(lift.support, "A");
-    assert!((0.15..0.25).contains(&lift.time_s), "lift-off at {}", lift.time_s);
+    assert!(
+        (0.15..0.25).contains(&lift.time_s),
+        "lift-off at {}",
+        lift.time_s
+    );
     assert!(!r.summary.stable);
     assert_eq!(r.summary.ended_by, "lift-off");
     assert_eq!(r.summary.exit_time_s, None);
@@ -38,7 +46,10 @@ fn lift_off_is_reported_and_stops_the_launch_on_request() {
     // The located instant is where Δ_A crosses zero.
     assert!(r.summary.min_ground_compression_a_m <= 1e-12);
 
-    let go_on = Settings { after_lift_off: AfterLiftOff::Continue, ..stop };
+    let go_on = Settings {
+        after_lift_off: AfterLiftOff::Continue,
+        ..stop
+    };
     let r = simulate(&case.launcher, &case.thrust, &go_on).unwrap();
     assert_eq!(r.summary.outside_model_after_s, Some(lift.time_s));
     assert!(r.summary.exit_time_s.unwrap() > lift.time_s);
@@ -56,15 +67,35 @@ fn a_launcher_off_its_supports_at_rest_is_unstable_from_the_start() {
 #[test]
 fn a_thrust_too_weak_to_release_is_an_error_saying_so() {
     let weak = Thrust::Table(vec![(0.0, 100.0), (1.0, 100.0)]);
-    let err = simulate(&Launcher::default(), &weak, &Settings { t_max: 0.5, ..Settings::default() }).unwrap_err();
+    let err = simulate(
+        &Launcher::default(),
+        &weak,
+        &Settings {
+            t_max: 0.5,
+            ..Settings::default()
+        },
+    )
+    .unwrap_err();
     assert!(err.to_string().contains("never released"), "{err}");
 }
 
 #[test]
 fn a_thrust_that_stops_leaves_the_rocket_on_the_ramp_and_says_so() {
     let short = Thrust::Table(vec![(0.0, 60000.0), (0.02, 60000.0)]);
-    let err = simulate(&Launcher::default(), &short, &Settings { t_max: 1.0, ..Settings::default() }).unwrap_err();
-    assert!(err.to_string().contains("has not left the ramp by t_max = 1 s"), "{err}");
+    let err = simulate(
+        &Launcher::default(),
+        &short,
+        &Settings {
+            t_max: 1.0,
+            ..Settings::default()
+        },
+    )
+    .unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("has not left the ramp by t_max = 1 s"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -78,12 +109,21 @@ fn integrator_failures_are_errors_that_say_what_happened() {
             Err(f) => break f,
         }
     };
-    assert!(matches!(failure, Failure::StepSizeUnderflow(_) | Failure::NonFinite), "{failure:?}");
-    assert!(failure.to_string().contains("step size") || failure.to_string().contains("non-finite"));
+    assert!(
+        matches!(failure, Failure::StepSizeUnderflow(_) | Failure::NonFinite),
+        "{failure:?}"
+    );
+    assert!(
+        failure.to_string().contains("step size") || failure.to_string().contains("non-finite")
+    );
 
     // Too many steps.
     let slow = |_: f64, y: &SVector<f64, 1>| SVector::from([-y[0]]);
-    let opts = Options { max_steps: 5, max_step: 1e-3, ..Options::default() };
+    let opts = Options {
+        max_steps: 5,
+        max_step: 1e-3,
+        ..Options::default()
+    };
     let mut ode = Dopri5::new(slow, 0.0, SVector::from([1.0]), 1.0, opts).unwrap();
     let failure = (0..10).find_map(|_| ode.step(1.0).err()).unwrap();
     assert_eq!(failure, Failure::TooManySteps(5));
@@ -91,7 +131,10 @@ fn integrator_failures_are_errors_that_say_what_happened() {
 
     // A right-hand side that returns NaN.
     let nan = |_: f64, _: &SVector<f64, 1>| SVector::from([f64::NAN]);
-    assert_eq!(Dopri5::new(nan, 0.0, SVector::from([1.0]), 1.0, Options::default()).err(), Some(Failure::NonFinite));
+    assert_eq!(
+        Dopri5::new(nan, 0.0, SVector::from([1.0]), 1.0, Options::default()).err(),
+        Some(Failure::NonFinite)
+    );
 }
 
 #[test]

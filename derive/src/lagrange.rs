@@ -93,7 +93,12 @@ pub fn derive(model: &Model) -> Derived {
         .iter()
         .map(|c| {
             let q = model.forces.iter().fold(Atom::num(0), |acc, f| {
-                acc + f.force.dot(&f.point.derivative(c.q))
+                let work = f.force.dot(&f.point.derivative(c.q));
+                let work = match &f.material {
+                    Some((s, at)) => work.replace(Atom::var(*s)).with(at.clone()),
+                    None => work,
+                };
+                acc + work
             });
             simplify(&q)
         })

@@ -88,6 +88,10 @@ pub struct PointForce {
     pub force: Vec2,
     /// The position of its point of application.
     pub point: Vec2,
+    /// For a point of a deformable body: its material coordinate, held fixed while the
+    /// virtual displacement is taken, then set to this value (a contact point that moves
+    /// over the body, such as the ramp under the rocket).
+    pub material: Option<(Symbol, Atom)>,
 }
 
 /// Two expressions claimed equal (two regimes of a piecewise term); the engine decides.
@@ -279,6 +283,29 @@ impl Model {
             description: description.into(),
             force,
             point,
+            material: None,
+        });
+    }
+
+    /// Add a force acting on the material point `symbol` of a body, located at `value`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn force_on_material_point(
+        &mut self,
+        label: &str,
+        source: &str,
+        description: &str,
+        force: Vec2,
+        point: Vec2,
+        symbol: Symbol,
+        value: Atom,
+    ) {
+        self.forces.push(PointForce {
+            label: label.into(),
+            source: source.into(),
+            description: description.into(),
+            force,
+            point,
+            material: Some((symbol, value)),
         });
     }
 

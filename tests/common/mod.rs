@@ -163,6 +163,7 @@ fn quad<S: Scalar>(a: S, b: S, g: impl Fn(S) -> S) -> S {
 #[derive(Clone, Copy, PartialEq)]
 pub enum Which {
     Paper,
+    Complete,
     OneDof,
 }
 
@@ -180,6 +181,7 @@ pub struct P {
     l5: f64,
     ei: f64,
     jr: f64,
+    jc: f64,
     mu: f64,
     alpha: f64,
     l1: f64,
@@ -209,6 +211,7 @@ impl P {
             l5: l.girder_arm,
             ei: l.ramp_modulus * l.ramp_area_moment,
             jr: l.ramp_rotary_inertia(),
+            jc: l.chassis_pitch_inertia(),
             mu: l.friction,
             alpha: l.elevation_deg.to_radians(),
             l1: l.pivot_x,
@@ -245,13 +248,18 @@ fn rocket<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> V2<S> {
         let a = S::c(p.alpha);
         return (-(a.cos()) * q[2], a.sin() * q[2]);
     }
+    ramp_point(p, q, q[2])
+}
+
+/// The point of the deflected ramp at length λ: P + λ e + ξ3 φ(λ) n.
+fn ramp_point<S: Scalar>(p: &P, q: &[S; 4], lam: S) -> V2<S> {
     let beta = S::c(p.alpha) - q[1];
     let (e, n) = ((-beta.cos(), beta.sin()), (beta.sin(), beta.cos()));
     let pivot = body(p, q, p.l1, p.l7);
-    let eta = q[3] * phi(p, q[2]);
+    let eta = q[3] * phi(p, lam);
     (
-        pivot.0 + q[2] * e.0 + eta * n.0,
-        pivot.1 + q[2] * e.1 + eta * n.1,
+        pivot.0 + lam * e.0 + eta * n.0,
+        pivot.1 + lam * e.1 + eta * n.1,
     )
 }
 
@@ -274,6 +282,13 @@ pub fn kinetic<S: Scalar>(p: &P, q: &[S; 4], v: &[S; 4], which: Which) -> S {
     ] {
         t = t + half * S::c(m) * speed2(body(p, &qt, dx, dz));
     }
+    if which == Which::Complete {
+        // Every point of the deflected ramp, and the chassis as a body with pitch inertia.
+        let ramp = quad(S::c(0.0), S::c(p.l10), |lam| {
+            speed2(ramp_point(p, &qt, Dual::var(lam, S::c(0.0))))
+        });
+        return t + half * S::c(p.rho_a) * ramp + half * S::c(p.jc) * v[1] * v[1];
+    }
     let ramp = quad(S::c(0.0), S::c(p.l10), |lam| {
         let eta_dot = (qt[3] * Dual::var(phi(p, lam), S::c(0.0))).eps;
         eta_dot * eta_dot
@@ -282,7 +297,7 @@ pub fn kinetic<S: Scalar>(p: &P, q: &[S; 4], v: &[S; 4], which: Which) -> S {
 }
 
 /// Potential energy (6)–(20), the ramp integrals by quadrature over MODEL.md's case table.
-pub fn potential<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> S {
+pub fn potential<S: Scalar>(p: &P, q: &[S; 4], which: Which, sliding: f64) -> S {
     let g5 = p.m5 * p.g;
     if which == Which::OneDof {
         return S::c(g5) * rocket(p, q, which).1;
@@ -304,6 +319,15 @@ pub fn potential<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> S {
     let q4 = p.rho_a * p.g;
     let n1 = |lam: S| c(q4) * beta.sin() * (c(p.l10) - lam);
     let n2 = |lam: S| n1(lam) + c(g5 * p.mu) * beta.cos() + c(g5) * beta.sin();
+    let ep8 = c(g5) * rocket(p, q, which).1;
+    if which == Which::Complete {
+        // Ramp weight over the deflected ramp; compression softening less the friction tension.
+        let ep9 = c(q4) * quad(c(0.0), c(p.l10), |l| ramp_point(p, q, l).1);
+        let below = |l: S| n1(l) - c(sliding * p.mu * g5) * beta.cos();
+        let ep72 = -(quad(c(0.0), x2, |l| c(0.5) * below(l) * eta1(l) * eta1(l))
+            + quad(x2, c(p.l10), |l| c(0.5) * n1(l) * eta1(l) * eta1(l)));
+        return ep1 + ep2 + ep3 + ep4 + ep5 + ep6 + ep71 + ep72 + ep8 + ep9;
+    }
     let ep72 = quad(c(0.0), x2, |l| c(0.5) * n2(l) * eta1(l) * eta1(l))
         + quad(x2, c(p.l10), |l| c(0.5) * n1(l) * eta1(l) * eta1(l));
     let g4 = q4 * p.l10;
@@ -322,7 +346,6 @@ pub fn potential<S: Scalar>(p: &P, q: &[S; 4], which: Which) -> S {
             + quad(c(p.l9), x2, |l| ft2(l) * w(l))
             + quad(x2, c(p.l10), |l| ft1(l) * w(l))
     };
-    let ep8 = c(g5) * rocket(p, q, which).1;
     ep1 + ep2 + ep3 + ep4 + ep5 + ep6 + ep71 + ep72 + ep73 + ep8
 }
 
@@ -333,13 +356,21 @@ pub fn forces(p: &P, q: &[f64; 4], thrust: f64, sliding: f64, which: Which) -> [
     } else {
         p.alpha - q[1]
     };
-    let axial = thrust - sliding * p.mu * p.m5 * p.g * beta.cos();
+    let friction = sliding * p.mu * p.m5 * p.g * beta.cos();
     let e = (-beta.cos(), beta.sin());
     std::array::from_fn(|i| {
         let qd: [Dual<f64>; 4] =
             std::array::from_fn(|k| Dual::var(q[k], if k == i { 1.0 } else { 0.0 }));
         let s = rocket(p, &qd, which);
-        axial * (e.0 * s.0.eps + e.1 * s.1.eps)
+        let along = e.0 * s.0.eps + e.1 * s.1.eps;
+        if which == Which::Complete {
+            // Friction as a pair: on the rocket, and opposite on the ramp's material point
+            // under it (λ held at ξ2 while q moves).
+            let r = ramp_point(p, &qd, Dual::var(q[2], 0.0));
+            let ramp_along = e.0 * r.0.eps + e.1 * r.1.eps;
+            return thrust * along - friction * along + friction * ramp_along;
+        }
+        (thrust - friction) * along
     })
 }
 
@@ -388,7 +419,7 @@ pub fn mass_and_rhs(
             std::array::from_fn(|n| Dual::var(q[n], if n == i { 1.0 } else { 0.0 }));
         let vd: [Dual<f64>; 4] = std::array::from_fn(|n| Dual::var(v[n], 0.0));
         let dt_dq = kinetic(p, &qd, &vd, which).eps;
-        let dv_dq = potential(p, &qd, which).eps;
+        let dv_dq = potential(p, &qd, which, u[1]).eps;
         f[i] = qf[i] + dt_dq - dv_dq - convective;
     }
     (m, f)
@@ -396,5 +427,5 @@ pub fn mass_and_rhs(
 
 /// T and V in plain floating point.
 pub fn energies(p: &P, q: &[f64; 4], v: &[f64; 4], which: Which) -> (f64, f64) {
-    (kinetic(p, q, v, which), potential(p, q, which))
+    (kinetic(p, q, v, which), potential(p, q, which, 0.0))
 }
