@@ -18,6 +18,7 @@ pub mod equilibrium;
 pub mod error;
 pub mod integrator;
 pub mod launch;
+pub mod model_diff;
 pub mod output;
 pub mod parameters;
 pub mod plots;

@@ -27,6 +27,21 @@ enum Command {
     Sweep(SweepArgs),
     /// Run every study of the paper, draw its figures 4–16 and write a Markdown report.
     Report(ReportArgs),
+    /// Which derived terms (T, V, M_ij, f_i, Q_i) differ between two models.
+    DiffModels(DiffArgs),
+}
+
+#[derive(Args)]
+struct DiffArgs {
+    /// The first model.
+    #[arg(value_enum)]
+    first: ModelKind,
+    /// The second model.
+    #[arg(value_enum)]
+    second: ModelKind,
+    /// Print both forms of every term that differs.
+    #[arg(long)]
+    expressions: bool,
 }
 
 #[derive(Args)]
@@ -58,7 +73,7 @@ struct ReportArgs {
     #[arg(long, value_name = "DIR", default_value = "report")]
     out: PathBuf,
     /// Models to report side by side (repeatable).
-    #[arg(long = "model", value_enum, default_values = ["paper"])]
+    #[arg(long = "model", value_enum, default_values = ["paper", "complete"])]
     models: Vec<ModelKind>,
 }
 
@@ -159,6 +174,9 @@ fn main() -> ExitCode {
         Command::Params(a) => a.load().map(|c| print!("{}", c.launcher.to_toml())),
         Command::Sweep(a) => run_sweep(a),
         Command::Report(a) => run_report(a),
+        Command::DiffModels(a) => {
+            launcher::model_diff::diff(a.first, a.second, a.expressions).map(|t| print!("{t}"))
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -303,3 +303,88 @@ fn bad_thrust_tables_are_refused_with_their_line() {
         );
     }
 }
+
+#[test]
+fn diff_models_names_the_changed_terms() {
+    let o = launcher(&["diff-models", "paper", "complete"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("only in complete Ep9 [audit 1]: ramp weight"),
+        "{out}"
+    );
+    assert!(out.contains("only in paper    Ep7,3"), "{out}");
+    assert!(
+        out.lines().any(|l| l.starts_with("differs  M[1][1]")),
+        "{out}"
+    );
+    // The rocket's own row is untouched by the corrections.
+    assert!(out.contains("M[2][2]") && !out.lines().any(|l| l.starts_with("differs  M[2][2]")));
+}
+
+#[test]
+fn report_writes_every_figure_and_the_findings() {
+    let dir = std::env::temp_dir().join(format!("launcher-report-{}", std::process::id()));
+    let o = launcher(&["report", "--out", dir.to_str().unwrap(), "--model", "paper"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(
+        md.contains("| Four engines leave the ramp about 15 % sooner than three"),
+        "{md}"
+    );
+    for n in 4..=16 {
+        let found = std::fs::read_dir(&dir).unwrap().flatten().any(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with(&format!("fig{n:02}-"))
+                && e.path().extension().is_some_and(|x| x == "png")
+        });
+        assert!(found, "figure {n} missing");
+    }
+    let png = std::fs::read(dir.join("fig04-rocket-travel.png")).unwrap();
+    assert!(png.starts_with(b"\x89PNG") && png.len() > 10_000);
+    let svg = std::fs::read_to_string(dir.join("fig04-rocket-travel.svg")).unwrap();
+    assert!(svg.contains("time t [s]") && svg.contains("3 engines"));
+}
+
+#[test]
+fn sweep_writes_one_row_per_case() {
+    let dir = std::env::temp_dir().join(format!("launcher-sweep-{}", std::process::id()));
+    let o = launcher(&[
+        "sweep",
+        "--vary",
+        "rocket_mass=274,450,600",
+        "--vary",
+        "engines=3:4:2",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows.len(), 7, "{csv}");
+    assert!(rows[0].starts_with("rocket_mass,engines,release_time_s,exit_time_s"));
+    assert!(rows[1].starts_with("274,3,") && rows[6].starts_with("600,4,"));
+    refused(
+        &[
+            "sweep",
+            "--vary",
+            "rocket_mass=1:2:0",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        "--vary",
+        "count",
+    );
+    refused(
+        &[
+            "sweep",
+            "--vary",
+            "colour=1,2",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        "colour",
+        "unknown key",
+    );
+}
