@@ -148,7 +148,7 @@ impl Summary {
     }
 
     /// Record a launch ended at lift-off.
-    pub fn finish_at_lift_off(&mut self, _t: f64, _y: &State) {
+    pub fn finish_at_lift_off(&mut self) {
         self.ended_by = "lift-off";
     }
 

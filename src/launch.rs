@@ -13,7 +13,7 @@ use crate::criteria::{Extremes, Summary};
 use crate::equations::{Equations, ModelKind};
 use crate::equilibrium::static_state;
 use crate::error::Error;
-use crate::integrator::{locate, Counters, Dopri5, Options, Step};
+use crate::integrator::{locate, Counters, Dopri5, Options};
 use crate::parameters::Launcher;
 use crate::spd;
 use crate::thrust::Thrust;
@@ -248,7 +248,7 @@ pub fn simulate(
             })?
         };
         loop {
-            let step: Step<8> = match integrator.step(s_max) {
+            let step = match integrator.step(s_max) {
                 Ok(step) => step,
                 Err(e) => {
                     let reason = match ctx.singular.get() {
@@ -310,13 +310,10 @@ pub fn simulate(
             }
             // Non-terminal events: sign changes of ξ3, extremes of Δ and ξ3, lift-off.
             extremes.scan(&step, s_end, &ctx.eq, event_tol);
-            if let Some(lift) = extremes.lift_off {
-                if settings.after_lift_off == AfterLiftOff::Stop {
-                    let s_lift = lift.time_s.sqrt();
-                    summary.finish_at_lift_off(lift.time_s, &step.at(s_lift));
-                    counters = add(counters, integrator.counters);
-                    break 'segments;
-                }
+            if extremes.lift_off.is_some() && settings.after_lift_off == AfterLiftOff::Stop {
+                summary.finish_at_lift_off();
+                counters = add(counters, integrator.counters);
+                break 'segments;
             }
             if let Some((s_event, is_exit)) = ending {
                 let y_event = step.at(s_event);
