@@ -4,13 +4,7 @@
 //! Rocket launcher, four degrees of freedom: the paper model completed (docs/audit.md)
 //!
 //! Generated from `derive/src/models/complete.rs` by `cargo run -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(
-    clippy::all,
-    clippy::pedantic,
-    unused_parens,
-    unused_mut,
-    unused_assignments
-)]
+#![allow(clippy::all, clippy::pedantic, unused_parens, unused_mut, unused_assignments)]
 /// The stamp of the derivation sources this file was generated from.
 pub const STAMP: &str = "f9fb1f022455ac5a";
 /// Number of generalised coordinates.
@@ -417,7 +411,12 @@ impl Prepared {
 ///
 ///Total ops: 541 per call (97 hoisted to `Prepared::new`; 3204 in the expression trees before elimination).
 #[inline]
-pub fn dynamics(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 20] {
+pub fn dynamics(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 20] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 90];
     let mut out = [0.0f64; 20];
@@ -512,13 +511,8 @@ pub fn dynamics(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
     out[6] = pre.p[23] * t[51];
     t[56] = pre.dynamics[46] + pre.dynamics[47] + t[53] + out[6];
     t[57] = pre.p[23] * t[56];
-    out[5] = pre.p[24]
-        + pre.dynamics[23]
-        + pre.dynamics[27]
-        + pre.dynamics[28]
-        + pre.dynamics[30]
-        + t[45]
-        + t[57];
+    out[5] = pre.p[24] + pre.dynamics[23] + pre.dynamics[27] + pre.dynamics[28]
+        + pre.dynamics[30] + t[45] + t[57];
     t[51] = (-1.0) * t[14];
     t[32] = pre.dynamics[14] * t[44];
     out[7] = 2.0 * t[32];
@@ -765,7 +759,8 @@ pub fn dynamics(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
     t[36] = pre.dynamics[88] + t[52] + t[33];
     t[85] = pre.p[23] * t[36];
     t[51] = u[0] * pre.dynamics[14] * t[43];
-    out[17] = t[74] + t[70] + pre.dynamics[85] + t[56] + t[81] + t[82] + t[1] + t[85] + t[51];
+    out[17] = t[74] + t[70] + pre.dynamics[85] + t[56] + t[81] + t[82] + t[1] + t[85]
+        + t[51];
     t[44] = pre.dynamics[50] * out[19];
     t[5] = pre.dynamics[38] * t[65];
     t[20] = (-8.0) * t[5];
@@ -1131,7 +1126,12 @@ pub fn energies(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
 ///
 ///Total ops: 27 per call (6 hoisted to `Prepared::new`; 60 in the expression trees before elimination).
 #[inline]
-pub fn generalised_forces(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 4] {
+pub fn generalised_forces(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 4] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 7];
     let mut out = [0.0f64; 4];
@@ -1185,7 +1185,12 @@ pub fn generalised_forces(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64;
 ///
 ///Total ops: 126 per call (45 hoisted to `Prepared::new`; 1148 in the expression trees before elimination).
 #[inline]
-pub fn stiffness(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 16] {
+pub fn stiffness(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 16] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 32];
     let mut out = [0.0f64; 16];

@@ -4,13 +4,7 @@
 //! Rocket on a rigid ramp, one degree of freedom (MODEL.md)
 //!
 //! Generated from `derive/src/models/one_dof.rs` by `cargo run -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(
-    clippy::all,
-    clippy::pedantic,
-    unused_parens,
-    unused_mut,
-    unused_assignments
-)]
+#![allow(clippy::all, clippy::pedantic, unused_parens, unused_mut, unused_assignments)]
 /// The stamp of the derivation sources this file was generated from.
 pub const STAMP: &str = "f9fb1f022455ac5a";
 /// Number of generalised coordinates.
@@ -42,12 +36,7 @@ pub struct Parameters {
 impl Parameters {
     /// The parameters in the order of `PARAMETERS`.
     pub fn to_array(&self) -> [f64; NP] {
-        [
-            self.gravity,
-            self.rocket_mass,
-            self.friction,
-            self.elevation,
-        ]
+        [self.gravity, self.rocket_mass, self.friction, self.elevation]
     }
 }
 /// Everything that depends on the parameters only, computed once per launch.
@@ -151,16 +140,16 @@ pub fn energies(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
 ///
 ///Total ops: 7 per call (5 hoisted to `Prepared::new`; 18 in the expression trees before elimination).
 #[inline]
-pub fn generalised_forces(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 1] {
+pub fn generalised_forces(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 1] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 4];
     let mut out = [0.0f64; 1];
-    t[2] = pre.p[0]
-        * pre.p[1]
-        * pre.p[2]
-        * u[1]
-        * (-1.0)
-        * pre.generalised_forces[2]
+    t[2] = pre.p[0] * pre.p[1] * pre.p[2] * u[1] * (-1.0) * pre.generalised_forces[2]
         * pre.generalised_forces[4];
     out[0] = u[0] + t[2];
     let _ = &mut t;
@@ -173,7 +162,12 @@ pub fn generalised_forces(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64;
 ///
 ///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
 #[inline]
-pub fn stiffness(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 1] {
+pub fn stiffness(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 1] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 1];
     let mut out = [0.0f64; 1];

@@ -4,13 +4,7 @@
 //! Rocket launcher, four degrees of freedom: the paper model (MODEL.md)
 //!
 //! Generated from `derive/src/models/paper.rs` by `cargo run -p launcher-derive -- write`; do not edit: edit the model and regenerate.
-#![allow(
-    clippy::all,
-    clippy::pedantic,
-    unused_parens,
-    unused_mut,
-    unused_assignments
-)]
+#![allow(clippy::all, clippy::pedantic, unused_parens, unused_mut, unused_assignments)]
 /// The stamp of the derivation sources this file was generated from.
 pub const STAMP: &str = "f9fb1f022455ac5a";
 /// Number of generalised coordinates.
@@ -405,7 +399,12 @@ impl Prepared {
 ///
 ///Total ops: 458 per call (87 hoisted to `Prepared::new`; 2844 in the expression trees before elimination).
 #[inline]
-pub fn dynamics(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 20] {
+pub fn dynamics(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 20] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 76];
     let mut out = [0.0f64; 20];
@@ -464,12 +463,8 @@ pub fn dynamics(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
     out[10] = pre.p[22] * t[24];
     t[24] = out[5] + out[10] + pre.dynamics[39] + pre.dynamics[40];
     out[10] = pre.p[6] * t[24];
-    out[5] = pre.p[24]
-        + pre.dynamics[18]
-        + pre.dynamics[22]
-        + pre.dynamics[23]
-        + pre.dynamics[25]
-        + out[10];
+    out[5] = pre.p[24] + pre.dynamics[18] + pre.dynamics[22] + pre.dynamics[23]
+        + pre.dynamics[25] + out[10];
     t[40] = (-1.0) * t[13];
     t[24] = pre.dynamics[13] * t[36];
     out[7] = 2.0 * t[24];
@@ -700,7 +695,8 @@ pub fn dynamics(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
     t[23] = t[38] + t[36];
     t[25] = pre.p[23] * t[23];
     t[40] = u[0] * pre.dynamics[13] * t[30];
-    out[17] = t[15] + t[54] + pre.dynamics[72] + t[53] + t[14] + t[46] + t[43] + t[25] + t[40];
+    out[17] = t[15] + t[54] + pre.dynamics[72] + t[53] + t[14] + t[46] + t[43] + t[25]
+        + t[40];
     t[10] = (-2.0) * t[45];
     t[44] = pre.dynamics[33] * t[52];
     t[28] = (-8.0) * t[44];
@@ -954,7 +950,8 @@ pub fn energies(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
     t[22] = t[27] + t[20] + pre.energies[41];
     t[10] = q[0] * t[22];
     t[8] = q[1] * pre.energies[43];
-    t[30] = t[8] + pre.energies[44] + pre.energies[45] + pre.energies[47] + pre.energies[49];
+    t[30] = t[8] + pre.energies[44] + pre.energies[45] + pre.energies[47]
+        + pre.energies[49];
     t[31] = pre.p[0] * t[30];
     t[32] = pre.p[0] * q[0];
     t[3] = pre.p[0] * pre.p[14] * q[1];
@@ -1021,7 +1018,12 @@ pub fn energies(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [
 ///
 ///Total ops: 49 per call (6 hoisted to `Prepared::new`; 185 in the expression trees before elimination).
 #[inline]
-pub fn generalised_forces(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 4] {
+pub fn generalised_forces(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 4] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 14];
     let mut out = [0.0f64; 4];
@@ -1092,7 +1094,12 @@ pub fn generalised_forces(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64;
 ///
 ///Total ops: 176 per call (44 hoisted to `Prepared::new`; 1711 in the expression trees before elimination).
 #[inline]
-pub fn stiffness(pre: &Prepared, q: &[f64; N], dq: &[f64; N], u: &[f64; NU]) -> [f64; 16] {
+pub fn stiffness(
+    pre: &Prepared,
+    q: &[f64; N],
+    dq: &[f64; N],
+    u: &[f64; NU],
+) -> [f64; 16] {
     let _ = (q, dq, u);
     let mut t = [0.0f64; 36];
     let mut out = [0.0f64; 16];
