@@ -29,8 +29,9 @@ pub fn stamped_files(workspace: &Path) -> Vec<PathBuf> {
     files
 }
 
-/// FNV-1a over the stamped files' paths and contents, as hex. White space is left out, so
-/// that reformatting (`cargo fmt`) does not make the generated code stale.
+/// FNV-1a over the stamped files' paths and contents, as hex. White space, and the commas
+/// rustfmt adds or removes before a closing bracket, are left out, so that reformatting
+/// (`cargo fmt`) does not make the generated code stale.
 pub fn stamp(workspace: &Path) -> String {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
     let mut feed = |bytes: &[u8]| {
@@ -43,11 +44,25 @@ pub fn stamp(workspace: &Path) -> String {
         let text = std::fs::read_to_string(workspace.join(&rel)).unwrap_or_default();
         feed(rel.to_string_lossy().replace('\\', "/").as_bytes());
         feed(&[0]);
-        let compact: String = text.chars().filter(|c| !c.is_whitespace()).collect();
-        feed(compact.as_bytes());
+        feed(normalised(&text).as_bytes());
         feed(&[0]);
     }
     format!("{hash:016x}")
+}
+
+/// The text without white space and without trailing commas before `)`, `]` or `}`.
+fn normalised(text: &str) -> String {
+    let compact: Vec<char> = text.chars().filter(|c| !c.is_whitespace()).collect();
+    let mut out = String::with_capacity(compact.len());
+    for (i, c) in compact.iter().enumerate() {
+        let closing = compact
+            .get(i + 1)
+            .is_some_and(|n| matches!(n, ')' | ']' | '}'));
+        if !(*c == ',' && closing) {
+            out.push(*c);
+        }
+    }
+    out
 }
 
 /// The stamp written in a generated file's `// stamp: ` line, if it has one.
