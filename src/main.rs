@@ -149,6 +149,9 @@ struct SimulateArgs {
     /// Print the summary as one JSON object.
     #[arg(long)]
     json: bool,
+    /// With --out, also draw the time histories (ξ2, Δ_A and Δ_D, sag, ξ̇3) as PNG and SVG.
+    #[arg(long, requires = "out")]
+    plot: bool,
 }
 
 #[derive(Args)]
@@ -206,6 +209,9 @@ fn run_simulate(a: SimulateArgs) -> Result<(), Error> {
         )?;
         write_file(&dir.join("summary.txt"), &text)?;
         write_file(&dir.join("launcher.toml"), &case.launcher.to_toml())?;
+        if a.plot {
+            launcher::plots::time_histories(dir, &launch)?;
+        }
     }
     if a.json {
         println!("{json}");

@@ -146,3 +146,58 @@ pub fn save(stem: &Path, chart: &Chart) -> Result<(), Error> {
     draw(BitMapBackend::new(&png, size).into_drawing_area(), chart).map_err(|e| fail(&png, e))?;
     Ok(())
 }
+
+/// The time histories of one launch: ξ2, Δ_A and Δ_D, sag and ξ̇3, as `DIR/launch-*.png/svg`.
+pub fn time_histories(dir: &Path, launch: &crate::launch::Launch) -> Result<(), Error> {
+    type Pick = fn(&crate::launch::Sample) -> f64;
+    let s = &launch.summary;
+    let title = |what: &str| {
+        format!(
+            "{what} ({} model, {}, {} kg)",
+            s.model, s.thrust, s.rocket_mass_kg
+        )
+    };
+    let curve = |label: &str, pick: Pick| Curve {
+        label: label.into(),
+        points: launch.series.iter().map(|p| (p.t, pick(p))).collect(),
+    };
+    let charts = [
+        (
+            "rocket-travel",
+            title("Rocket travel along the ramp"),
+            "ξ2 [m]",
+            vec![curve("ξ2", |p| p.q[2])],
+        ),
+        (
+            "ground-compression",
+            title("Ground compression under the supports"),
+            "Δ [mm]",
+            vec![
+                curve("Δ_A", |p| p.delta_a * 1e3),
+                curve("Δ_D", |p| p.delta_d * 1e3),
+            ],
+        ),
+        (
+            "tip-deflection",
+            title("Ramp-tip deflection"),
+            "sag −ξ3 [mm]",
+            vec![curve("sag", |p| -p.q[3] * 1e3)],
+        ),
+        (
+            "tip-velocity",
+            title("Ramp-tip deflection velocity"),
+            "ξ̇3 [m/s]",
+            vec![curve("ξ̇3", |p| p.dq[3])],
+        ),
+    ];
+    for (name, title, y_label, curves) in charts {
+        let chart = Chart {
+            title,
+            x_label: "time t [s]".into(),
+            y_label: y_label.into(),
+            curves,
+        };
+        save(&dir.join(format!("launch-{name}")), &chart)?;
+    }
+    Ok(())
+}

@@ -31,6 +31,8 @@ pub struct Generated {
     pub costs: Vec<(String, emit::Cost)>,
     /// Whether every claimed coincidence holds.
     pub coincidences: Vec<(String, bool)>,
+    /// Wall time of stating, deriving, emitting and listing the model [s].
+    pub seconds: f64,
 }
 
 /// The workspace root (the parent of this crate).
@@ -43,6 +45,7 @@ pub fn workspace_root() -> PathBuf {
 
 /// Derive, emit and list one model.
 pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> {
+    let start = std::time::Instant::now();
     let derived = lagrange::derive(model);
     for c in &derived.coincidences {
         if !c.coincides() {
@@ -81,6 +84,7 @@ pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> 
             .iter()
             .map(|c| (c.label.clone(), c.coincides()))
             .collect(),
+        seconds: start.elapsed().as_secs_f64(),
     })
 }
 

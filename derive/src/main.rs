@@ -47,7 +47,10 @@ fn main() -> ExitCode {
             }
         }
         if mode == "stats" {
-            println!("model {name}:");
+            println!(
+                "model {name}: derived, emitted and listed in {:.2} s",
+                g.seconds
+            );
             for (f, c) in &g.costs {
                 println!(
                     "  {f:20} tree ops {:6}  after CSE {:5}  per call {:5}  per launch {:5}",
