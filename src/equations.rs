@@ -9,15 +9,52 @@ use crate::parameters::Launcher;
 
 /// Code generated from `derive/src/models/paper.rs`.
 #[path = "../generated/paper.rs"]
+#[rustfmt::skip] // emitted by the derivation, formatted by prettyplease
 pub mod paper;
 
 /// Code generated from `derive/src/models/complete.rs`.
 #[path = "../generated/complete.rs"]
+#[rustfmt::skip] // emitted by the derivation, formatted by prettyplease
 pub mod complete;
 
 /// Code generated from `derive/src/models/one_dof.rs`.
 #[path = "../generated/one_dof.rs"]
+#[rustfmt::skip] // emitted by the derivation, formatted by prettyplease
 pub mod one_dof;
+
+/// The generated `Parameters` of a four-coordinate launcher model: the keys every launcher
+/// model shares (`derive/src/models/geometry.rs`), then the model's own.
+macro_rules! launcher_parameters {
+    ($model:ident, $l:expr, $alpha:expr, $($own:ident: $value:expr),*) => {
+        $model::Parameters {
+            gravity: $l.gravity,
+            chassis_mass: $l.chassis_mass,
+            stabilizer_mass: $l.stabilizer_mass,
+            turret_mass: $l.turret_mass,
+            carriage_mass: $l.carriage_mass,
+            ramp_mass_per_length: $l.ramp_mass_per_length,
+            rocket_mass: $l.rocket_mass,
+            ground_stiffness: $l.ground_stiffness,
+            girder_stiffness: $l.girder_stiffness,
+            girder_arm: $l.girder_arm,
+            ramp_modulus: $l.ramp_modulus,
+            ramp_area_moment: $l.ramp_area_moment,
+            friction: $l.friction,
+            elevation: $alpha,
+            pivot_x: $l.pivot_x,
+            pivot_z: $l.pivot_z,
+            turret_x: $l.turret_x,
+            turret_z: $l.turret_z,
+            carriage_z: $l.carriage_z,
+            support_a: $l.support_a,
+            support_d: $l.support_d,
+            cm_height: $l.cm_height,
+            ramp_support: $l.ramp_support,
+            ramp_length: $l.ramp_length,
+            $($own: $value),*
+        }
+    };
+}
 
 /// Which model to simulate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
@@ -65,61 +102,19 @@ impl Equations {
     pub fn new(kind: ModelKind, l: &Launcher) -> Equations {
         let alpha = l.elevation_deg.to_radians();
         match kind {
-            ModelKind::Paper => Equations::Paper(paper::Prepared::new(&paper::Parameters {
-                gravity: l.gravity,
-                chassis_mass: l.chassis_mass,
-                stabilizer_mass: l.stabilizer_mass,
-                turret_mass: l.turret_mass,
-                carriage_mass: l.carriage_mass,
-                ramp_mass_per_length: l.ramp_mass_per_length,
-                rocket_mass: l.rocket_mass,
-                ground_stiffness: l.ground_stiffness,
-                girder_stiffness: l.girder_stiffness,
-                girder_arm: l.girder_arm,
-                ramp_modulus: l.ramp_modulus,
-                ramp_area_moment: l.ramp_area_moment,
-                ramp_rotary_inertia: l.ramp_rotary_inertia(),
-                friction: l.friction,
-                elevation: alpha,
-                pivot_x: l.pivot_x,
-                pivot_z: l.pivot_z,
-                turret_x: l.turret_x,
-                turret_z: l.turret_z,
-                carriage_z: l.carriage_z,
-                support_a: l.support_a,
-                support_d: l.support_d,
-                cm_height: l.cm_height,
-                ramp_support: l.ramp_support,
-                ramp_length: l.ramp_length,
-            })),
+            ModelKind::Paper => Equations::Paper(paper::Prepared::new(&launcher_parameters!(
+                paper,
+                l,
+                alpha,
+                ramp_rotary_inertia: l.ramp_rotary_inertia()
+            ))),
             ModelKind::Complete => {
-                Equations::Complete(complete::Prepared::new(&complete::Parameters {
-                    gravity: l.gravity,
-                    chassis_mass: l.chassis_mass,
-                    stabilizer_mass: l.stabilizer_mass,
-                    turret_mass: l.turret_mass,
-                    carriage_mass: l.carriage_mass,
-                    ramp_mass_per_length: l.ramp_mass_per_length,
-                    rocket_mass: l.rocket_mass,
-                    ground_stiffness: l.ground_stiffness,
-                    girder_stiffness: l.girder_stiffness,
-                    girder_arm: l.girder_arm,
-                    ramp_modulus: l.ramp_modulus,
-                    ramp_area_moment: l.ramp_area_moment,
-                    chassis_pitch_inertia: l.chassis_pitch_inertia(),
-                    friction: l.friction,
-                    elevation: alpha,
-                    pivot_x: l.pivot_x,
-                    pivot_z: l.pivot_z,
-                    turret_x: l.turret_x,
-                    turret_z: l.turret_z,
-                    carriage_z: l.carriage_z,
-                    support_a: l.support_a,
-                    support_d: l.support_d,
-                    cm_height: l.cm_height,
-                    ramp_support: l.ramp_support,
-                    ramp_length: l.ramp_length,
-                }))
+                Equations::Complete(complete::Prepared::new(&launcher_parameters!(
+                    complete,
+                    l,
+                    alpha,
+                    chassis_pitch_inertia: l.chassis_pitch_inertia()
+                )))
             }
             ModelKind::OneDof => Equations::OneDof(one_dof::Prepared::new(&one_dof::Parameters {
                 gravity: l.gravity,

@@ -180,82 +180,63 @@ impl Default for Launcher {
 }
 
 impl Launcher {
-    /// The value of a key (J_r resolved to its default when not given).
+    /// The value of a key (J_r and J_C resolved to their defaults when not given).
     pub fn get(&self, key: &str) -> Result<f64, Error> {
-        Ok(match key {
-            "gravity" => self.gravity,
-            "chassis_mass" => self.chassis_mass,
-            "stabilizer_mass" => self.stabilizer_mass,
-            "turret_mass" => self.turret_mass,
-            "carriage_mass" => self.carriage_mass,
-            "ramp_mass_per_length" => self.ramp_mass_per_length,
-            "rocket_mass" => self.rocket_mass,
-            "ground_stiffness" => self.ground_stiffness,
-            "girder_stiffness" => self.girder_stiffness,
-            "girder_arm" => self.girder_arm,
-            "ramp_modulus" => self.ramp_modulus,
-            "ramp_area_moment" => self.ramp_area_moment,
-            "ramp_rotary_inertia" => self.ramp_rotary_inertia(),
-            "chassis_pitch_inertia" => self.chassis_pitch_inertia(),
-            "friction" => self.friction,
-            "elevation_deg" => self.elevation_deg,
-            "pivot_x" => self.pivot_x,
-            "pivot_z" => self.pivot_z,
-            "turret_x" => self.turret_x,
-            "turret_z" => self.turret_z,
-            "carriage_z" => self.carriage_z,
-            "support_a" => self.support_a,
-            "support_d" => self.support_d,
-            "cm_height" => self.cm_height,
-            "ramp_support" => self.ramp_support,
-            "ramp_length" => self.ramp_length,
-            "engines" => self.engines,
-            "allowable_tip_deflection" => self.allowable_tip_deflection,
-            _ => return Err(unknown_key(key)),
-        })
+        match key {
+            "ramp_rotary_inertia" => Ok(self.ramp_rotary_inertia()),
+            "chassis_pitch_inertia" => Ok(self.chassis_pitch_inertia()),
+            _ => self.clone().slot(key).map(|v| *v),
+        }
     }
 
     /// Set a key to a value (not validated: call [`Launcher::validate`] after).
     pub fn set(&mut self, key: &str, value: f64) -> Result<(), Error> {
-        let slot = match key {
-            "gravity" => &mut self.gravity,
-            "chassis_mass" => &mut self.chassis_mass,
-            "stabilizer_mass" => &mut self.stabilizer_mass,
-            "turret_mass" => &mut self.turret_mass,
-            "carriage_mass" => &mut self.carriage_mass,
-            "ramp_mass_per_length" => &mut self.ramp_mass_per_length,
-            "rocket_mass" => &mut self.rocket_mass,
-            "ground_stiffness" => &mut self.ground_stiffness,
-            "girder_stiffness" => &mut self.girder_stiffness,
-            "girder_arm" => &mut self.girder_arm,
-            "ramp_modulus" => &mut self.ramp_modulus,
-            "ramp_area_moment" => &mut self.ramp_area_moment,
-            "ramp_rotary_inertia" => {
-                self.ramp_rotary_inertia = Some(value);
-                return Ok(());
-            }
-            "chassis_pitch_inertia" => {
-                self.chassis_pitch_inertia = Some(value);
-                return Ok(());
-            }
-            "friction" => &mut self.friction,
-            "elevation_deg" => &mut self.elevation_deg,
-            "pivot_x" => &mut self.pivot_x,
-            "pivot_z" => &mut self.pivot_z,
-            "turret_x" => &mut self.turret_x,
-            "turret_z" => &mut self.turret_z,
-            "carriage_z" => &mut self.carriage_z,
-            "support_a" => &mut self.support_a,
-            "support_d" => &mut self.support_d,
-            "cm_height" => &mut self.cm_height,
-            "ramp_support" => &mut self.ramp_support,
-            "ramp_length" => &mut self.ramp_length,
-            "engines" => &mut self.engines,
-            "allowable_tip_deflection" => &mut self.allowable_tip_deflection,
-            _ => return Err(unknown_key(key)),
-        };
-        *slot = value;
+        match key {
+            "ramp_rotary_inertia" => self.ramp_rotary_inertia = Some(value),
+            "chassis_pitch_inertia" => self.chassis_pitch_inertia = Some(value),
+            _ => *self.slot(key)? = value,
+        }
         Ok(())
+    }
+
+    /// The field of a plain (always given) key.
+    fn slot(&mut self, key: &str) -> Result<&mut f64, Error> {
+        macro_rules! fields {
+            ($($name:ident),*) => {
+                match key {
+                    $(stringify!($name) => Ok(&mut self.$name),)*
+                    _ => Err(unknown_key(key)),
+                }
+            };
+        }
+        fields!(
+            gravity,
+            chassis_mass,
+            stabilizer_mass,
+            turret_mass,
+            carriage_mass,
+            ramp_mass_per_length,
+            rocket_mass,
+            ground_stiffness,
+            girder_stiffness,
+            girder_arm,
+            ramp_modulus,
+            ramp_area_moment,
+            friction,
+            elevation_deg,
+            pivot_x,
+            pivot_z,
+            turret_x,
+            turret_z,
+            carriage_z,
+            support_a,
+            support_d,
+            cm_height,
+            ramp_support,
+            ramp_length,
+            engines,
+            allowable_tip_deflection
+        )
     }
 
     /// Apply a `KEY=VALUE` override.

@@ -277,14 +277,7 @@ impl Model {
         force: Vec2,
         point: Vec2,
     ) {
-        self.forces.push(PointForce {
-            label: label.into(),
-            source: source.into(),
-            description: description.into(),
-            force,
-            point,
-            material: None,
-        });
+        self.push_force(label, source, description, force, point, None);
     }
 
     /// Add a force acting on the material point `symbol` of a body, located at `value`.
@@ -299,13 +292,32 @@ impl Model {
         symbol: Symbol,
         value: Atom,
     ) {
+        self.push_force(
+            label,
+            source,
+            description,
+            force,
+            point,
+            Some((symbol, value)),
+        );
+    }
+
+    fn push_force(
+        &mut self,
+        label: &str,
+        source: &str,
+        description: &str,
+        force: Vec2,
+        point: Vec2,
+        material: Option<(Symbol, Atom)>,
+    ) {
         self.forces.push(PointForce {
             label: label.into(),
             source: source.into(),
             description: description.into(),
             force,
             point,
-            material: Some((symbol, value)),
+            material,
         });
     }
 

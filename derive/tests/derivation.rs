@@ -27,6 +27,8 @@ fn generated_folder_is_fresh() {
             for (file, content) in &g.files {
                 let on_disk = std::fs::read_to_string(dir.join(file)).unwrap_or_default();
                 if on_disk != *content {
+                    let _ =
+                        std::fs::write(std::env::temp_dir().join(format!("fresh-{file}")), content);
                     stale.push(file.clone());
                 }
             }
@@ -67,26 +69,28 @@ fn regimes_of_the_transversal_force_coincide() {
 
 #[test]
 fn polynomial_integration_is_exact() {
+    // Symbols of their own (`t_*`), so that the models' symbols are created in the same order
+    // whichever test runs first.
     with_symbolica(|| {
-        let x = symbol!("x");
-        let (a, b) = (parse!("a"), parse!("b"));
+        let x = symbol!("t_x");
+        let (a, b) = (parse!("t_a"), parse!("t_b"));
         // ∫_a^b (3x² + 2cx + 1) dx = b³ − a³ + c(b² − a²) + b − a
-        let got = integrate(&parse!("3*x^2 + 2*c*x + 1"), x, &a, &b).unwrap();
-        let want = parse!("b^3 - a^3 + c*(b^2 - a^2) + b - a").expand();
+        let got = integrate(&parse!("3*t_x^2 + 2*t_c*t_x + 1"), x, &a, &b).unwrap();
+        let want = parse!("t_b^3 - t_a^3 + t_c*(t_b^2 - t_a^2) + t_b - t_a").expand();
         assert_eq!(got, want);
         // A limit that is itself a symbol of the integrand's coefficients.
-        let got = integrate(&parse!("y*x"), x, &Atom::num(0), &parse!("y")).unwrap();
-        assert_eq!(got, parse!("y^3/2").expand());
+        let got = integrate(&parse!("t_y*t_x"), x, &Atom::num(0), &parse!("t_y")).unwrap();
+        assert_eq!(got, parse!("t_y^3/2").expand());
         // Not a polynomial: refused, not integrated wrongly.
-        assert!(integrate(&parse!("sin(x)"), x, &a, &b).is_err());
-        assert!(integrate(&parse!("1/x"), x, &a, &b).is_err());
+        assert!(integrate(&parse!("sin(t_x)"), x, &a, &b).is_err());
+        assert!(integrate(&parse!("1/t_x"), x, &a, &b).is_err());
     });
 }
 
 #[test]
 fn pythagorean_simplification_cancels_unit_vectors() {
     with_symbolica(|| {
-        let e = parse!("m*(cos(a-q)^2 + sin(a-q)^2)");
-        assert_eq!(simplify(&e), parse!("m"));
+        let e = parse!("t_m*(cos(t_a-t_q)^2 + sin(t_a-t_q)^2)");
+        assert_eq!(simplify(&e), parse!("t_m"));
     });
 }
