@@ -3,8 +3,9 @@
 
 use nalgebra::{SMatrix, SVector};
 
-/// x with M x = b, or `None` when M is not positive definite.
+/// x with M x = b, or `None` when M is not positive definite (or holds a NaN).
 #[inline]
+#[allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 pub fn solve<const N: usize>(
     m: &SMatrix<f64, N, N>,
     b: &SVector<f64, N>,

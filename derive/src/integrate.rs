@@ -19,7 +19,7 @@ pub fn integrate(
     let x = Atom::var(var);
     let expanded = integrand.expand();
     let mut result = Atom::num(0);
-    for (power, coefficient) in expanded.coefficient_list::<u8>(&[x.clone()]) {
+    for (power, coefficient) in expanded.coefficient_list::<u8>(std::slice::from_ref(&x)) {
         if coefficient.contains_symbol(var) {
             return Err(format!(
                 "integrand is not a polynomial in {x}: coefficient {coefficient} of {power}"
@@ -28,12 +28,12 @@ pub fn integrate(
         let k = degree_of(&power, &x)
             .ok_or_else(|| format!("integrand is not a polynomial in {x}: term {power}"))?;
         let next = Atom::num(k as i64 + 1);
-        result = result + coefficient * (upper.pow(&next) - lower.pow(&next)) / next;
+        result += coefficient * (upper.pow(&next) - lower.pow(&next)) / next;
     }
     Ok(result.expand())
 }
 
 /// The exponent k with `power == x^k`, if there is one.
 fn degree_of(power: &Atom, x: &Atom) -> Option<u32> {
-    (0..=MAX_DEGREE).find(|&k| &x.pow(Atom::num(k as i64)) == power)
+    (0..=MAX_DEGREE).find(|&k| x.pow(Atom::num(k as i64)) == *power)
 }

@@ -253,7 +253,7 @@ impl Model {
     pub fn rate(&self, e: &Atom) -> Atom {
         let mut out = Atom::num(0);
         for c in &self.coordinates {
-            out = out + e.derivative(c.q) * Atom::var(c.v);
+            out += e.derivative(c.q) * Atom::var(c.v);
         }
         out
     }

@@ -8,8 +8,11 @@ pub mod paper;
 
 use crate::model::Model;
 
+/// A model file's entry point.
+pub type Statement = fn() -> Result<Model, String>;
+
 /// Every model, by name.
-pub fn all() -> Vec<(&'static str, fn() -> Result<Model, String>)> {
+pub fn all() -> Vec<(&'static str, Statement)> {
     vec![
         ("paper", paper::model),
         ("complete", complete::model),
