@@ -31,6 +31,8 @@ pub struct Generated {
     pub costs: Vec<(String, emit::Cost)>,
     /// Whether every claimed coincidence holds.
     pub coincidences: Vec<(String, bool)>,
+    /// Operation counts of the right-hand side f alone (without M), for the record.
+    pub rhs_cost: emit::Cost,
     /// Wall time of stating, deriving, emitting and listing the model [s].
     pub seconds: f64,
 }
@@ -67,6 +69,17 @@ pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> 
     let listing = listing::text_listing(model, &derived, &emitted, &header);
     let latex = listing::latex_listing(model, &derived, &emitted, &header);
     let code = codegen::module(model, &emitted, stamp, REGENERATE)?;
+    let seconds = start.elapsed().as_secs_f64();
+    let rhs_alone = emit::Function {
+        name: "rhs".into(),
+        doc: String::new(),
+        outputs: derived
+            .rhs
+            .iter()
+            .map(|f| (String::new(), f.clone()))
+            .collect(),
+    };
+    let rhs_cost = emit::emit_function(model, &rhs_alone)?.cost;
     Ok(Generated {
         files: vec![
             (format!("{}.rs", model.name), code),
@@ -84,7 +97,8 @@ pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> 
             .iter()
             .map(|c| (c.label.clone(), c.coincides()))
             .collect(),
-        seconds: start.elapsed().as_secs_f64(),
+        rhs_cost,
+        seconds,
     })
 }
 

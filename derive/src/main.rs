@@ -57,6 +57,11 @@ fn main() -> ExitCode {
                     c.tree_ops, c.optimised_ops, c.per_call_ops, c.per_launch_ops
                 );
             }
+            let c = &g.rhs_cost;
+            println!(
+                "  {:20} tree ops {:6}  after CSE {:5}  per call {:5}  per launch {:5}",
+                "(f alone)", c.tree_ops, c.optimised_ops, c.per_call_ops, c.per_launch_ops
+            );
             for (label, same) in &g.coincidences {
                 println!(
                     "  {label}: regimes {}",
