@@ -76,6 +76,32 @@ fn tick(v: &f64) -> String {
     }
 }
 
+/// The upper or lower corner, left or right, that the curves cross least.
+fn legend_corner(chart: &Chart, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> SeriesLabelPosition {
+    let corners = [
+        (SeriesLabelPosition::UpperRight, 0.6, 1.0, 0.7, 1.0),
+        (SeriesLabelPosition::UpperLeft, 0.0, 0.4, 0.7, 1.0),
+        (SeriesLabelPosition::LowerRight, 0.6, 1.0, 0.0, 0.3),
+        (SeriesLabelPosition::LowerLeft, 0.0, 0.4, 0.0, 0.3),
+    ];
+    let crowd = |(fx0, fx1, fy0, fy1): (f64, f64, f64, f64)| {
+        chart
+            .curves
+            .iter()
+            .flat_map(|c| &c.points)
+            .filter(|(x, y)| {
+                let (fx, fy) = ((x - x0) / (x1 - x0), (y - y0) / (y1 - y0));
+                (fx0..=fx1).contains(&fx) && (fy0..=fy1).contains(&fy)
+            })
+            .count()
+    };
+    corners
+        .into_iter()
+        .min_by_key(|&(_, a, b, c, d)| crowd((a, b, c, d)))
+        .map(|c| c.0)
+        .unwrap_or(SeriesLabelPosition::UpperRight)
+}
+
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Result<(), String> {
     let err = |e: &dyn std::fmt::Debug| format!("{e:?}");
     root.fill(&WHITE).map_err(|e| err(&e))?;
@@ -120,7 +146,7 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 14))
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_corner(chart, (x0, x1), (y0, y1)))
         .draw()
         .map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))

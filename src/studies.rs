@@ -50,8 +50,10 @@ impl Vary {
             if count == 1 {
                 vec![start]
             } else {
+                // Rounded to 12 significant digits: 0.3, not 0.30000000000000004.
                 (0..count)
                     .map(|i| start + (stop - start) * i as f64 / (count - 1) as f64)
+                    .map(|v| format!("{v:.11e}").parse().unwrap_or(v))
                     .collect()
             }
         } else {

@@ -66,8 +66,10 @@ fn energy_balance_closes_with_thrust_and_friction() {
     energy_balance_closes(ModelKind::Paper, Launcher::default());
     // The complete model's axial-force term depends on whether the rocket slides (friction
     // tension), so its V is conservative only at a fixed sliding state: check it without friction.
-    let mut frictionless = Launcher::default();
-    frictionless.friction = 0.0;
+    let frictionless = Launcher {
+        friction: 0.0,
+        ..Launcher::default()
+    };
     energy_balance_closes(ModelKind::Complete, frictionless);
 }
 
@@ -120,13 +122,15 @@ proptest! {
         rocket in 50.0f64..2000.0, ramp in 2.0f64..15.0, support in 0.1f64..0.9,
         elevation in 5.0f64..85.0, chassis in 2000.0f64..60000.0, per_length in 20.0f64..1000.0,
     ) {
-        let mut l = Launcher::default();
-        l.rocket_mass = rocket;
-        l.ramp_length = ramp;
-        l.ramp_support = support * ramp;
-        l.elevation_deg = elevation;
-        l.chassis_mass = chassis;
-        l.ramp_mass_per_length = per_length;
+        let l = Launcher {
+            rocket_mass: rocket,
+            ramp_length: ramp,
+            ramp_support: support * ramp,
+            elevation_deg: elevation,
+            chassis_mass: chassis,
+            ramp_mass_per_length: per_length,
+            ..Launcher::default()
+        };
         for model in [ModelKind::Paper, ModelKind::Complete] {
             let eq = Equations::new(model, &l);
             let q = [xi0, xi1, frac * ramp, xi3];

@@ -400,6 +400,7 @@ pub fn mass_and_rhs(
     let mut m = [[0.0; 4]; 4];
     let mut f = [0.0; 4];
     // ∂²T/∂v_i∂v_j and ∂²T/∂v_i∂q_k from hyper-dual evaluations.
+    #[allow(clippy::needless_range_loop)]
     for i in 0..4 {
         for j in 0..4 {
             let vh: [H; 4] = std::array::from_fn(|k| seed(v[k], k == i, k == j));
