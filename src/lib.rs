@@ -11,6 +11,9 @@
 //! - [`launch`]: one launch, hold, release, slide and exit;
 //! - [`criteria`]: the stability criteria and the launch summary.
 
+// Units are written in brackets, [m], [N/m]: they are not links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 pub mod case;
 pub mod criteria;
 pub mod equations;
