@@ -107,7 +107,12 @@ pub const KEYS: &[(&str, &str, &str)] = &[
     (
         "ramp_rotary_inertia",
         "kg m²",
-        "J_r; q4·l10³/(3g) unless given",
+        "J_r; q4·l10³/(3g) unless given (paper model only)",
+    ),
+    (
+        "chassis_pitch_inertia",
+        "kg m²",
+        "J_C; chassis_mass·(l3 + l4)²/12 unless given (complete model only)",
     ),
     ("friction", "–", "μ"),
     ("elevation_deg", "°", "α, in (0°, 90°)"),

@@ -188,6 +188,11 @@ fn bad_parameters_are_refused_by_name() {
         "friction",
         "negative",
     );
+    refused(
+        &["simulate", "--model", "complete", "--set", "chassis_pitch_inertia=-5"],
+        "chassis_pitch_inertia",
+        "positive",
+    );
     refused(&["simulate", "--rtol", "0"], "rtol", "(0, 1)");
 }
 
