@@ -189,7 +189,13 @@ fn bad_parameters_are_refused_by_name() {
         "negative",
     );
     refused(
-        &["simulate", "--model", "complete", "--set", "chassis_pitch_inertia=-5"],
+        &[
+            "simulate",
+            "--model",
+            "complete",
+            "--set",
+            "chassis_pitch_inertia=-5",
+        ],
         "chassis_pitch_inertia",
         "positive",
     );
