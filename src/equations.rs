@@ -77,10 +77,6 @@ impl ModelKind {
             ModelKind::OneDof => "one-dof",
         }
     }
-    /// Whether the launcher's elastic coordinates ξ0, ξ1, ξ3 move.
-    pub fn is_elastic(self) -> bool {
-        !matches!(self, ModelKind::OneDof)
-    }
 }
 
 /// A model's equations with their per-launch values prepared.
@@ -194,15 +190,6 @@ impl Equations {
                 (o[0], o[1])
             }
             Equations::OneDof(_) => (0.0, 0.0),
-        }
-    }
-
-    /// The stamp of the generated code in use.
-    pub fn stamp(&self) -> &'static str {
-        match self {
-            Equations::Paper(_) => paper::STAMP,
-            Equations::Complete(_) => complete::STAMP,
-            Equations::OneDof(_) => one_dof::STAMP,
         }
     }
 }

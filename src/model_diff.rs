@@ -4,6 +4,8 @@
 
 use std::fmt::Write as _;
 
+use nalgebra::{Matrix4, Vector4};
+
 use crate::equations::{Equations, ModelKind};
 use crate::equilibrium::static_state;
 use crate::error::Error;
@@ -59,6 +61,9 @@ fn index(name: &str, prefix: &str) -> Option<Vec<usize>> {
     )
 }
 
+/// M, f, Q and (T, V) of a model at one state.
+type Numbers = (Matrix4<f64>, Vector4<f64>, Vector4<f64>, (f64, f64));
+
 /// A readable report of the terms that differ between two models.
 pub fn diff(a: ModelKind, b: ModelKind, expressions: bool) -> Result<String, Error> {
     let (ta, tb) = (terms(listing(a)), terms(listing(b)));
@@ -69,13 +74,16 @@ pub fn diff(a: ModelKind, b: ModelKind, expressions: bool) -> Result<String, Err
     q[2] = 3.0;
     let dq = [0.01, -0.005, 40.0, 0.05];
     let u = [Thrust::paper_fit(3)?.at(0.1), 1.0];
-    let value = |e: &Equations, name: &str| -> Option<f64> {
+    // Every number of a model at that state, evaluated once.
+    let numbers = |e: &Equations| -> Numbers {
         let (m, f) = e.dynamics(&q, &dq, &u);
-        let forces = e.generalised_forces(&q, &dq, &u);
-        let (t, v) = e.energies(&q, &dq);
+        (m, f, e.generalised_forces(&q, &dq, &u), e.energies(&q, &dq))
+    };
+    let (na, nb) = (numbers(&ea), numbers(&eb));
+    let value = |(m, f, forces, (t, v)): &Numbers, name: &str| -> Option<f64> {
         match name {
-            "T" => Some(t),
-            "V" => Some(v),
+            "T" => Some(*t),
+            "V" => Some(*v),
             n if n.starts_with("M[") => index(n, "M").map(|i| m[(i[0], i[1])]),
             n if n.starts_with("f[") => index(n, "f").map(|i| f[i[0]]),
             n if n.starts_with("Q[") => index(n, "Q").map(|i| forces[i[0]]),
@@ -100,7 +108,7 @@ pub fn diff(a: ModelKind, b: ModelKind, expressions: bool) -> Result<String, Err
             Some((_, other)) if other == expr => same.push(name.clone()),
             Some((_, other)) => {
                 changed += 1;
-                match (value(&ea, name), value(&eb, name)) {
+                match (value(&na, name), value(&nb, name)) {
                     (Some(x), Some(y)) => {
                         let _ = writeln!(o, "differs  {name:<60} {:>16.6e} → {:>16.6e}", x, y);
                     }

@@ -184,37 +184,10 @@ impl Default for Launcher {
     }
 }
 
-impl Launcher {
-    /// The value of a key (J_r and J_C resolved to their defaults when not given).
-    pub fn get(&self, key: &str) -> Result<f64, Error> {
-        match key {
-            "ramp_rotary_inertia" => Ok(self.ramp_rotary_inertia()),
-            "chassis_pitch_inertia" => Ok(self.chassis_pitch_inertia()),
-            _ => self.clone().slot(key).map(|v| *v),
-        }
-    }
-
-    /// Set a key to a value (not validated: call [`Launcher::validate`] after).
-    pub fn set(&mut self, key: &str, value: f64) -> Result<(), Error> {
-        match key {
-            "ramp_rotary_inertia" => self.ramp_rotary_inertia = Some(value),
-            "chassis_pitch_inertia" => self.chassis_pitch_inertia = Some(value),
-            _ => *self.slot(key)? = value,
-        }
-        Ok(())
-    }
-
-    /// The field of a plain (always given) key.
-    fn slot(&mut self, key: &str) -> Result<&mut f64, Error> {
-        macro_rules! fields {
-            ($($name:ident),*) => {
-                match key {
-                    $(stringify!($name) => Ok(&mut self.$name),)*
-                    _ => Err(unknown_key(key)),
-                }
-            };
-        }
-        fields!(
+/// Calls the macro `$then` with every plain (always given) field of [`Launcher`].
+macro_rules! plain_fields {
+    ($then:ident) => {
+        $then!(
             gravity,
             chassis_mass,
             stabilizer_mass,
@@ -242,6 +215,39 @@ impl Launcher {
             engines,
             allowable_tip_deflection
         )
+    };
+}
+
+impl Launcher {
+    /// The value of a key (J_r and J_C resolved to their defaults when not given).
+    pub fn get(&self, key: &str) -> Result<f64, Error> {
+        macro_rules! read {
+            ($($name:ident),*) => {
+                match key {
+                    "ramp_rotary_inertia" => Ok(self.ramp_rotary_inertia()),
+                    "chassis_pitch_inertia" => Ok(self.chassis_pitch_inertia()),
+                    $(stringify!($name) => Ok(self.$name),)*
+                    _ => Err(unknown_key(key)),
+                }
+            };
+        }
+        plain_fields!(read)
+    }
+
+    /// Set a key to a value (not validated: call [`Launcher::validate`] after).
+    pub fn set(&mut self, key: &str, value: f64) -> Result<(), Error> {
+        macro_rules! write {
+            ($($name:ident),*) => {
+                match key {
+                    "ramp_rotary_inertia" => self.ramp_rotary_inertia = Some(value),
+                    "chassis_pitch_inertia" => self.chassis_pitch_inertia = Some(value),
+                    $(stringify!($name) => self.$name = value,)*
+                    _ => return Err(unknown_key(key)),
+                }
+            };
+        }
+        plain_fields!(write);
+        Ok(())
     }
 
     /// Apply a `KEY=VALUE` override.

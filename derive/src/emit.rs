@@ -314,7 +314,6 @@ pub fn emit_function(model: &Model, f: &Function) -> Result<Emitted, String> {
             c
         },
     };
-    let _ = n_hoisted;
     Ok(Emitted {
         name: f.name.clone(),
         outputs: exported.output_count,
