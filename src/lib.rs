@@ -2,37 +2,26 @@
 //!
 //! The equations of motion are derived symbolically at build time (`derive/`, with symbolica)
 //! and compiled here from the checked-in `generated/` code; this crate never runs symbolica.
+//! The layers, from the inside out:
 //!
-//! - [`parameters`]: the launcher, its TOML file and validation;
-//! - [`thrust`]: the paper's thrust fits and measured tables;
-//! - [`equations`]: the generated M(q) q̈ = f(q, q̇, t) of each model;
-//! - [`equilibrium`]: the static state before ignition;
-//! - [`integrator`]: Dormand–Prince 5(4) with dense output and event location;
-//! - [`launch`]: one launch, hold, release, slide and exit;
-//! - [`criteria`]: the stability criteria and the launch summary.
+//! - [`model`]: the interface every generated model implements, and the registry;
+//! - [`numerics`]: state vectors, the Runge–Kutta integrator, events, linear algebra;
+//! - [`case`]: what to simulate: the user's values resolved for a model, the thrust;
+//! - [`launch`]: one launch with its events, summary and verdicts;
+//! - [`studies`]: sweeps, the paper's studies and report, model comparison;
+//! - [`output`]: text, CSV, JSON and plots (the command line is `src/main.rs`).
 
 // Units are written in brackets, [m], [N/m]: they are not links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod case;
-pub mod criteria;
-pub mod equations;
-pub mod equilibrium;
 pub mod error;
-pub mod integrator;
 pub mod launch;
-pub mod model_diff;
+pub mod model;
+pub mod numerics;
 pub mod output;
-pub mod parameters;
-pub mod plots;
-pub mod report;
-pub mod spd;
 pub mod studies;
-pub mod thrust;
 
-pub use case::Case;
-pub use equations::{Equations, ModelKind};
+pub use case::{Case, Thrust};
 pub use error::Error;
-pub use launch::{simulate, AfterLiftOff, Launch, Settings};
-pub use parameters::Launcher;
-pub use thrust::Thrust;
+pub use launch::{simulate, AfterLiftOff, ContactModel, Launch, Settings};

@@ -1,202 +1,509 @@
-//! Assembles one model's generated Rust module: constants, the `Parameters` struct, the
-//! once-per-launch `Prepared` values, and one function per emitted quantity.
+//! Assembles one model's generated Rust module: its description (`INFO`: coordinates,
+//! parameters with units, defaults and ranges, inputs, outputs), the once-per-launch
+//! `Prepared` values, one function per derived quantity, and the implementation of the
+//! runtime's model interface; and the registry of every model.
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
+use symbolica::atom::Atom;
 
-use crate::emit::{emit_function, Emitted, Function};
+use crate::emit::{emit_functions, Arguments, Emitted, Function};
 use crate::lagrange::Derived;
-use crate::model::Model;
+use crate::listing::text;
+use crate::model::{Bound, DefaultValue, Model};
+
+/// Where the generated code finds the runtime's model interface.
+const RUNTIME: &str = "crate::model";
+
+/// The upper triangle of a symmetric matrix, row by row, with labels.
+fn upper(m: &[Vec<Atom>], label: &dyn Fn(usize, usize) -> String) -> Vec<(String, Atom)> {
+    let mut out = vec![];
+    for (i, row) in m.iter().enumerate() {
+        for (j, e) in row.iter().enumerate().skip(i) {
+            out.push((label(i, j), e.clone()));
+        }
+    }
+    out
+}
+
+fn full(m: &[Vec<Atom>], label: &dyn Fn(usize, usize) -> String) -> Vec<(String, Atom)> {
+    let mut out = vec![];
+    for (i, row) in m.iter().enumerate() {
+        for (j, e) in row.iter().enumerate() {
+            out.push((label(i, j), e.clone()));
+        }
+    }
+    out
+}
 
 /// The functions every model gets, from what was derived.
 pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
     let keys: Vec<&str> = model.coordinates.iter().map(|c| c.key.as_str()).collect();
-    let mut dynamics = vec![];
-    for (i, row) in d.mass.iter().enumerate() {
-        for (j, m) in row.iter().enumerate() {
-            dynamics.push((
-                format!("M[{i}][{j}] (row {}, column {})", keys[i], keys[j]),
-                m.clone(),
-            ));
-        }
-    }
+    let inputs: Vec<&str> = model.inputs.iter().map(|u| u.key.as_str()).collect();
+    let params: Vec<&str> = model.parameters.iter().map(|p| p.key.as_str()).collect();
+    let mut dynamics = upper(&d.mass, &|i, j| {
+        format!("M[{i}][{j}] (row {}, column {})", keys[i], keys[j])
+    });
     for (i, f) in d.rhs.iter().enumerate() {
         dynamics.push((format!("f[{i}] (equation of {})", keys[i]), f.clone()));
     }
-    let mut stiffness = vec![];
-    for (i, row) in d.stiffness.iter().enumerate() {
-        for (j, k) in row.iter().enumerate() {
-            stiffness.push((
-                format!("K[{i}][{j}] = d2V/d{}d{}", keys[i], keys[j]),
-                k.clone(),
-            ));
+    let mut outputs: Vec<(String, Atom)> = d
+        .outputs
+        .iter()
+        .map(|o| (o.term.label.clone(), o.expanded.clone()))
+        .collect();
+    outputs.extend(
+        d.outputs
+            .iter()
+            .zip(&d.output_rates)
+            .map(|(o, r)| (format!("d/dt {}", o.term.label), r.clone())),
+    );
+    let mut jacobians = full(&d.residual_q, &|i, j| format!("dr[{i}]/d{}", keys[j]));
+    jacobians.extend(full(&d.residual_v, &|i, j| format!("dr[{i}]/dd{}", keys[j])));
+    let defaults: Vec<(String, Atom)> = d
+        .defaults
+        .iter()
+        .map(|(i, e, _)| (params[*i].to_string(), e.clone()))
+        .collect();
+    let mut default_jacobian = vec![];
+    for (i, _, row) in &d.defaults {
+        for (k, e) in row.iter().enumerate() {
+            default_jacobian.push((format!("d{}/d{}", params[*i], params[k]), e.clone()));
         }
     }
-    let mut fs = vec![
-        Function {
-            name: "dynamics".into(),
-            doc: "Mass matrix M(q), row-major, then right-hand side f(q, q̇, u), with M q̈ = f.".into(),
-            outputs: dynamics,
-        },
-        Function {
-            name: "energies".into(),
-            doc: "Kinetic energy T and potential energy V.".into(),
-            outputs: vec![("T".into(), d.kinetic.clone()), ("V".into(), d.potential.clone())],
-        },
-        Function {
-            name: "generalised_forces".into(),
-            doc: "Generalised non-conservative forces Q_i.".into(),
-            outputs: d
-                .forces
+    let small_motion = model
+        .coordinates
+        .iter()
+        .map(|c| {
+            let e = c.small_motion.clone().unwrap_or(Atom::num(-1));
+            (format!("|{}| limit (-1: none)", c.key), e)
+        })
+        .collect();
+    let sensitive = |outputs: Vec<(String, Atom)>| if model.sensitivities { outputs } else { vec![] };
+    let f = |name: &str, doc: &str, arguments, outputs| Function {
+        name: name.into(),
+        doc: doc.into(),
+        arguments,
+        outputs,
+    };
+    vec![
+        f(
+            "dynamics",
+            "Mass matrix M(q) (upper triangle, row by row), then right-hand side f(q, q̇, u), with M q̈ = f.",
+            Arguments::State,
+            dynamics,
+        ),
+        f(
+            "energies",
+            "Kinetic energy T, potential energy V and the Rayleigh dissipation function D.",
+            Arguments::State,
+            vec![
+                ("T".into(), d.kinetic.clone()),
+                ("V".into(), d.potential.clone()),
+                ("D".into(), d.dissipation.clone()),
+            ],
+        ),
+        f(
+            "forces",
+            "Generalised forces Q_i of the point forces (dissipation excluded).",
+            Arguments::State,
+            d.forces
                 .iter()
                 .enumerate()
                 .map(|(i, q)| (format!("Q[{i}] (along {})", keys[i]), q.clone()))
                 .collect(),
-        },
-        Function {
-            name: "stiffness".into(),
-            doc: "Hessian of the potential energy, row-major: Newton's matrix for the static equilibrium.".into(),
-            outputs: stiffness,
-        },
-    ];
-    if !d.outputs.is_empty() {
-        fs.push(Function {
-            name: "outputs".into(),
-            doc: "The model's named outputs of the state.".into(),
-            outputs: d
-                .outputs
-                .iter()
-                .map(|o| (o.term.label.clone(), o.expanded.clone()))
-                .collect(),
-        });
+        ),
+        f(
+            "stiffness",
+            "K = d2V/dq dq (upper triangle): Newton's matrix for the static state, and the stiffness of the modes.",
+            Arguments::State,
+            upper(&d.stiffness, &|i, j| format!("K[{i}][{j}] = d2V/d{}d{}", keys[i], keys[j])),
+        ),
+        f(
+            "damping",
+            "C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.",
+            Arguments::State,
+            upper(&d.damping, &|i, j| format!("C[{i}][{j}]", )),
+        ),
+        f(
+            "outputs",
+            "The model's named outputs, then their time derivatives.",
+            Arguments::State,
+            outputs,
+        ),
+        f(
+            "jacobians",
+            "dr/dq then dr/ddq (row-major) of the residual r = f - M a.",
+            Arguments::StateAndAccelerations,
+            sensitive(jacobians),
+        ),
+        f(
+            "input_jacobian",
+            "dr/du (row-major: equation, input) of the residual r = f - M a.",
+            Arguments::StateAndAccelerations,
+            sensitive(full(&d.residual_u, &|i, k| format!("dr[{i}]/d{}", inputs[k]))),
+        ),
+        f(
+            "parameter_jacobian",
+            "dr/dp (row-major: equation, parameter) of the residual r = f - M a.",
+            Arguments::StateAndAccelerations,
+            sensitive(full(&d.residual_p, &|i, k| format!("dr[{i}]/d{}", params[k]))),
+        ),
+        f(
+            "derived_defaults",
+            "The derived defaults, in the order of the derived parameters.",
+            Arguments::Parameters,
+            defaults,
+        ),
+        f(
+            "default_jacobian",
+            "d(derived default)/d(parameter), row by derived parameter.",
+            Arguments::Parameters,
+            default_jacobian,
+        ),
+        f(
+            "small_motion",
+            "The largest |q_i| of the model's small-motion assumptions (-1: no limit).",
+            Arguments::Parameters,
+            small_motion,
+        ),
+    ]
+}
+
+/// Emit every function of a model.
+pub fn emit_all(model: &Model, d: &Derived) -> Result<(Vec<Emitted>, TokenStream), String> {
+    let emission = emit_functions(model, &functions(model, d))?;
+    Ok((emission.functions, emission.prepared))
+}
+
+fn bound(b: &Bound) -> TokenStream {
+    match b {
+        Bound::None => quote!(Bound::None),
+        Bound::Exclusive(x) => {
+            let x = float(*x);
+            quote!(Bound::Exclusive(#x))
+        }
+        Bound::Inclusive(x) => {
+            let x = float(*x);
+            quote!(Bound::Inclusive(#x))
+        }
+        Bound::Key(k) => quote!(Bound::Key(#k)),
     }
-    fs
+}
+
+fn float(x: f64) -> TokenStream {
+    let lit = Literal::f64_unsuffixed(x.abs());
+    if x < 0.0 {
+        quote!(-#lit)
+    } else {
+        quote!(#lit)
+    }
+}
+
+/// The `INFO` description of a model.
+fn info(model: &Model, listing_file: &str) -> TokenStream {
+    let coords = model.coordinates.iter().map(|c| {
+        let (key, description, unit) = (&c.key, &c.description, &c.unit);
+        quote!(CoordinateInfo { key: #key, description: #description, unit: #unit })
+    });
+    let params = model.parameters.iter().map(|p| {
+        let (key, symbol, description, unit) = (
+            &p.key,
+            p.symbol.get_stripped_name(),
+            &p.description,
+            &p.unit,
+        );
+        let default = match &p.default {
+            DefaultValue::Value(v) => {
+                let v = float(*v);
+                quote!(Default::Value(#v))
+            }
+            DefaultValue::Derived(e) => {
+                let t = text(e);
+                quote!(Default::Derived(#t))
+            }
+        };
+        let assumed = p.assumed;
+        let (min, max) = (bound(&p.min), bound(&p.max));
+        quote!(ParameterInfo {
+            key: #key, symbol: #symbol, description: #description, unit: #unit,
+            default: #default, assumed: #assumed, min: #min, max: #max,
+        })
+    });
+    let inputs = model.inputs.iter().map(|u| {
+        let (key, description) = (&u.key, &u.description);
+        let default = float(u.default);
+        quote!(InputInfo { key: #key, description: #description, default: #default })
+    });
+    let outputs = model.outputs.iter().map(|o| {
+        let (key, description, unit) = (&o.term.label, &o.term.description, &o.unit);
+        quote!(OutputInfo { key: #key, description: #description, unit: #unit })
+    });
+    let (name, family, title, source) = (&model.name, &model.family, &model.title, &model.source_file);
+    let variant = Literal::usize_unsuffixed(model.variant);
+    let sensitivities = model.sensitivities;
+    quote! {
+        /// What this model is: its coordinates, parameters, inputs and outputs.
+        pub static INFO: ModelInfo = ModelInfo {
+            name: #name,
+            family: #family,
+            variant: #variant,
+            title: #title,
+            source: #source,
+            coordinates: &[#(#coords),*],
+            parameters: &[#(#params),*],
+            inputs: &[#(#inputs),*],
+            outputs: &[#(#outputs),*],
+            sensitivities: #sensitivities,
+            listing: include_str!(#listing_file),
+        };
+    }
 }
 
 /// The generated module's source text, formatted, with its header.
 pub fn module(
     model: &Model,
     emitted: &[Emitted],
-    stamp: &str,
+    prepared: &TokenStream,
     command: &str,
 ) -> Result<String, String> {
-    let n = Literal::usize_unsuffixed(model.coordinates.len());
-    let nu = Literal::usize_unsuffixed(model.inputs.len());
-    let np = Literal::usize_unsuffixed(model.parameters.len());
-    let coords = model.coordinates.iter().map(|c| c.key.as_str());
-    let inputs = model.inputs.iter().map(|u| u.key.as_str());
-    let keys = model.parameters.iter().map(|p| p.key.as_str());
-    let fields: Vec<_> = model
+    let n = model.coordinates.len();
+    let (n_lit, nu, np, no) = (
+        Literal::usize_unsuffixed(n),
+        Literal::usize_unsuffixed(model.inputs.len()),
+        Literal::usize_unsuffixed(model.parameters.len()),
+        Literal::usize_unsuffixed(model.outputs.len()),
+    );
+    let derived: Vec<usize> = model
         .parameters
         .iter()
-        .map(|p| format_ident!("{}", p.key))
+        .enumerate()
+        .filter(|(_, p)| matches!(p.default, DefaultValue::Derived(_)))
+        .map(|(i, _)| i)
         .collect();
-    let field_docs = model.parameters.iter().map(|p| {
-        format!(
-            "{} (symbol `{}`).",
-            p.description,
-            p.symbol.get_stripped_name()
-        )
-    });
-    let outputs: Vec<String> = model.outputs.iter().map(|o| o.label.clone()).collect();
-    let n_outputs = Literal::usize_unsuffixed(outputs.len());
-
-    let prepared_fields = emitted.iter().map(|e| {
-        let name = format_ident!("{}", e.name);
-        let k = Literal::usize_unsuffixed(e.hoisted);
-        quote!(#name: [f64; #k],)
-    });
-    let prepares = emitted.iter().map(|e| &e.prepare);
+    let n_derived = Literal::usize_unsuffixed(derived.len());
+    let derived_lits = derived.iter().map(|&i| Literal::usize_unsuffixed(i));
+    let info = info(model, &format!("{}.txt", model.name));
+    let runtime: TokenStream = RUNTIME.parse().map_err(|e| format!("{e:?}"))?;
     let functions = emitted.iter().map(|e| &e.function);
-    let outputs_fn: TokenStream = if model.outputs.is_empty() {
-        quote! {
-            /// This model has no named outputs.
-            #[inline]
-            pub fn outputs(_pre: &Prepared, _q: &[f64; N], _dq: &[f64; N], _u: &[f64; NU]) -> [f64; 0] {
-                []
-            }
-        }
-    } else {
-        quote!()
-    };
     let title = format!(" {}", model.title);
     let from = format!(
         " Generated from `{}` by `{command}`; do not edit: edit the model and regenerate.",
         model.source_file
     );
+    // Index tables of the symmetric upper triangles, for the interface.
+    let tri: Vec<(usize, usize)> = (0..n).flat_map(|i| (i..n).map(move |j| (i, j))).collect();
+    let tri_len = tri.len();
+    let sym = |var: TokenStream| {
+        let rows = (0..n).map(|i| {
+            let cols = (0..n).map(|j| {
+                let (a, b) = if i <= j { (i, j) } else { (j, i) };
+                let k = tri.iter().position(|&p| p == (a, b)).unwrap_or(0);
+                let k = Literal::usize_unsuffixed(k);
+                quote!(#var[#k])
+            });
+            quote!([#(#cols),*])
+        });
+        quote!([#(#rows),*])
+    };
+    let m_of_o = sym(quote!(o));
+    let f_of_o = (0..n).map(|i| {
+        let k = Literal::usize_unsuffixed(tri_len + i);
+        quote!(o[#k])
+    });
+    let rows_of = |offset: usize| {
+        let rows = (0..n).map(move |i| {
+            let cols = (0..n).map(move |j| {
+                let k = Literal::usize_unsuffixed(offset + i * n + j);
+                quote!(o[#k])
+            });
+            quote!([#(#cols),*])
+        });
+        quote!([#(#rows),*])
+    };
+    let (jq, jv) = (rows_of(0), rows_of(n * n));
+    let sensitivity_methods = if model.sensitivities {
+        quote! {
+            #[inline(always)]
+            fn jacobians<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N]) -> ([[T; N]; N], [[T; N]; N]) {
+                let o = jacobians(pre, q, v, inputs(u), a);
+                (#jq, #jv)
+            }
+
+            #[inline(always)]
+            fn input_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+                let o = input_jacobian(pre, q, v, inputs(u), a);
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            #[inline(always)]
+            fn parameter_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], a: &[T; N], out: &mut [T]) {
+                let o = parameter_jacobian(pre, q, v, inputs(u), a);
+                out[..o.len()].copy_from_slice(&o);
+            }
+        }
+    } else {
+        let why = format!("{}: no sensitivities are derived (INFO.sensitivities is false)", model.name);
+        quote! {
+            fn jacobians<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N]) -> ([[T; N]; N], [[T; N]; N]) {
+                unreachable!(#why)
+            }
+            fn input_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N], _: &mut [T]) {
+                unreachable!(#why)
+            }
+            fn parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N], _: &mut [T]) {
+                unreachable!(#why)
+            }
+        }
+    };
     let tokens = quote! {
         #![doc = #title]
         #![doc = ""]
         #![doc = #from]
-        #![allow(clippy::all, clippy::pedantic, unused_parens, unused_mut, unused_assignments)]
+        #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 
-        /// The stamp of the derivation sources this file was generated from.
-        pub const STAMP: &str = #stamp;
+        use #runtime::{Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo, Real, MAX_INPUTS};
+
         /// Number of generalised coordinates.
-        pub const N: usize = #n;
+        pub const N: usize = #n_lit;
         /// Number of time-varying inputs.
         pub const NU: usize = #nu;
         /// Number of parameters.
         pub const NP: usize = #np;
-        /// Generalised coordinates, in order.
-        pub const COORDINATES: [&str; N] = [#(#coords),*];
-        /// Inputs `u`, in order.
-        pub const INPUTS: [&str; NU] = [#(#inputs),*];
-        /// Parameter keys, in the order of `Parameters::to_array`.
-        pub const PARAMETERS: [&str; NP] = [#(#keys),*];
-        /// Names of the values returned by `outputs`.
-        pub const OUTPUTS: [&str; #n_outputs] = [#(#outputs),*];
+        /// Number of named outputs.
+        pub const NO: usize = #no;
 
-        /// The parameters of the model, SI units.
-        #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct Parameters {
-            #(#[doc = #field_docs] pub #fields: f64,)*
-        }
+        #info
 
-        impl Parameters {
-            /// The parameters in the order of `PARAMETERS`.
-            pub fn to_array(&self) -> [f64; NP] {
-                [#(self.#fields),*]
-            }
-        }
-
-        /// Everything that depends on the parameters only, computed once per launch.
-        #[derive(Clone, Debug)]
-        pub struct Prepared {
-            /// The parameters in the order of `PARAMETERS`.
-            pub p: [f64; NP],
-            #(#prepared_fields)*
-        }
-
-        impl Prepared {
-            /// Evaluate the parameter-only subexpressions of every function.
-            pub fn new(parameters: &Parameters) -> Self {
-                let p = parameters.to_array();
-                Prepared {
-                    #(#prepares)*
-                    p,
-                }
-            }
-        }
+        #prepared
 
         #(#functions)*
-        #outputs_fn
+
+        /// The model, as the runtime sees it.
+        #[derive(Clone, Copy, Debug, Default)]
+        pub struct Equations;
+
+        impl #runtime::Model<#n_lit> for Equations {
+            const INFO: &'static ModelInfo = &INFO;
+            type Prepared<T: Real> = Prepared<T>;
+
+            fn prepare<T: Real>(p: &[T]) -> Prepared<T> {
+                Prepared::new(p)
+            }
+
+            #[inline(always)]
+            fn dynamics<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> ([[T; N]; N], [T; N]) {
+                let o = dynamics(pre, q, v, inputs(u));
+                (#m_of_o, [#(#f_of_o),*])
+            }
+
+            #[inline(always)]
+            fn energies<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [T; 3] {
+                energies(pre, q, v, inputs(u))
+            }
+
+            #[inline(always)]
+            fn forces<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [T; N] {
+                forces(pre, q, v, inputs(u))
+            }
+
+            fn stiffness<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [[T; N]; N] {
+                let o = stiffness(pre, q, v, inputs(u));
+                #m_of_o
+            }
+
+            fn damping<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [[T; N]; N] {
+                let o = damping(pre, q, v, inputs(u));
+                #m_of_o
+            }
+
+            #[inline(always)]
+            fn outputs<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = outputs(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            #sensitivity_methods
+
+            fn derived_defaults(p: &mut [f64], given: &[bool]) {
+                const DERIVED: [usize; #n_derived] = [#(#derived_lits),*];
+                let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+                let values = derived_defaults(all);
+                for (k, &i) in DERIVED.iter().enumerate() {
+                    if !given[i] {
+                        p[i] = values[k];
+                    }
+                }
+            }
+
+            fn default_jacobian(p: &[f64], out: &mut [f64]) {
+                let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+                let o = default_jacobian(all);
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn small_motion(p: &[f64], out: &mut [f64]) {
+                let all: &[f64; NP] = (&p[..NP]).try_into().expect("NP parameters");
+                let o = small_motion(all);
+                out[..o.len()].copy_from_slice(&o);
+            }
+        }
+
+        /// The model's inputs among the runtime's input slots.
+        #[inline(always)]
+        fn inputs<T>(u: &[T; MAX_INPUTS]) -> &[T; NU] {
+            u[..NU].try_into().expect("NU <= MAX_INPUTS")
+        }
     };
     let file: syn::File = syn::parse2(tokens.clone()).map_err(|e| {
-        let _ = std::fs::write("/tmp/bad_tokens.rs", tokens.to_string());
+        let _ = std::fs::write(std::env::temp_dir().join("bad_tokens.rs"), tokens.to_string());
         format!("emitted code does not parse: {e}")
     })?;
     let body = prettyplease::unparse(&file);
     Ok(format!(
-        "// @generated by `{command}` from {}. Do not edit.\n// stamp: {stamp}\n\n{body}",
+        "// @generated by `{command}` from {}. Do not edit.\n\n{body}",
         model.source_file
     ))
 }
 
-/// Emit every function of a model.
-pub fn emit_all(model: &Model, d: &Derived) -> Result<Vec<Emitted>, String> {
-    functions(model, d)
-        .iter()
-        .map(|f| emit_function(model, f))
-        .collect()
+/// The registry of every generated model: `generated/mod.rs`.
+pub fn registry(models: &[(String, usize)], command: &str) -> Result<String, String> {
+    let runtime: TokenStream = RUNTIME.parse().map_err(|e| format!("{e:?}"))?;
+    let mods = models.iter().map(|(name, _)| {
+        let m = format_ident!("{name}");
+        let doc = format!("The `{name}` model.");
+        quote!(#[doc = #doc] #[rustfmt::skip] pub mod #m;)
+    });
+    let infos = models.iter().map(|(name, _)| {
+        let m = format_ident!("{name}");
+        quote!(&#m::INFO)
+    });
+    let arms = models.iter().map(|(name, n)| {
+        let m = format_ident!("{name}");
+        let n = Literal::usize_unsuffixed(*n);
+        quote!(#name => Some(visitor.visit::<#n, #m::Equations>()),)
+    });
+    let tokens = quote! {
+        #![doc = " Every generated model, by name."]
+        #![allow(clippy::all)]
+
+        #(#mods)*
+
+        /// The description of every model, in the order of `derive/src/models/mod.rs`.
+        pub static MODELS: &[&#runtime::ModelInfo] = &[#(#infos),*];
+
+        /// Run `visitor` with the model called `name`, if there is one.
+        pub fn visit<V: #runtime::Visitor>(name: &str, visitor: V) -> Option<V::Output> {
+            match name {
+                #(#arms)*
+                _ => None,
+            }
+        }
+    };
+    let file: syn::File =
+        syn::parse2(tokens).map_err(|e| format!("emitted registry does not parse: {e}"))?;
+    Ok(format!(
+        "// @generated by `{command}`. Do not edit.\n\n{}",
+        prettyplease::unparse(&file)
+    ))
 }

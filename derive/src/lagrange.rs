@@ -1,15 +1,22 @@
-//! Lagrange's equations of the second kind, symbolically (paper (1)):
+//! Lagrange's equations of the second kind with a Rayleigh dissipation function,
+//! symbolically (paper (1)):
 //!
-//!   d/dt ∂T/∂q̇_i − ∂T/∂q_i + ∂V/∂q_i = Q_i,
+//!   d/dt ∂T/∂q̇_i − ∂T/∂q_i + ∂V/∂q_i + ∂D/∂q̇_i = Q_i,
 //!
-//! written as M(q) q̈ = f(q, q̇, t) with M_ij = ∂²T/∂q̇_i∂q̇_j and
-//! f_i = Q_i + ∂T/∂q_i − ∂V/∂q_i − Σ_k ∂²T/∂q̇_i∂q_k · q̇_k.
+//! written as M(q) q̈ = f(q, q̇, u) with M_ij = ∂²T/∂q̇_i∂q̇_j and
+//! f_i = Q_i − ∂D/∂q̇_i + ∂T/∂q_i − ∂V/∂q_i − Σ_k ∂²T/∂q̇_i∂q_k · q̇_k.
 //! Coordinates and velocities are independent symbols; d/dt is the chain rule.
+//!
+//! Beside M and f it derives what linearisation and sensitivities need: the stiffness
+//! K = ∂²V/∂q², the damping C = ∂²D/∂q̇², and the Jacobians of the residual
+//! r = f − M a (a the accelerations, independent symbols) with respect to q, q̇, the inputs
+//! and every parameter.
 
-use symbolica::atom::{Atom, AtomCore};
-use symbolica::parse;
+use symbolica::atom::{Atom, AtomCore, Symbol};
+use symbolica::{parse, symbol};
 
-use crate::model::{Model, Term};
+use crate::emit::expand_shorthands;
+use crate::model::{DefaultValue, Model, Term};
 
 /// A term of the model after expansion, beside its statement.
 pub struct DerivedTerm {
@@ -42,20 +49,43 @@ pub struct Derived {
     pub kinetic_terms: Vec<DerivedTerm>,
     /// The potential energy terms, expanded.
     pub potential_terms: Vec<DerivedTerm>,
+    /// The dissipation terms, expanded.
+    pub dissipation_terms: Vec<DerivedTerm>,
     /// T.
     pub kinetic: Atom,
     /// V.
     pub potential: Atom,
-    /// Q_i, the generalised non-conservative forces.
+    /// D, the Rayleigh dissipation function.
+    pub dissipation: Atom,
+    /// Q_i, the generalised forces of the point forces.
     pub forces: Vec<Atom>,
     /// M_ij.
     pub mass: Vec<Vec<Atom>>,
     /// f_i.
     pub rhs: Vec<Atom>,
-    /// K_ij = ∂²V/∂q_i∂q_j, for Newton's method on the static equilibrium.
+    /// K_ij = ∂²V/∂q_i∂q_j.
     pub stiffness: Vec<Vec<Atom>>,
+    /// C_ij = ∂²D/∂q̇_i∂q̇_j.
+    pub damping: Vec<Vec<Atom>>,
     /// The model's named outputs, simplified.
     pub outputs: Vec<DerivedTerm>,
+    /// Their time derivatives.
+    pub output_rates: Vec<Atom>,
+    /// The acceleration symbols a_j of the residual r = f − M a.
+    pub accelerations: Vec<Symbol>,
+    /// ∂r_i/∂q_j, row-major.
+    pub residual_q: Vec<Vec<Atom>>,
+    /// ∂r_i/∂q̇_j.
+    pub residual_v: Vec<Vec<Atom>>,
+    /// ∂r_i/∂u_k for every input.
+    pub residual_u: Vec<Vec<Atom>>,
+    /// The residual r = f − M a.
+    pub residual: Vec<Atom>,
+    /// ∂r_i/∂p_k for every parameter (shorthands expanded), through the coefficients of the
+    /// state monomials (`emit::parameter_derivatives`).
+    pub residual_p: Vec<Vec<Atom>>,
+    /// The derived defaults: (parameter index, expression, ∂/∂p_k for every parameter).
+    pub defaults: Vec<(usize, Atom, Vec<Atom>)>,
     /// Claims of coincidence, decided.
     pub coincidences: Vec<CoincidenceResult>,
 }
@@ -69,8 +99,21 @@ pub fn simplify(e: &Atom) -> Atom {
         .expand()
 }
 
+fn grid(rows: usize, cols: usize, mut f: impl FnMut(usize, usize) -> Atom) -> Vec<Vec<Atom>> {
+    (0..rows)
+        .map(|i| (0..cols).map(|j| f(i, j)).collect())
+        .collect()
+}
+
 /// Apply Lagrange's equations to a model.
-pub fn derive(model: &Model) -> Derived {
+pub fn derive(model: &Model) -> Result<Derived, String> {
+    let clock = std::time::Instant::now();
+    let verbose = std::env::var_os("LAUNCHER_DERIVE_VERBOSE").is_some();
+    let lap = |what: &str| {
+        if verbose {
+            eprintln!("  {:>8.2} s  {what}", clock.elapsed().as_secs_f64());
+        }
+    };
     let expand_terms = |terms: &[Term]| -> Vec<DerivedTerm> {
         terms
             .iter()
@@ -82,22 +125,33 @@ pub fn derive(model: &Model) -> Derived {
     };
     let kinetic_terms = expand_terms(&model.kinetic);
     let potential_terms = expand_terms(&model.potential);
+    let dissipation_terms = expand_terms(&model.dissipation);
     let sum = |terms: &[DerivedTerm]| {
         simplify(&terms.iter().fold(Atom::num(0), |acc, t| acc + &t.expanded))
     };
     let kinetic = sum(&kinetic_terms);
     let potential = sum(&potential_terms);
+    let dissipation = sum(&dissipation_terms);
+    lap("energies");
 
     let coords = &model.coordinates;
-    let forces: Vec<Atom> = coords
-        .iter()
-        .map(|c| {
+    let n = coords.len();
+    let partial = |e: &Atom, i: usize| model.partial(e, coords[i].q);
+    // Grids of partial derivatives, the first refusal reported.
+    let try_grid = |rows: usize, cols: usize, f: &dyn Fn(usize, usize) -> Result<Atom, String>| {
+        (0..rows)
+            .map(|i| (0..cols).map(|j| f(i, j)).collect::<Result<Vec<_>, _>>())
+            .collect::<Result<Vec<_>, String>>()
+    };
+    let forces: Vec<Atom> = (0..n)
+        .map(|i| {
             let q = model.forces.iter().fold(Atom::num(0), |acc, f| {
-                let work = f.force.dot(&f.point.derivative(c.q));
-                let work = match &f.material {
-                    Some((s, at)) => work.replace(Atom::var(*s)).with(at.clone()),
-                    None => work,
-                };
+                let dx = partial(&f.point.x, i).expect("positions hold no bare step");
+                let dz = partial(&f.point.z, i).expect("positions hold no bare step");
+                let work = &f.force.x * dx + &f.force.z * dz;
+                let work = f.material.iter().fold(work, |w, (s, at)| {
+                    w.replace(Atom::var(*s)).with(at.clone())
+                });
                 acc + work
             });
             simplify(&q)
@@ -105,40 +159,92 @@ pub fn derive(model: &Model) -> Derived {
         .collect();
 
     let momenta: Vec<Atom> = coords.iter().map(|c| kinetic.derivative(c.v)).collect();
-    let mass: Vec<Vec<Atom>> = momenta
-        .iter()
-        .map(|p| {
-            coords
-                .iter()
-                .map(|c| simplify(&p.derivative(c.v)))
-                .collect()
+    let mass = grid(n, n, |i, j| simplify(&momenta[i].derivative(coords[j].v)));
+    let rhs: Vec<Atom> = (0..n)
+        .map(|i| {
+            let mut convective = Atom::num(0);
+            for k in 0..n {
+                convective += partial(&momenta[i], k)? * Atom::var(coords[k].v);
+            }
+            Ok(simplify(
+                &(&forces[i] - dissipation.derivative(coords[i].v) + partial(&kinetic, i)?
+                    - partial(&potential, i)?
+                    - convective),
+            ))
         })
-        .collect();
-    let rhs: Vec<Atom> = coords
+        .collect::<Result<_, String>>()?;
+    lap("M and f");
+    let gradient: Vec<Atom> = (0..n)
+        .map(|i| partial(&potential, i))
+        .collect::<Result<_, _>>()?;
+    let stiffness = try_grid(n, n, &|i, j| Ok(simplify(&partial(&gradient[i], j)?)))?;
+    let damping = grid(n, n, |i, j| {
+        simplify(&dissipation.derivative(coords[i].v).derivative(coords[j].v))
+    });
+
+    lap("K and C");
+    let outputs = model
+        .outputs
         .iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let convective = coords.iter().fold(Atom::num(0), |acc, k| {
-                acc + momenta[i].derivative(k.q) * Atom::var(k.v)
-            });
-            simplify(
-                &(&forces[i] + kinetic.derivative(c.q) - potential.derivative(c.q) - convective),
-            )
+        .map(|o| DerivedTerm {
+            term: o.term.clone(),
+            expanded: simplify(&o.term.expr),
         })
-        .collect();
-    let stiffness: Vec<Vec<Atom>> = coords
+        .collect::<Vec<_>>();
+    lap("outputs expanded");
+    let output_rates = outputs
         .iter()
-        .map(|a| {
-            let grad = potential.derivative(a.q);
-            coords
-                .iter()
-                .map(|b| simplify(&grad.derivative(b.q)))
-                .collect()
+        .map(|o| {
+            let r = simplify(&model.rate(&o.expanded));
+            lap(&o.term.label);
+            r
         })
         .collect();
 
-    let outputs = expand_terms(&model.outputs);
-    let coincidences = model
+    // The residual r = f − M a and its Jacobians.
+    let accelerations: Vec<Symbol> = (0..n).map(|j| symbol!(&format!("a{j}"))).collect();
+    let residual: Vec<Atom> = (0..n)
+        .map(|i| {
+            (0..n).fold(rhs[i].clone(), |acc, j| {
+                acc - &mass[i][j] * Atom::var(accelerations[j])
+            })
+        })
+        .collect();
+    lap("outputs");
+    // The Jacobians, where the model asks for sensitivities.
+    let rows = if model.sensitivities { n } else { 0 };
+    let residual_q = try_grid(rows, n, &|i, j| Ok(simplify(&partial(&residual[i], j)?)))?;
+    let residual_v = grid(rows, n, |i, j| simplify(&residual[i].derivative(coords[j].v)));
+    lap("dr/dq, dr/dv");
+    let residual_u = grid(rows, model.inputs.len(), |i, k| {
+        simplify(&residual[i].derivative(model.inputs[k].symbol))
+    });
+    let residual_p = residual
+        .iter()
+        .take(rows)
+        .map(|r| crate::emit::parameter_derivatives(model, r))
+        .collect::<Result<Vec<_>, _>>()?;
+    lap("dr/dp");
+    let defaults = model
+        .parameters
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| match &p.default {
+            DefaultValue::Derived(e) => Some((i, e.clone())),
+            DefaultValue::Value(_) => None,
+        })
+        .map(|(i, e)| {
+            let e = simplify(&expand_shorthands(model, &e));
+            let d = model
+                .parameters
+                .iter()
+                .map(|p| simplify(&e.derivative(p.symbol)))
+                .collect();
+            (i, e, d)
+        })
+        .collect();
+
+    let mut coincidences: Vec<CoincidenceResult> = model
         .coincidences
         .iter()
         .map(|c| CoincidenceResult {
@@ -148,17 +254,47 @@ pub fn derive(model: &Model) -> Derived {
             difference: simplify(&(&c.first.1 - &c.second.1)).together(),
         })
         .collect();
+    // Each auxiliary function's stated derivative against the derivative of its definition.
+    let definitions = |e: &Atom| {
+        model.auxiliaries.iter().fold(e.clone(), |acc, a| {
+            acc.replace(Atom::var(a.symbol)).with(a.definition.clone())
+        })
+    };
+    for a in &model.auxiliaries {
+        let Some(derivative) = &a.derivative else {
+            continue;
+        };
+        let computed = model.partial(&a.definition, a.coordinate)?;
+        let stated = definitions(derivative);
+        let difference = model.simplify_steps(&simplify(&(computed - stated))).together();
+        coincidences.push(CoincidenceResult {
+            label: format!("d/d{} {}", a.coordinate.get_stripped_name(), a.symbol.get_stripped_name()),
+            conditions: ("stated derivative".into(), "derivative of the definition".into()),
+            difference,
+        });
+    }
 
-    Derived {
+    Ok(Derived {
         kinetic_terms,
         potential_terms,
+        dissipation_terms,
         kinetic,
         potential,
+        dissipation,
         forces,
         mass,
         rhs,
         stiffness,
+        damping,
         outputs,
+        output_rates,
+        accelerations,
+        residual,
+        residual_q,
+        residual_v,
+        residual_u,
+        residual_p,
+        defaults,
         coincidences,
-    }
+    })
 }

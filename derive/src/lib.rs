@@ -21,20 +21,24 @@ pub const REGENERATE: &str = "cargo run -p launcher-derive -- write";
 
 /// The files generated for one model, by file name, with the derivation's diagnostics.
 pub struct Generated {
+    /// The model's name.
+    pub name: String,
+    /// Its number of coordinates.
+    pub coordinates: usize,
     /// (file name in `generated/`, content).
     pub files: Vec<(String, String)>,
     /// The optimised instruction lists (snapshot layer 2).
     pub instructions: String,
     /// The plain-text listing (snapshot layer 1).
     pub listing: String,
-    /// Operation counts per emitted function: (name, tree, optimised, per call, per launch).
+    /// Operation counts per emitted function.
     pub costs: Vec<(String, emit::Cost)>,
     /// Whether every claimed coincidence holds.
     pub coincidences: Vec<(String, bool)>,
-    /// Operation counts of the right-hand side f alone (without M), for the record.
-    pub rhs_cost: emit::Cost,
-    /// Wall time of stating, deriving, emitting and listing the model [s].
-    pub seconds: f64,
+    /// Wall time of stating the model and deriving its terms [s].
+    pub derive_seconds: f64,
+    /// Wall time of emitting and listing it [s].
+    pub emit_seconds: f64,
 }
 
 /// The workspace root (the parent of this crate).
@@ -46,9 +50,10 @@ pub fn workspace_root() -> PathBuf {
 }
 
 /// Derive, emit and list one model.
-pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> {
+pub fn generate(statement: models::Statement) -> Result<Generated, String> {
     let start = std::time::Instant::now();
-    let derived = lagrange::derive(model);
+    let model = statement()?;
+    let derived = lagrange::derive(&model).map_err(|e| format!("{}: {e}", model.name))?;
     for c in &derived.coincidences {
         if !c.coincides() {
             // Both regimes would have to be emitted with a runtime switch; no model needs it yet.
@@ -61,30 +66,27 @@ pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> 
             ));
         }
     }
-    let emitted = codegen::emit_all(model, &derived)?;
+    let derive_seconds = start.elapsed().as_secs_f64();
+    if std::env::var_os("LAUNCHER_DERIVE_VERBOSE").is_some() {
+        eprintln!("{}: derived in {derive_seconds:.2} s", model.name);
+    }
+    let (emitted, prepared) = codegen::emit_all(&model, &derived)?;
     let header = format!(
-        "{}\nGenerated from {} by `{REGENERATE}`; stamp {stamp}. Do not edit.",
+        "{}\nGenerated from {} by `{REGENERATE}`. Do not edit.",
         model.title, model.source_file
     );
-    let listing = listing::text_listing(model, &derived, &emitted, &header);
-    let latex = listing::latex_listing(model, &derived, &emitted, &header);
-    let code = codegen::module(model, &emitted, stamp, REGENERATE)?;
-    let seconds = start.elapsed().as_secs_f64();
-    let rhs_alone = emit::Function {
-        name: "rhs".into(),
-        doc: String::new(),
-        outputs: derived
-            .rhs
-            .iter()
-            .map(|f| (String::new(), f.clone()))
-            .collect(),
-    };
-    let rhs_cost = emit::emit_function(model, &rhs_alone)?.cost;
+    let listing = listing::text_listing(&model, &derived, &emitted, &header);
+    let latex = listing::latex_listing(&model, &derived, &emitted, &header);
+    let derivatives = listing::derivatives_listing(&model, &derived, &header);
+    let code = codegen::module(&model, &emitted, &prepared, REGENERATE)?;
+    let name = model.name.clone();
     Ok(Generated {
+        coordinates: model.coordinates.len(),
         files: vec![
-            (format!("{}.rs", model.name), code),
-            (format!("{}.txt", model.name), listing.clone()),
-            (format!("{}.tex", model.name), latex),
+            (format!("{name}.rs"), code),
+            (format!("{name}.txt"), listing.clone()),
+            (format!("{name}.tex"), latex),
+            (format!("{name}.derivatives.txt"), derivatives),
         ],
         instructions: listing::instructions(&emitted),
         listing,
@@ -97,18 +99,43 @@ pub fn generate(model: &model::Model, stamp: &str) -> Result<Generated, String> 
             .iter()
             .map(|c| (c.label.clone(), c.coincides()))
             .collect(),
-        rhs_cost,
-        seconds,
+        derive_seconds,
+        emit_seconds: start.elapsed().as_secs_f64() - derive_seconds,
+        name,
     })
 }
 
+/// Every generated file: each model's, the registry `mod.rs` and the `STAMP` of the sources.
+pub struct Output {
+    /// Each model's files and diagnostics.
+    pub models: Vec<Generated>,
+    /// (file name, content) of the registry and the stamp.
+    pub shared: Vec<(String, String)>,
+}
+
+impl Output {
+    /// Every (file name, content) pair.
+    pub fn files(&self) -> impl Iterator<Item = &(String, String)> {
+        self.models.iter().flat_map(|g| &g.files).chain(&self.shared)
+    }
+}
+
 /// Generate every model with the current sources' stamp.
-pub fn generate_all() -> Result<Vec<(String, Generated)>, String> {
-    let stamp = stamp::stamp(&workspace_root());
-    models::all()
+pub fn generate_all() -> Result<Output, String> {
+    let models = models::all()
         .into_iter()
-        .map(|(name, build)| Ok((name.to_string(), generate(&build()?, &stamp)?)))
-        .collect()
+        .map(generate)
+        .collect::<Result<Vec<_>, _>>()?;
+    let names: Vec<(String, usize)> = models
+        .iter()
+        .map(|g| (g.name.clone(), g.coordinates))
+        .collect();
+    let stamp = stamp::stamp(&workspace_root());
+    let shared = vec![
+        ("mod.rs".to_string(), codegen::registry(&names, REGENERATE)?),
+        (stamp::STAMP_FILE.to_string(), format!("{stamp}\n")),
+    ];
+    Ok(Output { models, shared })
 }
 
 static SYMBOLICA: Mutex<()> = Mutex::new(());

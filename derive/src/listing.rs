@@ -72,6 +72,27 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
     for u in &model.inputs {
         push((s.item)(&u.key, &u.description));
     }
+    if !model.plus_variables.is_empty() || !model.auxiliaries.is_empty() {
+        push((s.heading)("Positive parts and auxiliary functions of the coordinates"));
+        for p in &model.plus_variables {
+            let (u, q) = (p.symbol.get_stripped_name(), p.coordinate.get_stripped_name());
+            push((s.item)(
+                u,
+                &format!("max(0, {q} - {}); its step [{q} > {}] is {}", text(&p.offset), text(&p.offset), p.step.get_stripped_name()),
+            ));
+        }
+        for a in &model.auxiliaries {
+            push((s.item)(
+                &format!("{} (of {})", a.symbol.get_stripped_name(), a.coordinate.get_stripped_name()),
+                &a.description,
+            ));
+            push((s.expr)(&a.definition));
+            if let Some(d) = &a.derivative {
+                push((s.item)(&format!("d/d{} {}", a.coordinate.get_stripped_name(), a.symbol.get_stripped_name()), "stated derivative"));
+                push((s.expr)(d));
+            }
+        }
+    }
     push((s.heading)(
         "Kinetic energy terms, as stated and integrated",
     ));
@@ -92,8 +113,18 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
         ));
         push((s.expr)(&t.expanded));
     }
+    if !d.dissipation_terms.is_empty() {
+        push((s.heading)("Dissipation terms, as stated and integrated"));
+        for t in &d.dissipation_terms {
+            push((s.item)(
+                &format!("{} [{}]", t.term.label, t.term.source),
+                &t.term.description,
+            ));
+            push((s.expr)(&t.expanded));
+        }
+    }
     if !d.coincidences.is_empty() {
-        push((s.heading)("Regimes compared symbolically"));
+        push((s.heading)("Forms compared symbolically"));
         for c in &d.coincidences {
             let verdict = if c.coincides() {
                 "the same expression (difference expands to 0)"
@@ -113,6 +144,10 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
     push((s.expr)(&d.kinetic));
     push((s.heading)("V, potential energy"));
     push((s.expr)(&d.potential));
+    if !d.dissipation_terms.is_empty() {
+        push((s.heading)("D, Rayleigh dissipation function"));
+        push((s.expr)(&d.dissipation));
+    }
     let keys: Vec<&str> = model.coordinates.iter().map(|c| c.key.as_str()).collect();
     push((s.heading)("Q_i, generalised non-conservative forces"));
     for (i, q) in d.forces.iter().enumerate() {
@@ -138,13 +173,15 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
         push((s.expr)(f));
     }
     if !d.outputs.is_empty() {
-        push((s.heading)("Outputs"));
-        for t in &d.outputs {
+        push((s.heading)("Outputs and their rates"));
+        for (t, rate) in d.outputs.iter().zip(&d.output_rates) {
             push((s.item)(
                 &format!("{} [{}]", t.term.label, t.term.source),
                 &t.term.description,
             ));
             push((s.expr)(&t.expanded));
+            push((s.item)(&format!("d/dt {}", t.term.label), "its rate"));
+            push((s.expr)(rate));
         }
     }
     push((s.heading)("Cost of the emitted functions (operations)"));
@@ -200,4 +237,58 @@ pub fn instructions(emitted: &[Emitted]) -> String {
         .map(|e| format!("== {} ==\n{}", e.name, e.instructions))
         .collect::<Vec<_>>()
         .join("\n")
+}
+
+/// The derivatives for linearisation and sensitivities, in plain text: K, C and the
+/// Jacobians of the residual r = f − M a.
+pub fn derivatives_listing(model: &Model, d: &Derived, header: &str) -> String {
+    let keys: Vec<&str> = model.coordinates.iter().map(|c| c.key.as_str()).collect();
+    let mut o = format!("{header}\nDerivatives for linearisation and sensitivities; r = f - M a, a the accelerations a0..a{}.\n", keys.len().saturating_sub(1));
+    let mut section = |title: &str, rows: Vec<(String, &Atom)>| {
+        o.push_str(&format!("\n== {title} ==\n"));
+        for (name, e) in rows {
+            if *e != Atom::num(0) {
+                o.push_str(&format!("\n{name}:\n  {}\n", text(e)));
+            }
+        }
+    };
+    let sym = |m: &[Vec<Atom>], l: &str| -> Vec<(String, Atom)> {
+        let mut v = vec![];
+        for (i, row) in m.iter().enumerate() {
+            for (j, e) in row.iter().enumerate().skip(i) {
+                v.push((format!("{l}[{i}][{j}]"), e.clone()));
+            }
+        }
+        v
+    };
+    let k = sym(&d.stiffness, "K");
+    section("K = d2V/dq dq (upper triangle; zero entries omitted)", k.iter().map(|(n, e)| (n.clone(), e)).collect());
+    let c = sym(&d.damping, "C");
+    section("C = d2D/ddq ddq (upper triangle; zero entries omitted)", c.iter().map(|(n, e)| (n.clone(), e)).collect());
+    let rows = |m: &[Vec<Atom>], by: &dyn Fn(usize) -> String| -> Vec<(String, Atom)> {
+        let mut v = vec![];
+        for (i, row) in m.iter().enumerate() {
+            for (j, e) in row.iter().enumerate() {
+                v.push((format!("dr[{i}]/d{}", by(j)), e.clone()));
+            }
+        }
+        v
+    };
+    let q = rows(&d.residual_q, &|j| keys[j].to_string());
+    section("dr/dq", q.iter().map(|(n, e)| (n.clone(), e)).collect());
+    let v = rows(&d.residual_v, &|j| format!("d{}", keys[j]));
+    section("dr/ddq", v.iter().map(|(n, e)| (n.clone(), e)).collect());
+    let u = rows(&d.residual_u, &|j| model.inputs[j].key.clone());
+    section("dr/du", u.iter().map(|(n, e)| (n.clone(), e)).collect());
+    let p = rows(&d.residual_p, &|j| model.parameters[j].key.clone());
+    section("dr/dp (shorthands expanded)", p.iter().map(|(n, e)| (n.clone(), e)).collect());
+    let mut defaults = vec![];
+    for (i, e, row) in &d.defaults {
+        defaults.push((format!("default of {}", model.parameters[*i].key), e.clone()));
+        for (k, de) in row.iter().enumerate() {
+            defaults.push((format!("d({})/d{}", model.parameters[*i].key, model.parameters[k].key), de.clone()));
+        }
+    }
+    section("Derived defaults and their derivatives", defaults.iter().map(|(n, e)| (n.clone(), e)).collect());
+    o
 }

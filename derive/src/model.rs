@@ -1,5 +1,6 @@
-//! How a mechanical model is stated: generalised coordinates, named parameters, time-varying
-//! inputs, points in the plane, energy terms and generalised forces.
+//! How a mechanical model is stated: generalised coordinates, named parameters with their
+//! units, defaults and admissible ranges, time-varying inputs, points in the plane, energy
+//! terms, a Rayleigh dissipation function, generalised forces and named outputs.
 //!
 //! Nothing here knows about launchers: a model file in `models/` fills a [`Model`] and the
 //! Lagrange engine (`lagrange.rs`) turns it into equations of motion.
@@ -14,25 +15,62 @@ pub struct Coordinate {
     pub key: String,
     /// LaTeX notation (`\xi_0`).
     pub latex: String,
-    /// What the coordinate is, with its unit.
+    /// What the coordinate is.
     pub description: String,
+    /// Its unit (`m`, `rad`).
+    pub unit: String,
     /// The symbol of the coordinate.
     pub q: Symbol,
     /// The symbol of its time derivative, treated as independent of `q`.
     pub v: Symbol,
+    /// The largest |q| for which the model's small-motion assumptions hold, as an expression
+    /// of the parameters; `None` when the coordinate is not small (a travel).
+    pub small_motion: Option<Atom>,
+}
+
+/// A bound of a parameter's admissible range.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Bound {
+    /// No bound.
+    None,
+    /// The value must be above (or below) this number, excluded.
+    Exclusive(f64),
+    /// The value must be at least (or at most) this number.
+    Inclusive(f64),
+    /// The value must be below (or above) another parameter's value, excluded.
+    Key(String),
+}
+
+/// Where a parameter's value comes from when the user does not give one.
+#[derive(Clone)]
+pub enum DefaultValue {
+    /// A number (the reference design).
+    Value(f64),
+    /// An expression of other parameters, evaluated after they are known.
+    Derived(Atom),
 }
 
 /// A parameter the runtime supplies once per launch.
 #[derive(Clone)]
 pub struct Parameter {
-    /// Field name in the generated `Parameters` struct.
+    /// Field name in the generated code, and the key users set.
     pub key: String,
     /// The symbol used in the derived expressions.
     pub symbol: Symbol,
     /// LaTeX notation.
     pub latex: String,
-    /// Meaning and unit.
+    /// Meaning.
     pub description: String,
+    /// Unit (`kg`, `N/m`, `-` for none).
+    pub unit: String,
+    /// The reference value, or how it is derived.
+    pub default: DefaultValue,
+    /// Whether the default is an assumption (the source gives no value).
+    pub assumed: bool,
+    /// Lower bound of the admissible range.
+    pub min: Bound,
+    /// Upper bound of the admissible range.
+    pub max: Bound,
 }
 
 /// A shorthand symbol standing for an expression of parameters (a weight `G1 = m1 g`).
@@ -49,7 +87,7 @@ pub struct Shorthand {
     pub description: String,
 }
 
-/// A time-varying quantity the runtime supplies at every evaluation (a thrust, a switch).
+/// A time-varying quantity the runtime supplies at every evaluation (a force, a switch).
 #[derive(Clone)]
 pub struct Input {
     /// Identifier in generated code.
@@ -60,9 +98,47 @@ pub struct Input {
     pub latex: String,
     /// Meaning and unit.
     pub description: String,
+    /// Its value when the runtime does not set it.
+    pub default: f64,
 }
 
-/// One labelled term of an energy or of a generalised force, with its source.
+/// u = max(0, q − offset): the positive part of a coordinate past a point, for shape
+/// functions that are polynomials on each side of it (a beam over a support). Energies may
+/// hold u^k; the engine differentiates through u with ∂u/∂q = h, the step h = [q > offset]
+/// (a symbol of its own, whose derivative, a Dirac pulse at one point, no emitted quantity
+/// needs), and simplifies u^k h = u^k (k ≥ 1), h² = h.
+#[derive(Clone)]
+pub struct PlusVariable {
+    /// The symbol standing for u.
+    pub symbol: Symbol,
+    /// The symbol standing for the step h = [q > offset].
+    pub step: Symbol,
+    /// The coordinate it follows.
+    pub coordinate: Symbol,
+    /// The point past which it is positive, an expression of parameters.
+    pub offset: Atom,
+}
+
+/// A function of one coordinate stood for by a symbol of its own (the ramp's shape functions
+/// at the rocket's position), so that expressions stay products of a few such symbols
+/// instead of expanded polynomials. Its derivative is an expression of other symbols (the
+/// next function of a chain); the derivation checks it against the definition.
+#[derive(Clone)]
+pub struct Auxiliary {
+    /// The symbol standing for the function's value.
+    pub symbol: Symbol,
+    /// The coordinate it is a function of.
+    pub coordinate: Symbol,
+    /// Its value, an expression of the coordinate, the parameters and plus variables.
+    pub definition: Atom,
+    /// Its derivative along the coordinate, an expression that may hold other auxiliaries;
+    /// `None` where no derived quantity needs it (differentiating it is then refused).
+    pub derivative: Option<Atom>,
+    /// What it is.
+    pub description: String,
+}
+
+/// One labelled term of an energy, of a dissipation function or of an output.
 #[derive(Clone)]
 pub struct Term {
     /// Name of the term (`Ep1`).
@@ -75,7 +151,16 @@ pub struct Term {
     pub expr: Atom,
 }
 
-/// A force applied at a point; it contributes Q_i = F · ∂R/∂q_i (paper (21)).
+/// A named output of the state, with its unit.
+#[derive(Clone)]
+pub struct Output {
+    /// The term (its label is the output's key).
+    pub term: Term,
+    /// Unit.
+    pub unit: String,
+}
+
+/// A force applied at a point; it contributes Q_i = F · ∂R/∂q_i (virtual work).
 #[derive(Clone)]
 pub struct PointForce {
     /// Name of the force.
@@ -88,10 +173,10 @@ pub struct PointForce {
     pub force: Vec2,
     /// The position of its point of application.
     pub point: Vec2,
-    /// For a point of a deformable body: its material coordinate, held fixed while the
-    /// virtual displacement is taken, then set to this value (a contact point that moves
-    /// over the body, such as the ramp under the rocket).
-    pub material: Option<(Symbol, Atom)>,
+    /// For a point of a deformable body: the symbols of its material coordinate, held fixed
+    /// while the virtual displacement is taken, then set to these values (a contact point
+    /// that moves over the body, such as the ramp under the rocket).
+    pub material: Vec<(Symbol, Atom)>,
 }
 
 /// Two expressions claimed equal (two regimes of a piecewise term); the engine decides.
@@ -131,16 +216,16 @@ impl Vec2 {
     pub fn dot(&self, other: &Vec2) -> Atom {
         &self.x * &other.x + &self.z * &other.z
     }
-    /// The component-wise partial derivative.
-    pub fn derivative(&self, s: Symbol) -> Vec2 {
-        Vec2::new(self.x.derivative(s), self.z.derivative(s))
-    }
 }
 
 /// A complete model statement.
 pub struct Model {
-    /// Module name of the generated code (`paper`).
+    /// Module name of the generated code (`paper`), also the name users select.
     pub name: String,
+    /// The family it belongs to (`complete` for every ramp-mode count of that model).
+    pub family: String,
+    /// The variant within its family (the number of ramp shape functions), 1 if none.
+    pub variant: usize,
     /// One-line title for listings.
     pub title: String,
     /// The model file it is stated in, relative to the workspace root.
@@ -153,16 +238,25 @@ pub struct Model {
     pub shorthands: Vec<Shorthand>,
     /// Time-varying inputs.
     pub inputs: Vec<Input>,
+    /// Positive parts of coordinates used by piecewise shape functions.
+    pub plus_variables: Vec<PlusVariable>,
+    /// Functions of one coordinate stood for by symbols, in declaration order.
+    pub auxiliaries: Vec<Auxiliary>,
     /// Terms of the kinetic energy.
     pub kinetic: Vec<Term>,
     /// Terms of the potential energy.
     pub potential: Vec<Term>,
-    /// Non-conservative forces.
+    /// Terms of the Rayleigh dissipation function D(q, q̇), quadratic in q̇.
+    pub dissipation: Vec<Term>,
+    /// Non-conservative point forces.
     pub forces: Vec<PointForce>,
-    /// Further named outputs of the state (criteria).
-    pub outputs: Vec<Term>,
+    /// Named outputs of the state (criteria, positions).
+    pub outputs: Vec<Output>,
     /// Claims of equal forms to establish symbolically.
     pub coincidences: Vec<Coincidence>,
+    /// Whether to derive the Jacobians of the residual for sensitivities (they are most of
+    /// the emitted code; a model used only between launches does without).
+    pub sensitivities: bool,
 }
 
 impl Model {
@@ -170,42 +264,62 @@ impl Model {
     pub fn new(name: &str, title: &str, source_file: &str) -> Self {
         Model {
             name: name.into(),
+            family: name.into(),
+            variant: 1,
             title: title.into(),
             source_file: source_file.into(),
             coordinates: vec![],
             parameters: vec![],
             shorthands: vec![],
             inputs: vec![],
+            plus_variables: vec![],
+            auxiliaries: vec![],
             kinetic: vec![],
             potential: vec![],
+            dissipation: vec![],
             forces: vec![],
             outputs: vec![],
             coincidences: vec![],
+            sensitivities: true,
         }
     }
 
     /// Declare a generalised coordinate; returns (q, q̇) as expressions.
-    pub fn coordinate(&mut self, key: &str, latex: &str, description: &str) -> (Atom, Atom) {
+    pub fn coordinate(
+        &mut self,
+        key: &str,
+        latex: &str,
+        description: &str,
+        unit: &str,
+        small_motion: Option<Atom>,
+    ) -> (Atom, Atom) {
         let q = symbol!(key);
         let v = symbol!(&format!("d{key}"));
         self.coordinates.push(Coordinate {
             key: key.into(),
             latex: latex.into(),
             description: description.into(),
+            unit: unit.into(),
             q,
             v,
+            small_motion,
         });
         (Atom::var(q), Atom::var(v))
     }
 
     /// Declare a parameter: `key` names the runtime field, `name` the symbol in equations.
-    pub fn parameter(&mut self, key: &str, name: &str, latex: &str, description: &str) -> Atom {
-        let symbol = symbol!(name);
+    pub fn parameter(&mut self, spec: ParameterSpec) -> Atom {
+        let symbol = symbol!(spec.symbol);
         self.parameters.push(Parameter {
-            key: key.into(),
+            key: spec.key.into(),
             symbol,
-            latex: latex.into(),
-            description: description.into(),
+            latex: spec.latex.into(),
+            description: spec.description.into(),
+            unit: spec.unit.into(),
+            default: spec.default,
+            assumed: spec.assumed,
+            min: spec.min,
+            max: spec.max,
         });
         Atom::var(symbol)
     }
@@ -228,32 +342,141 @@ impl Model {
         Atom::var(symbol)
     }
 
-    /// Declare a time-varying input.
-    pub fn input(&mut self, key: &str, latex: &str, description: &str) -> Atom {
+    /// Declare a time-varying input with the value it takes when not set.
+    pub fn input(&mut self, key: &str, latex: &str, description: &str, default: f64) -> Atom {
         let symbol = symbol!(key);
         self.inputs.push(Input {
             key: key.into(),
             symbol,
             latex: latex.into(),
             description: description.into(),
+            default,
         });
         Atom::var(symbol)
     }
 
-    /// The exact time derivative of a position, by the chain rule over the coordinates.
-    pub fn velocity(&self, r: &Vec2) -> Vec2 {
-        let mut out = Vec2::new(Atom::num(0), Atom::num(0));
-        for c in &self.coordinates {
-            out = out.plus(&r.derivative(c.q).scaled(&Atom::var(c.v)));
+    /// Declare u = max(0, coordinate − offset); returns u as an expression.
+    pub fn plus_variable(&mut self, name: &str, coordinate: &Atom, offset: Atom) -> Atom {
+        let symbol = symbol!(name);
+        let step = symbol!(&format!("{name}_step"));
+        let coordinate = self
+            .coordinates
+            .iter()
+            .find(|c| Atom::var(c.q) == *coordinate)
+            .map(|c| c.q)
+            .expect("a plus variable follows a declared coordinate");
+        self.plus_variables.push(PlusVariable {
+            symbol,
+            step,
+            coordinate,
+            offset,
+        });
+        Atom::var(symbol)
+    }
+
+    /// Declare a function of `coordinate` stood for by the symbol `name`, with its value and
+    /// its derivative along the coordinate; returns the symbol as an expression.
+    pub fn auxiliary(
+        &mut self,
+        name: &str,
+        coordinate: &Atom,
+        definition: Atom,
+        derivative: Option<Atom>,
+        description: &str,
+    ) -> Atom {
+        let symbol = symbol!(name);
+        let coordinate = self
+            .coordinates
+            .iter()
+            .find(|c| Atom::var(c.q) == *coordinate)
+            .map(|c| c.q)
+            .expect("an auxiliary function follows a declared coordinate");
+        self.auxiliaries.push(Auxiliary {
+            symbol,
+            coordinate,
+            definition,
+            derivative,
+            description: description.into(),
+        });
+        Atom::var(symbol)
+    }
+
+    /// ∂e/∂q for a coordinate symbol, through the plus variables and auxiliary functions that
+    /// follow it. Refuses an expression holding a bare step h, whose derivative would be a
+    /// Dirac pulse.
+    pub fn partial(&self, e: &Atom, q: Symbol) -> Result<Atom, String> {
+        let mut out = e.derivative(q);
+        for a in self.auxiliaries.iter().filter(|a| a.coordinate == q) {
+            if e.contains_symbol(a.symbol) {
+                let d = a.derivative.as_ref().ok_or_else(|| {
+                    format!(
+                        "{} is differentiated, but its derivative is not declared",
+                        a.symbol.get_stripped_name()
+                    )
+                })?;
+                out += e.derivative(a.symbol) * d;
+            }
+        }
+        let mut through = false;
+        for p in self.plus_variables.iter().filter(|p| p.coordinate == q) {
+            if e.contains_symbol(p.step)
+                && self.simplify_steps(e).contains_symbol(p.step)
+            {
+                return Err(format!(
+                    "an expression holding the step {} is differentiated by {}: its derivative would be a Dirac pulse",
+                    p.step.get_stripped_name(),
+                    q.get_stripped_name()
+                ));
+            }
+            out += e.derivative(p.symbol) * Atom::var(p.step);
+            through = true;
+        }
+        Ok(if through { self.simplify_steps(&out) } else { out })
+    }
+
+    /// Apply u^k h = u^k (k ≥ 1) and h^j = h for every plus variable u and its step h, and
+    /// q = u + offset in every term holding u (where u > 0): a unique form, in which equal
+    /// expressions are equal atoms.
+    pub fn simplify_steps(&self, e: &Atom) -> Atom {
+        let mut out = e.expand();
+        for p in &self.plus_variables {
+            let (u, h) = (Atom::var(p.symbol), Atom::var(p.step));
+            let table = exponent_table(&u, &h);
+            let mut sum = Atom::num(0);
+            for (monomial, coefficient) in out.coefficient_list::<u8>(&[u.clone(), h.clone()]) {
+                let (k, j) = exponents(&table, &monomial);
+                let kept = match (k, j) {
+                    (_, 0) => monomial,
+                    (0, _) => h.clone(),
+                    (k, _) => u.pow(Atom::num(k as i64)),
+                };
+                let coefficient = if k >= 1 {
+                    coefficient
+                        .replace(Atom::var(p.coordinate))
+                        .with(&u + &p.offset)
+                } else {
+                    coefficient
+                };
+                sum += coefficient * kept;
+            }
+            out = sum.expand();
         }
         out
+    }
+
+    /// The exact time derivative of a position, by the chain rule over the coordinates.
+    pub fn velocity(&self, r: &Vec2) -> Vec2 {
+        Vec2::new(self.rate(&r.x), self.rate(&r.z))
     }
 
     /// The time derivative of a scalar expression of the coordinates.
     pub fn rate(&self, e: &Atom) -> Atom {
         let mut out = Atom::num(0);
         for c in &self.coordinates {
-            out += e.derivative(c.q) * Atom::var(c.v);
+            let d = self
+                .partial(e, c.q)
+                .expect("positions hold no bare step: their shape functions are smooth");
+            out += d * Atom::var(c.v);
         }
         out
     }
@@ -268,6 +491,11 @@ impl Model {
         self.potential.push(term(label, source, description, expr));
     }
 
+    /// Add a term of the Rayleigh dissipation function (Q_i = −∂D/∂q̇_i).
+    pub fn dissipation(&mut self, label: &str, source: &str, description: &str, expr: Atom) {
+        self.dissipation.push(term(label, source, description, expr));
+    }
+
     /// Add a force acting at a point.
     pub fn force(
         &mut self,
@@ -277,29 +505,20 @@ impl Model {
         force: Vec2,
         point: Vec2,
     ) {
-        self.push_force(label, source, description, force, point, None);
+        self.push_force(label, source, description, force, point, vec![]);
     }
 
-    /// Add a force acting on the material point `symbol` of a body, located at `value`.
-    #[allow(clippy::too_many_arguments)]
+    /// Add a force acting on a material point of a body, whose material coordinate symbols
+    /// take the given values once the virtual displacement is taken.
     pub fn force_on_material_point(
         &mut self,
         label: &str,
         source: &str,
         description: &str,
-        force: Vec2,
-        point: Vec2,
-        symbol: Symbol,
-        value: Atom,
+        (force, point): (Vec2, Vec2),
+        material: Vec<(Symbol, Atom)>,
     ) {
-        self.push_force(
-            label,
-            source,
-            description,
-            force,
-            point,
-            Some((symbol, value)),
-        );
+        self.push_force(label, source, description, force, point, material);
     }
 
     fn push_force(
@@ -309,7 +528,7 @@ impl Model {
         description: &str,
         force: Vec2,
         point: Vec2,
-        material: Option<(Symbol, Atom)>,
+        material: Vec<(Symbol, Atom)>,
     ) {
         self.forces.push(PointForce {
             label: label.into(),
@@ -322,8 +541,11 @@ impl Model {
     }
 
     /// Add a named output of the state.
-    pub fn output(&mut self, label: &str, source: &str, description: &str, expr: Atom) {
-        self.outputs.push(term(label, source, description, expr));
+    pub fn output(&mut self, key: &str, unit: &str, source: &str, description: &str, expr: Atom) {
+        self.outputs.push(Output {
+            term: term(key, source, description, expr),
+            unit: unit.into(),
+        });
     }
 
     /// Claim two forms equal; the derivation establishes whether they are.
@@ -334,6 +556,99 @@ impl Model {
             second: (second.0.into(), second.1),
         });
     }
+}
+
+/// The declaration of one parameter (see [`Model::parameter`]).
+pub struct ParameterSpec {
+    /// The key users set, and the generated field name.
+    pub key: &'static str,
+    /// The symbol in the equations.
+    pub symbol: &'static str,
+    /// LaTeX notation.
+    pub latex: &'static str,
+    /// Meaning.
+    pub description: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Reference value or derivation.
+    pub default: DefaultValue,
+    /// Whether the reference value is an assumption.
+    pub assumed: bool,
+    /// Lower bound.
+    pub min: Bound,
+    /// Upper bound.
+    pub max: Bound,
+}
+
+impl ParameterSpec {
+    /// A parameter that must be positive, with a reference value.
+    pub fn positive(
+        key: &'static str,
+        symbol: &'static str,
+        latex: &'static str,
+        unit: &'static str,
+        value: f64,
+        description: &'static str,
+    ) -> Self {
+        ParameterSpec {
+            key,
+            symbol,
+            latex,
+            description,
+            unit,
+            default: DefaultValue::Value(value),
+            assumed: true,
+            min: Bound::Exclusive(0.0),
+            max: Bound::None,
+        }
+    }
+    /// The same with another lower bound.
+    pub fn at_least(mut self, min: f64) -> Self {
+        self.min = Bound::Inclusive(min);
+        self
+    }
+    /// The same without bounds (an offset).
+    pub fn any(mut self) -> Self {
+        self.min = Bound::None;
+        self
+    }
+    /// The same, bounded above (excluded).
+    pub fn below(mut self, max: Bound) -> Self {
+        self.max = max;
+        self
+    }
+    /// The same with a value derived from other parameters unless given.
+    pub fn derived(mut self, expr: Atom) -> Self {
+        self.default = DefaultValue::Derived(expr);
+        self.assumed = false;
+        self
+    }
+    /// The same, with a value the source states (not assumed).
+    pub fn stated(mut self) -> Self {
+        self.assumed = false;
+        self
+    }
+}
+
+/// Every monomial u^k h^j of interest, with its exponents.
+fn exponent_table(u: &Atom, h: &Atom) -> Vec<(Atom, (u32, u32))> {
+    let mut table = vec![];
+    for k in 0..=40u32 {
+        for j in 0..=4u32 {
+            let m = u.pow(Atom::num(k as i64)) * h.pow(Atom::num(j as i64));
+            table.push((m, (k, j)));
+        }
+    }
+    table
+}
+
+/// The exponents (k, j) of a monomial u^k h^j.
+fn exponents(table: &[(Atom, (u32, u32))], monomial: &Atom) -> (u32, u32) {
+    table
+        .iter()
+        .find(|(m, _)| m == monomial)
+        .map(|(_, e)| *e)
+        .unwrap_or_else(|| panic!("{monomial} is not a monomial of a plus variable and its step"))
 }
 
 fn term(label: &str, source: &str, description: &str, expr: Atom) -> Term {

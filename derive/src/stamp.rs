@@ -1,8 +1,9 @@
 //! The stamp that ties generated code to the sources it was derived from.
 //!
-//! Shared, by `#[path]`, between the derivation (which writes the stamp into every generated
-//! file) and the runtime's `build.rs` (which recomputes it and refuses stale files). It uses
-//! only `std`, so `build.rs` stays free of symbolica.
+//! Shared, by `#[path]`, between the derivation (which writes the stamp into one file,
+//! `generated/STAMP`, so that the code files change only when the code does) and the
+//! runtime's `build.rs` (which recomputes it and refuses a stale `generated/`). It uses only
+//! `std`, so `build.rs` stays free of symbolica.
 
 use std::path::{Path, PathBuf};
 
@@ -65,10 +66,12 @@ fn normalised(text: &str) -> String {
     out
 }
 
-/// The stamp written in a generated file's `// stamp: ` line, if it has one.
-pub fn stamp_in(generated: &str) -> Option<&str> {
-    generated
-        .lines()
-        .find_map(|l| l.strip_prefix("// stamp: "))
-        .map(str::trim)
+/// The file in `generated/` that holds the stamp of the sources it was generated from.
+pub const STAMP_FILE: &str = "STAMP";
+
+/// The stamp recorded in `generated/STAMP`, if there is one.
+pub fn recorded(workspace: &Path) -> Option<String> {
+    std::fs::read_to_string(workspace.join("generated").join(STAMP_FILE))
+        .ok()
+        .map(|s| s.trim().to_string())
 }

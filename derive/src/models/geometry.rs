@@ -1,18 +1,42 @@
-//! What the launcher models share: coordinates, parameters, weights, inputs and the
-//! kinematics of MODEL.md (points of the bottom construction, the ramp, the rocket).
+//! What the launcher models share: coordinates, parameters (with the reference launcher's
+//! values, units and admissible ranges), weights, inputs, the kinematics of docs/model.md
+//! (points of the bottom construction, the ramp, the rocket) and the ramp's shape functions.
 //! Each model file adds its own energies and forces on top.
 
 use symbolica::atom::{Atom, AtomCore, Symbol};
-use symbolica::symbol;
+use symbolica::{parse, symbol};
 
-use crate::model::{Model, Vec2};
+use crate::integrate::{integrate, integrate_piecewise, PositivePart};
+use crate::model::{Bound, Model, ParameterSpec, Vec2};
+
+/// How a launcher model is built.
+#[derive(Clone, Copy)]
+pub struct Layout {
+    /// Whether the rocket slides on the ramp (coordinate ξ2); without it, the launcher alone.
+    pub rocket: bool,
+    /// Number of ramp shape functions (1: the paper's elastic line (2)).
+    pub ramp_modes: usize,
+    /// Whether the shape functions at the rocket's position, φ_k(ξ2) and their derivatives,
+    /// are stood for by auxiliary symbols (compact equations) or written out (the paper).
+    pub rocket_symbols: bool,
+}
 
 /// The launcher's symbols and kinematics.
 pub struct Launcher {
-    /// ξ0..ξ3.
-    pub xi: [Atom; 4],
-    /// ξ̇0..ξ̇3.
-    pub dxi: [Atom; 4],
+    /// ξ0, ξ1 of the bottom construction.
+    pub xi0: Atom,
+    pub xi1: Atom,
+    /// ξ2, the rocket's travel (zero when the model has no rocket).
+    pub xi2: Atom,
+    /// The ramp's shape amplitudes: ξ3 (the tip deflection), then ξ4, ... (zero at the tip).
+    pub ramp: Vec<Atom>,
+    /// Their rates.
+    pub dramp: Vec<Atom>,
+    /// ξ̇0, ξ̇1.
+    pub dxi0: Atom,
+    pub dxi1: Atom,
+    /// Gravitational acceleration.
+    pub g: Atom,
     /// Masses [kg]: chassis, stabilizer (each), turret, carriage, rocket; ramp per length.
     pub m1: Atom,
     pub m6: Atom,
@@ -26,14 +50,15 @@ pub struct Launcher {
     pub l5: Atom,
     pub e_mod: Atom,
     pub i_y: Atom,
-    /// Friction coefficient and elevation.
+    /// Friction coefficient.
     pub mu: Atom,
-    pub alpha: Atom,
-    /// Lengths of MODEL.md.
+    /// Lengths of docs/model.md.
+    pub l1: Atom,
     pub l2: Atom,
     pub l3: Atom,
     pub l4: Atom,
     pub l6: Atom,
+    pub l7: Atom,
     pub l8: Atom,
     pub l9: Atom,
     pub l10: Atom,
@@ -46,9 +71,11 @@ pub struct Launcher {
     pub g5: Atom,
     pub g6: Atom,
     pub q4: Atom,
-    /// Inputs: thrust F_p and the sliding switch.
+    /// Inputs: thrust F_p, the sliding switch, and whether A and D touch the ground.
     pub thrust: Atom,
     pub sliding: Atom,
+    pub contact_a: Atom,
+    pub contact_d: Atom,
     /// Body points C, A, D, E, L and the pivot P.
     pub point_c: Vec2,
     pub point_a: Vec2,
@@ -57,125 +84,299 @@ pub struct Launcher {
     pub point_l: Vec2,
     pub point_p: Vec2,
     /// sin β and cos β, β = α − ξ1; tangent e = (−cos β, sin β), upper normal n = (sin β, cos β).
+    pub beta: Atom,
     pub sin_b: Atom,
     pub cos_b: Atom,
     pub tangent: Vec2,
     pub normal: Vec2,
     /// The ramp's length coordinate λ.
     pub lambda: Symbol,
-    /// l10 (l10 − l9), the denominator of the elastic line.
-    pub span: Atom,
+    /// (λ − l9)₊ inside ramp integrands.
+    pub lambda_plus: Symbol,
+    /// (ξ2 − l9)₊, the rocket past the elevating cylinder (when the shapes need it).
+    pub xi2_plus: Option<Atom>,
+    /// Number of shape functions.
+    pub modes: usize,
+    /// φ_k(ξ2) and its first three derivatives along ξ2, as auxiliary symbols, when declared.
+    pub rocket_chain: Option<Vec<[Atom; 4]>>,
+}
+
+/// A point of the ramp: λ, the rocket's position, or a point given with its positive part.
+pub enum At {
+    /// The integration variable λ (its positive part is `lambda_past_support`).
+    Lambda,
+    /// The rocket's position ξ2.
+    Rocket,
+    /// A point x with p = (x − l9)₊.
+    Point(Atom, Atom),
+    /// A material point x of the ramp whose shape values are the given symbols.
+    Material(Atom, Vec<Atom>),
 }
 
 impl Launcher {
-    /// φ(x) of the elastic line (2): η(λ) = ξ3 φ(λ).
-    pub fn phi(&self, x: &Atom) -> Atom {
-        (x * x - &self.l9 * x) / &self.span
+    /// The shape functions φ_k at a point, η = Σ ramp_k φ_k. φ1 is the paper's elastic line (2)
+    /// with φ1(l10) = 1, so ξ3 is the tip deflection; φ2 = ((λ − l9)₊/(l10 − l9))³ − φ1 lets the
+    /// shear force jump at the elevating cylinder, as in the exact beam; φk (k ≥ 3) =
+    /// s(s − r)(s − 1) P_(k−3)(2s − 1), s = λ/l10, r = l9/l10, Legendre polynomials for
+    /// conditioning. All vanish at the pivot and the cylinder, and all but φ1 at the tip.
+    pub fn shapes(&self, at: &At) -> Vec<Atom> {
+        if let (At::Rocket, Some(chain)) = (at, &self.rocket_chain) {
+            return chain.iter().map(|c| c[0].clone()).collect();
+        }
+        if let At::Material(_, shapes) = at {
+            return shapes.clone();
+        }
+        let (x, plus) = self.resolve(at);
+        let span = &self.l10 * (&self.l10 - &self.l9);
+        let phi1 = (&x * &x - &self.l9 * &x) / span;
+        let mut out = vec![phi1.clone()];
+        if self.modes >= 2 {
+            let cube = (&plus / (&self.l10 - &self.l9)).pow(Atom::num(3));
+            out.push(cube - &phi1);
+        }
+        let s = &x / &self.l10;
+        let r = &self.l9 / &self.l10;
+        let base = &s * (&s - &r) * (&s - Atom::num(1));
+        let y = Atom::num(2) * &s - Atom::num(1);
+        for k in 3..=self.modes {
+            out.push(&base * legendre(k - 3, &y));
+        }
+        out
     }
+
+    /// A point's position along the ramp and its positive part past l9.
+    pub fn resolve(&self, at: &At) -> (Atom, Atom) {
+        match at {
+            At::Lambda => (self.lam(), Atom::var(self.lambda_plus)),
+            At::Rocket => (
+                self.xi2.clone(),
+                self.xi2_plus.clone().unwrap_or_else(|| Atom::num(0)),
+            ),
+            At::Point(x, p) => (x.clone(), p.clone()),
+            At::Material(x, _) => (x.clone(), Atom::num(0)),
+        }
+    }
+
+    /// The pivot, λ = 0.
+    pub fn pivot(&self) -> At {
+        At::Point(Atom::num(0), Atom::num(0))
+    }
+
+    /// The tip, λ = l10.
+    pub fn tip(&self) -> At {
+        At::Point(self.l10.clone(), &self.l10 - &self.l9)
+    }
+
+    /// η at a point: Σ ramp_k φ_k.
+    pub fn eta(&self, at: &At) -> Atom {
+        self.shapes(at)
+            .iter()
+            .zip(&self.ramp)
+            .fold(Atom::num(0), |acc, (phi, a)| acc + phi * a)
+    }
+
+    /// η as a function of λ, for integration.
+    pub fn eta_lambda(&self) -> Atom {
+        self.eta(&At::Lambda)
+    }
+
     /// λ as an expression.
     pub fn lam(&self) -> Atom {
         Atom::var(self.lambda)
     }
-    /// The point of the deflected ramp at length λ: P + λ e + η(λ) n.
-    pub fn ramp_point(&self, at: &Atom) -> Vec2 {
+
+    /// The point of the deflected ramp at λ: P + λ e + η(λ) n.
+    pub fn ramp_point(&self, at: &At) -> Vec2 {
+        let (x, _) = self.resolve(at);
         self.point_p
-            .plus(&self.tangent.scaled(at))
-            .plus(&self.normal.scaled(&(&self.xi[3] * self.phi(at))))
+            .plus(&self.tangent.scaled(&x))
+            .plus(&self.normal.scaled(&self.eta(at)))
     }
+
     /// The rocket S = P + ξ2 e + η(ξ2) n.
     pub fn rocket(&self) -> Vec2 {
-        self.ramp_point(&self.xi[2])
+        self.ramp_point(&At::Rocket)
+    }
+
+    /// ∫ integrand dλ over [lower, upper] of the ramp, with the positive part (λ − l9)₊
+    /// resolved at each limit.
+    pub fn integrate_ramp(&self, integrand: &Atom, lower: &At, upper: &At) -> Result<Atom, String> {
+        if matches!(lower, At::Lambda) || matches!(upper, At::Lambda) {
+            return Err("λ is the integration variable, not a limit".into());
+        }
+        let (lo, plo) = self.resolve(lower);
+        let (hi, phi) = self.resolve(upper);
+        if self.modes >= 2 {
+            integrate_piecewise(
+                integrand,
+                self.lambda,
+                &lo,
+                &hi,
+                &PositivePart {
+                    symbol: self.lambda_plus,
+                    offset: self.l9.clone(),
+                    at_lower: plo,
+                    at_upper: phi,
+                },
+            )
+        } else {
+            integrate(integrand, self.lambda, &lo, &hi)
+        }
     }
 }
 
+/// The Legendre polynomial P_k(y).
+fn legendre(k: usize, y: &Atom) -> Atom {
+    let (mut p0, mut p1) = (Atom::num(1), y.clone());
+    if k == 0 {
+        return p0;
+    }
+    for n in 1..k {
+        let n = n as i64;
+        let p2 = (Atom::num(2 * n + 1) * y * &p1 - Atom::num(n) * &p0) / Atom::num(n + 1);
+        p0 = p1;
+        p1 = p2.expand();
+    }
+    p1
+}
+
+/// The parameters every launcher model shares, with the reference launcher's values
+/// (docs/model.md): one table, read by every model file.
+pub fn reference_parameters() -> Vec<ParameterSpec> {
+    let p = ParameterSpec::positive;
+    vec![
+        p("gravity", "g", "g", "m/s^2", 9.81, "gravitational acceleration").stated(),
+        p("chassis_mass", "m1", "m_1", "kg", 16000.0, "bottom construction: chassis, cab, driving aggregates (G1/g)"),
+        p("stabilizer_mass", "m6", "m_6", "kg", 400.0, "each stabilizer A and D (G6/g)"),
+        p("turret_mass", "m2", "m_2", "kg", 3000.0, "top construction: bearing, elevating and revolving gear (G2/g)"),
+        p("carriage_mass", "m3", "m_3", "kg", 1500.0, "carriage (G3/g)"),
+        p("ramp_mass_per_length", "rhoA", "\\rho A_r", "kg/m", 200.0, "launch ramp, mass per length (q4/g)"),
+        p("rocket_mass", "m5", "m_5", "kg", 274.0, "rocket (G5/g)").stated(),
+        p("ground_stiffness", "c", "c", "N/m", 2.0e7, "ground stiffness under each support"),
+        p("girder_stiffness", "cs", "c_s", "N/m", 5.0e7, "chassis-stabilizer girder connection"),
+        p("girder_arm", "l5", "l_5", "m", 1.2, "girder arm"),
+        p("ramp_modulus", "E", "E", "Pa", 2.1e11, "ramp elasticity modulus"),
+        p("ramp_area_moment", "Iy", "I_{y,r}", "m^4", 1.2e-4, "ramp area moment of inertia"),
+        p("friction", "mu", "\\mu", "-", 0.05, "rocket-ramp friction coefficient").at_least(0.0),
+        p("elevation_deg", "alpha_deg", "\\alpha", "deg", 45.0, "elevation angle of the ramp")
+            .below(Bound::Exclusive(90.0))
+            .stated(),
+        p("pivot_x", "l1", "l_1", "m", -0.2, "pivot P offset from C along x").any(),
+        p("pivot_z", "l7", "l_7", "m", 1.5, "pivot P height above C").any(),
+        p("turret_x", "l2", "l_2", "m", -0.5, "top construction E and carriage L offset from C along x").any(),
+        p("turret_z", "l11", "l_{11}", "m", 0.7, "E height above C").any(),
+        p("carriage_z", "l8", "l_8", "m", 1.1, "L height above C").any(),
+        p("support_a", "l3", "l_3", "m", 2.8, "C to support A"),
+        p("support_d", "l4", "l_4", "m", 2.4, "C to support D"),
+        p("cm_height", "l6", "l_6", "m", 1.2, "C above the ground"),
+        p("ramp_support", "l9", "l_9", "m", 2.5, "pivot to the elevating cylinder, along the ramp")
+            .below(Bound::Key("ramp_length".into())),
+        p("ramp_length", "l10", "l_{10}", "m", 6.3, "ramp length").stated(),
+    ]
+}
+
+/// Declare the reference table's parameter `key` in a model.
+pub fn parameter(m: &mut Model, key: &str) -> Atom {
+    let spec = reference_parameters()
+        .into_iter()
+        .find(|p| p.key == key)
+        .unwrap_or_else(|| panic!("{key} is not a launcher parameter"));
+    m.parameter(spec)
+}
+
 /// Declare the shared coordinates, parameters and inputs, and build the kinematics.
-pub fn declare(m: &mut Model) -> Launcher {
+pub fn declare(m: &mut Model, layout: Layout) -> Result<Launcher, String> {
+    let deg = parse!("pi") / Atom::num(180);
+    let mut values = std::collections::HashMap::new();
+    for spec in reference_parameters() {
+        let key = spec.key;
+        // The launcher without a rocket has no rocket to weigh or rub.
+        if !layout.rocket && matches!(key, "rocket_mass" | "friction") {
+            continue;
+        }
+        values.insert(key, m.parameter(spec));
+    }
+    let p = |key: &str| values.get(key).cloned().unwrap_or_else(|| Atom::num(0));
+    let (g, m1, m6, m2, m3, rho_a, m5) = (
+        p("gravity"),
+        p("chassis_mass"),
+        p("stabilizer_mass"),
+        p("turret_mass"),
+        p("carriage_mass"),
+        p("ramp_mass_per_length"),
+        p("rocket_mass"),
+    );
+    let (c, cs, l5, e_mod, i_y, mu, elevation) = (
+        p("ground_stiffness"),
+        p("girder_stiffness"),
+        p("girder_arm"),
+        p("ramp_modulus"),
+        p("ramp_area_moment"),
+        p("friction"),
+        p("elevation_deg"),
+    );
+    let (l1, l7, l2, l11, l8, l3, l4, l6, l9, l10) = (
+        p("pivot_x"),
+        p("pivot_z"),
+        p("turret_x"),
+        p("turret_z"),
+        p("carriage_z"),
+        p("support_a"),
+        p("support_d"),
+        p("cm_height"),
+        p("ramp_support"),
+        p("ramp_length"),
+    );
+
+    // Coordinates, with the range of their small-motion assumptions.
     let (xi0, dxi0) = m.coordinate(
         "xi0",
         "\\xi_0",
-        "heave of C, up positive, from the unloaded configuration [m]",
+        "heave of C, up positive, from the unloaded configuration",
+        "m",
+        Some(&l6 / Atom::num(10)),
     );
     let (xi1, dxi1) = m.coordinate(
         "xi1",
         "\\xi_1",
-        "pitch of the bottom construction, small angle [rad]",
+        "pitch of the bottom construction",
+        "rad",
+        Some(Atom::num(1) / Atom::num(20)),
     );
-    let (xi2, dxi2) = m.coordinate(
-        "xi2",
-        "\\xi_2",
-        "rocket travel along the ramp from the pivot P [m]",
-    );
-    let (xi3, dxi3) = m.coordinate(
-        "xi3",
-        "\\xi_3",
-        "ramp-tip deflection normal to the ramp, away from the ground [m]",
-    );
-
-    // Parameters: the keys of MODEL.md's reference table.
-    let g = m.parameter("gravity", "g", "g", "gravitational acceleration [m/s^2]");
-    let m1 = m.parameter(
-        "chassis_mass",
-        "m1",
-        "m_1",
-        "chassis, cab, driving aggregates [kg]",
-    );
-    let m6 = m.parameter(
-        "stabilizer_mass",
-        "m6",
-        "m_6",
-        "each stabilizer A and D [kg]",
-    );
-    let m2 = m.parameter("turret_mass", "m2", "m_2", "top construction [kg]");
-    let m3 = m.parameter("carriage_mass", "m3", "m_3", "carriage [kg]");
-    let rho_a = m.parameter(
-        "ramp_mass_per_length",
-        "rhoA",
-        "\\rho A_r",
-        "ramp mass per length q4/g [kg/m]",
-    );
-    let m5 = m.parameter("rocket_mass", "m5", "m_5", "rocket [kg]");
-    let c = m.parameter(
-        "ground_stiffness",
-        "c",
-        "c",
-        "ground stiffness under each support [N/m]",
-    );
-    let cs = m.parameter(
-        "girder_stiffness",
-        "cs",
-        "c_s",
-        "chassis-stabilizer girder connection [N/m]",
-    );
-    let l5 = m.parameter("girder_arm", "l5", "l_5", "girder arm [m]");
-    let e_mod = m.parameter("ramp_modulus", "E", "E", "ramp elasticity modulus [Pa]");
-    let i_y = m.parameter(
-        "ramp_area_moment",
-        "Iy",
-        "I_{y,r}",
-        "ramp area moment [m^4]",
-    );
-    let mu = m.parameter(
-        "friction",
-        "mu",
-        "\\mu",
-        "rocket-ramp friction coefficient [-]",
-    );
-    let alpha = m.parameter("elevation", "alpha", "\\alpha", "elevation angle [rad]");
-    let l1 = m.parameter("pivot_x", "l1", "l_1", "P offset from C along x [m]");
-    let l7 = m.parameter("pivot_z", "l7", "l_7", "P height above C [m]");
-    let l2 = m.parameter("turret_x", "l2", "l_2", "E and L offset from C along x [m]");
-    let l11 = m.parameter("turret_z", "l11", "l_{11}", "E height above C [m]");
-    let l8 = m.parameter("carriage_z", "l8", "l_8", "L height above C [m]");
-    let l3 = m.parameter("support_a", "l3", "l_3", "C to support A [m]");
-    let l4 = m.parameter("support_d", "l4", "l_4", "C to support D [m]");
-    let l6 = m.parameter("cm_height", "l6", "l_6", "C above the ground [m]");
-    let l9 = m.parameter(
-        "ramp_support",
-        "l9",
-        "l_9",
-        "pivot to the elevating cylinder, along the ramp [m]",
-    );
-    let l10 = m.parameter("ramp_length", "l10", "l_{10}", "ramp length [m]");
+    let xi2 = if layout.rocket {
+        m.coordinate(
+            "xi2",
+            "\\xi_2",
+            "rocket travel along the ramp from the pivot P",
+            "m",
+            None,
+        )
+        .0
+    } else {
+        Atom::num(0)
+    };
+    let mut ramp = vec![];
+    let mut dramp = vec![];
+    for k in 0..layout.ramp_modes {
+        let key = format!("xi{}", k + 3);
+        let (description, latex) = if k == 0 {
+            (
+                "ramp-tip deflection normal to the ramp, away from the ground".to_string(),
+                "\\xi_3".to_string(),
+            )
+        } else {
+            (
+                format!("amplitude of ramp shape function {} (zero at the tip)", k + 1),
+                format!("\\xi_{{{}}}", k + 3),
+            )
+        };
+        let (a, da) = m.coordinate(&key, &latex, &description, "m", Some(&l10 / Atom::num(20)));
+        ramp.push(a);
+        dramp.push(da);
+    }
+    let xi2_plus = (layout.rocket && layout.ramp_modes >= 2)
+        .then(|| m.plus_variable("xi2_past_support", &xi2, l9.clone()));
+    let rocket_chain_wanted = layout.rocket && layout.rocket_symbols;
 
     // Weights, as the paper writes its potential energies.
     let g1 = m.shorthand("G1", "G_1", &m1 * &g, "weight of the bottom construction");
@@ -183,15 +384,40 @@ pub fn declare(m: &mut Model) -> Launcher {
     let g3 = m.shorthand("G3", "G_3", &m3 * &g, "weight of the carriage");
     let q4 = m.shorthand("q4", "q_4", &rho_a * &g, "ramp weight per length");
     let g4 = m.shorthand("G4", "G_4", &q4 * &l10, "ramp weight");
-    let g5 = m.shorthand("G5", "G_5", &m5 * &g, "rocket weight");
+    let g5 = if layout.rocket {
+        m.shorthand("G5", "G_5", &m5 * &g, "rocket weight")
+    } else {
+        Atom::num(0)
+    };
     let g6 = m.shorthand("G6", "G_6", &m6 * &g, "weight of each stabilizer");
+    let alpha = m.shorthand("alpha", "\\alpha", &elevation * deg, "elevation [rad]");
 
-    // Inputs: the thrust F_p(t) and whether the rocket slides (1) or is held (0).
-    let thrust = m.input("thrust", "F_p", "rocket thrust along the ramp [N]");
-    let sliding = m.input(
-        "sliding",
-        "s",
-        "1 while the rocket slides (friction on), 0 while held",
+    // Inputs: the thrust F_p(t), whether the rocket slides (1) or is held (0), and whether
+    // each support touches the ground (1) or has left it (0).
+    let (thrust, sliding) = if layout.rocket {
+        (
+            m.input("thrust", "F_p", "rocket thrust along the ramp [N]", 0.0),
+            m.input(
+                "sliding",
+                "s",
+                "1 while the rocket slides (friction on), 0 while held",
+                0.0,
+            ),
+        )
+    } else {
+        (Atom::num(0), Atom::num(0))
+    };
+    let contact_a = m.input(
+        "contact_a",
+        "u_A",
+        "1 while support A touches the ground, 0 once it has left it",
+        1.0,
+    );
+    let contact_d = m.input(
+        "contact_d",
+        "u_D",
+        "1 while support D touches the ground, 0 once it has left it",
+        1.0,
     );
 
     // Body points, linearised in ξ1 as the paper's (7)-(11): r = (dx − dz ξ1, l6 + ξ0 + dz + dx ξ1).
@@ -200,7 +426,7 @@ pub fn declare(m: &mut Model) -> Launcher {
     // Ramp angle β = α − ξ1, exact (15)-(19).
     let beta = &alpha - &xi1;
     let (sin_b, cos_b) = (beta.sin(), beta.cos());
-    Launcher {
+    let mut l = Launcher {
         point_c: body(&zero, &zero),
         point_a: body(&l3, &zero),
         point_d: body(&(-&l4), &zero),
@@ -209,12 +435,22 @@ pub fn declare(m: &mut Model) -> Launcher {
         point_p: body(&l1, &l7),
         tangent: Vec2::new(-&cos_b, sin_b.clone()),
         normal: Vec2::new(sin_b.clone(), cos_b.clone()),
+        beta,
         sin_b,
         cos_b,
         lambda: symbol!("lambda"),
-        span: &l10 * (&l10 - &l9),
-        xi: [xi0, xi1, xi2, xi3],
-        dxi: [dxi0, dxi1, dxi2, dxi3],
+        lambda_plus: symbol!("lambda_past_support"),
+        xi2_plus,
+        modes: layout.ramp_modes,
+        rocket_chain: None,
+        xi0,
+        xi1,
+        xi2,
+        ramp,
+        dramp,
+        dxi0,
+        dxi1,
+        g,
         m1,
         m6,
         m2,
@@ -227,11 +463,12 @@ pub fn declare(m: &mut Model) -> Launcher {
         e_mod,
         i_y,
         mu,
-        alpha,
+        l1,
         l2,
         l3,
         l4,
         l6,
+        l7,
         l8,
         l9,
         l10,
@@ -245,7 +482,57 @@ pub fn declare(m: &mut Model) -> Launcher {
         q4,
         thrust,
         sliding,
+        contact_a,
+        contact_d,
+    };
+    if rocket_chain_wanted {
+        l.rocket_chain = Some(declare_rocket_chain(m, &l)?);
     }
+    Ok(l)
+}
+
+/// φ_k(ξ2) and its derivatives along ξ2 up to the third as auxiliary functions of ξ2: the
+/// mass matrix needs the first, the right-hand side the second, its Jacobian the third.
+fn declare_rocket_chain(m: &mut Model, l: &Launcher) -> Result<Vec<[Atom; 4]>, String> {
+    let xi2 = m
+        .coordinates
+        .iter()
+        .find(|c| c.key == "xi2")
+        .map(|c| c.q)
+        .ok_or("the rocket chain needs the coordinate xi2")?;
+    let explicit = l.shapes(&At::Rocket);
+    let mut chain = vec![];
+    for (k, phi) in explicit.iter().enumerate() {
+        let mut values = vec![phi.clone()];
+        for _ in 0..3 {
+            let next = m.partial(values.last().expect("one value"), xi2)?;
+            values.push(next);
+        }
+        let names = ["", "_slope", "_curvature", "_third"];
+        let what = ["value", "slope", "curvature", "third derivative"];
+        // Nothing derived needs the fourth derivative (it would be a pulse at l9).
+        let mut derivative: Option<Atom> = None;
+        let mut symbols: Vec<Atom> = vec![];
+        for j in (0..4).rev() {
+            let s = m.auxiliary(
+                &format!("phi{}{}_at_rocket", k + 1, names[j]),
+                &l.xi2,
+                values[j].clone(),
+                derivative,
+                &format!("{} of shape function {} at the rocket, lambda = xi2", what[j], k + 1),
+            );
+            derivative = Some(s.clone());
+            symbols.push(s);
+        }
+        symbols.reverse();
+        chain.push([
+            symbols[0].clone(),
+            symbols[1].clone(),
+            symbols[2].clone(),
+            symbols[3].clone(),
+        ]);
+    }
+    Ok(chain)
 }
 
 /// ½ m |Ṙ|² of a point mass.
@@ -254,11 +541,12 @@ pub fn point_kinetic(m: &Model, mass: &Atom, r: &Vec2) -> Atom {
     Atom::num(1) / Atom::num(2) * mass * v.dot(&v)
 }
 
-/// The terms both launcher models share unchanged: the point masses' kinetic energy (4) and
-/// the potentials Ep1–Ep6 (6)–(11), Ep7,1 (13) and Ep8 (20).
-pub fn shared_terms(m: &mut Model, l: &Launcher) -> Result<(), String> {
+/// The terms every launcher model shares unchanged: the point masses' kinetic energy (4)
+/// and the potentials Ep1–Ep6 (6)–(11) and Ep7,1 (13); with a rocket, its kinetic energy (4)
+/// and Ep8 (20).
+pub fn shared_terms(m: &mut Model, l: &Launcher, rocket: bool) -> Result<(), String> {
     let half = Atom::num(1) / Atom::num(2);
-    let [xi0, xi1, _, _] = &l.xi;
+    let (xi0, xi1) = (&l.xi0, &l.xi1);
     let points = [
         ("Ek1", "bottom construction C", &l.m1, &l.point_c),
         ("Ek2", "stabilizer A", &l.m6, &l.point_a),
@@ -270,17 +558,21 @@ pub fn shared_terms(m: &mut Model, l: &Launcher) -> Result<(), String> {
         let e = point_kinetic(m, mass, r);
         m.kinetic(label, "paper (4)", what, e);
     }
-    let s = l.rocket();
-    let e = point_kinetic(m, &l.m5, &s);
-    m.kinetic("Ek6", "paper (4)", "rocket S", e);
-
+    if rocket {
+        let s = l.rocket();
+        let e = point_kinetic(m, &l.m5, &s);
+        m.kinetic("Ek6", "paper (4)", "rocket S", e);
+    }
+    // The ground springs push only while their support touches the ground (contact inputs
+    // 1); at rest and in the paper both are 1.
     m.potential(
         "Ep1",
         "paper (6)",
-        "ground deformation under A and D",
+        "ground deformation under A and D, while each touches the ground",
         &half
             * &l.c
-            * ((xi0 + &l.l3 * xi1).pow(Atom::num(2)) + (xi0 - &l.l4 * xi1).pow(Atom::num(2))),
+            * (&l.contact_a * (xi0 + &l.l3 * xi1).pow(Atom::num(2))
+                + &l.contact_d * (xi0 - &l.l4 * xi1).pow(Atom::num(2))),
     );
     m.potential(
         "Ep2",
@@ -312,37 +604,78 @@ pub fn shared_terms(m: &mut Model, l: &Launcher) -> Result<(), String> {
         "carriage",
         &l.g3 * (&l.l6 + &l.l8 + xi0 + &l.l2 * xi1),
     );
-    let curvature = (&l.xi[3] * l.phi(&l.lam()))
-        .derivative(l.lambda)
-        .derivative(l.lambda);
+    let curvature = curvature(l);
     let ep71 = &l.e_mod * &l.i_y / Atom::num(2)
-        * crate::integrate::integrate(&(&curvature * &curvature), l.lambda, &Atom::num(0), &l.l10)?;
+        * l.integrate_ramp(&(&curvature * &curvature), &l.pivot(), &l.tip())?;
     m.potential("Ep7,1", "paper (13)", "ramp bending", ep71);
-    m.potential("Ep8", "paper (20)", "rocket weight", &l.g5 * &s.z);
+    if rocket {
+        m.potential("Ep8", "paper (20)", "rocket weight", &l.g5 * &l.rocket().z);
+    }
     Ok(())
 }
 
-/// The outputs the stability criteria need.
-pub fn criteria_outputs(m: &mut Model, l: &Launcher) {
-    let [xi0, xi1, _, _] = &l.xi;
-    let s = l.rocket();
+/// d/dλ of an expression in λ and (λ − l9)₊: the positive part's derivative is itself to the
+/// power one less (the derivative of p^k is k p^(k−1) for k ≥ 2).
+pub fn d_lambda(l: &Launcher, e: &Atom) -> Atom {
+    e.derivative(l.lambda) + e.derivative(l.lambda_plus)
+}
+
+/// The curvature η″(λ) of the ramp's elastic line.
+pub fn curvature(l: &Launcher) -> Atom {
+    d_lambda(l, &slope(l))
+}
+
+/// The slope η′(λ) of the ramp's elastic line.
+pub fn slope(l: &Launcher) -> Atom {
+    d_lambda(l, &l.eta_lambda())
+}
+
+/// The outputs the stability criteria and the salvo need.
+pub fn criteria_outputs(m: &mut Model, l: &Launcher, rocket: bool) {
+    let (xi0, xi1) = (&l.xi0, &l.xi1);
     m.output(
         "ground_compression_a",
-        "MODEL.md",
-        "Delta_A = -(xi0 + l3 xi1)",
+        "m",
+        "docs/model.md",
+        "Delta_A = -(xi0 + l3 xi1), compression of the ground under A",
         -(xi0 + &l.l3 * xi1),
     );
     m.output(
         "ground_compression_d",
-        "MODEL.md",
-        "Delta_D = -(xi0 - l4 xi1)",
+        "m",
+        "docs/model.md",
+        "Delta_D = -(xi0 - l4 xi1), compression of the ground under D",
         -(xi0 - &l.l4 * xi1),
     );
     m.output(
-        "rocket_x",
-        "MODEL.md",
-        "horizontal position of the rocket S [m]",
-        s.x.clone(),
+        "tip_deflection",
+        "m",
+        "docs/model.md",
+        "eta(l10), the ramp tip's deflection normal to the ramp",
+        l.eta(&l.tip()),
     );
-    m.output("rocket_z", "MODEL.md", "height of the rocket S [m]", s.z);
+    // η′ at the tip: the slope of the elastic line, with (λ − l9)₊ = l10 − l9 there.
+    let tip_slope = slope(l)
+        .replace(Atom::var(l.lambda_plus))
+        .with(&l.l10 - &l.l9)
+        .replace(l.lam())
+        .with(l.l10.clone());
+    m.output(
+        "tip_direction",
+        "rad",
+        "docs/model.md",
+        "beta + eta'(l10), the direction of the ramp's tip above the horizontal",
+        &l.beta + tip_slope,
+    );
+    if rocket {
+        let s = l.rocket();
+        m.output(
+            "rocket_x",
+            "m",
+            "docs/model.md",
+            "horizontal position of the rocket S",
+            s.x.clone(),
+        );
+        m.output("rocket_z", "m", "docs/model.md", "height of the rocket S", s.z);
+    }
 }

@@ -1,0 +1,357 @@
+//! What the user set: values by key from a launcher file and `KEY=VALUE` overrides, and
+//! their resolution against one model (its defaults, derived values and admissible ranges).
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use super::keys::{all_keys, describe, model_keys, models_with, CASE_KEYS};
+use crate::error::Error;
+use crate::model::{Bound, Default, ModelInfo, ParameterInfo};
+
+/// The values a user set, by key, each with where it came from.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Values {
+    set: BTreeMap<String, (f64, String)>,
+}
+
+/// A user's values resolved for one model: every parameter of the model in its order,
+/// derived defaults filled in, and the case keys.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Resolved {
+    /// The model.
+    pub model: &'static ModelInfo,
+    /// Its parameters, in the order of `model.parameters`.
+    pub parameters: Vec<f64>,
+    /// Which of them the user set (the rest are defaults or derived).
+    pub given: Vec<bool>,
+    /// `engines`.
+    pub engines: f64,
+    /// `allowable_tip_deflection` [m].
+    pub allowable_tip_deflection: f64,
+    /// `thrust_scale`.
+    pub thrust_scale: f64,
+    /// Keys the user set that this model does not use (known to other models).
+    pub unused: Vec<String>,
+}
+
+impl Resolved {
+    /// A parameter or case value by key.
+    pub fn get(&self, key: &str) -> Option<f64> {
+        match key {
+            "engines" => Some(self.engines),
+            "allowable_tip_deflection" => Some(self.allowable_tip_deflection),
+            "thrust_scale" => Some(self.thrust_scale),
+            k => self.model.parameter(k).map(|i| self.parameters[i]),
+        }
+    }
+}
+
+fn bad(key: &str, reason: impl Into<String>) -> Error {
+    Error::Parameter {
+        key: key.to_string(),
+        reason: reason.into(),
+    }
+}
+
+fn unknown(key: &str) -> Error {
+    bad(
+        key,
+        format!("unknown key; known keys: {}", all_keys().join(", ")),
+    )
+}
+
+/// Shortest text that reads back as the same number.
+pub fn number(v: f64) -> String {
+    let plain = format!("{v}");
+    let sci = format!("{v:e}");
+    if plain.len() <= sci.len() + 2 {
+        if plain.contains('.') || plain.contains("inf") || plain.contains("NaN") {
+            plain
+        } else {
+            format!("{plain}.0")
+        }
+    } else {
+        sci
+    }
+}
+
+impl Values {
+    /// Nothing set: the reference launcher.
+    pub fn new() -> Values {
+        Values::default()
+    }
+
+    /// The value set for a key, if any.
+    pub fn get(&self, key: &str) -> Option<f64> {
+        self.set.get(key).map(|(v, _)| *v)
+    }
+
+    /// The keys set, in order.
+    pub fn keys(&self) -> impl Iterator<Item = &str> {
+        self.set.keys().map(String::as_str)
+    }
+
+    /// Set a key that some model or the case knows.
+    pub fn set(&mut self, key: &str, value: f64, origin: &str) -> Result<(), Error> {
+        if describe(key).is_none() {
+            return Err(unknown(key));
+        }
+        self.set.insert(key.to_string(), (value, origin.to_string()));
+        Ok(())
+    }
+
+    /// The same values with one key changed.
+    pub fn with(&self, key: &str, value: f64) -> Result<Values, Error> {
+        let mut v = self.clone();
+        v.set(key, value, "study")?;
+        Ok(v)
+    }
+
+    /// Apply a `KEY=VALUE` override.
+    pub fn apply(&mut self, assignment: &str) -> Result<(), Error> {
+        let (key, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| bad(assignment.trim(), "expected KEY=VALUE"))?;
+        let (key, value) = (key.trim(), value.trim());
+        if value.is_empty() {
+            return Err(bad(key, "missing value"));
+        }
+        let v: f64 = value
+            .parse()
+            .map_err(|_| bad(key, format!("`{value}` is not a number")))?;
+        self.set(key, v, "--set")
+    }
+
+    /// Read a launcher file: `key = number` lines. `file` names it in messages.
+    pub fn from_toml(text: &str, file: &str) -> Result<Values, Error> {
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            Error::Toml {
+                file: file.to_string(),
+                line,
+                reason: e.message().to_string(),
+            }
+        })?;
+        let mut values = Values::new();
+        for (key, value) in &table {
+            let v = match value {
+                toml::Value::Float(f) => *f,
+                toml::Value::Integer(i) => *i as f64,
+                other => {
+                    return Err(bad(
+                        key,
+                        format!("expected a number, found {} (in {file})", other.type_str()),
+                    ))
+                }
+            };
+            values
+                .set(key, v, file)
+                .map_err(|e| match e {
+                    Error::Parameter { key, reason } => Error::Parameter {
+                        key,
+                        reason: format!("{reason} (in {file})"),
+                    },
+                    other => other,
+                })?;
+        }
+        Ok(values)
+    }
+
+    /// Resolve for a model: defaults, derived values, ranges. `has_table` lifts the
+    /// 3-or-4 rule on `engines`.
+    pub fn resolve(
+        &self,
+        model: &'static ModelInfo,
+        derive: fn(&mut [f64], &[bool]),
+        has_table: bool,
+    ) -> Result<Resolved, Error> {
+        let n = model.parameters.len();
+        let mut parameters = vec![f64::NAN; n];
+        let mut given = vec![false; n];
+        for (i, p) in model.parameters.iter().enumerate() {
+            if let Some(v) = self.get(p.key) {
+                parameters[i] = v;
+                given[i] = true;
+            } else if let Default::Value(v) = p.default {
+                parameters[i] = v;
+            }
+        }
+        // Check what is given before deriving from it.
+        for (i, p) in model.parameters.iter().enumerate() {
+            if given[i] || matches!(p.default, Default::Value(_)) {
+                check(p, parameters[i], &|k| model.parameter(k).map(|j| parameters[j]))?;
+            }
+        }
+        derive(&mut parameters, &given);
+        for (i, p) in model.parameters.iter().enumerate() {
+            if !given[i] {
+                check(p, parameters[i], &|k| model.parameter(k).map(|j| parameters[j]))
+                    .map_err(|e| derived_error(model, p, &parameters, e))?;
+            }
+        }
+        let case = |key: &str| -> Result<f64, Error> {
+            let info = CASE_KEYS.iter().find(|k| k.key == key).expect("a case key");
+            let v = self.get(key).unwrap_or(match info.default {
+                Default::Value(v) => v,
+                Default::Derived(_) => f64::NAN,
+            });
+            check(info, v, &|_| None)?;
+            Ok(v)
+        };
+        let engines = case("engines")?;
+        if !has_table && engines != 3.0 && engines != 4.0 {
+            return Err(bad(
+                "engines",
+                format!("must be 3 or 4 unless a thrust table is given (got {engines})"),
+            ));
+        }
+        let unused = self
+            .keys()
+            .filter(|k| model.parameter(k).is_none() && !CASE_KEYS.iter().any(|c| c.key == *k))
+            .map(String::from)
+            .collect();
+        Ok(Resolved {
+            model,
+            parameters,
+            given,
+            engines,
+            allowable_tip_deflection: case("allowable_tip_deflection")?,
+            thrust_scale: case("thrust_scale")?,
+            unused,
+        })
+    }
+
+    /// A launcher file for a model with every key: what the user set as values, the rest
+    /// as the reference values, derived ones commented out so that they stay derived.
+    pub fn to_toml(&self, resolved: &Resolved) -> String {
+        let mut s = format!(
+            "# Launcher parameters for the {} model (SI units; elevation in degrees).\n\
+             # Derived values are commented out: they follow the keys they derive from.\n",
+            resolved.model.name
+        );
+        for info in model_keys(resolved.model) {
+            let value = resolved.get(info.key).unwrap_or(f64::NAN);
+            let set = self.get(info.key).is_some();
+            let note = match info.default {
+                Default::Derived(formula) if !set => {
+                    let _ = writeln!(
+                        s,
+                        "# {} = {}  # [{}] derived: {formula}; {}",
+                        info.key,
+                        number(value),
+                        info.unit,
+                        info.description
+                    );
+                    continue;
+                }
+                _ if info.assumed => " (assumed)",
+                _ => "",
+            };
+            let _ = writeln!(
+                s,
+                "{} = {}  # [{}] {}{note}",
+                info.key,
+                number(value),
+                info.unit,
+                info.description
+            );
+        }
+        s
+    }
+}
+
+/// A derived value out of range names the keys it comes from.
+fn derived_error(model: &ModelInfo, p: &ParameterInfo, values: &[f64], e: Error) -> Error {
+    let Default::Derived(formula) = p.default else {
+        return e;
+    };
+    let reason = match &e {
+        Error::Parameter { reason, .. } => reason.clone(),
+        other => other.to_string(),
+    };
+    let sources: Vec<String> = model
+        .parameters
+        .iter()
+        .zip(values)
+        .filter(|(q, _)| formula.contains(q.symbol) && q.key != p.key)
+        .map(|(q, v)| format!("{} = {}", q.key, number(*v)))
+        .collect();
+    bad(
+        p.key,
+        format!(
+            "derived as {formula} from {}: {reason}",
+            if sources.is_empty() {
+                "the other keys".to_string()
+            } else {
+                sources.join(", ")
+            }
+        ),
+    )
+}
+
+/// Whether a value lies in a key's range (`other` gives another key's value).
+pub fn check(
+    info: &ParameterInfo,
+    v: f64,
+    other: &dyn Fn(&str) -> Option<f64>,
+) -> Result<(), Error> {
+    let fail = |reason: String| Err(bad(info.key, format!("{reason} (got {})", number(v))));
+    if !v.is_finite() {
+        return fail("must be a finite number".into());
+    }
+    match info.min {
+        Bound::Exclusive(lo) if v <= lo => {
+            return fail(if lo == 0.0 {
+                "must be positive".into()
+            } else {
+                format!("must be above {lo}")
+            })
+        }
+        Bound::Inclusive(lo) if v < lo => {
+            return fail(if lo == 0.0 {
+                "must not be negative".into()
+            } else {
+                format!("must be at least {lo}")
+            })
+        }
+        _ => {}
+    }
+    match info.max {
+        Bound::Exclusive(hi) if v >= hi => {
+            let range = match info.min {
+                Bound::Exclusive(lo) => format!("must lie inside ({lo}, {hi})"),
+                _ => format!("must be below {hi}"),
+            };
+            return fail(range);
+        }
+        Bound::Inclusive(hi) if v > hi => return fail(format!("must be at most {hi}")),
+        Bound::Key(k) => {
+            if let Some(limit) = other(k) {
+                if v >= limit {
+                    return fail(format!("must lie below {k} = {}", number(limit)));
+                }
+            }
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+/// A note for stderr on keys set but not used by a model.
+pub fn unused_note(resolved: &Resolved) -> Option<String> {
+    if resolved.unused.is_empty() {
+        return None;
+    }
+    let parts: Vec<String> = resolved
+        .unused
+        .iter()
+        .map(|k| format!("{k} (used by {})", models_with(k).join(", ")))
+        .collect();
+    Some(format!(
+        "note: the {} model does not use {}",
+        resolved.model.name,
+        parts.join("; ")
+    ))
+}

@@ -1,0 +1,267 @@
+//! The command line's arguments (clap), and how they become the library's settings.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use launcher::error::Error;
+use launcher::launch::{AfterLiftOff, ContactModel, Settings};
+use launcher::model::{registry, ModelInfo};
+use launcher::output::files::read_text;
+use launcher::Case;
+
+/// Dynamic stability of a rocket launcher during launch.
+#[derive(Parser)]
+#[command(name = "launcher", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The commands.
+#[derive(Subcommand)]
+pub enum Command {
+    /// Simulate one launch and judge its stability.
+    Simulate(SimulateArgs),
+    /// Evaluate M, f, q̈, T and V at one state, for auditing the derived terms.
+    Eval(EvalArgs),
+    /// Print a launcher file with every key of a model (derived values commented out).
+    Params(ParamsArgs),
+    /// Launch every combination of the varied keys, in parallel; one CSV row per case.
+    Sweep(SweepArgs),
+    /// Run every study of the paper, draw its figures 4–16 and write a Markdown report.
+    Report(ReportArgs),
+    /// Which derived terms (T, V, M_ij, f_i, Q_i) differ between two models.
+    DiffModels(DiffArgs),
+    /// List the generated models.
+    Models,
+}
+
+/// Which launcher, which rocket, which thrust.
+#[derive(Args, Clone, Default)]
+pub struct CaseArgs {
+    /// A launcher file (TOML; see `launcher params`); keys not given keep the reference values.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Override one key, e.g. `--set rocket_mass=450` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// A thrust table, CSV of t [s], F [N]; replaces the paper's fit.
+    #[arg(long, value_name = "FILE")]
+    pub thrust_table: Option<PathBuf>,
+}
+
+impl CaseArgs {
+    /// Read the files and build the case.
+    pub fn load(&self) -> Result<Case, Error> {
+        let config = match &self.config {
+            Some(p) => Some((read_text(p)?, p.display().to_string())),
+            None => None,
+        };
+        let table = match &self.thrust_table {
+            Some(p) => Some(read_text(p)?),
+            None => None,
+        };
+        Case::from_texts(
+            config.as_ref().map(|(t, n)| (t.as_str(), n.as_str())),
+            &self.set,
+            table.as_deref(),
+        )
+        .map_err(|e| match (e, &self.thrust_table) {
+            (Error::ThrustTable { line, reason }, Some(p)) => Error::ThrustTable {
+                line,
+                reason: format!("{reason} (in {})", p.display()),
+            },
+            (other, _) => other,
+        })
+    }
+}
+
+/// Which model.
+#[derive(Args, Clone)]
+pub struct ModelArgs {
+    /// The model: paper, complete, one-dof (see `launcher models`).
+    #[arg(long, default_value = "paper")]
+    pub model: String,
+    /// Ramp shape functions of the complete model, 1 to 6 (1: the paper's elastic line).
+    #[arg(long, value_name = "N")]
+    pub ramp_modes: Option<usize>,
+}
+
+impl ModelArgs {
+    /// The model's description.
+    pub fn info(&self) -> Result<&'static ModelInfo, Error> {
+        registry::resolve(&self.model, self.ramp_modes)
+    }
+}
+
+/// What to do at a lift-off (bilateral springs).
+#[derive(Clone, Copy, ValueEnum)]
+pub enum AfterLiftOffArg {
+    /// End the launch at the lift-off.
+    Stop,
+    /// Go on; results past it are flagged as outside the model.
+    Continue,
+}
+
+/// How the supports meet the ground.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum ContactArg {
+    /// Springs that push and pull (the paper).
+    Bilateral,
+    /// Springs and dashpots that only push: supports can leave the ground and land again.
+    Unilateral,
+}
+
+/// How to integrate.
+#[derive(Args, Clone)]
+pub struct SolverArgs {
+    /// Relative tolerance (at least 1e-14).
+    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
+    pub rtol: f64,
+    /// Absolute tolerance.
+    #[arg(long, default_value_t = 1e-11, allow_hyphen_values = true)]
+    pub atol: f64,
+    /// Give up if the rocket has not left the ramp by this time [s].
+    #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
+    pub t_max: f64,
+    /// At a lift-off with bilateral springs: stop, or continue with the rest flagged.
+    #[arg(long, value_enum, default_value = "continue")]
+    pub after_lift_off: AfterLiftOffArg,
+    /// Supports on bilateral springs (the paper) or unilateral ones that can lift off.
+    #[arg(long, value_enum, default_value = "bilateral")]
+    pub contact: ContactArg,
+    /// The most contact changes before a launch is refused as chattering.
+    #[arg(long, default_value_t = 1000)]
+    pub max_contact_changes: usize,
+    /// Go on, with a warning, from a resting state outside the model's small-motion range.
+    #[arg(long)]
+    pub allow_implausible: bool,
+}
+
+impl SolverArgs {
+    /// The library's settings.
+    pub fn settings(&self, output_step: Option<f64>) -> Settings {
+        Settings {
+            rtol: self.rtol,
+            atol: self.atol,
+            output_step,
+            t_max: self.t_max,
+            after_lift_off: match self.after_lift_off {
+                AfterLiftOffArg::Stop => AfterLiftOff::Stop,
+                AfterLiftOffArg::Continue => AfterLiftOff::Continue,
+            },
+            contact: match self.contact {
+                ContactArg::Bilateral => ContactModel::Bilateral,
+                ContactArg::Unilateral => ContactModel::Unilateral,
+            },
+            max_contact_changes: self.max_contact_changes,
+            allow_implausible: self.allow_implausible,
+            ..Settings::default()
+        }
+    }
+}
+
+/// `simulate`.
+#[derive(Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// Write `series.csv`, `summary.json`, `summary.txt`, `launcher.toml` into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Time step of the written series [s].
+    #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true)]
+    pub output_step: f64,
+    /// Print the summary as one JSON object (and errors as a JSON object too).
+    #[arg(long)]
+    pub json: bool,
+    /// With --out, also draw the time histories as PNG and SVG.
+    #[arg(long, requires = "out")]
+    pub plot: bool,
+    /// Exit with code 3 when a verdict fails.
+    #[arg(long)]
+    pub strict: bool,
+}
+
+/// `eval`.
+#[derive(Args)]
+pub struct EvalArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The coordinates, their rates and the time: q..., q̇..., t (9 numbers for the paper model).
+    #[arg(long, value_name = "STATE", allow_hyphen_values = true)]
+    pub state: String,
+    /// Print JSON (the only format).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `params`.
+#[derive(Args)]
+pub struct ParamsArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// `sweep`.
+#[derive(Args)]
+pub struct SweepArgs {
+    /// A key and its values: `KEY=V1,V2,...` or `KEY=START:STOP:COUNT` (repeatable).
+    #[arg(long, value_name = "KEY=VALUES", required = true)]
+    pub vary: Vec<String>,
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// Folder for `summary.csv` (and `case-NNNNN.csv` with --series).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Also write each case's time series.
+    #[arg(long)]
+    pub series: bool,
+    /// Time step of the written series [s].
+    #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true)]
+    pub output_step: f64,
+    /// Draw families of curves coloured by the first varied key.
+    #[arg(long)]
+    pub plot: bool,
+}
+
+/// `report`.
+#[derive(Args)]
+pub struct ReportArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Folder for `report.md` and the figures.
+    #[arg(long, value_name = "DIR", default_value = "report")]
+    pub out: PathBuf,
+    /// Models to report side by side (repeatable; `complete_4` names a ramp variant).
+    #[arg(long = "model", default_values = ["paper", "complete"])]
+    pub models: Vec<String>,
+}
+
+/// `diff-models`.
+#[derive(Args)]
+pub struct DiffArgs {
+    /// The first model.
+    pub first: String,
+    /// The second model.
+    pub second: String,
+    /// Print both forms of every term that differs.
+    #[arg(long)]
+    pub expressions: bool,
+    #[command(flatten)]
+    pub case: CaseArgs,
+}

@@ -1,0 +1,413 @@
+//! What each command does: read the inputs, call the library, write the outputs.
+
+use std::io::IsTerminal;
+use std::process::ExitCode;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::args::*;
+use launcher::case::values::unused_note;
+use launcher::error::Error;
+use launcher::launch::rest::rest_inputs;
+use launcher::launch::{simulate, Launch};
+use launcher::model::{registry, Model, Visitor};
+use launcher::output::figures::time_histories;
+use launcher::output::files::{print, OutputDir};
+use launcher::output::plots::{save, Chart, Curve, Scale};
+use launcher::output::quantities::PLOTS;
+use launcher::output::tables::{csv_line, series_csv, summary_header, summary_row};
+use launcher::output::text::summary_text;
+use launcher::studies::sweep::{Sweep, Vary};
+use launcher::Case;
+
+/// Print the note on keys the model does not use, if any.
+fn note_unused(case: &Case, model: &'static launcher::model::ModelInfo) {
+    if let Ok(mc) = case.for_model(model) {
+        if let Some(note) = unused_note(&mc.resolved) {
+            eprintln!("{note}");
+        }
+    }
+}
+
+/// The launcher file of a case for a model, with a note naming the thrust table if one is used.
+fn launcher_file(case: &Case, a: &CaseArgs, model: &'static launcher::model::ModelInfo) -> Result<String, Error> {
+    let mc = case.for_model(model)?;
+    let mut text = case.values.to_toml(&mc.resolved);
+    if let Some(p) = &a.thrust_table {
+        text.push_str(&format!(
+            "# thrust: the table {} (copied beside this file as thrust.csv)\n",
+            p.display()
+        ));
+    }
+    Ok(text)
+}
+
+/// Write what describes a case into an output folder: `launcher.toml` and the thrust table.
+fn write_case(dir: &OutputDir, case: &Case, a: &CaseArgs, model: &'static launcher::model::ModelInfo) -> Result<(), Error> {
+    dir.write("launcher.toml", launcher_file(case, a, model)?.as_bytes())?;
+    if let Some(p) = &a.thrust_table {
+        let table = launcher::output::files::read_text(p)?;
+        dir.write("thrust.csv", table.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Write a launch's files into a folder.
+fn write_launch(dir: &OutputDir, launch: &Launch, allowable: f64, plot: bool) -> Result<Vec<String>, Error> {
+    let mut written = vec![];
+    let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
+    dir.write("summary.json", json.as_bytes())?;
+    dir.write("summary.txt", summary_text(&launch.summary, allowable).as_bytes())?;
+    dir.write("series.csv", series_csv(&launch.series)?.as_bytes())?;
+    written.extend(["summary.json", "summary.txt", "series.csv", "launcher.toml"].map(String::from));
+    if plot {
+        for (name, chart) in time_histories(launch, allowable) {
+            let stem = format!("launch-{name}");
+            for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+                dir.claim(&f)?;
+            }
+            written.extend(save(&dir.path().join(stem), &chart)?);
+        }
+    }
+    Ok(written)
+}
+
+/// `simulate`.
+pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    let output_step = a.out.as_ref().map(|_| a.output_step);
+    let settings = a.solver.settings(output_step);
+    let allowable = case.for_model(model)?.resolved.allowable_tip_deflection;
+    let dir = match &a.out {
+        Some(p) => Some(OutputDir::create(p)?),
+        None => None,
+    };
+    let launch = match simulate(&case, model, &settings) {
+        Ok(l) => l,
+        Err(Error::NoExit { reason, partial }) => {
+            // Nothing lost: the launch up to where it stopped.
+            if let Some(dir) = &dir {
+                write_case(dir, &case, &a.case, model)?;
+                write_launch(dir, &partial, allowable, a.plot)?;
+                eprintln!("wrote the partial launch to {}", dir.path().display());
+            }
+            return Err(Error::NoExit { reason, partial });
+        }
+        Err(e) => return Err(e),
+    };
+    if let Some(dir) = &dir {
+        write_case(dir, &case, &a.case, model)?;
+        write_launch(dir, &launch, allowable, a.plot)?;
+    }
+    if a.json {
+        let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
+        print(&format!("{json}\n"))?;
+    } else {
+        print(&summary_text(&launch.summary, allowable))?;
+        if let Some(dir) = &dir {
+            print(&format!("wrote {}\n", dir.path().display()))?;
+        }
+    }
+    if a.strict && launch.summary.any_verdict_fails() {
+        return Ok(ExitCode::from(3));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `eval`: M, f, q̈, T, V and D at one state.
+pub fn eval_command(a: EvalArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    let mc = case.for_model(model)?;
+    let names: Vec<String> = model
+        .coordinates
+        .iter()
+        .map(|c| c.key.to_string())
+        .chain(model.coordinates.iter().map(|c| format!("d{}", c.key)))
+        .chain(["t".to_string()])
+        .collect();
+    let entries: Vec<&str> = a.state.split(',').map(str::trim).collect();
+    if entries.len() != names.len() {
+        return Err(Error::usage(
+            "--state",
+            format!(
+                "--state takes {} numbers {} for the {} model; got {}",
+                names.len(),
+                names.join(","),
+                model.name,
+                entries.len()
+            ),
+        ));
+    }
+    let mut values = vec![];
+    for (e, name) in entries.iter().zip(&names) {
+        let v: f64 = e.parse().map_err(|_| {
+            Error::usage("--state", format!("--state: {name} = `{e}` is not a number"))
+        })?;
+        if !v.is_finite() {
+            return Err(Error::usage("--state", format!("--state: {name} = {e} is not finite")));
+        }
+        values.push(v);
+    }
+    let t = values[values.len() - 1];
+    if t < 0.0 {
+        return Err(Error::usage("--state", format!("--state: t = {t} s is before ignition (t ≥ 0)")));
+    }
+    if let (Some(i), Some(l)) = (model.coordinate("xi2"), mc.resolved.get("ramp_length")) {
+        if !(0.0..=l).contains(&values[i]) {
+            return Err(Error::usage(
+                "--state",
+                format!("--state: xi2 = {} m is off the ramp [0, ramp_length = {l}]", values[i]),
+            ));
+        }
+    }
+    struct Eval<'a> {
+        mc: &'a launcher::case::ModelCase,
+        values: &'a [f64],
+    }
+    impl Visitor for Eval<'_> {
+        type Output = Result<serde_json::Value, Error>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            let info = M::INFO;
+            let pre = M::prepare::<f64>(&self.mc.resolved.parameters);
+            let q: [f64; N] = std::array::from_fn(|i| self.values[i]);
+            let v: [f64; N] = std::array::from_fn(|i| self.values[N + i]);
+            let t = self.values[2 * N];
+            let mut u = rest_inputs(info);
+            let thrust = self.mc.resolved.thrust_scale * self.mc.thrust.at(t);
+            if let Some(k) = info.input("thrust") {
+                u[k] = thrust;
+            }
+            let sliding = info.coordinate("xi2").is_some_and(|i| v[i] > 0.0);
+            if let Some(k) = info.input("sliding") {
+                u[k] = if sliding { 1.0 } else { 0.0 };
+            }
+            let (m, f) = M::dynamics(&pre, &q, &v, &u);
+            let acc = launcher::numerics::linalg::solve_spd(&m, &f).ok_or_else(|| Error::Implausible {
+                reason: "the mass matrix is not positive definite at this state".into(),
+                keys: vec![],
+            })?;
+            let [kinetic, potential, dissipation] = M::energies(&pre, &q, &v, &u);
+            let mut out = vec![0.0; 2 * info.outputs.len()];
+            M::outputs(&pre, &q, &v, &u, &mut out);
+            let outputs: serde_json::Map<String, serde_json::Value> = info
+                .outputs
+                .iter()
+                .zip(&out)
+                .map(|(o, x)| (o.key.to_string(), serde_json::json!(x)))
+                .collect();
+            Ok(serde_json::json!({
+                "model": info.name,
+                "coordinates": info.coordinates.iter().map(|c| c.key).collect::<Vec<_>>(),
+                "thrust_n": thrust,
+                "sliding": sliding,
+                "mass_matrix": m.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+                "rhs": f.to_vec(),
+                "accelerations": acc.to_vec(),
+                "kinetic_energy_j": kinetic,
+                "potential_energy_j": potential,
+                "dissipation_w": dissipation,
+                "outputs": outputs,
+            }))
+        }
+    }
+    let out = registry::visit(model.name, Eval { mc: &mc, values: &values })??;
+    let _ = a.json;
+    print(&format!("{}\n", serde_json::to_string_pretty(&out).expect("serialises")))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `params`.
+pub fn params_command(a: ParamsArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    print(&launcher_file(&case, &a.case, model)?)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The most curves a sweep figure draws; more cases are thinned evenly, and the title says so.
+const MAX_CURVES: usize = 200;
+
+/// `sweep`.
+pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    let varies = a.vary.iter().map(|v| Vary::parse(v)).collect::<Result<Vec<_>, _>>()?;
+    let want_series = a.series || a.plot;
+    let settings = a.solver.settings(want_series.then_some(a.output_step));
+    let sweep = Sweep {
+        base: &case,
+        varies: &varies,
+        model,
+        settings: &settings,
+    };
+    let total = sweep.check()?;
+    settings.check()?;
+    case.for_model(model)?;
+    let dir = OutputDir::create(&a.out)?;
+    write_case(&dir, &case, &a.case, model)?;
+    // The summary table grows as the cases finish, in case order.
+    let summary_path = dir.claim("summary.csv")?;
+    let mut summary = std::io::BufWriter::new(std::fs::File::create(&summary_path).map_err(|e| Error::File {
+        path: summary_path.display().to_string(),
+        reason: e.to_string(),
+    })?);
+    let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
+    let fail = |e: std::io::Error| Error::File {
+        path: summary_path.display().to_string(),
+        reason: e.to_string(),
+    };
+    use std::io::Write as _;
+    summary.write_all(csv_line(&summary_header(&keys)).as_bytes()).map_err(fail)?;
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} launches, {per_sec}, eta {eta}")
+            .expect("a valid template"),
+    );
+    let every = (total as usize).div_ceil(MAX_CURVES).max(1) as u64;
+    let mut curves: Vec<(u64, f64, Launch)> = vec![];
+    let mut failed = 0u64;
+    let start = std::time::Instant::now();
+    let block = if want_series { 64 } else { 2048 };
+    sweep.run(block, |i, point, result| {
+        let values: Vec<f64> = point.iter().map(|p| p.1).collect();
+        summary
+            .write_all(csv_line(&summary_row(i as usize, &values, result.as_ref().map(|l| &l.summary))).as_bytes())
+            .map_err(fail)?;
+        match result {
+            Ok(launch) => {
+                if a.series {
+                    dir.write(&format!("case-{i:05}.csv"), series_csv(&launch.series)?.as_bytes())?;
+                }
+                if a.plot && i % every == 0 {
+                    curves.push((i, point[0].1, launch));
+                }
+            }
+            Err(_) => failed += 1,
+        }
+        bar.inc(1);
+        Ok(())
+    })?;
+    summary.flush().map_err(fail)?;
+    bar.finish_and_clear();
+    let elapsed = start.elapsed().as_secs_f64();
+    if a.plot {
+        sweep_figures(&dir, &varies[0], &curves, total, every)?;
+    }
+    print(&format!(
+        "{total} launches in {elapsed:.3} s ({failed} failed, see the error column); wrote {}\n",
+        summary_path.display()
+    ))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Families of curves coloured by the first varied key.
+fn sweep_figures(dir: &OutputDir, first: &Vary, curves: &[(u64, f64, Launch)], total: u64, every: u64) -> Result<(), Error> {
+    let (lo, hi) = first
+        .values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    for plot in PLOTS {
+        let mut drawn = vec![];
+        for (i, value, launch) in curves {
+            for line in plot.lines {
+                let Some(points) = launch.series.pairs(line.column) else {
+                    continue;
+                };
+                drawn.push(Curve {
+                    label: format!("case {i}"),
+                    points: points.iter().map(|(t, v)| (*t, v * plot.scale)).collect(),
+                    shade: Some(if hi > lo { (value - lo) / (hi - lo) } else { 0.5 }),
+                });
+            }
+        }
+        if drawn.is_empty() {
+            continue;
+        }
+        let subset = if every > 1 {
+            format!("every {every}th of {total} cases")
+        } else {
+            format!("all {total} cases")
+        };
+        let mut chart = Chart::new(
+            &format!("{}: {subset}, coloured by {}", plot.title, first.key),
+            "time t [s]",
+            plot.y_label,
+            drawn,
+        );
+        chart.include_zero = plot.include_zero;
+        chart.scale = Some(Scale {
+            label: first.key.clone(),
+            min: lo,
+            max: hi,
+        });
+        let stem = format!("sweep-{}", plot.name);
+        for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+            dir.claim(&f)?;
+        }
+        save(&dir.path().join(stem), &chart)?;
+    }
+    Ok(())
+}
+
+/// `report`.
+pub fn report_command(a: ReportArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let models = a
+        .models
+        .iter()
+        .map(|m| registry::resolve(m, None))
+        .collect::<Result<Vec<_>, _>>()?;
+    let start = std::time::Instant::now();
+    let dir = OutputDir::create(&a.out)?;
+    let reports = launcher::output::report::write_report(&dir, &case, &models)?;
+    for (model, findings) in &reports {
+        let agree = findings.iter().filter(|f| f.agrees == Some(true)).count();
+        print(&format!(
+            "{} model: {agree} of {} findings of the paper reproduced\n",
+            model.name,
+            findings.len()
+        ))?;
+    }
+    print(&format!(
+        "wrote {}/report.md and its figures in {:.1} s\n",
+        a.out.display(),
+        start.elapsed().as_secs_f64()
+    ))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `diff-models`.
+pub fn diff_command(a: DiffArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let (first, second) = (registry::resolve(&a.first, None)?, registry::resolve(&a.second, None)?);
+    print(&launcher::studies::diff::diff(first, second, &case, a.expressions)?)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `models`.
+pub fn models_command() -> Result<ExitCode, Error> {
+    let mut o = String::from("model              family         variant  coordinates  parameters  title\n");
+    for m in registry::models() {
+        o.push_str(&format!(
+            "{:<18} {:<14} {:>7}  {:>11}  {:>10}  {}\n",
+            m.name,
+            m.family,
+            m.variant,
+            m.coordinates.len(),
+            m.parameters.len(),
+            m.title
+        ));
+    }
+    o.push_str("(--model takes a name or a family; --ramp-modes picks a family's variant)\n");
+    print(&o)?;
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,163 @@
+//! What a launch reports: the summary with its verdicts (its JSON keys are a stable interface),
+//! and the time series as a table with named columns.
+//!
+//! The verdicts are the paper's stability criteria: the launcher is stable while the ground
+//! under both supports stays compressed (Δ_A ≥ 0 and Δ_D ≥ 0; the first instant either is
+//! negative is lift-off); the ramp is stable while the tip's deflection stays within the
+//! allowable one; for range, the tip should not move towards the ground at exit. A model
+//! that lacks a quantity reports it as null, and a verdict it cannot judge as null.
+
+use std::collections::BTreeMap;
+
+use crate::numerics::integrator::Counters;
+
+/// The first loss of contact under a support.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LiftOff {
+    /// Time [s].
+    pub time_s: f64,
+    /// Which support: "A" or "D".
+    pub support: String,
+}
+
+/// A support leaving or landing on the ground (unilateral contact).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ContactChange {
+    /// Time [s].
+    pub time_s: f64,
+    /// Which support.
+    pub support: String,
+    /// Whether it touches the ground after the change.
+    pub in_contact: bool,
+}
+
+/// Extremes over a stretch of the launch.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Extremes {
+    /// Smallest Δ_A [m].
+    pub min_ground_compression_a_m: Option<f64>,
+    /// When [s].
+    pub min_ground_compression_a_time_s: Option<f64>,
+    /// Smallest Δ_D [m].
+    pub min_ground_compression_d_m: Option<f64>,
+    /// When [s].
+    pub min_ground_compression_d_time_s: Option<f64>,
+    /// Largest |η(l10)| [m].
+    pub max_abs_tip_deflection_m: Option<f64>,
+    /// When [s].
+    pub max_abs_tip_deflection_time_s: Option<f64>,
+}
+
+/// The summary of a launch.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Summary {
+    /// Model simulated.
+    pub model: String,
+    /// Thrust used.
+    pub thrust: String,
+    /// Rocket mass [kg].
+    pub rocket_mass_kg: Option<f64>,
+    /// Time the rocket starts to slide [s].
+    pub release_time_s: Option<f64>,
+    /// Time the rocket leaves the ramp (ξ2 = l10) [s].
+    pub exit_time_s: Option<f64>,
+    /// ξ̇2 at exit [m/s].
+    pub exit_speed_m_s: Option<f64>,
+    /// η(l10) at exit [m].
+    pub tip_deflection_at_exit_m: Option<f64>,
+    /// dη(l10)/dt at exit [m/s].
+    pub tip_velocity_at_exit_m_s: Option<f64>,
+    /// The direction of the ramp's tip at exit, β + η′(l10) [rad].
+    pub ramp_angle_at_exit_rad: Option<f64>,
+    /// Its rate at exit [rad/s].
+    pub ramp_rate_at_exit_rad_s: Option<f64>,
+    /// The extremes while the launch is inside the model.
+    #[serde(flatten)]
+    pub extremes: Extremes,
+    /// Both supports in contact throughout.
+    pub stable: Option<bool>,
+    /// |η(l10)| within the allowable tip deflection throughout.
+    pub ramp_within_allowable: Option<bool>,
+    /// dη(l10)/dt ≥ 0 at exit.
+    pub tip_rising_at_exit: Option<bool>,
+    /// The resting state: each coordinate (`xi0_m`) and each output (`tip_deflection_m`).
+    #[serde(rename = "static")]
+    pub static_state: BTreeMap<String, f64>,
+    /// First lift-off, if any.
+    pub lift_off: Option<LiftOff>,
+    /// Results after this time [s] are outside the model (after a lift-off with bilateral
+    /// springs, which would pull the launcher down).
+    pub outside_model_after_s: Option<f64>,
+    /// The extremes after that time, flagged as outside the model.
+    pub outside_model: Option<Extremes>,
+    /// Supports leaving and landing (unilateral contact).
+    pub contact_changes: Vec<ContactChange>,
+    /// What ended the launch: "exit" or "lift-off".
+    pub ended_by: String,
+    /// Times at which η(l10) changes sign [s].
+    pub tip_deflection_sign_changes_s: Vec<f64>,
+    /// The paper's thrust fit went negative from this time and was clamped to zero [s].
+    pub thrust_clamped_from_s: Option<f64>,
+    /// The launch ran past the end of the thrust history's measured range [s].
+    pub thrust_beyond_range_after_s: Option<f64>,
+    /// Warnings for a reader of the result.
+    pub warnings: Vec<String>,
+    /// Integrator work.
+    pub counters: Counters,
+}
+
+impl Summary {
+    /// The verdicts as a list of (name, value), for scripts that gate on them.
+    pub fn verdicts(&self) -> [(&'static str, Option<bool>); 3] {
+        [
+            ("stable", self.stable),
+            ("ramp_within_allowable", self.ramp_within_allowable),
+            ("tip_rising_at_exit", self.tip_rising_at_exit),
+        ]
+    }
+
+    /// Whether any verdict that could be judged failed.
+    pub fn any_verdict_fails(&self) -> bool {
+        self.verdicts().iter().any(|(_, v)| *v == Some(false))
+    }
+}
+
+/// A column of the time series.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Column {
+    /// Its key, with the unit (`xi2_m`).
+    pub key: String,
+    /// What it is.
+    pub description: String,
+}
+
+/// The time series of a launch: named columns, one row per output instant.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Series {
+    /// The columns.
+    pub columns: Vec<Column>,
+    /// The rows, each with a value per column.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Series {
+    /// The index of a column by key.
+    pub fn column(&self, key: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c.key == key)
+    }
+
+    /// (t, value) of a column, if the series has it.
+    pub fn pairs(&self, key: &str) -> Option<Vec<(f64, f64)>> {
+        let i = self.column(key)?;
+        Some(self.rows.iter().map(|r| (r[0], r[i])).collect())
+    }
+}
+
+/// A simulated launch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Launch {
+    /// The summary and verdicts.
+    pub summary: Summary,
+    /// The time series, if one was asked for.
+    pub series: Series,
+}

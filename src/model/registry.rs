@@ -1,0 +1,77 @@
+//! Finding a generated model by name, or by family and variant (`complete` with 4 ramp shape
+//! functions is `complete_4`).
+
+use super::generated;
+use super::{ModelInfo, Visitor};
+use crate::error::Error;
+
+/// Every model's description, in registry order.
+pub fn models() -> &'static [&'static ModelInfo] {
+    generated::MODELS
+}
+
+/// The description of a model by name.
+pub fn info(name: &str) -> Result<&'static ModelInfo, Error> {
+    models()
+        .iter()
+        .find(|m| m.name == name)
+        .copied()
+        .ok_or_else(|| unknown(name))
+}
+
+/// The name of the model of a family with a given variant: `("complete", 4)` → `complete_4`.
+pub fn resolve(family: &str, variant: Option<usize>) -> Result<&'static ModelInfo, Error> {
+    let name = family.replace('-', "_");
+    let in_family: Vec<&&ModelInfo> = models().iter().filter(|m| m.family == name).collect();
+    if in_family.is_empty() {
+        // A full name (`complete_4`) is fine too.
+        return match variant {
+            None => info(&name),
+            Some(_) => Err(unknown(family)),
+        };
+    }
+    let want = variant.unwrap_or(1);
+    in_family
+        .iter()
+        .find(|m| m.variant == want)
+        .map(|m| **m)
+        .ok_or_else(|| {
+            let have: Vec<String> = in_family.iter().map(|m| m.variant.to_string()).collect();
+            Error::usage(
+                "--ramp-modes",
+                format!(
+                    "model {family} has no variant with {want} ramp shape functions (it has {})",
+                    have.join(", ")
+                ),
+            )
+        })
+}
+
+/// Run a visitor with the model called `name`.
+pub fn visit<V: Visitor>(name: &str, visitor: V) -> Result<V::Output, Error> {
+    generated::visit(name, visitor).ok_or_else(|| unknown(name))
+}
+
+fn unknown(name: &str) -> Error {
+    let mut families: Vec<&str> = models().iter().map(|m| m.family).collect();
+    families.dedup();
+    Error::usage(
+        "--model",
+        format!(
+            "unknown model `{name}`; the models are {}",
+            families.join(", ")
+        ),
+    )
+}
+
+/// A model's function filling in its derived defaults.
+pub fn derived_defaults(name: &str) -> Result<fn(&mut [f64], &[bool]), Error> {
+    struct Defaults;
+    impl Visitor for Defaults {
+        type Output = fn(&mut [f64], &[bool]);
+        fn visit<const N: usize, M: super::Model<N>>(self) -> Self::Output {
+            M::derived_defaults
+        }
+    }
+    visit(name, Defaults)
+}

@@ -1,0 +1,337 @@
+//! Dormand–Prince 5(4) with PI step control and Hairer's continuous extension, on any
+//! fixed-size state (no allocation per step), and event location on the dense output.
+//!
+//! Follows Hairer, Nørsett & Wanner, *Solving ODEs I*, and their DOPRI5 code.
+
+use super::vector::Vector;
+use crate::error::Failure;
+
+/// Tolerances and limits of an integration.
+#[derive(Clone, Copy, Debug)]
+pub struct Options {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// Largest step (in the integration variable).
+    pub max_step: f64,
+    /// Most steps before giving up.
+    pub max_steps: usize,
+}
+
+impl std::default::Default for Options {
+    fn default() -> Self {
+        Options {
+            rtol: 1e-10,
+            atol: 1e-12,
+            max_step: f64::INFINITY,
+            max_steps: 200_000,
+        }
+    }
+}
+
+/// Why a step could not be taken, and where.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepError {
+    /// Why.
+    pub failure: Failure,
+    /// The position reached.
+    pub x: f64,
+    /// The last step size tried.
+    pub h: f64,
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self.failure {
+            Failure::StepSizeUnderflow => write!(
+                f,
+                "the step size fell to {:e}, below what floating point resolves: the equations are singular or too stiff here",
+                self.h
+            ),
+            Failure::TooManySteps => write!(f, "the step limit was reached"),
+            Failure::NonFinite => write!(f, "the state or its derivative became non-finite"),
+            Failure::SingularMassMatrix => write!(f, "the mass matrix is not positive definite"),
+            Failure::TooManyContactChanges => write!(f, "too many contact changes"),
+        }
+    }
+}
+
+/// One accepted step with its dense output.
+#[derive(Clone, Copy, Debug)]
+pub struct Step<Y: Vector> {
+    /// Start of the step.
+    pub x0: f64,
+    /// End of the step.
+    pub x1: f64,
+    /// State at the start.
+    pub y0: Y,
+    /// State at the end.
+    pub y1: Y,
+    /// The derivative at the start.
+    pub f0: Y,
+    r: [Y; 4],
+}
+
+impl<Y: Vector> Step<Y> {
+    /// The state at x inside the step (fourth-order continuous extension).
+    #[inline]
+    pub fn at(&self, x: f64) -> Y {
+        let h = self.x1 - self.x0;
+        let theta = if h == 0.0 { 1.0 } else { (x - self.x0) / h };
+        let theta1 = 1.0 - theta;
+        self.y0
+            + (self.r[0] + (self.r[1] + (self.r[2] + self.r[3] * theta1) * theta) * theta1) * theta
+    }
+}
+
+// Dormand–Prince coefficients.
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// Counters of an integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Counters {
+    /// Accepted steps.
+    pub accepted: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Right-hand-side evaluations.
+    pub evaluations: usize,
+}
+
+impl std::ops::AddAssign for Counters {
+    fn add_assign(&mut self, o: Counters) {
+        self.accepted += o.accepted;
+        self.rejected += o.rejected;
+        self.evaluations += o.evaluations;
+    }
+}
+
+/// The state at x0 + h of one Dormand–Prince step from (x0, y0) with f0 = f(x0, y0), without
+/// error control: the fifth-order solution, used to land exactly on an event.
+pub fn exact_step<Y: Vector>(
+    f: &mut impl FnMut(f64, &Y) -> Y,
+    x0: f64,
+    y0: &Y,
+    f0: &Y,
+    h: f64,
+) -> Y {
+    let (y, k1) = (*y0, *f0);
+    let k2 = f(x0 + C2 * h, &(y + k1 * (h * A21)));
+    let k3 = f(x0 + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
+    let k4 = f(x0 + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
+    let k5 = f(
+        x0 + C5 * h,
+        &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
+    );
+    let k6 = f(
+        x0 + h,
+        &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
+    );
+    y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h
+}
+
+/// A Dormand–Prince integrator of y' = f(x, y).
+pub struct Dopri5<Y: Vector, F: FnMut(f64, &Y) -> Y> {
+    f: F,
+    x: f64,
+    y: Y,
+    k1: Y,
+    h: f64,
+    fac_old: f64,
+    opts: Options,
+    /// Work done so far.
+    pub counters: Counters,
+}
+
+impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dopri5<Y, F> {
+    /// Start at (x0, y0); `x_end` only sets the direction and scale of the first step.
+    pub fn new(mut f: F, x0: f64, y0: Y, x_end: f64, opts: Options) -> Result<Self, StepError> {
+        let k1 = f(x0, &y0);
+        if !k1.is_finite() {
+            return Err(StepError {
+                failure: Failure::NonFinite,
+                x: x0,
+                h: 0.0,
+            });
+        }
+        let mut s = Dopri5 {
+            f,
+            x: x0,
+            y: y0,
+            k1,
+            h: 0.0,
+            fac_old: 1e-4,
+            opts,
+            counters: Counters {
+                evaluations: 1,
+                ..Counters::default()
+            },
+        };
+        s.h = s.initial_step(x_end);
+        Ok(s)
+    }
+
+    /// The current position.
+    pub fn x(&self) -> f64 {
+        self.x
+    }
+
+    /// The step size it will try next.
+    pub fn h(&self) -> f64 {
+        self.h
+    }
+
+    /// The right-hand side, for exact steps to events.
+    pub fn rhs(&mut self) -> &mut F {
+        &mut self.f
+    }
+
+    #[inline]
+    fn norm(&self, v: &Y, a: &Y, b: &Y) -> f64 {
+        let mut sum = 0.0;
+        for i in 0..Y::DIM {
+            let scale = self.opts.atol + self.opts.rtol * a.get(i).abs().max(b.get(i).abs());
+            let r = v.get(i) / scale;
+            sum += r * r;
+        }
+        (sum / Y::DIM as f64).sqrt()
+    }
+
+    /// Hairer's starting step heuristic.
+    fn initial_step(&mut self, x_end: f64) -> f64 {
+        let span = (x_end - self.x).abs().max(f64::MIN_POSITIVE);
+        let d0 = self.norm(&self.y, &self.y, &self.y);
+        let d1 = self.norm(&self.k1, &self.y, &self.y);
+        let mut h = if d0 < 1e-10 || d1 < 1e-10 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
+        h = h.min(self.opts.max_step).min(span);
+        let y1 = self.y + self.k1 * h;
+        let k2 = (self.f)(self.x + h, &y1);
+        self.counters.evaluations += 1;
+        let d2 = self.norm(&(k2 - self.k1), &self.y, &self.y) / h;
+        let dm = d1.max(d2);
+        let h1 = if dm <= 1e-15 {
+            (h * 1e-3).max(1e-6)
+        } else {
+            (0.01 / dm).powf(0.2)
+        };
+        (100.0 * h).min(h1).min(self.opts.max_step).min(span)
+    }
+
+    /// Take one accepted step, not beyond `x_end`.
+    pub fn step(&mut self, x_end: f64) -> Result<Step<Y>, StepError> {
+        const SAFE: f64 = 0.9;
+        const BETA: f64 = 0.04;
+        const EXPO1: f64 = 0.2 - BETA * 0.75;
+        loop {
+            let fail = |failure, x, h| StepError { failure, x, h };
+            if self.counters.accepted + self.counters.rejected >= self.opts.max_steps {
+                return Err(fail(Failure::TooManySteps, self.x, self.h));
+            }
+            let mut h = self.h.min(self.opts.max_step);
+            // Stretch to the end rather than leave a sliver of a step behind.
+            let last = x_end - (self.x + h) <= 100.0 * f64::EPSILON * x_end.abs().max(1.0);
+            if last {
+                h = x_end - self.x;
+            }
+            if h.abs() <= 10.0 * f64::EPSILON * self.x.abs().max(1e-300) {
+                return Err(fail(Failure::StepSizeUnderflow, self.x, h));
+            }
+            let (x, y, k1) = (self.x, self.y, self.k1);
+            let f = &mut self.f;
+            let k2 = f(x + C2 * h, &(y + k1 * (h * A21)));
+            let k3 = f(x + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
+            let k4 = f(x + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
+            let k5 = f(
+                x + C5 * h,
+                &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
+            );
+            let y6 = y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h;
+            let x_new = if last { x_end } else { x + h };
+            let k6 = f(x_new, &y6);
+            let y_new = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+            let k7 = f(x_new, &y_new);
+            self.counters.evaluations += 6;
+            let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+            let err = self.norm(&err_vec, &y, &y_new);
+            if !err.is_finite() || !y_new.is_finite() {
+                // Non-finite trial: retry smaller; give up only when the step cannot shrink.
+                self.counters.rejected += 1;
+                self.h = h * 0.1;
+                if self.h.abs() <= 10.0 * f64::EPSILON * x.abs().max(1e-300) {
+                    return Err(fail(Failure::NonFinite, x, h));
+                }
+                continue;
+            }
+            let fac11 = err.powf(EXPO1);
+            let fac = (fac11 / self.fac_old.powf(BETA) / SAFE).clamp(0.1, 5.0);
+            let h_new = h / fac;
+            if err <= 1.0 {
+                self.fac_old = err.max(1e-4);
+                self.counters.accepted += 1;
+                let ydiff = y_new - y;
+                let bspl = k1 * h - ydiff;
+                let r = [
+                    ydiff,
+                    bspl,
+                    ydiff - k7 * h - bspl,
+                    (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
+                ];
+                let step = Step {
+                    x0: x,
+                    x1: x_new,
+                    y0: y,
+                    y1: y_new,
+                    f0: k1,
+                    r,
+                };
+                self.x = x_new;
+                self.y = y_new;
+                self.k1 = k7;
+                self.h = h_new;
+                return Ok(step);
+            }
+            self.counters.rejected += 1;
+            self.h = h / (fac11 / SAFE).min(10.0);
+        }
+    }
+}

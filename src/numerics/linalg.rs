@@ -1,0 +1,70 @@
+//! Small dense linear algebra on fixed-size arrays: the Cholesky solve of M q̈ = f inside the
+//! integrator's loop (faster than a general routine), and conversions to `nalgebra` for the
+//! rest (eigenvalues of the modes).
+
+use nalgebra::{DMatrix, DVector};
+
+/// The Cholesky factor L (lower) of a symmetric positive definite matrix, or `None`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+pub fn cholesky<const N: usize>(m: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
+    let mut l = [[0.0f64; N]; N];
+    for j in 0..N {
+        let mut d = m[j][j];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        if !(d > 0.0) {
+            return None;
+        }
+        let d = d.sqrt();
+        l[j][j] = d;
+        for i in j + 1..N {
+            let mut s = m[i][j];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = s / d;
+        }
+    }
+    Some(l)
+}
+
+/// x with L Lᵀ x = b.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+pub fn cholesky_solve<const N: usize>(l: &[[f64; N]; N], b: &[f64; N]) -> [f64; N] {
+    let mut y = [0.0f64; N];
+    for i in 0..N {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i][k] * y[k];
+        }
+        y[i] = s / l[i][i];
+    }
+    let mut x = [0.0f64; N];
+    for i in (0..N).rev() {
+        let mut s = y[i];
+        for k in i + 1..N {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s / l[i][i];
+    }
+    x
+}
+
+/// x with M x = b for a symmetric positive definite M, or `None` when it is not.
+#[inline(always)]
+pub fn solve_spd<const N: usize>(m: &[[f64; N]; N], b: &[f64; N]) -> Option<[f64; N]> {
+    cholesky(m).map(|l| cholesky_solve(&l, b))
+}
+
+/// The rows and columns `keep` of a square matrix.
+pub fn submatrix<const N: usize>(m: &[[f64; N]; N], keep: &[usize]) -> DMatrix<f64> {
+    DMatrix::from_fn(keep.len(), keep.len(), |i, j| m[keep[i]][keep[j]])
+}
+
+/// The entries `keep` of a vector.
+pub fn subvector<const N: usize>(v: &[f64; N], keep: &[usize]) -> DVector<f64> {
+    DVector::from_fn(keep.len(), |i, _| v[keep[i]])
+}

@@ -1,0 +1,75 @@
+//! The figures of one launch, from the plots table: each a chart of series columns, with the
+//! lift-off and the contact changes marked and the allowable deflection drawn.
+
+use super::plots::{Chart, Curve, Mark};
+use super::quantities::{Plot, PLOTS};
+use crate::launch::Launch;
+
+/// The events of a launch worth marking on its time histories.
+pub fn events(launch: &Launch) -> Vec<Mark> {
+    let s = &launch.summary;
+    let mut marks = vec![];
+    if let Some(l) = &s.lift_off {
+        marks.push(Mark {
+            at: l.time_s,
+            label: format!("lift-off {}", l.support),
+        });
+    }
+    for c in s.contact_changes.iter().skip(1) {
+        let what = if c.in_contact { "lands" } else { "leaves" };
+        marks.push(Mark {
+            at: c.time_s,
+            label: format!("{} {what}", c.support),
+        });
+    }
+    if let Some(t) = s.exit_time_s {
+        marks.push(Mark {
+            at: t,
+            label: "exit".into(),
+        });
+    }
+    marks
+}
+
+/// The chart of one plot of the table for a launch, if the launch's series has its columns.
+pub fn chart(plot: &Plot, launch: &Launch, allowable: f64, subtitle: &str) -> Option<Chart> {
+    let mut curves = vec![];
+    for line in plot.lines {
+        let points = launch.series.pairs(line.column)?;
+        curves.push(Curve {
+            label: line.legend.into(),
+            points: points.iter().map(|(t, v)| (*t, v * plot.scale)).collect(),
+            shade: None,
+        });
+    }
+    let mut chart = Chart::new(
+        &format!("{} ({subtitle})", plot.title),
+        "time t [s]",
+        plot.y_label,
+        curves,
+    );
+    chart.include_zero = plot.include_zero;
+    chart.events = events(launch);
+    if plot.allowable {
+        for sign in [1.0, -1.0] {
+            chart.limits.push(Mark {
+                at: sign * allowable * plot.scale,
+                label: "allowable".into(),
+            });
+        }
+    }
+    Some(chart)
+}
+
+/// Every figure of a launch the model's series supports: (file stem, chart).
+pub fn time_histories(launch: &Launch, allowable: f64) -> Vec<(&'static str, Chart)> {
+    let s = &launch.summary;
+    let subtitle = match s.rocket_mass_kg {
+        Some(m) => format!("{} model, {}, {m} kg", s.model, s.thrust),
+        None => format!("{} model, {}", s.model, s.thrust),
+    };
+    PLOTS
+        .iter()
+        .filter_map(|p| Some((p.name, chart(p, launch, allowable, &subtitle)?)))
+        .collect()
+}

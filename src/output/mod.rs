@@ -1,0 +1,9 @@
+//! Writing results, at the edge: the quantities table, text, CSV, JSON, figures, folders.
+
+pub mod figures;
+pub mod files;
+pub mod plots;
+pub mod quantities;
+pub mod tables;
+pub mod text;
+pub mod report;

@@ -1,0 +1,209 @@
+//! The report: every study of the paper for each model, the counterparts of its figures 4–16,
+//! summary tables, and each finding of the paper beside this tool's number and verdict.
+
+use std::fmt::Write as _;
+
+use super::files::OutputDir;
+use super::plots::{save, Chart, Curve};
+use crate::case::Case;
+use crate::error::Error;
+use crate::launch::Launch;
+use crate::model::ModelInfo;
+use crate::studies::paper::{run, travel_error, Judgement, Studies, FINDINGS, STUDIES};
+
+/// A figure of the paper: number, file name, caption, the study and the series column drawn.
+struct Figure {
+    number: u32,
+    name: &'static str,
+    caption: &'static str,
+    study: &'static str,
+    columns: &'static [&'static str],
+    y_label: &'static str,
+    scale: f64,
+    include_zero: bool,
+}
+
+/// The paper's figures 4, 6–16 (figure 5, the one-degree model's error, is drawn apart).
+static FIGURES: &[Figure] = &[
+    Figure { number: 4, name: "rocket-travel", caption: "rocket travel, 3 and 4 engines", study: "engines", columns: &["xi2_m"], y_label: "travel ξ2 [m]", scale: 1.0, include_zero: true },
+    Figure { number: 6, name: "ground-compression", caption: "ground compression under A and D", study: "engines", columns: &["ground_compression_a_m", "ground_compression_d_m"], y_label: "compression under A and D [mm]", scale: 1e3, include_zero: true },
+    Figure { number: 7, name: "tip-deflection", caption: "sag of the ramp tip", study: "engines", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
+    Figure { number: 8, name: "tip-velocity", caption: "velocity of the tip deflection", study: "engines", columns: &["tip_deflection_rate_m_s"], y_label: "dξ3/dt [m/s]", scale: 1.0, include_zero: true },
+    Figure { number: 9, name: "tip-velocity-ramp-length", caption: "tip velocity for ramp lengths", study: "ramp_length", columns: &["tip_deflection_rate_m_s"], y_label: "dξ3/dt [m/s]", scale: 1.0, include_zero: true },
+    Figure { number: 10, name: "tip-deflection-ramp-length", caption: "tip sag for ramp lengths", study: "ramp_length", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
+    Figure { number: 11, name: "ground-compression-a-ramp-length", caption: "ground compression under A for ramp lengths", study: "ramp_length", columns: &["ground_compression_a_m"], y_label: "compression under A [mm]", scale: 1e3, include_zero: true },
+    Figure { number: 12, name: "rocket-travel-mass", caption: "rocket travel for rocket masses", study: "rocket_mass", columns: &["xi2_m"], y_label: "travel ξ2 [m]", scale: 1.0, include_zero: true },
+    Figure { number: 13, name: "ground-compression-a-mass", caption: "ground compression under A for rocket masses", study: "rocket_mass", columns: &["ground_compression_a_m"], y_label: "compression under A [mm]", scale: 1e3, include_zero: true },
+    Figure { number: 14, name: "tip-deflection-mass", caption: "tip sag for rocket masses", study: "rocket_mass", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
+    Figure { number: 15, name: "ground-compression-a-elevation", caption: "ground compression under A for elevation angles", study: "elevation_deg", columns: &["ground_compression_a_m"], y_label: "compression under A [mm]", scale: 1e3, include_zero: true },
+    Figure { number: 16, name: "tip-deflection-elevation", caption: "tip sag for elevation angles", study: "elevation_deg", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
+];
+
+fn suffix(model: &ModelInfo) -> String {
+    if model.name == "paper" {
+        String::new()
+    } else {
+        format!("-{}", model.name)
+    }
+}
+
+fn figure_file(dir: &OutputDir, stem: &str, chart: &Chart) -> Result<(), Error> {
+    for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+        dir.claim(&f)?;
+    }
+    save(&dir.path().join(stem), chart).map(|_| ())
+}
+
+/// Draw a model's figures into the folder.
+fn figures(dir: &OutputDir, st: &Studies) -> Result<(), Error> {
+    let name = st.model.name;
+    let sfx = suffix(st.model);
+    for f in FIGURES {
+        let study = STUDIES.iter().find(|s| s.key == f.study).expect("a study");
+        let mut curves = vec![];
+        for (value, launch) in st.of(f.study) {
+            for (k, column) in f.columns.iter().enumerate() {
+                let Some(points) = launch.series.pairs(column) else {
+                    continue;
+                };
+                let which = if f.columns.len() > 1 { ["A, ", "D, "][k] } else { "" };
+                curves.push(Curve {
+                    label: format!("{which}{}", (study.label)(value)),
+                    points: points.iter().map(|(t, v)| (*t, v * f.scale)).collect(),
+                    shade: None,
+                });
+            }
+        }
+        if curves.is_empty() {
+            continue;
+        }
+        let mut chart = Chart::new(
+            &format!("Fig. {}: {} ({name} model)", f.number, f.caption),
+            "time t [s]",
+            f.y_label,
+            curves,
+        );
+        chart.include_zero = f.include_zero;
+        figure_file(dir, &format!("fig{:02}-{}{sfx}", f.number, f.name), &chart)?;
+    }
+    // Figure 5: the one-degree model's error in rocket travel.
+    let ramp = st.base.values.get("ramp_length").unwrap_or(6.3);
+    let curves = st
+        .rigid
+        .iter()
+        .map(|(e, rigid)| Curve {
+            label: format!("{e} engines"),
+            points: travel_error(st.at("engines", *e), rigid, ramp),
+            shade: None,
+        })
+        .collect();
+    let chart = Chart::new(
+        &format!("Fig. 5: one-degree model's error in rocket travel against the {name} model"),
+        "time t [s]",
+        "(ξ2 one-degree − ξ2)/ξ2 [%]",
+        curves,
+    );
+    figure_file(dir, &format!("fig05-one-dof-error{sfx}"), &chart)
+}
+
+fn table(title: &str, label: fn(f64) -> String, launches: &[(f64, &Launch)]) -> String {
+    let mut o = format!(
+        "\n#### {title}\n\n| case | exit time [s] | exit speed [m/s] | min Δ_A [mm] | min Δ_D [mm] | max abs ξ3 [mm] | ξ3 at exit [mm] | dξ3/dt at exit [m/s] | stable | ramp within allowable |\n|---|---|---|---|---|---|---|---|---|---|\n"
+    );
+    let mm = |v: Option<f64>| v.map_or("–".into(), |x| format!("{:.4}", x * 1e3));
+    let yes = |v: Option<bool>| match v {
+        Some(true) => "yes",
+        Some(false) => "**no**",
+        None => "–",
+    };
+    for (value, l) in launches {
+        let s = &l.summary;
+        let e = &s.extremes;
+        let _ = writeln!(
+            o,
+            "| {} | {:.6} | {:.3} | {} | {} | {} | {} | {} | {} | {} |",
+            label(*value),
+            s.exit_time_s.unwrap_or(f64::NAN),
+            s.exit_speed_m_s.unwrap_or(f64::NAN),
+            mm(e.min_ground_compression_a_m),
+            mm(e.min_ground_compression_d_m),
+            mm(e.max_abs_tip_deflection_m),
+            mm(s.tip_deflection_at_exit_m),
+            s.tip_velocity_at_exit_m_s.map_or("–".into(), |x| format!("{x:.5}")),
+            yes(s.stable),
+            yes(s.ramp_within_allowable),
+        );
+    }
+    o
+}
+
+/// Run the studies for each model, draw the figures and write `report.md`; each model's
+/// findings.
+pub fn write_report(
+    dir: &OutputDir,
+    case: &Case,
+    models: &[&'static ModelInfo],
+) -> Result<Vec<(&'static ModelInfo, Vec<Judgement>)>, Error> {
+    let studies = models
+        .iter()
+        .map(|&m| run(case, m))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut md = String::from("# Dynamic stability of the launcher: the paper's studies\n\n");
+    md.push_str(
+        "Generated by `launcher report`. The launcher is the reference launcher of docs/model.md \
+         (assumed values: the paper gives none) unless the report was run with --config/--set; \
+         the thrust is the paper's fit. Each finding the paper states is judged by the rule \
+         beside it; nothing is tuned to agree, and a disagreement is reported as one.\n\n",
+    );
+    let set: Vec<String> = case.values.keys().map(|k| format!("{k} = {}", case.values.get(k).unwrap_or(f64::NAN))).collect();
+    if !set.is_empty() {
+        let _ = writeln!(md, "Values set for this report: {}.\n", set.join(", "));
+    }
+    md.push_str("## The paper's findings\n\n| finding (paper) | rule |");
+    for st in &studies {
+        let _ = write!(md, " {} model | agrees? |", st.model.name);
+    }
+    md.push_str("\n|---|---|");
+    for _ in &studies {
+        md.push_str("---|---|");
+    }
+    md.push('\n');
+    let judged: Vec<Vec<Judgement>> = studies
+        .iter()
+        .map(|st| FINDINGS.iter().map(|f| (f.judge)(st)).collect())
+        .collect();
+    let cell = |s: &str| s.replace('|', "\\|");
+    for (i, f) in FINDINGS.iter().enumerate() {
+        let _ = write!(md, "| {} | {} |", cell(f.claim), cell(f.rule));
+        for j in &judged {
+            let agrees = match j[i].agrees {
+                Some(true) => "yes",
+                Some(false) => "**no**",
+                None => "not judged",
+            };
+            let _ = write!(md, " {} | {agrees} |", cell(&j[i].measured));
+        }
+        md.push('\n');
+    }
+    for st in &studies {
+        figures(dir, st)?;
+        let sfx = suffix(st.model);
+        let _ = write!(md, "\n## Figures, {} model\n\n", st.model.name);
+        let mut numbered: Vec<(u32, &str, &str)> = FIGURES.iter().map(|f| (f.number, f.name, f.caption)).collect();
+        numbered.push((5, "one-dof-error", "error of the one-degree model in rocket travel"));
+        numbered.sort();
+        for (n, name, caption) in numbered {
+            if dir.path().join(format!("fig{n:02}-{name}{sfx}.png")).exists() {
+                let _ = writeln!(md, "![Fig. {n}: {caption}](fig{n:02}-{name}{sfx}.png)\n");
+            }
+        }
+        let _ = write!(md, "\n## Summary tables, {} model\n", st.model.name);
+        for study in STUDIES {
+            md.push_str(&table(study.key, study.label, &st.of(study.key)));
+        }
+        let rigid: Vec<(f64, &Launch)> = st.rigid.iter().map(|(e, l)| (*e, l)).collect();
+        md.push_str(&table("One-degree-of-freedom model (rigid launcher), engines", |v| format!("{v} engines"), &rigid));
+    }
+    dir.write("report.md", md.as_bytes())?;
+    Ok(studies.iter().map(|st| st.model).zip(judged).collect())
+}

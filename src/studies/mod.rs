@@ -1,0 +1,5 @@
+//! Studies over many launches: sweeps, the paper's studies and findings, model comparison.
+
+pub mod diff;
+pub mod paper;
+pub mod sweep;
