@@ -1,70 +1,78 @@
 //! Every test that runs symbolica lives in this one test binary, and each goes through
 //! `with_symbolica`, which serialises them: symbolica allows one thread per user at a time.
-//! Cargo runs test binaries one after another, so nothing else overlaps them.
+//! Cargo runs test binaries one after another, so nothing else overlaps them. The models are
+//! derived once per run of this binary and shared by the tests.
 
-use launcher_derive::integrate::integrate;
+use std::sync::OnceLock;
+
+use launcher_derive::integrate::{integrate, integrate_piecewise, PositivePart};
 use launcher_derive::lagrange::simplify;
-use launcher_derive::{generate_all, stamp, with_symbolica, workspace_root, Generated, REGENERATE};
+use launcher_derive::{generate_all, with_symbolica, workspace_root, Output, REGENERATE};
 use symbolica::atom::{Atom, AtomCore};
 use symbolica::{parse, symbol};
 
-fn generated() -> Vec<(String, Generated)> {
-    generate_all().expect("the models derive")
-}
+/// The snapshots pin a representative set; the freshness test pins every file byte for byte.
+const SNAPSHOT_MODELS: [&str; 4] = ["paper", "complete", "complete_free", "one_dof"];
 
-/// The listing with the stamp masked, so that a snapshot changes only with the terms.
-fn masked(text: &str) -> String {
-    let stamp = stamp::stamp(&workspace_root());
-    text.replace(&stamp, "<stamp>")
+fn generated() -> &'static Output {
+    static OUTPUT: OnceLock<Output> = OnceLock::new();
+    OUTPUT.get_or_init(|| with_symbolica(|| generate_all().expect("the models derive")))
 }
 
 #[test]
 fn generated_folder_is_fresh() {
-    with_symbolica(|| {
-        let dir = workspace_root().join("generated");
-        let mut stale = vec![];
-        for (_, g) in generated() {
-            for (file, content) in &g.files {
-                let on_disk = std::fs::read_to_string(dir.join(file)).unwrap_or_default();
-                if on_disk != *content {
-                    let _ =
-                        std::fs::write(std::env::temp_dir().join(format!("fresh-{file}")), content);
-                    stale.push(file.clone());
-                }
-            }
+    let output = generated();
+    let dir = workspace_root().join("generated");
+    let mut stale = vec![];
+    for (file, content) in output.files() {
+        let on_disk = std::fs::read_to_string(dir.join(file)).unwrap_or_default();
+        if on_disk != *content {
+            let _ = std::fs::write(std::env::temp_dir().join(format!("fresh-{file}")), content);
+            stale.push(file.clone());
         }
-        assert!(
-            stale.is_empty(),
-            "generated/ is stale ({stale:?}): run `{REGENERATE}` and commit"
-        );
-    });
+    }
+    let produced: Vec<&str> = output.files().map(|(f, _)| f.as_str()).collect();
+    for entry in std::fs::read_dir(&dir).unwrap().flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if !produced.contains(&name.as_str()) {
+            stale.push(format!("{name} (no model produces it)"));
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "generated/ is stale ({stale:?}): run `{REGENERATE}` and commit"
+    );
 }
 
 #[test]
 fn derived_terms_snapshot() {
-    with_symbolica(|| {
-        for (name, g) in generated() {
-            insta::assert_snapshot!(format!("{name}_terms"), masked(&g.listing));
-        }
-    });
+    for g in generated().models.iter().filter(|g| SNAPSHOT_MODELS.contains(&g.name.as_str())) {
+        insta::assert_snapshot!(format!("{}_terms", g.name), g.listing);
+    }
 }
 
 #[test]
 fn optimised_instructions_snapshot() {
-    with_symbolica(|| {
-        for (name, g) in generated() {
-            insta::assert_snapshot!(format!("{name}_instructions"), g.instructions);
-        }
-    });
+    for g in generated().models.iter().filter(|g| SNAPSHOT_MODELS.contains(&g.name.as_str())) {
+        insta::assert_snapshot!(format!("{}_instructions", g.name), g.instructions);
+    }
 }
 
 #[test]
-fn regimes_of_the_transversal_force_coincide() {
-    with_symbolica(|| {
-        let all = generated();
-        let (_, paper) = all.iter().find(|(n, _)| n == "paper").expect("paper model");
-        assert_eq!(paper.coincidences, vec![("Ep7,3 (18)".to_string(), true)]);
-    });
+fn regimes_and_stated_derivatives_coincide() {
+    let output = generated();
+    let paper = output.models.iter().find(|g| g.name == "paper").unwrap();
+    assert_eq!(paper.coincidences, vec![("Ep7,3 (18)".to_string(), true)]);
+    // Every auxiliary function's stated derivative was checked against its definition.
+    let four = output.models.iter().find(|g| g.name == "complete_4").unwrap();
+    let checked: Vec<&(String, bool)> = four
+        .coincidences
+        .iter()
+        .filter(|(l, _)| l.starts_with("d/dxi2"))
+        .collect();
+    // φ1..φ4 with 3 stated derivatives each, and the 10 integrals below the rocket.
+    assert_eq!(checked.len(), 4 * 3 + 10, "{checked:?}");
+    assert!(checked.iter().all(|(_, same)| *same), "{checked:?}");
 }
 
 #[test]
@@ -84,6 +92,35 @@ fn polynomial_integration_is_exact() {
         // Not a polynomial: refused, not integrated wrongly.
         assert!(integrate(&parse!("sin(t_x)"), x, &a, &b).is_err());
         assert!(integrate(&parse!("1/t_x"), x, &a, &b).is_err());
+    });
+}
+
+#[test]
+fn piecewise_integration_is_exact() {
+    with_symbolica(|| {
+        // ∫_0^5 x (x − 2)₊² dx with p = (x − 2)₊: on [2, 5], ∫ (w + 2) w² dw over w ∈ [0, 3]
+        // = 3⁴/4 + 2·3³/3 = 20.25 + 18 = 38.25.
+        let x = symbol!("t_px");
+        let p = symbol!("t_pp");
+        let part = PositivePart {
+            symbol: p,
+            offset: Atom::num(2),
+            at_lower: Atom::num(0),
+            at_upper: Atom::num(3),
+        };
+        let got = integrate_piecewise(&parse!("t_px*t_pp^2"), x, &Atom::num(0), &Atom::num(5), &part)
+            .unwrap();
+        assert_eq!(got, parse!("153/4"));
+        // With a symbolic upper limit u = (y − 2)₊: ∫_0^y (x − 2)₊ dx = u²/2.
+        let upper = PositivePart {
+            symbol: p,
+            offset: Atom::num(2),
+            at_lower: Atom::num(0),
+            at_upper: parse!("t_u"),
+        };
+        let got = integrate_piecewise(&parse!("t_pp"), x, &Atom::num(0), &parse!("t_y"), &upper)
+            .unwrap();
+        assert_eq!(got, parse!("t_u^2/2"));
     });
 }
 

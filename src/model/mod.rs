@@ -6,6 +6,7 @@
 //! damping, outputs and the Jacobians for sensitivities), generic over the scalar type.
 //! The runtime reaches a model by name through [`registry`]; nothing in `src/` names one.
 
+pub mod dynamic;
 mod real;
 pub mod registry;
 

@@ -1,0 +1,120 @@
+//! Any model behind one object with slices instead of fixed-size arrays: for code that
+//! evaluates a model by name at a few states (audits, tests, comparisons), where the cost of
+//! a dynamic call does not matter. Launches use the static interface.
+
+use super::{registry, Model, ModelInfo, Visitor, MAX_INPUTS};
+use crate::error::Error;
+
+/// A model's equations at prepared parameters, with vectors in and out.
+pub trait Equations: Send + Sync {
+    /// What the model is.
+    fn info(&self) -> &'static ModelInfo;
+    /// M (rows) and f, with M q̈ = f.
+    fn dynamics(&self, q: &[f64], v: &[f64], u: &[f64]) -> (Vec<Vec<f64>>, Vec<f64>);
+    /// T, V and D.
+    fn energies(&self, q: &[f64], v: &[f64], u: &[f64]) -> [f64; 3];
+    /// The generalised forces of the point forces.
+    fn forces(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
+    /// K = ∂²V/∂q².
+    fn stiffness(&self, q: &[f64], u: &[f64]) -> Vec<Vec<f64>>;
+    /// C = ∂²D/∂q̇².
+    fn damping(&self, q: &[f64], u: &[f64]) -> Vec<Vec<f64>>;
+    /// The outputs, then their rates.
+    fn outputs(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
+    /// ∂r/∂q and ∂r/∂q̇ of r = f − M a (None without sensitivities).
+    fn jacobians(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>)>;
+    /// ∂r/∂u, rows by equation.
+    fn input_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>>;
+    /// ∂r/∂p, rows by equation.
+    fn parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>>;
+}
+
+struct Erased<const N: usize, M: Model<N>> {
+    pre: M::Prepared<f64>,
+}
+
+fn arr<const N: usize>(x: &[f64]) -> [f64; N] {
+    std::array::from_fn(|i| x.get(i).copied().unwrap_or(0.0))
+}
+
+fn slots(u: &[f64]) -> [f64; MAX_INPUTS] {
+    std::array::from_fn(|i| u.get(i).copied().unwrap_or(0.0))
+}
+
+fn rows<const N: usize>(m: [[f64; N]; N]) -> Vec<Vec<f64>> {
+    m.iter().map(|r| r.to_vec()).collect()
+}
+
+fn split(flat: &[f64], cols: usize) -> Vec<Vec<f64>> {
+    flat.chunks(cols.max(1)).map(|c| c.to_vec()).collect()
+}
+
+impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
+    fn info(&self) -> &'static ModelInfo {
+        M::INFO
+    }
+    fn dynamics(&self, q: &[f64], v: &[f64], u: &[f64]) -> (Vec<Vec<f64>>, Vec<f64>) {
+        let (m, f) = M::dynamics(&self.pre, &arr(q), &arr(v), &slots(u));
+        (rows(m), f.to_vec())
+    }
+    fn energies(&self, q: &[f64], v: &[f64], u: &[f64]) -> [f64; 3] {
+        M::energies(&self.pre, &arr(q), &arr(v), &slots(u))
+    }
+    fn forces(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
+        M::forces(&self.pre, &arr(q), &arr(v), &slots(u)).to_vec()
+    }
+    fn stiffness(&self, q: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
+        rows(M::stiffness(&self.pre, &arr(q), &[0.0; N], &slots(u)))
+    }
+    fn damping(&self, q: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
+        rows(M::damping(&self.pre, &arr(q), &[0.0; N], &slots(u)))
+    }
+    fn outputs(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; 2 * M::INFO.outputs.len()];
+        M::outputs(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        out
+    }
+    fn jacobians(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>)> {
+        M::INFO.sensitivities.then(|| {
+            let (jq, jv) = M::jacobians(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a));
+            (rows(jq), rows(jv))
+        })
+    }
+    fn input_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>> {
+        M::INFO.sensitivities.then(|| {
+            let nu = M::INFO.inputs.len();
+            let mut out = vec![0.0; N * nu];
+            M::input_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+            split(&out, nu)
+        })
+    }
+    fn parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>> {
+        M::INFO.sensitivities.then(|| {
+            let np = M::INFO.parameters.len();
+            let mut out = vec![0.0; N * np];
+            M::parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+            split(&out, np)
+        })
+    }
+}
+
+/// The equations of the model called `name` at the parameters `p` (in the model's order).
+pub fn equations(name: &str, p: &[f64]) -> Result<Box<dyn Equations>, Error> {
+    struct Make<'a>(&'a [f64]);
+    impl Visitor for Make<'_> {
+        type Output = Box<dyn Equations>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            Box::new(Erased::<N, M> {
+                pre: M::prepare::<f64>(self.0),
+            })
+        }
+    }
+    let info = registry::info(name)?;
+    if p.len() != info.parameters.len() {
+        return Err(Error::usage(
+            "--model",
+            format!("{name} takes {} parameters, not {}", info.parameters.len(), p.len()),
+        ));
+    }
+    registry::visit(name, Make(p))
+}
