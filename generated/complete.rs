@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 4;
@@ -391,10 +391,150 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek6",
+            source: "paper (4)",
+            description: "rocket S",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep8",
+            source: "paper (20)",
+            description: "rocket weight",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: true,
     listing: include_str!("complete.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 459 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 489 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -456,6 +596,16 @@ pub struct Prepared<T> {
     ///A parameter.
     pub riding_mass: T,
     ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_0797f68aef: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_71797d61e8: T,
+    ///A hoisted value.
+    pub h_0188fd8430: T,
+    ///A hoisted value.
     pub h_1fee1cc90a: T,
     ///A hoisted value.
     pub h_a272403f70: T,
@@ -512,30 +662,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0b22b51638: T,
     ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_a261b2e727: T,
-    ///A hoisted value.
-    pub h_9235b58c5c: T,
-    ///A hoisted value.
-    pub h_aabb93533a: T,
-    ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_c6527c15c4: T,
-    ///A hoisted value.
-    pub h_0b52324817: T,
-    ///A hoisted value.
     pub h_0b5647693e: T,
     ///A hoisted value.
     pub h_0b606b693e: T,
@@ -543,6 +669,10 @@ pub struct Prepared<T> {
     pub h_0e81779363: T,
     ///A hoisted value.
     pub h_11e022e735: T,
+    ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
     ///A hoisted value.
     pub h_fc69cb6b99: T,
     ///A hoisted value.
@@ -569,6 +699,8 @@ pub struct Prepared<T> {
     pub h_77872a87cf: T,
     ///A hoisted value.
     pub h_5014c7988d: T,
+    ///A hoisted value.
+    pub h_a261b2e727: T,
     ///A hoisted value.
     pub h_50ba814ac9: T,
     ///A hoisted value.
@@ -670,7 +802,7 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_19ef23ef2a: T,
     ///A hoisted value.
-    pub h_1d7798ccce: T,
+    pub h_1a3d66ffaa: T,
     ///A hoisted value.
     pub h_9ffefc4aa0: T,
     ///A hoisted value.
@@ -738,17 +870,25 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1f95e6e37c: T,
     ///A hoisted value.
-    pub h_1ff857dd92: T,
+    pub h_966d7a9873: T,
+    ///A hoisted value.
+    pub h_203ff57a59: T,
     ///A hoisted value.
     pub h_158423fc7e: T,
     ///A hoisted value.
     pub h_2115c0f050: T,
+    ///A hoisted value.
+    pub h_21b536a3ca: T,
     ///A hoisted value.
     pub h_cc670909f4: T,
     ///A hoisted value.
     pub h_1eee1147ef: T,
     ///A hoisted value.
     pub h_2412579e10: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
     ///A hoisted value.
     pub h_569a879325: T,
     ///A hoisted value.
@@ -806,21 +946,19 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_2d778736f7: T,
     ///A hoisted value.
+    pub h_64a3138809: T,
+    ///A hoisted value.
     pub h_2e50188d01: T,
     ///A hoisted value.
     pub h_6f7c5d0550: T,
     ///A hoisted value.
     pub h_2e81cc36e2: T,
     ///A hoisted value.
-    pub h_794e4cba5c: T,
-    ///A hoisted value.
-    pub h_109769d937: T,
-    ///A hoisted value.
     pub h_ea62f82ea0: T,
     ///A hoisted value.
-    pub h_8bf1641a10: T,
+    pub h_35b1156087: T,
     ///A hoisted value.
-    pub h_33056bb42b: T,
+    pub h_36281abd82: T,
     ///A hoisted value.
     pub h_36b281030b: T,
     ///A hoisted value.
@@ -830,43 +968,7 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3b3aee2f61: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
     pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_923c418c5c: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_9eb82967e2: T,
-    ///A hoisted value.
-    pub h_cd3c155089: T,
-    ///A hoisted value.
-    pub h_03b71332d7: T,
-    ///A hoisted value.
-    pub h_238dcdf82b: T,
-    ///A hoisted value.
-    pub h_475b0c0bd9: T,
-    ///A hoisted value.
-    pub h_d5b13e5156: T,
-    ///A hoisted value.
-    pub h_67bb965385: T,
-    ///A hoisted value.
-    pub h_54007c3699: T,
-    ///A hoisted value.
-    pub h_41a6a264e3: T,
     ///A hoisted value.
     pub h_41e66ea7ba: T,
     ///A hoisted value.
@@ -894,11 +996,15 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_47193ecf37: T,
     ///A hoisted value.
+    pub h_475b0c0bd9: T,
+    ///A hoisted value.
     pub h_4927dce37d: T,
     ///A hoisted value.
     pub h_4a8fc04e40: T,
     ///A hoisted value.
     pub h_4d007922bb: T,
+    ///A hoisted value.
+    pub h_4d93eeefdb: T,
     ///A hoisted value.
     pub h_c57cd3ecdd: T,
     ///A hoisted value.
@@ -914,7 +1020,17 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_4dcba008e7: T,
     ///A hoisted value.
-    pub h_4eaadecc8b: T,
+    pub h_0da615611b: T,
+    ///A hoisted value.
+    pub h_c9079403d3: T,
+    ///A hoisted value.
+    pub h_e9dcf83f14: T,
+    ///A hoisted value.
+    pub h_790a284d23: T,
+    ///A hoisted value.
+    pub h_756641f397: T,
+    ///A hoisted value.
+    pub h_4e2dc94809: T,
     ///A hoisted value.
     pub h_64214d51f0: T,
     ///A hoisted value.
@@ -966,6 +1082,14 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_520392a9e1: T,
     ///A hoisted value.
+    pub h_d5b13e5156: T,
+    ///A hoisted value.
+    pub h_67bb965385: T,
+    ///A hoisted value.
+    pub h_54007c3699: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
     pub h_56bd678d62: T,
     ///A hoisted value.
     pub h_d3eea7de69: T,
@@ -976,13 +1100,27 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_56ec1904e4: T,
     ///A hoisted value.
+    pub h_8f469a9529: T,
+    ///A hoisted value.
+    pub h_114e6d5141: T,
+    ///A hoisted value.
+    pub h_e0a3ef142e: T,
+    ///A hoisted value.
+    pub h_4eaa8af9f4: T,
+    ///A hoisted value.
+    pub h_9235b58c5c: T,
+    ///A hoisted value.
+    pub h_aabb93533a: T,
+    ///A hoisted value.
+    pub h_64b45b92da: T,
+    ///A hoisted value.
+    pub h_58d7ef4fa6: T,
+    ///A hoisted value.
+    pub h_5969861719: T,
+    ///A hoisted value.
     pub h_5beece40ef: T,
     ///A hoisted value.
     pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
     ///A hoisted value.
     pub h_5ec9703597: T,
     ///A hoisted value.
@@ -992,11 +1130,7 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_5cb69db142: T,
     ///A hoisted value.
-    pub h_c9079403d3: T,
-    ///A hoisted value.
-    pub h_e9dcf83f14: T,
-    ///A hoisted value.
-    pub h_790a284d23: T,
+    pub h_5e862e711c: T,
     ///A hoisted value.
     pub h_5e99191bbe: T,
     ///A hoisted value.
@@ -1017,6 +1151,14 @@ pub struct Prepared<T> {
     pub h_984e5bb769: T,
     ///A hoisted value.
     pub h_629afc03eb: T,
+    ///A hoisted value.
+    pub h_3e0803397d: T,
+    ///A hoisted value.
+    pub h_a8f5659d33: T,
+    ///A hoisted value.
+    pub h_32e5f1cb63: T,
+    ///A hoisted value.
+    pub h_62ab13103e: T,
     ///A hoisted value.
     pub h_6452a9b4ca: T,
     ///A hoisted value.
@@ -1082,28 +1224,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_775912e9ce: T,
     ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_3b54a52e2f: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_756641f397: T,
-    ///A hoisted value.
-    pub h_4e2dc94809: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_c7567a800c: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_79fe83dedb: T,
-    ///A hoisted value.
     pub h_7a402b5b5c: T,
     ///A hoisted value.
     pub h_bcaa8d1793: T,
@@ -1117,6 +1237,12 @@ pub struct Prepared<T> {
     pub h_7b44efb058: T,
     ///A hoisted value.
     pub h_7b4df3cb46: T,
+    ///A hoisted value.
+    pub h_7b5538fcbf: T,
+    ///A hoisted value.
+    pub h_e440db9e8a: T,
+    ///A hoisted value.
+    pub h_7e2b8bbce4: T,
     ///A hoisted value.
     pub h_7e9d5edb70: T,
     ///A hoisted value.
@@ -1148,6 +1274,14 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_813c2804ce: T,
     ///A hoisted value.
+    pub h_280e070f6d: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_653e6e7365: T,
+    ///A hoisted value.
+    pub h_831629bf48: T,
+    ///A hoisted value.
     pub h_83476a1139: T,
     ///A hoisted value.
     pub h_a33ffc6964: T,
@@ -1159,6 +1293,12 @@ pub struct Prepared<T> {
     pub h_d12537d17f: T,
     ///A hoisted value.
     pub h_85c4b5271c: T,
+    ///A hoisted value.
+    pub h_f7ac1ce745: T,
+    ///A hoisted value.
+    pub h_c20fe208e3: T,
+    ///A hoisted value.
+    pub h_86c0c2746a: T,
     ///A hoisted value.
     pub h_95a9c6d67a: T,
     ///A hoisted value.
@@ -1178,11 +1318,23 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_88bd31d1d4: T,
     ///A hoisted value.
+    pub h_8bf1641a10: T,
+    ///A hoisted value.
     pub h_8c388e65e6: T,
+    ///A hoisted value.
+    pub h_8cf89c6b89: T,
+    ///A hoisted value.
+    pub h_8f21f83c47: T,
     ///A hoisted value.
     pub h_9148d65ad7: T,
     ///A hoisted value.
     pub h_917fb55294: T,
+    ///A hoisted value.
+    pub h_3aebc7e984: T,
+    ///A hoisted value.
+    pub h_01d7e33cc8: T,
+    ///A hoisted value.
+    pub h_948612ed9e: T,
     ///A hoisted value.
     pub h_b495a8aa00: T,
     ///A hoisted value.
@@ -1202,7 +1354,11 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_9c57153ca8: T,
     ///A hoisted value.
+    pub h_9dbe4ca36b: T,
+    ///A hoisted value.
     pub h_9f6c29308b: T,
+    ///A hoisted value.
+    pub h_a032081d80: T,
     ///A hoisted value.
     pub h_f9c4b9fb43: T,
     ///A hoisted value.
@@ -1226,11 +1382,9 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_a5103d4802: T,
     ///A hoisted value.
-    pub h_a5f7783bc9: T,
-    ///A hoisted value.
     pub h_a60c6cf0a6: T,
     ///A hoisted value.
-    pub h_a8f5659d33: T,
+    pub h_a8095d87f3: T,
     ///A hoisted value.
     pub h_812ea82cd7: T,
     ///A hoisted value.
@@ -1304,11 +1458,23 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_c9b6a51bff: T,
     ///A hoisted value.
+    pub h_28e5f36f38: T,
+    ///A hoisted value.
+    pub h_c9de7fa8bb: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
     pub h_cd71a0ad3d: T,
     ///A hoisted value.
     pub h_d03c2ac1f1: T,
     ///A hoisted value.
     pub h_d1305c8753: T,
+    ///A hoisted value.
+    pub h_bd1342a1ad: T,
+    ///A hoisted value.
+    pub h_e5a0276ce8: T,
+    ///A hoisted value.
+    pub h_d1a8616304: T,
     ///A hoisted value.
     pub h_d1c2047bf2: T,
     ///A hoisted value.
@@ -1324,6 +1490,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_d4115ec4c2: T,
     ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
     pub h_d76da7d538: T,
     ///A hoisted value.
     pub h_1b858aa786: T,
@@ -1335,6 +1503,10 @@ pub struct Prepared<T> {
     pub h_c950597fce: T,
     ///A hoisted value.
     pub h_dbaf77171a: T,
+    ///A hoisted value.
+    pub h_c7567a800c: T,
+    ///A hoisted value.
+    pub h_df61007772: T,
     ///A hoisted value.
     pub h_e159fb2b95: T,
     ///A hoisted value.
@@ -1354,6 +1526,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_e35341acc6: T,
     ///A hoisted value.
+    pub h_e7c0b8a717: T,
+    ///A hoisted value.
+    pub h_78aa5ab5a7: T,
+    ///A hoisted value.
+    pub h_e8c025052e: T,
+    ///A hoisted value.
     pub h_e99473fa80: T,
     ///A hoisted value.
     pub h_ea1fb527ac: T,
@@ -1362,13 +1540,35 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ee65b99049: T,
     ///A hoisted value.
+    pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
+    ///A hoisted value.
     pub h_66b4ea671e: T,
     ///A hoisted value.
     pub h_efdce06ee0: T,
     ///A hoisted value.
-    pub h_f0ab53e620: T,
+    pub h_efef0c6928: T,
     ///A hoisted value.
     pub h_f92bf4187f: T,
+    ///A hoisted value.
+    pub h_fb18812176: T,
+    ///A hoisted value.
+    pub h_1f3b511ea5: T,
+    ///A hoisted value.
+    pub h_5594b27939: T,
+    ///A hoisted value.
+    pub h_788f87bcd4: T,
+    ///A hoisted value.
+    pub h_7f4812e227: T,
+    ///A hoisted value.
+    pub h_fd8a48cdad: T,
+    ///A hoisted value.
+    pub h_4aace6f99d: T,
+    ///A hoisted value.
+    pub h_6b059581d6: T,
+    ///A hoisted value.
+    pub h_fc8976b5c2: T,
     ///A hoisted value.
     pub h_fcc68df7f1: T,
     ///A hoisted value.
@@ -1406,6 +1606,11 @@ impl<T: Real> Prepared<T> {
         let girder_damping = p[26];
         let ramp_damping = p[27];
         let riding_mass = p[28];
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
@@ -1434,22 +1639,12 @@ impl<T: Real> Prepared<T> {
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let h_0b22b51638 = gravity * turret_x;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_a261b2e727 = riding_mass + rocket_mass;
-        let h_9235b58c5c = h_a261b2e727 * pivot_x;
-        let h_aabb93533a = h_64a3138809 + h_9235b58c5c;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
-        let h_0b52324817 = h_aabb93533a + h_c6527c15c4;
         let h_0b5647693e = ground_stiffness * support_a;
         let h_0b606b693e = ground_stiffness * support_d;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let h_11e022e735 = friction * rocket_mass;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
         let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
         let h_fd5cd29e17 = T::c(-0.5) * h_8848f41800;
@@ -1463,6 +1658,7 @@ impl<T: Real> Prepared<T> {
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_a261b2e727 = riding_mass + rocket_mass;
         let h_50ba814ac9 = h_5014c7988d + h_a261b2e727;
         let h_cc5ed2785a = gravity * h_50ba814ac9;
         let h_18122b3624 = h_2d68f0464a + h_cc5ed2785a;
@@ -1513,7 +1709,7 @@ impl<T: Real> Prepared<T> {
         let h_757c49e906 = h_9838d5fcaf + h_e8881feb58;
         let h_4bdae85852 = h_757c49e906 * ramp_length;
         let h_19ef23ef2a = T::c(-0.6666666666666666) * h_4bdae85852;
-        let h_1d7798ccce = -(h_0b52324817);
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_9ffefc4aa0 = ramp_length.recip();
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_4f51059fdf = h_6fe3062dde * h_9ffefc4aa0 * h_c0a22ca4b2 * ramp_support;
@@ -1547,12 +1743,16 @@ impl<T: Real> Prepared<T> {
         let h_de84eeb2aa = T::c(-0.3333333333333333) * h_eaa9498167;
         let h_a9e6c0b3c9 = h_703a1ac5cb + h_de84eeb2aa;
         let h_1f95e6e37c = T::c(2.0) * h_a9e6c0b3c9;
-        let h_1ff857dd92 = gravity * h_11e022e735;
+        let h_966d7a9873 = -(support_d);
+        let h_203ff57a59 = h_966d7a9873 + support_a;
         let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
         let h_2115c0f050 = T::c(1.3333333333333333) * h_158423fc7e;
+        let h_21b536a3ca = gravity * turret_mass;
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
         let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
         let h_58611c7d66 = T::c(-0.6666666666666666) * h_569a879325;
         let h_106a37ce01 = h_5a58d6506a * ramp_support;
@@ -1581,38 +1781,18 @@ impl<T: Real> Prepared<T> {
         let h_2cdaa7a899 = h_c75c015ba4 * pivot_x;
         let h_30681fcf3b = pivot_x * rocket_mass;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_2e50188d01 = T::c(2.0) * h_64a3138809;
         let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
         let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_794e4cba5c = h_9235b58c5c + h_c6527c15c4;
-        let h_109769d937 = gravity * h_794e4cba5c;
         let h_ea62f82ea0 = gravity * pivot_x;
-        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
-        let h_33056bb42b = h_109769d937 + h_8bf1641a10;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
         let h_1918e5b6d4 = h_cc670909f4 * ramp_damping;
         let h_4803a1031e = h_1918e5b6d4 * h_c0a22ca4b2;
         let h_3b3aee2f61 = T::c(2.0) * h_4803a1031e;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_923c418c5c = h_a261b2e727 * pivot_z;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_9eb82967e2 = cm_height * rocket_mass;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_03b71332d7 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_923c418c5c
-            + h_930be219a3 + h_9eb82967e2 + h_cd3c155089;
-        let h_238dcdf82b = gravity * h_03b71332d7;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
-        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
-        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
-        let h_41a6a264e3 = h_238dcdf82b + h_54007c3699;
         let h_41e66ea7ba = h_1918e5b6d4 * ramp_area_moment;
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
@@ -1626,9 +1806,11 @@ impl<T: Real> Prepared<T> {
         let h_d4fc69f6a9 = h_55f4db825f + h_8fe74ac050;
         let h_979313d228 = h_d4fc69f6a9 * ramp_length;
         let h_47193ecf37 = T::c(-0.5) * h_979313d228;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let h_4d007922bb = girder_arm * girder_stiffness;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_14aa9b9d2d = h_c57cd3ecdd * pivot_x;
         let h_89ac769484 = T::c(-0.6666666666666666) * ramp_length;
@@ -1636,7 +1818,12 @@ impl<T: Real> Prepared<T> {
         let h_c7d1567eba = h_c5e74940d1 * pivot_x;
         let h_b0ebd40657 = h_14aa9b9d2d + h_c7d1567eba;
         let h_4dcba008e7 = h_b0ebd40657 * ramp_length;
-        let h_4eaadecc8b = T::c(0.5) * h_1ff857dd92;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
+        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
+        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
+        let h_756641f397 = h_0da615611b + h_790a284d23;
+        let h_4e2dc94809 = h_756641f397 * ramp_length;
         let h_64214d51f0 = T::c(-1.1666666666666667) * h_49f1f33bfb;
         let h_de7a87565b = T::c(0.3333333333333333) * h_67932a8678;
         let h_e36535b546 = h_64214d51f0 + h_de7a87565b;
@@ -1662,22 +1849,31 @@ impl<T: Real> Prepared<T> {
         let h_500a7a60cf = T::c(0.5) * h_8bda116410;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_520392a9e1 = T::c(4.0) * h_4803a1031e;
+        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
+        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
+        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let h_56bd678d62 = turret_mass * turret_z;
         let h_d3eea7de69 = T::c(-0.75) * h_1fee1cc90a * h_6a512a8187;
         let h_cb8bea6f5b = h_8fe74ac050 + h_d3eea7de69;
         let h_5c6fe87391 = h_bb9fa26f7c * h_cb8bea6f5b;
         let h_56ec1904e4 = T::c(0.3333333333333333) * h_5c6fe87391;
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9235b58c5c = h_a261b2e727 * pivot_x;
+        let h_aabb93533a = h_64a3138809 + h_9235b58c5c;
+        let h_64b45b92da = h_4eaa8af9f4 + h_aabb93533a;
+        let h_58d7ef4fa6 = -(h_64b45b92da);
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
         let h_5beece40ef = T::c(0.5) * h_290093d432;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_80ec36f345 = T::c(0.3333333333333333) * h_bb9fa26f7c;
         let h_d24bc6c9fb = h_5ec9703597 + h_80ec36f345;
         let h_5cb69db142 = h_d24bc6c9fb * ramp_length;
-        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
-        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
-        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
+        let h_5e862e711c = gravity * riding_mass;
         let h_5e99191bbe = h_6116794c7e + h_790a284d23;
         let h_89e613965b = pivot_x * ramp_mass_per_length;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
@@ -1688,6 +1884,10 @@ impl<T: Real> Prepared<T> {
         let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
         let h_984e5bb769 = h_5014c7988d + h_c79ef3b6eb;
         let h_629afc03eb = -(h_984e5bb769);
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
         let h_6452a9b4ca = -(h_0b606b693e);
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_243a155685 = gravity * h_c57cd3ecdd;
@@ -1720,18 +1920,6 @@ impl<T: Real> Prepared<T> {
         let h_766f9e1ac4 = h_2d68f0464a + h_f61a7d8f4e;
         let h_8c72ca7214 = h_599188fba6 * ramp_damping;
         let h_775912e9ce = T::c(-8.0) * h_8c72ca7214;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_3b54a52e2f = h_5971121d5f * h_a261b2e727;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_756641f397 = h_0da615611b + h_790a284d23;
-        let h_4e2dc94809 = h_756641f397 * ramp_length;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_c7567a800c = h_42f2602eec * h_a261b2e727;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_79fe83dedb = chassis_pitch_inertia + h_24e6eaf387 + h_3b54a52e2f
-            + h_4e2dc94809 + h_8ebce7ecc8 + h_c7567a800c + h_ca355debad;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_bcaa8d1793 = gravity * rocket_mass;
         let h_7aa874955a = -(h_bcaa8d1793);
@@ -1739,6 +1927,9 @@ impl<T: Real> Prepared<T> {
         let h_d6d0292497 = h_c57cd3ecdd + h_c5e74940d1;
         let h_7b44efb058 = h_d6d0292497 * ramp_length;
         let h_7b4df3cb46 = gravity * h_bb9fa26f7c;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_e440db9e8a = friction * h_bcaa8d1793;
+        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let h_7e9d5edb70 = T::c(2.0) * h_6d41cec378;
         let h_7facea8f3f = T::c(0.5) * h_4927dce37d;
         let h_a346886964 = h_55f4db825f * pivot_x;
@@ -1754,12 +1945,19 @@ impl<T: Real> Prepared<T> {
         let h_504fd483a3 = h_3d4163b9a1 * h_674f534e2e;
         let h_813600142f = h_2fb1daaee1 + h_504fd483a3;
         let h_813c2804ce = cm_height + pivot_z;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_83476a1139 = h_bcaa8d1793 * h_e1ac83d9e3;
         let h_a33ffc6964 = h_55f4db825f * pivot_z;
         let h_eeb82f8790 = h_674f534e2e * ramp_support;
         let h_9c92cb3a18 = h_a33ffc6964 + h_eeb82f8790;
         let h_d12537d17f = h_9c92cb3a18 * ramp_length;
         let h_85c4b5271c = -(h_d12537d17f);
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
         let h_95a9c6d67a = h_2d68f0464a * h_bc5faa7169;
         let h_9eff3cd3f0 = h_5fee21deb1 + h_6fc0cd2daa;
         let h_9ca57ee0f3 = gravity * h_9eff3cd3f0;
@@ -1769,9 +1967,15 @@ impl<T: Real> Prepared<T> {
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_4ef2dcb5e3 = h_5899f6211e + h_6748d74e2e;
         let h_88bd31d1d4 = h_4ef2dcb5e3 * ramp_length;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
         let h_8c388e65e6 = h_e1ac83d9e3 * h_e1ac83d9e3;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_9148d65ad7 = h_1918e5b6d4 * ramp_modulus;
         let h_917fb55294 = gravity * h_77872a87cf;
+        let h_3aebc7e984 = h_4eaa8af9f4 + h_9235b58c5c;
+        let h_01d7e33cc8 = gravity * h_3aebc7e984;
+        let h_948612ed9e = h_01d7e33cc8 + h_8bf1641a10;
         let h_b495a8aa00 = T::c(-0.75) * h_569a879325;
         let h_12c760084a = h_7a402b5b5c * h_b495a8aa00;
         let h_4593869664 = h_2d68f0464a * h_fd5cd29e17;
@@ -1781,7 +1985,9 @@ impl<T: Real> Prepared<T> {
         let h_f619ca2ff6 = h_12c760084a + h_1e0d4da9ed;
         let h_977a76fcd1 = T::c(0.3333333333333333) * h_f619ca2ff6;
         let h_9c57153ca8 = -(h_7228565c2c);
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
         let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
+        let h_a032081d80 = h_ea62f82ea0 * rocket_mass;
         let h_f9c4b9fb43 = T::c(1.3333333333333333) * h_5fee21deb1;
         let h_4aaa76af4a = h_6fc0cd2daa + h_f9c4b9fb43;
         let h_5d621e44c5 = h_246e559a56 + h_4aaa76af4a;
@@ -1793,9 +1999,8 @@ impl<T: Real> Prepared<T> {
         let h_a3bdce5525 = T::c(-4.0) * h_4803a1031e;
         let h_a4d1a10909 = -(h_6116794c7e);
         let h_a5103d4802 = T::c(-0.5) * h_dc1a7f77cf;
-        let h_a5f7783bc9 = h_64aa0f8809 + h_923c418c5c;
         let h_a60c6cf0a6 = T::c(-0.6666666666666666) * h_f619ca2ff6;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_24b1f7082b = -(h_812ea82cd7);
         let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
@@ -1832,9 +2037,15 @@ impl<T: Real> Prepared<T> {
         let h_c2fee0e40e = T::c(-0.3333333333333333) * h_c9de58e1dd;
         let h_c47cc45a1a = h_cc670909f4 * ramp_modulus;
         let h_c9b6a51bff = T::c(-1.3333333333333333) * h_4bdae85852;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
+        let h_ca355debad = carriage_mass * h_75da81431b;
         let h_cd71a0ad3d = T::c(-0.25) * h_07b6028e45;
         let h_d03c2ac1f1 = h_7a402b5b5c * pivot_x;
         let h_d1305c8753 = T::c(-0.5) * h_8049519717;
+        let h_bd1342a1ad = h_5971121d5f * rocket_mass;
+        let h_e5a0276ce8 = h_42f2602eec * rocket_mass;
+        let h_d1a8616304 = h_bd1342a1ad + h_e5a0276ce8;
         let h_d1c2047bf2 = T::c(-0.3333333333333333) * h_f619ca2ff6;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
@@ -1842,12 +2053,17 @@ impl<T: Real> Prepared<T> {
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let h_d4115ec4c2 = gravity * h_203ff57a59;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_d76da7d538 = T::c(0.5) * h_984e5bb769;
         let h_1b858aa786 = -(h_59cb8d124d);
         let h_f790bfb443 = gravity * h_4aaa76af4a;
         let h_da8add1bed = h_95a9c6d67a + h_f790bfb443;
         let h_c950597fce = h_da8add1bed * ramp_length;
         let h_dbaf77171a = h_1b858aa786 + h_c950597fce;
+        let h_c7567a800c = h_42f2602eec * h_a261b2e727;
+        let h_df61007772 = chassis_pitch_inertia + h_0797f68aef + h_130d0bbd52
+            + h_2738090a83 + h_4e2dc94809 + h_831629bf48 + h_bd1342a1ad + h_c7567a800c
+            + h_ca355debad;
         let h_e159fb2b95 = ground_damping * support_a;
         let h_74c2ffecb4 = T::c(-0.5) * h_6fc0cd2daa;
         let h_cf58236107 = T::c(-1.125) * h_5fee21deb1;
@@ -1857,15 +2073,30 @@ impl<T: Real> Prepared<T> {
         let h_2399dfbd70 = h_55a4fdec4e + h_8fe74ac050;
         let h_fa854b33c0 = h_2399dfbd70 * ramp_length;
         let h_e35341acc6 = T::c(-0.6666666666666666) * h_fa854b33c0;
+        let h_e7c0b8a717 = -(h_fc69cb6b99);
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
         let h_e99473fa80 = T::c(-0.5) * h_8bda116410;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_ee12c7eebc = friction * gravity;
         let h_ee65b99049 = -(h_8049519717);
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_66b4ea671e = h_edde83c2c1 * ramp_damping;
         let h_efdce06ee0 = T::c(8.0) * h_66b4ea671e;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_efef0c6928 = gravity * h_114e6d5141;
         let h_f92bf4187f = T::c(0.5) * h_979313d228;
+        let h_fb18812176 = h_28e5f36f38 * stabilizer_mass;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let h_788f87bcd4 = h_813c2804ce * riding_mass;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_fd8a48cdad = h_813c2804ce * rocket_mass;
+        let h_4aace6f99d = h_5594b27939 + h_788f87bcd4 + h_7f4812e227 + h_a8f5659d33
+            + h_c20fe208e3 + h_fd8a48cdad;
+        let h_6b059581d6 = gravity * h_4aace6f99d;
+        let h_fc8976b5c2 = h_54007c3699 + h_6b059581d6;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
         Prepared {
@@ -1898,6 +2129,11 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
+            h_5971121d5f,
+            h_0797f68aef,
+            h_42f2602eec,
+            h_71797d61e8,
+            h_0188fd8430,
             h_1fee1cc90a,
             h_a272403f70,
             h_b5671880b7,
@@ -1926,22 +2162,12 @@ impl<T: Real> Prepared<T> {
             h_0ab7e72840,
             h_0ae4fcfdac,
             h_0b22b51638,
-            h_64a3138809,
-            h_a261b2e727,
-            h_9235b58c5c,
-            h_aabb93533a,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_1a3d66ffaa,
-            h_56b66b8d62,
-            h_e0a3ef142e,
-            h_c6527c15c4,
-            h_0b52324817,
             h_0b5647693e,
             h_0b606b693e,
             h_0e81779363,
             h_11e022e735,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_fc69cb6b99,
             h_14bd3e67c9,
             h_fd5cd29e17,
@@ -1955,6 +2181,7 @@ impl<T: Real> Prepared<T> {
             h_50f153c6d9,
             h_77872a87cf,
             h_5014c7988d,
+            h_a261b2e727,
             h_50ba814ac9,
             h_cc5ed2785a,
             h_18122b3624,
@@ -2005,7 +2232,7 @@ impl<T: Real> Prepared<T> {
             h_757c49e906,
             h_4bdae85852,
             h_19ef23ef2a,
-            h_1d7798ccce,
+            h_1a3d66ffaa,
             h_9ffefc4aa0,
             h_c0a22ca4b2,
             h_4f51059fdf,
@@ -2039,12 +2266,16 @@ impl<T: Real> Prepared<T> {
             h_de84eeb2aa,
             h_a9e6c0b3c9,
             h_1f95e6e37c,
-            h_1ff857dd92,
+            h_966d7a9873,
+            h_203ff57a59,
             h_158423fc7e,
             h_2115c0f050,
+            h_21b536a3ca,
             h_cc670909f4,
             h_1eee1147ef,
             h_2412579e10,
+            h_757b781cd7,
+            h_2738090a83,
             h_569a879325,
             h_58611c7d66,
             h_106a37ce01,
@@ -2073,37 +2304,18 @@ impl<T: Real> Prepared<T> {
             h_2cdaa7a899,
             h_30681fcf3b,
             h_2d778736f7,
+            h_64a3138809,
             h_2e50188d01,
             h_6f7c5d0550,
             h_2e81cc36e2,
-            h_794e4cba5c,
-            h_109769d937,
             h_ea62f82ea0,
-            h_8bf1641a10,
-            h_33056bb42b,
+            h_35b1156087,
+            h_36281abd82,
             h_36b281030b,
             h_1918e5b6d4,
             h_4803a1031e,
             h_3b3aee2f61,
-            h_757b781cd7,
-            h_77c7027acc,
             h_3d9ded0c16,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_923c418c5c,
-            h_d483bddb69,
-            h_930be219a3,
-            h_9eb82967e2,
-            h_cd3c155089,
-            h_03b71332d7,
-            h_238dcdf82b,
-            h_475b0c0bd9,
-            h_d5b13e5156,
-            h_67bb965385,
-            h_54007c3699,
-            h_41a6a264e3,
             h_41e66ea7ba,
             h_50ff316469,
             h_e1ac83d9e3,
@@ -2117,9 +2329,11 @@ impl<T: Real> Prepared<T> {
             h_d4fc69f6a9,
             h_979313d228,
             h_47193ecf37,
+            h_475b0c0bd9,
             h_4927dce37d,
             h_4a8fc04e40,
             h_4d007922bb,
+            h_4d93eeefdb,
             h_c57cd3ecdd,
             h_14aa9b9d2d,
             h_89ac769484,
@@ -2127,7 +2341,12 @@ impl<T: Real> Prepared<T> {
             h_c7d1567eba,
             h_b0ebd40657,
             h_4dcba008e7,
-            h_4eaadecc8b,
+            h_0da615611b,
+            h_c9079403d3,
+            h_e9dcf83f14,
+            h_790a284d23,
+            h_756641f397,
+            h_4e2dc94809,
             h_64214d51f0,
             h_de7a87565b,
             h_e36535b546,
@@ -2153,22 +2372,31 @@ impl<T: Real> Prepared<T> {
             h_500a7a60cf,
             h_5043f15532,
             h_520392a9e1,
+            h_d5b13e5156,
+            h_67bb965385,
+            h_54007c3699,
+            h_56b66b8d62,
             h_56bd678d62,
             h_d3eea7de69,
             h_cb8bea6f5b,
             h_5c6fe87391,
             h_56ec1904e4,
+            h_8f469a9529,
+            h_114e6d5141,
+            h_e0a3ef142e,
+            h_4eaa8af9f4,
+            h_9235b58c5c,
+            h_aabb93533a,
+            h_64b45b92da,
+            h_58d7ef4fa6,
+            h_5969861719,
             h_5beece40ef,
             h_5c4b5c867f,
-            h_42f2602eec,
-            h_5971121d5f,
             h_5ec9703597,
             h_80ec36f345,
             h_d24bc6c9fb,
             h_5cb69db142,
-            h_c9079403d3,
-            h_e9dcf83f14,
-            h_790a284d23,
+            h_5e862e711c,
             h_5e99191bbe,
             h_89e613965b,
             h_dc1a7f77cf,
@@ -2179,6 +2407,10 @@ impl<T: Real> Prepared<T> {
             h_c79ef3b6eb,
             h_984e5bb769,
             h_629afc03eb,
+            h_3e0803397d,
+            h_a8f5659d33,
+            h_32e5f1cb63,
+            h_62ab13103e,
             h_6452a9b4ca,
             h_64aa0f8809,
             h_243a155685,
@@ -2211,17 +2443,6 @@ impl<T: Real> Prepared<T> {
             h_766f9e1ac4,
             h_8c72ca7214,
             h_775912e9ce,
-            h_24e6eaf387,
-            h_3b54a52e2f,
-            h_0da615611b,
-            h_756641f397,
-            h_4e2dc94809,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_c7567a800c,
-            h_ca355debad,
-            h_79fe83dedb,
             h_7a402b5b5c,
             h_bcaa8d1793,
             h_7aa874955a,
@@ -2229,6 +2450,9 @@ impl<T: Real> Prepared<T> {
             h_d6d0292497,
             h_7b44efb058,
             h_7b4df3cb46,
+            h_7b5538fcbf,
+            h_e440db9e8a,
+            h_7e2b8bbce4,
             h_7e9d5edb70,
             h_7facea8f3f,
             h_a346886964,
@@ -2244,12 +2468,19 @@ impl<T: Real> Prepared<T> {
             h_504fd483a3,
             h_813600142f,
             h_813c2804ce,
+            h_280e070f6d,
+            h_f97ec30195,
+            h_653e6e7365,
+            h_831629bf48,
             h_83476a1139,
             h_a33ffc6964,
             h_eeb82f8790,
             h_9c92cb3a18,
             h_d12537d17f,
             h_85c4b5271c,
+            h_f7ac1ce745,
+            h_c20fe208e3,
+            h_86c0c2746a,
             h_95a9c6d67a,
             h_9eff3cd3f0,
             h_9ca57ee0f3,
@@ -2259,9 +2490,15 @@ impl<T: Real> Prepared<T> {
             h_8793907c2c,
             h_4ef2dcb5e3,
             h_88bd31d1d4,
+            h_8bf1641a10,
             h_8c388e65e6,
+            h_8cf89c6b89,
+            h_8f21f83c47,
             h_9148d65ad7,
             h_917fb55294,
+            h_3aebc7e984,
+            h_01d7e33cc8,
+            h_948612ed9e,
             h_b495a8aa00,
             h_12c760084a,
             h_4593869664,
@@ -2271,7 +2508,9 @@ impl<T: Real> Prepared<T> {
             h_f619ca2ff6,
             h_977a76fcd1,
             h_9c57153ca8,
+            h_9dbe4ca36b,
             h_9f6c29308b,
+            h_a032081d80,
             h_f9c4b9fb43,
             h_4aaa76af4a,
             h_5d621e44c5,
@@ -2283,9 +2522,8 @@ impl<T: Real> Prepared<T> {
             h_a3bdce5525,
             h_a4d1a10909,
             h_a5103d4802,
-            h_a5f7783bc9,
             h_a60c6cf0a6,
-            h_a8f5659d33,
+            h_a8095d87f3,
             h_812ea82cd7,
             h_24b1f7082b,
             h_8a21cdc6c3,
@@ -2322,9 +2560,15 @@ impl<T: Real> Prepared<T> {
             h_c2fee0e40e,
             h_c47cc45a1a,
             h_c9b6a51bff,
+            h_28e5f36f38,
+            h_c9de7fa8bb,
+            h_ca355debad,
             h_cd71a0ad3d,
             h_d03c2ac1f1,
             h_d1305c8753,
+            h_bd1342a1ad,
+            h_e5a0276ce8,
+            h_d1a8616304,
             h_d1c2047bf2,
             h_725fd782fd,
             h_d1fb7d2da5,
@@ -2332,12 +2576,15 @@ impl<T: Real> Prepared<T> {
             h_fb99ddbe5c,
             h_d2f4a37bc3,
             h_d4115ec4c2,
+            h_d55097e327,
             h_d76da7d538,
             h_1b858aa786,
             h_f790bfb443,
             h_da8add1bed,
             h_c950597fce,
             h_dbaf77171a,
+            h_c7567a800c,
+            h_df61007772,
             h_e159fb2b95,
             h_74c2ffecb4,
             h_cf58236107,
@@ -2347,14 +2594,28 @@ impl<T: Real> Prepared<T> {
             h_2399dfbd70,
             h_fa854b33c0,
             h_e35341acc6,
+            h_e7c0b8a717,
+            h_78aa5ab5a7,
+            h_e8c025052e,
             h_e99473fa80,
             h_ea1fb527ac,
             h_ee12c7eebc,
             h_ee65b99049,
+            h_f0ab53e620,
+            h_eeff3ee8e5,
             h_66b4ea671e,
             h_efdce06ee0,
-            h_f0ab53e620,
+            h_efef0c6928,
             h_f92bf4187f,
+            h_fb18812176,
+            h_1f3b511ea5,
+            h_5594b27939,
+            h_788f87bcd4,
+            h_7f4812e227,
+            h_fd8a48cdad,
+            h_4aace6f99d,
+            h_6b059581d6,
+            h_fc8976b5c2,
             h_fcc68df7f1,
             h_fd0377f9a5,
         }
@@ -2378,7 +2639,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 297 per call (176 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
+///Total ops: 297 per call (180 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -2411,7 +2672,7 @@ pub fn dynamics<T: Real>(
     let t_44daaa8238 = pre.rocket_mass * (-xi2);
     let t_7a814db122 = pre.h_43bde59b47 + t_44daaa8238;
     let t_cc7ff2b0c5 = t_7a814db122 * t_8693a5ec29;
-    let t_db0f1cca67 = pre.h_0b52324817 + t_143d2fa5f7 + t_cc7ff2b0c5;
+    let t_8d4891f232 = pre.h_64b45b92da + t_143d2fa5f7 + t_cc7ff2b0c5;
     let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
     let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
     let t_23868e290e = t_4ac7a20903 * t_8693a5ec29;
@@ -2441,7 +2702,7 @@ pub fn dynamics<T: Real>(
     let t_d5e549528b = t_8693a5ec29 * t_8ecf0b5520;
     let t_8c4cff8eae = xi2 * xi2;
     let t_fccbf40b5d = pre.rocket_mass * t_8c4cff8eae;
-    let t_3b7bb49ec7 = pre.h_79fe83dedb + t_5e18804184 + t_bd33e254c5 + t_d5e549528b
+    let t_179ed8bf67 = pre.h_df61007772 + t_5e18804184 + t_bd33e254c5 + t_d5e549528b
         + t_fccbf40b5d;
     let t_0b2a562a25 = pre.h_30681fcf3b * t_609dea5a76;
     let t_6ce9cf88a7 = (-t_4ac7a20903) * xi2;
@@ -2513,50 +2774,6 @@ pub fn dynamics<T: Real>(
     let t_e73c7fab6a = contact_d * t_b5718e46a7;
     let t_12dac91827 = t_0d124a1c9c + t_0eca3a8bd4 + t_3eb8cb6be5 + t_4f0180f90f
         + t_9325004ce9 + t_e73c7fab6a - t_883bc3ecc4;
-    let t_0d2b555507 = t_9679e71445 * xi2;
-    let t_6888e81a7d = dxi3 * t_c2c35ce6ff;
-    let t_102682437d = t_6888e81a7d * t_6fd5e69ddc;
-    let t_afbbb5903d = t_0d2b555507 + t_102682437d;
-    let t_0a21a39d08 = pre.rocket_mass * t_afbbb5903d;
-    let t_21cc59d824 = t_b0d472797a * thrust;
-    let t_cd4f16dd74 = dxi2 * t_d044869086;
-    let t_23f81f5fce = t_cd4f16dd74 * t_fc817546c9;
-    let t_2bc28bdfe1 = pre.h_977a76fcd1 * t_8693a5ec29;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_a3feb2cf36 = pre.h_1ff857dd92 * sliding;
-    let t_a151db0f18 = T::c(-0.5) * t_37ebdb5cc7 * t_609dea5a76 * t_a3feb2cf36;
-    let t_d23deadfb8 = t_23f81f5fce + t_2bc28bdfe1 + t_a151db0f18;
-    let t_499d62c7d3 = t_d23deadfb8 * xi3;
-    let t_cefdcffa83 = pre.h_d12537d17f * t_4169bae1ff;
-    let t_7c4d2431e4 = pre.h_8bda116410 + t_cefdcffa83;
-    let t_515f3c5755 = T::c(0.5) * t_7c4d2431e4;
-    let t_c0d15bd6a5 = pre.h_fc69cb6b99 * t_4169bae1ff;
-    let t_440600a1c4 = pre.h_bcaa8d1793 + t_c0d15bd6a5;
-    let t_86a5ec708e = (-t_b0d472797a) * t_440600a1c4;
-    let t_cdbb378214 = pre.h_30681fcf3b * t_4ac7a20903;
-    let t_0e263f3917 = t_c2c35ce6ff * t_cdbb378214;
-    let t_de20ab0405 = dxi2 * pre.h_e1ac83d9e3;
-    let t_8ab0ccd7bd = pre.h_fc69cb6b99 * t_de20ab0405;
-    let t_29f8dcc44e = t_0e263f3917 + t_8ab0ccd7bd;
-    let t_cb6d2efac1 = dxi2 * t_29f8dcc44e;
-    let t_ab675a9c7e = t_515f3c5755 + t_86a5ec708e + t_cb6d2efac1;
-    let t_7da8e8c6ed = t_609dea5a76 * t_ab675a9c7e;
-    let t_adc6803775 = pre.h_07b6028e45 * t_4162dee1ff;
-    let t_63d72ac018 = pre.h_fc69cb6b99 * t_fc817546c9;
-    let t_bd9cef8575 = pre.h_761aaae765 * t_de20ab0405;
-    let t_1ef8b2188e = t_63d72ac018 + t_bd9cef8575;
-    let t_25206654dd = dxi2 * t_1ef8b2188e;
-    let t_db49530185 = t_4169bae1ff * t_bd081fed95;
-    let t_eaeba3183d = pre.h_8049519717 * t_94f0bd2491;
-    let t_7055626ac7 = t_25206654dd + t_db49530185 + t_eaeba3183d;
-    let t_ebed69c9ba = t_7055626ac7 * t_8693a5ec29;
-    let t_05b34c0474 = t_0a21a39d08 + t_21cc59d824 + t_499d62c7d3 + t_7da8e8c6ed
-        + t_adc6803775 + t_ebed69c9ba;
-    let t_0b8be92dbd = t_05b34c0474 * xi3;
     let t_0d8c1b2abc = pre.h_30681fcf3b * t_32db2d2aae;
     let t_c8313e3132 = dxi3 * t_4ac7a20903;
     let t_88a6e1fb4b = pre.h_9f6c29308b * t_c8313e3132;
@@ -2565,11 +2782,23 @@ pub fn dynamics<T: Real>(
     let t_230d65d04d = dxi2 * t_4f96732ba5;
     let t_548e7d4130 = pre.pivot_x * thrust;
     let t_5efa82c39d = pre.h_8049519717 * t_4162dee1ff;
+    let t_6888e81a7d = dxi3 * t_c2c35ce6ff;
     let t_9d66aac755 = t_6888e81a7d * t_bd081fed95;
     let t_b19d09b0f4 = pre.h_dc1a7f77cf * t_86aa6ee32d;
     let t_05ad0b782c = t_0d8c1b2abc + t_230d65d04d + t_548e7d4130 + t_5efa82c39d
         + t_9d66aac755 + t_b19d09b0f4;
     let t_3dd5d459cf = t_05ad0b782c * t_609dea5a76;
+    let t_8734bdb1bc = dxi1 * pre.h_8793907c2c;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_b5304ab382 = t_be5875dc08 * xi1;
+    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
+    let t_68edc90905 = pre.h_0b5647693e * xi0;
+    let t_797859acaa = dxi1 * pre.h_4a8fc04e40;
+    let t_b5dde34096 = t_4275d300e4 + t_68edc90905 + t_797859acaa;
+    let t_c54c211c15 = contact_a * t_b5dde34096;
+    let t_c8ac43b2fb = pre.h_948612ed9e + t_8734bdb1bc + t_b5304ab382 + t_c54c211c15;
     let t_549bfcf689 = T::c(2.0) * t_c8313e3132 * xi2;
     let t_b9d206f53d = t_c2c35ce6ff * xi2;
     let t_7f3fa64241 = t_549bfcf689 + t_b9d206f53d;
@@ -2585,7 +2814,10 @@ pub fn dynamics<T: Real>(
     let t_7db758dac7 = pre.h_4927dce37d * t_4169bae1ff;
     let t_13571780e5 = pre.h_fb99ddbe5c + t_7db758dac7;
     let t_5ce4f6ebb9 = T::c(0.5) * t_13571780e5;
+    let t_c0d15bd6a5 = pre.h_fc69cb6b99 * t_4169bae1ff;
+    let t_440600a1c4 = pre.h_bcaa8d1793 + t_c0d15bd6a5;
     let t_9325372732 = t_440600a1c4 * xi2;
+    let t_cdbb378214 = pre.h_30681fcf3b * t_4ac7a20903;
     let t_35cd1a06f4 = t_c2bce0e6ff * t_cdbb378214;
     let t_e88a4d55bf = pre.h_30681fcf3b * t_23a79e48de;
     let t_5614da5e02 = t_35cd1a06f4 + t_e88a4d55bf;
@@ -2593,69 +2825,98 @@ pub fn dynamics<T: Real>(
     let t_cee855314c = t_0c71e601e0 + t_1601c73730 + t_2b5d85c6af + t_5ce4f6ebb9
         + t_9325372732 + t_ced7ace14c;
     let t_8a7353db63 = t_8693a5ec29 * t_cee855314c;
-    let t_8734bdb1bc = dxi1 * pre.h_8793907c2c;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_797859acaa = dxi1 * pre.h_4a8fc04e40;
-    let t_b5dde34096 = t_4275d300e4 + t_68edc90905 + t_797859acaa;
-    let t_c54c211c15 = contact_a * t_b5dde34096;
-    let t_8ff424ddf2 = pre.h_33056bb42b + t_8734bdb1bc + t_b5304ab382 + t_c54c211c15;
-    let t_b3080015f4 = t_0b8be92dbd + t_3dd5d459cf + t_58624f37a0 + t_6f61320f17
-        + t_8a7353db63 - t_8ff424ddf2;
+    let t_0d2b555507 = t_9679e71445 * xi2;
+    let t_102682437d = t_6888e81a7d * t_6fd5e69ddc;
+    let t_afbbb5903d = t_0d2b555507 + t_102682437d;
+    let t_0a21a39d08 = pre.rocket_mass * t_afbbb5903d;
+    let t_21cc59d824 = t_b0d472797a * thrust;
+    let t_cefdcffa83 = pre.h_d12537d17f * t_4169bae1ff;
+    let t_7c4d2431e4 = pre.h_8bda116410 + t_cefdcffa83;
+    let t_515f3c5755 = T::c(0.5) * t_7c4d2431e4;
+    let t_86a5ec708e = (-t_b0d472797a) * t_440600a1c4;
+    let t_0e263f3917 = t_c2c35ce6ff * t_cdbb378214;
+    let t_de20ab0405 = dxi2 * pre.h_e1ac83d9e3;
+    let t_8ab0ccd7bd = pre.h_fc69cb6b99 * t_de20ab0405;
+    let t_29f8dcc44e = t_0e263f3917 + t_8ab0ccd7bd;
+    let t_cb6d2efac1 = dxi2 * t_29f8dcc44e;
+    let t_ab675a9c7e = t_515f3c5755 + t_86a5ec708e + t_cb6d2efac1;
+    let t_7da8e8c6ed = t_609dea5a76 * t_ab675a9c7e;
+    let t_adc6803775 = pre.h_07b6028e45 * t_4162dee1ff;
+    let t_cd4f16dd74 = dxi2 * t_d044869086;
+    let t_23f81f5fce = t_cd4f16dd74 * t_fc817546c9;
+    let t_2bc28bdfe1 = pre.h_977a76fcd1 * t_8693a5ec29;
+    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
+    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
+    let t_b8143adb33 = t_9272d1d6a5 * xi2;
+    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
+    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
+    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
+    let t_f40a9789b4 = T::c(-0.5) * t_37ebdb5cc7 * t_609dea5a76 * t_6a54d48b6c;
+    let t_89fb3f6835 = t_23f81f5fce + t_2bc28bdfe1 + t_f40a9789b4;
+    let t_c2c2edd47f = t_89fb3f6835 * xi3;
+    let t_63d72ac018 = pre.h_fc69cb6b99 * t_fc817546c9;
+    let t_bd9cef8575 = pre.h_761aaae765 * t_de20ab0405;
+    let t_1ef8b2188e = t_63d72ac018 + t_bd9cef8575;
+    let t_25206654dd = dxi2 * t_1ef8b2188e;
+    let t_db49530185 = t_4169bae1ff * t_bd081fed95;
+    let t_eaeba3183d = pre.h_8049519717 * t_94f0bd2491;
+    let t_7055626ac7 = t_25206654dd + t_db49530185 + t_eaeba3183d;
+    let t_ebed69c9ba = t_7055626ac7 * t_8693a5ec29;
+    let t_03b0458a4f = t_0a21a39d08 + t_21cc59d824 + t_7da8e8c6ed + t_adc6803775
+        + t_c2c2edd47f + t_ebed69c9ba;
+    let t_f9c2df1627 = t_03b0458a4f * xi3;
+    let t_d107617bfd = t_3dd5d459cf + t_58624f37a0 + t_6f61320f17 + t_8a7353db63
+        + t_f9c2df1627 - t_c8ac43b2fb;
     let t_11f839e8a8 = pre.rocket_mass * t_d032da2725;
-    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_7983e734bb = t_9d412dc3b2 * t_a3feb2cf36;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_cbfe8cfd0f = t_a3feb2cf36 * t_eaec3b5d05;
-    let t_7f6110f9cf = t_7983e734bb + t_cbfe8cfd0f;
-    let t_1c544b952f = t_7f6110f9cf * t_8693a5ec29;
-    let t_715a5e0251 = pre.h_bcaa8d1793 * t_609dea5a76;
-    let t_4a07dbfe7d = t_1c544b952f + t_715a5e0251;
-    let t_7ec9ad44b2 = t_5850004d26 * t_aad510fd5a * t_c2bce0e6ff;
+    let t_da910e7c68 = t_6a54d48b6c * t_8693a5ec29;
+    let t_4e5c1d063a = T::c(-0.5) * t_5850004d26 * t_da910e7c68;
     let t_27eec4035e = t_180d1bea8b * t_4ac7a20903;
     let t_f4004cd56f = (-t_4ac7a20903) * t_9679e71445;
     let t_d3d6c5a5c6 = t_27eec4035e + t_f4004cd56f;
     let t_551ff799c1 = pre.rocket_mass * t_d3d6c5a5c6;
-    let t_79737f7761 = t_8693a5ec29 * t_a3feb2cf36;
-    let t_a5039bf86f = T::c(-0.5) * t_5850004d26 * t_79737f7761;
-    let t_483999fb65 = t_551ff799c1 + t_a5039bf86f;
-    let t_950fce52e3 = t_483999fb65 * xi3;
+    let t_a787e45502 = t_4e5c1d063a + t_551ff799c1;
+    let t_3af7a7e951 = t_a787e45502 * xi3;
+    let t_7ec9ad44b2 = t_5850004d26 * t_aad510fd5a * t_c2bce0e6ff;
     let t_9556f29ff7 = pre.h_bcaa8d1793 * (-t_4ac7a20903) * t_8693a5ec29;
-    let t_715d92a9fd = t_7ec9ad44b2 + t_950fce52e3 + t_9556f29ff7;
-    let t_8bc63ee152 = t_715d92a9fd * xi3;
-    let t_b61cdef3c6 = t_11f839e8a8 + t_8bc63ee152 + thrust - t_4a07dbfe7d;
+    let t_de743b484d = t_3af7a7e951 + t_7ec9ad44b2 + t_9556f29ff7;
+    let t_3cd0b0925d = t_de743b484d * xi3;
+    let t_715a5e0251 = pre.h_bcaa8d1793 * t_609dea5a76;
+    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_9cc5bfff88 = t_6a54d48b6c * t_9d412dc3b2;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_b34f232e63 = t_6a54d48b6c * t_eaec3b5d05;
+    let t_d53d413714 = t_9cc5bfff88 + t_b34f232e63;
+    let t_e24718acdb = t_8693a5ec29 * t_d53d413714;
+    let t_51f97cf4b0 = t_715a5e0251 + t_e24718acdb;
+    let t_b11b736bf3 = t_11f839e8a8 + t_3cd0b0925d + thrust - t_51f97cf4b0;
     let t_3e817b5050 = t_be13b8f4ad * t_cd4f16dd74;
     let t_4a0713dfd2 = pre.h_bcaa8d1793 * (-t_b0d472797a);
     let t_b1f4c17768 = pre.h_500a7a60cf + t_4a0713dfd2;
     let t_51cee07f97 = t_8693a5ec29 * t_b1f4c17768;
-    let t_dc9b09b8bd = dxi3 * pre.h_a3bdce5525;
     let t_3ec6d49f83 = t_4e6caabecc * t_d044869086;
     let t_77da64f294 = pre.h_a60c6cf0a6 * t_609dea5a76;
-    let t_85c53ec44a = -(t_37ebdb5cc7 * t_79737f7761);
     let t_defda73bda = pre.h_07b6028e45 * t_94f0bd2491;
-    let t_7914b58320 = pre.h_2412579e10 + t_3ec6d49f83 + t_77da64f294 + t_85c53ec44a
-        + t_defda73bda;
-    let t_ffda20412d = t_7914b58320 * xi3;
-    let t_cd511c1c65 = t_3e817b5050 + t_51cee07f97 + t_dc9b09b8bd + t_ffda20412d;
+    let t_efe0542873 = -(t_37ebdb5cc7 * t_da910e7c68);
+    let t_d93d9f5064 = pre.h_2412579e10 + t_3ec6d49f83 + t_77da64f294 + t_defda73bda
+        + t_efe0542873;
+    let t_bcd53c6b58 = t_d93d9f5064 * xi3;
+    let t_dc9b09b8bd = dxi3 * pre.h_a3bdce5525;
+    let t_909c8d3a15 = t_3e817b5050 + t_51cee07f97 + t_bcd53c6b58 + t_dc9b09b8bd;
     [
         pre.h_984e5bb769,
-        t_db0f1cca67,
+        t_8d4891f232,
         t_2a825c285e,
         t_2d8ce4b509,
-        t_3b7bb49ec7,
+        t_179ed8bf67,
         t_5466cb7371,
         t_9d073bbaea,
         t_b03b4af50f,
         t_731a351c5e,
         t_4f74b525ec,
         t_12dac91827,
-        t_b3080015f4,
-        t_b61cdef3c6,
-        t_cd511c1c65,
+        t_d107617bfd,
+        t_b11b736bf3,
+        t_909c8d3a15,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -2665,7 +2926,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 168 per call (193 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
+///Total ops: 168 per call (197 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -2686,23 +2947,11 @@ pub fn energies<T: Real>(
     let contact_d = u[3];
     let t_cf5445d804 = dxi2 * dxi2;
     let t_22fc2a802e = pre.h_fcc68df7f1 * t_cf5445d804;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_655b6c6f87 = t_22fc2a802e * t_5850004d26 * xi3;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
-    let t_82ff1f299d = dxi2 * t_4ac7a20903;
-    let t_a01083bd75 = pre.rocket_mass * t_14a13cf7e5 * t_82ff1f299d;
     let t_4a55905cdf = pre.h_50ff316469 * xi2;
     let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
     let t_b0d472797a = t_e1486a526a * xi2;
     let t_d044869086 = pre.rocket_mass * t_b0d472797a;
     let t_00ed972199 = dxi3 * t_d044869086;
-    let t_a368859d6f = t_00ed972199 * t_82ff1f299d;
-    let t_36172a7af6 = t_655b6c6f87 + t_a01083bd75 + t_a368859d6f;
-    let t_6ca57c4a00 = t_36172a7af6 * xi3;
     let t_1d5fefc9ae = t_00ed972199 * (-xi2);
     let t_c366ef6a66 = pre.rocket_mass * xi2;
     let t_578912aa11 = pre.h_43bde59b47 - t_c366ef6a66;
@@ -2712,6 +2961,8 @@ pub fn energies<T: Real>(
     let t_4e50eb00c8 = pre.h_d1305c8753 + t_bd081fed95;
     let t_f18bc4a22a = dxi3 * t_4e50eb00c8;
     let t_0d52946728 = t_6b0550df76 + t_748f67f455 + t_f18bc4a22a;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_388cae6851 = t_0d52946728 * t_8693a5ec29;
     let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
     let t_32f70abea7 = pre.h_fc69cb6b99 * t_b0d472797a;
@@ -2722,9 +2973,6 @@ pub fn energies<T: Real>(
     let t_b18a420ecf = pre.h_30681fcf3b * (-xi2);
     let t_0232e0d9c9 = pre.h_a5103d4802 + t_b18a420ecf;
     let t_2191002b2c = t_0232e0d9c9 * t_8693a5ec29;
-    let t_82e04cc15d = pre.h_4927dce37d * t_609dea5a76;
-    let t_47831faab6 = pre.h_79fe83dedb + t_82e04cc15d;
-    let t_31aa0f6da8 = T::c(0.5) * t_47831faab6;
     let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
     let t_500b2a938a = pre.h_fcc68df7f1 * t_6fd5e69ddc;
     let t_2cc9099db5 = pre.h_cd71a0ad3d + t_500b2a938a;
@@ -2738,9 +2986,16 @@ pub fn energies<T: Real>(
     let t_a6c0c4edf0 = pre.h_fc69cb6b99 * t_609dea5a76;
     let t_cf8faf6ce3 = t_a63846127e + t_a6c0c4edf0;
     let t_cee0fc3fb9 = t_cf8faf6ce3 * xi2;
-    let t_285de5a9c8 = t_2191002b2c + t_31aa0f6da8 + t_73c4de4b29 + t_cee0fc3fb9;
-    let t_7b3da76174 = dxi1 * t_285de5a9c8;
+    let t_82e04cc15d = pre.h_4927dce37d * t_609dea5a76;
+    let t_74b7a60d29 = pre.h_df61007772 + t_82e04cc15d;
+    let t_f14545f944 = T::c(0.5) * t_74b7a60d29;
+    let t_ee44c2e51d = t_2191002b2c + t_73c4de4b29 + t_cee0fc3fb9 + t_f14545f944;
+    let t_7bc49ed913 = dxi1 * t_ee44c2e51d;
     let t_c0944fd714 = dxi3 * pre.h_56ec1904e4;
+    let t_cbbcd62f1a = dxi0 * pre.h_64b45b92da;
+    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
+    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
+    let t_82ff1f299d = dxi2 * t_4ac7a20903;
     let t_525e9f7202 = t_82ff1f299d * t_a6c0c4edf0;
     let t_ca7e6b5198 = t_82ff1f299d * t_c366ef6a66;
     let t_4b0accc223 = t_525e9f7202 + t_ca7e6b5198;
@@ -2751,10 +3006,16 @@ pub fn energies<T: Real>(
     let t_d6540c4930 = dxi0 * t_5229457303 * t_609dea5a76;
     let t_a22467d6d6 = t_55a25242ee + t_5d30945aa1 + t_d6540c4930 - t_4b0accc223;
     let t_e9a966059e = t_a22467d6d6 * xi3;
-    let t_fbc96c1ae2 = dxi0 * pre.h_0b52324817;
-    let t_ad5b18d9c1 = t_1d5fefc9ae + t_388cae6851 + t_53b9ac1206 + t_7b3da76174
-        + t_c0944fd714 + t_e9a966059e + t_fbc96c1ae2;
-    let t_a43d1cc62e = dxi1 * t_ad5b18d9c1;
+    let t_9e88e17cf3 = t_1d5fefc9ae + t_388cae6851 + t_53b9ac1206 + t_7bc49ed913
+        + t_c0944fd714 + t_cbbcd62f1a + t_e9a966059e;
+    let t_4fe898f37d = dxi1 * t_9e88e17cf3;
+    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
+    let t_655b6c6f87 = t_22fc2a802e * t_5850004d26 * xi3;
+    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
+    let t_a01083bd75 = pre.rocket_mass * t_14a13cf7e5 * t_82ff1f299d;
+    let t_a368859d6f = t_00ed972199 * t_82ff1f299d;
+    let t_36172a7af6 = t_655b6c6f87 + t_a01083bd75 + t_a368859d6f;
+    let t_6ca57c4a00 = t_36172a7af6 * xi3;
     let t_86cba7fe27 = dxi3 * dxi3;
     let t_c5c23a9943 = t_2cc9099db5 * t_86cba7fe27;
     let t_a3068f7456 = dxi0 * pre.h_d76da7d538;
@@ -2762,7 +3023,7 @@ pub fn energies<T: Real>(
     let t_e1d037029d = t_a3068f7456 + t_d1ad7a4151;
     let t_d79a6e9dde = dxi0 * t_e1d037029d;
     let t_e288d038fc = dxi3 * t_14a13cf7e5 * t_5229457303;
-    let t_3801a01fda = t_22fc2a802e + t_6ca57c4a00 + t_a43d1cc62e + t_c5c23a9943
+    let t_4f9d4b61b4 = t_22fc2a802e + t_4fe898f37d + t_6ca57c4a00 + t_c5c23a9943
         + t_d79a6e9dde + t_e288d038fc;
     let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
     let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
@@ -2770,8 +3031,8 @@ pub fn energies<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_0c84518850 = pre.h_33056bb42b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_5f063b57e6 = t_0c84518850 * xi1;
+    let t_13bbfd28f1 = pre.h_948612ed9e + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
+    let t_354367a1ee = t_13bbfd28f1 * xi1;
     let t_396f81179f = pre.h_bcaa8d1793 * t_b0d472797a;
     let t_368cd45e03 = pre.h_e99473fa80 + t_396f81179f;
     let t_306b827eed = t_368cd45e03 * t_8693a5ec29;
@@ -2781,11 +3042,11 @@ pub fn energies<T: Real>(
     let t_b8143adb33 = t_9272d1d6a5 * xi2;
     let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
     let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_5faa7712dd = pre.h_4eaadecc8b * sliding * t_37ebdb5cc7 * t_8693a5ec29;
-    let t_d95ed13617 = pre.h_7ae66814c2 + t_0146aedcec + t_5faa7712dd;
-    let t_7886f5d761 = t_d95ed13617 * xi3;
-    let t_a33fde86ae = t_306b827eed + t_7886f5d761;
-    let t_6d50684445 = t_a33fde86ae * xi3;
+    let t_875194c4a1 = pre.h_7e2b8bbce4 * sliding * t_37ebdb5cc7 * t_8693a5ec29;
+    let t_bf70eed79f = pre.h_7ae66814c2 + t_0146aedcec + t_875194c4a1;
+    let t_e3574c229d = t_bf70eed79f * xi3;
+    let t_6ec4a1c33c = t_306b827eed + t_e3574c229d;
+    let t_5b2e259a42 = t_6ec4a1c33c * xi3;
     let t_0c53895804 = xi0 * xi0;
     let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
     let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
@@ -2795,7 +3056,7 @@ pub fn energies<T: Real>(
     let t_6f7b347b82 = T::c(0.5) * t_87d12aa752;
     let t_85ed8dd913 = pre.h_bcaa8d1793 * t_609dea5a76 * xi2;
     let t_8b5da89295 = pre.h_18122b3624 * xi0;
-    let t_49a0064c67 = pre.h_41a6a264e3 + t_5f063b57e6 + t_6d50684445 + t_6f7b347b82
+    let t_77f67534bd = pre.h_fc8976b5c2 + t_354367a1ee + t_5b2e259a42 + t_6f7b347b82
         + t_85ed8dd913 + t_8b5da89295;
     let t_53a170e99b = pre.h_3b3aee2f61 * t_86cba7fe27;
     let t_53b55f61c0 = dxi0 * dxi0;
@@ -2814,7 +3075,288 @@ pub fn energies<T: Real>(
     let t_c1d0eeb098 = t_56cb672a60 + t_a6a8516a3d;
     let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
     let t_525d0e4eb6 = t_53a170e99b + t_60135c3375 + t_68da5bacf5;
-    [t_3801a01fda, t_49a0064c67, t_525d0e4eb6]
+    [t_4f9d4b61b4, t_77f67534bd, t_525d0e4eb6]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek6 [paper (4)]: rocket S
+///- `6`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `7`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `8`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `9`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `10`: Ep2 [paper (7)]: bottom construction
+///- `11`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `12`: Ep4 [paper (9)]: stabilizers
+///- `13`: Ep5 [paper (10)]: top construction
+///- `14`: Ep6 [paper (11)]: carriage
+///- `15`: Ep7,1 [paper (13)]: ramp bending
+///- `16`: Ep8 [paper (20)]: rocket weight
+///- `17`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `18`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `19`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `20`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `21`: D2 [damping]: girder connection
+///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 254 per call (180 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 23] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let sliding = u[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_4fc28b2db6 = pre.h_0aad632840 * (-dxi0);
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_a5f48b62ce = t_4fc28b2db6 + t_f374f4a29a;
+    let t_4d529d4b3a = dxi1 * t_a5f48b62ce;
+    let t_8a4138c47d = t_0e4bcd6e60 + t_4d529d4b3a;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_fdca136db9 = pre.h_831629bf48 * t_3abe172f65;
+    let t_d28a050709 = t_1df197dd4d + t_fdca136db9;
+    let t_dbd041be24 = dxi1 * t_d28a050709;
+    let t_2f210600e8 = t_81e8221b83 + t_dbd041be24;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
+    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_2d47f065fb = pre.h_30681fcf3b * t_8693a5ec29;
+    let t_2fbda0afb7 = dxi2 * t_2d47f065fb;
+    let t_aad510fd5a = dxi2 * pre.rocket_mass;
+    let t_4f7140fb55 = t_aad510fd5a * xi2;
+    let t_a6c0c4edf0 = pre.h_fc69cb6b99 * t_609dea5a76;
+    let t_9284f98e39 = dxi2 * t_a6c0c4edf0;
+    let t_16325375c2 = t_4f7140fb55 + t_9284f98e39;
+    let t_586e1125dc = t_2fbda0afb7 - t_16325375c2;
+    let t_21bd33cc2b = t_4ac7a20903 * t_586e1125dc * xi3;
+    let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
+    let t_4a55905cdf = pre.h_50ff316469 * xi2;
+    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
+    let t_b0d472797a = t_e1486a526a * xi2;
+    let t_fbd1d4562e = dxi3 * t_b0d472797a;
+    let t_456bd13077 = pre.h_e7c0b8a717 * t_fbd1d4562e;
+    let t_e80d4e7f90 = t_429c8b84cd + t_456bd13077;
+    let t_45bc314574 = t_609dea5a76 * t_e80d4e7f90;
+    let t_1ab842660c = t_2d47f065fb * (-xi2);
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_fccbf40b5d = pre.rocket_mass * t_8c4cff8eae;
+    let t_52644e1608 = pre.h_d1a8616304 + t_fccbf40b5d;
+    let t_484f50962a = T::c(0.5) * t_52644e1608;
+    let t_90eeba3ffa = t_8693a5ec29 * t_b0d472797a;
+    let t_1bbe49d3f5 = pre.h_fc69cb6b99 * t_90eeba3ffa;
+    let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
+    let t_56cfbc3365 = pre.h_fcc68df7f1 * t_6fd5e69ddc * xi3;
+    let t_8e45ba3ef5 = pre.h_30681fcf3b * t_609dea5a76 * t_b0d472797a;
+    let t_fdef3104e6 = t_1bbe49d3f5 + t_56cfbc3365 + t_8e45ba3ef5;
+    let t_7cce66eae9 = t_fdef3104e6 * xi3;
+    let t_d00ee31a3c = t_a6c0c4edf0 * xi2;
+    let t_a6aa132195 = t_1ab842660c + t_484f50962a + t_7cce66eae9 + t_d00ee31a3c;
+    let t_a301e329ac = dxi1 * t_a6aa132195;
+    let t_434902af75 = dxi0 * t_609dea5a76;
+    let t_cae01caf39 = t_434902af75 * t_b0d472797a;
+    let t_ccd1f050b9 = dxi2 * t_b0d472797a;
+    let t_e219b0440e = t_cae01caf39 + t_ccd1f050b9;
+    let t_b516058e8a = pre.rocket_mass * t_e219b0440e * xi3;
+    let t_dacd760789 = dxi0 * pre.h_30681fcf3b;
+    let t_891a592eab = pre.rocket_mass * t_fbd1d4562e;
+    let t_e4b0fe5279 = t_891a592eab * (-xi2);
+    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
+    let t_79d280a96a = pre.rocket_mass * (-dxi0) * xi2;
+    let t_cfc51e0368 = pre.h_30681fcf3b * t_fbd1d4562e;
+    let t_0157a41031 = t_748f67f455 + t_79d280a96a + t_cfc51e0368;
+    let t_fd845abc1c = t_0157a41031 * t_8693a5ec29;
+    let t_892162db7f = t_21bd33cc2b + t_45bc314574 + t_a301e329ac + t_b516058e8a
+        + t_dacd760789 + t_e4b0fe5279 + t_fd845abc1c;
+    let t_15ec0ffd10 = dxi1 * t_892162db7f;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_6033c62f98 = pre.h_fcc68df7f1 * t_4ac7a20903 * t_cf5445d804 * t_f3340962e1;
+    let t_25939cadd5 = t_aad510fd5a * t_fbd1d4562e;
+    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
+    let t_39e17c6716 = t_14a13cf7e5 * t_aad510fd5a;
+    let t_09901cce97 = t_25939cadd5 + t_39e17c6716;
+    let t_65dddb73cb = t_09901cce97 * xi3;
+    let t_36c0e775d0 = t_6033c62f98 + t_65dddb73cb;
+    let t_2e680915be = t_36c0e775d0 * t_4ac7a20903;
+    let t_171a27ab9f = dxi2 * t_434902af75;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_2d8a4ad2bf = t_6fd5e69ddc * t_86cba7fe27;
+    let t_b3e60c7b9c = t_2d8a4ad2bf + t_53b55f61c0 + t_cf5445d804;
+    let t_485ea16dea = T::c(0.5) * t_b3e60c7b9c;
+    let t_a9d02988ba = t_171a27ab9f + t_485ea16dea;
+    let t_94b517d5b9 = pre.rocket_mass * t_a9d02988ba;
+    let t_c40309e080 = t_14a13cf7e5 * t_891a592eab;
+    let t_29baa458f2 = t_15ec0ffd10 + t_2e680915be + t_94b517d5b9 + t_c40309e080;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_0526e319c6 = pre.h_cd71a0ad3d * t_86cba7fe27;
+    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
+    let t_54da5c34e6 = dxi0 * dxi3 * pre.h_979313d228 * t_a05e710e12;
+    let t_469b01c234 = dxi0 * pre.h_6116794c7e;
+    let t_dab14a6738 = dxi3 * pre.h_8049519717;
+    let t_3c3cffed94 = t_469b01c234 + t_dab14a6738;
+    let t_8334c0ac41 = t_3c3cffed94 * t_8693a5ec29;
+    let t_e019d92c74 = pre.h_979313d228 * t_434902af75 * xi3;
+    let t_50b63a7b1d = t_8334c0ac41 + t_e019d92c74;
+    let t_24223564ae = T::c(-0.5) * t_50b63a7b1d;
+    let t_9285fe3a3d = dxi0 * pre.h_64a3138809;
+    let t_0336a3e4c3 = pre.h_dc1a7f77cf * t_a05e710e12;
+    let t_82e04cc15d = pre.h_4927dce37d * t_609dea5a76;
+    let t_f365520d9a = pre.h_4e2dc94809 + t_82e04cc15d;
+    let t_396b54829d = T::c(0.5) * t_f365520d9a;
+    let t_398b021a99 = pre.h_cd71a0ad3d * xi3;
+    let t_be46d9c3fb = pre.h_8049519717 * t_609dea5a76;
+    let t_f25cf0e969 = pre.h_d12537d17f * t_8693a5ec29;
+    let t_19e6f263a9 = t_be46d9c3fb + t_f25cf0e969;
+    let t_f4198816f2 = T::c(-0.5) * t_19e6f263a9;
+    let t_1092d6c01f = t_398b021a99 + t_f4198816f2;
+    let t_c6912fa90b = t_1092d6c01f * xi3;
+    let t_48da02fd6e = t_0336a3e4c3 + t_396b54829d + t_c6912fa90b;
+    let t_a539678a7e = dxi1 * t_48da02fd6e;
+    let t_c0944fd714 = dxi3 * pre.h_56ec1904e4;
+    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
+    let t_c0c7fa6e88 = dxi3 * pre.h_d12537d17f * t_97c4fe423a;
+    let t_1b1081349f = t_24223564ae + t_9285fe3a3d + t_a539678a7e + t_c0944fd714
+        + t_c0c7fa6e88;
+    let t_85ea09e928 = dxi1 * t_1b1081349f;
+    let t_8c667eedee = pre.h_1fee1cc90a * t_6fbca15245;
+    let t_cd2d2cae08 = t_0526e319c6 + t_54da5c34e6 + t_85ea09e928 + t_8c667eedee;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
+    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
+    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_0c53895804 = xi0 * xi0;
+    let t_65b57353c6 = contact_a + contact_d;
+    let t_0b91242b2d = pre.h_5969861719 * t_0c53895804 * t_65b57353c6;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
+    let t_d9c5a6d001 = t_0214eb6304 * xi0;
+    let t_9fc32ce3bd = t_d15ff291e7 + t_d9c5a6d001;
+    let t_bc26a54298 = t_9fc32ce3bd * xi1;
+    let t_f5cf494bcc = t_0b91242b2d + t_bc26a54298;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_bbf45d0c71 = pre.h_c9de7fa8bb + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_f2923280fd = pre.h_fb18812176 + t_aa52a875a1;
+    let t_d1f56b4b0a = T::c(2.0) * t_f2923280fd;
+    let t_e815ced1d2 = pre.h_efef0c6928 * xi1;
+    let t_df3fe6f303 = t_d1f56b4b0a + t_e815ced1d2;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_cea9d8914a = pre.h_36281abd82 * xi1;
+    let t_d40547b648 = pre.h_86c0c2746a + t_711668a91c + t_cea9d8914a;
+    let t_6865d52749 = pre.h_4d93eeefdb * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_d5d1cc1b2e = pre.h_62ab13103e + t_6865d52749 + t_eb36adf478;
+    let t_22a4cd1345 = pre.h_7ae66814c2 * t_f3340962e1;
+    let t_2da241a5ed = pre.h_a032081d80 * xi1;
+    let t_85ed8dd913 = pre.h_bcaa8d1793 * t_609dea5a76 * xi2;
+    let t_d8b53a6476 = pre.h_bcaa8d1793 * xi0;
+    let t_f0a89ade3c = pre.h_bcaa8d1793 * t_90eeba3ffa * xi3;
+    let t_4f63c2b945 = pre.h_a8095d87f3 + t_2da241a5ed + t_85ed8dd913 + t_d8b53a6476
+        + t_f0a89ade3c;
+    let t_15c485a46f = pre.h_8bda116410 * t_a05e710e12 * xi3;
+    let t_63164e22ef = pre.h_8bf1641a10 * xi1;
+    let t_9840082fc7 = pre.h_fb99ddbe5c * t_97c4fe423a;
+    let t_e54816e63d = pre.h_2d68f0464a * xi0;
+    let t_3471ed2977 = pre.h_54007c3699 + t_15c485a46f + t_63164e22ef + t_9840082fc7
+        + t_e54816e63d;
+    let t_0146aedcec = pre.h_977a76fcd1 * t_609dea5a76;
+    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
+    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
+    let t_b8143adb33 = t_9272d1d6a5 * xi2;
+    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
+    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
+    let t_875194c4a1 = pre.h_7e2b8bbce4 * sliding * t_37ebdb5cc7 * t_8693a5ec29;
+    let t_5f173f2def = t_0146aedcec + t_875194c4a1;
+    let t_f5d33f38c2 = t_5f173f2def * t_f3340962e1;
+    let t_1eae54679d = pre.h_35b1156087 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_ae784e9960 = pre.h_9dbe4ca36b + t_1eae54679d + t_fff3183476;
+    let t_136d7db462 = contact_d * pre.h_e14fd72b95 * (-dxi0);
+    let t_8e7da0a22d = contact_a * dxi0 * pre.h_e159fb2b95;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_66c8fd99de = t_136d7db462 + t_8e7da0a22d + t_fa77cd50cb;
+    let t_54fa3b5d09 = dxi1 * t_66c8fd99de;
+    let t_40cee437ba = pre.ground_damping * t_53b55f61c0;
+    let t_392f55bb3b = contact_d * t_40cee437ba;
+    let t_b6fd4a63da = contact_a * t_40cee437ba;
+    let t_059f9eb05c = t_392f55bb3b + t_b6fd4a63da;
+    let t_818834e1f6 = T::c(0.5) * t_059f9eb05c;
+    let t_7834792771 = t_54fa3b5d09 + t_818834e1f6;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_53a170e99b = pre.h_3b3aee2f61 * t_86cba7fe27;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_8a4138c47d,
+        t_2f210600e8,
+        t_66ec6e1b7d,
+        t_29baa458f2,
+        t_16fd76f3c8,
+        t_cd2d2cae08,
+        t_51a087f912,
+        t_f5cf494bcc,
+        t_bbf45d0c71,
+        t_730bd47604,
+        t_df3fe6f303,
+        t_d40547b648,
+        t_d5d1cc1b2e,
+        t_22a4cd1345,
+        t_4f63c2b945,
+        t_3471ed2977,
+        t_f5d33f38c2,
+        t_ae784e9960,
+        t_7834792771,
+        t_314b075055,
+        t_53a170e99b,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -2848,14 +3390,14 @@ pub fn forces<T: Real>(
     let t_986247c7fe = pre.pivot_z * t_8693a5ec29;
     let t_0c2bfd0265 = t_065f4a2734 + t_73ce04aa51 + t_986247c7fe;
     let t_28c329aee8 = t_0c2bfd0265 * thrust;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_57a66862c3 = pre.h_1ff857dd92 * t_eaec3b5d05;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_6c78b4ca53 = pre.h_1ff857dd92 * t_9d412dc3b2;
-    let t_1e295e0ba5 = t_57a66862c3 + t_6c78b4ca53;
-    let t_e264925a46 = -(sliding * t_1e295e0ba5 * t_8693a5ec29);
-    let t_68721e69fb = t_e264925a46 + thrust;
-    [t_642cba4a1e, t_28c329aee8, t_68721e69fb, T::c(0.0)]
+    let t_7646ff5009 = pre.h_e440db9e8a * t_9d412dc3b2;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_793971e191 = pre.h_e440db9e8a * t_eaec3b5d05;
+    let t_88a5d09eb1 = t_7646ff5009 + t_793971e191;
+    let t_32eab1caee = -(sliding * t_8693a5ec29 * t_88a5d09eb1);
+    let t_1e5eb475aa = t_32eab1caee + thrust;
+    [t_642cba4a1e, t_28c329aee8, t_1e5eb475aa, T::c(0.0)]
 }
 ///K = d2V/dq dq (upper triangle): Newton's matrix for the static state, and the stiffness of the modes.
 ///
@@ -2871,7 +3413,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi2dxi3
 ///- `9`: K[3][3] = d2V/dxi3dxi3
 ///
-///Total ops: 73 per call (74 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
+///Total ops: 73 per call (73 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -2899,63 +3441,63 @@ pub fn stiffness<T: Real>(
     let t_f7c60e2367 = pre.h_7aa874955a * xi2;
     let t_7f99b0a22a = pre.h_d2f4a37bc3 + t_28c119d3c3 + t_f7c60e2367;
     let t_6937f8931b = t_609dea5a76 * t_7f99b0a22a;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_4a55905cdf = pre.h_50ff316469 * xi2;
     let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
     let t_b0d472797a = t_e1486a526a * xi2;
     let t_3589206020 = pre.h_7aa874955a * t_b0d472797a * xi3;
+    let t_a9e6c0cbf3 = pre.h_500a7a60cf * xi3;
     let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
     let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
     let t_b8143adb33 = t_9272d1d6a5 * xi2;
     let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
     let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_a3feb2cf36 = pre.h_1ff857dd92 * sliding;
-    let t_8e13a665b5 = t_a3feb2cf36 * t_f3340962e1;
-    let t_a2601df188 = T::c(-0.5) * t_37ebdb5cc7 * t_8e13a665b5;
-    let t_a9e6c0cbf3 = pre.h_500a7a60cf * xi3;
-    let t_09cc0bfd2d = t_3589206020 + t_a2601df188 + t_a9e6c0cbf3;
-    let t_f2b38006eb = t_09cc0bfd2d * t_8693a5ec29;
-    let t_024aa508be = pre.h_f0ab53e620 + t_292bf851bd + t_6937f8931b + t_dd2b917d63
-        + t_f2b38006eb;
+    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
+    let t_3eb7f6e56e = t_6a54d48b6c * t_f3340962e1;
+    let t_dd843a6fa0 = T::c(-0.5) * t_37ebdb5cc7 * t_3eb7f6e56e;
+    let t_c29bc54227 = t_3589206020 + t_a9e6c0cbf3 + t_dd843a6fa0;
+    let t_99b11b8aab = t_8693a5ec29 * t_c29bc54227;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_6c17dd52e5 = pre.h_f0ab53e620 + t_292bf851bd + t_6937f8931b + t_99b11b8aab
+        + t_dd2b917d63;
     let t_6dee5b7aac = pre.h_7aa874955a * t_8693a5ec29;
     let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
     let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
     let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_2b6d63bfe2 = T::c(0.5) * t_5850004d26 * t_8e13a665b5;
+    let t_593a17f6ca = T::c(0.5) * t_3eb7f6e56e * t_5850004d26;
     let t_d8b1926476 = pre.h_bcaa8d1793 * xi3;
     let t_e3c613aae8 = t_4ac7a20903 * t_d8b1926476;
-    let t_9cc4d82507 = t_2b6d63bfe2 + t_e3c613aae8;
-    let t_80a4dbc718 = t_609dea5a76 * t_9cc4d82507;
-    let t_415aab5df9 = t_6dee5b7aac + t_80a4dbc718;
+    let t_0a3e792e01 = t_593a17f6ca + t_e3c613aae8;
+    let t_8e23e0fb3f = t_0a3e792e01 * t_609dea5a76;
+    let t_a304afc8d1 = t_6dee5b7aac + t_8e23e0fb3f;
     let t_15d38d20f7 = pre.h_a60c6cf0a6 * t_8693a5ec29 * xi3;
     let t_396f81179f = pre.h_bcaa8d1793 * t_b0d472797a;
-    let t_c51937c5ed = t_37ebdb5cc7 * t_a3feb2cf36;
-    let t_99d45d198c = t_c51937c5ed * xi3;
-    let t_1807cb5df2 = pre.h_e99473fa80 + t_396f81179f + t_99d45d198c;
-    let t_e8ba6fdde6 = t_1807cb5df2 * t_609dea5a76;
-    let t_328df45406 = t_15d38d20f7 + t_e8ba6fdde6;
+    let t_0d21075ef1 = t_37ebdb5cc7 * t_6a54d48b6c;
+    let t_8f2b788f26 = t_0d21075ef1 * xi3;
+    let t_776817c11e = pre.h_e99473fa80 + t_396f81179f + t_8f2b788f26;
+    let t_267129e990 = t_609dea5a76 * t_776817c11e;
+    let t_99c40870b0 = t_15d38d20f7 + t_267129e990;
     let t_88b6521b7d = pre.h_e1ac83d9e3 * t_d8b1926476;
-    let t_9e41519c97 = pre.h_e1ac83d9e3 * t_4ac7a20903 * t_8e13a665b5;
-    let t_97ab823cd3 = t_88b6521b7d + t_9e41519c97;
-    let t_58b6de67af = t_8693a5ec29 * t_97ab823cd3;
+    let t_bd94c4bdf3 = pre.h_e1ac83d9e3 * t_3eb7f6e56e * t_4ac7a20903;
+    let t_e2bdafb53d = t_88b6521b7d + t_bd94c4bdf3;
+    let t_5fd5814edf = t_8693a5ec29 * t_e2bdafb53d;
     let t_05ceeaf2a2 = pre.h_bcaa8d1793 * t_4ac7a20903;
-    let t_edcaee598a = t_5850004d26 * t_a3feb2cf36 * xi3;
-    let t_7232c2f1b4 = t_05ceeaf2a2 + t_edcaee598a;
-    let t_206571d195 = t_7232c2f1b4 * t_8693a5ec29;
-    let t_259f5f868a = t_8693a5ec29 * t_c51937c5ed;
+    let t_564245e089 = t_5850004d26 * t_6a54d48b6c * xi3;
+    let t_5198a5cc11 = t_05ceeaf2a2 + t_564245e089;
+    let t_7ad3880dc4 = t_5198a5cc11 * t_8693a5ec29;
+    let t_2c9611e298 = t_0d21075ef1 * t_8693a5ec29;
     let t_4e023ec7c0 = pre.h_bc82f55faf * t_609dea5a76;
-    let t_db176cb952 = pre.h_80537bf44e + t_259f5f868a + t_4e023ec7c0;
+    let t_453f63401b = pre.h_80537bf44e + t_2c9611e298 + t_4e023ec7c0;
     [
         t_de9a2b62cd,
         t_0214eb6304,
         T::c(0.0),
         T::c(0.0),
-        t_024aa508be,
-        t_415aab5df9,
-        t_328df45406,
-        t_58b6de67af,
-        t_206571d195,
-        t_db176cb952,
+        t_6c17dd52e5,
+        t_a304afc8d1,
+        t_99c40870b0,
+        t_5fd5814edf,
+        t_7ad3880dc4,
+        t_453f63401b,
     ]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
@@ -3135,7 +3677,7 @@ pub fn outputs<T: Real>(
 ///- `30`: dr[3]/ddxi2
 ///- `31`: dr[3]/ddxi3
 ///
-///Total ops: 658 per call (123 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
+///Total ops: 658 per call (122 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
 #[inline(always)]
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
@@ -3293,13 +3835,6 @@ pub fn jacobians<T: Real>(
     let t_8903e8613c = t_0d629734f5 + t_1601c73730 + t_1c2de77e87 + t_1f1a87f38a
         + t_d8ae2e6476 + t_e59527ff89 - t_b80dc79b2b;
     let t_50ec175366 = t_609dea5a76 * t_8903e8613c;
-    let t_73ce04aa51 = t_b0d472797a * xi3;
-    let t_bae65157d8 = a0 * t_8693a5ec29;
-    let t_0cdb8ec8bb = t_73ce04aa51 * t_bae65157d8;
-    let t_36d0f375f3 = a0 * t_609dea5a76;
-    let t_4430c864d8 = t_36d0f375f3 * xi2;
-    let t_4468c9d092 = t_0cdb8ec8bb + t_4430c864d8;
-    let t_6f1feee3b1 = pre.rocket_mass * t_4468c9d092;
     let t_92805af95e = pre.h_a396e66f6a * t_cf5445d804;
     let t_b6c056b5aa = a1 * pre.h_8049519717;
     let t_b529d54434 = t_92805af95e + t_b6c056b5aa;
@@ -3317,6 +3852,19 @@ pub fn jacobians<T: Real>(
     let t_ebefd077d0 = t_68fa19171f + t_75b925ea7b + t_b0f918ac45 + t_eaff1b31e5
         - t_b529d54434;
     let t_1b6d1d55af = t_8693a5ec29 * t_ebefd077d0;
+    let t_fa8a37a6c9 = pre.h_f619ca2ff6 * t_609dea5a76;
+    let t_baca3d77ac = T::c(0.3333333333333333) * t_fa8a37a6c9;
+    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
+    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
+    let t_b8143adb33 = t_9272d1d6a5 * xi2;
+    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
+    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
+    let t_25bd4f0389 = t_37ebdb5cc7 * t_8693a5ec29;
+    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
+    let t_9792bf497f = t_25bd4f0389 * t_6a54d48b6c;
+    let t_bd13cc25ca = T::c(0.5) * t_9792bf497f;
+    let t_447b946929 = t_baca3d77ac + t_bd13cc25ca;
+    let t_38ce48da81 = t_447b946929 * xi3;
     let t_3029418176 = pre.h_43a8f8daa2 * (-t_cf5445d804);
     let t_4e50eb00c8 = pre.h_d1305c8753 + t_bd081fed95;
     let t_763acf066b = t_4169bae1ff * t_4e50eb00c8;
@@ -3329,21 +3877,15 @@ pub fn jacobians<T: Real>(
     let t_dcb0dbfb78 = t_3029418176 + t_763acf066b + t_877418b975 + t_9ce14da3d1
         + t_ea59bc4641;
     let t_3a3bd62c53 = t_609dea5a76 * t_dcb0dbfb78;
-    let t_fa8a37a6c9 = pre.h_f619ca2ff6 * t_609dea5a76;
-    let t_baca3d77ac = T::c(0.3333333333333333) * t_fa8a37a6c9;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_25bd4f0389 = t_37ebdb5cc7 * t_8693a5ec29;
-    let t_a3feb2cf36 = pre.h_1ff857dd92 * sliding;
-    let t_7c022d63ef = t_25bd4f0389 * t_a3feb2cf36;
-    let t_fce5334476 = T::c(0.5) * t_7c022d63ef;
-    let t_cb58b2e150 = t_baca3d77ac + t_fce5334476;
-    let t_cf90557509 = t_cb58b2e150 * xi3;
-    let t_8ccd1eaa30 = t_1b6d1d55af + t_3a3bd62c53 + t_cf90557509;
-    let t_a8e5285d66 = t_8ccd1eaa30 * xi3;
+    let t_3fce936d0d = t_1b6d1d55af + t_38ce48da81 + t_3a3bd62c53;
+    let t_5aea83343c = t_3fce936d0d * xi3;
+    let t_73ce04aa51 = t_b0d472797a * xi3;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_0cdb8ec8bb = t_73ce04aa51 * t_bae65157d8;
+    let t_36d0f375f3 = a0 * t_609dea5a76;
+    let t_4430c864d8 = t_36d0f375f3 * xi2;
+    let t_4468c9d092 = t_0cdb8ec8bb + t_4430c864d8;
+    let t_6f1feee3b1 = pre.rocket_mass * t_4468c9d092;
     let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
@@ -3369,8 +3911,12 @@ pub fn jacobians<T: Real>(
     let t_ec8babccd9 = t_2a866ec75c + t_330985e710 + t_404289f4ca + t_c7374f80e1
         + t_f6148902ae - t_4202064175;
     let t_e7b4a7a6c0 = t_8693a5ec29 * t_ec8babccd9;
-    let t_22b92e43f8 = t_50ec175366 + t_6f1feee3b1 + t_a8e5285d66 + t_e7b4a7a6c0
+    let t_8e6c271b1a = t_50ec175366 + t_5aea83343c + t_6f1feee3b1 + t_e7b4a7a6c0
         - t_be5875dc08;
+    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
+    let t_585a7c7d7c = t_5850004d26 * xi3;
+    let t_6850d1506d = t_585a7c7d7c * t_6a54d48b6c;
+    let t_25f48e18e9 = T::c(-0.5) * t_609dea5a76 * t_6850d1506d;
     let t_2379429b2f = a1 * pre.h_14bd3e67c9;
     let t_fef286898e = pre.h_30681fcf3b * t_4169bae1ff;
     let t_a551f67e8e = t_2379429b2f + t_fef286898e;
@@ -3391,13 +3937,9 @@ pub fn jacobians<T: Real>(
     let t_e9a9e10ef8 = pre.h_43a8f8daa2 * t_92b1d488b0;
     let t_d17d2107c6 = t_c7358e5319 + t_d86a8875df + t_de2429171e + t_e9a9e10ef8;
     let t_9259d868ee = t_609dea5a76 * t_d17d2107c6;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_585a7c7d7c = t_5850004d26 * xi3;
-    let t_3b85c38f27 = t_585a7c7d7c * t_a3feb2cf36;
-    let t_b5ed54ae48 = T::c(-0.5) * t_3b85c38f27 * t_609dea5a76;
     let t_d5b6f1215f = t_4ac7a20903 * thrust;
-    let t_96e8fcb6ec = t_6e5484932f + t_9259d868ee + t_b5ed54ae48 + t_d5b6f1215f;
-    let t_3e45214a85 = t_96e8fcb6ec * xi3;
+    let t_6b6a5c6411 = t_25f48e18e9 + t_6e5484932f + t_9259d868ee + t_d5b6f1215f;
+    let t_30296dc1ca = t_6b6a5c6411 * xi3;
     let t_acac6ca725 = a3 * pre.h_fc69cb6b99;
     let t_cea4a37585 = dxi3 * pre.h_30681fcf3b;
     let t_e19b6e31f2 = t_c2c35ce6ff * t_cea4a37585;
@@ -3446,16 +3988,16 @@ pub fn jacobians<T: Real>(
     let t_67240632a6 = t_4ae6650f18 + t_a443f9a2d5 + t_bae65157d8 + t_cefc312d5c
         + t_e88cf450d0 + t_fef9b9720b;
     let t_cf04b4f9c1 = pre.rocket_mass * t_67240632a6;
-    let t_604ff8be30 = t_3e45214a85 + t_abbd2a31c9 + t_be6651996a + t_cf04b4f9c1;
+    let t_583fe964a5 = t_30296dc1ca + t_abbd2a31c9 + t_be6651996a + t_cf04b4f9c1;
+    let t_b97601fda4 = a1 * pre.h_07b6028e45;
+    let t_bce93558cf = pre.h_bc82f55faf * t_8693a5ec29;
+    let t_fa23eaac04 = t_37ebdb5cc7 * t_6a54d48b6c * (-t_609dea5a76);
+    let t_cb1ade1889 = t_bce93558cf + t_fa23eaac04;
+    let t_c94ded9104 = t_b97601fda4 + t_cb1ade1889;
+    let t_087789a5ff = t_c94ded9104 * xi3;
     let t_21cc59d824 = t_b0d472797a * thrust;
     let t_26a4b02b50 = dxi3 * pre.h_07b6028e45;
     let t_57f67180d9 = dxi1 * t_26a4b02b50;
-    let t_3fdae72b37 = t_37ebdb5cc7 * (-t_609dea5a76) * t_a3feb2cf36;
-    let t_bce93558cf = pre.h_bc82f55faf * t_8693a5ec29;
-    let t_960d094259 = t_3fdae72b37 + t_bce93558cf;
-    let t_b97601fda4 = a1 * pre.h_07b6028e45;
-    let t_e4a473e497 = t_960d094259 + t_b97601fda4;
-    let t_6c1764d348 = t_e4a473e497 * xi3;
     let t_0d2b555507 = t_9679e71445 * xi2;
     let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
     let t_2090880b72 = dxi3 * t_6fd5e69ddc;
@@ -3484,35 +4026,35 @@ pub fn jacobians<T: Real>(
     let t_b4a9a1b720 = t_267fa9129e + t_5d9037cadd + t_72aa62ed79 + t_b529d54434
         + t_ee79e8ac18;
     let t_d6279505ec = t_609dea5a76 * t_b4a9a1b720;
-    let t_67605a4f71 = t_21cc59d824 + t_57f67180d9 + t_6c1764d348 + t_ada8b91257
+    let t_acfc495bb2 = t_087789a5ff + t_21cc59d824 + t_57f67180d9 + t_ada8b91257
         + t_c614b0eaf1 + t_d6279505ec;
     let t_4def371ac5 = t_de5999d31c * xi3;
     let t_d2cfecc4fb = t_4def371ac5 + t_bae65157d8;
     let t_13fc2f3190 = pre.rocket_mass * t_d2cfecc4fb;
+    let t_3c8b8db39b = a1 * pre.h_fc69cb6b99;
+    let t_88d67146ba = t_3c8b8db39b + t_6a54d48b6c;
+    let t_b237d1542f = t_88d67146ba * (-t_609dea5a76);
+    let t_e321b1f8ed = a1 * pre.h_30681fcf3b;
+    let t_48f2aed51c = pre.h_bcaa8d1793 + t_e321b1f8ed;
+    let t_f24c2ff358 = t_48f2aed51c * t_8693a5ec29;
     let t_c66c3e0778 = pre.h_fc69cb6b99 * t_4ac7a20903;
     let t_f746afaaa9 = a1 * t_c66c3e0778;
     let t_4b840c18a3 = t_8693a5ec29 * t_f746afaaa9;
-    let t_e321b1f8ed = a1 * pre.h_30681fcf3b;
-    let t_48f2aed51c = pre.h_bcaa8d1793 + t_e321b1f8ed;
     let t_98a3101a76 = t_32c4a99bad * t_48f2aed51c;
     let t_3da7e2c269 = t_4b840c18a3 + t_98a3101a76;
-    let t_e4e2eaa84b = t_b5ed54ae48 - t_3da7e2c269;
-    let t_5fa811d056 = t_e4e2eaa84b * xi3;
-    let t_3c8b8db39b = a1 * pre.h_fc69cb6b99;
-    let t_3f65a21a52 = t_3c8b8db39b + t_a3feb2cf36;
-    let t_b667b0f3a5 = t_3f65a21a52 * (-t_609dea5a76);
-    let t_f24c2ff358 = t_48f2aed51c * t_8693a5ec29;
-    let t_7e7b8f2d89 = t_13fc2f3190 + t_5fa811d056 + t_b667b0f3a5 + t_f24c2ff358;
+    let t_ad8c15ff64 = t_25f48e18e9 - t_3da7e2c269;
+    let t_f9391690d4 = t_ad8c15ff64 * xi3;
+    let t_872fd182e3 = t_13fc2f3190 + t_b237d1542f + t_f24c2ff358 + t_f9391690d4;
+    let t_5e6f32707b = pre.h_e1ac83d9e3 * t_3c8b8db39b * t_609dea5a76;
     let t_23868e290e = t_4ac7a20903 * t_8693a5ec29;
     let t_2683ffc0bf = pre.h_e1ac83d9e3 * xi3;
-    let t_3839b30d6b = t_23868e290e * t_2683ffc0bf * t_a3feb2cf36;
+    let t_01f34bd1e8 = t_23868e290e * t_2683ffc0bf * t_6a54d48b6c;
     let t_2799676643 = a1 * pre.h_43a8f8daa2;
     let t_1e214a9b0f = pre.h_83476a1139 + t_2799676643;
     let t_f1a841b16d = t_1e214a9b0f * t_8693a5ec29;
-    let t_02df92e049 = t_3839b30d6b + t_f1a841b16d;
-    let t_5e6f32707b = pre.h_e1ac83d9e3 * t_3c8b8db39b * t_609dea5a76;
-    let t_d5fa2c6836 = t_5e6f32707b - t_02df92e049;
-    let t_f45b533b9d = t_d5fa2c6836 * xi3;
+    let t_bb08c7ae7a = t_01f34bd1e8 + t_f1a841b16d;
+    let t_88cbf7d4c4 = t_5e6f32707b - t_bb08c7ae7a;
+    let t_8de06b2261 = t_88cbf7d4c4 * xi3;
     let t_e0f6b23c3a = pre.h_e1ac83d9e3 * t_bae65157d8;
     let t_ce768307ff = pre.h_e1ac83d9e3 * t_b0d472797a;
     let t_ed4ddf5fd9 = a3 * t_ce768307ff;
@@ -3532,12 +4074,12 @@ pub fn jacobians<T: Real>(
     let t_d5ecf93a92 = t_50026e9d16 * xi3;
     let t_ea0b6334f7 = t_a2578f2481 + t_d5ecf93a92;
     let t_feee93f2ce = pre.rocket_mass * t_ea0b6334f7;
-    let t_4f4a1b344f = t_f45b533b9d + t_feee93f2ce;
+    let t_7bb9edb0c1 = t_8de06b2261 + t_feee93f2ce;
     let t_856a74bc6e = t_23868e290e * t_48f2aed51c;
-    let t_8ddeda5282 = t_3b85c38f27 * t_8693a5ec29;
-    let t_bdfc735730 = t_856a74bc6e + t_8ddeda5282;
+    let t_aa8238b9ef = t_6850d1506d * t_8693a5ec29;
+    let t_28a02e47ce = t_856a74bc6e + t_aa8238b9ef;
     let t_4c6a71a564 = t_609dea5a76 * t_f746afaaa9;
-    let t_55a3e2d660 = t_4c6a71a564 - t_bdfc735730;
+    let t_3f0a83e897 = t_4c6a71a564 - t_28a02e47ce;
     let t_92cb976fe3 = a0 * t_23868e290e;
     let t_5864b06a2e = t_92cb976fe3 + t_93dfae4214;
     let t_63c1a7a137 = T::c(2.0) * t_180d1bea8b;
@@ -3548,9 +4090,8 @@ pub fn jacobians<T: Real>(
     let t_e149f036d4 = t_4ac7a20903 * t_92fab586a6;
     let t_1ddb558e7a = t_38908bbdad + t_e149f036d4 - t_5864b06a2e;
     let t_c5c6ffd2ec = pre.rocket_mass * t_1ddb558e7a;
-    let t_0cffa87dcf = t_55a3e2d660 + t_c5c6ffd2ec;
+    let t_4d2d1b0341 = t_3f0a83e897 + t_c5c6ffd2ec;
     let t_16c0325267 = pre.rocket_mass * (-t_b0d472797a) * t_36d0f375f3;
-    let t_3037cf60b6 = t_960d094259 * xi3;
     let t_8e04bfe88a = t_767ee922ca + t_b6c056b5aa;
     let t_0969886a84 = T::c(0.5) * t_8e04bfe88a;
     let t_ef8e974363 = (-t_b0d472797a) * t_48f2aed51c;
@@ -3560,7 +4101,8 @@ pub fn jacobians<T: Real>(
     let t_882d132705 = a1 * pre.h_abd0066c66;
     let t_e557e742a4 = t_5cdd43743a + t_882d132705;
     let t_a0844711cf = t_8693a5ec29 * t_e557e742a4;
-    let t_ba08bd7598 = t_16c0325267 + t_3037cf60b6 + t_38e8992a12 + t_a0844711cf;
+    let t_e192745277 = t_cb1ade1889 * xi3;
+    let t_a82a177d56 = t_16c0325267 + t_38e8992a12 + t_a0844711cf + t_e192745277;
     let t_9e3eb9d2b7 = t_782ca6896b * t_b0d472797a;
     let t_49f92863a4 = (-t_b0d472797a) * t_378171f579;
     let t_21439b0ff9 = t_63c1a7a137 - t_790a01f827;
@@ -3575,7 +4117,7 @@ pub fn jacobians<T: Real>(
     let t_e8639422cc = (-a0) * t_23868e290e;
     let t_cccdf837d2 = t_9e3eb9d2b7 + t_b9ec374562 + t_cbdbc98a75 + t_e8639422cc;
     let t_13ef058ede = pre.rocket_mass * t_cccdf837d2;
-    let t_6f475648ce = t_13ef058ede + t_55a3e2d660;
+    let t_369b45e838 = t_13ef058ede + t_3f0a83e897;
     let t_80c4234d16 = T::c(-0.6666666666666666) * t_fa8a37a6c9;
     let t_cf0d7d5dd0 = t_4ac7a20903 * t_b0d472797a;
     let t_108d8c05c5 = a2 * t_cf0d7d5dd0;
@@ -3585,8 +4127,8 @@ pub fn jacobians<T: Real>(
     let t_4948c7a203 = t_d96efd84b6 - t_68d7858383;
     let t_c4d272eb7c = pre.rocket_mass * t_4948c7a203;
     let t_defda73bda = pre.h_07b6028e45 * t_94f0bd2491;
-    let t_b43013274c = pre.h_2412579e10 + t_80c4234d16 + t_c4d272eb7c + t_defda73bda
-        - t_7c022d63ef;
+    let t_05fde7a71f = pre.h_2412579e10 + t_80c4234d16 + t_c4d272eb7c + t_defda73bda
+        - t_9792bf497f;
     let t_0fa208b89c = contact_d * pre.ground_damping;
     let t_f0c88bf803 = contact_a * pre.ground_damping;
     let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
@@ -3733,17 +4275,17 @@ pub fn jacobians<T: Real>(
         t_e26d364f50,
         t_8aaf59b533,
         t_233caf6382,
-        t_22b92e43f8,
-        t_604ff8be30,
-        t_67605a4f71,
+        t_8e6c271b1a,
+        t_583fe964a5,
+        t_acfc495bb2,
         T::c(0.0),
-        t_7e7b8f2d89,
-        t_4f4a1b344f,
-        t_0cffa87dcf,
+        t_872fd182e3,
+        t_7bb9edb0c1,
+        t_4d2d1b0341,
         T::c(0.0),
-        t_ba08bd7598,
-        t_6f475648ce,
-        t_b43013274c,
+        t_a82a177d56,
+        t_369b45e838,
+        t_05fde7a71f,
         (-t_de33480727),
         t_b259c0ed02,
         t_197e6fd9c8,
@@ -3822,7 +4364,7 @@ pub fn input_jacobian<T: Real>(
     let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
     let t_f3340962e1 = xi3 * xi3;
     let t_5e0d59cf39 = T::c(-0.5) * t_f3340962e1;
-    let t_9798ba6f8b = pre.h_1ff857dd92 * t_37ebdb5cc7 * t_5e0d59cf39 * t_609dea5a76;
+    let t_fa6f33b6f9 = pre.h_e440db9e8a * t_37ebdb5cc7 * t_5e0d59cf39 * t_609dea5a76;
     let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
     let t_68edc90905 = pre.h_0b5647693e * xi0;
     let t_797859acaa = dxi1 * pre.h_4a8fc04e40;
@@ -3842,24 +4384,24 @@ pub fn input_jacobian<T: Real>(
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
     let t_7858a4e608 = t_9d412dc3b2 + t_eaec3b5d05;
     let t_55022c6c2e = t_62c5281c89 - t_7858a4e608;
-    let t_f1657d4f3a = pre.h_1ff857dd92 * t_8693a5ec29;
-    let t_746c4257de = t_55022c6c2e * t_f1657d4f3a;
-    let t_d540a113ad = -(t_37ebdb5cc7 * t_f1657d4f3a * xi3);
+    let t_e2f9f9c1c3 = pre.h_e440db9e8a * t_8693a5ec29;
+    let t_8ef3d1ee98 = t_55022c6c2e * t_e2f9f9c1c3;
+    let t_3d6f0518f0 = -(t_37ebdb5cc7 * t_e2f9f9c1c3 * xi3);
     [
         t_609dea5a76,
         T::c(0.0),
         (-t_97023a2bda),
         t_9136140149,
         t_0c2bfd0265,
-        t_9798ba6f8b,
+        t_fa6f33b6f9,
         (-t_511dcb2474),
         t_1f66524df0,
         T::c(1.0),
-        t_746c4257de,
+        t_8ef3d1ee98,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_d540a113ad,
+        t_3d6f0518f0,
         T::c(0.0),
         T::c(0.0),
     ]
@@ -3984,7 +4526,7 @@ pub fn input_jacobian<T: Real>(
 ///- `114`: dr[3]/dramp_damping
 ///- `115`: dr[3]/driding_mass
 ///
-///Total ops: 698 per call (352 hoisted to `Prepared::new`; 6373 in the expression trees before elimination).
+///Total ops: 698 per call (355 hoisted to `Prepared::new`; 6373 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -4151,7 +4693,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_2c571382f7 = t_609dea5a76 * t_f2e7b2b6ab;
     let t_8610379aa2 = t_0ed16b8b18 + t_2c571382f7;
     let t_c9915f3e1f = t_8610379aa2 * xi3;
-    let t_9179b22849 = pre.h_1d7798ccce + t_a5eb9017bf + t_c9915f3e1f;
+    let t_8b4a6fd941 = pre.h_58d7ef4fa6 + t_a5eb9017bf + t_c9915f3e1f;
     let t_83b921475d = a0 * pre.h_203ff57a59;
     let t_bc7d135e0e = a1 * pre.h_3d9ded0c16;
     let t_64464d0a40 = pre.h_d4115ec4c2 + t_83b921475d + t_bc7d135e0e;
@@ -4356,7 +4898,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_fc7568589d = t_334e74a976 + t_63d3fcd9aa + t_79afcef700 + t_ab5788ebd0
         + t_be607ae326;
     let t_00a8d4d270 = t_609dea5a76 * t_fc7568589d;
-    let t_15004622ff = pre.h_a5f7783bc9 * t_1069d9ba81;
+    let t_4d7da0d463 = pre.h_e8c025052e * t_1069d9ba81;
     let t_90b3c2113d = t_1e239ba31e * t_8693a5ec29;
     let t_6c52671522 = t_4169bae1ff * t_f2e7b2b6ab;
     let t_2b49fad5c7 = t_3f1c3ce4c4 + t_6c52671522;
@@ -4364,7 +4906,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_ff248dfdc0 = t_753df3bf53 * t_8693a5ec29;
     let t_1983cbdc3f = t_50fcdb5bd1 + t_ff248dfdc0;
     let t_ed0666aeca = t_1983cbdc3f * xi3;
-    let t_6531542816 = t_00a8d4d270 + t_15004622ff + t_90b3c2113d + t_ed0666aeca;
+    let t_8b535c0795 = t_00a8d4d270 + t_4d7da0d463 + t_90b3c2113d + t_ed0666aeca;
     let t_244f41f7ea = a0 * pre.h_77872a87cf;
     let t_1cf0c97df5 = pre.h_917fb55294 + t_244f41f7ea;
     let t_afaae45b38 = pre.h_e0a3ef142e * t_1069d9ba81;
@@ -4634,7 +5176,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         (-t_2ad9d45f1a),
-        t_9179b22849,
+        t_8b4a6fd941,
         T::c(0.0),
         (-t_64464d0a40),
         (-t_3e63ef3d49),
@@ -4649,7 +5191,7 @@ pub fn parameter_jacobian<T: Real>(
         t_97eea625b6,
         T::c(0.0),
         t_02f4cbec44,
-        t_6531542816,
+        t_8b535c0795,
         t_d436824beb,
         t_73bb5959da,
         t_c63331042e,
@@ -4882,6 +5424,16 @@ impl crate::model::Model<4> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

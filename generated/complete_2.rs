@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 5;
@@ -396,10 +396,150 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek6",
+            source: "paper (4)",
+            description: "rocket S",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep8",
+            source: "paper (20)",
+            description: "rocket weight",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: true,
     listing: include_str!("complete_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 2416 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2528 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -543,6 +683,16 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0173152e12: T,
     ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_0797f68aef: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_71797d61e8: T,
+    ///A hoisted value.
+    pub h_0188fd8430: T,
+    ///A hoisted value.
     pub h_c57cd3ecdd: T,
     ///A hoisted value.
     pub h_243a155685: T,
@@ -557,9 +707,47 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_018c4172f4: T,
     ///A hoisted value.
-    pub h_9923dbf3f1: T,
+    pub h_a272403f70: T,
+    ///A hoisted value.
+    pub h_28154c7629: T,
+    ///A hoisted value.
+    pub h_21e9c9c221: T,
+    ///A hoisted value.
+    pub h_2318376db4: T,
+    ///A hoisted value.
+    pub h_54124f950c: T,
+    ///A hoisted value.
+    pub h_ac28b3389d: T,
+    ///A hoisted value.
+    pub h_1be2a86b30: T,
+    ///A hoisted value.
+    pub h_2c25000e4a: T,
+    ///A hoisted value.
+    pub h_9157aad035: T,
+    ///A hoisted value.
+    pub h_522de4af53: T,
+    ///A hoisted value.
+    pub h_f96e560eac: T,
+    ///A hoisted value.
+    pub h_0127de4b8b: T,
     ///A hoisted value.
     pub h_71a17f4947: T,
+    ///A hoisted value.
+    pub h_52e7911c55: T,
+    ///A hoisted value.
+    pub h_7ca6ad0536: T,
+    ///A hoisted value.
+    pub h_c79376ad46: T,
+    ///A hoisted value.
+    pub h_c538eca1d5: T,
+    ///A hoisted value.
+    pub h_296b48841e: T,
+    ///A hoisted value.
+    pub h_a10daae97e: T,
+    ///A hoisted value.
+    pub h_0d166f6bac: T,
+    ///A hoisted value.
+    pub h_9923dbf3f1: T,
     ///A hoisted value.
     pub h_9faa9f1796: T,
     ///A hoisted value.
@@ -573,41 +761,851 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_b9ca03f5c8: T,
     ///A hoisted value.
-    pub h_07f5a3e162: T,
+    pub h_e9ee47c378: T,
     ///A hoisted value.
-    pub h_a272403f70: T,
+    pub h_7c6350ab4b: T,
     ///A hoisted value.
-    pub h_28154c7629: T,
+    pub h_9e29c5417d: T,
     ///A hoisted value.
-    pub h_21e9c9c221: T,
+    pub h_3306d3d848: T,
     ///A hoisted value.
-    pub h_2318376db4: T,
+    pub h_5508b30e94: T,
+    ///A hoisted value.
+    pub h_98704c943d: T,
+    ///A hoisted value.
+    pub h_000ae8d525: T,
+    ///A hoisted value.
+    pub h_620db3d190: T,
+    ///A hoisted value.
+    pub h_e0aa23bfaa: T,
+    ///A hoisted value.
+    pub h_da8628fa83: T,
+    ///A hoisted value.
+    pub h_bbd4c7811c: T,
+    ///A hoisted value.
+    pub h_b89e7a1ceb: T,
+    ///A hoisted value.
+    pub h_4bced5cdce: T,
+    ///A hoisted value.
+    pub h_0209502e19: T,
+    ///A hoisted value.
+    pub h_50abce262a: T,
+    ///A hoisted value.
+    pub h_999890b5ab: T,
+    ///A hoisted value.
+    pub h_2a197761ef: T,
+    ///A hoisted value.
+    pub h_8ddcbc886b: T,
+    ///A hoisted value.
+    pub h_278d52cc6b: T,
+    ///A hoisted value.
+    pub h_3c132b9cde: T,
+    ///A hoisted value.
+    pub h_7e6e3a6ae1: T,
+    ///A hoisted value.
+    pub h_b67bef4d7e: T,
+    ///A hoisted value.
+    pub h_3a7b8c95ba: T,
+    ///A hoisted value.
+    pub h_a321e002ef: T,
+    ///A hoisted value.
+    pub h_bf6e573563: T,
+    ///A hoisted value.
+    pub h_0081aa224b: T,
+    ///A hoisted value.
+    pub h_a1c1556de7: T,
+    ///A hoisted value.
+    pub h_5df7a9ea60: T,
+    ///A hoisted value.
+    pub h_46b067f4a1: T,
+    ///A hoisted value.
+    pub h_a86135c5da: T,
+    ///A hoisted value.
+    pub h_d0d4e347a2: T,
+    ///A hoisted value.
+    pub h_61787c1a6a: T,
+    ///A hoisted value.
+    pub h_9157c19ba9: T,
+    ///A hoisted value.
+    pub h_fdac39ae61: T,
+    ///A hoisted value.
+    pub h_ce6b30cdbb: T,
+    ///A hoisted value.
+    pub h_93cdbf615c: T,
+    ///A hoisted value.
+    pub h_fe0fbf578a: T,
+    ///A hoisted value.
+    pub h_0242e473d1: T,
+    ///A hoisted value.
+    pub h_17ec9883a1: T,
+    ///A hoisted value.
+    pub h_489487a9e7: T,
+    ///A hoisted value.
+    pub h_0469810c10: T,
+    ///A hoisted value.
+    pub h_68023a5fb3: T,
+    ///A hoisted value.
+    pub h_8c25c8eba1: T,
+    ///A hoisted value.
+    pub h_4e75fd6ec2: T,
+    ///A hoisted value.
+    pub h_bb417a9728: T,
+    ///A hoisted value.
+    pub h_45565a5aef: T,
+    ///A hoisted value.
+    pub h_7eac800008: T,
+    ///A hoisted value.
+    pub h_468baa57eb: T,
+    ///A hoisted value.
+    pub h_9f588371a8: T,
+    ///A hoisted value.
+    pub h_958878b1b9: T,
+    ///A hoisted value.
+    pub h_e07c74bb34: T,
+    ///A hoisted value.
+    pub h_0e1d485ad2: T,
+    ///A hoisted value.
+    pub h_1f00febf80: T,
+    ///A hoisted value.
+    pub h_3c1325540e: T,
+    ///A hoisted value.
+    pub h_55c2bdae81: T,
+    ///A hoisted value.
+    pub h_d24a0eb08c: T,
+    ///A hoisted value.
+    pub h_4a3a26ec29: T,
+    ///A hoisted value.
+    pub h_0735d39b9b: T,
+    ///A hoisted value.
+    pub h_4d447ee8fd: T,
+    ///A hoisted value.
+    pub h_b4f317de68: T,
+    ///A hoisted value.
+    pub h_508465ad08: T,
+    ///A hoisted value.
+    pub h_34f3afcb18: T,
+    ///A hoisted value.
+    pub h_233854d26a: T,
+    ///A hoisted value.
+    pub h_3708d58b00: T,
+    ///A hoisted value.
+    pub h_ef234cea9f: T,
+    ///A hoisted value.
+    pub h_aa18538deb: T,
+    ///A hoisted value.
+    pub h_edac15ce08: T,
+    ///A hoisted value.
+    pub h_c7f6dc6991: T,
+    ///A hoisted value.
+    pub h_499eb8e464: T,
+    ///A hoisted value.
+    pub h_59023f03e8: T,
+    ///A hoisted value.
+    pub h_68ceaf865c: T,
+    ///A hoisted value.
+    pub h_2700e14367: T,
+    ///A hoisted value.
+    pub h_5d60db6484: T,
+    ///A hoisted value.
+    pub h_cc07f62912: T,
+    ///A hoisted value.
+    pub h_a2b888f7c4: T,
+    ///A hoisted value.
+    pub h_7092d58b90: T,
+    ///A hoisted value.
+    pub h_983e1107bb: T,
+    ///A hoisted value.
+    pub h_02189f535f: T,
+    ///A hoisted value.
+    pub h_1fee1cc90a: T,
+    ///A hoisted value.
+    pub h_2d68f0464a: T,
+    ///A hoisted value.
+    pub h_b5671880b7: T,
+    ///A hoisted value.
+    pub h_48456cd35e: T,
+    ///A hoisted value.
+    pub h_7b8d99f1a3: T,
+    ///A hoisted value.
+    pub h_8848f41800: T,
+    ///A hoisted value.
+    pub h_fd5cd29e17: T,
+    ///A hoisted value.
+    pub h_4593869664: T,
+    ///A hoisted value.
+    pub h_9dcd04426b: T,
+    ///A hoisted value.
+    pub h_139461169d: T,
+    ///A hoisted value.
+    pub h_02e55d5bc1: T,
+    ///A hoisted value.
+    pub h_97ed1c708f: T,
+    ///A hoisted value.
+    pub h_a9675d2eb4: T,
+    ///A hoisted value.
+    pub h_5a58d6506a: T,
+    ///A hoisted value.
+    pub h_c5025466c0: T,
+    ///A hoisted value.
+    pub h_7d04912891: T,
+    ///A hoisted value.
+    pub h_f5804dc6ce: T,
+    ///A hoisted value.
+    pub h_2ce01bbf37: T,
+    ///A hoisted value.
+    pub h_b04482ee9e: T,
+    ///A hoisted value.
+    pub h_c7df3ff1eb: T,
+    ///A hoisted value.
+    pub h_98f55784e3: T,
+    ///A hoisted value.
+    pub h_0240ae35fb: T,
+    ///A hoisted value.
+    pub h_5fee21deb1: T,
+    ///A hoisted value.
+    pub h_9826bfc815: T,
+    ///A hoisted value.
+    pub h_593812eb94: T,
+    ///A hoisted value.
+    pub h_273bdec1bd: T,
+    ///A hoisted value.
+    pub h_b134e7e17c: T,
+    ///A hoisted value.
+    pub h_aab9048ce1: T,
+    ///A hoisted value.
+    pub h_64265fd53f: T,
+    ///A hoisted value.
+    pub h_0ac2da823b: T,
+    ///A hoisted value.
+    pub h_c75c015ba4: T,
+    ///A hoisted value.
+    pub h_c78f097223: T,
+    ///A hoisted value.
+    pub h_e0a9a5ebc2: T,
+    ///A hoisted value.
+    pub h_03e4d298b3: T,
+    ///A hoisted value.
+    pub h_f14d3853ae: T,
+    ///A hoisted value.
+    pub h_59cb8d124d: T,
+    ///A hoisted value.
+    pub h_5a19266da7: T,
+    ///A hoisted value.
+    pub h_aef20fd3b0: T,
+    ///A hoisted value.
+    pub h_f19af608c1: T,
+    ///A hoisted value.
+    pub h_39e829ea15: T,
+    ///A hoisted value.
+    pub h_5a4c9b7770: T,
+    ///A hoisted value.
+    pub h_1b0e762c2e: T,
+    ///A hoisted value.
+    pub h_4c9f3d5b29: T,
+    ///A hoisted value.
+    pub h_b63d40e0a3: T,
+    ///A hoisted value.
+    pub h_6cdf185f93: T,
+    ///A hoisted value.
+    pub h_356c4d5a6e: T,
+    ///A hoisted value.
+    pub h_12a21591d2: T,
+    ///A hoisted value.
+    pub h_0e0e8f3d6d: T,
+    ///A hoisted value.
+    pub h_5db6dd5a0f: T,
+    ///A hoisted value.
+    pub h_510d8c964f: T,
+    ///A hoisted value.
+    pub h_e962eb391e: T,
+    ///A hoisted value.
+    pub h_e888ec806a: T,
+    ///A hoisted value.
+    pub h_02c222cf2e: T,
+    ///A hoisted value.
+    pub h_1e2c8741d0: T,
+    ///A hoisted value.
+    pub h_1a6d824329: T,
+    ///A hoisted value.
+    pub h_612ba13bbd: T,
+    ///A hoisted value.
+    pub h_8307a40078: T,
+    ///A hoisted value.
+    pub h_9a067296a7: T,
+    ///A hoisted value.
+    pub h_03cc38000b: T,
+    ///A hoisted value.
+    pub h_9160ecaefc: T,
+    ///A hoisted value.
+    pub h_1f51cc14c8: T,
+    ///A hoisted value.
+    pub h_a2ecf6717e: T,
+    ///A hoisted value.
+    pub h_928098c3cb: T,
+    ///A hoisted value.
+    pub h_d892f80e32: T,
+    ///A hoisted value.
+    pub h_d34354127f: T,
+    ///A hoisted value.
+    pub h_98e1d817e1: T,
+    ///A hoisted value.
+    pub h_5a8cc0ead9: T,
+    ///A hoisted value.
+    pub h_e65c781f8d: T,
+    ///A hoisted value.
+    pub h_6a742bb9cb: T,
+    ///A hoisted value.
+    pub h_a67149ba51: T,
+    ///A hoisted value.
+    pub h_184468e7b8: T,
+    ///A hoisted value.
+    pub h_9375fe1441: T,
+    ///A hoisted value.
+    pub h_f4db52d6c7: T,
+    ///A hoisted value.
+    pub h_bd0c0e2edf: T,
+    ///A hoisted value.
+    pub h_6748d74e2e: T,
+    ///A hoisted value.
+    pub h_84b2718934: T,
+    ///A hoisted value.
+    pub h_acfdac6a4a: T,
+    ///A hoisted value.
+    pub h_8926fa1db1: T,
+    ///A hoisted value.
+    pub h_d3350571e7: T,
+    ///A hoisted value.
+    pub h_53429df7e9: T,
+    ///A hoisted value.
+    pub h_b0ec0dccbe: T,
+    ///A hoisted value.
+    pub h_89e613965b: T,
+    ///A hoisted value.
+    pub h_c738b73b74: T,
+    ///A hoisted value.
+    pub h_9e24e77be0: T,
+    ///A hoisted value.
+    pub h_d7bfe988d5: T,
+    ///A hoisted value.
+    pub h_95a250acfb: T,
+    ///A hoisted value.
+    pub h_046237145d: T,
+    ///A hoisted value.
+    pub h_322a7d6418: T,
+    ///A hoisted value.
+    pub h_4ee6d5c28e: T,
+    ///A hoisted value.
+    pub h_475e798aae: T,
+    ///A hoisted value.
+    pub h_55970e1776: T,
+    ///A hoisted value.
+    pub h_f8826bd1fe: T,
+    ///A hoisted value.
+    pub h_df818aaacc: T,
+    ///A hoisted value.
+    pub h_57f3e9fcc5: T,
+    ///A hoisted value.
+    pub h_5c73972ae3: T,
+    ///A hoisted value.
+    pub h_846b82492c: T,
+    ///A hoisted value.
+    pub h_9f593c729d: T,
+    ///A hoisted value.
+    pub h_b1844a48fd: T,
+    ///A hoisted value.
+    pub h_83703f346a: T,
+    ///A hoisted value.
+    pub h_459c20df91: T,
+    ///A hoisted value.
+    pub h_7a402b5b5c: T,
+    ///A hoisted value.
+    pub h_b5e1a9bb5e: T,
+    ///A hoisted value.
+    pub h_76b90b21ae: T,
+    ///A hoisted value.
+    pub h_04dd2f1861: T,
+    ///A hoisted value.
+    pub h_674f534e2e: T,
+    ///A hoisted value.
+    pub h_cc4d1631c9: T,
+    ///A hoisted value.
+    pub h_e662f41f8d: T,
+    ///A hoisted value.
+    pub h_46451d30ea: T,
+    ///A hoisted value.
+    pub h_6fc0cd2daa: T,
+    ///A hoisted value.
+    pub h_a579101c3b: T,
+    ///A hoisted value.
+    pub h_cbc89000ba: T,
+    ///A hoisted value.
+    pub h_e2a4284c59: T,
+    ///A hoisted value.
+    pub h_06cb22a46a: T,
+    ///A hoisted value.
+    pub h_940f4603c4: T,
+    ///A hoisted value.
+    pub h_0f3d1ff2ec: T,
+    ///A hoisted value.
+    pub h_89ac769484: T,
+    ///A hoisted value.
+    pub h_7fb5d5f8b4: T,
+    ///A hoisted value.
+    pub h_8d360936f5: T,
+    ///A hoisted value.
+    pub h_a357c7623d: T,
+    ///A hoisted value.
+    pub h_09167ab34e: T,
+    ///A hoisted value.
+    pub h_f657835dcb: T,
+    ///A hoisted value.
+    pub h_7a1343ed15: T,
+    ///A hoisted value.
+    pub h_079ac01c02: T,
+    ///A hoisted value.
+    pub h_046c666e79: T,
+    ///A hoisted value.
+    pub h_5dd6b8d1e3: T,
+    ///A hoisted value.
+    pub h_e0b8a211dc: T,
+    ///A hoisted value.
+    pub h_688037c9d1: T,
+    ///A hoisted value.
+    pub h_e43be75e82: T,
+    ///A hoisted value.
+    pub h_0a46d27053: T,
+    ///A hoisted value.
+    pub h_0aad632840: T,
+    ///A hoisted value.
+    pub h_0ab7e72840: T,
+    ///A hoisted value.
+    pub h_475b0c0bd9: T,
+    ///A hoisted value.
+    pub h_1b15c17a20: T,
+    ///A hoisted value.
+    pub h_acf6d06a4a: T,
+    ///A hoisted value.
+    pub h_22dc2f6c51: T,
+    ///A hoisted value.
+    pub h_226cc0b8c9: T,
+    ///A hoisted value.
+    pub h_5528e48452: T,
+    ///A hoisted value.
+    pub h_a2f3d2717e: T,
+    ///A hoisted value.
+    pub h_d33c48127f: T,
+    ///A hoisted value.
+    pub h_435eeb11ba: T,
+    ///A hoisted value.
+    pub h_7af24fad90: T,
+    ///A hoisted value.
+    pub h_937cfa1441: T,
+    ///A hoisted value.
+    pub h_8f276fcf89: T,
+    ///A hoisted value.
+    pub h_6a7fac5c22: T,
+    ///A hoisted value.
+    pub h_0f1d3d994f: T,
+    ///A hoisted value.
+    pub h_a115c5e81f: T,
+    ///A hoisted value.
+    pub h_1f41670579: T,
+    ///A hoisted value.
+    pub h_0ac1aa1c79: T,
+    ///A hoisted value.
+    pub h_0ae4fcfdac: T,
+    ///A hoisted value.
+    pub h_0b22b51638: T,
+    ///A hoisted value.
+    pub h_64a3138809: T,
+    ///A hoisted value.
+    pub h_a261b2e727: T,
+    ///A hoisted value.
+    pub h_9235b58c5c: T,
+    ///A hoisted value.
+    pub h_aabb93533a: T,
+    ///A hoisted value.
+    pub h_966d7a9873: T,
+    ///A hoisted value.
+    pub h_203ff57a59: T,
+    ///A hoisted value.
+    pub h_8a51924eba: T,
+    ///A hoisted value.
+    pub h_1a3d66ffaa: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
+    pub h_e0a3ef142e: T,
+    ///A hoisted value.
+    pub h_c6527c15c4: T,
+    ///A hoisted value.
+    pub h_0b52324817: T,
+    ///A hoisted value.
+    pub h_0b5647693e: T,
+    ///A hoisted value.
+    pub h_0b606b693e: T,
+    ///A hoisted value.
+    pub h_df7db11f1b: T,
+    ///A hoisted value.
+    pub h_0ef94eb565: T,
+    ///A hoisted value.
+    pub h_3201d17c06: T,
+    ///A hoisted value.
+    pub h_fc3b6d14b9: T,
+    ///A hoisted value.
+    pub h_e60499c0d4: T,
+    ///A hoisted value.
+    pub h_7eaf9e5dda: T,
+    ///A hoisted value.
+    pub h_d9cc9e58e3: T,
+    ///A hoisted value.
+    pub h_56cc3ab765: T,
+    ///A hoisted value.
+    pub h_a01a2ec5d5: T,
+    ///A hoisted value.
+    pub h_9118ef12c4: T,
+    ///A hoisted value.
+    pub h_7f87517a33: T,
+    ///A hoisted value.
+    pub h_2bd19050fa: T,
+    ///A hoisted value.
+    pub h_1383c52173: T,
+    ///A hoisted value.
+    pub h_572a426b58: T,
+    ///A hoisted value.
+    pub h_66773f350c: T,
+    ///A hoisted value.
+    pub h_feb90f35d1: T,
+    ///A hoisted value.
+    pub h_788e5fc09c: T,
+    ///A hoisted value.
+    pub h_fa347cd199: T,
+    ///A hoisted value.
+    pub h_5fa0fa74b6: T,
+    ///A hoisted value.
+    pub h_0495f65f50: T,
+    ///A hoisted value.
+    pub h_172747c32e: T,
+    ///A hoisted value.
+    pub h_20f8d12619: T,
+    ///A hoisted value.
+    pub h_a5ae1fa383: T,
+    ///A hoisted value.
+    pub h_34ad0597c7: T,
+    ///A hoisted value.
+    pub h_99a9403722: T,
+    ///A hoisted value.
+    pub h_a5c713c7db: T,
+    ///A hoisted value.
+    pub h_345ea1dee6: T,
+    ///A hoisted value.
+    pub h_316849bfc0: T,
+    ///A hoisted value.
+    pub h_c35db154b8: T,
+    ///A hoisted value.
+    pub h_5c6cc070b0: T,
+    ///A hoisted value.
+    pub h_f32cd54148: T,
+    ///A hoisted value.
+    pub h_6a3122c316: T,
+    ///A hoisted value.
+    pub h_b7f44df355: T,
+    ///A hoisted value.
+    pub h_a45f278e0e: T,
+    ///A hoisted value.
+    pub h_8386e70a33: T,
+    ///A hoisted value.
+    pub h_f86bdb3e25: T,
+    ///A hoisted value.
+    pub h_5c163d94d4: T,
+    ///A hoisted value.
+    pub h_a5f1ce815f: T,
+    ///A hoisted value.
+    pub h_f9869de86c: T,
+    ///A hoisted value.
+    pub h_9faeb163d1: T,
+    ///A hoisted value.
+    pub h_23a78cbed6: T,
+    ///A hoisted value.
+    pub h_2fb17b5dd7: T,
+    ///A hoisted value.
+    pub h_24872d3c8e: T,
+    ///A hoisted value.
+    pub h_ba3fad227a: T,
+    ///A hoisted value.
+    pub h_b9a82dad04: T,
+    ///A hoisted value.
+    pub h_22baa1e5c7: T,
+    ///A hoisted value.
+    pub h_89fe3d685c: T,
+    ///A hoisted value.
+    pub h_a099dd350a: T,
+    ///A hoisted value.
+    pub h_b39d51259b: T,
+    ///A hoisted value.
+    pub h_6aa57ae215: T,
+    ///A hoisted value.
+    pub h_0bac31b589: T,
+    ///A hoisted value.
+    pub h_598e57d88c: T,
+    ///A hoisted value.
+    pub h_1b631d45a7: T,
+    ///A hoisted value.
+    pub h_38d10cb8ab: T,
+    ///A hoisted value.
+    pub h_e9ce945b77: T,
+    ///A hoisted value.
+    pub h_157e683958: T,
+    ///A hoisted value.
+    pub h_9f0af130b7: T,
+    ///A hoisted value.
+    pub h_140b7c0983: T,
+    ///A hoisted value.
+    pub h_55d8671418: T,
+    ///A hoisted value.
+    pub h_00659994f2: T,
+    ///A hoisted value.
+    pub h_55e00b6d11: T,
+    ///A hoisted value.
+    pub h_b96ac53e0f: T,
+    ///A hoisted value.
+    pub h_9caab83891: T,
+    ///A hoisted value.
+    pub h_d49926fb3e: T,
+    ///A hoisted value.
+    pub h_e7fd98be37: T,
+    ///A hoisted value.
+    pub h_0009df5ed8: T,
+    ///A hoisted value.
+    pub h_3b7b607ad0: T,
+    ///A hoisted value.
+    pub h_13d44daff6: T,
+    ///A hoisted value.
+    pub h_4b3894f37f: T,
+    ///A hoisted value.
+    pub h_e421b5209d: T,
+    ///A hoisted value.
+    pub h_fea6ba2153: T,
+    ///A hoisted value.
+    pub h_64d91d9678: T,
+    ///A hoisted value.
+    pub h_aa35cae7ce: T,
+    ///A hoisted value.
+    pub h_599d54544c: T,
+    ///A hoisted value.
+    pub h_e1cddd8c0f: T,
+    ///A hoisted value.
+    pub h_8670a993bb: T,
+    ///A hoisted value.
+    pub h_def393ad1f: T,
+    ///A hoisted value.
+    pub h_99c64e60d6: T,
+    ///A hoisted value.
+    pub h_bf9dcc0c1a: T,
+    ///A hoisted value.
+    pub h_c0eb8ce79e: T,
+    ///A hoisted value.
+    pub h_6b80aeaafa: T,
+    ///A hoisted value.
+    pub h_95dd479f9d: T,
+    ///A hoisted value.
+    pub h_0191138cb4: T,
+    ///A hoisted value.
+    pub h_9445a931c6: T,
+    ///A hoisted value.
+    pub h_1ba09115df: T,
+    ///A hoisted value.
+    pub h_621ed48769: T,
+    ///A hoisted value.
+    pub h_9db7a7204b: T,
+    ///A hoisted value.
+    pub h_b3bab7dec4: T,
+    ///A hoisted value.
+    pub h_97ee6edcb2: T,
+    ///A hoisted value.
+    pub h_b3bb5871b6: T,
+    ///A hoisted value.
+    pub h_13c222fa65: T,
+    ///A hoisted value.
+    pub h_25a9b876b7: T,
+    ///A hoisted value.
+    pub h_213d20e7bc: T,
+    ///A hoisted value.
+    pub h_73feb7249f: T,
+    ///A hoisted value.
+    pub h_5252ef3d25: T,
+    ///A hoisted value.
+    pub h_400debf509: T,
+    ///A hoisted value.
+    pub h_b9e34e2d20: T,
+    ///A hoisted value.
+    pub h_3f536efd16: T,
+    ///A hoisted value.
+    pub h_f670e6f82a: T,
+    ///A hoisted value.
+    pub h_0bca459242: T,
+    ///A hoisted value.
+    pub h_68631b6fdb: T,
+    ///A hoisted value.
+    pub h_6174c63a74: T,
+    ///A hoisted value.
+    pub h_a93375e7aa: T,
+    ///A hoisted value.
+    pub h_8fa0942d88: T,
+    ///A hoisted value.
+    pub h_e61f478095: T,
+    ///A hoisted value.
+    pub h_c61ebbdf30: T,
+    ///A hoisted value.
+    pub h_f22ef13432: T,
+    ///A hoisted value.
+    pub h_42656245e2: T,
+    ///A hoisted value.
+    pub h_5ddcd9e367: T,
+    ///A hoisted value.
+    pub h_169c602649: T,
+    ///A hoisted value.
+    pub h_f2ed358171: T,
+    ///A hoisted value.
+    pub h_e8647b217c: T,
+    ///A hoisted value.
+    pub h_eb019561d1: T,
+    ///A hoisted value.
+    pub h_60ebd138d1: T,
+    ///A hoisted value.
+    pub h_53fea60acc: T,
+    ///A hoisted value.
+    pub h_e8d6e03faa: T,
+    ///A hoisted value.
+    pub h_bdb2eabf67: T,
+    ///A hoisted value.
+    pub h_be6b89cff3: T,
+    ///A hoisted value.
+    pub h_db5cce59dd: T,
+    ///A hoisted value.
+    pub h_f26337cbae: T,
+    ///A hoisted value.
+    pub h_96db8d701d: T,
+    ///A hoisted value.
+    pub h_0c89f2cca7: T,
+    ///A hoisted value.
+    pub h_fb99ddbe5c: T,
+    ///A hoisted value.
+    pub h_0ca49569f6: T,
+    ///A hoisted value.
+    pub h_0e81779363: T,
+    ///A hoisted value.
+    pub h_0f5673660f: T,
+    ///A hoisted value.
+    pub h_11e022e735: T,
+    ///A hoisted value.
+    pub h_11fa5ba944: T,
+    ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
     ///A hoisted value.
     pub h_adf94cd3c4: T,
     ///A hoisted value.
-    pub h_906924f595: T,
+    pub h_158423fc7e: T,
     ///A hoisted value.
-    pub h_e1262b949e: T,
+    pub h_cd39cf4787: T,
     ///A hoisted value.
-    pub h_b7dd5bb3fa: T,
+    pub h_cb6bf18596: T,
     ///A hoisted value.
-    pub h_e18ff3b5a7: T,
+    pub h_f88af65847: T,
     ///A hoisted value.
-    pub h_4ee338ea7c: T,
+    pub h_414d57a3a5: T,
     ///A hoisted value.
-    pub h_9a447ab0bd: T,
+    pub h_0df42d1667: T,
     ///A hoisted value.
-    pub h_6cc9058c6e: T,
+    pub h_8d7cbb1766: T,
     ///A hoisted value.
-    pub h_d6359e83d7: T,
+    pub h_98199b3542: T,
     ///A hoisted value.
-    pub h_fd9ef86fe9: T,
+    pub h_b96b19c0c9: T,
     ///A hoisted value.
-    pub h_f62182e47e: T,
+    pub h_31067eac5c: T,
     ///A hoisted value.
-    pub h_24b2f34bf5: T,
+    pub h_15ac06b734: T,
+    ///A hoisted value.
+    pub h_31fb357c06: T,
+    ///A hoisted value.
+    pub h_7e24cd75ab: T,
+    ///A hoisted value.
+    pub h_8893fcec41: T,
+    ///A hoisted value.
+    pub h_f333e14148: T,
+    ///A hoisted value.
+    pub h_91a32f3599: T,
+    ///A hoisted value.
+    pub h_20f1f52619: T,
+    ///A hoisted value.
+    pub h_99afbc3722: T,
+    ///A hoisted value.
+    pub h_c67b108f67: T,
+    ///A hoisted value.
+    pub h_c2462ab57e: T,
+    ///A hoisted value.
+    pub h_dc49c91c83: T,
+    ///A hoisted value.
+    pub h_55d342a21a: T,
+    ///A hoisted value.
+    pub h_26e31a0010: T,
+    ///A hoisted value.
+    pub h_af41a8a1cc: T,
+    ///A hoisted value.
+    pub h_b22da911db: T,
+    ///A hoisted value.
+    pub h_448e878d2c: T,
+    ///A hoisted value.
+    pub h_6670a3350c: T,
+    ///A hoisted value.
+    pub h_9ff894618f: T,
+    ///A hoisted value.
+    pub h_6a26e445b5: T,
+    ///A hoisted value.
+    pub h_88668aaf65: T,
+    ///A hoisted value.
+    pub h_dfeeea2665: T,
+    ///A hoisted value.
+    pub h_911b22c857: T,
+    ///A hoisted value.
+    pub h_80685764c6: T,
+    ///A hoisted value.
+    pub h_0ef2d2b565: T,
+    ///A hoisted value.
+    pub h_a0213ac5d5: T,
+    ///A hoisted value.
+    pub h_d37d87491c: T,
+    ///A hoisted value.
+    pub h_4383b290fa: T,
+    ///A hoisted value.
+    pub h_95419ca327: T,
+    ///A hoisted value.
+    pub h_733569f1a3: T,
+    ///A hoisted value.
+    pub h_9aabb8fd7d: T,
+    ///A hoisted value.
+    pub h_f69caa950d: T,
+    ///A hoisted value.
+    pub h_554c39a2fa: T,
+    ///A hoisted value.
+    pub h_bb520d69ae: T,
+    ///A hoisted value.
+    pub h_248e093c8e: T,
+    ///A hoisted value.
+    pub h_d07835da90: T,
+    ///A hoisted value.
+    pub h_3e961190fb: T,
+    ///A hoisted value.
+    pub h_cd08957b44: T,
+    ///A hoisted value.
+    pub h_176d0bf81a: T,
     ///A hoisted value.
     pub h_798ac5d8f9: T,
+    ///A hoisted value.
+    pub h_9a447ab0bd: T,
     ///A hoisted value.
     pub h_af01a08272: T,
     ///A hoisted value.
@@ -615,15 +1613,9 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0b850be102: T,
     ///A hoisted value.
-    pub h_bf6e573563: T,
-    ///A hoisted value.
     pub h_1f0f9fda55: T,
     ///A hoisted value.
-    pub h_a86135c5da: T,
-    ///A hoisted value.
     pub h_275205c771: T,
-    ///A hoisted value.
-    pub h_489487a9e7: T,
     ///A hoisted value.
     pub h_40460875e6: T,
     ///A hoisted value.
@@ -639,10 +1631,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_91568b60e8: T,
     ///A hoisted value.
-    pub h_d24a0eb08c: T,
-    ///A hoisted value.
-    pub h_fdac39ae61: T,
-    ///A hoisted value.
     pub h_bfa006def5: T,
     ///A hoisted value.
     pub h_c5d8ad2357: T,
@@ -651,15 +1639,7 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_f3a0d5bca9: T,
     ///A hoisted value.
-    pub h_7b92bab8ad: T,
-    ///A hoisted value.
-    pub h_5f8dcd1f5c: T,
-    ///A hoisted value.
-    pub h_748e6a4585: T,
-    ///A hoisted value.
-    pub h_a80a60bb15: T,
-    ///A hoisted value.
-    pub h_e06c19d6ad: T,
+    pub h_9fe6c0b139: T,
     ///A hoisted value.
     pub h_fdc2c21ba9: T,
     ///A hoisted value.
@@ -745,61 +1725,57 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_fbb92299bd: T,
     ///A hoisted value.
-    pub h_f9927b1b57: T,
+    pub h_02d44334f9: T,
     ///A hoisted value.
-    pub h_b3564d4f03: T,
+    pub h_748e6a4585: T,
     ///A hoisted value.
-    pub h_04275699f3: T,
+    pub h_a80a60bb15: T,
     ///A hoisted value.
-    pub h_6a0a2221b0: T,
+    pub h_1287be8bcd: T,
     ///A hoisted value.
-    pub h_3c2ce2e725: T,
+    pub h_c1b2a54d2e: T,
     ///A hoisted value.
-    pub h_5f1d4bdbdb: T,
+    pub h_cc0c3c64b9: T,
     ///A hoisted value.
-    pub h_fbb2679e45: T,
+    pub h_d31af68f4c: T,
     ///A hoisted value.
-    pub h_e2d404c51d: T,
+    pub h_dc7ccc3472: T,
     ///A hoisted value.
-    pub h_4bcb60bcf1: T,
+    pub h_34a255698d: T,
     ///A hoisted value.
-    pub h_e659a7728b: T,
+    pub h_abe2f727b3: T,
     ///A hoisted value.
-    pub h_5c9f2179a5: T,
+    pub h_0aba695ec3: T,
     ///A hoisted value.
-    pub h_29ba018c4d: T,
+    pub h_0214c17c1e: T,
     ///A hoisted value.
-    pub h_8b79748678: T,
+    pub h_6cc9058c6e: T,
     ///A hoisted value.
-    pub h_547b0616e9: T,
+    pub h_d6359e83d7: T,
     ///A hoisted value.
-    pub h_d0a9ba42ad: T,
+    pub h_fd9ef86fe9: T,
     ///A hoisted value.
-    pub h_d009979abb: T,
+    pub h_f62182e47e: T,
     ///A hoisted value.
-    pub h_34676899bb: T,
+    pub h_cb4d70fab9: T,
     ///A hoisted value.
-    pub h_aba2cc9cde: T,
+    pub h_47e7cd0476: T,
     ///A hoisted value.
-    pub h_988fc9493c: T,
+    pub h_903d70f2bf: T,
     ///A hoisted value.
-    pub h_25dadfeff5: T,
+    pub h_2c02977583: T,
     ///A hoisted value.
-    pub h_2c25000e4a: T,
+    pub h_0c7b7baa7c: T,
     ///A hoisted value.
-    pub h_9157aad035: T,
+    pub h_4e78e500c3: T,
     ///A hoisted value.
-    pub h_4b4197b77f: T,
+    pub h_5a06ffba6d: T,
     ///A hoisted value.
-    pub h_1c82b28cad: T,
+    pub h_49d5ec99cf: T,
     ///A hoisted value.
-    pub h_4bd13add36: T,
+    pub h_cca942b55b: T,
     ///A hoisted value.
-    pub h_495d0ae107: T,
-    ///A hoisted value.
-    pub h_956a1dae62: T,
-    ///A hoisted value.
-    pub h_60354b91a2: T,
+    pub h_0d68de2db8: T,
     ///A hoisted value.
     pub h_b9b56873f5: T,
     ///A hoisted value.
@@ -885,407 +1861,231 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_a91d24aed7: T,
     ///A hoisted value.
-    pub h_766e1134d2: T,
+    pub h_20f4423fa7: T,
     ///A hoisted value.
-    pub h_217895b117: T,
+    pub h_50724cc214: T,
     ///A hoisted value.
-    pub h_1467502fdc: T,
+    pub h_b88ed054bb: T,
     ///A hoisted value.
-    pub h_63ef27a41f: T,
+    pub h_c6da13c005: T,
     ///A hoisted value.
-    pub h_39187d2a9c: T,
+    pub h_dee53ce2bf: T,
     ///A hoisted value.
-    pub h_ff0d077cf0: T,
+    pub h_66adadfb09: T,
     ///A hoisted value.
-    pub h_dd097d3289: T,
+    pub h_5d864ef718: T,
     ///A hoisted value.
-    pub h_2518027507: T,
+    pub h_08d1eb34b6: T,
     ///A hoisted value.
-    pub h_2dd00f0187: T,
+    pub h_fca4762e39: T,
     ///A hoisted value.
-    pub h_f28e024422: T,
+    pub h_c08423ccd8: T,
     ///A hoisted value.
-    pub h_49f5619214: T,
+    pub h_375b4052cd: T,
     ///A hoisted value.
-    pub h_36e850c1d9: T,
+    pub h_8b79748678: T,
     ///A hoisted value.
-    pub h_7ab22eea94: T,
+    pub h_d055495c27: T,
     ///A hoisted value.
-    pub h_d09e2e79a2: T,
+    pub h_53fea1409e: T,
     ///A hoisted value.
-    pub h_b9eb6952e1: T,
+    pub h_936e9bb958: T,
     ///A hoisted value.
-    pub h_6a819ae218: T,
+    pub h_e8c98f4a48: T,
     ///A hoisted value.
-    pub h_8a73d0a9ad: T,
+    pub h_239ee45b7f: T,
     ///A hoisted value.
-    pub h_1bfbf970f4: T,
+    pub h_5f7e044b26: T,
     ///A hoisted value.
-    pub h_d92265dd54: T,
+    pub h_facffcbdc1: T,
     ///A hoisted value.
-    pub h_6830f1ec5b: T,
+    pub h_1b96c4252e: T,
     ///A hoisted value.
-    pub h_4e14933d21: T,
+    pub h_297f72cc8d: T,
     ///A hoisted value.
-    pub h_ace50e7b6e: T,
+    pub h_17ee925602: T,
     ///A hoisted value.
-    pub h_cb6e0159c8: T,
+    pub h_507740aaed: T,
     ///A hoisted value.
-    pub h_ddc08cc1c5: T,
+    pub h_b4f2ce484e: T,
     ///A hoisted value.
-    pub h_98a844af86: T,
+    pub h_ca69de60c3: T,
     ///A hoisted value.
-    pub h_ae7d45a240: T,
+    pub h_f768b2075f: T,
     ///A hoisted value.
-    pub h_01e6776929: T,
+    pub h_fdded61205: T,
     ///A hoisted value.
-    pub h_9dcd04426b: T,
+    pub h_911d8fa9ec: T,
     ///A hoisted value.
-    pub h_4addcd3686: T,
+    pub h_aa145bcaff: T,
     ///A hoisted value.
-    pub h_0469810c10: T,
+    pub h_f57e6de985: T,
     ///A hoisted value.
-    pub h_68023a5fb3: T,
+    pub h_08f8191e0a: T,
     ///A hoisted value.
-    pub h_8c25c8eba1: T,
+    pub h_99f0a2e2e3: T,
     ///A hoisted value.
-    pub h_4e75fd6ec2: T,
+    pub h_07f5a3e162: T,
     ///A hoisted value.
-    pub h_bb417a9728: T,
+    pub h_906924f595: T,
     ///A hoisted value.
-    pub h_45565a5aef: T,
+    pub h_e1262b949e: T,
     ///A hoisted value.
-    pub h_7eac800008: T,
+    pub h_b7dd5bb3fa: T,
     ///A hoisted value.
-    pub h_468baa57eb: T,
+    pub h_e18ff3b5a7: T,
     ///A hoisted value.
-    pub h_9f588371a8: T,
+    pub h_febcf6090a: T,
     ///A hoisted value.
-    pub h_958878b1b9: T,
+    pub h_a79d8ae58c: T,
     ///A hoisted value.
-    pub h_e07c74bb34: T,
+    pub h_17b4a3f731: T,
     ///A hoisted value.
-    pub h_0e1d485ad2: T,
+    pub h_15baeaf1c7: T,
     ///A hoisted value.
-    pub h_1f00febf80: T,
+    pub h_50f153c6d9: T,
     ///A hoisted value.
-    pub h_3c1325540e: T,
+    pub h_77872a87cf: T,
     ///A hoisted value.
-    pub h_55c2bdae81: T,
+    pub h_5014c7988d: T,
     ///A hoisted value.
-    pub h_4a3a26ec29: T,
+    pub h_50ba814ac9: T,
     ///A hoisted value.
-    pub h_0735d39b9b: T,
+    pub h_cc5ed2785a: T,
     ///A hoisted value.
-    pub h_3708d58b00: T,
+    pub h_18122b3624: T,
     ///A hoisted value.
-    pub h_e7dd261d51: T,
+    pub h_ef268731c6: T,
     ///A hoisted value.
-    pub h_155f31f1f0: T,
+    pub h_108ebaf84a: T,
     ///A hoisted value.
-    pub h_5e47ce1340: T,
+    pub h_e668f34361: T,
     ///A hoisted value.
-    pub h_b1d3d93e47: T,
+    pub h_2f9105039c: T,
     ///A hoisted value.
-    pub h_7f6a7bb9d7: T,
+    pub h_b01773f25a: T,
     ///A hoisted value.
-    pub h_ee5e1b931a: T,
-    ///A hoisted value.
-    pub h_246dfb22bf: T,
-    ///A hoisted value.
-    pub h_d14a0c16d6: T,
-    ///A hoisted value.
-    pub h_eccabf6501: T,
-    ///A hoisted value.
-    pub h_1e43c11e53: T,
-    ///A hoisted value.
-    pub h_43e384ed74: T,
-    ///A hoisted value.
-    pub h_bcf6a672e5: T,
-    ///A hoisted value.
-    pub h_8d1b6ea2af: T,
-    ///A hoisted value.
-    pub h_e5d0d73e28: T,
-    ///A hoisted value.
-    pub h_69068307f9: T,
-    ///A hoisted value.
-    pub h_db7c4992ce: T,
-    ///A hoisted value.
-    pub h_e68a2fdafc: T,
-    ///A hoisted value.
-    pub h_3a3abff536: T,
-    ///A hoisted value.
-    pub h_54e5d30ba0: T,
-    ///A hoisted value.
-    pub h_6d1da2e585: T,
-    ///A hoisted value.
-    pub h_18c56ec134: T,
-    ///A hoisted value.
-    pub h_6c5a9f496d: T,
-    ///A hoisted value.
-    pub h_f90b2bc0d9: T,
-    ///A hoisted value.
-    pub h_0253205bff: T,
-    ///A hoisted value.
-    pub h_3061b2b523: T,
-    ///A hoisted value.
-    pub h_81da53e499: T,
-    ///A hoisted value.
-    pub h_e841daa369: T,
-    ///A hoisted value.
-    pub h_a13c45328b: T,
-    ///A hoisted value.
-    pub h_2a980c5158: T,
-    ///A hoisted value.
-    pub h_339f4cec86: T,
-    ///A hoisted value.
-    pub h_21350e3ec9: T,
-    ///A hoisted value.
-    pub h_2e01eb60f1: T,
-    ///A hoisted value.
-    pub h_1fee1cc90a: T,
-    ///A hoisted value.
-    pub h_8ddcbc886b: T,
-    ///A hoisted value.
-    pub h_278d52cc6b: T,
-    ///A hoisted value.
-    pub h_3c132b9cde: T,
-    ///A hoisted value.
-    pub h_7e6e3a6ae1: T,
-    ///A hoisted value.
-    pub h_b67bef4d7e: T,
-    ///A hoisted value.
-    pub h_3a7b8c95ba: T,
-    ///A hoisted value.
-    pub h_a321e002ef: T,
-    ///A hoisted value.
-    pub h_0081aa224b: T,
-    ///A hoisted value.
-    pub h_a1c1556de7: T,
-    ///A hoisted value.
-    pub h_5df7a9ea60: T,
-    ///A hoisted value.
-    pub h_46b067f4a1: T,
-    ///A hoisted value.
-    pub h_d0d4e347a2: T,
-    ///A hoisted value.
-    pub h_61787c1a6a: T,
-    ///A hoisted value.
-    pub h_9157c19ba9: T,
-    ///A hoisted value.
-    pub h_ce6b30cdbb: T,
-    ///A hoisted value.
-    pub h_93cdbf615c: T,
-    ///A hoisted value.
-    pub h_69a4f66b50: T,
-    ///A hoisted value.
-    pub h_ddf02f5e71: T,
-    ///A hoisted value.
-    pub h_0f65949c5b: T,
-    ///A hoisted value.
-    pub h_9fa372981a: T,
-    ///A hoisted value.
-    pub h_d5e19c4acc: T,
-    ///A hoisted value.
-    pub h_3a900f5ec8: T,
-    ///A hoisted value.
-    pub h_5f4dafeb03: T,
-    ///A hoisted value.
-    pub h_530e896ff5: T,
-    ///A hoisted value.
-    pub h_455e51dab9: T,
-    ///A hoisted value.
-    pub h_874162716e: T,
-    ///A hoisted value.
-    pub h_588448657e: T,
-    ///A hoisted value.
-    pub h_865527e623: T,
-    ///A hoisted value.
-    pub h_12eae4efce: T,
-    ///A hoisted value.
-    pub h_4157a9d8e4: T,
-    ///A hoisted value.
-    pub h_c6da3efd2d: T,
-    ///A hoisted value.
-    pub h_1d13c57118: T,
-    ///A hoisted value.
-    pub h_bbdab45f3f: T,
-    ///A hoisted value.
-    pub h_f070872a9f: T,
-    ///A hoisted value.
-    pub h_3a9fa56375: T,
-    ///A hoisted value.
-    pub h_fb4b628faa: T,
-    ///A hoisted value.
-    pub h_762a8622e8: T,
-    ///A hoisted value.
-    pub h_dfdef4e822: T,
-    ///A hoisted value.
-    pub h_001edb247c: T,
-    ///A hoisted value.
-    pub h_7e5f576aa4: T,
-    ///A hoisted value.
-    pub h_c6b95bb0ab: T,
-    ///A hoisted value.
-    pub h_1a85f87c6c: T,
-    ///A hoisted value.
-    pub h_b04482ee9e: T,
-    ///A hoisted value.
-    pub h_82e059cd1e: T,
-    ///A hoisted value.
-    pub h_2e95891304: T,
-    ///A hoisted value.
-    pub h_4d447ee8fd: T,
-    ///A hoisted value.
-    pub h_b5ea4a5a42: T,
-    ///A hoisted value.
-    pub h_de972fc9c4: T,
-    ///A hoisted value.
-    pub h_4c6e1b23a6: T,
-    ///A hoisted value.
-    pub h_2c964cee0b: T,
-    ///A hoisted value.
-    pub h_99d5cde47a: T,
-    ///A hoisted value.
-    pub h_86a5aad2b4: T,
-    ///A hoisted value.
-    pub h_3271714042: T,
-    ///A hoisted value.
-    pub h_7b7132dfb7: T,
-    ///A hoisted value.
-    pub h_80b206ac3c: T,
-    ///A hoisted value.
-    pub h_df95055aee: T,
-    ///A hoisted value.
-    pub h_d27dadcd31: T,
-    ///A hoisted value.
-    pub h_4011404d1f: T,
-    ///A hoisted value.
-    pub h_e1d1ff9af5: T,
-    ///A hoisted value.
-    pub h_01ea3499a1: T,
-    ///A hoisted value.
-    pub h_54124f950c: T,
-    ///A hoisted value.
-    pub h_ac28b3389d: T,
-    ///A hoisted value.
-    pub h_1be2a86b30: T,
-    ///A hoisted value.
-    pub h_522de4af53: T,
-    ///A hoisted value.
-    pub h_f96e560eac: T,
-    ///A hoisted value.
-    pub h_0127de4b8b: T,
-    ///A hoisted value.
-    pub h_52e7911c55: T,
-    ///A hoisted value.
-    pub h_7ca6ad0536: T,
-    ///A hoisted value.
-    pub h_c79376ad46: T,
-    ///A hoisted value.
-    pub h_c538eca1d5: T,
-    ///A hoisted value.
-    pub h_296b48841e: T,
-    ///A hoisted value.
-    pub h_a10daae97e: T,
-    ///A hoisted value.
-    pub h_0d166f6bac: T,
-    ///A hoisted value.
-    pub h_e9ee47c378: T,
-    ///A hoisted value.
-    pub h_7c6350ab4b: T,
-    ///A hoisted value.
-    pub h_9e29c5417d: T,
-    ///A hoisted value.
-    pub h_3306d3d848: T,
-    ///A hoisted value.
-    pub h_5508b30e94: T,
-    ///A hoisted value.
-    pub h_98704c943d: T,
-    ///A hoisted value.
-    pub h_000ae8d525: T,
-    ///A hoisted value.
-    pub h_620db3d190: T,
-    ///A hoisted value.
-    pub h_e0aa23bfaa: T,
-    ///A hoisted value.
-    pub h_da8628fa83: T,
-    ///A hoisted value.
-    pub h_bbd4c7811c: T,
-    ///A hoisted value.
-    pub h_b89e7a1ceb: T,
-    ///A hoisted value.
-    pub h_4bced5cdce: T,
-    ///A hoisted value.
-    pub h_0209502e19: T,
-    ///A hoisted value.
-    pub h_50abce262a: T,
-    ///A hoisted value.
-    pub h_999890b5ab: T,
-    ///A hoisted value.
-    pub h_2a197761ef: T,
-    ///A hoisted value.
-    pub h_fe0fbf578a: T,
-    ///A hoisted value.
-    pub h_0242e473d1: T,
-    ///A hoisted value.
-    pub h_17ec9883a1: T,
-    ///A hoisted value.
-    pub h_b4f317de68: T,
-    ///A hoisted value.
-    pub h_508465ad08: T,
-    ///A hoisted value.
-    pub h_34f3afcb18: T,
-    ///A hoisted value.
-    pub h_233854d26a: T,
-    ///A hoisted value.
-    pub h_ef234cea9f: T,
-    ///A hoisted value.
-    pub h_aa18538deb: T,
-    ///A hoisted value.
-    pub h_edac15ce08: T,
-    ///A hoisted value.
-    pub h_c7f6dc6991: T,
-    ///A hoisted value.
-    pub h_499eb8e464: T,
-    ///A hoisted value.
-    pub h_59023f03e8: T,
-    ///A hoisted value.
-    pub h_68ceaf865c: T,
-    ///A hoisted value.
-    pub h_2700e14367: T,
-    ///A hoisted value.
-    pub h_5d60db6484: T,
-    ///A hoisted value.
-    pub h_cc07f62912: T,
-    ///A hoisted value.
-    pub h_a2b888f7c4: T,
-    ///A hoisted value.
-    pub h_7092d58b90: T,
-    ///A hoisted value.
-    pub h_983e1107bb: T,
-    ///A hoisted value.
-    pub h_02189f535f: T,
-    ///A hoisted value.
-    pub h_009c8edb49: T,
-    ///A hoisted value.
-    pub h_9c128514c8: T,
-    ///A hoisted value.
-    pub h_1a4b212270: T,
-    ///A hoisted value.
-    pub h_351c95a41a: T,
-    ///A hoisted value.
-    pub h_61d20bdc63: T,
-    ///A hoisted value.
-    pub h_c963f16810: T,
-    ///A hoisted value.
-    pub h_f14ff23363: T,
-    ///A hoisted value.
-    pub h_cbe0f79d24: T,
-    ///A hoisted value.
-    pub h_559ad9c02e: T,
+    pub h_71d3e438d1: T,
     ///A hoisted value.
     pub h_7e9cb42e4e: T,
+    ///A hoisted value.
+    pub h_54cac12dec: T,
+    ///A hoisted value.
+    pub h_bb5823670d: T,
+    ///A hoisted value.
+    pub h_4718917fda: T,
+    ///A hoisted value.
+    pub h_423f16bfd4: T,
+    ///A hoisted value.
+    pub h_da284b7d19: T,
+    ///A hoisted value.
+    pub h_2913402fb4: T,
+    ///A hoisted value.
+    pub h_57aebc292b: T,
+    ///A hoisted value.
+    pub h_40e8839f8b: T,
+    ///A hoisted value.
+    pub h_a724a3c1dc: T,
+    ///A hoisted value.
+    pub h_ad65290248: T,
+    ///A hoisted value.
+    pub h_213c764dda: T,
+    ///A hoisted value.
+    pub h_d546efe68d: T,
+    ///A hoisted value.
+    pub h_cb0ed15782: T,
+    ///A hoisted value.
+    pub h_46fdf7aa43: T,
+    ///A hoisted value.
+    pub h_81f1fc7cb9: T,
+    ///A hoisted value.
+    pub h_cc16912fbe: T,
+    ///A hoisted value.
+    pub h_862e7ba377: T,
+    ///A hoisted value.
+    pub h_118b807556: T,
+    ///A hoisted value.
+    pub h_599cb10094: T,
+    ///A hoisted value.
+    pub h_8306a83580: T,
+    ///A hoisted value.
+    pub h_d4fc995c59: T,
+    ///A hoisted value.
+    pub h_734ef802fd: T,
+    ///A hoisted value.
+    pub h_e78f153916: T,
+    ///A hoisted value.
+    pub h_804a455e23: T,
+    ///A hoisted value.
+    pub h_8d43c240e5: T,
+    ///A hoisted value.
+    pub h_f1571e4dad: T,
+    ///A hoisted value.
+    pub h_2543f4a836: T,
+    ///A hoisted value.
+    pub h_7cad912c64: T,
+    ///A hoisted value.
+    pub h_a60ef16e7b: T,
+    ///A hoisted value.
+    pub h_18c7ed3cfc: T,
+    ///A hoisted value.
+    pub h_2e0bba399b: T,
+    ///A hoisted value.
+    pub h_28a2a633bd: T,
+    ///A hoisted value.
+    pub h_ee142eedd7: T,
+    ///A hoisted value.
+    pub h_7c2ee4f047: T,
+    ///A hoisted value.
+    pub h_2cb64a7572: T,
+    ///A hoisted value.
+    pub h_f8dd6811fe: T,
+    ///A hoisted value.
+    pub h_a0b6882554: T,
+    ///A hoisted value.
+    pub h_b228eeaa28: T,
+    ///A hoisted value.
+    pub h_183c369af5: T,
+    ///A hoisted value.
+    pub h_056dbbe9e2: T,
+    ///A hoisted value.
+    pub h_32d5bab5dc: T,
+    ///A hoisted value.
+    pub h_0d1e6926ea: T,
+    ///A hoisted value.
+    pub h_addbadae41: T,
+    ///A hoisted value.
+    pub h_5e2f11d8b8: T,
+    ///A hoisted value.
+    pub h_3458014752: T,
+    ///A hoisted value.
+    pub h_bf7ae47b32: T,
+    ///A hoisted value.
+    pub h_26bc35f37f: T,
+    ///A hoisted value.
+    pub h_b84795ac54: T,
+    ///A hoisted value.
+    pub h_1f6178e799: T,
+    ///A hoisted value.
+    pub h_d481ae3273: T,
+    ///A hoisted value.
+    pub h_4bb41a7c2a: T,
+    ///A hoisted value.
+    pub h_6f6153d695: T,
+    ///A hoisted value.
+    pub h_20af4a9f6e: T,
+    ///A hoisted value.
+    pub h_598fe58628: T,
+    ///A hoisted value.
+    pub h_9697726a1f: T,
+    ///A hoisted value.
+    pub h_4d8205c7d4: T,
+    ///A hoisted value.
+    pub h_69ef9e8e09: T,
+    ///A hoisted value.
+    pub h_f5aa43f353: T,
+    ///A hoisted value.
+    pub h_5e8d3266e8: T,
     ///A hoisted value.
     pub h_5f016c0381: T,
     ///A hoisted value.
@@ -1323,207 +2123,361 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_8df0f79218: T,
     ///A hoisted value.
-    pub h_53c4bb1333: T,
+    pub h_c9d193b4fe: T,
     ///A hoisted value.
-    pub h_b7232d04b3: T,
+    pub h_a0dad06b26: T,
     ///A hoisted value.
-    pub h_bfe3294392: T,
+    pub h_14e72381c1: T,
     ///A hoisted value.
-    pub h_83a3278e12: T,
+    pub h_8ac2a7b458: T,
     ///A hoisted value.
-    pub h_2a2d212904: T,
+    pub h_713d8f5023: T,
     ///A hoisted value.
-    pub h_a6acdbc6fa: T,
+    pub h_e7ab890a85: T,
     ///A hoisted value.
-    pub h_cb14c35874: T,
+    pub h_64bc1118d2: T,
     ///A hoisted value.
-    pub h_d84eeea445: T,
+    pub h_7f5f57c9f9: T,
     ///A hoisted value.
-    pub h_48f9d18482: T,
+    pub h_2e12919b79: T,
     ///A hoisted value.
-    pub h_f5aa43f353: T,
+    pub h_f48c5afacc: T,
     ///A hoisted value.
-    pub h_ff7e28ca27: T,
+    pub h_0d73a67287: T,
     ///A hoisted value.
-    pub h_dd32facf81: T,
+    pub h_d6bc896399: T,
     ///A hoisted value.
-    pub h_e91668ddcf: T,
+    pub h_450a5a4f9c: T,
     ///A hoisted value.
-    pub h_e164e4053a: T,
+    pub h_626e3839f9: T,
     ///A hoisted value.
-    pub h_3776354063: T,
+    pub h_46aac8c611: T,
     ///A hoisted value.
-    pub h_c44672190a: T,
+    pub h_da06e31ac5: T,
     ///A hoisted value.
-    pub h_056dbbe9e2: T,
+    pub h_17f381f83b: T,
     ///A hoisted value.
-    pub h_32d5bab5dc: T,
+    pub h_3f0a16e9b8: T,
     ///A hoisted value.
-    pub h_6bdf692a76: T,
+    pub h_87b6894314: T,
     ///A hoisted value.
-    pub h_9be03100d7: T,
+    pub h_1043864cb5: T,
     ///A hoisted value.
-    pub h_bde3384345: T,
-    ///A hoisted value.
-    pub h_2bc1fd7022: T,
-    ///A hoisted value.
-    pub h_a8507755a2: T,
-    ///A hoisted value.
-    pub h_e7e764ca25: T,
-    ///A hoisted value.
-    pub h_029a31774c: T,
-    ///A hoisted value.
-    pub h_0f40e35e2f: T,
-    ///A hoisted value.
-    pub h_51a2288627: T,
-    ///A hoisted value.
-    pub h_b78d33ade0: T,
-    ///A hoisted value.
-    pub h_e4e3350e45: T,
-    ///A hoisted value.
-    pub h_efd97163d1: T,
-    ///A hoisted value.
-    pub h_3155e37d16: T,
-    ///A hoisted value.
-    pub h_0c52cbfb3f: T,
-    ///A hoisted value.
-    pub h_81f1fc7cb9: T,
-    ///A hoisted value.
-    pub h_cc16912fbe: T,
-    ///A hoisted value.
-    pub h_48511124ce: T,
-    ///A hoisted value.
-    pub h_14db99db79: T,
-    ///A hoisted value.
-    pub h_64a5c92050: T,
-    ///A hoisted value.
-    pub h_c290fa7d49: T,
-    ///A hoisted value.
-    pub h_516e353357: T,
-    ///A hoisted value.
-    pub h_c046bdb289: T,
-    ///A hoisted value.
-    pub h_37b1939614: T,
-    ///A hoisted value.
-    pub h_b85d0dc5ef: T,
-    ///A hoisted value.
-    pub h_3e4182cbdf: T,
-    ///A hoisted value.
-    pub h_e9e2a5576f: T,
-    ///A hoisted value.
-    pub h_0c96d6f67f: T,
-    ///A hoisted value.
-    pub h_c3db1a6405: T,
-    ///A hoisted value.
-    pub h_40a88fd0c6: T,
-    ///A hoisted value.
-    pub h_0f97007761: T,
-    ///A hoisted value.
-    pub h_1a0bb703d4: T,
-    ///A hoisted value.
-    pub h_a41824be21: T,
-    ///A hoisted value.
-    pub h_dd47214624: T,
-    ///A hoisted value.
-    pub h_65addc3256: T,
-    ///A hoisted value.
-    pub h_015f6b9bc1: T,
-    ///A hoisted value.
-    pub h_41959ec7d3: T,
-    ///A hoisted value.
-    pub h_59254cf2a5: T,
-    ///A hoisted value.
-    pub h_e68139b810: T,
-    ///A hoisted value.
-    pub h_a172c2b7db: T,
-    ///A hoisted value.
-    pub h_782f290508: T,
-    ///A hoisted value.
-    pub h_a724a3c1dc: T,
-    ///A hoisted value.
-    pub h_ad65290248: T,
-    ///A hoisted value.
-    pub h_789f1ca0b1: T,
-    ///A hoisted value.
-    pub h_a84b2e7306: T,
-    ///A hoisted value.
-    pub h_b02f79d0d2: T,
-    ///A hoisted value.
-    pub h_2c650af6e3: T,
-    ///A hoisted value.
-    pub h_3441f9f204: T,
-    ///A hoisted value.
-    pub h_ac4d1dcb23: T,
-    ///A hoisted value.
-    pub h_7a19ad7b3e: T,
-    ///A hoisted value.
-    pub h_be01ab4c25: T,
-    ///A hoisted value.
-    pub h_ec3852cd51: T,
-    ///A hoisted value.
-    pub h_3712bee2f7: T,
-    ///A hoisted value.
-    pub h_36f06d47df: T,
-    ///A hoisted value.
-    pub h_775bba8b27: T,
-    ///A hoisted value.
-    pub h_5f508ace4d: T,
-    ///A hoisted value.
-    pub h_4b06a26937: T,
+    pub h_9f599cee69: T,
     ///A hoisted value.
     pub h_c88d1ba362: T,
     ///A hoisted value.
-    pub h_d23165fae0: T,
+    pub h_79aec21f5a: T,
     ///A hoisted value.
-    pub h_16dbe2014e: T,
+    pub h_b5efc7fff7: T,
     ///A hoisted value.
-    pub h_8f99cf0e9c: T,
+    pub h_0f32e2df62: T,
     ///A hoisted value.
-    pub h_b1fe4939e8: T,
+    pub h_90a1ab16ec: T,
     ///A hoisted value.
-    pub h_d55c1711e3: T,
+    pub h_0cbcabca55: T,
     ///A hoisted value.
-    pub h_1188eeffb5: T,
+    pub h_f0c13d91e4: T,
     ///A hoisted value.
-    pub h_582932ff59: T,
+    pub h_a31afa10d2: T,
     ///A hoisted value.
-    pub h_523f734986: T,
+    pub h_08d06813ca: T,
     ///A hoisted value.
-    pub h_68f4865541: T,
+    pub h_be0600ee62: T,
     ///A hoisted value.
-    pub h_cd9b117bd3: T,
+    pub h_ab0808a7a7: T,
     ///A hoisted value.
-    pub h_98b8871bff: T,
+    pub h_ddb772c163: T,
     ///A hoisted value.
-    pub h_e2fa296b14: T,
+    pub h_8bd3910948: T,
     ///A hoisted value.
-    pub h_44a0a8a4a0: T,
+    pub h_416221a2a2: T,
     ///A hoisted value.
-    pub h_ab80e0acb9: T,
+    pub h_f1bf6dd390: T,
     ///A hoisted value.
-    pub h_4498f2b0cb: T,
+    pub h_ee6e4e29ac: T,
     ///A hoisted value.
-    pub h_8ec1fb0ac9: T,
+    pub h_3b72ccabac: T,
     ///A hoisted value.
-    pub h_e18bc1f195: T,
+    pub h_f9b9b2da72: T,
     ///A hoisted value.
-    pub h_6aa949eea1: T,
+    pub h_99baabf8ab: T,
     ///A hoisted value.
-    pub h_65cfebda04: T,
+    pub h_1e3a703aa9: T,
     ///A hoisted value.
-    pub h_815b3cd6b2: T,
+    pub h_8edd4e8817: T,
     ///A hoisted value.
-    pub h_f49c0c5fdd: T,
+    pub h_2103b31584: T,
     ///A hoisted value.
-    pub h_03c9bb8e58: T,
+    pub h_90359dc1b1: T,
     ///A hoisted value.
-    pub h_566d619056: T,
+    pub h_779eca72cf: T,
     ///A hoisted value.
-    pub h_1697643a18: T,
+    pub h_bf6d9bae52: T,
     ///A hoisted value.
-    pub h_6306909073: T,
+    pub h_8ed8313eb5: T,
     ///A hoisted value.
-    pub h_36246e5644: T,
+    pub h_44e3d9b781: T,
+    ///A hoisted value.
+    pub h_eb4ede9fc7: T,
+    ///A hoisted value.
+    pub h_1848bb82b3: T,
+    ///A hoisted value.
+    pub h_1ac8ebbe7a: T,
+    ///A hoisted value.
+    pub h_c8f2554d78: T,
+    ///A hoisted value.
+    pub h_2e1f990a43: T,
+    ///A hoisted value.
+    pub h_1d18657826: T,
+    ///A hoisted value.
+    pub h_b379a14ded: T,
+    ///A hoisted value.
+    pub h_e3e0392c7c: T,
+    ///A hoisted value.
+    pub h_b1951c70f5: T,
+    ///A hoisted value.
+    pub h_fa7f9cf456: T,
+    ///A hoisted value.
+    pub h_e834820327: T,
+    ///A hoisted value.
+    pub h_5c511c2e16: T,
+    ///A hoisted value.
+    pub h_4a41752035: T,
+    ///A hoisted value.
+    pub h_1b69c5b053: T,
+    ///A hoisted value.
+    pub h_8d9190be3a: T,
+    ///A hoisted value.
+    pub h_558546fa0c: T,
+    ///A hoisted value.
+    pub h_5523ee55e2: T,
+    ///A hoisted value.
+    pub h_6735cc693e: T,
+    ///A hoisted value.
+    pub h_077dffc10e: T,
+    ///A hoisted value.
+    pub h_96f79f0e35: T,
+    ///A hoisted value.
+    pub h_d7b01f0d01: T,
+    ///A hoisted value.
+    pub h_da61150dfb: T,
+    ///A hoisted value.
+    pub h_1aaff0ad05: T,
+    ///A hoisted value.
+    pub h_7eaeab50d5: T,
+    ///A hoisted value.
+    pub h_106a37ce01: T,
+    ///A hoisted value.
+    pub h_84b8e4f88c: T,
+    ///A hoisted value.
+    pub h_da44d61bd3: T,
+    ///A hoisted value.
+    pub h_8fc1ee99ef: T,
+    ///A hoisted value.
+    pub h_dac789b5fd: T,
+    ///A hoisted value.
+    pub h_1bc759100f: T,
+    ///A hoisted value.
+    pub h_1d7798ccce: T,
+    ///A hoisted value.
+    pub h_a613e47936: T,
+    ///A hoisted value.
+    pub h_6c1c6a4606: T,
+    ///A hoisted value.
+    pub h_b9fc1e5f57: T,
+    ///A hoisted value.
+    pub h_20e1c1b405: T,
+    ///A hoisted value.
+    pub h_dd3a73b782: T,
+    ///A hoisted value.
+    pub h_0a0eb47d1f: T,
+    ///A hoisted value.
+    pub h_328811061c: T,
+    ///A hoisted value.
+    pub h_674b29f070: T,
+    ///A hoisted value.
+    pub h_6e13be8f4b: T,
+    ///A hoisted value.
+    pub h_1ddc3b171a: T,
+    ///A hoisted value.
+    pub h_1fe9c8964e: T,
+    ///A hoisted value.
+    pub h_21b536a3ca: T,
+    ///A hoisted value.
+    pub h_cc670909f4: T,
+    ///A hoisted value.
+    pub h_1eee1147ef: T,
+    ///A hoisted value.
+    pub h_2412579e10: T,
+    ///A hoisted value.
+    pub h_9423262bd2: T,
+    ///A hoisted value.
+    pub h_241c31a2b9: T,
+    ///A hoisted value.
+    pub h_7b7132dfb7: T,
+    ///A hoisted value.
+    pub h_da5828fde3: T,
+    ///A hoisted value.
+    pub h_a89e6857e3: T,
+    ///A hoisted value.
+    pub h_bb06beb359: T,
+    ///A hoisted value.
+    pub h_20f78f2ef7: T,
+    ///A hoisted value.
+    pub h_74843568d1: T,
+    ///A hoisted value.
+    pub h_1b79c982f5: T,
+    ///A hoisted value.
+    pub h_6ee42368a7: T,
+    ///A hoisted value.
+    pub h_0cbb4270e9: T,
+    ///A hoisted value.
+    pub h_8bb1938de8: T,
+    ///A hoisted value.
+    pub h_565c45ef44: T,
+    ///A hoisted value.
+    pub h_b52a321841: T,
+    ///A hoisted value.
+    pub h_d9b7cf7182: T,
+    ///A hoisted value.
+    pub h_14e182c437: T,
+    ///A hoisted value.
+    pub h_32a1b77d8a: T,
+    ///A hoisted value.
+    pub h_e0c63511f8: T,
+    ///A hoisted value.
+    pub h_a855109b73: T,
+    ///A hoisted value.
+    pub h_3735e1a7c6: T,
+    ///A hoisted value.
+    pub h_6a7ee1b31a: T,
+    ///A hoisted value.
+    pub h_f54b0020f5: T,
+    ///A hoisted value.
+    pub h_a84f6ce389: T,
+    ///A hoisted value.
+    pub h_61983b1b54: T,
+    ///A hoisted value.
+    pub h_e70d4c2f43: T,
+    ///A hoisted value.
+    pub h_f72ef7387a: T,
+    ///A hoisted value.
+    pub h_6c57e01024: T,
+    ///A hoisted value.
+    pub h_18e883a07b: T,
+    ///A hoisted value.
+    pub h_5927a22645: T,
+    ///A hoisted value.
+    pub h_1e7a4a15fa: T,
+    ///A hoisted value.
+    pub h_71874af8d6: T,
+    ///A hoisted value.
+    pub h_6a542401ee: T,
+    ///A hoisted value.
+    pub h_41ef1bec42: T,
+    ///A hoisted value.
+    pub h_7b3f4c1ae8: T,
+    ///A hoisted value.
+    pub h_dfa2f33214: T,
+    ///A hoisted value.
+    pub h_3423d766a7: T,
+    ///A hoisted value.
+    pub h_69c6de3bea: T,
+    ///A hoisted value.
+    pub h_6df32e07f2: T,
+    ///A hoisted value.
+    pub h_c90bab97f6: T,
+    ///A hoisted value.
+    pub h_b77ae6e407: T,
+    ///A hoisted value.
+    pub h_4b4db490d2: T,
+    ///A hoisted value.
+    pub h_9aab738d57: T,
+    ///A hoisted value.
+    pub h_bdb50f593e: T,
+    ///A hoisted value.
+    pub h_282e62dc4e: T,
+    ///A hoisted value.
+    pub h_b20a704bce: T,
+    ///A hoisted value.
+    pub h_57997daa19: T,
+    ///A hoisted value.
+    pub h_88e0566bef: T,
+    ///A hoisted value.
+    pub h_4d6416061d: T,
+    ///A hoisted value.
+    pub h_f292daee05: T,
+    ///A hoisted value.
+    pub h_6071c1f988: T,
+    ///A hoisted value.
+    pub h_e845e5fde6: T,
+    ///A hoisted value.
+    pub h_d326b5a5a2: T,
+    ///A hoisted value.
+    pub h_069680256a: T,
+    ///A hoisted value.
+    pub h_31ba057a52: T,
+    ///A hoisted value.
+    pub h_569c273ffd: T,
+    ///A hoisted value.
+    pub h_5ab3dfcdd4: T,
+    ///A hoisted value.
+    pub h_745924448c: T,
+    ///A hoisted value.
+    pub h_cbf2712a49: T,
+    ///A hoisted value.
+    pub h_082b49d0c5: T,
+    ///A hoisted value.
+    pub h_eedd60d99b: T,
+    ///A hoisted value.
+    pub h_611f58fea3: T,
+    ///A hoisted value.
+    pub h_e20a21eef0: T,
+    ///A hoisted value.
+    pub h_8ea81ad384: T,
+    ///A hoisted value.
+    pub h_c6d66e951d: T,
+    ///A hoisted value.
+    pub h_5bb1651b2d: T,
+    ///A hoisted value.
+    pub h_7e91aba025: T,
+    ///A hoisted value.
+    pub h_ee69ff2949: T,
+    ///A hoisted value.
+    pub h_cf26280b93: T,
+    ///A hoisted value.
+    pub h_24d594975c: T,
+    ///A hoisted value.
+    pub h_5a2ab312a8: T,
+    ///A hoisted value.
+    pub h_a8e19cb3cf: T,
+    ///A hoisted value.
+    pub h_a065d50861: T,
+    ///A hoisted value.
+    pub h_7c1246ccae: T,
+    ///A hoisted value.
+    pub h_9dc62df028: T,
+    ///A hoisted value.
+    pub h_cb5d2c679c: T,
+    ///A hoisted value.
+    pub h_14f8c4067d: T,
+    ///A hoisted value.
+    pub h_f80b94ffa1: T,
+    ///A hoisted value.
+    pub h_cd95fe0a0f: T,
+    ///A hoisted value.
+    pub h_bf8f502896: T,
+    ///A hoisted value.
+    pub h_cb1785a7f2: T,
+    ///A hoisted value.
+    pub h_254523ddb0: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
+    ///A hoisted value.
+    pub h_29732ea92d: T,
     ///A hoisted value.
     pub h_331dda0d7b: T,
     ///A hoisted value.
@@ -1557,695 +2511,215 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_2747e63c5e: T,
     ///A hoisted value.
-    pub h_b2ce93fd4a: T,
+    pub h_49f1f33bfb: T,
     ///A hoisted value.
-    pub h_3db99b3cf6: T,
+    pub h_edb7e35a7a: T,
     ///A hoisted value.
-    pub h_47f677dad7: T,
+    pub h_5a8f15cb23: T,
     ///A hoisted value.
-    pub h_9a4e047ed3: T,
+    pub h_3d654265f1: T,
     ///A hoisted value.
-    pub h_b6981b974d: T,
+    pub h_f9ebd4e619: T,
     ///A hoisted value.
-    pub h_0dabb74a67: T,
+    pub h_d2a6efb2cd: T,
     ///A hoisted value.
-    pub h_0b9b9a4578: T,
+    pub h_e349ea8eb3: T,
     ///A hoisted value.
-    pub h_060772c229: T,
+    pub h_00efb0e34a: T,
     ///A hoisted value.
-    pub h_b5671880b7: T,
+    pub h_a93c6daa87: T,
     ///A hoisted value.
-    pub h_48456cd35e: T,
+    pub h_299dcfba18: T,
     ///A hoisted value.
-    pub h_7b8d99f1a3: T,
+    pub h_29e08f5c10: T,
     ///A hoisted value.
-    pub h_8848f41800: T,
+    pub h_272ed77337: T,
     ///A hoisted value.
-    pub h_cc4d1631c9: T,
+    pub h_a3a7df9a6c: T,
     ///A hoisted value.
-    pub h_6946270bef: T,
+    pub h_1ad9f026ed: T,
     ///A hoisted value.
-    pub h_139461169d: T,
+    pub h_093057ea2e: T,
     ///A hoisted value.
-    pub h_02e55d5bc1: T,
+    pub h_f2835f14ef: T,
     ///A hoisted value.
-    pub h_97ed1c708f: T,
+    pub h_853ffd75cf: T,
     ///A hoisted value.
-    pub h_a9675d2eb4: T,
+    pub h_e6759bddfb: T,
     ///A hoisted value.
-    pub h_5a58d6506a: T,
+    pub h_820a954bb0: T,
     ///A hoisted value.
-    pub h_6fc0cd2daa: T,
+    pub h_6b94b300f4: T,
     ///A hoisted value.
-    pub h_8a27cf642e: T,
+    pub h_90878b2aca: T,
     ///A hoisted value.
-    pub h_0246c1dfbe: T,
+    pub h_b63cd75d69: T,
     ///A hoisted value.
-    pub h_eaa9498167: T,
+    pub h_2dd0b1744a: T,
     ///A hoisted value.
-    pub h_f5cdd051c3: T,
+    pub h_2e9520dc90: T,
     ///A hoisted value.
-    pub h_4b1b04ff05: T,
+    pub h_c010ccfc77: T,
     ///A hoisted value.
-    pub h_07b6028e45: T,
+    pub h_03163c1463: T,
     ///A hoisted value.
-    pub h_d5d69e9d17: T,
+    pub h_00a82a55a9: T,
     ///A hoisted value.
-    pub h_e2a489c8e2: T,
+    pub h_1a0bb703d4: T,
     ///A hoisted value.
-    pub h_8ce38bd22c: T,
+    pub h_16f4b62a5e: T,
     ///A hoisted value.
-    pub h_7640970878: T,
+    pub h_1ff7b6a927: T,
     ///A hoisted value.
-    pub h_d065cf2715: T,
+    pub h_2eac4aecfb: T,
     ///A hoisted value.
-    pub h_ee33350c5f: T,
+    pub h_40930423d1: T,
     ///A hoisted value.
-    pub h_349d00a955: T,
+    pub h_ca23fb440e: T,
     ///A hoisted value.
-    pub h_2429103298: T,
+    pub h_5cf2a69c01: T,
     ///A hoisted value.
-    pub h_9238a2d046: T,
+    pub h_3b73d0eb57: T,
     ///A hoisted value.
-    pub h_5f822dd62a: T,
+    pub h_2b76ea92c4: T,
     ///A hoisted value.
-    pub h_8c9724ce5b: T,
+    pub h_e14fd72b95: T,
     ///A hoisted value.
-    pub h_64a3138809: T,
+    pub h_2be218d080: T,
     ///A hoisted value.
-    pub h_a5ae1fa383: T,
+    pub h_0f12c123dc: T,
     ///A hoisted value.
-    pub h_01329b69b0: T,
+    pub h_2bffeb0778: T,
     ///A hoisted value.
-    pub h_8e3b5c8fc0: T,
+    pub h_8fe74ac050: T,
     ///A hoisted value.
-    pub h_10b322e660: T,
+    pub h_b1ae098594: T,
     ///A hoisted value.
-    pub h_de6f4ee83d: T,
+    pub h_e9b9357559: T,
     ///A hoisted value.
-    pub h_6900f7c28b: T,
+    pub h_e4f1f13e95: T,
     ///A hoisted value.
-    pub h_89953ad17a: T,
+    pub h_2c924bfd9a: T,
     ///A hoisted value.
-    pub h_101f794a56: T,
+    pub h_2cdaa7a899: T,
     ///A hoisted value.
-    pub h_89e613965b: T,
+    pub h_2d103085c9: T,
     ///A hoisted value.
-    pub h_d4dc7fd90c: T,
+    pub h_30681fcf3b: T,
     ///A hoisted value.
-    pub h_215f7f2736: T,
+    pub h_2d778736f7: T,
     ///A hoisted value.
-    pub h_89c21c720a: T,
+    pub h_2e50188d01: T,
     ///A hoisted value.
-    pub h_f333e14148: T,
+    pub h_406ff63a28: T,
     ///A hoisted value.
-    pub h_b7a590b3ab: T,
+    pub h_6e6e48dacd: T,
     ///A hoisted value.
-    pub h_c69a13750c: T,
+    pub h_c9eca8cf85: T,
     ///A hoisted value.
-    pub h_74ff8cee02: T,
+    pub h_01d0c46110: T,
     ///A hoisted value.
-    pub h_faf6e493d2: T,
+    pub h_e660dd710d: T,
     ///A hoisted value.
-    pub h_563ddaf5d2: T,
+    pub h_6026e8678a: T,
     ///A hoisted value.
-    pub h_a1d4044add: T,
+    pub h_1f0577be73: T,
     ///A hoisted value.
-    pub h_e65c781f8d: T,
+    pub h_f54ec628d7: T,
     ///A hoisted value.
-    pub h_33a3827328: T,
+    pub h_a9116ef1ae: T,
     ///A hoisted value.
-    pub h_ee8727b36b: T,
+    pub h_3d6d2140f1: T,
     ///A hoisted value.
-    pub h_4792e94f8d: T,
-    ///A hoisted value.
-    pub h_fd70fa0848: T,
-    ///A hoisted value.
-    pub h_a88389f02a: T,
-    ///A hoisted value.
-    pub h_45efad1464: T,
-    ///A hoisted value.
-    pub h_d67f61b6fd: T,
-    ///A hoisted value.
-    pub h_da9463d2b4: T,
-    ///A hoisted value.
-    pub h_3430f40bc6: T,
-    ///A hoisted value.
-    pub h_7791ba2680: T,
-    ///A hoisted value.
-    pub h_920cba02cf: T,
-    ///A hoisted value.
-    pub h_8f1634fbe0: T,
-    ///A hoisted value.
-    pub h_1f10690b7d: T,
-    ///A hoisted value.
-    pub h_dfbbcef7ed: T,
-    ///A hoisted value.
-    pub h_2c6aa2cff2: T,
-    ///A hoisted value.
-    pub h_baec978da2: T,
-    ///A hoisted value.
-    pub h_3d179115e9: T,
-    ///A hoisted value.
-    pub h_a0998f6e58: T,
-    ///A hoisted value.
-    pub h_1d02de1c2d: T,
-    ///A hoisted value.
-    pub h_b31d432e6e: T,
-    ///A hoisted value.
-    pub h_987df1177d: T,
-    ///A hoisted value.
-    pub h_c585864cf7: T,
-    ///A hoisted value.
-    pub h_2978a93a51: T,
-    ///A hoisted value.
-    pub h_8f12405e8c: T,
-    ///A hoisted value.
-    pub h_08173db60e: T,
-    ///A hoisted value.
-    pub h_0aad632840: T,
-    ///A hoisted value.
-    pub h_0ab7e72840: T,
-    ///A hoisted value.
-    pub h_0ae4fcfdac: T,
-    ///A hoisted value.
-    pub h_b4a3bca409: T,
-    ///A hoisted value.
-    pub h_783e1dad12: T,
-    ///A hoisted value.
-    pub h_d7030e65ea: T,
-    ///A hoisted value.
-    pub h_3cf324c260: T,
-    ///A hoisted value.
-    pub h_cd39ce98a8: T,
-    ///A hoisted value.
-    pub h_a2fb22da16: T,
-    ///A hoisted value.
-    pub h_ddfc95241b: T,
-    ///A hoisted value.
-    pub h_e2c9ce441c: T,
-    ///A hoisted value.
-    pub h_c196c4a83b: T,
-    ///A hoisted value.
-    pub h_8f10f66b13: T,
-    ///A hoisted value.
-    pub h_165638748c: T,
-    ///A hoisted value.
-    pub h_656c08bec9: T,
-    ///A hoisted value.
-    pub h_eacf5bc3b5: T,
-    ///A hoisted value.
-    pub h_0b15786ca2: T,
-    ///A hoisted value.
-    pub h_0b22b51638: T,
-    ///A hoisted value.
-    pub h_a261b2e727: T,
-    ///A hoisted value.
-    pub h_9235b58c5c: T,
-    ///A hoisted value.
-    pub h_aabb93533a: T,
-    ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_c6527c15c4: T,
-    ///A hoisted value.
-    pub h_0b52324817: T,
-    ///A hoisted value.
-    pub h_0b5647693e: T,
-    ///A hoisted value.
-    pub h_0b606b693e: T,
-    ///A hoisted value.
-    pub h_7a402b5b5c: T,
-    ///A hoisted value.
-    pub h_411bdc98b7: T,
-    ///A hoisted value.
-    pub h_2a4656881a: T,
-    ///A hoisted value.
-    pub h_e623382e9b: T,
-    ///A hoisted value.
-    pub h_85881bf65b: T,
-    ///A hoisted value.
-    pub h_44f65e9723: T,
-    ///A hoisted value.
-    pub h_0e828a0f8a: T,
-    ///A hoisted value.
-    pub h_5bdaa09f46: T,
-    ///A hoisted value.
-    pub h_b7d66dff0b: T,
-    ///A hoisted value.
-    pub h_9f43c49628: T,
-    ///A hoisted value.
-    pub h_0a39bc92e9: T,
-    ///A hoisted value.
-    pub h_f15d00dfc5: T,
-    ///A hoisted value.
-    pub h_fa0042fec9: T,
-    ///A hoisted value.
-    pub h_d36979d1c6: T,
-    ///A hoisted value.
-    pub h_3dea302d25: T,
-    ///A hoisted value.
-    pub h_478c5acec9: T,
-    ///A hoisted value.
-    pub h_151d47dcc5: T,
-    ///A hoisted value.
-    pub h_cc011efe7b: T,
-    ///A hoisted value.
-    pub h_1705b4034f: T,
-    ///A hoisted value.
-    pub h_815cfbecb6: T,
-    ///A hoisted value.
-    pub h_ce6f384e5f: T,
-    ///A hoisted value.
-    pub h_6ee1869276: T,
-    ///A hoisted value.
-    pub h_0dc4d1a000: T,
-    ///A hoisted value.
-    pub h_c74ad13b4e: T,
-    ///A hoisted value.
-    pub h_018898f36b: T,
-    ///A hoisted value.
-    pub h_ed0eeda3f4: T,
-    ///A hoisted value.
-    pub h_4f9620afcb: T,
-    ///A hoisted value.
-    pub h_cb145226a7: T,
-    ///A hoisted value.
-    pub h_f65d1dc5cd: T,
-    ///A hoisted value.
-    pub h_b9370fc270: T,
-    ///A hoisted value.
-    pub h_c6c7e8fc1e: T,
-    ///A hoisted value.
-    pub h_a0e659c819: T,
-    ///A hoisted value.
-    pub h_ddbcf3c71d: T,
-    ///A hoisted value.
-    pub h_b1c750e34d: T,
-    ///A hoisted value.
-    pub h_380aec048a: T,
-    ///A hoisted value.
-    pub h_4414086b80: T,
-    ///A hoisted value.
-    pub h_edb78e7f84: T,
-    ///A hoisted value.
-    pub h_998c6f97da: T,
-    ///A hoisted value.
-    pub h_7652ef7a6d: T,
-    ///A hoisted value.
-    pub h_7e744bd1bc: T,
-    ///A hoisted value.
-    pub h_8721ae4287: T,
-    ///A hoisted value.
-    pub h_d6164d76d8: T,
-    ///A hoisted value.
-    pub h_a5e1ef0a9a: T,
-    ///A hoisted value.
-    pub h_c33c7631e1: T,
-    ///A hoisted value.
-    pub h_df8d332953: T,
-    ///A hoisted value.
-    pub h_f7b091f2b3: T,
-    ///A hoisted value.
-    pub h_b14fb57b6f: T,
-    ///A hoisted value.
-    pub h_f8add9bf86: T,
-    ///A hoisted value.
-    pub h_9f0da8982b: T,
-    ///A hoisted value.
-    pub h_1a612626e5: T,
-    ///A hoisted value.
-    pub h_07076f645f: T,
-    ///A hoisted value.
-    pub h_6478fe12b8: T,
-    ///A hoisted value.
-    pub h_e569a60670: T,
-    ///A hoisted value.
-    pub h_077f640e91: T,
-    ///A hoisted value.
-    pub h_09615f1495: T,
-    ///A hoisted value.
-    pub h_4c6666e80c: T,
-    ///A hoisted value.
-    pub h_dcdf505d2d: T,
-    ///A hoisted value.
-    pub h_0cfd38c514: T,
-    ///A hoisted value.
-    pub h_22c5b54f46: T,
-    ///A hoisted value.
-    pub h_57997daa19: T,
-    ///A hoisted value.
-    pub h_80dd95deda: T,
-    ///A hoisted value.
-    pub h_8047f5dae6: T,
-    ///A hoisted value.
-    pub h_fb3ef06289: T,
-    ///A hoisted value.
-    pub h_08c5918c3e: T,
-    ///A hoisted value.
-    pub h_ae76340bf3: T,
-    ///A hoisted value.
-    pub h_da5828fde3: T,
-    ///A hoisted value.
-    pub h_6a6b6c5e9b: T,
-    ///A hoisted value.
-    pub h_820c70882c: T,
-    ///A hoisted value.
-    pub h_ce032ef98a: T,
-    ///A hoisted value.
-    pub h_d92db1ca27: T,
-    ///A hoisted value.
-    pub h_a60268f6f3: T,
-    ///A hoisted value.
-    pub h_af294ace36: T,
-    ///A hoisted value.
-    pub h_562d4979fb: T,
-    ///A hoisted value.
-    pub h_ea9e4757cb: T,
-    ///A hoisted value.
-    pub h_2f9c342f4d: T,
-    ///A hoisted value.
-    pub h_deb8e6f49d: T,
-    ///A hoisted value.
-    pub h_6d6dfed89b: T,
-    ///A hoisted value.
-    pub h_af693278f2: T,
-    ///A hoisted value.
-    pub h_d1585f936a: T,
-    ///A hoisted value.
-    pub h_3557e0379c: T,
-    ///A hoisted value.
-    pub h_01c43e01d7: T,
-    ///A hoisted value.
-    pub h_1ca21aa35e: T,
-    ///A hoisted value.
-    pub h_1df1ab07c7: T,
-    ///A hoisted value.
-    pub h_dec54e19bc: T,
-    ///A hoisted value.
-    pub h_eaf7f1222f: T,
-    ///A hoisted value.
-    pub h_76cb659c29: T,
-    ///A hoisted value.
-    pub h_9d8b366ccb: T,
-    ///A hoisted value.
-    pub h_b120dbf2fc: T,
-    ///A hoisted value.
-    pub h_180bcf911a: T,
-    ///A hoisted value.
-    pub h_22a9e5f9ff: T,
-    ///A hoisted value.
-    pub h_6679b7c85b: T,
-    ///A hoisted value.
-    pub h_437726fabf: T,
-    ///A hoisted value.
-    pub h_a8e19cb3cf: T,
-    ///A hoisted value.
-    pub h_c7cc90c71e: T,
-    ///A hoisted value.
-    pub h_ca3b44bd36: T,
-    ///A hoisted value.
-    pub h_a900234fce: T,
-    ///A hoisted value.
-    pub h_79a4ee9786: T,
-    ///A hoisted value.
-    pub h_3ac9f18faf: T,
-    ///A hoisted value.
-    pub h_94922be0ac: T,
-    ///A hoisted value.
-    pub h_783c03381b: T,
-    ///A hoisted value.
-    pub h_7c27571727: T,
-    ///A hoisted value.
-    pub h_73bf345afa: T,
-    ///A hoisted value.
-    pub h_712253407c: T,
-    ///A hoisted value.
-    pub h_9eafc72b23: T,
-    ///A hoisted value.
-    pub h_0cdd1a0c32: T,
-    ///A hoisted value.
-    pub h_101f1b603d: T,
-    ///A hoisted value.
-    pub h_d6fbddcb6d: T,
-    ///A hoisted value.
-    pub h_d82a1ba27a: T,
-    ///A hoisted value.
-    pub h_1cd9874d8f: T,
-    ///A hoisted value.
-    pub h_25c13ed3ad: T,
-    ///A hoisted value.
-    pub h_cd0cf9bef5: T,
-    ///A hoisted value.
-    pub h_ec76a6ec3a: T,
-    ///A hoisted value.
-    pub h_dac7041159: T,
-    ///A hoisted value.
-    pub h_5ff4ce8d89: T,
-    ///A hoisted value.
-    pub h_32a1b77d8a: T,
-    ///A hoisted value.
-    pub h_e0c63511f8: T,
-    ///A hoisted value.
-    pub h_a855109b73: T,
-    ///A hoisted value.
-    pub h_c558bf487e: T,
-    ///A hoisted value.
-    pub h_8938e50084: T,
-    ///A hoisted value.
-    pub h_b4e012a60e: T,
-    ///A hoisted value.
-    pub h_dffec1c5cf: T,
-    ///A hoisted value.
-    pub h_f6e0278e53: T,
-    ///A hoisted value.
-    pub h_a351db7f54: T,
-    ///A hoisted value.
-    pub h_0c0fa051f9: T,
-    ///A hoisted value.
-    pub h_fb99ddbe5c: T,
-    ///A hoisted value.
-    pub h_0ca49569f6: T,
-    ///A hoisted value.
-    pub h_0e81779363: T,
-    ///A hoisted value.
-    pub h_200deb8a93: T,
-    ///A hoisted value.
-    pub h_37ea281f02: T,
-    ///A hoisted value.
-    pub h_6b88337ce4: T,
-    ///A hoisted value.
-    pub h_fb6cd418b8: T,
-    ///A hoisted value.
-    pub h_4a12460b17: T,
-    ///A hoisted value.
-    pub h_672ed26c8d: T,
-    ///A hoisted value.
-    pub h_30af7c8f10: T,
-    ///A hoisted value.
-    pub h_406ef402e5: T,
-    ///A hoisted value.
-    pub h_9aa7bdf49d: T,
-    ///A hoisted value.
-    pub h_903ffb66b7: T,
-    ///A hoisted value.
-    pub h_354bb117d8: T,
-    ///A hoisted value.
-    pub h_53d9110ba2: T,
-    ///A hoisted value.
-    pub h_be76861adf: T,
-    ///A hoisted value.
-    pub h_616d4facb1: T,
-    ///A hoisted value.
-    pub h_d1b94455a1: T,
-    ///A hoisted value.
-    pub h_36ccb64f15: T,
-    ///A hoisted value.
-    pub h_76f235d217: T,
-    ///A hoisted value.
-    pub h_ea5bd1782d: T,
-    ///A hoisted value.
-    pub h_3fc4070844: T,
-    ///A hoisted value.
-    pub h_ea91906b03: T,
-    ///A hoisted value.
-    pub h_f4d2815892: T,
-    ///A hoisted value.
-    pub h_094780fd79: T,
-    ///A hoisted value.
-    pub h_2a88225813: T,
-    ///A hoisted value.
-    pub h_bc17e8da07: T,
-    ///A hoisted value.
-    pub h_24e4c73f4b: T,
-    ///A hoisted value.
-    pub h_7c9dd8aaae: T,
-    ///A hoisted value.
-    pub h_996831e487: T,
-    ///A hoisted value.
-    pub h_26f435aa19: T,
-    ///A hoisted value.
-    pub h_cee5ebf400: T,
-    ///A hoisted value.
-    pub h_839174bc28: T,
-    ///A hoisted value.
-    pub h_bc36b90741: T,
-    ///A hoisted value.
-    pub h_7217ac89c7: T,
-    ///A hoisted value.
-    pub h_e2e1fef259: T,
-    ///A hoisted value.
-    pub h_4f41ec7ffa: T,
-    ///A hoisted value.
-    pub h_d3549820ed: T,
-    ///A hoisted value.
-    pub h_6f25df684e: T,
-    ///A hoisted value.
-    pub h_2aa7666837: T,
-    ///A hoisted value.
-    pub h_707f52b014: T,
-    ///A hoisted value.
-    pub h_354d12ac7a: T,
-    ///A hoisted value.
-    pub h_32f7457baf: T,
-    ///A hoisted value.
-    pub h_ceae09ce69: T,
-    ///A hoisted value.
-    pub h_dd2760a29c: T,
-    ///A hoisted value.
-    pub h_1a0313a07d: T,
-    ///A hoisted value.
-    pub h_647ff02d98: T,
-    ///A hoisted value.
-    pub h_9dc2f66761: T,
-    ///A hoisted value.
-    pub h_fa716817f9: T,
-    ///A hoisted value.
-    pub h_d7eb08e8c3: T,
-    ///A hoisted value.
-    pub h_badb44fd63: T,
-    ///A hoisted value.
-    pub h_99c846d6d9: T,
-    ///A hoisted value.
-    pub h_73d59398ca: T,
-    ///A hoisted value.
-    pub h_6e606800b4: T,
-    ///A hoisted value.
-    pub h_4cd7b991b7: T,
-    ///A hoisted value.
-    pub h_9f0b9866f6: T,
-    ///A hoisted value.
-    pub h_33aa22dd4a: T,
-    ///A hoisted value.
-    pub h_b395bbd763: T,
-    ///A hoisted value.
-    pub h_d359e2ac6a: T,
-    ///A hoisted value.
-    pub h_a8967d799f: T,
-    ///A hoisted value.
-    pub h_7d1c603372: T,
-    ///A hoisted value.
-    pub h_59a45f4fa4: T,
-    ///A hoisted value.
-    pub h_980cdcb341: T,
-    ///A hoisted value.
-    pub h_c807cc2d39: T,
-    ///A hoisted value.
-    pub h_1032f2d8ee: T,
-    ///A hoisted value.
-    pub h_1b21bbd507: T,
-    ///A hoisted value.
-    pub h_8fe1215d1b: T,
-    ///A hoisted value.
-    pub h_da796dff66: T,
-    ///A hoisted value.
-    pub h_356dbf9c47: T,
-    ///A hoisted value.
-    pub h_8311452a02: T,
-    ///A hoisted value.
-    pub h_6c3c54ebff: T,
-    ///A hoisted value.
-    pub h_348313c08f: T,
-    ///A hoisted value.
-    pub h_75e79ca99b: T,
-    ///A hoisted value.
-    pub h_b2a475afd2: T,
-    ///A hoisted value.
-    pub h_0e35cf74a1: T,
-    ///A hoisted value.
-    pub h_90460f5669: T,
-    ///A hoisted value.
-    pub h_82a0159500: T,
-    ///A hoisted value.
-    pub h_f447ac5db4: T,
-    ///A hoisted value.
-    pub h_e86a2a38d2: T,
-    ///A hoisted value.
-    pub h_3c05a4e26d: T,
+    pub h_4addcd3686: T,
     ///A hoisted value.
     pub h_bfc456dc4f: T,
     ///A hoisted value.
-    pub h_380bf61cb2: T,
+    pub h_419589bb6b: T,
     ///A hoisted value.
-    pub h_6dffcc2371: T,
+    pub h_c673619f28: T,
     ///A hoisted value.
-    pub h_6ff7b7e3fb: T,
+    pub h_952ddf2cdd: T,
     ///A hoisted value.
-    pub h_f2401006aa: T,
+    pub h_4dcbc65a09: T,
     ///A hoisted value.
-    pub h_3a4d1f6801: T,
+    pub h_41b350cf57: T,
     ///A hoisted value.
-    pub h_43962d1235: T,
+    pub h_478dd3d119: T,
     ///A hoisted value.
-    pub h_7edf941cbf: T,
+    pub h_8e1a38b481: T,
     ///A hoisted value.
-    pub h_d58be1adff: T,
+    pub h_b8ce42b9b8: T,
     ///A hoisted value.
-    pub h_ae29eaba2d: T,
+    pub h_3203e51eab: T,
     ///A hoisted value.
-    pub h_d8001e6e12: T,
+    pub h_2da1df8f10: T,
     ///A hoisted value.
-    pub h_fa0e7d461f: T,
+    pub h_7899c9b89d: T,
     ///A hoisted value.
-    pub h_9b46a5c33e: T,
+    pub h_14b53178bb: T,
     ///A hoisted value.
-    pub h_f6b33406f9: T,
+    pub h_2539daa1eb: T,
     ///A hoisted value.
-    pub h_36214ab377: T,
+    pub h_99c24fc797: T,
     ///A hoisted value.
-    pub h_12da3c9d7a: T,
+    pub h_e3545ca601: T,
     ///A hoisted value.
-    pub h_8055d9925f: T,
+    pub h_337f839558: T,
     ///A hoisted value.
-    pub h_d15bed89dd: T,
+    pub h_a85a00c628: T,
     ///A hoisted value.
-    pub h_b35a11d49c: T,
+    pub h_f070872a9f: T,
     ///A hoisted value.
-    pub h_87b07da868: T,
+    pub h_d8dc2f9c10: T,
     ///A hoisted value.
-    pub h_6bc7f9cd17: T,
+    pub h_381f4497a5: T,
     ///A hoisted value.
-    pub h_a0630d12bc: T,
+    pub h_86ec670dd6: T,
     ///A hoisted value.
-    pub h_c830efd541: T,
+    pub h_9b0e83ed74: T,
     ///A hoisted value.
-    pub h_8da87d7a96: T,
+    pub h_e841daa369: T,
     ///A hoisted value.
-    pub h_f87bf79b2c: T,
+    pub h_f1d2161550: T,
     ///A hoisted value.
-    pub h_73f6704c52: T,
+    pub h_b0c1c709b3: T,
     ///A hoisted value.
-    pub h_50257dd3fe: T,
+    pub h_7c0e85f34b: T,
+    ///A hoisted value.
+    pub h_3e74740c9d: T,
+    ///A hoisted value.
+    pub h_0d8bfbffa1: T,
+    ///A hoisted value.
+    pub h_dbf732d3a0: T,
+    ///A hoisted value.
+    pub h_2320b9fb0e: T,
+    ///A hoisted value.
+    pub h_62793e58ce: T,
+    ///A hoisted value.
+    pub h_1f4cadd6ba: T,
+    ///A hoisted value.
+    pub h_33f6f1e174: T,
+    ///A hoisted value.
+    pub h_a94bdcbf80: T,
+    ///A hoisted value.
+    pub h_7579426211: T,
+    ///A hoisted value.
+    pub h_7f5c9afc43: T,
+    ///A hoisted value.
+    pub h_27deeb2b9a: T,
+    ///A hoisted value.
+    pub h_38cc26aa1c: T,
+    ///A hoisted value.
+    pub h_4ae4061790: T,
+    ///A hoisted value.
+    pub h_7d6db6d3b4: T,
+    ///A hoisted value.
+    pub h_efc215a343: T,
+    ///A hoisted value.
+    pub h_0db48e7e6e: T,
+    ///A hoisted value.
+    pub h_3adad9773f: T,
     ///A hoisted value.
     pub h_3fe6b475a4: T,
     ///A hoisted value.
@@ -2273,1193 +2747,519 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_86626ca4d1: T,
     ///A hoisted value.
-    pub h_b5f14ac05b: T,
+    pub h_75e79ca99b: T,
     ///A hoisted value.
-    pub h_9f77a49bfc: T,
+    pub h_95e7c4468d: T,
     ///A hoisted value.
-    pub h_4e6023ee49: T,
+    pub h_38422d68c2: T,
     ///A hoisted value.
-    pub h_7cea447e94: T,
+    pub h_1dbf1fec58: T,
     ///A hoisted value.
-    pub h_f39a1287f0: T,
+    pub h_8180f0e30b: T,
     ///A hoisted value.
-    pub h_e94304e2a6: T,
+    pub h_b62db59505: T,
     ///A hoisted value.
-    pub h_eb96569513: T,
+    pub h_e2dd7bacb6: T,
     ///A hoisted value.
-    pub h_a591e1a16e: T,
+    pub h_908a2d482e: T,
     ///A hoisted value.
-    pub h_5f159a5a2f: T,
+    pub h_c95d125c8d: T,
     ///A hoisted value.
-    pub h_de1f63371c: T,
+    pub h_e3ee2aaf3b: T,
     ///A hoisted value.
-    pub h_8d98ac1979: T,
+    pub h_eba4f8074d: T,
     ///A hoisted value.
-    pub h_10d835cb33: T,
+    pub h_54a8c8ac85: T,
     ///A hoisted value.
-    pub h_32db1fd32d: T,
+    pub h_feeb1c835d: T,
     ///A hoisted value.
-    pub h_42fdcf7a6f: T,
+    pub h_325415be34: T,
     ///A hoisted value.
-    pub h_8a0661a5a4: T,
+    pub h_adf80d1ffa: T,
     ///A hoisted value.
-    pub h_b7c0da6915: T,
+    pub h_8a6eb88249: T,
     ///A hoisted value.
-    pub h_9a3901ba92: T,
+    pub h_a573940f6c: T,
     ///A hoisted value.
-    pub h_ab3c9cb724: T,
+    pub h_1d43ffb7b3: T,
     ///A hoisted value.
-    pub h_5b858da197: T,
+    pub h_b625999b60: T,
     ///A hoisted value.
-    pub h_8ce7ca9128: T,
+    pub h_33446a3137: T,
     ///A hoisted value.
-    pub h_b6b6706d09: T,
+    pub h_eea1181716: T,
     ///A hoisted value.
-    pub h_ae9dae687c: T,
+    pub h_4ed278974e: T,
     ///A hoisted value.
-    pub h_f1d2161550: T,
+    pub h_6701fb017d: T,
     ///A hoisted value.
-    pub h_f1dca6e19a: T,
+    pub h_7aae274f11: T,
     ///A hoisted value.
-    pub h_9a8dff9e9d: T,
+    pub h_a43cf26b2f: T,
     ///A hoisted value.
-    pub h_1f6f614f25: T,
+    pub h_635e40c722: T,
     ///A hoisted value.
-    pub h_928f9dba08: T,
-    ///A hoisted value.
-    pub h_17e350f283: T,
-    ///A hoisted value.
-    pub h_d18c341f05: T,
-    ///A hoisted value.
-    pub h_f99ce0f614: T,
-    ///A hoisted value.
-    pub h_534df3e7a9: T,
-    ///A hoisted value.
-    pub h_31c9168bf0: T,
-    ///A hoisted value.
-    pub h_1751f5a0ae: T,
-    ///A hoisted value.
-    pub h_9e1b8cd577: T,
-    ///A hoisted value.
-    pub h_9ffb4967b3: T,
-    ///A hoisted value.
-    pub h_f2a92e28ef: T,
-    ///A hoisted value.
-    pub h_772334d70a: T,
-    ///A hoisted value.
-    pub h_a85a00c628: T,
-    ///A hoisted value.
-    pub h_b6d27ce63b: T,
-    ///A hoisted value.
-    pub h_ffa08f3a76: T,
-    ///A hoisted value.
-    pub h_85af1a2589: T,
-    ///A hoisted value.
-    pub h_7a3e4b88b6: T,
-    ///A hoisted value.
-    pub h_7fdf7628f5: T,
-    ///A hoisted value.
-    pub h_bade7039ee: T,
-    ///A hoisted value.
-    pub h_f5815fbf51: T,
-    ///A hoisted value.
-    pub h_8259cd0975: T,
-    ///A hoisted value.
-    pub h_8f7b29a53e: T,
-    ///A hoisted value.
-    pub h_55109a659c: T,
-    ///A hoisted value.
-    pub h_bab834d7f8: T,
-    ///A hoisted value.
-    pub h_637210802a: T,
-    ///A hoisted value.
-    pub h_d18b1ef8dd: T,
+    pub h_bcf6a672e5: T,
     ///A hoisted value.
     pub h_e2aa2dfdf0: T,
     ///A hoisted value.
-    pub h_c3264e129b: T,
+    pub h_fd1d85d316: T,
     ///A hoisted value.
-    pub h_15fd011236: T,
+    pub h_8cf1e96e42: T,
     ///A hoisted value.
-    pub h_5d43a182de: T,
+    pub h_9934e9da94: T,
     ///A hoisted value.
-    pub h_ccb702601b: T,
+    pub h_d3fe4568ba: T,
     ///A hoisted value.
-    pub h_f1cb6c80a8: T,
+    pub h_f9bc7f20ba: T,
     ///A hoisted value.
-    pub h_493ded7298: T,
+    pub h_befce66ec0: T,
     ///A hoisted value.
-    pub h_065011c735: T,
+    pub h_7c986bc497: T,
     ///A hoisted value.
-    pub h_8a2c5afefb: T,
+    pub h_a2e3aa1142: T,
     ///A hoisted value.
-    pub h_25f029e9a5: T,
+    pub h_0ab5c85372: T,
     ///A hoisted value.
-    pub h_10e9769fd3: T,
+    pub h_30b38b91dc: T,
     ///A hoisted value.
-    pub h_11e022e735: T,
+    pub h_a1aa80f4d3: T,
     ///A hoisted value.
-    pub h_57da8b3bde: T,
+    pub h_f4c2688ccf: T,
     ///A hoisted value.
-    pub h_47b02b8a3f: T,
+    pub h_e1b186c5d5: T,
     ///A hoisted value.
-    pub h_aa145bcaff: T,
+    pub h_48b99311f0: T,
     ///A hoisted value.
-    pub h_65ce245c37: T,
+    pub h_6fdd1c4ce9: T,
     ///A hoisted value.
-    pub h_1f5ecfe348: T,
+    pub h_51154f7c2a: T,
     ///A hoisted value.
-    pub h_3c2faa4665: T,
+    pub h_7e7f769bdd: T,
     ///A hoisted value.
-    pub h_efa5b547bc: T,
+    pub h_b2a475afd2: T,
     ///A hoisted value.
-    pub h_3db21b7888: T,
+    pub h_491d295af7: T,
     ///A hoisted value.
-    pub h_cebbf26726: T,
+    pub h_c52040d95a: T,
     ///A hoisted value.
-    pub h_2c462f5b43: T,
+    pub h_0568f96c8c: T,
     ///A hoisted value.
-    pub h_373dc7ea55: T,
+    pub h_084c06ee3c: T,
     ///A hoisted value.
-    pub h_909003b890: T,
+    pub h_bb093baca1: T,
     ///A hoisted value.
-    pub h_3b69ca3022: T,
+    pub h_85cc88ec5e: T,
     ///A hoisted value.
-    pub h_728a5fd552: T,
+    pub h_c3d8ed8851: T,
     ///A hoisted value.
-    pub h_8729276785: T,
+    pub h_3b0559a771: T,
     ///A hoisted value.
-    pub h_70a13c65c0: T,
-    ///A hoisted value.
-    pub h_e704035147: T,
-    ///A hoisted value.
-    pub h_94ef070a71: T,
-    ///A hoisted value.
-    pub h_73ca81ecf0: T,
-    ///A hoisted value.
-    pub h_a646aeeeb0: T,
-    ///A hoisted value.
-    pub h_e06ca1a5da: T,
-    ///A hoisted value.
-    pub h_8d7cbb1766: T,
-    ///A hoisted value.
-    pub h_9d415a6fcd: T,
-    ///A hoisted value.
-    pub h_e15abb5c79: T,
-    ///A hoisted value.
-    pub h_190f1982f7: T,
-    ///A hoisted value.
-    pub h_3dc8fb0fb0: T,
-    ///A hoisted value.
-    pub h_a1fe7824b7: T,
-    ///A hoisted value.
-    pub h_49cafc671f: T,
-    ///A hoisted value.
-    pub h_ef8fc40650: T,
-    ///A hoisted value.
-    pub h_09373cf9e8: T,
-    ///A hoisted value.
-    pub h_14ea9d74c5: T,
-    ///A hoisted value.
-    pub h_e4d731d1ec: T,
-    ///A hoisted value.
-    pub h_4d0477bd26: T,
-    ///A hoisted value.
-    pub h_674b29f070: T,
-    ///A hoisted value.
-    pub h_b4ee4f72cf: T,
-    ///A hoisted value.
-    pub h_7d725c022f: T,
-    ///A hoisted value.
-    pub h_5d5d7ebfca: T,
-    ///A hoisted value.
-    pub h_945091bf83: T,
-    ///A hoisted value.
-    pub h_6a0e839f8d: T,
-    ///A hoisted value.
-    pub h_6b5f48e508: T,
-    ///A hoisted value.
-    pub h_bb1400bc89: T,
-    ///A hoisted value.
-    pub h_b9f3829abd: T,
-    ///A hoisted value.
-    pub h_67d6c94d4c: T,
-    ///A hoisted value.
-    pub h_00d55f2179: T,
-    ///A hoisted value.
-    pub h_f2835f14ef: T,
-    ///A hoisted value.
-    pub h_4a7839c3bb: T,
-    ///A hoisted value.
-    pub h_82afe1fceb: T,
-    ///A hoisted value.
-    pub h_5d623f6444: T,
-    ///A hoisted value.
-    pub h_b8e14b3851: T,
-    ///A hoisted value.
-    pub h_3aec9b2f60: T,
-    ///A hoisted value.
-    pub h_5a18c6fd70: T,
-    ///A hoisted value.
-    pub h_f4535a2465: T,
-    ///A hoisted value.
-    pub h_d2a9747905: T,
-    ///A hoisted value.
-    pub h_8c0fe35c8b: T,
-    ///A hoisted value.
-    pub h_5452e8c569: T,
-    ///A hoisted value.
-    pub h_d02df268ff: T,
-    ///A hoisted value.
-    pub h_ff15fe5f97: T,
-    ///A hoisted value.
-    pub h_2f57d59773: T,
-    ///A hoisted value.
-    pub h_d4d31a3640: T,
-    ///A hoisted value.
-    pub h_2ea55d9b62: T,
-    ///A hoisted value.
-    pub h_b5d5538e7d: T,
-    ///A hoisted value.
-    pub h_3e1db41220: T,
-    ///A hoisted value.
-    pub h_15682dd845: T,
-    ///A hoisted value.
-    pub h_7bef767816: T,
-    ///A hoisted value.
-    pub h_95bcdc94c2: T,
-    ///A hoisted value.
-    pub h_1ff79fd4d9: T,
-    ///A hoisted value.
-    pub h_624d64b31e: T,
-    ///A hoisted value.
-    pub h_9f734afbf2: T,
-    ///A hoisted value.
-    pub h_752ba27e4c: T,
-    ///A hoisted value.
-    pub h_cb59d5d147: T,
-    ///A hoisted value.
-    pub h_c476198cb9: T,
-    ///A hoisted value.
-    pub h_a324acbc3e: T,
-    ///A hoisted value.
-    pub h_b8869dbeed: T,
-    ///A hoisted value.
-    pub h_6cf6cebed6: T,
-    ///A hoisted value.
-    pub h_5b63aa2483: T,
-    ///A hoisted value.
-    pub h_93259a639d: T,
-    ///A hoisted value.
-    pub h_8b13719f36: T,
-    ///A hoisted value.
-    pub h_b0fca07f6a: T,
-    ///A hoisted value.
-    pub h_518121a357: T,
-    ///A hoisted value.
-    pub h_e09c4f3980: T,
-    ///A hoisted value.
-    pub h_9200037c44: T,
-    ///A hoisted value.
-    pub h_9672b5c40c: T,
-    ///A hoisted value.
-    pub h_3458cc8533: T,
-    ///A hoisted value.
-    pub h_eea63d889f: T,
-    ///A hoisted value.
-    pub h_ffbe18ef24: T,
-    ///A hoisted value.
-    pub h_9896f0b9ce: T,
-    ///A hoisted value.
-    pub h_3f2928866e: T,
-    ///A hoisted value.
-    pub h_b3d5a9e583: T,
-    ///A hoisted value.
-    pub h_f1451b8bcc: T,
-    ///A hoisted value.
-    pub h_a11230705f: T,
-    ///A hoisted value.
-    pub h_d957091b3e: T,
-    ///A hoisted value.
-    pub h_1570f69ec7: T,
-    ///A hoisted value.
-    pub h_158423fc7e: T,
-    ///A hoisted value.
-    pub h_cd39cf4787: T,
-    ///A hoisted value.
-    pub h_cb6bf18596: T,
-    ///A hoisted value.
-    pub h_e61f478095: T,
-    ///A hoisted value.
-    pub h_f88af65847: T,
-    ///A hoisted value.
-    pub h_414d57a3a5: T,
-    ///A hoisted value.
-    pub h_0df42d1667: T,
-    ///A hoisted value.
-    pub h_98199b3542: T,
-    ///A hoisted value.
-    pub h_68631b6fdb: T,
-    ///A hoisted value.
-    pub h_b96b19c0c9: T,
-    ///A hoisted value.
-    pub h_31067eac5c: T,
-    ///A hoisted value.
-    pub h_15ac06b734: T,
-    ///A hoisted value.
-    pub h_106a37ce01: T,
-    ///A hoisted value.
-    pub h_ace363acb2: T,
-    ///A hoisted value.
-    pub h_1d21ee585f: T,
-    ///A hoisted value.
-    pub h_561b070bbc: T,
-    ///A hoisted value.
-    pub h_6f2aaeacf9: T,
-    ///A hoisted value.
-    pub h_7dedf72b4e: T,
-    ///A hoisted value.
-    pub h_15b4f98637: T,
-    ///A hoisted value.
-    pub h_1d1d5e2d9f: T,
-    ///A hoisted value.
-    pub h_4a6c8c565c: T,
-    ///A hoisted value.
-    pub h_f32cd54148: T,
-    ///A hoisted value.
-    pub h_edd2f44b7e: T,
-    ///A hoisted value.
-    pub h_9f5c6c6c91: T,
-    ///A hoisted value.
-    pub h_3ca7830629: T,
-    ///A hoisted value.
-    pub h_9826bfc815: T,
-    ///A hoisted value.
-    pub h_d160077d4f: T,
-    ///A hoisted value.
-    pub h_17bac8cba5: T,
-    ///A hoisted value.
-    pub h_768825418a: T,
-    ///A hoisted value.
-    pub h_af14920f72: T,
-    ///A hoisted value.
-    pub h_df4aef58a4: T,
-    ///A hoisted value.
-    pub h_55bd1d3f4d: T,
-    ///A hoisted value.
-    pub h_b558a9c27d: T,
-    ///A hoisted value.
-    pub h_9205de02cf: T,
-    ///A hoisted value.
-    pub h_ccc17af0f6: T,
-    ///A hoisted value.
-    pub h_251d947053: T,
-    ///A hoisted value.
-    pub h_e07ff127ba: T,
-    ///A hoisted value.
-    pub h_caa0f217d7: T,
-    ///A hoisted value.
-    pub h_1fc61f3afa: T,
-    ///A hoisted value.
-    pub h_c738b73b74: T,
-    ///A hoisted value.
-    pub h_ea026b13a7: T,
-    ///A hoisted value.
-    pub h_173d990715: T,
-    ///A hoisted value.
-    pub h_1ac8ebbe7a: T,
-    ///A hoisted value.
-    pub h_c8f2554d78: T,
-    ///A hoisted value.
-    pub h_2e1f990a43: T,
-    ///A hoisted value.
-    pub h_1d18657826: T,
-    ///A hoisted value.
-    pub h_b379a14ded: T,
-    ///A hoisted value.
-    pub h_e3e0392c7c: T,
-    ///A hoisted value.
-    pub h_e8d6e03faa: T,
-    ///A hoisted value.
-    pub h_b1951c70f5: T,
-    ///A hoisted value.
-    pub h_fa7f9cf456: T,
-    ///A hoisted value.
-    pub h_e834820327: T,
-    ///A hoisted value.
-    pub h_5c511c2e16: T,
-    ///A hoisted value.
-    pub h_4a41752035: T,
-    ///A hoisted value.
-    pub h_f22ef13432: T,
-    ///A hoisted value.
-    pub h_1b69c5b053: T,
-    ///A hoisted value.
-    pub h_8d9190be3a: T,
-    ///A hoisted value.
-    pub h_558546fa0c: T,
-    ///A hoisted value.
-    pub h_5523ee55e2: T,
-    ///A hoisted value.
-    pub h_6735cc693e: T,
-    ///A hoisted value.
-    pub h_077dffc10e: T,
-    ///A hoisted value.
-    pub h_96f79f0e35: T,
-    ///A hoisted value.
-    pub h_d7b01f0d01: T,
-    ///A hoisted value.
-    pub h_da61150dfb: T,
-    ///A hoisted value.
-    pub h_1aaff0ad05: T,
-    ///A hoisted value.
-    pub h_1d7798ccce: T,
-    ///A hoisted value.
-    pub h_1e12e8c84a: T,
-    ///A hoisted value.
-    pub h_1fe9c8964e: T,
-    ///A hoisted value.
-    pub h_e662f41f8d: T,
-    ///A hoisted value.
-    pub h_46451d30ea: T,
-    ///A hoisted value.
-    pub h_ace9efacb2: T,
-    ///A hoisted value.
-    pub h_c0d7266f94: T,
-    ///A hoisted value.
-    pub h_58f45d5cbd: T,
-    ///A hoisted value.
-    pub h_4811c2d86a: T,
-    ///A hoisted value.
-    pub h_1ff52fc226: T,
-    ///A hoisted value.
-    pub h_1ff857dd92: T,
-    ///A hoisted value.
-    pub h_5259e7fcd5: T,
-    ///A hoisted value.
-    pub h_5e7908341e: T,
-    ///A hoisted value.
-    pub h_a56365d73d: T,
-    ///A hoisted value.
-    pub h_c20b0b238c: T,
-    ///A hoisted value.
-    pub h_032dc41047: T,
-    ///A hoisted value.
-    pub h_39e9b3f66d: T,
-    ///A hoisted value.
-    pub h_2021051025: T,
-    ///A hoisted value.
-    pub h_396cd370e2: T,
-    ///A hoisted value.
-    pub h_c10582fc55: T,
-    ///A hoisted value.
-    pub h_34aa2adea0: T,
-    ///A hoisted value.
-    pub h_a3e26267b5: T,
-    ///A hoisted value.
-    pub h_002bf098a0: T,
-    ///A hoisted value.
-    pub h_06f91e791b: T,
-    ///A hoisted value.
-    pub h_0bbc4b3c96: T,
-    ///A hoisted value.
-    pub h_0ca66d9e61: T,
-    ///A hoisted value.
-    pub h_5e2f11d8b8: T,
-    ///A hoisted value.
-    pub h_2fa195ae94: T,
-    ///A hoisted value.
-    pub h_a91799b4d0: T,
-    ///A hoisted value.
-    pub h_9f37828868: T,
-    ///A hoisted value.
-    pub h_0140fa4df0: T,
-    ///A hoisted value.
-    pub h_9a5a0ca8fa: T,
-    ///A hoisted value.
-    pub h_503bd9b92a: T,
-    ///A hoisted value.
-    pub h_e7a94069d6: T,
-    ///A hoisted value.
-    pub h_12bd8676ce: T,
-    ///A hoisted value.
-    pub h_46cda6b663: T,
-    ///A hoisted value.
-    pub h_0280af5e46: T,
-    ///A hoisted value.
-    pub h_2186d32e2d: T,
-    ///A hoisted value.
-    pub h_4d6bbda9a8: T,
-    ///A hoisted value.
-    pub h_4bce667901: T,
-    ///A hoisted value.
-    pub h_9163d1665d: T,
-    ///A hoisted value.
-    pub h_8ecb03c9dd: T,
-    ///A hoisted value.
-    pub h_980765b81c: T,
-    ///A hoisted value.
-    pub h_11200605ad: T,
-    ///A hoisted value.
-    pub h_cb4ae2567a: T,
-    ///A hoisted value.
-    pub h_5108aeac94: T,
-    ///A hoisted value.
-    pub h_7754bfc9e6: T,
-    ///A hoisted value.
-    pub h_a850e68523: T,
-    ///A hoisted value.
-    pub h_f0542751f3: T,
-    ///A hoisted value.
-    pub h_b4412bc0cb: T,
-    ///A hoisted value.
-    pub h_b2823c9ddb: T,
-    ///A hoisted value.
-    pub h_09e26b654d: T,
-    ///A hoisted value.
-    pub h_fd543c755a: T,
-    ///A hoisted value.
-    pub h_21a10b10d7: T,
-    ///A hoisted value.
-    pub h_23044bd19e: T,
-    ///A hoisted value.
-    pub h_54789aa3f0: T,
-    ///A hoisted value.
-    pub h_3f889ab151: T,
-    ///A hoisted value.
-    pub h_18b77396d9: T,
-    ///A hoisted value.
-    pub h_281641d92f: T,
-    ///A hoisted value.
-    pub h_9160ecaefc: T,
-    ///A hoisted value.
-    pub h_1f51cc14c8: T,
-    ///A hoisted value.
-    pub h_928098c3cb: T,
-    ///A hoisted value.
-    pub h_d892f80e32: T,
-    ///A hoisted value.
-    pub h_a613e47936: T,
-    ///A hoisted value.
-    pub h_6c1c6a4606: T,
-    ///A hoisted value.
-    pub h_b8e89d6246: T,
-    ///A hoisted value.
-    pub h_841e1098f0: T,
-    ///A hoisted value.
-    pub h_b9585ac255: T,
-    ///A hoisted value.
-    pub h_5b2a35a620: T,
-    ///A hoisted value.
-    pub h_ae13aa260f: T,
-    ///A hoisted value.
-    pub h_dc92c4c8e5: T,
-    ///A hoisted value.
-    pub h_4c8582ac49: T,
-    ///A hoisted value.
-    pub h_23905b835c: T,
-    ///A hoisted value.
-    pub h_cc670909f4: T,
-    ///A hoisted value.
-    pub h_1eee1147ef: T,
-    ///A hoisted value.
-    pub h_2412579e10: T,
-    ///A hoisted value.
-    pub h_9423262bd2: T,
-    ///A hoisted value.
-    pub h_241c31a2b9: T,
-    ///A hoisted value.
-    pub h_678389a2f9: T,
-    ///A hoisted value.
-    pub h_a2ecf6717e: T,
-    ///A hoisted value.
-    pub h_830687279f: T,
-    ///A hoisted value.
-    pub h_a9b6155cb7: T,
-    ///A hoisted value.
-    pub h_17b42ccba5: T,
-    ///A hoisted value.
-    pub h_af1b0e0f72: T,
-    ///A hoisted value.
-    pub h_80daf32ea8: T,
-    ///A hoisted value.
-    pub h_e5268b384b: T,
-    ///A hoisted value.
-    pub h_0eb0094185: T,
-    ///A hoisted value.
-    pub h_06dd6e9fd9: T,
-    ///A hoisted value.
-    pub h_442177e0f8: T,
-    ///A hoisted value.
-    pub h_7a33627e71: T,
-    ///A hoisted value.
-    pub h_683de51f1d: T,
-    ///A hoisted value.
-    pub h_d5142d681f: T,
-    ///A hoisted value.
-    pub h_64c7b1afe1: T,
-    ///A hoisted value.
-    pub h_9e24e77be0: T,
-    ///A hoisted value.
-    pub h_d7bfe988d5: T,
-    ///A hoisted value.
-    pub h_e9f2690e7f: T,
-    ///A hoisted value.
-    pub h_2423f5a2c2: T,
-    ///A hoisted value.
-    pub h_84bbf264e8: T,
-    ///A hoisted value.
-    pub h_f7fbd65d8c: T,
-    ///A hoisted value.
-    pub h_98a3a196d1: T,
-    ///A hoisted value.
-    pub h_095c9132f5: T,
-    ///A hoisted value.
-    pub h_2d12466a47: T,
-    ///A hoisted value.
-    pub h_343d8335b5: T,
-    ///A hoisted value.
-    pub h_98215528fe: T,
-    ///A hoisted value.
-    pub h_519eda3f13: T,
-    ///A hoisted value.
-    pub h_5c5747febc: T,
-    ///A hoisted value.
-    pub h_69b2543d42: T,
-    ///A hoisted value.
-    pub h_c76f845707: T,
-    ///A hoisted value.
-    pub h_74fa8c0727: T,
-    ///A hoisted value.
-    pub h_aa2f3df893: T,
-    ///A hoisted value.
-    pub h_25a00dbe75: T,
-    ///A hoisted value.
-    pub h_6c1d9d852a: T,
-    ///A hoisted value.
-    pub h_1d0a5d0cc7: T,
-    ///A hoisted value.
-    pub h_6e8ee48e00: T,
-    ///A hoisted value.
-    pub h_1636385a15: T,
-    ///A hoisted value.
-    pub h_cc2e8ad52b: T,
-    ///A hoisted value.
-    pub h_cc81ce413d: T,
-    ///A hoisted value.
-    pub h_960847bfad: T,
-    ///A hoisted value.
-    pub h_d8c94d6537: T,
-    ///A hoisted value.
-    pub h_3a02200c03: T,
-    ///A hoisted value.
-    pub h_2af55d11d9: T,
-    ///A hoisted value.
-    pub h_28176631f6: T,
-    ///A hoisted value.
-    pub h_0886cfb077: T,
-    ///A hoisted value.
-    pub h_28e72ca18f: T,
-    ///A hoisted value.
-    pub h_4c75d1f267: T,
-    ///A hoisted value.
-    pub h_58bf0aac00: T,
-    ///A hoisted value.
-    pub h_08c7f8f16d: T,
-    ///A hoisted value.
-    pub h_d6502c9589: T,
-    ///A hoisted value.
-    pub h_6bb5e7e370: T,
-    ///A hoisted value.
-    pub h_61030a5446: T,
-    ///A hoisted value.
-    pub h_78cf252c34: T,
-    ///A hoisted value.
-    pub h_44b1c80a8f: T,
-    ///A hoisted value.
-    pub h_2860e062f1: T,
-    ///A hoisted value.
-    pub h_569a879325: T,
-    ///A hoisted value.
-    pub h_58611c7d66: T,
-    ///A hoisted value.
-    pub h_3420ab4b0a: T,
-    ///A hoisted value.
-    pub h_a74bce3e86: T,
-    ///A hoisted value.
-    pub h_b56f88c804: T,
-    ///A hoisted value.
-    pub h_10a0dfec02: T,
-    ///A hoisted value.
-    pub h_290093d432: T,
-    ///A hoisted value.
-    pub h_29732ea92d: T,
-    ///A hoisted value.
-    pub h_4c7759bbad: T,
-    ///A hoisted value.
-    pub h_8f292a18d6: T,
-    ///A hoisted value.
-    pub h_5da5936022: T,
-    ///A hoisted value.
-    pub h_886ee86e81: T,
-    ///A hoisted value.
-    pub h_2b62839b8c: T,
-    ///A hoisted value.
-    pub h_e14fd72b95: T,
-    ///A hoisted value.
-    pub h_2be218d080: T,
-    ///A hoisted value.
-    pub h_0f12c123dc: T,
-    ///A hoisted value.
-    pub h_2bffeb0778: T,
-    ///A hoisted value.
-    pub h_c75c015ba4: T,
-    ///A hoisted value.
-    pub h_2cdaa7a899: T,
-    ///A hoisted value.
-    pub h_2d0ec2fd3e: T,
-    ///A hoisted value.
-    pub h_30681fcf3b: T,
-    ///A hoisted value.
-    pub h_2d778736f7: T,
-    ///A hoisted value.
-    pub h_30ccf0742d: T,
-    ///A hoisted value.
-    pub h_b5ff517e1f: T,
-    ///A hoisted value.
-    pub h_a5d79950e4: T,
-    ///A hoisted value.
-    pub h_8e0107483e: T,
-    ///A hoisted value.
-    pub h_71560515f9: T,
-    ///A hoisted value.
-    pub h_2b79385625: T,
-    ///A hoisted value.
-    pub h_7c2904660b: T,
-    ///A hoisted value.
-    pub h_8780efacdc: T,
-    ///A hoisted value.
-    pub h_322ff29809: T,
-    ///A hoisted value.
-    pub h_e389453080: T,
-    ///A hoisted value.
-    pub h_52142f6355: T,
-    ///A hoisted value.
-    pub h_5ac712eef7: T,
-    ///A hoisted value.
-    pub h_c11007fe84: T,
-    ///A hoisted value.
-    pub h_3981c2639a: T,
-    ///A hoisted value.
-    pub h_e491f8b10c: T,
-    ///A hoisted value.
-    pub h_11d8dde697: T,
-    ///A hoisted value.
-    pub h_0009df5ed8: T,
-    ///A hoisted value.
-    pub h_cffa8e360a: T,
-    ///A hoisted value.
-    pub h_c5b03dc0fe: T,
-    ///A hoisted value.
-    pub h_e81b6a6d23: T,
-    ///A hoisted value.
-    pub h_e781b4e816: T,
-    ///A hoisted value.
-    pub h_b300278264: T,
-    ///A hoisted value.
-    pub h_893e7ca535: T,
-    ///A hoisted value.
-    pub h_5a0542316d: T,
-    ///A hoisted value.
-    pub h_c2927e87f6: T,
-    ///A hoisted value.
-    pub h_e882b69636: T,
-    ///A hoisted value.
-    pub h_7e30acef11: T,
-    ///A hoisted value.
-    pub h_78da507595: T,
-    ///A hoisted value.
-    pub h_0e26163293: T,
-    ///A hoisted value.
-    pub h_7231af6e95: T,
-    ///A hoisted value.
-    pub h_2edeaa6a8e: T,
-    ///A hoisted value.
-    pub h_61d0ef4300: T,
-    ///A hoisted value.
-    pub h_06e159acd8: T,
-    ///A hoisted value.
-    pub h_25c8596b29: T,
-    ///A hoisted value.
-    pub h_835779e067: T,
-    ///A hoisted value.
-    pub h_21ee66ed4c: T,
-    ///A hoisted value.
-    pub h_a5a17015a4: T,
-    ///A hoisted value.
-    pub h_744ab97e55: T,
-    ///A hoisted value.
-    pub h_81c089324d: T,
-    ///A hoisted value.
-    pub h_d4cf520fc9: T,
-    ///A hoisted value.
-    pub h_9d4bb34ee5: T,
-    ///A hoisted value.
-    pub h_6268011764: T,
-    ///A hoisted value.
-    pub h_2924a8d563: T,
-    ///A hoisted value.
-    pub h_fc3b6d14b9: T,
-    ///A hoisted value.
-    pub h_5f7e5059a3: T,
-    ///A hoisted value.
-    pub h_d625e179f0: T,
-    ///A hoisted value.
-    pub h_2e074b46c5: T,
-    ///A hoisted value.
-    pub h_2e50188d01: T,
+    pub h_2e53fdae9e: T,
     ///A hoisted value.
     pub h_6f7c5d0550: T,
     ///A hoisted value.
     pub h_2e81cc36e2: T,
     ///A hoisted value.
-    pub h_794e4cba5c: T,
+    pub h_8855873e11: T,
     ///A hoisted value.
-    pub h_109769d937: T,
+    pub h_b9373cf0e6: T,
     ///A hoisted value.
-    pub h_c0d7fc20c4: T,
+    pub h_bb8c0fce9e: T,
     ///A hoisted value.
-    pub h_2ec36b484c: T,
+    pub h_b707e70896: T,
+    ///A hoisted value.
+    pub h_e61e23fc90: T,
+    ///A hoisted value.
+    pub h_3ee5b0a529: T,
+    ///A hoisted value.
+    pub h_9c42cc0352: T,
+    ///A hoisted value.
+    pub h_45f39ed48a: T,
+    ///A hoisted value.
+    pub h_09eb12a656: T,
+    ///A hoisted value.
+    pub h_00d55f2179: T,
+    ///A hoisted value.
+    pub h_c2a5f3db72: T,
+    ///A hoisted value.
+    pub h_dd54ded275: T,
+    ///A hoisted value.
+    pub h_df93997d3b: T,
+    ///A hoisted value.
+    pub h_33b2a952cd: T,
+    ///A hoisted value.
+    pub h_8a3880b878: T,
+    ///A hoisted value.
+    pub h_baf0fa88d4: T,
+    ///A hoisted value.
+    pub h_e413d5c462: T,
+    ///A hoisted value.
+    pub h_c0c57c7154: T,
+    ///A hoisted value.
+    pub h_8671cc99a6: T,
+    ///A hoisted value.
+    pub h_bbdab45f3f: T,
+    ///A hoisted value.
+    pub h_9247c0c720: T,
+    ///A hoisted value.
+    pub h_cf34e33b2f: T,
+    ///A hoisted value.
+    pub h_caf8c8bca5: T,
+    ///A hoisted value.
+    pub h_b60a07926a: T,
+    ///A hoisted value.
+    pub h_a690f4e8e1: T,
+    ///A hoisted value.
+    pub h_cee5ebf400: T,
+    ///A hoisted value.
+    pub h_e12cbcf935: T,
+    ///A hoisted value.
+    pub h_dfb4ea4cb1: T,
+    ///A hoisted value.
+    pub h_370bfa5f71: T,
+    ///A hoisted value.
+    pub h_d17aff3ddb: T,
+    ///A hoisted value.
+    pub h_489b3fef70: T,
+    ///A hoisted value.
+    pub h_869589e3b8: T,
+    ///A hoisted value.
+    pub h_1ccfb350a4: T,
+    ///A hoisted value.
+    pub h_8c432d0e29: T,
+    ///A hoisted value.
+    pub h_575bb0f13c: T,
+    ///A hoisted value.
+    pub h_8af1bd95c0: T,
+    ///A hoisted value.
+    pub h_ff15fe5f97: T,
+    ///A hoisted value.
+    pub h_5c09821722: T,
+    ///A hoisted value.
+    pub h_9917ea5257: T,
+    ///A hoisted value.
+    pub h_598d26c924: T,
+    ///A hoisted value.
+    pub h_cea9405c13: T,
+    ///A hoisted value.
+    pub h_2fb91ca717: T,
     ///A hoisted value.
     pub h_bca8fb2efa: T,
     ///A hoisted value.
     pub h_31c137515f: T,
     ///A hoisted value.
-    pub h_64aa0f8809: T,
+    pub h_ad6306275e: T,
     ///A hoisted value.
-    pub h_01d07ccc31: T,
+    pub h_da86eee243: T,
     ///A hoisted value.
-    pub h_c022b795ad: T,
+    pub h_cdbeaf2f37: T,
     ///A hoisted value.
-    pub h_ef42674faa: T,
+    pub h_3cdb4ff594: T,
     ///A hoisted value.
-    pub h_5748e86845: T,
+    pub h_3217bc54ec: T,
     ///A hoisted value.
-    pub h_329f937cb7: T,
+    pub h_3d9ded0c16: T,
+    ///A hoisted value.
+    pub h_24e6eaf387: T,
+    ///A hoisted value.
+    pub h_6116794c7e: T,
+    ///A hoisted value.
+    pub h_0da615611b: T,
+    ///A hoisted value.
+    pub h_c9079403d3: T,
+    ///A hoisted value.
+    pub h_e9dcf83f14: T,
+    ///A hoisted value.
+    pub h_790a284d23: T,
+    ///A hoisted value.
+    pub h_756641f397: T,
+    ///A hoisted value.
+    pub h_4e2dc94809: T,
+    ///A hoisted value.
+    pub h_dd98c53862: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
+    pub h_8ebce7ecc8: T,
+    ///A hoisted value.
+    pub h_bd1342a1ad: T,
+    ///A hoisted value.
+    pub h_c7567a800c: T,
+    ///A hoisted value.
+    pub h_3c3146d7d4: T,
+    ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_c46e96cf7f: T,
+    ///A hoisted value.
+    pub h_ea8e0537be: T,
+    ///A hoisted value.
+    pub h_32601dff18: T,
+    ///A hoisted value.
+    pub h_794e4cba5c: T,
+    ///A hoisted value.
+    pub h_109769d937: T,
+    ///A hoisted value.
+    pub h_ea62f82ea0: T,
+    ///A hoisted value.
+    pub h_8bf1641a10: T,
+    ///A hoisted value.
+    pub h_33056bb42b: T,
+    ///A hoisted value.
+    pub h_78aa5ab5a7: T,
+    ///A hoisted value.
+    pub h_cd3c155089: T,
+    ///A hoisted value.
+    pub h_a1b083d044: T,
+    ///A hoisted value.
+    pub h_334b2f8871: T,
+    ///A hoisted value.
+    pub h_64214d51f0: T,
+    ///A hoisted value.
+    pub h_74ee7ed96c: T,
+    ///A hoisted value.
+    pub h_3dad1ea56f: T,
+    ///A hoisted value.
+    pub h_6a896ac872: T,
+    ///A hoisted value.
+    pub h_8bef49ad8a: T,
+    ///A hoisted value.
+    pub h_da11ae5c21: T,
+    ///A hoisted value.
+    pub h_c68b415a53: T,
+    ///A hoisted value.
+    pub h_f376f4cadf: T,
+    ///A hoisted value.
+    pub h_5ac6685ba7: T,
+    ///A hoisted value.
+    pub h_cadca5d9a6: T,
+    ///A hoisted value.
+    pub h_ee6a8da0dc: T,
+    ///A hoisted value.
+    pub h_b1fd9af56a: T,
+    ///A hoisted value.
+    pub h_fd0d7104cc: T,
+    ///A hoisted value.
+    pub h_34d7f80d92: T,
+    ///A hoisted value.
+    pub h_35b1156087: T,
+    ///A hoisted value.
+    pub h_36281abd82: T,
+    ///A hoisted value.
+    pub h_8e5b943744: T,
+    ///A hoisted value.
+    pub h_183524cebc: T,
+    ///A hoisted value.
+    pub h_91470a64cb: T,
+    ///A hoisted value.
+    pub h_36351ad38d: T,
+    ///A hoisted value.
+    pub h_367da36714: T,
     ///A hoisted value.
     pub h_36b281030b: T,
     ///A hoisted value.
-    pub h_f6cf56b9a0: T,
+    pub h_373d6b55ee: T,
     ///A hoisted value.
-    pub h_ad0dd2a111: T,
+    pub h_bdab83237c: T,
     ///A hoisted value.
-    pub h_df0ae5ed38: T,
+    pub h_467b0f86be: T,
     ///A hoisted value.
-    pub h_1d246edf1c: T,
+    pub h_3408dca3a0: T,
     ///A hoisted value.
-    pub h_2ce5844b54: T,
+    pub h_5ed99e06d5: T,
     ///A hoisted value.
-    pub h_0d9abba264: T,
+    pub h_111d680337: T,
     ///A hoisted value.
-    pub h_81c712a3b5: T,
+    pub h_2c44f3410a: T,
     ///A hoisted value.
-    pub h_d76a35bbbe: T,
+    pub h_a264dbc575: T,
     ///A hoisted value.
-    pub h_dd362616cf: T,
+    pub h_a65510d0a9: T,
     ///A hoisted value.
-    pub h_0ebf79753d: T,
+    pub h_3f78584f59: T,
     ///A hoisted value.
-    pub h_41afbe5162: T,
+    pub h_da25fb8f38: T,
     ///A hoisted value.
-    pub h_b5355f7c3f: T,
+    pub h_61ef6734e8: T,
     ///A hoisted value.
-    pub h_b9d2636888: T,
+    pub h_ea606eb0f5: T,
     ///A hoisted value.
-    pub h_148fb7e038: T,
+    pub h_90a4bbb0a8: T,
     ///A hoisted value.
-    pub h_4aa449fae3: T,
+    pub h_9b042fc003: T,
     ///A hoisted value.
-    pub h_a2674d7bb7: T,
+    pub h_4abcd6e738: T,
     ///A hoisted value.
-    pub h_f961e44409: T,
+    pub h_df4a876d1d: T,
     ///A hoisted value.
-    pub h_3d257f9962: T,
+    pub h_950f7de222: T,
     ///A hoisted value.
-    pub h_fce362ee43: T,
+    pub h_c5a7d09adf: T,
     ///A hoisted value.
-    pub h_f8fca5303e: T,
+    pub h_dfff1ea21d: T,
     ///A hoisted value.
-    pub h_21f56b60cc: T,
+    pub h_8ac9ac86c2: T,
     ///A hoisted value.
-    pub h_5d98e3c574: T,
+    pub h_8d60c45274: T,
     ///A hoisted value.
-    pub h_03ea7d358e: T,
+    pub h_875f728232: T,
     ///A hoisted value.
-    pub h_363c15812c: T,
+    pub h_d35afc3ec1: T,
     ///A hoisted value.
-    pub h_db2da31b7d: T,
+    pub h_4d4423798c: T,
     ///A hoisted value.
-    pub h_334bfded55: T,
+    pub h_0d670218cb: T,
     ///A hoisted value.
-    pub h_c16caf3753: T,
+    pub h_b44e324d6d: T,
     ///A hoisted value.
-    pub h_2ee944c440: T,
+    pub h_dcd36d1109: T,
     ///A hoisted value.
-    pub h_be15c43f2f: T,
+    pub h_f25c64bd72: T,
     ///A hoisted value.
-    pub h_f10bdd44a1: T,
+    pub h_38c951d764: T,
     ///A hoisted value.
-    pub h_7b78d2810f: T,
+    pub h_5e20150758: T,
     ///A hoisted value.
-    pub h_2cf89e6a2e: T,
+    pub h_6a0083f7ec: T,
     ///A hoisted value.
-    pub h_7606ed454d: T,
+    pub h_c020aa017f: T,
     ///A hoisted value.
-    pub h_cad451349b: T,
+    pub h_c91e10b701: T,
     ///A hoisted value.
-    pub h_b42f787d88: T,
+    pub h_286aa1b9c2: T,
     ///A hoisted value.
-    pub h_a9e4692ef0: T,
+    pub h_d16671e022: T,
     ///A hoisted value.
-    pub h_7703c911ca: T,
+    pub h_2056364f61: T,
     ///A hoisted value.
-    pub h_1a80133e22: T,
+    pub h_4236f91a2d: T,
     ///A hoisted value.
-    pub h_657bc08c55: T,
+    pub h_f9c6cb8dbe: T,
     ///A hoisted value.
-    pub h_7a6ce95e09: T,
+    pub h_1b66922dc2: T,
     ///A hoisted value.
-    pub h_2d3c27d415: T,
+    pub h_70a57d2107: T,
     ///A hoisted value.
-    pub h_1224ced87b: T,
+    pub h_358a8cec5d: T,
     ///A hoisted value.
-    pub h_bcfad70cbf: T,
+    pub h_c55f261c96: T,
     ///A hoisted value.
-    pub h_ccca55d8b4: T,
+    pub h_8e6382ade6: T,
     ///A hoisted value.
-    pub h_f2eaab6127: T,
+    pub h_74c28dd374: T,
     ///A hoisted value.
-    pub h_dc915809da: T,
+    pub h_bf03d9044f: T,
     ///A hoisted value.
-    pub h_2c7bb8a330: T,
+    pub h_c1777b9918: T,
     ///A hoisted value.
-    pub h_8290947db6: T,
+    pub h_365584a53f: T,
     ///A hoisted value.
-    pub h_9da4f07bec: T,
+    pub h_9337a737d9: T,
     ///A hoisted value.
-    pub h_1b443396aa: T,
+    pub h_7a55c85f0a: T,
     ///A hoisted value.
-    pub h_2dc392f374: T,
+    pub h_94a41cb62c: T,
     ///A hoisted value.
-    pub h_6ca2fa631f: T,
+    pub h_ff0c0510bd: T,
     ///A hoisted value.
-    pub h_931b2a4fb9: T,
+    pub h_eaa8358d2d: T,
     ///A hoisted value.
-    pub h_0ab76d3661: T,
+    pub h_ceb624a5a7: T,
     ///A hoisted value.
-    pub h_5205b94e8e: T,
+    pub h_bb10d16e3c: T,
     ///A hoisted value.
-    pub h_ae51853711: T,
+    pub h_5b54c68d49: T,
     ///A hoisted value.
-    pub h_24691820b3: T,
+    pub h_e4f5a8135b: T,
     ///A hoisted value.
-    pub h_0573dfcf9e: T,
+    pub h_7cf66712d4: T,
     ///A hoisted value.
-    pub h_4c75438ff1: T,
+    pub h_b0e40522a0: T,
     ///A hoisted value.
-    pub h_1bf8a9304c: T,
+    pub h_0f138fef5c: T,
     ///A hoisted value.
-    pub h_dc00e8646d: T,
+    pub h_e968ec7613: T,
     ///A hoisted value.
-    pub h_4bde3259d8: T,
+    pub h_3df49cd4bc: T,
     ///A hoisted value.
-    pub h_6bb737a402: T,
+    pub h_3a97841eb5: T,
     ///A hoisted value.
-    pub h_ed5391a1fa: T,
+    pub h_00cfdbca0a: T,
     ///A hoisted value.
-    pub h_98aa9fbb2e: T,
+    pub h_5567cb38bf: T,
     ///A hoisted value.
-    pub h_f88ce395c2: T,
+    pub h_3a20ea93f3: T,
     ///A hoisted value.
-    pub h_391727bd9f: T,
+    pub h_90f4f26f78: T,
     ///A hoisted value.
-    pub h_318351a4db: T,
+    pub h_16cbb37864: T,
     ///A hoisted value.
-    pub h_9dc24e6908: T,
+    pub h_0de3c18e4a: T,
     ///A hoisted value.
-    pub h_1571e9c638: T,
+    pub h_6381f3ff17: T,
     ///A hoisted value.
-    pub h_c46cda911e: T,
+    pub h_195199ad6c: T,
     ///A hoisted value.
-    pub h_67cd81fad6: T,
+    pub h_c059181c27: T,
     ///A hoisted value.
-    pub h_c34178e152: T,
+    pub h_d662de15c1: T,
     ///A hoisted value.
-    pub h_bbbd428fe8: T,
+    pub h_5e841eb6e8: T,
     ///A hoisted value.
-    pub h_dfdaf47809: T,
+    pub h_88d640e44d: T,
     ///A hoisted value.
-    pub h_82c92c21b2: T,
+    pub h_cffa8e360a: T,
     ///A hoisted value.
-    pub h_717f9f8529: T,
+    pub h_00ab65085d: T,
     ///A hoisted value.
-    pub h_4247cc18f7: T,
+    pub h_1dcaf04e8a: T,
     ///A hoisted value.
-    pub h_8da6a5eeff: T,
+    pub h_3e2b7af72a: T,
     ///A hoisted value.
-    pub h_19fffd3499: T,
+    pub h_b5b5327010: T,
     ///A hoisted value.
-    pub h_b41688a6b2: T,
+    pub h_0f2537aa8f: T,
     ///A hoisted value.
-    pub h_e6010111ec: T,
+    pub h_3fb643587c: T,
     ///A hoisted value.
-    pub h_4cdb829f7a: T,
+    pub h_f1ba2fc64d: T,
     ///A hoisted value.
-    pub h_a9e9843d70: T,
+    pub h_33be04f1ad: T,
     ///A hoisted value.
-    pub h_9c41b82d33: T,
+    pub h_1ef79d25bb: T,
     ///A hoisted value.
-    pub h_b4aa2fa2c0: T,
+    pub h_71d2607619: T,
     ///A hoisted value.
-    pub h_e82373db64: T,
+    pub h_8aaa0715f7: T,
     ///A hoisted value.
-    pub h_af67e3a166: T,
+    pub h_a884ce1749: T,
     ///A hoisted value.
-    pub h_fb954e30e8: T,
+    pub h_69112ee503: T,
     ///A hoisted value.
-    pub h_4a3e10c607: T,
+    pub h_641c2e3ca5: T,
     ///A hoisted value.
-    pub h_ef36d68d99: T,
+    pub h_cf58236107: T,
     ///A hoisted value.
-    pub h_141de12e3c: T,
+    pub h_9f0622c17f: T,
     ///A hoisted value.
-    pub h_6e9c365eb9: T,
+    pub h_bbc0a9f0f5: T,
     ///A hoisted value.
-    pub h_82f57cd2c2: T,
+    pub h_cd80a32968: T,
     ///A hoisted value.
-    pub h_c596d67f42: T,
+    pub h_1f36ffd0aa: T,
     ///A hoisted value.
-    pub h_159d6605a5: T,
+    pub h_5f7e5059a3: T,
     ///A hoisted value.
-    pub h_cee7aaca07: T,
+    pub h_4e10fb51bf: T,
     ///A hoisted value.
-    pub h_fd2d976e37: T,
+    pub h_3b1c0a08a7: T,
     ///A hoisted value.
-    pub h_295e610b57: T,
+    pub h_3b222c73a5: T,
     ///A hoisted value.
-    pub h_85d1ada5a8: T,
-    ///A hoisted value.
-    pub h_d50278d8fd: T,
-    ///A hoisted value.
-    pub h_da62b87d84: T,
-    ///A hoisted value.
-    pub h_27cc28103b: T,
-    ///A hoisted value.
-    pub h_9ee52bcc2d: T,
-    ///A hoisted value.
-    pub h_08b3307ffd: T,
-    ///A hoisted value.
-    pub h_782251977c: T,
-    ///A hoisted value.
-    pub h_6eb0ad8600: T,
-    ///A hoisted value.
-    pub h_c1b766297b: T,
-    ///A hoisted value.
-    pub h_5ce39d7722: T,
-    ///A hoisted value.
-    pub h_b3b0518f65: T,
-    ///A hoisted value.
-    pub h_37c18ae3cc: T,
-    ///A hoisted value.
-    pub h_38c07bf312: T,
-    ///A hoisted value.
-    pub h_2af8e8f8fb: T,
-    ///A hoisted value.
-    pub h_2c6406cff1: T,
-    ///A hoisted value.
-    pub h_e2ab25c8e2: T,
-    ///A hoisted value.
-    pub h_3e552e1976: T,
-    ///A hoisted value.
-    pub h_38a9d8c2cd: T,
-    ///A hoisted value.
-    pub h_6334ec5f45: T,
-    ///A hoisted value.
-    pub h_a093136e58: T,
-    ///A hoisted value.
-    pub h_b11e96d7a1: T,
-    ///A hoisted value.
-    pub h_98a1e5f383: T,
-    ///A hoisted value.
-    pub h_c2996cb847: T,
-    ///A hoisted value.
-    pub h_6d424b86f9: T,
-    ///A hoisted value.
-    pub h_8536f7ca73: T,
-    ///A hoisted value.
-    pub h_06b3f7b416: T,
-    ///A hoisted value.
-    pub h_478bed4f8d: T,
-    ///A hoisted value.
-    pub h_7476636671: T,
-    ///A hoisted value.
-    pub h_cca9f0561d: T,
-    ///A hoisted value.
-    pub h_83f44ee382: T,
-    ///A hoisted value.
-    pub h_615b8952b0: T,
-    ///A hoisted value.
-    pub h_9675830055: T,
-    ///A hoisted value.
-    pub h_fca0506182: T,
-    ///A hoisted value.
-    pub h_02be3dc001: T,
-    ///A hoisted value.
-    pub h_ad45f71998: T,
-    ///A hoisted value.
-    pub h_475b0c0bd9: T,
-    ///A hoisted value.
-    pub h_5e0f0c4488: T,
-    ///A hoisted value.
-    pub h_35c4b8eb7c: T,
-    ///A hoisted value.
-    pub h_de68d2e83d: T,
-    ///A hoisted value.
-    pub h_e2db3105ec: T,
-    ///A hoisted value.
-    pub h_a936527757: T,
-    ///A hoisted value.
-    pub h_1c97c4bdc3: T,
-    ///A hoisted value.
-    pub h_e259ddd418: T,
-    ///A hoisted value.
-    pub h_61d1d25122: T,
-    ///A hoisted value.
-    pub h_64f3b49ddc: T,
-    ///A hoisted value.
-    pub h_ba8b4caee1: T,
-    ///A hoisted value.
-    pub h_c0975ad6d2: T,
-    ///A hoisted value.
-    pub h_5da65a1349: T,
-    ///A hoisted value.
-    pub h_5c31d32cfd: T,
-    ///A hoisted value.
-    pub h_923f3ed046: T,
-    ///A hoisted value.
-    pub h_ac2850e025: T,
-    ///A hoisted value.
-    pub h_d06c6b2715: T,
-    ///A hoisted value.
-    pub h_0e977156d0: T,
-    ///A hoisted value.
-    pub h_c282d61404: T,
-    ///A hoisted value.
-    pub h_c4aaa45ec2: T,
-    ///A hoisted value.
-    pub h_fa0ff014ea: T,
-    ///A hoisted value.
-    pub h_3c4339cbd9: T,
+    pub h_3c14a524f0: T,
     ///A hoisted value.
     pub h_6fa570b832: T,
     ///A hoisted value.
@@ -3497,439 +3297,519 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3c812cfbfe: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
+    pub h_6f2aaeacf9: T,
     ///A hoisted value.
-    pub h_77c7027acc: T,
+    pub h_a57f8c1c3b: T,
     ///A hoisted value.
-    pub h_3d9ded0c16: T,
+    pub h_7efd4908ba: T,
     ///A hoisted value.
-    pub h_55f4db825f: T,
+    pub h_d07fbae9a3: T,
     ///A hoisted value.
-    pub h_f6c0ee8227: T,
+    pub h_0b1448c03d: T,
     ///A hoisted value.
-    pub h_6ed93613c2: T,
+    pub h_06980e2299: T,
     ///A hoisted value.
-    pub h_3f3891ffee: T,
+    pub h_9c8adf07b7: T,
     ///A hoisted value.
-    pub h_036a7d511a: T,
+    pub h_3ec666b414: T,
     ///A hoisted value.
-    pub h_c61ebbdf30: T,
+    pub h_ad2d0665b9: T,
     ///A hoisted value.
-    pub h_42656245e2: T,
+    pub h_6a396e3e2f: T,
     ///A hoisted value.
-    pub h_5ddcd9e367: T,
+    pub h_c93adcf572: T,
     ///A hoisted value.
-    pub h_169c602649: T,
+    pub h_b9091870a9: T,
     ///A hoisted value.
-    pub h_f2ed358171: T,
+    pub h_c66217a287: T,
     ///A hoisted value.
-    pub h_77760385a8: T,
+    pub h_f30b6f1e42: T,
     ///A hoisted value.
-    pub h_2da762430b: T,
+    pub h_a025b781f6: T,
     ///A hoisted value.
-    pub h_6174c63a74: T,
+    pub h_c42bf3c7ab: T,
     ///A hoisted value.
-    pub h_60ebd138d1: T,
+    pub h_8ec6675b1f: T,
     ///A hoisted value.
-    pub h_53fea60acc: T,
+    pub h_00199a70ad: T,
     ///A hoisted value.
-    pub h_bdb2eabf67: T,
+    pub h_b440bf432a: T,
     ///A hoisted value.
-    pub h_be6b89cff3: T,
+    pub h_b921dcb029: T,
     ///A hoisted value.
-    pub h_db5cce59dd: T,
+    pub h_2397f3731e: T,
     ///A hoisted value.
-    pub h_f26337cbae: T,
+    pub h_45ca78d794: T,
     ///A hoisted value.
-    pub h_e54fe2d03e: T,
+    pub h_ad43427175: T,
     ///A hoisted value.
-    pub h_3f761dbdb9: T,
+    pub h_bda5b463e8: T,
     ///A hoisted value.
-    pub h_29f88c6087: T,
+    pub h_02c0f838a2: T,
     ///A hoisted value.
-    pub h_9cb1cd313d: T,
+    pub h_4938cc208e: T,
     ///A hoisted value.
-    pub h_da504504ee: T,
+    pub h_e99d697d9c: T,
     ///A hoisted value.
-    pub h_0c9f1a5ff2: T,
+    pub h_2511bbd0d9: T,
     ///A hoisted value.
-    pub h_c77612df81: T,
+    pub h_300485048c: T,
     ///A hoisted value.
-    pub h_0a14ea8224: T,
+    pub h_6b9f53ade3: T,
     ///A hoisted value.
-    pub h_becffbf8d8: T,
+    pub h_80dd95deda: T,
     ///A hoisted value.
-    pub h_401e2ce5a0: T,
+    pub h_73997bac0c: T,
     ///A hoisted value.
-    pub h_012a22fbef: T,
+    pub h_6fcc36e008: T,
     ///A hoisted value.
-    pub h_2f0025ba14: T,
+    pub h_16c2a7446b: T,
     ///A hoisted value.
-    pub h_249657ca96: T,
+    pub h_1d9892d3ce: T,
     ///A hoisted value.
-    pub h_925eb86f92: T,
+    pub h_8ff0fb8c40: T,
     ///A hoisted value.
-    pub h_e770de3429: T,
+    pub h_567a086aa4: T,
     ///A hoisted value.
-    pub h_14d07be3be: T,
+    pub h_925a4f36c0: T,
     ///A hoisted value.
-    pub h_442c60ff85: T,
+    pub h_fdbaba37ce: T,
     ///A hoisted value.
-    pub h_34ad0597c7: T,
+    pub h_eb74943c5d: T,
     ///A hoisted value.
-    pub h_39b7587e9c: T,
+    pub h_d7609c2028: T,
     ///A hoisted value.
-    pub h_c265c870c3: T,
+    pub h_050b2fd597: T,
     ///A hoisted value.
-    pub h_6f56a1e1e7: T,
+    pub h_6d22140401: T,
     ///A hoisted value.
-    pub h_8b9937833e: T,
+    pub h_5ec015fa51: T,
     ///A hoisted value.
-    pub h_d5f5c1d39d: T,
+    pub h_6650352487: T,
     ///A hoisted value.
-    pub h_0aa8627626: T,
+    pub h_1605f1816a: T,
     ///A hoisted value.
-    pub h_4a186ac4db: T,
+    pub h_22680deaf8: T,
     ///A hoisted value.
-    pub h_ba45c12f1a: T,
+    pub h_dedd0ba9e5: T,
     ///A hoisted value.
-    pub h_730945451e: T,
+    pub h_44f8d9e2ca: T,
     ///A hoisted value.
-    pub h_300516a6db: T,
+    pub h_a0931dfe1b: T,
     ///A hoisted value.
-    pub h_2a2be8bbc3: T,
+    pub h_b461abe625: T,
     ///A hoisted value.
-    pub h_bead23f8fe: T,
+    pub h_df072085aa: T,
     ///A hoisted value.
-    pub h_8a27fd0b55: T,
+    pub h_cc050ab272: T,
     ///A hoisted value.
-    pub h_31a65181bb: T,
+    pub h_8363e19dcc: T,
     ///A hoisted value.
-    pub h_4cb6b07313: T,
+    pub h_9428d32b3d: T,
     ///A hoisted value.
-    pub h_4037dc32be: T,
+    pub h_362fe2cc32: T,
     ///A hoisted value.
-    pub h_612ba13bbd: T,
+    pub h_f2947812be: T,
     ///A hoisted value.
-    pub h_16f4b62a5e: T,
+    pub h_b738a3fa7c: T,
     ///A hoisted value.
-    pub h_1ff7b6a927: T,
+    pub h_9d68df9d4c: T,
     ///A hoisted value.
-    pub h_2eac4aecfb: T,
+    pub h_3e61a0bc96: T,
     ///A hoisted value.
-    pub h_40930423d1: T,
+    pub h_33e38770c8: T,
     ///A hoisted value.
-    pub h_ca23fb440e: T,
+    pub h_31cb4eb31e: T,
     ///A hoisted value.
-    pub h_5cf2a69c01: T,
+    pub h_e65aeff857: T,
     ///A hoisted value.
-    pub h_5a19266da7: T,
+    pub h_d1d6d25c09: T,
     ///A hoisted value.
-    pub h_272ed77337: T,
+    pub h_8ccde709a4: T,
     ///A hoisted value.
-    pub h_e0a9a5ebc2: T,
+    pub h_338d42b93a: T,
     ///A hoisted value.
-    pub h_a3a7df9a6c: T,
+    pub h_21bb091bb5: T,
     ///A hoisted value.
-    pub h_1ad9f026ed: T,
+    pub h_a38cbc15e6: T,
     ///A hoisted value.
-    pub h_093057ea2e: T,
+    pub h_ab2430befd: T,
     ///A hoisted value.
-    pub h_6f614fc2b0: T,
+    pub h_7f260f18cb: T,
     ///A hoisted value.
-    pub h_3b41e696c7: T,
+    pub h_47145c4e60: T,
     ///A hoisted value.
-    pub h_cbfd34cf2c: T,
+    pub h_26e422ca15: T,
     ///A hoisted value.
-    pub h_26fa6cf269: T,
+    pub h_976d310d86: T,
     ///A hoisted value.
-    pub h_b63cd75d69: T,
+    pub h_9da87999bd: T,
     ///A hoisted value.
-    pub h_2dd0b1744a: T,
+    pub h_2c9bc46f9a: T,
     ///A hoisted value.
-    pub h_2e9520dc90: T,
+    pub h_091e91ef5f: T,
     ///A hoisted value.
-    pub h_f14d3853ae: T,
+    pub h_a6d8d9a538: T,
     ///A hoisted value.
-    pub h_c010ccfc77: T,
+    pub h_3e244ed886: T,
     ///A hoisted value.
-    pub h_6b07f92f44: T,
+    pub h_d483676e10: T,
     ///A hoisted value.
-    pub h_8148331958: T,
+    pub h_225aa469b9: T,
     ///A hoisted value.
-    pub h_408da5c8b5: T,
+    pub h_ff929aa6cf: T,
     ///A hoisted value.
-    pub h_2d3fd089a0: T,
+    pub h_617123b034: T,
     ///A hoisted value.
-    pub h_639b610f43: T,
+    pub h_d02df94c5f: T,
     ///A hoisted value.
-    pub h_b91ec7a293: T,
+    pub h_c6e1106ab4: T,
     ///A hoisted value.
-    pub h_23f98a6558: T,
+    pub h_59728931b3: T,
     ///A hoisted value.
-    pub h_576054b52f: T,
+    pub h_a437d3fd28: T,
     ///A hoisted value.
-    pub h_d679748a06: T,
+    pub h_5e4d7ec07f: T,
     ///A hoisted value.
-    pub h_ccdab4f678: T,
+    pub h_388cd2a5be: T,
     ///A hoisted value.
-    pub h_60a90d0338: T,
+    pub h_4e3a072fea: T,
     ///A hoisted value.
-    pub h_00b50a5bf0: T,
+    pub h_926cb4ff0c: T,
     ///A hoisted value.
-    pub h_2fdea6c868: T,
+    pub h_e85e7fb8ba: T,
     ///A hoisted value.
-    pub h_fb2b20202b: T,
+    pub h_479fdd76ae: T,
     ///A hoisted value.
-    pub h_24babbbec2: T,
+    pub h_da02a68ccb: T,
     ///A hoisted value.
-    pub h_448b86c42a: T,
+    pub h_d5c02bcf77: T,
     ///A hoisted value.
-    pub h_4eb183cfe0: T,
+    pub h_371ecc7663: T,
     ///A hoisted value.
-    pub h_46fbe5bf29: T,
+    pub h_ecdd1f1e22: T,
     ///A hoisted value.
-    pub h_586a3f5e5c: T,
+    pub h_ab400a8b32: T,
     ///A hoisted value.
-    pub h_41feace4d7: T,
+    pub h_c7cc90c71e: T,
     ///A hoisted value.
-    pub h_a42b851733: T,
+    pub h_a7021f96ee: T,
     ///A hoisted value.
-    pub h_3ee6451ea6: T,
+    pub h_f604542c7d: T,
     ///A hoisted value.
-    pub h_f3d0a4d839: T,
+    pub h_dda01ea032: T,
     ///A hoisted value.
-    pub h_4275b27119: T,
+    pub h_fa947784fc: T,
     ///A hoisted value.
-    pub h_593df9f143: T,
+    pub h_fd0d780683: T,
     ///A hoisted value.
-    pub h_bb4febdd1e: T,
+    pub h_c3b3609f8b: T,
     ///A hoisted value.
-    pub h_f12133b3e5: T,
+    pub h_98e8cfb59e: T,
     ///A hoisted value.
-    pub h_875fc2188d: T,
+    pub h_059e967ec0: T,
     ///A hoisted value.
-    pub h_314699855c: T,
+    pub h_935e64e0f3: T,
     ///A hoisted value.
-    pub h_7afd4bcec3: T,
+    pub h_9edfe975ac: T,
     ///A hoisted value.
-    pub h_7e6b88573a: T,
+    pub h_ffcd9ba769: T,
     ///A hoisted value.
-    pub h_4316f789a8: T,
+    pub h_7b6bf59c48: T,
     ///A hoisted value.
-    pub h_6116794c7e: T,
+    pub h_f2e24a1a6f: T,
+    ///A hoisted value.
+    pub h_fb23cddb8d: T,
+    ///A hoisted value.
+    pub h_6d7cec2a1b: T,
+    ///A hoisted value.
+    pub h_cd0cf9bef5: T,
+    ///A hoisted value.
+    pub h_ec76a6ec3a: T,
+    ///A hoisted value.
+    pub h_3962c80e68: T,
+    ///A hoisted value.
+    pub h_d1ff40ec78: T,
+    ///A hoisted value.
+    pub h_23d27b5d69: T,
+    ///A hoisted value.
+    pub h_868a67538a: T,
+    ///A hoisted value.
+    pub h_3e7802c29b: T,
+    ///A hoisted value.
+    pub h_5659d9a2dd: T,
+    ///A hoisted value.
+    pub h_73bf345afa: T,
+    ///A hoisted value.
+    pub h_466d0f3421: T,
+    ///A hoisted value.
+    pub h_cfde7fa1f5: T,
+    ///A hoisted value.
+    pub h_e4818cb894: T,
+    ///A hoisted value.
+    pub h_cff6f9bfff: T,
+    ///A hoisted value.
+    pub h_e8fe360515: T,
+    ///A hoisted value.
+    pub h_b113f7b6f2: T,
+    ///A hoisted value.
+    pub h_40c49359d7: T,
+    ///A hoisted value.
+    pub h_200deb8a93: T,
+    ///A hoisted value.
+    pub h_854f4e15a2: T,
+    ///A hoisted value.
+    pub h_bca5db9d86: T,
+    ///A hoisted value.
+    pub h_1a037d914d: T,
+    ///A hoisted value.
+    pub h_bd33fc67f6: T,
+    ///A hoisted value.
+    pub h_4b35d9ba43: T,
+    ///A hoisted value.
+    pub h_ebb4c27df5: T,
+    ///A hoisted value.
+    pub h_e7a57dc625: T,
+    ///A hoisted value.
+    pub h_d11c1ff036: T,
+    ///A hoisted value.
+    pub h_22325f699c: T,
+    ///A hoisted value.
+    pub h_c346b015ed: T,
+    ///A hoisted value.
+    pub h_3892f5d631: T,
+    ///A hoisted value.
+    pub h_8477c6fd2f: T,
+    ///A hoisted value.
+    pub h_64d8e7f777: T,
+    ///A hoisted value.
+    pub h_ec0b53409c: T,
+    ///A hoisted value.
+    pub h_a337ac8d9f: T,
+    ///A hoisted value.
+    pub h_77fc7e57a4: T,
+    ///A hoisted value.
+    pub h_bc17e8da07: T,
+    ///A hoisted value.
+    pub h_1b883ec1a4: T,
+    ///A hoisted value.
+    pub h_6cfd1e9904: T,
+    ///A hoisted value.
+    pub h_a140525ac3: T,
+    ///A hoisted value.
+    pub h_bb9ded030b: T,
+    ///A hoisted value.
+    pub h_bb1f62cb38: T,
+    ///A hoisted value.
+    pub h_dc9eb7d3b4: T,
+    ///A hoisted value.
+    pub h_f58daacb78: T,
+    ///A hoisted value.
+    pub h_c1531ad601: T,
+    ///A hoisted value.
+    pub h_f6fcf7fee9: T,
+    ///A hoisted value.
+    pub h_035bf927e2: T,
+    ///A hoisted value.
+    pub h_1cd6b99f9f: T,
+    ///A hoisted value.
+    pub h_67696abb1e: T,
+    ///A hoisted value.
+    pub h_dbe845e58a: T,
+    ///A hoisted value.
+    pub h_279c888943: T,
+    ///A hoisted value.
+    pub h_82b8328bd0: T,
+    ///A hoisted value.
+    pub h_70391d692e: T,
+    ///A hoisted value.
+    pub h_0c6b046167: T,
+    ///A hoisted value.
+    pub h_0af1c3342a: T,
+    ///A hoisted value.
+    pub h_f9216047e1: T,
+    ///A hoisted value.
+    pub h_ba59310798: T,
+    ///A hoisted value.
+    pub h_647ff02d98: T,
+    ///A hoisted value.
+    pub h_0d929ef3e1: T,
+    ///A hoisted value.
+    pub h_7590d78ca0: T,
+    ///A hoisted value.
+    pub h_65fc47864f: T,
+    ///A hoisted value.
+    pub h_b5fac70f6f: T,
+    ///A hoisted value.
+    pub h_eefa2f6399: T,
+    ///A hoisted value.
+    pub h_d765305e22: T,
+    ///A hoisted value.
+    pub h_7733f78308: T,
+    ///A hoisted value.
+    pub h_8a58d1f61e: T,
+    ///A hoisted value.
+    pub h_37c83e0b1b: T,
+    ///A hoisted value.
+    pub h_fd18cd8cb2: T,
+    ///A hoisted value.
+    pub h_ac1a5d35a2: T,
+    ///A hoisted value.
+    pub h_3fd3a9b8f3: T,
+    ///A hoisted value.
+    pub h_2d71acbc7f: T,
+    ///A hoisted value.
+    pub h_f342ce9bdf: T,
+    ///A hoisted value.
+    pub h_cb55cbf935: T,
+    ///A hoisted value.
+    pub h_15e20e3aee: T,
+    ///A hoisted value.
+    pub h_87a1db2c01: T,
+    ///A hoisted value.
+    pub h_694de9fac3: T,
+    ///A hoisted value.
+    pub h_61caa03a10: T,
+    ///A hoisted value.
+    pub h_ac018daf6e: T,
+    ///A hoisted value.
+    pub h_5cba8d13e9: T,
+    ///A hoisted value.
+    pub h_b0e88b590f: T,
+    ///A hoisted value.
+    pub h_2765c80d33: T,
+    ///A hoisted value.
+    pub h_40f3c0eb1b: T,
+    ///A hoisted value.
+    pub h_4103a0b276: T,
     ///A hoisted value.
     pub h_43bde59b47: T,
     ///A hoisted value.
-    pub h_9fe6c0b139: T,
+    pub h_5b33462a05: T,
     ///A hoisted value.
-    pub h_02d44334f9: T,
+    pub h_0e4a7d1330: T,
     ///A hoisted value.
-    pub h_d57fa0bb19: T,
+    pub h_b4a3bca409: T,
     ///A hoisted value.
-    pub h_ff6960dbbc: T,
+    pub h_4173a89ac9: T,
     ///A hoisted value.
-    pub h_19fba75b57: T,
+    pub h_039319f934: T,
     ///A hoisted value.
-    pub h_dc7ccc3472: T,
+    pub h_1e406ecf96: T,
     ///A hoisted value.
-    pub h_e22d093b9b: T,
+    pub h_e6c60158d4: T,
     ///A hoisted value.
-    pub h_ed49e2bdab: T,
+    pub h_f7c1acb622: T,
     ///A hoisted value.
-    pub h_117face585: T,
+    pub h_681d6433a8: T,
     ///A hoisted value.
-    pub h_a152b0bb21: T,
+    pub h_18d002d3bc: T,
     ///A hoisted value.
-    pub h_cb4d70fab9: T,
+    pub h_a9dc761e24: T,
     ///A hoisted value.
-    pub h_817578228b: T,
+    pub h_0bb5403f04: T,
     ///A hoisted value.
-    pub h_138a2b9cc8: T,
+    pub h_870d1fb588: T,
     ///A hoisted value.
-    pub h_2c02977583: T,
+    pub h_a8003dc168: T,
     ///A hoisted value.
-    pub h_1287be8bcd: T,
+    pub h_445c3b8c1b: T,
     ///A hoisted value.
-    pub h_d055495c27: T,
-    ///A hoisted value.
-    pub h_53fea1409e: T,
-    ///A hoisted value.
-    pub h_0c7b7baa7c: T,
-    ///A hoisted value.
-    pub h_7d25a55a55: T,
-    ///A hoisted value.
-    pub h_20f4423fa7: T,
-    ///A hoisted value.
-    pub h_3cbf7ae9e9: T,
-    ///A hoisted value.
-    pub h_1d7d1382df: T,
-    ///A hoisted value.
-    pub h_b4c9c3c111: T,
-    ///A hoisted value.
-    pub h_aa11507da3: T,
-    ///A hoisted value.
-    pub h_623f5f139a: T,
-    ///A hoisted value.
-    pub h_d6ff72482e: T,
-    ///A hoisted value.
-    pub h_9c122a8f3b: T,
-    ///A hoisted value.
-    pub h_c9eb17338d: T,
-    ///A hoisted value.
-    pub h_7a7d5ef954: T,
-    ///A hoisted value.
-    pub h_fe18b2e600: T,
-    ///A hoisted value.
-    pub h_f37a587bf8: T,
-    ///A hoisted value.
-    pub h_b9c2863c23: T,
-    ///A hoisted value.
-    pub h_239ee45b7f: T,
-    ///A hoisted value.
-    pub h_5f7e044b26: T,
-    ///A hoisted value.
-    pub h_facffcbdc1: T,
-    ///A hoisted value.
-    pub h_6b5a15d446: T,
-    ///A hoisted value.
-    pub h_17cb88e088: T,
-    ///A hoisted value.
-    pub h_17ee925602: T,
-    ///A hoisted value.
-    pub h_507740aaed: T,
-    ///A hoisted value.
-    pub h_b4f2ce484e: T,
-    ///A hoisted value.
-    pub h_ca69de60c3: T,
-    ///A hoisted value.
-    pub h_f768b2075f: T,
-    ///A hoisted value.
-    pub h_fdded61205: T,
-    ///A hoisted value.
-    pub h_911d8fa9ec: T,
-    ///A hoisted value.
-    pub h_f57e6de985: T,
-    ///A hoisted value.
-    pub h_ec536e3b64: T,
-    ///A hoisted value.
-    pub h_bcef89924a: T,
-    ///A hoisted value.
-    pub h_febcf6090a: T,
-    ///A hoisted value.
-    pub h_82951545df: T,
-    ///A hoisted value.
-    pub h_45b63091df: T,
+    pub h_46816837f9: T,
     ///A hoisted value.
     pub h_47af4780a6: T,
-    ///A hoisted value.
-    pub h_994614f054: T,
-    ///A hoisted value.
-    pub h_49cc5256cf: T,
-    ///A hoisted value.
-    pub h_73762a47e0: T,
-    ///A hoisted value.
-    pub h_a088cd425c: T,
-    ///A hoisted value.
-    pub h_84f0b1c0c4: T,
-    ///A hoisted value.
-    pub h_16b45b9e00: T,
-    ///A hoisted value.
-    pub h_32cbfd7b42: T,
-    ///A hoisted value.
-    pub h_bf3178b54f: T,
-    ///A hoisted value.
-    pub h_164495f9fc: T,
-    ///A hoisted value.
-    pub h_65cb7874ec: T,
-    ///A hoisted value.
-    pub h_2753fff5d6: T,
-    ///A hoisted value.
-    pub h_cc0f381691: T,
-    ///A hoisted value.
-    pub h_534f24b58d: T,
-    ///A hoisted value.
-    pub h_c391081a34: T,
-    ///A hoisted value.
-    pub h_de84eeb2aa: T,
-    ///A hoisted value.
-    pub h_5f25c34947: T,
-    ///A hoisted value.
-    pub h_4922aa404e: T,
     ///A hoisted value.
     pub h_4927dce37d: T,
     ///A hoisted value.
     pub h_4a8fc04e40: T,
     ///A hoisted value.
-    pub h_90bd4ca55e: T,
-    ///A hoisted value.
-    pub h_18c4cc638a: T,
-    ///A hoisted value.
-    pub h_b2670c8c70: T,
-    ///A hoisted value.
-    pub h_4addc5adbf: T,
-    ///A hoisted value.
     pub h_e1ac83d9e3: T,
     ///A hoisted value.
     pub h_4bb28edd1c: T,
     ///A hoisted value.
-    pub h_4c1b2ead2f: T,
+    pub h_a1e7c26502: T,
+    ///A hoisted value.
+    pub h_aef4c53159: T,
+    ///A hoisted value.
+    pub h_cf9271afdb: T,
+    ///A hoisted value.
+    pub h_4ce72957c3: T,
     ///A hoisted value.
     pub h_4d007922bb: T,
     ///A hoisted value.
+    pub h_4d93eeefdb: T,
+    ///A hoisted value.
     pub h_4f6e71a2e4: T,
-    ///A hoisted value.
-    pub h_6f2b94da52: T,
-    ///A hoisted value.
-    pub h_60c56bd5f3: T,
-    ///A hoisted value.
-    pub h_ded3ee2e7c: T,
-    ///A hoisted value.
-    pub h_c5c6e0a1e1: T,
-    ///A hoisted value.
-    pub h_d222dd18b3: T,
-    ///A hoisted value.
-    pub h_e20461d0ff: T,
-    ///A hoisted value.
-    pub h_4fb2cb1a75: T,
     ///A hoisted value.
     pub h_5043f15532: T,
     ///A hoisted value.
-    pub h_916001e609: T,
+    pub h_9f734afbf2: T,
     ///A hoisted value.
-    pub h_e01b7abde2: T,
+    pub h_752ba27e4c: T,
     ///A hoisted value.
-    pub h_4195ca315e: T,
+    pub h_c9b7d223e0: T,
     ///A hoisted value.
-    pub h_28ca957b41: T,
+    pub h_92f8c9eac8: T,
     ///A hoisted value.
-    pub h_f7cd0132ea: T,
-    ///A hoisted value.
-    pub h_3793992c24: T,
-    ///A hoisted value.
-    pub h_00fdf22409: T,
-    ///A hoisted value.
-    pub h_26b9298e88: T,
-    ///A hoisted value.
-    pub h_0b29802e05: T,
+    pub h_b8869dbeed: T,
     ///A hoisted value.
     pub h_84e4b99a5c: T,
     ///A hoisted value.
-    pub h_158361267e: T,
+    pub h_80e6a29e19: T,
     ///A hoisted value.
-    pub h_4003a97b02: T,
+    pub h_5b63aa2483: T,
     ///A hoisted value.
-    pub h_4cfc5b83bd: T,
+    pub h_93259a639d: T,
     ///A hoisted value.
-    pub h_58299b57c2: T,
+    pub h_964ca0eca5: T,
     ///A hoisted value.
-    pub h_ebcb7a4bde: T,
+    pub h_c69005e0e0: T,
     ///A hoisted value.
-    pub h_4418729991: T,
+    pub h_abaffffbe7: T,
     ///A hoisted value.
-    pub h_51c28faa06: T,
+    pub h_e209215b4a: T,
     ///A hoisted value.
-    pub h_5263f1ad32: T,
+    pub h_c4e5371f3e: T,
+    ///A hoisted value.
+    pub h_0ba0141ff5: T,
+    ///A hoisted value.
+    pub h_3458cc8533: T,
+    ///A hoisted value.
+    pub h_357bb8c71d: T,
+    ///A hoisted value.
+    pub h_c3d426b16e: T,
+    ///A hoisted value.
+    pub h_92664d02c0: T,
+    ///A hoisted value.
+    pub h_603d5b8fea: T,
+    ///A hoisted value.
+    pub h_9d415a6fcd: T,
+    ///A hoisted value.
+    pub h_ffbe18ef24: T,
+    ///A hoisted value.
+    pub h_ed3a8b76d9: T,
+    ///A hoisted value.
+    pub h_e74190da7a: T,
+    ///A hoisted value.
+    pub h_cc46eb73cb: T,
+    ///A hoisted value.
+    pub h_51420eb89c: T,
+    ///A hoisted value.
+    pub h_7bef767816: T,
+    ///A hoisted value.
+    pub h_165638748c: T,
+    ///A hoisted value.
+    pub h_be81556080: T,
+    ///A hoisted value.
+    pub h_d659779669: T,
+    ///A hoisted value.
+    pub h_e68879add5: T,
+    ///A hoisted value.
+    pub h_4ab5d37c27: T,
+    ///A hoisted value.
+    pub h_5262cf7845: T,
+    ///A hoisted value.
+    pub h_52ad6e6025: T,
     ///A hoisted value.
     pub h_8d398473df: T,
     ///A hoisted value.
@@ -3941,59 +3821,61 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_52afba019c: T,
     ///A hoisted value.
-    pub h_15baeaf1c7: T,
+    pub h_d5b13e5156: T,
     ///A hoisted value.
-    pub h_50f153c6d9: T,
+    pub h_67bb965385: T,
     ///A hoisted value.
-    pub h_77872a87cf: T,
+    pub h_54007c3699: T,
     ///A hoisted value.
-    pub h_5014c7988d: T,
+    pub h_38a2446d3d: T,
     ///A hoisted value.
-    pub h_50ba814ac9: T,
+    pub h_74289c7a58: T,
     ///A hoisted value.
-    pub h_cc5ed2785a: T,
+    pub h_1fd6a6b8c8: T,
     ///A hoisted value.
-    pub h_544a623762: T,
+    pub h_2d4eda8831: T,
     ///A hoisted value.
-    pub h_54fbbf1ed1: T,
+    pub h_b717d8c222: T,
     ///A hoisted value.
-    pub h_e019385a86: T,
+    pub h_882e7c9410: T,
     ///A hoisted value.
-    pub h_623ee67930: T,
+    pub h_96ee64dade: T,
     ///A hoisted value.
-    pub h_8a76dd397f: T,
+    pub h_e090794045: T,
     ///A hoisted value.
-    pub h_effe008421: T,
+    pub h_e8879c92c8: T,
     ///A hoisted value.
-    pub h_554ba65f76: T,
+    pub h_541e8f0204: T,
+    ///A hoisted value.
+    pub h_c908b06eed: T,
+    ///A hoisted value.
+    pub h_6e43ae3617: T,
+    ///A hoisted value.
+    pub h_78cab6cd79: T,
+    ///A hoisted value.
+    pub h_427f15b8fe: T,
+    ///A hoisted value.
+    pub h_a7483f7977: T,
+    ///A hoisted value.
+    pub h_fdcf457ad5: T,
+    ///A hoisted value.
+    pub h_5d84d9d6e8: T,
+    ///A hoisted value.
+    pub h_670833a03a: T,
+    ///A hoisted value.
+    pub h_a11c65f7a0: T,
+    ///A hoisted value.
+    pub h_54b06178e8: T,
     ///A hoisted value.
     pub h_ec51114d9e: T,
     ///A hoisted value.
     pub h_558837554a: T,
     ///A hoisted value.
-    pub h_1563ebefe0: T,
+    pub h_e147f6a3af: T,
     ///A hoisted value.
-    pub h_3a1abc4cf8: T,
+    pub h_3db302f7c1: T,
     ///A hoisted value.
-    pub h_a047c962df: T,
-    ///A hoisted value.
-    pub h_a2f3d2717e: T,
-    ///A hoisted value.
-    pub h_be34801b8f: T,
-    ///A hoisted value.
-    pub h_af2d152159: T,
-    ///A hoisted value.
-    pub h_dcd1fde759: T,
-    ///A hoisted value.
-    pub h_81c4a76563: T,
-    ///A hoisted value.
-    pub h_df009c9eb0: T,
-    ///A hoisted value.
-    pub h_af7e901310: T,
-    ///A hoisted value.
-    pub h_682a1431e4: T,
-    ///A hoisted value.
-    pub h_55d6196af7: T,
+    pub h_55f64abc29: T,
     ///A hoisted value.
     pub h_037c068a93: T,
     ///A hoisted value.
@@ -4003,57 +3885,167 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_5679eb9698: T,
     ///A hoisted value.
+    pub h_0532e2dde7: T,
+    ///A hoisted value.
+    pub h_f4f2ec39a1: T,
+    ///A hoisted value.
+    pub h_6f46d8dbc2: T,
+    ///A hoisted value.
+    pub h_39447e0ffc: T,
+    ///A hoisted value.
+    pub h_68ac933125: T,
+    ///A hoisted value.
+    pub h_0736d80c24: T,
+    ///A hoisted value.
+    pub h_11254422bd: T,
+    ///A hoisted value.
+    pub h_2b625122d8: T,
+    ///A hoisted value.
+    pub h_4bf989cba3: T,
+    ///A hoisted value.
+    pub h_50d90ae085: T,
+    ///A hoisted value.
+    pub h_bae0586919: T,
+    ///A hoisted value.
+    pub h_81a5323aed: T,
+    ///A hoisted value.
+    pub h_7b9c875b25: T,
+    ///A hoisted value.
+    pub h_2c372e7fd9: T,
+    ///A hoisted value.
+    pub h_310260c66b: T,
+    ///A hoisted value.
+    pub h_4e2545c0ed: T,
+    ///A hoisted value.
+    pub h_742956e86e: T,
+    ///A hoisted value.
+    pub h_dacb08401b: T,
+    ///A hoisted value.
+    pub h_56816088cd: T,
+    ///A hoisted value.
     pub h_5692615c5a: T,
     ///A hoisted value.
     pub h_56bd678d62: T,
     ///A hoisted value.
-    pub h_58248eff92: T,
+    pub h_5e7908341e: T,
     ///A hoisted value.
-    pub h_48abbde879: T,
+    pub h_a56365d73d: T,
     ///A hoisted value.
-    pub h_34e071bbf4: T,
+    pub h_c20b0b238c: T,
     ///A hoisted value.
-    pub h_7a62eab3f5: T,
+    pub h_032dc41047: T,
     ///A hoisted value.
-    pub h_b25b8b353e: T,
+    pub h_39e9b3f66d: T,
     ///A hoisted value.
-    pub h_7cf784c90c: T,
+    pub h_2021051025: T,
     ///A hoisted value.
-    pub h_5ae0d130c5: T,
+    pub h_396cd370e2: T,
     ///A hoisted value.
-    pub h_c9d142b208: T,
+    pub h_c10582fc55: T,
     ///A hoisted value.
-    pub h_1b11a9599e: T,
+    pub h_22b94b6588: T,
     ///A hoisted value.
-    pub h_7f4812e227: T,
+    pub h_a3e26267b5: T,
     ///A hoisted value.
-    pub h_923c418c5c: T,
+    pub h_002bf098a0: T,
     ///A hoisted value.
-    pub h_d483bddb69: T,
+    pub h_06f91e791b: T,
     ///A hoisted value.
-    pub h_930be219a3: T,
+    pub h_0bbc4b3c96: T,
     ///A hoisted value.
-    pub h_9eb82967e2: T,
+    pub h_d4708e7030: T,
     ///A hoisted value.
-    pub h_9eb954c0ca: T,
+    pub h_2fa195ae94: T,
     ///A hoisted value.
-    pub h_a725f3779d: T,
+    pub h_a91799b4d0: T,
     ///A hoisted value.
-    pub h_fb77daf16c: T,
+    pub h_9f37828868: T,
     ///A hoisted value.
-    pub h_918f48a025: T,
+    pub h_0140fa4df0: T,
     ///A hoisted value.
-    pub h_813c2804ce: T,
+    pub h_0b15ccfef4: T,
     ///A hoisted value.
-    pub h_fd74b42291: T,
+    pub h_503bd9b92a: T,
     ///A hoisted value.
-    pub h_5b4a261820: T,
+    pub h_e7a94069d6: T,
+    ///A hoisted value.
+    pub h_12bd8676ce: T,
+    ///A hoisted value.
+    pub h_1ef331ef83: T,
+    ///A hoisted value.
+    pub h_0280af5e46: T,
+    ///A hoisted value.
+    pub h_2186d32e2d: T,
+    ///A hoisted value.
+    pub h_312d91e7b5: T,
+    ///A hoisted value.
+    pub h_7f827274fb: T,
+    ///A hoisted value.
+    pub h_bfc0dc7ddf: T,
+    ///A hoisted value.
+    pub h_b977f75308: T,
+    ///A hoisted value.
+    pub h_92bc5daf49: T,
+    ///A hoisted value.
+    pub h_52d898a301: T,
+    ///A hoisted value.
+    pub h_2ae7e86ce3: T,
+    ///A hoisted value.
+    pub h_936e1e645d: T,
+    ///A hoisted value.
+    pub h_966d04872e: T,
+    ///A hoisted value.
+    pub h_7fe38f6eff: T,
+    ///A hoisted value.
+    pub h_f70d78cc02: T,
+    ///A hoisted value.
+    pub h_3024c01146: T,
+    ///A hoisted value.
+    pub h_fc4bb3a06e: T,
+    ///A hoisted value.
+    pub h_cc8112d83d: T,
+    ///A hoisted value.
+    pub h_58ec77c267: T,
+    ///A hoisted value.
+    pub h_d160077d4f: T,
+    ///A hoisted value.
+    pub h_17bac8cba5: T,
+    ///A hoisted value.
+    pub h_1d1d5e2d9f: T,
+    ///A hoisted value.
+    pub h_4a6c8c565c: T,
+    ///A hoisted value.
+    pub h_edd2f44b7e: T,
+    ///A hoisted value.
+    pub h_9f5c6c6c91: T,
+    ///A hoisted value.
+    pub h_3ca7830629: T,
+    ///A hoisted value.
+    pub h_768825418a: T,
+    ///A hoisted value.
+    pub h_af14920f72: T,
+    ///A hoisted value.
+    pub h_fdfe902b50: T,
+    ///A hoisted value.
+    pub h_0c1b88ce2b: T,
+    ///A hoisted value.
+    pub h_9205de02cf: T,
+    ///A hoisted value.
+    pub h_ccc17af0f6: T,
+    ///A hoisted value.
+    pub h_251d947053: T,
+    ///A hoisted value.
+    pub h_e07ff127ba: T,
+    ///A hoisted value.
+    pub h_093e9367e1: T,
+    ///A hoisted value.
+    pub h_a110aa757f: T,
+    ///A hoisted value.
+    pub h_ea026b13a7: T,
+    ///A hoisted value.
+    pub h_5a946e7ed7: T,
     ///A hoisted value.
     pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
     ///A hoisted value.
     pub h_5ec9703597: T,
     ///A hoisted value.
@@ -4063,129 +4055,21 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_5cb69db142: T,
     ///A hoisted value.
-    pub h_1ccfb350a4: T,
+    pub h_9eb82967e2: T,
     ///A hoisted value.
-    pub h_8c432d0e29: T,
+    pub h_fc69cb6b99: T,
     ///A hoisted value.
-    pub h_575bb0f13c: T,
+    pub h_f5b5715b72: T,
     ///A hoisted value.
-    pub h_8af1bd95c0: T,
+    pub h_5da5a22898: T,
     ///A hoisted value.
-    pub h_5c09821722: T,
+    pub h_5e862e711c: T,
     ///A hoisted value.
-    pub h_9917ea5257: T,
-    ///A hoisted value.
-    pub h_e61e23fc90: T,
-    ///A hoisted value.
-    pub h_3ee5b0a529: T,
-    ///A hoisted value.
-    pub h_9c42cc0352: T,
-    ///A hoisted value.
-    pub h_45f39ed48a: T,
-    ///A hoisted value.
-    pub h_09eb12a656: T,
-    ///A hoisted value.
-    pub h_8671cc99a6: T,
-    ///A hoisted value.
-    pub h_9247c0c720: T,
-    ///A hoisted value.
-    pub h_cf34e33b2f: T,
-    ///A hoisted value.
-    pub h_c2a5f3db72: T,
-    ///A hoisted value.
-    pub h_dd54ded275: T,
-    ///A hoisted value.
-    pub h_df93997d3b: T,
-    ///A hoisted value.
-    pub h_33b2a952cd: T,
-    ///A hoisted value.
-    pub h_8a3880b878: T,
-    ///A hoisted value.
-    pub h_baf0fa88d4: T,
-    ///A hoisted value.
-    pub h_4c5faea34b: T,
-    ///A hoisted value.
-    pub h_3a0754a7e8: T,
-    ///A hoisted value.
-    pub h_fefa6db7ad: T,
-    ///A hoisted value.
-    pub h_f46e6062c4: T,
-    ///A hoisted value.
-    pub h_b9bee67d8c: T,
-    ///A hoisted value.
-    pub h_a690f4e8e1: T,
-    ///A hoisted value.
-    pub h_e12cbcf935: T,
-    ///A hoisted value.
-    pub h_dfb4ea4cb1: T,
-    ///A hoisted value.
-    pub h_f2364194dd: T,
-    ///A hoisted value.
-    pub h_97896e7e71: T,
-    ///A hoisted value.
-    pub h_2dea3f0d1b: T,
-    ///A hoisted value.
-    pub h_b7526f3a25: T,
-    ///A hoisted value.
-    pub h_da51b6b020: T,
-    ///A hoisted value.
-    pub h_3ccea3d8d2: T,
-    ///A hoisted value.
-    pub h_0f283127a7: T,
-    ///A hoisted value.
-    pub h_8855873e11: T,
-    ///A hoisted value.
-    pub h_b9373cf0e6: T,
-    ///A hoisted value.
-    pub h_bb8c0fce9e: T,
-    ///A hoisted value.
-    pub h_b707e70896: T,
-    ///A hoisted value.
-    pub h_5dda275722: T,
-    ///A hoisted value.
-    pub h_46eddf8ff0: T,
-    ///A hoisted value.
-    pub h_3212a03750: T,
-    ///A hoisted value.
-    pub h_5722e1697d: T,
-    ///A hoisted value.
-    pub h_a14b597741: T,
-    ///A hoisted value.
-    pub h_1076e48456: T,
-    ///A hoisted value.
-    pub h_2732a41183: T,
-    ///A hoisted value.
-    pub h_d5dfec23b5: T,
-    ///A hoisted value.
-    pub h_c164cd6fc8: T,
-    ///A hoisted value.
-    pub h_5d4d9a78b5: T,
-    ///A hoisted value.
-    pub h_18f5033b09: T,
-    ///A hoisted value.
-    pub h_42577ee4b7: T,
-    ///A hoisted value.
-    pub h_a743103410: T,
-    ///A hoisted value.
-    pub h_f9908e1161: T,
-    ///A hoisted value.
-    pub h_193c61c844: T,
-    ///A hoisted value.
-    pub h_1e6b7105e2: T,
-    ///A hoisted value.
-    pub h_5c586c367c: T,
-    ///A hoisted value.
-    pub h_54bbfe681d: T,
-    ///A hoisted value.
-    pub h_79970bccca: T,
-    ///A hoisted value.
-    pub h_5e5e891524: T,
+    pub h_5e99191bbe: T,
     ///A hoisted value.
     pub h_dc1a7f77cf: T,
     ///A hoisted value.
     pub h_5e9d234845: T,
-    ///A hoisted value.
-    pub h_5f20234c1c: T,
     ///A hoisted value.
     pub h_14a38f9d2d: T,
     ///A hoisted value.
@@ -4195,15 +4079,13 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_5f5e3c58a1: T,
     ///A hoisted value.
+    pub h_5fe512e45c: T,
+    ///A hoisted value.
+    pub h_60a40fe835: T,
+    ///A hoisted value.
     pub h_615397b381: T,
     ///A hoisted value.
     pub h_615a93b381: T,
-    ///A hoisted value.
-    pub h_b0598ac6b6: T,
-    ///A hoisted value.
-    pub h_d91dbbedda: T,
-    ///A hoisted value.
-    pub h_6171ba6265: T,
     ///A hoisted value.
     pub h_c79ef3b6eb: T,
     ///A hoisted value.
@@ -4211,97 +4093,89 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_629afc03eb: T,
     ///A hoisted value.
-    pub h_4d70ee898a: T,
+    pub h_3e0803397d: T,
     ///A hoisted value.
-    pub h_0cf7a4437c: T,
+    pub h_a8f5659d33: T,
     ///A hoisted value.
-    pub h_c5c7e8bbc5: T,
+    pub h_32e5f1cb63: T,
     ///A hoisted value.
-    pub h_5f84de386e: T,
+    pub h_62ab13103e: T,
     ///A hoisted value.
-    pub h_3b7b607ad0: T,
-    ///A hoisted value.
-    pub h_53a14a3c37: T,
-    ///A hoisted value.
-    pub h_2a1bf3d1f1: T,
-    ///A hoisted value.
-    pub h_58344fbc11: T,
-    ///A hoisted value.
-    pub h_6f91f47590: T,
-    ///A hoisted value.
-    pub h_0a8dfc35ec: T,
-    ///A hoisted value.
-    pub h_b43aaa6c91: T,
-    ///A hoisted value.
-    pub h_cff799cf64: T,
-    ///A hoisted value.
-    pub h_ca6a6d76a4: T,
-    ///A hoisted value.
-    pub h_a79d874c36: T,
-    ///A hoisted value.
-    pub h_0da2c364bc: T,
-    ///A hoisted value.
-    pub h_63efa2fea8: T,
-    ///A hoisted value.
-    pub h_29d66a264c: T,
-    ///A hoisted value.
-    pub h_5b1f7bb7cb: T,
-    ///A hoisted value.
-    pub h_c76634db66: T,
-    ///A hoisted value.
-    pub h_d059edb06b: T,
-    ///A hoisted value.
-    pub h_72404d14aa: T,
-    ///A hoisted value.
-    pub h_641cfb8926: T,
+    pub h_636e6af309: T,
     ///A hoisted value.
     pub h_6452a9b4ca: T,
     ///A hoisted value.
-    pub h_64a7393f8f: T,
+    pub h_64aa0f8809: T,
     ///A hoisted value.
-    pub h_658e4819ab: T,
+    pub h_64c2057501: T,
     ///A hoisted value.
-    pub h_662737c53c: T,
+    pub h_8dd81665e8: T,
     ///A hoisted value.
-    pub h_7a35f5c8c2: T,
+    pub h_0f2613ba53: T,
     ///A hoisted value.
-    pub h_32badec44f: T,
+    pub h_32cbfd7b42: T,
     ///A hoisted value.
-    pub h_fa5a89b899: T,
+    pub h_bf3178b54f: T,
     ///A hoisted value.
-    pub h_273fed5c9a: T,
+    pub h_164495f9fc: T,
     ///A hoisted value.
-    pub h_ce24d0b6d3: T,
+    pub h_65cb7874ec: T,
     ///A hoisted value.
-    pub h_670cfb657e: T,
+    pub h_aa40a390e4: T,
     ///A hoisted value.
-    pub h_e43b63a36e: T,
+    pub h_4715e0d3f2: T,
     ///A hoisted value.
-    pub h_5fa99148ce: T,
+    pub h_f06f4bd418: T,
     ///A hoisted value.
-    pub h_8fd5430942: T,
+    pub h_c91124923b: T,
     ///A hoisted value.
-    pub h_685007e3dd: T,
+    pub h_e95d2b8988: T,
+    ///A hoisted value.
+    pub h_b56f3f874a: T,
+    ///A hoisted value.
+    pub h_9a6818f7f2: T,
+    ///A hoisted value.
+    pub h_659f5e2eaf: T,
+    ///A hoisted value.
+    pub h_ad42af8da6: T,
+    ///A hoisted value.
+    pub h_669dd22617: T,
     ///A hoisted value.
     pub h_68700570cd: T,
     ///A hoisted value.
-    pub h_d24ba63dea: T,
+    pub h_6911d95732: T,
     ///A hoisted value.
-    pub h_4a163b0015: T,
+    pub h_2d3fd089a0: T,
     ///A hoisted value.
-    pub h_84cbd7cc5e: T,
+    pub h_639b610f43: T,
     ///A hoisted value.
-    pub h_933fd4fb3b: T,
+    pub h_b91ec7a293: T,
     ///A hoisted value.
-    pub h_2a3b1d3298: T,
+    pub h_23f98a6558: T,
     ///A hoisted value.
-    pub h_bcd06f4515: T,
+    pub h_576054b52f: T,
     ///A hoisted value.
-    pub h_cadfb2427e: T,
+    pub h_e8e3bd14c9: T,
     ///A hoisted value.
-    pub h_6bb9a52fe5: T,
+    pub h_3c55105e63: T,
     ///A hoisted value.
-    pub h_6cac09c237: T,
+    pub h_00b50a5bf0: T,
+    ///A hoisted value.
+    pub h_2fdea6c868: T,
+    ///A hoisted value.
+    pub h_fb2b20202b: T,
+    ///A hoisted value.
+    pub h_1491a6cd20: T,
+    ///A hoisted value.
+    pub h_3cdd611ef2: T,
+    ///A hoisted value.
+    pub h_4eb183cfe0: T,
+    ///A hoisted value.
+    pub h_46fbe5bf29: T,
+    ///A hoisted value.
+    pub h_a9fcc5e13e: T,
+    ///A hoisted value.
+    pub h_69c27c8c56: T,
     ///A hoisted value.
     pub h_0b9682d40c: T,
     ///A hoisted value.
@@ -4317,97 +4191,165 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_6d91127f65: T,
     ///A hoisted value.
-    pub h_416ba90629: T,
+    pub h_6e87ef6c38: T,
     ///A hoisted value.
-    pub h_922b737daf: T,
+    pub h_e219465236: T,
     ///A hoisted value.
-    pub h_0b02a598a6: T,
+    pub h_62aa5d5be5: T,
     ///A hoisted value.
-    pub h_27d6ee8a06: T,
+    pub h_03d29991b3: T,
     ///A hoisted value.
-    pub h_90b4bdf29f: T,
+    pub h_f9c4b9fb43: T,
     ///A hoisted value.
-    pub h_8fb38b1c1b: T,
+    pub h_c6e223856d: T,
     ///A hoisted value.
-    pub h_ac63939809: T,
+    pub h_c0c64bd4e0: T,
     ///A hoisted value.
-    pub h_75b867ed3f: T,
+    pub h_20d7b77d14: T,
     ///A hoisted value.
-    pub h_99fa4f0668: T,
+    pub h_65575bf8a4: T,
     ///A hoisted value.
-    pub h_be7ffba70e: T,
-    ///A hoisted value.
-    pub h_5c82a252c7: T,
-    ///A hoisted value.
-    pub h_9961251f03: T,
-    ///A hoisted value.
-    pub h_71a0dde394: T,
+    pub h_6f99a5a3a9: T,
     ///A hoisted value.
     pub h_71daa870db: T,
     ///A hoisted value.
-    pub h_0c5cdce13a: T,
+    pub h_7afd4bcec3: T,
     ///A hoisted value.
-    pub h_762747d944: T,
+    pub h_999bdffb23: T,
     ///A hoisted value.
-    pub h_3730df23ca: T,
+    pub h_9fd041c887: T,
     ///A hoisted value.
-    pub h_78e12ad20e: T,
+    pub h_c491a2b56a: T,
     ///A hoisted value.
-    pub h_4e0b0bbd51: T,
+    pub h_f12133b3e5: T,
     ///A hoisted value.
-    pub h_acd964ee55: T,
+    pub h_e918f07bf4: T,
     ///A hoisted value.
-    pub h_e9ae259d15: T,
+    pub h_e4192567de: T,
     ///A hoisted value.
-    pub h_8f20db1f45: T,
+    pub h_7292639369: T,
     ///A hoisted value.
-    pub h_871bf1173e: T,
+    pub h_a857cb771b: T,
     ///A hoisted value.
-    pub h_2ffdc93a2b: T,
+    pub h_270a0d43c1: T,
     ///A hoisted value.
-    pub h_e49ee6dbc5: T,
+    pub h_b2832fc269: T,
     ///A hoisted value.
-    pub h_64d451046b: T,
+    pub h_aa9a5e9a75: T,
     ///A hoisted value.
-    pub h_735dfcad30: T,
+    pub h_c0103a2218: T,
     ///A hoisted value.
-    pub h_55c67ee7a7: T,
+    pub h_81e3b0f8cd: T,
     ///A hoisted value.
-    pub h_dd98c53862: T,
+    pub h_d70efe4779: T,
+    ///A hoisted value.
+    pub h_0047d269f2: T,
+    ///A hoisted value.
+    pub h_77e4693f08: T,
+    ///A hoisted value.
+    pub h_2c2438ee23: T,
+    ///A hoisted value.
+    pub h_f889a50fae: T,
+    ///A hoisted value.
+    pub h_bab821dbaa: T,
+    ///A hoisted value.
+    pub h_27bf9c6b54: T,
+    ///A hoisted value.
+    pub h_1a97034fb0: T,
+    ///A hoisted value.
+    pub h_7c96ba1fa2: T,
+    ///A hoisted value.
+    pub h_3ab654c790: T,
+    ///A hoisted value.
+    pub h_fe3874d225: T,
+    ///A hoisted value.
+    pub h_8035a2266f: T,
+    ///A hoisted value.
+    pub h_8a7444ab8a: T,
+    ///A hoisted value.
+    pub h_50e10b8981: T,
+    ///A hoisted value.
+    pub h_56ddae4b50: T,
+    ///A hoisted value.
+    pub h_5d5c7c20fa: T,
+    ///A hoisted value.
+    pub h_eee86ab802: T,
+    ///A hoisted value.
+    pub h_df4a19c69b: T,
+    ///A hoisted value.
+    pub h_6fcc7114b2: T,
+    ///A hoisted value.
+    pub h_de470241a8: T,
+    ///A hoisted value.
+    pub h_e73786c11a: T,
+    ///A hoisted value.
+    pub h_81390acca6: T,
+    ///A hoisted value.
+    pub h_b221785a85: T,
+    ///A hoisted value.
+    pub h_cd42151814: T,
+    ///A hoisted value.
+    pub h_a730945ea3: T,
+    ///A hoisted value.
+    pub h_93eb804855: T,
+    ///A hoisted value.
+    pub h_cb0f8995c0: T,
+    ///A hoisted value.
+    pub h_bad9c8f621: T,
+    ///A hoisted value.
+    pub h_33ba87f968: T,
+    ///A hoisted value.
+    pub h_424317361c: T,
+    ///A hoisted value.
+    pub h_b489bf4f7f: T,
+    ///A hoisted value.
+    pub h_abe70a0a2f: T,
+    ///A hoisted value.
+    pub h_9caab69927: T,
+    ///A hoisted value.
+    pub h_9021283781: T,
+    ///A hoisted value.
+    pub h_72a9483555: T,
     ///A hoisted value.
     pub h_75da81431b: T,
     ///A hoisted value.
     pub h_761aaae765: T,
     ///A hoisted value.
-    pub h_84b5871bb6: T,
+    pub h_f61a7d8f4e: T,
     ///A hoisted value.
-    pub h_e5f2c443a8: T,
+    pub h_766f9e1ac4: T,
     ///A hoisted value.
-    pub h_29792fdb54: T,
+    pub h_916001e609: T,
     ///A hoisted value.
-    pub h_39ba99c326: T,
+    pub h_e01b7abde2: T,
     ///A hoisted value.
-    pub h_14d953cf9d: T,
+    pub h_4195ca315e: T,
     ///A hoisted value.
-    pub h_d754cbde48: T,
+    pub h_28ca957b41: T,
     ///A hoisted value.
-    pub h_62e31ac7f9: T,
+    pub h_f7cd0132ea: T,
     ///A hoisted value.
-    pub h_d7c7b7d375: T,
+    pub h_3793992c24: T,
     ///A hoisted value.
-    pub h_81ef28db05: T,
+    pub h_00fdf22409: T,
     ///A hoisted value.
-    pub h_cc50f6ea91: T,
+    pub h_0b29802e05: T,
     ///A hoisted value.
-    pub h_33855d51e9: T,
+    pub h_158361267e: T,
     ///A hoisted value.
-    pub h_d48600fbba: T,
+    pub h_4003a97b02: T,
     ///A hoisted value.
-    pub h_97d0e6a856: T,
+    pub h_d605dfe930: T,
     ///A hoisted value.
-    pub h_782f26c55c: T,
+    pub h_1fde21d57b: T,
     ///A hoisted value.
-    pub h_7a50504758: T,
+    pub h_b008f53f47: T,
+    ///A hoisted value.
+    pub h_ebcb7a4bde: T,
+    ///A hoisted value.
+    pub h_d9884d5437: T,
+    ///A hoisted value.
+    pub h_7a99dfc3c9: T,
     ///A hoisted value.
     pub h_bcaa8d1793: T,
     ///A hoisted value.
@@ -4415,113 +4357,49 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_7ae66814c2: T,
     ///A hoisted value.
+    pub h_7aed9e458d: T,
+    ///A hoisted value.
+    pub h_33855d51e9: T,
+    ///A hoisted value.
+    pub h_ae6b773e24: T,
+    ///A hoisted value.
+    pub h_909003b890: T,
+    ///A hoisted value.
+    pub h_84b5871bb6: T,
+    ///A hoisted value.
+    pub h_e5f2c443a8: T,
+    ///A hoisted value.
+    pub h_890bf84b00: T,
+    ///A hoisted value.
+    pub h_bb99cf279f: T,
+    ///A hoisted value.
+    pub h_5230f3088d: T,
+    ///A hoisted value.
+    pub h_d754cbde48: T,
+    ///A hoisted value.
+    pub h_62e31ac7f9: T,
+    ///A hoisted value.
+    pub h_7848d927a7: T,
+    ///A hoisted value.
+    pub h_5573279117: T,
+    ///A hoisted value.
+    pub h_c6227bec4b: T,
+    ///A hoisted value.
+    pub h_b40d3a72dc: T,
+    ///A hoisted value.
+    pub h_7b19b72489: T,
+    ///A hoisted value.
     pub h_7b4df3cb46: T,
     ///A hoisted value.
+    pub h_7b5538fcbf: T,
+    ///A hoisted value.
+    pub h_7c5aad3ea3: T,
+    ///A hoisted value.
+    pub h_e440db9e8a: T,
+    ///A hoisted value.
+    pub h_7e2b8bbce4: T,
+    ///A hoisted value.
     pub h_7facea8f3f: T,
-    ///A hoisted value.
-    pub h_d17b54c194: T,
-    ///A hoisted value.
-    pub h_a8afc5cf9f: T,
-    ///A hoisted value.
-    pub h_1a407c6108: T,
-    ///A hoisted value.
-    pub h_cc31714f65: T,
-    ///A hoisted value.
-    pub h_941b02a5c1: T,
-    ///A hoisted value.
-    pub h_96944d61b3: T,
-    ///A hoisted value.
-    pub h_c24365d1f4: T,
-    ///A hoisted value.
-    pub h_209db63005: T,
-    ///A hoisted value.
-    pub h_15b6816a39: T,
-    ///A hoisted value.
-    pub h_177caaac70: T,
-    ///A hoisted value.
-    pub h_131e9f0817: T,
-    ///A hoisted value.
-    pub h_6d4b010182: T,
-    ///A hoisted value.
-    pub h_94c2dca142: T,
-    ///A hoisted value.
-    pub h_2e58c4a4e6: T,
-    ///A hoisted value.
-    pub h_1e887fe8c1: T,
-    ///A hoisted value.
-    pub h_a5e5f6196f: T,
-    ///A hoisted value.
-    pub h_bb9852377d: T,
-    ///A hoisted value.
-    pub h_1fb65a6341: T,
-    ///A hoisted value.
-    pub h_f314470926: T,
-    ///A hoisted value.
-    pub h_71e3a839f8: T,
-    ///A hoisted value.
-    pub h_89a795864e: T,
-    ///A hoisted value.
-    pub h_b7d63b4aa5: T,
-    ///A hoisted value.
-    pub h_65b30e15e6: T,
-    ///A hoisted value.
-    pub h_ccdda9135b: T,
-    ///A hoisted value.
-    pub h_2f0e7c07aa: T,
-    ///A hoisted value.
-    pub h_1ff17f2673: T,
-    ///A hoisted value.
-    pub h_42252656af: T,
-    ///A hoisted value.
-    pub h_1237acfdef: T,
-    ///A hoisted value.
-    pub h_45fca516ce: T,
-    ///A hoisted value.
-    pub h_592e0c8587: T,
-    ///A hoisted value.
-    pub h_aac3c6cb7d: T,
-    ///A hoisted value.
-    pub h_a6cc2d91f4: T,
-    ///A hoisted value.
-    pub h_9c1a2fbd42: T,
-    ///A hoisted value.
-    pub h_d5add0df25: T,
-    ///A hoisted value.
-    pub h_047abb066d: T,
-    ///A hoisted value.
-    pub h_4e2c817e83: T,
-    ///A hoisted value.
-    pub h_01dc8c2089: T,
-    ///A hoisted value.
-    pub h_84cc91bb5d: T,
-    ///A hoisted value.
-    pub h_87f700bf18: T,
-    ///A hoisted value.
-    pub h_f0a0ba0c58: T,
-    ///A hoisted value.
-    pub h_343ea4ccf1: T,
-    ///A hoisted value.
-    pub h_d32c88d408: T,
-    ///A hoisted value.
-    pub h_401417d9cc: T,
-    ///A hoisted value.
-    pub h_0e13800fc1: T,
-    ///A hoisted value.
-    pub h_aff506cf7a: T,
-    ///A hoisted value.
-    pub h_cb28bb658e: T,
-    ///A hoisted value.
-    pub h_f41e54842f: T,
-    ///A hoisted value.
-    pub h_f0a38cc265: T,
-    ///A hoisted value.
-    pub h_33480973e9: T,
-    ///A hoisted value.
-    pub h_c47c15f118: T,
-    ///A hoisted value.
-    pub h_a46af38808: T,
-    ///A hoisted value.
-    pub h_800856bbe3: T,
     ///A hoisted value.
     pub h_fd0377f9a5: T,
     ///A hoisted value.
@@ -4529,41 +4407,147 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_80537bf44e: T,
     ///A hoisted value.
-    pub h_81a3faca3f: T,
+    pub h_813c2804ce: T,
     ///A hoisted value.
-    pub h_4d1e871155: T,
+    pub h_ee5e1b931a: T,
     ///A hoisted value.
-    pub h_2f4e452a63: T,
+    pub h_2b08233b98: T,
     ///A hoisted value.
-    pub h_6c516bc6e6: T,
+    pub h_9f3e64a557: T,
     ///A hoisted value.
-    pub h_c913552b4f: T,
+    pub h_810882fdec: T,
     ///A hoisted value.
-    pub h_157b4d60b5: T,
+    pub h_a5050079e6: T,
     ///A hoisted value.
-    pub h_c8c525d04e: T,
+    pub h_d77f4fa9cc: T,
     ///A hoisted value.
-    pub h_14a0abec36: T,
+    pub h_21acfbd05c: T,
     ///A hoisted value.
-    pub h_c2854fd451: T,
+    pub h_4bea542fd6: T,
     ///A hoisted value.
-    pub h_f8bc5492cf: T,
+    pub h_983eeed265: T,
     ///A hoisted value.
-    pub h_063523e520: T,
+    pub h_319f416f19: T,
     ///A hoisted value.
-    pub h_eb12881b8c: T,
+    pub h_47233244cb: T,
     ///A hoisted value.
-    pub h_b00ddf33db: T,
+    pub h_5bfff05ba2: T,
     ///A hoisted value.
-    pub h_83445f103c: T,
+    pub h_46ca1adcf7: T,
+    ///A hoisted value.
+    pub h_8c7211b00c: T,
+    ///A hoisted value.
+    pub h_e68a2fdafc: T,
+    ///A hoisted value.
+    pub h_90d705a42e: T,
+    ///A hoisted value.
+    pub h_e5bed8d643: T,
+    ///A hoisted value.
+    pub h_03d31c9a21: T,
+    ///A hoisted value.
+    pub h_2669d933dc: T,
+    ///A hoisted value.
+    pub h_6b8a005cc0: T,
+    ///A hoisted value.
+    pub h_ba6aaf347e: T,
+    ///A hoisted value.
+    pub h_05d035447a: T,
+    ///A hoisted value.
+    pub h_3b3bee6919: T,
+    ///A hoisted value.
+    pub h_81da53e499: T,
+    ///A hoisted value.
+    pub h_e7d5441edf: T,
+    ///A hoisted value.
+    pub h_bbd35ae304: T,
+    ///A hoisted value.
+    pub h_19b47cc68f: T,
+    ///A hoisted value.
+    pub h_50e9741267: T,
+    ///A hoisted value.
+    pub h_38861f7034: T,
+    ///A hoisted value.
+    pub h_39faf8cde9: T,
+    ///A hoisted value.
+    pub h_3bba3ad676: T,
+    ///A hoisted value.
+    pub h_7fa6741451: T,
+    ///A hoisted value.
+    pub h_018ba11d35: T,
+    ///A hoisted value.
+    pub h_ddb647b863: T,
+    ///A hoisted value.
+    pub h_9d288e3b12: T,
+    ///A hoisted value.
+    pub h_b228b01248: T,
+    ///A hoisted value.
+    pub h_7d381a7906: T,
+    ///A hoisted value.
+    pub h_bcb7ceabd9: T,
+    ///A hoisted value.
+    pub h_b373ff0d46: T,
+    ///A hoisted value.
+    pub h_8f8184b3eb: T,
+    ///A hoisted value.
+    pub h_d09019e1fe: T,
+    ///A hoisted value.
+    pub h_64b5747a54: T,
+    ///A hoisted value.
+    pub h_b33e7f2481: T,
+    ///A hoisted value.
+    pub h_99564a9927: T,
+    ///A hoisted value.
+    pub h_396c0986f4: T,
+    ///A hoisted value.
+    pub h_a4a9d57d28: T,
+    ///A hoisted value.
+    pub h_eb1cd75389: T,
+    ///A hoisted value.
+    pub h_8ee7865d09: T,
+    ///A hoisted value.
+    pub h_64a18a98f4: T,
+    ///A hoisted value.
+    pub h_cb089e21b2: T,
+    ///A hoisted value.
+    pub h_0d71c16d6d: T,
+    ///A hoisted value.
+    pub h_826e910e49: T,
+    ///A hoisted value.
+    pub h_4284463b63: T,
+    ///A hoisted value.
+    pub h_d222f0cbab: T,
+    ///A hoisted value.
+    pub h_c047ab07a1: T,
+    ///A hoisted value.
+    pub h_8447da0710: T,
+    ///A hoisted value.
+    pub h_a514bc6f94: T,
+    ///A hoisted value.
+    pub h_38d56dfe12: T,
+    ///A hoisted value.
+    pub h_7c0ae596b5: T,
+    ///A hoisted value.
+    pub h_f48384f989: T,
+    ///A hoisted value.
+    pub h_eeff865f1a: T,
+    ///A hoisted value.
+    pub h_afe7c4dcc0: T,
+    ///A hoisted value.
+    pub h_8189562ec4: T,
+    ///A hoisted value.
+    pub h_d06146991c: T,
+    ///A hoisted value.
+    pub h_06e25ea45f: T,
+    ///A hoisted value.
+    pub h_1b95af5a1d: T,
+    ///A hoisted value.
+    pub h_824094adac: T,
     ///A hoisted value.
     pub h_83476a1139: T,
     ///A hoisted value.
     pub h_bd1a9dc92b: T,
     ///A hoisted value.
     pub h_2cc3cd0644: T,
-    ///A hoisted value.
-    pub h_fd5cd29e17: T,
     ///A hoisted value.
     pub h_5c3fa97f14: T,
     ///A hoisted value.
@@ -4573,9 +4557,53 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_8386a3bbbc: T,
     ///A hoisted value.
-    pub h_97a2065a8d: T,
+    pub h_f7ac1ce745: T,
     ///A hoisted value.
-    pub h_84b80ae7c3: T,
+    pub h_c20fe208e3: T,
+    ///A hoisted value.
+    pub h_86c0c2746a: T,
+    ///A hoisted value.
+    pub h_6c516bc6e6: T,
+    ///A hoisted value.
+    pub h_c913552b4f: T,
+    ///A hoisted value.
+    pub h_157b4d60b5: T,
+    ///A hoisted value.
+    pub h_c8c525d04e: T,
+    ///A hoisted value.
+    pub h_d10e17a28b: T,
+    ///A hoisted value.
+    pub h_46c0720eaf: T,
+    ///A hoisted value.
+    pub h_220fa19531: T,
+    ///A hoisted value.
+    pub h_14305b3688: T,
+    ///A hoisted value.
+    pub h_9ba09bff75: T,
+    ///A hoisted value.
+    pub h_63cd9f3367: T,
+    ///A hoisted value.
+    pub h_54f2ab19f5: T,
+    ///A hoisted value.
+    pub h_bd95de6b05: T,
+    ///A hoisted value.
+    pub h_eb12881b8c: T,
+    ///A hoisted value.
+    pub h_4f6ce38ebe: T,
+    ///A hoisted value.
+    pub h_86cd535c69: T,
+    ///A hoisted value.
+    pub h_bc5faa7169: T,
+    ///A hoisted value.
+    pub h_95a9c6d67a: T,
+    ///A hoisted value.
+    pub h_9eff3cd3f0: T,
+    ///A hoisted value.
+    pub h_9ca57ee0f3: T,
+    ///A hoisted value.
+    pub h_e26f6f67ed: T,
+    ///A hoisted value.
+    pub h_87337cd715: T,
     ///A hoisted value.
     pub h_7228565c2c: T,
     ///A hoisted value.
@@ -4587,37 +4615,181 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_88368562fd: T,
     ///A hoisted value.
+    pub h_e5a0276ce8: T,
+    ///A hoisted value.
+    pub h_d1a8616304: T,
+    ///A hoisted value.
+    pub h_890f4e8c21: T,
+    ///A hoisted value.
+    pub h_65ce245c37: T,
+    ///A hoisted value.
+    pub h_eaac1ff546: T,
+    ///A hoisted value.
+    pub h_e15abb5c79: T,
+    ///A hoisted value.
+    pub h_259d50e15c: T,
+    ///A hoisted value.
+    pub h_fac9d039d2: T,
+    ///A hoisted value.
+    pub h_98f41b7291: T,
+    ///A hoisted value.
+    pub h_12ce66ccfc: T,
+    ///A hoisted value.
+    pub h_57da8b3bde: T,
+    ///A hoisted value.
+    pub h_47b02b8a3f: T,
+    ///A hoisted value.
+    pub h_4680e4ca6f: T,
+    ///A hoisted value.
+    pub h_0a21c8ec93: T,
+    ///A hoisted value.
+    pub h_0751084092: T,
+    ///A hoisted value.
+    pub h_1f5ecfe348: T,
+    ///A hoisted value.
+    pub h_44fee61f65: T,
+    ///A hoisted value.
+    pub h_ba85bf7df1: T,
+    ///A hoisted value.
+    pub h_3b69ca3022: T,
+    ///A hoisted value.
+    pub h_728a5fd552: T,
+    ///A hoisted value.
+    pub h_8729276785: T,
+    ///A hoisted value.
+    pub h_70a13c65c0: T,
+    ///A hoisted value.
+    pub h_e704035147: T,
+    ///A hoisted value.
+    pub h_bbed427478: T,
+    ///A hoisted value.
+    pub h_e715314861: T,
+    ///A hoisted value.
+    pub h_8868c4420d: T,
+    ///A hoisted value.
+    pub h_8a39a28745: T,
+    ///A hoisted value.
+    pub h_6a0a2221b0: T,
+    ///A hoisted value.
+    pub h_29ba018c4d: T,
+    ///A hoisted value.
+    pub h_547b0616e9: T,
+    ///A hoisted value.
+    pub h_d0a9ba42ad: T,
+    ///A hoisted value.
+    pub h_d009979abb: T,
+    ///A hoisted value.
+    pub h_34676899bb: T,
+    ///A hoisted value.
+    pub h_aba2cc9cde: T,
+    ///A hoisted value.
+    pub h_988fc9493c: T,
+    ///A hoisted value.
+    pub h_25dadfeff5: T,
+    ///A hoisted value.
+    pub h_2ab755e981: T,
+    ///A hoisted value.
+    pub h_7ab22eea94: T,
+    ///A hoisted value.
+    pub h_1c82b28cad: T,
+    ///A hoisted value.
+    pub h_9006738164: T,
+    ///A hoisted value.
+    pub h_87ed3ec1b5: T,
+    ///A hoisted value.
+    pub h_e1c7cc837b: T,
+    ///A hoisted value.
+    pub h_766e1134d2: T,
+    ///A hoisted value.
+    pub h_d0ff4fedd0: T,
+    ///A hoisted value.
+    pub h_bcec3e943b: T,
+    ///A hoisted value.
+    pub h_ecccc21746: T,
+    ///A hoisted value.
+    pub h_1d7060fb8c: T,
+    ///A hoisted value.
+    pub h_e546eb83ca: T,
+    ///A hoisted value.
+    pub h_0c1810b182: T,
+    ///A hoisted value.
+    pub h_e7338603be: T,
+    ///A hoisted value.
+    pub h_f9927b1b57: T,
+    ///A hoisted value.
+    pub h_f28e024422: T,
+    ///A hoisted value.
+    pub h_7509f5e782: T,
+    ///A hoisted value.
+    pub h_7dc02f61a8: T,
+    ///A hoisted value.
+    pub h_d09e2e79a2: T,
+    ///A hoisted value.
+    pub h_744c2ec727: T,
+    ///A hoisted value.
+    pub h_21f3761e2f: T,
+    ///A hoisted value.
+    pub h_4b4197b77f: T,
+    ///A hoisted value.
+    pub h_3c2ce2e725: T,
+    ///A hoisted value.
+    pub h_8a73d0a9ad: T,
+    ///A hoisted value.
+    pub h_1bfbf970f4: T,
+    ///A hoisted value.
+    pub h_d92265dd54: T,
+    ///A hoisted value.
+    pub h_7f158120a8: T,
+    ///A hoisted value.
+    pub h_729240e8e5: T,
+    ///A hoisted value.
+    pub h_213019fb52: T,
+    ///A hoisted value.
+    pub h_be7df95a29: T,
+    ///A hoisted value.
+    pub h_29792fdb54: T,
+    ///A hoisted value.
+    pub h_5f8dcd1f5c: T,
+    ///A hoisted value.
+    pub h_e06c19d6ad: T,
+    ///A hoisted value.
+    pub h_b3564d4f03: T,
+    ///A hoisted value.
+    pub h_04275699f3: T,
+    ///A hoisted value.
+    pub h_5f1d4bdbdb: T,
+    ///A hoisted value.
+    pub h_fbb2679e45: T,
+    ///A hoisted value.
+    pub h_39ba99c326: T,
+    ///A hoisted value.
+    pub h_14d953cf9d: T,
+    ///A hoisted value.
+    pub h_d7c7b7d375: T,
+    ///A hoisted value.
+    pub h_81ef28db05: T,
+    ///A hoisted value.
+    pub h_cc50f6ea91: T,
+    ///A hoisted value.
+    pub h_d48600fbba: T,
+    ///A hoisted value.
+    pub h_dd8f301a27: T,
+    ///A hoisted value.
+    pub h_8a98ec4ef2: T,
+    ///A hoisted value.
+    pub h_8be9a58989: T,
+    ///A hoisted value.
     pub h_8c388e65e6: T,
     ///A hoisted value.
-    pub h_8d34d3ee42: T,
+    pub h_8cf89c6b89: T,
     ///A hoisted value.
-    pub h_992a5c1949: T,
-    ///A hoisted value.
-    pub h_a789353247: T,
-    ///A hoisted value.
-    pub h_ac350b2d26: T,
-    ///A hoisted value.
-    pub h_2e0f8ed75d: T,
-    ///A hoisted value.
-    pub h_e20b5dd0ff: T,
-    ///A hoisted value.
-    pub h_8de18d5f0d: T,
-    ///A hoisted value.
-    pub h_fe43bc479c: T,
-    ///A hoisted value.
-    pub h_a426f7bdce: T,
-    ///A hoisted value.
-    pub h_7639f7876a: T,
-    ///A hoisted value.
-    pub h_eedbeb2a66: T,
-    ///A hoisted value.
-    pub h_91452acff8: T,
+    pub h_8f21f83c47: T,
     ///A hoisted value.
     pub h_917fb55294: T,
     ///A hoisted value.
-    pub h_94d367db5e: T,
-    ///A hoisted value.
     pub h_8f32c76bc4: T,
+    ///A hoisted value.
+    pub h_656c08bec9: T,
     ///A hoisted value.
     pub h_a504a7bc7a: T,
     ///A hoisted value.
@@ -4649,89 +4821,283 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_955e1c094f: T,
     ///A hoisted value.
-    pub h_96c0eead2b: T,
-    ///A hoisted value.
     pub h_725fd782fd: T,
     ///A hoisted value.
     pub h_99c8c03bea: T,
     ///A hoisted value.
-    pub h_09d1aa1d61: T,
-    ///A hoisted value.
-    pub h_3b97c0f5ec: T,
-    ///A hoisted value.
-    pub h_a95da93a43: T,
-    ///A hoisted value.
-    pub h_c99b7f5dc7: T,
-    ///A hoisted value.
-    pub h_53e9fb69c3: T,
-    ///A hoisted value.
-    pub h_2b203bbaea: T,
-    ///A hoisted value.
-    pub h_257f68d0b4: T,
-    ///A hoisted value.
-    pub h_5aa778cd85: T,
-    ///A hoisted value.
-    pub h_f031fa6951: T,
-    ///A hoisted value.
-    pub h_dee8dba324: T,
-    ///A hoisted value.
-    pub h_eb6feaf3fc: T,
-    ///A hoisted value.
-    pub h_4e6cb1a619: T,
-    ///A hoisted value.
-    pub h_d45b8b10c0: T,
-    ///A hoisted value.
-    pub h_71c0c4272b: T,
-    ///A hoisted value.
-    pub h_bf03d9044f: T,
-    ///A hoisted value.
-    pub h_6522dc6a0f: T,
-    ///A hoisted value.
-    pub h_ecafb8aa47: T,
-    ///A hoisted value.
-    pub h_4a89a476d7: T,
-    ///A hoisted value.
-    pub h_2b9091f1bb: T,
-    ///A hoisted value.
-    pub h_0877656e03: T,
-    ///A hoisted value.
-    pub h_5d39415034: T,
-    ///A hoisted value.
-    pub h_9630b5d2f7: T,
-    ///A hoisted value.
-    pub h_afe028f493: T,
-    ///A hoisted value.
-    pub h_c0526afcef: T,
-    ///A hoisted value.
-    pub h_5951eab14f: T,
-    ///A hoisted value.
-    pub h_26148a4252: T,
-    ///A hoisted value.
-    pub h_8876ba9f3d: T,
-    ///A hoisted value.
-    pub h_a2ef834594: T,
-    ///A hoisted value.
-    pub h_a625986a9c: T,
-    ///A hoisted value.
-    pub h_b0e40522a0: T,
-    ///A hoisted value.
-    pub h_612b0e67ca: T,
-    ///A hoisted value.
-    pub h_222a9b7270: T,
-    ///A hoisted value.
-    pub h_1b4108157c: T,
-    ///A hoisted value.
-    pub h_7a531e5022: T,
-    ///A hoisted value.
-    pub h_74f834bb78: T,
-    ///A hoisted value.
-    pub h_bd82ee497d: T,
-    ///A hoisted value.
-    pub h_9aa812b518: T,
-    ///A hoisted value.
     pub h_9c57153ca8: T,
     ///A hoisted value.
-    pub h_c7d5262407: T,
+    pub h_5f7b61bb20: T,
+    ///A hoisted value.
+    pub h_9e5948e7f2: T,
+    ///A hoisted value.
+    pub h_a032081d80: T,
+    ///A hoisted value.
+    pub h_7c5a2e2ad4: T,
+    ///A hoisted value.
+    pub h_7d3bbf7148: T,
+    ///A hoisted value.
+    pub h_2732a41183: T,
+    ///A hoisted value.
+    pub h_54d8b13920: T,
+    ///A hoisted value.
+    pub h_500d44908a: T,
+    ///A hoisted value.
+    pub h_ff1f4e2eb2: T,
+    ///A hoisted value.
+    pub h_2e27ca3333: T,
+    ///A hoisted value.
+    pub h_1f17bfae6e: T,
+    ///A hoisted value.
+    pub h_e428ebff34: T,
+    ///A hoisted value.
+    pub h_ab0fb013d7: T,
+    ///A hoisted value.
+    pub h_526fc78cd1: T,
+    ///A hoisted value.
+    pub h_f20fb47b85: T,
+    ///A hoisted value.
+    pub h_d82f188910: T,
+    ///A hoisted value.
+    pub h_93b4e1588b: T,
+    ///A hoisted value.
+    pub h_f1878a9029: T,
+    ///A hoisted value.
+    pub h_a08f264c0f: T,
+    ///A hoisted value.
+    pub h_246e559a56: T,
+    ///A hoisted value.
+    pub h_4aaa76af4a: T,
+    ///A hoisted value.
+    pub h_5d621e44c5: T,
+    ///A hoisted value.
+    pub h_3e690b3993: T,
+    ///A hoisted value.
+    pub h_51622695da: T,
+    ///A hoisted value.
+    pub h_a28a1fa803: T,
+    ///A hoisted value.
+    pub h_a4d1a10909: T,
+    ///A hoisted value.
+    pub h_a5103d4802: T,
+    ///A hoisted value.
+    pub h_b56549c5f4: T,
+    ///A hoisted value.
+    pub h_d03dac8e7b: T,
+    ///A hoisted value.
+    pub h_70141e2939: T,
+    ///A hoisted value.
+    pub h_316b65ccf7: T,
+    ///A hoisted value.
+    pub h_cad451349b: T,
+    ///A hoisted value.
+    pub h_cc31714f65: T,
+    ///A hoisted value.
+    pub h_26669defc5: T,
+    ///A hoisted value.
+    pub h_a1e1ec10ac: T,
+    ///A hoisted value.
+    pub h_a0498c88be: T,
+    ///A hoisted value.
+    pub h_06cebca494: T,
+    ///A hoisted value.
+    pub h_5df8fd8431: T,
+    ///A hoisted value.
+    pub h_6f9fb441df: T,
+    ///A hoisted value.
+    pub h_53d27e25fa: T,
+    ///A hoisted value.
+    pub h_45fca516ce: T,
+    ///A hoisted value.
+    pub h_24bfbd64d6: T,
+    ///A hoisted value.
+    pub h_1e275301df: T,
+    ///A hoisted value.
+    pub h_47814d74e4: T,
+    ///A hoisted value.
+    pub h_dc318e1947: T,
+    ///A hoisted value.
+    pub h_085afcd554: T,
+    ///A hoisted value.
+    pub h_4acc69f525: T,
+    ///A hoisted value.
+    pub h_7a30f65736: T,
+    ///A hoisted value.
+    pub h_c005b7c20e: T,
+    ///A hoisted value.
+    pub h_177caaac70: T,
+    ///A hoisted value.
+    pub h_9da4f07bec: T,
+    ///A hoisted value.
+    pub h_65a175050a: T,
+    ///A hoisted value.
+    pub h_98ad48a5f4: T,
+    ///A hoisted value.
+    pub h_5bc8cffe3f: T,
+    ///A hoisted value.
+    pub h_9bc2da67bf: T,
+    ///A hoisted value.
+    pub h_c90a8dafe0: T,
+    ///A hoisted value.
+    pub h_3ef6f85bb7: T,
+    ///A hoisted value.
+    pub h_4a3dc35d82: T,
+    ///A hoisted value.
+    pub h_64465a8671: T,
+    ///A hoisted value.
+    pub h_7c3dba814d: T,
+    ///A hoisted value.
+    pub h_1f1bb79258: T,
+    ///A hoisted value.
+    pub h_03ad1c8961: T,
+    ///A hoisted value.
+    pub h_4beef2e015: T,
+    ///A hoisted value.
+    pub h_e8e1aac66b: T,
+    ///A hoisted value.
+    pub h_7aa5502b2a: T,
+    ///A hoisted value.
+    pub h_b9b5b6c729: T,
+    ///A hoisted value.
+    pub h_1ab6c16897: T,
+    ///A hoisted value.
+    pub h_ca8b7f5d49: T,
+    ///A hoisted value.
+    pub h_7233340f7b: T,
+    ///A hoisted value.
+    pub h_f63cbcaa83: T,
+    ///A hoisted value.
+    pub h_91665a9167: T,
+    ///A hoisted value.
+    pub h_b1895a2ada: T,
+    ///A hoisted value.
+    pub h_d9c5d19620: T,
+    ///A hoisted value.
+    pub h_a94b4a79d4: T,
+    ///A hoisted value.
+    pub h_2ce5844b54: T,
+    ///A hoisted value.
+    pub h_485619d599: T,
+    ///A hoisted value.
+    pub h_5382b59498: T,
+    ///A hoisted value.
+    pub h_90a4274e02: T,
+    ///A hoisted value.
+    pub h_547c8fbbc6: T,
+    ///A hoisted value.
+    pub h_cd69aa0df9: T,
+    ///A hoisted value.
+    pub h_34aefd476b: T,
+    ///A hoisted value.
+    pub h_7f3d4e4717: T,
+    ///A hoisted value.
+    pub h_a1632642c0: T,
+    ///A hoisted value.
+    pub h_e4686d74a9: T,
+    ///A hoisted value.
+    pub h_cff3ec180b: T,
+    ///A hoisted value.
+    pub h_9ee52bcc2d: T,
+    ///A hoisted value.
+    pub h_ad0dd2a111: T,
+    ///A hoisted value.
+    pub h_9031779ad0: T,
+    ///A hoisted value.
+    pub h_df86c96279: T,
+    ///A hoisted value.
+    pub h_7210c588ff: T,
+    ///A hoisted value.
+    pub h_31f0c3ba1a: T,
+    ///A hoisted value.
+    pub h_fbbc34f2cc: T,
+    ///A hoisted value.
+    pub h_ac61f84ce5: T,
+    ///A hoisted value.
+    pub h_d559712cfc: T,
+    ///A hoisted value.
+    pub h_9c927d15da: T,
+    ///A hoisted value.
+    pub h_a7e670d8b3: T,
+    ///A hoisted value.
+    pub h_899ef4759b: T,
+    ///A hoisted value.
+    pub h_a0bdc88b3b: T,
+    ///A hoisted value.
+    pub h_cc8fbce4d6: T,
+    ///A hoisted value.
+    pub h_a88deb6669: T,
+    ///A hoisted value.
+    pub h_70c3ee2277: T,
+    ///A hoisted value.
+    pub h_5a1695d929: T,
+    ///A hoisted value.
+    pub h_eacf5bc3b5: T,
+    ///A hoisted value.
+    pub h_1623cea850: T,
+    ///A hoisted value.
+    pub h_cd39ce98a8: T,
+    ///A hoisted value.
+    pub h_6ab26e65ab: T,
+    ///A hoisted value.
+    pub h_fac743e78d: T,
+    ///A hoisted value.
+    pub h_a8d3aaf42f: T,
+    ///A hoisted value.
+    pub h_a9e6a5a03f: T,
+    ///A hoisted value.
+    pub h_24b1f7082b: T,
+    ///A hoisted value.
+    pub h_8a21cdc6c3: T,
+    ///A hoisted value.
+    pub h_aac3c974b0: T,
+    ///A hoisted value.
+    pub h_ab5e288a74: T,
+    ///A hoisted value.
+    pub h_abb1cc3518: T,
+    ///A hoisted value.
+    pub h_ad48c49b89: T,
+    ///A hoisted value.
+    pub h_95bcdc94c2: T,
+    ///A hoisted value.
+    pub h_1ff79fd4d9: T,
+    ///A hoisted value.
+    pub h_a324acbc3e: T,
+    ///A hoisted value.
+    pub h_113641a8cd: T,
+    ///A hoisted value.
+    pub h_60bddf8d7b: T,
+    ///A hoisted value.
+    pub h_624d64b31e: T,
+    ///A hoisted value.
+    pub h_cb59d5d147: T,
+    ///A hoisted value.
+    pub h_c476198cb9: T,
+    ///A hoisted value.
+    pub h_1472d687a5: T,
+    ///A hoisted value.
+    pub h_f20ba0099d: T,
+    ///A hoisted value.
+    pub h_13a85c6df5: T,
+    ///A hoisted value.
+    pub h_ad7bea1470: T,
+    ///A hoisted value.
+    pub h_cf317358d9: T,
+    ///A hoisted value.
+    pub h_ae79adc202: T,
+    ///A hoisted value.
+    pub h_aff1901d50: T,
+    ///A hoisted value.
+    pub h_987d48bfb2: T,
+    ///A hoisted value.
+    pub h_4a7839c3bb: T,
+    ///A hoisted value.
+    pub h_2f57d59773: T,
+    ///A hoisted value.
+    pub h_60f360451a: T,
+    ///A hoisted value.
+    pub h_f4535a2465: T,
+    ///A hoisted value.
+    pub h_d2a9747905: T,
     ///A hoisted value.
     pub h_17b1089729: T,
     ///A hoisted value.
@@ -4743,187 +5109,65 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_d607e8a267: T,
     ///A hoisted value.
-    pub h_cc0b6d39b1: T,
+    pub h_925c6c763d: T,
     ///A hoisted value.
-    pub h_73e6b1f4cf: T,
+    pub h_d46e5ddfbd: T,
     ///A hoisted value.
-    pub h_31465a7111: T,
+    pub h_47114a1b1a: T,
     ///A hoisted value.
-    pub h_558b0795a7: T,
+    pub h_e002395ced: T,
     ///A hoisted value.
-    pub h_60f360451a: T,
+    pub h_5fea964937: T,
     ///A hoisted value.
-    pub h_fb6aea7f3f: T,
+    pub h_d98bed29fd: T,
     ///A hoisted value.
-    pub h_d13c9165bf: T,
-    ///A hoisted value.
-    pub h_9d5fb06913: T,
-    ///A hoisted value.
-    pub h_402b4826db: T,
-    ///A hoisted value.
-    pub h_1a1a20b0b2: T,
-    ///A hoisted value.
-    pub h_63ec6a036c: T,
-    ///A hoisted value.
-    pub h_58ac64667f: T,
-    ///A hoisted value.
-    pub h_97a700fcbf: T,
-    ///A hoisted value.
-    pub h_8ebc72d23a: T,
-    ///A hoisted value.
-    pub h_ba9cee0060: T,
-    ///A hoisted value.
-    pub h_3a64fffa21: T,
-    ///A hoisted value.
-    pub h_9cb58daf6e: T,
-    ///A hoisted value.
-    pub h_f96ac3dec0: T,
-    ///A hoisted value.
-    pub h_11752a8e4e: T,
-    ///A hoisted value.
-    pub h_d5ed86f802: T,
-    ///A hoisted value.
-    pub h_b32c0e36e1: T,
-    ///A hoisted value.
-    pub h_6e381a26bb: T,
-    ///A hoisted value.
-    pub h_e968a3f7c9: T,
-    ///A hoisted value.
-    pub h_4015bfe419: T,
-    ///A hoisted value.
-    pub h_67b7faa4ec: T,
-    ///A hoisted value.
-    pub h_a2c14a2432: T,
-    ///A hoisted value.
-    pub h_a4d1a10909: T,
-    ///A hoisted value.
-    pub h_a5103d4802: T,
-    ///A hoisted value.
-    pub h_a5f7783bc9: T,
-    ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_3b54a52e2f: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_c7567a800c: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_a6d4e88ff4: T,
-    ///A hoisted value.
-    pub h_899ef4759b: T,
-    ///A hoisted value.
-    pub h_a0bdc88b3b: T,
-    ///A hoisted value.
-    pub h_cc8fbce4d6: T,
-    ///A hoisted value.
-    pub h_a88deb6669: T,
-    ///A hoisted value.
-    pub h_a8f5659d33: T,
-    ///A hoisted value.
-    pub h_a929d9e97c: T,
-    ///A hoisted value.
-    pub h_24b1f7082b: T,
-    ///A hoisted value.
-    pub h_8a21cdc6c3: T,
-    ///A hoisted value.
-    pub h_aac3c974b0: T,
-    ///A hoisted value.
-    pub h_ab3def27f4: T,
-    ///A hoisted value.
-    pub h_abb1cc3518: T,
-    ///A hoisted value.
-    pub h_d4708e7030: T,
-    ///A hoisted value.
-    pub h_0b15ccfef4: T,
-    ///A hoisted value.
-    pub h_1ef331ef83: T,
-    ///A hoisted value.
-    pub h_312d91e7b5: T,
-    ///A hoisted value.
-    pub h_8fc378daaf: T,
-    ///A hoisted value.
-    pub h_bfc0dc7ddf: T,
-    ///A hoisted value.
-    pub h_0c49529987: T,
-    ///A hoisted value.
-    pub h_b45791039b: T,
-    ///A hoisted value.
-    pub h_713ad30624: T,
-    ///A hoisted value.
-    pub h_dc6725b084: T,
-    ///A hoisted value.
-    pub h_eb5e8a5a2b: T,
-    ///A hoisted value.
-    pub h_213fb81e41: T,
-    ///A hoisted value.
-    pub h_385a74e154: T,
-    ///A hoisted value.
-    pub h_f2619bc8a7: T,
-    ///A hoisted value.
-    pub h_a5854cd3ca: T,
-    ///A hoisted value.
-    pub h_08d5463510: T,
-    ///A hoisted value.
-    pub h_22b94b6588: T,
-    ///A hoisted value.
-    pub h_ad14dbd1bd: T,
-    ///A hoisted value.
-    pub h_ad42af8da6: T,
-    ///A hoisted value.
-    pub h_0c1e94a1c6: T,
-    ///A hoisted value.
-    pub h_49b9651e93: T,
-    ///A hoisted value.
-    pub h_d777a45f6c: T,
-    ///A hoisted value.
-    pub h_d137655d73: T,
-    ///A hoisted value.
-    pub h_3bcbb3dfb6: T,
-    ///A hoisted value.
-    pub h_eb9e43d51c: T,
-    ///A hoisted value.
-    pub h_a30d0cf0a1: T,
-    ///A hoisted value.
-    pub h_762f7f8652: T,
-    ///A hoisted value.
-    pub h_7e2218fea6: T,
-    ///A hoisted value.
-    pub h_5f46644828: T,
-    ///A hoisted value.
-    pub h_5bc1e9c5b7: T,
-    ///A hoisted value.
-    pub h_54f402d529: T,
-    ///A hoisted value.
-    pub h_415931b8fe: T,
-    ///A hoisted value.
-    pub h_b5e1a9bb5e: T,
-    ///A hoisted value.
-    pub h_b7bdcb1395: T,
-    ///A hoisted value.
-    pub h_b0df5ce40b: T,
-    ///A hoisted value.
-    pub h_b1323e702e: T,
+    pub h_b11e0aadbf: T,
     ///A hoisted value.
     pub h_b1dd140057: T,
     ///A hoisted value.
-    pub h_b227ea95bc: T,
+    pub h_4ee338ea7c: T,
+    ///A hoisted value.
+    pub h_24b2f34bf5: T,
+    ///A hoisted value.
+    pub h_7b92bab8ad: T,
+    ///A hoisted value.
+    pub h_e2d404c51d: T,
+    ///A hoisted value.
+    pub h_4bcb60bcf1: T,
+    ///A hoisted value.
+    pub h_e659a7728b: T,
+    ///A hoisted value.
+    pub h_5c9f2179a5: T,
+    ///A hoisted value.
+    pub h_387e758a48: T,
+    ///A hoisted value.
+    pub h_b3e71fdb53: T,
+    ///A hoisted value.
+    pub h_b6753b96f5: T,
+    ///A hoisted value.
+    pub h_e4d5a49cdc: T,
+    ///A hoisted value.
+    pub h_fe3f229c92: T,
+    ///A hoisted value.
+    pub h_cdc707d8c5: T,
+    ///A hoisted value.
+    pub h_b96e325708: T,
+    ///A hoisted value.
+    pub h_b9585ac255: T,
+    ///A hoisted value.
+    pub h_5b2a35a620: T,
+    ///A hoisted value.
+    pub h_0c1e94a1c6: T,
+    ///A hoisted value.
+    pub h_3bcbb3dfb6: T,
+    ///A hoisted value.
+    pub h_d777a45f6c: T,
     ///A hoisted value.
     pub h_42d6878224: T,
     ///A hoisted value.
     pub h_1748b81c19: T,
+    ///A hoisted value.
+    pub h_18b77396d9: T,
     ///A hoisted value.
     pub h_3bead80c01: T,
     ///A hoisted value.
@@ -4937,55 +5181,29 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_b9f633a77f: T,
     ///A hoisted value.
-    pub h_bad59446cf: T,
+    pub h_611bb6667c: T,
     ///A hoisted value.
-    pub h_baf0abc8fa: T,
+    pub h_f790bfb443: T,
     ///A hoisted value.
-    pub h_bc76c60654: T,
+    pub h_da8add1bed: T,
+    ///A hoisted value.
+    pub h_c950597fce: T,
+    ///A hoisted value.
+    pub h_bc952541c5: T,
     ///A hoisted value.
     pub h_bca0639893: T,
     ///A hoisted value.
-    pub h_890bf84b00: T,
+    pub h_bce2ce1646: T,
     ///A hoisted value.
-    pub h_3ab8fdf311: T,
+    pub h_e43b63a36e: T,
     ///A hoisted value.
-    pub h_563ebde65f: T,
+    pub h_5ac1f95326: T,
     ///A hoisted value.
-    pub h_7848d927a7: T,
+    pub h_72a6ffc160: T,
     ///A hoisted value.
-    pub h_7334d58418: T,
+    pub h_bea2a2963b: T,
     ///A hoisted value.
-    pub h_2ee764cb1b: T,
-    ///A hoisted value.
-    pub h_ae6b773e24: T,
-    ///A hoisted value.
-    pub h_7711065f20: T,
-    ///A hoisted value.
-    pub h_bfb58089f3: T,
-    ///A hoisted value.
-    pub h_23c1d3c5d9: T,
-    ///A hoisted value.
-    pub h_05e03474af: T,
-    ///A hoisted value.
-    pub h_ab26bcc05b: T,
-    ///A hoisted value.
-    pub h_4634575c3e: T,
-    ///A hoisted value.
-    pub h_30d69d15ef: T,
-    ///A hoisted value.
-    pub h_b58c353e94: T,
-    ///A hoisted value.
-    pub h_fde59db144: T,
-    ///A hoisted value.
-    pub h_34c1ae0555: T,
-    ///A hoisted value.
-    pub h_fe3586d927: T,
-    ///A hoisted value.
-    pub h_dbcd4610d0: T,
-    ///A hoisted value.
-    pub h_c0d679a627: T,
-    ///A hoisted value.
-    pub h_c137928f42: T,
+    pub h_c129464055: T,
     ///A hoisted value.
     pub h_1486b3b312: T,
     ///A hoisted value.
@@ -5003,69 +5221,21 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_c46b9148f3: T,
     ///A hoisted value.
+    pub h_c5819738ab: T,
+    ///A hoisted value.
     pub h_c63ab47a27: T,
     ///A hoisted value.
-    pub h_92f8c9eac8: T,
+    pub h_9b795ffc78: T,
     ///A hoisted value.
-    pub h_02c3026934: T,
+    pub h_0296096476: T,
     ///A hoisted value.
-    pub h_9e43ad46aa: T,
+    pub h_cdae38e033: T,
     ///A hoisted value.
-    pub h_c9b7d223e0: T,
-    ///A hoisted value.
-    pub h_2501dc212f: T,
-    ///A hoisted value.
-    pub h_a9fce275b8: T,
-    ///A hoisted value.
-    pub h_be81556080: T,
-    ///A hoisted value.
-    pub h_d659779669: T,
-    ///A hoisted value.
-    pub h_e68879add5: T,
-    ///A hoisted value.
-    pub h_2c4e0401d8: T,
-    ///A hoisted value.
-    pub h_c745e5812e: T,
-    ///A hoisted value.
-    pub h_5f2b0896b0: T,
-    ///A hoisted value.
-    pub h_1d247a2d9f: T,
-    ///A hoisted value.
-    pub h_850704ad0b: T,
-    ///A hoisted value.
-    pub h_6e846933b2: T,
-    ///A hoisted value.
-    pub h_82fb1be805: T,
-    ///A hoisted value.
-    pub h_966b56e92d: T,
-    ///A hoisted value.
-    pub h_1c56053250: T,
-    ///A hoisted value.
-    pub h_bb2d04b3ac: T,
-    ///A hoisted value.
-    pub h_16cb0a410f: T,
-    ///A hoisted value.
-    pub h_c67a2537b9: T,
-    ///A hoisted value.
-    pub h_cd06a0b986: T,
-    ///A hoisted value.
-    pub h_c82bfc5f34: T,
-    ///A hoisted value.
-    pub h_cd71a0ad3d: T,
+    pub h_c6903bca47: T,
     ///A hoisted value.
     pub h_ce4a012fd0: T,
     ///A hoisted value.
     pub h_ce68b84f0e: T,
-    ///A hoisted value.
-    pub h_2f06b66979: T,
-    ///A hoisted value.
-    pub h_08eb0a2815: T,
-    ///A hoisted value.
-    pub h_c2fdbe5117: T,
-    ///A hoisted value.
-    pub h_3f8802b8e0: T,
-    ///A hoisted value.
-    pub h_ce990297b1: T,
     ///A hoisted value.
     pub h_c1cebe1439: T,
     ///A hoisted value.
@@ -5093,137 +5263,109 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_cf0805360c: T,
     ///A hoisted value.
-    pub h_5a2ab312a8: T,
-    ///A hoisted value.
-    pub h_197408bc3c: T,
-    ///A hoisted value.
-    pub h_02e7d8d24e: T,
-    ///A hoisted value.
-    pub h_b577f77e5b: T,
-    ///A hoisted value.
-    pub h_3ac7f5cb63: T,
-    ///A hoisted value.
-    pub h_8e1b09f1d7: T,
-    ///A hoisted value.
-    pub h_e11ffe34b8: T,
-    ///A hoisted value.
-    pub h_72e4ce6fc6: T,
-    ///A hoisted value.
-    pub h_697cc25548: T,
-    ///A hoisted value.
-    pub h_31ba057a52: T,
-    ///A hoisted value.
-    pub h_bbf778404a: T,
-    ///A hoisted value.
-    pub h_9fdd38d4e2: T,
-    ///A hoisted value.
-    pub h_39b92376a9: T,
-    ///A hoisted value.
-    pub h_24eab0f817: T,
-    ///A hoisted value.
-    pub h_36716bbe42: T,
-    ///A hoisted value.
-    pub h_88e0566bef: T,
-    ///A hoisted value.
-    pub h_3ab18dc57d: T,
-    ///A hoisted value.
-    pub h_7729d81f55: T,
-    ///A hoisted value.
-    pub h_f0afc4409d: T,
-    ///A hoisted value.
-    pub h_1bb742b550: T,
-    ///A hoisted value.
-    pub h_30d873c2e6: T,
-    ///A hoisted value.
-    pub h_1052629bf3: T,
-    ///A hoisted value.
-    pub h_7af01de794: T,
-    ///A hoisted value.
-    pub h_81715b6b7b: T,
-    ///A hoisted value.
-    pub h_401612181c: T,
-    ///A hoisted value.
-    pub h_bbe7e9ffc7: T,
-    ///A hoisted value.
-    pub h_b072cf3039: T,
-    ///A hoisted value.
-    pub h_45fb89d5c6: T,
-    ///A hoisted value.
-    pub h_29b399ae61: T,
-    ///A hoisted value.
-    pub h_629e6130ac: T,
-    ///A hoisted value.
-    pub h_5745cc9352: T,
-    ///A hoisted value.
-    pub h_e2742bcb3a: T,
-    ///A hoisted value.
-    pub h_a6b8b5a656: T,
-    ///A hoisted value.
-    pub h_7aced2d183: T,
-    ///A hoisted value.
-    pub h_236b5b9504: T,
-    ///A hoisted value.
-    pub h_0ef06c61e2: T,
-    ///A hoisted value.
-    pub h_5152400a6d: T,
-    ///A hoisted value.
-    pub h_1dd05f7426: T,
-    ///A hoisted value.
-    pub h_654ea6b726: T,
-    ///A hoisted value.
-    pub h_e8b3eae313: T,
-    ///A hoisted value.
-    pub h_d54c83f3a5: T,
-    ///A hoisted value.
-    pub h_d4bfc76752: T,
-    ///A hoisted value.
-    pub h_65223d04ab: T,
-    ///A hoisted value.
-    pub h_58d86b8ce5: T,
-    ///A hoisted value.
-    pub h_4dce7956ef: T,
-    ///A hoisted value.
-    pub h_dfa08651e3: T,
-    ///A hoisted value.
-    pub h_e0090ae97c: T,
-    ///A hoisted value.
-    pub h_cafe6766c4: T,
-    ///A hoisted value.
-    pub h_2fe0068be7: T,
-    ///A hoisted value.
-    pub h_cffe64e428: T,
-    ///A hoisted value.
     pub h_d03c2ac1f1: T,
-    ///A hoisted value.
-    pub h_d114c9546a: T,
     ///A hoisted value.
     pub h_d20622289d: T,
     ///A hoisted value.
     pub h_d2f4a37bc3: T,
     ///A hoisted value.
+    pub h_d3ea6fb1a6: T,
+    ///A hoisted value.
     pub h_d4115ec4c2: T,
     ///A hoisted value.
-    pub h_db6260373b: T,
+    pub h_4634575c3e: T,
     ///A hoisted value.
-    pub h_deae21fb20: T,
+    pub h_7e1f18e963: T,
     ///A hoisted value.
-    pub h_2a97e7bff3: T,
+    pub h_09d83f67e5: T,
     ///A hoisted value.
-    pub h_bfe071b163: T,
+    pub h_fde59db144: T,
     ///A hoisted value.
-    pub h_80b58ae298: T,
+    pub h_d150c3cb45: T,
     ///A hoisted value.
-    pub h_bf0d415782: T,
+    pub h_50fe294756: T,
     ///A hoisted value.
-    pub h_de70587e5b: T,
+    pub h_23c1d3c5d9: T,
     ///A hoisted value.
-    pub h_ded78657c7: T,
+    pub h_05e03474af: T,
+    ///A hoisted value.
+    pub h_ab26bcc05b: T,
+    ///A hoisted value.
+    pub h_007ea40d24: T,
+    ///A hoisted value.
+    pub h_d42331211f: T,
+    ///A hoisted value.
+    pub h_d733e58b51: T,
+    ///A hoisted value.
+    pub h_aee694d244: T,
+    ///A hoisted value.
+    pub h_dd86d292f5: T,
+    ///A hoisted value.
+    pub h_de5d78fe00: T,
+    ///A hoisted value.
+    pub h_442177e0f8: T,
+    ///A hoisted value.
+    pub h_920cba02cf: T,
+    ///A hoisted value.
+    pub h_7a33627e71: T,
+    ///A hoisted value.
+    pub h_bb2d04b3ac: T,
+    ///A hoisted value.
+    pub h_17b42ccba5: T,
+    ///A hoisted value.
+    pub h_5f2b0896b0: T,
+    ///A hoisted value.
+    pub h_1d247a2d9f: T,
+    ///A hoisted value.
+    pub h_850704ad0b: T,
+    ///A hoisted value.
+    pub h_6e846933b2: T,
+    ///A hoisted value.
+    pub h_82fb1be805: T,
+    ///A hoisted value.
+    pub h_af1b0e0f72: T,
+    ///A hoisted value.
+    pub h_c17ebe4135: T,
+    ///A hoisted value.
+    pub h_f656129411: T,
+    ///A hoisted value.
+    pub h_5f21d544c3: T,
+    ///A hoisted value.
+    pub h_09ac53dc66: T,
+    ///A hoisted value.
+    pub h_cd06a0b986: T,
+    ///A hoisted value.
+    pub h_e0ba12da58: T,
     ///A hoisted value.
     pub h_e159fb2b95: T,
     ///A hoisted value.
-    pub h_f61a7d8f4e: T,
+    pub h_74c2ffecb4: T,
     ///A hoisted value.
-    pub h_e43c4b2689: T,
+    pub h_d6502c9589: T,
+    ///A hoisted value.
+    pub h_4bb451bb90: T,
+    ///A hoisted value.
+    pub h_55a4fdec4e: T,
+    ///A hoisted value.
+    pub h_2399dfbd70: T,
+    ///A hoisted value.
+    pub h_fa854b33c0: T,
+    ///A hoisted value.
+    pub h_e35341acc6: T,
+    ///A hoisted value.
+    pub h_508d97b36d: T,
+    ///A hoisted value.
+    pub h_a0a0f9350a: T,
+    ///A hoisted value.
+    pub h_9a25a2fda3: T,
+    ///A hoisted value.
+    pub h_286230f004: T,
+    ///A hoisted value.
+    pub h_57001784c9: T,
+    ///A hoisted value.
+    pub h_6fa36485c6: T,
+    ///A hoisted value.
+    pub h_e38ab3c212: T,
     ///A hoisted value.
     pub h_4337bcc3ba: T,
     ///A hoisted value.
@@ -5237,43 +5379,267 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_e4711d7e71: T,
     ///A hoisted value.
-    pub h_e78d84c97e: T,
-    ///A hoisted value.
-    pub h_fc69cb6b99: T,
-    ///A hoisted value.
     pub h_e7c0b8a717: T,
     ///A hoisted value.
     pub h_e7ccd786cf: T,
-    ///A hoisted value.
-    pub h_e80076bb1b: T,
     ///A hoisted value.
     pub h_e827ceabe6: T,
     ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
-    pub h_ea62f82ea0: T,
+    pub h_eaeaf8e74d: T,
+    ///A hoisted value.
+    pub h_1b3a9163cc: T,
+    ///A hoisted value.
+    pub h_dc223323f2: T,
+    ///A hoisted value.
+    pub h_a63af8fec4: T,
+    ///A hoisted value.
+    pub h_77efff44e4: T,
+    ///A hoisted value.
+    pub h_dff0e3b776: T,
+    ///A hoisted value.
+    pub h_495b9fe807: T,
+    ///A hoisted value.
+    pub h_88411983a6: T,
+    ///A hoisted value.
+    pub h_91623f718e: T,
+    ///A hoisted value.
+    pub h_6cdfd157c9: T,
+    ///A hoisted value.
+    pub h_b555fa213f: T,
+    ///A hoisted value.
+    pub h_d8ba34bd39: T,
+    ///A hoisted value.
+    pub h_40b658e6e5: T,
+    ///A hoisted value.
+    pub h_404b3cdc24: T,
+    ///A hoisted value.
+    pub h_249cc11d40: T,
+    ///A hoisted value.
+    pub h_bcd44b5a37: T,
+    ///A hoisted value.
+    pub h_40bdd46de1: T,
+    ///A hoisted value.
+    pub h_f89ca1a6cf: T,
+    ///A hoisted value.
+    pub h_fd20b35860: T,
+    ///A hoisted value.
+    pub h_d2fd8f891e: T,
+    ///A hoisted value.
+    pub h_eee7afff00: T,
+    ///A hoisted value.
+    pub h_c965b87e04: T,
+    ///A hoisted value.
+    pub h_15f57b84b4: T,
+    ///A hoisted value.
+    pub h_8290947db6: T,
+    ///A hoisted value.
+    pub h_3b0f0b7d78: T,
+    ///A hoisted value.
+    pub h_ad0744fb06: T,
+    ///A hoisted value.
+    pub h_667ac92dbd: T,
+    ///A hoisted value.
+    pub h_784f2948af: T,
+    ///A hoisted value.
+    pub h_395d4901db: T,
+    ///A hoisted value.
+    pub h_bdeb76486a: T,
+    ///A hoisted value.
+    pub h_1d4d5a4001: T,
+    ///A hoisted value.
+    pub h_2440a403a3: T,
+    ///A hoisted value.
+    pub h_c71c124d4f: T,
+    ///A hoisted value.
+    pub h_127eb9f3d3: T,
+    ///A hoisted value.
+    pub h_2d016e622d: T,
+    ///A hoisted value.
+    pub h_2d5c5d5c53: T,
+    ///A hoisted value.
+    pub h_a01ab13cf8: T,
+    ///A hoisted value.
+    pub h_c4478f18cb: T,
+    ///A hoisted value.
+    pub h_8d0ed5f978: T,
+    ///A hoisted value.
+    pub h_d0d1646108: T,
+    ///A hoisted value.
+    pub h_875dae570b: T,
+    ///A hoisted value.
+    pub h_ee11268238: T,
+    ///A hoisted value.
+    pub h_20354742f2: T,
+    ///A hoisted value.
+    pub h_4ed13006c9: T,
+    ///A hoisted value.
+    pub h_585538fe48: T,
+    ///A hoisted value.
+    pub h_56a485451a: T,
+    ///A hoisted value.
+    pub h_d476c9bc8d: T,
+    ///A hoisted value.
+    pub h_14130b0d64: T,
+    ///A hoisted value.
+    pub h_c0f7d52931: T,
+    ///A hoisted value.
+    pub h_c37f32a738: T,
+    ///A hoisted value.
+    pub h_bb6dccbf2c: T,
+    ///A hoisted value.
+    pub h_f6d1dd11b4: T,
+    ///A hoisted value.
+    pub h_ca16fe4f7d: T,
+    ///A hoisted value.
+    pub h_536367f294: T,
+    ///A hoisted value.
+    pub h_cdad534e3a: T,
+    ///A hoisted value.
+    pub h_7b37d7c00a: T,
+    ///A hoisted value.
+    pub h_582bdb3839: T,
+    ///A hoisted value.
+    pub h_933cf4ef53: T,
+    ///A hoisted value.
+    pub h_17daf61be7: T,
+    ///A hoisted value.
+    pub h_39ae635027: T,
+    ///A hoisted value.
+    pub h_5943b6f498: T,
+    ///A hoisted value.
+    pub h_f6eeeab94f: T,
+    ///A hoisted value.
+    pub h_997d2c13cb: T,
+    ///A hoisted value.
+    pub h_5920fb626b: T,
+    ///A hoisted value.
+    pub h_ffad1832d2: T,
+    ///A hoisted value.
+    pub h_b824a17353: T,
+    ///A hoisted value.
+    pub h_850db7c3e6: T,
+    ///A hoisted value.
+    pub h_1f290b4646: T,
+    ///A hoisted value.
+    pub h_d0bf482ca1: T,
+    ///A hoisted value.
+    pub h_1531baed2d: T,
+    ///A hoisted value.
+    pub h_3df300439c: T,
+    ///A hoisted value.
+    pub h_b0c35e2b1c: T,
+    ///A hoisted value.
+    pub h_45a3bd934c: T,
+    ///A hoisted value.
+    pub h_880b11c00e: T,
+    ///A hoisted value.
+    pub h_c352bf8e29: T,
+    ///A hoisted value.
+    pub h_3c42527588: T,
+    ///A hoisted value.
+    pub h_954464cc1a: T,
+    ///A hoisted value.
+    pub h_e61e42ef7a: T,
+    ///A hoisted value.
+    pub h_8259bb1642: T,
+    ///A hoisted value.
+    pub h_bc0eb4bf0b: T,
+    ///A hoisted value.
+    pub h_2b0cb97e2e: T,
+    ///A hoisted value.
+    pub h_7606ed454d: T,
+    ///A hoisted value.
+    pub h_99bb3c8ed8: T,
+    ///A hoisted value.
+    pub h_d8b16ad904: T,
+    ///A hoisted value.
+    pub h_b436358e07: T,
+    ///A hoisted value.
+    pub h_f16e1be2d4: T,
+    ///A hoisted value.
+    pub h_86ade7c4a6: T,
+    ///A hoisted value.
+    pub h_de0bc60f93: T,
+    ///A hoisted value.
+    pub h_67ea0b4098: T,
+    ///A hoisted value.
+    pub h_b1a0257e46: T,
+    ///A hoisted value.
+    pub h_769ab2bd40: T,
+    ///A hoisted value.
+    pub h_176fd8383a: T,
+    ///A hoisted value.
+    pub h_dd865afa32: T,
+    ///A hoisted value.
+    pub h_a95b26a152: T,
+    ///A hoisted value.
+    pub h_5560eb98c5: T,
+    ///A hoisted value.
+    pub h_aa3841b2c7: T,
+    ///A hoisted value.
+    pub h_2d7fadbb0f: T,
+    ///A hoisted value.
+    pub h_1d246edf1c: T,
+    ///A hoisted value.
+    pub h_eda33cb11a: T,
+    ///A hoisted value.
+    pub h_a9447f8308: T,
+    ///A hoisted value.
+    pub h_fd379991ba: T,
+    ///A hoisted value.
+    pub h_10c723c789: T,
+    ///A hoisted value.
+    pub h_13209bd9f9: T,
+    ///A hoisted value.
+    pub h_2a1b248620: T,
+    ///A hoisted value.
+    pub h_df0ae5ed38: T,
+    ///A hoisted value.
+    pub h_71c488aaed: T,
+    ///A hoisted value.
+    pub h_aff15af0dd: T,
+    ///A hoisted value.
+    pub h_d11a7e8481: T,
+    ///A hoisted value.
+    pub h_ff23eeee4c: T,
+    ///A hoisted value.
+    pub h_05ad859fe0: T,
+    ///A hoisted value.
+    pub h_c4aa0358c8: T,
+    ///A hoisted value.
+    pub h_ebeec66d75: T,
     ///A hoisted value.
     pub h_ee12c7eebc: T,
     ///A hoisted value.
     pub h_ec0a077e3d: T,
     ///A hoisted value.
-    pub h_ee79312363: T,
-    ///A hoisted value.
-    pub h_efc62710bb: T,
-    ///A hoisted value.
-    pub h_f02a70447d: T,
+    pub h_ee9305f9bc: T,
     ///A hoisted value.
     pub h_f0ab53e620: T,
     ///A hoisted value.
+    pub h_eeff3ee8e5: T,
+    ///A hoisted value.
+    pub h_f09637dd38: T,
+    ///A hoisted value.
     pub h_f22888a586: T,
+    ///A hoisted value.
+    pub h_f2339c9cdb: T,
     ///A hoisted value.
     pub h_f482251987: T,
     ///A hoisted value.
     pub h_f573616bc6: T,
     ///A hoisted value.
-    pub h_f685b27711: T,
+    pub h_863157de50: T,
     ///A hoisted value.
-    pub h_fb4533fcba: T,
+    pub h_d99152d627: T,
+    ///A hoisted value.
+    pub h_f8499b2fd3: T,
+    ///A hoisted value.
+    pub h_f8fe269af2: T,
+    ///A hoisted value.
+    pub h_fbb2e01d46: T,
     ///A hoisted value.
     pub h_179ba4a80d: T,
     ///A hoisted value.
@@ -5287,11 +5653,9 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_fda9f2121e: T,
     ///A hoisted value.
-    pub h_b56867a9c5: T,
+    pub h_fe0ca4c92a: T,
     ///A hoisted value.
-    pub h_f31e030813: T,
-    ///A hoisted value.
-    pub h_fdacbb3b82: T,
+    pub h_fe6fdb9832: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -5366,6 +5730,11 @@ impl<T: Real> Prepared<T> {
         let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_243a155685 = gravity * h_c57cd3ecdd;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
@@ -5373,40 +5742,461 @@ impl<T: Real> Prepared<T> {
         let h_ac662fbfbc = gravity * h_0542463902;
         let h_bfe6df97c9 = h_243a155685 + h_ac662fbfbc;
         let h_018c4172f4 = h_bfe6df97c9 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
+        let h_ac28b3389d = T::c(0.3333333333333333) * h_54124f950c;
+        let h_1be2a86b30 = h_ac28b3389d * h_f8cff2ec95;
+        let h_2c25000e4a = T::c(-0.5) * ramp_damping;
+        let h_9157aad035 = h_2c25000e4a * h_c0a22ca4b2;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_296b48841e = h_c538eca1d5 * ramp_support;
+        let h_a10daae97e = h_296b48841e * h_50ff316469;
+        let h_0d166f6bac = h_9157aad035 * h_a10daae97e;
+        let h_9923dbf3f1 = -(h_43138696bd);
         let h_9faa9f1796 = h_71a17f4947 * ramp_support;
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
         let h_de8d3fc6c2 = h_70401606d2.recip();
         let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
-        let h_07f5a3e162 = T::c(0.16666666666666666) * h_b9ca03f5c8;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_e9ee47c378 = h_b9ca03f5c8 * h_f8cff2ec95;
+        let h_7c6350ab4b = h_0d166f6bac + h_e9ee47c378;
+        let h_9e29c5417d = h_7c6350ab4b * ramp_support;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_bbd4c7811c = h_812ea82cd7 * h_da8628fa83;
+        let h_b89e7a1ceb = h_9157aad035 * h_bbd4c7811c;
+        let h_4bced5cdce = h_1be2a86b30 + h_9e29c5417d + h_b89e7a1ceb;
+        let h_0209502e19 = T::c(12.0) * h_4bced5cdce;
+        let h_50abce262a = T::c(0.16666666666666666) * h_54124f950c;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_2a197761ef = h_50abce262a * h_999890b5ab;
+        let h_8ddcbc886b = T::c(15.0) * h_5175444006;
+        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
+        let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
+        let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
+        let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
+        let h_a321e002ef = h_3a7b8c95ba * ramp_length;
+        let h_bf6e573563 = T::c(-20.0) * h_43138696bd;
+        let h_0081aa224b = h_a321e002ef + h_bf6e573563;
+        let h_a1c1556de7 = h_0081aa224b * ramp_length;
+        let h_5df7a9ea60 = h_8ddcbc886b + h_a1c1556de7;
+        let h_46b067f4a1 = h_5df7a9ea60 * ramp_length;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_d0d4e347a2 = T::c(-6.0) * h_a86135c5da;
+        let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
+        let h_9157c19ba9 = h_61787c1a6a * ramp_length;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
+        let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
+        let h_93cdbf615c = h_ce6b30cdbb.recip();
+        let h_fe0fbf578a = h_93cdbf615c * ramp_length;
+        let h_0242e473d1 = T::c(0.5) * h_fe0fbf578a;
+        let h_17ec9883a1 = h_0242e473d1 * h_999890b5ab;
+        let h_489487a9e7 = h_a862679693 * ramp_length;
+        let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
+        let h_68023a5fb3 = T::c(15.0) * h_a862679693;
+        let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
+        let h_4e75fd6ec2 = T::c(15.0) * h_bb9fa26f7c;
+        let h_bb417a9728 = T::c(-6.0) * ramp_length;
+        let h_45565a5aef = h_bb417a9728 + ramp_support;
+        let h_7eac800008 = h_45565a5aef * ramp_support;
+        let h_468baa57eb = h_4e75fd6ec2 + h_7eac800008;
+        let h_9f588371a8 = h_468baa57eb * ramp_support;
+        let h_958878b1b9 = h_8c25c8eba1 + h_9f588371a8;
+        let h_e07c74bb34 = h_958878b1b9 * ramp_support;
+        let h_0e1d485ad2 = h_68023a5fb3 + h_e07c74bb34;
+        let h_1f00febf80 = h_0e1d485ad2 * ramp_support;
+        let h_3c1325540e = h_0469810c10 + h_1f00febf80;
+        let h_55c2bdae81 = h_3c1325540e * ramp_support;
+        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
+        let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
+        let h_0735d39b9b = h_4a3a26ec29.recip();
+        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
+        let h_b4f317de68 = h_4d447ee8fd * h_999890b5ab;
+        let h_508465ad08 = T::c(-1.5) * h_b4f317de68;
+        let h_34f3afcb18 = h_17ec9883a1 + h_508465ad08;
+        let h_233854d26a = h_34f3afcb18 * ramp_length;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
+        let h_aa18538deb = h_999890b5ab * h_ef234cea9f;
+        let h_edac15ce08 = h_999890b5ab * h_b9ca03f5c8;
+        let h_c7f6dc6991 = T::c(-0.5) * h_edac15ce08;
+        let h_499eb8e464 = h_233854d26a + h_aa18538deb + h_c7f6dc6991;
+        let h_59023f03e8 = h_499eb8e464 * ramp_length;
+        let h_68ceaf865c = T::c(-0.5) * ramp_support;
+        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
+        let h_5d60db6484 = h_2700e14367 * h_999890b5ab;
+        let h_cc07f62912 = h_5d60db6484 + h_b4f317de68;
+        let h_a2b888f7c4 = h_68ceaf865c * h_cc07f62912;
+        let h_7092d58b90 = h_a2b888f7c4 + h_edac15ce08;
+        let h_983e1107bb = h_7092d58b90 * ramp_support;
+        let h_02189f535f = h_2a197761ef + h_59023f03e8 + h_983e1107bb;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_fd5cd29e17 = T::c(-0.5) * h_8848f41800;
+        let h_4593869664 = h_2d68f0464a * h_fd5cd29e17;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
+        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
+        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_c5025466c0 = gravity * h_5a58d6506a;
+        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
+        let h_f5804dc6ce = h_4593869664 + h_7d04912891;
+        let h_2ce01bbf37 = h_f5804dc6ce * ramp_length;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_c7df3ff1eb = T::c(-0.75) * h_b04482ee9e * h_c5025466c0;
+        let h_98f55784e3 = h_2ce01bbf37 + h_c7df3ff1eb;
+        let h_0240ae35fb = T::c(0.3333333333333333) * h_98f55784e3;
+        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
+        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
+        let h_593812eb94 = h_5fee21deb1 * h_9826bfc815;
+        let h_273bdec1bd = T::c(3.0) * h_593812eb94;
+        let h_b134e7e17c = h_2318376db4 * ramp_mass_per_length;
+        let h_aab9048ce1 = T::c(-0.5) * h_b134e7e17c;
+        let h_64265fd53f = h_273bdec1bd + h_aab9048ce1;
+        let h_0ac2da823b = gravity * h_64265fd53f;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_c78f097223 = h_5fee21deb1 * h_c75c015ba4;
+        let h_e0a9a5ebc2 = T::c(0.45) * h_da8628fa83;
+        let h_03e4d298b3 = h_c78f097223 * h_e0a9a5ebc2;
+        let h_f14d3853ae = gravity * ramp_support;
+        let h_59cb8d124d = h_5fee21deb1 * h_f14d3853ae;
+        let h_5a19266da7 = T::c(-1.875) * h_c538eca1d5;
+        let h_aef20fd3b0 = h_59cb8d124d * h_5a19266da7;
+        let h_f19af608c1 = h_03e4d298b3 + h_aef20fd3b0;
+        let h_39e829ea15 = h_f19af608c1 * ramp_length;
+        let h_5a4c9b7770 = h_0ac2da823b + h_39e829ea15;
+        let h_1b0e762c2e = h_5a4c9b7770 * ramp_length;
+        let h_4c9f3d5b29 = T::c(-2.25) * h_593812eb94;
+        let h_b63d40e0a3 = h_4c9f3d5b29 + h_b134e7e17c;
+        let h_6cdf185f93 = h_b63d40e0a3 * h_f14d3853ae;
+        let h_356c4d5a6e = h_1b0e762c2e + h_6cdf185f93;
+        let h_12a21591d2 = h_356c4d5a6e * ramp_length;
+        let h_0e0e8f3d6d = T::c(-0.75) * h_b134e7e17c;
+        let h_5db6dd5a0f = h_5fee21deb1 * h_de8d3fc6c2;
+        let h_510d8c964f = T::c(0.75) * h_5db6dd5a0f;
+        let h_e962eb391e = h_5fee21deb1 * h_9ffefc4aa0;
+        let h_e888ec806a = T::c(-0.075) * h_296b48841e * h_e962eb391e;
+        let h_02c222cf2e = h_510d8c964f + h_e888ec806a;
+        let h_1e2c8741d0 = h_02c222cf2e * h_77c8e3be9f;
+        let h_1a6d824329 = h_0e0e8f3d6d + h_1e2c8741d0;
+        let h_612ba13bbd = gravity * h_77c8e3be9f;
+        let h_8307a40078 = h_1a6d824329 * h_612ba13bbd;
+        let h_9a067296a7 = h_12a21591d2 + h_8307a40078;
+        let h_03cc38000b = T::c(0.6666666666666666) * h_9a067296a7;
+        let h_9160ecaefc = T::c(-2.0) * h_c538eca1d5;
+        let h_1f51cc14c8 = h_9160ecaefc * h_9dcd04426b;
+        let h_a2ecf6717e = h_1f51cc14c8 * pivot_x;
+        let h_928098c3cb = T::c(0.5) * h_da8628fa83;
+        let h_d892f80e32 = h_1fee1cc90a * h_928098c3cb;
+        let h_d34354127f = h_d892f80e32 * pivot_x;
+        let h_98e1d817e1 = h_a2ecf6717e + h_d34354127f;
+        let h_5a8cc0ead9 = h_98e1d817e1 * ramp_length;
+        let h_e65c781f8d = T::c(-0.6666666666666666) * pivot_x;
+        let h_6a742bb9cb = h_5fee21deb1 * h_e65c781f8d;
+        let h_a67149ba51 = T::c(3.0) * h_c538eca1d5;
+        let h_184468e7b8 = h_a67149ba51 * h_b04482ee9e;
+        let h_9375fe1441 = h_184468e7b8 * pivot_x;
+        let h_f4db52d6c7 = h_5a8cc0ead9 + h_6a742bb9cb + h_9375fe1441;
+        let h_bd0c0e2edf = h_f4db52d6c7 * ramp_length;
+        let h_6748d74e2e = h_5fee21deb1 * pivot_x;
+        let h_84b2718934 = h_9160ecaefc * h_b04482ee9e;
+        let h_acfdac6a4a = h_84b2718934 * pivot_x;
+        let h_8926fa1db1 = h_6748d74e2e + h_acfdac6a4a;
+        let h_d3350571e7 = h_8926fa1db1 * ramp_support;
+        let h_53429df7e9 = h_bd0c0e2edf + h_d3350571e7;
+        let h_b0ec0dccbe = h_53429df7e9 * ramp_length;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
+        let h_9e24e77be0 = T::c(0.5) * h_c738b73b74;
+        let h_d7bfe988d5 = h_89e613965b * h_9e24e77be0;
+        let h_95a250acfb = h_b0ec0dccbe + h_d7bfe988d5;
+        let h_046237145d = -(h_95a250acfb);
+        let h_322a7d6418 = T::c(-0.6666666666666666) * h_5fee21deb1;
+        let h_4ee6d5c28e = h_184468e7b8 + h_322a7d6418;
+        let h_475e798aae = gravity * h_4ee6d5c28e;
+        let h_55970e1776 = gravity * h_1f51cc14c8;
+        let h_f8826bd1fe = h_2d68f0464a * h_928098c3cb;
+        let h_df818aaacc = h_55970e1776 + h_f8826bd1fe;
+        let h_57f3e9fcc5 = h_df818aaacc * ramp_length;
+        let h_5c73972ae3 = h_475e798aae + h_57f3e9fcc5;
+        let h_846b82492c = h_5c73972ae3 * ramp_length;
+        let h_9f593c729d = h_5fee21deb1 + h_84b2718934;
+        let h_b1844a48fd = h_9f593c729d * h_f14d3853ae;
+        let h_83703f346a = h_846b82492c + h_b1844a48fd;
+        let h_459c20df91 = h_83703f346a * ramp_length;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_b5e1a9bb5e = h_7a402b5b5c * h_9e24e77be0;
+        let h_76b90b21ae = h_459c20df91 + h_b5e1a9bb5e;
+        let h_04dd2f1861 = T::c(-0.5) * h_76b90b21ae;
+        let h_674f534e2e = h_5fee21deb1 * pivot_z;
+        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
+        let h_e662f41f8d = T::c(-0.6666666666666666) * pivot_z;
+        let h_46451d30ea = h_cc4d1631c9 * h_e662f41f8d;
+        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
+        let h_a579101c3b = h_6fc0cd2daa * pivot_z;
+        let h_cbc89000ba = h_46451d30ea + h_a579101c3b;
+        let h_e2a4284c59 = h_674f534e2e + h_cbc89000ba;
+        let h_06cb22a46a = h_e2a4284c59 * ramp_length;
+        let h_940f4603c4 = pivot_z * ramp_support;
+        let h_0f3d1ff2ec = h_5fee21deb1 * h_940f4603c4;
+        let h_89ac769484 = T::c(-0.6666666666666666) * ramp_length;
+        let h_7fb5d5f8b4 = h_674f534e2e * h_89ac769484;
+        let h_8d360936f5 = h_0f3d1ff2ec + h_7fb5d5f8b4;
+        let h_a357c7623d = h_8d360936f5 * ramp_length;
+        let h_09167ab34e = T::c(-0.5) * h_a357c7623d;
+        let h_f657835dcb = T::c(-0.6666666666666666) * h_5a58d6506a;
+        let h_7a1343ed15 = h_b04482ee9e * h_f657835dcb;
+        let h_079ac01c02 = T::c(-0.4) * h_8848f41800;
+        let h_046c666e79 = h_079ac01c02 * h_1fee1cc90a;
+        let h_5dd6b8d1e3 = h_046c666e79 + h_6fc0cd2daa;
+        let h_e0b8a211dc = h_5dd6b8d1e3 * ramp_length;
+        let h_688037c9d1 = h_7a1343ed15 + h_e0b8a211dc;
+        let h_e43be75e82 = h_688037c9d1 * ramp_length;
+        let h_0a46d27053 = T::c(-0.25) * h_e43be75e82;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_1b15c17a20 = h_475b0c0bd9 * h_9e24e77be0;
+        let h_acf6d06a4a = h_84b2718934 * pivot_z;
+        let h_22dc2f6c51 = h_674f534e2e + h_acf6d06a4a;
+        let h_226cc0b8c9 = h_22dc2f6c51 * ramp_support;
+        let h_5528e48452 = h_5fee21deb1 * h_e662f41f8d;
+        let h_a2f3d2717e = h_1f51cc14c8 * pivot_z;
+        let h_d33c48127f = h_d892f80e32 * pivot_z;
+        let h_435eeb11ba = h_a2f3d2717e + h_d33c48127f;
+        let h_7af24fad90 = h_435eeb11ba * ramp_length;
+        let h_937cfa1441 = h_184468e7b8 * pivot_z;
+        let h_8f276fcf89 = h_5528e48452 + h_7af24fad90 + h_937cfa1441;
+        let h_6a7fac5c22 = h_8f276fcf89 * ramp_length;
+        let h_0f1d3d994f = h_226cc0b8c9 + h_6a7fac5c22;
+        let h_a115c5e81f = h_0f1d3d994f * ramp_length;
+        let h_1f41670579 = h_1b15c17a20 + h_a115c5e81f;
+        let h_0ac1aa1c79 = T::c(0.5) * h_1f41670579;
+        let h_0ae4fcfdac = girder_arm * girder_damping;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_a261b2e727 = riding_mass + rocket_mass;
+        let h_9235b58c5c = h_a261b2e727 * pivot_x;
+        let h_aabb93533a = h_64a3138809 + h_9235b58c5c;
+        let h_966d7a9873 = -(support_d);
+        let h_203ff57a59 = h_966d7a9873 + support_a;
+        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
+        let h_0b52324817 = h_aabb93533a + h_c6527c15c4;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let h_df7db11f1b = T::c(1.3333333333333333) * h_674f534e2e;
+        let h_0ef94eb565 = h_b134e7e17c * pivot_z;
+        let h_3201d17c06 = h_43138696bd * pivot_z;
+        let h_fc3b6d14b9 = h_0735d39b9b * ramp_mass_per_length;
+        let h_e60499c0d4 = T::c(-9.0) * h_fc3b6d14b9;
+        let h_7eaf9e5dda = h_3201d17c06 * h_e60499c0d4;
+        let h_d9cc9e58e3 = h_de8d3fc6c2 * ramp_mass_per_length;
+        let h_56cc3ab765 = T::c(-6.0) * h_d9cc9e58e3;
+        let h_a01a2ec5d5 = h_56cc3ab765 * pivot_z;
+        let h_9118ef12c4 = h_7eaf9e5dda + h_a01a2ec5d5;
+        let h_7f87517a33 = h_9118ef12c4 * ramp_support;
+        let h_2bd19050fa = h_0ef94eb565 + h_7f87517a33;
+        let h_1383c52173 = h_2bd19050fa * ramp_support;
+        let h_572a426b58 = T::c(6.0) * h_d9cc9e58e3;
+        let h_66773f350c = h_572a426b58 * pivot_z;
+        let h_feb90f35d1 = h_3201d17c06 * h_fc3b6d14b9;
+        let h_788e5fc09c = T::c(22.5) * h_feb90f35d1;
+        let h_fa347cd199 = h_66773f350c + h_788e5fc09c;
+        let h_5fa0fa74b6 = h_fa347cd199 * ramp_support;
+        let h_0495f65f50 = T::c(22.5) * h_77c8e3be9f;
+        let h_172747c32e = h_0495f65f50 * h_fc3b6d14b9;
+        let h_20f8d12619 = h_172747c32e * pivot_z;
+        let h_a5ae1fa383 = T::c(1.5) * h_93cdbf615c;
+        let h_34ad0597c7 = h_1fee1cc90a * h_a5ae1fa383;
+        let h_99a9403722 = h_34ad0597c7 * pivot_z;
+        let h_a5c713c7db = h_940f4603c4 * h_e60499c0d4;
+        let h_345ea1dee6 = h_99a9403722 + h_a5c713c7db;
+        let h_316849bfc0 = h_345ea1dee6 * ramp_length;
+        let h_c35db154b8 = h_20f8d12619 + h_316849bfc0;
+        let h_5c6cc070b0 = h_c35db154b8 * ramp_length;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_6a3122c316 = h_d9cc9e58e3 * h_f32cd54148;
+        let h_b7f44df355 = T::c(-30.0) * h_feb90f35d1;
+        let h_a45f278e0e = h_5c6cc070b0 + h_6a3122c316 + h_b7f44df355;
+        let h_8386e70a33 = h_a45f278e0e * ramp_length;
+        let h_f86bdb3e25 = h_b134e7e17c * h_e662f41f8d;
+        let h_5c163d94d4 = h_5fa0fa74b6 + h_8386e70a33 + h_f86bdb3e25;
+        let h_a5f1ce815f = h_5c163d94d4 * ramp_length;
+        let h_f9869de86c = h_1383c52173 + h_a5f1ce815f;
+        let h_9faeb163d1 = h_df7db11f1b + h_f9869de86c;
+        let h_23a78cbed6 = h_9faeb163d1 * ramp_length;
+        let h_2fb17b5dd7 = T::c(2.0) * h_d9cc9e58e3;
+        let h_24872d3c8e = h_2fb17b5dd7 * pivot_z;
+        let h_ba3fad227a = T::c(1.5) * h_feb90f35d1;
+        let h_b9a82dad04 = h_24872d3c8e + h_ba3fad227a;
+        let h_22baa1e5c7 = h_77c8e3be9f * h_b9a82dad04;
+        let h_89fe3d685c = -(h_5fee21deb1);
+        let h_a099dd350a = h_89fe3d685c * pivot_z;
+        let h_b39d51259b = h_22baa1e5c7 + h_a099dd350a;
+        let h_6aa57ae215 = h_b39d51259b * ramp_support;
+        let h_0bac31b589 = h_23a78cbed6 + h_6aa57ae215;
+        let h_598e57d88c = T::c(-0.6666666666666666) * h_b134e7e17c;
+        let h_1b631d45a7 = T::c(2.0) * h_5db6dd5a0f;
+        let h_38d10cb8ab = h_77c8e3be9f * h_fc3b6d14b9;
+        let h_e9ce945b77 = T::c(-2.0) * h_38d10cb8ab;
+        let h_157e683958 = h_1b631d45a7 + h_e9ce945b77;
+        let h_9f0af130b7 = h_157e683958 * h_77c8e3be9f;
+        let h_140b7c0983 = h_598e57d88c + h_9f0af130b7;
+        let h_55d8671418 = h_140b7c0983 * h_77c8e3be9f;
+        let h_00659994f2 = T::c(-10.0) * h_38d10cb8ab;
+        let h_55e00b6d11 = T::c(6.0) * h_5db6dd5a0f;
+        let h_b96ac53e0f = h_00659994f2 + h_55e00b6d11;
+        let h_9caab83891 = h_77c8e3be9f * h_b96ac53e0f;
+        let h_d49926fb3e = T::c(-6.0) * h_38d10cb8ab;
+        let h_e7fd98be37 = T::c(0.6666666666666666) * h_5db6dd5a0f;
+        let h_0009df5ed8 = h_1fee1cc90a * h_93cdbf615c;
+        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
+        let h_13d44daff6 = h_fc3b6d14b9 * ramp_support;
+        let h_4b3894f37f = T::c(2.0) * h_13d44daff6;
+        let h_e421b5209d = h_3b7b607ad0 + h_4b3894f37f;
+        let h_fea6ba2153 = h_e421b5209d * ramp_length;
+        let h_64d91d9678 = h_d49926fb3e + h_e7fd98be37 + h_fea6ba2153;
+        let h_aa35cae7ce = h_64d91d9678 * ramp_length;
+        let h_599d54544c = T::c(10.0) * h_38d10cb8ab;
+        let h_e1cddd8c0f = T::c(-3.2) * h_5db6dd5a0f;
+        let h_8670a993bb = h_599d54544c + h_e1cddd8c0f;
+        let h_def393ad1f = h_8670a993bb * ramp_support;
+        let h_99c64e60d6 = h_aa35cae7ce + h_def393ad1f;
+        let h_bf9dcc0c1a = h_99c64e60d6 * ramp_length;
+        let h_c0eb8ce79e = T::c(-0.4) * h_b134e7e17c;
+        let h_6b80aeaafa = h_9caab83891 + h_bf9dcc0c1a + h_c0eb8ce79e;
+        let h_95dd479f9d = h_6b80aeaafa * ramp_length;
+        let h_0191138cb4 = h_a46c279bd9 * h_fc3b6d14b9;
+        let h_9445a931c6 = T::c(-5.333333333333333) * h_5db6dd5a0f;
+        let h_1ba09115df = h_0191138cb4 + h_9445a931c6;
+        let h_621ed48769 = h_1ba09115df * h_77c8e3be9f;
+        let h_9db7a7204b = h_621ed48769 + h_b134e7e17c;
+        let h_b3bab7dec4 = h_9db7a7204b * ramp_support;
+        let h_97ee6edcb2 = h_95dd479f9d + h_b3bab7dec4;
+        let h_b3bb5871b6 = h_97ee6edcb2 * ramp_length;
+        let h_13c222fa65 = h_55d8671418 + h_b3bb5871b6;
+        let h_25a9b876b7 = h_13c222fa65 * ramp_length;
+        let h_213d20e7bc = T::c(0.2857142857142857) * h_13d44daff6;
+        let h_73feb7249f = h_9ffefc4aa0 * h_de8d3fc6c2;
+        let h_5252ef3d25 = h_5fee21deb1 * h_73feb7249f;
+        let h_400debf509 = T::c(-0.13333333333333333) * h_5252ef3d25;
+        let h_b9e34e2d20 = h_213d20e7bc + h_400debf509;
+        let h_3f536efd16 = h_b9e34e2d20 * h_fdac39ae61;
+        let h_f670e6f82a = h_25a9b876b7 + h_3f536efd16;
+        let h_0bca459242 = T::c(-0.25) * h_f670e6f82a;
+        let h_68631b6fdb = h_54124f950c * h_c0a22ca4b2;
+        let h_6174c63a74 = T::c(-0.1111111111111111) * h_68631b6fdb;
+        let h_a93375e7aa = h_3708d58b00 * h_c0a22ca4b2;
+        let h_8fa0942d88 = -(h_a93375e7aa);
+        let h_e61f478095 = h_b9ca03f5c8 * h_c0a22ca4b2;
+        let h_c61ebbdf30 = T::c(0.3333333333333333) * h_e61f478095;
+        let h_f22ef13432 = T::c(-0.3333333333333333) * h_fe0fbf578a;
+        let h_42656245e2 = h_c0a22ca4b2 * h_f22ef13432;
+        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
+        let h_169c602649 = h_42656245e2 + h_5ddcd9e367;
+        let h_f2ed358171 = h_169c602649 * ramp_length;
+        let h_e8647b217c = h_8fa0942d88 + h_c61ebbdf30 + h_f2ed358171;
+        let h_eb019561d1 = h_e8647b217c * ramp_length;
+        let h_60ebd138d1 = h_2700e14367 * h_c0a22ca4b2;
+        let h_53fea60acc = h_5ddcd9e367 + h_60ebd138d1;
+        let h_e8d6e03faa = T::c(0.3333333333333333) * ramp_support;
+        let h_bdb2eabf67 = h_53fea60acc * h_e8d6e03faa;
+        let h_be6b89cff3 = T::c(-0.6666666666666666) * h_e61f478095;
+        let h_db5cce59dd = h_bdb2eabf67 + h_be6b89cff3;
+        let h_f26337cbae = h_db5cce59dd * ramp_support;
+        let h_96db8d701d = h_6174c63a74 + h_eb019561d1 + h_f26337cbae;
+        let h_0c89f2cca7 = T::c(-18.0) * h_96db8d701d;
+        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
+        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
+        let h_0e81779363 = T::c(-2.0) * rocket_mass;
+        let h_0f5673660f = T::c(-0.5) * h_e43be75e82;
+        let h_11e022e735 = friction * rocket_mass;
+        let h_11fa5ba944 = T::c(36.0) * h_96db8d701d;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_906924f595 = T::c(0.05555555555555555) * h_2318376db4 * h_adf94cd3c4;
-        let h_e1262b949e = T::c(0.1111111111111111) * h_050099f1b3;
-        let h_b7dd5bb3fa = h_906924f595 + h_e1262b949e;
-        let h_e18ff3b5a7 = h_07f5a3e162 + h_b7dd5bb3fa;
-        let h_4ee338ea7c = h_e18ff3b5a7 * h_f8cff2ec95;
-        let h_9a447ab0bd = h_2318376db4 * h_de8d3fc6c2;
-        let h_6cc9058c6e = T::c(0.3333333333333333) * h_9a447ab0bd;
-        let h_d6359e83d7 = h_050099f1b3 * h_9ffefc4aa0;
-        let h_fd9ef86fe9 = T::c(-0.1111111111111111) * h_d6359e83d7;
-        let h_f62182e47e = h_6cc9058c6e + h_fd9ef86fe9;
-        let h_24b2f34bf5 = h_f62182e47e * h_f8cff2ec95;
+        let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
+        let h_cd39cf4787 = T::c(-0.5) * h_a10daae97e;
+        let h_cb6bf18596 = h_c0a22ca4b2 * h_cd39cf4787;
+        let h_f88af65847 = h_cb6bf18596 + h_e61f478095;
+        let h_414d57a3a5 = h_f88af65847 * ramp_support;
+        let h_0df42d1667 = T::c(-0.5) * h_da8628fa83;
+        let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
+        let h_98199b3542 = h_0df42d1667 * h_8d7cbb1766;
+        let h_b96b19c0c9 = T::c(0.3333333333333333) * h_68631b6fdb;
+        let h_31067eac5c = h_414d57a3a5 + h_98199b3542 + h_b96b19c0c9;
+        let h_15ac06b734 = T::c(12.0) * h_31067eac5c;
+        let h_31fb357c06 = h_43138696bd * pivot_x;
+        let h_7e24cd75ab = h_31fb357c06 * h_fc3b6d14b9;
+        let h_8893fcec41 = T::c(-30.0) * h_7e24cd75ab;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_91a32f3599 = h_d9cc9e58e3 * h_f333e14148;
+        let h_20f1f52619 = h_172747c32e * pivot_x;
+        let h_99afbc3722 = h_34ad0597c7 * pivot_x;
+        let h_c67b108f67 = pivot_x * ramp_support;
+        let h_c2462ab57e = h_c67b108f67 * h_e60499c0d4;
+        let h_dc49c91c83 = h_99afbc3722 + h_c2462ab57e;
+        let h_55d342a21a = h_dc49c91c83 * ramp_length;
+        let h_26e31a0010 = h_20f1f52619 + h_55d342a21a;
+        let h_af41a8a1cc = h_26e31a0010 * ramp_length;
+        let h_b22da911db = h_8893fcec41 + h_91a32f3599 + h_af41a8a1cc;
+        let h_448e878d2c = h_b22da911db * ramp_length;
+        let h_6670a3350c = h_572a426b58 * pivot_x;
+        let h_9ff894618f = T::c(22.5) * h_7e24cd75ab;
+        let h_6a26e445b5 = h_6670a3350c + h_9ff894618f;
+        let h_88668aaf65 = h_6a26e445b5 * ramp_support;
+        let h_dfeeea2665 = h_b134e7e17c * h_e65c781f8d;
+        let h_911b22c857 = h_448e878d2c + h_88668aaf65 + h_dfeeea2665;
+        let h_80685764c6 = h_911b22c857 * ramp_length;
+        let h_0ef2d2b565 = h_b134e7e17c * pivot_x;
+        let h_a0213ac5d5 = h_56cc3ab765 * pivot_x;
+        let h_d37d87491c = h_31fb357c06 * h_e60499c0d4;
+        let h_4383b290fa = h_a0213ac5d5 + h_d37d87491c;
+        let h_95419ca327 = h_4383b290fa * ramp_support;
+        let h_733569f1a3 = h_0ef2d2b565 + h_95419ca327;
+        let h_9aabb8fd7d = h_733569f1a3 * ramp_support;
+        let h_f69caa950d = h_80685764c6 + h_9aabb8fd7d;
+        let h_554c39a2fa = h_6748d74e2e + h_f69caa950d;
+        let h_bb520d69ae = h_554c39a2fa * ramp_length;
+        let h_248e093c8e = h_2fb17b5dd7 * pivot_x;
+        let h_d07835da90 = T::c(1.5) * h_7e24cd75ab;
+        let h_3e961190fb = h_248e093c8e + h_d07835da90;
+        let h_cd08957b44 = h_3e961190fb * h_43138696bd;
+        let h_176d0bf81a = h_bb520d69ae + h_cd08957b44;
         let h_798ac5d8f9 = h_adf94cd3c4 * h_b9ca03f5c8;
+        let h_9a447ab0bd = h_2318376db4 * h_de8d3fc6c2;
         let h_af01a08272 = h_9a447ab0bd * h_9ffefc4aa0;
         let h_ca8ac9a245 = h_798ac5d8f9 + h_af01a08272;
         let h_0b850be102 = T::c(-0.16666666666666666) * h_ca8ac9a245;
-        let h_bf6e573563 = T::c(-20.0) * h_43138696bd;
         let h_1f0f9fda55 = h_bf6e573563 * h_dcc9016816;
-        let h_a86135c5da = h_5175444006 * ramp_support;
         let h_275205c771 = h_a86135c5da * ramp_length;
-        let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_40460875e6 = h_489487a9e7 * ramp_support;
         let h_fee4426b85 = h_275205c771 + h_40460875e6;
         let h_4e859b20d8 = T::c(-6.0) * h_fee4426b85;
@@ -5414,18 +6204,12 @@ impl<T: Real> Prepared<T> {
         let h_f7d42f6f82 = h_77c8e3be9f * h_a862679693;
         let h_d01e3907b2 = h_8ef29bb475 + h_f7d42f6f82;
         let h_91568b60e8 = T::c(15.0) * h_d01e3907b2;
-        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_bfa006def5 = h_1f0f9fda55 + h_4e859b20d8 + h_91568b60e8 + h_d24a0eb08c
             + h_fdac39ae61;
         let h_c5d8ad2357 = h_bfa006def5.recip();
         let h_3691f02f54 = T::c(-0.5) * h_c5d8ad2357;
         let h_f3a0d5bca9 = h_0b850be102 + h_3691f02f54;
-        let h_7b92bab8ad = h_f3a0d5bca9 * h_f8cff2ec95;
-        let h_5f8dcd1f5c = T::c(-0.5) * h_de87160fef;
-        let h_748e6a4585 = h_6a512a8187 * h_c5d8ad2357;
-        let h_a80a60bb15 = h_748e6a4585 * h_c0a22ca4b2;
-        let h_e06c19d6ad = h_5f8dcd1f5c * h_a80a60bb15;
+        let h_9fe6c0b139 = h_c0a22ca4b2 * h_f3a0d5bca9;
         let h_fdc2c21ba9 = h_a862679693 * h_a862679693;
         let h_c33fecbc9d = h_a862679693 * h_fdc2c21ba9;
         let h_5ee2f905e6 = h_dcc9016816 * h_fdc2c21ba9;
@@ -5468,34 +6252,32 @@ impl<T: Real> Prepared<T> {
         let h_9657663b49 = h_c33fecbc9d + h_ee3e240a98;
         let h_b1052b9c4b = h_9657663b49.recip();
         let h_fbb92299bd = h_5175444006 * h_b1052b9c4b;
-        let h_f9927b1b57 = h_f8cff2ec95 * h_fbb92299bd;
-        let h_b3564d4f03 = h_e06c19d6ad + h_f9927b1b57;
-        let h_04275699f3 = h_b3564d4f03 * ramp_support;
-        let h_6a0a2221b0 = h_748e6a4585 * h_f8cff2ec95;
-        let h_3c2ce2e725 = T::c(2.0) * h_6a0a2221b0;
-        let h_5f1d4bdbdb = h_04275699f3 + h_3c2ce2e725;
-        let h_fbb2679e45 = h_5f1d4bdbdb * ramp_support;
-        let h_e2d404c51d = h_7b92bab8ad + h_fbb2679e45;
-        let h_4bcb60bcf1 = h_e2d404c51d * ramp_support;
-        let h_e659a7728b = h_24b2f34bf5 + h_4bcb60bcf1;
-        let h_5c9f2179a5 = h_e659a7728b * ramp_support;
-        let h_29ba018c4d = T::c(-3.0) * h_6a0a2221b0;
-        let h_8b79748678 = h_a86135c5da * h_b1052b9c4b;
-        let h_547b0616e9 = h_8b79748678 * h_f8cff2ec95;
-        let h_d0a9ba42ad = T::c(-8.0) * h_547b0616e9;
-        let h_d009979abb = h_29ba018c4d + h_d0a9ba42ad;
-        let h_34676899bb = h_d009979abb * ramp_support;
-        let h_aba2cc9cde = h_c5d8ad2357 * h_f8cff2ec95;
-        let h_988fc9493c = h_34676899bb + h_aba2cc9cde;
-        let h_25dadfeff5 = h_988fc9493c * ramp_support;
-        let h_2c25000e4a = T::c(-0.5) * ramp_damping;
-        let h_9157aad035 = h_2c25000e4a * h_c0a22ca4b2;
-        let h_4b4197b77f = h_9157aad035 * h_c5d8ad2357;
-        let h_1c82b28cad = h_b1052b9c4b * ramp_damping;
-        let h_4bd13add36 = T::c(-56.0) * h_c0a22ca4b2;
-        let h_495d0ae107 = h_1c82b28cad * h_43138696bd * h_4bd13add36;
-        let h_956a1dae62 = T::c(-8.0) * h_c0a22ca4b2;
-        let h_60354b91a2 = h_1c82b28cad * h_956a1dae62 * ramp_support;
+        let h_02d44334f9 = h_c0a22ca4b2 * h_fbb92299bd;
+        let h_748e6a4585 = h_6a512a8187 * h_c5d8ad2357;
+        let h_a80a60bb15 = h_748e6a4585 * h_c0a22ca4b2;
+        let h_1287be8bcd = T::c(-0.5) * h_a80a60bb15;
+        let h_c1b2a54d2e = h_1287be8bcd * h_9ffefc4aa0;
+        let h_cc0c3c64b9 = h_02d44334f9 + h_c1b2a54d2e;
+        let h_d31af68f4c = h_cc0c3c64b9 * ramp_support;
+        let h_dc7ccc3472 = T::c(2.0) * h_a80a60bb15;
+        let h_34a255698d = h_d31af68f4c + h_dc7ccc3472;
+        let h_abe2f727b3 = h_34a255698d * ramp_support;
+        let h_0aba695ec3 = h_9fe6c0b139 + h_abe2f727b3;
+        let h_0214c17c1e = h_0aba695ec3 * ramp_support;
+        let h_6cc9058c6e = T::c(0.3333333333333333) * h_9a447ab0bd;
+        let h_d6359e83d7 = h_050099f1b3 * h_9ffefc4aa0;
+        let h_fd9ef86fe9 = T::c(-0.1111111111111111) * h_d6359e83d7;
+        let h_f62182e47e = h_6cc9058c6e + h_fd9ef86fe9;
+        let h_cb4d70fab9 = h_c0a22ca4b2 * h_f62182e47e;
+        let h_47e7cd0476 = h_0214c17c1e + h_cb4d70fab9;
+        let h_903d70f2bf = h_47e7cd0476 * ramp_support;
+        let h_2c02977583 = h_3691f02f54 * h_c0a22ca4b2;
+        let h_0c7b7baa7c = T::c(70.0) * h_02d44334f9;
+        let h_4e78e500c3 = T::c(-56.0) * h_43138696bd;
+        let h_5a06ffba6d = h_b1052b9c4b * h_c0a22ca4b2;
+        let h_49d5ec99cf = h_4e78e500c3 * h_5a06ffba6d;
+        let h_cca942b55b = T::c(-8.0) * ramp_support;
+        let h_0d68de2db8 = h_5a06ffba6d * h_cca942b55b;
         let h_b9b56873f5 = h_5175444006 * h_5175444006;
         let h_45995a873f = h_77c8e3be9f * h_b9b56873f5;
         let h_8fb14f1aea = T::c(66.0) * h_45995a873f;
@@ -5538,207 +6320,119 @@ impl<T: Real> Prepared<T> {
         let h_5f83d415f2 = h_e7c2298e26 + h_e93c08fff6;
         let h_01e75f510d = h_5f83d415f2.recip();
         let h_a91d24aed7 = h_01e75f510d * ramp_length;
-        let h_766e1134d2 = h_a91d24aed7 * h_f8cff2ec95;
-        let h_217895b117 = h_60354b91a2 + h_766e1134d2;
-        let h_1467502fdc = h_217895b117 * ramp_length;
-        let h_63ef27a41f = T::c(28.0) * h_c0a22ca4b2;
-        let h_39187d2a9c = h_1c82b28cad * h_63ef27a41f * h_77c8e3be9f;
-        let h_ff0d077cf0 = h_1467502fdc + h_39187d2a9c;
-        let h_dd097d3289 = h_ff0d077cf0 * ramp_length;
-        let h_2518027507 = h_495d0ae107 + h_dd097d3289;
-        let h_2dd00f0187 = h_2518027507 * ramp_length;
-        let h_f28e024422 = T::c(70.0) * h_f9927b1b57;
-        let h_49f5619214 = h_2dd00f0187 + h_f28e024422;
-        let h_36e850c1d9 = h_49f5619214 * ramp_length;
-        let h_7ab22eea94 = h_2c25000e4a * h_a80a60bb15;
-        let h_d09e2e79a2 = T::c(-56.0) * h_547b0616e9;
-        let h_b9eb6952e1 = h_36e850c1d9 + h_7ab22eea94 + h_d09e2e79a2;
-        let h_6a819ae218 = h_b9eb6952e1 * ramp_length;
-        let h_8a73d0a9ad = T::c(28.0) * h_547b0616e9;
-        let h_1bfbf970f4 = h_3c2ce2e725 + h_8a73d0a9ad;
-        let h_d92265dd54 = h_1bfbf970f4 * ramp_support;
-        let h_6830f1ec5b = h_4b4197b77f + h_6a819ae218 + h_d92265dd54;
-        let h_4e14933d21 = h_6830f1ec5b * ramp_length;
-        let h_ace50e7b6e = T::c(-0.16666666666666666) * h_9a447ab0bd;
-        let h_cb6e0159c8 = h_ace50e7b6e * h_f8cff2ec95;
-        let h_ddc08cc1c5 = h_25dadfeff5 + h_4e14933d21 + h_cb6e0159c8;
-        let h_98a844af86 = h_ddc08cc1c5 * ramp_length;
-        let h_ae7d45a240 = h_4ee338ea7c + h_5c9f2179a5 + h_98a844af86;
-        let h_01e6776929 = T::c(72.0) * h_ae7d45a240;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_4addcd3686 = T::c(-0.6666666666666666) * h_050099f1b3;
-        let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
-        let h_68023a5fb3 = T::c(15.0) * h_a862679693;
-        let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
-        let h_4e75fd6ec2 = T::c(15.0) * h_bb9fa26f7c;
-        let h_bb417a9728 = T::c(-6.0) * ramp_length;
-        let h_45565a5aef = h_bb417a9728 + ramp_support;
-        let h_7eac800008 = h_45565a5aef * ramp_support;
-        let h_468baa57eb = h_4e75fd6ec2 + h_7eac800008;
-        let h_9f588371a8 = h_468baa57eb * ramp_support;
-        let h_958878b1b9 = h_8c25c8eba1 + h_9f588371a8;
-        let h_e07c74bb34 = h_958878b1b9 * ramp_support;
-        let h_0e1d485ad2 = h_68023a5fb3 + h_e07c74bb34;
-        let h_1f00febf80 = h_0e1d485ad2 * ramp_support;
-        let h_3c1325540e = h_0469810c10 + h_1f00febf80;
-        let h_55c2bdae81 = h_3c1325540e * ramp_support;
-        let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
-        let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_e7dd261d51 = h_3708d58b00 * h_6a512a8187;
-        let h_155f31f1f0 = T::c(-1.4) * h_e7dd261d51;
-        let h_5e47ce1340 = T::c(-0.5) * h_9a447ab0bd;
-        let h_b1d3d93e47 = h_155f31f1f0 + h_5e47ce1340;
-        let h_7f6a7bb9d7 = h_b1d3d93e47 * ramp_support;
-        let h_ee5e1b931a = T::c(-2.6666666666666665) * h_b9ca03f5c8;
-        let h_246dfb22bf = h_4addcd3686 + h_7f6a7bb9d7 + h_ee5e1b931a;
-        let h_d14a0c16d6 = h_246dfb22bf * h_77c8e3be9f;
-        let h_eccabf6501 = h_2318376db4 + h_d14a0c16d6;
-        let h_1e43c11e53 = h_9dcd04426b * h_eccabf6501;
-        let h_43e384ed74 = T::c(-0.6) * h_2318376db4;
-        let h_bcf6a672e5 = T::c(1.6666666666666667) * h_050099f1b3;
-        let h_8d1b6ea2af = T::c(7.0) * h_e7dd261d51;
-        let h_e5d0d73e28 = T::c(1.3333333333333333) * h_9a447ab0bd;
-        let h_69068307f9 = h_8d1b6ea2af + h_e5d0d73e28;
-        let h_db7c4992ce = h_69068307f9 * ramp_support;
-        let h_e68a2fdafc = T::c(4.5) * h_b9ca03f5c8;
-        let h_3a3abff536 = h_bcf6a672e5 + h_db7c4992ce + h_e68a2fdafc;
-        let h_54e5d30ba0 = h_3a3abff536 * h_77c8e3be9f;
-        let h_6d1da2e585 = h_43e384ed74 + h_54e5d30ba0;
-        let h_18c56ec134 = h_6d1da2e585 * ramp_mass_per_length;
-        let h_6c5a9f496d = T::c(15.4) * h_e7dd261d51;
-        let h_f90b2bc0d9 = T::c(0.8) * h_9a447ab0bd;
-        let h_0253205bff = h_6c5a9f496d + h_f90b2bc0d9;
-        let h_3061b2b523 = h_0253205bff * ramp_support;
-        let h_81da53e499 = T::c(0.8333333333333334) * h_b9ca03f5c8;
-        let h_e841daa369 = T::c(0.4) * h_050099f1b3;
-        let h_a13c45328b = h_3061b2b523 + h_81da53e499 + h_e841daa369;
-        let h_2a980c5158 = h_a13c45328b * ramp_mass_per_length;
-        let h_339f4cec86 = T::c(-9.8) * h_e7dd261d51;
-        let h_21350e3ec9 = h_339f4cec86 + h_ace50e7b6e;
-        let h_2e01eb60f1 = h_21350e3ec9 * ramp_mass_per_length;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_8ddcbc886b = T::c(15.0) * h_5175444006;
-        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
-        let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
-        let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
-        let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
-        let h_a321e002ef = h_3a7b8c95ba * ramp_length;
-        let h_0081aa224b = h_a321e002ef + h_bf6e573563;
-        let h_a1c1556de7 = h_0081aa224b * ramp_length;
-        let h_5df7a9ea60 = h_8ddcbc886b + h_a1c1556de7;
-        let h_46b067f4a1 = h_5df7a9ea60 * ramp_length;
-        let h_d0d4e347a2 = T::c(-6.0) * h_a86135c5da;
-        let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
-        let h_9157c19ba9 = h_61787c1a6a * ramp_length;
-        let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
-        let h_93cdbf615c = h_ce6b30cdbb.recip();
-        let h_69a4f66b50 = h_6a512a8187 * h_93cdbf615c;
-        let h_ddf02f5e71 = h_1fee1cc90a * h_69a4f66b50;
-        let h_0f65949c5b = T::c(-0.5) * h_ddf02f5e71;
-        let h_9fa372981a = h_0735d39b9b * h_6a512a8187;
-        let h_d5e19c4acc = h_9dcd04426b * h_9fa372981a;
-        let h_3a900f5ec8 = T::c(3.4) * h_d5e19c4acc;
-        let h_5f4dafeb03 = h_0f65949c5b + h_3a900f5ec8;
-        let h_530e896ff5 = h_5f4dafeb03 * ramp_length;
-        let h_455e51dab9 = h_2e01eb60f1 + h_530e896ff5;
-        let h_874162716e = h_455e51dab9 * ramp_length;
-        let h_588448657e = h_2a980c5158 + h_874162716e;
-        let h_865527e623 = h_588448657e * ramp_length;
-        let h_12eae4efce = T::c(-1.5) * h_9a447ab0bd;
-        let h_4157a9d8e4 = T::c(-14.0) * h_e7dd261d51;
-        let h_c6da3efd2d = h_12eae4efce + h_4157a9d8e4;
-        let h_1d13c57118 = h_c6da3efd2d * ramp_support;
-        let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
-        let h_f070872a9f = T::c(-1.4) * h_050099f1b3;
-        let h_3a9fa56375 = h_1d13c57118 + h_bbdab45f3f + h_f070872a9f;
-        let h_fb4b628faa = h_3a9fa56375 * h_9dcd04426b;
-        let h_762a8622e8 = h_865527e623 + h_fb4b628faa;
-        let h_dfdef4e822 = h_762a8622e8 * ramp_length;
-        let h_001edb247c = h_18c56ec134 + h_dfdef4e822;
-        let h_7e5f576aa4 = h_001edb247c * ramp_length;
-        let h_c6b95bb0ab = h_1e43c11e53 + h_7e5f576aa4;
-        let h_1a85f87c6c = h_c6b95bb0ab * ramp_length;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
-        let h_2e95891304 = T::c(-0.2) * h_748e6a4585;
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_b5ea4a5a42 = h_4d447ee8fd * h_50ff316469;
-        let h_de972fc9c4 = T::c(0.1) * h_b5ea4a5a42;
-        let h_4c6e1b23a6 = h_2e95891304 + h_de972fc9c4;
-        let h_2c964cee0b = h_4c6e1b23a6 * ramp_support;
-        let h_99d5cde47a = T::c(0.03333333333333333) * h_ca8ac9a245;
-        let h_86a5aad2b4 = h_2c964cee0b + h_99d5cde47a;
-        let h_3271714042 = h_77c8e3be9f * h_86a5aad2b4;
-        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
-        let h_80b206ac3c = h_3271714042 + h_7b7132dfb7;
-        let h_df95055aee = h_77c8e3be9f * h_80b206ac3c;
-        let h_d27dadcd31 = h_82e059cd1e + h_df95055aee;
-        let h_4011404d1f = h_b04482ee9e * h_d27dadcd31;
-        let h_e1d1ff9af5 = h_1a85f87c6c + h_4011404d1f;
-        let h_01ea3499a1 = T::c(-2.0) * h_e1d1ff9af5;
-        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
-        let h_ac28b3389d = T::c(0.3333333333333333) * h_54124f950c;
-        let h_1be2a86b30 = h_ac28b3389d * h_f8cff2ec95;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_296b48841e = h_c538eca1d5 * ramp_support;
-        let h_a10daae97e = h_296b48841e * h_50ff316469;
-        let h_0d166f6bac = h_9157aad035 * h_a10daae97e;
-        let h_e9ee47c378 = h_b9ca03f5c8 * h_f8cff2ec95;
-        let h_7c6350ab4b = h_0d166f6bac + h_e9ee47c378;
-        let h_9e29c5417d = h_7c6350ab4b * ramp_support;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_bbd4c7811c = h_812ea82cd7 * h_da8628fa83;
-        let h_b89e7a1ceb = h_9157aad035 * h_bbd4c7811c;
-        let h_4bced5cdce = h_1be2a86b30 + h_9e29c5417d + h_b89e7a1ceb;
-        let h_0209502e19 = T::c(12.0) * h_4bced5cdce;
-        let h_50abce262a = T::c(0.16666666666666666) * h_54124f950c;
-        let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_2a197761ef = h_50abce262a * h_999890b5ab;
-        let h_fe0fbf578a = h_93cdbf615c * ramp_length;
-        let h_0242e473d1 = T::c(0.5) * h_fe0fbf578a;
-        let h_17ec9883a1 = h_0242e473d1 * h_999890b5ab;
-        let h_b4f317de68 = h_4d447ee8fd * h_999890b5ab;
-        let h_508465ad08 = T::c(-1.5) * h_b4f317de68;
-        let h_34f3afcb18 = h_17ec9883a1 + h_508465ad08;
-        let h_233854d26a = h_34f3afcb18 * ramp_length;
-        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
-        let h_aa18538deb = h_999890b5ab * h_ef234cea9f;
-        let h_edac15ce08 = h_999890b5ab * h_b9ca03f5c8;
-        let h_c7f6dc6991 = T::c(-0.5) * h_edac15ce08;
-        let h_499eb8e464 = h_233854d26a + h_aa18538deb + h_c7f6dc6991;
-        let h_59023f03e8 = h_499eb8e464 * ramp_length;
-        let h_68ceaf865c = T::c(-0.5) * ramp_support;
-        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
-        let h_5d60db6484 = h_2700e14367 * h_999890b5ab;
-        let h_cc07f62912 = h_5d60db6484 + h_b4f317de68;
-        let h_a2b888f7c4 = h_68ceaf865c * h_cc07f62912;
-        let h_7092d58b90 = h_a2b888f7c4 + h_edac15ce08;
-        let h_983e1107bb = h_7092d58b90 * ramp_support;
-        let h_02189f535f = h_2a197761ef + h_59023f03e8 + h_983e1107bb;
-        let h_009c8edb49 = T::c(-29.4) * h_748e6a4585;
-        let h_9c128514c8 = T::c(-1018.2857142857143) * h_8b79748678;
-        let h_1a4b212270 = h_009c8edb49 + h_9c128514c8;
-        let h_351c95a41a = h_1a4b212270 * ramp_support;
-        let h_61d20bdc63 = T::c(9.0) * h_c5d8ad2357;
-        let h_c963f16810 = h_351c95a41a + h_61d20bdc63;
-        let h_f14ff23363 = h_c963f16810 * ramp_support;
-        let h_cbe0f79d24 = h_5e47ce1340 + h_f14ff23363;
-        let h_559ad9c02e = h_cbe0f79d24 * ramp_mass_per_length;
+        let h_20f4423fa7 = h_a91d24aed7 * h_c0a22ca4b2;
+        let h_50724cc214 = h_0d68de2db8 + h_20f4423fa7;
+        let h_b88ed054bb = h_50724cc214 * ramp_length;
+        let h_c6da13c005 = T::c(28.0) * h_77c8e3be9f;
+        let h_dee53ce2bf = h_5a06ffba6d * h_c6da13c005;
+        let h_66adadfb09 = h_b88ed054bb + h_dee53ce2bf;
+        let h_5d864ef718 = h_66adadfb09 * ramp_length;
+        let h_08d1eb34b6 = h_49d5ec99cf + h_5d864ef718;
+        let h_fca4762e39 = h_08d1eb34b6 * ramp_length;
+        let h_c08423ccd8 = h_0c7b7baa7c + h_fca4762e39;
+        let h_375b4052cd = h_c08423ccd8 * ramp_length;
+        let h_8b79748678 = h_a86135c5da * h_b1052b9c4b;
+        let h_d055495c27 = h_8b79748678 * h_c0a22ca4b2;
+        let h_53fea1409e = T::c(-56.0) * h_d055495c27;
+        let h_936e9bb958 = h_1287be8bcd + h_375b4052cd + h_53fea1409e;
+        let h_e8c98f4a48 = h_936e9bb958 * ramp_length;
+        let h_239ee45b7f = T::c(28.0) * h_d055495c27;
+        let h_5f7e044b26 = h_239ee45b7f + h_dc7ccc3472;
+        let h_facffcbdc1 = h_5f7e044b26 * ramp_support;
+        let h_1b96c4252e = h_2c02977583 + h_e8c98f4a48 + h_facffcbdc1;
+        let h_297f72cc8d = h_1b96c4252e * ramp_length;
+        let h_17ee925602 = h_c0a22ca4b2 * h_c5d8ad2357;
+        let h_507740aaed = T::c(-3.0) * h_a80a60bb15;
+        let h_b4f2ce484e = T::c(-8.0) * h_d055495c27;
+        let h_ca69de60c3 = h_507740aaed + h_b4f2ce484e;
+        let h_f768b2075f = h_ca69de60c3 * ramp_support;
+        let h_fdded61205 = h_17ee925602 + h_f768b2075f;
+        let h_911d8fa9ec = h_fdded61205 * ramp_support;
+        let h_aa145bcaff = h_9a447ab0bd * h_c0a22ca4b2;
+        let h_f57e6de985 = T::c(-0.16666666666666666) * h_aa145bcaff;
+        let h_08f8191e0a = h_297f72cc8d + h_911d8fa9ec + h_f57e6de985;
+        let h_99f0a2e2e3 = h_08f8191e0a * ramp_length;
+        let h_07f5a3e162 = T::c(0.16666666666666666) * h_b9ca03f5c8;
+        let h_906924f595 = T::c(0.05555555555555555) * h_2318376db4 * h_adf94cd3c4;
+        let h_e1262b949e = T::c(0.1111111111111111) * h_050099f1b3;
+        let h_b7dd5bb3fa = h_906924f595 + h_e1262b949e;
+        let h_e18ff3b5a7 = h_07f5a3e162 + h_b7dd5bb3fa;
+        let h_febcf6090a = h_c0a22ca4b2 * h_e18ff3b5a7;
+        let h_a79d8ae58c = h_903d70f2bf + h_99f0a2e2e3 + h_febcf6090a;
+        let h_17b4a3f731 = T::c(72.0) * h_a79d8ae58c;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_50ba814ac9 = h_5014c7988d + h_a261b2e727;
+        let h_cc5ed2785a = gravity * h_50ba814ac9;
+        let h_18122b3624 = h_2d68f0464a + h_cc5ed2785a;
+        let h_ef268731c6 = h_2318376db4 * h_d9cc9e58e3;
+        let h_108ebaf84a = T::c(4.0) * h_ef268731c6;
+        let h_e668f34361 = h_c5d8ad2357 * ramp_mass_per_length;
+        let h_2f9105039c = T::c(-22.5) * h_e668f34361;
+        let h_b01773f25a = h_5fee21deb1 * h_c5d8ad2357;
+        let h_71d3e438d1 = T::c(21.0) * h_b01773f25a;
         let h_7e9cb42e4e = h_b1052b9c4b * ramp_mass_per_length;
+        let h_54cac12dec = h_7e9cb42e4e * h_a86135c5da;
+        let h_bb5823670d = T::c(84.85714285714286) * h_54cac12dec;
+        let h_4718917fda = h_71d3e438d1 + h_bb5823670d;
+        let h_423f16bfd4 = h_4718917fda * ramp_support;
+        let h_da284b7d19 = h_2f9105039c + h_423f16bfd4;
+        let h_2913402fb4 = h_da284b7d19 * ramp_support;
+        let h_57aebc292b = h_108ebaf84a + h_2913402fb4;
+        let h_40e8839f8b = h_57aebc292b * ramp_support;
+        let h_a724a3c1dc = T::c(12.0) * h_b9ca03f5c8;
+        let h_ad65290248 = T::c(2.5) * h_050099f1b3;
+        let h_213c764dda = h_a724a3c1dc + h_ad65290248;
+        let h_d546efe68d = h_213c764dda * ramp_mass_per_length;
+        let h_cb0ed15782 = h_40e8839f8b + h_d546efe68d;
+        let h_46fdf7aa43 = h_77c8e3be9f * h_cb0ed15782;
+        let h_81f1fc7cb9 = T::c(-2.1) * h_050099f1b3;
+        let h_cc16912fbe = T::c(-9.0) * h_b9ca03f5c8;
+        let h_862e7ba377 = h_81f1fc7cb9 + h_cc16912fbe;
+        let h_118b807556 = h_862e7ba377 * ramp_mass_per_length;
+        let h_599cb10094 = T::c(30.0) * h_e668f34361;
+        let h_8306a83580 = T::c(-282.85714285714283) * h_54cac12dec;
+        let h_d4fc995c59 = T::c(-42.0) * h_b01773f25a;
+        let h_734ef802fd = h_8306a83580 + h_d4fc995c59;
+        let h_e78f153916 = h_734ef802fd * ramp_support;
+        let h_804a455e23 = h_599cb10094 + h_e78f153916;
+        let h_8d43c240e5 = h_804a455e23 * ramp_support;
+        let h_f1571e4dad = T::c(-4.5) * h_ef268731c6;
+        let h_2543f4a836 = h_8d43c240e5 + h_f1571e4dad;
+        let h_7cad912c64 = h_2543f4a836 * ramp_support;
+        let h_a60ef16e7b = h_118b807556 + h_7cad912c64;
+        let h_18c7ed3cfc = h_a60ef16e7b * ramp_support;
+        let h_2e0bba399b = T::c(2.4) * h_ef268731c6;
+        let h_28a2a633bd = T::c(636.4285714285714) * h_54cac12dec;
+        let h_ee142eedd7 = T::c(46.2) * h_b01773f25a;
+        let h_7c2ee4f047 = h_28a2a633bd + h_ee142eedd7;
+        let h_2cb64a7572 = h_7c2ee4f047 * ramp_support;
+        let h_f8dd6811fe = h_2cb64a7572 + h_2f9105039c;
+        let h_a0b6882554 = h_f8dd6811fe * ramp_support;
+        let h_b228eeaa28 = h_2e0bba399b + h_a0b6882554;
+        let h_183c369af5 = h_b228eeaa28 * ramp_support;
+        let h_056dbbe9e2 = T::c(2.4) * h_b9ca03f5c8;
+        let h_32d5bab5dc = T::c(0.6) * h_050099f1b3;
+        let h_0d1e6926ea = h_056dbbe9e2 + h_32d5bab5dc;
+        let h_addbadae41 = h_0d1e6926ea * ramp_mass_per_length;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_3458014752 = h_5e2f11d8b8 * h_d9cc9e58e3;
+        let h_bf7ae47b32 = T::c(9.0) * h_e668f34361;
+        let h_26bc35f37f = T::c(-1018.2857142857143) * h_54cac12dec;
+        let h_b84795ac54 = T::c(-29.4) * h_b01773f25a;
+        let h_1f6178e799 = h_26bc35f37f + h_b84795ac54;
+        let h_d481ae3273 = h_1f6178e799 * ramp_support;
+        let h_4bb41a7c2a = h_bf7ae47b32 + h_d481ae3273;
+        let h_6f6153d695 = h_4bb41a7c2a * ramp_support;
+        let h_20af4a9f6e = T::c(-1.5) * h_e668f34361;
+        let h_598fe58628 = T::c(10.2) * h_b01773f25a;
+        let h_9697726a1f = T::c(1188.0) * h_54cac12dec;
+        let h_4d8205c7d4 = h_598fe58628 + h_9697726a1f;
+        let h_69ef9e8e09 = h_4d8205c7d4 * ramp_support;
+        let h_f5aa43f353 = T::c(-1.5) * h_c5d8ad2357;
+        let h_5e8d3266e8 = h_5fee21deb1 * h_f5aa43f353;
         let h_5f016c0381 = h_5175444006 * h_7e9cb42e4e;
         let h_482c3c92bb = T::c(636.4285714285714) * h_5f016c0381;
         let h_4a3171791f = h_43138696bd * h_7e9cb42e4e;
@@ -5757,107 +6451,184 @@ impl<T: Real> Prepared<T> {
         let h_48505c779e = h_a190cc69e4 * ramp_length;
         let h_0cff9d31aa = h_482c3c92bb + h_48505c779e;
         let h_8df0f79218 = h_0cff9d31aa * ramp_length;
-        let h_53c4bb1333 = T::c(-1.5) * h_748e6a4585;
-        let h_b7232d04b3 = h_53c4bb1333 + h_9c128514c8;
-        let h_bfe3294392 = h_b7232d04b3 * ramp_mass_per_length;
-        let h_83a3278e12 = h_8df0f79218 + h_bfe3294392;
-        let h_2a2d212904 = h_83a3278e12 * ramp_length;
-        let h_a6acdbc6fa = T::c(10.2) * h_748e6a4585;
-        let h_cb14c35874 = T::c(1188.0) * h_8b79748678;
-        let h_d84eeea445 = h_a6acdbc6fa + h_cb14c35874;
-        let h_48f9d18482 = h_d84eeea445 * ramp_support;
-        let h_f5aa43f353 = T::c(-1.5) * h_c5d8ad2357;
-        let h_ff7e28ca27 = h_48f9d18482 + h_f5aa43f353;
-        let h_dd32facf81 = h_ff7e28ca27 * ramp_mass_per_length;
-        let h_e91668ddcf = h_2a2d212904 + h_dd32facf81;
-        let h_e164e4053a = h_e91668ddcf * ramp_length;
-        let h_3776354063 = h_559ad9c02e + h_e164e4053a;
-        let h_c44672190a = h_3776354063 * ramp_length;
-        let h_056dbbe9e2 = T::c(2.4) * h_b9ca03f5c8;
-        let h_32d5bab5dc = T::c(0.6) * h_050099f1b3;
-        let h_6bdf692a76 = T::c(46.2) * h_748e6a4585;
-        let h_9be03100d7 = T::c(636.4285714285714) * h_8b79748678;
-        let h_bde3384345 = h_6bdf692a76 + h_9be03100d7;
-        let h_2bc1fd7022 = h_bde3384345 * ramp_support;
-        let h_a8507755a2 = T::c(-22.5) * h_c5d8ad2357;
-        let h_e7e764ca25 = h_2bc1fd7022 + h_a8507755a2;
-        let h_029a31774c = h_e7e764ca25 * ramp_support;
-        let h_0f40e35e2f = T::c(2.4) * h_9a447ab0bd;
-        let h_51a2288627 = h_029a31774c + h_0f40e35e2f;
-        let h_b78d33ade0 = h_51a2288627 * ramp_support;
-        let h_e4e3350e45 = h_056dbbe9e2 + h_32d5bab5dc + h_b78d33ade0;
-        let h_efd97163d1 = h_e4e3350e45 * ramp_mass_per_length;
-        let h_3155e37d16 = h_c44672190a + h_efd97163d1;
-        let h_0c52cbfb3f = h_3155e37d16 * ramp_length;
-        let h_81f1fc7cb9 = T::c(-2.1) * h_050099f1b3;
-        let h_cc16912fbe = T::c(-9.0) * h_b9ca03f5c8;
-        let h_48511124ce = T::c(-4.5) * h_9a447ab0bd;
-        let h_14db99db79 = T::c(-282.85714285714283) * h_8b79748678;
-        let h_64a5c92050 = T::c(-42.0) * h_748e6a4585;
-        let h_c290fa7d49 = h_14db99db79 + h_64a5c92050;
-        let h_516e353357 = h_c290fa7d49 * ramp_support;
-        let h_c046bdb289 = T::c(30.0) * h_c5d8ad2357;
-        let h_37b1939614 = h_516e353357 + h_c046bdb289;
-        let h_b85d0dc5ef = h_37b1939614 * ramp_support;
-        let h_3e4182cbdf = h_48511124ce + h_b85d0dc5ef;
-        let h_e9e2a5576f = h_3e4182cbdf * ramp_support;
-        let h_0c96d6f67f = h_81f1fc7cb9 + h_cc16912fbe + h_e9e2a5576f;
-        let h_c3db1a6405 = h_0c96d6f67f * h_9dcd04426b;
-        let h_40a88fd0c6 = h_0c52cbfb3f + h_c3db1a6405;
-        let h_0f97007761 = h_40a88fd0c6 * ramp_length;
-        let h_1a0bb703d4 = T::c(-0.75) * h_2318376db4;
-        let h_a41824be21 = T::c(84.85714285714286) * h_8b79748678;
-        let h_dd47214624 = T::c(21.0) * h_748e6a4585;
-        let h_65addc3256 = h_a41824be21 + h_dd47214624;
-        let h_015f6b9bc1 = h_65addc3256 * ramp_support;
-        let h_41959ec7d3 = h_015f6b9bc1 + h_a8507755a2;
-        let h_59254cf2a5 = h_41959ec7d3 * ramp_support;
-        let h_e68139b810 = T::c(4.0) * h_9a447ab0bd;
-        let h_a172c2b7db = h_59254cf2a5 + h_e68139b810;
-        let h_782f290508 = h_a172c2b7db * ramp_support;
-        let h_a724a3c1dc = T::c(12.0) * h_b9ca03f5c8;
-        let h_ad65290248 = T::c(2.5) * h_050099f1b3;
-        let h_789f1ca0b1 = h_782f290508 + h_a724a3c1dc + h_ad65290248;
-        let h_a84b2e7306 = h_77c8e3be9f * h_789f1ca0b1;
-        let h_b02f79d0d2 = h_1a0bb703d4 + h_a84b2e7306;
-        let h_2c650af6e3 = h_b02f79d0d2 * ramp_mass_per_length;
-        let h_3441f9f204 = h_0f97007761 + h_2c650af6e3;
-        let h_ac4d1dcb23 = h_3441f9f204 * ramp_length;
-        let h_7a19ad7b3e = T::c(-4.2) * h_748e6a4585;
-        let h_be01ab4c25 = T::c(-15.428571428571429) * h_8b79748678;
-        let h_ec3852cd51 = h_7a19ad7b3e + h_be01ab4c25;
-        let h_3712bee2f7 = h_ec3852cd51 * ramp_support;
-        let h_36f06d47df = h_3712bee2f7 + h_61d20bdc63;
-        let h_775bba8b27 = h_36f06d47df * ramp_support;
-        let h_5f508ace4d = h_12eae4efce + h_775bba8b27;
-        let h_4b06a26937 = h_5f508ace4d * ramp_support;
+        let h_c9d193b4fe = h_26bc35f37f + h_5e8d3266e8 + h_8df0f79218;
+        let h_a0dad06b26 = h_c9d193b4fe * ramp_length;
+        let h_14e72381c1 = h_20af4a9f6e + h_69ef9e8e09 + h_a0dad06b26;
+        let h_8ac2a7b458 = h_14e72381c1 * ramp_length;
+        let h_713d8f5023 = h_3458014752 + h_6f6153d695 + h_8ac2a7b458;
+        let h_e7ab890a85 = h_713d8f5023 * ramp_length;
+        let h_64bc1118d2 = h_183c369af5 + h_addbadae41 + h_e7ab890a85;
+        let h_7f5f57c9f9 = h_64bc1118d2 * ramp_length;
+        let h_2e12919b79 = h_18c7ed3cfc + h_7f5f57c9f9;
+        let h_f48c5afacc = h_2e12919b79 * ramp_length;
+        let h_0d73a67287 = h_0e0e8f3d6d + h_46fdf7aa43 + h_f48c5afacc;
+        let h_d6bc896399 = h_0d73a67287 * ramp_length;
+        let h_450a5a4f9c = T::c(-4.2) * h_b01773f25a;
+        let h_626e3839f9 = T::c(-15.428571428571429) * h_54cac12dec;
+        let h_46aac8c611 = h_450a5a4f9c + h_626e3839f9;
+        let h_da06e31ac5 = h_46aac8c611 * ramp_support;
+        let h_17f381f83b = h_bf7ae47b32 + h_da06e31ac5;
+        let h_3f0a16e9b8 = h_17f381f83b * ramp_support;
+        let h_87b6894314 = T::c(-1.5) * h_ef268731c6;
+        let h_1043864cb5 = h_3f0a16e9b8 + h_87b6894314;
+        let h_9f599cee69 = h_1043864cb5 * ramp_support;
         let h_c88d1ba362 = T::c(-6.0) * h_b9ca03f5c8;
-        let h_d23165fae0 = h_4b06a26937 + h_bf533c083c + h_c88d1ba362;
-        let h_16dbe2014e = h_77c8e3be9f * h_d23165fae0;
-        let h_8f99cf0e9c = h_16dbe2014e + h_2318376db4;
-        let h_b1fe4939e8 = h_8f99cf0e9c * h_9dcd04426b;
-        let h_d55c1711e3 = h_ac4d1dcb23 + h_b1fe4939e8;
-        let h_1188eeffb5 = h_d55c1711e3 * ramp_length;
-        let h_582932ff59 = T::c(0.6) * h_2700e14367;
-        let h_523f734986 = T::c(0.1) * h_af01a08272;
-        let h_68f4865541 = T::c(1.2857142857142858) * h_fbb92299bd;
-        let h_cd9b117bd3 = T::c(0.3) * h_9ffefc4aa0;
-        let h_98b8871bff = h_748e6a4585 * h_cd9b117bd3;
-        let h_e2fa296b14 = h_68f4865541 + h_98b8871bff;
-        let h_44a0a8a4a0 = h_e2fa296b14 * ramp_support;
-        let h_ab80e0acb9 = T::c(-0.6) * h_748e6a4585;
-        let h_4498f2b0cb = h_44a0a8a4a0 + h_ab80e0acb9;
-        let h_8ec1fb0ac9 = h_4498f2b0cb * ramp_support;
-        let h_e18bc1f195 = h_523f734986 + h_8ec1fb0ac9 + h_f5aa43f353;
-        let h_6aa949eea1 = h_e18bc1f195 * ramp_support;
-        let h_65cfebda04 = h_582932ff59 + h_6aa949eea1;
-        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
-        let h_f49c0c5fdd = h_65cfebda04 * h_815b3cd6b2;
-        let h_03c9bb8e58 = h_1188eeffb5 + h_f49c0c5fdd;
-        let h_566d619056 = h_6fe3062dde * h_77c8e3be9f;
-        let h_1697643a18 = -(h_566d619056);
-        let h_6306909073 = h_1697643a18 + h_2318376db4;
-        let h_36246e5644 = h_6306909073 * h_9dcd04426b;
+        let h_79aec21f5a = h_bf533c083c + h_c88d1ba362;
+        let h_b5efc7fff7 = h_79aec21f5a * ramp_mass_per_length;
+        let h_0f32e2df62 = h_9f599cee69 + h_b5efc7fff7;
+        let h_90a1ab16ec = h_0f32e2df62 * h_77c8e3be9f;
+        let h_0cbcabca55 = h_90a1ab16ec + h_b134e7e17c;
+        let h_f0c13d91e4 = h_0cbcabca55 * ramp_support;
+        let h_a31afa10d2 = h_d6bc896399 + h_f0c13d91e4;
+        let h_08d06813ca = h_a31afa10d2 * ramp_length;
+        let h_be0600ee62 = T::c(0.6) * h_5252ef3d25;
+        let h_ab0808a7a7 = T::c(0.1) * h_9ffefc4aa0;
+        let h_ddb772c163 = h_9a447ab0bd * h_ab0808a7a7;
+        let h_8bd3910948 = h_ddb772c163 + h_f5aa43f353;
+        let h_416221a2a2 = h_8bd3910948 * ramp_mass_per_length;
+        let h_f1bf6dd390 = T::c(1.2857142857142858) * h_5f016c0381;
+        let h_ee6e4e29ac = h_9ffefc4aa0 * h_c5d8ad2357;
+        let h_3b72ccabac = h_5fee21deb1 * h_ee6e4e29ac;
+        let h_f9b9b2da72 = T::c(0.3) * h_3b72ccabac;
+        let h_99baabf8ab = h_f1bf6dd390 + h_f9b9b2da72;
+        let h_1e3a703aa9 = h_99baabf8ab * ramp_support;
+        let h_8edd4e8817 = T::c(-0.6) * h_b01773f25a;
+        let h_2103b31584 = h_1e3a703aa9 + h_8edd4e8817;
+        let h_90359dc1b1 = h_2103b31584 * ramp_support;
+        let h_779eca72cf = h_416221a2a2 + h_90359dc1b1;
+        let h_bf6d9bae52 = h_779eca72cf * ramp_support;
+        let h_8ed8313eb5 = h_be0600ee62 + h_bf6d9bae52;
+        let h_44e3d9b781 = h_8ed8313eb5 * h_a86135c5da;
+        let h_eb4ede9fc7 = h_08d06813ca + h_44e3d9b781;
+        let h_1848bb82b3 = T::c(-1.3333333333333333) * h_eb4ede9fc7;
+        let h_1ac8ebbe7a = T::c(-0.1111111111111111) * h_2318376db4;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_2e1f990a43 = h_1ac8ebbe7a * h_c8f2554d78;
+        let h_1d18657826 = h_4d447ee8fd * ramp_area_moment;
+        let h_b379a14ded = h_b9ca03f5c8 * h_c8f2554d78;
+        let h_e3e0392c7c = h_1d18657826 + h_b379a14ded;
+        let h_b1951c70f5 = h_e3e0392c7c * h_e8d6e03faa;
+        let h_fa7f9cf456 = T::c(-0.6666666666666666) * h_b9ca03f5c8;
+        let h_e834820327 = h_fa7f9cf456 * ramp_area_moment;
+        let h_5c511c2e16 = h_b1951c70f5 + h_e834820327;
+        let h_4a41752035 = h_5c511c2e16 * ramp_support;
+        let h_1b69c5b053 = h_f22ef13432 * ramp_area_moment;
+        let h_8d9190be3a = h_1b69c5b053 + h_1d18657826;
+        let h_558546fa0c = h_8d9190be3a * ramp_length;
+        let h_5523ee55e2 = -(h_3708d58b00);
+        let h_6735cc693e = h_5523ee55e2 * ramp_area_moment;
+        let h_077dffc10e = T::c(0.3333333333333333) * h_b9ca03f5c8;
+        let h_96f79f0e35 = h_077dffc10e * ramp_area_moment;
+        let h_d7b01f0d01 = h_558546fa0c + h_6735cc693e + h_96f79f0e35;
+        let h_da61150dfb = h_d7b01f0d01 * ramp_length;
+        let h_1aaff0ad05 = h_2e1f990a43 + h_4a41752035 + h_da61150dfb;
+        let h_7eaeab50d5 = h_77c8e3be9f * h_f657835dcb;
+        let h_106a37ce01 = h_5a58d6506a * ramp_support;
+        let h_84b8e4f88c = h_079ac01c02 * ramp_length;
+        let h_da44d61bd3 = h_106a37ce01 + h_84b8e4f88c;
+        let h_8fc1ee99ef = h_da44d61bd3 * ramp_length;
+        let h_dac789b5fd = h_7eaeab50d5 + h_8fc1ee99ef;
+        let h_1bc759100f = h_dac789b5fd * ramp_length;
+        let h_1d7798ccce = -(h_0b52324817);
+        let h_a613e47936 = h_1f51cc14c8 + h_d892f80e32;
+        let h_6c1c6a4606 = h_a613e47936 * ramp_length;
+        let h_b9fc1e5f57 = h_4ee6d5c28e + h_6c1c6a4606;
+        let h_20e1c1b405 = h_b9fc1e5f57 * ramp_length;
+        let h_dd3a73b782 = h_9f593c729d * ramp_support;
+        let h_0a0eb47d1f = h_20e1c1b405 + h_dd3a73b782;
+        let h_328811061c = h_0a0eb47d1f * ramp_length;
+        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
+        let h_6e13be8f4b = T::c(0.5) * h_5175444006 * h_674b29f070;
+        let h_1ddc3b171a = h_328811061c + h_6e13be8f4b;
+        let h_1fe9c8964e = -(rocket_mass);
+        let h_21b536a3ca = gravity * turret_mass;
+        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
+        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
+        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let h_9423262bd2 = h_0542463902 + h_c57cd3ecdd;
+        let h_241c31a2b9 = h_9423262bd2 * ramp_length;
+        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
+        let h_da5828fde3 = T::c(0.25) * h_050099f1b3;
+        let h_a89e6857e3 = h_7b7132dfb7 + h_da5828fde3;
+        let h_bb06beb359 = h_a89e6857e3 * ramp_mass_per_length;
+        let h_20f78f2ef7 = h_54124f950c * h_d9cc9e58e3;
+        let h_74843568d1 = T::c(-0.0125) * h_20f78f2ef7;
+        let h_1b79c982f5 = h_4d447ee8fd * h_5fee21deb1;
+        let h_6ee42368a7 = h_1b79c982f5 * h_9ffefc4aa0;
+        let h_0cbb4270e9 = T::c(-0.0375) * h_6ee42368a7;
+        let h_8bb1938de8 = T::c(0.45) * h_b01773f25a;
+        let h_565c45ef44 = h_0cbb4270e9 + h_8bb1938de8;
+        let h_b52a321841 = h_565c45ef44 * ramp_support;
+        let h_d9b7cf7182 = h_74843568d1 + h_b52a321841;
+        let h_14e182c437 = h_d9b7cf7182 * ramp_support;
+        let h_32a1b77d8a = T::c(-0.0625) * h_2700e14367;
+        let h_e0c63511f8 = T::c(0.125) * h_9a447ab0bd;
+        let h_a855109b73 = h_32a1b77d8a + h_e0c63511f8;
+        let h_3735e1a7c6 = h_a855109b73 * ramp_mass_per_length;
+        let h_6a7ee1b31a = h_14e182c437 + h_3735e1a7c6;
+        let h_f54b0020f5 = h_6a7ee1b31a * ramp_support;
+        let h_a84f6ce389 = h_bb06beb359 + h_f54b0020f5;
+        let h_61983b1b54 = h_77c8e3be9f * h_a84f6ce389;
+        let h_e70d4c2f43 = T::c(-0.25) * h_b134e7e17c;
+        let h_f72ef7387a = h_61983b1b54 + h_e70d4c2f43;
+        let h_6c57e01024 = h_f14d3853ae * h_f72ef7387a;
+        let h_18e883a07b = h_5fee21deb1 * h_fe0fbf578a;
+        let h_5927a22645 = gravity * h_18e883a07b;
+        let h_1e7a4a15fa = T::c(0.225) * h_5927a22645;
+        let h_71874af8d6 = gravity * h_1b79c982f5;
+        let h_6a542401ee = T::c(-1.3875) * h_71874af8d6;
+        let h_41ef1bec42 = h_1e7a4a15fa + h_6a542401ee;
+        let h_7b3f4c1ae8 = h_41ef1bec42 * ramp_length;
+        let h_dfa2f33214 = h_3708d58b00 * h_5fee21deb1;
+        let h_3423d766a7 = T::c(3.6) * h_dfa2f33214;
+        let h_69c6de3bea = T::c(0.075) * h_ef268731c6;
+        let h_6df32e07f2 = h_3423d766a7 + h_69c6de3bea;
+        let h_c90bab97f6 = gravity * h_6df32e07f2;
+        let h_b77ae6e407 = h_7b3f4c1ae8 + h_c90bab97f6;
+        let h_4b4db490d2 = h_b77ae6e407 * ramp_length;
+        let h_9aab738d57 = T::c(-0.3125) * h_ef268731c6;
+        let h_bdb50f593e = T::c(-5.0625) * h_dfa2f33214;
+        let h_282e62dc4e = h_9aab738d57 + h_bdb50f593e;
+        let h_b20a704bce = h_282e62dc4e * ramp_support;
+        let h_57997daa19 = T::c(-0.3125) * h_b9ca03f5c8;
+        let h_88e0566bef = T::c(-0.16666666666666666) * h_050099f1b3;
+        let h_4d6416061d = h_57997daa19 + h_88e0566bef;
+        let h_f292daee05 = h_4d6416061d * ramp_mass_per_length;
+        let h_6071c1f988 = h_b20a704bce + h_f292daee05;
+        let h_e845e5fde6 = gravity * h_6071c1f988;
+        let h_d326b5a5a2 = h_4b4db490d2 + h_e845e5fde6;
+        let h_069680256a = h_d326b5a5a2 * ramp_length;
+        let h_31ba057a52 = T::c(0.5) * h_050099f1b3;
+        let h_569c273ffd = h_31ba057a52 + h_b9ca03f5c8;
+        let h_5ab3dfcdd4 = h_569c273ffd * ramp_mass_per_length;
+        let h_745924448c = T::c(4.125) * h_dfa2f33214;
+        let h_cbf2712a49 = T::c(0.5) * h_ef268731c6;
+        let h_082b49d0c5 = h_745924448c + h_cbf2712a49;
+        let h_eedd60d99b = h_082b49d0c5 * ramp_support;
+        let h_611f58fea3 = h_5ab3dfcdd4 + h_eedd60d99b;
+        let h_e20a21eef0 = h_611f58fea3 * h_f14d3853ae;
+        let h_8ea81ad384 = h_069680256a + h_e20a21eef0;
+        let h_c6d66e951d = h_8ea81ad384 * ramp_length;
+        let h_5bb1651b2d = T::c(0.16666666666666666) * h_b134e7e17c;
+        let h_7e91aba025 = T::c(-0.375) * h_ef268731c6;
+        let h_ee69ff2949 = T::c(-1.9125) * h_dfa2f33214;
+        let h_cf26280b93 = h_7e91aba025 + h_ee69ff2949;
+        let h_24d594975c = h_cf26280b93 * ramp_support;
+        let h_5a2ab312a8 = T::c(-0.5833333333333334) * h_050099f1b3;
+        let h_a8e19cb3cf = T::c(-1.125) * h_b9ca03f5c8;
+        let h_a065d50861 = h_5a2ab312a8 + h_a8e19cb3cf;
+        let h_7c1246ccae = h_a065d50861 * ramp_mass_per_length;
+        let h_9dc62df028 = h_24d594975c + h_7c1246ccae;
+        let h_cb5d2c679c = h_77c8e3be9f * h_9dc62df028;
+        let h_14f8c4067d = h_5bb1651b2d + h_cb5d2c679c;
+        let h_f80b94ffa1 = gravity * h_14f8c4067d;
+        let h_cd95fe0a0f = h_c6d66e951d + h_f80b94ffa1;
+        let h_bf8f502896 = h_cd95fe0a0f * ramp_length;
+        let h_cb1785a7f2 = h_6c57e01024 + h_bf8f502896;
+        let h_254523ddb0 = T::c(-4.0) * h_cb1785a7f2;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_29732ea92d = pivot_x * ramp_length;
         let h_331dda0d7b = T::c(-4.0) * ramp_support;
         let h_dd1967bdce = h_331dda0d7b + ramp_length;
         let h_7dc71f099e = h_dd1967bdce * ramp_length;
@@ -5874,351 +6645,111 @@ impl<T: Real> Prepared<T> {
         let h_e9c288057c = T::c(-2.1) * h_950d4fe1e3;
         let h_9edb9b696f = h_90af9c1d66 + h_e9c288057c;
         let h_2747e63c5e = h_9edb9b696f * ramp_length;
-        let h_b2ce93fd4a = T::c(2.5) * h_566d619056;
-        let h_3db99b3cf6 = h_1a0bb703d4 + h_b2ce93fd4a;
-        let h_47f677dad7 = h_3db99b3cf6 * ramp_mass_per_length;
-        let h_9a4e047ed3 = h_2747e63c5e + h_47f677dad7;
-        let h_b6981b974d = h_9a4e047ed3 * ramp_length;
-        let h_0dabb74a67 = h_36246e5644 + h_b6981b974d;
-        let h_0b9b9a4578 = h_0dabb74a67 * ramp_length;
-        let h_060772c229 = T::c(-1.3333333333333333) * h_0b9b9a4578;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
-        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
-        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
-        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
-        let h_f5cdd051c3 = T::c(-0.6666666666666666) * h_eaa9498167;
-        let h_4b1b04ff05 = h_0246c1dfbe + h_f5cdd051c3;
-        let h_07b6028e45 = h_4b1b04ff05 * ramp_length;
-        let h_d5d69e9d17 = h_0735d39b9b * h_43138696bd;
-        let h_e2a489c8e2 = h_d5d69e9d17 * pivot_x;
-        let h_8ce38bd22c = T::c(1.5) * h_e2a489c8e2;
-        let h_7640970878 = T::c(2.0) * h_de8d3fc6c2;
-        let h_d065cf2715 = h_7640970878 * pivot_x;
-        let h_ee33350c5f = h_8ce38bd22c + h_d065cf2715;
-        let h_349d00a955 = h_77c8e3be9f * h_ee33350c5f;
-        let h_2429103298 = -(h_6a512a8187);
-        let h_9238a2d046 = h_2429103298 * pivot_x;
-        let h_5f822dd62a = h_349d00a955 + h_9238a2d046;
-        let h_8c9724ce5b = h_5f822dd62a * h_9dcd04426b;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_a5ae1fa383 = T::c(1.5) * h_93cdbf615c;
-        let h_01329b69b0 = h_64a3138809 * h_a5ae1fa383;
-        let h_8e3b5c8fc0 = T::c(-9.0) * h_0735d39b9b;
-        let h_10b322e660 = h_8e3b5c8fc0 * h_9dcd04426b;
-        let h_de6f4ee83d = h_10b322e660 * pivot_x;
-        let h_6900f7c28b = h_01329b69b0 + h_de6f4ee83d;
-        let h_89953ad17a = h_6900f7c28b * ramp_length;
-        let h_101f794a56 = T::c(22.5) * h_3708d58b00;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_d4dc7fd90c = h_101f794a56 * h_89e613965b;
-        let h_215f7f2736 = h_89953ad17a + h_d4dc7fd90c;
-        let h_89c21c720a = h_215f7f2736 * ramp_length;
-        let h_f333e14148 = T::c(-2.0) * pivot_x;
-        let h_b7a590b3ab = h_de8d3fc6c2 * h_f333e14148;
-        let h_c69a13750c = T::c(-30.0) * h_e2a489c8e2;
-        let h_74ff8cee02 = h_b7a590b3ab + h_c69a13750c;
-        let h_faf6e493d2 = h_74ff8cee02 * ramp_mass_per_length;
-        let h_563ddaf5d2 = h_89c21c720a + h_faf6e493d2;
-        let h_a1d4044add = h_563ddaf5d2 * ramp_length;
-        let h_e65c781f8d = T::c(-0.6666666666666666) * pivot_x;
-        let h_33a3827328 = h_2318376db4 * h_e65c781f8d;
-        let h_ee8727b36b = T::c(6.0) * h_de8d3fc6c2;
-        let h_4792e94f8d = h_ee8727b36b * pivot_x;
-        let h_fd70fa0848 = T::c(22.5) * h_e2a489c8e2;
-        let h_a88389f02a = h_4792e94f8d + h_fd70fa0848;
-        let h_45efad1464 = h_a88389f02a * ramp_support;
-        let h_d67f61b6fd = h_33a3827328 + h_45efad1464;
-        let h_da9463d2b4 = h_d67f61b6fd * ramp_mass_per_length;
-        let h_3430f40bc6 = h_a1d4044add + h_da9463d2b4;
-        let h_7791ba2680 = h_3430f40bc6 * ramp_length;
-        let h_920cba02cf = h_6a512a8187 * pivot_x;
-        let h_8f1634fbe0 = T::c(1.3333333333333333) * h_920cba02cf;
-        let h_1f10690b7d = T::c(-9.0) * h_e2a489c8e2;
-        let h_dfbbcef7ed = T::c(-6.0) * h_de8d3fc6c2;
-        let h_2c6aa2cff2 = h_dfbbcef7ed * pivot_x;
-        let h_baec978da2 = h_1f10690b7d + h_2c6aa2cff2;
-        let h_3d179115e9 = h_baec978da2 * ramp_support;
-        let h_a0998f6e58 = h_2318376db4 * pivot_x;
-        let h_1d02de1c2d = h_3d179115e9 + h_a0998f6e58;
-        let h_b31d432e6e = h_1d02de1c2d * ramp_support;
-        let h_987df1177d = h_8f1634fbe0 + h_b31d432e6e;
-        let h_c585864cf7 = h_987df1177d * ramp_mass_per_length;
-        let h_2978a93a51 = h_7791ba2680 + h_c585864cf7;
-        let h_8f12405e8c = h_2978a93a51 * ramp_length;
-        let h_08173db60e = h_8c9724ce5b + h_8f12405e8c;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0ae4fcfdac = girder_arm * girder_damping;
-        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
-        let h_783e1dad12 = T::c(-0.5) * h_b4a3bca409;
-        let h_d7030e65ea = h_6a512a8187 * ramp_modulus;
-        let h_3cf324c260 = h_783e1dad12 * h_d7030e65ea;
-        let h_cd39ce98a8 = h_b9ca03f5c8 * ramp_modulus;
-        let h_a2fb22da16 = T::c(-0.5) * h_9ffefc4aa0;
-        let h_ddfc95241b = h_296b48841e * h_a2fb22da16;
-        let h_e2c9ce441c = h_d7030e65ea * h_ddfc95241b;
-        let h_c196c4a83b = h_cd39ce98a8 + h_e2c9ce441c;
-        let h_8f10f66b13 = h_c196c4a83b * ramp_support;
-        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_eacf5bc3b5 = h_165638748c * h_656c08bec9;
-        let h_0b15786ca2 = h_3cf324c260 + h_8f10f66b13 + h_eacf5bc3b5;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_a261b2e727 = riding_mass + rocket_mass;
-        let h_9235b58c5c = h_a261b2e727 * pivot_x;
-        let h_aabb93533a = h_64a3138809 + h_9235b58c5c;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
-        let h_0b52324817 = h_aabb93533a + h_c6527c15c4;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_411bdc98b7 = T::c(-1.125) * h_c5d8ad2357;
-        let h_2a4656881a = T::c(74.25) * h_8b79748678;
-        let h_e623382e9b = T::c(3.6) * h_748e6a4585;
-        let h_85881bf65b = h_2a4656881a + h_e623382e9b;
-        let h_44f65e9723 = h_85881bf65b * ramp_support;
-        let h_0e828a0f8a = h_411bdc98b7 + h_44f65e9723;
-        let h_5bdaa09f46 = h_0e828a0f8a * ramp_support;
-        let h_b7d66dff0b = T::c(0.075) * h_9a447ab0bd;
-        let h_9f43c49628 = h_5bdaa09f46 + h_b7d66dff0b;
-        let h_0a39bc92e9 = h_7a402b5b5c * h_9f43c49628;
-        let h_f15d00dfc5 = T::c(-103.95) * h_8b79748678;
-        let h_fa0042fec9 = T::c(-1.3875) * h_748e6a4585;
-        let h_d36979d1c6 = h_f15d00dfc5 + h_fa0042fec9;
-        let h_3dea302d25 = h_d36979d1c6 * ramp_support;
-        let h_478c5acec9 = T::c(0.225) * h_c5d8ad2357;
-        let h_151d47dcc5 = h_3dea302d25 + h_478c5acec9;
-        let h_cc011efe7b = h_151d47dcc5 * h_7a402b5b5c;
-        let h_1705b4034f = T::c(103.95) * h_8b79748678;
-        let h_815cfbecb6 = T::c(0.225) * h_748e6a4585;
-        let h_ce6f384e5f = h_1705b4034f + h_815cfbecb6;
-        let h_6ee1869276 = h_7a402b5b5c * h_ce6f384e5f;
-        let h_0dc4d1a000 = h_77c8e3be9f * h_b1052b9c4b;
-        let h_c74ad13b4e = h_0dc4d1a000 * h_7a402b5b5c;
-        let h_018898f36b = T::c(-12.375) * h_c74ad13b4e;
-        let h_ed0eeda3f4 = h_7a402b5b5c * h_a91d24aed7;
-        let h_4f9620afcb = T::c(-0.225) * h_ed0eeda3f4;
-        let h_cb145226a7 = h_b1052b9c4b * ramp_support;
-        let h_f65d1dc5cd = h_7a402b5b5c * h_cb145226a7;
-        let h_b9370fc270 = T::c(2.475) * h_f65d1dc5cd;
-        let h_c6c7e8fc1e = h_4f9620afcb + h_b9370fc270;
-        let h_a0e659c819 = h_c6c7e8fc1e * ramp_length;
-        let h_ddbcf3c71d = h_018898f36b + h_a0e659c819;
-        let h_b1c750e34d = h_ddbcf3c71d * ramp_length;
-        let h_380aec048a = h_43138696bd * h_b1052b9c4b;
-        let h_4414086b80 = h_380aec048a * h_7a402b5b5c;
-        let h_edb78e7f84 = T::c(37.125) * h_4414086b80;
-        let h_998c6f97da = h_b1c750e34d + h_edb78e7f84;
-        let h_7652ef7a6d = h_998c6f97da * ramp_length;
-        let h_7e744bd1bc = h_7a402b5b5c * h_fbb92299bd;
-        let h_8721ae4287 = T::c(-74.25) * h_7e744bd1bc;
-        let h_d6164d76d8 = h_7652ef7a6d + h_8721ae4287;
-        let h_a5e1ef0a9a = h_d6164d76d8 * ramp_length;
-        let h_c33c7631e1 = h_6ee1869276 + h_a5e1ef0a9a;
-        let h_df8d332953 = h_c33c7631e1 * ramp_length;
-        let h_f7b091f2b3 = h_cc011efe7b + h_df8d332953;
-        let h_b14fb57b6f = h_f7b091f2b3 * ramp_length;
-        let h_f8add9bf86 = h_0a39bc92e9 + h_b14fb57b6f;
-        let h_9f0da8982b = h_f8add9bf86 * ramp_length;
-        let h_1a612626e5 = T::c(-0.3125) * h_9a447ab0bd;
-        let h_07076f645f = T::c(2.25) * h_c5d8ad2357;
-        let h_6478fe12b8 = T::c(-5.0625) * h_748e6a4585;
-        let h_e569a60670 = T::c(-37.125) * h_8b79748678;
-        let h_077f640e91 = h_6478fe12b8 + h_e569a60670;
-        let h_09615f1495 = h_077f640e91 * ramp_support;
-        let h_4c6666e80c = h_07076f645f + h_09615f1495;
-        let h_dcdf505d2d = h_4c6666e80c * ramp_support;
-        let h_0cfd38c514 = h_1a612626e5 + h_dcdf505d2d;
-        let h_22c5b54f46 = h_0cfd38c514 * ramp_support;
-        let h_57997daa19 = T::c(-0.3125) * h_b9ca03f5c8;
-        let h_80dd95deda = T::c(-0.08333333333333333) * h_050099f1b3;
-        let h_8047f5dae6 = h_22c5b54f46 + h_57997daa19 + h_80dd95deda;
-        let h_fb3ef06289 = h_7a402b5b5c * h_8047f5dae6;
-        let h_08c5918c3e = h_9f0da8982b + h_fb3ef06289;
-        let h_ae76340bf3 = h_08c5918c3e * ramp_length;
-        let h_da5828fde3 = T::c(0.25) * h_050099f1b3;
-        let h_6a6b6c5e9b = T::c(0.5) * h_9a447ab0bd;
-        let h_820c70882c = T::c(12.375) * h_8b79748678;
-        let h_ce032ef98a = T::c(4.125) * h_748e6a4585;
-        let h_d92db1ca27 = h_820c70882c + h_ce032ef98a;
-        let h_a60268f6f3 = h_d92db1ca27 * ramp_support;
-        let h_af294ace36 = T::c(-2.25) * h_c5d8ad2357;
-        let h_562d4979fb = h_a60268f6f3 + h_af294ace36;
-        let h_ea9e4757cb = h_562d4979fb * ramp_support;
-        let h_2f9c342f4d = h_6a6b6c5e9b + h_ea9e4757cb;
-        let h_deb8e6f49d = h_2f9c342f4d * ramp_support;
-        let h_6d6dfed89b = h_b9ca03f5c8 + h_da5828fde3 + h_deb8e6f49d;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_d1585f936a = h_6d6dfed89b * h_af693278f2;
-        let h_3557e0379c = h_ae76340bf3 + h_d1585f936a;
-        let h_01c43e01d7 = h_3557e0379c * ramp_length;
-        let h_1ca21aa35e = T::c(0.08333333333333333) * h_2318376db4;
-        let h_1df1ab07c7 = T::c(-0.375) * h_9a447ab0bd;
-        let h_dec54e19bc = T::c(-1.9125) * h_748e6a4585;
-        let h_eaf7f1222f = T::c(-2.475) * h_8b79748678;
-        let h_76cb659c29 = h_dec54e19bc + h_eaf7f1222f;
-        let h_9d8b366ccb = h_76cb659c29 * ramp_support;
-        let h_b120dbf2fc = T::c(1.125) * h_c5d8ad2357;
-        let h_180bcf911a = h_9d8b366ccb + h_b120dbf2fc;
-        let h_22a9e5f9ff = h_180bcf911a * ramp_support;
-        let h_6679b7c85b = h_1df1ab07c7 + h_22a9e5f9ff;
-        let h_437726fabf = h_6679b7c85b * ramp_support;
-        let h_a8e19cb3cf = T::c(-1.125) * h_b9ca03f5c8;
-        let h_c7cc90c71e = T::c(-0.2916666666666667) * h_050099f1b3;
-        let h_ca3b44bd36 = h_437726fabf + h_a8e19cb3cf + h_c7cc90c71e;
-        let h_a900234fce = h_77c8e3be9f * h_ca3b44bd36;
-        let h_79a4ee9786 = h_1ca21aa35e + h_a900234fce;
-        let h_3ac9f18faf = h_79a4ee9786 * h_7a402b5b5c;
-        let h_94922be0ac = h_01c43e01d7 + h_3ac9f18faf;
-        let h_783c03381b = h_94922be0ac * ramp_length;
-        let h_7c27571727 = T::c(-0.125) * h_2318376db4;
-        let h_73bf345afa = T::c(0.125) * h_050099f1b3;
-        let h_712253407c = T::c(0.45) * h_748e6a4585;
-        let h_9eafc72b23 = h_748e6a4585 * h_9ffefc4aa0;
-        let h_0cdd1a0c32 = T::c(-0.0375) * h_9eafc72b23;
-        let h_101f1b603d = T::c(0.225) * h_fbb92299bd;
-        let h_d6fbddcb6d = h_0cdd1a0c32 + h_101f1b603d;
-        let h_d82a1ba27a = h_d6fbddcb6d * ramp_support;
-        let h_1cd9874d8f = h_712253407c + h_d82a1ba27a;
-        let h_25c13ed3ad = h_1cd9874d8f * ramp_support;
-        let h_cd0cf9bef5 = T::c(-0.0125) * h_af01a08272;
-        let h_ec76a6ec3a = T::c(-0.225) * h_c5d8ad2357;
-        let h_dac7041159 = h_25c13ed3ad + h_cd0cf9bef5 + h_ec76a6ec3a;
-        let h_5ff4ce8d89 = h_dac7041159 * ramp_support;
-        let h_32a1b77d8a = T::c(-0.0625) * h_2700e14367;
-        let h_e0c63511f8 = T::c(0.125) * h_9a447ab0bd;
-        let h_a855109b73 = h_32a1b77d8a + h_e0c63511f8;
-        let h_c558bf487e = h_5ff4ce8d89 + h_a855109b73;
-        let h_8938e50084 = h_c558bf487e * ramp_support;
-        let h_b4e012a60e = h_73bf345afa + h_7b7132dfb7 + h_8938e50084;
-        let h_dffec1c5cf = h_77c8e3be9f * h_b4e012a60e;
-        let h_f6e0278e53 = h_7c27571727 + h_dffec1c5cf;
-        let h_a351db7f54 = h_af693278f2 * h_f6e0278e53;
-        let h_0c0fa051f9 = h_783c03381b + h_a351db7f54;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
-        let h_0e81779363 = T::c(-2.0) * rocket_mass;
-        let h_200deb8a93 = T::c(1.2) * h_b9ca03f5c8;
-        let h_37ea281f02 = T::c(23.1) * h_e7dd261d51;
-        let h_6b88337ce4 = T::c(1.2) * h_9a447ab0bd;
-        let h_fb6cd418b8 = h_37ea281f02 + h_6b88337ce4;
-        let h_4a12460b17 = h_fb6cd418b8 * ramp_support;
-        let h_672ed26c8d = h_200deb8a93 + h_32d5bab5dc + h_4a12460b17;
-        let h_30af7c8f10 = h_672ed26c8d * ramp_mass_per_length;
-        let h_406ef402e5 = T::c(-0.75) * h_ddf02f5e71;
-        let h_9aa7bdf49d = T::c(5.1) * h_d5e19c4acc;
-        let h_903ffb66b7 = h_406ef402e5 + h_9aa7bdf49d;
-        let h_354bb117d8 = h_903ffb66b7 * ramp_length;
-        let h_53d9110ba2 = T::c(-14.7) * h_e7dd261d51;
-        let h_be76861adf = T::c(-0.25) * h_9a447ab0bd;
-        let h_616d4facb1 = h_53d9110ba2 + h_be76861adf;
-        let h_d1b94455a1 = h_616d4facb1 * ramp_mass_per_length;
-        let h_36ccb64f15 = h_354bb117d8 + h_d1b94455a1;
-        let h_76f235d217 = h_36ccb64f15 * ramp_length;
-        let h_ea5bd1782d = h_30af7c8f10 + h_76f235d217;
-        let h_3fc4070844 = h_ea5bd1782d * ramp_length;
-        let h_ea91906b03 = T::c(-2.25) * h_9a447ab0bd;
-        let h_f4d2815892 = T::c(-21.0) * h_e7dd261d51;
-        let h_094780fd79 = h_ea91906b03 + h_f4d2815892;
-        let h_2a88225813 = h_094780fd79 * ramp_support;
-        let h_bc17e8da07 = T::c(-4.5) * h_b9ca03f5c8;
-        let h_24e4c73f4b = h_2a88225813 + h_81f1fc7cb9 + h_bc17e8da07;
-        let h_7c9dd8aaae = h_24e4c73f4b * h_9dcd04426b;
-        let h_996831e487 = h_3fc4070844 + h_7c9dd8aaae;
-        let h_26f435aa19 = h_996831e487 * ramp_length;
-        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
-        let h_839174bc28 = T::c(10.5) * h_e7dd261d51;
-        let h_bc36b90741 = T::c(2.0) * h_9a447ab0bd;
-        let h_7217ac89c7 = h_839174bc28 + h_bc36b90741;
-        let h_e2e1fef259 = h_7217ac89c7 * ramp_support;
-        let h_4f41ec7ffa = h_ad65290248 + h_cee5ebf400 + h_e2e1fef259;
-        let h_d3549820ed = h_4f41ec7ffa * h_77c8e3be9f;
-        let h_6f25df684e = h_1a0bb703d4 + h_d3549820ed;
-        let h_2aa7666837 = h_6f25df684e * ramp_mass_per_length;
-        let h_707f52b014 = h_26f435aa19 + h_2aa7666837;
-        let h_354d12ac7a = h_707f52b014 * ramp_length;
-        let h_32f7457baf = T::c(-2.1) * h_e7dd261d51;
-        let h_ceae09ce69 = T::c(-0.75) * h_9a447ab0bd;
-        let h_dd2760a29c = h_32f7457baf + h_ceae09ce69;
-        let h_1a0313a07d = h_dd2760a29c * ramp_support;
-        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
-        let h_9dc2f66761 = h_1a0313a07d + h_647ff02d98 + h_bf533c083c;
-        let h_fa716817f9 = h_77c8e3be9f * h_9dc2f66761;
-        let h_d7eb08e8c3 = h_2318376db4 + h_fa716817f9;
-        let h_badb44fd63 = h_9dcd04426b * h_d7eb08e8c3;
-        let h_99c846d6d9 = h_354d12ac7a + h_badb44fd63;
-        let h_73d59398ca = h_99c846d6d9 * ramp_length;
-        let h_6e606800b4 = h_b9ca03f5c8 * h_cd9b117bd3;
-        let h_4cd7b991b7 = T::c(0.15) * h_b5ea4a5a42;
-        let h_9f0b9866f6 = T::c(-0.3) * h_748e6a4585;
-        let h_33aa22dd4a = h_4cd7b991b7 + h_9f0b9866f6;
-        let h_b395bbd763 = h_33aa22dd4a * ramp_support;
-        let h_d359e2ac6a = T::c(0.05) * h_af01a08272;
-        let h_a8967d799f = h_b395bbd763 + h_d359e2ac6a;
-        let h_7d1c603372 = h_a8967d799f * ramp_support;
-        let h_59a45f4fa4 = h_6e606800b4 + h_7d1c603372;
-        let h_980cdcb341 = h_59a45f4fa4 * h_815b3cd6b2;
-        let h_c807cc2d39 = h_73d59398ca + h_980cdcb341;
-        let h_1032f2d8ee = T::c(-0.6666666666666666) * h_c807cc2d39;
-        let h_1b21bbd507 = T::c(0.8571428571428571) * h_fbb92299bd;
-        let h_8fe1215d1b = T::c(0.2) * h_9eafc72b23;
-        let h_da796dff66 = h_1b21bbd507 + h_8fe1215d1b;
-        let h_356dbf9c47 = h_da796dff66 * ramp_support;
-        let h_8311452a02 = T::c(-0.4) * h_748e6a4585;
-        let h_6c3c54ebff = h_356dbf9c47 + h_8311452a02;
-        let h_348313c08f = h_6c3c54ebff * ramp_support;
-        let h_75e79ca99b = -(h_c5d8ad2357);
-        let h_b2a475afd2 = T::c(0.06666666666666667) * h_ca8ac9a245;
-        let h_0e35cf74a1 = h_348313c08f + h_75e79ca99b + h_b2a475afd2;
-        let h_90460f5669 = h_0e35cf74a1 * h_77c8e3be9f;
-        let h_82a0159500 = h_90460f5669 + h_b9ca03f5c8;
-        let h_f447ac5db4 = h_77c8e3be9f * h_82a0159500;
-        let h_e86a2a38d2 = h_82e059cd1e + h_f447ac5db4;
-        let h_3c05a4e26d = h_b04482ee9e * h_e86a2a38d2;
+        let h_49f1f33bfb = h_6fe3062dde * h_b04482ee9e;
+        let h_edb7e35a7a = T::c(2.5) * h_49f1f33bfb;
+        let h_5a8f15cb23 = h_0e0e8f3d6d + h_2747e63c5e + h_edb7e35a7a;
+        let h_3d654265f1 = h_5a8f15cb23 * ramp_length;
+        let h_f9ebd4e619 = -(h_49f1f33bfb);
+        let h_d2a6efb2cd = h_b134e7e17c + h_f9ebd4e619;
+        let h_e349ea8eb3 = h_d2a6efb2cd * ramp_support;
+        let h_00efb0e34a = h_3d654265f1 + h_e349ea8eb3;
+        let h_a93c6daa87 = h_00efb0e34a * ramp_length;
+        let h_299dcfba18 = T::c(-0.6666666666666666) * h_a93c6daa87;
+        let h_29e08f5c10 = T::c(-0.6666666666666666) * h_9a067296a7;
+        let h_272ed77337 = h_243a155685 * h_5a19266da7;
+        let h_a3a7df9a6c = gravity * h_812ea82cd7 * h_e0a9a5ebc2;
+        let h_1ad9f026ed = h_272ed77337 + h_a3a7df9a6c;
+        let h_093057ea2e = h_1ad9f026ed * ramp_length;
+        let h_f2835f14ef = h_6a512a8187 * h_77c8e3be9f;
+        let h_853ffd75cf = h_a67149ba51 * h_f2835f14ef;
+        let h_e6759bddfb = h_5e2f11d8b8 + h_853ffd75cf;
+        let h_820a954bb0 = gravity * h_e6759bddfb;
+        let h_6b94b300f4 = h_093057ea2e + h_820a954bb0;
+        let h_90878b2aca = h_6b94b300f4 * ramp_length;
+        let h_b63cd75d69 = T::c(-2.25) * h_c538eca1d5;
+        let h_2dd0b1744a = h_b63cd75d69 * h_f2835f14ef;
+        let h_2e9520dc90 = h_2318376db4 + h_2dd0b1744a;
+        let h_c010ccfc77 = h_2e9520dc90 * h_f14d3853ae;
+        let h_03163c1463 = h_90878b2aca + h_c010ccfc77;
+        let h_00a82a55a9 = h_03163c1463 * ramp_length;
+        let h_1a0bb703d4 = T::c(-0.75) * h_2318376db4;
+        let h_16f4b62a5e = T::c(0.75) * h_b9ca03f5c8;
+        let h_1ff7b6a927 = T::c(-0.075) * h_a10daae97e;
+        let h_2eac4aecfb = h_16f4b62a5e + h_1ff7b6a927;
+        let h_40930423d1 = h_2eac4aecfb * h_77c8e3be9f;
+        let h_ca23fb440e = h_1a0bb703d4 + h_40930423d1;
+        let h_5cf2a69c01 = h_612ba13bbd * h_ca23fb440e;
+        let h_3b73d0eb57 = h_00a82a55a9 + h_5cf2a69c01;
+        let h_2b76ea92c4 = T::c(0.6666666666666666) * h_3b73d0eb57;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let h_2be218d080 = -(h_e14fd72b95);
+        let h_0f12c123dc = h_50ff316469 * h_da8628fa83;
+        let h_2bffeb0778 = h_0f12c123dc * ramp_support;
+        let h_8fe74ac050 = h_5fee21deb1 * ramp_support;
+        let h_b1ae098594 = h_5fee21deb1 * h_89ac769484;
+        let h_e9b9357559 = h_8fe74ac050 + h_b1ae098594;
+        let h_e4f1f13e95 = h_e9b9357559 * ramp_length;
+        let h_2c924bfd9a = T::c(-0.5) * h_e4f1f13e95;
+        let h_2cdaa7a899 = h_c75c015ba4 * pivot_x;
+        let h_2d103085c9 = T::c(-0.5) * h_1f41670579;
+        let h_30681fcf3b = pivot_x * rocket_mass;
+        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
+        let h_2e50188d01 = T::c(2.0) * h_64a3138809;
+        let h_406ff63a28 = T::c(-10.285714285714286) * h_54cac12dec;
+        let h_6e6e48dacd = T::c(-2.8) * h_b01773f25a;
+        let h_c9eca8cf85 = h_406ff63a28 + h_6e6e48dacd;
+        let h_01d0c46110 = h_c9eca8cf85 * ramp_support;
+        let h_e660dd710d = T::c(6.0) * h_e668f34361;
+        let h_6026e8678a = h_01d0c46110 + h_e660dd710d;
+        let h_1f0577be73 = h_6026e8678a * ramp_support;
+        let h_f54ec628d7 = -(h_ef268731c6);
+        let h_a9116ef1ae = h_1f0577be73 + h_f54ec628d7;
+        let h_3d6d2140f1 = h_a9116ef1ae * ramp_support;
+        let h_4addcd3686 = T::c(-0.6666666666666666) * h_050099f1b3;
         let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
-        let h_380bf61cb2 = -(h_9a447ab0bd);
-        let h_6dffcc2371 = T::c(-2.8) * h_748e6a4585;
-        let h_6ff7b7e3fb = T::c(-10.285714285714286) * h_8b79748678;
-        let h_f2401006aa = h_6dffcc2371 + h_6ff7b7e3fb;
-        let h_3a4d1f6801 = h_f2401006aa * ramp_support;
-        let h_43962d1235 = T::c(6.0) * h_c5d8ad2357;
-        let h_7edf941cbf = h_3a4d1f6801 + h_43962d1235;
-        let h_d58be1adff = h_7edf941cbf * ramp_support;
-        let h_ae29eaba2d = h_380bf61cb2 + h_d58be1adff;
-        let h_d8001e6e12 = h_ae29eaba2d * ramp_support;
-        let h_fa0e7d461f = h_4addcd3686 + h_bfc456dc4f + h_d8001e6e12;
-        let h_9b46a5c33e = h_77c8e3be9f * h_fa0e7d461f;
-        let h_f6b33406f9 = h_2318376db4 + h_9b46a5c33e;
-        let h_36214ab377 = h_9dcd04426b * h_f6b33406f9;
-        let h_12da3c9d7a = T::c(-0.3333333333333333) * h_9a447ab0bd;
-        let h_8055d9925f = T::c(-19.6) * h_748e6a4585;
-        let h_d15bed89dd = T::c(-678.8571428571429) * h_8b79748678;
-        let h_b35a11d49c = h_8055d9925f + h_d15bed89dd;
-        let h_87b07da868 = h_b35a11d49c * ramp_support;
-        let h_6bc7f9cd17 = h_43962d1235 + h_87b07da868;
-        let h_a0630d12bc = h_6bc7f9cd17 * ramp_support;
-        let h_c830efd541 = h_12da3c9d7a + h_a0630d12bc;
-        let h_8da87d7a96 = h_c830efd541 * ramp_mass_per_length;
-        let h_f87bf79b2c = -(h_748e6a4585);
-        let h_73f6704c52 = h_d15bed89dd + h_f87bf79b2c;
-        let h_50257dd3fe = h_73f6704c52 * ramp_mass_per_length;
+        let h_419589bb6b = h_4addcd3686 + h_bfc456dc4f;
+        let h_c673619f28 = h_419589bb6b * ramp_mass_per_length;
+        let h_952ddf2cdd = h_3d6d2140f1 + h_c673619f28;
+        let h_4dcbc65a09 = h_77c8e3be9f * h_952ddf2cdd;
+        let h_41b350cf57 = h_4dcbc65a09 + h_b134e7e17c;
+        let h_478dd3d119 = h_41b350cf57 * ramp_support;
+        let h_8e1a38b481 = T::c(-188.57142857142858) * h_54cac12dec;
+        let h_b8ce42b9b8 = T::c(-28.0) * h_b01773f25a;
+        let h_3203e51eab = h_8e1a38b481 + h_b8ce42b9b8;
+        let h_2da1df8f10 = h_3203e51eab * ramp_support;
+        let h_7899c9b89d = T::c(20.0) * h_e668f34361;
+        let h_14b53178bb = h_2da1df8f10 + h_7899c9b89d;
+        let h_2539daa1eb = h_14b53178bb * ramp_support;
+        let h_99c24fc797 = T::c(-3.0) * h_ef268731c6;
+        let h_e3545ca601 = h_2539daa1eb + h_99c24fc797;
+        let h_337f839558 = h_e3545ca601 * ramp_support;
+        let h_a85a00c628 = T::c(-6.4) * h_b9ca03f5c8;
+        let h_f070872a9f = T::c(-1.4) * h_050099f1b3;
+        let h_d8dc2f9c10 = h_a85a00c628 + h_f070872a9f;
+        let h_381f4497a5 = h_d8dc2f9c10 * ramp_mass_per_length;
+        let h_86ec670dd6 = h_337f839558 + h_381f4497a5;
+        let h_9b0e83ed74 = h_86ec670dd6 * ramp_support;
+        let h_e841daa369 = T::c(0.4) * h_050099f1b3;
+        let h_f1d2161550 = T::c(1.6666666666666667) * h_b9ca03f5c8;
+        let h_b0c1c709b3 = h_e841daa369 + h_f1d2161550;
+        let h_7c0e85f34b = h_b0c1c709b3 * ramp_mass_per_length;
+        let h_3e74740c9d = T::c(-15.0) * h_e668f34361;
+        let h_0d8bfbffa1 = T::c(30.8) * h_b01773f25a;
+        let h_dbf732d3a0 = T::c(424.2857142857143) * h_54cac12dec;
+        let h_2320b9fb0e = h_0d8bfbffa1 + h_dbf732d3a0;
+        let h_62793e58ce = h_2320b9fb0e * ramp_support;
+        let h_1f4cadd6ba = h_3e74740c9d + h_62793e58ce;
+        let h_33f6f1e174 = h_1f4cadd6ba * ramp_support;
+        let h_a94bdcbf80 = T::c(1.6) * h_ef268731c6;
+        let h_7579426211 = h_33f6f1e174 + h_a94bdcbf80;
+        let h_7f5c9afc43 = h_7579426211 * ramp_support;
+        let h_27deeb2b9a = T::c(-0.3333333333333333) * h_ef268731c6;
+        let h_38cc26aa1c = T::c(-678.8571428571429) * h_54cac12dec;
+        let h_4ae4061790 = T::c(-19.6) * h_b01773f25a;
+        let h_7d6db6d3b4 = h_38cc26aa1c + h_4ae4061790;
+        let h_efc215a343 = h_7d6db6d3b4 * ramp_support;
+        let h_0db48e7e6e = h_e660dd710d + h_efc215a343;
+        let h_3adad9773f = h_0db48e7e6e * ramp_support;
         let h_3fe6b475a4 = T::c(424.2857142857143) * h_5f016c0381;
         let h_15112811a7 = T::c(-10.285714285714286) * h_a6b9c1e36f;
         let h_38b05f37d7 = T::c(0.8571428571428571) * h_3c7f2c7d5f;
@@ -6232,600 +6763,264 @@ impl<T: Real> Prepared<T> {
         let h_de981ff7dd = h_fe1d856acf * ramp_length;
         let h_083b288f64 = h_3fe6b475a4 + h_de981ff7dd;
         let h_86626ca4d1 = h_083b288f64 * ramp_length;
-        let h_b5f14ac05b = h_50257dd3fe + h_86626ca4d1;
-        let h_9f77a49bfc = h_b5f14ac05b * ramp_length;
-        let h_4e6023ee49 = T::c(792.0) * h_8b79748678;
-        let h_7cea447e94 = T::c(6.8) * h_748e6a4585;
-        let h_f39a1287f0 = h_4e6023ee49 + h_7cea447e94;
-        let h_e94304e2a6 = h_f39a1287f0 * ramp_support;
-        let h_eb96569513 = h_75e79ca99b + h_e94304e2a6;
-        let h_a591e1a16e = h_eb96569513 * ramp_mass_per_length;
-        let h_5f159a5a2f = h_9f77a49bfc + h_a591e1a16e;
-        let h_de1f63371c = h_5f159a5a2f * ramp_length;
-        let h_8d98ac1979 = h_8da87d7a96 + h_de1f63371c;
-        let h_10d835cb33 = h_8d98ac1979 * ramp_length;
-        let h_32db1fd32d = T::c(-15.0) * h_c5d8ad2357;
-        let h_42fdcf7a6f = T::c(30.8) * h_748e6a4585;
-        let h_8a0661a5a4 = T::c(424.2857142857143) * h_8b79748678;
-        let h_b7c0da6915 = h_42fdcf7a6f + h_8a0661a5a4;
-        let h_9a3901ba92 = h_b7c0da6915 * ramp_support;
-        let h_ab3c9cb724 = h_32db1fd32d + h_9a3901ba92;
-        let h_5b858da197 = h_ab3c9cb724 * ramp_support;
-        let h_8ce7ca9128 = T::c(1.6) * h_9a447ab0bd;
-        let h_b6b6706d09 = h_5b858da197 + h_8ce7ca9128;
-        let h_ae9dae687c = h_b6b6706d09 * ramp_support;
-        let h_f1d2161550 = T::c(1.6666666666666667) * h_b9ca03f5c8;
-        let h_f1dca6e19a = h_ae9dae687c + h_e841daa369 + h_f1d2161550;
-        let h_9a8dff9e9d = h_f1dca6e19a * ramp_mass_per_length;
-        let h_1f6f614f25 = h_10d835cb33 + h_9a8dff9e9d;
-        let h_928f9dba08 = h_1f6f614f25 * ramp_length;
-        let h_17e350f283 = T::c(20.0) * h_c5d8ad2357;
-        let h_d18c341f05 = T::c(-28.0) * h_748e6a4585;
-        let h_f99ce0f614 = T::c(-188.57142857142858) * h_8b79748678;
-        let h_534df3e7a9 = h_d18c341f05 + h_f99ce0f614;
-        let h_31c9168bf0 = h_534df3e7a9 * ramp_support;
-        let h_1751f5a0ae = h_17e350f283 + h_31c9168bf0;
-        let h_9e1b8cd577 = h_1751f5a0ae * ramp_support;
-        let h_9ffb4967b3 = T::c(-3.0) * h_9a447ab0bd;
-        let h_f2a92e28ef = h_9e1b8cd577 + h_9ffb4967b3;
-        let h_772334d70a = h_f2a92e28ef * ramp_support;
-        let h_a85a00c628 = T::c(-6.4) * h_b9ca03f5c8;
-        let h_b6d27ce63b = h_772334d70a + h_a85a00c628 + h_f070872a9f;
-        let h_ffa08f3a76 = h_9dcd04426b * h_b6d27ce63b;
-        let h_85af1a2589 = h_928f9dba08 + h_ffa08f3a76;
-        let h_7a3e4b88b6 = h_85af1a2589 * ramp_length;
-        let h_7fdf7628f5 = T::c(2.6666666666666665) * h_9a447ab0bd;
-        let h_bade7039ee = T::c(56.57142857142857) * h_8b79748678;
-        let h_f5815fbf51 = T::c(14.0) * h_748e6a4585;
-        let h_8259cd0975 = h_bade7039ee + h_f5815fbf51;
-        let h_8f7b29a53e = h_8259cd0975 * ramp_support;
-        let h_55109a659c = h_32db1fd32d + h_8f7b29a53e;
-        let h_bab834d7f8 = h_55109a659c * ramp_support;
-        let h_637210802a = h_7fdf7628f5 + h_bab834d7f8;
-        let h_d18b1ef8dd = h_637210802a * ramp_support;
+        let h_75e79ca99b = -(h_c5d8ad2357);
+        let h_95e7c4468d = h_5fee21deb1 * h_75e79ca99b;
+        let h_38422d68c2 = h_38cc26aa1c + h_86626ca4d1 + h_95e7c4468d;
+        let h_1dbf1fec58 = h_38422d68c2 * ramp_length;
+        let h_8180f0e30b = -(h_e668f34361);
+        let h_b62db59505 = T::c(6.8) * h_b01773f25a;
+        let h_e2dd7bacb6 = T::c(792.0) * h_54cac12dec;
+        let h_908a2d482e = h_b62db59505 + h_e2dd7bacb6;
+        let h_c95d125c8d = h_908a2d482e * ramp_support;
+        let h_e3ee2aaf3b = h_1dbf1fec58 + h_8180f0e30b + h_c95d125c8d;
+        let h_eba4f8074d = h_e3ee2aaf3b * ramp_length;
+        let h_54a8c8ac85 = h_27deeb2b9a + h_3adad9773f + h_eba4f8074d;
+        let h_feeb1c835d = h_54a8c8ac85 * ramp_length;
+        let h_325415be34 = h_7c0e85f34b + h_7f5c9afc43 + h_feeb1c835d;
+        let h_adf80d1ffa = h_325415be34 * ramp_length;
+        let h_8a6eb88249 = h_9b0e83ed74 + h_adf80d1ffa;
+        let h_a573940f6c = h_8a6eb88249 * ramp_length;
+        let h_1d43ffb7b3 = T::c(14.0) * h_b01773f25a;
+        let h_b625999b60 = T::c(56.57142857142857) * h_54cac12dec;
+        let h_33446a3137 = h_1d43ffb7b3 + h_b625999b60;
+        let h_eea1181716 = h_33446a3137 * ramp_support;
+        let h_4ed278974e = h_3e74740c9d + h_eea1181716;
+        let h_6701fb017d = h_4ed278974e * ramp_support;
+        let h_7aae274f11 = T::c(2.6666666666666665) * h_ef268731c6;
+        let h_a43cf26b2f = h_6701fb017d + h_7aae274f11;
+        let h_635e40c722 = h_a43cf26b2f * ramp_support;
+        let h_bcf6a672e5 = T::c(1.6666666666666667) * h_050099f1b3;
         let h_e2aa2dfdf0 = T::c(9.0) * h_b9ca03f5c8;
-        let h_c3264e129b = h_bcf6a672e5 + h_d18b1ef8dd + h_e2aa2dfdf0;
-        let h_15fd011236 = h_77c8e3be9f * h_c3264e129b;
-        let h_5d43a182de = h_15fd011236 + h_43e384ed74;
-        let h_ccb702601b = h_5d43a182de * ramp_mass_per_length;
-        let h_f1cb6c80a8 = h_7a3e4b88b6 + h_ccb702601b;
-        let h_493ded7298 = h_f1cb6c80a8 * ramp_length;
-        let h_065011c735 = h_36214ab377 + h_493ded7298;
-        let h_8a2c5afefb = h_065011c735 * ramp_length;
-        let h_25f029e9a5 = h_3c05a4e26d + h_8a2c5afefb;
-        let h_10e9769fd3 = T::c(2.0) * h_25f029e9a5;
-        let h_11e022e735 = friction * rocket_mass;
-        let h_57da8b3bde = h_07f5a3e162 + h_e1262b949e;
-        let h_47b02b8a3f = h_57da8b3bde * h_c0a22ca4b2;
-        let h_aa145bcaff = h_9a447ab0bd * h_c0a22ca4b2;
-        let h_65ce245c37 = T::c(-0.08333333333333333) * h_aa145bcaff;
-        let h_1f5ecfe348 = h_65ce245c37 * h_9ffefc4aa0;
-        let h_3c2faa4665 = h_b5ea4a5a42 * h_c0a22ca4b2;
-        let h_efa5b547bc = T::c(-0.25) * h_3c2faa4665;
-        let h_3db21b7888 = h_a80a60bb15 + h_efa5b547bc;
-        let h_cebbf26726 = h_3db21b7888 * ramp_support;
-        let h_2c462f5b43 = h_1f5ecfe348 + h_cebbf26726;
-        let h_373dc7ea55 = h_2c462f5b43 * ramp_support;
-        let h_909003b890 = T::c(-0.16666666666666666) * h_9ffefc4aa0;
-        let h_3b69ca3022 = h_909003b890 * h_b9ca03f5c8;
-        let h_728a5fd552 = T::c(0.16666666666666666) * h_9a447ab0bd;
-        let h_8729276785 = h_728a5fd552 + h_fd9ef86fe9;
-        let h_70a13c65c0 = h_3b69ca3022 + h_8729276785;
-        let h_e704035147 = h_70a13c65c0 * h_c0a22ca4b2;
-        let h_94ef070a71 = h_373dc7ea55 + h_e704035147;
-        let h_73ca81ecf0 = h_94ef070a71 * ramp_support;
-        let h_a646aeeeb0 = h_0735d39b9b * h_c57cd3ecdd;
-        let h_e06ca1a5da = h_a646aeeeb0 * h_c0a22ca4b2;
-        let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
-        let h_9d415a6fcd = h_8d7cbb1766 * h_93cdbf615c;
-        let h_e15abb5c79 = T::c(-0.25) * h_9d415a6fcd;
-        let h_190f1982f7 = h_e06ca1a5da + h_e15abb5c79;
-        let h_3dc8fb0fb0 = h_190f1982f7 * ramp_length;
-        let h_a1fe7824b7 = T::c(-1.5) * h_c0a22ca4b2 * h_e7dd261d51;
-        let h_49cafc671f = h_3dc8fb0fb0 + h_65ce245c37 + h_a1fe7824b7;
-        let h_ef8fc40650 = h_49cafc671f * ramp_length;
-        let h_09373cf9e8 = h_47b02b8a3f + h_73ca81ecf0 + h_ef8fc40650;
-        let h_14ea9d74c5 = T::c(72.0) * h_09373cf9e8;
-        let h_e4d731d1ec = T::c(-0.06666666666666667) * h_fdac39ae61;
-        let h_4d0477bd26 = h_50ff316469 * h_e4d731d1ec;
-        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
-        let h_b4ee4f72cf = h_4d0477bd26 * h_674b29f070;
-        let h_7d725c022f = h_6a512a8187 * h_da8628fa83;
-        let h_5d5d7ebfca = h_1fee1cc90a * h_7d725c022f;
-        let h_945091bf83 = T::c(0.3333333333333333) * h_5d5d7ebfca;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_6b5f48e508 = h_6a0e839f8d * h_9dcd04426b;
-        let h_bb1400bc89 = T::c(-1.6) * h_6b5f48e508;
-        let h_b9f3829abd = h_945091bf83 + h_bb1400bc89;
-        let h_67d6c94d4c = h_b9f3829abd * ramp_length;
-        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
-        let h_f2835f14ef = h_6a512a8187 * h_77c8e3be9f;
-        let h_4a7839c3bb = h_c538eca1d5 * h_f2835f14ef;
-        let h_82afe1fceb = T::c(3.0) * h_4a7839c3bb;
-        let h_5d623f6444 = h_00d55f2179 + h_82afe1fceb;
-        let h_b8e14b3851 = h_5d623f6444 * ramp_mass_per_length;
-        let h_3aec9b2f60 = h_67d6c94d4c + h_b8e14b3851;
-        let h_5a18c6fd70 = h_3aec9b2f60 * ramp_length;
-        let h_f4535a2465 = T::c(-2.6666666666666665) * h_4a7839c3bb;
-        let h_d2a9747905 = h_2318376db4 + h_f4535a2465;
-        let h_8c0fe35c8b = h_9dcd04426b * h_d2a9747905;
-        let h_5452e8c569 = h_5a18c6fd70 + h_8c0fe35c8b;
-        let h_d02df268ff = h_5452e8c569 * ramp_length;
-        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
-        let h_2f57d59773 = h_4a7839c3bb + h_ff15fe5f97;
-        let h_d4d31a3640 = h_2f57d59773 * h_b04482ee9e;
-        let h_2ea55d9b62 = h_d02df268ff + h_d4d31a3640;
-        let h_b5d5538e7d = h_2ea55d9b62 * ramp_length;
-        let h_3e1db41220 = h_b4ee4f72cf + h_b5d5538e7d;
-        let h_15682dd845 = -(h_3e1db41220);
-        let h_7bef767816 = T::c(0.6666666666666666) * h_050099f1b3;
-        let h_95bcdc94c2 = h_7bef767816 + h_b9ca03f5c8;
-        let h_1ff79fd4d9 = h_95bcdc94c2 * h_f8cff2ec95;
-        let h_624d64b31e = -(h_2700e14367);
-        let h_9f734afbf2 = T::c(-0.6666666666666666) * h_d6359e83d7;
-        let h_752ba27e4c = h_9a447ab0bd + h_9f734afbf2;
-        let h_cb59d5d147 = h_624d64b31e + h_752ba27e4c;
-        let h_c476198cb9 = h_cb59d5d147 * h_f8cff2ec95;
-        let h_a324acbc3e = h_5f8dcd1f5c * h_aa145bcaff;
-        let h_b8869dbeed = T::c(-1.5) * ramp_damping;
-        let h_6cf6cebed6 = h_3c2faa4665 * h_b8869dbeed;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
-        let h_93259a639d = h_5b63aa2483 * h_a80a60bb15;
-        let h_8b13719f36 = h_6cf6cebed6 + h_93259a639d;
-        let h_b0fca07f6a = h_8b13719f36 * ramp_support;
-        let h_518121a357 = h_a324acbc3e + h_b0fca07f6a;
-        let h_e09c4f3980 = h_518121a357 * ramp_support;
-        let h_9200037c44 = h_c476198cb9 + h_e09c4f3980;
-        let h_9672b5c40c = h_9200037c44 * ramp_support;
-        let h_3458cc8533 = h_9157aad035 * h_9a447ab0bd;
-        let h_eea63d889f = h_5b63aa2483 * h_e06ca1a5da;
-        let h_ffbe18ef24 = h_9d415a6fcd * h_b8869dbeed;
-        let h_9896f0b9ce = h_eea63d889f + h_ffbe18ef24;
-        let h_3f2928866e = h_9896f0b9ce * ramp_length;
-        let h_b3d5a9e583 = T::c(-9.0) * h_e7dd261d51 * h_f8cff2ec95;
-        let h_f1451b8bcc = h_3458cc8533 + h_3f2928866e + h_b3d5a9e583;
-        let h_a11230705f = h_f1451b8bcc * ramp_length;
-        let h_d957091b3e = h_1ff79fd4d9 + h_9672b5c40c + h_a11230705f;
-        let h_1570f69ec7 = T::c(12.0) * h_d957091b3e;
-        let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
-        let h_cd39cf4787 = T::c(-0.5) * h_a10daae97e;
-        let h_cb6bf18596 = h_c0a22ca4b2 * h_cd39cf4787;
-        let h_e61f478095 = h_b9ca03f5c8 * h_c0a22ca4b2;
-        let h_f88af65847 = h_cb6bf18596 + h_e61f478095;
-        let h_414d57a3a5 = h_f88af65847 * ramp_support;
-        let h_0df42d1667 = T::c(-0.5) * h_da8628fa83;
-        let h_98199b3542 = h_0df42d1667 * h_8d7cbb1766;
-        let h_68631b6fdb = h_54124f950c * h_c0a22ca4b2;
-        let h_b96b19c0c9 = T::c(0.3333333333333333) * h_68631b6fdb;
-        let h_31067eac5c = h_414d57a3a5 + h_98199b3542 + h_b96b19c0c9;
-        let h_15ac06b734 = T::c(12.0) * h_31067eac5c;
-        let h_106a37ce01 = h_5a58d6506a * ramp_support;
-        let h_ace363acb2 = h_106a37ce01 * pivot_x;
-        let h_1d21ee585f = h_920cba02cf + h_ace363acb2;
-        let h_561b070bbc = h_1d21ee585f * ramp_mass_per_length;
-        let h_6f2aaeacf9 = h_cc4d1631c9 * h_e65c781f8d;
-        let h_7dedf72b4e = h_561b070bbc + h_6f2aaeacf9;
-        let h_15b4f98637 = h_7dedf72b4e * ramp_length;
-        let h_1d1d5e2d9f = T::c(0.5) * pivot_z;
-        let h_4a6c8c565c = h_1d1d5e2d9f * h_b4a3bca409;
-        let h_f32cd54148 = T::c(-2.0) * pivot_z;
-        let h_edd2f44b7e = h_296b48841e * h_f32cd54148;
-        let h_9f5c6c6c91 = h_4a6c8c565c + h_edd2f44b7e;
-        let h_3ca7830629 = h_9f5c6c6c91 * ramp_length;
-        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
-        let h_d160077d4f = T::c(3.0) * h_9826bfc815;
-        let h_17bac8cba5 = h_d160077d4f * pivot_z;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_af14920f72 = h_768825418a * pivot_z;
-        let h_df4aef58a4 = h_17bac8cba5 + h_af14920f72;
-        let h_55bd1d3f4d = h_3ca7830629 + h_df4aef58a4;
-        let h_b558a9c27d = h_55bd1d3f4d * ramp_length;
-        let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_ccc17af0f6 = h_9826bfc815 * h_f32cd54148;
-        let h_251d947053 = h_9205de02cf + h_ccc17af0f6;
-        let h_e07ff127ba = h_251d947053 * ramp_support;
-        let h_caa0f217d7 = h_b558a9c27d + h_e07ff127ba;
-        let h_1fc61f3afa = h_caa0f217d7 * ramp_length;
-        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
-        let h_ea026b13a7 = h_1d1d5e2d9f * h_c738b73b74;
-        let h_173d990715 = h_1fc61f3afa + h_ea026b13a7;
-        let h_1ac8ebbe7a = T::c(-0.1111111111111111) * h_2318376db4;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_2e1f990a43 = h_1ac8ebbe7a * h_c8f2554d78;
-        let h_1d18657826 = h_4d447ee8fd * ramp_area_moment;
-        let h_b379a14ded = h_b9ca03f5c8 * h_c8f2554d78;
-        let h_e3e0392c7c = h_1d18657826 + h_b379a14ded;
-        let h_e8d6e03faa = T::c(0.3333333333333333) * ramp_support;
-        let h_b1951c70f5 = h_e3e0392c7c * h_e8d6e03faa;
-        let h_fa7f9cf456 = T::c(-0.6666666666666666) * h_b9ca03f5c8;
-        let h_e834820327 = h_fa7f9cf456 * ramp_area_moment;
-        let h_5c511c2e16 = h_b1951c70f5 + h_e834820327;
-        let h_4a41752035 = h_5c511c2e16 * ramp_support;
-        let h_f22ef13432 = T::c(-0.3333333333333333) * h_fe0fbf578a;
-        let h_1b69c5b053 = h_f22ef13432 * ramp_area_moment;
-        let h_8d9190be3a = h_1b69c5b053 + h_1d18657826;
-        let h_558546fa0c = h_8d9190be3a * ramp_length;
-        let h_5523ee55e2 = -(h_3708d58b00);
-        let h_6735cc693e = h_5523ee55e2 * ramp_area_moment;
-        let h_077dffc10e = T::c(0.3333333333333333) * h_b9ca03f5c8;
-        let h_96f79f0e35 = h_077dffc10e * ramp_area_moment;
-        let h_d7b01f0d01 = h_558546fa0c + h_6735cc693e + h_96f79f0e35;
-        let h_da61150dfb = h_d7b01f0d01 * ramp_length;
-        let h_1aaff0ad05 = h_2e1f990a43 + h_4a41752035 + h_da61150dfb;
-        let h_1d7798ccce = -(h_0b52324817);
-        let h_1e12e8c84a = T::c(0.5) * h_3e1db41220;
-        let h_1fe9c8964e = -(rocket_mass);
-        let h_e662f41f8d = T::c(-0.6666666666666666) * pivot_z;
-        let h_46451d30ea = h_cc4d1631c9 * h_e662f41f8d;
-        let h_ace9efacb2 = h_106a37ce01 * pivot_z;
-        let h_c0d7266f94 = h_9205de02cf + h_ace9efacb2;
-        let h_58f45d5cbd = h_c0d7266f94 * ramp_mass_per_length;
-        let h_4811c2d86a = h_46451d30ea + h_58f45d5cbd;
-        let h_1ff52fc226 = h_4811c2d86a * ramp_length;
-        let h_1ff857dd92 = gravity * h_11e022e735;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_5e7908341e = T::c(-0.15) * h_2700e14367;
-        let h_a56365d73d = T::c(-0.45) * h_4d447ee8fd;
-        let h_c20b0b238c = h_5e7908341e + h_a56365d73d;
-        let h_032dc41047 = h_c20b0b238c * ramp_support;
-        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
-        let h_2021051025 = h_032dc41047 + h_39e9b3f66d;
-        let h_396cd370e2 = h_2021051025 * h_77c8e3be9f;
-        let h_c10582fc55 = h_1a0bb703d4 + h_396cd370e2;
-        let h_34aa2adea0 = h_5259e7fcd5 * h_c10582fc55;
-        let h_a3e26267b5 = T::c(2.7) * h_3708d58b00;
-        let h_002bf098a0 = h_a3e26267b5 + h_bc17e8da07;
-        let h_06f91e791b = h_002bf098a0 * h_77c8e3be9f;
-        let h_0bbc4b3c96 = h_06f91e791b + h_2318376db4;
-        let h_0ca66d9e61 = h_0bbc4b3c96 * h_af693278f2;
-        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_2fa195ae94 = T::c(-6.75) * h_3708d58b00;
-        let h_a91799b4d0 = h_2fa195ae94 + h_cee5ebf400;
-        let h_9f37828868 = h_77c8e3be9f * h_a91799b4d0;
-        let h_0140fa4df0 = h_5e2f11d8b8 + h_9f37828868;
-        let h_9a5a0ca8fa = h_0140fa4df0 * h_7a402b5b5c;
-        let h_503bd9b92a = T::c(-3.75) * h_b9ca03f5c8;
-        let h_e7a94069d6 = T::c(9.0) * h_3708d58b00;
-        let h_12bd8676ce = h_503bd9b92a + h_e7a94069d6;
-        let h_46cda6b663 = h_12bd8676ce * h_af693278f2;
-        let h_0280af5e46 = T::c(0.9) * h_b9ca03f5c8;
-        let h_2186d32e2d = h_0280af5e46 + h_2fa195ae94;
-        let h_4d6bbda9a8 = h_2186d32e2d * h_7a402b5b5c;
-        let h_4bce667901 = h_4d447ee8fd * h_7a402b5b5c;
-        let h_9163d1665d = T::c(2.7) * h_4bce667901;
-        let h_8ecb03c9dd = h_7a402b5b5c * h_fe0fbf578a;
-        let h_980765b81c = T::c(-0.45) * h_8ecb03c9dd;
-        let h_11200605ad = h_9163d1665d + h_980765b81c;
-        let h_cb4ae2567a = h_11200605ad * ramp_length;
-        let h_5108aeac94 = h_4d6bbda9a8 + h_cb4ae2567a;
-        let h_7754bfc9e6 = h_5108aeac94 * ramp_length;
-        let h_a850e68523 = h_46cda6b663 + h_7754bfc9e6;
-        let h_f0542751f3 = h_a850e68523 * ramp_length;
-        let h_b4412bc0cb = h_9a5a0ca8fa + h_f0542751f3;
-        let h_b2823c9ddb = h_b4412bc0cb * ramp_length;
-        let h_09e26b654d = h_0ca66d9e61 + h_b2823c9ddb;
-        let h_fd543c755a = h_09e26b654d * ramp_length;
-        let h_21a10b10d7 = h_34aa2adea0 + h_fd543c755a;
-        let h_23044bd19e = T::c(-0.6666666666666666) * h_21a10b10d7;
-        let h_54789aa3f0 = T::c(0.5) * h_5175444006;
-        let h_3f889ab151 = h_54789aa3f0 * h_674b29f070;
-        let h_18b77396d9 = h_768825418a + h_d160077d4f;
-        let h_281641d92f = h_18b77396d9 * ramp_mass_per_length;
-        let h_9160ecaefc = T::c(-2.0) * h_c538eca1d5;
-        let h_1f51cc14c8 = h_9160ecaefc * h_9dcd04426b;
-        let h_928098c3cb = T::c(0.5) * h_da8628fa83;
-        let h_d892f80e32 = h_1fee1cc90a * h_928098c3cb;
-        let h_a613e47936 = h_1f51cc14c8 + h_d892f80e32;
-        let h_6c1c6a4606 = h_a613e47936 * ramp_length;
-        let h_b8e89d6246 = h_281641d92f + h_6c1c6a4606;
-        let h_841e1098f0 = h_b8e89d6246 * ramp_length;
-        let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
-        let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
-        let h_ae13aa260f = h_5b2a35a620 * h_9dcd04426b;
-        let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
-        let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
-        let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
-        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
-        let h_9423262bd2 = h_0542463902 + h_c57cd3ecdd;
-        let h_241c31a2b9 = h_9423262bd2 * ramp_length;
-        let h_678389a2f9 = h_64a3138809 * h_928098c3cb;
-        let h_a2ecf6717e = h_1f51cc14c8 * pivot_x;
-        let h_830687279f = h_678389a2f9 + h_a2ecf6717e;
-        let h_a9b6155cb7 = h_830687279f * ramp_length;
-        let h_17b42ccba5 = h_d160077d4f * pivot_x;
-        let h_af1b0e0f72 = h_768825418a * pivot_x;
-        let h_80daf32ea8 = h_17b42ccba5 + h_af1b0e0f72;
-        let h_e5268b384b = h_80daf32ea8 * ramp_mass_per_length;
-        let h_0eb0094185 = h_a9b6155cb7 + h_e5268b384b;
-        let h_06dd6e9fd9 = h_0eb0094185 * ramp_length;
-        let h_442177e0f8 = h_9826bfc815 * h_f333e14148;
-        let h_7a33627e71 = h_442177e0f8 + h_920cba02cf;
-        let h_683de51f1d = h_7a33627e71 * h_9dcd04426b;
-        let h_d5142d681f = h_06dd6e9fd9 + h_683de51f1d;
-        let h_64c7b1afe1 = h_d5142d681f * ramp_length;
-        let h_9e24e77be0 = T::c(0.5) * h_c738b73b74;
-        let h_d7bfe988d5 = h_89e613965b * h_9e24e77be0;
-        let h_e9f2690e7f = h_64c7b1afe1 + h_d7bfe988d5;
-        let h_2423f5a2c2 = T::c(0.5) * h_e9f2690e7f;
-        let h_84bbf264e8 = T::c(0.5) * h_566d619056;
-        let h_f7fbd65d8c = h_5e2f11d8b8 + h_84bbf264e8;
-        let h_98a3a196d1 = h_af693278f2 * h_f7fbd65d8c;
-        let h_095c9132f5 = T::c(-1.1666666666666667) * h_566d619056;
-        let h_2d12466a47 = h_095c9132f5 + h_165638748c;
-        let h_343d8335b5 = h_2d12466a47 * h_7a402b5b5c;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_519eda3f13 = T::c(-0.3333333333333333) * h_98215528fe * h_f73a476528;
-        let h_5c5747febc = h_131bb0ce7d * h_7a402b5b5c;
-        let h_69b2543d42 = h_519eda3f13 + h_5c5747febc;
-        let h_c76f845707 = h_69b2543d42 * ramp_length;
-        let h_74fa8c0727 = h_343d8335b5 + h_c76f845707;
-        let h_aa2f3df893 = h_74fa8c0727 * ramp_length;
-        let h_25a00dbe75 = h_98a3a196d1 + h_aa2f3df893;
-        let h_6c1d9d852a = h_7a402b5b5c * h_c57cd3ecdd;
-        let h_1d0a5d0cc7 = -(h_6c1d9d852a);
-        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
-        let h_1636385a15 = h_6e8ee48e00 * h_7a402b5b5c;
-        let h_cc2e8ad52b = T::c(-0.6666666666666666) * h_1636385a15;
-        let h_cc81ce413d = T::c(1.3333333333333333) * h_6a512a8187;
-        let h_960847bfad = h_106a37ce01 + h_cc81ce413d;
-        let h_d8c94d6537 = h_7a402b5b5c * h_960847bfad;
-        let h_3a02200c03 = h_cc2e8ad52b + h_d8c94d6537;
-        let h_2af55d11d9 = h_3a02200c03 * ramp_length;
-        let h_28176631f6 = h_1d0a5d0cc7 + h_2af55d11d9;
-        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
-        let h_28e72ca18f = T::c(-1.125) * h_6a512a8187;
-        let h_4c75d1f267 = h_5a58d6506a * h_68ceaf865c;
-        let h_58bf0aac00 = h_28e72ca18f + h_4c75d1f267;
-        let h_08c7f8f16d = h_58bf0aac00 * ramp_mass_per_length;
-        let h_d6502c9589 = T::c(0.375) * h_cc4d1631c9;
-        let h_6bb5e7e370 = h_08c7f8f16d + h_d6502c9589;
-        let h_61030a5446 = h_6bb5e7e370 * ramp_length;
-        let h_78cf252c34 = h_0886cfb077 + h_61030a5446;
-        let h_44b1c80a8f = h_78cf252c34 * ramp_length;
-        let h_2860e062f1 = T::c(-0.6666666666666666) * h_44b1c80a8f;
-        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
-        let h_58611c7d66 = T::c(-0.6666666666666666) * h_569a879325;
-        let h_3420ab4b0a = T::c(-0.4) * h_6e8ee48e00;
-        let h_a74bce3e86 = h_106a37ce01 + h_3420ab4b0a;
-        let h_b56f88c804 = h_a74bce3e86 * ramp_length;
-        let h_10a0dfec02 = h_58611c7d66 + h_b56f88c804;
-        let h_290093d432 = h_10a0dfec02 * ramp_length;
-        let h_29732ea92d = pivot_x * ramp_length;
-        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
-        let h_8f292a18d6 = h_64a3138809 * h_768825418a;
-        let h_5da5936022 = h_4c7759bbad + h_8f292a18d6;
-        let h_886ee86e81 = h_5da5936022 * ramp_length;
-        let h_2b62839b8c = T::c(-0.5) * h_886ee86e81;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let h_2be218d080 = -(h_e14fd72b95);
-        let h_0f12c123dc = h_50ff316469 * h_da8628fa83;
-        let h_2bffeb0778 = h_0f12c123dc * ramp_support;
-        let h_c75c015ba4 = gravity * ramp_length;
-        let h_2cdaa7a899 = h_c75c015ba4 * pivot_x;
-        let h_2d0ec2fd3e = T::c(0.5) * h_23905b835c;
-        let h_30681fcf3b = pivot_x * rocket_mass;
-        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
-        let h_30ccf0742d = T::c(0.45) * h_d5d69e9d17;
-        let h_b5ff517e1f = T::c(-1.5) * h_de8d3fc6c2;
-        let h_a5d79950e4 = h_30ccf0742d + h_b5ff517e1f;
-        let h_8e0107483e = h_77c8e3be9f * h_a5d79950e4;
-        let h_71560515f9 = h_6a512a8187 + h_8e0107483e;
-        let h_2b79385625 = h_71560515f9 * h_9dcd04426b;
-        let h_7c2904660b = T::c(2.025) * h_d5d69e9d17;
-        let h_8780efacdc = T::c(4.5) * h_de8d3fc6c2;
-        let h_322ff29809 = h_7c2904660b + h_8780efacdc;
-        let h_e389453080 = h_322ff29809 * ramp_support;
-        let h_52142f6355 = h_5e2f11d8b8 + h_e389453080;
-        let h_5ac712eef7 = h_52142f6355 * ramp_support;
-        let h_c11007fe84 = h_28e72ca18f + h_5ac712eef7;
-        let h_3981c2639a = h_c11007fe84 * ramp_mass_per_length;
-        let h_e491f8b10c = h_3708d58b00 * ramp_mass_per_length;
-        let h_11d8dde697 = T::c(-12.15) * h_e491f8b10c;
-        let h_0009df5ed8 = h_1fee1cc90a * h_93cdbf615c;
-        let h_cffa8e360a = T::c(-0.9) * h_0009df5ed8;
-        let h_c5b03dc0fe = h_0735d39b9b * h_9dcd04426b;
-        let h_e81b6a6d23 = T::c(5.175) * h_c5b03dc0fe;
-        let h_e781b4e816 = h_cffa8e360a + h_e81b6a6d23;
-        let h_b300278264 = h_e781b4e816 * ramp_length;
-        let h_893e7ca535 = h_11d8dde697 + h_b300278264;
-        let h_5a0542316d = h_893e7ca535 * ramp_length;
-        let h_c2927e87f6 = T::c(14.625) * h_d5d69e9d17;
-        let h_e882b69636 = T::c(1.5) * h_de8d3fc6c2;
-        let h_7e30acef11 = h_c2927e87f6 + h_e882b69636;
-        let h_78da507595 = h_7e30acef11 * ramp_mass_per_length;
-        let h_0e26163293 = h_5a0542316d + h_78da507595;
-        let h_7231af6e95 = h_0e26163293 * ramp_length;
-        let h_2edeaa6a8e = T::c(-9.0) * h_d5d69e9d17;
-        let h_61d0ef4300 = T::c(-4.5) * h_de8d3fc6c2;
-        let h_06e159acd8 = h_2edeaa6a8e + h_61d0ef4300;
-        let h_25c8596b29 = h_06e159acd8 * ramp_support;
-        let h_835779e067 = T::c(0.375) * h_2318376db4;
-        let h_21ee66ed4c = h_25c8596b29 + h_835779e067;
-        let h_a5a17015a4 = h_21ee66ed4c * ramp_mass_per_length;
-        let h_744ab97e55 = h_7231af6e95 + h_a5a17015a4;
-        let h_81c089324d = h_744ab97e55 * ramp_length;
-        let h_d4cf520fc9 = h_3981c2639a + h_81c089324d;
-        let h_9d4bb34ee5 = h_d4cf520fc9 * ramp_length;
-        let h_6268011764 = h_2b79385625 + h_9d4bb34ee5;
-        let h_2924a8d563 = h_6268011764 * ramp_length;
-        let h_fc3b6d14b9 = h_0735d39b9b * ramp_mass_per_length;
-        let h_5f7e5059a3 = T::c(-0.225) * h_28f72e2833 * h_fc3b6d14b9;
-        let h_d625e179f0 = h_2924a8d563 + h_5f7e5059a3;
-        let h_2e074b46c5 = T::c(0.6666666666666666) * h_d625e179f0;
-        let h_2e50188d01 = T::c(2.0) * h_64a3138809;
+        let h_fd1d85d316 = h_bcf6a672e5 + h_e2aa2dfdf0;
+        let h_8cf1e96e42 = h_fd1d85d316 * ramp_mass_per_length;
+        let h_9934e9da94 = h_635e40c722 + h_8cf1e96e42;
+        let h_d3fe4568ba = h_77c8e3be9f * h_9934e9da94;
+        let h_f9bc7f20ba = T::c(-0.6) * h_b134e7e17c;
+        let h_befce66ec0 = h_a573940f6c + h_d3fe4568ba + h_f9bc7f20ba;
+        let h_7c986bc497 = h_befce66ec0 * ramp_length;
+        let h_a2e3aa1142 = h_478dd3d119 + h_7c986bc497;
+        let h_0ab5c85372 = h_a2e3aa1142 * ramp_length;
+        let h_30b38b91dc = T::c(-0.3333333333333333) * h_b134e7e17c;
+        let h_a1aa80f4d3 = T::c(0.2) * h_3b72ccabac;
+        let h_f4c2688ccf = T::c(0.8571428571428571) * h_5f016c0381;
+        let h_e1b186c5d5 = h_a1aa80f4d3 + h_f4c2688ccf;
+        let h_48b99311f0 = h_e1b186c5d5 * ramp_support;
+        let h_6fdd1c4ce9 = T::c(-0.4) * h_b01773f25a;
+        let h_51154f7c2a = h_48b99311f0 + h_6fdd1c4ce9;
+        let h_7e7f769bdd = h_51154f7c2a * ramp_support;
+        let h_b2a475afd2 = T::c(0.06666666666666667) * h_ca8ac9a245;
+        let h_491d295af7 = h_75e79ca99b + h_b2a475afd2;
+        let h_c52040d95a = h_491d295af7 * ramp_mass_per_length;
+        let h_0568f96c8c = h_7e7f769bdd + h_c52040d95a;
+        let h_084c06ee3c = h_0568f96c8c * h_77c8e3be9f;
+        let h_bb093baca1 = h_084c06ee3c + h_5db6dd5a0f;
+        let h_85cc88ec5e = h_77c8e3be9f * h_bb093baca1;
+        let h_c3d8ed8851 = h_30b38b91dc + h_85cc88ec5e;
+        let h_3b0559a771 = h_77c8e3be9f * h_c3d8ed8851;
+        let h_2e53fdae9e = h_0ab5c85372 + h_3b0559a771;
         let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
         let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_794e4cba5c = h_9235b58c5c + h_c6527c15c4;
-        let h_109769d937 = gravity * h_794e4cba5c;
-        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_2ec36b484c = h_109769d937 + h_c0d7fc20c4;
+        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
+        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
+        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
+        let h_b707e70896 = h_bb8c0fce9e * h_fdac39ae61;
+        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
+        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
+        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
+        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
+        let h_09eb12a656 = h_45f39ed48a * ramp_support;
+        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
+        let h_c2a5f3db72 = T::c(2.0) * h_4d447ee8fd;
+        let h_dd54ded275 = T::c(-0.2857142857142857) * h_fe0fbf578a;
+        let h_df93997d3b = h_c2a5f3db72 + h_dd54ded275;
+        let h_33b2a952cd = h_df93997d3b * ramp_length;
+        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
+        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
+        let h_e413d5c462 = h_33b2a952cd + h_8a3880b878 + h_baf0fa88d4;
+        let h_c0c57c7154 = h_e413d5c462 * ramp_length;
+        let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
+        let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
+        let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
+        let h_cf34e33b2f = h_9247c0c720 * ramp_support;
+        let h_caf8c8bca5 = h_c0c57c7154 + h_cf34e33b2f;
+        let h_b60a07926a = h_caf8c8bca5 * ramp_length;
+        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
+        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
+        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
+        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
+        let h_370bfa5f71 = h_00d55f2179 + h_b60a07926a + h_dfb4ea4cb1;
+        let h_d17aff3ddb = h_370bfa5f71 * ramp_length;
+        let h_489b3fef70 = h_09eb12a656 + h_d17aff3ddb;
+        let h_869589e3b8 = h_489b3fef70 * ramp_length;
+        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
+        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
+        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
+        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
+        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
+        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
+        let h_9917ea5257 = h_5c09821722 * h_77c8e3be9f;
+        let h_598d26c924 = h_869589e3b8 + h_9917ea5257;
+        let h_cea9405c13 = h_598d26c924 * ramp_length;
+        let h_2fb91ca717 = h_b707e70896 + h_cea9405c13;
         let h_bca8fb2efa = h_8848f41800 * h_ca7438a34b;
         let h_31c137515f = T::c(4.0) * h_bca8fb2efa;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_ef42674faa = h_01d07ccc31 + h_c022b795ad;
-        let h_5748e86845 = h_ef42674faa * ramp_length;
-        let h_329f937cb7 = -(h_5748e86845);
+        let h_ad6306275e = h_5fee21deb1 * h_c67b108f67;
+        let h_da86eee243 = h_6748d74e2e * h_89ac769484;
+        let h_cdbeaf2f37 = h_ad6306275e + h_da86eee243;
+        let h_3cdb4ff594 = h_cdbeaf2f37 * ramp_length;
+        let h_3217bc54ec = -(h_3cdb4ff594);
+        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
+        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
+        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
+        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
+        let h_756641f397 = h_0da615611b + h_790a284d23;
+        let h_4e2dc94809 = h_756641f397 * ramp_length;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_bd1342a1ad = h_5971121d5f * rocket_mass;
+        let h_c7567a800c = h_42f2602eec * h_a261b2e727;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_32601dff18 = chassis_pitch_inertia + h_0797f68aef + h_24e6eaf387
+            + h_4e2dc94809 + h_8ebce7ecc8 + h_bd1342a1ad + h_c7567a800c + h_ea8e0537be;
+        let h_794e4cba5c = h_9235b58c5c + h_c6527c15c4;
+        let h_109769d937 = gravity * h_794e4cba5c;
+        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
+        let h_33056bb42b = h_109769d937 + h_8bf1641a10;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let h_64214d51f0 = T::c(-1.1666666666666667) * h_49f1f33bfb;
+        let h_74ee7ed96c = T::c(0.3333333333333333) * h_b134e7e17c;
+        let h_3dad1ea56f = h_64214d51f0 + h_74ee7ed96c;
+        let h_6a896ac872 = gravity * h_3dad1ea56f;
+        let h_8bef49ad8a = gravity * h_950d4fe1e3;
+        let h_da11ae5c21 = T::c(-0.3333333333333333) * h_2d68f0464a * h_f73a476528;
+        let h_c68b415a53 = h_8bef49ad8a + h_da11ae5c21;
+        let h_f376f4cadf = h_c68b415a53 * ramp_length;
+        let h_5ac6685ba7 = h_6a896ac872 + h_f376f4cadf;
+        let h_cadca5d9a6 = h_5ac6685ba7 * ramp_length;
+        let h_ee6a8da0dc = T::c(0.5) * h_49f1f33bfb;
+        let h_b1fd9af56a = h_aab9048ce1 + h_ee6a8da0dc;
+        let h_fd0d7104cc = h_b1fd9af56a * h_f14d3853ae;
+        let h_34d7f80d92 = h_cadca5d9a6 + h_fd0d7104cc;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let h_8e5b943744 = T::c(-0.6666666666666666) * h_c78f097223;
+        let h_183524cebc = h_59cb8d124d + h_8e5b943744;
+        let h_91470a64cb = h_183524cebc * ramp_length;
+        let h_36351ad38d = T::c(0.5) * h_91470a64cb;
+        let h_367da36714 = -(h_0aad632840);
         let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
-        let h_f6cf56b9a0 = T::c(-0.08888888888888889) * h_2318376db4;
-        let h_ad0dd2a111 = T::c(0.4) * h_b9ca03f5c8;
-        let h_df0ae5ed38 = T::c(0.13333333333333333) * h_050099f1b3;
-        let h_1d246edf1c = T::c(-0.24) * h_c5d8ad2357;
-        let h_2ce5844b54 = T::c(-0.013333333333333334) * h_ca8ac9a245;
-        let h_0d9abba264 = T::c(0.48) * h_748e6a4585;
-        let h_81c712a3b5 = T::c(0.24) * h_fbb92299bd;
-        let h_d76a35bbbe = T::c(-0.04) * h_9eafc72b23;
-        let h_dd362616cf = h_81c712a3b5 + h_d76a35bbbe;
-        let h_0ebf79753d = h_dd362616cf * ramp_support;
-        let h_41afbe5162 = h_0d9abba264 + h_0ebf79753d;
-        let h_b5355f7c3f = h_41afbe5162 * ramp_support;
-        let h_b9d2636888 = h_1d246edf1c + h_2ce5844b54 + h_b5355f7c3f;
-        let h_148fb7e038 = h_b9d2636888 * ramp_support;
-        let h_4aa449fae3 = T::c(0.13333333333333333) * h_9a447ab0bd;
-        let h_a2674d7bb7 = h_148fb7e038 + h_4aa449fae3;
-        let h_f961e44409 = h_a2674d7bb7 * ramp_support;
-        let h_3d257f9962 = h_ad0dd2a111 + h_df0ae5ed38 + h_f961e44409;
-        let h_fce362ee43 = h_3d257f9962 * h_77c8e3be9f;
-        let h_f8fca5303e = h_f6cf56b9a0 + h_fce362ee43;
-        let h_21f56b60cc = h_af693278f2 * h_f8fca5303e;
-        let h_5d98e3c574 = T::c(0.08888888888888889) * h_2318376db4;
-        let h_03ea7d358e = T::c(1.2) * h_c5d8ad2357;
-        let h_363c15812c = T::c(-2.64) * h_8b79748678;
-        let h_db2da31b7d = T::c(-2.04) * h_748e6a4585;
-        let h_334bfded55 = h_363c15812c + h_db2da31b7d;
-        let h_c16caf3753 = h_334bfded55 * ramp_support;
-        let h_2ee944c440 = h_03ea7d358e + h_c16caf3753;
-        let h_be15c43f2f = h_2ee944c440 * ramp_support;
-        let h_f10bdd44a1 = T::c(-0.4) * h_9a447ab0bd;
-        let h_7b78d2810f = h_be15c43f2f + h_f10bdd44a1;
-        let h_2cf89e6a2e = h_7b78d2810f * ramp_support;
-        let h_7606ed454d = T::c(-0.3111111111111111) * h_050099f1b3;
-        let h_cad451349b = T::c(-1.0666666666666667) * h_b9ca03f5c8;
-        let h_b42f787d88 = h_2cf89e6a2e + h_7606ed454d + h_cad451349b;
-        let h_a9e4692ef0 = h_77c8e3be9f * h_b42f787d88;
-        let h_7703c911ca = h_5d98e3c574 + h_a9e4692ef0;
-        let h_1a80133e22 = h_7703c911ca * h_7a402b5b5c;
-        let h_657bc08c55 = T::c(-39.6) * h_8b79748678;
-        let h_7a6ce95e09 = T::c(-5.4) * h_748e6a4585;
-        let h_2d3c27d415 = h_657bc08c55 + h_7a6ce95e09;
-        let h_1224ced87b = h_2d3c27d415 * ramp_support;
-        let h_bcfad70cbf = T::c(2.4) * h_c5d8ad2357;
-        let h_ccca55d8b4 = h_1224ced87b + h_bcfad70cbf;
-        let h_f2eaab6127 = h_ccca55d8b4 * ramp_support;
-        let h_dc915809da = h_12da3c9d7a + h_f2eaab6127;
-        let h_2c7bb8a330 = h_dc915809da * ramp_support;
-        let h_8290947db6 = T::c(-0.08888888888888889) * h_050099f1b3;
-        let h_9da4f07bec = T::c(-0.32) * h_b9ca03f5c8;
-        let h_1b443396aa = h_2c7bb8a330 + h_8290947db6 + h_9da4f07bec;
-        let h_2dc392f374 = h_1b443396aa * h_7a402b5b5c;
-        let h_6ca2fa631f = T::c(-1.48) * h_748e6a4585;
-        let h_931b2a4fb9 = T::c(-110.88) * h_8b79748678;
-        let h_0ab76d3661 = h_6ca2fa631f + h_931b2a4fb9;
-        let h_5205b94e8e = h_0ab76d3661 * ramp_support;
-        let h_ae51853711 = T::c(0.24) * h_c5d8ad2357;
-        let h_24691820b3 = h_5205b94e8e + h_ae51853711;
-        let h_0573dfcf9e = h_24691820b3 * h_7a402b5b5c;
-        let h_4c75438ff1 = T::c(-13.2) * h_c74ad13b4e;
-        let h_1bf8a9304c = T::c(-0.24) * h_ed0eeda3f4;
-        let h_dc00e8646d = T::c(2.64) * h_f65d1dc5cd;
-        let h_4bde3259d8 = h_1bf8a9304c + h_dc00e8646d;
-        let h_6bb737a402 = h_4bde3259d8 * ramp_length;
-        let h_ed5391a1fa = h_4c75438ff1 + h_6bb737a402;
-        let h_98aa9fbb2e = h_ed5391a1fa * ramp_length;
-        let h_f88ce395c2 = T::c(39.6) * h_4414086b80;
-        let h_391727bd9f = h_98aa9fbb2e + h_f88ce395c2;
-        let h_318351a4db = h_391727bd9f * ramp_length;
-        let h_9dc24e6908 = T::c(-79.2) * h_7e744bd1bc;
-        let h_1571e9c638 = h_318351a4db + h_9dc24e6908;
-        let h_c46cda911e = h_1571e9c638 * ramp_length;
-        let h_67cd81fad6 = T::c(0.24) * h_748e6a4585;
-        let h_c34178e152 = T::c(110.88) * h_8b79748678;
-        let h_bbbd428fe8 = h_67cd81fad6 + h_c34178e152;
-        let h_dfdaf47809 = h_7a402b5b5c * h_bbbd428fe8;
-        let h_82c92c21b2 = h_c46cda911e + h_dfdaf47809;
-        let h_717f9f8529 = h_82c92c21b2 * ramp_length;
-        let h_4247cc18f7 = h_0573dfcf9e + h_717f9f8529;
-        let h_8da6a5eeff = h_4247cc18f7 * ramp_length;
-        let h_19fffd3499 = T::c(79.2) * h_8b79748678;
-        let h_b41688a6b2 = T::c(3.84) * h_748e6a4585;
-        let h_e6010111ec = h_19fffd3499 + h_b41688a6b2;
-        let h_4cdb829f7a = h_e6010111ec * ramp_support;
-        let h_a9e9843d70 = T::c(-1.2) * h_c5d8ad2357;
-        let h_9c41b82d33 = h_4cdb829f7a + h_a9e9843d70;
-        let h_b4aa2fa2c0 = h_9c41b82d33 * ramp_support;
-        let h_e82373db64 = T::c(0.08) * h_9a447ab0bd;
-        let h_af67e3a166 = h_b4aa2fa2c0 + h_e82373db64;
-        let h_fb954e30e8 = h_7a402b5b5c * h_af67e3a166;
-        let h_4a3e10c607 = h_8da6a5eeff + h_fb954e30e8;
-        let h_ef36d68d99 = h_4a3e10c607 * ramp_length;
-        let h_141de12e3c = h_2dc392f374 + h_ef36d68d99;
-        let h_6e9c365eb9 = h_141de12e3c * ramp_length;
-        let h_82f57cd2c2 = T::c(4.4) * h_748e6a4585;
-        let h_c596d67f42 = T::c(13.2) * h_8b79748678;
-        let h_159d6605a5 = h_82f57cd2c2 + h_c596d67f42;
-        let h_cee7aaca07 = h_159d6605a5 * ramp_support;
-        let h_fd2d976e37 = T::c(-2.4) * h_c5d8ad2357;
-        let h_295e610b57 = h_cee7aaca07 + h_fd2d976e37;
-        let h_85d1ada5a8 = h_295e610b57 * ramp_support;
-        let h_d50278d8fd = T::c(0.5333333333333333) * h_9a447ab0bd;
-        let h_da62b87d84 = h_85d1ada5a8 + h_d50278d8fd;
-        let h_27cc28103b = h_da62b87d84 * ramp_support;
-        let h_9ee52bcc2d = T::c(0.26666666666666666) * h_050099f1b3;
-        let h_08b3307ffd = h_27cc28103b + h_9ee52bcc2d + h_b9ca03f5c8;
-        let h_782251977c = h_08b3307ffd * h_af693278f2;
-        let h_6eb0ad8600 = h_6e9c365eb9 + h_782251977c;
-        let h_c1b766297b = h_6eb0ad8600 * ramp_length;
-        let h_5ce39d7722 = h_1a80133e22 + h_c1b766297b;
-        let h_b3b0518f65 = h_5ce39d7722 * ramp_length;
-        let h_37c18ae3cc = h_21f56b60cc + h_b3b0518f65;
-        let h_38c07bf312 = -(h_e9f2690e7f);
-        let h_2af8e8f8fb = T::c(1.3333333333333333) * h_9205de02cf;
-        let h_2c6406cff1 = h_dfbbcef7ed * pivot_z;
-        let h_e2ab25c8e2 = h_d5d69e9d17 * pivot_z;
-        let h_3e552e1976 = T::c(-9.0) * h_e2ab25c8e2;
-        let h_38a9d8c2cd = h_2c6406cff1 + h_3e552e1976;
-        let h_6334ec5f45 = h_38a9d8c2cd * ramp_support;
-        let h_a093136e58 = h_2318376db4 * pivot_z;
-        let h_b11e96d7a1 = h_6334ec5f45 + h_a093136e58;
-        let h_98a1e5f383 = h_b11e96d7a1 * ramp_support;
-        let h_c2996cb847 = h_2af8e8f8fb + h_98a1e5f383;
-        let h_6d424b86f9 = h_c2996cb847 * ramp_mass_per_length;
-        let h_8536f7ca73 = h_2318376db4 * h_e662f41f8d;
-        let h_06b3f7b416 = T::c(22.5) * h_e2ab25c8e2;
-        let h_478bed4f8d = h_ee8727b36b * pivot_z;
-        let h_7476636671 = h_06b3f7b416 + h_478bed4f8d;
-        let h_cca9f0561d = h_7476636671 * ramp_support;
-        let h_83f44ee382 = h_8536f7ca73 + h_cca9f0561d;
-        let h_615b8952b0 = h_83f44ee382 * ramp_mass_per_length;
-        let h_9675830055 = T::c(-30.0) * h_e2ab25c8e2;
-        let h_fca0506182 = h_de8d3fc6c2 * h_f32cd54148;
-        let h_02be3dc001 = h_9675830055 + h_fca0506182;
-        let h_ad45f71998 = h_02be3dc001 * ramp_mass_per_length;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_5e0f0c4488 = h_101f794a56 * h_475b0c0bd9;
-        let h_35c4b8eb7c = h_64aa0f8809 * h_a5ae1fa383;
-        let h_de68d2e83d = h_10b322e660 * pivot_z;
-        let h_e2db3105ec = h_35c4b8eb7c + h_de68d2e83d;
-        let h_a936527757 = h_e2db3105ec * ramp_length;
-        let h_1c97c4bdc3 = h_5e0f0c4488 + h_a936527757;
-        let h_e259ddd418 = h_1c97c4bdc3 * ramp_length;
-        let h_61d1d25122 = h_ad45f71998 + h_e259ddd418;
-        let h_64f3b49ddc = h_61d1d25122 * ramp_length;
-        let h_ba8b4caee1 = h_615b8952b0 + h_64f3b49ddc;
-        let h_c0975ad6d2 = h_ba8b4caee1 * ramp_length;
-        let h_5da65a1349 = h_6d424b86f9 + h_c0975ad6d2;
-        let h_5c31d32cfd = h_5da65a1349 * ramp_length;
-        let h_923f3ed046 = h_2429103298 * pivot_z;
-        let h_ac2850e025 = T::c(1.5) * h_e2ab25c8e2;
-        let h_d06c6b2715 = h_7640970878 * pivot_z;
-        let h_0e977156d0 = h_ac2850e025 + h_d06c6b2715;
-        let h_c282d61404 = h_0e977156d0 * h_77c8e3be9f;
-        let h_c4aaa45ec2 = h_923f3ed046 + h_c282d61404;
-        let h_fa0ff014ea = h_9dcd04426b * h_c4aaa45ec2;
-        let h_3c4339cbd9 = h_5c31d32cfd + h_fa0ff014ea;
+        let h_373d6b55ee = -(h_a357c7623d);
+        let h_bdab83237c = h_43138696bd * h_fc3b6d14b9;
+        let h_467b0f86be = T::c(-9.0) * h_bdab83237c;
+        let h_3408dca3a0 = h_467b0f86be + h_56cc3ab765;
+        let h_5ed99e06d5 = h_3408dca3a0 * ramp_support;
+        let h_111d680337 = h_5ed99e06d5 + h_b134e7e17c;
+        let h_2c44f3410a = h_111d680337 * ramp_support;
+        let h_a264dbc575 = h_2c44f3410a + h_5fee21deb1;
+        let h_a65510d0a9 = T::c(22.5) * h_bdab83237c;
+        let h_3f78584f59 = h_572a426b58 + h_a65510d0a9;
+        let h_da25fb8f38 = h_3f78584f59 * ramp_support;
+        let h_61ef6734e8 = h_598e57d88c + h_da25fb8f38;
+        let h_ea606eb0f5 = h_e60499c0d4 * ramp_support;
+        let h_90a4bbb0a8 = h_34ad0597c7 + h_ea606eb0f5;
+        let h_9b042fc003 = h_90a4bbb0a8 * ramp_length;
+        let h_4abcd6e738 = h_172747c32e + h_9b042fc003;
+        let h_df4a876d1d = h_4abcd6e738 * ramp_length;
+        let h_950f7de222 = T::c(-30.0) * h_bdab83237c;
+        let h_c5a7d09adf = T::c(-2.0) * h_d9cc9e58e3;
+        let h_dfff1ea21d = h_950f7de222 + h_c5a7d09adf;
+        let h_8ac9ac86c2 = h_df4a876d1d + h_dfff1ea21d;
+        let h_8d60c45274 = h_8ac9ac86c2 * ramp_length;
+        let h_875f728232 = h_61ef6734e8 + h_8d60c45274;
+        let h_d35afc3ec1 = h_875f728232 * ramp_length;
+        let h_4d4423798c = h_a264dbc575 + h_d35afc3ec1;
+        let h_0d670218cb = h_4d4423798c * ramp_length;
+        let h_b44e324d6d = T::c(1.5) * h_bdab83237c;
+        let h_dcd36d1109 = h_2fb17b5dd7 + h_b44e324d6d;
+        let h_f25c64bd72 = h_43138696bd * h_dcd36d1109;
+        let h_38c951d764 = h_0d670218cb + h_f25c64bd72;
+        let h_5e20150758 = T::c(0.75) * h_d9cc9e58e3;
+        let h_6a0083f7ec = T::c(0.45) * h_bdab83237c;
+        let h_c020aa017f = h_5e20150758 + h_6a0083f7ec;
+        let h_c91e10b701 = h_5175444006 * h_c020aa017f;
+        let h_286aa1b9c2 = T::c(-4.05) * h_bdab83237c;
+        let h_d16671e022 = T::c(-4.5) * h_d9cc9e58e3;
+        let h_2056364f61 = h_286aa1b9c2 + h_d16671e022;
+        let h_4236f91a2d = h_2056364f61 * ramp_support;
+        let h_f9c6cb8dbe = h_4236f91a2d + h_b134e7e17c;
+        let h_1b66922dc2 = h_f9c6cb8dbe * ramp_support;
+        let h_70a57d2107 = T::c(18.0) * h_bdab83237c;
+        let h_358a8cec5d = h_572a426b58 + h_70a57d2107;
+        let h_c55f261c96 = h_358a8cec5d * ramp_support;
+        let h_8e6382ade6 = T::c(-2.25) * h_d9cc9e58e3;
+        let h_74c28dd374 = T::c(24.3) * h_38d10cb8ab;
+        let h_bf03d9044f = T::c(1.8) * h_0009df5ed8;
+        let h_c1777b9918 = T::c(-10.35) * h_13d44daff6;
+        let h_365584a53f = h_bf03d9044f + h_c1777b9918;
+        let h_9337a737d9 = h_365584a53f * ramp_length;
+        let h_7a55c85f0a = h_74c28dd374 + h_9337a737d9;
+        let h_94a41cb62c = h_7a55c85f0a * ramp_length;
+        let h_ff0c0510bd = T::c(-29.25) * h_bdab83237c;
+        let h_eaa8358d2d = h_8e6382ade6 + h_94a41cb62c + h_ff0c0510bd;
+        let h_ceb624a5a7 = h_eaa8358d2d * ramp_length;
+        let h_bb10d16e3c = h_0e0e8f3d6d + h_c55f261c96 + h_ceb624a5a7;
+        let h_5b54c68d49 = h_bb10d16e3c * ramp_length;
+        let h_e4f5a8135b = h_1b66922dc2 + h_5b54c68d49 + h_5fee21deb1;
+        let h_7cf66712d4 = h_e4f5a8135b * ramp_length;
+        let h_b0e40522a0 = T::c(-0.9) * h_fc3b6d14b9 * h_fdac39ae61;
+        let h_0f138fef5c = h_7cf66712d4 + h_b0e40522a0;
+        let h_e968ec7613 = h_0f138fef5c * ramp_length;
+        let h_3df49cd4bc = h_c91e10b701 + h_e968ec7613;
+        let h_3a97841eb5 = T::c(0.3333333333333333) * h_3df49cd4bc;
+        let h_00cfdbca0a = T::c(-1.5) * h_d9cc9e58e3;
+        let h_5567cb38bf = h_00cfdbca0a + h_6a0083f7ec;
+        let h_3a20ea93f3 = h_5567cb38bf * h_77c8e3be9f;
+        let h_90f4f26f78 = h_3a20ea93f3 + h_5fee21deb1;
+        let h_16cbb37864 = h_90f4f26f78 * ramp_support;
+        let h_0de3c18e4a = T::c(2.025) * h_bdab83237c;
+        let h_6381f3ff17 = T::c(4.5) * h_d9cc9e58e3;
+        let h_195199ad6c = h_0de3c18e4a + h_6381f3ff17;
+        let h_c059181c27 = h_195199ad6c * ramp_support;
+        let h_d662de15c1 = h_aab9048ce1 + h_c059181c27;
+        let h_5e841eb6e8 = h_d662de15c1 * ramp_support;
+        let h_88d640e44d = T::c(5.175) * h_13d44daff6;
+        let h_cffa8e360a = T::c(-0.9) * h_0009df5ed8;
+        let h_00ab65085d = h_88d640e44d + h_cffa8e360a;
+        let h_1dcaf04e8a = h_00ab65085d * ramp_length;
+        let h_3e2b7af72a = T::c(-12.15) * h_38d10cb8ab;
+        let h_b5b5327010 = h_1dcaf04e8a + h_3e2b7af72a;
+        let h_0f2537aa8f = h_b5b5327010 * ramp_length;
+        let h_3fb643587c = T::c(14.625) * h_bdab83237c;
+        let h_f1ba2fc64d = T::c(1.5) * h_d9cc9e58e3;
+        let h_33be04f1ad = h_0f2537aa8f + h_3fb643587c + h_f1ba2fc64d;
+        let h_1ef79d25bb = h_33be04f1ad * ramp_length;
+        let h_71d2607619 = T::c(0.375) * h_b134e7e17c;
+        let h_8aaa0715f7 = h_467b0f86be + h_d16671e022;
+        let h_a884ce1749 = h_8aaa0715f7 * ramp_support;
+        let h_69112ee503 = h_1ef79d25bb + h_71d2607619 + h_a884ce1749;
+        let h_641c2e3ca5 = h_69112ee503 * ramp_length;
+        let h_cf58236107 = T::c(-1.125) * h_5fee21deb1;
+        let h_9f0622c17f = h_5e841eb6e8 + h_641c2e3ca5 + h_cf58236107;
+        let h_bbc0a9f0f5 = h_9f0622c17f * ramp_length;
+        let h_cd80a32968 = h_16cbb37864 + h_bbc0a9f0f5;
+        let h_1f36ffd0aa = h_cd80a32968 * ramp_length;
+        let h_5f7e5059a3 = T::c(-0.225) * h_28f72e2833 * h_fc3b6d14b9;
+        let h_4e10fb51bf = h_1f36ffd0aa + h_5f7e5059a3;
+        let h_3b1c0a08a7 = T::c(0.6666666666666666) * h_4e10fb51bf;
+        let h_3b222c73a5 = T::c(-0.6666666666666666) * h_eb4ede9fc7;
+        let h_3c14a524f0 = T::c(0.5) * h_e4f1f13e95;
         let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_5e1beaadda = h_6fa570b832 * h_ef234cea9f;
         let h_dad34f2db3 = h_4d447ee8fd * h_6fa570b832;
@@ -6844,410 +7039,446 @@ impl<T: Real> Prepared<T> {
         let h_540bed9438 = h_1ce785568f * ramp_support;
         let h_aabf5f3fa3 = h_50abce262a * h_6fa570b832;
         let h_3c812cfbfe = h_1759283016 + h_540bed9438 + h_aabf5f3fa3;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
-        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
-        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
-        let h_3f3891ffee = T::c(0.5) * h_6ed93613c2;
-        let h_036a7d511a = h_5523ee55e2 * h_c0a22ca4b2;
-        let h_c61ebbdf30 = T::c(0.3333333333333333) * h_e61f478095;
-        let h_42656245e2 = h_c0a22ca4b2 * h_f22ef13432;
-        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
-        let h_169c602649 = h_42656245e2 + h_5ddcd9e367;
-        let h_f2ed358171 = h_169c602649 * ramp_length;
-        let h_77760385a8 = h_036a7d511a + h_c61ebbdf30 + h_f2ed358171;
-        let h_2da762430b = h_77760385a8 * ramp_length;
-        let h_6174c63a74 = T::c(-0.1111111111111111) * h_68631b6fdb;
-        let h_60ebd138d1 = h_2700e14367 * h_c0a22ca4b2;
-        let h_53fea60acc = h_5ddcd9e367 + h_60ebd138d1;
-        let h_bdb2eabf67 = h_53fea60acc * h_e8d6e03faa;
-        let h_be6b89cff3 = T::c(-0.6666666666666666) * h_e61f478095;
-        let h_db5cce59dd = h_bdb2eabf67 + h_be6b89cff3;
-        let h_f26337cbae = h_db5cce59dd * ramp_support;
-        let h_e54fe2d03e = h_2da762430b + h_6174c63a74 + h_f26337cbae;
-        let h_3f761dbdb9 = T::c(-18.0) * h_e54fe2d03e;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
-        let h_9cb1cd313d = T::c(1.5) * h_d5d69e9d17;
-        let h_da504504ee = h_7640970878 + h_9cb1cd313d;
-        let h_0c9f1a5ff2 = h_29f88c6087 * h_da504504ee;
-        let h_c77612df81 = h_2edeaa6a8e + h_dfbbcef7ed;
-        let h_0a14ea8224 = h_c77612df81 * ramp_support;
-        let h_becffbf8d8 = h_0a14ea8224 + h_2318376db4;
-        let h_401e2ce5a0 = h_becffbf8d8 * ramp_support;
-        let h_012a22fbef = h_401e2ce5a0 + h_6a512a8187;
-        let h_2f0025ba14 = h_012a22fbef * ramp_mass_per_length;
-        let h_249657ca96 = T::c(-30.0) * h_d5d69e9d17;
-        let h_925eb86f92 = T::c(-2.0) * h_de8d3fc6c2;
-        let h_e770de3429 = h_249657ca96 + h_925eb86f92;
-        let h_14d07be3be = h_e770de3429 * ramp_mass_per_length;
-        let h_442c60ff85 = h_101f794a56 * ramp_mass_per_length;
-        let h_34ad0597c7 = h_1fee1cc90a * h_a5ae1fa383;
-        let h_39b7587e9c = h_10b322e660 + h_34ad0597c7;
-        let h_c265c870c3 = h_39b7587e9c * ramp_length;
-        let h_6f56a1e1e7 = h_442c60ff85 + h_c265c870c3;
-        let h_8b9937833e = h_6f56a1e1e7 * ramp_length;
-        let h_d5f5c1d39d = h_14d07be3be + h_8b9937833e;
-        let h_0aa8627626 = h_d5f5c1d39d * ramp_length;
-        let h_4a186ac4db = T::c(22.5) * h_d5d69e9d17;
-        let h_ba45c12f1a = h_4a186ac4db + h_ee8727b36b;
-        let h_730945451e = h_ba45c12f1a * ramp_support;
-        let h_300516a6db = h_730945451e + h_ff15fe5f97;
-        let h_2a2be8bbc3 = h_300516a6db * ramp_mass_per_length;
-        let h_bead23f8fe = h_0aa8627626 + h_2a2be8bbc3;
-        let h_8a27fd0b55 = h_bead23f8fe * ramp_length;
-        let h_31a65181bb = h_2f0025ba14 + h_8a27fd0b55;
-        let h_4cb6b07313 = h_31a65181bb * ramp_length;
-        let h_4037dc32be = h_0c9f1a5ff2 + h_4cb6b07313;
-        let h_612ba13bbd = gravity * h_77c8e3be9f;
-        let h_16f4b62a5e = T::c(0.75) * h_b9ca03f5c8;
-        let h_1ff7b6a927 = T::c(-0.075) * h_a10daae97e;
-        let h_2eac4aecfb = h_16f4b62a5e + h_1ff7b6a927;
-        let h_40930423d1 = h_2eac4aecfb * h_77c8e3be9f;
-        let h_ca23fb440e = h_1a0bb703d4 + h_40930423d1;
-        let h_5cf2a69c01 = h_612ba13bbd * h_ca23fb440e;
-        let h_5a19266da7 = T::c(-1.875) * h_c538eca1d5;
-        let h_272ed77337 = h_243a155685 * h_5a19266da7;
-        let h_e0a9a5ebc2 = T::c(0.45) * h_da8628fa83;
-        let h_a3a7df9a6c = gravity * h_812ea82cd7 * h_e0a9a5ebc2;
-        let h_1ad9f026ed = h_272ed77337 + h_a3a7df9a6c;
-        let h_093057ea2e = h_1ad9f026ed * ramp_length;
-        let h_6f614fc2b0 = h_5e2f11d8b8 + h_82afe1fceb;
-        let h_3b41e696c7 = gravity * h_6f614fc2b0;
-        let h_cbfd34cf2c = h_093057ea2e + h_3b41e696c7;
-        let h_26fa6cf269 = h_cbfd34cf2c * ramp_length;
-        let h_b63cd75d69 = T::c(-2.25) * h_c538eca1d5;
-        let h_2dd0b1744a = h_b63cd75d69 * h_f2835f14ef;
-        let h_2e9520dc90 = h_2318376db4 + h_2dd0b1744a;
-        let h_f14d3853ae = gravity * ramp_support;
-        let h_c010ccfc77 = h_2e9520dc90 * h_f14d3853ae;
-        let h_6b07f92f44 = h_26fa6cf269 + h_c010ccfc77;
-        let h_8148331958 = h_6b07f92f44 * ramp_length;
-        let h_408da5c8b5 = h_5cf2a69c01 + h_8148331958;
-        let h_2d3fd089a0 = T::c(-2.25) * h_296b48841e;
-        let h_639b610f43 = T::c(0.6) * h_b4a3bca409;
-        let h_b91ec7a293 = h_2d3fd089a0 + h_639b610f43;
-        let h_23f98a6558 = h_b91ec7a293 * ramp_length;
-        let h_576054b52f = T::c(-0.75) * h_6a512a8187;
-        let h_d679748a06 = h_576054b52f + h_d160077d4f;
-        let h_ccdab4f678 = h_23f98a6558 + h_d679748a06;
-        let h_60a90d0338 = h_ccdab4f678 * ramp_length;
-        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
-        let h_2fdea6c868 = h_00b50a5bf0 + h_6a512a8187;
-        let h_fb2b20202b = h_2fdea6c868 * ramp_support;
-        let h_24babbbec2 = h_60a90d0338 + h_fb2b20202b;
-        let h_448b86c42a = h_24babbbec2 * h_bb9fa26f7c;
-        let h_4eb183cfe0 = T::c(0.15) * h_a86135c5da;
-        let h_46fbe5bf29 = h_4eb183cfe0 * h_c538eca1d5;
-        let h_586a3f5e5c = h_448b86c42a + h_46fbe5bf29;
-        let h_41feace4d7 = T::c(0.3333333333333333) * h_586a3f5e5c;
-        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
-        let h_3ee6451ea6 = T::c(-0.6666666666666666) * h_a42b851733;
-        let h_f3d0a4d839 = h_3ee6451ea6 + h_6c1d9d852a;
-        let h_4275b27119 = h_f3d0a4d839 * ramp_length;
-        let h_593df9f143 = h_6a512a8187 * ramp_area_moment;
-        let h_bb4febdd1e = h_593df9f143 * h_ddfc95241b;
-        let h_f12133b3e5 = h_b9ca03f5c8 * ramp_area_moment;
-        let h_875fc2188d = h_bb4febdd1e + h_f12133b3e5;
-        let h_314699855c = h_875fc2188d * ramp_support;
-        let h_7afd4bcec3 = h_165638748c * h_c8f2554d78;
-        let h_7e6b88573a = h_593df9f143 * h_783e1dad12;
-        let h_4316f789a8 = h_314699855c + h_7afd4bcec3 + h_7e6b88573a;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_6f2aaeacf9 = h_cc4d1631c9 * h_e65c781f8d;
+        let h_a57f8c1c3b = h_6fc0cd2daa * pivot_x;
+        let h_7efd4908ba = h_6f2aaeacf9 + h_a57f8c1c3b;
+        let h_d07fbae9a3 = T::c(1.3333333333333333) * h_6748d74e2e;
+        let h_0b1448c03d = h_7efd4908ba + h_d07fbae9a3;
+        let h_06980e2299 = h_0b1448c03d * ramp_length;
+        let h_9c8adf07b7 = h_89fe3d685c * h_c67b108f67;
+        let h_3ec666b414 = h_06980e2299 + h_9c8adf07b7;
+        let h_ad2d0665b9 = T::c(-2.25) * h_e668f34361;
+        let h_6a396e3e2f = T::c(4.125) * h_b01773f25a;
+        let h_c93adcf572 = T::c(12.375) * h_54cac12dec;
+        let h_b9091870a9 = h_6a396e3e2f + h_c93adcf572;
+        let h_c66217a287 = h_b9091870a9 * ramp_support;
+        let h_f30b6f1e42 = h_ad2d0665b9 + h_c66217a287;
+        let h_a025b781f6 = h_f30b6f1e42 * ramp_support;
+        let h_c42bf3c7ab = h_a025b781f6 + h_cbf2712a49;
+        let h_8ec6675b1f = h_c42bf3c7ab * ramp_support;
+        let h_00199a70ad = h_b9ca03f5c8 + h_da5828fde3;
+        let h_b440bf432a = h_00199a70ad * ramp_mass_per_length;
+        let h_b921dcb029 = h_8ec6675b1f + h_b440bf432a;
+        let h_2397f3731e = h_b921dcb029 * h_f14d3853ae;
+        let h_45ca78d794 = T::c(2.25) * h_e668f34361;
+        let h_ad43427175 = T::c(-37.125) * h_54cac12dec;
+        let h_bda5b463e8 = T::c(-5.0625) * h_b01773f25a;
+        let h_02c0f838a2 = h_ad43427175 + h_bda5b463e8;
+        let h_4938cc208e = h_02c0f838a2 * ramp_support;
+        let h_e99d697d9c = h_45ca78d794 + h_4938cc208e;
+        let h_2511bbd0d9 = h_e99d697d9c * ramp_support;
+        let h_300485048c = h_2511bbd0d9 + h_9aab738d57;
+        let h_6b9f53ade3 = h_300485048c * ramp_support;
+        let h_80dd95deda = T::c(-0.08333333333333333) * h_050099f1b3;
+        let h_73997bac0c = h_57997daa19 + h_80dd95deda;
+        let h_6fcc36e008 = h_73997bac0c * ramp_mass_per_length;
+        let h_16c2a7446b = h_6b9f53ade3 + h_6fcc36e008;
+        let h_1d9892d3ce = gravity * h_16c2a7446b;
+        let h_8ff0fb8c40 = T::c(-1.125) * h_e668f34361;
+        let h_567a086aa4 = T::c(3.6) * h_b01773f25a;
+        let h_925a4f36c0 = T::c(74.25) * h_54cac12dec;
+        let h_fdbaba37ce = h_567a086aa4 + h_925a4f36c0;
+        let h_eb74943c5d = h_fdbaba37ce * ramp_support;
+        let h_d7609c2028 = h_8ff0fb8c40 + h_eb74943c5d;
+        let h_050b2fd597 = h_d7609c2028 * ramp_support;
+        let h_6d22140401 = h_050b2fd597 + h_69c6de3bea;
+        let h_5ec015fa51 = gravity * h_6d22140401;
+        let h_6650352487 = gravity * h_b1052b9c4b;
+        let h_1605f1816a = h_6650352487 * h_b04482ee9e;
+        let h_22680deaf8 = T::c(-12.375) * h_1605f1816a;
+        let h_dedd0ba9e5 = gravity * h_01e75f510d;
+        let h_44f8d9e2ca = h_1fee1cc90a * h_dedd0ba9e5;
+        let h_a0931dfe1b = T::c(-0.225) * h_44f8d9e2ca;
+        let h_b461abe625 = h_6650352487 * h_9dcd04426b;
+        let h_df072085aa = T::c(2.475) * h_b461abe625;
+        let h_cc050ab272 = h_a0931dfe1b + h_df072085aa;
+        let h_8363e19dcc = h_cc050ab272 * ramp_length;
+        let h_9428d32b3d = h_22680deaf8 + h_8363e19dcc;
+        let h_362fe2cc32 = h_9428d32b3d * ramp_length;
+        let h_f2947812be = gravity * h_43138696bd;
+        let h_b738a3fa7c = h_7e9cb42e4e * h_f2947812be;
+        let h_9d68df9d4c = T::c(37.125) * h_b738a3fa7c;
+        let h_3e61a0bc96 = h_362fe2cc32 + h_9d68df9d4c;
+        let h_33e38770c8 = h_3e61a0bc96 * ramp_length;
+        let h_31cb4eb31e = gravity * h_5175444006;
+        let h_e65aeff857 = h_31cb4eb31e * h_7e9cb42e4e;
+        let h_d1d6d25c09 = T::c(-74.25) * h_e65aeff857;
+        let h_8ccde709a4 = h_33e38770c8 + h_d1d6d25c09;
+        let h_338d42b93a = h_8ccde709a4 * ramp_length;
+        let h_21bb091bb5 = T::c(0.225) * h_b01773f25a;
+        let h_a38cbc15e6 = T::c(103.95) * h_54cac12dec;
+        let h_ab2430befd = h_21bb091bb5 + h_a38cbc15e6;
+        let h_7f260f18cb = gravity * h_ab2430befd;
+        let h_47145c4e60 = h_338d42b93a + h_7f260f18cb;
+        let h_26e422ca15 = h_47145c4e60 * ramp_length;
+        let h_976d310d86 = T::c(-1.3875) * h_b01773f25a;
+        let h_9da87999bd = T::c(-103.95) * h_54cac12dec;
+        let h_2c9bc46f9a = h_976d310d86 + h_9da87999bd;
+        let h_091e91ef5f = h_2c9bc46f9a * ramp_support;
+        let h_a6d8d9a538 = T::c(0.225) * h_e668f34361;
+        let h_3e244ed886 = h_091e91ef5f + h_a6d8d9a538;
+        let h_d483676e10 = gravity * h_3e244ed886;
+        let h_225aa469b9 = h_26e422ca15 + h_d483676e10;
+        let h_ff929aa6cf = h_225aa469b9 * ramp_length;
+        let h_617123b034 = h_5ec015fa51 + h_ff929aa6cf;
+        let h_d02df94c5f = h_617123b034 * ramp_length;
+        let h_c6e1106ab4 = h_1d9892d3ce + h_d02df94c5f;
+        let h_59728931b3 = h_c6e1106ab4 * ramp_length;
+        let h_a437d3fd28 = h_2397f3731e + h_59728931b3;
+        let h_5e4d7ec07f = h_a437d3fd28 * ramp_length;
+        let h_388cd2a5be = T::c(0.08333333333333333) * h_b134e7e17c;
+        let h_4e3a072fea = T::c(-1.9125) * h_b01773f25a;
+        let h_926cb4ff0c = T::c(-2.475) * h_54cac12dec;
+        let h_e85e7fb8ba = h_4e3a072fea + h_926cb4ff0c;
+        let h_479fdd76ae = h_e85e7fb8ba * ramp_support;
+        let h_da02a68ccb = T::c(1.125) * h_e668f34361;
+        let h_d5c02bcf77 = h_479fdd76ae + h_da02a68ccb;
+        let h_371ecc7663 = h_d5c02bcf77 * ramp_support;
+        let h_ecdd1f1e22 = h_371ecc7663 + h_7e91aba025;
+        let h_ab400a8b32 = h_ecdd1f1e22 * ramp_support;
+        let h_c7cc90c71e = T::c(-0.2916666666666667) * h_050099f1b3;
+        let h_a7021f96ee = h_a8e19cb3cf + h_c7cc90c71e;
+        let h_f604542c7d = h_a7021f96ee * ramp_mass_per_length;
+        let h_dda01ea032 = h_ab400a8b32 + h_f604542c7d;
+        let h_fa947784fc = h_77c8e3be9f * h_dda01ea032;
+        let h_fd0d780683 = h_388cd2a5be + h_fa947784fc;
+        let h_c3b3609f8b = gravity * h_fd0d780683;
+        let h_98e8cfb59e = h_5e4d7ec07f + h_c3b3609f8b;
+        let h_059e967ec0 = h_98e8cfb59e * ramp_length;
+        let h_935e64e0f3 = T::c(-0.125) * h_b134e7e17c;
+        let h_9edfe975ac = T::c(0.225) * h_5f016c0381;
+        let h_ffcd9ba769 = T::c(-0.0375) * h_3b72ccabac;
+        let h_7b6bf59c48 = h_9edfe975ac + h_ffcd9ba769;
+        let h_f2e24a1a6f = h_7b6bf59c48 * ramp_support;
+        let h_fb23cddb8d = h_8bb1938de8 + h_f2e24a1a6f;
+        let h_6d7cec2a1b = h_fb23cddb8d * ramp_support;
+        let h_cd0cf9bef5 = T::c(-0.0125) * h_af01a08272;
+        let h_ec76a6ec3a = T::c(-0.225) * h_c5d8ad2357;
+        let h_3962c80e68 = h_cd0cf9bef5 + h_ec76a6ec3a;
+        let h_d1ff40ec78 = h_3962c80e68 * ramp_mass_per_length;
+        let h_23d27b5d69 = h_6d7cec2a1b + h_d1ff40ec78;
+        let h_868a67538a = h_23d27b5d69 * ramp_support;
+        let h_3e7802c29b = h_3735e1a7c6 + h_868a67538a;
+        let h_5659d9a2dd = h_3e7802c29b * ramp_support;
+        let h_73bf345afa = T::c(0.125) * h_050099f1b3;
+        let h_466d0f3421 = h_73bf345afa + h_7b7132dfb7;
+        let h_cfde7fa1f5 = h_466d0f3421 * ramp_mass_per_length;
+        let h_e4818cb894 = h_5659d9a2dd + h_cfde7fa1f5;
+        let h_cff6f9bfff = h_77c8e3be9f * h_e4818cb894;
+        let h_e8fe360515 = h_935e64e0f3 + h_cff6f9bfff;
+        let h_b113f7b6f2 = h_e8fe360515 * h_f14d3853ae;
+        let h_40c49359d7 = h_059e967ec0 + h_b113f7b6f2;
+        let h_200deb8a93 = T::c(1.2) * h_b9ca03f5c8;
+        let h_854f4e15a2 = h_200deb8a93 + h_32d5bab5dc;
+        let h_bca5db9d86 = h_854f4e15a2 * ramp_mass_per_length;
+        let h_1a037d914d = T::c(-0.25) * h_ef268731c6;
+        let h_bd33fc67f6 = T::c(-14.7) * h_dfa2f33214;
+        let h_4b35d9ba43 = T::c(-0.75) * h_18e883a07b;
+        let h_ebb4c27df5 = T::c(5.1) * h_1b79c982f5;
+        let h_e7a57dc625 = h_4b35d9ba43 + h_ebb4c27df5;
+        let h_d11c1ff036 = h_e7a57dc625 * ramp_length;
+        let h_22325f699c = h_1a037d914d + h_bd33fc67f6 + h_d11c1ff036;
+        let h_c346b015ed = h_22325f699c * ramp_length;
+        let h_3892f5d631 = T::c(1.2) * h_ef268731c6;
+        let h_8477c6fd2f = T::c(23.1) * h_dfa2f33214;
+        let h_64d8e7f777 = h_3892f5d631 + h_8477c6fd2f;
+        let h_ec0b53409c = h_64d8e7f777 * ramp_support;
+        let h_a337ac8d9f = h_bca5db9d86 + h_c346b015ed + h_ec0b53409c;
+        let h_77fc7e57a4 = h_a337ac8d9f * ramp_length;
+        let h_bc17e8da07 = T::c(-4.5) * h_b9ca03f5c8;
+        let h_1b883ec1a4 = h_81f1fc7cb9 + h_bc17e8da07;
+        let h_6cfd1e9904 = h_1b883ec1a4 * ramp_mass_per_length;
+        let h_a140525ac3 = T::c(-2.25) * h_ef268731c6;
+        let h_bb9ded030b = T::c(-21.0) * h_dfa2f33214;
+        let h_bb1f62cb38 = h_a140525ac3 + h_bb9ded030b;
+        let h_dc9eb7d3b4 = h_bb1f62cb38 * ramp_support;
+        let h_f58daacb78 = h_6cfd1e9904 + h_dc9eb7d3b4;
+        let h_c1531ad601 = h_f58daacb78 * ramp_support;
+        let h_f6fcf7fee9 = h_77fc7e57a4 + h_c1531ad601;
+        let h_035bf927e2 = h_f6fcf7fee9 * ramp_length;
+        let h_1cd6b99f9f = T::c(2.0) * h_ef268731c6;
+        let h_67696abb1e = T::c(10.5) * h_dfa2f33214;
+        let h_dbe845e58a = h_1cd6b99f9f + h_67696abb1e;
+        let h_279c888943 = h_dbe845e58a * ramp_support;
+        let h_82b8328bd0 = h_ad65290248 + h_cee5ebf400;
+        let h_70391d692e = h_82b8328bd0 * ramp_mass_per_length;
+        let h_0c6b046167 = h_279c888943 + h_70391d692e;
+        let h_0af1c3342a = h_0c6b046167 * h_77c8e3be9f;
+        let h_f9216047e1 = h_035bf927e2 + h_0af1c3342a + h_0e0e8f3d6d;
+        let h_ba59310798 = h_f9216047e1 * ramp_length;
+        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
+        let h_0d929ef3e1 = h_647ff02d98 + h_bf533c083c;
+        let h_7590d78ca0 = h_0d929ef3e1 * ramp_mass_per_length;
+        let h_65fc47864f = h_1a0bb703d4 * h_d9cc9e58e3;
+        let h_b5fac70f6f = T::c(-2.1) * h_dfa2f33214;
+        let h_eefa2f6399 = h_65fc47864f + h_b5fac70f6f;
+        let h_d765305e22 = h_eefa2f6399 * ramp_support;
+        let h_7733f78308 = h_7590d78ca0 + h_d765305e22;
+        let h_8a58d1f61e = h_7733f78308 * h_77c8e3be9f;
+        let h_37c83e0b1b = h_8a58d1f61e + h_b134e7e17c;
+        let h_fd18cd8cb2 = h_37c83e0b1b * ramp_support;
+        let h_ac1a5d35a2 = h_ba59310798 + h_fd18cd8cb2;
+        let h_3fd3a9b8f3 = h_ac1a5d35a2 * ramp_length;
+        let h_2d71acbc7f = T::c(-0.3) * h_b01773f25a;
+        let h_f342ce9bdf = T::c(0.15) * h_6ee42368a7;
+        let h_cb55cbf935 = h_2d71acbc7f + h_f342ce9bdf;
+        let h_15e20e3aee = h_cb55cbf935 * ramp_support;
+        let h_87a1db2c01 = T::c(0.05) * h_20f78f2ef7;
+        let h_694de9fac3 = h_15e20e3aee + h_87a1db2c01;
+        let h_61caa03a10 = h_694de9fac3 * ramp_support;
+        let h_ac018daf6e = T::c(0.3) * h_5252ef3d25;
+        let h_5cba8d13e9 = h_61caa03a10 + h_ac018daf6e;
+        let h_b0e88b590f = h_5cba8d13e9 * h_a86135c5da;
+        let h_2765c80d33 = h_3fd3a9b8f3 + h_b0e88b590f;
+        let h_40f3c0eb1b = T::c(1.3333333333333333) * h_2765c80d33;
+        let h_4103a0b276 = T::c(2.0) * h_2e53fdae9e;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
-        let h_9fe6c0b139 = h_c0a22ca4b2 * h_f3a0d5bca9;
-        let h_02d44334f9 = h_c0a22ca4b2 * h_fbb92299bd;
-        let h_d57fa0bb19 = h_a2fb22da16 * h_a80a60bb15;
-        let h_ff6960dbbc = h_02d44334f9 + h_d57fa0bb19;
-        let h_19fba75b57 = h_ff6960dbbc * ramp_support;
-        let h_dc7ccc3472 = T::c(2.0) * h_a80a60bb15;
-        let h_e22d093b9b = h_19fba75b57 + h_dc7ccc3472;
-        let h_ed49e2bdab = h_e22d093b9b * ramp_support;
-        let h_117face585 = h_9fe6c0b139 + h_ed49e2bdab;
-        let h_a152b0bb21 = h_117face585 * ramp_support;
-        let h_cb4d70fab9 = h_c0a22ca4b2 * h_f62182e47e;
-        let h_817578228b = h_a152b0bb21 + h_cb4d70fab9;
-        let h_138a2b9cc8 = h_817578228b * ramp_support;
-        let h_2c02977583 = h_3691f02f54 * h_c0a22ca4b2;
-        let h_1287be8bcd = T::c(-0.5) * h_a80a60bb15;
-        let h_d055495c27 = h_8b79748678 * h_c0a22ca4b2;
-        let h_53fea1409e = T::c(-56.0) * h_d055495c27;
-        let h_0c7b7baa7c = T::c(70.0) * h_02d44334f9;
-        let h_7d25a55a55 = h_0dc4d1a000 * h_63ef27a41f;
-        let h_20f4423fa7 = h_a91d24aed7 * h_c0a22ca4b2;
-        let h_3cbf7ae9e9 = h_956a1dae62 * h_cb145226a7;
-        let h_1d7d1382df = h_20f4423fa7 + h_3cbf7ae9e9;
-        let h_b4c9c3c111 = h_1d7d1382df * ramp_length;
-        let h_aa11507da3 = h_7d25a55a55 + h_b4c9c3c111;
-        let h_623f5f139a = h_aa11507da3 * ramp_length;
-        let h_d6ff72482e = h_380aec048a * h_4bd13add36;
-        let h_9c122a8f3b = h_623f5f139a + h_d6ff72482e;
-        let h_c9eb17338d = h_9c122a8f3b * ramp_length;
-        let h_7a7d5ef954 = h_0c7b7baa7c + h_c9eb17338d;
-        let h_fe18b2e600 = h_7a7d5ef954 * ramp_length;
-        let h_f37a587bf8 = h_1287be8bcd + h_53fea1409e + h_fe18b2e600;
-        let h_b9c2863c23 = h_f37a587bf8 * ramp_length;
-        let h_239ee45b7f = T::c(28.0) * h_d055495c27;
-        let h_5f7e044b26 = h_239ee45b7f + h_dc7ccc3472;
-        let h_facffcbdc1 = h_5f7e044b26 * ramp_support;
-        let h_6b5a15d446 = h_2c02977583 + h_b9c2863c23 + h_facffcbdc1;
-        let h_17cb88e088 = h_6b5a15d446 * ramp_length;
-        let h_17ee925602 = h_c0a22ca4b2 * h_c5d8ad2357;
-        let h_507740aaed = T::c(-3.0) * h_a80a60bb15;
-        let h_b4f2ce484e = T::c(-8.0) * h_d055495c27;
-        let h_ca69de60c3 = h_507740aaed + h_b4f2ce484e;
-        let h_f768b2075f = h_ca69de60c3 * ramp_support;
-        let h_fdded61205 = h_17ee925602 + h_f768b2075f;
-        let h_911d8fa9ec = h_fdded61205 * ramp_support;
-        let h_f57e6de985 = T::c(-0.16666666666666666) * h_aa145bcaff;
-        let h_ec536e3b64 = h_17cb88e088 + h_911d8fa9ec + h_f57e6de985;
-        let h_bcef89924a = h_ec536e3b64 * ramp_length;
-        let h_febcf6090a = h_c0a22ca4b2 * h_e18ff3b5a7;
-        let h_82951545df = h_138a2b9cc8 + h_bcef89924a + h_febcf6090a;
-        let h_45b63091df = T::c(72.0) * h_82951545df;
+        let h_5b33462a05 = h_1a6d824329 * h_77c8e3be9f;
+        let h_0e4a7d1330 = h_b63d40e0a3 * ramp_support;
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
+        let h_4173a89ac9 = h_5fee21deb1 * h_b4a3bca409;
+        let h_039319f934 = T::c(0.45) * h_4173a89ac9;
+        let h_1e406ecf96 = h_296b48841e * h_5fee21deb1;
+        let h_e6c60158d4 = T::c(-1.875) * h_1e406ecf96;
+        let h_f7c1acb622 = h_039319f934 + h_e6c60158d4;
+        let h_681d6433a8 = h_f7c1acb622 * ramp_length;
+        let h_18d002d3bc = h_64265fd53f + h_681d6433a8;
+        let h_a9dc761e24 = h_18d002d3bc * ramp_length;
+        let h_0bb5403f04 = h_0e4a7d1330 + h_a9dc761e24;
+        let h_870d1fb588 = h_0bb5403f04 * ramp_length;
+        let h_a8003dc168 = h_5b33462a05 + h_870d1fb588;
+        let h_445c3b8c1b = T::c(0.6666666666666666) * h_a8003dc168;
+        let h_46816837f9 = -(h_1ddc3b171a);
         let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_994614f054 = T::c(-0.6666666666666666) * h_566d619056;
-        let h_49cc5256cf = h_2318376db4 + h_994614f054;
-        let h_73762a47e0 = h_49cc5256cf * h_9dcd04426b;
-        let h_a088cd425c = T::c(1.6666666666666667) * h_566d619056;
-        let h_84f0b1c0c4 = h_43e384ed74 + h_a088cd425c;
-        let h_16b45b9e00 = h_84f0b1c0c4 * ramp_mass_per_length;
-        let h_32cbfd7b42 = T::c(0.4) * h_1058768c03;
-        let h_bf3178b54f = T::c(-1.4) * h_950d4fe1e3;
-        let h_164495f9fc = h_32cbfd7b42 + h_bf3178b54f;
-        let h_65cb7874ec = h_164495f9fc * ramp_length;
-        let h_2753fff5d6 = h_16b45b9e00 + h_65cb7874ec;
-        let h_cc0f381691 = h_2753fff5d6 * ramp_length;
-        let h_534f24b58d = h_73762a47e0 + h_cc0f381691;
-        let h_c391081a34 = h_534f24b58d * ramp_length;
-        let h_de84eeb2aa = T::c(-0.3333333333333333) * h_eaa9498167;
-        let h_5f25c34947 = h_c391081a34 + h_de84eeb2aa;
-        let h_4922aa404e = T::c(2.0) * h_5f25c34947;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let h_90bd4ca55e = h_1fee1cc90a * h_576054b52f;
-        let h_18c4cc638a = h_0886cfb077 + h_90bd4ca55e;
-        let h_b2670c8c70 = h_18c4cc638a * h_bb9fa26f7c;
-        let h_4addc5adbf = T::c(0.3333333333333333) * h_b2670c8c70;
         let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
         let h_4bb28edd1c = T::c(-2.0) * h_e1ac83d9e3;
-        let h_4c1b2ead2f = T::c(-0.3333333333333333) * h_21a10b10d7;
+        let h_a1e7c26502 = h_89fe3d685c * h_940f4603c4;
+        let h_aef4c53159 = h_cbc89000ba + h_df7db11f1b;
+        let h_cf9271afdb = h_aef4c53159 * ramp_length;
+        let h_4ce72957c3 = h_a1e7c26502 + h_cf9271afdb;
         let h_4d007922bb = girder_arm * girder_stiffness;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
-        let h_6f2b94da52 = h_2af8e8f8fb + h_ace9efacb2;
-        let h_60c56bd5f3 = h_6f2b94da52 * ramp_mass_per_length;
-        let h_ded3ee2e7c = h_46451d30ea + h_60c56bd5f3;
-        let h_c5c6e0a1e1 = h_ded3ee2e7c * ramp_length;
-        let h_d222dd18b3 = h_2429103298 * h_9dcd04426b;
-        let h_e20461d0ff = h_d222dd18b3 * pivot_z;
-        let h_4fb2cb1a75 = h_c5c6e0a1e1 + h_e20461d0ff;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
-        let h_e01b7abde2 = h_de87160fef * h_e61f478095;
-        let h_4195ca315e = h_916001e609 + h_e01b7abde2;
-        let h_28ca957b41 = h_4195ca315e * h_68ceaf865c;
-        let h_f7cd0132ea = h_28ca957b41 + h_e9ee47c378;
-        let h_3793992c24 = h_f7cd0132ea * ramp_support;
-        let h_00fdf22409 = h_ef234cea9f * h_f8cff2ec95;
-        let h_26b9298e88 = h_9157aad035 * h_b9ca03f5c8;
-        let h_0b29802e05 = h_0242e473d1 * h_f8cff2ec95;
+        let h_9f734afbf2 = T::c(-0.6666666666666666) * h_d6359e83d7;
+        let h_752ba27e4c = h_9a447ab0bd + h_9f734afbf2;
+        let h_c9b7d223e0 = h_752ba27e4c * h_f8cff2ec95;
+        let h_92f8c9eac8 = h_9157aad035 * h_ca8ac9a245;
+        let h_b8869dbeed = T::c(-1.5) * ramp_damping;
         let h_84e4b99a5c = h_5ddcd9e367 * h_b8869dbeed;
-        let h_158361267e = h_0b29802e05 + h_84e4b99a5c;
-        let h_4003a97b02 = h_158361267e * ramp_length;
-        let h_4cfc5b83bd = h_00fdf22409 + h_26b9298e88 + h_4003a97b02;
-        let h_58299b57c2 = h_4cfc5b83bd * ramp_length;
-        let h_ebcb7a4bde = h_50abce262a * h_f8cff2ec95;
-        let h_4418729991 = h_3793992c24 + h_58299b57c2 + h_ebcb7a4bde;
-        let h_51c28faa06 = T::c(24.0) * h_4418729991;
-        let h_5263f1ad32 = T::c(-24.0) * h_4418729991;
+        let h_80e6a29e19 = h_50ff316469 * h_84e4b99a5c;
+        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_93259a639d = h_5b63aa2483 * h_a80a60bb15;
+        let h_964ca0eca5 = h_80e6a29e19 + h_93259a639d;
+        let h_c69005e0e0 = h_964ca0eca5 * ramp_support;
+        let h_abaffffbe7 = h_92f8c9eac8 + h_c69005e0e0;
+        let h_e209215b4a = h_abaffffbe7 * ramp_support;
+        let h_c4e5371f3e = h_c9b7d223e0 + h_e209215b4a;
+        let h_0ba0141ff5 = h_c4e5371f3e * ramp_support;
+        let h_3458cc8533 = h_9157aad035 * h_9a447ab0bd;
+        let h_357bb8c71d = T::c(-9.0) * h_3708d58b00 * h_6a512a8187 * h_f8cff2ec95;
+        let h_c3d426b16e = h_c0a22ca4b2 * h_c57cd3ecdd;
+        let h_92664d02c0 = h_0735d39b9b * h_c3d426b16e;
+        let h_603d5b8fea = h_5b63aa2483 * h_92664d02c0;
+        let h_9d415a6fcd = h_8d7cbb1766 * h_93cdbf615c;
+        let h_ffbe18ef24 = h_9d415a6fcd * h_b8869dbeed;
+        let h_ed3a8b76d9 = h_603d5b8fea + h_ffbe18ef24;
+        let h_e74190da7a = h_ed3a8b76d9 * ramp_length;
+        let h_cc46eb73cb = h_3458cc8533 + h_357bb8c71d + h_e74190da7a;
+        let h_51420eb89c = h_cc46eb73cb * ramp_length;
+        let h_7bef767816 = T::c(0.6666666666666666) * h_050099f1b3;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_be81556080 = h_165638748c * h_adf94cd3c4;
+        let h_d659779669 = h_7b7132dfb7 + h_7bef767816 + h_be81556080;
+        let h_e68879add5 = h_d659779669 * h_f8cff2ec95;
+        let h_4ab5d37c27 = h_0ba0141ff5 + h_51420eb89c + h_e68879add5;
+        let h_5262cf7845 = T::c(-12.0) * h_4ab5d37c27;
+        let h_52ad6e6025 = T::c(-0.5) * h_91470a64cb;
         let h_8d398473df = h_5e2f11d8b8 * h_adf94cd3c4;
         let h_9754c2b78c = h_8d398473df + h_bf533c083c;
         let h_0da8ecfcd7 = h_9754c2b78c * h_f8cff2ec95;
         let h_3ec20ccf32 = h_0da8ecfcd7 + h_6be123f5b5;
         let h_52afba019c = T::c(-8.0) * h_3ec20ccf32;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_50ba814ac9 = h_5014c7988d + h_a261b2e727;
-        let h_cc5ed2785a = gravity * h_50ba814ac9;
-        let h_544a623762 = h_98215528fe + h_cc5ed2785a;
-        let h_54fbbf1ed1 = T::c(0.6666666666666666) * h_408da5c8b5;
-        let h_e019385a86 = h_106a37ce01 + h_6a512a8187;
-        let h_623ee67930 = h_e019385a86 * ramp_mass_per_length;
-        let h_8a76dd397f = T::c(-0.6666666666666666) * h_cc4d1631c9;
-        let h_effe008421 = h_623ee67930 + h_8a76dd397f;
-        let h_554ba65f76 = h_effe008421 * ramp_length;
+        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
+        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
+        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
+        let h_38a2446d3d = gravity * h_61ef6734e8;
+        let h_74289c7a58 = gravity * h_dfff1ea21d;
+        let h_1fd6a6b8c8 = h_e60499c0d4 * h_f14d3853ae;
+        let h_2d4eda8831 = gravity * h_93cdbf615c;
+        let h_b717d8c222 = h_1fee1cc90a * h_2d4eda8831;
+        let h_882e7c9410 = T::c(1.5) * h_b717d8c222;
+        let h_96ee64dade = h_1fd6a6b8c8 + h_882e7c9410;
+        let h_e090794045 = h_96ee64dade * ramp_length;
+        let h_e8879c92c8 = T::c(22.5) * h_612ba13bbd * h_fc3b6d14b9;
+        let h_541e8f0204 = h_e090794045 + h_e8879c92c8;
+        let h_c908b06eed = h_541e8f0204 * ramp_length;
+        let h_6e43ae3617 = h_74289c7a58 + h_c908b06eed;
+        let h_78cab6cd79 = h_6e43ae3617 * ramp_length;
+        let h_427f15b8fe = h_38a2446d3d + h_78cab6cd79;
+        let h_a7483f7977 = h_427f15b8fe * ramp_length;
+        let h_fdcf457ad5 = gravity * h_a264dbc575;
+        let h_5d84d9d6e8 = h_a7483f7977 + h_fdcf457ad5;
+        let h_670833a03a = h_5d84d9d6e8 * ramp_length;
+        let h_a11c65f7a0 = h_dcd36d1109 * h_f2947812be;
+        let h_54b06178e8 = h_670833a03a + h_a11c65f7a0;
         let h_ec51114d9e = h_158423fc7e * ramp_support;
         let h_558837554a = T::c(2.0) * h_ec51114d9e;
-        let h_1563ebefe0 = h_3f889ab151 * pivot_z;
-        let h_3a1abc4cf8 = h_df4aef58a4 * ramp_mass_per_length;
-        let h_a047c962df = h_64aa0f8809 * h_928098c3cb;
-        let h_a2f3d2717e = h_1f51cc14c8 * pivot_z;
-        let h_be34801b8f = h_a047c962df + h_a2f3d2717e;
-        let h_af2d152159 = h_be34801b8f * ramp_length;
-        let h_dcd1fde759 = h_3a1abc4cf8 + h_af2d152159;
-        let h_81c4a76563 = h_dcd1fde759 * ramp_length;
-        let h_df009c9eb0 = h_251d947053 * h_9dcd04426b;
-        let h_af7e901310 = h_81c4a76563 + h_df009c9eb0;
-        let h_682a1431e4 = h_af7e901310 * ramp_length;
-        let h_55d6196af7 = h_1563ebefe0 + h_682a1431e4;
+        let h_e147f6a3af = h_30b38b91dc + h_ee6a8da0dc;
+        let h_3db302f7c1 = h_e147f6a3af * h_f14d3853ae;
+        let h_55f64abc29 = h_3db302f7c1 + h_cadca5d9a6;
         let h_037c068a93 = h_812ea82cd7 * h_e65c781f8d;
         let h_14aa9b9d2d = h_c57cd3ecdd * pivot_x;
         let h_006146b080 = h_037c068a93 + h_14aa9b9d2d;
         let h_5679eb9698 = h_006146b080 * ramp_length;
+        let h_0532e2dde7 = h_c538eca1d5 * h_fdac39ae61;
+        let h_f4f2ec39a1 = T::c(-0.06666666666666667) * h_0532e2dde7;
+        let h_6f46d8dbc2 = h_e962eb391e * h_f4f2ec39a1;
+        let h_39447e0ffc = T::c(-2.6666666666666665) * h_593812eb94;
+        let h_68ac933125 = h_39447e0ffc + h_b134e7e17c;
+        let h_0736d80c24 = h_68ac933125 * ramp_support;
+        let h_11254422bd = T::c(-1.6) * h_1e406ecf96;
+        let h_2b625122d8 = T::c(0.3333333333333333) * h_4173a89ac9;
+        let h_4bf989cba3 = h_11254422bd + h_2b625122d8;
+        let h_50d90ae085 = h_4bf989cba3 * ramp_length;
+        let h_bae0586919 = h_273bdec1bd + h_50d90ae085 + h_c0eb8ce79e;
+        let h_81a5323aed = h_bae0586919 * ramp_length;
+        let h_7b9c875b25 = h_0736d80c24 + h_81a5323aed;
+        let h_2c372e7fd9 = h_7b9c875b25 * ramp_length;
+        let h_310260c66b = h_593812eb94 + h_598e57d88c;
+        let h_4e2545c0ed = h_310260c66b * h_77c8e3be9f;
+        let h_742956e86e = h_2c372e7fd9 + h_4e2545c0ed;
+        let h_dacb08401b = h_742956e86e * ramp_length;
+        let h_56816088cd = h_6f46d8dbc2 + h_dacb08401b;
         let h_5692615c5a = T::c(-2.0) * h_2bffeb0778;
         let h_56bd678d62 = turret_mass * turret_z;
-        let h_58248eff92 = T::c(-0.5) * h_6ed93613c2;
-        let h_48abbde879 = h_29f88c6087 * h_ee33350c5f;
-        let h_34e071bbf4 = h_920cba02cf + h_b31d432e6e;
-        let h_7a62eab3f5 = h_34e071bbf4 * ramp_mass_per_length;
-        let h_b25b8b353e = h_7791ba2680 + h_7a62eab3f5;
-        let h_7cf784c90c = h_b25b8b353e * ramp_length;
-        let h_5ae0d130c5 = h_48abbde879 + h_7cf784c90c;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_923c418c5c = h_a261b2e727 * pivot_z;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_9eb82967e2 = cm_height * rocket_mass;
-        let h_9eb954c0ca = chassis_mass + riding_mass;
-        let h_a725f3779d = cm_height * h_9eb954c0ca;
-        let h_fb77daf16c = h_1b11a9599e + h_7f4812e227 + h_923c418c5c + h_930be219a3
-            + h_9eb82967e2 + h_a725f3779d;
-        let h_918f48a025 = gravity * h_fb77daf16c;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_5b4a261820 = h_918f48a025 + h_fd74b42291;
+        let h_5e7908341e = T::c(-0.15) * h_2700e14367;
+        let h_a56365d73d = T::c(-0.45) * h_4d447ee8fd;
+        let h_c20b0b238c = h_5e7908341e + h_a56365d73d;
+        let h_032dc41047 = h_c20b0b238c * ramp_support;
+        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
+        let h_2021051025 = h_032dc41047 + h_39e9b3f66d;
+        let h_396cd370e2 = h_2021051025 * h_77c8e3be9f;
+        let h_c10582fc55 = h_1a0bb703d4 + h_396cd370e2;
+        let h_22b94b6588 = h_612ba13bbd * h_c10582fc55;
+        let h_a3e26267b5 = T::c(2.7) * h_3708d58b00;
+        let h_002bf098a0 = h_a3e26267b5 + h_bc17e8da07;
+        let h_06f91e791b = h_002bf098a0 * h_77c8e3be9f;
+        let h_0bbc4b3c96 = h_06f91e791b + h_2318376db4;
+        let h_d4708e7030 = h_0bbc4b3c96 * h_f14d3853ae;
+        let h_2fa195ae94 = T::c(-6.75) * h_3708d58b00;
+        let h_a91799b4d0 = h_2fa195ae94 + h_cee5ebf400;
+        let h_9f37828868 = h_77c8e3be9f * h_a91799b4d0;
+        let h_0140fa4df0 = h_5e2f11d8b8 + h_9f37828868;
+        let h_0b15ccfef4 = gravity * h_0140fa4df0;
+        let h_503bd9b92a = T::c(-3.75) * h_b9ca03f5c8;
+        let h_e7a94069d6 = T::c(9.0) * h_3708d58b00;
+        let h_12bd8676ce = h_503bd9b92a + h_e7a94069d6;
+        let h_1ef331ef83 = h_12bd8676ce * h_f14d3853ae;
+        let h_0280af5e46 = T::c(0.9) * h_b9ca03f5c8;
+        let h_2186d32e2d = h_0280af5e46 + h_2fa195ae94;
+        let h_312d91e7b5 = gravity * h_2186d32e2d;
+        let h_7f827274fb = T::c(2.7) * gravity * h_4d447ee8fd;
+        let h_bfc0dc7ddf = T::c(-0.45) * gravity * h_fe0fbf578a;
+        let h_b977f75308 = h_7f827274fb + h_bfc0dc7ddf;
+        let h_92bc5daf49 = h_b977f75308 * ramp_length;
+        let h_52d898a301 = h_312d91e7b5 + h_92bc5daf49;
+        let h_2ae7e86ce3 = h_52d898a301 * ramp_length;
+        let h_936e1e645d = h_1ef331ef83 + h_2ae7e86ce3;
+        let h_966d04872e = h_936e1e645d * ramp_length;
+        let h_7fe38f6eff = h_0b15ccfef4 + h_966d04872e;
+        let h_f70d78cc02 = h_7fe38f6eff * ramp_length;
+        let h_3024c01146 = h_d4708e7030 + h_f70d78cc02;
+        let h_fc4bb3a06e = h_3024c01146 * ramp_length;
+        let h_cc8112d83d = h_22b94b6588 + h_fc4bb3a06e;
+        let h_58ec77c267 = T::c(0.3333333333333333) * h_cc8112d83d;
+        let h_d160077d4f = T::c(3.0) * h_9826bfc815;
+        let h_17bac8cba5 = h_d160077d4f * pivot_z;
+        let h_1d1d5e2d9f = T::c(0.5) * pivot_z;
+        let h_4a6c8c565c = h_1d1d5e2d9f * h_b4a3bca409;
+        let h_edd2f44b7e = h_296b48841e * h_f32cd54148;
+        let h_9f5c6c6c91 = h_4a6c8c565c + h_edd2f44b7e;
+        let h_3ca7830629 = h_9f5c6c6c91 * ramp_length;
+        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
+        let h_af14920f72 = h_768825418a * pivot_z;
+        let h_fdfe902b50 = h_17bac8cba5 + h_3ca7830629 + h_af14920f72;
+        let h_0c1b88ce2b = h_fdfe902b50 * ramp_length;
+        let h_9205de02cf = h_6a512a8187 * pivot_z;
+        let h_ccc17af0f6 = h_9826bfc815 * h_f32cd54148;
+        let h_251d947053 = h_9205de02cf + h_ccc17af0f6;
+        let h_e07ff127ba = h_251d947053 * ramp_support;
+        let h_093e9367e1 = h_0c1b88ce2b + h_e07ff127ba;
+        let h_a110aa757f = h_093e9367e1 * ramp_length;
+        let h_ea026b13a7 = h_1d1d5e2d9f * h_c738b73b74;
+        let h_5a946e7ed7 = h_a110aa757f + h_ea026b13a7;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_80ec36f345 = T::c(0.3333333333333333) * h_bb9fa26f7c;
         let h_d24bc6c9fb = h_5ec9703597 + h_80ec36f345;
         let h_5cb69db142 = h_d24bc6c9fb * ramp_length;
-        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
-        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
-        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
-        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
-        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
-        let h_9917ea5257 = h_5c09821722 * h_77c8e3be9f;
-        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
-        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
-        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
-        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
-        let h_09eb12a656 = h_45f39ed48a * ramp_support;
-        let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
-        let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
-        let h_cf34e33b2f = h_9247c0c720 * ramp_support;
-        let h_c2a5f3db72 = T::c(2.0) * h_4d447ee8fd;
-        let h_dd54ded275 = T::c(-0.2857142857142857) * h_fe0fbf578a;
-        let h_df93997d3b = h_c2a5f3db72 + h_dd54ded275;
-        let h_33b2a952cd = h_df93997d3b * ramp_length;
-        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
-        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
-        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
-        let h_3a0754a7e8 = h_33b2a952cd + h_4c5faea34b;
-        let h_fefa6db7ad = h_3a0754a7e8 * ramp_length;
-        let h_f46e6062c4 = h_cf34e33b2f + h_fefa6db7ad;
-        let h_b9bee67d8c = h_f46e6062c4 * ramp_length;
-        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
-        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
-        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
-        let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
-        let h_97896e7e71 = h_b9bee67d8c + h_f2364194dd;
-        let h_2dea3f0d1b = h_97896e7e71 * ramp_length;
-        let h_b7526f3a25 = h_09eb12a656 + h_2dea3f0d1b;
-        let h_da51b6b020 = h_b7526f3a25 * ramp_length;
-        let h_3ccea3d8d2 = h_9917ea5257 + h_da51b6b020;
-        let h_0f283127a7 = h_3ccea3d8d2 * ramp_length;
-        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
-        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
-        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
-        let h_b707e70896 = h_bb8c0fce9e * h_fdac39ae61;
-        let h_5dda275722 = h_0f283127a7 + h_b707e70896;
-        let h_46eddf8ff0 = h_b04482ee9e * h_c10582fc55;
-        let h_3212a03750 = h_0140fa4df0 * ramp_mass_per_length;
-        let h_5722e1697d = h_2186d32e2d * ramp_mass_per_length;
-        let h_a14b597741 = T::c(2.7) * h_0735d39b9b;
-        let h_1076e48456 = h_9dcd04426b * h_a14b597741;
-        let h_2732a41183 = T::c(-0.45) * h_0009df5ed8;
-        let h_d5dfec23b5 = h_1076e48456 + h_2732a41183;
-        let h_c164cd6fc8 = h_d5dfec23b5 * ramp_length;
-        let h_5d4d9a78b5 = h_5722e1697d + h_c164cd6fc8;
-        let h_18f5033b09 = h_5d4d9a78b5 * ramp_length;
-        let h_42577ee4b7 = h_12bd8676ce * h_9dcd04426b;
-        let h_a743103410 = h_18f5033b09 + h_42577ee4b7;
-        let h_f9908e1161 = h_a743103410 * ramp_length;
-        let h_193c61c844 = h_3212a03750 + h_f9908e1161;
-        let h_1e6b7105e2 = h_193c61c844 * ramp_length;
-        let h_5c586c367c = h_0bbc4b3c96 * h_9dcd04426b;
-        let h_54bbfe681d = h_1e6b7105e2 + h_5c586c367c;
-        let h_79970bccca = h_54bbfe681d * ramp_length;
-        let h_5e5e891524 = h_46eddf8ff0 + h_79970bccca;
+        let h_9eb82967e2 = cm_height * rocket_mass;
+        let h_fc69cb6b99 = pivot_z * rocket_mass;
+        let h_f5b5715b72 = h_9eb82967e2 + h_fc69cb6b99;
+        let h_5da5a22898 = gravity * h_f5b5715b72;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
         let h_5e9d234845 = -(h_dc1a7f77cf);
-        let h_5f20234c1c = T::c(-0.5) * h_07b6028e45;
         let h_14a38f9d2d = h_c57cd3ecdd * pivot_z;
         let h_a327f8be9c = h_812ea82cd7 * h_e662f41f8d;
         let h_a69ee419a7 = h_14a38f9d2d + h_a327f8be9c;
         let h_5f5e3c58a1 = h_a69ee419a7 * ramp_length;
+        let h_5fe512e45c = T::c(-36.0) * h_96db8d701d;
+        let h_60a40fe835 = -(h_1f41670579);
         let h_615397b381 = h_bb9fa26f7c * pivot_x;
         let h_615a93b381 = h_bb9fa26f7c * pivot_z;
-        let h_b0598ac6b6 = h_82e059cd1e + h_84bbf264e8;
-        let h_d91dbbedda = h_af693278f2 * h_b0598ac6b6;
-        let h_6171ba6265 = h_aa2f3df893 + h_d91dbbedda;
         let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
         let h_984e5bb769 = h_5014c7988d + h_c79ef3b6eb;
         let h_629afc03eb = -(h_984e5bb769);
-        let h_4d70ee898a = h_b707e70896 * ramp_mass_per_length;
-        let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
-        let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
-        let h_5f84de386e = h_9247c0c720 * h_9dcd04426b;
-        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
-        let h_53a14a3c37 = T::c(2.0) * h_c5b03dc0fe;
-        let h_2a1bf3d1f1 = h_3b7b607ad0 + h_53a14a3c37;
-        let h_58344fbc11 = h_2a1bf3d1f1 * ramp_length;
-        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
-        let h_0a8dfc35ec = h_58344fbc11 + h_6f91f47590;
-        let h_b43aaa6c91 = h_0a8dfc35ec * ramp_length;
-        let h_cff799cf64 = h_5f84de386e + h_b43aaa6c91;
-        let h_ca6a6d76a4 = h_cff799cf64 * ramp_length;
-        let h_a79d874c36 = h_c5c7e8bbc5 + h_ca6a6d76a4;
-        let h_0da2c364bc = h_a79d874c36 * ramp_length;
-        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
-        let h_29d66a264c = h_0da2c364bc + h_63efa2fea8;
-        let h_5b1f7bb7cb = h_29d66a264c * ramp_length;
-        let h_c76634db66 = h_0cf7a4437c + h_5b1f7bb7cb;
-        let h_d059edb06b = h_c76634db66 * ramp_length;
-        let h_72404d14aa = h_4d70ee898a + h_d059edb06b;
-        let h_641cfb8926 = T::c(-0.25) * h_72404d14aa;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let h_636e6af309 = T::c(-0.6666666666666666) * h_2765c80d33;
         let h_6452a9b4ca = -(h_0b606b693e);
-        let h_64a7393f8f = T::c(-36.0) * h_e54fe2d03e;
-        let h_658e4819ab = -(h_55d6196af7);
-        let h_662737c53c = T::c(0.5) * h_55d6196af7;
-        let h_7a35f5c8c2 = T::c(-0.75) * h_569a879325 * h_7a402b5b5c;
-        let h_32badec44f = T::c(-0.5) * h_1636385a15;
-        let h_fa5a89b899 = h_106a37ce01 * h_7a402b5b5c;
-        let h_273fed5c9a = h_32badec44f + h_fa5a89b899;
-        let h_ce24d0b6d3 = h_273fed5c9a * ramp_length;
-        let h_670cfb657e = h_7a35f5c8c2 + h_ce24d0b6d3;
-        let h_e43b63a36e = T::c(-0.75) * h_cc4d1631c9;
-        let h_5fa99148ce = h_623ee67930 + h_e43b63a36e;
-        let h_8fd5430942 = h_5fa99148ce * h_bb9fa26f7c;
-        let h_685007e3dd = T::c(-0.3333333333333333) * h_8fd5430942;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_64c2057501 = T::c(-0.5) * h_f670e6f82a;
+        let h_8dd81665e8 = T::c(-0.3333333333333333) * h_5a58d6506a * h_b04482ee9e;
+        let h_0f2613ba53 = T::c(1.6666666666666667) * h_49f1f33bfb;
+        let h_32cbfd7b42 = T::c(0.4) * h_1058768c03;
+        let h_bf3178b54f = T::c(-1.4) * h_950d4fe1e3;
+        let h_164495f9fc = h_32cbfd7b42 + h_bf3178b54f;
+        let h_65cb7874ec = h_164495f9fc * ramp_length;
+        let h_aa40a390e4 = h_0f2613ba53 + h_65cb7874ec + h_f9bc7f20ba;
+        let h_4715e0d3f2 = h_aa40a390e4 * ramp_length;
+        let h_f06f4bd418 = T::c(-0.6666666666666666) * h_49f1f33bfb;
+        let h_c91124923b = h_b134e7e17c + h_f06f4bd418;
+        let h_e95d2b8988 = h_c91124923b * ramp_support;
+        let h_b56f3f874a = h_4715e0d3f2 + h_e95d2b8988;
+        let h_9a6818f7f2 = h_b56f3f874a * ramp_length;
+        let h_659f5e2eaf = h_8dd81665e8 + h_9a6818f7f2;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let h_669dd22617 = h_203ff57a59 * h_ad42af8da6;
         let h_68700570cd = h_6fa570b832 * h_cc670909f4;
-        let h_d24ba63dea = h_77c8e3be9f * h_da504504ee;
-        let h_4a163b0015 = h_2429103298 + h_d24ba63dea;
-        let h_84cbd7cc5e = h_4a163b0015 * h_9dcd04426b;
-        let h_933fd4fb3b = h_401e2ce5a0 + h_cc81ce413d;
-        let h_2a3b1d3298 = h_933fd4fb3b * ramp_mass_per_length;
-        let h_bcd06f4515 = h_2a3b1d3298 + h_8a27fd0b55;
-        let h_cadfb2427e = h_bcd06f4515 * ramp_length;
-        let h_6bb9a52fe5 = h_84cbd7cc5e + h_cadfb2427e;
-        let h_6cac09c237 = T::c(0.5) * h_5748e86845;
+        let h_6911d95732 = T::c(-0.5) * h_1ddc3b171a;
+        let h_2d3fd089a0 = T::c(-2.25) * h_296b48841e;
+        let h_639b610f43 = T::c(0.6) * h_b4a3bca409;
+        let h_b91ec7a293 = h_2d3fd089a0 + h_639b610f43;
+        let h_23f98a6558 = h_b91ec7a293 * ramp_length;
+        let h_576054b52f = T::c(-0.75) * h_6a512a8187;
+        let h_e8e3bd14c9 = h_23f98a6558 + h_576054b52f + h_d160077d4f;
+        let h_3c55105e63 = h_e8e3bd14c9 * ramp_length;
+        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
+        let h_2fdea6c868 = h_00b50a5bf0 + h_6a512a8187;
+        let h_fb2b20202b = h_2fdea6c868 * ramp_support;
+        let h_1491a6cd20 = h_3c55105e63 + h_fb2b20202b;
+        let h_3cdd611ef2 = h_1491a6cd20 * h_bb9fa26f7c;
+        let h_4eb183cfe0 = T::c(0.15) * h_a86135c5da;
+        let h_46fbe5bf29 = h_4eb183cfe0 * h_c538eca1d5;
+        let h_a9fcc5e13e = h_3cdd611ef2 + h_46fbe5bf29;
+        let h_69c27c8c56 = T::c(0.3333333333333333) * h_a9fcc5e13e;
         let h_0b9682d40c = h_999890b5ab * h_ac28b3389d;
         let h_922c435ac1 = h_999890b5ab * h_cd39cf4787;
         let h_e0fbd9cb91 = h_922c435ac1 + h_edac15ce08;
@@ -7255,157 +7486,307 @@ impl<T: Real> Prepared<T> {
         let h_8568e431d7 = h_0df42d1667 * h_812ea82cd7;
         let h_867c5fad76 = h_8568e431d7 * h_999890b5ab;
         let h_6d91127f65 = h_0b9682d40c + h_6b9787af09 + h_867c5fad76;
-        let h_416ba90629 = h_b04482ee9e * h_ca23fb440e;
-        let h_922b737daf = h_2e9520dc90 * h_9dcd04426b;
-        let h_0b02a598a6 = h_6f614fc2b0 * ramp_mass_per_length;
-        let h_27d6ee8a06 = T::c(0.45) * h_5d5d7ebfca;
-        let h_90b4bdf29f = T::c(-1.875) * h_6b5f48e508;
-        let h_8fb38b1c1b = h_27d6ee8a06 + h_90b4bdf29f;
-        let h_ac63939809 = h_8fb38b1c1b * ramp_length;
-        let h_75b867ed3f = h_0b02a598a6 + h_ac63939809;
-        let h_99fa4f0668 = h_75b867ed3f * ramp_length;
-        let h_be7ffba70e = h_922b737daf + h_99fa4f0668;
-        let h_5c82a252c7 = h_be7ffba70e * ramp_length;
-        let h_9961251f03 = h_416ba90629 + h_5c82a252c7;
-        let h_71a0dde394 = T::c(0.6666666666666666) * h_9961251f03;
+        let h_6e87ef6c38 = T::c(0.6666666666666666) * h_2765c80d33;
+        let h_e219465236 = h_77c8e3be9f * h_dcd36d1109;
+        let h_62aa5d5be5 = h_89fe3d685c + h_e219465236;
+        let h_03d29991b3 = h_62aa5d5be5 * h_f14d3853ae;
+        let h_f9c4b9fb43 = T::c(1.3333333333333333) * h_5fee21deb1;
+        let h_c6e223856d = h_2c44f3410a + h_f9c4b9fb43;
+        let h_c0c64bd4e0 = gravity * h_c6e223856d;
+        let h_20d7b77d14 = h_a7483f7977 + h_c0c64bd4e0;
+        let h_65575bf8a4 = h_20d7b77d14 * ramp_length;
+        let h_6f99a5a3a9 = h_03d29991b3 + h_65575bf8a4;
         let h_71daa870db = T::c(-12.0) * h_4bced5cdce;
-        let h_0c5cdce13a = h_2e9520dc90 * h_af693278f2;
-        let h_762747d944 = h_6f614fc2b0 * h_7a402b5b5c;
-        let h_3730df23ca = h_5a19266da7 * h_6c1d9d852a;
-        let h_78e12ad20e = h_a42b851733 * h_e0a9a5ebc2;
-        let h_4e0b0bbd51 = h_3730df23ca + h_78e12ad20e;
-        let h_acd964ee55 = h_4e0b0bbd51 * ramp_length;
-        let h_e9ae259d15 = h_762747d944 + h_acd964ee55;
-        let h_8f20db1f45 = h_e9ae259d15 * ramp_length;
-        let h_871bf1173e = h_0c5cdce13a + h_8f20db1f45;
-        let h_2ffdc93a2b = h_871bf1173e * ramp_length;
-        let h_e49ee6dbc5 = h_5259e7fcd5 * h_ca23fb440e;
-        let h_64d451046b = h_2ffdc93a2b + h_e49ee6dbc5;
-        let h_735dfcad30 = T::c(-0.6666666666666666) * h_64d451046b;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_dd98c53862 = turret_x * turret_x;
+        let h_7afd4bcec3 = h_165638748c * h_c8f2554d78;
+        let h_999bdffb23 = T::c(-0.5) * ramp_area_moment;
+        let h_9fd041c887 = h_999bdffb23 * h_bbd4c7811c;
+        let h_c491a2b56a = h_999bdffb23 * h_a10daae97e;
+        let h_f12133b3e5 = h_b9ca03f5c8 * ramp_area_moment;
+        let h_e918f07bf4 = h_c491a2b56a + h_f12133b3e5;
+        let h_e4192567de = h_e918f07bf4 * ramp_support;
+        let h_7292639369 = h_7afd4bcec3 + h_9fd041c887 + h_e4192567de;
+        let h_a857cb771b = T::c(1.5) * h_5db6dd5a0f;
+        let h_270a0d43c1 = T::c(-0.15) * h_5252ef3d25;
+        let h_b2832fc269 = T::c(-0.45) * h_13d44daff6;
+        let h_aa9a5e9a75 = h_270a0d43c1 + h_b2832fc269;
+        let h_c0103a2218 = h_aa9a5e9a75 * ramp_support;
+        let h_81e3b0f8cd = h_a857cb771b + h_c0103a2218;
+        let h_d70efe4779 = h_77c8e3be9f * h_81e3b0f8cd;
+        let h_0047d269f2 = h_0e0e8f3d6d + h_d70efe4779;
+        let h_77e4693f08 = h_0047d269f2 * h_612ba13bbd;
+        let h_2c2438ee23 = T::c(0.9) * h_5db6dd5a0f;
+        let h_f889a50fae = T::c(-6.75) * h_38d10cb8ab;
+        let h_bab821dbaa = h_2c2438ee23 + h_f889a50fae;
+        let h_27bf9c6b54 = gravity * h_bab821dbaa;
+        let h_1a97034fb0 = T::c(2.7) * h_f14d3853ae * h_fc3b6d14b9;
+        let h_7c96ba1fa2 = T::c(-0.45) * h_b717d8c222;
+        let h_3ab654c790 = h_1a97034fb0 + h_7c96ba1fa2;
+        let h_fe3874d225 = h_3ab654c790 * ramp_length;
+        let h_8035a2266f = h_27bf9c6b54 + h_fe3874d225;
+        let h_8a7444ab8a = h_8035a2266f * ramp_length;
+        let h_50e10b8981 = T::c(-3.75) * h_5db6dd5a0f;
+        let h_56ddae4b50 = T::c(9.0) * h_38d10cb8ab;
+        let h_5d5c7c20fa = h_50e10b8981 + h_56ddae4b50;
+        let h_eee86ab802 = h_5d5c7c20fa * h_f14d3853ae;
+        let h_df4a19c69b = h_8a7444ab8a + h_eee86ab802;
+        let h_6fcc7114b2 = h_df4a19c69b * ramp_length;
+        let h_de470241a8 = h_55e00b6d11 + h_f889a50fae;
+        let h_e73786c11a = h_77c8e3be9f * h_de470241a8;
+        let h_81390acca6 = h_aab9048ce1 + h_e73786c11a;
+        let h_b221785a85 = gravity * h_81390acca6;
+        let h_cd42151814 = h_6fcc7114b2 + h_b221785a85;
+        let h_a730945ea3 = h_cd42151814 * ramp_length;
+        let h_93eb804855 = T::c(2.7) * h_38d10cb8ab;
+        let h_cb0f8995c0 = T::c(-4.5) * h_5db6dd5a0f;
+        let h_bad9c8f621 = h_93eb804855 + h_cb0f8995c0;
+        let h_33ba87f968 = h_77c8e3be9f * h_bad9c8f621;
+        let h_424317361c = h_33ba87f968 + h_b134e7e17c;
+        let h_b489bf4f7f = h_424317361c * h_f14d3853ae;
+        let h_abe70a0a2f = h_a730945ea3 + h_b489bf4f7f;
+        let h_9caab69927 = h_abe70a0a2f * ramp_length;
+        let h_9021283781 = h_77e4693f08 + h_9caab69927;
+        let h_72a9483555 = T::c(-0.3333333333333333) * h_9021283781;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_761aaae765 = -(h_30681fcf3b);
-        let h_84b5871bb6 = h_909003b890 * h_9a447ab0bd;
-        let h_e5f2c443a8 = h_3691f02f54 + h_84b5871bb6;
-        let h_29792fdb54 = h_e5f2c443a8 * h_f8cff2ec95;
-        let h_39ba99c326 = h_29792fdb54 + h_fbb2679e45;
-        let h_14d953cf9d = h_39ba99c326 * ramp_support;
-        let h_d754cbde48 = T::c(-0.3333333333333333) * h_2700e14367;
-        let h_62e31ac7f9 = h_d754cbde48 + h_f62182e47e;
-        let h_d7c7b7d375 = h_62e31ac7f9 * h_f8cff2ec95;
-        let h_81ef28db05 = h_14d953cf9d + h_d7c7b7d375;
-        let h_cc50f6ea91 = h_81ef28db05 * ramp_support;
-        let h_33855d51e9 = h_077dffc10e + h_e1262b949e;
-        let h_d48600fbba = h_33855d51e9 * h_f8cff2ec95;
-        let h_97d0e6a856 = h_98a844af86 + h_cc50f6ea91 + h_d48600fbba;
-        let h_782f26c55c = T::c(-72.0) * h_97d0e6a856;
-        let h_7a50504758 = -(h_886ee86e81);
+        let h_f61a7d8f4e = gravity * h_a261b2e727;
+        let h_766f9e1ac4 = h_2d68f0464a + h_f61a7d8f4e;
+        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
+        let h_e01b7abde2 = h_de87160fef * h_e61f478095;
+        let h_4195ca315e = h_916001e609 + h_e01b7abde2;
+        let h_28ca957b41 = h_4195ca315e * h_68ceaf865c;
+        let h_f7cd0132ea = h_28ca957b41 + h_e9ee47c378;
+        let h_3793992c24 = h_f7cd0132ea * ramp_support;
+        let h_00fdf22409 = h_ef234cea9f * h_f8cff2ec95;
+        let h_0b29802e05 = h_0242e473d1 * h_f8cff2ec95;
+        let h_158361267e = h_0b29802e05 + h_84e4b99a5c;
+        let h_4003a97b02 = h_158361267e * ramp_length;
+        let h_d605dfe930 = h_2c25000e4a * h_e61f478095;
+        let h_1fde21d57b = h_00fdf22409 + h_4003a97b02 + h_d605dfe930;
+        let h_b008f53f47 = h_1fde21d57b * ramp_length;
+        let h_ebcb7a4bde = h_50abce262a * h_f8cff2ec95;
+        let h_d9884d5437 = h_3793992c24 + h_b008f53f47 + h_ebcb7a4bde;
+        let h_7a99dfc3c9 = T::c(12.0) * h_d9884d5437;
         let h_bcaa8d1793 = gravity * rocket_mass;
         let h_7aa874955a = -(h_bcaa8d1793);
         let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let h_7aed9e458d = T::c(0.5) * h_95a250acfb;
+        let h_33855d51e9 = h_077dffc10e + h_e1262b949e;
+        let h_ae6b773e24 = h_33855d51e9 * h_c0a22ca4b2;
+        let h_909003b890 = T::c(-0.16666666666666666) * h_9ffefc4aa0;
+        let h_84b5871bb6 = h_909003b890 * h_9a447ab0bd;
+        let h_e5f2c443a8 = h_3691f02f54 + h_84b5871bb6;
+        let h_890bf84b00 = h_c0a22ca4b2 * h_e5f2c443a8;
+        let h_bb99cf279f = h_890bf84b00 + h_abe2f727b3;
+        let h_5230f3088d = h_bb99cf279f * ramp_support;
+        let h_d754cbde48 = T::c(-0.3333333333333333) * h_2700e14367;
+        let h_62e31ac7f9 = h_d754cbde48 + h_f62182e47e;
+        let h_7848d927a7 = h_62e31ac7f9 * h_c0a22ca4b2;
+        let h_5573279117 = h_5230f3088d + h_7848d927a7;
+        let h_c6227bec4b = h_5573279117 * ramp_support;
+        let h_b40d3a72dc = h_99f0a2e2e3 + h_ae6b773e24 + h_c6227bec4b;
+        let h_7b19b72489 = T::c(-72.0) * h_b40d3a72dc;
         let h_7b4df3cb46 = gravity * h_bb9fa26f7c;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_7c5aad3ea3 = T::c(-0.5) * h_3cdb4ff594;
+        let h_e440db9e8a = friction * h_bcaa8d1793;
+        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let h_7facea8f3f = T::c(0.5) * h_4927dce37d;
-        let h_d17b54c194 = T::c(-2.04) * h_e7dd261d51;
-        let h_a8afc5cf9f = h_d17b54c194 + h_f10bdd44a1;
-        let h_1a407c6108 = h_a8afc5cf9f * ramp_support;
-        let h_cc31714f65 = T::c(-0.6222222222222222) * h_050099f1b3;
-        let h_941b02a5c1 = h_1a407c6108 + h_cad451349b + h_cc31714f65;
-        let h_96944d61b3 = h_77c8e3be9f * h_941b02a5c1;
-        let h_c24365d1f4 = T::c(0.17777777777777778) * h_2318376db4;
-        let h_209db63005 = h_96944d61b3 + h_c24365d1f4;
-        let h_15b6816a39 = h_209db63005 * h_7a402b5b5c;
-        let h_177caaac70 = T::c(-0.17777777777777778) * h_050099f1b3;
-        let h_131e9f0817 = T::c(-5.4) * h_e7dd261d51;
-        let h_6d4b010182 = h_12da3c9d7a + h_131e9f0817;
-        let h_94c2dca142 = h_6d4b010182 * ramp_support;
-        let h_2e58c4a4e6 = h_177caaac70 + h_94c2dca142 + h_9da4f07bec;
-        let h_1e887fe8c1 = h_2e58c4a4e6 * h_7a402b5b5c;
-        let h_a5e5f6196f = h_0735d39b9b * h_6c1d9d852a;
-        let h_bb9852377d = T::c(-1.48) * h_a5e5f6196f;
-        let h_1fb65a6341 = h_93cdbf615c * h_a42b851733;
-        let h_f314470926 = T::c(0.24) * h_1fb65a6341;
-        let h_71e3a839f8 = h_bb9852377d + h_f314470926;
-        let h_89a795864e = h_71e3a839f8 * ramp_length;
-        let h_b7d63b4aa5 = T::c(3.84) * h_e7dd261d51;
-        let h_65b30e15e6 = h_b7d63b4aa5 + h_e82373db64;
-        let h_ccdda9135b = h_65b30e15e6 * h_7a402b5b5c;
-        let h_2f0e7c07aa = h_89a795864e + h_ccdda9135b;
-        let h_1ff17f2673 = h_2f0e7c07aa * ramp_length;
-        let h_42252656af = h_1e887fe8c1 + h_1ff17f2673;
-        let h_1237acfdef = h_42252656af * ramp_length;
-        let h_45fca516ce = T::c(0.5333333333333333) * h_050099f1b3;
-        let h_592e0c8587 = T::c(4.4) * h_e7dd261d51;
-        let h_aac3c6cb7d = h_592e0c8587 + h_d50278d8fd;
-        let h_a6cc2d91f4 = h_aac3c6cb7d * ramp_support;
-        let h_9c1a2fbd42 = h_45fca516ce + h_a6cc2d91f4 + h_b9ca03f5c8;
-        let h_d5add0df25 = h_9c1a2fbd42 * h_af693278f2;
-        let h_047abb066d = h_1237acfdef + h_d5add0df25;
-        let h_4e2c817e83 = h_047abb066d * ramp_length;
-        let h_01dc8c2089 = h_15b6816a39 + h_4e2c817e83;
-        let h_84cc91bb5d = h_01dc8c2089 * ramp_length;
-        let h_87f700bf18 = T::c(-0.17777777777777778) * h_2318376db4;
-        let h_f0a0ba0c58 = T::c(-0.04) * h_b5ea4a5a42;
-        let h_343ea4ccf1 = h_0d9abba264 + h_f0a0ba0c58;
-        let h_d32c88d408 = h_343ea4ccf1 * ramp_support;
-        let h_401417d9cc = h_2ce5844b54 + h_d32c88d408;
-        let h_0e13800fc1 = h_401417d9cc * ramp_support;
-        let h_aff506cf7a = h_0e13800fc1 + h_4aa449fae3;
-        let h_cb28bb658e = h_aff506cf7a * ramp_support;
-        let h_f41e54842f = h_9ee52bcc2d + h_ad0dd2a111 + h_cb28bb658e;
-        let h_f0a38cc265 = h_77c8e3be9f * h_f41e54842f;
-        let h_33480973e9 = h_87f700bf18 + h_f0a38cc265;
-        let h_c47c15f118 = h_33480973e9 * h_af693278f2;
-        let h_a46af38808 = h_84cc91bb5d + h_c47c15f118;
-        let h_800856bbe3 = T::c(-3.75) * h_a46af38808;
         let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
         let h_802cde3f36 = -(h_fd0377f9a5);
         let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
-        let h_81a3faca3f = T::c(0.6666666666666666) * h_c807cc2d39;
-        let h_4d1e871155 = h_2fdea6c868 * h_9dcd04426b;
-        let h_2f4e452a63 = h_d679748a06 * ramp_mass_per_length;
-        let h_6c516bc6e6 = h_9dcd04426b * h_b63cd75d69;
-        let h_c913552b4f = T::c(0.6) * h_1fee1cc90a * h_da8628fa83;
-        let h_157b4d60b5 = h_6c516bc6e6 + h_c913552b4f;
-        let h_c8c525d04e = h_157b4d60b5 * ramp_length;
-        let h_14a0abec36 = h_2f4e452a63 + h_c8c525d04e;
-        let h_c2854fd451 = h_14a0abec36 * ramp_length;
-        let h_f8bc5492cf = h_4d1e871155 + h_c2854fd451;
-        let h_063523e520 = h_bb9fa26f7c * h_f8bc5492cf;
-        let h_eb12881b8c = h_4eb183cfe0 * h_674b29f070;
-        let h_b00ddf33db = h_063523e520 + h_eb12881b8c;
-        let h_83445f103c = T::c(-0.3333333333333333) * h_b00ddf33db;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_ee5e1b931a = T::c(-2.6666666666666665) * h_b9ca03f5c8;
+        let h_2b08233b98 = h_4addcd3686 + h_ee5e1b931a;
+        let h_9f3e64a557 = h_2b08233b98 * ramp_mass_per_length;
+        let h_810882fdec = T::c(-1.4) * h_dfa2f33214;
+        let h_a5050079e6 = h_3458014752 + h_810882fdec;
+        let h_d77f4fa9cc = h_a5050079e6 * ramp_support;
+        let h_21acfbd05c = h_9f3e64a557 + h_d77f4fa9cc;
+        let h_4bea542fd6 = h_21acfbd05c * h_77c8e3be9f;
+        let h_983eeed265 = h_4bea542fd6 + h_b134e7e17c;
+        let h_319f416f19 = h_983eeed265 * ramp_support;
+        let h_47233244cb = T::c(1.3333333333333333) * h_ef268731c6;
+        let h_5bfff05ba2 = T::c(7.0) * h_dfa2f33214;
+        let h_46ca1adcf7 = h_47233244cb + h_5bfff05ba2;
+        let h_8c7211b00c = h_46ca1adcf7 * ramp_support;
+        let h_e68a2fdafc = T::c(4.5) * h_b9ca03f5c8;
+        let h_90d705a42e = h_bcf6a672e5 + h_e68a2fdafc;
+        let h_e5bed8d643 = h_90d705a42e * ramp_mass_per_length;
+        let h_03d31c9a21 = h_8c7211b00c + h_e5bed8d643;
+        let h_2669d933dc = h_03d31c9a21 * h_77c8e3be9f;
+        let h_6b8a005cc0 = T::c(0.8) * h_ef268731c6;
+        let h_ba6aaf347e = T::c(15.4) * h_dfa2f33214;
+        let h_05d035447a = h_6b8a005cc0 + h_ba6aaf347e;
+        let h_3b3bee6919 = h_05d035447a * ramp_support;
+        let h_81da53e499 = T::c(0.8333333333333334) * h_b9ca03f5c8;
+        let h_e7d5441edf = h_81da53e499 + h_e841daa369;
+        let h_bbd35ae304 = h_e7d5441edf * ramp_mass_per_length;
+        let h_19b47cc68f = T::c(3.4) * h_1b79c982f5;
+        let h_50e9741267 = T::c(-0.5) * h_18e883a07b;
+        let h_38861f7034 = h_19b47cc68f + h_50e9741267;
+        let h_39faf8cde9 = h_38861f7034 * ramp_length;
+        let h_3bba3ad676 = T::c(-9.8) * h_dfa2f33214;
+        let h_7fa6741451 = T::c(-0.16666666666666666) * h_ef268731c6;
+        let h_018ba11d35 = h_39faf8cde9 + h_3bba3ad676 + h_7fa6741451;
+        let h_ddb647b863 = h_018ba11d35 * ramp_length;
+        let h_9d288e3b12 = h_3b3bee6919 + h_bbd35ae304 + h_ddb647b863;
+        let h_b228b01248 = h_9d288e3b12 * ramp_length;
+        let h_7d381a7906 = h_bbdab45f3f + h_f070872a9f;
+        let h_bcb7ceabd9 = h_7d381a7906 * ramp_mass_per_length;
+        let h_b373ff0d46 = T::c(-14.0) * h_dfa2f33214;
+        let h_8f8184b3eb = h_87b6894314 + h_b373ff0d46;
+        let h_d09019e1fe = h_8f8184b3eb * ramp_support;
+        let h_64b5747a54 = h_bcb7ceabd9 + h_d09019e1fe;
+        let h_b33e7f2481 = h_64b5747a54 * ramp_support;
+        let h_99564a9927 = h_b228b01248 + h_b33e7f2481;
+        let h_396c0986f4 = h_99564a9927 * ramp_length;
+        let h_a4a9d57d28 = h_2669d933dc + h_396c0986f4 + h_f9bc7f20ba;
+        let h_eb1cd75389 = h_a4a9d57d28 * ramp_length;
+        let h_8ee7865d09 = h_319f416f19 + h_eb1cd75389;
+        let h_64a18a98f4 = h_8ee7865d09 * ramp_length;
+        let h_cb089e21b2 = T::c(0.03333333333333333) * h_ca8ac9a245
+            * ramp_mass_per_length;
+        let h_0d71c16d6d = T::c(-0.2) * h_b01773f25a;
+        let h_826e910e49 = h_1b79c982f5 * h_ab0808a7a7;
+        let h_4284463b63 = h_0d71c16d6d + h_826e910e49;
+        let h_d222f0cbab = h_4284463b63 * ramp_support;
+        let h_c047ab07a1 = h_cb089e21b2 + h_d222f0cbab;
+        let h_8447da0710 = h_77c8e3be9f * h_c047ab07a1;
+        let h_a514bc6f94 = T::c(0.5) * h_5db6dd5a0f;
+        let h_38d56dfe12 = h_8447da0710 + h_a514bc6f94;
+        let h_7c0ae596b5 = h_38d56dfe12 * h_77c8e3be9f;
+        let h_f48384f989 = h_30b38b91dc + h_7c0ae596b5;
+        let h_eeff865f1a = h_77c8e3be9f * h_f48384f989;
+        let h_afe7c4dcc0 = h_64a18a98f4 + h_eeff865f1a;
+        let h_8189562ec4 = -(h_afe7c4dcc0);
+        let h_d06146991c = h_c6e223856d + h_d35afc3ec1;
+        let h_06e25ea45f = h_d06146991c * ramp_length;
+        let h_1b95af5a1d = h_62aa5d5be5 * ramp_support;
+        let h_824094adac = h_06e25ea45f + h_1b95af5a1d;
         let h_83476a1139 = h_bcaa8d1793 * h_e1ac83d9e3;
         let h_bd1a9dc92b = T::c(-0.75) * h_5a58d6506a;
         let h_2cc3cd0644 = h_b04482ee9e * h_bd1a9dc92b;
-        let h_fd5cd29e17 = T::c(-0.5) * h_8848f41800;
         let h_5c3fa97f14 = h_1fee1cc90a * h_fd5cd29e17;
         let h_7ac5969088 = h_5c3fa97f14 + h_6fc0cd2daa;
         let h_5d029be642 = h_7ac5969088 * ramp_length;
         let h_8386a3bbbc = h_2cc3cd0644 + h_5d029be642;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let h_6c516bc6e6 = h_9dcd04426b * h_b63cd75d69;
+        let h_c913552b4f = T::c(0.6) * h_1fee1cc90a * h_da8628fa83;
+        let h_157b4d60b5 = h_6c516bc6e6 + h_c913552b4f;
+        let h_c8c525d04e = h_157b4d60b5 * ramp_length;
+        let h_d10e17a28b = T::c(-0.75) * h_5fee21deb1;
+        let h_46c0720eaf = h_184468e7b8 + h_c8c525d04e + h_d10e17a28b;
+        let h_220fa19531 = h_46c0720eaf * ramp_length;
+        let h_14305b3688 = T::c(-1.5) * h_b04482ee9e * h_c538eca1d5;
+        let h_9ba09bff75 = h_14305b3688 + h_5fee21deb1;
+        let h_63cd9f3367 = h_9ba09bff75 * ramp_support;
+        let h_54f2ab19f5 = h_220fa19531 + h_63cd9f3367;
+        let h_bd95de6b05 = h_54f2ab19f5 * h_bb9fa26f7c;
+        let h_eb12881b8c = h_4eb183cfe0 * h_674b29f070;
+        let h_4f6ce38ebe = h_bd95de6b05 + h_eb12881b8c;
+        let h_86cd535c69 = T::c(-0.3333333333333333) * h_4f6ce38ebe;
+        let h_bc5faa7169 = T::c(-0.6666666666666666) * h_8848f41800;
+        let h_95a9c6d67a = h_2d68f0464a * h_bc5faa7169;
+        let h_9eff3cd3f0 = h_5fee21deb1 + h_6fc0cd2daa;
+        let h_9ca57ee0f3 = gravity * h_9eff3cd3f0;
+        let h_e26f6f67ed = h_95a9c6d67a + h_9ca57ee0f3;
+        let h_87337cd715 = h_e26f6f67ed * ramp_length;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8829fcec1e = T::c(3.0) * h_da8628fa83;
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
+        let h_e5a0276ce8 = h_42f2602eec * rocket_mass;
+        let h_d1a8616304 = h_bd1342a1ad + h_e5a0276ce8;
+        let h_890f4e8c21 = T::c(0.5) * h_d1a8616304;
+        let h_65ce245c37 = T::c(-0.08333333333333333) * h_aa145bcaff;
+        let h_eaac1ff546 = T::c(-1.5) * h_6a512a8187 * h_a93375e7aa;
+        let h_e15abb5c79 = T::c(-0.25) * h_9d415a6fcd;
+        let h_259d50e15c = h_92664d02c0 + h_e15abb5c79;
+        let h_fac9d039d2 = h_259d50e15c * ramp_length;
+        let h_98f41b7291 = h_65ce245c37 + h_eaac1ff546 + h_fac9d039d2;
+        let h_12ce66ccfc = h_98f41b7291 * ramp_length;
+        let h_57da8b3bde = h_07f5a3e162 + h_e1262b949e;
+        let h_47b02b8a3f = h_57da8b3bde * h_c0a22ca4b2;
+        let h_4680e4ca6f = T::c(-0.25) * h_50ff316469 * h_5ddcd9e367;
+        let h_0a21c8ec93 = h_4680e4ca6f + h_a80a60bb15;
+        let h_0751084092 = h_0a21c8ec93 * ramp_support;
+        let h_1f5ecfe348 = h_65ce245c37 * h_9ffefc4aa0;
+        let h_44fee61f65 = h_0751084092 + h_1f5ecfe348;
+        let h_ba85bf7df1 = h_44fee61f65 * ramp_support;
+        let h_3b69ca3022 = h_909003b890 * h_b9ca03f5c8;
+        let h_728a5fd552 = T::c(0.16666666666666666) * h_9a447ab0bd;
+        let h_8729276785 = h_728a5fd552 + h_fd9ef86fe9;
+        let h_70a13c65c0 = h_3b69ca3022 + h_8729276785;
+        let h_e704035147 = h_70a13c65c0 * h_c0a22ca4b2;
+        let h_bbed427478 = h_ba85bf7df1 + h_e704035147;
+        let h_e715314861 = h_bbed427478 * ramp_support;
+        let h_8868c4420d = h_12ce66ccfc + h_47b02b8a3f + h_e715314861;
+        let h_8a39a28745 = T::c(72.0) * h_8868c4420d;
+        let h_6a0a2221b0 = h_748e6a4585 * h_f8cff2ec95;
+        let h_29ba018c4d = T::c(-3.0) * h_6a0a2221b0;
+        let h_547b0616e9 = h_8b79748678 * h_f8cff2ec95;
+        let h_d0a9ba42ad = T::c(-8.0) * h_547b0616e9;
+        let h_d009979abb = h_29ba018c4d + h_d0a9ba42ad;
+        let h_34676899bb = h_d009979abb * ramp_support;
+        let h_aba2cc9cde = h_c5d8ad2357 * h_f8cff2ec95;
+        let h_988fc9493c = h_34676899bb + h_aba2cc9cde;
+        let h_25dadfeff5 = h_988fc9493c * ramp_support;
+        let h_2ab755e981 = T::c(-0.16666666666666666) * h_9a447ab0bd * h_f8cff2ec95;
+        let h_7ab22eea94 = h_2c25000e4a * h_a80a60bb15;
+        let h_1c82b28cad = h_b1052b9c4b * ramp_damping;
+        let h_9006738164 = h_1c82b28cad * h_c0a22ca4b2;
+        let h_87ed3ec1b5 = h_4e78e500c3 * h_9006738164;
+        let h_e1c7cc837b = h_9006738164 * h_c6da13c005;
+        let h_766e1134d2 = h_a91d24aed7 * h_f8cff2ec95;
+        let h_d0ff4fedd0 = h_9006738164 * h_cca942b55b;
+        let h_bcec3e943b = h_766e1134d2 + h_d0ff4fedd0;
+        let h_ecccc21746 = h_bcec3e943b * ramp_length;
+        let h_1d7060fb8c = h_e1c7cc837b + h_ecccc21746;
+        let h_e546eb83ca = h_1d7060fb8c * ramp_length;
+        let h_0c1810b182 = h_87ed3ec1b5 + h_e546eb83ca;
+        let h_e7338603be = h_0c1810b182 * ramp_length;
+        let h_f9927b1b57 = h_f8cff2ec95 * h_fbb92299bd;
+        let h_f28e024422 = T::c(70.0) * h_f9927b1b57;
+        let h_7509f5e782 = h_e7338603be + h_f28e024422;
+        let h_7dc02f61a8 = h_7509f5e782 * ramp_length;
+        let h_d09e2e79a2 = T::c(-56.0) * h_547b0616e9;
+        let h_744c2ec727 = h_7ab22eea94 + h_7dc02f61a8 + h_d09e2e79a2;
+        let h_21f3761e2f = h_744c2ec727 * ramp_length;
+        let h_4b4197b77f = h_9157aad035 * h_c5d8ad2357;
+        let h_3c2ce2e725 = T::c(2.0) * h_6a0a2221b0;
+        let h_8a73d0a9ad = T::c(28.0) * h_547b0616e9;
+        let h_1bfbf970f4 = h_3c2ce2e725 + h_8a73d0a9ad;
+        let h_d92265dd54 = h_1bfbf970f4 * ramp_support;
+        let h_7f158120a8 = h_21f3761e2f + h_4b4197b77f + h_d92265dd54;
+        let h_729240e8e5 = h_7f158120a8 * ramp_length;
+        let h_213019fb52 = h_25dadfeff5 + h_2ab755e981 + h_729240e8e5;
+        let h_be7df95a29 = h_213019fb52 * ramp_length;
+        let h_29792fdb54 = h_e5f2c443a8 * h_f8cff2ec95;
+        let h_5f8dcd1f5c = T::c(-0.5) * h_de87160fef;
+        let h_e06c19d6ad = h_5f8dcd1f5c * h_a80a60bb15;
+        let h_b3564d4f03 = h_e06c19d6ad + h_f9927b1b57;
+        let h_04275699f3 = h_b3564d4f03 * ramp_support;
+        let h_5f1d4bdbdb = h_04275699f3 + h_3c2ce2e725;
+        let h_fbb2679e45 = h_5f1d4bdbdb * ramp_support;
+        let h_39ba99c326 = h_29792fdb54 + h_fbb2679e45;
+        let h_14d953cf9d = h_39ba99c326 * ramp_support;
+        let h_d7c7b7d375 = h_62e31ac7f9 * h_f8cff2ec95;
+        let h_81ef28db05 = h_14d953cf9d + h_d7c7b7d375;
+        let h_cc50f6ea91 = h_81ef28db05 * ramp_support;
+        let h_d48600fbba = h_33855d51e9 * h_f8cff2ec95;
+        let h_dd8f301a27 = h_be7df95a29 + h_cc50f6ea91 + h_d48600fbba;
+        let h_8a98ec4ef2 = T::c(-72.0) * h_dd8f301a27;
+        let h_8be9a58989 = T::c(-24.0) * h_d9884d5437;
         let h_8c388e65e6 = h_e1ac83d9e3 * h_e1ac83d9e3;
-        let h_8d34d3ee42 = T::c(1.3333333333333333) * h_c807cc2d39;
-        let h_992a5c1949 = h_8f1634fbe0 + h_ace363acb2;
-        let h_a789353247 = h_992a5c1949 * ramp_mass_per_length;
-        let h_ac350b2d26 = h_6f2aaeacf9 + h_a789353247;
-        let h_2e0f8ed75d = h_ac350b2d26 * ramp_length;
-        let h_e20b5dd0ff = h_d222dd18b3 * pivot_x;
-        let h_8de18d5f0d = h_2e0f8ed75d + h_e20b5dd0ff;
-        let h_fe43bc479c = h_960847bfad * ramp_mass_per_length;
-        let h_a426f7bdce = h_8a76dd397f + h_fe43bc479c;
-        let h_7639f7876a = h_a426f7bdce * ramp_length;
-        let h_eedbeb2a66 = h_7639f7876a + h_d222dd18b3;
-        let h_91452acff8 = T::c(-0.5) * h_eedbeb2a66;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_917fb55294 = gravity * h_77872a87cf;
-        let h_94d367db5e = T::c(0.3333333333333333) * h_5e5e891524;
         let h_8f32c76bc4 = h_4d447ee8fd * ramp_modulus;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_a504a7bc7a = h_656c08bec9 * h_b9ca03f5c8;
         let h_79e5e22e55 = h_8f32c76bc4 + h_a504a7bc7a;
         let h_7dfbad0c9e = h_79e5e22e55 * h_e8d6e03faa;
@@ -7421,176 +7802,198 @@ impl<T: Real> Prepared<T> {
         let h_cd49e9de88 = h_93fad0e97d * ramp_length;
         let h_d1020ef161 = h_1ac8ebbe7a * h_656c08bec9;
         let h_955e1c094f = h_9e0863d8d2 + h_cd49e9de88 + h_d1020ef161;
-        let h_96c0eead2b = T::c(12.0) * h_4418729991;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_99c8c03bea = h_725fd782fd + h_b425e71853;
-        let h_09d1aa1d61 = T::c(-4.05) * h_d5d69e9d17;
-        let h_3b97c0f5ec = h_09d1aa1d61 + h_61d0ef4300;
-        let h_a95da93a43 = h_3b97c0f5ec * ramp_support;
-        let h_c99b7f5dc7 = h_2318376db4 + h_a95da93a43;
-        let h_53e9fb69c3 = h_c99b7f5dc7 * ramp_support;
-        let h_2b203bbaea = h_53e9fb69c3 + h_6a512a8187;
-        let h_257f68d0b4 = h_2b203bbaea * ramp_mass_per_length;
-        let h_5aa778cd85 = T::c(18.0) * h_d5d69e9d17;
-        let h_f031fa6951 = h_5aa778cd85 + h_ee8727b36b;
-        let h_dee8dba324 = h_f031fa6951 * ramp_support;
-        let h_eb6feaf3fc = h_1a0bb703d4 + h_dee8dba324;
-        let h_4e6cb1a619 = h_eb6feaf3fc * ramp_mass_per_length;
-        let h_d45b8b10c0 = T::c(24.3) * h_e491f8b10c;
-        let h_71c0c4272b = T::c(-10.35) * h_c5b03dc0fe;
-        let h_bf03d9044f = T::c(1.8) * h_0009df5ed8;
-        let h_6522dc6a0f = h_71c0c4272b + h_bf03d9044f;
-        let h_ecafb8aa47 = h_6522dc6a0f * ramp_length;
-        let h_4a89a476d7 = h_d45b8b10c0 + h_ecafb8aa47;
-        let h_2b9091f1bb = h_4a89a476d7 * ramp_length;
-        let h_0877656e03 = T::c(-2.25) * h_de8d3fc6c2;
-        let h_5d39415034 = T::c(-29.25) * h_d5d69e9d17;
-        let h_9630b5d2f7 = h_0877656e03 + h_5d39415034;
-        let h_afe028f493 = h_9630b5d2f7 * ramp_mass_per_length;
-        let h_c0526afcef = h_2b9091f1bb + h_afe028f493;
-        let h_5951eab14f = h_c0526afcef * ramp_length;
-        let h_26148a4252 = h_4e6cb1a619 + h_5951eab14f;
-        let h_8876ba9f3d = h_26148a4252 * ramp_length;
-        let h_a2ef834594 = h_257f68d0b4 + h_8876ba9f3d;
-        let h_a625986a9c = h_a2ef834594 * ramp_length;
-        let h_b0e40522a0 = T::c(-0.9) * h_fc3b6d14b9 * h_fdac39ae61;
-        let h_612b0e67ca = h_a625986a9c + h_b0e40522a0;
-        let h_222a9b7270 = h_612b0e67ca * ramp_length;
-        let h_1b4108157c = T::c(0.75) * h_de8d3fc6c2;
-        let h_7a531e5022 = h_1b4108157c + h_30ccf0742d;
-        let h_74f834bb78 = h_5175444006 * h_7a531e5022 * ramp_mass_per_length;
-        let h_bd82ee497d = h_222a9b7270 + h_74f834bb78;
-        let h_9aa812b518 = T::c(0.3333333333333333) * h_bd82ee497d;
         let h_9c57153ca8 = -(h_7228565c2c);
-        let h_c7d5262407 = h_4d0477bd26 * h_c538eca1d5;
+        let h_5f7b61bb20 = h_6748d74e2e + h_7efd4908ba;
+        let h_9e5948e7f2 = h_5f7b61bb20 * ramp_length;
+        let h_a032081d80 = h_ea62f82ea0 * rocket_mass;
+        let h_7c5a2e2ad4 = h_0047d269f2 * h_77c8e3be9f;
+        let h_7d3bbf7148 = h_424317361c * ramp_support;
+        let h_2732a41183 = T::c(-0.45) * h_0009df5ed8;
+        let h_54d8b13920 = T::c(2.7) * h_13d44daff6;
+        let h_500d44908a = h_2732a41183 + h_54d8b13920;
+        let h_ff1f4e2eb2 = h_500d44908a * ramp_length;
+        let h_2e27ca3333 = h_bab821dbaa + h_ff1f4e2eb2;
+        let h_1f17bfae6e = h_2e27ca3333 * ramp_length;
+        let h_e428ebff34 = h_5d5c7c20fa * ramp_support;
+        let h_ab0fb013d7 = h_1f17bfae6e + h_e428ebff34;
+        let h_526fc78cd1 = h_ab0fb013d7 * ramp_length;
+        let h_f20fb47b85 = h_526fc78cd1 + h_81390acca6;
+        let h_d82f188910 = h_f20fb47b85 * ramp_length;
+        let h_93b4e1588b = h_7d3bbf7148 + h_d82f188910;
+        let h_f1878a9029 = h_93b4e1588b * ramp_length;
+        let h_a08f264c0f = h_7c5a2e2ad4 + h_f1878a9029;
+        let h_246e559a56 = h_1fee1cc90a * h_bc5faa7169;
+        let h_4aaa76af4a = h_6fc0cd2daa + h_f9c4b9fb43;
+        let h_5d621e44c5 = h_246e559a56 + h_4aaa76af4a;
+        let h_3e690b3993 = h_5d621e44c5 * ramp_length;
+        let h_51622695da = h_3d4163b9a1 * h_5fee21deb1;
+        let h_a28a1fa803 = h_3e690b3993 + h_51622695da;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_a5103d4802 = T::c(-0.5) * h_dc1a7f77cf;
+        let h_b56549c5f4 = T::c(-2.04) * h_dfa2f33214;
+        let h_d03dac8e7b = h_00d55f2179 * h_d9cc9e58e3;
+        let h_70141e2939 = h_b56549c5f4 + h_d03dac8e7b;
+        let h_316b65ccf7 = h_70141e2939 * ramp_support;
+        let h_cad451349b = T::c(-1.0666666666666667) * h_b9ca03f5c8;
+        let h_cc31714f65 = T::c(-0.6222222222222222) * h_050099f1b3;
+        let h_26669defc5 = h_cad451349b + h_cc31714f65;
+        let h_a1e1ec10ac = h_26669defc5 * ramp_mass_per_length;
+        let h_a0498c88be = h_316b65ccf7 + h_a1e1ec10ac;
+        let h_06cebca494 = h_77c8e3be9f * h_a0498c88be;
+        let h_5df8fd8431 = T::c(0.17777777777777778) * h_b134e7e17c;
+        let h_6f9fb441df = h_06cebca494 + h_5df8fd8431;
+        let h_53d27e25fa = gravity * h_6f9fb441df;
+        let h_45fca516ce = T::c(0.5333333333333333) * h_050099f1b3;
+        let h_24bfbd64d6 = h_45fca516ce + h_b9ca03f5c8;
+        let h_1e275301df = h_24bfbd64d6 * ramp_mass_per_length;
+        let h_47814d74e4 = T::c(0.5333333333333333) * h_ef268731c6;
+        let h_dc318e1947 = T::c(4.4) * h_dfa2f33214;
+        let h_085afcd554 = h_47814d74e4 + h_dc318e1947;
+        let h_4acc69f525 = h_085afcd554 * ramp_support;
+        let h_7a30f65736 = h_1e275301df + h_4acc69f525;
+        let h_c005b7c20e = h_7a30f65736 * h_f14d3853ae;
+        let h_177caaac70 = T::c(-0.17777777777777778) * h_050099f1b3;
+        let h_9da4f07bec = T::c(-0.32) * h_b9ca03f5c8;
+        let h_65a175050a = h_177caaac70 + h_9da4f07bec;
+        let h_98ad48a5f4 = h_65a175050a * ramp_mass_per_length;
+        let h_5bc8cffe3f = T::c(-5.4) * h_dfa2f33214;
+        let h_9bc2da67bf = h_27deeb2b9a + h_5bc8cffe3f;
+        let h_c90a8dafe0 = h_9bc2da67bf * ramp_support;
+        let h_3ef6f85bb7 = h_98ad48a5f4 + h_c90a8dafe0;
+        let h_4a3dc35d82 = gravity * h_3ef6f85bb7;
+        let h_64465a8671 = T::c(0.24) * h_5927a22645;
+        let h_7c3dba814d = T::c(-1.48) * h_71874af8d6;
+        let h_1f1bb79258 = h_64465a8671 + h_7c3dba814d;
+        let h_03ad1c8961 = h_1f1bb79258 * ramp_length;
+        let h_4beef2e015 = T::c(3.84) * h_dfa2f33214;
+        let h_e8e1aac66b = T::c(0.08) * h_ef268731c6;
+        let h_7aa5502b2a = h_4beef2e015 + h_e8e1aac66b;
+        let h_b9b5b6c729 = gravity * h_7aa5502b2a;
+        let h_1ab6c16897 = h_03ad1c8961 + h_b9b5b6c729;
+        let h_ca8b7f5d49 = h_1ab6c16897 * ramp_length;
+        let h_7233340f7b = h_4a3dc35d82 + h_ca8b7f5d49;
+        let h_f63cbcaa83 = h_7233340f7b * ramp_length;
+        let h_91665a9167 = h_c005b7c20e + h_f63cbcaa83;
+        let h_b1895a2ada = h_91665a9167 * ramp_length;
+        let h_d9c5d19620 = h_53d27e25fa + h_b1895a2ada;
+        let h_a94b4a79d4 = h_d9c5d19620 * ramp_length;
+        let h_2ce5844b54 = T::c(-0.013333333333333334) * h_ca8ac9a245;
+        let h_485619d599 = h_2ce5844b54 * ramp_mass_per_length;
+        let h_5382b59498 = T::c(-0.04) * h_6ee42368a7;
+        let h_90a4274e02 = T::c(0.48) * h_b01773f25a;
+        let h_547c8fbbc6 = h_5382b59498 + h_90a4274e02;
+        let h_cd69aa0df9 = h_547c8fbbc6 * ramp_support;
+        let h_34aefd476b = h_485619d599 + h_cd69aa0df9;
+        let h_7f3d4e4717 = h_34aefd476b * ramp_support;
+        let h_a1632642c0 = T::c(0.13333333333333333) * h_ef268731c6;
+        let h_e4686d74a9 = h_7f3d4e4717 + h_a1632642c0;
+        let h_cff3ec180b = h_e4686d74a9 * ramp_support;
+        let h_9ee52bcc2d = T::c(0.26666666666666666) * h_050099f1b3;
+        let h_ad0dd2a111 = T::c(0.4) * h_b9ca03f5c8;
+        let h_9031779ad0 = h_9ee52bcc2d + h_ad0dd2a111;
+        let h_df86c96279 = h_9031779ad0 * ramp_mass_per_length;
+        let h_7210c588ff = h_cff3ec180b + h_df86c96279;
+        let h_31f0c3ba1a = h_7210c588ff * h_77c8e3be9f;
+        let h_fbbc34f2cc = T::c(-0.17777777777777778) * h_b134e7e17c;
+        let h_ac61f84ce5 = h_31f0c3ba1a + h_fbbc34f2cc;
+        let h_d559712cfc = h_ac61f84ce5 * h_f14d3853ae;
+        let h_9c927d15da = h_a94b4a79d4 + h_d559712cfc;
+        let h_a7e670d8b3 = T::c(-3.75) * h_9c927d15da;
+        let h_899ef4759b = h_131bb0ce7d * h_9ffefc4aa0 * h_c0a22ca4b2;
+        let h_a0bdc88b3b = h_9754c2b78c * h_c0a22ca4b2;
+        let h_cc8fbce4d6 = h_899ef4759b + h_a0bdc88b3b;
+        let h_a88deb6669 = T::c(-8.0) * h_cc8fbce4d6;
+        let h_70c3ee2277 = T::c(-0.5) * ramp_modulus;
+        let h_5a1695d929 = h_70c3ee2277 * h_bbd4c7811c;
+        let h_eacf5bc3b5 = h_165638748c * h_656c08bec9;
+        let h_1623cea850 = h_70c3ee2277 * h_a10daae97e;
+        let h_cd39ce98a8 = h_b9ca03f5c8 * ramp_modulus;
+        let h_6ab26e65ab = h_1623cea850 + h_cd39ce98a8;
+        let h_fac743e78d = h_6ab26e65ab * ramp_support;
+        let h_a8d3aaf42f = h_5a1695d929 + h_eacf5bc3b5 + h_fac743e78d;
+        let h_a9e6a5a03f = T::c(-2.0) * h_afe7c4dcc0;
+        let h_24b1f7082b = -(h_812ea82cd7);
+        let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
+        let h_aac3c974b0 = -(h_8a21cdc6c3);
+        let h_ab5e288a74 = T::c(0.3333333333333333) * h_9021283781;
+        let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
+        let h_ad48c49b89 = T::c(0.5) * h_1ddc3b171a;
+        let h_95bcdc94c2 = h_7bef767816 + h_b9ca03f5c8;
+        let h_1ff79fd4d9 = h_95bcdc94c2 * h_f8cff2ec95;
+        let h_a324acbc3e = h_5f8dcd1f5c * h_aa145bcaff;
+        let h_113641a8cd = h_a324acbc3e + h_c69005e0e0;
+        let h_60bddf8d7b = h_113641a8cd * ramp_support;
+        let h_624d64b31e = -(h_2700e14367);
+        let h_cb59d5d147 = h_624d64b31e + h_752ba27e4c;
+        let h_c476198cb9 = h_cb59d5d147 * h_f8cff2ec95;
+        let h_1472d687a5 = h_60bddf8d7b + h_c476198cb9;
+        let h_f20ba0099d = h_1472d687a5 * ramp_support;
+        let h_13a85c6df5 = h_1ff79fd4d9 + h_51420eb89c + h_f20ba0099d;
+        let h_ad7bea1470 = T::c(12.0) * h_13a85c6df5;
+        let h_cf317358d9 = h_246e559a56 + h_9eff3cd3f0;
+        let h_ae79adc202 = h_cf317358d9 * ramp_length;
+        let h_aff1901d50 = T::c(0.5) * h_32601dff18;
+        let h_987d48bfb2 = h_50ff316469 * h_f4f2ec39a1;
+        let h_4a7839c3bb = h_c538eca1d5 * h_f2835f14ef;
+        let h_2f57d59773 = h_4a7839c3bb + h_ff15fe5f97;
+        let h_60f360451a = h_2f57d59773 * h_77c8e3be9f;
+        let h_f4535a2465 = T::c(-2.6666666666666665) * h_4a7839c3bb;
+        let h_d2a9747905 = h_2318376db4 + h_f4535a2465;
         let h_17b1089729 = h_d2a9747905 * ramp_support;
         let h_7992479857 = T::c(-1.6) * h_c538eca1d5 * h_c57cd3ecdd;
         let h_8bbab358ef = T::c(0.3333333333333333) * h_bbd4c7811c;
         let h_d7441de24f = h_7992479857 + h_8bbab358ef;
         let h_d607e8a267 = h_d7441de24f * ramp_length;
-        let h_cc0b6d39b1 = h_5d623f6444 + h_d607e8a267;
-        let h_73e6b1f4cf = h_cc0b6d39b1 * ramp_length;
-        let h_31465a7111 = h_17b1089729 + h_73e6b1f4cf;
-        let h_558b0795a7 = h_31465a7111 * ramp_length;
-        let h_60f360451a = h_2f57d59773 * h_77c8e3be9f;
-        let h_fb6aea7f3f = h_558b0795a7 + h_60f360451a;
-        let h_d13c9165bf = h_fb6aea7f3f * ramp_length;
-        let h_9d5fb06913 = h_c7d5262407 + h_d13c9165bf;
-        let h_402b4826db = h_4a163b0015 * h_af693278f2;
-        let h_1a1a20b0b2 = h_300516a6db * h_7a402b5b5c;
-        let h_63ec6a036c = h_101f794a56 * h_7a402b5b5c;
-        let h_58ac64667f = T::c(1.5) * h_8ecb03c9dd;
-        let h_97a700fcbf = T::c(-9.0) * h_4bce667901;
-        let h_8ebc72d23a = h_58ac64667f + h_97a700fcbf;
-        let h_ba9cee0060 = h_8ebc72d23a * ramp_length;
-        let h_3a64fffa21 = h_63ec6a036c + h_ba9cee0060;
-        let h_9cb58daf6e = h_3a64fffa21 * ramp_length;
-        let h_f96ac3dec0 = h_7a402b5b5c * h_e770de3429;
-        let h_11752a8e4e = h_9cb58daf6e + h_f96ac3dec0;
-        let h_d5ed86f802 = h_11752a8e4e * ramp_length;
-        let h_b32c0e36e1 = h_1a1a20b0b2 + h_d5ed86f802;
-        let h_6e381a26bb = h_b32c0e36e1 * ramp_length;
-        let h_e968a3f7c9 = h_7a402b5b5c * h_933fd4fb3b;
-        let h_4015bfe419 = h_6e381a26bb + h_e968a3f7c9;
-        let h_67b7faa4ec = h_4015bfe419 * ramp_length;
-        let h_a2c14a2432 = h_402b4826db + h_67b7faa4ec;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_a5103d4802 = T::c(-0.5) * h_dc1a7f77cf;
-        let h_a5f7783bc9 = h_64aa0f8809 + h_923c418c5c;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_3b54a52e2f = h_5971121d5f * h_a261b2e727;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_c7567a800c = h_42f2602eec * h_a261b2e727;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_a6d4e88ff4 = chassis_pitch_inertia + h_24e6eaf387 + h_3b54a52e2f
-            + h_8c461d9ab9 + h_8ebce7ecc8 + h_c7567a800c + h_ca355debad;
-        let h_899ef4759b = h_131bb0ce7d * h_9ffefc4aa0 * h_c0a22ca4b2;
-        let h_a0bdc88b3b = h_9754c2b78c * h_c0a22ca4b2;
-        let h_cc8fbce4d6 = h_899ef4759b + h_a0bdc88b3b;
-        let h_a88deb6669 = T::c(-8.0) * h_cc8fbce4d6;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_a929d9e97c = T::c(-0.6666666666666666) * h_0b9b9a4578;
-        let h_24b1f7082b = -(h_812ea82cd7);
-        let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
-        let h_aac3c974b0 = -(h_8a21cdc6c3);
-        let h_ab3def27f4 = T::c(-0.6666666666666666) * h_03c9bb8e58;
-        let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
-        let h_d4708e7030 = h_0bbc4b3c96 * h_f14d3853ae;
-        let h_0b15ccfef4 = gravity * h_0140fa4df0;
-        let h_1ef331ef83 = h_12bd8676ce * h_f14d3853ae;
-        let h_312d91e7b5 = gravity * h_2186d32e2d;
-        let h_8fc378daaf = h_a14b597741 * h_f14d3853ae;
-        let h_bfc0dc7ddf = T::c(-0.45) * gravity * h_fe0fbf578a;
-        let h_0c49529987 = h_8fc378daaf + h_bfc0dc7ddf;
-        let h_b45791039b = h_0c49529987 * ramp_length;
-        let h_713ad30624 = h_312d91e7b5 + h_b45791039b;
-        let h_dc6725b084 = h_713ad30624 * ramp_length;
-        let h_eb5e8a5a2b = h_1ef331ef83 + h_dc6725b084;
-        let h_213fb81e41 = h_eb5e8a5a2b * ramp_length;
-        let h_385a74e154 = h_0b15ccfef4 + h_213fb81e41;
-        let h_f2619bc8a7 = h_385a74e154 * ramp_length;
-        let h_a5854cd3ca = h_d4708e7030 + h_f2619bc8a7;
-        let h_08d5463510 = h_a5854cd3ca * ramp_length;
-        let h_22b94b6588 = h_612ba13bbd * h_c10582fc55;
-        let h_ad14dbd1bd = h_08d5463510 + h_22b94b6588;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let h_0c1e94a1c6 = h_5b2a35a620 * ramp_support;
-        let h_49b9651e93 = h_0c1e94a1c6 * h_7a402b5b5c;
-        let h_d777a45f6c = T::c(0.5) * h_b4a3bca409;
-        let h_d137655d73 = h_7a402b5b5c * h_d777a45f6c;
-        let h_3bcbb3dfb6 = T::c(-2.0) * h_296b48841e;
-        let h_eb9e43d51c = h_3bcbb3dfb6 * h_7a402b5b5c;
-        let h_a30d0cf0a1 = h_d137655d73 + h_eb9e43d51c;
-        let h_762f7f8652 = h_a30d0cf0a1 * ramp_length;
-        let h_7e2218fea6 = h_18b77396d9 * h_7a402b5b5c;
-        let h_5f46644828 = h_762f7f8652 + h_7e2218fea6;
-        let h_5bc1e9c5b7 = h_5f46644828 * ramp_length;
-        let h_54f402d529 = h_49b9651e93 + h_5bc1e9c5b7;
-        let h_415931b8fe = h_54f402d529 * ramp_length;
-        let h_b5e1a9bb5e = h_7a402b5b5c * h_9e24e77be0;
-        let h_b7bdcb1395 = h_415931b8fe + h_b5e1a9bb5e;
-        let h_b0df5ce40b = T::c(-0.5) * h_b7bdcb1395;
-        let h_b1323e702e = T::c(-1.3333333333333333) * h_03c9bb8e58;
+        let h_925c6c763d = h_00d55f2179 + h_853ffd75cf + h_d607e8a267;
+        let h_d46e5ddfbd = h_925c6c763d * ramp_length;
+        let h_47114a1b1a = h_17b1089729 + h_d46e5ddfbd;
+        let h_e002395ced = h_47114a1b1a * ramp_length;
+        let h_5fea964937 = h_60f360451a + h_e002395ced;
+        let h_d98bed29fd = h_5fea964937 * ramp_length;
+        let h_b11e0aadbf = h_987d48bfb2 + h_d98bed29fd;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let h_b227ea95bc = T::c(-0.5) * h_72404d14aa;
+        let h_4ee338ea7c = h_e18ff3b5a7 * h_f8cff2ec95;
+        let h_24b2f34bf5 = h_f62182e47e * h_f8cff2ec95;
+        let h_7b92bab8ad = h_f3a0d5bca9 * h_f8cff2ec95;
+        let h_e2d404c51d = h_7b92bab8ad + h_fbb2679e45;
+        let h_4bcb60bcf1 = h_e2d404c51d * ramp_support;
+        let h_e659a7728b = h_24b2f34bf5 + h_4bcb60bcf1;
+        let h_5c9f2179a5 = h_e659a7728b * ramp_support;
+        let h_387e758a48 = h_4ee338ea7c + h_5c9f2179a5 + h_be7df95a29;
+        let h_b3e71fdb53 = T::c(72.0) * h_387e758a48;
+        let h_b6753b96f5 = T::c(-0.6666666666666666) * h_9021283781;
+        let h_e4d5a49cdc = h_d10e17a28b * ramp_length;
+        let h_fe3f229c92 = h_8fe74ac050 + h_e4d5a49cdc;
+        let h_cdc707d8c5 = h_bb9fa26f7c * h_fe3f229c92;
+        let h_b96e325708 = T::c(0.3333333333333333) * h_cdc707d8c5;
+        let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
+        let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
+        let h_0c1e94a1c6 = h_5b2a35a620 * ramp_support;
+        let h_3bcbb3dfb6 = T::c(-2.0) * h_296b48841e;
+        let h_d777a45f6c = T::c(0.5) * h_b4a3bca409;
         let h_42d6878224 = h_3bcbb3dfb6 + h_d777a45f6c;
         let h_1748b81c19 = h_42d6878224 * ramp_length;
+        let h_18b77396d9 = h_768825418a + h_d160077d4f;
         let h_3bead80c01 = h_1748b81c19 + h_18b77396d9;
         let h_31dc33e187 = h_3bead80c01 * ramp_length;
         let h_a5f91823f4 = h_0c1e94a1c6 + h_31dc33e187;
         let h_9963e1b337 = h_a5f91823f4 * ramp_length;
         let h_b9b5396003 = h_9963e1b337 + h_9e24e77be0;
         let h_b9f633a77f = T::c(-2.0) * h_ec51114d9e;
-        let h_bad59446cf = T::c(0.5) * h_a6d4e88ff4;
-        let h_baf0abc8fa = T::c(0.3333333333333333) * h_ad14dbd1bd;
-        let h_bc76c60654 = T::c(36.0) * h_e54fe2d03e;
+        let h_611bb6667c = h_89fe3d685c * h_f14d3853ae;
+        let h_f790bfb443 = gravity * h_4aaa76af4a;
+        let h_da8add1bed = h_95a9c6d67a + h_f790bfb443;
+        let h_c950597fce = h_da8add1bed * ramp_length;
+        let h_bc952541c5 = h_611bb6667c + h_c950597fce;
         let h_bca0639893 = T::c(-4.0) * h_bca8fb2efa;
-        let h_890bf84b00 = h_c0a22ca4b2 * h_e5f2c443a8;
-        let h_3ab8fdf311 = h_890bf84b00 + h_ed49e2bdab;
-        let h_563ebde65f = h_3ab8fdf311 * ramp_support;
-        let h_7848d927a7 = h_62e31ac7f9 * h_c0a22ca4b2;
-        let h_7334d58418 = h_563ebde65f + h_7848d927a7;
-        let h_2ee764cb1b = h_7334d58418 * ramp_support;
-        let h_ae6b773e24 = h_33855d51e9 * h_c0a22ca4b2;
-        let h_7711065f20 = h_2ee764cb1b + h_ae6b773e24 + h_bcef89924a;
-        let h_bfb58089f3 = T::c(-72.0) * h_7711065f20;
-        let h_23c1d3c5d9 = T::c(0.08333333333333333) * h_b9ca03f5c8;
-        let h_05e03474af = h_23c1d3c5d9 + h_b7dd5bb3fa;
-        let h_ab26bcc05b = h_05e03474af * h_c0a22ca4b2;
-        let h_4634575c3e = T::c(-0.08333333333333333) * h_c0a22ca4b2 * h_ca8ac9a245;
-        let h_30d69d15ef = h_4634575c3e + h_cebbf26726;
-        let h_b58c353e94 = h_30d69d15ef * ramp_support;
-        let h_fde59db144 = h_8729276785 * h_c0a22ca4b2;
-        let h_34c1ae0555 = h_b58c353e94 + h_fde59db144;
-        let h_fe3586d927 = h_34c1ae0555 * ramp_support;
-        let h_dbcd4610d0 = h_ab26bcc05b + h_ef8fc40650 + h_fe3586d927;
-        let h_c0d679a627 = T::c(-72.0) * h_dbcd4610d0;
-        let h_c137928f42 = T::c(-0.5) * h_55d6196af7;
+        let h_bce2ce1646 = T::c(-1.3333333333333333) * h_a93c6daa87;
+        let h_e43b63a36e = T::c(-0.75) * h_cc4d1631c9;
+        let h_5ac1f95326 = h_9eff3cd3f0 + h_e43b63a36e;
+        let h_72a6ffc160 = h_5ac1f95326 * h_bb9fa26f7c;
+        let h_bea2a2963b = T::c(-0.3333333333333333) * h_72a6ffc160;
+        let h_c129464055 = T::c(0.5) * h_76b90b21ae;
         let h_1486b3b312 = T::c(-0.75) * h_812ea82cd7;
         let h_a5233f7b73 = h_1486b3b312 + h_c57cd3ecdd;
         let h_c9de58e1dd = h_a5233f7b73 * h_bb9fa26f7c;
@@ -7599,38 +8002,14 @@ impl<T: Real> Prepared<T> {
         let h_cad199fe93 = h_bf533c083c * h_c0a22ca4b2;
         let h_74a7def7b6 = h_899ef4759b + h_cad199fe93;
         let h_c46b9148f3 = T::c(8.0) * h_74a7def7b6;
+        let h_c5819738ab = T::c(-0.5) * h_a28a1fa803;
         let h_c63ab47a27 = T::c(0.5) * h_dc1a7f77cf;
-        let h_92f8c9eac8 = h_9157aad035 * h_ca8ac9a245;
-        let h_02c3026934 = h_92f8c9eac8 + h_b0fca07f6a;
-        let h_9e43ad46aa = h_02c3026934 * ramp_support;
-        let h_c9b7d223e0 = h_752ba27e4c * h_f8cff2ec95;
-        let h_2501dc212f = h_9e43ad46aa + h_c9b7d223e0;
-        let h_a9fce275b8 = h_2501dc212f * ramp_support;
-        let h_be81556080 = h_165638748c * h_adf94cd3c4;
-        let h_d659779669 = h_7b7132dfb7 + h_7bef767816 + h_be81556080;
-        let h_e68879add5 = h_d659779669 * h_f8cff2ec95;
-        let h_2c4e0401d8 = h_a11230705f + h_a9fce275b8 + h_e68879add5;
-        let h_c745e5812e = T::c(-12.0) * h_2c4e0401d8;
-        let h_5f2b0896b0 = h_296b48841e * h_f333e14148;
-        let h_1d247a2d9f = T::c(0.5) * pivot_x;
-        let h_850704ad0b = h_1d247a2d9f * h_b4a3bca409;
-        let h_6e846933b2 = h_5f2b0896b0 + h_850704ad0b;
-        let h_82fb1be805 = h_6e846933b2 * ramp_length;
-        let h_966b56e92d = h_80daf32ea8 + h_82fb1be805;
-        let h_1c56053250 = h_966b56e92d * ramp_length;
-        let h_bb2d04b3ac = h_7a33627e71 * ramp_support;
-        let h_16cb0a410f = h_1c56053250 + h_bb2d04b3ac;
-        let h_c67a2537b9 = h_16cb0a410f * ramp_length;
-        let h_cd06a0b986 = h_1d247a2d9f * h_c738b73b74;
-        let h_c82bfc5f34 = h_c67a2537b9 + h_cd06a0b986;
-        let h_cd71a0ad3d = T::c(-0.25) * h_07b6028e45;
+        let h_9b795ffc78 = h_43138696bd * h_b9a82dad04;
+        let h_0296096476 = h_674f534e2e + h_f9869de86c;
+        let h_cdae38e033 = h_0296096476 * ramp_length;
+        let h_c6903bca47 = h_9b795ffc78 + h_cdae38e033;
         let h_ce4a012fd0 = h_999890b5ab * h_cc670909f4;
         let h_ce68b84f0e = T::c(2.0) * h_bca8fb2efa;
-        let h_2f06b66979 = h_43138696bd * h_7a402b5b5c * h_da504504ee;
-        let h_08eb0a2815 = h_012a22fbef * h_7a402b5b5c;
-        let h_c2fdbe5117 = h_08eb0a2815 + h_6e381a26bb;
-        let h_3f8802b8e0 = h_c2fdbe5117 * ramp_length;
-        let h_ce990297b1 = h_2f06b66979 + h_3f8802b8e0;
         let h_c1cebe1439 = h_5b2a35a620 * h_f14d3853ae;
         let h_8de98f4550 = h_9160ecaefc * h_f14d3853ae;
         let h_e7baf0461d = h_928098c3cb * h_c75c015ba4;
@@ -7644,107 +8023,204 @@ impl<T: Real> Prepared<T> {
         let h_f22574beaf = gravity * h_9e24e77be0;
         let h_ceaa237eed = h_aaeefa8370 + h_f22574beaf;
         let h_cf0805360c = -(h_b425e71853);
-        let h_5a2ab312a8 = T::c(-0.5833333333333334) * h_050099f1b3;
-        let h_197408bc3c = T::c(-1.9125) * h_e7dd261d51;
-        let h_02e7d8d24e = h_197408bc3c + h_1df1ab07c7;
-        let h_b577f77e5b = h_02e7d8d24e * ramp_support;
-        let h_3ac7f5cb63 = h_5a2ab312a8 + h_a8e19cb3cf + h_b577f77e5b;
-        let h_8e1b09f1d7 = h_3ac7f5cb63 * h_77c8e3be9f;
-        let h_e11ffe34b8 = T::c(0.16666666666666666) * h_2318376db4;
-        let h_72e4ce6fc6 = h_8e1b09f1d7 + h_e11ffe34b8;
-        let h_697cc25548 = h_72e4ce6fc6 * h_7a402b5b5c;
-        let h_31ba057a52 = T::c(0.5) * h_050099f1b3;
-        let h_bbf778404a = T::c(4.125) * h_e7dd261d51;
-        let h_9fdd38d4e2 = h_6a6b6c5e9b + h_bbf778404a;
-        let h_39b92376a9 = h_9fdd38d4e2 * ramp_support;
-        let h_24eab0f817 = h_31ba057a52 + h_39b92376a9 + h_b9ca03f5c8;
-        let h_36716bbe42 = h_24eab0f817 * h_af693278f2;
-        let h_88e0566bef = T::c(-0.16666666666666666) * h_050099f1b3;
-        let h_3ab18dc57d = T::c(-5.0625) * h_e7dd261d51;
-        let h_7729d81f55 = h_1a612626e5 + h_3ab18dc57d;
-        let h_f0afc4409d = h_7729d81f55 * ramp_support;
-        let h_1bb742b550 = h_57997daa19 + h_88e0566bef + h_f0afc4409d;
-        let h_30d873c2e6 = h_1bb742b550 * h_7a402b5b5c;
-        let h_1052629bf3 = T::c(0.225) * h_1fb65a6341;
-        let h_7af01de794 = T::c(-1.3875) * h_a5e5f6196f;
-        let h_81715b6b7b = h_1052629bf3 + h_7af01de794;
-        let h_401612181c = h_81715b6b7b * ramp_length;
-        let h_bbe7e9ffc7 = T::c(3.6) * h_e7dd261d51;
-        let h_b072cf3039 = h_b7d66dff0b + h_bbe7e9ffc7;
-        let h_45fb89d5c6 = h_7a402b5b5c * h_b072cf3039;
-        let h_29b399ae61 = h_401612181c + h_45fb89d5c6;
-        let h_629e6130ac = h_29b399ae61 * ramp_length;
-        let h_5745cc9352 = h_30d873c2e6 + h_629e6130ac;
-        let h_e2742bcb3a = h_5745cc9352 * ramp_length;
-        let h_a6b8b5a656 = h_36716bbe42 + h_e2742bcb3a;
-        let h_7aced2d183 = h_a6b8b5a656 * ramp_length;
-        let h_236b5b9504 = h_697cc25548 + h_7aced2d183;
-        let h_0ef06c61e2 = h_236b5b9504 * ramp_length;
-        let h_5152400a6d = T::c(-0.0375) * h_b5ea4a5a42;
-        let h_1dd05f7426 = h_5152400a6d + h_712253407c;
-        let h_654ea6b726 = h_1dd05f7426 * ramp_support;
-        let h_e8b3eae313 = h_654ea6b726 + h_cd0cf9bef5;
-        let h_d54c83f3a5 = h_e8b3eae313 * ramp_support;
-        let h_d4bfc76752 = h_a855109b73 + h_d54c83f3a5;
-        let h_65223d04ab = h_d4bfc76752 * ramp_support;
-        let h_58d86b8ce5 = h_65223d04ab + h_7b7132dfb7 + h_da5828fde3;
-        let h_4dce7956ef = h_58d86b8ce5 * h_77c8e3be9f;
-        let h_dfa08651e3 = T::c(-0.25) * h_2318376db4;
-        let h_e0090ae97c = h_4dce7956ef + h_dfa08651e3;
-        let h_cafe6766c4 = h_af693278f2 * h_e0090ae97c;
-        let h_2fe0068be7 = h_0ef06c61e2 + h_cafe6766c4;
-        let h_cffe64e428 = T::c(-4.0) * h_2fe0068be7;
         let h_d03c2ac1f1 = h_7a402b5b5c * pivot_x;
-        let h_d114c9546a = T::c(4.0) * h_2fe0068be7;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
+        let h_d3ea6fb1a6 = T::c(3.75) * h_9c927d15da;
         let h_d4115ec4c2 = gravity * h_203ff57a59;
-        let h_db6260373b = -(h_23905b835c);
-        let h_deae21fb20 = h_9205de02cf + h_98a1e5f383;
-        let h_2a97e7bff3 = h_deae21fb20 * ramp_mass_per_length;
-        let h_bfe071b163 = h_2a97e7bff3 + h_c0975ad6d2;
-        let h_80b58ae298 = h_bfe071b163 * ramp_length;
-        let h_bf0d415782 = h_0e977156d0 * h_29f88c6087;
-        let h_de70587e5b = h_80b58ae298 + h_bf0d415782;
-        let h_ded78657c7 = T::c(-0.5) * h_5748e86845;
+        let h_4634575c3e = T::c(-0.08333333333333333) * h_c0a22ca4b2 * h_ca8ac9a245;
+        let h_7e1f18e963 = h_0751084092 + h_4634575c3e;
+        let h_09d83f67e5 = h_7e1f18e963 * ramp_support;
+        let h_fde59db144 = h_8729276785 * h_c0a22ca4b2;
+        let h_d150c3cb45 = h_09d83f67e5 + h_fde59db144;
+        let h_50fe294756 = h_d150c3cb45 * ramp_support;
+        let h_23c1d3c5d9 = T::c(0.08333333333333333) * h_b9ca03f5c8;
+        let h_05e03474af = h_23c1d3c5d9 + h_b7dd5bb3fa;
+        let h_ab26bcc05b = h_05e03474af * h_c0a22ca4b2;
+        let h_007ea40d24 = h_12ce66ccfc + h_50fe294756 + h_ab26bcc05b;
+        let h_d42331211f = T::c(-72.0) * h_007ea40d24;
+        let h_d733e58b51 = T::c(0.5) * h_a357c7623d;
+        let h_aee694d244 = h_78aa5ab5a7 + h_fc69cb6b99;
+        let h_dd86d292f5 = h_64aa0f8809 + h_aee694d244;
+        let h_de5d78fe00 = cm_height * h_ad42af8da6;
+        let h_442177e0f8 = h_9826bfc815 * h_f333e14148;
+        let h_920cba02cf = h_6a512a8187 * pivot_x;
+        let h_7a33627e71 = h_442177e0f8 + h_920cba02cf;
+        let h_bb2d04b3ac = h_7a33627e71 * ramp_support;
+        let h_17b42ccba5 = h_d160077d4f * pivot_x;
+        let h_5f2b0896b0 = h_296b48841e * h_f333e14148;
+        let h_1d247a2d9f = T::c(0.5) * pivot_x;
+        let h_850704ad0b = h_1d247a2d9f * h_b4a3bca409;
+        let h_6e846933b2 = h_5f2b0896b0 + h_850704ad0b;
+        let h_82fb1be805 = h_6e846933b2 * ramp_length;
+        let h_af1b0e0f72 = h_768825418a * pivot_x;
+        let h_c17ebe4135 = h_17b42ccba5 + h_82fb1be805 + h_af1b0e0f72;
+        let h_f656129411 = h_c17ebe4135 * ramp_length;
+        let h_5f21d544c3 = h_bb2d04b3ac + h_f656129411;
+        let h_09ac53dc66 = h_5f21d544c3 * ramp_length;
+        let h_cd06a0b986 = h_1d247a2d9f * h_c738b73b74;
+        let h_e0ba12da58 = h_09ac53dc66 + h_cd06a0b986;
         let h_e159fb2b95 = ground_damping * support_a;
-        let h_f61a7d8f4e = gravity * h_a261b2e727;
-        let h_e43c4b2689 = h_98215528fe + h_f61a7d8f4e;
+        let h_74c2ffecb4 = T::c(-0.5) * h_6fc0cd2daa;
+        let h_d6502c9589 = T::c(0.375) * h_cc4d1631c9;
+        let h_4bb451bb90 = h_74c2ffecb4 + h_cf58236107 + h_d6502c9589;
+        let h_55a4fdec4e = h_4bb451bb90 * ramp_length;
+        let h_2399dfbd70 = h_55a4fdec4e + h_8fe74ac050;
+        let h_fa854b33c0 = h_2399dfbd70 * ramp_length;
+        let h_e35341acc6 = T::c(-0.6666666666666666) * h_fa854b33c0;
+        let h_508d97b36d = h_3e961190fb * h_77c8e3be9f;
+        let h_a0a0f9350a = h_89fe3d685c * pivot_x;
+        let h_9a25a2fda3 = h_508d97b36d + h_a0a0f9350a;
+        let h_286230f004 = h_9a25a2fda3 * ramp_support;
+        let h_57001784c9 = h_d07fbae9a3 + h_f69caa950d;
+        let h_6fa36485c6 = h_57001784c9 * ramp_length;
+        let h_e38ab3c212 = h_286230f004 + h_6fa36485c6;
         let h_4337bcc3ba = h_6fa570b832 * h_cd39cf4787;
         let h_8533f97631 = h_4337bcc3ba + h_9548a2ee62;
         let h_1aac77e49d = h_8533f97631 * ramp_support;
         let h_639d11f9fb = h_6fa570b832 * h_ac28b3389d;
         let h_a51a69a38f = h_6fa570b832 * h_8568e431d7;
         let h_e4711d7e71 = h_1aac77e49d + h_639d11f9fb + h_a51a69a38f;
-        let h_e78d84c97e = T::c(-0.5) * h_4275b27119;
-        let h_fc69cb6b99 = pivot_z * rocket_mass;
         let h_e7c0b8a717 = -(h_fc69cb6b99);
         let h_e7ccd786cf = T::c(1.8) * h_93cdbf615c;
-        let h_e80076bb1b = T::c(3.75) * h_a46af38808;
         let h_e827ceabe6 = T::c(1.5) * h_0f12c123dc;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
-        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_eaeaf8e74d = T::c(0.3333333333333333) * h_a08f264c0f;
+        let h_1b3a9163cc = T::c(13.2) * h_54cac12dec;
+        let h_dc223323f2 = T::c(4.4) * h_b01773f25a;
+        let h_a63af8fec4 = h_1b3a9163cc + h_dc223323f2;
+        let h_77efff44e4 = h_a63af8fec4 * ramp_support;
+        let h_dff0e3b776 = T::c(-2.4) * h_e668f34361;
+        let h_495b9fe807 = h_77efff44e4 + h_dff0e3b776;
+        let h_88411983a6 = h_495b9fe807 * ramp_support;
+        let h_91623f718e = h_47814d74e4 + h_88411983a6;
+        let h_6cdfd157c9 = h_91623f718e * ramp_support;
+        let h_b555fa213f = h_9ee52bcc2d + h_b9ca03f5c8;
+        let h_d8ba34bd39 = h_b555fa213f * ramp_mass_per_length;
+        let h_40b658e6e5 = h_6cdfd157c9 + h_d8ba34bd39;
+        let h_404b3cdc24 = h_40b658e6e5 * h_f14d3853ae;
+        let h_249cc11d40 = T::c(-5.4) * h_b01773f25a;
+        let h_bcd44b5a37 = T::c(-39.6) * h_54cac12dec;
+        let h_40bdd46de1 = h_249cc11d40 + h_bcd44b5a37;
+        let h_f89ca1a6cf = h_40bdd46de1 * ramp_support;
+        let h_fd20b35860 = T::c(2.4) * h_e668f34361;
+        let h_d2fd8f891e = h_f89ca1a6cf + h_fd20b35860;
+        let h_eee7afff00 = h_d2fd8f891e * ramp_support;
+        let h_c965b87e04 = h_27deeb2b9a + h_eee7afff00;
+        let h_15f57b84b4 = h_c965b87e04 * ramp_support;
+        let h_8290947db6 = T::c(-0.08888888888888889) * h_050099f1b3;
+        let h_3b0f0b7d78 = h_8290947db6 + h_9da4f07bec;
+        let h_ad0744fb06 = h_3b0f0b7d78 * ramp_mass_per_length;
+        let h_667ac92dbd = h_15f57b84b4 + h_ad0744fb06;
+        let h_784f2948af = gravity * h_667ac92dbd;
+        let h_395d4901db = T::c(-110.88) * h_54cac12dec;
+        let h_bdeb76486a = T::c(-1.48) * h_b01773f25a;
+        let h_1d4d5a4001 = h_395d4901db + h_bdeb76486a;
+        let h_2440a403a3 = h_1d4d5a4001 * ramp_support;
+        let h_c71c124d4f = T::c(0.24) * h_e668f34361;
+        let h_127eb9f3d3 = h_2440a403a3 + h_c71c124d4f;
+        let h_2d016e622d = gravity * h_127eb9f3d3;
+        let h_2d5c5d5c53 = T::c(0.24) * h_b01773f25a;
+        let h_a01ab13cf8 = T::c(110.88) * h_54cac12dec;
+        let h_c4478f18cb = h_2d5c5d5c53 + h_a01ab13cf8;
+        let h_8d0ed5f978 = gravity * h_c4478f18cb;
+        let h_d0d1646108 = T::c(39.6) * h_b738a3fa7c;
+        let h_875dae570b = T::c(-0.24) * h_44f8d9e2ca;
+        let h_ee11268238 = T::c(2.64) * h_b461abe625;
+        let h_20354742f2 = h_875dae570b + h_ee11268238;
+        let h_4ed13006c9 = h_20354742f2 * ramp_length;
+        let h_585538fe48 = T::c(-13.2) * h_1605f1816a;
+        let h_56a485451a = h_4ed13006c9 + h_585538fe48;
+        let h_d476c9bc8d = h_56a485451a * ramp_length;
+        let h_14130b0d64 = h_d0d1646108 + h_d476c9bc8d;
+        let h_c0f7d52931 = h_14130b0d64 * ramp_length;
+        let h_c37f32a738 = T::c(-79.2) * h_e65aeff857;
+        let h_bb6dccbf2c = h_c0f7d52931 + h_c37f32a738;
+        let h_f6d1dd11b4 = h_bb6dccbf2c * ramp_length;
+        let h_ca16fe4f7d = h_8d0ed5f978 + h_f6d1dd11b4;
+        let h_536367f294 = h_ca16fe4f7d * ramp_length;
+        let h_cdad534e3a = h_2d016e622d + h_536367f294;
+        let h_7b37d7c00a = h_cdad534e3a * ramp_length;
+        let h_582bdb3839 = T::c(79.2) * h_54cac12dec;
+        let h_933cf4ef53 = T::c(3.84) * h_b01773f25a;
+        let h_17daf61be7 = h_582bdb3839 + h_933cf4ef53;
+        let h_39ae635027 = h_17daf61be7 * ramp_support;
+        let h_5943b6f498 = T::c(-1.2) * h_e668f34361;
+        let h_f6eeeab94f = h_39ae635027 + h_5943b6f498;
+        let h_997d2c13cb = h_f6eeeab94f * ramp_support;
+        let h_5920fb626b = h_997d2c13cb + h_e8e1aac66b;
+        let h_ffad1832d2 = gravity * h_5920fb626b;
+        let h_b824a17353 = h_7b37d7c00a + h_ffad1832d2;
+        let h_850db7c3e6 = h_b824a17353 * ramp_length;
+        let h_1f290b4646 = h_784f2948af + h_850db7c3e6;
+        let h_d0bf482ca1 = h_1f290b4646 * ramp_length;
+        let h_1531baed2d = h_404b3cdc24 + h_d0bf482ca1;
+        let h_3df300439c = h_1531baed2d * ramp_length;
+        let h_b0c35e2b1c = T::c(0.08888888888888889) * h_b134e7e17c;
+        let h_45a3bd934c = T::c(-2.64) * h_54cac12dec;
+        let h_880b11c00e = T::c(-2.04) * h_b01773f25a;
+        let h_c352bf8e29 = h_45a3bd934c + h_880b11c00e;
+        let h_3c42527588 = h_c352bf8e29 * ramp_support;
+        let h_954464cc1a = T::c(1.2) * h_e668f34361;
+        let h_e61e42ef7a = h_3c42527588 + h_954464cc1a;
+        let h_8259bb1642 = h_e61e42ef7a * ramp_support;
+        let h_bc0eb4bf0b = h_8259bb1642 + h_d03dac8e7b;
+        let h_2b0cb97e2e = h_bc0eb4bf0b * ramp_support;
+        let h_7606ed454d = T::c(-0.3111111111111111) * h_050099f1b3;
+        let h_99bb3c8ed8 = h_7606ed454d + h_cad451349b;
+        let h_d8b16ad904 = h_99bb3c8ed8 * ramp_mass_per_length;
+        let h_b436358e07 = h_2b0cb97e2e + h_d8b16ad904;
+        let h_f16e1be2d4 = h_77c8e3be9f * h_b436358e07;
+        let h_86ade7c4a6 = h_b0c35e2b1c + h_f16e1be2d4;
+        let h_de0bc60f93 = gravity * h_86ade7c4a6;
+        let h_67ea0b4098 = h_3df300439c + h_de0bc60f93;
+        let h_b1a0257e46 = h_67ea0b4098 * ramp_length;
+        let h_769ab2bd40 = T::c(-0.08888888888888889) * h_b134e7e17c;
+        let h_176fd8383a = T::c(0.24) * h_5f016c0381;
+        let h_dd865afa32 = T::c(-0.04) * h_3b72ccabac;
+        let h_a95b26a152 = h_176fd8383a + h_dd865afa32;
+        let h_5560eb98c5 = h_a95b26a152 * ramp_support;
+        let h_aa3841b2c7 = h_5560eb98c5 + h_90a4274e02;
+        let h_2d7fadbb0f = h_aa3841b2c7 * ramp_support;
+        let h_1d246edf1c = T::c(-0.24) * h_c5d8ad2357;
+        let h_eda33cb11a = h_1d246edf1c + h_2ce5844b54;
+        let h_a9447f8308 = h_eda33cb11a * ramp_mass_per_length;
+        let h_fd379991ba = h_2d7fadbb0f + h_a9447f8308;
+        let h_10c723c789 = h_fd379991ba * ramp_support;
+        let h_13209bd9f9 = h_10c723c789 + h_a1632642c0;
+        let h_2a1b248620 = h_13209bd9f9 * ramp_support;
+        let h_df0ae5ed38 = T::c(0.13333333333333333) * h_050099f1b3;
+        let h_71c488aaed = h_ad0dd2a111 + h_df0ae5ed38;
+        let h_aff15af0dd = h_71c488aaed * ramp_mass_per_length;
+        let h_d11a7e8481 = h_2a1b248620 + h_aff15af0dd;
+        let h_ff23eeee4c = h_77c8e3be9f * h_d11a7e8481;
+        let h_05ad859fe0 = h_769ab2bd40 + h_ff23eeee4c;
+        let h_c4aa0358c8 = h_05ad859fe0 * h_f14d3853ae;
+        let h_ebeec66d75 = h_b1a0257e46 + h_c4aa0358c8;
         let h_ee12c7eebc = friction * gravity;
         let h_ec0a077e3d = T::c(-0.5) * h_ee12c7eebc;
-        let h_ee79312363 = T::c(0.5) * h_4275b27119;
-        let h_efc62710bb = T::c(-0.5) * h_23905b835c;
-        let h_f02a70447d = -(h_e1d1ff9af5);
+        let h_ee9305f9bc = T::c(2.0) * h_659f5e2eaf;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let h_f09637dd38 = T::c(0.5) * h_56816088cd;
         let h_f22888a586 = h_656c08bec9 * h_8848f41800;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
         let h_f482251987 = T::c(-12.0) * h_31067eac5c;
         let h_f573616bc6 = T::c(-3.0) * h_0f12c123dc;
-        let h_f685b27711 = T::c(0.5) * h_b7bdcb1395;
-        let h_fb4533fcba = T::c(0.6666666666666666) * h_64d451046b;
+        let h_863157de50 = cm_height * h_50ba814ac9;
+        let h_d99152d627 = h_56bd678d62 + h_863157de50 + h_a8f5659d33 + h_aee694d244;
+        let h_f8499b2fd3 = gravity * h_d99152d627;
+        let h_f8fe269af2 = h_54007c3699 + h_f8499b2fd3;
+        let h_fbb2e01d46 = T::c(4.0) * h_cb1785a7f2;
         let h_179ba4a80d = h_5a58d6506a * h_f14d3853ae;
         let h_e3774b8b19 = h_c75c015ba4 * h_fd5cd29e17;
         let h_be10d9b678 = h_179ba4a80d + h_e3774b8b19;
         let h_3e39607598 = h_be10d9b678 * ramp_length;
         let h_aad94f0878 = h_612ba13bbd * h_bd1a9dc92b;
         let h_fda9f2121e = h_3e39607598 + h_aad94f0878;
-        let h_b56867a9c5 = h_7a402b5b5c * h_e019385a86;
-        let h_f31e030813 = h_b56867a9c5 + h_cc2e8ad52b;
-        let h_fdacbb3b82 = h_f31e030813 * ramp_length;
+        let h_fe0ca4c92a = T::c(24.0) * h_d9884d5437;
+        let h_fe6fdb9832 = -(h_56816088cd);
         Prepared {
             gravity,
             chassis_mass,
@@ -7816,6 +8292,11 @@ impl<T: Real> Prepared<T> {
             h_6a512a8187,
             h_50ff316469,
             h_0173152e12,
+            h_5971121d5f,
+            h_0797f68aef,
+            h_42f2602eec,
+            h_71797d61e8,
+            h_0188fd8430,
             h_c57cd3ecdd,
             h_243a155685,
             h_812ea82cd7,
@@ -7823,40 +8304,461 @@ impl<T: Real> Prepared<T> {
             h_ac662fbfbc,
             h_bfe6df97c9,
             h_018c4172f4,
-            h_9923dbf3f1,
+            h_a272403f70,
+            h_28154c7629,
+            h_21e9c9c221,
+            h_2318376db4,
+            h_54124f950c,
+            h_ac28b3389d,
+            h_1be2a86b30,
+            h_2c25000e4a,
+            h_9157aad035,
+            h_522de4af53,
+            h_f96e560eac,
+            h_0127de4b8b,
             h_71a17f4947,
+            h_52e7911c55,
+            h_7ca6ad0536,
+            h_c79376ad46,
+            h_c538eca1d5,
+            h_296b48841e,
+            h_a10daae97e,
+            h_0d166f6bac,
+            h_9923dbf3f1,
             h_9faa9f1796,
             h_49de9da116,
             h_c2ef46d381,
             h_70401606d2,
             h_de8d3fc6c2,
             h_b9ca03f5c8,
-            h_07f5a3e162,
-            h_a272403f70,
-            h_28154c7629,
-            h_21e9c9c221,
-            h_2318376db4,
+            h_e9ee47c378,
+            h_7c6350ab4b,
+            h_9e29c5417d,
+            h_3306d3d848,
+            h_5508b30e94,
+            h_98704c943d,
+            h_000ae8d525,
+            h_620db3d190,
+            h_e0aa23bfaa,
+            h_da8628fa83,
+            h_bbd4c7811c,
+            h_b89e7a1ceb,
+            h_4bced5cdce,
+            h_0209502e19,
+            h_50abce262a,
+            h_999890b5ab,
+            h_2a197761ef,
+            h_8ddcbc886b,
+            h_278d52cc6b,
+            h_3c132b9cde,
+            h_7e6e3a6ae1,
+            h_b67bef4d7e,
+            h_3a7b8c95ba,
+            h_a321e002ef,
+            h_bf6e573563,
+            h_0081aa224b,
+            h_a1c1556de7,
+            h_5df7a9ea60,
+            h_46b067f4a1,
+            h_a86135c5da,
+            h_d0d4e347a2,
+            h_61787c1a6a,
+            h_9157c19ba9,
+            h_fdac39ae61,
+            h_ce6b30cdbb,
+            h_93cdbf615c,
+            h_fe0fbf578a,
+            h_0242e473d1,
+            h_17ec9883a1,
+            h_489487a9e7,
+            h_0469810c10,
+            h_68023a5fb3,
+            h_8c25c8eba1,
+            h_4e75fd6ec2,
+            h_bb417a9728,
+            h_45565a5aef,
+            h_7eac800008,
+            h_468baa57eb,
+            h_9f588371a8,
+            h_958878b1b9,
+            h_e07c74bb34,
+            h_0e1d485ad2,
+            h_1f00febf80,
+            h_3c1325540e,
+            h_55c2bdae81,
+            h_d24a0eb08c,
+            h_4a3a26ec29,
+            h_0735d39b9b,
+            h_4d447ee8fd,
+            h_b4f317de68,
+            h_508465ad08,
+            h_34f3afcb18,
+            h_233854d26a,
+            h_3708d58b00,
+            h_ef234cea9f,
+            h_aa18538deb,
+            h_edac15ce08,
+            h_c7f6dc6991,
+            h_499eb8e464,
+            h_59023f03e8,
+            h_68ceaf865c,
+            h_2700e14367,
+            h_5d60db6484,
+            h_cc07f62912,
+            h_a2b888f7c4,
+            h_7092d58b90,
+            h_983e1107bb,
+            h_02189f535f,
+            h_1fee1cc90a,
+            h_2d68f0464a,
+            h_b5671880b7,
+            h_48456cd35e,
+            h_7b8d99f1a3,
+            h_8848f41800,
+            h_fd5cd29e17,
+            h_4593869664,
+            h_9dcd04426b,
+            h_139461169d,
+            h_02e55d5bc1,
+            h_97ed1c708f,
+            h_a9675d2eb4,
+            h_5a58d6506a,
+            h_c5025466c0,
+            h_7d04912891,
+            h_f5804dc6ce,
+            h_2ce01bbf37,
+            h_b04482ee9e,
+            h_c7df3ff1eb,
+            h_98f55784e3,
+            h_0240ae35fb,
+            h_5fee21deb1,
+            h_9826bfc815,
+            h_593812eb94,
+            h_273bdec1bd,
+            h_b134e7e17c,
+            h_aab9048ce1,
+            h_64265fd53f,
+            h_0ac2da823b,
+            h_c75c015ba4,
+            h_c78f097223,
+            h_e0a9a5ebc2,
+            h_03e4d298b3,
+            h_f14d3853ae,
+            h_59cb8d124d,
+            h_5a19266da7,
+            h_aef20fd3b0,
+            h_f19af608c1,
+            h_39e829ea15,
+            h_5a4c9b7770,
+            h_1b0e762c2e,
+            h_4c9f3d5b29,
+            h_b63d40e0a3,
+            h_6cdf185f93,
+            h_356c4d5a6e,
+            h_12a21591d2,
+            h_0e0e8f3d6d,
+            h_5db6dd5a0f,
+            h_510d8c964f,
+            h_e962eb391e,
+            h_e888ec806a,
+            h_02c222cf2e,
+            h_1e2c8741d0,
+            h_1a6d824329,
+            h_612ba13bbd,
+            h_8307a40078,
+            h_9a067296a7,
+            h_03cc38000b,
+            h_9160ecaefc,
+            h_1f51cc14c8,
+            h_a2ecf6717e,
+            h_928098c3cb,
+            h_d892f80e32,
+            h_d34354127f,
+            h_98e1d817e1,
+            h_5a8cc0ead9,
+            h_e65c781f8d,
+            h_6a742bb9cb,
+            h_a67149ba51,
+            h_184468e7b8,
+            h_9375fe1441,
+            h_f4db52d6c7,
+            h_bd0c0e2edf,
+            h_6748d74e2e,
+            h_84b2718934,
+            h_acfdac6a4a,
+            h_8926fa1db1,
+            h_d3350571e7,
+            h_53429df7e9,
+            h_b0ec0dccbe,
+            h_89e613965b,
+            h_c738b73b74,
+            h_9e24e77be0,
+            h_d7bfe988d5,
+            h_95a250acfb,
+            h_046237145d,
+            h_322a7d6418,
+            h_4ee6d5c28e,
+            h_475e798aae,
+            h_55970e1776,
+            h_f8826bd1fe,
+            h_df818aaacc,
+            h_57f3e9fcc5,
+            h_5c73972ae3,
+            h_846b82492c,
+            h_9f593c729d,
+            h_b1844a48fd,
+            h_83703f346a,
+            h_459c20df91,
+            h_7a402b5b5c,
+            h_b5e1a9bb5e,
+            h_76b90b21ae,
+            h_04dd2f1861,
+            h_674f534e2e,
+            h_cc4d1631c9,
+            h_e662f41f8d,
+            h_46451d30ea,
+            h_6fc0cd2daa,
+            h_a579101c3b,
+            h_cbc89000ba,
+            h_e2a4284c59,
+            h_06cb22a46a,
+            h_940f4603c4,
+            h_0f3d1ff2ec,
+            h_89ac769484,
+            h_7fb5d5f8b4,
+            h_8d360936f5,
+            h_a357c7623d,
+            h_09167ab34e,
+            h_f657835dcb,
+            h_7a1343ed15,
+            h_079ac01c02,
+            h_046c666e79,
+            h_5dd6b8d1e3,
+            h_e0b8a211dc,
+            h_688037c9d1,
+            h_e43be75e82,
+            h_0a46d27053,
+            h_0aad632840,
+            h_0ab7e72840,
+            h_475b0c0bd9,
+            h_1b15c17a20,
+            h_acf6d06a4a,
+            h_22dc2f6c51,
+            h_226cc0b8c9,
+            h_5528e48452,
+            h_a2f3d2717e,
+            h_d33c48127f,
+            h_435eeb11ba,
+            h_7af24fad90,
+            h_937cfa1441,
+            h_8f276fcf89,
+            h_6a7fac5c22,
+            h_0f1d3d994f,
+            h_a115c5e81f,
+            h_1f41670579,
+            h_0ac1aa1c79,
+            h_0ae4fcfdac,
+            h_0b22b51638,
+            h_64a3138809,
+            h_a261b2e727,
+            h_9235b58c5c,
+            h_aabb93533a,
+            h_966d7a9873,
+            h_203ff57a59,
+            h_8a51924eba,
+            h_1a3d66ffaa,
+            h_56b66b8d62,
+            h_e0a3ef142e,
+            h_c6527c15c4,
+            h_0b52324817,
+            h_0b5647693e,
+            h_0b606b693e,
+            h_df7db11f1b,
+            h_0ef94eb565,
+            h_3201d17c06,
+            h_fc3b6d14b9,
+            h_e60499c0d4,
+            h_7eaf9e5dda,
+            h_d9cc9e58e3,
+            h_56cc3ab765,
+            h_a01a2ec5d5,
+            h_9118ef12c4,
+            h_7f87517a33,
+            h_2bd19050fa,
+            h_1383c52173,
+            h_572a426b58,
+            h_66773f350c,
+            h_feb90f35d1,
+            h_788e5fc09c,
+            h_fa347cd199,
+            h_5fa0fa74b6,
+            h_0495f65f50,
+            h_172747c32e,
+            h_20f8d12619,
+            h_a5ae1fa383,
+            h_34ad0597c7,
+            h_99a9403722,
+            h_a5c713c7db,
+            h_345ea1dee6,
+            h_316849bfc0,
+            h_c35db154b8,
+            h_5c6cc070b0,
+            h_f32cd54148,
+            h_6a3122c316,
+            h_b7f44df355,
+            h_a45f278e0e,
+            h_8386e70a33,
+            h_f86bdb3e25,
+            h_5c163d94d4,
+            h_a5f1ce815f,
+            h_f9869de86c,
+            h_9faeb163d1,
+            h_23a78cbed6,
+            h_2fb17b5dd7,
+            h_24872d3c8e,
+            h_ba3fad227a,
+            h_b9a82dad04,
+            h_22baa1e5c7,
+            h_89fe3d685c,
+            h_a099dd350a,
+            h_b39d51259b,
+            h_6aa57ae215,
+            h_0bac31b589,
+            h_598e57d88c,
+            h_1b631d45a7,
+            h_38d10cb8ab,
+            h_e9ce945b77,
+            h_157e683958,
+            h_9f0af130b7,
+            h_140b7c0983,
+            h_55d8671418,
+            h_00659994f2,
+            h_55e00b6d11,
+            h_b96ac53e0f,
+            h_9caab83891,
+            h_d49926fb3e,
+            h_e7fd98be37,
+            h_0009df5ed8,
+            h_3b7b607ad0,
+            h_13d44daff6,
+            h_4b3894f37f,
+            h_e421b5209d,
+            h_fea6ba2153,
+            h_64d91d9678,
+            h_aa35cae7ce,
+            h_599d54544c,
+            h_e1cddd8c0f,
+            h_8670a993bb,
+            h_def393ad1f,
+            h_99c64e60d6,
+            h_bf9dcc0c1a,
+            h_c0eb8ce79e,
+            h_6b80aeaafa,
+            h_95dd479f9d,
+            h_0191138cb4,
+            h_9445a931c6,
+            h_1ba09115df,
+            h_621ed48769,
+            h_9db7a7204b,
+            h_b3bab7dec4,
+            h_97ee6edcb2,
+            h_b3bb5871b6,
+            h_13c222fa65,
+            h_25a9b876b7,
+            h_213d20e7bc,
+            h_73feb7249f,
+            h_5252ef3d25,
+            h_400debf509,
+            h_b9e34e2d20,
+            h_3f536efd16,
+            h_f670e6f82a,
+            h_0bca459242,
+            h_68631b6fdb,
+            h_6174c63a74,
+            h_a93375e7aa,
+            h_8fa0942d88,
+            h_e61f478095,
+            h_c61ebbdf30,
+            h_f22ef13432,
+            h_42656245e2,
+            h_5ddcd9e367,
+            h_169c602649,
+            h_f2ed358171,
+            h_e8647b217c,
+            h_eb019561d1,
+            h_60ebd138d1,
+            h_53fea60acc,
+            h_e8d6e03faa,
+            h_bdb2eabf67,
+            h_be6b89cff3,
+            h_db5cce59dd,
+            h_f26337cbae,
+            h_96db8d701d,
+            h_0c89f2cca7,
+            h_fb99ddbe5c,
+            h_0ca49569f6,
+            h_0e81779363,
+            h_0f5673660f,
+            h_11e022e735,
+            h_11fa5ba944,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_adf94cd3c4,
-            h_906924f595,
-            h_e1262b949e,
-            h_b7dd5bb3fa,
-            h_e18ff3b5a7,
-            h_4ee338ea7c,
-            h_9a447ab0bd,
-            h_6cc9058c6e,
-            h_d6359e83d7,
-            h_fd9ef86fe9,
-            h_f62182e47e,
-            h_24b2f34bf5,
+            h_158423fc7e,
+            h_cd39cf4787,
+            h_cb6bf18596,
+            h_f88af65847,
+            h_414d57a3a5,
+            h_0df42d1667,
+            h_8d7cbb1766,
+            h_98199b3542,
+            h_b96b19c0c9,
+            h_31067eac5c,
+            h_15ac06b734,
+            h_31fb357c06,
+            h_7e24cd75ab,
+            h_8893fcec41,
+            h_f333e14148,
+            h_91a32f3599,
+            h_20f1f52619,
+            h_99afbc3722,
+            h_c67b108f67,
+            h_c2462ab57e,
+            h_dc49c91c83,
+            h_55d342a21a,
+            h_26e31a0010,
+            h_af41a8a1cc,
+            h_b22da911db,
+            h_448e878d2c,
+            h_6670a3350c,
+            h_9ff894618f,
+            h_6a26e445b5,
+            h_88668aaf65,
+            h_dfeeea2665,
+            h_911b22c857,
+            h_80685764c6,
+            h_0ef2d2b565,
+            h_a0213ac5d5,
+            h_d37d87491c,
+            h_4383b290fa,
+            h_95419ca327,
+            h_733569f1a3,
+            h_9aabb8fd7d,
+            h_f69caa950d,
+            h_554c39a2fa,
+            h_bb520d69ae,
+            h_248e093c8e,
+            h_d07835da90,
+            h_3e961190fb,
+            h_cd08957b44,
+            h_176d0bf81a,
             h_798ac5d8f9,
+            h_9a447ab0bd,
             h_af01a08272,
             h_ca8ac9a245,
             h_0b850be102,
-            h_bf6e573563,
             h_1f0f9fda55,
-            h_a86135c5da,
             h_275205c771,
-            h_489487a9e7,
             h_40460875e6,
             h_fee4426b85,
             h_4e859b20d8,
@@ -7864,17 +8766,11 @@ impl<T: Real> Prepared<T> {
             h_f7d42f6f82,
             h_d01e3907b2,
             h_91568b60e8,
-            h_d24a0eb08c,
-            h_fdac39ae61,
             h_bfa006def5,
             h_c5d8ad2357,
             h_3691f02f54,
             h_f3a0d5bca9,
-            h_7b92bab8ad,
-            h_5f8dcd1f5c,
-            h_748e6a4585,
-            h_a80a60bb15,
-            h_e06c19d6ad,
+            h_9fe6c0b139,
             h_fdc2c21ba9,
             h_c33fecbc9d,
             h_5ee2f905e6,
@@ -7917,34 +8813,32 @@ impl<T: Real> Prepared<T> {
             h_9657663b49,
             h_b1052b9c4b,
             h_fbb92299bd,
-            h_f9927b1b57,
-            h_b3564d4f03,
-            h_04275699f3,
-            h_6a0a2221b0,
-            h_3c2ce2e725,
-            h_5f1d4bdbdb,
-            h_fbb2679e45,
-            h_e2d404c51d,
-            h_4bcb60bcf1,
-            h_e659a7728b,
-            h_5c9f2179a5,
-            h_29ba018c4d,
-            h_8b79748678,
-            h_547b0616e9,
-            h_d0a9ba42ad,
-            h_d009979abb,
-            h_34676899bb,
-            h_aba2cc9cde,
-            h_988fc9493c,
-            h_25dadfeff5,
-            h_2c25000e4a,
-            h_9157aad035,
-            h_4b4197b77f,
-            h_1c82b28cad,
-            h_4bd13add36,
-            h_495d0ae107,
-            h_956a1dae62,
-            h_60354b91a2,
+            h_02d44334f9,
+            h_748e6a4585,
+            h_a80a60bb15,
+            h_1287be8bcd,
+            h_c1b2a54d2e,
+            h_cc0c3c64b9,
+            h_d31af68f4c,
+            h_dc7ccc3472,
+            h_34a255698d,
+            h_abe2f727b3,
+            h_0aba695ec3,
+            h_0214c17c1e,
+            h_6cc9058c6e,
+            h_d6359e83d7,
+            h_fd9ef86fe9,
+            h_f62182e47e,
+            h_cb4d70fab9,
+            h_47e7cd0476,
+            h_903d70f2bf,
+            h_2c02977583,
+            h_0c7b7baa7c,
+            h_4e78e500c3,
+            h_5a06ffba6d,
+            h_49d5ec99cf,
+            h_cca942b55b,
+            h_0d68de2db8,
             h_b9b56873f5,
             h_45995a873f,
             h_8fb14f1aea,
@@ -7987,207 +8881,119 @@ impl<T: Real> Prepared<T> {
             h_5f83d415f2,
             h_01e75f510d,
             h_a91d24aed7,
-            h_766e1134d2,
-            h_217895b117,
-            h_1467502fdc,
-            h_63ef27a41f,
-            h_39187d2a9c,
-            h_ff0d077cf0,
-            h_dd097d3289,
-            h_2518027507,
-            h_2dd00f0187,
-            h_f28e024422,
-            h_49f5619214,
-            h_36e850c1d9,
-            h_7ab22eea94,
-            h_d09e2e79a2,
-            h_b9eb6952e1,
-            h_6a819ae218,
-            h_8a73d0a9ad,
-            h_1bfbf970f4,
-            h_d92265dd54,
-            h_6830f1ec5b,
-            h_4e14933d21,
-            h_ace50e7b6e,
-            h_cb6e0159c8,
-            h_ddc08cc1c5,
-            h_98a844af86,
-            h_ae7d45a240,
-            h_01e6776929,
-            h_9dcd04426b,
-            h_4addcd3686,
-            h_0469810c10,
-            h_68023a5fb3,
-            h_8c25c8eba1,
-            h_4e75fd6ec2,
-            h_bb417a9728,
-            h_45565a5aef,
-            h_7eac800008,
-            h_468baa57eb,
-            h_9f588371a8,
-            h_958878b1b9,
-            h_e07c74bb34,
-            h_0e1d485ad2,
-            h_1f00febf80,
-            h_3c1325540e,
-            h_55c2bdae81,
-            h_4a3a26ec29,
-            h_0735d39b9b,
-            h_3708d58b00,
-            h_e7dd261d51,
-            h_155f31f1f0,
-            h_5e47ce1340,
-            h_b1d3d93e47,
-            h_7f6a7bb9d7,
-            h_ee5e1b931a,
-            h_246dfb22bf,
-            h_d14a0c16d6,
-            h_eccabf6501,
-            h_1e43c11e53,
-            h_43e384ed74,
-            h_bcf6a672e5,
-            h_8d1b6ea2af,
-            h_e5d0d73e28,
-            h_69068307f9,
-            h_db7c4992ce,
-            h_e68a2fdafc,
-            h_3a3abff536,
-            h_54e5d30ba0,
-            h_6d1da2e585,
-            h_18c56ec134,
-            h_6c5a9f496d,
-            h_f90b2bc0d9,
-            h_0253205bff,
-            h_3061b2b523,
-            h_81da53e499,
-            h_e841daa369,
-            h_a13c45328b,
-            h_2a980c5158,
-            h_339f4cec86,
-            h_21350e3ec9,
-            h_2e01eb60f1,
-            h_1fee1cc90a,
-            h_8ddcbc886b,
-            h_278d52cc6b,
-            h_3c132b9cde,
-            h_7e6e3a6ae1,
-            h_b67bef4d7e,
-            h_3a7b8c95ba,
-            h_a321e002ef,
-            h_0081aa224b,
-            h_a1c1556de7,
-            h_5df7a9ea60,
-            h_46b067f4a1,
-            h_d0d4e347a2,
-            h_61787c1a6a,
-            h_9157c19ba9,
-            h_ce6b30cdbb,
-            h_93cdbf615c,
-            h_69a4f66b50,
-            h_ddf02f5e71,
-            h_0f65949c5b,
-            h_9fa372981a,
-            h_d5e19c4acc,
-            h_3a900f5ec8,
-            h_5f4dafeb03,
-            h_530e896ff5,
-            h_455e51dab9,
-            h_874162716e,
-            h_588448657e,
-            h_865527e623,
-            h_12eae4efce,
-            h_4157a9d8e4,
-            h_c6da3efd2d,
-            h_1d13c57118,
-            h_bbdab45f3f,
-            h_f070872a9f,
-            h_3a9fa56375,
-            h_fb4b628faa,
-            h_762a8622e8,
-            h_dfdef4e822,
-            h_001edb247c,
-            h_7e5f576aa4,
-            h_c6b95bb0ab,
-            h_1a85f87c6c,
-            h_b04482ee9e,
-            h_82e059cd1e,
-            h_2e95891304,
-            h_4d447ee8fd,
-            h_b5ea4a5a42,
-            h_de972fc9c4,
-            h_4c6e1b23a6,
-            h_2c964cee0b,
-            h_99d5cde47a,
-            h_86a5aad2b4,
-            h_3271714042,
-            h_7b7132dfb7,
-            h_80b206ac3c,
-            h_df95055aee,
-            h_d27dadcd31,
-            h_4011404d1f,
-            h_e1d1ff9af5,
-            h_01ea3499a1,
-            h_54124f950c,
-            h_ac28b3389d,
-            h_1be2a86b30,
-            h_522de4af53,
-            h_f96e560eac,
-            h_0127de4b8b,
-            h_52e7911c55,
-            h_7ca6ad0536,
-            h_c79376ad46,
-            h_c538eca1d5,
-            h_296b48841e,
-            h_a10daae97e,
-            h_0d166f6bac,
-            h_e9ee47c378,
-            h_7c6350ab4b,
-            h_9e29c5417d,
-            h_3306d3d848,
-            h_5508b30e94,
-            h_98704c943d,
-            h_000ae8d525,
-            h_620db3d190,
-            h_e0aa23bfaa,
-            h_da8628fa83,
-            h_bbd4c7811c,
-            h_b89e7a1ceb,
-            h_4bced5cdce,
-            h_0209502e19,
-            h_50abce262a,
-            h_999890b5ab,
-            h_2a197761ef,
-            h_fe0fbf578a,
-            h_0242e473d1,
-            h_17ec9883a1,
-            h_b4f317de68,
-            h_508465ad08,
-            h_34f3afcb18,
-            h_233854d26a,
-            h_ef234cea9f,
-            h_aa18538deb,
-            h_edac15ce08,
-            h_c7f6dc6991,
-            h_499eb8e464,
-            h_59023f03e8,
-            h_68ceaf865c,
-            h_2700e14367,
-            h_5d60db6484,
-            h_cc07f62912,
-            h_a2b888f7c4,
-            h_7092d58b90,
-            h_983e1107bb,
-            h_02189f535f,
-            h_009c8edb49,
-            h_9c128514c8,
-            h_1a4b212270,
-            h_351c95a41a,
-            h_61d20bdc63,
-            h_c963f16810,
-            h_f14ff23363,
-            h_cbe0f79d24,
-            h_559ad9c02e,
+            h_20f4423fa7,
+            h_50724cc214,
+            h_b88ed054bb,
+            h_c6da13c005,
+            h_dee53ce2bf,
+            h_66adadfb09,
+            h_5d864ef718,
+            h_08d1eb34b6,
+            h_fca4762e39,
+            h_c08423ccd8,
+            h_375b4052cd,
+            h_8b79748678,
+            h_d055495c27,
+            h_53fea1409e,
+            h_936e9bb958,
+            h_e8c98f4a48,
+            h_239ee45b7f,
+            h_5f7e044b26,
+            h_facffcbdc1,
+            h_1b96c4252e,
+            h_297f72cc8d,
+            h_17ee925602,
+            h_507740aaed,
+            h_b4f2ce484e,
+            h_ca69de60c3,
+            h_f768b2075f,
+            h_fdded61205,
+            h_911d8fa9ec,
+            h_aa145bcaff,
+            h_f57e6de985,
+            h_08f8191e0a,
+            h_99f0a2e2e3,
+            h_07f5a3e162,
+            h_906924f595,
+            h_e1262b949e,
+            h_b7dd5bb3fa,
+            h_e18ff3b5a7,
+            h_febcf6090a,
+            h_a79d8ae58c,
+            h_17b4a3f731,
+            h_15baeaf1c7,
+            h_50f153c6d9,
+            h_77872a87cf,
+            h_5014c7988d,
+            h_50ba814ac9,
+            h_cc5ed2785a,
+            h_18122b3624,
+            h_ef268731c6,
+            h_108ebaf84a,
+            h_e668f34361,
+            h_2f9105039c,
+            h_b01773f25a,
+            h_71d3e438d1,
             h_7e9cb42e4e,
+            h_54cac12dec,
+            h_bb5823670d,
+            h_4718917fda,
+            h_423f16bfd4,
+            h_da284b7d19,
+            h_2913402fb4,
+            h_57aebc292b,
+            h_40e8839f8b,
+            h_a724a3c1dc,
+            h_ad65290248,
+            h_213c764dda,
+            h_d546efe68d,
+            h_cb0ed15782,
+            h_46fdf7aa43,
+            h_81f1fc7cb9,
+            h_cc16912fbe,
+            h_862e7ba377,
+            h_118b807556,
+            h_599cb10094,
+            h_8306a83580,
+            h_d4fc995c59,
+            h_734ef802fd,
+            h_e78f153916,
+            h_804a455e23,
+            h_8d43c240e5,
+            h_f1571e4dad,
+            h_2543f4a836,
+            h_7cad912c64,
+            h_a60ef16e7b,
+            h_18c7ed3cfc,
+            h_2e0bba399b,
+            h_28a2a633bd,
+            h_ee142eedd7,
+            h_7c2ee4f047,
+            h_2cb64a7572,
+            h_f8dd6811fe,
+            h_a0b6882554,
+            h_b228eeaa28,
+            h_183c369af5,
+            h_056dbbe9e2,
+            h_32d5bab5dc,
+            h_0d1e6926ea,
+            h_addbadae41,
+            h_5e2f11d8b8,
+            h_3458014752,
+            h_bf7ae47b32,
+            h_26bc35f37f,
+            h_b84795ac54,
+            h_1f6178e799,
+            h_d481ae3273,
+            h_4bb41a7c2a,
+            h_6f6153d695,
+            h_20af4a9f6e,
+            h_598fe58628,
+            h_9697726a1f,
+            h_4d8205c7d4,
+            h_69ef9e8e09,
+            h_f5aa43f353,
+            h_5e8d3266e8,
             h_5f016c0381,
             h_482c3c92bb,
             h_4a3171791f,
@@ -8206,107 +9012,184 @@ impl<T: Real> Prepared<T> {
             h_48505c779e,
             h_0cff9d31aa,
             h_8df0f79218,
-            h_53c4bb1333,
-            h_b7232d04b3,
-            h_bfe3294392,
-            h_83a3278e12,
-            h_2a2d212904,
-            h_a6acdbc6fa,
-            h_cb14c35874,
-            h_d84eeea445,
-            h_48f9d18482,
-            h_f5aa43f353,
-            h_ff7e28ca27,
-            h_dd32facf81,
-            h_e91668ddcf,
-            h_e164e4053a,
-            h_3776354063,
-            h_c44672190a,
-            h_056dbbe9e2,
-            h_32d5bab5dc,
-            h_6bdf692a76,
-            h_9be03100d7,
-            h_bde3384345,
-            h_2bc1fd7022,
-            h_a8507755a2,
-            h_e7e764ca25,
-            h_029a31774c,
-            h_0f40e35e2f,
-            h_51a2288627,
-            h_b78d33ade0,
-            h_e4e3350e45,
-            h_efd97163d1,
-            h_3155e37d16,
-            h_0c52cbfb3f,
-            h_81f1fc7cb9,
-            h_cc16912fbe,
-            h_48511124ce,
-            h_14db99db79,
-            h_64a5c92050,
-            h_c290fa7d49,
-            h_516e353357,
-            h_c046bdb289,
-            h_37b1939614,
-            h_b85d0dc5ef,
-            h_3e4182cbdf,
-            h_e9e2a5576f,
-            h_0c96d6f67f,
-            h_c3db1a6405,
-            h_40a88fd0c6,
-            h_0f97007761,
-            h_1a0bb703d4,
-            h_a41824be21,
-            h_dd47214624,
-            h_65addc3256,
-            h_015f6b9bc1,
-            h_41959ec7d3,
-            h_59254cf2a5,
-            h_e68139b810,
-            h_a172c2b7db,
-            h_782f290508,
-            h_a724a3c1dc,
-            h_ad65290248,
-            h_789f1ca0b1,
-            h_a84b2e7306,
-            h_b02f79d0d2,
-            h_2c650af6e3,
-            h_3441f9f204,
-            h_ac4d1dcb23,
-            h_7a19ad7b3e,
-            h_be01ab4c25,
-            h_ec3852cd51,
-            h_3712bee2f7,
-            h_36f06d47df,
-            h_775bba8b27,
-            h_5f508ace4d,
-            h_4b06a26937,
+            h_c9d193b4fe,
+            h_a0dad06b26,
+            h_14e72381c1,
+            h_8ac2a7b458,
+            h_713d8f5023,
+            h_e7ab890a85,
+            h_64bc1118d2,
+            h_7f5f57c9f9,
+            h_2e12919b79,
+            h_f48c5afacc,
+            h_0d73a67287,
+            h_d6bc896399,
+            h_450a5a4f9c,
+            h_626e3839f9,
+            h_46aac8c611,
+            h_da06e31ac5,
+            h_17f381f83b,
+            h_3f0a16e9b8,
+            h_87b6894314,
+            h_1043864cb5,
+            h_9f599cee69,
             h_c88d1ba362,
-            h_d23165fae0,
-            h_16dbe2014e,
-            h_8f99cf0e9c,
-            h_b1fe4939e8,
-            h_d55c1711e3,
-            h_1188eeffb5,
-            h_582932ff59,
-            h_523f734986,
-            h_68f4865541,
-            h_cd9b117bd3,
-            h_98b8871bff,
-            h_e2fa296b14,
-            h_44a0a8a4a0,
-            h_ab80e0acb9,
-            h_4498f2b0cb,
-            h_8ec1fb0ac9,
-            h_e18bc1f195,
-            h_6aa949eea1,
-            h_65cfebda04,
-            h_815b3cd6b2,
-            h_f49c0c5fdd,
-            h_03c9bb8e58,
-            h_566d619056,
-            h_1697643a18,
-            h_6306909073,
-            h_36246e5644,
+            h_79aec21f5a,
+            h_b5efc7fff7,
+            h_0f32e2df62,
+            h_90a1ab16ec,
+            h_0cbcabca55,
+            h_f0c13d91e4,
+            h_a31afa10d2,
+            h_08d06813ca,
+            h_be0600ee62,
+            h_ab0808a7a7,
+            h_ddb772c163,
+            h_8bd3910948,
+            h_416221a2a2,
+            h_f1bf6dd390,
+            h_ee6e4e29ac,
+            h_3b72ccabac,
+            h_f9b9b2da72,
+            h_99baabf8ab,
+            h_1e3a703aa9,
+            h_8edd4e8817,
+            h_2103b31584,
+            h_90359dc1b1,
+            h_779eca72cf,
+            h_bf6d9bae52,
+            h_8ed8313eb5,
+            h_44e3d9b781,
+            h_eb4ede9fc7,
+            h_1848bb82b3,
+            h_1ac8ebbe7a,
+            h_c8f2554d78,
+            h_2e1f990a43,
+            h_1d18657826,
+            h_b379a14ded,
+            h_e3e0392c7c,
+            h_b1951c70f5,
+            h_fa7f9cf456,
+            h_e834820327,
+            h_5c511c2e16,
+            h_4a41752035,
+            h_1b69c5b053,
+            h_8d9190be3a,
+            h_558546fa0c,
+            h_5523ee55e2,
+            h_6735cc693e,
+            h_077dffc10e,
+            h_96f79f0e35,
+            h_d7b01f0d01,
+            h_da61150dfb,
+            h_1aaff0ad05,
+            h_7eaeab50d5,
+            h_106a37ce01,
+            h_84b8e4f88c,
+            h_da44d61bd3,
+            h_8fc1ee99ef,
+            h_dac789b5fd,
+            h_1bc759100f,
+            h_1d7798ccce,
+            h_a613e47936,
+            h_6c1c6a4606,
+            h_b9fc1e5f57,
+            h_20e1c1b405,
+            h_dd3a73b782,
+            h_0a0eb47d1f,
+            h_328811061c,
+            h_674b29f070,
+            h_6e13be8f4b,
+            h_1ddc3b171a,
+            h_1fe9c8964e,
+            h_21b536a3ca,
+            h_cc670909f4,
+            h_1eee1147ef,
+            h_2412579e10,
+            h_9423262bd2,
+            h_241c31a2b9,
+            h_7b7132dfb7,
+            h_da5828fde3,
+            h_a89e6857e3,
+            h_bb06beb359,
+            h_20f78f2ef7,
+            h_74843568d1,
+            h_1b79c982f5,
+            h_6ee42368a7,
+            h_0cbb4270e9,
+            h_8bb1938de8,
+            h_565c45ef44,
+            h_b52a321841,
+            h_d9b7cf7182,
+            h_14e182c437,
+            h_32a1b77d8a,
+            h_e0c63511f8,
+            h_a855109b73,
+            h_3735e1a7c6,
+            h_6a7ee1b31a,
+            h_f54b0020f5,
+            h_a84f6ce389,
+            h_61983b1b54,
+            h_e70d4c2f43,
+            h_f72ef7387a,
+            h_6c57e01024,
+            h_18e883a07b,
+            h_5927a22645,
+            h_1e7a4a15fa,
+            h_71874af8d6,
+            h_6a542401ee,
+            h_41ef1bec42,
+            h_7b3f4c1ae8,
+            h_dfa2f33214,
+            h_3423d766a7,
+            h_69c6de3bea,
+            h_6df32e07f2,
+            h_c90bab97f6,
+            h_b77ae6e407,
+            h_4b4db490d2,
+            h_9aab738d57,
+            h_bdb50f593e,
+            h_282e62dc4e,
+            h_b20a704bce,
+            h_57997daa19,
+            h_88e0566bef,
+            h_4d6416061d,
+            h_f292daee05,
+            h_6071c1f988,
+            h_e845e5fde6,
+            h_d326b5a5a2,
+            h_069680256a,
+            h_31ba057a52,
+            h_569c273ffd,
+            h_5ab3dfcdd4,
+            h_745924448c,
+            h_cbf2712a49,
+            h_082b49d0c5,
+            h_eedd60d99b,
+            h_611f58fea3,
+            h_e20a21eef0,
+            h_8ea81ad384,
+            h_c6d66e951d,
+            h_5bb1651b2d,
+            h_7e91aba025,
+            h_ee69ff2949,
+            h_cf26280b93,
+            h_24d594975c,
+            h_5a2ab312a8,
+            h_a8e19cb3cf,
+            h_a065d50861,
+            h_7c1246ccae,
+            h_9dc62df028,
+            h_cb5d2c679c,
+            h_14f8c4067d,
+            h_f80b94ffa1,
+            h_cd95fe0a0f,
+            h_bf8f502896,
+            h_cb1785a7f2,
+            h_254523ddb0,
+            h_757b781cd7,
+            h_2738090a83,
+            h_29732ea92d,
             h_331dda0d7b,
             h_dd1967bdce,
             h_7dc71f099e,
@@ -8323,351 +9206,111 @@ impl<T: Real> Prepared<T> {
             h_e9c288057c,
             h_9edb9b696f,
             h_2747e63c5e,
-            h_b2ce93fd4a,
-            h_3db99b3cf6,
-            h_47f677dad7,
-            h_9a4e047ed3,
-            h_b6981b974d,
-            h_0dabb74a67,
-            h_0b9b9a4578,
-            h_060772c229,
-            h_b5671880b7,
-            h_48456cd35e,
-            h_7b8d99f1a3,
-            h_8848f41800,
-            h_cc4d1631c9,
-            h_6946270bef,
-            h_139461169d,
-            h_02e55d5bc1,
-            h_97ed1c708f,
-            h_a9675d2eb4,
-            h_5a58d6506a,
-            h_6fc0cd2daa,
-            h_8a27cf642e,
-            h_0246c1dfbe,
-            h_eaa9498167,
-            h_f5cdd051c3,
-            h_4b1b04ff05,
-            h_07b6028e45,
-            h_d5d69e9d17,
-            h_e2a489c8e2,
-            h_8ce38bd22c,
-            h_7640970878,
-            h_d065cf2715,
-            h_ee33350c5f,
-            h_349d00a955,
-            h_2429103298,
-            h_9238a2d046,
-            h_5f822dd62a,
-            h_8c9724ce5b,
-            h_64a3138809,
-            h_a5ae1fa383,
-            h_01329b69b0,
-            h_8e3b5c8fc0,
-            h_10b322e660,
-            h_de6f4ee83d,
-            h_6900f7c28b,
-            h_89953ad17a,
-            h_101f794a56,
-            h_89e613965b,
-            h_d4dc7fd90c,
-            h_215f7f2736,
-            h_89c21c720a,
-            h_f333e14148,
-            h_b7a590b3ab,
-            h_c69a13750c,
-            h_74ff8cee02,
-            h_faf6e493d2,
-            h_563ddaf5d2,
-            h_a1d4044add,
-            h_e65c781f8d,
-            h_33a3827328,
-            h_ee8727b36b,
-            h_4792e94f8d,
-            h_fd70fa0848,
-            h_a88389f02a,
-            h_45efad1464,
-            h_d67f61b6fd,
-            h_da9463d2b4,
-            h_3430f40bc6,
-            h_7791ba2680,
-            h_920cba02cf,
-            h_8f1634fbe0,
-            h_1f10690b7d,
-            h_dfbbcef7ed,
-            h_2c6aa2cff2,
-            h_baec978da2,
-            h_3d179115e9,
-            h_a0998f6e58,
-            h_1d02de1c2d,
-            h_b31d432e6e,
-            h_987df1177d,
-            h_c585864cf7,
-            h_2978a93a51,
-            h_8f12405e8c,
-            h_08173db60e,
-            h_0aad632840,
-            h_0ab7e72840,
-            h_0ae4fcfdac,
-            h_b4a3bca409,
-            h_783e1dad12,
-            h_d7030e65ea,
-            h_3cf324c260,
-            h_cd39ce98a8,
-            h_a2fb22da16,
-            h_ddfc95241b,
-            h_e2c9ce441c,
-            h_c196c4a83b,
-            h_8f10f66b13,
-            h_165638748c,
-            h_656c08bec9,
-            h_eacf5bc3b5,
-            h_0b15786ca2,
-            h_0b22b51638,
-            h_a261b2e727,
-            h_9235b58c5c,
-            h_aabb93533a,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_1a3d66ffaa,
-            h_56b66b8d62,
-            h_e0a3ef142e,
-            h_c6527c15c4,
-            h_0b52324817,
-            h_0b5647693e,
-            h_0b606b693e,
-            h_7a402b5b5c,
-            h_411bdc98b7,
-            h_2a4656881a,
-            h_e623382e9b,
-            h_85881bf65b,
-            h_44f65e9723,
-            h_0e828a0f8a,
-            h_5bdaa09f46,
-            h_b7d66dff0b,
-            h_9f43c49628,
-            h_0a39bc92e9,
-            h_f15d00dfc5,
-            h_fa0042fec9,
-            h_d36979d1c6,
-            h_3dea302d25,
-            h_478c5acec9,
-            h_151d47dcc5,
-            h_cc011efe7b,
-            h_1705b4034f,
-            h_815cfbecb6,
-            h_ce6f384e5f,
-            h_6ee1869276,
-            h_0dc4d1a000,
-            h_c74ad13b4e,
-            h_018898f36b,
-            h_ed0eeda3f4,
-            h_4f9620afcb,
-            h_cb145226a7,
-            h_f65d1dc5cd,
-            h_b9370fc270,
-            h_c6c7e8fc1e,
-            h_a0e659c819,
-            h_ddbcf3c71d,
-            h_b1c750e34d,
-            h_380aec048a,
-            h_4414086b80,
-            h_edb78e7f84,
-            h_998c6f97da,
-            h_7652ef7a6d,
-            h_7e744bd1bc,
-            h_8721ae4287,
-            h_d6164d76d8,
-            h_a5e1ef0a9a,
-            h_c33c7631e1,
-            h_df8d332953,
-            h_f7b091f2b3,
-            h_b14fb57b6f,
-            h_f8add9bf86,
-            h_9f0da8982b,
-            h_1a612626e5,
-            h_07076f645f,
-            h_6478fe12b8,
-            h_e569a60670,
-            h_077f640e91,
-            h_09615f1495,
-            h_4c6666e80c,
-            h_dcdf505d2d,
-            h_0cfd38c514,
-            h_22c5b54f46,
-            h_57997daa19,
-            h_80dd95deda,
-            h_8047f5dae6,
-            h_fb3ef06289,
-            h_08c5918c3e,
-            h_ae76340bf3,
-            h_da5828fde3,
-            h_6a6b6c5e9b,
-            h_820c70882c,
-            h_ce032ef98a,
-            h_d92db1ca27,
-            h_a60268f6f3,
-            h_af294ace36,
-            h_562d4979fb,
-            h_ea9e4757cb,
-            h_2f9c342f4d,
-            h_deb8e6f49d,
-            h_6d6dfed89b,
-            h_af693278f2,
-            h_d1585f936a,
-            h_3557e0379c,
-            h_01c43e01d7,
-            h_1ca21aa35e,
-            h_1df1ab07c7,
-            h_dec54e19bc,
-            h_eaf7f1222f,
-            h_76cb659c29,
-            h_9d8b366ccb,
-            h_b120dbf2fc,
-            h_180bcf911a,
-            h_22a9e5f9ff,
-            h_6679b7c85b,
-            h_437726fabf,
-            h_a8e19cb3cf,
-            h_c7cc90c71e,
-            h_ca3b44bd36,
-            h_a900234fce,
-            h_79a4ee9786,
-            h_3ac9f18faf,
-            h_94922be0ac,
-            h_783c03381b,
-            h_7c27571727,
-            h_73bf345afa,
-            h_712253407c,
-            h_9eafc72b23,
-            h_0cdd1a0c32,
-            h_101f1b603d,
-            h_d6fbddcb6d,
-            h_d82a1ba27a,
-            h_1cd9874d8f,
-            h_25c13ed3ad,
-            h_cd0cf9bef5,
-            h_ec76a6ec3a,
-            h_dac7041159,
-            h_5ff4ce8d89,
-            h_32a1b77d8a,
-            h_e0c63511f8,
-            h_a855109b73,
-            h_c558bf487e,
-            h_8938e50084,
-            h_b4e012a60e,
-            h_dffec1c5cf,
-            h_f6e0278e53,
-            h_a351db7f54,
-            h_0c0fa051f9,
-            h_fb99ddbe5c,
-            h_0ca49569f6,
-            h_0e81779363,
-            h_200deb8a93,
-            h_37ea281f02,
-            h_6b88337ce4,
-            h_fb6cd418b8,
-            h_4a12460b17,
-            h_672ed26c8d,
-            h_30af7c8f10,
-            h_406ef402e5,
-            h_9aa7bdf49d,
-            h_903ffb66b7,
-            h_354bb117d8,
-            h_53d9110ba2,
-            h_be76861adf,
-            h_616d4facb1,
-            h_d1b94455a1,
-            h_36ccb64f15,
-            h_76f235d217,
-            h_ea5bd1782d,
-            h_3fc4070844,
-            h_ea91906b03,
-            h_f4d2815892,
-            h_094780fd79,
-            h_2a88225813,
-            h_bc17e8da07,
-            h_24e4c73f4b,
-            h_7c9dd8aaae,
-            h_996831e487,
-            h_26f435aa19,
-            h_cee5ebf400,
-            h_839174bc28,
-            h_bc36b90741,
-            h_7217ac89c7,
-            h_e2e1fef259,
-            h_4f41ec7ffa,
-            h_d3549820ed,
-            h_6f25df684e,
-            h_2aa7666837,
-            h_707f52b014,
-            h_354d12ac7a,
-            h_32f7457baf,
-            h_ceae09ce69,
-            h_dd2760a29c,
-            h_1a0313a07d,
-            h_647ff02d98,
-            h_9dc2f66761,
-            h_fa716817f9,
-            h_d7eb08e8c3,
-            h_badb44fd63,
-            h_99c846d6d9,
-            h_73d59398ca,
-            h_6e606800b4,
-            h_4cd7b991b7,
-            h_9f0b9866f6,
-            h_33aa22dd4a,
-            h_b395bbd763,
-            h_d359e2ac6a,
-            h_a8967d799f,
-            h_7d1c603372,
-            h_59a45f4fa4,
-            h_980cdcb341,
-            h_c807cc2d39,
-            h_1032f2d8ee,
-            h_1b21bbd507,
-            h_8fe1215d1b,
-            h_da796dff66,
-            h_356dbf9c47,
-            h_8311452a02,
-            h_6c3c54ebff,
-            h_348313c08f,
-            h_75e79ca99b,
-            h_b2a475afd2,
-            h_0e35cf74a1,
-            h_90460f5669,
-            h_82a0159500,
-            h_f447ac5db4,
-            h_e86a2a38d2,
-            h_3c05a4e26d,
+            h_49f1f33bfb,
+            h_edb7e35a7a,
+            h_5a8f15cb23,
+            h_3d654265f1,
+            h_f9ebd4e619,
+            h_d2a6efb2cd,
+            h_e349ea8eb3,
+            h_00efb0e34a,
+            h_a93c6daa87,
+            h_299dcfba18,
+            h_29e08f5c10,
+            h_272ed77337,
+            h_a3a7df9a6c,
+            h_1ad9f026ed,
+            h_093057ea2e,
+            h_f2835f14ef,
+            h_853ffd75cf,
+            h_e6759bddfb,
+            h_820a954bb0,
+            h_6b94b300f4,
+            h_90878b2aca,
+            h_b63cd75d69,
+            h_2dd0b1744a,
+            h_2e9520dc90,
+            h_c010ccfc77,
+            h_03163c1463,
+            h_00a82a55a9,
+            h_1a0bb703d4,
+            h_16f4b62a5e,
+            h_1ff7b6a927,
+            h_2eac4aecfb,
+            h_40930423d1,
+            h_ca23fb440e,
+            h_5cf2a69c01,
+            h_3b73d0eb57,
+            h_2b76ea92c4,
+            h_e14fd72b95,
+            h_2be218d080,
+            h_0f12c123dc,
+            h_2bffeb0778,
+            h_8fe74ac050,
+            h_b1ae098594,
+            h_e9b9357559,
+            h_e4f1f13e95,
+            h_2c924bfd9a,
+            h_2cdaa7a899,
+            h_2d103085c9,
+            h_30681fcf3b,
+            h_2d778736f7,
+            h_2e50188d01,
+            h_406ff63a28,
+            h_6e6e48dacd,
+            h_c9eca8cf85,
+            h_01d0c46110,
+            h_e660dd710d,
+            h_6026e8678a,
+            h_1f0577be73,
+            h_f54ec628d7,
+            h_a9116ef1ae,
+            h_3d6d2140f1,
+            h_4addcd3686,
             h_bfc456dc4f,
-            h_380bf61cb2,
-            h_6dffcc2371,
-            h_6ff7b7e3fb,
-            h_f2401006aa,
-            h_3a4d1f6801,
-            h_43962d1235,
-            h_7edf941cbf,
-            h_d58be1adff,
-            h_ae29eaba2d,
-            h_d8001e6e12,
-            h_fa0e7d461f,
-            h_9b46a5c33e,
-            h_f6b33406f9,
-            h_36214ab377,
-            h_12da3c9d7a,
-            h_8055d9925f,
-            h_d15bed89dd,
-            h_b35a11d49c,
-            h_87b07da868,
-            h_6bc7f9cd17,
-            h_a0630d12bc,
-            h_c830efd541,
-            h_8da87d7a96,
-            h_f87bf79b2c,
-            h_73f6704c52,
-            h_50257dd3fe,
+            h_419589bb6b,
+            h_c673619f28,
+            h_952ddf2cdd,
+            h_4dcbc65a09,
+            h_41b350cf57,
+            h_478dd3d119,
+            h_8e1a38b481,
+            h_b8ce42b9b8,
+            h_3203e51eab,
+            h_2da1df8f10,
+            h_7899c9b89d,
+            h_14b53178bb,
+            h_2539daa1eb,
+            h_99c24fc797,
+            h_e3545ca601,
+            h_337f839558,
+            h_a85a00c628,
+            h_f070872a9f,
+            h_d8dc2f9c10,
+            h_381f4497a5,
+            h_86ec670dd6,
+            h_9b0e83ed74,
+            h_e841daa369,
+            h_f1d2161550,
+            h_b0c1c709b3,
+            h_7c0e85f34b,
+            h_3e74740c9d,
+            h_0d8bfbffa1,
+            h_dbf732d3a0,
+            h_2320b9fb0e,
+            h_62793e58ce,
+            h_1f4cadd6ba,
+            h_33f6f1e174,
+            h_a94bdcbf80,
+            h_7579426211,
+            h_7f5c9afc43,
+            h_27deeb2b9a,
+            h_38cc26aa1c,
+            h_4ae4061790,
+            h_7d6db6d3b4,
+            h_efc215a343,
+            h_0db48e7e6e,
+            h_3adad9773f,
             h_3fe6b475a4,
             h_15112811a7,
             h_38b05f37d7,
@@ -8681,600 +9324,263 @@ impl<T: Real> Prepared<T> {
             h_de981ff7dd,
             h_083b288f64,
             h_86626ca4d1,
-            h_b5f14ac05b,
-            h_9f77a49bfc,
-            h_4e6023ee49,
-            h_7cea447e94,
-            h_f39a1287f0,
-            h_e94304e2a6,
-            h_eb96569513,
-            h_a591e1a16e,
-            h_5f159a5a2f,
-            h_de1f63371c,
-            h_8d98ac1979,
-            h_10d835cb33,
-            h_32db1fd32d,
-            h_42fdcf7a6f,
-            h_8a0661a5a4,
-            h_b7c0da6915,
-            h_9a3901ba92,
-            h_ab3c9cb724,
-            h_5b858da197,
-            h_8ce7ca9128,
-            h_b6b6706d09,
-            h_ae9dae687c,
-            h_f1d2161550,
-            h_f1dca6e19a,
-            h_9a8dff9e9d,
-            h_1f6f614f25,
-            h_928f9dba08,
-            h_17e350f283,
-            h_d18c341f05,
-            h_f99ce0f614,
-            h_534df3e7a9,
-            h_31c9168bf0,
-            h_1751f5a0ae,
-            h_9e1b8cd577,
-            h_9ffb4967b3,
-            h_f2a92e28ef,
-            h_772334d70a,
-            h_a85a00c628,
-            h_b6d27ce63b,
-            h_ffa08f3a76,
-            h_85af1a2589,
-            h_7a3e4b88b6,
-            h_7fdf7628f5,
-            h_bade7039ee,
-            h_f5815fbf51,
-            h_8259cd0975,
-            h_8f7b29a53e,
-            h_55109a659c,
-            h_bab834d7f8,
-            h_637210802a,
-            h_d18b1ef8dd,
+            h_75e79ca99b,
+            h_95e7c4468d,
+            h_38422d68c2,
+            h_1dbf1fec58,
+            h_8180f0e30b,
+            h_b62db59505,
+            h_e2dd7bacb6,
+            h_908a2d482e,
+            h_c95d125c8d,
+            h_e3ee2aaf3b,
+            h_eba4f8074d,
+            h_54a8c8ac85,
+            h_feeb1c835d,
+            h_325415be34,
+            h_adf80d1ffa,
+            h_8a6eb88249,
+            h_a573940f6c,
+            h_1d43ffb7b3,
+            h_b625999b60,
+            h_33446a3137,
+            h_eea1181716,
+            h_4ed278974e,
+            h_6701fb017d,
+            h_7aae274f11,
+            h_a43cf26b2f,
+            h_635e40c722,
+            h_bcf6a672e5,
             h_e2aa2dfdf0,
-            h_c3264e129b,
-            h_15fd011236,
-            h_5d43a182de,
-            h_ccb702601b,
-            h_f1cb6c80a8,
-            h_493ded7298,
-            h_065011c735,
-            h_8a2c5afefb,
-            h_25f029e9a5,
-            h_10e9769fd3,
-            h_11e022e735,
-            h_57da8b3bde,
-            h_47b02b8a3f,
-            h_aa145bcaff,
-            h_65ce245c37,
-            h_1f5ecfe348,
-            h_3c2faa4665,
-            h_efa5b547bc,
-            h_3db21b7888,
-            h_cebbf26726,
-            h_2c462f5b43,
-            h_373dc7ea55,
-            h_909003b890,
-            h_3b69ca3022,
-            h_728a5fd552,
-            h_8729276785,
-            h_70a13c65c0,
-            h_e704035147,
-            h_94ef070a71,
-            h_73ca81ecf0,
-            h_a646aeeeb0,
-            h_e06ca1a5da,
-            h_8d7cbb1766,
-            h_9d415a6fcd,
-            h_e15abb5c79,
-            h_190f1982f7,
-            h_3dc8fb0fb0,
-            h_a1fe7824b7,
-            h_49cafc671f,
-            h_ef8fc40650,
-            h_09373cf9e8,
-            h_14ea9d74c5,
-            h_e4d731d1ec,
-            h_4d0477bd26,
-            h_674b29f070,
-            h_b4ee4f72cf,
-            h_7d725c022f,
-            h_5d5d7ebfca,
-            h_945091bf83,
-            h_6a0e839f8d,
-            h_6b5f48e508,
-            h_bb1400bc89,
-            h_b9f3829abd,
-            h_67d6c94d4c,
-            h_00d55f2179,
-            h_f2835f14ef,
-            h_4a7839c3bb,
-            h_82afe1fceb,
-            h_5d623f6444,
-            h_b8e14b3851,
-            h_3aec9b2f60,
-            h_5a18c6fd70,
-            h_f4535a2465,
-            h_d2a9747905,
-            h_8c0fe35c8b,
-            h_5452e8c569,
-            h_d02df268ff,
-            h_ff15fe5f97,
-            h_2f57d59773,
-            h_d4d31a3640,
-            h_2ea55d9b62,
-            h_b5d5538e7d,
-            h_3e1db41220,
-            h_15682dd845,
-            h_7bef767816,
-            h_95bcdc94c2,
-            h_1ff79fd4d9,
-            h_624d64b31e,
-            h_9f734afbf2,
-            h_752ba27e4c,
-            h_cb59d5d147,
-            h_c476198cb9,
-            h_a324acbc3e,
-            h_b8869dbeed,
-            h_6cf6cebed6,
-            h_5b63aa2483,
-            h_93259a639d,
-            h_8b13719f36,
-            h_b0fca07f6a,
-            h_518121a357,
-            h_e09c4f3980,
-            h_9200037c44,
-            h_9672b5c40c,
-            h_3458cc8533,
-            h_eea63d889f,
-            h_ffbe18ef24,
-            h_9896f0b9ce,
-            h_3f2928866e,
-            h_b3d5a9e583,
-            h_f1451b8bcc,
-            h_a11230705f,
-            h_d957091b3e,
-            h_1570f69ec7,
-            h_158423fc7e,
-            h_cd39cf4787,
-            h_cb6bf18596,
-            h_e61f478095,
-            h_f88af65847,
-            h_414d57a3a5,
-            h_0df42d1667,
-            h_98199b3542,
-            h_68631b6fdb,
-            h_b96b19c0c9,
-            h_31067eac5c,
-            h_15ac06b734,
-            h_106a37ce01,
-            h_ace363acb2,
-            h_1d21ee585f,
-            h_561b070bbc,
-            h_6f2aaeacf9,
-            h_7dedf72b4e,
-            h_15b4f98637,
-            h_1d1d5e2d9f,
-            h_4a6c8c565c,
-            h_f32cd54148,
-            h_edd2f44b7e,
-            h_9f5c6c6c91,
-            h_3ca7830629,
-            h_9826bfc815,
-            h_d160077d4f,
-            h_17bac8cba5,
-            h_768825418a,
-            h_af14920f72,
-            h_df4aef58a4,
-            h_55bd1d3f4d,
-            h_b558a9c27d,
-            h_9205de02cf,
-            h_ccc17af0f6,
-            h_251d947053,
-            h_e07ff127ba,
-            h_caa0f217d7,
-            h_1fc61f3afa,
-            h_c738b73b74,
-            h_ea026b13a7,
-            h_173d990715,
-            h_1ac8ebbe7a,
-            h_c8f2554d78,
-            h_2e1f990a43,
-            h_1d18657826,
-            h_b379a14ded,
-            h_e3e0392c7c,
-            h_e8d6e03faa,
-            h_b1951c70f5,
-            h_fa7f9cf456,
-            h_e834820327,
-            h_5c511c2e16,
-            h_4a41752035,
-            h_f22ef13432,
-            h_1b69c5b053,
-            h_8d9190be3a,
-            h_558546fa0c,
-            h_5523ee55e2,
-            h_6735cc693e,
-            h_077dffc10e,
-            h_96f79f0e35,
-            h_d7b01f0d01,
-            h_da61150dfb,
-            h_1aaff0ad05,
-            h_1d7798ccce,
-            h_1e12e8c84a,
-            h_1fe9c8964e,
-            h_e662f41f8d,
-            h_46451d30ea,
-            h_ace9efacb2,
-            h_c0d7266f94,
-            h_58f45d5cbd,
-            h_4811c2d86a,
-            h_1ff52fc226,
-            h_1ff857dd92,
-            h_5259e7fcd5,
-            h_5e7908341e,
-            h_a56365d73d,
-            h_c20b0b238c,
-            h_032dc41047,
-            h_39e9b3f66d,
-            h_2021051025,
-            h_396cd370e2,
-            h_c10582fc55,
-            h_34aa2adea0,
-            h_a3e26267b5,
-            h_002bf098a0,
-            h_06f91e791b,
-            h_0bbc4b3c96,
-            h_0ca66d9e61,
-            h_5e2f11d8b8,
-            h_2fa195ae94,
-            h_a91799b4d0,
-            h_9f37828868,
-            h_0140fa4df0,
-            h_9a5a0ca8fa,
-            h_503bd9b92a,
-            h_e7a94069d6,
-            h_12bd8676ce,
-            h_46cda6b663,
-            h_0280af5e46,
-            h_2186d32e2d,
-            h_4d6bbda9a8,
-            h_4bce667901,
-            h_9163d1665d,
-            h_8ecb03c9dd,
-            h_980765b81c,
-            h_11200605ad,
-            h_cb4ae2567a,
-            h_5108aeac94,
-            h_7754bfc9e6,
-            h_a850e68523,
-            h_f0542751f3,
-            h_b4412bc0cb,
-            h_b2823c9ddb,
-            h_09e26b654d,
-            h_fd543c755a,
-            h_21a10b10d7,
-            h_23044bd19e,
-            h_54789aa3f0,
-            h_3f889ab151,
-            h_18b77396d9,
-            h_281641d92f,
-            h_9160ecaefc,
-            h_1f51cc14c8,
-            h_928098c3cb,
-            h_d892f80e32,
-            h_a613e47936,
-            h_6c1c6a4606,
-            h_b8e89d6246,
-            h_841e1098f0,
-            h_b9585ac255,
-            h_5b2a35a620,
-            h_ae13aa260f,
-            h_dc92c4c8e5,
-            h_4c8582ac49,
-            h_23905b835c,
-            h_cc670909f4,
-            h_1eee1147ef,
-            h_2412579e10,
-            h_9423262bd2,
-            h_241c31a2b9,
-            h_678389a2f9,
-            h_a2ecf6717e,
-            h_830687279f,
-            h_a9b6155cb7,
-            h_17b42ccba5,
-            h_af1b0e0f72,
-            h_80daf32ea8,
-            h_e5268b384b,
-            h_0eb0094185,
-            h_06dd6e9fd9,
-            h_442177e0f8,
-            h_7a33627e71,
-            h_683de51f1d,
-            h_d5142d681f,
-            h_64c7b1afe1,
-            h_9e24e77be0,
-            h_d7bfe988d5,
-            h_e9f2690e7f,
-            h_2423f5a2c2,
-            h_84bbf264e8,
-            h_f7fbd65d8c,
-            h_98a3a196d1,
-            h_095c9132f5,
-            h_2d12466a47,
-            h_343d8335b5,
-            h_98215528fe,
-            h_519eda3f13,
-            h_5c5747febc,
-            h_69b2543d42,
-            h_c76f845707,
-            h_74fa8c0727,
-            h_aa2f3df893,
-            h_25a00dbe75,
-            h_6c1d9d852a,
-            h_1d0a5d0cc7,
-            h_6e8ee48e00,
-            h_1636385a15,
-            h_cc2e8ad52b,
-            h_cc81ce413d,
-            h_960847bfad,
-            h_d8c94d6537,
-            h_3a02200c03,
-            h_2af55d11d9,
-            h_28176631f6,
-            h_0886cfb077,
-            h_28e72ca18f,
-            h_4c75d1f267,
-            h_58bf0aac00,
-            h_08c7f8f16d,
-            h_d6502c9589,
-            h_6bb5e7e370,
-            h_61030a5446,
-            h_78cf252c34,
-            h_44b1c80a8f,
-            h_2860e062f1,
-            h_569a879325,
-            h_58611c7d66,
-            h_3420ab4b0a,
-            h_a74bce3e86,
-            h_b56f88c804,
-            h_10a0dfec02,
-            h_290093d432,
-            h_29732ea92d,
-            h_4c7759bbad,
-            h_8f292a18d6,
-            h_5da5936022,
-            h_886ee86e81,
-            h_2b62839b8c,
-            h_e14fd72b95,
-            h_2be218d080,
-            h_0f12c123dc,
-            h_2bffeb0778,
-            h_c75c015ba4,
-            h_2cdaa7a899,
-            h_2d0ec2fd3e,
-            h_30681fcf3b,
-            h_2d778736f7,
-            h_30ccf0742d,
-            h_b5ff517e1f,
-            h_a5d79950e4,
-            h_8e0107483e,
-            h_71560515f9,
-            h_2b79385625,
-            h_7c2904660b,
-            h_8780efacdc,
-            h_322ff29809,
-            h_e389453080,
-            h_52142f6355,
-            h_5ac712eef7,
-            h_c11007fe84,
-            h_3981c2639a,
-            h_e491f8b10c,
-            h_11d8dde697,
-            h_0009df5ed8,
-            h_cffa8e360a,
-            h_c5b03dc0fe,
-            h_e81b6a6d23,
-            h_e781b4e816,
-            h_b300278264,
-            h_893e7ca535,
-            h_5a0542316d,
-            h_c2927e87f6,
-            h_e882b69636,
-            h_7e30acef11,
-            h_78da507595,
-            h_0e26163293,
-            h_7231af6e95,
-            h_2edeaa6a8e,
-            h_61d0ef4300,
-            h_06e159acd8,
-            h_25c8596b29,
-            h_835779e067,
-            h_21ee66ed4c,
-            h_a5a17015a4,
-            h_744ab97e55,
-            h_81c089324d,
-            h_d4cf520fc9,
-            h_9d4bb34ee5,
-            h_6268011764,
-            h_2924a8d563,
-            h_fc3b6d14b9,
-            h_5f7e5059a3,
-            h_d625e179f0,
-            h_2e074b46c5,
-            h_2e50188d01,
+            h_fd1d85d316,
+            h_8cf1e96e42,
+            h_9934e9da94,
+            h_d3fe4568ba,
+            h_f9bc7f20ba,
+            h_befce66ec0,
+            h_7c986bc497,
+            h_a2e3aa1142,
+            h_0ab5c85372,
+            h_30b38b91dc,
+            h_a1aa80f4d3,
+            h_f4c2688ccf,
+            h_e1b186c5d5,
+            h_48b99311f0,
+            h_6fdd1c4ce9,
+            h_51154f7c2a,
+            h_7e7f769bdd,
+            h_b2a475afd2,
+            h_491d295af7,
+            h_c52040d95a,
+            h_0568f96c8c,
+            h_084c06ee3c,
+            h_bb093baca1,
+            h_85cc88ec5e,
+            h_c3d8ed8851,
+            h_3b0559a771,
+            h_2e53fdae9e,
             h_6f7c5d0550,
             h_2e81cc36e2,
-            h_794e4cba5c,
-            h_109769d937,
-            h_c0d7fc20c4,
-            h_2ec36b484c,
+            h_8855873e11,
+            h_b9373cf0e6,
+            h_bb8c0fce9e,
+            h_b707e70896,
+            h_e61e23fc90,
+            h_3ee5b0a529,
+            h_9c42cc0352,
+            h_45f39ed48a,
+            h_09eb12a656,
+            h_00d55f2179,
+            h_c2a5f3db72,
+            h_dd54ded275,
+            h_df93997d3b,
+            h_33b2a952cd,
+            h_8a3880b878,
+            h_baf0fa88d4,
+            h_e413d5c462,
+            h_c0c57c7154,
+            h_8671cc99a6,
+            h_bbdab45f3f,
+            h_9247c0c720,
+            h_cf34e33b2f,
+            h_caf8c8bca5,
+            h_b60a07926a,
+            h_a690f4e8e1,
+            h_cee5ebf400,
+            h_e12cbcf935,
+            h_dfb4ea4cb1,
+            h_370bfa5f71,
+            h_d17aff3ddb,
+            h_489b3fef70,
+            h_869589e3b8,
+            h_1ccfb350a4,
+            h_8c432d0e29,
+            h_575bb0f13c,
+            h_8af1bd95c0,
+            h_ff15fe5f97,
+            h_5c09821722,
+            h_9917ea5257,
+            h_598d26c924,
+            h_cea9405c13,
+            h_2fb91ca717,
             h_bca8fb2efa,
             h_31c137515f,
-            h_64aa0f8809,
-            h_01d07ccc31,
-            h_c022b795ad,
-            h_ef42674faa,
-            h_5748e86845,
-            h_329f937cb7,
+            h_ad6306275e,
+            h_da86eee243,
+            h_cdbeaf2f37,
+            h_3cdb4ff594,
+            h_3217bc54ec,
+            h_3d9ded0c16,
+            h_24e6eaf387,
+            h_6116794c7e,
+            h_0da615611b,
+            h_c9079403d3,
+            h_e9dcf83f14,
+            h_790a284d23,
+            h_756641f397,
+            h_4e2dc94809,
+            h_dd98c53862,
+            h_f97ec30195,
+            h_d55097e327,
+            h_8ebce7ecc8,
+            h_bd1342a1ad,
+            h_c7567a800c,
+            h_3c3146d7d4,
+            h_55c67ee7a7,
+            h_c46e96cf7f,
+            h_ea8e0537be,
+            h_32601dff18,
+            h_794e4cba5c,
+            h_109769d937,
+            h_ea62f82ea0,
+            h_8bf1641a10,
+            h_33056bb42b,
+            h_78aa5ab5a7,
+            h_cd3c155089,
+            h_a1b083d044,
+            h_334b2f8871,
+            h_64214d51f0,
+            h_74ee7ed96c,
+            h_3dad1ea56f,
+            h_6a896ac872,
+            h_8bef49ad8a,
+            h_da11ae5c21,
+            h_c68b415a53,
+            h_f376f4cadf,
+            h_5ac6685ba7,
+            h_cadca5d9a6,
+            h_ee6a8da0dc,
+            h_b1fd9af56a,
+            h_fd0d7104cc,
+            h_34d7f80d92,
+            h_35b1156087,
+            h_36281abd82,
+            h_8e5b943744,
+            h_183524cebc,
+            h_91470a64cb,
+            h_36351ad38d,
+            h_367da36714,
             h_36b281030b,
-            h_f6cf56b9a0,
-            h_ad0dd2a111,
-            h_df0ae5ed38,
-            h_1d246edf1c,
-            h_2ce5844b54,
-            h_0d9abba264,
-            h_81c712a3b5,
-            h_d76a35bbbe,
-            h_dd362616cf,
-            h_0ebf79753d,
-            h_41afbe5162,
-            h_b5355f7c3f,
-            h_b9d2636888,
-            h_148fb7e038,
-            h_4aa449fae3,
-            h_a2674d7bb7,
-            h_f961e44409,
-            h_3d257f9962,
-            h_fce362ee43,
-            h_f8fca5303e,
-            h_21f56b60cc,
-            h_5d98e3c574,
-            h_03ea7d358e,
-            h_363c15812c,
-            h_db2da31b7d,
-            h_334bfded55,
-            h_c16caf3753,
-            h_2ee944c440,
-            h_be15c43f2f,
-            h_f10bdd44a1,
-            h_7b78d2810f,
-            h_2cf89e6a2e,
-            h_7606ed454d,
-            h_cad451349b,
-            h_b42f787d88,
-            h_a9e4692ef0,
-            h_7703c911ca,
-            h_1a80133e22,
-            h_657bc08c55,
-            h_7a6ce95e09,
-            h_2d3c27d415,
-            h_1224ced87b,
-            h_bcfad70cbf,
-            h_ccca55d8b4,
-            h_f2eaab6127,
-            h_dc915809da,
-            h_2c7bb8a330,
-            h_8290947db6,
-            h_9da4f07bec,
-            h_1b443396aa,
-            h_2dc392f374,
-            h_6ca2fa631f,
-            h_931b2a4fb9,
-            h_0ab76d3661,
-            h_5205b94e8e,
-            h_ae51853711,
-            h_24691820b3,
-            h_0573dfcf9e,
-            h_4c75438ff1,
-            h_1bf8a9304c,
-            h_dc00e8646d,
-            h_4bde3259d8,
-            h_6bb737a402,
-            h_ed5391a1fa,
-            h_98aa9fbb2e,
-            h_f88ce395c2,
-            h_391727bd9f,
-            h_318351a4db,
-            h_9dc24e6908,
-            h_1571e9c638,
-            h_c46cda911e,
-            h_67cd81fad6,
-            h_c34178e152,
-            h_bbbd428fe8,
-            h_dfdaf47809,
-            h_82c92c21b2,
-            h_717f9f8529,
-            h_4247cc18f7,
-            h_8da6a5eeff,
-            h_19fffd3499,
-            h_b41688a6b2,
-            h_e6010111ec,
-            h_4cdb829f7a,
-            h_a9e9843d70,
-            h_9c41b82d33,
-            h_b4aa2fa2c0,
-            h_e82373db64,
-            h_af67e3a166,
-            h_fb954e30e8,
-            h_4a3e10c607,
-            h_ef36d68d99,
-            h_141de12e3c,
-            h_6e9c365eb9,
-            h_82f57cd2c2,
-            h_c596d67f42,
-            h_159d6605a5,
-            h_cee7aaca07,
-            h_fd2d976e37,
-            h_295e610b57,
-            h_85d1ada5a8,
-            h_d50278d8fd,
-            h_da62b87d84,
-            h_27cc28103b,
-            h_9ee52bcc2d,
-            h_08b3307ffd,
-            h_782251977c,
-            h_6eb0ad8600,
-            h_c1b766297b,
-            h_5ce39d7722,
-            h_b3b0518f65,
-            h_37c18ae3cc,
-            h_38c07bf312,
-            h_2af8e8f8fb,
-            h_2c6406cff1,
-            h_e2ab25c8e2,
-            h_3e552e1976,
-            h_38a9d8c2cd,
-            h_6334ec5f45,
-            h_a093136e58,
-            h_b11e96d7a1,
-            h_98a1e5f383,
-            h_c2996cb847,
-            h_6d424b86f9,
-            h_8536f7ca73,
-            h_06b3f7b416,
-            h_478bed4f8d,
-            h_7476636671,
-            h_cca9f0561d,
-            h_83f44ee382,
-            h_615b8952b0,
-            h_9675830055,
-            h_fca0506182,
-            h_02be3dc001,
-            h_ad45f71998,
-            h_475b0c0bd9,
-            h_5e0f0c4488,
-            h_35c4b8eb7c,
-            h_de68d2e83d,
-            h_e2db3105ec,
-            h_a936527757,
-            h_1c97c4bdc3,
-            h_e259ddd418,
-            h_61d1d25122,
-            h_64f3b49ddc,
-            h_ba8b4caee1,
-            h_c0975ad6d2,
-            h_5da65a1349,
-            h_5c31d32cfd,
-            h_923f3ed046,
-            h_ac2850e025,
-            h_d06c6b2715,
-            h_0e977156d0,
-            h_c282d61404,
-            h_c4aaa45ec2,
-            h_fa0ff014ea,
-            h_3c4339cbd9,
+            h_373d6b55ee,
+            h_bdab83237c,
+            h_467b0f86be,
+            h_3408dca3a0,
+            h_5ed99e06d5,
+            h_111d680337,
+            h_2c44f3410a,
+            h_a264dbc575,
+            h_a65510d0a9,
+            h_3f78584f59,
+            h_da25fb8f38,
+            h_61ef6734e8,
+            h_ea606eb0f5,
+            h_90a4bbb0a8,
+            h_9b042fc003,
+            h_4abcd6e738,
+            h_df4a876d1d,
+            h_950f7de222,
+            h_c5a7d09adf,
+            h_dfff1ea21d,
+            h_8ac9ac86c2,
+            h_8d60c45274,
+            h_875f728232,
+            h_d35afc3ec1,
+            h_4d4423798c,
+            h_0d670218cb,
+            h_b44e324d6d,
+            h_dcd36d1109,
+            h_f25c64bd72,
+            h_38c951d764,
+            h_5e20150758,
+            h_6a0083f7ec,
+            h_c020aa017f,
+            h_c91e10b701,
+            h_286aa1b9c2,
+            h_d16671e022,
+            h_2056364f61,
+            h_4236f91a2d,
+            h_f9c6cb8dbe,
+            h_1b66922dc2,
+            h_70a57d2107,
+            h_358a8cec5d,
+            h_c55f261c96,
+            h_8e6382ade6,
+            h_74c28dd374,
+            h_bf03d9044f,
+            h_c1777b9918,
+            h_365584a53f,
+            h_9337a737d9,
+            h_7a55c85f0a,
+            h_94a41cb62c,
+            h_ff0c0510bd,
+            h_eaa8358d2d,
+            h_ceb624a5a7,
+            h_bb10d16e3c,
+            h_5b54c68d49,
+            h_e4f5a8135b,
+            h_7cf66712d4,
+            h_b0e40522a0,
+            h_0f138fef5c,
+            h_e968ec7613,
+            h_3df49cd4bc,
+            h_3a97841eb5,
+            h_00cfdbca0a,
+            h_5567cb38bf,
+            h_3a20ea93f3,
+            h_90f4f26f78,
+            h_16cbb37864,
+            h_0de3c18e4a,
+            h_6381f3ff17,
+            h_195199ad6c,
+            h_c059181c27,
+            h_d662de15c1,
+            h_5e841eb6e8,
+            h_88d640e44d,
+            h_cffa8e360a,
+            h_00ab65085d,
+            h_1dcaf04e8a,
+            h_3e2b7af72a,
+            h_b5b5327010,
+            h_0f2537aa8f,
+            h_3fb643587c,
+            h_f1ba2fc64d,
+            h_33be04f1ad,
+            h_1ef79d25bb,
+            h_71d2607619,
+            h_8aaa0715f7,
+            h_a884ce1749,
+            h_69112ee503,
+            h_641c2e3ca5,
+            h_cf58236107,
+            h_9f0622c17f,
+            h_bbc0a9f0f5,
+            h_cd80a32968,
+            h_1f36ffd0aa,
+            h_5f7e5059a3,
+            h_4e10fb51bf,
+            h_3b1c0a08a7,
+            h_3b222c73a5,
+            h_3c14a524f0,
             h_6fa570b832,
             h_5e1beaadda,
             h_dad34f2db3,
@@ -9293,409 +9599,446 @@ impl<T: Real> Prepared<T> {
             h_540bed9438,
             h_aabf5f3fa3,
             h_3c812cfbfe,
-            h_757b781cd7,
-            h_77c7027acc,
-            h_3d9ded0c16,
-            h_55f4db825f,
-            h_f6c0ee8227,
-            h_6ed93613c2,
-            h_3f3891ffee,
-            h_036a7d511a,
-            h_c61ebbdf30,
-            h_42656245e2,
-            h_5ddcd9e367,
-            h_169c602649,
-            h_f2ed358171,
-            h_77760385a8,
-            h_2da762430b,
-            h_6174c63a74,
-            h_60ebd138d1,
-            h_53fea60acc,
-            h_bdb2eabf67,
-            h_be6b89cff3,
-            h_db5cce59dd,
-            h_f26337cbae,
-            h_e54fe2d03e,
-            h_3f761dbdb9,
-            h_29f88c6087,
-            h_9cb1cd313d,
-            h_da504504ee,
-            h_0c9f1a5ff2,
-            h_c77612df81,
-            h_0a14ea8224,
-            h_becffbf8d8,
-            h_401e2ce5a0,
-            h_012a22fbef,
-            h_2f0025ba14,
-            h_249657ca96,
-            h_925eb86f92,
-            h_e770de3429,
-            h_14d07be3be,
-            h_442c60ff85,
-            h_34ad0597c7,
-            h_39b7587e9c,
-            h_c265c870c3,
-            h_6f56a1e1e7,
-            h_8b9937833e,
-            h_d5f5c1d39d,
-            h_0aa8627626,
-            h_4a186ac4db,
-            h_ba45c12f1a,
-            h_730945451e,
-            h_300516a6db,
-            h_2a2be8bbc3,
-            h_bead23f8fe,
-            h_8a27fd0b55,
-            h_31a65181bb,
-            h_4cb6b07313,
-            h_4037dc32be,
-            h_612ba13bbd,
-            h_16f4b62a5e,
-            h_1ff7b6a927,
-            h_2eac4aecfb,
-            h_40930423d1,
-            h_ca23fb440e,
-            h_5cf2a69c01,
-            h_5a19266da7,
-            h_272ed77337,
-            h_e0a9a5ebc2,
-            h_a3a7df9a6c,
-            h_1ad9f026ed,
-            h_093057ea2e,
-            h_6f614fc2b0,
-            h_3b41e696c7,
-            h_cbfd34cf2c,
-            h_26fa6cf269,
-            h_b63cd75d69,
-            h_2dd0b1744a,
-            h_2e9520dc90,
-            h_f14d3853ae,
-            h_c010ccfc77,
-            h_6b07f92f44,
-            h_8148331958,
-            h_408da5c8b5,
-            h_2d3fd089a0,
-            h_639b610f43,
-            h_b91ec7a293,
-            h_23f98a6558,
-            h_576054b52f,
-            h_d679748a06,
-            h_ccdab4f678,
-            h_60a90d0338,
-            h_00b50a5bf0,
-            h_2fdea6c868,
-            h_fb2b20202b,
-            h_24babbbec2,
-            h_448b86c42a,
-            h_4eb183cfe0,
-            h_46fbe5bf29,
-            h_586a3f5e5c,
-            h_41feace4d7,
-            h_a42b851733,
-            h_3ee6451ea6,
-            h_f3d0a4d839,
-            h_4275b27119,
-            h_593df9f143,
-            h_bb4febdd1e,
-            h_f12133b3e5,
-            h_875fc2188d,
-            h_314699855c,
-            h_7afd4bcec3,
-            h_7e6b88573a,
-            h_4316f789a8,
-            h_6116794c7e,
+            h_6f2aaeacf9,
+            h_a57f8c1c3b,
+            h_7efd4908ba,
+            h_d07fbae9a3,
+            h_0b1448c03d,
+            h_06980e2299,
+            h_9c8adf07b7,
+            h_3ec666b414,
+            h_ad2d0665b9,
+            h_6a396e3e2f,
+            h_c93adcf572,
+            h_b9091870a9,
+            h_c66217a287,
+            h_f30b6f1e42,
+            h_a025b781f6,
+            h_c42bf3c7ab,
+            h_8ec6675b1f,
+            h_00199a70ad,
+            h_b440bf432a,
+            h_b921dcb029,
+            h_2397f3731e,
+            h_45ca78d794,
+            h_ad43427175,
+            h_bda5b463e8,
+            h_02c0f838a2,
+            h_4938cc208e,
+            h_e99d697d9c,
+            h_2511bbd0d9,
+            h_300485048c,
+            h_6b9f53ade3,
+            h_80dd95deda,
+            h_73997bac0c,
+            h_6fcc36e008,
+            h_16c2a7446b,
+            h_1d9892d3ce,
+            h_8ff0fb8c40,
+            h_567a086aa4,
+            h_925a4f36c0,
+            h_fdbaba37ce,
+            h_eb74943c5d,
+            h_d7609c2028,
+            h_050b2fd597,
+            h_6d22140401,
+            h_5ec015fa51,
+            h_6650352487,
+            h_1605f1816a,
+            h_22680deaf8,
+            h_dedd0ba9e5,
+            h_44f8d9e2ca,
+            h_a0931dfe1b,
+            h_b461abe625,
+            h_df072085aa,
+            h_cc050ab272,
+            h_8363e19dcc,
+            h_9428d32b3d,
+            h_362fe2cc32,
+            h_f2947812be,
+            h_b738a3fa7c,
+            h_9d68df9d4c,
+            h_3e61a0bc96,
+            h_33e38770c8,
+            h_31cb4eb31e,
+            h_e65aeff857,
+            h_d1d6d25c09,
+            h_8ccde709a4,
+            h_338d42b93a,
+            h_21bb091bb5,
+            h_a38cbc15e6,
+            h_ab2430befd,
+            h_7f260f18cb,
+            h_47145c4e60,
+            h_26e422ca15,
+            h_976d310d86,
+            h_9da87999bd,
+            h_2c9bc46f9a,
+            h_091e91ef5f,
+            h_a6d8d9a538,
+            h_3e244ed886,
+            h_d483676e10,
+            h_225aa469b9,
+            h_ff929aa6cf,
+            h_617123b034,
+            h_d02df94c5f,
+            h_c6e1106ab4,
+            h_59728931b3,
+            h_a437d3fd28,
+            h_5e4d7ec07f,
+            h_388cd2a5be,
+            h_4e3a072fea,
+            h_926cb4ff0c,
+            h_e85e7fb8ba,
+            h_479fdd76ae,
+            h_da02a68ccb,
+            h_d5c02bcf77,
+            h_371ecc7663,
+            h_ecdd1f1e22,
+            h_ab400a8b32,
+            h_c7cc90c71e,
+            h_a7021f96ee,
+            h_f604542c7d,
+            h_dda01ea032,
+            h_fa947784fc,
+            h_fd0d780683,
+            h_c3b3609f8b,
+            h_98e8cfb59e,
+            h_059e967ec0,
+            h_935e64e0f3,
+            h_9edfe975ac,
+            h_ffcd9ba769,
+            h_7b6bf59c48,
+            h_f2e24a1a6f,
+            h_fb23cddb8d,
+            h_6d7cec2a1b,
+            h_cd0cf9bef5,
+            h_ec76a6ec3a,
+            h_3962c80e68,
+            h_d1ff40ec78,
+            h_23d27b5d69,
+            h_868a67538a,
+            h_3e7802c29b,
+            h_5659d9a2dd,
+            h_73bf345afa,
+            h_466d0f3421,
+            h_cfde7fa1f5,
+            h_e4818cb894,
+            h_cff6f9bfff,
+            h_e8fe360515,
+            h_b113f7b6f2,
+            h_40c49359d7,
+            h_200deb8a93,
+            h_854f4e15a2,
+            h_bca5db9d86,
+            h_1a037d914d,
+            h_bd33fc67f6,
+            h_4b35d9ba43,
+            h_ebb4c27df5,
+            h_e7a57dc625,
+            h_d11c1ff036,
+            h_22325f699c,
+            h_c346b015ed,
+            h_3892f5d631,
+            h_8477c6fd2f,
+            h_64d8e7f777,
+            h_ec0b53409c,
+            h_a337ac8d9f,
+            h_77fc7e57a4,
+            h_bc17e8da07,
+            h_1b883ec1a4,
+            h_6cfd1e9904,
+            h_a140525ac3,
+            h_bb9ded030b,
+            h_bb1f62cb38,
+            h_dc9eb7d3b4,
+            h_f58daacb78,
+            h_c1531ad601,
+            h_f6fcf7fee9,
+            h_035bf927e2,
+            h_1cd6b99f9f,
+            h_67696abb1e,
+            h_dbe845e58a,
+            h_279c888943,
+            h_82b8328bd0,
+            h_70391d692e,
+            h_0c6b046167,
+            h_0af1c3342a,
+            h_f9216047e1,
+            h_ba59310798,
+            h_647ff02d98,
+            h_0d929ef3e1,
+            h_7590d78ca0,
+            h_65fc47864f,
+            h_b5fac70f6f,
+            h_eefa2f6399,
+            h_d765305e22,
+            h_7733f78308,
+            h_8a58d1f61e,
+            h_37c83e0b1b,
+            h_fd18cd8cb2,
+            h_ac1a5d35a2,
+            h_3fd3a9b8f3,
+            h_2d71acbc7f,
+            h_f342ce9bdf,
+            h_cb55cbf935,
+            h_15e20e3aee,
+            h_87a1db2c01,
+            h_694de9fac3,
+            h_61caa03a10,
+            h_ac018daf6e,
+            h_5cba8d13e9,
+            h_b0e88b590f,
+            h_2765c80d33,
+            h_40f3c0eb1b,
+            h_4103a0b276,
             h_43bde59b47,
-            h_9fe6c0b139,
-            h_02d44334f9,
-            h_d57fa0bb19,
-            h_ff6960dbbc,
-            h_19fba75b57,
-            h_dc7ccc3472,
-            h_e22d093b9b,
-            h_ed49e2bdab,
-            h_117face585,
-            h_a152b0bb21,
-            h_cb4d70fab9,
-            h_817578228b,
-            h_138a2b9cc8,
-            h_2c02977583,
-            h_1287be8bcd,
-            h_d055495c27,
-            h_53fea1409e,
-            h_0c7b7baa7c,
-            h_7d25a55a55,
-            h_20f4423fa7,
-            h_3cbf7ae9e9,
-            h_1d7d1382df,
-            h_b4c9c3c111,
-            h_aa11507da3,
-            h_623f5f139a,
-            h_d6ff72482e,
-            h_9c122a8f3b,
-            h_c9eb17338d,
-            h_7a7d5ef954,
-            h_fe18b2e600,
-            h_f37a587bf8,
-            h_b9c2863c23,
-            h_239ee45b7f,
-            h_5f7e044b26,
-            h_facffcbdc1,
-            h_6b5a15d446,
-            h_17cb88e088,
-            h_17ee925602,
-            h_507740aaed,
-            h_b4f2ce484e,
-            h_ca69de60c3,
-            h_f768b2075f,
-            h_fdded61205,
-            h_911d8fa9ec,
-            h_f57e6de985,
-            h_ec536e3b64,
-            h_bcef89924a,
-            h_febcf6090a,
-            h_82951545df,
-            h_45b63091df,
+            h_5b33462a05,
+            h_0e4a7d1330,
+            h_b4a3bca409,
+            h_4173a89ac9,
+            h_039319f934,
+            h_1e406ecf96,
+            h_e6c60158d4,
+            h_f7c1acb622,
+            h_681d6433a8,
+            h_18d002d3bc,
+            h_a9dc761e24,
+            h_0bb5403f04,
+            h_870d1fb588,
+            h_a8003dc168,
+            h_445c3b8c1b,
+            h_46816837f9,
             h_47af4780a6,
-            h_994614f054,
-            h_49cc5256cf,
-            h_73762a47e0,
-            h_a088cd425c,
-            h_84f0b1c0c4,
-            h_16b45b9e00,
-            h_32cbfd7b42,
-            h_bf3178b54f,
-            h_164495f9fc,
-            h_65cb7874ec,
-            h_2753fff5d6,
-            h_cc0f381691,
-            h_534f24b58d,
-            h_c391081a34,
-            h_de84eeb2aa,
-            h_5f25c34947,
-            h_4922aa404e,
             h_4927dce37d,
             h_4a8fc04e40,
-            h_90bd4ca55e,
-            h_18c4cc638a,
-            h_b2670c8c70,
-            h_4addc5adbf,
             h_e1ac83d9e3,
             h_4bb28edd1c,
-            h_4c1b2ead2f,
+            h_a1e7c26502,
+            h_aef4c53159,
+            h_cf9271afdb,
+            h_4ce72957c3,
             h_4d007922bb,
+            h_4d93eeefdb,
             h_4f6e71a2e4,
-            h_6f2b94da52,
-            h_60c56bd5f3,
-            h_ded3ee2e7c,
-            h_c5c6e0a1e1,
-            h_d222dd18b3,
-            h_e20461d0ff,
-            h_4fb2cb1a75,
             h_5043f15532,
-            h_916001e609,
-            h_e01b7abde2,
-            h_4195ca315e,
-            h_28ca957b41,
-            h_f7cd0132ea,
-            h_3793992c24,
-            h_00fdf22409,
-            h_26b9298e88,
-            h_0b29802e05,
+            h_9f734afbf2,
+            h_752ba27e4c,
+            h_c9b7d223e0,
+            h_92f8c9eac8,
+            h_b8869dbeed,
             h_84e4b99a5c,
-            h_158361267e,
-            h_4003a97b02,
-            h_4cfc5b83bd,
-            h_58299b57c2,
-            h_ebcb7a4bde,
-            h_4418729991,
-            h_51c28faa06,
-            h_5263f1ad32,
+            h_80e6a29e19,
+            h_5b63aa2483,
+            h_93259a639d,
+            h_964ca0eca5,
+            h_c69005e0e0,
+            h_abaffffbe7,
+            h_e209215b4a,
+            h_c4e5371f3e,
+            h_0ba0141ff5,
+            h_3458cc8533,
+            h_357bb8c71d,
+            h_c3d426b16e,
+            h_92664d02c0,
+            h_603d5b8fea,
+            h_9d415a6fcd,
+            h_ffbe18ef24,
+            h_ed3a8b76d9,
+            h_e74190da7a,
+            h_cc46eb73cb,
+            h_51420eb89c,
+            h_7bef767816,
+            h_165638748c,
+            h_be81556080,
+            h_d659779669,
+            h_e68879add5,
+            h_4ab5d37c27,
+            h_5262cf7845,
+            h_52ad6e6025,
             h_8d398473df,
             h_9754c2b78c,
             h_0da8ecfcd7,
             h_3ec20ccf32,
             h_52afba019c,
-            h_15baeaf1c7,
-            h_50f153c6d9,
-            h_77872a87cf,
-            h_5014c7988d,
-            h_50ba814ac9,
-            h_cc5ed2785a,
-            h_544a623762,
-            h_54fbbf1ed1,
-            h_e019385a86,
-            h_623ee67930,
-            h_8a76dd397f,
-            h_effe008421,
-            h_554ba65f76,
+            h_d5b13e5156,
+            h_67bb965385,
+            h_54007c3699,
+            h_38a2446d3d,
+            h_74289c7a58,
+            h_1fd6a6b8c8,
+            h_2d4eda8831,
+            h_b717d8c222,
+            h_882e7c9410,
+            h_96ee64dade,
+            h_e090794045,
+            h_e8879c92c8,
+            h_541e8f0204,
+            h_c908b06eed,
+            h_6e43ae3617,
+            h_78cab6cd79,
+            h_427f15b8fe,
+            h_a7483f7977,
+            h_fdcf457ad5,
+            h_5d84d9d6e8,
+            h_670833a03a,
+            h_a11c65f7a0,
+            h_54b06178e8,
             h_ec51114d9e,
             h_558837554a,
-            h_1563ebefe0,
-            h_3a1abc4cf8,
-            h_a047c962df,
-            h_a2f3d2717e,
-            h_be34801b8f,
-            h_af2d152159,
-            h_dcd1fde759,
-            h_81c4a76563,
-            h_df009c9eb0,
-            h_af7e901310,
-            h_682a1431e4,
-            h_55d6196af7,
+            h_e147f6a3af,
+            h_3db302f7c1,
+            h_55f64abc29,
             h_037c068a93,
             h_14aa9b9d2d,
             h_006146b080,
             h_5679eb9698,
+            h_0532e2dde7,
+            h_f4f2ec39a1,
+            h_6f46d8dbc2,
+            h_39447e0ffc,
+            h_68ac933125,
+            h_0736d80c24,
+            h_11254422bd,
+            h_2b625122d8,
+            h_4bf989cba3,
+            h_50d90ae085,
+            h_bae0586919,
+            h_81a5323aed,
+            h_7b9c875b25,
+            h_2c372e7fd9,
+            h_310260c66b,
+            h_4e2545c0ed,
+            h_742956e86e,
+            h_dacb08401b,
+            h_56816088cd,
             h_5692615c5a,
             h_56bd678d62,
-            h_58248eff92,
-            h_48abbde879,
-            h_34e071bbf4,
-            h_7a62eab3f5,
-            h_b25b8b353e,
-            h_7cf784c90c,
-            h_5ae0d130c5,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_923c418c5c,
-            h_d483bddb69,
-            h_930be219a3,
-            h_9eb82967e2,
-            h_9eb954c0ca,
-            h_a725f3779d,
-            h_fb77daf16c,
-            h_918f48a025,
-            h_813c2804ce,
-            h_fd74b42291,
-            h_5b4a261820,
+            h_5e7908341e,
+            h_a56365d73d,
+            h_c20b0b238c,
+            h_032dc41047,
+            h_39e9b3f66d,
+            h_2021051025,
+            h_396cd370e2,
+            h_c10582fc55,
+            h_22b94b6588,
+            h_a3e26267b5,
+            h_002bf098a0,
+            h_06f91e791b,
+            h_0bbc4b3c96,
+            h_d4708e7030,
+            h_2fa195ae94,
+            h_a91799b4d0,
+            h_9f37828868,
+            h_0140fa4df0,
+            h_0b15ccfef4,
+            h_503bd9b92a,
+            h_e7a94069d6,
+            h_12bd8676ce,
+            h_1ef331ef83,
+            h_0280af5e46,
+            h_2186d32e2d,
+            h_312d91e7b5,
+            h_7f827274fb,
+            h_bfc0dc7ddf,
+            h_b977f75308,
+            h_92bc5daf49,
+            h_52d898a301,
+            h_2ae7e86ce3,
+            h_936e1e645d,
+            h_966d04872e,
+            h_7fe38f6eff,
+            h_f70d78cc02,
+            h_3024c01146,
+            h_fc4bb3a06e,
+            h_cc8112d83d,
+            h_58ec77c267,
+            h_d160077d4f,
+            h_17bac8cba5,
+            h_1d1d5e2d9f,
+            h_4a6c8c565c,
+            h_edd2f44b7e,
+            h_9f5c6c6c91,
+            h_3ca7830629,
+            h_768825418a,
+            h_af14920f72,
+            h_fdfe902b50,
+            h_0c1b88ce2b,
+            h_9205de02cf,
+            h_ccc17af0f6,
+            h_251d947053,
+            h_e07ff127ba,
+            h_093e9367e1,
+            h_a110aa757f,
+            h_ea026b13a7,
+            h_5a946e7ed7,
             h_5c4b5c867f,
-            h_42f2602eec,
-            h_5971121d5f,
             h_5ec9703597,
             h_80ec36f345,
             h_d24bc6c9fb,
             h_5cb69db142,
-            h_1ccfb350a4,
-            h_8c432d0e29,
-            h_575bb0f13c,
-            h_8af1bd95c0,
-            h_5c09821722,
-            h_9917ea5257,
-            h_e61e23fc90,
-            h_3ee5b0a529,
-            h_9c42cc0352,
-            h_45f39ed48a,
-            h_09eb12a656,
-            h_8671cc99a6,
-            h_9247c0c720,
-            h_cf34e33b2f,
-            h_c2a5f3db72,
-            h_dd54ded275,
-            h_df93997d3b,
-            h_33b2a952cd,
-            h_8a3880b878,
-            h_baf0fa88d4,
-            h_4c5faea34b,
-            h_3a0754a7e8,
-            h_fefa6db7ad,
-            h_f46e6062c4,
-            h_b9bee67d8c,
-            h_a690f4e8e1,
-            h_e12cbcf935,
-            h_dfb4ea4cb1,
-            h_f2364194dd,
-            h_97896e7e71,
-            h_2dea3f0d1b,
-            h_b7526f3a25,
-            h_da51b6b020,
-            h_3ccea3d8d2,
-            h_0f283127a7,
-            h_8855873e11,
-            h_b9373cf0e6,
-            h_bb8c0fce9e,
-            h_b707e70896,
-            h_5dda275722,
-            h_46eddf8ff0,
-            h_3212a03750,
-            h_5722e1697d,
-            h_a14b597741,
-            h_1076e48456,
-            h_2732a41183,
-            h_d5dfec23b5,
-            h_c164cd6fc8,
-            h_5d4d9a78b5,
-            h_18f5033b09,
-            h_42577ee4b7,
-            h_a743103410,
-            h_f9908e1161,
-            h_193c61c844,
-            h_1e6b7105e2,
-            h_5c586c367c,
-            h_54bbfe681d,
-            h_79970bccca,
-            h_5e5e891524,
+            h_9eb82967e2,
+            h_fc69cb6b99,
+            h_f5b5715b72,
+            h_5da5a22898,
+            h_5e862e711c,
+            h_5e99191bbe,
             h_dc1a7f77cf,
             h_5e9d234845,
-            h_5f20234c1c,
             h_14a38f9d2d,
             h_a327f8be9c,
             h_a69ee419a7,
             h_5f5e3c58a1,
+            h_5fe512e45c,
+            h_60a40fe835,
             h_615397b381,
             h_615a93b381,
-            h_b0598ac6b6,
-            h_d91dbbedda,
-            h_6171ba6265,
             h_c79ef3b6eb,
             h_984e5bb769,
             h_629afc03eb,
-            h_4d70ee898a,
-            h_0cf7a4437c,
-            h_c5c7e8bbc5,
-            h_5f84de386e,
-            h_3b7b607ad0,
-            h_53a14a3c37,
-            h_2a1bf3d1f1,
-            h_58344fbc11,
-            h_6f91f47590,
-            h_0a8dfc35ec,
-            h_b43aaa6c91,
-            h_cff799cf64,
-            h_ca6a6d76a4,
-            h_a79d874c36,
-            h_0da2c364bc,
-            h_63efa2fea8,
-            h_29d66a264c,
-            h_5b1f7bb7cb,
-            h_c76634db66,
-            h_d059edb06b,
-            h_72404d14aa,
-            h_641cfb8926,
+            h_3e0803397d,
+            h_a8f5659d33,
+            h_32e5f1cb63,
+            h_62ab13103e,
+            h_636e6af309,
             h_6452a9b4ca,
-            h_64a7393f8f,
-            h_658e4819ab,
-            h_662737c53c,
-            h_7a35f5c8c2,
-            h_32badec44f,
-            h_fa5a89b899,
-            h_273fed5c9a,
-            h_ce24d0b6d3,
-            h_670cfb657e,
-            h_e43b63a36e,
-            h_5fa99148ce,
-            h_8fd5430942,
-            h_685007e3dd,
+            h_64aa0f8809,
+            h_64c2057501,
+            h_8dd81665e8,
+            h_0f2613ba53,
+            h_32cbfd7b42,
+            h_bf3178b54f,
+            h_164495f9fc,
+            h_65cb7874ec,
+            h_aa40a390e4,
+            h_4715e0d3f2,
+            h_f06f4bd418,
+            h_c91124923b,
+            h_e95d2b8988,
+            h_b56f3f874a,
+            h_9a6818f7f2,
+            h_659f5e2eaf,
+            h_ad42af8da6,
+            h_669dd22617,
             h_68700570cd,
-            h_d24ba63dea,
-            h_4a163b0015,
-            h_84cbd7cc5e,
-            h_933fd4fb3b,
-            h_2a3b1d3298,
-            h_bcd06f4515,
-            h_cadfb2427e,
-            h_6bb9a52fe5,
-            h_6cac09c237,
+            h_6911d95732,
+            h_2d3fd089a0,
+            h_639b610f43,
+            h_b91ec7a293,
+            h_23f98a6558,
+            h_576054b52f,
+            h_e8e3bd14c9,
+            h_3c55105e63,
+            h_00b50a5bf0,
+            h_2fdea6c868,
+            h_fb2b20202b,
+            h_1491a6cd20,
+            h_3cdd611ef2,
+            h_4eb183cfe0,
+            h_46fbe5bf29,
+            h_a9fcc5e13e,
+            h_69c27c8c56,
             h_0b9682d40c,
             h_922c435ac1,
             h_e0fbd9cb91,
@@ -9703,157 +10046,306 @@ impl<T: Real> Prepared<T> {
             h_8568e431d7,
             h_867c5fad76,
             h_6d91127f65,
-            h_416ba90629,
-            h_922b737daf,
-            h_0b02a598a6,
-            h_27d6ee8a06,
-            h_90b4bdf29f,
-            h_8fb38b1c1b,
-            h_ac63939809,
-            h_75b867ed3f,
-            h_99fa4f0668,
-            h_be7ffba70e,
-            h_5c82a252c7,
-            h_9961251f03,
-            h_71a0dde394,
+            h_6e87ef6c38,
+            h_e219465236,
+            h_62aa5d5be5,
+            h_03d29991b3,
+            h_f9c4b9fb43,
+            h_c6e223856d,
+            h_c0c64bd4e0,
+            h_20d7b77d14,
+            h_65575bf8a4,
+            h_6f99a5a3a9,
             h_71daa870db,
-            h_0c5cdce13a,
-            h_762747d944,
-            h_3730df23ca,
-            h_78e12ad20e,
-            h_4e0b0bbd51,
-            h_acd964ee55,
-            h_e9ae259d15,
-            h_8f20db1f45,
-            h_871bf1173e,
-            h_2ffdc93a2b,
-            h_e49ee6dbc5,
-            h_64d451046b,
-            h_735dfcad30,
-            h_55c67ee7a7,
-            h_dd98c53862,
+            h_7afd4bcec3,
+            h_999bdffb23,
+            h_9fd041c887,
+            h_c491a2b56a,
+            h_f12133b3e5,
+            h_e918f07bf4,
+            h_e4192567de,
+            h_7292639369,
+            h_a857cb771b,
+            h_270a0d43c1,
+            h_b2832fc269,
+            h_aa9a5e9a75,
+            h_c0103a2218,
+            h_81e3b0f8cd,
+            h_d70efe4779,
+            h_0047d269f2,
+            h_77e4693f08,
+            h_2c2438ee23,
+            h_f889a50fae,
+            h_bab821dbaa,
+            h_27bf9c6b54,
+            h_1a97034fb0,
+            h_7c96ba1fa2,
+            h_3ab654c790,
+            h_fe3874d225,
+            h_8035a2266f,
+            h_8a7444ab8a,
+            h_50e10b8981,
+            h_56ddae4b50,
+            h_5d5c7c20fa,
+            h_eee86ab802,
+            h_df4a19c69b,
+            h_6fcc7114b2,
+            h_de470241a8,
+            h_e73786c11a,
+            h_81390acca6,
+            h_b221785a85,
+            h_cd42151814,
+            h_a730945ea3,
+            h_93eb804855,
+            h_cb0f8995c0,
+            h_bad9c8f621,
+            h_33ba87f968,
+            h_424317361c,
+            h_b489bf4f7f,
+            h_abe70a0a2f,
+            h_9caab69927,
+            h_9021283781,
+            h_72a9483555,
             h_75da81431b,
             h_761aaae765,
-            h_84b5871bb6,
-            h_e5f2c443a8,
-            h_29792fdb54,
-            h_39ba99c326,
-            h_14d953cf9d,
-            h_d754cbde48,
-            h_62e31ac7f9,
-            h_d7c7b7d375,
-            h_81ef28db05,
-            h_cc50f6ea91,
-            h_33855d51e9,
-            h_d48600fbba,
-            h_97d0e6a856,
-            h_782f26c55c,
-            h_7a50504758,
+            h_f61a7d8f4e,
+            h_766f9e1ac4,
+            h_916001e609,
+            h_e01b7abde2,
+            h_4195ca315e,
+            h_28ca957b41,
+            h_f7cd0132ea,
+            h_3793992c24,
+            h_00fdf22409,
+            h_0b29802e05,
+            h_158361267e,
+            h_4003a97b02,
+            h_d605dfe930,
+            h_1fde21d57b,
+            h_b008f53f47,
+            h_ebcb7a4bde,
+            h_d9884d5437,
+            h_7a99dfc3c9,
             h_bcaa8d1793,
             h_7aa874955a,
             h_7ae66814c2,
+            h_7aed9e458d,
+            h_33855d51e9,
+            h_ae6b773e24,
+            h_909003b890,
+            h_84b5871bb6,
+            h_e5f2c443a8,
+            h_890bf84b00,
+            h_bb99cf279f,
+            h_5230f3088d,
+            h_d754cbde48,
+            h_62e31ac7f9,
+            h_7848d927a7,
+            h_5573279117,
+            h_c6227bec4b,
+            h_b40d3a72dc,
+            h_7b19b72489,
             h_7b4df3cb46,
+            h_7b5538fcbf,
+            h_7c5aad3ea3,
+            h_e440db9e8a,
+            h_7e2b8bbce4,
             h_7facea8f3f,
-            h_d17b54c194,
-            h_a8afc5cf9f,
-            h_1a407c6108,
-            h_cc31714f65,
-            h_941b02a5c1,
-            h_96944d61b3,
-            h_c24365d1f4,
-            h_209db63005,
-            h_15b6816a39,
-            h_177caaac70,
-            h_131e9f0817,
-            h_6d4b010182,
-            h_94c2dca142,
-            h_2e58c4a4e6,
-            h_1e887fe8c1,
-            h_a5e5f6196f,
-            h_bb9852377d,
-            h_1fb65a6341,
-            h_f314470926,
-            h_71e3a839f8,
-            h_89a795864e,
-            h_b7d63b4aa5,
-            h_65b30e15e6,
-            h_ccdda9135b,
-            h_2f0e7c07aa,
-            h_1ff17f2673,
-            h_42252656af,
-            h_1237acfdef,
-            h_45fca516ce,
-            h_592e0c8587,
-            h_aac3c6cb7d,
-            h_a6cc2d91f4,
-            h_9c1a2fbd42,
-            h_d5add0df25,
-            h_047abb066d,
-            h_4e2c817e83,
-            h_01dc8c2089,
-            h_84cc91bb5d,
-            h_87f700bf18,
-            h_f0a0ba0c58,
-            h_343ea4ccf1,
-            h_d32c88d408,
-            h_401417d9cc,
-            h_0e13800fc1,
-            h_aff506cf7a,
-            h_cb28bb658e,
-            h_f41e54842f,
-            h_f0a38cc265,
-            h_33480973e9,
-            h_c47c15f118,
-            h_a46af38808,
-            h_800856bbe3,
             h_fd0377f9a5,
             h_802cde3f36,
             h_80537bf44e,
-            h_81a3faca3f,
-            h_4d1e871155,
-            h_2f4e452a63,
-            h_6c516bc6e6,
-            h_c913552b4f,
-            h_157b4d60b5,
-            h_c8c525d04e,
-            h_14a0abec36,
-            h_c2854fd451,
-            h_f8bc5492cf,
-            h_063523e520,
-            h_eb12881b8c,
-            h_b00ddf33db,
-            h_83445f103c,
+            h_813c2804ce,
+            h_ee5e1b931a,
+            h_2b08233b98,
+            h_9f3e64a557,
+            h_810882fdec,
+            h_a5050079e6,
+            h_d77f4fa9cc,
+            h_21acfbd05c,
+            h_4bea542fd6,
+            h_983eeed265,
+            h_319f416f19,
+            h_47233244cb,
+            h_5bfff05ba2,
+            h_46ca1adcf7,
+            h_8c7211b00c,
+            h_e68a2fdafc,
+            h_90d705a42e,
+            h_e5bed8d643,
+            h_03d31c9a21,
+            h_2669d933dc,
+            h_6b8a005cc0,
+            h_ba6aaf347e,
+            h_05d035447a,
+            h_3b3bee6919,
+            h_81da53e499,
+            h_e7d5441edf,
+            h_bbd35ae304,
+            h_19b47cc68f,
+            h_50e9741267,
+            h_38861f7034,
+            h_39faf8cde9,
+            h_3bba3ad676,
+            h_7fa6741451,
+            h_018ba11d35,
+            h_ddb647b863,
+            h_9d288e3b12,
+            h_b228b01248,
+            h_7d381a7906,
+            h_bcb7ceabd9,
+            h_b373ff0d46,
+            h_8f8184b3eb,
+            h_d09019e1fe,
+            h_64b5747a54,
+            h_b33e7f2481,
+            h_99564a9927,
+            h_396c0986f4,
+            h_a4a9d57d28,
+            h_eb1cd75389,
+            h_8ee7865d09,
+            h_64a18a98f4,
+            h_cb089e21b2,
+            h_0d71c16d6d,
+            h_826e910e49,
+            h_4284463b63,
+            h_d222f0cbab,
+            h_c047ab07a1,
+            h_8447da0710,
+            h_a514bc6f94,
+            h_38d56dfe12,
+            h_7c0ae596b5,
+            h_f48384f989,
+            h_eeff865f1a,
+            h_afe7c4dcc0,
+            h_8189562ec4,
+            h_d06146991c,
+            h_06e25ea45f,
+            h_1b95af5a1d,
+            h_824094adac,
             h_83476a1139,
             h_bd1a9dc92b,
             h_2cc3cd0644,
-            h_fd5cd29e17,
             h_5c3fa97f14,
             h_7ac5969088,
             h_5d029be642,
             h_8386a3bbbc,
-            h_97a2065a8d,
-            h_84b80ae7c3,
+            h_f7ac1ce745,
+            h_c20fe208e3,
+            h_86c0c2746a,
+            h_6c516bc6e6,
+            h_c913552b4f,
+            h_157b4d60b5,
+            h_c8c525d04e,
+            h_d10e17a28b,
+            h_46c0720eaf,
+            h_220fa19531,
+            h_14305b3688,
+            h_9ba09bff75,
+            h_63cd9f3367,
+            h_54f2ab19f5,
+            h_bd95de6b05,
+            h_eb12881b8c,
+            h_4f6ce38ebe,
+            h_86cd535c69,
+            h_bc5faa7169,
+            h_95a9c6d67a,
+            h_9eff3cd3f0,
+            h_9ca57ee0f3,
+            h_e26f6f67ed,
+            h_87337cd715,
             h_7228565c2c,
             h_8793907c2c,
             h_8829fcec1e,
             h_b425e71853,
             h_88368562fd,
+            h_e5a0276ce8,
+            h_d1a8616304,
+            h_890f4e8c21,
+            h_65ce245c37,
+            h_eaac1ff546,
+            h_e15abb5c79,
+            h_259d50e15c,
+            h_fac9d039d2,
+            h_98f41b7291,
+            h_12ce66ccfc,
+            h_57da8b3bde,
+            h_47b02b8a3f,
+            h_4680e4ca6f,
+            h_0a21c8ec93,
+            h_0751084092,
+            h_1f5ecfe348,
+            h_44fee61f65,
+            h_ba85bf7df1,
+            h_3b69ca3022,
+            h_728a5fd552,
+            h_8729276785,
+            h_70a13c65c0,
+            h_e704035147,
+            h_bbed427478,
+            h_e715314861,
+            h_8868c4420d,
+            h_8a39a28745,
+            h_6a0a2221b0,
+            h_29ba018c4d,
+            h_547b0616e9,
+            h_d0a9ba42ad,
+            h_d009979abb,
+            h_34676899bb,
+            h_aba2cc9cde,
+            h_988fc9493c,
+            h_25dadfeff5,
+            h_2ab755e981,
+            h_7ab22eea94,
+            h_1c82b28cad,
+            h_9006738164,
+            h_87ed3ec1b5,
+            h_e1c7cc837b,
+            h_766e1134d2,
+            h_d0ff4fedd0,
+            h_bcec3e943b,
+            h_ecccc21746,
+            h_1d7060fb8c,
+            h_e546eb83ca,
+            h_0c1810b182,
+            h_e7338603be,
+            h_f9927b1b57,
+            h_f28e024422,
+            h_7509f5e782,
+            h_7dc02f61a8,
+            h_d09e2e79a2,
+            h_744c2ec727,
+            h_21f3761e2f,
+            h_4b4197b77f,
+            h_3c2ce2e725,
+            h_8a73d0a9ad,
+            h_1bfbf970f4,
+            h_d92265dd54,
+            h_7f158120a8,
+            h_729240e8e5,
+            h_213019fb52,
+            h_be7df95a29,
+            h_29792fdb54,
+            h_5f8dcd1f5c,
+            h_e06c19d6ad,
+            h_b3564d4f03,
+            h_04275699f3,
+            h_5f1d4bdbdb,
+            h_fbb2679e45,
+            h_39ba99c326,
+            h_14d953cf9d,
+            h_d7c7b7d375,
+            h_81ef28db05,
+            h_cc50f6ea91,
+            h_d48600fbba,
+            h_dd8f301a27,
+            h_8a98ec4ef2,
+            h_8be9a58989,
             h_8c388e65e6,
-            h_8d34d3ee42,
-            h_992a5c1949,
-            h_a789353247,
-            h_ac350b2d26,
-            h_2e0f8ed75d,
-            h_e20b5dd0ff,
-            h_8de18d5f0d,
-            h_fe43bc479c,
-            h_a426f7bdce,
-            h_7639f7876a,
-            h_eedbeb2a66,
-            h_91452acff8,
+            h_8cf89c6b89,
+            h_8f21f83c47,
             h_917fb55294,
-            h_94d367db5e,
             h_8f32c76bc4,
+            h_656c08bec9,
             h_a504a7bc7a,
             h_79e5e22e55,
             h_7dfbad0c9e,
@@ -9869,175 +10361,198 @@ impl<T: Real> Prepared<T> {
             h_cd49e9de88,
             h_d1020ef161,
             h_955e1c094f,
-            h_96c0eead2b,
             h_725fd782fd,
             h_99c8c03bea,
-            h_09d1aa1d61,
-            h_3b97c0f5ec,
-            h_a95da93a43,
-            h_c99b7f5dc7,
-            h_53e9fb69c3,
-            h_2b203bbaea,
-            h_257f68d0b4,
-            h_5aa778cd85,
-            h_f031fa6951,
-            h_dee8dba324,
-            h_eb6feaf3fc,
-            h_4e6cb1a619,
-            h_d45b8b10c0,
-            h_71c0c4272b,
-            h_bf03d9044f,
-            h_6522dc6a0f,
-            h_ecafb8aa47,
-            h_4a89a476d7,
-            h_2b9091f1bb,
-            h_0877656e03,
-            h_5d39415034,
-            h_9630b5d2f7,
-            h_afe028f493,
-            h_c0526afcef,
-            h_5951eab14f,
-            h_26148a4252,
-            h_8876ba9f3d,
-            h_a2ef834594,
-            h_a625986a9c,
-            h_b0e40522a0,
-            h_612b0e67ca,
-            h_222a9b7270,
-            h_1b4108157c,
-            h_7a531e5022,
-            h_74f834bb78,
-            h_bd82ee497d,
-            h_9aa812b518,
             h_9c57153ca8,
-            h_c7d5262407,
+            h_5f7b61bb20,
+            h_9e5948e7f2,
+            h_a032081d80,
+            h_7c5a2e2ad4,
+            h_7d3bbf7148,
+            h_2732a41183,
+            h_54d8b13920,
+            h_500d44908a,
+            h_ff1f4e2eb2,
+            h_2e27ca3333,
+            h_1f17bfae6e,
+            h_e428ebff34,
+            h_ab0fb013d7,
+            h_526fc78cd1,
+            h_f20fb47b85,
+            h_d82f188910,
+            h_93b4e1588b,
+            h_f1878a9029,
+            h_a08f264c0f,
+            h_246e559a56,
+            h_4aaa76af4a,
+            h_5d621e44c5,
+            h_3e690b3993,
+            h_51622695da,
+            h_a28a1fa803,
+            h_a4d1a10909,
+            h_a5103d4802,
+            h_b56549c5f4,
+            h_d03dac8e7b,
+            h_70141e2939,
+            h_316b65ccf7,
+            h_cad451349b,
+            h_cc31714f65,
+            h_26669defc5,
+            h_a1e1ec10ac,
+            h_a0498c88be,
+            h_06cebca494,
+            h_5df8fd8431,
+            h_6f9fb441df,
+            h_53d27e25fa,
+            h_45fca516ce,
+            h_24bfbd64d6,
+            h_1e275301df,
+            h_47814d74e4,
+            h_dc318e1947,
+            h_085afcd554,
+            h_4acc69f525,
+            h_7a30f65736,
+            h_c005b7c20e,
+            h_177caaac70,
+            h_9da4f07bec,
+            h_65a175050a,
+            h_98ad48a5f4,
+            h_5bc8cffe3f,
+            h_9bc2da67bf,
+            h_c90a8dafe0,
+            h_3ef6f85bb7,
+            h_4a3dc35d82,
+            h_64465a8671,
+            h_7c3dba814d,
+            h_1f1bb79258,
+            h_03ad1c8961,
+            h_4beef2e015,
+            h_e8e1aac66b,
+            h_7aa5502b2a,
+            h_b9b5b6c729,
+            h_1ab6c16897,
+            h_ca8b7f5d49,
+            h_7233340f7b,
+            h_f63cbcaa83,
+            h_91665a9167,
+            h_b1895a2ada,
+            h_d9c5d19620,
+            h_a94b4a79d4,
+            h_2ce5844b54,
+            h_485619d599,
+            h_5382b59498,
+            h_90a4274e02,
+            h_547c8fbbc6,
+            h_cd69aa0df9,
+            h_34aefd476b,
+            h_7f3d4e4717,
+            h_a1632642c0,
+            h_e4686d74a9,
+            h_cff3ec180b,
+            h_9ee52bcc2d,
+            h_ad0dd2a111,
+            h_9031779ad0,
+            h_df86c96279,
+            h_7210c588ff,
+            h_31f0c3ba1a,
+            h_fbbc34f2cc,
+            h_ac61f84ce5,
+            h_d559712cfc,
+            h_9c927d15da,
+            h_a7e670d8b3,
+            h_899ef4759b,
+            h_a0bdc88b3b,
+            h_cc8fbce4d6,
+            h_a88deb6669,
+            h_70c3ee2277,
+            h_5a1695d929,
+            h_eacf5bc3b5,
+            h_1623cea850,
+            h_cd39ce98a8,
+            h_6ab26e65ab,
+            h_fac743e78d,
+            h_a8d3aaf42f,
+            h_a9e6a5a03f,
+            h_24b1f7082b,
+            h_8a21cdc6c3,
+            h_aac3c974b0,
+            h_ab5e288a74,
+            h_abb1cc3518,
+            h_ad48c49b89,
+            h_95bcdc94c2,
+            h_1ff79fd4d9,
+            h_a324acbc3e,
+            h_113641a8cd,
+            h_60bddf8d7b,
+            h_624d64b31e,
+            h_cb59d5d147,
+            h_c476198cb9,
+            h_1472d687a5,
+            h_f20ba0099d,
+            h_13a85c6df5,
+            h_ad7bea1470,
+            h_cf317358d9,
+            h_ae79adc202,
+            h_aff1901d50,
+            h_987d48bfb2,
+            h_4a7839c3bb,
+            h_2f57d59773,
+            h_60f360451a,
+            h_f4535a2465,
+            h_d2a9747905,
             h_17b1089729,
             h_7992479857,
             h_8bbab358ef,
             h_d7441de24f,
             h_d607e8a267,
-            h_cc0b6d39b1,
-            h_73e6b1f4cf,
-            h_31465a7111,
-            h_558b0795a7,
-            h_60f360451a,
-            h_fb6aea7f3f,
-            h_d13c9165bf,
-            h_9d5fb06913,
-            h_402b4826db,
-            h_1a1a20b0b2,
-            h_63ec6a036c,
-            h_58ac64667f,
-            h_97a700fcbf,
-            h_8ebc72d23a,
-            h_ba9cee0060,
-            h_3a64fffa21,
-            h_9cb58daf6e,
-            h_f96ac3dec0,
-            h_11752a8e4e,
-            h_d5ed86f802,
-            h_b32c0e36e1,
-            h_6e381a26bb,
-            h_e968a3f7c9,
-            h_4015bfe419,
-            h_67b7faa4ec,
-            h_a2c14a2432,
-            h_a4d1a10909,
-            h_a5103d4802,
-            h_a5f7783bc9,
-            h_24e6eaf387,
-            h_3b54a52e2f,
-            h_0da615611b,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_c7567a800c,
-            h_ca355debad,
-            h_a6d4e88ff4,
-            h_899ef4759b,
-            h_a0bdc88b3b,
-            h_cc8fbce4d6,
-            h_a88deb6669,
-            h_a8f5659d33,
-            h_a929d9e97c,
-            h_24b1f7082b,
-            h_8a21cdc6c3,
-            h_aac3c974b0,
-            h_ab3def27f4,
-            h_abb1cc3518,
-            h_d4708e7030,
-            h_0b15ccfef4,
-            h_1ef331ef83,
-            h_312d91e7b5,
-            h_8fc378daaf,
-            h_bfc0dc7ddf,
-            h_0c49529987,
-            h_b45791039b,
-            h_713ad30624,
-            h_dc6725b084,
-            h_eb5e8a5a2b,
-            h_213fb81e41,
-            h_385a74e154,
-            h_f2619bc8a7,
-            h_a5854cd3ca,
-            h_08d5463510,
-            h_22b94b6588,
-            h_ad14dbd1bd,
-            h_ad42af8da6,
-            h_0c1e94a1c6,
-            h_49b9651e93,
-            h_d777a45f6c,
-            h_d137655d73,
-            h_3bcbb3dfb6,
-            h_eb9e43d51c,
-            h_a30d0cf0a1,
-            h_762f7f8652,
-            h_7e2218fea6,
-            h_5f46644828,
-            h_5bc1e9c5b7,
-            h_54f402d529,
-            h_415931b8fe,
-            h_b5e1a9bb5e,
-            h_b7bdcb1395,
-            h_b0df5ce40b,
-            h_b1323e702e,
+            h_925c6c763d,
+            h_d46e5ddfbd,
+            h_47114a1b1a,
+            h_e002395ced,
+            h_5fea964937,
+            h_d98bed29fd,
+            h_b11e0aadbf,
             h_b1dd140057,
-            h_b227ea95bc,
+            h_4ee338ea7c,
+            h_24b2f34bf5,
+            h_7b92bab8ad,
+            h_e2d404c51d,
+            h_4bcb60bcf1,
+            h_e659a7728b,
+            h_5c9f2179a5,
+            h_387e758a48,
+            h_b3e71fdb53,
+            h_b6753b96f5,
+            h_e4d5a49cdc,
+            h_fe3f229c92,
+            h_cdc707d8c5,
+            h_b96e325708,
+            h_b9585ac255,
+            h_5b2a35a620,
+            h_0c1e94a1c6,
+            h_3bcbb3dfb6,
+            h_d777a45f6c,
             h_42d6878224,
             h_1748b81c19,
+            h_18b77396d9,
             h_3bead80c01,
             h_31dc33e187,
             h_a5f91823f4,
             h_9963e1b337,
             h_b9b5396003,
             h_b9f633a77f,
-            h_bad59446cf,
-            h_baf0abc8fa,
-            h_bc76c60654,
+            h_611bb6667c,
+            h_f790bfb443,
+            h_da8add1bed,
+            h_c950597fce,
+            h_bc952541c5,
             h_bca0639893,
-            h_890bf84b00,
-            h_3ab8fdf311,
-            h_563ebde65f,
-            h_7848d927a7,
-            h_7334d58418,
-            h_2ee764cb1b,
-            h_ae6b773e24,
-            h_7711065f20,
-            h_bfb58089f3,
-            h_23c1d3c5d9,
-            h_05e03474af,
-            h_ab26bcc05b,
-            h_4634575c3e,
-            h_30d69d15ef,
-            h_b58c353e94,
-            h_fde59db144,
-            h_34c1ae0555,
-            h_fe3586d927,
-            h_dbcd4610d0,
-            h_c0d679a627,
-            h_c137928f42,
+            h_bce2ce1646,
+            h_e43b63a36e,
+            h_5ac1f95326,
+            h_72a6ffc160,
+            h_bea2a2963b,
+            h_c129464055,
             h_1486b3b312,
             h_a5233f7b73,
             h_c9de58e1dd,
@@ -10046,38 +10561,14 @@ impl<T: Real> Prepared<T> {
             h_cad199fe93,
             h_74a7def7b6,
             h_c46b9148f3,
+            h_c5819738ab,
             h_c63ab47a27,
-            h_92f8c9eac8,
-            h_02c3026934,
-            h_9e43ad46aa,
-            h_c9b7d223e0,
-            h_2501dc212f,
-            h_a9fce275b8,
-            h_be81556080,
-            h_d659779669,
-            h_e68879add5,
-            h_2c4e0401d8,
-            h_c745e5812e,
-            h_5f2b0896b0,
-            h_1d247a2d9f,
-            h_850704ad0b,
-            h_6e846933b2,
-            h_82fb1be805,
-            h_966b56e92d,
-            h_1c56053250,
-            h_bb2d04b3ac,
-            h_16cb0a410f,
-            h_c67a2537b9,
-            h_cd06a0b986,
-            h_c82bfc5f34,
-            h_cd71a0ad3d,
+            h_9b795ffc78,
+            h_0296096476,
+            h_cdae38e033,
+            h_c6903bca47,
             h_ce4a012fd0,
             h_ce68b84f0e,
-            h_2f06b66979,
-            h_08eb0a2815,
-            h_c2fdbe5117,
-            h_3f8802b8e0,
-            h_ce990297b1,
             h_c1cebe1439,
             h_8de98f4550,
             h_e7baf0461d,
@@ -10091,106 +10582,203 @@ impl<T: Real> Prepared<T> {
             h_f22574beaf,
             h_ceaa237eed,
             h_cf0805360c,
-            h_5a2ab312a8,
-            h_197408bc3c,
-            h_02e7d8d24e,
-            h_b577f77e5b,
-            h_3ac7f5cb63,
-            h_8e1b09f1d7,
-            h_e11ffe34b8,
-            h_72e4ce6fc6,
-            h_697cc25548,
-            h_31ba057a52,
-            h_bbf778404a,
-            h_9fdd38d4e2,
-            h_39b92376a9,
-            h_24eab0f817,
-            h_36716bbe42,
-            h_88e0566bef,
-            h_3ab18dc57d,
-            h_7729d81f55,
-            h_f0afc4409d,
-            h_1bb742b550,
-            h_30d873c2e6,
-            h_1052629bf3,
-            h_7af01de794,
-            h_81715b6b7b,
-            h_401612181c,
-            h_bbe7e9ffc7,
-            h_b072cf3039,
-            h_45fb89d5c6,
-            h_29b399ae61,
-            h_629e6130ac,
-            h_5745cc9352,
-            h_e2742bcb3a,
-            h_a6b8b5a656,
-            h_7aced2d183,
-            h_236b5b9504,
-            h_0ef06c61e2,
-            h_5152400a6d,
-            h_1dd05f7426,
-            h_654ea6b726,
-            h_e8b3eae313,
-            h_d54c83f3a5,
-            h_d4bfc76752,
-            h_65223d04ab,
-            h_58d86b8ce5,
-            h_4dce7956ef,
-            h_dfa08651e3,
-            h_e0090ae97c,
-            h_cafe6766c4,
-            h_2fe0068be7,
-            h_cffe64e428,
             h_d03c2ac1f1,
-            h_d114c9546a,
             h_d20622289d,
             h_d2f4a37bc3,
+            h_d3ea6fb1a6,
             h_d4115ec4c2,
-            h_db6260373b,
-            h_deae21fb20,
-            h_2a97e7bff3,
-            h_bfe071b163,
-            h_80b58ae298,
-            h_bf0d415782,
-            h_de70587e5b,
-            h_ded78657c7,
+            h_4634575c3e,
+            h_7e1f18e963,
+            h_09d83f67e5,
+            h_fde59db144,
+            h_d150c3cb45,
+            h_50fe294756,
+            h_23c1d3c5d9,
+            h_05e03474af,
+            h_ab26bcc05b,
+            h_007ea40d24,
+            h_d42331211f,
+            h_d733e58b51,
+            h_aee694d244,
+            h_dd86d292f5,
+            h_de5d78fe00,
+            h_442177e0f8,
+            h_920cba02cf,
+            h_7a33627e71,
+            h_bb2d04b3ac,
+            h_17b42ccba5,
+            h_5f2b0896b0,
+            h_1d247a2d9f,
+            h_850704ad0b,
+            h_6e846933b2,
+            h_82fb1be805,
+            h_af1b0e0f72,
+            h_c17ebe4135,
+            h_f656129411,
+            h_5f21d544c3,
+            h_09ac53dc66,
+            h_cd06a0b986,
+            h_e0ba12da58,
             h_e159fb2b95,
-            h_f61a7d8f4e,
-            h_e43c4b2689,
+            h_74c2ffecb4,
+            h_d6502c9589,
+            h_4bb451bb90,
+            h_55a4fdec4e,
+            h_2399dfbd70,
+            h_fa854b33c0,
+            h_e35341acc6,
+            h_508d97b36d,
+            h_a0a0f9350a,
+            h_9a25a2fda3,
+            h_286230f004,
+            h_57001784c9,
+            h_6fa36485c6,
+            h_e38ab3c212,
             h_4337bcc3ba,
             h_8533f97631,
             h_1aac77e49d,
             h_639d11f9fb,
             h_a51a69a38f,
             h_e4711d7e71,
-            h_e78d84c97e,
-            h_fc69cb6b99,
             h_e7c0b8a717,
             h_e7ccd786cf,
-            h_e80076bb1b,
             h_e827ceabe6,
             h_ea1fb527ac,
-            h_ea62f82ea0,
+            h_eaeaf8e74d,
+            h_1b3a9163cc,
+            h_dc223323f2,
+            h_a63af8fec4,
+            h_77efff44e4,
+            h_dff0e3b776,
+            h_495b9fe807,
+            h_88411983a6,
+            h_91623f718e,
+            h_6cdfd157c9,
+            h_b555fa213f,
+            h_d8ba34bd39,
+            h_40b658e6e5,
+            h_404b3cdc24,
+            h_249cc11d40,
+            h_bcd44b5a37,
+            h_40bdd46de1,
+            h_f89ca1a6cf,
+            h_fd20b35860,
+            h_d2fd8f891e,
+            h_eee7afff00,
+            h_c965b87e04,
+            h_15f57b84b4,
+            h_8290947db6,
+            h_3b0f0b7d78,
+            h_ad0744fb06,
+            h_667ac92dbd,
+            h_784f2948af,
+            h_395d4901db,
+            h_bdeb76486a,
+            h_1d4d5a4001,
+            h_2440a403a3,
+            h_c71c124d4f,
+            h_127eb9f3d3,
+            h_2d016e622d,
+            h_2d5c5d5c53,
+            h_a01ab13cf8,
+            h_c4478f18cb,
+            h_8d0ed5f978,
+            h_d0d1646108,
+            h_875dae570b,
+            h_ee11268238,
+            h_20354742f2,
+            h_4ed13006c9,
+            h_585538fe48,
+            h_56a485451a,
+            h_d476c9bc8d,
+            h_14130b0d64,
+            h_c0f7d52931,
+            h_c37f32a738,
+            h_bb6dccbf2c,
+            h_f6d1dd11b4,
+            h_ca16fe4f7d,
+            h_536367f294,
+            h_cdad534e3a,
+            h_7b37d7c00a,
+            h_582bdb3839,
+            h_933cf4ef53,
+            h_17daf61be7,
+            h_39ae635027,
+            h_5943b6f498,
+            h_f6eeeab94f,
+            h_997d2c13cb,
+            h_5920fb626b,
+            h_ffad1832d2,
+            h_b824a17353,
+            h_850db7c3e6,
+            h_1f290b4646,
+            h_d0bf482ca1,
+            h_1531baed2d,
+            h_3df300439c,
+            h_b0c35e2b1c,
+            h_45a3bd934c,
+            h_880b11c00e,
+            h_c352bf8e29,
+            h_3c42527588,
+            h_954464cc1a,
+            h_e61e42ef7a,
+            h_8259bb1642,
+            h_bc0eb4bf0b,
+            h_2b0cb97e2e,
+            h_7606ed454d,
+            h_99bb3c8ed8,
+            h_d8b16ad904,
+            h_b436358e07,
+            h_f16e1be2d4,
+            h_86ade7c4a6,
+            h_de0bc60f93,
+            h_67ea0b4098,
+            h_b1a0257e46,
+            h_769ab2bd40,
+            h_176fd8383a,
+            h_dd865afa32,
+            h_a95b26a152,
+            h_5560eb98c5,
+            h_aa3841b2c7,
+            h_2d7fadbb0f,
+            h_1d246edf1c,
+            h_eda33cb11a,
+            h_a9447f8308,
+            h_fd379991ba,
+            h_10c723c789,
+            h_13209bd9f9,
+            h_2a1b248620,
+            h_df0ae5ed38,
+            h_71c488aaed,
+            h_aff15af0dd,
+            h_d11a7e8481,
+            h_ff23eeee4c,
+            h_05ad859fe0,
+            h_c4aa0358c8,
+            h_ebeec66d75,
             h_ee12c7eebc,
             h_ec0a077e3d,
-            h_ee79312363,
-            h_efc62710bb,
-            h_f02a70447d,
+            h_ee9305f9bc,
             h_f0ab53e620,
+            h_eeff3ee8e5,
+            h_f09637dd38,
             h_f22888a586,
+            h_f2339c9cdb,
             h_f482251987,
             h_f573616bc6,
-            h_f685b27711,
-            h_fb4533fcba,
+            h_863157de50,
+            h_d99152d627,
+            h_f8499b2fd3,
+            h_f8fe269af2,
+            h_fbb2e01d46,
             h_179ba4a80d,
             h_e3774b8b19,
             h_be10d9b678,
             h_3e39607598,
             h_aad94f0878,
             h_fda9f2121e,
-            h_b56867a9c5,
-            h_f31e030813,
-            h_fdacbb3b82,
+            h_fe0ca4c92a,
+            h_fe6fdb9832,
         }
     }
 }
@@ -10218,7 +10806,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi3)
 ///- `19`: f[4] (equation of xi4)
 ///
-///Total ops: 569 per call (585 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
+///Total ops: 569 per call (587 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -10244,9 +10832,9 @@ pub fn dynamics<T: Real>(
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_5c7e13814e = pre.h_6116794c7e * t_8693a5ec29;
-    let t_a3ecf90dfe = pre.h_6ed93613c2 * t_609dea5a76 * xi3;
-    let t_0797fcb832 = t_5c7e13814e + t_a3ecf90dfe;
-    let t_36e6c3b4f3 = T::c(-0.5) * t_0797fcb832;
+    let t_c33a4364fa = pre.h_e4f1f13e95 * t_609dea5a76 * xi3;
+    let t_0bd27893f9 = t_5c7e13814e + t_c33a4364fa;
+    let t_6346c0f384 = T::c(-0.5) * t_0bd27893f9;
     let t_9af291c0e9 = xi2_past_support * xi2_past_support;
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_1d93ed6fe3 = pre.h_da8628fa83 * t_2057b5de49;
@@ -10263,8 +10851,8 @@ pub fn dynamics<T: Real>(
     let t_f35fa7d120 = (-t_8693a5ec29) * xi2;
     let t_caa9c3ce4d = t_5afe8af47f + t_7094bf7ed2 + t_f35fa7d120;
     let t_6753409922 = pre.rocket_mass * t_caa9c3ce4d;
-    let t_e2d5e6205e = pre.h_2d0ec2fd3e * t_609dea5a76 * xi4;
-    let t_d86c7b8c05 = pre.h_0b52324817 + t_36e6c3b4f3 + t_6753409922 + t_e2d5e6205e;
+    let t_7c788ed894 = pre.h_ad48c49b89 * t_609dea5a76 * xi4;
+    let t_f341260cbc = pre.h_0b52324817 + t_6346c0f384 + t_6753409922 + t_7c788ed894;
     let t_f181ff9bac = T::c(2.0) * t_4a55905cdf;
     let t_7e08c340c0 = pre.h_cf0805360c + t_f181ff9bac;
     let t_ea548c3823 = t_7e08c340c0 * xi3;
@@ -10278,33 +10866,12 @@ pub fn dynamics<T: Real>(
     let t_fcb9d21f65 = pre.rocket_mass * t_1bab23a96d;
     let t_6da55e0d2e = pre.rocket_mass * t_d01fe0412b;
     let t_583020c3c2 = t_6da55e0d2e * t_8693a5ec29;
-    let t_fa033c3e80 = pre.h_58248eff92 * t_8693a5ec29;
-    let t_ea19ea6084 = t_583020c3c2 + t_fa033c3e80;
+    let t_9417dfcf8a = pre.h_2c924bfd9a * t_8693a5ec29;
+    let t_1c8f0d1707 = t_583020c3c2 + t_9417dfcf8a;
+    let t_01a70e6bb4 = pre.h_ad48c49b89 * t_8693a5ec29;
     let t_3edb74f87e = pre.rocket_mass * t_df8a627ec0;
     let t_96ea80607b = t_3edb74f87e * t_8693a5ec29;
-    let t_c905b6021b = pre.h_2d0ec2fd3e * t_8693a5ec29;
-    let t_b758bb408b = t_96ea80607b + t_c905b6021b;
-    let t_e9b7722178 = T::c(2.0) * t_d01fe0412b;
-    let t_2e419ddc41 = pre.h_30681fcf3b * t_e9b7722178;
-    let t_20d9647dc1 = pre.h_7a50504758 + t_2e419ddc41;
-    let t_3ae75af2f6 = t_20d9647dc1 * t_609dea5a76;
-    let t_d41bf6a33a = pre.h_fc69cb6b99 * t_e9b7722178;
-    let t_4e626028e5 = pre.h_329f937cb7 + t_d41bf6a33a;
-    let t_5c41bcdc32 = t_4e626028e5 * t_8693a5ec29;
-    let t_ab682273c6 = pre.h_3e1db41220 * xi4;
-    let t_e2c6555989 = pre.h_5f20234c1c * xi3;
-    let t_4ce6e16335 = t_3ae75af2f6 + t_5c41bcdc32 + t_ab682273c6 + t_e2c6555989;
-    let t_00b920be05 = t_4ce6e16335 * xi3;
-    let t_d08ea8a81f = T::c(2.0) * t_df8a627ec0;
-    let t_e4c2452e60 = pre.h_30681fcf3b * t_d08ea8a81f;
-    let t_990a113cfc = pre.h_e9f2690e7f + t_e4c2452e60;
-    let t_1134589078 = t_609dea5a76 * t_990a113cfc;
-    let t_13710ecd36 = pre.h_b227ea95bc * xi4;
-    let t_b2b158638c = pre.h_fc69cb6b99 * t_d08ea8a81f;
-    let t_98c43393a5 = pre.h_55d6196af7 + t_b2b158638c;
-    let t_5a62650b16 = t_8693a5ec29 * t_98c43393a5;
-    let t_6f1b26265a = t_1134589078 + t_13710ecd36 + t_5a62650b16;
-    let t_12fa7d27ef = t_6f1b26265a * xi4;
+    let t_abe8ea72c7 = t_01a70e6bb4 + t_96ea80607b;
     let t_6841499c61 = pre.h_fc69cb6b99 * xi2;
     let t_5bb3928656 = T::c(2.0) * t_6841499c61;
     let t_23d175be4f = pre.h_4927dce37d + t_5bb3928656;
@@ -10314,6 +10881,7 @@ pub fn dynamics<T: Real>(
     let t_7476df44fa = pre.h_5e9d234845 + t_d099046ebd;
     let t_6ec83653e2 = t_7476df44fa * t_8693a5ec29;
     let t_8c4cff8eae = xi2 * xi2;
+    let t_e9b7722178 = T::c(2.0) * t_d01fe0412b;
     let t_27f0789eb0 = t_45d469c291 * t_e9b7722178;
     let t_29b95224ba = t_d01fe0412b * t_d01fe0412b;
     let t_ba53dd660a = t_29b95224ba * xi3;
@@ -10324,8 +10892,28 @@ pub fn dynamics<T: Real>(
     let t_cd500297fd = t_71c6c74d6d * t_c3aef83d3d;
     let t_0e4a011a1f = t_8c4cff8eae + t_ca0398dc08 + t_cd500297fd;
     let t_7f0ad14ef4 = pre.rocket_mass * t_0e4a011a1f;
-    let t_f98aa9f434 = pre.h_a6d4e88ff4 + t_00b920be05 + t_12fa7d27ef + t_45d4a61001
-        + t_6ec83653e2 + t_7f0ad14ef4;
+    let t_d41bf6a33a = pre.h_fc69cb6b99 * t_e9b7722178;
+    let t_88a43ab00a = pre.h_373d6b55ee + t_d41bf6a33a;
+    let t_06013adec7 = t_8693a5ec29 * t_88a43ab00a;
+    let t_1a1293de4e = pre.h_56816088cd * xi4;
+    let t_7c8ea1728d = pre.h_0f5673660f * xi3;
+    let t_2e419ddc41 = pre.h_30681fcf3b * t_e9b7722178;
+    let t_35ded1f569 = pre.h_3217bc54ec + t_2e419ddc41;
+    let t_f271ce4409 = t_35ded1f569 * t_609dea5a76;
+    let t_af2f055a25 = t_06013adec7 + t_1a1293de4e + t_7c8ea1728d + t_f271ce4409;
+    let t_95e25e44e6 = t_af2f055a25 * xi3;
+    let t_d08ea8a81f = T::c(2.0) * t_df8a627ec0;
+    let t_e4c2452e60 = pre.h_30681fcf3b * t_d08ea8a81f;
+    let t_9dc119cfd0 = pre.h_95a250acfb + t_e4c2452e60;
+    let t_816e2e56f7 = t_609dea5a76 * t_9dc119cfd0;
+    let t_b2b158638c = pre.h_fc69cb6b99 * t_d08ea8a81f;
+    let t_ea326ad0f7 = pre.h_1f41670579 + t_b2b158638c;
+    let t_aad44d5c1a = t_8693a5ec29 * t_ea326ad0f7;
+    let t_d9e3c27f21 = pre.h_64c2057501 * xi4;
+    let t_5ba19b0cbe = t_816e2e56f7 + t_aad44d5c1a + t_d9e3c27f21;
+    let t_9d008a9d8c = t_5ba19b0cbe * xi4;
+    let t_a18dc07592 = pre.h_32601dff18 + t_45d4a61001 + t_6ec83653e2 + t_7f0ad14ef4
+        + t_95e25e44e6 + t_9d008a9d8c;
     let t_0b2a562a25 = pre.h_30681fcf3b * t_609dea5a76;
     let t_e8a0885f62 = t_7e08c340c0 * (-xi2);
     let t_615e604c3d = t_d01fe0412b + t_e8a0885f62;
@@ -10349,24 +10937,24 @@ pub fn dynamics<T: Real>(
     let t_ea1055038d = t_a29c0aa080 * xi3;
     let t_184e415f44 = t_0b2a562a25 + t_455e7973c1 + t_87a7813b39 + t_8ab48e43f2
         + t_ea1055038d;
-    let t_45136996f2 = pre.h_e7c0b8a717 * t_d01fe0412b;
-    let t_862ef47e70 = pre.h_6cac09c237 + t_45136996f2;
-    let t_0af0d0b403 = t_609dea5a76 * t_862ef47e70;
     let t_7ef82d1ea3 = pre.h_30681fcf3b * t_d01fe0412b;
-    let t_ca0c393fc2 = pre.h_2b62839b8c + t_7ef82d1ea3;
-    let t_8eccd00d58 = t_8693a5ec29 * t_ca0c393fc2;
-    let t_a232584786 = t_0af0d0b403 + t_8eccd00d58;
+    let t_9c7166231f = pre.h_7c5aad3ea3 + t_7ef82d1ea3;
+    let t_20d54fa617 = t_8693a5ec29 * t_9c7166231f;
+    let t_45136996f2 = pre.h_e7c0b8a717 * t_d01fe0412b;
+    let t_4acdfd6da8 = pre.h_d733e58b51 + t_45136996f2;
+    let t_6f116f51ab = t_4acdfd6da8 * t_609dea5a76;
+    let t_a923a7a425 = t_20d54fa617 + t_6f116f51ab;
     let t_b07b74576c = t_6da55e0d2e * (-xi2);
-    let t_c576fa3eae = pre.h_4addc5adbf + t_a232584786 + t_b07b74576c;
+    let t_2079e61eab = pre.h_b96e325708 + t_a923a7a425 + t_b07b74576c;
     let t_418b13f4cb = t_3edb74f87e * (-xi2);
-    let t_724ca9137a = pre.h_30681fcf3b * t_df8a627ec0;
-    let t_96a02d691d = pre.h_2423f5a2c2 + t_724ca9137a;
-    let t_d7cde09a18 = t_8693a5ec29 * t_96a02d691d;
     let t_d63b626482 = pre.h_e7c0b8a717 * t_df8a627ec0;
-    let t_80d7935a66 = pre.h_c137928f42 + t_d63b626482;
-    let t_fc9fafbbaf = t_609dea5a76 * t_80d7935a66;
-    let t_c8086affe5 = t_d7cde09a18 + t_fc9fafbbaf;
-    let t_20d741399d = pre.h_83445f103c + t_418b13f4cb + t_c8086affe5;
+    let t_4712d92bb9 = pre.h_2d103085c9 + t_d63b626482;
+    let t_1cb2a1afdd = t_4712d92bb9 * t_609dea5a76;
+    let t_724ca9137a = pre.h_30681fcf3b * t_df8a627ec0;
+    let t_ade2b2f790 = pre.h_7aed9e458d + t_724ca9137a;
+    let t_756623a282 = t_8693a5ec29 * t_ade2b2f790;
+    let t_51abc2ef3c = t_1cb2a1afdd + t_756623a282;
+    let t_72afeaacc1 = pre.h_86cd535c69 + t_418b13f4cb + t_51abc2ef3c;
     let t_1619416814 = t_b029cc2557 * t_b029cc2557;
     let t_aec3788f9a = t_1619416814 * t_c3aef83d3d;
     let t_9bf8733ffb = t_7e08c340c0 * t_7e08c340c0;
@@ -10385,24 +10973,39 @@ pub fn dynamics<T: Real>(
     let t_93360975c8 = t_bdbb37f4e9 + t_c5bf11d2f9;
     let t_924337a96c = pre.rocket_mass * t_93360975c8;
     let t_321ca1d33f = pre.rocket_mass * t_29b95224ba;
-    let t_b338ba0ca3 = pre.h_5f20234c1c + t_321ca1d33f;
+    let t_bb40c2c15a = pre.h_0f5673660f + t_321ca1d33f;
     let t_7a39c1c1f5 = t_d01fe0412b * t_df8a627ec0;
     let t_91866a62d8 = pre.rocket_mass * t_7a39c1c1f5;
-    let t_937e9454ef = pre.h_1e12e8c84a + t_91866a62d8;
+    let t_0eb56c1196 = pre.h_f09637dd38 + t_91866a62d8;
     let t_41a50346ec = pre.rocket_mass * t_71c6c74d6d;
-    let t_d54e4f3cca = pre.h_b227ea95bc + t_41a50346ec;
+    let t_122d54c776 = pre.h_64c2057501 + t_41a50346ec;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_cdc80455df = pre.h_2c924bfd9a * t_99b81271ca;
+    let t_99adf271ca = t_8693a5ec29 * xi4;
+    let t_433afefc48 = pre.h_1ddc3b171a * t_99adf271ca;
+    let t_e1e5c269e9 = pre.h_6116794c7e * t_609dea5a76;
+    let t_650ef197c1 = t_433afefc48 + t_e1e5c269e9;
+    let t_fdc1d9a692 = T::c(0.5) * t_650ef197c1;
+    let t_70b6c8083f = t_cdc80455df + t_fdc1d9a692;
+    let t_1d6719df42 = dxi1 * t_70b6c8083f;
+    let t_207f386575 = contact_d * pre.h_e14fd72b95;
+    let t_0f5c5b605d = pre.h_1ddc3b171a * (-dxi4);
+    let t_c670117537 = dxi3 * pre.h_e4f1f13e95;
+    let t_0be863e276 = t_0f5c5b605d + t_c670117537;
+    let t_8885b847b9 = t_0be863e276 * t_609dea5a76;
+    let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
+    let t_98a33dcd56 = t_1d6719df42 + t_207f386575 + t_8885b847b9 + t_9dec5c87d9;
+    let t_105b1bed1f = dxi1 * t_98a33dcd56;
     let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
     let t_cc0d35b126 = pre.h_0b5647693e * (-contact_a);
     let t_233caf6382 = t_b63e0a7361 + t_cc0d35b126;
     let t_1c3e10cfb9 = t_233caf6382 * xi1;
     let t_cf5445d804 = dxi2 * dxi2;
     let t_9679e71445 = pre.h_e1ac83d9e3 * t_cf5445d804;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
     let t_41fafa9336 = t_9679e71445 * t_99b81271ca;
     let t_1aae70a6e9 = pre.h_47af4780a6 * xi2_past_support;
     let t_58b943ee86 = pre.h_0173152e12 + t_1aae70a6e9;
     let t_579823b882 = t_58b943ee86 * t_cf5445d804;
-    let t_99adf271ca = t_8693a5ec29 * xi4;
     let t_a06da59afe = t_579823b882 * t_99adf271ca;
     let t_406a27d568 = t_41fafa9336 + t_a06da59afe;
     let t_2b187aace2 = dxi3 * t_7e08c340c0;
@@ -10431,46 +11034,127 @@ pub fn dynamics<T: Real>(
     let t_a9b06b0bfb = dxi1 * t_09b779e73d;
     let t_93d81a11c9 = t_60a7d53f3a + t_a9b06b0bfb - t_406a27d568;
     let t_21d91ea7ab = pre.rocket_mass * t_93d81a11c9;
+    let t_642cba4a1e = t_609dea5a76 * thrust;
     let t_cb1d38b742 = pre.ground_stiffness * xi0;
     let t_dda72b2f08 = dxi0 * pre.ground_damping;
     let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
     let t_d3f848595c = contact_a * t_8f577cec85;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_1ac7239c34 = pre.h_544a623762 + t_d3f848595c + t_eee7eaa126;
-    let t_642cba4a1e = t_609dea5a76 * thrust;
-    let t_207f386575 = contact_d * pre.h_e14fd72b95;
-    let t_225ca7203b = pre.h_23905b835c * (-dxi4);
-    let t_c81d935aac = dxi3 * pre.h_6ed93613c2;
-    let t_17b55d225a = t_225ca7203b + t_c81d935aac;
-    let t_81647505d6 = t_17b55d225a * t_609dea5a76;
-    let t_50f6cc63b2 = pre.h_58248eff92 * t_99b81271ca;
-    let t_bd88322cbd = pre.h_23905b835c * t_99adf271ca;
-    let t_e1e5c269e9 = pre.h_6116794c7e * t_609dea5a76;
-    let t_16eb778835 = t_bd88322cbd + t_e1e5c269e9;
-    let t_73076e4786 = T::c(0.5) * t_16eb778835;
-    let t_ae7a91cdd4 = t_50f6cc63b2 + t_73076e4786;
-    let t_8e66809aea = dxi1 * t_ae7a91cdd4;
-    let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
-    let t_73b4efcd32 = t_207f386575 + t_81647505d6 + t_8e66809aea + t_9dec5c87d9;
-    let t_8657e3316e = dxi1 * t_73b4efcd32;
-    let t_dfaf8d54fb = t_1c3e10cfb9 + t_21d91ea7ab + t_642cba4a1e + t_8657e3316e
-        - t_1ac7239c34;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_e87f7465cb = t_4275d300e4 + t_68edc90905;
-    let t_4215c386e1 = contact_a * t_e87f7465cb;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_3ca8604dbb = pre.h_2ec36b484c + t_4215c386e1 + t_b5304ab382;
+    let t_9704b0ee75 = pre.h_18122b3624 + t_d3f848595c + t_eee7eaa126;
+    let t_9ccf348063 = t_105b1bed1f + t_1c3e10cfb9 + t_21d91ea7ab + t_642cba4a1e
+        - t_9704b0ee75;
+    let t_13e5f26db9 = dxi4 * pre.h_f670e6f82a;
+    let t_783c70b7f3 = dxi3 * pre.h_fe6fdb9832;
+    let t_18f2ef3253 = pre.h_30681fcf3b * t_b029cc2557 * t_e98a671ef6;
+    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
+    let t_db6f8685f9 = t_2789a7c306 * t_748f67f455;
+    let t_c6bef964b4 = t_18f2ef3253 + t_db6f8685f9;
+    let t_8f508b5879 = T::c(-2.0) * t_c6bef964b4;
+    let t_bb8da592dc = t_13e5f26db9 + t_783c70b7f3 + t_8f508b5879;
+    let t_159c612925 = t_bb8da592dc * xi4;
+    let t_a5b8997562 = dxi4 * t_724ca9137a;
+    let t_ff24fe2c26 = pre.h_30681fcf3b * t_fe194c668a;
+    let t_3579dc80b3 = t_748f67f455 + t_a5b8997562 + t_ff24fe2c26;
+    let t_1cfd9800f8 = T::c(-2.0) * t_3579dc80b3;
+    let t_22d658950f = pre.h_95a250acfb * (-dxi4);
+    let t_99d9955271 = dxi3 * pre.h_3cdb4ff594;
+    let t_8a06356471 = t_1cfd9800f8 + t_22d658950f + t_99d9955271;
+    let t_5736280710 = t_609dea5a76 * t_8a06356471;
+    let t_9a8fd555a2 = t_51abc2ef3c * xi4;
+    let t_da6b181219 = pre.h_7facea8f3f + t_6841499c61;
+    let t_a35a91984b = t_8693a5ec29 * t_da6b181219;
+    let t_c507aa0aed = t_a923a7a425 * xi3;
+    let t_8c92d35a91 = pre.h_c63ab47a27 + t_bde9bec656;
+    let t_ddd6dd73e6 = t_609dea5a76 * t_8c92d35a91;
+    let t_3235e95eca = t_9a8fd555a2 + t_a35a91984b + t_c507aa0aed + t_ddd6dd73e6;
+    let t_a4110a105a = dxi1 * t_3235e95eca;
+    let t_29bf920bc2 = t_748f67f455 * t_fcfa75f1eb;
+    let t_90359b15cc = dxi2 * t_7e08c340c0;
+    let t_5ed652bf50 = t_0b2a562a25 * t_90359b15cc;
+    let t_4722d53a21 = t_29bf920bc2 + t_5ed652bf50;
+    let t_155e6a53b5 = T::c(-2.0) * t_4722d53a21;
+    let t_1f97f9928f = pre.h_56816088cd * (-dxi4);
+    let t_cb613c9cfe = dxi3 * pre.h_e43be75e82;
+    let t_6eb3039a08 = t_155e6a53b5 + t_1f97f9928f + t_cb613c9cfe;
+    let t_aa23ca5207 = t_6eb3039a08 * xi3;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
+    let t_05c2233723 = dxi3 * pre.h_a357c7623d;
+    let t_42dd924694 = pre.h_1f41670579 * (-dxi4);
+    let t_e0b9864f6b = pre.h_fc69cb6b99 * t_cb1ad57d53;
+    let t_f4e521668a = pre.h_fc69cb6b99 * t_fe194c668a;
+    let t_c3b7c46cd0 = t_e0b9864f6b + t_f4e521668a;
+    let t_5e36149f24 = T::c(-2.0) * t_c3b7c46cd0;
+    let t_ca6b030805 = pre.h_30681fcf3b * t_23b17e48de;
+    let t_877b9dbd48 = t_05c2233723 + t_42dd924694 + t_5e36149f24 + t_ca6b030805;
+    let t_d73ff09440 = t_8693a5ec29 * t_877b9dbd48;
+    let t_ce3559bbe2 = t_159c612925 + t_5736280710 + t_a4110a105a + t_aa23ca5207
+        + t_d73ff09440 - t_7ad80cfc58;
+    let t_04f7858268 = dxi1 * t_ce3559bbe2;
+    let t_2693baa509 = pre.h_29e08f5c10 * t_8693a5ec29;
+    let t_d074ece3e5 = pre.h_158423fc7e * xi2;
+    let t_3f91b4c3c5 = T::c(-1.3333333333333333) * t_d074ece3e5;
+    let t_29750b9a92 = pre.h_558837554a + t_3f91b4c3c5;
+    let t_32e0a97819 = t_29750b9a92 * xi2;
+    let t_171805a1f3 = pre.h_802cde3f36 + t_32e0a97819;
+    let t_440bb4a89c = t_171805a1f3 * xi2;
+    let t_f3661cfe38 = pre.h_e827ceabe6 * xi2_past_support;
+    let t_1f26b9ff58 = pre.h_2bffeb0778 + t_f3661cfe38;
+    let t_dee1b2165d = t_1f26b9ff58 * t_2057b5de49;
+    let t_51d057dd56 = t_440bb4a89c + t_dee1b2165d;
+    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
+    let t_cbf122e85f = -(t_51d057dd56 * t_609dea5a76 * t_6a54d48b6c);
+    let t_1d98691f0c = t_2693baa509 + t_cbf122e85f;
+    let t_0da0f99dfc = t_1d98691f0c * xi4;
+    let t_54694c0c09 = pre.h_fc69cb6b99 * t_9679e71445;
+    let t_bf9e983355 = pre.h_7aa874955a * t_d01fe0412b;
+    let t_d8d67ef79c = pre.h_36351ad38d + t_bf9e983355;
+    let t_dd279e70c2 = t_54694c0c09 + t_d8d67ef79c;
+    let t_0ef3675deb = t_609dea5a76 * t_dd279e70c2;
+    let t_e4c273e5ae = pre.h_30681fcf3b * (-t_8693a5ec29);
+    let t_241fe0cfc4 = t_9679e71445 * t_e4c273e5ae;
+    let t_4e5b611a27 = t_d01fe0412b * thrust;
+    let t_309a5fad3a = T::c(-0.5) * t_609dea5a76;
+    let t_2d2d77676d = t_309a5fad3a * t_6a54d48b6c;
+    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
+    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
+    let t_fd00d32678 = t_1a88b9f57d * xi2;
+    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
+    let t_36e4a0aa65 = t_77f71a657f * xi2;
+    let t_26b3c42b7d = t_2d2d77676d * t_36e4a0aa65;
+    let t_1659597bd0 = T::c(0.3333333333333333) * t_8693a5ec29;
+    let t_f400ba3f51 = pre.h_98f55784e3 * t_1659597bd0;
+    let t_08221c768e = t_26b3c42b7d + t_f400ba3f51;
+    let t_fe789fc151 = t_08221c768e * xi3;
+    let t_d3c3cd65e8 = t_0da0f99dfc + t_0ef3675deb + t_241fe0cfc4 + t_4e5b611a27
+        + t_fe789fc151;
+    let t_39e4979e20 = t_d3c3cd65e8 * xi3;
+    let t_abd7049353 = pre.h_9021283781 * t_1659597bd0;
+    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
+    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
+    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
+    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
+    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
+    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
+    let t_e69f579f61 = t_2d2d77676d * t_b85e6b883a;
+    let t_7b695c4837 = t_abd7049353 + t_e69f579f61;
+    let t_6652b5c757 = t_7b695c4837 * xi4;
+    let t_78703cccc8 = t_df8a627ec0 * thrust;
+    let t_87ba1827dc = t_579823b882 * t_e4c273e5ae;
+    let t_b2f314282c = pre.h_7aa874955a * t_df8a627ec0;
+    let t_04e49df38e = pre.h_04dd2f1861 + t_b2f314282c;
+    let t_735be473a8 = pre.h_fc69cb6b99 * t_579823b882;
+    let t_c11dcec534 = t_04e49df38e + t_735be473a8;
+    let t_b9002f444a = t_609dea5a76 * t_c11dcec534;
+    let t_313fe30355 = t_6652b5c757 + t_78703cccc8 + t_87ba1827dc + t_b9002f444a;
+    let t_49065ab012 = t_313fe30355 * xi4;
     let t_16ec8f6332 = dxi2 * xi2;
     let t_578c919305 = t_7e08c340c0 * t_df8a627ec0;
     let t_74a1c9e0f3 = t_b029cc2557 * t_d01fe0412b;
     let t_75c0b44189 = t_578c919305 + t_74a1c9e0f3;
     let t_338c7c2c29 = t_75c0b44189 * xi4;
     let t_7113d654a6 = dxi2 * t_338c7c2c29;
-    let t_90359b15cc = dxi2 * t_7e08c340c0;
     let t_ba396cce84 = t_35646c6078 * t_90359b15cc;
     let t_ea7ea2948f = t_240c42363a * t_d01fe0412b;
     let t_528538887e = t_7113d654a6 + t_ba396cce84 + t_ea7ea2948f;
@@ -10492,84 +11176,6 @@ pub fn dynamics<T: Real>(
     let t_d6e23beb2e = t_0d2e795507 * xi2;
     let t_f47e6d3b01 = t_19fbc9dd91 + t_5f6baec583 + t_7babc74576 + t_d6e23beb2e;
     let t_4b1492ca16 = pre.rocket_mass * t_f47e6d3b01;
-    let t_e0b9864f6b = pre.h_fc69cb6b99 * t_cb1ad57d53;
-    let t_f4e521668a = pre.h_fc69cb6b99 * t_fe194c668a;
-    let t_c3b7c46cd0 = t_e0b9864f6b + t_f4e521668a;
-    let t_5e36149f24 = T::c(-2.0) * t_c3b7c46cd0;
-    let t_a0218beafb = pre.h_55d6196af7 * (-dxi4);
-    let t_ca6b030805 = pre.h_30681fcf3b * t_23b17e48de;
-    let t_ffc3171150 = dxi3 * pre.h_5748e86845;
-    let t_5ce23c588a = t_5e36149f24 + t_a0218beafb + t_ca6b030805 + t_ffc3171150;
-    let t_0f5fac94c6 = t_5ce23c588a * t_8693a5ec29;
-    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
-    let t_29bf920bc2 = t_748f67f455 * t_fcfa75f1eb;
-    let t_5ed652bf50 = t_0b2a562a25 * t_90359b15cc;
-    let t_4722d53a21 = t_29bf920bc2 + t_5ed652bf50;
-    let t_155e6a53b5 = T::c(-2.0) * t_4722d53a21;
-    let t_26a4b02b50 = dxi3 * pre.h_07b6028e45;
-    let t_2e264965b4 = pre.h_3e1db41220 * (-dxi4);
-    let t_f04a4c5f73 = t_155e6a53b5 + t_26a4b02b50 + t_2e264965b4;
-    let t_86539450d1 = t_f04a4c5f73 * xi3;
-    let t_da6b181219 = pre.h_7facea8f3f + t_6841499c61;
-    let t_a35a91984b = t_8693a5ec29 * t_da6b181219;
-    let t_a5fe8ea601 = t_c8086affe5 * xi4;
-    let t_8c92d35a91 = pre.h_c63ab47a27 + t_bde9bec656;
-    let t_ddd6dd73e6 = t_609dea5a76 * t_8c92d35a91;
-    let t_ea4c4d0e8a = t_a232584786 * xi3;
-    let t_d059a76142 = t_a35a91984b + t_a5fe8ea601 + t_ddd6dd73e6 + t_ea4c4d0e8a;
-    let t_8f038530d6 = dxi1 * t_d059a76142;
-    let t_6246b439a1 = dxi3 * pre.h_15682dd845;
-    let t_18f2ef3253 = pre.h_30681fcf3b * t_b029cc2557 * t_e98a671ef6;
-    let t_db6f8685f9 = t_2789a7c306 * t_748f67f455;
-    let t_c6bef964b4 = t_18f2ef3253 + t_db6f8685f9;
-    let t_8f508b5879 = T::c(-2.0) * t_c6bef964b4;
-    let t_c065d9866f = dxi4 * pre.h_72404d14aa;
-    let t_bca50e4af5 = t_6246b439a1 + t_8f508b5879 + t_c065d9866f;
-    let t_ac928e5091 = t_bca50e4af5 * xi4;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_a5b8997562 = dxi4 * t_724ca9137a;
-    let t_ff24fe2c26 = pre.h_30681fcf3b * t_fe194c668a;
-    let t_3579dc80b3 = t_748f67f455 + t_a5b8997562 + t_ff24fe2c26;
-    let t_1cfd9800f8 = T::c(-2.0) * t_3579dc80b3;
-    let t_2c1b02b051 = dxi3 * pre.h_886ee86e81;
-    let t_6a19c1aa54 = pre.h_e9f2690e7f * (-dxi4);
-    let t_e4f84701ac = t_1cfd9800f8 + t_2c1b02b051 + t_6a19c1aa54;
-    let t_dec35584bd = t_609dea5a76 * t_e4f84701ac;
-    let t_5dd918cecd = t_0f5fac94c6 + t_86539450d1 + t_8f038530d6 + t_ac928e5091
-        + t_dec35584bd - t_7ad80cfc58;
-    let t_58b8803678 = dxi1 * t_5dd918cecd;
-    let t_1659597bd0 = T::c(0.3333333333333333) * t_8693a5ec29;
-    let t_24c7fdf44b = pre.h_21a10b10d7 * t_1659597bd0;
-    let t_309a5fad3a = T::c(-0.5) * t_609dea5a76;
-    let t_a3feb2cf36 = pre.h_1ff857dd92 * sliding;
-    let t_157a1fa6dc = t_309a5fad3a * t_a3feb2cf36;
-    let t_d074ece3e5 = pre.h_158423fc7e * xi2;
-    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
-    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
-    let t_fd00d32678 = t_1a88b9f57d * xi2;
-    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
-    let t_36e4a0aa65 = t_77f71a657f * xi2;
-    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
-    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
-    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
-    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
-    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
-    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
-    let t_570fc5a407 = t_157a1fa6dc * t_b85e6b883a;
-    let t_aa7ad3f91d = t_24c7fdf44b + t_570fc5a407;
-    let t_04878f7349 = t_aa7ad3f91d * xi4;
-    let t_78703cccc8 = t_df8a627ec0 * thrust;
-    let t_e4c273e5ae = pre.h_30681fcf3b * (-t_8693a5ec29);
-    let t_87ba1827dc = t_579823b882 * t_e4c273e5ae;
-    let t_735be473a8 = pre.h_fc69cb6b99 * t_579823b882;
-    let t_b2f314282c = pre.h_7aa874955a * t_df8a627ec0;
-    let t_ec56fb2dd7 = pre.h_b0df5ce40b + t_b2f314282c;
-    let t_ee21b5a04e = t_735be473a8 + t_ec56fb2dd7;
-    let t_d636a4bad3 = t_609dea5a76 * t_ee21b5a04e;
-    let t_c552509079 = t_04878f7349 + t_78703cccc8 + t_87ba1827dc + t_d636a4bad3;
-    let t_717eadce5e = t_c552509079 * xi4;
     let t_1601c73730 = pre.pivot_z * thrust;
     let t_d8ae2e6476 = pre.h_bcaa8d1793 * xi2;
     let t_2394fb0ab2 = pre.h_30681fcf3b * t_2b187aace2;
@@ -10578,37 +11184,19 @@ pub fn dynamics<T: Real>(
     let t_f3d3b959f8 = t_ae7a1afb74 * t_c2b93ce6ff;
     let t_4f9ba9eeb8 = pre.h_0ca49569f6 + t_1601c73730 + t_d8ae2e6476 + t_f3d3b959f8;
     let t_7adf1b5f8d = t_4f9ba9eeb8 * t_8693a5ec29;
-    let t_bf9e983355 = pre.h_7aa874955a * t_d01fe0412b;
-    let t_3c14ffaf54 = pre.h_ee79312363 + t_bf9e983355;
-    let t_54694c0c09 = pre.h_fc69cb6b99 * t_9679e71445;
-    let t_8984388f5c = t_3c14ffaf54 + t_54694c0c09;
-    let t_0dcaba391e = t_609dea5a76 * t_8984388f5c;
-    let t_241fe0cfc4 = t_9679e71445 * t_e4c273e5ae;
-    let t_4e5b611a27 = t_d01fe0412b * thrust;
-    let t_64c46d37ce = pre.h_735dfcad30 * t_8693a5ec29;
-    let t_3f91b4c3c5 = T::c(-1.3333333333333333) * t_d074ece3e5;
-    let t_29750b9a92 = pre.h_558837554a + t_3f91b4c3c5;
-    let t_32e0a97819 = t_29750b9a92 * xi2;
-    let t_171805a1f3 = pre.h_802cde3f36 + t_32e0a97819;
-    let t_440bb4a89c = t_171805a1f3 * xi2;
-    let t_f3661cfe38 = pre.h_e827ceabe6 * xi2_past_support;
-    let t_1f26b9ff58 = pre.h_2bffeb0778 + t_f3661cfe38;
-    let t_dee1b2165d = t_1f26b9ff58 * t_2057b5de49;
-    let t_51d057dd56 = t_440bb4a89c + t_dee1b2165d;
-    let t_8290009adb = -(t_51d057dd56 * t_609dea5a76 * t_a3feb2cf36);
-    let t_5f9bf42faa = t_64c46d37ce + t_8290009adb;
-    let t_5c754e1313 = t_5f9bf42faa * xi4;
-    let t_793352532d = pre.h_670cfb657e * t_1659597bd0;
-    let t_dfafc98bdb = t_157a1fa6dc * t_36e4a0aa65;
-    let t_cd4662a578 = t_793352532d + t_dfafc98bdb;
-    let t_79f5056cf5 = t_cd4662a578 * xi3;
-    let t_09419c8a13 = t_0dcaba391e + t_241fe0cfc4 + t_4e5b611a27 + t_5c754e1313
-        + t_79f5056cf5;
-    let t_95f77b12b0 = t_09419c8a13 * xi3;
     let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
     let t_dd1a97d58c = pre.h_0b606b693e * xi0;
     let t_fbc255b757 = t_4aebb920db + t_dd1a97d58c;
     let t_b5e6dcc473 = contact_d * t_fbc255b757;
+    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
+    let t_68edc90905 = pre.h_0b5647693e * xi0;
+    let t_e87f7465cb = t_4275d300e4 + t_68edc90905;
+    let t_4215c386e1 = contact_a * t_e87f7465cb;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_b5304ab382 = t_be5875dc08 * xi1;
+    let t_cec9763cc4 = pre.h_33056bb42b + t_4215c386e1 + t_b5304ab382;
     let t_1af35cead9 = pre.h_fc69cb6b99 * t_2b187aace2;
     let t_4f0cc5ccc6 = pre.h_fc69cb6b99 * t_b94f8a5c0a;
     let t_505572c999 = t_1af35cead9 + t_4f0cc5ccc6;
@@ -10616,15 +11204,8 @@ pub fn dynamics<T: Real>(
     let t_548e7d4130 = pre.pivot_x * thrust;
     let t_726afd327b = t_40ad634a04 + t_548e7d4130;
     let t_e242b75cfa = t_609dea5a76 * t_726afd327b;
-    let t_07f8e0a4a0 = t_4b1492ca16 + t_58b8803678 + t_717eadce5e + t_7adf1b5f8d
-        + t_95f77b12b0 + t_b5e6dcc473 + t_e242b75cfa - t_3ca8604dbb;
-    let t_4b0795c2e7 = t_a3feb2cf36 * t_a4d193c53b * t_fcfa75f1eb;
-    let t_6130a30da0 = pre.h_bcaa8d1793 * t_fcfa75f1eb;
-    let t_1afe3db5e8 = t_4b0795c2e7 + t_6130a30da0;
-    let t_39981a89cb = T::c(-0.5) * t_a3feb2cf36;
-    let t_b9109b609c = t_39981a89cb * t_99b81271ca * t_9bf8733ffb;
-    let t_58a28933ca = t_b9109b609c - t_1afe3db5e8;
-    let t_06d2d3aa58 = t_58a28933ca * xi3;
+    let t_95fe5a3098 = t_04f7858268 + t_39e4979e20 + t_49065ab012 + t_4b1492ca16
+        + t_7adf1b5f8d + t_b5e6dcc473 + t_e242b75cfa - t_cec9763cc4;
     let t_29d1e8c1de = t_2b187aace2 * t_b029cc2557;
     let t_cfd6fa91a9 = dxi4 * t_1619416814;
     let t_f605e977c5 = t_29d1e8c1de + t_cfd6fa91a9;
@@ -10651,27 +11232,44 @@ pub fn dynamics<T: Real>(
     let t_9d67e3ce42 = t_e7c88865a1 * xi3;
     let t_5ad6a4fee6 = t_08bda25b98 + t_3ed639b3f7 + t_9d67e3ce42;
     let t_16aa4c7cc3 = pre.rocket_mass * t_5ad6a4fee6;
-    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_7983e734bb = t_9d412dc3b2 * t_a3feb2cf36;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_cbfe8cfd0f = t_a3feb2cf36 * t_eaec3b5d05;
-    let t_7f6110f9cf = t_7983e734bb + t_cbfe8cfd0f;
-    let t_1c544b952f = t_7f6110f9cf * t_8693a5ec29;
+    let t_4e20a5247a = t_6a54d48b6c * t_a4d193c53b * t_fcfa75f1eb;
+    let t_6130a30da0 = pre.h_bcaa8d1793 * t_fcfa75f1eb;
+    let t_e26ce83a49 = t_4e20a5247a + t_6130a30da0;
+    let t_3f10d1c42a = T::c(-0.5) * t_6a54d48b6c;
+    let t_b5aa17e877 = t_3f10d1c42a * t_99b81271ca * t_9bf8733ffb;
+    let t_a4ee6d5570 = t_b5aa17e877 - t_e26ce83a49;
+    let t_3da6907d9d = t_a4ee6d5570 * xi3;
     let t_715a5e0251 = pre.h_bcaa8d1793 * t_609dea5a76;
-    let t_4a07dbfe7d = t_1c544b952f + t_715a5e0251;
+    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_9cc5bfff88 = t_6a54d48b6c * t_9d412dc3b2;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_b34f232e63 = t_6a54d48b6c * t_eaec3b5d05;
+    let t_d53d413714 = t_9cc5bfff88 + t_b34f232e63;
+    let t_e24718acdb = t_8693a5ec29 * t_d53d413714;
+    let t_51f97cf4b0 = t_715a5e0251 + t_e24718acdb;
+    let t_491668363e = t_1619416814 * t_3f10d1c42a * t_99adf271ca;
     let t_5d1bb96d61 = pre.h_bcaa8d1793 * (-t_8693a5ec29) * t_b029cc2557;
-    let t_80bb1d3cbe = t_1619416814 * t_39981a89cb * t_99adf271ca;
-    let t_aaf7f5c60e = t_5d1bb96d61 + t_80bb1d3cbe;
-    let t_40e3c4f2c3 = t_aaf7f5c60e * xi4;
-    let t_0cdacb6f95 = t_06d2d3aa58 + t_16aa4c7cc3 + t_40e3c4f2c3 + thrust
-        - t_4a07dbfe7d;
+    let t_addb8196b7 = t_491668363e + t_5d1bb96d61;
+    let t_deb3ed8186 = t_addb8196b7 * xi4;
+    let t_b2c74dce47 = t_16aa4c7cc3 + t_3da6907d9d + t_deb3ed8186 + thrust
+        - t_51f97cf4b0;
+    let t_bc46fb2123 = (-t_8693a5ec29) * t_6a54d48b6c;
+    let t_06638b9b25 = t_51d057dd56 * t_bc46fb2123;
+    let t_96e803b90b = pre.h_03cc38000b * t_609dea5a76;
+    let t_f1941200b8 = pre.h_15ac06b734 + t_06638b9b25 + t_96e803b90b;
+    let t_0af22f3010 = t_f1941200b8 * xi4;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_db35259e0b = pre.h_1e12e8c84a * xi4;
-    let t_5cd4c50255 = t_db35259e0b + t_e2c6555989;
-    let t_2cafe59196 = t_4169bae1ff * t_5cd4c50255;
-    let t_7b9c4bfd49 = t_3c14ffaf54 * t_8693a5ec29;
+    let t_26da95ac5d = pre.h_f09637dd38 * xi4;
+    let t_efc675c9f6 = t_26da95ac5d + t_7c8ea1728d;
+    let t_4565e85d39 = t_4169bae1ff * t_efc675c9f6;
     let t_99bf7b712e = dxi3 * pre.h_bca0639893;
+    let t_9af2363cba = t_8693a5ec29 * t_d8d67ef79c;
     let t_b060029b0a = dxi4 * pre.h_0209502e19;
+    let t_1af6cadd60 = T::c(-0.6666666666666666) * t_609dea5a76;
+    let t_3c46483a83 = pre.h_98f55784e3 * t_1af6cadd60;
+    let t_7cc348d72d = t_36e4a0aa65 * t_bc46fb2123;
+    let t_d9a50be73d = pre.h_2412579e10 + t_3c46483a83 + t_7cc348d72d;
+    let t_d3c7f2cbd3 = t_d9a50be73d * xi3;
     let t_45c34c50e4 = t_23b17e48de * t_d01fe0412b;
     let t_9c718bf47a = t_45d469c291 * t_d01fe0412b;
     let t_5fa6aa4d4b = t_9c718bf47a + t_ba53dd660a;
@@ -10684,24 +11282,16 @@ pub fn dynamics<T: Real>(
     let t_d94db2b9ef = t_274d06fb36 + t_40300b5f58;
     let t_0ac82bfef2 = t_5cb90d02da + t_89a0a1103a - t_d94db2b9ef;
     let t_dce33241d3 = pre.rocket_mass * t_0ac82bfef2;
-    let t_fea80b7a9d = (-t_8693a5ec29) * t_a3feb2cf36;
-    let t_481f137cc1 = t_51d057dd56 * t_fea80b7a9d;
-    let t_8ba8c5bfb2 = pre.h_fb4533fcba * t_609dea5a76;
-    let t_d65392afd9 = pre.h_15ac06b734 + t_481f137cc1 + t_8ba8c5bfb2;
-    let t_ec41ab0934 = t_d65392afd9 * xi4;
-    let t_287d58e0fe = t_36e4a0aa65 * t_fea80b7a9d;
-    let t_1af6cadd60 = T::c(-0.6666666666666666) * t_609dea5a76;
-    let t_c7c5ef9ac2 = pre.h_670cfb657e * t_1af6cadd60;
-    let t_7092842e49 = pre.h_2412579e10 + t_287d58e0fe + t_c7c5ef9ac2;
-    let t_fb0f7759b0 = t_7092842e49 * xi3;
-    let t_117ea4ee3d = t_2cafe59196 + t_7b9c4bfd49 + t_99bf7b712e + t_b060029b0a
-        + t_dce33241d3 + t_ec41ab0934 + t_fb0f7759b0;
+    let t_2b9ccc21ec = t_0af22f3010 + t_4565e85d39 + t_99bf7b712e + t_9af2363cba
+        + t_b060029b0a + t_d3c7f2cbd3 + t_dce33241d3;
+    let t_0afc8f3010 = t_f1941200b8 * xi3;
+    let t_6f36d4dd2e = t_04e49df38e * t_8693a5ec29;
+    let t_7783199069 = dxi4 * pre.h_8be9a58989;
+    let t_14c30584c7 = pre.h_9021283781 * t_1af6cadd60;
+    let t_52b602af3d = t_b85e6b883a * t_bc46fb2123;
+    let t_487c803348 = pre.h_11fa5ba944 + t_14c30584c7 + t_52b602af3d;
+    let t_83c0ef9dbf = t_487c803348 * xi4;
     let t_91a4ed4f3a = dxi3 * pre.h_0209502e19;
-    let t_2733aab0cb = t_b85e6b883a * t_fea80b7a9d;
-    let t_bfd6075f72 = pre.h_21a10b10d7 * t_1af6cadd60;
-    let t_3e83df44fd = pre.h_bc76c60654 + t_2733aab0cb + t_bfd6075f72;
-    let t_91bf777e8b = t_3e83df44fd * xi4;
-    let t_93d1cb0569 = dxi4 * pre.h_5263f1ad32;
     let t_4c8b529577 = t_0d2e795507 * t_df8a627ec0;
     let t_748dccf462 = t_45d469c291 * t_579823b882;
     let t_1877a8efd5 = t_4c8b529577 + t_748dccf462;
@@ -10715,34 +11305,32 @@ pub fn dynamics<T: Real>(
     let t_eb95d6ab25 = dxi1 * t_47245b9bd1;
     let t_a5615ce87d = t_7d92877353 + t_eb95d6ab25 - t_1877a8efd5;
     let t_9742aa3e9c = pre.rocket_mass * t_a5615ce87d;
-    let t_db46259e0b = pre.h_1e12e8c84a * xi3;
-    let t_cb5e77883f = t_13710ecd36 + t_db46259e0b;
-    let t_acf5cdc3fa = t_4169bae1ff * t_cb5e77883f;
-    let t_ec30ab0934 = t_d65392afd9 * xi3;
-    let t_f168588424 = t_8693a5ec29 * t_ec56fb2dd7;
-    let t_c56fd6e2a2 = t_91a4ed4f3a + t_91bf777e8b + t_93d1cb0569 + t_9742aa3e9c
-        + t_acf5cdc3fa + t_ec30ab0934 + t_f168588424;
+    let t_26d095ac5d = pre.h_f09637dd38 * xi3;
+    let t_eee320c203 = t_26d095ac5d + t_d9e3c27f21;
+    let t_f4c9fbfbf7 = t_4169bae1ff * t_eee320c203;
+    let t_5f989e6182 = t_0afc8f3010 + t_6f36d4dd2e + t_7783199069 + t_83c0ef9dbf
+        + t_91a4ed4f3a + t_9742aa3e9c + t_f4c9fbfbf7;
     [
         pre.h_984e5bb769,
-        t_d86c7b8c05,
+        t_f341260cbc,
         t_fcb9d21f65,
-        t_ea19ea6084,
-        t_b758bb408b,
-        t_f98aa9f434,
+        t_1c8f0d1707,
+        t_abe8ea72c7,
+        t_a18dc07592,
         t_184e415f44,
-        t_c576fa3eae,
-        t_20d741399d,
+        t_2079e61eab,
+        t_72afeaacc1,
         t_194baba8b1,
         t_d00784f592,
         t_924337a96c,
-        t_b338ba0ca3,
-        t_937e9454ef,
-        t_d54e4f3cca,
-        t_dfaf8d54fb,
-        t_07f8e0a4a0,
-        t_0cdacb6f95,
-        t_117ea4ee3d,
-        t_c56fd6e2a2,
+        t_bb40c2c15a,
+        t_0eb56c1196,
+        t_122d54c776,
+        t_9ccf348063,
+        t_95fe5a3098,
+        t_b2c74dce47,
+        t_2b9ccc21ec,
+        t_5f989e6182,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -10752,7 +11340,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 308 per call (597 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
+///Total ops: 308 per call (594 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -10774,154 +11362,61 @@ pub fn energies<T: Real>(
     let contact_a = u[2];
     let contact_d = u[3];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let t_36c5d6d8c5 = dxi4 * dxi4;
-    let t_353a31a2d3 = pre.h_641cfb8926 * t_36c5d6d8c5;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
-    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
-    let t_a9d5d06057 = dxi4 * pre.h_2d0ec2fd3e;
-    let t_9b6322cdb2 = t_10900ad1c6 + t_a9d5d06057;
-    let t_4efd8485a2 = t_14a13cf7e5 * t_9b6322cdb2;
-    let t_4c220c0d56 = dxi0 * pre.h_2d0ec2fd3e;
-    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
-    let t_15e78ec657 = pre.h_8829fcec1e * t_9af291c0e9;
+    let t_487a0a0db1 = dxi4 * pre.h_ad48c49b89;
+    let t_cce9447662 = dxi3 * pre.h_2c924bfd9a;
+    let t_a6b85596f3 = t_487a0a0db1 + t_cce9447662;
+    let t_5180b39b49 = t_14a13cf7e5 * t_a6b85596f3;
+    let t_36c5d6d8c5 = dxi4 * dxi4;
+    let t_5454676b57 = pre.h_0bca459242 * t_36c5d6d8c5;
     let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_df5c51be3b = T::c(-2.0) * t_4a55905cdf;
-    let t_b029cc2557 = pre.h_b425e71853 + t_15e78ec657 + t_df5c51be3b;
-    let t_4657a54271 = dxi2 * t_b029cc2557;
-    let t_caf94d1573 = pre.h_e7c0b8a717 * t_4657a54271;
-    let t_c9434ccf87 = t_4c220c0d56 + t_caf94d1573;
-    let t_106b4ff80c = t_609dea5a76 * t_c9434ccf87 * xi4;
     let t_57d4a10ca1 = pre.h_cf0805360c + t_4a55905cdf;
     let t_d01fe0412b = t_57d4a10ca1 * xi2;
-    let t_4a045e8b06 = pre.h_fc69cb6b99 * t_d01fe0412b;
-    let t_da733c0f8a = pre.h_ded78657c7 + t_4a045e8b06;
-    let t_45132cd2ed = t_da733c0f8a * xi3;
-    let t_b18a420ecf = pre.h_30681fcf3b * (-xi2);
+    let t_29b95224ba = t_d01fe0412b * t_d01fe0412b;
+    let t_5d2b95bbc3 = T::c(0.5) * dxi3 * t_29b95224ba;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_1d93ed6fe3 = pre.h_da8628fa83 * t_2057b5de49;
     let t_bd083d78db = pre.h_b425e71853 - t_4a55905cdf;
     let t_611522f455 = t_bd083d78db * xi2;
     let t_df8a627ec0 = t_1d93ed6fe3 + t_611522f455;
-    let t_d845981ee4 = pre.h_fc69cb6b99 * t_df8a627ec0;
-    let t_db81ab808e = pre.h_662737c53c + t_d845981ee4;
-    let t_f492f6e73b = t_db81ab808e * xi4;
-    let t_7f5cedebc6 = pre.h_a5103d4802 + t_45132cd2ed + t_b18a420ecf + t_f492f6e73b;
-    let t_09ac84fbf5 = t_7f5cedebc6 * t_8693a5ec29;
-    let t_1d53044f68 = pre.h_641cfb8926 * xi4;
-    let t_724ca9137a = pre.h_30681fcf3b * t_df8a627ec0;
-    let t_96a02d691d = pre.h_2423f5a2c2 + t_724ca9137a;
-    let t_4df75eb2d9 = t_609dea5a76 * t_96a02d691d;
-    let t_b008f17511 = t_1d53044f68 + t_4df75eb2d9;
-    let t_2b47eb0210 = t_b008f17511 * xi4;
-    let t_7ef82d1ea3 = pre.h_30681fcf3b * t_d01fe0412b;
-    let t_ca0c393fc2 = pre.h_2b62839b8c + t_7ef82d1ea3;
-    let t_0ec3a4f9f7 = t_609dea5a76 * t_ca0c393fc2;
-    let t_398b021a99 = pre.h_cd71a0ad3d * xi3;
-    let t_db35259e0b = pre.h_1e12e8c84a * xi4;
-    let t_46d4aa383f = t_0ec3a4f9f7 + t_398b021a99 + t_db35259e0b;
-    let t_346ede2729 = t_46d4aa383f * xi3;
-    let t_6841499c61 = pre.h_fc69cb6b99 * xi2;
-    let t_da6b181219 = pre.h_7facea8f3f + t_6841499c61;
-    let t_6706f9134e = t_609dea5a76 * t_da6b181219;
-    let t_6a7fbec5b9 = t_d01fe0412b * t_df8a627ec0 * xi4;
-    let t_29b95224ba = t_d01fe0412b * t_d01fe0412b;
-    let t_ae88934684 = T::c(0.5) * xi3;
-    let t_b43bc68404 = t_29b95224ba * t_ae88934684;
-    let t_ec63a6c30f = t_6a7fbec5b9 + t_b43bc68404;
-    let t_0808fb64fd = t_ec63a6c30f * xi3;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_71c6c74d6d = t_df8a627ec0 * t_df8a627ec0;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_cd500297fd = t_71c6c74d6d * t_c3aef83d3d;
-    let t_8c040674d8 = t_8c4cff8eae + t_cd500297fd;
-    let t_d86b606291 = T::c(0.5) * t_8c040674d8;
-    let t_6483cd4240 = t_0808fb64fd + t_d86b606291;
-    let t_d63ee60571 = pre.rocket_mass * t_6483cd4240;
-    let t_6248fd2142 = pre.h_bad59446cf + t_09ac84fbf5 + t_2b47eb0210 + t_346ede2729
-        + t_6706f9134e + t_d63ee60571;
-    let t_2cfa32bca2 = dxi1 * t_6248fd2142;
-    let t_45136996f2 = pre.h_e7c0b8a717 * t_d01fe0412b;
-    let t_862ef47e70 = pre.h_6cac09c237 + t_45136996f2;
-    let t_2b24a371bd = dxi3 * t_862ef47e70;
-    let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
-    let t_d63b626482 = pre.h_e7c0b8a717 * t_df8a627ec0;
-    let t_80d7935a66 = pre.h_c137928f42 + t_d63b626482;
-    let t_489b8a58ab = dxi4 * t_80d7935a66;
-    let t_842496eef3 = t_2b24a371bd + t_429c8b84cd + t_489b8a58ab;
-    let t_715a8d2dab = t_609dea5a76 * t_842496eef3;
-    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_029d1adb6b = dxi0 * pre.h_58248eff92;
-    let t_f181ff9bac = T::c(2.0) * t_4a55905cdf;
-    let t_7e08c340c0 = pre.h_cf0805360c + t_f181ff9bac;
-    let t_90359b15cc = dxi2 * t_7e08c340c0;
-    let t_b5b123c7cc = pre.h_e7c0b8a717 * t_90359b15cc;
-    let t_8b20c9efbd = t_029d1adb6b + t_b5b123c7cc;
-    let t_9889a75e9a = t_609dea5a76 * t_8b20c9efbd * xi3;
-    let t_938107a161 = t_90359b15cc * xi3;
-    let t_19e86b8f32 = pre.h_30681fcf3b * t_938107a161;
-    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
-    let t_80e5ec7cec = dxi0 * pre.h_43bde59b47;
-    let t_8149e7db45 = dxi3 * t_ca0c393fc2;
-    let t_9282c782f8 = dxi4 * t_96a02d691d;
-    let t_93408896d8 = t_4657a54271 * xi4;
-    let t_f3aaca2bfb = pre.h_30681fcf3b * t_93408896d8;
-    let t_66f805100c = t_19e86b8f32 + t_748f67f455 + t_80e5ec7cec + t_8149e7db45
-        + t_9282c782f8 + t_f3aaca2bfb;
-    let t_c6e421cd39 = t_66f805100c * t_8693a5ec29;
     let t_cb1ad57d53 = dxi4 * t_df8a627ec0;
-    let t_04f94917ea = t_cb1ad57d53 * xi2;
-    let t_fe194c668a = dxi3 * t_d01fe0412b;
-    let t_cf6fa749be = t_fe194c668a * xi2;
-    let t_ffc23eb300 = t_14a13cf7e5 * xi2;
-    let t_741782c886 = t_04f94917ea + t_cf6fa749be + t_ffc23eb300;
-    let t_656dc59391 = t_b029cc2557 * (-xi2);
-    let t_257e66b57a = t_656dc59391 + t_df8a627ec0;
-    let t_2d1c50bf21 = dxi2 * t_257e66b57a;
-    let t_434902af75 = dxi0 * t_609dea5a76;
-    let t_f87348a592 = t_434902af75 * t_df8a627ec0;
-    let t_696c489047 = t_2d1c50bf21 + t_f87348a592;
-    let t_2a313a1602 = t_696c489047 * xi4;
-    let t_e8a0885f62 = t_7e08c340c0 * (-xi2);
-    let t_615e604c3d = t_d01fe0412b + t_e8a0885f62;
-    let t_a5e2356ba1 = dxi2 * t_615e604c3d;
-    let t_c40f09faeb = t_434902af75 * t_d01fe0412b;
-    let t_79dfb57da7 = t_a5e2356ba1 + t_c40f09faeb;
-    let t_7f6fdd1247 = t_79dfb57da7 * xi3;
-    let t_a7d24da855 = t_2a313a1602 + t_7f6fdd1247 - t_741782c886;
-    let t_d682858026 = pre.rocket_mass * t_a7d24da855;
-    let t_f978e6f821 = dxi4 * pre.h_83445f103c;
-    let t_fbc96c1ae2 = dxi0 * pre.h_0b52324817;
-    let t_7b008b7d98 = t_106b4ff80c + t_2cfa32bca2 + t_715a8d2dab + t_863dd340c3
-        + t_9889a75e9a + t_c6e421cd39 + t_d682858026 + t_f978e6f821 + t_fbc96c1ae2;
-    let t_7dcb68edea = dxi1 * t_7b008b7d98;
-    let t_7d47cfd727 = dxi4 * pre.h_1e12e8c84a;
-    let t_abc39b05aa = dxi3 * pre.h_cd71a0ad3d;
-    let t_34de627dbd = t_7d47cfd727 + t_abc39b05aa;
-    let t_8fba2a9ac9 = dxi3 * t_34de627dbd;
-    let t_5d2b95bbc3 = T::c(0.5) * dxi3 * t_29b95224ba;
     let t_75f749bad4 = t_cb1ad57d53 * t_d01fe0412b;
     let t_6e6120cc05 = t_5d2b95bbc3 + t_75f749bad4;
     let t_001f4ce013 = dxi3 * t_6e6120cc05;
     let t_cf5445d804 = dxi2 * dxi2;
+    let t_71c6c74d6d = t_df8a627ec0 * t_df8a627ec0;
     let t_fa2aebb44a = t_36c5d6d8c5 * t_71c6c74d6d;
     let t_af88a9422b = t_cf5445d804 + t_fa2aebb44a;
     let t_144f73483b = T::c(0.5) * t_af88a9422b;
+    let t_434902af75 = dxi0 * t_609dea5a76;
     let t_171a27ab9f = dxi2 * t_434902af75;
+    let t_f181ff9bac = T::c(2.0) * t_4a55905cdf;
+    let t_7e08c340c0 = pre.h_cf0805360c + t_f181ff9bac;
+    let t_fe194c668a = dxi3 * t_d01fe0412b;
     let t_1cd59f6f59 = t_7e08c340c0 * t_fe194c668a;
     let t_f6e2ca74f3 = t_7e08c340c0 * t_cb1ad57d53;
     let t_ea97dc9e9d = t_1cd59f6f59 + t_f6e2ca74f3;
     let t_0b6387c5ea = dxi2 * t_ea97dc9e9d;
     let t_9bf8733ffb = t_7e08c340c0 * t_7e08c340c0;
+    let t_ae88934684 = T::c(0.5) * xi3;
     let t_616e4deb51 = t_9bf8733ffb * t_ae88934684 * t_cf5445d804;
     let t_8f5e912af0 = t_cf5445d804 * xi4;
+    let t_15e78ec657 = pre.h_8829fcec1e * t_9af291c0e9;
+    let t_df5c51be3b = T::c(-2.0) * t_4a55905cdf;
+    let t_b029cc2557 = pre.h_b425e71853 + t_15e78ec657 + t_df5c51be3b;
     let t_773d66e8a8 = t_7e08c340c0 * t_8f5e912af0 * t_b029cc2557;
     let t_a5df778112 = t_0b6387c5ea + t_616e4deb51 + t_773d66e8a8;
     let t_1def0f1e3e = t_a5df778112 * xi3;
     let t_240c42363a = t_cb1ad57d53 + t_fe194c668a;
     let t_4026186a93 = dxi0 * t_240c42363a;
+    let t_4657a54271 = dxi2 * t_b029cc2557;
+    let t_93408896d8 = t_4657a54271 * xi4;
     let t_67cf2cf916 = dxi0 * t_93408896d8;
+    let t_90359b15cc = dxi2 * t_7e08c340c0;
+    let t_938107a161 = t_90359b15cc * xi3;
     let t_f60eb3cc6a = dxi0 * t_938107a161;
     let t_b00cbf1e15 = t_4026186a93 + t_67cf2cf916 + t_f60eb3cc6a;
     let t_5ea2ac7802 = t_8693a5ec29 * t_b00cbf1e15;
@@ -10939,23 +11434,111 @@ pub fn energies<T: Real>(
     let t_53b55f61c0 = dxi0 * dxi0;
     let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
     let t_c415d60d93 = pre.h_984e5bb769 * t_6fbca15245;
-    let t_32b7ca4cb1 = t_353a31a2d3 + t_4efd8485a2 + t_7dcb68edea + t_8fba2a9ac9
-        + t_a4ab7a186d + t_c415d60d93;
+    let t_484c2575cd = dxi3 * pre.h_0a46d27053;
+    let t_84279e0241 = dxi4 * pre.h_f09637dd38;
+    let t_a8a0942c8f = t_484c2575cd + t_84279e0241;
+    let t_cdbbbea38d = dxi3 * t_a8a0942c8f;
+    let t_6841499c61 = pre.h_fc69cb6b99 * xi2;
+    let t_da6b181219 = pre.h_7facea8f3f + t_6841499c61;
+    let t_6706f9134e = t_609dea5a76 * t_da6b181219;
+    let t_955cf0852b = pre.h_0bca459242 * xi4;
+    let t_724ca9137a = pre.h_30681fcf3b * t_df8a627ec0;
+    let t_ade2b2f790 = pre.h_7aed9e458d + t_724ca9137a;
+    let t_de24168d5c = t_609dea5a76 * t_ade2b2f790;
+    let t_f009c0816e = t_955cf0852b + t_de24168d5c;
+    let t_970690a216 = t_f009c0816e * xi4;
+    let t_6a7fbec5b9 = t_d01fe0412b * t_df8a627ec0 * xi4;
+    let t_b43bc68404 = t_29b95224ba * t_ae88934684;
+    let t_ec63a6c30f = t_6a7fbec5b9 + t_b43bc68404;
+    let t_0808fb64fd = t_ec63a6c30f * xi3;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_cd500297fd = t_71c6c74d6d * t_c3aef83d3d;
+    let t_8c040674d8 = t_8c4cff8eae + t_cd500297fd;
+    let t_d86b606291 = T::c(0.5) * t_8c040674d8;
+    let t_6483cd4240 = t_0808fb64fd + t_d86b606291;
+    let t_d63ee60571 = pre.rocket_mass * t_6483cd4240;
+    let t_26da95ac5d = pre.h_f09637dd38 * xi4;
+    let t_7ef82d1ea3 = pre.h_30681fcf3b * t_d01fe0412b;
+    let t_9c7166231f = pre.h_7c5aad3ea3 + t_7ef82d1ea3;
+    let t_95fb7c508e = t_609dea5a76 * t_9c7166231f;
+    let t_beace06a85 = pre.h_0a46d27053 * xi3;
+    let t_3e384a037e = t_26da95ac5d + t_95fb7c508e + t_beace06a85;
+    let t_da2e3e0ec5 = t_3e384a037e * xi3;
+    let t_4a045e8b06 = pre.h_fc69cb6b99 * t_d01fe0412b;
+    let t_b386e0353b = pre.h_09167ab34e + t_4a045e8b06;
+    let t_ab7f4cb69a = t_b386e0353b * xi3;
+    let t_b18a420ecf = pre.h_30681fcf3b * (-xi2);
+    let t_d845981ee4 = pre.h_fc69cb6b99 * t_df8a627ec0;
+    let t_f0925e6520 = pre.h_0ac1aa1c79 + t_d845981ee4;
+    let t_d33a4a82c6 = t_f0925e6520 * xi4;
+    let t_28496c46af = pre.h_a5103d4802 + t_ab7f4cb69a + t_b18a420ecf + t_d33a4a82c6;
+    let t_ec85b13266 = t_28496c46af * t_8693a5ec29;
+    let t_f28911a225 = pre.h_aff1901d50 + t_6706f9134e + t_970690a216 + t_d63ee60571
+        + t_da2e3e0ec5 + t_ec85b13266;
+    let t_20d048b51e = dxi1 * t_f28911a225;
+    let t_5d6b86bd70 = dxi3 * pre.h_b96e325708;
+    let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
+    let t_d63b626482 = pre.h_e7c0b8a717 * t_df8a627ec0;
+    let t_4712d92bb9 = pre.h_2d103085c9 + t_d63b626482;
+    let t_6aa1db869b = dxi4 * t_4712d92bb9;
+    let t_45136996f2 = pre.h_e7c0b8a717 * t_d01fe0412b;
+    let t_4acdfd6da8 = pre.h_d733e58b51 + t_45136996f2;
+    let t_cdf90bf5ef = dxi3 * t_4acdfd6da8;
+    let t_68594c40ad = t_429c8b84cd + t_6aa1db869b + t_cdf90bf5ef;
+    let t_6d5ae1bf0a = t_609dea5a76 * t_68594c40ad;
+    let t_b5b123c7cc = pre.h_e7c0b8a717 * t_90359b15cc;
+    let t_ceac9f2dd0 = dxi0 * pre.h_2c924bfd9a;
+    let t_aa40ea2f34 = t_b5b123c7cc + t_ceac9f2dd0;
+    let t_8c99eb1e8e = t_609dea5a76 * t_aa40ea2f34 * xi3;
+    let t_19e86b8f32 = pre.h_30681fcf3b * t_938107a161;
+    let t_4ad9ba5634 = dxi4 * t_ade2b2f790;
+    let t_675a066d47 = dxi3 * t_9c7166231f;
+    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
+    let t_80e5ec7cec = dxi0 * pre.h_43bde59b47;
+    let t_f3aaca2bfb = pre.h_30681fcf3b * t_93408896d8;
+    let t_1ea48af46e = t_19e86b8f32 + t_4ad9ba5634 + t_675a066d47 + t_748f67f455
+        + t_80e5ec7cec + t_f3aaca2bfb;
+    let t_b187256534 = t_1ea48af46e * t_8693a5ec29;
+    let t_b66cb9499d = dxi4 * pre.h_86cd535c69;
+    let t_04f94917ea = t_cb1ad57d53 * xi2;
+    let t_cf6fa749be = t_fe194c668a * xi2;
+    let t_ffc23eb300 = t_14a13cf7e5 * xi2;
+    let t_741782c886 = t_04f94917ea + t_cf6fa749be + t_ffc23eb300;
+    let t_656dc59391 = t_b029cc2557 * (-xi2);
+    let t_257e66b57a = t_656dc59391 + t_df8a627ec0;
+    let t_2d1c50bf21 = dxi2 * t_257e66b57a;
+    let t_f87348a592 = t_434902af75 * t_df8a627ec0;
+    let t_696c489047 = t_2d1c50bf21 + t_f87348a592;
+    let t_2a313a1602 = t_696c489047 * xi4;
+    let t_e8a0885f62 = t_7e08c340c0 * (-xi2);
+    let t_615e604c3d = t_d01fe0412b + t_e8a0885f62;
+    let t_a5e2356ba1 = dxi2 * t_615e604c3d;
+    let t_c40f09faeb = t_434902af75 * t_d01fe0412b;
+    let t_79dfb57da7 = t_a5e2356ba1 + t_c40f09faeb;
+    let t_7f6fdd1247 = t_79dfb57da7 * xi3;
+    let t_a7d24da855 = t_2a313a1602 + t_7f6fdd1247 - t_741782c886;
+    let t_d682858026 = pre.rocket_mass * t_a7d24da855;
+    let t_b737e1d689 = dxi0 * pre.h_ad48c49b89;
+    let t_caf94d1573 = pre.h_e7c0b8a717 * t_4657a54271;
+    let t_50d1d6aa95 = t_b737e1d689 + t_caf94d1573;
+    let t_f46721429f = t_50d1d6aa95 * t_609dea5a76 * xi4;
+    let t_fbc96c1ae2 = dxi0 * pre.h_0b52324817;
+    let t_8acdca31c8 = t_20d048b51e + t_5d6b86bd70 + t_6d5ae1bf0a + t_8c99eb1e8e
+        + t_b187256534 + t_b66cb9499d + t_d682858026 + t_f46721429f + t_fbc96c1ae2;
+    let t_d50566f776 = dxi1 * t_8acdca31c8;
+    let t_a094ed4c1d = t_5180b39b49 + t_5454676b57 + t_a4ab7a186d + t_c415d60d93
+        + t_cdbbbea38d + t_d50566f776;
     let t_0c53895804 = xi0 * xi0;
     let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
     let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
     let t_7f6550d096 = contact_d * t_9cb6bb42b3;
     let t_bd299a5ec0 = t_2459ecbdfa + t_7f6550d096;
     let t_027feb264b = T::c(0.5) * t_bd299a5ec0;
-    let t_f4c6741a8c = pre.h_735dfcad30 * t_609dea5a76;
-    let t_61a0ad4852 = pre.h_f482251987 + t_f4c6741a8c;
-    let t_6887f81a3a = t_61a0ad4852 * xi4;
     let t_b0832b1777 = T::c(0.3333333333333333) * t_609dea5a76;
-    let t_48a97123aa = pre.h_670cfb657e * t_b0832b1777;
-    let t_d81a15dbe5 = pre.h_7ae66814c2 + t_48a97123aa;
-    let t_f9c45bd521 = t_d81a15dbe5 * xi3;
-    let t_950de3172e = t_6887f81a3a + t_f9c45bd521;
-    let t_4032d5bfca = t_950de3172e * xi3;
+    let t_dedf8a2afc = pre.h_9021283781 * t_b0832b1777;
+    let t_bbf79c57c3 = pre.h_0c89f2cca7 + t_dedf8a2afc;
+    let t_426e8bc256 = t_bbf79c57c3 * t_c3aef83d3d;
     let t_d8ae2e6476 = pre.h_bcaa8d1793 * xi2;
     let t_05261cc538 = pre.h_0ca49569f6 + t_d8ae2e6476;
     let t_4bdc85b2b9 = t_05261cc538 * t_609dea5a76;
@@ -10965,34 +11548,18 @@ pub fn energies<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_fcef20cd29 = pre.h_2ec36b484c + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_5a5542f6c2 = t_fcef20cd29 * xi1;
-    let t_dfd272f505 = pre.h_21a10b10d7 * t_b0832b1777;
-    let t_ea935abfd8 = pre.h_3f761dbdb9 + t_dfd272f505;
-    let t_db49cf83ab = t_c3aef83d3d * t_ea935abfd8;
-    let t_e4a504b480 = pre.h_544a623762 * xi0;
-    let t_92cbca79c7 = pre.h_bcaa8d1793 * t_df8a627ec0;
+    let t_0c84518850 = pre.h_33056bb42b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
+    let t_5f063b57e6 = t_0c84518850 * xi1;
+    let t_8b5da89295 = pre.h_18122b3624 * xi0;
+    let t_4f4f70e934 = pre.h_98f55784e3 * t_b0832b1777;
+    let t_e0424f26b0 = pre.h_7ae66814c2 + t_4f4f70e934;
+    let t_0811fe1731 = t_e0424f26b0 * xi3;
+    let t_71775485fd = pre.h_29e08f5c10 * t_609dea5a76;
+    let t_e9ccdf79a1 = pre.h_f482251987 + t_71775485fd;
+    let t_d3ccbffab6 = t_e9ccdf79a1 * xi4;
+    let t_a15fca3f00 = t_0811fe1731 + t_d3ccbffab6;
+    let t_d68b5b92af = t_a15fca3f00 * xi3;
     let t_d074ece3e5 = pre.h_158423fc7e * xi2;
-    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
-    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
-    let t_fd00d32678 = t_1a88b9f57d * xi2;
-    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
-    let t_36e4a0aa65 = t_77f71a657f * xi2;
-    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
-    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
-    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
-    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
-    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
-    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
-    let t_a3feb2cf36 = pre.h_1ff857dd92 * sliding;
-    let t_ce9781de55 = t_a3feb2cf36 * xi4;
-    let t_9da5b24d46 = t_b85e6b883a * t_ce9781de55;
-    let t_28b6ed8da3 = pre.h_b7bdcb1395 + t_9da5b24d46;
-    let t_ee0b9c9d68 = T::c(0.5) * t_28b6ed8da3;
-    let t_f5e57b45e6 = t_92cbca79c7 + t_ee0b9c9d68;
-    let t_3430c543ea = t_f5e57b45e6 * xi4;
-    let t_3bb6f927fb = pre.h_bcaa8d1793 * t_d01fe0412b;
-    let t_c72a9fd863 = t_36e4a0aa65 * t_a3feb2cf36 * t_ae88934684;
     let t_3f91b4c3c5 = T::c(-1.3333333333333333) * t_d074ece3e5;
     let t_29750b9a92 = pre.h_558837554a + t_3f91b4c3c5;
     let t_32e0a97819 = t_29750b9a92 * xi2;
@@ -11002,13 +11569,34 @@ pub fn energies<T: Real>(
     let t_1f26b9ff58 = pre.h_2bffeb0778 + t_f3661cfe38;
     let t_dee1b2165d = t_1f26b9ff58 * t_2057b5de49;
     let t_51d057dd56 = t_440bb4a89c + t_dee1b2165d;
-    let t_e87fb5f2a7 = t_51d057dd56 * t_ce9781de55;
-    let t_2145573838 = pre.h_e78d84c97e + t_3bb6f927fb + t_c72a9fd863 + t_e87fb5f2a7;
-    let t_ee98f33c88 = t_2145573838 * xi3;
-    let t_e511e6fd80 = t_3430c543ea + t_ee98f33c88;
-    let t_f711d4e73d = t_8693a5ec29 * t_e511e6fd80;
-    let t_9d70a3baed = pre.h_5b4a261820 + t_027feb264b + t_4032d5bfca + t_4bdc85b2b9
-        + t_5a5542f6c2 + t_db49cf83ab + t_e4a504b480 + t_f711d4e73d;
+    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
+    let t_da945fa445 = t_6a54d48b6c * xi4;
+    let t_22f6d57274 = t_51d057dd56 * t_da945fa445;
+    let t_3bb6f927fb = pre.h_bcaa8d1793 * t_d01fe0412b;
+    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
+    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
+    let t_fd00d32678 = t_1a88b9f57d * xi2;
+    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
+    let t_36e4a0aa65 = t_77f71a657f * xi2;
+    let t_c2c2bd0b24 = t_36e4a0aa65 * t_6a54d48b6c * t_ae88934684;
+    let t_5f55a6220f = pre.h_52ad6e6025 + t_22f6d57274 + t_3bb6f927fb + t_c2c2bd0b24;
+    let t_23c1f056e3 = t_5f55a6220f * xi3;
+    let t_92cbca79c7 = pre.h_bcaa8d1793 * t_df8a627ec0;
+    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
+    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
+    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
+    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
+    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
+    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
+    let t_01b9ce94e4 = t_b85e6b883a * t_da945fa445;
+    let t_175fad4b9d = pre.h_76b90b21ae + t_01b9ce94e4;
+    let t_e14af42c54 = T::c(0.5) * t_175fad4b9d;
+    let t_77d4d6364a = t_92cbca79c7 + t_e14af42c54;
+    let t_c5a7f16c32 = t_77d4d6364a * xi4;
+    let t_0515c0462c = t_23c1f056e3 + t_c5a7f16c32;
+    let t_f18a728c18 = t_0515c0462c * t_8693a5ec29;
+    let t_c820c2bed6 = pre.h_f8fe269af2 + t_027feb264b + t_426e8bc256 + t_4bdc85b2b9
+        + t_5f063b57e6 + t_8b5da89295 + t_d68b5b92af + t_f18a728c18;
     let t_0fa208b89c = contact_d * pre.ground_damping;
     let t_f0c88bf803 = contact_a * pre.ground_damping;
     let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
@@ -11023,13 +11611,423 @@ pub fn energies<T: Real>(
     let t_a6a8516a3d = dxi0 * t_58aa57d95e;
     let t_c1d0eeb098 = t_56cb672a60 + t_a6a8516a3d;
     let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
-    let t_b19779d76a = pre.h_96c0eead2b * t_36c5d6d8c5;
+    let t_7fb3a053aa = pre.h_7a99dfc3c9 * t_36c5d6d8c5;
     let t_71f2462981 = dxi3 * pre.h_ce68b84f0e;
     let t_cab0af6857 = dxi4 * pre.h_71daa870db;
     let t_22b6bab1a4 = t_71f2462981 + t_cab0af6857;
     let t_eb495ae6a5 = dxi3 * t_22b6bab1a4;
-    let t_c7b665c05f = t_674093d87f + t_68da5bacf5 + t_b19779d76a + t_eb495ae6a5;
-    [t_32b7ca4cb1, t_9d70a3baed, t_c7b665c05f]
+    let t_2692830a41 = t_674093d87f + t_68da5bacf5 + t_7fb3a053aa + t_eb495ae6a5;
+    [t_a094ed4c1d, t_c820c2bed6, t_2692830a41]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek6 [paper (4)]: rocket S
+///- `6`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `7`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `8`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `9`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `10`: Ep2 [paper (7)]: bottom construction
+///- `11`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `12`: Ep4 [paper (9)]: stabilizers
+///- `13`: Ep5 [paper (10)]: top construction
+///- `14`: Ep6 [paper (11)]: carriage
+///- `15`: Ep7,1 [paper (13)]: ramp bending
+///- `16`: Ep8 [paper (20)]: rocket weight
+///- `17`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `18`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `19`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `20`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `21`: D2 [damping]: girder connection
+///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 384 per call (587 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 23] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let sliding = u[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_a074c33e7a = dxi0 * pre.h_367da36714;
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
+    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
+    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_bcf7e727b7 = pre.h_ea8e0537be * t_3abe172f65;
+    let t_30ae3bdf3f = t_9cdcd6ce8d + t_bcf7e727b7;
+    let t_9230bcd58a = dxi1 * t_30ae3bdf3f;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_f0bd639a79 = t_9230bcd58a + t_f778db0538;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_15e78ec657 = pre.h_8829fcec1e * t_9af291c0e9;
+    let t_4a55905cdf = pre.h_50ff316469 * xi2;
+    let t_df5c51be3b = T::c(-2.0) * t_4a55905cdf;
+    let t_b029cc2557 = pre.h_b425e71853 + t_15e78ec657 + t_df5c51be3b;
+    let t_a4d193c53b = t_b029cc2557 * xi4;
+    let t_69647c0eba = dxi2 * t_a4d193c53b;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_1d93ed6fe3 = pre.h_da8628fa83 * t_2057b5de49;
+    let t_bd083d78db = pre.h_b425e71853 - t_4a55905cdf;
+    let t_611522f455 = t_bd083d78db * xi2;
+    let t_df8a627ec0 = t_1d93ed6fe3 + t_611522f455;
+    let t_cb1ad57d53 = dxi4 * t_df8a627ec0;
+    let t_16e96b6332 = dxi2 * xi3;
+    let t_f181ff9bac = T::c(2.0) * t_4a55905cdf;
+    let t_7e08c340c0 = pre.h_cf0805360c + t_f181ff9bac;
+    let t_de6f412f1f = t_16e96b6332 * t_7e08c340c0;
+    let t_57d4a10ca1 = pre.h_cf0805360c + t_4a55905cdf;
+    let t_d01fe0412b = t_57d4a10ca1 * xi2;
+    let t_fe194c668a = dxi3 * t_d01fe0412b;
+    let t_4efedb6425 = t_69647c0eba + t_cb1ad57d53 + t_de6f412f1f + t_fe194c668a;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_51da07752b = t_4efedb6425 * t_8693a5ec29;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_fea2a7768a = t_51da07752b + t_e98a671ef6;
+    let t_4cb6805cbb = pre.rocket_mass * t_fea2a7768a;
+    let t_3ac1bb2f65 = T::c(0.5) * dxi0;
+    let t_582b4f474e = pre.rocket_mass * t_3ac1bb2f65;
+    let t_795ad14172 = t_4cb6805cbb + t_582b4f474e;
+    let t_4208b249d2 = dxi0 * t_795ad14172;
+    let t_e8a0885f62 = t_7e08c340c0 * (-xi2);
+    let t_615e604c3d = t_d01fe0412b + t_e8a0885f62;
+    let t_1f6fd2d2e8 = t_16e96b6332 * t_615e604c3d;
+    let t_04f94917ea = t_cb1ad57d53 * xi2;
+    let t_cf6fa749be = t_fe194c668a * xi2;
+    let t_7be13b7b57 = t_04f94917ea + t_cf6fa749be;
+    let t_656dc59391 = t_b029cc2557 * (-xi2);
+    let t_257e66b57a = t_656dc59391 + t_df8a627ec0;
+    let t_ef646ac52a = dxi2 * t_257e66b57a * xi4;
+    let t_b5d7682b25 = t_1f6fd2d2e8 + t_ef646ac52a - t_7be13b7b57;
+    let t_1c6f678c97 = pre.rocket_mass * t_b5d7682b25;
+    let t_35646c6078 = t_d01fe0412b * xi3;
+    let t_5873ba9b6f = pre.h_fc69cb6b99 * t_35646c6078;
+    let t_45d469c291 = t_df8a627ec0 * xi4;
+    let t_9601bac44a = pre.h_fc69cb6b99 * t_45d469c291;
+    let t_b18a420ecf = pre.h_30681fcf3b * (-xi2);
+    let t_f71808a69b = t_5873ba9b6f + t_9601bac44a + t_b18a420ecf;
+    let t_48f28a9f88 = t_8693a5ec29 * t_f71808a69b;
+    let t_145254724e = t_609dea5a76 * xi2;
+    let t_4c186c107b = pre.h_fc69cb6b99 * t_145254724e;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_a9bb7e2ddc = t_144ef0724e * t_d01fe0412b;
+    let t_51f85f309c = pre.h_30681fcf3b * t_a9bb7e2ddc;
+    let t_9c718bf47a = t_45d469c291 * t_d01fe0412b;
+    let t_29b95224ba = t_d01fe0412b * t_d01fe0412b;
+    let t_ae88934684 = T::c(0.5) * xi3;
+    let t_b43bc68404 = t_29b95224ba * t_ae88934684;
+    let t_7d24017ae9 = t_9c718bf47a + t_b43bc68404;
+    let t_c67475644d = t_7d24017ae9 * xi3;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_71c6c74d6d = t_df8a627ec0 * t_df8a627ec0;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_cd500297fd = t_71c6c74d6d * t_c3aef83d3d;
+    let t_8c040674d8 = t_8c4cff8eae + t_cd500297fd;
+    let t_d86b606291 = T::c(0.5) * t_8c040674d8;
+    let t_de311b1326 = t_c67475644d + t_d86b606291;
+    let t_704eb44c0f = pre.rocket_mass * t_de311b1326;
+    let t_146678724e = t_609dea5a76 * xi4;
+    let t_8a3db95983 = t_146678724e * t_df8a627ec0;
+    let t_afe583d45f = pre.h_30681fcf3b * t_8a3db95983;
+    let t_71e7ca5723 = pre.h_890f4e8c21 + t_48f28a9f88 + t_4c186c107b + t_51f85f309c
+        + t_704eb44c0f + t_afe583d45f;
+    let t_20ec2473df = dxi1 * t_71e7ca5723;
+    let t_5b9100302c = t_8693a5ec29 * (-xi2);
+    let t_8a5f6c5dcc = t_5b9100302c + t_8a3db95983 + t_a9bb7e2ddc;
+    let t_474fab432c = pre.rocket_mass * t_8a5f6c5dcc;
+    let t_cdf84e3352 = pre.h_30681fcf3b + t_474fab432c;
+    let t_2a8b4e8abe = dxi0 * t_cdf84e3352;
+    let t_e0b9864f6b = pre.h_fc69cb6b99 * t_cb1ad57d53;
+    let t_f4e521668a = pre.h_fc69cb6b99 * t_fe194c668a;
+    let t_c3b7c46cd0 = t_e0b9864f6b + t_f4e521668a;
+    let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
+    let t_ddbb36e63e = t_429c8b84cd - t_c3b7c46cd0;
+    let t_3c78869180 = t_609dea5a76 * t_ddbb36e63e;
+    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
+    let t_7b8464e944 = t_429c8b84cd * t_a4d193c53b;
+    let t_90d0b9a3b9 = pre.h_30681fcf3b * t_de6f412f1f;
+    let t_aac02e684c = pre.h_30681fcf3b * t_cb1ad57d53;
+    let t_ff24fe2c26 = pre.h_30681fcf3b * t_fe194c668a;
+    let t_42efa6f0f1 = t_748f67f455 + t_7b8464e944 + t_90d0b9a3b9 + t_aac02e684c
+        + t_ff24fe2c26;
+    let t_4472130bb5 = t_42efa6f0f1 * t_8693a5ec29;
+    let t_4971e0c0a2 = t_146678724e * t_748f67f455 * t_b029cc2557;
+    let t_d1f0ac41fb = t_144ef0724e * t_748f67f455 * t_7e08c340c0;
+    let t_05da460b05 = t_4971e0c0a2 + t_d1f0ac41fb;
+    let t_fe04e3c881 = t_1c6f678c97 + t_20ec2473df + t_2a8b4e8abe + t_3c78869180
+        + t_4472130bb5 - t_05da460b05;
+    let t_c352c9e60a = dxi1 * t_fe04e3c881;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_36c5d6d8c5 = dxi4 * dxi4;
+    let t_fa2aebb44a = t_36c5d6d8c5 * t_71c6c74d6d;
+    let t_af88a9422b = t_cf5445d804 + t_fa2aebb44a;
+    let t_144f73483b = T::c(0.5) * t_af88a9422b;
+    let t_75f749bad4 = t_cb1ad57d53 * t_d01fe0412b;
+    let t_3ac5232f65 = T::c(0.5) * dxi3;
+    let t_ec59bed27a = t_29b95224ba * t_3ac5232f65;
+    let t_32132bffc8 = t_75f749bad4 + t_ec59bed27a;
+    let t_23d2a892e0 = dxi3 * t_32132bffc8;
+    let t_1619416814 = t_b029cc2557 * t_b029cc2557;
+    let t_ae92934684 = T::c(0.5) * xi4;
+    let t_ad59bab9b3 = t_1619416814 * t_ae92934684 * t_cf5445d804;
+    let t_3c32d016b8 = t_b029cc2557 * t_cb1ad57d53;
+    let t_fb41645105 = t_b029cc2557 * t_fe194c668a;
+    let t_b8e74df846 = t_3c32d016b8 + t_fb41645105;
+    let t_d2da0e636b = dxi2 * t_b8e74df846;
+    let t_5cbd70475b = t_ad59bab9b3 + t_d2da0e636b;
+    let t_ac3b1bebbc = t_5cbd70475b * xi4;
+    let t_1cd59f6f59 = t_7e08c340c0 * t_fe194c668a;
+    let t_f6e2ca74f3 = t_7e08c340c0 * t_cb1ad57d53;
+    let t_ea97dc9e9d = t_1cd59f6f59 + t_f6e2ca74f3;
+    let t_0b6387c5ea = dxi2 * t_ea97dc9e9d;
+    let t_9bf8733ffb = t_7e08c340c0 * t_7e08c340c0;
+    let t_616e4deb51 = t_9bf8733ffb * t_ae88934684 * t_cf5445d804;
+    let t_b361e40ab0 = t_7e08c340c0 * t_a4d193c53b * t_cf5445d804;
+    let t_c13bb2b49f = t_0b6387c5ea + t_616e4deb51 + t_b361e40ab0;
+    let t_e7c3d01bac = t_c13bb2b49f * xi3;
+    let t_a84f9f16fd = t_144f73483b + t_23d2a892e0 + t_ac3b1bebbc + t_e7c3d01bac;
+    let t_fab44e22e8 = pre.rocket_mass * t_a84f9f16fd;
+    let t_c71a3a1246 = t_4208b249d2 + t_c352c9e60a + t_fab44e22e8;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_6fc37a6f3b = pre.h_1ddc3b171a * t_3acf232f65;
+    let t_cce9447662 = dxi3 * pre.h_2c924bfd9a;
+    let t_56085c2ce3 = t_6fc37a6f3b + t_cce9447662;
+    let t_c6616c2c3a = t_56085c2ce3 * t_8693a5ec29;
+    let t_fbc7b328a2 = pre.h_1fee1cc90a * t_3ac1bb2f65;
+    let t_b56df4e8fc = t_c6616c2c3a + t_fbc7b328a2;
+    let t_20b0de63c0 = dxi0 * t_b56df4e8fc;
+    let t_5454676b57 = pre.h_0bca459242 * t_36c5d6d8c5;
+    let t_484c2575cd = dxi3 * pre.h_0a46d27053;
+    let t_9a1ecab2c4 = pre.h_56816088cd * t_3acf232f65;
+    let t_bd99448a09 = t_484c2575cd + t_9a1ecab2c4;
+    let t_793f4b58b1 = dxi3 * t_bd99448a09;
+    let t_361dc1d2ef = dxi3 * pre.h_7c5aad3ea3;
+    let t_88f4b07707 = pre.h_95a250acfb * t_3acf232f65;
+    let t_c3583e26dd = t_361dc1d2ef + t_88f4b07707;
+    let t_215e21524f = t_8693a5ec29 * t_c3583e26dd;
+    let t_649e4e60e7 = pre.h_a357c7623d * t_3ac5232f65;
+    let t_971ca1a173 = dxi4 * pre.h_2d103085c9;
+    let t_05b722e015 = t_649e4e60e7 + t_971ca1a173;
+    let t_26261ce042 = t_05b722e015 * t_609dea5a76;
+    let t_5d6b86bd70 = dxi3 * pre.h_b96e325708;
+    let t_33184bb0df = pre.h_ad48c49b89 * t_146678724e;
+    let t_2a502f9150 = pre.h_e4f1f13e95 * t_144ef0724e;
+    let t_5c7e13814e = pre.h_6116794c7e * t_8693a5ec29;
+    let t_c9ccf432f3 = t_2a502f9150 + t_5c7e13814e;
+    let t_5f90904468 = T::c(-0.5) * t_c9ccf432f3;
+    let t_c6211b1bb4 = pre.h_64a3138809 + t_33184bb0df + t_5f90904468;
+    let t_67837fefe5 = dxi0 * t_c6211b1bb4;
+    let t_b66cb9499d = dxi4 * pre.h_86cd535c69;
+    let t_82e04cc15d = pre.h_4927dce37d * t_609dea5a76;
+    let t_f365520d9a = pre.h_4e2dc94809 + t_82e04cc15d;
+    let t_396b54829d = T::c(0.5) * t_f365520d9a;
+    let t_7065a7750b = pre.h_a357c7623d * xi3;
+    let t_97edcbc71f = pre.h_dc1a7f77cf + t_7065a7750b;
+    let t_954d429d6f = T::c(-0.5) * t_97edcbc71f;
+    let t_ae0cbd192b = pre.h_1f41670579 * t_ae92934684;
+    let t_059c643966 = t_954d429d6f + t_ae0cbd192b;
+    let t_a284051da3 = t_059c643966 * t_8693a5ec29;
+    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
+    let t_1f5c2fa7f1 = pre.h_95a250acfb * t_97c4fe423a;
+    let t_955cf0852b = pre.h_0bca459242 * xi4;
+    let t_1b3600d23b = t_1f5c2fa7f1 + t_955cf0852b;
+    let t_bd480dc26a = t_1b3600d23b * xi4;
+    let t_4e77504baf = pre.h_56816088cd * t_ae92934684;
+    let t_beace06a85 = pre.h_0a46d27053 * xi3;
+    let t_d747ede88e = pre.h_7c5aad3ea3 * t_609dea5a76;
+    let t_598d3e94a4 = t_4e77504baf + t_beace06a85 + t_d747ede88e;
+    let t_ecb288fcc3 = t_598d3e94a4 * xi3;
+    let t_ddfd459a61 = t_396b54829d + t_a284051da3 + t_bd480dc26a + t_ecb288fcc3;
+    let t_bd10dfe90a = dxi1 * t_ddfd459a61;
+    let t_7966779a50 = t_215e21524f + t_26261ce042 + t_5d6b86bd70 + t_67837fefe5
+        + t_b66cb9499d + t_bd10dfe90a;
+    let t_b14207f208 = dxi1 * t_7966779a50;
+    let t_954267175a = t_20b0de63c0 + t_5454676b57 + t_793f4b58b1 + t_b14207f208;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
+    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
+    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_0c53895804 = xi0 * xi0;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
+    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
+    let t_b6f8350ad0 = t_2a2927b46e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
+    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
+    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_cd680d733a = pre.h_f2339c9cdb + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
+    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
+    let t_b2247cb8da = pre.h_669dd22617 * xi1;
+    let t_0150a9f516 = t_99ba5817a9 + t_b2247cb8da;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_cea9d8914a = pre.h_36281abd82 * xi1;
+    let t_d40547b648 = pre.h_86c0c2746a + t_711668a91c + t_cea9d8914a;
+    let t_6865d52749 = pre.h_4d93eeefdb * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_d5d1cc1b2e = pre.h_62ab13103e + t_6865d52749 + t_eb36adf478;
+    let t_3fce0e7829 = pre.h_0c89f2cca7 * t_c3aef83d3d;
+    let t_28057f5cfe = pre.h_f482251987 * xi4;
+    let t_4516c67eaf = pre.h_7ae66814c2 * xi3;
+    let t_2017ecb62f = t_28057f5cfe + t_4516c67eaf;
+    let t_ebe2aa6ac6 = t_2017ecb62f * xi3;
+    let t_6f849e31cf = t_3fce0e7829 + t_ebe2aa6ac6;
+    let t_0581dd3bf0 = pre.h_bcaa8d1793 * t_145254724e;
+    let t_e1a30fb8f0 = pre.h_bcaa8d1793 * t_35646c6078;
+    let t_f4f8ae66ab = pre.h_bcaa8d1793 * t_45d469c291;
+    let t_5d1ed2fd29 = t_e1a30fb8f0 + t_f4f8ae66ab;
+    let t_0bf9104834 = t_5d1ed2fd29 * t_8693a5ec29;
+    let t_2da241a5ed = pre.h_a032081d80 * xi1;
+    let t_d8b53a6476 = pre.h_bcaa8d1793 * xi0;
+    let t_8c131cc7a4 = pre.h_5da5a22898 + t_0581dd3bf0 + t_0bf9104834 + t_2da241a5ed
+        + t_d8b53a6476;
+    let t_0112fd84e6 = pre.h_76b90b21ae * t_ae92934684;
+    let t_e4b8ed684a = pre.h_52ad6e6025 * xi3;
+    let t_4d42f2db92 = t_0112fd84e6 + t_e4b8ed684a;
+    let t_5e1bc93f6b = t_4d42f2db92 * t_8693a5ec29;
+    let t_63164e22ef = pre.h_8bf1641a10 * xi1;
+    let t_9840082fc7 = pre.h_fb99ddbe5c * t_97c4fe423a;
+    let t_e54816e63d = pre.h_2d68f0464a * xi0;
+    let t_022f6a5fad = pre.h_54007c3699 + t_5e1bc93f6b + t_63164e22ef + t_9840082fc7
+        + t_e54816e63d;
+    let t_06c9a666bd = pre.h_0240ae35fb * t_144ef0724e;
+    let t_90829f0ddf = pre.h_29e08f5c10 * t_146678724e;
+    let t_f20188b255 = t_06c9a666bd + t_90829f0ddf;
+    let t_2002e6b2de = t_f20188b255 * xi3;
+    let t_d074ece3e5 = pre.h_158423fc7e * xi2;
+    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
+    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
+    let t_fd00d32678 = t_1a88b9f57d * xi2;
+    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
+    let t_36e4a0aa65 = t_77f71a657f * xi2;
+    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
+    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
+    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
+    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
+    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
+    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
+    let t_108c30e24b = pre.h_7e2b8bbce4 * t_b85e6b883a * t_c3aef83d3d;
+    let t_8b6b7fa0b1 = pre.h_e440db9e8a * t_36e4a0aa65 * t_ae88934684;
+    let t_3f91b4c3c5 = T::c(-1.3333333333333333) * t_d074ece3e5;
+    let t_29750b9a92 = pre.h_558837554a + t_3f91b4c3c5;
+    let t_32e0a97819 = t_29750b9a92 * xi2;
+    let t_171805a1f3 = pre.h_802cde3f36 + t_32e0a97819;
+    let t_440bb4a89c = t_171805a1f3 * xi2;
+    let t_f3661cfe38 = pre.h_e827ceabe6 * xi2_past_support;
+    let t_1f26b9ff58 = pre.h_2bffeb0778 + t_f3661cfe38;
+    let t_dee1b2165d = t_1f26b9ff58 * t_2057b5de49;
+    let t_51d057dd56 = t_440bb4a89c + t_dee1b2165d;
+    let t_a1e4541ff9 = pre.h_e440db9e8a * t_51d057dd56 * xi4;
+    let t_e308669dbb = t_8b6b7fa0b1 + t_a1e4541ff9;
+    let t_2acf698cf4 = t_e308669dbb * xi3;
+    let t_0b80252e26 = t_108c30e24b + t_2acf698cf4;
+    let t_5711ec8ee4 = sliding * t_0b80252e26 * t_8693a5ec29;
+    let t_fce4ae061f = pre.h_ab5e288a74 * t_609dea5a76 * t_c3aef83d3d;
+    let t_f6212527d1 = t_2002e6b2de + t_5711ec8ee4 + t_fce4ae061f;
+    let t_1eae54679d = pre.h_35b1156087 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_04f62f3bef = pre.h_334b2f8871 + t_1eae54679d + t_fff3183476;
+    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
+    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
+    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
+    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
+    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
+    let t_0fa208b89c = contact_d * pre.ground_damping;
+    let t_f0c88bf803 = contact_a * pre.ground_damping;
+    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
+    let t_674093d87f = t_6fbca15245 * t_de33480727;
+    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_7fb3a053aa = pre.h_7a99dfc3c9 * t_36c5d6d8c5;
+    let t_71f2462981 = dxi3 * pre.h_ce68b84f0e;
+    let t_cab0af6857 = dxi4 * pre.h_71daa870db;
+    let t_22b6bab1a4 = t_71f2462981 + t_cab0af6857;
+    let t_eb495ae6a5 = dxi3 * t_22b6bab1a4;
+    let t_c8f4d49562 = t_7fb3a053aa + t_eb495ae6a5;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_164edb7174,
+        t_8680f437f9,
+        t_f0bd639a79,
+        t_c71a3a1246,
+        t_16fd76f3c8,
+        t_954267175a,
+        t_51a087f912,
+        t_b96bf47182,
+        t_cd680d733a,
+        t_730bd47604,
+        t_0150a9f516,
+        t_d40547b648,
+        t_d5d1cc1b2e,
+        t_6f849e31cf,
+        t_8c131cc7a4,
+        t_022f6a5fad,
+        t_f6212527d1,
+        t_04f62f3bef,
+        t_c1aac38575,
+        t_314b075055,
+        t_c8f4d49562,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -11073,14 +12071,14 @@ pub fn forces<T: Real>(
     let t_986247c7fe = pre.pivot_z * t_8693a5ec29;
     let t_7d877c7863 = t_065f4a2734 + t_35646c6078 + t_45d469c291 + t_986247c7fe;
     let t_f85b5aaa26 = t_7d877c7863 * thrust;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_57a66862c3 = pre.h_1ff857dd92 * t_eaec3b5d05;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_6c78b4ca53 = pre.h_1ff857dd92 * t_9d412dc3b2;
-    let t_1e295e0ba5 = t_57a66862c3 + t_6c78b4ca53;
-    let t_e264925a46 = -(sliding * t_1e295e0ba5 * t_8693a5ec29);
-    let t_68721e69fb = t_e264925a46 + thrust;
-    [t_642cba4a1e, t_f85b5aaa26, t_68721e69fb, T::c(0.0), T::c(0.0)]
+    let t_7646ff5009 = pre.h_e440db9e8a * t_9d412dc3b2;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_793971e191 = pre.h_e440db9e8a * t_eaec3b5d05;
+    let t_88a5d09eb1 = t_7646ff5009 + t_793971e191;
+    let t_32eab1caee = -(sliding * t_8693a5ec29 * t_88a5d09eb1);
+    let t_1e5eb475aa = t_32eab1caee + thrust;
+    [t_642cba4a1e, t_f85b5aaa26, t_1e5eb475aa, T::c(0.0), T::c(0.0)]
 }
 ///K = d2V/dq dq (upper triangle): Newton's matrix for the static state, and the stiffness of the modes.
 ///
@@ -11101,7 +12099,7 @@ pub fn forces<T: Real>(
 ///- `13`: K[3][4] = d2V/dxi3dxi4
 ///- `14`: K[4][4] = d2V/dxi4dxi4
 ///
-///Total ops: 171 per call (294 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
+///Total ops: 171 per call (304 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -11124,28 +12122,34 @@ pub fn stiffness<T: Real>(
     let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
     let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
     let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_8e94f2a514 = pre.h_72a9483555 * t_c3aef83d3d;
+    let t_15d1051d07 = pre.h_03cc38000b * xi4;
+    let t_b2d6af76d0 = pre.h_98f55784e3 * xi3;
+    let t_59ed478cb8 = T::c(-0.3333333333333333) * t_b2d6af76d0;
+    let t_7e19c814c4 = t_15d1051d07 + t_59ed478cb8;
+    let t_99f2ddc8b5 = t_7e19c814c4 * xi3;
+    let t_f7c60e2367 = pre.h_7aa874955a * xi2;
+    let t_45e2eef9a7 = pre.h_d2f4a37bc3 + t_8e94f2a514 + t_99f2ddc8b5 + t_f7c60e2367;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_25e574f872 = pre.h_fb4533fcba * xi4;
-    let t_85bea0a50c = pre.h_670cfb657e * xi3;
-    let t_8d33483eea = T::c(-0.3333333333333333) * t_85bea0a50c;
-    let t_09d326bab6 = t_25e574f872 + t_8d33483eea;
-    let t_4802be8611 = t_09d326bab6 * xi3;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_96553fe05c = pre.h_4c1b2ead2f * t_c3aef83d3d;
-    let t_f7c60e2367 = pre.h_7aa874955a * xi2;
-    let t_91286e9a74 = pre.h_d2f4a37bc3 + t_4802be8611 + t_96553fe05c + t_f7c60e2367;
-    let t_72d8fa975f = t_609dea5a76 * t_91286e9a74;
+    let t_2afabf90b3 = t_45e2eef9a7 * t_609dea5a76;
+    let t_4a55905cdf = pre.h_50ff316469 * xi2;
+    let t_57d4a10ca1 = pre.h_cf0805360c + t_4a55905cdf;
+    let t_d01fe0412b = t_57d4a10ca1 * xi2;
+    let t_bf9e983355 = pre.h_7aa874955a * t_d01fe0412b;
+    let t_d8d67ef79c = pre.h_36351ad38d + t_bf9e983355;
+    let t_1e53c52863 = t_d8d67ef79c * xi3;
     let t_9af291c0e9 = xi2_past_support * xi2_past_support;
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_1d93ed6fe3 = pre.h_da8628fa83 * t_2057b5de49;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
     let t_bd083d78db = pre.h_b425e71853 - t_4a55905cdf;
     let t_611522f455 = t_bd083d78db * xi2;
     let t_df8a627ec0 = t_1d93ed6fe3 + t_611522f455;
     let t_b2f314282c = pre.h_7aa874955a * t_df8a627ec0;
-    let t_ec56fb2dd7 = pre.h_b0df5ce40b + t_b2f314282c;
-    let t_124ad71c6b = t_ec56fb2dd7 * xi4;
+    let t_04e49df38e = pre.h_04dd2f1861 + t_b2f314282c;
+    let t_49522aa30a = t_04e49df38e * xi4;
+    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
     let t_d074ece3e5 = pre.h_158423fc7e * xi2;
     let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
     let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
@@ -11174,17 +12178,11 @@ pub fn stiffness<T: Real>(
     let t_67f4a19b51 = t_355ae8ff47 - t_6d4435c1e2;
     let t_c49bbaa157 = t_67f4a19b51 * xi3;
     let t_8f2bc11519 = t_7f14256938 + t_c49bbaa157;
-    let t_a3feb2cf36 = pre.h_1ff857dd92 * sliding;
-    let t_59f28313f0 = t_8f2bc11519 * t_a3feb2cf36;
-    let t_57d4a10ca1 = pre.h_cf0805360c + t_4a55905cdf;
-    let t_d01fe0412b = t_57d4a10ca1 * xi2;
-    let t_bf9e983355 = pre.h_7aa874955a * t_d01fe0412b;
-    let t_3c14ffaf54 = pre.h_ee79312363 + t_bf9e983355;
-    let t_9e4200a53a = t_3c14ffaf54 * xi3;
-    let t_c5f3aff46b = t_124ad71c6b + t_59f28313f0 + t_9e4200a53a;
-    let t_c9df7d2ad7 = t_8693a5ec29 * t_c5f3aff46b;
+    let t_f44dc428f4 = t_6a54d48b6c * t_8f2bc11519;
+    let t_d92cb0df9f = t_1e53c52863 + t_49522aa30a + t_f44dc428f4;
+    let t_7897c49eda = t_8693a5ec29 * t_d92cb0df9f;
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_9e33049ff6 = pre.h_f0ab53e620 + t_292bf851bd + t_72d8fa975f + t_c9df7d2ad7
+    let t_188d5fe24e = pre.h_f0ab53e620 + t_292bf851bd + t_2afabf90b3 + t_7897c49eda
         + t_dd2b917d63;
     let t_f181ff9bac = T::c(2.0) * t_4a55905cdf;
     let t_7e08c340c0 = pre.h_cf0805360c + t_f181ff9bac;
@@ -11197,6 +12195,7 @@ pub fn stiffness<T: Real>(
     let t_ed95169c8f = t_a71c09db62 * xi4;
     let t_14bb968fb7 = t_2d94649967 + t_ed95169c8f;
     let t_111313b68a = t_14bb968fb7 * t_609dea5a76;
+    let t_6dee5b7aac = pre.h_7aa874955a * t_8693a5ec29;
     let t_1619416814 = t_b029cc2557 * t_b029cc2557;
     let t_3af9425e9a = T::c(0.5) * t_1619416814 * t_c3aef83d3d;
     let t_85a478969b = t_7e08c340c0 * t_b029cc2557 * xi4;
@@ -11206,31 +12205,30 @@ pub fn stiffness<T: Real>(
     let t_96700c9f2f = t_85a478969b + t_b5f70b8c87;
     let t_8b8b2f1521 = t_96700c9f2f * xi3;
     let t_18abe3fd33 = t_3af9425e9a + t_8b8b2f1521;
-    let t_9d01585a0b = t_609dea5a76 * t_a3feb2cf36;
-    let t_6876734b90 = t_18abe3fd33 * t_9d01585a0b;
-    let t_6dee5b7aac = pre.h_7aa874955a * t_8693a5ec29;
-    let t_37036066c6 = t_111313b68a + t_6876734b90 + t_6dee5b7aac;
+    let t_1a6b3fae62 = t_609dea5a76 * t_6a54d48b6c;
+    let t_935acbd7fb = t_18abe3fd33 * t_1a6b3fae62;
+    let t_11b755ab64 = t_111313b68a + t_6dee5b7aac + t_935acbd7fb;
     let t_9b2827a664 = t_2135113fcf + t_6d4435c1e2;
-    let t_4e3394892d = t_9b2827a664 * t_9d01585a0b;
+    let t_6048836e1a = t_1a6b3fae62 * t_9b2827a664;
     let t_3bb6f927fb = pre.h_bcaa8d1793 * t_d01fe0412b;
-    let t_cb4c4bd47b = pre.h_e78d84c97e + t_3bb6f927fb;
-    let t_af94349e9e = t_609dea5a76 * t_cb4c4bd47b;
-    let t_ab36462a52 = T::c(-0.6666666666666666) * t_85bea0a50c;
-    let t_16c7960efc = t_25e574f872 + t_ab36462a52;
-    let t_dc58e4ea49 = t_16c7960efc * t_8693a5ec29;
-    let t_8ecc230608 = t_4e3394892d + t_af94349e9e + t_dc58e4ea49;
+    let t_c58c1b8f3a = pre.h_52ad6e6025 + t_3bb6f927fb;
+    let t_e428fc9b53 = t_609dea5a76 * t_c58c1b8f3a;
+    let t_88b8847843 = T::c(-0.6666666666666666) * t_b2d6af76d0;
+    let t_e24a5e739d = t_15d1051d07 + t_88b8847843;
+    let t_e70411f703 = t_8693a5ec29 * t_e24a5e739d;
+    let t_718488379e = t_6048836e1a + t_e428fc9b53 + t_e70411f703;
     let t_92cbca79c7 = pre.h_bcaa8d1793 * t_df8a627ec0;
-    let t_17f45019eb = pre.h_f685b27711 + t_92cbca79c7;
-    let t_1e2056397a = t_17f45019eb * t_609dea5a76;
+    let t_f62818fe9f = pre.h_c129464055 + t_92cbca79c7;
+    let t_0c5b4d3deb = t_609dea5a76 * t_f62818fe9f;
+    let t_15d46d1d07 = pre.h_03cc38000b * xi3;
+    let t_e694ec510b = pre.h_b6753b96f5 * xi4;
+    let t_dba34391ea = t_15d46d1d07 + t_e694ec510b;
+    let t_3f94fac1e7 = t_8693a5ec29 * t_dba34391ea;
     let t_66d7704d32 = t_b85e6b883a * xi4;
     let t_6d4e55c1e2 = t_51d057dd56 * xi3;
     let t_07253d5f2b = t_66d7704d32 + t_6d4e55c1e2;
-    let t_9a41751402 = t_07253d5f2b * t_9d01585a0b;
-    let t_25fcfcf872 = pre.h_fb4533fcba * xi3;
-    let t_ecef1f00ad = pre.h_23044bd19e * xi4;
-    let t_ab159cc082 = t_25fcfcf872 + t_ecef1f00ad;
-    let t_de3b6cf396 = t_8693a5ec29 * t_ab159cc082;
-    let t_a097622870 = t_1e2056397a + t_9a41751402 + t_de3b6cf396;
+    let t_6d17345508 = t_07253d5f2b * t_1a6b3fae62;
+    let t_cdd5251daf = t_0c5b4d3deb + t_3f94fac1e7 + t_6d17345508;
     let t_1aae70a6e9 = pre.h_47af4780a6 * xi2_past_support;
     let t_58b943ee86 = pre.h_0173152e12 + t_1aae70a6e9;
     let t_849d5f6deb = t_58b943ee86 * t_7e08c340c0;
@@ -11242,49 +12240,49 @@ pub fn stiffness<T: Real>(
     let t_22f71fc238 = t_56b48ed6df * xi3;
     let t_307cd9c865 = t_58b943ee86 * t_b029cc2557 * t_c3aef83d3d;
     let t_93e63df01f = t_22f71fc238 + t_307cd9c865;
-    let t_d704f5b5ee = t_93e63df01f * t_a3feb2cf36;
+    let t_43c8c94698 = t_6a54d48b6c * t_93e63df01f;
     let t_dca6dbd903 = pre.h_83476a1139 * xi3;
     let t_de9d3fae31 = pre.h_bcaa8d1793 * t_58b943ee86 * xi4;
-    let t_fdd8b976de = t_d704f5b5ee + t_dca6dbd903 + t_de9d3fae31;
-    let t_d4f750ec1e = t_8693a5ec29 * t_fdd8b976de;
+    let t_580724f085 = t_43c8c94698 + t_dca6dbd903 + t_de9d3fae31;
+    let t_09777a6d6c = t_580724f085 * t_8693a5ec29;
     let t_68b6276e53 = pre.h_bcaa8d1793 * t_7e08c340c0;
     let t_04e8181fbd = t_85a478969b + t_9fd1f19a02;
-    let t_ccad094a3d = t_04e8181fbd * t_a3feb2cf36;
-    let t_f8bd8ebfa8 = t_68b6276e53 + t_ccad094a3d;
-    let t_b5be325232 = t_8693a5ec29 * t_f8bd8ebfa8;
+    let t_a0ad2e870c = t_04e8181fbd * t_6a54d48b6c;
+    let t_edf535d84e = t_68b6276e53 + t_a0ad2e870c;
+    let t_e13bb08443 = t_8693a5ec29 * t_edf535d84e;
     let t_b36638faa7 = t_b029cc2557 * t_ea548c3823;
     let t_e82fc056b1 = t_1619416814 * xi4;
     let t_9622296d6b = t_b36638faa7 + t_e82fc056b1;
-    let t_2a0f9131f3 = t_9622296d6b * t_a3feb2cf36;
-    let t_ab06fdda8e = t_2a0f9131f3 + t_a71c09db62;
-    let t_767d7de964 = t_8693a5ec29 * t_ab06fdda8e;
+    let t_1b5144a5ad = t_6a54d48b6c * t_9622296d6b;
+    let t_f6dc48c46a = t_1b5144a5ad + t_a71c09db62;
+    let t_b7f4e4fc25 = t_8693a5ec29 * t_f6dc48c46a;
     let t_d5451f84f5 = T::c(0.6666666666666666) * t_609dea5a76;
-    let t_125570a29a = pre.h_670cfb657e * t_d5451f84f5;
-    let t_79737f7761 = t_8693a5ec29 * t_a3feb2cf36;
-    let t_a6e5de6508 = t_36e4a0aa65 * t_79737f7761;
-    let t_05c777839b = pre.h_80537bf44e + t_125570a29a + t_a6e5de6508;
-    let t_3cc7127e0c = t_51d057dd56 * t_79737f7761;
-    let t_f4c6741a8c = pre.h_735dfcad30 * t_609dea5a76;
-    let t_5ea79f9964 = pre.h_f482251987 + t_3cc7127e0c + t_f4c6741a8c;
-    let t_d04968b7ff = t_79737f7761 * t_b85e6b883a;
-    let t_ee3b9cd6f2 = pre.h_21a10b10d7 * t_d5451f84f5;
-    let t_9841467485 = pre.h_64a7393f8f + t_d04968b7ff + t_ee3b9cd6f2;
+    let t_0630eb2305 = pre.h_98f55784e3 * t_d5451f84f5;
+    let t_da910e7c68 = t_6a54d48b6c * t_8693a5ec29;
+    let t_c4b93854c4 = t_36e4a0aa65 * t_da910e7c68;
+    let t_5d37562f84 = pre.h_80537bf44e + t_0630eb2305 + t_c4b93854c4;
+    let t_71775485fd = pre.h_29e08f5c10 * t_609dea5a76;
+    let t_b8acaf44f2 = t_51d057dd56 * t_da910e7c68;
+    let t_74a8a698f8 = pre.h_f482251987 + t_71775485fd + t_b8acaf44f2;
+    let t_e5d21cf86f = t_b85e6b883a * t_da910e7c68;
+    let t_ea323c9569 = pre.h_9021283781 * t_d5451f84f5;
+    let t_9f289d4c74 = pre.h_5fe512e45c + t_e5d21cf86f + t_ea323c9569;
     [
         t_de9a2b62cd,
         t_0214eb6304,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_9e33049ff6,
-        t_37036066c6,
-        t_8ecc230608,
-        t_a097622870,
-        t_d4f750ec1e,
-        t_b5be325232,
-        t_767d7de964,
-        t_05c777839b,
-        t_5ea79f9964,
-        t_9841467485,
+        t_188d5fe24e,
+        t_11b755ab64,
+        t_718488379e,
+        t_cdd5251daf,
+        t_09777a6d6c,
+        t_e13bb08443,
+        t_b7f4e4fc25,
+        t_5d37562f84,
+        t_74a8a698f8,
+        t_9f289d4c74,
     ]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
@@ -11339,7 +12337,7 @@ pub fn damping<T: Real>(
         T::c(0.0),
         pre.h_31c137515f,
         pre.h_71daa870db,
-        pre.h_51c28faa06,
+        pre.h_fe0ca4c92a,
     ]
 }
 ///The model's named outputs, then their time derivatives.
@@ -11510,7 +12508,7 @@ pub fn outputs<T: Real>(
 ///- `48`: dr[4]/ddxi3
 ///- `49`: dr[4]/ddxi4
 ///
-///Total ops: 1313 per call (519 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
+///Total ops: 1313 per call (516 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
 #[inline(always)]
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
@@ -11541,9 +12539,32 @@ pub fn jacobians<T: Real>(
     let t_ac6c09c30b = contact_a * pre.ground_stiffness;
     let t_baba4c8dac = contact_d * pre.ground_stiffness;
     let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_071b0beb0c = pre.h_e4f1f13e95 * (-dxi3);
+    let t_64f862afeb = dxi4 * pre.h_1ddc3b171a;
+    let t_8fe3ff7031 = t_071b0beb0c + t_64f862afeb;
+    let t_4b059e0e03 = t_8693a5ec29 * t_8fe3ff7031;
+    let t_1adce85e1a = pre.h_2c924bfd9a * xi3;
+    let t_a1f61f8d12 = pre.h_ad48c49b89 * xi4;
+    let t_b2475fc337 = t_1adce85e1a + t_a1f61f8d12;
+    let t_5b29222c76 = t_609dea5a76 * t_b2475fc337;
+    let t_991dc474eb = pre.h_43bde59b47 * t_8693a5ec29;
+    let t_010014d8d6 = t_5b29222c76 + t_991dc474eb;
+    let t_cd5f360c6c = dxi1 * t_010014d8d6;
+    let t_e1f72bf2aa = t_4b059e0e03 + t_cd5f360c6c;
+    let t_22d9359a94 = dxi1 * t_e1f72bf2aa;
     let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
     let t_cc0d35b126 = pre.h_0b5647693e * (-contact_a);
     let t_233caf6382 = t_b63e0a7361 + t_cc0d35b126;
+    let t_5961295cc7 = a4 * T::c(-0.5);
+    let t_1b99aba5ec = pre.h_1ddc3b171a * t_5961295cc7;
+    let t_773d59e0f8 = a3 * pre.h_e4f1f13e95;
+    let t_de0b7ecedd = a1 * pre.h_6116794c7e;
+    let t_ec08e55877 = t_773d59e0f8 + t_de0b7ecedd;
+    let t_f17f59029a = T::c(0.5) * t_ec08e55877;
+    let t_0864732604 = t_1b99aba5ec + t_f17f59029a;
+    let t_5c48b80a21 = t_0864732604 * t_609dea5a76;
     let t_9af291c0e9 = xi2_past_support * xi2_past_support;
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_1d93ed6fe3 = pre.h_da8628fa83 * t_2057b5de49;
@@ -11558,8 +12579,6 @@ pub fn jacobians<T: Real>(
     let t_35646c6078 = t_d01fe0412b * xi3;
     let t_8c31a02034 = a1 * t_35646c6078;
     let t_7c878f2c8e = a2 + t_4af2540ba9 + t_8c31a02034;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_58c7e1920c = t_7c878f2c8e * t_8693a5ec29;
     let t_f181ff9bac = T::c(2.0) * t_4a55905cdf;
     let t_7e08c340c0 = pre.h_cf0805360c + t_f181ff9bac;
@@ -11610,35 +12629,14 @@ pub fn jacobians<T: Real>(
     let t_fde7743a49 = dxi1 * t_f2393f3638;
     let t_1b24b69746 = t_58c7e1920c + t_62f62c0fe2 + t_fde7743a49;
     let t_672dc60d3f = pre.rocket_mass * t_1b24b69746;
-    let t_601171f919 = pre.h_58248eff92 * xi3;
-    let t_d54e569f4d = pre.h_2d0ec2fd3e * xi4;
-    let t_90b976f4d7 = t_601171f919 + t_d54e569f4d;
-    let t_30a8f287a6 = t_609dea5a76 * t_90b976f4d7;
-    let t_991dc474eb = pre.h_43bde59b47 * t_8693a5ec29;
-    let t_dc3fb88546 = t_30a8f287a6 + t_991dc474eb;
-    let t_01f9e4dc1b = dxi1 * t_dc3fb88546;
-    let t_0f9b1b9e97 = dxi4 * pre.h_23905b835c;
-    let t_df4ba4c6c7 = pre.h_6ed93613c2 * (-dxi3);
-    let t_f4f061f075 = t_0f9b1b9e97 + t_df4ba4c6c7;
-    let t_ff267c6924 = t_8693a5ec29 * t_f4f061f075;
-    let t_20c9653955 = t_01f9e4dc1b + t_ff267c6924;
-    let t_7c4b996ae3 = dxi1 * t_20c9653955;
     let t_d30fa4d9bd = a1 * xi4;
-    let t_18fe710355 = pre.h_2d0ec2fd3e * t_d30fa4d9bd;
+    let t_125b1af98a = pre.h_ad48c49b89 * t_d30fa4d9bd;
     let t_d30c3cd9bd = a1 * xi3;
-    let t_bc8b7feb1e = pre.h_58248eff92 * t_d30c3cd9bd;
-    let t_9db9a317f9 = t_18fe710355 + t_bc8b7feb1e - thrust;
-    let t_9a22726744 = t_8693a5ec29 * t_9db9a317f9;
-    let t_c60e647773 = a3 * pre.h_6ed93613c2;
-    let t_de0b7ecedd = a1 * pre.h_6116794c7e;
-    let t_cd16322c82 = t_c60e647773 + t_de0b7ecedd;
-    let t_24101f2a17 = T::c(0.5) * t_cd16322c82;
-    let t_5961295cc7 = a4 * T::c(-0.5);
-    let t_aac2433d55 = pre.h_23905b835c * t_5961295cc7;
-    let t_ddadc8da88 = t_24101f2a17 + t_aac2433d55;
-    let t_dd3018efb9 = t_609dea5a76 * t_ddadc8da88;
-    let t_a3762bed81 = t_233caf6382 + t_672dc60d3f + t_7c4b996ae3 + t_9a22726744
-        + t_dd3018efb9;
+    let t_1f098518b9 = pre.h_2c924bfd9a * t_d30c3cd9bd;
+    let t_1c3855045a = t_125b1af98a + t_1f098518b9 - thrust;
+    let t_ccfea96799 = t_1c3855045a * t_8693a5ec29;
+    let t_4cfaab40b8 = t_22d9359a94 + t_233caf6382 + t_5c48b80a21 + t_672dc60d3f
+        + t_ccfea96799;
     let t_1f2f248dc3 = dxi4 * t_58b943ee86;
     let t_45a9bd4fc8 = dxi3 * pre.h_e1ac83d9e3;
     let t_80680fb5c3 = t_1f2f248dc3 + t_45a9bd4fc8;
@@ -11680,9 +12678,9 @@ pub fn jacobians<T: Real>(
     let t_a21bfde4da = pre.rocket_mass * t_148da1025a;
     let t_4169bae1ff = dxi1 * dxi1;
     let t_94f0bd2491 = T::c(-0.5) * t_4169bae1ff;
-    let t_36bf8328c4 = pre.h_6ed93613c2 * t_8693a5ec29 * t_94f0bd2491;
+    let t_529175be98 = pre.h_e4f1f13e95 * t_8693a5ec29 * t_94f0bd2491;
     let t_34242a668f = a1 * t_609dea5a76;
-    let t_a1ffa7c665 = pre.h_3f3891ffee * t_34242a668f;
+    let t_746ee39571 = pre.h_3c14a524f0 * t_34242a668f;
     let t_6d0f79bbd7 = t_8693a5ec29 * t_e878072a8f;
     let t_b88006017f = a1 * t_d01fe0412b;
     let t_ab315ffa93 = t_609dea5a76 * t_b88006017f;
@@ -11694,8 +12692,8 @@ pub fn jacobians<T: Real>(
     let t_afdc13f9aa = dxi1 * t_20ba7a57d2;
     let t_c1dc1dedee = t_afdc13f9aa - t_879d1c63e1;
     let t_b9d642d7b2 = pre.rocket_mass * t_c1dc1dedee;
-    let t_8e82c7428c = t_36bf8328c4 + t_a1ffa7c665 + t_b9d642d7b2;
-    let t_234bc65955 = pre.h_efc62710bb * t_34242a668f;
+    let t_95d38e8e7b = t_529175be98 + t_746ee39571 + t_b9d642d7b2;
+    let t_0f49fce608 = pre.h_ad48c49b89 * t_4169bae1ff * t_8693a5ec29;
     let t_411ad97643 = a1 * t_df8a627ec0;
     let t_a71038182b = t_411ad97643 * t_609dea5a76;
     let t_dbd9102bd0 = t_8693a5ec29 * t_9b072f8e8d;
@@ -11708,28 +12706,30 @@ pub fn jacobians<T: Real>(
     let t_cd1a063696 = dxi1 * t_63dc2a4e50;
     let t_dcbea37fb1 = t_cd1a063696 - t_091baa5fa8;
     let t_94fcba19c6 = pre.rocket_mass * t_dcbea37fb1;
-    let t_f34c94926b = pre.h_2d0ec2fd3e * t_4169bae1ff * t_8693a5ec29;
-    let t_79f38098ad = t_234bc65955 + t_94fcba19c6 + t_f34c94926b;
+    let t_9b6186d18e = pre.h_6911d95732 * t_34242a668f;
+    let t_3600441151 = t_0f49fce608 + t_94fcba19c6 + t_9b6186d18e;
     let t_10594de956 = pre.h_761aaae765 * xi2;
     let t_4a045e8b06 = pre.h_fc69cb6b99 * t_d01fe0412b;
-    let t_da733c0f8a = pre.h_ded78657c7 + t_4a045e8b06;
-    let t_45132cd2ed = t_da733c0f8a * xi3;
+    let t_b386e0353b = pre.h_09167ab34e + t_4a045e8b06;
+    let t_ab7f4cb69a = t_b386e0353b * xi3;
     let t_d845981ee4 = pre.h_fc69cb6b99 * t_df8a627ec0;
-    let t_db81ab808e = pre.h_662737c53c + t_d845981ee4;
-    let t_f492f6e73b = t_db81ab808e * xi4;
-    let t_068ef44b53 = pre.h_a5103d4802 + t_10594de956 + t_45132cd2ed + t_f492f6e73b;
-    let t_41e38be49e = t_068ef44b53 * t_8693a5ec29;
-    let t_6841499c61 = pre.h_fc69cb6b99 * xi2;
-    let t_724ca9137a = pre.h_30681fcf3b * t_df8a627ec0;
-    let t_96a02d691d = pre.h_2423f5a2c2 + t_724ca9137a;
-    let t_b405f770e1 = t_96a02d691d * xi4;
+    let t_f0925e6520 = pre.h_0ac1aa1c79 + t_d845981ee4;
+    let t_d33a4a82c6 = t_f0925e6520 * xi4;
+    let t_60e3e978f0 = pre.h_a5103d4802 + t_10594de956 + t_ab7f4cb69a + t_d33a4a82c6;
+    let t_5a9b74822b = t_60e3e978f0 * t_8693a5ec29;
     let t_7ef82d1ea3 = pre.h_30681fcf3b * t_d01fe0412b;
-    let t_ca0c393fc2 = pre.h_2b62839b8c + t_7ef82d1ea3;
-    let t_ca78f36464 = t_ca0c393fc2 * xi3;
-    let t_5e9c38317b = pre.h_7facea8f3f + t_6841499c61 + t_b405f770e1 + t_ca78f36464;
-    let t_9f021684f0 = t_5e9c38317b * t_609dea5a76;
-    let t_84028649d5 = t_41e38be49e + t_9f021684f0;
-    let t_1f06f120a1 = dxi1 * t_84028649d5;
+    let t_9c7166231f = pre.h_7c5aad3ea3 + t_7ef82d1ea3;
+    let t_10d842b691 = t_9c7166231f * xi3;
+    let t_724ca9137a = pre.h_30681fcf3b * t_df8a627ec0;
+    let t_ade2b2f790 = pre.h_7aed9e458d + t_724ca9137a;
+    let t_322c0b2497 = t_ade2b2f790 * xi4;
+    let t_6841499c61 = pre.h_fc69cb6b99 * xi2;
+    let t_bc7e3feaa6 = pre.h_7facea8f3f + t_10d842b691 + t_322c0b2497 + t_6841499c61;
+    let t_cf9e7114ca = t_609dea5a76 * t_bc7e3feaa6;
+    let t_0727181932 = t_5a9b74822b + t_cf9e7114ca;
+    let t_46f57823ea = dxi1 * t_0727181932;
+    let t_05c2233723 = dxi3 * pre.h_a357c7623d;
+    let t_42dd924694 = pre.h_1f41670579 * (-dxi4);
     let t_8b00217dda = pre.h_fc69cb6b99 * t_938107a161;
     let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
     let t_c9ae5184c1 = t_748f67f455 * t_a4d193c53b;
@@ -11739,12 +12739,10 @@ pub fn jacobians<T: Real>(
     let t_68311d9646 = T::c(-2.0) * t_52906f62e2;
     let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
     let t_9a187e6bee = T::c(2.0) * t_429c8b84cd;
-    let t_a0218beafb = pre.h_55d6196af7 * (-dxi4);
-    let t_ffc3171150 = dxi3 * pre.h_5748e86845;
-    let t_1b56868b3e = t_68311d9646 + t_9a187e6bee + t_a0218beafb + t_ffc3171150;
-    let t_2856bc9aa6 = t_1b56868b3e * t_609dea5a76;
-    let t_1522b240a6 = dxi4 * pre.h_e9f2690e7f;
-    let t_aaab73fb95 = pre.h_886ee86e81 * (-dxi3);
+    let t_0d66003cd6 = t_05c2233723 + t_42dd924694 + t_68311d9646 + t_9a187e6bee;
+    let t_8402260ad5 = t_0d66003cd6 * t_609dea5a76;
+    let t_b7f3963c86 = dxi4 * pre.h_95a250acfb;
+    let t_e78f480405 = pre.h_3cdb4ff594 * (-dxi3);
     let t_19e86b8f32 = pre.h_30681fcf3b * t_938107a161;
     let t_7b8464e944 = t_429c8b84cd * t_a4d193c53b;
     let t_aac02e684c = pre.h_30681fcf3b * t_cb1ad57d53;
@@ -11752,10 +12750,10 @@ pub fn jacobians<T: Real>(
     let t_66226dbafd = t_19e86b8f32 + t_748f67f455 + t_7b8464e944 + t_aac02e684c
         + t_ff24fe2c26;
     let t_f20da1e2c9 = T::c(2.0) * t_66226dbafd;
-    let t_a0b41354c8 = t_1522b240a6 + t_aaab73fb95 + t_f20da1e2c9;
-    let t_3267005d20 = t_8693a5ec29 * t_a0b41354c8;
-    let t_2544da3d49 = t_1f06f120a1 + t_2856bc9aa6 + t_3267005d20;
-    let t_013c681754 = dxi1 * t_2544da3d49;
+    let t_2f4e5c3341 = t_b7f3963c86 + t_e78f480405 + t_f20da1e2c9;
+    let t_d70c620e1d = t_2f4e5c3341 * t_8693a5ec29;
+    let t_e7d5d1a320 = t_46f57823ea + t_8402260ad5 + t_d70c620e1d;
+    let t_34f10da017 = dxi1 * t_e7d5d1a320;
     let t_36d0f375f3 = a0 * t_609dea5a76;
     let t_4430c864d8 = t_36d0f375f3 * xi2;
     let t_352f578c36 = a0 * t_45d469c291;
@@ -11764,7 +12762,85 @@ pub fn jacobians<T: Real>(
     let t_de1467eb68 = t_8693a5ec29 * t_d0e5614ba8;
     let t_a2425c5b08 = t_4430c864d8 + t_de1467eb68;
     let t_5a301a1ec9 = pre.rocket_mass * t_a2425c5b08;
-    let t_47eec2ce51 = a4 * pre.h_c137928f42;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_1601c73730 = pre.pivot_z * thrust;
+    let t_181b900c24 = pre.h_95a250acfb * t_5961295cc7;
+    let t_c27fe8187c = pre.h_2d778736f7 * xi2;
+    let t_0c8713ea72 = pre.h_dc1a7f77cf + t_c27fe8187c;
+    let t_2b51dfface = a1 * t_0c8713ea72;
+    let t_37a1c2ab11 = pre.h_29e08f5c10 * xi4;
+    let t_6248844c1d = a1 * pre.h_a357c7623d;
+    let t_68d517d2e7 = pre.h_30681fcf3b * t_9679e71445;
+    let t_e03972f5d5 = pre.h_30681fcf3b * t_0cb92e8322;
+    let t_4fdd4cfcba = t_68d517d2e7 + t_e03972f5d5;
+    let t_21847b1d82 = t_6248844c1d - t_4fdd4cfcba;
+    let t_3c8b8db39b = a1 * pre.h_fc69cb6b99;
+    let t_8604ab1b70 = T::c(-2.0) * t_d01fe0412b;
+    let t_43f5050dd1 = t_3c8b8db39b * t_8604ab1b70;
+    let t_76ca28f9e3 = t_21847b1d82 + t_43f5050dd1;
+    let t_b2d6af76d0 = pre.h_98f55784e3 * xi3;
+    let t_82f20a9b53 = T::c(0.3333333333333333) * t_b2d6af76d0;
+    let t_07d745d124 = t_37a1c2ab11 + t_76ca28f9e3 + t_82f20a9b53;
+    let t_4d81840e46 = t_07d745d124 * xi3;
+    let t_0d7f5623e5 = pre.h_30681fcf3b * t_00d5e69957;
+    let t_27c44e6422 = pre.h_30681fcf3b * t_579823b882;
+    let t_c2d6c43b2b = a1 * pre.h_1f41670579;
+    let t_6605cd950b = t_0d7f5623e5 + t_27c44e6422 + t_c2d6c43b2b;
+    let t_b955218174 = T::c(-2.0) * t_df8a627ec0;
+    let t_d558945f7b = t_3c8b8db39b * t_b955218174;
+    let t_073675ecb7 = t_d558945f7b - t_6605cd950b;
+    let t_87c30527d9 = pre.h_9021283781 * xi4;
+    let t_6f2f789ae2 = T::c(0.3333333333333333) * t_87c30527d9;
+    let t_0fe0218435 = t_073675ecb7 + t_6f2f789ae2;
+    let t_6376d7538d = t_0fe0218435 * xi4;
+    let t_4b84d8871f = pre.h_30681fcf3b * t_e7ea1d675c;
+    let t_7345fe51f4 = pre.h_30681fcf3b * t_97c56335f4;
+    let t_bba428fe14 = a2 * pre.h_fc69cb6b99;
+    let t_59ee81d869 = t_4b84d8871f + t_7345fe51f4 + t_bba428fe14;
+    let t_0fa9d33c3a = a3 * pre.h_3cdb4ff594;
+    let t_d641474bcf = a0 * pre.h_6116794c7e;
+    let t_b10eb50175 = pre.h_fb99ddbe5c + t_0fa9d33c3a + t_d641474bcf;
+    let t_882be032b6 = T::c(0.5) * t_b10eb50175;
+    let t_2394fb0ab2 = pre.h_30681fcf3b * t_2b187aace2;
+    let t_15cedf3227 = pre.h_30681fcf3b * t_b029cc2557;
+    let t_852cbd94c0 = dxi4 * t_15cedf3227;
+    let t_42723c5759 = t_2394fb0ab2 + t_852cbd94c0;
+    let t_d778c835a1 = t_42723c5759 * t_c2b93ce6ff;
+    let t_d8ae2e6476 = pre.h_bcaa8d1793 * xi2;
+    let t_9299144995 = t_1601c73730 + t_181b900c24 + t_2b51dfface + t_4d81840e46
+        + t_6376d7538d + t_882be032b6 + t_d778c835a1 + t_d8ae2e6476 - t_59ee81d869;
+    let t_c906dc4f1b = t_609dea5a76 * t_9299144995;
+    let t_09921f17b0 = a3 * pre.h_d733e58b51;
+    let t_443a48e750 = a1 * pre.h_95a250acfb;
+    let t_0a101f4355 = a0 * pre.h_1ddc3b171a;
+    let t_1fbed142e4 = pre.h_76b90b21ae + t_0a101f4355;
+    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
+    let t_d074ece3e5 = pre.h_158423fc7e * xi2;
+    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
+    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
+    let t_fd00d32678 = t_1a88b9f57d * xi2;
+    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
+    let t_36e4a0aa65 = t_77f71a657f * xi2;
+    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
+    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
+    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
+    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
+    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
+    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
+    let t_cc880bb493 = t_6a54d48b6c * t_b85e6b883a * xi4;
+    let t_86cbd82bdb = t_1fbed142e4 + t_cc880bb493;
+    let t_4a9964a0a4 = T::c(0.5) * t_86cbd82bdb;
+    let t_d86921497d = a1 * pre.h_2d778736f7;
+    let t_f3ebfbb39e = pre.h_bcaa8d1793 + t_d86921497d;
+    let t_4e178f9894 = t_df8a627ec0 * t_f3ebfbb39e;
+    let t_735be473a8 = pre.h_fc69cb6b99 * t_579823b882;
+    let t_79cf4be8ae = pre.h_fc69cb6b99 * t_b029cc2557;
+    let t_a5d16e542a = a2 * t_79cf4be8ae;
+    let t_e9d742397b = t_735be473a8 + t_a5d16e542a;
+    let t_d2504e7354 = t_443a48e750 + t_4a9964a0a4 + t_4e178f9894 - t_e9d742397b;
+    let t_4cfd578b79 = t_d2504e7354 * xi4;
     let t_548e7d4130 = pre.pivot_x * thrust;
     let t_6fcd7bd6e0 = a4 * t_d845981ee4;
     let t_f90c8b7e7d = a3 * t_4a045e8b06;
@@ -11773,15 +12849,12 @@ pub fn jacobians<T: Real>(
     let t_0cc34d80f8 = pre.h_fc69cb6b99 * t_7e08c340c0;
     let t_8127b11687 = a2 * t_0cc34d80f8;
     let t_14ae0c2811 = t_54694c0c09 + t_8127b11687;
-    let t_d413d3386d = a1 * pre.h_886ee86e81;
-    let t_1043856e6d = t_14ae0c2811 + t_d413d3386d;
-    let t_7a26648b65 = a0 * pre.h_6ed93613c2;
-    let t_726cc3dfa7 = pre.h_4275b27119 + t_7a26648b65;
-    let t_6dde50994b = T::c(-0.5) * t_726cc3dfa7;
-    let t_d86921497d = a1 * pre.h_2d778736f7;
-    let t_f3ebfbb39e = pre.h_bcaa8d1793 + t_d86921497d;
+    let t_6767ac225c = a1 * pre.h_3cdb4ff594;
+    let t_4bd9b21ba8 = t_14ae0c2811 + t_6767ac225c;
+    let t_2135113fcf = t_36e4a0aa65 * xi3;
+    let t_8bfa8268be = t_2135113fcf * t_6a54d48b6c;
+    let t_82b92156d6 = T::c(0.5) * t_8bfa8268be;
     let t_8967d126f4 = t_d01fe0412b * t_f3ebfbb39e;
-    let t_d074ece3e5 = pre.h_158423fc7e * xi2;
     let t_3f91b4c3c5 = T::c(-1.3333333333333333) * t_d074ece3e5;
     let t_29750b9a92 = pre.h_558837554a + t_3f91b4c3c5;
     let t_32e0a97819 = t_29750b9a92 * xi2;
@@ -11791,41 +12864,16 @@ pub fn jacobians<T: Real>(
     let t_1f26b9ff58 = pre.h_2bffeb0778 + t_f3661cfe38;
     let t_dee1b2165d = t_1f26b9ff58 * t_2057b5de49;
     let t_51d057dd56 = t_440bb4a89c + t_dee1b2165d;
-    let t_a3feb2cf36 = pre.h_1ff857dd92 * sliding;
-    let t_f8fdafcfbe = t_51d057dd56 * t_a3feb2cf36;
-    let t_e3ce4bccc1 = t_f8fdafcfbe * xi4;
-    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
-    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
-    let t_fd00d32678 = t_1a88b9f57d * xi2;
-    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
-    let t_36e4a0aa65 = t_77f71a657f * xi2;
-    let t_2135113fcf = t_36e4a0aa65 * xi3;
-    let t_0f7e02f461 = t_2135113fcf * t_a3feb2cf36;
-    let t_f588681f20 = T::c(0.5) * t_0f7e02f461;
-    let t_2052576e97 = t_6dde50994b + t_8967d126f4 + t_e3ce4bccc1 + t_f588681f20
-        - t_1043856e6d;
-    let t_872ef981b9 = t_2052576e97 * xi3;
+    let t_425ed21d42 = t_51d057dd56 * t_6a54d48b6c;
+    let t_bdeb12f534 = t_425ed21d42 * xi4;
+    let t_614682dd67 = a0 * pre.h_e4f1f13e95;
+    let t_91dab4597c = pre.h_91470a64cb + t_614682dd67;
+    let t_da982416f6 = T::c(-0.5) * t_91dab4597c;
+    let t_a2d90afdb3 = t_82b92156d6 + t_8967d126f4 + t_bdeb12f534 + t_da982416f6
+        - t_4bd9b21ba8;
+    let t_74c7bdadeb = t_a2d90afdb3 * xi3;
     let t_c7374f80e1 = a2 * pre.h_30681fcf3b;
-    let t_d59c398c62 = a3 * pre.h_6cac09c237;
-    let t_1c359152ff = a1 * pre.h_e9f2690e7f;
-    let t_4e178f9894 = t_df8a627ec0 * t_f3ebfbb39e;
-    let t_abfc304c7f = a0 * pre.h_23905b835c;
-    let t_a48991eace = pre.h_b7bdcb1395 + t_abfc304c7f;
-    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
-    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
-    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
-    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
-    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
-    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
-    let t_f9b647793d = t_a3feb2cf36 * t_b85e6b883a * xi4;
-    let t_ccc5dc7119 = t_a48991eace + t_f9b647793d;
-    let t_4f9fadf8a4 = T::c(0.5) * t_ccc5dc7119;
-    let t_735be473a8 = pre.h_fc69cb6b99 * t_579823b882;
-    let t_79cf4be8ae = pre.h_fc69cb6b99 * t_b029cc2557;
-    let t_a5d16e542a = a2 * t_79cf4be8ae;
-    let t_e9d742397b = t_735be473a8 + t_a5d16e542a;
-    let t_5224109e64 = t_1c359152ff + t_4e178f9894 + t_4f9fadf8a4 - t_e9d742397b;
-    let t_d950ab5b5f = t_5224109e64 * xi4;
+    let t_ce814b6c9e = a4 * pre.h_2d103085c9;
     let t_067aaacfd3 = dxi4 * t_79cf4be8ae;
     let t_10e3b6e1f5 = dxi3 * t_0cc34d80f8;
     let t_e775e2c9e9 = t_067aaacfd3 + t_10e3b6e1f5;
@@ -11834,60 +12882,10 @@ pub fn jacobians<T: Real>(
     let t_7a8b11c0df = pre.h_fc69cb6b99 * t_c2bd37edd9;
     let t_33bed48b44 = pre.h_4927dce37d + t_7a8b11c0df;
     let t_f6148902ae = a1 * t_33bed48b44;
-    let t_2930cc74d8 = t_47eec2ce51 + t_872ef981b9 + t_c7374f80e1 + t_d59c398c62
-        + t_d950ab5b5f + t_dd50693a23 + t_f6148902ae - t_8d858473ae;
-    let t_70ba324b7e = t_2930cc74d8 * t_8693a5ec29;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_85bea0a50c = pre.h_670cfb657e * xi3;
-    let t_24b7f9b2f2 = T::c(0.3333333333333333) * t_85bea0a50c;
-    let t_450219ddb6 = pre.h_735dfcad30 * xi4;
-    let t_3c8b8db39b = a1 * pre.h_fc69cb6b99;
-    let t_8604ab1b70 = T::c(-2.0) * t_d01fe0412b;
-    let t_43f5050dd1 = t_3c8b8db39b * t_8604ab1b70;
-    let t_a944f7a661 = a1 * pre.h_5748e86845;
-    let t_68d517d2e7 = pre.h_30681fcf3b * t_9679e71445;
-    let t_e03972f5d5 = pre.h_30681fcf3b * t_0cb92e8322;
-    let t_4fdd4cfcba = t_68d517d2e7 + t_e03972f5d5;
-    let t_bbf4bf4b9a = t_a944f7a661 - t_4fdd4cfcba;
-    let t_79c2072f0c = t_43f5050dd1 + t_bbf4bf4b9a;
-    let t_356fbe2fd5 = t_24b7f9b2f2 + t_450219ddb6 + t_79c2072f0c;
-    let t_01512a91c4 = t_356fbe2fd5 * xi3;
-    let t_1601c73730 = pre.pivot_z * thrust;
-    let t_7d541cbdf3 = a3 * pre.h_886ee86e81;
-    let t_d641474bcf = a0 * pre.h_6116794c7e;
-    let t_06070d0f4f = pre.h_fb99ddbe5c + t_7d541cbdf3 + t_d641474bcf;
-    let t_1f77df3db4 = T::c(0.5) * t_06070d0f4f;
-    let t_c27fe8187c = pre.h_2d778736f7 * xi2;
-    let t_0c8713ea72 = pre.h_dc1a7f77cf + t_c27fe8187c;
-    let t_2b51dfface = a1 * t_0c8713ea72;
-    let t_4b84d8871f = pre.h_30681fcf3b * t_e7ea1d675c;
-    let t_7345fe51f4 = pre.h_30681fcf3b * t_97c56335f4;
-    let t_bba428fe14 = a2 * pre.h_fc69cb6b99;
-    let t_59ee81d869 = t_4b84d8871f + t_7345fe51f4 + t_bba428fe14;
-    let t_6fe373f93c = pre.h_e9f2690e7f * t_5961295cc7;
-    let t_0d7f5623e5 = pre.h_30681fcf3b * t_00d5e69957;
-    let t_27c44e6422 = pre.h_30681fcf3b * t_579823b882;
-    let t_c35952e392 = a1 * pre.h_55d6196af7;
-    let t_2aa101692e = t_0d7f5623e5 + t_27c44e6422 + t_c35952e392;
-    let t_b955218174 = T::c(-2.0) * t_df8a627ec0;
-    let t_d558945f7b = t_3c8b8db39b * t_b955218174;
-    let t_7abea05a8f = t_d558945f7b - t_2aa101692e;
-    let t_44eea4911f = pre.h_21a10b10d7 * xi4;
-    let t_e4d1e5b11d = T::c(0.3333333333333333) * t_44eea4911f;
-    let t_a06a0149f9 = t_7abea05a8f + t_e4d1e5b11d;
-    let t_860303a6d4 = t_a06a0149f9 * xi4;
-    let t_2394fb0ab2 = pre.h_30681fcf3b * t_2b187aace2;
-    let t_15cedf3227 = pre.h_30681fcf3b * t_b029cc2557;
-    let t_852cbd94c0 = dxi4 * t_15cedf3227;
-    let t_42723c5759 = t_2394fb0ab2 + t_852cbd94c0;
-    let t_d778c835a1 = t_42723c5759 * t_c2b93ce6ff;
-    let t_d8ae2e6476 = pre.h_bcaa8d1793 * xi2;
-    let t_b99e8c26c4 = t_01512a91c4 + t_1601c73730 + t_1f77df3db4 + t_2b51dfface
-        + t_6fe373f93c + t_860303a6d4 + t_d778c835a1 + t_d8ae2e6476 - t_59ee81d869;
-    let t_ef9361264b = t_609dea5a76 * t_b99e8c26c4;
-    let t_481bb9d7d7 = t_013c681754 + t_5a301a1ec9 + t_70ba324b7e + t_ef9361264b
+    let t_036444931f = t_09921f17b0 + t_4cfd578b79 + t_74c7bdadeb + t_c7374f80e1
+        + t_ce814b6c9e + t_dd50693a23 + t_f6148902ae - t_8d858473ae;
+    let t_edaaad6d90 = t_036444931f * t_8693a5ec29;
+    let t_e24c1cfb73 = t_34f10da017 + t_5a301a1ec9 + t_c906dc4f1b + t_edaaad6d90
         - t_be5875dc08;
     let t_1619416814 = t_b029cc2557 * t_b029cc2557;
     let t_376a7ed01b = t_58b943ee86 * t_df8a627ec0;
@@ -11988,36 +12986,36 @@ pub fn jacobians<T: Real>(
     let t_4c6c9c2edc = t_a125fe4b15 + t_eebc8ed096;
     let t_37770bfc42 = dxi1 * t_4c6c9c2edc;
     let t_7d45f09717 = t_ea548c3823 * thrust;
+    let t_c95ba6823f = t_a4d193c53b * thrust;
+    let t_e82fc056b1 = t_1619416814 * xi4;
+    let t_06881620cf = t_6a54d48b6c * t_e82fc056b1;
+    let t_4442f5703e = T::c(-0.5) * t_06881620cf;
     let t_d6eeabd6ae = pre.h_fc69cb6b99 * t_cf5445d804;
     let t_7226937906 = t_a5edc94974 * t_d6eeabd6ae;
     let t_ecd655c0ab = pre.h_30681fcf3b * t_1069d9ba81;
     let t_1c75e356c0 = pre.h_7aa874955a + t_ecd655c0ab;
     let t_b3be4bf1aa = t_1c75e356c0 * t_b029cc2557;
     let t_c83b28173a = pre.h_fc69cb6b99 * t_6e27caf188;
-    let t_e82fc056b1 = t_1619416814 * xi4;
-    let t_d7a546603e = t_a3feb2cf36 * t_e82fc056b1;
-    let t_f6dbcca983 = T::c(-0.5) * t_d7a546603e;
-    let t_f27dc08721 = t_7226937906 + t_b3be4bf1aa + t_c83b28173a + t_f6dbcca983;
-    let t_6757fa5c70 = t_f27dc08721 * xi4;
+    let t_8c3c90f8a1 = t_4442f5703e + t_7226937906 + t_b3be4bf1aa + t_c83b28173a;
+    let t_0b8cb2f06c = t_8c3c90f8a1 * xi4;
     let t_7dc2a18e23 = a4 * t_79cf4be8ae;
     let t_8d1b12323d = T::c(2.0) * t_748f67f455 * t_80680fb5c3;
     let t_a1c3d523ca = T::c(-2.0) * t_3c8b8db39b;
     let t_a4c685a554 = a3 * t_0cc34d80f8;
     let t_2340a81dfb = t_1c75e356c0 * t_7e08c340c0;
     let t_5131da466d = pre.h_fc69cb6b99 * t_9d99e12084;
+    let t_096f27fe94 = t_6a54d48b6c * t_a4d193c53b;
+    let t_c3412c7c9f = t_096f27fe94 * t_7e08c340c0;
     let t_9fd1f19a02 = t_9bf8733ffb * xi3;
-    let t_811d7054a3 = t_9fd1f19a02 * t_a3feb2cf36;
-    let t_95b909ef1c = T::c(-0.5) * t_811d7054a3;
+    let t_f70e1cfd1b = t_6a54d48b6c * t_9fd1f19a02;
+    let t_7adf6598ce = T::c(-0.5) * t_f70e1cfd1b;
     let t_9c543f1904 = T::c(0.0) * t_d6eeabd6ae;
-    let t_d91d8dffac = t_a3feb2cf36 * t_a4d193c53b;
-    let t_9c7deb9f1f = t_7e08c340c0 * t_d91d8dffac;
-    let t_2063cd5f86 = t_2340a81dfb + t_5131da466d + t_95b909ef1c + t_9c543f1904
-        - t_9c7deb9f1f;
-    let t_d3c94aa56f = t_2063cd5f86 * xi3;
-    let t_c538718a53 = t_6757fa5c70 + t_7dc2a18e23 + t_8d1b12323d + t_a1c3d523ca
-        + t_a4c685a554 + t_d3c94aa56f;
-    let t_ab859e8f5b = t_609dea5a76 * t_c538718a53;
-    let t_c95ba6823f = t_a4d193c53b * thrust;
+    let t_b40152b2bc = t_2340a81dfb + t_5131da466d + t_7adf6598ce + t_9c543f1904
+        - t_c3412c7c9f;
+    let t_cba9ad7613 = t_b40152b2bc * xi3;
+    let t_34147da719 = t_0b8cb2f06c + t_7dc2a18e23 + t_8d1b12323d + t_a1c3d523ca
+        + t_a4c685a554 + t_cba9ad7613;
+    let t_e1f5e3075f = t_34147da719 * t_609dea5a76;
     let t_1771c606c0 = pre.h_30681fcf3b * t_63c31ccf3a;
     let t_8833d103d2 = pre.h_30681fcf3b * t_cf5445d804;
     let t_3cef35ccb0 = t_8833d103d2 * t_a5edc94974;
@@ -12040,36 +13038,31 @@ pub fn jacobians<T: Real>(
     let t_4c276d824e = t_1771c606c0 + t_7362b4fd34 + t_bad676b864 + t_f3ebfbb39e
         - t_d2ab5e8d55;
     let t_eb70f8d0f4 = t_4c276d824e * t_8693a5ec29;
-    let t_3b50ad8e27 = t_1197e71262 + t_37770bfc42 + t_7d45f09717 + t_ab859e8f5b
-        + t_c95ba6823f + t_eb70f8d0f4;
+    let t_357ba50a23 = t_1197e71262 + t_37770bfc42 + t_7d45f09717 + t_c95ba6823f
+        + t_e1f5e3075f + t_eb70f8d0f4;
+    let t_044d465e26 = pre.h_e43be75e82 * t_d30c3cd9bd;
     let t_4e5b611a27 = t_d01fe0412b * thrust;
-    let t_19e153486a = T::c(0.5) * t_726cc3dfa7;
-    let t_d0e7bfea66 = t_1c75e356c0 * t_d01fe0412b;
-    let t_ed13df79f2 = t_0f7e02f461 + t_e3ce4bccc1;
-    let t_0abc709218 = t_1043856e6d + t_19e153486a + t_d0e7bfea66 - t_ed13df79f2;
-    let t_656d23fb01 = t_0abc709218 * t_609dea5a76;
-    let t_6dccf70174 = T::c(0.6666666666666666) * t_85bea0a50c;
-    let t_2986f18ac1 = t_450219ddb6 + t_6dccf70174;
-    let t_aba9df9a0d = t_2986f18ac1 + t_79c2072f0c;
-    let t_69991e6c49 = t_8693a5ec29 * t_aba9df9a0d;
-    let t_959ab9aaac = pre.h_07b6028e45 * t_d30c3cd9bd;
-    let t_c8cb60891c = pre.h_15682dd845 * t_d30fa4d9bd;
-    let t_d7da0524da = pre.h_6cac09c237 - t_4a045e8b06;
-    let t_412bd133bb = t_609dea5a76 * t_d7da0524da;
-    let t_8eccd00d58 = t_8693a5ec29 * t_ca0c393fc2;
-    let t_ce6984c255 = t_412bd133bb + t_8eccd00d58;
-    let t_2ffa08c7a3 = dxi1 * t_ce6984c255;
-    let t_26a4b02b50 = dxi3 * pre.h_07b6028e45;
-    let t_def51570a9 = dxi4 * pre.h_15682dd845;
-    let t_81cb64bcbf = t_26a4b02b50 + t_def51570a9;
+    let t_8f7a88965a = pre.h_fe6fdb9832 * t_d30fa4d9bd;
+    let t_33693d6a29 = T::c(0.6666666666666666) * t_b2d6af76d0;
+    let t_77d74b9d64 = t_33693d6a29 + t_37a1c2ab11;
+    let t_42f53d1e61 = t_76ca28f9e3 + t_77d74b9d64;
+    let t_b034cbc5b5 = t_42f53d1e61 * t_8693a5ec29;
+    let t_20d54fa617 = t_8693a5ec29 * t_9c7166231f;
+    let t_0897cd42fc = pre.h_d733e58b51 - t_4a045e8b06;
+    let t_e11482af6a = t_0897cd42fc * t_609dea5a76;
+    let t_aa1cf41fd3 = t_20d54fa617 + t_e11482af6a;
+    let t_93cf064cd0 = dxi1 * t_aa1cf41fd3;
+    let t_959a90388a = dxi4 * pre.h_fe6fdb9832;
+    let t_cb613c9cfe = dxi3 * pre.h_e43be75e82;
+    let t_9a02a74c51 = t_959a90388a + t_cb613c9cfe;
     let t_0b2a562a25 = pre.h_30681fcf3b * t_609dea5a76;
     let t_5ed652bf50 = t_0b2a562a25 * t_90359b15cc;
     let t_8ab48e43f2 = pre.h_fc69cb6b99 * t_8693a5ec29;
     let t_7ee4de5407 = t_8ab48e43f2 * t_90359b15cc;
     let t_8462142c42 = t_5ed652bf50 + t_7ee4de5407;
     let t_b09ac157ea = T::c(-2.0) * t_8462142c42;
-    let t_b0e3febfee = t_2ffa08c7a3 + t_81cb64bcbf + t_b09ac157ea;
-    let t_d011e1c0ac = dxi1 * t_b0e3febfee;
+    let t_f4a43f5b10 = t_93cf064cd0 + t_9a02a74c51 + t_b09ac157ea;
+    let t_d0ebd3f3c3 = dxi1 * t_f4a43f5b10;
     let t_0d2b555507 = t_9679e71445 * xi2;
     let t_077ea923b1 = a2 * t_d01fe0412b;
     let t_6e7fd8dd19 = t_36d0f375f3 * t_d01fe0412b;
@@ -12094,8 +13087,13 @@ pub fn jacobians<T: Real>(
     let t_d73869cd6c = t_0d2b555507 + t_a22516baae + t_aa09718f51 + t_ae5403e812
         - t_eaea481e73;
     let t_ea2c99ccab = pre.rocket_mass * t_d73869cd6c;
-    let t_aa6de2aebf = t_4e5b611a27 + t_656d23fb01 + t_69991e6c49 + t_959ab9aaac
-        + t_c8cb60891c + t_d011e1c0ac + t_ea2c99ccab;
+    let t_3ffba0d16a = T::c(0.5) * t_91dab4597c;
+    let t_1512f9f06a = t_8bfa8268be + t_bdeb12f534;
+    let t_d0e7bfea66 = t_1c75e356c0 * t_d01fe0412b;
+    let t_cde0b5c3ea = t_3ffba0d16a + t_4bd9b21ba8 + t_d0e7bfea66 - t_1512f9f06a;
+    let t_f07f91253f = t_609dea5a76 * t_cde0b5c3ea;
+    let t_c2744dfc88 = t_044d465e26 + t_4e5b611a27 + t_8f7a88965a + t_b034cbc5b5
+        + t_d0ebd3f3c3 + t_ea2c99ccab + t_f07f91253f;
     let t_6d9c6cebe7 = t_36d0f375f3 * t_df8a627ec0;
     let t_de0cb3d946 = a2 * t_df8a627ec0;
     let t_2b20caf1a7 = t_6d9c6cebe7 + t_de0cb3d946;
@@ -12120,74 +13118,74 @@ pub fn jacobians<T: Real>(
     let t_aa2a328b06 = t_5671f85bdc + t_9f0fb56dbe + t_aa0988fb5e + t_c782b8cedd
         - t_2b20caf1a7;
     let t_0a4a8fb144 = pre.rocket_mass * t_aa2a328b06;
-    let t_257eb3ecbe = pre.h_15682dd845 * t_d30c3cd9bd;
-    let t_2c9600feff = pre.h_72404d14aa * t_d30fa4d9bd;
-    let t_6246b439a1 = dxi3 * pre.h_15682dd845;
-    let t_c065d9866f = dxi4 * pre.h_72404d14aa;
-    let t_1338fcb580 = t_6246b439a1 + t_c065d9866f;
+    let t_78703cccc8 = t_df8a627ec0 * thrust;
+    let t_bdda12f534 = t_425ed21d42 * xi3;
+    let t_69bf27f4d4 = t_bdda12f534 + t_cc880bb493;
+    let t_4993872631 = t_443a48e750 + t_69bf27f4d4;
+    let t_4655617e3a = T::c(-0.5) * t_1fbed142e4;
+    let t_aeb0f3ee2b = t_1c75e356c0 * t_df8a627ec0;
+    let t_108e3f98d7 = t_4655617e3a + t_aeb0f3ee2b + t_e9d742397b - t_4993872631;
+    let t_9c9d6219a0 = t_108e3f98d7 * t_609dea5a76;
     let t_3883d5566a = t_4657a54271 * t_8ab48e43f2;
     let t_981382a333 = t_0b2a562a25 * t_4657a54271;
     let t_a2610458aa = t_3883d5566a + t_981382a333;
     let t_6c0cd6a2fa = T::c(-2.0) * t_a2610458aa;
-    let t_d54aa485dd = pre.h_c137928f42 - t_d845981ee4;
-    let t_96a3673a71 = t_609dea5a76 * t_d54aa485dd;
-    let t_d7cde09a18 = t_8693a5ec29 * t_96a02d691d;
-    let t_ac9c6c53e1 = t_96a3673a71 + t_d7cde09a18;
-    let t_a3a89cc24c = dxi1 * t_ac9c6c53e1;
-    let t_a2ec02a22a = t_1338fcb580 + t_6c0cd6a2fa + t_a3a89cc24c;
-    let t_2e909ffc65 = dxi1 * t_a2ec02a22a;
-    let t_78703cccc8 = t_df8a627ec0 * thrust;
-    let t_e3caa3ccc1 = t_f8fdafcfbe * xi3;
-    let t_4b93f0de4c = t_e3caa3ccc1 + t_f9b647793d;
-    let t_52d3096f6f = t_1c359152ff + t_4b93f0de4c;
-    let t_aeb0f3ee2b = t_1c75e356c0 * t_df8a627ec0;
-    let t_b5212bd98d = T::c(-0.5) * t_a48991eace;
-    let t_187c63d64f = t_aeb0f3ee2b + t_b5212bd98d + t_e9d742397b - t_52d3096f6f;
-    let t_8a19009f0e = t_187c63d64f * t_609dea5a76;
-    let t_450581ddb6 = pre.h_735dfcad30 * xi3;
-    let t_49b706c0be = T::c(0.6666666666666666) * t_44eea4911f;
-    let t_00fc08e727 = t_450581ddb6 + t_49b706c0be;
-    let t_adf70d0b4c = t_00fc08e727 + t_7abea05a8f;
-    let t_d3d2818551 = t_8693a5ec29 * t_adf70d0b4c;
-    let t_ee48622777 = t_0a4a8fb144 + t_257eb3ecbe + t_2c9600feff + t_2e909ffc65
-        + t_78703cccc8 + t_8a19009f0e + t_d3d2818551;
-    let t_1ab7a17626 = pre.rocket_mass * t_c7b4207d17;
+    let t_5a6ac6a11e = pre.h_2d103085c9 - t_d845981ee4;
+    let t_3688fc45e1 = t_5a6ac6a11e * t_609dea5a76;
+    let t_756623a282 = t_8693a5ec29 * t_ade2b2f790;
+    let t_944cc641a1 = t_3688fc45e1 + t_756623a282;
+    let t_82aaebdb7a = dxi1 * t_944cc641a1;
+    let t_13e5f26db9 = dxi4 * pre.h_f670e6f82a;
+    let t_783c70b7f3 = dxi3 * pre.h_fe6fdb9832;
+    let t_a76003c480 = t_13e5f26db9 + t_783c70b7f3;
+    let t_adc4b88348 = t_6c0cd6a2fa + t_82aaebdb7a + t_a76003c480;
+    let t_ad5a3bc84a = dxi1 * t_adc4b88348;
+    let t_37b9caab11 = pre.h_29e08f5c10 * xi3;
+    let t_9c19a3d4e2 = T::c(0.6666666666666666) * t_87c30527d9;
+    let t_4a2e65f62c = t_37b9caab11 + t_9c19a3d4e2;
+    let t_daa2efe856 = t_073675ecb7 + t_4a2e65f62c;
+    let t_ba7bfa54d5 = t_8693a5ec29 * t_daa2efe856;
+    let t_d66efff5df = pre.h_fe6fdb9832 * t_d30c3cd9bd;
+    let t_e2f2f287ad = pre.h_f670e6f82a * t_d30fa4d9bd;
+    let t_ea68559dcf = t_0a4a8fb144 + t_78703cccc8 + t_9c9d6219a0 + t_ad5a3bc84a
+        + t_ba7bfa54d5 + t_d66efff5df + t_e2f2f287ad;
+    let t_88d67146ba = t_3c8b8db39b + t_6a54d48b6c;
     let t_e321b1f8ed = a1 * pre.h_30681fcf3b;
     let t_48f2aed51c = pre.h_bcaa8d1793 + t_e321b1f8ed;
+    let t_3526868ae9 = t_48f2aed51c * t_b029cc2557;
+    let t_91f369efd8 = t_4442f5703e - t_3526868ae9;
+    let t_44b7d43369 = t_91f369efd8 * xi4;
+    let t_dcf1b92155 = t_48f2aed51c * t_7e08c340c0;
+    let t_f3688d328e = t_c3412c7c9f + t_dcf1b92155;
+    let t_99f38582cc = t_7adf6598ce - t_f3688d328e;
+    let t_7302b0abc8 = t_99f38582cc * xi3;
+    let t_4b6293438d = t_44b7d43369 + t_7302b0abc8 - t_88d67146ba;
+    let t_09302802bf = t_4b6293438d * t_609dea5a76;
+    let t_1ab7a17626 = pre.rocket_mass * t_c7b4207d17;
     let t_5c0fd3d9c0 = t_3c8b8db39b * t_a4d193c53b;
     let t_e8046ef7fa = t_3c8b8db39b * t_ea548c3823;
     let t_ee727e48a4 = t_5c0fd3d9c0 + t_e8046ef7fa;
     let t_294bc8c300 = t_48f2aed51c - t_ee727e48a4;
     let t_b79fa8563a = t_294bc8c300 * t_8693a5ec29;
-    let t_dcf1b92155 = t_48f2aed51c * t_7e08c340c0;
-    let t_07ed6074e3 = t_9c7deb9f1f + t_dcf1b92155;
-    let t_77d7c838d4 = t_95b909ef1c - t_07ed6074e3;
-    let t_7c232ff535 = t_77d7c838d4 * xi3;
-    let t_3526868ae9 = t_48f2aed51c * t_b029cc2557;
-    let t_9ce22514b6 = t_f6dbcca983 - t_3526868ae9;
-    let t_9b00d46241 = t_9ce22514b6 * xi4;
-    let t_3f65a21a52 = t_3c8b8db39b + t_a3feb2cf36;
-    let t_0140bcf405 = t_7c232ff535 + t_9b00d46241 - t_3f65a21a52;
-    let t_fd36580f5f = t_0140bcf405 * t_609dea5a76;
-    let t_23b69bb04c = t_1ab7a17626 + t_b79fa8563a + t_fd36580f5f;
+    let t_784f5a221a = t_09302802bf + t_1ab7a17626 + t_b79fa8563a;
+    let t_0876d7aa96 = t_096f27fe94 * t_58b943ee86;
     let t_46e1b24614 = t_58b943ee86 * t_e321b1f8ed;
     let t_6058c74071 = pre.h_bcaa8d1793 * t_58b943ee86;
-    let t_f0df85b0bd = t_58b943ee86 * t_d91d8dffac;
-    let t_cff47c2eb2 = t_46e1b24614 + t_6058c74071 + t_f0df85b0bd;
-    let t_7e283977e6 = t_cff47c2eb2 * xi4;
-    let t_a15134392e = pre.h_e1ac83d9e3 * t_b029cc2557;
-    let t_06731e5ec8 = t_a15134392e * t_a3feb2cf36;
+    let t_31075de84b = t_0876d7aa96 + t_46e1b24614 + t_6058c74071;
+    let t_4c14111ec7 = t_31075de84b * xi4;
+    let t_312981f9b5 = t_6a54d48b6c * t_ea548c3823;
+    let t_00196af512 = pre.h_e1ac83d9e3 * t_312981f9b5;
     let t_849d5f6deb = t_58b943ee86 * t_7e08c340c0;
-    let t_996550d231 = t_849d5f6deb * t_a3feb2cf36;
-    let t_92af8620c4 = t_06731e5ec8 + t_996550d231;
-    let t_d831435e96 = t_92af8620c4 * xi4;
+    let t_4dc3d5d5f7 = t_6a54d48b6c * t_849d5f6deb;
+    let t_a15134392e = pre.h_e1ac83d9e3 * t_b029cc2557;
+    let t_a19638cb5f = t_6a54d48b6c * t_a15134392e;
+    let t_a7e32f544a = t_4dc3d5d5f7 + t_a19638cb5f;
+    let t_3f369d4498 = t_a7e32f544a * xi4;
     let t_e77c7a3bcc = pre.h_e1ac83d9e3 * t_e321b1f8ed;
-    let t_07dc09ac1c = t_a3feb2cf36 * t_ea548c3823;
-    let t_f48d6707f3 = pre.h_e1ac83d9e3 * t_07dc09ac1c;
-    let t_2513ebb9a0 = pre.h_83476a1139 + t_d831435e96 + t_e77c7a3bcc + t_f48d6707f3;
-    let t_bdf0e9b7cb = t_2513ebb9a0 * xi3;
-    let t_59da23e71d = t_7e283977e6 + t_bdf0e9b7cb;
-    let t_081b76595e = (-t_8693a5ec29) * t_59da23e71d;
+    let t_88ad4ce015 = pre.h_83476a1139 + t_00196af512 + t_3f369d4498 + t_e77c7a3bcc;
+    let t_9105a4e72c = t_88ad4ce015 * xi3;
+    let t_b9dc60182d = t_4c14111ec7 + t_9105a4e72c;
+    let t_1fe04b31f6 = (-t_8693a5ec29) * t_b9dc60182d;
     let t_2132ee19d5 = T::c(-2.0) * t_58b943ee86;
     let t_7b8eba8d96 = dxi4 * t_2132ee19d5;
     let t_a3930a5bfc = T::c(-4.0) * t_45a9bd4fc8;
@@ -12269,12 +13267,7 @@ pub fn jacobians<T: Real>(
     let t_d0edb799a1 = t_3c8b8db39b * t_3ebcb06af8;
     let t_42bc4c2c50 = t_0076f623b8 + t_d0edb799a1;
     let t_c43e838328 = t_42bc4c2c50 * t_609dea5a76;
-    let t_39f15e8f86 = t_081b76595e + t_6295af382c + t_c43e838328;
-    let t_6c1e0bc649 = t_07ed6074e3 + t_811d7054a3;
-    let t_e2e1d4bfb1 = (-t_8693a5ec29) * t_6c1e0bc649;
-    let t_2ffa110a3f = t_3c8b8db39b * t_609dea5a76;
-    let t_f1781db708 = t_2ffa110a3f * t_7e08c340c0;
-    let t_2f0b7596ca = t_e2e1d4bfb1 + t_f1781db708;
+    let t_9a6c823a5b = t_1fe04b31f6 + t_6295af382c + t_c43e838328;
     let t_495e242b1e = t_849d5f6deb + t_a15134392e;
     let t_95526c8b10 = t_495e242b1e * (-t_cf5445d804);
     let t_14f3a9fea2 = a2 * t_0f31be99e2;
@@ -12300,7 +13293,12 @@ pub fn jacobians<T: Real>(
     let t_bdde25695d = t_0d8e59de15 + t_78f8cf8679 + t_f0c54268cf + t_fc8e6667b6
         - t_7205607894;
     let t_a42cb76ff6 = pre.rocket_mass * t_bdde25695d;
-    let t_7337ae02e8 = t_2f0b7596ca + t_a42cb76ff6;
+    let t_02674c1607 = t_f3688d328e + t_f70e1cfd1b;
+    let t_ce7e7ad243 = t_02674c1607 * (-t_8693a5ec29);
+    let t_2ffa110a3f = t_3c8b8db39b * t_609dea5a76;
+    let t_f1781db708 = t_2ffa110a3f * t_7e08c340c0;
+    let t_fba43b163f = t_ce7e7ad243 + t_f1781db708;
+    let t_1eae0ba8df = t_a42cb76ff6 + t_fba43b163f;
     let t_0d8af1de15 = t_baf78b2f27 * xi3;
     let t_9588554a4f = dxi3 * t_0f31be99e2;
     let t_cfd6fa91a9 = dxi4 * t_1619416814;
@@ -12322,26 +13320,26 @@ pub fn jacobians<T: Real>(
     let t_46e91e686e = t_0d8af1de15 + t_19836a307b + t_f12cea6954 + t_f93ffe19bc
         - t_78eb8161c2;
     let t_3609aa32c5 = pre.rocket_mass * t_46e91e686e;
-    let t_131c69cf6d = t_07dc09ac1c * t_b029cc2557;
-    let t_45aed8b5e6 = t_131c69cf6d + t_3526868ae9 + t_d7a546603e;
-    let t_01d208327c = t_45aed8b5e6 * (-t_8693a5ec29);
     let t_2fc3494618 = t_2ffa110a3f * t_b029cc2557;
-    let t_cc55651657 = t_01d208327c + t_2fc3494618;
-    let t_72cd9cca64 = t_3609aa32c5 + t_cc55651657;
+    let t_6fd678e827 = t_312981f9b5 * t_b029cc2557;
+    let t_f53625b529 = t_06881620cf + t_3526868ae9 + t_6fd678e827;
+    let t_3806fc691f = (-t_8693a5ec29) * t_f53625b529;
+    let t_4ebad038ba = t_2fc3494618 + t_3806fc691f;
+    let t_025a68914a = t_3609aa32c5 + t_4ebad038ba;
+    let t_71160c1b10 = a1 * pre.h_d733e58b51;
     let t_a684c2c331 = (-t_3c8b8db39b) * t_d01fe0412b;
-    let t_d93dc15746 = a1 * pre.h_6cac09c237;
-    let t_13e8d492a4 = t_2986f18ac1 + t_a684c2c331 + t_d93dc15746;
-    let t_4775e37ae5 = t_13e8d492a4 * t_8693a5ec29;
+    let t_dc4d929d90 = t_71160c1b10 + t_77d74b9d64 + t_a684c2c331;
+    let t_13e8a3acc3 = t_8693a5ec29 * t_dc4d929d90;
+    let t_969f2ddb77 = t_6767ac225c + t_91dab4597c;
+    let t_69c517e223 = T::c(0.5) * t_969f2ddb77;
     let t_bddfb1a37a = t_48f2aed51c * t_d01fe0412b;
-    let t_5cab8dda45 = t_bddfb1a37a + t_ed13df79f2;
-    let t_e251287aa5 = t_726cc3dfa7 + t_d413d3386d;
-    let t_6bbc86f6e7 = T::c(0.5) * t_e251287aa5;
-    let t_216b562ff8 = t_6bbc86f6e7 - t_5cab8dda45;
-    let t_5d0f71eb7b = t_216b562ff8 * t_609dea5a76;
+    let t_4c720a8126 = t_1512f9f06a + t_bddfb1a37a;
+    let t_3cc6afddb9 = t_69c517e223 - t_4c720a8126;
+    let t_79ee6d5270 = t_3cc6afddb9 * t_609dea5a76;
     let t_8fa35e2198 = a0 * pre.rocket_mass;
     let t_27bfac74cd = (-t_609dea5a76) * t_8fa35e2198;
     let t_b0515f28c4 = t_27bfac74cd * t_d01fe0412b;
-    let t_832c707bdc = t_4775e37ae5 + t_5d0f71eb7b + t_b0515f28c4;
+    let t_eea77f567d = t_13e8a3acc3 + t_79ee6d5270 + t_b0515f28c4;
     let t_5fdf9bb14c = a3 * t_8604ab1b70;
     let t_969f16b0c1 = t_5fdf9bb14c + t_d308c8d9bd - t_97c56335f4;
     let t_637d177d96 = t_7e08c340c0 * t_969f16b0c1;
@@ -12371,45 +13369,45 @@ pub fn jacobians<T: Real>(
     let t_e5db41e907 = t_637d177d96 + t_6f22497919 + t_b88006017f + t_bc0b19c3c8
         - t_9a8bd9dc7d;
     let t_f5e2c79b5f = pre.rocket_mass * t_e5db41e907;
-    let t_0b9db3ede9 = t_2f0b7596ca + t_f5e2c79b5f;
-    let t_fea80b7a9d = (-t_8693a5ec29) * t_a3feb2cf36;
-    let t_287d58e0fe = t_36e4a0aa65 * t_fea80b7a9d;
+    let t_fb5e7338e5 = t_f5e2c79b5f + t_fba43b163f;
+    let t_1af6cadd60 = T::c(-0.6666666666666666) * t_609dea5a76;
+    let t_3c46483a83 = pre.h_98f55784e3 * t_1af6cadd60;
     let t_24c2b9ab76 = t_9679e71445 * t_d01fe0412b;
     let t_666b135cc5 = t_0cb92e8322 * t_d01fe0412b;
     let t_eb449d54d7 = t_24c2b9ab76 + t_666b135cc5;
     let t_50fa975e3c = t_29b95224ba * t_4169bae1ff;
     let t_0528371483 = t_50fa975e3c - t_eb449d54d7;
     let t_456dd8b2ec = pre.rocket_mass * t_0528371483;
-    let t_1af6cadd60 = T::c(-0.6666666666666666) * t_609dea5a76;
-    let t_c7c5ef9ac2 = pre.h_670cfb657e * t_1af6cadd60;
-    let t_defda73bda = pre.h_07b6028e45 * t_94f0bd2491;
-    let t_e51ac3debc = pre.h_2412579e10 + t_287d58e0fe + t_456dd8b2ec + t_c7c5ef9ac2
-        + t_defda73bda;
-    let t_481f137cc1 = t_51d057dd56 * t_fea80b7a9d;
-    let t_8ba8c5bfb2 = pre.h_fb4533fcba * t_609dea5a76;
-    let t_2b4b1e8bc4 = t_481f137cc1 + t_8ba8c5bfb2;
-    let t_43bb10e41d = pre.h_1e12e8c84a * t_4169bae1ff;
-    let t_9ca739e493 = pre.h_15ac06b734 + t_43bb10e41d;
-    let t_0777804257 = t_2b4b1e8bc4 + t_9ca739e493;
+    let t_59f68241e7 = pre.h_e43be75e82 * t_94f0bd2491;
+    let t_bc46fb2123 = (-t_8693a5ec29) * t_6a54d48b6c;
+    let t_7cc348d72d = t_36e4a0aa65 * t_bc46fb2123;
+    let t_7e331ffb48 = pre.h_2412579e10 + t_3c46483a83 + t_456dd8b2ec + t_59f68241e7
+        + t_7cc348d72d;
+    let t_aeb12de9c4 = pre.h_f09637dd38 * t_4169bae1ff;
+    let t_3b9a7fd449 = pre.h_15ac06b734 + t_aeb12de9c4;
+    let t_06638b9b25 = t_51d057dd56 * t_bc46fb2123;
+    let t_96e803b90b = pre.h_03cc38000b * t_609dea5a76;
+    let t_7f02c57271 = t_06638b9b25 + t_96e803b90b;
+    let t_c1cf8d2bc7 = t_3b9a7fd449 + t_7f02c57271;
     let t_688c8a1004 = t_579823b882 * t_d01fe0412b;
     let t_d7d7cf494c = t_00d5e69957 * t_d01fe0412b;
     let t_ea460feb8c = t_688c8a1004 + t_d7d7cf494c;
     let t_fae0edf7d0 = t_4169bae1ff * t_d01fe0412b * t_df8a627ec0;
     let t_e30edb81f4 = t_fae0edf7d0 - t_ea460feb8c;
     let t_cf4d8ce688 = pre.rocket_mass * t_e30edb81f4;
-    let t_b9232d78ec = t_0777804257 + t_cf4d8ce688;
-    let t_767ea9d848 = t_1c359152ff + t_a48991eace;
-    let t_3dc90308d0 = T::c(-0.5) * t_767ea9d848;
+    let t_3c6e0bc562 = t_c1cf8d2bc7 + t_cf4d8ce688;
+    let t_8844413d4d = t_1fbed142e4 + t_443a48e750;
+    let t_685e89f160 = T::c(-0.5) * t_8844413d4d;
     let t_012e64692a = t_48f2aed51c * t_df8a627ec0;
-    let t_922305a2ca = t_012e64692a + t_4b93f0de4c;
-    let t_b1d8ebb666 = t_3dc90308d0 - t_922305a2ca;
-    let t_2971653fca = t_609dea5a76 * t_b1d8ebb666;
+    let t_dc3b45143f = t_012e64692a + t_69bf27f4d4;
+    let t_4586734efb = t_685e89f160 - t_dc3b45143f;
+    let t_09ca6296fe = t_4586734efb * t_609dea5a76;
     let t_d1dba2386b = t_27bfac74cd * t_df8a627ec0;
+    let t_cb6e1ebbc4 = a1 * pre.h_2d103085c9;
     let t_d9d5392935 = (-t_3c8b8db39b) * t_df8a627ec0;
-    let t_ecdb392bd7 = a1 * pre.h_c137928f42;
-    let t_03866b2733 = t_00fc08e727 + t_d9d5392935 + t_ecdb392bd7;
-    let t_e5bf154518 = t_03866b2733 * t_8693a5ec29;
-    let t_2f7d3e86fe = t_2971653fca + t_d1dba2386b + t_e5bf154518;
+    let t_4969a5c65e = t_4a2e65f62c + t_cb6e1ebbc4 + t_d9d5392935;
+    let t_fa230fcf20 = t_4969a5c65e * t_8693a5ec29;
+    let t_01e232f188 = t_09ca6296fe + t_d1dba2386b + t_fa230fcf20;
     let t_e568908b69 = a4 * t_b955218174;
     let t_4adfd9652c = t_d308c8d9bd + t_e568908b69 - t_e7ea1d675c;
     let t_03e5ce32ad = t_4adfd9652c * t_b029cc2557;
@@ -12438,23 +13436,23 @@ pub fn jacobians<T: Real>(
     let t_5668da52f2 = t_03e5ce32ad + t_0fc07cb755 + t_2b92aeca19 + t_411ad97643
         - t_270b83f32b;
     let t_720aa2bf27 = pre.rocket_mass * t_5668da52f2;
-    let t_5d19ec5e4c = t_720aa2bf27 + t_cc55651657;
+    let t_84dc379cc4 = t_4ebad038ba + t_720aa2bf27;
     let t_4bf4c08a91 = t_9679e71445 * t_df8a627ec0;
     let t_c5b141f4c7 = t_0cb92e8322 * t_df8a627ec0;
     let t_4608b58c28 = t_4bf4c08a91 + t_c5b141f4c7;
     let t_51fcf94cb2 = t_fae0edf7d0 - t_4608b58c28;
     let t_9e82db9b28 = pre.rocket_mass * t_51fcf94cb2;
-    let t_1115d59130 = t_0777804257 + t_9e82db9b28;
-    let t_2733aab0cb = t_b85e6b883a * t_fea80b7a9d;
-    let t_a5f34613bb = pre.h_72404d14aa * t_94f0bd2491;
-    let t_bfd6075f72 = pre.h_21a10b10d7 * t_1af6cadd60;
+    let t_22730bf922 = t_9e82db9b28 + t_c1cf8d2bc7;
+    let t_14c30584c7 = pre.h_9021283781 * t_1af6cadd60;
+    let t_1b310e3971 = pre.h_f670e6f82a * t_94f0bd2491;
+    let t_52b602af3d = t_b85e6b883a * t_bc46fb2123;
     let t_24ecb911c5 = t_4169bae1ff * t_71c6c74d6d;
     let t_358271962e = t_579823b882 * t_df8a627ec0;
     let t_fc1d552eb7 = t_00d5e69957 * t_df8a627ec0;
     let t_87691a6568 = t_358271962e + t_fc1d552eb7;
     let t_90a98ec25e = t_24ecb911c5 - t_87691a6568;
     let t_c99de39dfa = pre.rocket_mass * t_90a98ec25e;
-    let t_fa9a576f5f = pre.h_bc76c60654 + t_2733aab0cb + t_a5f34613bb + t_bfd6075f72
+    let t_70b7b6498f = pre.h_11fa5ba944 + t_14c30584c7 + t_1b310e3971 + t_52b602af3d
         + t_c99de39dfa;
     let t_0fa208b89c = contact_d * pre.ground_damping;
     let t_f0c88bf803 = contact_a * pre.ground_damping;
@@ -12462,17 +13460,17 @@ pub fn jacobians<T: Real>(
     let t_207f386575 = contact_d * pre.h_e14fd72b95;
     let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
     let t_01c9cd18a5 = t_207f386575 + t_9dec5c87d9;
+    let t_50a59fbec8 = pre.h_e4f1f13e95 * (-xi3);
+    let t_99f123f2b3 = pre.h_1ddc3b171a * xi4;
+    let t_b291c2b72c = t_50a59fbec8 + t_99f123f2b3;
+    let t_52e0f8317b = t_8693a5ec29 * t_b291c2b72c;
     let t_e1e5c269e9 = pre.h_6116794c7e * t_609dea5a76;
-    let t_5b56cc650e = pre.h_23905b835c * xi4;
-    let t_ee3b517533 = pre.h_6ed93613c2 * (-xi3);
-    let t_e555302159 = t_5b56cc650e + t_ee3b517533;
-    let t_ed071e41f0 = t_8693a5ec29 * t_e555302159;
-    let t_3569d59376 = t_e1e5c269e9 + t_ed071e41f0;
-    let t_3e9ef05f16 = dxi1 * t_3569d59376;
-    let t_225ca7203b = pre.h_23905b835c * (-dxi4);
-    let t_c81d935aac = dxi3 * pre.h_6ed93613c2;
-    let t_17b55d225a = t_225ca7203b + t_c81d935aac;
-    let t_81647505d6 = t_17b55d225a * t_609dea5a76;
+    let t_1f8da7ad3e = t_52e0f8317b + t_e1e5c269e9;
+    let t_3b59dcd411 = dxi1 * t_1f8da7ad3e;
+    let t_0f5c5b605d = pre.h_1ddc3b171a * (-dxi4);
+    let t_c670117537 = dxi3 * pre.h_e4f1f13e95;
+    let t_0be863e276 = t_0f5c5b605d + t_c670117537;
+    let t_8885b847b9 = t_0be863e276 * t_609dea5a76;
     let t_19720d0abf = t_77e8ca1b99 * t_d793289ff8;
     let t_5013fb5b43 = dxi2 * t_8693a5ec29;
     let t_145254724e = t_609dea5a76 * xi2;
@@ -12483,7 +13481,7 @@ pub fn jacobians<T: Real>(
     let t_245afe18d1 = T::c(2.0) * t_0d1e906578;
     let t_935f6e11c1 = t_19720d0abf + t_245afe18d1;
     let t_9c89322f66 = pre.rocket_mass * t_935f6e11c1;
-    let t_f1dee2f650 = t_01c9cd18a5 + t_3e9ef05f16 + t_81647505d6 + t_9c89322f66;
+    let t_58433695a5 = t_01c9cd18a5 + t_3b59dcd411 + t_8885b847b9 + t_9c89322f66;
     let t_320d99e504 = T::c(2.0) * t_8693a5ec29;
     let t_cc88ebaf58 = t_1cacb6a7f5 * t_77e8ca1b99;
     let t_faaf8415a6 = t_320d99e504 + t_cc88ebaf58;
@@ -12493,18 +13491,38 @@ pub fn jacobians<T: Real>(
     let t_8d6d2530b4 = t_30fbe6356d + t_6104c3f3ec;
     let t_7a4a928e1b = pre.rocket_mass * t_8d6d2530b4;
     let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_0c300385ac = pre.h_e4f1f13e95 * t_c9655670e8;
     let t_2655a45f8a = t_c9655670e8 * t_d01fe0412b;
     let t_bd0ecca9e7 = t_8693a5ec29 * t_90359b15cc;
     let t_8f765a51fb = t_2655a45f8a + t_bd0ecca9e7;
     let t_4372dd41ea = pre.h_0e81779363 * t_8f765a51fb;
-    let t_d6a5714c75 = pre.h_6ed93613c2 * t_c9655670e8;
-    let t_720cd9e187 = t_4372dd41ea + t_d6a5714c75;
-    let t_66a3e8ba95 = dxi1 * pre.h_23905b835c * (-t_609dea5a76);
+    let t_4f453d333e = t_0c300385ac + t_4372dd41ea;
     let t_07e3c23481 = t_c9655670e8 * t_df8a627ec0;
     let t_8a52a1ce2a = t_4657a54271 * t_8693a5ec29;
     let t_fed97b2d7f = t_07e3c23481 + t_8a52a1ce2a;
     let t_71b869a1ed = pre.h_0e81779363 * t_fed97b2d7f;
-    let t_450944f906 = t_66a3e8ba95 + t_71b869a1ed;
+    let t_d75b23478a = dxi1 * pre.h_1ddc3b171a * (-t_609dea5a76);
+    let t_1bdca6b49b = t_71b869a1ed + t_d75b23478a;
+    let t_081783ecba = t_0d66003cd6 * t_8693a5ec29;
+    let t_0db35d6e66 = pre.h_2d778736f7 * t_df8a627ec0;
+    let t_0d8a3997cb = pre.h_95a250acfb + t_0db35d6e66;
+    let t_9f361cc3f5 = t_0d8a3997cb * xi4;
+    let t_589bf73cd7 = pre.h_2d778736f7 * t_d01fe0412b;
+    let t_d18bff19e8 = pre.h_3217bc54ec + t_589bf73cd7;
+    let t_d0452d31c0 = t_d18bff19e8 * xi3;
+    let t_1608caf390 = t_33bed48b44 + t_9f361cc3f5 + t_d0452d31c0;
+    let t_19475e2fa4 = t_1608caf390 * t_8693a5ec29;
+    let t_0bee245b98 = pre.h_fc69cb6b99 * t_b955218174;
+    let t_fd6d4c12ee = pre.h_60a40fe835 + t_0bee245b98;
+    let t_76bb39be59 = t_fd6d4c12ee * xi4;
+    let t_6ca03c1f82 = pre.h_fc69cb6b99 * t_8604ab1b70;
+    let t_8aeb39060c = pre.h_a357c7623d + t_6ca03c1f82;
+    let t_eeac307c60 = t_8aeb39060c * xi3;
+    let t_ce06394cba = t_0c8713ea72 + t_76bb39be59 + t_eeac307c60;
+    let t_771637480f = t_609dea5a76 * t_ce06394cba;
+    let t_b1c726b052 = t_19475e2fa4 + t_771637480f;
+    let t_0df49ff356 = dxi1 * t_b1c726b052;
+    let t_114f946aea = t_9a02a74c51 * xi3;
     let t_16ec8f6332 = dxi2 * xi2;
     let t_e637e7f405 = t_9ac5304ed0 + t_fbe19baf70;
     let t_4ca2cf8ede = t_e637e7f405 * xi4;
@@ -12512,37 +13530,17 @@ pub fn jacobians<T: Real>(
     let t_636551dd1b = t_b12f03f40b * xi3;
     let t_88469bd816 = t_16ec8f6332 + t_4ca2cf8ede + t_636551dd1b;
     let t_2011fb9fa0 = pre.h_0e81779363 * t_88469bd816;
-    let t_2c1b02b051 = dxi3 * pre.h_886ee86e81;
-    let t_6a19c1aa54 = pre.h_e9f2690e7f * (-dxi4);
+    let t_233e173c2b = t_a76003c480 * xi4;
+    let t_22d658950f = pre.h_95a250acfb * (-dxi4);
+    let t_99d9955271 = dxi3 * pre.h_3cdb4ff594;
     let t_d9d040a0b8 = T::c(-2.0) * t_66226dbafd;
-    let t_8092a10a49 = t_2c1b02b051 + t_6a19c1aa54 + t_d9d040a0b8;
-    let t_938e966fe4 = t_609dea5a76 * t_8092a10a49;
+    let t_698e749a39 = t_22d658950f + t_99d9955271 + t_d9d040a0b8;
+    let t_72577e0aa2 = t_609dea5a76 * t_698e749a39;
     let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
     let t_da57903c07 = contact_d * pre.h_b1dd140057;
     let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_baf3e8c957 = t_1338fcb580 * xi4;
-    let t_cf661ab755 = t_81cb64bcbf * xi3;
-    let t_589bf73cd7 = pre.h_2d778736f7 * t_d01fe0412b;
-    let t_6ef6013c1c = pre.h_7a50504758 + t_589bf73cd7;
-    let t_431689e9e5 = t_6ef6013c1c * xi3;
-    let t_0db35d6e66 = pre.h_2d778736f7 * t_df8a627ec0;
-    let t_8b477f3449 = pre.h_e9f2690e7f + t_0db35d6e66;
-    let t_b6f451674d = t_8b477f3449 * xi4;
-    let t_80a3161800 = t_33bed48b44 + t_431689e9e5 + t_b6f451674d;
-    let t_59864d8caa = t_80a3161800 * t_8693a5ec29;
-    let t_0bee245b98 = pre.h_fc69cb6b99 * t_b955218174;
-    let t_a17f0d67c5 = pre.h_658e4819ab + t_0bee245b98;
-    let t_34396281b6 = t_a17f0d67c5 * xi4;
-    let t_6ca03c1f82 = pre.h_fc69cb6b99 * t_8604ab1b70;
-    let t_3e9fe7e15c = pre.h_5748e86845 + t_6ca03c1f82;
-    let t_34cbcbc5db = t_3e9fe7e15c * xi3;
-    let t_f3fa44ad39 = t_0c8713ea72 + t_34396281b6 + t_34cbcbc5db;
-    let t_b54778f65c = t_609dea5a76 * t_f3fa44ad39;
-    let t_dbce1c2fdc = t_59864d8caa + t_b54778f65c;
-    let t_dd495202f0 = dxi1 * t_dbce1c2fdc;
-    let t_de0d94a4b5 = t_1b56868b3e * t_8693a5ec29;
-    let t_77705e96d6 = t_2011fb9fa0 + t_938e966fe4 + t_baf3e8c957 + t_cf661ab755
-        + t_dd495202f0 + t_de0d94a4b5 - t_7ad80cfc58;
+    let t_ed8c3a9a4b = t_081783ecba + t_0df49ff356 + t_114f946aea + t_2011fb9fa0
+        + t_233e173c2b + t_72577e0aa2 - t_7ad80cfc58;
     let t_04ddc6cd4c = t_64e2115fce * t_77e8ca1b99;
     let t_886f31afd1 = T::c(-2.0) * t_6d64b07c10;
     let t_cb13ba8271 = pre.h_2d778736f7 + t_886f31afd1;
@@ -12570,14 +13568,14 @@ pub fn jacobians<T: Real>(
     let t_a6c0c4edf0 = pre.h_fc69cb6b99 * t_609dea5a76;
     let t_d04c97a53e = T::c(2.0) * t_a6c0c4edf0;
     let t_6a580c69eb = t_90359b15cc * t_d04c97a53e;
-    let t_10d242e5bc = pre.h_15682dd845 * xi4;
-    let t_682471106e = pre.h_07b6028e45 * xi3;
+    let t_4102ca1b14 = pre.h_e43be75e82 * xi3;
+    let t_71561e32d0 = t_8693a5ec29 * t_8aeb39060c;
     let t_012f4769d1 = pre.h_30681fcf3b * t_8604ab1b70;
-    let t_42aa064891 = pre.h_886ee86e81 + t_012f4769d1;
-    let t_95d23e6463 = t_42aa064891 * t_609dea5a76;
-    let t_e8125df59c = t_3e9fe7e15c * t_8693a5ec29;
-    let t_e64254ccab = t_10d242e5bc + t_682471106e + t_95d23e6463 + t_e8125df59c;
-    let t_d452e966f8 = dxi1 * t_e64254ccab;
+    let t_a37ddc62ce = pre.h_3cdb4ff594 + t_012f4769d1;
+    let t_bebafa7c36 = t_609dea5a76 * t_a37ddc62ce;
+    let t_fd9d932871 = pre.h_fe6fdb9832 * xi4;
+    let t_16a8b8f733 = t_4102ca1b14 + t_71561e32d0 + t_bebafa7c36 + t_fd9d932871;
+    let t_a69c83dc7d = dxi1 * t_16a8b8f733;
     let t_99b27b585c = pre.h_36b281030b * t_8693a5ec29;
     let t_e13889c527 = t_90359b15cc * t_99b27b585c;
     let t_5b192dd7e9 = t_90359b15cc * t_c2bd37edd9;
@@ -12587,16 +13585,8 @@ pub fn jacobians<T: Real>(
     let t_af4635ed1b = t_5fa6aa4d4b * t_c2c35ce6ff;
     let t_2031922433 = t_5b192dd7e9 + t_af4635ed1b;
     let t_e17e33e509 = pre.rocket_mass * t_2031922433;
-    let t_df057f8ff2 = t_6a580c69eb + t_d452e966f8 + t_e13889c527 + t_e17e33e509;
+    let t_58eec13241 = t_6a580c69eb + t_a69c83dc7d + t_e13889c527 + t_e17e33e509;
     let t_0902e30b5c = t_4657a54271 * t_d04c97a53e;
-    let t_10c142e5bc = pre.h_15682dd845 * xi3;
-    let t_64349174c2 = t_8693a5ec29 * t_a17f0d67c5;
-    let t_87f9ab7062 = pre.h_72404d14aa * xi4;
-    let t_3c219d351f = pre.h_30681fcf3b * t_b955218174;
-    let t_0470ee0906 = pre.h_38c07bf312 + t_3c219d351f;
-    let t_d27fc60408 = t_0470ee0906 * t_609dea5a76;
-    let t_33cb96fc59 = t_10c142e5bc + t_64349174c2 + t_87f9ab7062 + t_d27fc60408;
-    let t_328ebc8ae5 = dxi1 * t_33cb96fc59;
     let t_48c78b5b8d = t_4657a54271 * t_99b27b585c;
     let t_41efa7042c = t_4657a54271 * t_c2bd37edd9;
     let t_bec500aef7 = t_71c6c74d6d * xi4;
@@ -12605,7 +13595,15 @@ pub fn jacobians<T: Real>(
     let t_f5d1a36a03 = t_2470479910 * t_c2c35ce6ff;
     let t_f560592e69 = t_41efa7042c + t_f5d1a36a03;
     let t_b0433202d7 = pre.rocket_mass * t_f560592e69;
-    let t_3b6f68b62e = t_0902e30b5c + t_328ebc8ae5 + t_48c78b5b8d + t_b0433202d7;
+    let t_08f88ee4bc = t_8693a5ec29 * t_fd6d4c12ee;
+    let t_3c219d351f = pre.h_30681fcf3b * t_b955218174;
+    let t_8134147e66 = pre.h_046237145d + t_3c219d351f;
+    let t_c937437872 = t_609dea5a76 * t_8134147e66;
+    let t_f67562116f = pre.h_f670e6f82a * xi4;
+    let t_fd9a6b2871 = pre.h_fe6fdb9832 * xi3;
+    let t_8e5e5f9ad0 = t_08f88ee4bc + t_c937437872 + t_f67562116f + t_fd9a6b2871;
+    let t_ef6de2a75d = dxi1 * t_8e5e5f9ad0;
+    let t_15207727a9 = t_0902e30b5c + t_48c78b5b8d + t_b0433202d7 + t_ef6de2a75d;
     let t_8c6e0865d1 = T::c(2.0) * dxi1 * t_69970e95b6;
     let t_e682e8c5b9 = T::c(-2.0) * t_240c42363a;
     let t_6451a2b952 = t_8c6e0865d1 + t_e682e8c5b9;
@@ -12631,11 +13629,11 @@ pub fn jacobians<T: Real>(
     let t_fad65b327e = dxi2 * t_d01fe0412b;
     let t_ca104af6fc = t_6f04aa3325 + t_fad65b327e;
     let t_0a466a41e6 = pre.h_4f6e71a2e4 * t_ca104af6fc;
-    let t_71b521cdf3 = pre.h_07b6028e45 * (-xi3);
-    let t_ab682273c6 = pre.h_3e1db41220 * xi4;
-    let t_0542e142ba = t_71b521cdf3 + t_ab682273c6;
-    let t_c206873b28 = dxi1 * t_0542e142ba;
-    let t_a8c38c1ef5 = t_0a466a41e6 + t_c206873b28;
+    let t_1a1293de4e = pre.h_56816088cd * xi4;
+    let t_cf0da449fc = pre.h_e43be75e82 * (-xi3);
+    let t_f72845885e = t_1a1293de4e + t_cf0da449fc;
+    let t_1cabaf8d3d = dxi1 * t_f72845885e;
+    let t_78bb445470 = t_0a466a41e6 + t_1cabaf8d3d;
     let t_016244e2e4 = t_16e6036332 * t_e2a9dfcdba;
     let t_8890ed5d5b = t_2b187aace2 * t_d01fe0412b;
     let t_ee5434410d = t_16e96b6332 * t_57e5fb224d;
@@ -12650,13 +13648,13 @@ pub fn jacobians<T: Real>(
     let t_0453dcc3fe = pre.h_0e81779363 * t_4657a54271;
     let t_f8d9f7176a = t_0453dcc3fe * t_d01fe0412b;
     let t_30387c0450 = pre.h_0209502e19 + t_f8d9f7176a;
-    let t_ab501a73c5 = pre.h_3e1db41220 * xi3;
-    let t_5edfb56920 = t_ab501a73c5 - t_87f9ab7062;
-    let t_819dfc0cbe = dxi1 * t_5edfb56920;
+    let t_1a1c73de4e = pre.h_56816088cd * xi3;
+    let t_8bede23265 = t_1a1c73de4e - t_f67562116f;
+    let t_64f8849458 = dxi1 * t_8bede23265;
     let t_8ca9aa4ae1 = dxi1 * t_2470479910;
     let t_2392aa0de0 = t_2ed756e8e4 + t_8ca9aa4ae1;
     let t_ed2fe8472b = pre.h_4f6e71a2e4 * t_2392aa0de0;
-    let t_9b6704e1e0 = t_819dfc0cbe + t_ed2fe8472b;
+    let t_e023ba539b = t_64f8849458 + t_ed2fe8472b;
     let t_71e828e143 = dxi4 * t_3c830a123c;
     let t_d72ba0f2c8 = t_16e96b6332 * t_1e3e1b192f;
     let t_e62489a3da = t_16e6036332 * t_376a7ed01b;
@@ -12668,58 +13666,58 @@ pub fn jacobians<T: Real>(
     let t_c71b07b5e9 = t_c1b2ae0b4b * t_df8a627ec0;
     let t_35a1d6de5a = pre.h_0209502e19 + t_c71b07b5e9;
     let t_2e35a68db1 = t_0453dcc3fe * t_df8a627ec0;
-    let t_77e2195eee = pre.h_5263f1ad32 + t_2e35a68db1;
+    let t_d04fecf403 = pre.h_8be9a58989 + t_2e35a68db1;
     [
         (-t_de9a2b62cd),
-        t_a3762bed81,
+        t_4cfaab40b8,
         t_a21bfde4da,
-        t_8e82c7428c,
-        t_79f38098ad,
+        t_95d38e8e7b,
+        t_3600441151,
         t_233caf6382,
-        t_481bb9d7d7,
-        t_3b50ad8e27,
-        t_aa6de2aebf,
-        t_ee48622777,
+        t_e24c1cfb73,
+        t_357ba50a23,
+        t_c2744dfc88,
+        t_ea68559dcf,
         T::c(0.0),
-        t_23b69bb04c,
-        t_39f15e8f86,
-        t_7337ae02e8,
-        t_72cd9cca64,
+        t_784f5a221a,
+        t_9a6c823a5b,
+        t_1eae0ba8df,
+        t_025a68914a,
         T::c(0.0),
-        t_832c707bdc,
-        t_0b9db3ede9,
-        t_e51ac3debc,
-        t_b9232d78ec,
+        t_eea77f567d,
+        t_fb5e7338e5,
+        t_7e331ffb48,
+        t_3c6e0bc562,
         T::c(0.0),
-        t_2f7d3e86fe,
-        t_5d19ec5e4c,
-        t_1115d59130,
-        t_fa9a576f5f,
+        t_01e232f188,
+        t_84dc379cc4,
+        t_22730bf922,
+        t_70b7b6498f,
         (-t_de33480727),
-        t_f1dee2f650,
+        t_58433695a5,
         t_7a4a928e1b,
-        t_720cd9e187,
-        t_450944f906,
+        t_4f453d333e,
+        t_1bdca6b49b,
         t_01c9cd18a5,
-        t_77705e96d6,
+        t_ed8c3a9a4b,
         t_45be4b5483,
-        t_df057f8ff2,
-        t_3b6f68b62e,
+        t_58eec13241,
+        t_15207727a9,
         T::c(0.0),
         t_d4c3496ead,
         t_be141aef58,
         t_3b6920fe4d,
         t_24fc10eae8,
         T::c(0.0),
-        t_a8c38c1ef5,
+        t_78bb445470,
         t_ac3a0451f6,
         t_66023508da,
         t_30387c0450,
         T::c(0.0),
-        t_9b6704e1e0,
+        t_e023ba539b,
         t_545b05bf6c,
         t_35a1d6de5a,
-        t_77e2195eee,
+        t_d04fecf403,
     ]
 }
 ///dr/du (row-major: equation, input) of the residual r = f - M a.
@@ -12818,7 +13816,7 @@ pub fn input_jacobian<T: Real>(
     let t_9a34915abf = t_4617d79879 + t_52f58de23e;
     let t_630eb0847a = t_9a34915abf * xi3;
     let t_65700c327c = t_5c60b48cdc + t_630eb0847a;
-    let t_8e3aefde4f = pre.h_1ff857dd92 * t_65700c327c;
+    let t_2e53c1caa0 = pre.h_e440db9e8a * t_65700c327c;
     let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
     let t_68edc90905 = pre.h_0b5647693e * xi0;
     let t_797859acaa = dxi1 * pre.h_4a8fc04e40;
@@ -12846,35 +13844,35 @@ pub fn input_jacobian<T: Real>(
     let t_98608125d5 = t_2e6640ff5b + t_337c6b8a11;
     let t_9937f27524 = t_98608125d5 * xi3;
     let t_2b9f399a16 = t_814edff42c + t_9937f27524 - t_7858a4e608;
-    let t_f1657d4f3a = pre.h_1ff857dd92 * t_8693a5ec29;
-    let t_6ec280a873 = t_2b9f399a16 * t_f1657d4f3a;
+    let t_e2f9f9c1c3 = pre.h_e440db9e8a * t_8693a5ec29;
+    let t_6ae5ba277f = t_2b9f399a16 * t_e2f9f9c1c3;
     let t_2135113fcf = t_36e4a0aa65 * xi3;
     let t_6d4435c1e2 = t_51d057dd56 * xi4;
     let t_9b2827a664 = t_2135113fcf + t_6d4435c1e2;
-    let t_3f798fc17c = (-t_f1657d4f3a) * t_9b2827a664;
+    let t_3be7afa68d = t_9b2827a664 * (-t_e2f9f9c1c3);
     let t_66d7704d32 = t_b85e6b883a * xi4;
     let t_6d4e55c1e2 = t_51d057dd56 * xi3;
     let t_07253d5f2b = t_66d7704d32 + t_6d4e55c1e2;
-    let t_e130f9060a = t_07253d5f2b * (-t_f1657d4f3a);
+    let t_6bcb8b06e8 = t_07253d5f2b * (-t_e2f9f9c1c3);
     [
         t_609dea5a76,
         T::c(0.0),
         (-t_97023a2bda),
         t_9136140149,
         t_7d877c7863,
-        t_8e3aefde4f,
+        t_2e53c1caa0,
         (-t_511dcb2474),
         t_1f66524df0,
         T::c(1.0),
-        t_6ec280a873,
+        t_6ae5ba277f,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_3f798fc17c,
+        t_3be7afa68d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_e130f9060a,
+        t_6bcb8b06e8,
         T::c(0.0),
         T::c(0.0),
     ]
@@ -13028,7 +14026,7 @@ pub fn input_jacobian<T: Real>(
 ///- `143`: dr[4]/dramp_damping
 ///- `144`: dr[4]/driding_mass
 ///
-///Total ops: 1303 per call (2239 hoisted to `Prepared::new`; 76341 in the expression trees before elimination).
+///Total ops: 1303 per call (2289 hoisted to `Prepared::new`; 76341 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -13181,69 +14179,88 @@ pub fn parameter_jacobian<T: Real>(
     let t_889336d3cb = contact_d * t_cb19d4b741;
     let t_e389996451 = contact_d * t_a1b1b3c8c4;
     let t_b45a0c1aba = t_5a5041aef0 + t_889336d3cb + t_e389996451;
-    let t_07d8fdc779 = pre.h_4037dc32be * t_80069b54ff;
-    let t_d95cb46f0e = pre.h_4037dc32be * (-dxi4);
-    let t_dadf67211b = dxi3 * pre.h_554ba65f76;
-    let t_4473114e8b = t_d95cb46f0e + t_dadf67211b;
-    let t_c85c6e6ba4 = dxi1 * t_4473114e8b;
-    let t_f6497d7b49 = pre.h_554ba65f76 * t_ce7245c72a;
-    let t_e659bcb470 = t_07d8fdc779 + t_c85c6e6ba4 + t_f6497d7b49;
-    let t_4fbcfb5c49 = t_609dea5a76 * t_e659bcb470;
-    let t_5ac74602d6 = pre.h_554ba65f76 * t_32de912aae;
-    let t_9444479d3b = a4 * pre.h_4037dc32be;
-    let t_95c706adad = t_5ac74602d6 + t_9444479d3b;
-    let t_2be61c8ef2 = T::c(-0.5) * t_95c706adad;
-    let t_b20f919b66 = pre.h_4037dc32be * t_32ef912aae;
-    let t_f158ce9b4e = a3 * pre.h_554ba65f76;
-    let t_73da3684e3 = t_b20f919b66 + t_f158ce9b4e;
-    let t_7a7bceb4ec = T::c(0.5) * t_73da3684e3;
-    let t_f00146c9ca = t_2be61c8ef2 + t_7a7bceb4ec;
-    let t_79d355a368 = t_8693a5ec29 * t_f00146c9ca;
-    let t_19c9a3d7ce = t_4fbcfb5c49 + t_79d355a368;
-    let t_d30c3cd9bd = a1 * xi3;
-    let t_31699642f5 = pre.h_91452acff8 * t_d30c3cd9bd;
-    let t_c4596ac90a = T::c(0.5) * t_d30fa4d9bd;
-    let t_88ad099140 = pre.h_6bb9a52fe5 * t_c4596ac90a;
-    let t_032fedf95a = dxi4 * pre.h_6bb9a52fe5;
-    let t_03b5852c71 = dxi1 * pre.h_1fee1cc90a;
-    let t_04dec7f6ab = pre.h_eedbeb2a66 * (-dxi3);
-    let t_8e77f32d69 = t_032fedf95a + t_03b5852c71 + t_04dec7f6ab;
-    let t_be976f6833 = dxi1 * t_8e77f32d69;
-    let t_e0621b7886 = t_31699642f5 + t_88ad099140 + t_be976f6833;
-    let t_2eafffd9e8 = t_609dea5a76 * t_e0621b7886;
+    let t_6b55437f74 = pre.h_38c951d764 * t_80069b54ff;
+    let t_777420533a = pre.h_ae79adc202 * t_ce7245c72a;
+    let t_9d91d8d781 = dxi3 * pre.h_ae79adc202;
+    let t_9e862579f7 = pre.h_38c951d764 * (-dxi4);
+    let t_17b7af8e56 = t_9d91d8d781 + t_9e862579f7;
+    let t_9bafa7cadd = dxi1 * t_17b7af8e56;
+    let t_07162c9641 = t_6b55437f74 + t_777420533a + t_9bafa7cadd;
+    let t_03b4c7168b = t_07162c9641 * t_609dea5a76;
+    let t_a407008021 = a3 * pre.h_ae79adc202;
+    let t_aacfc55b1f = pre.h_38c951d764 * t_32ef912aae;
+    let t_8f7cfee703 = t_a407008021 + t_aacfc55b1f;
+    let t_1f4e3d5207 = T::c(0.5) * t_8f7cfee703;
+    let t_6da08588b4 = pre.h_ae79adc202 * t_32de912aae;
+    let t_b24f2f27da = a4 * pre.h_38c951d764;
+    let t_e509eb3df4 = t_6da08588b4 + t_b24f2f27da;
+    let t_c58043e4a5 = T::c(-0.5) * t_e509eb3df4;
+    let t_25d9ff2ecd = t_1f4e3d5207 + t_c58043e4a5;
+    let t_d0b67f79e7 = t_25d9ff2ecd * t_8693a5ec29;
+    let t_a66d42d5a7 = t_03b4c7168b + t_d0b67f79e7;
+    let t_5fba33034b = a3 * pre.h_a28a1fa803;
+    let t_dc52685c26 = pre.h_824094adac * t_32ef912aae;
+    let t_35ccfa253c = t_5fba33034b + t_dc52685c26;
+    let t_54e15b36ce = T::c(-0.5) * t_35ccfa253c;
+    let t_2677eee453 = a4 * pre.h_824094adac;
+    let t_e07baaa715 = pre.h_a28a1fa803 * t_32de912aae;
+    let t_d2f5a5cde7 = t_2677eee453 + t_e07baaa715;
+    let t_8675fd70a9 = T::c(0.5) * t_d2f5a5cde7;
+    let t_dfd82da282 = a1 * pre.h_1fee1cc90a;
+    let t_930b387dbe = t_54e15b36ce + t_8675fd70a9 + t_dfd82da282;
+    let t_4a998c323c = t_8693a5ec29 * t_930b387dbe;
     let t_a4d70300d1 = a0 * pre.ramp_mass_per_length;
     let t_ce4b7d080b = a1 * pre.h_89e613965b;
     let t_d37133943f = pre.h_7a402b5b5c + t_a4d70300d1 + t_ce4b7d080b;
-    let t_2d8fbf4e12 = a3 * pre.h_eedbeb2a66;
-    let t_4a1fd7ef97 = pre.h_6bb9a52fe5 * t_32ef912aae;
-    let t_931986383e = t_2d8fbf4e12 + t_4a1fd7ef97;
-    let t_3072a81055 = T::c(-0.5) * t_931986383e;
-    let t_338ab09985 = pre.h_eedbeb2a66 * t_32de912aae;
-    let t_44801df12a = a4 * pre.h_6bb9a52fe5;
-    let t_f87f89bef6 = t_338ab09985 + t_44801df12a;
-    let t_85edc70009 = T::c(0.5) * t_f87f89bef6;
-    let t_dfd82da282 = a1 * pre.h_1fee1cc90a;
-    let t_76973aeeb0 = t_3072a81055 + t_85edc70009 + t_dfd82da282;
-    let t_b7a6cc57e0 = t_76973aeeb0 * t_8693a5ec29;
-    let t_6863ba59b4 = t_2eafffd9e8 + t_b7a6cc57e0 - t_d37133943f;
+    let t_c4596ac90a = T::c(0.5) * t_d30fa4d9bd;
+    let t_4415077417 = pre.h_824094adac * t_c4596ac90a;
+    let t_d30c3cd9bd = a1 * xi3;
+    let t_5126253780 = pre.h_c5819738ab * t_d30c3cd9bd;
+    let t_03b5852c71 = dxi1 * pre.h_1fee1cc90a;
+    let t_1c7e0a8901 = pre.h_a28a1fa803 * (-dxi3);
+    let t_688ef13479 = dxi4 * pre.h_824094adac;
+    let t_5035e8e6e7 = t_03b5852c71 + t_1c7e0a8901 + t_688ef13479;
+    let t_84bd726ea2 = dxi1 * t_5035e8e6e7;
+    let t_ca292bb5e7 = t_4415077417 + t_5126253780 + t_84bd726ea2;
+    let t_b93a6d66c3 = t_609dea5a76 * t_ca292bb5e7;
+    let t_8db1be0811 = t_4a998c323c + t_b93a6d66c3 - t_d37133943f;
     let t_3035f2a6a0 = contact_a * dxi0;
     let t_e495e7d356 = contact_d * dxi0;
     let t_07eecd2e9f = t_3035f2a6a0 + t_e495e7d356;
     let t_2b5b5e0e8f = dxi1 * t_a6c84e9883;
     let t_f2e9e5e0d3 = t_2b5b5e0e8f - t_07eecd2e9f;
     let t_c3aef83d3d = xi4 * xi4;
-    let t_b16c5cb6cf = pre.h_94d367db5e * t_c3aef83d3d;
-    let t_dba154cc3a = T::c(-0.6666666666666666) * xi4;
-    let t_30162507b4 = pre.h_9961251f03 * t_dba154cc3a;
+    let t_695532f7fb = pre.h_eaeaf8e74d * t_c3aef83d3d;
     let t_b7499d315b = T::c(0.3333333333333333) * xi3;
     let t_7721f92367 = pre.h_8386a3bbbc * t_b7499d315b;
-    let t_ba2eb91be4 = t_30162507b4 + t_7721f92367;
-    let t_e13db98be0 = t_ba2eb91be4 * xi3;
+    let t_dba154cc3a = T::c(-0.6666666666666666) * xi4;
+    let t_c10d3be4b0 = pre.h_a8003dc168 * t_dba154cc3a;
+    let t_cacdcf6cae = t_7721f92367 + t_c10d3be4b0;
+    let t_ce1bfbba27 = t_cacdcf6cae * xi3;
     let t_c366ef6a66 = pre.rocket_mass * xi2;
     let t_fbf2f37030 = pre.h_5043f15532 + t_c366ef6a66;
-    let t_6b2c2a981c = t_b16c5cb6cf + t_e13db98be0 + t_fbf2f37030;
-    let t_b199495152 = t_6b2c2a981c * t_8693a5ec29;
+    let t_d7d282c4cf = t_695532f7fb + t_ce1bfbba27 + t_fbf2f37030;
+    let t_0d72a38b54 = t_8693a5ec29 * t_d7d282c4cf;
     let t_d074ece3e5 = pre.h_158423fc7e * xi2;
+    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
+    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
+    let t_fd00d32678 = t_1a88b9f57d * xi2;
+    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
+    let t_36e4a0aa65 = t_77f71a657f * xi2;
+    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
+    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
+    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
+    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
+    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
+    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
+    let t_fc9e4b8cca = sliding * xi4;
+    let t_7e11cdb048 = t_b85e6b883a * t_fc9e4b8cca;
+    let t_7b938e3fc3 = pre.h_11e022e735 * t_7e11cdb048;
+    let t_2f7a113bec = pre.h_1ddc3b171a + t_7b938e3fc3;
+    let t_75b92d33b0 = T::c(-0.5) * t_2f7a113bec;
+    let t_8c99b4e02f = pre.rocket_mass * (-t_df8a627ec0);
+    let t_196ba52f1c = t_75b92d33b0 + t_8c99b4e02f;
+    let t_156a19241c = t_196ba52f1c * xi4;
     let t_3f91b4c3c5 = T::c(-1.3333333333333333) * t_d074ece3e5;
     let t_29750b9a92 = pre.h_558837554a + t_3f91b4c3c5;
     let t_32e0a97819 = t_29750b9a92 * xi2;
@@ -13254,36 +14271,17 @@ pub fn parameter_jacobian<T: Real>(
     let t_dee1b2165d = t_1f26b9ff58 * t_2057b5de49;
     let t_51d057dd56 = t_440bb4a89c + t_dee1b2165d;
     let t_ee5ce037e9 = pre.h_11e022e735 * t_51d057dd56;
-    let t_fc9e4b8cca = sliding * xi4;
     let t_317396004f = t_ee5ce037e9 * t_fc9e4b8cca;
     let t_6da55e0d2e = pre.rocket_mass * t_d01fe0412b;
     let t_d78779f38c = t_317396004f + t_6da55e0d2e;
-    let t_a769ff9908 = T::c(1.3333333333333333) * t_d074ece3e5;
-    let t_1a88b9f57d = pre.h_b9f633a77f + t_a769ff9908;
-    let t_fd00d32678 = t_1a88b9f57d * xi2;
-    let t_77f71a657f = pre.h_fd0377f9a5 + t_fd00d32678;
-    let t_36e4a0aa65 = t_77f71a657f * xi2;
     let t_fca8cb8cca = sliding * xi3;
     let t_6bd30ac92c = t_36e4a0aa65 * t_fca8cb8cca;
     let t_5a246f8932 = pre.h_abb1cc3518 * t_6bd30ac92c;
-    let t_017a4eceaf = pre.h_3f3891ffee + t_5a246f8932 - t_d78779f38c;
-    let t_016006944e = t_017a4eceaf * xi3;
-    let t_8c99b4e02f = pre.rocket_mass * (-t_df8a627ec0);
-    let t_cf5544aeb8 = pre.h_e7ccd786cf * xi2_past_support;
-    let t_68a27dc5fc = pre.h_f573616bc6 + t_cf5544aeb8;
-    let t_84f1cbefe4 = t_68a27dc5fc * xi2_past_support;
-    let t_ed57c100b4 = pre.h_5692615c5a + t_84f1cbefe4;
-    let t_5fe1b89211 = t_2057b5de49 * t_ed57c100b4;
-    let t_b85e6b883a = t_36e4a0aa65 + t_5fe1b89211;
-    let t_7e11cdb048 = t_b85e6b883a * t_fc9e4b8cca;
-    let t_7b938e3fc3 = pre.h_11e022e735 * t_7e11cdb048;
-    let t_fe6f1445e0 = pre.h_23905b835c + t_7b938e3fc3;
-    let t_9fc62006de = T::c(-0.5) * t_fe6f1445e0;
-    let t_fcbdb475ee = t_8c99b4e02f + t_9fc62006de;
-    let t_06015c587e = t_fcbdb475ee * xi4;
-    let t_5fbd56b29f = t_016006944e + t_06015c587e;
-    let t_e83edf6465 = t_5fbd56b29f * t_609dea5a76;
-    let t_840692991f = pre.h_1d7798ccce + t_b199495152 + t_e83edf6465;
+    let t_2468a121fc = pre.h_3c14a524f0 + t_5a246f8932 - t_d78779f38c;
+    let t_79a33f901f = t_2468a121fc * xi3;
+    let t_1f598a05f3 = t_156a19241c + t_79a33f901f;
+    let t_6b923fea63 = t_1f598a05f3 * t_609dea5a76;
+    let t_927bbcfbce = pre.h_1d7798ccce + t_0d72a38b54 + t_6b923fea63;
     let t_83b921475d = a0 * pre.h_203ff57a59;
     let t_bc7d135e0e = a1 * pre.h_3d9ded0c16;
     let t_64464d0a40 = pre.h_d4115ec4c2 + t_83b921475d + t_bc7d135e0e;
@@ -13293,44 +14291,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_3e63ef3d49 = t_f46abcff97 + t_fe8ae4a3af;
     let t_531fa89321 = a1 * pre.h_75da81431b;
     let t_7735712d1f = t_531fa89321 + t_fe8ae4a3af;
-    let t_7df05795d4 = a4 * pre.h_41feace4d7;
-    let t_02723dd050 = a1 * pre.h_615397b381;
-    let t_605d5ad0a1 = a0 * pre.h_bb9fa26f7c;
-    let t_e22ee5744e = a3 * pre.h_5679eb9698;
-    let t_3944cac222 = pre.h_7b4df3cb46 + t_605d5ad0a1 + t_e22ee5744e;
-    let t_1acb9fa660 = T::c(0.5) * t_3944cac222;
-    let t_94f0bd2491 = T::c(-0.5) * t_4169bae1ff;
-    let t_3057db6f92 = pre.h_5679eb9698 * t_94f0bd2491;
-    let t_51572d4805 = pre.h_fda9f2121e * t_b7499d315b;
-    let t_56398998c1 = pre.h_408da5c8b5 * t_dba154cc3a;
-    let t_f675812b71 = a1 * pre.h_5f5e3c58a1;
-    let t_b13a7860be = t_3057db6f92 + t_51572d4805 + t_56398998c1 + t_f675812b71;
-    let t_595124aa12 = t_b13a7860be * xi3;
-    let t_21ab918c72 = pre.h_615a93b381 * t_3abe172f65;
-    let t_50b41ccf1a = dxi3 * pre.h_5f5e3c58a1;
-    let t_8f0dfba806 = pre.h_173d990715 * (-dxi4);
-    let t_13f8aa72c6 = t_21ab918c72 + t_50b41ccf1a + t_8f0dfba806;
-    let t_bd23821826 = dxi1 * t_13f8aa72c6;
-    let t_9505e377c5 = pre.h_baf0abc8fa * xi4;
-    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
-    let t_e10f333666 = pre.h_c82bfc5f34 * t_86aa6ee32d;
-    let t_ef2fc55d78 = pre.h_173d990715 * (-a1);
-    let t_2c7931b461 = t_9505e377c5 + t_e10f333666 + t_ef2fc55d78;
-    let t_c81139c700 = t_2c7931b461 * xi4;
-    let t_5961295cc7 = a4 * T::c(-0.5);
-    let t_df3c51fed1 = pre.h_c82bfc5f34 * t_5961295cc7;
-    let t_47444e0ce2 = t_02723dd050 + t_1acb9fa660 + t_595124aa12 + t_bd23821826
-        + t_c81139c700 + t_df3c51fed1;
-    let t_804e487edb = t_47444e0ce2 * t_8693a5ec29;
+    let t_60aa4dcdc5 = a4 * pre.h_69c27c8c56;
     let t_a0357cdbd4 = a1 * pre.h_5cb69db142;
     let t_fc9d22d53d = a0 * pre.h_29732ea92d;
     let t_bf9d20f71e = pre.h_2cdaa7a899 + t_a0357cdbd4 + t_fc9d22d53d;
-    let t_b72d0ff4b7 = a3 * pre.h_c2fee0e40e;
-    let t_75f269f945 = pre.h_c82bfc5f34 * (-dxi4);
-    let t_c43c1ebe7c = dxi3 * pre.h_5679eb9698;
-    let t_edd354f04c = pre.h_615397b381 * t_3abe172f65;
-    let t_80cd3d3319 = t_75f269f945 + t_c43c1ebe7c + t_edd354f04c;
-    let t_2fa3073cc4 = dxi1 * t_80cd3d3319;
     let t_1e2ba2ea9f = pre.h_5f5e3c58a1 * t_4169bae1ff;
     let t_505b40e5ff = a0 * pre.h_241c31a2b9;
     let t_e1ffc61585 = pre.h_018c4172f4 + t_505b40e5ff;
@@ -13340,38 +14304,72 @@ pub fn parameter_jacobian<T: Real>(
     let t_e829fe75d1 = t_a3cfc530e3 + t_e17f5fb4fd;
     let t_3feb4a548b = t_e829fe75d1 * xi3;
     let t_46efed20fc = pre.h_615a93b381 * (-a1);
+    let t_cdc3a420ea = a4 * T::c(0.5);
+    let t_5ddd11276d = pre.h_5a946e7ed7 * t_cdc3a420ea;
+    let t_b191f46825 = pre.h_e0ba12da58 * (-dxi4);
+    let t_c43c1ebe7c = dxi3 * pre.h_5679eb9698;
+    let t_edd354f04c = pre.h_615397b381 * t_3abe172f65;
+    let t_d386989b0f = t_b191f46825 + t_c43c1ebe7c + t_edd354f04c;
+    let t_8c83114197 = dxi1 * t_d386989b0f;
     let t_ba19df2f66 = a3 * T::c(-0.5);
     let t_c11b847215 = pre.h_5f5e3c58a1 * t_ba19df2f66;
-    let t_78ffea8942 = pre.h_c82bfc5f34 * (-a1);
+    let t_8bec9a13ae = pre.h_5a946e7ed7 * t_4169bae1ff;
     let t_c3bd40b98e = a0 * pre.h_b9b5396003;
     let t_c5d6892686 = pre.h_ceaa237eed + t_c3bd40b98e;
-    let t_e6769d2885 = pre.h_173d990715 * t_4169bae1ff;
-    let t_277e311420 = t_c5d6892686 + t_e6769d2885;
-    let t_81e3601081 = T::c(-0.5) * t_277e311420;
-    let t_6995df8abf = t_78ffea8942 + t_81e3601081;
-    let t_cb99ac15dd = t_6995df8abf * xi4;
-    let t_cdc3a420ea = a4 * T::c(0.5);
-    let t_e0107f038b = pre.h_173d990715 * t_cdc3a420ea;
-    let t_d7ec12821a = t_2fa3073cc4 + t_3feb4a548b + t_46efed20fc + t_c11b847215
-        + t_cb99ac15dd + t_e0107f038b;
-    let t_d397ced326 = t_609dea5a76 * t_d7ec12821a;
-    let t_23b91aed69 = dxi4 * pre.h_5dda275722;
-    let t_4281e94058 = pre.h_9d5fb06913 * (-dxi3);
-    let t_8a80a690b5 = t_23b91aed69 + t_4281e94058;
-    let t_6d0f6b417a = dxi1 * t_8a80a690b5;
-    let t_b6c446229a = pre.h_5dda275722 * t_c4596ac90a;
-    let t_9b06ec789d = t_6d0f6b417a + t_b6c446229a;
-    let t_e0460dbd9b = t_9b06ec789d * xi4;
-    let t_2d2f81f263 = dxi3 * pre.h_290093d432;
-    let t_618544bec7 = pre.h_9d5fb06913 * (-dxi4);
-    let t_87d16fae11 = t_2d2f81f263 + t_618544bec7;
-    let t_289622de07 = dxi1 * t_87d16fae11;
-    let t_2df1741307 = pre.h_290093d432 * t_ce7245c72a;
-    let t_6b8a8735f4 = pre.h_9d5fb06913 * (-a1) * xi4;
-    let t_1065e25846 = t_289622de07 + t_2df1741307 + t_6b8a8735f4;
-    let t_f73cb4fa3b = t_1065e25846 * xi3;
-    let t_3a6db72027 = t_7df05795d4 + t_804e487edb + t_b72d0ff4b7 + t_d397ced326
-        + t_e0460dbd9b + t_f73cb4fa3b - t_bf9d20f71e;
+    let t_6e3492471a = t_8bec9a13ae + t_c5d6892686;
+    let t_7dce83de30 = T::c(-0.5) * t_6e3492471a;
+    let t_838574f5e8 = pre.h_e0ba12da58 * (-a1);
+    let t_9b11e2193f = t_7dce83de30 + t_838574f5e8;
+    let t_c4425bebda = t_9b11e2193f * xi4;
+    let t_bac15bef6a = t_3feb4a548b + t_46efed20fc + t_5ddd11276d + t_8c83114197
+        + t_c11b847215 + t_c4425bebda;
+    let t_814bf51bd3 = t_609dea5a76 * t_bac15bef6a;
+    let t_9bca3522af = pre.h_b11e0aadbf * (-a1) * xi4;
+    let t_baff2c88c4 = pre.h_1bc759100f * t_ce7245c72a;
+    let t_3e723a8de6 = pre.h_b11e0aadbf * (-dxi4);
+    let t_c92f41a9bb = dxi3 * pre.h_1bc759100f;
+    let t_64f78d8c1b = t_3e723a8de6 + t_c92f41a9bb;
+    let t_de73dd13ff = dxi1 * t_64f78d8c1b;
+    let t_4dadb567f0 = t_9bca3522af + t_baff2c88c4 + t_de73dd13ff;
+    let t_a52568d9fc = t_4dadb567f0 * xi3;
+    let t_b72d0ff4b7 = a3 * pre.h_c2fee0e40e;
+    let t_791d0cd7d0 = pre.h_2fb91ca717 * t_c4596ac90a;
+    let t_32613dd69d = pre.h_b11e0aadbf * (-dxi3);
+    let t_d297667a5c = dxi4 * pre.h_2fb91ca717;
+    let t_fc3e54d2e4 = t_32613dd69d + t_d297667a5c;
+    let t_fc22ae118b = dxi1 * t_fc3e54d2e4;
+    let t_7023c279b3 = t_791d0cd7d0 + t_fc22ae118b;
+    let t_c8954037df = t_7023c279b3 * xi4;
+    let t_02723dd050 = a1 * pre.h_615397b381;
+    let t_605d5ad0a1 = a0 * pre.h_bb9fa26f7c;
+    let t_e22ee5744e = a3 * pre.h_5679eb9698;
+    let t_3944cac222 = pre.h_7b4df3cb46 + t_605d5ad0a1 + t_e22ee5744e;
+    let t_1acb9fa660 = T::c(0.5) * t_3944cac222;
+    let t_21ab918c72 = pre.h_615a93b381 * t_3abe172f65;
+    let t_50b41ccf1a = dxi3 * pre.h_5f5e3c58a1;
+    let t_ec864d6be4 = pre.h_5a946e7ed7 * (-dxi4);
+    let t_bdfafd0217 = t_21ab918c72 + t_50b41ccf1a + t_ec864d6be4;
+    let t_356509271d = dxi1 * t_bdfafd0217;
+    let t_44e18a4af0 = pre.h_58ec77c267 * xi4;
+    let t_46eb40bb81 = pre.h_5a946e7ed7 * (-a1);
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_e137fe0ff5 = pre.h_e0ba12da58 * t_86aa6ee32d;
+    let t_58dc89850d = t_44e18a4af0 + t_46eb40bb81 + t_e137fe0ff5;
+    let t_bd71de7048 = t_58dc89850d * xi4;
+    let t_94f0bd2491 = T::c(-0.5) * t_4169bae1ff;
+    let t_3057db6f92 = pre.h_5679eb9698 * t_94f0bd2491;
+    let t_50cfb0501c = pre.h_3b73d0eb57 * t_dba154cc3a;
+    let t_51572d4805 = pre.h_fda9f2121e * t_b7499d315b;
+    let t_f675812b71 = a1 * pre.h_5f5e3c58a1;
+    let t_2cf1bce13f = t_3057db6f92 + t_50cfb0501c + t_51572d4805 + t_f675812b71;
+    let t_f83086a818 = t_2cf1bce13f * xi3;
+    let t_5961295cc7 = a4 * T::c(-0.5);
+    let t_fd592d1526 = pre.h_e0ba12da58 * t_5961295cc7;
+    let t_53461d006d = t_02723dd050 + t_1acb9fa660 + t_356509271d + t_bd71de7048
+        + t_f83086a818 + t_fd592d1526;
+    let t_cd08cc2433 = t_53461d006d * t_8693a5ec29;
+    let t_f449311833 = t_60aa4dcdc5 + t_814bf51bd3 + t_a52568d9fc + t_b72d0ff4b7
+        + t_c8954037df + t_cd08cc2433 - t_bf9d20f71e;
     let t_8c4cff8eae = xi2 * xi2;
     let t_6c1e9b5e89 = pre.h_5ec9703597 + t_8c4cff8eae;
     let t_a719fed7fa = a1 * t_6c1e9b5e89;
@@ -13549,89 +14547,89 @@ pub fn parameter_jacobian<T: Real>(
     let t_7ae66205e1 = T::c(-0.5) * t_30dbc51950 * t_b85e6b883a;
     let t_76137332e1 = t_58e62f8282 + t_7ae66205e1;
     let t_ce770b1bd3 = t_609dea5a76 * t_76137332e1;
-    let t_225ca7203b = pre.h_23905b835c * (-dxi4);
-    let t_11ae5ecb50 = dxi3 * t_6da55e0d2e;
-    let t_3edb74f87e = pre.rocket_mass * t_df8a627ec0;
-    let t_41b89783ef = dxi4 * t_3edb74f87e;
-    let t_5733de9687 = t_11ae5ecb50 + t_41b89783ef;
-    let t_bc6d9b282c = T::c(-2.0) * t_5733de9687;
-    let t_c81d935aac = dxi3 * pre.h_6ed93613c2;
-    let t_ee0926ea9e = dxi1 * t_fbf2f37030;
-    let t_18b813d614 = t_225ca7203b + t_bc6d9b282c + t_c81d935aac + t_ee0926ea9e;
-    let t_25ebec7fb3 = dxi1 * t_18b813d614;
-    let t_9f9e278184 = pre.rocket_mass * t_b029cc2557;
-    let t_8cf5b035d2 = t_92b1d488b0 * t_9f9e278184;
-    let t_a23f6d6d1c = pre.h_0e81779363 * t_df8a627ec0;
-    let t_ba6c3bdc5e = pre.h_db6260373b + t_a23f6d6d1c;
-    let t_e5b9d3acf2 = a1 * t_ba6c3bdc5e;
-    let t_41067297a6 = t_8cf5b035d2 + t_e5b9d3acf2;
-    let t_3105e8b9a8 = t_41067297a6 * xi4;
-    let t_5c2d998ec9 = a2 * pre.h_1fe9c8964e;
-    let t_ccb417c27e = pre.rocket_mass * t_7e08c340c0;
-    let t_6ca41c8b19 = t_92b1d488b0 * t_ccb417c27e;
-    let t_f7399127be = pre.h_0e81779363 * t_d01fe0412b;
-    let t_e753a560f2 = pre.h_6ed93613c2 + t_f7399127be;
-    let t_b76375597b = a1 * t_e753a560f2;
-    let t_2fc369333c = t_6ca41c8b19 + t_b76375597b;
-    let t_7b04ecafba = t_2fc369333c * xi3;
-    let t_b1e7ad2ba7 = t_25ebec7fb3 + t_3105e8b9a8 + t_5c2d998ec9 + t_7b04ecafba
-        + thrust;
-    let t_534b719e68 = t_609dea5a76 * t_b1e7ad2ba7;
-    let t_546ed1466d = a0 * pre.h_c79ef3b6eb;
-    let t_ac475d27c5 = pre.h_e43c4b2689 + t_546ed1466d;
-    let t_26c6cdee52 = pre.h_58248eff92 + t_6da55e0d2e;
-    let t_b70f45228a = t_26c6cdee52 * t_4169bae1ff;
-    let t_d75f10c6ed = pre.rocket_mass * t_0cb92e8322;
-    let t_ee42a9d6cb = pre.rocket_mass * t_9679e71445;
-    let t_1c6d64084d = t_d75f10c6ed + t_ee42a9d6cb;
-    let t_26f1a724d2 = t_b70f45228a - t_1c6d64084d;
-    let t_0783229b3c = t_26f1a724d2 * xi3;
+    let t_1b99aba5ec = pre.h_1ddc3b171a * t_5961295cc7;
     let t_200588513d = pre.h_4f6e71a2e4 * t_415fbae1ff;
+    let t_fdadb476a1 = a3 * T::c(0.5);
+    let t_226241121c = pre.h_e4f1f13e95 * t_fdadb476a1;
     let t_4b6a141783 = pre.rocket_mass * t_97c56335f4;
     let t_89bdba6cae = pre.rocket_mass * t_e7ea1d675c;
     let t_0281bad111 = t_4b6a141783 + t_89bdba6cae;
-    let t_fdadb476a1 = a3 * T::c(0.5);
-    let t_34f9282367 = pre.h_6ed93613c2 * t_fdadb476a1;
-    let t_aac2433d55 = pre.h_23905b835c * t_5961295cc7;
-    let t_0499b75adf = pre.h_4f6e71a2e4 * xi2;
-    let t_edf28bba2c = pre.h_6116794c7e + t_0499b75adf;
-    let t_dafbb43d78 = a1 * t_edf28bba2c;
     let t_19b0c62263 = pre.rocket_mass * t_00d5e69957;
     let t_e27810cea7 = pre.rocket_mass * t_579823b882;
     let t_bb78a45445 = t_19b0c62263 + t_e27810cea7;
-    let t_fcd52e46de = pre.h_2d0ec2fd3e + t_3edb74f87e;
-    let t_bfaebc57d2 = t_4169bae1ff * t_fcd52e46de;
-    let t_a6b8a2dca3 = t_bfaebc57d2 - t_bb78a45445;
-    let t_dffc861b1b = t_a6b8a2dca3 * xi4;
+    let t_3edb74f87e = pre.rocket_mass * t_df8a627ec0;
+    let t_34bc1dbbb6 = pre.h_ad48c49b89 + t_3edb74f87e;
+    let t_b08824e163 = t_34bc1dbbb6 * t_4169bae1ff;
+    let t_68b832a450 = t_b08824e163 - t_bb78a45445;
+    let t_5e4eee5ff8 = t_68b832a450 * xi4;
+    let t_73818681ab = pre.h_2c924bfd9a + t_6da55e0d2e;
+    let t_2abb8395be = t_4169bae1ff * t_73818681ab;
+    let t_d75f10c6ed = pre.rocket_mass * t_0cb92e8322;
+    let t_ee42a9d6cb = pre.rocket_mass * t_9679e71445;
+    let t_1c6d64084d = t_d75f10c6ed + t_ee42a9d6cb;
+    let t_5f47ae8bc3 = t_2abb8395be - t_1c6d64084d;
+    let t_bcd0ba708a = t_5f47ae8bc3 * xi3;
+    let t_0499b75adf = pre.h_4f6e71a2e4 * xi2;
+    let t_edf28bba2c = pre.h_6116794c7e + t_0499b75adf;
+    let t_dafbb43d78 = a1 * t_edf28bba2c;
     let t_345e7a4115 = pre.rocket_mass * t_b46805bb7b;
     let t_fbb89308c1 = t_345e7a4115 * t_c2b93ce6ff;
-    let t_11623e7eb5 = t_0783229b3c + t_200588513d + t_34f9282367 + t_aac2433d55
-        + t_dafbb43d78 + t_dffc861b1b + t_fbb89308c1 - t_0281bad111;
-    let t_7d0a267919 = t_11623e7eb5 * t_8693a5ec29;
+    let t_8a9b8bf5d1 = t_1b99aba5ec + t_200588513d + t_226241121c + t_5e4eee5ff8
+        + t_bcd0ba708a + t_dafbb43d78 + t_fbb89308c1 - t_0281bad111;
+    let t_40b1b92936 = t_8693a5ec29 * t_8a9b8bf5d1;
+    let t_546ed1466d = a0 * pre.h_c79ef3b6eb;
+    let t_0b74348791 = pre.h_766f9e1ac4 + t_546ed1466d;
+    let t_0f5c5b605d = pre.h_1ddc3b171a * (-dxi4);
+    let t_11ae5ecb50 = dxi3 * t_6da55e0d2e;
+    let t_41b89783ef = dxi4 * t_3edb74f87e;
+    let t_5733de9687 = t_11ae5ecb50 + t_41b89783ef;
+    let t_bc6d9b282c = T::c(-2.0) * t_5733de9687;
+    let t_c670117537 = dxi3 * pre.h_e4f1f13e95;
+    let t_ee0926ea9e = dxi1 * t_fbf2f37030;
+    let t_ae52b26856 = t_0f5c5b605d + t_bc6d9b282c + t_c670117537 + t_ee0926ea9e;
+    let t_26b54699f6 = dxi1 * t_ae52b26856;
+    let t_a23f6d6d1c = pre.h_0e81779363 * t_df8a627ec0;
+    let t_d50203e9f4 = pre.h_46816837f9 + t_a23f6d6d1c;
+    let t_36955baf44 = a1 * t_d50203e9f4;
+    let t_9f9e278184 = pre.rocket_mass * t_b029cc2557;
+    let t_8cf5b035d2 = t_92b1d488b0 * t_9f9e278184;
+    let t_a5c2921b25 = t_36955baf44 + t_8cf5b035d2;
+    let t_2a7ce37ea1 = t_a5c2921b25 * xi4;
+    let t_ccb417c27e = pre.rocket_mass * t_7e08c340c0;
+    let t_6ca41c8b19 = t_92b1d488b0 * t_ccb417c27e;
+    let t_f7399127be = pre.h_0e81779363 * t_d01fe0412b;
+    let t_7d4236cf97 = pre.h_e4f1f13e95 + t_f7399127be;
+    let t_9cd73e67a2 = a1 * t_7d4236cf97;
+    let t_85463eef77 = t_6ca41c8b19 + t_9cd73e67a2;
+    let t_55b46acb49 = t_85463eef77 * xi3;
+    let t_5c2d998ec9 = a2 * pre.h_1fe9c8964e;
+    let t_aa2e300cbb = t_26b54699f6 + t_2a7ce37ea1 + t_55b46acb49 + t_5c2d998ec9
+        + thrust;
+    let t_6e6eb986f0 = t_609dea5a76 * t_aa2e300cbb;
     let t_e04f9cf8e5 = pre.h_aabb93533a * t_1069d9ba81;
-    let t_7a51d23df2 = t_534b719e68 + t_7d0a267919 + t_e04f9cf8e5 - t_ac475d27c5;
-    let t_15004622ff = pre.h_a5f7783bc9 * t_1069d9ba81;
-    let t_343abace0b = t_8693a5ec29 * t_b1e7ad2ba7;
-    let t_40d0be6c04 = pre.h_23905b835c * t_cdc3a420ea;
+    let t_5c61038c96 = t_40b1b92936 + t_6e6eb986f0 + t_e04f9cf8e5 - t_0b74348791;
+    let t_e51057ab8f = pre.h_1fe9c8964e * t_d01fe0412b;
+    let t_bf9716c6b2 = pre.h_3c14a524f0 + t_e51057ab8f;
+    let t_79c9bfea69 = t_4169bae1ff * t_bf9716c6b2;
+    let t_bfaf129afc = t_1c6d64084d + t_79c9bfea69;
+    let t_2c037c73c1 = t_bfaf129afc * xi3;
+    let t_c857f3d36d = pre.h_6911d95732 + t_8c99b4e02f;
+    let t_0da0c02f01 = t_4169bae1ff * t_c857f3d36d;
+    let t_ede2b0f7d3 = t_0da0c02f01 + t_bb78a45445;
+    let t_396d2dd8b3 = t_ede2b0f7d3 * xi4;
     let t_71423262f2 = t_23b17e48de * t_345e7a4115;
     let t_79afcef700 = pre.rocket_mass * t_92b1d488b0;
-    let t_e51057ab8f = pre.h_1fe9c8964e * t_d01fe0412b;
-    let t_8d3f97a1c6 = pre.h_3f3891ffee + t_e51057ab8f;
-    let t_81039e706a = t_4169bae1ff * t_8d3f97a1c6;
-    let t_04b88b13b7 = t_1c6d64084d + t_81039e706a;
-    let t_9f3173eb61 = t_04b88b13b7 * xi3;
     let t_fc281b5548 = pre.h_0e81779363 * xi2;
     let t_1dcb499058 = pre.h_a4d1a10909 + t_fc281b5548;
     let t_ab5788ebd0 = a1 * t_1dcb499058;
-    let t_ebb5831f74 = pre.h_6ed93613c2 * t_ba19df2f66;
-    let t_913a20cc89 = pre.h_efc62710bb + t_8c99b4e02f;
-    let t_d1a335622c = t_4169bae1ff * t_913a20cc89;
-    let t_f0a04d0ad1 = t_bb78a45445 + t_d1a335622c;
-    let t_f754449180 = t_f0a04d0ad1 * xi4;
-    let t_695f59bc43 = t_0281bad111 + t_40d0be6c04 + t_71423262f2 + t_79afcef700
-        + t_9f3173eb61 + t_ab5788ebd0 + t_ebb5831f74 + t_f754449180;
-    let t_96a658d27c = t_609dea5a76 * t_695f59bc43;
-    let t_cf6d4eef5f = t_15004622ff + t_343abace0b + t_96a658d27c;
+    let t_b3ad952203 = pre.h_1ddc3b171a * t_cdc3a420ea;
+    let t_e65e3eb807 = pre.h_e4f1f13e95 * t_ba19df2f66;
+    let t_96732604d0 = t_0281bad111 + t_2c037c73c1 + t_396d2dd8b3 + t_71423262f2
+        + t_79afcef700 + t_ab5788ebd0 + t_b3ad952203 + t_e65e3eb807;
+    let t_0e1c4fc6b0 = t_609dea5a76 * t_96732604d0;
+    let t_8469e4086c = pre.h_dd86d292f5 * t_1069d9ba81;
+    let t_d9fb46e6a2 = t_8693a5ec29 * t_aa2e300cbb;
+    let t_f5db155e3c = t_0e1c4fc6b0 + t_8469e4086c + t_d9fb46e6a2;
     let t_244f41f7ea = a0 * pre.h_77872a87cf;
     let t_1cf0c97df5 = pre.h_917fb55294 + t_244f41f7ea;
     let t_afaae45b38 = pre.h_e0a3ef142e * t_1069d9ba81;
@@ -13658,145 +14656,145 @@ pub fn parameter_jacobian<T: Real>(
     let t_2272424164 = T::c(-2.0) * t_16c1e1d88f;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
     let t_b362bbf320 = t_2272424164 + t_e7c34d62ce + t_eee7eaa126;
-    let t_540880e01d = a3 * pre.h_685007e3dd;
-    let t_5b1bc0e6d3 = a4 * pre.h_9aa812b518;
-    let t_6f14623b85 = dxi3 * pre.h_15b4f98637;
-    let t_f01b5f590a = pre.h_5ae0d130c5 * (-dxi4);
-    let t_b145b1b99d = t_6f14623b85 + t_f01b5f590a;
-    let t_1e8f0f3e86 = dxi1 * t_b145b1b99d;
-    let t_1791df9fd1 = pre.h_5ae0d130c5 * (-a1);
-    let t_0b7cbea8a7 = a0 * pre.h_4037dc32be;
-    let t_368fda33fc = pre.h_ce990297b1 + t_0b7cbea8a7;
-    let t_7f5add5240 = pre.h_de70587e5b * t_4169bae1ff;
-    let t_e0d1d7b42d = t_368fda33fc + t_7f5add5240;
-    let t_a9ab90a242 = T::c(-0.5) * t_e0d1d7b42d;
-    let t_bce116e4e9 = t_1791df9fd1 + t_a9ab90a242;
-    let t_b28ceaf005 = t_bce116e4e9 * xi4;
-    let t_41df00442d = pre.h_1ff52fc226 * t_4169bae1ff;
-    let t_ed45ba020a = a0 * pre.h_554ba65f76;
-    let t_a4e44305d5 = pre.h_fdacbb3b82 + t_ed45ba020a;
-    let t_bca52defc8 = t_41df00442d + t_a4e44305d5;
-    let t_524ba6e926 = T::c(0.5) * t_bca52defc8;
-    let t_7b5ae1465d = a1 * pre.h_15b4f98637;
-    let t_87a8af3e5e = t_524ba6e926 + t_7b5ae1465d;
-    let t_c12a6d465e = t_87a8af3e5e * xi3;
-    let t_dabd1ded04 = pre.h_de70587e5b * t_cdc3a420ea;
-    let t_f8b798a2f9 = pre.h_1ff52fc226 * t_ba19df2f66;
-    let t_fc4f7ece8c = t_1e8f0f3e86 + t_b28ceaf005 + t_c12a6d465e + t_dabd1ded04
-        + t_f8b798a2f9;
-    let t_8062cef409 = t_609dea5a76 * t_fc4f7ece8c;
-    let t_088e11fef9 = pre.h_5ae0d130c5 * t_5961295cc7;
-    let t_9ca12a5b5e = pre.h_5ae0d130c5 * t_86aa6ee32d;
-    let t_fc3edf3bc8 = pre.h_de70587e5b * (-a1);
-    let t_2ed637cd35 = pre.h_0c0fa051f9 * xi4;
-    let t_ff90279a45 = T::c(4.0) * t_2ed637cd35;
-    let t_58c0032f25 = t_9ca12a5b5e + t_fc3edf3bc8 + t_ff90279a45;
-    let t_647916328d = t_58c0032f25 * xi4;
-    let t_0985768203 = a1 * pre.h_1ff52fc226;
-    let t_4b8d50545c = pre.h_cffe64e428 * xi4;
-    let t_e287203199 = pre.h_25a00dbe75 * xi3;
-    let t_f3e56e9478 = pre.h_15b4f98637 * t_94f0bd2491;
-    let t_d1ddf42851 = t_0985768203 + t_4b8d50545c + t_e287203199 + t_f3e56e9478;
-    let t_9944b935af = t_d1ddf42851 * xi3;
-    let t_376e6be917 = dxi3 * pre.h_1ff52fc226;
-    let t_c4cde3772c = pre.h_de70587e5b * (-dxi4);
-    let t_ab2620c08d = t_376e6be917 + t_c4cde3772c;
-    let t_c4c14af9d3 = dxi1 * t_ab2620c08d;
-    let t_e946e31bb9 = pre.h_15b4f98637 * t_fdadb476a1;
-    let t_1b3692c131 = t_088e11fef9 + t_647916328d + t_9944b935af + t_c4c14af9d3
-        + t_e946e31bb9;
-    let t_9ad3117c8a = t_1b3692c131 * t_8693a5ec29;
-    let t_65d9ec361b = dxi4 * pre.h_b1323e702e;
-    let t_d2d70581d2 = dxi3 * pre.h_8d34d3ee42;
-    let t_d1dae810b5 = t_65d9ec361b + t_d2d70581d2;
-    let t_1e88f05da2 = dxi1 * t_d1dae810b5;
-    let t_a3f6b25439 = pre.h_ab3def27f4 * t_d30fa4d9bd;
-    let t_5f4f12e727 = t_1e88f05da2 + t_a3f6b25439;
-    let t_9b54f10e2a = t_5f4f12e727 * xi4;
-    let t_508febbba7 = pre.h_a929d9e97c * t_d30c3cd9bd;
-    let t_8236efbca8 = dxi3 * pre.h_060772c229;
-    let t_9c060f899f = dxi4 * pre.h_8d34d3ee42;
-    let t_2050573dfd = t_8236efbca8 + t_9c060f899f;
-    let t_87a550fada = dxi1 * t_2050573dfd;
-    let t_da1ca16186 = pre.h_8d34d3ee42 * t_d30fa4d9bd;
-    let t_9f91914ad2 = t_508febbba7 + t_87a550fada + t_da1ca16186;
-    let t_d4cc0aba9a = t_9f91914ad2 * xi3;
-    let t_1769c1a198 = t_540880e01d + t_5b1bc0e6d3 + t_8062cef409 + t_9ad3117c8a
-        + t_9b54f10e2a + t_d4cc0aba9a;
-    let t_05c1fca8eb = a1 * pre.h_84b80ae7c3;
+    let t_43be3510f4 = dxi3 * pre.h_06cb22a46a;
+    let t_d1772a68e5 = pre.h_c6903bca47 * (-dxi4);
+    let t_782ec7524b = t_43be3510f4 + t_d1772a68e5;
+    let t_04cb0de595 = dxi1 * t_782ec7524b;
+    let t_21e5ab9d8c = pre.h_9e5948e7f2 * t_fdadb476a1;
+    let t_2715566d33 = pre.h_c6903bca47 * (-a1);
+    let t_0f98169890 = pre.h_40c49359d7 * xi4;
+    let t_642c8feaf1 = T::c(4.0) * t_0f98169890;
+    let t_75581fb888 = pre.h_176d0bf81a * t_86aa6ee32d;
+    let t_a90111bd19 = t_2715566d33 + t_642c8feaf1 + t_75581fb888;
+    let t_89e3f0ad26 = t_a90111bd19 * xi4;
+    let t_8dd20b40da = pre.h_176d0bf81a * t_5961295cc7;
+    let t_56eebf651e = pre.h_9e5948e7f2 * t_94f0bd2491;
+    let t_6eee630dc2 = pre.h_34d7f80d92 * xi3;
+    let t_80453dd60f = a1 * pre.h_06cb22a46a;
+    let t_c50116c1a6 = pre.h_254523ddb0 * xi4;
+    let t_7b5c132ee1 = t_56eebf651e + t_6eee630dc2 + t_80453dd60f + t_c50116c1a6;
+    let t_c262ce1e3a = t_7b5c132ee1 * xi3;
+    let t_aa9c2f7e78 = t_04cb0de595 + t_21e5ab9d8c + t_89e3f0ad26 + t_8dd20b40da
+        + t_c262ce1e3a;
+    let t_1ecda902ff = t_8693a5ec29 * t_aa9c2f7e78;
+    let t_1196e90dc8 = pre.h_3b222c73a5 * t_d30fa4d9bd;
+    let t_08824a0873 = dxi4 * pre.h_1848bb82b3;
+    let t_97ee9d395b = dxi3 * pre.h_40f3c0eb1b;
+    let t_9f0431ea54 = t_08824a0873 + t_97ee9d395b;
+    let t_17b1d52f9c = dxi1 * t_9f0431ea54;
+    let t_c51c6667fc = t_1196e90dc8 + t_17b1d52f9c;
+    let t_29070dfc62 = t_c51c6667fc * xi4;
+    let t_2a3761e6bc = a4 * pre.h_3a97841eb5;
+    let t_50ef2cf188 = a1 * pre.h_9e5948e7f2;
+    let t_2a93d1b326 = pre.h_06cb22a46a * t_4169bae1ff;
+    let t_1c99c667a2 = a0 * pre.h_ae79adc202;
+    let t_f8d3e99cc5 = pre.h_87337cd715 + t_1c99c667a2;
+    let t_7d99a0ec62 = t_2a93d1b326 + t_f8d3e99cc5;
+    let t_ccbae74b8d = T::c(0.5) * t_7d99a0ec62;
+    let t_bd12f9ef56 = t_50ef2cf188 + t_ccbae74b8d;
+    let t_0c169c6ee1 = t_bd12f9ef56 * xi3;
+    let t_08182ac52f = dxi3 * pre.h_9e5948e7f2;
+    let t_81ee8decfc = pre.h_176d0bf81a * (-dxi4);
+    let t_550549f68f = t_08182ac52f + t_81ee8decfc;
+    let t_8b77330fab = dxi1 * t_550549f68f;
+    let t_eaf64bdc93 = pre.h_06cb22a46a * t_ba19df2f66;
+    let t_efeb41b4ae = pre.h_c6903bca47 * t_cdc3a420ea;
+    let t_2dea8d740e = pre.h_c6903bca47 * t_4169bae1ff;
+    let t_38b4c7dfc3 = a0 * pre.h_38c951d764;
+    let t_335b3e7576 = pre.h_54b06178e8 + t_38b4c7dfc3;
+    let t_5d5a6949e9 = t_2dea8d740e + t_335b3e7576;
+    let t_6b289fc01d = T::c(-0.5) * t_5d5a6949e9;
+    let t_7ae990f617 = pre.h_176d0bf81a * (-a1);
+    let t_e1ae198bc2 = t_6b289fc01d + t_7ae990f617;
+    let t_f1f6457d83 = t_e1ae198bc2 * xi4;
+    let t_f6c53bb664 = t_0c169c6ee1 + t_8b77330fab + t_eaf64bdc93 + t_efeb41b4ae
+        + t_f1f6457d83;
+    let t_2fe3464ade = t_609dea5a76 * t_f6c53bb664;
+    let t_9ba0c83fc8 = a3 * pre.h_bea2a2963b;
+    let t_52da9205db = dxi3 * pre.h_bce2ce1646;
+    let t_9e262fbdb3 = dxi4 * pre.h_40f3c0eb1b;
+    let t_de547e597c = t_52da9205db + t_9e262fbdb3;
+    let t_a5a9937c2f = dxi1 * t_de547e597c;
+    let t_c0fd38bcb5 = pre.h_299dcfba18 * t_d30c3cd9bd;
+    let t_c13bf53d81 = pre.h_40f3c0eb1b * t_d30fa4d9bd;
+    let t_1d249eae5c = t_a5a9937c2f + t_c0fd38bcb5 + t_c13bf53d81;
+    let t_f5e6a7a339 = t_1d249eae5c * xi3;
+    let t_b5c5f84c2f = t_1ecda902ff + t_29070dfc62 + t_2a3761e6bc + t_2fe3464ade
+        + t_9ba0c83fc8 + t_f5e6a7a339;
     let t_48f0eeff25 = a0 * pre.h_89e613965b;
-    let t_7d1f98d99e = pre.h_d03c2ac1f1 + t_05c1fca8eb + t_48f0eeff25;
-    let t_7c8676385c = pre.h_e1d1ff9af5 * t_1069d9ba81 * xi4;
-    let t_9dd604ff7f = dxi4 * pre.h_01ea3499a1;
-    let t_a517529491 = dxi3 * pre.h_4922aa404e;
-    let t_154f5c4b8e = t_9dd604ff7f + t_a517529491;
-    let t_95ec2fe27e = dxi1 * t_154f5c4b8e;
-    let t_bf3eb5503d = pre.h_5f25c34947 * t_d30c3cd9bd;
-    let t_70445443fe = t_7c8676385c + t_95ec2fe27e + t_bf3eb5503d;
-    let t_3b968a6786 = t_70445443fe * xi3;
-    let t_6ef0ac6814 = a1 * pre.h_08173db60e;
-    let t_d7141b288e = pre.h_3c4339cbd9 * t_4169bae1ff;
-    let t_5444e430e1 = a0 * pre.h_6bb9a52fe5;
-    let t_ff0a7e406e = pre.h_a2c14a2432 + t_5444e430e1;
-    let t_36dae18f67 = t_d7141b288e + t_ff0a7e406e;
-    let t_b463e59a95 = T::c(0.5) * t_36dae18f67;
-    let t_916aec196b = t_6ef0ac6814 + t_b463e59a95;
-    let t_147396e69e = t_916aec196b * xi4;
-    let t_47e5241c85 = pre.h_4fb2cb1a75 * t_fdadb476a1;
-    let t_3bdce296f9 = dxi1 * pre.h_64a3138809;
-    let t_4dc036ec5e = dxi4 * pre.h_08173db60e;
-    let t_a459fcf65c = pre.h_8de18d5f0d * (-dxi3);
-    let t_d65e53704d = t_3bdce296f9 + t_4dc036ec5e + t_a459fcf65c;
-    let t_6446534725 = dxi1 * t_d65e53704d;
-    let t_b2eecc2a4d = pre.h_3c4339cbd9 * t_5961295cc7;
-    let t_b8c69e9fc4 = pre.h_64aa0f8809 * t_1069d9ba81;
-    let t_81ca9ed802 = pre.h_4fb2cb1a75 * t_4169bae1ff;
-    let t_716b26259f = a0 * pre.h_eedbeb2a66;
-    let t_a61f5e0c73 = pre.h_28176631f6 + t_716b26259f;
-    let t_dd873484a6 = t_81ca9ed802 + t_a61f5e0c73;
-    let t_4b84afc277 = T::c(-0.5) * t_dd873484a6;
-    let t_525653ef3e = pre.h_8de18d5f0d * (-a1);
-    let t_de5a65371e = t_4b84afc277 + t_525653ef3e;
-    let t_fa700cd7fb = t_de5a65371e * xi3;
-    let t_f30d6168ed = t_147396e69e + t_47e5241c85 + t_6446534725 + t_b2eecc2a4d
-        + t_b8c69e9fc4 + t_fa700cd7fb;
-    let t_54a1c028e0 = t_609dea5a76 * t_f30d6168ed;
-    let t_7bbbcdde67 = a4 * pre.h_2e074b46c5;
-    let t_b333acc3f6 = a3 * pre.h_2860e062f1;
-    let t_7ea05bd608 = a1 * pre.h_3c4339cbd9;
-    let t_a3b94363a6 = pre.h_37c18ae3cc * xi4;
-    let t_9ea8d4ed6b = T::c(-3.75) * t_a3b94363a6;
-    let t_c124f4aaeb = pre.h_08173db60e * t_94f0bd2491;
-    let t_5fc844d62f = t_7ea05bd608 + t_9ea8d4ed6b + t_c124f4aaeb;
-    let t_0b89ae1293 = t_5fc844d62f * xi4;
+    let t_af9de190da = a1 * pre.h_5e99191bbe;
+    let t_f4354282e5 = pre.h_d03c2ac1f1 + t_48f0eeff25 + t_af9de190da;
+    let t_220927358d = pre.h_2e53fdae9e * t_d30fa4d9bd;
+    let t_0f1b155cb3 = dxi3 * pre.h_a9e6a5a03f;
+    let t_13c1dc9db1 = dxi4 * pre.h_4103a0b276;
+    let t_1655bc3ecb = t_0f1b155cb3 + t_13c1dc9db1;
+    let t_e6fa3e18f3 = dxi1 * t_1655bc3ecb;
+    let t_e9d72f5210 = t_220927358d + t_e6fa3e18f3;
+    let t_3602c41796 = t_e9d72f5210 * xi4;
     let t_12987a36e7 = a0 * pre.h_1fee1cc90a;
     let t_1b4941c514 = a1 * pre.h_2e50188d01;
-    let t_636c7f4e33 = pre.h_08173db60e * t_cdc3a420ea;
-    let t_11c68b41b4 = dxi4 * pre.h_3c4339cbd9;
-    let t_17f4c96bfd = pre.h_4fb2cb1a75 * (-dxi3);
+    let t_1b89b7fab3 = pre.h_e38ab3c212 * t_cdc3a420ea;
+    let t_949600a0bc = pre.h_4ce72957c3 * (-dxi3);
     let t_ccc6d0b357 = dxi1 * pre.h_64aa0f8809;
-    let t_a46e150af5 = t_11c68b41b4 + t_17f4c96bfd + t_ccc6d0b357;
-    let t_97f98303da = dxi1 * t_a46e150af5;
-    let t_c517d23ade = pre.h_8de18d5f0d * t_ba19df2f66;
-    let t_00b81d90d1 = pre.h_e80076bb1b * xi4;
-    let t_ac216196f2 = pre.h_8de18d5f0d * t_86aa6ee32d;
-    let t_172af577bf = pre.h_6171ba6265 * xi3;
-    let t_8a351afb0c = a1 * pre.h_4fb2cb1a75;
-    let t_0876d0c7de = t_172af577bf + t_8a351afb0c;
-    let t_db4d154693 = t_00b81d90d1 + t_ac216196f2 - t_0876d0c7de;
-    let t_db6d8430e8 = t_db4d154693 * xi3;
-    let t_b2eab0c7bf = pre.h_98215528fe + t_0b89ae1293 + t_12987a36e7 + t_1b4941c514
-        + t_636c7f4e33 + t_97f98303da + t_c517d23ade + t_db6d8430e8;
-    let t_cdffb63508 = t_8693a5ec29 * t_b2eab0c7bf;
-    let t_7708148e18 = pre.h_25f029e9a5 * t_d30fa4d9bd;
-    let t_ab3c2a1426 = dxi3 * pre.h_01ea3499a1;
-    let t_fdcadc37f5 = dxi4 * pre.h_10e9769fd3;
-    let t_c62902ea98 = t_ab3c2a1426 + t_fdcadc37f5;
-    let t_ff113fd49d = dxi1 * t_c62902ea98;
-    let t_86f8e1906e = t_7708148e18 + t_ff113fd49d;
-    let t_fd96e845c8 = t_86f8e1906e * xi4;
-    let t_0acf2b6fd8 = t_3b968a6786 + t_54a1c028e0 + t_7bbbcdde67 + t_b333acc3f6
-        + t_cdffb63508 + t_fd96e845c8 - t_7d1f98d99e;
+    let t_dce6643e43 = dxi4 * pre.h_0bac31b589;
+    let t_e197c7f6bf = t_949600a0bc + t_ccc6d0b357 + t_dce6643e43;
+    let t_58c3889dab = dxi1 * t_e197c7f6bf;
+    let t_21b762a699 = pre.h_d3ea6fb1a6 * xi4;
+    let t_cbc166abdf = pre.h_3ec666b414 * t_86aa6ee32d;
+    let t_8256232e0b = pre.h_55f64abc29 * xi3;
+    let t_a6e38f6ead = a1 * pre.h_4ce72957c3;
+    let t_945522e8a9 = t_8256232e0b + t_a6e38f6ead;
+    let t_c1da1d88ef = t_21b762a699 + t_cbc166abdf - t_945522e8a9;
+    let t_8591440ebb = t_c1da1d88ef * xi3;
+    let t_26b1653aa2 = pre.h_e38ab3c212 * t_94f0bd2491;
+    let t_088bc9245e = pre.h_ebeec66d75 * xi4;
+    let t_3faa1c27a9 = T::c(-3.75) * t_088bc9245e;
+    let t_c4f523059e = a1 * pre.h_0bac31b589;
+    let t_af466f3884 = t_26b1653aa2 + t_3faa1c27a9 + t_c4f523059e;
+    let t_ccb28eba3d = t_af466f3884 * xi4;
+    let t_d35e982b65 = pre.h_3ec666b414 * t_ba19df2f66;
+    let t_6b68da9d94 = pre.h_2d68f0464a + t_12987a36e7 + t_1b4941c514 + t_1b89b7fab3
+        + t_58c3889dab + t_8591440ebb + t_ccb28eba3d + t_d35e982b65;
+    let t_3792ac0785 = t_6b68da9d94 * t_8693a5ec29;
+    let t_7d4d30d141 = a3 * pre.h_e35341acc6;
+    let t_1187e374bd = pre.h_4ce72957c3 * t_fdadb476a1;
+    let t_d766432bc9 = a0 * pre.h_a28a1fa803;
+    let t_ba9bdcf20e = pre.h_bc952541c5 + t_d766432bc9;
+    let t_f267158f97 = pre.h_4ce72957c3 * t_4169bae1ff;
+    let t_bee4369953 = t_ba9bdcf20e + t_f267158f97;
+    let t_80639389fc = T::c(-0.5) * t_bee4369953;
+    let t_94b71aaa0c = pre.h_3ec666b414 * (-a1);
+    let t_3be2abf5e3 = t_80639389fc + t_94b71aaa0c;
+    let t_1988095582 = t_3be2abf5e3 * xi3;
+    let t_9e8f647f1b = pre.h_0bac31b589 * t_5961295cc7;
+    let t_3bdce296f9 = dxi1 * pre.h_64a3138809;
+    let t_7c0fb019d8 = pre.h_3ec666b414 * (-dxi3);
+    let t_aef95cf2ba = dxi4 * pre.h_e38ab3c212;
+    let t_bae79e3727 = t_3bdce296f9 + t_7c0fb019d8 + t_aef95cf2ba;
+    let t_ae8a79fb0f = dxi1 * t_bae79e3727;
+    let t_b8c69e9fc4 = pre.h_64aa0f8809 * t_1069d9ba81;
+    let t_2ca24e28ad = a0 * pre.h_824094adac;
+    let t_6e114c896c = pre.h_6f99a5a3a9 + t_2ca24e28ad;
+    let t_76b902dba6 = pre.h_0bac31b589 * t_4169bae1ff;
+    let t_8272474611 = t_6e114c896c + t_76b902dba6;
+    let t_eb0833fdd1 = T::c(0.5) * t_8272474611;
+    let t_fc59461c12 = a1 * pre.h_e38ab3c212;
+    let t_b8c3132e55 = t_eb0833fdd1 + t_fc59461c12;
+    let t_ed2424a9da = t_b8c3132e55 * xi4;
+    let t_c82659dea8 = t_1187e374bd + t_1988095582 + t_9e8f647f1b + t_ae8a79fb0f
+        + t_b8c69e9fc4 + t_ed2424a9da;
+    let t_859b31cc4d = t_609dea5a76 * t_c82659dea8;
+    let t_ad2340a716 = a4 * pre.h_3b1c0a08a7;
+    let t_047de87097 = pre.h_afe7c4dcc0 * t_1069d9ba81 * xi4;
+    let t_24fd8111f1 = pre.h_659f5e2eaf * t_d30c3cd9bd;
+    let t_467291bf29 = dxi3 * pre.h_ee9305f9bc;
+    let t_70638b7fe8 = dxi4 * pre.h_a9e6a5a03f;
+    let t_55f4ce8019 = t_467291bf29 + t_70638b7fe8;
+    let t_63b7a18cb7 = dxi1 * t_55f4ce8019;
+    let t_124767d545 = t_047de87097 + t_24fd8111f1 + t_63b7a18cb7;
+    let t_dea8eb0541 = t_124767d545 * xi3;
+    let t_5c5d77928a = t_3602c41796 + t_3792ac0785 + t_7d4d30d141 + t_859b31cc4d
+        + t_ad2340a716 + t_dea8eb0541 - t_f4354282e5;
     let t_b038e288df = dxi1 * t_e9f1ae0410;
     let t_d506df925c = dxi0 * t_395efee5b2;
     let t_9523783315 = t_b038e288df + t_d506df925c;
@@ -13920,32 +14918,32 @@ pub fn parameter_jacobian<T: Real>(
     let t_07819fdb55 = t_2fb339c056 + t_d7a7df9470;
     let t_dba4bccc3a = T::c(-0.6666666666666666) * xi3;
     let t_1126a6cf3a = pre.h_8386a3bbbc * t_dba4bccc3a;
-    let t_514516ae91 = pre.h_71a0dde394 * xi4;
-    let t_5b82c91ec1 = t_1126a6cf3a + t_514516ae91;
-    let t_5775af1e7b = t_5b82c91ec1 * t_609dea5a76;
+    let t_e0fbe7ceda = pre.h_445c3b8c1b * xi4;
+    let t_37ef13b5f1 = t_1126a6cf3a + t_e0fbe7ceda;
+    let t_01921711fa = t_37ef13b5f1 * t_609dea5a76;
     let t_b157aba414 = pre.h_11e022e735 * t_6bd30ac92c;
     let t_fb666ac55d = t_b157aba414 + t_d78779f38c;
-    let t_cc2019140b = pre.h_3f3891ffee - t_fb666ac55d;
-    let t_7193b3d437 = t_8693a5ec29 * t_cc2019140b;
-    let t_d7c6ed30be = t_5775af1e7b + t_7193b3d437;
-    let t_c0b2051d34 = pre.h_290093d432 * t_32de912aae;
-    let t_f232d7cfd0 = a4 * pre.h_9d5fb06913;
-    let t_7b9f34b86a = t_c0b2051d34 + t_f232d7cfd0;
-    let t_72bc7903b0 = T::c(-0.5) * t_7b9f34b86a;
-    let t_11b6b53c17 = a3 * pre.h_290093d432;
-    let t_4520c0dda0 = pre.h_9d5fb06913 * t_32ef912aae;
-    let t_672d2ee4d1 = t_e17f5fb4fd + t_e1ffc61585;
-    let t_f89f2db54b = t_672d2ee4d1 * t_8693a5ec29;
-    let t_b4269c8ba4 = t_11b6b53c17 + t_4520c0dda0 + t_f89f2db54b;
-    let t_9541693e43 = T::c(0.5) * t_b4269c8ba4;
+    let t_436ad0fda9 = pre.h_3c14a524f0 - t_fb666ac55d;
+    let t_d7f64a6d2b = t_436ad0fda9 * t_8693a5ec29;
+    let t_1f618abd23 = t_01921711fa + t_d7f64a6d2b;
     let t_206b841572 = pre.h_fda9f2121e * t_dba4bccc3a;
     let t_9883caefbf = a1 * T::c(-0.5);
     let t_acfe7b4646 = pre.h_5f5e3c58a1 * t_9883caefbf;
-    let t_b776a1eb4c = pre.h_54fbbf1ed1 * xi4;
-    let t_a756827fc4 = t_206b841572 + t_acfe7b4646 + t_b776a1eb4c;
-    let t_e51ca46019 = t_609dea5a76 * t_a756827fc4;
+    let t_dd0fc54e6d = pre.h_2b76ea92c4 * xi4;
+    let t_d376ec15c7 = t_206b841572 + t_acfe7b4646 + t_dd0fc54e6d;
+    let t_55c67e5d76 = t_609dea5a76 * t_d376ec15c7;
+    let t_3065daf414 = pre.h_b11e0aadbf * t_32ef912aae;
+    let t_ad5da41afb = a3 * pre.h_1bc759100f;
+    let t_672d2ee4d1 = t_e17f5fb4fd + t_e1ffc61585;
+    let t_f89f2db54b = t_672d2ee4d1 * t_8693a5ec29;
+    let t_ca5aa58c1b = t_3065daf414 + t_ad5da41afb + t_f89f2db54b;
+    let t_849eb9141a = T::c(0.5) * t_ca5aa58c1b;
+    let t_e60d765be5 = pre.h_1bc759100f * t_32de912aae;
+    let t_f1a78d38d1 = a4 * pre.h_b11e0aadbf;
+    let t_07b469e1d6 = t_e60d765be5 + t_f1a78d38d1;
+    let t_d58f56bf56 = T::c(-0.5) * t_07b469e1d6;
     let t_f8ea76992a = a1 * pre.h_c2fee0e40e;
-    let t_1307cf5535 = t_72bc7903b0 + t_9541693e43 + t_e51ca46019 + t_f8ea76992a;
+    let t_958d21b9b9 = t_55c67e5d76 + t_849eb9141a + t_d58f56bf56 + t_f8ea76992a;
     let t_3f23c3a5c9 = t_2edeb35f2f * t_d01fe0412b;
     let t_470e1e9ea9 = pre.h_ee12c7eebc * t_6bd30ac92c;
     let t_ae2c840a2a = t_3f23c3a5c9 + t_470e1e9ea9 + t_df26d41f35;
@@ -13971,105 +14969,105 @@ pub fn parameter_jacobian<T: Real>(
     let t_d600da56c4 = t_0528371483 * xi3;
     let t_aad8ee63a1 = t_2a4079647b + t_46995e60b3 + t_89a0a1103a + t_ace526c492
         + t_b110f38b35 + t_d600da56c4 - t_2f236f0146;
+    let t_33aeb4a815 = pre.h_7292639369 * xi4;
     let t_5b1c94b596 = dxi4 * pre.h_e4711d7e71;
-    let t_5feec000ea = pre.h_4316f789a8 * xi4;
-    let t_da94def24b = t_5b1c94b596 + t_5feec000ea;
-    let t_68e851d31b = T::c(12.0) * t_da94def24b;
+    let t_66ff4cf784 = t_33aeb4a815 + t_5b1c94b596;
+    let t_051af55481 = T::c(12.0) * t_66ff4cf784;
     let t_3e972c238b = pre.h_c3335591cd * xi3;
     let t_eca1e518fc = dxi3 * pre.h_68700570cd;
     let t_63e270064b = t_3e972c238b + t_eca1e518fc;
     let t_9837897fb8 = T::c(-4.0) * t_63e270064b;
-    let t_05b0f57734 = t_68e851d31b + t_9837897fb8;
+    let t_e419914585 = t_051af55481 + t_9837897fb8;
     let t_24bac9940b = pre.h_f22888a586 * xi3;
     let t_dc1b55332c = dxi3 * pre.h_ce4a012fd0;
     let t_7ae5d1d407 = t_24bac9940b + t_dc1b55332c;
     let t_a934198e9c = T::c(-4.0) * t_7ae5d1d407;
-    let t_a7efd22dbd = pre.h_0b15786ca2 * xi4;
+    let t_b6c34127a8 = pre.h_a8d3aaf42f * xi4;
     let t_e3d258a1a6 = dxi4 * pre.h_6d91127f65;
-    let t_8b21bb1c22 = t_a7efd22dbd + t_e3d258a1a6;
-    let t_cec4ede822 = T::c(12.0) * t_8b21bb1c22;
-    let t_97eae25dfc = t_a934198e9c + t_cec4ede822;
+    let t_0abe90691f = t_b6c34127a8 + t_e3d258a1a6;
+    let t_f143c8b5a5 = T::c(12.0) * t_0abe90691f;
+    let t_d963269d48 = t_a934198e9c + t_f143c8b5a5;
     let t_5e32e532be = t_d19f5ec11c * xi3;
     let t_5ac2d4aaac = t_36e4a0aa65 * t_5e32e532be;
     let t_f5a8d7563a = t_234e0f1cf6 + t_5ac2d4aaac;
     let t_70cb71dbee = (-t_8693a5ec29) * t_f5a8d7563a;
     let t_1f97f937f2 = a1 * t_8693a5ec29;
-    let t_391754e7e8 = t_1f97f937f2 * t_8d3f97a1c6;
-    let t_4a82c0b381 = t_26c6cdee52 * t_34242a668f;
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_b3932bbba5 = t_7b5ae1465d + t_a4e44305d5;
-    let t_303ce4c6b7 = t_3db86a19e1 * t_b3932bbba5;
-    let t_30767d40ed = a3 * pre.h_a929d9e97c;
-    let t_31fc946dda = a4 * pre.h_81a3faca3f;
+    let t_7efcfb0f47 = t_1f97f937f2 * t_bf9716c6b2;
+    let t_75dff6b6ed = t_34242a668f * t_73818681ab;
+    let t_24d9bef300 = a3 * pre.h_299dcfba18;
     let t_467294a4eb = dxi3 * pre.h_0106f1365e;
-    let t_53f747296f = dxi4 * pre.h_1570f69ec7;
+    let t_656ada0ad3 = a1 * pre.h_bea2a2963b;
+    let t_6cea1e8e32 = dxi4 * pre.h_ad7bea1470;
     let t_010dc357db = T::c(0.6666666666666666) * t_4169bae1ff;
-    let t_f0eb300e8e = pre.h_0b9b9a4578 * t_010dc357db;
-    let t_f6d38c4a6d = pre.h_c46b9148f3 + t_f0eb300e8e;
-    let t_9c8b25d544 = t_f6d38c4a6d * xi3;
-    let t_ae283d5b87 = a1 * pre.h_685007e3dd;
-    let t_e230fc54ed = pre.h_1032f2d8ee * t_4169bae1ff;
-    let t_002485de5b = pre.h_14ea9d74c5 + t_e230fc54ed;
-    let t_c91b0ee152 = t_002485de5b * xi4;
-    let t_1338c1d364 = T::c(-2.0) * t_e287203199;
-    let t_27a6739ade = pre.h_1ff52fc226 * t_9883caefbf;
-    let t_b9324a8206 = pre.h_d114c9546a * xi4;
-    let t_e1be6b5fbc = t_1338c1d364 + t_27a6739ade + t_b9324a8206;
-    let t_cbd9fc540d = t_609dea5a76 * t_e1be6b5fbc;
-    let t_d59eaf17e9 = t_303ce4c6b7 + t_30767d40ed + t_31fc946dda + t_467294a4eb
-        + t_53f747296f + t_9c8b25d544 + t_ae283d5b87 + t_c91b0ee152 + t_cbd9fc540d;
-    let t_07d2634cbb = dxi4 * pre.h_c745e5812e;
-    let t_44f4e10d03 = a4 * pre.h_f02a70447d;
-    let t_6012160985 = pre.h_5f25c34947 * (-t_4169bae1ff);
-    let t_b66755e56a = pre.h_a88deb6669 + t_6012160985;
-    let t_4a854745b4 = t_b66755e56a * xi3;
-    let t_5809127f22 = a1 * pre.h_2860e062f1;
+    let t_17d29d4d4e = pre.h_a93c6daa87 * t_010dc357db;
+    let t_f39bdeabd2 = pre.h_c46b9148f3 + t_17d29d4d4e;
+    let t_a5a1c2e1d2 = t_f39bdeabd2 * xi3;
+    let t_b6d43bd18c = a4 * pre.h_6e87ef6c38;
+    let t_2866a58a4d = t_50ef2cf188 + t_f8d3e99cc5;
+    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
+    let t_cc01b295f8 = t_2866a58a4d * t_3db86a19e1;
+    let t_52532e7ed1 = pre.h_636e6af309 * t_4169bae1ff;
+    let t_e0343aac09 = pre.h_8a39a28745 + t_52532e7ed1;
+    let t_d91b124bda = t_e0343aac09 * xi4;
+    let t_0c00db16b9 = pre.h_fbb2e01d46 * xi4;
+    let t_d4aaa963fd = T::c(-2.0) * t_6eee630dc2;
+    let t_f8458cd079 = pre.h_06cb22a46a * t_9883caefbf;
+    let t_b783927120 = t_0c00db16b9 + t_d4aaa963fd + t_f8458cd079;
+    let t_eb336dc01b = t_609dea5a76 * t_b783927120;
+    let t_207c7a6e1b = t_24d9bef300 + t_467294a4eb + t_656ada0ad3 + t_6cea1e8e32
+        + t_a5a1c2e1d2 + t_b6d43bd18c + t_cc01b295f8 + t_d91b124bda + t_eb336dc01b;
+    let t_4023f81144 = pre.h_afe7c4dcc0 * t_4169bae1ff;
+    let t_527cd67cb5 = pre.h_d42331211f + t_4023f81144;
+    let t_1afec6babc = t_527cd67cb5 * xi4;
+    let t_6c507ca264 = a3 * pre.h_659f5e2eaf;
     let t_9c8c6a776d = dxi3 * pre.h_52afba019c;
-    let t_801dd2b346 = a1 * pre.h_8de18d5f0d;
-    let t_50072e37c1 = t_801dd2b346 + t_a61f5e0c73;
+    let t_0c5ca5858e = pre.h_4ce72957c3 * t_0ae43d2931;
+    let t_2716d8d6b6 = T::c(2.0) * t_8256232e0b;
+    let t_3745124f89 = pre.h_a7e670d8b3 * xi4;
+    let t_88d0f82a90 = t_0c5ca5858e + t_2716d8d6b6 + t_3745124f89;
+    let t_cf69adfa42 = t_609dea5a76 * t_88d0f82a90;
+    let t_e5792e54ff = pre.h_659f5e2eaf * (-t_4169bae1ff);
+    let t_bd4e53ebaa = pre.h_a88deb6669 + t_e5792e54ff;
+    let t_d0b487eb82 = t_bd4e53ebaa * xi3;
+    let t_d5977cce61 = a1 * pre.h_e35341acc6;
+    let t_9595eaef9c = a1 * pre.h_3ec666b414;
+    let t_22c37083ac = t_9595eaef9c + t_ba9bdcf20e;
     let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_aaf9a00280 = t_50072e37c1 * t_a05e710e12;
-    let t_8775ac93f0 = pre.h_e1d1ff9af5 * t_4169bae1ff;
-    let t_885a5be2ae = pre.h_c0d679a627 + t_8775ac93f0;
-    let t_bd1f220fb9 = t_885a5be2ae * xi4;
-    let t_35631ac48f = T::c(2.0) * t_172af577bf;
-    let t_a4c0f42c85 = pre.h_800856bbe3 * xi4;
-    let t_c76c701d89 = pre.h_4fb2cb1a75 * t_0ae43d2931;
-    let t_ee8d3df6c1 = t_35631ac48f + t_a4c0f42c85 + t_c76c701d89;
-    let t_c44e438001 = t_609dea5a76 * t_ee8d3df6c1;
-    let t_f29bf7399e = a3 * pre.h_5f25c34947;
-    let t_80ad8278f6 = t_07d2634cbb + t_44f4e10d03 + t_4a854745b4 + t_5809127f22
-        + t_9c8c6a776d + t_aaf9a00280 + t_bd1f220fb9 + t_c44e438001 + t_f29bf7399e;
+    let t_d94872a3eb = t_22c37083ac * t_a05e710e12;
+    let t_e6c5329bde = a4 * pre.h_8189562ec4;
+    let t_f9593961db = dxi4 * pre.h_5262cf7845;
+    let t_fc318b1a8f = t_1afec6babc + t_6c507ca264 + t_9c8c6a776d + t_cf69adfa42
+        + t_d0b487eb82 + t_d5977cce61 + t_d94872a3eb + t_e6c5329bde + t_f9593961db;
     let t_0d2734d1c3 = dxi4 * pre.h_15ac06b734;
     let t_d0b66447ee = dxi3 * pre.h_2412579e10;
     let t_a711b41644 = t_0d2734d1c3 + t_d0b66447ee;
-    let t_513b16ae91 = pre.h_71a0dde394 * xi3;
-    let t_9ebba30658 = pre.h_5e5e891524 * t_dba154cc3a;
-    let t_1571b52c20 = t_513b16ae91 + t_9ebba30658;
-    let t_2a24390a7f = t_1571b52c20 * t_609dea5a76;
+    let t_66f371b788 = pre.h_a08f264c0f * t_dba154cc3a;
+    let t_e0f87fceda = pre.h_445c3b8c1b * xi3;
+    let t_da146b1cec = t_66f371b788 + t_e0f87fceda;
+    let t_740034e263 = t_609dea5a76 * t_da146b1cec;
     let t_0957f14f86 = t_ee5ce037e9 * t_fca8cb8cca;
     let t_fbd105f0d5 = t_0957f14f86 + t_3edb74f87e + t_7b938e3fc3;
-    let t_6a4b527f44 = pre.h_efc62710bb - t_fbd105f0d5;
-    let t_8011e80419 = t_6a4b527f44 * t_8693a5ec29;
-    let t_e50587593b = t_2a24390a7f + t_8011e80419;
-    let t_18a1df94d7 = a3 * pre.h_9d5fb06913;
-    let t_a47168129b = pre.h_5dda275722 * t_32ef912aae;
-    let t_255d546037 = a1 * pre.h_c82bfc5f34;
-    let t_85a528a8b3 = t_255d546037 + t_c5d6892686;
-    let t_f84a331035 = t_85a528a8b3 * t_8693a5ec29;
-    let t_17fa459b07 = t_18a1df94d7 + t_a47168129b + t_f84a331035;
-    let t_18d7ff9a45 = T::c(-0.5) * t_17fa459b07;
-    let t_3dd461e828 = pre.h_9d5fb06913 * t_32de912aae;
-    let t_6779e2e664 = a4 * pre.h_5dda275722;
-    let t_e50d77188f = t_3dd461e828 + t_6779e2e664;
-    let t_4045c8f16c = T::c(0.5) * t_e50d77188f;
-    let t_97deb233ee = a1 * pre.h_41feace4d7;
-    let t_195e017301 = pre.h_173d990715 * t_0ae43d2931;
-    let t_b787a1eb4c = pre.h_54fbbf1ed1 * xi3;
-    let t_ca10d82743 = pre.h_ad14dbd1bd * t_dba154cc3a;
-    let t_8d731f47dc = t_195e017301 + t_b787a1eb4c + t_ca10d82743;
-    let t_f33d4b6512 = t_609dea5a76 * t_8d731f47dc;
-    let t_4c0c2c1ac7 = t_18d7ff9a45 + t_4045c8f16c + t_97deb233ee + t_f33d4b6512;
+    let t_8e59ac029e = pre.h_6911d95732 - t_fbd105f0d5;
+    let t_f206088689 = t_8693a5ec29 * t_8e59ac029e;
+    let t_8c4af3b7d4 = t_740034e263 + t_f206088689;
+    let t_84830de6e7 = a1 * pre.h_e0ba12da58;
+    let t_213b0720a7 = t_84830de6e7 + t_c5d6892686;
+    let t_002383b6fe = t_213b0720a7 * t_8693a5ec29;
+    let t_a1a16dd7bd = a3 * pre.h_b11e0aadbf;
+    let t_bb30daf4e9 = pre.h_2fb91ca717 * t_32ef912aae;
+    let t_d351449b7c = t_002383b6fe + t_a1a16dd7bd + t_bb30daf4e9;
+    let t_0615de1ff5 = T::c(-0.5) * t_d351449b7c;
+    let t_2d42b7b1f3 = pre.h_cc8112d83d * t_dba154cc3a;
+    let t_d34f5754c0 = pre.h_5a946e7ed7 * t_0ae43d2931;
+    let t_dd0c1d4e6d = pre.h_2b76ea92c4 * xi3;
+    let t_ba5f91a877 = t_2d42b7b1f3 + t_d34f5754c0 + t_dd0c1d4e6d;
+    let t_69d0f9b2e1 = t_609dea5a76 * t_ba5f91a877;
+    let t_39a34cee82 = pre.h_b11e0aadbf * t_32de912aae;
+    let t_490d77a5d8 = a4 * pre.h_2fb91ca717;
+    let t_22cb5fca7e = t_39a34cee82 + t_490d77a5d8;
+    let t_6a4b07f7a8 = T::c(0.5) * t_22cb5fca7e;
+    let t_b9684c0249 = a1 * pre.h_69c27c8c56;
+    let t_eb5e2e226e = t_0615de1ff5 + t_69d0f9b2e1 + t_6a4b07f7a8 + t_b9684c0249;
     let t_4bf4c08a91 = t_9679e71445 * t_df8a627ec0;
     let t_c5b141f4c7 = t_0cb92e8322 * t_df8a627ec0;
     let t_4608b58c28 = t_4bf4c08a91 + t_c5b141f4c7;
@@ -14096,68 +15094,68 @@ pub fn parameter_jacobian<T: Real>(
     let t_d61d2d0340 = t_2093328646 + t_3ca316dbfd + t_571b582d5c;
     let t_9b2b64bc79 = t_30bfbe4d76 + t_7159cb26cd + t_7d92877353 + t_9283fe6f55
         + t_a88cbee5d7 + t_f132f9f1df - t_d61d2d0340;
-    let t_5feb9800ea = pre.h_4316f789a8 * xi3;
-    let t_6042c475ba = dxi3 * pre.h_e4711d7e71;
-    let t_6085d0bea3 = t_5feb9800ea + t_6042c475ba;
-    let t_2ff7b1f6a6 = T::c(12.0) * t_6085d0bea3;
     let t_f8e79278c5 = T::c(36.0) * xi4;
     let t_7bd84cae36 = pre.h_1aaff0ad05 * t_f8e79278c5;
+    let t_33a494a815 = pre.h_7292639369 * xi3;
+    let t_6042c475ba = dxi3 * pre.h_e4711d7e71;
+    let t_0544e1ae8a = t_33a494a815 + t_6042c475ba;
+    let t_9cfd9b8780 = T::c(12.0) * t_0544e1ae8a;
     let t_c9ad299132 = T::c(-24.0) * dxi4;
     let t_b3303e6c04 = pre.h_3c812cfbfe * t_c9ad299132;
-    let t_a977e0d3ba = t_2ff7b1f6a6 + t_7bd84cae36 + t_b3303e6c04;
+    let t_7fd3736d01 = t_7bd84cae36 + t_9cfd9b8780 + t_b3303e6c04;
     let t_7868c84ed9 = pre.h_02189f535f * t_c9ad299132;
-    let t_9db9f5f714 = pre.h_955e1c094f * t_f8e79278c5;
     let t_5abcd01b50 = dxi3 * pre.h_6d91127f65;
-    let t_a807da2dbe = pre.h_0b15786ca2 * xi3;
-    let t_923851a277 = t_5abcd01b50 + t_a807da2dbe;
-    let t_b14021f1e7 = T::c(12.0) * t_923851a277;
-    let t_309591fc65 = t_7868c84ed9 + t_9db9f5f714 + t_b14021f1e7;
+    let t_b6d44127a8 = pre.h_a8d3aaf42f * xi3;
+    let t_e30243f920 = t_5abcd01b50 + t_b6d44127a8;
+    let t_85bafd7cac = T::c(12.0) * t_e30243f920;
+    let t_9db9f5f714 = pre.h_955e1c094f * t_f8e79278c5;
+    let t_27d8afaba2 = t_7868c84ed9 + t_85bafd7cac + t_9db9f5f714;
     let t_89137d45b2 = t_51d057dd56 * t_5e32e532be;
     let t_db9579873f = pre.h_bcaa8d1793 * t_7e11cdb048;
     let t_b59f218b24 = t_89137d45b2 + t_db9579873f;
     let t_de0336b212 = (-t_8693a5ec29) * t_b59f218b24;
-    let t_724cb070fc = t_1f97f937f2 * t_913a20cc89;
-    let t_92fd0f451e = t_34242a668f * t_fcd52e46de;
-    let t_ae0744e43e = pre.h_03c9bb8e58 * t_010dc357db;
-    let t_db7fc9d7d3 = pre.h_bfb58089f3 + t_ae0744e43e;
-    let t_2f8820ebea = t_db7fc9d7d3 * xi4;
-    let t_9f8ec357c5 = pre.h_de70587e5b * t_0ae43d2931;
-    let t_b935f28206 = pre.h_d114c9546a * xi3;
-    let t_bd21c1e9f5 = T::c(-8.0) * t_2ed637cd35;
-    let t_d29255e229 = t_9f8ec357c5 + t_b935f28206 + t_bd21c1e9f5;
-    let t_3d709ad23d = t_609dea5a76 * t_d29255e229;
-    let t_4db9f1c586 = a4 * pre.h_ab3def27f4;
-    let t_94be3cfc49 = a1 * pre.h_9aa812b518;
-    let t_95a6b27cba = dxi4 * pre.h_782f26c55c;
-    let t_c489408006 = dxi3 * pre.h_1570f69ec7;
-    let t_c90a0ee152 = t_002485de5b * xi3;
-    let t_2a3ac4f7fe = a1 * pre.h_5ae0d130c5;
-    let t_d6e43d7296 = t_2a3ac4f7fe + t_368fda33fc;
-    let t_caca050619 = t_a05e710e12 * t_d6e43d7296;
-    let t_f6c685846b = a3 * pre.h_81a3faca3f;
-    let t_5e36b1f781 = t_2f8820ebea + t_3d709ad23d + t_4db9f1c586 + t_94be3cfc49
-        + t_95a6b27cba + t_c489408006 + t_c90a0ee152 + t_caca050619 + t_f6c685846b;
-    let t_5cc0139c67 = pre.h_25f029e9a5 * (-t_4169bae1ff);
-    let t_3aef1a10ab = pre.h_45b63091df + t_5cc0139c67;
-    let t_274fbac0ff = t_3aef1a10ab * xi4;
-    let t_47ed4bd0a2 = pre.h_3c4339cbd9 * t_9883caefbf;
-    let t_7f676ddf29 = T::c(7.5) * t_a3b94363a6;
-    let t_a4bdcc2c85 = pre.h_800856bbe3 * xi3;
-    let t_d4482bb0b7 = t_47ed4bd0a2 + t_7f676ddf29 + t_a4bdcc2c85;
-    let t_27d4f6dc97 = t_609dea5a76 * t_d4482bb0b7;
-    let t_3f8f10a0ec = a3 * pre.h_f02a70447d;
-    let t_435d198617 = dxi3 * pre.h_c745e5812e;
-    let t_ab95bcdb33 = a4 * pre.h_25f029e9a5;
-    let t_28cbc4cfed = t_6ef0ac6814 + t_ff0a7e406e;
-    let t_b18097bfe9 = t_28cbc4cfed * t_3db86a19e1;
-    let t_bd15220fb9 = t_885a5be2ae * xi3;
-    let t_c8d528e026 = a1 * pre.h_2e074b46c5;
-    let t_d8a4fdcdaa = dxi4 * pre.h_01e6776929;
-    let t_e1b35156e3 = t_274fbac0ff + t_27d4f6dc97 + t_3f8f10a0ec + t_435d198617
-        + t_ab95bcdb33 + t_b18097bfe9 + t_bd15220fb9 + t_c8d528e026 + t_d8a4fdcdaa;
+    let t_f1401353a1 = t_1f97f937f2 * t_c857f3d36d;
+    let t_86c8382d2c = t_34242a668f * t_34bc1dbbb6;
+    let t_12c0aa3900 = a3 * pre.h_6e87ef6c38;
+    let t_031e3d89a8 = T::c(-8.0) * t_0f98169890;
+    let t_0c048316b9 = pre.h_fbb2e01d46 * xi3;
+    let t_e689dd5da7 = pre.h_c6903bca47 * t_0ae43d2931;
+    let t_a09541bc55 = t_031e3d89a8 + t_0c048316b9 + t_e689dd5da7;
+    let t_6059a717bf = t_609dea5a76 * t_a09541bc55;
+    let t_1d1a690856 = a1 * pre.h_176d0bf81a;
+    let t_970d96cfcb = t_1d1a690856 + t_335b3e7576;
+    let t_75a1896ee6 = t_970d96cfcb * t_a05e710e12;
+    let t_75faa66d18 = a1 * pre.h_3a97841eb5;
+    let t_99e553ad05 = dxi3 * pre.h_ad7bea1470;
+    let t_b3f4ccc8c8 = dxi4 * pre.h_8a98ec4ef2;
+    let t_ff592561b7 = pre.h_eb4ede9fc7 * t_010dc357db;
+    let t_4554ca082f = pre.h_7b19b72489 + t_ff592561b7;
+    let t_b7cc48d4a7 = t_4554ca082f * xi4;
+    let t_d925324bda = t_e0343aac09 * xi3;
+    let t_ecff0b31b5 = a4 * pre.h_3b222c73a5;
+    let t_601509797e = t_12c0aa3900 + t_6059a717bf + t_75a1896ee6 + t_75faa66d18
+        + t_99e553ad05 + t_b3f4ccc8c8 + t_b7cc48d4a7 + t_d925324bda + t_ecff0b31b5;
+    let t_1b0fc6babc = t_527cd67cb5 * xi3;
+    let t_384f022123 = pre.h_2e53fdae9e * (-t_4169bae1ff);
+    let t_4c7094da28 = pre.h_17b4a3f731 + t_384f022123;
+    let t_83f56d8f23 = t_4c7094da28 * xi4;
+    let t_864d57005a = a1 * pre.h_3b1c0a08a7;
+    let t_d2001813c6 = dxi3 * pre.h_5262cf7845;
+    let t_e019a5f974 = dxi4 * pre.h_b3e71fdb53;
+    let t_e95ec86f86 = a3 * pre.h_8189562ec4;
+    let t_0502705ead = t_6e114c896c + t_fc59461c12;
+    let t_ee98a74473 = t_0502705ead * t_3db86a19e1;
+    let t_305df6e7ea = T::c(7.5) * t_088bc9245e;
+    let t_375d1a4f89 = pre.h_a7e670d8b3 * xi3;
+    let t_581cdcf8f5 = pre.h_0bac31b589 * t_9883caefbf;
+    let t_20fd61f200 = t_305df6e7ea + t_375d1a4f89 + t_581cdcf8f5;
+    let t_f3b64990a6 = t_20fd61f200 * t_609dea5a76;
+    let t_fb7bf0d3d0 = a4 * pre.h_2e53fdae9e;
+    let t_ae5e823dc4 = t_1b0fc6babc + t_83f56d8f23 + t_864d57005a + t_d2001813c6
+        + t_e019a5f974 + t_e95ec86f86 + t_ee98a74473 + t_f3b64990a6 + t_fb7bf0d3d0;
+    let t_439ed55352 = dxi4 * pre.h_11fa5ba944;
     let t_a1eee1b54a = dxi3 * pre.h_15ac06b734;
-    let t_ddc29bf09f = dxi4 * pre.h_bc76c60654;
-    let t_87bb5a0abf = t_a1eee1b54a + t_ddc29bf09f;
+    let t_deb89172b7 = t_439ed55352 + t_a1eee1b54a;
     [
         pre.h_629afc03eb,
         (-t_4f9508ab2e),
@@ -14181,19 +15179,19 @@ pub fn parameter_jacobian<T: Real>(
         (-t_9a54fc5aa4),
         t_b45a0c1aba,
         T::c(0.0),
-        t_19c9a3d7ce,
-        t_6863ba59b4,
+        t_a66d42d5a7,
+        t_8db1be0811,
         T::c(0.0),
         t_f2e9e5e0d3,
         T::c(0.0),
         T::c(0.0),
         (-t_2ad9d45f1a),
-        t_840692991f,
+        t_927bbcfbce,
         T::c(0.0),
         (-t_64464d0a40),
         (-t_3e63ef3d49),
         (-t_7735712d1f),
-        t_3a6db72027,
+        t_f449311833,
         t_047cd3191b,
         t_d0c8134bf9,
         t_84d923e364,
@@ -14202,16 +15200,16 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_ce770b1bd3,
         T::c(0.0),
-        t_7a51d23df2,
-        t_cf6d4eef5f,
+        t_5c61038c96,
+        t_f5db155e3c,
         t_d436824beb,
         t_73bb5959da,
         t_c63331042e,
         t_8b272c33c7,
         t_b362bbf320,
         T::c(0.0),
-        t_1769c1a198,
-        t_0acf2b6fd8,
+        t_b5c5f84c2f,
+        t_5c5d77928a,
         (-a1),
         t_5823510f1d,
         t_6ba71f8be0,
@@ -14246,63 +15244,63 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_d7c6ed30be,
+        t_1f618abd23,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_1307cf5535,
+        t_958d21b9b9,
         t_aad8ee63a1,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_05b0f57734,
-        t_97eae25dfc,
+        t_e419914585,
+        t_d963269d48,
         t_70cb71dbee,
         T::c(0.0),
-        t_391754e7e8,
-        t_4a82c0b381,
+        t_7efcfb0f47,
+        t_75dff6b6ed,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_d59eaf17e9,
-        t_80ad8278f6,
+        t_207c7a6e1b,
+        t_fc318b1a8f,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         t_a711b41644,
         T::c(0.0),
-        t_e50587593b,
+        t_8c4af3b7d4,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_4c0c2c1ac7,
+        t_eb5e2e226e,
         t_9b2b64bc79,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_a977e0d3ba,
-        t_309591fc65,
+        t_7fd3736d01,
+        t_27d8afaba2,
         t_de0336b212,
         T::c(0.0),
-        t_724cb070fc,
-        t_92fd0f451e,
+        t_f1401353a1,
+        t_86c8382d2c,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_5e36b1f781,
-        t_e1b35156e3,
+        t_601509797e,
+        t_ae5e823dc4,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_87bb5a0abf,
+        t_deb89172b7,
         T::c(0.0),
     ]
 }
@@ -14467,6 +15465,16 @@ impl crate::model::Model<5> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 3;
@@ -346,10 +346,138 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 155 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 162 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -431,6 +559,40 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_018bbeb4e6: T,
     ///A hoisted value.
+    pub h_1fee1cc90a: T,
+    ///A hoisted value.
+    pub h_28e5f36f38: T,
+    ///A hoisted value.
+    pub h_ea69842ea0: T,
+    ///A hoisted value.
+    pub h_bb0516a8b8: T,
+    ///A hoisted value.
+    pub h_05d57cd14a: T,
+    ///A hoisted value.
+    pub h_0b29411638: T,
+    ///A hoisted value.
+    pub h_41eb1ab06e: T,
+    ///A hoisted value.
+    pub h_11b3ad5dd9: T,
+    ///A hoisted value.
+    pub h_ad42af8da6: T,
+    ///A hoisted value.
+    pub h_db2f946125: T,
+    ///A hoisted value.
+    pub h_189f4deec3: T,
+    ///A hoisted value.
+    pub h_3610e0898f: T,
+    ///A hoisted value.
+    pub h_f01ff34229: T,
+    ///A hoisted value.
+    pub h_2fd2082782: T,
+    ///A hoisted value.
+    pub h_3aeee5c525: T,
+    ///A hoisted value.
+    pub h_c9de7fa8bb: T,
+    ///A hoisted value.
+    pub h_0423c49c11: T,
+    ///A hoisted value.
     pub h_bb9fa26f7c: T,
     ///A hoisted value.
     pub h_6116794c7e: T,
@@ -439,9 +601,25 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_079fa9776a: T,
     ///A hoisted value.
+    pub h_1a3d66ffaa: T,
+    ///A hoisted value.
+    pub h_091703fc98: T,
+    ///A hoisted value.
+    pub h_0ab7e72840: T,
+    ///A hoisted value.
     pub h_0b5647693e: T,
     ///A hoisted value.
     pub h_0b606b693e: T,
+    ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
+    ///A hoisted value.
+    pub h_15baeaf1c7: T,
+    ///A hoisted value.
+    pub h_bf66573b4d: T,
+    ///A hoisted value.
+    pub h_1c3dd5f9c4: T,
     ///A hoisted value.
     pub h_3d4163b9a1: T,
     ///A hoisted value.
@@ -449,61 +627,25 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_6a512a8187: T,
     ///A hoisted value.
+    pub h_768825418a: T,
+    ///A hoisted value.
+    pub h_55f4db825f: T,
+    ///A hoisted value.
+    pub h_bbdfcd637d: T,
+    ///A hoisted value.
     pub h_5fee21deb1: T,
     ///A hoisted value.
     pub h_8fe74ac050: T,
     ///A hoisted value.
     pub h_c982f3a6d1: T,
     ///A hoisted value.
-    pub h_1fee1cc90a: T,
+    pub h_8379cc5995: T,
     ///A hoisted value.
-    pub h_2d68f0464a: T,
+    pub h_555b1c6742: T,
     ///A hoisted value.
-    pub h_768825418a: T,
+    pub h_21a00e2dee: T,
     ///A hoisted value.
-    pub h_e31a9e0d2c: T,
-    ///A hoisted value.
-    pub h_0d508434e2: T,
-    ///A hoisted value.
-    pub h_8e757b032d: T,
-    ///A hoisted value.
-    pub h_0df7174d7d: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_788f87bcd4: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_e215d99428: T,
-    ///A hoisted value.
-    pub h_2018459356: T,
-    ///A hoisted value.
-    pub h_986b306633: T,
-    ///A hoisted value.
-    pub h_1958b3604b: T,
-    ///A hoisted value.
-    pub h_77872a87cf: T,
-    ///A hoisted value.
-    pub h_7da40c1705: T,
-    ///A hoisted value.
-    pub h_9af506dbaf: T,
-    ///A hoisted value.
-    pub h_72dd334d0b: T,
-    ///A hoisted value.
-    pub h_1a1728ca22: T,
+    pub h_21b536a3ca: T,
     ///A hoisted value.
     pub h_2412579e10: T,
     ///A hoisted value.
@@ -514,6 +656,10 @@ pub struct Prepared<T> {
     pub h_1f4092f00a: T,
     ///A hoisted value.
     pub h_24d3989399: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
     ///A hoisted value.
     pub h_139461169d: T,
     ///A hoisted value.
@@ -547,17 +693,29 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_2be218d080: T,
     ///A hoisted value.
+    pub h_2d68f0464a: T,
+    ///A hoisted value.
     pub h_6f7c5d0550: T,
     ///A hoisted value.
     pub h_2e81cc36e2: T,
     ///A hoisted value.
     pub h_3351bb74e2: T,
     ///A hoisted value.
-    pub h_77c7027acc: T,
+    pub h_0aad632840: T,
+    ///A hoisted value.
+    pub h_367da36714: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_5ec9703597: T,
+    ///A hoisted value.
+    pub h_45deab066b: T,
     ///A hoisted value.
     pub h_4a8fc04e40: T,
     ///A hoisted value.
-    pub h_52e6963550: T,
+    pub h_56b66b8d62: T,
     ///A hoisted value.
     pub h_d3eea7de69: T,
     ///A hoisted value.
@@ -568,6 +726,24 @@ pub struct Prepared<T> {
     pub h_56ec1904e4: T,
     ///A hoisted value.
     pub h_5c4b5c867f: T,
+    ///A hoisted value.
+    pub h_5e862e711c: T,
+    ///A hoisted value.
+    pub h_3c239a2b99: T,
+    ///A hoisted value.
+    pub h_785c08c0ea: T,
+    ///A hoisted value.
+    pub h_5fa63fb420: T,
+    ///A hoisted value.
+    pub h_8cf89c6b89: T,
+    ///A hoisted value.
+    pub h_875ef1f1d0: T,
+    ///A hoisted value.
+    pub h_a9c3dae3c1: T,
+    ///A hoisted value.
+    pub h_ad90fb6c23: T,
+    ///A hoisted value.
+    pub h_61d1275968: T,
     ///A hoisted value.
     pub h_7a402b5b5c: T,
     ///A hoisted value.
@@ -589,23 +765,21 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_6452a9b4ca: T,
     ///A hoisted value.
-    pub h_5971121d5f: T,
+    pub h_64a3138809: T,
     ///A hoisted value.
-    pub h_0797f68aef: T,
+    pub h_7a05c0c88d: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
+    pub h_7ae66814c2: T,
     ///A hoisted value.
-    pub h_3d9ded0c16: T,
+    pub h_7b5538fcbf: T,
     ///A hoisted value.
-    pub h_24e6eaf387: T,
+    pub h_80537bf44e: T,
     ///A hoisted value.
-    pub h_42f2602eec: T,
+    pub h_7228565c2c: T,
     ///A hoisted value.
-    pub h_71797d61e8: T,
+    pub h_8793907c2c: T,
     ///A hoisted value.
     pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
     ///A hoisted value.
     pub h_97a2065a8d: T,
     ///A hoisted value.
@@ -621,25 +795,7 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_8ebce7ecc8: T,
     ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_64f128afec: T,
-    ///A hoisted value.
-    pub h_7a05c0c88d: T,
-    ///A hoisted value.
-    pub h_7ae66814c2: T,
-    ///A hoisted value.
-    pub h_80537bf44e: T,
-    ///A hoisted value.
-    pub h_7228565c2c: T,
-    ///A hoisted value.
-    pub h_8793907c2c: T,
-    ///A hoisted value.
-    pub h_55f4db825f: T,
+    pub h_8f21f83c47: T,
     ///A hoisted value.
     pub h_a33ffc6964: T,
     ///A hoisted value.
@@ -649,43 +805,23 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_938db66c50: T,
     ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_75da81431b: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
+    pub h_961c6cfbb6: T,
+    ///A hoisted value.
+    pub h_97059794d6: T,
+    ///A hoisted value.
     pub h_d4fc69f6a9: T,
     ///A hoisted value.
     pub h_979313d228: T,
     ///A hoisted value.
-    pub h_b2fd87a6f4: T,
-    ///A hoisted value.
-    pub h_a4c24f3a0a: T,
-    ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_25ce877bb3: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_e6fef619ed: T,
-    ///A hoisted value.
-    pub h_a28d22b44e: T,
-    ///A hoisted value.
-    pub h_adcdd35b42: T,
+    pub h_9b8f73249c: T,
     ///A hoisted value.
     pub h_b1dd140057: T,
-    ///A hoisted value.
-    pub h_ad90fb6c23: T,
-    ///A hoisted value.
-    pub h_dee2db3e85: T,
-    ///A hoisted value.
-    pub h_cd89a1f9d4: T,
     ///A hoisted value.
     pub h_a346886964: T,
     ///A hoisted value.
@@ -703,6 +839,10 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_d20622289d: T,
     ///A hoisted value.
+    pub h_de5d78fe00: T,
+    ///A hoisted value.
+    pub h_e00ae27fc3: T,
+    ///A hoisted value.
     pub h_e159fb2b95: T,
     ///A hoisted value.
     pub h_e4a6397daf: T,
@@ -710,6 +850,8 @@ pub struct Prepared<T> {
     pub h_ea1fb527ac: T,
     ///A hoisted value.
     pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
     ///A hoisted value.
     pub h_fb99ddbe5c: T,
     ///A hoisted value.
@@ -759,49 +901,59 @@ impl<T: Real> Prepared<T> {
         let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
         let h_5681fa4794 = h_1eee1147ef * ramp_damping;
         let h_018bbeb4e6 = T::c(4.0) * h_5681fa4794;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_ea69842ea0 = gravity * pivot_z;
+        let h_bb0516a8b8 = h_28e5f36f38 + h_ea69842ea0;
+        let h_05d57cd14a = h_1fee1cc90a * h_bb0516a8b8;
+        let h_0b29411638 = gravity * turret_z;
+        let h_41eb1ab06e = h_0b29411638 + h_28e5f36f38;
+        let h_11b3ad5dd9 = h_41eb1ab06e * turret_mass;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let h_db2f946125 = T::c(2.0) * h_ad42af8da6;
+        let h_189f4deec3 = cm_height * h_db2f946125;
+        let h_3610e0898f = h_bb0516a8b8 * riding_mass;
+        let h_f01ff34229 = carriage_z * gravity;
+        let h_2fd2082782 = h_28e5f36f38 + h_f01ff34229;
+        let h_3aeee5c525 = carriage_mass * h_2fd2082782;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
+        let h_0423c49c11 = h_05d57cd14a + h_11b3ad5dd9 + h_189f4deec3 + h_3610e0898f
+            + h_3aeee5c525 + h_c9de7fa8bb;
         let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let h_079fa9776a = h_6116794c7e * pivot_x;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0b5647693e = ground_stiffness * support_a;
         let h_0b606b693e = ground_stiffness * support_d;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_bf66573b4d = carriage_mass + chassis_mass + h_15baeaf1c7 + h_1fee1cc90a
+            + riding_mass + turret_mass;
+        let h_1c3dd5f9c4 = T::c(0.5) * h_bf66573b4d;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
+        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
+        let h_bbdfcd637d = gravity * h_55f4db825f;
         let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
         let h_8fe74ac050 = h_5fee21deb1 * ramp_support;
         let h_c982f3a6d1 = gravity * h_8fe74ac050;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_e31a9e0d2c = h_2d68f0464a * h_768825418a;
-        let h_0d508434e2 = h_c982f3a6d1 + h_e31a9e0d2c;
-        let h_8e757b032d = h_0d508434e2 * ramp_length;
-        let h_0df7174d7d = T::c(0.5) * h_8e757b032d;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_788f87bcd4 = h_813c2804ce * riding_mass;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_e215d99428 = h_1b11a9599e + h_788f87bcd4 + h_7f4812e227 + h_8e6450c4d8
-            + h_930be219a3;
-        let h_2018459356 = gravity * h_e215d99428;
-        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
-        let h_1958b3604b = h_2018459356 + h_986b306633;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
-        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
-        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
-        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let h_8379cc5995 = h_bbdfcd637d + h_c982f3a6d1;
+        let h_555b1c6742 = h_8379cc5995 * ramp_length;
+        let h_21a00e2dee = T::c(0.5) * h_555b1c6742;
+        let h_21b536a3ca = gravity * turret_mass;
         let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
         let h_1d780d5ce9 = -(h_6a512a8187 * ramp_length);
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_1f4092f00a = h_1d780d5ce9 + h_c57cd3ecdd;
         let h_24d3989399 = -(h_1f4092f00a);
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
@@ -818,17 +970,33 @@ impl<T: Real> Prepared<T> {
         let h_291650c0fa = T::c(-0.25) * h_2b30024648;
         let h_e14fd72b95 = ground_damping * support_d;
         let h_2be218d080 = -(h_e14fd72b95);
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
         let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
         let h_3351bb74e2 = T::c(-4.0) * h_5681fa4794;
-        let h_77c7027acc = support_a * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let h_52e6963550 = T::c(0.5) * h_1a1728ca22;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let h_d3eea7de69 = T::c(-0.75) * h_1fee1cc90a * h_6a512a8187;
         let h_cb8bea6f5b = h_8fe74ac050 + h_d3eea7de69;
         let h_5c6fe87391 = h_bb9fa26f7c * h_cb8bea6f5b;
         let h_56ec1904e4 = T::c(0.3333333333333333) * h_5c6fe87391;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
+        let h_785c08c0ea = h_ad42af8da6 * support_a;
+        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
+        let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
+        let h_61d1275968 = h_091703fc98 + h_5fa63fb420 + h_875ef1f1d0 + h_a9c3dae3c1
+            + h_ad90fb6c23;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_462ff497bb = h_5a58d6506a * h_7a402b5b5c;
         let h_5e0faafb67 = T::c(-0.75) * h_462ff497bb * h_77c8e3be9f;
@@ -839,15 +1007,14 @@ impl<T: Real> Prepared<T> {
         let h_d9a634eb55 = h_5e0faafb67 + h_fd189fd70f;
         let h_641e9aa254 = T::c(0.3333333333333333) * h_d9a634eb55;
         let h_6452a9b4ca = -(h_0b606b693e);
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_757b781cd7 = support_d * support_d;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_7a05c0c88d = T::c(-0.6666666666666666) * h_d9a634eb55;
+        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
         let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
         let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
@@ -855,40 +1022,22 @@ impl<T: Real> Prepared<T> {
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_64f128afec = chassis_pitch_inertia + h_0797f68aef + h_24e6eaf387
-            + h_71797d61e8 + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_7a05c0c88d = T::c(-0.6666666666666666) * h_d9a634eb55;
-        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
-        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_8793907c2c = girder_damping * h_7228565c2c;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_a33ffc6964 = h_55f4db825f * pivot_z;
         let h_c6e58bb5a3 = h_8fe74ac050 * pivot_z;
         let h_ccb085ab3b = h_a33ffc6964 + h_c6e58bb5a3;
         let h_938db66c50 = h_ccb085ab3b * ramp_length;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_961c6cfbb6 = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
+            + h_45deab066b + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
+        let h_97059794d6 = h_0ab7e72840 + h_1a3d66ffaa + h_367da36714 + h_56b66b8d62
+            + h_64a3138809 + h_8cf89c6b89;
         let h_d4fc69f6a9 = h_55f4db825f + h_8fe74ac050;
         let h_979313d228 = h_d4fc69f6a9 * ramp_length;
-        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
-        let h_a4c24f3a0a = h_2d68f0464a + h_b2fd87a6f4;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_25ce877bb3 = h_56b66b8d62 + h_8a51924eba;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_a28d22b44e = h_25ce877bb3 + h_e6fef619ed;
-        let h_adcdd35b42 = h_64a3138809 + h_a28d22b44e;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_dee2db3e85 = gravity * h_a28d22b44e;
-        let h_cd89a1f9d4 = h_ad90fb6c23 + h_dee2db3e85;
         let h_a346886964 = h_55f4db825f * pivot_x;
         let h_c6ec67b5a3 = h_8fe74ac050 * pivot_x;
         let h_76f29b8a2f = h_a346886964 + h_c6ec67b5a3;
@@ -897,11 +1046,15 @@ impl<T: Real> Prepared<T> {
         let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
         let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let h_de5d78fe00 = cm_height * h_ad42af8da6;
+        let h_e00ae27fc3 = h_21b536a3ca + h_2d68f0464a + h_5e862e711c + h_7b5538fcbf
+            + h_8f21f83c47 + h_db2f946125;
         let h_e159fb2b95 = ground_damping * support_a;
         let h_e4a6397daf = T::c(-0.5) * h_2b30024648;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_feb21bda55 = -(h_079fa9776a);
         let h_ff902f4810 = T::c(2.0) * h_5681fa4794;
@@ -945,48 +1098,57 @@ impl<T: Real> Prepared<T> {
             h_1eee1147ef,
             h_5681fa4794,
             h_018bbeb4e6,
+            h_1fee1cc90a,
+            h_28e5f36f38,
+            h_ea69842ea0,
+            h_bb0516a8b8,
+            h_05d57cd14a,
+            h_0b29411638,
+            h_41eb1ab06e,
+            h_11b3ad5dd9,
+            h_ad42af8da6,
+            h_db2f946125,
+            h_189f4deec3,
+            h_3610e0898f,
+            h_f01ff34229,
+            h_2fd2082782,
+            h_3aeee5c525,
+            h_c9de7fa8bb,
+            h_0423c49c11,
             h_bb9fa26f7c,
             h_6116794c7e,
             h_07988d776a,
             h_079fa9776a,
+            h_1a3d66ffaa,
+            h_091703fc98,
+            h_0ab7e72840,
             h_0b5647693e,
             h_0b606b693e,
+            h_77c7027acc,
+            h_130d0bbd52,
+            h_15baeaf1c7,
+            h_bf66573b4d,
+            h_1c3dd5f9c4,
             h_3d4163b9a1,
             h_af65d6e2f2,
             h_6a512a8187,
+            h_768825418a,
+            h_55f4db825f,
+            h_bbdfcd637d,
             h_5fee21deb1,
             h_8fe74ac050,
             h_c982f3a6d1,
-            h_1fee1cc90a,
-            h_2d68f0464a,
-            h_768825418a,
-            h_e31a9e0d2c,
-            h_0d508434e2,
-            h_8e757b032d,
-            h_0df7174d7d,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_813c2804ce,
-            h_788f87bcd4,
-            h_15baeaf1c7,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_d483bddb69,
-            h_930be219a3,
-            h_e215d99428,
-            h_2018459356,
-            h_986b306633,
-            h_1958b3604b,
-            h_77872a87cf,
-            h_7da40c1705,
-            h_9af506dbaf,
-            h_72dd334d0b,
-            h_1a1728ca22,
+            h_8379cc5995,
+            h_555b1c6742,
+            h_21a00e2dee,
+            h_21b536a3ca,
             h_2412579e10,
             h_1d780d5ce9,
             h_c57cd3ecdd,
             h_1f4092f00a,
             h_24d3989399,
+            h_757b781cd7,
+            h_2738090a83,
             h_139461169d,
             h_02e55d5bc1,
             h_97ed1c708f,
@@ -1003,17 +1165,32 @@ impl<T: Real> Prepared<T> {
             h_291650c0fa,
             h_e14fd72b95,
             h_2be218d080,
+            h_2d68f0464a,
             h_6f7c5d0550,
             h_2e81cc36e2,
             h_3351bb74e2,
-            h_77c7027acc,
+            h_0aad632840,
+            h_367da36714,
+            h_42f2602eec,
+            h_5971121d5f,
+            h_5ec9703597,
+            h_45deab066b,
             h_4a8fc04e40,
-            h_52e6963550,
+            h_56b66b8d62,
             h_d3eea7de69,
             h_cb8bea6f5b,
             h_5c6fe87391,
             h_56ec1904e4,
             h_5c4b5c867f,
+            h_5e862e711c,
+            h_3c239a2b99,
+            h_785c08c0ea,
+            h_5fa63fb420,
+            h_8cf89c6b89,
+            h_875ef1f1d0,
+            h_a9c3dae3c1,
+            h_ad90fb6c23,
+            h_61d1275968,
             h_7a402b5b5c,
             h_462ff497bb,
             h_5e0faafb67,
@@ -1024,15 +1201,14 @@ impl<T: Real> Prepared<T> {
             h_d9a634eb55,
             h_641e9aa254,
             h_6452a9b4ca,
-            h_5971121d5f,
-            h_0797f68aef,
-            h_757b781cd7,
-            h_3d9ded0c16,
-            h_24e6eaf387,
-            h_42f2602eec,
-            h_71797d61e8,
+            h_64a3138809,
+            h_7a05c0c88d,
+            h_7ae66814c2,
+            h_7b5538fcbf,
+            h_80537bf44e,
+            h_7228565c2c,
+            h_8793907c2c,
             h_0da615611b,
-            h_5ec9703597,
             h_97a2065a8d,
             h_0b8d6a006e,
             h_8c461d9ab9,
@@ -1040,39 +1216,20 @@ impl<T: Real> Prepared<T> {
             h_f97ec30195,
             h_d55097e327,
             h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_64f128afec,
-            h_7a05c0c88d,
-            h_7ae66814c2,
-            h_80537bf44e,
-            h_7228565c2c,
-            h_8793907c2c,
-            h_55f4db825f,
+            h_8f21f83c47,
             h_a33ffc6964,
             h_c6e58bb5a3,
             h_ccb085ab3b,
             h_938db66c50,
+            h_55c67ee7a7,
+            h_75da81431b,
+            h_ca355debad,
+            h_961c6cfbb6,
+            h_97059794d6,
             h_d4fc69f6a9,
             h_979313d228,
-            h_b2fd87a6f4,
-            h_a4c24f3a0a,
-            h_64a3138809,
-            h_56b66b8d62,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_25ce877bb3,
-            h_1a3d66ffaa,
-            h_8cf89c6b89,
-            h_e6fef619ed,
-            h_a28d22b44e,
-            h_adcdd35b42,
+            h_9b8f73249c,
             h_b1dd140057,
-            h_ad90fb6c23,
-            h_dee2db3e85,
-            h_cd89a1f9d4,
             h_a346886964,
             h_c6ec67b5a3,
             h_76f29b8a2f,
@@ -1081,10 +1238,13 @@ impl<T: Real> Prepared<T> {
             h_a82e457895,
             h_d1fb7d2da5,
             h_d20622289d,
+            h_de5d78fe00,
+            h_e00ae27fc3,
             h_e159fb2b95,
             h_e4a6397daf,
             h_ea1fb527ac,
             h_f0ab53e620,
+            h_eeff3ee8e5,
             h_fb99ddbe5c,
             h_feb21bda55,
             h_ff902f4810,
@@ -1104,7 +1264,7 @@ impl<T: Real> Prepared<T> {
 ///- `7`: f[1] (equation of xi1)
 ///- `8`: f[2] (equation of xi3)
 ///
-///Total ops: 107 per call (136 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 107 per call (154 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -1127,7 +1287,7 @@ pub fn dynamics<T: Real>(
     let t_88259f718e = t_b20dc603b8 * xi3;
     let t_4e0f7be42e = t_5c7e13814e + t_88259f718e;
     let t_aaa9902557 = T::c(-0.5) * t_4e0f7be42e;
-    let t_0788971587 = pre.h_adcdd35b42 + t_aaa9902557;
+    let t_ef1aeeb4c7 = pre.h_97059794d6 + t_aaa9902557;
     let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
     let t_c0cad7d7d3 = pre.h_979313d228 * t_a05e710e12;
     let t_1fe3efd4fa = pre.h_e4a6397daf * xi3;
@@ -1138,7 +1298,7 @@ pub fn dynamics<T: Real>(
     let t_07554774f3 = t_7a2a4d38df * xi3;
     let t_1bcfd4eced = pre.h_07988d776a * t_609dea5a76;
     let t_92d46c124d = pre.h_feb21bda55 * t_8693a5ec29;
-    let t_9b6d4d418a = pre.h_64f128afec + t_07554774f3 + t_1bcfd4eced + t_92d46c124d;
+    let t_4be07e5890 = pre.h_961c6cfbb6 + t_07554774f3 + t_1bcfd4eced + t_92d46c124d;
     let t_5fbb1571bf = pre.h_cdcf477faf * t_a05e710e12;
     let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
     let t_f38b353673 = pre.h_938db66c50 * t_97c4fe423a;
@@ -1162,8 +1322,8 @@ pub fn dynamics<T: Real>(
     let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
     let t_d3f848595c = contact_a * t_8f577cec85;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_4990f4ddc5 = pre.h_a4c24f3a0a + t_d3f848595c + t_eee7eaa126;
-    let t_0886771e8a = t_1c3e10cfb9 + t_528f4a1c1e - t_4990f4ddc5;
+    let t_a698cb6e18 = pre.h_e00ae27fc3 + t_d3f848595c + t_eee7eaa126;
+    let t_540bb5bdda = t_1c3e10cfb9 + t_528f4a1c1e - t_a698cb6e18;
     let t_1e194de542 = dxi3 * pre.h_2b30024648 * xi3;
     let t_7d9bcd7b47 = dxi3 * t_92649201ab;
     let t_80ae9d79da = t_da610e8d86 * xi3;
@@ -1182,10 +1342,6 @@ pub fn dynamics<T: Real>(
     let t_151503e7db = dxi1 * t_dfa23c48ef;
     let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
     let t_425847fbaf = pre.h_fb99ddbe5c * t_3db86a19e1;
-    let t_63863addd8 = pre.h_8e757b032d * t_97c4fe423a;
-    let t_7687997889 = pre.h_641e9aa254 * t_8693a5ec29 * xi3;
-    let t_cfa0107ead = t_63863addd8 + t_7687997889;
-    let t_a53eb4cd35 = t_cfa0107ead * xi3;
     let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
     let t_68edc90905 = pre.h_0b5647693e * xi0;
     let t_e87f7465cb = t_4275d300e4 + t_68edc90905;
@@ -1194,31 +1350,35 @@ pub fn dynamics<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_ef082601f8 = pre.h_cd89a1f9d4 + t_4215c386e1 + t_b5304ab382;
+    let t_c3d1d64e49 = pre.h_61d1275968 + t_4215c386e1 + t_b5304ab382;
     let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
     let t_dd1a97d58c = pre.h_0b606b693e * xi0;
     let t_fbc255b757 = t_4aebb920db + t_dd1a97d58c;
     let t_b5e6dcc473 = contact_d * t_fbc255b757;
-    let t_9bf383f3d3 = t_151503e7db + t_425847fbaf + t_a53eb4cd35 + t_b5e6dcc473
-        - t_ef082601f8;
+    let t_23f9ff756a = pre.h_555b1c6742 * t_97c4fe423a;
+    let t_7687997889 = pre.h_641e9aa254 * t_8693a5ec29 * xi3;
+    let t_de2c9d8ea9 = t_23f9ff756a + t_7687997889;
+    let t_f6a6dca33b = t_de2c9d8ea9 * xi3;
+    let t_8a5c5930c0 = t_151503e7db + t_425847fbaf + t_b5e6dcc473 + t_f6a6dca33b
+        - t_c3d1d64e49;
     let t_08a7d61c0e = dxi3 * pre.h_3351bb74e2;
     let t_ec4fda149c = pre.h_7a05c0c88d * t_609dea5a76;
     let t_7aed08ab48 = pre.h_2412579e10 + t_ec4fda149c;
     let t_3ea2be036e = t_7aed08ab48 * xi3;
-    let t_460a9d8316 = pre.h_8e757b032d * t_3db86a19e1;
+    let t_4e0be2aab5 = pre.h_555b1c6742 * t_3db86a19e1;
     let t_4169bae1ff = dxi1 * dxi1;
     let t_7d791660c4 = t_1fe3efd4fa * t_4169bae1ff;
-    let t_c8c2dbb5da = t_08a7d61c0e + t_3ea2be036e + t_460a9d8316 + t_7d791660c4;
+    let t_50a70c4d56 = t_08a7d61c0e + t_3ea2be036e + t_4e0be2aab5 + t_7d791660c4;
     [
-        pre.h_1a1728ca22,
-        t_0788971587,
+        pre.h_bf66573b4d,
+        t_ef1aeeb4c7,
         t_c0cad7d7d3,
-        t_9b6d4d418a,
+        t_4be07e5890,
         t_c2f480a2d9,
         pre.h_e4a6397daf,
-        t_0886771e8a,
-        t_9bf383f3d3,
-        t_c8c2dbb5da,
+        t_540bb5bdda,
+        t_8a5c5930c0,
+        t_50a70c4d56,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -1228,7 +1388,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 95 per call (150 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
+///Total ops: 95 per call (171 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -1246,20 +1406,7 @@ pub fn energies<T: Real>(
     let contact_d = u[1];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_6e025b636a = pre.h_938db66c50 * t_8693a5ec29;
-    let t_92649201ab = pre.h_cdcf477faf * t_609dea5a76;
-    let t_f0aaf07f44 = t_6e025b636a + t_92649201ab;
-    let t_e09ada6a62 = T::c(-0.5) * t_f0aaf07f44;
-    let t_e5ff701fed = pre.h_291650c0fa * xi3;
-    let t_00d3798c5f = t_e09ada6a62 + t_e5ff701fed;
-    let t_2075745f96 = t_00d3798c5f * xi3;
-    let t_1bcfd4eced = pre.h_07988d776a * t_609dea5a76;
-    let t_5ae61752b0 = pre.h_64f128afec + t_1bcfd4eced;
-    let t_7cb6fa507b = T::c(0.5) * t_5ae61752b0;
     let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_ed7d6a3abb = pre.h_079fa9776a * t_a05e710e12;
-    let t_afb8a8fb97 = t_2075745f96 + t_7cb6fa507b + t_ed7d6a3abb;
-    let t_02b3e7fa1a = dxi1 * t_afb8a8fb97;
     let t_5fbb1571bf = pre.h_cdcf477faf * t_a05e710e12;
     let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
     let t_f38b353673 = pre.h_938db66c50 * t_97c4fe423a;
@@ -1269,17 +1416,42 @@ pub fn energies<T: Real>(
     let t_5c7e13814e = pre.h_6116794c7e * t_8693a5ec29;
     let t_382df51cbe = t_298ad48eac + t_5c7e13814e;
     let t_3ce9ed0e88 = T::c(-0.5) * t_382df51cbe;
-    let t_06d19baf9d = pre.h_adcdd35b42 + t_3ce9ed0e88;
-    let t_9a06a097d5 = dxi0 * t_06d19baf9d;
-    let t_ca4cd35bed = t_02b3e7fa1a + t_33b9444157 + t_9a06a097d5;
-    let t_136ff33b3b = dxi1 * t_ca4cd35bed;
+    let t_c7ac85f109 = pre.h_97059794d6 + t_3ce9ed0e88;
+    let t_5a32ffd705 = dxi0 * t_c7ac85f109;
+    let t_6e025b636a = pre.h_938db66c50 * t_8693a5ec29;
+    let t_92649201ab = pre.h_cdcf477faf * t_609dea5a76;
+    let t_f0aaf07f44 = t_6e025b636a + t_92649201ab;
+    let t_e09ada6a62 = T::c(-0.5) * t_f0aaf07f44;
+    let t_e5ff701fed = pre.h_291650c0fa * xi3;
+    let t_00d3798c5f = t_e09ada6a62 + t_e5ff701fed;
+    let t_2075745f96 = t_00d3798c5f * xi3;
+    let t_1bcfd4eced = pre.h_07988d776a * t_609dea5a76;
+    let t_fdae72d035 = pre.h_961c6cfbb6 + t_1bcfd4eced;
+    let t_28686b562d = T::c(0.5) * t_fdae72d035;
+    let t_ed7d6a3abb = pre.h_079fa9776a * t_a05e710e12;
+    let t_abce2e9421 = t_2075745f96 + t_28686b562d + t_ed7d6a3abb;
+    let t_b083e0bd44 = dxi1 * t_abce2e9421;
+    let t_496f4f74b3 = t_33b9444157 + t_5a32ffd705 + t_b083e0bd44;
+    let t_3142b7f27f = dxi1 * t_496f4f74b3;
     let t_220e5a938b = dxi3 * pre.h_979313d228 * t_a05e710e12;
-    let t_52e567235e = dxi0 * pre.h_52e6963550;
-    let t_1d6de39314 = t_220e5a938b + t_52e567235e;
-    let t_8175df87cc = dxi0 * t_1d6de39314;
+    let t_74a32fb62d = dxi0 * pre.h_1c3dd5f9c4;
+    let t_ec82afe201 = t_220e5a938b + t_74a32fb62d;
+    let t_41c48bcf09 = dxi0 * t_ec82afe201;
     let t_86cba7fe27 = dxi3 * dxi3;
     let t_c19af9333b = pre.h_291650c0fa * t_86cba7fe27;
-    let t_9564b7ffcc = t_136ff33b3b + t_8175df87cc + t_c19af9333b;
+    let t_6ba97a2653 = t_3142b7f27f + t_41c48bcf09 + t_c19af9333b;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_8ad6f3e3b5 = T::c(0.5) * t_de9a2b62cd * xi0;
+    let t_9c1e6d4103 = pre.h_e00ae27fc3 + t_8ad6f3e3b5;
+    let t_0a29f0871f = t_9c1e6d4103 * xi0;
+    let t_583ce33c4a = pre.h_555b1c6742 * t_a05e710e12;
+    let t_d572235693 = pre.h_641e9aa254 * t_609dea5a76;
+    let t_53a00a5911 = pre.h_7ae66814c2 + t_d572235693;
+    let t_5bf0734bf0 = t_53a00a5911 * xi3;
+    let t_37f65ac7b4 = t_583ce33c4a + t_5bf0734bf0;
+    let t_6861eabc46 = t_37f65ac7b4 * xi3;
     let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
@@ -1288,23 +1460,11 @@ pub fn energies<T: Real>(
     let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
     let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
     let t_b6f8350ad0 = t_2a2927b46e * xi0;
-    let t_b084df8979 = pre.h_cd89a1f9d4 + t_905c1cd813 + t_b6f8350ad0;
-    let t_0e047c4ce2 = t_b084df8979 * xi1;
-    let t_2ddc7e32d2 = pre.h_8e757b032d * t_a05e710e12;
-    let t_d572235693 = pre.h_641e9aa254 * t_609dea5a76;
-    let t_53a00a5911 = pre.h_7ae66814c2 + t_d572235693;
-    let t_5bf0734bf0 = t_53a00a5911 * xi3;
-    let t_374eaed3c0 = t_2ddc7e32d2 + t_5bf0734bf0;
-    let t_640588d404 = t_374eaed3c0 * xi3;
+    let t_bb203ef665 = pre.h_61d1275968 + t_905c1cd813 + t_b6f8350ad0;
+    let t_6a77e6fbd5 = t_bb203ef665 * xi1;
     let t_9840082fc7 = pre.h_fb99ddbe5c * t_97c4fe423a;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_8ad6f3e3b5 = T::c(0.5) * t_de9a2b62cd * xi0;
-    let t_18147777b0 = pre.h_a4c24f3a0a + t_8ad6f3e3b5;
-    let t_cc2a957688 = t_18147777b0 * xi0;
-    let t_7d94941fe6 = pre.h_1958b3604b + t_0e047c4ce2 + t_640588d404 + t_9840082fc7
-        + t_cc2a957688;
+    let t_f433e316f0 = pre.h_0423c49c11 + t_0a29f0871f + t_6861eabc46 + t_6a77e6fbd5
+        + t_9840082fc7;
     let t_53b55f61c0 = dxi0 * dxi0;
     let t_0fa208b89c = contact_d * pre.ground_damping;
     let t_f0c88bf803 = contact_a * pre.ground_damping;
@@ -1322,7 +1482,202 @@ pub fn energies<T: Real>(
     let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
     let t_99c0b70cb2 = pre.h_ff902f4810 * t_86cba7fe27;
     let t_ea7473be84 = t_60135c3375 + t_68da5bacf5 + t_99c0b70cb2;
-    [t_9564b7ffcc, t_7d94941fe6, t_ea7473be84]
+    [t_6ba97a2653, t_f433e316f0, t_ea7473be84]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `6`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `7`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `8`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `9`: Ep2 [paper (7)]: bottom construction
+///- `10`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `11`: Ep4 [paper (9)]: stabilizers
+///- `12`: Ep5 [paper (10)]: top construction
+///- `13`: Ep6 [paper (11)]: carriage
+///- `14`: Ep7,1 [paper (13)]: ramp bending
+///- `15`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `16`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `17`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `18`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `19`: D2 [damping]: girder connection
+///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 146 per call (140 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 21] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_a074c33e7a = dxi0 * pre.h_367da36714;
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
+    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
+    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
+    let t_220e5a938b = dxi3 * pre.h_979313d228 * t_a05e710e12;
+    let t_b35787e225 = dxi0 * pre.h_9b8f73249c;
+    let t_d83795ce09 = t_220e5a938b + t_b35787e225;
+    let t_7089209e5b = dxi0 * t_d83795ce09;
+    let t_5fbb1571bf = pre.h_cdcf477faf * t_a05e710e12;
+    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
+    let t_f38b353673 = pre.h_938db66c50 * t_97c4fe423a;
+    let t_541432077a = pre.h_56ec1904e4 + t_5fbb1571bf + t_f38b353673;
+    let t_33b9444157 = dxi3 * t_541432077a;
+    let t_6e025b636a = pre.h_938db66c50 * t_8693a5ec29;
+    let t_92649201ab = pre.h_cdcf477faf * t_609dea5a76;
+    let t_f0aaf07f44 = t_6e025b636a + t_92649201ab;
+    let t_e09ada6a62 = T::c(-0.5) * t_f0aaf07f44;
+    let t_e5ff701fed = pre.h_291650c0fa * xi3;
+    let t_00d3798c5f = t_e09ada6a62 + t_e5ff701fed;
+    let t_2075745f96 = t_00d3798c5f * xi3;
+    let t_1bcfd4eced = pre.h_07988d776a * t_609dea5a76;
+    let t_4dab4aed4b = pre.h_8c461d9ab9 + t_1bcfd4eced;
+    let t_42a8c3682c = T::c(0.5) * t_4dab4aed4b;
+    let t_ed7d6a3abb = pre.h_079fa9776a * t_a05e710e12;
+    let t_835af0a594 = t_2075745f96 + t_42a8c3682c + t_ed7d6a3abb;
+    let t_66245dea00 = dxi1 * t_835af0a594;
+    let t_298ad48eac = pre.h_979313d228 * t_609dea5a76 * xi3;
+    let t_5c7e13814e = pre.h_6116794c7e * t_8693a5ec29;
+    let t_382df51cbe = t_298ad48eac + t_5c7e13814e;
+    let t_3ce9ed0e88 = T::c(-0.5) * t_382df51cbe;
+    let t_e84f943413 = pre.h_64a3138809 + t_3ce9ed0e88;
+    let t_891411f473 = dxi0 * t_e84f943413;
+    let t_d724f20ab3 = t_33b9444157 + t_66245dea00 + t_891411f473;
+    let t_b13be772fe = dxi1 * t_d724f20ab3;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_c19af9333b = pre.h_291650c0fa * t_86cba7fe27;
+    let t_b096777dce = t_7089209e5b + t_b13be772fe + t_c19af9333b;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_f5637a8c84 = pre.h_45deab066b * t_3abe172f65;
+    let t_d54c42ff67 = t_f109a0e8bc + t_f5637a8c84;
+    let t_221d1d345e = dxi1 * t_d54c42ff67;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_7ca925b128 = t_221d1d345e + t_5975c63bec;
+    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
+    let t_314f54bc42 = t_2a2927b46e * xi0 * xi1;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_de7501cebb = t_24bb1aee6f * t_a8bdf2d977;
+    let t_0c53895804 = xi0 * xi0;
+    let t_65b57353c6 = contact_a + contact_d;
+    let t_e8b714fa4a = pre.ground_stiffness * t_0c53895804 * t_65b57353c6;
+    let t_8f0c68e7d1 = t_de7501cebb + t_e8b714fa4a;
+    let t_c19d9d7f61 = T::c(0.5) * t_8f0c68e7d1;
+    let t_2b92d84418 = t_314f54bc42 + t_c19d9d7f61;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_bbf45d0c71 = pre.h_c9de7fa8bb + t_fcf7d16e83;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
+    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
+    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
+    let t_5f173eb41f = pre.h_a9c3dae3c1 * xi1;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_e9f3e87a6e = pre.h_11b3ad5dd9 + t_5f173eb41f + t_711668a91c;
+    let t_95087f477c = pre.h_091703fc98 * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_394a5e0cc7 = pre.h_3aeee5c525 + t_95087f477c + t_eb36adf478;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_22a4cd1345 = pre.h_7ae66814c2 * t_f3340962e1;
+    let t_65a299d3e9 = pre.h_ad90fb6c23 * xi1;
+    let t_9840082fc7 = pre.h_fb99ddbe5c * t_97c4fe423a;
+    let t_b8b963ae33 = pre.h_555b1c6742 * t_a05e710e12 * xi3;
+    let t_e54816e63d = pre.h_2d68f0464a * xi0;
+    let t_e8d8c301e8 = pre.h_05d57cd14a + t_65a299d3e9 + t_9840082fc7 + t_b8b963ae33
+        + t_e54816e63d;
+    let t_ac9c6ac5de = pre.h_641e9aa254 * t_609dea5a76 * t_f3340962e1;
+    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_0db5f10a43 = pre.h_3610e0898f + t_97008b529a + t_fff3183476;
+    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
+    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
+    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
+    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
+    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
+    let t_0fa208b89c = contact_d * pre.ground_damping;
+    let t_f0c88bf803 = contact_a * pre.ground_damping;
+    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
+    let t_674093d87f = t_6fbca15245 * t_de33480727;
+    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_99c0b70cb2 = pre.h_ff902f4810 * t_86cba7fe27;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_164edb7174,
+        t_8680f437f9,
+        t_66ec6e1b7d,
+        t_16fd76f3c8,
+        t_b096777dce,
+        t_7ca925b128,
+        t_2b92d84418,
+        t_bbf45d0c71,
+        t_730bd47604,
+        t_38adbfa9c7,
+        t_e9f3e87a6e,
+        t_394a5e0cc7,
+        t_22a4cd1345,
+        t_e8d8c301e8,
+        t_ac9c6ac5de,
+        t_0db5f10a43,
+        t_c1aac38575,
+        t_314b075055,
+        t_99c0b70cb2,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -1351,7 +1706,7 @@ pub fn forces<T: Real>(
 ///- `4`: K[1][2] = d2V/dxi1dxi3
 ///- `5`: K[2][2] = d2V/dxi3dxi3
 ///
-///Total ops: 29 per call (53 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
+///Total ops: 29 per call (54 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -1369,25 +1724,25 @@ pub fn stiffness<T: Real>(
     let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
     let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
     let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_9a51c97880 = pre.h_0df7174d7d * t_8693a5ec29;
+    let t_bb71395209 = pre.h_21a00e2dee * t_8693a5ec29;
     let t_c62e8bc01f = pre.h_d9a634eb55 * t_609dea5a76;
     let t_d26a5878b7 = T::c(-0.3333333333333333) * t_c62e8bc01f * xi3;
-    let t_d52f63a645 = t_9a51c97880 + t_d26a5878b7;
-    let t_5dceeb9955 = t_d52f63a645 * xi3;
+    let t_009f66ea5b = t_bb71395209 + t_d26a5878b7;
+    let t_0b7308416d = t_009f66ea5b * xi3;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
     let t_309a5fad3a = T::c(-0.5) * t_609dea5a76;
     let t_cc3f6206da = pre.h_fb99ddbe5c * t_309a5fad3a;
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_f68fc54d7a = pre.h_f0ab53e620 + t_292bf851bd + t_5dceeb9955 + t_cc3f6206da
+    let t_6cf1141df5 = pre.h_f0ab53e620 + t_0b7308416d + t_292bf851bd + t_cc3f6206da
         + t_dd2b917d63;
+    let t_3b2c41b120 = pre.h_555b1c6742 * t_309a5fad3a;
     let t_a01e75e3eb = pre.h_7a05c0c88d * t_8693a5ec29 * xi3;
-    let t_c8da1bba68 = pre.h_8e757b032d * t_309a5fad3a;
-    let t_a839c872e6 = t_a01e75e3eb + t_c8da1bba68;
+    let t_96008c715e = t_3b2c41b120 + t_a01e75e3eb;
     let t_15de073fac = T::c(0.6666666666666666) * t_c62e8bc01f;
     let t_5635be2ca1 = pre.h_80537bf44e + t_15de073fac;
-    [t_de9a2b62cd, t_0214eb6304, T::c(0.0), t_f68fc54d7a, t_a839c872e6, t_5635be2ca1]
+    [t_de9a2b62cd, t_0214eb6304, T::c(0.0), t_6cf1141df5, t_96008c715e, t_5635be2ca1]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
 ///
@@ -1665,6 +2020,16 @@ impl crate::model::Model<3> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 4;
@@ -351,10 +351,138 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: false,
     listing: include_str!("complete_free_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 516 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 536 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -724,6 +852,26 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_077e850498: T,
     ///A hoisted value.
+    pub h_6116794c7e: T,
+    ///A hoisted value.
+    pub h_0da615611b: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_5ec9703597: T,
+    ///A hoisted value.
+    pub h_97a2065a8d: T,
+    ///A hoisted value.
+    pub h_0b8d6a006e: T,
+    ///A hoisted value.
+    pub h_8c461d9ab9: T,
+    ///A hoisted value.
+    pub h_07a9ea4683: T,
+    ///A hoisted value.
+    pub h_0ab7e72840: T,
+    ///A hoisted value.
     pub h_0b5647693e: T,
     ///A hoisted value.
     pub h_0b606b693e: T,
@@ -782,6 +930,10 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1009feb822: T,
     ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
+    ///A hoisted value.
     pub h_b5671880b7: T,
     ///A hoisted value.
     pub h_48456cd35e: T,
@@ -795,6 +947,24 @@ pub struct Prepared<T> {
     pub h_f8cff2ec95: T,
     ///A hoisted value.
     pub h_18d84ec9b9: T,
+    ///A hoisted value.
+    pub h_77872a87cf: T,
+    ///A hoisted value.
+    pub h_15baeaf1c7: T,
+    ///A hoisted value.
+    pub h_7da40c1705: T,
+    ///A hoisted value.
+    pub h_9af506dbaf: T,
+    ///A hoisted value.
+    pub h_72dd334d0b: T,
+    ///A hoisted value.
+    pub h_1a1728ca22: T,
+    ///A hoisted value.
+    pub h_1a3d66ffaa: T,
+    ///A hoisted value.
+    pub h_5e862e711c: T,
+    ///A hoisted value.
+    pub h_1aba44d3f1: T,
     ///A hoisted value.
     pub h_4ddfdfa1ff: T,
     ///A hoisted value.
@@ -825,22 +995,6 @@ pub struct Prepared<T> {
     pub h_c9b394639b: T,
     ///A hoisted value.
     pub h_1dd776f0a1: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_013dfdf834: T,
-    ///A hoisted value.
-    pub h_45f6bfaaf1: T,
-    ///A hoisted value.
-    pub h_be18029292: T,
-    ///A hoisted value.
-    pub h_2f4c90ab31: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_98215528fe: T,
-    ///A hoisted value.
-    pub h_1e5fd0efee: T,
     ///A hoisted value.
     pub h_1eee1147ef: T,
     ///A hoisted value.
@@ -874,6 +1028,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1f02fd80d2: T,
     ///A hoisted value.
+    pub h_21b536a3ca: T,
+    ///A hoisted value.
     pub h_281641d92f: T,
     ///A hoisted value.
     pub h_a613e47936: T,
@@ -890,6 +1046,28 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_23905b835c: T,
     ///A hoisted value.
+    pub h_0aad632840: T,
+    ///A hoisted value.
+    pub h_367da36714: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
+    pub h_214b01b72a: T,
+    ///A hoisted value.
+    pub h_8cf89c6b89: T,
+    ///A hoisted value.
+    pub h_e6fef619ed: T,
+    ///A hoisted value.
+    pub h_1c30d8aeff: T,
+    ///A hoisted value.
+    pub h_64a3138809: T,
+    ///A hoisted value.
+    pub h_24829c7498: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
+    ///A hoisted value.
     pub h_e14fd72b95: T,
     ///A hoisted value.
     pub h_2be218d080: T,
@@ -899,28 +1077,6 @@ pub struct Prepared<T> {
     pub h_6f7c5d0550: T,
     ///A hoisted value.
     pub h_2e81cc36e2: T,
-    ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_c6527c15c4: T,
-    ///A hoisted value.
-    pub h_12c1f0506c: T,
-    ///A hoisted value.
-    pub h_1aba44d3f1: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_31955a0760: T,
     ///A hoisted value.
     pub h_6a0e839f8d: T,
     ///A hoisted value.
@@ -984,50 +1140,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3fbca03b1d: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_45deab066b: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_c6f52067c3: T,
-    ///A hoisted value.
-    pub h_4118bc313b: T,
-    ///A hoisted value.
     pub h_139461169d: T,
     ///A hoisted value.
     pub h_02e55d5bc1: T,
@@ -1054,6 +1166,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_42b179262a: T,
     ///A hoisted value.
+    pub h_43bde59b47: T,
+    ///A hoisted value.
+    pub h_44101bc23a: T,
+    ///A hoisted value.
+    pub h_45deab066b: T,
+    ///A hoisted value.
     pub h_4927dce37d: T,
     ///A hoisted value.
     pub h_4a8fc04e40: T,
@@ -1070,11 +1188,11 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_4addc5adbf: T,
     ///A hoisted value.
-    pub h_50f9b248f2: T,
-    ///A hoisted value.
     pub h_39d23ec730: T,
     ///A hoisted value.
     pub h_999125ab8e: T,
+    ///A hoisted value.
+    pub h_98215528fe: T,
     ///A hoisted value.
     pub h_a532a3e7bb: T,
     ///A hoisted value.
@@ -1085,6 +1203,14 @@ pub struct Prepared<T> {
     pub h_519e8b010c: T,
     ///A hoisted value.
     pub h_5c4b5c867f: T,
+    ///A hoisted value.
+    pub h_ad42af8da6: T,
+    ///A hoisted value.
+    pub h_3c239a2b99: T,
+    ///A hoisted value.
+    pub h_785c08c0ea: T,
+    ///A hoisted value.
+    pub h_5fa63fb420: T,
     ///A hoisted value.
     pub h_2e81b5cd71: T,
     ///A hoisted value.
@@ -1120,7 +1246,13 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_73e0f0cbfa: T,
     ///A hoisted value.
+    pub h_d483bddb69: T,
+    ///A hoisted value.
+    pub h_77d7539ee5: T,
+    ///A hoisted value.
     pub h_7ae66814c2: T,
+    ///A hoisted value.
+    pub h_7b5538fcbf: T,
     ///A hoisted value.
     pub h_80537bf44e: T,
     ///A hoisted value.
@@ -1201,6 +1333,32 @@ pub struct Prepared<T> {
     pub h_7228565c2c: T,
     ///A hoisted value.
     pub h_8793907c2c: T,
+    ///A hoisted value.
+    pub h_dd98c53862: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
+    pub h_8ebce7ecc8: T,
+    ///A hoisted value.
+    pub h_8f21f83c47: T,
+    ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_75da81431b: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
+    pub h_961c6cfbb6: T,
+    ///A hoisted value.
+    pub h_93b1c27782: T,
+    ///A hoisted value.
+    pub h_74277aa81a: T,
+    ///A hoisted value.
+    pub h_fda7dc28f5: T,
+    ///A hoisted value.
+    pub h_95d1d7678b: T,
     ///A hoisted value.
     pub h_5e7908341e: T,
     ///A hoisted value.
@@ -1286,31 +1444,11 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_9d62ebf761: T,
     ///A hoisted value.
-    pub h_9e369b3f4c: T,
-    ///A hoisted value.
     pub h_813c2804ce: T,
     ///A hoisted value.
     pub h_9dbe4ca36b: T,
     ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_3e3af65253: T,
-    ///A hoisted value.
-    pub h_b46b65e18a: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_9f33a2244a: T,
+    pub h_9e369b3f4c: T,
     ///A hoisted value.
     pub h_dc1a7f77cf: T,
     ///A hoisted value.
@@ -1321,6 +1459,26 @@ pub struct Prepared<T> {
     pub h_8a21cdc6c3: T,
     ///A hoisted value.
     pub h_aac3c974b0: T,
+    ///A hoisted value.
+    pub h_c9d142b208: T,
+    ///A hoisted value.
+    pub h_1b11a9599e: T,
+    ///A hoisted value.
+    pub h_788f87bcd4: T,
+    ///A hoisted value.
+    pub h_7f4812e227: T,
+    ///A hoisted value.
+    pub h_8e6450c4d8: T,
+    ///A hoisted value.
+    pub h_930be219a3: T,
+    ///A hoisted value.
+    pub h_e215d99428: T,
+    ///A hoisted value.
+    pub h_2018459356: T,
+    ///A hoisted value.
+    pub h_fd74b42291: T,
+    ///A hoisted value.
+    pub h_ab5775f71a: T,
     ///A hoisted value.
     pub h_b1dd140057: T,
     ///A hoisted value.
@@ -1364,6 +1522,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_bb44a25df0: T,
     ///A hoisted value.
+    pub h_bb75f7d7a1: T,
+    ///A hoisted value.
     pub h_be43ff2fa3: T,
     ///A hoisted value.
     pub h_4e76e92439: T,
@@ -1373,6 +1533,8 @@ pub struct Prepared<T> {
     pub h_d2fb2ff3e4: T,
     ///A hoisted value.
     pub h_bec902810a: T,
+    ///A hoisted value.
+    pub h_c02e5d6dad: T,
     ///A hoisted value.
     pub h_c16d0f7887: T,
     ///A hoisted value.
@@ -1388,13 +1550,9 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_d2f4a37bc3: T,
     ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_d6b032f5c6: T,
-    ///A hoisted value.
     pub h_d92ec79f0b: T,
+    ///A hoisted value.
+    pub h_de5d78fe00: T,
     ///A hoisted value.
     pub h_deae5a01e5: T,
     ///A hoisted value.
@@ -1402,7 +1560,15 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
+    pub h_b2fd87a6f4: T,
+    ///A hoisted value.
+    pub h_eb664e2486: T,
+    ///A hoisted value.
+    pub h_edab4337ca: T,
+    ///A hoisted value.
     pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
     ///A hoisted value.
     pub h_f1a7ea8fa6: T,
     ///A hoisted value.
@@ -1443,6 +1609,8 @@ pub struct Prepared<T> {
     pub h_f37948c6a0: T,
     ///A hoisted value.
     pub h_f95d99b45a: T,
+    ///A hoisted value.
+    pub h_fe073b97c3: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -1630,6 +1798,16 @@ impl<T: Real> Prepared<T> {
         let h_61486b5aeb = h_d8aaa56310 * ramp_length;
         let h_4bd3a429d4 = h_1563ebefe0 + h_61486b5aeb;
         let h_077e850498 = T::c(-0.5) * h_4bd3a429d4;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0b5647693e = ground_stiffness * support_a;
         let h_0b606b693e = ground_stiffness * support_d;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
@@ -1659,6 +1837,8 @@ impl<T: Real> Prepared<T> {
         let h_1a5ca01678 = h_89140a56ff * ramp_length;
         let h_d04b83dc84 = h_14c7042a85 + h_1a5ca01678;
         let h_1009feb822 = T::c(-36.0) * h_d04b83dc84;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -1666,6 +1846,15 @@ impl<T: Real> Prepared<T> {
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
         let h_4ddfdfa1ff = h_54789aa3f0 * h_7a402b5b5c * h_c538eca1d5;
         let h_d69c1ef053 = T::c(0.5) * ramp_length;
         let h_86fcfe9392 = h_7a402b5b5c * h_d69c1ef053 * h_da8628fa83;
@@ -1681,14 +1870,6 @@ impl<T: Real> Prepared<T> {
         let h_d35568eac2 = h_91b1bba4eb * ramp_length;
         let h_c9b394639b = h_4ddfdfa1ff + h_d35568eac2;
         let h_1dd776f0a1 = T::c(0.5) * h_c9b394639b;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
-        let h_2f4c90ab31 = gravity * h_be18029292;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_1e5fd0efee = h_2f4c90ab31 + h_5e862e711c + h_98215528fe;
         let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
         let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
@@ -1705,6 +1886,7 @@ impl<T: Real> Prepared<T> {
         let h_23a2ddc8eb = h_8568e431d7 * h_f8cff2ec95;
         let h_2672149f4e = h_09bd095648 + h_23a2ddc8eb;
         let h_1f02fd80d2 = T::c(-12.0) * h_2672149f4e;
+        let h_21b536a3ca = gravity * turret_mass;
         let h_281641d92f = h_18b77396d9 * ramp_mass_per_length;
         let h_a613e47936 = h_1f51cc14c8 + h_d892f80e32;
         let h_6c1c6a4606 = h_a613e47936 * ramp_length;
@@ -1713,22 +1895,22 @@ impl<T: Real> Prepared<T> {
         let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
         let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
         let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_e14fd72b95 = ground_damping * support_d;
         let h_2be218d080 = -(h_e14fd72b95);
         let h_2d0ec2fd3e = T::c(0.5) * h_23905b835c;
         let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
         let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
-        let h_12c1f0506c = gravity * h_c6527c15c4;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_31955a0760 = h_12c1f0506c + h_1aba44d3f1 + h_fda7dc28f5;
         let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
         let h_7aeda67f29 = T::c(-1.875) * h_6a0e839f8d * h_8dbed87d34;
         let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
@@ -1760,29 +1942,6 @@ impl<T: Real> Prepared<T> {
         let h_35c2ea3a99 = T::c(-0.6666666666666666) * h_6b4e8124f9;
         let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
         let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_c6f52067c3 = chassis_pitch_inertia + h_24e6eaf387 + h_45deab066b
-            + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_4118bc313b = T::c(0.5) * h_c6f52067c3;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
@@ -1796,6 +1955,9 @@ impl<T: Real> Prepared<T> {
         let h_7c11d458af = h_b481d84cc7 + h_da03d5e325;
         let h_9039208701 = h_7c11d458af * ramp_length;
         let h_42b179262a = T::c(-0.25) * h_9039208701;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
@@ -1804,14 +1966,18 @@ impl<T: Real> Prepared<T> {
         let h_18c4cc638a = h_0886cfb077 + h_90bd4ca55e;
         let h_b2670c8c70 = h_18c4cc638a * h_bb9fa26f7c;
         let h_4addc5adbf = T::c(0.3333333333333333) * h_b2670c8c70;
-        let h_50f9b248f2 = h_1fee1cc90a + h_be18029292 + riding_mass;
         let h_39d23ec730 = T::c(-0.75) * h_5259e7fcd5 * h_5a58d6506a;
         let h_999125ab8e = h_5a58d6506a * h_8dbed87d34;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
         let h_a532a3e7bb = T::c(-0.5) * h_8848f41800 * h_98215528fe;
         let h_e161b22d09 = h_999125ab8e + h_a532a3e7bb;
         let h_5a161ca281 = h_e161b22d09 * ramp_length;
         let h_519e8b010c = h_39d23ec730 + h_5a161ca281;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
+        let h_785c08c0ea = h_ad42af8da6 * support_a;
+        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
         let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
         let h_55f4db825f = h_1fee1cc90a * h_768825418a;
         let h_a33ffc6964 = h_55f4db825f * pivot_z;
@@ -1829,7 +1995,10 @@ impl<T: Real> Prepared<T> {
         let h_3ee6451ea6 = T::c(-0.6666666666666666) * h_a42b851733;
         let h_0ce8611f53 = h_19d0aafe7c + h_3ee6451ea6;
         let h_73e0f0cbfa = h_0ce8611f53 * ramp_length;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
         let h_8452a56d8e = T::c(36.0) * h_d04b83dc84;
         let h_156a67efe0 = h_3f889ab151 * pivot_x;
@@ -1871,6 +2040,20 @@ impl<T: Real> Prepared<T> {
         let h_871160d26c = T::c(0.3333333333333333) * h_519e8b010c;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_961c6cfbb6 = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
+            + h_45deab066b + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
+        let h_93b1c27782 = T::c(0.5) * h_961c6cfbb6;
+        let h_74277aa81a = gravity * h_1c30d8aeff;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
         let h_5e7908341e = T::c(-0.15) * h_2700e14367;
         let h_a56365d73d = T::c(-0.45) * h_4d447ee8fd;
         let h_c20b0b238c = h_5e7908341e + h_a56365d73d;
@@ -1913,24 +2096,25 @@ impl<T: Real> Prepared<T> {
         let h_98b05d239d = h_34aa2adea0 + h_6d931debcd;
         let h_9826318021 = T::c(-0.6666666666666666) * h_98b05d239d;
         let h_9d62ebf761 = T::c(-0.3333333333333333) * h_98b05d239d;
-        let h_9e369b3f4c = T::c(0.5) * h_60d3aa884c;
         let h_813c2804ce = cm_height + pivot_z;
         let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_9f33a2244a = h_9dbe4ca36b + h_b46b65e18a + h_fd74b42291;
+        let h_9e369b3f4c = T::c(0.5) * h_60d3aa884c;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
         let h_a5103d4802 = T::c(-0.5) * h_dc1a7f77cf;
         let h_24b1f7082b = -(h_812ea82cd7);
         let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
         let h_aac3c974b0 = -(h_8a21cdc6c3);
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_788f87bcd4 = h_813c2804ce * riding_mass;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_e215d99428 = h_1b11a9599e + h_788f87bcd4 + h_7f4812e227 + h_8e6450c4d8
+            + h_930be219a3;
+        let h_2018459356 = gravity * h_e215d99428;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let h_ab5775f71a = h_2018459356 + h_fd74b42291;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let h_03e61b54cf = T::c(-0.5) * h_70141b43a5;
         let h_e3cfb48878 = h_03e61b54cf + h_b9ca03f5c8;
@@ -1952,11 +2136,13 @@ impl<T: Real> Prepared<T> {
         let h_b402bd2c76 = T::c(12.0) * h_7094c0d787;
         let h_b8b7b263c1 = T::c(0.5) * h_73e0f0cbfa;
         let h_bb44a25df0 = -(h_6250961fa2);
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
         let h_be43ff2fa3 = T::c(0.3333333333333333) * h_98b05d239d;
         let h_4e76e92439 = h_8568e431d7 * h_c0a22ca4b2;
         let h_8ff5b5ef11 = h_c0a22ca4b2 * h_d5cdd26907;
         let h_d2fb2ff3e4 = h_4e76e92439 + h_8ff5b5ef11;
         let h_bec902810a = T::c(-12.0) * h_d2fb2ff3e4;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let h_c16d0f7887 = T::c(0.5) * h_daffec21f8;
         let h_ca70914203 = T::c(-24.0) * h_7094c0d787;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
@@ -1964,15 +2150,17 @@ impl<T: Real> Prepared<T> {
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let h_d24c1aa3ad = T::c(-0.5) * h_bbab2da28a;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_d6b032f5c6 = h_64a3138809 + h_8cf89c6b89 + h_c6527c15c4;
         let h_d92ec79f0b = T::c(2.0) * h_18d84ec9b9;
+        let h_de5d78fe00 = cm_height * h_ad42af8da6;
         let h_deae5a01e5 = T::c(24.0) * h_7094c0d787;
         let h_e159fb2b95 = ground_damping * support_a;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_f1a7ea8fa6 = T::c(-0.5) * h_c9b394639b;
         let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
         let h_2fdea6c868 = h_00b50a5bf0 + h_6a512a8187;
@@ -1993,6 +2181,7 @@ impl<T: Real> Prepared<T> {
         let h_f2d1e6fdbf = T::c(-18.0) * h_d04b83dc84;
         let h_f37948c6a0 = T::c(-0.5) * h_73e0f0cbfa;
         let h_f95d99b45a = T::c(0.5) * h_849d588404;
+        let h_fe073b97c3 = T::c(-0.5) * h_6250961fa2;
         Prepared {
             gravity,
             chassis_mass,
@@ -2177,6 +2366,16 @@ impl<T: Real> Prepared<T> {
             h_61486b5aeb,
             h_4bd3a429d4,
             h_077e850498,
+            h_6116794c7e,
+            h_0da615611b,
+            h_42f2602eec,
+            h_5971121d5f,
+            h_5ec9703597,
+            h_97a2065a8d,
+            h_0b8d6a006e,
+            h_8c461d9ab9,
+            h_07a9ea4683,
+            h_0ab7e72840,
             h_0b5647693e,
             h_0b606b693e,
             h_7a402b5b5c,
@@ -2206,6 +2405,8 @@ impl<T: Real> Prepared<T> {
             h_1a5ca01678,
             h_d04b83dc84,
             h_1009feb822,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_b5671880b7,
             h_48456cd35e,
             h_7b8d99f1a3,
@@ -2213,6 +2414,15 @@ impl<T: Real> Prepared<T> {
             h_cc670909f4,
             h_f8cff2ec95,
             h_18d84ec9b9,
+            h_77872a87cf,
+            h_15baeaf1c7,
+            h_7da40c1705,
+            h_9af506dbaf,
+            h_72dd334d0b,
+            h_1a1728ca22,
+            h_1a3d66ffaa,
+            h_5e862e711c,
+            h_1aba44d3f1,
             h_4ddfdfa1ff,
             h_d69c1ef053,
             h_86fcfe9392,
@@ -2228,14 +2438,6 @@ impl<T: Real> Prepared<T> {
             h_d35568eac2,
             h_c9b394639b,
             h_1dd776f0a1,
-            h_15baeaf1c7,
-            h_013dfdf834,
-            h_45f6bfaaf1,
-            h_be18029292,
-            h_2f4c90ab31,
-            h_5e862e711c,
-            h_98215528fe,
-            h_1e5fd0efee,
             h_1eee1147ef,
             h_ae55ca7013,
             h_c57cd3ecdd,
@@ -2252,6 +2454,7 @@ impl<T: Real> Prepared<T> {
             h_23a2ddc8eb,
             h_2672149f4e,
             h_1f02fd80d2,
+            h_21b536a3ca,
             h_281641d92f,
             h_a613e47936,
             h_6c1c6a4606,
@@ -2260,22 +2463,22 @@ impl<T: Real> Prepared<T> {
             h_dc92c4c8e5,
             h_4c8582ac49,
             h_23905b835c,
+            h_0aad632840,
+            h_367da36714,
+            h_56b66b8d62,
+            h_214b01b72a,
+            h_8cf89c6b89,
+            h_e6fef619ed,
+            h_1c30d8aeff,
+            h_64a3138809,
+            h_24829c7498,
+            h_757b781cd7,
+            h_2738090a83,
             h_e14fd72b95,
             h_2be218d080,
             h_2d0ec2fd3e,
             h_6f7c5d0550,
             h_2e81cc36e2,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_1a3d66ffaa,
-            h_56b66b8d62,
-            h_e0a3ef142e,
-            h_c6527c15c4,
-            h_12c1f0506c,
-            h_1aba44d3f1,
-            h_fda7dc28f5,
-            h_31955a0760,
             h_6a0e839f8d,
             h_7aeda67f29,
             h_a42b851733,
@@ -2307,28 +2510,6 @@ impl<T: Real> Prepared<T> {
             h_35c2ea3a99,
             h_a82e457895,
             h_3fbca03b1d,
-            h_757b781cd7,
-            h_77c7027acc,
-            h_3d9ded0c16,
-            h_24e6eaf387,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_45deab066b,
-            h_6116794c7e,
-            h_0da615611b,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_c6f52067c3,
-            h_4118bc313b,
             h_139461169d,
             h_02e55d5bc1,
             h_97ed1c708f,
@@ -2342,6 +2523,9 @@ impl<T: Real> Prepared<T> {
             h_7c11d458af,
             h_9039208701,
             h_42b179262a,
+            h_43bde59b47,
+            h_44101bc23a,
+            h_45deab066b,
             h_4927dce37d,
             h_4a8fc04e40,
             h_0886cfb077,
@@ -2350,14 +2534,18 @@ impl<T: Real> Prepared<T> {
             h_18c4cc638a,
             h_b2670c8c70,
             h_4addc5adbf,
-            h_50f9b248f2,
             h_39d23ec730,
             h_999125ab8e,
+            h_98215528fe,
             h_a532a3e7bb,
             h_e161b22d09,
             h_5a161ca281,
             h_519e8b010c,
             h_5c4b5c867f,
+            h_ad42af8da6,
+            h_3c239a2b99,
+            h_785c08c0ea,
+            h_5fa63fb420,
             h_2e81b5cd71,
             h_55f4db825f,
             h_a33ffc6964,
@@ -2375,7 +2563,10 @@ impl<T: Real> Prepared<T> {
             h_3ee6451ea6,
             h_0ce8611f53,
             h_73e0f0cbfa,
+            h_d483bddb69,
+            h_77d7539ee5,
             h_7ae66814c2,
+            h_7b5538fcbf,
             h_80537bf44e,
             h_8452a56d8e,
             h_156a67efe0,
@@ -2416,6 +2607,19 @@ impl<T: Real> Prepared<T> {
             h_871160d26c,
             h_7228565c2c,
             h_8793907c2c,
+            h_dd98c53862,
+            h_f97ec30195,
+            h_d55097e327,
+            h_8ebce7ecc8,
+            h_8f21f83c47,
+            h_55c67ee7a7,
+            h_75da81431b,
+            h_ca355debad,
+            h_961c6cfbb6,
+            h_93b1c27782,
+            h_74277aa81a,
+            h_fda7dc28f5,
+            h_95d1d7678b,
             h_5e7908341e,
             h_a56365d73d,
             h_c20b0b238c,
@@ -2458,24 +2662,24 @@ impl<T: Real> Prepared<T> {
             h_98b05d239d,
             h_9826318021,
             h_9d62ebf761,
-            h_9e369b3f4c,
             h_813c2804ce,
             h_9dbe4ca36b,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_d483bddb69,
-            h_930be219a3,
-            h_3e3af65253,
-            h_b46b65e18a,
-            h_fd74b42291,
-            h_9f33a2244a,
+            h_9e369b3f4c,
             h_dc1a7f77cf,
             h_a5103d4802,
             h_24b1f7082b,
             h_8a21cdc6c3,
             h_aac3c974b0,
+            h_c9d142b208,
+            h_1b11a9599e,
+            h_788f87bcd4,
+            h_7f4812e227,
+            h_8e6450c4d8,
+            h_930be219a3,
+            h_e215d99428,
+            h_2018459356,
+            h_fd74b42291,
+            h_ab5775f71a,
             h_b1dd140057,
             h_03e61b54cf,
             h_e3cfb48878,
@@ -2497,11 +2701,13 @@ impl<T: Real> Prepared<T> {
             h_b402bd2c76,
             h_b8b7b263c1,
             h_bb44a25df0,
+            h_bb75f7d7a1,
             h_be43ff2fa3,
             h_4e76e92439,
             h_8ff5b5ef11,
             h_d2fb2ff3e4,
             h_bec902810a,
+            h_c02e5d6dad,
             h_c16d0f7887,
             h_ca70914203,
             h_725fd782fd,
@@ -2509,14 +2715,16 @@ impl<T: Real> Prepared<T> {
             h_d20622289d,
             h_d24c1aa3ad,
             h_d2f4a37bc3,
-            h_64a3138809,
-            h_8cf89c6b89,
-            h_d6b032f5c6,
             h_d92ec79f0b,
+            h_de5d78fe00,
             h_deae5a01e5,
             h_e159fb2b95,
             h_ea1fb527ac,
+            h_b2fd87a6f4,
+            h_eb664e2486,
+            h_edab4337ca,
             h_f0ab53e620,
+            h_eeff3ee8e5,
             h_f1a7ea8fa6,
             h_00b50a5bf0,
             h_2fdea6c868,
@@ -2537,6 +2745,7 @@ impl<T: Real> Prepared<T> {
             h_f2d1e6fdbf,
             h_f37948c6a0,
             h_f95d99b45a,
+            h_fe073b97c3,
         }
     }
 }
@@ -2558,7 +2767,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi3)
 ///- `13`: f[3] (equation of xi4)
 ///
-///Total ops: 182 per call (504 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
+///Total ops: 182 per call (505 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -2585,7 +2794,7 @@ pub fn dynamics<T: Real>(
     let t_37e755d03b = t_609dea5a76 * t_a8468b370a;
     let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
     let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
-    let t_8ceea76273 = pre.h_d6b032f5c6 + t_37e755d03b + t_3b0a7caeb8;
+    let t_1d28a777ff = pre.h_24829c7498 + t_37e755d03b + t_3b0a7caeb8;
     let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
     let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
     let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
@@ -2605,7 +2814,7 @@ pub fn dynamics<T: Real>(
     let t_cba57926f1 = pre.h_bb44a25df0 * xi3;
     let t_13a92b0ec4 = t_85e5793547 + t_cba57926f1;
     let t_29b1c7b1b3 = t_13a92b0ec4 * t_609dea5a76;
-    let t_aa9f7bb927 = pre.h_c6f52067c3 + t_182924b854 + t_1c3c481859 + t_27e7325165
+    let t_d9f9d1f390 = pre.h_961c6cfbb6 + t_182924b854 + t_1c3c481859 + t_27e7325165
         + t_29b1c7b1b3;
     let t_17ac10f699 = pre.h_6250961fa2 * t_a05e710e12;
     let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
@@ -2635,8 +2844,8 @@ pub fn dynamics<T: Real>(
     let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
     let t_d3f848595c = contact_a * t_8f577cec85;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_ec873c2bd8 = pre.h_1e5fd0efee + t_d3f848595c + t_eee7eaa126;
-    let t_fc88fd211b = t_1c3e10cfb9 + t_930f362575 - t_ec873c2bd8;
+    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
+    let t_49f9bc3250 = t_1c3e10cfb9 + t_930f362575 - t_b02c359793;
     let t_dba154cc3a = T::c(-0.6666666666666666) * xi4;
     let t_262505d287 = pre.h_6b4e8124f9 * t_dba154cc3a;
     let t_0ac24f32a5 = pre.h_519e8b010c * xi3;
@@ -2663,7 +2872,7 @@ pub fn dynamics<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_8af6c7ca40 = pre.h_31955a0760 + t_4215c386e1 + t_b5304ab382;
+    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
     let t_cb5e16d518 = dxi3 * pre.h_60d3aa884c;
     let t_ebe43029be = pre.h_4bd3a429d4 * (-dxi4);
     let t_2b05829e0f = t_cb5e16d518 + t_ebe43029be;
@@ -2696,8 +2905,8 @@ pub fn dynamics<T: Real>(
     let t_b3e44f1713 = t_477b50f5be + t_4a1c0bae7f + t_568e304ac4 + t_6c3caf5e99
         + t_e765bdbf6f - t_7ad80cfc58;
     let t_f3ead28780 = dxi1 * t_b3e44f1713;
-    let t_6875beab91 = t_13dd635046 + t_5f7d643374 + t_b5e6dcc473 + t_f3ead28780
-        - t_8af6c7ca40;
+    let t_0d950121f6 = t_13dd635046 + t_5f7d643374 + t_b5e6dcc473 + t_f3ead28780
+        - t_752dbe9fc2;
     let t_05ff3be81c = pre.h_73e0f0cbfa * t_3db86a19e1;
     let t_a8acc7ce6b = pre.h_d2fb2ff3e4 * xi4;
     let t_ebd011ae75 = dxi4 * pre.h_2672149f4e;
@@ -2735,18 +2944,18 @@ pub fn dynamics<T: Real>(
     let t_0d2ae0968b = t_215ace9c5c + t_5c7d8ac41d + t_6ea1dd87f3 + t_7d09104ad2
         + t_ce29da8ba8 + t_d8bf3f7059;
     [
-        pre.h_50f9b248f2,
-        t_8ceea76273,
+        pre.h_1a1728ca22,
+        t_1d28a777ff,
         t_1c92c98cf0,
         t_5d2cad2887,
-        t_aa9f7bb927,
+        t_d9f9d1f390,
         t_12be2e1abb,
         t_d4d20eb70b,
         pre.h_8532558bc9,
         pre.h_c16d0f7887,
         pre.h_d24c1aa3ad,
-        t_fc88fd211b,
-        t_6875beab91,
+        t_49f9bc3250,
+        t_0d950121f6,
         t_3e44694082,
         t_0d2ae0968b,
     ]
@@ -2758,7 +2967,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 140 per call (524 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
+///Total ops: 140 per call (525 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -2778,45 +2987,7 @@ pub fn energies<T: Real>(
     let contact_d = u[1];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_340756ee64 = dxi4 * pre.h_23905b835c * t_8693a5ec29;
-    let t_b1a164ad50 = dxi0 * pre.h_50f9b248f2;
-    let t_56cbdca5fe = t_340756ee64 + t_b1a164ad50;
-    let t_0fe163c873 = T::c(0.5) * dxi0 * t_56cbdca5fe;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_5f0d90bc32 = pre.h_0225e44d64 * t_c3aef83d3d;
-    let t_ae92934684 = T::c(0.5) * xi4;
-    let t_1d7a5b28b3 = pre.h_4bd3a429d4 * t_ae92934684;
-    let t_8f79f881e1 = pre.h_a5103d4802 + t_1d7a5b28b3;
-    let t_ae4b8f8786 = t_8693a5ec29 * t_8f79f881e1;
-    let t_8a46b2fee9 = pre.h_849d588404 * xi4;
-    let t_85e5793547 = pre.h_4927dce37d + t_8a46b2fee9;
-    let t_818d9fdf92 = T::c(0.5) * t_85e5793547;
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_fc53954ab6 = pre.h_6250961fa2 * t_f0758e3e23;
-    let t_e80e7d31e1 = t_818d9fdf92 + t_fc53954ab6;
-    let t_b4c5bbf8e2 = t_609dea5a76 * t_e80e7d31e1;
-    let t_4f4c3d15b2 = pre.h_daffec21f8 * t_ae92934684;
-    let t_ca10a2cddf = pre.h_42b179262a * xi3;
     let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_cf5aaa2be4 = pre.h_60d3aa884c * t_a05e710e12;
-    let t_014922dc62 = t_4f4c3d15b2 + t_ca10a2cddf + t_cf5aaa2be4;
-    let t_e7946f2341 = t_014922dc62 * xi3;
-    let t_5f04ae4ac0 = pre.h_4118bc313b + t_5f0d90bc32 + t_ae4b8f8786 + t_b4c5bbf8e2
-        + t_e7946f2341;
-    let t_0752c3f85b = dxi1 * t_5f04ae4ac0;
-    let t_997cf2f280 = pre.h_f95d99b45a * t_8693a5ec29;
-    let t_3ebb2b9dc0 = pre.h_f25758943d + t_997cf2f280;
-    let t_4f9871d5cc = dxi4 * t_3ebb2b9dc0;
-    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
-    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
-    let t_3ee5cb251d = t_013a4de10d + t_3e0a3c12e1;
-    let t_30a41c23b7 = t_3ee5cb251d * t_609dea5a76;
-    let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
-    let t_282e4a452d = pre.h_d6b032f5c6 + t_30a41c23b7 + t_3b0a7caeb8;
-    let t_985327bf45 = dxi0 * t_282e4a452d;
-    let t_ca8f60ffaf = dxi4 * pre.h_077e850498 * t_609dea5a76;
-    let t_3af03e802e = t_0752c3f85b + t_4f9871d5cc + t_985327bf45 + t_ca8f60ffaf;
-    let t_1c6b9ca452 = dxi1 * t_3af03e802e;
     let t_17ac10f699 = pre.h_6250961fa2 * t_a05e710e12;
     let t_f7ac848fe7 = pre.h_9e369b3f4c * t_609dea5a76;
     let t_cee9236dcf = pre.h_4addc5adbf + t_17ac10f699 + t_f7ac848fe7;
@@ -2828,7 +2999,53 @@ pub fn energies<T: Real>(
     let t_3e340a25b1 = dxi3 * t_653440943a;
     let t_36c5d6d8c5 = dxi4 * dxi4;
     let t_47e6abfe99 = pre.h_0225e44d64 * t_36c5d6d8c5;
-    let t_148f3afe17 = t_0fe163c873 + t_1c6b9ca452 + t_3e340a25b1 + t_47e6abfe99;
+    let t_f0758e3e23 = T::c(-0.5) * xi3;
+    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
+    let t_ae92934684 = T::c(0.5) * xi4;
+    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
+    let t_3ee5cb251d = t_013a4de10d + t_3e0a3c12e1;
+    let t_30a41c23b7 = t_3ee5cb251d * t_609dea5a76;
+    let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
+    let t_55aadc8adf = pre.h_24829c7498 + t_30a41c23b7 + t_3b0a7caeb8;
+    let t_1829ac9af7 = dxi0 * t_55aadc8adf;
+    let t_997cf2f280 = pre.h_f95d99b45a * t_8693a5ec29;
+    let t_3ebb2b9dc0 = pre.h_f25758943d + t_997cf2f280;
+    let t_4f9871d5cc = dxi4 * t_3ebb2b9dc0;
+    let t_ca8f60ffaf = dxi4 * pre.h_077e850498 * t_609dea5a76;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_5f0d90bc32 = pre.h_0225e44d64 * t_c3aef83d3d;
+    let t_1d7a5b28b3 = pre.h_4bd3a429d4 * t_ae92934684;
+    let t_8f79f881e1 = pre.h_a5103d4802 + t_1d7a5b28b3;
+    let t_ae4b8f8786 = t_8693a5ec29 * t_8f79f881e1;
+    let t_8a46b2fee9 = pre.h_849d588404 * xi4;
+    let t_85e5793547 = pre.h_4927dce37d + t_8a46b2fee9;
+    let t_818d9fdf92 = T::c(0.5) * t_85e5793547;
+    let t_fc53954ab6 = pre.h_6250961fa2 * t_f0758e3e23;
+    let t_e80e7d31e1 = t_818d9fdf92 + t_fc53954ab6;
+    let t_b4c5bbf8e2 = t_609dea5a76 * t_e80e7d31e1;
+    let t_4f4c3d15b2 = pre.h_daffec21f8 * t_ae92934684;
+    let t_ca10a2cddf = pre.h_42b179262a * xi3;
+    let t_cf5aaa2be4 = pre.h_60d3aa884c * t_a05e710e12;
+    let t_014922dc62 = t_4f4c3d15b2 + t_ca10a2cddf + t_cf5aaa2be4;
+    let t_e7946f2341 = t_014922dc62 * xi3;
+    let t_e2aae03ab8 = pre.h_93b1c27782 + t_5f0d90bc32 + t_ae4b8f8786 + t_b4c5bbf8e2
+        + t_e7946f2341;
+    let t_d1d1ea3877 = dxi1 * t_e2aae03ab8;
+    let t_78cadc6303 = t_1829ac9af7 + t_4f9871d5cc + t_ca8f60ffaf + t_d1d1ea3877;
+    let t_a0211fc962 = dxi1 * t_78cadc6303;
+    let t_340756ee64 = dxi4 * pre.h_23905b835c * t_8693a5ec29;
+    let t_370a845cd5 = dxi0 * pre.h_1a1728ca22;
+    let t_aa5f40348e = t_340756ee64 + t_370a845cd5;
+    let t_f28cef86e6 = T::c(0.5) * dxi0 * t_aa5f40348e;
+    let t_b1559a3dce = t_3e340a25b1 + t_47e6abfe99 + t_a0211fc962 + t_f28cef86e6;
+    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
+    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
+    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
+    let t_0825ba2d8d = t_82a5780a23 * xi1;
     let t_0c53895804 = xi0 * xi0;
     let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
     let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
@@ -2836,6 +3053,7 @@ pub fn energies<T: Real>(
     let t_7f6550d096 = contact_d * t_9cb6bb42b3;
     let t_8ca9b98578 = t_2459ecbdfa + t_28b71dd42f + t_7f6550d096;
     let t_0df4269137 = T::c(0.5) * t_8ca9b98578;
+    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
     let t_3495968bdd = pre.h_f2d1e6fdbf * t_c3aef83d3d;
     let t_8fddfbe965 = pre.h_be43ff2fa3 * t_c3aef83d3d;
     let t_8dc0a94512 = pre.h_871160d26c * xi3;
@@ -2849,17 +3067,8 @@ pub fn energies<T: Real>(
     let t_760be7cb3a = pre.h_bec902810a * xi4;
     let t_c433e1a88f = t_00ab1f67f4 + t_4516c67eaf + t_760be7cb3a;
     let t_94b381a276 = t_c433e1a88f * xi3;
-    let t_ab1a7e92f4 = pre.h_1e5fd0efee * xi0;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_04bbe6327c = pre.h_31955a0760 + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_cd2416ac88 = t_04bbe6327c * xi1;
-    let t_39e924af7b = pre.h_9f33a2244a + t_0df4269137 + t_3495968bdd + t_42cdf366d4
-        + t_94b381a276 + t_ab1a7e92f4 + t_cd2416ac88;
+    let t_ed72ed6cbf = pre.h_ab5775f71a + t_0825ba2d8d + t_0df4269137 + t_155be2aac1
+        + t_3495968bdd + t_42cdf366d4 + t_94b381a276;
     let t_1a2fbb99af = pre.h_b402bd2c76 * t_36c5d6d8c5;
     let t_53b55f61c0 = dxi0 * dxi0;
     let t_0fa208b89c = contact_d * pre.ground_damping;
@@ -2881,7 +3090,246 @@ pub fn energies<T: Real>(
     let t_70b5ec6281 = t_5ba46faf91 + t_d49572366f;
     let t_f2df5b1f4f = dxi3 * t_70b5ec6281;
     let t_adc58472b2 = t_1a2fbb99af + t_60135c3375 + t_68da5bacf5 + t_f2df5b1f4f;
-    [t_148f3afe17, t_39e924af7b, t_adc58472b2]
+    [t_b1559a3dce, t_ed72ed6cbf, t_adc58472b2]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `6`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `7`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `8`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `9`: Ep2 [paper (7)]: bottom construction
+///- `10`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `11`: Ep4 [paper (9)]: stabilizers
+///- `12`: Ep5 [paper (10)]: top construction
+///- `13`: Ep6 [paper (11)]: carriage
+///- `14`: Ep7,1 [paper (13)]: ramp bending
+///- `15`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `16`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `17`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `18`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `19`: D2 [damping]: girder connection
+///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 196 per call (506 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 21] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_a074c33e7a = dxi0 * pre.h_367da36714;
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
+    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
+    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_36c5d6d8c5 = dxi4 * dxi4;
+    let t_47e6abfe99 = pre.h_0225e44d64 * t_36c5d6d8c5;
+    let t_9c6aa0f205 = pre.h_1fee1cc90a * t_53b55f61c0;
+    let t_6455c72c04 = dxi0 * pre.h_23905b835c;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_ea4dd82871 = dxi4 * t_6455c72c04 * t_8693a5ec29;
+    let t_fc4f8559da = t_9c6aa0f205 + t_ea4dd82871;
+    let t_74605a0e05 = T::c(0.5) * t_fc4f8559da;
+    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
+    let t_17ac10f699 = pre.h_6250961fa2 * t_a05e710e12;
+    let t_f7ac848fe7 = pre.h_9e369b3f4c * t_609dea5a76;
+    let t_cee9236dcf = pre.h_4addc5adbf + t_17ac10f699 + t_f7ac848fe7;
+    let t_345bca7540 = dxi3 * t_cee9236dcf;
+    let t_3fec073fcf = dxi4 * pre.h_f25758943d;
+    let t_13c918c856 = pre.h_60d3aa884c * xi3;
+    let t_e15486c500 = pre.h_dc1a7f77cf + t_13c918c856;
+    let t_3b0c90bab2 = t_a05e710e12 * t_e15486c500;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_3ed5e59e0f = pre.h_42b179262a * t_f3340962e1;
+    let t_08e19808d3 = pre.h_4bd3a429d4 * t_8693a5ec29;
+    let t_e5e1a2da2e = pre.h_daffec21f8 * xi3;
+    let t_a83bdd7e6a = t_08e19808d3 + t_e5e1a2da2e;
+    let t_5198fd612f = T::c(0.5) * t_a83bdd7e6a;
+    let t_a71de22228 = pre.h_0225e44d64 * xi4;
+    let t_22b39c9a21 = t_5198fd612f + t_a71de22228;
+    let t_670721b4e0 = t_22b39c9a21 * xi4;
+    let t_04478c1e87 = pre.h_fe073b97c3 * xi3;
+    let t_8a46b2fee9 = pre.h_849d588404 * xi4;
+    let t_85e5793547 = pre.h_4927dce37d + t_8a46b2fee9;
+    let t_818d9fdf92 = T::c(0.5) * t_85e5793547;
+    let t_93ad0ae433 = t_04478c1e87 + t_818d9fdf92;
+    let t_a0a06ea71c = t_609dea5a76 * t_93ad0ae433;
+    let t_ad5bfd75d4 = pre.h_07a9ea4683 + t_3b0c90bab2 + t_3ed5e59e0f + t_670721b4e0
+        + t_a0a06ea71c;
+    let t_61370a22e0 = dxi1 * t_ad5bfd75d4;
+    let t_80e5ec7cec = dxi0 * pre.h_43bde59b47;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_fcb7c3b937 = pre.h_849d588404 * t_3acf232f65;
+    let t_4ca321f015 = t_80e5ec7cec + t_fcb7c3b937;
+    let t_70aba0ddfa = t_4ca321f015 * t_8693a5ec29;
+    let t_9285fe3a3d = dxi0 * pre.h_64a3138809;
+    let t_620991ca1c = T::c(0.5) * t_6455c72c04 * xi4;
+    let t_90b5ef1888 = dxi0 * pre.h_6ed93613c2;
+    let t_ec00e0ff5b = t_90b5ef1888 * xi3;
+    let t_fc6240e7dc = dxi4 * pre.h_4bd3a429d4;
+    let t_4fec63d2b0 = t_ec00e0ff5b + t_fc6240e7dc;
+    let t_f6bf08af80 = T::c(-0.5) * t_4fec63d2b0;
+    let t_29b8a9103a = t_620991ca1c + t_f6bf08af80;
+    let t_cbe045c792 = t_29b8a9103a * t_609dea5a76;
+    let t_e0d6f7b428 = t_345bca7540 + t_3fec073fcf + t_61370a22e0 + t_70aba0ddfa
+        + t_9285fe3a3d + t_cbe045c792;
+    let t_a4f70517ac = dxi1 * t_e0d6f7b428;
+    let t_5a2bd22b1f = t_90b5ef1888 * t_a05e710e12;
+    let t_991d55924c = pre.h_daffec21f8 * t_3acf232f65;
+    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
+    let t_4aa071e699 = t_5a2bd22b1f + t_991d55924c + t_fa20d59d0d;
+    let t_b5f952ec44 = dxi3 * t_4aa071e699;
+    let t_7e0db30b02 = t_47e6abfe99 + t_74605a0e05 + t_a4f70517ac + t_b5f952ec44;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_f5637a8c84 = pre.h_45deab066b * t_3abe172f65;
+    let t_d54c42ff67 = t_f109a0e8bc + t_f5637a8c84;
+    let t_221d1d345e = dxi1 * t_d54c42ff67;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_7ca925b128 = t_221d1d345e + t_5975c63bec;
+    let t_0c53895804 = xi0 * xi0;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
+    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
+    let t_b6f8350ad0 = t_2a2927b46e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
+    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
+    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
+    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
+    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_f4a272d176 = pre.h_44101bc23a * xi1;
+    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
+    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
+    let t_36412281d7 = pre.h_f2d1e6fdbf * xi4;
+    let t_76087fcb3a = pre.h_bec902810a * xi3;
+    let t_0383feb86f = t_36412281d7 + t_76087fcb3a;
+    let t_0d4f3b0e21 = t_0383feb86f * xi4;
+    let t_22a4cd1345 = pre.h_7ae66814c2 * t_f3340962e1;
+    let t_0da4403b3a = t_0d4f3b0e21 + t_22a4cd1345;
+    let t_28b71dd42f = pre.h_c9b394639b * t_8693a5ec29 * xi4;
+    let t_adf5292e1a = pre.h_fb99ddbe5c * t_609dea5a76;
+    let t_3d9cbe54fc = t_28b71dd42f + t_adf5292e1a;
+    let t_309c75cc8e = T::c(0.5) * t_3d9cbe54fc;
+    let t_32eb9ccafb = pre.h_73e0f0cbfa * t_a05e710e12 * xi3;
+    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
+    let t_82916cd2ee = pre.h_98215528fe * xi0;
+    let t_135a2c824a = pre.h_fd74b42291 + t_309c75cc8e + t_32eb9ccafb + t_3fb2bfb718
+        + t_82916cd2ee;
+    let t_c8244ea63c = pre.h_35c2ea3a99 * xi3;
+    let t_f5eb52f1a3 = pre.h_be43ff2fa3 * xi4;
+    let t_13589d3a52 = t_c8244ea63c + t_f5eb52f1a3;
+    let t_ea37869e2d = t_13589d3a52 * xi4;
+    let t_f28c360ef9 = pre.h_871160d26c * t_f3340962e1;
+    let t_7c4ab3dc58 = t_ea37869e2d + t_f28c360ef9;
+    let t_22dcb26d06 = t_609dea5a76 * t_7c4ab3dc58;
+    let t_8a2d0ab26e = pre.h_1aba44d3f1 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_c96bc696a2 = pre.h_9dbe4ca36b + t_8a2d0ab26e + t_fff3183476;
+    let t_8e7da0a22d = contact_a * dxi0 * pre.h_e159fb2b95;
+    let t_946a56562d = dxi0 * pre.h_e14fd72b95 * (-contact_d);
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_e73280e6a8 = t_8e7da0a22d + t_946a56562d + t_fa77cd50cb;
+    let t_59329aa571 = dxi1 * t_e73280e6a8;
+    let t_40cee437ba = pre.ground_damping * t_53b55f61c0;
+    let t_392f55bb3b = contact_d * t_40cee437ba;
+    let t_b6fd4a63da = contact_a * t_40cee437ba;
+    let t_059f9eb05c = t_392f55bb3b + t_b6fd4a63da;
+    let t_818834e1f6 = T::c(0.5) * t_059f9eb05c;
+    let t_291476b37f = t_59329aa571 + t_818834e1f6;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_1a2fbb99af = pre.h_b402bd2c76 * t_36c5d6d8c5;
+    let t_5ba46faf91 = dxi4 * pre.h_1f02fd80d2;
+    let t_d49572366f = dxi3 * pre.h_d92ec79f0b;
+    let t_70b5ec6281 = t_5ba46faf91 + t_d49572366f;
+    let t_f2df5b1f4f = dxi3 * t_70b5ec6281;
+    let t_d4e6b3c3be = t_1a2fbb99af + t_f2df5b1f4f;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_164edb7174,
+        t_8680f437f9,
+        t_66ec6e1b7d,
+        t_16fd76f3c8,
+        t_7e0db30b02,
+        t_7ca925b128,
+        t_b96bf47182,
+        t_6db7324a89,
+        t_730bd47604,
+        t_38adbfa9c7,
+        t_f1ba619c36,
+        t_b7267c339a,
+        t_0da4403b3a,
+        t_135a2c824a,
+        t_22dcb26d06,
+        t_c96bc696a2,
+        t_291476b37f,
+        t_314b075055,
+        t_d4e6b3c3be,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -3286,6 +3734,16 @@ impl crate::model::Model<4> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

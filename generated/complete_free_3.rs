@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 5;
@@ -356,10 +356,138 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: false,
     listing: include_str!("complete_free_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 660 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 684 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -537,6 +665,16 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_00ecaea426: T,
     ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_0797f68aef: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_71797d61e8: T,
+    ///A hoisted value.
+    pub h_0188fd8430: T,
+    ///A hoisted value.
     pub h_7a402b5b5c: T,
     ///A hoisted value.
     pub h_5259e7fcd5: T,
@@ -632,6 +770,22 @@ pub struct Prepared<T> {
     pub h_4bd3a429d4: T,
     ///A hoisted value.
     pub h_077e850498: T,
+    ///A hoisted value.
+    pub h_6116794c7e: T,
+    ///A hoisted value.
+    pub h_0da615611b: T,
+    ///A hoisted value.
+    pub h_5ec9703597: T,
+    ///A hoisted value.
+    pub h_97a2065a8d: T,
+    ///A hoisted value.
+    pub h_0b8d6a006e: T,
+    ///A hoisted value.
+    pub h_8c461d9ab9: T,
+    ///A hoisted value.
+    pub h_07a9ea4683: T,
+    ///A hoisted value.
+    pub h_0ab7e72840: T,
     ///A hoisted value.
     pub h_0b5647693e: T,
     ///A hoisted value.
@@ -809,6 +963,10 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1009feb822: T,
     ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
+    ///A hoisted value.
     pub h_87d2343fff: T,
     ///A hoisted value.
     pub h_262e86eaea: T,
@@ -824,6 +982,28 @@ pub struct Prepared<T> {
     pub h_ba2856589c: T,
     ///A hoisted value.
     pub h_1345afb4a3: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
+    ///A hoisted value.
+    pub h_dd98c53862: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
+    pub h_8ebce7ecc8: T,
+    ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_75da81431b: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
+    pub h_b19c6358f1: T,
+    ///A hoisted value.
+    pub h_14cf452b0d: T,
     ///A hoisted value.
     pub h_0886cfb077: T,
     ///A hoisted value.
@@ -844,6 +1024,20 @@ pub struct Prepared<T> {
     pub h_f8cff2ec95: T,
     ///A hoisted value.
     pub h_18d84ec9b9: T,
+    ///A hoisted value.
+    pub h_77872a87cf: T,
+    ///A hoisted value.
+    pub h_15baeaf1c7: T,
+    ///A hoisted value.
+    pub h_7da40c1705: T,
+    ///A hoisted value.
+    pub h_9af506dbaf: T,
+    ///A hoisted value.
+    pub h_72dd334d0b: T,
+    ///A hoisted value.
+    pub h_1a1728ca22: T,
+    ///A hoisted value.
+    pub h_1a3d66ffaa: T,
     ///A hoisted value.
     pub h_4ddfdfa1ff: T,
     ///A hoisted value.
@@ -901,22 +1095,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1d7f706aed: T,
     ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_013dfdf834: T,
-    ///A hoisted value.
-    pub h_45f6bfaaf1: T,
-    ///A hoisted value.
-    pub h_be18029292: T,
-    ///A hoisted value.
-    pub h_2f4c90ab31: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_98215528fe: T,
-    ///A hoisted value.
-    pub h_1e5fd0efee: T,
-    ///A hoisted value.
     pub h_1eee1147ef: T,
     ///A hoisted value.
     pub h_c57cd3ecdd: T,
@@ -930,6 +1108,8 @@ pub struct Prepared<T> {
     pub h_6d8375b19b: T,
     ///A hoisted value.
     pub h_211fc795e9: T,
+    ///A hoisted value.
+    pub h_21b536a3ca: T,
     ///A hoisted value.
     pub h_281641d92f: T,
     ///A hoisted value.
@@ -946,6 +1126,22 @@ pub struct Prepared<T> {
     pub h_4c8582ac49: T,
     ///A hoisted value.
     pub h_23905b835c: T,
+    ///A hoisted value.
+    pub h_0aad632840: T,
+    ///A hoisted value.
+    pub h_367da36714: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
+    pub h_214b01b72a: T,
+    ///A hoisted value.
+    pub h_8cf89c6b89: T,
+    ///A hoisted value.
+    pub h_e6fef619ed: T,
+    ///A hoisted value.
+    pub h_1c30d8aeff: T,
+    ///A hoisted value.
+    pub h_24829c7498: T,
     ///A hoisted value.
     pub h_a3fd57e3d2: T,
     ///A hoisted value.
@@ -993,31 +1189,17 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_2e81cc36e2: T,
     ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_c6527c15c4: T,
-    ///A hoisted value.
-    pub h_12c1f0506c: T,
-    ///A hoisted value.
-    pub h_1aba44d3f1: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_31955a0760: T,
-    ///A hoisted value.
     pub h_fd795fd3c0: T,
     ///A hoisted value.
     pub h_32598d8c1b: T,
+    ///A hoisted value.
+    pub h_78aa5ab5a7: T,
+    ///A hoisted value.
+    pub h_cd3c155089: T,
+    ///A hoisted value.
+    pub h_a1b083d044: T,
+    ///A hoisted value.
+    pub h_334b2f8871: T,
     ///A hoisted value.
     pub h_2e89d8ccf6: T,
     ///A hoisted value.
@@ -1123,50 +1305,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3fbca03b1d: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_45deab066b: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_c6f52067c3: T,
-    ///A hoisted value.
-    pub h_4118bc313b: T,
-    ///A hoisted value.
     pub h_b481d84cc7: T,
     ///A hoisted value.
     pub h_25715299fc: T,
@@ -1235,6 +1373,10 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_42c568f673: T,
     ///A hoisted value.
+    pub h_43bde59b47: T,
+    ///A hoisted value.
+    pub h_44101bc23a: T,
+    ///A hoisted value.
     pub h_d9d31bb91b: T,
     ///A hoisted value.
     pub h_c268085074: T,
@@ -1301,8 +1443,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_4addc5adbf: T,
     ///A hoisted value.
-    pub h_50f9b248f2: T,
-    ///A hoisted value.
     pub h_5ad8b243de: T,
     ///A hoisted value.
     pub h_56b4217709: T,
@@ -1316,6 +1456,16 @@ pub struct Prepared<T> {
     pub h_58248eff92: T,
     ///A hoisted value.
     pub h_5c4b5c867f: T,
+    ///A hoisted value.
+    pub h_5e862e711c: T,
+    ///A hoisted value.
+    pub h_ad42af8da6: T,
+    ///A hoisted value.
+    pub h_3c239a2b99: T,
+    ///A hoisted value.
+    pub h_785c08c0ea: T,
+    ///A hoisted value.
+    pub h_5fa63fb420: T,
     ///A hoisted value.
     pub h_2e81b5cd71: T,
     ///A hoisted value.
@@ -1513,9 +1663,15 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_774dfe017c: T,
     ///A hoisted value.
+    pub h_d483bddb69: T,
+    ///A hoisted value.
+    pub h_77d7539ee5: T,
+    ///A hoisted value.
     pub h_7850526ba1: T,
     ///A hoisted value.
     pub h_7ae66814c2: T,
+    ///A hoisted value.
+    pub h_7b5538fcbf: T,
     ///A hoisted value.
     pub h_7c0ec2269f: T,
     ///A hoisted value.
@@ -1525,17 +1681,29 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_8532558bc9: T,
     ///A hoisted value.
+    pub h_875ef1f1d0: T,
+    ///A hoisted value.
     pub h_7228565c2c: T,
     ///A hoisted value.
     pub h_8793907c2c: T,
     ///A hoisted value.
     pub h_8d699af342: T,
     ///A hoisted value.
+    pub h_8f21f83c47: T,
+    ///A hoisted value.
     pub h_cc6c7cef9e: T,
     ///A hoisted value.
     pub h_9404350974: T,
     ///A hoisted value.
     pub h_94fec64a71: T,
+    ///A hoisted value.
+    pub h_74277aa81a: T,
+    ///A hoisted value.
+    pub h_98215528fe: T,
+    ///A hoisted value.
+    pub h_fda7dc28f5: T,
+    ///A hoisted value.
+    pub h_95d1d7678b: T,
     ///A hoisted value.
     pub h_5e7908341e: T,
     ///A hoisted value.
@@ -1619,35 +1787,13 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_99dbf9bf2a: T,
     ///A hoisted value.
+    pub h_9b8f73249c: T,
+    ///A hoisted value.
     pub h_9cac9dce47: T,
     ///A hoisted value.
     pub h_9cfa994302: T,
     ///A hoisted value.
     pub h_9e369b3f4c: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_9dbe4ca36b: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_3e3af65253: T,
-    ///A hoisted value.
-    pub h_b46b65e18a: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_9f33a2244a: T,
     ///A hoisted value.
     pub h_a6b444a4db: T,
     ///A hoisted value.
@@ -1667,13 +1813,37 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_b8b7b263c1: T,
     ///A hoisted value.
+    pub h_bb75f7d7a1: T,
+    ///A hoisted value.
     pub h_be43ff2fa3: T,
+    ///A hoisted value.
+    pub h_c9d142b208: T,
+    ///A hoisted value.
+    pub h_c02e5d6dad: T,
     ///A hoisted value.
     pub h_c350277879: T,
     ///A hoisted value.
     pub h_c3c0191ef0: T,
     ///A hoisted value.
     pub h_c86f693927: T,
+    ///A hoisted value.
+    pub h_1b11a9599e: T,
+    ///A hoisted value.
+    pub h_7f4812e227: T,
+    ///A hoisted value.
+    pub h_8e6450c4d8: T,
+    ///A hoisted value.
+    pub h_930be219a3: T,
+    ///A hoisted value.
+    pub h_31928e0e60: T,
+    ///A hoisted value.
+    pub h_3311ad1c93: T,
+    ///A hoisted value.
+    pub h_813c2804ce: T,
+    ///A hoisted value.
+    pub h_fd74b42291: T,
+    ///A hoisted value.
+    pub h_c8c1c9b3bc: T,
     ///A hoisted value.
     pub h_39d69992d5: T,
     ///A hoisted value.
@@ -1703,10 +1873,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_d3ebfbd2d9: T,
     ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_d6b032f5c6: T,
-    ///A hoisted value.
     pub h_d806b023bf: T,
     ///A hoisted value.
     pub h_d92ec79f0b: T,
@@ -1714,6 +1880,8 @@ pub struct Prepared<T> {
     pub h_dc1a7f77cf: T,
     ///A hoisted value.
     pub h_de3ecde0b3: T,
+    ///A hoisted value.
+    pub h_de5d78fe00: T,
     ///A hoisted value.
     pub h_e159fb2b95: T,
     ///A hoisted value.
@@ -1723,9 +1891,17 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
+    pub h_b2fd87a6f4: T,
+    ///A hoisted value.
+    pub h_eb664e2486: T,
+    ///A hoisted value.
+    pub h_edab4337ca: T,
+    ///A hoisted value.
     pub h_ee025faf82: T,
     ///A hoisted value.
     pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
     ///A hoisted value.
     pub h_f18aca7593: T,
     ///A hoisted value.
@@ -1828,6 +2004,11 @@ impl<T: Real> Prepared<T> {
         let h_fd51781d66 = T::c(-0.06666666666666667) * h_5fee21deb1 * h_9ffefc4aa0
             * h_c538eca1d5 * h_fdac39ae61;
         let h_00ecaea426 = h_4e8db76c8c + h_fd51781d66;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_139461169d = T::c(-2.0) * ramp_length;
@@ -1876,6 +2057,14 @@ impl<T: Real> Prepared<T> {
         let h_61486b5aeb = h_d8aaa56310 * ramp_length;
         let h_4bd3a429d4 = h_1563ebefe0 + h_61486b5aeb;
         let h_077e850498 = T::c(-0.5) * h_4bd3a429d4;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0b5647693e = ground_stiffness * support_a;
         let h_0b606b693e = ground_stiffness * support_d;
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
@@ -1964,6 +2153,8 @@ impl<T: Real> Prepared<T> {
         let h_1a5ca01678 = h_89140a56ff * ramp_length;
         let h_d04b83dc84 = h_14c7042a85 + h_1a5ca01678;
         let h_1009feb822 = T::c(-36.0) * h_d04b83dc84;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let h_262e86eaea = T::c(5.0) * h_87d2343fff;
         let h_70141986fa = T::c(-3.0) * h_9ffefc4aa0;
@@ -1972,6 +2163,18 @@ impl<T: Real> Prepared<T> {
         let h_277c0d9211 = T::c(1.0) + h_22160ba4e2;
         let h_ba2856589c = h_277c0d9211 * h_7a402b5b5c;
         let h_1345afb4a3 = T::c(0.016666666666666666) * h_ba2856589c;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_b19c6358f1 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
+        let h_14cf452b0d = T::c(0.5) * h_b19c6358f1;
         let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
         let h_2e8841cd71 = h_0886cfb077 * pivot_x;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
@@ -1982,6 +2185,13 @@ impl<T: Real> Prepared<T> {
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_4ddfdfa1ff = h_54789aa3f0 * h_7a402b5b5c * h_c538eca1d5;
         let h_b4a3bca409 = h_da8628fa83 * ramp_length;
         let h_0596eba8e6 = T::c(0.5) * h_7a402b5b5c * h_b4a3bca409;
@@ -2010,14 +2220,6 @@ impl<T: Real> Prepared<T> {
         let h_58430752f7 = h_23a2ddc8eb + h_76821df74b;
         let h_1d06be3a21 = T::c(-12.0) * h_58430752f7;
         let h_1d7f706aed = T::c(-12.0) * h_0e7dda0783;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
-        let h_2f4c90ab31 = gravity * h_be18029292;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_1e5fd0efee = h_2f4c90ab31 + h_5e862e711c + h_98215528fe;
         let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_9b88daa217 = h_c57cd3ecdd * h_d16e7331ff;
@@ -2025,6 +2227,7 @@ impl<T: Real> Prepared<T> {
         let h_51d525bf8b = h_9b88daa217 + h_a1ae537d44;
         let h_6d8375b19b = h_51d525bf8b * h_c0a22ca4b2;
         let h_211fc795e9 = T::c(-4.0) * h_6d8375b19b;
+        let h_21b536a3ca = gravity * turret_mass;
         let h_281641d92f = h_18b77396d9 * ramp_mass_per_length;
         let h_a613e47936 = h_1f51cc14c8 + h_d892f80e32;
         let h_6c1c6a4606 = h_a613e47936 * ramp_length;
@@ -2033,6 +2236,14 @@ impl<T: Real> Prepared<T> {
         let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
         let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
         let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
+        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
         let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
         let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
         let h_2b54874cb9 = h_a3fd57e3d2 + h_ef234cea9f;
@@ -2056,19 +2267,12 @@ impl<T: Real> Prepared<T> {
         let h_2d0ec2fd3e = T::c(0.5) * h_23905b835c;
         let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
         let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
-        let h_12c1f0506c = gravity * h_c6527c15c4;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_31955a0760 = h_12c1f0506c + h_1aba44d3f1 + h_fda7dc28f5;
         let h_fd795fd3c0 = h_54ce4ccc21 + h_8dbed87d34;
         let h_32598d8c1b = T::c(0.16666666666666666) * h_fd795fd3c0;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
         let h_2e89d8ccf6 = T::c(-0.8333333333333334) * h_5fee21deb1 * h_77c8e3be9f;
         let h_790420f560 = h_1fee1cc90a * h_92190f905e;
         let h_798748df92 = h_0886cfb077 + h_790420f560;
@@ -2121,29 +2325,6 @@ impl<T: Real> Prepared<T> {
         let h_3f9c8e6dfd = h_156a67efe0 + h_8e2142afeb;
         let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
         let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_c6f52067c3 = chassis_pitch_inertia + h_24e6eaf387 + h_45deab066b
-            + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_4118bc313b = T::c(0.5) * h_c6f52067c3;
         let h_b481d84cc7 = T::c(-0.6666666666666666) * h_5a58d6506a * h_b04482ee9e;
         let h_25715299fc = T::c(-0.4) * h_1fee1cc90a * h_8848f41800;
         let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
@@ -2178,6 +2359,8 @@ impl<T: Real> Prepared<T> {
         let h_ea8f97605c = h_95e3f92c7e * ramp_length;
         let h_7712d4c284 = h_a3d1a7b466 + h_ea8f97605c;
         let h_42c568f673 = T::c(-0.05) * h_7712d4c284;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
         let h_d9d31bb91b = T::c(-3.3333333333333335) * h_9826bfc815;
         let h_c268085074 = h_6a512a8187 + h_d9d31bb91b;
         let h_3e89a19c0a = h_9dcd04426b * h_c268085074;
@@ -2211,7 +2394,6 @@ impl<T: Real> Prepared<T> {
         let h_18c4cc638a = h_0886cfb077 + h_90bd4ca55e;
         let h_b2670c8c70 = h_18c4cc638a * h_bb9fa26f7c;
         let h_4addc5adbf = T::c(0.3333333333333333) * h_b2670c8c70;
-        let h_50f9b248f2 = h_1fee1cc90a + h_be18029292 + riding_mass;
         let h_5ad8b243de = h_51d525bf8b * h_f8cff2ec95;
         let h_56b4217709 = T::c(-4.0) * h_5ad8b243de;
         let h_55f4db825f = h_1fee1cc90a * h_768825418a;
@@ -2219,6 +2401,11 @@ impl<T: Real> Prepared<T> {
         let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
         let h_58248eff92 = T::c(-0.5) * h_6ed93613c2;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
+        let h_785c08c0ea = h_ad42af8da6 * support_a;
+        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
         let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
         let h_a33ffc6964 = h_55f4db825f * pivot_z;
         let h_23fa90548c = h_2e81b5cd71 + h_a33ffc6964;
@@ -2317,18 +2504,27 @@ impl<T: Real> Prepared<T> {
         let h_e49ee6dbc5 = h_5259e7fcd5 * h_ca23fb440e;
         let h_fa4836271a = h_0a13a70de8 + h_e49ee6dbc5;
         let h_774dfe017c = T::c(-0.6666666666666666) * h_fa4836271a;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let h_7850526ba1 = T::c(0.6666666666666666) * h_fa4836271a;
         let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let h_7c0ec2269f = T::c(0.03333333333333333) * h_ba2856589c;
         let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
         let h_8452a56d8e = T::c(36.0) * h_d04b83dc84;
         let h_8532558bc9 = T::c(-0.5) * h_9039208701;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8d699af342 = T::c(0.5) * h_1cc9641245;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_cc6c7cef9e = h_5672c3d5ef * h_f8cff2ec95;
         let h_9404350974 = T::c(-2.0) * h_cc6c7cef9e;
         let h_94fec64a71 = h_786a134f47 * h_f8cff2ec95;
+        let h_74277aa81a = gravity * h_1c30d8aeff;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
         let h_5e7908341e = T::c(-0.15) * h_2700e14367;
         let h_a56365d73d = T::c(-0.45) * h_4d447ee8fd;
         let h_c20b0b238c = h_5e7908341e + h_a56365d73d;
@@ -2370,21 +2566,10 @@ impl<T: Real> Prepared<T> {
         let h_6d931debcd = h_718142c4dc * ramp_length;
         let h_98b05d239d = h_34aa2adea0 + h_6d931debcd;
         let h_99dbf9bf2a = T::c(0.3333333333333333) * h_0302506b80;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_9cac9dce47 = T::c(-0.016666666666666666) * h_377225a4a1;
         let h_9cfa994302 = T::c(-4.0) * h_cc6c7cef9e;
         let h_9e369b3f4c = T::c(0.5) * h_60d3aa884c;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_9f33a2244a = h_9dbe4ca36b + h_b46b65e18a + h_fd74b42291;
         let h_a6b444a4db = T::c(0.05) * h_7712d4c284;
         let h_aa48ba110a = T::c(0.5) * h_00ecaea426;
         let h_24b1f7082b = -(h_812ea82cd7);
@@ -2394,10 +2579,23 @@ impl<T: Real> Prepared<T> {
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let h_b312dd6f58 = T::c(-0.16666666666666666) * h_73443c86b6;
         let h_b8b7b263c1 = T::c(0.5) * h_73e0f0cbfa;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
         let h_be43ff2fa3 = T::c(0.3333333333333333) * h_98b05d239d;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let h_c350277879 = T::c(-0.2) * h_79c3240291;
         let h_c3c0191ef0 = T::c(0.08333333333333333) * h_7990ddc5a2;
         let h_c86f693927 = T::c(-24.0) * h_ff1f6d2eac;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_3311ad1c93 = gravity * h_31928e0e60;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let h_c8c1c9b3bc = h_3311ad1c93 + h_fd74b42291;
         let h_39d69992d5 = -(h_9ffefc4aa0);
         let h_c8ffc152e7 = h_39d69992d5 + h_87d2343fff;
         let h_36da30f946 = h_9dcd04426b * pivot_x;
@@ -2412,19 +2610,22 @@ impl<T: Real> Prepared<T> {
         let h_4e76e92439 = h_8568e431d7 * h_c0a22ca4b2;
         let h_53559bda41 = h_03226bebaa * h_c0a22ca4b2;
         let h_d3ebfbd2d9 = h_4e76e92439 + h_53559bda41;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_d6b032f5c6 = h_64a3138809 + h_8cf89c6b89 + h_c6527c15c4;
         let h_d806b023bf = T::c(-2.0) * h_3c1068bf1d;
         let h_d92ec79f0b = T::c(2.0) * h_18d84ec9b9;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
         let h_de3ecde0b3 = T::c(-0.5) * h_1cc9641245;
+        let h_de5d78fe00 = cm_height * h_ad42af8da6;
         let h_e159fb2b95 = ground_damping * support_a;
         let h_e331e5417a = T::c(-12.0) * h_d3ebfbd2d9;
         let h_e4654284ef = T::c(12.0) * h_ff1f6d2eac;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
         let h_ee025faf82 = T::c(0.06666666666666667) * h_377225a4a1;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_f18aca7593 = -(h_00ecaea426);
         let h_f2d1e6fdbf = T::c(-18.0) * h_d04b83dc84;
         let h_f37948c6a0 = T::c(-0.5) * h_73e0f0cbfa;
@@ -2518,6 +2719,11 @@ impl<T: Real> Prepared<T> {
             h_fdac39ae61,
             h_fd51781d66,
             h_00ecaea426,
+            h_5971121d5f,
+            h_0797f68aef,
+            h_42f2602eec,
+            h_71797d61e8,
+            h_0188fd8430,
             h_7a402b5b5c,
             h_5259e7fcd5,
             h_139461169d,
@@ -2566,6 +2772,14 @@ impl<T: Real> Prepared<T> {
             h_61486b5aeb,
             h_4bd3a429d4,
             h_077e850498,
+            h_6116794c7e,
+            h_0da615611b,
+            h_5ec9703597,
+            h_97a2065a8d,
+            h_0b8d6a006e,
+            h_8c461d9ab9,
+            h_07a9ea4683,
+            h_0ab7e72840,
             h_0b5647693e,
             h_0b606b693e,
             h_fb99ddbe5c,
@@ -2654,6 +2868,8 @@ impl<T: Real> Prepared<T> {
             h_1a5ca01678,
             h_d04b83dc84,
             h_1009feb822,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_87d2343fff,
             h_262e86eaea,
             h_70141986fa,
@@ -2662,6 +2878,17 @@ impl<T: Real> Prepared<T> {
             h_277c0d9211,
             h_ba2856589c,
             h_1345afb4a3,
+            h_757b781cd7,
+            h_2738090a83,
+            h_dd98c53862,
+            h_f97ec30195,
+            h_d55097e327,
+            h_8ebce7ecc8,
+            h_55c67ee7a7,
+            h_75da81431b,
+            h_ca355debad,
+            h_b19c6358f1,
+            h_14cf452b0d,
             h_0886cfb077,
             h_2e8841cd71,
             h_64a3138809,
@@ -2672,6 +2899,13 @@ impl<T: Real> Prepared<T> {
             h_cc670909f4,
             h_f8cff2ec95,
             h_18d84ec9b9,
+            h_77872a87cf,
+            h_15baeaf1c7,
+            h_7da40c1705,
+            h_9af506dbaf,
+            h_72dd334d0b,
+            h_1a1728ca22,
+            h_1a3d66ffaa,
             h_4ddfdfa1ff,
             h_b4a3bca409,
             h_0596eba8e6,
@@ -2700,14 +2934,6 @@ impl<T: Real> Prepared<T> {
             h_58430752f7,
             h_1d06be3a21,
             h_1d7f706aed,
-            h_15baeaf1c7,
-            h_013dfdf834,
-            h_45f6bfaaf1,
-            h_be18029292,
-            h_2f4c90ab31,
-            h_5e862e711c,
-            h_98215528fe,
-            h_1e5fd0efee,
             h_1eee1147ef,
             h_c57cd3ecdd,
             h_9b88daa217,
@@ -2715,6 +2941,7 @@ impl<T: Real> Prepared<T> {
             h_51d525bf8b,
             h_6d8375b19b,
             h_211fc795e9,
+            h_21b536a3ca,
             h_281641d92f,
             h_a613e47936,
             h_6c1c6a4606,
@@ -2723,6 +2950,14 @@ impl<T: Real> Prepared<T> {
             h_dc92c4c8e5,
             h_4c8582ac49,
             h_23905b835c,
+            h_0aad632840,
+            h_367da36714,
+            h_56b66b8d62,
+            h_214b01b72a,
+            h_8cf89c6b89,
+            h_e6fef619ed,
+            h_1c30d8aeff,
+            h_24829c7498,
             h_a3fd57e3d2,
             h_ef234cea9f,
             h_2b54874cb9,
@@ -2746,19 +2981,12 @@ impl<T: Real> Prepared<T> {
             h_2d0ec2fd3e,
             h_6f7c5d0550,
             h_2e81cc36e2,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_1a3d66ffaa,
-            h_56b66b8d62,
-            h_e0a3ef142e,
-            h_c6527c15c4,
-            h_12c1f0506c,
-            h_1aba44d3f1,
-            h_fda7dc28f5,
-            h_31955a0760,
             h_fd795fd3c0,
             h_32598d8c1b,
+            h_78aa5ab5a7,
+            h_cd3c155089,
+            h_a1b083d044,
+            h_334b2f8871,
             h_2e89d8ccf6,
             h_790420f560,
             h_798748df92,
@@ -2811,28 +3039,6 @@ impl<T: Real> Prepared<T> {
             h_3f9c8e6dfd,
             h_a82e457895,
             h_3fbca03b1d,
-            h_757b781cd7,
-            h_77c7027acc,
-            h_3d9ded0c16,
-            h_24e6eaf387,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_45deab066b,
-            h_6116794c7e,
-            h_0da615611b,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_c6f52067c3,
-            h_4118bc313b,
             h_b481d84cc7,
             h_25715299fc,
             h_6fc0cd2daa,
@@ -2867,6 +3073,8 @@ impl<T: Real> Prepared<T> {
             h_ea8f97605c,
             h_7712d4c284,
             h_42c568f673,
+            h_43bde59b47,
+            h_44101bc23a,
             h_d9d31bb91b,
             h_c268085074,
             h_3e89a19c0a,
@@ -2900,7 +3108,6 @@ impl<T: Real> Prepared<T> {
             h_18c4cc638a,
             h_b2670c8c70,
             h_4addc5adbf,
-            h_50f9b248f2,
             h_5ad8b243de,
             h_56b4217709,
             h_55f4db825f,
@@ -2908,6 +3115,11 @@ impl<T: Real> Prepared<T> {
             h_6ed93613c2,
             h_58248eff92,
             h_5c4b5c867f,
+            h_5e862e711c,
+            h_ad42af8da6,
+            h_3c239a2b99,
+            h_785c08c0ea,
+            h_5fa63fb420,
             h_2e81b5cd71,
             h_a33ffc6964,
             h_23fa90548c,
@@ -3006,18 +3218,27 @@ impl<T: Real> Prepared<T> {
             h_e49ee6dbc5,
             h_fa4836271a,
             h_774dfe017c,
+            h_d483bddb69,
+            h_77d7539ee5,
             h_7850526ba1,
             h_7ae66814c2,
+            h_7b5538fcbf,
             h_7c0ec2269f,
             h_80537bf44e,
             h_8452a56d8e,
             h_8532558bc9,
+            h_875ef1f1d0,
             h_7228565c2c,
             h_8793907c2c,
             h_8d699af342,
+            h_8f21f83c47,
             h_cc6c7cef9e,
             h_9404350974,
             h_94fec64a71,
+            h_74277aa81a,
+            h_98215528fe,
+            h_fda7dc28f5,
+            h_95d1d7678b,
             h_5e7908341e,
             h_a56365d73d,
             h_c20b0b238c,
@@ -3059,21 +3280,10 @@ impl<T: Real> Prepared<T> {
             h_6d931debcd,
             h_98b05d239d,
             h_99dbf9bf2a,
+            h_9b8f73249c,
             h_9cac9dce47,
             h_9cfa994302,
             h_9e369b3f4c,
-            h_813c2804ce,
-            h_9dbe4ca36b,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_d483bddb69,
-            h_930be219a3,
-            h_3e3af65253,
-            h_b46b65e18a,
-            h_fd74b42291,
-            h_9f33a2244a,
             h_a6b444a4db,
             h_aa48ba110a,
             h_24b1f7082b,
@@ -3083,10 +3293,22 @@ impl<T: Real> Prepared<T> {
             h_b1dd140057,
             h_b312dd6f58,
             h_b8b7b263c1,
+            h_bb75f7d7a1,
             h_be43ff2fa3,
+            h_c9d142b208,
+            h_c02e5d6dad,
             h_c350277879,
             h_c3c0191ef0,
             h_c86f693927,
+            h_1b11a9599e,
+            h_7f4812e227,
+            h_8e6450c4d8,
+            h_930be219a3,
+            h_31928e0e60,
+            h_3311ad1c93,
+            h_813c2804ce,
+            h_fd74b42291,
+            h_c8c1c9b3bc,
             h_39d69992d5,
             h_c8ffc152e7,
             h_36da30f946,
@@ -3101,18 +3323,21 @@ impl<T: Real> Prepared<T> {
             h_4e76e92439,
             h_53559bda41,
             h_d3ebfbd2d9,
-            h_8cf89c6b89,
-            h_d6b032f5c6,
             h_d806b023bf,
             h_d92ec79f0b,
             h_dc1a7f77cf,
             h_de3ecde0b3,
+            h_de5d78fe00,
             h_e159fb2b95,
             h_e331e5417a,
             h_e4654284ef,
             h_ea1fb527ac,
+            h_b2fd87a6f4,
+            h_eb664e2486,
+            h_edab4337ca,
             h_ee025faf82,
             h_f0ab53e620,
+            h_eeff3ee8e5,
             h_f18aca7593,
             h_f2d1e6fdbf,
             h_f37948c6a0,
@@ -3145,7 +3370,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi4)
 ///- `19`: f[4] (equation of xi5)
 ///
-///Total ops: 279 per call (640 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
+///Total ops: 279 per call (643 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -3176,7 +3401,7 @@ pub fn dynamics<T: Real>(
     let t_d54e569f4d = pre.h_2d0ec2fd3e * xi4;
     let t_505e225121 = t_013a4de10d + t_93ce09c9c2 + t_d54e569f4d;
     let t_499507d844 = t_505e225121 * t_609dea5a76;
-    let t_366316621f = pre.h_d6b032f5c6 + t_3b0a7caeb8 + t_499507d844;
+    let t_771488afb6 = pre.h_24829c7498 + t_3b0a7caeb8 + t_499507d844;
     let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
     let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
     let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
@@ -3207,7 +3432,7 @@ pub fn dynamics<T: Real>(
     let t_6e3db76c2f = pre.h_00ecaea426 * xi4;
     let t_2156a48943 = t_272729e699 + t_4f0ee7b925 + t_6e3db76c2f;
     let t_f6cdf094c2 = t_2156a48943 * xi3;
-    let t_3d0ed18073 = pre.h_c6f52067c3 + t_1bc4366baa + t_ade5a754db + t_c460c77c9d
+    let t_9e7dcdf906 = pre.h_b19c6358f1 + t_1bc4366baa + t_ade5a754db + t_c460c77c9d
         + t_e1fd80f763 + t_f6cdf094c2;
     let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
     let t_22113db473 = pre.h_60d3aa884c * t_97c4fe423a;
@@ -3242,8 +3467,8 @@ pub fn dynamics<T: Real>(
     let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
     let t_d3f848595c = contact_a * t_8f577cec85;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_ec873c2bd8 = pre.h_1e5fd0efee + t_d3f848595c + t_eee7eaa126;
-    let t_a95538f353 = t_1c3e10cfb9 + t_2585a712f5 - t_ec873c2bd8;
+    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
+    let t_e172058932 = t_1c3e10cfb9 + t_2585a712f5 - t_b02c359793;
     let t_eb1fee3e03 = pre.h_0302506b80 * xi3;
     let t_3941f04c1a = T::c(0.3333333333333333) * t_eb1fee3e03;
     let t_60799d3059 = pre.h_736f4c250e * xi5;
@@ -3318,9 +3543,9 @@ pub fn dynamics<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_8af6c7ca40 = pre.h_31955a0760 + t_4215c386e1 + t_b5304ab382;
-    let t_131f3abd29 = t_48c9259593 + t_81239ddc72 + t_a1a47d9929 + t_b5e6dcc473
-        - t_8af6c7ca40;
+    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
+    let t_9fe18a95e5 = t_48c9259593 + t_81239ddc72 + t_a1a47d9929 + t_b5e6dcc473
+        - t_752dbe9fc2;
     let t_05ff3be81c = pre.h_73e0f0cbfa * t_3db86a19e1;
     let t_1e779bd302 = dxi5 * pre.h_5ad8b243de;
     let t_f60bc2a015 = pre.h_6d8375b19b * xi5;
@@ -3390,12 +3615,12 @@ pub fn dynamics<T: Real>(
     let t_340403f5f1 = t_35a1592b7d + t_7df9adf608 + t_b5d6d4862e + t_b907368b18
         + t_d1ab4cce8c;
     [
-        pre.h_50f9b248f2,
-        t_366316621f,
+        pre.h_1a1728ca22,
+        t_771488afb6,
         t_1c92c98cf0,
         t_5d2cad2887,
         t_38895970d6,
-        t_3d0ed18073,
+        t_9e7dcdf906,
         t_74b7111ce7,
         t_88525bbbea,
         t_8ef8f765ab,
@@ -3405,8 +3630,8 @@ pub fn dynamics<T: Real>(
         pre.h_af5d5c9fbf,
         pre.h_64238fdb2a,
         pre.h_6a14a3debe,
-        t_a95538f353,
-        t_131f3abd29,
+        t_e172058932,
+        t_9fe18a95e5,
         t_eed8542c3b,
         t_383991d312,
         t_340403f5f1,
@@ -3419,7 +3644,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 195 per call (654 hoisted to `Prepared::new`; 6226 in the expression trees before elimination).
+///Total ops: 195 per call (659 hoisted to `Prepared::new`; 6226 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -3441,22 +3666,7 @@ pub fn energies<T: Real>(
     let contact_d = u[1];
     let t_4e4990b259 = dxi5 * dxi5;
     let t_0d2653d959 = pre.h_9cac9dce47 * t_4e4990b259;
-    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
-    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
-    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
-    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
-    let t_506383b61d = t_10900ad1c6 + t_1c12cffd5b + t_bee583480b;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_584425c917 = dxi0 * t_506383b61d * t_8693a5ec29;
-    let t_7865e4847e = dxi4 * pre.h_704e87d6d7;
-    let t_913a9605fb = dxi5 * pre.h_64238fdb2a;
-    let t_b8bc1649a5 = t_7865e4847e + t_913a9605fb;
-    let t_60d97f27b8 = dxi4 * t_b8bc1649a5;
-    let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_7aeae56ecc = pre.h_50f9b248f2 * t_6fbca15245;
+    let t_0c1c5b2216 = dxi0 * pre.h_24829c7498;
     let t_f0758e3e23 = T::c(-0.5) * xi3;
     let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
     let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
@@ -3465,6 +3675,8 @@ pub fn energies<T: Real>(
     let t_644c3ce487 = pre.h_4927dce37d + t_094db45e81;
     let t_8909c5c647 = T::c(0.5) * t_644c3ce487;
     let t_52a491458a = t_6d32bd8419 + t_845cad7cd1 + t_8909c5c647;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_25f25ec46c = t_52a491458a * t_609dea5a76;
     let t_ae92934684 = T::c(0.5) * xi4;
     let t_41925a2ea1 = pre.h_00ecaea426 * t_ae92934684;
@@ -3486,14 +3698,16 @@ pub fn energies<T: Real>(
     let t_6fda49d7f2 = xi5 * xi5;
     let t_632047485f = T::c(-0.016666666666666666) * t_6fda49d7f2;
     let t_eaa8695245 = pre.h_377225a4a1 * t_632047485f;
-    let t_30be3818b0 = pre.h_4118bc313b + t_25f25ec46c + t_2ec53b2f17 + t_3548406e6a
+    let t_17d1429d63 = pre.h_14cf452b0d + t_25f25ec46c + t_2ec53b2f17 + t_3548406e6a
         + t_65c645f19f + t_eaa8695245;
-    let t_0f7ec8eda5 = dxi1 * t_30be3818b0;
+    let t_1f999b3536 = dxi1 * t_17d1429d63;
     let t_469b01c234 = dxi0 * pre.h_6116794c7e;
     let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
     let t_8d6b2ec160 = t_469b01c234 + t_a12ec930fa;
     let t_2179e19f4c = T::c(-0.5) * t_8d6b2ec160;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
     let t_8f43faae25 = pre.h_3f9c8e6dfd * t_3acf232f65;
+    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
     let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
     let t_252513e6f3 = t_2179e19f4c + t_8f43faae25 + t_b39c211913;
     let t_37aa9c4013 = t_252513e6f3 * t_8693a5ec29;
@@ -3510,17 +3724,28 @@ pub fn energies<T: Real>(
     let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
     let t_812edd296d = dxi5 * pre.h_619bf86ac1;
     let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_a254d222a3 = dxi0 * pre.h_d6b032f5c6;
-    let t_080e9a8451 = t_0f7ec8eda5 + t_37aa9c4013 + t_480fd4cbf9 + t_58f6a0e58c
-        + t_812edd296d + t_863dd340c3 + t_a254d222a3;
-    let t_deb8e89235 = dxi1 * t_080e9a8451;
+    let t_6c9a7ad3af = t_0c1c5b2216 + t_1f999b3536 + t_37aa9c4013 + t_480fd4cbf9
+        + t_58f6a0e58c + t_812edd296d + t_863dd340c3;
+    let t_51ebdcfb8d = dxi1 * t_6c9a7ad3af;
+    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
+    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
+    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
+    let t_506383b61d = t_10900ad1c6 + t_1c12cffd5b + t_bee583480b;
+    let t_584425c917 = dxi0 * t_506383b61d * t_8693a5ec29;
+    let t_7865e4847e = dxi4 * pre.h_704e87d6d7;
+    let t_913a9605fb = dxi5 * pre.h_64238fdb2a;
+    let t_b8bc1649a5 = t_7865e4847e + t_913a9605fb;
+    let t_60d97f27b8 = dxi4 * t_b8bc1649a5;
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_7725fcec19 = pre.h_1a1728ca22 * t_6fbca15245;
     let t_3882ff6998 = pre.h_00ecaea426 * t_3acf232f65;
     let t_67f0d2f670 = dxi5 * pre.h_fe75e6626e;
     let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
     let t_622d79e0a6 = t_3882ff6998 + t_67f0d2f670 + t_fa20d59d0d;
     let t_eb0d8906fd = dxi3 * t_622d79e0a6;
-    let t_f78c3d050b = t_0d2653d959 + t_584425c917 + t_60d97f27b8 + t_7aeae56ecc
-        + t_deb8e89235 + t_eb0d8906fd;
+    let t_230a5157b6 = t_0d2653d959 + t_51ebdcfb8d + t_584425c917 + t_60d97f27b8
+        + t_7725fcec19 + t_eb0d8906fd;
     let t_0c53895804 = xi0 * xi0;
     let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
     let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
@@ -3528,6 +3753,15 @@ pub fn energies<T: Real>(
     let t_bd299a5ec0 = t_2459ecbdfa + t_7f6550d096;
     let t_027feb264b = T::c(0.5) * t_bd299a5ec0;
     let t_03be6ffc58 = pre.h_d806b023bf * t_6fda49d7f2;
+    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
+    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
+    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
+    let t_0825ba2d8d = t_82a5780a23 * xi1;
+    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
     let t_4516c67eaf = pre.h_7ae66814c2 * xi3;
     let t_55991f8b2d = pre.h_211fc795e9 * xi5;
     let t_8a9ede542e = pre.h_e331e5417a * xi4;
@@ -3545,7 +3779,6 @@ pub fn energies<T: Real>(
     let t_d09032de7a = t_93147a02da * xi3;
     let t_a0889dbc8f = pre.h_0ca49569f6 + t_634eee75f7 + t_9e1f406c83 + t_d09032de7a;
     let t_8f7dc8e09a = t_609dea5a76 * t_a0889dbc8f;
-    let t_ab1a7e92f4 = pre.h_1e5fd0efee * xi0;
     let t_5eb2233140 = pre.h_73e0f0cbfa * t_f0758e3e23;
     let t_a6d39c5d2d = pre.h_1cc9641245 * t_ae92934684;
     let t_e0b6b6a569 = pre.h_fd795fd3c0 * t_b1a1d1163b;
@@ -3555,16 +3788,8 @@ pub fn energies<T: Real>(
     let t_36412281d7 = pre.h_f2d1e6fdbf * xi4;
     let t_4fcab5f4b4 = t_2badd5aa65 + t_36412281d7;
     let t_bc99aa272f = t_4fcab5f4b4 * xi4;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_04bbe6327c = pre.h_31955a0760 + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_cd2416ac88 = t_04bbe6327c * xi1;
-    let t_a8524de4e8 = pre.h_9f33a2244a + t_027feb264b + t_03be6ffc58 + t_2838a6c04b
-        + t_8f7dc8e09a + t_ab1a7e92f4 + t_affe909276 + t_bc99aa272f + t_cd2416ac88;
+    let t_0daf3b6c4e = pre.h_c8c1c9b3bc + t_027feb264b + t_03be6ffc58 + t_0825ba2d8d
+        + t_155be2aac1 + t_2838a6c04b + t_8f7dc8e09a + t_affe909276 + t_bc99aa272f;
     let t_1864f9ebbd = dxi4 * pre.h_e4654284ef;
     let t_d67c468f77 = dxi5 * pre.h_d06e1873b8;
     let t_367f415bdc = t_1864f9ebbd + t_d67c468f77;
@@ -3591,7 +3816,288 @@ pub fn energies<T: Real>(
     let t_7e3d68db59 = dxi3 * t_c656a9249b;
     let t_671069c515 = t_02945e16ed + t_1aa1d89ac8 + t_674093d87f + t_68da5bacf5
         + t_7e3d68db59;
-    [t_f78c3d050b, t_a8524de4e8, t_671069c515]
+    [t_230a5157b6, t_0daf3b6c4e, t_671069c515]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `6`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `7`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `8`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `9`: Ep2 [paper (7)]: bottom construction
+///- `10`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `11`: Ep4 [paper (9)]: stabilizers
+///- `12`: Ep5 [paper (10)]: top construction
+///- `13`: Ep6 [paper (11)]: carriage
+///- `14`: Ep7,1 [paper (13)]: ramp bending
+///- `15`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `16`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `17`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `18`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `19`: D2 [damping]: girder connection
+///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 245 per call (645 hoisted to `Prepared::new`; 6213 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 21] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_a074c33e7a = dxi0 * pre.h_367da36714;
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
+    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
+    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_4e4990b259 = dxi5 * dxi5;
+    let t_0d2653d959 = pre.h_9cac9dce47 * t_4e4990b259;
+    let t_7865e4847e = dxi4 * pre.h_704e87d6d7;
+    let t_913a9605fb = dxi5 * pre.h_64238fdb2a;
+    let t_b8bc1649a5 = t_7865e4847e + t_913a9605fb;
+    let t_60d97f27b8 = dxi4 * t_b8bc1649a5;
+    let t_f0758e3e23 = T::c(-0.5) * xi3;
+    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
+    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
+    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
+    let t_094db45e81 = pre.h_3f9c8e6dfd * xi4;
+    let t_644c3ce487 = pre.h_4927dce37d + t_094db45e81;
+    let t_8909c5c647 = T::c(0.5) * t_644c3ce487;
+    let t_52a491458a = t_6d32bd8419 + t_845cad7cd1 + t_8909c5c647;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_25f25ec46c = t_52a491458a * t_609dea5a76;
+    let t_ae92934684 = T::c(0.5) * xi4;
+    let t_41925a2ea1 = pre.h_00ecaea426 * t_ae92934684;
+    let t_95e76097d9 = pre.h_fe75e6626e * xi5;
+    let t_ca10a2cddf = pre.h_42b179262a * xi3;
+    let t_2e79baeb7d = t_41925a2ea1 + t_95e76097d9 + t_ca10a2cddf;
+    let t_2ec53b2f17 = t_2e79baeb7d * xi3;
+    let t_49dc49eaae = pre.h_704e87d6d7 * xi4;
+    let t_88379c30be = pre.h_64238fdb2a * xi5;
+    let t_c833269b7c = t_49dc49eaae + t_88379c30be;
+    let t_3548406e6a = t_c833269b7c * xi4;
+    let t_1d7a5b28b3 = pre.h_4bd3a429d4 * t_ae92934684;
+    let t_13c918c856 = pre.h_60d3aa884c * xi3;
+    let t_e15486c500 = pre.h_dc1a7f77cf + t_13c918c856;
+    let t_333ab2ee68 = T::c(-0.5) * t_e15486c500;
+    let t_e4e35af54f = pre.h_73443c86b6 * t_b1a1d1163b;
+    let t_fb90a82b9b = t_1d7a5b28b3 + t_333ab2ee68 + t_e4e35af54f;
+    let t_65c645f19f = t_8693a5ec29 * t_fb90a82b9b;
+    let t_6fda49d7f2 = xi5 * xi5;
+    let t_632047485f = T::c(-0.016666666666666666) * t_6fda49d7f2;
+    let t_eaa8695245 = pre.h_377225a4a1 * t_632047485f;
+    let t_dbf51f5a40 = pre.h_07a9ea4683 + t_25f25ec46c + t_2ec53b2f17 + t_3548406e6a
+        + t_65c645f19f + t_eaa8695245;
+    let t_1424ba75ce = dxi1 * t_dbf51f5a40;
+    let t_991dc474eb = pre.h_43bde59b47 * t_8693a5ec29;
+    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
+    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
+    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
+    let t_a3e2df8a67 = t_013a4de10d + t_3e0a3c12e1 + t_93ce09c9c2;
+    let t_ba9f0351fc = t_609dea5a76 * t_a3e2df8a67;
+    let t_0a3142d329 = pre.h_64a3138809 + t_991dc474eb + t_ba9f0351fc;
+    let t_2bb16ff91d = dxi0 * t_0a3142d329;
+    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
+    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
+    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
+    let t_c92908febe = dxi3 * pre.h_9e369b3f4c;
+    let t_d9f7bebe15 = dxi4 * pre.h_077e850498;
+    let t_fd128b6a88 = dxi5 * pre.h_b312dd6f58;
+    let t_188535987e = t_c92908febe + t_d9f7bebe15 + t_fd128b6a88;
+    let t_cd3760b9f0 = t_188535987e * t_609dea5a76;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_8f43faae25 = pre.h_3f9c8e6dfd * t_3acf232f65;
+    let t_8a80e56650 = T::c(-0.5) * dxi3;
+    let t_958c27b95c = pre.h_7cd6f63e21 * t_8a80e56650;
+    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
+    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
+    let t_e055f1c555 = t_8f43faae25 + t_958c27b95c + t_b39c211913;
+    let t_f059f62e4d = t_8693a5ec29 * t_e055f1c555;
+    let t_24eed56fe0 = t_1424ba75ce + t_2bb16ff91d + t_58f6a0e58c + t_812edd296d
+        + t_863dd340c3 + t_cd3760b9f0 + t_f059f62e4d;
+    let t_97dac5ea7d = dxi1 * t_24eed56fe0;
+    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
+    let t_5fb5ae31c4 = pre.h_6ed93613c2 * t_8a80e56650;
+    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
+    let t_0217c1cebf = t_1c12cffd5b + t_5fb5ae31c4 + t_bee583480b;
+    let t_1e75526033 = t_0217c1cebf * t_8693a5ec29;
+    let t_b35787e225 = dxi0 * pre.h_9b8f73249c;
+    let t_af1e9cbe16 = t_1e75526033 + t_b35787e225;
+    let t_caba549736 = dxi0 * t_af1e9cbe16;
+    let t_3882ff6998 = pre.h_00ecaea426 * t_3acf232f65;
+    let t_67f0d2f670 = dxi5 * pre.h_fe75e6626e;
+    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
+    let t_622d79e0a6 = t_3882ff6998 + t_67f0d2f670 + t_fa20d59d0d;
+    let t_eb0d8906fd = dxi3 * t_622d79e0a6;
+    let t_0a92a22f80 = t_0d2653d959 + t_60d97f27b8 + t_97dac5ea7d + t_caba549736
+        + t_eb0d8906fd;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
+    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
+    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_0c53895804 = xi0 * xi0;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
+    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
+    let t_b6f8350ad0 = t_2a2927b46e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
+    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
+    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
+    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
+    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_f4a272d176 = pre.h_44101bc23a * xi1;
+    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
+    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
+    let t_03be6ffc58 = pre.h_d806b023bf * t_6fda49d7f2;
+    let t_4516c67eaf = pre.h_7ae66814c2 * xi3;
+    let t_55991f8b2d = pre.h_211fc795e9 * xi5;
+    let t_8a9ede542e = pre.h_e331e5417a * xi4;
+    let t_cbd4305140 = t_4516c67eaf + t_55991f8b2d + t_8a9ede542e;
+    let t_2838a6c04b = t_cbd4305140 * xi3;
+    let t_2badd5aa65 = pre.h_1d7f706aed * xi5;
+    let t_36412281d7 = pre.h_f2d1e6fdbf * xi4;
+    let t_4fcab5f4b4 = t_2badd5aa65 + t_36412281d7;
+    let t_bc99aa272f = t_4fcab5f4b4 * xi4;
+    let t_e09f69573a = t_03be6ffc58 + t_2838a6c04b + t_bc99aa272f;
+    let t_23c98d49e0 = pre.h_0ca49569f6 * t_609dea5a76;
+    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
+    let t_82916cd2ee = pre.h_98215528fe * xi0;
+    let t_5eb2233140 = pre.h_73e0f0cbfa * t_f0758e3e23;
+    let t_a6d39c5d2d = pre.h_1cc9641245 * t_ae92934684;
+    let t_e0b6b6a569 = pre.h_fd795fd3c0 * t_b1a1d1163b;
+    let t_045a87f26f = t_5eb2233140 + t_a6d39c5d2d + t_e0b6b6a569;
+    let t_affe909276 = t_045a87f26f * t_8693a5ec29;
+    let t_187ed2ac85 = pre.h_fd74b42291 + t_23c98d49e0 + t_3fb2bfb718 + t_82916cd2ee
+        + t_affe909276;
+    let t_1a75743a76 = pre.h_42c568f673 * xi5;
+    let t_f5eb52f1a3 = pre.h_be43ff2fa3 * xi4;
+    let t_2b667321fd = t_1a75743a76 + t_f5eb52f1a3;
+    let t_634eee75f7 = t_2b667321fd * xi4;
+    let t_9e1f406c83 = pre.h_ba2856589c * t_632047485f;
+    let t_393938ce3f = pre.h_99dbf9bf2a * xi3;
+    let t_60799d3059 = pre.h_736f4c250e * xi5;
+    let t_8815ea9826 = pre.h_774dfe017c * xi4;
+    let t_93147a02da = t_393938ce3f + t_60799d3059 + t_8815ea9826;
+    let t_d09032de7a = t_93147a02da * xi3;
+    let t_880a73108b = t_634eee75f7 + t_9e1f406c83 + t_d09032de7a;
+    let t_8bc596a9c3 = t_609dea5a76 * t_880a73108b;
+    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_e01c1ceba3 = pre.h_334b2f8871 + t_97008b529a + t_fff3183476;
+    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
+    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
+    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
+    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
+    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
+    let t_0fa208b89c = contact_d * pre.ground_damping;
+    let t_f0c88bf803 = contact_a * pre.ground_damping;
+    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
+    let t_674093d87f = t_6fbca15245 * t_de33480727;
+    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_1864f9ebbd = dxi4 * pre.h_e4654284ef;
+    let t_d67c468f77 = dxi5 * pre.h_d06e1873b8;
+    let t_367f415bdc = t_1864f9ebbd + t_d67c468f77;
+    let t_02945e16ed = dxi4 * t_367f415bdc;
+    let t_1aa1d89ac8 = pre.h_9404350974 * t_4e4990b259;
+    let t_b1d1f142a1 = dxi4 * pre.h_1d06be3a21;
+    let t_c43b41689e = dxi5 * pre.h_56b4217709;
+    let t_d49572366f = dxi3 * pre.h_d92ec79f0b;
+    let t_c656a9249b = t_b1d1f142a1 + t_c43b41689e + t_d49572366f;
+    let t_7e3d68db59 = dxi3 * t_c656a9249b;
+    let t_70eb665d0f = t_02945e16ed + t_1aa1d89ac8 + t_7e3d68db59;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_164edb7174,
+        t_8680f437f9,
+        t_66ec6e1b7d,
+        t_16fd76f3c8,
+        t_0a92a22f80,
+        t_51a087f912,
+        t_b96bf47182,
+        t_6db7324a89,
+        t_730bd47604,
+        t_38adbfa9c7,
+        t_f1ba619c36,
+        t_b7267c339a,
+        t_e09f69573a,
+        t_187ed2ac85,
+        t_8bc596a9c3,
+        t_e01c1ceba3,
+        t_c1aac38575,
+        t_314b075055,
+        t_70eb665d0f,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -4045,6 +4551,16 @@ impl crate::model::Model<5> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

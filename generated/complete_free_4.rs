@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 6;
@@ -361,10 +361,138 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: false,
     listing: include_str!("complete_free_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 773 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 798 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -432,6 +560,16 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_00a92dd8c3: T,
     ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_0797f68aef: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_71797d61e8: T,
+    ///A hoisted value.
+    pub h_0188fd8430: T,
+    ///A hoisted value.
     pub h_bb9fa26f7c: T,
     ///A hoisted value.
     pub h_dcc9016816: T,
@@ -465,6 +603,22 @@ pub struct Prepared<T> {
     pub h_49afa657a2: T,
     ///A hoisted value.
     pub h_0616d34d5f: T,
+    ///A hoisted value.
+    pub h_6116794c7e: T,
+    ///A hoisted value.
+    pub h_0da615611b: T,
+    ///A hoisted value.
+    pub h_5ec9703597: T,
+    ///A hoisted value.
+    pub h_97a2065a8d: T,
+    ///A hoisted value.
+    pub h_0b8d6a006e: T,
+    ///A hoisted value.
+    pub h_8c461d9ab9: T,
+    ///A hoisted value.
+    pub h_07a9ea4683: T,
+    ///A hoisted value.
+    pub h_0ab7e72840: T,
     ///A hoisted value.
     pub h_0b5647693e: T,
     ///A hoisted value.
@@ -640,11 +794,37 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1009feb822: T,
     ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
+    ///A hoisted value.
     pub h_adf94cd3c4: T,
     ///A hoisted value.
     pub h_23c00a2b54: T,
     ///A hoisted value.
     pub h_13c862876b: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
+    ///A hoisted value.
+    pub h_dd98c53862: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
+    pub h_8ebce7ecc8: T,
+    ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_75da81431b: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
+    pub h_b19c6358f1: T,
+    ///A hoisted value.
+    pub h_14cf452b0d: T,
     ///A hoisted value.
     pub h_0886cfb077: T,
     ///A hoisted value.
@@ -701,6 +881,20 @@ pub struct Prepared<T> {
     pub h_cc670909f4: T,
     ///A hoisted value.
     pub h_18d84ec9b9: T,
+    ///A hoisted value.
+    pub h_77872a87cf: T,
+    ///A hoisted value.
+    pub h_15baeaf1c7: T,
+    ///A hoisted value.
+    pub h_7da40c1705: T,
+    ///A hoisted value.
+    pub h_9af506dbaf: T,
+    ///A hoisted value.
+    pub h_72dd334d0b: T,
+    ///A hoisted value.
+    pub h_1a1728ca22: T,
+    ///A hoisted value.
+    pub h_1a3d66ffaa: T,
     ///A hoisted value.
     pub h_a3e26267b5: T,
     ///A hoisted value.
@@ -886,21 +1080,9 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1c78442550: T,
     ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_013dfdf834: T,
-    ///A hoisted value.
-    pub h_45f6bfaaf1: T,
-    ///A hoisted value.
-    pub h_be18029292: T,
-    ///A hoisted value.
-    pub h_2f4c90ab31: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_1e5fd0efee: T,
-    ///A hoisted value.
     pub h_1eee1147ef: T,
+    ///A hoisted value.
+    pub h_21b536a3ca: T,
     ///A hoisted value.
     pub h_6f2734b530: T,
     ///A hoisted value.
@@ -1054,6 +1236,22 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_23905b835c: T,
     ///A hoisted value.
+    pub h_0aad632840: T,
+    ///A hoisted value.
+    pub h_367da36714: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
+    pub h_214b01b72a: T,
+    ///A hoisted value.
+    pub h_8cf89c6b89: T,
+    ///A hoisted value.
+    pub h_e6fef619ed: T,
+    ///A hoisted value.
+    pub h_1c30d8aeff: T,
+    ///A hoisted value.
+    pub h_24829c7498: T,
+    ///A hoisted value.
     pub h_deedda7570: T,
     ///A hoisted value.
     pub h_17699b4622: T,
@@ -1114,28 +1312,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3028dab2c2: T,
     ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_c6527c15c4: T,
-    ///A hoisted value.
-    pub h_12c1f0506c: T,
-    ///A hoisted value.
-    pub h_1aba44d3f1: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_31955a0760: T,
-    ///A hoisted value.
     pub h_30df35cf1b: T,
     ///A hoisted value.
     pub h_c8b0411471: T,
@@ -1151,6 +1327,14 @@ pub struct Prepared<T> {
     pub h_7725665371: T,
     ///A hoisted value.
     pub h_32484e577f: T,
+    ///A hoisted value.
+    pub h_78aa5ab5a7: T,
+    ///A hoisted value.
+    pub h_cd3c155089: T,
+    ///A hoisted value.
+    pub h_a1b083d044: T,
+    ///A hoisted value.
+    pub h_334b2f8871: T,
     ///A hoisted value.
     pub h_a10daae97e: T,
     ///A hoisted value.
@@ -1252,50 +1436,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3fbca03b1d: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_45deab066b: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_c6f52067c3: T,
-    ///A hoisted value.
-    pub h_4118bc313b: T,
-    ///A hoisted value.
     pub h_812ea82cd7: T,
     ///A hoisted value.
     pub h_a42b851733: T,
@@ -1333,6 +1473,10 @@ pub struct Prepared<T> {
     pub h_9039208701: T,
     ///A hoisted value.
     pub h_42b179262a: T,
+    ///A hoisted value.
+    pub h_43bde59b47: T,
+    ///A hoisted value.
+    pub h_44101bc23a: T,
     ///A hoisted value.
     pub h_d9d31bb91b: T,
     ///A hoisted value.
@@ -1430,8 +1574,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_4ff2bb5990: T,
     ///A hoisted value.
-    pub h_50f9b248f2: T,
-    ///A hoisted value.
     pub h_55f4db825f: T,
     ///A hoisted value.
     pub h_f6c0ee8227: T,
@@ -1445,6 +1587,16 @@ pub struct Prepared<T> {
     pub h_599a1011ec: T,
     ///A hoisted value.
     pub h_5c4b5c867f: T,
+    ///A hoisted value.
+    pub h_5e862e711c: T,
+    ///A hoisted value.
+    pub h_ad42af8da6: T,
+    ///A hoisted value.
+    pub h_3c239a2b99: T,
+    ///A hoisted value.
+    pub h_785c08c0ea: T,
+    ///A hoisted value.
+    pub h_5fa63fb420: T,
     ///A hoisted value.
     pub h_60ad9e1a2e: T,
     ///A hoisted value.
@@ -1566,6 +1718,16 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_704e87d6d7: T,
     ///A hoisted value.
+    pub h_01d07ccc31: T,
+    ///A hoisted value.
+    pub h_2e81b5cd71: T,
+    ///A hoisted value.
+    pub h_4be541c5e8: T,
+    ///A hoisted value.
+    pub h_d0c957575f: T,
+    ///A hoisted value.
+    pub h_70ceb24978: T,
+    ///A hoisted value.
     pub h_7129c4634e: T,
     ///A hoisted value.
     pub h_164e160751: T,
@@ -1630,6 +1792,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_7786afbb1b: T,
     ///A hoisted value.
+    pub h_d483bddb69: T,
+    ///A hoisted value.
+    pub h_77d7539ee5: T,
+    ///A hoisted value.
+    pub h_7b5538fcbf: T,
+    ///A hoisted value.
     pub h_7ef4a45685: T,
     ///A hoisted value.
     pub h_80537bf44e: T,
@@ -1639,6 +1807,8 @@ pub struct Prepared<T> {
     pub h_8452a56d8e: T,
     ///A hoisted value.
     pub h_8532558bc9: T,
+    ///A hoisted value.
+    pub h_875ef1f1d0: T,
     ///A hoisted value.
     pub h_eedb6a112e: T,
     ///A hoisted value.
@@ -1655,6 +1825,8 @@ pub struct Prepared<T> {
     pub h_94954c5f00: T,
     ///A hoisted value.
     pub h_8b7ca51de3: T,
+    ///A hoisted value.
+    pub h_8f21f83c47: T,
     ///A hoisted value.
     pub h_912d421aa0: T,
     ///A hoisted value.
@@ -1690,35 +1862,19 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_9404350974: T,
     ///A hoisted value.
+    pub h_74277aa81a: T,
+    ///A hoisted value.
+    pub h_fda7dc28f5: T,
+    ///A hoisted value.
+    pub h_95d1d7678b: T,
+    ///A hoisted value.
+    pub h_9b8f73249c: T,
+    ///A hoisted value.
     pub h_9cac9dce47: T,
     ///A hoisted value.
     pub h_9cfa994302: T,
     ///A hoisted value.
     pub h_9e77c3aef0: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_9dbe4ca36b: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_3e3af65253: T,
-    ///A hoisted value.
-    pub h_b46b65e18a: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_9f33a2244a: T,
     ///A hoisted value.
     pub h_36da30f946: T,
     ///A hoisted value.
@@ -1786,7 +1942,13 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ba2856589c: T,
     ///A hoisted value.
+    pub h_bb75f7d7a1: T,
+    ///A hoisted value.
     pub h_bbb5a7d338: T,
+    ///A hoisted value.
+    pub h_c9d142b208: T,
+    ///A hoisted value.
+    pub h_c02e5d6dad: T,
     ///A hoisted value.
     pub h_3d4bf4e579: T,
     ///A hoisted value.
@@ -1838,6 +2000,24 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_c86f693927: T,
     ///A hoisted value.
+    pub h_1b11a9599e: T,
+    ///A hoisted value.
+    pub h_7f4812e227: T,
+    ///A hoisted value.
+    pub h_8e6450c4d8: T,
+    ///A hoisted value.
+    pub h_930be219a3: T,
+    ///A hoisted value.
+    pub h_31928e0e60: T,
+    ///A hoisted value.
+    pub h_3311ad1c93: T,
+    ///A hoisted value.
+    pub h_813c2804ce: T,
+    ///A hoisted value.
+    pub h_fd74b42291: T,
+    ///A hoisted value.
+    pub h_c8c1c9b3bc: T,
+    ///A hoisted value.
     pub h_39d69992d5: T,
     ///A hoisted value.
     pub h_c8ffc152e7: T,
@@ -1862,14 +2042,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ccbed13ec8: T,
     ///A hoisted value.
-    pub h_01d07ccc31: T,
-    ///A hoisted value.
-    pub h_2e81b5cd71: T,
-    ///A hoisted value.
-    pub h_4be541c5e8: T,
-    ///A hoisted value.
-    pub h_d0c957575f: T,
-    ///A hoisted value.
     pub h_d0fb3e9ec6: T,
     ///A hoisted value.
     pub h_725fd782fd: T,
@@ -1881,10 +2053,6 @@ pub struct Prepared<T> {
     pub h_d27f2de3ed: T,
     ///A hoisted value.
     pub h_d2f4a37bc3: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_d6b032f5c6: T,
     ///A hoisted value.
     pub h_d7e4aff5b8: T,
     ///A hoisted value.
@@ -1926,6 +2094,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_dcf76ed578: T,
     ///A hoisted value.
+    pub h_de5d78fe00: T,
+    ///A hoisted value.
     pub h_e159fb2b95: T,
     ///A hoisted value.
     pub h_e1b56106e8: T,
@@ -1942,13 +2112,21 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
+    pub h_b2fd87a6f4: T,
+    ///A hoisted value.
+    pub h_eb664e2486: T,
+    ///A hoisted value.
     pub h_ebabe063c9: T,
+    ///A hoisted value.
+    pub h_edab4337ca: T,
     ///A hoisted value.
     pub h_ee025faf82: T,
     ///A hoisted value.
     pub h_ee79312363: T,
     ///A hoisted value.
     pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
     ///A hoisted value.
     pub h_f2230099b1: T,
     ///A hoisted value.
@@ -2003,6 +2181,11 @@ impl<T: Real> Prepared<T> {
         let h_54ce4ccc21 = h_1748819521 * h_7a402b5b5c;
         let h_af693278f2 = h_7a402b5b5c * ramp_support;
         let h_00a92dd8c3 = h_54ce4ccc21 + h_af693278f2;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_d16e7331ff = h_dcc9016816.recip();
@@ -2020,6 +2203,14 @@ impl<T: Real> Prepared<T> {
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
         let h_49afa657a2 = h_97104deaa6 + h_9dcd04426b;
         let h_0616d34d5f = T::c(-0.009523809523809525) * h_49afa657a2;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0b5647693e = ground_stiffness * support_a;
         let h_0b606b693e = ground_stiffness * support_d;
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
@@ -2107,9 +2298,23 @@ impl<T: Real> Prepared<T> {
         let h_1a5ca01678 = h_89140a56ff * ramp_length;
         let h_d04b83dc84 = h_14c7042a85 + h_1a5ca01678;
         let h_1009feb822 = T::c(-36.0) * h_d04b83dc84;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
         let h_13c862876b = h_23c00a2b54 * h_f8cff2ec95;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_b19c6358f1 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
+        let h_14cf452b0d = T::c(0.5) * h_b19c6358f1;
         let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
         let h_2e8841cd71 = h_0886cfb077 * pivot_x;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
@@ -2138,6 +2343,13 @@ impl<T: Real> Prepared<T> {
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_a3e26267b5 = T::c(2.7) * h_3708d58b00;
         let h_bc17e8da07 = T::c(-4.5) * h_b9ca03f5c8;
         let h_002bf098a0 = h_a3e26267b5 + h_bc17e8da07;
@@ -2231,14 +2443,8 @@ impl<T: Real> Prepared<T> {
         let h_8a2f88d58b = T::c(1.0) + h_38fc3f0147;
         let h_1da41d125a = h_7a402b5b5c * h_8a2f88d58b;
         let h_1c78442550 = T::c(-0.004761904761904762) * h_1da41d125a;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
-        let h_2f4c90ab31 = gravity * h_be18029292;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_1e5fd0efee = h_2f4c90ab31 + h_5e862e711c + h_98215528fe;
         let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
+        let h_21b536a3ca = gravity * turret_mass;
         let h_6f2734b530 = T::c(0.35714285714285715) * h_2e533ffd02;
         let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
         let h_9129d0fda6 = T::c(-1.7142857142857142) * h_740cae9db3;
@@ -2315,6 +2521,14 @@ impl<T: Real> Prepared<T> {
         let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
         let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
         let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
+        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
         let h_deedda7570 = -(h_1fee1cc90a);
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_284ef7b0b5 = h_17699b4622 * ramp_length;
@@ -2345,17 +2559,6 @@ impl<T: Real> Prepared<T> {
         let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
         let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
         let h_3028dab2c2 = T::c(0.009523809523809525) * h_49afa657a2;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
-        let h_12c1f0506c = gravity * h_c6527c15c4;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_31955a0760 = h_12c1f0506c + h_1aba44d3f1 + h_fda7dc28f5;
         let h_30df35cf1b = T::c(-0.5) * h_de8d3fc6c2;
         let h_c8b0411471 = T::c(0.16666666666666666) * h_23c00a2b54;
         let h_0dff18f4ea = h_30df35cf1b + h_c8b0411471;
@@ -2364,6 +2567,10 @@ impl<T: Real> Prepared<T> {
         let h_f42904ec0d = h_733f19333c * ramp_support;
         let h_7725665371 = h_0dff18f4ea + h_f42904ec0d;
         let h_32484e577f = h_7725665371 * h_c0a22ca4b2;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
         let h_a10daae97e = h_296b48841e * h_50ff316469;
         let h_cd39cf4787 = T::c(-0.5) * h_a10daae97e;
         let h_1c03f84ceb = h_b9ca03f5c8 + h_cd39cf4787;
@@ -2414,29 +2621,6 @@ impl<T: Real> Prepared<T> {
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
         let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_c6f52067c3 = chassis_pitch_inertia + h_24e6eaf387 + h_45deab066b
-            + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_4118bc313b = T::c(0.5) * h_c6f52067c3;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
         let h_3ee6451ea6 = T::c(-0.6666666666666666) * h_a42b851733;
@@ -2456,6 +2640,8 @@ impl<T: Real> Prepared<T> {
         let h_7c11d458af = h_b481d84cc7 + h_da03d5e325;
         let h_9039208701 = h_7c11d458af * ramp_length;
         let h_42b179262a = T::c(-0.25) * h_9039208701;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
         let h_d9d31bb91b = T::c(-3.3333333333333335) * h_9826bfc815;
         let h_c268085074 = h_6a512a8187 + h_d9d31bb91b;
         let h_3e89a19c0a = h_9dcd04426b * h_c268085074;
@@ -2504,7 +2690,6 @@ impl<T: Real> Prepared<T> {
         let h_73f5a185ef = h_457256a5eb + h_a3151263bb;
         let h_4f3bd5fdb3 = T::c(0.03333333333333333) * h_73f5a185ef;
         let h_4ff2bb5990 = h_7725665371 * h_f8cff2ec95;
-        let h_50f9b248f2 = h_1fee1cc90a + h_be18029292 + riding_mass;
         let h_55f4db825f = h_1fee1cc90a * h_768825418a;
         let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
         let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
@@ -2512,6 +2697,11 @@ impl<T: Real> Prepared<T> {
         let h_aec0de7055 = h_81cae98e37 * h_c0a22ca4b2;
         let h_599a1011ec = T::c(-12.0) * h_aec0de7055;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
+        let h_785c08c0ea = h_ad42af8da6 * support_a;
+        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
         let h_60ad9e1a2e = T::c(0.06666666666666667) * h_73f5a185ef;
         let h_a196e4faae = T::c(-0.6) * h_1fee1cc90a;
         let h_f782350de8 = h_9dcd04426b + h_a196e4faae;
@@ -2572,6 +2762,11 @@ impl<T: Real> Prepared<T> {
         let h_e4ff29ccce = h_1a0580a27c * ramp_length;
         let h_78a6da632e = h_0de1d2b80a + h_e4ff29ccce;
         let h_704e87d6d7 = T::c(-0.25) * h_78a6da632e;
+        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
+        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
+        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
+        let h_d0c957575f = h_4be541c5e8 * ramp_length;
+        let h_70ceb24978 = T::c(0.5) * h_d0c957575f;
         let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
         let h_164e160751 = T::c(-0.4) * h_a42b851733;
         let h_72cf862531 = h_164e160751 + h_6c1d9d852a;
@@ -2604,11 +2799,15 @@ impl<T: Real> Prepared<T> {
         let h_bd9711fad1 = h_c0a22ca4b2 * h_d8a9714eb5;
         let h_7638a36f09 = T::c(-4.0) * h_bd9711fad1;
         let h_7786afbb1b = T::c(-12.0) * h_4820ede338;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let h_7ef4a45685 = T::c(-0.002380952380952381) * h_cb31ff42be;
         let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
         let h_8391c7b772 = T::c(-0.06666666666666667) * h_b0ef14361c;
         let h_8452a56d8e = T::c(36.0) * h_d04b83dc84;
         let h_8532558bc9 = T::c(-0.5) * h_9039208701;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let h_eedb6a112e = h_c0a22ca4b2 * h_df1d65b4fb;
         let h_877a57234b = T::c(-8.0) * h_eedb6a112e;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2617,6 +2816,7 @@ impl<T: Real> Prepared<T> {
         let h_ec5e9f6bcd = T::c(-0.5) * h_64aa0f8809;
         let h_94954c5f00 = h_36d354f946 + h_ec5e9f6bcd;
         let h_8b7ca51de3 = T::c(-0.16666666666666666) * h_94954c5f00;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_912d421aa0 = T::c(-0.014285714285714285) * h_0f450f1634;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let h_92b18cfa15 = T::c(-0.004761904761904762) * h_49afa657a2;
@@ -2634,21 +2834,13 @@ impl<T: Real> Prepared<T> {
         let h_92daca1c82 = h_1c677dad29 + h_4ddfdfa1ff;
         let h_cc6c7cef9e = h_5672c3d5ef * h_f8cff2ec95;
         let h_9404350974 = T::c(-2.0) * h_cc6c7cef9e;
+        let h_74277aa81a = gravity * h_1c30d8aeff;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_9cac9dce47 = T::c(-0.016666666666666666) * h_377225a4a1;
         let h_9cfa994302 = T::c(-4.0) * h_cc6c7cef9e;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_9f33a2244a = h_9dbe4ca36b + h_b46b65e18a + h_fd74b42291;
         let h_36da30f946 = h_9dcd04426b * pivot_x;
         let h_92a878a95b = h_36da30f946 * h_5b2a35a620;
         let h_678389a2f9 = h_64a3138809 * h_928098c3cb;
@@ -2682,7 +2874,10 @@ impl<T: Real> Prepared<T> {
         let h_22160ba4e2 = h_d927b20026 * ramp_support;
         let h_277c0d9211 = T::c(1.0) + h_22160ba4e2;
         let h_ba2856589c = h_277c0d9211 * h_7a402b5b5c;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
         let h_bbb5a7d338 = T::c(-6.0) * h_aec0de7055;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let h_3d4bf4e579 = T::c(-4.333333333333333) * h_20c3b130d2;
         let h_3e753c3af7 = T::c(2.3333333333333335) * h_88d4395d2b;
         let h_f69fc0d91c = T::c(-0.47619047619047616) * h_4b2426215e;
@@ -2708,6 +2903,16 @@ impl<T: Real> Prepared<T> {
         let h_63ff71d3d4 = h_118f5f4f26 + h_f67e472249;
         let h_c6d7b678fe = T::c(-0.15) * h_63ff71d3d4;
         let h_c86f693927 = T::c(-24.0) * h_ff1f6d2eac;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_3311ad1c93 = gravity * h_31928e0e60;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let h_c8c1c9b3bc = h_3311ad1c93 + h_fd74b42291;
         let h_39d69992d5 = -(h_9ffefc4aa0);
         let h_c8ffc152e7 = h_39d69992d5 + h_87d2343fff;
         let h_763e409273 = T::c(-0.5) * h_64a3138809;
@@ -2720,18 +2925,12 @@ impl<T: Real> Prepared<T> {
         let h_c707972a27 = h_05a98acd6a * ramp_length;
         let h_cbc424ed62 = h_39d23ec730 + h_c707972a27;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
-        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
-        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
-        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
-        let h_d0c957575f = h_4be541c5e8 * ramp_length;
         let h_d0fb3e9ec6 = T::c(0.004761904761904762) * h_1da41d125a;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let h_d27f2de3ed = T::c(-0.03333333333333333) * h_ba2856589c;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_d6b032f5c6 = h_64a3138809 + h_8cf89c6b89 + h_c6527c15c4;
         let h_d7e4aff5b8 = T::c(0.6666666666666666) * h_9298ce3bd8;
         let h_d806b023bf = T::c(-2.0) * h_3c1068bf1d;
         let h_1563ebefe0 = h_3f889ab151 * pivot_z;
@@ -2752,6 +2951,7 @@ impl<T: Real> Prepared<T> {
         let h_da5f2856da = T::c(0.014285714285714285) * h_0f450f1634;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
         let h_dcf76ed578 = T::c(-12.0) * h_3a2dd1bec2;
+        let h_de5d78fe00 = cm_height * h_ad42af8da6;
         let h_e159fb2b95 = ground_damping * support_a;
         let h_e1b56106e8 = T::c(-0.06666666666666667) * h_73f5a185ef;
         let h_e4654284ef = T::c(12.0) * h_ff1f6d2eac;
@@ -2761,10 +2961,14 @@ impl<T: Real> Prepared<T> {
         let h_e9235c3a32 = T::c(0.15) * h_63ff71d3d4;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
         let h_ebabe063c9 = T::c(-12.0) * h_32484e577f;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
         let h_ee025faf82 = T::c(0.06666666666666667) * h_377225a4a1;
         let h_ee79312363 = T::c(0.5) * h_4275b27119;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_f2230099b1 = T::c(0.06666666666666667) * h_b0ef14361c;
         let h_f2d1e6fdbf = T::c(-18.0) * h_d04b83dc84;
         let h_f2ed32f91b = T::c(-4.0) * h_e760dd9486;
@@ -2807,6 +3011,11 @@ impl<T: Real> Prepared<T> {
             h_54ce4ccc21,
             h_af693278f2,
             h_00a92dd8c3,
+            h_5971121d5f,
+            h_0797f68aef,
+            h_42f2602eec,
+            h_71797d61e8,
+            h_0188fd8430,
             h_bb9fa26f7c,
             h_dcc9016816,
             h_d16e7331ff,
@@ -2824,6 +3033,14 @@ impl<T: Real> Prepared<T> {
             h_9dcd04426b,
             h_49afa657a2,
             h_0616d34d5f,
+            h_6116794c7e,
+            h_0da615611b,
+            h_5ec9703597,
+            h_97a2065a8d,
+            h_0b8d6a006e,
+            h_8c461d9ab9,
+            h_07a9ea4683,
+            h_0ab7e72840,
             h_0b5647693e,
             h_0b606b693e,
             h_fb99ddbe5c,
@@ -2911,9 +3128,22 @@ impl<T: Real> Prepared<T> {
             h_1a5ca01678,
             h_d04b83dc84,
             h_1009feb822,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_adf94cd3c4,
             h_23c00a2b54,
             h_13c862876b,
+            h_757b781cd7,
+            h_2738090a83,
+            h_dd98c53862,
+            h_f97ec30195,
+            h_d55097e327,
+            h_8ebce7ecc8,
+            h_55c67ee7a7,
+            h_75da81431b,
+            h_ca355debad,
+            h_b19c6358f1,
+            h_14cf452b0d,
             h_0886cfb077,
             h_2e8841cd71,
             h_64a3138809,
@@ -2942,6 +3172,13 @@ impl<T: Real> Prepared<T> {
             h_8848f41800,
             h_cc670909f4,
             h_18d84ec9b9,
+            h_77872a87cf,
+            h_15baeaf1c7,
+            h_7da40c1705,
+            h_9af506dbaf,
+            h_72dd334d0b,
+            h_1a1728ca22,
+            h_1a3d66ffaa,
             h_a3e26267b5,
             h_bc17e8da07,
             h_002bf098a0,
@@ -3034,14 +3271,8 @@ impl<T: Real> Prepared<T> {
             h_8a2f88d58b,
             h_1da41d125a,
             h_1c78442550,
-            h_15baeaf1c7,
-            h_013dfdf834,
-            h_45f6bfaaf1,
-            h_be18029292,
-            h_2f4c90ab31,
-            h_5e862e711c,
-            h_1e5fd0efee,
             h_1eee1147ef,
+            h_21b536a3ca,
             h_6f2734b530,
             h_740cae9db3,
             h_9129d0fda6,
@@ -3118,6 +3349,14 @@ impl<T: Real> Prepared<T> {
             h_dc92c4c8e5,
             h_4c8582ac49,
             h_23905b835c,
+            h_0aad632840,
+            h_367da36714,
+            h_56b66b8d62,
+            h_214b01b72a,
+            h_8cf89c6b89,
+            h_e6fef619ed,
+            h_1c30d8aeff,
+            h_24829c7498,
             h_deedda7570,
             h_17699b4622,
             h_284ef7b0b5,
@@ -3148,17 +3387,6 @@ impl<T: Real> Prepared<T> {
             h_6f7c5d0550,
             h_2e81cc36e2,
             h_3028dab2c2,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_1a3d66ffaa,
-            h_56b66b8d62,
-            h_e0a3ef142e,
-            h_c6527c15c4,
-            h_12c1f0506c,
-            h_1aba44d3f1,
-            h_fda7dc28f5,
-            h_31955a0760,
             h_30df35cf1b,
             h_c8b0411471,
             h_0dff18f4ea,
@@ -3167,6 +3395,10 @@ impl<T: Real> Prepared<T> {
             h_f42904ec0d,
             h_7725665371,
             h_32484e577f,
+            h_78aa5ab5a7,
+            h_cd3c155089,
+            h_a1b083d044,
+            h_334b2f8871,
             h_a10daae97e,
             h_cd39cf4787,
             h_1c03f84ceb,
@@ -3217,28 +3449,6 @@ impl<T: Real> Prepared<T> {
             h_c57cd3ecdd,
             h_a82e457895,
             h_3fbca03b1d,
-            h_757b781cd7,
-            h_77c7027acc,
-            h_3d9ded0c16,
-            h_24e6eaf387,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_45deab066b,
-            h_6116794c7e,
-            h_0da615611b,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_c6f52067c3,
-            h_4118bc313b,
             h_812ea82cd7,
             h_a42b851733,
             h_3ee6451ea6,
@@ -3258,6 +3468,8 @@ impl<T: Real> Prepared<T> {
             h_7c11d458af,
             h_9039208701,
             h_42b179262a,
+            h_43bde59b47,
+            h_44101bc23a,
             h_d9d31bb91b,
             h_c268085074,
             h_3e89a19c0a,
@@ -3306,7 +3518,6 @@ impl<T: Real> Prepared<T> {
             h_73f5a185ef,
             h_4f3bd5fdb3,
             h_4ff2bb5990,
-            h_50f9b248f2,
             h_55f4db825f,
             h_f6c0ee8227,
             h_6ed93613c2,
@@ -3314,6 +3525,11 @@ impl<T: Real> Prepared<T> {
             h_aec0de7055,
             h_599a1011ec,
             h_5c4b5c867f,
+            h_5e862e711c,
+            h_ad42af8da6,
+            h_3c239a2b99,
+            h_785c08c0ea,
+            h_5fa63fb420,
             h_60ad9e1a2e,
             h_a196e4faae,
             h_f782350de8,
@@ -3374,6 +3590,11 @@ impl<T: Real> Prepared<T> {
             h_e4ff29ccce,
             h_78a6da632e,
             h_704e87d6d7,
+            h_01d07ccc31,
+            h_2e81b5cd71,
+            h_4be541c5e8,
+            h_d0c957575f,
+            h_70ceb24978,
             h_7129c4634e,
             h_164e160751,
             h_72cf862531,
@@ -3406,11 +3627,15 @@ impl<T: Real> Prepared<T> {
             h_bd9711fad1,
             h_7638a36f09,
             h_7786afbb1b,
+            h_d483bddb69,
+            h_77d7539ee5,
+            h_7b5538fcbf,
             h_7ef4a45685,
             h_80537bf44e,
             h_8391c7b772,
             h_8452a56d8e,
             h_8532558bc9,
+            h_875ef1f1d0,
             h_eedb6a112e,
             h_877a57234b,
             h_7228565c2c,
@@ -3419,6 +3644,7 @@ impl<T: Real> Prepared<T> {
             h_ec5e9f6bcd,
             h_94954c5f00,
             h_8b7ca51de3,
+            h_8f21f83c47,
             h_912d421aa0,
             h_91f4fcda97,
             h_92b18cfa15,
@@ -3436,21 +3662,13 @@ impl<T: Real> Prepared<T> {
             h_92daca1c82,
             h_cc6c7cef9e,
             h_9404350974,
+            h_74277aa81a,
+            h_fda7dc28f5,
+            h_95d1d7678b,
+            h_9b8f73249c,
             h_9cac9dce47,
             h_9cfa994302,
             h_9e77c3aef0,
-            h_813c2804ce,
-            h_9dbe4ca36b,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_d483bddb69,
-            h_930be219a3,
-            h_3e3af65253,
-            h_b46b65e18a,
-            h_fd74b42291,
-            h_9f33a2244a,
             h_36da30f946,
             h_92a878a95b,
             h_678389a2f9,
@@ -3484,7 +3702,10 @@ impl<T: Real> Prepared<T> {
             h_22160ba4e2,
             h_277c0d9211,
             h_ba2856589c,
+            h_bb75f7d7a1,
             h_bbb5a7d338,
+            h_c9d142b208,
+            h_c02e5d6dad,
             h_3d4bf4e579,
             h_3e753c3af7,
             h_f69fc0d91c,
@@ -3510,6 +3731,15 @@ impl<T: Real> Prepared<T> {
             h_63ff71d3d4,
             h_c6d7b678fe,
             h_c86f693927,
+            h_1b11a9599e,
+            h_7f4812e227,
+            h_8e6450c4d8,
+            h_930be219a3,
+            h_31928e0e60,
+            h_3311ad1c93,
+            h_813c2804ce,
+            h_fd74b42291,
+            h_c8c1c9b3bc,
             h_39d69992d5,
             h_c8ffc152e7,
             h_763e409273,
@@ -3522,18 +3752,12 @@ impl<T: Real> Prepared<T> {
             h_c707972a27,
             h_cbc424ed62,
             h_ccbed13ec8,
-            h_01d07ccc31,
-            h_2e81b5cd71,
-            h_4be541c5e8,
-            h_d0c957575f,
             h_d0fb3e9ec6,
             h_725fd782fd,
             h_d1fb7d2da5,
             h_d20622289d,
             h_d27f2de3ed,
             h_d2f4a37bc3,
-            h_8cf89c6b89,
-            h_d6b032f5c6,
             h_d7e4aff5b8,
             h_d806b023bf,
             h_1563ebefe0,
@@ -3554,6 +3778,7 @@ impl<T: Real> Prepared<T> {
             h_da5f2856da,
             h_dc1a7f77cf,
             h_dcf76ed578,
+            h_de5d78fe00,
             h_e159fb2b95,
             h_e1b56106e8,
             h_e4654284ef,
@@ -3562,10 +3787,14 @@ impl<T: Real> Prepared<T> {
             h_e87b450dc8,
             h_e9235c3a32,
             h_ea1fb527ac,
+            h_b2fd87a6f4,
+            h_eb664e2486,
             h_ebabe063c9,
+            h_edab4337ca,
             h_ee025faf82,
             h_ee79312363,
             h_f0ab53e620,
+            h_eeff3ee8e5,
             h_f2230099b1,
             h_f2d1e6fdbf,
             h_f2ed32f91b,
@@ -3609,7 +3838,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi5)
 ///- `26`: f[5] (equation of xi6)
 ///
-///Total ops: 404 per call (738 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
+///Total ops: 404 per call (741 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -3643,7 +3872,7 @@ pub fn dynamics<T: Real>(
     let t_1d3ec2bf65 = t_3b21af2cc8 * t_609dea5a76;
     let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
     let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
-    let t_3ba31d3160 = pre.h_d6b032f5c6 + t_1d3ec2bf65 + t_3b0a7caeb8;
+    let t_93a80eb513 = pre.h_24829c7498 + t_1d3ec2bf65 + t_3b0a7caeb8;
     let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
     let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
     let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
@@ -3684,7 +3913,7 @@ pub fn dynamics<T: Real>(
     let t_78e9fec6bc = pre.h_1c1156e722 * xi4;
     let t_0286f907eb = t_4f0ee7b925 + t_53a9f6ff5d + t_5949d5dba5 + t_78e9fec6bc;
     let t_f400624389 = t_0286f907eb * xi3;
-    let t_29ea45294f = pre.h_c6f52067c3 + t_265492fa69 + t_80e51d4567 + t_8547214794
+    let t_0b14a9cee3 = pre.h_b19c6358f1 + t_265492fa69 + t_80e51d4567 + t_8547214794
         + t_c64326ffbe + t_f36088de5f + t_f400624389;
     let t_5dfcc16a12 = pre.h_7cd6f63e21 * t_a05e710e12;
     let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
@@ -3726,8 +3955,8 @@ pub fn dynamics<T: Real>(
     let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
     let t_d3f848595c = contact_a * t_8f577cec85;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_ec873c2bd8 = pre.h_1e5fd0efee + t_d3f848595c + t_eee7eaa126;
-    let t_345489a416 = t_1c3e10cfb9 + t_77ee03981d - t_ec873c2bd8;
+    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
+    let t_29f7165ad4 = t_1c3e10cfb9 + t_77ee03981d - t_b02c359793;
     let t_018f692025 = pre.h_c6d7b678fe * xi6;
     let t_1e72140a8d = pre.h_1a8226f729 * xi4;
     let t_2731e2bf67 = pre.h_226ffff949 * xi5;
@@ -3828,9 +4057,9 @@ pub fn dynamics<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_8af6c7ca40 = pre.h_31955a0760 + t_4215c386e1 + t_b5304ab382;
-    let t_5ced80624b = t_169211e278 + t_9c3800c1bb + t_ab66ec59df + t_b5e6dcc473
-        - t_8af6c7ca40;
+    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
+    let t_045fef6a14 = t_169211e278 + t_9c3800c1bb + t_ab66ec59df + t_b5e6dcc473
+        - t_752dbe9fc2;
     let t_0c5c748751 = dxi4 * pre.h_3a2dd1bec2;
     let t_12a91a7d6e = pre.h_4482a55bcf * xi4;
     let t_3e9e1e86f0 = t_0c5c748751 + t_12a91a7d6e;
@@ -3947,13 +4176,13 @@ pub fn dynamics<T: Real>(
     let t_517ab9e382 = t_1032919c99 + t_7f499bf8f5 + t_87ab1fb052 + t_c0aa238337
         + t_d400aa2dcf + t_f2975b2dfe;
     [
-        pre.h_50f9b248f2,
-        t_3ba31d3160,
+        pre.h_1a1728ca22,
+        t_93a80eb513,
         t_1c92c98cf0,
         t_5d2cad2887,
         t_38895970d6,
         t_1328615439,
-        t_29ea45294f,
+        t_0b14a9cee3,
         t_25152f89ed,
         t_4330626239,
         t_992a52f8e6,
@@ -3968,8 +4197,8 @@ pub fn dynamics<T: Real>(
         pre.h_6a14a3debe,
         pre.h_92b18cfa15,
         pre.h_16472a1af0,
-        t_345489a416,
-        t_5ced80624b,
+        t_29f7165ad4,
+        t_045fef6a14,
         t_4349d9ea43,
         t_9f82ac5b23,
         t_03804e2c6d,
@@ -3983,7 +4212,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 266 per call (744 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
+///Total ops: 266 per call (749 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -4010,42 +4239,7 @@ pub fn energies<T: Real>(
     let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
     let t_e50c45b750 = t_08962972bb + t_aec09e5c5b + t_e8f5c18a82;
     let t_115538a26e = dxi5 * t_e50c45b750;
-    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
-    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
-    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
-    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
-    let t_469b01c234 = dxi0 * pre.h_6116794c7e;
-    let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
-    let t_8d6b2ec160 = t_469b01c234 + t_a12ec930fa;
-    let t_2179e19f4c = T::c(-0.5) * t_8d6b2ec160;
-    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
-    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
-    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
-    let t_99c7f61a82 = t_04336bfe01 + t_2179e19f4c + t_b39c211913 + t_eeef53c2c4;
-    let t_8b3007fc14 = t_8693a5ec29 * t_99c7f61a82;
-    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
-    let t_a254d222a3 = dxi0 * pre.h_d6b032f5c6;
-    let t_8654e3f7b6 = dxi0 * pre.h_23905b835c * xi4;
-    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
-    let t_05350d0717 = t_8654e3f7b6 + t_dcb66e3ceb;
-    let t_071e5d1d35 = T::c(0.5) * t_05350d0717;
-    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
-    let t_185a568658 = dxi0 * pre.h_6ed93613c2 * xi3;
-    let t_3d65347296 = dxi4 * pre.h_d839f32ade;
-    let t_5a9436de18 = t_185a568658 + t_3d65347296;
-    let t_66e70ff6bd = T::c(-0.5) * t_5a9436de18;
-    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
-    let t_6d970ec8c2 = dxi0 * pre.h_1fee1cc90a * t_dc33d18a55;
-    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_b82354c732 = dxi0 * pre.h_49afa657a2 * t_b1a1d1163b;
-    let t_285bdbad7b = t_071e5d1d35 + t_0f5d28801c + t_66e70ff6bd + t_6d970ec8c2
-        + t_a6fda102ae + t_b82354c732;
-    let t_a91de951b4 = t_285bdbad7b * t_609dea5a76;
+    let t_0c1c5b2216 = dxi0 * pre.h_24829c7498;
     let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
     let t_b085126074 = pre.h_3d777ada69 * xi5;
     let t_ca10a2cddf = pre.h_42b179262a * xi3;
@@ -4057,14 +4251,18 @@ pub fn energies<T: Real>(
     let t_c00a143230 = pre.h_92b18cfa15 * xi6;
     let t_afba3483d0 = t_1943c65db4 + t_c00a143230;
     let t_71ed73f6dd = t_afba3483d0 * xi5;
+    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
     let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
     let t_f0758e3e23 = T::c(-0.5) * xi3;
     let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
     let t_8e638f5546 = pre.h_a259b72b77 * xi4;
     let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
     let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
+    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
     let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
     let t_25428be8eb = t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47 + t_845cad7cd1;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_7442456507 = t_25428be8eb * t_609dea5a76;
     let t_0988e1c703 = pre.h_21c85ad89f * xi6;
     let t_49dc49eaae = pre.h_704e87d6d7 * xi4;
@@ -4081,12 +4279,43 @@ pub fn energies<T: Real>(
     let t_bb36957d02 = t_377909bf69 * t_8693a5ec29;
     let t_0d8bd70dc2 = xi6 * xi6;
     let t_bd63cf44c6 = pre.h_7ef4a45685 * t_0d8bd70dc2;
-    let t_e7622cb62b = pre.h_4118bc313b + t_610e783b83 + t_71ed73f6dd + t_7442456507
+    let t_3600adaa81 = pre.h_14cf452b0d + t_610e783b83 + t_71ed73f6dd + t_7442456507
         + t_8ea14f4e6d + t_bb36957d02 + t_bd63cf44c6;
-    let t_c80b95adaf = dxi1 * t_e7622cb62b;
-    let t_6180ed0284 = t_58f6a0e58c + t_812edd296d + t_863dd340c3 + t_8b3007fc14
-        + t_916958a227 + t_a254d222a3 + t_a91de951b4 + t_c80b95adaf;
-    let t_62e352996d = dxi1 * t_6180ed0284;
+    let t_3c9cb79776 = dxi1 * t_3600adaa81;
+    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
+    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
+    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
+    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
+    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
+    let t_469b01c234 = dxi0 * pre.h_6116794c7e;
+    let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
+    let t_8d6b2ec160 = t_469b01c234 + t_a12ec930fa;
+    let t_2179e19f4c = T::c(-0.5) * t_8d6b2ec160;
+    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
+    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
+    let t_99c7f61a82 = t_04336bfe01 + t_2179e19f4c + t_b39c211913 + t_eeef53c2c4;
+    let t_8b3007fc14 = t_8693a5ec29 * t_99c7f61a82;
+    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
+    let t_8654e3f7b6 = dxi0 * pre.h_23905b835c * xi4;
+    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
+    let t_05350d0717 = t_8654e3f7b6 + t_dcb66e3ceb;
+    let t_071e5d1d35 = T::c(0.5) * t_05350d0717;
+    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
+    let t_185a568658 = dxi0 * pre.h_6ed93613c2 * xi3;
+    let t_3d65347296 = dxi4 * pre.h_d839f32ade;
+    let t_5a9436de18 = t_185a568658 + t_3d65347296;
+    let t_66e70ff6bd = T::c(-0.5) * t_5a9436de18;
+    let t_6d970ec8c2 = dxi0 * pre.h_1fee1cc90a * t_dc33d18a55;
+    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
+    let t_b82354c732 = dxi0 * pre.h_49afa657a2 * t_b1a1d1163b;
+    let t_285bdbad7b = t_071e5d1d35 + t_0f5d28801c + t_66e70ff6bd + t_6d970ec8c2
+        + t_a6fda102ae + t_b82354c732;
+    let t_a91de951b4 = t_285bdbad7b * t_609dea5a76;
+    let t_168d231985 = t_0c1c5b2216 + t_3c9cb79776 + t_58f6a0e58c + t_812edd296d
+        + t_863dd340c3 + t_8b3007fc14 + t_916958a227 + t_a91de951b4;
+    let t_2135917d69 = dxi1 * t_168d231985;
     let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
     let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
     let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
@@ -4095,7 +4324,7 @@ pub fn energies<T: Real>(
     let t_6581254b2e = dxi0 * t_17d9ff6dfc * t_8693a5ec29;
     let t_53b55f61c0 = dxi0 * dxi0;
     let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_7aeae56ecc = pre.h_50f9b248f2 * t_6fbca15245;
+    let t_7725fcec19 = pre.h_1a1728ca22 * t_6fbca15245;
     let t_7865e4847e = dxi4 * pre.h_704e87d6d7;
     let t_825c6c78f0 = dxi6 * pre.h_21c85ad89f;
     let t_913a9605fb = dxi5 * pre.h_64238fdb2a;
@@ -4108,7 +4337,7 @@ pub fn energies<T: Real>(
     let t_6a2a80cd50 = dxi3 * pre.h_4f3bd5fdb3;
     let t_0f3bcc5389 = t_3bacddddca + t_6a2a80cd50;
     let t_df8f05dc84 = dxi6 * t_0f3bcc5389;
-    let t_b18d3a6e69 = t_115538a26e + t_62e352996d + t_6581254b2e + t_7aeae56ecc
+    let t_db67098a00 = t_115538a26e + t_2135917d69 + t_6581254b2e + t_7725fcec19
         + t_928240cdfa + t_bf580b6f9b + t_df8f05dc84;
     let t_0c53895804 = xi0 * xi0;
     let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
@@ -4116,6 +4345,15 @@ pub fn energies<T: Real>(
     let t_7f6550d096 = contact_d * t_9cb6bb42b3;
     let t_bd299a5ec0 = t_2459ecbdfa + t_7f6550d096;
     let t_027feb264b = T::c(0.5) * t_bd299a5ec0;
+    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
+    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
+    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
+    let t_0825ba2d8d = t_82a5780a23 * xi1;
+    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
     let t_b022e86015 = pre.h_2a1175d8dd * xi6;
     let t_be8ed0627b = pre.h_1eee1147ef * xi3;
     let t_3ca003a764 = t_b022e86015 + t_be8ed0627b;
@@ -4136,15 +4374,6 @@ pub fn energies<T: Real>(
     let t_b30dc17b8f = t_4a1ed3930d + t_d47fe08eec;
     let t_90ab0ab731 = t_b30dc17b8f * xi5;
     let t_9adce1b9f3 = pre.h_bbb5a7d338 * t_0d8bd70dc2;
-    let t_ab1a7e92f4 = pre.h_1e5fd0efee * xi0;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_04bbe6327c = pre.h_31955a0760 + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_cd2416ac88 = t_04bbe6327c * xi1;
     let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
     let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
     let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
@@ -4172,8 +4401,8 @@ pub fn energies<T: Real>(
     let t_5145b2e14b = pre.h_0ca49569f6 + t_02383ec4ca + t_135463dc70 + t_1b71e2abbb
         + t_967975bd82;
     let t_f07ecce4ac = t_5145b2e14b * t_609dea5a76;
-    let t_6598ce486a = pre.h_9f33a2244a + t_027feb264b + t_4e1151a0c1 + t_616aa93ab7
-        + t_90ab0ab731 + t_9adce1b9f3 + t_ab1a7e92f4 + t_cd2416ac88 + t_d35de57a55
+    let t_b819c4f0b4 = pre.h_c8c1c9b3bc + t_027feb264b + t_0825ba2d8d + t_155be2aac1
+        + t_4e1151a0c1 + t_616aa93ab7 + t_90ab0ab731 + t_9adce1b9f3 + t_d35de57a55
         + t_f07ecce4ac;
     let t_0fa208b89c = contact_d * pre.ground_damping;
     let t_f0c88bf803 = contact_a * pre.ground_damping;
@@ -4209,7 +4438,339 @@ pub fn energies<T: Real>(
     let t_eab1e00f54 = dxi5 * t_898ee1dbc6;
     let t_f2203356b7 = t_674093d87f + t_68da5bacf5 + t_9ce4662e5d + t_b8c9d213a3
         + t_ea08462195 + t_eab1e00f54;
-    [t_b18d3a6e69, t_6598ce486a, t_f2203356b7]
+    [t_db67098a00, t_b819c4f0b4, t_f2203356b7]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `6`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `7`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `8`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `9`: Ep2 [paper (7)]: bottom construction
+///- `10`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `11`: Ep4 [paper (9)]: stabilizers
+///- `12`: Ep5 [paper (10)]: top construction
+///- `13`: Ep6 [paper (11)]: carriage
+///- `14`: Ep7,1 [paper (13)]: ramp bending
+///- `15`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `16`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `17`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `18`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `19`: D2 [damping]: girder connection
+///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 312 per call (735 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 21] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_a074c33e7a = dxi0 * pre.h_367da36714;
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
+    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
+    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_991dc474eb = pre.h_43bde59b47 * t_8693a5ec29;
+    let t_f0758e3e23 = T::c(-0.5) * xi3;
+    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
+    let t_ae92934684 = T::c(0.5) * xi4;
+    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
+    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
+    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
+    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
+    let t_ebdc86139c = pre.h_1fee1cc90a * t_dc33d18a55;
+    let t_4842660bab = t_013a4de10d + t_3e0a3c12e1 + t_93ce09c9c2 + t_ebdc86139c;
+    let t_ef609c521a = t_4842660bab * t_609dea5a76;
+    let t_e575a0d0f6 = pre.h_64a3138809 + t_991dc474eb + t_ef609c521a;
+    let t_38d3472107 = dxi0 * t_e575a0d0f6;
+    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
+    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
+    let t_b085126074 = pre.h_3d777ada69 * xi5;
+    let t_ca10a2cddf = pre.h_42b179262a * xi3;
+    let t_e4ff700532 = pre.h_1c1156e722 * t_ae92934684;
+    let t_d04686a38c = t_81ea66dded + t_b085126074 + t_ca10a2cddf + t_e4ff700532;
+    let t_610e783b83 = t_d04686a38c * xi3;
+    let t_1943c65db4 = pre.h_9cac9dce47 * xi5;
+    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
+    let t_afba3483d0 = t_1943c65db4 + t_c00a143230;
+    let t_71ed73f6dd = t_afba3483d0 * xi5;
+    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
+    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
+    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
+    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
+    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
+    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
+    let t_25428be8eb = t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47 + t_845cad7cd1;
+    let t_7442456507 = t_25428be8eb * t_609dea5a76;
+    let t_0988e1c703 = pre.h_21c85ad89f * xi6;
+    let t_49dc49eaae = pre.h_704e87d6d7 * xi4;
+    let t_88379c30be = pre.h_64238fdb2a * xi5;
+    let t_48a61d6193 = t_0988e1c703 + t_49dc49eaae + t_88379c30be;
+    let t_8ea14f4e6d = t_48a61d6193 * xi4;
+    let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
+    let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
+    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
+    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
+    let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
+    let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
+    let t_377909bf69 = t_5b37a43b67 + t_80f769c70c + t_a6cfc10281 + t_cf07248a73;
+    let t_bb36957d02 = t_377909bf69 * t_8693a5ec29;
+    let t_0d8bd70dc2 = xi6 * xi6;
+    let t_bd63cf44c6 = pre.h_7ef4a45685 * t_0d8bd70dc2;
+    let t_56e1ac7c9f = pre.h_07a9ea4683 + t_610e783b83 + t_71ed73f6dd + t_7442456507
+        + t_8ea14f4e6d + t_bb36957d02 + t_bd63cf44c6;
+    let t_68e88db2b3 = dxi1 * t_56e1ac7c9f;
+    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
+    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
+    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
+    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
+    let t_0a009f36a9 = dxi3 * pre.h_70ceb24978;
+    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
+    let t_855e1865d3 = dxi4 * pre.h_f50c8dbe84;
+    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
+    let t_cce753957e = t_0a009f36a9 + t_0f5d28801c + t_855e1865d3 + t_a6fda102ae;
+    let t_95279a5c00 = t_609dea5a76 * t_cce753957e;
+    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
+    let t_8a80e56650 = T::c(-0.5) * dxi3;
+    let t_958c27b95c = pre.h_7cd6f63e21 * t_8a80e56650;
+    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
+    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
+    let t_749c8f05b5 = t_04336bfe01 + t_958c27b95c + t_b39c211913 + t_eeef53c2c4;
+    let t_9e3af55b0c = t_749c8f05b5 * t_8693a5ec29;
+    let t_029d18b5e6 = t_38d3472107 + t_58f6a0e58c + t_68e88db2b3 + t_812edd296d
+        + t_863dd340c3 + t_916958a227 + t_95279a5c00 + t_9e3af55b0c;
+    let t_22aa0d52f6 = dxi1 * t_029d18b5e6;
+    let t_7865e4847e = dxi4 * pre.h_704e87d6d7;
+    let t_825c6c78f0 = dxi6 * pre.h_21c85ad89f;
+    let t_913a9605fb = dxi5 * pre.h_64238fdb2a;
+    let t_12b188183e = t_7865e4847e + t_825c6c78f0 + t_913a9605fb;
+    let t_90bca7a5e7 = dxi4 * t_12b188183e;
+    let t_f41cc89485 = dxi6 * dxi6;
+    let t_abec1d9a3c = pre.h_7ef4a45685 * t_f41cc89485;
+    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
+    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
+    let t_2d8b556db7 = t_aec09e5c5b + t_e8f5c18a82;
+    let t_cb58c20ee9 = dxi5 * t_2d8b556db7;
+    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
+    let t_5fb5ae31c4 = pre.h_6ed93613c2 * t_8a80e56650;
+    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
+    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
+    let t_8cbe71ce25 = t_1c12cffd5b + t_5fb5ae31c4 + t_76a686d15c + t_bee583480b;
+    let t_2c75c8a2cf = t_8693a5ec29 * t_8cbe71ce25;
+    let t_b35787e225 = dxi0 * pre.h_9b8f73249c;
+    let t_75f6b2b377 = t_2c75c8a2cf + t_b35787e225;
+    let t_e55cea5081 = dxi0 * t_75f6b2b377;
+    let t_1d989ba3d9 = dxi5 * pre.h_3d777ada69;
+    let t_59e30f94d0 = dxi6 * pre.h_4f3bd5fdb3;
+    let t_eca98573a5 = pre.h_1c1156e722 * t_3acf232f65;
+    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
+    let t_e2171beec9 = t_1d989ba3d9 + t_59e30f94d0 + t_eca98573a5 + t_fa20d59d0d;
+    let t_e778f8d0ae = dxi3 * t_e2171beec9;
+    let t_b3a9cd5b47 = t_22aa0d52f6 + t_90bca7a5e7 + t_abec1d9a3c + t_cb58c20ee9
+        + t_e55cea5081 + t_e778f8d0ae;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
+    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
+    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_0c53895804 = xi0 * xi0;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
+    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
+    let t_b6f8350ad0 = t_2a2927b46e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
+    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
+    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
+    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
+    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_f4a272d176 = pre.h_44101bc23a * xi1;
+    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
+    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
+    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
+    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
+    let t_3ca003a764 = t_b022e86015 + t_be8ed0627b;
+    let t_4bfdfe6dab = T::c(2.0) * t_3ca003a764;
+    let t_8344ae9718 = pre.h_34758b939f * xi4;
+    let t_8c8e6def8d = pre.h_7638a36f09 * xi5;
+    let t_a35dabef33 = t_4bfdfe6dab + t_8344ae9718 + t_8c8e6def8d;
+    let t_4e1151a0c1 = t_a35dabef33 * xi3;
+    let t_36412281d7 = pre.h_f2d1e6fdbf * xi4;
+    let t_d400e1d861 = pre.h_4820ede338 * xi5;
+    let t_d8217b4ec4 = pre.h_32484e577f * xi6;
+    let t_64c10d4f0f = t_d400e1d861 + t_d8217b4ec4;
+    let t_c6a8ee5e0c = T::c(-12.0) * t_64c10d4f0f;
+    let t_ac6427c077 = t_36412281d7 + t_c6a8ee5e0c;
+    let t_616aa93ab7 = t_ac6427c077 * xi4;
+    let t_4a1ed3930d = pre.h_877a57234b * xi6;
+    let t_d47fe08eec = pre.h_d806b023bf * xi5;
+    let t_b30dc17b8f = t_4a1ed3930d + t_d47fe08eec;
+    let t_90ab0ab731 = t_b30dc17b8f * xi5;
+    let t_9adce1b9f3 = pre.h_bbb5a7d338 * t_0d8bd70dc2;
+    let t_2a3fd675f4 = t_4e1151a0c1 + t_616aa93ab7 + t_90ab0ab731 + t_9adce1b9f3;
+    let t_23c98d49e0 = pre.h_0ca49569f6 * t_609dea5a76;
+    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
+    let t_82916cd2ee = pre.h_98215528fe * xi0;
+    let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
+    let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
+    let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
+    let t_b2edc56fa3 = pre.h_00a92dd8c3 * t_b1a1d1163b;
+    let t_0cf3211b7a = t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42 + t_b2edc56fa3;
+    let t_d35de57a55 = t_0cf3211b7a * t_8693a5ec29;
+    let t_9bfa35426f = pre.h_fd74b42291 + t_23c98d49e0 + t_3fb2bfb718 + t_82916cd2ee
+        + t_d35de57a55;
+    let t_27e79a8599 = pre.h_f8064a4fc4 * xi5;
+    let t_2b40f494ec = pre.h_1c78442550 * xi6;
+    let t_88385a7cd4 = t_27e79a8599 + t_2b40f494ec;
+    let t_02383ec4ca = t_88385a7cd4 * xi5;
+    let t_018f692025 = pre.h_c6d7b678fe * xi6;
+    let t_1e72140a8d = pre.h_1a8226f729 * xi4;
+    let t_2731e2bf67 = pre.h_226ffff949 * xi5;
+    let t_8f1cd5e9c5 = t_018f692025 + t_1e72140a8d + t_2731e2bf67;
+    let t_135463dc70 = t_8f1cd5e9c5 * xi4;
+    let t_545f5bddad = pre.h_a7150b578f * xi5;
+    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
+    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
+    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
+    let t_c4834b38b6 = pre.h_72fd8b9629 * xi4;
+    let t_d0efe90e2c = pre.h_fcde442cc7 * xi3;
+    let t_3491d74fb4 = t_62ef7b10b9 + t_c4834b38b6 + t_d0efe90e2c;
+    let t_1b71e2abbb = t_3491d74fb4 * xi3;
+    let t_967975bd82 = pre.h_4afd9f941f * t_0d8bd70dc2;
+    let t_4f05aa1e27 = t_02383ec4ca + t_135463dc70 + t_1b71e2abbb + t_967975bd82;
+    let t_41db707e50 = t_4f05aa1e27 * t_609dea5a76;
+    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_e01c1ceba3 = pre.h_334b2f8871 + t_97008b529a + t_fff3183476;
+    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
+    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
+    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
+    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
+    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
+    let t_0fa208b89c = contact_d * pre.ground_damping;
+    let t_f0c88bf803 = contact_a * pre.ground_damping;
+    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
+    let t_674093d87f = t_6fbca15245 * t_de33480727;
+    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_126a3327fc = dxi6 * pre.h_052e8da243;
+    let t_a5f39f77fa = dxi5 * pre.h_9404350974;
+    let t_4fe2f69e70 = t_126a3327fc + t_a5f39f77fa;
+    let t_6f4bdcf3d3 = dxi5 * t_4fe2f69e70;
+    let t_74b9fe8ffc = pre.h_161d94941e * t_f41cc89485;
+    let t_6759f5594e = dxi6 * pre.h_13c862876b;
+    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
+    let t_e24af0242d = t_6759f5594e + t_b9ed38d9a2;
+    let t_07aa91cbab = T::c(2.0) * t_e24af0242d;
+    let t_2e22bee1ef = dxi4 * pre.h_dcf76ed578;
+    let t_5474f6164c = dxi5 * pre.h_f2ed32f91b;
+    let t_14e9ea43c0 = t_07aa91cbab + t_2e22bee1ef + t_5474f6164c;
+    let t_c3e4716bd4 = dxi3 * t_14e9ea43c0;
+    let t_1864f9ebbd = dxi4 * pre.h_e4654284ef;
+    let t_5698a3cb4c = dxi5 * pre.h_39c145f206;
+    let t_a006810980 = dxi6 * pre.h_4ff2bb5990;
+    let t_acc0a69cd8 = t_5698a3cb4c + t_a006810980;
+    let t_8d99c778d0 = T::c(-12.0) * t_acc0a69cd8;
+    let t_918acfc12c = t_1864f9ebbd + t_8d99c778d0;
+    let t_c7352d5190 = dxi4 * t_918acfc12c;
+    let t_fe1f778512 = t_6f4bdcf3d3 + t_74b9fe8ffc + t_c3e4716bd4 + t_c7352d5190;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_164edb7174,
+        t_8680f437f9,
+        t_66ec6e1b7d,
+        t_16fd76f3c8,
+        t_b3a9cd5b47,
+        t_51a087f912,
+        t_b96bf47182,
+        t_6db7324a89,
+        t_730bd47604,
+        t_38adbfa9c7,
+        t_f1ba619c36,
+        t_b7267c339a,
+        t_2a3fd675f4,
+        t_9bfa35426f,
+        t_41db707e50,
+        t_e01c1ceba3,
+        t_c1aac38575,
+        t_314b075055,
+        t_fe1f778512,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -4725,6 +5286,16 @@ impl crate::model::Model<6> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 7;
@@ -366,10 +366,138 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: false,
     listing: include_str!("complete_free_5.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 885 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 908 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -667,6 +795,16 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_00a92dd8c3: T,
     ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_0797f68aef: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_71797d61e8: T,
+    ///A hoisted value.
+    pub h_0188fd8430: T,
+    ///A hoisted value.
     pub h_5259e7fcd5: T,
     ///A hoisted value.
     pub h_522de4af53: T,
@@ -833,6 +971,20 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0616d34d5f: T,
     ///A hoisted value.
+    pub h_6116794c7e: T,
+    ///A hoisted value.
+    pub h_0da615611b: T,
+    ///A hoisted value.
+    pub h_5ec9703597: T,
+    ///A hoisted value.
+    pub h_97a2065a8d: T,
+    ///A hoisted value.
+    pub h_0b8d6a006e: T,
+    ///A hoisted value.
+    pub h_8c461d9ab9: T,
+    ///A hoisted value.
+    pub h_07a9ea4683: T,
+    ///A hoisted value.
     pub h_32d32e57ce: T,
     ///A hoisted value.
     pub h_2e56487a2b: T,
@@ -844,6 +996,8 @@ pub struct Prepared<T> {
     pub h_20b08b6e3e: T,
     ///A hoisted value.
     pub h_0a7a03b046: T,
+    ///A hoisted value.
+    pub h_0ab7e72840: T,
     ///A hoisted value.
     pub h_0b5647693e: T,
     ///A hoisted value.
@@ -935,9 +1089,35 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0f450f1634: T,
     ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
+    ///A hoisted value.
     pub h_23c00a2b54: T,
     ///A hoisted value.
     pub h_13c862876b: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
+    ///A hoisted value.
+    pub h_dd98c53862: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
+    pub h_8ebce7ecc8: T,
+    ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_75da81431b: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
+    pub h_b19c6358f1: T,
+    ///A hoisted value.
+    pub h_14cf452b0d: T,
     ///A hoisted value.
     pub h_2e8841cd71: T,
     ///A hoisted value.
@@ -986,6 +1166,20 @@ pub struct Prepared<T> {
     pub h_cc670909f4: T,
     ///A hoisted value.
     pub h_18d84ec9b9: T,
+    ///A hoisted value.
+    pub h_77872a87cf: T,
+    ///A hoisted value.
+    pub h_15baeaf1c7: T,
+    ///A hoisted value.
+    pub h_7da40c1705: T,
+    ///A hoisted value.
+    pub h_9af506dbaf: T,
+    ///A hoisted value.
+    pub h_72dd334d0b: T,
+    ///A hoisted value.
+    pub h_1a1728ca22: T,
+    ///A hoisted value.
+    pub h_1a3d66ffaa: T,
     ///A hoisted value.
     pub h_adddec3aa6: T,
     ///A hoisted value.
@@ -1047,20 +1241,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_1be2c1918e: T,
     ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_013dfdf834: T,
-    ///A hoisted value.
-    pub h_45f6bfaaf1: T,
-    ///A hoisted value.
-    pub h_be18029292: T,
-    ///A hoisted value.
-    pub h_2f4c90ab31: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_1e5fd0efee: T,
-    ///A hoisted value.
     pub h_1eee1147ef: T,
     ///A hoisted value.
     pub h_7f27542c4e: T,
@@ -1086,6 +1266,8 @@ pub struct Prepared<T> {
     pub h_b6d928c857: T,
     ///A hoisted value.
     pub h_21a25d606f: T,
+    ///A hoisted value.
+    pub h_21b536a3ca: T,
     ///A hoisted value.
     pub h_54789aa3f0: T,
     ///A hoisted value.
@@ -1126,6 +1308,22 @@ pub struct Prepared<T> {
     pub h_4c8582ac49: T,
     ///A hoisted value.
     pub h_23905b835c: T,
+    ///A hoisted value.
+    pub h_0aad632840: T,
+    ///A hoisted value.
+    pub h_367da36714: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
+    pub h_214b01b72a: T,
+    ///A hoisted value.
+    pub h_8cf89c6b89: T,
+    ///A hoisted value.
+    pub h_e6fef619ed: T,
+    ///A hoisted value.
+    pub h_1c30d8aeff: T,
+    ///A hoisted value.
+    pub h_24829c7498: T,
     ///A hoisted value.
     pub h_c00a322bde: T,
     ///A hoisted value.
@@ -1243,29 +1441,15 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3163419ccb: T,
     ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_c6527c15c4: T,
-    ///A hoisted value.
-    pub h_12c1f0506c: T,
-    ///A hoisted value.
-    pub h_1aba44d3f1: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_31955a0760: T,
-    ///A hoisted value.
     pub h_31e844077c: T,
+    ///A hoisted value.
+    pub h_78aa5ab5a7: T,
+    ///A hoisted value.
+    pub h_cd3c155089: T,
+    ///A hoisted value.
+    pub h_a1b083d044: T,
+    ///A hoisted value.
+    pub h_334b2f8871: T,
     ///A hoisted value.
     pub h_350177c780: T,
     ///A hoisted value.
@@ -1383,50 +1567,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_40f18cb440: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_45deab066b: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_c6f52067c3: T,
-    ///A hoisted value.
-    pub h_4118bc313b: T,
-    ///A hoisted value.
     pub h_cd39cf4787: T,
     ///A hoisted value.
     pub h_97c077d886: T,
@@ -1484,6 +1624,8 @@ pub struct Prepared<T> {
     pub h_9039208701: T,
     ///A hoisted value.
     pub h_42b179262a: T,
+    ///A hoisted value.
+    pub h_44101bc23a: T,
     ///A hoisted value.
     pub h_47c477dcbf: T,
     ///A hoisted value.
@@ -1605,8 +1747,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_4ff3af5cd0: T,
     ///A hoisted value.
-    pub h_50f9b248f2: T,
-    ///A hoisted value.
     pub h_c8ec4ccd32: T,
     ///A hoisted value.
     pub h_e933317fc3: T,
@@ -1667,6 +1807,16 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_5c4b5c867f: T,
     ///A hoisted value.
+    pub h_5e862e711c: T,
+    ///A hoisted value.
+    pub h_ad42af8da6: T,
+    ///A hoisted value.
+    pub h_3c239a2b99: T,
+    ///A hoisted value.
+    pub h_785c08c0ea: T,
+    ///A hoisted value.
+    pub h_5fa63fb420: T,
+    ///A hoisted value.
     pub h_a19d9be90b: T,
     ///A hoisted value.
     pub h_5fe913ac75: T,
@@ -1700,6 +1850,16 @@ pub struct Prepared<T> {
     pub h_6a14a3debe: T,
     ///A hoisted value.
     pub h_6d98f0aa6d: T,
+    ///A hoisted value.
+    pub h_01d07ccc31: T,
+    ///A hoisted value.
+    pub h_2e81b5cd71: T,
+    ///A hoisted value.
+    pub h_4be541c5e8: T,
+    ///A hoisted value.
+    pub h_d0c957575f: T,
+    ///A hoisted value.
+    pub h_70ceb24978: T,
     ///A hoisted value.
     pub h_7129c4634e: T,
     ///A hoisted value.
@@ -1783,6 +1943,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_77c6ccc0d1: T,
     ///A hoisted value.
+    pub h_d483bddb69: T,
+    ///A hoisted value.
+    pub h_77d7539ee5: T,
+    ///A hoisted value.
+    pub h_7b5538fcbf: T,
+    ///A hoisted value.
     pub h_80537bf44e: T,
     ///A hoisted value.
     pub h_0a5b7d6c11: T,
@@ -1847,6 +2013,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_8711053c69: T,
     ///A hoisted value.
+    pub h_875ef1f1d0: T,
+    ///A hoisted value.
     pub h_eedb6a112e: T,
     ///A hoisted value.
     pub h_877a57234b: T,
@@ -1872,6 +2040,8 @@ pub struct Prepared<T> {
     pub h_94954c5f00: T,
     ///A hoisted value.
     pub h_8b7ca51de3: T,
+    ///A hoisted value.
+    pub h_8f21f83c47: T,
     ///A hoisted value.
     pub h_912d421aa0: T,
     ///A hoisted value.
@@ -1907,6 +2077,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_9404350974: T,
     ///A hoisted value.
+    pub h_74277aa81a: T,
+    ///A hoisted value.
+    pub h_fda7dc28f5: T,
+    ///A hoisted value.
+    pub h_95d1d7678b: T,
+    ///A hoisted value.
     pub h_9cac9dce47: T,
     ///A hoisted value.
     pub h_9cfa994302: T,
@@ -1916,30 +2092,6 @@ pub struct Prepared<T> {
     pub h_9e77c3aef0: T,
     ///A hoisted value.
     pub h_9f20f8bce1: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_9dbe4ca36b: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_3e3af65253: T,
-    ///A hoisted value.
-    pub h_b46b65e18a: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_9f33a2244a: T,
     ///A hoisted value.
     pub h_a42e655a9a: T,
     ///A hoisted value.
@@ -2031,9 +2183,33 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ba2856589c: T,
     ///A hoisted value.
+    pub h_bb75f7d7a1: T,
+    ///A hoisted value.
     pub h_bbb5a7d338: T,
     ///A hoisted value.
+    pub h_c9d142b208: T,
+    ///A hoisted value.
+    pub h_c02e5d6dad: T,
+    ///A hoisted value.
     pub h_c30ba6e459: T,
+    ///A hoisted value.
+    pub h_1b11a9599e: T,
+    ///A hoisted value.
+    pub h_7f4812e227: T,
+    ///A hoisted value.
+    pub h_8e6450c4d8: T,
+    ///A hoisted value.
+    pub h_930be219a3: T,
+    ///A hoisted value.
+    pub h_31928e0e60: T,
+    ///A hoisted value.
+    pub h_3311ad1c93: T,
+    ///A hoisted value.
+    pub h_813c2804ce: T,
+    ///A hoisted value.
+    pub h_fd74b42291: T,
+    ///A hoisted value.
+    pub h_c8c1c9b3bc: T,
     ///A hoisted value.
     pub h_39d69992d5: T,
     ///A hoisted value.
@@ -2059,14 +2235,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ccbed13ec8: T,
     ///A hoisted value.
-    pub h_01d07ccc31: T,
-    ///A hoisted value.
-    pub h_2e81b5cd71: T,
-    ///A hoisted value.
-    pub h_4be541c5e8: T,
-    ///A hoisted value.
-    pub h_d0c957575f: T,
-    ///A hoisted value.
     pub h_725fd782fd: T,
     ///A hoisted value.
     pub h_d1fb7d2da5: T,
@@ -2076,10 +2244,6 @@ pub struct Prepared<T> {
     pub h_d21a767345: T,
     ///A hoisted value.
     pub h_d2f4a37bc3: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_d6b032f5c6: T,
     ///A hoisted value.
     pub h_d806b023bf: T,
     ///A hoisted value.
@@ -2110,6 +2274,8 @@ pub struct Prepared<T> {
     pub h_d9c03e4a51: T,
     ///A hoisted value.
     pub h_dc1a7f77cf: T,
+    ///A hoisted value.
+    pub h_de5d78fe00: T,
     ///A hoisted value.
     pub h_dfe8ac1556: T,
     ///A hoisted value.
@@ -2175,6 +2341,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
+    pub h_b2fd87a6f4: T,
+    ///A hoisted value.
+    pub h_eb664e2486: T,
+    ///A hoisted value.
+    pub h_edab4337ca: T,
+    ///A hoisted value.
     pub h_ee025faf82: T,
     ///A hoisted value.
     pub h_ee79312363: T,
@@ -2182,6 +2354,8 @@ pub struct Prepared<T> {
     pub h_ee9e7bb209: T,
     ///A hoisted value.
     pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
     ///A hoisted value.
     pub h_f2ed32f91b: T,
     ///A hoisted value.
@@ -2347,6 +2521,11 @@ impl<T: Real> Prepared<T> {
         let h_54ce4ccc21 = h_1748819521 * h_7a402b5b5c;
         let h_af693278f2 = h_7a402b5b5c * ramp_support;
         let h_00a92dd8c3 = h_54ce4ccc21 + h_af693278f2;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
@@ -2430,12 +2609,20 @@ impl<T: Real> Prepared<T> {
         let h_97104deaa6 = T::c(-0.5) * h_1fee1cc90a;
         let h_49afa657a2 = h_97104deaa6 + h_9dcd04426b;
         let h_0616d34d5f = T::c(-0.009523809523809525) * h_49afa657a2;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
         let h_32d32e57ce = T::c(-0.25) * h_1fee1cc90a;
         let h_2e56487a2b = h_3d4163b9a1 * h_9ffefc4aa0;
         let h_53e8f54f51 = T::c(1.0) + h_2e56487a2b;
         let h_7d526324b6 = h_53e8f54f51 * h_9dcd04426b;
         let h_20b08b6e3e = h_32d32e57ce + h_7d526324b6;
         let h_0a7a03b046 = T::c(0.009523809523809525) * h_20b08b6e3e;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0b5647693e = ground_stiffness * support_a;
         let h_0b606b693e = ground_stiffness * support_d;
         let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
@@ -2482,8 +2669,22 @@ impl<T: Real> Prepared<T> {
         let h_3d097b7eb5 = h_43bd2eb007 * ramp_support;
         let h_e731297ad0 = T::c(1.0) + h_3d097b7eb5;
         let h_0f450f1634 = h_7a402b5b5c * h_e731297ad0;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
         let h_13c862876b = h_23c00a2b54 * h_f8cff2ec95;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_b19c6358f1 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
+        let h_14cf452b0d = T::c(0.5) * h_b19c6358f1;
         let h_2e8841cd71 = h_0886cfb077 * pivot_x;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
@@ -2508,6 +2709,13 @@ impl<T: Real> Prepared<T> {
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_223a8c6cca = T::c(3.3333333333333335) * h_adddec3aa6;
         let h_8cc6a11317 = h_c5e9027b04 * h_d16e7331ff;
@@ -2538,13 +2746,6 @@ impl<T: Real> Prepared<T> {
         let h_1be19640ab = T::c(0.15) * h_3791ad1cb1;
         let h_98215528fe = h_7a402b5b5c * ramp_length;
         let h_1be2c1918e = T::c(0.016666666666666666) * h_98215528fe;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
-        let h_2f4c90ab31 = gravity * h_be18029292;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_1e5fd0efee = h_2f4c90ab31 + h_5e862e711c + h_98215528fe;
         let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
         let h_7f27542c4e = T::c(-0.5) * h_296b48841e * h_adf94cd3c4;
         let h_956754c093 = h_7f27542c4e + h_adddec3aa6;
@@ -2558,6 +2759,7 @@ impl<T: Real> Prepared<T> {
         let h_459145aaf4 = h_2c3154ab1f + h_b568c02fe4;
         let h_b6d928c857 = h_459145aaf4 * h_c0a22ca4b2;
         let h_21a25d606f = T::c(-12.0) * h_b6d928c857;
+        let h_21b536a3ca = gravity * turret_mass;
         let h_54789aa3f0 = T::c(0.5) * h_5175444006;
         let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
         let h_3f889ab151 = h_54789aa3f0 * h_674b29f070;
@@ -2578,6 +2780,14 @@ impl<T: Real> Prepared<T> {
         let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
         let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
         let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
+        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
         let h_c00a322bde = T::c(-0.42857142857142855) * h_1fee1cc90a;
         let h_31f39b5a0d = h_9dcd04426b + h_c00a322bde;
         let h_e6f5c15070 = h_31f39b5a0d * ramp_length;
@@ -2636,18 +2846,11 @@ impl<T: Real> Prepared<T> {
         let h_239dd065d6 = T::c(1.0) + h_bca97f5576;
         let h_93c6bd8472 = h_239dd065d6 * h_7a402b5b5c;
         let h_3163419ccb = T::c(0.004761904761904762) * h_93c6bd8472;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
-        let h_12c1f0506c = gravity * h_c6527c15c4;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_31955a0760 = h_12c1f0506c + h_1aba44d3f1 + h_fda7dc28f5;
         let h_31e844077c = T::c(-0.5) * h_cf0f372a09;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
         let h_350177c780 = T::c(-0.01904761904761905) * h_20b08b6e3e;
         let h_379249848d = T::c(-0.15) * h_3791ad1cb1;
         let h_d73df65a3f = -(h_d16e7331ff);
@@ -2706,29 +2909,6 @@ impl<T: Real> Prepared<T> {
         let h_c1fe1fb6f6 = h_1c3b68e202 * h_b04482ee9e;
         let h_32531976c1 = h_105d30e72b + h_c1fe1fb6f6;
         let h_40f18cb440 = T::c(-0.2) * h_32531976c1;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_c6f52067c3 = chassis_pitch_inertia + h_24e6eaf387 + h_45deab066b
-            + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_4118bc313b = T::c(0.5) * h_c6f52067c3;
         let h_cd39cf4787 = T::c(-0.5) * h_a10daae97e;
         let h_97c077d886 = h_42362561ea + h_cd39cf4787;
         let h_17bddcc256 = h_97c077d886 * ramp_support;
@@ -2758,6 +2938,7 @@ impl<T: Real> Prepared<T> {
         let h_7c11d458af = h_b481d84cc7 + h_da03d5e325;
         let h_9039208701 = h_7c11d458af * ramp_length;
         let h_42b179262a = T::c(-0.25) * h_9039208701;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
         let h_47c477dcbf = T::c(0.2) * h_32531976c1;
         let h_492322eb1c = T::c(-36.0) * h_eb84f73594;
         let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
@@ -2818,7 +2999,6 @@ impl<T: Real> Prepared<T> {
         let h_73f5a185ef = h_457256a5eb + h_a3151263bb;
         let h_4f3bd5fdb3 = T::c(0.03333333333333333) * h_73f5a185ef;
         let h_4ff3af5cd0 = T::c(0.009523809523809525) * h_9c1962b39b;
-        let h_50f9b248f2 = h_1fee1cc90a + h_be18029292 + riding_mass;
         let h_c8ec4ccd32 = T::c(-16.0) * h_c7b8b1eb9e;
         let h_e933317fc3 = T::c(1.0) + h_c8ec4ccd32;
         let h_c9f3ea7fbf = h_7a402b5b5c * h_e933317fc3;
@@ -2849,6 +3029,11 @@ impl<T: Real> Prepared<T> {
         let h_aec0de7055 = h_81cae98e37 * h_c0a22ca4b2;
         let h_599a1011ec = T::c(-12.0) * h_aec0de7055;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
+        let h_785c08c0ea = h_ad42af8da6 * support_a;
+        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
         let h_a19d9be90b = h_89ba2ff9ad * h_f8cff2ec95;
         let h_5fe913ac75 = T::c(-16.4) * h_a19d9be90b;
         let h_600b9f52f0 = T::c(0.02857142857142857) * h_11a10ac3ad;
@@ -2866,6 +3051,11 @@ impl<T: Real> Prepared<T> {
         let h_377225a4a1 = h_7d526324b6 + h_b9059d49f9;
         let h_6a14a3debe = T::c(-0.03333333333333333) * h_377225a4a1;
         let h_6d98f0aa6d = T::c(4.0) * h_18d84ec9b9;
+        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
+        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
+        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
+        let h_d0c957575f = h_4be541c5e8 * ramp_length;
+        let h_70ceb24978 = T::c(0.5) * h_d0c957575f;
         let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
         let h_164e160751 = T::c(-0.4) * h_a42b851733;
         let h_72cf862531 = h_164e160751 + h_6c1d9d852a;
@@ -2907,6 +3097,9 @@ impl<T: Real> Prepared<T> {
         let h_ae40d7bfee = h_4b4b000796 + h_96a5e05024;
         let h_82480a59c6 = h_ae40d7bfee * h_af693278f2;
         let h_77c6ccc0d1 = h_01f9a82297 + h_82480a59c6;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
         let h_0a5b7d6c11 = T::c(2.3333333333333335) * h_c5e9027b04;
         let h_b042a87533 = T::c(-4.666666666666667) * h_8cc6a11317;
@@ -2939,6 +3132,7 @@ impl<T: Real> Prepared<T> {
         let h_84383fbe30 = T::c(0.02857142857142857) * h_a1cc496050;
         let h_8532558bc9 = T::c(-0.5) * h_9039208701;
         let h_8711053c69 = T::c(-16.4) * h_4c23ccf3e0;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let h_eedb6a112e = h_c0a22ca4b2 * h_df1d65b4fb;
         let h_877a57234b = T::c(-8.0) * h_eedb6a112e;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2952,6 +3146,7 @@ impl<T: Real> Prepared<T> {
         let h_ec5e9f6bcd = T::c(-0.5) * h_64aa0f8809;
         let h_94954c5f00 = h_36d354f946 + h_ec5e9f6bcd;
         let h_8b7ca51de3 = T::c(-0.16666666666666666) * h_94954c5f00;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_912d421aa0 = T::c(-0.014285714285714285) * h_0f450f1634;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let h_92b18cfa15 = T::c(-0.004761904761904762) * h_49afa657a2;
@@ -2969,23 +3164,14 @@ impl<T: Real> Prepared<T> {
         let h_92daca1c82 = h_1c677dad29 + h_4ddfdfa1ff;
         let h_cc6c7cef9e = h_5672c3d5ef * h_f8cff2ec95;
         let h_9404350974 = T::c(-2.0) * h_cc6c7cef9e;
+        let h_74277aa81a = gravity * h_1c30d8aeff;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
         let h_9cac9dce47 = T::c(-0.016666666666666666) * h_377225a4a1;
         let h_9cfa994302 = T::c(-4.0) * h_cc6c7cef9e;
         let h_9d4a0e1cae = T::c(0.03333333333333333) * h_94954c5f00;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
         let h_9f20f8bce1 = T::c(-0.02857142857142857) * h_11a10ac3ad;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_9f33a2244a = h_9dbe4ca36b + h_b46b65e18a + h_fd74b42291;
         let h_a42e655a9a = h_459145aaf4 * h_f8cff2ec95;
         let h_a0b3d25de3 = T::c(-12.0) * h_a42e655a9a;
         let h_a0d975a0ab = T::c(-0.009523809523809525) * h_d66a617737;
@@ -3031,8 +3217,21 @@ impl<T: Real> Prepared<T> {
         let h_22160ba4e2 = h_d927b20026 * ramp_support;
         let h_277c0d9211 = T::c(1.0) + h_22160ba4e2;
         let h_ba2856589c = h_277c0d9211 * h_7a402b5b5c;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
         let h_bbb5a7d338 = T::c(-6.0) * h_aec0de7055;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let h_c30ba6e459 = T::c(-0.1) * h_32531976c1;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_3311ad1c93 = gravity * h_31928e0e60;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let h_c8c1c9b3bc = h_3311ad1c93 + h_fd74b42291;
         let h_39d69992d5 = -(h_9ffefc4aa0);
         let h_c8ffc152e7 = h_39d69992d5 + h_87d2343fff;
         let h_763e409273 = T::c(-0.5) * h_64a3138809;
@@ -3045,17 +3244,11 @@ impl<T: Real> Prepared<T> {
         let h_c707972a27 = h_05a98acd6a * ramp_length;
         let h_cbc424ed62 = h_39d23ec730 + h_c707972a27;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
-        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
-        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
-        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
-        let h_d0c957575f = h_4be541c5e8 * ramp_length;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let h_d21a767345 = T::c(-24.0) * h_83b0e9ee85;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_d6b032f5c6 = h_64a3138809 + h_8cf89c6b89 + h_c6527c15c4;
         let h_d806b023bf = T::c(-2.0) * h_3c1068bf1d;
         let h_1563ebefe0 = h_3f889ab151 * pivot_z;
         let h_00ec39237b = h_36d354f946 * h_5b2a35a620;
@@ -3071,6 +3264,7 @@ impl<T: Real> Prepared<T> {
         let h_d839f32ade = h_1563ebefe0 + h_69a061091a;
         let h_d9c03e4a51 = T::c(-12.0) * h_a4f71c78c3;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
+        let h_de5d78fe00 = cm_height * h_ad42af8da6;
         let h_dfe8ac1556 = T::c(-0.06666666666666667) * h_d902daaddb;
         let h_a5a77a98a3 = T::c(10.0) * h_c5e9027b04;
         let h_a1b5f64b5b = T::c(5.0) * h_e775ffac9f;
@@ -3104,10 +3298,14 @@ impl<T: Real> Prepared<T> {
         let h_e78d84c97e = T::c(-0.5) * h_4275b27119;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
         let h_ee025faf82 = T::c(0.06666666666666667) * h_377225a4a1;
         let h_ee79312363 = T::c(0.5) * h_4275b27119;
         let h_ee9e7bb209 = T::c(0.009523809523809525) * h_d66a617737;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_f2ed32f91b = T::c(-4.0) * h_e760dd9486;
         let h_f50c8dbe84 = T::c(-0.5) * h_d839f32ade;
         let h_f8064a4fc4 = T::c(-0.016666666666666666) * h_ba2856589c;
@@ -3263,6 +3461,11 @@ impl<T: Real> Prepared<T> {
             h_54ce4ccc21,
             h_af693278f2,
             h_00a92dd8c3,
+            h_5971121d5f,
+            h_0797f68aef,
+            h_42f2602eec,
+            h_71797d61e8,
+            h_0188fd8430,
             h_5259e7fcd5,
             h_522de4af53,
             h_f96e560eac,
@@ -3346,12 +3549,20 @@ impl<T: Real> Prepared<T> {
             h_97104deaa6,
             h_49afa657a2,
             h_0616d34d5f,
+            h_6116794c7e,
+            h_0da615611b,
+            h_5ec9703597,
+            h_97a2065a8d,
+            h_0b8d6a006e,
+            h_8c461d9ab9,
+            h_07a9ea4683,
             h_32d32e57ce,
             h_2e56487a2b,
             h_53e8f54f51,
             h_7d526324b6,
             h_20b08b6e3e,
             h_0a7a03b046,
+            h_0ab7e72840,
             h_0b5647693e,
             h_0b606b693e,
             h_0886cfb077,
@@ -3397,8 +3608,21 @@ impl<T: Real> Prepared<T> {
             h_3d097b7eb5,
             h_e731297ad0,
             h_0f450f1634,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_23c00a2b54,
             h_13c862876b,
+            h_757b781cd7,
+            h_2738090a83,
+            h_dd98c53862,
+            h_f97ec30195,
+            h_d55097e327,
+            h_8ebce7ecc8,
+            h_55c67ee7a7,
+            h_75da81431b,
+            h_ca355debad,
+            h_b19c6358f1,
+            h_14cf452b0d,
             h_2e8841cd71,
             h_64a3138809,
             h_768825418a,
@@ -3423,6 +3647,13 @@ impl<T: Real> Prepared<T> {
             h_8848f41800,
             h_cc670909f4,
             h_18d84ec9b9,
+            h_77872a87cf,
+            h_15baeaf1c7,
+            h_7da40c1705,
+            h_9af506dbaf,
+            h_72dd334d0b,
+            h_1a1728ca22,
+            h_1a3d66ffaa,
             h_adddec3aa6,
             h_223a8c6cca,
             h_8cc6a11317,
@@ -3453,13 +3684,6 @@ impl<T: Real> Prepared<T> {
             h_1be19640ab,
             h_98215528fe,
             h_1be2c1918e,
-            h_15baeaf1c7,
-            h_013dfdf834,
-            h_45f6bfaaf1,
-            h_be18029292,
-            h_2f4c90ab31,
-            h_5e862e711c,
-            h_1e5fd0efee,
             h_1eee1147ef,
             h_7f27542c4e,
             h_956754c093,
@@ -3473,6 +3697,7 @@ impl<T: Real> Prepared<T> {
             h_459145aaf4,
             h_b6d928c857,
             h_21a25d606f,
+            h_21b536a3ca,
             h_54789aa3f0,
             h_674b29f070,
             h_3f889ab151,
@@ -3493,6 +3718,14 @@ impl<T: Real> Prepared<T> {
             h_dc92c4c8e5,
             h_4c8582ac49,
             h_23905b835c,
+            h_0aad632840,
+            h_367da36714,
+            h_56b66b8d62,
+            h_214b01b72a,
+            h_8cf89c6b89,
+            h_e6fef619ed,
+            h_1c30d8aeff,
+            h_24829c7498,
             h_c00a322bde,
             h_31f39b5a0d,
             h_e6f5c15070,
@@ -3551,18 +3784,11 @@ impl<T: Real> Prepared<T> {
             h_239dd065d6,
             h_93c6bd8472,
             h_3163419ccb,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_1a3d66ffaa,
-            h_56b66b8d62,
-            h_e0a3ef142e,
-            h_c6527c15c4,
-            h_12c1f0506c,
-            h_1aba44d3f1,
-            h_fda7dc28f5,
-            h_31955a0760,
             h_31e844077c,
+            h_78aa5ab5a7,
+            h_cd3c155089,
+            h_a1b083d044,
+            h_334b2f8871,
             h_350177c780,
             h_379249848d,
             h_d73df65a3f,
@@ -3621,28 +3847,6 @@ impl<T: Real> Prepared<T> {
             h_c1fe1fb6f6,
             h_32531976c1,
             h_40f18cb440,
-            h_757b781cd7,
-            h_77c7027acc,
-            h_3d9ded0c16,
-            h_24e6eaf387,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_45deab066b,
-            h_6116794c7e,
-            h_0da615611b,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_c6f52067c3,
-            h_4118bc313b,
             h_cd39cf4787,
             h_97c077d886,
             h_17bddcc256,
@@ -3672,6 +3876,7 @@ impl<T: Real> Prepared<T> {
             h_7c11d458af,
             h_9039208701,
             h_42b179262a,
+            h_44101bc23a,
             h_47c477dcbf,
             h_492322eb1c,
             h_475b0c0bd9,
@@ -3732,7 +3937,6 @@ impl<T: Real> Prepared<T> {
             h_73f5a185ef,
             h_4f3bd5fdb3,
             h_4ff3af5cd0,
-            h_50f9b248f2,
             h_c8ec4ccd32,
             h_e933317fc3,
             h_c9f3ea7fbf,
@@ -3763,6 +3967,11 @@ impl<T: Real> Prepared<T> {
             h_aec0de7055,
             h_599a1011ec,
             h_5c4b5c867f,
+            h_5e862e711c,
+            h_ad42af8da6,
+            h_3c239a2b99,
+            h_785c08c0ea,
+            h_5fa63fb420,
             h_a19d9be90b,
             h_5fe913ac75,
             h_600b9f52f0,
@@ -3780,6 +3989,11 @@ impl<T: Real> Prepared<T> {
             h_377225a4a1,
             h_6a14a3debe,
             h_6d98f0aa6d,
+            h_01d07ccc31,
+            h_2e81b5cd71,
+            h_4be541c5e8,
+            h_d0c957575f,
+            h_70ceb24978,
             h_7129c4634e,
             h_164e160751,
             h_72cf862531,
@@ -3821,6 +4035,9 @@ impl<T: Real> Prepared<T> {
             h_ae40d7bfee,
             h_82480a59c6,
             h_77c6ccc0d1,
+            h_d483bddb69,
+            h_77d7539ee5,
+            h_7b5538fcbf,
             h_80537bf44e,
             h_0a5b7d6c11,
             h_b042a87533,
@@ -3853,6 +4070,7 @@ impl<T: Real> Prepared<T> {
             h_84383fbe30,
             h_8532558bc9,
             h_8711053c69,
+            h_875ef1f1d0,
             h_eedb6a112e,
             h_877a57234b,
             h_7228565c2c,
@@ -3866,6 +4084,7 @@ impl<T: Real> Prepared<T> {
             h_ec5e9f6bcd,
             h_94954c5f00,
             h_8b7ca51de3,
+            h_8f21f83c47,
             h_912d421aa0,
             h_91f4fcda97,
             h_92b18cfa15,
@@ -3883,23 +4102,14 @@ impl<T: Real> Prepared<T> {
             h_92daca1c82,
             h_cc6c7cef9e,
             h_9404350974,
+            h_74277aa81a,
+            h_fda7dc28f5,
+            h_95d1d7678b,
             h_9cac9dce47,
             h_9cfa994302,
             h_9d4a0e1cae,
             h_9e77c3aef0,
             h_9f20f8bce1,
-            h_813c2804ce,
-            h_9dbe4ca36b,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_d483bddb69,
-            h_930be219a3,
-            h_3e3af65253,
-            h_b46b65e18a,
-            h_fd74b42291,
-            h_9f33a2244a,
             h_a42e655a9a,
             h_a0b3d25de3,
             h_a0d975a0ab,
@@ -3945,8 +4155,20 @@ impl<T: Real> Prepared<T> {
             h_22160ba4e2,
             h_277c0d9211,
             h_ba2856589c,
+            h_bb75f7d7a1,
             h_bbb5a7d338,
+            h_c9d142b208,
+            h_c02e5d6dad,
             h_c30ba6e459,
+            h_1b11a9599e,
+            h_7f4812e227,
+            h_8e6450c4d8,
+            h_930be219a3,
+            h_31928e0e60,
+            h_3311ad1c93,
+            h_813c2804ce,
+            h_fd74b42291,
+            h_c8c1c9b3bc,
             h_39d69992d5,
             h_c8ffc152e7,
             h_763e409273,
@@ -3959,17 +4181,11 @@ impl<T: Real> Prepared<T> {
             h_c707972a27,
             h_cbc424ed62,
             h_ccbed13ec8,
-            h_01d07ccc31,
-            h_2e81b5cd71,
-            h_4be541c5e8,
-            h_d0c957575f,
             h_725fd782fd,
             h_d1fb7d2da5,
             h_d20622289d,
             h_d21a767345,
             h_d2f4a37bc3,
-            h_8cf89c6b89,
-            h_d6b032f5c6,
             h_d806b023bf,
             h_1563ebefe0,
             h_00ec39237b,
@@ -3985,6 +4201,7 @@ impl<T: Real> Prepared<T> {
             h_d839f32ade,
             h_d9c03e4a51,
             h_dc1a7f77cf,
+            h_de5d78fe00,
             h_dfe8ac1556,
             h_a5a77a98a3,
             h_a1b5f64b5b,
@@ -4017,10 +4234,14 @@ impl<T: Real> Prepared<T> {
             h_e760dd9486,
             h_e78d84c97e,
             h_ea1fb527ac,
+            h_b2fd87a6f4,
+            h_eb664e2486,
+            h_edab4337ca,
             h_ee025faf82,
             h_ee79312363,
             h_ee9e7bb209,
             h_f0ab53e620,
+            h_eeff3ee8e5,
             h_f2ed32f91b,
             h_f50c8dbe84,
             h_f8064a4fc4,
@@ -4070,7 +4291,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of xi6)
 ///- `34`: f[6] (equation of xi7)
 ///
-///Total ops: 537 per call (839 hoisted to `Prepared::new`; 18986 in the expression trees before elimination).
+///Total ops: 537 per call (842 hoisted to `Prepared::new`; 18986 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -4109,7 +4330,7 @@ pub fn dynamics<T: Real>(
     let t_2d660ad016 = t_013a4de10d + t_1cd220ee15 + t_6c61677ac0 + t_93ce09c9c2
         + t_d54e569f4d;
     let t_cfa62173b3 = t_2d660ad016 * t_609dea5a76;
-    let t_a5a8833a50 = pre.h_d6b032f5c6 + t_3b0a7caeb8 + t_cfa62173b3;
+    let t_89489b5a69 = pre.h_24829c7498 + t_3b0a7caeb8 + t_cfa62173b3;
     let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
     let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
     let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
@@ -4166,7 +4387,7 @@ pub fn dynamics<T: Real>(
     let t_e21b11c4d5 = t_090a01c067 + t_14c09fde2b + t_99a34bff01 + t_a29b8360df
         - t_f047130bff;
     let t_df61e3229c = t_8693a5ec29 * t_e21b11c4d5;
-    let t_5314d086e5 = pre.h_c6f52067c3 + t_07b5101b75 + t_1052b615ab + t_2e5ce2441d
+    let t_111e12dd40 = pre.h_b19c6358f1 + t_07b5101b75 + t_1052b615ab + t_2e5ce2441d
         + t_3933257165 + t_8d57f6c09b + t_df61e3229c;
     let t_5dfcc16a12 = pre.h_7cd6f63e21 * t_a05e710e12;
     let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
@@ -4214,8 +4435,8 @@ pub fn dynamics<T: Real>(
     let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
     let t_d3f848595c = contact_a * t_8f577cec85;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_ec873c2bd8 = pre.h_1e5fd0efee + t_d3f848595c + t_eee7eaa126;
-    let t_75b50692c7 = t_0fbbdb5c31 + t_1c3e10cfb9 - t_ec873c2bd8;
+    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
+    let t_66a771325c = t_0fbbdb5c31 + t_1c3e10cfb9 - t_b02c359793;
     let t_d81c3c5893 = T::c(0.03333333333333333) * xi7;
     let t_52ed6e225e = pre.h_00a92dd8c3 * t_d81c3c5893;
     let t_7450afe854 = pre.h_ee79312363 * xi3;
@@ -4351,9 +4572,9 @@ pub fn dynamics<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_8af6c7ca40 = pre.h_31955a0760 + t_4215c386e1 + t_b5304ab382;
-    let t_c2546b2014 = t_25f3f2a07c + t_4d2b20e50e + t_5b897b1002 + t_b5e6dcc473
-        - t_8af6c7ca40;
+    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
+    let t_50c52dc368 = t_25f3f2a07c + t_4d2b20e50e + t_5b897b1002 + t_b5e6dcc473
+        - t_752dbe9fc2;
     let t_1f31a69fb5 = T::c(0.08333333333333333) * t_454dc0c082;
     let t_dc30ad8a55 = T::c(-0.016666666666666666) * xi7;
     let t_8c4a8e25c8 = pre.h_8843fcb6c6 * t_dc30ad8a55;
@@ -4521,14 +4742,14 @@ pub fn dynamics<T: Real>(
     let t_bb02672a2c = t_02a06f7454 + t_7bd285fb34 + t_7dd7d10642 + t_85f6ecf26b
         + t_e383ce0a09 + t_f08925d74f + t_fb59d5e2ef;
     [
-        pre.h_50f9b248f2,
-        t_a5a8833a50,
+        pre.h_1a1728ca22,
+        t_89489b5a69,
         t_1c92c98cf0,
         t_5d2cad2887,
         t_38895970d6,
         t_1328615439,
         t_1dcbf53264,
-        t_5314d086e5,
+        t_111e12dd40,
         t_25152f89ed,
         t_4330626239,
         t_e6a25204e1,
@@ -4549,8 +4770,8 @@ pub fn dynamics<T: Real>(
         pre.h_16472a1af0,
         T::c(0.0),
         pre.h_30f659d1ad,
-        t_75b50692c7,
-        t_c2546b2014,
+        t_66a771325c,
+        t_50c52dc368,
         t_01c4b69996,
         t_b9f40eeac7,
         t_9099b7d3bf,
@@ -4565,7 +4786,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 342 per call (844 hoisted to `Prepared::new`; 9003 in the expression trees before elimination).
+///Total ops: 342 per call (849 hoisted to `Prepared::new`; 9003 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -4589,23 +4810,46 @@ pub fn energies<T: Real>(
     let dxi7 = v[6];
     let contact_a = u[0];
     let contact_d = u[1];
+    let t_5c73de7652 = dxi7 * pre.h_0a7a03b046;
+    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
+    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
+    let t_8ebad22b27 = t_5c73de7652 + t_aec09e5c5b + t_e8f5c18a82;
+    let t_3713032ef3 = dxi5 * t_8ebad22b27;
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_7725fcec19 = pre.h_1a1728ca22 * t_6fbca15245;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
+    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
+    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
+    let t_37799ca74a = T::c(-0.03333333333333333) * dxi7;
+    let t_679391b4ec = pre.h_49afa657a2 * t_37799ca74a;
     let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
+    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
+    let t_d914a6db50 = t_10900ad1c6 + t_1c12cffd5b + t_679391b4ec + t_76a686d15c
+        + t_bee583480b;
+    let t_8760588850 = dxi0 * t_8693a5ec29 * t_d914a6db50;
+    let t_4a4d12daf7 = dxi4 * pre.h_0049057d10;
+    let t_67e6829df3 = dxi6 * pre.h_2e237cab5f;
+    let t_9f83e5b929 = dxi5 * pre.h_c30ba6e459;
+    let t_abb2e9d09c = dxi7 * pre.h_81c71e54ce;
+    let t_434c7aef5c = t_4a4d12daf7 + t_67e6829df3 + t_9f83e5b929 + t_abb2e9d09c;
+    let t_915b435360 = dxi4 * t_434c7aef5c;
     let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
     let t_469b01c234 = dxi0 * pre.h_6116794c7e;
     let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
     let t_8d6b2ec160 = t_469b01c234 + t_a12ec930fa;
     let t_2179e19f4c = T::c(-0.5) * t_8d6b2ec160;
-    let t_37799ca74a = T::c(-0.03333333333333333) * dxi7;
     let t_2382c6df68 = pre.h_c956289752 * t_37799ca74a;
-    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
     let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
     let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
     let t_3be267ca74 = t_04336bfe01 + t_2179e19f4c + t_2382c6df68 + t_b39c211913
         + t_eeef53c2c4;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_01f37f4a88 = t_3be267ca74 * t_8693a5ec29;
+    let t_0c1c5b2216 = dxi0 * pre.h_24829c7498;
     let t_46aeee6440 = pre.h_0b869be9f1 * xi7;
     let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
     let t_ae92934684 = T::c(0.5) * xi4;
@@ -4656,9 +4900,9 @@ pub fn energies<T: Real>(
     let t_7e14dc5b1e = pre.h_0049057d10 * xi4;
     let t_856889b7e8 = t_082ce82f74 + t_1cbd43dace + t_2033abba72 + t_7e14dc5b1e;
     let t_fbbf026742 = t_856889b7e8 * xi4;
-    let t_127da8840c = pre.h_4118bc313b + t_0c138e0027 + t_224ca766ab + t_87b7c0f37f
+    let t_edc3c2bb5f = pre.h_14cf452b0d + t_0c138e0027 + t_224ca766ab + t_87b7c0f37f
         + t_a8da5eaa72 + t_d314ab4f7b + t_fbbf026742;
-    let t_29a03096a8 = dxi1 * t_127da8840c;
+    let t_3cf6e3b884 = dxi1 * t_edc3c2bb5f;
     let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
     let t_5f338b3035 = dxi7 * pre.h_24ad59af68;
     let t_812edd296d = dxi5 * pre.h_619bf86ac1;
@@ -4682,32 +4926,9 @@ pub fn energies<T: Real>(
     let t_0d111f08b7 = t_071e5d1d35 + t_0f5d28801c + t_66e70ff6bd + t_69abb4ba68
         + t_6d970ec8c2 + t_8ba467d256 + t_99f3194124 + t_a6fda102ae;
     let t_9c97875309 = t_0d111f08b7 * t_609dea5a76;
-    let t_a254d222a3 = dxi0 * pre.h_d6b032f5c6;
-    let t_e09488b3cf = t_01f37f4a88 + t_29a03096a8 + t_58f6a0e58c + t_5f338b3035
-        + t_812edd296d + t_863dd340c3 + t_916958a227 + t_9c97875309 + t_a254d222a3;
-    let t_339d59eb78 = dxi1 * t_e09488b3cf;
-    let t_5c73de7652 = dxi7 * pre.h_0a7a03b046;
-    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
-    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
-    let t_8ebad22b27 = t_5c73de7652 + t_aec09e5c5b + t_e8f5c18a82;
-    let t_3713032ef3 = dxi5 * t_8ebad22b27;
-    let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_7aeae56ecc = pre.h_50f9b248f2 * t_6fbca15245;
-    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
-    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
-    let t_679391b4ec = pre.h_49afa657a2 * t_37799ca74a;
-    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
-    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
-    let t_d914a6db50 = t_10900ad1c6 + t_1c12cffd5b + t_679391b4ec + t_76a686d15c
-        + t_bee583480b;
-    let t_8760588850 = dxi0 * t_8693a5ec29 * t_d914a6db50;
-    let t_4a4d12daf7 = dxi4 * pre.h_0049057d10;
-    let t_67e6829df3 = dxi6 * pre.h_2e237cab5f;
-    let t_9f83e5b929 = dxi5 * pre.h_c30ba6e459;
-    let t_abb2e9d09c = dxi7 * pre.h_81c71e54ce;
-    let t_434c7aef5c = t_4a4d12daf7 + t_67e6829df3 + t_9f83e5b929 + t_abb2e9d09c;
-    let t_915b435360 = dxi4 * t_434c7aef5c;
+    let t_c1d8194435 = t_01f37f4a88 + t_0c1c5b2216 + t_3cf6e3b884 + t_58f6a0e58c
+        + t_5f338b3035 + t_812edd296d + t_863dd340c3 + t_916958a227 + t_9c97875309;
+    let t_ce176c319b = dxi1 * t_c1d8194435;
     let t_020819c750 = pre.h_d503a323f3 * t_3acf232f65;
     let t_1d989ba3d9 = dxi5 * pre.h_3d777ada69;
     let t_59e30f94d0 = dxi6 * pre.h_4f3bd5fdb3;
@@ -4722,14 +4943,23 @@ pub fn energies<T: Real>(
     let t_cc1bf5a97e = pre.h_9c1962b39b * t_fcc5930bf5;
     let t_eb1f9bc465 = t_5255eddba9 + t_cc1bf5a97e;
     let t_fdfa3d3cb6 = T::c(-0.002380952380952381) * t_eb1f9bc465;
-    let t_894e19f914 = t_339d59eb78 + t_3713032ef3 + t_7aeae56ecc + t_8760588850
-        + t_915b435360 + t_da2703981f + t_fdfa3d3cb6;
+    let t_8c70f5b529 = t_3713032ef3 + t_7725fcec19 + t_8760588850 + t_915b435360
+        + t_ce176c319b + t_da2703981f + t_fdfa3d3cb6;
     let t_0c53895804 = xi0 * xi0;
     let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
     let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
     let t_7f6550d096 = contact_d * t_9cb6bb42b3;
     let t_bd299a5ec0 = t_2459ecbdfa + t_7f6550d096;
     let t_027feb264b = T::c(0.5) * t_bd299a5ec0;
+    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
+    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
+    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
+    let t_0825ba2d8d = t_82a5780a23 * xi1;
+    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
     let t_176d1c12dc = pre.h_bbb5a7d338 * xi6;
     let t_49518078a3 = pre.h_e5e2413315 * xi7;
     let t_b409aea577 = t_176d1c12dc + t_49518078a3;
@@ -4790,15 +5020,6 @@ pub fn energies<T: Real>(
     let t_4bfdfe6dab = T::c(2.0) * t_3ca003a764;
     let t_d61c3f16b7 = t_06e1e01d38 + t_227d4ffe50 + t_4bfdfe6dab;
     let t_9ad8c2b6e8 = t_d61c3f16b7 * xi3;
-    let t_ab1a7e92f4 = pre.h_1e5fd0efee * xi0;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_04bbe6327c = pre.h_31955a0760 + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_cd2416ac88 = t_04bbe6327c * xi1;
     let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
     let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
     let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
@@ -4807,9 +5028,9 @@ pub fn energies<T: Real>(
     let t_5cf5512545 = t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42 + t_b2edc56fa3
         + t_ba933e7855;
     let t_f5448b2489 = t_5cf5512545 * t_8693a5ec29;
-    let t_ba520ef550 = pre.h_9f33a2244a + t_027feb264b + t_31140256ca + t_3b289e2884
-        + t_4cfc109c06 + t_60ea8f5f2f + t_7a60b9e40f + t_9ad8c2b6e8 + t_ab1a7e92f4
-        + t_cd2416ac88 + t_f5448b2489;
+    let t_e3e123b2b7 = pre.h_c8c1c9b3bc + t_027feb264b + t_0825ba2d8d + t_155be2aac1
+        + t_31140256ca + t_3b289e2884 + t_4cfc109c06 + t_60ea8f5f2f + t_7a60b9e40f
+        + t_9ad8c2b6e8 + t_f5448b2489;
     let t_04ea433f7f = pre.h_5fe913ac75 * t_fcc5930bf5;
     let t_a1472a7516 = dxi6 * pre.h_96ab6d5b8e;
     let t_ae925c2785 = dxi7 * pre.h_a42e655a9a;
@@ -4855,7 +5076,403 @@ pub fn energies<T: Real>(
     let t_cf34d2c215 = dxi3 * t_b92e70578b;
     let t_7dc8ec8d78 = t_04ea433f7f + t_1748018ef0 + t_35c6163633 + t_6103809b3b
         + t_674093d87f + t_68da5bacf5 + t_cf34d2c215;
-    [t_894e19f914, t_ba520ef550, t_7dc8ec8d78]
+    [t_8c70f5b529, t_e3e123b2b7, t_7dc8ec8d78]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `6`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `7`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `8`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `9`: Ep2 [paper (7)]: bottom construction
+///- `10`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `11`: Ep4 [paper (9)]: stabilizers
+///- `12`: Ep5 [paper (10)]: top construction
+///- `13`: Ep6 [paper (11)]: carriage
+///- `14`: Ep7,1 [paper (13)]: ramp bending
+///- `15`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `16`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `17`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `18`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `19`: D2 [damping]: girder connection
+///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 387 per call (836 hoisted to `Prepared::new`; 8990 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 21] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let xi7 = q[6];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let dxi7 = v[6];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_a074c33e7a = dxi0 * pre.h_367da36714;
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
+    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
+    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_5c73de7652 = dxi7 * pre.h_0a7a03b046;
+    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
+    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
+    let t_8ebad22b27 = t_5c73de7652 + t_aec09e5c5b + t_e8f5c18a82;
+    let t_3713032ef3 = dxi5 * t_8ebad22b27;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
+    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
+    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
+    let t_37799ca74a = T::c(-0.03333333333333333) * dxi7;
+    let t_679391b4ec = pre.h_49afa657a2 * t_37799ca74a;
+    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
+    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
+    let t_d914a6db50 = t_10900ad1c6 + t_1c12cffd5b + t_679391b4ec + t_76a686d15c
+        + t_bee583480b;
+    let t_8760588850 = dxi0 * t_8693a5ec29 * t_d914a6db50;
+    let t_8c667eedee = pre.h_1fee1cc90a * t_6fbca15245;
+    let t_4a4d12daf7 = dxi4 * pre.h_0049057d10;
+    let t_67e6829df3 = dxi6 * pre.h_2e237cab5f;
+    let t_9f83e5b929 = dxi5 * pre.h_c30ba6e459;
+    let t_abb2e9d09c = dxi7 * pre.h_81c71e54ce;
+    let t_434c7aef5c = t_4a4d12daf7 + t_67e6829df3 + t_9f83e5b929 + t_abb2e9d09c;
+    let t_915b435360 = dxi4 * t_434c7aef5c;
+    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
+    let t_469b01c234 = dxi0 * pre.h_6116794c7e;
+    let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
+    let t_8d6b2ec160 = t_469b01c234 + t_a12ec930fa;
+    let t_2179e19f4c = T::c(-0.5) * t_8d6b2ec160;
+    let t_2382c6df68 = pre.h_c956289752 * t_37799ca74a;
+    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
+    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
+    let t_3be267ca74 = t_04336bfe01 + t_2179e19f4c + t_2382c6df68 + t_b39c211913
+        + t_eeef53c2c4;
+    let t_01f37f4a88 = t_3be267ca74 * t_8693a5ec29;
+    let t_0a009f36a9 = dxi3 * pre.h_70ceb24978;
+    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
+    let t_f0758e3e23 = T::c(-0.5) * xi3;
+    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
+    let t_ae92934684 = T::c(0.5) * xi4;
+    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
+    let t_d78f23607b = T::c(-0.03333333333333333) * xi7;
+    let t_6c61677ac0 = pre.h_49afa657a2 * t_d78f23607b;
+    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
+    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
+    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
+    let t_ebdc86139c = pre.h_1fee1cc90a * t_dc33d18a55;
+    let t_a16b3adcd3 = t_013a4de10d + t_3e0a3c12e1 + t_6c61677ac0 + t_93ce09c9c2
+        + t_ebdc86139c;
+    let t_729ce87bb7 = dxi0 * t_a16b3adcd3;
+    let t_855e1865d3 = dxi4 * pre.h_f50c8dbe84;
+    let t_8ba467d256 = dxi7 * pre.h_9d4a0e1cae;
+    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
+    let t_bcd248abcb = t_0a009f36a9 + t_0f5d28801c + t_729ce87bb7 + t_855e1865d3
+        + t_8ba467d256 + t_a6fda102ae;
+    let t_39c7e4a07c = t_609dea5a76 * t_bcd248abcb;
+    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
+    let t_5f338b3035 = dxi7 * pre.h_24ad59af68;
+    let t_46aeee6440 = pre.h_0b869be9f1 * xi7;
+    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
+    let t_a33c75a359 = pre.h_d503a323f3 * t_ae92934684;
+    let t_b085126074 = pre.h_3d777ada69 * xi5;
+    let t_ca10a2cddf = pre.h_42b179262a * xi3;
+    let t_1ad039af98 = t_46aeee6440 + t_81ea66dded + t_a33c75a359 + t_b085126074
+        + t_ca10a2cddf;
+    let t_0c138e0027 = t_1ad039af98 * xi3;
+    let t_47fbc254da = pre.h_c956289752 * t_d78f23607b;
+    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
+    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
+    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
+    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
+    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
+    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
+    let t_50eea63b64 = t_47fbc254da + t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47
+        + t_845cad7cd1;
+    let t_224ca766ab = t_50eea63b64 * t_609dea5a76;
+    let t_1943c65db4 = pre.h_9cac9dce47 * xi5;
+    let t_ab49321efd = pre.h_0a7a03b046 * xi7;
+    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
+    let t_ac6110feb8 = t_1943c65db4 + t_ab49321efd + t_c00a143230;
+    let t_87b7c0f37f = t_ac6110feb8 * xi5;
+    let t_549cc5769e = pre.h_94954c5f00 * t_d78f23607b;
+    let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
+    let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
+    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
+    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
+    let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
+    let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
+    let t_1122a32da8 = t_549cc5769e + t_5b37a43b67 + t_80f769c70c + t_a6cfc10281
+        + t_cf07248a73;
+    let t_a8da5eaa72 = t_1122a32da8 * t_8693a5ec29;
+    let t_66e91fae88 = xi7 * xi7;
+    let t_8c6cec4b17 = pre.h_9c1962b39b * t_66e91fae88;
+    let t_0d8bd70dc2 = xi6 * xi6;
+    let t_aeff1e901a = pre.h_cb31ff42be * t_0d8bd70dc2;
+    let t_be11ead9cf = t_8c6cec4b17 + t_aeff1e901a;
+    let t_d314ab4f7b = T::c(-0.002380952380952381) * t_be11ead9cf;
+    let t_082ce82f74 = pre.h_81c71e54ce * xi7;
+    let t_1cbd43dace = pre.h_2e237cab5f * xi6;
+    let t_2033abba72 = pre.h_c30ba6e459 * xi5;
+    let t_7e14dc5b1e = pre.h_0049057d10 * xi4;
+    let t_856889b7e8 = t_082ce82f74 + t_1cbd43dace + t_2033abba72 + t_7e14dc5b1e;
+    let t_fbbf026742 = t_856889b7e8 * xi4;
+    let t_2430ed8452 = pre.h_07a9ea4683 + t_0c138e0027 + t_224ca766ab + t_87b7c0f37f
+        + t_a8da5eaa72 + t_d314ab4f7b + t_fbbf026742;
+    let t_711b5fcfb2 = dxi1 * t_2430ed8452;
+    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
+    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
+    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
+    let t_9285fe3a3d = dxi0 * pre.h_64a3138809;
+    let t_0eac3075c8 = t_01f37f4a88 + t_39c7e4a07c + t_58f6a0e58c + t_5f338b3035
+        + t_711b5fcfb2 + t_812edd296d + t_863dd340c3 + t_916958a227 + t_9285fe3a3d;
+    let t_9c0ce7665e = dxi1 * t_0eac3075c8;
+    let t_020819c750 = pre.h_d503a323f3 * t_3acf232f65;
+    let t_1d989ba3d9 = dxi5 * pre.h_3d777ada69;
+    let t_59e30f94d0 = dxi6 * pre.h_4f3bd5fdb3;
+    let t_653d627652 = dxi7 * pre.h_0b869be9f1;
+    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
+    let t_8c13776626 = t_020819c750 + t_1d989ba3d9 + t_59e30f94d0 + t_653d627652
+        + t_fa20d59d0d;
+    let t_da2703981f = dxi3 * t_8c13776626;
+    let t_f41cc89485 = dxi6 * dxi6;
+    let t_5255eddba9 = pre.h_cb31ff42be * t_f41cc89485;
+    let t_fcc5930bf5 = dxi7 * dxi7;
+    let t_cc1bf5a97e = pre.h_9c1962b39b * t_fcc5930bf5;
+    let t_eb1f9bc465 = t_5255eddba9 + t_cc1bf5a97e;
+    let t_fdfa3d3cb6 = T::c(-0.002380952380952381) * t_eb1f9bc465;
+    let t_ff4b027aa6 = t_3713032ef3 + t_8760588850 + t_8c667eedee + t_915b435360
+        + t_9c0ce7665e + t_da2703981f + t_fdfa3d3cb6;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
+    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
+    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_0c53895804 = xi0 * xi0;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
+    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
+    let t_b6f8350ad0 = t_2a2927b46e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
+    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
+    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
+    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
+    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_f4a272d176 = pre.h_44101bc23a * xi1;
+    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
+    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
+    let t_176d1c12dc = pre.h_bbb5a7d338 * xi6;
+    let t_49518078a3 = pre.h_e5e2413315 * xi7;
+    let t_b409aea577 = t_176d1c12dc + t_49518078a3;
+    let t_31140256ca = t_b409aea577 * xi6;
+    let t_15ad766324 = pre.h_b2ca0b269d * xi6;
+    let t_6950b6db57 = pre.h_b6d928c857 * xi7;
+    let t_695742db57 = pre.h_b6d928c857 * xi5;
+    let t_a0bac9b060 = t_15ad766324 + t_6950b6db57 + t_695742db57;
+    let t_a7eb4ff1b2 = T::c(-12.0) * t_a0bac9b060;
+    let t_ff892702bd = pre.h_031452e7bd * xi4;
+    let t_2f7c78a762 = t_a7eb4ff1b2 + t_ff892702bd;
+    let t_3b289e2884 = t_2f7c78a762 * xi4;
+    let t_4cfc109c06 = pre.h_8711053c69 * t_66e91fae88;
+    let t_4a1ed3930d = pre.h_877a57234b * xi6;
+    let t_605f41b3ec = pre.h_65a9c51005 * xi7;
+    let t_d47fe08eec = pre.h_d806b023bf * xi5;
+    let t_ee40764d33 = t_4a1ed3930d + t_605f41b3ec + t_d47fe08eec;
+    let t_60ea8f5f2f = t_ee40764d33 * xi5;
+    let t_06e1e01d38 = pre.h_a11df80915 * xi4;
+    let t_653e547900 = pre.h_bd9711fad1 * xi7;
+    let t_6544d07900 = pre.h_bd9711fad1 * xi5;
+    let t_b654de2411 = t_653e547900 + t_6544d07900;
+    let t_227d4ffe50 = T::c(-4.0) * t_b654de2411;
+    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
+    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
+    let t_3ca003a764 = t_b022e86015 + t_be8ed0627b;
+    let t_4bfdfe6dab = T::c(2.0) * t_3ca003a764;
+    let t_d61c3f16b7 = t_06e1e01d38 + t_227d4ffe50 + t_4bfdfe6dab;
+    let t_9ad8c2b6e8 = t_d61c3f16b7 * xi3;
+    let t_87a9958c86 = t_31140256ca + t_3b289e2884 + t_4cfc109c06 + t_60ea8f5f2f
+        + t_9ad8c2b6e8;
+    let t_23c98d49e0 = pre.h_0ca49569f6 * t_609dea5a76;
+    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
+    let t_82916cd2ee = pre.h_98215528fe * xi0;
+    let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
+    let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
+    let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
+    let t_b2edc56fa3 = pre.h_00a92dd8c3 * t_b1a1d1163b;
+    let t_ba933e7855 = pre.h_00a92dd8c3 * t_d78f23607b;
+    let t_5cf5512545 = t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42 + t_b2edc56fa3
+        + t_ba933e7855;
+    let t_f5448b2489 = t_5cf5512545 * t_8693a5ec29;
+    let t_d9ab1190f8 = pre.h_fd74b42291 + t_23c98d49e0 + t_3fb2bfb718 + t_82916cd2ee
+        + t_f5448b2489;
+    let t_36ad5932d3 = pre.h_01c5357efd * xi4;
+    let t_545f5bddad = pre.h_a7150b578f * xi5;
+    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
+    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
+    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
+    let t_e3466955c0 = T::c(0.016666666666666666) * xi7;
+    let t_6fce8e43c6 = pre.h_8843fcb6c6 * t_e3466955c0;
+    let t_d0efe90e2c = pre.h_fcde442cc7 * xi3;
+    let t_5378123d97 = t_36ad5932d3 + t_62ef7b10b9 + t_6fce8e43c6 + t_d0efe90e2c;
+    let t_7a91ae58bb = t_5378123d97 * xi3;
+    let t_198d08809e = pre.h_77c6ccc0d1 * xi7;
+    let t_6ac77fc1cc = pre.h_e122b8fdee * xi5;
+    let t_d2da225a6b = t_198d08809e + t_6ac77fc1cc;
+    let t_35bea10ec0 = T::c(-0.05) * t_d2da225a6b;
+    let t_50187e4f5e = pre.h_379249848d * xi6;
+    let t_bba21c0505 = pre.h_64572c8837 * xi4;
+    let t_f6b778e17f = t_35bea10ec0 + t_50187e4f5e + t_bba21c0505;
+    let t_9c3637a321 = t_f6b778e17f * xi4;
+    let t_27e79a8599 = pre.h_f8064a4fc4 * xi5;
+    let t_519f24b058 = pre.h_a9f92fd9ec * t_e3466955c0;
+    let t_dc24216c75 = pre.h_ba256a1857 * xi6;
+    let t_c21ca5db0e = t_27e79a8599 + t_519f24b058 + t_dc24216c75;
+    let t_ac99165a68 = t_c21ca5db0e * xi5;
+    let t_10a78f98fd = pre.h_4afd9f941f * xi6;
+    let t_847a400a56 = pre.h_e18b894425 * xi7;
+    let t_ee45d54236 = t_10a78f98fd + t_847a400a56;
+    let t_c286364acf = t_ee45d54236 * xi6;
+    let t_eec6c7e259 = pre.h_a0d975a0ab * t_66e91fae88;
+    let t_d8bde7936f = t_7a91ae58bb + t_9c3637a321 + t_ac99165a68 + t_c286364acf
+        + t_eec6c7e259;
+    let t_3652f3be89 = t_609dea5a76 * t_d8bde7936f;
+    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_e01c1ceba3 = pre.h_334b2f8871 + t_97008b529a + t_fff3183476;
+    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
+    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
+    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
+    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
+    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
+    let t_0fa208b89c = contact_d * pre.ground_damping;
+    let t_f0c88bf803 = contact_a * pre.ground_damping;
+    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
+    let t_674093d87f = t_6fbca15245 * t_de33480727;
+    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_04ea433f7f = pre.h_5fe913ac75 * t_fcc5930bf5;
+    let t_a1472a7516 = dxi6 * pre.h_96ab6d5b8e;
+    let t_ae925c2785 = dxi7 * pre.h_a42e655a9a;
+    let t_b9ebe8b9b3 = dxi5 * pre.h_a42e655a9a;
+    let t_f8c270dc4d = t_a1472a7516 + t_ae925c2785 + t_b9ebe8b9b3;
+    let t_a124c8e7da = T::c(-12.0) * t_f8c270dc4d;
+    let t_b93dd4b151 = dxi4 * pre.h_57f446ab68;
+    let t_b8463667d1 = t_a124c8e7da + t_b93dd4b151;
+    let t_1748018ef0 = dxi4 * t_b8463667d1;
+    let t_31634cb2d9 = dxi6 * pre.h_161d94941e;
+    let t_9300209efb = dxi7 * pre.h_051d7498a5;
+    let t_cd872936b7 = t_31634cb2d9 + t_9300209efb;
+    let t_35c6163633 = dxi6 * t_cd872936b7;
+    let t_126a3327fc = dxi6 * pre.h_052e8da243;
+    let t_84f7a60686 = dxi7 * pre.h_9cfa994302;
+    let t_a5f39f77fa = dxi5 * pre.h_9404350974;
+    let t_bd8cdba713 = t_126a3327fc + t_84f7a60686 + t_a5f39f77fa;
+    let t_6103809b3b = dxi5 * t_bd8cdba713;
+    let t_6759f5594e = dxi6 * pre.h_13c862876b;
+    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
+    let t_e24af0242d = t_6759f5594e + t_b9ed38d9a2;
+    let t_07aa91cbab = T::c(2.0) * t_e24af0242d;
+    let t_1a148c4466 = dxi4 * pre.h_416944cdfb;
+    let t_943d224615 = dxi7 * pre.h_e760dd9486;
+    let t_c89874067f = dxi5 * pre.h_e760dd9486;
+    let t_71c4337c12 = t_943d224615 + t_c89874067f;
+    let t_e631f518ad = T::c(-4.0) * t_71c4337c12;
+    let t_b92e70578b = t_07aa91cbab + t_1a148c4466 + t_e631f518ad;
+    let t_cf34d2c215 = dxi3 * t_b92e70578b;
+    let t_8dd9f239c3 = t_04ea433f7f + t_1748018ef0 + t_35c6163633 + t_6103809b3b
+        + t_cf34d2c215;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_164edb7174,
+        t_8680f437f9,
+        t_66ec6e1b7d,
+        t_16fd76f3c8,
+        t_ff4b027aa6,
+        t_51a087f912,
+        t_b96bf47182,
+        t_6db7324a89,
+        t_730bd47604,
+        t_38adbfa9c7,
+        t_f1ba619c36,
+        t_b7267c339a,
+        t_87a9958c86,
+        t_d9ab1190f8,
+        t_3652f3be89,
+        t_e01c1ceba3,
+        t_c1aac38575,
+        t_314b075055,
+        t_8dd9f239c3,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -5454,6 +6071,16 @@ impl crate::model::Model<7> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

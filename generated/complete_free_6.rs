@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 8;
@@ -371,10 +371,138 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "audit 4",
+            description: "pitch of the bottom construction (1/2) JC xi1_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "audit 5",
+            description: "ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek7",
+            source: "salvo",
+            description: "unfired rockets at the pivot P",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep9",
+            source: "audit 1",
+            description: "ramp weight q4 int z(lambda)",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "audit 3",
+            description: "ramp axial force, compression softening",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep10",
+            source: "salvo",
+            description: "weight of the unfired rockets at P",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D1",
+            source: "damping",
+            description: "ground dashpots under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D2",
+            source: "damping",
+            description: "girder connection",
+        },
+        TermInfo {
+            kind: "dissipation",
+            label: "D3",
+            source: "damping",
+            description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
+        },
+    ],
     sensitivities: false,
     listing: include_str!("complete_free_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 998 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1023 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -690,6 +818,16 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0171b2c49e: T,
     ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_0797f68aef: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_71797d61e8: T,
+    ///A hoisted value.
+    pub h_0188fd8430: T,
+    ///A hoisted value.
     pub h_5259e7fcd5: T,
     ///A hoisted value.
     pub h_522de4af53: T,
@@ -856,6 +994,20 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0616d34d5f: T,
     ///A hoisted value.
+    pub h_6116794c7e: T,
+    ///A hoisted value.
+    pub h_0da615611b: T,
+    ///A hoisted value.
+    pub h_5ec9703597: T,
+    ///A hoisted value.
+    pub h_97a2065a8d: T,
+    ///A hoisted value.
+    pub h_0b8d6a006e: T,
+    ///A hoisted value.
+    pub h_8c461d9ab9: T,
+    ///A hoisted value.
+    pub h_07a9ea4683: T,
+    ///A hoisted value.
     pub h_32d32e57ce: T,
     ///A hoisted value.
     pub h_2e56487a2b: T,
@@ -867,6 +1019,8 @@ pub struct Prepared<T> {
     pub h_20b08b6e3e: T,
     ///A hoisted value.
     pub h_0a7a03b046: T,
+    ///A hoisted value.
+    pub h_0ab7e72840: T,
     ///A hoisted value.
     pub h_0b5647693e: T,
     ///A hoisted value.
@@ -922,9 +1076,35 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_0f450f1634: T,
     ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
+    ///A hoisted value.
     pub h_23c00a2b54: T,
     ///A hoisted value.
     pub h_13c862876b: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
+    ///A hoisted value.
+    pub h_dd98c53862: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
+    pub h_8ebce7ecc8: T,
+    ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_75da81431b: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
+    pub h_b19c6358f1: T,
+    ///A hoisted value.
+    pub h_14cf452b0d: T,
     ///A hoisted value.
     pub h_2e8841cd71: T,
     ///A hoisted value.
@@ -973,6 +1153,20 @@ pub struct Prepared<T> {
     pub h_cc670909f4: T,
     ///A hoisted value.
     pub h_18d84ec9b9: T,
+    ///A hoisted value.
+    pub h_77872a87cf: T,
+    ///A hoisted value.
+    pub h_15baeaf1c7: T,
+    ///A hoisted value.
+    pub h_7da40c1705: T,
+    ///A hoisted value.
+    pub h_9af506dbaf: T,
+    ///A hoisted value.
+    pub h_72dd334d0b: T,
+    ///A hoisted value.
+    pub h_1a1728ca22: T,
+    ///A hoisted value.
+    pub h_1a3d66ffaa: T,
     ///A hoisted value.
     pub h_adddec3aa6: T,
     ///A hoisted value.
@@ -1033,20 +1227,6 @@ pub struct Prepared<T> {
     pub h_98215528fe: T,
     ///A hoisted value.
     pub h_1be2c1918e: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_013dfdf834: T,
-    ///A hoisted value.
-    pub h_45f6bfaaf1: T,
-    ///A hoisted value.
-    pub h_be18029292: T,
-    ///A hoisted value.
-    pub h_2f4c90ab31: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_1e5fd0efee: T,
     ///A hoisted value.
     pub h_740cae9db3: T,
     ///A hoisted value.
@@ -1128,6 +1308,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_21a25d606f: T,
     ///A hoisted value.
+    pub h_21b536a3ca: T,
+    ///A hoisted value.
     pub h_54789aa3f0: T,
     ///A hoisted value.
     pub h_674b29f070: T,
@@ -1167,6 +1349,22 @@ pub struct Prepared<T> {
     pub h_4c8582ac49: T,
     ///A hoisted value.
     pub h_23905b835c: T,
+    ///A hoisted value.
+    pub h_0aad632840: T,
+    ///A hoisted value.
+    pub h_367da36714: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
+    pub h_214b01b72a: T,
+    ///A hoisted value.
+    pub h_8cf89c6b89: T,
+    ///A hoisted value.
+    pub h_e6fef619ed: T,
+    ///A hoisted value.
+    pub h_1c30d8aeff: T,
+    ///A hoisted value.
+    pub h_24829c7498: T,
     ///A hoisted value.
     pub h_c00a322bde: T,
     ///A hoisted value.
@@ -1336,33 +1534,19 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_3163419ccb: T,
     ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_c6527c15c4: T,
-    ///A hoisted value.
-    pub h_12c1f0506c: T,
-    ///A hoisted value.
-    pub h_1aba44d3f1: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_31955a0760: T,
-    ///A hoisted value.
     pub h_64aa0f8809: T,
     ///A hoisted value.
     pub h_31a018678d: T,
     ///A hoisted value.
     pub h_31e844077c: T,
+    ///A hoisted value.
+    pub h_78aa5ab5a7: T,
+    ///A hoisted value.
+    pub h_cd3c155089: T,
+    ///A hoisted value.
+    pub h_a1b083d044: T,
+    ///A hoisted value.
+    pub h_334b2f8871: T,
     ///A hoisted value.
     pub h_3114a799ab: T,
     ///A hoisted value.
@@ -1502,50 +1686,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_40f18cb440: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_45deab066b: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_c6f52067c3: T,
-    ///A hoisted value.
-    pub h_4118bc313b: T,
-    ///A hoisted value.
     pub h_cd39cf4787: T,
     ///A hoisted value.
     pub h_97c077d886: T,
@@ -1603,6 +1743,10 @@ pub struct Prepared<T> {
     pub h_9039208701: T,
     ///A hoisted value.
     pub h_42b179262a: T,
+    ///A hoisted value.
+    pub h_43bde59b47: T,
+    ///A hoisted value.
+    pub h_44101bc23a: T,
     ///A hoisted value.
     pub h_47c477dcbf: T,
     ///A hoisted value.
@@ -1738,8 +1882,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_4ff3af5cd0: T,
     ///A hoisted value.
-    pub h_50f9b248f2: T,
-    ///A hoisted value.
     pub h_c8ec4ccd32: T,
     ///A hoisted value.
     pub h_e933317fc3: T,
@@ -1818,7 +1960,17 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_5c4b5c867f: T,
     ///A hoisted value.
+    pub h_5e862e711c: T,
+    ///A hoisted value.
     pub h_5e93d50916: T,
+    ///A hoisted value.
+    pub h_ad42af8da6: T,
+    ///A hoisted value.
+    pub h_3c239a2b99: T,
+    ///A hoisted value.
+    pub h_785c08c0ea: T,
+    ///A hoisted value.
+    pub h_5fa63fb420: T,
     ///A hoisted value.
     pub h_a19d9be90b: T,
     ///A hoisted value.
@@ -1861,6 +2013,16 @@ pub struct Prepared<T> {
     pub h_f82c372606: T,
     ///A hoisted value.
     pub h_6e83e95ac1: T,
+    ///A hoisted value.
+    pub h_01d07ccc31: T,
+    ///A hoisted value.
+    pub h_2e81b5cd71: T,
+    ///A hoisted value.
+    pub h_4be541c5e8: T,
+    ///A hoisted value.
+    pub h_d0c957575f: T,
+    ///A hoisted value.
+    pub h_70ceb24978: T,
     ///A hoisted value.
     pub h_7129c4634e: T,
     ///A hoisted value.
@@ -1938,6 +2100,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_77c6ccc0d1: T,
     ///A hoisted value.
+    pub h_d483bddb69: T,
+    ///A hoisted value.
+    pub h_77d7539ee5: T,
+    ///A hoisted value.
+    pub h_7b5538fcbf: T,
+    ///A hoisted value.
     pub h_7f8517dbd0: T,
     ///A hoisted value.
     pub h_80537bf44e: T,
@@ -2003,6 +2171,8 @@ pub struct Prepared<T> {
     pub h_8532558bc9: T,
     ///A hoisted value.
     pub h_8711053c69: T,
+    ///A hoisted value.
+    pub h_875ef1f1d0: T,
     ///A hoisted value.
     pub h_eedb6a112e: T,
     ///A hoisted value.
@@ -2082,6 +2252,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_8b7ca51de3: T,
     ///A hoisted value.
+    pub h_8f21f83c47: T,
+    ///A hoisted value.
     pub h_912d421aa0: T,
     ///A hoisted value.
     pub h_91f4fcda97: T,
@@ -2122,37 +2294,21 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_94a821e35e: T,
     ///A hoisted value.
+    pub h_74277aa81a: T,
+    ///A hoisted value.
+    pub h_fda7dc28f5: T,
+    ///A hoisted value.
+    pub h_95d1d7678b: T,
+    ///A hoisted value.
     pub h_975df97663: T,
+    ///A hoisted value.
+    pub h_9b8f73249c: T,
     ///A hoisted value.
     pub h_9cac9dce47: T,
     ///A hoisted value.
     pub h_9cfa994302: T,
     ///A hoisted value.
     pub h_9d4a0e1cae: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_9dbe4ca36b: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_3e3af65253: T,
-    ///A hoisted value.
-    pub h_b46b65e18a: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_9f33a2244a: T,
     ///A hoisted value.
     pub h_a42e655a9a: T,
     ///A hoisted value.
@@ -2260,11 +2416,35 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ba2856589c: T,
     ///A hoisted value.
+    pub h_bb75f7d7a1: T,
+    ///A hoisted value.
     pub h_bbb5a7d338: T,
+    ///A hoisted value.
+    pub h_c9d142b208: T,
+    ///A hoisted value.
+    pub h_c02e5d6dad: T,
     ///A hoisted value.
     pub h_c293283742: T,
     ///A hoisted value.
     pub h_c30ba6e459: T,
+    ///A hoisted value.
+    pub h_1b11a9599e: T,
+    ///A hoisted value.
+    pub h_7f4812e227: T,
+    ///A hoisted value.
+    pub h_8e6450c4d8: T,
+    ///A hoisted value.
+    pub h_930be219a3: T,
+    ///A hoisted value.
+    pub h_31928e0e60: T,
+    ///A hoisted value.
+    pub h_3311ad1c93: T,
+    ///A hoisted value.
+    pub h_813c2804ce: T,
+    ///A hoisted value.
+    pub h_fd74b42291: T,
+    ///A hoisted value.
+    pub h_c8c1c9b3bc: T,
     ///A hoisted value.
     pub h_39d69992d5: T,
     ///A hoisted value.
@@ -2284,14 +2464,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_cbc424ed62: T,
     ///A hoisted value.
-    pub h_01d07ccc31: T,
-    ///A hoisted value.
-    pub h_2e81b5cd71: T,
-    ///A hoisted value.
-    pub h_4be541c5e8: T,
-    ///A hoisted value.
-    pub h_d0c957575f: T,
-    ///A hoisted value.
     pub h_725fd782fd: T,
     ///A hoisted value.
     pub h_d1fb7d2da5: T,
@@ -2301,10 +2473,6 @@ pub struct Prepared<T> {
     pub h_d21a767345: T,
     ///A hoisted value.
     pub h_d2f4a37bc3: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_d6b032f5c6: T,
     ///A hoisted value.
     pub h_d6cde90eee: T,
     ///A hoisted value.
@@ -2337,6 +2505,8 @@ pub struct Prepared<T> {
     pub h_d9c03e4a51: T,
     ///A hoisted value.
     pub h_dc1a7f77cf: T,
+    ///A hoisted value.
+    pub h_de5d78fe00: T,
     ///A hoisted value.
     pub h_defb11ace2: T,
     ///A hoisted value.
@@ -2404,11 +2574,19 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
+    pub h_b2fd87a6f4: T,
+    ///A hoisted value.
+    pub h_eb664e2486: T,
+    ///A hoisted value.
+    pub h_edab4337ca: T,
+    ///A hoisted value.
     pub h_ee025faf82: T,
     ///A hoisted value.
     pub h_ee79312363: T,
     ///A hoisted value.
     pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
     ///A hoisted value.
     pub h_f2ed32f91b: T,
     ///A hoisted value.
@@ -2587,6 +2765,11 @@ impl<T: Real> Prepared<T> {
         let h_3ee54177be = T::c(1.0) + h_a0b7d95c88;
         let h_8232f98e15 = h_3ee54177be * h_7a402b5b5c;
         let h_0171b2c49e = T::c(-0.011832611832611833) * h_8232f98e15;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
@@ -2670,12 +2853,20 @@ impl<T: Real> Prepared<T> {
         let h_97104deaa6 = T::c(-0.5) * h_1fee1cc90a;
         let h_49afa657a2 = h_97104deaa6 + h_9dcd04426b;
         let h_0616d34d5f = T::c(-0.009523809523809525) * h_49afa657a2;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
         let h_32d32e57ce = T::c(-0.25) * h_1fee1cc90a;
         let h_2e56487a2b = h_3d4163b9a1 * h_9ffefc4aa0;
         let h_53e8f54f51 = T::c(1.0) + h_2e56487a2b;
         let h_7d526324b6 = h_53e8f54f51 * h_9dcd04426b;
         let h_20b08b6e3e = h_32d32e57ce + h_7d526324b6;
         let h_0a7a03b046 = T::c(0.009523809523809525) * h_20b08b6e3e;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0b5647693e = ground_stiffness * support_a;
         let h_0b606b693e = ground_stiffness * support_d;
         let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
@@ -2703,8 +2894,22 @@ impl<T: Real> Prepared<T> {
         let h_3d097b7eb5 = h_43bd2eb007 * ramp_support;
         let h_e731297ad0 = T::c(1.0) + h_3d097b7eb5;
         let h_0f450f1634 = h_7a402b5b5c * h_e731297ad0;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
         let h_13c862876b = h_23c00a2b54 * h_f8cff2ec95;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_b19c6358f1 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
+        let h_14cf452b0d = T::c(0.5) * h_b19c6358f1;
         let h_2e8841cd71 = h_0886cfb077 * pivot_x;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
@@ -2729,6 +2934,13 @@ impl<T: Real> Prepared<T> {
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_223a8c6cca = T::c(3.3333333333333335) * h_adddec3aa6;
         let h_8cc6a11317 = h_c5e9027b04 * h_d16e7331ff;
@@ -2759,13 +2971,6 @@ impl<T: Real> Prepared<T> {
         let h_1be19640ab = T::c(0.15) * h_3791ad1cb1;
         let h_98215528fe = h_7a402b5b5c * ramp_length;
         let h_1be2c1918e = T::c(0.016666666666666666) * h_98215528fe;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
-        let h_2f4c90ab31 = gravity * h_be18029292;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_1e5fd0efee = h_2f4c90ab31 + h_5e862e711c + h_98215528fe;
         let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
         let h_143f72ab3f = T::c(-1.6) * h_6a512a8187 * h_740cae9db3;
         let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
@@ -2807,6 +3012,7 @@ impl<T: Real> Prepared<T> {
         let h_459145aaf4 = h_2c3154ab1f + h_b568c02fe4;
         let h_b6d928c857 = h_459145aaf4 * h_c0a22ca4b2;
         let h_21a25d606f = T::c(-12.0) * h_b6d928c857;
+        let h_21b536a3ca = gravity * turret_mass;
         let h_54789aa3f0 = T::c(0.5) * h_5175444006;
         let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
         let h_3f889ab151 = h_54789aa3f0 * h_674b29f070;
@@ -2827,6 +3033,14 @@ impl<T: Real> Prepared<T> {
         let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
         let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
         let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
+        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
         let h_c00a322bde = T::c(-0.42857142857142855) * h_1fee1cc90a;
         let h_31f39b5a0d = h_9dcd04426b + h_c00a322bde;
         let h_e6f5c15070 = h_31f39b5a0d * ramp_length;
@@ -2911,20 +3125,13 @@ impl<T: Real> Prepared<T> {
         let h_239dd065d6 = T::c(1.0) + h_bca97f5576;
         let h_93c6bd8472 = h_239dd065d6 * h_7a402b5b5c;
         let h_3163419ccb = T::c(0.004761904761904762) * h_93c6bd8472;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_c6527c15c4 = h_8a51924eba + h_e0a3ef142e;
-        let h_12c1f0506c = gravity * h_c6527c15c4;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_31955a0760 = h_12c1f0506c + h_1aba44d3f1 + h_fda7dc28f5;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_31a018678d = T::c(-0.007142857142857143) * h_64aa0f8809;
         let h_31e844077c = T::c(-0.5) * h_cf0f372a09;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
         let h_3114a799ab = T::c(-11.0) * h_c7b8b1eb9e;
         let h_45b4c3ea6c = T::c(1.0) + h_3114a799ab;
         let h_c50bbc3c19 = h_45b4c3ea6c * h_7a402b5b5c;
@@ -2994,29 +3201,6 @@ impl<T: Real> Prepared<T> {
         let h_c1fe1fb6f6 = h_1c3b68e202 * h_b04482ee9e;
         let h_32531976c1 = h_105d30e72b + h_c1fe1fb6f6;
         let h_40f18cb440 = T::c(-0.2) * h_32531976c1;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_c6f52067c3 = chassis_pitch_inertia + h_24e6eaf387 + h_45deab066b
-            + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_4118bc313b = T::c(0.5) * h_c6f52067c3;
         let h_cd39cf4787 = T::c(-0.5) * h_a10daae97e;
         let h_97c077d886 = h_42362561ea + h_cd39cf4787;
         let h_17bddcc256 = h_97c077d886 * ramp_support;
@@ -3046,6 +3230,8 @@ impl<T: Real> Prepared<T> {
         let h_7c11d458af = h_b481d84cc7 + h_da03d5e325;
         let h_9039208701 = h_7c11d458af * ramp_length;
         let h_42b179262a = T::c(-0.25) * h_9039208701;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
         let h_47c477dcbf = T::c(0.2) * h_32531976c1;
         let h_492322eb1c = T::c(-36.0) * h_eb84f73594;
         let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
@@ -3113,7 +3299,6 @@ impl<T: Real> Prepared<T> {
         let h_73f5a185ef = h_457256a5eb + h_a3151263bb;
         let h_4f3bd5fdb3 = T::c(0.03333333333333333) * h_73f5a185ef;
         let h_4ff3af5cd0 = T::c(0.009523809523809525) * h_9c1962b39b;
-        let h_50f9b248f2 = h_1fee1cc90a + h_be18029292 + riding_mass;
         let h_c8ec4ccd32 = T::c(-16.0) * h_c7b8b1eb9e;
         let h_e933317fc3 = T::c(1.0) + h_c8ec4ccd32;
         let h_c9f3ea7fbf = h_7a402b5b5c * h_e933317fc3;
@@ -3153,7 +3338,12 @@ impl<T: Real> Prepared<T> {
         let h_aec0de7055 = h_81cae98e37 * h_c0a22ca4b2;
         let h_599a1011ec = T::c(-12.0) * h_aec0de7055;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let h_5e862e711c = gravity * riding_mass;
         let h_5e93d50916 = T::c(-0.0016594516594516595) * h_41d7c9b401;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
+        let h_785c08c0ea = h_ad42af8da6 * support_a;
+        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
         let h_a19d9be90b = h_89ba2ff9ad * h_f8cff2ec95;
         let h_5fe913ac75 = T::c(-16.4) * h_a19d9be90b;
         let h_60ad9e1a2e = T::c(0.06666666666666667) * h_73f5a185ef;
@@ -3175,6 +3365,11 @@ impl<T: Real> Prepared<T> {
         let h_823bd75f11 = T::c(-0.29545454545454547) * h_1fee1cc90a;
         let h_f82c372606 = h_7d526324b6 + h_823bd75f11;
         let h_6e83e95ac1 = T::c(0.0031746031746031746) * h_f82c372606;
+        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
+        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
+        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
+        let h_d0c957575f = h_4be541c5e8 * ramp_length;
+        let h_70ceb24978 = T::c(0.5) * h_d0c957575f;
         let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
         let h_73556ca58d = T::c(-32.8) * h_a19d9be90b;
         let h_9b88daa217 = h_c57cd3ecdd * h_d16e7331ff;
@@ -3213,6 +3408,9 @@ impl<T: Real> Prepared<T> {
         let h_ae40d7bfee = h_4b4b000796 + h_96a5e05024;
         let h_82480a59c6 = h_ae40d7bfee * h_af693278f2;
         let h_77c6ccc0d1 = h_01f9a82297 + h_82480a59c6;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let h_7f8517dbd0 = T::c(-69.14285714285714) * h_7417faf830;
         let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
         let h_0a5b7d6c11 = T::c(2.3333333333333335) * h_c5e9027b04;
@@ -3246,6 +3444,7 @@ impl<T: Real> Prepared<T> {
         let h_83a1c73dd2 = T::c(0.023665223665223667) * h_8232f98e15;
         let h_8532558bc9 = T::c(-0.5) * h_9039208701;
         let h_8711053c69 = T::c(-16.4) * h_4c23ccf3e0;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let h_eedb6a112e = h_c0a22ca4b2 * h_df1d65b4fb;
         let h_877a57234b = T::c(-8.0) * h_eedb6a112e;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -3285,6 +3484,7 @@ impl<T: Real> Prepared<T> {
         let h_ec5e9f6bcd = T::c(-0.5) * h_64aa0f8809;
         let h_94954c5f00 = h_36d354f946 + h_ec5e9f6bcd;
         let h_8b7ca51de3 = T::c(-0.16666666666666666) * h_94954c5f00;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_912d421aa0 = T::c(-0.014285714285714285) * h_0f450f1634;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let h_9285f05b07 = T::c(-0.0007215007215007215) * h_49afa657a2;
@@ -3305,22 +3505,14 @@ impl<T: Real> Prepared<T> {
         let h_cc6c7cef9e = h_5672c3d5ef * h_f8cff2ec95;
         let h_9404350974 = T::c(-2.0) * h_cc6c7cef9e;
         let h_94a821e35e = T::c(0.06428571428571428) * h_dd5f5c51fe;
+        let h_74277aa81a = gravity * h_1c30d8aeff;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
         let h_975df97663 = T::c(-0.03571428571428571) * h_72cf862531;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_9cac9dce47 = T::c(-0.016666666666666666) * h_377225a4a1;
         let h_9cfa994302 = T::c(-4.0) * h_cc6c7cef9e;
         let h_9d4a0e1cae = T::c(0.03333333333333333) * h_94954c5f00;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_9f33a2244a = h_9dbe4ca36b + h_b46b65e18a + h_fd74b42291;
         let h_a42e655a9a = h_459145aaf4 * h_f8cff2ec95;
         let h_a0b3d25de3 = T::c(-12.0) * h_a42e655a9a;
         let h_a0d975a0ab = T::c(-0.009523809523809525) * h_d66a617737;
@@ -3374,9 +3566,22 @@ impl<T: Real> Prepared<T> {
         let h_22160ba4e2 = h_d927b20026 * ramp_support;
         let h_277c0d9211 = T::c(1.0) + h_22160ba4e2;
         let h_ba2856589c = h_277c0d9211 * h_7a402b5b5c;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
         let h_bbb5a7d338 = T::c(-6.0) * h_aec0de7055;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let h_c293283742 = T::c(-0.007142857142857143) * h_b11039c74f;
         let h_c30ba6e459 = T::c(-0.1) * h_32531976c1;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_3311ad1c93 = gravity * h_31928e0e60;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let h_c8c1c9b3bc = h_3311ad1c93 + h_fd74b42291;
         let h_39d69992d5 = -(h_9ffefc4aa0);
         let h_c8ffc152e7 = h_39d69992d5 + h_87d2343fff;
         let h_ca5457b975 = T::c(0.16666666666666666) * h_00a92dd8c3;
@@ -3386,17 +3591,11 @@ impl<T: Real> Prepared<T> {
         let h_05a98acd6a = h_b9329f749e + h_df3c71a0c9;
         let h_c707972a27 = h_05a98acd6a * ramp_length;
         let h_cbc424ed62 = h_39d23ec730 + h_c707972a27;
-        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
-        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
-        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
-        let h_d0c957575f = h_4be541c5e8 * ramp_length;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let h_d21a767345 = T::c(-24.0) * h_83b0e9ee85;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_d6b032f5c6 = h_64a3138809 + h_8cf89c6b89 + h_c6527c15c4;
         let h_d6cde90eee = T::c(0.001443001443001443) * h_49afa657a2;
         let h_d806b023bf = T::c(-2.0) * h_3c1068bf1d;
         let h_1563ebefe0 = h_3f889ab151 * pivot_z;
@@ -3413,6 +3612,7 @@ impl<T: Real> Prepared<T> {
         let h_d839f32ade = h_1563ebefe0 + h_69a061091a;
         let h_d9c03e4a51 = T::c(-12.0) * h_a4f71c78c3;
         let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
+        let h_de5d78fe00 = cm_height * h_ad42af8da6;
         let h_defb11ace2 = T::c(0.5) * h_50085a1d7d;
         let h_dfe8ac1556 = T::c(-0.06666666666666667) * h_d902daaddb;
         let h_a5a77a98a3 = T::c(10.0) * h_c5e9027b04;
@@ -3447,9 +3647,13 @@ impl<T: Real> Prepared<T> {
         let h_e78d84c97e = T::c(-0.5) * h_4275b27119;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
         let h_ee025faf82 = T::c(0.06666666666666667) * h_377225a4a1;
         let h_ee79312363 = T::c(0.5) * h_4275b27119;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_f2ed32f91b = T::c(-4.0) * h_e760dd9486;
         let h_f397c19830 = T::c(-0.007142857142857143) * h_98215528fe;
         let h_f50c8dbe84 = T::c(-0.5) * h_d839f32ade;
@@ -3616,6 +3820,11 @@ impl<T: Real> Prepared<T> {
             h_3ee54177be,
             h_8232f98e15,
             h_0171b2c49e,
+            h_5971121d5f,
+            h_0797f68aef,
+            h_42f2602eec,
+            h_71797d61e8,
+            h_0188fd8430,
             h_5259e7fcd5,
             h_522de4af53,
             h_f96e560eac,
@@ -3699,12 +3908,20 @@ impl<T: Real> Prepared<T> {
             h_97104deaa6,
             h_49afa657a2,
             h_0616d34d5f,
+            h_6116794c7e,
+            h_0da615611b,
+            h_5ec9703597,
+            h_97a2065a8d,
+            h_0b8d6a006e,
+            h_8c461d9ab9,
+            h_07a9ea4683,
             h_32d32e57ce,
             h_2e56487a2b,
             h_53e8f54f51,
             h_7d526324b6,
             h_20b08b6e3e,
             h_0a7a03b046,
+            h_0ab7e72840,
             h_0b5647693e,
             h_0b606b693e,
             h_0886cfb077,
@@ -3732,8 +3949,21 @@ impl<T: Real> Prepared<T> {
             h_3d097b7eb5,
             h_e731297ad0,
             h_0f450f1634,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_23c00a2b54,
             h_13c862876b,
+            h_757b781cd7,
+            h_2738090a83,
+            h_dd98c53862,
+            h_f97ec30195,
+            h_d55097e327,
+            h_8ebce7ecc8,
+            h_55c67ee7a7,
+            h_75da81431b,
+            h_ca355debad,
+            h_b19c6358f1,
+            h_14cf452b0d,
             h_2e8841cd71,
             h_64a3138809,
             h_768825418a,
@@ -3758,6 +3988,13 @@ impl<T: Real> Prepared<T> {
             h_8848f41800,
             h_cc670909f4,
             h_18d84ec9b9,
+            h_77872a87cf,
+            h_15baeaf1c7,
+            h_7da40c1705,
+            h_9af506dbaf,
+            h_72dd334d0b,
+            h_1a1728ca22,
+            h_1a3d66ffaa,
             h_adddec3aa6,
             h_223a8c6cca,
             h_8cc6a11317,
@@ -3788,13 +4025,6 @@ impl<T: Real> Prepared<T> {
             h_1be19640ab,
             h_98215528fe,
             h_1be2c1918e,
-            h_15baeaf1c7,
-            h_013dfdf834,
-            h_45f6bfaaf1,
-            h_be18029292,
-            h_2f4c90ab31,
-            h_5e862e711c,
-            h_1e5fd0efee,
             h_740cae9db3,
             h_143f72ab3f,
             h_2e533ffd02,
@@ -3835,6 +4065,7 @@ impl<T: Real> Prepared<T> {
             h_459145aaf4,
             h_b6d928c857,
             h_21a25d606f,
+            h_21b536a3ca,
             h_54789aa3f0,
             h_674b29f070,
             h_3f889ab151,
@@ -3855,6 +4086,14 @@ impl<T: Real> Prepared<T> {
             h_dc92c4c8e5,
             h_4c8582ac49,
             h_23905b835c,
+            h_0aad632840,
+            h_367da36714,
+            h_56b66b8d62,
+            h_214b01b72a,
+            h_8cf89c6b89,
+            h_e6fef619ed,
+            h_1c30d8aeff,
+            h_24829c7498,
             h_c00a322bde,
             h_31f39b5a0d,
             h_e6f5c15070,
@@ -3939,20 +4178,13 @@ impl<T: Real> Prepared<T> {
             h_239dd065d6,
             h_93c6bd8472,
             h_3163419ccb,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_8a51924eba,
-            h_1a3d66ffaa,
-            h_56b66b8d62,
-            h_e0a3ef142e,
-            h_c6527c15c4,
-            h_12c1f0506c,
-            h_1aba44d3f1,
-            h_fda7dc28f5,
-            h_31955a0760,
             h_64aa0f8809,
             h_31a018678d,
             h_31e844077c,
+            h_78aa5ab5a7,
+            h_cd3c155089,
+            h_a1b083d044,
+            h_334b2f8871,
             h_3114a799ab,
             h_45b4c3ea6c,
             h_c50bbc3c19,
@@ -4022,28 +4254,6 @@ impl<T: Real> Prepared<T> {
             h_c1fe1fb6f6,
             h_32531976c1,
             h_40f18cb440,
-            h_757b781cd7,
-            h_77c7027acc,
-            h_3d9ded0c16,
-            h_24e6eaf387,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_45deab066b,
-            h_6116794c7e,
-            h_0da615611b,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_c6f52067c3,
-            h_4118bc313b,
             h_cd39cf4787,
             h_97c077d886,
             h_17bddcc256,
@@ -4073,6 +4283,8 @@ impl<T: Real> Prepared<T> {
             h_7c11d458af,
             h_9039208701,
             h_42b179262a,
+            h_43bde59b47,
+            h_44101bc23a,
             h_47c477dcbf,
             h_492322eb1c,
             h_475b0c0bd9,
@@ -4140,7 +4352,6 @@ impl<T: Real> Prepared<T> {
             h_73f5a185ef,
             h_4f3bd5fdb3,
             h_4ff3af5cd0,
-            h_50f9b248f2,
             h_c8ec4ccd32,
             h_e933317fc3,
             h_c9f3ea7fbf,
@@ -4180,7 +4391,12 @@ impl<T: Real> Prepared<T> {
             h_aec0de7055,
             h_599a1011ec,
             h_5c4b5c867f,
+            h_5e862e711c,
             h_5e93d50916,
+            h_ad42af8da6,
+            h_3c239a2b99,
+            h_785c08c0ea,
+            h_5fa63fb420,
             h_a19d9be90b,
             h_5fe913ac75,
             h_60ad9e1a2e,
@@ -4202,6 +4418,11 @@ impl<T: Real> Prepared<T> {
             h_823bd75f11,
             h_f82c372606,
             h_6e83e95ac1,
+            h_01d07ccc31,
+            h_2e81b5cd71,
+            h_4be541c5e8,
+            h_d0c957575f,
+            h_70ceb24978,
             h_7129c4634e,
             h_73556ca58d,
             h_9b88daa217,
@@ -4240,6 +4461,9 @@ impl<T: Real> Prepared<T> {
             h_ae40d7bfee,
             h_82480a59c6,
             h_77c6ccc0d1,
+            h_d483bddb69,
+            h_77d7539ee5,
+            h_7b5538fcbf,
             h_7f8517dbd0,
             h_80537bf44e,
             h_0a5b7d6c11,
@@ -4273,6 +4497,7 @@ impl<T: Real> Prepared<T> {
             h_83a1c73dd2,
             h_8532558bc9,
             h_8711053c69,
+            h_875ef1f1d0,
             h_eedb6a112e,
             h_877a57234b,
             h_7228565c2c,
@@ -4312,6 +4537,7 @@ impl<T: Real> Prepared<T> {
             h_ec5e9f6bcd,
             h_94954c5f00,
             h_8b7ca51de3,
+            h_8f21f83c47,
             h_912d421aa0,
             h_91f4fcda97,
             h_9285f05b07,
@@ -4332,22 +4558,14 @@ impl<T: Real> Prepared<T> {
             h_cc6c7cef9e,
             h_9404350974,
             h_94a821e35e,
+            h_74277aa81a,
+            h_fda7dc28f5,
+            h_95d1d7678b,
             h_975df97663,
+            h_9b8f73249c,
             h_9cac9dce47,
             h_9cfa994302,
             h_9d4a0e1cae,
-            h_813c2804ce,
-            h_9dbe4ca36b,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_d483bddb69,
-            h_930be219a3,
-            h_3e3af65253,
-            h_b46b65e18a,
-            h_fd74b42291,
-            h_9f33a2244a,
             h_a42e655a9a,
             h_a0b3d25de3,
             h_a0d975a0ab,
@@ -4401,9 +4619,21 @@ impl<T: Real> Prepared<T> {
             h_22160ba4e2,
             h_277c0d9211,
             h_ba2856589c,
+            h_bb75f7d7a1,
             h_bbb5a7d338,
+            h_c9d142b208,
+            h_c02e5d6dad,
             h_c293283742,
             h_c30ba6e459,
+            h_1b11a9599e,
+            h_7f4812e227,
+            h_8e6450c4d8,
+            h_930be219a3,
+            h_31928e0e60,
+            h_3311ad1c93,
+            h_813c2804ce,
+            h_fd74b42291,
+            h_c8c1c9b3bc,
             h_39d69992d5,
             h_c8ffc152e7,
             h_ca5457b975,
@@ -4413,17 +4643,11 @@ impl<T: Real> Prepared<T> {
             h_05a98acd6a,
             h_c707972a27,
             h_cbc424ed62,
-            h_01d07ccc31,
-            h_2e81b5cd71,
-            h_4be541c5e8,
-            h_d0c957575f,
             h_725fd782fd,
             h_d1fb7d2da5,
             h_d20622289d,
             h_d21a767345,
             h_d2f4a37bc3,
-            h_8cf89c6b89,
-            h_d6b032f5c6,
             h_d6cde90eee,
             h_d806b023bf,
             h_1563ebefe0,
@@ -4440,6 +4664,7 @@ impl<T: Real> Prepared<T> {
             h_d839f32ade,
             h_d9c03e4a51,
             h_dc1a7f77cf,
+            h_de5d78fe00,
             h_defb11ace2,
             h_dfe8ac1556,
             h_a5a77a98a3,
@@ -4473,9 +4698,13 @@ impl<T: Real> Prepared<T> {
             h_e760dd9486,
             h_e78d84c97e,
             h_ea1fb527ac,
+            h_b2fd87a6f4,
+            h_eb664e2486,
+            h_edab4337ca,
             h_ee025faf82,
             h_ee79312363,
             h_f0ab53e620,
+            h_eeff3ee8e5,
             h_f2ed32f91b,
             h_f397c19830,
             h_f50c8dbe84,
@@ -4536,7 +4765,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi7)
 ///- `43`: f[7] (equation of xi8)
 ///
-///Total ops: 701 per call (937 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
+///Total ops: 701 per call (940 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -4580,7 +4809,7 @@ pub fn dynamics<T: Real>(
     let t_4409e3541f = t_013a4de10d + t_41f469e0d9 + t_93ce09c9c2 + t_c1b167d33d
         + t_d54e569f4d + t_ebdc86139c;
     let t_77a4b8d7bb = t_4409e3541f * t_609dea5a76;
-    let t_f8fba4905c = pre.h_d6b032f5c6 + t_3b0a7caeb8 + t_77a4b8d7bb;
+    let t_4ba7cd6934 = pre.h_24829c7498 + t_3b0a7caeb8 + t_77a4b8d7bb;
     let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
     let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
     let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
@@ -4656,7 +4885,7 @@ pub fn dynamics<T: Real>(
     let t_2de8b31eac = t_4f0ee7b925 + t_53a9f6ff5d + t_5949d5dba5 + t_8a6af3160d
         + t_c8d98e878a;
     let t_e8dd92f76a = t_2de8b31eac * xi3;
-    let t_a0baab5c6f = pre.h_c6f52067c3 + t_2e5ce2441d + t_910fcb899a + t_cd52d6ea47
+    let t_abadef060b = pre.h_b19c6358f1 + t_2e5ce2441d + t_910fcb899a + t_cd52d6ea47
         + t_d2da9baeb2 + t_d533d5c66a + t_df5abc4251 + t_e8dd92f76a;
     let t_5dfcc16a12 = pre.h_7cd6f63e21 * t_a05e710e12;
     let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
@@ -4690,7 +4919,7 @@ pub fn dynamics<T: Real>(
     let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
     let t_d3f848595c = contact_a * t_8f577cec85;
     let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_ec873c2bd8 = pre.h_1e5fd0efee + t_d3f848595c + t_eee7eaa126;
+    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
     let t_288fed2219 = pre.h_6116794c7e * t_97c4fe423a;
     let t_c03bd5532d = t_4409e3541f * t_8693a5ec29;
     let t_ffbd2510b8 = t_288fed2219 + t_c03bd5532d;
@@ -4712,7 +4941,7 @@ pub fn dynamics<T: Real>(
     let t_da4510b97a = t_580d1f9382 * t_609dea5a76;
     let t_f14f1b65d2 = t_10806ef4a5 + t_207f386575 + t_9dec5c87d9 + t_da4510b97a;
     let t_fe4b88be40 = dxi1 * t_f14f1b65d2;
-    let t_95283b9a78 = t_1c3e10cfb9 + t_fe4b88be40 - t_ec873c2bd8;
+    let t_de04b354e4 = t_1c3e10cfb9 + t_fe4b88be40 - t_b02c359793;
     let t_d81c3c5893 = T::c(0.03333333333333333) * xi7;
     let t_52ed6e225e = pre.h_00a92dd8c3 * t_d81c3c5893;
     let t_7450afe854 = pre.h_ee79312363 * xi3;
@@ -4783,7 +5012,7 @@ pub fn dynamics<T: Real>(
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_8af6c7ca40 = pre.h_31955a0760 + t_4215c386e1 + t_b5304ab382;
+    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
     let t_4ed92eef36 = T::c(-0.006349206349206349) * dxi8;
     let t_b87e738d21 = T::c(0.009523809523809525) * dxi6;
     let t_f8905beaaf = t_4ed92eef36 + t_b87e738d21;
@@ -4892,8 +5121,8 @@ pub fn dynamics<T: Real>(
         + t_8b3ed779bd + t_a80718fa4d + t_a8a5b6d88a + t_abeec8ad48 + t_d493121932
         - t_7ad80cfc58;
     let t_d90f6ebbb6 = dxi1 * t_cf6b57b30e;
-    let t_ba0f38084e = t_0e5267897a + t_97493f65dc + t_b5e6dcc473 + t_d90f6ebbb6
-        - t_8af6c7ca40;
+    let t_0c278183ca = t_0e5267897a + t_97493f65dc + t_b5e6dcc473 + t_d90f6ebbb6
+        - t_752dbe9fc2;
     let t_653e547900 = pre.h_bd9711fad1 * xi7;
     let t_6544d07900 = pre.h_bd9711fad1 * xi5;
     let t_943d224615 = dxi7 * pre.h_e760dd9486;
@@ -5118,15 +5347,15 @@ pub fn dynamics<T: Real>(
     let t_c54bbf2b27 = t_4850e68f73 + t_6377904906 + t_6dd447d733 + t_be86fcdea1
         + t_c7ec269dba + t_dd74bc8eba + t_fb48e99851;
     [
-        pre.h_50f9b248f2,
-        t_f8fba4905c,
+        pre.h_1a1728ca22,
+        t_4ba7cd6934,
         t_1c92c98cf0,
         t_5d2cad2887,
         t_38895970d6,
         t_7463f718ca,
         t_1dcbf53264,
         t_2696c88ae4,
-        t_a0baab5c6f,
+        t_abadef060b,
         t_25152f89ed,
         t_4330626239,
         t_e6a25204e1,
@@ -5154,8 +5383,8 @@ pub fn dynamics<T: Real>(
         pre.h_30f659d1ad,
         pre.h_9285f05b07,
         pre.h_27372792cc,
-        t_95283b9a78,
-        t_ba0f38084e,
+        t_de04b354e4,
+        t_0c278183ca,
         t_5e98936bf9,
         t_85b2d3f228,
         t_e93960aed7,
@@ -5171,7 +5400,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 433 per call (940 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
+///Total ops: 433 per call (945 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -5225,7 +5454,7 @@ pub fn energies<T: Real>(
     let t_37491287a0 = dxi8 * t_38f12847f4;
     let t_53b55f61c0 = dxi0 * dxi0;
     let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_7aeae56ecc = pre.h_50f9b248f2 * t_6fbca15245;
+    let t_7725fcec19 = pre.h_1a1728ca22 * t_6fbca15245;
     let t_5bc879f95a = dxi8 * pre.h_3cfc38a2d7;
     let t_5c73de7652 = dxi7 * pre.h_0a7a03b046;
     let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
@@ -5259,39 +5488,7 @@ pub fn energies<T: Real>(
     let t_543b46fa9d = t_04336bfe01 + t_2179e19f4c + t_2382c6df68 + t_8c2d834b23
         + t_b39c211913 + t_eeef53c2c4;
     let t_0045816573 = t_543b46fa9d * t_8693a5ec29;
-    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
-    let t_5f338b3035 = dxi7 * pre.h_24ad59af68;
-    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
-    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
-    let t_a254d222a3 = dxi0 * pre.h_d6b032f5c6;
-    let t_8654e3f7b6 = dxi0 * pre.h_23905b835c * xi4;
-    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
-    let t_05350d0717 = t_8654e3f7b6 + t_dcb66e3ceb;
-    let t_071e5d1d35 = T::c(0.5) * t_05350d0717;
-    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
-    let t_185a568658 = dxi0 * pre.h_6ed93613c2 * xi3;
-    let t_3d65347296 = dxi4 * pre.h_d839f32ade;
-    let t_5a9436de18 = t_185a568658 + t_3d65347296;
-    let t_66e70ff6bd = T::c(-0.5) * t_5a9436de18;
-    let t_5870c0dc6b = dxi0 * pre.h_49afa657a2;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_69abb4ba68 = t_5870c0dc6b * t_b1a1d1163b;
-    let t_8ba467d256 = dxi7 * pre.h_9d4a0e1cae;
-    let t_d78f23607b = T::c(-0.03333333333333333) * xi7;
-    let t_99f3194124 = t_5870c0dc6b * t_d78f23607b;
-    let t_9f8479200d = dxi8 * pre.h_31a018678d;
-    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
-    let t_d47ddac6dd = dxi0 * pre.h_1fee1cc90a;
-    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
-    let t_b747e53202 = t_d47ddac6dd * t_dc33d18a55;
-    let t_f60cb389a7 = T::c(0.007142857142857143) * xi8;
-    let t_d292555908 = t_d47ddac6dd * t_f60cb389a7;
-    let t_723a75cbf3 = t_071e5d1d35 + t_0f5d28801c + t_66e70ff6bd + t_69abb4ba68
-        + t_8ba467d256 + t_99f3194124 + t_9f8479200d + t_a6fda102ae + t_b747e53202
-        + t_d292555908;
-    let t_b473581875 = t_609dea5a76 * t_723a75cbf3;
-    let t_bd12f1f9fb = pre.h_284ef7b0b5 * t_1a5c66e6d5;
+    let t_0c1c5b2216 = dxi0 * pre.h_24829c7498;
     let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
     let t_b085126074 = pre.h_3d777ada69 * xi5;
     let t_ae92934684 = T::c(0.5) * xi4;
@@ -5304,13 +5501,17 @@ pub fn energies<T: Real>(
     let t_188f36e233 = t_81ea66dded + t_b085126074 + t_b8d2df17aa + t_ca10a2cddf
         + t_cc3fb06ec0;
     let t_7779f39929 = t_188f36e233 * xi3;
+    let t_d78f23607b = T::c(-0.03333333333333333) * xi7;
     let t_549cc5769e = pre.h_94954c5f00 * t_d78f23607b;
     let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
+    let t_f60cb389a7 = T::c(0.007142857142857143) * xi8;
     let t_69f86aaaa6 = pre.h_64aa0f8809 * t_f60cb389a7;
+    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
     let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
     let t_71c2f9e93f = pre.h_d0c957575f * xi3;
     let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
     let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
+    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
     let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
     let t_3fba4baf95 = t_549cc5769e + t_5b37a43b67 + t_69f86aaaa6 + t_80f769c70c
         + t_a6cfc10281 + t_cf07248a73;
@@ -5353,27 +5554,64 @@ pub fn energies<T: Real>(
     let t_ec12736846 = T::c(0.014285714285714285) * t_5679275eee;
     let t_1def184312 = t_1cbd43dace + t_2033abba72 + t_7e14dc5b1e + t_ec12736846;
     let t_ec20cf2726 = t_1def184312 * xi4;
-    let t_0547f87f58 = pre.h_4118bc313b + t_7779f39929 + t_b3a91c9752 + t_bae358a693
+    let t_5eed7f461e = pre.h_14cf452b0d + t_7779f39929 + t_b3a91c9752 + t_bae358a693
         + t_c8e0e8931e + t_d314ab4f7b + t_d97337a0ff + t_ec20cf2726;
-    let t_bde2d1cdbf = dxi1 * t_0547f87f58;
-    let t_45cd33f651 = t_0045816573 + t_58f6a0e58c + t_5f338b3035 + t_812edd296d
-        + t_863dd340c3 + t_916958a227 + t_a254d222a3 + t_b473581875 + t_bd12f1f9fb
-        + t_bde2d1cdbf;
-    let t_d56e89cd07 = dxi1 * t_45cd33f651;
+    let t_29629fc798 = dxi1 * t_5eed7f461e;
+    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
+    let t_5f338b3035 = dxi7 * pre.h_24ad59af68;
+    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
+    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
+    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
+    let t_8654e3f7b6 = dxi0 * pre.h_23905b835c * xi4;
+    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
+    let t_05350d0717 = t_8654e3f7b6 + t_dcb66e3ceb;
+    let t_071e5d1d35 = T::c(0.5) * t_05350d0717;
+    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
+    let t_185a568658 = dxi0 * pre.h_6ed93613c2 * xi3;
+    let t_3d65347296 = dxi4 * pre.h_d839f32ade;
+    let t_5a9436de18 = t_185a568658 + t_3d65347296;
+    let t_66e70ff6bd = T::c(-0.5) * t_5a9436de18;
+    let t_5870c0dc6b = dxi0 * pre.h_49afa657a2;
+    let t_69abb4ba68 = t_5870c0dc6b * t_b1a1d1163b;
+    let t_8ba467d256 = dxi7 * pre.h_9d4a0e1cae;
+    let t_99f3194124 = t_5870c0dc6b * t_d78f23607b;
+    let t_9f8479200d = dxi8 * pre.h_31a018678d;
+    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
+    let t_d47ddac6dd = dxi0 * pre.h_1fee1cc90a;
+    let t_b747e53202 = t_d47ddac6dd * t_dc33d18a55;
+    let t_d292555908 = t_d47ddac6dd * t_f60cb389a7;
+    let t_723a75cbf3 = t_071e5d1d35 + t_0f5d28801c + t_66e70ff6bd + t_69abb4ba68
+        + t_8ba467d256 + t_99f3194124 + t_9f8479200d + t_a6fda102ae + t_b747e53202
+        + t_d292555908;
+    let t_b473581875 = t_609dea5a76 * t_723a75cbf3;
+    let t_bd12f1f9fb = pre.h_284ef7b0b5 * t_1a5c66e6d5;
+    let t_ba5f7e04ad = t_0045816573 + t_0c1c5b2216 + t_29629fc798 + t_58f6a0e58c
+        + t_5f338b3035 + t_812edd296d + t_863dd340c3 + t_916958a227 + t_b473581875
+        + t_bd12f1f9fb;
+    let t_fa74b52bcd = dxi1 * t_ba5f7e04ad;
     let t_f41cc89485 = dxi6 * dxi6;
     let t_5255eddba9 = pre.h_cb31ff42be * t_f41cc89485;
     let t_fcc5930bf5 = dxi7 * dxi7;
     let t_cc1bf5a97e = pre.h_9c1962b39b * t_fcc5930bf5;
     let t_eb1f9bc465 = t_5255eddba9 + t_cc1bf5a97e;
     let t_fdfa3d3cb6 = T::c(-0.002380952380952381) * t_eb1f9bc465;
-    let t_bfe014d2b1 = t_196a0a0e30 + t_24d4418e13 + t_37491287a0 + t_7aeae56ecc
-        + t_9f65ef07b0 + t_ce8d0037dc + t_d56e89cd07 + t_fdfa3d3cb6;
+    let t_f7007c2109 = t_196a0a0e30 + t_24d4418e13 + t_37491287a0 + t_7725fcec19
+        + t_9f65ef07b0 + t_ce8d0037dc + t_fa74b52bcd + t_fdfa3d3cb6;
     let t_0c53895804 = xi0 * xi0;
     let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
     let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
     let t_7f6550d096 = contact_d * t_9cb6bb42b3;
     let t_bd299a5ec0 = t_2459ecbdfa + t_7f6550d096;
     let t_027feb264b = T::c(0.5) * t_bd299a5ec0;
+    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
+    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
+    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
+    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
+    let t_0825ba2d8d = t_82a5780a23 * xi1;
+    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
     let t_176d1c12dc = pre.h_bbb5a7d338 * xi6;
     let t_dd32e18369 = pre.h_eedb6a112e * xi7;
     let t_64b3a32298 = T::c(-17.6) * t_dd32e18369;
@@ -5442,7 +5680,6 @@ pub fn energies<T: Real>(
     let t_52fe20eddb = pre.h_0ca49569f6 + t_11e3f2e154 + t_649a7d3a24 + t_80b9f36dd8
         + t_c286364acf + t_c5ed751b67 + t_eec6c7e259;
     let t_a28022e219 = t_52fe20eddb * t_609dea5a76;
-    let t_ab1a7e92f4 = pre.h_1e5fd0efee * xi0;
     let t_06e1e01d38 = pre.h_a11df80915 * xi4;
     let t_653e547900 = pre.h_bd9711fad1 * xi7;
     let t_6544d07900 = pre.h_bd9711fad1 * xi5;
@@ -5455,14 +5692,6 @@ pub fn energies<T: Real>(
     let t_f5af4057cc = T::c(2.0) * t_a65f69ed74;
     let t_9bb2e0c572 = t_06e1e01d38 + t_227d4ffe50 + t_f5af4057cc;
     let t_be9485b583 = t_9bb2e0c572 * xi3;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_04bbe6327c = pre.h_31955a0760 + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_cd2416ac88 = t_04bbe6327c * xi1;
     let t_1599126324 = pre.h_b2ca0b269d * xi8;
     let t_15ad766324 = pre.h_b2ca0b269d * xi6;
     let t_6950b6db57 = pre.h_b6d928c857 * xi7;
@@ -5472,9 +5701,9 @@ pub fn energies<T: Real>(
     let t_ff892702bd = pre.h_031452e7bd * xi4;
     let t_d15cfa3412 = t_b6e73ab2f0 + t_ff892702bd;
     let t_eab45e8186 = t_d15cfa3412 * xi4;
-    let t_fc392fea73 = pre.h_9f33a2244a + t_027feb264b + t_2994cc726f + t_34d1ed0af5
-        + t_3da183893e + t_4cfc109c06 + t_5d8e578d2a + t_a28022e219 + t_ab1a7e92f4
-        + t_be9485b583 + t_cd2416ac88 + t_eab45e8186;
+    let t_1ce76104bf = pre.h_c8c1c9b3bc + t_027feb264b + t_0825ba2d8d + t_155be2aac1
+        + t_2994cc726f + t_34d1ed0af5 + t_3da183893e + t_4cfc109c06 + t_5d8e578d2a
+        + t_a28022e219 + t_be9485b583 + t_eab45e8186;
     let t_04ea433f7f = pre.h_5fe913ac75 * t_fcc5930bf5;
     let t_1a148c4466 = dxi4 * pre.h_416944cdfb;
     let t_4774981dbe = dxi8 * pre.h_13c862876b;
@@ -5531,7 +5760,473 @@ pub fn energies<T: Real>(
     let t_c851580b3e = dxi4 * t_88994c5be1;
     let t_4119b0e0a6 = t_04ea433f7f + t_2c1880282f + t_674093d87f + t_68da5bacf5
         + t_8201e30421 + t_842250a65b + t_8490f2bf2d + t_c851580b3e;
-    [t_bfe014d2b1, t_fc392fea73, t_4119b0e0a6]
+    [t_f7007c2109, t_1ce76104bf, t_4119b0e0a6]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek1 [audit 4]: pitch of the bottom construction (1/2) JC xi1_dot^2
+///- `6`: Ek5 [audit 5]: ramp (rhoA/2) int |R_dot(lambda)|^2 over the deflected ramp
+///- `7`: Ek7 [salvo]: unfired rockets at the pivot P
+///- `8`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `9`: Ep2 [paper (7)]: bottom construction
+///- `10`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `11`: Ep4 [paper (9)]: stabilizers
+///- `12`: Ep5 [paper (10)]: top construction
+///- `13`: Ep6 [paper (11)]: carriage
+///- `14`: Ep7,1 [paper (13)]: ramp bending
+///- `15`: Ep9 [audit 1]: ramp weight q4 int z(lambda)
+///- `16`: Ep7,2 [audit 3]: ramp axial force, compression softening
+///- `17`: Ep10 [salvo]: weight of the unfired rockets at P
+///- `18`: D1 [damping]: ground dashpots under A and D, while each touches the ground
+///- `19`: D2 [damping]: girder connection
+///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
+///
+///Total ops: 478 per call (933 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 21] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi3 = q[2];
+    let xi4 = q[3];
+    let xi5 = q[4];
+    let xi6 = q[5];
+    let xi7 = q[6];
+    let xi8 = q[7];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let dxi7 = v[6];
+    let dxi8 = v[7];
+    let contact_a = u[0];
+    let contact_d = u[1];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_a074c33e7a = dxi0 * pre.h_367da36714;
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
+    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
+    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
+    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_600c853281 = dxi7 * pre.h_a1cc496050;
+    let t_ac76334f83 = dxi8 * pre.h_8d2da7a0b4;
+    let t_74d693b639 = t_600c853281 + t_ac76334f83;
+    let t_0402caa270 = T::c(0.014285714285714285) * t_74d693b639;
+    let t_4a4d12daf7 = dxi4 * pre.h_0049057d10;
+    let t_67e6829df3 = dxi6 * pre.h_2e237cab5f;
+    let t_9f83e5b929 = dxi5 * pre.h_c30ba6e459;
+    let t_14b9dc4e17 = t_0402caa270 + t_4a4d12daf7 + t_67e6829df3 + t_9f83e5b929;
+    let t_196a0a0e30 = dxi4 * t_14b9dc4e17;
+    let t_1d989ba3d9 = dxi5 * pre.h_3d777ada69;
+    let t_267e6a0634 = dxi7 * pre.h_11a10ac3ad;
+    let t_6d0a21469d = dxi8 * pre.h_a25ef71a9e;
+    let t_a62c3b1e46 = t_267e6a0634 + t_6d0a21469d;
+    let t_51d3689552 = T::c(-0.014285714285714285) * t_a62c3b1e46;
+    let t_59e30f94d0 = dxi6 * pre.h_4f3bd5fdb3;
+    let t_3acf232f65 = T::c(0.5) * dxi4;
+    let t_bd8c1f8615 = pre.h_50085a1d7d * t_3acf232f65;
+    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
+    let t_576fee6527 = t_1d989ba3d9 + t_51d3689552 + t_59e30f94d0 + t_bd8c1f8615
+        + t_fa20d59d0d;
+    let t_24d4418e13 = dxi3 * t_576fee6527;
+    let t_104ee46fec = dxi6 * pre.h_6e83e95ac1;
+    let t_82c92c5798 = dxi7 * pre.h_9285f05b07;
+    let t_aa334de0d1 = dxi8 * pre.h_5e93d50916;
+    let t_38f12847f4 = t_104ee46fec + t_82c92c5798 + t_aa334de0d1;
+    let t_37491287a0 = dxi8 * t_38f12847f4;
+    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
+    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
+    let t_37799ca74a = T::c(-0.03333333333333333) * dxi7;
+    let t_2382c6df68 = pre.h_c956289752 * t_37799ca74a;
+    let t_1a5c66e6d5 = T::c(0.007142857142857143) * dxi8;
+    let t_8c2d834b23 = pre.h_64a3138809 * t_1a5c66e6d5;
+    let t_8a80e56650 = T::c(-0.5) * dxi3;
+    let t_958c27b95c = pre.h_7cd6f63e21 * t_8a80e56650;
+    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
+    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
+    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
+    let t_847c595563 = t_04336bfe01 + t_2382c6df68 + t_8c2d834b23 + t_958c27b95c
+        + t_b39c211913 + t_eeef53c2c4;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_0faa185d82 = t_847c595563 * t_8693a5ec29;
+    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
+    let t_5f338b3035 = dxi7 * pre.h_24ad59af68;
+    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
+    let t_b085126074 = pre.h_3d777ada69 * xi5;
+    let t_ae92934684 = T::c(0.5) * xi4;
+    let t_b8d2df17aa = pre.h_50085a1d7d * t_ae92934684;
+    let t_ca10a2cddf = pre.h_42b179262a * xi3;
+    let t_507aca3743 = pre.h_11a10ac3ad * xi7;
+    let t_f3e63bbde4 = pre.h_a25ef71a9e * xi8;
+    let t_5d6c7f18a9 = t_507aca3743 + t_f3e63bbde4;
+    let t_cc3fb06ec0 = T::c(-0.014285714285714285) * t_5d6c7f18a9;
+    let t_188f36e233 = t_81ea66dded + t_b085126074 + t_b8d2df17aa + t_ca10a2cddf
+        + t_cc3fb06ec0;
+    let t_7779f39929 = t_188f36e233 * xi3;
+    let t_d78f23607b = T::c(-0.03333333333333333) * xi7;
+    let t_549cc5769e = pre.h_94954c5f00 * t_d78f23607b;
+    let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
+    let t_f60cb389a7 = T::c(0.007142857142857143) * xi8;
+    let t_69f86aaaa6 = pre.h_64aa0f8809 * t_f60cb389a7;
+    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
+    let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
+    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
+    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
+    let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
+    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
+    let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
+    let t_3fba4baf95 = t_549cc5769e + t_5b37a43b67 + t_69f86aaaa6 + t_80f769c70c
+        + t_a6cfc10281 + t_cf07248a73;
+    let t_b3a91c9752 = t_3fba4baf95 * t_8693a5ec29;
+    let t_041a646a89 = pre.h_9285f05b07 * xi7;
+    let t_7795741ad1 = pre.h_6e83e95ac1 * xi6;
+    let t_a17af74ec2 = pre.h_5e93d50916 * xi8;
+    let t_0d6b8dde5c = t_041a646a89 + t_7795741ad1 + t_a17af74ec2;
+    let t_bae358a693 = t_0d6b8dde5c * xi8;
+    let t_47fbc254da = pre.h_c956289752 * t_d78f23607b;
+    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
+    let t_f0758e3e23 = T::c(-0.5) * xi3;
+    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
+    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
+    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
+    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
+    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
+    let t_96c5025f40 = pre.h_64a3138809 * t_f60cb389a7;
+    let t_9290d5ddaa = t_47fbc254da + t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47
+        + t_845cad7cd1 + t_96c5025f40;
+    let t_c8e0e8931e = t_609dea5a76 * t_9290d5ddaa;
+    let t_66e91fae88 = xi7 * xi7;
+    let t_8c6cec4b17 = pre.h_9c1962b39b * t_66e91fae88;
+    let t_0d8bd70dc2 = xi6 * xi6;
+    let t_aeff1e901a = pre.h_cb31ff42be * t_0d8bd70dc2;
+    let t_be11ead9cf = t_8c6cec4b17 + t_aeff1e901a;
+    let t_d314ab4f7b = T::c(-0.002380952380952381) * t_be11ead9cf;
+    let t_1943c65db4 = pre.h_9cac9dce47 * xi5;
+    let t_ab49321efd = pre.h_0a7a03b046 * xi7;
+    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
+    let t_d9e5feeb79 = pre.h_3cfc38a2d7 * xi8;
+    let t_5618755482 = t_1943c65db4 + t_ab49321efd + t_c00a143230 + t_d9e5feeb79;
+    let t_d97337a0ff = t_5618755482 * xi5;
+    let t_1cbd43dace = pre.h_2e237cab5f * xi6;
+    let t_2033abba72 = pre.h_c30ba6e459 * xi5;
+    let t_7e14dc5b1e = pre.h_0049057d10 * xi4;
+    let t_2f13183e76 = pre.h_a1cc496050 * xi7;
+    let t_435ebfd236 = pre.h_8d2da7a0b4 * xi8;
+    let t_5679275eee = t_2f13183e76 + t_435ebfd236;
+    let t_ec12736846 = T::c(0.014285714285714285) * t_5679275eee;
+    let t_1def184312 = t_1cbd43dace + t_2033abba72 + t_7e14dc5b1e + t_ec12736846;
+    let t_ec20cf2726 = t_1def184312 * xi4;
+    let t_d0b2afcd9e = pre.h_07a9ea4683 + t_7779f39929 + t_b3a91c9752 + t_bae358a693
+        + t_c8e0e8931e + t_d314ab4f7b + t_d97337a0ff + t_ec20cf2726;
+    let t_751853b7ec = dxi1 * t_d0b2afcd9e;
+    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
+    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
+    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
+    let t_bd12f1f9fb = pre.h_284ef7b0b5 * t_1a5c66e6d5;
+    let t_0a009f36a9 = dxi3 * pre.h_70ceb24978;
+    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
+    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
+    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
+    let t_41f469e0d9 = pre.h_1fee1cc90a * t_f60cb389a7;
+    let t_6c61677ac0 = pre.h_49afa657a2 * t_d78f23607b;
+    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
+    let t_ebdc86139c = pre.h_1fee1cc90a * t_dc33d18a55;
+    let t_485aad40ef = t_013a4de10d + t_3e0a3c12e1 + t_41f469e0d9 + t_6c61677ac0
+        + t_93ce09c9c2 + t_ebdc86139c;
+    let t_7d709da6b6 = dxi0 * t_485aad40ef;
+    let t_855e1865d3 = dxi4 * pre.h_f50c8dbe84;
+    let t_8ba467d256 = dxi7 * pre.h_9d4a0e1cae;
+    let t_9f8479200d = dxi8 * pre.h_31a018678d;
+    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
+    let t_3326c5069d = t_0a009f36a9 + t_0f5d28801c + t_7d709da6b6 + t_855e1865d3
+        + t_8ba467d256 + t_9f8479200d + t_a6fda102ae;
+    let t_d9d9c8c52c = t_3326c5069d * t_609dea5a76;
+    let t_991dc474eb = pre.h_43bde59b47 * t_8693a5ec29;
+    let t_4868862067 = pre.h_64a3138809 + t_991dc474eb;
+    let t_dc03244d1b = dxi0 * t_4868862067;
+    let t_faecbc7253 = t_0faa185d82 + t_58f6a0e58c + t_5f338b3035 + t_751853b7ec
+        + t_812edd296d + t_863dd340c3 + t_916958a227 + t_bd12f1f9fb + t_d9d9c8c52c
+        + t_dc03244d1b;
+    let t_57cd919cfd = dxi1 * t_faecbc7253;
+    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
+    let t_5fb5ae31c4 = pre.h_6ed93613c2 * t_8a80e56650;
+    let t_679391b4ec = pre.h_49afa657a2 * t_37799ca74a;
+    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
+    let t_9c8d85b99b = pre.h_1fee1cc90a * t_1a5c66e6d5;
+    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
+    let t_a6ad0e56e4 = t_1c12cffd5b + t_5fb5ae31c4 + t_679391b4ec + t_76a686d15c
+        + t_9c8d85b99b + t_bee583480b;
+    let t_73e4a6df3a = t_8693a5ec29 * t_a6ad0e56e4;
+    let t_b35787e225 = dxi0 * pre.h_9b8f73249c;
+    let t_6015097fc9 = t_73e4a6df3a + t_b35787e225;
+    let t_918c0fcdf2 = dxi0 * t_6015097fc9;
+    let t_5bc879f95a = dxi8 * pre.h_3cfc38a2d7;
+    let t_5c73de7652 = dxi7 * pre.h_0a7a03b046;
+    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
+    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
+    let t_f7fcea8fcb = t_5bc879f95a + t_5c73de7652 + t_aec09e5c5b + t_e8f5c18a82;
+    let t_9f65ef07b0 = dxi5 * t_f7fcea8fcb;
+    let t_f41cc89485 = dxi6 * dxi6;
+    let t_5255eddba9 = pre.h_cb31ff42be * t_f41cc89485;
+    let t_fcc5930bf5 = dxi7 * dxi7;
+    let t_cc1bf5a97e = pre.h_9c1962b39b * t_fcc5930bf5;
+    let t_eb1f9bc465 = t_5255eddba9 + t_cc1bf5a97e;
+    let t_fdfa3d3cb6 = T::c(-0.002380952380952381) * t_eb1f9bc465;
+    let t_b84787f809 = t_196a0a0e30 + t_24d4418e13 + t_37491287a0 + t_57cd919cfd
+        + t_918c0fcdf2 + t_9f65ef07b0 + t_fdfa3d3cb6;
+    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
+    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
+    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
+    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
+    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
+    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_0c53895804 = xi0 * xi0;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
+    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
+    let t_b6f8350ad0 = t_2a2927b46e * xi0;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
+    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
+    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
+    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
+    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_f4a272d176 = pre.h_44101bc23a * xi1;
+    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
+    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
+    let t_176d1c12dc = pre.h_bbb5a7d338 * xi6;
+    let t_dd32e18369 = pre.h_eedb6a112e * xi7;
+    let t_64b3a32298 = T::c(-17.6) * t_dd32e18369;
+    let t_7074ab7b54 = t_176d1c12dc + t_64b3a32298;
+    let t_2994cc726f = t_7074ab7b54 * xi6;
+    let t_605f41b3ec = pre.h_65a9c51005 * xi7;
+    let t_dd14398369 = pre.h_eedb6a112e * xi8;
+    let t_dd36458369 = pre.h_eedb6a112e * xi6;
+    let t_4f6124a689 = t_dd14398369 + t_dd36458369;
+    let t_91c41ec1f6 = T::c(-8.0) * t_4f6124a689;
+    let t_d47fe08eec = pre.h_d806b023bf * xi5;
+    let t_2aef716f5e = t_605f41b3ec + t_91c41ec1f6 + t_d47fe08eec;
+    let t_3da183893e = t_2aef716f5e * xi5;
+    let t_4cfc109c06 = pre.h_8711053c69 * t_66e91fae88;
+    let t_3457ce70b4 = pre.h_61e88af187 * xi6;
+    let t_b2840fe2f7 = T::c(-38.17142857142857) * t_dd32e18369;
+    let t_ff5ce8bb83 = pre.h_36e34c2fc9 * xi8;
+    let t_67992586fa = t_3457ce70b4 + t_b2840fe2f7 + t_ff5ce8bb83;
+    let t_5d8e578d2a = t_67992586fa * xi8;
+    let t_06e1e01d38 = pre.h_a11df80915 * xi4;
+    let t_653e547900 = pre.h_bd9711fad1 * xi7;
+    let t_6544d07900 = pre.h_bd9711fad1 * xi5;
+    let t_b654de2411 = t_653e547900 + t_6544d07900;
+    let t_227d4ffe50 = T::c(-4.0) * t_b654de2411;
+    let t_aff3646015 = pre.h_2a1175d8dd * xi8;
+    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
+    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
+    let t_a65f69ed74 = t_aff3646015 + t_b022e86015 + t_be8ed0627b;
+    let t_f5af4057cc = T::c(2.0) * t_a65f69ed74;
+    let t_9bb2e0c572 = t_06e1e01d38 + t_227d4ffe50 + t_f5af4057cc;
+    let t_be9485b583 = t_9bb2e0c572 * xi3;
+    let t_1599126324 = pre.h_b2ca0b269d * xi8;
+    let t_15ad766324 = pre.h_b2ca0b269d * xi6;
+    let t_6950b6db57 = pre.h_b6d928c857 * xi7;
+    let t_695742db57 = pre.h_b6d928c857 * xi5;
+    let t_9b636e4013 = t_1599126324 + t_15ad766324 + t_6950b6db57 + t_695742db57;
+    let t_b6e73ab2f0 = T::c(-12.0) * t_9b636e4013;
+    let t_ff892702bd = pre.h_031452e7bd * xi4;
+    let t_d15cfa3412 = t_b6e73ab2f0 + t_ff892702bd;
+    let t_eab45e8186 = t_d15cfa3412 * xi4;
+    let t_19a6f6cfa4 = t_2994cc726f + t_3da183893e + t_4cfc109c06 + t_5d8e578d2a
+        + t_be9485b583 + t_eab45e8186;
+    let t_23c98d49e0 = pre.h_0ca49569f6 * t_609dea5a76;
+    let t_1d105a2f88 = pre.h_98215528fe * t_f60cb389a7;
+    let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
+    let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
+    let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
+    let t_b2edc56fa3 = pre.h_00a92dd8c3 * t_b1a1d1163b;
+    let t_ba933e7855 = pre.h_00a92dd8c3 * t_d78f23607b;
+    let t_22105b6d3e = t_1d105a2f88 + t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42
+        + t_b2edc56fa3 + t_ba933e7855;
+    let t_34d1ed0af5 = t_22105b6d3e * t_8693a5ec29;
+    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
+    let t_82916cd2ee = pre.h_98215528fe * xi0;
+    let t_f996b4d8d0 = pre.h_fd74b42291 + t_23c98d49e0 + t_34d1ed0af5 + t_3fb2bfb718
+        + t_82916cd2ee;
+    let t_36ad5932d3 = pre.h_01c5357efd * xi4;
+    let t_46d7d3a1fb = pre.h_4d97c9dde7 * xi8;
+    let t_545f5bddad = pre.h_a7150b578f * xi5;
+    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
+    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
+    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
+    let t_e3466955c0 = T::c(0.016666666666666666) * xi7;
+    let t_6fce8e43c6 = pre.h_8843fcb6c6 * t_e3466955c0;
+    let t_d0efe90e2c = pre.h_fcde442cc7 * xi3;
+    let t_cfeb2eac59 = t_36ad5932d3 + t_46d7d3a1fb + t_62ef7b10b9 + t_6fce8e43c6
+        + t_d0efe90e2c;
+    let t_11e3f2e154 = t_cfeb2eac59 * xi3;
+    let t_27e79a8599 = pre.h_f8064a4fc4 * xi5;
+    let t_519f24b058 = pre.h_a9f92fd9ec * t_e3466955c0;
+    let t_92024e42d8 = pre.h_b11039c74f * t_f60cb389a7;
+    let t_dc24216c75 = pre.h_ba256a1857 * xi6;
+    let t_9fa63d0169 = t_27e79a8599 + t_519f24b058 + t_92024e42d8 + t_dc24216c75;
+    let t_649a7d3a24 = t_9fa63d0169 * xi5;
+    let t_5835dfd72d = pre.h_33c974064d * xi7;
+    let t_8654cb4a3b = pre.h_0171b2c49e * xi8;
+    let t_facfb68cff = pre.h_0d7e139a09 * xi6;
+    let t_81da64e669 = t_5835dfd72d + t_8654cb4a3b + t_facfb68cff;
+    let t_80b9f36dd8 = t_81da64e669 * xi8;
+    let t_10a78f98fd = pre.h_4afd9f941f * xi6;
+    let t_847a400a56 = pre.h_e18b894425 * xi7;
+    let t_ee45d54236 = t_10a78f98fd + t_847a400a56;
+    let t_c286364acf = t_ee45d54236 * xi6;
+    let t_198d08809e = pre.h_77c6ccc0d1 * xi7;
+    let t_6ac77fc1cc = pre.h_e122b8fdee * xi5;
+    let t_d2da225a6b = t_198d08809e + t_6ac77fc1cc;
+    let t_35bea10ec0 = T::c(-0.05) * t_d2da225a6b;
+    let t_50187e4f5e = pre.h_379249848d * xi6;
+    let t_6917e22d20 = pre.h_94a821e35e * xi8;
+    let t_bba21c0505 = pre.h_64572c8837 * xi4;
+    let t_a36574a206 = t_35bea10ec0 + t_50187e4f5e + t_6917e22d20 + t_bba21c0505;
+    let t_c5ed751b67 = t_a36574a206 * xi4;
+    let t_eec6c7e259 = pre.h_a0d975a0ab * t_66e91fae88;
+    let t_ec157f8589 = t_11e3f2e154 + t_649a7d3a24 + t_80b9f36dd8 + t_c286364acf
+        + t_c5ed751b67 + t_eec6c7e259;
+    let t_ae727c6549 = t_609dea5a76 * t_ec157f8589;
+    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
+    let t_fff3183476 = pre.h_5e862e711c * xi0;
+    let t_e01c1ceba3 = pre.h_334b2f8871 + t_97008b529a + t_fff3183476;
+    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
+    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
+    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
+    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
+    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
+    let t_da57903c07 = contact_d * pre.h_b1dd140057;
+    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
+    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
+    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
+    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
+    let t_0fa208b89c = contact_d * pre.ground_damping;
+    let t_f0c88bf803 = contact_a * pre.ground_damping;
+    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
+    let t_674093d87f = t_6fbca15245 * t_de33480727;
+    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
+    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
+    let t_04ea433f7f = pre.h_5fe913ac75 * t_fcc5930bf5;
+    let t_1a148c4466 = dxi4 * pre.h_416944cdfb;
+    let t_4774981dbe = dxi8 * pre.h_13c862876b;
+    let t_6759f5594e = dxi6 * pre.h_13c862876b;
+    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
+    let t_8f8945c70d = t_4774981dbe + t_6759f5594e + t_b9ed38d9a2;
+    let t_61aabf9e03 = T::c(2.0) * t_8f8945c70d;
+    let t_943d224615 = dxi7 * pre.h_e760dd9486;
+    let t_c89874067f = dxi5 * pre.h_e760dd9486;
+    let t_71c4337c12 = t_943d224615 + t_c89874067f;
+    let t_e631f518ad = T::c(-4.0) * t_71c4337c12;
+    let t_9879df8621 = t_1a148c4466 + t_61aabf9e03 + t_e631f518ad;
+    let t_2c1880282f = dxi3 * t_9879df8621;
+    let t_31b8692755 = dxi8 * pre.h_295ab40543;
+    let t_75a4ec88aa = dxi6 * pre.h_295ab40543;
+    let t_e55192bbe8 = t_31b8692755 + t_75a4ec88aa;
+    let t_33b8d2af45 = T::c(-8.0) * t_e55192bbe8;
+    let t_84f7a60686 = dxi7 * pre.h_9cfa994302;
+    let t_a5f39f77fa = dxi5 * pre.h_9404350974;
+    let t_58a41eab1c = t_33b8d2af45 + t_84f7a60686 + t_a5f39f77fa;
+    let t_8201e30421 = dxi5 * t_58a41eab1c;
+    let t_31634cb2d9 = dxi6 * pre.h_161d94941e;
+    let t_a5d5d478d5 = dxi7 * pre.h_295ab40543;
+    let t_e04da1245e = T::c(-17.6) * t_a5d5d478d5;
+    let t_c0f649bd79 = t_31634cb2d9 + t_e04da1245e;
+    let t_842250a65b = dxi6 * t_c0f649bd79;
+    let t_1c95a7644a = T::c(-38.17142857142857) * t_a5d5d478d5;
+    let t_2025669d9f = dxi6 * pre.h_20853048a0;
+    let t_a063ba3781 = dxi8 * pre.h_5313d3e380;
+    let t_f2d8f9be17 = t_1c95a7644a + t_2025669d9f + t_a063ba3781;
+    let t_8490f2bf2d = dxi8 * t_f2d8f9be17;
+    let t_838ff60b2c = dxi8 * pre.h_96ab6d5b8e;
+    let t_a1472a7516 = dxi6 * pre.h_96ab6d5b8e;
+    let t_ae925c2785 = dxi7 * pre.h_a42e655a9a;
+    let t_b9ebe8b9b3 = dxi5 * pre.h_a42e655a9a;
+    let t_77adefb444 = t_838ff60b2c + t_a1472a7516 + t_ae925c2785 + t_b9ebe8b9b3;
+    let t_8838c2605f = T::c(-12.0) * t_77adefb444;
+    let t_b93dd4b151 = dxi4 * pre.h_57f446ab68;
+    let t_88994c5be1 = t_8838c2605f + t_b93dd4b151;
+    let t_c851580b3e = dxi4 * t_88994c5be1;
+    let t_3e921bcff9 = t_04ea433f7f + t_2c1880282f + t_8201e30421 + t_842250a65b
+        + t_8490f2bf2d + t_c851580b3e;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_164edb7174,
+        t_8680f437f9,
+        t_66ec6e1b7d,
+        t_16fd76f3c8,
+        t_b84787f809,
+        t_51a087f912,
+        t_b96bf47182,
+        t_6db7324a89,
+        t_730bd47604,
+        t_38adbfa9c7,
+        t_f1ba619c36,
+        t_b7267c339a,
+        t_19a6f6cfa4,
+        t_f996b4d8d0,
+        t_ae727c6549,
+        t_e01c1ceba3,
+        t_c1aac38575,
+        t_314b075055,
+        t_3e921bcff9,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -6217,6 +6912,16 @@ impl crate::model::Model<8> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

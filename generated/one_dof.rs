@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 1;
@@ -104,6 +104,20 @@ pub static INFO: ModelInfo = ModelInfo {
             key: "rocket_z",
             description: "height of the rocket S",
             unit: "m",
+        },
+    ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek6",
+            source: "paper (4)",
+            description: "rocket S",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep8",
+            source: "paper (20)",
+            description: "rocket weight",
         },
     ],
     sensitivities: true,
@@ -308,6 +322,22 @@ pub fn energies<T: Real>(
     let t_1da1bac639 = pre.h_666aac9971 * xi2;
     [t_22fc2a802e, t_1da1bac639, T::c(0.0)]
 }
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek6 [paper (4)]: rocket S
+///- `1`: Ep8 [paper (20)]: rocket weight
+///
+///Total ops: 3 per call (6 hoisted to `Prepared::new`; 9 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; NU]) -> [T; 2] {
+    let xi2 = q[0];
+    let dxi2 = v[0];
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_22fc2a802e = pre.h_fcc68df7f1 * t_cf5445d804;
+    let t_1da1bac639 = pre.h_666aac9971 * xi2;
+    [t_22fc2a802e, t_1da1bac639]
+}
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
 ///Outputs, by index:
@@ -505,6 +535,16 @@ impl crate::model::Model<1> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

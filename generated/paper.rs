@@ -6,7 +6,7 @@
 #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 use crate::model::{
     Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo,
-    Real, MAX_INPUTS,
+    Real, TermInfo, MAX_INPUTS,
 };
 /// Number of generalised coordinates.
 pub const N: usize = 4;
@@ -351,10 +351,120 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m",
         },
     ],
+    terms: &[
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek1",
+            source: "paper (4)",
+            description: "bottom construction C",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer A",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek2",
+            source: "paper (4)",
+            description: "stabilizer D",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek3",
+            source: "paper (4)",
+            description: "top construction E",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek4",
+            source: "paper (4)",
+            description: "carriage L",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek6",
+            source: "paper (4)",
+            description: "rocket S",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "paper (4)",
+            description: "ramp vibration (rhoA/2) int eta_dot^2",
+        },
+        TermInfo {
+            kind: "kinetic",
+            label: "Ek5",
+            source: "paper (4)",
+            description: "ramp rotation (1/2) Jr xi1_dot^2",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep1",
+            source: "paper (6)",
+            description: "ground deformation under A and D, while each touches the ground",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep2",
+            source: "paper (7)",
+            description: "bottom construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep3",
+            source: "paper (8)",
+            description: "chassis-stabilizer girder",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep4",
+            source: "paper (9)",
+            description: "stabilizers",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep5",
+            source: "paper (10)",
+            description: "top construction",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep6",
+            source: "paper (11)",
+            description: "carriage",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,1",
+            source: "paper (13)",
+            description: "ramp bending",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep8",
+            source: "paper (20)",
+            description: "rocket weight",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,2",
+            source: "paper (14)-(16)",
+            description: "ramp axial force",
+        },
+        TermInfo {
+            kind: "potential",
+            label: "Ep7,3",
+            source: "paper (17)-(19)",
+            description: "ramp transversal force (regime 0 <= xi2 <= l9)",
+        },
+    ],
     sensitivities: true,
     listing: include_str!("paper.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 528 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 548 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -538,6 +648,12 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_044f432065: T,
     ///A hoisted value.
+    pub h_21b536a3ca: T,
+    ///A hoisted value.
+    pub h_7b5538fcbf: T,
+    ///A hoisted value.
+    pub h_058ed069f4: T,
+    ///A hoisted value.
     pub h_2de9b37488: T,
     ///A hoisted value.
     pub h_0e85d8a8f7: T,
@@ -610,7 +726,19 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_11e022e735: T,
     ///A hoisted value.
+    pub h_15baeaf1c7: T,
+    ///A hoisted value.
+    pub h_50f153c6d9: T,
+    ///A hoisted value.
+    pub h_82608730dc: T,
+    ///A hoisted value.
+    pub h_1220e4cc29: T,
+    ///A hoisted value.
     pub h_1236f3a8e2: T,
+    ///A hoisted value.
+    pub h_77c7027acc: T,
+    ///A hoisted value.
+    pub h_130d0bbd52: T,
     ///A hoisted value.
     pub h_3c885c096b: T,
     ///A hoisted value.
@@ -666,6 +794,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_19ae0261b7: T,
     ///A hoisted value.
+    pub h_1a3d66ffaa: T,
+    ///A hoisted value.
     pub h_1a9a2df925: T,
     ///A hoisted value.
     pub h_14b7c2d2f9: T,
@@ -685,6 +815,10 @@ pub struct Prepared<T> {
     pub h_253982a8f0: T,
     ///A hoisted value.
     pub h_25f317680f: T,
+    ///A hoisted value.
+    pub h_757b781cd7: T,
+    ///A hoisted value.
+    pub h_2738090a83: T,
     ///A hoisted value.
     pub h_a57b1d3a1a: T,
     ///A hoisted value.
@@ -750,6 +884,30 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_2b0ac972bd: T,
     ///A hoisted value.
+    pub h_dd98c53862: T,
+    ///A hoisted value.
+    pub h_f97ec30195: T,
+    ///A hoisted value.
+    pub h_d55097e327: T,
+    ///A hoisted value.
+    pub h_8ebce7ecc8: T,
+    ///A hoisted value.
+    pub h_55c67ee7a7: T,
+    ///A hoisted value.
+    pub h_75da81431b: T,
+    ///A hoisted value.
+    pub h_ca355debad: T,
+    ///A hoisted value.
+    pub h_42f2602eec: T,
+    ///A hoisted value.
+    pub h_5971121d5f: T,
+    ///A hoisted value.
+    pub h_5ec9703597: T,
+    ///A hoisted value.
+    pub h_d74796b8a0: T,
+    ///A hoisted value.
+    pub h_2c05ffdd02: T,
+    ///A hoisted value.
     pub h_2c61410569: T,
     ///A hoisted value.
     pub h_c3a3ab7bb5: T,
@@ -788,39 +946,7 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_34b86f9d60: T,
     ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_24e6eaf387: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_653e6e7365: T,
-    ///A hoisted value.
-    pub h_77872a87cf: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_8ada4f61f5: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_c46e96cf7f: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_d74796b8a0: T,
-    ///A hoisted value.
-    pub h_ebe9cb93f6: T,
-    ///A hoisted value.
-    pub h_35166014a6: T,
+    pub h_36281abd82: T,
     ///A hoisted value.
     pub h_b425e71853: T,
     ///A hoisted value.
@@ -841,6 +967,8 @@ pub struct Prepared<T> {
     pub h_3ad1436933: T,
     ///A hoisted value.
     pub h_3c95cb8d79: T,
+    ///A hoisted value.
+    pub h_3d9ded0c16: T,
     ///A hoisted value.
     pub h_3e43adc912: T,
     ///A hoisted value.
@@ -926,6 +1054,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_436039996d: T,
     ///A hoisted value.
+    pub h_4376fd6642: T,
+    ///A hoisted value.
     pub h_45dfef09a7: T,
     ///A hoisted value.
     pub h_46250bcef0: T,
@@ -954,6 +1084,10 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_4cecf98622: T,
     ///A hoisted value.
+    pub h_4d5117d961: T,
+    ///A hoisted value.
+    pub h_4d93eeefdb: T,
+    ///A hoisted value.
     pub h_4e44e075d7: T,
     ///A hoisted value.
     pub h_4e57612d67: T,
@@ -978,11 +1112,11 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_528135adc7: T,
     ///A hoisted value.
+    pub h_54f0dfd3a8: T,
+    ///A hoisted value.
+    pub h_56b66b8d62: T,
+    ///A hoisted value.
     pub h_56bd678d62: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_56eac660bf: T,
     ///A hoisted value.
     pub h_5da5c38542: T,
     ///A hoisted value.
@@ -1016,7 +1150,23 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_67ddb11373: T,
     ///A hoisted value.
+    pub h_28e5f36f38: T,
+    ///A hoisted value.
+    pub h_ea69842ea0: T,
+    ///A hoisted value.
+    pub h_bb0516a8b8: T,
+    ///A hoisted value.
+    pub h_67ec219f52: T,
+    ///A hoisted value.
     pub h_6aee910bb3: T,
+    ///A hoisted value.
+    pub h_8f469a9529: T,
+    ///A hoisted value.
+    pub h_114e6d5141: T,
+    ///A hoisted value.
+    pub h_e0a3ef142e: T,
+    ///A hoisted value.
+    pub h_6b11421df4: T,
     ///A hoisted value.
     pub h_6b5534b694: T,
     ///A hoisted value.
@@ -1040,7 +1190,11 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_75a4271bc3: T,
     ///A hoisted value.
-    pub h_75da81431b: T,
+    pub h_77872a87cf: T,
+    ///A hoisted value.
+    pub h_d483bddb69: T,
+    ///A hoisted value.
+    pub h_77d7539ee5: T,
     ///A hoisted value.
     pub h_1403832f26: T,
     ///A hoisted value.
@@ -1051,26 +1205,6 @@ pub struct Prepared<T> {
     pub h_7a637cb9ec: T,
     ///A hoisted value.
     pub h_7aa874955a: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_fd8a48cdad: T,
-    ///A hoisted value.
-    pub h_754b1f0dd1: T,
-    ///A hoisted value.
-    pub h_7ab20ded45: T,
     ///A hoisted value.
     pub h_08e79d817d: T,
     ///A hoisted value.
@@ -1102,6 +1236,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_80fbbd769f: T,
     ///A hoisted value.
+    pub h_813c2804ce: T,
+    ///A hoisted value.
     pub h_825d203239: T,
     ///A hoisted value.
     pub h_83f6a78d42: T,
@@ -1120,13 +1256,15 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_8dbcebe4ce: T,
     ///A hoisted value.
+    pub h_8de7fb8e53: T,
+    ///A hoisted value.
+    pub h_8f21f83c47: T,
+    ///A hoisted value.
     pub h_8fd048cb3f: T,
     ///A hoisted value.
     pub h_7d4f6491ee: T,
     ///A hoisted value.
     pub h_9075f24ea1: T,
-    ///A hoisted value.
-    pub h_917fb55294: T,
     ///A hoisted value.
     pub h_91d8be6e2a: T,
     ///A hoisted value.
@@ -1137,12 +1275,6 @@ pub struct Prepared<T> {
     pub h_91e9a3954e: T,
     ///A hoisted value.
     pub h_93754b7d36: T,
-    ///A hoisted value.
-    pub h_8a51924eba: T,
-    ///A hoisted value.
-    pub h_ca1388b654: T,
-    ///A hoisted value.
-    pub h_938f1fe22d: T,
     ///A hoisted value.
     pub h_93a2b58703: T,
     ///A hoisted value.
@@ -1163,6 +1295,10 @@ pub struct Prepared<T> {
     pub h_96145f0a11: T,
     ///A hoisted value.
     pub h_967e269873: T,
+    ///A hoisted value.
+    pub h_efef0c6928: T,
+    ///A hoisted value.
+    pub h_97f4533ec0: T,
     ///A hoisted value.
     pub h_4147330079: T,
     ///A hoisted value.
@@ -1322,8 +1458,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_b4b09f4155: T,
     ///A hoisted value.
-    pub h_b514ec8a3a: T,
-    ///A hoisted value.
     pub h_b53b46de50: T,
     ///A hoisted value.
     pub h_b541c2de50: T,
@@ -1337,6 +1471,10 @@ pub struct Prepared<T> {
     pub h_b9f6f318de: T,
     ///A hoisted value.
     pub h_bc6bdf793a: T,
+    ///A hoisted value.
+    pub h_c9d142b208: T,
+    ///A hoisted value.
+    pub h_c02e5d6dad: T,
     ///A hoisted value.
     pub h_c0600daecf: T,
     ///A hoisted value.
@@ -1390,6 +1528,8 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_c98f3832f1: T,
     ///A hoisted value.
+    pub h_c9de7fa8bb: T,
+    ///A hoisted value.
     pub h_cb146f67ee: T,
     ///A hoisted value.
     pub h_ccf3ff8924: T,
@@ -1414,8 +1554,6 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_d4115ec4c2: T,
     ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
     pub h_d7caccea98: T,
     ///A hoisted value.
     pub h_d8c9ab5b4d: T,
@@ -1427,8 +1565,6 @@ pub struct Prepared<T> {
     pub h_dca21bfbf9: T,
     ///A hoisted value.
     pub h_dd973db20a: T,
-    ///A hoisted value.
-    pub h_de403aeeca: T,
     ///A hoisted value.
     pub h_e1de3958fd: T,
     ///A hoisted value.
@@ -1446,11 +1582,13 @@ pub struct Prepared<T> {
     ///A hoisted value.
     pub h_ea62f82ea0: T,
     ///A hoisted value.
+    pub h_f0ab53e620: T,
+    ///A hoisted value.
+    pub h_eeff3ee8e5: T,
+    ///A hoisted value.
     pub h_4d007922bb: T,
     ///A hoisted value.
     pub h_ef87b3a04f: T,
-    ///A hoisted value.
-    pub h_f0ab53e620: T,
     ///A hoisted value.
     pub h_f1d666fb91: T,
     ///A hoisted value.
@@ -1459,6 +1597,18 @@ pub struct Prepared<T> {
     pub h_f8899adb34: T,
     ///A hoisted value.
     pub h_f8f11d3355: T,
+    ///A hoisted value.
+    pub h_fb18812176: T,
+    ///A hoisted value.
+    pub h_7f4812e227: T,
+    ///A hoisted value.
+    pub h_8e6450c4d8: T,
+    ///A hoisted value.
+    pub h_6c0dafb4f2: T,
+    ///A hoisted value.
+    pub h_f641723e69: T,
+    ///A hoisted value.
+    pub h_fb4d7e3d01: T,
     ///A hoisted value.
     pub h_fbb1d06bcb: T,
     ///A hoisted value.
@@ -1557,6 +1707,9 @@ impl<T: Real> Prepared<T> {
         let h_03ea6ac355 = -(h_4cf4058622);
         let h_3aca476933 = h_50ff316469 * pivot_x;
         let h_044f432065 = T::c(-4.0) * h_3aca476933;
+        let h_21b536a3ca = gravity * turret_mass;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
         let h_2de9b37488 = -(h_f736ab07f8);
         let h_0e85d8a8f7 = h_19422548fd + h_2de9b37488;
         let h_5a044d0e8f = h_0e85d8a8f7 * h_bcaa8d1793;
@@ -1593,7 +1746,13 @@ impl<T: Real> Prepared<T> {
         let h_0ec3b54a48 = T::c(-1.3333333333333333) * h_b2558184c8;
         let h_10b70b4f9c = h_50ff316469 * h_964efbff0e;
         let h_11e022e735 = friction * rocket_mass;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
+        let h_82608730dc = gravity * h_50f153c6d9;
+        let h_1220e4cc29 = h_058ed069f4 + h_82608730dc + h_bcaa8d1793;
         let h_1236f3a8e2 = T::c(8.0) * h_0aa758b949;
+        let h_77c7027acc = support_a * support_a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_3c885c096b = h_a33ce4d970 * h_bcaa8d1793;
         let h_9bafe113a0 = friction * h_77c8e3be9f;
         let h_158974b670 = h_3c885c096b * h_9bafe113a0;
@@ -1621,6 +1780,7 @@ impl<T: Real> Prepared<T> {
         let h_e11df2b39a = h_e440db9e8a * pivot_z;
         let h_190db0cb92 = -(h_e11df2b39a);
         let h_19ae0261b7 = T::c(-6.0) * h_05d64175ff;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_1a9a2df925 = h_158423fc7e * h_e440db9e8a;
         let h_14b7c2d2f9 = h_11cb596f6f + h_c3dec62c44;
         let h_dec961d676 = h_0cff2d90ec * h_14b7c2d2f9;
@@ -1631,6 +1791,8 @@ impl<T: Real> Prepared<T> {
         let h_234a43fba8 = -(h_9b7470c96f);
         let h_253982a8f0 = T::c(-3.0) * h_9a7f2a1aca;
         let h_25f317680f = T::c(-8.0) * h_05d64175ff;
+        let h_757b781cd7 = support_d * support_d;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_a57b1d3a1a = h_77c8e3be9f * rocket_mass;
         let h_540112d6d4 = h_158423fc7e * h_a57b1d3a1a;
         let h_27be232e66 = T::c(-4.0) * h_540112d6d4;
@@ -1663,6 +1825,19 @@ impl<T: Real> Prepared<T> {
         let h_9b1cc43ffa = h_342c90bcd4 + h_5c76d4e2f5;
         let h_2a0c9a8dec = T::c(0.6666666666666666) * h_9b1cc43ffa;
         let h_2b0ac972bd = h_3c8f210c7c * h_e440db9e8a;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_2c05ffdd02 = h_130d0bbd52 + h_2738090a83 + h_8ebce7ecc8 + h_ca355debad
+            + h_d74796b8a0 + ramp_rotary_inertia;
         let h_2c61410569 = T::c(-2.0) * h_540112d6d4;
         let h_c3a3ab7bb5 = h_5550888ce0 * h_9bafe113a0;
         let h_2d77c66734 = T::c(-0.5) * h_c3a3ab7bb5;
@@ -1682,24 +1857,7 @@ impl<T: Real> Prepared<T> {
         let h_69d3465531 = h_bc7302f8c7 * pivot_x;
         let h_333424e6dd = T::c(2.0) * h_69d3465531;
         let h_34b86f9d60 = T::c(-4.0) * h_05d64175ff;
-        let h_757b781cd7 = support_d * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_24e6eaf387 = h_3d9ded0c16 * stabilizer_mass;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_ebe9cb93f6 = h_24e6eaf387 + h_653e6e7365 + h_8ada4f61f5 + h_c46e96cf7f
-            + h_d74796b8a0 + ramp_rotary_inertia;
-        let h_35166014a6 = T::c(0.5) * h_ebe9cb93f6;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_f9c3474ab2 = h_b425e71853 * h_bcaa8d1793;
         let h_36374e72ea = T::c(-1.25) * h_f9c3474ab2;
@@ -1710,6 +1868,7 @@ impl<T: Real> Prepared<T> {
         let h_3a948d57e6 = T::c(2.0) * h_a832bcb640;
         let h_3ad1436933 = h_50ff316469 * pivot_z;
         let h_3c95cb8d79 = -(h_a832bcb640);
+        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_3e43adc912 = T::c(8.0) * h_ec51114d9e;
         let h_ee12c7eebc = friction * gravity;
         let h_3fa7c1e54f = h_b425e71853 * h_ee12c7eebc;
@@ -1753,6 +1912,7 @@ impl<T: Real> Prepared<T> {
         let h_e3e16f707a = h_84bbf264e8 + h_91541b7bdb;
         let h_a3952bea6a = h_b9546f6a5f * h_e3e16f707a;
         let h_436039996d = h_9ee93a9f8c + h_a3952bea6a;
+        let h_4376fd6642 = T::c(0.5) * h_2c05ffdd02;
         let h_45dfef09a7 = h_cc670909f4 * h_e440db9e8a;
         let h_46250bcef0 = T::c(2.0) * h_bcc8492336;
         let h_479ff499ff = h_b425e71853 * pivot_x;
@@ -1767,6 +1927,8 @@ impl<T: Real> Prepared<T> {
         let h_38d17441b0 = h_58611c7d66 + h_8fc1ee99ef;
         let h_4cc929831e = h_38d17441b0 * ramp_length;
         let h_4cecf98622 = h_eaf8259476 * pivot_x;
+        let h_4d5117d961 = T::c(0.5) * h_540112d6d4;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let h_4e44e075d7 = h_11e022e735 * h_b425e71853;
         let h_4e57612d67 = T::c(0.5) * h_c3a3ab7bb5;
         let h_49de2beb58 = h_58611c7d66 * ramp_mass_per_length;
@@ -1779,9 +1941,9 @@ impl<T: Real> Prepared<T> {
         let h_fb795a8db8 = h_0f23f7d63a * ramp_length;
         let h_5245b9a6ee = T::c(-0.5) * h_fb795a8db8;
         let h_528135adc7 = T::c(-12.0) * h_05d64175ff;
+        let h_54f0dfd3a8 = T::c(0.5) * ramp_rotary_inertia;
+        let h_56b66b8d62 = turret_mass * turret_x;
         let h_56bd678d62 = turret_mass * turret_z;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_56eac660bf = chassis_mass + h_15baeaf1c7 + h_77872a87cf + rocket_mass;
         let h_5da5c38542 = h_50ff316469 * h_bcaa8d1793;
         let h_596ee6282e = T::c(-1.25) * h_5da5c38542;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
@@ -1798,7 +1960,15 @@ impl<T: Real> Prepared<T> {
         let h_a442f4294d = h_8b261c8fda * rocket_mass;
         let h_674e48e100 = T::c(-2.0) * h_a442f4294d;
         let h_67ddb11373 = T::c(-2.0) * h_4834add02d;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_ea69842ea0 = gravity * pivot_z;
+        let h_bb0516a8b8 = h_28e5f36f38 + h_ea69842ea0;
+        let h_67ec219f52 = h_bb0516a8b8 * rocket_mass;
         let h_6aee910bb3 = T::c(2.0) * h_9a7f2a1aca;
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_6b11421df4 = h_114e6d5141 + h_30681fcf3b + h_e0a3ef142e;
         let h_6b5534b694 = T::c(0.5) * h_05d64175ff;
         let h_6b643c553d = T::c(4.0) * h_48ab3cb21b;
         let h_6e07ac9d68 = h_ee12c7eebc * pivot_x;
@@ -1810,23 +1980,14 @@ impl<T: Real> Prepared<T> {
         let h_726d2c27d8 = -(h_0b5647693e);
         let h_74d509f73e = T::c(-4.0) * h_50ff316469;
         let h_75a4271bc3 = T::c(0.5) * h_06176c3fc3;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let h_1403832f26 = h_50ff316469 * h_f14d3853ae;
         let h_7918fdf426 = T::c(1.25) * h_1403832f26;
         let h_79ec8ad888 = h_11e022e735 * h_50ff316469;
         let h_7a637cb9ec = -(h_4cecf98622);
         let h_7aa874955a = -(h_bcaa8d1793);
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_fd8a48cdad = h_813c2804ce * rocket_mass;
-        let h_754b1f0dd1 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
-            + h_fd8a48cdad;
-        let h_7ab20ded45 = gravity * h_754b1f0dd1;
         let h_08e79d817d = h_50130d72b9 * h_9dcd04426b;
         let h_631e562471 = T::c(-0.16666666666666666) * h_1fee1cc90a * h_6a512a8187;
         let h_8ee1feffc4 = h_c57cd3ecdd * h_f8dd5244d6;
@@ -1842,6 +2003,7 @@ impl<T: Real> Prepared<T> {
         let h_8081821115 = T::c(8.0) * h_99bed3dcbf;
         let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
         let h_80fbbd769f = h_bcaa8d1793 * pivot_z;
+        let h_813c2804ce = cm_height + pivot_z;
         let h_825d203239 = T::c(1.25) * h_eaf8259476;
         let h_83f6a78d42 = h_2127c3e197 * h_5550888ce0;
         let h_854bd799af = T::c(1.25) * h_f9c3474ab2;
@@ -1851,18 +2013,16 @@ impl<T: Real> Prepared<T> {
         let h_8bf99ec0e1 = T::c(4.0) * h_0aa758b949;
         let h_8caaa46a18 = T::c(-6.0) * h_c61d262ca8;
         let h_8dbcebe4ce = h_3c885c096b * ramp_support;
+        let h_8de7fb8e53 = h_50f153c6d9 + h_77872a87cf + rocket_mass;
+        let h_8f21f83c47 = chassis_mass * gravity;
         let h_8fd048cb3f = T::c(-4.0) * h_bcc8492336;
         let h_7d4f6491ee = h_101f8703e6 * h_bcaa8d1793;
         let h_9075f24ea1 = T::c(2.5) * h_7d4f6491ee;
-        let h_917fb55294 = gravity * h_77872a87cf;
         let h_91d8be6e2a = T::c(1.25) * h_7d4f6491ee;
         let h_a9b263285f = h_101f8703e6 * ramp_support;
         let h_62d22758c0 = h_a9b263285f * h_bcaa8d1793;
         let h_91e9a3954e = T::c(-1.25) * h_62d22758c0;
         let h_93754b7d36 = -(h_eaf8259476);
-        let h_8a51924eba = h_203ff57a59 * stabilizer_mass;
-        let h_ca1388b654 = h_77872a87cf * turret_x;
-        let h_938f1fe22d = h_30681fcf3b + h_8a51924eba + h_ca1388b654;
         let h_93a2b58703 = T::c(-2.5) * h_5da5c38542;
         let h_948ea1f2e3 = T::c(-8.0) * h_c61d262ca8;
         let h_e6bcc6c229 = T::c(-0.5) * h_c3dec62c44;
@@ -1873,6 +2033,8 @@ impl<T: Real> Prepared<T> {
         let h_95b016478c = T::c(-8.0) * h_81540dd7d0;
         let h_96145f0a11 = h_11e022e735 * h_fd0377f9a5;
         let h_967e269873 = -(support_a);
+        let h_efef0c6928 = gravity * h_114e6d5141;
+        let h_97f4533ec0 = h_36281abd82 + h_4d93eeefdb + h_80f4b1769f + h_efef0c6928;
         let h_4147330079 = h_569a879325 * h_f8dd5244d6;
         let h_f391fc9457 = T::c(-0.5) * h_1fee1cc90a * h_8848f41800;
         let h_c8f20e50d9 = h_6fc0cd2daa + h_f391fc9457;
@@ -1952,7 +2114,6 @@ impl<T: Real> Prepared<T> {
         let h_b44de0ff42 = h_14b7c2d2f9 * h_bcaa8d1793 * ramp_support;
         let h_b46f5b940d = T::c(12.0) * h_0aa758b949;
         let h_b4b09f4155 = T::c(6.0) * h_ec51114d9e;
-        let h_b514ec8a3a = gravity * h_938f1fe22d;
         let h_b53b46de50 = h_9970badd0e * pivot_z;
         let h_b541c2de50 = h_9970badd0e * pivot_x;
         let h_b5d1722200 = T::c(-2.0) * h_158423fc7e;
@@ -1960,6 +2121,8 @@ impl<T: Real> Prepared<T> {
         let h_b9557118ea = h_14b7c2d2f9 * h_964efbff0e;
         let h_b9f6f318de = T::c(12.0) * h_9a7f2a1aca;
         let h_bc6bdf793a = T::c(4.0) * h_69d3465531;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let h_c0600daecf = h_30681fcf3b * h_8b261c8fda;
         let h_c1d7a90dc4 = T::c(0.5) * h_db3767da4b;
         let h_47879f2c62 = T::c(-0.3333333333333333) * h_569a879325
@@ -1987,6 +2150,7 @@ impl<T: Real> Prepared<T> {
         let h_c8261a67cc = gravity * h_158423fc7e;
         let h_c8dd28b4b5 = T::c(-4.0) * h_9a7f2a1aca;
         let h_c98f3832f1 = T::c(2.0) * h_05d64175ff;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let h_cb146f67ee = T::c(-2.0) * h_83f6a78d42;
         let h_ccf3ff8924 = -(h_8b261c8fda);
         let h_cd28d3d479 = T::c(3.0) * h_ec51114d9e;
@@ -1999,14 +2163,12 @@ impl<T: Real> Prepared<T> {
         let h_1b5f3c051b = h_a7f26b2b8b * h_b9546f6a5f;
         let h_d3fbbecb0f = h_1b5f3c051b + h_9ee93a9f8c;
         let h_d4115ec4c2 = gravity * h_203ff57a59;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_d7caccea98 = T::c(2.0) * h_bc7302f8c7;
         let h_d8c9ab5b4d = T::c(-0.3333333333333333) * h_9b1cc43ffa;
         let h_dc276c5dce = T::c(2.0) * h_9b7470c96f;
         let h_dc30511fcd = T::c(-4.0) * h_c61d262ca8;
         let h_dca21bfbf9 = T::c(-4.0) * h_b541c2de50;
         let h_dd973db20a = -(h_b72df08c1d);
-        let h_de403aeeca = gravity * h_56eac660bf;
         let h_e1de3958fd = T::c(-4.0) * h_48ab3cb21b;
         let h_e4eccca770 = h_8b261c8fda * h_e440db9e8a;
         let h_e5281e142d = h_ee12c7eebc * h_fd0377f9a5;
@@ -2016,13 +2178,20 @@ impl<T: Real> Prepared<T> {
             * elevation_deg;
         let h_ea4e87fba4 = h_158423fc7e * h_ee12c7eebc;
         let h_ea62f82ea0 = gravity * pivot_x;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let h_ef87b3a04f = T::c(-2.0) * h_4d007922bb;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_f1d666fb91 = h_8b261c8fda * h_fc69cb6b99;
         let h_f65350a29b = T::c(-2.0) * h_05d64175ff;
         let h_f8899adb34 = T::c(8.0) * h_9a7f2a1aca;
         let h_f8f11d3355 = T::c(-4.0) * h_9970badd0e;
+        let h_fb18812176 = h_28e5f36f38 * stabilizer_mass;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_6c0dafb4f2 = h_7f4812e227 + h_8e6450c4d8;
+        let h_f641723e69 = gravity * h_6c0dafb4f2;
+        let h_fb4d7e3d01 = h_67ec219f52 + h_77d7539ee5 + h_c02e5d6dad + h_f641723e69;
         let h_fbb1d06bcb = T::c(4.0) * h_45010117f5;
         let h_fc95143077 = h_3c885c096b * h_77c8e3be9f;
         Prepared {
@@ -2116,6 +2285,9 @@ impl<T: Real> Prepared<T> {
             h_03ea6ac355,
             h_3aca476933,
             h_044f432065,
+            h_21b536a3ca,
+            h_7b5538fcbf,
+            h_058ed069f4,
             h_2de9b37488,
             h_0e85d8a8f7,
             h_5a044d0e8f,
@@ -2152,7 +2324,13 @@ impl<T: Real> Prepared<T> {
             h_0ec3b54a48,
             h_10b70b4f9c,
             h_11e022e735,
+            h_15baeaf1c7,
+            h_50f153c6d9,
+            h_82608730dc,
+            h_1220e4cc29,
             h_1236f3a8e2,
+            h_77c7027acc,
+            h_130d0bbd52,
             h_3c885c096b,
             h_9bafe113a0,
             h_158974b670,
@@ -2180,6 +2358,7 @@ impl<T: Real> Prepared<T> {
             h_e11df2b39a,
             h_190db0cb92,
             h_19ae0261b7,
+            h_1a3d66ffaa,
             h_1a9a2df925,
             h_14b7c2d2f9,
             h_dec961d676,
@@ -2190,6 +2369,8 @@ impl<T: Real> Prepared<T> {
             h_234a43fba8,
             h_253982a8f0,
             h_25f317680f,
+            h_757b781cd7,
+            h_2738090a83,
             h_a57b1d3a1a,
             h_540112d6d4,
             h_27be232e66,
@@ -2222,6 +2403,18 @@ impl<T: Real> Prepared<T> {
             h_9b1cc43ffa,
             h_2a0c9a8dec,
             h_2b0ac972bd,
+            h_dd98c53862,
+            h_f97ec30195,
+            h_d55097e327,
+            h_8ebce7ecc8,
+            h_55c67ee7a7,
+            h_75da81431b,
+            h_ca355debad,
+            h_42f2602eec,
+            h_5971121d5f,
+            h_5ec9703597,
+            h_d74796b8a0,
+            h_2c05ffdd02,
             h_2c61410569,
             h_c3a3ab7bb5,
             h_2d77c66734,
@@ -2241,23 +2434,7 @@ impl<T: Real> Prepared<T> {
             h_69d3465531,
             h_333424e6dd,
             h_34b86f9d60,
-            h_757b781cd7,
-            h_77c7027acc,
-            h_3d9ded0c16,
-            h_24e6eaf387,
-            h_f97ec30195,
-            h_653e6e7365,
-            h_77872a87cf,
-            h_dd98c53862,
-            h_8ada4f61f5,
-            h_55c67ee7a7,
-            h_c46e96cf7f,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_d74796b8a0,
-            h_ebe9cb93f6,
-            h_35166014a6,
+            h_36281abd82,
             h_b425e71853,
             h_f9c3474ab2,
             h_36374e72ea,
@@ -2268,6 +2445,7 @@ impl<T: Real> Prepared<T> {
             h_3a948d57e6,
             h_3ad1436933,
             h_3c95cb8d79,
+            h_3d9ded0c16,
             h_3e43adc912,
             h_ee12c7eebc,
             h_3fa7c1e54f,
@@ -2310,6 +2488,7 @@ impl<T: Real> Prepared<T> {
             h_e3e16f707a,
             h_a3952bea6a,
             h_436039996d,
+            h_4376fd6642,
             h_45dfef09a7,
             h_46250bcef0,
             h_479ff499ff,
@@ -2324,6 +2503,8 @@ impl<T: Real> Prepared<T> {
             h_38d17441b0,
             h_4cc929831e,
             h_4cecf98622,
+            h_4d5117d961,
+            h_4d93eeefdb,
             h_4e44e075d7,
             h_4e57612d67,
             h_49de2beb58,
@@ -2336,9 +2517,9 @@ impl<T: Real> Prepared<T> {
             h_fb795a8db8,
             h_5245b9a6ee,
             h_528135adc7,
+            h_54f0dfd3a8,
+            h_56b66b8d62,
             h_56bd678d62,
-            h_15baeaf1c7,
-            h_56eac660bf,
             h_5da5c38542,
             h_596ee6282e,
             h_5c4b5c867f,
@@ -2355,7 +2536,15 @@ impl<T: Real> Prepared<T> {
             h_a442f4294d,
             h_674e48e100,
             h_67ddb11373,
+            h_28e5f36f38,
+            h_ea69842ea0,
+            h_bb0516a8b8,
+            h_67ec219f52,
             h_6aee910bb3,
+            h_8f469a9529,
+            h_114e6d5141,
+            h_e0a3ef142e,
+            h_6b11421df4,
             h_6b5534b694,
             h_6b643c553d,
             h_6e07ac9d68,
@@ -2367,22 +2556,14 @@ impl<T: Real> Prepared<T> {
             h_726d2c27d8,
             h_74d509f73e,
             h_75a4271bc3,
-            h_75da81431b,
+            h_77872a87cf,
+            h_d483bddb69,
+            h_77d7539ee5,
             h_1403832f26,
             h_7918fdf426,
             h_79ec8ad888,
             h_7a637cb9ec,
             h_7aa874955a,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_d483bddb69,
-            h_930be219a3,
-            h_813c2804ce,
-            h_fd8a48cdad,
-            h_754b1f0dd1,
-            h_7ab20ded45,
             h_08e79d817d,
             h_631e562471,
             h_8ee1feffc4,
@@ -2398,6 +2579,7 @@ impl<T: Real> Prepared<T> {
             h_8081821115,
             h_80f4b1769f,
             h_80fbbd769f,
+            h_813c2804ce,
             h_825d203239,
             h_83f6a78d42,
             h_854bd799af,
@@ -2407,18 +2589,16 @@ impl<T: Real> Prepared<T> {
             h_8bf99ec0e1,
             h_8caaa46a18,
             h_8dbcebe4ce,
+            h_8de7fb8e53,
+            h_8f21f83c47,
             h_8fd048cb3f,
             h_7d4f6491ee,
             h_9075f24ea1,
-            h_917fb55294,
             h_91d8be6e2a,
             h_a9b263285f,
             h_62d22758c0,
             h_91e9a3954e,
             h_93754b7d36,
-            h_8a51924eba,
-            h_ca1388b654,
-            h_938f1fe22d,
             h_93a2b58703,
             h_948ea1f2e3,
             h_e6bcc6c229,
@@ -2429,6 +2609,8 @@ impl<T: Real> Prepared<T> {
             h_95b016478c,
             h_96145f0a11,
             h_967e269873,
+            h_efef0c6928,
+            h_97f4533ec0,
             h_4147330079,
             h_f391fc9457,
             h_c8f20e50d9,
@@ -2508,7 +2690,6 @@ impl<T: Real> Prepared<T> {
             h_b44de0ff42,
             h_b46f5b940d,
             h_b4b09f4155,
-            h_b514ec8a3a,
             h_b53b46de50,
             h_b541c2de50,
             h_b5d1722200,
@@ -2516,6 +2697,8 @@ impl<T: Real> Prepared<T> {
             h_b9557118ea,
             h_b9f6f318de,
             h_bc6bdf793a,
+            h_c9d142b208,
+            h_c02e5d6dad,
             h_c0600daecf,
             h_c1d7a90dc4,
             h_47879f2c62,
@@ -2542,6 +2725,7 @@ impl<T: Real> Prepared<T> {
             h_c8261a67cc,
             h_c8dd28b4b5,
             h_c98f3832f1,
+            h_c9de7fa8bb,
             h_cb146f67ee,
             h_ccf3ff8924,
             h_cd28d3d479,
@@ -2554,14 +2738,12 @@ impl<T: Real> Prepared<T> {
             h_1b5f3c051b,
             h_d3fbbecb0f,
             h_d4115ec4c2,
-            h_d55097e327,
             h_d7caccea98,
             h_d8c9ab5b4d,
             h_dc276c5dce,
             h_dc30511fcd,
             h_dca21bfbf9,
             h_dd973db20a,
-            h_de403aeeca,
             h_e1de3958fd,
             h_e4eccca770,
             h_e5281e142d,
@@ -2570,13 +2752,20 @@ impl<T: Real> Prepared<T> {
             h_ea1fb527ac,
             h_ea4e87fba4,
             h_ea62f82ea0,
+            h_f0ab53e620,
+            h_eeff3ee8e5,
             h_4d007922bb,
             h_ef87b3a04f,
-            h_f0ab53e620,
             h_f1d666fb91,
             h_f65350a29b,
             h_f8899adb34,
             h_f8f11d3355,
+            h_fb18812176,
+            h_7f4812e227,
+            h_8e6450c4d8,
+            h_6c0dafb4f2,
+            h_f641723e69,
+            h_fb4d7e3d01,
             h_fbb1d06bcb,
             h_fc95143077,
         }
@@ -2600,7 +2789,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 391 per call (156 hoisted to `Prepared::new`; 2776 in the expression trees before elimination).
+///Total ops: 391 per call (172 hoisted to `Prepared::new`; 2776 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -2630,7 +2819,7 @@ pub fn dynamics<T: Real>(
     let t_e03d51997f = t_5a225864c5 * t_8c49eb8eae;
     let t_3883b8f035 = t_e03d51997f - t_b384f27cb1;
     let t_ea227748b9 = t_3883b8f035 * xi2;
-    let t_c14269265a = pre.h_938f1fe22d + t_ea227748b9;
+    let t_8f693eb77e = pre.h_6b11421df4 + t_ea227748b9;
     let t_4909e15445 = (-t_8693a5ec29) * t_f7bd5706cb;
     let t_947f7d44b5 = pre.rocket_mass * t_609dea5a76;
     let t_4e7d8381de = pre.h_9b7470c96f * t_8693a5ec29;
@@ -2666,7 +2855,7 @@ pub fn dynamics<T: Real>(
     let t_6a6cdb9d42 = pre.h_fc69cb6b99 * t_334396b583;
     let t_6e81108280 = t_00b45eaa04 + t_0d33dcea9b + t_6a6cdb9d42;
     let t_c21c714223 = t_6e81108280 * xi2;
-    let t_5d5db3a966 = pre.h_ebe9cb93f6 + t_c21c714223;
+    let t_d0f63c01a7 = pre.h_2c05ffdd02 + t_c21c714223;
     let t_0b2a562a25 = pre.h_30681fcf3b * t_609dea5a76;
     let t_019fcf70db = pre.h_4cecf98622 * (-t_8693a5ec29);
     let t_9d58577ba9 = pre.h_4cf4058622 * t_609dea5a76;
@@ -2748,7 +2937,7 @@ pub fn dynamics<T: Real>(
     let t_baba4c8dac = contact_d * pre.ground_stiffness;
     let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
     let t_0a7777e66d = t_de9a2b62cd * xi0;
-    let t_4d61c37e1e = pre.h_de403aeeca + t_0a7777e66d;
+    let t_8911807cf3 = pre.h_1220e4cc29 + t_0a7777e66d;
     let t_2223e05146 = pre.h_eaf8259476 * t_cf50e1d804;
     let t_a461b074bd = pre.rocket_mass * t_415fbae1ff;
     let t_7516a1e8e7 = t_2223e05146 + t_a461b074bd;
@@ -2757,8 +2946,8 @@ pub fn dynamics<T: Real>(
     let t_de0e5a20d4 = pre.h_e440db9e8a * (-t_db3dd289ea);
     let t_58522780ed = t_27452c2d8e + t_de0e5a20d4;
     let t_f64c4ff9ee = t_58522780ed * t_8693a5ec29;
-    let t_93141c0870 = t_642cba4a1e + t_8063324dc5 + t_8713ec7636 + t_9325004ce9
-        + t_f64c4ff9ee - t_4d61c37e1e;
+    let t_3d510c2046 = t_642cba4a1e + t_8063324dc5 + t_8713ec7636 + t_9325004ce9
+        + t_f64c4ff9ee - t_8911807cf3;
     let t_278c6db0d9 = pre.h_dc276c5dce * t_cf5445d804;
     let t_6197f93673 = T::c(-4.0) * dxi2;
     let t_21144cbe2d = pre.h_bcc8492336 * t_6197f93673;
@@ -2858,7 +3047,7 @@ pub fn dynamics<T: Real>(
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
     let t_b5304ab382 = t_be5875dc08 * xi1;
     let t_cb93ae0264 = pre.h_e11df2b39a * sliding;
-    let t_cff7096250 = pre.h_b514ec8a3a + t_b5304ab382 + t_cb93ae0264;
+    let t_68e883a3b9 = pre.h_97f4533ec0 + t_b5304ab382 + t_cb93ae0264;
     let t_57bd91d1db = pre.h_bcc8492336 * t_b75f5157f8;
     let t_c58781e118 = pre.h_9dd19337b8 * t_415fbae1ff;
     let t_434b11605c = t_57bd91d1db + t_c58781e118;
@@ -2881,8 +3070,8 @@ pub fn dynamics<T: Real>(
     let t_e96e279dc7 = pre.h_e11716b39a * (-t_db3dd289ea);
     let t_03a80f5109 = t_1601c73730 + t_17edb6604e + t_e96e279dc7;
     let t_efa6f3b258 = t_03a80f5109 * t_8693a5ec29;
-    let t_688136b524 = t_0da0a8ffd7 + t_3578bab646 + t_8d5703aa60 + t_93218c4ce9
-        + t_efa6f3b258 - t_cff7096250;
+    let t_32531daeb0 = t_0da0a8ffd7 + t_3578bab646 + t_8d5703aa60 + t_93218c4ce9
+        + t_efa6f3b258 - t_68e883a3b9;
     let t_94d174d960 = pre.h_6aee910bb3 * t_cf5445d804;
     let t_92a73f2dde = pre.h_c3a3ab7bb5 * t_8693a5ec29;
     let t_eed6bc6612 = pre.h_06176c3fc3 * t_609dea5a76;
@@ -2961,18 +3150,18 @@ pub fn dynamics<T: Real>(
     let t_c5aa4d1aaf = t_c0221535e2 * xi2;
     let t_ce4b251b24 = t_037bafb498 + t_1b6d59b228 + t_c5aa4d1aaf;
     [
-        pre.h_56eac660bf,
-        t_c14269265a,
+        pre.h_8de7fb8e53,
+        t_8f693eb77e,
         t_f7ba79086d,
         t_32bb642c4f,
-        t_5d5db3a966,
+        t_d0f63c01a7,
         t_7be58c4644,
         t_64fdad0ca1,
         t_fffd640658,
         t_6dea38dc28,
         t_f243e8fe2b,
-        t_93141c0870,
-        t_688136b524,
+        t_3d510c2046,
+        t_32531daeb0,
         t_5aa3f0b8f9,
         t_ce4b251b24,
     ]
@@ -2984,7 +3173,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 181 per call (157 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
+///Total ops: 181 per call (175 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -3002,24 +3191,26 @@ pub fn energies<T: Real>(
     let dxi3 = v[3];
     let contact_a = u[2];
     let contact_d = u[3];
+    let t_16e96b6332 = dxi2 * xi3;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_7e1f917cd4 = t_16e96b6332 * t_8693a5ec29;
+    let t_194a3dd9ff = pre.h_7a637cb9ec * t_7e1f917cd4;
+    let t_65354cb90f = dxi0 * pre.h_6b11421df4;
+    let t_85bf3b00a0 = dxi1 * pre.h_4376fd6642;
+    let t_a3c99cd6c9 = pre.h_4cf4058622 * xi3;
+    let t_07a319c565 = pre.h_30681fcf3b + t_a3c99cd6c9;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_b7f55f81e4 = t_07a319c565 * t_e98a671ef6;
+    let t_9284561113 = t_194a3dd9ff + t_65354cb90f + t_85bf3b00a0 + t_b7f55f81e4;
+    let t_085eb25424 = dxi1 * t_9284561113;
+    let t_5f886662f6 = dxi0 * pre.rocket_mass;
+    let t_3c613de7fb = t_5f886662f6 * t_e98a671ef6;
+    let t_155d52dce7 = dxi0 * pre.h_93754b7d36;
+    let t_5a37268a37 = t_155d52dce7 * t_7e1f917cd4;
     let t_cf5445d804 = dxi2 * dxi2;
     let t_f3340962e1 = xi3 * xi3;
     let t_69f2a9879d = t_cf5445d804 * t_f3340962e1;
-    let t_31f1253314 = pre.h_540112d6d4 * t_69f2a9879d;
-    let t_53b55f61c0 = dxi0 * dxi0;
-    let t_78cbdfba27 = pre.h_56eac660bf * t_53b55f61c0;
-    let t_87685c148e = pre.rocket_mass * t_cf5445d804;
-    let t_141f91849e = t_31f1253314 + t_78cbdfba27 + t_87685c148e;
-    let t_1ca638b160 = T::c(0.5) * t_141f91849e;
-    let t_5f886662f6 = dxi0 * pre.rocket_mass;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_e98a671ef6 = dxi2 * t_609dea5a76;
-    let t_3c613de7fb = t_5f886662f6 * t_e98a671ef6;
-    let t_155d52dce7 = dxi0 * pre.h_93754b7d36;
-    let t_16e96b6332 = dxi2 * xi3;
-    let t_7e1f917cd4 = t_16e96b6332 * t_8693a5ec29;
-    let t_5a37268a37 = t_155d52dce7 * t_7e1f917cd4;
     let t_2a00944b80 = pre.h_379e973181 * t_69f2a9879d;
     let t_a642ca063f = dxi3 * pre.h_540112d6d4;
     let t_3d3c456039 = t_16e96b6332 * t_a642ca063f;
@@ -3073,8 +3264,6 @@ pub fn energies<T: Real>(
     let t_615c29c86d = pre.h_41202989af * t_16e96b6332;
     let t_2707d766ba = t_11ba6c008b + t_2a6c804d01 + t_615c29c86d;
     let t_9fe05995d5 = t_2707d766ba * t_609dea5a76;
-    let t_a3c99cd6c9 = pre.h_4cf4058622 * xi3;
-    let t_07a319c565 = pre.h_30681fcf3b + t_a3c99cd6c9;
     let t_4eecb6f42c = t_07a319c565 * t_8693a5ec29;
     let t_c492409abb = pre.h_4cecf98622 * t_144ef0724e;
     let t_cbd724619d = t_4eecb6f42c + t_c492409abb;
@@ -3096,24 +3285,24 @@ pub fn energies<T: Real>(
     let t_64bd419924 = t_10cbe0dc13 * xi2;
     let t_7aa765f563 = pre.h_a5846fb61c * t_86cba7fe27;
     let t_7ec861b08f = dxi1 * dxi2 * pre.h_fc69cb6b99 * t_8693a5ec29;
-    let t_11f75ba75c = dxi0 * pre.h_938f1fe22d;
-    let t_1505e3d46e = dxi1 * pre.h_35166014a6;
-    let t_194a3dd9ff = pre.h_7a637cb9ec * t_7e1f917cd4;
-    let t_b7f55f81e4 = t_07a319c565 * t_e98a671ef6;
-    let t_d79b930065 = t_11f75ba75c + t_1505e3d46e + t_194a3dd9ff + t_b7f55f81e4;
-    let t_f705d89bd6 = dxi1 * t_d79b930065;
-    let t_8e29a0ed7f = t_1ca638b160 + t_3c613de7fb + t_5a37268a37 + t_64bd419924
-        + t_7aa765f563 + t_7ec861b08f + t_f705d89bd6;
+    let t_31f1253314 = pre.h_540112d6d4 * t_69f2a9879d;
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_85082b0995 = pre.h_8de7fb8e53 * t_53b55f61c0;
+    let t_87685c148e = pre.rocket_mass * t_cf5445d804;
+    let t_9ae73daf16 = t_31f1253314 + t_85082b0995 + t_87685c148e;
+    let t_d0a2bf7e3d = T::c(0.5) * t_9ae73daf16;
+    let t_20c45239ac = t_085eb25424 + t_3c613de7fb + t_5a37268a37 + t_64bd419924
+        + t_7aa765f563 + t_7ec861b08f + t_d0a2bf7e3d;
     let t_614084d982 = pre.h_171a5e6aea * t_99b81271ca;
     let t_88b94467ca = pre.h_05d498ce67 * t_f3340962e1;
+    let t_c2dd857590 = t_609dea5a76 * t_f3340962e1;
+    let t_992343c0d4 = pre.h_d8c9ab5b4d * t_c2dd857590;
     let t_ac6c09c30b = contact_a * pre.ground_stiffness;
     let t_baba4c8dac = contact_d * pre.ground_stiffness;
     let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
     let t_8ad6f3e3b5 = T::c(0.5) * t_de9a2b62cd * xi0;
-    let t_1bc28b76fb = pre.h_de403aeeca + t_8ad6f3e3b5;
-    let t_8d9f1f4ad7 = t_1bc28b76fb * xi0;
-    let t_c2dd857590 = t_609dea5a76 * t_f3340962e1;
-    let t_992343c0d4 = pre.h_d8c9ab5b4d * t_c2dd857590;
+    let t_93dfd51e0c = pre.h_1220e4cc29 + t_8ad6f3e3b5;
+    let t_bd72006809 = t_93dfd51e0c * xi0;
     let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
     let t_dd2b917d63 = contact_d * pre.h_d20622289d;
     let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
@@ -3122,8 +3311,8 @@ pub fn energies<T: Real>(
     let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
     let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
     let t_d9c5a6d001 = t_0214eb6304 * xi0;
-    let t_7a53549841 = pre.h_b514ec8a3a + t_905c1cd813 + t_d9c5a6d001;
-    let t_db3f093a7b = t_7a53549841 * xi1;
+    let t_f7176510cb = pre.h_97f4533ec0 + t_905c1cd813 + t_d9c5a6d001;
+    let t_c2b80d588b = t_f7176510cb * xi1;
     let t_a3e56fd4f5 = pre.h_75a4271bc3 * t_f3340962e1;
     let t_9cb784a76c = pre.h_bcaa8d1793 + t_a3e56fd4f5;
     let t_0a105c65d9 = t_609dea5a76 * t_9cb784a76c;
@@ -3142,9 +3331,271 @@ pub fn energies<T: Real>(
     let t_7f3b5d9b3b = t_826d239345 * xi2;
     let t_c6bf3d7476 = t_0a105c65d9 + t_3950ab5f84 + t_7f3b5d9b3b;
     let t_fa918e9c7c = t_c6bf3d7476 * xi2;
-    let t_a5094b1909 = pre.h_7ab20ded45 + t_614084d982 + t_88b94467ca + t_8d9f1f4ad7
-        + t_992343c0d4 + t_db3f093a7b + t_fa918e9c7c;
-    [t_8e29a0ed7f, t_a5094b1909, T::c(0.0)]
+    let t_9582a646fb = pre.h_fb4d7e3d01 + t_614084d982 + t_88b94467ca + t_992343c0d4
+        + t_bd72006809 + t_c2b80d588b + t_fa918e9c7c;
+    [t_20c45239ac, t_9582a646fb, T::c(0.0)]
+}
+///Each term of T, V and D as stated, in the order of `INFO.terms`.
+///
+///Outputs, by index:
+///- `0`: Ek1 [paper (4)]: bottom construction C
+///- `1`: Ek2 [paper (4)]: stabilizer A
+///- `2`: Ek2 [paper (4)]: stabilizer D
+///- `3`: Ek3 [paper (4)]: top construction E
+///- `4`: Ek4 [paper (4)]: carriage L
+///- `5`: Ek6 [paper (4)]: rocket S
+///- `6`: Ek5 [paper (4)]: ramp vibration (rhoA/2) int eta_dot^2
+///- `7`: Ek5 [paper (4)]: ramp rotation (1/2) Jr xi1_dot^2
+///- `8`: Ep1 [paper (6)]: ground deformation under A and D, while each touches the ground
+///- `9`: Ep2 [paper (7)]: bottom construction
+///- `10`: Ep3 [paper (8)]: chassis-stabilizer girder
+///- `11`: Ep4 [paper (9)]: stabilizers
+///- `12`: Ep5 [paper (10)]: top construction
+///- `13`: Ep6 [paper (11)]: carriage
+///- `14`: Ep7,1 [paper (13)]: ramp bending
+///- `15`: Ep8 [paper (20)]: rocket weight
+///- `16`: Ep7,2 [paper (14)-(16)]: ramp axial force
+///- `17`: Ep7,3 [paper (17)-(19)]: ramp transversal force (regime 0 <= xi2 <= l9)
+///
+///Total ops: 236 per call (148 hoisted to `Prepared::new`; 1247 in the expression trees before elimination).
+#[inline(always)]
+pub fn terms<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 18] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
+    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
+    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
+    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
+    let t_3abe172f65 = T::c(0.5) * dxi1;
+    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
+    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
+    let t_76992012b6 = dxi1 * t_a84c29a074;
+    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
+    let t_4fc28b2db6 = pre.h_0aad632840 * (-dxi0);
+    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
+    let t_a5f48b62ce = t_4fc28b2db6 + t_f374f4a29a;
+    let t_4d529d4b3a = dxi1 * t_a5f48b62ce;
+    let t_8a4138c47d = t_0e4bcd6e60 + t_4d529d4b3a;
+    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
+    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
+    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
+    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
+    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
+    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
+    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
+    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
+    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
+    let t_ec00ce61ac = dxi1 * t_899d819bca;
+    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
+    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
+    let t_12f4fdbdab = dxi1 * pre.rocket_mass * t_14a13cf7e5;
+    let t_6350eabcf4 = dxi3 * pre.h_eaf8259476;
+    let t_f7364a0d88 = t_14a13cf7e5 * t_6350eabcf4;
+    let t_3eff8bb9cb = t_12f4fdbdab + t_f7364a0d88;
+    let t_4e074eef46 = dxi0 * pre.h_9b7470c96f;
+    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
+    let t_cdd35d7624 = T::c(2.0) * t_5013fb5b43;
+    let t_5ddd71ef72 = t_4e074eef46 * t_cdd35d7624;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_8f5b692af0 = t_cf5445d804 * xi3;
+    let t_9a73c45b25 = pre.h_379e973181 * t_8f5b692af0;
+    let t_cf50e1d804 = dxi2 * dxi3;
+    let t_fd83239ea8 = pre.h_540112d6d4 * t_cf50e1d804;
+    let t_9210e5ab5e = t_5ddd71ef72 + t_9a73c45b25 + t_fd83239ea8;
+    let t_4d36a27a40 = t_9210e5ab5e * xi3;
+    let t_33bcb140e0 = dxi3 * t_609dea5a76;
+    let t_45da7fdbdb = pre.h_4cf4058622 * t_33bcb140e0;
+    let t_2d47f065fb = pre.h_30681fcf3b * t_8693a5ec29;
+    let t_4510286e63 = pre.h_4cf4058622 * t_8693a5ec29;
+    let t_b12f03c204 = pre.h_4cecf98622 * t_609dea5a76;
+    let t_a6c7f6f5e2 = t_4510286e63 + t_b12f03c204;
+    let t_e7525ce9fd = t_a6c7f6f5e2 * xi3;
+    let t_ce3978bc97 = t_2d47f065fb + t_e7525ce9fd;
+    let t_a6c0c4edf0 = pre.h_fc69cb6b99 * t_609dea5a76;
+    let t_30f9ecf571 = t_a6c0c4edf0 - t_ce3978bc97;
+    let t_69fee14fd9 = dxi1 * t_30f9ecf571;
+    let t_6112dd9cf6 = pre.h_bcc8492336 * t_cdd35d7624;
+    let t_b06d93ac3a = pre.h_eaf8259476 * (-dxi0);
+    let t_6224f881ee = t_609dea5a76 * t_b06d93ac3a;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_fbef53118f = pre.h_41202989af * t_e98a671ef6;
+    let t_e4aeb0d1f4 = t_6112dd9cf6 + t_6224f881ee + t_fbef53118f;
+    let t_97dfa40c5b = t_e4aeb0d1f4 * xi3;
+    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
+    let t_f6a1e5b854 = pre.h_7a637cb9ec * t_5e388e43d5;
+    let t_73f869a601 = t_45da7fdbdb + t_69fee14fd9 + t_97dfa40c5b + t_f6a1e5b854;
+    let t_a01653f611 = dxi1 * t_73f869a601;
+    let t_be0a059247 = dxi2 * pre.h_234a43fba8;
+    let t_de2c4e81e1 = t_4e074eef46 * t_609dea5a76;
+    let t_15ac8767cc = t_be0a059247 + t_de2c4e81e1;
+    let t_1969b7e795 = t_15ac8767cc * xi3;
+    let t_320cf81eeb = pre.h_bcc8492336 * t_5e388e43d5;
+    let t_a022a163f5 = pre.h_dd973db20a * t_33bcb140e0;
+    let t_0382c94c03 = pre.h_b72df08c1d * t_8693a5ec29;
+    let t_254f802def = pre.h_bcc8492336 * t_609dea5a76;
+    let t_c4ff3e0b1d = pre.h_4d5117d961 * xi3;
+    let t_3305b12dde = t_0382c94c03 + t_254f802def + t_c4ff3e0b1d;
+    let t_f2a5c884f7 = dxi1 * t_3305b12dde * xi3;
+    let t_4f6ec61e43 = t_1969b7e795 + t_320cf81eeb + t_6350eabcf4 + t_a022a163f5
+        + t_f2a5c884f7;
+    let t_09c962632f = dxi1 * t_4f6ec61e43;
+    let t_efbfc5a8a2 = dxi3 * pre.h_9b7470c96f;
+    let t_1f2ca545fa = t_14a13cf7e5 * t_efbfc5a8a2;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_04dccc1414 = pre.h_540112d6d4 * t_86cba7fe27;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_a72bb947db = pre.rocket_mass * t_4169bae1ff;
+    let t_c23088790e = t_04dccc1414 + t_a72bb947db;
+    let t_6201285b4d = T::c(0.5) * t_c23088790e;
+    let t_0e9b5215c8 = pre.h_9a7f2a1aca * t_86cba7fe27;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_5c644c4a4e = dxi1 * pre.h_9a7f2a1aca * t_f3340962e1;
+    let t_2ef25249d3 = t_5c644c4a4e + t_efbfc5a8a2;
+    let t_8b32a4aa06 = dxi1 * t_2ef25249d3;
+    let t_954d6347e4 = t_0e9b5215c8 + t_8b32a4aa06;
+    let t_142d430ff4 = pre.h_05d64175ff * t_86cba7fe27;
+    let t_812dbfc4c2 = pre.h_05d64175ff * t_4169bae1ff * t_f3340962e1;
+    let t_8eb03bf61c = t_142d430ff4 + t_812dbfc4c2;
+    let t_461e19ffc9 = T::c(0.5) * t_8eb03bf61c * xi2;
+    let t_69cfe87669 = pre.h_c98f3832f1 * t_cf50e1d804 * xi3;
+    let t_a362624912 = t_461e19ffc9 + t_69cfe87669 - t_954d6347e4;
+    let t_b56b4c2acb = t_a362624912 * xi2;
+    let t_aea60deda0 = pre.h_253982a8f0 * t_cf50e1d804;
+    let t_fc87567d3c = pre.h_c98f3832f1 * t_8f5b692af0;
+    let t_4c11e513dd = t_aea60deda0 + t_fc87567d3c;
+    let t_f7ecbe4f14 = t_4c11e513dd * xi3;
+    let t_3da6376849 = t_09c962632f + t_1f2ca545fa + t_6201285b4d + t_b56b4c2acb
+        + t_f7ecbe4f14;
+    let t_e2dccf0642 = t_3da6376849 * xi2;
+    let t_31559ac89b = t_4d36a27a40 + t_a01653f611 + t_e2dccf0642 - t_3eff8bb9cb;
+    let t_427ca7d9f0 = t_31559ac89b * xi2;
+    let t_5a4f8a6655 = pre.h_30681fcf3b * t_e98a671ef6;
+    let t_94e621ddfc = pre.h_fc69cb6b99 * t_5013fb5b43;
+    let t_5fdab1a80c = pre.h_4cf4058622 * t_e98a671ef6;
+    let t_e0908021bd = pre.h_7a637cb9ec * t_5013fb5b43;
+    let t_25a1bee2a1 = t_5fdab1a80c + t_e0908021bd;
+    let t_b0a10ee765 = t_25a1bee2a1 * xi3;
+    let t_dacd760789 = dxi0 * pre.h_30681fcf3b;
+    let t_df559176bf = pre.h_d74796b8a0 * t_3abe172f65;
+    let t_d04bd5b292 = t_5a4f8a6655 + t_94e621ddfc + t_b0a10ee765 + t_dacd760789
+        + t_df559176bf;
+    let t_8c889ffb53 = dxi1 * t_d04bd5b292;
+    let t_3ac1bb2f65 = T::c(0.5) * dxi0;
+    let t_7adcff215b = t_3ac1bb2f65 + t_e98a671ef6;
+    let t_7ae07b3ec9 = dxi0 * t_7adcff215b;
+    let t_fc84b8e6c0 = T::c(0.5) * t_cf5445d804;
+    let t_e14d055304 = t_7ae07b3ec9 + t_fc84b8e6c0;
+    let t_9489a375f2 = pre.rocket_mass * t_e14d055304;
+    let t_5c343e0c26 = pre.h_4d5117d961 * t_8f5b692af0;
+    let t_bee4a7fb3e = t_5013fb5b43 * t_b06d93ac3a;
+    let t_b2c06398cc = t_5c343e0c26 + t_bee4a7fb3e;
+    let t_f5f1a2a717 = t_b2c06398cc * xi3;
+    let t_0d1897181a = t_427ca7d9f0 + t_8c889ffb53 + t_9489a375f2 + t_f5f1a2a717;
+    let t_7aa765f563 = pre.h_a5846fb61c * t_86cba7fe27;
+    let t_86cb8a6206 = pre.h_54f0dfd3a8 * t_4169bae1ff;
+    let t_0c53895804 = xi0 * xi0;
+    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
+    let t_baba4c8dac = contact_d * pre.ground_stiffness;
+    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
+    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
+    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
+    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
+    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
+    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
+    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
+    let t_d9c5a6d001 = t_0214eb6304 * xi0;
+    let t_9fc32ce3bd = t_d15ff291e7 + t_d9c5a6d001;
+    let t_bc26a54298 = t_9fc32ce3bd * xi1;
+    let t_6f87ffa249 = t_2f7209fba9 + t_bc26a54298;
+    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
+    let t_bbf45d0c71 = pre.h_c9de7fa8bb + t_fcf7d16e83;
+    let t_24bb1aee6f = xi1 * xi1;
+    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
+    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
+    let t_f2923280fd = pre.h_fb18812176 + t_aa52a875a1;
+    let t_d1f56b4b0a = T::c(2.0) * t_f2923280fd;
+    let t_e815ced1d2 = pre.h_efef0c6928 * xi1;
+    let t_df3fe6f303 = t_d1f56b4b0a + t_e815ced1d2;
+    let t_711668a91c = pre.h_21b536a3ca * xi0;
+    let t_cea9d8914a = pre.h_36281abd82 * xi1;
+    let t_bd06e5be2c = pre.h_77d7539ee5 + t_711668a91c + t_cea9d8914a;
+    let t_6865d52749 = pre.h_4d93eeefdb * xi1;
+    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
+    let t_989c119758 = pre.h_c02e5d6dad + t_6865d52749 + t_eb36adf478;
+    let t_88b94467ca = pre.h_05d498ce67 * t_f3340962e1;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_aba9353552 = pre.h_f9c3474ab2 * t_99b81271ca;
+    let t_89fc184cc8 = pre.h_5da5c38542 * xi2;
+    let t_70030fc112 = t_89fc184cc8 * t_99b81271ca;
+    let t_715a5e0251 = pre.h_bcaa8d1793 * t_609dea5a76;
+    let t_c2b3e8a127 = t_70030fc112 + t_715a5e0251 - t_aba9353552;
+    let t_4b625fe081 = t_c2b3e8a127 * xi2;
+    let t_514dd69f03 = pre.h_80f4b1769f * xi1;
+    let t_d8b53a6476 = pre.h_bcaa8d1793 * xi0;
+    let t_344f30f564 = pre.h_67ec219f52 + t_4b625fe081 + t_514dd69f03 + t_d8b53a6476;
+    let t_86ff09dbe6 = pre.h_d8c9ab5b4d * t_609dea5a76 * t_f3340962e1;
+    let t_286b675cdc = pre.h_1a9a2df925 * t_8693a5ec29;
+    let t_b732255c97 = pre.h_5550888ce0 * t_609dea5a76;
+    let t_46b5f23f23 = t_286b675cdc + t_b732255c97;
+    let t_a2380e3c58 = T::c(0.6666666666666666) * t_46b5f23f23 * t_f3340962e1 * xi2;
+    let t_da9e0e68d7 = pre.h_a832bcb640 * t_609dea5a76;
+    let t_ef07d16ee8 = pre.h_83f6a78d42 * t_8693a5ec29;
+    let t_36c1b7e3a4 = t_da9e0e68d7 + t_ef07d16ee8;
+    let t_a98289e4e3 = -(t_36c1b7e3a4 * t_f3340962e1);
+    let t_5205eb90b3 = t_a2380e3c58 + t_a98289e4e3;
+    let t_1035501adc = t_5205eb90b3 * xi2;
+    let t_92a73f2dde = pre.h_c3a3ab7bb5 * t_8693a5ec29;
+    let t_eed6bc6612 = pre.h_06176c3fc3 * t_609dea5a76;
+    let t_698048ea2e = t_92a73f2dde + t_eed6bc6612;
+    let t_b344922499 = T::c(0.5) * t_698048ea2e * t_f3340962e1;
+    let t_e965d3d738 = t_1035501adc + t_b344922499;
+    let t_d164c2a6b0 = t_e965d3d738 * xi2;
+    let t_4b695ef3fc = t_86ff09dbe6 + t_d164c2a6b0;
+    let t_614084d982 = pre.h_171a5e6aea * t_99b81271ca;
+    let t_c1c0aecdbf = T::c(0.25) * t_70030fc112;
+    let t_ff97a02c44 = T::c(-0.25) * t_aba9353552;
+    let t_38e32fd367 = t_c1c0aecdbf + t_ff97a02c44;
+    let t_8a296fb449 = t_38e32fd367 * xi2;
+    let t_e3182c78e3 = t_614084d982 + t_8a296fb449;
+    [
+        t_25102ba046,
+        t_60ab75ba6a,
+        t_8a4138c47d,
+        t_8680f437f9,
+        t_66ec6e1b7d,
+        t_0d1897181a,
+        t_7aa765f563,
+        t_86cb8a6206,
+        t_6f87ffa249,
+        t_bbf45d0c71,
+        t_730bd47604,
+        t_df3fe6f303,
+        t_bd06e5be2c,
+        t_989c119758,
+        t_88b94467ca,
+        t_344f30f564,
+        t_4b695ef3fc,
+        t_e3182c78e3,
+    ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -4521,7 +4972,7 @@ pub fn input_jacobian<T: Real>(
 ///- `98`: dr[3]/dramp_length
 ///- `99`: dr[3]/dramp_rotary_inertia
 ///
-///Total ops: 1404 per call (417 hoisted to `Prepared::new`; 17792 in the expression trees before elimination).
+///Total ops: 1404 per call (422 hoisted to `Prepared::new`; 17792 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -4550,7 +5001,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_db3dd289ea = sliding * t_609dea5a76;
     let t_7124fe8f48 = t_8693a5ec29 * t_db3dd289ea;
     let t_410813943f = pre.h_11e022e735 * t_7124fe8f48;
-    let t_5ea51a1de4 = pre.h_56eac660bf + t_410813943f;
+    let t_0e0f6c279d = pre.h_8de7fb8e53 + t_410813943f;
     let t_4f9508ab2e = a0 + pre.gravity;
     let t_668e051e63 = pre.h_203ff57a59 * (-a1);
     let t_bc1160b25b = T::c(-2.0) * t_4f9508ab2e;
@@ -4710,9 +5161,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_65c742f82e = t_0db0273194 + t_6c4d6dbdf9;
     let t_cdf9a6a18d = t_65c742f82e * xi3;
     let t_aa6c9a1f2a = t_2c7bc4e694 + t_9b8e0a478b + t_cdf9a6a18d;
-    let t_9b5ebb7096 = pre.h_39e2b45618 * t_7124fe8f48;
-    let t_b069edc924 = pre.h_39dc285618 * sliding;
-    let t_80449574a2 = pre.h_938f1fe22d + t_9b5ebb7096 + t_b069edc924;
     let t_99b81271ca = t_8693a5ec29 * xi3;
     let t_440934993d = T::c(-0.3333333333333333) * t_99b81271ca;
     let t_62e6a32354 = pre.h_9964a54c68 * t_440934993d;
@@ -4763,7 +5211,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_cbb8dfcc84 = t_5a8d80140d * xi2;
     let t_d202f1118c = t_0a2666bdc5 + t_6625bcbd0c + t_cbb8dfcc84;
     let t_64b48a4996 = t_d202f1118c * xi2;
-    let t_e94062ce0d = t_4aab7cfb06 + t_64a717bca5 + t_64b48a4996 - t_80449574a2;
+    let t_9b5ebb7096 = pre.h_39e2b45618 * t_7124fe8f48;
+    let t_b069edc924 = pre.h_39dc285618 * sliding;
+    let t_f08dc167b7 = pre.h_6b11421df4 + t_9b5ebb7096 + t_b069edc924;
+    let t_8ccf0f4889 = t_4aab7cfb06 + t_64a717bca5 + t_64b48a4996 - t_f08dc167b7;
     let t_83b921475d = a0 * pre.h_203ff57a59;
     let t_bc7d135e0e = a1 * pre.h_3d9ded0c16;
     let t_64464d0a40 = pre.h_d4115ec4c2 + t_83b921475d + t_bc7d135e0e;
@@ -5051,10 +5502,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_da9a8aa1dd = t_8fd8f01188 * xi2;
     let t_e47967a2aa = t_2b3aee0f12 + t_75c59bc701 + t_79a7c8f5c6 + t_ba4bdb5a17
         + t_da9a8aa1dd - t_6a54d48b6c;
-    let t_7147e97e52 = pre.h_ca1388b654 * t_1069d9ba81;
+    let t_afaae45b38 = pre.h_e0a3ef142e * t_1069d9ba81;
     let t_244f41f7ea = a0 * pre.h_77872a87cf;
-    let t_1cf0c97df5 = pre.h_917fb55294 + t_244f41f7ea;
-    let t_744a681945 = t_7147e97e52 - t_1cf0c97df5;
+    let t_37aee680cb = pre.h_058ed069f4 + t_244f41f7ea;
+    let t_542b43e311 = t_afaae45b38 - t_37aee680cb;
     let t_73bb5959da = pre.h_56bd678d62 * t_1069d9ba81;
     let t_c63331042e = pre.h_a8f5659d33 * t_1069d9ba81;
     let t_56118253a8 = a1 * pre.h_0ab7e72840;
@@ -5730,7 +6181,7 @@ pub fn parameter_jacobian<T: Real>(
     let t_887425234a = a3 * pre.h_c2a8345f54;
     let t_d6d8ac40a7 = t_181e7308ac + t_3e1152153b + t_617ac301de + t_887425234a;
     [
-        (-t_5ea51a1de4),
+        (-t_0e0f6c279d),
         (-t_4f9508ab2e),
         t_75d9a19911,
         (-t_c02f389ac6),
@@ -5755,7 +6206,7 @@ pub fn parameter_jacobian<T: Real>(
         t_471e908fcf,
         t_aa6c9a1f2a,
         T::c(0.0),
-        t_e94062ce0d,
+        t_8ccf0f4889,
         T::c(0.0),
         (-t_64464d0a40),
         (-t_3e63ef3d49),
@@ -5771,7 +6222,7 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         t_9185e2cb5a,
         t_e47967a2aa,
-        t_744a681945,
+        t_542b43e311,
         t_73bb5959da,
         t_c63331042e,
         t_7898af9bd2,
@@ -5970,6 +6421,16 @@ impl crate::model::Model<4> for Equations {
         u: &[T; MAX_INPUTS],
     ) -> [T; N] {
         forces(pre, q, v, inputs(u))
+    }
+    fn terms<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = terms(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn stiffness<T: Real>(
         pre: &Prepared<T>,

@@ -104,6 +104,17 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             ],
         ),
         f(
+            "terms",
+            "Each term of T, V and D as stated, in the order of `INFO.terms`.",
+            Arguments::State,
+            d.kinetic_terms
+                .iter()
+                .chain(&d.potential_terms)
+                .chain(&d.dissipation_terms)
+                .map(|t| (format!("{} [{}]: {}", t.term.label, t.term.source, t.term.description), t.expanded.clone()))
+                .collect(),
+        ),
+        f(
             "forces",
             "Generalised forces Q_i of the point forces (dissipation excluded).",
             Arguments::State,
@@ -235,6 +246,13 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
         let default = float(u.default);
         quote!(InputInfo { key: #key, description: #description, default: #default })
     });
+    let terms = [("kinetic", &model.kinetic), ("potential", &model.potential), ("dissipation", &model.dissipation)]
+        .into_iter()
+        .flat_map(|(kind, ts)| ts.iter().map(move |t| (kind, t)))
+        .map(|(kind, t)| {
+            let (label, source, description) = (&t.label, &t.source, &t.description);
+            quote!(TermInfo { kind: #kind, label: #label, source: #source, description: #description })
+        });
     let outputs = model.outputs.iter().map(|o| {
         let (key, description, unit) = (&o.term.label, &o.term.description, &o.unit);
         quote!(OutputInfo { key: #key, description: #description, unit: #unit })
@@ -254,6 +272,7 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
             parameters: &[#(#params),*],
             inputs: &[#(#inputs),*],
             outputs: &[#(#outputs),*],
+            terms: &[#(#terms),*],
             sensitivities: #sensitivities,
             listing: include_str!(#listing_file),
         };
@@ -362,7 +381,7 @@ pub fn module(
         #![doc = #from]
         #![allow(clippy::all, clippy::pedantic, unused_parens, unused_variables, non_snake_case)]
 
-        use #runtime::{Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo, Real, MAX_INPUTS};
+        use #runtime::{Bound, CoordinateInfo, Default, InputInfo, ModelInfo, OutputInfo, ParameterInfo, Real, TermInfo, MAX_INPUTS};
 
         /// Number of generalised coordinates.
         pub const N: usize = #n_lit;
@@ -405,6 +424,11 @@ pub fn module(
             #[inline(always)]
             fn forces<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [T; N] {
                 forces(pre, q, v, inputs(u))
+            }
+
+            fn terms<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = terms(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
             }
 
             fn stiffness<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS]) -> [[T; N]; N] {

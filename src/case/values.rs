@@ -178,10 +178,15 @@ impl Values {
                 parameters[i] = v;
             }
         }
-        // Check what is given before deriving from it.
-        for (i, p) in model.parameters.iter().enumerate() {
-            if given[i] || matches!(p.default, Default::Value(_)) {
-                check(p, parameters[i], &|k| model.parameter(k).map(|j| parameters[j]))?;
+        // Check what is given before deriving from it: each value's own range first, then
+        // the bounds by other keys (so that `ramp_length = 0` is blamed on itself).
+        let known = |i: usize, p: &ParameterInfo| given[i] || matches!(p.default, Default::Value(_));
+        for pass in [false, true] {
+            for (i, p) in model.parameters.iter().enumerate() {
+                if known(i, p) {
+                    let other = |k: &str| if pass { model.parameter(k).map(|j| parameters[j]) } else { None };
+                    check(p, parameters[i], &other)?;
+                }
             }
         }
         derive(&mut parameters, &given);
@@ -275,7 +280,12 @@ fn derived_error(model: &ModelInfo, p: &ParameterInfo, values: &[f64], e: Error)
         .parameters
         .iter()
         .zip(values)
-        .filter(|(q, _)| formula.contains(q.symbol) && q.key != p.key)
+        .filter(|(q, _)| {
+            formula
+                .split(|c: char| !c.is_alphanumeric() && c != '_')
+                .any(|w| w == q.symbol)
+                && q.key != p.key
+        })
         .map(|(q, v)| format!("{} = {}", q.key, number(*v)))
         .collect();
     bad(

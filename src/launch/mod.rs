@@ -86,7 +86,7 @@ impl Settings {
             return Err(Error::usage(
                 "--rtol",
                 format!(
-                    "--rtol must lie in [{MIN_RTOL:e}, 1) (got {}): below {MIN_RTOL:e} the round-off of one step (a few times 2.2e-16 per stage) exceeds the tolerance",
+                    "--rtol must lie in [{MIN_RTOL:e}, 1) (got {:e}): below {MIN_RTOL:e} the round-off of one step (a few times 2.2e-16 per stage) exceeds the tolerance",
                     self.rtol
                 ),
             ));

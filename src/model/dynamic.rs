@@ -13,6 +13,8 @@ pub trait Equations: Send + Sync {
     fn dynamics(&self, q: &[f64], v: &[f64], u: &[f64]) -> (Vec<Vec<f64>>, Vec<f64>);
     /// T, V and D.
     fn energies(&self, q: &[f64], v: &[f64], u: &[f64]) -> [f64; 3];
+    /// Each stated term of T, V and D.
+    fn terms(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
     /// The generalised forces of the point forces.
     fn forces(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
     /// K = ∂²V/∂q².
@@ -59,6 +61,11 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
     }
     fn energies(&self, q: &[f64], v: &[f64], u: &[f64]) -> [f64; 3] {
         M::energies(&self.pre, &arr(q), &arr(v), &slots(u))
+    }
+    fn terms(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; M::INFO.terms.len()];
+        M::terms(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        out
     }
     fn forces(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
         M::forces(&self.pre, &arr(q), &arr(v), &slots(u)).to_vec()

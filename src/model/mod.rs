@@ -96,6 +96,19 @@ pub struct OutputInfo {
     pub unit: &'static str,
 }
 
+/// A stated term of an energy or of the dissipation function.
+#[derive(Debug)]
+pub struct TermInfo {
+    /// `kinetic`, `potential` or `dissipation`.
+    pub kind: &'static str,
+    /// Its label (`Ep1`).
+    pub label: &'static str,
+    /// Where it comes from (`paper (6)`).
+    pub source: &'static str,
+    /// What it is.
+    pub description: &'static str,
+}
+
 /// What a model is.
 #[derive(Debug)]
 pub struct ModelInfo {
@@ -117,6 +130,8 @@ pub struct ModelInfo {
     pub inputs: &'static [InputInfo],
     /// Its outputs, in order; `Model::outputs` gives them, then their rates.
     pub outputs: &'static [OutputInfo],
+    /// Its stated energy and dissipation terms, in the order of `Model::terms`.
+    pub terms: &'static [TermInfo],
     /// Whether the Jacobians for sensitivities were derived.
     pub sensitivities: bool,
     /// The plain-text listing of every derived term.
@@ -175,6 +190,14 @@ pub trait Model<const N: usize>: Copy + Send + Sync + 'static + std::default::De
         v: &[T; N],
         u: &[T; MAX_INPUTS],
     ) -> [T; 3];
+    /// Each stated term of T, V and D, in the order of `INFO.terms`.
+    fn terms<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    );
     /// The generalised forces of the point forces (dissipation excluded).
     fn forces<T: Real>(
         pre: &Self::Prepared<T>,

@@ -40,7 +40,7 @@ pub fn resolve(family: &str, variant: Option<usize>) -> Result<&'static ModelInf
             Error::usage(
                 "--ramp-modes",
                 format!(
-                    "model {family} has no variant with {want} ramp shape functions (it has {})",
+                    "--ramp-modes {want}: model {family} has no variant with {want} ramp shape functions (it has {})",
                     have.join(", ")
                 ),
             )
@@ -58,7 +58,7 @@ fn unknown(name: &str) -> Error {
     Error::usage(
         "--model",
         format!(
-            "unknown model `{name}`; the models are {}",
+            "--model {name}: unknown model; the models are {} (see `launcher models`)",
             families.join(", ")
         ),
     )

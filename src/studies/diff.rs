@@ -8,6 +8,7 @@ use std::fmt::Write as _;
 use crate::case::Case;
 use crate::error::Error;
 use crate::launch::rest::{rest_inputs, static_state};
+use crate::model::dynamic::equations;
 use crate::model::{registry, Model, ModelInfo, Visitor};
 
 /// (name, expression) of every derived term in a listing, in order.
@@ -43,159 +44,184 @@ pub fn terms(listing: &str) -> Vec<(String, String)> {
     out
 }
 
-/// The numbers of a model's terms at one state: the first model's resting state, the rocket
-/// part-way up and sliding, by coordinate key.
-struct Numbers<'a> {
-    case: &'a Case,
-    state: &'a BTreeMap<String, (f64, f64)>,
-}
-
-impl Visitor for Numbers<'_> {
-    type Output = Result<BTreeMap<String, f64>, Error>;
-    fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-        let info = M::INFO;
-        let resolved = self.case.for_model(info)?.resolved;
-        let pre = M::prepare::<f64>(&resolved.parameters);
-        let mut q = [0.0; N];
-        let mut v = [0.0; N];
-        for (i, c) in info.coordinates.iter().enumerate() {
-            if let Some(&(a, b)) = self.state.get(c.key) {
+/// The numbers of every term of a model at the given states (coordinates and rates by key).
+fn numbers(
+    model: &'static ModelInfo,
+    case: &Case,
+    states: &[BTreeMap<String, (f64, f64)>],
+) -> Result<Vec<BTreeMap<String, f64>>, Error> {
+    let resolved = case.for_model(model)?.resolved;
+    let eq = equations(model.name, &resolved.parameters)?;
+    let n = model.coordinates.len();
+    let mut u = rest_inputs(model).to_vec();
+    if let Some(k) = model.input("thrust") {
+        u[k] = crate::case::Thrust::paper_fit(3)?.at(0.1);
+    }
+    if let Some(k) = model.input("sliding") {
+        u[k] = 1.0;
+    }
+    let mut out = vec![];
+    for state in states {
+        let mut q = vec![0.0; n];
+        let mut v = vec![0.0; n];
+        for (i, c) in model.coordinates.iter().enumerate() {
+            if let Some(&(a, b)) = state.get(c.key) {
                 q[i] = a;
                 v[i] = b;
             }
         }
-        let mut u = rest_inputs(info);
-        if let Some(k) = info.input("thrust") {
-            u[k] = crate::case::Thrust::paper_fit(3)?.at(0.1);
+        let (m, f) = eq.dynamics(&q, &v, &u);
+        let forces = eq.forces(&q, &v, &u);
+        let [t, pot, d] = eq.energies(&q, &v, &u);
+        let mut values = BTreeMap::new();
+        values.insert("T".to_string(), t);
+        values.insert("V".to_string(), pot);
+        values.insert("D".to_string(), d);
+        for (term, value) in model.terms.iter().zip(eq.terms(&q, &v, &u)) {
+            values.insert(term_name(term), value);
         }
-        if let Some(k) = info.input("sliding") {
-            u[k] = 1.0;
-        }
-        let (m, f) = M::dynamics(&pre, &q, &v, &u);
-        let forces = M::forces(&pre, &q, &v, &u);
-        let [t, pot, d] = M::energies(&pre, &q, &v, &u);
-        let mut out = BTreeMap::new();
-        out.insert("T".to_string(), t);
-        out.insert("V".to_string(), pot);
-        out.insert("D".to_string(), d);
-        for i in 0..N {
-            out.insert(format!("f[{i}]"), f[i]);
-            out.insert(format!("Q[{i}]"), forces[i]);
-            for j in 0..N {
-                out.insert(format!("M[{i}][{j}]"), m[i][j]);
+        for i in 0..n {
+            values.insert(format!("f[{i}]"), f[i]);
+            values.insert(format!("Q[{i}]"), forces[i]);
+            for j in i..n {
+                values.insert(format!("M[{i}][{j}]"), m[i][j]);
             }
         }
-        Ok(out)
+        out.push(values);
     }
+    Ok(out)
 }
 
-/// The state the terms are evaluated at: `a`'s resting state, ξ2 = 3 m, some velocities.
-struct State<'a> {
-    case: &'a Case,
+/// A term's name in the listings: `Ep1 [paper (6)]: ground deformation ...`.
+fn term_name(t: &crate::model::TermInfo) -> String {
+    format!("{} [{}]: {}", t.label, t.source, t.description)
 }
 
-impl Visitor for State<'_> {
-    type Output = Result<BTreeMap<String, (f64, f64)>, Error>;
-    fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-        let info = M::INFO;
-        let resolved = self.case.for_model(info)?.resolved;
-        let pre = M::prepare::<f64>(&resolved.parameters);
-        let travel = info.coordinate("xi2");
-        let q = static_state::<N, M>(&pre, travel).map_err(|reason| Error::Implausible {
+/// Three states to compare at: the first model's resting state with the rocket part-way up
+/// (below and above the elevating cylinder) and sliding, with some velocities.
+fn states(model: &'static ModelInfo, case: &Case) -> Result<Vec<BTreeMap<String, (f64, f64)>>, Error> {
+    struct Rest<'a>(&'a [f64]);
+    impl Visitor for Rest<'_> {
+        type Output = Result<Vec<f64>, String>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            let pre = M::prepare::<f64>(self.0);
+            static_state::<N, M>(&pre, M::INFO.coordinate("xi2")).map(|q| q.to_vec())
+        }
+    }
+    let resolved = case.for_model(model)?.resolved;
+    let q = registry::visit(model.name, Rest(&resolved.parameters))?.map_err(|reason| {
+        Error::Implausible {
             reason,
             keys: vec![],
-        })?;
-        let rates = [("xi0", 0.01), ("xi1", -0.005), ("xi2", 40.0), ("xi3", 0.05)];
-        let mut out = BTreeMap::new();
-        for (i, c) in info.coordinates.iter().enumerate() {
-            let rate = rates
-                .iter()
-                .find(|(k, _)| *k == c.key)
-                .map_or(0.0, |r| r.1);
-            let value = if Some(i) == travel { 3.0 } else { q[i] };
-            out.insert(c.key.to_string(), (value, rate));
         }
-        Ok(out)
+    })?;
+    let rates = [("xi0", 0.01), ("xi1", -0.005), ("xi2", 40.0), ("xi3", 0.05)];
+    let mut out = vec![];
+    for (k, travel) in [3.0, 1.2, 5.5].into_iter().enumerate() {
+        let scale = 1.0 + 0.7 * k as f64;
+        let mut state = BTreeMap::new();
+        for (i, c) in model.coordinates.iter().enumerate() {
+            let rate = rates.iter().find(|(key, _)| *key == c.key).map_or(0.02, |r| r.1);
+            let value = if c.key == "xi2" { travel } else { q[i] * scale };
+            state.insert(c.key.to_string(), (value, rate * scale));
+        }
+        out.push(state);
     }
+    Ok(out)
 }
 
-/// A readable report of the terms that differ between two models.
+/// Whether two values agree to rounding.
+fn same(x: f64, y: f64) -> bool {
+    (x - y).abs() <= 1e-10 * x.abs().max(y.abs()).max(1e-12)
+}
+
+/// A readable report of the terms that differ between two models, compared by value at
+/// three states (a term whose expression is written differently but is the same function is
+/// the same), with both expressions from the listings on request.
 pub fn diff(
     a: &'static ModelInfo,
     b: &'static ModelInfo,
     case: &Case,
     expressions: bool,
 ) -> Result<String, Error> {
+    let states = states(a, case)?;
+    let (na, nb) = (numbers(a, case, &states)?, numbers(b, case, &states)?);
     let (ta, tb) = (terms(a.listing), terms(b.listing));
-    let state = registry::visit(a.name, State { case })??;
-    let na = registry::visit(a.name, Numbers { case, state: &state })??;
-    let nb = registry::visit(b.name, Numbers { case, state: &state })??;
+    let expression = |t: &[(String, String)], name: &str| {
+        t.iter().find(|(n, _)| n == name).map(|(_, e)| e.clone()).unwrap_or_default()
+    };
     let same_coordinates = a.coordinates.len() == b.coordinates.len()
-        && a.coordinates
-            .iter()
-            .zip(b.coordinates)
-            .all(|(x, y)| x.key == y.key);
-    let value = |n: &BTreeMap<String, f64>, name: &str| -> Option<f64> {
-        if name.starts_with("T") || name.starts_with("V") || name.starts_with("D") {
-            return n.get(&name[..1]).copied();
-        }
-        if !same_coordinates {
-            return None;
-        }
-        n.get(name).copied()
+        && a.coordinates.iter().zip(b.coordinates).all(|(x, y)| x.key == y.key);
+    let comparable = |name: &str| same_coordinates || !(name.starts_with("M[") || name.starts_with("f[") || name.starts_with("Q["));
+    // Terms in listing order: the energy terms, then T, V, D, then the matrix entries.
+    let order = |info: &ModelInfo, n: &BTreeMap<String, f64>| -> Vec<String> {
+        let mut names: Vec<String> = info.terms.iter().map(term_name).collect();
+        names.extend(["T", "V", "D"].map(String::from));
+        let mut rest: Vec<String> = n
+            .keys()
+            .filter(|k| k.starts_with("M[") || k.starts_with("Q[") || k.starts_with("f["))
+            .cloned()
+            .collect();
+        rest.sort_by_key(|k| (k.chars().next(), k.len(), k.clone()));
+        names.extend(rest);
+        names
     };
     let mut o = String::new();
     let _ = writeln!(o, "Derived terms of the {} and {} models", a.name, b.name);
-    let described: Vec<String> = state
+    let shown: Vec<String> = states[0]
         .iter()
         .map(|(k, (q, v))| format!("{k} = {q:.4e} ({v} /s)"))
         .collect();
     let _ = writeln!(
         o,
-        "(values at {}; thrust of the 3-engine fit at 0.1 s, sliding)\n",
-        described.join(", ")
+        "(compared by value at three states; shown at {}; thrust of the 3-engine fit at 0.1 s, sliding)\n",
+        shown.join(", ")
     );
-    let (mut same, mut changed) = (vec![], 0);
-    for (name, expr) in &ta {
-        match tb.iter().find(|(n, _)| n == name) {
-            Some((_, other)) if other == expr => same.push(name.clone()),
-            Some((_, other)) => {
-                changed += 1;
-                match (value(&na, name), value(&nb, name)) {
-                    (Some(x), Some(y)) => {
-                        let _ = writeln!(o, "differs  {name:<60} {x:>16.6e} → {y:>16.6e}");
-                    }
-                    _ => {
-                        let _ = writeln!(o, "differs  {name}");
-                    }
+    let (mut same_terms, mut changed) = (vec![], 0);
+    for name in order(a, &na[0]) {
+        if !comparable(&name) {
+            continue;
+        }
+        match (na[0].get(&name), nb[0].get(&name)) {
+            (Some(&x), Some(&y)) => {
+                let agree = na.iter().zip(&nb).all(|(p, q)| same(p[&name], q[&name]));
+                if agree {
+                    same_terms.push(name.clone());
+                    continue;
                 }
+                changed += 1;
+                let _ = writeln!(o, "differs  {name:<60} {x:>16.6e} → {y:>16.6e}");
                 if expressions {
-                    let _ = writeln!(o, "    {}: {expr}\n    {}: {other}\n", a.name, b.name);
+                    let _ = writeln!(o, "    {}: {}\n    {}: {}\n", a.name, expression(&ta, &name), b.name, expression(&tb, &name));
                 }
             }
-            None => {
+            (Some(_), None) => {
                 changed += 1;
                 let _ = writeln!(o, "only in {:<8} {name}", a.name);
                 if expressions {
-                    let _ = writeln!(o, "    {expr}\n");
+                    let _ = writeln!(o, "    {}\n", expression(&ta, &name));
                 }
             }
+            _ => {}
         }
     }
-    for (name, expr) in &tb {
-        if !ta.iter().any(|(n, _)| n == name) {
+    for name in order(b, &nb[0]) {
+        if comparable(&name) && !na[0].contains_key(&name) {
             changed += 1;
             let _ = writeln!(o, "only in {:<8} {name}", b.name);
             if expressions {
-                let _ = writeln!(o, "    {expr}\n");
+                let _ = writeln!(o, "    {}\n", expression(&tb, &name));
             }
         }
+    }
+    if !same_coordinates {
+        let _ = writeln!(o, "(the models' coordinates differ: M, f and Q are not compared entry by entry)");
     }
     let _ = writeln!(
         o,
         "\n{changed} terms differ; {} are the same: {}",
-        same.len(),
-        same.join(", ")
+        same_terms.len(),
+        same_terms.join(", ")
     );
     if !expressions {
         let _ = writeln!(o, "(--expressions prints both forms of every term that differs)");
