@@ -268,6 +268,16 @@ fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
         key: "thrust_n".into(),
         description: "thrust [N]".into(),
     });
+    for (key, description) in [
+        ("energy_j", "T + V [J]"),
+        ("input_power_w", "power of the point forces Q·dq/dt [W]"),
+        ("dissipated_power_w", "power the dashpots dissipate, 2D [W]"),
+    ] {
+        c.push(Column {
+            key: key.into(),
+            description: description.into(),
+        });
+    }
     if roles.tip.is_some() {
         c.push(Column {
             key: "sag_m".into(),
@@ -460,6 +470,11 @@ pub fn simulate<const N: usize, M: Model<N>>(
         row.extend_from_slice(&y.v);
         row.extend_from_slice(&out);
         row.push(ctx.thrust_scale * ctx.thrust.at(t));
+        let u = ctx.inputs(s, mode);
+        let [kinetic, potential, dissipation] = M::energies(&ctx.pre, &y.q, &y.v, &u);
+        let forces = M::forces(&ctx.pre, &y.q, &y.v, &u);
+        let power: f64 = forces.iter().zip(&y.v).map(|(f, v)| f * v).sum();
+        row.extend([kinetic + potential, power, 2.0 * dissipation]);
         if let Some(i) = roles.tip {
             row.push(-out[i]);
         }
