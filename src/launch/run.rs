@@ -621,10 +621,20 @@ pub fn simulate<const N: usize, M: Model<N>>(
                     }
                 }
                 Event::Release | Event::Rerelease => {
-                    mode.held = false;
-                    mode.held_again = false;
-                    if summary.release_time_s.is_none() {
-                        summary.release_time_s = Some(t_event);
+                    // The thrust may overcome weight and friction while the launcher's own
+                    // motion still presses the rocket back (its free acceleration negative):
+                    // then it stays held until that turns, decided here, not by whether a
+                    // dip of 1e-15 m behind the pivot is resolved by the tolerance.
+                    let pressed_back = event == Event::Release
+                        && ctx.g(Event::Rerelease, s_event, &y_event, &mode) < 0.0;
+                    if pressed_back {
+                        mode.held_again = true;
+                    } else {
+                        mode.held = false;
+                        mode.held_again = false;
+                        if summary.release_time_s.is_none() {
+                            summary.release_time_s = Some(t_event);
+                        }
                     }
                 }
                 Event::SlideBack => {
