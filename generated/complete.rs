@@ -534,7 +534,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 489 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 978 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -596,983 +596,1961 @@ pub struct Prepared<T> {
     ///A parameter.
     pub riding_mass: T,
     ///A hoisted value.
-    pub h_5971121d5f: T,
+    pub h_1efb143a19: T,
     ///A hoisted value.
-    pub h_0797f68aef: T,
+    pub h_35eee45934: T,
     ///A hoisted value.
-    pub h_42f2602eec: T,
+    pub h_64f74f5a3f: T,
     ///A hoisted value.
-    pub h_71797d61e8: T,
+    pub h_7375f6352b: T,
     ///A hoisted value.
-    pub h_0188fd8430: T,
+    pub h_8122e35132: T,
     ///A hoisted value.
-    pub h_1fee1cc90a: T,
-    ///A hoisted value.
-    pub h_a272403f70: T,
-    ///A hoisted value.
-    pub h_b5671880b7: T,
-    ///A hoisted value.
-    pub h_48456cd35e: T,
-    ///A hoisted value.
-    pub h_77c8e3be9f: T,
-    ///A hoisted value.
-    pub h_7b8d99f1a3: T,
-    ///A hoisted value.
-    pub h_8848f41800: T,
-    ///A hoisted value.
-    pub h_cc4d1631c9: T,
-    ///A hoisted value.
-    pub h_6946270bef: T,
-    ///A hoisted value.
-    pub h_139461169d: T,
-    ///A hoisted value.
-    pub h_02e55d5bc1: T,
-    ///A hoisted value.
-    pub h_97ed1c708f: T,
-    ///A hoisted value.
-    pub h_bb9fa26f7c: T,
-    ///A hoisted value.
-    pub h_a9675d2eb4: T,
-    ///A hoisted value.
-    pub h_5a58d6506a: T,
-    ///A hoisted value.
-    pub h_9dcd04426b: T,
-    ///A hoisted value.
-    pub h_6fc0cd2daa: T,
-    ///A hoisted value.
-    pub h_8a27cf642e: T,
-    ///A hoisted value.
-    pub h_0246c1dfbe: T,
-    ///A hoisted value.
-    pub h_b04482ee9e: T,
-    ///A hoisted value.
-    pub h_eaa9498167: T,
-    ///A hoisted value.
-    pub h_f5cdd051c3: T,
-    ///A hoisted value.
-    pub h_4b1b04ff05: T,
-    ///A hoisted value.
-    pub h_07b6028e45: T,
-    ///A hoisted value.
-    pub h_0aad632840: T,
-    ///A hoisted value.
-    pub h_0ab7e72840: T,
-    ///A hoisted value.
-    pub h_0ae4fcfdac: T,
-    ///A hoisted value.
-    pub h_0b22b51638: T,
-    ///A hoisted value.
-    pub h_0b5647693e: T,
-    ///A hoisted value.
-    pub h_0b606b693e: T,
-    ///A hoisted value.
-    pub h_0e81779363: T,
-    ///A hoisted value.
-    pub h_11e022e735: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_130d0bbd52: T,
-    ///A hoisted value.
-    pub h_fc69cb6b99: T,
-    ///A hoisted value.
-    pub h_14bd3e67c9: T,
-    ///A hoisted value.
-    pub h_fd5cd29e17: T,
-    ///A hoisted value.
-    pub h_5c3fa97f14: T,
-    ///A hoisted value.
-    pub h_7ac5969088: T,
-    ///A hoisted value.
-    pub h_5d029be642: T,
-    ///A hoisted value.
-    pub h_7d1f01f186: T,
-    ///A hoisted value.
-    pub h_15a9d14c5a: T,
-    ///A hoisted value.
-    pub h_2d68f0464a: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_50f153c6d9: T,
-    ///A hoisted value.
-    pub h_77872a87cf: T,
-    ///A hoisted value.
-    pub h_5014c7988d: T,
-    ///A hoisted value.
-    pub h_a261b2e727: T,
-    ///A hoisted value.
-    pub h_50ba814ac9: T,
-    ///A hoisted value.
-    pub h_cc5ed2785a: T,
-    ///A hoisted value.
-    pub h_18122b3624: T,
-    ///A hoisted value.
-    pub h_e50bf6c17f: T,
-    ///A hoisted value.
-    pub h_78c65c81b0: T,
-    ///A hoisted value.
-    pub h_f31b3b32e6: T,
-    ///A hoisted value.
-    pub h_67932a8678: T,
-    ///A hoisted value.
-    pub h_dcc9016816: T,
-    ///A hoisted value.
-    pub h_80da4a5b07: T,
-    ///A hoisted value.
-    pub h_d011143204: T,
-    ///A hoisted value.
-    pub h_538bb06b8c: T,
-    ///A hoisted value.
-    pub h_69536b1aa7: T,
-    ///A hoisted value.
-    pub h_697d0bd67a: T,
-    ///A hoisted value.
-    pub h_7105dc2507: T,
-    ///A hoisted value.
-    pub h_d9e5ff2a54: T,
-    ///A hoisted value.
-    pub h_ecdd84df09: T,
-    ///A hoisted value.
-    pub h_21b097203a: T,
-    ///A hoisted value.
-    pub h_a862679693: T,
-    ///A hoisted value.
-    pub h_e222eb197f: T,
-    ///A hoisted value.
-    pub h_6fe3062dde: T,
-    ///A hoisted value.
-    pub h_49f1f33bfb: T,
-    ///A hoisted value.
-    pub h_f9ebd4e619: T,
-    ///A hoisted value.
-    pub h_d37b9919c8: T,
-    ///A hoisted value.
-    pub h_9838d5fcaf: T,
-    ///A hoisted value.
-    pub h_5175444006: T,
-    ///A hoisted value.
-    pub h_331dda0d7b: T,
-    ///A hoisted value.
-    pub h_dd1967bdce: T,
-    ///A hoisted value.
-    pub h_7dc71f099e: T,
-    ///A hoisted value.
-    pub h_a46c279bd9: T,
-    ///A hoisted value.
-    pub h_adbbfed1d1: T,
-    ///A hoisted value.
-    pub h_9b5d8bb453: T,
-    ///A hoisted value.
-    pub h_43138696bd: T,
-    ///A hoisted value.
-    pub h_ecff3163a3: T,
-    ///A hoisted value.
-    pub h_ca3f35ccda: T,
-    ///A hoisted value.
-    pub h_6ebbc2e7ba: T,
-    ///A hoisted value.
-    pub h_589473e8c1: T,
-    ///A hoisted value.
-    pub h_f73a476528: T,
-    ///A hoisted value.
-    pub h_1058768c03: T,
-    ///A hoisted value.
-    pub h_90af9c1d66: T,
-    ///A hoisted value.
-    pub h_950d4fe1e3: T,
-    ///A hoisted value.
-    pub h_e9c288057c: T,
-    ///A hoisted value.
-    pub h_9edb9b696f: T,
-    ///A hoisted value.
-    pub h_2747e63c5e: T,
-    ///A hoisted value.
-    pub h_b30b288e2b: T,
-    ///A hoisted value.
-    pub h_edb7e35a7a: T,
-    ///A hoisted value.
-    pub h_9b7ec7eaf5: T,
-    ///A hoisted value.
-    pub h_e8881feb58: T,
-    ///A hoisted value.
-    pub h_757c49e906: T,
-    ///A hoisted value.
-    pub h_4bdae85852: T,
-    ///A hoisted value.
-    pub h_19ef23ef2a: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_9ffefc4aa0: T,
-    ///A hoisted value.
-    pub h_c0a22ca4b2: T,
-    ///A hoisted value.
-    pub h_4f51059fdf: T,
-    ///A hoisted value.
-    pub h_adf94cd3c4: T,
-    ///A hoisted value.
-    pub h_2cb792090f: T,
-    ///A hoisted value.
-    pub h_249c12d0cb: T,
-    ///A hoisted value.
-    pub h_15f1b6f77b: T,
-    ///A hoisted value.
-    pub h_42bba4ea6d: T,
-    ///A hoisted value.
-    pub h_199e761799: T,
-    ///A hoisted value.
-    pub h_25f4049133: T,
-    ///A hoisted value.
-    pub h_715b048b50: T,
-    ///A hoisted value.
-    pub h_050099f1b3: T,
-    ///A hoisted value.
-    pub h_bf533c083c: T,
-    ///A hoisted value.
-    pub h_c8065005b4: T,
-    ///A hoisted value.
-    pub h_9de1998324: T,
-    ///A hoisted value.
-    pub h_599188fba6: T,
-    ///A hoisted value.
-    pub h_1dbd1e6d27: T,
-    ///A hoisted value.
-    pub h_f06f4bd418: T,
-    ///A hoisted value.
-    pub h_e48630ac4f: T,
-    ///A hoisted value.
-    pub h_0c83495b90: T,
-    ///A hoisted value.
-    pub h_0f2613ba53: T,
-    ///A hoisted value.
-    pub h_32cbfd7b42: T,
-    ///A hoisted value.
-    pub h_bf3178b54f: T,
-    ///A hoisted value.
-    pub h_164495f9fc: T,
-    ///A hoisted value.
-    pub h_65cb7874ec: T,
-    ///A hoisted value.
-    pub h_7d14e6ddbf: T,
-    ///A hoisted value.
-    pub h_fc6cf604ae: T,
-    ///A hoisted value.
-    pub h_749841bfec: T,
-    ///A hoisted value.
-    pub h_5ebfbe923e: T,
-    ///A hoisted value.
-    pub h_703a1ac5cb: T,
-    ///A hoisted value.
-    pub h_de84eeb2aa: T,
-    ///A hoisted value.
-    pub h_a9e6c0b3c9: T,
-    ///A hoisted value.
-    pub h_1f95e6e37c: T,
-    ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_158423fc7e: T,
-    ///A hoisted value.
-    pub h_2115c0f050: T,
-    ///A hoisted value.
-    pub h_21b536a3ca: T,
-    ///A hoisted value.
-    pub h_cc670909f4: T,
-    ///A hoisted value.
-    pub h_1eee1147ef: T,
-    ///A hoisted value.
-    pub h_2412579e10: T,
-    ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_2738090a83: T,
-    ///A hoisted value.
-    pub h_569a879325: T,
-    ///A hoisted value.
-    pub h_58611c7d66: T,
-    ///A hoisted value.
-    pub h_106a37ce01: T,
-    ///A hoisted value.
-    pub h_6e8ee48e00: T,
-    ///A hoisted value.
-    pub h_3420ab4b0a: T,
-    ///A hoisted value.
-    pub h_a74bce3e86: T,
-    ///A hoisted value.
-    pub h_b56f88c804: T,
-    ///A hoisted value.
-    pub h_10a0dfec02: T,
-    ///A hoisted value.
-    pub h_290093d432: T,
-    ///A hoisted value.
-    pub h_29732ea92d: T,
-    ///A hoisted value.
-    pub h_bc5faa7169: T,
-    ///A hoisted value.
-    pub h_246e559a56: T,
-    ///A hoisted value.
-    pub h_43299e2fe5: T,
-    ///A hoisted value.
-    pub h_a579101c3b: T,
-    ///A hoisted value.
-    pub h_64adb0cb91: T,
-    ///A hoisted value.
-    pub h_3d4163b9a1: T,
-    ///A hoisted value.
-    pub h_af65d6e2f2: T,
-    ///A hoisted value.
-    pub h_6a512a8187: T,
-    ///A hoisted value.
-    pub h_5fee21deb1: T,
-    ///A hoisted value.
-    pub h_674f534e2e: T,
-    ///A hoisted value.
-    pub h_30d1b6a673: T,
-    ///A hoisted value.
-    pub h_29b31afdf9: T,
-    ///A hoisted value.
-    pub h_e14fd72b95: T,
-    ///A hoisted value.
-    pub h_2be218d080: T,
-    ///A hoisted value.
-    pub h_c75c015ba4: T,
-    ///A hoisted value.
-    pub h_2cdaa7a899: T,
-    ///A hoisted value.
-    pub h_30681fcf3b: T,
-    ///A hoisted value.
-    pub h_2d778736f7: T,
-    ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_2e50188d01: T,
-    ///A hoisted value.
-    pub h_6f7c5d0550: T,
-    ///A hoisted value.
-    pub h_2e81cc36e2: T,
-    ///A hoisted value.
-    pub h_ea62f82ea0: T,
-    ///A hoisted value.
-    pub h_35b1156087: T,
-    ///A hoisted value.
-    pub h_36281abd82: T,
-    ///A hoisted value.
-    pub h_36b281030b: T,
-    ///A hoisted value.
-    pub h_1918e5b6d4: T,
-    ///A hoisted value.
-    pub h_4803a1031e: T,
-    ///A hoisted value.
-    pub h_3b3aee2f61: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_41e66ea7ba: T,
-    ///A hoisted value.
-    pub h_50ff316469: T,
-    ///A hoisted value.
-    pub h_e1ac83d9e3: T,
-    ///A hoisted value.
-    pub h_43a8f8daa2: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_43bde59b47: T,
-    ///A hoisted value.
-    pub h_45b443cda4: T,
-    ///A hoisted value.
-    pub h_768825418a: T,
-    ///A hoisted value.
-    pub h_55f4db825f: T,
-    ///A hoisted value.
-    pub h_8fe74ac050: T,
-    ///A hoisted value.
-    pub h_d4fc69f6a9: T,
-    ///A hoisted value.
-    pub h_979313d228: T,
-    ///A hoisted value.
-    pub h_47193ecf37: T,
-    ///A hoisted value.
-    pub h_475b0c0bd9: T,
-    ///A hoisted value.
-    pub h_4927dce37d: T,
-    ///A hoisted value.
-    pub h_4a8fc04e40: T,
-    ///A hoisted value.
-    pub h_4d007922bb: T,
-    ///A hoisted value.
-    pub h_4d93eeefdb: T,
-    ///A hoisted value.
-    pub h_c57cd3ecdd: T,
-    ///A hoisted value.
-    pub h_14aa9b9d2d: T,
-    ///A hoisted value.
-    pub h_89ac769484: T,
-    ///A hoisted value.
-    pub h_c5e74940d1: T,
-    ///A hoisted value.
-    pub h_c7d1567eba: T,
-    ///A hoisted value.
-    pub h_b0ebd40657: T,
-    ///A hoisted value.
-    pub h_4dcba008e7: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_c9079403d3: T,
-    ///A hoisted value.
-    pub h_e9dcf83f14: T,
-    ///A hoisted value.
-    pub h_790a284d23: T,
-    ///A hoisted value.
-    pub h_756641f397: T,
-    ///A hoisted value.
-    pub h_4e2dc94809: T,
-    ///A hoisted value.
-    pub h_64214d51f0: T,
-    ///A hoisted value.
-    pub h_de7a87565b: T,
-    ///A hoisted value.
-    pub h_e36535b546: T,
-    ///A hoisted value.
-    pub h_73ace3c2d4: T,
-    ///A hoisted value.
-    pub h_8bef49ad8a: T,
-    ///A hoisted value.
-    pub h_da11ae5c21: T,
-    ///A hoisted value.
-    pub h_c68b415a53: T,
-    ///A hoisted value.
-    pub h_f376f4cadf: T,
-    ///A hoisted value.
-    pub h_1dd9137db8: T,
-    ///A hoisted value.
-    pub h_68f48b2e29: T,
-    ///A hoisted value.
-    pub h_ee6a8da0dc: T,
-    ///A hoisted value.
-    pub h_f4b5b767e2: T,
-    ///A hoisted value.
-    pub h_a76d5d5862: T,
-    ///A hoisted value.
-    pub h_f14d3853ae: T,
-    ///A hoisted value.
-    pub h_a7cfbe7764: T,
-    ///A hoisted value.
-    pub h_e4fd5a5c09: T,
-    ///A hoisted value.
-    pub h_4f38154879: T,
-    ///A hoisted value.
-    pub h_4f6e71a2e4: T,
-    ///A hoisted value.
-    pub h_59cb8d124d: T,
-    ///A hoisted value.
-    pub h_e31a9e0d2c: T,
-    ///A hoisted value.
-    pub h_d387ac8fb7: T,
-    ///A hoisted value.
-    pub h_8bda116410: T,
-    ///A hoisted value.
-    pub h_500a7a60cf: T,
-    ///A hoisted value.
-    pub h_5043f15532: T,
-    ///A hoisted value.
-    pub h_520392a9e1: T,
-    ///A hoisted value.
-    pub h_d5b13e5156: T,
-    ///A hoisted value.
-    pub h_67bb965385: T,
-    ///A hoisted value.
-    pub h_54007c3699: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_56bd678d62: T,
-    ///A hoisted value.
-    pub h_d3eea7de69: T,
-    ///A hoisted value.
-    pub h_cb8bea6f5b: T,
-    ///A hoisted value.
-    pub h_5c6fe87391: T,
-    ///A hoisted value.
-    pub h_56ec1904e4: T,
-    ///A hoisted value.
-    pub h_8f469a9529: T,
-    ///A hoisted value.
-    pub h_114e6d5141: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_4eaa8af9f4: T,
-    ///A hoisted value.
-    pub h_9235b58c5c: T,
-    ///A hoisted value.
-    pub h_aabb93533a: T,
-    ///A hoisted value.
-    pub h_64b45b92da: T,
-    ///A hoisted value.
-    pub h_58d7ef4fa6: T,
-    ///A hoisted value.
-    pub h_5969861719: T,
-    ///A hoisted value.
-    pub h_5beece40ef: T,
-    ///A hoisted value.
-    pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_80ec36f345: T,
-    ///A hoisted value.
-    pub h_d24bc6c9fb: T,
-    ///A hoisted value.
-    pub h_5cb69db142: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_5e99191bbe: T,
-    ///A hoisted value.
-    pub h_89e613965b: T,
-    ///A hoisted value.
-    pub h_dc1a7f77cf: T,
-    ///A hoisted value.
-    pub h_5e9d234845: T,
-    ///A hoisted value.
-    pub h_5f20234c1c: T,
-    ///A hoisted value.
-    pub h_615397b381: T,
-    ///A hoisted value.
-    pub h_615a93b381: T,
-    ///A hoisted value.
-    pub h_c79ef3b6eb: T,
-    ///A hoisted value.
-    pub h_984e5bb769: T,
-    ///A hoisted value.
-    pub h_629afc03eb: T,
-    ///A hoisted value.
-    pub h_3e0803397d: T,
-    ///A hoisted value.
-    pub h_a8f5659d33: T,
-    ///A hoisted value.
-    pub h_32e5f1cb63: T,
-    ///A hoisted value.
-    pub h_62ab13103e: T,
-    ///A hoisted value.
-    pub h_6452a9b4ca: T,
-    ///A hoisted value.
-    pub h_64aa0f8809: T,
-    ///A hoisted value.
-    pub h_243a155685: T,
-    ///A hoisted value.
-    pub h_515bf95eec: T,
-    ///A hoisted value.
-    pub h_7c4de8cccf: T,
-    ///A hoisted value.
-    pub h_6a281387a0: T,
-    ///A hoisted value.
-    pub h_6748d74e2e: T,
-    ///A hoisted value.
-    pub h_5d8bbb0792: T,
-    ///A hoisted value.
-    pub h_43309a2fe5: T,
-    ///A hoisted value.
-    pub h_a57f8c1c3b: T,
-    ///A hoisted value.
-    pub h_5899f6211e: T,
-    ///A hoisted value.
-    pub h_d07fbae9a3: T,
-    ///A hoisted value.
-    pub h_97f888512b: T,
-    ///A hoisted value.
-    pub h_8458306f4b: T,
-    ///A hoisted value.
-    pub h_9d623ea73b: T,
-    ///A hoisted value.
-    pub h_6c205e2663: T,
-    ///A hoisted value.
-    pub h_ad6da6a72a: T,
-    ///A hoisted value.
-    pub h_ae89b851d2: T,
-    ///A hoisted value.
-    pub h_15f35c8b58: T,
-    ///A hoisted value.
-    pub h_6d41cec378: T,
-    ///A hoisted value.
-    pub h_cad199fe93: T,
-    ///A hoisted value.
-    pub h_edde83c2c1: T,
-    ///A hoisted value.
-    pub h_6ed7e98ffd: T,
-    ///A hoisted value.
-    pub h_726d2c27d8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_761aaae765: T,
-    ///A hoisted value.
-    pub h_f61a7d8f4e: T,
-    ///A hoisted value.
-    pub h_766f9e1ac4: T,
-    ///A hoisted value.
-    pub h_8c72ca7214: T,
-    ///A hoisted value.
-    pub h_775912e9ce: T,
-    ///A hoisted value.
-    pub h_7a402b5b5c: T,
-    ///A hoisted value.
-    pub h_bcaa8d1793: T,
-    ///A hoisted value.
-    pub h_7aa874955a: T,
-    ///A hoisted value.
-    pub h_7ae66814c2: T,
-    ///A hoisted value.
-    pub h_d6d0292497: T,
-    ///A hoisted value.
-    pub h_7b44efb058: T,
-    ///A hoisted value.
-    pub h_7b4df3cb46: T,
-    ///A hoisted value.
-    pub h_7b5538fcbf: T,
-    ///A hoisted value.
-    pub h_e440db9e8a: T,
-    ///A hoisted value.
-    pub h_7e2b8bbce4: T,
-    ///A hoisted value.
-    pub h_7e9d5edb70: T,
-    ///A hoisted value.
-    pub h_7facea8f3f: T,
-    ///A hoisted value.
-    pub h_a346886964: T,
-    ///A hoisted value.
-    pub h_cf219fd1f2: T,
-    ///A hoisted value.
-    pub h_f5d5ce5acb: T,
-    ///A hoisted value.
-    pub h_8049519717: T,
-    ///A hoisted value.
-    pub h_80537bf44e: T,
-    ///A hoisted value.
-    pub h_a82e457895: T,
-    ///A hoisted value.
-    pub h_811528de3b: T,
-    ///A hoisted value.
-    pub h_df7db11f1b: T,
-    ///A hoisted value.
-    pub h_8b4a87b84c: T,
-    ///A hoisted value.
-    pub h_2fb1daaee1: T,
-    ///A hoisted value.
-    pub h_504fd483a3: T,
-    ///A hoisted value.
-    pub h_813600142f: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_280e070f6d: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_653e6e7365: T,
-    ///A hoisted value.
-    pub h_831629bf48: T,
-    ///A hoisted value.
-    pub h_83476a1139: T,
-    ///A hoisted value.
-    pub h_a33ffc6964: T,
-    ///A hoisted value.
-    pub h_eeb82f8790: T,
-    ///A hoisted value.
-    pub h_9c92cb3a18: T,
-    ///A hoisted value.
-    pub h_d12537d17f: T,
-    ///A hoisted value.
-    pub h_85c4b5271c: T,
-    ///A hoisted value.
-    pub h_f7ac1ce745: T,
-    ///A hoisted value.
-    pub h_c20fe208e3: T,
-    ///A hoisted value.
-    pub h_86c0c2746a: T,
-    ///A hoisted value.
-    pub h_95a9c6d67a: T,
-    ///A hoisted value.
-    pub h_9eff3cd3f0: T,
-    ///A hoisted value.
-    pub h_9ca57ee0f3: T,
-    ///A hoisted value.
-    pub h_e26f6f67ed: T,
-    ///A hoisted value.
-    pub h_87337cd715: T,
-    ///A hoisted value.
-    pub h_7228565c2c: T,
-    ///A hoisted value.
-    pub h_8793907c2c: T,
-    ///A hoisted value.
-    pub h_4ef2dcb5e3: T,
-    ///A hoisted value.
-    pub h_88bd31d1d4: T,
-    ///A hoisted value.
-    pub h_8bf1641a10: T,
-    ///A hoisted value.
-    pub h_8c388e65e6: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_8f21f83c47: T,
-    ///A hoisted value.
-    pub h_9148d65ad7: T,
-    ///A hoisted value.
-    pub h_917fb55294: T,
-    ///A hoisted value.
-    pub h_3aebc7e984: T,
-    ///A hoisted value.
-    pub h_01d7e33cc8: T,
-    ///A hoisted value.
-    pub h_948612ed9e: T,
-    ///A hoisted value.
-    pub h_b495a8aa00: T,
-    ///A hoisted value.
-    pub h_12c760084a: T,
-    ///A hoisted value.
-    pub h_4593869664: T,
-    ///A hoisted value.
-    pub h_9f58154abe: T,
-    ///A hoisted value.
-    pub h_0cd1c60e59: T,
-    ///A hoisted value.
-    pub h_1e0d4da9ed: T,
-    ///A hoisted value.
-    pub h_f619ca2ff6: T,
-    ///A hoisted value.
-    pub h_977a76fcd1: T,
-    ///A hoisted value.
-    pub h_9c57153ca8: T,
-    ///A hoisted value.
-    pub h_9dbe4ca36b: T,
-    ///A hoisted value.
-    pub h_9f6c29308b: T,
-    ///A hoisted value.
-    pub h_a032081d80: T,
-    ///A hoisted value.
-    pub h_f9c4b9fb43: T,
-    ///A hoisted value.
-    pub h_4aaa76af4a: T,
-    ///A hoisted value.
-    pub h_5d621e44c5: T,
-    ///A hoisted value.
-    pub h_3e690b3993: T,
-    ///A hoisted value.
-    pub h_51622695da: T,
-    ///A hoisted value.
-    pub h_a28a1fa803: T,
-    ///A hoisted value.
-    pub h_a37f636a1c: T,
-    ///A hoisted value.
-    pub h_a396e66f6a: T,
-    ///A hoisted value.
-    pub h_a3bdce5525: T,
-    ///A hoisted value.
-    pub h_a4d1a10909: T,
-    ///A hoisted value.
-    pub h_a5103d4802: T,
-    ///A hoisted value.
-    pub h_a60c6cf0a6: T,
-    ///A hoisted value.
-    pub h_a8095d87f3: T,
-    ///A hoisted value.
-    pub h_812ea82cd7: T,
-    ///A hoisted value.
-    pub h_24b1f7082b: T,
-    ///A hoisted value.
-    pub h_8a21cdc6c3: T,
-    ///A hoisted value.
-    pub h_aac3c974b0: T,
-    ///A hoisted value.
-    pub h_abd0066c66: T,
-    ///A hoisted value.
-    pub h_ad42af8da6: T,
-    ///A hoisted value.
-    pub h_cf317358d9: T,
-    ///A hoisted value.
-    pub h_ae79adc202: T,
-    ///A hoisted value.
-    pub h_aff26445dd: T,
-    ///A hoisted value.
-    pub h_b0234076da: T,
-    ///A hoisted value.
-    pub h_b1dd140057: T,
-    ///A hoisted value.
-    pub h_14a38f9d2d: T,
-    ///A hoisted value.
-    pub h_c7ca7a7eba: T,
-    ///A hoisted value.
-    pub h_bb2c7c3c14: T,
-    ///A hoisted value.
-    pub h_b335107931: T,
-    ///A hoisted value.
-    pub h_b5e3fa84da: T,
-    ///A hoisted value.
-    pub h_179ba4a80d: T,
-    ///A hoisted value.
-    pub h_be4d763e39: T,
-    ///A hoisted value.
-    pub h_015e516d04: T,
-    ///A hoisted value.
-    pub h_1944ea5e1a: T,
-    ///A hoisted value.
-    pub h_e4b9804c49: T,
-    ///A hoisted value.
-    pub h_b7a8dd1b70: T,
-    ///A hoisted value.
-    pub h_ec51114d9e: T,
-    ///A hoisted value.
-    pub h_b9f633a77f: T,
-    ///A hoisted value.
-    pub h_bc82f55faf: T,
-    ///A hoisted value.
-    pub h_e43b63a36e: T,
-    ///A hoisted value.
-    pub h_5ac1f95326: T,
-    ///A hoisted value.
-    pub h_72a6ffc160: T,
-    ///A hoisted value.
-    pub h_bea2a2963b: T,
-    ///A hoisted value.
-    pub h_c026a71a72: T,
-    ///A hoisted value.
-    pub h_1486b3b312: T,
-    ///A hoisted value.
-    pub h_a5233f7b73: T,
-    ///A hoisted value.
-    pub h_c9de58e1dd: T,
-    ///A hoisted value.
-    pub h_c2fee0e40e: T,
-    ///A hoisted value.
-    pub h_c47cc45a1a: T,
-    ///A hoisted value.
-    pub h_c9b6a51bff: T,
-    ///A hoisted value.
-    pub h_28e5f36f38: T,
-    ///A hoisted value.
-    pub h_c9de7fa8bb: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_cd71a0ad3d: T,
-    ///A hoisted value.
-    pub h_d03c2ac1f1: T,
-    ///A hoisted value.
-    pub h_d1305c8753: T,
-    ///A hoisted value.
-    pub h_bd1342a1ad: T,
-    ///A hoisted value.
-    pub h_e5a0276ce8: T,
-    ///A hoisted value.
-    pub h_d1a8616304: T,
-    ///A hoisted value.
-    pub h_d1c2047bf2: T,
-    ///A hoisted value.
-    pub h_725fd782fd: T,
-    ///A hoisted value.
-    pub h_d1fb7d2da5: T,
-    ///A hoisted value.
-    pub h_d20622289d: T,
-    ///A hoisted value.
-    pub h_fb99ddbe5c: T,
-    ///A hoisted value.
-    pub h_d2f4a37bc3: T,
-    ///A hoisted value.
-    pub h_d4115ec4c2: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_d76da7d538: T,
-    ///A hoisted value.
-    pub h_1b858aa786: T,
-    ///A hoisted value.
-    pub h_f790bfb443: T,
-    ///A hoisted value.
-    pub h_da8add1bed: T,
-    ///A hoisted value.
-    pub h_c950597fce: T,
-    ///A hoisted value.
-    pub h_dbaf77171a: T,
-    ///A hoisted value.
-    pub h_c7567a800c: T,
-    ///A hoisted value.
-    pub h_df61007772: T,
-    ///A hoisted value.
-    pub h_e159fb2b95: T,
-    ///A hoisted value.
-    pub h_74c2ffecb4: T,
-    ///A hoisted value.
-    pub h_cf58236107: T,
-    ///A hoisted value.
-    pub h_d6502c9589: T,
-    ///A hoisted value.
-    pub h_4bb451bb90: T,
-    ///A hoisted value.
-    pub h_55a4fdec4e: T,
-    ///A hoisted value.
-    pub h_2399dfbd70: T,
-    ///A hoisted value.
-    pub h_fa854b33c0: T,
-    ///A hoisted value.
-    pub h_e35341acc6: T,
-    ///A hoisted value.
-    pub h_e7c0b8a717: T,
-    ///A hoisted value.
-    pub h_78aa5ab5a7: T,
-    ///A hoisted value.
-    pub h_e8c025052e: T,
-    ///A hoisted value.
-    pub h_e99473fa80: T,
+    pub h_949e51c7c5: T,
     ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
-    pub h_ee12c7eebc: T,
+    pub h_fdf7bbe19c: T,
     ///A hoisted value.
-    pub h_ee65b99049: T,
+    pub k_00173aa410: T,
     ///A hoisted value.
-    pub h_f0ab53e620: T,
+    pub k_001bfcc451: T,
     ///A hoisted value.
-    pub h_eeff3ee8e5: T,
+    pub k_00ae1df1d9: T,
     ///A hoisted value.
-    pub h_66b4ea671e: T,
+    pub k_00f132f3ba: T,
     ///A hoisted value.
-    pub h_efdce06ee0: T,
+    pub k_014d36ef04: T,
     ///A hoisted value.
-    pub h_efef0c6928: T,
+    pub k_01b780ed42: T,
     ///A hoisted value.
-    pub h_f92bf4187f: T,
+    pub k_01d6dc1cc0: T,
     ///A hoisted value.
-    pub h_fb18812176: T,
+    pub k_0200af6105: T,
     ///A hoisted value.
-    pub h_1f3b511ea5: T,
+    pub k_0265fcda91: T,
     ///A hoisted value.
-    pub h_5594b27939: T,
+    pub k_027ff798bc: T,
     ///A hoisted value.
-    pub h_788f87bcd4: T,
+    pub k_028a8bd8a0: T,
     ///A hoisted value.
-    pub h_7f4812e227: T,
+    pub k_029796025e: T,
     ///A hoisted value.
-    pub h_fd8a48cdad: T,
+    pub k_02d4ad7410: T,
     ///A hoisted value.
-    pub h_4aace6f99d: T,
+    pub k_02e070710e: T,
     ///A hoisted value.
-    pub h_6b059581d6: T,
+    pub k_02e075710e: T,
     ///A hoisted value.
-    pub h_fc8976b5c2: T,
+    pub k_03cd25e58a: T,
     ///A hoisted value.
-    pub h_fcc68df7f1: T,
+    pub k_03e14ea735: T,
     ///A hoisted value.
-    pub h_fd0377f9a5: T,
+    pub k_03e153a735: T,
+    ///A hoisted value.
+    pub k_043bff5076: T,
+    ///A hoisted value.
+    pub k_045e9572d8: T,
+    ///A hoisted value.
+    pub k_046a533efb: T,
+    ///A hoisted value.
+    pub k_046fb40702: T,
+    ///A hoisted value.
+    pub k_048712cbb0: T,
+    ///A hoisted value.
+    pub k_04a6f17120: T,
+    ///A hoisted value.
+    pub k_04bedb568e: T,
+    ///A hoisted value.
+    pub k_04cb4e0514: T,
+    ///A hoisted value.
+    pub k_04f60f76bf: T,
+    ///A hoisted value.
+    pub k_0528dcc528: T,
+    ///A hoisted value.
+    pub k_05634de51f: T,
+    ///A hoisted value.
+    pub k_05b47b26c1: T,
+    ///A hoisted value.
+    pub k_05f2150dfd: T,
+    ///A hoisted value.
+    pub k_0607320e6c: T,
+    ///A hoisted value.
+    pub k_060ead1f6b: T,
+    ///A hoisted value.
+    pub k_06465ef420: T,
+    ///A hoisted value.
+    pub k_06bd8c1ffb: T,
+    ///A hoisted value.
+    pub k_06c38d7605: T,
+    ///A hoisted value.
+    pub k_071ec94b82: T,
+    ///A hoisted value.
+    pub k_073c9940a3: T,
+    ///A hoisted value.
+    pub k_07b03028b3: T,
+    ///A hoisted value.
+    pub k_07c5a709e0: T,
+    ///A hoisted value.
+    pub k_081556eedb: T,
+    ///A hoisted value.
+    pub k_081559eedb: T,
+    ///A hoisted value.
+    pub k_081ca9cc95: T,
+    ///A hoisted value.
+    pub k_082784af7a: T,
+    ///A hoisted value.
+    pub k_083236f49a: T,
+    ///A hoisted value.
+    pub k_086ac414e7: T,
+    ///A hoisted value.
+    pub k_086ac614e7: T,
+    ///A hoisted value.
+    pub k_08a740f0d2: T,
+    ///A hoisted value.
+    pub k_08cd940edb: T,
+    ///A hoisted value.
+    pub k_08cd970edb: T,
+    ///A hoisted value.
+    pub k_095d80ee9b: T,
+    ///A hoisted value.
+    pub k_095d85ee9b: T,
+    ///A hoisted value.
+    pub k_097d53c0ec: T,
+    ///A hoisted value.
+    pub k_09a3036fa0: T,
+    ///A hoisted value.
+    pub k_09fbdbfa54: T,
+    ///A hoisted value.
+    pub k_09fbdcfa54: T,
+    ///A hoisted value.
+    pub k_0a592c8108: T,
+    ///A hoisted value.
+    pub k_0a743eb88c: T,
+    ///A hoisted value.
+    pub k_0acf563111: T,
+    ///A hoisted value.
+    pub k_0c1768a99f: T,
+    ///A hoisted value.
+    pub k_0c26eb8f9a: T,
+    ///A hoisted value.
+    pub k_0cdea79358: T,
+    ///A hoisted value.
+    pub k_0cdeaa9358: T,
+    ///A hoisted value.
+    pub k_0d073149cd: T,
+    ///A hoisted value.
+    pub k_0d18185925: T,
+    ///A hoisted value.
+    pub k_0d5232f899: T,
+    ///A hoisted value.
+    pub k_0dc3157015: T,
+    ///A hoisted value.
+    pub k_0df0afbf0d: T,
+    ///A hoisted value.
+    pub k_0df5a0d53b: T,
+    ///A hoisted value.
+    pub k_0e0196e318: T,
+    ///A hoisted value.
+    pub k_0eb6799831: T,
+    ///A hoisted value.
+    pub k_0f6194bc6c: T,
+    ///A hoisted value.
+    pub k_0f801711b1: T,
+    ///A hoisted value.
+    pub k_0fd4641968: T,
+    ///A hoisted value.
+    pub k_0fd4671968: T,
+    ///A hoisted value.
+    pub k_0ffb159d5a: T,
+    ///A hoisted value.
+    pub k_10eb03e53d: T,
+    ///A hoisted value.
+    pub k_10f0915e61: T,
+    ///A hoisted value.
+    pub k_11175297e3: T,
+    ///A hoisted value.
+    pub k_11175797e3: T,
+    ///A hoisted value.
+    pub k_1124d884a2: T,
+    ///A hoisted value.
+    pub k_1133063885: T,
+    ///A hoisted value.
+    pub k_118313e598: T,
+    ///A hoisted value.
+    pub k_11c8dfe53e: T,
+    ///A hoisted value.
+    pub k_11f0c4f9bd: T,
+    ///A hoisted value.
+    pub k_11f670867b: T,
+    ///A hoisted value.
+    pub k_123e4cefa7: T,
+    ///A hoisted value.
+    pub k_12b6eb606c: T,
+    ///A hoisted value.
+    pub k_12d7460700: T,
+    ///A hoisted value.
+    pub k_133eb2c085: T,
+    ///A hoisted value.
+    pub k_13922a7e4e: T,
+    ///A hoisted value.
+    pub k_139b7cbc77: T,
+    ///A hoisted value.
+    pub k_139b7dbc77: T,
+    ///A hoisted value.
+    pub k_13f04bf771: T,
+    ///A hoisted value.
+    pub k_1413006073: T,
+    ///A hoisted value.
+    pub k_142f4f076c: T,
+    ///A hoisted value.
+    pub k_14c2ede2f8: T,
+    ///A hoisted value.
+    pub k_150cab7bde: T,
+    ///A hoisted value.
+    pub k_152656c4a9: T,
+    ///A hoisted value.
+    pub k_1545ab98d3: T,
+    ///A hoisted value.
+    pub k_155c5aa52c: T,
+    ///A hoisted value.
+    pub k_155cf9c2b5: T,
+    ///A hoisted value.
+    pub k_16257770e1: T,
+    ///A hoisted value.
+    pub k_16257c70e1: T,
+    ///A hoisted value.
+    pub k_16362a0947: T,
+    ///A hoisted value.
+    pub k_1651644750: T,
+    ///A hoisted value.
+    pub k_165cc86c5d: T,
+    ///A hoisted value.
+    pub k_168532cabb: T,
+    ///A hoisted value.
+    pub k_174eaa7862: T,
+    ///A hoisted value.
+    pub k_1815898938: T,
+    ///A hoisted value.
+    pub k_18158a8938: T,
+    ///A hoisted value.
+    pub k_1821bbe64f: T,
+    ///A hoisted value.
+    pub k_1848e5990d: T,
+    ///A hoisted value.
+    pub k_1975ece2f7: T,
+    ///A hoisted value.
+    pub k_19ec1b4775: T,
+    ///A hoisted value.
+    pub k_19f4e40ce2: T,
+    ///A hoisted value.
+    pub k_1a49ed3523: T,
+    ///A hoisted value.
+    pub k_1aa2d3b250: T,
+    ///A hoisted value.
+    pub k_1b2fc87421: T,
+    ///A hoisted value.
+    pub k_1b2fcd7421: T,
+    ///A hoisted value.
+    pub k_1b5300ffd6: T,
+    ///A hoisted value.
+    pub k_1b6954f26b: T,
+    ///A hoisted value.
+    pub k_1b77d3c03b: T,
+    ///A hoisted value.
+    pub k_1ba04ccc6a: T,
+    ///A hoisted value.
+    pub k_1be2338f32: T,
+    ///A hoisted value.
+    pub k_1be577c05e: T,
+    ///A hoisted value.
+    pub k_1bf6c900c3: T,
+    ///A hoisted value.
+    pub k_1c4046d2c4: T,
+    ///A hoisted value.
+    pub k_1c4170b354: T,
+    ///A hoisted value.
+    pub k_1c9f112294: T,
+    ///A hoisted value.
+    pub k_1d0010ed76: T,
+    ///A hoisted value.
+    pub k_1d2342bb6d: T,
+    ///A hoisted value.
+    pub k_1d9296dc30: T,
+    ///A hoisted value.
+    pub k_1da995942e: T,
+    ///A hoisted value.
+    pub k_20166b1629: T,
+    ///A hoisted value.
+    pub k_201a4ef488: T,
+    ///A hoisted value.
+    pub k_203b69e24c: T,
+    ///A hoisted value.
+    pub k_207be83140: T,
+    ///A hoisted value.
+    pub k_208d9998a2: T,
+    ///A hoisted value.
+    pub k_20e0fc7ec2: T,
+    ///A hoisted value.
+    pub k_20e57e535d: T,
+    ///A hoisted value.
+    pub k_2101e95847: T,
+    ///A hoisted value.
+    pub k_2101ec5847: T,
+    ///A hoisted value.
+    pub k_210eb63f0c: T,
+    ///A hoisted value.
+    pub k_21599d2509: T,
+    ///A hoisted value.
+    pub k_21bf6c4350: T,
+    ///A hoisted value.
+    pub k_21ea066c4e: T,
+    ///A hoisted value.
+    pub k_22423e6478: T,
+    ///A hoisted value.
+    pub k_225aa0637c: T,
+    ///A hoisted value.
+    pub k_22ca6de105: T,
+    ///A hoisted value.
+    pub k_23476a01ce: T,
+    ///A hoisted value.
+    pub k_240e212f54: T,
+    ///A hoisted value.
+    pub k_244e63b195: T,
+    ///A hoisted value.
+    pub k_24830e6dfc: T,
+    ///A hoisted value.
+    pub k_248f64c65d: T,
+    ///A hoisted value.
+    pub k_24b9069714: T,
+    ///A hoisted value.
+    pub k_250818e4da: T,
+    ///A hoisted value.
+    pub k_25aeb18550: T,
+    ///A hoisted value.
+    pub k_25aeb28550: T,
+    ///A hoisted value.
+    pub k_25ed17cc3b: T,
+    ///A hoisted value.
+    pub k_25ed18cc3b: T,
+    ///A hoisted value.
+    pub k_25f00f4a42: T,
+    ///A hoisted value.
+    pub k_26035bd29a: T,
+    ///A hoisted value.
+    pub k_263907c8af: T,
+    ///A hoisted value.
+    pub k_26dd7d0c31: T,
+    ///A hoisted value.
+    pub k_26dd800c31: T,
+    ///A hoisted value.
+    pub k_27a0a2f1c4: T,
+    ///A hoisted value.
+    pub k_2809d02891: T,
+    ///A hoisted value.
+    pub k_280af17eb8: T,
+    ///A hoisted value.
+    pub k_28ca603269: T,
+    ///A hoisted value.
+    pub k_28ecc33d88: T,
+    ///A hoisted value.
+    pub k_290990e999: T,
+    ///A hoisted value.
+    pub k_29b6447812: T,
+    ///A hoisted value.
+    pub k_29f3329713: T,
+    ///A hoisted value.
+    pub k_2a6a576d20: T,
+    ///A hoisted value.
+    pub k_2aace1f58f: T,
+    ///A hoisted value.
+    pub k_2ab1e2ea95: T,
+    ///A hoisted value.
+    pub k_2adf09b331: T,
+    ///A hoisted value.
+    pub k_2bce937c8c: T,
+    ///A hoisted value.
+    pub k_2cb959a95c: T,
+    ///A hoisted value.
+    pub k_2ccdb88cfe: T,
+    ///A hoisted value.
+    pub k_2cce799636: T,
+    ///A hoisted value.
+    pub k_2cce7c9636: T,
+    ///A hoisted value.
+    pub k_2cf5013fe1: T,
+    ///A hoisted value.
+    pub k_2dea4fc621: T,
+    ///A hoisted value.
+    pub k_2e1ca87e88: T,
+    ///A hoisted value.
+    pub k_2ed2b1127b: T,
+    ///A hoisted value.
+    pub k_2ed91a8c2e: T,
+    ///A hoisted value.
+    pub k_2f280a6086: T,
+    ///A hoisted value.
+    pub k_2f93934ed3: T,
+    ///A hoisted value.
+    pub k_2fcdc43b74: T,
+    ///A hoisted value.
+    pub k_30d9bc18fc: T,
+    ///A hoisted value.
+    pub k_315a308706: T,
+    ///A hoisted value.
+    pub k_316277ccee: T,
+    ///A hoisted value.
+    pub k_31778998b7: T,
+    ///A hoisted value.
+    pub k_31808eec74: T,
+    ///A hoisted value.
+    pub k_323cd04cec: T,
+    ///A hoisted value.
+    pub k_324f2004c7: T,
+    ///A hoisted value.
+    pub k_328873d9ea: T,
+    ///A hoisted value.
+    pub k_33259c21d6: T,
+    ///A hoisted value.
+    pub k_3341ff912e: T,
+    ///A hoisted value.
+    pub k_3356e0aafd: T,
+    ///A hoisted value.
+    pub k_33763013d6: T,
+    ///A hoisted value.
+    pub k_338bfc7629: T,
+    ///A hoisted value.
+    pub k_33b8b455b7: T,
+    ///A hoisted value.
+    pub k_33b8b755b7: T,
+    ///A hoisted value.
+    pub k_33c535b19d: T,
+    ///A hoisted value.
+    pub k_33e575d79f: T,
+    ///A hoisted value.
+    pub k_33e586c05d: T,
+    ///A hoisted value.
+    pub k_33e8ac3e7f: T,
+    ///A hoisted value.
+    pub k_349ab16417: T,
+    ///A hoisted value.
+    pub k_34a5f8cbaf: T,
+    ///A hoisted value.
+    pub k_35a787b21e: T,
+    ///A hoisted value.
+    pub k_366f1cbeae: T,
+    ///A hoisted value.
+    pub k_36b413b4a6: T,
+    ///A hoisted value.
+    pub k_372fb6e20c: T,
+    ///A hoisted value.
+    pub k_3755bf0b4b: T,
+    ///A hoisted value.
+    pub k_3755c00b4b: T,
+    ///A hoisted value.
+    pub k_37dd80258d: T,
+    ///A hoisted value.
+    pub k_37e5c1d372: T,
+    ///A hoisted value.
+    pub k_38121fda3f: T,
+    ///A hoisted value.
+    pub k_3847a33c15: T,
+    ///A hoisted value.
+    pub k_3943c98757: T,
+    ///A hoisted value.
+    pub k_395bf6b5cb: T,
+    ///A hoisted value.
+    pub k_396fb08904: T,
+    ///A hoisted value.
+    pub k_397d9cce37: T,
+    ///A hoisted value.
+    pub k_39fc34877b: T,
+    ///A hoisted value.
+    pub k_3a207400d8: T,
+    ///A hoisted value.
+    pub k_3a207900d8: T,
+    ///A hoisted value.
+    pub k_3a5085de2f: T,
+    ///A hoisted value.
+    pub k_3a9a0dbf42: T,
+    ///A hoisted value.
+    pub k_3b4eea89b2: T,
+    ///A hoisted value.
+    pub k_3b58506788: T,
+    ///A hoisted value.
+    pub k_3b5ba7f90f: T,
+    ///A hoisted value.
+    pub k_3c2e64d13d: T,
+    ///A hoisted value.
+    pub k_3c55874bbb: T,
+    ///A hoisted value.
+    pub k_3c67163297: T,
+    ///A hoisted value.
+    pub k_3c6d11f668: T,
+    ///A hoisted value.
+    pub k_3ca3d7ece4: T,
+    ///A hoisted value.
+    pub k_3d0b15d71b: T,
+    ///A hoisted value.
+    pub k_3d21fb4ad7: T,
+    ///A hoisted value.
+    pub k_3da685cb19: T,
+    ///A hoisted value.
+    pub k_3e45914825: T,
+    ///A hoisted value.
+    pub k_3f4152cd11: T,
+    ///A hoisted value.
+    pub k_3fa550258a: T,
+    ///A hoisted value.
+    pub k_3fac156c17: T,
+    ///A hoisted value.
+    pub k_3fc68cda2c: T,
+    ///A hoisted value.
+    pub k_3feb833930: T,
+    ///A hoisted value.
+    pub k_3ffbdbf94c: T,
+    ///A hoisted value.
+    pub k_411519a67e: T,
+    ///A hoisted value.
+    pub k_41872cfa58: T,
+    ///A hoisted value.
+    pub k_421c9a74da: T,
+    ///A hoisted value.
+    pub k_42a4ad89b5: T,
+    ///A hoisted value.
+    pub k_42a6eb8b78: T,
+    ///A hoisted value.
+    pub k_42e18926ea: T,
+    ///A hoisted value.
+    pub k_42fffe9eee: T,
+    ///A hoisted value.
+    pub k_435fa33984: T,
+    ///A hoisted value.
+    pub k_4385b09649: T,
+    ///A hoisted value.
+    pub k_438f04148a: T,
+    ///A hoisted value.
+    pub k_441ab92f9c: T,
+    ///A hoisted value.
+    pub k_442bfc4176: T,
+    ///A hoisted value.
+    pub k_44a1c63e79: T,
+    ///A hoisted value.
+    pub k_44a4b0a4ad: T,
+    ///A hoisted value.
+    pub k_44e2a3c291: T,
+    ///A hoisted value.
+    pub k_44e2a4c291: T,
+    ///A hoisted value.
+    pub k_455199191d: T,
+    ///A hoisted value.
+    pub k_4568c5f441: T,
+    ///A hoisted value.
+    pub k_4609025da6: T,
+    ///A hoisted value.
+    pub k_4611f1527b: T,
+    ///A hoisted value.
+    pub k_4637c3ad6b: T,
+    ///A hoisted value.
+    pub k_46810f59c0: T,
+    ///A hoisted value.
+    pub k_468429211c: T,
+    ///A hoisted value.
+    pub k_46863341fd: T,
+    ///A hoisted value.
+    pub k_46e5c94bb9: T,
+    ///A hoisted value.
+    pub k_4762ea9c10: T,
+    ///A hoisted value.
+    pub k_477ec8959b: T,
+    ///A hoisted value.
+    pub k_484afa74d6: T,
+    ///A hoisted value.
+    pub k_48d3283529: T,
+    ///A hoisted value.
+    pub k_496fe928dc: T,
+    ///A hoisted value.
+    pub k_49bf35fe87: T,
+    ///A hoisted value.
+    pub k_49eb898936: T,
+    ///A hoisted value.
+    pub k_4a5901f08f: T,
+    ///A hoisted value.
+    pub k_4a8a767468: T,
+    ///A hoisted value.
+    pub k_4ab23e2514: T,
+    ///A hoisted value.
+    pub k_4abfcdfae6: T,
+    ///A hoisted value.
+    pub k_4ac09ea3a9: T,
+    ///A hoisted value.
+    pub k_4b26189766: T,
+    ///A hoisted value.
+    pub k_4b64f82da2: T,
+    ///A hoisted value.
+    pub k_4b693bbd03: T,
+    ///A hoisted value.
+    pub k_4ba9951d21: T,
+    ///A hoisted value.
+    pub k_4bc363dc85: T,
+    ///A hoisted value.
+    pub k_4bd6c08d79: T,
+    ///A hoisted value.
+    pub k_4c55fda490: T,
+    ///A hoisted value.
+    pub k_4d39c7c488: T,
+    ///A hoisted value.
+    pub k_4d497ffcc1: T,
+    ///A hoisted value.
+    pub k_4d4982fcc1: T,
+    ///A hoisted value.
+    pub k_4d813f5f4d: T,
+    ///A hoisted value.
+    pub k_4d8e31e612: T,
+    ///A hoisted value.
+    pub k_4dcaed4fc1: T,
+    ///A hoisted value.
+    pub k_4de704b7aa: T,
+    ///A hoisted value.
+    pub k_4e0802f7cd: T,
+    ///A hoisted value.
+    pub k_4e2cd504cf: T,
+    ///A hoisted value.
+    pub k_4e545fdd8e: T,
+    ///A hoisted value.
+    pub k_4e5d2de537: T,
+    ///A hoisted value.
+    pub k_4e828a0eea: T,
+    ///A hoisted value.
+    pub k_4ea415d476: T,
+    ///A hoisted value.
+    pub k_4ee2bf4931: T,
+    ///A hoisted value.
+    pub k_4f1f8b2d3a: T,
+    ///A hoisted value.
+    pub k_4f1f8e2d3a: T,
+    ///A hoisted value.
+    pub k_4f37919e8a: T,
+    ///A hoisted value.
+    pub k_4f6ca06adf: T,
+    ///A hoisted value.
+    pub k_4f9105feed: T,
+    ///A hoisted value.
+    pub k_4fa2a52961: T,
+    ///A hoisted value.
+    pub k_5016e89cae: T,
+    ///A hoisted value.
+    pub k_50577989c3: T,
+    ///A hoisted value.
+    pub k_505db2a7d1: T,
+    ///A hoisted value.
+    pub k_50953112eb: T,
+    ///A hoisted value.
+    pub k_50a048898c: T,
+    ///A hoisted value.
+    pub k_50c03905fd: T,
+    ///A hoisted value.
+    pub k_50c4406edd: T,
+    ///A hoisted value.
+    pub k_50d3e527a5: T,
+    ///A hoisted value.
+    pub k_50e36b2de4: T,
+    ///A hoisted value.
+    pub k_5183c758dd: T,
+    ///A hoisted value.
+    pub k_5183c858dd: T,
+    ///A hoisted value.
+    pub k_5195d895df: T,
+    ///A hoisted value.
+    pub k_51b13ec9ed: T,
+    ///A hoisted value.
+    pub k_52332b4ea9: T,
+    ///A hoisted value.
+    pub k_52a25929f8: T,
+    ///A hoisted value.
+    pub k_532ca8ebcf: T,
+    ///A hoisted value.
+    pub k_53cfebd969: T,
+    ///A hoisted value.
+    pub k_53efa68c35: T,
+    ///A hoisted value.
+    pub k_53f1ceeaa7: T,
+    ///A hoisted value.
+    pub k_547991157d: T,
+    ///A hoisted value.
+    pub k_5496aa322f: T,
+    ///A hoisted value.
+    pub k_54b0ad65d6: T,
+    ///A hoisted value.
+    pub k_551002d3be: T,
+    ///A hoisted value.
+    pub k_553fd90650: T,
+    ///A hoisted value.
+    pub k_553fde0650: T,
+    ///A hoisted value.
+    pub k_55818fb105: T,
+    ///A hoisted value.
+    pub k_55dc07728d: T,
+    ///A hoisted value.
+    pub k_561f396abd: T,
+    ///A hoisted value.
+    pub k_5667732957: T,
+    ///A hoisted value.
+    pub k_56a4c4562a: T,
+    ///A hoisted value.
+    pub k_56a7679c41: T,
+    ///A hoisted value.
+    pub k_56da3c9c18: T,
+    ///A hoisted value.
+    pub k_56fc74ab82: T,
+    ///A hoisted value.
+    pub k_56fc75ab82: T,
+    ///A hoisted value.
+    pub k_56fc76ab82: T,
+    ///A hoisted value.
+    pub k_5702408fe1: T,
+    ///A hoisted value.
+    pub k_571b4f93d3: T,
+    ///A hoisted value.
+    pub k_5884a28f8a: T,
+    ///A hoisted value.
+    pub k_58bf854d3f: T,
+    ///A hoisted value.
+    pub k_5947e29709: T,
+    ///A hoisted value.
+    pub k_596914b3ce: T,
+    ///A hoisted value.
+    pub k_5a12e65e2e: T,
+    ///A hoisted value.
+    pub k_5a355819eb: T,
+    ///A hoisted value.
+    pub k_5a449d7d1f: T,
+    ///A hoisted value.
+    pub k_5a80e1380f: T,
+    ///A hoisted value.
+    pub k_5a80e4380f: T,
+    ///A hoisted value.
+    pub k_5a8a309796: T,
+    ///A hoisted value.
+    pub k_5a9b5f3856: T,
+    ///A hoisted value.
+    pub k_5aaf9be3ef: T,
+    ///A hoisted value.
+    pub k_5ae6e86557: T,
+    ///A hoisted value.
+    pub k_5b05b96a2c: T,
+    ///A hoisted value.
+    pub k_5b05ba6a2c: T,
+    ///A hoisted value.
+    pub k_5b6fdb91ca: T,
+    ///A hoisted value.
+    pub k_5b841c04a6: T,
+    ///A hoisted value.
+    pub k_5b9a5e363e: T,
+    ///A hoisted value.
+    pub k_5c3ad8745b: T,
+    ///A hoisted value.
+    pub k_5c4792aca9: T,
+    ///A hoisted value.
+    pub k_5c6bc200a7: T,
+    ///A hoisted value.
+    pub k_5c6da56916: T,
+    ///A hoisted value.
+    pub k_5cd3e4b617: T,
+    ///A hoisted value.
+    pub k_5cd3f6998c: T,
+    ///A hoisted value.
+    pub k_5d38c995c2: T,
+    ///A hoisted value.
+    pub k_5d5b169e55: T,
+    ///A hoisted value.
+    pub k_5de0c2a633: T,
+    ///A hoisted value.
+    pub k_5de0c4a633: T,
+    ///A hoisted value.
+    pub k_5debd67161: T,
+    ///A hoisted value.
+    pub k_5e2078b98f: T,
+    ///A hoisted value.
+    pub k_5e656c378b: T,
+    ///A hoisted value.
+    pub k_5ef280ec5c: T,
+    ///A hoisted value.
+    pub k_5f373a5cb0: T,
+    ///A hoisted value.
+    pub k_5f3bd96891: T,
+    ///A hoisted value.
+    pub k_5f68f87ad4: T,
+    ///A hoisted value.
+    pub k_604cf55790: T,
+    ///A hoisted value.
+    pub k_60d42db0e5: T,
+    ///A hoisted value.
+    pub k_60e5ca7a14: T,
+    ///A hoisted value.
+    pub k_61442237d6: T,
+    ///A hoisted value.
+    pub k_6146953c6b: T,
+    ///A hoisted value.
+    pub k_61767d7a8e: T,
+    ///A hoisted value.
+    pub k_61d2568a55: T,
+    ///A hoisted value.
+    pub k_62028b53d4: T,
+    ///A hoisted value.
+    pub k_6222e556cd: T,
+    ///A hoisted value.
+    pub k_625f8f21c0: T,
+    ///A hoisted value.
+    pub k_625f9021c0: T,
+    ///A hoisted value.
+    pub k_62aba317d1: T,
+    ///A hoisted value.
+    pub k_62aba417d1: T,
+    ///A hoisted value.
+    pub k_62fa71db5f: T,
+    ///A hoisted value.
+    pub k_63007344cc: T,
+    ///A hoisted value.
+    pub k_6359dcd9f7: T,
+    ///A hoisted value.
+    pub k_63a169ad25: T,
+    ///A hoisted value.
+    pub k_63ac459b54: T,
+    ///A hoisted value.
+    pub k_640ebbeea6: T,
+    ///A hoisted value.
+    pub k_642547e2fc: T,
+    ///A hoisted value.
+    pub k_6428064f87: T,
+    ///A hoisted value.
+    pub k_64316a0cea: T,
+    ///A hoisted value.
+    pub k_647fc1412d: T,
+    ///A hoisted value.
+    pub k_648a09f49c: T,
+    ///A hoisted value.
+    pub k_64db83b73c: T,
+    ///A hoisted value.
+    pub k_6516e4e643: T,
+    ///A hoisted value.
+    pub k_655b6214b4: T,
+    ///A hoisted value.
+    pub k_65840a01ef: T,
+    ///A hoisted value.
+    pub k_65a0dd5a56: T,
+    ///A hoisted value.
+    pub k_65aaffecdd: T,
+    ///A hoisted value.
+    pub k_65ef75ff43: T,
+    ///A hoisted value.
+    pub k_661ee933e6: T,
+    ///A hoisted value.
+    pub k_67100fb6ea: T,
+    ///A hoisted value.
+    pub k_672b28d3ba: T,
+    ///A hoisted value.
+    pub k_67c373c40b: T,
+    ///A hoisted value.
+    pub k_67c864ff86: T,
+    ///A hoisted value.
+    pub k_6875f629f4: T,
+    ///A hoisted value.
+    pub k_6878792100: T,
+    ///A hoisted value.
+    pub k_688fb4ae0a: T,
+    ///A hoisted value.
+    pub k_68b91417ff: T,
+    ///A hoisted value.
+    pub k_68c5530fcd: T,
+    ///A hoisted value.
+    pub k_68c5560fcd: T,
+    ///A hoisted value.
+    pub k_6900000370: T,
+    ///A hoisted value.
+    pub k_699eb9280e: T,
+    ///A hoisted value.
+    pub k_6ab423dceb: T,
+    ///A hoisted value.
+    pub k_6adc632f4e: T,
+    ///A hoisted value.
+    pub k_6ae71d4864: T,
+    ///A hoisted value.
+    pub k_6ba578bd70: T,
+    ///A hoisted value.
+    pub k_6ba99c3cee: T,
+    ///A hoisted value.
+    pub k_6bc39d48ad: T,
+    ///A hoisted value.
+    pub k_6c150237ae: T,
+    ///A hoisted value.
+    pub k_6c1df52d74: T,
+    ///A hoisted value.
+    pub k_6c8153b728: T,
+    ///A hoisted value.
+    pub k_6c8154b728: T,
+    ///A hoisted value.
+    pub k_6c8156b728: T,
+    ///A hoisted value.
+    pub k_6c83aff199: T,
+    ///A hoisted value.
+    pub k_6c9b764687: T,
+    ///A hoisted value.
+    pub k_6ca363f31a: T,
+    ///A hoisted value.
+    pub k_6caee44132: T,
+    ///A hoisted value.
+    pub k_6d410a042b: T,
+    ///A hoisted value.
+    pub k_6d410f042b: T,
+    ///A hoisted value.
+    pub k_6d608cfb59: T,
+    ///A hoisted value.
+    pub k_6e20c9869a: T,
+    ///A hoisted value.
+    pub k_6e2de81307: T,
+    ///A hoisted value.
+    pub k_6e3b2da709: T,
+    ///A hoisted value.
+    pub k_6e6828019d: T,
+    ///A hoisted value.
+    pub k_6e9060818a: T,
+    ///A hoisted value.
+    pub k_6ee2bf789c: T,
+    ///A hoisted value.
+    pub k_70269c0525: T,
+    ///A hoisted value.
+    pub k_702a22bc6d: T,
+    ///A hoisted value.
+    pub k_70630e9c88: T,
+    ///A hoisted value.
+    pub k_709ff636ba: T,
+    ///A hoisted value.
+    pub k_70b9437a3e: T,
+    ///A hoisted value.
+    pub k_70c6ce0a64: T,
+    ///A hoisted value.
+    pub k_70cfd4c719: T,
+    ///A hoisted value.
+    pub k_710bdd553b: T,
+    ///A hoisted value.
+    pub k_715e29891b: T,
+    ///A hoisted value.
+    pub k_71d823114c: T,
+    ///A hoisted value.
+    pub k_7248152905: T,
+    ///A hoisted value.
+    pub k_7260287d3b: T,
+    ///A hoisted value.
+    pub k_726c3dafea: T,
+    ///A hoisted value.
+    pub k_726ea85237: T,
+    ///A hoisted value.
+    pub k_73b29c1a46: T,
+    ///A hoisted value.
+    pub k_741ffa8a45: T,
+    ///A hoisted value.
+    pub k_745805888e: T,
+    ///A hoisted value.
+    pub k_748434298a: T,
+    ///A hoisted value.
+    pub k_74d9406e2c: T,
+    ///A hoisted value.
+    pub k_74d9416e2c: T,
+    ///A hoisted value.
+    pub k_75808391e9: T,
+    ///A hoisted value.
+    pub k_75ceaccb3f: T,
+    ///A hoisted value.
+    pub k_75d5bfdfbf: T,
+    ///A hoisted value.
+    pub k_75dba71b5a: T,
+    ///A hoisted value.
+    pub k_7600feb914: T,
+    ///A hoisted value.
+    pub k_761b2ca8dd: T,
+    ///A hoisted value.
+    pub k_775d134138: T,
+    ///A hoisted value.
+    pub k_7788858bdd: T,
+    ///A hoisted value.
+    pub k_77f7679b02: T,
+    ///A hoisted value.
+    pub k_796870e5a7: T,
+    ///A hoisted value.
+    pub k_79a2058e6f: T,
+    ///A hoisted value.
+    pub k_79ac8fede4: T,
+    ///A hoisted value.
+    pub k_79af5efc44: T,
+    ///A hoisted value.
+    pub k_79c05f6343: T,
+    ///A hoisted value.
+    pub k_79dd24fba2: T,
+    ///A hoisted value.
+    pub k_7a4fd1a7a4: T,
+    ///A hoisted value.
+    pub k_7aaf17349e: T,
+    ///A hoisted value.
+    pub k_7b22dced88: T,
+    ///A hoisted value.
+    pub k_7b33918559: T,
+    ///A hoisted value.
+    pub k_7b95632626: T,
+    ///A hoisted value.
+    pub k_7b95682626: T,
+    ///A hoisted value.
+    pub k_7bacfed138: T,
+    ///A hoisted value.
+    pub k_7c5e4d447a: T,
+    ///A hoisted value.
+    pub k_7ccdf5a79d: T,
+    ///A hoisted value.
+    pub k_7d28a0673b: T,
+    ///A hoisted value.
+    pub k_7d51887a5e: T,
+    ///A hoisted value.
+    pub k_7d518d7a5e: T,
+    ///A hoisted value.
+    pub k_7d77e2a5b2: T,
+    ///A hoisted value.
+    pub k_7dce4a6807: T,
+    ///A hoisted value.
+    pub k_7dfcc0840c: T,
+    ///A hoisted value.
+    pub k_7e06aedd76: T,
+    ///A hoisted value.
+    pub k_7e5d74e03c: T,
+    ///A hoisted value.
+    pub k_7ea83b89d7: T,
+    ///A hoisted value.
+    pub k_7ec298cb46: T,
+    ///A hoisted value.
+    pub k_7ed7d789bb: T,
+    ///A hoisted value.
+    pub k_7f02517671: T,
+    ///A hoisted value.
+    pub k_7f3f344fd7: T,
+    ///A hoisted value.
+    pub k_7f51f3b732: T,
+    ///A hoisted value.
+    pub k_7f61fa587c: T,
+    ///A hoisted value.
+    pub k_7f61ff587c: T,
+    ///A hoisted value.
+    pub k_7f8482e8ac: T,
+    ///A hoisted value.
+    pub k_7f8c2cd7b2: T,
+    ///A hoisted value.
+    pub k_80236739c1: T,
+    ///A hoisted value.
+    pub k_80236a39c1: T,
+    ///A hoisted value.
+    pub k_8088ca704a: T,
+    ///A hoisted value.
+    pub k_824f591f0e: T,
+    ///A hoisted value.
+    pub k_82789fed8c: T,
+    ///A hoisted value.
+    pub k_8298aa5eba: T,
+    ///A hoisted value.
+    pub k_82e80939a2: T,
+    ///A hoisted value.
+    pub k_83707ffca4: T,
+    ///A hoisted value.
+    pub k_837080fca4: T,
+    ///A hoisted value.
+    pub k_838bc06adb: T,
+    ///A hoisted value.
+    pub k_83aebaf72f: T,
+    ///A hoisted value.
+    pub k_841e94b5d9: T,
+    ///A hoisted value.
+    pub k_84aaffe701: T,
+    ///A hoisted value.
+    pub k_84c467ffd4: T,
+    ///A hoisted value.
+    pub k_84ff3aefcc: T,
+    ///A hoisted value.
+    pub k_85c3f62673: T,
+    ///A hoisted value.
+    pub k_872cc65bea: T,
+    ///A hoisted value.
+    pub k_8760396237: T,
+    ///A hoisted value.
+    pub k_87e1409380: T,
+    ///A hoisted value.
+    pub k_87e9f77da9: T,
+    ///A hoisted value.
+    pub k_87fa6fc948: T,
+    ///A hoisted value.
+    pub k_888c6673f5: T,
+    ///A hoisted value.
+    pub k_888dc32991: T,
+    ///A hoisted value.
+    pub k_888f90afa3: T,
+    ///A hoisted value.
+    pub k_88a9f0a3e0: T,
+    ///A hoisted value.
+    pub k_88e67c5112: T,
+    ///A hoisted value.
+    pub k_8980c69e7b: T,
+    ///A hoisted value.
+    pub k_89ef25d351: T,
+    ///A hoisted value.
+    pub k_8ad48da548: T,
+    ///A hoisted value.
+    pub k_8b0c54fb19: T,
+    ///A hoisted value.
+    pub k_8b27276ba3: T,
+    ///A hoisted value.
+    pub k_8b272a6ba3: T,
+    ///A hoisted value.
+    pub k_8b29212920: T,
+    ///A hoisted value.
+    pub k_8b6802993f: T,
+    ///A hoisted value.
+    pub k_8b70eee9e8: T,
+    ///A hoisted value.
+    pub k_8b84ca3749: T,
+    ///A hoisted value.
+    pub k_8c0661c9a1: T,
+    ///A hoisted value.
+    pub k_8c8f6f1cbb: T,
+    ///A hoisted value.
+    pub k_8ca4d5c52c: T,
+    ///A hoisted value.
+    pub k_8d07713bc2: T,
+    ///A hoisted value.
+    pub k_8d1671bd3a: T,
+    ///A hoisted value.
+    pub k_8d16ea3060: T,
+    ///A hoisted value.
+    pub k_8d731d9637: T,
+    ///A hoisted value.
+    pub k_8dc344a247: T,
+    ///A hoisted value.
+    pub k_8dc346a247: T,
+    ///A hoisted value.
+    pub k_8dc68b5a9c: T,
+    ///A hoisted value.
+    pub k_8df7c06d38: T,
+    ///A hoisted value.
+    pub k_8e00fa01f1: T,
+    ///A hoisted value.
+    pub k_8e0306e746: T,
+    ///A hoisted value.
+    pub k_8e72cfc58c: T,
+    ///A hoisted value.
+    pub k_8e903ecaa3: T,
+    ///A hoisted value.
+    pub k_8ecf5cc22a: T,
+    ///A hoisted value.
+    pub k_8f5fbf74fd: T,
+    ///A hoisted value.
+    pub k_8f8d6f1dec: T,
+    ///A hoisted value.
+    pub k_8fac629698: T,
+    ///A hoisted value.
+    pub k_8fd497c83c: T,
+    ///A hoisted value.
+    pub k_90f85703b1: T,
+    ///A hoisted value.
+    pub k_9178336308: T,
+    ///A hoisted value.
+    pub k_928dec0cf9: T,
+    ///A hoisted value.
+    pub k_928f4ea967: T,
+    ///A hoisted value.
+    pub k_92a3bd3a48: T,
+    ///A hoisted value.
+    pub k_93544b169d: T,
+    ///A hoisted value.
+    pub k_94fd58bfc5: T,
+    ///A hoisted value.
+    pub k_9521fb7599: T,
+    ///A hoisted value.
+    pub k_95c7d497b5: T,
+    ///A hoisted value.
+    pub k_960fae31ce: T,
+    ///A hoisted value.
+    pub k_96158d7951: T,
+    ///A hoisted value.
+    pub k_9659f6859d: T,
+    ///A hoisted value.
+    pub k_968ecb677c: T,
+    ///A hoisted value.
+    pub k_96a68e2110: T,
+    ///A hoisted value.
+    pub k_97135b6a26: T,
+    ///A hoisted value.
+    pub k_97b78a83d5: T,
+    ///A hoisted value.
+    pub k_97f8acaf6e: T,
+    ///A hoisted value.
+    pub k_9808560f21: T,
+    ///A hoisted value.
+    pub k_990ef06524: T,
+    ///A hoisted value.
+    pub k_9920369991: T,
+    ///A hoisted value.
+    pub k_9965549067: T,
+    ///A hoisted value.
+    pub k_999f43be20: T,
+    ///A hoisted value.
+    pub k_99e3ae6a4d: T,
+    ///A hoisted value.
+    pub k_9a64ebc0c6: T,
+    ///A hoisted value.
+    pub k_9a64ecc0c6: T,
+    ///A hoisted value.
+    pub k_9a9ed4cb29: T,
+    ///A hoisted value.
+    pub k_9ab8520f23: T,
+    ///A hoisted value.
+    pub k_9abaafe66c: T,
+    ///A hoisted value.
+    pub k_9ad7293e30: T,
+    ///A hoisted value.
+    pub k_9b117a0543: T,
+    ///A hoisted value.
+    pub k_9bd4818bc0: T,
+    ///A hoisted value.
+    pub k_9be8ab0bd1: T,
+    ///A hoisted value.
+    pub k_9be8b00bd1: T,
+    ///A hoisted value.
+    pub k_9c08a841ae: T,
+    ///A hoisted value.
+    pub k_9c488434c3: T,
+    ///A hoisted value.
+    pub k_9c58f905ed: T,
+    ///A hoisted value.
+    pub k_9cac8777e5: T,
+    ///A hoisted value.
+    pub k_9d3b9e45f0: T,
+    ///A hoisted value.
+    pub k_9d500bbf2b: T,
+    ///A hoisted value.
+    pub k_9d58266edb: T,
+    ///A hoisted value.
+    pub k_9dea713861: T,
+    ///A hoisted value.
+    pub k_9e219ee5cc: T,
+    ///A hoisted value.
+    pub k_9e219fe5cc: T,
+    ///A hoisted value.
+    pub k_9e3c9e1046: T,
+    ///A hoisted value.
+    pub k_9eafb99d04: T,
+    ///A hoisted value.
+    pub k_9f0f7284b6: T,
+    ///A hoisted value.
+    pub k_9fad883c4e: T,
+    ///A hoisted value.
+    pub k_a12504dbf8: T,
+    ///A hoisted value.
+    pub k_a1a5e5fee9: T,
+    ///A hoisted value.
+    pub k_a2359fe62d: T,
+    ///A hoisted value.
+    pub k_a24bf3d10b: T,
+    ///A hoisted value.
+    pub k_a26c1e41aa: T,
+    ///A hoisted value.
+    pub k_a29db22f01: T,
+    ///A hoisted value.
+    pub k_a2b0b166cf: T,
+    ///A hoisted value.
+    pub k_a2cf364a9c: T,
+    ///A hoisted value.
+    pub k_a2f52f790a: T,
+    ///A hoisted value.
+    pub k_a2f530790a: T,
+    ///A hoisted value.
+    pub k_a30ca48eda: T,
+    ///A hoisted value.
+    pub k_a3decc96cb: T,
+    ///A hoisted value.
+    pub k_a476e073a0: T,
+    ///A hoisted value.
+    pub k_a4b5e5727a: T,
+    ///A hoisted value.
+    pub k_a54c2fa192: T,
+    ///A hoisted value.
+    pub k_a55a52bd5f: T,
+    ///A hoisted value.
+    pub k_a59551a9ec: T,
+    ///A hoisted value.
+    pub k_a651fc757f: T,
+    ///A hoisted value.
+    pub k_a6e9e3c42c: T,
+    ///A hoisted value.
+    pub k_a6e9e8c42c: T,
+    ///A hoisted value.
+    pub k_a729aab06b: T,
+    ///A hoisted value.
+    pub k_a729adb06b: T,
+    ///A hoisted value.
+    pub k_a72c9b3b2c: T,
+    ///A hoisted value.
+    pub k_a81b20b0ea: T,
+    ///A hoisted value.
+    pub k_a81d697263: T,
+    ///A hoisted value.
+    pub k_a84bbb0ef0: T,
+    ///A hoisted value.
+    pub k_a865f5cd66: T,
+    ///A hoisted value.
+    pub k_a882e90d13: T,
+    ///A hoisted value.
+    pub k_a90a3b2457: T,
+    ///A hoisted value.
+    pub k_aa3f85393a: T,
+    ///A hoisted value.
+    pub k_aa6b42f245: T,
+    ///A hoisted value.
+    pub k_aa759ab3cd: T,
+    ///A hoisted value.
+    pub k_aa766ff102: T,
+    ///A hoisted value.
+    pub k_aa780ad772: T,
+    ///A hoisted value.
+    pub k_aa935793f8: T,
+    ///A hoisted value.
+    pub k_aaa8d252c1: T,
+    ///A hoisted value.
+    pub k_ab14868754: T,
+    ///A hoisted value.
+    pub k_ab430e6b6b: T,
+    ///A hoisted value.
+    pub k_ab4976a7c4: T,
+    ///A hoisted value.
+    pub k_ab790062cf: T,
+    ///A hoisted value.
+    pub k_ab7970653b: T,
+    ///A hoisted value.
+    pub k_ac36ff5adc: T,
+    ///A hoisted value.
+    pub k_aca010a2fc: T,
+    ///A hoisted value.
+    pub k_acc4b8ed38: T,
+    ///A hoisted value.
+    pub k_ad17d30c7e: T,
+    ///A hoisted value.
+    pub k_ad2f047c1d: T,
+    ///A hoisted value.
+    pub k_ad58bc26e6: T,
+    ///A hoisted value.
+    pub k_ad6426c1a2: T,
+    ///A hoisted value.
+    pub k_ad80eddc1c: T,
+    ///A hoisted value.
+    pub k_ad8558dcf3: T,
+    ///A hoisted value.
+    pub k_ada9c26f93: T,
+    ///A hoisted value.
+    pub k_adc8cf0794: T,
+    ///A hoisted value.
+    pub k_adc8d00794: T,
+    ///A hoisted value.
+    pub k_ae6a82fd63: T,
+    ///A hoisted value.
+    pub k_ae84804ede: T,
+    ///A hoisted value.
+    pub k_aeca1de599: T,
+    ///A hoisted value.
+    pub k_af068ead01: T,
+    ///A hoisted value.
+    pub k_af3e07f479: T,
+    ///A hoisted value.
+    pub k_af56822859: T,
+    ///A hoisted value.
+    pub k_afef5f4ab1: T,
+    ///A hoisted value.
+    pub k_afef644ab1: T,
+    ///A hoisted value.
+    pub k_b15b82f186: T,
+    ///A hoisted value.
+    pub k_b1f52362d2: T,
+    ///A hoisted value.
+    pub k_b21551d3d8: T,
+    ///A hoisted value.
+    pub k_b25c199109: T,
+    ///A hoisted value.
+    pub k_b27be09434: T,
+    ///A hoisted value.
+    pub k_b2a0e46813: T,
+    ///A hoisted value.
+    pub k_b33f61c544: T,
+    ///A hoisted value.
+    pub k_b33f62c544: T,
+    ///A hoisted value.
+    pub k_b350d18af7: T,
+    ///A hoisted value.
+    pub k_b3533419b2: T,
+    ///A hoisted value.
+    pub k_b3b522e768: T,
+    ///A hoisted value.
+    pub k_b3dff248c8: T,
+    ///A hoisted value.
+    pub k_b44784086f: T,
+    ///A hoisted value.
+    pub k_b48dfd027d: T,
+    ///A hoisted value.
+    pub k_b48dfe027d: T,
+    ///A hoisted value.
+    pub k_b4a2e7294d: T,
+    ///A hoisted value.
+    pub k_b54e058ee2: T,
+    ///A hoisted value.
+    pub k_b57059a22e: T,
+    ///A hoisted value.
+    pub k_b5de607c06: T,
+    ///A hoisted value.
+    pub k_b5de657c06: T,
+    ///A hoisted value.
+    pub k_b5e64f0697: T,
+    ///A hoisted value.
+    pub k_b61d7d3538: T,
+    ///A hoisted value.
+    pub k_b659068b42: T,
+    ///A hoisted value.
+    pub k_b6590b8b42: T,
+    ///A hoisted value.
+    pub k_b6e7dadfec: T,
+    ///A hoisted value.
+    pub k_b6fe076277: T,
+    ///A hoisted value.
+    pub k_b76498165a: T,
+    ///A hoisted value.
+    pub k_b7740274c3: T,
+    ///A hoisted value.
+    pub k_b7af367183: T,
+    ///A hoisted value.
+    pub k_b82f97846f: T,
+    ///A hoisted value.
+    pub k_b92c5f2899: T,
+    ///A hoisted value.
+    pub k_b93afd5c2c: T,
+    ///A hoisted value.
+    pub k_b9a8fc355c: T,
+    ///A hoisted value.
+    pub k_b9c9761e01: T,
+    ///A hoisted value.
+    pub k_b9f6876817: T,
+    ///A hoisted value.
+    pub k_ba6099f212: T,
+    ///A hoisted value.
+    pub k_ba75ef5f76: T,
+    ///A hoisted value.
+    pub k_ba76185ddc: T,
+    ///A hoisted value.
+    pub k_bab2667272: T,
+    ///A hoisted value.
+    pub k_bab26b7272: T,
+    ///A hoisted value.
+    pub k_bac6caf386: T,
+    ///A hoisted value.
+    pub k_bc06b311ea: T,
+    ///A hoisted value.
+    pub k_bc0b12be1a: T,
+    ///A hoisted value.
+    pub k_bc1a008d48: T,
+    ///A hoisted value.
+    pub k_bcbcb8dbe1: T,
+    ///A hoisted value.
+    pub k_bcf7bc5820: T,
+    ///A hoisted value.
+    pub k_bcf9b8f7f0: T,
+    ///A hoisted value.
+    pub k_bd270804e8: T,
+    ///A hoisted value.
+    pub k_bd270904e8: T,
+    ///A hoisted value.
+    pub k_bd49000970: T,
+    ///A hoisted value.
+    pub k_bd53f8bd2c: T,
+    ///A hoisted value.
+    pub k_bda7e391fd: T,
+    ///A hoisted value.
+    pub k_bea5afea2a: T,
+    ///A hoisted value.
+    pub k_bed8831e1b: T,
+    ///A hoisted value.
+    pub k_bf661a5b37: T,
+    ///A hoisted value.
+    pub k_bf6e2368cd: T,
+    ///A hoisted value.
+    pub k_bf6e2468cd: T,
+    ///A hoisted value.
+    pub k_bf6f5e0e10: T,
+    ///A hoisted value.
+    pub k_bfcc80a37c: T,
+    ///A hoisted value.
+    pub k_c00c21955f: T,
+    ///A hoisted value.
+    pub k_c00c24955f: T,
+    ///A hoisted value.
+    pub k_c00d7fa1d2: T,
+    ///A hoisted value.
+    pub k_c037323efd: T,
+    ///A hoisted value.
+    pub k_c037353efd: T,
+    ///A hoisted value.
+    pub k_c087e6ff48: T,
+    ///A hoisted value.
+    pub k_c0957c63aa: T,
+    ///A hoisted value.
+    pub k_c0958163aa: T,
+    ///A hoisted value.
+    pub k_c0a95a4c88: T,
+    ///A hoisted value.
+    pub k_c126e08d97: T,
+    ///A hoisted value.
+    pub k_c12bab06f7: T,
+    ///A hoisted value.
+    pub k_c161170bfe: T,
+    ///A hoisted value.
+    pub k_c180c247f8: T,
+    ///A hoisted value.
+    pub k_c1be1e3a4f: T,
+    ///A hoisted value.
+    pub k_c21836681c: T,
+    ///A hoisted value.
+    pub k_c25849ed45: T,
+    ///A hoisted value.
+    pub k_c279245b1f: T,
+    ///A hoisted value.
+    pub k_c28026a904: T,
+    ///A hoisted value.
+    pub k_c2a9491ce2: T,
+    ///A hoisted value.
+    pub k_c2bc89e0aa: T,
+    ///A hoisted value.
+    pub k_c2d545eae4: T,
+    ///A hoisted value.
+    pub k_c387419dc6: T,
+    ///A hoisted value.
+    pub k_c431804016: T,
+    ///A hoisted value.
+    pub k_c43f863186: T,
+    ///A hoisted value.
+    pub k_c4f911e7ba: T,
+    ///A hoisted value.
+    pub k_c51d14f6dd: T,
+    ///A hoisted value.
+    pub k_c62911f242: T,
+    ///A hoisted value.
+    pub k_c63a606394: T,
+    ///A hoisted value.
+    pub k_c65e243e6d: T,
+    ///A hoisted value.
+    pub k_c682c7e7d8: T,
+    ///A hoisted value.
+    pub k_c69049e39d: T,
+    ///A hoisted value.
+    pub k_c6b0ca882d: T,
+    ///A hoisted value.
+    pub k_c6c25611f1: T,
+    ///A hoisted value.
+    pub k_c71ccc2d3c: T,
+    ///A hoisted value.
+    pub k_c7763604f6: T,
+    ///A hoisted value.
+    pub k_c83a573deb: T,
+    ///A hoisted value.
+    pub k_c83a583deb: T,
+    ///A hoisted value.
+    pub k_c93361dc82: T,
+    ///A hoisted value.
+    pub k_c96edd14e0: T,
+    ///A hoisted value.
+    pub k_c977c8052f: T,
+    ///A hoisted value.
+    pub k_c981b1acdf: T,
+    ///A hoisted value.
+    pub k_ca4ef266d6: T,
+    ///A hoisted value.
+    pub k_ca8b00e2bd: T,
+    ///A hoisted value.
+    pub k_caa6095e52: T,
+    ///A hoisted value.
+    pub k_cb2498d717: T,
+    ///A hoisted value.
+    pub k_cb34594d43: T,
+    ///A hoisted value.
+    pub k_cb5e0206f7: T,
+    ///A hoisted value.
+    pub k_cb5e0306f7: T,
+    ///A hoisted value.
+    pub k_cb733d7d20: T,
+    ///A hoisted value.
+    pub k_cb914c31b3: T,
+    ///A hoisted value.
+    pub k_cbed83091f: T,
+    ///A hoisted value.
+    pub k_cc1efae432: T,
+    ///A hoisted value.
+    pub k_cc5a7416c1: T,
+    ///A hoisted value.
+    pub k_cc79d7b14e: T,
+    ///A hoisted value.
+    pub k_ccd3d96822: T,
+    ///A hoisted value.
+    pub k_cd8f8fb91c: T,
+    ///A hoisted value.
+    pub k_cdabd7030d: T,
+    ///A hoisted value.
+    pub k_cdc1970e08: T,
+    ///A hoisted value.
+    pub k_cdf34a7588: T,
+    ///A hoisted value.
+    pub k_ce14e2a217: T,
+    ///A hoisted value.
+    pub k_ce3e22bf59: T,
+    ///A hoisted value.
+    pub k_cee3c361fb: T,
+    ///A hoisted value.
+    pub k_cef7ffb517: T,
+    ///A hoisted value.
+    pub k_cf8edf42e4: T,
+    ///A hoisted value.
+    pub k_cfa2dd89f9: T,
+    ///A hoisted value.
+    pub k_d0c6da59bf: T,
+    ///A hoisted value.
+    pub k_d163bf99ba: T,
+    ///A hoisted value.
+    pub k_d1b39a560e: T,
+    ///A hoisted value.
+    pub k_d22d0bf9ef: T,
+    ///A hoisted value.
+    pub k_d22e313add: T,
+    ///A hoisted value.
+    pub k_d24480db43: T,
+    ///A hoisted value.
+    pub k_d276797b97: T,
+    ///A hoisted value.
+    pub k_d2cfab1501: T,
+    ///A hoisted value.
+    pub k_d359fadcbe: T,
+    ///A hoisted value.
+    pub k_d369aea374: T,
+    ///A hoisted value.
+    pub k_d38371205f: T,
+    ///A hoisted value.
+    pub k_d4ba4f1c86: T,
+    ///A hoisted value.
+    pub k_d4d6b66705: T,
+    ///A hoisted value.
+    pub k_d51643830d: T,
+    ///A hoisted value.
+    pub k_d53285e119: T,
+    ///A hoisted value.
+    pub k_d5655552d7: T,
+    ///A hoisted value.
+    pub k_d570195e72: T,
+    ///A hoisted value.
+    pub k_d57859f14e: T,
+    ///A hoisted value.
+    pub k_d676156c0b: T,
+    ///A hoisted value.
+    pub k_d6e79dcf08: T,
+    ///A hoisted value.
+    pub k_d71e211644: T,
+    ///A hoisted value.
+    pub k_d740fc56c6: T,
+    ///A hoisted value.
+    pub k_d7a2549abe: T,
+    ///A hoisted value.
+    pub k_d7a7154e48: T,
+    ///A hoisted value.
+    pub k_d7df7353a9: T,
+    ///A hoisted value.
+    pub k_d7df7653a9: T,
+    ///A hoisted value.
+    pub k_d80845bf63: T,
+    ///A hoisted value.
+    pub k_d8d1ddaf3c: T,
+    ///A hoisted value.
+    pub k_d91bcf94ed: T,
+    ///A hoisted value.
+    pub k_d977a7d022: T,
+    ///A hoisted value.
+    pub k_d9fd3466ca: T,
+    ///A hoisted value.
+    pub k_da2196dc10: T,
+    ///A hoisted value.
+    pub k_db2075f090: T,
+    ///A hoisted value.
+    pub k_dc298ede61: T,
+    ///A hoisted value.
+    pub k_dc386dc513: T,
+    ///A hoisted value.
+    pub k_dc3d909de6: T,
+    ///A hoisted value.
+    pub k_dc62cc4f94: T,
+    ///A hoisted value.
+    pub k_dc62cd4f94: T,
+    ///A hoisted value.
+    pub k_dcb1e688bf: T,
+    ///A hoisted value.
+    pub k_dcffdf600a: T,
+    ///A hoisted value.
+    pub k_dd61f9107f: T,
+    ///A hoisted value.
+    pub k_dd61fc107f: T,
+    ///A hoisted value.
+    pub k_dd80ce1297: T,
+    ///A hoisted value.
+    pub k_ddaddc8db4: T,
+    ///A hoisted value.
+    pub k_de8977a227: T,
+    ///A hoisted value.
+    pub k_deb73568ea: T,
+    ///A hoisted value.
+    pub k_df0b4e56dc: T,
+    ///A hoisted value.
+    pub k_df49d426b2: T,
+    ///A hoisted value.
+    pub k_dfa22d0317: T,
+    ///A hoisted value.
+    pub k_dff97c2d37: T,
+    ///A hoisted value.
+    pub k_e008fdf413: T,
+    ///A hoisted value.
+    pub k_e138d48de0: T,
+    ///A hoisted value.
+    pub k_e140668402: T,
+    ///A hoisted value.
+    pub k_e1763dca8a: T,
+    ///A hoisted value.
+    pub k_e1bf62cdb8: T,
+    ///A hoisted value.
+    pub k_e20935f056: T,
+    ///A hoisted value.
+    pub k_e2426eaa24: T,
+    ///A hoisted value.
+    pub k_e2608c774d: T,
+    ///A hoisted value.
+    pub k_e283b1b900: T,
+    ///A hoisted value.
+    pub k_e29de2d0a8: T,
+    ///A hoisted value.
+    pub k_e2b688e85f: T,
+    ///A hoisted value.
+    pub k_e32c75d357: T,
+    ///A hoisted value.
+    pub k_e330be218f: T,
+    ///A hoisted value.
+    pub k_e33915b3b4: T,
+    ///A hoisted value.
+    pub k_e339e0baa8: T,
+    ///A hoisted value.
+    pub k_e339e1baa8: T,
+    ///A hoisted value.
+    pub k_e35a0f59cc: T,
+    ///A hoisted value.
+    pub k_e3d160843c: T,
+    ///A hoisted value.
+    pub k_e3d163843c: T,
+    ///A hoisted value.
+    pub k_e40900c3e7: T,
+    ///A hoisted value.
+    pub k_e43f6f6e50: T,
+    ///A hoisted value.
+    pub k_e4c7ca6ad2: T,
+    ///A hoisted value.
+    pub k_e4e2b0e837: T,
+    ///A hoisted value.
+    pub k_e545703fc9: T,
+    ///A hoisted value.
+    pub k_e58701af95: T,
+    ///A hoisted value.
+    pub k_e5c8c2988d: T,
+    ///A hoisted value.
+    pub k_e5eb0af87c: T,
+    ///A hoisted value.
+    pub k_e62889e57c: T,
+    ///A hoisted value.
+    pub k_e6dbc866f6: T,
+    ///A hoisted value.
+    pub k_e6de8be0db: T,
+    ///A hoisted value.
+    pub k_e73df69bca: T,
+    ///A hoisted value.
+    pub k_e748e630f6: T,
+    ///A hoisted value.
+    pub k_e7990d99f4: T,
+    ///A hoisted value.
+    pub k_e7b6c2620d: T,
+    ///A hoisted value.
+    pub k_e7b6c5620d: T,
+    ///A hoisted value.
+    pub k_e7d62a6cf3: T,
+    ///A hoisted value.
+    pub k_e7f40bd470: T,
+    ///A hoisted value.
+    pub k_e80e5fa598: T,
+    ///A hoisted value.
+    pub k_e91bccc471: T,
+    ///A hoisted value.
+    pub k_e9c933af67: T,
+    ///A hoisted value.
+    pub k_e9e5444b62: T,
+    ///A hoisted value.
+    pub k_ea2626b44b: T,
+    ///A hoisted value.
+    pub k_ea45958062: T,
+    ///A hoisted value.
+    pub k_ea80a59228: T,
+    ///A hoisted value.
+    pub k_eab03e89c5: T,
+    ///A hoisted value.
+    pub k_eab03f89c5: T,
+    ///A hoisted value.
+    pub k_eba0208398: T,
+    ///A hoisted value.
+    pub k_ec3b1cb028: T,
+    ///A hoisted value.
+    pub k_ec72075ab6: T,
+    ///A hoisted value.
+    pub k_ed0984a74e: T,
+    ///A hoisted value.
+    pub k_ed17c00778: T,
+    ///A hoisted value.
+    pub k_ed3426c91d: T,
+    ///A hoisted value.
+    pub k_ed858bf8ac: T,
+    ///A hoisted value.
+    pub k_ed88b83d99: T,
+    ///A hoisted value.
+    pub k_edc9a314b2: T,
+    ///A hoisted value.
+    pub k_ee5f802e8b: T,
+    ///A hoisted value.
+    pub k_eea820a6d6: T,
+    ///A hoisted value.
+    pub k_eeb39407cd: T,
+    ///A hoisted value.
+    pub k_eee2dd496e: T,
+    ///A hoisted value.
+    pub k_eeed68a406: T,
+    ///A hoisted value.
+    pub k_ef3a37b3f5: T,
+    ///A hoisted value.
+    pub k_ef839886a3: T,
+    ///A hoisted value.
+    pub k_ef96fb666f: T,
+    ///A hoisted value.
+    pub k_f02511b46a: T,
+    ///A hoisted value.
+    pub k_f0d2b85be1: T,
+    ///A hoisted value.
+    pub k_f0e037c7b1: T,
+    ///A hoisted value.
+    pub k_f0ec9c1c57: T,
+    ///A hoisted value.
+    pub k_f185b27dab: T,
+    ///A hoisted value.
+    pub k_f1bf398ecd: T,
+    ///A hoisted value.
+    pub k_f1ddaf6670: T,
+    ///A hoisted value.
+    pub k_f21c74fcf0: T,
+    ///A hoisted value.
+    pub k_f256e709e3: T,
+    ///A hoisted value.
+    pub k_f41070ea3a: T,
+    ///A hoisted value.
+    pub k_f452d84cc4: T,
+    ///A hoisted value.
+    pub k_f45f27a751: T,
+    ///A hoisted value.
+    pub k_f462dc8db5: T,
+    ///A hoisted value.
+    pub k_f4a58e3c73: T,
+    ///A hoisted value.
+    pub k_f5356f714f: T,
+    ///A hoisted value.
+    pub k_f5b4fc9703: T,
+    ///A hoisted value.
+    pub k_f5d3748e18: T,
+    ///A hoisted value.
+    pub k_f72814c9b8: T,
+    ///A hoisted value.
+    pub k_f75484625a: T,
+    ///A hoisted value.
+    pub k_f759ba06a1: T,
+    ///A hoisted value.
+    pub k_f75c08eecb: T,
+    ///A hoisted value.
+    pub k_f784cfb1a4: T,
+    ///A hoisted value.
+    pub k_f7c61e6674: T,
+    ///A hoisted value.
+    pub k_f7ff0ed6d4: T,
+    ///A hoisted value.
+    pub k_f85d5bd4c0: T,
+    ///A hoisted value.
+    pub k_f8905fc6d4: T,
+    ///A hoisted value.
+    pub k_f89060c6d4: T,
+    ///A hoisted value.
+    pub k_f8cf2ba40c: T,
+    ///A hoisted value.
+    pub k_f8d94df873: T,
+    ///A hoisted value.
+    pub k_f8ee6b3ca6: T,
+    ///A hoisted value.
+    pub k_f99af24148: T,
+    ///A hoisted value.
+    pub k_f9d9faa03c: T,
+    ///A hoisted value.
+    pub k_fa2a67c523: T,
+    ///A hoisted value.
+    pub k_fa2f8fc506: T,
+    ///A hoisted value.
+    pub k_fa303b8394: T,
+    ///A hoisted value.
+    pub k_fa8c33ea3d: T,
+    ///A hoisted value.
+    pub k_faa54098a7: T,
+    ///A hoisted value.
+    pub k_fab6348500: T,
+    ///A hoisted value.
+    pub k_fb03f3b7f6: T,
+    ///A hoisted value.
+    pub k_fb1e14e2db: T,
+    ///A hoisted value.
+    pub k_fb42f8e13a: T,
+    ///A hoisted value.
+    pub k_fb6f01d798: T,
+    ///A hoisted value.
+    pub k_fbef89d92a: T,
+    ///A hoisted value.
+    pub k_fce9a3caf5: T,
+    ///A hoisted value.
+    pub k_fd0127f0d1: T,
+    ///A hoisted value.
+    pub k_fd84ac5df1: T,
+    ///A hoisted value.
+    pub k_fd97c65bf5: T,
+    ///A hoisted value.
+    pub k_fdc53046ce: T,
+    ///A hoisted value.
+    pub k_fddf88ba2f: T,
+    ///A hoisted value.
+    pub k_fe28700303: T,
+    ///A hoisted value.
+    pub k_fe52e33fb0: T,
+    ///A hoisted value.
+    pub k_fecb119054: T,
+    ///A hoisted value.
+    pub k_ff2909e3f6: T,
+    ///A hoisted value.
+    pub k_ff950adfe3: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -1606,83 +2584,93 @@ impl<T: Real> Prepared<T> {
         let girder_damping = p[26];
         let ramp_damping = p[27];
         let riding_mass = p[28];
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_435fa33984 = h_e1ac83d9e3;
+        let h_1fe9c8964e = -(rocket_mass);
+        let k_77f043dc03 = h_1fe9c8964e;
+        let h_1efb143a19 = k_435fa33984 * k_77f043dc03;
+        let h_11e022e735 = friction * rocket_mass;
+        let h_ed4a788427 = -(gravity);
+        let h_c57e2a933e = h_11e022e735 * h_ed4a788427;
+        let k_477784777e = h_c57e2a933e;
+        let h_35eee45934 = k_435fa33984 * k_477784777e;
+        let h_fc69cb6b99 = pivot_z * rocket_mass;
+        let k_026db13a2c = h_fc69cb6b99;
+        let h_64f74f5a3f = k_026db13a2c * k_435fa33984;
+        let k_d6c137c919 = rocket_mass;
+        let h_7375f6352b = k_435fa33984 * k_d6c137c919;
+        let k_8c67742f9d = rocket_mass;
+        let h_8122e35132 = k_435fa33984 * k_8c67742f9d;
+        let h_5570603bad = k_435fa33984 * k_435fa33984;
+        let k_369383d67f = h_1fe9c8964e;
+        let h_949e51c7c5 = h_5570603bad * k_369383d67f;
+        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
+            * elevation_deg;
+        let h_0e81779363 = T::c(-2.0) * rocket_mass;
+        let k_2857926bf0 = h_0e81779363;
+        let h_fdf7bbe19c = k_2857926bf0 * k_435fa33984;
         let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
-        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
         let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_a63f819afa = h_5a58d6506a * ramp_mass_per_length;
+        let h_4745e80606 = h_77c8e3be9f * h_a63f819afa;
+        let h_61969f9968 = T::c(0.16666666666666666) * h_4745e80606;
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
         let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
-        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
-        let h_f5cdd051c3 = T::c(-0.6666666666666666) * h_eaa9498167;
-        let h_4b1b04ff05 = h_0246c1dfbe + h_f5cdd051c3;
-        let h_07b6028e45 = h_4b1b04ff05 * ramp_length;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0ae4fcfdac = girder_arm * girder_damping;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let h_0e81779363 = T::c(-2.0) * rocket_mass;
-        let h_11e022e735 = friction * rocket_mass;
-        let h_77c7027acc = support_a * support_a;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_fc69cb6b99 = pivot_z * rocket_mass;
-        let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
-        let h_fd5cd29e17 = T::c(-0.5) * h_8848f41800;
-        let h_5c3fa97f14 = h_1fee1cc90a * h_fd5cd29e17;
-        let h_7ac5969088 = h_5c3fa97f14 + h_6fc0cd2daa;
-        let h_5d029be642 = h_7ac5969088 * ramp_length;
-        let h_7d1f01f186 = T::c(-0.75) * h_eaa9498167;
-        let h_15a9d14c5a = h_5d029be642 + h_7d1f01f186;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_a261b2e727 = riding_mass + rocket_mass;
-        let h_50ba814ac9 = h_5014c7988d + h_a261b2e727;
-        let h_cc5ed2785a = gravity * h_50ba814ac9;
-        let h_18122b3624 = h_2d68f0464a + h_cc5ed2785a;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_67932a8678 = h_f31b3b32e6 * ramp_mass_per_length;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_80da4a5b07 = T::c(-4.0) * h_dcc9016816;
-        let h_d011143204 = T::c(-4.0) * ramp_length;
-        let h_538bb06b8c = h_d011143204 + ramp_support;
-        let h_69536b1aa7 = h_538bb06b8c * ramp_support;
-        let h_697d0bd67a = T::c(6.0) * h_bb9fa26f7c;
-        let h_7105dc2507 = h_69536b1aa7 + h_697d0bd67a;
-        let h_d9e5ff2a54 = h_7105dc2507 * ramp_support;
-        let h_ecdd84df09 = h_80da4a5b07 + h_d9e5ff2a54;
-        let h_21b097203a = h_ecdd84df09 * ramp_support;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_e222eb197f = h_21b097203a + h_a862679693;
-        let h_6fe3062dde = h_e222eb197f.recip();
-        let h_49f1f33bfb = h_6fe3062dde * h_b04482ee9e;
-        let h_f9ebd4e619 = -(h_49f1f33bfb);
-        let h_d37b9919c8 = h_67932a8678 + h_f9ebd4e619;
-        let h_9838d5fcaf = h_d37b9919c8 * ramp_support;
+        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
+        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
+        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
+        let h_836c65164c = h_fcda51dd62 * ramp_length;
+        let h_8ef73e2c10 = h_61969f9968 + h_836c65164c;
+        let h_15499ffa13 = h_8ef73e2c10 * ramp_length;
+        let k_00173aa410 = h_15499ffa13;
+        let k_001bfcc451 = h_1fe9c8964e;
+        let k_00ae1df1d9 = h_0e81779363;
+        let k_00f132f3ba = pivot_x;
+        let h_5abe9fe08a = T::c(-0.5) * gravity;
+        let h_4e768e75e2 = h_11e022e735 * h_5abe9fe08a;
+        let k_014d36ef04 = h_4e768e75e2;
+        let k_01b780ed42 = h_1fe9c8964e;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_14a38f9d2d = h_c57cd3ecdd * pivot_z;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_0542463902 = T::c(-0.6666666666666666) * h_812ea82cd7;
+        let h_69347d47ef = h_0542463902 * pivot_z;
+        let h_7548fead16 = h_14a38f9d2d + h_69347d47ef;
+        let h_f614c117b6 = h_7548fead16 * ramp_length;
+        let k_01d6dc1cc0 = h_f614c117b6;
+        let h_a78c525189 = -(pivot_x);
+        let k_0200af6105 = h_a78c525189;
+        let h_14aa9b9d2d = h_c57cd3ecdd * pivot_x;
+        let h_692d7147ef = h_0542463902 * pivot_x;
+        let h_48cf8332ea = h_14aa9b9d2d + h_692d7147ef;
+        let h_345bcd4a0f = h_48cf8332ea * ramp_length;
+        let k_0265fcda91 = h_345bcd4a0f;
+        let h_72cfa54648 = T::c(-0.6666666666666666) * h_1fee1cc90a;
+        let h_9205de02cf = h_6a512a8187 * pivot_z;
+        let h_4580c40af7 = h_72cfa54648 * h_9205de02cf;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
+        let h_37e4b5e882 = h_4580c40af7 + h_c022b795ad;
+        let h_d90faa74d8 = h_37e4b5e882 * ramp_length;
+        let k_027ff798bc = h_d90faa74d8;
+        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
+        let k_028a8bd8a0 = h_27a43a9d22;
         let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_331dda0d7b = T::c(-4.0) * ramp_support;
         let h_dd1967bdce = h_331dda0d7b + ramp_length;
@@ -1697,24 +2685,683 @@ impl<T: Real> Prepared<T> {
         let h_589473e8c1 = h_5175444006 + h_6ebbc2e7ba;
         let h_f73a476528 = h_589473e8c1.recip();
         let h_1058768c03 = h_1fee1cc90a * h_f73a476528;
-        let h_90af9c1d66 = T::c(0.6) * h_1058768c03;
-        let h_950d4fe1e3 = h_6fe3062dde * h_9dcd04426b;
-        let h_e9c288057c = T::c(-2.1) * h_950d4fe1e3;
-        let h_9edb9b696f = h_90af9c1d66 + h_e9c288057c;
-        let h_2747e63c5e = h_9edb9b696f * ramp_length;
-        let h_b30b288e2b = T::c(-0.75) * h_67932a8678;
-        let h_edb7e35a7a = T::c(2.5) * h_49f1f33bfb;
-        let h_9b7ec7eaf5 = h_2747e63c5e + h_b30b288e2b + h_edb7e35a7a;
-        let h_e8881feb58 = h_9b7ec7eaf5 * ramp_length;
-        let h_757c49e906 = h_9838d5fcaf + h_e8881feb58;
-        let h_4bdae85852 = h_757c49e906 * ramp_length;
-        let h_19ef23ef2a = T::c(-0.6666666666666666) * h_4bdae85852;
+        let h_a4b4dc5e81 = T::c(-0.6666666666666666) * gravity;
+        let h_169f61c467 = h_1058768c03 * h_a4b4dc5e81;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_80da4a5b07 = T::c(-4.0) * h_dcc9016816;
+        let h_d011143204 = T::c(-4.0) * ramp_length;
+        let h_538bb06b8c = h_d011143204 + ramp_support;
+        let h_69536b1aa7 = h_538bb06b8c * ramp_support;
+        let h_697d0bd67a = T::c(6.0) * h_bb9fa26f7c;
+        let h_7105dc2507 = h_69536b1aa7 + h_697d0bd67a;
+        let h_d9e5ff2a54 = h_7105dc2507 * ramp_support;
+        let h_ecdd84df09 = h_80da4a5b07 + h_d9e5ff2a54;
+        let h_21b097203a = h_ecdd84df09 * ramp_support;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_e222eb197f = h_21b097203a + h_a862679693;
+        let h_6fe3062dde = h_e222eb197f.recip();
+        let h_7ede17d9d3 = gravity * h_6fe3062dde;
+        let h_e9c25034a8 = h_7ede17d9d3 * h_9dcd04426b;
+        let h_d71d12bc18 = T::c(2.0) * h_e9c25034a8;
+        let h_d68a94963a = h_169f61c467 + h_d71d12bc18;
+        let h_9a2e6deb4a = h_d68a94963a * ramp_length;
+        let h_566d619056 = h_6fe3062dde * h_77c8e3be9f;
+        let h_74205f4b77 = gravity * h_566d619056;
+        let h_0c085f0aba = T::c(-2.3333333333333335) * h_74205f4b77;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_1d40d54f96 = gravity * h_2318376db4;
+        let h_d0e682a264 = T::c(0.6666666666666666) * h_1d40d54f96;
+        let h_3e0ed8c1ea = h_0c085f0aba + h_d0e682a264;
+        let h_d3c32952a6 = h_3e0ed8c1ea * ramp_mass_per_length;
+        let h_73b58ab162 = h_9a2e6deb4a + h_d3c32952a6;
+        let h_7f0b76eb27 = h_73b58ab162 * ramp_length;
+        let h_efa6146de0 = T::c(-0.6666666666666666) * h_1d40d54f96;
+        let h_68d5581b79 = h_74205f4b77 + h_efa6146de0;
+        let h_7f19eb8b08 = h_68d5581b79 * h_9dcd04426b;
+        let h_6634be80bd = h_7f0b76eb27 + h_7f19eb8b08;
+        let k_029796025e = h_6634be80bd;
+        let k_02d4ad7410 = rocket_mass;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let k_02e070710e = h_fed14a3e65;
+        let k_02e075710e = h_fed14a3e65;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_68cd975138 = h_0ab7e72840 + h_8cf89c6b89;
         let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_29cdc58cb8 = h_68cd975138 + h_e0a3ef142e;
+        let h_30681fcf3b = pivot_x * rocket_mass;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
+        let h_31373aad8a = h_29cdc58cb8 + h_cdd4a034f8;
+        let h_345c148df7 = -(stabilizer_mass);
+        let h_e0d2a46915 = h_345c148df7 * support_d;
+        let h_3d46195e9f = h_31373aad8a + h_e0d2a46915;
+        let k_03cd25e58a = h_3d46195e9f;
+        let h_c66ccfd1ff = -(ground_damping);
+        let h_536bd48556 = h_c66ccfd1ff * support_d;
+        let k_03e14ea735 = h_536bd48556;
+        let h_e159fb2b95 = ground_damping * support_a;
+        let k_03e153a735 = h_e159fb2b95;
+        let k_043bff5076 = h_c57e2a933e;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let k_045e9572d8 = h_a4d1a10909;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let k_046a533efb = h_ad42af8da6;
+        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
+        let h_c3fdaace24 = h_bb9fa26f7c * h_d847e5de7d;
+        let h_0969bf03b3 = h_c3fdaace24 * pivot_z;
+        let k_046fb40702 = h_0969bf03b3;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_1d91b07dec = h_3b5e04de96 * pivot_x;
+        let k_048712cbb0 = h_1d91b07dec;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_04a6f17120 = h_aa3c533991;
+        let k_04bedb568e = rocket_mass;
+        let k_04cb4e0514 = rocket_mass;
+        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
+        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
+        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
+        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
+        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
+        let k_04f60f76bf = h_f9ff1ffdb0;
+        let k_0528dcc528 = h_0e81779363;
+        let k_05634de51f = h_1fe9c8964e;
+        let h_920cba02cf = h_6a512a8187 * pivot_x;
+        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
+        let h_3c5999f268 = T::c(0.5) * h_4c7759bbad;
+        let h_d8a190087a = T::c(0.3333333333333333) * h_8848f41800;
+        let h_5987eb1ecc = h_1fee1cc90a * h_d8a190087a;
+        let h_49a5d2a3d7 = h_5987eb1ecc * pivot_x;
+        let h_106a37ce01 = h_5a58d6506a * ramp_support;
+        let h_8d889ceba4 = T::c(-0.5) * pivot_x;
+        let h_54da005d38 = h_106a37ce01 * h_8d889ceba4;
+        let h_ca10e2d8ac = T::c(-0.6666666666666666) * h_920cba02cf;
+        let h_6d006306b2 = h_54da005d38 + h_ca10e2d8ac;
+        let h_ed7e6a71f1 = h_6d006306b2 * ramp_mass_per_length;
+        let h_ef860fd785 = h_49a5d2a3d7 + h_ed7e6a71f1;
+        let h_963554f834 = h_ef860fd785 * ramp_length;
+        let h_3940128329 = h_3c5999f268 + h_963554f834;
+        let k_05b47b26c1 = h_3940128329;
+        let k_05f2150dfd = h_fc69cb6b99;
+        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
+        let k_0607320e6c = h_4f6e71a2e4;
+        let k_060ead1f6b = rocket_mass;
+        let k_06465ef420 = rocket_mass;
+        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
+        let k_06bd8c1ffb = h_eb53bbb13a;
+        let k_06c38d7605 = h_ea1fb527ac;
+        let k_071ec94b82 = pivot_z;
+        let h_bcaa8d1793 = gravity * rocket_mass;
+        let k_073c9940a3 = h_bcaa8d1793;
+        let h_7bbe050070 = -(h_4c7759bbad);
+        let h_a2672d08a5 = T::c(0.6666666666666666) * h_1fee1cc90a;
+        let h_9ccd6d2b0e = h_920cba02cf * h_a2672d08a5;
+        let h_de0e0a6aa2 = h_7bbe050070 + h_9ccd6d2b0e;
+        let h_d7f530b1f0 = h_de0e0a6aa2 * ramp_length;
+        let k_07b03028b3 = h_d7f530b1f0;
+        let k_07c5a709e0 = h_d90faa74d8;
+        let h_757b781cd7 = support_d * support_d;
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let k_081ca9cc95 = h_c57e2a933e;
+        let k_082784af7a = h_1fe9c8964e;
+        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
+        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
+        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
+        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
+        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
+        let k_083236f49a = h_6ed93613c2;
+        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
+        let h_21d80edd92 = T::c(-0.2) * h_6e8ee48e00;
+        let h_806eabf549 = T::c(0.5) * h_106a37ce01;
+        let h_d24ec33444 = h_21d80edd92 + h_806eabf549;
+        let h_89d59e27b4 = h_d24ec33444 * ramp_length;
+        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let h_b6f917b328 = T::c(-0.3333333333333333) * h_569a879325;
+        let h_436eb34a84 = h_89d59e27b4 + h_b6f917b328;
+        let h_0d934d34cd = h_436eb34a84 * ramp_length;
+        let k_086ac414e7 = h_0d934d34cd;
+        let h_1156027d18 = T::c(-0.3333333333333333) * h_c57cd3ecdd;
+        let h_913930f328 = T::c(0.25) * h_812ea82cd7;
+        let h_6a27794a5d = h_1156027d18 + h_913930f328;
+        let h_6441c581fd = h_6a27794a5d * h_bb9fa26f7c;
+        let k_086ac614e7 = h_6441c581fd;
+        let h_b58b88c0eb = -(h_c57cd3ecdd);
+        let h_2774337ed5 = h_9ffefc4aa0 * h_b58b88c0eb;
+        let k_08a740f0d2 = h_2774337ed5;
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_095d80ee9b = h_aa62610c86;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_095d85ee9b = h_3a06a777b5;
+        let h_1d1d5e2d9f = T::c(0.5) * pivot_z;
+        let h_d9fdd75c94 = h_1d1d5e2d9f * h_c57cd3ecdd;
+        let h_f40ceb413e = T::c(-0.3333333333333333) * h_812ea82cd7;
+        let h_e632f49cbb = h_f40ceb413e * pivot_z;
+        let h_612c776471 = h_d9fdd75c94 + h_e632f49cbb;
+        let h_cca98df536 = h_612c776471 * ramp_length;
+        let k_097d53c0ec = h_cca98df536;
+        let h_21e4471d26 = h_ed4a788427 * rocket_mass;
+        let k_09a3036fa0 = h_21e4471d26;
+        let k_09fbdbfa54 = h_bcaa8d1793;
+        let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
+        let k_09fbdcfa54 = h_80f4b1769f;
+        let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
+        let k_0a592c8108 = h_14bd3e67c9;
+        let k_0a743eb88c = support_d;
+        let k_0acf563111 = h_6ed93613c2;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
+        let h_453038d5c6 = h_2d68f0464a * h_92190f905e;
+        let h_fb76c2cd77 = T::c(0.5) * h_6a512a8187;
+        let h_90d8564bc7 = h_9dcd04426b * h_fb76c2cd77;
+        let h_c0591bd483 = gravity * h_90d8564bc7;
+        let h_056f62c615 = h_453038d5c6 + h_c0591bd483;
+        let h_a4dc9fb6f4 = h_056f62c615 * ramp_length;
+        let k_0c1768a99f = h_a4dc9fb6f4;
+        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
+        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
+        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
+        let h_dc74f56687 = T::c(-0.6666666666666666) * h_4745e80606;
+        let h_ee53793eae = h_0246c1dfbe + h_dc74f56687;
+        let h_a7234feeec = h_ee53793eae * ramp_length;
+        let k_0c26eb8f9a = h_a7234feeec;
+        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
+        let k_0cdea79358 = h_ce04c7e55e;
+        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
+        let k_0cdeaa9358 = h_c6164e632f;
+        let k_0d073149cd = h_fc69cb6b99;
+        let h_35ac32db74 = h_a78c525189 * rocket_mass;
+        let k_0d18185925 = h_35ac32db74;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
+        let k_0dc3157015 = h_0e81779363;
+        let h_47cdd5f329 = friction * h_1fe9c8964e;
+        let k_0df0afbf0d = h_47cdd5f329;
+        let k_0df5a0d53b = h_eb53bbb13a;
+        let k_0e0196e318 = h_4f6e71a2e4;
+        let h_07988d776a = h_6116794c7e * pivot_z;
+        let k_0eb6799831 = h_07988d776a;
+        let k_0f6194bc6c = h_35ac32db74;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_5361d08556 = h_c66ccfd1ff * support_a;
+        let k_0fd4641968 = h_5361d08556;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let k_0fd4671968 = h_e14fd72b95;
+        let k_0ffb159d5a = h_0e81779363;
+        let k_10eb03e53d = h_4f6e71a2e4;
+        let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
+        let k_10f0915e61 = h_9f6c29308b;
+        let h_5700fd6973 = T::c(0.5) * ground_damping;
+        let k_11175297e3 = h_5700fd6973;
+        let k_11175797e3 = h_5700fd6973;
+        let h_a27adfc509 = T::c(-0.5) * ramp_mass_per_length;
+        let h_e019385a86 = h_106a37ce01 + h_6a512a8187;
+        let h_e1f1ddebc3 = h_a27adfc509 * h_e019385a86;
+        let h_a20c69ff78 = h_5987eb1ecc + h_e1f1ddebc3;
+        let h_cf7a7ae635 = h_a20c69ff78 * ramp_length;
+        let k_1124d884a2 = h_cf7a7ae635;
+        let k_1133063885 = h_0e81779363;
+        let h_b3beeda609 = T::c(0.3333333333333333) * gravity;
+        let h_907d95eb49 = h_b3beeda609 * h_cc4d1631c9;
+        let h_4b1727b043 = h_106a37ce01 * h_5abe9fe08a;
+        let h_ec6c8864c1 = gravity * h_768825418a;
+        let h_0a81f88278 = h_4b1727b043 + h_ec6c8864c1;
+        let h_df282b8d8b = h_0a81f88278 * ramp_mass_per_length;
+        let h_eb2513fde1 = h_907d95eb49 + h_df282b8d8b;
+        let h_134fcad271 = h_eb2513fde1 * ramp_length;
+        let h_a4118f9dbe = h_134fcad271 + h_c0591bd483;
+        let k_118313e598 = h_a4118f9dbe;
+        let h_a7932e5189 = -(pivot_z);
+        let k_11c8dfe53e = h_a7932e5189;
+        let h_79aef62e70 = T::c(-0.3333333333333333) * h_8848f41800;
+        let h_05a6cbe221 = h_1fee1cc90a * h_79aef62e70;
+        let h_eb9ffbed09 = h_d847e5de7d * h_e019385a86;
+        let h_74bb03c301 = h_05a6cbe221 + h_eb9ffbed09;
+        let h_bfa3277d29 = h_74bb03c301 * ramp_length;
+        let k_11f0c4f9bd = h_bfa3277d29;
+        let k_11f670867b = h_1fe9c8964e;
+        let k_123e4cefa7 = h_0e81779363;
+        let h_7234d0f9e8 = h_a7932e5189 * h_bb9fa26f7c;
+        let k_12b6eb606c = h_7234d0f9e8;
+        let h_2499174120 = T::c(-0.25) * h_1fee1cc90a * h_6a512a8187;
+        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
+        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
+        let h_7548df23e7 = h_2499174120 + h_4f0bc5713a;
+        let h_07938ec868 = h_7548df23e7 * h_bb9fa26f7c;
+        let k_12d7460700 = h_07938ec868;
+        let k_133eb2c085 = h_fc69cb6b99;
+        let k_13922a7e4e = h_35ac32db74;
+        let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
+        let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
+        let k_139b7cbc77 = h_e4ecaac46a;
+        let h_245f147e9a = h_1fee1cc90a + rocket_mass;
+        let h_6f4ee9cd6b = h_245f147e9a + riding_mass;
+        let h_39ca0342b0 = -(h_6f4ee9cd6b);
+        let k_139b7dbc77 = h_39ca0342b0;
+        let k_13f04bf771 = h_d7f530b1f0;
+        let k_1413006073 = h_c57e2a933e;
+        let h_ace363acb2 = h_106a37ce01 * pivot_x;
+        let h_1d21ee585f = h_920cba02cf + h_ace363acb2;
+        let h_561b070bbc = h_1d21ee585f * ramp_mass_per_length;
+        let h_263e4dadc7 = h_8848f41800 * pivot_x;
+        let h_726913e103 = h_263e4dadc7 * h_72cfa54648;
+        let h_6c16120384 = h_561b070bbc + h_726913e103;
+        let h_06afc1f50c = h_6c16120384 * ramp_length;
+        let k_142f4f076c = h_06afc1f50c;
+        let h_c1355095a0 = h_7a402b5b5c * h_a78c525189;
+        let k_14c2ede2f8 = h_c1355095a0;
+        let k_150cab7bde = h_a78c525189;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_adc827eb81 = h_2774337ed5 + h_e5dce690ee;
+        let k_152656c4a9 = h_adc827eb81;
+        let k_1545ab98d3 = h_1fe9c8964e;
+        let k_155c5aa52c = h_fc69cb6b99;
+        let k_155cf9c2b5 = h_14bd3e67c9;
+        let k_16257770e1 = h_fed14a3e65;
+        let k_16257c70e1 = h_fed14a3e65;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_3ca89a9c3a = -(h_c75c015ba4);
+        let k_16362a0947 = h_3ca89a9c3a;
+        let k_1651644750 = h_a7932e5189;
+        let k_165cc86c5d = rocket_mass;
+        let k_168532cabb = rocket_mass;
+        let h_6ed2895a6f = T::c(0.3333333333333333) * h_812ea82cd7;
+        let h_eb1a2ce22f = T::c(-0.5) * h_c57cd3ecdd;
+        let h_90f2c36f01 = h_6ed2895a6f + h_eb1a2ce22f;
+        let h_01cfc21eb8 = h_90f2c36f01 * ramp_length;
+        let k_174eaa7862 = h_01cfc21eb8;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_1815898938 = h_0b606b693e;
+        let k_18158a8938 = h_fed14a3e65;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let k_1821bbe64f = h_f32cd54148;
+        let k_1848e5990d = h_21e4471d26;
+        let h_73201eba62 = T::c(-4.0) * h_8848f41800;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_ff1b7dd0cb = h_73201eba62 * h_c8f2554d78;
+        let k_1975ece2f7 = h_ff1b7dd0cb;
+        let k_19ec1b4775 = h_bcaa8d1793;
+        let k_19f4e40ce2 = h_bfa3277d29;
+        let k_1a49ed3523 = h_0e81779363;
+        let k_1aa2d3b250 = h_1fe9c8964e;
+        let k_1b2fc87421 = h_f49a799b3d;
+        let k_1b2fcd7421 = h_0b5647693e;
+        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
+        let k_1b5300ffd6 = h_36b281030b;
+        let k_1b6954f26b = h_36b281030b;
+        let k_1b77d3c03b = gravity;
+        let k_1ba04ccc6a = h_14bd3e67c9;
+        let k_1be2338f32 = h_4f6e71a2e4;
+        let h_084353577a = T::c(0.6666666666666666) * h_cc4d1631c9;
+        let h_048d808641 = T::c(-1.3333333333333333) * h_6a512a8187;
+        let h_c1907fe62b = -(h_106a37ce01);
+        let h_3784fa82c0 = h_048d808641 + h_c1907fe62b;
+        let h_660a0ddeed = h_3784fa82c0 * ramp_mass_per_length;
+        let h_8df0cb6db5 = h_084353577a + h_660a0ddeed;
+        let h_a9f74bf0a4 = h_8df0cb6db5 * ramp_length;
+        let h_a1fef5a778 = h_0886cfb077 + h_a9f74bf0a4;
+        let k_1be577c05e = h_a1fef5a778;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
+        let k_1c4046d2c4 = h_0e81779363;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_9c57153ca8 = -(h_7228565c2c);
+        let h_33752465ee = girder_damping * h_9c57153ca8;
+        let k_1c4170b354 = h_33752465ee;
+        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
+        let k_1c9f112294 = h_2d778736f7;
+        let k_1d0010ed76 = ground_damping;
+        let k_1d2342bb6d = h_35ac32db74;
+        let h_882a5eb4a9 = h_72cfa54648 * h_920cba02cf;
+        let h_e4949ca3fa = h_4c7759bbad + h_882a5eb4a9;
+        let h_e5049012da = h_e4949ca3fa * ramp_length;
+        let k_1d9296dc30 = h_e5049012da;
+        let k_1da995942e = pivot_x;
+        let k_20166b1629 = h_aa3c533991;
+        let h_790420f560 = h_1fee1cc90a * h_92190f905e;
+        let h_23f2cc4eb2 = h_790420f560 + h_90d8564bc7;
+        let h_31beb41ca0 = h_23f2cc4eb2 * ramp_length;
+        let k_201a4ef488 = h_31beb41ca0;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_4f51059fdf = h_6fe3062dde * h_9ffefc4aa0 * h_c0a22ca4b2 * ramp_support;
-        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_2cb792090f = T::c(-0.5) * h_adf94cd3c4 * h_f31b3b32e6;
+        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
+        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
+        let h_5681fa4794 = h_1eee1147ef * ramp_damping;
+        let h_ff902f4810 = T::c(2.0) * h_5681fa4794;
+        let k_203b69e24c = h_ff902f4810;
+        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
+        let h_d858f977db = T::c(-0.5) * h_0886cfb077;
+        let h_eb6eb1883a = h_bb3fadde30 + h_d858f977db;
+        let h_67638be86c = h_eb6eb1883a * ramp_length;
+        let k_207be83140 = h_67638be86c;
+        let k_208d9998a2 = h_36b281030b;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
+        let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
+        let k_20e57e535d = h_fcc68df7f1;
+        let k_2101e95847 = support_d;
+        let k_2101ec5847 = h_967e269873;
+        let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
+        let k_210eb63f0c = h_965ef3fdd8;
+        let k_21599d2509 = h_ed4a788427;
+        let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
+        let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
+        let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
+        let h_3ae210fbb3 = h_f6057817ae * ramp_length;
+        let k_21bf6c4350 = h_3ae210fbb3;
+        let k_21ea066c4e = h_3ae210fbb3;
+        let k_22423e6478 = h_9c57153ca8;
+        let k_225aa0637c = h_1fe9c8964e;
+        let k_22ca6de105 = h_30681fcf3b;
+        let k_23476a01ce = h_0e81779363;
+        let h_499ed6a3d7 = h_5987eb1ecc * pivot_z;
+        let h_8d8f28eba4 = T::c(-0.5) * pivot_z;
+        let h_a46e7f8e3d = h_106a37ce01 * h_8d8f28eba4;
+        let h_b5fecd8745 = T::c(-0.6666666666666666) * h_9205de02cf;
+        let h_a76af0e3fe = h_a46e7f8e3d + h_b5fecd8745;
+        let h_d71ea6bafa = h_a76af0e3fe * ramp_mass_per_length;
+        let h_dad1f835f0 = h_499ed6a3d7 + h_d71ea6bafa;
+        let h_ab32a3c408 = h_dad1f835f0 * ramp_length;
+        let h_bb84383d6b = h_253a9ae764 + h_ab32a3c408;
+        let k_240e212f54 = h_bb84383d6b;
+        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let k_244e63b195 = h_7ae66814c2;
+        let k_24830e6dfc = h_2d778736f7;
+        let k_248f64c65d = h_aa3c533991;
+        let k_24b9069714 = h_2d778736f7;
+        let h_d89c2208f3 = T::c(0.5) * gravity;
+        let h_1041eaaa22 = h_c57cd3ecdd * h_d89c2208f3;
+        let h_f4fcc84670 = T::c(-0.3333333333333333) * gravity;
+        let h_1cfea87c5b = h_812ea82cd7 * h_f4fcc84670;
+        let h_c31a237d70 = h_1041eaaa22 + h_1cfea87c5b;
+        let h_b2ba4986fb = h_c31a237d70 * ramp_length;
+        let k_250818e4da = h_b2ba4986fb;
+        let h_5e862e711c = gravity * riding_mass;
+        let k_25aeb18550 = h_5e862e711c;
+        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let k_25aeb28550 = h_35b1156087;
+        let k_25ed17cc3b = h_e14fd72b95;
+        let k_25ed18cc3b = h_c6164e632f;
+        let k_25f00f4a42 = rocket_mass;
+        let h_2a3340e359 = T::c(0.5) * h_c57cd3ecdd;
+        let h_b36caa58c3 = h_2a3340e359 + h_f40ceb413e;
+        let h_086fcf0646 = h_b36caa58c3 * ramp_length;
+        let k_26035bd29a = h_086fcf0646;
+        let k_263907c8af = pivot_x;
+        let k_26dd7d0c31 = h_536bd48556;
+        let k_26dd800c31 = h_e159fb2b95;
+        let k_27a0a2f1c4 = h_36b281030b;
+        let h_c6dfa486a3 = -(turret_x);
+        let k_2809d02891 = h_c6dfa486a3;
+        let k_280af17eb8 = h_0ab7e72840;
+        let k_28ca603269 = h_fed14a3e65;
+        let k_28ecc33d88 = h_fcc68df7f1;
+        let k_290990e999 = h_6116794c7e;
+        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
+        let h_6a56e3e754 = h_806eabf549 + h_bfbc4d46c8;
+        let h_2d9d54411f = h_6a56e3e754 * ramp_mass_per_length;
+        let h_c9f1c36b5a = h_05a6cbe221 + h_2d9d54411f;
+        let h_5cd61bd129 = h_c9f1c36b5a * ramp_length;
+        let h_f61f72ae1f = h_5cd61bd129 + h_d858f977db;
+        let k_29b6447812 = h_f61f72ae1f;
+        let k_29f3329713 = h_30681fcf3b;
+        let k_2a6a576d20 = h_345c148df7;
+        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
+        let h_d3dbc08cba = T::c(-0.3333333333333333) * h_d1892fc5c8;
+        let h_6212c6d02f = h_3c5999f268 + h_d3dbc08cba;
+        let h_cbed18fcf2 = h_6212c6d02f * ramp_length;
+        let k_2aace1f58f = h_cbed18fcf2;
+        let k_2ab1e2ea95 = h_f9ff1ffdb0;
+        let k_2adf09b331 = ground_stiffness;
+        let k_2bce937c8c = h_0e81779363;
+        let k_2cb959a95c = h_1fee1cc90a;
+        let k_2ccdb88cfe = rocket_mass;
+        let k_2cce799636 = h_e14fd72b95;
+        let k_2cce7c9636 = h_5361d08556;
+        let k_2cf5013fe1 = pivot_z;
+        let k_2dea4fc621 = h_4f6e71a2e4;
+        let h_db2f946125 = T::c(2.0) * h_ad42af8da6;
+        let h_189f4deec3 = cm_height * h_db2f946125;
+        let k_2e1ca87e88 = h_189f4deec3;
+        let h_623ee67930 = h_e019385a86 * ramp_mass_per_length;
+        let h_8a76dd397f = T::c(-0.6666666666666666) * h_cc4d1631c9;
+        let h_effe008421 = h_623ee67930 + h_8a76dd397f;
+        let h_554ba65f76 = h_effe008421 * ramp_length;
+        let k_2ed2b1127b = h_554ba65f76;
+        let k_2ed91a8c2e = h_fc69cb6b99;
+        let k_2f280a6086 = h_ed4a788427;
+        let k_2f93934ed3 = h_fc69cb6b99;
+        let k_2fcdc43b74 = rocket_mass;
+        let h_c5025466c0 = gravity * h_5a58d6506a;
+        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
+        let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
+        let h_bbc95514b2 = gravity * h_8848f41800;
+        let h_97aa5f92e8 = h_1fee1cc90a * h_bbc95514b2;
+        let h_a40fa12947 = T::c(-0.3333333333333333) * h_97aa5f92e8;
+        let h_c04b801a09 = h_859cab57a1 + h_a40fa12947;
+        let h_40faad2b2c = h_c04b801a09 * ramp_length;
+        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
+        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
+        let h_9ec478aed8 = h_40faad2b2c + h_ea6e4a4cea;
+        let k_30d9bc18fc = h_9ec478aed8;
+        let h_5f68a6286f = h_ff1b7dd0cb * ramp_damping;
+        let k_315a308706 = h_5f68a6286f;
+        let k_316277ccee = h_0e81779363;
+        let k_31778998b7 = h_47cdd5f329;
+        let h_2fc1263aa6 = T::c(-0.5) * h_4c7759bbad;
+        let h_1d247a2d9f = T::c(0.5) * pivot_x;
+        let h_56784026be = h_106a37ce01 * h_1d247a2d9f;
+        let h_976a049b00 = T::c(0.6666666666666666) * h_920cba02cf;
+        let h_530e23c566 = h_56784026be + h_976a049b00;
+        let h_6f4087b989 = h_530e23c566 * ramp_mass_per_length;
+        let h_7340c2fef6 = h_05a6cbe221 * pivot_x;
+        let h_b66a24e8da = h_6f4087b989 + h_7340c2fef6;
+        let h_d852f54e2b = h_b66a24e8da * ramp_length;
+        let h_28310778be = h_2fc1263aa6 + h_d852f54e2b;
+        let k_31808eec74 = h_28310778be;
+        let k_323cd04cec = h_1fe9c8964e;
+        let k_324f2004c7 = h_1fe9c8964e;
+        let k_328873d9ea = h_0969bf03b3;
+        let k_33259c21d6 = h_14bd3e67c9;
+        let k_3341ff912e = h_36b281030b;
+        let k_3356e0aafd = h_21e4471d26;
+        let k_33763013d6 = h_0e81779363;
+        let k_338bfc7629 = h_31beb41ca0;
+        let k_33b8b455b7 = h_c66ccfd1ff;
+        let k_33b8b755b7 = h_c66ccfd1ff;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let h_502089d2c6 = gravity * h_3b5e04de96;
+        let k_33e575d79f = h_502089d2c6;
+        let k_33e586c05d = h_21e4471d26;
+        let k_33e8ac3e7f = h_14bd3e67c9;
+        let k_349ab16417 = h_fc69cb6b99;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
+        let h_5e9d234845 = -(h_dc1a7f77cf);
+        let k_34a5f8cbaf = h_5e9d234845;
+        let k_35a787b21e = h_9f6c29308b;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_fbc7554c3c = -(h_77872a87cf);
+        let k_366f1cbeae = h_fbc7554c3c;
+        let k_36b413b4a6 = ground_damping;
+        let k_372fb6e20c = h_fc69cb6b99;
+        let h_9afa133015 = h_0ab7e72840 + h_e0d2a46915;
+        let h_dd6cacfd3d = gravity * h_9afa133015;
+        let k_3755bf0b4b = h_dd6cacfd3d;
+        let k_3755c00b4b = h_db2f946125;
+        let h_18d49f35c7 = h_8d8f28eba4 * h_c57cd3ecdd;
+        let h_8dd76bd7b1 = h_6ed2895a6f * pivot_z;
+        let h_5b0302c185 = h_18d49f35c7 + h_8dd76bd7b1;
+        let h_2565cbb4ff = h_5b0302c185 * ramp_length;
+        let k_37dd80258d = h_2565cbb4ff;
+        let k_37e5c1d372 = h_30681fcf3b;
+        let k_38121fda3f = h_fc69cb6b99;
+        let k_3847a33c15 = h_f0ab53e620;
+        let k_3943c98757 = h_fc69cb6b99;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_4e566a4ce9 = h_656c08bec9 * h_73201eba62;
+        let h_112814f8db = h_4e566a4ce9 * ramp_damping;
+        let k_395bf6b5cb = h_112814f8db;
+        let k_396fb08904 = h_1fe9c8964e;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
+        let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
+        let k_397d9cce37 = h_1ce1912159;
+        let k_39fc34877b = h_bcaa8d1793;
+        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
+        let h_04c4da379c = ground_damping * h_fb73a00bc1;
+        let k_3a207400d8 = h_04c4da379c;
+        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
+        let h_c383476dc5 = ground_damping * h_0bfa205de8;
+        let k_3a207900d8 = h_c383476dc5;
+        let h_6e328098a7 = friction * h_ed4a788427;
+        let k_3a5085de2f = h_6e328098a7;
+        let k_3a9a0dbf42 = h_9f6c29308b;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let k_3b58506788 = h_21e4471d26;
+        let h_d19420d069 = h_569a879325 * h_d89c2208f3;
+        let h_321a636690 = h_6e8ee48e00 * h_b3beeda609;
+        let h_9efa17736b = h_106a37ce01 * h_a4b4dc5e81;
+        let h_e73c0cd495 = h_321a636690 + h_9efa17736b;
+        let h_d2fa3377fa = h_e73c0cd495 * ramp_length;
+        let h_b100475d59 = h_d19420d069 + h_d2fa3377fa;
+        let k_3b5ba7f90f = h_b100475d59;
+        let k_3c2e64d13d = h_67638be86c;
+        let k_3c55874bbb = rocket_mass;
+        let h_9423262bd2 = h_0542463902 + h_c57cd3ecdd;
+        let h_241c31a2b9 = h_9423262bd2 * ramp_length;
+        let k_3c67163297 = h_241c31a2b9;
+        let h_0b92ecd7fa = h_1fee1cc90a * h_bfbc4d46c8;
+        let h_df5cb62a06 = -(h_0886cfb077);
+        let h_04cc05781a = h_0b92ecd7fa + h_df5cb62a06;
+        let h_2f37369d76 = h_04cc05781a * ramp_length;
+        let k_3c6d11f668 = h_2f37369d76;
+        let k_3ca3d7ece4 = h_bcaa8d1793;
+        let k_3d0b15d71b = h_dc1a7f77cf;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3da685cb19 = h_14bd3e67c9;
+        let h_de5f452bde = T::c(-0.5) * h_106a37ce01;
+        let h_0672bf97c8 = h_768825418a + h_de5f452bde;
+        let h_1112222630 = h_0672bf97c8 * ramp_mass_per_length;
+        let h_89bca20f41 = h_1112222630 + h_5987eb1ecc;
+        let h_5c52076a6e = h_89bca20f41 * ramp_length;
+        let h_fdb6966836 = h_5c52076a6e + h_90d8564bc7;
+        let k_3e45914825 = h_fdb6966836;
+        let k_3f4152cd11 = h_fed14a3e65;
+        let k_3fa550258a = h_a4dc9fb6f4;
+        let k_3fac156c17 = h_2d778736f7;
+        let h_e440db9e8a = friction * h_bcaa8d1793;
+        let k_3fc68cda2c = h_e440db9e8a;
+        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
+        let k_3feb833930 = h_4fac948ad1;
+        let k_3ffbdbf94c = rocket_mass;
+        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
+        let h_9ad891d3ef = h_7903b7316d + h_907d95eb49;
+        let h_77397d5bb0 = h_9ad891d3ef * ramp_length;
+        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
+        let h_90c6e1940d = h_77397d5bb0 + h_df8828cab9;
+        let k_411519a67e = h_90c6e1940d;
+        let k_41872cfa58 = h_a7932e5189;
+        let h_73de6edc29 = gravity * h_106a37ce01;
+        let h_e8ad164f10 = gravity * h_6a512a8187;
+        let h_e86d436585 = h_73de6edc29 + h_e8ad164f10;
+        let h_f582cb15ca = h_d847e5de7d * h_e86d436585;
+        let h_f1da2f74cd = h_a40fa12947 + h_f582cb15ca;
+        let h_49a18822c0 = h_f1da2f74cd * ramp_length;
+        let k_421c9a74da = h_49a18822c0;
+        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
+        let k_42a4ad89b5 = h_9396c3d265;
+        let k_42a6eb8b78 = h_bcaa8d1793;
+        let k_42e18926ea = h_fcc68df7f1;
+        let k_42fffe9eee = h_ed4a788427;
+        let k_4385b09649 = h_31beb41ca0;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
+        let k_438f04148a = h_986b306633;
+        let k_441ab92f9c = h_1fe9c8964e;
+        let k_442bfc4176 = h_67638be86c;
+        let k_44a1c63e79 = h_4f6e71a2e4;
+        let k_44a4b0a4ad = rocket_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_cbba484488 = -(h_5ec9703597);
+        let k_44e2a3c291 = h_cbba484488;
+        let k_44e2a4c291 = h_a78c525189;
+        let k_455199191d = h_c57e2a933e;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_735a208bd2 = -(h_31373aad8a);
+        let h_9805218da2 = h_0aad632840 + h_735a208bd2;
+        let k_4568c5f441 = h_9805218da2;
+        let k_4609025da6 = h_14bd3e67c9;
+        let k_4611f1527b = rocket_mass;
+        let k_4637c3ad6b = h_21e4471d26;
+        let h_fb0f021e87 = T::c(-0.25) * gravity * h_569a879325;
+        let h_4e58e35e44 = T::c(-0.16666666666666666) * gravity * h_6e8ee48e00;
+        let h_b2b950e10e = h_106a37ce01 * h_b3beeda609;
+        let h_29bbfa4cf0 = h_4e58e35e44 + h_b2b950e10e;
+        let h_ffde71ae91 = h_29bbfa4cf0 * ramp_length;
+        let h_4883aab38a = h_fb0f021e87 + h_ffde71ae91;
+        let k_46810f59c0 = h_4883aab38a;
+        let k_468429211c = rocket_mass;
+        let k_46863341fd = h_d90faa74d8;
+        let k_46e5c94bb9 = h_3940128329;
+        let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
+        let k_4762ea9c10 = h_8db51cdd4f;
+        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let k_477ec8959b = h_2412579e10;
+        let k_484afa74d6 = h_e5049012da;
+        let h_2bd48e67af = T::c(-2.0) * support_a;
+        let h_43ac229dfc = ground_damping * h_2bd48e67af;
+        let k_48d3283529 = h_43ac229dfc;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
+        let k_496fe928dc = h_1df1a38cfe;
+        let k_49bf35fe87 = rocket_mass;
+        let k_49eb898936 = h_a4dc9fb6f4;
+        let k_4a5901f08f = pivot_x;
+        let k_4a8a767468 = h_eb53bbb13a;
+        let k_4ab23e2514 = h_0e81779363;
+        let k_4abfcdfae6 = h_0e81779363;
+        let k_4ac09ea3a9 = h_0e81779363;
+        let k_4b26189766 = h_7ae66814c2;
+        let k_4b64f82da2 = h_30681fcf3b;
+        let k_4b693bbd03 = rocket_mass;
+        let h_45ad47cda4 = T::c(2.0) * pivot_z;
+        let k_4ba9951d21 = h_45ad47cda4;
+        let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
+        let k_4bc363dc85 = h_a4cc20df38;
+        let k_4bd6c08d79 = h_1fee1cc90a;
+        let k_4c55fda490 = h_14bd3e67c9;
+        let k_4d39c7c488 = h_36b281030b;
+        let k_4d497ffcc1 = h_967e269873;
+        let k_4d4982fcc1 = support_d;
+        let k_4d813f5f4d = h_0e81779363;
         let h_249c12d0cb = h_a46c279bd9 * h_bb9fa26f7c;
         let h_15f1b6f77b = h_dcc9016816 * ramp_support;
         let h_42bba4ea6d = h_43138696bd * ramp_length;
@@ -1722,383 +3369,1104 @@ impl<T: Real> Prepared<T> {
         let h_25f4049133 = T::c(-4.0) * h_199e761799;
         let h_715b048b50 = h_249c12d0cb + h_25f4049133 + h_5175444006 + h_a862679693;
         let h_050099f1b3 = h_715b048b50.recip();
-        let h_bf533c083c = -(h_050099f1b3);
-        let h_c8065005b4 = h_2cb792090f + h_bf533c083c;
-        let h_9de1998324 = h_c0a22ca4b2 * h_c8065005b4;
-        let h_599188fba6 = h_4f51059fdf + h_9de1998324;
-        let h_1dbd1e6d27 = T::c(-8.0) * h_599188fba6;
-        let h_f06f4bd418 = T::c(-0.6666666666666666) * h_49f1f33bfb;
-        let h_e48630ac4f = h_67932a8678 + h_f06f4bd418;
-        let h_0c83495b90 = h_e48630ac4f * ramp_support;
-        let h_0f2613ba53 = T::c(1.6666666666666667) * h_49f1f33bfb;
+        let h_cba07c2eee = T::c(-8.0) * h_050099f1b3;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_718bbfbbab = h_cba07c2eee * h_f8cff2ec95;
+        let h_131bb0ce7d = h_6fe3062dde * ramp_support;
+        let h_50df674bed = h_131bb0ce7d * h_c0a22ca4b2;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_b5ec4565a8 = h_50df674bed * h_de87160fef;
+        let h_a0688891a9 = T::c(8.0) * h_b5ec4565a8;
+        let h_216471006c = h_718bbfbbab + h_a0688891a9;
+        let k_4d8e31e612 = h_216471006c;
+        let k_4dcaed4fc1 = h_47cdd5f329;
+        let k_4de704b7aa = h_b2ba4986fb;
+        let k_4e0802f7cd = h_67638be86c;
+        let k_4e2cd504cf = h_30681fcf3b;
+        let k_4e545fdd8e = h_36b281030b;
+        let h_ab9d293b29 = h_967e269873 + support_d;
+        let k_4e5d2de537 = h_ab9d293b29;
+        let k_4e828a0eea = h_35ac32db74;
+        let k_4ea415d476 = h_36b281030b;
+        let h_231412cee9 = h_1d247a2d9f * h_c57cd3ecdd;
+        let h_e639d09cbb = h_f40ceb413e * pivot_x;
+        let h_7d9a24eb6f = h_231412cee9 + h_e639d09cbb;
+        let h_f331185683 = h_7d9a24eb6f * ramp_length;
+        let k_4ee2bf4931 = h_f331185683;
+        let k_4f1f8b2d3a = support_d;
+        let k_4f1f8e2d3a = h_967e269873;
+        let k_4f37919e8a = h_6ed93613c2;
+        let k_4f6ca06adf = h_14bd3e67c9;
+        let h_84c7b63e51 = T::c(0.3333333333333333) * h_d1892fc5c8;
+        let h_e0f03df1f5 = h_2fc1263aa6 + h_84c7b63e51;
+        let h_e6ad915c62 = h_e0f03df1f5 * ramp_length;
+        let k_4f9105feed = h_e6ad915c62;
+        let k_4fa2a52961 = h_3b5e04de96;
+        let k_5016e89cae = rocket_mass;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
+        let k_505db2a7d1 = h_4f6e71a2e4;
+        let k_50953112eb = h_36b281030b;
+        let k_50a048898c = h_6ed93613c2;
+        let k_50c03905fd = h_1fe9c8964e;
+        let k_50c4406edd = h_21e4471d26;
+        let k_50d3e527a5 = h_0e81779363;
+        let h_8925896125 = T::c(-2.0) * girder_arm;
+        let h_f885d47945 = girder_stiffness * h_8925896125;
+        let k_50e36b2de4 = h_f885d47945;
+        let h_7fb79c62fb = h_29cdc58cb8 + h_e0d2a46915;
+        let h_c84ceef943 = gravity * h_7fb79c62fb;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
+        let h_d38856f56c = h_80f4b1769f + h_8bf1641a10;
+        let h_64e21a6ad9 = h_c84ceef943 + h_d38856f56c;
+        let k_5183c758dd = h_64e21a6ad9;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_9eb954c0ca = chassis_mass + riding_mass;
+        let h_187c163f43 = h_77872a87cf + h_9eb954c0ca;
+        let h_2a1328d3cf = h_15baeaf1c7 + h_187c163f43;
+        let h_8f8617b90a = gravity * h_2a1328d3cf;
+        let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
+        let h_f97ce3b105 = h_8f8617b90a + h_9ce77a9969;
+        let k_5183c858dd = h_f97ce3b105;
+        let k_5195d895df = h_fc69cb6b99;
+        let k_51b13ec9ed = h_6ed93613c2;
+        let k_52332b4ea9 = h_1fe9c8964e;
+        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
+        let k_52a25929f8 = h_a6ae022208;
+        let k_532ca8ebcf = rocket_mass;
+        let k_53cfebd969 = h_8cf89c6b89;
+        let k_53efa68c35 = h_6ed93613c2;
+        let k_53f1ceeaa7 = rocket_mass;
+        let k_547991157d = h_1fe9c8964e;
+        let k_5496aa322f = h_eb53bbb13a;
+        let k_54b0ad65d6 = h_0e81779363;
+        let h_4469b5f0b1 = T::c(1.3333333333333333) * h_566d619056;
+        let h_80ddc3739e = T::c(-1.3333333333333333) * h_2318376db4;
+        let h_38e277906a = h_4469b5f0b1 + h_80ddc3739e;
+        let h_3a19b01dad = h_38e277906a * h_9dcd04426b;
+        let h_1eb153e631 = T::c(-3.3333333333333335) * h_566d619056;
+        let h_f1b5c0a7ac = h_1eb153e631 + h_2318376db4;
+        let h_2b76e13d87 = h_f1b5c0a7ac * ramp_mass_per_length;
+        let h_9aa1f6864f = T::c(-0.8) * h_1058768c03;
+        let h_950d4fe1e3 = h_6fe3062dde * h_9dcd04426b;
+        let h_ba3e5d13fe = T::c(2.8) * h_950d4fe1e3;
+        let h_edefba0c51 = h_9aa1f6864f + h_ba3e5d13fe;
+        let h_5be855a50b = h_edefba0c51 * ramp_length;
+        let h_fb06bd4818 = h_2b76e13d87 + h_5be855a50b;
+        let h_bc650909d1 = h_fb06bd4818 * ramp_length;
+        let h_2230e9f9fd = h_3a19b01dad + h_bc650909d1;
+        let h_f31337032c = h_2230e9f9fd * ramp_length;
+        let k_551002d3be = h_f31337032c;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_55818fb105 = h_e6ad915c62;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
+        let k_55dc07728d = h_e48d826f7f;
+        let k_561f396abd = h_c57e2a933e;
+        let h_06cccdc4a3 = T::c(3.3333333333333335) * h_566d619056;
+        let h_e446ea7c26 = T::c(-1.2) * h_2318376db4;
+        let h_59a72fcdf0 = h_06cccdc4a3 + h_e446ea7c26;
+        let h_8892a64c8b = h_59a72fcdf0 * ramp_mass_per_length;
+        let h_3453c0c52b = T::c(-2.8) * h_950d4fe1e3;
+        let h_9f9960ec05 = T::c(0.8) * h_1058768c03;
+        let h_90515bf633 = h_3453c0c52b + h_9f9960ec05;
+        let h_cf5d0c3564 = h_90515bf633 * ramp_length;
+        let h_228edeac53 = h_8892a64c8b + h_cf5d0c3564;
+        let h_5e5b8b1c81 = h_228edeac53 * ramp_length;
+        let h_106ba33f36 = T::c(-1.3333333333333333) * h_566d619056;
+        let h_a8579a599b = T::c(2.0) * h_2318376db4;
+        let h_59dbda6048 = h_106ba33f36 + h_a8579a599b;
+        let h_f4cb610be0 = h_59dbda6048 * h_9dcd04426b;
+        let h_a8f82b3a14 = h_5e5b8b1c81 + h_f4cb610be0;
+        let h_a7c139f9c5 = h_a8f82b3a14 * ramp_length;
+        let h_0696a02ee2 = h_a7c139f9c5 + h_dc74f56687;
+        let k_5667732957 = h_0696a02ee2;
+        let k_56a4c4562a = h_1fe9c8964e;
+        let k_56a7679c41 = h_0e81779363;
+        let k_56da3c9c18 = h_ff902f4810;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
+        let h_60bafea0a7 = -(h_84b80ae7c3);
+        let k_56fc74ab82 = h_60bafea0a7;
+        let h_741c1fcbe4 = -(h_89e613965b);
+        let k_56fc75ab82 = h_741c1fcbe4;
+        let h_887b70bc53 = T::c(-0.25) * h_cc4d1631c9;
+        let h_72fc5dfa4e = T::c(0.75) * h_6a512a8187;
+        let h_ace9de2ed3 = T::c(0.3333333333333333) * h_106a37ce01;
+        let h_f5dda221ab = h_72fc5dfa4e + h_ace9de2ed3;
+        let h_c022033485 = h_f5dda221ab * ramp_mass_per_length;
+        let h_a6bd3b21bc = h_887b70bc53 + h_c022033485;
+        let h_9f02044abd = h_a6bd3b21bc * ramp_length;
+        let h_af055fc3e1 = h_768825418a * h_9dcd04426b;
+        let h_05e4966cf3 = h_9f02044abd + h_af055fc3e1;
+        let h_55b216d0d5 = h_05e4966cf3 * ramp_length;
+        let k_56fc76ab82 = h_55b216d0d5;
+        let k_5702408fe1 = rocket_mass;
+        let k_571b4f93d3 = h_6e328098a7;
+        let k_5884a28f8a = h_a78c525189;
+        let k_58bf854d3f = h_67638be86c;
+        let k_5947e29709 = h_21e4471d26;
+        let k_596914b3ce = h_4f6e71a2e4;
+        let k_5a12e65e2e = h_21e4471d26;
+        let k_5a355819eb = h_a78c525189;
+        let k_5a449d7d1f = h_67638be86c;
+        let h_513145bb64 = -(h_77c7027acc);
+        let k_5a80e1380f = h_513145bb64;
+        let h_9bbe20fdc1 = -(h_757b781cd7);
+        let k_5a80e4380f = h_9bbe20fdc1;
+        let k_5a8a309796 = h_35ac32db74;
+        let k_5a9b5f3856 = h_30681fcf3b;
+        let k_5aaf9be3ef = h_1fe9c8964e;
+        let k_5ae6e86557 = h_90c6e1940d;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
+        let k_5b05ba6a2c = h_4d93eeefdb;
+        let k_5b6fdb91ca = h_2d778736f7;
+        let k_5b841c04a6 = h_21e4471d26;
+        let h_ace9efacb2 = h_106a37ce01 * pivot_z;
+        let h_c0d7266f94 = h_9205de02cf + h_ace9efacb2;
+        let h_f9bbc4ee6c = h_a27adfc509 * h_c0d7266f94;
+        let h_5d8caaa031 = h_499ed6a3d7 + h_f9bbc4ee6c;
+        let h_8c14f2f05b = h_5d8caaa031 * ramp_length;
+        let k_5b9a5e363e = h_8c14f2f05b;
+        let k_5c3ad8745b = h_14bd3e67c9;
+        let k_5c4792aca9 = h_0e81779363;
+        let k_5c6bc200a7 = h_1fe9c8964e;
+        let k_5c6da56916 = h_adc827eb81;
+        let k_5cd3e4b617 = h_ed4a788427;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let h_fa7e32e61d = h_ed4a788427 * turret_x;
+        let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d5b169e55 = pivot_z;
+        let h_459b9267df = T::c(-0.3333333333333333) * h_623ee67930;
+        let h_a79f344ea8 = T::c(0.25) * h_cc4d1631c9;
+        let h_18cf2e9af2 = h_459b9267df + h_a79f344ea8;
+        let h_b400d9964f = h_18cf2e9af2 * h_bb9fa26f7c;
+        let k_5de0c2a633 = h_b400d9964f;
+        let h_fd8352fdf0 = T::c(0.6666666666666666) * h_566d619056;
+        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
+        let h_e7bb214764 = h_fd8352fdf0 + h_ff15fe5f97;
+        let h_df19e651f6 = h_9dcd04426b * h_e7bb214764;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_a57898cba4 = T::c(-1.6666666666666667) * h_566d619056;
+        let h_b02987b0e5 = h_6f72b0dcec + h_a57898cba4;
+        let h_bf69027e73 = h_b02987b0e5 * ramp_mass_per_length;
+        let h_0b480c4719 = T::c(1.4) * h_950d4fe1e3;
+        let h_63108b5d3c = T::c(-0.4) * h_1058768c03;
+        let h_6f72c5f78e = h_0b480c4719 + h_63108b5d3c;
+        let h_f888c16a03 = h_6f72c5f78e * ramp_length;
+        let h_a103710eb3 = h_bf69027e73 + h_f888c16a03;
+        let h_f41c7d51bb = h_a103710eb3 * ramp_length;
+        let h_edfc18a633 = h_df19e651f6 + h_f41c7d51bb;
+        let h_a684917eaf = h_edfc18a633 * ramp_length;
+        let k_5de0c4a633 = h_a684917eaf;
+        let h_95c7683228 = T::c(0.3333333333333333) * h_4745e80606;
+        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
+        let h_74c2ffecb4 = T::c(-0.5) * h_6fc0cd2daa;
+        let h_1b6a230fa7 = h_12b1cbf7d7 + h_74c2ffecb4;
+        let h_c2097e1de3 = h_1b6a230fa7 * ramp_length;
+        let h_8655450a04 = h_95c7683228 + h_c2097e1de3;
+        let h_13835efa2f = h_8655450a04 * ramp_length;
+        let k_5debd67161 = h_13835efa2f;
+        let k_5e2078b98f = h_31beb41ca0;
+        let k_5e656c378b = h_67638be86c;
+        let k_5ef280ec5c = h_21e4471d26;
+        let k_5f373a5cb0 = rocket_mass;
+        let k_5f3bd96891 = h_eb53bbb13a;
+        let k_5f68f87ad4 = h_4f6e71a2e4;
+        let k_604cf55790 = h_f32cd54148;
+        let k_60d42db0e5 = h_07988d776a;
+        let k_60e5ca7a14 = h_3ae210fbb3;
+        let k_61442237d6 = h_0e81779363;
+        let k_6146953c6b = h_1fe9c8964e;
+        let k_61767d7a8e = h_a7932e5189;
+        let k_61d2568a55 = h_a7234feeec;
+        let k_62028b53d4 = h_d7f530b1f0;
+        let k_6222e556cd = h_bcaa8d1793;
+        let h_eae546725c = h_2bd48e67af * stabilizer_mass;
+        let k_625f8f21c0 = h_eae546725c;
+        let k_625f9021c0 = h_345c148df7;
+        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
+        let k_62aba317d1 = h_c9fa04dd50;
+        let k_62aba417d1 = h_fbc7554c3c;
+        let h_5674751183 = h_ed4a788427 * pivot_x;
+        let k_62fa71db5f = h_5674751183;
+        let h_de2660368f = h_187c163f43 + h_245f147e9a;
+        let h_3c0b645105 = -(h_de2660368f);
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_aa39b7a4b8 = h_3c0b645105 + h_42d3ff96dd;
+        let k_63007344cc = h_aa39b7a4b8;
+        let k_6359dcd9f7 = h_e6ad915c62;
+        let k_63a169ad25 = h_2d778736f7;
+        let k_63ac459b54 = h_0e81779363;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let k_640ebbeea6 = h_f333e14148;
+        let k_642547e2fc = h_0e81779363;
+        let k_6428064f87 = h_4f6e71a2e4;
+        let k_64316a0cea = h_35ac32db74;
+        let k_647fc1412d = h_fcc68df7f1;
+        let k_648a09f49c = h_1fe9c8964e;
+        let k_64db83b73c = h_36b281030b;
+        let k_6516e4e643 = h_2d778736f7;
+        let k_655b6214b4 = rocket_mass;
+        let k_65840a01ef = h_eb53bbb13a;
+        let k_65a0dd5a56 = h_d90faa74d8;
+        let k_65aaffecdd = h_50ff316469;
+        let k_65ef75ff43 = h_14bd3e67c9;
+        let k_661ee933e6 = h_1fe9c8964e;
+        let k_67100fb6ea = rocket_mass;
+        let k_672b28d3ba = h_3d46195e9f;
+        let k_67c373c40b = h_9f6c29308b;
+        let k_67c864ff86 = h_0e81779363;
+        let k_6875f629f4 = h_30681fcf3b;
+        let k_6878792100 = h_1fe9c8964e;
+        let h_7f9f20a3fb = h_1058768c03 * h_b3beeda609;
+        let h_ec376a7920 = h_950d4fe1e3 * h_ed4a788427;
+        let h_73a5f78280 = h_7f9f20a3fb + h_ec376a7920;
+        let h_00aa1676a9 = h_73a5f78280 * ramp_length;
+        let h_f46b9489e3 = T::c(-0.3333333333333333) * h_1d40d54f96;
+        let h_fe9d702d1f = T::c(1.1666666666666667) * h_74205f4b77;
+        let h_26867acfc0 = h_f46b9489e3 + h_fe9d702d1f;
+        let h_d1392905be = h_26867acfc0 * ramp_mass_per_length;
+        let h_6685d18d0d = h_00aa1676a9 + h_d1392905be;
+        let h_2122aa83de = h_6685d18d0d * ramp_length;
+        let h_6f253c56ba = h_566d619056 * h_5abe9fe08a;
+        let h_9e46bef077 = h_2318376db4 * h_b3beeda609;
+        let h_d7b27f4b8a = h_6f253c56ba + h_9e46bef077;
+        let h_d05c88961c = h_9dcd04426b * h_d7b27f4b8a;
+        let h_edbcd24af0 = h_2122aa83de + h_d05c88961c;
+        let k_688fb4ae0a = h_edbcd24af0;
+        let k_68b91417ff = h_14bd3e67c9;
+        let k_68c5530fcd = h_e159fb2b95;
+        let k_68c5560fcd = h_536bd48556;
+        let h_6397e55ecf = T::c(0.6) * h_2318376db4;
+        let h_5d2112b62c = h_6397e55ecf + h_a57898cba4;
+        let h_413101d8aa = h_5d2112b62c * ramp_mass_per_length;
+        let h_1764ffab32 = h_413101d8aa + h_f888c16a03;
+        let h_aa774c838d = h_1764ffab32 * ramp_length;
+        let h_bb665056db = -(h_2318376db4);
+        let h_47264df944 = h_bb665056db + h_fd8352fdf0;
+        let h_c1e3547c1a = h_47264df944 * h_9dcd04426b;
+        let h_ad62d9eba7 = h_aa774c838d + h_c1e3547c1a;
+        let h_9b26c4546b = h_ad62d9eba7 * ramp_length;
+        let h_46f6d1a4c6 = h_95c7683228 + h_9b26c4546b;
+        let k_6900000370 = h_46f6d1a4c6;
+        let k_699eb9280e = h_21e4471d26;
+        let k_6ab423dceb = h_0e81779363;
+        let k_6adc632f4e = h_35ac32db74;
+        let k_6ae71d4864 = h_0e81779363;
+        let k_6ba578bd70 = h_4f6e71a2e4;
+        let k_6ba99c3cee = h_0969bf03b3;
+        let k_6bc39d48ad = h_a78c525189;
+        let k_6c150237ae = h_0d934d34cd;
+        let k_6c1df52d74 = h_1fe9c8964e;
+        let h_19e77c46ad = h_a78c525189 * ramp_length;
+        let k_6c8153b728 = h_19e77c46ad;
+        let h_9db5d8d162 = T::c(-0.3333333333333333) * h_bb9fa26f7c;
+        let h_bb2c4123c7 = h_9db5d8d162 + h_cbba484488;
+        let h_4331ee4a73 = h_bb2c4123c7 * ramp_length;
+        let k_6c8154b728 = h_4331ee4a73;
+        let k_6c8156b728 = h_6441c581fd;
+        let k_6c83aff199 = h_64a3138809;
+        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
+        let k_6c9b764687 = h_a8095d87f3;
+        let k_6ca363f31a = h_67638be86c;
+        let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
+        let k_6caee44132 = h_84a11e5f05;
+        let k_6d410a042b = support_d;
+        let k_6d410f042b = h_967e269873;
+        let h_0a9f75ad2c = h_0886cfb077 * h_5abe9fe08a;
+        let h_fdee166c0e = h_2d68f0464a * h_4b4b000796;
+        let h_17b1784079 = h_0a9f75ad2c + h_fdee166c0e;
+        let h_2c129f5ac9 = h_17b1784079 * ramp_length;
+        let k_6d608cfb59 = h_2c129f5ac9;
+        let k_6e20c9869a = pivot_z;
+        let k_6e2de81307 = h_1fe9c8964e;
+        let k_6e3b2da709 = h_4f6e71a2e4;
+        let k_6e6828019d = h_43bde59b47;
+        let k_6e9060818a = pivot_z;
+        let k_6ee2bf789c = h_0e81779363;
+        let k_70269c0525 = h_9ec478aed8;
+        let k_702a22bc6d = h_9f6c29308b;
+        let h_3351bb74e2 = T::c(-4.0) * h_5681fa4794;
+        let k_70630e9c88 = h_3351bb74e2;
+        let k_709ff636ba = pivot_x;
+        let k_70b9437a3e = h_2d778736f7;
+        let k_70c6ce0a64 = rocket_mass;
+        let k_70cfd4c719 = h_4e566a4ce9;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
+        let h_607b696390 = girder_stiffness * h_9c57153ca8;
+        let k_715e29891b = h_607b696390;
+        let k_71d823114c = h_1fe9c8964e;
+        let k_7248152905 = h_cbed18fcf2;
+        let k_7260287d3b = h_14bd3e67c9;
+        let k_726c3dafea = h_e48d826f7f;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let k_73b29c1a46 = h_35ac32db74;
+        let h_6e8a8dfeaa = h_1d21ee585f * h_a27adfc509;
+        let h_837b63a843 = h_49a5d2a3d7 + h_6e8a8dfeaa;
+        let h_35a69e9585 = h_837b63a843 * ramp_length;
+        let k_741ffa8a45 = h_35a69e9585;
+        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
+        let k_745805888e = h_66bb09a098;
+        let k_748434298a = h_2774337ed5;
+        let k_74d9406e2c = h_ce04c7e55e;
+        let k_74d9416e2c = h_5361d08556;
+        let k_75808391e9 = h_39ca0342b0;
+        let k_75ceaccb3f = rocket_mass;
+        let k_75d5bfdfbf = h_9f6c29308b;
+        let k_75dba71b5a = h_eb53bbb13a;
+        let k_7600feb914 = h_2c129f5ac9;
+        let k_761b2ca8dd = h_e6ad915c62;
+        let k_775d134138 = h_fcc68df7f1;
+        let k_7788858bdd = h_eb53bbb13a;
+        let h_c3ba6bbfe8 = T::c(-0.16666666666666666) * h_cc4d1631c9;
+        let h_cee5585352 = T::c(0.3333333333333333) * h_6fc0cd2daa;
+        let h_0f7e1a2c4b = h_c3ba6bbfe8 + h_cee5585352;
+        let h_00dd8f0ae7 = h_0f7e1a2c4b * ramp_length;
+        let h_12bab4d661 = T::c(-0.25) * h_4745e80606;
+        let h_fdd026988f = h_00dd8f0ae7 + h_12bab4d661;
+        let k_77f7679b02 = h_fdd026988f;
+        let k_796870e5a7 = h_4e768e75e2;
+        let k_79a2058e6f = h_4f6e71a2e4;
+        let k_79ac8fede4 = h_e0d2a46915;
+        let k_79af5efc44 = h_67638be86c;
+        let k_79c05f6343 = h_6116794c7e;
+        let k_79dd24fba2 = h_0969bf03b3;
+        let k_7a4fd1a7a4 = rocket_mass;
+        let k_7aaf17349e = h_9ec478aed8;
+        let k_7b22dced88 = h_13835efa2f;
+        let k_7b33918559 = rocket_mass;
+        let k_7b95632626 = h_3a06a777b5;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7bacfed138 = h_1fe9c8964e;
+        let k_7c5e4d447a = h_0e81779363;
+        let k_7ccdf5a79d = h_4f6e71a2e4;
+        let k_7d28a0673b = h_fc69cb6b99;
+        let k_7d51887a5e = h_e14fd72b95;
+        let k_7d518d7a5e = h_5361d08556;
+        let k_7d77e2a5b2 = h_4f6e71a2e4;
+        let k_7dce4a6807 = h_2f37369d76;
+        let k_7dfcc0840c = h_c57e2a933e;
+        let k_7e06aedd76 = h_1fe9c8964e;
+        let h_9611d79949 = -(h_7a402b5b5c);
+        let k_7e5d74e03c = h_9611d79949;
+        let h_615397b381 = h_bb9fa26f7c * pivot_x;
+        let k_7ea83b89d7 = h_615397b381;
+        let h_d364d1ef88 = h_1d21ee585f * h_d847e5de7d;
+        let h_84fb6ecccb = h_7340c2fef6 + h_d364d1ef88;
+        let h_a0afa71e58 = h_84fb6ecccb * ramp_length;
+        let k_7ec298cb46 = h_a0afa71e58;
+        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
+        let k_7ed7d789bb = h_3e90b964c2;
+        let k_7f02517671 = h_9f6c29308b;
+        let k_7f3f344fd7 = h_35ac32db74;
+        let h_2637c1adc7 = h_8848f41800 * pivot_z;
+        let h_32db411305 = h_2637c1adc7 * h_a2672d08a5;
+        let h_11fd6fe51e = T::c(-1.3333333333333333) * h_9205de02cf;
+        let h_3618b4adcc = h_106a37ce01 * h_a7932e5189;
+        let h_a6f60bad67 = h_11fd6fe51e + h_3618b4adcc;
+        let h_c2241adc29 = h_a6f60bad67 * ramp_mass_per_length;
+        let h_604e2bb08f = h_32db411305 + h_c2241adc29;
+        let h_3400ccd4ca = h_604e2bb08f * ramp_length;
+        let h_f61f1140f6 = h_3400ccd4ca + h_c022b795ad;
+        let k_7f51f3b732 = h_f61f1140f6;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let h_351efbea5e = girder_damping * h_8925896125;
+        let k_7f8482e8ac = h_351efbea5e;
+        let k_7f8c2cd7b2 = h_9f6c29308b;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_80236739c1 = h_f490559b3d;
+        let k_80236a39c1 = h_0b606b693e;
+        let k_8088ca704a = h_35ac32db74;
+        let k_824f591f0e = rocket_mass;
+        let k_82789fed8c = rocket_mass;
+        let k_8298aa5eba = h_eb53bbb13a;
+        let k_82e80939a2 = h_bcaa8d1793;
+        let h_21b536a3ca = gravity * turret_mass;
+        let k_83707ffca4 = h_21b536a3ca;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let k_837080fca4 = h_36281abd82;
+        let k_838bc06adb = h_a78c525189;
+        let k_83aebaf72f = h_43bde59b47;
+        let k_841e94b5d9 = h_a0afa71e58;
+        let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
+        let k_84aaffe701 = h_abb1cc3518;
+        let k_84c467ffd4 = rocket_mass;
+        let k_84ff3aefcc = h_4e768e75e2;
+        let k_85c3f62673 = h_c57e2a933e;
+        let k_872cc65bea = h_30681fcf3b;
+        let k_8760396237 = rocket_mass;
+        let k_87e1409380 = pivot_z;
+        let k_87e9f77da9 = h_2d68f0464a;
+        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
+        let k_87fa6fc948 = h_7e2b8bbce4;
+        let k_888c6673f5 = rocket_mass;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
+        let k_888dc32991 = h_09db680b86;
+        let k_888f90afa3 = h_c57e2a933e;
+        let k_88a9f0a3e0 = rocket_mass;
+        let k_88e67c5112 = h_d90faa74d8;
+        let k_8980c69e7b = h_9f6c29308b;
+        let k_89ef25d351 = h_086fcf0646;
+        let k_8ad48da548 = h_bcaa8d1793;
+        let h_018bbeb4e6 = T::c(4.0) * h_5681fa4794;
+        let k_8b0c54fb19 = h_018bbeb4e6;
+        let k_8b27276ba3 = h_c66ccfd1ff;
+        let k_8b272a6ba3 = h_c66ccfd1ff;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
+        let k_8b6802993f = h_21e4471d26;
+        let k_8b70eee9e8 = h_0e81779363;
+        let k_8b84ca3749 = pivot_x;
+        let k_8c0661c9a1 = h_3ae210fbb3;
+        let k_8c8f6f1cbb = h_0e81779363;
+        let k_8ca4d5c52c = h_fc69cb6b99;
+        let k_8d07713bc2 = h_30681fcf3b;
+        let k_8d1671bd3a = h_0e81779363;
+        let k_8d16ea3060 = h_f32cd54148;
+        let k_8d731d9637 = h_1fe9c8964e;
+        let h_95bffc9c4a = T::c(-0.3333333333333333) * h_4745e80606;
+        let h_994614f054 = T::c(-0.6666666666666666) * h_566d619056;
+        let h_49cc5256cf = h_2318376db4 + h_994614f054;
+        let h_73762a47e0 = h_49cc5256cf * h_9dcd04426b;
+        let h_43e384ed74 = T::c(-0.6) * h_2318376db4;
+        let h_a088cd425c = T::c(1.6666666666666667) * h_566d619056;
+        let h_84f0b1c0c4 = h_43e384ed74 + h_a088cd425c;
+        let h_16b45b9e00 = h_84f0b1c0c4 * ramp_mass_per_length;
         let h_32cbfd7b42 = T::c(0.4) * h_1058768c03;
         let h_bf3178b54f = T::c(-1.4) * h_950d4fe1e3;
         let h_164495f9fc = h_32cbfd7b42 + h_bf3178b54f;
         let h_65cb7874ec = h_164495f9fc * ramp_length;
-        let h_7d14e6ddbf = T::c(-0.6) * h_67932a8678;
-        let h_fc6cf604ae = h_0f2613ba53 + h_65cb7874ec + h_7d14e6ddbf;
-        let h_749841bfec = h_fc6cf604ae * ramp_length;
-        let h_5ebfbe923e = h_0c83495b90 + h_749841bfec;
-        let h_703a1ac5cb = h_5ebfbe923e * ramp_length;
-        let h_de84eeb2aa = T::c(-0.3333333333333333) * h_eaa9498167;
-        let h_a9e6c0b3c9 = h_703a1ac5cb + h_de84eeb2aa;
-        let h_1f95e6e37c = T::c(2.0) * h_a9e6c0b3c9;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
+        let h_2753fff5d6 = h_16b45b9e00 + h_65cb7874ec;
+        let h_cc0f381691 = h_2753fff5d6 * ramp_length;
+        let h_534f24b58d = h_73762a47e0 + h_cc0f381691;
+        let h_c391081a34 = h_534f24b58d * ramp_length;
+        let h_9ad290ac0e = h_95bffc9c4a + h_c391081a34;
+        let k_8dc344a247 = h_9ad290ac0e;
+        let k_8dc346a247 = h_55b216d0d5;
+        let k_8dc68b5a9c = h_a7932e5189;
+        let k_8df7c06d38 = h_bcaa8d1793;
+        let k_8e00fa01f1 = h_0e81779363;
+        let k_8e0306e746 = h_c3fdaace24;
+        let k_8e72cfc58c = h_0e81779363;
+        let k_8e903ecaa3 = h_35ac32db74;
+        let k_8ecf5cc22a = h_13835efa2f;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
+        let k_8f5fbf74fd = h_55eebc20fd;
+        let h_76d43fd458 = h_15baeaf1c7 + h_de2660368f;
+        let k_8f8d6f1dec = h_76d43fd458;
+        let k_8fac629698 = h_e6ad915c62;
+        let h_2b52052c84 = T::c(0.5) * h_4745e80606;
+        let h_50fbae0c5a = T::c(-0.6666666666666666) * h_6fc0cd2daa;
+        let h_c10df5ec2d = h_50fbae0c5a + h_5987eb1ecc;
+        let h_a942c59aaf = h_c10df5ec2d * ramp_length;
+        let h_c10332cffe = h_2b52052c84 + h_a942c59aaf;
+        let k_8fd497c83c = h_c10332cffe;
+        let h_711e5b540e = friction * h_5abe9fe08a;
+        let k_90f85703b1 = h_711e5b540e;
+        let k_9178336308 = h_8db51cdd4f;
+        let k_928dec0cf9 = h_4e768e75e2;
+        let k_928f4ea967 = h_345bcd4a0f;
+        let k_92a3bd3a48 = h_c3fdaace24;
+        let k_93544b169d = h_0e81779363;
+        let k_94fd58bfc5 = h_30681fcf3b;
+        let k_9521fb7599 = h_31beb41ca0;
+        let k_95c7d497b5 = h_21e4471d26;
+        let h_7339b6fef6 = h_05a6cbe221 * pivot_z;
+        let h_9dc9b0e4ad = T::c(0.6666666666666666) * h_9205de02cf;
+        let h_da1032239c = h_106a37ce01 * h_1d1d5e2d9f;
+        let h_4832b07b67 = h_9dc9b0e4ad + h_da1032239c;
+        let h_ce7b846dc6 = h_4832b07b67 * ramp_mass_per_length;
+        let h_0e2214af42 = h_7339b6fef6 + h_ce7b846dc6;
+        let h_15a458097e = h_0e2214af42 * ramp_length;
+        let h_cb4a4410b9 = h_15a458097e + h_5509334521;
+        let k_960fae31ce = h_cb4a4410b9;
+        let k_96158d7951 = rocket_mass;
+        let k_9659f6859d = h_a78c525189;
+        let k_968ecb677c = h_30681fcf3b;
+        let k_96a68e2110 = h_4f6e71a2e4;
+        let k_97135b6a26 = h_1fe9c8964e;
+        let k_97b78a83d5 = h_1fe9c8964e;
+        let k_97f8acaf6e = h_1fe9c8964e;
+        let k_9808560f21 = h_14bd3e67c9;
+        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
+        let h_2f564d24ca = T::c(0.3333333333333333) * h_7d04912891;
+        let h_a01bf31dfc = T::c(-0.16666666666666666) * h_97aa5f92e8;
+        let h_f697018446 = h_2f564d24ca + h_a01bf31dfc;
+        let h_ed22995e75 = h_f697018446 * ramp_length;
+        let h_90dbafa6dc = h_638ee5ef69 + h_ed22995e75;
+        let k_990ef06524 = h_90dbafa6dc;
+        let k_9920369991 = h_1fe9c8964e;
+        let k_9965549067 = h_e6ad915c62;
+        let k_999f43be20 = h_35ac32db74;
+        let k_99e3ae6a4d = h_67638be86c;
+        let k_9a64ebc0c6 = h_ab9d293b29;
+        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
+        let h_53c4d87414 = -(h_3d9ded0c16);
+        let k_9a64ecc0c6 = h_53c4d87414;
+        let k_9a9ed4cb29 = h_e6ad915c62;
+        let k_9ab8520f23 = h_c57e2a933e;
+        let k_9abaafe66c = h_14bd3e67c9;
+        let k_9ad7293e30 = h_36b281030b;
+        let k_9b117a0543 = h_0e81779363;
+        let k_9bd4818bc0 = h_bcaa8d1793;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let k_9c08a841ae = h_2412579e10;
+        let k_9c488434c3 = rocket_mass;
+        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
+        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
+        let h_ccd3ff8264 = T::c(0.16666666666666666) * h_97aa5f92e8;
+        let h_443fedca3d = h_2efb8da702 + h_ccd3ff8264;
+        let h_ee314066cb = h_443fedca3d * ramp_length;
+        let h_b943502b75 = h_a2bda19fda + h_ee314066cb;
+        let k_9c58f905ed = h_b943502b75;
+        let k_9cac8777e5 = h_36b281030b;
+        let k_9d3b9e45f0 = ground_stiffness;
+        let k_9d500bbf2b = h_a7234feeec;
+        let k_9d58266edb = h_0e81779363;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e219ee5cc = h_a78c525189;
+        let k_9e219fe5cc = h_cbba484488;
+        let k_9e3c9e1046 = h_14bd3e67c9;
+        let k_9eafb99d04 = h_3351bb74e2;
+        let k_9f0f7284b6 = h_fdb6966836;
+        let k_9fad883c4e = h_45b443cda4;
+        let k_a12504dbf8 = h_0e81779363;
+        let h_8dd04fd7b1 = h_6ed2895a6f * pivot_x;
+        let h_8f07773468 = h_8d889ceba4 * h_c57cd3ecdd;
+        let h_3d037448c3 = h_8dd04fd7b1 + h_8f07773468;
+        let h_6ec215fc3e = h_3d037448c3 * ramp_length;
+        let k_a1a5e5fee9 = h_6ec215fc3e;
+        let k_a2359fe62d = h_0e81779363;
+        let k_a24bf3d10b = h_2d778736f7;
+        let k_a26c1e41aa = h_30681fcf3b;
+        let k_a29db22f01 = h_a4dc9fb6f4;
+        let k_a2b0b166cf = h_fdb6966836;
+        let k_a2cf364a9c = h_35ac32db74;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_9d1af5427a = -(h_d55097e327);
+        let k_a2f52f790a = h_9d1af5427a;
+        let k_a2f530790a = h_c6dfa486a3;
+        let h_dc0b45988e = h_5e862e711c + h_9ce77a9969;
+        let h_b12962dd62 = -(h_dc0b45988e);
+        let k_a30ca48eda = h_b12962dd62;
+        let k_a3decc96cb = h_bcaa8d1793;
+        let k_a476e073a0 = h_e5049012da;
+        let k_a4b5e5727a = h_2d778736f7;
+        let k_a54c2fa192 = h_8793907c2c;
+        let k_a55a52bd5f = h_2c129f5ac9;
+        let k_a59551a9ec = h_31beb41ca0;
+        let k_a651fc757f = h_0e81779363;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
+        let k_a729aab06b = h_b07f281c51;
+        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
+        let k_a729adb06b = h_078c7409d9;
+        let k_a72c9b3b2c = h_c57e2a933e;
+        let k_a81b20b0ea = h_0e81779363;
+        let k_a81d697263 = h_35ac32db74;
+        let k_a84bbb0ef0 = h_1fe9c8964e;
+        let k_a865f5cd66 = h_2412579e10;
+        let k_a882e90d13 = h_9f6c29308b;
+        let k_a90a3b2457 = h_0e81779363;
+        let k_aa3f85393a = h_1fe9c8964e;
+        let k_aa6b42f245 = h_67638be86c;
+        let k_aa759ab3cd = rocket_mass;
+        let k_aa766ff102 = h_a78c525189;
+        let k_aa780ad772 = h_d7f530b1f0;
+        let k_aa935793f8 = h_f614c117b6;
+        let k_aaa8d252c1 = h_a6ae022208;
+        let k_ab14868754 = h_c66ccfd1ff;
+        let k_ab430e6b6b = h_4f6e71a2e4;
+        let k_ab4976a7c4 = h_43bde59b47;
+        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
+        let k_ab790062cf = h_03e6fa15c4;
+        let k_ab7970653b = h_a7234feeec;
+        let k_ac36ff5adc = h_0e81779363;
+        let k_aca010a2fc = rocket_mass;
+        let k_acc4b8ed38 = h_fc69cb6b99;
+        let h_fbf6a3fd7b = h_c0d7266f94 * h_d847e5de7d;
+        let h_5d402b08c5 = h_7339b6fef6 + h_fbf6a3fd7b;
+        let h_e29c7ebda7 = h_5d402b08c5 * ramp_length;
+        let k_ad17d30c7e = h_e29c7ebda7;
+        let k_ad2f047c1d = h_c3fdaace24;
+        let k_ad58bc26e6 = h_90dbafa6dc;
+        let k_ad6426c1a2 = h_4f6e71a2e4;
+        let k_ad80eddc1c = h_21e4471d26;
+        let k_ad8558dcf3 = h_a4dc9fb6f4;
+        let k_ada9c26f93 = h_fcc68df7f1;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let k_adc8cf0794 = h_03495b2f75;
+        let k_adc8d00794 = h_741c1fcbe4;
+        let k_ae6a82fd63 = h_2d778736f7;
+        let k_ae84804ede = h_c3fdaace24;
+        let k_aeca1de599 = h_c57e2a933e;
+        let k_af068ead01 = h_a78c525189;
+        let k_af3e07f479 = h_ed4a788427;
+        let k_af56822859 = h_b400d9964f;
+        let k_afef5f4ab1 = ground_stiffness;
+        let k_afef644ab1 = ground_stiffness;
+        let k_b15b82f186 = rocket_mass;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
+        let k_b21551d3d8 = h_3b5e04de96;
+        let k_b25c199109 = h_30681fcf3b;
+        let k_b27be09434 = h_67638be86c;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_4b9b4b20f3 = h_0188fd8430 + h_ea8e0537be;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_ad73bd451a = h_8ebce7ecc8 + h_d74796b8a0;
+        let h_83ad2ce1f1 = h_2d0863fb02 + h_ad73bd451a;
+        let h_0de410337b = h_4b9b4b20f3 + h_83ad2ce1f1;
+        let h_6c829e3d0c = chassis_pitch_inertia + h_0de410337b;
+        let h_3c0afc18b7 = T::c(0.5) * h_6c829e3d0c;
+        let h_0570be72ad = h_5ec9703597 * h_d847e5de7d;
+        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
+        let h_3c1db10271 = h_0570be72ad + h_e6d9ed9b41;
+        let h_f9b3372307 = h_3c1db10271 * ramp_length;
+        let h_2332e05ed6 = h_3c0afc18b7 + h_f9b3372307;
+        let k_b2a0e46813 = h_2332e05ed6;
+        let k_b33f61c544 = h_19e77c46ad;
+        let h_a1b561a869 = -(ramp_length);
+        let k_b33f62c544 = h_a1b561a869;
+        let k_b350d18af7 = h_30681fcf3b;
+        let k_b3533419b2 = h_4f6e71a2e4;
+        let k_b3b522e768 = h_f61f1140f6;
+        let k_b3dff248c8 = h_eb53bbb13a;
+        let k_b44784086f = h_e5049012da;
+        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
         let h_2115c0f050 = T::c(1.3333333333333333) * h_158423fc7e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
-        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
-        let h_757b781cd7 = support_d * support_d;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let k_b48dfd027d = h_2115c0f050;
+        let h_0a09ee32f5 = h_158423fc7e * h_a272403f70;
+        let k_b48dfe027d = h_0a09ee32f5;
+        let k_b4a2e7294d = h_1fe9c8964e;
+        let k_b54e058ee2 = h_35ac32db74;
+        let k_b57059a22e = h_06afc1f50c;
+        let k_b5de607c06 = h_e14fd72b95;
+        let k_b5de657c06 = h_5361d08556;
+        let k_b5e64f0697 = h_3ae210fbb3;
+        let k_b61d7d3538 = h_0e81779363;
+        let k_b659068b42 = h_0b606b693e;
+        let k_b6590b8b42 = h_f490559b3d;
+        let k_b6e7dadfec = rocket_mass;
+        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
+        let h_29266bdd1e = h_961da65bd6 + h_994614f054;
+        let h_7b055633d1 = h_29266bdd1e * h_9dcd04426b;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_f3d84c7a10 = h_5e2f11d8b8 + h_a088cd425c;
+        let h_a904b15ab4 = h_f3d84c7a10 * ramp_mass_per_length;
+        let h_3b8f67391e = h_65cb7874ec + h_a904b15ab4;
+        let h_dc5e108820 = h_3b8f67391e * ramp_length;
+        let h_defff13dd1 = h_7b055633d1 + h_dc5e108820;
+        let h_9b1560b2f1 = h_defff13dd1 * ramp_length;
+        let k_b6fe076277 = h_9b1560b2f1;
+        let k_b76498165a = h_eb53bbb13a;
+        let k_b7740274c3 = h_36b281030b;
+        let k_b7af367183 = h_67638be86c;
+        let k_b82f97846f = rocket_mass;
+        let k_b92c5f2899 = h_eb53bbb13a;
+        let k_b93afd5c2c = h_33752465ee;
+        let k_b9a8fc355c = h_eb53bbb13a;
+        let k_b9c9761e01 = rocket_mass;
+        let h_cb3c28d244 = T::c(0.5) * h_de2660368f;
+        let h_8df4c168fd = h_cb3c28d244 + stabilizer_mass;
+        let k_b9f6876817 = h_8df4c168fd;
+        let k_ba6099f212 = h_0e81779363;
+        let k_ba75ef5f76 = h_7e2b8bbce4;
+        let k_ba76185ddc = h_07938ec868;
+        let h_b1dd140057 = ground_damping * h_757b781cd7;
+        let k_bab2667272 = h_b1dd140057;
+        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
+        let k_bab26b7272 = h_4a8fc04e40;
+        let k_bac6caf386 = h_fcc68df7f1;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
+        let h_041c263005 = h_9205de02cf * h_a2672d08a5;
+        let h_8ada77bc55 = -(h_c022b795ad);
+        let h_845ed192ab = h_041c263005 + h_8ada77bc55;
+        let h_eb665d56f6 = h_845ed192ab * ramp_length;
+        let k_bc0b12be1a = h_eb665d56f6;
+        let k_bc1a008d48 = rocket_mass;
+        let k_bcbcb8dbe1 = h_2565cbb4ff;
+        let k_bcf7bc5820 = h_d90faa74d8;
+        let k_bcf9b8f7f0 = h_0e81779363;
+        let k_bd270804e8 = stabilizer_mass;
+        let h_2be58a67af = T::c(-2.0) * support_d;
+        let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
+        let k_bd270904e8 = h_f01ee52936;
+        let k_bd49000970 = h_90dbafa6dc;
+        let k_bd53f8bd2c = h_fcc68df7f1;
+        let k_bda7e391fd = h_1fe9c8964e;
+        let k_bea5afea2a = h_eb53bbb13a;
+        let k_bed8831e1b = h_36b281030b;
+        let k_bf661a5b37 = h_64a3138809;
+        let k_bf6e2368cd = h_aa62610c86;
+        let k_bf6e2468cd = h_f490559b3d;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let k_bf6f5e0e10 = h_225734decc;
+        let k_bfcc80a37c = h_1fee1cc90a;
+        let k_c00c21955f = h_c6164e632f;
+        let k_c00c24955f = h_ce04c7e55e;
+        let k_c00d7fa1d2 = h_30681fcf3b;
+        let k_c037323efd = h_5700fd6973;
+        let k_c037353efd = h_5700fd6973;
+        let k_c087e6ff48 = h_e440db9e8a;
+        let k_c0957c63aa = h_513145bb64;
+        let k_c0958163aa = h_9bbe20fdc1;
+        let k_c0a95a4c88 = h_4f6e71a2e4;
+        let k_c126e08d97 = h_0e81779363;
+        let k_c12bab06f7 = h_36b281030b;
+        let k_c161170bfe = h_14bd3e67c9;
+        let k_c180c247f8 = h_3ae210fbb3;
+        let k_c1be1e3a4f = h_fc69cb6b99;
+        let k_c21836681c = h_15499ffa13;
+        let k_c25849ed45 = h_3e90b964c2;
+        let k_c279245b1f = h_1fe9c8964e;
+        let k_c28026a904 = rocket_mass;
+        let k_c2a9491ce2 = pivot_x;
+        let k_c2bc89e0aa = h_fc69cb6b99;
+        let k_c2d545eae4 = rocket_mass;
+        let k_c387419dc6 = rocket_mass;
+        let k_c431804016 = h_5674751183;
+        let k_c43f863186 = h_ed4a788427;
+        let k_c4f911e7ba = h_4e768e75e2;
+        let k_c51d14f6dd = rocket_mass;
+        let k_c62911f242 = h_0e81779363;
+        let k_c63a606394 = h_bcaa8d1793;
+        let k_c65e243e6d = h_9ad290ac0e;
+        let k_c682c7e7d8 = h_e440db9e8a;
+        let k_c69049e39d = h_c57e2a933e;
+        let k_c6b0ca882d = h_90c6e1940d;
+        let h_096458e145 = T::c(0.5) * turret_mass;
+        let k_c6c25611f1 = h_096458e145;
+        let k_c71ccc2d3c = h_4f6e71a2e4;
         let h_58611c7d66 = T::c(-0.6666666666666666) * h_569a879325;
-        let h_106a37ce01 = h_5a58d6506a * ramp_support;
-        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
         let h_3420ab4b0a = T::c(-0.4) * h_6e8ee48e00;
         let h_a74bce3e86 = h_106a37ce01 + h_3420ab4b0a;
         let h_b56f88c804 = h_a74bce3e86 * ramp_length;
         let h_10a0dfec02 = h_58611c7d66 + h_b56f88c804;
         let h_290093d432 = h_10a0dfec02 * ramp_length;
-        let h_29732ea92d = pivot_x * ramp_length;
-        let h_bc5faa7169 = T::c(-0.6666666666666666) * h_8848f41800;
-        let h_246e559a56 = h_1fee1cc90a * h_bc5faa7169;
-        let h_43299e2fe5 = h_246e559a56 * pivot_z;
-        let h_a579101c3b = h_6fc0cd2daa * pivot_z;
-        let h_64adb0cb91 = h_43299e2fe5 + h_a579101c3b;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
-        let h_674f534e2e = h_5fee21deb1 * pivot_z;
-        let h_30d1b6a673 = h_64adb0cb91 + h_674f534e2e;
-        let h_29b31afdf9 = h_30d1b6a673 * ramp_length;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let h_2be218d080 = -(h_e14fd72b95);
-        let h_c75c015ba4 = gravity * ramp_length;
-        let h_2cdaa7a899 = h_c75c015ba4 * pivot_x;
-        let h_30681fcf3b = pivot_x * rocket_mass;
-        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_2e50188d01 = T::c(2.0) * h_64a3138809;
-        let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
-        let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_ea62f82ea0 = gravity * pivot_x;
-        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
-        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
-        let h_1918e5b6d4 = h_cc670909f4 * ramp_damping;
-        let h_4803a1031e = h_1918e5b6d4 * h_c0a22ca4b2;
-        let h_3b3aee2f61 = T::c(2.0) * h_4803a1031e;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_41e66ea7ba = h_1918e5b6d4 * ramp_area_moment;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
-        let h_43a8f8daa2 = h_30681fcf3b * h_e1ac83d9e3;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
-        let h_45b443cda4 = T::c(2.0) * pivot_x;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
-        let h_8fe74ac050 = h_5fee21deb1 * ramp_support;
-        let h_d4fc69f6a9 = h_55f4db825f + h_8fe74ac050;
-        let h_979313d228 = h_d4fc69f6a9 * ramp_length;
-        let h_47193ecf37 = T::c(-0.5) * h_979313d228;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
-        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let h_4d007922bb = girder_arm * girder_stiffness;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_14aa9b9d2d = h_c57cd3ecdd * pivot_x;
-        let h_89ac769484 = T::c(-0.6666666666666666) * ramp_length;
-        let h_c5e74940d1 = h_6a512a8187 * h_89ac769484;
-        let h_c7d1567eba = h_c5e74940d1 * pivot_x;
-        let h_b0ebd40657 = h_14aa9b9d2d + h_c7d1567eba;
-        let h_4dcba008e7 = h_b0ebd40657 * ramp_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
-        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
-        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
-        let h_756641f397 = h_0da615611b + h_790a284d23;
-        let h_4e2dc94809 = h_756641f397 * ramp_length;
-        let h_64214d51f0 = T::c(-1.1666666666666667) * h_49f1f33bfb;
-        let h_de7a87565b = T::c(0.3333333333333333) * h_67932a8678;
-        let h_e36535b546 = h_64214d51f0 + h_de7a87565b;
-        let h_73ace3c2d4 = gravity * h_e36535b546;
-        let h_8bef49ad8a = gravity * h_950d4fe1e3;
-        let h_da11ae5c21 = T::c(-0.3333333333333333) * h_2d68f0464a * h_f73a476528;
-        let h_c68b415a53 = h_8bef49ad8a + h_da11ae5c21;
-        let h_f376f4cadf = h_c68b415a53 * ramp_length;
-        let h_1dd9137db8 = h_73ace3c2d4 + h_f376f4cadf;
-        let h_68f48b2e29 = h_1dd9137db8 * ramp_length;
-        let h_ee6a8da0dc = T::c(0.5) * h_49f1f33bfb;
-        let h_f4b5b767e2 = T::c(-0.5) * h_67932a8678;
-        let h_a76d5d5862 = h_ee6a8da0dc + h_f4b5b767e2;
-        let h_f14d3853ae = gravity * ramp_support;
-        let h_a7cfbe7764 = h_a76d5d5862 * h_f14d3853ae;
-        let h_e4fd5a5c09 = h_68f48b2e29 + h_a7cfbe7764;
-        let h_4f38154879 = T::c(-2.0) * h_e4fd5a5c09;
-        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
-        let h_59cb8d124d = h_5fee21deb1 * h_f14d3853ae;
-        let h_e31a9e0d2c = h_2d68f0464a * h_768825418a;
-        let h_d387ac8fb7 = h_59cb8d124d + h_e31a9e0d2c;
-        let h_8bda116410 = h_d387ac8fb7 * ramp_length;
-        let h_500a7a60cf = T::c(0.5) * h_8bda116410;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let h_520392a9e1 = T::c(4.0) * h_4803a1031e;
-        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
-        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
-        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_d3eea7de69 = T::c(-0.75) * h_1fee1cc90a * h_6a512a8187;
-        let h_cb8bea6f5b = h_8fe74ac050 + h_d3eea7de69;
-        let h_5c6fe87391 = h_bb9fa26f7c * h_cb8bea6f5b;
-        let h_56ec1904e4 = T::c(0.3333333333333333) * h_5c6fe87391;
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
-        let h_9235b58c5c = h_a261b2e727 * pivot_x;
-        let h_aabb93533a = h_64a3138809 + h_9235b58c5c;
-        let h_64b45b92da = h_4eaa8af9f4 + h_aabb93533a;
-        let h_58d7ef4fa6 = -(h_64b45b92da);
-        let h_5969861719 = T::c(0.5) * ground_stiffness;
-        let h_5beece40ef = T::c(0.5) * h_290093d432;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_80ec36f345 = T::c(0.3333333333333333) * h_bb9fa26f7c;
-        let h_d24bc6c9fb = h_5ec9703597 + h_80ec36f345;
-        let h_5cb69db142 = h_d24bc6c9fb * ramp_length;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
-        let h_5e9d234845 = -(h_dc1a7f77cf);
-        let h_5f20234c1c = T::c(-0.5) * h_07b6028e45;
-        let h_615397b381 = h_bb9fa26f7c * pivot_x;
-        let h_615a93b381 = h_bb9fa26f7c * pivot_z;
-        let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
-        let h_984e5bb769 = h_5014c7988d + h_c79ef3b6eb;
-        let h_629afc03eb = -(h_984e5bb769);
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let h_6452a9b4ca = -(h_0b606b693e);
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_243a155685 = gravity * h_c57cd3ecdd;
-        let h_515bf95eec = gravity * h_c5e74940d1;
-        let h_7c4de8cccf = h_243a155685 + h_515bf95eec;
-        let h_6a281387a0 = h_7c4de8cccf * ramp_length;
-        let h_6748d74e2e = h_5fee21deb1 * pivot_x;
-        let h_5d8bbb0792 = h_3d4163b9a1 * h_6748d74e2e;
-        let h_43309a2fe5 = h_246e559a56 * pivot_x;
-        let h_a57f8c1c3b = h_6fc0cd2daa * pivot_x;
-        let h_5899f6211e = h_43309a2fe5 + h_a57f8c1c3b;
-        let h_d07fbae9a3 = T::c(1.3333333333333333) * h_6748d74e2e;
-        let h_97f888512b = h_5899f6211e + h_d07fbae9a3;
-        let h_8458306f4b = h_97f888512b * ramp_length;
-        let h_9d623ea73b = h_5d8bbb0792 + h_8458306f4b;
-        let h_6c205e2663 = T::c(0.5) * h_9d623ea73b;
-        let h_ad6da6a72a = T::c(-0.3333333333333333) * h_67932a8678;
-        let h_ae89b851d2 = h_ad6da6a72a + h_ee6a8da0dc;
-        let h_15f35c8b58 = h_ae89b851d2 * h_f14d3853ae;
-        let h_6d41cec378 = h_15f35c8b58 + h_68f48b2e29;
-        let h_cad199fe93 = h_bf533c083c * h_c0a22ca4b2;
-        let h_edde83c2c1 = h_4f51059fdf + h_cad199fe93;
-        let h_6ed7e98ffd = T::c(8.0) * h_edde83c2c1;
-        let h_726d2c27d8 = -(h_0b5647693e);
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_dd98c53862 = turret_x * turret_x;
+        let k_c7763604f6 = h_290093d432;
+        let k_c83a573deb = h_c66ccfd1ff;
+        let k_c83a583deb = h_5361d08556;
+        let k_c93361dc82 = h_1fe9c8964e;
+        let k_c96edd14e0 = h_15499ffa13;
+        let k_c977c8052f = h_31beb41ca0;
+        let k_c981b1acdf = rocket_mass;
+        let k_ca4ef266d6 = rocket_mass;
+        let h_5ea2ccd33f = h_5abe9fe08a * rocket_mass;
+        let k_ca8b00e2bd = h_5ea2ccd33f;
+        let k_caa6095e52 = h_14bd3e67c9;
+        let k_cb2498d717 = h_30681fcf3b;
+        let h_c579f31840 = T::c(-8.0) * h_b5ec4565a8;
+        let h_9f6c92775c = T::c(8.0) * h_050099f1b3;
+        let h_dbe607a14c = T::c(4.0) * h_2318376db4 * h_adf94cd3c4;
+        let h_8a8ed8be6d = h_9f6c92775c + h_dbe607a14c;
+        let h_c8413b3299 = h_8a8ed8be6d * h_f8cff2ec95;
+        let h_b52d4601e8 = h_c579f31840 + h_c8413b3299;
+        let k_cb34594d43 = h_b52d4601e8;
+        let k_cb5e0206f7 = h_e14fd72b95;
+        let k_cb5e0306f7 = h_c66ccfd1ff;
+        let k_cb733d7d20 = h_14bd3e67c9;
+        let k_cb914c31b3 = h_086fcf0646;
+        let h_58f45d5cbd = h_c0d7266f94 * ramp_mass_per_length;
+        let h_f35e7d0833 = h_2637c1adc7 * h_72cfa54648;
+        let h_0df62da108 = h_58f45d5cbd + h_f35e7d0833;
+        let h_60babcf9f2 = h_0df62da108 * ramp_length;
+        let k_cbed83091f = h_60babcf9f2;
+        let k_cc1efae432 = h_0e81779363;
+        let k_cc5a7416c1 = h_1fe9c8964e;
+        let k_cc79d7b14e = h_6ed93613c2;
+        let k_ccd3d96822 = h_fcc68df7f1;
+        let k_cd8f8fb91c = h_fcc68df7f1;
+        let k_cdabd7030d = h_813c2804ce;
+        let h_26adc50f77 = h_106a37ce01 * h_a78c525189;
+        let h_9882cfdb80 = T::c(-1.3333333333333333) * h_920cba02cf;
+        let h_584fead33c = h_26adc50f77 + h_9882cfdb80;
+        let h_09e28e9664 = h_584fead33c * ramp_mass_per_length;
+        let h_cda63f9f27 = h_263e4dadc7 * h_a2672d08a5;
+        let h_dc7d0a4fd2 = h_09e28e9664 + h_cda63f9f27;
+        let h_dc53d32af2 = h_dc7d0a4fd2 * ramp_length;
+        let h_5d7344fd3b = h_4c7759bbad + h_dc53d32af2;
+        let k_cdc1970e08 = h_5d7344fd3b;
+        let k_cdf34a7588 = h_60babcf9f2;
+        let k_ce14e2a217 = h_607b696390;
+        let k_ce3e22bf59 = rocket_mass;
+        let k_cee3c361fb = h_1fe9c8964e;
+        let k_cef7ffb517 = h_bcaa8d1793;
+        let k_cf8edf42e4 = rocket_mass;
+        let k_cfa2dd89f9 = stabilizer_mass;
+        let k_d0c6da59bf = h_c57e2a933e;
+        let k_d163bf99ba = h_21e4471d26;
+        let k_d1b39a560e = h_4f6e71a2e4;
+        let k_d22d0bf9ef = h_fdb6966836;
+        let k_d22e313add = h_7e2b8bbce4;
+        let k_d24480db43 = h_2d778736f7;
+        let k_d276797b97 = h_eb53bbb13a;
+        let k_d2cfab1501 = support_d;
+        let k_d359fadcbe = rocket_mass;
+        let k_d369aea374 = h_0e81779363;
+        let k_d38371205f = h_c6dfa486a3;
+        let k_d4ba4f1c86 = h_e48d826f7f;
+        let k_d4d6b66705 = h_bfa3277d29;
+        let k_d51643830d = h_1fe9c8964e;
+        let k_d53285e119 = h_64aa0f8809;
+        let k_d5655552d7 = h_f333e14148;
+        let k_d570195e72 = h_3e90b964c2;
+        let k_d57859f14e = h_1fe9c8964e;
+        let k_d676156c0b = h_f32cd54148;
+        let h_9f9fb13c17 = ground_damping * h_2be58a67af;
+        let k_d6e79dcf08 = h_9f9fb13c17;
+        let k_d71e211644 = h_1fe9c8964e;
+        let k_d740fc56c6 = h_cb4a4410b9;
+        let k_d7a2549abe = h_1fe9c8964e;
+        let k_d7a7154e48 = h_c66ccfd1ff;
+        let k_d7df7353a9 = h_f490559b3d;
+        let k_d7df7653a9 = h_0b606b693e;
+        let h_d4d4add084 = h_8a8ed8be6d * h_c0a22ca4b2;
+        let h_72da41a1be = h_50df674bed * h_9ffefc4aa0;
+        let h_efef7512a2 = T::c(-8.0) * h_72da41a1be;
+        let h_316c290a7b = h_d4d4add084 + h_efef7512a2;
+        let k_d80845bf63 = h_316c290a7b;
+        let h_217ba94bd1 = ground_stiffness * h_2bd48e67af;
+        let k_d8d1ddaf3c = h_217ba94bd1;
+        let k_d91bcf94ed = h_49a18822c0;
+        let k_d977a7d022 = h_36b281030b;
+        let k_d9fd3466ca = pivot_z;
+        let k_da2196dc10 = h_6e328098a7;
+        let k_db2075f090 = h_56b66b8d62;
+        let k_dc298ede61 = h_1fe9c8964e;
+        let k_dc386dc513 = h_14bd3e67c9;
+        let k_dc3d909de6 = h_0e81779363;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_761aaae765 = -(h_30681fcf3b);
-        let h_f61a7d8f4e = gravity * h_a261b2e727;
-        let h_766f9e1ac4 = h_2d68f0464a + h_f61a7d8f4e;
-        let h_8c72ca7214 = h_599188fba6 * ramp_damping;
-        let h_775912e9ce = T::c(-8.0) * h_8c72ca7214;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_bcaa8d1793 = gravity * rocket_mass;
-        let h_7aa874955a = -(h_bcaa8d1793);
-        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
-        let h_d6d0292497 = h_c57cd3ecdd + h_c5e74940d1;
-        let h_7b44efb058 = h_d6d0292497 * ramp_length;
-        let h_7b4df3cb46 = gravity * h_bb9fa26f7c;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_e440db9e8a = friction * h_bcaa8d1793;
-        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
-        let h_7e9d5edb70 = T::c(2.0) * h_6d41cec378;
-        let h_7facea8f3f = T::c(0.5) * h_4927dce37d;
-        let h_a346886964 = h_55f4db825f * pivot_x;
-        let h_cf219fd1f2 = h_6748d74e2e * ramp_support;
-        let h_f5d5ce5acb = h_a346886964 + h_cf219fd1f2;
-        let h_8049519717 = h_f5d5ce5acb * ramp_length;
-        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_811528de3b = -(h_a82e457895);
-        let h_df7db11f1b = T::c(1.3333333333333333) * h_674f534e2e;
-        let h_8b4a87b84c = h_64adb0cb91 + h_df7db11f1b;
-        let h_2fb1daaee1 = h_8b4a87b84c * ramp_length;
-        let h_504fd483a3 = h_3d4163b9a1 * h_674f534e2e;
-        let h_813600142f = h_2fb1daaee1 + h_504fd483a3;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_83476a1139 = h_bcaa8d1793 * h_e1ac83d9e3;
-        let h_a33ffc6964 = h_55f4db825f * pivot_z;
-        let h_eeb82f8790 = h_674f534e2e * ramp_support;
-        let h_9c92cb3a18 = h_a33ffc6964 + h_eeb82f8790;
-        let h_d12537d17f = h_9c92cb3a18 * ramp_length;
-        let h_85c4b5271c = -(h_d12537d17f);
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let h_95a9c6d67a = h_2d68f0464a * h_bc5faa7169;
-        let h_9eff3cd3f0 = h_5fee21deb1 + h_6fc0cd2daa;
-        let h_9ca57ee0f3 = gravity * h_9eff3cd3f0;
-        let h_e26f6f67ed = h_95a9c6d67a + h_9ca57ee0f3;
-        let h_87337cd715 = h_e26f6f67ed * ramp_length;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_8793907c2c = girder_damping * h_7228565c2c;
-        let h_4ef2dcb5e3 = h_5899f6211e + h_6748d74e2e;
-        let h_88bd31d1d4 = h_4ef2dcb5e3 * ramp_length;
-        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
-        let h_8c388e65e6 = h_e1ac83d9e3 * h_e1ac83d9e3;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let h_9148d65ad7 = h_1918e5b6d4 * ramp_modulus;
-        let h_917fb55294 = gravity * h_77872a87cf;
-        let h_3aebc7e984 = h_4eaa8af9f4 + h_9235b58c5c;
-        let h_01d7e33cc8 = gravity * h_3aebc7e984;
-        let h_948612ed9e = h_01d7e33cc8 + h_8bf1641a10;
-        let h_b495a8aa00 = T::c(-0.75) * h_569a879325;
-        let h_12c760084a = h_7a402b5b5c * h_b495a8aa00;
-        let h_4593869664 = h_2d68f0464a * h_fd5cd29e17;
-        let h_9f58154abe = gravity * h_6fc0cd2daa;
-        let h_0cd1c60e59 = h_4593869664 + h_9f58154abe;
-        let h_1e0d4da9ed = h_0cd1c60e59 * ramp_length;
-        let h_f619ca2ff6 = h_12c760084a + h_1e0d4da9ed;
-        let h_977a76fcd1 = T::c(0.3333333333333333) * h_f619ca2ff6;
-        let h_9c57153ca8 = -(h_7228565c2c);
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
-        let h_a032081d80 = h_ea62f82ea0 * rocket_mass;
-        let h_f9c4b9fb43 = T::c(1.3333333333333333) * h_5fee21deb1;
-        let h_4aaa76af4a = h_6fc0cd2daa + h_f9c4b9fb43;
-        let h_5d621e44c5 = h_246e559a56 + h_4aaa76af4a;
-        let h_3e690b3993 = h_5d621e44c5 * ramp_length;
-        let h_51622695da = h_3d4163b9a1 * h_5fee21deb1;
-        let h_a28a1fa803 = h_3e690b3993 + h_51622695da;
-        let h_a37f636a1c = -(h_a9e6c0b3c9);
-        let h_a396e66f6a = h_e1ac83d9e3 * h_fc69cb6b99;
-        let h_a3bdce5525 = T::c(-4.0) * h_4803a1031e;
-        let h_a4d1a10909 = -(h_6116794c7e);
-        let h_a5103d4802 = T::c(-0.5) * h_dc1a7f77cf;
-        let h_a60c6cf0a6 = T::c(-0.6666666666666666) * h_f619ca2ff6;
-        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_24b1f7082b = -(h_812ea82cd7);
-        let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
-        let h_aac3c974b0 = -(h_8a21cdc6c3);
-        let h_abd0066c66 = T::c(0.5) * h_d12537d17f;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let h_cf317358d9 = h_246e559a56 + h_9eff3cd3f0;
-        let h_ae79adc202 = h_cf317358d9 * ramp_length;
-        let h_aff26445dd = h_cc670909f4 * ramp_area_moment;
-        let h_b0234076da = T::c(0.6666666666666666) * h_4bdae85852;
-        let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let h_14a38f9d2d = h_c57cd3ecdd * pivot_z;
-        let h_c7ca7a7eba = h_c5e74940d1 * pivot_z;
-        let h_bb2c7c3c14 = h_14a38f9d2d + h_c7ca7a7eba;
-        let h_b335107931 = h_bb2c7c3c14 * ramp_length;
-        let h_b5e3fa84da = T::c(-0.5) * h_d12537d17f;
-        let h_179ba4a80d = h_5a58d6506a * h_f14d3853ae;
-        let h_be4d763e39 = T::c(-0.5) * gravity * h_6e8ee48e00;
-        let h_015e516d04 = h_179ba4a80d + h_be4d763e39;
-        let h_1944ea5e1a = h_015e516d04 * ramp_length;
-        let h_e4b9804c49 = gravity * h_b495a8aa00;
-        let h_b7a8dd1b70 = h_1944ea5e1a + h_e4b9804c49;
-        let h_ec51114d9e = h_158423fc7e * ramp_support;
-        let h_b9f633a77f = T::c(-2.0) * h_ec51114d9e;
-        let h_bc82f55faf = T::c(0.6666666666666666) * h_f619ca2ff6;
-        let h_e43b63a36e = T::c(-0.75) * h_cc4d1631c9;
-        let h_5ac1f95326 = h_9eff3cd3f0 + h_e43b63a36e;
-        let h_72a6ffc160 = h_5ac1f95326 * h_bb9fa26f7c;
-        let h_bea2a2963b = T::c(-0.3333333333333333) * h_72a6ffc160;
-        let h_c026a71a72 = -(h_b1dd140057);
-        let h_1486b3b312 = T::c(-0.75) * h_812ea82cd7;
-        let h_a5233f7b73 = h_1486b3b312 + h_c57cd3ecdd;
-        let h_c9de58e1dd = h_a5233f7b73 * h_bb9fa26f7c;
-        let h_c2fee0e40e = T::c(-0.3333333333333333) * h_c9de58e1dd;
-        let h_c47cc45a1a = h_cc670909f4 * ramp_modulus;
-        let h_c9b6a51bff = T::c(-1.3333333333333333) * h_4bdae85852;
-        let h_28e5f36f38 = cm_height * gravity;
-        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_cd71a0ad3d = T::c(-0.25) * h_07b6028e45;
-        let h_d03c2ac1f1 = h_7a402b5b5c * pivot_x;
-        let h_d1305c8753 = T::c(-0.5) * h_8049519717;
-        let h_bd1342a1ad = h_5971121d5f * rocket_mass;
-        let h_e5a0276ce8 = h_42f2602eec * rocket_mass;
-        let h_d1a8616304 = h_bd1342a1ad + h_e5a0276ce8;
-        let h_d1c2047bf2 = T::c(-0.3333333333333333) * h_f619ca2ff6;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_d4115ec4c2 = gravity * h_203ff57a59;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_d76da7d538 = T::c(0.5) * h_984e5bb769;
-        let h_1b858aa786 = -(h_59cb8d124d);
-        let h_f790bfb443 = gravity * h_4aaa76af4a;
-        let h_da8add1bed = h_95a9c6d67a + h_f790bfb443;
-        let h_c950597fce = h_da8add1bed * ramp_length;
-        let h_dbaf77171a = h_1b858aa786 + h_c950597fce;
-        let h_c7567a800c = h_42f2602eec * h_a261b2e727;
-        let h_df61007772 = chassis_pitch_inertia + h_0797f68aef + h_130d0bbd52
-            + h_2738090a83 + h_4e2dc94809 + h_831629bf48 + h_bd1342a1ad + h_c7567a800c
-            + h_ca355debad;
-        let h_e159fb2b95 = ground_damping * support_a;
-        let h_74c2ffecb4 = T::c(-0.5) * h_6fc0cd2daa;
-        let h_cf58236107 = T::c(-1.125) * h_5fee21deb1;
-        let h_d6502c9589 = T::c(0.375) * h_cc4d1631c9;
-        let h_4bb451bb90 = h_74c2ffecb4 + h_cf58236107 + h_d6502c9589;
-        let h_55a4fdec4e = h_4bb451bb90 * ramp_length;
-        let h_2399dfbd70 = h_55a4fdec4e + h_8fe74ac050;
-        let h_fa854b33c0 = h_2399dfbd70 * ramp_length;
-        let h_e35341acc6 = T::c(-0.6666666666666666) * h_fa854b33c0;
-        let h_e7c0b8a717 = -(h_fc69cb6b99);
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
-        let h_e99473fa80 = T::c(-0.5) * h_8bda116410;
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
-        let h_ee12c7eebc = friction * gravity;
-        let h_ee65b99049 = -(h_8049519717);
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let h_66b4ea671e = h_edde83c2c1 * ramp_damping;
-        let h_efdce06ee0 = T::c(8.0) * h_66b4ea671e;
-        let h_efef0c6928 = gravity * h_114e6d5141;
-        let h_f92bf4187f = T::c(0.5) * h_979313d228;
-        let h_fb18812176 = h_28e5f36f38 * stabilizer_mass;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
-        let h_788f87bcd4 = h_813c2804ce * riding_mass;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_fd8a48cdad = h_813c2804ce * rocket_mass;
-        let h_4aace6f99d = h_5594b27939 + h_788f87bcd4 + h_7f4812e227 + h_a8f5659d33
-            + h_c20fe208e3 + h_fd8a48cdad;
-        let h_6b059581d6 = gravity * h_4aace6f99d;
-        let h_fc8976b5c2 = h_54007c3699 + h_6b059581d6;
-        let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
+        let h_d4a8cbfc3f = -(h_75da81431b);
+        let k_dc62cc4f94 = h_d4a8cbfc3f;
+        let k_dc62cd4f94 = h_c6dfa486a3;
+        let k_dcb1e688bf = h_0e81779363;
+        let k_dcffdf600a = rocket_mass;
+        let k_dd61f9107f = ground_damping;
+        let k_dd61fc107f = ground_damping;
+        let k_dd80ce1297 = h_3b5e04de96;
+        let k_ddaddc8db4 = h_1fe9c8964e;
+        let k_de8977a227 = rocket_mass;
+        let h_1fecd6c507 = T::c(8.0) * h_72da41a1be;
+        let h_29f19de9c7 = h_c0a22ca4b2 * h_cba07c2eee;
+        let h_698c6358bc = h_1fecd6c507 + h_29f19de9c7;
+        let k_deb73568ea = h_698c6358bc;
+        let k_df0b4e56dc = h_30681fcf3b;
+        let h_3dc9982408 = gravity * h_ab9d293b29;
+        let k_df49d426b2 = h_3dc9982408;
+        let k_dfa22d0317 = pivot_x;
+        let k_dff97c2d37 = h_1fe9c8964e;
+        let k_e008fdf413 = h_13835efa2f;
+        let k_e138d48de0 = h_4f6e71a2e4;
+        let k_e140668402 = h_fa7e32e61d;
+        let k_e1763dca8a = h_ed4a788427;
+        let k_e1bf62cdb8 = h_30681fcf3b;
+        let k_e20935f056 = rocket_mass;
+        let k_e2426eaa24 = h_f333e14148;
+        let k_e2608c774d = h_07988d776a;
+        let k_e283b1b900 = h_f331185683;
+        let k_e29de2d0a8 = h_4e768e75e2;
+        let k_e2b688e85f = h_fc69cb6b99;
+        let k_e32c75d357 = h_f32cd54148;
+        let k_e330be218f = h_5d7344fd3b;
+        let k_e33915b3b4 = h_fc69cb6b99;
+        let k_e339e0baa8 = h_0b606b693e;
+        let k_e339e1baa8 = h_3a06a777b5;
+        let k_e35a0f59cc = h_0e81779363;
+        let k_e3d160843c = h_b07f281c51;
+        let k_e3d163843c = h_078c7409d9;
+        let k_e40900c3e7 = h_d90faa74d8;
         let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
+        let k_e43f6f6e50 = h_fd0377f9a5;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_fa1a4c2182 = h_6c829e3d0c + h_8c461d9ab9;
+        let k_e4c7ca6ad2 = h_fa1a4c2182;
+        let k_e4e2b0e837 = h_30681fcf3b;
+        let k_e545703fc9 = h_21e4471d26;
+        let k_e58701af95 = h_c3fdaace24;
+        let k_e5c8c2988d = h_4e768e75e2;
+        let h_9e5085b959 = -(h_29cdc58cb8);
+        let h_62a48abc43 = h_0aad632840 + h_9e5085b959;
+        let h_33bd4a596e = gravity * h_62a48abc43;
+        let h_bb59833401 = -(h_d38856f56c);
+        let h_077172de56 = h_33bd4a596e + h_bb59833401;
+        let k_e5eb0af87c = h_077172de56;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e6dbc866f6 = h_e6ad915c62;
+        let k_e6de8be0db = h_90dbafa6dc;
+        let k_e73df69bca = h_0e81779363;
+        let k_e748e630f6 = h_1fe9c8964e;
+        let k_e7990d99f4 = h_35ac32db74;
+        let k_e7b6c2620d = h_c383476dc5;
+        let k_e7b6c5620d = h_04c4da379c;
+        let h_1d8ad47dec = h_3b5e04de96 * pivot_z;
+        let k_e7d62a6cf3 = h_1d8ad47dec;
+        let k_e7f40bd470 = rocket_mass;
+        let k_e80e5fa598 = h_7e2b8bbce4;
+        let k_e91bccc471 = h_a684917eaf;
+        let k_e9c933af67 = h_36b281030b;
+        let k_e9e5444b62 = h_0e81779363;
+        let k_ea2626b44b = rocket_mass;
+        let k_ea45958062 = h_c3fdaace24;
+        let k_ea80a59228 = h_0e81779363;
+        let k_eab03e89c5 = h_fed14a3e65;
+        let k_eab03f89c5 = h_f490559b3d;
+        let k_eba0208398 = h_31beb41ca0;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
+        let k_ec3b1cb028 = h_f2339c9cdb;
+        let k_ec72075ab6 = h_67638be86c;
+        let k_ed0984a74e = h_15499ffa13;
+        let k_ed17c00778 = h_5ea2ccd33f;
+        let h_218001fbea = ground_stiffness * h_2be58a67af;
+        let k_ed3426c91d = h_218001fbea;
+        let k_ed858bf8ac = h_fc69cb6b99;
+        let k_ed88b83d99 = h_bfa3277d29;
+        let k_edc9a314b2 = h_1fe9c8964e;
+        let k_ee5f802e8b = pivot_z;
+        let k_eea820a6d6 = h_1fe9c8964e;
+        let k_eeb39407cd = h_2c129f5ac9;
+        let k_eee2dd496e = h_1fe9c8964e;
+        let k_eeed68a406 = h_f9b3372307;
+        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef839886a3 = h_07938ec868;
+        let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
+        let k_ef96fb666f = h_b4404bac15;
+        let k_f02511b46a = h_abb1cc3518;
+        let k_f0d2b85be1 = h_ed4a788427;
+        let k_f0e037c7b1 = pivot_z;
+        let k_f0ec9c1c57 = h_45b443cda4;
+        let k_f185b27dab = rocket_mass;
+        let k_f1bf398ecd = h_1fe9c8964e;
+        let k_f1ddaf6670 = h_e440db9e8a;
+        let k_f21c74fcf0 = h_967e269873;
+        let h_babf4050ea = h_1058768c03 * h_f4fcc84670;
+        let h_82bee8aec6 = h_babf4050ea + h_e9c25034a8;
+        let h_3f6b590364 = h_82bee8aec6 * ramp_length;
+        let h_5b603eeec6 = T::c(-1.1666666666666667) * h_74205f4b77;
+        let h_8f8fc84707 = h_5b603eeec6 + h_9e46bef077;
+        let h_5fe4d40a17 = h_8f8fc84707 * ramp_mass_per_length;
+        let h_ab58c62d60 = h_3f6b590364 + h_5fe4d40a17;
+        let h_100217ea0b = h_ab58c62d60 * ramp_length;
+        let h_c1838ab8e6 = h_2318376db4 * h_5abe9fe08a;
+        let h_f4f1193630 = h_566d619056 * h_d89c2208f3;
+        let h_fde475f49d = h_c1838ab8e6 + h_f4f1193630;
+        let h_84248b5330 = h_9dcd04426b * h_fde475f49d;
+        let h_734a519d78 = h_100217ea0b + h_84248b5330;
+        let k_f256e709e3 = h_734a519d78;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f452d84cc4 = h_9c57153ca8;
+        let k_f45f27a751 = h_fcc68df7f1;
+        let k_f462dc8db5 = h_36b281030b;
+        let k_f4a58e3c73 = h_1fe9c8964e;
+        let k_f5356f714f = h_1fe9c8964e;
+        let h_a83ed38461 = T::c(0.2) * h_6e8ee48e00;
+        let h_26b0aa71e8 = h_a83ed38461 + h_de5f452bde;
+        let h_2ecdea3a62 = h_26b0aa71e8 * ramp_length;
+        let h_503c3bd3d1 = T::c(0.3333333333333333) * h_569a879325;
+        let h_51576a9267 = h_2ecdea3a62 + h_503c3bd3d1;
+        let h_53b0f35e33 = h_51576a9267 * ramp_length;
+        let k_f5b4fc9703 = h_53b0f35e33;
+        let k_f5d3748e18 = rocket_mass;
+        let k_f72814c9b8 = h_0e81779363;
+        let k_f75484625a = pivot_z;
+        let k_f759ba06a1 = h_31beb41ca0;
+        let k_f75c08eecb = h_a78c525189;
+        let k_f784cfb1a4 = rocket_mass;
+        let k_f7c61e6674 = h_3b03d724de;
+        let k_f7ff0ed6d4 = h_1fe9c8964e;
+        let k_f85d5bd4c0 = h_711e5b540e;
+        let k_f8905fc6d4 = h_2d68f0464a;
+        let k_f89060c6d4 = h_8bf1641a10;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let k_f8cf2ba40c = h_9b8f73249c;
+        let k_f8d94df873 = rocket_mass;
+        let h_d1c3f785b5 = T::c(0.6666666666666666) * h_4745e80606;
+        let h_c37da79095 = -(h_6fc0cd2daa);
+        let h_f76e384096 = T::c(0.4) * h_cc4d1631c9;
+        let h_8703206f67 = h_c37da79095 + h_f76e384096;
+        let h_fa657c2188 = h_8703206f67 * ramp_length;
+        let h_47ca1363be = h_d1c3f785b5 + h_fa657c2188;
+        let h_2072fd419b = h_47ca1363be * ramp_length;
+        let k_f8ee6b3ca6 = h_2072fd419b;
+        let k_f99af24148 = h_dc1a7f77cf;
+        let h_30ba23045a = cm_height * h_2a1328d3cf;
+        let h_0bdc4a4832 = h_30ba23045a + h_56bd678d62 + h_78aa5ab5a7 + h_a8f5659d33;
+        let h_e98d3f3409 = gravity * h_0bdc4a4832;
+        let h_bb558212ce = h_986b306633 + h_a8095d87f3 + h_e98d3f3409;
+        let k_f9d9faa03c = h_bb558212ce;
+        let k_fa2a67c523 = h_a7234feeec;
+        let k_fa2f8fc506 = h_4f6e71a2e4;
+        let k_fa303b8394 = h_0e81779363;
+        let h_131c27094f = T::c(0.5) * carriage_mass;
+        let k_fa8c33ea3d = h_131c27094f;
+        let k_faa54098a7 = h_a4118f9dbe;
+        let k_fab6348500 = h_8c14f2f05b;
+        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let k_fb03f3b7f6 = h_80537bf44e;
+        let k_fb1e14e2db = h_f333e14148;
+        let k_fb42f8e13a = h_30681fcf3b;
+        let k_fb6f01d798 = h_eb53bbb13a;
+        let h_227d1999db = -(h_187c163f43);
+        let h_368afd1893 = h_227d1999db + h_42d3ff96dd;
+        let h_c377a46b79 = gravity * h_368afd1893;
+        let h_cd79a32e21 = -(h_9ce77a9969);
+        let h_58f5211b8f = h_c377a46b79 + h_cd79a32e21;
+        let k_fbef89d92a = h_58f5211b8f;
+        let k_fce9a3caf5 = rocket_mass;
+        let k_fd0127f0d1 = rocket_mass;
+        let k_fd84ac5df1 = h_086fcf0646;
+        let k_fd97c65bf5 = h_4f6e71a2e4;
+        let k_fdc53046ce = h_4f6e71a2e4;
+        let k_fddf88ba2f = h_c57e2a933e;
+        let k_fe28700303 = h_3ae210fbb3;
+        let h_fd70bc5007 = h_566d619056 * h_ed4a788427;
+        let h_0c9613ad83 = h_1d40d54f96 + h_fd70bc5007;
+        let h_388bfd24fd = h_0c9613ad83 * h_9dcd04426b;
+        let h_69becdbe9e = T::c(-2.0) * h_e9c25034a8;
+        let h_aa8664cfe1 = T::c(0.6666666666666666) * gravity * h_1058768c03;
+        let h_95bd62fdb0 = h_69becdbe9e + h_aa8664cfe1;
+        let h_9a6463f4ab = h_95bd62fdb0 * ramp_length;
+        let h_9bf9d26d0e = T::c(2.3333333333333335) * h_74205f4b77;
+        let h_ec5d3a1f7c = h_9bf9d26d0e + h_efa6146de0;
+        let h_e134d335ca = h_ec5d3a1f7c * ramp_mass_per_length;
+        let h_297a516701 = h_9a6463f4ab + h_e134d335ca;
+        let h_aef4d59307 = h_297a516701 * ramp_length;
+        let h_18bf24f90d = h_388bfd24fd + h_aef4d59307;
+        let k_fe52e33fb0 = h_18bf24f90d;
+        let k_fecb119054 = h_0e81779363;
+        let k_ff2909e3f6 = h_e1ac83d9e3;
+        let k_ff950adfe3 = h_ed4a788427;
         Prepared {
             gravity,
             chassis_mass,
@@ -2129,495 +4497,984 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
-            h_5971121d5f,
-            h_0797f68aef,
-            h_42f2602eec,
-            h_71797d61e8,
-            h_0188fd8430,
-            h_1fee1cc90a,
-            h_a272403f70,
-            h_b5671880b7,
-            h_48456cd35e,
-            h_77c8e3be9f,
-            h_7b8d99f1a3,
-            h_8848f41800,
-            h_cc4d1631c9,
-            h_6946270bef,
-            h_139461169d,
-            h_02e55d5bc1,
-            h_97ed1c708f,
-            h_bb9fa26f7c,
-            h_a9675d2eb4,
-            h_5a58d6506a,
-            h_9dcd04426b,
-            h_6fc0cd2daa,
-            h_8a27cf642e,
-            h_0246c1dfbe,
-            h_b04482ee9e,
-            h_eaa9498167,
-            h_f5cdd051c3,
-            h_4b1b04ff05,
-            h_07b6028e45,
-            h_0aad632840,
-            h_0ab7e72840,
-            h_0ae4fcfdac,
-            h_0b22b51638,
-            h_0b5647693e,
-            h_0b606b693e,
-            h_0e81779363,
-            h_11e022e735,
-            h_77c7027acc,
-            h_130d0bbd52,
-            h_fc69cb6b99,
-            h_14bd3e67c9,
-            h_fd5cd29e17,
-            h_5c3fa97f14,
-            h_7ac5969088,
-            h_5d029be642,
-            h_7d1f01f186,
-            h_15a9d14c5a,
-            h_2d68f0464a,
-            h_15baeaf1c7,
-            h_50f153c6d9,
-            h_77872a87cf,
-            h_5014c7988d,
-            h_a261b2e727,
-            h_50ba814ac9,
-            h_cc5ed2785a,
-            h_18122b3624,
-            h_e50bf6c17f,
-            h_78c65c81b0,
-            h_f31b3b32e6,
-            h_67932a8678,
-            h_dcc9016816,
-            h_80da4a5b07,
-            h_d011143204,
-            h_538bb06b8c,
-            h_69536b1aa7,
-            h_697d0bd67a,
-            h_7105dc2507,
-            h_d9e5ff2a54,
-            h_ecdd84df09,
-            h_21b097203a,
-            h_a862679693,
-            h_e222eb197f,
-            h_6fe3062dde,
-            h_49f1f33bfb,
-            h_f9ebd4e619,
-            h_d37b9919c8,
-            h_9838d5fcaf,
-            h_5175444006,
-            h_331dda0d7b,
-            h_dd1967bdce,
-            h_7dc71f099e,
-            h_a46c279bd9,
-            h_adbbfed1d1,
-            h_9b5d8bb453,
-            h_43138696bd,
-            h_ecff3163a3,
-            h_ca3f35ccda,
-            h_6ebbc2e7ba,
-            h_589473e8c1,
-            h_f73a476528,
-            h_1058768c03,
-            h_90af9c1d66,
-            h_950d4fe1e3,
-            h_e9c288057c,
-            h_9edb9b696f,
-            h_2747e63c5e,
-            h_b30b288e2b,
-            h_edb7e35a7a,
-            h_9b7ec7eaf5,
-            h_e8881feb58,
-            h_757c49e906,
-            h_4bdae85852,
-            h_19ef23ef2a,
-            h_1a3d66ffaa,
-            h_9ffefc4aa0,
-            h_c0a22ca4b2,
-            h_4f51059fdf,
-            h_adf94cd3c4,
-            h_2cb792090f,
-            h_249c12d0cb,
-            h_15f1b6f77b,
-            h_42bba4ea6d,
-            h_199e761799,
-            h_25f4049133,
-            h_715b048b50,
-            h_050099f1b3,
-            h_bf533c083c,
-            h_c8065005b4,
-            h_9de1998324,
-            h_599188fba6,
-            h_1dbd1e6d27,
-            h_f06f4bd418,
-            h_e48630ac4f,
-            h_0c83495b90,
-            h_0f2613ba53,
-            h_32cbfd7b42,
-            h_bf3178b54f,
-            h_164495f9fc,
-            h_65cb7874ec,
-            h_7d14e6ddbf,
-            h_fc6cf604ae,
-            h_749841bfec,
-            h_5ebfbe923e,
-            h_703a1ac5cb,
-            h_de84eeb2aa,
-            h_a9e6c0b3c9,
-            h_1f95e6e37c,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_158423fc7e,
-            h_2115c0f050,
-            h_21b536a3ca,
-            h_cc670909f4,
-            h_1eee1147ef,
-            h_2412579e10,
-            h_757b781cd7,
-            h_2738090a83,
-            h_569a879325,
-            h_58611c7d66,
-            h_106a37ce01,
-            h_6e8ee48e00,
-            h_3420ab4b0a,
-            h_a74bce3e86,
-            h_b56f88c804,
-            h_10a0dfec02,
-            h_290093d432,
-            h_29732ea92d,
-            h_bc5faa7169,
-            h_246e559a56,
-            h_43299e2fe5,
-            h_a579101c3b,
-            h_64adb0cb91,
-            h_3d4163b9a1,
-            h_af65d6e2f2,
-            h_6a512a8187,
-            h_5fee21deb1,
-            h_674f534e2e,
-            h_30d1b6a673,
-            h_29b31afdf9,
-            h_e14fd72b95,
-            h_2be218d080,
-            h_c75c015ba4,
-            h_2cdaa7a899,
-            h_30681fcf3b,
-            h_2d778736f7,
-            h_64a3138809,
-            h_2e50188d01,
-            h_6f7c5d0550,
-            h_2e81cc36e2,
-            h_ea62f82ea0,
-            h_35b1156087,
-            h_36281abd82,
-            h_36b281030b,
-            h_1918e5b6d4,
-            h_4803a1031e,
-            h_3b3aee2f61,
-            h_3d9ded0c16,
-            h_41e66ea7ba,
-            h_50ff316469,
-            h_e1ac83d9e3,
-            h_43a8f8daa2,
-            h_6116794c7e,
-            h_43bde59b47,
-            h_45b443cda4,
-            h_768825418a,
-            h_55f4db825f,
-            h_8fe74ac050,
-            h_d4fc69f6a9,
-            h_979313d228,
-            h_47193ecf37,
-            h_475b0c0bd9,
-            h_4927dce37d,
-            h_4a8fc04e40,
-            h_4d007922bb,
-            h_4d93eeefdb,
-            h_c57cd3ecdd,
-            h_14aa9b9d2d,
-            h_89ac769484,
-            h_c5e74940d1,
-            h_c7d1567eba,
-            h_b0ebd40657,
-            h_4dcba008e7,
-            h_0da615611b,
-            h_c9079403d3,
-            h_e9dcf83f14,
-            h_790a284d23,
-            h_756641f397,
-            h_4e2dc94809,
-            h_64214d51f0,
-            h_de7a87565b,
-            h_e36535b546,
-            h_73ace3c2d4,
-            h_8bef49ad8a,
-            h_da11ae5c21,
-            h_c68b415a53,
-            h_f376f4cadf,
-            h_1dd9137db8,
-            h_68f48b2e29,
-            h_ee6a8da0dc,
-            h_f4b5b767e2,
-            h_a76d5d5862,
-            h_f14d3853ae,
-            h_a7cfbe7764,
-            h_e4fd5a5c09,
-            h_4f38154879,
-            h_4f6e71a2e4,
-            h_59cb8d124d,
-            h_e31a9e0d2c,
-            h_d387ac8fb7,
-            h_8bda116410,
-            h_500a7a60cf,
-            h_5043f15532,
-            h_520392a9e1,
-            h_d5b13e5156,
-            h_67bb965385,
-            h_54007c3699,
-            h_56b66b8d62,
-            h_56bd678d62,
-            h_d3eea7de69,
-            h_cb8bea6f5b,
-            h_5c6fe87391,
-            h_56ec1904e4,
-            h_8f469a9529,
-            h_114e6d5141,
-            h_e0a3ef142e,
-            h_4eaa8af9f4,
-            h_9235b58c5c,
-            h_aabb93533a,
-            h_64b45b92da,
-            h_58d7ef4fa6,
-            h_5969861719,
-            h_5beece40ef,
-            h_5c4b5c867f,
-            h_5ec9703597,
-            h_80ec36f345,
-            h_d24bc6c9fb,
-            h_5cb69db142,
-            h_5e862e711c,
-            h_5e99191bbe,
-            h_89e613965b,
-            h_dc1a7f77cf,
-            h_5e9d234845,
-            h_5f20234c1c,
-            h_615397b381,
-            h_615a93b381,
-            h_c79ef3b6eb,
-            h_984e5bb769,
-            h_629afc03eb,
-            h_3e0803397d,
-            h_a8f5659d33,
-            h_32e5f1cb63,
-            h_62ab13103e,
-            h_6452a9b4ca,
-            h_64aa0f8809,
-            h_243a155685,
-            h_515bf95eec,
-            h_7c4de8cccf,
-            h_6a281387a0,
-            h_6748d74e2e,
-            h_5d8bbb0792,
-            h_43309a2fe5,
-            h_a57f8c1c3b,
-            h_5899f6211e,
-            h_d07fbae9a3,
-            h_97f888512b,
-            h_8458306f4b,
-            h_9d623ea73b,
-            h_6c205e2663,
-            h_ad6da6a72a,
-            h_ae89b851d2,
-            h_15f35c8b58,
-            h_6d41cec378,
-            h_cad199fe93,
-            h_edde83c2c1,
-            h_6ed7e98ffd,
-            h_726d2c27d8,
-            h_55c67ee7a7,
-            h_dd98c53862,
-            h_75da81431b,
-            h_761aaae765,
-            h_f61a7d8f4e,
-            h_766f9e1ac4,
-            h_8c72ca7214,
-            h_775912e9ce,
-            h_7a402b5b5c,
-            h_bcaa8d1793,
-            h_7aa874955a,
-            h_7ae66814c2,
-            h_d6d0292497,
-            h_7b44efb058,
-            h_7b4df3cb46,
-            h_7b5538fcbf,
-            h_e440db9e8a,
-            h_7e2b8bbce4,
-            h_7e9d5edb70,
-            h_7facea8f3f,
-            h_a346886964,
-            h_cf219fd1f2,
-            h_f5d5ce5acb,
-            h_8049519717,
-            h_80537bf44e,
-            h_a82e457895,
-            h_811528de3b,
-            h_df7db11f1b,
-            h_8b4a87b84c,
-            h_2fb1daaee1,
-            h_504fd483a3,
-            h_813600142f,
-            h_813c2804ce,
-            h_280e070f6d,
-            h_f97ec30195,
-            h_653e6e7365,
-            h_831629bf48,
-            h_83476a1139,
-            h_a33ffc6964,
-            h_eeb82f8790,
-            h_9c92cb3a18,
-            h_d12537d17f,
-            h_85c4b5271c,
-            h_f7ac1ce745,
-            h_c20fe208e3,
-            h_86c0c2746a,
-            h_95a9c6d67a,
-            h_9eff3cd3f0,
-            h_9ca57ee0f3,
-            h_e26f6f67ed,
-            h_87337cd715,
-            h_7228565c2c,
-            h_8793907c2c,
-            h_4ef2dcb5e3,
-            h_88bd31d1d4,
-            h_8bf1641a10,
-            h_8c388e65e6,
-            h_8cf89c6b89,
-            h_8f21f83c47,
-            h_9148d65ad7,
-            h_917fb55294,
-            h_3aebc7e984,
-            h_01d7e33cc8,
-            h_948612ed9e,
-            h_b495a8aa00,
-            h_12c760084a,
-            h_4593869664,
-            h_9f58154abe,
-            h_0cd1c60e59,
-            h_1e0d4da9ed,
-            h_f619ca2ff6,
-            h_977a76fcd1,
-            h_9c57153ca8,
-            h_9dbe4ca36b,
-            h_9f6c29308b,
-            h_a032081d80,
-            h_f9c4b9fb43,
-            h_4aaa76af4a,
-            h_5d621e44c5,
-            h_3e690b3993,
-            h_51622695da,
-            h_a28a1fa803,
-            h_a37f636a1c,
-            h_a396e66f6a,
-            h_a3bdce5525,
-            h_a4d1a10909,
-            h_a5103d4802,
-            h_a60c6cf0a6,
-            h_a8095d87f3,
-            h_812ea82cd7,
-            h_24b1f7082b,
-            h_8a21cdc6c3,
-            h_aac3c974b0,
-            h_abd0066c66,
-            h_ad42af8da6,
-            h_cf317358d9,
-            h_ae79adc202,
-            h_aff26445dd,
-            h_b0234076da,
-            h_b1dd140057,
-            h_14a38f9d2d,
-            h_c7ca7a7eba,
-            h_bb2c7c3c14,
-            h_b335107931,
-            h_b5e3fa84da,
-            h_179ba4a80d,
-            h_be4d763e39,
-            h_015e516d04,
-            h_1944ea5e1a,
-            h_e4b9804c49,
-            h_b7a8dd1b70,
-            h_ec51114d9e,
-            h_b9f633a77f,
-            h_bc82f55faf,
-            h_e43b63a36e,
-            h_5ac1f95326,
-            h_72a6ffc160,
-            h_bea2a2963b,
-            h_c026a71a72,
-            h_1486b3b312,
-            h_a5233f7b73,
-            h_c9de58e1dd,
-            h_c2fee0e40e,
-            h_c47cc45a1a,
-            h_c9b6a51bff,
-            h_28e5f36f38,
-            h_c9de7fa8bb,
-            h_ca355debad,
-            h_cd71a0ad3d,
-            h_d03c2ac1f1,
-            h_d1305c8753,
-            h_bd1342a1ad,
-            h_e5a0276ce8,
-            h_d1a8616304,
-            h_d1c2047bf2,
-            h_725fd782fd,
-            h_d1fb7d2da5,
-            h_d20622289d,
-            h_fb99ddbe5c,
-            h_d2f4a37bc3,
-            h_d4115ec4c2,
-            h_d55097e327,
-            h_d76da7d538,
-            h_1b858aa786,
-            h_f790bfb443,
-            h_da8add1bed,
-            h_c950597fce,
-            h_dbaf77171a,
-            h_c7567a800c,
-            h_df61007772,
-            h_e159fb2b95,
-            h_74c2ffecb4,
-            h_cf58236107,
-            h_d6502c9589,
-            h_4bb451bb90,
-            h_55a4fdec4e,
-            h_2399dfbd70,
-            h_fa854b33c0,
-            h_e35341acc6,
-            h_e7c0b8a717,
-            h_78aa5ab5a7,
-            h_e8c025052e,
-            h_e99473fa80,
+            h_1efb143a19,
+            h_35eee45934,
+            h_64f74f5a3f,
+            h_7375f6352b,
+            h_8122e35132,
+            h_949e51c7c5,
             h_ea1fb527ac,
-            h_ee12c7eebc,
-            h_ee65b99049,
-            h_f0ab53e620,
-            h_eeff3ee8e5,
-            h_66b4ea671e,
-            h_efdce06ee0,
-            h_efef0c6928,
-            h_f92bf4187f,
-            h_fb18812176,
-            h_1f3b511ea5,
-            h_5594b27939,
-            h_788f87bcd4,
-            h_7f4812e227,
-            h_fd8a48cdad,
-            h_4aace6f99d,
-            h_6b059581d6,
-            h_fc8976b5c2,
-            h_fcc68df7f1,
-            h_fd0377f9a5,
+            h_fdf7bbe19c,
+            k_00173aa410,
+            k_001bfcc451,
+            k_00ae1df1d9,
+            k_00f132f3ba,
+            k_014d36ef04,
+            k_01b780ed42,
+            k_01d6dc1cc0,
+            k_0200af6105,
+            k_0265fcda91,
+            k_027ff798bc,
+            k_028a8bd8a0,
+            k_029796025e,
+            k_02d4ad7410,
+            k_02e070710e,
+            k_02e075710e,
+            k_03cd25e58a,
+            k_03e14ea735,
+            k_03e153a735,
+            k_043bff5076,
+            k_045e9572d8,
+            k_046a533efb,
+            k_046fb40702,
+            k_048712cbb0,
+            k_04a6f17120,
+            k_04bedb568e,
+            k_04cb4e0514,
+            k_04f60f76bf,
+            k_0528dcc528,
+            k_05634de51f,
+            k_05b47b26c1,
+            k_05f2150dfd,
+            k_0607320e6c,
+            k_060ead1f6b,
+            k_06465ef420,
+            k_06bd8c1ffb,
+            k_06c38d7605,
+            k_071ec94b82,
+            k_073c9940a3,
+            k_07b03028b3,
+            k_07c5a709e0,
+            k_081556eedb,
+            k_081559eedb,
+            k_081ca9cc95,
+            k_082784af7a,
+            k_083236f49a,
+            k_086ac414e7,
+            k_086ac614e7,
+            k_08a740f0d2,
+            k_08cd940edb,
+            k_08cd970edb,
+            k_095d80ee9b,
+            k_095d85ee9b,
+            k_097d53c0ec,
+            k_09a3036fa0,
+            k_09fbdbfa54,
+            k_09fbdcfa54,
+            k_0a592c8108,
+            k_0a743eb88c,
+            k_0acf563111,
+            k_0c1768a99f,
+            k_0c26eb8f9a,
+            k_0cdea79358,
+            k_0cdeaa9358,
+            k_0d073149cd,
+            k_0d18185925,
+            k_0d5232f899,
+            k_0dc3157015,
+            k_0df0afbf0d,
+            k_0df5a0d53b,
+            k_0e0196e318,
+            k_0eb6799831,
+            k_0f6194bc6c,
+            k_0f801711b1,
+            k_0fd4641968,
+            k_0fd4671968,
+            k_0ffb159d5a,
+            k_10eb03e53d,
+            k_10f0915e61,
+            k_11175297e3,
+            k_11175797e3,
+            k_1124d884a2,
+            k_1133063885,
+            k_118313e598,
+            k_11c8dfe53e,
+            k_11f0c4f9bd,
+            k_11f670867b,
+            k_123e4cefa7,
+            k_12b6eb606c,
+            k_12d7460700,
+            k_133eb2c085,
+            k_13922a7e4e,
+            k_139b7cbc77,
+            k_139b7dbc77,
+            k_13f04bf771,
+            k_1413006073,
+            k_142f4f076c,
+            k_14c2ede2f8,
+            k_150cab7bde,
+            k_152656c4a9,
+            k_1545ab98d3,
+            k_155c5aa52c,
+            k_155cf9c2b5,
+            k_16257770e1,
+            k_16257c70e1,
+            k_16362a0947,
+            k_1651644750,
+            k_165cc86c5d,
+            k_168532cabb,
+            k_174eaa7862,
+            k_1815898938,
+            k_18158a8938,
+            k_1821bbe64f,
+            k_1848e5990d,
+            k_1975ece2f7,
+            k_19ec1b4775,
+            k_19f4e40ce2,
+            k_1a49ed3523,
+            k_1aa2d3b250,
+            k_1b2fc87421,
+            k_1b2fcd7421,
+            k_1b5300ffd6,
+            k_1b6954f26b,
+            k_1b77d3c03b,
+            k_1ba04ccc6a,
+            k_1be2338f32,
+            k_1be577c05e,
+            k_1bf6c900c3,
+            k_1c4046d2c4,
+            k_1c4170b354,
+            k_1c9f112294,
+            k_1d0010ed76,
+            k_1d2342bb6d,
+            k_1d9296dc30,
+            k_1da995942e,
+            k_20166b1629,
+            k_201a4ef488,
+            k_203b69e24c,
+            k_207be83140,
+            k_208d9998a2,
+            k_20e0fc7ec2,
+            k_20e57e535d,
+            k_2101e95847,
+            k_2101ec5847,
+            k_210eb63f0c,
+            k_21599d2509,
+            k_21bf6c4350,
+            k_21ea066c4e,
+            k_22423e6478,
+            k_225aa0637c,
+            k_22ca6de105,
+            k_23476a01ce,
+            k_240e212f54,
+            k_244e63b195,
+            k_24830e6dfc,
+            k_248f64c65d,
+            k_24b9069714,
+            k_250818e4da,
+            k_25aeb18550,
+            k_25aeb28550,
+            k_25ed17cc3b,
+            k_25ed18cc3b,
+            k_25f00f4a42,
+            k_26035bd29a,
+            k_263907c8af,
+            k_26dd7d0c31,
+            k_26dd800c31,
+            k_27a0a2f1c4,
+            k_2809d02891,
+            k_280af17eb8,
+            k_28ca603269,
+            k_28ecc33d88,
+            k_290990e999,
+            k_29b6447812,
+            k_29f3329713,
+            k_2a6a576d20,
+            k_2aace1f58f,
+            k_2ab1e2ea95,
+            k_2adf09b331,
+            k_2bce937c8c,
+            k_2cb959a95c,
+            k_2ccdb88cfe,
+            k_2cce799636,
+            k_2cce7c9636,
+            k_2cf5013fe1,
+            k_2dea4fc621,
+            k_2e1ca87e88,
+            k_2ed2b1127b,
+            k_2ed91a8c2e,
+            k_2f280a6086,
+            k_2f93934ed3,
+            k_2fcdc43b74,
+            k_30d9bc18fc,
+            k_315a308706,
+            k_316277ccee,
+            k_31778998b7,
+            k_31808eec74,
+            k_323cd04cec,
+            k_324f2004c7,
+            k_328873d9ea,
+            k_33259c21d6,
+            k_3341ff912e,
+            k_3356e0aafd,
+            k_33763013d6,
+            k_338bfc7629,
+            k_33b8b455b7,
+            k_33b8b755b7,
+            k_33c535b19d,
+            k_33e575d79f,
+            k_33e586c05d,
+            k_33e8ac3e7f,
+            k_349ab16417,
+            k_34a5f8cbaf,
+            k_35a787b21e,
+            k_366f1cbeae,
+            k_36b413b4a6,
+            k_372fb6e20c,
+            k_3755bf0b4b,
+            k_3755c00b4b,
+            k_37dd80258d,
+            k_37e5c1d372,
+            k_38121fda3f,
+            k_3847a33c15,
+            k_3943c98757,
+            k_395bf6b5cb,
+            k_396fb08904,
+            k_397d9cce37,
+            k_39fc34877b,
+            k_3a207400d8,
+            k_3a207900d8,
+            k_3a5085de2f,
+            k_3a9a0dbf42,
+            k_3b4eea89b2,
+            k_3b58506788,
+            k_3b5ba7f90f,
+            k_3c2e64d13d,
+            k_3c55874bbb,
+            k_3c67163297,
+            k_3c6d11f668,
+            k_3ca3d7ece4,
+            k_3d0b15d71b,
+            k_3d21fb4ad7,
+            k_3da685cb19,
+            k_3e45914825,
+            k_3f4152cd11,
+            k_3fa550258a,
+            k_3fac156c17,
+            k_3fc68cda2c,
+            k_3feb833930,
+            k_3ffbdbf94c,
+            k_411519a67e,
+            k_41872cfa58,
+            k_421c9a74da,
+            k_42a4ad89b5,
+            k_42a6eb8b78,
+            k_42e18926ea,
+            k_42fffe9eee,
+            k_435fa33984,
+            k_4385b09649,
+            k_438f04148a,
+            k_441ab92f9c,
+            k_442bfc4176,
+            k_44a1c63e79,
+            k_44a4b0a4ad,
+            k_44e2a3c291,
+            k_44e2a4c291,
+            k_455199191d,
+            k_4568c5f441,
+            k_4609025da6,
+            k_4611f1527b,
+            k_4637c3ad6b,
+            k_46810f59c0,
+            k_468429211c,
+            k_46863341fd,
+            k_46e5c94bb9,
+            k_4762ea9c10,
+            k_477ec8959b,
+            k_484afa74d6,
+            k_48d3283529,
+            k_496fe928dc,
+            k_49bf35fe87,
+            k_49eb898936,
+            k_4a5901f08f,
+            k_4a8a767468,
+            k_4ab23e2514,
+            k_4abfcdfae6,
+            k_4ac09ea3a9,
+            k_4b26189766,
+            k_4b64f82da2,
+            k_4b693bbd03,
+            k_4ba9951d21,
+            k_4bc363dc85,
+            k_4bd6c08d79,
+            k_4c55fda490,
+            k_4d39c7c488,
+            k_4d497ffcc1,
+            k_4d4982fcc1,
+            k_4d813f5f4d,
+            k_4d8e31e612,
+            k_4dcaed4fc1,
+            k_4de704b7aa,
+            k_4e0802f7cd,
+            k_4e2cd504cf,
+            k_4e545fdd8e,
+            k_4e5d2de537,
+            k_4e828a0eea,
+            k_4ea415d476,
+            k_4ee2bf4931,
+            k_4f1f8b2d3a,
+            k_4f1f8e2d3a,
+            k_4f37919e8a,
+            k_4f6ca06adf,
+            k_4f9105feed,
+            k_4fa2a52961,
+            k_5016e89cae,
+            k_50577989c3,
+            k_505db2a7d1,
+            k_50953112eb,
+            k_50a048898c,
+            k_50c03905fd,
+            k_50c4406edd,
+            k_50d3e527a5,
+            k_50e36b2de4,
+            k_5183c758dd,
+            k_5183c858dd,
+            k_5195d895df,
+            k_51b13ec9ed,
+            k_52332b4ea9,
+            k_52a25929f8,
+            k_532ca8ebcf,
+            k_53cfebd969,
+            k_53efa68c35,
+            k_53f1ceeaa7,
+            k_547991157d,
+            k_5496aa322f,
+            k_54b0ad65d6,
+            k_551002d3be,
+            k_553fd90650,
+            k_553fde0650,
+            k_55818fb105,
+            k_55dc07728d,
+            k_561f396abd,
+            k_5667732957,
+            k_56a4c4562a,
+            k_56a7679c41,
+            k_56da3c9c18,
+            k_56fc74ab82,
+            k_56fc75ab82,
+            k_56fc76ab82,
+            k_5702408fe1,
+            k_571b4f93d3,
+            k_5884a28f8a,
+            k_58bf854d3f,
+            k_5947e29709,
+            k_596914b3ce,
+            k_5a12e65e2e,
+            k_5a355819eb,
+            k_5a449d7d1f,
+            k_5a80e1380f,
+            k_5a80e4380f,
+            k_5a8a309796,
+            k_5a9b5f3856,
+            k_5aaf9be3ef,
+            k_5ae6e86557,
+            k_5b05b96a2c,
+            k_5b05ba6a2c,
+            k_5b6fdb91ca,
+            k_5b841c04a6,
+            k_5b9a5e363e,
+            k_5c3ad8745b,
+            k_5c4792aca9,
+            k_5c6bc200a7,
+            k_5c6da56916,
+            k_5cd3e4b617,
+            k_5cd3f6998c,
+            k_5d38c995c2,
+            k_5d5b169e55,
+            k_5de0c2a633,
+            k_5de0c4a633,
+            k_5debd67161,
+            k_5e2078b98f,
+            k_5e656c378b,
+            k_5ef280ec5c,
+            k_5f373a5cb0,
+            k_5f3bd96891,
+            k_5f68f87ad4,
+            k_604cf55790,
+            k_60d42db0e5,
+            k_60e5ca7a14,
+            k_61442237d6,
+            k_6146953c6b,
+            k_61767d7a8e,
+            k_61d2568a55,
+            k_62028b53d4,
+            k_6222e556cd,
+            k_625f8f21c0,
+            k_625f9021c0,
+            k_62aba317d1,
+            k_62aba417d1,
+            k_62fa71db5f,
+            k_63007344cc,
+            k_6359dcd9f7,
+            k_63a169ad25,
+            k_63ac459b54,
+            k_640ebbeea6,
+            k_642547e2fc,
+            k_6428064f87,
+            k_64316a0cea,
+            k_647fc1412d,
+            k_648a09f49c,
+            k_64db83b73c,
+            k_6516e4e643,
+            k_655b6214b4,
+            k_65840a01ef,
+            k_65a0dd5a56,
+            k_65aaffecdd,
+            k_65ef75ff43,
+            k_661ee933e6,
+            k_67100fb6ea,
+            k_672b28d3ba,
+            k_67c373c40b,
+            k_67c864ff86,
+            k_6875f629f4,
+            k_6878792100,
+            k_688fb4ae0a,
+            k_68b91417ff,
+            k_68c5530fcd,
+            k_68c5560fcd,
+            k_6900000370,
+            k_699eb9280e,
+            k_6ab423dceb,
+            k_6adc632f4e,
+            k_6ae71d4864,
+            k_6ba578bd70,
+            k_6ba99c3cee,
+            k_6bc39d48ad,
+            k_6c150237ae,
+            k_6c1df52d74,
+            k_6c8153b728,
+            k_6c8154b728,
+            k_6c8156b728,
+            k_6c83aff199,
+            k_6c9b764687,
+            k_6ca363f31a,
+            k_6caee44132,
+            k_6d410a042b,
+            k_6d410f042b,
+            k_6d608cfb59,
+            k_6e20c9869a,
+            k_6e2de81307,
+            k_6e3b2da709,
+            k_6e6828019d,
+            k_6e9060818a,
+            k_6ee2bf789c,
+            k_70269c0525,
+            k_702a22bc6d,
+            k_70630e9c88,
+            k_709ff636ba,
+            k_70b9437a3e,
+            k_70c6ce0a64,
+            k_70cfd4c719,
+            k_710bdd553b,
+            k_715e29891b,
+            k_71d823114c,
+            k_7248152905,
+            k_7260287d3b,
+            k_726c3dafea,
+            k_726ea85237,
+            k_73b29c1a46,
+            k_741ffa8a45,
+            k_745805888e,
+            k_748434298a,
+            k_74d9406e2c,
+            k_74d9416e2c,
+            k_75808391e9,
+            k_75ceaccb3f,
+            k_75d5bfdfbf,
+            k_75dba71b5a,
+            k_7600feb914,
+            k_761b2ca8dd,
+            k_775d134138,
+            k_7788858bdd,
+            k_77f7679b02,
+            k_796870e5a7,
+            k_79a2058e6f,
+            k_79ac8fede4,
+            k_79af5efc44,
+            k_79c05f6343,
+            k_79dd24fba2,
+            k_7a4fd1a7a4,
+            k_7aaf17349e,
+            k_7b22dced88,
+            k_7b33918559,
+            k_7b95632626,
+            k_7b95682626,
+            k_7bacfed138,
+            k_7c5e4d447a,
+            k_7ccdf5a79d,
+            k_7d28a0673b,
+            k_7d51887a5e,
+            k_7d518d7a5e,
+            k_7d77e2a5b2,
+            k_7dce4a6807,
+            k_7dfcc0840c,
+            k_7e06aedd76,
+            k_7e5d74e03c,
+            k_7ea83b89d7,
+            k_7ec298cb46,
+            k_7ed7d789bb,
+            k_7f02517671,
+            k_7f3f344fd7,
+            k_7f51f3b732,
+            k_7f61fa587c,
+            k_7f61ff587c,
+            k_7f8482e8ac,
+            k_7f8c2cd7b2,
+            k_80236739c1,
+            k_80236a39c1,
+            k_8088ca704a,
+            k_824f591f0e,
+            k_82789fed8c,
+            k_8298aa5eba,
+            k_82e80939a2,
+            k_83707ffca4,
+            k_837080fca4,
+            k_838bc06adb,
+            k_83aebaf72f,
+            k_841e94b5d9,
+            k_84aaffe701,
+            k_84c467ffd4,
+            k_84ff3aefcc,
+            k_85c3f62673,
+            k_872cc65bea,
+            k_8760396237,
+            k_87e1409380,
+            k_87e9f77da9,
+            k_87fa6fc948,
+            k_888c6673f5,
+            k_888dc32991,
+            k_888f90afa3,
+            k_88a9f0a3e0,
+            k_88e67c5112,
+            k_8980c69e7b,
+            k_89ef25d351,
+            k_8ad48da548,
+            k_8b0c54fb19,
+            k_8b27276ba3,
+            k_8b272a6ba3,
+            k_8b29212920,
+            k_8b6802993f,
+            k_8b70eee9e8,
+            k_8b84ca3749,
+            k_8c0661c9a1,
+            k_8c8f6f1cbb,
+            k_8ca4d5c52c,
+            k_8d07713bc2,
+            k_8d1671bd3a,
+            k_8d16ea3060,
+            k_8d731d9637,
+            k_8dc344a247,
+            k_8dc346a247,
+            k_8dc68b5a9c,
+            k_8df7c06d38,
+            k_8e00fa01f1,
+            k_8e0306e746,
+            k_8e72cfc58c,
+            k_8e903ecaa3,
+            k_8ecf5cc22a,
+            k_8f5fbf74fd,
+            k_8f8d6f1dec,
+            k_8fac629698,
+            k_8fd497c83c,
+            k_90f85703b1,
+            k_9178336308,
+            k_928dec0cf9,
+            k_928f4ea967,
+            k_92a3bd3a48,
+            k_93544b169d,
+            k_94fd58bfc5,
+            k_9521fb7599,
+            k_95c7d497b5,
+            k_960fae31ce,
+            k_96158d7951,
+            k_9659f6859d,
+            k_968ecb677c,
+            k_96a68e2110,
+            k_97135b6a26,
+            k_97b78a83d5,
+            k_97f8acaf6e,
+            k_9808560f21,
+            k_990ef06524,
+            k_9920369991,
+            k_9965549067,
+            k_999f43be20,
+            k_99e3ae6a4d,
+            k_9a64ebc0c6,
+            k_9a64ecc0c6,
+            k_9a9ed4cb29,
+            k_9ab8520f23,
+            k_9abaafe66c,
+            k_9ad7293e30,
+            k_9b117a0543,
+            k_9bd4818bc0,
+            k_9be8ab0bd1,
+            k_9be8b00bd1,
+            k_9c08a841ae,
+            k_9c488434c3,
+            k_9c58f905ed,
+            k_9cac8777e5,
+            k_9d3b9e45f0,
+            k_9d500bbf2b,
+            k_9d58266edb,
+            k_9dea713861,
+            k_9e219ee5cc,
+            k_9e219fe5cc,
+            k_9e3c9e1046,
+            k_9eafb99d04,
+            k_9f0f7284b6,
+            k_9fad883c4e,
+            k_a12504dbf8,
+            k_a1a5e5fee9,
+            k_a2359fe62d,
+            k_a24bf3d10b,
+            k_a26c1e41aa,
+            k_a29db22f01,
+            k_a2b0b166cf,
+            k_a2cf364a9c,
+            k_a2f52f790a,
+            k_a2f530790a,
+            k_a30ca48eda,
+            k_a3decc96cb,
+            k_a476e073a0,
+            k_a4b5e5727a,
+            k_a54c2fa192,
+            k_a55a52bd5f,
+            k_a59551a9ec,
+            k_a651fc757f,
+            k_a6e9e3c42c,
+            k_a6e9e8c42c,
+            k_a729aab06b,
+            k_a729adb06b,
+            k_a72c9b3b2c,
+            k_a81b20b0ea,
+            k_a81d697263,
+            k_a84bbb0ef0,
+            k_a865f5cd66,
+            k_a882e90d13,
+            k_a90a3b2457,
+            k_aa3f85393a,
+            k_aa6b42f245,
+            k_aa759ab3cd,
+            k_aa766ff102,
+            k_aa780ad772,
+            k_aa935793f8,
+            k_aaa8d252c1,
+            k_ab14868754,
+            k_ab430e6b6b,
+            k_ab4976a7c4,
+            k_ab790062cf,
+            k_ab7970653b,
+            k_ac36ff5adc,
+            k_aca010a2fc,
+            k_acc4b8ed38,
+            k_ad17d30c7e,
+            k_ad2f047c1d,
+            k_ad58bc26e6,
+            k_ad6426c1a2,
+            k_ad80eddc1c,
+            k_ad8558dcf3,
+            k_ada9c26f93,
+            k_adc8cf0794,
+            k_adc8d00794,
+            k_ae6a82fd63,
+            k_ae84804ede,
+            k_aeca1de599,
+            k_af068ead01,
+            k_af3e07f479,
+            k_af56822859,
+            k_afef5f4ab1,
+            k_afef644ab1,
+            k_b15b82f186,
+            k_b1f52362d2,
+            k_b21551d3d8,
+            k_b25c199109,
+            k_b27be09434,
+            k_b2a0e46813,
+            k_b33f61c544,
+            k_b33f62c544,
+            k_b350d18af7,
+            k_b3533419b2,
+            k_b3b522e768,
+            k_b3dff248c8,
+            k_b44784086f,
+            k_b48dfd027d,
+            k_b48dfe027d,
+            k_b4a2e7294d,
+            k_b54e058ee2,
+            k_b57059a22e,
+            k_b5de607c06,
+            k_b5de657c06,
+            k_b5e64f0697,
+            k_b61d7d3538,
+            k_b659068b42,
+            k_b6590b8b42,
+            k_b6e7dadfec,
+            k_b6fe076277,
+            k_b76498165a,
+            k_b7740274c3,
+            k_b7af367183,
+            k_b82f97846f,
+            k_b92c5f2899,
+            k_b93afd5c2c,
+            k_b9a8fc355c,
+            k_b9c9761e01,
+            k_b9f6876817,
+            k_ba6099f212,
+            k_ba75ef5f76,
+            k_ba76185ddc,
+            k_bab2667272,
+            k_bab26b7272,
+            k_bac6caf386,
+            k_bc06b311ea,
+            k_bc0b12be1a,
+            k_bc1a008d48,
+            k_bcbcb8dbe1,
+            k_bcf7bc5820,
+            k_bcf9b8f7f0,
+            k_bd270804e8,
+            k_bd270904e8,
+            k_bd49000970,
+            k_bd53f8bd2c,
+            k_bda7e391fd,
+            k_bea5afea2a,
+            k_bed8831e1b,
+            k_bf661a5b37,
+            k_bf6e2368cd,
+            k_bf6e2468cd,
+            k_bf6f5e0e10,
+            k_bfcc80a37c,
+            k_c00c21955f,
+            k_c00c24955f,
+            k_c00d7fa1d2,
+            k_c037323efd,
+            k_c037353efd,
+            k_c087e6ff48,
+            k_c0957c63aa,
+            k_c0958163aa,
+            k_c0a95a4c88,
+            k_c126e08d97,
+            k_c12bab06f7,
+            k_c161170bfe,
+            k_c180c247f8,
+            k_c1be1e3a4f,
+            k_c21836681c,
+            k_c25849ed45,
+            k_c279245b1f,
+            k_c28026a904,
+            k_c2a9491ce2,
+            k_c2bc89e0aa,
+            k_c2d545eae4,
+            k_c387419dc6,
+            k_c431804016,
+            k_c43f863186,
+            k_c4f911e7ba,
+            k_c51d14f6dd,
+            k_c62911f242,
+            k_c63a606394,
+            k_c65e243e6d,
+            k_c682c7e7d8,
+            k_c69049e39d,
+            k_c6b0ca882d,
+            k_c6c25611f1,
+            k_c71ccc2d3c,
+            k_c7763604f6,
+            k_c83a573deb,
+            k_c83a583deb,
+            k_c93361dc82,
+            k_c96edd14e0,
+            k_c977c8052f,
+            k_c981b1acdf,
+            k_ca4ef266d6,
+            k_ca8b00e2bd,
+            k_caa6095e52,
+            k_cb2498d717,
+            k_cb34594d43,
+            k_cb5e0206f7,
+            k_cb5e0306f7,
+            k_cb733d7d20,
+            k_cb914c31b3,
+            k_cbed83091f,
+            k_cc1efae432,
+            k_cc5a7416c1,
+            k_cc79d7b14e,
+            k_ccd3d96822,
+            k_cd8f8fb91c,
+            k_cdabd7030d,
+            k_cdc1970e08,
+            k_cdf34a7588,
+            k_ce14e2a217,
+            k_ce3e22bf59,
+            k_cee3c361fb,
+            k_cef7ffb517,
+            k_cf8edf42e4,
+            k_cfa2dd89f9,
+            k_d0c6da59bf,
+            k_d163bf99ba,
+            k_d1b39a560e,
+            k_d22d0bf9ef,
+            k_d22e313add,
+            k_d24480db43,
+            k_d276797b97,
+            k_d2cfab1501,
+            k_d359fadcbe,
+            k_d369aea374,
+            k_d38371205f,
+            k_d4ba4f1c86,
+            k_d4d6b66705,
+            k_d51643830d,
+            k_d53285e119,
+            k_d5655552d7,
+            k_d570195e72,
+            k_d57859f14e,
+            k_d676156c0b,
+            k_d6e79dcf08,
+            k_d71e211644,
+            k_d740fc56c6,
+            k_d7a2549abe,
+            k_d7a7154e48,
+            k_d7df7353a9,
+            k_d7df7653a9,
+            k_d80845bf63,
+            k_d8d1ddaf3c,
+            k_d91bcf94ed,
+            k_d977a7d022,
+            k_d9fd3466ca,
+            k_da2196dc10,
+            k_db2075f090,
+            k_dc298ede61,
+            k_dc386dc513,
+            k_dc3d909de6,
+            k_dc62cc4f94,
+            k_dc62cd4f94,
+            k_dcb1e688bf,
+            k_dcffdf600a,
+            k_dd61f9107f,
+            k_dd61fc107f,
+            k_dd80ce1297,
+            k_ddaddc8db4,
+            k_de8977a227,
+            k_deb73568ea,
+            k_df0b4e56dc,
+            k_df49d426b2,
+            k_dfa22d0317,
+            k_dff97c2d37,
+            k_e008fdf413,
+            k_e138d48de0,
+            k_e140668402,
+            k_e1763dca8a,
+            k_e1bf62cdb8,
+            k_e20935f056,
+            k_e2426eaa24,
+            k_e2608c774d,
+            k_e283b1b900,
+            k_e29de2d0a8,
+            k_e2b688e85f,
+            k_e32c75d357,
+            k_e330be218f,
+            k_e33915b3b4,
+            k_e339e0baa8,
+            k_e339e1baa8,
+            k_e35a0f59cc,
+            k_e3d160843c,
+            k_e3d163843c,
+            k_e40900c3e7,
+            k_e43f6f6e50,
+            k_e4c7ca6ad2,
+            k_e4e2b0e837,
+            k_e545703fc9,
+            k_e58701af95,
+            k_e5c8c2988d,
+            k_e5eb0af87c,
+            k_e62889e57c,
+            k_e6dbc866f6,
+            k_e6de8be0db,
+            k_e73df69bca,
+            k_e748e630f6,
+            k_e7990d99f4,
+            k_e7b6c2620d,
+            k_e7b6c5620d,
+            k_e7d62a6cf3,
+            k_e7f40bd470,
+            k_e80e5fa598,
+            k_e91bccc471,
+            k_e9c933af67,
+            k_e9e5444b62,
+            k_ea2626b44b,
+            k_ea45958062,
+            k_ea80a59228,
+            k_eab03e89c5,
+            k_eab03f89c5,
+            k_eba0208398,
+            k_ec3b1cb028,
+            k_ec72075ab6,
+            k_ed0984a74e,
+            k_ed17c00778,
+            k_ed3426c91d,
+            k_ed858bf8ac,
+            k_ed88b83d99,
+            k_edc9a314b2,
+            k_ee5f802e8b,
+            k_eea820a6d6,
+            k_eeb39407cd,
+            k_eee2dd496e,
+            k_eeed68a406,
+            k_ef3a37b3f5,
+            k_ef839886a3,
+            k_ef96fb666f,
+            k_f02511b46a,
+            k_f0d2b85be1,
+            k_f0e037c7b1,
+            k_f0ec9c1c57,
+            k_f185b27dab,
+            k_f1bf398ecd,
+            k_f1ddaf6670,
+            k_f21c74fcf0,
+            k_f256e709e3,
+            k_f41070ea3a,
+            k_f452d84cc4,
+            k_f45f27a751,
+            k_f462dc8db5,
+            k_f4a58e3c73,
+            k_f5356f714f,
+            k_f5b4fc9703,
+            k_f5d3748e18,
+            k_f72814c9b8,
+            k_f75484625a,
+            k_f759ba06a1,
+            k_f75c08eecb,
+            k_f784cfb1a4,
+            k_f7c61e6674,
+            k_f7ff0ed6d4,
+            k_f85d5bd4c0,
+            k_f8905fc6d4,
+            k_f89060c6d4,
+            k_f8cf2ba40c,
+            k_f8d94df873,
+            k_f8ee6b3ca6,
+            k_f99af24148,
+            k_f9d9faa03c,
+            k_fa2a67c523,
+            k_fa2f8fc506,
+            k_fa303b8394,
+            k_fa8c33ea3d,
+            k_faa54098a7,
+            k_fab6348500,
+            k_fb03f3b7f6,
+            k_fb1e14e2db,
+            k_fb42f8e13a,
+            k_fb6f01d798,
+            k_fbef89d92a,
+            k_fce9a3caf5,
+            k_fd0127f0d1,
+            k_fd84ac5df1,
+            k_fd97c65bf5,
+            k_fdc53046ce,
+            k_fddf88ba2f,
+            k_fe28700303,
+            k_fe52e33fb0,
+            k_fecb119054,
+            k_ff2909e3f6,
+            k_ff950adfe3,
         }
     }
 }
@@ -2639,7 +5496,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 297 per call (180 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
+///Total ops: 316 per call (238 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -2661,262 +5518,257 @@ pub fn dynamics<T: Real>(
     let contact_d = u[3];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_8905ea3a55 = pre.h_47193ecf37 * t_609dea5a76;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_d044869086 = pre.rocket_mass * t_b0d472797a;
-    let t_c5084f9c6c = t_609dea5a76 * t_d044869086;
-    let t_34324f0757 = t_8905ea3a55 + t_c5084f9c6c;
-    let t_143d2fa5f7 = t_34324f0757 * xi3;
-    let t_44daaa8238 = pre.rocket_mass * (-xi2);
-    let t_7a814db122 = pre.h_43bde59b47 + t_44daaa8238;
-    let t_cc7ff2b0c5 = t_7a814db122 * t_8693a5ec29;
-    let t_8d4891f232 = pre.h_64b45b92da + t_143d2fa5f7 + t_cc7ff2b0c5;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_23868e290e = t_4ac7a20903 * t_8693a5ec29;
-    let t_2d020aafba = pre.rocket_mass * t_23868e290e * xi3;
-    let t_947f7d44b5 = pre.rocket_mass * t_609dea5a76;
-    let t_2a825c285e = t_2d020aafba + t_947f7d44b5;
-    let t_5229457303 = pre.h_47193ecf37 + t_d044869086;
-    let t_2d8ce4b509 = t_5229457303 * t_8693a5ec29;
-    let t_e77cdf31e8 = pre.h_9f6c29308b * xi2;
-    let t_9bfdb216e5 = pre.h_4927dce37d + t_e77cdf31e8;
-    let t_5e18804184 = t_609dea5a76 * t_9bfdb216e5;
-    let t_bd081fed95 = pre.h_30681fcf3b * t_b0d472797a;
-    let t_3b59b90aff = T::c(2.0) * t_bd081fed95;
-    let t_7f5e3f12fb = pre.h_ee65b99049 + t_3b59b90aff;
-    let t_13a641300c = t_609dea5a76 * t_7f5e3f12fb;
-    let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
-    let t_8bb57c0409 = pre.rocket_mass * t_6fd5e69ddc;
-    let t_4f74b525ec = pre.h_5f20234c1c + t_8bb57c0409;
-    let t_37edf1c8a6 = t_4f74b525ec * xi3;
-    let t_d39a3f8637 = pre.h_9f6c29308b * t_b0d472797a;
-    let t_d38a2bbaf5 = pre.h_85c4b5271c + t_d39a3f8637;
-    let t_3c912dde9a = t_8693a5ec29 * t_d38a2bbaf5;
-    let t_e2a7583581 = t_13a641300c + t_37edf1c8a6 + t_3c912dde9a;
-    let t_bd33e254c5 = t_e2a7583581 * xi3;
-    let t_f44efd5717 = pre.h_36b281030b * xi2;
-    let t_8ecf0b5520 = pre.h_5e9d234845 + t_f44efd5717;
-    let t_d5e549528b = t_8693a5ec29 * t_8ecf0b5520;
+    let t_2a4b3685dd = pre.k_cee3c361fb * xi2;
+    let t_f4de48c7ee = pre.k_83aebaf72f + t_2a4b3685dd;
+    let t_0f816caf98 = t_8693a5ec29 * t_f4de48c7ee;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_be59b834a1 = pre.k_cf8edf42e4 * t_511e3bff32;
+    let t_d9e79a2d6f = pre.k_b7af367183 + t_be59b834a1;
+    let t_d6d60ad901 = t_609dea5a76 * t_d9e79a2d6f * xi3;
+    let t_3e378c17e6 = pre.k_672b28d3ba + t_0f816caf98 + t_d6d60ad901;
+    let t_069c59847b = pre.k_f784cfb1a4 * t_609dea5a76;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_d71904c623 = t_72f1a8122e * t_8693a5ec29;
+    let t_d9ce40209e = pre.k_655b6214b4 * t_d71904c623 * xi3;
+    let t_cfa444c53e = t_069c59847b + t_d9ce40209e;
+    let t_31d246c54e = pre.k_888c6673f5 * t_511e3bff32;
+    let t_0beefba209 = pre.k_5a449d7d1f + t_31d246c54e;
+    let t_d024de69e0 = t_0beefba209 * t_8693a5ec29;
     let t_8c4cff8eae = xi2 * xi2;
-    let t_fccbf40b5d = pre.rocket_mass * t_8c4cff8eae;
-    let t_179ed8bf67 = pre.h_df61007772 + t_5e18804184 + t_bd33e254c5 + t_d5e549528b
-        + t_fccbf40b5d;
-    let t_0b2a562a25 = pre.h_30681fcf3b * t_609dea5a76;
-    let t_6ce9cf88a7 = (-t_4ac7a20903) * xi2;
-    let t_5993a772c8 = t_6ce9cf88a7 + t_b0d472797a;
-    let t_4ffc73d995 = pre.rocket_mass * t_5993a772c8;
-    let t_7f7498b1a1 = pre.h_fc69cb6b99 * (-t_4ac7a20903) * t_609dea5a76;
-    let t_c0d8a394bf = pre.h_30681fcf3b * t_23868e290e;
-    let t_ca9c90c39e = t_4ffc73d995 + t_7f7498b1a1 + t_c0d8a394bf;
-    let t_8920ff69e2 = t_ca9c90c39e * xi3;
-    let t_8ab48e43f2 = pre.h_fc69cb6b99 * t_8693a5ec29;
-    let t_5466cb7371 = t_0b2a562a25 + t_8920ff69e2 + t_8ab48e43f2;
-    let t_4e50eb00c8 = pre.h_d1305c8753 + t_bd081fed95;
-    let t_49de98bf6d = t_4e50eb00c8 * t_8693a5ec29;
-    let t_cee5836a17 = t_d044869086 * (-xi2);
-    let t_eaaeeff675 = pre.h_fc69cb6b99 * (-t_b0d472797a);
-    let t_36c4e81d27 = pre.h_abd0066c66 + t_eaaeeff675;
-    let t_d7887c4741 = t_36c4e81d27 * t_609dea5a76;
-    let t_9d073bbaea = pre.h_56ec1904e4 + t_49de98bf6d + t_cee5836a17 + t_d7887c4741;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
+    let t_2959866427 = pre.k_82789fed8c * t_8c4cff8eae;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_07ea8446b9 = pre.k_aa759ab3cd * t_eb103ff6da;
+    let t_ee0afaab79 = pre.k_7b22dced88 + t_07ea8446b9;
+    let t_0264baf01b = t_ee0afaab79 * xi3;
+    let t_ecfee4be9c = pre.k_5b6fdb91ca * t_511e3bff32;
+    let t_5c96ea20b9 = pre.k_62028b53d4 + t_ecfee4be9c;
+    let t_82d9ba0cfc = t_5c96ea20b9 * t_609dea5a76;
+    let t_f83e83702f = pre.k_67c373c40b * t_511e3bff32;
+    let t_b22ff6d210 = pre.k_bc0b12be1a + t_f83e83702f;
+    let t_b17bb5e167 = t_8693a5ec29 * t_b22ff6d210;
+    let t_2bcc908510 = t_0264baf01b + t_82d9ba0cfc + t_b17bb5e167;
+    let t_7aa8dc62f1 = t_2bcc908510 * xi3;
+    let t_0070d1c0fd = pre.k_d977a7d022 * xi2;
+    let t_cc2e869346 = pre.k_34a5f8cbaf + t_0070d1c0fd;
+    let t_7e6db7c206 = t_8693a5ec29 * t_cc2e869346;
+    let t_7e34cb1651 = pre.k_10f0915e61 * xi2;
+    let t_08b00eea54 = pre.k_0eb6799831 + t_7e34cb1651;
+    let t_97f1f01b4c = t_08b00eea54 * t_609dea5a76;
+    let t_7afb74d087 = pre.k_e4c7ca6ad2 + t_2959866427 + t_7aa8dc62f1 + t_7e6db7c206
+        + t_97f1f01b4c;
+    let t_df81bf2a87 = pre.k_c00d7fa1d2 * t_609dea5a76;
+    let t_0eb4d9165c = pre.k_0df5a0d53b * t_609dea5a76 * t_72f1a8122e;
+    let t_44cebf03fc = pre.k_fb42f8e13a * t_d71904c623;
+    let t_5fc149682d = pre.k_f1bf398ecd * t_72f1a8122e * xi2;
+    let t_8b3b4eb18f = pre.k_8760396237 * t_511e3bff32;
+    let t_ddf72f8304 = t_0eb4d9165c + t_44cebf03fc + t_5fc149682d + t_8b3b4eb18f;
+    let t_eb82ed45c7 = t_ddf72f8304 * xi3;
+    let t_f785e8a426 = pre.k_acc4b8ed38 * t_8693a5ec29;
+    let t_e1e6932edf = t_df81bf2a87 + t_eb82ed45c7 + t_f785e8a426;
+    let t_13d28e53a2 = pre.k_71d823114c * t_511e3bff32 * xi2;
+    let t_c762340038 = pre.k_bea5afea2a * t_511e3bff32;
+    let t_7bdbfd7711 = pre.k_b5e64f0697 + t_c762340038;
+    let t_94409e6600 = t_609dea5a76 * t_7bdbfd7711;
+    let t_cb99339cdf = pre.k_872cc65bea * t_511e3bff32;
+    let t_b617a04750 = pre.k_e6dbc866f6 + t_cb99339cdf;
+    let t_d73d80767e = t_8693a5ec29 * t_b617a04750;
+    let t_d560932f8d = pre.k_ba76185ddc + t_13d28e53a2 + t_94409e6600 + t_d73d80767e;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
     let t_f3340962e1 = xi3 * xi3;
-    let t_2ff7a37d3e = pre.rocket_mass * t_5850004d26 * t_f3340962e1;
-    let t_b03b4af50f = pre.rocket_mass + t_2ff7a37d3e;
-    let t_731a351c5e = t_4ac7a20903 * t_d044869086 * xi3;
-    let t_aad510fd5a = dxi2 * pre.rocket_mass;
-    let t_23a79e48de = T::c(2.0) * dxi1;
-    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
-    let t_de0bd57dc2 = t_4ac7a20903 * t_c2bce0e6ff;
-    let t_be13b8f4ad = t_23a79e48de + t_de0bd57dc2;
-    let t_0d124a1c9c = t_8693a5ec29 * t_aad510fd5a * t_be13b8f4ad;
-    let t_c2c35ce6ff = T::c(-2.0) * dxi1;
-    let t_fc817546c9 = t_4ac7a20903 * t_c2c35ce6ff;
-    let t_386687b30c = t_609dea5a76 * t_aad510fd5a * t_fc817546c9;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_94f0bd2491 = T::c(-0.5) * t_4169bae1ff;
-    let t_05e5e98796 = pre.h_979313d228 * t_94f0bd2491;
-    let t_180d1bea8b = t_4169bae1ff * t_b0d472797a;
+    let t_7d54f170f4 = pre.k_b6e7dadfec * t_bc3db0bdc4 * t_f3340962e1;
+    let t_e665694794 = pre.k_c387419dc6 + t_7d54f170f4;
+    let t_0ef2511f1b = t_511e3bff32 * t_72f1a8122e;
+    let t_b833aeedb9 = pre.k_060ead1f6b * t_0ef2511f1b * xi3;
+    let t_d893a50fe2 = pre.k_ca4ef266d6 * t_eb103ff6da;
+    let t_5be8c23592 = pre.k_e008fdf413 + t_d893a50fe2;
+    let t_35ea1e5d03 = contact_d * pre.k_0fd4671968;
+    let t_41bd6a3dc1 = contact_a * pre.k_0fd4641968;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_68fe46981e = pre.k_7c5e4d447a * t_d0d3e2ca51;
+    let t_f9c347c007 = dxi3 * pre.k_50a048898c;
+    let t_15611ff163 = t_68fe46981e + t_f9c347c007;
+    let t_98c59e579d = t_15611ff163 * t_609dea5a76;
+    let t_c63eca7d3f = dxi2 * pre.k_fdc53046ce * t_8693a5ec29;
+    let t_5634ee2bd6 = pre.k_3ffbdbf94c * xi2;
+    let t_fbecb4f59e = pre.k_ea45958062 + t_5634ee2bd6;
+    let t_cbda6f716d = dxi1 * t_609dea5a76 * t_fbecb4f59e;
+    let t_07a6659ec4 = t_35ea1e5d03 + t_41bd6a3dc1 + t_98c59e579d + t_c63eca7d3f
+        + t_cbda6f716d;
+    let t_3ead008b9d = dxi1 * t_07a6659ec4;
     let t_cf5445d804 = dxi2 * dxi2;
-    let t_9679e71445 = pre.h_e1ac83d9e3 * t_cf5445d804;
-    let t_4e6caabecc = t_180d1bea8b - t_9679e71445;
-    let t_ec999573db = pre.rocket_mass * t_4e6caabecc;
-    let t_93178a70ad = t_05e5e98796 + t_ec999573db;
-    let t_dc50a99b70 = t_8693a5ec29 * t_93178a70ad;
-    let t_2bf6d40812 = t_386687b30c + t_dc50a99b70;
-    let t_0eca3a8bd4 = t_2bf6d40812 * xi3;
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_06d8adb010 = pre.h_979313d228 * t_4162dee1ff;
-    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
-    let t_30aca3242f = pre.h_6116794c7e * t_86aa6ee32d;
-    let t_f5d1abcd9d = t_06d8adb010 + t_30aca3242f + thrust;
-    let t_3eb8cb6be5 = t_609dea5a76 * t_f5d1abcd9d;
-    let t_32db2d2aae = t_4169bae1ff * xi2;
-    let t_fbd1d4562e = dxi3 * t_b0d472797a;
-    let t_7db08cc962 = t_c2c35ce6ff * t_fbd1d4562e;
-    let t_d032da2725 = t_32db2d2aae + t_7db08cc962;
-    let t_4f0180f90f = t_947f7d44b5 * t_d032da2725;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dda72b2f08 = dxi0 * pre.ground_damping;
-    let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
-    let t_c58eb47692 = dxi1 * pre.h_e159fb2b95;
-    let t_e4b98436e2 = t_8f577cec85 + t_c58eb47692;
-    let t_6e6a22f385 = contact_a * t_e4b98436e2;
-    let t_883bc3ecc4 = pre.h_18122b3624 + t_6e6a22f385;
-    let t_95193cabf2 = contact_a * pre.h_726d2c27d8;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_18df36f278 = t_95193cabf2 + t_b63e0a7361;
-    let t_9325004ce9 = t_18df36f278 * xi1;
-    let t_94a5eb3b8e = dxi1 * pre.h_e14fd72b95;
-    let t_b5718e46a7 = t_94a5eb3b8e - t_8f577cec85;
-    let t_e73c7fab6a = contact_d * t_b5718e46a7;
-    let t_12dac91827 = t_0d124a1c9c + t_0eca3a8bd4 + t_3eb8cb6be5 + t_4f0180f90f
-        + t_9325004ce9 + t_e73c7fab6a - t_883bc3ecc4;
-    let t_0d8c1b2abc = pre.h_30681fcf3b * t_32db2d2aae;
-    let t_c8313e3132 = dxi3 * t_4ac7a20903;
-    let t_88a6e1fb4b = pre.h_9f6c29308b * t_c8313e3132;
-    let t_a2e4313cf1 = pre.h_fc69cb6b99 * t_c2c35ce6ff;
-    let t_4f96732ba5 = t_88a6e1fb4b + t_a2e4313cf1;
-    let t_230d65d04d = dxi2 * t_4f96732ba5;
-    let t_548e7d4130 = pre.pivot_x * thrust;
-    let t_5efa82c39d = pre.h_8049519717 * t_4162dee1ff;
-    let t_6888e81a7d = dxi3 * t_c2c35ce6ff;
-    let t_9d66aac755 = t_6888e81a7d * t_bd081fed95;
-    let t_b19d09b0f4 = pre.h_dc1a7f77cf * t_86aa6ee32d;
-    let t_05ad0b782c = t_0d8c1b2abc + t_230d65d04d + t_548e7d4130 + t_5efa82c39d
-        + t_9d66aac755 + t_b19d09b0f4;
-    let t_3dd5d459cf = t_05ad0b782c * t_609dea5a76;
-    let t_8734bdb1bc = dxi1 * pre.h_8793907c2c;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_797859acaa = dxi1 * pre.h_4a8fc04e40;
-    let t_b5dde34096 = t_4275d300e4 + t_68edc90905 + t_797859acaa;
-    let t_c54c211c15 = contact_a * t_b5dde34096;
-    let t_c8ac43b2fb = pre.h_948612ed9e + t_8734bdb1bc + t_b5304ab382 + t_c54c211c15;
-    let t_549bfcf689 = T::c(2.0) * t_c8313e3132 * xi2;
-    let t_b9d206f53d = t_c2c35ce6ff * xi2;
-    let t_7f3fa64241 = t_549bfcf689 + t_b9d206f53d;
-    let t_58624f37a0 = t_7f3fa64241 * t_aad510fd5a;
-    let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
-    let t_a3930cecd2 = dxi1 * pre.h_c026a71a72;
-    let t_dd1a97d58c = pre.h_0b606b693e * xi0;
-    let t_8d50573317 = t_4aebb920db + t_a3930cecd2 + t_dd1a97d58c;
-    let t_6f61320f17 = contact_d * t_8d50573317;
-    let t_0c71e601e0 = pre.h_d12537d17f * t_4162dee1ff;
-    let t_1601c73730 = pre.pivot_z * thrust;
-    let t_2b5d85c6af = t_a2e4313cf1 * t_fbd1d4562e;
-    let t_7db758dac7 = pre.h_4927dce37d * t_4169bae1ff;
-    let t_13571780e5 = pre.h_fb99ddbe5c + t_7db758dac7;
-    let t_5ce4f6ebb9 = T::c(0.5) * t_13571780e5;
-    let t_c0d15bd6a5 = pre.h_fc69cb6b99 * t_4169bae1ff;
-    let t_440600a1c4 = pre.h_bcaa8d1793 + t_c0d15bd6a5;
-    let t_9325372732 = t_440600a1c4 * xi2;
-    let t_cdbb378214 = pre.h_30681fcf3b * t_4ac7a20903;
-    let t_35cd1a06f4 = t_c2bce0e6ff * t_cdbb378214;
-    let t_e88a4d55bf = pre.h_30681fcf3b * t_23a79e48de;
-    let t_5614da5e02 = t_35cd1a06f4 + t_e88a4d55bf;
-    let t_ced7ace14c = dxi2 * t_5614da5e02;
-    let t_cee855314c = t_0c71e601e0 + t_1601c73730 + t_2b5d85c6af + t_5ce4f6ebb9
-        + t_9325372732 + t_ced7ace14c;
-    let t_8a7353db63 = t_8693a5ec29 * t_cee855314c;
-    let t_0d2b555507 = t_9679e71445 * xi2;
-    let t_102682437d = t_6888e81a7d * t_6fd5e69ddc;
-    let t_afbbb5903d = t_0d2b555507 + t_102682437d;
-    let t_0a21a39d08 = pre.rocket_mass * t_afbbb5903d;
-    let t_21cc59d824 = t_b0d472797a * thrust;
-    let t_cefdcffa83 = pre.h_d12537d17f * t_4169bae1ff;
-    let t_7c4d2431e4 = pre.h_8bda116410 + t_cefdcffa83;
-    let t_515f3c5755 = T::c(0.5) * t_7c4d2431e4;
-    let t_86a5ec708e = (-t_b0d472797a) * t_440600a1c4;
-    let t_0e263f3917 = t_c2c35ce6ff * t_cdbb378214;
-    let t_de20ab0405 = dxi2 * pre.h_e1ac83d9e3;
-    let t_8ab0ccd7bd = pre.h_fc69cb6b99 * t_de20ab0405;
-    let t_29f8dcc44e = t_0e263f3917 + t_8ab0ccd7bd;
-    let t_cb6d2efac1 = dxi2 * t_29f8dcc44e;
-    let t_ab675a9c7e = t_515f3c5755 + t_86a5ec708e + t_cb6d2efac1;
-    let t_7da8e8c6ed = t_609dea5a76 * t_ab675a9c7e;
-    let t_adc6803775 = pre.h_07b6028e45 * t_4162dee1ff;
-    let t_cd4f16dd74 = dxi2 * t_d044869086;
-    let t_23f81f5fce = t_cd4f16dd74 * t_fc817546c9;
-    let t_2bc28bdfe1 = pre.h_977a76fcd1 * t_8693a5ec29;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
-    let t_f40a9789b4 = T::c(-0.5) * t_37ebdb5cc7 * t_609dea5a76 * t_6a54d48b6c;
-    let t_89fb3f6835 = t_23f81f5fce + t_2bc28bdfe1 + t_f40a9789b4;
-    let t_c2c2edd47f = t_89fb3f6835 * xi3;
-    let t_63d72ac018 = pre.h_fc69cb6b99 * t_fc817546c9;
-    let t_bd9cef8575 = pre.h_761aaae765 * t_de20ab0405;
-    let t_1ef8b2188e = t_63d72ac018 + t_bd9cef8575;
-    let t_25206654dd = dxi2 * t_1ef8b2188e;
-    let t_db49530185 = t_4169bae1ff * t_bd081fed95;
-    let t_eaeba3183d = pre.h_8049519717 * t_94f0bd2491;
-    let t_7055626ac7 = t_25206654dd + t_db49530185 + t_eaeba3183d;
-    let t_ebed69c9ba = t_7055626ac7 * t_8693a5ec29;
-    let t_03b0458a4f = t_0a21a39d08 + t_21cc59d824 + t_7da8e8c6ed + t_adc6803775
-        + t_c2c2edd47f + t_ebed69c9ba;
-    let t_f9c2df1627 = t_03b0458a4f * xi3;
-    let t_d107617bfd = t_3dd5d459cf + t_58624f37a0 + t_6f61320f17 + t_8a7353db63
-        + t_f9c2df1627 - t_c8ac43b2fb;
-    let t_11f839e8a8 = pre.rocket_mass * t_d032da2725;
-    let t_da910e7c68 = t_6a54d48b6c * t_8693a5ec29;
-    let t_4e5c1d063a = T::c(-0.5) * t_5850004d26 * t_da910e7c68;
-    let t_27eec4035e = t_180d1bea8b * t_4ac7a20903;
-    let t_f4004cd56f = (-t_4ac7a20903) * t_9679e71445;
-    let t_d3d6c5a5c6 = t_27eec4035e + t_f4004cd56f;
-    let t_551ff799c1 = pre.rocket_mass * t_d3d6c5a5c6;
-    let t_a787e45502 = t_4e5c1d063a + t_551ff799c1;
-    let t_3af7a7e951 = t_a787e45502 * xi3;
-    let t_7ec9ad44b2 = t_5850004d26 * t_aad510fd5a * t_c2bce0e6ff;
-    let t_9556f29ff7 = pre.h_bcaa8d1793 * (-t_4ac7a20903) * t_8693a5ec29;
-    let t_de743b484d = t_3af7a7e951 + t_7ec9ad44b2 + t_9556f29ff7;
-    let t_3cd0b0925d = t_de743b484d * xi3;
-    let t_715a5e0251 = pre.h_bcaa8d1793 * t_609dea5a76;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_b8568d98e6 = t_5adf8a1a4c * t_8693a5ec29;
+    let t_56b40f8779 = pre.k_324f2004c7 * t_b8568d98e6;
+    let t_30046d978e = pre.k_b15b82f186 * t_511e3bff32;
+    let t_e939c68500 = pre.k_5e656c378b + t_30046d978e;
+    let t_b0185d6674 = dxi1 * t_8693a5ec29 * t_e939c68500;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_dfe4595565 = t_0737af42d9 * t_609dea5a76;
+    let t_c0159734ff = pre.k_a2359fe62d * t_dfe4595565;
+    let t_ee11ef78e8 = t_b0185d6674 + t_c0159734ff;
+    let t_e5577db8b2 = dxi1 * t_ee11ef78e8;
+    let t_fcf1059802 = t_56b40f8779 + t_e5577db8b2;
+    let t_5dbd6d3523 = t_fcf1059802 * xi3;
+    let t_642cba4a1e = t_609dea5a76 * thrust;
+    let t_bd9e67b526 = dxi0 * pre.k_33b8b455b7;
+    let t_d9dcd25ab5 = pre.k_16257c70e1 * xi0;
+    let t_d2bd24716e = t_bd9e67b526 + t_d9dcd25ab5;
+    let t_751e366538 = contact_d * t_d2bd24716e;
+    let t_4a472d07de = dxi0 * pre.k_33b8b755b7;
+    let t_e693c5cb20 = pre.k_16257770e1 * xi0;
+    let t_dd7a14f87a = t_4a472d07de + t_e693c5cb20;
+    let t_ae4356109f = contact_a * t_dd7a14f87a;
+    let t_cad026af1e = dxi3 * t_0737af42d9;
+    let t_ce8a011c63 = pre.k_33763013d6 * t_8693a5ec29 * t_cad026af1e;
+    let t_21f189fb30 = contact_d * pre.k_b659068b42;
+    let t_7324ee68fd = contact_a * pre.k_b6590b8b42;
+    let t_a8ca1cb9a5 = t_21f189fb30 + t_7324ee68fd;
+    let t_ebcba9fc09 = t_a8ca1cb9a5 * xi1;
+    let t_cd1c53ef31 = pre.k_fbef89d92a + t_3ead008b9d + t_5dbd6d3523 + t_642cba4a1e
+        + t_751e366538 + t_ae4356109f + t_ce8a011c63 + t_ebcba9fc09;
+    let t_5041e20bb4 = dxi0 * pre.k_2cce799636;
+    let t_b0f93c3d48 = pre.k_9be8b00bd1 * xi0;
+    let t_cba78762da = t_5041e20bb4 + t_b0f93c3d48;
+    let t_37866f5b27 = contact_d * t_cba78762da;
+    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
+    let t_f4117d59e4 = pre.k_7f8c2cd7b2 * t_cad026af1e;
+    let t_17c68bbab5 = t_01c344a45b + t_f4117d59e4;
+    let t_5e5fe66c38 = t_17c68bbab5 * t_609dea5a76;
+    let t_1b0f7d0191 = dxi2 * pre.k_6ab423dceb * xi2;
+    let t_40d8679fa8 = dxi3 * pre.k_e40900c3e7;
+    let t_823024018c = pre.k_33259c21d6 * t_d0d3e2ca51;
+    let t_c9e3359e53 = dxi2 * pre.k_1c9f112294;
+    let t_0da18c3c69 = t_40d8679fa8 + t_823024018c + t_c9e3359e53;
+    let t_4dace0d0eb = t_0da18c3c69 * t_8693a5ec29;
+    let t_138d91187e = pre.k_1b6954f26b * t_d0d3e2ca51;
+    let t_13a5a2953e = dxi2 * pre.k_4609025da6;
+    let t_71d61a7a8c = dxi3 * pre.k_1d9296dc30;
+    let t_9b10f298a4 = t_138d91187e + t_13a5a2953e + t_71d61a7a8c;
+    let t_88d20ca6da = t_609dea5a76 * t_9b10f298a4;
+    let t_3a41440c48 = pre.k_8ca4d5c52c * xi2;
+    let t_6ddbbfb7c8 = pre.k_6ba99c3cee + t_3a41440c48;
+    let t_852006570c = t_6ddbbfb7c8 * t_8693a5ec29;
+    let t_6a6998a4c1 = pre.k_5a9b5f3856 * xi2;
+    let t_7ae6d09a65 = pre.k_3feb833930 + t_6a6998a4c1;
+    let t_a3da2127b8 = t_609dea5a76 * t_7ae6d09a65;
+    let t_ec81b372b4 = t_852006570c + t_a3da2127b8;
+    let t_b07d3bcd61 = dxi1 * t_ec81b372b4;
+    let t_ded38db083 = contact_a * pre.k_0cdea79358;
+    let t_e7557cf051 = contact_d * pre.k_0cdeaa9358;
+    let t_db78d8053c = pre.k_b93afd5c2c + t_1b0f7d0191 + t_4dace0d0eb + t_88d20ca6da
+        + t_b07d3bcd61 + t_ded38db083 + t_e7557cf051;
+    let t_8fc5eef5cf = dxi1 * t_db78d8053c;
+    let t_ab1ac59f69 = pre.k_fd97c65bf5 * t_cad026af1e * xi2;
+    let t_93c5d76bb0 = pre.k_6e20c9869a * thrust;
+    let t_a35b925703 = pre.k_19ec1b4775 * xi2;
+    let t_e07a785b68 = pre.k_b7740274c3 * t_cad026af1e;
+    let t_8ccb5666d0 = pre.k_20166b1629 + t_93c5d76bb0 + t_a35b925703 + t_e07a785b68;
+    let t_abfa7351dd = t_8693a5ec29 * t_8ccb5666d0;
+    let t_2fbc924af7 = pre.k_8088ca704a * t_b8568d98e6;
+    let t_4646f25465 = pre.k_aca010a2fc * t_5adf8a1a4c * xi2;
+    let t_0b369a3ee3 = pre.k_0a592c8108 * t_0737af42d9 * t_8693a5ec29;
+    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
+    let t_5ceba0572b = pre.k_50953112eb * t_dfe4595565;
+    let t_7d93846d69 = dxi3 * pre.k_8c8f6f1cbb * t_eb103ff6da;
+    let t_cbecd8aff7 = pre.k_d276797b97 * t_511e3bff32;
+    let t_867913193b = pre.k_c180c247f8 + t_cbecd8aff7;
+    let t_2457c864e5 = t_609dea5a76 * t_867913193b;
+    let t_39c8c4dd4f = pre.k_22ca6de105 * t_511e3bff32;
+    let t_3b34123e39 = pre.k_8fac629698 + t_39c8c4dd4f;
+    let t_76bdce9113 = t_3b34123e39 * t_8693a5ec29;
+    let t_a5349aa21b = t_2457c864e5 + t_76bdce9113;
+    let t_f98db53813 = dxi1 * t_a5349aa21b;
+    let t_a88cb3816f = t_0b369a3ee3 + t_2a44be4522 + t_5ceba0572b + t_7d93846d69
+        + t_f98db53813;
+    let t_6781919c2e = dxi1 * t_a88cb3816f;
+    let t_075dc3eae6 = pre.k_e6de8be0db * t_8693a5ec29;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_1824286c95 = pre.k_014d36ef04 * sliding * t_609dea5a76 * t_cfe9eea767;
+    let t_2098bdff78 = dxi1 * t_511e3bff32;
+    let t_e14ee7a242 = pre.k_1133063885 * t_0737af42d9 * t_2098bdff78;
+    let t_fae7be30cb = t_075dc3eae6 + t_1824286c95 + t_e14ee7a242;
+    let t_7a89d54773 = t_fae7be30cb * xi3;
+    let t_9bacab2269 = pre.k_1848e5990d * t_511e3bff32;
+    let t_da90a6306c = pre.k_0d073149cd * t_5adf8a1a4c;
+    let t_f8340fe84e = pre.k_49eb898936 + t_9bacab2269 + t_da90a6306c;
+    let t_e359ff289b = t_609dea5a76 * t_f8340fe84e;
+    let t_f15017cccb = t_511e3bff32 * thrust;
+    let t_075f79ceca = t_2fbc924af7 + t_4646f25465 + t_6781919c2e + t_7a89d54773
+        + t_e359ff289b + t_f15017cccb;
+    let t_c0a5948f69 = t_075f79ceca * xi3;
+    let t_e26ff6fe4d = contact_a * pre.k_7b95682626;
+    let t_fdc5ee14ac = contact_d * pre.k_7b95632626;
+    let t_74004d212a = pre.k_ce14e2a217 + t_e26ff6fe4d + t_fdc5ee14ac;
+    let t_cb30022ac6 = t_74004d212a * xi1;
+    let t_a7a51c28c2 = pre.k_9be8ab0bd1 * xi0;
+    let t_fe6c5a0e5c = dxi0 * pre.k_2cce7c9636;
+    let t_9ce63e637d = t_a7a51c28c2 + t_fe6c5a0e5c;
+    let t_f6ea01d2ad = contact_a * t_9ce63e637d;
+    let t_7a5f98cfb8 = pre.k_e5eb0af87c + t_37866f5b27 + t_5e5fe66c38 + t_8fc5eef5cf
+        + t_ab1ac59f69 + t_abfa7351dd + t_c0a5948f69 + t_cb30022ac6 + t_f6ea01d2ad;
+    let t_1472d464a7 = pre.k_a81b20b0ea * t_d0d3e2ca51;
+    let t_be625c060d = dxi1 * pre.k_168532cabb * xi2;
+    let t_7a8e5d5240 = t_1472d464a7 + t_be625c060d;
+    let t_0ae34b1deb = dxi1 * t_7a8e5d5240;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_9cc5bfff88 = t_6a54d48b6c * t_9d412dc3b2;
+    let t_92f8b00090 = pre.k_c69049e39d * sliding * t_9d412dc3b2;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_b34f232e63 = t_6a54d48b6c * t_eaec3b5d05;
-    let t_d53d413714 = t_9cc5bfff88 + t_b34f232e63;
-    let t_e24718acdb = t_8693a5ec29 * t_d53d413714;
-    let t_51f97cf4b0 = t_715a5e0251 + t_e24718acdb;
-    let t_b11b736bf3 = t_11f839e8a8 + t_3cd0b0925d + thrust - t_51f97cf4b0;
-    let t_3e817b5050 = t_be13b8f4ad * t_cd4f16dd74;
-    let t_4a0713dfd2 = pre.h_bcaa8d1793 * (-t_b0d472797a);
-    let t_b1f4c17768 = pre.h_500a7a60cf + t_4a0713dfd2;
-    let t_51cee07f97 = t_8693a5ec29 * t_b1f4c17768;
-    let t_3ec6d49f83 = t_4e6caabecc * t_d044869086;
-    let t_77da64f294 = pre.h_a60c6cf0a6 * t_609dea5a76;
-    let t_defda73bda = pre.h_07b6028e45 * t_94f0bd2491;
-    let t_efe0542873 = -(t_37ebdb5cc7 * t_da910e7c68);
-    let t_d93d9f5064 = pre.h_2412579e10 + t_3ec6d49f83 + t_77da64f294 + t_defda73bda
-        + t_efe0542873;
-    let t_bcd53c6b58 = t_d93d9f5064 * xi3;
-    let t_dc9b09b8bd = dxi3 * pre.h_a3bdce5525;
-    let t_909c8d3a15 = t_3e817b5050 + t_51cee07f97 + t_bcd53c6b58 + t_dc9b09b8bd;
+    let t_97d56ecf30 = pre.k_7dfcc0840c * sliding * t_eaec3b5d05;
+    let t_115595257d = t_92f8b00090 + t_97d56ecf30;
+    let t_beddf06422 = t_115595257d * t_8693a5ec29;
+    let t_bff59c9314 = pre.k_8b6802993f * t_609dea5a76;
+    let t_40b341ecc3 = pre.k_648a09f49c * t_5adf8a1a4c * t_72f1a8122e;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_e39758a54a = pre.k_4611f1527b * t_0ef2511f1b * t_4169bae1ff;
+    let t_155a9713e6 = sliding * t_8693a5ec29;
+    let t_ee529e55de = pre.k_84ff3aefcc * t_155a9713e6 * t_bc3db0bdc4;
+    let t_29340528d7 = t_40b341ecc3 + t_e39758a54a + t_ee529e55de;
+    let t_5c27581395 = t_29340528d7 * xi3;
+    let t_aec84bcd2f = dxi2 * dxi3 * pre.k_4ac09ea3a9 * t_bc3db0bdc4;
+    let t_b83fd0a2b7 = pre.k_5947e29709 * t_d71904c623;
+    let t_e12c1dae50 = t_5c27581395 + t_aec84bcd2f + t_b83fd0a2b7;
+    let t_f7d688c57b = t_e12c1dae50 * xi3;
+    let t_6039783d5e = t_0ae34b1deb + t_beddf06422 + t_bff59c9314 + t_f7d688c57b
+        + thrust;
+    let t_2568acc206 = dxi2 * pre.k_6e3b2da709 * t_2098bdff78;
+    let t_231b8d4031 = pre.k_7b33918559 * t_eb103ff6da;
+    let t_f07a3d9e61 = pre.k_8ecf5cc22a + t_231b8d4031;
+    let t_4dfa45c368 = t_4169bae1ff * t_f07a3d9e61;
+    let t_5586502fd8 = pre.k_f7ff0ed6d4 * t_511e3bff32 * t_5adf8a1a4c;
+    let t_aa1dac03c9 = pre.k_85c3f62673 * t_155a9713e6 * t_cfe9eea767;
+    let t_e2a061724c = pre.k_c6b0ca882d * t_609dea5a76;
+    let t_eb3861e1bd = pre.k_477ec8959b + t_4dfa45c368 + t_5586502fd8 + t_aa1dac03c9
+        + t_e2a061724c;
+    let t_84b525ab90 = t_eb3861e1bd * xi3;
+    let t_1e70309d94 = pre.k_09a3036fa0 * t_511e3bff32;
+    let t_4f42f54b0e = pre.k_3fa550258a + t_1e70309d94;
+    let t_960e999a4d = t_4f42f54b0e * t_8693a5ec29;
+    let t_b32d09d71c = dxi3 * pre.k_9eafb99d04;
+    let t_d1cb5bf729 = pre.k_a90a3b2457 * t_0737af42d9 * t_d0d3e2ca51;
+    let t_3769e26dc1 = t_2568acc206 + t_84b525ab90 + t_960e999a4d + t_b32d09d71c
+        + t_d1cb5bf729;
     [
-        pre.h_984e5bb769,
-        t_8d4891f232,
-        t_2a825c285e,
-        t_2d8ce4b509,
-        t_179ed8bf67,
-        t_5466cb7371,
-        t_9d073bbaea,
-        t_b03b4af50f,
-        t_731a351c5e,
-        t_4f74b525ec,
-        t_12dac91827,
-        t_d107617bfd,
-        t_b11b736bf3,
-        t_909c8d3a15,
+        pre.k_8f8d6f1dec,
+        t_3e378c17e6,
+        t_cfa444c53e,
+        t_d024de69e0,
+        t_7afb74d087,
+        t_e1e6932edf,
+        t_d560932f8d,
+        t_e665694794,
+        t_b833aeedb9,
+        t_5be8c23592,
+        t_cd1c53ef31,
+        t_7a5f98cfb8,
+        t_6039783d5e,
+        t_3769e26dc1,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -2926,7 +5778,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 168 per call (197 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
+///Total ops: 174 per call (210 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -2945,137 +5797,137 @@ pub fn energies<T: Real>(
     let sliding = u[1];
     let contact_a = u[2];
     let contact_d = u[3];
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_761141e269 = t_0737af42d9 * xi3;
+    let t_07d2b4f234 = pre.k_fce9a3caf5 * t_511e3bff32 * t_761141e269;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_45839c5d9a = pre.k_cd8f8fb91c * t_eb103ff6da;
+    let t_07b71d1a1b = pre.k_c21836681c + t_45839c5d9a;
+    let t_52bcb5dcf3 = dxi3 * t_07b71d1a1b;
+    let t_be45273122 = t_07d2b4f234 + t_52bcb5dcf3;
+    let t_1fdce6c9a5 = dxi3 * t_be45273122;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
     let t_cf5445d804 = dxi2 * dxi2;
-    let t_22fc2a802e = pre.h_fcc68df7f1 * t_cf5445d804;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_d044869086 = pre.rocket_mass * t_b0d472797a;
-    let t_00ed972199 = dxi3 * t_d044869086;
-    let t_1d5fefc9ae = t_00ed972199 * (-xi2);
-    let t_c366ef6a66 = pre.rocket_mass * xi2;
-    let t_578912aa11 = pre.h_43bde59b47 - t_c366ef6a66;
-    let t_6b0550df76 = dxi0 * t_578912aa11;
-    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
-    let t_bd081fed95 = pre.h_30681fcf3b * t_b0d472797a;
-    let t_4e50eb00c8 = pre.h_d1305c8753 + t_bd081fed95;
-    let t_f18bc4a22a = dxi3 * t_4e50eb00c8;
-    let t_0d52946728 = t_6b0550df76 + t_748f67f455 + t_f18bc4a22a;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_6a2e2a253f = pre.k_28ecc33d88 * t_bc3db0bdc4 * t_cf5445d804 * t_f3340962e1;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_388cae6851 = t_0d52946728 * t_8693a5ec29;
-    let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
-    let t_32f70abea7 = pre.h_fc69cb6b99 * t_b0d472797a;
-    let t_bb1d3ed05e = pre.h_abd0066c66 - t_32f70abea7;
-    let t_46a35e114c = dxi3 * t_bb1d3ed05e;
-    let t_d1c32c2426 = t_429c8b84cd + t_46a35e114c;
-    let t_53b9ac1206 = t_609dea5a76 * t_d1c32c2426;
-    let t_b18a420ecf = pre.h_30681fcf3b * (-xi2);
-    let t_0232e0d9c9 = pre.h_a5103d4802 + t_b18a420ecf;
-    let t_2191002b2c = t_0232e0d9c9 * t_8693a5ec29;
-    let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
-    let t_500b2a938a = pre.h_fcc68df7f1 * t_6fd5e69ddc;
-    let t_2cc9099db5 = pre.h_cd71a0ad3d + t_500b2a938a;
-    let t_03278c25f7 = t_2cc9099db5 * xi3;
-    let t_e31cc1957f = pre.h_b5e3fa84da + t_32f70abea7;
-    let t_219e121c30 = t_8693a5ec29 * t_e31cc1957f;
-    let t_b3eeb05b5c = t_4e50eb00c8 * t_609dea5a76;
-    let t_02138d040f = t_03278c25f7 + t_219e121c30 + t_b3eeb05b5c;
-    let t_73c4de4b29 = t_02138d040f * xi3;
-    let t_a63846127e = pre.h_fcc68df7f1 * xi2;
-    let t_a6c0c4edf0 = pre.h_fc69cb6b99 * t_609dea5a76;
-    let t_cf8faf6ce3 = t_a63846127e + t_a6c0c4edf0;
-    let t_cee0fc3fb9 = t_cf8faf6ce3 * xi2;
-    let t_82e04cc15d = pre.h_4927dce37d * t_609dea5a76;
-    let t_74b7a60d29 = pre.h_df61007772 + t_82e04cc15d;
-    let t_f14545f944 = T::c(0.5) * t_74b7a60d29;
-    let t_ee44c2e51d = t_2191002b2c + t_73c4de4b29 + t_cee0fc3fb9 + t_f14545f944;
-    let t_7bc49ed913 = dxi1 * t_ee44c2e51d;
-    let t_c0944fd714 = dxi3 * pre.h_56ec1904e4;
-    let t_cbbcd62f1a = dxi0 * pre.h_64b45b92da;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_82ff1f299d = dxi2 * t_4ac7a20903;
-    let t_525e9f7202 = t_82ff1f299d * t_a6c0c4edf0;
-    let t_ca7e6b5198 = t_82ff1f299d * t_c366ef6a66;
-    let t_4b0accc223 = t_525e9f7202 + t_ca7e6b5198;
-    let t_55a25242ee = pre.h_30681fcf3b * t_82ff1f299d * t_8693a5ec29;
-    let t_aad510fd5a = dxi2 * pre.rocket_mass;
-    let t_5d30945aa1 = t_aad510fd5a * t_b0d472797a;
-    let t_5229457303 = pre.h_47193ecf37 + t_d044869086;
-    let t_d6540c4930 = dxi0 * t_5229457303 * t_609dea5a76;
-    let t_a22467d6d6 = t_55a25242ee + t_5d30945aa1 + t_d6540c4930 - t_4b0accc223;
-    let t_e9a966059e = t_a22467d6d6 * xi3;
-    let t_9e88e17cf3 = t_1d5fefc9ae + t_388cae6851 + t_53b9ac1206 + t_7bc49ed913
-        + t_c0944fd714 + t_cbbcd62f1a + t_e9a966059e;
-    let t_4fe898f37d = dxi1 * t_9e88e17cf3;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_655b6c6f87 = t_22fc2a802e * t_5850004d26 * xi3;
-    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
-    let t_a01083bd75 = pre.rocket_mass * t_14a13cf7e5 * t_82ff1f299d;
-    let t_a368859d6f = t_00ed972199 * t_82ff1f299d;
-    let t_36172a7af6 = t_655b6c6f87 + t_a01083bd75 + t_a368859d6f;
-    let t_6ca57c4a00 = t_36172a7af6 * xi3;
-    let t_86cba7fe27 = dxi3 * dxi3;
-    let t_c5c23a9943 = t_2cc9099db5 * t_86cba7fe27;
-    let t_a3068f7456 = dxi0 * pre.h_d76da7d538;
-    let t_d1ad7a4151 = t_609dea5a76 * t_aad510fd5a;
-    let t_e1d037029d = t_a3068f7456 + t_d1ad7a4151;
-    let t_d79a6e9dde = dxi0 * t_e1d037029d;
-    let t_e288d038fc = dxi3 * t_14a13cf7e5 * t_5229457303;
-    let t_4f9d4b61b4 = t_22fc2a802e + t_4fe898f37d + t_6ca57c4a00 + t_c5c23a9943
-        + t_d79a6e9dde + t_e288d038fc;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_13bbfd28f1 = pre.h_948612ed9e + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_354367a1ee = t_13bbfd28f1 * xi1;
-    let t_396f81179f = pre.h_bcaa8d1793 * t_b0d472797a;
-    let t_368cd45e03 = pre.h_e99473fa80 + t_396f81179f;
-    let t_306b827eed = t_368cd45e03 * t_8693a5ec29;
-    let t_0146aedcec = pre.h_977a76fcd1 * t_609dea5a76;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_875194c4a1 = pre.h_7e2b8bbce4 * sliding * t_37ebdb5cc7 * t_8693a5ec29;
-    let t_bf70eed79f = pre.h_7ae66814c2 + t_0146aedcec + t_875194c4a1;
-    let t_e3574c229d = t_bf70eed79f * xi3;
-    let t_6ec4a1c33c = t_306b827eed + t_e3574c229d;
-    let t_5b2e259a42 = t_6ec4a1c33c * xi3;
-    let t_0c53895804 = xi0 * xi0;
-    let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
-    let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
-    let t_7f6550d096 = contact_d * t_9cb6bb42b3;
-    let t_adf5292e1a = pre.h_fb99ddbe5c * t_609dea5a76;
-    let t_87d12aa752 = t_2459ecbdfa + t_7f6550d096 + t_adf5292e1a;
-    let t_6f7b347b82 = T::c(0.5) * t_87d12aa752;
-    let t_85ed8dd913 = pre.h_bcaa8d1793 * t_609dea5a76 * xi2;
-    let t_8b5da89295 = pre.h_18122b3624 * xi0;
-    let t_77f67534bd = pre.h_fc8976b5c2 + t_354367a1ee + t_5b2e259a42 + t_6f7b347b82
-        + t_85ed8dd913 + t_8b5da89295;
-    let t_53a170e99b = pre.h_3b3aee2f61 * t_86cba7fe27;
+    let t_256d771b7a = dxi0 * pre.k_165cc86c5d * t_761141e269;
+    let t_ef383f0eda = pre.k_ce3e22bf59 * t_511e3bff32;
+    let t_5e84057751 = pre.k_58bf854d3f + t_ef383f0eda;
+    let t_f586acf778 = dxi0 * dxi3 * t_5e84057751;
+    let t_c3e9d64a19 = t_256d771b7a + t_f586acf778;
+    let t_ca7002a03d = t_8693a5ec29 * t_c3e9d64a19;
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_60135c3375 = T::c(0.5) * t_53b55f61c0 * t_de33480727;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_56cb672a60 = T::c(0.5) * dxi1 * t_7ad80cfc58;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_c1d0eeb098 = t_56cb672a60 + t_a6a8516a3d;
-    let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
-    let t_525d0e4eb6 = t_53a170e99b + t_60135c3375 + t_68da5bacf5;
-    [t_4f9d4b61b4, t_77f67534bd, t_525d0e4eb6]
+    let t_ea4d64b623 = pre.k_b9f6876817 * t_53b55f61c0;
+    let t_fac4800fe5 = pre.k_ccd3d96822 * t_cf5445d804;
+    let t_33e1ddabdd = dxi2 * pre.k_e20935f056 * t_511e3bff32;
+    let t_fb66794e7f = pre.k_dc298ede61 * t_0737af42d9 * xi2;
+    let t_a4152a205d = t_33e1ddabdd + t_fb66794e7f;
+    let t_35131e9b92 = t_a4152a205d * xi3;
+    let t_363aeece40 = pre.k_e4e2b0e837 * t_761141e269;
+    let t_198c51ff35 = pre.k_e748e630f6 * xi2;
+    let t_2b7953afc3 = pre.k_6e6828019d + t_198c51ff35;
+    let t_523b9c0033 = dxi0 * t_2b7953afc3;
+    let t_d863955c4a = pre.k_4b64f82da2 * t_511e3bff32;
+    let t_dc71626f34 = pre.k_4f9105feed + t_d863955c4a;
+    let t_e0e7a5e332 = dxi3 * t_dc71626f34;
+    let t_e2fc19fae0 = dxi2 * pre.k_2ed91a8c2e;
+    let t_4094223924 = t_363aeece40 + t_523b9c0033 + t_e0e7a5e332 + t_e2fc19fae0;
+    let t_4933181738 = t_4094223924 * t_8693a5ec29;
+    let t_54a3481566 = dxi0 * pre.k_03cd25e58a;
+    let t_2e0b579d92 = pre.k_c279245b1f * t_511e3bff32 * xi2;
+    let t_1853b76ab4 = pre.k_ef839886a3 + t_2e0b579d92;
+    let t_8aeb5bf15d = dxi3 * t_1853b76ab4;
+    let t_bba19a1ac7 = pre.k_8d07713bc2 * t_511e3bff32;
+    let t_c61cecb8d3 = pre.k_6359dcd9f7 + t_bba19a1ac7;
+    let t_7524dd96c6 = t_c61cecb8d3 * xi3;
+    let t_ee479ea708 = pre.k_5195d895df * xi2;
+    let t_2c92421f36 = pre.k_328873d9ea + t_7524dd96c6 + t_ee479ea708;
+    let t_47c312c1be = t_2c92421f36 * t_609dea5a76;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_64965d4154 = pre.k_f45f27a751 * t_8c4cff8eae;
+    let t_fbbf4bdef8 = pre.k_2f93934ed3 * t_511e3bff32;
+    let t_b1c6dab950 = pre.k_ef3a37b3f5 + t_fbbf4bdef8;
+    let t_60b0370a8b = t_b1c6dab950 * xi3;
+    let t_f72baf1a20 = pre.k_7f3f344fd7 * xi2;
+    let t_ded789f4f6 = pre.k_d4ba4f1c86 + t_60b0370a8b + t_f72baf1a20;
+    let t_d13689131d = t_8693a5ec29 * t_ded789f4f6;
+    let t_09c9db0c94 = pre.k_42e18926ea * t_eb103ff6da;
+    let t_4414b0510b = pre.k_ed0984a74e + t_09c9db0c94;
+    let t_f8667b0790 = t_4414b0510b * t_f3340962e1;
+    let t_adcd3abd01 = pre.k_b2a0e46813 + t_47c312c1be + t_64965d4154 + t_d13689131d
+        + t_f8667b0790;
+    let t_94680229c9 = dxi1 * t_adcd3abd01;
+    let t_1bf1826435 = dxi2 * pre.k_a26c1e41aa;
+    let t_324cf15d3a = pre.k_b76498165a * t_0737af42d9;
+    let t_9df1f90718 = pre.k_c2d545eae4 * t_511e3bff32;
+    let t_e71535c6b9 = pre.k_3c2e64d13d + t_9df1f90718;
+    let t_700b6f4c7b = dxi0 * t_e71535c6b9;
+    let t_69b8e0acac = t_324cf15d3a + t_700b6f4c7b;
+    let t_65c8c8eee7 = t_69b8e0acac * xi3;
+    let t_6a87b091de = pre.k_4a8a767468 * t_511e3bff32;
+    let t_59d6aad838 = pre.k_60e5ca7a14 + t_6a87b091de;
+    let t_ad844678c7 = dxi3 * t_59d6aad838;
+    let t_a56da781f3 = t_1bf1826435 + t_65c8c8eee7 + t_ad844678c7;
+    let t_9c3109c968 = t_609dea5a76 * t_a56da781f3;
+    let t_f3233397be = t_35131e9b92 + t_4933181738 + t_54a3481566 + t_8aeb5bf15d
+        + t_94680229c9 + t_9c3109c968;
+    let t_fcbbdf117b = dxi1 * t_f3233397be;
+    let t_ff89c26d77 = dxi0 * dxi2 * pre.k_9c488434c3 * t_609dea5a76;
+    let t_f7d6071e13 = t_1fdce6c9a5 + t_6a2e2a253f + t_ca7002a03d + t_ea4d64b623
+        + t_fac4800fe5 + t_fcbbdf117b + t_ff89c26d77;
+    let t_0c53895804 = xi0 * xi0;
+    let t_0c4f082a8c = contact_d * pre.k_553fd90650 * t_0c53895804;
+    let t_30ab6963cb = pre.k_244e63b195 * t_f3340962e1;
+    let t_86055b56fe = pre.k_5183c858dd * xi0;
+    let t_10c98358c0 = contact_a * pre.k_1b2fcd7421 * xi0;
+    let t_6675a9deb9 = contact_a * pre.k_a729adb06b;
+    let t_ebc42b68dd = contact_d * pre.k_a729aab06b;
+    let t_3c1e497bff = pre.k_33c535b19d + t_6675a9deb9 + t_ebc42b68dd;
+    let t_57c67f825c = t_3c1e497bff * xi1;
+    let t_8b5628824f = contact_d * pre.k_1b2fc87421 * xi0;
+    let t_fa0cbb0205 = pre.k_5183c758dd + t_10c98358c0 + t_57c67f825c + t_8b5628824f;
+    let t_9c005946dd = t_fa0cbb0205 * xi1;
+    let t_554fcc55d6 = pre.k_bd49000970 * t_f3340962e1;
+    let t_fd536cfafd = pre.k_3ca3d7ece4 * xi2;
+    let t_26dc6fe40f = pre.k_e62889e57c + t_554fcc55d6 + t_fd536cfafd;
+    let t_9d2aecf7b3 = t_26dc6fe40f * t_609dea5a76;
+    let t_bf01403c51 = contact_a * pre.k_553fde0650 * t_0c53895804;
+    let t_01ce3a7992 = pre.k_8ad48da548 * t_511e3bff32;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_2c311a6f19 = pre.k_87fa6fc948 * sliding * t_cfe9eea767 * xi3;
+    let t_383d164bc1 = pre.k_eeb39407cd + t_01ce3a7992 + t_2c311a6f19;
+    let t_c4d9ea0342 = t_383d164bc1 * t_8693a5ec29 * xi3;
+    let t_96ee38325d = pre.k_f9d9faa03c + t_0c4f082a8c + t_30ab6963cb + t_86055b56fe
+        + t_9c005946dd + t_9d2aecf7b3 + t_bf01403c51 + t_c4d9ea0342;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_64bfc88339 = pre.k_56da3c9c18 * t_86cba7fe27;
+    let t_06f7788f57 = contact_a * pre.k_11175797e3;
+    let t_de5fa19441 = contact_d * pre.k_11175297e3;
+    let t_a97fa98350 = t_06f7788f57 + t_de5fa19441;
+    let t_bc4669b76b = t_53b55f61c0 * t_a97fa98350;
+    let t_3865732ccf = contact_d * pre.k_03e14ea735;
+    let t_a5be55eb7f = contact_a * pre.k_03e153a735;
+    let t_2e93d8fe61 = t_3865732ccf + t_a5be55eb7f;
+    let t_06e0012cff = dxi0 * t_2e93d8fe61;
+    let t_24727ac8c6 = contact_a * pre.k_e7b6c5620d;
+    let t_97f69bac66 = contact_d * pre.k_e7b6c2620d;
+    let t_e750756c76 = pre.k_4762ea9c10 + t_24727ac8c6 + t_97f69bac66;
+    let t_56bfcdc1d8 = dxi1 * t_e750756c76;
+    let t_79c1f9473f = t_06e0012cff + t_56bfcdc1d8;
+    let t_e93fcadbf4 = dxi1 * t_79c1f9473f;
+    let t_1132524c87 = t_64bfc88339 + t_bc4669b76b + t_e93fcadbf4;
+    [t_f7d6071e13, t_96ee38325d, t_1132524c87]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -3104,7 +5956,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 254 per call (180 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 242 per call (206 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -3124,238 +5976,224 @@ pub fn terms<T: Real>(
     let contact_a = u[2];
     let contact_d = u[3];
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
-    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
-    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
-    let t_3abe172f65 = T::c(0.5) * dxi1;
-    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
-    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
-    let t_76992012b6 = dxi1 * t_a84c29a074;
-    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
-    let t_4fc28b2db6 = pre.h_0aad632840 * (-dxi0);
-    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
-    let t_a5f48b62ce = t_4fc28b2db6 + t_f374f4a29a;
-    let t_4d529d4b3a = dxi1 * t_a5f48b62ce;
-    let t_8a4138c47d = t_0e4bcd6e60 + t_4d529d4b3a;
-    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
-    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
-    let t_fdca136db9 = pre.h_831629bf48 * t_3abe172f65;
-    let t_d28a050709 = t_1df197dd4d + t_fdca136db9;
-    let t_dbd041be24 = dxi1 * t_d28a050709;
-    let t_2f210600e8 = t_81e8221b83 + t_dbd041be24;
-    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
-    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
-    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
-    let t_ec00ce61ac = dxi1 * t_899d819bca;
-    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
-    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
+    let t_562bb851cd = pre.k_5cd3f6998c * t_53b55f61c0;
+    let t_340529bcc0 = dxi1 * pre.k_ef96fb666f;
+    let t_d642ce0e39 = dxi0 * pre.k_280af17eb8;
+    let t_02bf9ebd12 = t_340529bcc0 + t_d642ce0e39;
+    let t_5fd355edb9 = dxi1 * t_02bf9ebd12;
+    let t_90daf5bcf1 = pre.k_f7c61e6674 * t_53b55f61c0;
+    let t_0fe9fe78a9 = t_5fd355edb9 + t_90daf5bcf1;
+    let t_af0a3fd38b = dxi1 * pre.k_42a4ad89b5;
+    let t_b7eb2c8a74 = dxi0 * pre.k_79ac8fede4;
+    let t_b90a0006f8 = t_af0a3fd38b + t_b7eb2c8a74;
+    let t_1c0714bee3 = dxi1 * t_b90a0006f8;
+    let t_f60484ceb2 = pre.k_3b4eea89b2 * t_53b55f61c0;
+    let t_f12a9cdefe = t_1c0714bee3 + t_f60484ceb2;
+    let t_5440cf8bc1 = pre.k_c6c25611f1 * t_53b55f61c0;
+    let t_3f846a7462 = dxi0 * pre.k_db2075f090;
+    let t_8de6ca2a56 = dxi1 * pre.k_bc06b311ea;
+    let t_24156abab0 = t_3f846a7462 + t_8de6ca2a56;
+    let t_7982caabf9 = dxi1 * t_24156abab0;
+    let t_2d68914bf9 = t_5440cf8bc1 + t_7982caabf9;
+    let t_0296cdf87b = dxi0 * pre.k_9dea713861;
+    let t_413b53426c = dxi1 * pre.k_f41070ea3a;
+    let t_58f1cfa3b4 = t_0296cdf87b + t_413b53426c;
+    let t_1bf73395ac = dxi1 * t_58f1cfa3b4;
+    let t_591914f037 = pre.k_fa8c33ea3d * t_53b55f61c0;
+    let t_739b2457af = t_1bf73395ac + t_591914f037;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_2d47f065fb = pre.h_30681fcf3b * t_8693a5ec29;
-    let t_2fbda0afb7 = dxi2 * t_2d47f065fb;
-    let t_aad510fd5a = dxi2 * pre.rocket_mass;
-    let t_4f7140fb55 = t_aad510fd5a * xi2;
-    let t_a6c0c4edf0 = pre.h_fc69cb6b99 * t_609dea5a76;
-    let t_9284f98e39 = dxi2 * t_a6c0c4edf0;
-    let t_16325375c2 = t_4f7140fb55 + t_9284f98e39;
-    let t_586e1125dc = t_2fbda0afb7 - t_16325375c2;
-    let t_21bd33cc2b = t_4ac7a20903 * t_586e1125dc * xi3;
-    let t_429c8b84cd = dxi2 * pre.h_30681fcf3b;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_fbd1d4562e = dxi3 * t_b0d472797a;
-    let t_456bd13077 = pre.h_e7c0b8a717 * t_fbd1d4562e;
-    let t_e80d4e7f90 = t_429c8b84cd + t_456bd13077;
-    let t_45bc314574 = t_609dea5a76 * t_e80d4e7f90;
-    let t_1ab842660c = t_2d47f065fb * (-xi2);
+    let t_f4f6cdc134 = t_511e3bff32 * t_609dea5a76;
+    let t_336c2fcbf5 = pre.k_468429211c * t_f4f6cdc134 * xi3;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_84762aac92 = pre.k_5c6bc200a7 * t_99b46e71ca;
+    let t_4a410e5bbe = pre.k_e1bf62cdb8 + t_336c2fcbf5 + t_84762aac92;
+    let t_9b483f2499 = dxi0 * t_4a410e5bbe;
+    let t_5ed7b07d63 = pre.k_56a4c4562a * t_511e3bff32 * xi2;
+    let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
+    let t_78791724c6 = pre.k_4e2cd504cf * t_a647d4ce8b;
+    let t_d46a6450ef = pre.k_b9a8fc355c * t_f4f6cdc134;
+    let t_b59c5710e9 = t_5ed7b07d63 + t_78791724c6 + t_d46a6450ef;
+    let t_b718d99252 = dxi3 * t_b59c5710e9;
+    let t_38af0ae6e1 = pre.k_29f3329713 * t_609dea5a76;
+    let t_8d0816d68e = pre.k_05f2150dfd * t_8693a5ec29;
+    let t_2182dc86ac = pre.k_c51d14f6dd * t_511e3bff32;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_3729538be6 = pre.k_b350d18af7 * t_72f1a8122e * t_8693a5ec29;
+    let t_8346b0d9c2 = pre.k_b3dff248c8 * t_609dea5a76 * t_72f1a8122e;
+    let t_91e6666235 = pre.k_1aa2d3b250 * t_72f1a8122e * xi2;
+    let t_5428700ff5 = t_2182dc86ac + t_3729538be6 + t_8346b0d9c2 + t_91e6666235;
+    let t_b9bcc18178 = t_5428700ff5 * xi3;
+    let t_86e8f5365d = t_38af0ae6e1 + t_8d0816d68e + t_b9bcc18178;
+    let t_c7e607f584 = dxi2 * t_86e8f5365d;
     let t_8c4cff8eae = xi2 * xi2;
-    let t_fccbf40b5d = pre.rocket_mass * t_8c4cff8eae;
-    let t_52644e1608 = pre.h_d1a8616304 + t_fccbf40b5d;
-    let t_484f50962a = T::c(0.5) * t_52644e1608;
-    let t_90eeba3ffa = t_8693a5ec29 * t_b0d472797a;
-    let t_1bbe49d3f5 = pre.h_fc69cb6b99 * t_90eeba3ffa;
-    let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
-    let t_56cfbc3365 = pre.h_fcc68df7f1 * t_6fd5e69ddc * xi3;
-    let t_8e45ba3ef5 = pre.h_30681fcf3b * t_609dea5a76 * t_b0d472797a;
-    let t_fdef3104e6 = t_1bbe49d3f5 + t_56cfbc3365 + t_8e45ba3ef5;
-    let t_7cce66eae9 = t_fdef3104e6 * xi3;
-    let t_d00ee31a3c = t_a6c0c4edf0 * xi2;
-    let t_a6aa132195 = t_1ab842660c + t_484f50962a + t_7cce66eae9 + t_d00ee31a3c;
-    let t_a301e329ac = dxi1 * t_a6aa132195;
-    let t_434902af75 = dxi0 * t_609dea5a76;
-    let t_cae01caf39 = t_434902af75 * t_b0d472797a;
-    let t_ccd1f050b9 = dxi2 * t_b0d472797a;
-    let t_e219b0440e = t_cae01caf39 + t_ccd1f050b9;
-    let t_b516058e8a = pre.rocket_mass * t_e219b0440e * xi3;
-    let t_dacd760789 = dxi0 * pre.h_30681fcf3b;
-    let t_891a592eab = pre.rocket_mass * t_fbd1d4562e;
-    let t_e4b0fe5279 = t_891a592eab * (-xi2);
-    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
-    let t_79d280a96a = pre.rocket_mass * (-dxi0) * xi2;
-    let t_cfc51e0368 = pre.h_30681fcf3b * t_fbd1d4562e;
-    let t_0157a41031 = t_748f67f455 + t_79d280a96a + t_cfc51e0368;
-    let t_fd845abc1c = t_0157a41031 * t_8693a5ec29;
-    let t_892162db7f = t_21bd33cc2b + t_45bc314574 + t_a301e329ac + t_b516058e8a
-        + t_dacd760789 + t_e4b0fe5279 + t_fd845abc1c;
-    let t_15ec0ffd10 = dxi1 * t_892162db7f;
-    let t_cf5445d804 = dxi2 * dxi2;
+    let t_21e814f23b = pre.k_ada9c26f93 * t_8c4cff8eae;
+    let t_145254724e = t_609dea5a76 * xi2;
+    let t_65cb917a33 = pre.k_349ab16417 * t_145254724e;
+    let t_674684fe1e = pre.k_5a8a309796 * t_99b46e71ca;
+    let t_3cf6a44f14 = pre.k_ed858bf8ac * t_a647d4ce8b;
+    let t_cc8e7ca7a6 = pre.k_b25c199109 * t_f4f6cdc134;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_f8caa25cd5 = pre.k_bac6caf386 * t_eb103ff6da * xi3;
+    let t_8c92082049 = t_3cf6a44f14 + t_cc8e7ca7a6 + t_f8caa25cd5;
+    let t_e7817e9a44 = t_8c92082049 * xi3;
+    let t_3443740ba9 = pre.k_6caee44132 + t_21e814f23b + t_65cb917a33 + t_674684fe1e
+        + t_e7817e9a44;
+    let t_e7a4e06bf3 = dxi1 * t_3443740ba9;
+    let t_6786819561 = t_9b483f2499 + t_b718d99252 + t_c7e607f584 + t_e7a4e06bf3;
+    let t_44a269714b = dxi1 * t_6786819561;
+    let t_32c92b980c = dxi3 * pre.k_c28026a904 * t_a647d4ce8b;
+    let t_48566aa58e = dxi0 * pre.k_647fc1412d;
+    let t_403d41d646 = t_32c92b980c + t_48566aa58e;
+    let t_6ed105627e = dxi0 * t_403d41d646;
+    let t_31f51d0287 = dxi3 * pre.k_3c55874bbb * t_511e3bff32 * t_72f1a8122e * xi3;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
     let t_f3340962e1 = xi3 * xi3;
-    let t_6033c62f98 = pre.h_fcc68df7f1 * t_4ac7a20903 * t_cf5445d804 * t_f3340962e1;
-    let t_25939cadd5 = t_aad510fd5a * t_fbd1d4562e;
-    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
-    let t_39e17c6716 = t_14a13cf7e5 * t_aad510fd5a;
-    let t_09901cce97 = t_25939cadd5 + t_39e17c6716;
-    let t_65dddb73cb = t_09901cce97 * xi3;
-    let t_36c0e775d0 = t_6033c62f98 + t_65dddb73cb;
-    let t_2e680915be = t_36c0e775d0 * t_4ac7a20903;
-    let t_171a27ab9f = dxi2 * t_434902af75;
+    let t_bcf2fb8dd1 = pre.k_20e57e535d * t_bc3db0bdc4 * t_f3340962e1;
+    let t_d6419bbf4e = pre.k_775d134138 + t_bcf2fb8dd1;
+    let t_a6d160e1fa = dxi2 * t_d6419bbf4e;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_1c85e23cc7 = pre.k_49bf35fe87 * t_72f1a8122e * t_99b81271ca;
+    let t_4f6fada7f4 = pre.k_44a4b0a4ad * t_609dea5a76;
+    let t_adb59bb326 = t_1c85e23cc7 + t_4f6fada7f4;
+    let t_e9cb6e54ab = dxi0 * t_adb59bb326;
+    let t_638fd3c6eb = t_31f51d0287 + t_a6d160e1fa + t_e9cb6e54ab;
+    let t_7841612492 = dxi2 * t_638fd3c6eb;
     let t_86cba7fe27 = dxi3 * dxi3;
-    let t_2d8a4ad2bf = t_6fd5e69ddc * t_86cba7fe27;
-    let t_b3e60c7b9c = t_2d8a4ad2bf + t_53b55f61c0 + t_cf5445d804;
-    let t_485ea16dea = T::c(0.5) * t_b3e60c7b9c;
-    let t_a9d02988ba = t_171a27ab9f + t_485ea16dea;
-    let t_94b517d5b9 = pre.rocket_mass * t_a9d02988ba;
-    let t_c40309e080 = t_14a13cf7e5 * t_891a592eab;
-    let t_29baa458f2 = t_15ec0ffd10 + t_2e680915be + t_94b517d5b9 + t_c40309e080;
+    let t_fabc8de006 = pre.k_bd53f8bd2c * t_86cba7fe27 * t_eb103ff6da;
+    let t_bec1dacc88 = t_44a269714b + t_6ed105627e + t_7841612492 + t_fabc8de006;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
-    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
-    let t_0526e319c6 = pre.h_cd71a0ad3d * t_86cba7fe27;
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_54da5c34e6 = dxi0 * dxi3 * pre.h_979313d228 * t_a05e710e12;
-    let t_469b01c234 = dxi0 * pre.h_6116794c7e;
-    let t_dab14a6738 = dxi3 * pre.h_8049519717;
-    let t_3c3cffed94 = t_469b01c234 + t_dab14a6738;
-    let t_8334c0ac41 = t_3c3cffed94 * t_8693a5ec29;
-    let t_e019d92c74 = pre.h_979313d228 * t_434902af75 * xi3;
-    let t_50b63a7b1d = t_8334c0ac41 + t_e019d92c74;
-    let t_24223564ae = T::c(-0.5) * t_50b63a7b1d;
-    let t_9285fe3a3d = dxi0 * pre.h_64a3138809;
-    let t_0336a3e4c3 = pre.h_dc1a7f77cf * t_a05e710e12;
-    let t_82e04cc15d = pre.h_4927dce37d * t_609dea5a76;
-    let t_f365520d9a = pre.h_4e2dc94809 + t_82e04cc15d;
-    let t_396b54829d = T::c(0.5) * t_f365520d9a;
-    let t_398b021a99 = pre.h_cd71a0ad3d * xi3;
-    let t_be46d9c3fb = pre.h_8049519717 * t_609dea5a76;
-    let t_f25cf0e969 = pre.h_d12537d17f * t_8693a5ec29;
-    let t_19e6f263a9 = t_be46d9c3fb + t_f25cf0e969;
-    let t_f4198816f2 = T::c(-0.5) * t_19e6f263a9;
-    let t_1092d6c01f = t_398b021a99 + t_f4198816f2;
-    let t_c6912fa90b = t_1092d6c01f * xi3;
-    let t_48da02fd6e = t_0336a3e4c3 + t_396b54829d + t_c6912fa90b;
-    let t_a539678a7e = dxi1 * t_48da02fd6e;
-    let t_c0944fd714 = dxi3 * pre.h_56ec1904e4;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_c0c7fa6e88 = dxi3 * pre.h_d12537d17f * t_97c4fe423a;
-    let t_1b1081349f = t_24223564ae + t_9285fe3a3d + t_a539678a7e + t_c0944fd714
-        + t_c0c7fa6e88;
-    let t_85ea09e928 = dxi1 * t_1b1081349f;
-    let t_8c667eedee = pre.h_1fee1cc90a * t_6fbca15245;
-    let t_cd2d2cae08 = t_0526e319c6 + t_54da5c34e6 + t_85ea09e928 + t_8c667eedee;
-    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
-    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
-    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
-    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
-    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
-    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_614dd41846 = pre.k_028a8bd8a0 * t_4169bae1ff;
+    let t_2bda68f2c1 = pre.k_00173aa410 * t_86cba7fe27;
+    let t_49b0e9640e = dxi3 * pre.k_207be83140 * t_8693a5ec29;
+    let t_fbb37c307f = dxi0 * pre.k_f8cf2ba40c;
+    let t_2435df65a0 = t_49b0e9640e + t_fbb37c307f;
+    let t_9104b59932 = dxi0 * t_2435df65a0;
+    let t_2870647dbc = pre.k_79af5efc44 * t_609dea5a76 * xi3;
+    let t_6b8e001af2 = pre.k_3d21fb4ad7 * t_8693a5ec29;
+    let t_6c9c5367f6 = pre.k_bf661a5b37 + t_2870647dbc + t_6b8e001af2;
+    let t_4cca51c968 = dxi0 * t_6c9c5367f6;
+    let t_117d7e5e5b = pre.k_9965549067 * t_8693a5ec29;
+    let t_95d7f3b30e = pre.k_21ea066c4e * t_609dea5a76;
+    let t_a84b40fa83 = pre.k_12d7460700 + t_117d7e5e5b + t_95d7f3b30e;
+    let t_51ab6c69ff = dxi3 * t_a84b40fa83;
+    let t_02b7a300af = pre.k_726c3dafea * t_8693a5ec29;
+    let t_449fca5f21 = pre.k_55818fb105 * t_609dea5a76;
+    let t_493a2c5ddf = pre.k_c96edd14e0 * xi3;
+    let t_a2b0d1b4c7 = pre.k_04f60f76bf * t_8693a5ec29;
+    let t_3d7d6c44f6 = t_449fca5f21 + t_493a2c5ddf + t_a2b0d1b4c7;
+    let t_48c52e7851 = t_3d7d6c44f6 * xi3;
+    let t_63f35993ab = pre.k_046fb40702 * t_609dea5a76;
+    let t_bc2bfcaf6b = pre.k_eeed68a406 + t_02b7a300af + t_48c52e7851 + t_63f35993ab;
+    let t_edce904a46 = dxi1 * t_bc2bfcaf6b;
+    let t_598f8524c7 = t_4cca51c968 + t_51ab6c69ff + t_edce904a46;
+    let t_b096b4326e = dxi1 * t_598f8524c7;
+    let t_246f93b5c6 = t_2bda68f2c1 + t_9104b59932 + t_b096b4326e;
+    let t_45740a093a = dxi1 * pre.k_b1f52362d2;
+    let t_a2f3da887c = dxi0 * pre.k_53cfebd969;
+    let t_b5ee80d328 = t_45740a093a + t_a2f3da887c;
+    let t_4e7782b0a7 = dxi1 * t_b5ee80d328;
+    let t_81ae60403a = pre.k_ab790062cf * t_53b55f61c0;
+    let t_91877d16ab = t_4e7782b0a7 + t_81ae60403a;
     let t_0c53895804 = xi0 * xi0;
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_0b91242b2d = pre.h_5969861719 * t_0c53895804 * t_65b57353c6;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
-    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_d9c5a6d001 = t_0214eb6304 * xi0;
-    let t_9fc32ce3bd = t_d15ff291e7 + t_d9c5a6d001;
-    let t_bc26a54298 = t_9fc32ce3bd * xi1;
-    let t_f5cf494bcc = t_0b91242b2d + t_bc26a54298;
-    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
-    let t_bbf45d0c71 = pre.h_c9de7fa8bb + t_fcf7d16e83;
+    let t_4d34f59aa3 = contact_d * pre.k_a6e9e3c42c;
+    let t_f6bd04ee23 = contact_a * pre.k_a6e9e8c42c;
+    let t_8522dd6511 = t_4d34f59aa3 + t_f6bd04ee23;
+    let t_0344740fe3 = t_0c53895804 * t_8522dd6511;
+    let t_15c0d031e6 = contact_d * pre.k_e3d160843c;
+    let t_239f8e10b0 = contact_a * pre.k_e3d163843c;
+    let t_9edcf4ed22 = t_15c0d031e6 + t_239f8e10b0;
+    let t_8bd9306db9 = t_9edcf4ed22 * xi1;
+    let t_d42022f685 = contact_d * pre.k_7f61fa587c;
+    let t_efa38fc9a4 = contact_a * pre.k_7f61ff587c;
+    let t_c9623aa8c5 = t_d42022f685 + t_efa38fc9a4;
+    let t_f38e2a207b = t_c9623aa8c5 * xi0;
+    let t_8de295b4f2 = t_8bd9306db9 + t_f38e2a207b;
+    let t_d2ffcc6a4b = t_8de295b4f2 * xi1;
+    let t_16f5be3e5d = t_0344740fe3 + t_d2ffcc6a4b;
+    let t_2219b487ad = pre.k_0d5232f899 * xi0;
+    let t_2ded98c541 = pre.k_ec3b1cb028 + t_2219b487ad;
     let t_24bb1aee6f = xi1 * xi1;
-    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
-    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
-    let t_f2923280fd = pre.h_fb18812176 + t_aa52a875a1;
-    let t_d1f56b4b0a = T::c(2.0) * t_f2923280fd;
-    let t_e815ced1d2 = pre.h_efef0c6928 * xi1;
-    let t_df3fe6f303 = t_d1f56b4b0a + t_e815ced1d2;
-    let t_711668a91c = pre.h_21b536a3ca * xi0;
-    let t_cea9d8914a = pre.h_36281abd82 * xi1;
-    let t_d40547b648 = pre.h_86c0c2746a + t_711668a91c + t_cea9d8914a;
-    let t_6865d52749 = pre.h_4d93eeefdb * xi1;
-    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
-    let t_d5d1cc1b2e = pre.h_62ab13103e + t_6865d52749 + t_eb36adf478;
-    let t_22a4cd1345 = pre.h_7ae66814c2 * t_f3340962e1;
-    let t_2da241a5ed = pre.h_a032081d80 * xi1;
-    let t_85ed8dd913 = pre.h_bcaa8d1793 * t_609dea5a76 * xi2;
-    let t_d8b53a6476 = pre.h_bcaa8d1793 * xi0;
-    let t_f0a89ade3c = pre.h_bcaa8d1793 * t_90eeba3ffa * xi3;
-    let t_4f63c2b945 = pre.h_a8095d87f3 + t_2da241a5ed + t_85ed8dd913 + t_d8b53a6476
-        + t_f0a89ade3c;
-    let t_15c485a46f = pre.h_8bda116410 * t_a05e710e12 * xi3;
-    let t_63164e22ef = pre.h_8bf1641a10 * xi1;
-    let t_9840082fc7 = pre.h_fb99ddbe5c * t_97c4fe423a;
-    let t_e54816e63d = pre.h_2d68f0464a * xi0;
-    let t_3471ed2977 = pre.h_54007c3699 + t_15c485a46f + t_63164e22ef + t_9840082fc7
-        + t_e54816e63d;
-    let t_0146aedcec = pre.h_977a76fcd1 * t_609dea5a76;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_875194c4a1 = pre.h_7e2b8bbce4 * sliding * t_37ebdb5cc7 * t_8693a5ec29;
-    let t_5f173f2def = t_0146aedcec + t_875194c4a1;
-    let t_f5d33f38c2 = t_5f173f2def * t_f3340962e1;
-    let t_1eae54679d = pre.h_35b1156087 * xi1;
-    let t_fff3183476 = pre.h_5e862e711c * xi0;
-    let t_ae784e9960 = pre.h_9dbe4ca36b + t_1eae54679d + t_fff3183476;
-    let t_136d7db462 = contact_d * pre.h_e14fd72b95 * (-dxi0);
-    let t_8e7da0a22d = contact_a * dxi0 * pre.h_e159fb2b95;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
-    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
-    let t_66c8fd99de = t_136d7db462 + t_8e7da0a22d + t_fa77cd50cb;
-    let t_54fa3b5d09 = dxi1 * t_66c8fd99de;
-    let t_40cee437ba = pre.ground_damping * t_53b55f61c0;
-    let t_392f55bb3b = contact_d * t_40cee437ba;
-    let t_b6fd4a63da = contact_a * t_40cee437ba;
-    let t_059f9eb05c = t_392f55bb3b + t_b6fd4a63da;
-    let t_818834e1f6 = T::c(0.5) * t_059f9eb05c;
-    let t_7834792771 = t_54fa3b5d09 + t_818834e1f6;
-    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
-    let t_53a170e99b = pre.h_3b3aee2f61 * t_86cba7fe27;
+    let t_9785bd9be1 = pre.k_726ea85237 * t_24bb1aee6f;
+    let t_5a240b944a = pre.k_3755bf0b4b * xi1;
+    let t_aaf78067e4 = pre.k_3755c00b4b * xi0;
+    let t_82b2dcf6b8 = pre.k_2e1ca87e88 + t_5a240b944a + t_aaf78067e4;
+    let t_d53cc003f7 = pre.k_837080fca4 * xi1;
+    let t_e3a339d724 = pre.k_83707ffca4 * xi0;
+    let t_6395008a4f = pre.k_8b29212920 + t_d53cc003f7 + t_e3a339d724;
+    let t_7f3aafd011 = pre.k_5b05ba6a2c * xi1;
+    let t_c09d6b02f7 = pre.k_5b05b96a2c * xi0;
+    let t_4648eb1271 = pre.k_1bf6c900c3 + t_7f3aafd011 + t_c09d6b02f7;
+    let t_6ba2c215cc = pre.k_4b26189766 * t_f3340962e1;
+    let t_03c4b3dea5 = pre.k_8df7c06d38 * t_a647d4ce8b * xi3;
+    let t_63b590ccb2 = pre.k_09fbdbfa54 * xi0;
+    let t_b51370b46f = pre.k_073c9940a3 * t_145254724e;
+    let t_c5c3ff4be2 = pre.k_09fbdcfa54 * xi1;
+    let t_a8e2ca49a8 = pre.k_6c9b764687 + t_03c4b3dea5 + t_63b590ccb2 + t_b51370b46f
+        + t_c5c3ff4be2;
+    let t_172c5e7cf0 = pre.k_f8905fc6d4 * xi0;
+    let t_464fd78e9e = pre.k_f89060c6d4 * xi1;
+    let t_9f38cc62ae = pre.k_6d608cfb59 * t_99b81271ca;
+    let t_b4abdf4f40 = pre.k_248f64c65d * t_609dea5a76;
+    let t_7362a885de = pre.k_438f04148a + t_172c5e7cf0 + t_464fd78e9e + t_9f38cc62ae
+        + t_b4abdf4f40;
+    let t_116d1fa0e4 = pre.k_ad58bc26e6 * t_609dea5a76;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_7d7f4a148b = pre.k_ba75ef5f76 * sliding * t_8693a5ec29 * t_cfe9eea767;
+    let t_df843118eb = t_116d1fa0e4 + t_7d7f4a148b;
+    let t_cb01df8ecc = t_df843118eb * t_f3340962e1;
+    let t_1351e66587 = pre.k_25aeb28550 * xi1;
+    let t_63f3ac975b = pre.k_25aeb18550 * xi0;
+    let t_03464f48f2 = pre.k_20e0fc7ec2 + t_1351e66587 + t_63f3ac975b;
+    let t_1245c29028 = contact_a * pre.k_3a207400d8;
+    let t_a18e45cff0 = contact_d * pre.k_3a207900d8;
+    let t_290f059f85 = t_1245c29028 + t_a18e45cff0;
+    let t_bf87dc80fe = dxi1 * t_290f059f85;
+    let t_3441950873 = contact_a * pre.k_68c5530fcd;
+    let t_b3837db727 = contact_d * pre.k_68c5560fcd;
+    let t_73ea82a098 = t_3441950873 + t_b3837db727;
+    let t_bfdd310c91 = dxi0 * t_73ea82a098;
+    let t_ef12c475c8 = t_bf87dc80fe + t_bfdd310c91;
+    let t_3ac35b4d2a = dxi1 * t_ef12c475c8;
+    let t_2936b099e7 = contact_a * pre.k_c037323efd;
+    let t_4b59df7dec = contact_d * pre.k_c037353efd;
+    let t_e73a628f88 = t_2936b099e7 + t_4b59df7dec;
+    let t_a77beed1fd = t_53b55f61c0 * t_e73a628f88;
+    let t_7b6848c7bd = t_3ac35b4d2a + t_a77beed1fd;
+    let t_9b3aff9fee = pre.k_9178336308 * t_4169bae1ff;
+    let t_6d8df74461 = pre.k_203b69e24c * t_86cba7fe27;
     [
-        t_25102ba046,
-        t_60ab75ba6a,
-        t_8a4138c47d,
-        t_2f210600e8,
-        t_66ec6e1b7d,
-        t_29baa458f2,
-        t_16fd76f3c8,
-        t_cd2d2cae08,
-        t_51a087f912,
-        t_f5cf494bcc,
-        t_bbf45d0c71,
-        t_730bd47604,
-        t_df3fe6f303,
-        t_d40547b648,
-        t_d5d1cc1b2e,
-        t_22a4cd1345,
-        t_4f63c2b945,
-        t_3471ed2977,
-        t_f5d33f38c2,
-        t_ae784e9960,
-        t_7834792771,
-        t_314b075055,
-        t_53a170e99b,
+        t_562bb851cd,
+        t_0fe9fe78a9,
+        t_f12a9cdefe,
+        t_2d68914bf9,
+        t_739b2457af,
+        t_bec1dacc88,
+        t_614dd41846,
+        t_246f93b5c6,
+        t_91877d16ab,
+        t_16f5be3e5d,
+        t_2ded98c541,
+        t_9785bd9be1,
+        t_82b2dcf6b8,
+        t_6395008a4f,
+        t_4648eb1271,
+        t_6ba2c215cc,
+        t_a8e2ca49a8,
+        t_7362a885de,
+        t_cb01df8ecc,
+        t_03464f48f2,
+        t_7b6848c7bd,
+        t_9b3aff9fee,
+        t_6d8df74461,
     ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
@@ -3366,7 +6204,7 @@ pub fn terms<T: Real>(
 ///- `2`: Q[2] (along xi2)
 ///- `3`: Q[3] (along xi3)
 ///
-///Total ops: 22 per call (12 hoisted to `Prepared::new`; 54 in the expression trees before elimination).
+///Total ops: 23 per call (13 hoisted to `Prepared::new`; 54 in the expression trees before elimination).
 #[inline(always)]
 pub fn forces<T: Real>(
     pre: &Prepared<T>,
@@ -3382,22 +6220,20 @@ pub fn forces<T: Real>(
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_642cba4a1e = t_609dea5a76 * thrust;
-    let t_065f4a2734 = pre.pivot_x * t_609dea5a76;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_73ce04aa51 = t_b0d472797a * xi3;
-    let t_986247c7fe = pre.pivot_z * t_8693a5ec29;
-    let t_0c2bfd0265 = t_065f4a2734 + t_73ce04aa51 + t_986247c7fe;
-    let t_28c329aee8 = t_0c2bfd0265 * thrust;
-    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_7646ff5009 = pre.h_e440db9e8a * t_9d412dc3b2;
+    let t_3702997f61 = pre.k_ee5f802e8b * t_8693a5ec29;
+    let t_57e3312221 = pre.k_c2a9491ce2 * t_609dea5a76;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_f62181bd8a = t_3702997f61 + t_57e3312221 + t_a10ed5bcf8;
+    let t_fe7de719ce = t_f62181bd8a * thrust;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_793971e191 = pre.h_e440db9e8a * t_eaec3b5d05;
-    let t_88a5d09eb1 = t_7646ff5009 + t_793971e191;
-    let t_32eab1caee = -(sliding * t_8693a5ec29 * t_88a5d09eb1);
-    let t_1e5eb475aa = t_32eab1caee + thrust;
-    [t_642cba4a1e, t_28c329aee8, t_1e5eb475aa, T::c(0.0)]
+    let t_4c9bcbbe16 = pre.k_9ab8520f23 * sliding * t_8693a5ec29 * t_eaec3b5d05;
+    let t_c4229f3341 = t_8693a5ec29 * t_8693a5ec29 * t_8693a5ec29;
+    let t_8d342179c9 = pre.k_aeca1de599 * sliding * t_c4229f3341;
+    let t_d2f7bec65d = t_4c9bcbbe16 + t_8d342179c9 + thrust;
+    [t_642cba4a1e, t_fe7de719ce, t_d2f7bec65d, T::c(0.0)]
 }
 ///K = d2V/dq dq (upper triangle): Newton's matrix for the static state, and the stiffness of the modes.
 ///
@@ -3413,7 +6249,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi2dxi3
 ///- `9`: K[3][3] = d2V/dxi3dxi3
 ///
-///Total ops: 73 per call (73 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
+///Total ops: 75 per call (94 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -3427,77 +6263,76 @@ pub fn stiffness<T: Real>(
     let sliding = u[1];
     let contact_a = u[2];
     let contact_d = u[3];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_57d20eb594 = contact_a * pre.k_afef5f4ab1;
+    let t_c5b7ca5c92 = contact_d * pre.k_afef644ab1;
+    let t_537896aff0 = t_57d20eb594 + t_c5b7ca5c92;
+    let t_981cb2aa47 = contact_a * pre.k_08cd970edb;
+    let t_d1f596a76c = contact_d * pre.k_08cd940edb;
+    let t_faffb62b75 = t_981cb2aa47 + t_d1f596a76c;
+    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
+    let t_1713834f47 = pre.k_5ef280ec5c * xi2;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_edee9d02a5 = pre.k_9c58f905ed * t_f3340962e1;
+    let t_591cde4025 = pre.k_745805888e + t_1713834f47 + t_edee9d02a5;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_f3340962e1 = xi3 * xi3;
-    let t_28c119d3c3 = pre.h_d1c2047bf2 * t_f3340962e1;
-    let t_f7c60e2367 = pre.h_7aa874955a * xi2;
-    let t_7f99b0a22a = pre.h_d2f4a37bc3 + t_28c119d3c3 + t_f7c60e2367;
-    let t_6937f8931b = t_609dea5a76 * t_7f99b0a22a;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_3589206020 = pre.h_7aa874955a * t_b0d472797a * xi3;
-    let t_a9e6c0cbf3 = pre.h_500a7a60cf * xi3;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
-    let t_3eb7f6e56e = t_6a54d48b6c * t_f3340962e1;
-    let t_dd843a6fa0 = T::c(-0.5) * t_37ebdb5cc7 * t_3eb7f6e56e;
-    let t_c29bc54227 = t_3589206020 + t_a9e6c0cbf3 + t_dd843a6fa0;
-    let t_99b11b8aab = t_8693a5ec29 * t_c29bc54227;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_6c17dd52e5 = pre.h_f0ab53e620 + t_292bf851bd + t_6937f8931b + t_99b11b8aab
-        + t_dd2b917d63;
-    let t_6dee5b7aac = pre.h_7aa874955a * t_8693a5ec29;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_593a17f6ca = T::c(0.5) * t_3eb7f6e56e * t_5850004d26;
-    let t_d8b1926476 = pre.h_bcaa8d1793 * xi3;
-    let t_e3c613aae8 = t_4ac7a20903 * t_d8b1926476;
-    let t_0a3e792e01 = t_593a17f6ca + t_e3c613aae8;
-    let t_8e23e0fb3f = t_0a3e792e01 * t_609dea5a76;
-    let t_a304afc8d1 = t_6dee5b7aac + t_8e23e0fb3f;
-    let t_15d38d20f7 = pre.h_a60c6cf0a6 * t_8693a5ec29 * xi3;
-    let t_396f81179f = pre.h_bcaa8d1793 * t_b0d472797a;
-    let t_0d21075ef1 = t_37ebdb5cc7 * t_6a54d48b6c;
-    let t_8f2b788f26 = t_0d21075ef1 * xi3;
-    let t_776817c11e = pre.h_e99473fa80 + t_396f81179f + t_8f2b788f26;
-    let t_267129e990 = t_609dea5a76 * t_776817c11e;
-    let t_99c40870b0 = t_15d38d20f7 + t_267129e990;
-    let t_88b6521b7d = pre.h_e1ac83d9e3 * t_d8b1926476;
-    let t_bd94c4bdf3 = pre.h_e1ac83d9e3 * t_3eb7f6e56e * t_4ac7a20903;
-    let t_e2bdafb53d = t_88b6521b7d + t_bd94c4bdf3;
-    let t_5fd5814edf = t_8693a5ec29 * t_e2bdafb53d;
-    let t_05ceeaf2a2 = pre.h_bcaa8d1793 * t_4ac7a20903;
-    let t_564245e089 = t_5850004d26 * t_6a54d48b6c * xi3;
-    let t_5198a5cc11 = t_05ceeaf2a2 + t_564245e089;
-    let t_7ad3880dc4 = t_5198a5cc11 * t_8693a5ec29;
-    let t_2c9611e298 = t_0d21075ef1 * t_8693a5ec29;
-    let t_4e023ec7c0 = pre.h_bc82f55faf * t_609dea5a76;
-    let t_453f63401b = pre.h_80537bf44e + t_2c9611e298 + t_4e023ec7c0;
+    let t_5accf9cc5d = t_591cde4025 * t_609dea5a76;
+    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_10f4048281 = pre.k_33e586c05d * t_511e3bff32;
+    let t_ecb1ded6ab = pre.k_0c1768a99f + t_10f4048281;
+    let t_02f520e60c = t_ecb1ded6ab * xi3;
+    let t_92709e1887 = sliding * t_f3340962e1;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_1680f76807 = pre.k_e29de2d0a8 * t_92709e1887 * t_cfe9eea767;
+    let t_1b0a564fad = t_02f520e60c + t_1680f76807;
+    let t_c21ba6dd63 = t_1b0a564fad * t_8693a5ec29;
+    let t_d61816a493 = pre.k_3847a33c15 + t_214ef61eb6 + t_5accf9cc5d + t_a4d3a9f356
+        + t_c21ba6dd63;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_8300e47998 = pre.k_d22e313add * t_92709e1887 * t_bc3db0bdc4;
+    let t_c518365d33 = pre.k_82e80939a2 * t_72f1a8122e * xi3;
+    let t_88ea8da84e = t_8300e47998 + t_c518365d33;
+    let t_27ffb53a0b = t_609dea5a76 * t_88ea8da84e;
+    let t_62b15b1d5a = pre.k_ad80eddc1c * t_8693a5ec29;
+    let t_d185082ee7 = t_27ffb53a0b + t_62b15b1d5a;
+    let t_66c418cba7 = pre.k_5ae6e86557 * t_8693a5ec29 * xi3;
+    let t_bbb37ec09f = pre.k_6222e556cd * t_511e3bff32;
+    let t_6c3d823b01 = sliding * t_cfe9eea767;
+    let t_f701d44fca = pre.k_f1ddaf6670 * t_6c3d823b01 * xi3;
+    let t_54e2654d18 = pre.k_a55a52bd5f + t_bbb37ec09f + t_f701d44fca;
+    let t_6f55ea3a83 = t_54e2654d18 * t_609dea5a76;
+    let t_f86d3ac855 = t_66c418cba7 + t_6f55ea3a83;
+    let t_1d2d10a980 = pre.k_c682c7e7d8 * t_72f1a8122e * t_92709e1887;
+    let t_64e1c12d98 = pre.k_42a6eb8b78 * xi3;
+    let t_dcfb5170d5 = t_1d2d10a980 + t_64e1c12d98;
+    let t_2f1f4d3e20 = pre.k_435fa33984 * t_8693a5ec29 * t_dcfb5170d5;
+    let t_1ddffb2385 = pre.k_cef7ffb517 * t_72f1a8122e;
+    let t_e7c2696d94 = pre.k_c087e6ff48 * sliding * t_bc3db0bdc4 * xi3;
+    let t_62cc7a66d6 = t_1ddffb2385 + t_e7c2696d94;
+    let t_c632a4e564 = t_62cc7a66d6 * t_8693a5ec29;
+    let t_33bef722cf = pre.k_70269c0525 * t_609dea5a76;
+    let t_f2d9a2cf25 = pre.k_3fc68cda2c * t_6c3d823b01 * t_8693a5ec29;
+    let t_5895d3ebe1 = pre.k_fb03f3b7f6 + t_33bef722cf + t_f2d9a2cf25;
     [
-        t_de9a2b62cd,
-        t_0214eb6304,
+        t_537896aff0,
+        t_faffb62b75,
         T::c(0.0),
         T::c(0.0),
-        t_6c17dd52e5,
-        t_a304afc8d1,
-        t_99c40870b0,
-        t_5fd5814edf,
-        t_7ad3880dc4,
-        t_453f63401b,
+        t_d61816a493,
+        t_d185082ee7,
+        t_f86d3ac855,
+        t_2f1f4d3e20,
+        t_c632a4e564,
+        t_5895d3ebe1,
     ]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
@@ -3514,7 +6349,7 @@ pub fn stiffness<T: Real>(
 ///- `8`: C[2][3]
 ///- `9`: C[3][3]
 ///
-///Total ops: 9 per call (21 hoisted to `Prepared::new`; 32 in the expression trees before elimination).
+///Total ops: 10 per call (21 hoisted to `Prepared::new`; 32 in the expression trees before elimination).
 #[inline(always)]
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
@@ -3524,25 +6359,26 @@ pub fn damping<T: Real>(
 ) -> [T; 10] {
     let contact_a = u[2];
     let contact_d = u[3];
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_6f3d61cdfe = pre.ground_damping * t_65b57353c6;
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_fff08690a3 = contact_d * pre.h_2be218d080;
-    let t_b8b34a0d97 = t_58eaa1564d + t_fff08690a3;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
+    let t_8a7af43ff9 = contact_a * pre.k_dd61f9107f;
+    let t_aefe800ada = contact_d * pre.k_dd61fc107f;
+    let t_e4a7c3cc27 = t_8a7af43ff9 + t_aefe800ada;
+    let t_509f080e6c = contact_a * pre.k_26dd800c31;
+    let t_d8a8a61ef9 = contact_d * pre.k_26dd7d0c31;
+    let t_0d80b2c493 = t_509f080e6c + t_d8a8a61ef9;
+    let t_0f1732be74 = contact_d * pre.k_bab2667272;
+    let t_7cd8080af7 = contact_a * pre.k_bab26b7272;
+    let t_318044bebd = pre.k_a54c2fa192 + t_0f1732be74 + t_7cd8080af7;
     [
-        t_6f3d61cdfe,
-        t_b8b34a0d97,
+        t_e4a7c3cc27,
+        t_0d80b2c493,
         T::c(0.0),
         T::c(0.0),
-        t_7ad80cfc58,
+        t_318044bebd,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.h_520392a9e1,
+        pre.k_8b0c54fb19,
     ]
 }
 ///The model's named outputs, then their time derivatives.
@@ -3561,7 +6397,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 56 per call (20 hoisted to `Prepared::new`; 201 in the expression trees before elimination).
+///Total ops: 56 per call (18 hoisted to `Prepared::new`; 201 in the expression trees before elimination).
 #[inline(always)]
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
@@ -3577,68 +6413,67 @@ pub fn outputs<T: Real>(
     let dxi1 = v[1];
     let dxi2 = v[2];
     let dxi3 = v[3];
-    let t_638e9492c4 = pre.support_a * xi1;
-    let t_0611818731 = t_638e9492c4 + xi0;
-    let t_29ca90b203 = pre.support_d * xi1;
-    let t_f0a6c4b24b = t_29ca90b203 - xi0;
-    let t_b960503c0c = pre.h_aac3c974b0 * xi3;
-    let t_c39f31eea0 = pre.h_d1fb7d2da5 * xi3;
-    let t_7f27e5a37a = t_c39f31eea0 + xi1;
-    let t_a46b07d172 = pre.h_2e81cc36e2 - t_7f27e5a37a;
+    let t_1bd6c1cc6e = pre.k_f21c74fcf0 * xi1;
+    let t_44e6a57713 = t_1bd6c1cc6e - xi0;
+    let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
+    let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
+    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
+    let t_14203ccaeb = pre.k_152656c4a9 * xi3;
+    let t_88578480f3 = pre.k_06c38d7605 + t_14203ccaeb - xi1;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_99b46e71ca = t_8693a5ec29 * xi2;
-    let t_d6371c90d9 = pre.pivot_z * xi1;
-    let t_3d91946787 = t_99b46e71ca + t_d6371c90d9;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_b52252ba8b = t_609dea5a76 * t_b0d472797a;
-    let t_0837f45ba5 = t_b52252ba8b * xi3;
-    let t_6007ffc181 = pre.pivot_x + t_0837f45ba5;
-    let t_80e83cda8b = t_6007ffc181 - t_3d91946787;
-    let t_5629d6c782 = pre.pivot_x * xi1;
+    let t_f4f6cdc134 = t_511e3bff32 * t_609dea5a76;
+    let t_c486a99540 = t_f4f6cdc134 * xi3;
+    let t_f35fa7d120 = (-t_8693a5ec29) * xi2;
+    let t_4ea0d05a4a = t_c486a99540 + t_f35fa7d120;
+    let t_af08764e9a = pre.k_61767d7a8e * xi1;
+    let t_9408e2b70b = pre.k_dfa22d0317 + t_4ea0d05a4a + t_af08764e9a;
+    let t_2d24b67438 = pre.k_1da995942e * xi1;
     let t_145254724e = t_609dea5a76 * xi2;
-    let t_90eeba3ffa = t_8693a5ec29 * t_b0d472797a;
-    let t_c3317f6a59 = t_90eeba3ffa * xi3;
-    let t_f0e49da9f6 = t_145254724e + t_c3317f6a59;
-    let t_f3a37bfce7 = pre.h_813c2804ce + t_5629d6c782 + t_f0e49da9f6 + xi0;
-    let t_0ccd3fa0bd = dxi1 * pre.support_a;
-    let t_ddc8945e76 = dxi0 + t_0ccd3fa0bd;
-    let t_0cc31ba0bd = dxi1 * pre.support_d;
-    let t_378e9e85d0 = t_0cc31ba0bd - dxi0;
-    let t_b33053c170 = dxi3 * pre.h_aac3c974b0;
-    let t_b882d19549 = dxi3 * pre.h_d1fb7d2da5;
-    let t_4b38149093 = dxi1 + t_b882d19549;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_72f4d2ba76 = t_4ac7a20903 * xi3;
-    let t_e98a671ef6 = dxi2 * t_609dea5a76;
-    let t_3acdf11630 = t_72f4d2ba76 * t_e98a671ef6;
-    let t_fd6291c207 = pre.pivot_z + t_f0e49da9f6;
-    let t_3506e8f045 = dxi1 * t_fd6291c207;
-    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
-    let t_fe48746757 = t_3506e8f045 + t_5013fb5b43;
-    let t_6ba784128b = dxi3 * t_b52252ba8b;
-    let t_8509bc9c21 = t_3acdf11630 + t_6ba784128b - t_fe48746757;
-    let t_c679e027f8 = t_5013fb5b43 * t_72f4d2ba76;
-    let t_d212be351a = dxi3 * t_90eeba3ffa;
-    let t_8b6506d137 = t_6007ffc181 - t_99b46e71ca;
-    let t_d808bdac13 = dxi1 * t_8b6506d137;
-    let t_2e50bd0474 = dxi0 + t_c679e027f8 + t_d212be351a + t_d808bdac13 + t_e98a671ef6;
+    let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
+    let t_40e58cea80 = t_a647d4ce8b * xi3;
+    let t_fbc6a1b64d = t_145254724e + t_40e58cea80;
+    let t_456dac7eab = pre.k_cdabd7030d + t_2d24b67438 + t_fbc6a1b64d + xi0;
+    let t_c091fc4382 = dxi1 * pre.k_0f801711b1;
+    let t_347bc1c425 = t_c091fc4382 - dxi0;
+    let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
+    let t_c2c063f1ed = t_18c0a6279b - dxi0;
+    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
+    let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
+    let t_8441aa1077 = t_8ae7be057f - dxi1;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_baaa521035 = t_72f1a8122e * xi3;
+    let t_5f2964b732 = t_609dea5a76 * t_baaa521035;
+    let t_02881dea8e = t_5f2964b732 - t_8693a5ec29;
+    let t_50a3717fef = dxi2 * t_02881dea8e;
+    let t_890eb574ac = dxi3 * t_f4f6cdc134;
+    let t_5b006f60ae = pre.k_11c8dfe53e - t_fbc6a1b64d;
+    let t_95302b610d = dxi1 * t_5b006f60ae;
+    let t_3f67e867e9 = t_50a3717fef + t_890eb574ac + t_95302b610d;
+    let t_a4b1966c8b = dxi3 * t_a647d4ce8b;
+    let t_d634da4efc = t_8693a5ec29 * t_baaa521035;
+    let t_b00b061b7f = t_609dea5a76 + t_d634da4efc;
+    let t_d8207edecd = dxi2 * t_b00b061b7f;
+    let t_5f60feda3d = pre.k_709ff636ba + t_4ea0d05a4a;
+    let t_dbf30983bc = dxi1 * t_5f60feda3d;
+    let t_d254133ea4 = dxi0 + t_a4b1966c8b + t_d8207edecd + t_dbf30983bc;
     [
-        (-t_0611818731),
-        t_f0a6c4b24b,
-        t_b960503c0c,
-        t_a46b07d172,
-        t_80e83cda8b,
-        t_f3a37bfce7,
-        (-t_ddc8945e76),
-        t_378e9e85d0,
-        t_b33053c170,
-        (-t_4b38149093),
-        t_8509bc9c21,
-        t_2e50bd0474,
+        t_44e6a57713,
+        t_6ff3d09e8b,
+        t_b02eb4b50c,
+        t_88578480f3,
+        t_9408e2b70b,
+        t_456dac7eab,
+        t_347bc1c425,
+        t_c2c063f1ed,
+        t_7f65a6a36d,
+        t_8441aa1077,
+        t_3f67e867e9,
+        t_d254133ea4,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -3677,7 +6512,7 @@ pub fn outputs<T: Real>(
 ///- `30`: dr[3]/ddxi2
 ///- `31`: dr[3]/ddxi3
 ///
-///Total ops: 658 per call (122 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
+///Total ops: 758 per call (208 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
 #[inline(always)]
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
@@ -3700,608 +6535,631 @@ pub fn jacobians<T: Real>(
     let a1 = a[1];
     let a2 = a[2];
     let a3 = a[3];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_cc0d35b126 = pre.h_0b5647693e * (-contact_a);
-    let t_233caf6382 = t_b63e0a7361 + t_cc0d35b126;
-    let t_f191a79563 = dxi1 * pre.h_6116794c7e;
-    let t_7033320136 = T::c(-0.5) * t_f191a79563;
-    let t_8b6b403e32 = dxi3 * pre.h_979313d228;
-    let t_999a50c85e = t_7033320136 - t_8b6b403e32;
-    let t_ec3b0cb796 = dxi1 * t_999a50c85e;
-    let t_2f1feea9f1 = t_ec3b0cb796 - thrust;
+    let t_3248deff2f = contact_a * pre.k_02e070710e;
+    let t_c38d7ea9e8 = contact_d * pre.k_02e075710e;
+    let t_f4c368814a = t_3248deff2f + t_c38d7ea9e8;
+    let t_6857ec8645 = pre.k_532ca8ebcf * xi2;
+    let t_c5220a0f9c = pre.k_8e0306e746 + t_6857ec8645;
+    let t_14c964f6f0 = a1 * t_c5220a0f9c;
+    let t_3486f1ff58 = a3 * pre.k_201a4ef488;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_5ebd4d23ee = pre.k_596914b3ce * t_415fbae1ff;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_cad026af1e = dxi3 * t_0737af42d9;
+    let t_ac14f9569c = pre.k_0ffb159d5a * t_cad026af1e;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_7062ff68c5 = a3 * t_511e3bff32;
+    let t_c7266483cc = pre.k_6e2de81307 * t_7062ff68c5;
+    let t_0aad46e96b = t_14c964f6f0 + t_3486f1ff58 + t_5ebd4d23ee + t_ac14f9569c
+        + t_c7266483cc;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_550d176192 = t_2f1feea9f1 * t_8693a5ec29;
-    let t_6cf648beb8 = a3 * pre.h_979313d228;
-    let t_de0b7ecedd = a1 * pre.h_6116794c7e;
-    let t_b2f61e4688 = t_6cf648beb8 + t_de0b7ecedd;
-    let t_5d7274d44f = T::c(0.5) * t_609dea5a76 * t_b2f61e4688;
-    let t_fdd0c76e0f = dxi1 * xi2;
-    let t_23ae1a48de = T::c(2.0) * dxi3;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_c90cc865a8 = t_23ae1a48de * t_b0d472797a;
-    let t_e521bdacda = t_c90cc865a8 - t_fdd0c76e0f;
-    let t_d633b5c593 = dxi1 * t_e521bdacda;
-    let t_96b813e162 = a2 + t_d633b5c593;
-    let t_0e3b1c40b2 = t_8693a5ec29 * t_96b813e162;
-    let t_93dfae4214 = a1 * t_b0d472797a;
-    let t_23a79e48de = T::c(2.0) * dxi1;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_82ff1f299d = dxi2 * t_4ac7a20903;
-    let t_bfd1666987 = t_23a79e48de * t_82ff1f299d;
-    let t_3ebed11db9 = t_93dfae4214 + t_bfd1666987;
-    let t_0e163d8f3f = t_3ebed11db9 * t_8693a5ec29;
+    let t_690b6bd96c = t_0aad46e96b * t_609dea5a76;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_2f1c6c3bb7 = pre.k_d1b39a560e * t_d0d3e2ca51;
+    let t_8c4697e20f = pre.k_6c1df52d74 * xi2;
+    let t_d6fad74fd3 = pre.k_ab4976a7c4 + t_8c4697e20f;
+    let t_aa31053449 = dxi1 * t_d6fad74fd3;
+    let t_c3f7296cec = dxi3 * pre.k_3c6d11f668;
+    let t_61b67ef235 = t_2f1c6c3bb7 + t_aa31053449 + t_c3f7296cec;
+    let t_94cefa7d39 = dxi1 * t_61b67ef235;
+    let t_bb8ecad9e4 = a2 * pre.k_ea2626b44b;
+    let t_0e0e502f81 = t_94cefa7d39 + t_bb8ecad9e4 - thrust;
+    let t_87b5320675 = t_0e0e502f81 * t_8693a5ec29;
+    let t_849b300f74 = dxi1 * t_0737af42d9;
+    let t_3c032bd265 = pre.k_0607320e6c * t_849b300f74;
+    let t_43e73c588e = a1 * pre.k_ec72075ab6;
+    let t_004c700a47 = a1 * t_511e3bff32;
+    let t_b97374069d = pre.k_b9c9761e01 * t_004c700a47;
+    let t_af2651661c = t_3c032bd265 + t_43e73c588e + t_b97374069d;
+    let t_9d58063936 = t_8693a5ec29 * t_af2651661c;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_180d1bea8b = t_4169bae1ff * t_b0d472797a;
-    let t_64b716f076 = a2 * t_4ac7a20903;
+    let t_2bd4dd4f80 = pre.k_67100fb6ea * t_511e3bff32;
+    let t_46114bcc67 = pre.k_6ca363f31a + t_2bd4dd4f80;
+    let t_bfbf6459ad = t_4169bae1ff * t_46114bcc67;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_ed8233f0a3 = pre.k_50c03905fd * t_16a176ef0e;
     let t_cf5445d804 = dxi2 * dxi2;
-    let t_9679e71445 = pre.h_e1ac83d9e3 * t_cf5445d804;
-    let t_790a01f827 = t_64b716f076 + t_9679e71445;
-    let t_300094c0ed = t_180d1bea8b - t_790a01f827;
-    let t_76567f1ee3 = t_300094c0ed * t_609dea5a76;
-    let t_fc23812841 = t_0e163d8f3f + t_76567f1ee3;
-    let t_6f58eef183 = t_fc23812841 * xi3;
-    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
-    let t_bc6eb144f0 = t_82ff1f299d * t_c2bce0e6ff;
-    let t_e391cbebdd = a3 * (-t_b0d472797a);
-    let t_b91de889cb = t_bc6eb144f0 + t_e391cbebdd;
-    let t_d308c8d9bd = a1 * xi2;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_d373e921d3 = T::c(2.0) * t_415fbae1ff;
-    let t_ebba9434e1 = t_d308c8d9bd + t_d373e921d3;
-    let t_3b5d2e3317 = t_b91de889cb + t_ebba9434e1;
-    let t_b090858c8e = t_3b5d2e3317 * t_609dea5a76;
-    let t_ed76114bcc = t_0e3b1c40b2 + t_6f58eef183 + t_b090858c8e;
-    let t_6963c2c9c3 = pre.rocket_mass * t_ed76114bcc;
-    let t_1e4695b406 = pre.h_979313d228 * t_8693a5ec29;
-    let t_40b76540d7 = a1 * t_1e4695b406;
-    let t_b20dc603b8 = pre.h_979313d228 * t_609dea5a76;
-    let t_50e4890a22 = t_4169bae1ff * t_b20dc603b8;
-    let t_3b78d2abf4 = t_40b76540d7 + t_50e4890a22;
-    let t_e63bf471df = T::c(-0.5) * t_3b78d2abf4 * xi3;
-    let t_fb2e77f2aa = t_233caf6382 + t_550d176192 + t_5d7274d44f + t_6963c2c9c3
-        + t_e63bf471df;
-    let t_c2c35ce6ff = T::c(-2.0) * dxi1;
-    let t_c8313e3132 = dxi3 * t_4ac7a20903;
-    let t_352381a6b7 = t_c2c35ce6ff * t_c8313e3132;
-    let t_a2578f2481 = t_352381a6b7 + t_4169bae1ff;
-    let t_0473efcce9 = t_609dea5a76 * t_a2578f2481;
-    let t_6878ee05df = a3 * (-t_4ac7a20903);
-    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
-    let t_cf1f25fe4e = dxi3 * t_c2b93ce6ff;
-    let t_d0d6583de5 = pre.h_e1ac83d9e3 * t_cf1f25fe4e;
-    let t_782ca6896b = a1 + t_d0d6583de5;
-    let t_5d88ee4a66 = t_6878ee05df + t_782ca6896b;
-    let t_74f9da0fab = t_5d88ee4a66 * t_8693a5ec29;
-    let t_92b1d488b0 = dxi1 * t_c2b93ce6ff;
-    let t_bf865f4dca = pre.h_e1ac83d9e3 * t_92b1d488b0;
-    let t_dacf771049 = a1 * (-t_4ac7a20903);
-    let t_7d51c49bf5 = t_bf865f4dca + t_dacf771049;
-    let t_8b9007b18b = t_609dea5a76 * t_7d51c49bf5;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_f9b9560029 = pre.k_bda7e391fd * t_5adf8a1a4c;
+    let t_48064ab792 = t_bfbf6459ad + t_ed8233f0a3 + t_f9b9560029;
+    let t_b2b50b2ee4 = t_48064ab792 * t_609dea5a76;
+    let t_4cc4fe9127 = t_9d58063936 + t_b2b50b2ee4;
+    let t_a9f95d62fb = t_4cc4fe9127 * xi3;
+    let t_eea3bf5fdf = contact_a * pre.k_d7df7353a9;
+    let t_f13d8d8461 = contact_d * pre.k_d7df7653a9;
+    let t_8596402f5a = t_690b6bd96c + t_87b5320675 + t_a9f95d62fb + t_eea3bf5fdf
+        + t_f13d8d8461;
+    let t_2a2985a47d = dxi2 * pre.k_435fa33984;
+    let t_f296aa902d = dxi3 * t_2a2985a47d;
+    let t_5b1b990162 = pre.k_8d1671bd3a * t_f296aa902d;
+    let t_3d4db5c667 = a3 * t_72f1a8122e;
+    let t_903b71ebc5 = pre.k_f5356f714f * t_3d4db5c667;
+    let t_c91c29b53b = a1 * pre.k_4b693bbd03;
+    let t_219adb8de4 = t_5b1b990162 + t_903b71ebc5 + t_c91c29b53b;
+    let t_7f30342e36 = t_219adb8de4 * t_8693a5ec29;
+    let t_5bad48ffe0 = a1 * pre.k_ddaddc8db4 * t_72f1a8122e;
+    let t_f4fadb2e58 = dxi1 * t_2a2985a47d;
+    let t_7d3c5cd40c = pre.k_4abfcdfae6 * t_f4fadb2e58;
+    let t_2bf4483e72 = t_5bad48ffe0 + t_7d3c5cd40c;
+    let t_e098e7387e = t_2bf4483e72 * t_609dea5a76;
     let t_6ac2b693c7 = T::c(0.0) * t_cf5445d804;
-    let t_9d99e12084 = a2 * pre.h_e1ac83d9e3;
-    let t_378171f579 = t_6ac2b693c7 + t_9d99e12084;
-    let t_aa4e4eccc0 = t_4169bae1ff * t_4ac7a20903;
-    let t_9bded4b0f1 = t_aa4e4eccc0 - t_378171f579;
-    let t_9e5391019a = t_8693a5ec29 * t_9bded4b0f1;
-    let t_45acab8918 = t_8b9007b18b + t_9e5391019a;
-    let t_76ced77064 = t_45acab8918 * xi3;
-    let t_773b00b758 = t_0473efcce9 + t_74f9da0fab + t_76ced77064;
-    let t_e26d364f50 = pre.rocket_mass * t_773b00b758;
-    let t_94f0bd2491 = T::c(-0.5) * t_4169bae1ff;
-    let t_29acb0956b = t_1e4695b406 * t_94f0bd2491;
-    let t_01e0f0a914 = a1 * (-t_b0d472797a);
-    let t_e973800f8a = t_82ff1f299d * t_c2c35ce6ff;
-    let t_efcd4f5dbc = t_01e0f0a914 + t_e973800f8a;
-    let t_44f4c375ee = t_609dea5a76 * t_efcd4f5dbc;
-    let t_fa6bdd00c8 = t_300094c0ed * t_8693a5ec29;
-    let t_4a39425d28 = t_44f4c375ee + t_fa6bdd00c8;
-    let t_b9ea55ab0e = pre.rocket_mass * t_4a39425d28;
-    let t_c857a54472 = a1 * T::c(0.5) * t_b20dc603b8;
-    let t_8aaf59b533 = t_29acb0956b + t_b9ea55ab0e + t_c857a54472;
-    let t_bd081fed95 = pre.h_30681fcf3b * t_b0d472797a;
-    let t_84a351ea2f = a3 * t_bd081fed95;
-    let t_bba428fe14 = a2 * pre.h_fc69cb6b99;
-    let t_b80dc79b2b = t_84a351ea2f + t_bba428fe14;
-    let t_c2bd37edd9 = T::c(2.0) * xi2;
-    let t_8c3e38c833 = pre.h_30681fcf3b * t_c2bd37edd9;
-    let t_737e30a5bc = pre.h_dc1a7f77cf + t_8c3e38c833;
-    let t_0d629734f5 = a1 * t_737e30a5bc;
-    let t_1601c73730 = pre.pivot_z * thrust;
-    let t_1c2de77e87 = pre.h_30681fcf3b * t_bc6eb144f0;
-    let t_a8418e231c = a3 * pre.h_8049519717;
-    let t_d641474bcf = a0 * pre.h_6116794c7e;
-    let t_905e66a31b = pre.h_fb99ddbe5c + t_a8418e231c + t_d641474bcf;
-    let t_1f1a87f38a = T::c(0.5) * t_905e66a31b;
-    let t_d8ae2e6476 = pre.h_bcaa8d1793 * xi2;
-    let t_32f70abea7 = pre.h_fc69cb6b99 * t_b0d472797a;
-    let t_9fb630bf80 = t_32f70abea7 * t_c2bce0e6ff;
-    let t_ca23f77d6c = dxi3 * pre.h_d12537d17f;
-    let t_90ec08f227 = t_9fb630bf80 + t_ca23f77d6c;
-    let t_23b17e48de = T::c(2.0) * dxi2;
-    let t_ca6b030805 = pre.h_30681fcf3b * t_23b17e48de;
-    let t_d2f30e828e = t_90ec08f227 + t_ca6b030805;
-    let t_6841499c61 = pre.h_fc69cb6b99 * xi2;
-    let t_da6b181219 = pre.h_7facea8f3f + t_6841499c61;
-    let t_ef1254bbf0 = dxi1 * t_da6b181219;
-    let t_36ca68cf1b = t_d2f30e828e + t_ef1254bbf0;
-    let t_e59527ff89 = dxi1 * t_36ca68cf1b;
-    let t_8903e8613c = t_0d629734f5 + t_1601c73730 + t_1c2de77e87 + t_1f1a87f38a
-        + t_d8ae2e6476 + t_e59527ff89 - t_b80dc79b2b;
-    let t_50ec175366 = t_609dea5a76 * t_8903e8613c;
-    let t_92805af95e = pre.h_a396e66f6a * t_cf5445d804;
-    let t_b6c056b5aa = a1 * pre.h_8049519717;
-    let t_b529d54434 = t_92805af95e + t_b6c056b5aa;
-    let t_6da1ceda8c = pre.h_2d778736f7 * t_415fbae1ff;
-    let t_2d8950c710 = t_6da1ceda8c - t_bba428fe14;
-    let t_68fa19171f = t_2d8950c710 * t_4ac7a20903;
-    let t_d86921497d = a1 * pre.h_2d778736f7;
-    let t_f3ebfbb39e = pre.h_bcaa8d1793 + t_d86921497d;
-    let t_75b925ea7b = t_b0d472797a * t_f3ebfbb39e;
-    let t_6b4ba9ad25 = a0 * pre.h_979313d228;
-    let t_767ee922ca = pre.h_8bda116410 + t_6b4ba9ad25;
-    let t_b0f918ac45 = T::c(-0.5) * t_767ee922ca;
-    let t_e31cc1957f = pre.h_b5e3fa84da + t_32f70abea7;
-    let t_eaff1b31e5 = t_4169bae1ff * t_e31cc1957f;
-    let t_ebefd077d0 = t_68fa19171f + t_75b925ea7b + t_b0f918ac45 + t_eaff1b31e5
-        - t_b529d54434;
-    let t_1b6d1d55af = t_8693a5ec29 * t_ebefd077d0;
-    let t_fa8a37a6c9 = pre.h_f619ca2ff6 * t_609dea5a76;
-    let t_baca3d77ac = T::c(0.3333333333333333) * t_fa8a37a6c9;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_25bd4f0389 = t_37ebdb5cc7 * t_8693a5ec29;
-    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
-    let t_9792bf497f = t_25bd4f0389 * t_6a54d48b6c;
-    let t_bd13cc25ca = T::c(0.5) * t_9792bf497f;
-    let t_447b946929 = t_baca3d77ac + t_bd13cc25ca;
-    let t_38ce48da81 = t_447b946929 * xi3;
-    let t_3029418176 = pre.h_43a8f8daa2 * (-t_cf5445d804);
-    let t_4e50eb00c8 = pre.h_d1305c8753 + t_bd081fed95;
-    let t_763acf066b = t_4169bae1ff * t_4e50eb00c8;
-    let t_4061e6dc14 = a2 * pre.h_761aaae765;
-    let t_eb9bcb805d = pre.h_fc69cb6b99 * t_92b1d488b0;
-    let t_f922675032 = t_4061e6dc14 + t_eb9bcb805d;
-    let t_877418b975 = t_4ac7a20903 * t_f922675032;
-    let t_9ce14da3d1 = pre.h_14bd3e67c9 * t_93dfae4214;
-    let t_ea59bc4641 = a1 * pre.h_d12537d17f;
-    let t_dcb0dbfb78 = t_3029418176 + t_763acf066b + t_877418b975 + t_9ce14da3d1
-        + t_ea59bc4641;
-    let t_3a3bd62c53 = t_609dea5a76 * t_dcb0dbfb78;
-    let t_3fce936d0d = t_1b6d1d55af + t_38ce48da81 + t_3a3bd62c53;
-    let t_5aea83343c = t_3fce936d0d * xi3;
-    let t_73ce04aa51 = t_b0d472797a * xi3;
-    let t_bae65157d8 = a0 * t_8693a5ec29;
-    let t_0cdb8ec8bb = t_73ce04aa51 * t_bae65157d8;
-    let t_36d0f375f3 = a0 * t_609dea5a76;
-    let t_4430c864d8 = t_36d0f375f3 * xi2;
-    let t_4468c9d092 = t_0cdb8ec8bb + t_4430c864d8;
-    let t_6f1feee3b1 = pre.rocket_mass * t_4468c9d092;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_10594de956 = pre.h_761aaae765 * xi2;
-    let t_e340771908 = pre.h_a5103d4802 + t_10594de956;
-    let t_4cf9d81044 = dxi1 * t_e340771908;
-    let t_748f67f455 = dxi2 * pre.h_fc69cb6b99;
-    let t_b90644df4a = dxi3 * t_bd081fed95;
-    let t_81d926bffd = t_748f67f455 + t_b90644df4a;
-    let t_4f8adc8db0 = T::c(2.0) * t_81d926bffd;
-    let t_92e2c2897b = dxi3 * pre.h_ee65b99049;
-    let t_23c0b9f645 = t_4cf9d81044 + t_4f8adc8db0 + t_92e2c2897b;
-    let t_2a866ec75c = dxi1 * t_23c0b9f645;
-    let t_330985e710 = pre.h_fc69cb6b99 * t_bc6eb144f0;
-    let t_404289f4ca = a3 * pre.h_abd0066c66;
-    let t_c7374f80e1 = a2 * pre.h_30681fcf3b;
-    let t_548e7d4130 = pre.pivot_x * thrust;
-    let t_f99b2807ce = a3 * t_32f70abea7;
-    let t_4202064175 = t_548e7d4130 + t_f99b2807ce;
-    let t_7a8b11c0df = pre.h_fc69cb6b99 * t_c2bd37edd9;
-    let t_33bed48b44 = pre.h_4927dce37d + t_7a8b11c0df;
-    let t_f6148902ae = a1 * t_33bed48b44;
-    let t_ec8babccd9 = t_2a866ec75c + t_330985e710 + t_404289f4ca + t_c7374f80e1
-        + t_f6148902ae - t_4202064175;
-    let t_e7b4a7a6c0 = t_8693a5ec29 * t_ec8babccd9;
-    let t_8e6c271b1a = t_50ec175366 + t_5aea83343c + t_6f1feee3b1 + t_e7b4a7a6c0
-        - t_be5875dc08;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_585a7c7d7c = t_5850004d26 * xi3;
-    let t_6850d1506d = t_585a7c7d7c * t_6a54d48b6c;
-    let t_25f48e18e9 = T::c(-0.5) * t_609dea5a76 * t_6850d1506d;
-    let t_2379429b2f = a1 * pre.h_14bd3e67c9;
-    let t_fef286898e = pre.h_30681fcf3b * t_4169bae1ff;
-    let t_a551f67e8e = t_2379429b2f + t_fef286898e;
-    let t_94c55309de = t_4ac7a20903 * t_a551f67e8e;
-    let t_00489faf66 = pre.h_30681fcf3b * t_6ac2b693c7;
-    let t_8162be7bc2 = a2 * pre.h_43a8f8daa2;
-    let t_597ef40e92 = t_00489faf66 + t_8162be7bc2;
-    let t_f06b77f027 = pre.h_a396e66f6a * t_92b1d488b0;
-    let t_cf29f548ba = t_94c55309de + t_f06b77f027 - t_597ef40e92;
-    let t_6e5484932f = t_8693a5ec29 * t_cf29f548ba;
-    let t_c0d15bd6a5 = pre.h_fc69cb6b99 * t_4169bae1ff;
-    let t_440600a1c4 = pre.h_bcaa8d1793 + t_c0d15bd6a5;
-    let t_e3fa96efe8 = a1 * pre.h_36b281030b;
-    let t_2db27dd50a = t_e3fa96efe8 - t_440600a1c4;
-    let t_c7358e5319 = t_2db27dd50a * t_4ac7a20903;
-    let t_d86a8875df = pre.h_fc69cb6b99 * t_6ac2b693c7;
-    let t_de2429171e = a2 * pre.h_a396e66f6a;
-    let t_e9a9e10ef8 = pre.h_43a8f8daa2 * t_92b1d488b0;
-    let t_d17d2107c6 = t_c7358e5319 + t_d86a8875df + t_de2429171e + t_e9a9e10ef8;
-    let t_9259d868ee = t_609dea5a76 * t_d17d2107c6;
-    let t_d5b6f1215f = t_4ac7a20903 * thrust;
-    let t_6b6a5c6411 = t_25f48e18e9 + t_6e5484932f + t_9259d868ee + t_d5b6f1215f;
-    let t_30296dc1ca = t_6b6a5c6411 * xi3;
-    let t_acac6ca725 = a3 * pre.h_fc69cb6b99;
-    let t_cea4a37585 = dxi3 * pre.h_30681fcf3b;
-    let t_e19b6e31f2 = t_c2c35ce6ff * t_cea4a37585;
-    let t_01876ba7db = t_acac6ca725 + t_e19b6e31f2;
-    let t_2a8524f266 = t_01876ba7db * t_4ac7a20903;
-    let t_de20ab0405 = dxi2 * pre.h_e1ac83d9e3;
-    let t_c453ee025e = pre.h_fc69cb6b99 * t_23ae1a48de * t_de20ab0405;
-    let t_7c0079d635 = t_2a8524f266 + t_a551f67e8e + t_c453ee025e;
-    let t_abbd2a31c9 = t_609dea5a76 * t_7c0079d635;
-    let t_775cd4b01f = a3 * pre.h_761aaae765;
-    let t_a2e4313cf1 = pre.h_fc69cb6b99 * t_c2c35ce6ff;
-    let t_87d34075b9 = dxi3 * t_a2e4313cf1;
-    let t_bcab852e2b = t_775cd4b01f + t_87d34075b9;
-    let t_0ec6eabe45 = t_4ac7a20903 * t_bcab852e2b;
-    let t_e036974309 = pre.h_43a8f8daa2 * t_cf1f25fe4e;
-    let t_3a0245905b = t_0ec6eabe45 + t_440600a1c4 + t_d86921497d + t_e036974309;
-    let t_be6651996a = t_3a0245905b * t_8693a5ec29;
-    let t_0fa232f42c = t_c2bd37edd9 * t_de20ab0405;
-    let t_4ae6650f18 = dxi3 * t_0fa232f42c;
-    let t_9d13b2ef6e = t_415fbae1ff + t_d308c8d9bd;
-    let t_a443f9a2d5 = T::c(-2.0) * t_9d13b2ef6e;
-    let t_cec54af694 = dxi1 * t_b0d472797a;
-    let t_c50cd4ea15 = T::c(-4.0) * t_cec54af694;
-    let t_0231dbe8c7 = t_c50cd4ea15 * t_c8313e3132;
-    let t_0a26db0c46 = t_9d99e12084 * xi2;
-    let t_80b6b9c27f = dxi1 * t_82ff1f299d;
-    let t_4af79d908a = t_80b6b9c27f + t_93dfae4214;
-    let t_8068bd88ed = t_4ac7a20903 * t_4af79d908a;
-    let t_ba2df87016 = t_cec54af694 * t_de20ab0405;
-    let t_9463b37238 = t_8068bd88ed + t_ba2df87016;
-    let t_ae7728438b = T::c(-2.0) * xi3;
-    let t_4c9a603c28 = t_9463b37238 * t_ae7728438b;
-    let t_60a15edc6c = T::c(0.0) * xi2;
-    let t_c087614fa9 = pre.h_e1ac83d9e3 + t_60a15edc6c;
-    let t_72f644531d = t_c087614fa9 * t_cf5445d804;
-    let t_32c4a99bad = t_4ac7a20903 * t_609dea5a76;
-    let t_de5999d31c = (-a0) * t_32c4a99bad;
-    let t_4cb3c4d29f = t_0231dbe8c7 + t_0a26db0c46 + t_4c9a603c28 + t_72f644531d
-        + t_de5999d31c;
-    let t_cefc312d5c = t_4cb3c4d29f * xi3;
-    let t_e88cf450d0 = a3 * t_b0d472797a;
-    let t_00217bff11 = a3 * xi2;
-    let t_0b26aaf8c3 = dxi3 * t_23b17e48de;
-    let t_75f4aeba39 = t_00217bff11 + t_0b26aaf8c3;
-    let t_fef9b9720b = t_4ac7a20903 * t_75f4aeba39;
-    let t_67240632a6 = t_4ae6650f18 + t_a443f9a2d5 + t_bae65157d8 + t_cefc312d5c
-        + t_e88cf450d0 + t_fef9b9720b;
-    let t_cf04b4f9c1 = pre.rocket_mass * t_67240632a6;
-    let t_583fe964a5 = t_30296dc1ca + t_abbd2a31c9 + t_be6651996a + t_cf04b4f9c1;
-    let t_b97601fda4 = a1 * pre.h_07b6028e45;
-    let t_bce93558cf = pre.h_bc82f55faf * t_8693a5ec29;
-    let t_fa23eaac04 = t_37ebdb5cc7 * t_6a54d48b6c * (-t_609dea5a76);
-    let t_cb1ade1889 = t_bce93558cf + t_fa23eaac04;
-    let t_c94ded9104 = t_b97601fda4 + t_cb1ade1889;
-    let t_087789a5ff = t_c94ded9104 * xi3;
-    let t_21cc59d824 = t_b0d472797a * thrust;
-    let t_26a4b02b50 = dxi3 * pre.h_07b6028e45;
-    let t_57f67180d9 = dxi1 * t_26a4b02b50;
-    let t_0d2b555507 = t_9679e71445 * xi2;
-    let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
-    let t_2090880b72 = dxi3 * t_6fd5e69ddc;
-    let t_11083ea42b = t_2090880b72 * t_c2c35ce6ff;
-    let t_59e79826bb = a2 * t_b0d472797a;
-    let t_ddaefbb0d1 = t_36d0f375f3 * t_b0d472797a;
-    let t_c4b3459c9e = t_59e79826bb + t_ddaefbb0d1;
-    let t_528ee9b332 = t_82ff1f299d * t_c50cd4ea15;
-    let t_9e58e0fee8 = a1 * T::c(-2.0) * t_6fd5e69ddc;
-    let t_1bffd026a0 = t_528ee9b332 + t_9e58e0fee8;
-    let t_821d8ee05d = t_1bffd026a0 * xi3;
-    let t_d6e5431b32 = t_64b716f076 * xi2;
-    let t_1da8646d6b = t_0d2b555507 + t_11083ea42b + t_821d8ee05d + t_d6e5431b32
-        - t_c4b3459c9e;
-    let t_ada8b91257 = pre.rocket_mass * t_1da8646d6b;
-    let t_c614b0eaf1 = t_8693a5ec29 * t_dcb0dbfb78;
-    let t_267fa9129e = T::c(0.5) * t_767ee922ca;
-    let t_f199e1a395 = pre.h_7aa874955a + t_e3fa96efe8;
-    let t_5d9037cadd = t_b0d472797a * t_f199e1a395;
-    let t_2eb69263f6 = pre.h_30681fcf3b * t_92b1d488b0;
-    let t_83dfa7208d = t_2eb69263f6 + t_bba428fe14;
-    let t_72aa62ed79 = t_4ac7a20903 * t_83dfa7208d;
-    let t_eaaeeff675 = pre.h_fc69cb6b99 * (-t_b0d472797a);
-    let t_36c4e81d27 = pre.h_abd0066c66 + t_eaaeeff675;
-    let t_ee79e8ac18 = t_36c4e81d27 * t_4169bae1ff;
-    let t_b4a9a1b720 = t_267fa9129e + t_5d9037cadd + t_72aa62ed79 + t_b529d54434
-        + t_ee79e8ac18;
-    let t_d6279505ec = t_609dea5a76 * t_b4a9a1b720;
-    let t_acfc495bb2 = t_087789a5ff + t_21cc59d824 + t_57f67180d9 + t_ada8b91257
-        + t_c614b0eaf1 + t_d6279505ec;
-    let t_4def371ac5 = t_de5999d31c * xi3;
-    let t_d2cfecc4fb = t_4def371ac5 + t_bae65157d8;
-    let t_13fc2f3190 = pre.rocket_mass * t_d2cfecc4fb;
-    let t_3c8b8db39b = a1 * pre.h_fc69cb6b99;
-    let t_88d67146ba = t_3c8b8db39b + t_6a54d48b6c;
-    let t_b237d1542f = t_88d67146ba * (-t_609dea5a76);
-    let t_e321b1f8ed = a1 * pre.h_30681fcf3b;
-    let t_48f2aed51c = pre.h_bcaa8d1793 + t_e321b1f8ed;
-    let t_f24c2ff358 = t_48f2aed51c * t_8693a5ec29;
-    let t_c66c3e0778 = pre.h_fc69cb6b99 * t_4ac7a20903;
-    let t_f746afaaa9 = a1 * t_c66c3e0778;
-    let t_4b840c18a3 = t_8693a5ec29 * t_f746afaaa9;
-    let t_98a3101a76 = t_32c4a99bad * t_48f2aed51c;
-    let t_3da7e2c269 = t_4b840c18a3 + t_98a3101a76;
-    let t_ad8c15ff64 = t_25f48e18e9 - t_3da7e2c269;
-    let t_f9391690d4 = t_ad8c15ff64 * xi3;
-    let t_872fd182e3 = t_13fc2f3190 + t_b237d1542f + t_f24c2ff358 + t_f9391690d4;
-    let t_5e6f32707b = pre.h_e1ac83d9e3 * t_3c8b8db39b * t_609dea5a76;
-    let t_23868e290e = t_4ac7a20903 * t_8693a5ec29;
-    let t_2683ffc0bf = pre.h_e1ac83d9e3 * xi3;
-    let t_01f34bd1e8 = t_23868e290e * t_2683ffc0bf * t_6a54d48b6c;
-    let t_2799676643 = a1 * pre.h_43a8f8daa2;
-    let t_1e214a9b0f = pre.h_83476a1139 + t_2799676643;
-    let t_f1a841b16d = t_1e214a9b0f * t_8693a5ec29;
-    let t_bb08c7ae7a = t_01f34bd1e8 + t_f1a841b16d;
-    let t_88cbf7d4c4 = t_5e6f32707b - t_bb08c7ae7a;
-    let t_8de06b2261 = t_88cbf7d4c4 * xi3;
-    let t_e0f6b23c3a = pre.h_e1ac83d9e3 * t_bae65157d8;
-    let t_ce768307ff = pre.h_e1ac83d9e3 * t_b0d472797a;
-    let t_ed4ddf5fd9 = a3 * t_ce768307ff;
-    let t_f13b9f90f3 = t_e0f6b23c3a + t_ed4ddf5fd9;
-    let t_a50521a096 = T::c(-4.0) * dxi3 * t_de20ab0405;
-    let t_fa56c2bec8 = t_6878ee05df + t_a50521a096;
-    let t_14c2825827 = t_4ac7a20903 * t_fa56c2bec8;
-    let t_286954d872 = t_4169bae1ff * t_ce768307ff;
-    let t_b64af19a64 = T::c(-2.0) * t_9d99e12084;
-    let t_de5e6d91a8 = t_aa4e4eccc0 + t_b64af19a64 - t_6ac2b693c7;
-    let t_a27856cd4f = t_4ac7a20903 * t_de5e6d91a8;
-    let t_fb8f00168c = pre.h_8c388e65e6 * (-t_cf5445d804);
-    let t_3a2b4a4c96 = t_286954d872 + t_a27856cd4f + t_fb8f00168c;
-    let t_762e243a99 = t_3a2b4a4c96 * xi3;
-    let t_ed5f42a5d7 = pre.h_e1ac83d9e3 * t_d308c8d9bd;
-    let t_50026e9d16 = t_14c2825827 + t_762e243a99 + t_ed5f42a5d7 - t_f13b9f90f3;
-    let t_d5ecf93a92 = t_50026e9d16 * xi3;
-    let t_ea0b6334f7 = t_a2578f2481 + t_d5ecf93a92;
-    let t_feee93f2ce = pre.rocket_mass * t_ea0b6334f7;
-    let t_7bb9edb0c1 = t_8de06b2261 + t_feee93f2ce;
-    let t_856a74bc6e = t_23868e290e * t_48f2aed51c;
-    let t_aa8238b9ef = t_6850d1506d * t_8693a5ec29;
-    let t_28a02e47ce = t_856a74bc6e + t_aa8238b9ef;
-    let t_4c6a71a564 = t_609dea5a76 * t_f746afaaa9;
-    let t_3f0a83e897 = t_4c6a71a564 - t_28a02e47ce;
-    let t_92cb976fe3 = a0 * t_23868e290e;
-    let t_5864b06a2e = t_92cb976fe3 + t_93dfae4214;
-    let t_63c1a7a137 = T::c(2.0) * t_180d1bea8b;
-    let t_a5b70344f2 = T::c(-2.0) * t_790a01f827;
-    let t_5856c5bfc8 = t_63c1a7a137 + t_a5b70344f2;
-    let t_38908bbdad = t_4ac7a20903 * t_5856c5bfc8 * xi3;
-    let t_92fab586a6 = t_b91de889cb + t_d308c8d9bd;
-    let t_e149f036d4 = t_4ac7a20903 * t_92fab586a6;
-    let t_1ddb558e7a = t_38908bbdad + t_e149f036d4 - t_5864b06a2e;
-    let t_c5c6ffd2ec = pre.rocket_mass * t_1ddb558e7a;
-    let t_4d2d1b0341 = t_3f0a83e897 + t_c5c6ffd2ec;
-    let t_16c0325267 = pre.rocket_mass * (-t_b0d472797a) * t_36d0f375f3;
-    let t_8e04bfe88a = t_767ee922ca + t_b6c056b5aa;
-    let t_0969886a84 = T::c(0.5) * t_8e04bfe88a;
-    let t_ef8e974363 = (-t_b0d472797a) * t_48f2aed51c;
-    let t_7f31689992 = t_0969886a84 + t_ef8e974363;
-    let t_38e8992a12 = t_609dea5a76 * t_7f31689992;
-    let t_5cdd43743a = (-t_b0d472797a) * t_3c8b8db39b;
-    let t_882d132705 = a1 * pre.h_abd0066c66;
-    let t_e557e742a4 = t_5cdd43743a + t_882d132705;
-    let t_a0844711cf = t_8693a5ec29 * t_e557e742a4;
-    let t_e192745277 = t_cb1ade1889 * xi3;
-    let t_a82a177d56 = t_16c0325267 + t_38e8992a12 + t_a0844711cf + t_e192745277;
-    let t_9e3eb9d2b7 = t_782ca6896b * t_b0d472797a;
-    let t_49f92863a4 = (-t_b0d472797a) * t_378171f579;
-    let t_21439b0ff9 = t_63c1a7a137 - t_790a01f827;
-    let t_b0adc9026b = t_21439b0ff9 * t_4ac7a20903;
-    let t_b1a1dca4fe = t_49f92863a4 + t_b0adc9026b;
-    let t_b9ec374562 = t_b1a1dca4fe * xi3;
-    let t_efb9ad7037 = dxi3 * t_82ff1f299d;
-    let t_67a0704326 = t_e88cf450d0 + t_efb9ad7037;
-    let t_5512ba8fab = T::c(-2.0) * t_67a0704326;
-    let t_410c8ee013 = t_5512ba8fab + t_ebba9434e1;
-    let t_cbdbc98a75 = t_410c8ee013 * t_4ac7a20903;
-    let t_e8639422cc = (-a0) * t_23868e290e;
-    let t_cccdf837d2 = t_9e3eb9d2b7 + t_b9ec374562 + t_cbdbc98a75 + t_e8639422cc;
-    let t_13ef058ede = pre.rocket_mass * t_cccdf837d2;
-    let t_369b45e838 = t_13ef058ede + t_3f0a83e897;
-    let t_80c4234d16 = T::c(-0.6666666666666666) * t_fa8a37a6c9;
-    let t_cf0d7d5dd0 = t_4ac7a20903 * t_b0d472797a;
-    let t_108d8c05c5 = a2 * t_cf0d7d5dd0;
-    let t_25659094eb = t_9679e71445 * t_b0d472797a;
-    let t_68d7858383 = t_108d8c05c5 + t_25659094eb;
-    let t_d96efd84b6 = t_4169bae1ff * t_6fd5e69ddc;
-    let t_4948c7a203 = t_d96efd84b6 - t_68d7858383;
-    let t_c4d272eb7c = pre.rocket_mass * t_4948c7a203;
-    let t_defda73bda = pre.h_07b6028e45 * t_94f0bd2491;
-    let t_05fde7a71f = pre.h_2412579e10 + t_80c4234d16 + t_c4d272eb7c + t_defda73bda
-        - t_9792bf497f;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_207f386575 = contact_d * pre.h_e14fd72b95;
-    let t_f15f560a2d = t_8b6b403e32 + t_f191a79563;
-    let t_79767353aa = t_609dea5a76 * t_f15f560a2d;
-    let t_61fa045e2f = t_b0d472797a * t_c2bce0e6ff;
-    let t_8f70cf37e1 = t_23a79e48de * xi2;
-    let t_94e6155b61 = t_61fa045e2f + t_8f70cf37e1;
-    let t_98b950383b = t_609dea5a76 * t_94e6155b61;
-    let t_a5e28e2e2f = t_23b17e48de * t_8693a5ec29;
-    let t_de944512fd = T::c(2.0) * t_cec54af694;
-    let t_0ca4d6fb83 = t_8693a5ec29 * t_de944512fd;
-    let t_6aac593183 = T::c(-2.0) * t_609dea5a76 * t_82ff1f299d;
-    let t_fb860f29ab = t_0ca4d6fb83 + t_6aac593183;
-    let t_ee1997b05b = t_fb860f29ab * xi3;
-    let t_7125f1f706 = t_98b950383b + t_a5e28e2e2f + t_ee1997b05b;
-    let t_88bca3ec41 = pre.rocket_mass * t_7125f1f706;
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
+    let t_2c828cb6c6 = pre.k_082784af7a * t_6ac2b693c7;
+    let t_0b86b3c891 = a2 * pre.k_435fa33984;
+    let t_93b61c42ff = pre.k_97b78a83d5 * t_0b86b3c891;
+    let t_65dd5edf05 = t_4169bae1ff * t_72f1a8122e;
+    let t_aa5718ba82 = pre.k_84c467ffd4 * t_65dd5edf05;
+    let t_0f2ab7ad23 = t_2c828cb6c6 + t_93b61c42ff + t_aa5718ba82;
+    let t_f05e01978f = t_0f2ab7ad23 * t_8693a5ec29;
+    let t_0fa2ee8a38 = t_e098e7387e + t_f05e01978f;
+    let t_999d989f24 = t_0fa2ee8a38 * xi3;
+    let t_0e6be70d6c = pre.k_04cb4e0514 * t_4169bae1ff;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_b8e1301aff = dxi1 * t_106d3bf6b6;
+    let t_ba7669e099 = pre.k_8e00fa01f1 * t_b8e1301aff;
+    let t_739a81785c = t_0e6be70d6c + t_ba7669e099;
+    let t_e8001659e5 = t_609dea5a76 * t_739a81785c;
+    let t_2ee32d3884 = t_7f30342e36 + t_999d989f24 + t_e8001659e5;
+    let t_7b11d45c4b = pre.k_dff97c2d37 * t_16a176ef0e;
+    let t_9e418715da = pre.k_edc9a314b2 * t_5adf8a1a4c;
+    let t_443e66103d = pre.k_bc1a008d48 * t_511e3bff32;
+    let t_65be91a647 = pre.k_4e0802f7cd + t_443e66103d;
+    let t_a43fb6bbf4 = t_4169bae1ff * t_65be91a647;
+    let t_f6e77021db = t_7b11d45c4b + t_9e418715da + t_a43fb6bbf4;
+    let t_4d3b708ce5 = t_8693a5ec29 * t_f6e77021db;
+    let t_2b20114a7b = a1 * pre.k_9521fb7599;
+    let t_483fcdfcc9 = pre.k_e35a0f59cc * t_849b300f74;
+    let t_5c1c31b7b0 = pre.k_52332b4ea9 * t_004c700a47;
+    let t_6d1fd2c477 = t_2b20114a7b + t_483fcdfcc9 + t_5c1c31b7b0;
+    let t_f52558a3c1 = t_609dea5a76 * t_6d1fd2c477;
+    let t_1beacac4a9 = t_4d3b708ce5 + t_f52558a3c1;
+    let t_2a93640174 = contact_a * pre.k_80236739c1;
+    let t_37b4dea5d1 = contact_d * pre.k_80236a39c1;
+    let t_01fb451391 = t_2a93640174 + t_37b4dea5d1;
+    let t_4cacdc7da9 = a3 * pre.k_21bf6c4350;
+    let t_5e3fe176e0 = pre.k_c161170bfe * t_cad026af1e;
+    let t_6aa87fc577 = pre.k_b92c5f2899 * t_7062ff68c5;
+    let t_7c5e75512e = dxi2 * pre.k_35a787b21e;
+    let t_bd1a43cf5f = dxi3 * pre.k_13f04bf771;
+    let t_8ef9160ce1 = pre.k_4e828a0eea * xi2;
+    let t_68c73d3d1f = pre.k_55dc07728d + t_8ef9160ce1;
+    let t_ee61e9978a = dxi1 * t_68c73d3d1f;
+    let t_fa088d3645 = pre.k_d24480db43 * t_d0d3e2ca51;
+    let t_a631b88cb6 = t_7c5e75512e + t_bd1a43cf5f + t_ee61e9978a + t_fa088d3645;
+    let t_7795d051de = dxi1 * t_a631b88cb6;
+    let t_92e25d9f2b = pre.k_9659f6859d * thrust;
+    let t_ddc15c15ac = pre.k_702a22bc6d * xi2;
+    let t_255bdf7322 = pre.k_e2608c774d + t_ddc15c15ac;
+    let t_96e68084fc = a1 * t_255bdf7322;
+    let t_be78f42e86 = a2 * pre.k_968ecb677c;
+    let t_9aeae8935e = t_4cacdc7da9 + t_5e3fe176e0 + t_6aa87fc577 + t_7795d051de
+        + t_92e25d9f2b + t_96e68084fc + t_be78f42e86;
+    let t_043c92230b = t_8693a5ec29 * t_9aeae8935e;
+    let t_42ad0547c6 = contact_d * pre.k_095d85ee9b;
+    let t_34b8719a19 = a3 * pre.k_2aace1f58f;
+    let t_5a03c44da5 = a2 * pre.k_75dba71b5a;
+    let t_6ca66019b3 = pre.k_8e903ecaa3 * t_7062ff68c5;
+    let t_7d0974f8b0 = pre.k_87e1409380 * thrust;
+    let t_6f793cbf25 = dxi2 * pre.k_24830e6dfc;
+    let t_738a2dce36 = pre.k_68b91417ff * t_d0d3e2ca51;
+    let t_884c6d9bd7 = dxi3 * pre.k_88e67c5112;
+    let t_b56367fb5b = pre.k_e2b688e85f * xi2;
+    let t_ec5d9c852c = pre.k_79dd24fba2 + t_b56367fb5b;
+    let t_cbf3739bc5 = dxi1 * t_ec5d9c852c;
+    let t_b30e3e6527 = t_6f793cbf25 + t_738a2dce36 + t_884c6d9bd7 + t_cbf3739bc5;
+    let t_97f63be4c1 = dxi1 * t_b30e3e6527;
+    let t_abbbdae50d = pre.k_a3decc96cb * xi2;
+    let t_7c29b87d65 = pre.k_70b9437a3e * xi2;
+    let t_5642147b00 = pre.k_f99af24148 + t_7c29b87d65;
+    let t_d66a198838 = a1 * t_5642147b00;
+    let t_fabc2ee240 = pre.k_70c6ce0a64 * xi2;
+    let t_e5a963ab7c = pre.k_e58701af95 + t_fabc2ee240;
+    let t_d7e6009d00 = a0 * t_e5a963ab7c;
+    let t_e71db5f03d = pre.k_4ea415d476 * t_cad026af1e;
+    let t_e7782d2e92 = pre.k_04a6f17120 + t_34b8719a19 + t_5a03c44da5 + t_6ca66019b3
+        + t_7d0974f8b0 + t_97f63be4c1 + t_abbbdae50d + t_d66a198838 + t_d7e6009d00
+        + t_e71db5f03d;
+    let t_a169e45cc8 = t_609dea5a76 * t_e7782d2e92;
+    let t_bcc588d37f = contact_a * pre.k_095d80ee9b;
+    let t_155a9713e6 = sliding * t_8693a5ec29;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_d42e6cafe6 = t_155a9713e6 * t_cfe9eea767;
+    let t_3fb888535e = pre.k_e80e5fa598 * t_d42e6cafe6;
+    let t_90db869d8f = pre.k_990ef06524 * t_609dea5a76;
+    let t_5483ad795e = t_3fb888535e + t_90db869d8f;
+    let t_7bafc1a49a = t_5483ad795e * xi3;
+    let t_3e4a4dee8f = pre.k_7260287d3b * t_004c700a47;
+    let t_623e252d59 = pre.k_6adc632f4e * t_5adf8a1a4c;
+    let t_d63cba4123 = pre.k_df0b4e56dc * t_511e3bff32;
+    let t_f2f007e270 = pre.k_9a9ed4cb29 + t_d63cba4123;
+    let t_6de066dbf9 = t_4169bae1ff * t_f2f007e270;
+    let t_6ef80a6078 = a1 * pre.k_65a0dd5a56;
+    let t_2c73746ba0 = pre.k_9e3c9e1046 * t_415fbae1ff;
+    let t_9085fe5e83 = a2 * pre.k_e7990d99f4;
+    let t_3a1c8388cc = t_2c73746ba0 + t_9085fe5e83;
+    let t_aa4677415d = t_3a1c8388cc * t_72f1a8122e;
+    let t_3b5e7e1515 = t_3e4a4dee8f + t_623e252d59 + t_6de066dbf9 + t_6ef80a6078
+        + t_aa4677415d;
+    let t_bdc41160bd = t_3b5e7e1515 * t_609dea5a76;
+    let t_02b1ca17bc = pre.k_8298aa5eba * t_5adf8a1a4c;
+    let t_431cad8131 = a2 * pre.k_7788858bdd;
+    let t_900813f2f5 = pre.k_63a169ad25 * t_415fbae1ff;
+    let t_6e5f4385a2 = t_431cad8131 + t_900813f2f5;
+    let t_06ee0c6cbe = t_6e5f4385a2 * t_72f1a8122e;
+    let t_48650600d9 = a1 * pre.k_07b03028b3;
+    let t_551df1a8e9 = a1 * pre.k_3fac156c17;
+    let t_5c5e97f9e1 = a0 * pre.k_dcffdf600a;
+    let t_a028aaecd0 = pre.k_c63a606394 + t_551df1a8e9 + t_5c5e97f9e1;
+    let t_868d891dfe = t_511e3bff32 * t_a028aaecd0;
+    let t_c0654d9697 = pre.k_e33915b3b4 * t_511e3bff32;
+    let t_34bf6e838e = pre.k_2ab1e2ea95 + t_c0654d9697;
+    let t_9a321115b2 = t_34bf6e838e * t_4169bae1ff;
+    let t_b6236786b0 = a0 * pre.k_99e3ae6a4d;
+    let t_16aa27f792 = pre.k_7600feb914 + t_02b1ca17bc + t_06ee0c6cbe + t_48650600d9
+        + t_868d891dfe + t_9a321115b2 + t_b6236786b0;
+    let t_dc09e6e138 = t_16aa27f792 * t_8693a5ec29;
+    let t_4a53695d19 = t_7bafc1a49a + t_bdc41160bd + t_dc09e6e138;
+    let t_bd3daa83ac = t_4a53695d19 * xi3;
+    let t_57b246b909 = pre.k_715e29891b + t_043c92230b + t_42ad0547c6 + t_a169e45cc8
+        + t_bcc588d37f + t_bd3daa83ac;
+    let t_09cf9580e3 = pre.k_c0a95a4c88 * t_f296aa902d * xi2;
+    let t_22c5e6dc36 = pre.k_c1be1e3a4f * t_4169bae1ff;
+    let t_2bb4280113 = a1 * pre.k_a4b5e5727a;
+    let t_5b1dfcd05c = a0 * pre.k_04bedb568e;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_221b39b640 = pre.k_3da685cb19 * t_4162dee1ff;
+    let t_747b037ce5 = a3 * pre.k_1d2342bb6d;
+    let t_83630b7b88 = t_221b39b640 + t_747b037ce5;
+    let t_612c2be67a = t_72f1a8122e * t_83630b7b88;
+    let t_74586b9d8a = pre.k_bed8831e1b * t_f296aa902d;
+    let t_bf37dd7294 = pre.k_9bd4818bc0 + t_22c5e6dc36 + t_2bb4280113 + t_5b1dfcd05c
+        + t_612c2be67a + t_74586b9d8a;
+    let t_26953487fd = t_8693a5ec29 * t_bf37dd7294;
+    let t_44f6405df3 = pre.k_6875f629f4 * t_4169bae1ff;
+    let t_aca9dce56b = a1 * pre.k_33e8ac3e7f;
+    let t_d98feda71d = t_44f6405df3 + t_aca9dce56b;
+    let t_18aa37ac25 = t_72f1a8122e * t_d98feda71d;
+    let t_4f2794df8e = pre.k_a2cf364a9c * t_0b86b3c891;
+    let t_9b20086cde = pre.k_73b29c1a46 * t_6ac2b693c7;
+    let t_d81a2e0807 = pre.k_caa6095e52 * t_f4fadb2e58;
+    let t_b55f82818e = t_18aa37ac25 + t_4f2794df8e + t_9b20086cde + t_d81a2e0807;
+    let t_61ef4fdd2b = t_8693a5ec29 * t_b55f82818e;
+    let t_4d0ab797d8 = pre.k_7a4fd1a7a4 * t_cf5445d804;
+    let t_c69ac403a9 = a2 * pre.k_f8d94df873 * xi2;
+    let t_a4ebf68054 = t_4d0ab797d8 + t_c69ac403a9;
+    let t_7d14d8755b = pre.k_435fa33984 * t_a4ebf68054;
+    let t_2bc9aebe41 = pre.k_8e72cfc58c * t_004c700a47;
+    let t_e38ae6e291 = pre.k_e73df69bca * t_849b300f74;
+    let t_07bddf572a = t_2bc9aebe41 + t_e38ae6e291;
+    let t_189eb65bef = t_07bddf572a * t_72f1a8122e;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_cf3b36a227 = sliding * t_bc3db0bdc4;
+    let t_1d40a3b41b = t_609dea5a76 * t_cf3b36a227;
+    let t_b054cd3549 = pre.k_928dec0cf9 * t_1d40a3b41b;
+    let t_2098bdff78 = dxi1 * t_511e3bff32;
+    let t_daf30d45d5 = pre.k_dcb1e688bf * t_2098bdff78 * t_2a2985a47d;
+    let t_4e42b7ee91 = t_189eb65bef + t_b054cd3549 + t_daf30d45d5;
+    let t_a678c501bf = t_4e42b7ee91 * xi3;
+    let t_ee8985bb3e = pre.k_2ccdb88cfe * t_6ac2b693c7 * xi2;
+    let t_6ec7f71d38 = pre.k_65840a01ef * t_4169bae1ff;
+    let t_b07671b67a = a0 * pre.k_d7a2549abe;
+    let t_c94b75883d = a1 * pre.k_c12bab06f7;
+    let t_0ff8a65e06 = pre.k_3b58506788 + t_6ec7f71d38 + t_b07671b67a + t_c94b75883d;
+    let t_39e200a815 = t_0ff8a65e06 * t_72f1a8122e;
+    let t_9d2e9ea8af = pre.k_3341ff912e * t_f4fadb2e58;
+    let t_babf35e824 = pre.k_155c5aa52c * t_6ac2b693c7;
+    let t_ff50f5f6fc = pre.k_3943c98757 * t_0b86b3c891;
+    let t_0874b4aebf = t_39e200a815 + t_9d2e9ea8af + t_babf35e824 + t_ff50f5f6fc;
+    let t_f67f76c598 = t_0874b4aebf * t_609dea5a76;
+    let t_d59b9d9318 = dxi1 * pre.k_c25849ed45 * t_d0d3e2ca51;
+    let t_6ded2ddac3 = t_d59b9d9318 + thrust;
+    let t_f9ead5f238 = t_6ded2ddac3 * t_72f1a8122e;
+    let t_a51208e580 = t_61ef4fdd2b + t_7d14d8755b + t_a678c501bf + t_ee8985bb3e
+        + t_f67f76c598 + t_f9ead5f238;
+    let t_2f8d8a5b4f = t_a51208e580 * xi3;
+    let t_5466c4f1c6 = pre.k_6ee2bf789c * t_415fbae1ff;
+    let t_5beda96880 = dxi2 * dxi3 * pre.k_ab430e6b6b;
+    let t_7c9d617bb8 = a3 * pre.k_d359fadcbe * xi2;
+    let t_a7a2870eed = t_5beda96880 + t_7c9d617bb8;
+    let t_88f1b3cb7f = t_72f1a8122e * t_a7a2870eed;
+    let t_d308c8d9bd = a1 * xi2;
+    let t_9417338117 = pre.k_67c864ff86 * t_d308c8d9bd;
+    let t_54813d6725 = pre.k_8980c69e7b * t_f296aa902d;
+    let t_59d87ffd65 = pre.k_e9c933af67 * t_4162dee1ff;
+    let t_5adb42861b = a3 * pre.k_372fb6e20c;
+    let t_de5b403c54 = t_59d87ffd65 + t_5adb42861b;
+    let t_89508f4aff = t_72f1a8122e * t_de5b403c54;
+    let t_a7dfa1a70d = a1 * pre.k_5c3ad8745b;
+    let t_fcaeb1a21d = pre.k_cb2498d717 * t_4169bae1ff;
+    let t_5401fd1892 = t_54813d6725 + t_89508f4aff + t_a7dfa1a70d + t_fcaeb1a21d;
+    let t_a4a3e4fbd6 = t_5401fd1892 * t_609dea5a76;
+    let t_dfcf02ee79 = pre.k_06465ef420 * t_7062ff68c5;
+    let t_6482b38e54 = t_09cf9580e3 + t_26953487fd + t_2f8d8a5b4f + t_5466c4f1c6
+        + t_88f1b3cb7f + t_9417338117 + t_a4a3e4fbd6 + t_dfcf02ee79;
+    let t_1eec23e52a = pre.k_88a9f0a3e0 * t_5adf8a1a4c * xi2;
+    let t_246b16bc2d = a1 * pre.k_46863341fd;
+    let t_348958cdb0 = pre.k_1ba04ccc6a * t_004c700a47;
+    let t_5a07d9f941 = pre.k_999f43be20 * t_5adf8a1a4c;
+    let t_1ba9363bab = a2 * pre.k_0d18185925;
+    let t_86a3f7c4d2 = pre.k_9abaafe66c * t_415fbae1ff;
+    let t_b1ab61746d = t_1ba9363bab + t_86a3f7c4d2;
+    let t_7a05e2318f = t_72f1a8122e * t_b1ab61746d;
+    let t_56e31108b0 = pre.k_94fd58bfc5 * t_511e3bff32;
+    let t_3a2394c07b = pre.k_761b2ca8dd + t_56e31108b0;
+    let t_9ead78110d = t_3a2394c07b * t_4169bae1ff;
+    let t_8ff8d873d7 = t_246b16bc2d + t_348958cdb0 + t_5a07d9f941 + t_7a05e2318f
+        + t_9ead78110d;
+    let t_2bad9cefc4 = t_8693a5ec29 * t_8ff8d873d7;
+    let t_db3dd289ea = sliding * t_609dea5a76;
+    let t_605a82d2e4 = t_cfe9eea767 * t_db3dd289ea;
+    let t_61b4978739 = pre.k_d0c6da59bf * t_605a82d2e4;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_84b5f7ac57 = a1 * pre.k_e9e5444b62 * t_eb103ff6da;
+    let t_a53a65c82b = pre.k_7ed7d789bb * t_0737af42d9 * t_2098bdff78;
+    let t_bd396864a2 = a1 * pre.k_9d500bbf2b;
+    let t_dac114cfdb = pre.k_7aaf17349e * t_8693a5ec29;
+    let t_78558239fa = t_61b4978739 + t_84b5f7ac57 + t_a53a65c82b + t_bd396864a2
+        + t_dac114cfdb;
+    let t_4fd51adf10 = t_78558239fa * xi3;
+    let t_315b52152e = a2 * pre.k_7e06aedd76;
+    let t_c3c20c73e0 = t_315b52152e + thrust;
+    let t_a37d3c580a = t_511e3bff32 * t_c3c20c73e0;
+    let t_a9528882db = pre.k_de8977a227 * t_16a176ef0e * xi2;
+    let t_18c4f00f73 = dxi3 * pre.k_ab7970653b;
+    let t_e331288dee = dxi3 * t_eb103ff6da;
+    let t_76ba6656ed = pre.k_fecb119054 * t_e331288dee;
+    let t_4a0095ba86 = t_18c4f00f73 + t_76ba6656ed;
+    let t_bd08b0622a = dxi1 * t_4a0095ba86;
+    let t_0b0561c626 = a1 * pre.k_a476e073a0;
+    let t_0be5bf4aec = a0 * pre.k_f759ba06a1;
+    let t_211b2c07f5 = pre.k_c2bc89e0aa * t_5adf8a1a4c;
+    let t_0474398cbd = a1 * pre.k_4e545fdd8e;
+    let t_052cac7c1b = a0 * pre.k_323cd04cec;
+    let t_b6dd3d95d6 = pre.k_95c7d497b5 + t_0474398cbd + t_052cac7c1b;
+    let t_36a73a5bfe = t_511e3bff32 * t_b6dd3d95d6;
+    let t_c904931f00 = pre.k_5f3bd96891 * t_511e3bff32;
+    let t_7c3618ed5e = pre.k_8c0661c9a1 + t_c904931f00;
+    let t_9a21d9c950 = t_4169bae1ff * t_7c3618ed5e;
+    let t_29b86fd542 = pre.k_9cac8777e5 * t_415fbae1ff;
+    let t_2fefd818ee = a2 * pre.k_7d28a0673b;
+    let t_d849882f9f = t_29b86fd542 + t_2fefd818ee;
+    let t_d393c7364e = t_72f1a8122e * t_d849882f9f;
+    let t_d7b7271a12 = pre.k_a29db22f01 + t_0b0561c626 + t_0be5bf4aec + t_211b2c07f5
+        + t_36a73a5bfe + t_9a21d9c950 + t_d393c7364e;
+    let t_cbf4022a64 = t_609dea5a76 * t_d7b7271a12;
+    let t_951286cef7 = t_1eec23e52a + t_2bad9cefc4 + t_4fd51adf10 + t_a37d3c580a
+        + t_a9528882db + t_bd08b0622a + t_cbf4022a64;
+    let t_76adb5641e = a1 * pre.k_37e5c1d372;
+    let t_895bc8ca07 = a0 * pre.k_5016e89cae;
+    let t_14c5074b14 = pre.k_39fc34877b + t_76adb5641e + t_895bc8ca07;
+    let t_46e4f4e1f8 = t_14c5074b14 * t_8693a5ec29;
+    let t_a479b73049 = pre.k_c4f911e7ba * t_1d40a3b41b * xi3;
+    let t_8e17b9bca7 = a0 * pre.k_05634de51f;
+    let t_fdca0c86dc = a1 * pre.k_0f6194bc6c;
+    let t_2631b3dae1 = pre.k_5a12e65e2e + t_8e17b9bca7 + t_fdca0c86dc;
+    let t_fe05570954 = t_609dea5a76 * t_72f1a8122e;
+    let t_bfad481f8a = t_2631b3dae1 * t_fe05570954;
+    let t_d71904c623 = t_72f1a8122e * t_8693a5ec29;
+    let t_d81a0ad063 = a1 * pre.k_fb6f01d798 * t_d71904c623;
+    let t_cc00288ad9 = t_a479b73049 + t_bfad481f8a + t_d81a0ad063;
+    let t_abcbe5599b = t_cc00288ad9 * xi3;
+    let t_9611724469 = pre.k_081ca9cc95 * sliding;
+    let t_b44ee73e99 = a1 * pre.k_5496aa322f;
+    let t_e1e8f581a4 = t_9611724469 + t_b44ee73e99;
+    let t_ac722978fe = t_609dea5a76 * t_e1e8f581a4;
+    let t_698adef795 = t_46e4f4e1f8 + t_abcbe5599b + t_ac722978fe;
+    let t_1b136fa758 = pre.k_54b0ad65d6 * t_b8e1301aff;
+    let t_1ce7e7beaa = pre.k_5702408fe1 * t_4169bae1ff;
+    let t_1ea1f3bf33 = pre.h_7375f6352b * t_d308c8d9bd;
+    let t_a0073c846a = pre.k_d570195e72 * t_f296aa902d;
+    let t_e0657705f8 = pre.k_d51643830d * t_3d4db5c667;
+    let t_732d8f644b = t_a0073c846a + t_e0657705f8;
+    let t_2e048f2f42 = t_72f1a8122e * t_732d8f644b;
+    let t_573a8bf860 = a1 * pre.k_13922a7e4e;
+    let t_be7e7ae5c4 = a0 * pre.k_6878792100;
+    let t_38cbd6e40e = pre.k_3356e0aafd + t_573a8bf860 + t_be7e7ae5c4;
+    let t_38fac504cc = pre.k_435fa33984 * t_38cbd6e40e * t_8693a5ec29;
+    let t_1b40aff3a7 = pre.h_949e51c7c5 * t_cf5445d804;
+    let t_72e809fd34 = t_4169bae1ff * t_511e3bff32;
+    let t_1edef3fe30 = pre.h_8122e35132 * t_72e809fd34;
+    let t_b8522f9d83 = pre.h_35eee45934 * sliding * t_d71904c623;
+    let t_354549ef76 = pre.k_e7f40bd470 * t_65dd5edf05;
+    let t_4df2deab29 = pre.k_6ae71d4864 * t_0b86b3c891;
+    let t_af8c45fc34 = pre.k_5aaf9be3ef * t_6ac2b693c7;
+    let t_9677425bf1 = t_354549ef76 + t_4df2deab29 + t_af8c45fc34;
+    let t_c610b0295e = t_72f1a8122e * t_9677425bf1;
+    let t_d292aa1d1a = t_1b40aff3a7 + t_1edef3fe30 + t_b8522f9d83 + t_c610b0295e;
+    let t_640eb41137 = t_d292aa1d1a * xi3;
+    let t_7b0c65313e = a1 * pre.h_64f74f5a3f * t_609dea5a76;
+    let t_99b235591b = pre.h_1efb143a19 * t_7062ff68c5;
+    let t_f050e6c344 = t_1ea1f3bf33 + t_2e048f2f42 + t_38fac504cc + t_640eb41137
+        + t_7b0c65313e + t_99b235591b;
+    let t_94e98d7036 = t_f050e6c344 * xi3;
+    let t_4b76205fd2 = t_1b136fa758 + t_1ce7e7beaa + t_94e98d7036;
+    let t_2a893d2339 = a1 * pre.k_a81d697263;
+    let t_88427e4ef6 = a0 * pre.k_1545ab98d3;
+    let t_ecdf092f7e = pre.k_699eb9280e + t_2a893d2339 + t_88427e4ef6;
+    let t_3f3572dedb = t_d71904c623 * t_ecdf092f7e;
+    let t_35cd820ef2 = pre.k_ac36ff5adc * t_16a176ef0e;
+    let t_3ef6906806 = pre.k_cc1efae432 * t_5adf8a1a4c;
+    let t_e1f6a40bd2 = pre.k_b3533419b2 * t_72e809fd34;
+    let t_26473d1614 = t_35cd820ef2 + t_3ef6906806 + t_e1f6a40bd2;
+    let t_1fa8402f3c = t_26473d1614 * t_72f1a8122e;
+    let t_947faa58ac = t_155a9713e6 * t_bc3db0bdc4;
+    let t_4292a2b9fd = pre.k_a72c9b3b2c * t_947faa58ac;
+    let t_150e37afbe = t_1fa8402f3c + t_4292a2b9fd;
+    let t_5d01be3395 = t_150e37afbe * xi3;
+    let t_79c49a3d1f = a1 * t_fe05570954;
+    let t_630279c2db = pre.k_38121fda3f * t_79c49a3d1f;
+    let t_154885204c = pre.k_a84bbb0ef0 * t_7062ff68c5;
+    let t_474133fdb1 = pre.k_a12504dbf8 * t_cad026af1e;
+    let t_ee35ffcf99 = pre.k_fd0127f0d1 * t_d308c8d9bd;
+    let t_e2c6d9408e = t_154885204c + t_474133fdb1 + t_ee35ffcf99;
+    let t_bc2c4f62b3 = t_72f1a8122e * t_e2c6d9408e;
+    let t_ea6f97c0ae = pre.k_b4a2e7294d * t_004c700a47;
+    let t_c73bdb3412 = t_3f3572dedb + t_5d01be3395 + t_630279c2db + t_bc2c4f62b3
+        + t_ea6f97c0ae;
+    let t_1c1917f7d2 = pre.k_043bff5076 * t_605a82d2e4;
+    let t_4272737b4a = pre.k_30d9bc18fc * t_8693a5ec29;
+    let t_d3800b1e75 = t_1c1917f7d2 + t_4272737b4a;
+    let t_248a640a7e = t_d3800b1e75 * xi3;
+    let t_a75482a5bc = a0 * pre.k_4385b09649;
+    let t_aa2a494401 = a1 * pre.k_7248152905;
+    let t_0a151148e7 = a0 * pre.k_f4a58e3c73;
+    let t_221f1956ee = a1 * pre.k_64316a0cea;
+    let t_9c1fb4ad90 = pre.k_5b841c04a6 + t_0a151148e7 + t_221f1956ee;
+    let t_ca0f4efc20 = t_511e3bff32 * t_9c1fb4ad90;
+    let t_6a2de36610 = pre.k_ad8558dcf3 + t_a75482a5bc + t_aa2a494401 + t_ca0f4efc20;
+    let t_5739633d44 = t_609dea5a76 * t_6a2de36610;
+    let t_57676381e9 = pre.k_06bd8c1ffb * t_004c700a47;
+    let t_942acd20c0 = a1 * pre.k_fe28700303;
+    let t_26a0a70572 = t_57676381e9 + t_942acd20c0;
+    let t_f6f20af0d8 = t_26a0a70572 * t_8693a5ec29;
+    let t_f60b833c3b = t_248a640a7e + t_5739633d44 + t_f6f20af0d8;
+    let t_0e27d1fea6 = pre.k_ad6426c1a2 * t_415fbae1ff;
+    let t_2a72b9743c = pre.k_1a49ed3523 * t_cad026af1e;
+    let t_e014adfafe = pre.k_f5d3748e18 * t_d308c8d9bd;
+    let t_e4a2f89b15 = pre.k_642547e2fc * t_7062ff68c5;
+    let t_0eb6c6e436 = t_0e27d1fea6 + t_2a72b9743c + t_e014adfafe + t_e4a2f89b15;
+    let t_2322adab15 = t_0eb6c6e436 * t_72f1a8122e;
+    let t_4f7dbc1ba2 = pre.k_133eb2c085 * t_79c49a3d1f;
+    let t_118ab2da9f = pre.k_6428064f87 * t_72e809fd34;
+    let t_660d4ec497 = pre.k_eea820a6d6 * t_16a176ef0e;
+    let t_d23f983612 = pre.k_7bacfed138 * t_5adf8a1a4c;
+    let t_f370294ac7 = t_118ab2da9f + t_660d4ec497 + t_d23f983612;
+    let t_273c705cfd = t_72f1a8122e * t_f370294ac7;
+    let t_ba4805aadc = pre.k_561f396abd * t_947faa58ac;
+    let t_13d47cd2bb = pre.k_547991157d * t_0b86b3c891;
+    let t_4aef88f8d9 = pre.k_11f670867b * t_6ac2b693c7;
+    let t_79c9ea3835 = t_13d47cd2bb + t_4aef88f8d9;
+    let t_e4cbf1b474 = t_511e3bff32 * t_79c9ea3835;
+    let t_eba8b1f86b = t_273c705cfd + t_ba4805aadc + t_e4cbf1b474;
+    let t_c3ce0af0be = t_eba8b1f86b * xi3;
+    let t_306f1defd8 = a1 * pre.k_2fcdc43b74;
+    let t_d2b726eba9 = pre.k_b61d7d3538 * t_f296aa902d;
+    let t_6395b3c5b1 = t_306f1defd8 + t_d2b726eba9;
+    let t_e94286d116 = t_511e3bff32 * t_6395b3c5b1;
+    let t_53043f0364 = a1 * pre.k_b54e058ee2;
+    let t_c1ff97c82e = a0 * pre.k_661ee933e6;
+    let t_e67d523627 = pre.k_4637c3ad6b + t_53043f0364 + t_c1ff97c82e;
+    let t_f7759cd276 = t_d71904c623 * t_e67d523627;
+    let t_2c0d3f3650 = t_2322adab15 + t_4f7dbc1ba2 + t_c3ce0af0be + t_e94286d116
+        + t_f7759cd276;
+    let t_7de333e9de = pre.k_25f00f4a42 * t_eb103ff6da;
+    let t_b8fc8ec903 = pre.k_5debd67161 + t_7de333e9de;
+    let t_87990ddfdf = t_4169bae1ff * t_b8fc8ec903;
+    let t_8d5a82a151 = pre.k_411519a67e * t_609dea5a76;
+    let t_9aa7571c54 = pre.k_eee2dd496e * t_16a176ef0e * t_511e3bff32;
+    let t_d9ec4041ab = pre.k_888f90afa3 * t_d42e6cafe6;
+    let t_fdee00dcf1 = pre.k_396fb08904 * t_511e3bff32 * t_5adf8a1a4c;
+    let t_e28e324090 = pre.k_9c08a841ae + t_87990ddfdf + t_8d5a82a151 + t_9aa7571c54
+        + t_d9ec4041ab + t_fdee00dcf1;
+    let t_4152e0da3c = contact_a * pre.k_8b272a6ba3;
+    let t_8cb007a2f2 = contact_d * pre.k_8b27276ba3;
+    let t_daf8d50d99 = t_4152e0da3c + t_8cb007a2f2;
+    let t_2be8564c11 = contact_a * pre.k_7d518d7a5e;
+    let t_0757583e48 = pre.k_2bce937c8c * t_0737af42d9 * t_609dea5a76;
+    let t_875dcacbec = pre.k_2dea4fc621 * t_511e3bff32;
+    let t_b28d9b4863 = pre.k_7dce4a6807 + t_875dcacbec;
+    let t_dc8dc7bc27 = dxi1 * t_8693a5ec29 * t_b28d9b4863;
+    let t_e86d765c8d = t_0757583e48 + t_dc8dc7bc27;
+    let t_2d99e4fe57 = t_e86d765c8d * xi3;
+    let t_5f080da193 = dxi3 * pre.k_4f37919e8a;
+    let t_1002731a30 = pre.k_5f68f87ad4 * xi2;
+    let t_f4948f0d43 = pre.k_79c05f6343 + t_1002731a30;
+    let t_630963220e = dxi1 * t_f4948f0d43;
+    let t_a5bc87b3bc = pre.k_ba6099f212 * t_d0d3e2ca51;
+    let t_21ef4b6476 = t_5f080da193 + t_630963220e + t_a5bc87b3bc;
+    let t_40c780fa31 = t_21ef4b6476 * t_609dea5a76;
+    let t_41fc646adb = contact_d * pre.k_7d51887a5e;
+    let t_aaa4f8bd14 = dxi2 * pre.k_1be2338f32 * t_8693a5ec29;
+    let t_a7fae10232 = t_2be8564c11 + t_2d99e4fe57 + t_40c780fa31 + t_41fc646adb
+        + t_aaa4f8bd14;
+    let t_cc647e4d83 = dxi1 * pre.k_79a2058e6f;
+    let t_f0119e4b8d = pre.k_c62911f242 * t_106d3bf6b6;
+    let t_c00956683a = t_cc647e4d83 + t_f0119e4b8d;
+    let t_eb5f8bd95e = t_8693a5ec29 * t_c00956683a;
+    let t_d90becd327 = dxi1 * t_72f1a8122e;
+    let t_3265dcb065 = pre.k_93544b169d * t_609dea5a76 * t_d90becd327;
+    let t_e87c96e05f = pre.k_d369aea374 * t_2a2985a47d * t_8693a5ec29;
+    let t_aaa860a65e = t_3265dcb065 + t_e87c96e05f;
+    let t_f3146df864 = t_aaa860a65e * xi3;
+    let t_7526065189 = t_eb5f8bd95e + t_f3146df864;
+    let t_a74e04c064 = pre.k_56a7679c41 * t_511e3bff32;
+    let t_a86c7dfd2d = pre.k_53efa68c35 + t_a74e04c064;
+    let t_94dfeb4cc5 = dxi1 * t_609dea5a76 * t_a86c7dfd2d;
+    let t_f2bcb2bf23 = pre.k_5c4792aca9 * t_0737af42d9 * t_8693a5ec29;
+    let t_1eccb7f93e = t_94dfeb4cc5 + t_f2bcb2bf23;
+    let t_487fc1c63c = contact_d * pre.k_b5de607c06;
+    let t_be5f520fd3 = contact_a * pre.k_b5de657c06;
+    let t_2209e440ac = t_487fc1c63c + t_be5f520fd3;
+    let t_31c6d11a7f = dxi3 * pre.k_07c5a709e0;
+    let t_e147990125 = pre.k_75d5bfdfbf * xi2;
+    let t_b05d6d40bc = pre.k_60d42db0e5 + t_e147990125;
+    let t_7b415da95b = dxi1 * t_b05d6d40bc;
+    let t_903b39bf7e = dxi2 * pre.k_6516e4e643;
+    let t_b81bff9561 = pre.k_dc386dc513 * t_d0d3e2ca51;
+    let t_c206a42ff8 = t_31c6d11a7f + t_7b415da95b + t_903b39bf7e + t_b81bff9561;
+    let t_3af3380acf = t_8693a5ec29 * t_c206a42ff8;
+    let t_939d2ce429 = pre.k_a24bf3d10b * xi2;
+    let t_c9508e71b6 = pre.k_3d0b15d71b + t_939d2ce429;
+    let t_1679992e7a = dxi1 * t_c9508e71b6;
+    let t_1c4ff8a54c = dxi2 * pre.k_cb733d7d20;
+    let t_552abfb263 = dxi3 * pre.k_484afa74d6;
+    let t_8365a34a41 = pre.k_4d39c7c488 * t_d0d3e2ca51;
+    let t_97fd571711 = t_1679992e7a + t_1c4ff8a54c + t_552abfb263 + t_8365a34a41;
+    let t_4f5cc1877c = t_609dea5a76 * t_97fd571711;
+    let t_8ca6b8b3a7 = contact_a * pre.k_c00c24955f;
+    let t_97c6ae9238 = dxi2 * pre.k_50d3e527a5 * xi2;
+    let t_e249d275d5 = pre.k_24b9069714 * t_511e3bff32;
+    let t_2ec34d0a7a = pre.k_aa780ad772 + t_e249d275d5;
+    let t_d07ef05034 = dxi1 * t_2ec34d0a7a;
+    let t_d1cae4372b = pre.k_4f6ca06adf * t_0737af42d9;
+    let t_7ed203970b = t_d07ef05034 + t_d1cae4372b;
+    let t_1a9b821811 = t_7ed203970b * t_8693a5ec29;
+    let t_bbcb01d2da = pre.k_9ad7293e30 * t_0737af42d9;
+    let t_786a7adb98 = pre.k_9808560f21 * t_511e3bff32;
+    let t_627ee2cca6 = pre.k_027ff798bc + t_786a7adb98;
+    let t_c2e51a4704 = dxi1 * t_627ee2cca6;
+    let t_ac12f1918e = t_bbcb01d2da + t_c2e51a4704;
+    let t_6d97424dc1 = t_609dea5a76 * t_ac12f1918e;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_b77091b616 = pre.k_1c4046d2c4 * t_0737af42d9 * t_a10ed5bcf8;
+    let t_fc766c128e = dxi3 * pre.k_0c26eb8f9a;
+    let t_ff6f656f8d = pre.k_4ab23e2514 * t_e331288dee;
+    let t_1d9d127cf1 = t_1a9b821811 + t_6d97424dc1 + t_b77091b616 + t_fc766c128e
+        + t_ff6f656f8d;
+    let t_a1e0310945 = t_1d9d127cf1 * xi3;
+    let t_fa3c135058 = contact_d * pre.k_c00c21955f;
+    let t_2c11eee054 = pre.k_1c4170b354 + t_3af3380acf + t_4f5cc1877c + t_8ca6b8b3a7
+        + t_97c6ae9238 + t_a1e0310945 + t_fa3c135058;
+    let t_550f144702 = pre.k_64db83b73c * t_2a2985a47d;
+    let t_d7bcc1213b = pre.k_155cf9c2b5 * t_d90becd327;
+    let t_c2024fa3ec = t_550f144702 + t_d7bcc1213b;
+    let t_55408ec1ac = t_8693a5ec29 * t_c2024fa3ec;
+    let t_6f8bb079ad = pre.k_fa2f8fc506 * t_2a2985a47d * xi2;
+    let t_a5c202e72e = pre.k_c126e08d97 * t_a10ed5bcf8 * t_d90becd327;
+    let t_44f726f636 = pre.k_f462dc8db5 * t_d90becd327;
+    let t_544e72c72c = pre.k_7f02517671 * t_2a2985a47d;
+    let t_dfe9f35836 = t_44f726f636 + t_544e72c72c;
+    let t_ac52d0faf2 = t_609dea5a76 * t_dfe9f35836;
+    let t_c6a189d24a = t_55408ec1ac + t_6f8bb079ad + t_a5c202e72e + t_ac52d0faf2;
+    let t_1cd049054f = t_c6a189d24a * xi3;
+    let t_04c9facb43 = pre.k_3a9a0dbf42 * t_106d3bf6b6;
+    let t_7f050c1167 = dxi1 * pre.k_65ef75ff43;
+    let t_dab29cebe0 = t_04c9facb43 + t_7f050c1167;
+    let t_1cfdbe5644 = t_609dea5a76 * t_dab29cebe0;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_2d6c700da7 = pre.k_0dc3157015 * t_fdd0c76e0f;
+    let t_aa6e057030 = dxi1 * pre.k_ae6a82fd63;
+    let t_dc3dd3fcc0 = pre.k_208d9998a2 * t_106d3bf6b6;
+    let t_538dd2c0bc = t_aa6e057030 + t_dc3dd3fcc0;
+    let t_359691e31f = t_538dd2c0bc * t_8693a5ec29;
+    let t_f088d7a163 = pre.k_44a1c63e79 * t_106d3bf6b6 * xi2;
+    let t_ee213f1b07 = t_1cd049054f + t_1cfdbe5644 + t_2d6c700da7 + t_359691e31f
+        + t_f088d7a163;
+    let t_fccfeb85ae = pre.k_1b5300ffd6 * t_511e3bff32;
+    let t_b2d7573a76 = pre.k_b44784086f + t_fccfeb85ae;
+    let t_0a28ab5625 = dxi1 * t_b2d7573a76;
+    let t_a84eae4e43 = pre.k_a882e90d13 * t_0737af42d9;
+    let t_c7b3d4c18d = t_0a28ab5625 + t_a84eae4e43;
+    let t_1620efc12a = t_609dea5a76 * t_c7b3d4c18d;
+    let t_311cd158bb = pre.k_10eb03e53d * t_0737af42d9 * xi2;
+    let t_5b77e3faa5 = pre.k_8b70eee9e8 * t_eb103ff6da;
+    let t_4dbfc81bfb = pre.k_61d2568a55 + t_5b77e3faa5;
     let t_fdd3eb6e0f = dxi1 * xi3;
-    let t_7e222eaa70 = t_1e4695b406 * t_fdd3eb6e0f;
-    let t_1da2c91e10 = t_58eaa1564d + t_7e222eaa70;
-    let t_b259c0ed02 = t_207f386575 + t_79767353aa + t_88bca3ec41 - t_1da2c91e10;
-    let t_19aafd1ece = T::c(-2.0) * t_4ac7a20903;
-    let t_192547a15b = dxi3 * t_19aafd1ece;
-    let t_9989727f4a = t_192547a15b + t_23a79e48de;
-    let t_54b7fa4d1a = t_8693a5ec29 * t_9989727f4a;
-    let t_5ce3b9b884 = dxi1 * t_4ac7a20903;
-    let t_1fa0db7c20 = t_5ce3b9b884 * t_609dea5a76;
-    let t_adaa9967e7 = t_8693a5ec29 * t_de20ab0405;
-    let t_f128eb4db9 = t_1fa0db7c20 + t_adaa9967e7;
-    let t_a11c37e4e3 = t_ae7728438b * t_f128eb4db9;
-    let t_7bec21fa66 = t_54b7fa4d1a + t_a11c37e4e3;
-    let t_197e6fd9c8 = pre.rocket_mass * t_7bec21fa66;
-    let t_4909f976b2 = dxi1 * t_b20dc603b8;
-    let t_9606389d43 = t_82ff1f299d * t_8693a5ec29;
-    let t_fa6dad3c0d = t_609dea5a76 * t_cec54af694;
-    let t_2aca4da0c7 = t_9606389d43 + t_fa6dad3c0d;
-    let t_e204055944 = pre.h_0e81779363 * t_2aca4da0c7;
-    let t_599011ad9d = t_4909f976b2 + t_e204055944;
-    let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
-    let t_01c9cd18a5 = t_207f386575 + t_9dec5c87d9;
-    let t_168208f78e = T::c(-2.0) * t_81d926bffd;
-    let t_60599c29ff = dxi1 * t_737e30a5bc;
-    let t_dab14a6738 = dxi3 * pre.h_8049519717;
-    let t_af4ff8034a = t_168208f78e + t_60599c29ff + t_dab14a6738;
-    let t_43ea52963f = t_609dea5a76 * t_af4ff8034a;
-    let t_8b23fb2e6a = dxi1 * t_33bed48b44;
-    let t_7ec3f151fd = t_8b23fb2e6a + t_d2f30e828e;
-    let t_869af4e26d = t_7ec3f151fd * t_8693a5ec29;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_3c8d835d93 = pre.h_2d778736f7 * t_b0d472797a;
-    let t_65b8787d39 = pre.h_ee65b99049 + t_3c8d835d93;
-    let t_24bde05fb0 = dxi1 * t_65b8787d39;
-    let t_ba3837fd36 = pre.h_14bd3e67c9 * t_82ff1f299d;
-    let t_a3941f3cf3 = t_24bde05fb0 + t_ba3837fd36;
-    let t_3ab86f2c3f = t_8693a5ec29 * t_a3941f3cf3;
-    let t_2d67b513b1 = pre.h_36b281030b * t_82ff1f299d;
-    let t_e4a434dac7 = pre.h_14bd3e67c9 * t_b0d472797a;
-    let t_9d5f326a4d = pre.h_d12537d17f + t_e4a434dac7;
-    let t_37e9e7b917 = dxi1 * t_9d5f326a4d;
-    let t_2a9cc9673d = t_2d67b513b1 + t_37e9e7b917;
-    let t_f0d8d095e5 = t_2a9cc9673d * t_609dea5a76;
-    let t_4fbfe7e836 = t_26a4b02b50 + t_3ab86f2c3f + t_f0d8d095e5;
-    let t_c0c574105d = t_4fbfe7e836 * xi3;
-    let t_16ec8f6332 = dxi2 * xi2;
-    let t_57afde3e31 = t_73ce04aa51 * t_82ff1f299d;
-    let t_978d713b32 = t_2090880b72 + t_57afde3e31;
-    let t_2d6493aba8 = t_978d713b32 * xi3;
-    let t_0b0edbe48b = t_16ec8f6332 + t_2d6493aba8;
-    let t_dc07329253 = pre.h_0e81779363 * t_0b0edbe48b;
-    let t_7a4c225138 = t_43ea52963f + t_869af4e26d + t_c0c574105d + t_dc07329253
-        - t_7ad80cfc58;
-    let t_05935f257f = t_c2bd37edd9 * t_c8313e3132;
-    let t_b9cea2f53d = t_c2c35ce6ff * xi3;
-    let t_eefbe685c8 = t_b9cea2f53d * t_cf0d7d5dd0;
-    let t_5b37960972 = t_0fa232f42c + t_eefbe685c8;
-    let t_83c1ee2824 = t_5b37960972 * xi3;
-    let t_b9d206f53d = t_c2c35ce6ff * xi2;
-    let t_ec04cbb1c1 = t_05935f257f + t_83c1ee2824 + t_b9d206f53d;
-    let t_43415f0908 = pre.rocket_mass * t_ec04cbb1c1;
-    let t_a93664e215 = t_19aafd1ece * t_cea4a37585;
-    let t_e88a4d55bf = pre.h_30681fcf3b * t_23a79e48de;
-    let t_fa8ad8f4c4 = t_a93664e215 + t_e88a4d55bf;
-    let t_447919b4f9 = t_8693a5ec29 * t_fa8ad8f4c4;
-    let t_88a6e1fb4b = pre.h_9f6c29308b * t_c8313e3132;
-    let t_4f96732ba5 = t_88a6e1fb4b + t_a2e4313cf1;
-    let t_4b1b1193fa = t_4f96732ba5 * t_609dea5a76;
-    let t_7bce7c41ca = pre.h_30681fcf3b * t_4ac7a20903 * t_c2c35ce6ff;
-    let t_aac48cd2b7 = pre.h_9f6c29308b * t_de20ab0405;
-    let t_5e68992229 = t_7bce7c41ca + t_aac48cd2b7;
-    let t_9c9d56f345 = t_5e68992229 * t_609dea5a76;
-    let t_a293bec8e9 = pre.h_fc69cb6b99 * t_5ce3b9b884;
-    let t_c27d97e510 = pre.h_30681fcf3b * t_de20ab0405;
-    let t_b3e279be8c = t_a293bec8e9 + t_c27d97e510;
-    let t_d8ce3209f6 = T::c(-2.0) * t_8693a5ec29 * t_b3e279be8c;
-    let t_c45130bf3a = t_9c9d56f345 + t_d8ce3209f6;
-    let t_d66f94a230 = t_c45130bf3a * xi3;
-    let t_33ef6c3a22 = t_43415f0908 + t_447919b4f9 + t_4b1b1193fa + t_d66f94a230;
-    let t_7178b5a154 = t_2a9cc9673d * t_8693a5ec29;
-    let t_76f70c6342 = pre.h_07b6028e45 * t_fdd3eb6e0f;
-    let t_348dd590d6 = pre.h_9f6c29308b * t_82ff1f299d;
-    let t_a0e419483a = pre.h_36b281030b * t_b0d472797a;
-    let t_b8983da562 = pre.h_8049519717 + t_a0e419483a;
-    let t_8484737da2 = dxi1 * t_b8983da562;
-    let t_001171fb01 = t_348dd590d6 + t_8484737da2;
-    let t_9cf6fd8ec5 = t_001171fb01 * t_609dea5a76;
-    let t_1e9a535763 = t_6fd5e69ddc * t_b9cea2f53d;
-    let t_a41d2c401b = t_82ff1f299d * t_c2bd37edd9;
-    let t_35c20d44bb = t_1e9a535763 + t_a41d2c401b;
-    let t_fd4023199b = pre.rocket_mass * t_35c20d44bb;
-    let t_aef28a9400 = t_7178b5a154 + t_76f70c6342 + t_9cf6fd8ec5 + t_fd4023199b;
+    let t_366b486f26 = t_4dbfc81bfb * t_fdd3eb6e0f;
+    let t_f457b38728 = pre.k_4c55fda490 * t_511e3bff32;
+    let t_7d1fe5a672 = pre.k_bcf7bc5820 + t_f457b38728;
+    let t_def223ab28 = dxi1 * t_7d1fe5a672;
+    let t_fb41a3dca8 = pre.k_27a0a2f1c4 * t_0737af42d9;
+    let t_99aa7f356c = t_def223ab28 + t_fb41a3dca8;
+    let t_abfe064953 = t_8693a5ec29 * t_99aa7f356c;
+    let t_3f1bc28ad1 = t_1620efc12a + t_311cd158bb + t_366b486f26 + t_abfe064953;
+    let t_2f15d2021e = pre.k_7ccdf5a79d * t_fdd0c76e0f;
     let t_f3340962e1 = xi3 * xi3;
-    let t_2208cde639 = t_5ce3b9b884 * t_b0d472797a * t_f3340962e1;
-    let t_f667967378 = t_2208cde639 + t_fdd0c76e0f;
-    let t_7d2e47e67e = T::c(2.0) * t_f667967378;
-    let t_c8607ce7dd = t_61fa045e2f + t_7d2e47e67e;
-    let t_278a44ab3d = pre.rocket_mass * t_c8607ce7dd;
-    let t_c09d6f457b = t_2683ffc0bf * t_82ff1f299d;
-    let t_f60b073f4b = dxi3 * t_5850004d26;
-    let t_e24a47728b = t_c09d6f457b + t_f60b073f4b;
-    let t_bb4ed5f693 = pre.h_0e81779363 * t_e24a47728b * xi3;
-    let t_cd5e32b168 = dxi2 * t_585a7c7d7c;
-    let t_157d4892cc = t_cd5e32b168 + t_cec54af694;
-    let t_6c961814a1 = pre.h_0e81779363 * t_157d4892cc;
-    let t_ccd1f050b9 = dxi2 * t_b0d472797a;
-    let t_d73d9376c8 = t_6fd5e69ddc * t_fdd3eb6e0f;
-    let t_da42e0d61b = t_ccd1f050b9 + t_d73d9376c8;
-    let t_eb81ab1f64 = pre.h_4f6e71a2e4 * t_da42e0d61b;
-    let t_d1970dabcf = t_eb81ab1f64 - t_76f70c6342;
-    let t_195655d453 = t_b0d472797a * t_c8313e3132;
-    let t_96735f02d9 = t_73ce04aa51 * t_de20ab0405;
-    let t_bf2581ebbc = t_195655d453 + t_96735f02d9;
-    let t_7fdbc0403a = T::c(-2.0) * t_bf2581ebbc;
-    let t_7882bce0cb = t_7fdbc0403a + t_de944512fd;
-    let t_a3d5ec786d = pre.rocket_mass * t_7882bce0cb;
-    let t_08889c3a4f = pre.h_0e81779363 * t_82ff1f299d * t_b0d472797a;
-    let t_926dcb0674 = pre.h_a3bdce5525 + t_08889c3a4f;
+    let t_71b1316763 = pre.k_e138d48de0 * t_511e3bff32 * t_d90becd327 * t_f3340962e1;
+    let t_fddfb3e720 = pre.k_4d813f5f4d * t_d0d3e2ca51;
+    let t_ee3f26e3ed = t_2f15d2021e + t_71b1316763 + t_fddfb3e720;
+    let t_0cd9f37c19 = pre.h_fdf7bbe19c * t_0737af42d9 * xi3;
+    let t_4d7d3ae8b9 = dxi3 * pre.k_63ac459b54 * t_bc3db0bdc4;
+    let t_9f0c51c8e8 = t_0cd9f37c19 + t_4d7d3ae8b9;
+    let t_d31589b556 = t_9f0c51c8e8 * xi3;
+    let t_26a77d9a08 = dxi2 * pre.k_9d58266edb * t_bc3db0bdc4 * xi3;
+    let t_460776c95b = pre.k_23476a01ce * t_2098bdff78;
+    let t_f0cf4fbdc1 = t_26a77d9a08 + t_460776c95b;
+    let t_7e4ac28be6 = pre.k_0e0196e318 * t_eb103ff6da;
+    let t_65b6d23e77 = pre.k_f8ee6b3ca6 + t_7e4ac28be6;
+    let t_5093aa9c54 = t_65b6d23e77 * t_fdd3eb6e0f;
+    let t_dcf8dd4f9f = dxi2 * pre.k_c71ccc2d3c * t_511e3bff32;
+    let t_9bf24c02ed = t_5093aa9c54 + t_dcf8dd4f9f;
+    let t_2a768b5049 = pre.k_123e4cefa7 * t_106d3bf6b6 * t_511e3bff32;
+    let t_4052f9d05f = pre.k_505db2a7d1 * t_2098bdff78;
+    let t_7b5b0e0ae0 = pre.k_9b117a0543 * t_2a2985a47d * t_a10ed5bcf8;
+    let t_5d3c28d448 = t_2a768b5049 + t_4052f9d05f + t_7b5b0e0ae0;
+    let t_714a40b002 = pre.k_ea80a59228 * t_0737af42d9 * t_511e3bff32;
+    let t_da0f08febd = pre.k_70630e9c88 + t_714a40b002;
     [
-        (-t_de9a2b62cd),
-        t_fb2e77f2aa,
-        t_e26d364f50,
-        t_8aaf59b533,
-        t_233caf6382,
-        t_8e6c271b1a,
-        t_583fe964a5,
-        t_acfc495bb2,
+        t_f4c368814a,
+        t_8596402f5a,
+        t_2ee32d3884,
+        t_1beacac4a9,
+        t_01fb451391,
+        t_57b246b909,
+        t_6482b38e54,
+        t_951286cef7,
         T::c(0.0),
-        t_872fd182e3,
-        t_7bb9edb0c1,
-        t_4d2d1b0341,
+        t_698adef795,
+        t_4b76205fd2,
+        t_c73bdb3412,
         T::c(0.0),
-        t_a82a177d56,
-        t_369b45e838,
-        t_05fde7a71f,
-        (-t_de33480727),
-        t_b259c0ed02,
-        t_197e6fd9c8,
-        t_599011ad9d,
-        t_01c9cd18a5,
-        t_7a4c225138,
-        t_33ef6c3a22,
-        t_aef28a9400,
+        t_f60b833c3b,
+        t_2c0d3f3650,
+        t_e28e324090,
+        t_daf8d50d99,
+        t_a7fae10232,
+        t_7526065189,
+        t_1eccb7f93e,
+        t_2209e440ac,
+        t_2c11eee054,
+        t_ee213f1b07,
+        t_3f1bc28ad1,
         T::c(0.0),
-        t_278a44ab3d,
-        t_bb4ed5f693,
-        t_6c961814a1,
+        t_ee3f26e3ed,
+        t_d31589b556,
+        t_f0cf4fbdc1,
         T::c(0.0),
-        t_d1970dabcf,
-        t_a3d5ec786d,
-        t_926dcb0674,
+        t_9bf24c02ed,
+        t_5d3c28d448,
+        t_da0f08febd,
     ]
 }
 ///dr/du (row-major: equation, input) of the residual r = f - M a.
@@ -4324,7 +7182,7 @@ pub fn jacobians<T: Real>(
 ///- `14`: dr[3]/dcontact_a
 ///- `15`: dr[3]/dcontact_d
 ///
-///Total ops: 59 per call (36 hoisted to `Prepared::new`; 140 in the expression trees before elimination).
+///Total ops: 63 per call (40 hoisted to `Prepared::new`; 140 in the expression trees before elimination).
 #[inline(always)]
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -4341,67 +7199,66 @@ pub fn input_jacobian<T: Real>(
     let dxi1 = v[1];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_68f13d0905 = pre.h_0b5647693e * xi1;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dda72b2f08 = dxi0 * pre.ground_damping;
-    let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
-    let t_c58eb47692 = dxi1 * pre.h_e159fb2b95;
-    let t_97023a2bda = t_68f13d0905 + t_8f577cec85 + t_c58eb47692;
-    let t_94a5eb3b8e = dxi1 * pre.h_e14fd72b95;
-    let t_dd1debd58c = pre.h_0b606b693e * xi1;
-    let t_9136140149 = t_94a5eb3b8e + t_dd1debd58c - t_8f577cec85;
-    let t_065f4a2734 = pre.pivot_x * t_609dea5a76;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_73ce04aa51 = t_b0d472797a * xi3;
-    let t_986247c7fe = pre.pivot_z * t_8693a5ec29;
-    let t_0c2bfd0265 = t_065f4a2734 + t_73ce04aa51 + t_986247c7fe;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
+    let t_16d03b34e1 = pre.k_eab03f89c5 * xi1;
+    let t_93fe69cec0 = pre.k_eab03e89c5 * xi0;
+    let t_a467dd0ce4 = dxi1 * pre.k_c83a583deb;
+    let t_e7a1036b65 = dxi0 * pre.k_c83a573deb;
+    let t_52ab4f916c = t_16d03b34e1 + t_93fe69cec0 + t_a467dd0ce4 + t_e7a1036b65;
+    let t_5f15e0e0bf = pre.k_18158a8938 * xi0;
+    let t_a0f64b3405 = dxi0 * pre.k_cb5e0306f7;
+    let t_b0ca642689 = pre.k_1815898938 * xi1;
+    let t_d9f64b5930 = dxi1 * pre.k_cb5e0206f7;
+    let t_1a0ffa4c88 = t_5f15e0e0bf + t_a0f64b3405 + t_b0ca642689 + t_d9f64b5930;
+    let t_86a0313663 = pre.k_6e9060818a * t_8693a5ec29;
+    let t_9140a70669 = pre.k_00f132f3ba * t_609dea5a76;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_d38c03a1b5 = t_86a0313663 + t_9140a70669 + t_a10ed5bcf8;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
     let t_f3340962e1 = xi3 * xi3;
-    let t_5e0d59cf39 = T::c(-0.5) * t_f3340962e1;
-    let t_fa6f33b6f9 = pre.h_e440db9e8a * t_37ebdb5cc7 * t_5e0d59cf39 * t_609dea5a76;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_797859acaa = dxi1 * pre.h_4a8fc04e40;
-    let t_bb2105173d = pre.h_5c4b5c867f * xi1;
-    let t_511dcb2474 = t_4275d300e4 + t_68edc90905 + t_797859acaa + t_bb2105173d;
-    let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
-    let t_c13359104b = dxi1 * pre.h_b1dd140057;
-    let t_db7af99f9e = pre.h_d20622289d * xi1;
-    let t_ab90a04cf2 = t_c13359104b + t_db7af99f9e;
-    let t_dd1a97d58c = pre.h_0b606b693e * xi0;
-    let t_1f66524df0 = t_4aebb920db + t_dd1a97d58c - t_ab90a04cf2;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_62c5281c89 = t_5850004d26 * t_5e0d59cf39;
-    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_3ec67f2f23 = pre.k_796870e5a7 * t_609dea5a76 * t_cfe9eea767 * t_f3340962e1;
+    let t_26f15d4fc3 = dxi0 * pre.k_74d9416e2c;
+    let t_35575e8040 = pre.k_bf6e2368cd * xi1;
+    let t_a4d3af058d = dxi1 * pre.k_74d9406e2c;
+    let t_e45a2dea29 = pre.k_bf6e2468cd * xi0;
+    let t_9e2994707c = t_26f15d4fc3 + t_35575e8040 + t_a4d3af058d + t_e45a2dea29;
+    let t_14980e58b4 = pre.k_e339e0baa8 * xi0;
+    let t_8ad883cc1a = dxi1 * pre.k_25ed18cc3b;
+    let t_bc5937e083 = pre.k_e339e1baa8 * xi1;
+    let t_c6de5a7cae = dxi0 * pre.k_25ed17cc3b;
+    let t_e2d61b2b7f = t_14980e58b4 + t_8ad883cc1a + t_bc5937e083 + t_c6de5a7cae;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_7858a4e608 = t_9d412dc3b2 + t_eaec3b5d05;
-    let t_55022c6c2e = t_62c5281c89 - t_7858a4e608;
-    let t_e2f9f9c1c3 = pre.h_e440db9e8a * t_8693a5ec29;
-    let t_8ef3d1ee98 = t_55022c6c2e * t_e2f9f9c1c3;
-    let t_3d6f0518f0 = -(t_37ebdb5cc7 * t_e2f9f9c1c3 * xi3);
+    let t_331cefe151 = pre.k_fddf88ba2f * t_eaec3b5d05;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_353d67e601 = pre.k_e5c8c2988d * t_bc3db0bdc4 * t_f3340962e1;
+    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_876327a6f0 = pre.k_1413006073 * t_9d412dc3b2;
+    let t_53f6a69512 = t_331cefe151 + t_353d67e601 + t_876327a6f0;
+    let t_2ddb2eac6d = t_53f6a69512 * t_8693a5ec29;
+    let t_9d06454af8 = pre.k_455199191d * t_8693a5ec29 * t_cfe9eea767 * xi3;
     [
         t_609dea5a76,
         T::c(0.0),
-        (-t_97023a2bda),
-        t_9136140149,
-        t_0c2bfd0265,
-        t_fa6f33b6f9,
-        (-t_511dcb2474),
-        t_1f66524df0,
+        t_52ab4f916c,
+        t_1a0ffa4c88,
+        t_d38c03a1b5,
+        t_3ec67f2f23,
+        t_9e2994707c,
+        t_e2d61b2b7f,
         T::c(1.0),
-        t_8ef3d1ee98,
+        t_2ddb2eac6d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_3d6f0518f0,
+        t_9d06454af8,
         T::c(0.0),
         T::c(0.0),
     ]
@@ -4526,7 +7383,7 @@ pub fn input_jacobian<T: Real>(
 ///- `114`: dr[3]/dramp_damping
 ///- `115`: dr[3]/driding_mass
 ///
-///Total ops: 698 per call (355 hoisted to `Prepared::new`; 6373 in the expression trees before elimination).
+///Total ops: 728 per call (659 hoisted to `Prepared::new`; 6373 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -4551,678 +7408,678 @@ pub fn parameter_jacobian<T: Real>(
     let a1 = a[1];
     let a2 = a[2];
     let a3 = a[3];
-    let t_4f9508ab2e = a0 + pre.gravity;
-    let t_668e051e63 = pre.h_203ff57a59 * (-a1);
-    let t_bc1160b25b = T::c(-2.0) * t_4f9508ab2e;
-    let t_75d9a19911 = t_668e051e63 + t_bc1160b25b;
-    let t_e8dee2c630 = a1 * pre.turret_x;
-    let t_c02f389ac6 = t_4f9508ab2e + t_e8dee2c630;
-    let t_3783ba09c1 = a3 * pre.h_7b44efb058;
-    let t_df6d3a4ed2 = a1 * pre.h_bb9fa26f7c;
-    let t_1946e7fa30 = t_3783ba09c1 + t_df6d3a4ed2;
+    let t_f41e431ebc = pre.k_2f280a6086 - a0;
+    let t_084e2d1baf = a1 * pre.k_4e5d2de537;
+    let t_422dce0d77 = a0 * T::c(-2.0);
+    let t_89a9f3e002 = pre.k_bf6f5e0e10 + t_084e2d1baf + t_422dce0d77;
+    let t_541d67b818 = a1 * pre.k_d38371205f;
+    let t_d376e2f350 = pre.k_f0d2b85be1 + t_541d67b818 - a0;
+    let t_96017a92d6 = a1 * pre.k_2809d02891;
+    let t_a5110c5a67 = pre.k_e1763dca8a + t_96017a92d6 - a0;
+    let t_3cec7808da = a1 * pre.k_b33f61c544;
+    let t_414f024e4b = a0 * pre.k_b33f62c544;
+    let t_1580640a61 = a1 * pre.k_dd80ce1297;
+    let t_d36da99a77 = a3 * pre.k_26035bd29a;
+    let t_7e1fe9066d = t_1580640a61 + t_d36da99a77;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_1505718008 = t_1946e7fa30 * t_3db86a19e1;
-    let t_92aa4dabb5 = a0 * pre.ramp_length;
-    let t_d5e8518f57 = a1 * pre.h_29732ea92d;
-    let t_a8f505caf7 = pre.h_c75c015ba4 + t_92aa4dabb5 + t_d5e8518f57;
-    let t_34242a668f = a1 * t_609dea5a76;
-    let t_fedac0f8a6 = T::c(0.5) * t_34242a668f;
-    let t_3fb6d07652 = pre.h_7b44efb058 * t_fedac0f8a6;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_d9f381c456 = t_4169bae1ff * t_a05e710e12;
-    let t_ab44ce8fb5 = pre.h_7b44efb058 * t_d9f381c456;
-    let t_55bafb22b5 = t_3fb6d07652 + t_ab44ce8fb5;
-    let t_b98581387b = t_55bafb22b5 * xi3;
-    let t_3abe172f65 = T::c(0.5) * dxi1;
-    let t_5382c0a31a = pre.h_bb9fa26f7c * t_3abe172f65;
-    let t_f9e745727a = dxi3 * pre.h_7b44efb058;
-    let t_43fdd9b9c0 = t_5382c0a31a + t_f9e745727a;
+    let t_5385b3460c = t_7e1fe9066d * t_8693a5ec29;
+    let t_4703060df8 = dxi3 * pre.k_3c67163297;
+    let t_b88d8a3953 = dxi1 * pre.k_4fa2a52961;
+    let t_5ed49055c4 = t_4703060df8 + t_b88d8a3953;
     let t_c9655670e8 = dxi1 * t_609dea5a76;
-    let t_e4097d735d = t_43fdd9b9c0 * t_c9655670e8;
-    let t_34d9f02a48 = t_1505718008 + t_b98581387b + t_e4097d735d - t_a8f505caf7;
-    let t_2edeb35f2f = a1 * pre.pivot_x;
-    let t_2ad9d45f1a = t_2edeb35f2f + t_4f9508ab2e;
-    let t_4a55905cdf = pre.h_50ff316469 * xi2;
-    let t_e1486a526a = pre.h_811528de3b + t_4a55905cdf;
-    let t_b0d472797a = t_e1486a526a * xi2;
-    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
-    let t_61fa045e2f = t_b0d472797a * t_c2bce0e6ff;
+    let t_549ec74332 = t_5ed49055c4 * t_c9655670e8;
+    let t_34242a668f = a1 * t_609dea5a76;
+    let t_4533fb4e70 = pre.k_cb914c31b3 * t_34242a668f;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_47048f29d4 = pre.k_174eaa7862 * t_8480f2e73e;
+    let t_0d825465eb = t_4533fb4e70 + t_47048f29d4;
+    let t_65e4f9c0f3 = t_0d825465eb * xi3;
+    let t_77e389ce42 = pre.k_16362a0947 + t_3cec7808da + t_414f024e4b + t_5385b3460c
+        + t_549ec74332 + t_65e4f9c0f3;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_c96945ab70 = t_16a176ef0e + t_5adf8a1a4c;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_72e809fd34 = t_4169bae1ff * t_511e3bff32;
+    let t_ee90d7ea94 = t_72e809fd34 - t_c96945ab70;
+    let t_2f18cb9661 = t_8693a5ec29 * t_ee90d7ea94;
+    let t_004c700a47 = a1 * t_511e3bff32;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_c2c35ce6ff = T::c(-2.0) * dxi1;
+    let t_dcfb226a96 = t_0737af42d9 * t_c2c35ce6ff;
+    let t_c8ab1ea527 = t_dcfb226a96 - t_004c700a47;
+    let t_7296328e4b = t_609dea5a76 * t_c8ab1ea527;
+    let t_20f8033c13 = t_2f18cb9661 + t_7296328e4b;
+    let t_8ca7150fd8 = t_20f8033c13 * xi3;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_26ea14c629 = T::c(-2.0) * t_d0d3e2ca51;
     let t_fdd0c76e0f = dxi1 * xi2;
-    let t_5f8a954800 = t_61fa045e2f + t_fdd0c76e0f;
-    let t_74371bae02 = dxi1 * t_5f8a954800;
-    let t_7434c42e1c = t_74371bae02 - a2;
-    let t_b3af5eda93 = t_609dea5a76 * t_7434c42e1c;
-    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
-    let t_268773c0bf = pre.h_e1ac83d9e3 * xi2;
-    let t_4ac7a20903 = pre.h_811528de3b + t_268773c0bf;
-    let t_c8313e3132 = dxi3 * t_4ac7a20903;
-    let t_97a462e31d = t_c2b93ce6ff * t_c8313e3132;
-    let t_e391cbebdd = a3 * (-t_b0d472797a);
-    let t_1f558a8e09 = t_97a462e31d + t_e391cbebdd;
+    let t_36b4bdb8d9 = t_26ea14c629 + t_fdd0c76e0f;
+    let t_14e7cb93a1 = dxi1 * t_36b4bdb8d9;
+    let t_aeada9b940 = t_14e7cb93a1 - a2;
+    let t_9bc1ad55e7 = t_609dea5a76 * t_aeada9b940;
+    let t_6ae3a325fa = a3 * (-t_511e3bff32);
+    let t_cad026af1e = dxi3 * t_0737af42d9;
+    let t_0ebf116805 = T::c(-2.0) * t_cad026af1e;
     let t_d308c8d9bd = a1 * xi2;
+    let t_a9e95dc278 = t_0ebf116805 + t_d308c8d9bd;
+    let t_a54145f4f8 = t_6ae3a325fa + t_a9e95dc278;
     let t_415fbae1ff = dxi1 * dxi2;
     let t_d373e921d3 = T::c(2.0) * t_415fbae1ff;
-    let t_4f8ac029d3 = t_1f558a8e09 + t_d308c8d9bd + t_d373e921d3;
-    let t_c33170289e = t_4f8ac029d3 * t_8693a5ec29;
-    let t_92b1d488b0 = dxi1 * t_c2b93ce6ff;
-    let t_4bc9b5b7b2 = t_4ac7a20903 * t_92b1d488b0;
-    let t_edbbb5de9f = (-a1) * t_b0d472797a;
-    let t_dcfaa1b738 = t_4bc9b5b7b2 + t_edbbb5de9f;
-    let t_f0b2a5baee = t_609dea5a76 * t_dcfaa1b738;
-    let t_180d1bea8b = t_4169bae1ff * t_b0d472797a;
-    let t_64b716f076 = a2 * t_4ac7a20903;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_9679e71445 = pre.h_e1ac83d9e3 * t_cf5445d804;
-    let t_790a01f827 = t_64b716f076 + t_9679e71445;
-    let t_300094c0ed = t_180d1bea8b - t_790a01f827;
-    let t_fa6bdd00c8 = t_300094c0ed * t_8693a5ec29;
-    let t_fed7149c06 = t_f0b2a5baee + t_fa6bdd00c8;
-    let t_ed02fa40e9 = t_fed7149c06 * xi3;
-    let t_4fc5d7dabf = t_b3af5eda93 + t_c33170289e + t_ed02fa40e9 - t_2ad9d45f1a;
+    let t_71970ff176 = t_a54145f4f8 + t_d373e921d3;
+    let t_abadfac6af = t_71970ff176 * t_8693a5ec29;
+    let t_dc8620f102 = a1 * pre.k_f75c08eecb;
+    let t_195d1a6742 = pre.k_21599d2509 + t_8ca7150fd8 + t_9bc1ad55e7 + t_abadfac6af
+        + t_dc8620f102 - a0;
     let t_0a1e78e474 = contact_a * xi0;
     let t_d3ba6d1fb7 = contact_d * xi0;
     let t_16a2b22239 = t_0a1e78e474 + t_d3ba6d1fb7;
-    let t_395efee5b2 = contact_a * pre.support_a;
-    let t_79f166ea56 = contact_d * pre.support_d;
-    let t_a6c84e9883 = t_79f166ea56 - t_395efee5b2;
-    let t_f0984354c2 = t_a6c84e9883 * xi1;
-    let t_307d913286 = t_f0984354c2 - t_16a2b22239;
-    let t_5193ad6847 = pre.h_c79ef3b6eb * (-a1);
-    let t_5de32dc52b = pre.h_77872a87cf * (-a1);
-    let t_5a5041aef0 = a1 * pre.stabilizer_mass;
-    let t_cb19d4b741 = pre.ground_stiffness * xi1;
-    let t_c26a7dd8c7 = contact_a * t_cb19d4b741;
-    let t_a1b1b3c8c4 = dxi1 * pre.ground_damping;
-    let t_e08bbb213e = contact_a * t_a1b1b3c8c4;
-    let t_9a54fc5aa4 = t_5a5041aef0 + t_c26a7dd8c7 + t_e08bbb213e;
-    let t_889336d3cb = contact_d * t_cb19d4b741;
-    let t_e389996451 = contact_d * t_a1b1b3c8c4;
-    let t_b45a0c1aba = t_5a5041aef0 + t_889336d3cb + t_e389996451;
+    let t_223ba1ebf4 = contact_d * pre.k_4d4982fcc1;
+    let t_c0317f73e4 = contact_a * pre.k_4d497ffcc1;
+    let t_3253ff8d25 = t_223ba1ebf4 + t_c0317f73e4;
+    let t_1ce26b6877 = t_3253ff8d25 * xi1;
+    let t_8041e6aad8 = t_1ce26b6877 - t_16a2b22239;
+    let t_66eb86146f = a1 * pre.k_75808391e9;
+    let t_34da2adce9 = a1 * pre.k_366f1cbeae;
+    let t_0a219ce474 = contact_a * xi1;
+    let t_00cec125d7 = pre.k_3f4152cd11 * t_0a219ce474;
+    let t_8bed408ade = a1 * pre.k_2a6a576d20;
+    let t_303906a6a0 = contact_a * dxi1;
+    let t_cb97de27d1 = pre.k_ab14868754 * t_303906a6a0;
+    let t_1802ac4c9d = t_00cec125d7 + t_8bed408ade + t_cb97de27d1;
+    let t_e49283d356 = contact_d * dxi1;
+    let t_2055c8ca83 = pre.k_1d0010ed76 * t_e49283d356;
+    let t_d3b6c91fb7 = contact_d * xi1;
+    let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
+    let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
+    let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
+    let t_3d894449f1 = pre.k_19f4e40ce2 * t_34242a668f;
+    let t_887ed44bcd = pre.k_1124d884a2 * t_8480f2e73e;
+    let t_77ab1eab03 = t_3d894449f1 + t_887ed44bcd;
+    let t_28af88ac1b = t_77ab1eab03 * xi3;
+    let t_7e008f7b15 = a3 * pre.k_11f0c4f9bd * t_8693a5ec29;
     let t_4162dee1ff = dxi1 * dxi3;
-    let t_0354a6303c = pre.h_ae79adc202 * t_4162dee1ff * t_609dea5a76;
-    let t_8a7116f423 = a3 * pre.h_ae79adc202 * t_3db86a19e1;
-    let t_6740713f33 = pre.h_ae79adc202 * t_d9f381c456;
-    let t_ae369c5129 = pre.h_ae79adc202 * t_fedac0f8a6;
-    let t_36e58e8d74 = t_6740713f33 + t_ae369c5129;
-    let t_d2f043f259 = t_36e58e8d74 * xi3;
-    let t_b85c1a2d1e = t_0354a6303c + t_8a7116f423 + t_d2f043f259;
-    let t_a4d70300d1 = a0 * pre.ramp_mass_per_length;
-    let t_ce4b7d080b = a1 * pre.h_89e613965b;
-    let t_d37133943f = pre.h_7a402b5b5c + t_a4d70300d1 + t_ce4b7d080b;
-    let t_ba19df2f66 = a3 * T::c(-0.5);
-    let t_ac051a6aef = pre.h_a28a1fa803 * t_ba19df2f66;
-    let t_dfd82da282 = a1 * pre.h_1fee1cc90a;
-    let t_db84c117d4 = t_ac051a6aef + t_dfd82da282;
-    let t_b27b29f48b = t_8693a5ec29 * t_db84c117d4;
-    let t_03b5852c71 = dxi1 * pre.h_1fee1cc90a;
-    let t_1c7e0a8901 = pre.h_a28a1fa803 * (-dxi3);
-    let t_aee2f5addc = t_03b5852c71 + t_1c7e0a8901;
-    let t_d9c03a046f = t_aee2f5addc * t_c9655670e8;
-    let t_3531c8ab98 = pre.h_a28a1fa803 * t_3db86a19e1 * t_4169bae1ff;
-    let t_fcddaffb89 = T::c(-0.5) * t_34242a668f;
-    let t_d5cc71e63c = pre.h_a28a1fa803 * t_fcddaffb89;
-    let t_de43f30dd0 = t_3531c8ab98 + t_d5cc71e63c;
-    let t_f1ed467600 = t_de43f30dd0 * xi3;
-    let t_46ba04ee98 = t_b27b29f48b + t_d9c03a046f + t_f1ed467600 - t_d37133943f;
+    let t_a63bb61547 = pre.k_2ed2b1127b * t_4162dee1ff * t_609dea5a76;
+    let t_ae70524cf8 = t_28af88ac1b + t_7e008f7b15 + t_a63bb61547;
+    let t_1f9b9d5eb7 = dxi1 * pre.k_2cb959a95c;
+    let t_67b1a38ed5 = dxi3 * pre.k_1be577c05e;
+    let t_1517685a39 = t_1f9b9d5eb7 + t_67b1a38ed5;
+    let t_5e94f2aa2d = t_1517685a39 * t_c9655670e8;
+    let t_04ad701c25 = pre.k_9f0f7284b6 * t_34242a668f;
+    let t_869c66dc82 = pre.k_29b6447812 * t_8480f2e73e;
+    let t_885838fff4 = t_04ad701c25 + t_869c66dc82;
+    let t_b0117aa219 = t_885838fff4 * xi3;
+    let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
+    let t_fdcc9c7d40 = a3 * pre.k_3e45914825;
+    let t_012fe62f88 = t_a5a58c9d96 + t_fdcc9c7d40;
+    let t_ce0b016e70 = t_012fe62f88 * t_8693a5ec29;
+    let t_ec33c79478 = a0 * pre.k_adc8cf0794;
+    let t_f47234909c = a1 * pre.k_adc8d00794;
+    let t_beba8c6014 = pre.k_7e5d74e03c + t_5e94f2aa2d + t_b0117aa219 + t_ce0b016e70
+        + t_ec33c79478 + t_f47234909c;
     let t_3035f2a6a0 = contact_a * dxi0;
     let t_e495e7d356 = contact_d * dxi0;
     let t_07eecd2e9f = t_3035f2a6a0 + t_e495e7d356;
-    let t_2b5b5e0e8f = dxi1 * t_a6c84e9883;
-    let t_f2e9e5e0d3 = t_2b5b5e0e8f - t_07eecd2e9f;
-    let t_c366ef6a66 = pre.rocket_mass * xi2;
-    let t_fbf2f37030 = pre.h_5043f15532 + t_c366ef6a66;
-    let t_a5eb9017bf = t_8693a5ec29 * t_fbf2f37030;
-    let t_bca4d1cba7 = pre.h_2115c0f050 * xi2;
-    let t_9272d1d6a5 = pre.h_b9f633a77f + t_bca4d1cba7;
-    let t_b8143adb33 = t_9272d1d6a5 * xi2;
-    let t_bf8ef5ddd1 = pre.h_fd0377f9a5 + t_b8143adb33;
-    let t_37ebdb5cc7 = t_bf8ef5ddd1 * xi2;
-    let t_2f99c88cf2 = sliding * t_37ebdb5cc7;
-    let t_309a5fad3a = T::c(-0.5) * t_609dea5a76;
-    let t_7a88d15238 = t_2f99c88cf2 * t_309a5fad3a;
-    let t_01927f483d = pre.h_11e022e735 * t_7a88d15238;
-    let t_1659597bd0 = T::c(0.3333333333333333) * t_8693a5ec29;
-    let t_a8e8dd9a94 = pre.h_15a9d14c5a * t_1659597bd0;
-    let t_8d84350e75 = t_01927f483d + t_a8e8dd9a94;
-    let t_0ed16b8b18 = t_8d84350e75 * xi3;
-    let t_1bdf1ac311 = pre.rocket_mass * (-t_b0d472797a);
-    let t_f2e7b2b6ab = pre.h_f92bf4187f + t_1bdf1ac311;
-    let t_2c571382f7 = t_609dea5a76 * t_f2e7b2b6ab;
-    let t_8610379aa2 = t_0ed16b8b18 + t_2c571382f7;
-    let t_c9915f3e1f = t_8610379aa2 * xi3;
-    let t_8b4a6fd941 = pre.h_58d7ef4fa6 + t_a5eb9017bf + t_c9915f3e1f;
-    let t_83b921475d = a0 * pre.h_203ff57a59;
-    let t_bc7d135e0e = a1 * pre.h_3d9ded0c16;
-    let t_64464d0a40 = pre.h_d4115ec4c2 + t_83b921475d + t_bc7d135e0e;
-    let t_f46abcff97 = a1 * pre.h_d55097e327;
-    let t_57beb006d7 = a0 * pre.turret_x;
-    let t_fe8ae4a3af = pre.h_0b22b51638 + t_57beb006d7;
-    let t_3e63ef3d49 = t_f46abcff97 + t_fe8ae4a3af;
-    let t_531fa89321 = a1 * pre.h_75da81431b;
-    let t_7735712d1f = t_531fa89321 + t_fe8ae4a3af;
-    let t_02723dd050 = a1 * pre.h_615397b381;
-    let t_21ab918c72 = pre.h_615a93b381 * t_3abe172f65;
-    let t_d5b09738d7 = dxi3 * pre.h_b335107931;
-    let t_ce8dff03c9 = t_21ab918c72 + t_d5b09738d7;
-    let t_40d7a61d3a = dxi1 * t_ce8dff03c9;
-    let t_605d5ad0a1 = a0 * pre.h_bb9fa26f7c;
-    let t_98ee0e240a = a3 * pre.h_4dcba008e7;
-    let t_57aeed1217 = pre.h_7b4df3cb46 + t_605d5ad0a1 + t_98ee0e240a;
-    let t_d42db0d956 = T::c(0.5) * t_57aeed1217;
-    let t_fbc3943a5d = t_02723dd050 + t_40d7a61d3a + t_d42db0d956;
-    let t_6eb20e0b5e = t_8693a5ec29 * t_fbc3943a5d;
-    let t_a0357cdbd4 = a1 * pre.h_5cb69db142;
-    let t_fc9d22d53d = a0 * pre.h_29732ea92d;
-    let t_bf9d20f71e = pre.h_2cdaa7a899 + t_a0357cdbd4 + t_fc9d22d53d;
-    let t_9da547a9b6 = a1 * pre.h_b335107931;
-    let t_94f0bd2491 = T::c(-0.5) * t_4169bae1ff;
-    let t_b1b5f5417a = pre.h_4dcba008e7 * t_94f0bd2491;
-    let t_9ca5db0d65 = t_9da547a9b6 + t_b1b5f5417a;
-    let t_42f23277c4 = t_8693a5ec29 * t_9ca5db0d65;
-    let t_0f84426c38 = pre.h_b335107931 * t_4169bae1ff;
-    let t_26c08458c0 = a0 * pre.h_7b44efb058;
-    let t_f19c81da06 = pre.h_6a281387a0 + t_26c08458c0;
-    let t_5703db8e7a = t_0f84426c38 + t_f19c81da06;
-    let t_a30ac4d9ad = T::c(0.5) * t_5703db8e7a;
-    let t_dc3fea8e82 = a1 * pre.h_4dcba008e7;
-    let t_1d43b4685a = t_a30ac4d9ad + t_dc3fea8e82;
-    let t_635b8d5a0e = t_1d43b4685a * t_609dea5a76;
-    let t_70f1a8a85d = pre.h_290093d432 * t_4162dee1ff;
-    let t_430947a956 = a1 * pre.h_5beece40ef;
-    let t_4e6e7aaaec = pre.h_b7a8dd1b70 * t_1659597bd0;
-    let t_612b41f755 = t_430947a956 + t_4e6e7aaaec;
-    let t_ca68d37872 = t_612b41f755 * xi3;
-    let t_ac3281ecbd = t_42f23277c4 + t_635b8d5a0e + t_70f1a8a85d + t_ca68d37872;
-    let t_b6542eabce = t_ac3281ecbd * xi3;
-    let t_b72d0ff4b7 = a3 * pre.h_c2fee0e40e;
-    let t_1d8478e6e2 = pre.h_b335107931 * t_ba19df2f66;
-    let t_46efed20fc = pre.h_615a93b381 * (-a1);
-    let t_041fce837d = dxi3 * pre.h_4dcba008e7;
-    let t_edd354f04c = pre.h_615397b381 * t_3abe172f65;
-    let t_3a8025db05 = t_041fce837d + t_edd354f04c;
-    let t_f4830f8b6c = dxi1 * t_3a8025db05;
-    let t_9420d91083 = t_1d8478e6e2 + t_46efed20fc + t_f4830f8b6c;
-    let t_d5d6e60152 = t_609dea5a76 * t_9420d91083;
-    let t_48153df1e9 = t_6eb20e0b5e + t_b6542eabce + t_b72d0ff4b7 + t_d5d6e60152
-        - t_bf9d20f71e;
-    let t_0d2b555507 = t_9679e71445 * xi2;
-    let t_42e89b951b = pre.pivot_x * t_9679e71445;
-    let t_c371d764be = pre.pivot_x * t_64b716f076;
-    let t_7549c32d61 = t_42e89b951b + t_c371d764be;
-    let t_1069d9ba81 = a1 * T::c(-2.0);
-    let t_bb09238c88 = pre.pivot_z * t_b0d472797a;
-    let t_093b5b1d89 = t_1069d9ba81 * t_bb09238c88;
-    let t_1679040d04 = pre.pivot_x * t_b0d472797a;
-    let t_6dea8f5dcd = dxi1 * t_1679040d04;
-    let t_0e97ad7a25 = pre.pivot_z * t_4ac7a20903;
-    let t_7cead5e3b3 = t_0e97ad7a25 * t_c2b93ce6ff;
-    let t_d86214beac = t_6dea8f5dcd + t_7cead5e3b3;
-    let t_a5b534ead3 = dxi1 * t_d86214beac;
-    let t_8fad160a3b = t_093b5b1d89 + t_a5b534ead3 - t_7549c32d61;
-    let t_240afaa34a = t_8693a5ec29 * t_8fad160a3b;
-    let t_309645ee66 = a2 * (-t_b0d472797a);
-    let t_6fd5e69ddc = t_b0d472797a * t_b0d472797a;
-    let t_3b53f1ac11 = (-a1) * t_6fd5e69ddc;
-    let t_b65404940e = pre.h_ee12c7eebc * t_7a88d15238;
-    let t_cf0d7d5dd0 = t_4ac7a20903 * t_b0d472797a;
-    let t_c72b434d74 = t_92b1d488b0 * t_cf0d7d5dd0;
-    let t_55eb96e62f = t_3b53f1ac11 + t_b65404940e + t_c72b434d74;
-    let t_7d17a635e3 = t_55eb96e62f * xi3;
-    let t_d398f0c520 = dxi1 * t_6fd5e69ddc * t_c2bce0e6ff;
-    let t_d6e5431b32 = t_64b716f076 * xi2;
-    let t_146f4546ce = dxi1 * pre.pivot_z * (-t_b0d472797a);
-    let t_a77f8455ca = pre.pivot_x * t_4ac7a20903 * t_c2b93ce6ff;
-    let t_a0d77b3a15 = t_146f4546ce + t_a77f8455ca;
-    let t_0a46bd9e87 = dxi1 * t_a0d77b3a15;
-    let t_0f2a3cd46a = t_1069d9ba81 * t_1679040d04;
-    let t_0fbd170158 = pre.pivot_z * t_64b716f076;
-    let t_440d247ce1 = pre.pivot_z * t_9679e71445;
-    let t_9994cc7749 = (-t_b0d472797a) * t_4f9508ab2e;
-    let t_ae073d816a = t_0a46bd9e87 + t_0f2a3cd46a + t_0fbd170158 + t_440d247ce1
-        + t_9994cc7749;
-    let t_fb6d4dd4d1 = t_609dea5a76 * t_ae073d816a;
-    let t_6890e14c03 = t_0d2b555507 + t_240afaa34a + t_309645ee66 + t_7d17a635e3
-        + t_d398f0c520 + t_d6e5431b32 + t_fb6d4dd4d1;
-    let t_2273e55593 = t_6890e14c03 * xi3;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_6c1e9b5e89 = pre.h_5ec9703597 + t_8c4cff8eae;
-    let t_a719fed7fa = a1 * t_6c1e9b5e89;
-    let t_b6dc7280b8 = a0 * pre.pivot_x;
-    let t_c8b0471827 = pre.h_ea62f82ea0 + t_b6dc7280b8;
-    let t_fba8703b31 = t_a719fed7fa + t_c8b0471827;
-    let t_3873ac8d01 = t_c2b93ce6ff * t_fdd0c76e0f;
-    let t_b2891f1d55 = pre.pivot_z * t_fdd0c76e0f;
-    let t_cbc180ce83 = dxi2 * pre.h_45b443cda4;
-    let t_f9f0e07c0e = t_bb09238c88 * t_c2bce0e6ff;
-    let t_5440b008b5 = t_b2891f1d55 + t_cbc180ce83 + t_f9f0e07c0e;
-    let t_00ede472fb = dxi1 * t_5440b008b5;
-    let t_0d1956c060 = pre.pivot_x * t_97a462e31d;
-    let t_b1ac8525bf = a2 * pre.pivot_z;
-    let t_e88cf450d0 = a3 * t_b0d472797a;
-    let t_ed74f5732c = pre.pivot_x * t_e88cf450d0;
-    let t_b1ea9605aa = t_b1ac8525bf + t_ed74f5732c;
-    let t_7d5c9ef04e = pre.gravity * xi2;
-    let t_894ba1d358 = a0 * xi2;
-    let t_c17b4fa13a = T::c(2.0) * t_2edeb35f2f * xi2;
-    let t_14c8809d9a = t_00ede472fb + t_0d1956c060 + t_7d5c9ef04e + t_894ba1d358
-        + t_c17b4fa13a - t_b1ea9605aa;
-    let t_93e7834186 = t_14c8809d9a * t_8693a5ec29;
-    let t_b7361f30fe = t_e88cf450d0 * xi2;
-    let t_23ae1a48de = T::c(2.0) * dxi3;
-    let t_82ff1f299d = dxi2 * t_4ac7a20903;
-    let t_c770687562 = t_23ae1a48de * t_82ff1f299d;
-    let t_d6da84fcf8 = t_c770687562 * xi2;
-    let t_1dc9f9d081 = pre.pivot_z * t_1069d9ba81 * xi2;
-    let t_58b2d8599d = dxi2 * pre.pivot_z;
-    let t_bd9c95924a = dxi3 * t_1679040d04;
-    let t_46798f8d57 = t_58b2d8599d + t_bd9c95924a;
-    let t_1d5e262e7a = T::c(-2.0) * t_46798f8d57;
-    let t_aee2610a7e = pre.pivot_x * t_fdd0c76e0f;
-    let t_57c2028e5b = t_1d5e262e7a + t_aee2610a7e;
-    let t_426cd0032d = dxi1 * t_57c2028e5b;
-    let t_796196d955 = pre.pivot_z * t_e88cf450d0;
-    let t_8caed01440 = pre.pivot_z * t_c770687562;
-    let t_b89d7eb30b = pre.pivot_x * (-a2);
-    let t_e0048cef58 = t_1dc9f9d081 + t_426cd0032d + t_796196d955 + t_8caed01440
-        + t_b89d7eb30b;
-    let t_fc79a32952 = t_609dea5a76 * t_e0048cef58;
-    let t_768410098d = t_2273e55593 + t_3873ac8d01 + t_93e7834186 + t_b7361f30fe
-        + t_d6da84fcf8 + t_fc79a32952 - t_fba8703b31;
-    let t_44241b9a71 = t_79f166ea56 * xi0;
-    let t_8c1e379b3c = t_395efee5b2 * xi0;
-    let t_3a1014b4c6 = contact_a * pre.h_77c7027acc;
-    let t_e9e349a023 = contact_d * pre.h_757b781cd7;
-    let t_e9f1ae0410 = t_3a1014b4c6 + t_e9e349a023;
-    let t_aff54590bc = t_e9f1ae0410 * xi1;
-    let t_b60114fbf1 = t_8c1e379b3c + t_aff54590bc;
-    let t_d0c8134bf9 = t_44241b9a71 - t_b60114fbf1;
-    let t_84d923e364 = pre.h_9c57153ca8 * xi1;
-    let t_16a1163076 = pre.h_4d007922bb * xi1;
-    let t_a0b0384cca = dxi1 * pre.h_0ae4fcfdac;
-    let t_a439efa7e4 = t_16a1163076 + t_a0b0384cca;
-    let t_2b7c3f9a88 = T::c(-2.0) * t_a439efa7e4;
+    let t_69b012889a = contact_d * pre.k_4f1f8b2d3a;
+    let t_9465566bd4 = contact_a * pre.k_4f1f8e2d3a;
+    let t_7e0d7480da = t_69b012889a + t_9465566bd4;
+    let t_e534748891 = dxi1 * t_7e0d7480da;
+    let t_3ee0bb10cc = t_e534748891 - t_07eecd2e9f;
+    let t_63f6d8e803 = a1 * pre.k_838bc06adb;
+    let t_c169dd94ac = pre.k_af3e07f479 + t_63f6d8e803 - a0;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_6c3d823b01 = sliding * t_cfe9eea767;
     let t_f3340962e1 = xi3 * xi3;
-    let t_97eea625b6 = pre.h_bcaa8d1793 * t_7a88d15238 * t_f3340962e1;
-    let t_546ed1466d = a0 * pre.h_c79ef3b6eb;
-    let t_0b74348791 = pre.h_766f9e1ac4 + t_546ed1466d;
-    let t_196b549380 = pre.rocket_mass * t_4ac7a20903;
-    let t_cf1f25fe4e = dxi3 * t_c2b93ce6ff;
-    let t_11003df953 = t_196b549380 * t_cf1f25fe4e;
-    let t_200588513d = pre.h_4f6e71a2e4 * t_415fbae1ff;
-    let t_fdadb476a1 = a3 * T::c(0.5);
-    let t_49f53964e3 = pre.h_979313d228 * t_fdadb476a1;
-    let t_d4d62323d9 = a3 * t_1bdf1ac311;
-    let t_0499b75adf = pre.h_4f6e71a2e4 * xi2;
-    let t_edf28bba2c = pre.h_6116794c7e + t_0499b75adf;
-    let t_dafbb43d78 = a1 * t_edf28bba2c;
-    let t_8acc154672 = t_11003df953 + t_200588513d + t_49f53964e3 + t_d4d62323d9
-        + t_dafbb43d78;
-    let t_6c073b1cda = t_8693a5ec29 * t_8acc154672;
-    let t_abb7d62129 = pre.rocket_mass * (-a2);
-    let t_8b6b403e32 = dxi3 * pre.h_979313d228;
-    let t_ee0926ea9e = dxi1 * t_fbf2f37030;
-    let t_d044869086 = pre.rocket_mass * t_b0d472797a;
-    let t_f41910c733 = t_c2bce0e6ff * t_d044869086;
-    let t_e71ad01a2e = t_8b6b403e32 + t_ee0926ea9e + t_f41910c733;
-    let t_b1ee4804de = dxi1 * t_e71ad01a2e;
-    let t_1e239ba31e = t_abb7d62129 + t_b1ee4804de + thrust;
-    let t_a432c28709 = t_1e239ba31e * t_609dea5a76;
-    let t_e04f9cf8e5 = pre.h_aabb93533a * t_1069d9ba81;
-    let t_2dc5a35491 = t_196b549380 * t_92b1d488b0;
-    let t_3c666da2b1 = pre.h_0e81779363 * t_b0d472797a;
-    let t_507412ab38 = pre.h_979313d228 + t_3c666da2b1;
-    let t_818379e5c2 = a1 * t_507412ab38;
-    let t_753df3bf53 = t_2dc5a35491 + t_818379e5c2;
-    let t_6b23b1eb5d = t_609dea5a76 * t_753df3bf53;
-    let t_5229457303 = pre.h_47193ecf37 + t_d044869086;
-    let t_02c2b6c3b4 = t_4169bae1ff * t_5229457303;
-    let t_c4e466a728 = a2 * t_196b549380;
-    let t_ee42a9d6cb = pre.rocket_mass * t_9679e71445;
-    let t_3f1c3ce4c4 = t_c4e466a728 + t_ee42a9d6cb;
-    let t_92417b9738 = t_02c2b6c3b4 - t_3f1c3ce4c4;
-    let t_724caa85b2 = t_8693a5ec29 * t_92417b9738;
-    let t_cab1e67144 = t_6b23b1eb5d + t_724caa85b2;
-    let t_fa2cb70cef = t_cab1e67144 * xi3;
-    let t_02f4cbec44 = t_6c073b1cda + t_a432c28709 + t_e04f9cf8e5 + t_fa2cb70cef
-        - t_0b74348791;
-    let t_334e74a976 = pre.rocket_mass * t_e88cf450d0;
-    let t_63d3fcd9aa = pre.rocket_mass * t_c770687562;
-    let t_79afcef700 = pre.rocket_mass * t_92b1d488b0;
-    let t_fc281b5548 = pre.h_0e81779363 * xi2;
-    let t_1dcb499058 = pre.h_a4d1a10909 + t_fc281b5548;
-    let t_ab5788ebd0 = a1 * t_1dcb499058;
-    let t_be607ae326 = pre.h_979313d228 * t_ba19df2f66;
-    let t_fc7568589d = t_334e74a976 + t_63d3fcd9aa + t_79afcef700 + t_ab5788ebd0
-        + t_be607ae326;
-    let t_00a8d4d270 = t_609dea5a76 * t_fc7568589d;
-    let t_4d7da0d463 = pre.h_e8c025052e * t_1069d9ba81;
-    let t_90b3c2113d = t_1e239ba31e * t_8693a5ec29;
-    let t_6c52671522 = t_4169bae1ff * t_f2e7b2b6ab;
-    let t_2b49fad5c7 = t_3f1c3ce4c4 + t_6c52671522;
-    let t_50fcdb5bd1 = t_2b49fad5c7 * t_609dea5a76;
-    let t_ff248dfdc0 = t_753df3bf53 * t_8693a5ec29;
-    let t_1983cbdc3f = t_50fcdb5bd1 + t_ff248dfdc0;
-    let t_ed0666aeca = t_1983cbdc3f * xi3;
-    let t_8b535c0795 = t_00a8d4d270 + t_4d7da0d463 + t_90b3c2113d + t_ed0666aeca;
-    let t_244f41f7ea = a0 * pre.h_77872a87cf;
-    let t_1cf0c97df5 = pre.h_917fb55294 + t_244f41f7ea;
-    let t_afaae45b38 = pre.h_e0a3ef142e * t_1069d9ba81;
-    let t_d436824beb = t_afaae45b38 - t_1cf0c97df5;
-    let t_73bb5959da = pre.h_56bd678d62 * t_1069d9ba81;
-    let t_c63331042e = pre.h_a8f5659d33 * t_1069d9ba81;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dda72b2f08 = dxi0 * pre.ground_damping;
-    let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
-    let t_d3f848595c = contact_a * t_8f577cec85;
-    let t_721a3cd5bd = a0 * pre.stabilizer_mass;
-    let t_e7c34d62ce = pre.h_ad42af8da6 + t_721a3cd5bd;
-    let t_454a4b478a = t_d3f848595c + t_e7c34d62ce;
-    let t_56118253a8 = a1 * pre.h_0ab7e72840;
-    let t_82f8517a2c = contact_a * pre.h_0b5647693e * xi1;
-    let t_fc9d67d98b = contact_a * dxi1 * pre.h_e159fb2b95;
-    let t_935ba01096 = t_56118253a8 + t_82f8517a2c + t_fc9d67d98b;
-    let t_b528da9bed = T::c(-2.0) * t_935ba01096;
-    let t_8b272c33c7 = t_b528da9bed - t_454a4b478a;
-    let t_639b10f464 = contact_d * dxi1 * pre.h_e14fd72b95;
-    let t_7659904dfd = contact_d * pre.h_0b606b693e * xi1;
-    let t_e0f3097d7e = a1 * pre.h_0aad632840;
-    let t_16c1e1d88f = t_639b10f464 + t_7659904dfd + t_e0f3097d7e;
-    let t_2272424164 = T::c(-2.0) * t_16c1e1d88f;
-    let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_b362bbf320 = t_2272424164 + t_e7c34d62ce + t_eee7eaa126;
-    let t_6314a1f459 = pre.h_c9b6a51bff * t_4162dee1ff;
-    let t_3265691b42 = pre.h_e4fd5a5c09 * t_8693a5ec29;
-    let t_55ea1fb706 = a1 * pre.h_19ef23ef2a;
-    let t_52a7dd151f = t_3265691b42 + t_55ea1fb706;
-    let t_a5840625f5 = t_52a7dd151f * xi3;
-    let t_c9a0ccf894 = pre.h_29b31afdf9 * t_4169bae1ff;
-    let t_1c99c667a2 = a0 * pre.h_ae79adc202;
-    let t_f8d3e99cc5 = pre.h_87337cd715 + t_1c99c667a2;
-    let t_ba02d24994 = t_c9a0ccf894 + t_f8d3e99cc5;
-    let t_715e95543d = T::c(0.5) * t_ba02d24994;
-    let t_ae96aada74 = a1 * pre.h_88bd31d1d4;
-    let t_067bbbaec4 = t_715e95543d + t_ae96aada74;
-    let t_c7fc7f42b2 = t_067bbbaec4 * t_609dea5a76;
-    let t_0270d625c9 = a1 * pre.h_29b31afdf9;
-    let t_48c74186ad = pre.h_88bd31d1d4 * t_94f0bd2491;
-    let t_cce02264fe = t_0270d625c9 + t_48c74186ad;
-    let t_d7dafb2112 = t_8693a5ec29 * t_cce02264fe;
-    let t_f1e0f1a808 = t_6314a1f459 + t_a5840625f5 + t_c7fc7f42b2 + t_d7dafb2112;
-    let t_28b29c0b14 = t_f1e0f1a808 * xi3;
-    let t_3884c75c67 = pre.h_29b31afdf9 * t_ba19df2f66;
-    let t_af58b3a094 = pre.h_88bd31d1d4 * t_4162dee1ff;
-    let t_d33fd1477d = t_3884c75c67 + t_af58b3a094;
-    let t_3dcf212afe = t_609dea5a76 * t_d33fd1477d;
-    let t_9ba0c83fc8 = a3 * pre.h_bea2a2963b;
-    let t_4ee13b327f = pre.h_29b31afdf9 * t_4162dee1ff;
-    let t_bf2a1827d5 = pre.h_88bd31d1d4 * t_fdadb476a1;
-    let t_85ce8e379c = t_4ee13b327f + t_bf2a1827d5;
-    let t_b0dea0c044 = t_85ce8e379c * t_8693a5ec29;
-    let t_a0ee10e36f = t_28b29c0b14 + t_3dcf212afe + t_9ba0c83fc8 + t_b0dea0c044;
-    let t_48f0eeff25 = a0 * pre.h_89e613965b;
-    let t_af9de190da = a1 * pre.h_5e99191bbe;
-    let t_f4354282e5 = pre.h_d03c2ac1f1 + t_48f0eeff25 + t_af9de190da;
-    let t_7d4d30d141 = a3 * pre.h_e35341acc6;
-    let t_12987a36e7 = a0 * pre.h_1fee1cc90a;
-    let t_1b4941c514 = a1 * pre.h_2e50188d01;
-    let t_47211c9f3d = pre.h_813600142f * (-dxi3);
-    let t_ccc6d0b357 = dxi1 * pre.h_64aa0f8809;
-    let t_99c30a0dde = t_47211c9f3d + t_ccc6d0b357;
-    let t_1c8fff7c5b = dxi1 * t_99c30a0dde;
-    let t_da23e580bd = pre.h_9d623ea73b * t_ba19df2f66;
-    let t_de88d8c161 = pre.h_2d68f0464a + t_12987a36e7 + t_1b4941c514 + t_1c8fff7c5b
-        + t_da23e580bd;
-    let t_ad1fc4dd23 = t_8693a5ec29 * t_de88d8c161;
-    let t_3380110053 = pre.h_6d41cec378 * (-t_8693a5ec29);
-    let t_995213adfd = a1 * pre.h_a9e6c0b3c9;
-    let t_a2d77a3fa8 = t_3380110053 + t_995213adfd;
-    let t_19109ee6a3 = t_a2d77a3fa8 * xi3;
-    let t_6b6a8233f7 = pre.h_1f95e6e37c * t_4162dee1ff;
-    let t_82391d1b3d = pre.h_9d623ea73b * (-a1);
-    let t_d766432bc9 = a0 * pre.h_a28a1fa803;
-    let t_4f81792769 = pre.h_dbaf77171a + t_d766432bc9;
-    let t_a4ebcbc6eb = pre.h_813600142f * t_4169bae1ff;
-    let t_88ce05cedc = t_4f81792769 + t_a4ebcbc6eb;
-    let t_feb6b35be9 = T::c(-0.5) * t_88ce05cedc;
-    let t_b7c8ab0fcd = t_82391d1b3d + t_feb6b35be9;
-    let t_7c78e7c8d3 = t_609dea5a76 * t_b7c8ab0fcd;
-    let t_11362c7b4c = pre.h_813600142f * (-a1);
-    let t_c545fd6e75 = pre.h_6c205e2663 * t_4169bae1ff;
-    let t_066666fe33 = t_11362c7b4c + t_c545fd6e75;
-    let t_bde35116c9 = t_066666fe33 * t_8693a5ec29;
-    let t_83abee1955 = t_19109ee6a3 + t_6b6a8233f7 + t_7c78e7c8d3 + t_bde35116c9;
-    let t_daf7cf477d = t_83abee1955 * xi3;
-    let t_26f106d47c = pre.h_9d623ea73b * (-dxi3);
-    let t_3bdce296f9 = dxi1 * pre.h_64a3138809;
-    let t_ac9cce4ee0 = t_26f106d47c + t_3bdce296f9;
-    let t_1fb1529888 = dxi1 * t_ac9cce4ee0;
-    let t_b8c69e9fc4 = pre.h_64aa0f8809 * t_1069d9ba81;
-    let t_cec6e91fbc = pre.h_813600142f * t_fdadb476a1;
-    let t_bdf41ef57b = t_1fb1529888 + t_b8c69e9fc4 + t_cec6e91fbc;
-    let t_dd54548788 = t_609dea5a76 * t_bdf41ef57b;
-    let t_01e115dd2b = t_7d4d30d141 + t_ad1fc4dd23 + t_daf7cf477d + t_dd54548788
-        - t_f4354282e5;
-    let t_b038e288df = dxi1 * t_e9f1ae0410;
-    let t_d506df925c = dxi0 * t_395efee5b2;
-    let t_9523783315 = t_b038e288df + t_d506df925c;
-    let t_8f0f305955 = dxi0 * t_79f166ea56;
-    let t_5823510f1d = t_8f0f305955 - t_9523783315;
-    let t_6ba71f8be0 = dxi1 * pre.h_9c57153ca8;
-    let t_2c373d7625 = a1 * pre.h_5ec9703597;
-    let t_50e9645bfc = t_2c373d7625 + t_c8b0471827;
-    let t_947f7d44b5 = pre.rocket_mass * t_609dea5a76;
-    let t_2d03fa0501 = pre.h_11e022e735 * sliding;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_476b0cd401 = t_2d03fa0501 * t_eaec3b5d05;
+    let t_c2dd857590 = t_609dea5a76 * t_f3340962e1;
+    let t_a2289f8dde = t_6c3d823b01 * t_c2dd857590;
+    let t_13384ee443 = pre.k_84aaffe701 * t_a2289f8dde;
+    let t_69b427c04c = pre.k_c981b1acdf * xi2;
+    let t_2519e3f144 = pre.k_ae84804ede + t_69b427c04c;
+    let t_6b4d398594 = t_2519e3f144 * t_8693a5ec29;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_514a41c4b7 = pre.k_77f7679b02 * t_99b81271ca;
+    let t_d31a548d58 = pre.k_d57859f14e * t_511e3bff32;
+    let t_d327ebbd5e = pre.k_5e2078b98f + t_d31a548d58;
+    let t_73bc1b0bf7 = t_609dea5a76 * t_d327ebbd5e;
+    let t_86793ef82e = t_514a41c4b7 + t_73bc1b0bf7;
+    let t_776edd3802 = t_86793ef82e * xi3;
+    let t_0e7e65e734 = pre.k_4568c5f441 + t_13384ee443 + t_6b4d398594 + t_776edd3802;
+    let t_61d88bc0c5 = a0 * pre.k_9a64ebc0c6;
+    let t_d2186dbac2 = a1 * pre.k_9a64ecc0c6;
+    let t_a1650c9262 = pre.k_df49d426b2 + t_61d88bc0c5 + t_d2186dbac2;
+    let t_479d3f19b5 = a1 * pre.k_a2f52f790a;
+    let t_bb73d6ddbd = a0 * pre.k_a2f530790a;
+    let t_0ae5d3feb0 = pre.k_5d38c995c2 + t_479d3f19b5 + t_bb73d6ddbd;
+    let t_5200c56833 = a1 * pre.k_dc62cc4f94;
+    let t_ab7ac3f5d6 = a0 * pre.k_dc62cd4f94;
+    let t_382dc63a5f = pre.k_e140668402 + t_5200c56833 + t_ab7ac3f5d6;
+    let t_381a7443c8 = dxi1 * pre.k_e7d62a6cf3;
+    let t_71ff841d32 = dxi3 * pre.k_01d6dc1cc0;
+    let t_785295250e = t_381a7443c8 + t_71ff841d32;
+    let t_55a75b39e4 = dxi1 * t_785295250e;
+    let t_5606b12a79 = a0 * pre.k_b21551d3d8;
+    let t_88a17436eb = a3 * pre.k_4ee2bf4931;
+    let t_a89485a75d = a1 * pre.k_7ea83b89d7;
+    let t_c72cb8c349 = pre.k_33e575d79f + t_55a75b39e4 + t_5606b12a79 + t_88a17436eb
+        + t_a89485a75d;
+    let t_1a5e29388e = t_8693a5ec29 * t_c72cb8c349;
+    let t_2b73c0b9f3 = pre.k_c7763604f6 * t_4162dee1ff;
+    let t_17493743f1 = pre.k_46810f59c0 * t_8693a5ec29;
+    let t_fe2422673e = a1 * pre.k_6c150237ae;
+    let t_6221dc6bc7 = t_17493743f1 + t_fe2422673e;
+    let t_8b51dbce42 = t_6221dc6bc7 * xi3;
+    let t_73a50dae1d = a1 * pre.k_aa935793f8;
+    let t_a8241f3515 = pre.k_a1a5e5fee9 * t_4169bae1ff;
+    let t_71a2b84b69 = t_73a50dae1d + t_a8241f3515;
+    let t_989f611afd = t_71a2b84b69 * t_8693a5ec29;
+    let t_47bf01b46c = a0 * pre.k_89ef25d351;
+    let t_7484c8ee14 = a1 * pre.k_928f4ea967;
+    let t_a68d3368da = pre.k_097d53c0ec * t_4169bae1ff;
+    let t_0faf673f58 = pre.k_4de704b7aa + t_47bf01b46c + t_7484c8ee14 + t_a68d3368da;
+    let t_ccfdb78fb3 = t_0faf673f58 * t_609dea5a76;
+    let t_ea981c4014 = t_2b73c0b9f3 + t_8b51dbce42 + t_989f611afd + t_ccfdb78fb3;
+    let t_31ccfb30dc = t_ea981c4014 * xi3;
+    let t_77e1bb72a5 = a1 * pre.k_6c8154b728;
+    let t_8761ea6796 = dxi3 * pre.k_0265fcda91;
+    let t_b48ff6c50d = dxi1 * pre.k_048712cbb0;
+    let t_d00d73a7ea = t_8761ea6796 + t_b48ff6c50d;
+    let t_0716abbd96 = dxi1 * t_d00d73a7ea;
+    let t_2266a6be9f = a1 * pre.k_12b6eb606c;
+    let t_a1162a6076 = a3 * pre.k_bcbcb8dbe1;
+    let t_138891415d = t_0716abbd96 + t_2266a6be9f + t_a1162a6076;
+    let t_8064e5acc3 = t_138891415d * t_609dea5a76;
+    let t_941fdddf82 = a3 * pre.k_6c8156b728;
+    let t_a93892c7a8 = a0 * pre.k_6c8153b728;
+    let t_ab4a7b6549 = pre.k_4bc363dc85 + t_1a5e29388e + t_31ccfb30dc + t_77e1bb72a5
+        + t_8064e5acc3 + t_941fdddf82 + t_a93892c7a8;
+    let t_039b771f11 = a0 * pre.k_44e2a4c291;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_c905217eae = pre.k_44e2a3c291 - t_8c4cff8eae;
+    let t_0ca05c1d7c = a1 * t_c905217eae;
+    let t_33e8c40e0b = pre.k_90f85703b1 * t_a2289f8dde;
+    let t_5b466da7a3 = pre.k_4a5901f08f * t_fdd0c76e0f;
+    let t_d81065dd5c = pre.k_e2426eaa24 * t_d0d3e2ca51;
+    let t_dc6f78fa80 = dxi2 * pre.k_1821bbe64f;
+    let t_727ca085b8 = t_5b466da7a3 + t_d81065dd5c + t_dc6f78fa80;
+    let t_00263d3912 = dxi1 * t_727ca085b8;
+    let t_7062ff68c5 = a3 * t_511e3bff32;
+    let t_105a7002c4 = pre.k_5d5b169e55 * t_7062ff68c5;
+    let t_5e2667a1de = pre.k_4ba9951d21 * t_cad026af1e;
+    let t_adbb4ecf2c = pre.k_604cf55790 * t_d308c8d9bd;
+    let t_f242881b33 = a2 * pre.k_6bc39d48ad;
+    let t_bd6556cf8f = t_00263d3912 + t_105a7002c4 + t_5e2667a1de + t_adbb4ecf2c
+        + t_f242881b33;
+    let t_429ac6a675 = t_609dea5a76 * t_bd6556cf8f;
+    let t_459bdee126 = T::c(-2.0) * t_415fbae1ff * xi2;
+    let t_aa88225185 = T::c(2.0) * t_cad026af1e * xi2;
+    let t_c50158417d = t_7062ff68c5 * xi2;
+    let t_071dea7e65 = pre.k_1b77d3c03b * xi2;
+    let t_3e766408ff = pre.k_9fad883c4e * t_d308c8d9bd;
+    let t_886fe9217f = pre.k_2cf5013fe1 * t_fdd0c76e0f;
+    let t_eb4a17628f = dxi2 * pre.k_f0ec9c1c57;
+    let t_edfca28b81 = pre.k_d676156c0b * t_d0d3e2ca51;
+    let t_d12020ae7e = t_886fe9217f + t_eb4a17628f + t_edfca28b81;
+    let t_5069a06f7c = dxi1 * t_d12020ae7e;
+    let t_850e464688 = a2 * pre.k_41872cfa58;
+    let t_894ba1d358 = a0 * xi2;
+    let t_b645e7b8d6 = pre.k_fb1e14e2db * t_cad026af1e;
+    let t_dafc56bb0a = pre.k_150cab7bde * t_7062ff68c5;
+    let t_e04cdc29a0 = t_071dea7e65 + t_3e766408ff + t_5069a06f7c + t_850e464688
+        + t_894ba1d358 + t_b645e7b8d6 + t_dafc56bb0a;
+    let t_d569013399 = t_8693a5ec29 * t_e04cdc29a0;
+    let t_04010a8e31 = t_16a176ef0e * xi2;
+    let t_5153de3450 = pre.k_e32c75d357 * t_0737af42d9;
+    let t_2098bdff78 = dxi1 * t_511e3bff32;
+    let t_6520e1831b = pre.k_263907c8af * t_2098bdff78;
+    let t_6545d03c7e = t_5153de3450 + t_6520e1831b;
+    let t_2fdfc43df1 = dxi1 * t_6545d03c7e;
+    let t_31c0b482a6 = pre.k_5884a28f8a * t_16a176ef0e;
+    let t_642fa4ef84 = pre.k_8d16ea3060 * t_004c700a47;
+    let t_e57dc685fd = pre.k_5a355819eb * t_5adf8a1a4c;
+    let t_249a7e97ff = t_2fdfc43df1 + t_31c0b482a6 + t_642fa4ef84 + t_e57dc685fd;
+    let t_1acceb8c99 = t_249a7e97ff * t_8693a5ec29;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_2dce9ad655 = (-a1) * t_eb103ff6da;
+    let t_7900c022c0 = t_511e3bff32 * t_dcfb226a96;
+    let t_900ae019b2 = t_2dce9ad655 + t_7900c022c0;
+    let t_37000fb380 = t_900ae019b2 * xi3;
+    let t_393a73b621 = t_5adf8a1a4c * xi2;
+    let t_e197abda74 = a1 * pre.k_d5655552d7;
+    let t_87b5064435 = pre.k_42fffe9eee + t_e197abda74;
+    let t_0a13f3fb8d = t_511e3bff32 * t_87b5064435;
+    let t_91e0c0db25 = pre.k_8dc68b5a9c * t_2098bdff78;
+    let t_a1f85b0a9f = pre.k_640ebbeea6 * t_0737af42d9;
+    let t_3ae37c245f = t_91e0c0db25 + t_a1f85b0a9f;
+    let t_0ec7629b22 = dxi1 * t_3ae37c245f;
+    let t_19d922925e = pre.k_f0e037c7b1 * t_16a176ef0e;
+    let t_20bc22245d = a0 * (-t_511e3bff32);
+    let t_3d04d5d8e4 = pre.k_071ec94b82 * t_5adf8a1a4c;
+    let t_b0fc8b34aa = t_0a13f3fb8d + t_0ec7629b22 + t_19d922925e + t_20bc22245d
+        + t_3d04d5d8e4;
+    let t_4071b518a7 = t_609dea5a76 * t_b0fc8b34aa;
+    let t_d51975baba = a2 * (-t_511e3bff32);
+    let t_d67c62892b = T::c(-2.0) * t_4162dee1ff * t_eb103ff6da;
+    let t_84096a7fb1 = t_04010a8e31 + t_1acceb8c99 + t_37000fb380 + t_393a73b621
+        + t_4071b518a7 + t_d51975baba + t_d67c62892b;
+    let t_fe698b0efb = t_84096a7fb1 * xi3;
+    let t_8619c5bef4 = pre.k_62fa71db5f + t_039b771f11 + t_0ca05c1d7c + t_33e8c40e0b
+        + t_429ac6a675 + t_459bdee126 + t_aa88225185 + t_c50158417d + t_d569013399
+        + t_fe698b0efb;
+    let t_588a3a7d4b = contact_a * pre.k_c0957c63aa;
+    let t_7c4b310bc1 = contact_d * pre.k_c0958163aa;
+    let t_1d45ab4670 = t_588a3a7d4b + t_7c4b310bc1;
+    let t_1b4a6dcc15 = t_1d45ab4670 * xi1;
+    let t_705ed43e6b = pre.k_6d410f042b * t_0a1e78e474;
+    let t_f5706c7de8 = pre.k_6d410a042b * t_d3ba6d1fb7;
+    let t_87db63ae3c = t_1b4a6dcc15 + t_705ed43e6b + t_f5706c7de8;
+    let t_ed8468e543 = pre.k_f452d84cc4 * xi1;
+    let t_10cb88102a = dxi1 * pre.k_7f8482e8ac;
+    let t_1c407270e7 = pre.k_50e36b2de4 * xi1;
+    let t_91518b3bdb = t_10cb88102a + t_1c407270e7;
+    let t_81fccb9b5c = pre.k_ed17c00778 * t_a2289f8dde;
+    let t_12f716205a = a0 * pre.k_139b7dbc77;
+    let t_5966eb4996 = pre.k_c93361dc82 * t_7062ff68c5;
+    let t_a35883f1bc = pre.k_96a68e2110 * xi2;
+    let t_a26af34fe1 = pre.k_290990e999 + t_a35883f1bc;
+    let t_6cfc91b449 = a1 * t_a26af34fe1;
+    let t_7b5bfd85be = a3 * pre.k_338bfc7629;
+    let t_8b7d49a619 = pre.k_6ba578bd70 * t_415fbae1ff;
+    let t_c0bed91206 = pre.k_a651fc757f * t_cad026af1e;
+    let t_5d037d503b = t_5966eb4996 + t_6cfc91b449 + t_7b5bfd85be + t_8b7d49a619
+        + t_c0bed91206;
+    let t_5f1b5de0e3 = t_5d037d503b * t_8693a5ec29;
+    let t_0ee4aa69ea = a2 * pre.k_225aa0637c;
+    let t_50118842f8 = pre.k_b82f97846f * xi2;
+    let t_2cff5e56fc = pre.k_92a3bd3a48 + t_50118842f8;
+    let t_7c5c9f2826 = dxi1 * t_2cff5e56fc;
+    let t_857d6d5967 = dxi3 * pre.k_083236f49a;
+    let t_93ed531d50 = pre.k_dc3d909de6 * t_d0d3e2ca51;
+    let t_eba96d3caf = t_7c5c9f2826 + t_857d6d5967 + t_93ed531d50;
+    let t_aa4ea062a4 = dxi1 * t_eba96d3caf;
+    let t_4407e19b7f = t_0ee4aa69ea + t_aa4ea062a4 + thrust;
+    let t_ae48218baa = t_4407e19b7f * t_609dea5a76;
+    let t_c968dd1687 = a1 * pre.k_139b7cbc77;
+    let t_2142f32bb4 = pre.k_6146953c6b * t_16a176ef0e;
+    let t_2ad08492b9 = pre.k_d71e211644 * t_5adf8a1a4c;
+    let t_5fa9198208 = pre.k_5f373a5cb0 * t_511e3bff32;
+    let t_6e9b3f2757 = pre.k_b27be09434 + t_5fa9198208;
+    let t_a4d5e80b11 = t_4169bae1ff * t_6e9b3f2757;
+    let t_cc0cc1a9cc = t_2142f32bb4 + t_2ad08492b9 + t_a4d5e80b11;
+    let t_abfe3ad2af = t_8693a5ec29 * t_cc0cc1a9cc;
+    let t_849b300f74 = dxi1 * t_0737af42d9;
+    let t_0e322fbed7 = pre.k_00ae1df1d9 * t_849b300f74;
+    let t_6523d9eaf9 = a1 * pre.k_cc79d7b14e;
+    let t_e021733f8d = pre.k_61442237d6 * t_004c700a47;
+    let t_503deb77f2 = t_0e322fbed7 + t_6523d9eaf9 + t_e021733f8d;
+    let t_c0828f725f = t_503deb77f2 * t_609dea5a76;
+    let t_a88b5a426d = t_abfe3ad2af + t_c0828f725f;
+    let t_fceb9a9350 = t_a88b5a426d * xi3;
+    let t_79f3e90547 = pre.k_a30ca48eda + t_12f716205a + t_5f1b5de0e3 + t_ae48218baa
+        + t_c968dd1687 + t_fceb9a9350;
+    let t_0eb082b70d = a2 * pre.k_cc5a7416c1;
+    let t_93a64eac78 = dxi3 * pre.k_0acf563111;
+    let t_c4b342084e = pre.k_02d4ad7410 * xi2;
+    let t_4a21f47809 = pre.k_ad2f047c1d + t_c4b342084e;
+    let t_995ea941f0 = dxi1 * t_4a21f47809;
+    let t_fb539a231d = pre.k_0528dcc528 * t_d0d3e2ca51;
+    let t_0e864c9014 = t_93a64eac78 + t_995ea941f0 + t_fb539a231d;
+    let t_a0759a555a = dxi1 * t_0e864c9014;
+    let t_a88545fbe1 = t_0eb082b70d + t_a0759a555a + thrust;
+    let t_328bbe8896 = t_8693a5ec29 * t_a88545fbe1;
+    let t_8e8e6f67a7 = a1 * pre.k_397d9cce37;
+    let t_5aba90b255 = pre.k_bcf9b8f7f0 * t_415fbae1ff;
+    let t_94f8ee285d = pre.k_824f591f0e * t_7062ff68c5;
+    let t_e30d29bb60 = a3 * pre.k_442bfc4176;
+    let t_a1855a95a3 = pre.k_316277ccee * xi2;
+    let t_d272e61c1a = pre.k_045e9572d8 + t_a1855a95a3;
+    let t_e401583d2f = a1 * t_d272e61c1a;
+    let t_f93c6c9337 = pre.k_7d77e2a5b2 * t_cad026af1e;
+    let t_d9e0d10724 = t_5aba90b255 + t_94f8ee285d + t_e30d29bb60 + t_e401583d2f
+        + t_f93c6c9337;
+    let t_dc8c4ae56b = t_609dea5a76 * t_d9e0d10724;
+    let t_0293f79279 = pre.k_75ceaccb3f * t_5adf8a1a4c;
+    let t_c0aad1120a = pre.k_01b780ed42 * t_511e3bff32;
+    let t_001c62c8cc = pre.k_eba0208398 + t_c0aad1120a;
+    let t_303300d9e5 = t_001c62c8cc * t_4169bae1ff;
+    let t_e858850d5c = pre.k_f185b27dab * t_16a176ef0e;
+    let t_1e461b7726 = t_0293f79279 + t_303300d9e5 + t_e858850d5c;
+    let t_ab35e4fff1 = t_1e461b7726 * t_609dea5a76;
+    let t_49d04baac5 = pre.k_fa303b8394 * t_004c700a47;
+    let t_e73c98073f = pre.k_f72814c9b8 * t_849b300f74;
+    let t_fcd2d2def5 = a1 * pre.k_51b13ec9ed;
+    let t_8fdb342247 = t_49d04baac5 + t_e73c98073f + t_fcd2d2def5;
+    let t_c4d407fa93 = t_8693a5ec29 * t_8fdb342247;
+    let t_2e98b037db = t_ab35e4fff1 + t_c4d407fa93;
+    let t_e10b10a97e = t_2e98b037db * xi3;
+    let t_e95eff4084 = t_328bbe8896 + t_8e8e6f67a7 + t_dc8c4ae56b + t_e10b10a97e;
+    let t_972f5c9402 = a1 * pre.k_62aba317d1;
+    let t_f763025d0b = a0 * pre.k_62aba417d1;
+    let t_884913ed0d = pre.k_50577989c3 + t_972f5c9402 + t_f763025d0b;
+    let t_a6f29bce2e = a1 * pre.k_888dc32991;
+    let t_f0637d7acc = a1 * pre.k_710bdd553b;
+    let t_08d5efa9af = pre.k_48d3283529 * t_303906a6a0;
+    let t_40c5e402d2 = pre.k_d8d1ddaf3c * t_0a219ce474;
+    let t_224da04201 = pre.k_28ca603269 * xi0;
+    let t_608396fb60 = dxi0 * pre.k_d7a7154e48;
+    let t_6078092cf6 = t_224da04201 + t_608396fb60;
+    let t_c52f5bc579 = contact_a * t_6078092cf6;
+    let t_c9226ecb63 = a1 * pre.k_625f8f21c0;
+    let t_e5e244efb5 = a0 * pre.k_625f9021c0;
+    let t_4291345787 = pre.k_210eb63f0c + t_08d5efa9af + t_40c5e402d2 + t_c52f5bc579
+        + t_c9226ecb63 + t_e5e244efb5;
+    let t_10cbf59005 = a0 * pre.k_bd270804e8;
+    let t_1fa17c16e3 = dxi0 * pre.k_36b413b4a6;
+    let t_fa76bf7127 = pre.k_9d3b9e45f0 * xi0;
+    let t_f5b7240e0e = t_1fa17c16e3 + t_fa76bf7127;
+    let t_2d1c82969c = contact_d * t_f5b7240e0e;
+    let t_58a1ae6fce = pre.k_d6e79dcf08 * t_e49283d356;
+    let t_a8162ab443 = pre.k_ed3426c91d * t_d3b6c91fb7;
+    let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
+    let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
+        + t_a8162ab443 + t_d49aa7fe71;
+    let t_49a3728a36 = pre.k_cdf34a7588 * t_4162dee1ff;
+    let t_f9d26a38ea = a3 * pre.k_7ec298cb46;
+    let t_57db42517b = t_49a3728a36 + t_f9d26a38ea;
+    let t_4536ec9eb6 = t_57db42517b * t_8693a5ec29;
+    let t_77451dca45 = a3 * pre.k_af56822859;
+    let t_645b86ba4f = pre.k_142f4f076c * t_4162dee1ff;
+    let t_bfada24d24 = a3 * pre.k_fab6348500;
+    let t_0d9c2886c1 = t_645b86ba4f + t_bfada24d24;
+    let t_8b1970cfa3 = t_0d9c2886c1 * t_609dea5a76;
+    let t_4bf256096e = pre.k_741ffa8a45 * t_4169bae1ff;
+    let t_db5bf3fca6 = a1 * pre.k_cbed83091f;
+    let t_599f14f3ca = t_4bf256096e + t_db5bf3fca6;
+    let t_1f3e7445b5 = t_599f14f3ca * t_8693a5ec29;
+    let t_368cebcfdf = pre.k_ad17d30c7e * t_4169bae1ff;
+    let t_59a438a125 = a1 * pre.k_b57059a22e;
+    let t_796e4edffe = a0 * pre.k_ed88b83d99;
+    let t_f229dcc2e4 = pre.k_421c9a74da + t_368cebcfdf + t_59a438a125 + t_796e4edffe;
+    let t_585eaae07d = t_609dea5a76 * t_f229dcc2e4;
+    let t_78efa2e570 = pre.k_551002d3be * t_4162dee1ff;
+    let t_36f4bb090a = a1 * pre.k_e91bccc471;
+    let t_ae072af87e = pre.k_f256e709e3 * t_8693a5ec29;
+    let t_6e68b4a52f = t_36f4bb090a + t_ae072af87e;
+    let t_cd6593fd57 = t_6e68b4a52f * xi3;
+    let t_e594769ab5 = t_1f3e7445b5 + t_585eaae07d + t_78efa2e570 + t_cd6593fd57;
+    let t_c71b6702dc = t_e594769ab5 * xi3;
+    let t_ce38ed5c5e = t_4536ec9eb6 + t_77451dca45 + t_8b1970cfa3 + t_c71b6702dc;
+    let t_0216ca17df = a0 * pre.k_56fc75ab82;
+    let t_519386900a = a1 * pre.k_e330be218f;
+    let t_7838ef8c64 = a0 * pre.k_d22d0bf9ef;
+    let t_a257a767f2 = pre.k_240e212f54 * t_4169bae1ff;
+    let t_0fc3dd0016 = pre.k_faa54098a7 + t_519386900a + t_7838ef8c64 + t_a257a767f2;
+    let t_0f50ae7c09 = t_0fc3dd0016 * t_609dea5a76;
+    let t_2a0f45c2a0 = pre.k_688fb4ae0a * t_8693a5ec29;
+    let t_8efeb88f43 = a1 * pre.k_c65e243e6d;
+    let t_b372923ca0 = t_2a0f45c2a0 + t_8efeb88f43;
+    let t_609b33af9e = t_b372923ca0 * xi3;
+    let t_b61d879831 = pre.k_5667732957 * t_4162dee1ff;
+    let t_31f5960980 = pre.k_31808eec74 * t_4169bae1ff;
+    let t_cf96adbe4e = a1 * pre.k_7f51f3b732;
+    let t_2d7846d94f = t_31f5960980 + t_cf96adbe4e;
+    let t_fe1bc73af1 = t_2d7846d94f * t_8693a5ec29;
+    let t_3d9904aa61 = t_0f50ae7c09 + t_609b33af9e + t_b61d879831 + t_fe1bc73af1;
+    let t_0c5211df84 = t_3d9904aa61 * xi3;
+    let t_1335effd35 = a1 * pre.k_56fc74ab82;
+    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
+    let t_1aa8bca00a = dxi3 * pre.k_cdc1970e08;
+    let t_fdee7e447e = dxi1 * pre.k_6c83aff199;
+    let t_c67828565b = t_1aa8bca00a + t_fdee7e447e;
+    let t_3e129a930f = dxi1 * t_c67828565b;
+    let t_609a4b6732 = a3 * pre.k_960fae31ce;
+    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
+    let t_0603585e0e = t_3e129a930f + t_609a4b6732 + t_a823456b69;
+    let t_8f196740dd = t_0603585e0e * t_609dea5a76;
+    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
+    let t_6ea1479358 = dxi1 * pre.k_d53285e119;
+    let t_cd938bd15e = dxi3 * pre.k_b3b522e768;
+    let t_96b21c2707 = t_6ea1479358 + t_cd938bd15e;
+    let t_a9aaf19044 = dxi1 * t_96b21c2707;
+    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
+    let t_de7dd19429 = a3 * pre.k_05b47b26c1;
+    let t_a4e0acb34c = pre.k_87e9f77da9 + t_545fbfda20 + t_a9aaf19044 + t_c7e3ac70c4
+        + t_de7dd19429;
+    let t_eeacc10ab9 = t_8693a5ec29 * t_a4e0acb34c;
+    let t_8b3ee845f6 = pre.k_14c2ede2f8 + t_0216ca17df + t_0c5211df84 + t_1335effd35
+        + t_687b02fdc5 + t_8f196740dd + t_eeacc10ab9;
+    let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
+    let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
+    let t_085e280676 = contact_a * pre.k_5a80e1380f;
+    let t_92ce80c34e = contact_d * pre.k_5a80e4380f;
+    let t_998ef01eb4 = t_085e280676 + t_92ce80c34e;
+    let t_b19787c568 = dxi1 * t_998ef01eb4;
+    let t_c99a97fdbb = t_22f801b6b1 + t_6afa4c05fa + t_b19787c568;
+    let t_31e0f873fa = dxi1 * pre.k_22423e6478;
+    let t_02635ad39f = a1 * pre.k_9e219fe5cc;
+    let t_4f8d054800 = a0 * pre.k_9e219ee5cc;
+    let t_7b35b5f372 = pre.k_c431804016 + t_02635ad39f + t_4f8d054800;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_e44f774a3d = t_2d03fa0501 * t_9d412dc3b2;
-    let t_9e12a3d430 = t_476b0cd401 + t_e44f774a3d;
-    let t_d08f3efad3 = t_8693a5ec29 * t_9e12a3d430;
-    let t_70fcbc5d40 = t_947f7d44b5 + t_d08f3efad3;
-    let t_5850004d26 = t_4ac7a20903 * t_4ac7a20903;
-    let t_137d0ce08d = t_5850004d26 * t_a05e710e12;
-    let t_540af76865 = t_137d0ce08d * t_2d03fa0501 * xi3;
-    let t_98af3bdba6 = t_196b549380 * (-t_8693a5ec29);
-    let t_cb1b549e54 = t_540af76865 + t_98af3bdba6;
-    let t_e6a11502d8 = t_cb1b549e54 * xi3;
-    let t_064cc89c7d = t_e6a11502d8 - t_70fcbc5d40;
-    let t_2ed7a75f2f = a1 * pre.pivot_z;
-    let t_e571b59cae = pre.h_ee12c7eebc * sliding;
-    let t_3e16179af1 = t_e571b59cae * t_eaec3b5d05;
-    let t_920cc3d4f4 = t_9d412dc3b2 * t_e571b59cae;
-    let t_fda2db61ce = t_2ed7a75f2f + t_3e16179af1 + t_920cc3d4f4;
-    let t_5302615470 = t_8693a5ec29 * t_fda2db61ce;
-    let t_5c100f8312 = t_2ad9d45f1a * t_609dea5a76;
-    let t_8c24244fa1 = a2 + t_5302615470 + t_5c100f8312;
-    let t_72f846ba76 = t_4ac7a20903 * xi2;
-    let t_00a784b5e8 = t_72f846ba76 - t_b0d472797a;
-    let t_17b5de1c10 = a1 * t_00a784b5e8;
-    let t_2d40648fdd = t_4ac7a20903 * t_4f9508ab2e;
-    let t_c74c879ce7 = t_2edeb35f2f * t_4ac7a20903;
-    let t_3c26cf12cf = t_2d40648fdd + t_c74c879ce7;
-    let t_0250ffc6c4 = t_3c26cf12cf * t_8693a5ec29;
-    let t_6e57e24ec1 = t_4ac7a20903 * t_e88cf450d0;
-    let t_db896cf3cc = t_0250ffc6c4 + t_6e57e24ec1;
-    let t_b06e2fa2bd = t_5850004d26 * t_cf1f25fe4e;
-    let t_41f660430f = t_4169bae1ff * t_cf0d7d5dd0;
-    let t_8d28634514 = t_137d0ce08d * t_e571b59cae;
-    let t_b25ea836fd = t_4ac7a20903 * (-t_790a01f827);
-    let t_48d2f0f515 = t_41f660430f + t_8d28634514 + t_b25ea836fd;
-    let t_bd2d9d690d = t_48d2f0f515 * xi3;
-    let t_e79a8c5693 = t_0e97ad7a25 * t_34242a668f;
-    let t_9bd08b9a28 = t_17b5de1c10 + t_b06e2fa2bd + t_bd2d9d690d + t_e79a8c5693
-        - t_db896cf3cc;
-    let t_f593c2e4d4 = t_9bd08b9a28 * xi3;
-    let t_1c739cc2ff = t_74371bae02 + t_f593c2e4d4 - t_8c24244fa1;
-    let t_d19f5ec11c = pre.h_bcaa8d1793 * sliding;
-    let t_715bb1fd6b = t_9d412dc3b2 * t_d19f5ec11c;
-    let t_f80bef3c45 = t_d19f5ec11c * t_eaec3b5d05;
-    let t_d5f77f7b27 = t_715bb1fd6b + t_f80bef3c45;
-    let t_121f0ec1dd = (-t_8693a5ec29) * t_d5f77f7b27;
-    let t_e5d735773a = t_137d0ce08d * t_d19f5ec11c * t_f3340962e1;
-    let t_4beb826c1d = t_121f0ec1dd + t_e5d735773a;
-    let t_1f037c7c89 = pre.rocket_mass * t_34242a668f;
+    let t_2ba2c726cf = pre.k_31778998b7 * t_9d412dc3b2;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_feceffc856 = pre.k_0df0afbf0d * t_eaec3b5d05;
+    let t_7be7205810 = t_2ba2c726cf + t_feceffc856;
+    let t_21d56cfd62 = t_7be7205810 * t_8693a5ec29;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_a4279721d9 = t_bc3db0bdc4 * t_f3340962e1;
+    let t_ee06763a6d = t_8693a5ec29 * t_a4279721d9;
+    let t_39b29e740d = pre.k_f02511b46a * t_ee06763a6d;
+    let t_bb63946745 = t_21d56cfd62 + t_39b29e740d;
+    let t_017ffb6f30 = sliding * t_bb63946745;
+    let t_2bd2814403 = pre.k_8d731d9637 * t_609dea5a76;
+    let t_48c2589926 = t_72f1a8122e * t_99b81271ca;
+    let t_680d8d36c4 = pre.k_001bfcc451 * t_48c2589926;
+    let t_170b804cce = t_017ffb6f30 + t_2bd2814403 + t_680d8d36c4;
+    let t_6b59843b15 = a1 * pre.k_0200af6105;
+    let t_6d20eaee94 = pre.k_5cd3e4b617 + t_6b59843b15 - a0;
+    let t_1bad402685 = t_609dea5a76 * t_6d20eaee94;
     let t_1f97f937f2 = a1 * t_8693a5ec29;
-    let t_f3115b1bac = t_196b549380 * xi3;
-    let t_8e3be230e0 = t_1f97f937f2 * t_f3115b1bac;
-    let t_cc777f5a79 = t_1f037c7c89 + t_8e3be230e0;
-    let t_2fb339c056 = pre.rocket_mass * (-a1) * t_8693a5ec29;
-    let t_efb9053199 = t_34242a668f * t_f3115b1bac;
-    let t_0bb128c7e6 = t_2fb339c056 + t_efb9053199;
-    let t_1af6cadd60 = T::c(-0.6666666666666666) * t_609dea5a76;
-    let t_bef796cbeb = pre.h_15a9d14c5a * t_1af6cadd60;
-    let t_e7b2f7252b = t_2f99c88cf2 * (-t_8693a5ec29);
-    let t_c51a0d0366 = pre.h_11e022e735 * t_e7b2f7252b;
-    let t_25f8070d8c = t_bef796cbeb + t_c51a0d0366;
-    let t_2338ce5ab8 = t_25f8070d8c * xi3;
-    let t_457e475bb0 = t_8693a5ec29 * t_f2e7b2b6ab;
-    let t_8165abcf46 = t_2338ce5ab8 + t_457e475bb0;
-    let t_ac3af8e897 = pre.h_b335107931 * t_fcddaffb89;
-    let t_11b6b53c17 = a3 * pre.h_290093d432;
-    let t_ca8b1ab0f2 = t_dc3fea8e82 + t_f19c81da06;
-    let t_c313af0c77 = t_8693a5ec29 * t_ca8b1ab0f2;
-    let t_3c43accbf1 = t_11b6b53c17 + t_c313af0c77;
-    let t_c73d87ae52 = T::c(0.5) * t_3c43accbf1;
-    let t_578bb4f799 = pre.h_b7a8dd1b70 * t_1af6cadd60;
-    let t_b976d848ab = pre.h_290093d432 * t_94f0bd2491;
-    let t_4e0d52d944 = t_578bb4f799 + t_b976d848ab;
-    let t_ca0d44608a = t_4e0d52d944 * xi3;
-    let t_f8ea76992a = a1 * pre.h_c2fee0e40e;
-    let t_2c220959f9 = t_ac3af8e897 + t_c73d87ae52 + t_ca0d44608a + t_f8ea76992a;
-    let t_1b25e8a1f2 = t_1f558a8e09 * t_b0d472797a;
-    let t_93dfae4214 = a1 * t_b0d472797a;
-    let t_1ea2fcd269 = t_93dfae4214 * xi2;
-    let t_81e2932d99 = pre.h_ee12c7eebc * t_2f99c88cf2 * t_8693a5ec29;
-    let t_f0a042727d = t_790a01f827 * t_b0d472797a;
-    let t_ef0d37911a = t_81e2932d99 + t_f0a042727d;
-    let t_d96efd84b6 = t_4169bae1ff * t_6fd5e69ddc;
-    let t_fd2a0cd37c = t_d96efd84b6 - t_ef0d37911a;
-    let t_2231b3abb3 = t_fd2a0cd37c * xi3;
-    let t_305d671d7c = t_b0d472797a * t_d373e921d3;
-    let t_8ff3a841ed = t_34242a668f * t_bb09238c88;
-    let t_13be1c3cb4 = pre.pivot_x * t_93dfae4214;
-    let t_b43c3e8cd6 = t_4f9508ab2e * t_b0d472797a;
-    let t_351e615dde = t_13be1c3cb4 + t_b43c3e8cd6;
-    let t_9def96bcc9 = t_351e615dde * (-t_8693a5ec29);
-    let t_b5f3f3c095 = t_1b25e8a1f2 + t_1ea2fcd269 + t_2231b3abb3 + t_305d671d7c
-        + t_8ff3a841ed + t_9def96bcc9;
-    let t_5311af5da5 = dxi3 * pre.h_41e66ea7ba;
-    let t_b93a1fbae7 = pre.h_aff26445dd * xi3;
-    let t_050a114b87 = t_5311af5da5 + t_b93a1fbae7;
-    let t_3a474d8507 = T::c(-4.0) * t_050a114b87;
-    let t_46258235ba = pre.h_c47cc45a1a * xi3;
-    let t_f44ecc7235 = dxi3 * pre.h_9148d65ad7;
-    let t_78c5e219b5 = t_46258235ba + t_f44ecc7235;
-    let t_22d99d20ae = T::c(-4.0) * t_78c5e219b5;
-    let t_74f18e58b4 = pre.h_bcaa8d1793 * t_e7b2f7252b * xi3;
-    let t_cefd6abefe = t_1f97f937f2 * t_f2e7b2b6ab;
-    let t_d6a6885471 = t_34242a668f * t_5229457303;
-    let t_76feeceb66 = pre.h_4f38154879 * t_609dea5a76;
-    let t_eadd3add84 = pre.h_b0234076da * t_4169bae1ff;
-    let t_13c1fd13d6 = pre.h_6ed7e98ffd + t_76feeceb66 + t_eadd3add84;
-    let t_1206dbd17c = t_13c1fd13d6 * xi3;
-    let t_3f0f33e0a8 = a3 * pre.h_19ef23ef2a;
-    let t_50baf2f84e = t_ae96aada74 + t_f8d3e99cc5;
-    let t_4a3bb0286f = t_3db86a19e1 * t_50baf2f84e;
-    let t_656ada0ad3 = a1 * pre.h_bea2a2963b;
-    let t_8f05d57379 = pre.h_29b31afdf9 * t_fcddaffb89;
-    let t_938e4cd384 = dxi3 * pre.h_efdce06ee0;
-    let t_cbf551b467 = t_1206dbd17c + t_3f0f33e0a8 + t_4a3bb0286f + t_656ada0ad3
-        + t_8f05d57379 + t_938e4cd384;
-    let t_54c7e53e75 = a3 * pre.h_a9e6c0b3c9;
-    let t_38f1b506b7 = a1 * pre.h_9d623ea73b;
-    let t_2749bfcff6 = t_38f1b506b7 + t_4f81792769;
-    let t_679a6e2473 = t_2749bfcff6 * t_a05e710e12;
-    let t_b0f10f444e = dxi3 * pre.h_775912e9ce;
-    let t_4e3044458f = pre.h_a37f636a1c * t_4169bae1ff;
-    let t_c699b48d65 = pre.h_7e9d5edb70 * t_609dea5a76;
-    let t_eedf5610f3 = pre.h_1dbd1e6d27 + t_4e3044458f + t_c699b48d65;
-    let t_b627e16a9e = t_eedf5610f3 * xi3;
-    let t_c60b399146 = pre.h_813600142f * t_fedac0f8a6;
-    let t_d5977cce61 = a1 * pre.h_e35341acc6;
-    let t_a3641ba4eb = t_54c7e53e75 + t_679a6e2473 + t_b0f10f444e + t_b627e16a9e
-        + t_c60b399146 + t_d5977cce61;
-    let t_d0b66447ee = dxi3 * pre.h_2412579e10;
+    let t_608a50318a = pre.k_1651644750 * t_1f97f937f2;
+    let t_29dc661ed1 = (-t_c96945ab70) * t_72f1a8122e;
+    let t_a5fa208e63 = t_72e809fd34 * t_72f1a8122e;
+    let t_a169e79c44 = t_29dc661ed1 + t_a5fa208e63;
+    let t_0cf446640c = t_a169e79c44 * xi3;
+    let t_3d4db5c667 = a3 * t_72f1a8122e;
+    let t_b520589817 = a1 + t_3d4db5c667;
+    let t_489d0d6576 = (-t_511e3bff32) * t_b520589817;
+    let t_517e59471d = t_34242a668f * t_72f1a8122e;
+    let t_73dec534a5 = pre.k_f75484625a * t_517e59471d;
+    let t_73e7506484 = a1 * pre.k_aa766ff102;
+    let t_74e4cc94fb = pre.k_ff950adfe3 + t_73e7506484;
+    let t_4fbc8c5ba8 = t_72f1a8122e * t_74e4cc94fb;
+    let t_f8e89d0049 = (-a0) * t_72f1a8122e;
+    let t_40910413bd = t_4fbc8c5ba8 + t_f8e89d0049;
+    let t_c5bf97c8d7 = t_40910413bd * t_8693a5ec29;
+    let t_d87e401d2e = t_72f1a8122e * t_a9e95dc278;
+    let t_165ae2a6f3 = t_0cf446640c + t_489d0d6576 + t_73dec534a5 + t_c5bf97c8d7
+        + t_d87e401d2e;
+    let t_7aed209a54 = t_165ae2a6f3 * xi3;
+    let t_30bb5097bf = pre.k_da2196dc10 * t_eaec3b5d05;
+    let t_81e68332af = pre.k_3a5085de2f * t_9d412dc3b2;
+    let t_d0d3b7429a = t_30bb5097bf + t_81e68332af;
+    let t_cd8baa05d2 = t_8693a5ec29 * t_d0d3b7429a;
+    let t_fae4c548bd = pre.k_f85d5bd4c0 * t_ee06763a6d;
+    let t_90c3374044 = t_cd8baa05d2 + t_fae4c548bd;
+    let t_d9edf78850 = sliding * t_90c3374044;
+    let t_ab50296278 = t_1bad402685 + t_608a50318a + t_7aed209a54 + t_aeada9b940
+        + t_d9edf78850;
+    let t_404671e03f = pre.k_d163bf99ba * t_eaec3b5d05;
+    let t_d393d2d3ee = pre.k_e545703fc9 * t_9d412dc3b2;
+    let t_611ee30294 = t_404671e03f + t_d393d2d3ee;
+    let t_75b8b66581 = t_611ee30294 * t_8693a5ec29;
+    let t_a886d577a7 = pre.k_ca8b00e2bd * t_ee06763a6d;
+    let t_a91f553309 = t_75b8b66581 + t_a886d577a7;
+    let t_0acc0a95fe = sliding * t_a91f553309;
+    let t_166b3753f1 = pre.k_aa3f85393a * t_34242a668f;
+    let t_8676e9c9ae = a1 * pre.k_9920369991 * t_48c2589926;
+    let t_52bfbeb84c = t_166b3753f1 + t_8676e9c9ae;
+    let t_1a9cf4fef4 = pre.k_441ab92f9c * t_1f97f937f2;
+    let t_6b36573fb7 = pre.k_53f1ceeaa7 * t_517e59471d * xi3;
+    let t_99695a84d0 = t_1a9cf4fef4 + t_6b36573fb7;
+    let t_2840c2dd2c = pre.k_8fd497c83c * t_609dea5a76 * xi3;
+    let t_8397a371eb = pre.k_97f8acaf6e * t_511e3bff32;
+    let t_a31c4d67c6 = pre.k_c977c8052f + t_8397a371eb;
+    let t_5a142a301f = t_8693a5ec29 * t_a31c4d67c6;
+    let t_785f3b722a = t_6c3d823b01 * t_99b81271ca;
+    let t_5c7f683f7a = pre.k_4dcaed4fc1 * t_785f3b722a;
+    let t_9b6f0e5352 = t_2840c2dd2c + t_5a142a301f + t_5c7f683f7a;
+    let t_7b506e8e6a = a0 * pre.k_fd84ac5df1;
+    let t_ea2f9915f9 = a1 * pre.k_e283b1b900;
+    let t_f1ba91dfa3 = pre.k_250818e4da + t_7b506e8e6a + t_ea2f9915f9;
+    let t_2107f6b45b = t_8693a5ec29 * t_f1ba91dfa3;
+    let t_5d7e64a0f3 = pre.k_37dd80258d * t_34242a668f;
+    let t_480849759a = pre.k_f5b4fc9703 * t_4169bae1ff;
+    let t_d5a2046d5e = pre.k_3b5ba7f90f * t_609dea5a76;
+    let t_6bea0d4fdb = t_480849759a + t_d5a2046d5e;
+    let t_6709444abc = t_6bea0d4fdb * xi3;
+    let t_c3820d139a = a1 * pre.k_086ac614e7;
+    let t_f3618bce8d = a3 * pre.k_086ac414e7;
+    let t_6d70160993 = t_2107f6b45b + t_5d7e64a0f3 + t_6709444abc + t_c3820d139a
+        + t_f3618bce8d;
+    let t_ff5c97b4d2 = a1 * pre.k_af068ead01;
+    let t_7f372c9da9 = pre.k_c43f863186 + t_ff5c97b4d2;
+    let t_b7fbc5335b = t_511e3bff32 * t_7f372c9da9;
+    let t_2694b077d9 = t_20bc22245d + t_b7fbc5335b;
+    let t_34ca9b41cd = t_2694b077d9 * t_8693a5ec29;
+    let t_5961795c55 = t_511e3bff32 * t_a54145f4f8;
+    let t_7799be2ea6 = t_511e3bff32 * t_d373e921d3;
+    let t_7f80b219c8 = pre.k_d9fd3466ca * t_34242a668f * t_511e3bff32;
+    let t_8b34bac618 = pre.k_571b4f93d3 * t_785f3b722a;
+    let t_13d57b0804 = t_4169bae1ff * t_eb103ff6da;
+    let t_c5e9b30654 = (-t_511e3bff32) * t_c96945ab70;
+    let t_0db5da805e = t_13d57b0804 + t_c5e9b30654;
+    let t_c0d0f03fd8 = t_0db5da805e * xi3;
+    let t_e02280e592 = t_34ca9b41cd + t_5961795c55 + t_7799be2ea6 + t_7f80b219c8
+        + t_8b34bac618 + t_c0d0f03fd8;
+    let t_5e34912f34 = pre.k_1975ece2f7 * xi3;
+    let t_abadcdec89 = dxi3 * pre.k_315a308706;
+    let t_85c564e438 = t_5e34912f34 + t_abadcdec89;
+    let t_0aab278d22 = pre.k_70cfd4c719 * xi3;
+    let t_fd8b474400 = dxi3 * pre.k_395bf6b5cb;
+    let t_db085145a0 = t_0aab278d22 + t_fd8b474400;
+    let t_bfed2604ee = pre.k_50c4406edd * t_785f3b722a;
+    let t_de8d797c54 = pre.k_97135b6a26 * t_004c700a47;
+    let t_f35c2751cc = a1 * pre.k_a59551a9ec;
+    let t_234edb7296 = t_de8d797c54 + t_f35c2751cc;
+    let t_372c2de559 = t_234edb7296 * t_8693a5ec29;
+    let t_66cb52f14e = pre.k_96158d7951 * t_004c700a47;
+    let t_8d9f4efb24 = a1 * pre.k_aa6b42f245;
+    let t_f7e5263160 = t_66cb52f14e + t_8d9f4efb24;
+    let t_509ad9e514 = t_609dea5a76 * t_f7e5263160;
+    let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
+    let t_4843cb8cb9 = a1 * pre.k_5de0c2a633;
+    let t_ae75119610 = pre.k_fe52e33fb0 * t_609dea5a76;
+    let t_e6b72a93a6 = pre.k_b6fe076277 * t_4169bae1ff;
+    let t_9eca2c4ce5 = pre.k_deb73568ea + t_ae75119610 + t_e6b72a93a6;
+    let t_ca1a58bc21 = t_9eca2c4ce5 * xi3;
+    let t_823dc12b39 = a0 * pre.k_d4d6b66705;
+    let t_af7190f9cb = a1 * pre.k_841e94b5d9;
+    let t_923b8195b1 = pre.k_d91bcf94ed + t_823dc12b39 + t_af7190f9cb;
+    let t_dbbfa5a26a = t_8693a5ec29 * t_923b8195b1;
+    let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
+    let t_f5883762cd = pre.k_5b9a5e363e * t_34242a668f;
+    let t_b0ecd178b7 = t_381ab7d931 + t_4843cb8cb9 + t_ca1a58bc21 + t_dbbfa5a26a
+        + t_f05c2ba4c4 + t_f5883762cd;
+    let t_071ffcfb7d = a1 * pre.k_8dc346a247;
+    let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
+    let t_9b4128aebb = a3 * pre.k_8dc344a247;
+    let t_7917a97907 = a1 * pre.k_46e5c94bb9;
+    let t_e9d148649f = a0 * pre.k_a2b0b166cf;
+    let t_4e9d8fe41e = pre.k_118313e598 + t_7917a97907 + t_e9d148649f;
+    let t_9debcf76a1 = t_4e9d8fe41e * t_8693a5ec29;
+    let t_afe5188c99 = pre.k_6900000370 * t_4169bae1ff;
+    let t_d988abd209 = pre.k_029796025e * t_609dea5a76;
+    let t_3cac2e4038 = pre.k_d80845bf63 + t_afe5188c99 + t_d988abd209;
+    let t_a406f3e1f8 = t_3cac2e4038 * xi3;
+    let t_f986b4b2a7 = pre.k_d740fc56c6 * t_34242a668f;
+    let t_49063fce6f = t_071ffcfb7d + t_2adfc7a5df + t_9b4128aebb + t_9debcf76a1
+        + t_a406f3e1f8 + t_f986b4b2a7;
+    let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
     [
-        pre.h_629afc03eb,
-        (-t_4f9508ab2e),
-        t_75d9a19911,
-        (-t_c02f389ac6),
-        (-t_c02f389ac6),
-        t_34d9f02a48,
-        t_4fc5d7dabf,
-        t_307d913286,
+        pre.k_63007344cc,
+        t_f41e431ebc,
+        t_89a9f3e002,
+        t_d376e2f350,
+        t_a5110c5a67,
+        t_77e389ce42,
+        t_195d1a6742,
+        t_8041e6aad8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_5193ad6847,
+        t_66eb86146f,
         T::c(0.0),
-        t_5de32dc52b,
-        T::c(0.0),
-        T::c(0.0),
-        (-t_9a54fc5aa4),
-        t_b45a0c1aba,
-        T::c(0.0),
-        t_b85c1a2d1e,
-        t_46ba04ee98,
-        T::c(0.0),
-        t_f2e9e5e0d3,
+        t_34da2adce9,
         T::c(0.0),
         T::c(0.0),
-        (-t_2ad9d45f1a),
-        t_8b4a6fd941,
+        t_1802ac4c9d,
+        t_3f340a3fdf,
         T::c(0.0),
-        (-t_64464d0a40),
-        (-t_3e63ef3d49),
-        (-t_7735712d1f),
-        t_48153df1e9,
-        t_768410098d,
-        t_d0c8134bf9,
-        t_84d923e364,
-        t_2b7c3f9a88,
+        t_ae70524cf8,
+        t_beba8c6014,
+        T::c(0.0),
+        t_3ee0bb10cc,
         T::c(0.0),
         T::c(0.0),
-        t_97eea625b6,
+        t_c169dd94ac,
+        t_0e7e65e734,
         T::c(0.0),
-        t_02f4cbec44,
-        t_8b535c0795,
-        t_d436824beb,
-        t_73bb5959da,
-        t_c63331042e,
-        t_8b272c33c7,
-        t_b362bbf320,
+        t_a1650c9262,
+        t_0ae5d3feb0,
+        t_382dc63a5f,
+        t_ab4a7b6549,
+        t_8619c5bef4,
+        t_87db63ae3c,
+        t_ed8468e543,
+        t_91518b3bdb,
         T::c(0.0),
-        t_a0ee10e36f,
-        t_01e115dd2b,
+        T::c(0.0),
+        t_81fccb9b5c,
+        T::c(0.0),
+        t_79f3e90547,
+        t_e95eff4084,
+        t_884913ed0d,
+        t_a6f29bce2e,
+        t_f0637d7acc,
+        t_4291345787,
+        t_d8acc9cc0f,
+        T::c(0.0),
+        t_ce38ed5c5e,
+        t_8b3ee845f6,
         (-a1),
-        t_5823510f1d,
-        t_6ba71f8be0,
+        t_c99a97fdbb,
+        t_31e0f873fa,
         T::c(0.0),
-        (-t_50e9645bfc),
-        t_064cc89c7d,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_1c739cc2ff,
+        t_7b35b5f372,
+        t_170b804cce,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_4beb826c1d,
-        T::c(0.0),
-        (-t_cc777f5a79),
-        t_0bb128c7e6,
+        t_ab50296278,
         T::c(0.0),
         T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_0acc0a95fe,
+        T::c(0.0),
+        t_52bfbeb84c,
+        t_99695a84d0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -5234,34 +8091,36 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_8165abcf46,
+        T::c(0.0),
+        T::c(0.0),
+        t_9b6f0e5352,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_2c220959f9,
-        t_b5f3f3c095,
+        t_6d70160993,
+        t_e02280e592,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_3a474d8507,
-        t_22d99d20ae,
-        t_74f18e58b4,
+        t_85c564e438,
+        t_db085145a0,
+        t_bfed2604ee,
         T::c(0.0),
-        t_cefd6abefe,
-        t_d6a6885471,
-        T::c(0.0),
-        T::c(0.0),
+        t_372c2de559,
+        t_509ad9e514,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_cbf551b467,
-        t_a3641ba4eb,
+        T::c(0.0),
+        T::c(0.0),
+        t_b0ecd178b7,
+        t_49063fce6f,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_d0b66447ee,
+        t_73105771d5,
         T::c(0.0),
     ]
 }

@@ -477,7 +477,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 162 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 190 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -535,329 +535,385 @@ pub struct Prepared<T> {
     ///A parameter.
     pub riding_mass: T,
     ///A hoisted value.
-    pub h_c0a22ca4b2: T,
-    ///A hoisted value.
-    pub h_a272403f70: T,
-    ///A hoisted value.
-    pub h_b5671880b7: T,
-    ///A hoisted value.
-    pub h_48456cd35e: T,
-    ///A hoisted value.
-    pub h_77c8e3be9f: T,
-    ///A hoisted value.
-    pub h_7b8d99f1a3: T,
-    ///A hoisted value.
-    pub h_8848f41800: T,
-    ///A hoisted value.
-    pub h_9ffefc4aa0: T,
-    ///A hoisted value.
-    pub h_cc670909f4: T,
-    ///A hoisted value.
-    pub h_1eee1147ef: T,
-    ///A hoisted value.
-    pub h_5681fa4794: T,
-    ///A hoisted value.
-    pub h_018bbeb4e6: T,
-    ///A hoisted value.
-    pub h_1fee1cc90a: T,
-    ///A hoisted value.
-    pub h_28e5f36f38: T,
-    ///A hoisted value.
-    pub h_ea69842ea0: T,
-    ///A hoisted value.
-    pub h_bb0516a8b8: T,
-    ///A hoisted value.
-    pub h_05d57cd14a: T,
-    ///A hoisted value.
-    pub h_0b29411638: T,
-    ///A hoisted value.
-    pub h_41eb1ab06e: T,
-    ///A hoisted value.
-    pub h_11b3ad5dd9: T,
-    ///A hoisted value.
-    pub h_ad42af8da6: T,
-    ///A hoisted value.
-    pub h_db2f946125: T,
-    ///A hoisted value.
-    pub h_189f4deec3: T,
-    ///A hoisted value.
-    pub h_3610e0898f: T,
-    ///A hoisted value.
-    pub h_f01ff34229: T,
-    ///A hoisted value.
-    pub h_2fd2082782: T,
-    ///A hoisted value.
-    pub h_3aeee5c525: T,
-    ///A hoisted value.
-    pub h_c9de7fa8bb: T,
-    ///A hoisted value.
-    pub h_0423c49c11: T,
-    ///A hoisted value.
-    pub h_bb9fa26f7c: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_07988d776a: T,
-    ///A hoisted value.
-    pub h_079fa9776a: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_091703fc98: T,
-    ///A hoisted value.
-    pub h_0ab7e72840: T,
-    ///A hoisted value.
-    pub h_0b5647693e: T,
-    ///A hoisted value.
-    pub h_0b606b693e: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_130d0bbd52: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_bf66573b4d: T,
-    ///A hoisted value.
-    pub h_1c3dd5f9c4: T,
-    ///A hoisted value.
-    pub h_3d4163b9a1: T,
-    ///A hoisted value.
-    pub h_af65d6e2f2: T,
-    ///A hoisted value.
-    pub h_6a512a8187: T,
-    ///A hoisted value.
-    pub h_768825418a: T,
-    ///A hoisted value.
-    pub h_55f4db825f: T,
-    ///A hoisted value.
-    pub h_bbdfcd637d: T,
-    ///A hoisted value.
-    pub h_5fee21deb1: T,
-    ///A hoisted value.
-    pub h_8fe74ac050: T,
-    ///A hoisted value.
-    pub h_c982f3a6d1: T,
-    ///A hoisted value.
-    pub h_8379cc5995: T,
-    ///A hoisted value.
-    pub h_555b1c6742: T,
-    ///A hoisted value.
-    pub h_21a00e2dee: T,
-    ///A hoisted value.
-    pub h_21b536a3ca: T,
-    ///A hoisted value.
-    pub h_2412579e10: T,
-    ///A hoisted value.
-    pub h_1d780d5ce9: T,
-    ///A hoisted value.
-    pub h_c57cd3ecdd: T,
-    ///A hoisted value.
-    pub h_1f4092f00a: T,
-    ///A hoisted value.
-    pub h_24d3989399: T,
-    ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_2738090a83: T,
-    ///A hoisted value.
-    pub h_139461169d: T,
-    ///A hoisted value.
-    pub h_02e55d5bc1: T,
-    ///A hoisted value.
-    pub h_97ed1c708f: T,
-    ///A hoisted value.
-    pub h_a9675d2eb4: T,
-    ///A hoisted value.
-    pub h_5a58d6506a: T,
-    ///A hoisted value.
-    pub h_a63f819afa: T,
-    ///A hoisted value.
-    pub h_339a9e9224: T,
-    ///A hoisted value.
-    pub h_14a83c37f1: T,
-    ///A hoisted value.
-    pub h_25715299fc: T,
-    ///A hoisted value.
-    pub h_3cf390170f: T,
-    ///A hoisted value.
-    pub h_e14bb9754c: T,
-    ///A hoisted value.
-    pub h_8ad043c75c: T,
-    ///A hoisted value.
-    pub h_2b30024648: T,
-    ///A hoisted value.
-    pub h_291650c0fa: T,
-    ///A hoisted value.
-    pub h_e14fd72b95: T,
-    ///A hoisted value.
-    pub h_2be218d080: T,
-    ///A hoisted value.
-    pub h_2d68f0464a: T,
-    ///A hoisted value.
-    pub h_6f7c5d0550: T,
-    ///A hoisted value.
-    pub h_2e81cc36e2: T,
-    ///A hoisted value.
-    pub h_3351bb74e2: T,
-    ///A hoisted value.
-    pub h_0aad632840: T,
-    ///A hoisted value.
-    pub h_367da36714: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_45deab066b: T,
-    ///A hoisted value.
-    pub h_4a8fc04e40: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_d3eea7de69: T,
-    ///A hoisted value.
-    pub h_cb8bea6f5b: T,
-    ///A hoisted value.
-    pub h_5c6fe87391: T,
-    ///A hoisted value.
-    pub h_56ec1904e4: T,
-    ///A hoisted value.
-    pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_3c239a2b99: T,
-    ///A hoisted value.
-    pub h_785c08c0ea: T,
-    ///A hoisted value.
-    pub h_5fa63fb420: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_875ef1f1d0: T,
-    ///A hoisted value.
-    pub h_a9c3dae3c1: T,
-    ///A hoisted value.
-    pub h_ad90fb6c23: T,
-    ///A hoisted value.
-    pub h_61d1275968: T,
-    ///A hoisted value.
-    pub h_7a402b5b5c: T,
-    ///A hoisted value.
-    pub h_462ff497bb: T,
-    ///A hoisted value.
-    pub h_5e0faafb67: T,
-    ///A hoisted value.
-    pub h_6806615cbd: T,
-    ///A hoisted value.
-    pub h_815d998604: T,
-    ///A hoisted value.
-    pub h_f7ad074fb4: T,
-    ///A hoisted value.
-    pub h_fd189fd70f: T,
-    ///A hoisted value.
-    pub h_d9a634eb55: T,
-    ///A hoisted value.
-    pub h_641e9aa254: T,
-    ///A hoisted value.
-    pub h_6452a9b4ca: T,
-    ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_7a05c0c88d: T,
-    ///A hoisted value.
-    pub h_7ae66814c2: T,
-    ///A hoisted value.
-    pub h_7b5538fcbf: T,
-    ///A hoisted value.
-    pub h_80537bf44e: T,
-    ///A hoisted value.
-    pub h_7228565c2c: T,
-    ///A hoisted value.
-    pub h_8793907c2c: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_8f21f83c47: T,
-    ///A hoisted value.
-    pub h_a33ffc6964: T,
-    ///A hoisted value.
-    pub h_c6e58bb5a3: T,
-    ///A hoisted value.
-    pub h_ccb085ab3b: T,
-    ///A hoisted value.
-    pub h_938db66c50: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_961c6cfbb6: T,
-    ///A hoisted value.
-    pub h_97059794d6: T,
-    ///A hoisted value.
-    pub h_d4fc69f6a9: T,
-    ///A hoisted value.
-    pub h_979313d228: T,
-    ///A hoisted value.
-    pub h_9b8f73249c: T,
-    ///A hoisted value.
-    pub h_b1dd140057: T,
-    ///A hoisted value.
-    pub h_a346886964: T,
-    ///A hoisted value.
-    pub h_c6ec67b5a3: T,
-    ///A hoisted value.
-    pub h_76f29b8a2f: T,
-    ///A hoisted value.
-    pub h_cdcf477faf: T,
-    ///A hoisted value.
-    pub h_725fd782fd: T,
-    ///A hoisted value.
-    pub h_a82e457895: T,
-    ///A hoisted value.
-    pub h_d1fb7d2da5: T,
-    ///A hoisted value.
-    pub h_d20622289d: T,
-    ///A hoisted value.
-    pub h_de5d78fe00: T,
-    ///A hoisted value.
-    pub h_e00ae27fc3: T,
-    ///A hoisted value.
-    pub h_e159fb2b95: T,
-    ///A hoisted value.
-    pub h_e4a6397daf: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
-    pub h_f0ab53e620: T,
+    pub k_00173aa410: T,
     ///A hoisted value.
-    pub h_eeff3ee8e5: T,
+    pub k_028a8bd8a0: T,
     ///A hoisted value.
-    pub h_fb99ddbe5c: T,
+    pub k_03cd25e58a: T,
     ///A hoisted value.
-    pub h_feb21bda55: T,
+    pub k_03e14ea735: T,
     ///A hoisted value.
-    pub h_ff902f4810: T,
+    pub k_03e153a735: T,
+    ///A hoisted value.
+    pub k_046fb40702: T,
+    ///A hoisted value.
+    pub k_04f60f76bf: T,
+    ///A hoisted value.
+    pub k_06c38d7605: T,
+    ///A hoisted value.
+    pub k_081556eedb: T,
+    ///A hoisted value.
+    pub k_081559eedb: T,
+    ///A hoisted value.
+    pub k_0892c63a17: T,
+    ///A hoisted value.
+    pub k_08cd940edb: T,
+    ///A hoisted value.
+    pub k_08cd970edb: T,
+    ///A hoisted value.
+    pub k_0a743eb88c: T,
+    ///A hoisted value.
+    pub k_0c0f4a8fa2: T,
+    ///A hoisted value.
+    pub k_0c1768a99f: T,
+    ///A hoisted value.
+    pub k_0cdea79358: T,
+    ///A hoisted value.
+    pub k_0cdeaa9358: T,
+    ///A hoisted value.
+    pub k_0d5232f899: T,
+    ///A hoisted value.
+    pub k_0eb6799831: T,
+    ///A hoisted value.
+    pub k_0f801711b1: T,
+    ///A hoisted value.
+    pub k_0fd4641968: T,
+    ///A hoisted value.
+    pub k_0fd4671968: T,
+    ///A hoisted value.
+    pub k_11175297e3: T,
+    ///A hoisted value.
+    pub k_11175797e3: T,
+    ///A hoisted value.
+    pub k_12d7460700: T,
+    ///A hoisted value.
+    pub k_148e07b072: T,
+    ///A hoisted value.
+    pub k_152656c4a9: T,
+    ///A hoisted value.
+    pub k_16257770e1: T,
+    ///A hoisted value.
+    pub k_16257c70e1: T,
+    ///A hoisted value.
+    pub k_1b2fc87421: T,
+    ///A hoisted value.
+    pub k_1b2fcd7421: T,
+    ///A hoisted value.
+    pub k_1bf6c900c3: T,
+    ///A hoisted value.
+    pub k_1d9296dc30: T,
+    ///A hoisted value.
+    pub k_20166b1629: T,
+    ///A hoisted value.
+    pub k_203b69e24c: T,
+    ///A hoisted value.
+    pub k_207be83140: T,
+    ///A hoisted value.
+    pub k_20e0fc7ec2: T,
+    ///A hoisted value.
+    pub k_21ea066c4e: T,
+    ///A hoisted value.
+    pub k_244e63b195: T,
+    ///A hoisted value.
+    pub k_248f64c65d: T,
+    ///A hoisted value.
+    pub k_25aeb18550: T,
+    ///A hoisted value.
+    pub k_25aeb28550: T,
+    ///A hoisted value.
+    pub k_26dd7d0c31: T,
+    ///A hoisted value.
+    pub k_26dd800c31: T,
+    ///A hoisted value.
+    pub k_280af17eb8: T,
+    ///A hoisted value.
+    pub k_2a86b2f597: T,
+    ///A hoisted value.
+    pub k_2cce799636: T,
+    ///A hoisted value.
+    pub k_2cce7c9636: T,
+    ///A hoisted value.
+    pub k_2d5eb40432: T,
+    ///A hoisted value.
+    pub k_2e1ca87e88: T,
+    ///A hoisted value.
+    pub k_328873d9ea: T,
+    ///A hoisted value.
+    pub k_33b8b455b7: T,
+    ///A hoisted value.
+    pub k_33b8b755b7: T,
+    ///A hoisted value.
+    pub k_33c535b19d: T,
+    ///A hoisted value.
+    pub k_34a5f8cbaf: T,
+    ///A hoisted value.
+    pub k_36ddef2e2f: T,
+    ///A hoisted value.
+    pub k_3755bf0b4b: T,
+    ///A hoisted value.
+    pub k_3755c00b4b: T,
+    ///A hoisted value.
+    pub k_3847a33c15: T,
+    ///A hoisted value.
+    pub k_3a207400d8: T,
+    ///A hoisted value.
+    pub k_3a207900d8: T,
+    ///A hoisted value.
+    pub k_3b4eea89b2: T,
+    ///A hoisted value.
+    pub k_3c2e64d13d: T,
+    ///A hoisted value.
+    pub k_3d21fb4ad7: T,
+    ///A hoisted value.
+    pub k_3feb833930: T,
+    ///A hoisted value.
+    pub k_42a4ad89b5: T,
+    ///A hoisted value.
+    pub k_438f04148a: T,
+    ///A hoisted value.
+    pub k_4762ea9c10: T,
+    ///A hoisted value.
+    pub k_49eb898936: T,
+    ///A hoisted value.
+    pub k_4b26189766: T,
+    ///A hoisted value.
+    pub k_4ca08718d7: T,
+    ///A hoisted value.
+    pub k_4f9105feed: T,
+    ///A hoisted value.
+    pub k_50a048898c: T,
+    ///A hoisted value.
+    pub k_5183c758dd: T,
+    ///A hoisted value.
+    pub k_5183c858dd: T,
+    ///A hoisted value.
+    pub k_52a25929f8: T,
+    ///A hoisted value.
+    pub k_53cfebd969: T,
+    ///A hoisted value.
+    pub k_553fd90650: T,
+    ///A hoisted value.
+    pub k_553fde0650: T,
+    ///A hoisted value.
+    pub k_55818fb105: T,
+    ///A hoisted value.
+    pub k_56da3c9c18: T,
+    ///A hoisted value.
+    pub k_58bf854d3f: T,
+    ///A hoisted value.
+    pub k_5b05b96a2c: T,
+    ///A hoisted value.
+    pub k_5b05ba6a2c: T,
+    ///A hoisted value.
+    pub k_5bca342ef8: T,
+    ///A hoisted value.
+    pub k_5c6da56916: T,
+    ///A hoisted value.
+    pub k_5cd3f6998c: T,
+    ///A hoisted value.
+    pub k_5e656c378b: T,
+    ///A hoisted value.
+    pub k_60e5ca7a14: T,
+    ///A hoisted value.
+    pub k_62028b53d4: T,
+    ///A hoisted value.
+    pub k_6359dcd9f7: T,
+    ///A hoisted value.
+    pub k_65bcc7a525: T,
+    ///A hoisted value.
+    pub k_672b28d3ba: T,
+    ///A hoisted value.
+    pub k_68c5530fcd: T,
+    ///A hoisted value.
+    pub k_68c5560fcd: T,
+    ///A hoisted value.
+    pub k_6ba99c3cee: T,
+    ///A hoisted value.
+    pub k_6d608cfb59: T,
+    ///A hoisted value.
+    pub k_6e6828019d: T,
+    ///A hoisted value.
+    pub k_726c3dafea: T,
+    ///A hoisted value.
+    pub k_726ea85237: T,
+    ///A hoisted value.
+    pub k_745805888e: T,
+    ///A hoisted value.
+    pub k_79ac8fede4: T,
+    ///A hoisted value.
+    pub k_79af5efc44: T,
+    ///A hoisted value.
+    pub k_7b22dced88: T,
+    ///A hoisted value.
+    pub k_7b95632626: T,
+    ///A hoisted value.
+    pub k_7b95682626: T,
+    ///A hoisted value.
+    pub k_7f61fa587c: T,
+    ///A hoisted value.
+    pub k_7f61ff587c: T,
+    ///A hoisted value.
+    pub k_83347cd0ab: T,
+    ///A hoisted value.
+    pub k_83707ffca4: T,
+    ///A hoisted value.
+    pub k_837080fca4: T,
+    ///A hoisted value.
+    pub k_83aebaf72f: T,
+    ///A hoisted value.
+    pub k_86150b2d27: T,
+    ///A hoisted value.
+    pub k_8b29212920: T,
+    ///A hoisted value.
+    pub k_8f8d6f1dec: T,
+    ///A hoisted value.
+    pub k_8fac629698: T,
+    ///A hoisted value.
+    pub k_90b36d5eee: T,
+    ///A hoisted value.
+    pub k_9178336308: T,
+    ///A hoisted value.
+    pub k_9965549067: T,
+    ///A hoisted value.
+    pub k_9be8ab0bd1: T,
+    ///A hoisted value.
+    pub k_9be8b00bd1: T,
+    ///A hoisted value.
+    pub k_9c58f905ed: T,
+    ///A hoisted value.
+    pub k_9dea713861: T,
+    ///A hoisted value.
+    pub k_a54c2fa192: T,
+    ///A hoisted value.
+    pub k_a6e9e3c42c: T,
+    ///A hoisted value.
+    pub k_a6e9e8c42c: T,
+    ///A hoisted value.
+    pub k_a729aab06b: T,
+    ///A hoisted value.
+    pub k_a729adb06b: T,
+    ///A hoisted value.
+    pub k_aaa8d252c1: T,
+    ///A hoisted value.
+    pub k_ab790062cf: T,
+    ///A hoisted value.
+    pub k_ad58bc26e6: T,
+    ///A hoisted value.
+    pub k_af9bba298e: T,
+    ///A hoisted value.
+    pub k_afef5f4ab1: T,
+    ///A hoisted value.
+    pub k_afef644ab1: T,
+    ///A hoisted value.
+    pub k_b1f52362d2: T,
+    ///A hoisted value.
+    pub k_b2a0e46813: T,
+    ///A hoisted value.
+    pub k_b659068b42: T,
+    ///A hoisted value.
+    pub k_b6590b8b42: T,
+    ///A hoisted value.
+    pub k_b7af367183: T,
+    ///A hoisted value.
+    pub k_b93afd5c2c: T,
+    ///A hoisted value.
+    pub k_b9f6876817: T,
+    ///A hoisted value.
+    pub k_bab2667272: T,
+    ///A hoisted value.
+    pub k_bab26b7272: T,
+    ///A hoisted value.
+    pub k_bc06b311ea: T,
+    ///A hoisted value.
+    pub k_bc0b12be1a: T,
+    ///A hoisted value.
+    pub k_bd49000970: T,
+    ///A hoisted value.
+    pub k_bf661a5b37: T,
+    ///A hoisted value.
+    pub k_c037323efd: T,
+    ///A hoisted value.
+    pub k_c037353efd: T,
+    ///A hoisted value.
+    pub k_c180c247f8: T,
+    ///A hoisted value.
+    pub k_c21836681c: T,
+    ///A hoisted value.
+    pub k_c58d5f43e2: T,
+    ///A hoisted value.
+    pub k_c6c25611f1: T,
+    ///A hoisted value.
+    pub k_c96edd14e0: T,
+    ///A hoisted value.
+    pub k_ce14e2a217: T,
+    ///A hoisted value.
+    pub k_d2cfab1501: T,
+    ///A hoisted value.
+    pub k_d4ba4f1c86: T,
+    ///A hoisted value.
+    pub k_db2075f090: T,
+    ///A hoisted value.
+    pub k_dd61f9107f: T,
+    ///A hoisted value.
+    pub k_dd61fc107f: T,
+    ///A hoisted value.
+    pub k_e3d160843c: T,
+    ///A hoisted value.
+    pub k_e3d163843c: T,
+    ///A hoisted value.
+    pub k_e40900c3e7: T,
+    ///A hoisted value.
+    pub k_e4c7ca6ad2: T,
+    ///A hoisted value.
+    pub k_e5eb0af87c: T,
+    ///A hoisted value.
+    pub k_e62889e57c: T,
+    ///A hoisted value.
+    pub k_e6de8be0db: T,
+    ///A hoisted value.
+    pub k_e7b6c2620d: T,
+    ///A hoisted value.
+    pub k_e7b6c5620d: T,
+    ///A hoisted value.
+    pub k_ea45958062: T,
+    ///A hoisted value.
+    pub k_ec3b1cb028: T,
+    ///A hoisted value.
+    pub k_ed0984a74e: T,
+    ///A hoisted value.
+    pub k_eeb39407cd: T,
+    ///A hoisted value.
+    pub k_eeed68a406: T,
+    ///A hoisted value.
+    pub k_ef3a37b3f5: T,
+    ///A hoisted value.
+    pub k_ef839886a3: T,
+    ///A hoisted value.
+    pub k_ef96fb666f: T,
+    ///A hoisted value.
+    pub k_f21c74fcf0: T,
+    ///A hoisted value.
+    pub k_f41070ea3a: T,
+    ///A hoisted value.
+    pub k_f7c61e6674: T,
+    ///A hoisted value.
+    pub k_f8905fc6d4: T,
+    ///A hoisted value.
+    pub k_f89060c6d4: T,
+    ///A hoisted value.
+    pub k_f8cf2ba40c: T,
+    ///A hoisted value.
+    pub k_f9d9faa03c: T,
+    ///A hoisted value.
+    pub k_fa2a67c523: T,
+    ///A hoisted value.
+    pub k_fa8c33ea3d: T,
+    ///A hoisted value.
+    pub k_fbef89d92a: T,
+    ///A hoisted value.
+    pub k_fdb3eb3897: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -889,175 +945,511 @@ impl<T: Real> Prepared<T> {
         let girder_damping = p[24];
         let ramp_damping = p[25];
         let riding_mass = p[26];
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
+            * elevation_deg;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
+        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_a63f819afa = h_5a58d6506a * ramp_mass_per_length;
+        let h_4745e80606 = h_77c8e3be9f * h_a63f819afa;
+        let h_61969f9968 = T::c(0.16666666666666666) * h_4745e80606;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
+        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_77c8e3be9f = ramp_support * ramp_support;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
+        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
+        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
+        let h_836c65164c = h_fcda51dd62 * ramp_length;
+        let h_8ef73e2c10 = h_61969f9968 + h_836c65164c;
+        let h_15499ffa13 = h_8ef73e2c10 * ramp_length;
+        let k_00173aa410 = h_15499ffa13;
+        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
+        let k_028a8bd8a0 = h_27a43a9d22;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_f2509d9dd4 = h_0ab7e72840 + h_56b66b8d62;
+        let h_ab2273601d = h_e6fef619ed + h_f2509d9dd4;
+        let h_a6d9cc6ebb = h_367da36714 + h_ab2273601d;
+        let h_5cb3138225 = h_64a3138809 + h_a6d9cc6ebb;
+        let k_03cd25e58a = h_5cb3138225;
+        let h_c66ccfd1ff = -(ground_damping);
+        let h_536bd48556 = h_c66ccfd1ff * support_d;
+        let k_03e14ea735 = h_536bd48556;
+        let h_e159fb2b95 = ground_damping * support_a;
+        let k_03e153a735 = h_e159fb2b95;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let h_e06828c376 = h_5043f15532 * pivot_z;
+        let k_046fb40702 = h_e06828c376;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
+        let h_68ceaf865c = T::c(-0.5) * ramp_support;
+        let h_059d5f6213 = h_5fee21deb1 * h_68ceaf865c;
+        let h_1949de7808 = h_059d5f6213 * pivot_z;
+        let h_9205de02cf = h_6a512a8187 * pivot_z;
+        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
+        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
+        let h_d0f336bad3 = h_1949de7808 + h_a9929960ea;
+        let h_b1279d4130 = h_d0f336bad3 * ramp_length;
+        let k_04f60f76bf = h_b1279d4130;
+        let k_06c38d7605 = h_ea1fb527ac;
+        let h_757b781cd7 = support_d * support_d;
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let h_bbc95514b2 = gravity * h_8848f41800;
+        let h_97aa5f92e8 = h_1fee1cc90a * h_bbc95514b2;
+        let h_56004af250 = T::c(0.3333333333333333) * h_97aa5f92e8;
+        let h_106a37ce01 = h_5a58d6506a * ramp_support;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_fa5a89b899 = h_106a37ce01 * h_7a402b5b5c;
+        let h_e4a3bafd35 = T::c(-0.6666666666666666) * h_fa5a89b899;
+        let h_67388f662e = h_56004af250 + h_e4a3bafd35;
+        let h_94024a8ee6 = h_67388f662e * ramp_length;
+        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
+        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
+        let h_3da93a5ec1 = h_94024a8ee6 + h_df8828cab9;
+        let k_0892c63a17 = h_3da93a5ec1;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let k_0a743eb88c = support_d;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_9ffefc4aa0 = ramp_length.recip();
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
         let h_5681fa4794 = h_1eee1147ef * ramp_damping;
         let h_018bbeb4e6 = T::c(4.0) * h_5681fa4794;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_28e5f36f38 = cm_height * gravity;
-        let h_ea69842ea0 = gravity * pivot_z;
-        let h_bb0516a8b8 = h_28e5f36f38 + h_ea69842ea0;
-        let h_05d57cd14a = h_1fee1cc90a * h_bb0516a8b8;
-        let h_0b29411638 = gravity * turret_z;
-        let h_41eb1ab06e = h_0b29411638 + h_28e5f36f38;
-        let h_11b3ad5dd9 = h_41eb1ab06e * turret_mass;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let h_db2f946125 = T::c(2.0) * h_ad42af8da6;
-        let h_189f4deec3 = cm_height * h_db2f946125;
-        let h_3610e0898f = h_bb0516a8b8 * riding_mass;
-        let h_f01ff34229 = carriage_z * gravity;
-        let h_2fd2082782 = h_28e5f36f38 + h_f01ff34229;
-        let h_3aeee5c525 = carriage_mass * h_2fd2082782;
-        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
-        let h_0423c49c11 = h_05d57cd14a + h_11b3ad5dd9 + h_189f4deec3 + h_3610e0898f
-            + h_3aeee5c525 + h_c9de7fa8bb;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_07988d776a = h_6116794c7e * pivot_z;
-        let h_079fa9776a = h_6116794c7e * pivot_x;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_091703fc98 = gravity * h_1a3d66ffaa;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let h_77c7027acc = support_a * support_a;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_bf66573b4d = carriage_mass + chassis_mass + h_15baeaf1c7 + h_1fee1cc90a
-            + riding_mass + turret_mass;
-        let h_1c3dd5f9c4 = T::c(0.5) * h_bf66573b4d;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
-        let h_bbdfcd637d = gravity * h_55f4db825f;
-        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
-        let h_8fe74ac050 = h_5fee21deb1 * ramp_support;
-        let h_c982f3a6d1 = gravity * h_8fe74ac050;
-        let h_8379cc5995 = h_bbdfcd637d + h_c982f3a6d1;
-        let h_555b1c6742 = h_8379cc5995 * ramp_length;
-        let h_21a00e2dee = T::c(0.5) * h_555b1c6742;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
-        let h_1d780d5ce9 = -(h_6a512a8187 * ramp_length);
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_1f4092f00a = h_1d780d5ce9 + h_c57cd3ecdd;
-        let h_24d3989399 = -(h_1f4092f00a);
-        let h_757b781cd7 = support_d * support_d;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_a63f819afa = h_5a58d6506a * ramp_mass_per_length;
-        let h_339a9e9224 = T::c(-0.6666666666666666) * h_77c8e3be9f * h_a63f819afa;
-        let h_14a83c37f1 = h_a63f819afa * ramp_support;
-        let h_25715299fc = T::c(-0.4) * h_1fee1cc90a * h_8848f41800;
-        let h_3cf390170f = h_14a83c37f1 + h_25715299fc;
-        let h_e14bb9754c = h_3cf390170f * ramp_length;
-        let h_8ad043c75c = h_339a9e9224 + h_e14bb9754c;
-        let h_2b30024648 = h_8ad043c75c * ramp_length;
-        let h_291650c0fa = T::c(-0.25) * h_2b30024648;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let h_2be218d080 = -(h_e14fd72b95);
+        let k_0c0f4a8fa2 = h_018bbeb4e6;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
-        let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_3351bb74e2 = T::c(-4.0) * h_5681fa4794;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_d3eea7de69 = T::c(-0.75) * h_1fee1cc90a * h_6a512a8187;
-        let h_cb8bea6f5b = h_8fe74ac050 + h_d3eea7de69;
-        let h_5c6fe87391 = h_bb9fa26f7c * h_cb8bea6f5b;
-        let h_56ec1904e4 = T::c(0.3333333333333333) * h_5c6fe87391;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
-        let h_785c08c0ea = h_ad42af8da6 * support_a;
-        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
-        let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
-        let h_61d1275968 = h_091703fc98 + h_5fa63fb420 + h_875ef1f1d0 + h_a9c3dae3c1
-            + h_ad90fb6c23;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_462ff497bb = h_5a58d6506a * h_7a402b5b5c;
-        let h_5e0faafb67 = T::c(-0.75) * h_462ff497bb * h_77c8e3be9f;
-        let h_6806615cbd = h_462ff497bb * ramp_support;
-        let h_815d998604 = T::c(-0.5) * h_2d68f0464a * h_8848f41800;
-        let h_f7ad074fb4 = h_6806615cbd + h_815d998604;
-        let h_fd189fd70f = h_f7ad074fb4 * ramp_length;
-        let h_d9a634eb55 = h_5e0faafb67 + h_fd189fd70f;
-        let h_641e9aa254 = T::c(0.3333333333333333) * h_d9a634eb55;
-        let h_6452a9b4ca = -(h_0b606b693e);
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_7a05c0c88d = T::c(-0.6666666666666666) * h_d9a634eb55;
+        let h_ed4874f216 = T::c(-0.3333333333333333) * h_2d68f0464a * h_6a512a8187;
+        let h_f14d3853ae = gravity * ramp_support;
+        let h_59cb8d124d = h_5fee21deb1 * h_f14d3853ae;
+        let h_f23889cab3 = T::c(0.5) * h_59cb8d124d;
+        let h_6e4b128fd6 = h_ed4874f216 + h_f23889cab3;
+        let h_cbc6d2b491 = h_6e4b128fd6 * ramp_length;
+        let k_0c1768a99f = h_cbc6d2b491;
+        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
+        let k_0cdea79358 = h_ce04c7e55e;
+        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
+        let k_0cdeaa9358 = h_c6164e632f;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
+        let h_07988d776a = h_6116794c7e * pivot_z;
+        let k_0eb6799831 = h_07988d776a;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_5361d08556 = h_c66ccfd1ff * support_a;
+        let k_0fd4641968 = h_5361d08556;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let k_0fd4671968 = h_e14fd72b95;
+        let h_5700fd6973 = T::c(0.5) * ground_damping;
+        let k_11175297e3 = h_5700fd6973;
+        let k_11175797e3 = h_5700fd6973;
+        let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
+        let h_1b1b8822fd = T::c(-0.25) * h_62f7252f1e;
+        let h_8fe74ac050 = h_5fee21deb1 * ramp_support;
+        let h_c0b1223a26 = T::c(0.3333333333333333) * h_8fe74ac050;
+        let h_5b4b2ff398 = h_1b1b8822fd + h_c0b1223a26;
+        let h_ccc7c00c68 = h_5b4b2ff398 * h_bb9fa26f7c;
+        let k_12d7460700 = h_ccc7c00c68;
+        let h_95c7683228 = T::c(0.3333333333333333) * h_4745e80606;
+        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
+        let h_74c2ffecb4 = T::c(-0.5) * h_6fc0cd2daa;
+        let h_1b6a230fa7 = h_12b1cbf7d7 + h_74c2ffecb4;
+        let h_c2097e1de3 = h_1b6a230fa7 * ramp_length;
+        let h_8655450a04 = h_95c7683228 + h_c2097e1de3;
+        let h_13835efa2f = h_8655450a04 * ramp_length;
+        let k_148e07b072 = h_13835efa2f;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_b58b88c0eb = -(h_c57cd3ecdd);
+        let h_2774337ed5 = h_9ffefc4aa0 * h_b58b88c0eb;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_adc827eb81 = h_2774337ed5 + h_e5dce690ee;
+        let k_152656c4a9 = h_adc827eb81;
+        let k_16257770e1 = h_fed14a3e65;
+        let k_16257c70e1 = h_fed14a3e65;
+        let k_1b2fc87421 = h_f49a799b3d;
+        let k_1b2fcd7421 = h_0b5647693e;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
+        let h_920cba02cf = h_6a512a8187 * pivot_x;
+        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
+        let h_6ac842612e = T::c(-0.6666666666666666) * h_d1892fc5c8;
+        let h_c6ec67b5a3 = h_8fe74ac050 * pivot_x;
+        let h_47f9c4643a = h_6ac842612e + h_c6ec67b5a3;
+        let h_7bc6c39232 = h_47f9c4643a * ramp_length;
+        let k_1d9296dc30 = h_7bc6c39232;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_20166b1629 = h_aa3c533991;
+        let h_ff902f4810 = T::c(2.0) * h_5681fa4794;
+        let k_203b69e24c = h_ff902f4810;
+        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
+        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
+        let h_37eb34c5c1 = h_059d5f6213 + h_bb3fadde30;
+        let h_0921eaa6a1 = h_37eb34c5c1 * ramp_length;
+        let k_207be83140 = h_0921eaa6a1;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
+        let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
+        let h_940f4603c4 = pivot_z * ramp_support;
+        let h_0f3d1ff2ec = h_5fee21deb1 * h_940f4603c4;
+        let h_d6f3a72911 = T::c(0.5) * h_0f3d1ff2ec;
+        let h_4bc75c24ce = h_3a4126125f + h_d6f3a72911;
+        let h_81dcaf3943 = h_4bc75c24ce * ramp_length;
+        let k_21ea066c4e = h_81dcaf3943;
         let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let k_244e63b195 = h_7ae66814c2;
+        let k_248f64c65d = h_aa3c533991;
+        let h_5e862e711c = gravity * riding_mass;
+        let k_25aeb18550 = h_5e862e711c;
+        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let k_25aeb28550 = h_35b1156087;
+        let k_26dd7d0c31 = h_536bd48556;
+        let k_26dd800c31 = h_e159fb2b95;
+        let k_280af17eb8 = h_0ab7e72840;
+        let k_2a86b2f597 = h_3da93a5ec1;
+        let k_2cce799636 = h_e14fd72b95;
+        let k_2cce7c9636 = h_5361d08556;
+        let h_316b92bcb2 = T::c(-0.5) * h_59cb8d124d;
+        let h_fdee166c0e = h_2d68f0464a * h_4b4b000796;
+        let h_28c6cd4cc2 = h_316b92bcb2 + h_fdee166c0e;
+        let h_820ce0f017 = h_28c6cd4cc2 * ramp_length;
+        let k_2d5eb40432 = h_820ce0f017;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
+        let k_2e1ca87e88 = h_47a8feae56;
+        let k_328873d9ea = h_e06828c376;
+        let k_33b8b455b7 = h_c66ccfd1ff;
+        let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
+        let k_34a5f8cbaf = h_1311133cb4;
+        let k_36ddef2e2f = h_0921eaa6a1;
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_85babebe71 = gravity * h_df4771bc26;
+        let k_3755bf0b4b = h_85babebe71;
+        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
+        let k_3755c00b4b = h_3f1ac196f4;
+        let k_3847a33c15 = h_f0ab53e620;
+        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
+        let h_04c4da379c = ground_damping * h_fb73a00bc1;
+        let k_3a207400d8 = h_04c4da379c;
+        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
+        let h_c383476dc5 = ground_damping * h_0bfa205de8;
+        let k_3a207900d8 = h_c383476dc5;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let k_3c2e64d13d = h_0921eaa6a1;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_3d21fb4ad7 = h_43bde59b47;
+        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
+        let k_3feb833930 = h_4fac948ad1;
+        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
+        let k_42a4ad89b5 = h_9396c3d265;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
+        let k_438f04148a = h_986b306633;
         let h_8793907c2c = girder_damping * h_7228565c2c;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
+        let k_4762ea9c10 = h_8db51cdd4f;
+        let k_49eb898936 = h_cbc6d2b491;
+        let k_4b26189766 = h_7ae66814c2;
+        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let k_4ca08718d7 = h_2412579e10;
+        let h_1943027808 = h_059d5f6213 * pivot_x;
+        let h_84c7b63e51 = T::c(0.3333333333333333) * h_d1892fc5c8;
+        let h_ceeebd6c9a = h_1943027808 + h_84c7b63e51;
+        let h_c0fc37369f = h_ceeebd6c9a * ramp_length;
+        let k_4f9105feed = h_c0fc37369f;
+        let h_15df016a64 = T::c(-0.6666666666666666) * h_62f7252f1e;
+        let h_2772aee762 = h_15df016a64 + h_8fe74ac050;
+        let h_921ea28e71 = h_2772aee762 * ramp_length;
+        let k_50a048898c = h_921ea28e71;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
+        let h_904919eb98 = gravity * h_a6d9cc6ebb;
+        let h_dbeb9397d9 = h_8bf1641a10 + h_904919eb98;
+        let k_5183c758dd = h_dbeb9397d9;
+        let h_0efc3f958b = h_2d68f0464a + h_8f21f83c47;
+        let h_9da521caa3 = carriage_mass + riding_mass;
+        let h_d99489a052 = h_9da521caa3 + turret_mass;
+        let h_54e5c3f46e = h_15baeaf1c7 + h_d99489a052;
+        let h_d1b8296281 = gravity * h_54e5c3f46e;
+        let h_8e9ac32548 = h_0efc3f958b + h_d1b8296281;
+        let k_5183c858dd = h_8e9ac32548;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
+        let k_52a25929f8 = h_a6ae022208;
+        let k_53cfebd969 = h_8cf89c6b89;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_55818fb105 = h_c0fc37369f;
+        let k_56da3c9c18 = h_ff902f4810;
+        let k_58bf854d3f = h_0921eaa6a1;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
+        let k_5bca342ef8 = h_cbc6d2b491;
+        let k_5c6da56916 = h_adc827eb81;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let k_5e656c378b = h_0921eaa6a1;
+        let k_60e5ca7a14 = h_81dcaf3943;
+        let h_51622695da = h_3d4163b9a1 * h_5fee21deb1;
+        let h_1299fa8b50 = h_51622695da * pivot_x;
+        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
+        let h_b4ae9c2916 = h_1299fa8b50 + h_f65318dc4e;
+        let h_4eb96d311e = h_b4ae9c2916 * ramp_length;
+        let k_62028b53d4 = h_4eb96d311e;
+        let k_6359dcd9f7 = h_c0fc37369f;
+        let k_65bcc7a525 = h_c0fc37369f;
+        let k_672b28d3ba = h_5cb3138225;
+        let k_68c5530fcd = h_e159fb2b95;
+        let k_68c5560fcd = h_536bd48556;
+        let k_6ba99c3cee = h_e06828c376;
+        let k_6d608cfb59 = h_820ce0f017;
+        let k_6e6828019d = h_43bde59b47;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
+        let k_726c3dafea = h_e48d826f7f;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
+        let k_745805888e = h_66bb09a098;
+        let k_79ac8fede4 = h_367da36714;
+        let k_79af5efc44 = h_0921eaa6a1;
+        let k_7b22dced88 = h_13835efa2f;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_7b95632626 = h_3a06a777b5;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let h_3351bb74e2 = T::c(-4.0) * h_5681fa4794;
+        let k_83347cd0ab = h_3351bb74e2;
+        let h_21b536a3ca = gravity * turret_mass;
+        let k_83707ffca4 = h_21b536a3ca;
+        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
+        let k_837080fca4 = h_a9c3dae3c1;
+        let k_83aebaf72f = h_43bde59b47;
+        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let k_86150b2d27 = h_80537bf44e;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
+        let h_95f069b923 = h_1fee1cc90a + turret_mass;
+        let h_de0d2e5fa8 = h_95f069b923 + h_9da521caa3;
+        let h_35a96dc233 = chassis_mass + h_de0d2e5fa8;
+        let h_3d64ce8224 = h_15baeaf1c7 + h_35a96dc233;
+        let k_8f8d6f1dec = h_3d64ce8224;
+        let k_8fac629698 = h_c0fc37369f;
+        let k_90b36d5eee = h_81dcaf3943;
+        let k_9178336308 = h_8db51cdd4f;
+        let k_9965549067 = h_c0fc37369f;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let h_798c886da8 = T::c(-0.3333333333333333) * h_fa5a89b899;
+        let h_ccd3ff8264 = T::c(0.16666666666666666) * h_97aa5f92e8;
+        let h_4ef9765e75 = h_798c886da8 + h_ccd3ff8264;
+        let h_8460b70bd1 = h_4ef9765e75 * ramp_length;
+        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
+        let h_4a5d7b50f6 = h_8460b70bd1 + h_a2bda19fda;
+        let k_9c58f905ed = h_4a5d7b50f6;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_a54c2fa192 = h_8793907c2c;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
+        let k_a729aab06b = h_b07f281c51;
+        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
+        let k_a729adb06b = h_078c7409d9;
+        let k_aaa8d252c1 = h_a6ae022208;
+        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
+        let k_ab790062cf = h_03e6fa15c4;
+        let h_53e4dc80e1 = T::c(0.3333333333333333) * h_fa5a89b899;
+        let h_a01bf31dfc = T::c(-0.16666666666666666) * h_97aa5f92e8;
+        let h_49a0809d50 = h_53e4dc80e1 + h_a01bf31dfc;
+        let h_4541a8cc8e = h_49a0809d50 * ramp_length;
+        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
+        let h_58f23d10f5 = h_4541a8cc8e + h_638ee5ef69;
+        let k_ad58bc26e6 = h_58f23d10f5;
+        let h_11b6732ae5 = T::c(0.6666666666666666) * h_fa5a89b899;
+        let h_a40fa12947 = T::c(-0.3333333333333333) * h_97aa5f92e8;
+        let h_4f7ed9dd38 = h_11b6732ae5 + h_a40fa12947;
+        let h_85261a0ede = h_4f7ed9dd38 * ramp_length;
+        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
+        let h_0a6e1d6b25 = h_85261a0ede + h_ea6e4a4cea;
+        let k_af9bba298e = h_0a6e1d6b25;
+        let k_afef5f4ab1 = ground_stiffness;
+        let k_afef644ab1 = ground_stiffness;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
+        let h_a442f5e708 = chassis_pitch_inertia + h_0188fd8430;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let h_a33ffc6964 = h_55f4db825f * pivot_z;
-        let h_c6e58bb5a3 = h_8fe74ac050 * pivot_z;
-        let h_ccb085ab3b = h_a33ffc6964 + h_c6e58bb5a3;
-        let h_938db66c50 = h_ccb085ab3b * ramp_length;
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_961c6cfbb6 = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_97059794d6 = h_0ab7e72840 + h_1a3d66ffaa + h_367da36714 + h_56b66b8d62
-            + h_64a3138809 + h_8cf89c6b89;
-        let h_d4fc69f6a9 = h_55f4db825f + h_8fe74ac050;
-        let h_979313d228 = h_d4fc69f6a9 * ramp_length;
-        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let h_9cab3ed8bc = h_8ebce7ecc8 + h_ca355debad;
+        let h_f46cfc69d9 = h_2d0863fb02 + h_9cab3ed8bc;
+        let h_dac462ca31 = h_a442f5e708 + h_f46cfc69d9;
+        let h_005b7e650f = T::c(0.5) * h_dac462ca31;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_4c5054d8b7 = T::c(0.5) * h_97a2065a8d;
+        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
+        let h_a003d94933 = h_4c5054d8b7 + h_e6d9ed9b41;
+        let h_f14aa7ebaa = h_a003d94933 * ramp_length;
+        let h_80c807b086 = h_005b7e650f + h_f14aa7ebaa;
+        let k_b2a0e46813 = h_80c807b086;
+        let k_b659068b42 = h_0b606b693e;
+        let k_b6590b8b42 = h_f490559b3d;
+        let k_b7af367183 = h_0921eaa6a1;
+        let h_f7d76f185f = -(h_8793907c2c);
+        let k_b93afd5c2c = h_f7d76f185f;
+        let h_ca47755f8c = T::c(0.5) * h_35a96dc233;
+        let h_cde398b435 = h_ca47755f8c + stabilizer_mass;
+        let k_b9f6876817 = h_cde398b435;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let h_a346886964 = h_55f4db825f * pivot_x;
-        let h_c6ec67b5a3 = h_8fe74ac050 * pivot_x;
-        let h_76f29b8a2f = h_a346886964 + h_c6ec67b5a3;
-        let h_cdcf477faf = h_76f29b8a2f * ramp_length;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let h_de5d78fe00 = cm_height * h_ad42af8da6;
-        let h_e00ae27fc3 = h_21b536a3ca + h_2d68f0464a + h_5e862e711c + h_7b5538fcbf
-            + h_8f21f83c47 + h_db2f946125;
-        let h_e159fb2b95 = ground_damping * support_a;
-        let h_e4a6397daf = T::c(-0.5) * h_2b30024648;
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_feb21bda55 = -(h_079fa9776a);
-        let h_ff902f4810 = T::c(2.0) * h_5681fa4794;
+        let k_bab2667272 = h_b1dd140057;
+        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
+        let k_bab26b7272 = h_4a8fc04e40;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
+        let h_1292ee8b50 = h_51622695da * pivot_z;
+        let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
+        let h_fc9d902532 = h_1292ee8b50 + h_d428cd58c4;
+        let h_98972fa380 = h_fc9d902532 * ramp_length;
+        let k_bc0b12be1a = h_98972fa380;
+        let k_bd49000970 = h_58f23d10f5;
+        let k_bf661a5b37 = h_64a3138809;
+        let k_c037323efd = h_5700fd6973;
+        let k_c037353efd = h_5700fd6973;
+        let k_c180c247f8 = h_81dcaf3943;
+        let k_c21836681c = h_15499ffa13;
+        let k_c58d5f43e2 = h_13835efa2f;
+        let h_096458e145 = T::c(0.5) * turret_mass;
+        let k_c6c25611f1 = h_096458e145;
+        let k_c96edd14e0 = h_15499ffa13;
+        let h_0c8c091ae7 = -(h_f0ab53e620);
+        let k_ce14e2a217 = h_0c8c091ae7;
+        let k_d2cfab1501 = support_d;
+        let k_d4ba4f1c86 = h_e48d826f7f;
+        let k_db2075f090 = h_56b66b8d62;
+        let k_dd61f9107f = ground_damping;
+        let k_dd61fc107f = ground_damping;
+        let k_e3d160843c = h_b07f281c51;
+        let k_e3d163843c = h_078c7409d9;
+        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
+        let h_bf46975a5d = h_0f3d1ff2ec + h_e38b5ca32d;
+        let h_8da830cac8 = h_bf46975a5d * ramp_length;
+        let k_e40900c3e7 = h_8da830cac8;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_d6039336c7 = h_8c461d9ab9 + h_dac462ca31;
+        let k_e4c7ca6ad2 = h_d6039336c7;
+        let h_a41249c0ef = -(h_ab2273601d);
+        let h_f592d775af = h_0aad632840 + h_a41249c0ef;
+        let h_4e83ee04be = gravity * h_f592d775af;
+        let h_c3f408b9d6 = -(h_8bf1641a10);
+        let h_41d6294189 = h_4e83ee04be + h_c3f408b9d6;
+        let k_e5eb0af87c = h_41d6294189;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e6de8be0db = h_58f23d10f5;
+        let k_e7b6c2620d = h_c383476dc5;
+        let k_e7b6c5620d = h_04c4da379c;
+        let k_ea45958062 = h_5043f15532;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
+        let k_ec3b1cb028 = h_c9de7fa8bb;
+        let k_ed0984a74e = h_15499ffa13;
+        let k_eeb39407cd = h_820ce0f017;
+        let k_eeed68a406 = h_f14aa7ebaa;
+        let k_ef3a37b3f5 = h_b1279d4130;
+        let k_ef839886a3 = h_ccc7c00c68;
+        let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
+        let k_ef96fb666f = h_b4404bac15;
+        let k_f21c74fcf0 = h_967e269873;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
+        let k_f7c61e6674 = h_3b03d724de;
+        let k_f8905fc6d4 = h_2d68f0464a;
+        let k_f89060c6d4 = h_8bf1641a10;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let k_f8cf2ba40c = h_9b8f73249c;
+        let h_e2dd975b77 = cm_height * h_54e5c3f46e;
+        let h_12196d5e2f = h_56bd678d62 + h_78aa5ab5a7 + h_a8f5659d33 + h_e2dd975b77;
+        let h_50e5905d53 = gravity * h_12196d5e2f;
+        let h_577d6c9748 = h_50e5905d53 + h_986b306633 + h_c9de7fa8bb;
+        let k_f9d9faa03c = h_577d6c9748;
+        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
+        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
+        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
+        let h_dc74f56687 = T::c(-0.6666666666666666) * h_4745e80606;
+        let h_ee53793eae = h_0246c1dfbe + h_dc74f56687;
+        let h_a7234feeec = h_ee53793eae * ramp_length;
+        let k_fa2a67c523 = h_a7234feeec;
+        let h_131c27094f = T::c(0.5) * carriage_mass;
+        let k_fa8c33ea3d = h_131c27094f;
+        let h_1f9aac9585 = -(h_0efc3f958b);
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_95913579a4 = -(h_d99489a052);
+        let h_a723724e12 = h_42d3ff96dd + h_95913579a4;
+        let h_3fbc843053 = gravity * h_a723724e12;
+        let h_4db324edb2 = h_1f9aac9585 + h_3fbc843053;
+        let k_fbef89d92a = h_4db324edb2;
+        let k_fdb3eb3897 = h_ccc7c00c68;
         Prepared {
             gravity,
             chassis_mass,
@@ -1086,168 +1478,196 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
-            h_c0a22ca4b2,
-            h_a272403f70,
-            h_b5671880b7,
-            h_48456cd35e,
-            h_77c8e3be9f,
-            h_7b8d99f1a3,
-            h_8848f41800,
-            h_9ffefc4aa0,
-            h_cc670909f4,
-            h_1eee1147ef,
-            h_5681fa4794,
-            h_018bbeb4e6,
-            h_1fee1cc90a,
-            h_28e5f36f38,
-            h_ea69842ea0,
-            h_bb0516a8b8,
-            h_05d57cd14a,
-            h_0b29411638,
-            h_41eb1ab06e,
-            h_11b3ad5dd9,
-            h_ad42af8da6,
-            h_db2f946125,
-            h_189f4deec3,
-            h_3610e0898f,
-            h_f01ff34229,
-            h_2fd2082782,
-            h_3aeee5c525,
-            h_c9de7fa8bb,
-            h_0423c49c11,
-            h_bb9fa26f7c,
-            h_6116794c7e,
-            h_07988d776a,
-            h_079fa9776a,
-            h_1a3d66ffaa,
-            h_091703fc98,
-            h_0ab7e72840,
-            h_0b5647693e,
-            h_0b606b693e,
-            h_77c7027acc,
-            h_130d0bbd52,
-            h_15baeaf1c7,
-            h_bf66573b4d,
-            h_1c3dd5f9c4,
-            h_3d4163b9a1,
-            h_af65d6e2f2,
-            h_6a512a8187,
-            h_768825418a,
-            h_55f4db825f,
-            h_bbdfcd637d,
-            h_5fee21deb1,
-            h_8fe74ac050,
-            h_c982f3a6d1,
-            h_8379cc5995,
-            h_555b1c6742,
-            h_21a00e2dee,
-            h_21b536a3ca,
-            h_2412579e10,
-            h_1d780d5ce9,
-            h_c57cd3ecdd,
-            h_1f4092f00a,
-            h_24d3989399,
-            h_757b781cd7,
-            h_2738090a83,
-            h_139461169d,
-            h_02e55d5bc1,
-            h_97ed1c708f,
-            h_a9675d2eb4,
-            h_5a58d6506a,
-            h_a63f819afa,
-            h_339a9e9224,
-            h_14a83c37f1,
-            h_25715299fc,
-            h_3cf390170f,
-            h_e14bb9754c,
-            h_8ad043c75c,
-            h_2b30024648,
-            h_291650c0fa,
-            h_e14fd72b95,
-            h_2be218d080,
-            h_2d68f0464a,
-            h_6f7c5d0550,
-            h_2e81cc36e2,
-            h_3351bb74e2,
-            h_0aad632840,
-            h_367da36714,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_45deab066b,
-            h_4a8fc04e40,
-            h_56b66b8d62,
-            h_d3eea7de69,
-            h_cb8bea6f5b,
-            h_5c6fe87391,
-            h_56ec1904e4,
-            h_5c4b5c867f,
-            h_5e862e711c,
-            h_3c239a2b99,
-            h_785c08c0ea,
-            h_5fa63fb420,
-            h_8cf89c6b89,
-            h_875ef1f1d0,
-            h_a9c3dae3c1,
-            h_ad90fb6c23,
-            h_61d1275968,
-            h_7a402b5b5c,
-            h_462ff497bb,
-            h_5e0faafb67,
-            h_6806615cbd,
-            h_815d998604,
-            h_f7ad074fb4,
-            h_fd189fd70f,
-            h_d9a634eb55,
-            h_641e9aa254,
-            h_6452a9b4ca,
-            h_64a3138809,
-            h_7a05c0c88d,
-            h_7ae66814c2,
-            h_7b5538fcbf,
-            h_80537bf44e,
-            h_7228565c2c,
-            h_8793907c2c,
-            h_0da615611b,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_8f21f83c47,
-            h_a33ffc6964,
-            h_c6e58bb5a3,
-            h_ccb085ab3b,
-            h_938db66c50,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_961c6cfbb6,
-            h_97059794d6,
-            h_d4fc69f6a9,
-            h_979313d228,
-            h_9b8f73249c,
-            h_b1dd140057,
-            h_a346886964,
-            h_c6ec67b5a3,
-            h_76f29b8a2f,
-            h_cdcf477faf,
-            h_725fd782fd,
-            h_a82e457895,
-            h_d1fb7d2da5,
-            h_d20622289d,
-            h_de5d78fe00,
-            h_e00ae27fc3,
-            h_e159fb2b95,
-            h_e4a6397daf,
             h_ea1fb527ac,
-            h_f0ab53e620,
-            h_eeff3ee8e5,
-            h_fb99ddbe5c,
-            h_feb21bda55,
-            h_ff902f4810,
+            k_00173aa410,
+            k_028a8bd8a0,
+            k_03cd25e58a,
+            k_03e14ea735,
+            k_03e153a735,
+            k_046fb40702,
+            k_04f60f76bf,
+            k_06c38d7605,
+            k_081556eedb,
+            k_081559eedb,
+            k_0892c63a17,
+            k_08cd940edb,
+            k_08cd970edb,
+            k_0a743eb88c,
+            k_0c0f4a8fa2,
+            k_0c1768a99f,
+            k_0cdea79358,
+            k_0cdeaa9358,
+            k_0d5232f899,
+            k_0eb6799831,
+            k_0f801711b1,
+            k_0fd4641968,
+            k_0fd4671968,
+            k_11175297e3,
+            k_11175797e3,
+            k_12d7460700,
+            k_148e07b072,
+            k_152656c4a9,
+            k_16257770e1,
+            k_16257c70e1,
+            k_1b2fc87421,
+            k_1b2fcd7421,
+            k_1bf6c900c3,
+            k_1d9296dc30,
+            k_20166b1629,
+            k_203b69e24c,
+            k_207be83140,
+            k_20e0fc7ec2,
+            k_21ea066c4e,
+            k_244e63b195,
+            k_248f64c65d,
+            k_25aeb18550,
+            k_25aeb28550,
+            k_26dd7d0c31,
+            k_26dd800c31,
+            k_280af17eb8,
+            k_2a86b2f597,
+            k_2cce799636,
+            k_2cce7c9636,
+            k_2d5eb40432,
+            k_2e1ca87e88,
+            k_328873d9ea,
+            k_33b8b455b7,
+            k_33b8b755b7,
+            k_33c535b19d,
+            k_34a5f8cbaf,
+            k_36ddef2e2f,
+            k_3755bf0b4b,
+            k_3755c00b4b,
+            k_3847a33c15,
+            k_3a207400d8,
+            k_3a207900d8,
+            k_3b4eea89b2,
+            k_3c2e64d13d,
+            k_3d21fb4ad7,
+            k_3feb833930,
+            k_42a4ad89b5,
+            k_438f04148a,
+            k_4762ea9c10,
+            k_49eb898936,
+            k_4b26189766,
+            k_4ca08718d7,
+            k_4f9105feed,
+            k_50a048898c,
+            k_5183c758dd,
+            k_5183c858dd,
+            k_52a25929f8,
+            k_53cfebd969,
+            k_553fd90650,
+            k_553fde0650,
+            k_55818fb105,
+            k_56da3c9c18,
+            k_58bf854d3f,
+            k_5b05b96a2c,
+            k_5b05ba6a2c,
+            k_5bca342ef8,
+            k_5c6da56916,
+            k_5cd3f6998c,
+            k_5e656c378b,
+            k_60e5ca7a14,
+            k_62028b53d4,
+            k_6359dcd9f7,
+            k_65bcc7a525,
+            k_672b28d3ba,
+            k_68c5530fcd,
+            k_68c5560fcd,
+            k_6ba99c3cee,
+            k_6d608cfb59,
+            k_6e6828019d,
+            k_726c3dafea,
+            k_726ea85237,
+            k_745805888e,
+            k_79ac8fede4,
+            k_79af5efc44,
+            k_7b22dced88,
+            k_7b95632626,
+            k_7b95682626,
+            k_7f61fa587c,
+            k_7f61ff587c,
+            k_83347cd0ab,
+            k_83707ffca4,
+            k_837080fca4,
+            k_83aebaf72f,
+            k_86150b2d27,
+            k_8b29212920,
+            k_8f8d6f1dec,
+            k_8fac629698,
+            k_90b36d5eee,
+            k_9178336308,
+            k_9965549067,
+            k_9be8ab0bd1,
+            k_9be8b00bd1,
+            k_9c58f905ed,
+            k_9dea713861,
+            k_a54c2fa192,
+            k_a6e9e3c42c,
+            k_a6e9e8c42c,
+            k_a729aab06b,
+            k_a729adb06b,
+            k_aaa8d252c1,
+            k_ab790062cf,
+            k_ad58bc26e6,
+            k_af9bba298e,
+            k_afef5f4ab1,
+            k_afef644ab1,
+            k_b1f52362d2,
+            k_b2a0e46813,
+            k_b659068b42,
+            k_b6590b8b42,
+            k_b7af367183,
+            k_b93afd5c2c,
+            k_b9f6876817,
+            k_bab2667272,
+            k_bab26b7272,
+            k_bc06b311ea,
+            k_bc0b12be1a,
+            k_bd49000970,
+            k_bf661a5b37,
+            k_c037323efd,
+            k_c037353efd,
+            k_c180c247f8,
+            k_c21836681c,
+            k_c58d5f43e2,
+            k_c6c25611f1,
+            k_c96edd14e0,
+            k_ce14e2a217,
+            k_d2cfab1501,
+            k_d4ba4f1c86,
+            k_db2075f090,
+            k_dd61f9107f,
+            k_dd61fc107f,
+            k_e3d160843c,
+            k_e3d163843c,
+            k_e40900c3e7,
+            k_e4c7ca6ad2,
+            k_e5eb0af87c,
+            k_e62889e57c,
+            k_e6de8be0db,
+            k_e7b6c2620d,
+            k_e7b6c5620d,
+            k_ea45958062,
+            k_ec3b1cb028,
+            k_ed0984a74e,
+            k_eeb39407cd,
+            k_eeed68a406,
+            k_ef3a37b3f5,
+            k_ef839886a3,
+            k_ef96fb666f,
+            k_f21c74fcf0,
+            k_f41070ea3a,
+            k_f7c61e6674,
+            k_f8905fc6d4,
+            k_f89060c6d4,
+            k_f8cf2ba40c,
+            k_f9d9faa03c,
+            k_fa2a67c523,
+            k_fa8c33ea3d,
+            k_fbef89d92a,
+            k_fdb3eb3897,
         }
     }
 }
@@ -1264,7 +1684,7 @@ impl<T: Real> Prepared<T> {
 ///- `7`: f[1] (equation of xi1)
 ///- `8`: f[2] (equation of xi3)
 ///
-///Total ops: 107 per call (154 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 110 per call (203 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -1282,103 +1702,95 @@ pub fn dynamics<T: Real>(
     let contact_d = u[1];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_5c7e13814e = pre.h_6116794c7e * t_8693a5ec29;
-    let t_b20dc603b8 = pre.h_979313d228 * t_609dea5a76;
-    let t_88259f718e = t_b20dc603b8 * xi3;
-    let t_4e0f7be42e = t_5c7e13814e + t_88259f718e;
-    let t_aaa9902557 = T::c(-0.5) * t_4e0f7be42e;
-    let t_ef1aeeb4c7 = pre.h_97059794d6 + t_aaa9902557;
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_c0cad7d7d3 = pre.h_979313d228 * t_a05e710e12;
-    let t_1fe3efd4fa = pre.h_e4a6397daf * xi3;
-    let t_6e025b636a = pre.h_938db66c50 * t_8693a5ec29;
-    let t_92649201ab = pre.h_cdcf477faf * t_609dea5a76;
-    let t_f0aaf07f44 = t_6e025b636a + t_92649201ab;
-    let t_7a2a4d38df = t_1fe3efd4fa - t_f0aaf07f44;
-    let t_07554774f3 = t_7a2a4d38df * xi3;
-    let t_1bcfd4eced = pre.h_07988d776a * t_609dea5a76;
-    let t_92d46c124d = pre.h_feb21bda55 * t_8693a5ec29;
-    let t_4be07e5890 = pre.h_961c6cfbb6 + t_07554774f3 + t_1bcfd4eced + t_92d46c124d;
-    let t_5fbb1571bf = pre.h_cdcf477faf * t_a05e710e12;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_f38b353673 = pre.h_938db66c50 * t_97c4fe423a;
-    let t_da610e8d86 = t_5fbb1571bf + t_f38b353673;
-    let t_c2f480a2d9 = pre.h_56ec1904e4 + t_da610e8d86;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_cc0d35b126 = pre.h_0b5647693e * (-contact_a);
-    let t_233caf6382 = t_b63e0a7361 + t_cc0d35b126;
-    let t_1c3e10cfb9 = t_233caf6382 * xi1;
-    let t_207f386575 = contact_d * pre.h_e14fd72b95;
-    let t_5f2776c251 = dxi3 * t_b20dc603b8;
-    let t_288fed2219 = pre.h_6116794c7e * t_97c4fe423a;
-    let t_719591d2c6 = t_c0cad7d7d3 * xi3;
-    let t_afa18e01eb = t_288fed2219 + t_719591d2c6;
-    let t_88b44f1e47 = dxi1 * t_afa18e01eb;
-    let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
-    let t_bf9049e35b = t_207f386575 + t_5f2776c251 + t_88b44f1e47 + t_9dec5c87d9;
-    let t_528f4a1c1e = dxi1 * t_bf9049e35b;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dda72b2f08 = dxi0 * pre.ground_damping;
-    let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
-    let t_d3f848595c = contact_a * t_8f577cec85;
-    let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_a698cb6e18 = pre.h_e00ae27fc3 + t_d3f848595c + t_eee7eaa126;
-    let t_540bb5bdda = t_1c3e10cfb9 + t_528f4a1c1e - t_a698cb6e18;
-    let t_1e194de542 = dxi3 * pre.h_2b30024648 * xi3;
-    let t_7d9bcd7b47 = dxi3 * t_92649201ab;
-    let t_80ae9d79da = t_da610e8d86 * xi3;
-    let t_1a438e57c1 = pre.h_079fa9776a * t_609dea5a76;
-    let t_b038d948dc = pre.h_07988d776a * t_8693a5ec29;
-    let t_cb411710b4 = t_1a438e57c1 + t_b038d948dc;
-    let t_bfd911a106 = T::c(0.5) * t_cb411710b4;
-    let t_3cee91be07 = t_80ae9d79da + t_bfd911a106;
-    let t_7dedbfa4c6 = dxi1 * t_3cee91be07;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_deb4216f11 = dxi3 * t_6e025b636a;
-    let t_dfa23c48ef = t_1e194de542 + t_7d9bcd7b47 + t_7dedbfa4c6 + t_deb4216f11
-        - t_7ad80cfc58;
-    let t_151503e7db = dxi1 * t_dfa23c48ef;
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_425847fbaf = pre.h_fb99ddbe5c * t_3db86a19e1;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_e87f7465cb = t_4275d300e4 + t_68edc90905;
-    let t_4215c386e1 = contact_a * t_e87f7465cb;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_c3d1d64e49 = pre.h_61d1275968 + t_4215c386e1 + t_b5304ab382;
-    let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
-    let t_dd1a97d58c = pre.h_0b606b693e * xi0;
-    let t_fbc255b757 = t_4aebb920db + t_dd1a97d58c;
-    let t_b5e6dcc473 = contact_d * t_fbc255b757;
-    let t_23f9ff756a = pre.h_555b1c6742 * t_97c4fe423a;
-    let t_7687997889 = pre.h_641e9aa254 * t_8693a5ec29 * xi3;
-    let t_de2c9d8ea9 = t_23f9ff756a + t_7687997889;
-    let t_f6a6dca33b = t_de2c9d8ea9 * xi3;
-    let t_8a5c5930c0 = t_151503e7db + t_425847fbaf + t_b5e6dcc473 + t_f6a6dca33b
-        - t_c3d1d64e49;
-    let t_08a7d61c0e = dxi3 * pre.h_3351bb74e2;
-    let t_ec4fda149c = pre.h_7a05c0c88d * t_609dea5a76;
-    let t_7aed08ab48 = pre.h_2412579e10 + t_ec4fda149c;
-    let t_3ea2be036e = t_7aed08ab48 * xi3;
-    let t_4e0be2aab5 = pre.h_555b1c6742 * t_3db86a19e1;
+    let t_4a2e241fb9 = pre.k_b7af367183 * t_609dea5a76 * xi3;
+    let t_562f47eec9 = pre.k_83aebaf72f * t_8693a5ec29;
+    let t_c21a3e5279 = pre.k_672b28d3ba + t_4a2e241fb9 + t_562f47eec9;
+    let t_c2b3703e54 = pre.k_36ddef2e2f * t_8693a5ec29;
+    let t_1b3ce4a1b5 = pre.k_bc0b12be1a * t_8693a5ec29;
+    let t_5f1a4319a3 = pre.k_7b22dced88 * xi3;
+    let t_c3c592fcb5 = pre.k_62028b53d4 * t_609dea5a76;
+    let t_f704f088f5 = t_1b3ce4a1b5 + t_5f1a4319a3 + t_c3c592fcb5;
+    let t_29769022de = t_f704f088f5 * xi3;
+    let t_d5a9cab757 = pre.k_0eb6799831 * t_609dea5a76;
+    let t_d7de0259b3 = pre.k_34a5f8cbaf * t_8693a5ec29;
+    let t_198fdc4f52 = pre.k_e4c7ca6ad2 + t_29769022de + t_d5a9cab757 + t_d7de0259b3;
+    let t_2f06412923 = pre.k_65bcc7a525 * t_8693a5ec29;
+    let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
+    let t_1a004cc305 = pre.k_fdb3eb3897 + t_2f06412923 + t_8b0265dc19;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_7d791660c4 = t_1fe3efd4fa * t_4169bae1ff;
-    let t_50a70c4d56 = t_08a7d61c0e + t_3ea2be036e + t_4e0be2aab5 + t_7d791660c4;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_3220755e0c = pre.k_5e656c378b * t_4169bae1ff * t_99b81271ca;
+    let t_493a7379f5 = dxi1 * pre.k_ea45958062 * t_609dea5a76;
+    let t_33bcb140e0 = dxi3 * t_609dea5a76;
+    let t_89ec68c07a = pre.k_50a048898c * t_33bcb140e0;
+    let t_3b9d82c9b2 = t_493a7379f5 + t_89ec68c07a;
+    let t_85cc6f0514 = dxi1 * t_3b9d82c9b2;
+    let t_5b10563b05 = dxi1 * pre.k_0fd4671968;
+    let t_730d047a3a = pre.k_b659068b42 * xi1;
+    let t_bd9e67b526 = dxi0 * pre.k_33b8b455b7;
+    let t_d9dcd25ab5 = pre.k_16257c70e1 * xi0;
+    let t_8afa7dc4e5 = t_5b10563b05 + t_730d047a3a + t_bd9e67b526 + t_d9dcd25ab5;
+    let t_b8ed762349 = contact_d * t_8afa7dc4e5;
+    let t_4a472d07de = dxi0 * pre.k_33b8b755b7;
+    let t_8e9bd4ba69 = pre.k_b6590b8b42 * xi1;
+    let t_a55f428af6 = dxi1 * pre.k_0fd4641968;
+    let t_e693c5cb20 = pre.k_16257770e1 * xi0;
+    let t_39f40d4d05 = t_4a472d07de + t_8e9bd4ba69 + t_a55f428af6 + t_e693c5cb20;
+    let t_cf3eb06fca = contact_a * t_39f40d4d05;
+    let t_a15c2df74f = pre.k_fbef89d92a + t_3220755e0c + t_85cc6f0514 + t_b8ed762349
+        + t_cf3eb06fca;
+    let t_27fa40e7ca = pre.k_7b95682626 * xi1;
+    let t_a7a51c28c2 = pre.k_9be8ab0bd1 * xi0;
+    let t_f8221f731c = dxi1 * pre.k_0cdea79358;
+    let t_fe6c5a0e5c = dxi0 * pre.k_2cce7c9636;
+    let t_06de457934 = t_27fa40e7ca + t_a7a51c28c2 + t_f8221f731c + t_fe6c5a0e5c;
+    let t_0322c98e3a = contact_a * t_06de457934;
+    let t_5d891ad6c1 = pre.k_ce14e2a217 * xi1;
+    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
+    let t_7c3774a264 = pre.k_c180c247f8 * t_609dea5a76;
+    let t_c1812bf40d = pre.k_8fac629698 * t_8693a5ec29;
+    let t_fb2e9fd33b = t_7c3774a264 + t_c1812bf40d;
+    let t_44b9f899df = dxi1 * t_fb2e9fd33b;
+    let t_79b9dc3c80 = t_2a44be4522 + t_44b9f899df;
+    let t_12fd342dfc = dxi1 * t_79b9dc3c80;
+    let t_944e95ca3e = pre.k_e6de8be0db * t_99b81271ca;
+    let t_af169aa2ad = pre.k_49eb898936 * t_609dea5a76;
+    let t_ecc4bccad5 = t_12fd342dfc + t_944e95ca3e + t_af169aa2ad;
+    let t_6c7d15efa2 = t_ecc4bccad5 * xi3;
+    let t_623aa5494c = pre.k_6ba99c3cee * t_8693a5ec29;
+    let t_ece7803100 = pre.k_3feb833930 * t_609dea5a76;
+    let t_5037f48b2a = t_623aa5494c + t_ece7803100;
+    let t_20f95fda3b = dxi1 * t_5037f48b2a;
+    let t_5e091f2ce8 = dxi3 * pre.k_e40900c3e7 * t_8693a5ec29;
+    let t_e8712f295d = pre.k_1d9296dc30 * t_33bcb140e0;
+    let t_4b8feb3c18 = pre.k_b93afd5c2c + t_20f95fda3b + t_5e091f2ce8 + t_e8712f295d;
+    let t_9012f92c77 = dxi1 * t_4b8feb3c18;
+    let t_5041e20bb4 = dxi0 * pre.k_2cce799636;
+    let t_8ab214d07e = pre.k_7b95632626 * xi1;
+    let t_b0f93c3d48 = pre.k_9be8b00bd1 * xi0;
+    let t_b4c299e674 = dxi1 * pre.k_0cdeaa9358;
+    let t_d2122089b9 = t_5041e20bb4 + t_8ab214d07e + t_b0f93c3d48 + t_b4c299e674;
+    let t_b00086fb7c = contact_d * t_d2122089b9;
+    let t_f388f6d134 = pre.k_20166b1629 * t_8693a5ec29;
+    let t_fafc5ab43f = pre.k_e5eb0af87c + t_0322c98e3a + t_5d891ad6c1 + t_6c7d15efa2
+        + t_9012f92c77 + t_b00086fb7c + t_f388f6d134;
+    let t_2fedf6e0fb = dxi3 * pre.k_83347cd0ab;
+    let t_8d3f912509 = pre.k_c58d5f43e2 * t_4169bae1ff;
+    let t_fe555dc5c8 = pre.k_2a86b2f597 * t_609dea5a76;
+    let t_7a9f57d03c = pre.k_4ca08718d7 + t_8d3f912509 + t_fe555dc5c8;
+    let t_732390ecb0 = t_7a9f57d03c * xi3;
+    let t_c31da10ae4 = pre.k_5bca342ef8 * t_8693a5ec29;
+    let t_99bb984c3d = t_2fedf6e0fb + t_732390ecb0 + t_c31da10ae4;
     [
-        pre.h_bf66573b4d,
-        t_ef1aeeb4c7,
-        t_c0cad7d7d3,
-        t_4be07e5890,
-        t_c2f480a2d9,
-        pre.h_e4a6397daf,
-        t_540bb5bdda,
-        t_8a5c5930c0,
-        t_50a70c4d56,
+        pre.k_8f8d6f1dec,
+        t_c21a3e5279,
+        t_c2b3703e54,
+        t_198fdc4f52,
+        t_1a004cc305,
+        pre.k_148e07b072,
+        t_a15c2df74f,
+        t_fafc5ab43f,
+        t_99bb984c3d,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -1388,7 +1800,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 95 per call (171 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
+///Total ops: 89 per call (188 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -1404,85 +1816,73 @@ pub fn energies<T: Real>(
     let dxi3 = v[2];
     let contact_a = u[0];
     let contact_d = u[1];
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_4ba53c8fb0 = pre.k_c21836681c * t_86cba7fe27;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_5fbb1571bf = pre.h_cdcf477faf * t_a05e710e12;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_f38b353673 = pre.h_938db66c50 * t_97c4fe423a;
-    let t_541432077a = pre.h_56ec1904e4 + t_5fbb1571bf + t_f38b353673;
-    let t_33b9444157 = dxi3 * t_541432077a;
-    let t_298ad48eac = pre.h_979313d228 * t_609dea5a76 * xi3;
-    let t_5c7e13814e = pre.h_6116794c7e * t_8693a5ec29;
-    let t_382df51cbe = t_298ad48eac + t_5c7e13814e;
-    let t_3ce9ed0e88 = T::c(-0.5) * t_382df51cbe;
-    let t_c7ac85f109 = pre.h_97059794d6 + t_3ce9ed0e88;
-    let t_5a32ffd705 = dxi0 * t_c7ac85f109;
-    let t_6e025b636a = pre.h_938db66c50 * t_8693a5ec29;
-    let t_92649201ab = pre.h_cdcf477faf * t_609dea5a76;
-    let t_f0aaf07f44 = t_6e025b636a + t_92649201ab;
-    let t_e09ada6a62 = T::c(-0.5) * t_f0aaf07f44;
-    let t_e5ff701fed = pre.h_291650c0fa * xi3;
-    let t_00d3798c5f = t_e09ada6a62 + t_e5ff701fed;
-    let t_2075745f96 = t_00d3798c5f * xi3;
-    let t_1bcfd4eced = pre.h_07988d776a * t_609dea5a76;
-    let t_fdae72d035 = pre.h_961c6cfbb6 + t_1bcfd4eced;
-    let t_28686b562d = T::c(0.5) * t_fdae72d035;
-    let t_ed7d6a3abb = pre.h_079fa9776a * t_a05e710e12;
-    let t_abce2e9421 = t_2075745f96 + t_28686b562d + t_ed7d6a3abb;
-    let t_b083e0bd44 = dxi1 * t_abce2e9421;
-    let t_496f4f74b3 = t_33b9444157 + t_5a32ffd705 + t_b083e0bd44;
-    let t_3142b7f27f = dxi1 * t_496f4f74b3;
-    let t_220e5a938b = dxi3 * pre.h_979313d228 * t_a05e710e12;
-    let t_74a32fb62d = dxi0 * pre.h_1c3dd5f9c4;
-    let t_ec82afe201 = t_220e5a938b + t_74a32fb62d;
-    let t_41c48bcf09 = dxi0 * t_ec82afe201;
-    let t_86cba7fe27 = dxi3 * dxi3;
-    let t_c19af9333b = pre.h_291650c0fa * t_86cba7fe27;
-    let t_6ba97a2653 = t_3142b7f27f + t_41c48bcf09 + t_c19af9333b;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_8ad6f3e3b5 = T::c(0.5) * t_de9a2b62cd * xi0;
-    let t_9c1e6d4103 = pre.h_e00ae27fc3 + t_8ad6f3e3b5;
-    let t_0a29f0871f = t_9c1e6d4103 * xi0;
-    let t_583ce33c4a = pre.h_555b1c6742 * t_a05e710e12;
-    let t_d572235693 = pre.h_641e9aa254 * t_609dea5a76;
-    let t_53a00a5911 = pre.h_7ae66814c2 + t_d572235693;
-    let t_5bf0734bf0 = t_53a00a5911 * xi3;
-    let t_37f65ac7b4 = t_583ce33c4a + t_5bf0734bf0;
-    let t_6861eabc46 = t_37f65ac7b4 * xi3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
-    let t_b6f8350ad0 = t_2a2927b46e * xi0;
-    let t_bb203ef665 = pre.h_61d1275968 + t_905c1cd813 + t_b6f8350ad0;
-    let t_6a77e6fbd5 = t_bb203ef665 * xi1;
-    let t_9840082fc7 = pre.h_fb99ddbe5c * t_97c4fe423a;
-    let t_f433e316f0 = pre.h_0423c49c11 + t_0a29f0871f + t_6861eabc46 + t_6a77e6fbd5
-        + t_9840082fc7;
+    let t_4937747de5 = pre.k_4f9105feed * t_8693a5ec29;
+    let t_c477587815 = pre.k_60e5ca7a14 * t_609dea5a76;
+    let t_a93e4d7777 = pre.k_ef839886a3 + t_4937747de5 + t_c477587815;
+    let t_2d55434b47 = dxi3 * t_a93e4d7777;
+    let t_2aad702632 = pre.k_328873d9ea * t_609dea5a76;
+    let t_02852a1dfc = pre.k_6359dcd9f7 * t_609dea5a76;
+    let t_968c83b9ba = pre.k_ef3a37b3f5 * t_8693a5ec29;
+    let t_9c16b83bd6 = pre.k_ed0984a74e * xi3;
+    let t_6ec9ee59f0 = t_02852a1dfc + t_968c83b9ba + t_9c16b83bd6;
+    let t_2e101b7e5d = t_6ec9ee59f0 * xi3;
+    let t_eb5ff50e21 = pre.k_d4ba4f1c86 * t_8693a5ec29;
+    let t_2a4e8ca9c3 = pre.k_b2a0e46813 + t_2aad702632 + t_2e101b7e5d + t_eb5ff50e21;
+    let t_5d68f5be62 = dxi1 * t_2a4e8ca9c3;
+    let t_26732d4e9c = pre.k_6e6828019d * t_8693a5ec29;
+    let t_e478274d44 = pre.k_3c2e64d13d * t_609dea5a76 * xi3;
+    let t_b20e841b4d = pre.k_03cd25e58a + t_26732d4e9c + t_e478274d44;
+    let t_b7692b55e5 = dxi0 * t_b20e841b4d;
+    let t_2c9ea4b1a6 = t_2d55434b47 + t_5d68f5be62 + t_b7692b55e5;
+    let t_6a3490e4c3 = dxi1 * t_2c9ea4b1a6;
+    let t_5d0d29c437 = dxi3 * pre.k_58bf854d3f * t_8693a5ec29;
+    let t_9c0fbabc8f = dxi0 * pre.k_b9f6876817;
+    let t_eba4f2b43f = t_5d0d29c437 + t_9c0fbabc8f;
+    let t_a41e4b719a = dxi0 * t_eba4f2b43f;
+    let t_cb3345b17b = t_4ba53c8fb0 + t_6a3490e4c3 + t_a41e4b719a;
+    let t_0c53895804 = xi0 * xi0;
+    let t_0c4f082a8c = contact_d * pre.k_553fd90650 * t_0c53895804;
+    let t_fdab10cc69 = pre.k_bd49000970 * t_609dea5a76;
+    let t_d57c91aee3 = pre.k_244e63b195 + t_fdab10cc69;
+    let t_06a06d19f8 = t_d57c91aee3 * xi3;
+    let t_daa66b5c82 = pre.k_eeb39407cd * t_8693a5ec29;
+    let t_3ea27d409a = t_06a06d19f8 + t_daa66b5c82;
+    let t_1e2320d454 = t_3ea27d409a * xi3;
+    let t_2f9b594cda = pre.k_e62889e57c * t_609dea5a76;
+    let t_86055b56fe = pre.k_5183c858dd * xi0;
+    let t_10c98358c0 = contact_a * pre.k_1b2fcd7421 * xi0;
+    let t_6675a9deb9 = contact_a * pre.k_a729adb06b;
+    let t_ebc42b68dd = contact_d * pre.k_a729aab06b;
+    let t_3c1e497bff = pre.k_33c535b19d + t_6675a9deb9 + t_ebc42b68dd;
+    let t_57c67f825c = t_3c1e497bff * xi1;
+    let t_8b5628824f = contact_d * pre.k_1b2fc87421 * xi0;
+    let t_fa0cbb0205 = pre.k_5183c758dd + t_10c98358c0 + t_57c67f825c + t_8b5628824f;
+    let t_9c005946dd = t_fa0cbb0205 * xi1;
+    let t_bf01403c51 = contact_a * pre.k_553fde0650 * t_0c53895804;
+    let t_12f9d74e93 = pre.k_f9d9faa03c + t_0c4f082a8c + t_1e2320d454 + t_2f9b594cda
+        + t_86055b56fe + t_9c005946dd + t_bf01403c51;
+    let t_64bfc88339 = pre.k_56da3c9c18 * t_86cba7fe27;
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_60135c3375 = T::c(0.5) * t_53b55f61c0 * t_de33480727;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_56cb672a60 = T::c(0.5) * dxi1 * t_7ad80cfc58;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_c1d0eeb098 = t_56cb672a60 + t_a6a8516a3d;
-    let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
-    let t_99c0b70cb2 = pre.h_ff902f4810 * t_86cba7fe27;
-    let t_ea7473be84 = t_60135c3375 + t_68da5bacf5 + t_99c0b70cb2;
-    [t_6ba97a2653, t_f433e316f0, t_ea7473be84]
+    let t_06f7788f57 = contact_a * pre.k_11175797e3;
+    let t_de5fa19441 = contact_d * pre.k_11175297e3;
+    let t_a97fa98350 = t_06f7788f57 + t_de5fa19441;
+    let t_bc4669b76b = t_53b55f61c0 * t_a97fa98350;
+    let t_3865732ccf = contact_d * pre.k_03e14ea735;
+    let t_a5be55eb7f = contact_a * pre.k_03e153a735;
+    let t_2e93d8fe61 = t_3865732ccf + t_a5be55eb7f;
+    let t_06e0012cff = dxi0 * t_2e93d8fe61;
+    let t_24727ac8c6 = contact_a * pre.k_e7b6c5620d;
+    let t_97f69bac66 = contact_d * pre.k_e7b6c2620d;
+    let t_e750756c76 = pre.k_4762ea9c10 + t_24727ac8c6 + t_97f69bac66;
+    let t_56bfcdc1d8 = dxi1 * t_e750756c76;
+    let t_79c1f9473f = t_06e0012cff + t_56bfcdc1d8;
+    let t_e93fcadbf4 = dxi1 * t_79c1f9473f;
+    let t_1132524c87 = t_64bfc88339 + t_bc4669b76b + t_e93fcadbf4;
+    [t_cb3345b17b, t_12f9d74e93, t_1132524c87]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -1509,7 +1909,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 146 per call (140 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
+///Total ops: 137 per call (185 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -1526,157 +1926,146 @@ pub fn terms<T: Real>(
     let contact_a = u[0];
     let contact_d = u[1];
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
-    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
-    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
-    let t_3abe172f65 = T::c(0.5) * dxi1;
-    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
-    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
-    let t_76992012b6 = dxi1 * t_a84c29a074;
-    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
-    let t_a074c33e7a = dxi0 * pre.h_367da36714;
-    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
-    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
-    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
-    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
-    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
-    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
-    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
-    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
-    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
-    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
-    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
-    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
-    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
-    let t_ec00ce61ac = dxi1 * t_899d819bca;
-    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
-    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_562bb851cd = pre.k_5cd3f6998c * t_53b55f61c0;
+    let t_340529bcc0 = dxi1 * pre.k_ef96fb666f;
+    let t_d642ce0e39 = dxi0 * pre.k_280af17eb8;
+    let t_02bf9ebd12 = t_340529bcc0 + t_d642ce0e39;
+    let t_5fd355edb9 = dxi1 * t_02bf9ebd12;
+    let t_90daf5bcf1 = pre.k_f7c61e6674 * t_53b55f61c0;
+    let t_0fe9fe78a9 = t_5fd355edb9 + t_90daf5bcf1;
+    let t_af0a3fd38b = dxi1 * pre.k_42a4ad89b5;
+    let t_b7eb2c8a74 = dxi0 * pre.k_79ac8fede4;
+    let t_b90a0006f8 = t_af0a3fd38b + t_b7eb2c8a74;
+    let t_1c0714bee3 = dxi1 * t_b90a0006f8;
+    let t_f60484ceb2 = pre.k_3b4eea89b2 * t_53b55f61c0;
+    let t_f12a9cdefe = t_1c0714bee3 + t_f60484ceb2;
+    let t_5440cf8bc1 = pre.k_c6c25611f1 * t_53b55f61c0;
+    let t_3f846a7462 = dxi0 * pre.k_db2075f090;
+    let t_8de6ca2a56 = dxi1 * pre.k_bc06b311ea;
+    let t_24156abab0 = t_3f846a7462 + t_8de6ca2a56;
+    let t_7982caabf9 = dxi1 * t_24156abab0;
+    let t_2d68914bf9 = t_5440cf8bc1 + t_7982caabf9;
+    let t_0296cdf87b = dxi0 * pre.k_9dea713861;
+    let t_413b53426c = dxi1 * pre.k_f41070ea3a;
+    let t_58f1cfa3b4 = t_0296cdf87b + t_413b53426c;
+    let t_1bf73395ac = dxi1 * t_58f1cfa3b4;
+    let t_591914f037 = pre.k_fa8c33ea3d * t_53b55f61c0;
+    let t_739b2457af = t_1bf73395ac + t_591914f037;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
-    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_614dd41846 = pre.k_028a8bd8a0 * t_4169bae1ff;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_2bda68f2c1 = pre.k_00173aa410 * t_86cba7fe27;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_220e5a938b = dxi3 * pre.h_979313d228 * t_a05e710e12;
-    let t_b35787e225 = dxi0 * pre.h_9b8f73249c;
-    let t_d83795ce09 = t_220e5a938b + t_b35787e225;
-    let t_7089209e5b = dxi0 * t_d83795ce09;
-    let t_5fbb1571bf = pre.h_cdcf477faf * t_a05e710e12;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_f38b353673 = pre.h_938db66c50 * t_97c4fe423a;
-    let t_541432077a = pre.h_56ec1904e4 + t_5fbb1571bf + t_f38b353673;
-    let t_33b9444157 = dxi3 * t_541432077a;
-    let t_6e025b636a = pre.h_938db66c50 * t_8693a5ec29;
-    let t_92649201ab = pre.h_cdcf477faf * t_609dea5a76;
-    let t_f0aaf07f44 = t_6e025b636a + t_92649201ab;
-    let t_e09ada6a62 = T::c(-0.5) * t_f0aaf07f44;
-    let t_e5ff701fed = pre.h_291650c0fa * xi3;
-    let t_00d3798c5f = t_e09ada6a62 + t_e5ff701fed;
-    let t_2075745f96 = t_00d3798c5f * xi3;
-    let t_1bcfd4eced = pre.h_07988d776a * t_609dea5a76;
-    let t_4dab4aed4b = pre.h_8c461d9ab9 + t_1bcfd4eced;
-    let t_42a8c3682c = T::c(0.5) * t_4dab4aed4b;
-    let t_ed7d6a3abb = pre.h_079fa9776a * t_a05e710e12;
-    let t_835af0a594 = t_2075745f96 + t_42a8c3682c + t_ed7d6a3abb;
-    let t_66245dea00 = dxi1 * t_835af0a594;
-    let t_298ad48eac = pre.h_979313d228 * t_609dea5a76 * xi3;
-    let t_5c7e13814e = pre.h_6116794c7e * t_8693a5ec29;
-    let t_382df51cbe = t_298ad48eac + t_5c7e13814e;
-    let t_3ce9ed0e88 = T::c(-0.5) * t_382df51cbe;
-    let t_e84f943413 = pre.h_64a3138809 + t_3ce9ed0e88;
-    let t_891411f473 = dxi0 * t_e84f943413;
-    let t_d724f20ab3 = t_33b9444157 + t_66245dea00 + t_891411f473;
-    let t_b13be772fe = dxi1 * t_d724f20ab3;
-    let t_86cba7fe27 = dxi3 * dxi3;
-    let t_c19af9333b = pre.h_291650c0fa * t_86cba7fe27;
-    let t_b096777dce = t_7089209e5b + t_b13be772fe + t_c19af9333b;
-    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
-    let t_f5637a8c84 = pre.h_45deab066b * t_3abe172f65;
-    let t_d54c42ff67 = t_f109a0e8bc + t_f5637a8c84;
-    let t_221d1d345e = dxi1 * t_d54c42ff67;
-    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
-    let t_7ca925b128 = t_221d1d345e + t_5975c63bec;
-    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
-    let t_314f54bc42 = t_2a2927b46e * xi0 * xi1;
+    let t_49b0e9640e = dxi3 * pre.k_207be83140 * t_8693a5ec29;
+    let t_fbb37c307f = dxi0 * pre.k_f8cf2ba40c;
+    let t_2435df65a0 = t_49b0e9640e + t_fbb37c307f;
+    let t_9104b59932 = dxi0 * t_2435df65a0;
+    let t_2870647dbc = pre.k_79af5efc44 * t_609dea5a76 * xi3;
+    let t_6b8e001af2 = pre.k_3d21fb4ad7 * t_8693a5ec29;
+    let t_6c9c5367f6 = pre.k_bf661a5b37 + t_2870647dbc + t_6b8e001af2;
+    let t_4cca51c968 = dxi0 * t_6c9c5367f6;
+    let t_117d7e5e5b = pre.k_9965549067 * t_8693a5ec29;
+    let t_95d7f3b30e = pre.k_21ea066c4e * t_609dea5a76;
+    let t_a84b40fa83 = pre.k_12d7460700 + t_117d7e5e5b + t_95d7f3b30e;
+    let t_51ab6c69ff = dxi3 * t_a84b40fa83;
+    let t_02b7a300af = pre.k_726c3dafea * t_8693a5ec29;
+    let t_449fca5f21 = pre.k_55818fb105 * t_609dea5a76;
+    let t_493a2c5ddf = pre.k_c96edd14e0 * xi3;
+    let t_a2b0d1b4c7 = pre.k_04f60f76bf * t_8693a5ec29;
+    let t_3d7d6c44f6 = t_449fca5f21 + t_493a2c5ddf + t_a2b0d1b4c7;
+    let t_48c52e7851 = t_3d7d6c44f6 * xi3;
+    let t_63f35993ab = pre.k_046fb40702 * t_609dea5a76;
+    let t_bc2bfcaf6b = pre.k_eeed68a406 + t_02b7a300af + t_48c52e7851 + t_63f35993ab;
+    let t_edce904a46 = dxi1 * t_bc2bfcaf6b;
+    let t_598f8524c7 = t_4cca51c968 + t_51ab6c69ff + t_edce904a46;
+    let t_b096b4326e = dxi1 * t_598f8524c7;
+    let t_246f93b5c6 = t_2bda68f2c1 + t_9104b59932 + t_b096b4326e;
+    let t_45740a093a = dxi1 * pre.k_b1f52362d2;
+    let t_a2f3da887c = dxi0 * pre.k_53cfebd969;
+    let t_b5ee80d328 = t_45740a093a + t_a2f3da887c;
+    let t_4e7782b0a7 = dxi1 * t_b5ee80d328;
+    let t_81ae60403a = pre.k_ab790062cf * t_53b55f61c0;
+    let t_91877d16ab = t_4e7782b0a7 + t_81ae60403a;
+    let t_4d34f59aa3 = contact_d * pre.k_a6e9e3c42c;
+    let t_f6bd04ee23 = contact_a * pre.k_a6e9e8c42c;
+    let t_8522dd6511 = t_4d34f59aa3 + t_f6bd04ee23;
+    let t_0cf428bf5d = t_8522dd6511 * xi0;
+    let t_d42022f685 = contact_d * pre.k_7f61fa587c;
+    let t_efa38fc9a4 = contact_a * pre.k_7f61ff587c;
+    let t_c9623aa8c5 = t_d42022f685 + t_efa38fc9a4;
+    let t_f391be207b = t_c9623aa8c5 * xi1;
+    let t_c9ecdcb9fe = t_0cf428bf5d + t_f391be207b;
+    let t_85a70c561c = t_c9ecdcb9fe * xi0;
     let t_24bb1aee6f = xi1 * xi1;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
-    let t_de7501cebb = t_24bb1aee6f * t_a8bdf2d977;
-    let t_0c53895804 = xi0 * xi0;
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_e8b714fa4a = pre.ground_stiffness * t_0c53895804 * t_65b57353c6;
-    let t_8f0c68e7d1 = t_de7501cebb + t_e8b714fa4a;
-    let t_c19d9d7f61 = T::c(0.5) * t_8f0c68e7d1;
-    let t_2b92d84418 = t_314f54bc42 + t_c19d9d7f61;
-    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
-    let t_bbf45d0c71 = pre.h_c9de7fa8bb + t_fcf7d16e83;
-    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
-    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
-    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
-    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
-    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
-    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
-    let t_5f173eb41f = pre.h_a9c3dae3c1 * xi1;
-    let t_711668a91c = pre.h_21b536a3ca * xi0;
-    let t_e9f3e87a6e = pre.h_11b3ad5dd9 + t_5f173eb41f + t_711668a91c;
-    let t_95087f477c = pre.h_091703fc98 * xi1;
-    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
-    let t_394a5e0cc7 = pre.h_3aeee5c525 + t_95087f477c + t_eb36adf478;
+    let t_15c0d031e6 = contact_d * pre.k_e3d160843c;
+    let t_239f8e10b0 = contact_a * pre.k_e3d163843c;
+    let t_9edcf4ed22 = t_15c0d031e6 + t_239f8e10b0;
+    let t_9c7b34bb76 = t_24bb1aee6f * t_9edcf4ed22;
+    let t_a8b1d5353f = t_85a70c561c + t_9c7b34bb76;
+    let t_2219b487ad = pre.k_0d5232f899 * xi0;
+    let t_2ded98c541 = pre.k_ec3b1cb028 + t_2219b487ad;
+    let t_9785bd9be1 = pre.k_726ea85237 * t_24bb1aee6f;
+    let t_5a240b944a = pre.k_3755bf0b4b * xi1;
+    let t_aaf78067e4 = pre.k_3755c00b4b * xi0;
+    let t_82b2dcf6b8 = pre.k_2e1ca87e88 + t_5a240b944a + t_aaf78067e4;
+    let t_d53cc003f7 = pre.k_837080fca4 * xi1;
+    let t_e3a339d724 = pre.k_83707ffca4 * xi0;
+    let t_6395008a4f = pre.k_8b29212920 + t_d53cc003f7 + t_e3a339d724;
+    let t_7f3aafd011 = pre.k_5b05ba6a2c * xi1;
+    let t_c09d6b02f7 = pre.k_5b05b96a2c * xi0;
+    let t_4648eb1271 = pre.k_1bf6c900c3 + t_7f3aafd011 + t_c09d6b02f7;
     let t_f3340962e1 = xi3 * xi3;
-    let t_22a4cd1345 = pre.h_7ae66814c2 * t_f3340962e1;
-    let t_65a299d3e9 = pre.h_ad90fb6c23 * xi1;
-    let t_9840082fc7 = pre.h_fb99ddbe5c * t_97c4fe423a;
-    let t_b8b963ae33 = pre.h_555b1c6742 * t_a05e710e12 * xi3;
-    let t_e54816e63d = pre.h_2d68f0464a * xi0;
-    let t_e8d8c301e8 = pre.h_05d57cd14a + t_65a299d3e9 + t_9840082fc7 + t_b8b963ae33
-        + t_e54816e63d;
-    let t_ac9c6ac5de = pre.h_641e9aa254 * t_609dea5a76 * t_f3340962e1;
-    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
-    let t_fff3183476 = pre.h_5e862e711c * xi0;
-    let t_0db5f10a43 = pre.h_3610e0898f + t_97008b529a + t_fff3183476;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
-    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
-    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
-    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_674093d87f = t_6fbca15245 * t_de33480727;
-    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
-    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
-    let t_99c0b70cb2 = pre.h_ff902f4810 * t_86cba7fe27;
+    let t_6ba2c215cc = pre.k_4b26189766 * t_f3340962e1;
+    let t_172c5e7cf0 = pre.k_f8905fc6d4 * xi0;
+    let t_464fd78e9e = pre.k_f89060c6d4 * xi1;
+    let t_b4abdf4f40 = pre.k_248f64c65d * t_609dea5a76;
+    let t_d5f15626a8 = pre.k_6d608cfb59 * t_8693a5ec29 * xi3;
+    let t_b91d0577a1 = pre.k_438f04148a + t_172c5e7cf0 + t_464fd78e9e + t_b4abdf4f40
+        + t_d5f15626a8;
+    let t_bfef44981e = pre.k_ad58bc26e6 * t_609dea5a76 * t_f3340962e1;
+    let t_1351e66587 = pre.k_25aeb28550 * xi1;
+    let t_63f3ac975b = pre.k_25aeb18550 * xi0;
+    let t_03464f48f2 = pre.k_20e0fc7ec2 + t_1351e66587 + t_63f3ac975b;
+    let t_1245c29028 = contact_a * pre.k_3a207400d8;
+    let t_a18e45cff0 = contact_d * pre.k_3a207900d8;
+    let t_290f059f85 = t_1245c29028 + t_a18e45cff0;
+    let t_bf87dc80fe = dxi1 * t_290f059f85;
+    let t_3441950873 = contact_a * pre.k_68c5530fcd;
+    let t_b3837db727 = contact_d * pre.k_68c5560fcd;
+    let t_73ea82a098 = t_3441950873 + t_b3837db727;
+    let t_bfdd310c91 = dxi0 * t_73ea82a098;
+    let t_ef12c475c8 = t_bf87dc80fe + t_bfdd310c91;
+    let t_3ac35b4d2a = dxi1 * t_ef12c475c8;
+    let t_2936b099e7 = contact_a * pre.k_c037323efd;
+    let t_4b59df7dec = contact_d * pre.k_c037353efd;
+    let t_e73a628f88 = t_2936b099e7 + t_4b59df7dec;
+    let t_a77beed1fd = t_53b55f61c0 * t_e73a628f88;
+    let t_7b6848c7bd = t_3ac35b4d2a + t_a77beed1fd;
+    let t_9b3aff9fee = pre.k_9178336308 * t_4169bae1ff;
+    let t_6d8df74461 = pre.k_203b69e24c * t_86cba7fe27;
     [
-        t_25102ba046,
-        t_60ab75ba6a,
-        t_164edb7174,
-        t_8680f437f9,
-        t_66ec6e1b7d,
-        t_16fd76f3c8,
-        t_b096777dce,
-        t_7ca925b128,
-        t_2b92d84418,
-        t_bbf45d0c71,
-        t_730bd47604,
-        t_38adbfa9c7,
-        t_e9f3e87a6e,
-        t_394a5e0cc7,
-        t_22a4cd1345,
-        t_e8d8c301e8,
-        t_ac9c6ac5de,
-        t_0db5f10a43,
-        t_c1aac38575,
-        t_314b075055,
-        t_99c0b70cb2,
+        t_562bb851cd,
+        t_0fe9fe78a9,
+        t_f12a9cdefe,
+        t_2d68914bf9,
+        t_739b2457af,
+        t_614dd41846,
+        t_246f93b5c6,
+        t_91877d16ab,
+        t_a8b1d5353f,
+        t_2ded98c541,
+        t_9785bd9be1,
+        t_82b2dcf6b8,
+        t_6395008a4f,
+        t_4648eb1271,
+        t_6ba2c215cc,
+        t_b91d0577a1,
+        t_bfef44981e,
+        t_03464f48f2,
+        t_7b6848c7bd,
+        t_9b3aff9fee,
+        t_6d8df74461,
     ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
@@ -1706,7 +2095,7 @@ pub fn forces<T: Real>(
 ///- `4`: K[1][2] = d2V/dxi1dxi3
 ///- `5`: K[2][2] = d2V/dxi3dxi3
 ///
-///Total ops: 29 per call (54 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
+///Total ops: 26 per call (73 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -1718,31 +2107,30 @@ pub fn stiffness<T: Real>(
     let xi3 = q[2];
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
+    let t_57d20eb594 = contact_a * pre.k_afef5f4ab1;
+    let t_c5b7ca5c92 = contact_d * pre.k_afef644ab1;
+    let t_537896aff0 = t_57d20eb594 + t_c5b7ca5c92;
+    let t_981cb2aa47 = contact_a * pre.k_08cd970edb;
+    let t_d1f596a76c = contact_d * pre.k_08cd940edb;
+    let t_faffb62b75 = t_981cb2aa47 + t_d1f596a76c;
+    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_edee9d02a5 = pre.k_9c58f905ed * t_f3340962e1;
+    let t_2e4d413369 = pre.k_745805888e + t_edee9d02a5;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_bb71395209 = pre.h_21a00e2dee * t_8693a5ec29;
-    let t_c62e8bc01f = pre.h_d9a634eb55 * t_609dea5a76;
-    let t_d26a5878b7 = T::c(-0.3333333333333333) * t_c62e8bc01f * xi3;
-    let t_009f66ea5b = t_bb71395209 + t_d26a5878b7;
-    let t_0b7308416d = t_009f66ea5b * xi3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_309a5fad3a = T::c(-0.5) * t_609dea5a76;
-    let t_cc3f6206da = pre.h_fb99ddbe5c * t_309a5fad3a;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_6cf1141df5 = pre.h_f0ab53e620 + t_0b7308416d + t_292bf851bd + t_cc3f6206da
-        + t_dd2b917d63;
-    let t_3b2c41b120 = pre.h_555b1c6742 * t_309a5fad3a;
-    let t_a01e75e3eb = pre.h_7a05c0c88d * t_8693a5ec29 * xi3;
-    let t_96008c715e = t_3b2c41b120 + t_a01e75e3eb;
-    let t_15de073fac = T::c(0.6666666666666666) * t_c62e8bc01f;
-    let t_5635be2ca1 = pre.h_80537bf44e + t_15de073fac;
-    [t_de9a2b62cd, t_0214eb6304, T::c(0.0), t_6cf1141df5, t_96008c715e, t_5635be2ca1]
+    let t_692a8c9be7 = t_2e4d413369 * t_609dea5a76;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_981c1fd3e9 = pre.k_0c1768a99f * t_99b81271ca;
+    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
+    let t_38be09680b = pre.k_3847a33c15 + t_214ef61eb6 + t_692a8c9be7 + t_981c1fd3e9
+        + t_a4d3a9f356;
+    let t_5f27e610e7 = pre.k_2d5eb40432 * t_609dea5a76;
+    let t_a0e76fbc96 = pre.k_0892c63a17 * t_99b81271ca;
+    let t_e4ad02fc28 = t_5f27e610e7 + t_a0e76fbc96;
+    let t_c33438e4e4 = pre.k_af9bba298e * t_609dea5a76;
+    let t_02e5ab9386 = pre.k_86150b2d27 + t_c33438e4e4;
+    [t_537896aff0, t_faffb62b75, T::c(0.0), t_38be09680b, t_e4ad02fc28, t_02e5ab9386]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
 ///
@@ -1754,7 +2142,7 @@ pub fn stiffness<T: Real>(
 ///- `4`: C[1][2]
 ///- `5`: C[2][2]
 ///
-///Total ops: 9 per call (21 hoisted to `Prepared::new`; 32 in the expression trees before elimination).
+///Total ops: 10 per call (21 hoisted to `Prepared::new`; 32 in the expression trees before elimination).
 #[inline(always)]
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
@@ -1764,15 +2152,16 @@ pub fn damping<T: Real>(
 ) -> [T; 6] {
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_6f3d61cdfe = pre.ground_damping * t_65b57353c6;
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_fff08690a3 = contact_d * pre.h_2be218d080;
-    let t_b8b34a0d97 = t_58eaa1564d + t_fff08690a3;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    [t_6f3d61cdfe, t_b8b34a0d97, T::c(0.0), t_7ad80cfc58, T::c(0.0), pre.h_018bbeb4e6]
+    let t_8a7af43ff9 = contact_a * pre.k_dd61f9107f;
+    let t_aefe800ada = contact_d * pre.k_dd61fc107f;
+    let t_e4a7c3cc27 = t_8a7af43ff9 + t_aefe800ada;
+    let t_509f080e6c = contact_a * pre.k_26dd800c31;
+    let t_d8a8a61ef9 = contact_d * pre.k_26dd7d0c31;
+    let t_0d80b2c493 = t_509f080e6c + t_d8a8a61ef9;
+    let t_0f1732be74 = contact_d * pre.k_bab2667272;
+    let t_7cd8080af7 = contact_a * pre.k_bab26b7272;
+    let t_318044bebd = pre.k_a54c2fa192 + t_0f1732be74 + t_7cd8080af7;
+    [t_e4a7c3cc27, t_0d80b2c493, T::c(0.0), t_318044bebd, T::c(0.0), pre.k_0c0f4a8fa2]
 }
 ///The model's named outputs, then their time derivatives.
 ///
@@ -1800,30 +2189,29 @@ pub fn outputs<T: Real>(
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
-    let t_638e9492c4 = pre.support_a * xi1;
-    let t_0611818731 = t_638e9492c4 + xi0;
-    let t_29ca90b203 = pre.support_d * xi1;
-    let t_f0a6c4b24b = t_29ca90b203 - xi0;
-    let t_9b81abbf28 = pre.h_24d3989399 * xi3;
-    let t_c39f31eea0 = pre.h_d1fb7d2da5 * xi3;
-    let t_7f27e5a37a = t_c39f31eea0 + xi1;
-    let t_a46b07d172 = pre.h_2e81cc36e2 - t_7f27e5a37a;
-    let t_0ccd3fa0bd = dxi1 * pre.support_a;
-    let t_ddc8945e76 = dxi0 + t_0ccd3fa0bd;
-    let t_0cc31ba0bd = dxi1 * pre.support_d;
-    let t_378e9e85d0 = t_0cc31ba0bd - dxi0;
-    let t_6373ea94ee = dxi3 * pre.h_24d3989399;
-    let t_b882d19549 = dxi3 * pre.h_d1fb7d2da5;
-    let t_4b38149093 = dxi1 + t_b882d19549;
+    let t_1bd6c1cc6e = pre.k_f21c74fcf0 * xi1;
+    let t_44e6a57713 = t_1bd6c1cc6e - xi0;
+    let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
+    let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
+    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
+    let t_14203ccaeb = pre.k_152656c4a9 * xi3;
+    let t_88578480f3 = pre.k_06c38d7605 + t_14203ccaeb - xi1;
+    let t_c091fc4382 = dxi1 * pre.k_0f801711b1;
+    let t_347bc1c425 = t_c091fc4382 - dxi0;
+    let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
+    let t_c2c063f1ed = t_18c0a6279b - dxi0;
+    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
+    let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
+    let t_8441aa1077 = t_8ae7be057f - dxi1;
     [
-        (-t_0611818731),
-        t_f0a6c4b24b,
-        t_9b81abbf28,
-        t_a46b07d172,
-        (-t_ddc8945e76),
-        t_378e9e85d0,
-        t_6373ea94ee,
-        (-t_4b38149093),
+        t_44e6a57713,
+        t_6ff3d09e8b,
+        t_b02eb4b50c,
+        t_88578480f3,
+        t_347bc1c425,
+        t_c2c063f1ed,
+        t_7f65a6a36d,
+        t_8441aa1077,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.

@@ -482,7 +482,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 536 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 277 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -540,1077 +540,559 @@ pub struct Prepared<T> {
     ///A parameter.
     pub riding_mass: T,
     ///A hoisted value.
-    pub h_bb9fa26f7c: T,
-    ///A hoisted value.
-    pub h_a862679693: T,
-    ///A hoisted value.
-    pub h_489487a9e7: T,
-    ///A hoisted value.
-    pub h_0469810c10: T,
-    ///A hoisted value.
-    pub h_68023a5fb3: T,
-    ///A hoisted value.
-    pub h_dcc9016816: T,
-    ///A hoisted value.
-    pub h_8c25c8eba1: T,
-    ///A hoisted value.
-    pub h_4e75fd6ec2: T,
-    ///A hoisted value.
-    pub h_bb417a9728: T,
-    ///A hoisted value.
-    pub h_45565a5aef: T,
-    ///A hoisted value.
-    pub h_7eac800008: T,
-    ///A hoisted value.
-    pub h_468baa57eb: T,
-    ///A hoisted value.
-    pub h_9f588371a8: T,
-    ///A hoisted value.
-    pub h_958878b1b9: T,
-    ///A hoisted value.
-    pub h_e07c74bb34: T,
-    ///A hoisted value.
-    pub h_0e1d485ad2: T,
-    ///A hoisted value.
-    pub h_1f00febf80: T,
-    ///A hoisted value.
-    pub h_3c1325540e: T,
-    ///A hoisted value.
-    pub h_55c2bdae81: T,
-    ///A hoisted value.
-    pub h_d24a0eb08c: T,
-    ///A hoisted value.
-    pub h_4a3a26ec29: T,
-    ///A hoisted value.
-    pub h_0735d39b9b: T,
-    ///A hoisted value.
-    pub h_4d447ee8fd: T,
-    ///A hoisted value.
-    pub h_8855873e11: T,
-    ///A hoisted value.
-    pub h_9ffefc4aa0: T,
-    ///A hoisted value.
-    pub h_3d4163b9a1: T,
-    ///A hoisted value.
-    pub h_af65d6e2f2: T,
-    ///A hoisted value.
-    pub h_6a512a8187: T,
-    ///A hoisted value.
-    pub h_77c8e3be9f: T,
-    ///A hoisted value.
-    pub h_43138696bd: T,
-    ///A hoisted value.
-    pub h_9923dbf3f1: T,
-    ///A hoisted value.
-    pub h_71a17f4947: T,
-    ///A hoisted value.
-    pub h_9faa9f1796: T,
-    ///A hoisted value.
-    pub h_49de9da116: T,
-    ///A hoisted value.
-    pub h_c2ef46d381: T,
-    ///A hoisted value.
-    pub h_70401606d2: T,
-    ///A hoisted value.
-    pub h_de8d3fc6c2: T,
-    ///A hoisted value.
-    pub h_b9ca03f5c8: T,
-    ///A hoisted value.
-    pub h_2700e14367: T,
-    ///A hoisted value.
-    pub h_b9373cf0e6: T,
-    ///A hoisted value.
-    pub h_bb8c0fce9e: T,
-    ///A hoisted value.
-    pub h_5175444006: T,
-    ///A hoisted value.
-    pub h_fdac39ae61: T,
-    ///A hoisted value.
-    pub h_0de1d2b80a: T,
-    ///A hoisted value.
-    pub h_1ccfb350a4: T,
-    ///A hoisted value.
-    pub h_3708d58b00: T,
-    ///A hoisted value.
-    pub h_8c432d0e29: T,
-    ///A hoisted value.
-    pub h_575bb0f13c: T,
-    ///A hoisted value.
-    pub h_8af1bd95c0: T,
-    ///A hoisted value.
-    pub h_a272403f70: T,
-    ///A hoisted value.
-    pub h_28154c7629: T,
-    ///A hoisted value.
-    pub h_21e9c9c221: T,
-    ///A hoisted value.
-    pub h_2318376db4: T,
-    ///A hoisted value.
-    pub h_ff15fe5f97: T,
-    ///A hoisted value.
-    pub h_5c09821722: T,
-    ///A hoisted value.
-    pub h_b04482ee9e: T,
-    ///A hoisted value.
-    pub h_0cf7a4437c: T,
-    ///A hoisted value.
-    pub h_bfc456dc4f: T,
-    ///A hoisted value.
-    pub h_e61e23fc90: T,
-    ///A hoisted value.
-    pub h_3ee5b0a529: T,
-    ///A hoisted value.
-    pub h_9c42cc0352: T,
-    ///A hoisted value.
-    pub h_45f39ed48a: T,
-    ///A hoisted value.
-    pub h_9dcd04426b: T,
-    ///A hoisted value.
-    pub h_63efa2fea8: T,
-    ///A hoisted value.
-    pub h_8a3880b878: T,
-    ///A hoisted value.
-    pub h_baf0fa88d4: T,
-    ///A hoisted value.
-    pub h_4c5faea34b: T,
-    ///A hoisted value.
-    pub h_6f91f47590: T,
-    ///A hoisted value.
-    pub h_459c482dc2: T,
-    ///A hoisted value.
-    pub h_1fee1cc90a: T,
-    ///A hoisted value.
-    pub h_8ddcbc886b: T,
-    ///A hoisted value.
-    pub h_278d52cc6b: T,
-    ///A hoisted value.
-    pub h_3c132b9cde: T,
-    ///A hoisted value.
-    pub h_7e6e3a6ae1: T,
-    ///A hoisted value.
-    pub h_b67bef4d7e: T,
-    ///A hoisted value.
-    pub h_3a7b8c95ba: T,
-    ///A hoisted value.
-    pub h_a321e002ef: T,
-    ///A hoisted value.
-    pub h_bf6e573563: T,
-    ///A hoisted value.
-    pub h_0081aa224b: T,
-    ///A hoisted value.
-    pub h_a1c1556de7: T,
-    ///A hoisted value.
-    pub h_5df7a9ea60: T,
-    ///A hoisted value.
-    pub h_46b067f4a1: T,
-    ///A hoisted value.
-    pub h_a86135c5da: T,
-    ///A hoisted value.
-    pub h_d0d4e347a2: T,
-    ///A hoisted value.
-    pub h_61787c1a6a: T,
-    ///A hoisted value.
-    pub h_9157c19ba9: T,
-    ///A hoisted value.
-    pub h_ce6b30cdbb: T,
-    ///A hoisted value.
-    pub h_93cdbf615c: T,
-    ///A hoisted value.
-    pub h_53c8daa21d: T,
-    ///A hoisted value.
-    pub h_12fc79de9a: T,
-    ///A hoisted value.
-    pub h_72ba66dd83: T,
-    ///A hoisted value.
-    pub h_e54a4edcc3: T,
-    ///A hoisted value.
-    pub h_4bc785fabd: T,
-    ///A hoisted value.
-    pub h_8671cc99a6: T,
-    ///A hoisted value.
-    pub h_bbdab45f3f: T,
-    ///A hoisted value.
-    pub h_9247c0c720: T,
-    ///A hoisted value.
-    pub h_5f84de386e: T,
-    ///A hoisted value.
-    pub h_957fc9e6df: T,
-    ///A hoisted value.
-    pub h_3bfc020148: T,
-    ///A hoisted value.
-    pub h_00d55f2179: T,
-    ///A hoisted value.
-    pub h_a690f4e8e1: T,
-    ///A hoisted value.
-    pub h_cee5ebf400: T,
-    ///A hoisted value.
-    pub h_e12cbcf935: T,
-    ///A hoisted value.
-    pub h_dfb4ea4cb1: T,
-    ///A hoisted value.
-    pub h_f2364194dd: T,
-    ///A hoisted value.
-    pub h_c5c7e8bbc5: T,
-    ///A hoisted value.
-    pub h_60f936e0bd: T,
-    ///A hoisted value.
-    pub h_c5679d6a8e: T,
-    ///A hoisted value.
-    pub h_eafa8c1731: T,
-    ///A hoisted value.
-    pub h_226fa8a46c: T,
-    ///A hoisted value.
-    pub h_04097e3173: T,
-    ///A hoisted value.
-    pub h_c76aff1ea6: T,
-    ///A hoisted value.
-    pub h_bbab2da28a: T,
-    ///A hoisted value.
-    pub h_0225e44d64: T,
-    ///A hoisted value.
-    pub h_54789aa3f0: T,
-    ///A hoisted value.
-    pub h_522de4af53: T,
-    ///A hoisted value.
-    pub h_f96e560eac: T,
-    ///A hoisted value.
-    pub h_0127de4b8b: T,
-    ///A hoisted value.
-    pub h_52e7911c55: T,
-    ///A hoisted value.
-    pub h_7ca6ad0536: T,
-    ///A hoisted value.
-    pub h_c79376ad46: T,
-    ///A hoisted value.
-    pub h_c538eca1d5: T,
-    ///A hoisted value.
-    pub h_674b29f070: T,
-    ///A hoisted value.
-    pub h_3f889ab151: T,
-    ///A hoisted value.
-    pub h_1563ebefe0: T,
-    ///A hoisted value.
-    pub h_9826bfc815: T,
-    ///A hoisted value.
-    pub h_b9585ac255: T,
-    ///A hoisted value.
-    pub h_5b2a35a620: T,
-    ///A hoisted value.
-    pub h_ae13aa260f: T,
-    ///A hoisted value.
-    pub h_25f323ba40: T,
-    ///A hoisted value.
-    pub h_9160ecaefc: T,
-    ///A hoisted value.
-    pub h_1f51cc14c8: T,
-    ///A hoisted value.
-    pub h_a2f3d2717e: T,
-    ///A hoisted value.
-    pub h_3306d3d848: T,
-    ///A hoisted value.
-    pub h_5508b30e94: T,
-    ///A hoisted value.
-    pub h_98704c943d: T,
-    ///A hoisted value.
-    pub h_000ae8d525: T,
-    ///A hoisted value.
-    pub h_620db3d190: T,
-    ///A hoisted value.
-    pub h_e0aa23bfaa: T,
-    ///A hoisted value.
-    pub h_da8628fa83: T,
-    ///A hoisted value.
-    pub h_928098c3cb: T,
-    ///A hoisted value.
-    pub h_d892f80e32: T,
-    ///A hoisted value.
-    pub h_d33c48127f: T,
-    ///A hoisted value.
-    pub h_435eeb11ba: T,
-    ///A hoisted value.
-    pub h_7af24fad90: T,
-    ///A hoisted value.
-    pub h_768825418a: T,
-    ///A hoisted value.
-    pub h_d160077d4f: T,
-    ///A hoisted value.
-    pub h_18b77396d9: T,
-    ///A hoisted value.
-    pub h_475b0c0bd9: T,
-    ///A hoisted value.
-    pub h_8d85e0d502: T,
-    ///A hoisted value.
-    pub h_1c4b6ee561: T,
-    ///A hoisted value.
-    pub h_e9bcae07b5: T,
-    ///A hoisted value.
-    pub h_d8aaa56310: T,
-    ///A hoisted value.
-    pub h_61486b5aeb: T,
-    ///A hoisted value.
-    pub h_4bd3a429d4: T,
-    ///A hoisted value.
-    pub h_077e850498: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_07a9ea4683: T,
-    ///A hoisted value.
-    pub h_0ab7e72840: T,
-    ///A hoisted value.
-    pub h_0b5647693e: T,
-    ///A hoisted value.
-    pub h_0b606b693e: T,
-    ///A hoisted value.
-    pub h_7a402b5b5c: T,
-    ///A hoisted value.
-    pub h_fb99ddbe5c: T,
-    ///A hoisted value.
-    pub h_0ca49569f6: T,
-    ///A hoisted value.
-    pub h_c0a22ca4b2: T,
-    ///A hoisted value.
-    pub h_54124f950c: T,
-    ///A hoisted value.
-    pub h_b03011e81a: T,
-    ///A hoisted value.
-    pub h_bd6a2566c8: T,
-    ///A hoisted value.
-    pub h_70141b43a5: T,
-    ///A hoisted value.
-    pub h_e4d1d4ebf5: T,
-    ///A hoisted value.
-    pub h_fa7f9cf456: T,
-    ///A hoisted value.
-    pub h_55ab1552b7: T,
-    ///A hoisted value.
-    pub h_bc1c56f4b5: T,
-    ///A hoisted value.
-    pub h_fa5fc8e786: T,
-    ///A hoisted value.
-    pub h_14c7042a85: T,
-    ///A hoisted value.
-    pub h_5ddcd9e367: T,
-    ///A hoisted value.
-    pub h_fe0fbf578a: T,
-    ///A hoisted value.
-    pub h_adde983e86: T,
-    ///A hoisted value.
-    pub h_726074cfc8: T,
-    ///A hoisted value.
-    pub h_27424f861c: T,
-    ///A hoisted value.
-    pub h_077dffc10e: T,
-    ///A hoisted value.
-    pub h_5523ee55e2: T,
-    ///A hoisted value.
-    pub h_99b467408d: T,
-    ///A hoisted value.
-    pub h_c50b136dc6: T,
-    ///A hoisted value.
-    pub h_89140a56ff: T,
-    ///A hoisted value.
-    pub h_1a5ca01678: T,
-    ///A hoisted value.
-    pub h_d04b83dc84: T,
-    ///A hoisted value.
-    pub h_1009feb822: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_130d0bbd52: T,
-    ///A hoisted value.
-    pub h_b5671880b7: T,
-    ///A hoisted value.
-    pub h_48456cd35e: T,
-    ///A hoisted value.
-    pub h_7b8d99f1a3: T,
-    ///A hoisted value.
-    pub h_8848f41800: T,
-    ///A hoisted value.
-    pub h_cc670909f4: T,
-    ///A hoisted value.
-    pub h_f8cff2ec95: T,
-    ///A hoisted value.
-    pub h_18d84ec9b9: T,
-    ///A hoisted value.
-    pub h_77872a87cf: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_7da40c1705: T,
-    ///A hoisted value.
-    pub h_9af506dbaf: T,
-    ///A hoisted value.
-    pub h_72dd334d0b: T,
-    ///A hoisted value.
-    pub h_1a1728ca22: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_1aba44d3f1: T,
-    ///A hoisted value.
-    pub h_4ddfdfa1ff: T,
-    ///A hoisted value.
-    pub h_d69c1ef053: T,
-    ///A hoisted value.
-    pub h_86fcfe9392: T,
-    ///A hoisted value.
-    pub h_8dbed87d34: T,
-    ///A hoisted value.
-    pub h_d8c8bb61c5: T,
-    ///A hoisted value.
-    pub h_29f17f50a7: T,
-    ///A hoisted value.
-    pub h_54c1de2703: T,
-    ///A hoisted value.
-    pub h_7e2218fea6: T,
-    ///A hoisted value.
-    pub h_ffb713b09a: T,
-    ///A hoisted value.
-    pub h_88b647f6b1: T,
-    ///A hoisted value.
-    pub h_9f17dd20fb: T,
-    ///A hoisted value.
-    pub h_91b1bba4eb: T,
-    ///A hoisted value.
-    pub h_d35568eac2: T,
-    ///A hoisted value.
-    pub h_c9b394639b: T,
-    ///A hoisted value.
-    pub h_1dd776f0a1: T,
-    ///A hoisted value.
-    pub h_1eee1147ef: T,
-    ///A hoisted value.
-    pub h_ae55ca7013: T,
-    ///A hoisted value.
-    pub h_c57cd3ecdd: T,
-    ///A hoisted value.
-    pub h_c808a52ca2: T,
-    ///A hoisted value.
-    pub h_b2ddb91448: T,
-    ///A hoisted value.
-    pub h_6352c561a1: T,
-    ///A hoisted value.
-    pub h_8987dce25a: T,
-    ///A hoisted value.
-    pub h_ac28b3389d: T,
-    ///A hoisted value.
-    pub h_d5cdd26907: T,
-    ///A hoisted value.
-    pub h_09bd095648: T,
-    ///A hoisted value.
-    pub h_0df42d1667: T,
-    ///A hoisted value.
-    pub h_812ea82cd7: T,
-    ///A hoisted value.
-    pub h_8568e431d7: T,
-    ///A hoisted value.
-    pub h_23a2ddc8eb: T,
-    ///A hoisted value.
-    pub h_2672149f4e: T,
-    ///A hoisted value.
-    pub h_1f02fd80d2: T,
-    ///A hoisted value.
-    pub h_21b536a3ca: T,
-    ///A hoisted value.
-    pub h_281641d92f: T,
-    ///A hoisted value.
-    pub h_a613e47936: T,
-    ///A hoisted value.
-    pub h_6c1c6a4606: T,
-    ///A hoisted value.
-    pub h_b8e89d6246: T,
-    ///A hoisted value.
-    pub h_841e1098f0: T,
-    ///A hoisted value.
-    pub h_dc92c4c8e5: T,
-    ///A hoisted value.
-    pub h_4c8582ac49: T,
-    ///A hoisted value.
-    pub h_23905b835c: T,
-    ///A hoisted value.
-    pub h_0aad632840: T,
-    ///A hoisted value.
-    pub h_367da36714: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_214b01b72a: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_e6fef619ed: T,
-    ///A hoisted value.
-    pub h_1c30d8aeff: T,
-    ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_24829c7498: T,
-    ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_2738090a83: T,
-    ///A hoisted value.
-    pub h_e14fd72b95: T,
-    ///A hoisted value.
-    pub h_2be218d080: T,
-    ///A hoisted value.
-    pub h_2d0ec2fd3e: T,
-    ///A hoisted value.
-    pub h_6f7c5d0550: T,
-    ///A hoisted value.
-    pub h_2e81cc36e2: T,
-    ///A hoisted value.
-    pub h_6a0e839f8d: T,
-    ///A hoisted value.
-    pub h_7aeda67f29: T,
-    ///A hoisted value.
-    pub h_a42b851733: T,
-    ///A hoisted value.
-    pub h_f1acfaed83: T,
-    ///A hoisted value.
-    pub h_f318c0c6e8: T,
-    ///A hoisted value.
-    pub h_603bc96b4c: T,
-    ///A hoisted value.
-    pub h_5e2f11d8b8: T,
-    ///A hoisted value.
-    pub h_73f122d392: T,
-    ///A hoisted value.
-    pub h_3c786b4b95: T,
-    ///A hoisted value.
-    pub h_6ad65445f2: T,
-    ///A hoisted value.
-    pub h_53d999e6cc: T,
-    ///A hoisted value.
-    pub h_38c431e63c: T,
-    ///A hoisted value.
-    pub h_4bbf235ac6: T,
-    ///A hoisted value.
-    pub h_9f1984d652: T,
-    ///A hoisted value.
-    pub h_7be0ac55f5: T,
-    ///A hoisted value.
-    pub h_9c1eae96bc: T,
-    ///A hoisted value.
-    pub h_9a82d23be5: T,
-    ///A hoisted value.
-    pub h_0a13a70de8: T,
-    ///A hoisted value.
-    pub h_5259e7fcd5: T,
-    ///A hoisted value.
-    pub h_1a0bb703d4: T,
-    ///A hoisted value.
-    pub h_16f4b62a5e: T,
-    ///A hoisted value.
-    pub h_7933452ccd: T,
-    ///A hoisted value.
-    pub h_fcf12110d8: T,
-    ///A hoisted value.
-    pub h_4b2563599c: T,
-    ///A hoisted value.
-    pub h_7ad5981ab8: T,
-    ///A hoisted value.
-    pub h_8e4cdcb6a7: T,
-    ///A hoisted value.
-    pub h_6b4e8124f9: T,
-    ///A hoisted value.
-    pub h_34937b2e95: T,
-    ///A hoisted value.
-    pub h_35c2ea3a99: T,
-    ///A hoisted value.
-    pub h_a82e457895: T,
-    ///A hoisted value.
-    pub h_3fbca03b1d: T,
-    ///A hoisted value.
-    pub h_139461169d: T,
-    ///A hoisted value.
-    pub h_02e55d5bc1: T,
-    ///A hoisted value.
-    pub h_97ed1c708f: T,
-    ///A hoisted value.
-    pub h_a9675d2eb4: T,
-    ///A hoisted value.
-    pub h_5a58d6506a: T,
-    ///A hoisted value.
-    pub h_b481d84cc7: T,
-    ///A hoisted value.
-    pub h_25715299fc: T,
-    ///A hoisted value.
-    pub h_6fc0cd2daa: T,
-    ///A hoisted value.
-    pub h_d271e0bced: T,
-    ///A hoisted value.
-    pub h_da03d5e325: T,
-    ///A hoisted value.
-    pub h_7c11d458af: T,
-    ///A hoisted value.
-    pub h_9039208701: T,
-    ///A hoisted value.
-    pub h_42b179262a: T,
-    ///A hoisted value.
-    pub h_43bde59b47: T,
-    ///A hoisted value.
-    pub h_44101bc23a: T,
-    ///A hoisted value.
-    pub h_45deab066b: T,
-    ///A hoisted value.
-    pub h_4927dce37d: T,
-    ///A hoisted value.
-    pub h_4a8fc04e40: T,
-    ///A hoisted value.
-    pub h_0886cfb077: T,
-    ///A hoisted value.
-    pub h_576054b52f: T,
-    ///A hoisted value.
-    pub h_90bd4ca55e: T,
-    ///A hoisted value.
-    pub h_18c4cc638a: T,
-    ///A hoisted value.
-    pub h_b2670c8c70: T,
-    ///A hoisted value.
-    pub h_4addc5adbf: T,
-    ///A hoisted value.
-    pub h_39d23ec730: T,
-    ///A hoisted value.
-    pub h_999125ab8e: T,
-    ///A hoisted value.
-    pub h_98215528fe: T,
-    ///A hoisted value.
-    pub h_a532a3e7bb: T,
-    ///A hoisted value.
-    pub h_e161b22d09: T,
-    ///A hoisted value.
-    pub h_5a161ca281: T,
-    ///A hoisted value.
-    pub h_519e8b010c: T,
-    ///A hoisted value.
-    pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_ad42af8da6: T,
-    ///A hoisted value.
-    pub h_3c239a2b99: T,
-    ///A hoisted value.
-    pub h_785c08c0ea: T,
-    ///A hoisted value.
-    pub h_5fa63fb420: T,
-    ///A hoisted value.
-    pub h_2e81b5cd71: T,
-    ///A hoisted value.
-    pub h_55f4db825f: T,
-    ///A hoisted value.
-    pub h_a33ffc6964: T,
-    ///A hoisted value.
-    pub h_23fa90548c: T,
-    ///A hoisted value.
-    pub h_60d3aa884c: T,
-    ///A hoisted value.
-    pub h_2e8841cd71: T,
-    ///A hoisted value.
-    pub h_a346886964: T,
-    ///A hoisted value.
-    pub h_e4354487d3: T,
-    ///A hoisted value.
-    pub h_6250961fa2: T,
-    ///A hoisted value.
-    pub h_6452a9b4ca: T,
-    ///A hoisted value.
-    pub h_6d98f0aa6d: T,
-    ///A hoisted value.
-    pub h_f6c0ee8227: T,
-    ///A hoisted value.
-    pub h_6ed93613c2: T,
-    ///A hoisted value.
-    pub h_19d0aafe7c: T,
-    ///A hoisted value.
-    pub h_3ee6451ea6: T,
-    ///A hoisted value.
-    pub h_0ce8611f53: T,
-    ///A hoisted value.
-    pub h_73e0f0cbfa: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_77d7539ee5: T,
-    ///A hoisted value.
-    pub h_7ae66814c2: T,
-    ///A hoisted value.
-    pub h_7b5538fcbf: T,
-    ///A hoisted value.
-    pub h_80537bf44e: T,
-    ///A hoisted value.
-    pub h_8452a56d8e: T,
-    ///A hoisted value.
-    pub h_156a67efe0: T,
-    ///A hoisted value.
-    pub h_25ec47ba40: T,
-    ///A hoisted value.
-    pub h_a2ecf6717e: T,
-    ///A hoisted value.
-    pub h_d34354127f: T,
-    ///A hoisted value.
-    pub h_98e1d817e1: T,
-    ///A hoisted value.
-    pub h_5a8cc0ead9: T,
-    ///A hoisted value.
-    pub h_89e613965b: T,
-    ///A hoisted value.
-    pub h_b332749d76: T,
-    ///A hoisted value.
-    pub h_4f57a605b6: T,
-    ///A hoisted value.
-    pub h_c0ec7b7974: T,
-    ///A hoisted value.
-    pub h_e2bb26c8a5: T,
-    ///A hoisted value.
-    pub h_72b89eac67: T,
-    ///A hoisted value.
-    pub h_849d588404: T,
-    ///A hoisted value.
-    pub h_8532558bc9: T,
-    ///A hoisted value.
-    pub h_4bf3b7b951: T,
-    ///A hoisted value.
-    pub h_2e533ffd02: T,
-    ///A hoisted value.
-    pub h_79f34ab3d9: T,
-    ///A hoisted value.
-    pub h_89dbbb611c: T,
-    ///A hoisted value.
-    pub h_64fc4bb040: T,
-    ///A hoisted value.
-    pub h_c5efb3540d: T,
-    ///A hoisted value.
-    pub h_7f45aba0b5: T,
-    ///A hoisted value.
-    pub h_dc1ab6aac5: T,
-    ///A hoisted value.
-    pub h_bea003c3bf: T,
-    ///A hoisted value.
-    pub h_21ab600572: T,
-    ///A hoisted value.
-    pub h_d64972cea8: T,
-    ///A hoisted value.
-    pub h_c972a5c297: T,
-    ///A hoisted value.
-    pub h_353e297f1a: T,
-    ///A hoisted value.
-    pub h_b1d873314f: T,
-    ///A hoisted value.
-    pub h_1defa14498: T,
-    ///A hoisted value.
-    pub h_109c4ac586: T,
-    ///A hoisted value.
-    pub h_38bbe792fd: T,
-    ///A hoisted value.
-    pub h_3aed7725f0: T,
-    ///A hoisted value.
-    pub h_4e8db76c8c: T,
-    ///A hoisted value.
-    pub h_daffec21f8: T,
-    ///A hoisted value.
-    pub h_86c626c10a: T,
-    ///A hoisted value.
-    pub h_871160d26c: T,
-    ///A hoisted value.
-    pub h_7228565c2c: T,
-    ///A hoisted value.
-    pub h_8793907c2c: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_8f21f83c47: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_961c6cfbb6: T,
-    ///A hoisted value.
-    pub h_93b1c27782: T,
-    ///A hoisted value.
-    pub h_74277aa81a: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_95d1d7678b: T,
-    ///A hoisted value.
-    pub h_5e7908341e: T,
-    ///A hoisted value.
-    pub h_a56365d73d: T,
-    ///A hoisted value.
-    pub h_c20b0b238c: T,
-    ///A hoisted value.
-    pub h_032dc41047: T,
-    ///A hoisted value.
-    pub h_39e9b3f66d: T,
-    ///A hoisted value.
-    pub h_2021051025: T,
-    ///A hoisted value.
-    pub h_396cd370e2: T,
-    ///A hoisted value.
-    pub h_c10582fc55: T,
-    ///A hoisted value.
-    pub h_34aa2adea0: T,
-    ///A hoisted value.
-    pub h_a3e26267b5: T,
-    ///A hoisted value.
-    pub h_bc17e8da07: T,
-    ///A hoisted value.
-    pub h_002bf098a0: T,
-    ///A hoisted value.
-    pub h_06f91e791b: T,
-    ///A hoisted value.
-    pub h_0bbc4b3c96: T,
-    ///A hoisted value.
-    pub h_238102b022: T,
-    ///A hoisted value.
-    pub h_2fa195ae94: T,
-    ///A hoisted value.
-    pub h_a91799b4d0: T,
-    ///A hoisted value.
-    pub h_9f37828868: T,
-    ///A hoisted value.
-    pub h_0140fa4df0: T,
-    ///A hoisted value.
-    pub h_9a5a0ca8fa: T,
-    ///A hoisted value.
-    pub h_0280af5e46: T,
-    ///A hoisted value.
-    pub h_2186d32e2d: T,
-    ///A hoisted value.
-    pub h_4d6bbda9a8: T,
-    ///A hoisted value.
-    pub h_4cc9f62794: T,
-    ///A hoisted value.
-    pub h_d0306d083f: T,
-    ///A hoisted value.
-    pub h_62d590a37e: T,
-    ///A hoisted value.
-    pub h_7cb45e2a4f: T,
-    ///A hoisted value.
-    pub h_d77aa4c4b7: T,
-    ///A hoisted value.
-    pub h_4aca257821: T,
-    ///A hoisted value.
-    pub h_503bd9b92a: T,
-    ///A hoisted value.
-    pub h_e7a94069d6: T,
-    ///A hoisted value.
-    pub h_12bd8676ce: T,
-    ///A hoisted value.
-    pub h_9e49e6b7a7: T,
-    ///A hoisted value.
-    pub h_be5788bfb4: T,
-    ///A hoisted value.
-    pub h_c8519924ce: T,
-    ///A hoisted value.
-    pub h_be1504eb2e: T,
-    ///A hoisted value.
-    pub h_f52f31cd59: T,
-    ///A hoisted value.
-    pub h_718142c4dc: T,
-    ///A hoisted value.
-    pub h_6d931debcd: T,
-    ///A hoisted value.
-    pub h_98b05d239d: T,
-    ///A hoisted value.
-    pub h_9826318021: T,
-    ///A hoisted value.
-    pub h_9d62ebf761: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_9dbe4ca36b: T,
-    ///A hoisted value.
-    pub h_9e369b3f4c: T,
-    ///A hoisted value.
-    pub h_dc1a7f77cf: T,
-    ///A hoisted value.
-    pub h_a5103d4802: T,
-    ///A hoisted value.
-    pub h_24b1f7082b: T,
-    ///A hoisted value.
-    pub h_8a21cdc6c3: T,
-    ///A hoisted value.
-    pub h_aac3c974b0: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_788f87bcd4: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_e215d99428: T,
-    ///A hoisted value.
-    pub h_2018459356: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_ab5775f71a: T,
-    ///A hoisted value.
-    pub h_b1dd140057: T,
-    ///A hoisted value.
-    pub h_03e61b54cf: T,
-    ///A hoisted value.
-    pub h_e3cfb48878: T,
-    ///A hoisted value.
-    pub h_337f58c368: T,
-    ///A hoisted value.
-    pub h_50abce262a: T,
-    ///A hoisted value.
-    pub h_975f94691a: T,
-    ///A hoisted value.
-    pub h_45f2856360: T,
-    ///A hoisted value.
-    pub h_a3fd57e3d2: T,
-    ///A hoisted value.
-    pub h_ef234cea9f: T,
-    ///A hoisted value.
-    pub h_2b54874cb9: T,
-    ///A hoisted value.
-    pub h_3fb547b848: T,
-    ///A hoisted value.
-    pub h_1cd4fb68d8: T,
-    ///A hoisted value.
-    pub h_2092c94f27: T,
-    ///A hoisted value.
-    pub h_17701e34e3: T,
-    ///A hoisted value.
-    pub h_b6896cd59f: T,
-    ///A hoisted value.
-    pub h_7f2b6c7af2: T,
-    ///A hoisted value.
-    pub h_a4aad6384b: T,
-    ///A hoisted value.
-    pub h_7094c0d787: T,
-    ///A hoisted value.
-    pub h_b402bd2c76: T,
-    ///A hoisted value.
-    pub h_b8b7b263c1: T,
-    ///A hoisted value.
-    pub h_bb44a25df0: T,
-    ///A hoisted value.
-    pub h_bb75f7d7a1: T,
-    ///A hoisted value.
-    pub h_be43ff2fa3: T,
-    ///A hoisted value.
-    pub h_4e76e92439: T,
-    ///A hoisted value.
-    pub h_8ff5b5ef11: T,
-    ///A hoisted value.
-    pub h_d2fb2ff3e4: T,
-    ///A hoisted value.
-    pub h_bec902810a: T,
-    ///A hoisted value.
-    pub h_c02e5d6dad: T,
-    ///A hoisted value.
-    pub h_c16d0f7887: T,
-    ///A hoisted value.
-    pub h_ca70914203: T,
-    ///A hoisted value.
-    pub h_725fd782fd: T,
-    ///A hoisted value.
-    pub h_d1fb7d2da5: T,
-    ///A hoisted value.
-    pub h_d20622289d: T,
-    ///A hoisted value.
-    pub h_d24c1aa3ad: T,
-    ///A hoisted value.
-    pub h_d2f4a37bc3: T,
-    ///A hoisted value.
-    pub h_d92ec79f0b: T,
-    ///A hoisted value.
-    pub h_de5d78fe00: T,
-    ///A hoisted value.
-    pub h_deae5a01e5: T,
-    ///A hoisted value.
-    pub h_e159fb2b95: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
-    pub h_b2fd87a6f4: T,
+    pub k_00173aa410: T,
     ///A hoisted value.
-    pub h_eb664e2486: T,
+    pub k_028a8bd8a0: T,
     ///A hoisted value.
-    pub h_edab4337ca: T,
+    pub k_03aef29aff: T,
     ///A hoisted value.
-    pub h_f0ab53e620: T,
+    pub k_03cd25e58a: T,
     ///A hoisted value.
-    pub h_eeff3ee8e5: T,
+    pub k_03e14ea735: T,
     ///A hoisted value.
-    pub h_f1a7ea8fa6: T,
+    pub k_03e153a735: T,
     ///A hoisted value.
-    pub h_00b50a5bf0: T,
+    pub k_046fb40702: T,
     ///A hoisted value.
-    pub h_2fdea6c868: T,
+    pub k_04f60f76bf: T,
     ///A hoisted value.
-    pub h_4d1e871155: T,
+    pub k_06c38d7605: T,
     ///A hoisted value.
-    pub h_037fe2d30b: T,
+    pub k_07bb5ce23e: T,
     ///A hoisted value.
-    pub h_db2b8b85df: T,
+    pub k_081556eedb: T,
     ///A hoisted value.
-    pub h_a617024201: T,
+    pub k_081559eedb: T,
     ///A hoisted value.
-    pub h_1349fdeb6b: T,
+    pub k_0892c63a17: T,
     ///A hoisted value.
-    pub h_d679748a06: T,
+    pub k_08cd940edb: T,
     ///A hoisted value.
-    pub h_2f4e452a63: T,
+    pub k_08cd970edb: T,
     ///A hoisted value.
-    pub h_7859262f78: T,
+    pub k_0a743eb88c: T,
     ///A hoisted value.
-    pub h_a5d9c7035a: T,
+    pub k_0c0f4a8fa2: T,
     ///A hoisted value.
-    pub h_663af1e32f: T,
+    pub k_0c1768a99f: T,
     ///A hoisted value.
-    pub h_145f51530d: T,
+    pub k_0cdea79358: T,
     ///A hoisted value.
-    pub h_1ac574f6a6: T,
+    pub k_0cdeaa9358: T,
     ///A hoisted value.
-    pub h_ffb19fea88: T,
+    pub k_0d5232f899: T,
     ///A hoisted value.
-    pub h_f25758943d: T,
+    pub k_0eb6799831: T,
     ///A hoisted value.
-    pub h_f2d1e6fdbf: T,
+    pub k_0f801711b1: T,
     ///A hoisted value.
-    pub h_f37948c6a0: T,
+    pub k_0f83689d96: T,
     ///A hoisted value.
-    pub h_f95d99b45a: T,
+    pub k_0fd4641968: T,
     ///A hoisted value.
-    pub h_fe073b97c3: T,
+    pub k_0fd4671968: T,
+    ///A hoisted value.
+    pub k_11175297e3: T,
+    ///A hoisted value.
+    pub k_11175797e3: T,
+    ///A hoisted value.
+    pub k_12d7460700: T,
+    ///A hoisted value.
+    pub k_12d7490700: T,
+    ///A hoisted value.
+    pub k_13056e5873: T,
+    ///A hoisted value.
+    pub k_137c953399: T,
+    ///A hoisted value.
+    pub k_13c71064d3: T,
+    ///A hoisted value.
+    pub k_148e07b072: T,
+    ///A hoisted value.
+    pub k_15264fc4a9: T,
+    ///A hoisted value.
+    pub k_152656c4a9: T,
+    ///A hoisted value.
+    pub k_15331ea9c7: T,
+    ///A hoisted value.
+    pub k_156e5de194: T,
+    ///A hoisted value.
+    pub k_16257770e1: T,
+    ///A hoisted value.
+    pub k_16257c70e1: T,
+    ///A hoisted value.
+    pub k_16c39d90ad: T,
+    ///A hoisted value.
+    pub k_1a4a47a41f: T,
+    ///A hoisted value.
+    pub k_1b2fc87421: T,
+    ///A hoisted value.
+    pub k_1b2fcd7421: T,
+    ///A hoisted value.
+    pub k_1bf6c900c3: T,
+    ///A hoisted value.
+    pub k_1cdaddf1cc: T,
+    ///A hoisted value.
+    pub k_1d9296dc30: T,
+    ///A hoisted value.
+    pub k_20166b1629: T,
+    ///A hoisted value.
+    pub k_203b69e24c: T,
+    ///A hoisted value.
+    pub k_207be83140: T,
+    ///A hoisted value.
+    pub k_20e0fc7ec2: T,
+    ///A hoisted value.
+    pub k_21989fa62a: T,
+    ///A hoisted value.
+    pub k_21ea066c4e: T,
+    ///A hoisted value.
+    pub k_244e63b195: T,
+    ///A hoisted value.
+    pub k_248f64c65d: T,
+    ///A hoisted value.
+    pub k_25aeb18550: T,
+    ///A hoisted value.
+    pub k_25aeb28550: T,
+    ///A hoisted value.
+    pub k_26dd7d0c31: T,
+    ///A hoisted value.
+    pub k_26dd800c31: T,
+    ///A hoisted value.
+    pub k_280af17eb8: T,
+    ///A hoisted value.
+    pub k_2a86b2f597: T,
+    ///A hoisted value.
+    pub k_2a917415a4: T,
+    ///A hoisted value.
+    pub k_2b8af19c00: T,
+    ///A hoisted value.
+    pub k_2cce799636: T,
+    ///A hoisted value.
+    pub k_2cce7c9636: T,
+    ///A hoisted value.
+    pub k_2d5eb40432: T,
+    ///A hoisted value.
+    pub k_2e1ca87e88: T,
+    ///A hoisted value.
+    pub k_2e621ca3fb: T,
+    ///A hoisted value.
+    pub k_328873d9ea: T,
+    ///A hoisted value.
+    pub k_33b8b455b7: T,
+    ///A hoisted value.
+    pub k_33b8b755b7: T,
+    ///A hoisted value.
+    pub k_33c535b19d: T,
+    ///A hoisted value.
+    pub k_34a5f8cbaf: T,
+    ///A hoisted value.
+    pub k_36ddef2e2f: T,
+    ///A hoisted value.
+    pub k_3755bf0b4b: T,
+    ///A hoisted value.
+    pub k_3755c00b4b: T,
+    ///A hoisted value.
+    pub k_3847a33c15: T,
+    ///A hoisted value.
+    pub k_3a207400d8: T,
+    ///A hoisted value.
+    pub k_3a207900d8: T,
+    ///A hoisted value.
+    pub k_3b4eea89b2: T,
+    ///A hoisted value.
+    pub k_3c2e64d13d: T,
+    ///A hoisted value.
+    pub k_3d21fb4ad7: T,
+    ///A hoisted value.
+    pub k_3feb833930: T,
+    ///A hoisted value.
+    pub k_4105ca6987: T,
+    ///A hoisted value.
+    pub k_42a4ad89b5: T,
+    ///A hoisted value.
+    pub k_438f04148a: T,
+    ///A hoisted value.
+    pub k_4762ea9c10: T,
+    ///A hoisted value.
+    pub k_49eb898936: T,
+    ///A hoisted value.
+    pub k_4b26189766: T,
+    ///A hoisted value.
+    pub k_4ca08618d7: T,
+    ///A hoisted value.
+    pub k_4ca08718d7: T,
+    ///A hoisted value.
+    pub k_4d46bb49b8: T,
+    ///A hoisted value.
+    pub k_4f9105feed: T,
+    ///A hoisted value.
+    pub k_50a048898c: T,
+    ///A hoisted value.
+    pub k_5183c758dd: T,
+    ///A hoisted value.
+    pub k_5183c858dd: T,
+    ///A hoisted value.
+    pub k_5186b7ebb5: T,
+    ///A hoisted value.
+    pub k_52795b376f: T,
+    ///A hoisted value.
+    pub k_52a25929f8: T,
+    ///A hoisted value.
+    pub k_53cfebd969: T,
+    ///A hoisted value.
+    pub k_553fd90650: T,
+    ///A hoisted value.
+    pub k_553fde0650: T,
+    ///A hoisted value.
+    pub k_55818fb105: T,
+    ///A hoisted value.
+    pub k_560dafe499: T,
+    ///A hoisted value.
+    pub k_56da3c9c18: T,
+    ///A hoisted value.
+    pub k_580851470b: T,
+    ///A hoisted value.
+    pub k_58bf854d3f: T,
+    ///A hoisted value.
+    pub k_5b05b96a2c: T,
+    ///A hoisted value.
+    pub k_5b05ba6a2c: T,
+    ///A hoisted value.
+    pub k_5bca342ef8: T,
+    ///A hoisted value.
+    pub k_5c6da46916: T,
+    ///A hoisted value.
+    pub k_5c6da56916: T,
+    ///A hoisted value.
+    pub k_5cd3f6998c: T,
+    ///A hoisted value.
+    pub k_5e656c378b: T,
+    ///A hoisted value.
+    pub k_5edd6c1434: T,
+    ///A hoisted value.
+    pub k_5f2274b1b5: T,
+    ///A hoisted value.
+    pub k_60e5ca7a14: T,
+    ///A hoisted value.
+    pub k_61a63ffe87: T,
+    ///A hoisted value.
+    pub k_62028b53d4: T,
+    ///A hoisted value.
+    pub k_624e56aa62: T,
+    ///A hoisted value.
+    pub k_6359dcd9f7: T,
+    ///A hoisted value.
+    pub k_63a6059774: T,
+    ///A hoisted value.
+    pub k_65bcc7a525: T,
+    ///A hoisted value.
+    pub k_65de8cc44d: T,
+    ///A hoisted value.
+    pub k_6640df3c58: T,
+    ///A hoisted value.
+    pub k_672b28d3ba: T,
+    ///A hoisted value.
+    pub k_67cc5bc4e6: T,
+    ///A hoisted value.
+    pub k_68c5530fcd: T,
+    ///A hoisted value.
+    pub k_68c5560fcd: T,
+    ///A hoisted value.
+    pub k_6ba99c3cee: T,
+    ///A hoisted value.
+    pub k_6d608cfb59: T,
+    ///A hoisted value.
+    pub k_6dd3d8ea30: T,
+    ///A hoisted value.
+    pub k_6e6828019d: T,
+    ///A hoisted value.
+    pub k_6fd08f6409: T,
+    ///A hoisted value.
+    pub k_6fe0e2cbc9: T,
+    ///A hoisted value.
+    pub k_7209ef9df8: T,
+    ///A hoisted value.
+    pub k_726c3dafea: T,
+    ///A hoisted value.
+    pub k_726ea85237: T,
+    ///A hoisted value.
+    pub k_745805888e: T,
+    ///A hoisted value.
+    pub k_79ac8fede4: T,
+    ///A hoisted value.
+    pub k_79af5efc44: T,
+    ///A hoisted value.
+    pub k_7a69981450: T,
+    ///A hoisted value.
+    pub k_7abc2f1c3b: T,
+    ///A hoisted value.
+    pub k_7abc341c3b: T,
+    ///A hoisted value.
+    pub k_7b22dced88: T,
+    ///A hoisted value.
+    pub k_7b95632626: T,
+    ///A hoisted value.
+    pub k_7b95682626: T,
+    ///A hoisted value.
+    pub k_7be4bf5857: T,
+    ///A hoisted value.
+    pub k_7f61fa587c: T,
+    ///A hoisted value.
+    pub k_7f61ff587c: T,
+    ///A hoisted value.
+    pub k_7f736f19c9: T,
+    ///A hoisted value.
+    pub k_7f74233e67: T,
+    ///A hoisted value.
+    pub k_7fbd6549d3: T,
+    ///A hoisted value.
+    pub k_83347cd0ab: T,
+    ///A hoisted value.
+    pub k_833483d0ab: T,
+    ///A hoisted value.
+    pub k_83707ffca4: T,
+    ///A hoisted value.
+    pub k_837080fca4: T,
+    ///A hoisted value.
+    pub k_83aebaf72f: T,
+    ///A hoisted value.
+    pub k_86150b2d27: T,
+    ///A hoisted value.
+    pub k_875d642203: T,
+    ///A hoisted value.
+    pub k_8954e53031: T,
+    ///A hoisted value.
+    pub k_8a0ec0f2de: T,
+    ///A hoisted value.
+    pub k_8b0c54fb19: T,
+    ///A hoisted value.
+    pub k_8b29212920: T,
+    ///A hoisted value.
+    pub k_8dd5a44439: T,
+    ///A hoisted value.
+    pub k_8f8d6f1dec: T,
+    ///A hoisted value.
+    pub k_8fac629698: T,
+    ///A hoisted value.
+    pub k_90b36d5eee: T,
+    ///A hoisted value.
+    pub k_9178336308: T,
+    ///A hoisted value.
+    pub k_96c8eb6803: T,
+    ///A hoisted value.
+    pub k_986fdf9086: T,
+    ///A hoisted value.
+    pub k_9965549067: T,
+    ///A hoisted value.
+    pub k_9997e824c7: T,
+    ///A hoisted value.
+    pub k_9be8ab0bd1: T,
+    ///A hoisted value.
+    pub k_9be8b00bd1: T,
+    ///A hoisted value.
+    pub k_9c58f905ed: T,
+    ///A hoisted value.
+    pub k_9dea713861: T,
+    ///A hoisted value.
+    pub k_9e760391cd: T,
+    ///A hoisted value.
+    pub k_a212dff8bd: T,
+    ///A hoisted value.
+    pub k_a54c2fa192: T,
+    ///A hoisted value.
+    pub k_a5d7030855: T,
+    ///A hoisted value.
+    pub k_a6e9e3c42c: T,
+    ///A hoisted value.
+    pub k_a6e9e8c42c: T,
+    ///A hoisted value.
+    pub k_a729aab06b: T,
+    ///A hoisted value.
+    pub k_a729adb06b: T,
+    ///A hoisted value.
+    pub k_aaa8d252c1: T,
+    ///A hoisted value.
+    pub k_ab790062cf: T,
+    ///A hoisted value.
+    pub k_ad58bc26e6: T,
+    ///A hoisted value.
+    pub k_af9bba298e: T,
+    ///A hoisted value.
+    pub k_afef5f4ab1: T,
+    ///A hoisted value.
+    pub k_afef644ab1: T,
+    ///A hoisted value.
+    pub k_b070ea2527: T,
+    ///A hoisted value.
+    pub k_b08390147d: T,
+    ///A hoisted value.
+    pub k_b1f52362d2: T,
+    ///A hoisted value.
+    pub k_b202f7e11f: T,
+    ///A hoisted value.
+    pub k_b296a2bc2b: T,
+    ///A hoisted value.
+    pub k_b2a0e46813: T,
+    ///A hoisted value.
+    pub k_b3bb02e25b: T,
+    ///A hoisted value.
+    pub k_b659068b42: T,
+    ///A hoisted value.
+    pub k_b6590b8b42: T,
+    ///A hoisted value.
+    pub k_b7aa0dedaa: T,
+    ///A hoisted value.
+    pub k_b7af367183: T,
+    ///A hoisted value.
+    pub k_b93afd5c2c: T,
+    ///A hoisted value.
+    pub k_b9f6876817: T,
+    ///A hoisted value.
+    pub k_ba862a7d80: T,
+    ///A hoisted value.
+    pub k_bab2667272: T,
+    ///A hoisted value.
+    pub k_bab26b7272: T,
+    ///A hoisted value.
+    pub k_bc06b311ea: T,
+    ///A hoisted value.
+    pub k_bc0b12be1a: T,
+    ///A hoisted value.
+    pub k_bc29563ea3: T,
+    ///A hoisted value.
+    pub k_bd49000970: T,
+    ///A hoisted value.
+    pub k_bf3ecbe881: T,
+    ///A hoisted value.
+    pub k_bf661a5b37: T,
+    ///A hoisted value.
+    pub k_c037323efd: T,
+    ///A hoisted value.
+    pub k_c037353efd: T,
+    ///A hoisted value.
+    pub k_c0d12ba986: T,
+    ///A hoisted value.
+    pub k_c1710a46cf: T,
+    ///A hoisted value.
+    pub k_c180c247f8: T,
+    ///A hoisted value.
+    pub k_c1ba39a735: T,
+    ///A hoisted value.
+    pub k_c1f7d30697: T,
+    ///A hoisted value.
+    pub k_c1f7d80697: T,
+    ///A hoisted value.
+    pub k_c21836681c: T,
+    ///A hoisted value.
+    pub k_c58d5e43e2: T,
+    ///A hoisted value.
+    pub k_c58d5f43e2: T,
+    ///A hoisted value.
+    pub k_c5eded556f: T,
+    ///A hoisted value.
+    pub k_c6c25611f1: T,
+    ///A hoisted value.
+    pub k_c7085b9f76: T,
+    ///A hoisted value.
+    pub k_c96edd14e0: T,
+    ///A hoisted value.
+    pub k_cabe07458a: T,
+    ///A hoisted value.
+    pub k_cb77e50c3a: T,
+    ///A hoisted value.
+    pub k_ce14e2a217: T,
+    ///A hoisted value.
+    pub k_d2cfab1501: T,
+    ///A hoisted value.
+    pub k_d4a8e848be: T,
+    ///A hoisted value.
+    pub k_d4ba4f1c86: T,
+    ///A hoisted value.
+    pub k_d6c3e8bdf7: T,
+    ///A hoisted value.
+    pub k_d8b05b021c: T,
+    ///A hoisted value.
+    pub k_da6840172b: T,
+    ///A hoisted value.
+    pub k_da6845172b: T,
+    ///A hoisted value.
+    pub k_db2075f090: T,
+    ///A hoisted value.
+    pub k_dd61f9107f: T,
+    ///A hoisted value.
+    pub k_dd61fc107f: T,
+    ///A hoisted value.
+    pub k_e21cca2f87: T,
+    ///A hoisted value.
+    pub k_e2c7ca14ee: T,
+    ///A hoisted value.
+    pub k_e3d160843c: T,
+    ///A hoisted value.
+    pub k_e3d163843c: T,
+    ///A hoisted value.
+    pub k_e40900c3e7: T,
+    ///A hoisted value.
+    pub k_e4c7ca6ad2: T,
+    ///A hoisted value.
+    pub k_e5eb0af87c: T,
+    ///A hoisted value.
+    pub k_e62889e57c: T,
+    ///A hoisted value.
+    pub k_e6de8be0db: T,
+    ///A hoisted value.
+    pub k_e7b6c2620d: T,
+    ///A hoisted value.
+    pub k_e7b6c5620d: T,
+    ///A hoisted value.
+    pub k_ea45958062: T,
+    ///A hoisted value.
+    pub k_eab0b97970: T,
+    ///A hoisted value.
+    pub k_ec3b1cb028: T,
+    ///A hoisted value.
+    pub k_ed0984a74e: T,
+    ///A hoisted value.
+    pub k_eeb39407cd: T,
+    ///A hoisted value.
+    pub k_eeed68a406: T,
+    ///A hoisted value.
+    pub k_ef3a37b3f5: T,
+    ///A hoisted value.
+    pub k_ef839386a3: T,
+    ///A hoisted value.
+    pub k_ef839886a3: T,
+    ///A hoisted value.
+    pub k_ef96fb666f: T,
+    ///A hoisted value.
+    pub k_f21c74fcf0: T,
+    ///A hoisted value.
+    pub k_f3b11d9553: T,
+    ///A hoisted value.
+    pub k_f41070ea3a: T,
+    ///A hoisted value.
+    pub k_f7c61e6674: T,
+    ///A hoisted value.
+    pub k_f823950da3: T,
+    ///A hoisted value.
+    pub k_f8905fc6d4: T,
+    ///A hoisted value.
+    pub k_f89060c6d4: T,
+    ///A hoisted value.
+    pub k_f8cf2ba40c: T,
+    ///A hoisted value.
+    pub k_f9d9faa03c: T,
+    ///A hoisted value.
+    pub k_fa2a64c523: T,
+    ///A hoisted value.
+    pub k_fa2a67c523: T,
+    ///A hoisted value.
+    pub k_fa8c33ea3d: T,
+    ///A hoisted value.
+    pub k_fbef89d92a: T,
+    ///A hoisted value.
+    pub k_fdb3eb3897: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -1642,12 +1124,123 @@ impl<T: Real> Prepared<T> {
         let girder_damping = p[24];
         let ramp_damping = p[25];
         let riding_mass = p[26];
+        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
+            * elevation_deg;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
+        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
+        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
+        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
+        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
+        let h_836c65164c = h_fcda51dd62 * ramp_length;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
+        let h_dc56d7a0d4 = T::c(0.16666666666666666) * h_eaa9498167;
+        let h_0ee170c36b = h_836c65164c + h_dc56d7a0d4;
+        let h_bd0cf58eb2 = h_0ee170c36b * ramp_length;
+        let k_00173aa410 = h_bd0cf58eb2;
+        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
+        let k_028a8bd8a0 = h_27a43a9d22;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_4ec866dac6 = h_812ea82cd7 * h_f8cff2ec95;
+        let h_19c14a17bd = h_47af4780a6 * h_4ec866dac6;
+        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
+        let h_de8d3fc6c2 = h_70401606d2.recip();
+        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
+        let h_cd39ce98a8 = h_b9ca03f5c8 * ramp_modulus;
+        let h_42e8aac1d2 = T::c(-12.0) * h_cd39ce98a8;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
+        let h_e16b2eaa89 = h_656c08bec9 * h_6a0e839f8d;
+        let h_8dd9957c10 = T::c(6.0) * h_e16b2eaa89 * ramp_support;
+        let h_45cb3844de = h_42e8aac1d2 + h_8dd9957c10;
+        let h_3e40b2014e = h_45cb3844de * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_0659a50a41 = h_2318376db4 * h_656c08bec9;
+        let h_d75390fecb = T::c(-4.0) * h_0659a50a41;
+        let h_6e1da5665c = h_3e40b2014e + h_d75390fecb;
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
+        let h_d05851dba2 = h_6e1da5665c * h_6fa570b832;
+        let h_f5f11d7db2 = h_19c14a17bd + h_d05851dba2;
+        let k_03aef29aff = h_f5f11d7db2;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_7f5bd80982 = h_df4771bc26 + h_e0a3ef142e;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e698b8135e = h_64a3138809 + h_7f5bd80982 + h_8cf89c6b89;
+        let k_03cd25e58a = h_e698b8135e;
+        let h_c66ccfd1ff = -(ground_damping);
+        let h_536bd48556 = h_c66ccfd1ff * support_d;
+        let k_03e14ea735 = h_536bd48556;
+        let h_e159fb2b95 = ground_damping * support_a;
+        let k_03e153a735 = h_e159fb2b95;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
+        let k_046fb40702 = h_1b40491d85;
+        let h_9205de02cf = h_6a512a8187 * pivot_z;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
+        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
+        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
+        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
+        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
+        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
+        let k_04f60f76bf = h_f9ff1ffdb0;
+        let k_06c38d7605 = h_ea1fb527ac;
+        let h_7f662cd517 = T::c(-6.0) * h_cd39ce98a8;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
         let h_4e75fd6ec2 = T::c(15.0) * h_bb9fa26f7c;
         let h_bb417a9728 = T::c(-6.0) * ramp_length;
@@ -1664,54 +1257,15 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
-        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
-        let h_de8d3fc6c2 = h_70401606d2.recip();
-        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
-        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
-        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
-        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
-        let h_0de1d2b80a = h_bb8c0fce9e * h_fdac39ae61 * ramp_mass_per_length;
-        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
-        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
-        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
-        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
-        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
-        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
-        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
-        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
-        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
-        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
-        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
-        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
-        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
-        let h_459c482dc2 = T::c(2.0) * h_0735d39b9b * h_9dcd04426b;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_57f3213d02 = h_3708d58b00 * ramp_modulus;
+        let h_e228edafb7 = T::c(18.0) * h_57f3213d02;
+        let h_9de411ce5a = h_7f662cd517 + h_e228edafb7;
+        let h_512fcc402a = h_6fa570b832 * h_9de411ce5a;
+        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
+        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
+        let h_80f3fdf455 = T::c(-18.0) * h_916001e609;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_3c132b9cde = T::c(-6.0) * ramp_support;
@@ -1728,19 +1282,806 @@ impl<T: Real> Prepared<T> {
         let h_d0d4e347a2 = T::c(-6.0) * h_a86135c5da;
         let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
         let h_9157c19ba9 = h_61787c1a6a * ramp_length;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
-        let h_53c8daa21d = T::c(-0.2857142857142857) * h_1fee1cc90a * h_93cdbf615c;
-        let h_12fc79de9a = h_459c482dc2 + h_53c8daa21d;
-        let h_72ba66dd83 = h_12fc79de9a * ramp_length;
-        let h_e54a4edcc3 = h_6f91f47590 + h_72ba66dd83;
-        let h_4bc785fabd = h_e54a4edcc3 * ramp_length;
+        let h_fe0fbf578a = h_93cdbf615c * ramp_length;
+        let h_4cb8abc5c9 = h_f8cff2ec95 * h_fe0fbf578a;
+        let h_c2cbf877f2 = T::c(6.0) * h_4cb8abc5c9;
+        let h_9d1688d3bc = h_80f3fdf455 + h_c2cbf877f2;
+        let h_e8e784323e = h_9d1688d3bc * ramp_length;
+        let h_f3bf149d73 = h_512fcc402a + h_e8e784323e;
+        let h_7e4ae5f7c3 = h_f3bf149d73 * ramp_length;
+        let h_2d15141fcf = T::c(12.0) * h_cd39ce98a8;
+        let h_8f32c76bc4 = h_4d447ee8fd * ramp_modulus;
+        let h_a504a7bc7a = h_656c08bec9 * h_b9ca03f5c8;
+        let h_79e5e22e55 = h_8f32c76bc4 + h_a504a7bc7a;
+        let h_00e7632acf = h_79e5e22e55 * ramp_support;
+        let h_3a9705c2dd = T::c(-6.0) * h_00e7632acf;
+        let h_6e4bd665a5 = h_2d15141fcf + h_3a9705c2dd;
+        let h_d5af22dc87 = h_6e4bd665a5 * ramp_support;
+        let h_df7525a2c6 = T::c(2.0) * h_0659a50a41;
+        let h_e33490c4e1 = h_d5af22dc87 + h_df7525a2c6;
+        let h_b32677dbad = h_6fa570b832 * h_e33490c4e1;
+        let h_4260baf27c = h_7e4ae5f7c3 + h_b32677dbad;
+        let k_07bb5ce23e = h_4260baf27c;
+        let h_757b781cd7 = support_d * support_d;
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let h_c5025466c0 = gravity * h_5a58d6506a;
+        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
+        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
+        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_1636385a15 = h_6e8ee48e00 * h_7a402b5b5c;
+        let h_ce4e0bbb5c = T::c(0.3333333333333333) * h_1636385a15;
+        let h_05ff10f411 = h_7903b7316d + h_ce4e0bbb5c;
+        let h_cd1efb7857 = h_05ff10f411 * ramp_length;
+        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
+        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
+        let h_ac411aa86c = h_cd1efb7857 + h_df8828cab9;
+        let k_0892c63a17 = h_ac411aa86c;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let k_0a743eb88c = support_d;
+        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
+        let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
+        let h_6d98f0aa6d = T::c(4.0) * h_18d84ec9b9;
+        let k_0c0f4a8fa2 = h_6d98f0aa6d;
+        let h_e8ad164f10 = gravity * h_6a512a8187;
+        let h_835779dd93 = T::c(0.5) * h_9dcd04426b * h_e8ad164f10;
+        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
+        let h_c8a445264c = T::c(-0.3333333333333333) * h_a42b851733;
+        let h_392b3214b8 = h_835779dd93 + h_c8a445264c;
+        let h_170ad558f0 = h_392b3214b8 * ramp_length;
+        let k_0c1768a99f = h_170ad558f0;
+        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
+        let k_0cdea79358 = h_ce04c7e55e;
+        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
+        let k_0cdeaa9358 = h_c6164e632f;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
+        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
+        let k_0eb6799831 = h_4927dce37d;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
+        let h_d3e88a4bc3 = T::c(0.25) * h_5175444006;
+        let h_08ca3cfabf = h_674b29f070 * h_d3e88a4bc3;
+        let h_ca8868ae99 = h_08ca3cfabf * pivot_x;
+        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
+        let h_1fdd18c145 = T::c(1.5) * h_9826bfc815;
+        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
+        let h_445caeecce = h_1fdd18c145 + h_92190f905e;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_3260b5c075 = h_445caeecce * h_89e613965b;
+        let h_702dba6992 = T::c(0.25) * h_da8628fa83;
+        let h_a5e9a65be3 = h_1fee1cc90a * h_702dba6992;
+        let h_bd43b6d6bc = h_a5e9a65be3 * pivot_x;
+        let h_36da30f946 = h_9dcd04426b * pivot_x;
+        let h_5e8313e819 = -(h_c538eca1d5);
+        let h_d2e0f8df51 = h_36da30f946 * h_5e8313e819;
+        let h_f3845bc3d8 = h_bd43b6d6bc + h_d2e0f8df51;
+        let h_4f6a56c531 = h_f3845bc3d8 * ramp_length;
+        let h_dcbb70a7a9 = h_3260b5c075 + h_4f6a56c531;
+        let h_3cd035c38f = h_dcbb70a7a9 * ramp_length;
+        let h_ae97bbb593 = -(h_9826bfc815);
+        let h_fb76c2cd77 = T::c(0.5) * h_6a512a8187;
+        let h_9f39f93aa0 = h_ae97bbb593 + h_fb76c2cd77;
+        let h_915191caac = h_36da30f946 * h_9f39f93aa0;
+        let h_fc26ddc340 = h_3cd035c38f + h_915191caac;
+        let h_d50e7068b0 = h_fc26ddc340 * ramp_length;
+        let h_1c60df9494 = h_ca8868ae99 + h_d50e7068b0;
+        let k_0f83689d96 = h_1c60df9494;
+        let h_5361d08556 = h_c66ccfd1ff * support_a;
+        let k_0fd4641968 = h_5361d08556;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let k_0fd4671968 = h_e14fd72b95;
+        let h_5700fd6973 = T::c(0.5) * ground_damping;
+        let k_11175297e3 = h_5700fd6973;
+        let k_11175797e3 = h_5700fd6973;
+        let h_2499174120 = T::c(-0.25) * h_1fee1cc90a * h_6a512a8187;
+        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
+        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
+        let h_7548df23e7 = h_2499174120 + h_4f0bc5713a;
+        let h_07938ec868 = h_7548df23e7 * h_bb9fa26f7c;
+        let k_12d7460700 = h_07938ec868;
+        let h_6ef3d65bc0 = T::c(-0.05) * h_674b29f070 * h_a86135c5da;
+        let h_44b51957ca = T::c(0.25) * h_6a512a8187;
+        let h_00969fc357 = h_44b51957ca + h_ae97bbb593;
+        let h_040aff83cf = h_00969fc357 * ramp_mass_per_length;
+        let h_567e8b6332 = T::c(0.75) * h_9dcd04426b * h_c538eca1d5;
+        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
+        let h_d5d9820ac0 = T::c(-0.2) * h_2e533ffd02;
+        let h_88dc48eee7 = h_567e8b6332 + h_d5d9820ac0;
+        let h_896dfc991f = h_88dc48eee7 * ramp_length;
+        let h_3911f221ba = h_040aff83cf + h_896dfc991f;
+        let h_26b00fad3a = h_3911f221ba * ramp_length;
+        let h_30776ceff0 = T::c(0.5) * h_9826bfc815;
+        let h_2630b78c7b = h_30776ceff0 + h_92190f905e;
+        let h_d6004b7cb6 = h_2630b78c7b * h_9dcd04426b;
+        let h_d229c9023d = h_26b00fad3a + h_d6004b7cb6;
+        let h_a535ba1020 = h_bb9fa26f7c * h_d229c9023d;
+        let h_4ed0ce2dc7 = h_6ef3d65bc0 + h_a535ba1020;
+        let k_12d7490700 = h_4ed0ce2dc7;
+        let h_26ab6300a2 = h_9dcd04426b * h_9f39f93aa0;
+        let h_5e40b61c94 = h_445caeecce * ramp_mass_per_length;
+        let h_5d61d81519 = h_5e8313e819 * h_9dcd04426b;
+        let h_1679814196 = h_5d61d81519 + h_a5e9a65be3;
+        let h_73e07a01c1 = h_1679814196 * ramp_length;
+        let h_56e4387ccb = h_5e40b61c94 + h_73e07a01c1;
+        let h_e377767976 = h_56e4387ccb * ramp_length;
+        let h_185bcd15d6 = h_26ab6300a2 + h_e377767976;
+        let h_116f1d8364 = h_185bcd15d6 * ramp_length;
+        let h_bdf98313e2 = h_08ca3cfabf + h_116f1d8364;
+        let k_13056e5873 = h_bdf98313e2;
+        let k_137c953399 = h_f5f11d7db2;
+        let h_8c493ae3c0 = h_6e1da5665c * ramp_area_moment;
+        let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
+        let h_d43141fc6b = h_47af4780a6 * h_8d7cbb1766;
+        let h_7ecc3bb7d0 = h_8c493ae3c0 + h_d43141fc6b;
+        let k_13c71064d3 = h_7ecc3bb7d0;
+        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
+        let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
+        let h_0dd8828e53 = h_9b39a27782 * ramp_length;
+        let h_73ee3defaf = T::c(0.3333333333333333) * h_eaa9498167;
+        let h_2c9f4e04dc = h_0dd8828e53 + h_73ee3defaf;
+        let h_cf0afe2af0 = h_2c9f4e04dc * ramp_length;
+        let k_148e07b072 = h_cf0afe2af0;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
+        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
+        let k_15264fc4a9 = h_3fbca03b1d;
+        let h_811528de3b = -(h_a82e457895);
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
+        let k_152656c4a9 = h_49ef634b61;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
+        let h_fc05345b89 = T::c(0.5) * h_4bbf235ac6;
+        let h_72296fcda0 = h_82e059cd1e + h_fc05345b89;
+        let h_9f2e512798 = h_72296fcda0 * h_b04482ee9e;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_b3b18af595 = T::c(-1.3333333333333333) * h_4bbf235ac6;
+        let h_632ae71236 = h_6f72b0dcec + h_b3b18af595;
+        let h_25c7e38f16 = h_632ae71236 * h_9dcd04426b;
+        let h_6b5f48e508 = h_6a0e839f8d * h_9dcd04426b;
+        let h_027fa76ff2 = T::c(-0.8) * h_6b5f48e508;
+        let h_7d725c022f = h_6a512a8187 * h_da8628fa83;
+        let h_5d5d7ebfca = h_1fee1cc90a * h_7d725c022f;
+        let h_1c36c370b9 = T::c(0.16666666666666666) * h_5d5d7ebfca;
+        let h_2dc68b0088 = h_027fa76ff2 + h_1c36c370b9;
+        let h_0377ce0d65 = h_2dc68b0088 * ramp_length;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
+        let h_80d87378f1 = T::c(1.5) * h_4bbf235ac6;
+        let h_7c67ae9ad5 = h_1c204a3193 + h_80d87378f1;
+        let h_7fa13ef0e4 = h_7c67ae9ad5 * ramp_mass_per_length;
+        let h_67e1c6ee03 = h_0377ce0d65 + h_7fa13ef0e4;
+        let h_befd89e8f1 = h_67e1c6ee03 * ramp_length;
+        let h_c1964e10e6 = h_25c7e38f16 + h_befd89e8f1;
+        let h_d6f0832e26 = h_c1964e10e6 * ramp_length;
+        let h_ac337377e3 = h_9f2e512798 + h_d6f0832e26;
+        let h_45e9bec2ad = h_ac337377e3 * ramp_length;
+        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
+        let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
+        let h_81e9f75701 = h_5fee21deb1 * h_ae55ca7013;
+        let h_3ac40762e1 = h_81e9f75701 * h_fdac39ae61;
+        let h_9d50af0b84 = T::c(-0.03333333333333333) * h_3ac40762e1;
+        let h_7dc535abc7 = h_45e9bec2ad + h_9d50af0b84;
+        let k_15331ea9c7 = h_7dc535abc7;
+        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
+        let h_4840474863 = T::c(-2.25) * h_3708d58b00;
+        let h_ac4866aece = h_1ccfb350a4 + h_4840474863;
+        let h_5b83f7f419 = h_77c8e3be9f * h_ac4866aece;
+        let h_9a0b963eaa = T::c(-0.16666666666666666) * h_2318376db4;
+        let h_c4b5dbe0cf = h_5b83f7f419 + h_9a0b963eaa;
+        let h_59fd2cafe7 = h_7a402b5b5c * h_c4b5dbe0cf;
+        let h_3afdd68b4c = gravity * h_0735d39b9b;
+        let h_2818009615 = h_3afdd68b4c * h_9dcd04426b;
+        let h_2349c06499 = T::c(0.9) * h_2818009615;
+        let h_8ecb03c9dd = h_7a402b5b5c * h_fe0fbf578a;
+        let h_eb27bd274a = T::c(-0.15) * h_8ecb03c9dd;
+        let h_056d6eee0a = h_2349c06499 + h_eb27bd274a;
+        let h_d99c4f35c9 = h_056d6eee0a * ramp_length;
+        let h_078ba250b3 = T::c(0.3) * h_b9ca03f5c8;
+        let h_db9a4c1f98 = h_078ba250b3 + h_4840474863;
+        let h_dbfcc820a0 = h_7a402b5b5c * h_db9a4c1f98;
+        let h_821e23c1fe = h_d99c4f35c9 + h_dbfcc820a0;
+        let h_ed5fe329b4 = h_821e23c1fe * ramp_length;
+        let h_168f965d7c = T::c(3.0) * h_3708d58b00;
+        let h_f535c51bd6 = T::c(-1.25) * h_b9ca03f5c8;
+        let h_2013507bca = h_168f965d7c + h_f535c51bd6;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_f773736e5e = h_2013507bca * h_8dbed87d34;
+        let h_462d03f03f = h_ed5fe329b4 + h_f773736e5e;
+        let h_7f8ba00341 = h_462d03f03f * ramp_length;
+        let h_f470dbe733 = h_59fd2cafe7 + h_7f8ba00341;
+        let h_32d48eb90c = h_f470dbe733 * ramp_length;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_b0c95435b2 = T::c(-1.5) * h_b9ca03f5c8;
+        let h_b9c2ccc767 = T::c(0.9) * h_3708d58b00;
+        let h_6716403586 = h_b0c95435b2 + h_b9c2ccc767;
+        let h_da62f02b40 = h_6716403586 * h_77c8e3be9f;
+        let h_cefca03375 = h_165638748c + h_da62f02b40;
+        let h_d9b9cd6b67 = h_8dbed87d34 * h_cefca03375;
+        let h_18e4d7aac7 = h_32d48eb90c + h_d9b9cd6b67;
+        let h_61682c4552 = h_18e4d7aac7 * ramp_length;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
+        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
+        let h_aaa148f051 = T::c(-0.05) * h_2700e14367;
+        let h_c60f1fef72 = T::c(-0.15) * h_4d447ee8fd;
+        let h_eb140da8fc = h_aaa148f051 + h_c60f1fef72;
+        let h_9d1225d2e3 = h_eb140da8fc * ramp_support;
+        let h_b8273e7cf1 = h_7b7132dfb7 + h_9d1225d2e3;
+        let h_c7198f8166 = h_77c8e3be9f * h_b8273e7cf1;
+        let h_dfa08651e3 = T::c(-0.25) * h_2318376db4;
+        let h_b76a8779d7 = h_c7198f8166 + h_dfa08651e3;
+        let h_771705f36a = h_5259e7fcd5 * h_b76a8779d7;
+        let h_761a4072a8 = h_61682c4552 + h_771705f36a;
+        let k_156e5de194 = h_761a4072a8;
+        let k_16257770e1 = h_fed14a3e65;
+        let k_16257c70e1 = h_fed14a3e65;
+        let h_c2cef54e88 = h_5175444006 * pivot_z;
+        let h_ef1f1ce7cc = h_674b29f070 * h_c2cef54e88;
+        let h_470573181c = T::c(-0.25) * h_ef1f1ce7cc;
+        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
+        let h_8022c09fa5 = h_00b50a5bf0 + h_4b4b000796;
+        let h_51791cf8a6 = h_475b0c0bd9 * h_8022c09fa5;
+        let h_920e6ac555 = h_c538eca1d5 * pivot_z;
+        let h_5d75f4917a = h_920e6ac555 * h_9dcd04426b;
+        let h_ff36aa0ef4 = h_da8628fa83 * pivot_z;
+        let h_f557d35eca = h_1fee1cc90a * h_ff36aa0ef4;
+        let h_b8a29dfdbe = T::c(-0.25) * h_f557d35eca;
+        let h_8fc7d9b3b7 = h_5d75f4917a + h_b8a29dfdbe;
+        let h_846f77d35c = h_8fc7d9b3b7 * ramp_length;
+        let h_dd2c2ff0a7 = h_51791cf8a6 + h_846f77d35c;
+        let h_76b900e181 = h_dd2c2ff0a7 * ramp_length;
+        let h_36d354f946 = h_9dcd04426b * pivot_z;
+        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
+        let h_82ac9e4b76 = h_9826bfc815 + h_e3403376eb;
+        let h_fb7eeceaca = h_36d354f946 * h_82ac9e4b76;
+        let h_66f3ed3248 = h_76b900e181 + h_fb7eeceaca;
+        let h_55ff8fc1c4 = h_66f3ed3248 * ramp_length;
+        let h_b941a58534 = h_470573181c + h_55ff8fc1c4;
+        let k_16c39d90ad = h_b941a58534;
+        let h_8f6c6d05fe = T::c(0.8) * h_b9ca03f5c8;
+        let h_add70e6324 = T::c(-2.5) * h_3708d58b00;
+        let h_945e58a9fa = h_8f6c6d05fe + h_add70e6324;
+        let h_3ce7df405c = h_945e58a9fa * h_9dcd04426b;
+        let h_9f456b84c2 = T::c(-0.16666666666666666) * h_b9ca03f5c8;
+        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
+        let h_14598f1148 = h_9f456b84c2 + h_ef234cea9f;
+        let h_7262320411 = h_14598f1148 * ramp_mass_per_length;
+        let h_72cf513257 = h_0735d39b9b * h_07c5426bce;
+        let h_0009df5ed8 = h_1fee1cc90a * h_93cdbf615c;
+        let h_fd1fa389a8 = T::c(0.07142857142857142) * h_0009df5ed8;
+        let h_8b8a61d177 = h_72cf513257 + h_fd1fa389a8;
+        let h_7f1eb62d64 = h_8b8a61d177 * ramp_length;
+        let h_806de27a1f = h_7262320411 + h_7f1eb62d64;
+        let h_791d05e452 = h_806de27a1f * ramp_length;
+        let h_45baec6ef4 = h_3ce7df405c + h_791d05e452;
+        let h_72054feaf9 = h_45baec6ef4 * ramp_length;
+        let h_7f25d0101f = T::c(2.5) * h_3708d58b00;
+        let h_96740a8bd5 = h_7f25d0101f + h_b0c95435b2;
+        let h_17315e2c01 = h_77c8e3be9f * h_96740a8bd5;
+        let h_70d6089ce3 = T::c(0.1) * h_2318376db4;
+        let h_8f8c06da5f = h_17315e2c01 + h_70d6089ce3;
+        let h_933ecf6032 = h_8f8c06da5f * ramp_mass_per_length;
+        let h_2752e44b6b = h_72054feaf9 + h_933ecf6032;
+        let h_2b17465fd1 = h_2752e44b6b * ramp_length;
+        let h_0fecb81414 = T::c(-1.5) * h_3708d58b00;
+        let h_e8328eaab6 = T::c(1.3333333333333333) * h_b9ca03f5c8;
+        let h_ccc1c0a78e = h_0fecb81414 + h_e8328eaab6;
+        let h_cb9712a8d6 = h_77c8e3be9f * h_ccc1c0a78e;
+        let h_07af6de2c6 = h_cb9712a8d6 + h_dfa08651e3;
+        let h_b7c5657bf6 = h_07af6de2c6 * h_9dcd04426b;
+        let h_1fca9145c8 = h_2b17465fd1 + h_b7c5657bf6;
+        let h_5e8edac649 = h_1fca9145c8 * ramp_length;
+        let h_32b35048d8 = T::c(0.5) * h_3708d58b00;
+        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
+        let h_fd445aee34 = h_32b35048d8 + h_a3fd57e3d2;
+        let h_9644f3b144 = h_77c8e3be9f * h_fd445aee34;
+        let h_e11ffe34b8 = T::c(0.16666666666666666) * h_2318376db4;
+        let h_fcae3ff590 = h_9644f3b144 + h_e11ffe34b8;
+        let h_e070a38f9a = h_b04482ee9e * h_fcae3ff590;
+        let h_d6b3288bab = h_5e8edac649 + h_e070a38f9a;
+        let h_f64c1868b8 = h_d6b3288bab * ramp_length;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_9805ca55d3 = T::c(-0.07142857142857142) * h_4d447ee8fd;
+        let h_e7d9e7abb6 = T::c(0.03333333333333333) * h_2700e14367;
+        let h_fd9b9f47ce = h_9805ca55d3 + h_e7d9e7abb6;
+        let h_ff976d271f = h_5c40cb00c0 * h_fd9b9f47ce;
+        let h_3d978dbfe5 = h_f64c1868b8 + h_ff976d271f;
+        let k_1a4a47a41f = h_3d978dbfe5;
+        let k_1b2fc87421 = h_f49a799b3d;
+        let k_1b2fcd7421 = h_0b5647693e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_4bd45cd131 = T::c(2.5) * h_b9ca03f5c8;
+        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
+        let h_2c25253288 = h_4bd45cd131 + h_8a3880b878;
+        let h_2d0fa05071 = h_2c25253288 * h_8dbed87d34;
+        let h_436659adec = T::c(-0.6) * h_b9ca03f5c8;
+        let h_75cf0c7ae2 = T::c(4.5) * h_3708d58b00;
+        let h_cef521da8b = h_436659adec + h_75cf0c7ae2;
+        let h_08425b3777 = h_7a402b5b5c * h_cef521da8b;
+        let h_1723eefea0 = T::c(-1.8) * h_2818009615;
+        let h_252de15eaf = T::c(0.3) * h_8ecb03c9dd;
+        let h_fc5693399e = h_1723eefea0 + h_252de15eaf;
+        let h_a28b5fe03a = h_fc5693399e * ramp_length;
+        let h_cd0c52b0e4 = h_08425b3777 + h_a28b5fe03a;
+        let h_827135cc4e = h_cd0c52b0e4 * ramp_length;
+        let h_c1af84ace5 = h_2d0fa05071 + h_827135cc4e;
+        let h_624aea2304 = h_c1af84ace5 * ramp_length;
+        let h_e021f55cfa = T::c(-4.0) * h_b9ca03f5c8;
+        let h_99f2a0f8a1 = h_75cf0c7ae2 + h_e021f55cfa;
+        let h_9440655d0f = h_77c8e3be9f * h_99f2a0f8a1;
+        let h_2a0a2a2b75 = h_165638748c + h_9440655d0f;
+        let h_d8cc0694f3 = h_2a0a2a2b75 * h_7a402b5b5c;
+        let h_35e7c7a881 = h_624aea2304 + h_d8cc0694f3;
+        let h_681725a676 = h_35e7c7a881 * ramp_length;
+        let h_b258565569 = T::c(-1.8) * h_3708d58b00;
+        let h_f859b64c98 = T::c(3.0) * h_b9ca03f5c8;
+        let h_720aae78e2 = h_b258565569 + h_f859b64c98;
+        let h_307126cddc = h_720aae78e2 * h_77c8e3be9f;
+        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
+        let h_0b94b8836c = h_307126cddc + h_ff15fe5f97;
+        let h_fcb7d1e3cc = h_0b94b8836c * h_8dbed87d34;
+        let h_7d31c12ac1 = h_681725a676 + h_fcb7d1e3cc;
+        let h_8d7ef273ab = h_7d31c12ac1 * ramp_length;
+        let h_08df95c262 = -(h_b9ca03f5c8);
+        let h_377cd50f7e = T::c(0.3) * h_4d447ee8fd;
+        let h_98723b6962 = T::c(0.1) * h_2700e14367;
+        let h_ca7d23a5a4 = h_377cd50f7e + h_98723b6962;
+        let h_305dc2e0ce = h_ca7d23a5a4 * ramp_support;
+        let h_8fea597837 = h_08df95c262 + h_305dc2e0ce;
+        let h_4902a8731a = h_77c8e3be9f * h_8fea597837;
+        let h_48dbd02c9e = h_4902a8731a + h_6f72b0dcec;
+        let h_90d4140b7c = h_48dbd02c9e * h_5259e7fcd5;
+        let h_9fb437841b = h_8d7ef273ab + h_90d4140b7c;
+        let k_1cdaddf1cc = h_9fb437841b;
+        let h_920cba02cf = h_6a512a8187 * pivot_x;
+        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
+        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
+        let h_6ac842612e = T::c(-0.6666666666666666) * h_d1892fc5c8;
+        let h_0b56712505 = h_4c7759bbad + h_6ac842612e;
+        let h_7121490677 = h_0b56712505 * ramp_length;
+        let k_1d9296dc30 = h_7121490677;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_20166b1629 = h_aa3c533991;
+        let h_d92ec79f0b = T::c(2.0) * h_18d84ec9b9;
+        let k_203b69e24c = h_d92ec79f0b;
+        let h_2240601de9 = h_9dcd04426b * h_e3403376eb;
+        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
+        let h_bfa9c97da4 = h_2240601de9 + h_bb3fadde30;
+        let h_d4a6dcbdd3 = h_bfa9c97da4 * ramp_length;
+        let k_207be83140 = h_d4a6dcbdd3;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
+        let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
+        let h_ea907c53a7 = T::c(-0.9) * h_3708d58b00;
+        let h_096af5d6f3 = h_39e9b3f66d + h_ea907c53a7;
+        let h_3ba15eaa3b = h_096af5d6f3 * h_77c8e3be9f;
+        let h_b291eee021 = h_3ba15eaa3b + h_82e059cd1e;
+        let h_53ed5853a5 = h_8dbed87d34 * h_b291eee021;
+        let h_38d9eb6311 = T::c(1.25) * h_b9ca03f5c8;
+        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
+        let h_13ed1196ef = h_38d9eb6311 + h_fe0c90e902;
+        let h_6429e6c272 = h_13ed1196ef * h_8dbed87d34;
+        let h_3e057a2f4b = T::c(2.25) * h_3708d58b00;
+        let h_64dedb0667 = T::c(-0.3) * h_b9ca03f5c8;
+        let h_150746d427 = h_3e057a2f4b + h_64dedb0667;
+        let h_5a4e2b2a53 = h_150746d427 * h_7a402b5b5c;
+        let h_2446a6de07 = T::c(-0.9) * h_2818009615;
+        let h_9b285e2f24 = T::c(0.15) * h_8ecb03c9dd;
+        let h_18b6dce369 = h_2446a6de07 + h_9b285e2f24;
+        let h_b03c08461e = h_18b6dce369 * ramp_length;
+        let h_c9942e41a5 = h_5a4e2b2a53 + h_b03c08461e;
+        let h_e3810d403b = h_c9942e41a5 * ramp_length;
+        let h_b62a408e31 = h_6429e6c272 + h_e3810d403b;
+        let h_21f7438a14 = h_b62a408e31 * ramp_length;
+        let h_db6a5cc04b = T::c(-2.0) * h_b9ca03f5c8;
+        let h_759e5358ec = h_3e057a2f4b + h_db6a5cc04b;
+        let h_b8f6e40560 = h_759e5358ec * h_77c8e3be9f;
+        let h_884ae9da4d = h_b8f6e40560 + h_e11ffe34b8;
+        let h_ccb3d31f8d = h_7a402b5b5c * h_884ae9da4d;
+        let h_6a2eb5dc3b = h_21f7438a14 + h_ccb3d31f8d;
+        let h_e532631896 = h_6a2eb5dc3b * ramp_length;
+        let h_3b61f2c6bf = h_53ed5853a5 + h_e532631896;
+        let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
+        let h_0030446d60 = T::c(0.25) * h_2318376db4;
+        let h_190a64267b = T::c(0.05) * h_2700e14367;
+        let h_f8bba50f09 = T::c(0.15) * h_4d447ee8fd;
+        let h_9244892b45 = h_190a64267b + h_f8bba50f09;
+        let h_247fc8192a = h_9244892b45 * ramp_support;
+        let h_cfb6612886 = h_247fc8192a + h_a3fd57e3d2;
+        let h_1d1d92dd2f = h_77c8e3be9f * h_cfb6612886;
+        let h_1c3549f929 = h_0030446d60 + h_1d1d92dd2f;
+        let h_aacbb944ea = h_1c3549f929 * h_5259e7fcd5;
+        let h_8fde02dab8 = h_a1de1ff03a + h_aacbb944ea;
+        let k_21989fa62a = h_8fde02dab8;
+        let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
+        let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
+        let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
+        let h_3ae210fbb3 = h_f6057817ae * ramp_length;
+        let k_21ea066c4e = h_3ae210fbb3;
+        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
+        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let k_244e63b195 = h_7ae66814c2;
+        let k_248f64c65d = h_aa3c533991;
+        let k_25aeb18550 = h_5e862e711c;
+        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
+        let k_25aeb28550 = h_1aba44d3f1;
+        let k_26dd7d0c31 = h_536bd48556;
+        let k_26dd800c31 = h_e159fb2b95;
+        let k_280af17eb8 = h_0ab7e72840;
+        let k_2a86b2f597 = h_ac411aa86c;
+        let k_2a917415a4 = h_1c60df9494;
+        let k_2b8af19c00 = h_4260baf27c;
+        let k_2cce799636 = h_e14fd72b95;
+        let k_2cce7c9636 = h_5361d08556;
+        let h_341811f7fa = T::c(0.3333333333333333) * h_a42b851733;
+        let h_a79b399ab2 = h_07c5426bce * h_e8ad164f10;
+        let h_3eb1bd9ad6 = h_341811f7fa + h_a79b399ab2;
+        let h_0b02788efe = h_3eb1bd9ad6 * ramp_length;
+        let k_2d5eb40432 = h_0b02788efe;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_16ba9f667e = gravity * h_7f4812e227;
+        let k_2e1ca87e88 = h_16ba9f667e;
+        let h_4e45b143e6 = T::c(-0.5) * h_ef1f1ce7cc;
+        let h_2429103298 = -(h_6a512a8187);
+        let h_3870c89119 = T::c(2.0) * h_9826bfc815;
+        let h_9204b6740b = h_2429103298 + h_3870c89119;
+        let h_83902b1b36 = h_36d354f946 * h_9204b6740b;
+        let h_7e91b8e22f = T::c(-3.0) * h_9826bfc815;
+        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
+        let h_53e3766aa4 = h_7e91b8e22f + h_bfbc4d46c8;
+        let h_227ad50432 = h_475b0c0bd9 * h_53e3766aa4;
+        let h_28d3671bb8 = T::c(-0.5) * h_f557d35eca;
+        let h_d0171db448 = T::c(2.0) * h_5d75f4917a;
+        let h_291ec4e375 = h_28d3671bb8 + h_d0171db448;
+        let h_d6e306de79 = h_291ec4e375 * ramp_length;
+        let h_28856f8dd2 = h_227ad50432 + h_d6e306de79;
+        let h_f0877e06d9 = h_28856f8dd2 * ramp_length;
+        let h_28a669b379 = h_83902b1b36 + h_f0877e06d9;
+        let h_671299d5ed = h_28a669b379 * ramp_length;
+        let h_1afbfe09c3 = h_4e45b143e6 + h_671299d5ed;
+        let k_2e621ca3fb = h_1afbfe09c3;
+        let k_328873d9ea = h_1b40491d85;
+        let k_33b8b455b7 = h_c66ccfd1ff;
+        let k_33b8b755b7 = h_c66ccfd1ff;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
+        let k_34a5f8cbaf = h_1311133cb4;
+        let k_36ddef2e2f = h_d4a6dcbdd3;
+        let h_85babebe71 = gravity * h_df4771bc26;
+        let k_3755bf0b4b = h_85babebe71;
+        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
+        let k_3755c00b4b = h_3f1ac196f4;
+        let k_3847a33c15 = h_f0ab53e620;
+        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
+        let h_04c4da379c = ground_damping * h_fb73a00bc1;
+        let k_3a207400d8 = h_04c4da379c;
+        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
+        let h_c383476dc5 = ground_damping * h_0bfa205de8;
+        let k_3a207900d8 = h_c383476dc5;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let k_3c2e64d13d = h_d4a6dcbdd3;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_3d21fb4ad7 = h_43bde59b47;
+        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
+        let k_3feb833930 = h_4fac948ad1;
+        let k_4105ca6987 = h_7dc535abc7;
+        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
+        let k_42a4ad89b5 = h_9396c3d265;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let k_438f04148a = h_fd74b42291;
+        let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
+        let k_4762ea9c10 = h_8db51cdd4f;
+        let k_49eb898936 = h_170ad558f0;
+        let k_4b26189766 = h_7ae66814c2;
+        let h_e4fbadb39c = T::c(-6.0) * h_da8628fa83;
+        let h_ae04d1af5b = h_8d7cbb1766 * h_e4fbadb39c;
+        let h_3d2975643f = T::c(4.0) * h_0659a50a41;
+        let h_15776f8704 = h_3c132b9cde * h_e16b2eaa89;
+        let h_32085f7945 = h_15776f8704 + h_2d15141fcf;
+        let h_55cae6f954 = h_32085f7945 * ramp_support;
+        let h_d33367ecd4 = h_3d2975643f + h_55cae6f954;
+        let h_eb13c74da1 = h_d33367ecd4 * ramp_area_moment;
+        let h_e3ff29e50b = h_ae04d1af5b + h_eb13c74da1;
+        let k_4ca08618d7 = h_e3ff29e50b;
+        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let k_4ca08718d7 = h_2412579e10;
+        let h_798784ba89 = h_80d87378f1 + h_ff15fe5f97;
+        let h_3b2976d459 = h_798784ba89 * h_8dbed87d34;
+        let h_de73025a0d = T::c(-2.0) * h_4bbf235ac6;
+        let h_1204dd052b = h_165638748c + h_de73025a0d;
+        let h_212bcae7e1 = h_1204dd052b * h_7a402b5b5c;
+        let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
+        let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
+        let h_e87c0bc73d = h_a42b851733 * h_da8628fa83;
+        let h_e7643f76d7 = T::c(-0.3) * h_e87c0bc73d;
+        let h_10cc03f8c0 = h_a53ae1ff3a + h_e7643f76d7;
+        let h_a7c98a61a3 = h_10cc03f8c0 * ramp_length;
+        let h_89d11aa4ff = h_212bcae7e1 + h_a7c98a61a3;
+        let h_f086ab168f = h_89d11aa4ff * ramp_length;
+        let h_078ab52895 = h_3b2976d459 + h_f086ab168f;
+        let h_93aa1d21f0 = h_078ab52895 * ramp_length;
+        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
+        let h_d2fe59b856 = h_3211f27028 * h_6a0e839f8d;
+        let h_77d8e5476a = T::c(0.05) * h_d2fe59b856;
+        let h_1cb34aaae1 = h_77d8e5476a + h_a3fd57e3d2;
+        let h_a164d4c91c = h_1cb34aaae1 * h_77c8e3be9f;
+        let h_27ebf86c74 = h_6f72b0dcec + h_a164d4c91c;
+        let h_a272f50af4 = h_27ebf86c74 * h_5259e7fcd5;
+        let h_058c8b5df8 = h_93aa1d21f0 + h_a272f50af4;
+        let k_4d46bb49b8 = h_058c8b5df8;
+        let h_3b44bf06ad = h_4b4b000796 * h_64a3138809;
+        let h_e29e5471fc = h_36da30f946 * h_e3403376eb;
+        let h_f3303f1ec4 = h_3b44bf06ad + h_e29e5471fc;
+        let h_e4ae3883c7 = h_f3303f1ec4 * ramp_length;
+        let k_4f9105feed = h_e4ae3883c7;
+        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
+        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
+        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
+        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
+        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
+        let k_50a048898c = h_6ed93613c2;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_569ff8d0b6 = h_1aba44d3f1 + h_fda7dc28f5;
+        let h_c4d4d1426f = gravity * h_7f5bd80982;
+        let h_2c570fe538 = h_569ff8d0b6 + h_c4d4d1426f;
+        let k_5183c758dd = h_2c570fe538;
+        let h_ac4c4c3215 = h_5e862e711c + h_98215528fe;
+        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_b4bc80ee48 = gravity * h_5014c7988d;
+        let h_88f7cc3f28 = h_ac4c4c3215 + h_b4bc80ee48;
+        let k_5183c858dd = h_88f7cc3f28;
+        let h_bd3d1ad6bc = h_a5e9a65be3 * pivot_z;
+        let h_f3c5a2489d = -(h_5d75f4917a);
+        let h_2d63dfb00e = h_bd3d1ad6bc + h_f3c5a2489d;
+        let h_53dc2335db = h_2d63dfb00e * ramp_length;
+        let h_7b1cac7bca = h_445caeecce * h_475b0c0bd9;
+        let h_bfccdeeb3b = h_53dc2335db + h_7b1cac7bca;
+        let h_d4a77f9cac = h_bfccdeeb3b * ramp_length;
+        let h_f3d96ee57b = h_26ab6300a2 * pivot_z;
+        let h_1ad40996f3 = h_d4a77f9cac + h_f3d96ee57b;
+        let h_70fadeace7 = h_1ad40996f3 * ramp_length;
+        let h_ca816cae99 = h_08ca3cfabf * pivot_z;
+        let h_74d6637986 = h_70fadeace7 + h_ca816cae99;
+        let k_5186b7ebb5 = h_74d6637986;
+        let k_52795b376f = h_7dc535abc7;
+        let h_b58b88c0eb = -(h_c57cd3ecdd);
+        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
+        let k_52a25929f8 = h_a6ae022208;
+        let k_53cfebd969 = h_8cf89c6b89;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_55818fb105 = h_e4ae3883c7;
+        let k_560dafe499 = h_7dc535abc7;
+        let k_56da3c9c18 = h_d92ec79f0b;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_e88fb6b0bb = T::c(-0.05) * h_d2fe59b856;
+        let h_a783764471 = h_7b7132dfb7 + h_e88fb6b0bb;
+        let h_f4689ab9b7 = h_77c8e3be9f * h_a783764471;
+        let h_d7c6bee29d = h_5e2f11d8b8 + h_f4689ab9b7;
+        let h_c7b6f757e3 = h_5259e7fcd5 * h_d7c6bee29d;
+        let h_2d20f1cbf0 = T::c(0.3) * h_e87c0bc73d;
+        let h_51eba18172 = T::c(-1.25) * h_6223989564;
+        let h_55736faa46 = h_2d20f1cbf0 + h_51eba18172;
+        let h_34a51cd651 = h_55736faa46 * ramp_length;
+        let h_7bfd3d0652 = T::c(2.0) * h_4bbf235ac6;
+        let h_aa91c1e0ad = h_7bfd3d0652 + h_82e059cd1e;
+        let h_69e1052945 = h_7a402b5b5c * h_aa91c1e0ad;
+        let h_edb5540ed1 = h_34a51cd651 + h_69e1052945;
+        let h_26cd5c27e7 = h_edb5540ed1 * ramp_length;
+        let h_8472e0abd0 = T::c(-1.5) * h_4bbf235ac6;
+        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
+        let h_774c3e3be0 = h_8472e0abd0 + h_961da65bd6;
+        let h_83f9479f1c = h_774c3e3be0 * h_8dbed87d34;
+        let h_e5e72c7f33 = h_26cd5c27e7 + h_83f9479f1c;
+        let h_f77d3dc629 = h_e5e72c7f33 * ramp_length;
+        let h_40d1384773 = h_c7b6f757e3 + h_f77d3dc629;
+        let k_580851470b = h_40d1384773;
+        let k_58bf854d3f = h_d4a6dcbdd3;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
+        let k_5b05ba6a2c = h_bb75f7d7a1;
+        let k_5bca342ef8 = h_170ad558f0;
+        let k_5c6da46916 = h_3fbca03b1d;
+        let k_5c6da56916 = h_49ef634b61;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let k_5e656c378b = h_d4a6dcbdd3;
+        let k_5edd6c1434 = h_40d1384773;
+        let h_8e78be71c2 = h_e33490c4e1 * ramp_area_moment;
+        let h_0d41138250 = h_9de411ce5a * ramp_area_moment;
+        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
+        let h_9124b23d97 = T::c(-18.0) * h_5ddcd9e367;
+        let h_0aafcb5a06 = h_c0a22ca4b2 * h_fe0fbf578a;
+        let h_c24c8a8e21 = T::c(6.0) * h_0aafcb5a06;
+        let h_4127662e63 = h_9124b23d97 + h_c24c8a8e21;
+        let h_5938f4f6f4 = h_4127662e63 * ramp_length;
+        let h_526c5e64cd = h_0d41138250 + h_5938f4f6f4;
+        let h_bd75d06ff1 = h_526c5e64cd * ramp_length;
+        let h_ded2b46b70 = h_8e78be71c2 + h_bd75d06ff1;
+        let k_5f2274b1b5 = h_ded2b46b70;
+        let k_60e5ca7a14 = h_3ae210fbb3;
+        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
+        let h_f101229f0f = T::c(-0.25) * h_7a402b5b5c;
+        let h_69eadd455e = h_c738b73b74 * h_f101229f0f;
+        let h_9874a0d245 = h_7a402b5b5c * h_8022c09fa5;
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
+        let h_629a307b44 = h_b4a3bca409 * h_f101229f0f;
+        let h_8395c86250 = h_8dbed87d34 * h_c538eca1d5;
+        let h_27e6dede97 = h_629a307b44 + h_8395c86250;
+        let h_d3025b0b07 = h_27e6dede97 * ramp_length;
+        let h_56afa98439 = h_9874a0d245 + h_d3025b0b07;
+        let h_740e18584a = h_56afa98439 * ramp_length;
+        let h_bd56b31807 = h_82ac9e4b76 * h_8dbed87d34;
+        let h_c8aaddbddc = h_740e18584a + h_bd56b31807;
+        let h_9d07083f01 = h_c8aaddbddc * ramp_length;
+        let h_f88f50eeba = h_69eadd455e + h_9d07083f01;
+        let k_61a63ffe87 = h_f88f50eeba;
+        let h_9d2cfe022c = h_2429103298 * h_36da30f946;
+        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
+        let h_a3938fb59b = h_9d2cfe022c + h_f65318dc4e;
+        let h_b222cb8f18 = h_a3938fb59b * ramp_length;
+        let k_62028b53d4 = h_b222cb8f18;
+        let k_624e56aa62 = h_7dc535abc7;
+        let k_6359dcd9f7 = h_e4ae3883c7;
+        let k_63a6059774 = h_ded2b46b70;
+        let k_65bcc7a525 = h_e4ae3883c7;
+        let k_65de8cc44d = h_1c60df9494;
+        let h_22e25e2689 = T::c(-0.1) * h_2700e14367;
+        let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
+        let h_ec2327d1c9 = h_22e25e2689 + h_a237d0d9f4;
+        let h_96406c36ce = h_ec2327d1c9 * ramp_support;
+        let h_40ccabb4c8 = h_96406c36ce + h_b9ca03f5c8;
+        let h_431dec6845 = h_40ccabb4c8 * h_77c8e3be9f;
+        let h_69f8e9d64b = h_431dec6845 + h_5e2f11d8b8;
+        let h_c3f189c090 = h_5259e7fcd5 * h_69f8e9d64b;
+        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
+        let h_ed44e29ab7 = T::c(1.8) * h_3708d58b00;
+        let h_da1b836c34 = h_647ff02d98 + h_ed44e29ab7;
+        let h_583b89f25b = h_77c8e3be9f * h_da1b836c34;
+        let h_fa6ddf0456 = h_583b89f25b + h_961da65bd6;
+        let h_5cfc890656 = h_8dbed87d34 * h_fa6ddf0456;
+        let h_0473354a60 = T::c(4.0) * h_b9ca03f5c8;
+        let h_144e679fca = T::c(-4.5) * h_3708d58b00;
+        let h_7631ed8fe0 = h_0473354a60 + h_144e679fca;
+        let h_ae5308c77f = h_7631ed8fe0 * h_77c8e3be9f;
+        let h_bfb8ec5091 = h_82e059cd1e + h_ae5308c77f;
+        let h_512125e313 = h_7a402b5b5c * h_bfb8ec5091;
+        let h_8b56630992 = T::c(-2.5) * h_b9ca03f5c8;
+        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
+        let h_a504fc1c25 = h_8b56630992 + h_e61e23fc90;
+        let h_62b922e28a = h_8dbed87d34 * h_a504fc1c25;
+        let h_28ff963238 = T::c(1.8) * h_2818009615;
+        let h_40f262c39a = T::c(-0.3) * h_8ecb03c9dd;
+        let h_d3dbfe38fd = h_28ff963238 + h_40f262c39a;
+        let h_77d06dd809 = h_d3dbfe38fd * ramp_length;
+        let h_f9b091ef19 = T::c(0.6) * h_b9ca03f5c8;
+        let h_bbafe2d192 = h_144e679fca + h_f9b091ef19;
+        let h_aa708e5c71 = h_7a402b5b5c * h_bbafe2d192;
+        let h_0809d98341 = h_77d06dd809 + h_aa708e5c71;
+        let h_ae0eb45e42 = h_0809d98341 * ramp_length;
+        let h_2c1019fc99 = h_62b922e28a + h_ae0eb45e42;
+        let h_84924372fc = h_2c1019fc99 * ramp_length;
+        let h_b0e0e2d1e6 = h_512125e313 + h_84924372fc;
+        let h_ac08a9f362 = h_b0e0e2d1e6 * ramp_length;
+        let h_ff4c12ea50 = h_5cfc890656 + h_ac08a9f362;
+        let h_df27da0a1e = h_ff4c12ea50 * ramp_length;
+        let h_08ce6be76b = h_c3f189c090 + h_df27da0a1e;
+        let k_6640df3c58 = h_08ce6be76b;
+        let k_672b28d3ba = h_e698b8135e;
+        let k_67cc5bc4e6 = h_bdf98313e2;
+        let k_68c5530fcd = h_e159fb2b95;
+        let k_68c5560fcd = h_536bd48556;
+        let k_6ba99c3cee = h_1b40491d85;
+        let k_6d608cfb59 = h_0b02788efe;
+        let k_6dd3d8ea30 = h_1c60df9494;
+        let k_6e6828019d = h_43bde59b47;
+        let k_6fd08f6409 = h_f5f11d7db2;
+        let k_6fe0e2cbc9 = h_1c60df9494;
+        let k_7209ef9df8 = h_058c8b5df8;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
+        let k_726c3dafea = h_e48d826f7f;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
+        let k_745805888e = h_66bb09a098;
+        let k_79ac8fede4 = h_367da36714;
+        let k_79af5efc44 = h_d4a6dcbdd3;
+        let k_7a69981450 = h_40d1384773;
+        let h_49e58b77e1 = T::c(12.0) * h_00e7632acf;
+        let h_ac82d04c96 = T::c(-24.0) * h_cd39ce98a8;
+        let h_0e1e9db2b4 = h_49e58b77e1 + h_ac82d04c96;
+        let h_f1cf9d84cc = h_0e1e9db2b4 * ramp_support;
+        let h_470b3758dd = h_d75390fecb + h_f1cf9d84cc;
+        let h_799103d82f = h_470b3758dd * h_6fa570b832;
+        let h_22e9df728b = T::c(-36.0) * h_57f3213d02;
+        let h_395e96454d = h_22e9df728b + h_2d15141fcf;
+        let h_65aaaa87f7 = h_395e96454d * h_6fa570b832;
+        let h_31841900df = T::c(-12.0) * h_4cb8abc5c9;
+        let h_c2441fda7a = T::c(36.0) * h_916001e609;
+        let h_0de7e8e5a6 = h_31841900df + h_c2441fda7a;
+        let h_d3cda9e46f = h_0de7e8e5a6 * ramp_length;
+        let h_89f3e80726 = h_65aaaa87f7 + h_d3cda9e46f;
+        let h_cad163e1bb = h_89f3e80726 * ramp_length;
+        let h_3756b06a3f = h_799103d82f + h_cad163e1bb;
+        let k_7abc2f1c3b = h_3756b06a3f;
+        let h_99fef5b2ef = h_4ec866dac6 * h_e4fbadb39c;
+        let h_b79f9624fc = h_6fa570b832 * h_d33367ecd4;
+        let h_e52b83f67e = h_99fef5b2ef + h_b79f9624fc;
+        let k_7abc341c3b = h_e52b83f67e;
+        let k_7b22dced88 = h_cf0afe2af0;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_7b95632626 = h_3a06a777b5;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7be4bf5857 = h_bdf98313e2;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let k_7f736f19c9 = h_bdf98313e2;
+        let k_7f74233e67 = h_7ecc3bb7d0;
+        let k_7fbd6549d3 = h_74d6637986;
+        let h_8eeb794f69 = T::c(-4.0) * h_18d84ec9b9;
+        let k_83347cd0ab = h_8eeb794f69;
+        let k_833483d0ab = h_e52b83f67e;
+        let h_21b536a3ca = gravity * turret_mass;
+        let k_83707ffca4 = h_21b536a3ca;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
+        let k_837080fca4 = h_44101bc23a;
+        let k_83aebaf72f = h_43bde59b47;
+        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let k_86150b2d27 = h_80537bf44e;
+        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
+        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
+        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
+        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
+        let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
+        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
+        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
+        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
+        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
+        let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
+        let h_3ce886dfcd = h_04ea829e61 * h_0735d39b9b;
+        let h_01171b7e41 = h_3b7b607ad0 + h_3ce886dfcd;
+        let h_cacdb7ee4e = h_01171b7e41 * ramp_length;
+        let h_0778f85c23 = h_6f91f47590 + h_cacdb7ee4e;
+        let h_362ec9f272 = h_0778f85c23 * ramp_length;
         let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
         let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
         let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
         let h_5f84de386e = h_9247c0c720 * h_9dcd04426b;
-        let h_957fc9e6df = h_4bc785fabd + h_5f84de386e;
-        let h_3bfc020148 = h_957fc9e6df * ramp_length;
+        let h_c3fa3aec02 = h_362ec9f272 + h_5f84de386e;
+        let h_2c03e86f3e = h_c3fa3aec02 * ramp_length;
         let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
         let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
         let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
@@ -1748,440 +2089,431 @@ impl<T: Real> Prepared<T> {
         let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
         let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
         let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
-        let h_60f936e0bd = h_3bfc020148 + h_c5c7e8bbc5;
-        let h_c5679d6a8e = h_60f936e0bd * ramp_length;
-        let h_eafa8c1731 = h_63efa2fea8 + h_c5679d6a8e;
-        let h_226fa8a46c = h_eafa8c1731 * ramp_length;
-        let h_04097e3173 = h_0cf7a4437c + h_226fa8a46c;
-        let h_c76aff1ea6 = h_04097e3173 * ramp_length;
-        let h_bbab2da28a = h_0de1d2b80a + h_c76aff1ea6;
-        let h_0225e44d64 = T::c(-0.25) * h_bbab2da28a;
-        let h_54789aa3f0 = T::c(0.5) * h_5175444006;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
-        let h_3f889ab151 = h_54789aa3f0 * h_674b29f070;
-        let h_1563ebefe0 = h_3f889ab151 * pivot_z;
-        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
+        let h_99cb1037ad = h_2c03e86f3e + h_c5c7e8bbc5;
+        let h_1d441a0398 = h_99cb1037ad * ramp_length;
+        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
+        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
+        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
+        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
+        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
+        let h_2f94a945d2 = h_1d441a0398 + h_63efa2fea8;
+        let h_f30b6c98bd = h_2f94a945d2 * ramp_length;
+        let h_b71ead8984 = h_0cf7a4437c + h_f30b6c98bd;
+        let h_11597e4b1c = h_b71ead8984 * ramp_length;
+        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
+        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
+        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
+        let h_29079482c1 = h_5c40cb00c0 * h_bb8c0fce9e;
+        let h_5bf5cee32d = h_11597e4b1c + h_29079482c1;
+        let k_875d642203 = h_5bf5cee32d;
+        let h_232df8fc4e = h_5175444006 * h_674b29f070;
+        let h_0798fc6663 = T::c(-0.5) * h_232df8fc4e;
+        let h_9bcf010ab7 = h_9204b6740b * h_9dcd04426b;
+        let h_541c5ed72d = h_53e3766aa4 * ramp_mass_per_length;
+        let h_7cb7e5438b = h_04ea829e61 * h_c538eca1d5;
+        let h_e713516c7f = T::c(-0.5) * h_2e533ffd02;
+        let h_abdb6e1905 = h_7cb7e5438b + h_e713516c7f;
+        let h_950b64bdad = h_abdb6e1905 * ramp_length;
+        let h_501521a981 = h_541c5ed72d + h_950b64bdad;
+        let h_e6317aa30f = h_501521a981 * ramp_length;
+        let h_a8ae618448 = h_9bcf010ab7 + h_e6317aa30f;
+        let h_8046aefaf4 = h_a8ae618448 * ramp_length;
+        let h_4329210e2c = h_0798fc6663 + h_8046aefaf4;
+        let k_8954e53031 = h_4329210e2c;
+        let k_8a0ec0f2de = h_b941a58534;
+        let h_95c3046562 = T::c(-12.0) * h_00e7632acf;
+        let h_b2b178f0ee = T::c(24.0) * h_cd39ce98a8;
+        let h_54901196c8 = h_95c3046562 + h_b2b178f0ee;
+        let h_8bf97780d7 = h_54901196c8 * ramp_support;
+        let h_2dfcbb27cf = h_3d2975643f + h_8bf97780d7;
+        let h_67a8cec15e = h_2dfcbb27cf * h_6fa570b832;
+        let h_509f9cc30a = T::c(36.0) * h_57f3213d02;
+        let h_c6934b77be = h_42e8aac1d2 + h_509f9cc30a;
+        let h_1fbe54a2de = h_6fa570b832 * h_c6934b77be;
+        let h_44dae9e44b = T::c(-36.0) * h_916001e609;
+        let h_a864199704 = T::c(12.0) * h_4cb8abc5c9;
+        let h_1352c117b5 = h_44dae9e44b + h_a864199704;
+        let h_232a3f03c0 = h_1352c117b5 * ramp_length;
+        let h_83c8371c6c = h_1fbe54a2de + h_232a3f03c0;
+        let h_874fc3b0c5 = h_83c8371c6c * ramp_length;
+        let h_b129641f9a = h_67a8cec15e + h_874fc3b0c5;
+        let k_8b0c54fb19 = h_b129641f9a;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let h_69be1ea715 = T::c(0.25) * h_7a402b5b5c;
+        let h_1411648b09 = h_69be1ea715 * h_b4a3bca409;
+        let h_9c82b1bc4f = h_5e8313e819 * h_8dbed87d34;
+        let h_2fc5193c54 = h_1411648b09 + h_9c82b1bc4f;
+        let h_41f3095b72 = h_2fc5193c54 * ramp_length;
+        let h_acb2882e0e = h_445caeecce * h_7a402b5b5c;
+        let h_d629997c92 = h_41f3095b72 + h_acb2882e0e;
+        let h_a670b0e74f = h_d629997c92 * ramp_length;
+        let h_e3bb4fa61a = h_8dbed87d34 * h_9f39f93aa0;
+        let h_e24d16d7ac = h_a670b0e74f + h_e3bb4fa61a;
+        let h_4f8bc9b4c5 = h_e24d16d7ac * ramp_length;
+        let h_f781aba221 = h_69be1ea715 * h_c738b73b74;
+        let h_267bcb28f8 = h_4f8bc9b4c5 + h_f781aba221;
+        let k_8dd5a44439 = h_267bcb28f8;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let h_b03e70a550 = h_5014c7988d + h_69ca79d154;
+        let k_8f8d6f1dec = h_b03e70a550;
+        let k_8fac629698 = h_e4ae3883c7;
+        let k_90b36d5eee = h_3ae210fbb3;
+        let k_9178336308 = h_8db51cdd4f;
+        let k_96c8eb6803 = h_3d978dbfe5;
+        let h_2e7d2dfcfd = T::c(0.5) * h_ef1f1ce7cc;
         let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
         let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
-        let h_ae13aa260f = h_5b2a35a620 * h_9dcd04426b;
-        let h_25f323ba40 = h_ae13aa260f * pivot_z;
-        let h_9160ecaefc = T::c(-2.0) * h_c538eca1d5;
-        let h_1f51cc14c8 = h_9160ecaefc * h_9dcd04426b;
-        let h_a2f3d2717e = h_1f51cc14c8 * pivot_z;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_928098c3cb = T::c(0.5) * h_da8628fa83;
-        let h_d892f80e32 = h_1fee1cc90a * h_928098c3cb;
-        let h_d33c48127f = h_d892f80e32 * pivot_z;
-        let h_435eeb11ba = h_a2f3d2717e + h_d33c48127f;
-        let h_7af24fad90 = h_435eeb11ba * ramp_length;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
+        let h_00ec39237b = h_36d354f946 * h_5b2a35a620;
         let h_d160077d4f = T::c(3.0) * h_9826bfc815;
         let h_18b77396d9 = h_768825418a + h_d160077d4f;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
         let h_8d85e0d502 = h_18b77396d9 * h_475b0c0bd9;
-        let h_1c4b6ee561 = h_7af24fad90 + h_8d85e0d502;
-        let h_e9bcae07b5 = h_1c4b6ee561 * ramp_length;
-        let h_d8aaa56310 = h_25f323ba40 + h_e9bcae07b5;
-        let h_61486b5aeb = h_d8aaa56310 * ramp_length;
-        let h_4bd3a429d4 = h_1563ebefe0 + h_61486b5aeb;
-        let h_077e850498 = T::c(-0.5) * h_4bd3a429d4;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_428c8e85e1 = T::c(-2.0) * h_5d75f4917a;
+        let h_67c8a33389 = T::c(0.5) * h_f557d35eca;
+        let h_39232ce6c8 = h_428c8e85e1 + h_67c8a33389;
+        let h_dd619202b5 = h_39232ce6c8 * ramp_length;
+        let h_8544c3a306 = h_8d85e0d502 + h_dd619202b5;
+        let h_f2e841a0f9 = h_8544c3a306 * ramp_length;
+        let h_a2ef2411fe = h_00ec39237b + h_f2e841a0f9;
+        let h_e49ffb1bc7 = h_a2ef2411fe * ramp_length;
+        let h_1657e40bcb = h_2e7d2dfcfd + h_e49ffb1bc7;
+        let k_986fdf9086 = h_1657e40bcb;
+        let k_9965549067 = h_e4ae3883c7;
+        let k_9997e824c7 = h_4ed0ce2dc7;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
+        let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
+        let h_12fdef82b7 = h_2efb8da702 + h_88277bea77;
+        let h_1ef8cc6f38 = h_12fdef82b7 * ramp_length;
+        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
+        let h_258a62dbaf = h_1ef8cc6f38 + h_a2bda19fda;
+        let k_9c58f905ed = h_258a62dbaf;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e760391cd = h_761a4072a8;
+        let k_a212dff8bd = h_7ecc3bb7d0;
+        let k_a54c2fa192 = h_8793907c2c;
+        let k_a5d7030855 = h_40d1384773;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
+        let k_a729aab06b = h_b07f281c51;
+        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
+        let k_a729adb06b = h_078c7409d9;
+        let k_aaa8d252c1 = h_a6ae022208;
+        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
+        let k_ab790062cf = h_03e6fa15c4;
+        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
+        let h_03a88bc9a4 = T::c(-0.16666666666666666) * h_1636385a15;
+        let h_2f564d24ca = T::c(0.3333333333333333) * h_7d04912891;
+        let h_4070f5e0c9 = h_03a88bc9a4 + h_2f564d24ca;
+        let h_b0e94a5ba1 = h_4070f5e0c9 * ramp_length;
+        let h_75bf49695c = h_638ee5ef69 + h_b0e94a5ba1;
+        let k_ad58bc26e6 = h_75bf49695c;
+        let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
+        let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
+        let h_1a4faff6cb = h_6f466cfbf9 + h_859cab57a1;
+        let h_aea509ad3e = h_1a4faff6cb * ramp_length;
+        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
+        let h_54db499633 = h_aea509ad3e + h_ea6e4a4cea;
+        let k_af9bba298e = h_54db499633;
+        let k_afef5f4ab1 = ground_stiffness;
+        let k_afef644ab1 = ground_stiffness;
+        let h_725370dc5c = T::c(-3.0) * h_4bbf235ac6;
+        let h_e0be5dd994 = T::c(0.4) * h_2318376db4;
+        let h_a9f286efde = h_725370dc5c + h_e0be5dd994;
+        let h_a39d56ff0b = h_a9f286efde * ramp_mass_per_length;
+        let h_af360f4c06 = T::c(-0.3333333333333333) * h_5d5d7ebfca;
+        let h_e5b1cfa45d = T::c(1.6) * h_6b5f48e508;
+        let h_76f746c52e = h_af360f4c06 + h_e5b1cfa45d;
+        let h_e24f05fd21 = h_76f746c52e * ramp_length;
+        let h_9a8e3cf36d = h_a39d56ff0b + h_e24f05fd21;
+        let h_bcc3e78116 = h_9a8e3cf36d * ramp_length;
+        let h_613e29bcd6 = T::c(2.6666666666666665) * h_4bbf235ac6;
+        let h_bb665056db = -(h_2318376db4);
+        let h_beeb7b8794 = h_613e29bcd6 + h_bb665056db;
+        let h_bfccba74c6 = h_9dcd04426b * h_beeb7b8794;
+        let h_1f94238fb6 = h_bcc3e78116 + h_bfccba74c6;
+        let h_1f853cd046 = h_1f94238fb6 * ramp_length;
+        let h_7ac9004cf2 = -(h_4bbf235ac6);
+        let h_690ed61290 = h_7ac9004cf2 + h_961da65bd6;
+        let h_a294e15c9d = h_690ed61290 * h_b04482ee9e;
+        let h_97f4f665db = h_1f853cd046 + h_a294e15c9d;
+        let h_4cbad81d72 = h_97f4f665db * ramp_length;
+        let h_eddb02a84b = T::c(0.06666666666666667) * h_3ac40762e1;
+        let h_4ed136223a = h_4cbad81d72 + h_eddb02a84b;
+        let k_b070ea2527 = h_4ed136223a;
+        let k_b08390147d = h_f88f50eeba;
         let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
-        let h_b03011e81a = T::c(-0.1111111111111111) * h_54124f950c;
-        let h_bd6a2566c8 = h_2700e14367 + h_4d447ee8fd;
-        let h_70141b43a5 = h_bd6a2566c8 * ramp_support;
-        let h_e4d1d4ebf5 = T::c(0.3333333333333333) * h_70141b43a5;
-        let h_fa7f9cf456 = T::c(-0.6666666666666666) * h_b9ca03f5c8;
-        let h_55ab1552b7 = h_e4d1d4ebf5 + h_fa7f9cf456;
-        let h_bc1c56f4b5 = h_55ab1552b7 * ramp_support;
-        let h_fa5fc8e786 = h_b03011e81a + h_bc1c56f4b5;
-        let h_14c7042a85 = h_c0a22ca4b2 * h_fa5fc8e786;
-        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
-        let h_fe0fbf578a = h_93cdbf615c * ramp_length;
-        let h_adde983e86 = T::c(-0.3333333333333333) * h_c0a22ca4b2 * h_fe0fbf578a;
-        let h_726074cfc8 = h_5ddcd9e367 + h_adde983e86;
-        let h_27424f861c = h_726074cfc8 * ramp_length;
-        let h_077dffc10e = T::c(0.3333333333333333) * h_b9ca03f5c8;
-        let h_5523ee55e2 = -(h_3708d58b00);
-        let h_99b467408d = h_077dffc10e + h_5523ee55e2;
-        let h_c50b136dc6 = h_99b467408d * h_c0a22ca4b2;
-        let h_89140a56ff = h_27424f861c + h_c50b136dc6;
-        let h_1a5ca01678 = h_89140a56ff * ramp_length;
-        let h_d04b83dc84 = h_14c7042a85 + h_1a5ca01678;
-        let h_1009feb822 = T::c(-36.0) * h_d04b83dc84;
-        let h_77c7027acc = support_a * support_a;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
-        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
-        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
-        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
-        let h_4ddfdfa1ff = h_54789aa3f0 * h_7a402b5b5c * h_c538eca1d5;
-        let h_d69c1ef053 = T::c(0.5) * ramp_length;
-        let h_86fcfe9392 = h_7a402b5b5c * h_d69c1ef053 * h_da8628fa83;
-        let h_8dbed87d34 = gravity * h_9dcd04426b;
-        let h_d8c8bb61c5 = h_8dbed87d34 * h_9160ecaefc;
-        let h_29f17f50a7 = h_86fcfe9392 + h_d8c8bb61c5;
-        let h_54c1de2703 = h_29f17f50a7 * ramp_length;
-        let h_7e2218fea6 = h_18b77396d9 * h_7a402b5b5c;
-        let h_ffb713b09a = h_54c1de2703 + h_7e2218fea6;
-        let h_88b647f6b1 = h_ffb713b09a * ramp_length;
-        let h_9f17dd20fb = h_5b2a35a620 * h_8dbed87d34;
-        let h_91b1bba4eb = h_88b647f6b1 + h_9f17dd20fb;
-        let h_d35568eac2 = h_91b1bba4eb * ramp_length;
-        let h_c9b394639b = h_4ddfdfa1ff + h_d35568eac2;
-        let h_1dd776f0a1 = T::c(0.5) * h_c9b394639b;
-        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
-        let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_c808a52ca2 = h_ae55ca7013 * h_c57cd3ecdd;
-        let h_b2ddb91448 = T::c(-0.5) * h_c808a52ca2;
-        let h_6352c561a1 = h_b2ddb91448 + h_b9ca03f5c8;
-        let h_8987dce25a = h_6352c561a1 * ramp_support;
-        let h_ac28b3389d = T::c(0.3333333333333333) * h_54124f950c;
-        let h_d5cdd26907 = h_8987dce25a + h_ac28b3389d;
-        let h_09bd095648 = h_d5cdd26907 * h_f8cff2ec95;
-        let h_0df42d1667 = T::c(-0.5) * h_da8628fa83;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_8568e431d7 = h_0df42d1667 * h_812ea82cd7;
-        let h_23a2ddc8eb = h_8568e431d7 * h_f8cff2ec95;
-        let h_2672149f4e = h_09bd095648 + h_23a2ddc8eb;
-        let h_1f02fd80d2 = T::c(-12.0) * h_2672149f4e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_281641d92f = h_18b77396d9 * ramp_mass_per_length;
-        let h_a613e47936 = h_1f51cc14c8 + h_d892f80e32;
-        let h_6c1c6a4606 = h_a613e47936 * ramp_length;
-        let h_b8e89d6246 = h_281641d92f + h_6c1c6a4606;
-        let h_841e1098f0 = h_b8e89d6246 * ramp_length;
-        let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
-        let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
-        let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
-        let h_757b781cd7 = support_d * support_d;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let h_2be218d080 = -(h_e14fd72b95);
-        let h_2d0ec2fd3e = T::c(0.5) * h_23905b835c;
-        let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
-        let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_7aeda67f29 = T::c(-1.875) * h_6a0e839f8d * h_8dbed87d34;
-        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
-        let h_f1acfaed83 = T::c(0.45) * h_a42b851733 * h_da8628fa83;
-        let h_f318c0c6e8 = h_7aeda67f29 + h_f1acfaed83;
-        let h_603bc96b4c = h_f318c0c6e8 * ramp_length;
-        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_73f122d392 = h_49de9da116 * h_6a0e839f8d;
-        let h_3c786b4b95 = h_5e2f11d8b8 + h_73f122d392;
-        let h_6ad65445f2 = h_3c786b4b95 * h_7a402b5b5c;
-        let h_53d999e6cc = h_603bc96b4c + h_6ad65445f2;
-        let h_38c431e63c = h_53d999e6cc * ramp_length;
-        let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
-        let h_9f1984d652 = T::c(-2.25) * h_4bbf235ac6;
-        let h_7be0ac55f5 = h_2318376db4 + h_9f1984d652;
-        let h_9c1eae96bc = h_7be0ac55f5 * h_8dbed87d34;
-        let h_9a82d23be5 = h_38c431e63c + h_9c1eae96bc;
-        let h_0a13a70de8 = h_9a82d23be5 * ramp_length;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_1a0bb703d4 = T::c(-0.75) * h_2318376db4;
-        let h_16f4b62a5e = T::c(0.75) * h_b9ca03f5c8;
-        let h_7933452ccd = T::c(-0.075) * h_c808a52ca2;
-        let h_fcf12110d8 = h_16f4b62a5e + h_7933452ccd;
-        let h_4b2563599c = h_77c8e3be9f * h_fcf12110d8;
-        let h_7ad5981ab8 = h_1a0bb703d4 + h_4b2563599c;
-        let h_8e4cdcb6a7 = h_5259e7fcd5 * h_7ad5981ab8;
-        let h_6b4e8124f9 = h_0a13a70de8 + h_8e4cdcb6a7;
-        let h_34937b2e95 = T::c(0.6666666666666666) * h_6b4e8124f9;
-        let h_35c2ea3a99 = T::c(-0.6666666666666666) * h_6b4e8124f9;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_b481d84cc7 = T::c(-0.6666666666666666) * h_5a58d6506a * h_b04482ee9e;
-        let h_25715299fc = T::c(-0.4) * h_1fee1cc90a * h_8848f41800;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_d271e0bced = h_25715299fc + h_6fc0cd2daa;
-        let h_da03d5e325 = h_d271e0bced * ramp_length;
-        let h_7c11d458af = h_b481d84cc7 + h_da03d5e325;
-        let h_9039208701 = h_7c11d458af * ramp_length;
-        let h_42b179262a = T::c(-0.25) * h_9039208701;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
-        let h_44101bc23a = h_21b536a3ca * turret_x;
         let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
-        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
-        let h_576054b52f = T::c(-0.75) * h_6a512a8187;
-        let h_90bd4ca55e = h_1fee1cc90a * h_576054b52f;
-        let h_18c4cc638a = h_0886cfb077 + h_90bd4ca55e;
-        let h_b2670c8c70 = h_18c4cc638a * h_bb9fa26f7c;
-        let h_4addc5adbf = T::c(0.3333333333333333) * h_b2670c8c70;
-        let h_39d23ec730 = T::c(-0.75) * h_5259e7fcd5 * h_5a58d6506a;
-        let h_999125ab8e = h_5a58d6506a * h_8dbed87d34;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_a532a3e7bb = T::c(-0.5) * h_8848f41800 * h_98215528fe;
-        let h_e161b22d09 = h_999125ab8e + h_a532a3e7bb;
-        let h_5a161ca281 = h_e161b22d09 * ramp_length;
-        let h_519e8b010c = h_39d23ec730 + h_5a161ca281;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
-        let h_785c08c0ea = h_ad42af8da6 * support_a;
-        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
-        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
-        let h_a33ffc6964 = h_55f4db825f * pivot_z;
-        let h_23fa90548c = h_2e81b5cd71 + h_a33ffc6964;
-        let h_60d3aa884c = h_23fa90548c * ramp_length;
-        let h_2e8841cd71 = h_0886cfb077 * pivot_x;
-        let h_a346886964 = h_55f4db825f * pivot_x;
-        let h_e4354487d3 = h_2e8841cd71 + h_a346886964;
-        let h_6250961fa2 = h_e4354487d3 * ramp_length;
-        let h_6452a9b4ca = -(h_0b606b693e);
-        let h_6d98f0aa6d = T::c(4.0) * h_18d84ec9b9;
-        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
-        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
-        let h_19d0aafe7c = h_6a512a8187 * h_8dbed87d34;
-        let h_3ee6451ea6 = T::c(-0.6666666666666666) * h_a42b851733;
-        let h_0ce8611f53 = h_19d0aafe7c + h_3ee6451ea6;
-        let h_73e0f0cbfa = h_0ce8611f53 * ramp_length;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
-        let h_8452a56d8e = T::c(36.0) * h_d04b83dc84;
-        let h_156a67efe0 = h_3f889ab151 * pivot_x;
-        let h_25ec47ba40 = h_ae13aa260f * pivot_x;
-        let h_a2ecf6717e = h_1f51cc14c8 * pivot_x;
-        let h_d34354127f = h_d892f80e32 * pivot_x;
-        let h_98e1d817e1 = h_a2ecf6717e + h_d34354127f;
-        let h_5a8cc0ead9 = h_98e1d817e1 * ramp_length;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_b332749d76 = h_18b77396d9 * h_89e613965b;
-        let h_4f57a605b6 = h_5a8cc0ead9 + h_b332749d76;
-        let h_c0ec7b7974 = h_4f57a605b6 * ramp_length;
-        let h_e2bb26c8a5 = h_25ec47ba40 + h_c0ec7b7974;
-        let h_72b89eac67 = h_e2bb26c8a5 * ramp_length;
-        let h_849d588404 = h_156a67efe0 + h_72b89eac67;
-        let h_8532558bc9 = T::c(-0.5) * h_9039208701;
-        let h_4bf3b7b951 = T::c(-0.06666666666666667) * h_674b29f070 * h_6a512a8187
-            * h_9ffefc4aa0 * h_fdac39ae61;
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_79f34ab3d9 = T::c(0.3333333333333333) * h_2e533ffd02 * h_6a512a8187;
-        let h_89dbbb611c = T::c(-1.6) * h_6a0e839f8d * h_9dcd04426b;
-        let h_64fc4bb040 = h_79f34ab3d9 + h_89dbbb611c;
-        let h_c5efb3540d = h_64fc4bb040 * ramp_length;
-        let h_7f45aba0b5 = h_00d55f2179 + h_73f122d392;
-        let h_dc1ab6aac5 = h_7f45aba0b5 * ramp_mass_per_length;
-        let h_bea003c3bf = h_c5efb3540d + h_dc1ab6aac5;
-        let h_21ab600572 = h_bea003c3bf * ramp_length;
+        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
+        let k_b1f52362d2 = h_3e65567fe2;
+        let h_0ca9fd0194 = T::c(-0.06666666666666667) * h_3ac40762e1;
+        let h_109c4ac586 = h_4bbf235ac6 + h_ff15fe5f97;
+        let h_38bbe792fd = h_109c4ac586 * h_b04482ee9e;
         let h_d64972cea8 = T::c(-2.6666666666666665) * h_4bbf235ac6;
         let h_c972a5c297 = h_2318376db4 + h_d64972cea8;
         let h_353e297f1a = h_9dcd04426b * h_c972a5c297;
-        let h_b1d873314f = h_21ab600572 + h_353e297f1a;
-        let h_1defa14498 = h_b1d873314f * ramp_length;
-        let h_109c4ac586 = h_4bbf235ac6 + h_ff15fe5f97;
-        let h_38bbe792fd = h_109c4ac586 * h_b04482ee9e;
-        let h_3aed7725f0 = h_1defa14498 + h_38bbe792fd;
-        let h_4e8db76c8c = h_3aed7725f0 * ramp_length;
-        let h_daffec21f8 = h_4bf3b7b951 + h_4e8db76c8c;
-        let h_86c626c10a = -(h_daffec21f8);
-        let h_871160d26c = T::c(0.3333333333333333) * h_519e8b010c;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_945091bf83 = T::c(0.3333333333333333) * h_5d5d7ebfca;
+        let h_bb1400bc89 = T::c(-1.6) * h_6b5f48e508;
+        let h_b9f3829abd = h_945091bf83 + h_bb1400bc89;
+        let h_67d6c94d4c = h_b9f3829abd * ramp_length;
+        let h_73f122d392 = h_49de9da116 * h_6a0e839f8d;
+        let h_7f45aba0b5 = h_00d55f2179 + h_73f122d392;
+        let h_dc1ab6aac5 = h_7f45aba0b5 * ramp_mass_per_length;
+        let h_5eca0f8796 = h_67d6c94d4c + h_dc1ab6aac5;
+        let h_bf9688939f = h_5eca0f8796 * ramp_length;
+        let h_9dc3d27a38 = h_353e297f1a + h_bf9688939f;
+        let h_a998d31acc = h_9dc3d27a38 * ramp_length;
+        let h_f4a4c073d6 = h_38bbe792fd + h_a998d31acc;
+        let h_f993d4b1b3 = h_f4a4c073d6 * ramp_length;
+        let h_a71b008cc9 = h_0ca9fd0194 + h_f993d4b1b3;
+        let k_b202f7e11f = h_a71b008cc9;
+        let k_b296a2bc2b = h_267bcb28f8;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_dd98c53862 = turret_x * turret_x;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_76d286915f = h_45deab066b + h_ca355debad;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_961c6cfbb6 = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
-            + h_45deab066b + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_93b1c27782 = T::c(0.5) * h_961c6cfbb6;
-        let h_74277aa81a = gravity * h_1c30d8aeff;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
-        let h_5e7908341e = T::c(-0.15) * h_2700e14367;
-        let h_a56365d73d = T::c(-0.45) * h_4d447ee8fd;
-        let h_c20b0b238c = h_5e7908341e + h_a56365d73d;
-        let h_032dc41047 = h_c20b0b238c * ramp_support;
-        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
-        let h_2021051025 = h_032dc41047 + h_39e9b3f66d;
-        let h_396cd370e2 = h_2021051025 * h_77c8e3be9f;
-        let h_c10582fc55 = h_1a0bb703d4 + h_396cd370e2;
-        let h_34aa2adea0 = h_5259e7fcd5 * h_c10582fc55;
-        let h_a3e26267b5 = T::c(2.7) * h_3708d58b00;
-        let h_bc17e8da07 = T::c(-4.5) * h_b9ca03f5c8;
-        let h_002bf098a0 = h_a3e26267b5 + h_bc17e8da07;
-        let h_06f91e791b = h_002bf098a0 * h_77c8e3be9f;
-        let h_0bbc4b3c96 = h_06f91e791b + h_2318376db4;
-        let h_238102b022 = h_0bbc4b3c96 * h_8dbed87d34;
-        let h_2fa195ae94 = T::c(-6.75) * h_3708d58b00;
-        let h_a91799b4d0 = h_2fa195ae94 + h_cee5ebf400;
-        let h_9f37828868 = h_77c8e3be9f * h_a91799b4d0;
-        let h_0140fa4df0 = h_5e2f11d8b8 + h_9f37828868;
-        let h_9a5a0ca8fa = h_0140fa4df0 * h_7a402b5b5c;
-        let h_0280af5e46 = T::c(0.9) * h_b9ca03f5c8;
-        let h_2186d32e2d = h_0280af5e46 + h_2fa195ae94;
-        let h_4d6bbda9a8 = h_2186d32e2d * h_7a402b5b5c;
-        let h_4cc9f62794 = T::c(-0.45) * h_7a402b5b5c * h_fe0fbf578a;
-        let h_d0306d083f = T::c(2.7) * h_0735d39b9b * h_8dbed87d34;
-        let h_62d590a37e = h_4cc9f62794 + h_d0306d083f;
-        let h_7cb45e2a4f = h_62d590a37e * ramp_length;
-        let h_d77aa4c4b7 = h_4d6bbda9a8 + h_7cb45e2a4f;
-        let h_4aca257821 = h_d77aa4c4b7 * ramp_length;
-        let h_503bd9b92a = T::c(-3.75) * h_b9ca03f5c8;
-        let h_e7a94069d6 = T::c(9.0) * h_3708d58b00;
-        let h_12bd8676ce = h_503bd9b92a + h_e7a94069d6;
-        let h_9e49e6b7a7 = h_12bd8676ce * h_8dbed87d34;
-        let h_be5788bfb4 = h_4aca257821 + h_9e49e6b7a7;
-        let h_c8519924ce = h_be5788bfb4 * ramp_length;
-        let h_be1504eb2e = h_9a5a0ca8fa + h_c8519924ce;
-        let h_f52f31cd59 = h_be1504eb2e * ramp_length;
-        let h_718142c4dc = h_238102b022 + h_f52f31cd59;
-        let h_6d931debcd = h_718142c4dc * ramp_length;
-        let h_98b05d239d = h_34aa2adea0 + h_6d931debcd;
-        let h_9826318021 = T::c(-0.6666666666666666) * h_98b05d239d;
-        let h_9d62ebf761 = T::c(-0.3333333333333333) * h_98b05d239d;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
-        let h_9e369b3f4c = T::c(0.5) * h_60d3aa884c;
-        let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
-        let h_a5103d4802 = T::c(-0.5) * h_dc1a7f77cf;
-        let h_24b1f7082b = -(h_812ea82cd7);
-        let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
-        let h_aac3c974b0 = -(h_8a21cdc6c3);
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_788f87bcd4 = h_813c2804ce * riding_mass;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_e215d99428 = h_1b11a9599e + h_788f87bcd4 + h_7f4812e227 + h_8e6450c4d8
-            + h_930be219a3;
-        let h_2018459356 = gravity * h_e215d99428;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_ab5775f71a = h_2018459356 + h_fd74b42291;
+        let h_78a5f67d07 = h_2738090a83 + h_8ebce7ecc8;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_c06cf1f643 = chassis_pitch_inertia + h_130d0bbd52;
+        let h_dbd8b4dd1e = h_78a5f67d07 + h_c06cf1f643;
+        let h_de121374f1 = h_76d286915f + h_dbd8b4dd1e;
+        let h_a21944ed06 = T::c(0.5) * h_de121374f1;
+        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
+        let h_0570be72ad = h_5ec9703597 * h_d847e5de7d;
+        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
+        let h_3c1db10271 = h_0570be72ad + h_e6d9ed9b41;
+        let h_f9b3372307 = h_3c1db10271 * ramp_length;
+        let h_44f495f233 = h_a21944ed06 + h_f9b3372307;
+        let k_b2a0e46813 = h_44f495f233;
+        let k_b3bb02e25b = h_f88f50eeba;
+        let k_b659068b42 = h_0b606b693e;
+        let k_b6590b8b42 = h_f490559b3d;
+        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
+        let h_82eb008c50 = T::c(0.06666666666666667) * h_2700e14367;
+        let h_f61657b3de = h_6e20625762 + h_82eb008c50;
+        let h_4018a1e955 = h_5c40cb00c0 * h_f61657b3de;
+        let h_0a4fa62c0d = T::c(5.0) * h_3708d58b00;
+        let h_b6b1ab774c = h_0a4fa62c0d + h_647ff02d98;
+        let h_bf0e48f426 = h_77c8e3be9f * h_b6b1ab774c;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_8cf8578bc3 = h_bf0e48f426 + h_de8316ba0b;
+        let h_3d7f9e2db8 = h_8cf8578bc3 * ramp_mass_per_length;
+        let h_2db320f79d = T::c(1.6) * h_b9ca03f5c8;
+        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
+        let h_e8521e5c22 = h_2db320f79d + h_97cfd3d960;
+        let h_233d93e421 = h_9dcd04426b * h_e8521e5c22;
+        let h_02ba29b0d8 = T::c(-0.3333333333333333) * h_b9ca03f5c8;
+        let h_88312bbd3f = h_02ba29b0d8 + h_168f965d7c;
+        let h_4708be2328 = h_88312bbd3f * ramp_mass_per_length;
+        let h_0a2f2eaef0 = -(h_0735d39b9b * h_9dcd04426b);
+        let h_a8e3bfdba4 = T::c(0.14285714285714285) * h_0009df5ed8;
+        let h_bc0d291b5a = h_0a2f2eaef0 + h_a8e3bfdba4;
+        let h_7971da67cf = h_bc0d291b5a * ramp_length;
+        let h_fb5f616949 = h_4708be2328 + h_7971da67cf;
+        let h_d2971ff572 = h_fb5f616949 * ramp_length;
+        let h_30c2cef189 = h_233d93e421 + h_d2971ff572;
+        let h_433be1872d = h_30c2cef189 * ramp_length;
+        let h_c1cd77460a = h_3d7f9e2db8 + h_433be1872d;
+        let h_52f6ef712b = h_c1cd77460a * ramp_length;
+        let h_273508fa37 = T::c(2.6666666666666665) * h_b9ca03f5c8;
+        let h_36f140b9ae = h_273508fa37 + h_fe0c90e902;
+        let h_64d2a62ffb = h_36f140b9ae * h_77c8e3be9f;
+        let h_ef59e2c697 = h_5e2f11d8b8 + h_64d2a62ffb;
+        let h_aeaa87f815 = h_9dcd04426b * h_ef59e2c697;
+        let h_188bdb038f = h_52f6ef712b + h_aeaa87f815;
+        let h_3ca6bcb452 = h_188bdb038f * ramp_length;
+        let h_919140f325 = h_08df95c262 + h_3708d58b00;
+        let h_1b4be30283 = h_77c8e3be9f * h_919140f325;
+        let h_14100cf6a8 = h_165638748c + h_1b4be30283;
+        let h_3ea2353dde = h_14100cf6a8 * h_b04482ee9e;
+        let h_594a1280f6 = h_3ca6bcb452 + h_3ea2353dde;
+        let h_8739282e4d = h_594a1280f6 * ramp_length;
+        let h_bb0f577a3a = h_4018a1e955 + h_8739282e4d;
+        let k_b7aa0dedaa = h_bb0f577a3a;
+        let k_b7af367183 = h_d4a6dcbdd3;
+        let h_f7d76f185f = -(h_8793907c2c);
+        let k_b93afd5c2c = h_f7d76f185f;
+        let h_f340b20428 = chassis_mass + h_77872a87cf;
+        let h_3304443648 = h_69ca79d154 + h_f340b20428;
+        let h_3da46cf787 = T::c(0.5) * h_3304443648;
+        let h_3c095f2502 = h_3da46cf787 + stabilizer_mass;
+        let k_b9f6876817 = h_3c095f2502;
+        let k_ba862a7d80 = h_b941a58534;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let h_03e61b54cf = T::c(-0.5) * h_70141b43a5;
-        let h_e3cfb48878 = h_03e61b54cf + h_b9ca03f5c8;
-        let h_337f58c368 = h_e3cfb48878 * ramp_support;
-        let h_50abce262a = T::c(0.16666666666666666) * h_54124f950c;
-        let h_975f94691a = h_337f58c368 + h_50abce262a;
-        let h_45f2856360 = h_975f94691a * h_f8cff2ec95;
-        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
-        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
-        let h_2b54874cb9 = h_a3fd57e3d2 + h_ef234cea9f;
-        let h_3fb547b848 = h_2b54874cb9 * h_f8cff2ec95;
-        let h_1cd4fb68d8 = T::c(-1.5) * h_4d447ee8fd * h_f8cff2ec95;
-        let h_2092c94f27 = h_93cdbf615c * h_d69c1ef053 * h_f8cff2ec95;
-        let h_17701e34e3 = h_1cd4fb68d8 + h_2092c94f27;
-        let h_b6896cd59f = h_17701e34e3 * ramp_length;
-        let h_7f2b6c7af2 = h_3fb547b848 + h_b6896cd59f;
-        let h_a4aad6384b = h_7f2b6c7af2 * ramp_length;
-        let h_7094c0d787 = h_45f2856360 + h_a4aad6384b;
-        let h_b402bd2c76 = T::c(12.0) * h_7094c0d787;
-        let h_b8b7b263c1 = T::c(0.5) * h_73e0f0cbfa;
-        let h_bb44a25df0 = -(h_6250961fa2);
-        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
-        let h_be43ff2fa3 = T::c(0.3333333333333333) * h_98b05d239d;
-        let h_4e76e92439 = h_8568e431d7 * h_c0a22ca4b2;
-        let h_8ff5b5ef11 = h_c0a22ca4b2 * h_d5cdd26907;
-        let h_d2fb2ff3e4 = h_4e76e92439 + h_8ff5b5ef11;
-        let h_bec902810a = T::c(-12.0) * h_d2fb2ff3e4;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let h_c16d0f7887 = T::c(0.5) * h_daffec21f8;
-        let h_ca70914203 = T::c(-24.0) * h_7094c0d787;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let h_d24c1aa3ad = T::c(-0.5) * h_bbab2da28a;
-        let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_d92ec79f0b = T::c(2.0) * h_18d84ec9b9;
-        let h_de5d78fe00 = cm_height * h_ad42af8da6;
-        let h_deae5a01e5 = T::c(24.0) * h_7094c0d787;
-        let h_e159fb2b95 = ground_damping * support_a;
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
-        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
-        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
+        let k_bab2667272 = h_b1dd140057;
+        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
+        let k_bab26b7272 = h_4a8fc04e40;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
+        let h_8ada77bc55 = -(h_c022b795ad);
+        let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
+        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
+        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
+        let k_bc0b12be1a = h_09a2b58092;
+        let k_bc29563ea3 = h_058c8b5df8;
+        let k_bd49000970 = h_75bf49695c;
+        let h_5897ac916a = h_36da30f946 * h_9204b6740b;
+        let h_82cf8e2384 = h_53e3766aa4 * h_89e613965b;
+        let h_8d889ceba4 = T::c(-0.5) * pivot_x;
+        let h_addaf2ff34 = h_2e533ffd02 * h_8d889ceba4;
+        let h_92078ec555 = h_c538eca1d5 * pivot_x;
+        let h_b5bf89c8b3 = h_04ea829e61 * h_92078ec555;
+        let h_48a157302e = h_addaf2ff34 + h_b5bf89c8b3;
+        let h_bf597e3475 = h_48a157302e * ramp_length;
+        let h_3e60878cec = h_82cf8e2384 + h_bf597e3475;
+        let h_a5fbb1e662 = h_3e60878cec * ramp_length;
+        let h_fb61d46374 = h_5897ac916a + h_a5fbb1e662;
+        let h_9fd07d8c6d = h_fb61d46374 * ramp_length;
+        let h_ffc0da98fe = h_232df8fc4e * h_8d889ceba4;
+        let h_cb25410e76 = h_9fd07d8c6d + h_ffc0da98fe;
+        let k_bf3ecbe881 = h_cb25410e76;
+        let k_bf661a5b37 = h_64a3138809;
+        let k_c037323efd = h_5700fd6973;
+        let k_c037353efd = h_5700fd6973;
+        let k_c0d12ba986 = h_761a4072a8;
+        let k_c1710a46cf = h_bb0f577a3a;
+        let k_c180c247f8 = h_3ae210fbb3;
+        let k_c1ba39a735 = h_3d978dbfe5;
+        let h_a3b193008e = h_395e96454d * ramp_area_moment;
+        let h_b6cc29b1a4 = T::c(-12.0) * h_0aafcb5a06;
+        let h_e05fd469ad = T::c(36.0) * h_5ddcd9e367;
+        let h_4c358a679f = h_b6cc29b1a4 + h_e05fd469ad;
+        let h_ad21d35a2e = h_4c358a679f * ramp_length;
+        let h_194c9943a4 = h_a3b193008e + h_ad21d35a2e;
+        let h_574bea769e = h_194c9943a4 * ramp_length;
+        let h_e543da1e85 = h_470b3758dd * ramp_area_moment;
+        let h_0044ed741f = h_574bea769e + h_e543da1e85;
+        let k_c1f7d30697 = h_0044ed741f;
+        let k_c1f7d80697 = h_e3ff29e50b;
+        let k_c21836681c = h_bd0cf58eb2;
+        let k_c58d5e43e2 = h_7dc535abc7;
+        let k_c58d5f43e2 = h_cf0afe2af0;
+        let k_c5eded556f = h_9fb437841b;
+        let h_096458e145 = T::c(0.5) * turret_mass;
+        let k_c6c25611f1 = h_096458e145;
+        let k_c7085b9f76 = h_b941a58534;
+        let k_c96edd14e0 = h_bd0cf58eb2;
+        let h_1b90e624df = h_c6934b77be * ramp_area_moment;
+        let h_3eee73a0d7 = T::c(12.0) * h_0aafcb5a06;
+        let h_8778980f3e = T::c(-36.0) * h_5ddcd9e367;
+        let h_dd2f200cb6 = h_3eee73a0d7 + h_8778980f3e;
+        let h_c45f958fac = h_dd2f200cb6 * ramp_length;
+        let h_f4b3ce9e04 = h_1b90e624df + h_c45f958fac;
+        let h_0984dcbc08 = h_f4b3ce9e04 * ramp_length;
+        let h_0fe14a3b27 = h_2dfcbb27cf * ramp_area_moment;
+        let h_c32180d23d = h_0984dcbc08 + h_0fe14a3b27;
+        let k_cabe07458a = h_c32180d23d;
+        let k_cb77e50c3a = h_bdf98313e2;
+        let h_0c8c091ae7 = -(h_f0ab53e620);
+        let k_ce14e2a217 = h_0c8c091ae7;
+        let k_d2cfab1501 = support_d;
+        let k_d4a8e848be = h_058c8b5df8;
+        let k_d4ba4f1c86 = h_e48d826f7f;
+        let h_1d247a2d9f = T::c(0.5) * pivot_x;
+        let h_c6cebe4a8b = h_1d247a2d9f * h_232df8fc4e;
+        let h_92a878a95b = h_36da30f946 * h_5b2a35a620;
+        let h_02837f3f42 = T::c(-2.0) * h_92078ec555 * h_9dcd04426b;
+        let h_791af3ece6 = h_1d247a2d9f * h_2e533ffd02;
+        let h_5ec708e16a = h_02837f3f42 + h_791af3ece6;
+        let h_6f10400f64 = h_5ec708e16a * ramp_length;
+        let h_b332749d76 = h_18b77396d9 * h_89e613965b;
+        let h_0369fa89d5 = h_6f10400f64 + h_b332749d76;
+        let h_d45adb1b3b = h_0369fa89d5 * ramp_length;
+        let h_7c281b162e = h_92a878a95b + h_d45adb1b3b;
+        let h_f474b49000 = h_7c281b162e * ramp_length;
+        let h_cdca44c3c8 = h_c6cebe4a8b + h_f474b49000;
+        let k_d6c3e8bdf7 = h_cdca44c3c8;
+        let k_d8b05b021c = h_267bcb28f8;
+        let k_da6840172b = h_bb0f577a3a;
+        let k_da6845172b = h_7dc535abc7;
+        let k_db2075f090 = h_56b66b8d62;
+        let k_dd61f9107f = ground_damping;
+        let k_dd61fc107f = ground_damping;
+        let k_e21cca2f87 = h_40d1384773;
+        let k_e2c7ca14ee = h_3d978dbfe5;
+        let k_e3d160843c = h_b07f281c51;
+        let k_e3d163843c = h_078c7409d9;
+        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
+        let h_c87ef0868e = h_c022b795ad + h_e38b5ca32d;
+        let h_a1abf83cb1 = h_c87ef0868e * ramp_length;
+        let k_e40900c3e7 = h_a1abf83cb1;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_b26e46740c = h_8c461d9ab9 + h_de121374f1;
+        let k_e4c7ca6ad2 = h_b26e46740c;
+        let h_29dc30669a = -(h_569ff8d0b6);
+        let h_4a4d9767b3 = h_0ab7e72840 + h_e0a3ef142e;
+        let h_759aa54adb = -(h_4a4d9767b3);
+        let h_a963b01adb = h_0aad632840 + h_759aa54adb;
+        let h_ebeb04db27 = gravity * h_a963b01adb;
+        let h_f52f6e1286 = h_29dc30669a + h_ebeb04db27;
+        let k_e5eb0af87c = h_f52f6e1286;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e6de8be0db = h_75bf49695c;
+        let k_e7b6c2620d = h_c383476dc5;
+        let k_e7b6c5620d = h_04c4da379c;
+        let h_c3fdaace24 = h_bb9fa26f7c * h_d847e5de7d;
+        let k_ea45958062 = h_c3fdaace24;
+        let k_eab0b97970 = h_bdf98313e2;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let h_f1a7ea8fa6 = T::c(-0.5) * h_c9b394639b;
-        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
-        let h_2fdea6c868 = h_00b50a5bf0 + h_6a512a8187;
-        let h_4d1e871155 = h_2fdea6c868 * h_9dcd04426b;
-        let h_037fe2d30b = T::c(-2.25) * h_9dcd04426b * h_c538eca1d5;
-        let h_db2b8b85df = T::c(0.6) * h_2e533ffd02;
-        let h_a617024201 = h_037fe2d30b + h_db2b8b85df;
-        let h_1349fdeb6b = h_a617024201 * ramp_length;
-        let h_d679748a06 = h_576054b52f + h_d160077d4f;
-        let h_2f4e452a63 = h_d679748a06 * ramp_mass_per_length;
-        let h_7859262f78 = h_1349fdeb6b + h_2f4e452a63;
-        let h_a5d9c7035a = h_7859262f78 * ramp_length;
-        let h_663af1e32f = h_4d1e871155 + h_a5d9c7035a;
-        let h_145f51530d = h_663af1e32f * h_bb9fa26f7c;
-        let h_1ac574f6a6 = T::c(0.15) * h_674b29f070 * h_a86135c5da;
-        let h_ffb19fea88 = h_145f51530d + h_1ac574f6a6;
-        let h_f25758943d = T::c(-0.3333333333333333) * h_ffb19fea88;
-        let h_f2d1e6fdbf = T::c(-18.0) * h_d04b83dc84;
-        let h_f37948c6a0 = T::c(-0.5) * h_73e0f0cbfa;
-        let h_f95d99b45a = T::c(0.5) * h_849d588404;
-        let h_fe073b97c3 = T::c(-0.5) * h_6250961fa2;
+        let k_ec3b1cb028 = h_edab4337ca;
+        let k_ed0984a74e = h_bd0cf58eb2;
+        let k_eeb39407cd = h_0b02788efe;
+        let k_eeed68a406 = h_f9b3372307;
+        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef839386a3 = h_4ed0ce2dc7;
+        let k_ef839886a3 = h_07938ec868;
+        let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
+        let k_ef96fb666f = h_b4404bac15;
+        let k_f21c74fcf0 = h_967e269873;
+        let k_f3b11d9553 = h_bdf98313e2;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
+        let k_f7c61e6674 = h_3b03d724de;
+        let k_f823950da3 = h_1c60df9494;
+        let k_f8905fc6d4 = h_98215528fe;
+        let k_f89060c6d4 = h_fda7dc28f5;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let k_f8cf2ba40c = h_9b8f73249c;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
+        let h_b46b65e18a = gravity * h_3e3af65253;
+        let h_9f33a2244a = h_9dbe4ca36b + h_b46b65e18a + h_fd74b42291;
+        let k_f9d9faa03c = h_9f33a2244a;
+        let k_fa2a64c523 = h_4ed136223a;
+        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
+        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
+        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
+        let h_f5cdd051c3 = T::c(-0.6666666666666666) * h_eaa9498167;
+        let h_4b1b04ff05 = h_0246c1dfbe + h_f5cdd051c3;
+        let h_07b6028e45 = h_4b1b04ff05 * ramp_length;
+        let k_fa2a67c523 = h_07b6028e45;
+        let h_131c27094f = T::c(0.5) * carriage_mass;
+        let k_fa8c33ea3d = h_131c27094f;
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_56bb0ae0cf = -(h_f340b20428);
+        let h_8d4bea9a62 = h_42d3ff96dd + h_56bb0ae0cf;
+        let h_5836fca38a = gravity * h_8d4bea9a62;
+        let h_c54af230c2 = -(h_ac4c4c3215);
+        let h_2c70c46e43 = h_5836fca38a + h_c54af230c2;
+        let k_fbef89d92a = h_2c70c46e43;
+        let k_fdb3eb3897 = h_07938ec868;
         Prepared {
             gravity,
             chassis_mass,
@@ -2210,542 +2542,283 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
-            h_bb9fa26f7c,
-            h_a862679693,
-            h_489487a9e7,
-            h_0469810c10,
-            h_68023a5fb3,
-            h_dcc9016816,
-            h_8c25c8eba1,
-            h_4e75fd6ec2,
-            h_bb417a9728,
-            h_45565a5aef,
-            h_7eac800008,
-            h_468baa57eb,
-            h_9f588371a8,
-            h_958878b1b9,
-            h_e07c74bb34,
-            h_0e1d485ad2,
-            h_1f00febf80,
-            h_3c1325540e,
-            h_55c2bdae81,
-            h_d24a0eb08c,
-            h_4a3a26ec29,
-            h_0735d39b9b,
-            h_4d447ee8fd,
-            h_8855873e11,
-            h_9ffefc4aa0,
-            h_3d4163b9a1,
-            h_af65d6e2f2,
-            h_6a512a8187,
-            h_77c8e3be9f,
-            h_43138696bd,
-            h_9923dbf3f1,
-            h_71a17f4947,
-            h_9faa9f1796,
-            h_49de9da116,
-            h_c2ef46d381,
-            h_70401606d2,
-            h_de8d3fc6c2,
-            h_b9ca03f5c8,
-            h_2700e14367,
-            h_b9373cf0e6,
-            h_bb8c0fce9e,
-            h_5175444006,
-            h_fdac39ae61,
-            h_0de1d2b80a,
-            h_1ccfb350a4,
-            h_3708d58b00,
-            h_8c432d0e29,
-            h_575bb0f13c,
-            h_8af1bd95c0,
-            h_a272403f70,
-            h_28154c7629,
-            h_21e9c9c221,
-            h_2318376db4,
-            h_ff15fe5f97,
-            h_5c09821722,
-            h_b04482ee9e,
-            h_0cf7a4437c,
-            h_bfc456dc4f,
-            h_e61e23fc90,
-            h_3ee5b0a529,
-            h_9c42cc0352,
-            h_45f39ed48a,
-            h_9dcd04426b,
-            h_63efa2fea8,
-            h_8a3880b878,
-            h_baf0fa88d4,
-            h_4c5faea34b,
-            h_6f91f47590,
-            h_459c482dc2,
-            h_1fee1cc90a,
-            h_8ddcbc886b,
-            h_278d52cc6b,
-            h_3c132b9cde,
-            h_7e6e3a6ae1,
-            h_b67bef4d7e,
-            h_3a7b8c95ba,
-            h_a321e002ef,
-            h_bf6e573563,
-            h_0081aa224b,
-            h_a1c1556de7,
-            h_5df7a9ea60,
-            h_46b067f4a1,
-            h_a86135c5da,
-            h_d0d4e347a2,
-            h_61787c1a6a,
-            h_9157c19ba9,
-            h_ce6b30cdbb,
-            h_93cdbf615c,
-            h_53c8daa21d,
-            h_12fc79de9a,
-            h_72ba66dd83,
-            h_e54a4edcc3,
-            h_4bc785fabd,
-            h_8671cc99a6,
-            h_bbdab45f3f,
-            h_9247c0c720,
-            h_5f84de386e,
-            h_957fc9e6df,
-            h_3bfc020148,
-            h_00d55f2179,
-            h_a690f4e8e1,
-            h_cee5ebf400,
-            h_e12cbcf935,
-            h_dfb4ea4cb1,
-            h_f2364194dd,
-            h_c5c7e8bbc5,
-            h_60f936e0bd,
-            h_c5679d6a8e,
-            h_eafa8c1731,
-            h_226fa8a46c,
-            h_04097e3173,
-            h_c76aff1ea6,
-            h_bbab2da28a,
-            h_0225e44d64,
-            h_54789aa3f0,
-            h_522de4af53,
-            h_f96e560eac,
-            h_0127de4b8b,
-            h_52e7911c55,
-            h_7ca6ad0536,
-            h_c79376ad46,
-            h_c538eca1d5,
-            h_674b29f070,
-            h_3f889ab151,
-            h_1563ebefe0,
-            h_9826bfc815,
-            h_b9585ac255,
-            h_5b2a35a620,
-            h_ae13aa260f,
-            h_25f323ba40,
-            h_9160ecaefc,
-            h_1f51cc14c8,
-            h_a2f3d2717e,
-            h_3306d3d848,
-            h_5508b30e94,
-            h_98704c943d,
-            h_000ae8d525,
-            h_620db3d190,
-            h_e0aa23bfaa,
-            h_da8628fa83,
-            h_928098c3cb,
-            h_d892f80e32,
-            h_d33c48127f,
-            h_435eeb11ba,
-            h_7af24fad90,
-            h_768825418a,
-            h_d160077d4f,
-            h_18b77396d9,
-            h_475b0c0bd9,
-            h_8d85e0d502,
-            h_1c4b6ee561,
-            h_e9bcae07b5,
-            h_d8aaa56310,
-            h_61486b5aeb,
-            h_4bd3a429d4,
-            h_077e850498,
-            h_6116794c7e,
-            h_0da615611b,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_07a9ea4683,
-            h_0ab7e72840,
-            h_0b5647693e,
-            h_0b606b693e,
-            h_7a402b5b5c,
-            h_fb99ddbe5c,
-            h_0ca49569f6,
-            h_c0a22ca4b2,
-            h_54124f950c,
-            h_b03011e81a,
-            h_bd6a2566c8,
-            h_70141b43a5,
-            h_e4d1d4ebf5,
-            h_fa7f9cf456,
-            h_55ab1552b7,
-            h_bc1c56f4b5,
-            h_fa5fc8e786,
-            h_14c7042a85,
-            h_5ddcd9e367,
-            h_fe0fbf578a,
-            h_adde983e86,
-            h_726074cfc8,
-            h_27424f861c,
-            h_077dffc10e,
-            h_5523ee55e2,
-            h_99b467408d,
-            h_c50b136dc6,
-            h_89140a56ff,
-            h_1a5ca01678,
-            h_d04b83dc84,
-            h_1009feb822,
-            h_77c7027acc,
-            h_130d0bbd52,
-            h_b5671880b7,
-            h_48456cd35e,
-            h_7b8d99f1a3,
-            h_8848f41800,
-            h_cc670909f4,
-            h_f8cff2ec95,
-            h_18d84ec9b9,
-            h_77872a87cf,
-            h_15baeaf1c7,
-            h_7da40c1705,
-            h_9af506dbaf,
-            h_72dd334d0b,
-            h_1a1728ca22,
-            h_1a3d66ffaa,
-            h_5e862e711c,
-            h_1aba44d3f1,
-            h_4ddfdfa1ff,
-            h_d69c1ef053,
-            h_86fcfe9392,
-            h_8dbed87d34,
-            h_d8c8bb61c5,
-            h_29f17f50a7,
-            h_54c1de2703,
-            h_7e2218fea6,
-            h_ffb713b09a,
-            h_88b647f6b1,
-            h_9f17dd20fb,
-            h_91b1bba4eb,
-            h_d35568eac2,
-            h_c9b394639b,
-            h_1dd776f0a1,
-            h_1eee1147ef,
-            h_ae55ca7013,
-            h_c57cd3ecdd,
-            h_c808a52ca2,
-            h_b2ddb91448,
-            h_6352c561a1,
-            h_8987dce25a,
-            h_ac28b3389d,
-            h_d5cdd26907,
-            h_09bd095648,
-            h_0df42d1667,
-            h_812ea82cd7,
-            h_8568e431d7,
-            h_23a2ddc8eb,
-            h_2672149f4e,
-            h_1f02fd80d2,
-            h_21b536a3ca,
-            h_281641d92f,
-            h_a613e47936,
-            h_6c1c6a4606,
-            h_b8e89d6246,
-            h_841e1098f0,
-            h_dc92c4c8e5,
-            h_4c8582ac49,
-            h_23905b835c,
-            h_0aad632840,
-            h_367da36714,
-            h_56b66b8d62,
-            h_214b01b72a,
-            h_8cf89c6b89,
-            h_e6fef619ed,
-            h_1c30d8aeff,
-            h_64a3138809,
-            h_24829c7498,
-            h_757b781cd7,
-            h_2738090a83,
-            h_e14fd72b95,
-            h_2be218d080,
-            h_2d0ec2fd3e,
-            h_6f7c5d0550,
-            h_2e81cc36e2,
-            h_6a0e839f8d,
-            h_7aeda67f29,
-            h_a42b851733,
-            h_f1acfaed83,
-            h_f318c0c6e8,
-            h_603bc96b4c,
-            h_5e2f11d8b8,
-            h_73f122d392,
-            h_3c786b4b95,
-            h_6ad65445f2,
-            h_53d999e6cc,
-            h_38c431e63c,
-            h_4bbf235ac6,
-            h_9f1984d652,
-            h_7be0ac55f5,
-            h_9c1eae96bc,
-            h_9a82d23be5,
-            h_0a13a70de8,
-            h_5259e7fcd5,
-            h_1a0bb703d4,
-            h_16f4b62a5e,
-            h_7933452ccd,
-            h_fcf12110d8,
-            h_4b2563599c,
-            h_7ad5981ab8,
-            h_8e4cdcb6a7,
-            h_6b4e8124f9,
-            h_34937b2e95,
-            h_35c2ea3a99,
-            h_a82e457895,
-            h_3fbca03b1d,
-            h_139461169d,
-            h_02e55d5bc1,
-            h_97ed1c708f,
-            h_a9675d2eb4,
-            h_5a58d6506a,
-            h_b481d84cc7,
-            h_25715299fc,
-            h_6fc0cd2daa,
-            h_d271e0bced,
-            h_da03d5e325,
-            h_7c11d458af,
-            h_9039208701,
-            h_42b179262a,
-            h_43bde59b47,
-            h_44101bc23a,
-            h_45deab066b,
-            h_4927dce37d,
-            h_4a8fc04e40,
-            h_0886cfb077,
-            h_576054b52f,
-            h_90bd4ca55e,
-            h_18c4cc638a,
-            h_b2670c8c70,
-            h_4addc5adbf,
-            h_39d23ec730,
-            h_999125ab8e,
-            h_98215528fe,
-            h_a532a3e7bb,
-            h_e161b22d09,
-            h_5a161ca281,
-            h_519e8b010c,
-            h_5c4b5c867f,
-            h_ad42af8da6,
-            h_3c239a2b99,
-            h_785c08c0ea,
-            h_5fa63fb420,
-            h_2e81b5cd71,
-            h_55f4db825f,
-            h_a33ffc6964,
-            h_23fa90548c,
-            h_60d3aa884c,
-            h_2e8841cd71,
-            h_a346886964,
-            h_e4354487d3,
-            h_6250961fa2,
-            h_6452a9b4ca,
-            h_6d98f0aa6d,
-            h_f6c0ee8227,
-            h_6ed93613c2,
-            h_19d0aafe7c,
-            h_3ee6451ea6,
-            h_0ce8611f53,
-            h_73e0f0cbfa,
-            h_d483bddb69,
-            h_77d7539ee5,
-            h_7ae66814c2,
-            h_7b5538fcbf,
-            h_80537bf44e,
-            h_8452a56d8e,
-            h_156a67efe0,
-            h_25ec47ba40,
-            h_a2ecf6717e,
-            h_d34354127f,
-            h_98e1d817e1,
-            h_5a8cc0ead9,
-            h_89e613965b,
-            h_b332749d76,
-            h_4f57a605b6,
-            h_c0ec7b7974,
-            h_e2bb26c8a5,
-            h_72b89eac67,
-            h_849d588404,
-            h_8532558bc9,
-            h_4bf3b7b951,
-            h_2e533ffd02,
-            h_79f34ab3d9,
-            h_89dbbb611c,
-            h_64fc4bb040,
-            h_c5efb3540d,
-            h_7f45aba0b5,
-            h_dc1ab6aac5,
-            h_bea003c3bf,
-            h_21ab600572,
-            h_d64972cea8,
-            h_c972a5c297,
-            h_353e297f1a,
-            h_b1d873314f,
-            h_1defa14498,
-            h_109c4ac586,
-            h_38bbe792fd,
-            h_3aed7725f0,
-            h_4e8db76c8c,
-            h_daffec21f8,
-            h_86c626c10a,
-            h_871160d26c,
-            h_7228565c2c,
-            h_8793907c2c,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_8f21f83c47,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_961c6cfbb6,
-            h_93b1c27782,
-            h_74277aa81a,
-            h_fda7dc28f5,
-            h_95d1d7678b,
-            h_5e7908341e,
-            h_a56365d73d,
-            h_c20b0b238c,
-            h_032dc41047,
-            h_39e9b3f66d,
-            h_2021051025,
-            h_396cd370e2,
-            h_c10582fc55,
-            h_34aa2adea0,
-            h_a3e26267b5,
-            h_bc17e8da07,
-            h_002bf098a0,
-            h_06f91e791b,
-            h_0bbc4b3c96,
-            h_238102b022,
-            h_2fa195ae94,
-            h_a91799b4d0,
-            h_9f37828868,
-            h_0140fa4df0,
-            h_9a5a0ca8fa,
-            h_0280af5e46,
-            h_2186d32e2d,
-            h_4d6bbda9a8,
-            h_4cc9f62794,
-            h_d0306d083f,
-            h_62d590a37e,
-            h_7cb45e2a4f,
-            h_d77aa4c4b7,
-            h_4aca257821,
-            h_503bd9b92a,
-            h_e7a94069d6,
-            h_12bd8676ce,
-            h_9e49e6b7a7,
-            h_be5788bfb4,
-            h_c8519924ce,
-            h_be1504eb2e,
-            h_f52f31cd59,
-            h_718142c4dc,
-            h_6d931debcd,
-            h_98b05d239d,
-            h_9826318021,
-            h_9d62ebf761,
-            h_813c2804ce,
-            h_9dbe4ca36b,
-            h_9e369b3f4c,
-            h_dc1a7f77cf,
-            h_a5103d4802,
-            h_24b1f7082b,
-            h_8a21cdc6c3,
-            h_aac3c974b0,
-            h_c9d142b208,
-            h_1b11a9599e,
-            h_788f87bcd4,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_930be219a3,
-            h_e215d99428,
-            h_2018459356,
-            h_fd74b42291,
-            h_ab5775f71a,
-            h_b1dd140057,
-            h_03e61b54cf,
-            h_e3cfb48878,
-            h_337f58c368,
-            h_50abce262a,
-            h_975f94691a,
-            h_45f2856360,
-            h_a3fd57e3d2,
-            h_ef234cea9f,
-            h_2b54874cb9,
-            h_3fb547b848,
-            h_1cd4fb68d8,
-            h_2092c94f27,
-            h_17701e34e3,
-            h_b6896cd59f,
-            h_7f2b6c7af2,
-            h_a4aad6384b,
-            h_7094c0d787,
-            h_b402bd2c76,
-            h_b8b7b263c1,
-            h_bb44a25df0,
-            h_bb75f7d7a1,
-            h_be43ff2fa3,
-            h_4e76e92439,
-            h_8ff5b5ef11,
-            h_d2fb2ff3e4,
-            h_bec902810a,
-            h_c02e5d6dad,
-            h_c16d0f7887,
-            h_ca70914203,
-            h_725fd782fd,
-            h_d1fb7d2da5,
-            h_d20622289d,
-            h_d24c1aa3ad,
-            h_d2f4a37bc3,
-            h_d92ec79f0b,
-            h_de5d78fe00,
-            h_deae5a01e5,
-            h_e159fb2b95,
             h_ea1fb527ac,
-            h_b2fd87a6f4,
-            h_eb664e2486,
-            h_edab4337ca,
-            h_f0ab53e620,
-            h_eeff3ee8e5,
-            h_f1a7ea8fa6,
-            h_00b50a5bf0,
-            h_2fdea6c868,
-            h_4d1e871155,
-            h_037fe2d30b,
-            h_db2b8b85df,
-            h_a617024201,
-            h_1349fdeb6b,
-            h_d679748a06,
-            h_2f4e452a63,
-            h_7859262f78,
-            h_a5d9c7035a,
-            h_663af1e32f,
-            h_145f51530d,
-            h_1ac574f6a6,
-            h_ffb19fea88,
-            h_f25758943d,
-            h_f2d1e6fdbf,
-            h_f37948c6a0,
-            h_f95d99b45a,
-            h_fe073b97c3,
+            k_00173aa410,
+            k_028a8bd8a0,
+            k_03aef29aff,
+            k_03cd25e58a,
+            k_03e14ea735,
+            k_03e153a735,
+            k_046fb40702,
+            k_04f60f76bf,
+            k_06c38d7605,
+            k_07bb5ce23e,
+            k_081556eedb,
+            k_081559eedb,
+            k_0892c63a17,
+            k_08cd940edb,
+            k_08cd970edb,
+            k_0a743eb88c,
+            k_0c0f4a8fa2,
+            k_0c1768a99f,
+            k_0cdea79358,
+            k_0cdeaa9358,
+            k_0d5232f899,
+            k_0eb6799831,
+            k_0f801711b1,
+            k_0f83689d96,
+            k_0fd4641968,
+            k_0fd4671968,
+            k_11175297e3,
+            k_11175797e3,
+            k_12d7460700,
+            k_12d7490700,
+            k_13056e5873,
+            k_137c953399,
+            k_13c71064d3,
+            k_148e07b072,
+            k_15264fc4a9,
+            k_152656c4a9,
+            k_15331ea9c7,
+            k_156e5de194,
+            k_16257770e1,
+            k_16257c70e1,
+            k_16c39d90ad,
+            k_1a4a47a41f,
+            k_1b2fc87421,
+            k_1b2fcd7421,
+            k_1bf6c900c3,
+            k_1cdaddf1cc,
+            k_1d9296dc30,
+            k_20166b1629,
+            k_203b69e24c,
+            k_207be83140,
+            k_20e0fc7ec2,
+            k_21989fa62a,
+            k_21ea066c4e,
+            k_244e63b195,
+            k_248f64c65d,
+            k_25aeb18550,
+            k_25aeb28550,
+            k_26dd7d0c31,
+            k_26dd800c31,
+            k_280af17eb8,
+            k_2a86b2f597,
+            k_2a917415a4,
+            k_2b8af19c00,
+            k_2cce799636,
+            k_2cce7c9636,
+            k_2d5eb40432,
+            k_2e1ca87e88,
+            k_2e621ca3fb,
+            k_328873d9ea,
+            k_33b8b455b7,
+            k_33b8b755b7,
+            k_33c535b19d,
+            k_34a5f8cbaf,
+            k_36ddef2e2f,
+            k_3755bf0b4b,
+            k_3755c00b4b,
+            k_3847a33c15,
+            k_3a207400d8,
+            k_3a207900d8,
+            k_3b4eea89b2,
+            k_3c2e64d13d,
+            k_3d21fb4ad7,
+            k_3feb833930,
+            k_4105ca6987,
+            k_42a4ad89b5,
+            k_438f04148a,
+            k_4762ea9c10,
+            k_49eb898936,
+            k_4b26189766,
+            k_4ca08618d7,
+            k_4ca08718d7,
+            k_4d46bb49b8,
+            k_4f9105feed,
+            k_50a048898c,
+            k_5183c758dd,
+            k_5183c858dd,
+            k_5186b7ebb5,
+            k_52795b376f,
+            k_52a25929f8,
+            k_53cfebd969,
+            k_553fd90650,
+            k_553fde0650,
+            k_55818fb105,
+            k_560dafe499,
+            k_56da3c9c18,
+            k_580851470b,
+            k_58bf854d3f,
+            k_5b05b96a2c,
+            k_5b05ba6a2c,
+            k_5bca342ef8,
+            k_5c6da46916,
+            k_5c6da56916,
+            k_5cd3f6998c,
+            k_5e656c378b,
+            k_5edd6c1434,
+            k_5f2274b1b5,
+            k_60e5ca7a14,
+            k_61a63ffe87,
+            k_62028b53d4,
+            k_624e56aa62,
+            k_6359dcd9f7,
+            k_63a6059774,
+            k_65bcc7a525,
+            k_65de8cc44d,
+            k_6640df3c58,
+            k_672b28d3ba,
+            k_67cc5bc4e6,
+            k_68c5530fcd,
+            k_68c5560fcd,
+            k_6ba99c3cee,
+            k_6d608cfb59,
+            k_6dd3d8ea30,
+            k_6e6828019d,
+            k_6fd08f6409,
+            k_6fe0e2cbc9,
+            k_7209ef9df8,
+            k_726c3dafea,
+            k_726ea85237,
+            k_745805888e,
+            k_79ac8fede4,
+            k_79af5efc44,
+            k_7a69981450,
+            k_7abc2f1c3b,
+            k_7abc341c3b,
+            k_7b22dced88,
+            k_7b95632626,
+            k_7b95682626,
+            k_7be4bf5857,
+            k_7f61fa587c,
+            k_7f61ff587c,
+            k_7f736f19c9,
+            k_7f74233e67,
+            k_7fbd6549d3,
+            k_83347cd0ab,
+            k_833483d0ab,
+            k_83707ffca4,
+            k_837080fca4,
+            k_83aebaf72f,
+            k_86150b2d27,
+            k_875d642203,
+            k_8954e53031,
+            k_8a0ec0f2de,
+            k_8b0c54fb19,
+            k_8b29212920,
+            k_8dd5a44439,
+            k_8f8d6f1dec,
+            k_8fac629698,
+            k_90b36d5eee,
+            k_9178336308,
+            k_96c8eb6803,
+            k_986fdf9086,
+            k_9965549067,
+            k_9997e824c7,
+            k_9be8ab0bd1,
+            k_9be8b00bd1,
+            k_9c58f905ed,
+            k_9dea713861,
+            k_9e760391cd,
+            k_a212dff8bd,
+            k_a54c2fa192,
+            k_a5d7030855,
+            k_a6e9e3c42c,
+            k_a6e9e8c42c,
+            k_a729aab06b,
+            k_a729adb06b,
+            k_aaa8d252c1,
+            k_ab790062cf,
+            k_ad58bc26e6,
+            k_af9bba298e,
+            k_afef5f4ab1,
+            k_afef644ab1,
+            k_b070ea2527,
+            k_b08390147d,
+            k_b1f52362d2,
+            k_b202f7e11f,
+            k_b296a2bc2b,
+            k_b2a0e46813,
+            k_b3bb02e25b,
+            k_b659068b42,
+            k_b6590b8b42,
+            k_b7aa0dedaa,
+            k_b7af367183,
+            k_b93afd5c2c,
+            k_b9f6876817,
+            k_ba862a7d80,
+            k_bab2667272,
+            k_bab26b7272,
+            k_bc06b311ea,
+            k_bc0b12be1a,
+            k_bc29563ea3,
+            k_bd49000970,
+            k_bf3ecbe881,
+            k_bf661a5b37,
+            k_c037323efd,
+            k_c037353efd,
+            k_c0d12ba986,
+            k_c1710a46cf,
+            k_c180c247f8,
+            k_c1ba39a735,
+            k_c1f7d30697,
+            k_c1f7d80697,
+            k_c21836681c,
+            k_c58d5e43e2,
+            k_c58d5f43e2,
+            k_c5eded556f,
+            k_c6c25611f1,
+            k_c7085b9f76,
+            k_c96edd14e0,
+            k_cabe07458a,
+            k_cb77e50c3a,
+            k_ce14e2a217,
+            k_d2cfab1501,
+            k_d4a8e848be,
+            k_d4ba4f1c86,
+            k_d6c3e8bdf7,
+            k_d8b05b021c,
+            k_da6840172b,
+            k_da6845172b,
+            k_db2075f090,
+            k_dd61f9107f,
+            k_dd61fc107f,
+            k_e21cca2f87,
+            k_e2c7ca14ee,
+            k_e3d160843c,
+            k_e3d163843c,
+            k_e40900c3e7,
+            k_e4c7ca6ad2,
+            k_e5eb0af87c,
+            k_e62889e57c,
+            k_e6de8be0db,
+            k_e7b6c2620d,
+            k_e7b6c5620d,
+            k_ea45958062,
+            k_eab0b97970,
+            k_ec3b1cb028,
+            k_ed0984a74e,
+            k_eeb39407cd,
+            k_eeed68a406,
+            k_ef3a37b3f5,
+            k_ef839386a3,
+            k_ef839886a3,
+            k_ef96fb666f,
+            k_f21c74fcf0,
+            k_f3b11d9553,
+            k_f41070ea3a,
+            k_f7c61e6674,
+            k_f823950da3,
+            k_f8905fc6d4,
+            k_f89060c6d4,
+            k_f8cf2ba40c,
+            k_f9d9faa03c,
+            k_fa2a64c523,
+            k_fa2a67c523,
+            k_fa8c33ea3d,
+            k_fbef89d92a,
+            k_fdb3eb3897,
         }
     }
 }
@@ -2767,7 +2840,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi3)
 ///- `13`: f[3] (equation of xi4)
 ///
-///Total ops: 182 per call (505 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
+///Total ops: 180 per call (805 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -2787,177 +2860,163 @@ pub fn dynamics<T: Real>(
     let contact_d = u[1];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
-    let t_d54e569f4d = pre.h_2d0ec2fd3e * xi4;
-    let t_a8468b370a = t_013a4de10d + t_d54e569f4d;
-    let t_37e755d03b = t_609dea5a76 * t_a8468b370a;
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
-    let t_1d28a777ff = pre.h_24829c7498 + t_37e755d03b + t_3b0a7caeb8;
-    let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
+    let t_562f47eec9 = pre.k_83aebaf72f * t_8693a5ec29;
+    let t_1027f418d5 = pre.k_b7af367183 * xi3;
+    let t_aa8114b15a = pre.k_f3b11d9553 * xi4;
+    let t_37d737ef1e = t_1027f418d5 + t_aa8114b15a;
+    let t_8c83179b96 = t_37d737ef1e * t_609dea5a76;
+    let t_3edca2c1ba = pre.k_672b28d3ba + t_562f47eec9 + t_8c83179b96;
+    let t_c2b3703e54 = pre.k_36ddef2e2f * t_8693a5ec29;
+    let t_c76e3d8e11 = pre.k_67cc5bc4e6 * t_8693a5ec29;
+    let t_5f1a4319a3 = pre.k_7b22dced88 * xi3;
+    let t_a0d1a1e4fe = pre.k_b202f7e11f * xi4;
+    let t_fc3e9510a2 = t_5f1a4319a3 + t_a0d1a1e4fe;
+    let t_4b17a82376 = t_fc3e9510a2 * xi3;
+    let t_285df59b28 = pre.k_bc0b12be1a * xi3;
+    let t_3c66006bc1 = pre.k_986fdf9086 * xi4;
+    let t_d0ec890f1f = pre.k_34a5f8cbaf + t_285df59b28 + t_3c66006bc1;
+    let t_4e93d8155b = t_8693a5ec29 * t_d0ec890f1f;
     let t_c3aef83d3d = xi4 * xi4;
-    let t_182924b854 = pre.h_d24c1aa3ad * t_c3aef83d3d;
-    let t_7502606fc3 = pre.h_4bd3a429d4 * xi4;
-    let t_13c918c856 = pre.h_60d3aa884c * xi3;
-    let t_e15486c500 = pre.h_dc1a7f77cf + t_13c918c856;
-    let t_049c0d97b4 = t_7502606fc3 - t_e15486c500;
-    let t_1c3c481859 = t_049c0d97b4 * t_8693a5ec29;
-    let t_4f0ee7b925 = pre.h_9039208701 * t_f0758e3e23;
-    let t_e5d0a2da2e = pre.h_daffec21f8 * xi4;
-    let t_c41b75af7e = t_4f0ee7b925 + t_e5d0a2da2e;
-    let t_27e7325165 = t_c41b75af7e * xi3;
-    let t_8a46b2fee9 = pre.h_849d588404 * xi4;
-    let t_85e5793547 = pre.h_4927dce37d + t_8a46b2fee9;
-    let t_cba57926f1 = pre.h_bb44a25df0 * xi3;
-    let t_13a92b0ec4 = t_85e5793547 + t_cba57926f1;
-    let t_29b1c7b1b3 = t_13a92b0ec4 * t_609dea5a76;
-    let t_d9f9d1f390 = pre.h_961c6cfbb6 + t_182924b854 + t_1c3c481859 + t_27e7325165
-        + t_29b1c7b1b3;
-    let t_17ac10f699 = pre.h_6250961fa2 * t_a05e710e12;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_22113db473 = pre.h_60d3aa884c * t_97c4fe423a;
-    let t_12be2e1abb = pre.h_4addc5adbf + t_17ac10f699 + t_22113db473;
-    let t_3180594fe4 = pre.h_849d588404 * t_3db86a19e1;
-    let t_469e36806a = pre.h_077e850498 * t_609dea5a76;
-    let t_d4d20eb70b = pre.h_f25758943d + t_3180594fe4 + t_469e36806a;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_cc0d35b126 = pre.h_0b5647693e * (-contact_a);
-    let t_233caf6382 = t_b63e0a7361 + t_cc0d35b126;
-    let t_1c3e10cfb9 = t_233caf6382 * xi1;
-    let t_207f386575 = contact_d * pre.h_e14fd72b95;
-    let t_288fed2219 = pre.h_6116794c7e * t_97c4fe423a;
-    let t_5bffc0329a = t_8693a5ec29 * t_a8468b370a;
-    let t_20b8ef765b = t_288fed2219 + t_5bffc0329a;
-    let t_6af0da8cd4 = dxi1 * t_20b8ef765b;
-    let t_225ca7203b = pre.h_23905b835c * (-dxi4);
-    let t_c81d935aac = dxi3 * pre.h_6ed93613c2;
-    let t_17b55d225a = t_225ca7203b + t_c81d935aac;
-    let t_81647505d6 = t_17b55d225a * t_609dea5a76;
-    let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
-    let t_d305bcc6a3 = t_207f386575 + t_6af0da8cd4 + t_81647505d6 + t_9dec5c87d9;
-    let t_930f362575 = dxi1 * t_d305bcc6a3;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dda72b2f08 = dxi0 * pre.ground_damping;
-    let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
-    let t_d3f848595c = contact_a * t_8f577cec85;
-    let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
-    let t_49f9bc3250 = t_1c3e10cfb9 + t_930f362575 - t_b02c359793;
-    let t_dba154cc3a = T::c(-0.6666666666666666) * xi4;
-    let t_262505d287 = pre.h_6b4e8124f9 * t_dba154cc3a;
-    let t_0ac24f32a5 = pre.h_519e8b010c * xi3;
-    let t_6ef8314df5 = T::c(0.3333333333333333) * t_0ac24f32a5;
-    let t_b5a2be7128 = t_262505d287 + t_6ef8314df5;
-    let t_3e88ef048e = t_b5a2be7128 * xi3;
-    let t_8fddfbe965 = pre.h_be43ff2fa3 * t_c3aef83d3d;
-    let t_d5c89586e0 = pre.h_0ca49569f6 + t_3e88ef048e + t_8fddfbe965;
-    let t_13dd635046 = t_8693a5ec29 * t_d5c89586e0;
-    let t_f0868e3e23 = T::c(-0.5) * xi4;
-    let t_0162afaccd = pre.h_c9b394639b * t_f0868e3e23;
-    let t_22a18b1886 = pre.h_b8b7b263c1 * xi3;
-    let t_7209232de8 = t_0162afaccd + t_22a18b1886;
-    let t_5f7d643374 = t_609dea5a76 * t_7209232de8;
-    let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
-    let t_dd1a97d58c = pre.h_0b606b693e * xi0;
-    let t_fbc255b757 = t_4aebb920db + t_dd1a97d58c;
-    let t_b5e6dcc473 = contact_d * t_fbc255b757;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_e87f7465cb = t_4275d300e4 + t_68edc90905;
-    let t_4215c386e1 = contact_a * t_e87f7465cb;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
-    let t_cb5e16d518 = dxi3 * pre.h_60d3aa884c;
-    let t_ebe43029be = pre.h_4bd3a429d4 * (-dxi4);
-    let t_2b05829e0f = t_cb5e16d518 + t_ebe43029be;
-    let t_477b50f5be = t_2b05829e0f * t_8693a5ec29;
-    let t_7b99596186 = dxi3 * pre.h_6250961fa2;
-    let t_be65aa84e2 = pre.h_849d588404 * (-dxi4);
-    let t_92917e0364 = t_7b99596186 + t_be65aa84e2;
-    let t_4a1c0bae7f = t_609dea5a76 * t_92917e0364;
-    let t_2e6d9d4ca2 = pre.h_4bd3a429d4 * t_f0868e3e23;
-    let t_d8dea7999b = T::c(0.5) * t_e15486c500;
-    let t_c9d8d03c2c = t_2e6d9d4ca2 + t_d8dea7999b;
-    let t_3f0d3ddb55 = t_609dea5a76 * t_c9d8d03c2c;
-    let t_818d9fdf92 = T::c(0.5) * t_85e5793547;
-    let t_fc53954ab6 = pre.h_6250961fa2 * t_f0758e3e23;
-    let t_e80e7d31e1 = t_818d9fdf92 + t_fc53954ab6;
-    let t_f3a0209ca6 = t_8693a5ec29 * t_e80e7d31e1;
-    let t_009f5d5b21 = t_3f0d3ddb55 + t_f3a0209ca6;
-    let t_568e304ac4 = dxi1 * t_009f5d5b21;
-    let t_36c7efec3d = dxi3 * pre.h_9039208701;
-    let t_cf8f43c7c8 = pre.h_daffec21f8 * (-dxi4);
-    let t_fb9ac30810 = t_36c7efec3d + t_cf8f43c7c8;
-    let t_6c3caf5e99 = t_fb9ac30810 * xi3;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_15ef35f901 = dxi4 * pre.h_bbab2da28a;
-    let t_81c55d2fff = dxi3 * pre.h_86c626c10a;
-    let t_70eef4dfc9 = t_15ef35f901 + t_81c55d2fff;
-    let t_e765bdbf6f = t_70eef4dfc9 * xi4;
-    let t_b3e44f1713 = t_477b50f5be + t_4a1c0bae7f + t_568e304ac4 + t_6c3caf5e99
-        + t_e765bdbf6f - t_7ad80cfc58;
-    let t_f3ead28780 = dxi1 * t_b3e44f1713;
-    let t_0d950121f6 = t_13dd635046 + t_5f7d643374 + t_b5e6dcc473 + t_f3ead28780
-        - t_752dbe9fc2;
-    let t_05ff3be81c = pre.h_73e0f0cbfa * t_3db86a19e1;
-    let t_a8acc7ce6b = pre.h_d2fb2ff3e4 * xi4;
-    let t_ebd011ae75 = dxi4 * pre.h_2672149f4e;
-    let t_819f2fc324 = t_a8acc7ce6b + t_ebd011ae75;
-    let t_7712522e38 = T::c(12.0) * t_819f2fc324;
-    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
-    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
-    let t_e5d4d744a0 = t_b9ed38d9a2 + t_be8ed0627b;
-    let t_f00e36c113 = T::c(-4.0) * t_e5d4d744a0;
+    let t_aa0c269ca2 = pre.k_b7aa0dedaa * t_c3aef83d3d;
+    let t_52478bb72c = pre.k_62028b53d4 * xi3;
+    let t_9fdc42d06d = pre.k_d6c3e8bdf7 * xi4;
+    let t_5233294c1d = pre.k_0eb6799831 + t_52478bb72c + t_9fdc42d06d;
+    let t_eb4ad6a282 = t_5233294c1d * t_609dea5a76;
+    let t_15672b1bf8 = pre.k_e4c7ca6ad2 + t_4b17a82376 + t_4e93d8155b + t_aa0c269ca2
+        + t_eb4ad6a282;
+    let t_2f06412923 = pre.k_65bcc7a525 * t_8693a5ec29;
+    let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
+    let t_1a004cc305 = pre.k_fdb3eb3897 + t_2f06412923 + t_8b0265dc19;
+    let t_04b2cea8d6 = pre.k_16c39d90ad * t_609dea5a76;
+    let t_bc2514483d = pre.k_f823950da3 * t_8693a5ec29;
+    let t_abae9f628f = pre.k_9997e824c7 + t_04b2cea8d6 + t_bc2514483d;
+    let t_5b10563b05 = dxi1 * pre.k_0fd4671968;
+    let t_730d047a3a = pre.k_b659068b42 * xi1;
+    let t_bd9e67b526 = dxi0 * pre.k_33b8b455b7;
+    let t_d9dcd25ab5 = pre.k_16257c70e1 * xi0;
+    let t_8afa7dc4e5 = t_5b10563b05 + t_730d047a3a + t_bd9e67b526 + t_d9dcd25ab5;
+    let t_b8ed762349 = contact_d * t_8afa7dc4e5;
+    let t_b9e512c3ed = dxi4 * pre.k_8954e53031;
+    let t_f9c347c007 = dxi3 * pre.k_50a048898c;
+    let t_6d07145106 = t_b9e512c3ed + t_f9c347c007;
+    let t_1440fde588 = t_609dea5a76 * t_6d07145106;
+    let t_a304f4e14a = pre.k_7f736f19c9 * xi4;
+    let t_ad5ba3fb74 = pre.k_5e656c378b * xi3;
+    let t_426e7fac31 = t_a304f4e14a + t_ad5ba3fb74;
+    let t_ef017553d6 = t_426e7fac31 * t_8693a5ec29;
+    let t_f65ffc7114 = pre.k_ea45958062 * t_609dea5a76;
+    let t_8404fa8ee8 = t_ef017553d6 + t_f65ffc7114;
+    let t_144e01169f = dxi1 * t_8404fa8ee8;
+    let t_5a0fa1a4c4 = t_1440fde588 + t_144e01169f;
+    let t_b9afc53938 = dxi1 * t_5a0fa1a4c4;
+    let t_4a472d07de = dxi0 * pre.k_33b8b755b7;
+    let t_8e9bd4ba69 = pre.k_b6590b8b42 * xi1;
+    let t_a55f428af6 = dxi1 * pre.k_0fd4641968;
+    let t_e693c5cb20 = pre.k_16257770e1 * xi0;
+    let t_39f40d4d05 = t_4a472d07de + t_8e9bd4ba69 + t_a55f428af6 + t_e693c5cb20;
+    let t_cf3eb06fca = contact_a * t_39f40d4d05;
+    let t_c4a21201be = pre.k_fbef89d92a + t_b8ed762349 + t_b9afc53938 + t_cf3eb06fca;
+    let t_27fa40e7ca = pre.k_7b95682626 * xi1;
+    let t_a7a51c28c2 = pre.k_9be8ab0bd1 * xi0;
+    let t_f8221f731c = dxi1 * pre.k_0cdea79358;
+    let t_fe6c5a0e5c = dxi0 * pre.k_2cce7c9636;
+    let t_06de457934 = t_27fa40e7ca + t_a7a51c28c2 + t_f8221f731c + t_fe6c5a0e5c;
+    let t_0322c98e3a = contact_a * t_06de457934;
+    let t_00ec93619e = pre.k_49eb898936 * xi3;
+    let t_d468ba4fcf = pre.k_b3bb02e25b * xi4;
+    let t_0d60ea0fd4 = t_00ec93619e + t_d468ba4fcf;
+    let t_1d1cb87575 = t_0d60ea0fd4 * t_609dea5a76;
+    let t_5d891ad6c1 = pre.k_ce14e2a217 * xi1;
+    let t_5041e20bb4 = dxi0 * pre.k_2cce799636;
+    let t_8ab214d07e = pre.k_7b95632626 * xi1;
+    let t_b0f93c3d48 = pre.k_9be8b00bd1 * xi0;
+    let t_b4c299e674 = dxi1 * pre.k_0cdeaa9358;
+    let t_d2122089b9 = t_5041e20bb4 + t_8ab214d07e + t_b0f93c3d48 + t_b4c299e674;
+    let t_b00086fb7c = contact_d * t_d2122089b9;
+    let t_71d61a7a8c = dxi3 * pre.k_1d9296dc30;
+    let t_a0543a1dac = dxi4 * pre.k_bf3ecbe881;
+    let t_0bd8cdfac2 = t_71d61a7a8c + t_a0543a1dac;
+    let t_435e6d7b96 = t_0bd8cdfac2 * t_609dea5a76;
+    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
+    let t_59f172addd = dxi4 * pre.k_fa2a64c523;
+    let t_70911aad70 = t_2a44be4522 + t_59f172addd;
+    let t_65cbce0e5f = t_70911aad70 * xi3;
+    let t_4dd207620e = dxi3 * pre.k_b070ea2527;
+    let t_d2b6659c9e = dxi4 * pre.k_875d642203;
+    let t_93b64eff8a = t_4dd207620e + t_d2b6659c9e;
+    let t_77b548427b = t_93b64eff8a * xi4;
+    let t_40d8679fa8 = dxi3 * pre.k_e40900c3e7;
+    let t_ddca15a120 = dxi4 * pre.k_2e621ca3fb;
+    let t_bd354b3b4c = t_40d8679fa8 + t_ddca15a120;
+    let t_a1deb1ce5b = t_8693a5ec29 * t_bd354b3b4c;
+    let t_107d77587c = pre.k_8fac629698 * xi3;
+    let t_b8df4ab288 = pre.k_2a917415a4 * xi4;
+    let t_991dafe3c6 = pre.k_6ba99c3cee + t_107d77587c + t_b8df4ab288;
+    let t_a29f00c71b = t_8693a5ec29 * t_991dafe3c6;
+    let t_17ef483948 = pre.k_ba862a7d80 * xi4;
+    let t_5be52d8db5 = pre.k_c180c247f8 * xi3;
+    let t_1f344fa8ef = pre.k_3feb833930 + t_17ef483948 + t_5be52d8db5;
+    let t_f89451cbb3 = t_1f344fa8ef * t_609dea5a76;
+    let t_357e9ea7e3 = t_a29f00c71b + t_f89451cbb3;
+    let t_ec2314af66 = dxi1 * t_357e9ea7e3;
+    let t_b61ca67ba0 = pre.k_b93afd5c2c + t_435e6d7b96 + t_65cbce0e5f + t_77b548427b
+        + t_a1deb1ce5b + t_ec2314af66;
+    let t_bb6445faff = dxi1 * t_b61ca67ba0;
+    let t_283059391b = pre.k_156e5de194 * t_c3aef83d3d;
+    let t_4ebd6ebfec = pre.k_bc29563ea3 * xi4;
+    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
+    let t_b0e8400685 = t_4ebd6ebfec + t_bb1956d09c;
+    let t_f304b7abd1 = t_b0e8400685 * xi3;
+    let t_abd00877e1 = pre.k_20166b1629 + t_283059391b + t_f304b7abd1;
+    let t_c9f7f1ecce = t_8693a5ec29 * t_abd00877e1;
+    let t_898ebf2e1a = pre.k_e5eb0af87c + t_0322c98e3a + t_1d1cb87575 + t_5d891ad6c1
+        + t_b00086fb7c + t_bb6445faff + t_c9f7f1ecce;
+    let t_1ba924e61c = pre.k_4ca08618d7 * xi4;
+    let t_2fedf6e0fb = dxi3 * pre.k_83347cd0ab;
+    let t_6a6017a9c9 = dxi4 * pre.k_833483d0ab;
+    let t_9dc86f20b2 = pre.k_a5d7030855 * xi4;
+    let t_bc0f01e944 = pre.k_2a86b2f597 * xi3;
+    let t_0e6427def2 = t_9dc86f20b2 + t_bc0f01e944;
+    let t_74e03e7ad8 = t_0e6427def2 * t_609dea5a76;
+    let t_5b10d4019c = pre.k_c58d5e43e2 * xi4;
+    let t_5eef950846 = pre.k_c58d5f43e2 * xi3;
+    let t_1eb8b4b39d = t_5b10d4019c + t_5eef950846;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_f61af9a13b = pre.h_c16d0f7887 * xi4;
-    let t_948b3b0661 = t_4f0ee7b925 + t_f61af9a13b;
-    let t_f60d647820 = t_4169bae1ff * t_948b3b0661;
-    let t_17e0ef4ece = pre.h_34937b2e95 * xi4;
-    let t_2c997b5a8c = T::c(-0.6666666666666666) * t_0ac24f32a5;
-    let t_42755d763e = t_17e0ef4ece + t_2c997b5a8c;
-    let t_ff19d71f1e = t_42755d763e * t_609dea5a76;
-    let t_3e44694082 = t_05ff3be81c + t_7712522e38 + t_f00e36c113 + t_f60d647820
-        + t_ff19d71f1e;
-    let t_17cfef4ece = pre.h_34937b2e95 * xi3;
-    let t_7f784c4b4a = pre.h_98b05d239d * t_dba154cc3a;
-    let t_fb4b75062f = t_17cfef4ece + t_7f784c4b4a;
-    let t_215ace9c5c = t_609dea5a76 * t_fb4b75062f;
-    let t_a8bdc7ce6b = pre.h_d2fb2ff3e4 * xi3;
-    let t_ae44dfaab0 = dxi3 * pre.h_2672149f4e;
-    let t_0bb0ea01b0 = t_a8bdc7ce6b + t_ae44dfaab0;
-    let t_5c7d8ac41d = T::c(12.0) * t_0bb0ea01b0;
-    let t_6ea1dd87f3 = pre.h_c9b394639b * t_a05e710e12;
-    let t_7d09104ad2 = pre.h_8452a56d8e * xi4;
-    let t_ce29da8ba8 = dxi4 * pre.h_ca70914203;
-    let t_5b82f7aed9 = pre.h_d24c1aa3ad * xi4;
-    let t_f60371a13b = pre.h_c16d0f7887 * xi3;
-    let t_e91b4e26b2 = t_5b82f7aed9 + t_f60371a13b;
-    let t_d8bf3f7059 = t_4169bae1ff * t_e91b4e26b2;
-    let t_0d2ae0968b = t_215ace9c5c + t_5c7d8ac41d + t_6ea1dd87f3 + t_7d09104ad2
-        + t_ce29da8ba8 + t_d8bf3f7059;
+    let t_ab53cc5a3a = t_1eb8b4b39d * t_4169bae1ff;
+    let t_b95d7f2865 = pre.k_4ca08718d7 * xi3;
+    let t_c31da10ae4 = pre.k_5bca342ef8 * t_8693a5ec29;
+    let t_05f74cc7a2 = t_1ba924e61c + t_2fedf6e0fb + t_6a6017a9c9 + t_74e03e7ad8
+        + t_ab53cc5a3a + t_b95d7f2865 + t_c31da10ae4;
+    let t_740cd46f86 = pre.k_c5eded556f * xi4;
+    let t_926fb21f83 = pre.k_5edd6c1434 * xi3;
+    let t_e61970e1c1 = t_740cd46f86 + t_926fb21f83;
+    let t_0020f5cf2c = t_609dea5a76 * t_e61970e1c1;
+    let t_28da816e4f = pre.k_da6840172b * xi4;
+    let t_d87e29de24 = pre.k_da6845172b * xi3;
+    let t_f9f64b8898 = t_28da816e4f + t_d87e29de24;
+    let t_04701683d4 = t_4169bae1ff * t_f9f64b8898;
+    let t_360d9f7e55 = dxi3 * pre.k_7abc341c3b;
+    let t_869afb5aba = pre.k_b08390147d * t_8693a5ec29;
+    let t_a3fa034270 = pre.k_c1f7d30697 * xi4;
+    let t_d72a34b52e = pre.k_c1f7d80697 * xi3;
+    let t_dde8de8f69 = dxi4 * pre.k_7abc2f1c3b;
+    let t_5395d6b81c = t_0020f5cf2c + t_04701683d4 + t_360d9f7e55 + t_869afb5aba
+        + t_a3fa034270 + t_d72a34b52e + t_dde8de8f69;
     [
-        pre.h_1a1728ca22,
-        t_1d28a777ff,
-        t_1c92c98cf0,
-        t_5d2cad2887,
-        t_d9f9d1f390,
-        t_12be2e1abb,
-        t_d4d20eb70b,
-        pre.h_8532558bc9,
-        pre.h_c16d0f7887,
-        pre.h_d24c1aa3ad,
-        t_49f9bc3250,
-        t_0d950121f6,
-        t_3e44694082,
-        t_0d2ae0968b,
+        pre.k_8f8d6f1dec,
+        t_3edca2c1ba,
+        t_c2b3703e54,
+        t_c76e3d8e11,
+        t_15672b1bf8,
+        t_1a004cc305,
+        t_abae9f628f,
+        pre.k_148e07b072,
+        pre.k_15331ea9c7,
+        pre.k_c1710a46cf,
+        t_c4a21201be,
+        t_898ebf2e1a,
+        t_05f74cc7a2,
+        t_5395d6b81c,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -2967,7 +3026,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 140 per call (525 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
+///Total ops: 132 per call (574 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -2985,112 +3044,108 @@ pub fn energies<T: Real>(
     let dxi4 = v[3];
     let contact_a = u[0];
     let contact_d = u[1];
+    let t_36c5d6d8c5 = dxi4 * dxi4;
+    let t_7c06a6fda5 = pre.k_96c8eb6803 * t_36c5d6d8c5;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_17ac10f699 = pre.h_6250961fa2 * t_a05e710e12;
-    let t_f7ac848fe7 = pre.h_9e369b3f4c * t_609dea5a76;
-    let t_cee9236dcf = pre.h_4addc5adbf + t_17ac10f699 + t_f7ac848fe7;
-    let t_0b137a7bdd = dxi1 * t_cee9236dcf;
-    let t_2128f7aa55 = dxi0 * pre.h_6ed93613c2 * t_a05e710e12;
-    let t_6580ba8940 = dxi4 * pre.h_c16d0f7887;
-    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
-    let t_653440943a = t_0b137a7bdd + t_2128f7aa55 + t_6580ba8940 + t_fa20d59d0d;
-    let t_3e340a25b1 = dxi3 * t_653440943a;
-    let t_36c5d6d8c5 = dxi4 * dxi4;
-    let t_47e6abfe99 = pre.h_0225e44d64 * t_36c5d6d8c5;
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
-    let t_ae92934684 = T::c(0.5) * xi4;
-    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
-    let t_3ee5cb251d = t_013a4de10d + t_3e0a3c12e1;
-    let t_30a41c23b7 = t_3ee5cb251d * t_609dea5a76;
-    let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
-    let t_55aadc8adf = pre.h_24829c7498 + t_30a41c23b7 + t_3b0a7caeb8;
-    let t_1829ac9af7 = dxi0 * t_55aadc8adf;
-    let t_997cf2f280 = pre.h_f95d99b45a * t_8693a5ec29;
-    let t_3ebb2b9dc0 = pre.h_f25758943d + t_997cf2f280;
-    let t_4f9871d5cc = dxi4 * t_3ebb2b9dc0;
-    let t_ca8f60ffaf = dxi4 * pre.h_077e850498 * t_609dea5a76;
+    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
+    let t_9f386a555b = dxi4 * pre.k_7be4bf5857 * t_14a13cf7e5;
+    let t_4937747de5 = pre.k_4f9105feed * t_8693a5ec29;
+    let t_c477587815 = pre.k_60e5ca7a14 * t_609dea5a76;
+    let t_a93e4d7777 = pre.k_ef839886a3 + t_4937747de5 + t_c477587815;
+    let t_2d55434b47 = dxi3 * t_a93e4d7777;
+    let t_59e72cdd99 = pre.k_13056e5873 * xi4;
+    let t_63643782c0 = pre.k_3c2e64d13d * xi3;
+    let t_da990a55d9 = t_59e72cdd99 + t_63643782c0;
+    let t_20d218596c = t_609dea5a76 * t_da990a55d9;
+    let t_c34cd53ce8 = pre.k_03cd25e58a + t_20d218596c;
+    let t_39889b8cdb = dxi0 * t_c34cd53ce8;
+    let t_7151a249cc = dxi4 * pre.k_ef839386a3;
+    let t_aa24e3699e = dxi4 * pre.k_8a0ec0f2de * t_609dea5a76;
+    let t_0f686883d7 = pre.k_4105ca6987 * xi4;
+    let t_9c16b83bd6 = pre.k_ed0984a74e * xi3;
+    let t_0853cc0fc2 = t_0f686883d7 + t_9c16b83bd6;
+    let t_138b5b3ef3 = t_0853cc0fc2 * xi3;
+    let t_705ce53e5c = pre.k_6359dcd9f7 * xi3;
+    let t_c0b2754054 = pre.k_6dd3d8ea30 * xi4;
+    let t_66da0866f3 = pre.k_328873d9ea + t_705ce53e5c + t_c0b2754054;
+    let t_5fb01b6ded = t_609dea5a76 * t_66da0866f3;
     let t_c3aef83d3d = xi4 * xi4;
-    let t_5f0d90bc32 = pre.h_0225e44d64 * t_c3aef83d3d;
-    let t_1d7a5b28b3 = pre.h_4bd3a429d4 * t_ae92934684;
-    let t_8f79f881e1 = pre.h_a5103d4802 + t_1d7a5b28b3;
-    let t_ae4b8f8786 = t_8693a5ec29 * t_8f79f881e1;
-    let t_8a46b2fee9 = pre.h_849d588404 * xi4;
-    let t_85e5793547 = pre.h_4927dce37d + t_8a46b2fee9;
-    let t_818d9fdf92 = T::c(0.5) * t_85e5793547;
-    let t_fc53954ab6 = pre.h_6250961fa2 * t_f0758e3e23;
-    let t_e80e7d31e1 = t_818d9fdf92 + t_fc53954ab6;
-    let t_b4c5bbf8e2 = t_609dea5a76 * t_e80e7d31e1;
-    let t_4f4c3d15b2 = pre.h_daffec21f8 * t_ae92934684;
-    let t_ca10a2cddf = pre.h_42b179262a * xi3;
-    let t_cf5aaa2be4 = pre.h_60d3aa884c * t_a05e710e12;
-    let t_014922dc62 = t_4f4c3d15b2 + t_ca10a2cddf + t_cf5aaa2be4;
-    let t_e7946f2341 = t_014922dc62 * xi3;
-    let t_e2aae03ab8 = pre.h_93b1c27782 + t_5f0d90bc32 + t_ae4b8f8786 + t_b4c5bbf8e2
-        + t_e7946f2341;
-    let t_d1d1ea3877 = dxi1 * t_e2aae03ab8;
-    let t_78cadc6303 = t_1829ac9af7 + t_4f9871d5cc + t_ca8f60ffaf + t_d1d1ea3877;
-    let t_a0211fc962 = dxi1 * t_78cadc6303;
-    let t_340756ee64 = dxi4 * pre.h_23905b835c * t_8693a5ec29;
-    let t_370a845cd5 = dxi0 * pre.h_1a1728ca22;
-    let t_aa5f40348e = t_340756ee64 + t_370a845cd5;
-    let t_f28cef86e6 = T::c(0.5) * dxi0 * t_aa5f40348e;
-    let t_b1559a3dce = t_3e340a25b1 + t_47e6abfe99 + t_a0211fc962 + t_f28cef86e6;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_0825ba2d8d = t_82a5780a23 * xi1;
-    let t_0c53895804 = xi0 * xi0;
-    let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
-    let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
-    let t_28b71dd42f = pre.h_c9b394639b * t_8693a5ec29 * xi4;
-    let t_7f6550d096 = contact_d * t_9cb6bb42b3;
-    let t_8ca9b98578 = t_2459ecbdfa + t_28b71dd42f + t_7f6550d096;
-    let t_0df4269137 = T::c(0.5) * t_8ca9b98578;
-    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
-    let t_3495968bdd = pre.h_f2d1e6fdbf * t_c3aef83d3d;
-    let t_8fddfbe965 = pre.h_be43ff2fa3 * t_c3aef83d3d;
-    let t_8dc0a94512 = pre.h_871160d26c * xi3;
-    let t_c81a4ea63c = pre.h_35c2ea3a99 * xi4;
-    let t_c0bb6f6b51 = t_8dc0a94512 + t_c81a4ea63c;
-    let t_ead608dc92 = t_c0bb6f6b51 * xi3;
-    let t_5575372f11 = pre.h_0ca49569f6 + t_8fddfbe965 + t_ead608dc92;
-    let t_42cdf366d4 = t_5575372f11 * t_609dea5a76;
-    let t_00ab1f67f4 = pre.h_73e0f0cbfa * t_a05e710e12;
-    let t_4516c67eaf = pre.h_7ae66814c2 * xi3;
-    let t_760be7cb3a = pre.h_bec902810a * xi4;
-    let t_c433e1a88f = t_00ab1f67f4 + t_4516c67eaf + t_760be7cb3a;
-    let t_94b381a276 = t_c433e1a88f * xi3;
-    let t_ed72ed6cbf = pre.h_ab5775f71a + t_0825ba2d8d + t_0df4269137 + t_155be2aac1
-        + t_3495968bdd + t_42cdf366d4 + t_94b381a276;
-    let t_1a2fbb99af = pre.h_b402bd2c76 * t_36c5d6d8c5;
+    let t_b8515f7661 = pre.k_c1ba39a735 * t_c3aef83d3d;
+    let t_5c3efec15c = pre.k_ef3a37b3f5 * xi3;
+    let t_dfbe99c1cb = pre.k_5186b7ebb5 * xi4;
+    let t_5969dade53 = pre.k_d4ba4f1c86 + t_5c3efec15c + t_dfbe99c1cb;
+    let t_c462023808 = t_5969dade53 * t_8693a5ec29;
+    let t_2091d81553 = pre.k_b2a0e46813 + t_138b5b3ef3 + t_5fb01b6ded + t_b8515f7661
+        + t_c462023808;
+    let t_e2c53f6834 = dxi1 * t_2091d81553;
+    let t_9b914f4bbb = dxi4 * pre.k_6fe0e2cbc9;
+    let t_eed5c9d617 = dxi0 * pre.k_6e6828019d;
+    let t_4599cc3c8a = t_9b914f4bbb + t_eed5c9d617;
+    let t_f3a446c37d = t_4599cc3c8a * t_8693a5ec29;
+    let t_41a73768f7 = t_2d55434b47 + t_39889b8cdb + t_7151a249cc + t_aa24e3699e
+        + t_e2c53f6834 + t_f3a446c37d;
+    let t_c198e3ce53 = dxi1 * t_41a73768f7;
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_60135c3375 = T::c(0.5) * t_53b55f61c0 * t_de33480727;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_56cb672a60 = T::c(0.5) * dxi1 * t_7ad80cfc58;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_c1d0eeb098 = t_56cb672a60 + t_a6a8516a3d;
-    let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
-    let t_5ba46faf91 = dxi4 * pre.h_1f02fd80d2;
-    let t_d49572366f = dxi3 * pre.h_d92ec79f0b;
-    let t_70b5ec6281 = t_5ba46faf91 + t_d49572366f;
-    let t_f2df5b1f4f = dxi3 * t_70b5ec6281;
-    let t_adc58472b2 = t_1a2fbb99af + t_60135c3375 + t_68da5bacf5 + t_f2df5b1f4f;
-    [t_b1559a3dce, t_ed72ed6cbf, t_adc58472b2]
+    let t_ea4d64b623 = pre.k_b9f6876817 * t_53b55f61c0;
+    let t_3877efd680 = pre.k_58bf854d3f * t_14a13cf7e5;
+    let t_78ccb0a232 = dxi3 * pre.k_c21836681c;
+    let t_ca63d805c9 = dxi4 * pre.k_560dafe499;
+    let t_33f033436e = t_3877efd680 + t_78ccb0a232 + t_ca63d805c9;
+    let t_ea513b89e5 = dxi3 * t_33f033436e;
+    let t_176b696447 = t_7c06a6fda5 + t_9f386a555b + t_c198e3ce53 + t_ea4d64b623
+        + t_ea513b89e5;
+    let t_097adb3bb4 = pre.k_5f2274b1b5 * t_c3aef83d3d;
+    let t_0c53895804 = xi0 * xi0;
+    let t_0c4f082a8c = contact_d * pre.k_553fd90650 * t_0c53895804;
+    let t_a3058f2577 = pre.k_9e760391cd * t_c3aef83d3d;
+    let t_66d463ac77 = pre.k_bd49000970 * xi3;
+    let t_6d660efc52 = pre.k_d4a8e848be * xi4;
+    let t_47cdce98cd = t_66d463ac77 + t_6d660efc52;
+    let t_f9c5791240 = t_47cdce98cd * xi3;
+    let t_9ee6854daf = pre.k_e62889e57c + t_a3058f2577 + t_f9c5791240;
+    let t_272efee8d8 = t_609dea5a76 * t_9ee6854daf;
+    let t_86055b56fe = pre.k_5183c858dd * xi0;
+    let t_10c98358c0 = contact_a * pre.k_1b2fcd7421 * xi0;
+    let t_6675a9deb9 = contact_a * pre.k_a729adb06b;
+    let t_ebc42b68dd = contact_d * pre.k_a729aab06b;
+    let t_3c1e497bff = pre.k_33c535b19d + t_6675a9deb9 + t_ebc42b68dd;
+    let t_57c67f825c = t_3c1e497bff * xi1;
+    let t_8b5628824f = contact_d * pre.k_1b2fc87421 * xi0;
+    let t_fa0cbb0205 = pre.k_5183c758dd + t_10c98358c0 + t_57c67f825c + t_8b5628824f;
+    let t_9c005946dd = t_fa0cbb0205 * xi1;
+    let t_bf01403c51 = contact_a * pre.k_553fde0650 * t_0c53895804;
+    let t_3c93037d15 = pre.k_a212dff8bd * xi4;
+    let t_a6b0c11713 = pre.k_244e63b195 * xi3;
+    let t_48b49da547 = t_3c93037d15 + t_a6b0c11713;
+    let t_cdf4bfc046 = t_48b49da547 * xi3;
+    let t_95c75588d9 = pre.k_8dd5a44439 * xi4;
+    let t_c74f0da48f = pre.k_eeb39407cd * xi3;
+    let t_1deb147724 = t_95c75588d9 + t_c74f0da48f;
+    let t_efdaf3db5e = t_1deb147724 * t_8693a5ec29;
+    let t_1af7f9b637 = pre.k_f9d9faa03c + t_097adb3bb4 + t_0c4f082a8c + t_272efee8d8
+        + t_86055b56fe + t_9c005946dd + t_bf01403c51 + t_cdf4bfc046 + t_efdaf3db5e;
+    let t_0ddee1fcae = dxi3 * pre.k_56da3c9c18;
+    let t_fc701704cd = dxi4 * pre.k_6fd08f6409;
+    let t_6214b758d4 = t_0ddee1fcae + t_fc701704cd;
+    let t_b12d209a10 = dxi3 * t_6214b758d4;
+    let t_06f7788f57 = contact_a * pre.k_11175797e3;
+    let t_de5fa19441 = contact_d * pre.k_11175297e3;
+    let t_a97fa98350 = t_06f7788f57 + t_de5fa19441;
+    let t_bc4669b76b = t_53b55f61c0 * t_a97fa98350;
+    let t_d7be600285 = pre.k_2b8af19c00 * t_36c5d6d8c5;
+    let t_3865732ccf = contact_d * pre.k_03e14ea735;
+    let t_a5be55eb7f = contact_a * pre.k_03e153a735;
+    let t_2e93d8fe61 = t_3865732ccf + t_a5be55eb7f;
+    let t_06e0012cff = dxi0 * t_2e93d8fe61;
+    let t_24727ac8c6 = contact_a * pre.k_e7b6c5620d;
+    let t_97f69bac66 = contact_d * pre.k_e7b6c2620d;
+    let t_e750756c76 = pre.k_4762ea9c10 + t_24727ac8c6 + t_97f69bac66;
+    let t_56bfcdc1d8 = dxi1 * t_e750756c76;
+    let t_79c1f9473f = t_06e0012cff + t_56bfcdc1d8;
+    let t_e93fcadbf4 = dxi1 * t_79c1f9473f;
+    let t_9f0d003ecd = t_b12d209a10 + t_bc4669b76b + t_d7be600285 + t_e93fcadbf4;
+    [t_176b696447, t_1af7f9b637, t_9f0d003ecd]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -3117,7 +3172,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 196 per call (506 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
+///Total ops: 180 per call (562 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -3136,199 +3191,187 @@ pub fn terms<T: Real>(
     let contact_a = u[0];
     let contact_d = u[1];
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
-    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
-    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
-    let t_3abe172f65 = T::c(0.5) * dxi1;
-    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
-    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
-    let t_76992012b6 = dxi1 * t_a84c29a074;
-    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
-    let t_a074c33e7a = dxi0 * pre.h_367da36714;
-    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
-    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
-    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
-    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
-    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
-    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
-    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
-    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
-    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
-    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
-    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
-    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
-    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
-    let t_ec00ce61ac = dxi1 * t_899d819bca;
-    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
-    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_562bb851cd = pre.k_5cd3f6998c * t_53b55f61c0;
+    let t_340529bcc0 = dxi1 * pre.k_ef96fb666f;
+    let t_d642ce0e39 = dxi0 * pre.k_280af17eb8;
+    let t_02bf9ebd12 = t_340529bcc0 + t_d642ce0e39;
+    let t_5fd355edb9 = dxi1 * t_02bf9ebd12;
+    let t_90daf5bcf1 = pre.k_f7c61e6674 * t_53b55f61c0;
+    let t_0fe9fe78a9 = t_5fd355edb9 + t_90daf5bcf1;
+    let t_af0a3fd38b = dxi1 * pre.k_42a4ad89b5;
+    let t_b7eb2c8a74 = dxi0 * pre.k_79ac8fede4;
+    let t_b90a0006f8 = t_af0a3fd38b + t_b7eb2c8a74;
+    let t_1c0714bee3 = dxi1 * t_b90a0006f8;
+    let t_f60484ceb2 = pre.k_3b4eea89b2 * t_53b55f61c0;
+    let t_f12a9cdefe = t_1c0714bee3 + t_f60484ceb2;
+    let t_5440cf8bc1 = pre.k_c6c25611f1 * t_53b55f61c0;
+    let t_3f846a7462 = dxi0 * pre.k_db2075f090;
+    let t_8de6ca2a56 = dxi1 * pre.k_bc06b311ea;
+    let t_24156abab0 = t_3f846a7462 + t_8de6ca2a56;
+    let t_7982caabf9 = dxi1 * t_24156abab0;
+    let t_2d68914bf9 = t_5440cf8bc1 + t_7982caabf9;
+    let t_0296cdf87b = dxi0 * pre.k_9dea713861;
+    let t_413b53426c = dxi1 * pre.k_f41070ea3a;
+    let t_58f1cfa3b4 = t_0296cdf87b + t_413b53426c;
+    let t_1bf73395ac = dxi1 * t_58f1cfa3b4;
+    let t_591914f037 = pre.k_fa8c33ea3d * t_53b55f61c0;
+    let t_739b2457af = t_1bf73395ac + t_591914f037;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
-    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
-    let t_36c5d6d8c5 = dxi4 * dxi4;
-    let t_47e6abfe99 = pre.h_0225e44d64 * t_36c5d6d8c5;
-    let t_9c6aa0f205 = pre.h_1fee1cc90a * t_53b55f61c0;
-    let t_6455c72c04 = dxi0 * pre.h_23905b835c;
+    let t_614dd41846 = pre.k_028a8bd8a0 * t_4169bae1ff;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_2bda68f2c1 = pre.k_00173aa410 * t_86cba7fe27;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_ea4dd82871 = dxi4 * t_6455c72c04 * t_8693a5ec29;
-    let t_fc4f8559da = t_9c6aa0f205 + t_ea4dd82871;
-    let t_74605a0e05 = T::c(0.5) * t_fc4f8559da;
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_17ac10f699 = pre.h_6250961fa2 * t_a05e710e12;
-    let t_f7ac848fe7 = pre.h_9e369b3f4c * t_609dea5a76;
-    let t_cee9236dcf = pre.h_4addc5adbf + t_17ac10f699 + t_f7ac848fe7;
-    let t_345bca7540 = dxi3 * t_cee9236dcf;
-    let t_3fec073fcf = dxi4 * pre.h_f25758943d;
-    let t_13c918c856 = pre.h_60d3aa884c * xi3;
-    let t_e15486c500 = pre.h_dc1a7f77cf + t_13c918c856;
-    let t_3b0c90bab2 = t_a05e710e12 * t_e15486c500;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_3ed5e59e0f = pre.h_42b179262a * t_f3340962e1;
-    let t_08e19808d3 = pre.h_4bd3a429d4 * t_8693a5ec29;
-    let t_e5e1a2da2e = pre.h_daffec21f8 * xi3;
-    let t_a83bdd7e6a = t_08e19808d3 + t_e5e1a2da2e;
-    let t_5198fd612f = T::c(0.5) * t_a83bdd7e6a;
-    let t_a71de22228 = pre.h_0225e44d64 * xi4;
-    let t_22b39c9a21 = t_5198fd612f + t_a71de22228;
-    let t_670721b4e0 = t_22b39c9a21 * xi4;
-    let t_04478c1e87 = pre.h_fe073b97c3 * xi3;
-    let t_8a46b2fee9 = pre.h_849d588404 * xi4;
-    let t_85e5793547 = pre.h_4927dce37d + t_8a46b2fee9;
-    let t_818d9fdf92 = T::c(0.5) * t_85e5793547;
-    let t_93ad0ae433 = t_04478c1e87 + t_818d9fdf92;
-    let t_a0a06ea71c = t_609dea5a76 * t_93ad0ae433;
-    let t_ad5bfd75d4 = pre.h_07a9ea4683 + t_3b0c90bab2 + t_3ed5e59e0f + t_670721b4e0
-        + t_a0a06ea71c;
-    let t_61370a22e0 = dxi1 * t_ad5bfd75d4;
-    let t_80e5ec7cec = dxi0 * pre.h_43bde59b47;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
-    let t_fcb7c3b937 = pre.h_849d588404 * t_3acf232f65;
-    let t_4ca321f015 = t_80e5ec7cec + t_fcb7c3b937;
-    let t_70aba0ddfa = t_4ca321f015 * t_8693a5ec29;
-    let t_9285fe3a3d = dxi0 * pre.h_64a3138809;
-    let t_620991ca1c = T::c(0.5) * t_6455c72c04 * xi4;
-    let t_90b5ef1888 = dxi0 * pre.h_6ed93613c2;
-    let t_ec00e0ff5b = t_90b5ef1888 * xi3;
-    let t_fc6240e7dc = dxi4 * pre.h_4bd3a429d4;
-    let t_4fec63d2b0 = t_ec00e0ff5b + t_fc6240e7dc;
-    let t_f6bf08af80 = T::c(-0.5) * t_4fec63d2b0;
-    let t_29b8a9103a = t_620991ca1c + t_f6bf08af80;
-    let t_cbe045c792 = t_29b8a9103a * t_609dea5a76;
-    let t_e0d6f7b428 = t_345bca7540 + t_3fec073fcf + t_61370a22e0 + t_70aba0ddfa
-        + t_9285fe3a3d + t_cbe045c792;
-    let t_a4f70517ac = dxi1 * t_e0d6f7b428;
-    let t_5a2bd22b1f = t_90b5ef1888 * t_a05e710e12;
-    let t_991d55924c = pre.h_daffec21f8 * t_3acf232f65;
-    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
-    let t_4aa071e699 = t_5a2bd22b1f + t_991d55924c + t_fa20d59d0d;
-    let t_b5f952ec44 = dxi3 * t_4aa071e699;
-    let t_7e0db30b02 = t_47e6abfe99 + t_74605a0e05 + t_a4f70517ac + t_b5f952ec44;
-    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
-    let t_f5637a8c84 = pre.h_45deab066b * t_3abe172f65;
-    let t_d54c42ff67 = t_f109a0e8bc + t_f5637a8c84;
-    let t_221d1d345e = dxi1 * t_d54c42ff67;
-    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
-    let t_7ca925b128 = t_221d1d345e + t_5975c63bec;
-    let t_0c53895804 = xi0 * xi0;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
-    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
-    let t_b6f8350ad0 = t_2a2927b46e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
-    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
-    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
-    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
-    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
-    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
-    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_9351ae5cfd = dxi3 * pre.k_207be83140;
+    let t_e1ce3ba4cb = dxi4 * pre.k_eab0b97970;
+    let t_d9a17586cb = t_9351ae5cfd + t_e1ce3ba4cb;
+    let t_4c76c171be = t_8693a5ec29 * t_d9a17586cb;
+    let t_fbb37c307f = dxi0 * pre.k_f8cf2ba40c;
+    let t_e338d832fb = t_4c76c171be + t_fbb37c307f;
+    let t_6f1bf9fddd = dxi0 * t_e338d832fb;
+    let t_1e21676365 = dxi3 * pre.k_52795b376f;
+    let t_f46e77db41 = dxi4 * pre.k_1a4a47a41f;
+    let t_8895fdd6ab = t_1e21676365 + t_f46e77db41;
+    let t_91243315d0 = dxi4 * t_8895fdd6ab;
+    let t_0fc4329615 = dxi3 * pre.k_12d7460700;
+    let t_6b8e001af2 = pre.k_3d21fb4ad7 * t_8693a5ec29;
+    let t_a6eb901637 = pre.k_bf661a5b37 + t_6b8e001af2;
+    let t_b05b40e813 = dxi0 * t_a6eb901637;
+    let t_c73beaebf5 = dxi4 * pre.k_12d7490700;
+    let t_493a2c5ddf = pre.k_c96edd14e0 * xi3;
+    let t_628dbe2391 = pre.k_624e56aa62 * xi4;
+    let t_a2b0d1b4c7 = pre.k_04f60f76bf * t_8693a5ec29;
+    let t_bc90cc3406 = t_493a2c5ddf + t_628dbe2391 + t_a2b0d1b4c7;
+    let t_718d9683f2 = t_bc90cc3406 * xi3;
+    let t_446baf6c11 = pre.k_7fbd6549d3 * xi4;
+    let t_072861d3fe = pre.k_726c3dafea + t_446baf6c11;
+    let t_c76fd6034e = t_072861d3fe * t_8693a5ec29;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_d229e26ed7 = pre.k_e2c7ca14ee * t_c3aef83d3d;
+    let t_25695334f6 = pre.k_55818fb105 * xi3;
+    let t_b60de2fce6 = pre.k_65de8cc44d * xi4;
+    let t_9646fdc724 = pre.k_046fb40702 + t_25695334f6 + t_b60de2fce6;
+    let t_ddcd9c3dd0 = t_609dea5a76 * t_9646fdc724;
+    let t_d9290f1866 = pre.k_eeed68a406 + t_718d9683f2 + t_c76fd6034e + t_d229e26ed7
+        + t_ddcd9c3dd0;
+    let t_e3906b4a4d = dxi1 * t_d9290f1866;
+    let t_5df750b3f8 = dxi3 * pre.k_9965549067;
+    let t_6ae109f402 = dxi4 * pre.k_0f83689d96;
+    let t_298c2a7124 = t_5df750b3f8 + t_6ae109f402;
+    let t_eee478f969 = t_298c2a7124 * t_8693a5ec29;
+    let t_07bc246079 = dxi4 * pre.k_c7085b9f76;
+    let t_16b27250c7 = dxi3 * pre.k_21ea066c4e;
+    let t_1b87275728 = pre.k_79af5efc44 * xi3;
+    let t_859cec8989 = pre.k_cb77e50c3a * xi4;
+    let t_3e56299a56 = t_1b87275728 + t_859cec8989;
+    let t_dee7ce01c4 = dxi0 * t_3e56299a56;
+    let t_2141de1776 = t_07bc246079 + t_16b27250c7 + t_dee7ce01c4;
+    let t_fc3f76bde5 = t_2141de1776 * t_609dea5a76;
+    let t_74519b8c00 = t_0fc4329615 + t_b05b40e813 + t_c73beaebf5 + t_e3906b4a4d
+        + t_eee478f969 + t_fc3f76bde5;
+    let t_f53cbb0051 = dxi1 * t_74519b8c00;
+    let t_449a9b1129 = t_2bda68f2c1 + t_6f1bf9fddd + t_91243315d0 + t_f53cbb0051;
+    let t_45740a093a = dxi1 * pre.k_b1f52362d2;
+    let t_a2f3da887c = dxi0 * pre.k_53cfebd969;
+    let t_b5ee80d328 = t_45740a093a + t_a2f3da887c;
+    let t_4e7782b0a7 = dxi1 * t_b5ee80d328;
+    let t_81ae60403a = pre.k_ab790062cf * t_53b55f61c0;
+    let t_91877d16ab = t_4e7782b0a7 + t_81ae60403a;
+    let t_4d34f59aa3 = contact_d * pre.k_a6e9e3c42c;
+    let t_f6bd04ee23 = contact_a * pre.k_a6e9e8c42c;
+    let t_8522dd6511 = t_4d34f59aa3 + t_f6bd04ee23;
+    let t_0cf428bf5d = t_8522dd6511 * xi0;
+    let t_d42022f685 = contact_d * pre.k_7f61fa587c;
+    let t_efa38fc9a4 = contact_a * pre.k_7f61ff587c;
+    let t_c9623aa8c5 = t_d42022f685 + t_efa38fc9a4;
+    let t_f391be207b = t_c9623aa8c5 * xi1;
+    let t_c9ecdcb9fe = t_0cf428bf5d + t_f391be207b;
+    let t_85a70c561c = t_c9ecdcb9fe * xi0;
     let t_24bb1aee6f = xi1 * xi1;
-    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
-    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
-    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
-    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
-    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
-    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
-    let t_711668a91c = pre.h_21b536a3ca * xi0;
-    let t_f4a272d176 = pre.h_44101bc23a * xi1;
-    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
-    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
-    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
-    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
-    let t_36412281d7 = pre.h_f2d1e6fdbf * xi4;
-    let t_76087fcb3a = pre.h_bec902810a * xi3;
-    let t_0383feb86f = t_36412281d7 + t_76087fcb3a;
-    let t_0d4f3b0e21 = t_0383feb86f * xi4;
-    let t_22a4cd1345 = pre.h_7ae66814c2 * t_f3340962e1;
-    let t_0da4403b3a = t_0d4f3b0e21 + t_22a4cd1345;
-    let t_28b71dd42f = pre.h_c9b394639b * t_8693a5ec29 * xi4;
-    let t_adf5292e1a = pre.h_fb99ddbe5c * t_609dea5a76;
-    let t_3d9cbe54fc = t_28b71dd42f + t_adf5292e1a;
-    let t_309c75cc8e = T::c(0.5) * t_3d9cbe54fc;
-    let t_32eb9ccafb = pre.h_73e0f0cbfa * t_a05e710e12 * xi3;
-    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
-    let t_82916cd2ee = pre.h_98215528fe * xi0;
-    let t_135a2c824a = pre.h_fd74b42291 + t_309c75cc8e + t_32eb9ccafb + t_3fb2bfb718
-        + t_82916cd2ee;
-    let t_c8244ea63c = pre.h_35c2ea3a99 * xi3;
-    let t_f5eb52f1a3 = pre.h_be43ff2fa3 * xi4;
-    let t_13589d3a52 = t_c8244ea63c + t_f5eb52f1a3;
-    let t_ea37869e2d = t_13589d3a52 * xi4;
-    let t_f28c360ef9 = pre.h_871160d26c * t_f3340962e1;
-    let t_7c4ab3dc58 = t_ea37869e2d + t_f28c360ef9;
-    let t_22dcb26d06 = t_609dea5a76 * t_7c4ab3dc58;
-    let t_8a2d0ab26e = pre.h_1aba44d3f1 * xi1;
-    let t_fff3183476 = pre.h_5e862e711c * xi0;
-    let t_c96bc696a2 = pre.h_9dbe4ca36b + t_8a2d0ab26e + t_fff3183476;
-    let t_8e7da0a22d = contact_a * dxi0 * pre.h_e159fb2b95;
-    let t_946a56562d = dxi0 * pre.h_e14fd72b95 * (-contact_d);
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
-    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
-    let t_e73280e6a8 = t_8e7da0a22d + t_946a56562d + t_fa77cd50cb;
-    let t_59329aa571 = dxi1 * t_e73280e6a8;
-    let t_40cee437ba = pre.ground_damping * t_53b55f61c0;
-    let t_392f55bb3b = contact_d * t_40cee437ba;
-    let t_b6fd4a63da = contact_a * t_40cee437ba;
-    let t_059f9eb05c = t_392f55bb3b + t_b6fd4a63da;
-    let t_818834e1f6 = T::c(0.5) * t_059f9eb05c;
-    let t_291476b37f = t_59329aa571 + t_818834e1f6;
-    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
-    let t_1a2fbb99af = pre.h_b402bd2c76 * t_36c5d6d8c5;
-    let t_5ba46faf91 = dxi4 * pre.h_1f02fd80d2;
-    let t_d49572366f = dxi3 * pre.h_d92ec79f0b;
-    let t_70b5ec6281 = t_5ba46faf91 + t_d49572366f;
-    let t_f2df5b1f4f = dxi3 * t_70b5ec6281;
-    let t_d4e6b3c3be = t_1a2fbb99af + t_f2df5b1f4f;
+    let t_15c0d031e6 = contact_d * pre.k_e3d160843c;
+    let t_239f8e10b0 = contact_a * pre.k_e3d163843c;
+    let t_9edcf4ed22 = t_15c0d031e6 + t_239f8e10b0;
+    let t_9c7b34bb76 = t_24bb1aee6f * t_9edcf4ed22;
+    let t_a8b1d5353f = t_85a70c561c + t_9c7b34bb76;
+    let t_2219b487ad = pre.k_0d5232f899 * xi0;
+    let t_2ded98c541 = pre.k_ec3b1cb028 + t_2219b487ad;
+    let t_9785bd9be1 = pre.k_726ea85237 * t_24bb1aee6f;
+    let t_5a240b944a = pre.k_3755bf0b4b * xi1;
+    let t_aaf78067e4 = pre.k_3755c00b4b * xi0;
+    let t_82b2dcf6b8 = pre.k_2e1ca87e88 + t_5a240b944a + t_aaf78067e4;
+    let t_d53cc003f7 = pre.k_837080fca4 * xi1;
+    let t_e3a339d724 = pre.k_83707ffca4 * xi0;
+    let t_6395008a4f = pre.k_8b29212920 + t_d53cc003f7 + t_e3a339d724;
+    let t_7f3aafd011 = pre.k_5b05ba6a2c * xi1;
+    let t_c09d6b02f7 = pre.k_5b05b96a2c * xi0;
+    let t_4648eb1271 = pre.k_1bf6c900c3 + t_7f3aafd011 + t_c09d6b02f7;
+    let t_a275bf89ed = pre.k_4b26189766 * xi3;
+    let t_d559af54ce = pre.k_7f74233e67 * xi4;
+    let t_3f54370d2e = t_a275bf89ed + t_d559af54ce;
+    let t_1d4dc9f637 = t_3f54370d2e * xi3;
+    let t_e3ff401f0a = pre.k_63a6059774 * t_c3aef83d3d;
+    let t_b72e7e8235 = t_1d4dc9f637 + t_e3ff401f0a;
+    let t_172c5e7cf0 = pre.k_f8905fc6d4 * xi0;
+    let t_464fd78e9e = pre.k_f89060c6d4 * xi1;
+    let t_b4abdf4f40 = pre.k_248f64c65d * t_609dea5a76;
+    let t_b84973d648 = pre.k_d8b05b021c * t_8693a5ec29 * xi4;
+    let t_d5f15626a8 = pre.k_6d608cfb59 * t_8693a5ec29 * xi3;
+    let t_a0bcce980a = pre.k_438f04148a + t_172c5e7cf0 + t_464fd78e9e + t_b4abdf4f40
+        + t_b84973d648 + t_d5f15626a8;
+    let t_538c6da58f = pre.k_c0d12ba986 * t_c3aef83d3d;
+    let t_b93d2aa0ad = pre.k_ad58bc26e6 * xi3;
+    let t_be0ed4ebe2 = pre.k_4d46bb49b8 * xi4;
+    let t_0b852710ea = t_b93d2aa0ad + t_be0ed4ebe2;
+    let t_93fbfe6bf5 = t_0b852710ea * xi3;
+    let t_bf91f0150b = t_538c6da58f + t_93fbfe6bf5;
+    let t_26ca5a6a6d = t_609dea5a76 * t_bf91f0150b;
+    let t_1351e66587 = pre.k_25aeb28550 * xi1;
+    let t_63f3ac975b = pre.k_25aeb18550 * xi0;
+    let t_03464f48f2 = pre.k_20e0fc7ec2 + t_1351e66587 + t_63f3ac975b;
+    let t_1245c29028 = contact_a * pre.k_3a207400d8;
+    let t_a18e45cff0 = contact_d * pre.k_3a207900d8;
+    let t_290f059f85 = t_1245c29028 + t_a18e45cff0;
+    let t_bf87dc80fe = dxi1 * t_290f059f85;
+    let t_3441950873 = contact_a * pre.k_68c5530fcd;
+    let t_b3837db727 = contact_d * pre.k_68c5560fcd;
+    let t_73ea82a098 = t_3441950873 + t_b3837db727;
+    let t_bfdd310c91 = dxi0 * t_73ea82a098;
+    let t_ef12c475c8 = t_bf87dc80fe + t_bfdd310c91;
+    let t_3ac35b4d2a = dxi1 * t_ef12c475c8;
+    let t_2936b099e7 = contact_a * pre.k_c037323efd;
+    let t_4b59df7dec = contact_d * pre.k_c037353efd;
+    let t_e73a628f88 = t_2936b099e7 + t_4b59df7dec;
+    let t_a77beed1fd = t_53b55f61c0 * t_e73a628f88;
+    let t_7b6848c7bd = t_3ac35b4d2a + t_a77beed1fd;
+    let t_9b3aff9fee = pre.k_9178336308 * t_4169bae1ff;
+    let t_15f270677e = dxi3 * pre.k_137c953399;
+    let t_4ca10e9d4c = dxi4 * pre.k_07bb5ce23e;
+    let t_5606c1a67a = t_15f270677e + t_4ca10e9d4c;
+    let t_1ce9089568 = dxi4 * t_5606c1a67a;
+    let t_6d8df74461 = pre.k_203b69e24c * t_86cba7fe27;
+    let t_0daaa64310 = t_1ce9089568 + t_6d8df74461;
     [
-        t_25102ba046,
-        t_60ab75ba6a,
-        t_164edb7174,
-        t_8680f437f9,
-        t_66ec6e1b7d,
-        t_16fd76f3c8,
-        t_7e0db30b02,
-        t_7ca925b128,
-        t_b96bf47182,
-        t_6db7324a89,
-        t_730bd47604,
-        t_38adbfa9c7,
-        t_f1ba619c36,
-        t_b7267c339a,
-        t_0da4403b3a,
-        t_135a2c824a,
-        t_22dcb26d06,
-        t_c96bc696a2,
-        t_291476b37f,
-        t_314b075055,
-        t_d4e6b3c3be,
+        t_562bb851cd,
+        t_0fe9fe78a9,
+        t_f12a9cdefe,
+        t_2d68914bf9,
+        t_739b2457af,
+        t_614dd41846,
+        t_449a9b1129,
+        t_91877d16ab,
+        t_a8b1d5353f,
+        t_2ded98c541,
+        t_9785bd9be1,
+        t_82b2dcf6b8,
+        t_6395008a4f,
+        t_4648eb1271,
+        t_b72e7e8235,
+        t_a0bcce980a,
+        t_26ca5a6a6d,
+        t_03464f48f2,
+        t_7b6848c7bd,
+        t_9b3aff9fee,
+        t_0daaa64310,
     ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
@@ -3363,7 +3406,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi3dxi4
 ///- `9`: K[3][3] = d2V/dxi4dxi4
 ///
-///Total ops: 47 per call (264 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
+///Total ops: 46 per call (409 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -3376,60 +3419,59 @@ pub fn stiffness<T: Real>(
     let xi4 = q[3];
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_17e0ef4ece = pre.h_34937b2e95 * xi4;
-    let t_0ac24f32a5 = pre.h_519e8b010c * xi3;
-    let t_235ba2cc4a = T::c(-0.3333333333333333) * t_0ac24f32a5;
-    let t_9939bbd007 = t_17e0ef4ece + t_235ba2cc4a;
-    let t_0ea8423757 = t_9939bbd007 * xi3;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_877e4a9441 = pre.h_9d62ebf761 * t_c3aef83d3d;
-    let t_56086045c6 = pre.h_d2f4a37bc3 + t_0ea8423757 + t_877e4a9441;
+    let t_57d20eb594 = contact_a * pre.k_afef5f4ab1;
+    let t_c5b7ca5c92 = contact_d * pre.k_afef644ab1;
+    let t_537896aff0 = t_57d20eb594 + t_c5b7ca5c92;
+    let t_981cb2aa47 = contact_a * pre.k_08cd970edb;
+    let t_d1f596a76c = contact_d * pre.k_08cd940edb;
+    let t_faffb62b75 = t_981cb2aa47 + t_d1f596a76c;
+    let t_b4501134d3 = pre.k_61a63ffe87 * xi4;
+    let t_ee532705b3 = pre.k_0c1768a99f * xi3;
+    let t_0f52246d15 = t_b4501134d3 + t_ee532705b3;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_3c68a918f0 = t_56086045c6 * t_609dea5a76;
-    let t_22a18b1886 = pre.h_b8b7b263c1 * xi3;
-    let t_878b1bb284 = pre.h_f1a7ea8fa6 * xi4;
-    let t_7fca407c53 = t_22a18b1886 + t_878b1bb284;
-    let t_729de2888d = t_7fca407c53 * t_8693a5ec29;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_b94172303f = pre.h_f0ab53e620 + t_292bf851bd + t_3c68a918f0 + t_729de2888d
-        + t_dd2b917d63;
-    let t_1259c15770 = pre.h_f37948c6a0 * t_609dea5a76;
-    let t_2c997b5a8c = T::c(-0.6666666666666666) * t_0ac24f32a5;
-    let t_42755d763e = t_17e0ef4ece + t_2c997b5a8c;
-    let t_64f0058377 = t_42755d763e * t_8693a5ec29;
-    let t_a3703fe563 = t_1259c15770 + t_64f0058377;
-    let t_643d2a5c0d = pre.h_1dd776f0a1 * t_609dea5a76;
-    let t_17cfef4ece = pre.h_34937b2e95 * xi3;
-    let t_a46aab5261 = pre.h_9826318021 * xi4;
-    let t_fd6264311a = t_17cfef4ece + t_a46aab5261;
-    let t_9b990eb60c = t_8693a5ec29 * t_fd6264311a;
-    let t_91dbe8ef52 = t_643d2a5c0d + t_9b990eb60c;
-    let t_d5451f84f5 = T::c(0.6666666666666666) * t_609dea5a76;
-    let t_c4ebe63f65 = pre.h_519e8b010c * t_d5451f84f5;
-    let t_e0e5d97b43 = pre.h_80537bf44e + t_c4ebe63f65;
-    let t_b7b9274559 = pre.h_35c2ea3a99 * t_609dea5a76;
-    let t_a53094d6e1 = pre.h_bec902810a + t_b7b9274559;
-    let t_1256a25945 = pre.h_98b05d239d * t_d5451f84f5;
-    let t_495eb8915d = pre.h_1009feb822 + t_1256a25945;
+    let t_16b9f289d4 = t_0f52246d15 * t_8693a5ec29;
+    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
+    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
+    let t_03113e0bf1 = pre.k_9c58f905ed * xi3;
+    let t_77c2493f63 = pre.k_580851470b * xi4;
+    let t_eeecda7770 = t_03113e0bf1 + t_77c2493f63;
+    let t_56e47ca650 = t_eeecda7770 * xi3;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_edde7f3d02 = pre.k_21989fa62a * t_c3aef83d3d;
+    let t_8624f2200c = pre.k_745805888e + t_56e47ca650 + t_edde7f3d02;
+    let t_edac17fb7d = t_609dea5a76 * t_8624f2200c;
+    let t_f141ba7b40 = pre.k_3847a33c15 + t_16b9f289d4 + t_214ef61eb6 + t_a4d3a9f356
+        + t_edac17fb7d;
+    let t_075a753aa0 = pre.k_e21cca2f87 * xi4;
+    let t_de787ea3fd = pre.k_0892c63a17 * xi3;
+    let t_1368e7a062 = t_075a753aa0 + t_de787ea3fd;
+    let t_5c5dfd13a1 = t_1368e7a062 * t_8693a5ec29;
+    let t_5f27e610e7 = pre.k_2d5eb40432 * t_609dea5a76;
+    let t_7f1d0c9f55 = t_5c5dfd13a1 + t_5f27e610e7;
+    let t_076be7dd07 = pre.k_b296a2bc2b * t_609dea5a76;
+    let t_7d5c00c864 = pre.k_1cdaddf1cc * xi4;
+    let t_b5e5883a82 = pre.k_7a69981450 * xi3;
+    let t_7578c2905c = t_7d5c00c864 + t_b5e5883a82;
+    let t_7c76341f1f = t_7578c2905c * t_8693a5ec29;
+    let t_99e2734ef3 = t_076be7dd07 + t_7c76341f1f;
+    let t_c33438e4e4 = pre.k_af9bba298e * t_609dea5a76;
+    let t_02e5ab9386 = pre.k_86150b2d27 + t_c33438e4e4;
+    let t_43ee2af9c2 = pre.k_7209ef9df8 * t_609dea5a76;
+    let t_f2e8fc2d38 = pre.k_13c71064d3 + t_43ee2af9c2;
+    let t_5ee7c4510c = pre.k_6640df3c58 * t_609dea5a76;
+    let t_041912f6f2 = pre.k_cabe07458a + t_5ee7c4510c;
     [
-        t_de9a2b62cd,
-        t_0214eb6304,
+        t_537896aff0,
+        t_faffb62b75,
         T::c(0.0),
         T::c(0.0),
-        t_b94172303f,
-        t_a3703fe563,
-        t_91dbe8ef52,
-        t_e0e5d97b43,
-        t_a53094d6e1,
-        t_495eb8915d,
+        t_f141ba7b40,
+        t_7f1d0c9f55,
+        t_99e2734ef3,
+        t_02e5ab9386,
+        t_f2e8fc2d38,
+        t_041912f6f2,
     ]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
@@ -3446,7 +3488,7 @@ pub fn stiffness<T: Real>(
 ///- `8`: C[2][3]
 ///- `9`: C[3][3]
 ///
-///Total ops: 9 per call (137 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 10 per call (141 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
 #[inline(always)]
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
@@ -3456,25 +3498,26 @@ pub fn damping<T: Real>(
 ) -> [T; 10] {
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_6f3d61cdfe = pre.ground_damping * t_65b57353c6;
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_fff08690a3 = contact_d * pre.h_2be218d080;
-    let t_b8b34a0d97 = t_58eaa1564d + t_fff08690a3;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
+    let t_8a7af43ff9 = contact_a * pre.k_dd61f9107f;
+    let t_aefe800ada = contact_d * pre.k_dd61fc107f;
+    let t_e4a7c3cc27 = t_8a7af43ff9 + t_aefe800ada;
+    let t_509f080e6c = contact_a * pre.k_26dd800c31;
+    let t_d8a8a61ef9 = contact_d * pre.k_26dd7d0c31;
+    let t_0d80b2c493 = t_509f080e6c + t_d8a8a61ef9;
+    let t_0f1732be74 = contact_d * pre.k_bab2667272;
+    let t_7cd8080af7 = contact_a * pre.k_bab26b7272;
+    let t_318044bebd = pre.k_a54c2fa192 + t_0f1732be74 + t_7cd8080af7;
     [
-        t_6f3d61cdfe,
-        t_b8b34a0d97,
+        t_e4a7c3cc27,
+        t_0d80b2c493,
         T::c(0.0),
         T::c(0.0),
-        t_7ad80cfc58,
+        t_318044bebd,
         T::c(0.0),
         T::c(0.0),
-        pre.h_6d98f0aa6d,
-        pre.h_1f02fd80d2,
-        pre.h_deae5a01e5,
+        pre.k_0c0f4a8fa2,
+        pre.k_03aef29aff,
+        pre.k_8b0c54fb19,
     ]
 }
 ///The model's named outputs, then their time derivatives.
@@ -3489,7 +3532,7 @@ pub fn damping<T: Real>(
 ///- `6`: d/dt tip_deflection
 ///- `7`: d/dt tip_direction
 ///
-///Total ops: 19 per call (15 hoisted to `Prepared::new`; 127 in the expression trees before elimination).
+///Total ops: 19 per call (16 hoisted to `Prepared::new`; 127 in the expression trees before elimination).
 #[inline(always)]
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
@@ -3505,33 +3548,31 @@ pub fn outputs<T: Real>(
     let dxi1 = v[1];
     let dxi3 = v[2];
     let dxi4 = v[3];
-    let t_638e9492c4 = pre.support_a * xi1;
-    let t_0611818731 = t_638e9492c4 + xi0;
-    let t_29ca90b203 = pre.support_d * xi1;
-    let t_f0a6c4b24b = t_29ca90b203 - xi0;
-    let t_b960503c0c = pre.h_aac3c974b0 * xi3;
-    let t_af2e50db8c = pre.h_3fbca03b1d * xi4;
-    let t_c39f31eea0 = pre.h_d1fb7d2da5 * xi3;
-    let t_7f27e5a37a = t_c39f31eea0 + xi1;
-    let t_46386c4866 = pre.h_2e81cc36e2 + t_af2e50db8c - t_7f27e5a37a;
-    let t_0ccd3fa0bd = dxi1 * pre.support_a;
-    let t_ddc8945e76 = dxi0 + t_0ccd3fa0bd;
-    let t_0cc31ba0bd = dxi1 * pre.support_d;
-    let t_378e9e85d0 = t_0cc31ba0bd - dxi0;
-    let t_b33053c170 = dxi3 * pre.h_aac3c974b0;
-    let t_b882d19549 = dxi3 * pre.h_d1fb7d2da5;
-    let t_4b38149093 = dxi1 + t_b882d19549;
-    let t_1e110f1694 = dxi4 * pre.h_3fbca03b1d;
-    let t_e63d3a565d = t_1e110f1694 - t_4b38149093;
+    let t_1bd6c1cc6e = pre.k_f21c74fcf0 * xi1;
+    let t_44e6a57713 = t_1bd6c1cc6e - xi0;
+    let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
+    let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
+    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
+    let t_14203ccaeb = pre.k_152656c4a9 * xi3;
+    let t_91a908d791 = pre.k_15264fc4a9 * xi4;
+    let t_23c82c411f = pre.k_06c38d7605 + t_14203ccaeb + t_91a908d791 - xi1;
+    let t_c091fc4382 = dxi1 * pre.k_0f801711b1;
+    let t_347bc1c425 = t_c091fc4382 - dxi0;
+    let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
+    let t_c2c063f1ed = t_18c0a6279b - dxi0;
+    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
+    let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
+    let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
+    let t_ddf982750d = t_8ae7be057f + t_f0e10ea393 - dxi1;
     [
-        (-t_0611818731),
-        t_f0a6c4b24b,
-        t_b960503c0c,
-        t_46386c4866,
-        (-t_ddc8945e76),
-        t_378e9e85d0,
-        t_b33053c170,
-        t_e63d3a565d,
+        t_44e6a57713,
+        t_6ff3d09e8b,
+        t_b02eb4b50c,
+        t_23c82c411f,
+        t_347bc1c425,
+        t_c2c063f1ed,
+        t_7f65a6a36d,
+        t_ddf982750d,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.

@@ -492,7 +492,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 798 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 538 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -550,1601 +550,1081 @@ pub struct Prepared<T> {
     ///A parameter.
     pub riding_mass: T,
     ///A hoisted value.
-    pub h_1748819521: T,
-    ///A hoisted value.
-    pub h_7a402b5b5c: T,
-    ///A hoisted value.
-    pub h_54ce4ccc21: T,
-    ///A hoisted value.
-    pub h_af693278f2: T,
-    ///A hoisted value.
-    pub h_00a92dd8c3: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_0797f68aef: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_71797d61e8: T,
-    ///A hoisted value.
-    pub h_0188fd8430: T,
-    ///A hoisted value.
-    pub h_bb9fa26f7c: T,
-    ///A hoisted value.
-    pub h_dcc9016816: T,
-    ///A hoisted value.
-    pub h_d16e7331ff: T,
-    ///A hoisted value.
-    pub h_342e9b834a: T,
-    ///A hoisted value.
-    pub h_a862679693: T,
-    ///A hoisted value.
-    pub h_919cbba54a: T,
-    ///A hoisted value.
-    pub h_48045c1351: T,
-    ///A hoisted value.
-    pub h_df1d65b4fb: T,
-    ///A hoisted value.
-    pub h_c0a22ca4b2: T,
-    ///A hoisted value.
-    pub h_f8cff2ec95: T,
-    ///A hoisted value.
-    pub h_295ab40543: T,
-    ///A hoisted value.
-    pub h_052e8da243: T,
-    ///A hoisted value.
-    pub h_1fee1cc90a: T,
-    ///A hoisted value.
-    pub h_97104deaa6: T,
-    ///A hoisted value.
-    pub h_9dcd04426b: T,
-    ///A hoisted value.
-    pub h_49afa657a2: T,
-    ///A hoisted value.
-    pub h_0616d34d5f: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_07a9ea4683: T,
-    ///A hoisted value.
-    pub h_0ab7e72840: T,
-    ///A hoisted value.
-    pub h_0b5647693e: T,
-    ///A hoisted value.
-    pub h_0b606b693e: T,
-    ///A hoisted value.
-    pub h_fb99ddbe5c: T,
-    ///A hoisted value.
-    pub h_0ca49569f6: T,
-    ///A hoisted value.
-    pub h_a272403f70: T,
-    ///A hoisted value.
-    pub h_28154c7629: T,
-    ///A hoisted value.
-    pub h_77c8e3be9f: T,
-    ///A hoisted value.
-    pub h_21e9c9c221: T,
-    ///A hoisted value.
-    pub h_2318376db4: T,
-    ///A hoisted value.
-    pub h_9ffefc4aa0: T,
-    ///A hoisted value.
-    pub h_54124f950c: T,
-    ///A hoisted value.
-    pub h_b03011e81a: T,
-    ///A hoisted value.
-    pub h_3d4163b9a1: T,
-    ///A hoisted value.
-    pub h_af65d6e2f2: T,
-    ///A hoisted value.
-    pub h_6a512a8187: T,
-    ///A hoisted value.
-    pub h_43138696bd: T,
-    ///A hoisted value.
-    pub h_9923dbf3f1: T,
-    ///A hoisted value.
-    pub h_71a17f4947: T,
-    ///A hoisted value.
-    pub h_9faa9f1796: T,
-    ///A hoisted value.
-    pub h_49de9da116: T,
-    ///A hoisted value.
-    pub h_c2ef46d381: T,
-    ///A hoisted value.
-    pub h_70401606d2: T,
-    ///A hoisted value.
-    pub h_de8d3fc6c2: T,
-    ///A hoisted value.
-    pub h_b9ca03f5c8: T,
-    ///A hoisted value.
-    pub h_2700e14367: T,
-    ///A hoisted value.
-    pub h_489487a9e7: T,
-    ///A hoisted value.
-    pub h_0469810c10: T,
-    ///A hoisted value.
-    pub h_68023a5fb3: T,
-    ///A hoisted value.
-    pub h_8c25c8eba1: T,
-    ///A hoisted value.
-    pub h_4e75fd6ec2: T,
-    ///A hoisted value.
-    pub h_bb417a9728: T,
-    ///A hoisted value.
-    pub h_45565a5aef: T,
-    ///A hoisted value.
-    pub h_7eac800008: T,
-    ///A hoisted value.
-    pub h_468baa57eb: T,
-    ///A hoisted value.
-    pub h_9f588371a8: T,
-    ///A hoisted value.
-    pub h_958878b1b9: T,
-    ///A hoisted value.
-    pub h_e07c74bb34: T,
-    ///A hoisted value.
-    pub h_0e1d485ad2: T,
-    ///A hoisted value.
-    pub h_1f00febf80: T,
-    ///A hoisted value.
-    pub h_3c1325540e: T,
-    ///A hoisted value.
-    pub h_55c2bdae81: T,
-    ///A hoisted value.
-    pub h_d24a0eb08c: T,
-    ///A hoisted value.
-    pub h_4a3a26ec29: T,
-    ///A hoisted value.
-    pub h_0735d39b9b: T,
-    ///A hoisted value.
-    pub h_4d447ee8fd: T,
-    ///A hoisted value.
-    pub h_bd6a2566c8: T,
-    ///A hoisted value.
-    pub h_70141b43a5: T,
-    ///A hoisted value.
-    pub h_e4d1d4ebf5: T,
-    ///A hoisted value.
-    pub h_fa7f9cf456: T,
-    ///A hoisted value.
-    pub h_55ab1552b7: T,
-    ///A hoisted value.
-    pub h_bc1c56f4b5: T,
-    ///A hoisted value.
-    pub h_fa5fc8e786: T,
-    ///A hoisted value.
-    pub h_14c7042a85: T,
-    ///A hoisted value.
-    pub h_5ddcd9e367: T,
-    ///A hoisted value.
-    pub h_5175444006: T,
-    ///A hoisted value.
-    pub h_8ddcbc886b: T,
-    ///A hoisted value.
-    pub h_278d52cc6b: T,
-    ///A hoisted value.
-    pub h_3c132b9cde: T,
-    ///A hoisted value.
-    pub h_7e6e3a6ae1: T,
-    ///A hoisted value.
-    pub h_b67bef4d7e: T,
-    ///A hoisted value.
-    pub h_3a7b8c95ba: T,
-    ///A hoisted value.
-    pub h_a321e002ef: T,
-    ///A hoisted value.
-    pub h_bf6e573563: T,
-    ///A hoisted value.
-    pub h_0081aa224b: T,
-    ///A hoisted value.
-    pub h_a1c1556de7: T,
-    ///A hoisted value.
-    pub h_5df7a9ea60: T,
-    ///A hoisted value.
-    pub h_46b067f4a1: T,
-    ///A hoisted value.
-    pub h_a86135c5da: T,
-    ///A hoisted value.
-    pub h_d0d4e347a2: T,
-    ///A hoisted value.
-    pub h_61787c1a6a: T,
-    ///A hoisted value.
-    pub h_9157c19ba9: T,
-    ///A hoisted value.
-    pub h_fdac39ae61: T,
-    ///A hoisted value.
-    pub h_ce6b30cdbb: T,
-    ///A hoisted value.
-    pub h_93cdbf615c: T,
-    ///A hoisted value.
-    pub h_fe0fbf578a: T,
-    ///A hoisted value.
-    pub h_adde983e86: T,
-    ///A hoisted value.
-    pub h_726074cfc8: T,
-    ///A hoisted value.
-    pub h_27424f861c: T,
-    ///A hoisted value.
-    pub h_077dffc10e: T,
-    ///A hoisted value.
-    pub h_3708d58b00: T,
-    ///A hoisted value.
-    pub h_5523ee55e2: T,
-    ///A hoisted value.
-    pub h_99b467408d: T,
-    ///A hoisted value.
-    pub h_c50b136dc6: T,
-    ///A hoisted value.
-    pub h_89140a56ff: T,
-    ///A hoisted value.
-    pub h_1a5ca01678: T,
-    ///A hoisted value.
-    pub h_d04b83dc84: T,
-    ///A hoisted value.
-    pub h_1009feb822: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_130d0bbd52: T,
-    ///A hoisted value.
-    pub h_adf94cd3c4: T,
-    ///A hoisted value.
-    pub h_23c00a2b54: T,
-    ///A hoisted value.
-    pub h_13c862876b: T,
-    ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_2738090a83: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_b19c6358f1: T,
-    ///A hoisted value.
-    pub h_14cf452b0d: T,
-    ///A hoisted value.
-    pub h_0886cfb077: T,
-    ///A hoisted value.
-    pub h_2e8841cd71: T,
-    ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_768825418a: T,
-    ///A hoisted value.
-    pub h_8f292a18d6: T,
-    ///A hoisted value.
-    pub h_fcdfd062cd: T,
-    ///A hoisted value.
-    pub h_7cd6f63e21: T,
-    ///A hoisted value.
-    pub h_1599b464f2: T,
-    ///A hoisted value.
-    pub h_50af629c46: T,
-    ///A hoisted value.
-    pub h_6b84873ef1: T,
-    ///A hoisted value.
-    pub h_2a58a79ba9: T,
-    ///A hoisted value.
-    pub h_73b754fed9: T,
-    ///A hoisted value.
-    pub h_96ff040628: T,
-    ///A hoisted value.
-    pub h_81cae98e37: T,
-    ///A hoisted value.
-    pub h_a4f71c78c3: T,
-    ///A hoisted value.
-    pub h_161d94941e: T,
-    ///A hoisted value.
-    pub h_401f615901: T,
-    ///A hoisted value.
-    pub h_2e56487a2b: T,
-    ///A hoisted value.
-    pub h_53e8f54f51: T,
-    ///A hoisted value.
-    pub h_7d526324b6: T,
-    ///A hoisted value.
-    pub h_cb31ff42be: T,
-    ///A hoisted value.
-    pub h_16472a1af0: T,
-    ///A hoisted value.
-    pub h_b5671880b7: T,
-    ///A hoisted value.
-    pub h_48456cd35e: T,
-    ///A hoisted value.
-    pub h_7b8d99f1a3: T,
-    ///A hoisted value.
-    pub h_8848f41800: T,
-    ///A hoisted value.
-    pub h_cc670909f4: T,
-    ///A hoisted value.
-    pub h_18d84ec9b9: T,
-    ///A hoisted value.
-    pub h_77872a87cf: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_7da40c1705: T,
-    ///A hoisted value.
-    pub h_9af506dbaf: T,
-    ///A hoisted value.
-    pub h_72dd334d0b: T,
-    ///A hoisted value.
-    pub h_1a1728ca22: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_a3e26267b5: T,
-    ///A hoisted value.
-    pub h_bc17e8da07: T,
-    ///A hoisted value.
-    pub h_002bf098a0: T,
-    ///A hoisted value.
-    pub h_06f91e791b: T,
-    ///A hoisted value.
-    pub h_0bbc4b3c96: T,
-    ///A hoisted value.
-    pub h_0ca66d9e61: T,
-    ///A hoisted value.
-    pub h_0280af5e46: T,
-    ///A hoisted value.
-    pub h_2fa195ae94: T,
-    ///A hoisted value.
-    pub h_2186d32e2d: T,
-    ///A hoisted value.
-    pub h_4d6bbda9a8: T,
-    ///A hoisted value.
-    pub h_4cc9f62794: T,
-    ///A hoisted value.
-    pub h_c6d92108b1: T,
-    ///A hoisted value.
-    pub h_13c58cc091: T,
-    ///A hoisted value.
-    pub h_5a53c5fa64: T,
-    ///A hoisted value.
-    pub h_76bb96b673: T,
-    ///A hoisted value.
-    pub h_3943f863fa: T,
-    ///A hoisted value.
-    pub h_503bd9b92a: T,
-    ///A hoisted value.
-    pub h_e7a94069d6: T,
-    ///A hoisted value.
-    pub h_12bd8676ce: T,
-    ///A hoisted value.
-    pub h_46cda6b663: T,
-    ///A hoisted value.
-    pub h_cabc2a057f: T,
-    ///A hoisted value.
-    pub h_50b7f0264f: T,
-    ///A hoisted value.
-    pub h_5e2f11d8b8: T,
-    ///A hoisted value.
-    pub h_cee5ebf400: T,
-    ///A hoisted value.
-    pub h_a91799b4d0: T,
-    ///A hoisted value.
-    pub h_9f37828868: T,
-    ///A hoisted value.
-    pub h_0140fa4df0: T,
-    ///A hoisted value.
-    pub h_9a5a0ca8fa: T,
-    ///A hoisted value.
-    pub h_13bc18da6b: T,
-    ///A hoisted value.
-    pub h_87820417f7: T,
-    ///A hoisted value.
-    pub h_6c276dc3b7: T,
-    ///A hoisted value.
-    pub h_2680f4bf39: T,
-    ///A hoisted value.
-    pub h_5259e7fcd5: T,
-    ///A hoisted value.
-    pub h_1a0bb703d4: T,
-    ///A hoisted value.
-    pub h_5e7908341e: T,
-    ///A hoisted value.
-    pub h_a56365d73d: T,
-    ///A hoisted value.
-    pub h_c20b0b238c: T,
-    ///A hoisted value.
-    pub h_032dc41047: T,
-    ///A hoisted value.
-    pub h_39e9b3f66d: T,
-    ///A hoisted value.
-    pub h_2021051025: T,
-    ///A hoisted value.
-    pub h_396cd370e2: T,
-    ///A hoisted value.
-    pub h_c10582fc55: T,
-    ///A hoisted value.
-    pub h_34aa2adea0: T,
-    ///A hoisted value.
-    pub h_46e45d86c1: T,
-    ///A hoisted value.
-    pub h_1a8226f729: T,
-    ///A hoisted value.
-    pub h_98215528fe: T,
-    ///A hoisted value.
-    pub h_1be2c1918e: T,
-    ///A hoisted value.
-    pub h_3306d3d848: T,
-    ///A hoisted value.
-    pub h_5508b30e94: T,
-    ///A hoisted value.
-    pub h_98704c943d: T,
-    ///A hoisted value.
-    pub h_000ae8d525: T,
-    ///A hoisted value.
-    pub h_620db3d190: T,
-    ///A hoisted value.
-    pub h_e0aa23bfaa: T,
-    ///A hoisted value.
-    pub h_da8628fa83: T,
-    ///A hoisted value.
-    pub h_2e533ffd02: T,
-    ///A hoisted value.
-    pub h_79f34ab3d9: T,
-    ///A hoisted value.
-    pub h_522de4af53: T,
-    ///A hoisted value.
-    pub h_f96e560eac: T,
-    ///A hoisted value.
-    pub h_0127de4b8b: T,
-    ///A hoisted value.
-    pub h_52e7911c55: T,
-    ///A hoisted value.
-    pub h_7ca6ad0536: T,
-    ///A hoisted value.
-    pub h_c79376ad46: T,
-    ///A hoisted value.
-    pub h_c538eca1d5: T,
-    ///A hoisted value.
-    pub h_7b9ba85b1b: T,
-    ///A hoisted value.
-    pub h_0c86e93fca: T,
-    ///A hoisted value.
-    pub h_5ba2156ea9: T,
-    ///A hoisted value.
-    pub h_00d55f2179: T,
-    ///A hoisted value.
-    pub h_9826bfc815: T,
-    ///A hoisted value.
-    pub h_21e884bf55: T,
-    ///A hoisted value.
-    pub h_f39feb7bf9: T,
-    ///A hoisted value.
-    pub h_0b126a410e: T,
-    ///A hoisted value.
-    pub h_8315247e9c: T,
-    ///A hoisted value.
-    pub h_5fa5aee693: T,
-    ///A hoisted value.
-    pub h_7ca22cbc56: T,
-    ///A hoisted value.
-    pub h_ba9782b88f: T,
-    ///A hoisted value.
-    pub h_0db73a92ee: T,
-    ///A hoisted value.
-    pub h_f0c7ff4e6e: T,
-    ///A hoisted value.
-    pub h_92da01d083: T,
-    ///A hoisted value.
-    pub h_b839fb93c6: T,
-    ///A hoisted value.
-    pub h_ff15fe5f97: T,
-    ///A hoisted value.
-    pub h_2f5997e8b5: T,
-    ///A hoisted value.
-    pub h_b04482ee9e: T,
-    ///A hoisted value.
-    pub h_ca5999fa1f: T,
-    ///A hoisted value.
-    pub h_694342361e: T,
-    ///A hoisted value.
-    pub h_a6f105cdcd: T,
-    ///A hoisted value.
-    pub h_5fee21deb1: T,
-    ///A hoisted value.
-    pub h_fd51781d66: T,
-    ///A hoisted value.
-    pub h_1c1156e722: T,
-    ///A hoisted value.
-    pub h_38fc3f0147: T,
-    ///A hoisted value.
-    pub h_8a2f88d58b: T,
-    ///A hoisted value.
-    pub h_1da41d125a: T,
-    ///A hoisted value.
-    pub h_1c78442550: T,
-    ///A hoisted value.
-    pub h_1eee1147ef: T,
-    ///A hoisted value.
-    pub h_21b536a3ca: T,
-    ///A hoisted value.
-    pub h_6f2734b530: T,
-    ///A hoisted value.
-    pub h_740cae9db3: T,
-    ///A hoisted value.
-    pub h_9129d0fda6: T,
-    ///A hoisted value.
-    pub h_366b8ba78b: T,
-    ///A hoisted value.
-    pub h_06414b97b3: T,
-    ///A hoisted value.
-    pub h_6a413240d0: T,
-    ///A hoisted value.
-    pub h_d160077d4f: T,
-    ///A hoisted value.
-    pub h_8b6d8772dc: T,
-    ///A hoisted value.
-    pub h_d6e2cfca3b: T,
-    ///A hoisted value.
-    pub h_6e39b043d4: T,
-    ///A hoisted value.
-    pub h_137291fae4: T,
-    ///A hoisted value.
-    pub h_b9585ac255: T,
-    ///A hoisted value.
-    pub h_5b2a35a620: T,
-    ///A hoisted value.
-    pub h_ae13aa260f: T,
-    ///A hoisted value.
-    pub h_e19ab297a1: T,
-    ///A hoisted value.
-    pub h_2d086ee732: T,
-    ///A hoisted value.
-    pub h_20c3b130d2: T,
-    ///A hoisted value.
-    pub h_88d4395d2b: T,
-    ///A hoisted value.
-    pub h_697a7c65e5: T,
-    ///A hoisted value.
-    pub h_296b48841e: T,
-    ///A hoisted value.
-    pub h_4b2426215e: T,
-    ///A hoisted value.
-    pub h_79a79670a9: T,
-    ///A hoisted value.
-    pub h_3481b8bc73: T,
-    ///A hoisted value.
-    pub h_63cb4be877: T,
-    ///A hoisted value.
-    pub h_2ba9f32da0: T,
-    ///A hoisted value.
-    pub h_94e4474458: T,
-    ///A hoisted value.
-    pub h_e3403376eb: T,
-    ///A hoisted value.
-    pub h_ee5dd7bd73: T,
-    ///A hoisted value.
-    pub h_f79665857c: T,
-    ///A hoisted value.
-    pub h_b0ef14361c: T,
-    ///A hoisted value.
-    pub h_21c85ad89f: T,
-    ///A hoisted value.
-    pub h_97819dbdd0: T,
-    ///A hoisted value.
-    pub h_bfbc4d46c8: T,
-    ///A hoisted value.
-    pub h_d10863ccad: T,
-    ///A hoisted value.
-    pub h_7a200f9659: T,
-    ///A hoisted value.
-    pub h_b4a3bca409: T,
-    ///A hoisted value.
-    pub h_a41de9a148: T,
-    ///A hoisted value.
-    pub h_8cb66c21a6: T,
-    ///A hoisted value.
-    pub h_350c378512: T,
-    ///A hoisted value.
-    pub h_4bcb14ced1: T,
-    ///A hoisted value.
-    pub h_49bde30efa: T,
-    ///A hoisted value.
-    pub h_d73df65a3f: T,
-    ///A hoisted value.
-    pub h_afb9c7a637: T,
-    ///A hoisted value.
-    pub h_fe7ea67613: T,
-    ///A hoisted value.
-    pub h_1c2705cfbd: T,
-    ///A hoisted value.
-    pub h_73feb7249f: T,
-    ///A hoisted value.
-    pub h_3d892161e4: T,
-    ///A hoisted value.
-    pub h_f0a053a089: T,
-    ///A hoisted value.
-    pub h_693f5c8969: T,
-    ///A hoisted value.
-    pub h_f3c4c5c120: T,
-    ///A hoisted value.
-    pub h_12b41d3b55: T,
-    ///A hoisted value.
-    pub h_50ff316469: T,
-    ///A hoisted value.
-    pub h_9ecff5f046: T,
-    ///A hoisted value.
-    pub h_ab665e409a: T,
-    ///A hoisted value.
-    pub h_361f62e1e1: T,
-    ///A hoisted value.
-    pub h_e1ef6bc3fa: T,
-    ///A hoisted value.
-    pub h_77027b8b3a: T,
-    ///A hoisted value.
-    pub h_3e2a6acc44: T,
-    ///A hoisted value.
-    pub h_b82de15306: T,
-    ///A hoisted value.
-    pub h_226ffff949: T,
-    ///A hoisted value.
-    pub h_54789aa3f0: T,
-    ///A hoisted value.
-    pub h_674b29f070: T,
-    ///A hoisted value.
-    pub h_3f889ab151: T,
-    ///A hoisted value.
-    pub h_18b77396d9: T,
-    ///A hoisted value.
-    pub h_281641d92f: T,
-    ///A hoisted value.
-    pub h_9160ecaefc: T,
-    ///A hoisted value.
-    pub h_1f51cc14c8: T,
-    ///A hoisted value.
-    pub h_928098c3cb: T,
-    ///A hoisted value.
-    pub h_d892f80e32: T,
-    ///A hoisted value.
-    pub h_a613e47936: T,
-    ///A hoisted value.
-    pub h_6c1c6a4606: T,
-    ///A hoisted value.
-    pub h_b8e89d6246: T,
-    ///A hoisted value.
-    pub h_841e1098f0: T,
-    ///A hoisted value.
-    pub h_dc92c4c8e5: T,
-    ///A hoisted value.
-    pub h_4c8582ac49: T,
-    ///A hoisted value.
-    pub h_23905b835c: T,
-    ///A hoisted value.
-    pub h_0aad632840: T,
-    ///A hoisted value.
-    pub h_367da36714: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_214b01b72a: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_e6fef619ed: T,
-    ///A hoisted value.
-    pub h_1c30d8aeff: T,
-    ///A hoisted value.
-    pub h_24829c7498: T,
-    ///A hoisted value.
-    pub h_deedda7570: T,
-    ///A hoisted value.
-    pub h_17699b4622: T,
-    ///A hoisted value.
-    pub h_284ef7b0b5: T,
-    ///A hoisted value.
-    pub h_2928506161: T,
-    ///A hoisted value.
-    pub h_2a1175d8dd: T,
-    ///A hoisted value.
-    pub h_a3fd57e3d2: T,
-    ///A hoisted value.
-    pub h_ef234cea9f: T,
-    ///A hoisted value.
-    pub h_2b54874cb9: T,
-    ///A hoisted value.
-    pub h_3fb547b848: T,
-    ///A hoisted value.
-    pub h_1cd4fb68d8: T,
-    ///A hoisted value.
-    pub h_f255fb505b: T,
-    ///A hoisted value.
-    pub h_2749a85897: T,
-    ///A hoisted value.
-    pub h_e0be8af4e7: T,
-    ///A hoisted value.
-    pub h_b0257a14ea: T,
-    ///A hoisted value.
-    pub h_28312f2d2d: T,
-    ///A hoisted value.
-    pub h_03e61b54cf: T,
-    ///A hoisted value.
-    pub h_e3cfb48878: T,
-    ///A hoisted value.
-    pub h_337f58c368: T,
-    ///A hoisted value.
-    pub h_50abce262a: T,
-    ///A hoisted value.
-    pub h_975f94691a: T,
-    ///A hoisted value.
-    pub h_45f2856360: T,
-    ///A hoisted value.
-    pub h_ff1f6d2eac: T,
-    ///A hoisted value.
-    pub h_2b501f78eb: T,
-    ///A hoisted value.
-    pub h_e14fd72b95: T,
-    ///A hoisted value.
-    pub h_2be218d080: T,
-    ///A hoisted value.
-    pub h_2d0ec2fd3e: T,
-    ///A hoisted value.
-    pub h_2dc450f8db: T,
-    ///A hoisted value.
-    pub h_6f7c5d0550: T,
-    ///A hoisted value.
-    pub h_2e81cc36e2: T,
-    ///A hoisted value.
-    pub h_3028dab2c2: T,
-    ///A hoisted value.
-    pub h_30df35cf1b: T,
-    ///A hoisted value.
-    pub h_c8b0411471: T,
-    ///A hoisted value.
-    pub h_0dff18f4ea: T,
-    ///A hoisted value.
-    pub h_7f27542c4e: T,
-    ///A hoisted value.
-    pub h_733f19333c: T,
-    ///A hoisted value.
-    pub h_f42904ec0d: T,
-    ///A hoisted value.
-    pub h_7725665371: T,
-    ///A hoisted value.
-    pub h_32484e577f: T,
-    ///A hoisted value.
-    pub h_78aa5ab5a7: T,
-    ///A hoisted value.
-    pub h_cd3c155089: T,
-    ///A hoisted value.
-    pub h_a1b083d044: T,
-    ///A hoisted value.
-    pub h_334b2f8871: T,
-    ///A hoisted value.
-    pub h_a10daae97e: T,
-    ///A hoisted value.
-    pub h_cd39cf4787: T,
-    ///A hoisted value.
-    pub h_1c03f84ceb: T,
-    ///A hoisted value.
-    pub h_7be93ec185: T,
-    ///A hoisted value.
-    pub h_ac28b3389d: T,
-    ///A hoisted value.
-    pub h_03226bebaa: T,
-    ///A hoisted value.
-    pub h_53559bda41: T,
-    ///A hoisted value.
-    pub h_3781cad1ab: T,
-    ///A hoisted value.
-    pub h_685c53da56: T,
-    ///A hoisted value.
-    pub h_4482a55bcf: T,
-    ///A hoisted value.
-    pub h_34758b939f: T,
-    ///A hoisted value.
-    pub h_92190f905e: T,
-    ///A hoisted value.
-    pub h_f6909190da: T,
-    ///A hoisted value.
-    pub h_8951129ce6: T,
-    ///A hoisted value.
-    pub h_b421b4c4b6: T,
-    ///A hoisted value.
-    pub h_adc3340d71: T,
-    ///A hoisted value.
-    pub h_39c145f206: T,
-    ///A hoisted value.
-    pub h_76821df74b: T,
-    ///A hoisted value.
-    pub h_e605b0b44c: T,
-    ///A hoisted value.
-    pub h_3a2dd1bec2: T,
-    ///A hoisted value.
-    pub h_5672c3d5ef: T,
-    ///A hoisted value.
-    pub h_3c1068bf1d: T,
-    ///A hoisted value.
-    pub h_3c28d904ca: T,
-    ///A hoisted value.
-    pub h_00b50a5bf0: T,
-    ///A hoisted value.
-    pub h_2fdea6c868: T,
-    ///A hoisted value.
-    pub h_4d1e871155: T,
-    ///A hoisted value.
-    pub h_576054b52f: T,
-    ///A hoisted value.
-    pub h_d679748a06: T,
-    ///A hoisted value.
-    pub h_2f4e452a63: T,
-    ///A hoisted value.
-    pub h_db2b8b85df: T,
-    ///A hoisted value.
-    pub h_e08f50d113: T,
-    ///A hoisted value.
-    pub h_0f5f5bfd15: T,
-    ///A hoisted value.
-    pub h_47f75ac8a1: T,
-    ///A hoisted value.
-    pub h_236e3b6dd1: T,
-    ///A hoisted value.
-    pub h_873abc734f: T,
-    ///A hoisted value.
-    pub h_c5aa1095e3: T,
-    ///A hoisted value.
-    pub h_14ace61be1: T,
-    ///A hoisted value.
-    pub h_1ac574f6a6: T,
-    ///A hoisted value.
-    pub h_205965c7a0: T,
-    ///A hoisted value.
-    pub h_3c47ec0832: T,
-    ///A hoisted value.
-    pub h_cda7c745bb: T,
-    ///A hoisted value.
-    pub h_335f1efe9c: T,
-    ///A hoisted value.
-    pub h_790420f560: T,
-    ///A hoisted value.
-    pub h_798748df92: T,
-    ///A hoisted value.
-    pub h_b39d4ba592: T,
-    ///A hoisted value.
-    pub h_54e69b7594: T,
-    ///A hoisted value.
-    pub h_3d777ada69: T,
-    ///A hoisted value.
-    pub h_c57cd3ecdd: T,
-    ///A hoisted value.
-    pub h_a82e457895: T,
-    ///A hoisted value.
-    pub h_3fbca03b1d: T,
-    ///A hoisted value.
-    pub h_812ea82cd7: T,
-    ///A hoisted value.
-    pub h_a42b851733: T,
-    ///A hoisted value.
-    pub h_3ee6451ea6: T,
-    ///A hoisted value.
-    pub h_6c1d9d852a: T,
-    ///A hoisted value.
-    pub h_f3d0a4d839: T,
-    ///A hoisted value.
-    pub h_4275b27119: T,
-    ///A hoisted value.
-    pub h_139461169d: T,
-    ///A hoisted value.
-    pub h_02e55d5bc1: T,
-    ///A hoisted value.
-    pub h_97ed1c708f: T,
-    ///A hoisted value.
-    pub h_a9675d2eb4: T,
-    ///A hoisted value.
-    pub h_5a58d6506a: T,
-    ///A hoisted value.
-    pub h_b481d84cc7: T,
-    ///A hoisted value.
-    pub h_25715299fc: T,
-    ///A hoisted value.
-    pub h_6fc0cd2daa: T,
-    ///A hoisted value.
-    pub h_d271e0bced: T,
-    ///A hoisted value.
-    pub h_da03d5e325: T,
-    ///A hoisted value.
-    pub h_7c11d458af: T,
-    ///A hoisted value.
-    pub h_9039208701: T,
-    ///A hoisted value.
-    pub h_42b179262a: T,
-    ///A hoisted value.
-    pub h_43bde59b47: T,
-    ///A hoisted value.
-    pub h_44101bc23a: T,
-    ///A hoisted value.
-    pub h_d9d31bb91b: T,
-    ///A hoisted value.
-    pub h_c268085074: T,
-    ///A hoisted value.
-    pub h_3e89a19c0a: T,
-    ///A hoisted value.
-    pub h_5c42c6b44d: T,
-    ///A hoisted value.
-    pub h_98d2e563a8: T,
-    ///A hoisted value.
-    pub h_ec77304427: T,
-    ///A hoisted value.
-    pub h_f6025b0959: T,
-    ///A hoisted value.
-    pub h_fd02ff3a85: T,
-    ///A hoisted value.
-    pub h_ce908e55dc: T,
-    ///A hoisted value.
-    pub h_fc81109117: T,
-    ///A hoisted value.
-    pub h_f6d5eb10c9: T,
-    ///A hoisted value.
-    pub h_d8a53f2e26: T,
-    ///A hoisted value.
-    pub h_105d30e72b: T,
-    ///A hoisted value.
-    pub h_2ebe4218de: T,
-    ///A hoisted value.
-    pub h_0b4c13e37f: T,
-    ///A hoisted value.
-    pub h_21a0a344fb: T,
-    ///A hoisted value.
-    pub h_adb0f9d7e7: T,
-    ///A hoisted value.
-    pub h_de57fc8c27: T,
-    ///A hoisted value.
-    pub h_741b407c63: T,
-    ///A hoisted value.
-    pub h_f821ec87b4: T,
-    ///A hoisted value.
-    pub h_5e8748b23d: T,
-    ///A hoisted value.
-    pub h_6467a6ac42: T,
-    ///A hoisted value.
-    pub h_840d93a03a: T,
-    ///A hoisted value.
-    pub h_417fd95a57: T,
-    ///A hoisted value.
-    pub h_46c8e0b3d1: T,
-    ///A hoisted value.
-    pub h_4820ede338: T,
-    ///A hoisted value.
-    pub h_475b0c0bd9: T,
-    ///A hoisted value.
-    pub h_4927dce37d: T,
-    ///A hoisted value.
-    pub h_4a8fc04e40: T,
-    ///A hoisted value.
-    pub h_90bd4ca55e: T,
-    ///A hoisted value.
-    pub h_18c4cc638a: T,
-    ///A hoisted value.
-    pub h_b2670c8c70: T,
-    ///A hoisted value.
-    pub h_4addc5adbf: T,
-    ///A hoisted value.
-    pub h_9c5b34ea40: T,
-    ///A hoisted value.
-    pub h_87d2343fff: T,
-    ///A hoisted value.
-    pub h_d7c8ae39d1: T,
-    ///A hoisted value.
-    pub h_43bd2eb007: T,
-    ///A hoisted value.
-    pub h_3d097b7eb5: T,
-    ///A hoisted value.
-    pub h_e731297ad0: T,
-    ///A hoisted value.
-    pub h_0f450f1634: T,
-    ///A hoisted value.
-    pub h_4afd9f941f: T,
-    ///A hoisted value.
-    pub h_46598cd26e: T,
-    ///A hoisted value.
-    pub h_8f37ad3e8e: T,
-    ///A hoisted value.
-    pub h_457256a5eb: T,
-    ///A hoisted value.
-    pub h_a3151263bb: T,
-    ///A hoisted value.
-    pub h_73f5a185ef: T,
-    ///A hoisted value.
-    pub h_4f3bd5fdb3: T,
-    ///A hoisted value.
-    pub h_4ff2bb5990: T,
-    ///A hoisted value.
-    pub h_55f4db825f: T,
-    ///A hoisted value.
-    pub h_f6c0ee8227: T,
-    ///A hoisted value.
-    pub h_6ed93613c2: T,
-    ///A hoisted value.
-    pub h_58248eff92: T,
-    ///A hoisted value.
-    pub h_aec0de7055: T,
-    ///A hoisted value.
-    pub h_599a1011ec: T,
-    ///A hoisted value.
-    pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_ad42af8da6: T,
-    ///A hoisted value.
-    pub h_3c239a2b99: T,
-    ///A hoisted value.
-    pub h_785c08c0ea: T,
-    ///A hoisted value.
-    pub h_5fa63fb420: T,
-    ///A hoisted value.
-    pub h_60ad9e1a2e: T,
-    ///A hoisted value.
-    pub h_a196e4faae: T,
-    ///A hoisted value.
-    pub h_f782350de8: T,
-    ///A hoisted value.
-    pub h_4f2f0e0b76: T,
-    ///A hoisted value.
-    pub h_619bf86ac1: T,
-    ///A hoisted value.
-    pub h_64238fdb2a: T,
-    ///A hoisted value.
-    pub h_6452a9b4ca: T,
-    ///A hoisted value.
-    pub h_64aa0f8809: T,
-    ///A hoisted value.
-    pub h_651c2cdd48: T,
-    ///A hoisted value.
-    pub h_65a9c51005: T,
-    ///A hoisted value.
-    pub h_65ed78f8ac: T,
-    ///A hoisted value.
-    pub h_b9059d49f9: T,
-    ///A hoisted value.
-    pub h_377225a4a1: T,
-    ///A hoisted value.
-    pub h_6a14a3debe: T,
-    ///A hoisted value.
-    pub h_6d98f0aa6d: T,
-    ///A hoisted value.
-    pub h_8855873e11: T,
-    ///A hoisted value.
-    pub h_b9373cf0e6: T,
-    ///A hoisted value.
-    pub h_bb8c0fce9e: T,
-    ///A hoisted value.
-    pub h_0de1d2b80a: T,
-    ///A hoisted value.
-    pub h_1ccfb350a4: T,
-    ///A hoisted value.
-    pub h_8c432d0e29: T,
-    ///A hoisted value.
-    pub h_575bb0f13c: T,
-    ///A hoisted value.
-    pub h_8af1bd95c0: T,
-    ///A hoisted value.
-    pub h_5c09821722: T,
-    ///A hoisted value.
-    pub h_0cf7a4437c: T,
-    ///A hoisted value.
-    pub h_bfc456dc4f: T,
-    ///A hoisted value.
-    pub h_e61e23fc90: T,
-    ///A hoisted value.
-    pub h_3ee5b0a529: T,
-    ///A hoisted value.
-    pub h_9c42cc0352: T,
-    ///A hoisted value.
-    pub h_45f39ed48a: T,
-    ///A hoisted value.
-    pub h_63efa2fea8: T,
-    ///A hoisted value.
-    pub h_a690f4e8e1: T,
-    ///A hoisted value.
-    pub h_e12cbcf935: T,
-    ///A hoisted value.
-    pub h_dfb4ea4cb1: T,
-    ///A hoisted value.
-    pub h_f2364194dd: T,
-    ///A hoisted value.
-    pub h_c5c7e8bbc5: T,
-    ///A hoisted value.
-    pub h_8671cc99a6: T,
-    ///A hoisted value.
-    pub h_bbdab45f3f: T,
-    ///A hoisted value.
-    pub h_9247c0c720: T,
-    ///A hoisted value.
-    pub h_5f84de386e: T,
-    ///A hoisted value.
-    pub h_8a3880b878: T,
-    ///A hoisted value.
-    pub h_baf0fa88d4: T,
-    ///A hoisted value.
-    pub h_4c5faea34b: T,
-    ///A hoisted value.
-    pub h_6f91f47590: T,
-    ///A hoisted value.
-    pub h_3e83dfd3a2: T,
-    ///A hoisted value.
-    pub h_459c482dc2: T,
-    ///A hoisted value.
-    pub h_c3c37e7a75: T,
-    ///A hoisted value.
-    pub h_c60fa9e419: T,
-    ///A hoisted value.
-    pub h_df307337fc: T,
-    ///A hoisted value.
-    pub h_a5aa99eb1d: T,
-    ///A hoisted value.
-    pub h_fdbdf072f8: T,
-    ///A hoisted value.
-    pub h_ef62d884b5: T,
-    ///A hoisted value.
-    pub h_3ec700d1d5: T,
-    ///A hoisted value.
-    pub h_aa71086fbf: T,
-    ///A hoisted value.
-    pub h_79effac30c: T,
-    ///A hoisted value.
-    pub h_33b407e11f: T,
-    ///A hoisted value.
-    pub h_1a0580a27c: T,
-    ///A hoisted value.
-    pub h_e4ff29ccce: T,
-    ///A hoisted value.
-    pub h_78a6da632e: T,
-    ///A hoisted value.
-    pub h_704e87d6d7: T,
-    ///A hoisted value.
-    pub h_01d07ccc31: T,
-    ///A hoisted value.
-    pub h_2e81b5cd71: T,
-    ///A hoisted value.
-    pub h_4be541c5e8: T,
-    ///A hoisted value.
-    pub h_d0c957575f: T,
-    ///A hoisted value.
-    pub h_70ceb24978: T,
-    ///A hoisted value.
-    pub h_7129c4634e: T,
-    ///A hoisted value.
-    pub h_164e160751: T,
-    ///A hoisted value.
-    pub h_72cf862531: T,
-    ///A hoisted value.
-    pub h_bdd898663c: T,
-    ///A hoisted value.
-    pub h_7a358e6a5f: T,
-    ///A hoisted value.
-    pub h_22f8e1dfdf: T,
-    ///A hoisted value.
-    pub h_21e9d54b25: T,
-    ///A hoisted value.
-    pub h_5746a7b5d8: T,
-    ///A hoisted value.
-    pub h_d1f6cc910d: T,
-    ///A hoisted value.
-    pub h_030727371b: T,
-    ///A hoisted value.
-    pub h_fa13debbae: T,
-    ///A hoisted value.
-    pub h_2fcf2edba9: T,
-    ///A hoisted value.
-    pub h_ef67539011: T,
-    ///A hoisted value.
-    pub h_76df2c2882: T,
-    ///A hoisted value.
-    pub h_c4bb37a8bc: T,
-    ///A hoisted value.
-    pub h_3c8e838394: T,
-    ///A hoisted value.
-    pub h_7eec3b745e: T,
-    ///A hoisted value.
-    pub h_87c54e81ca: T,
-    ///A hoisted value.
-    pub h_16f4b62a5e: T,
-    ///A hoisted value.
-    pub h_1ff7b6a927: T,
-    ///A hoisted value.
-    pub h_2eac4aecfb: T,
-    ///A hoisted value.
-    pub h_40930423d1: T,
-    ///A hoisted value.
-    pub h_ca23fb440e: T,
-    ///A hoisted value.
-    pub h_e49ee6dbc5: T,
-    ///A hoisted value.
-    pub h_9298ce3bd8: T,
-    ///A hoisted value.
-    pub h_72fd8b9629: T,
-    ///A hoisted value.
-    pub h_9b88daa217: T,
-    ///A hoisted value.
-    pub h_f18a3663eb: T,
-    ///A hoisted value.
-    pub h_d8a9714eb5: T,
-    ///A hoisted value.
-    pub h_bd9711fad1: T,
-    ///A hoisted value.
-    pub h_7638a36f09: T,
-    ///A hoisted value.
-    pub h_7786afbb1b: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_77d7539ee5: T,
-    ///A hoisted value.
-    pub h_7b5538fcbf: T,
-    ///A hoisted value.
-    pub h_7ef4a45685: T,
-    ///A hoisted value.
-    pub h_80537bf44e: T,
-    ///A hoisted value.
-    pub h_8391c7b772: T,
-    ///A hoisted value.
-    pub h_8452a56d8e: T,
-    ///A hoisted value.
-    pub h_8532558bc9: T,
-    ///A hoisted value.
-    pub h_875ef1f1d0: T,
-    ///A hoisted value.
-    pub h_eedb6a112e: T,
-    ///A hoisted value.
-    pub h_877a57234b: T,
-    ///A hoisted value.
-    pub h_7228565c2c: T,
-    ///A hoisted value.
-    pub h_8793907c2c: T,
-    ///A hoisted value.
-    pub h_36d354f946: T,
-    ///A hoisted value.
-    pub h_ec5e9f6bcd: T,
-    ///A hoisted value.
-    pub h_94954c5f00: T,
-    ///A hoisted value.
-    pub h_8b7ca51de3: T,
-    ///A hoisted value.
-    pub h_8f21f83c47: T,
-    ///A hoisted value.
-    pub h_912d421aa0: T,
-    ///A hoisted value.
-    pub h_91f4fcda97: T,
-    ///A hoisted value.
-    pub h_92b18cfa15: T,
-    ///A hoisted value.
-    pub h_044e667577: T,
-    ///A hoisted value.
-    pub h_a548681f41: T,
-    ///A hoisted value.
-    pub h_eedb84b797: T,
-    ///A hoisted value.
-    pub h_c31c3ccdbf: T,
-    ///A hoisted value.
-    pub h_499880c505: T,
-    ///A hoisted value.
-    pub h_7e2218fea6: T,
-    ///A hoisted value.
-    pub h_43cdd16907: T,
-    ///A hoisted value.
-    pub h_3c60763b0d: T,
-    ///A hoisted value.
-    pub h_4ce94f4943: T,
-    ///A hoisted value.
-    pub h_1c677dad29: T,
-    ///A hoisted value.
-    pub h_4ddfdfa1ff: T,
-    ///A hoisted value.
-    pub h_92daca1c82: T,
-    ///A hoisted value.
-    pub h_cc6c7cef9e: T,
-    ///A hoisted value.
-    pub h_9404350974: T,
-    ///A hoisted value.
-    pub h_74277aa81a: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_95d1d7678b: T,
-    ///A hoisted value.
-    pub h_9b8f73249c: T,
-    ///A hoisted value.
-    pub h_9cac9dce47: T,
-    ///A hoisted value.
-    pub h_9cfa994302: T,
-    ///A hoisted value.
-    pub h_9e77c3aef0: T,
-    ///A hoisted value.
-    pub h_36da30f946: T,
-    ///A hoisted value.
-    pub h_92a878a95b: T,
-    ///A hoisted value.
-    pub h_678389a2f9: T,
-    ///A hoisted value.
-    pub h_a75ccaa9b7: T,
-    ///A hoisted value.
-    pub h_70b2235a55: T,
-    ///A hoisted value.
-    pub h_85a7202bb5: T,
-    ///A hoisted value.
-    pub h_89e613965b: T,
-    ///A hoisted value.
-    pub h_b332749d76: T,
-    ///A hoisted value.
-    pub h_71e1cbddd5: T,
-    ///A hoisted value.
-    pub h_a5fdd21a06: T,
-    ///A hoisted value.
-    pub h_b2bd848f16: T,
-    ///A hoisted value.
-    pub h_13159a4589: T,
-    ///A hoisted value.
-    pub h_156a67efe0: T,
-    ///A hoisted value.
-    pub h_a259b72b77: T,
-    ///A hoisted value.
-    pub h_f8ac76b50e: T,
-    ///A hoisted value.
-    pub h_30e4801880: T,
-    ///A hoisted value.
-    pub h_485256fd55: T,
-    ///A hoisted value.
-    pub h_a7150b578f: T,
-    ///A hoisted value.
-    pub h_a7deb0a953: T,
-    ///A hoisted value.
-    pub h_24b1f7082b: T,
-    ///A hoisted value.
-    pub h_8a21cdc6c3: T,
-    ///A hoisted value.
-    pub h_aac3c974b0: T,
-    ///A hoisted value.
-    pub h_aea501a642: T,
-    ///A hoisted value.
-    pub h_af5d5c9fbf: T,
-    ///A hoisted value.
-    pub h_b119ca93db: T,
-    ///A hoisted value.
-    pub h_b1dd140057: T,
-    ///A hoisted value.
-    pub h_b59a088557: T,
-    ///A hoisted value.
-    pub h_262e86eaea: T,
-    ///A hoisted value.
-    pub h_70141986fa: T,
-    ///A hoisted value.
-    pub h_d927b20026: T,
-    ///A hoisted value.
-    pub h_22160ba4e2: T,
-    ///A hoisted value.
-    pub h_277c0d9211: T,
-    ///A hoisted value.
-    pub h_ba2856589c: T,
-    ///A hoisted value.
-    pub h_bb75f7d7a1: T,
-    ///A hoisted value.
-    pub h_bbb5a7d338: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_c02e5d6dad: T,
-    ///A hoisted value.
-    pub h_3d4bf4e579: T,
-    ///A hoisted value.
-    pub h_3e753c3af7: T,
-    ///A hoisted value.
-    pub h_f69fc0d91c: T,
-    ///A hoisted value.
-    pub h_200c090186: T,
-    ///A hoisted value.
-    pub h_5df617f379: T,
-    ///A hoisted value.
-    pub h_5146167556: T,
-    ///A hoisted value.
-    pub h_33a18331a4: T,
-    ///A hoisted value.
-    pub h_e909e0d662: T,
-    ///A hoisted value.
-    pub h_614139ae23: T,
-    ///A hoisted value.
-    pub h_d357e0f22f: T,
-    ///A hoisted value.
-    pub h_d6ea9b2625: T,
-    ///A hoisted value.
-    pub h_c691a58e8c: T,
-    ///A hoisted value.
-    pub h_118f5f4f26: T,
-    ///A hoisted value.
-    pub h_b72cc5dd16: T,
-    ///A hoisted value.
-    pub h_ccf271a1b8: T,
-    ///A hoisted value.
-    pub h_7779d47702: T,
-    ///A hoisted value.
-    pub h_13f647bfb3: T,
-    ///A hoisted value.
-    pub h_e95d3e3d2d: T,
-    ///A hoisted value.
-    pub h_fecdf6a78e: T,
-    ///A hoisted value.
-    pub h_fe78fd877a: T,
-    ///A hoisted value.
-    pub h_505df53156: T,
-    ///A hoisted value.
-    pub h_f67e472249: T,
-    ///A hoisted value.
-    pub h_63ff71d3d4: T,
-    ///A hoisted value.
-    pub h_c6d7b678fe: T,
-    ///A hoisted value.
-    pub h_c86f693927: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_31928e0e60: T,
-    ///A hoisted value.
-    pub h_3311ad1c93: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_c8c1c9b3bc: T,
-    ///A hoisted value.
-    pub h_39d69992d5: T,
-    ///A hoisted value.
-    pub h_c8ffc152e7: T,
-    ///A hoisted value.
-    pub h_763e409273: T,
-    ///A hoisted value.
-    pub h_c956289752: T,
-    ///A hoisted value.
-    pub h_ca5457b975: T,
-    ///A hoisted value.
-    pub h_39d23ec730: T,
-    ///A hoisted value.
-    pub h_b9329f749e: T,
-    ///A hoisted value.
-    pub h_df3c71a0c9: T,
-    ///A hoisted value.
-    pub h_05a98acd6a: T,
-    ///A hoisted value.
-    pub h_c707972a27: T,
-    ///A hoisted value.
-    pub h_cbc424ed62: T,
-    ///A hoisted value.
-    pub h_ccbed13ec8: T,
-    ///A hoisted value.
-    pub h_d0fb3e9ec6: T,
-    ///A hoisted value.
-    pub h_725fd782fd: T,
-    ///A hoisted value.
-    pub h_d1fb7d2da5: T,
-    ///A hoisted value.
-    pub h_d20622289d: T,
-    ///A hoisted value.
-    pub h_d27f2de3ed: T,
-    ///A hoisted value.
-    pub h_d2f4a37bc3: T,
-    ///A hoisted value.
-    pub h_d7e4aff5b8: T,
-    ///A hoisted value.
-    pub h_d806b023bf: T,
-    ///A hoisted value.
-    pub h_1563ebefe0: T,
-    ///A hoisted value.
-    pub h_00ec39237b: T,
-    ///A hoisted value.
-    pub h_8d85e0d502: T,
-    ///A hoisted value.
-    pub h_763b7940f5: T,
-    ///A hoisted value.
-    pub h_a047c962df: T,
-    ///A hoisted value.
-    pub h_10298cd54e: T,
-    ///A hoisted value.
-    pub h_a09c664bfe: T,
-    ///A hoisted value.
-    pub h_ca0b8e6a4c: T,
-    ///A hoisted value.
-    pub h_082a244db0: T,
-    ///A hoisted value.
-    pub h_c03dfcce47: T,
-    ///A hoisted value.
-    pub h_69a061091a: T,
-    ///A hoisted value.
-    pub h_d839f32ade: T,
-    ///A hoisted value.
-    pub h_d8900462eb: T,
-    ///A hoisted value.
-    pub h_d92ec79f0b: T,
-    ///A hoisted value.
-    pub h_d9c03e4a51: T,
-    ///A hoisted value.
-    pub h_da5f2856da: T,
-    ///A hoisted value.
-    pub h_dc1a7f77cf: T,
-    ///A hoisted value.
-    pub h_dcf76ed578: T,
-    ///A hoisted value.
-    pub h_de5d78fe00: T,
-    ///A hoisted value.
-    pub h_e159fb2b95: T,
-    ///A hoisted value.
-    pub h_e1b56106e8: T,
-    ///A hoisted value.
-    pub h_e4654284ef: T,
-    ///A hoisted value.
-    pub h_e760dd9486: T,
-    ///A hoisted value.
-    pub h_e78d84c97e: T,
-    ///A hoisted value.
-    pub h_e87b450dc8: T,
-    ///A hoisted value.
-    pub h_e9235c3a32: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
-    pub h_b2fd87a6f4: T,
+    pub k_00173aa410: T,
     ///A hoisted value.
-    pub h_eb664e2486: T,
+    pub k_01c252c163: T,
     ///A hoisted value.
-    pub h_ebabe063c9: T,
+    pub k_0201bc30d3: T,
     ///A hoisted value.
-    pub h_edab4337ca: T,
+    pub k_028a8bd8a0: T,
     ///A hoisted value.
-    pub h_ee025faf82: T,
+    pub k_036c51c821: T,
     ///A hoisted value.
-    pub h_ee79312363: T,
+    pub k_039788ec1d: T,
     ///A hoisted value.
-    pub h_f0ab53e620: T,
+    pub k_03aef29aff: T,
     ///A hoisted value.
-    pub h_eeff3ee8e5: T,
+    pub k_03cd25e58a: T,
     ///A hoisted value.
-    pub h_f2230099b1: T,
+    pub k_03e14ea735: T,
     ///A hoisted value.
-    pub h_f2d1e6fdbf: T,
+    pub k_03e153a735: T,
     ///A hoisted value.
-    pub h_f2ed32f91b: T,
+    pub k_046fb40702: T,
     ///A hoisted value.
-    pub h_f486922fde: T,
+    pub k_04f60f76bf: T,
     ///A hoisted value.
-    pub h_f50c8dbe84: T,
+    pub k_05b4efa34a: T,
     ///A hoisted value.
-    pub h_f8064a4fc4: T,
+    pub k_06c38d7605: T,
     ///A hoisted value.
-    pub h_fb9edb394d: T,
+    pub k_06f02362a2: T,
     ///A hoisted value.
-    pub h_fcde442cc7: T,
+    pub k_07bb5ce23e: T,
     ///A hoisted value.
-    pub h_fdf627f2d7: T,
+    pub k_081556eedb: T,
+    ///A hoisted value.
+    pub k_081559eedb: T,
+    ///A hoisted value.
+    pub k_0892c63a17: T,
+    ///A hoisted value.
+    pub k_08a5aa658d: T,
+    ///A hoisted value.
+    pub k_08cd940edb: T,
+    ///A hoisted value.
+    pub k_08cd970edb: T,
+    ///A hoisted value.
+    pub k_0a743eb88c: T,
+    ///A hoisted value.
+    pub k_0c0f4a8fa2: T,
+    ///A hoisted value.
+    pub k_0c1768a99f: T,
+    ///A hoisted value.
+    pub k_0c7d854371: T,
+    ///A hoisted value.
+    pub k_0cbdd3b132: T,
+    ///A hoisted value.
+    pub k_0cdea79358: T,
+    ///A hoisted value.
+    pub k_0cdeaa9358: T,
+    ///A hoisted value.
+    pub k_0d5232f899: T,
+    ///A hoisted value.
+    pub k_0eb6799831: T,
+    ///A hoisted value.
+    pub k_0f111fe242: T,
+    ///A hoisted value.
+    pub k_0f801711b1: T,
+    ///A hoisted value.
+    pub k_0f83689d96: T,
+    ///A hoisted value.
+    pub k_0fd4641968: T,
+    ///A hoisted value.
+    pub k_0fd4671968: T,
+    ///A hoisted value.
+    pub k_0febb2a049: T,
+    ///A hoisted value.
+    pub k_10180218d2: T,
+    ///A hoisted value.
+    pub k_11175297e3: T,
+    ///A hoisted value.
+    pub k_11175797e3: T,
+    ///A hoisted value.
+    pub k_125ed53565: T,
+    ///A hoisted value.
+    pub k_12d7460700: T,
+    ///A hoisted value.
+    pub k_12d7480700: T,
+    ///A hoisted value.
+    pub k_12d7490700: T,
+    ///A hoisted value.
+    pub k_12d74b0700: T,
+    ///A hoisted value.
+    pub k_12f4a4a41b: T,
+    ///A hoisted value.
+    pub k_13056e5873: T,
+    ///A hoisted value.
+    pub k_137c933399: T,
+    ///A hoisted value.
+    pub k_137c953399: T,
+    ///A hoisted value.
+    pub k_137c963399: T,
+    ///A hoisted value.
+    pub k_13bc58a2d2: T,
+    ///A hoisted value.
+    pub k_13c71064d3: T,
+    ///A hoisted value.
+    pub k_148e07b072: T,
+    ///A hoisted value.
+    pub k_15264fc4a9: T,
+    ///A hoisted value.
+    pub k_152650c4a9: T,
+    ///A hoisted value.
+    pub k_152651c4a9: T,
+    ///A hoisted value.
+    pub k_152656c4a9: T,
+    ///A hoisted value.
+    pub k_15331ea9c7: T,
+    ///A hoisted value.
+    pub k_156e5de194: T,
+    ///A hoisted value.
+    pub k_15ff8cad59: T,
+    ///A hoisted value.
+    pub k_15ff8dad59: T,
+    ///A hoisted value.
+    pub k_15ff8ead59: T,
+    ///A hoisted value.
+    pub k_15ff8fad59: T,
+    ///A hoisted value.
+    pub k_16257770e1: T,
+    ///A hoisted value.
+    pub k_16257c70e1: T,
+    ///A hoisted value.
+    pub k_16c39d90ad: T,
+    ///A hoisted value.
+    pub k_19e2f34dbb: T,
+    ///A hoisted value.
+    pub k_19e2f44dbb: T,
+    ///A hoisted value.
+    pub k_1a4a47a41f: T,
+    ///A hoisted value.
+    pub k_1b2fc87421: T,
+    ///A hoisted value.
+    pub k_1b2fcd7421: T,
+    ///A hoisted value.
+    pub k_1bf6c900c3: T,
+    ///A hoisted value.
+    pub k_1cdaddf1cc: T,
+    ///A hoisted value.
+    pub k_1d769e6ee9: T,
+    ///A hoisted value.
+    pub k_1d9296dc30: T,
+    ///A hoisted value.
+    pub k_1e7a34baed: T,
+    ///A hoisted value.
+    pub k_1f941fe7ed: T,
+    ///A hoisted value.
+    pub k_20166b1629: T,
+    ///A hoisted value.
+    pub k_203b69e24c: T,
+    ///A hoisted value.
+    pub k_205032b956: T,
+    ///A hoisted value.
+    pub k_207be83140: T,
+    ///A hoisted value.
+    pub k_20e0fc7ec2: T,
+    ///A hoisted value.
+    pub k_21989fa62a: T,
+    ///A hoisted value.
+    pub k_21ea066c4e: T,
+    ///A hoisted value.
+    pub k_230d11a24e: T,
+    ///A hoisted value.
+    pub k_24352e9bfc: T,
+    ///A hoisted value.
+    pub k_244e63b195: T,
+    ///A hoisted value.
+    pub k_248f64c65d: T,
+    ///A hoisted value.
+    pub k_2578f0947d: T,
+    ///A hoisted value.
+    pub k_2578f2947d: T,
+    ///A hoisted value.
+    pub k_2578f3947d: T,
+    ///A hoisted value.
+    pub k_2578f5947d: T,
+    ///A hoisted value.
+    pub k_25aeb18550: T,
+    ///A hoisted value.
+    pub k_25aeb28550: T,
+    ///A hoisted value.
+    pub k_26dd7d0c31: T,
+    ///A hoisted value.
+    pub k_26dd800c31: T,
+    ///A hoisted value.
+    pub k_280af17eb8: T,
+    ///A hoisted value.
+    pub k_2817f065f3: T,
+    ///A hoisted value.
+    pub k_2a86b2f597: T,
+    ///A hoisted value.
+    pub k_2a917415a4: T,
+    ///A hoisted value.
+    pub k_2aa0d3a6cc: T,
+    ///A hoisted value.
+    pub k_2b4633da29: T,
+    ///A hoisted value.
+    pub k_2b7499a428: T,
+    ///A hoisted value.
+    pub k_2b8af19c00: T,
+    ///A hoisted value.
+    pub k_2c5e9100df: T,
+    ///A hoisted value.
+    pub k_2c9ee1100e: T,
+    ///A hoisted value.
+    pub k_2c9ee4100e: T,
+    ///A hoisted value.
+    pub k_2cce799636: T,
+    ///A hoisted value.
+    pub k_2cce7c9636: T,
+    ///A hoisted value.
+    pub k_2d0040d47b: T,
+    ///A hoisted value.
+    pub k_2d5eb40432: T,
+    ///A hoisted value.
+    pub k_2d6bc517f6: T,
+    ///A hoisted value.
+    pub k_2e1ca87e88: T,
+    ///A hoisted value.
+    pub k_2e621ca3fb: T,
+    ///A hoisted value.
+    pub k_316c901042: T,
+    ///A hoisted value.
+    pub k_321604639a: T,
+    ///A hoisted value.
+    pub k_326402e2c8: T,
+    ///A hoisted value.
+    pub k_328873d9ea: T,
+    ///A hoisted value.
+    pub k_3385f2c4b6: T,
+    ///A hoisted value.
+    pub k_33b8b455b7: T,
+    ///A hoisted value.
+    pub k_33b8b755b7: T,
+    ///A hoisted value.
+    pub k_33c535b19d: T,
+    ///A hoisted value.
+    pub k_34a5f8cbaf: T,
+    ///A hoisted value.
+    pub k_34f87544f2: T,
+    ///A hoisted value.
+    pub k_35b36fbc0b: T,
+    ///A hoisted value.
+    pub k_36ddef2e2f: T,
+    ///A hoisted value.
+    pub k_37374b76a7: T,
+    ///A hoisted value.
+    pub k_3755bf0b4b: T,
+    ///A hoisted value.
+    pub k_3755c00b4b: T,
+    ///A hoisted value.
+    pub k_37f89fb430: T,
+    ///A hoisted value.
+    pub k_3842eb3abf: T,
+    ///A hoisted value.
+    pub k_3847a33c15: T,
+    ///A hoisted value.
+    pub k_38ba9a9c8d: T,
+    ///A hoisted value.
+    pub k_38cb5ab00b: T,
+    ///A hoisted value.
+    pub k_3917cb7c3f: T,
+    ///A hoisted value.
+    pub k_3a07797809: T,
+    ///A hoisted value.
+    pub k_3a207400d8: T,
+    ///A hoisted value.
+    pub k_3a207900d8: T,
+    ///A hoisted value.
+    pub k_3a968516d6: T,
+    ///A hoisted value.
+    pub k_3ac37454b5: T,
+    ///A hoisted value.
+    pub k_3b4eea89b2: T,
+    ///A hoisted value.
+    pub k_3bc381a5fe: T,
+    ///A hoisted value.
+    pub k_3c2e64d13d: T,
+    ///A hoisted value.
+    pub k_3cb4c39c0a: T,
+    ///A hoisted value.
+    pub k_3d21fb4ad7: T,
+    ///A hoisted value.
+    pub k_3dec46ecdb: T,
+    ///A hoisted value.
+    pub k_3dfb670e81: T,
+    ///A hoisted value.
+    pub k_3e4a3d2f16: T,
+    ///A hoisted value.
+    pub k_3feb833930: T,
+    ///A hoisted value.
+    pub k_405638bce0: T,
+    ///A hoisted value.
+    pub k_405639035a: T,
+    ///A hoisted value.
+    pub k_4105c86987: T,
+    ///A hoisted value.
+    pub k_4105c96987: T,
+    ///A hoisted value.
+    pub k_4105ca6987: T,
+    ///A hoisted value.
+    pub k_410c79d6b7: T,
+    ///A hoisted value.
+    pub k_42a4ad89b5: T,
+    ///A hoisted value.
+    pub k_438f04148a: T,
+    ///A hoisted value.
+    pub k_4439aaec7f: T,
+    ///A hoisted value.
+    pub k_4762ea9c10: T,
+    ///A hoisted value.
+    pub k_47ea8c388e: T,
+    ///A hoisted value.
+    pub k_493dfd51d1: T,
+    ///A hoisted value.
+    pub k_493dfe51d1: T,
+    ///A hoisted value.
+    pub k_49a127ab43: T,
+    ///A hoisted value.
+    pub k_49eb898936: T,
+    ///A hoisted value.
+    pub k_4b26189766: T,
+    ///A hoisted value.
+    pub k_4b52294c8c: T,
+    ///A hoisted value.
+    pub k_4bd22302f9: T,
+    ///A hoisted value.
+    pub k_4c35cb9b5e: T,
+    ///A hoisted value.
+    pub k_4ca08418d7: T,
+    ///A hoisted value.
+    pub k_4ca08518d7: T,
+    ///A hoisted value.
+    pub k_4ca08618d7: T,
+    ///A hoisted value.
+    pub k_4ca08718d7: T,
+    ///A hoisted value.
+    pub k_4d46bb49b8: T,
+    ///A hoisted value.
+    pub k_4d5e9f9afa: T,
+    ///A hoisted value.
+    pub k_4e2c087ea4: T,
+    ///A hoisted value.
+    pub k_4eb3e22fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e32fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e42fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e52fe7: T,
+    ///A hoisted value.
+    pub k_4f762597a4: T,
+    ///A hoisted value.
+    pub k_4f9105feed: T,
+    ///A hoisted value.
+    pub k_4fab22b1ad: T,
+    ///A hoisted value.
+    pub k_50a048898c: T,
+    ///A hoisted value.
+    pub k_516b8d4273: T,
+    ///A hoisted value.
+    pub k_5183c758dd: T,
+    ///A hoisted value.
+    pub k_5183c858dd: T,
+    ///A hoisted value.
+    pub k_5186b7ebb5: T,
+    ///A hoisted value.
+    pub k_527959376f: T,
+    ///A hoisted value.
+    pub k_52795a376f: T,
+    ///A hoisted value.
+    pub k_52795b376f: T,
+    ///A hoisted value.
+    pub k_52a25929f8: T,
+    ///A hoisted value.
+    pub k_53cfebd969: T,
+    ///A hoisted value.
+    pub k_553fd90650: T,
+    ///A hoisted value.
+    pub k_553fde0650: T,
+    ///A hoisted value.
+    pub k_55818fb105: T,
+    ///A hoisted value.
+    pub k_560dade499: T,
+    ///A hoisted value.
+    pub k_560daee499: T,
+    ///A hoisted value.
+    pub k_560dafe499: T,
+    ///A hoisted value.
+    pub k_562922dd78: T,
+    ///A hoisted value.
+    pub k_56da3c9c18: T,
+    ///A hoisted value.
+    pub k_56f351b1b1: T,
+    ///A hoisted value.
+    pub k_580851470b: T,
+    ///A hoisted value.
+    pub k_583ab465ed: T,
+    ///A hoisted value.
+    pub k_58a17207a1: T,
+    ///A hoisted value.
+    pub k_58bf854d3f: T,
+    ///A hoisted value.
+    pub k_5b05b96a2c: T,
+    ///A hoisted value.
+    pub k_5b05ba6a2c: T,
+    ///A hoisted value.
+    pub k_5bca342ef8: T,
+    ///A hoisted value.
+    pub k_5c50629770: T,
+    ///A hoisted value.
+    pub k_5c6da26916: T,
+    ///A hoisted value.
+    pub k_5c6da36916: T,
+    ///A hoisted value.
+    pub k_5c6da46916: T,
+    ///A hoisted value.
+    pub k_5c6da56916: T,
+    ///A hoisted value.
+    pub k_5c9cd28ec3: T,
+    ///A hoisted value.
+    pub k_5cd3f6998c: T,
+    ///A hoisted value.
+    pub k_5e528ba0e1: T,
+    ///A hoisted value.
+    pub k_5e656c378b: T,
+    ///A hoisted value.
+    pub k_5e6fb11a00: T,
+    ///A hoisted value.
+    pub k_5edd6c1434: T,
+    ///A hoisted value.
+    pub k_5f2274b1b5: T,
+    ///A hoisted value.
+    pub k_5f955aeb1f: T,
+    ///A hoisted value.
+    pub k_60b17fa53c: T,
+    ///A hoisted value.
+    pub k_60e5ca7a14: T,
+    ///A hoisted value.
+    pub k_61a63ffe87: T,
+    ///A hoisted value.
+    pub k_61d38f1426: T,
+    ///A hoisted value.
+    pub k_62028b53d4: T,
+    ///A hoisted value.
+    pub k_624e54aa62: T,
+    ///A hoisted value.
+    pub k_624e55aa62: T,
+    ///A hoisted value.
+    pub k_624e56aa62: T,
+    ///A hoisted value.
+    pub k_633233f381: T,
+    ///A hoisted value.
+    pub k_633235f381: T,
+    ///A hoisted value.
+    pub k_633236f381: T,
+    ///A hoisted value.
+    pub k_633238f381: T,
+    ///A hoisted value.
+    pub k_6343686146: T,
+    ///A hoisted value.
+    pub k_6359dcd9f7: T,
+    ///A hoisted value.
+    pub k_63a6059774: T,
+    ///A hoisted value.
+    pub k_63fd01cd5e: T,
+    ///A hoisted value.
+    pub k_6431512996: T,
+    ///A hoisted value.
+    pub k_6472e3e397: T,
+    ///A hoisted value.
+    pub k_64bf1f8d5f: T,
+    ///A hoisted value.
+    pub k_65bcc7a525: T,
+    ///A hoisted value.
+    pub k_65de8cc44d: T,
+    ///A hoisted value.
+    pub k_6640df3c58: T,
+    ///A hoisted value.
+    pub k_672b28d3ba: T,
+    ///A hoisted value.
+    pub k_67cc5bc4e6: T,
+    ///A hoisted value.
+    pub k_68c5530fcd: T,
+    ///A hoisted value.
+    pub k_68c5560fcd: T,
+    ///A hoisted value.
+    pub k_691422cc40: T,
+    ///A hoisted value.
+    pub k_69ac69f511: T,
+    ///A hoisted value.
+    pub k_6ad6239f71: T,
+    ///A hoisted value.
+    pub k_6ba29d0cb2: T,
+    ///A hoisted value.
+    pub k_6ba99c3cee: T,
+    ///A hoisted value.
+    pub k_6d608cfb59: T,
+    ///A hoisted value.
+    pub k_6dd3d8ea30: T,
+    ///A hoisted value.
+    pub k_6e6828019d: T,
+    ///A hoisted value.
+    pub k_6ee3ae054d: T,
+    ///A hoisted value.
+    pub k_6fd08d6409: T,
+    ///A hoisted value.
+    pub k_6fd08e6409: T,
+    ///A hoisted value.
+    pub k_6fd08f6409: T,
+    ///A hoisted value.
+    pub k_6fe0e2cbc9: T,
+    ///A hoisted value.
+    pub k_70e65bedaa: T,
+    ///A hoisted value.
+    pub k_70e65eedaa: T,
+    ///A hoisted value.
+    pub k_7209ef9df8: T,
+    ///A hoisted value.
+    pub k_726c3dafea: T,
+    ///A hoisted value.
+    pub k_726ea85237: T,
+    ///A hoisted value.
+    pub k_7378362581: T,
+    ///A hoisted value.
+    pub k_73b7f92bd5: T,
+    ///A hoisted value.
+    pub k_745805888e: T,
+    ///A hoisted value.
+    pub k_75d2ac732b: T,
+    ///A hoisted value.
+    pub k_75dc4cd170: T,
+    ///A hoisted value.
+    pub k_766bd36bab: T,
+    ///A hoisted value.
+    pub k_766bd56bab: T,
+    ///A hoisted value.
+    pub k_766bd66bab: T,
+    ///A hoisted value.
+    pub k_766bd86bab: T,
+    ///A hoisted value.
+    pub k_768357977f: T,
+    ///A hoisted value.
+    pub k_77da37cabe: T,
+    ///A hoisted value.
+    pub k_7866e00eda: T,
+    ///A hoisted value.
+    pub k_786c50beee: T,
+    ///A hoisted value.
+    pub k_786c51beee: T,
+    ///A hoisted value.
+    pub k_7942dfe173: T,
+    ///A hoisted value.
+    pub k_79ac8fede4: T,
+    ///A hoisted value.
+    pub k_79af5efc44: T,
+    ///A hoisted value.
+    pub k_7a69981450: T,
+    ///A hoisted value.
+    pub k_7abc2e1c3b: T,
+    ///A hoisted value.
+    pub k_7abc2f1c3b: T,
+    ///A hoisted value.
+    pub k_7abc311c3b: T,
+    ///A hoisted value.
+    pub k_7abc341c3b: T,
+    ///A hoisted value.
+    pub k_7b22dced88: T,
+    ///A hoisted value.
+    pub k_7b95632626: T,
+    ///A hoisted value.
+    pub k_7b95682626: T,
+    ///A hoisted value.
+    pub k_7b9faf94cc: T,
+    ///A hoisted value.
+    pub k_7be4bf5857: T,
+    ///A hoisted value.
+    pub k_7bfce608ee: T,
+    ///A hoisted value.
+    pub k_7bfce908ee: T,
+    ///A hoisted value.
+    pub k_7ceb284ab0: T,
+    ///A hoisted value.
+    pub k_7d3446143a: T,
+    ///A hoisted value.
+    pub k_7f61fa587c: T,
+    ///A hoisted value.
+    pub k_7f61ff587c: T,
+    ///A hoisted value.
+    pub k_7f736f19c9: T,
+    ///A hoisted value.
+    pub k_7f74213e67: T,
+    ///A hoisted value.
+    pub k_7f74223e67: T,
+    ///A hoisted value.
+    pub k_7f74233e67: T,
+    ///A hoisted value.
+    pub k_7fbd6549d3: T,
+    ///A hoisted value.
+    pub k_83347cd0ab: T,
+    ///A hoisted value.
+    pub k_833481d0ab: T,
+    ///A hoisted value.
+    pub k_833482d0ab: T,
+    ///A hoisted value.
+    pub k_833483d0ab: T,
+    ///A hoisted value.
+    pub k_83707ffca4: T,
+    ///A hoisted value.
+    pub k_837080fca4: T,
+    ///A hoisted value.
+    pub k_83aebaf72f: T,
+    ///A hoisted value.
+    pub k_83e8d07b3a: T,
+    ///A hoisted value.
+    pub k_85297f6c7a: T,
+    ///A hoisted value.
+    pub k_853aa87b41: T,
+    ///A hoisted value.
+    pub k_85a77af39c: T,
+    ///A hoisted value.
+    pub k_86150b2d27: T,
+    ///A hoisted value.
+    pub k_875d622203: T,
+    ///A hoisted value.
+    pub k_875d632203: T,
+    ///A hoisted value.
+    pub k_875d642203: T,
+    ///A hoisted value.
+    pub k_88f555a696: T,
+    ///A hoisted value.
+    pub k_8954e53031: T,
+    ///A hoisted value.
+    pub k_8a0ec0f2de: T,
+    ///A hoisted value.
+    pub k_8b0c54fb19: T,
+    ///A hoisted value.
+    pub k_8b29212920: T,
+    ///A hoisted value.
+    pub k_8d0f61948f: T,
+    ///A hoisted value.
+    pub k_8d16021c6e: T,
+    ///A hoisted value.
+    pub k_8d16051c6e: T,
+    ///A hoisted value.
+    pub k_8d8ce5e547: T,
+    ///A hoisted value.
+    pub k_8dd5a44439: T,
+    ///A hoisted value.
+    pub k_8e99a867ff: T,
+    ///A hoisted value.
+    pub k_8eb1f09c81: T,
+    ///A hoisted value.
+    pub k_8f8d6f1dec: T,
+    ///A hoisted value.
+    pub k_8fac629698: T,
+    ///A hoisted value.
+    pub k_90b36d5eee: T,
+    ///A hoisted value.
+    pub k_90b9b9a685: T,
+    ///A hoisted value.
+    pub k_9178336308: T,
+    ///A hoisted value.
+    pub k_91fa786ebe: T,
+    ///A hoisted value.
+    pub k_9250be7cb2: T,
+    ///A hoisted value.
+    pub k_93404d821e: T,
+    ///A hoisted value.
+    pub k_96c8eb6803: T,
+    ///A hoisted value.
+    pub k_982b201843: T,
+    ///A hoisted value.
+    pub k_986fdf9086: T,
+    ///A hoisted value.
+    pub k_9965549067: T,
+    ///A hoisted value.
+    pub k_9997e824c7: T,
+    ///A hoisted value.
+    pub k_9be8ab0bd1: T,
+    ///A hoisted value.
+    pub k_9be8b00bd1: T,
+    ///A hoisted value.
+    pub k_9c58f905ed: T,
+    ///A hoisted value.
+    pub k_9d176a6d32: T,
+    ///A hoisted value.
+    pub k_9d9bfb1304: T,
+    ///A hoisted value.
+    pub k_9dbdb42fcd: T,
+    ///A hoisted value.
+    pub k_9dea713861: T,
+    ///A hoisted value.
+    pub k_9e760391cd: T,
+    ///A hoisted value.
+    pub k_9fa71250a8: T,
+    ///A hoisted value.
+    pub k_a01b3df69d: T,
+    ///A hoisted value.
+    pub k_a212def8bd: T,
+    ///A hoisted value.
+    pub k_a212dff8bd: T,
+    ///A hoisted value.
+    pub k_a212e1f8bd: T,
+    ///A hoisted value.
+    pub k_a54c2fa192: T,
+    ///A hoisted value.
+    pub k_a5bd8dfee0: T,
+    ///A hoisted value.
+    pub k_a5d7030855: T,
+    ///A hoisted value.
+    pub k_a5e4dc1f3b: T,
+    ///A hoisted value.
+    pub k_a67fbbeda0: T,
+    ///A hoisted value.
+    pub k_a6ba1d955e: T,
+    ///A hoisted value.
+    pub k_a6e9e3c42c: T,
+    ///A hoisted value.
+    pub k_a6e9e8c42c: T,
+    ///A hoisted value.
+    pub k_a729aab06b: T,
+    ///A hoisted value.
+    pub k_a729adb06b: T,
+    ///A hoisted value.
+    pub k_a7a124a1b3: T,
+    ///A hoisted value.
+    pub k_a7a125a1b3: T,
+    ///A hoisted value.
+    pub k_a8ccbd680d: T,
+    ///A hoisted value.
+    pub k_a9b3481820: T,
+    ///A hoisted value.
+    pub k_aaa446a6c6: T,
+    ///A hoisted value.
+    pub k_aaa8d252c1: T,
+    ///A hoisted value.
+    pub k_ab790062cf: T,
+    ///A hoisted value.
+    pub k_ad58bc26e6: T,
+    ///A hoisted value.
+    pub k_adc7eaeda4: T,
+    ///A hoisted value.
+    pub k_af9bba298e: T,
+    ///A hoisted value.
+    pub k_afef5f4ab1: T,
+    ///A hoisted value.
+    pub k_afef644ab1: T,
+    ///A hoisted value.
+    pub k_b070e82527: T,
+    ///A hoisted value.
+    pub k_b070ea2527: T,
+    ///A hoisted value.
+    pub k_b070eb2527: T,
+    ///A hoisted value.
+    pub k_b08390147d: T,
+    ///A hoisted value.
+    pub k_b0d8d412f8: T,
+    ///A hoisted value.
+    pub k_b14d27451a: T,
+    ///A hoisted value.
+    pub k_b1f52362d2: T,
+    ///A hoisted value.
+    pub k_b202f6e11f: T,
+    ///A hoisted value.
+    pub k_b202f7e11f: T,
+    ///A hoisted value.
+    pub k_b202f9e11f: T,
+    ///A hoisted value.
+    pub k_b296a2bc2b: T,
+    ///A hoisted value.
+    pub k_b2a0e46813: T,
+    ///A hoisted value.
+    pub k_b3bb02e25b: T,
+    ///A hoisted value.
+    pub k_b595ee8531: T,
+    ///A hoisted value.
+    pub k_b659068b42: T,
+    ///A hoisted value.
+    pub k_b6590b8b42: T,
+    ///A hoisted value.
+    pub k_b7aa0dedaa: T,
+    ///A hoisted value.
+    pub k_b7af367183: T,
+    ///A hoisted value.
+    pub k_b93afd5c2c: T,
+    ///A hoisted value.
+    pub k_b94b1c3689: T,
+    ///A hoisted value.
+    pub k_b98af6a731: T,
+    ///A hoisted value.
+    pub k_b9f6876817: T,
+    ///A hoisted value.
+    pub k_ba010f12ee: T,
+    ///A hoisted value.
+    pub k_ba6ae28fd5: T,
+    ///A hoisted value.
+    pub k_ba862a7d80: T,
+    ///A hoisted value.
+    pub k_bab2667272: T,
+    ///A hoisted value.
+    pub k_bab26b7272: T,
+    ///A hoisted value.
+    pub k_bc06b311ea: T,
+    ///A hoisted value.
+    pub k_bc0b12be1a: T,
+    ///A hoisted value.
+    pub k_bc29563ea3: T,
+    ///A hoisted value.
+    pub k_bd49000970: T,
+    ///A hoisted value.
+    pub k_bd7c6c83ee: T,
+    ///A hoisted value.
+    pub k_bf3ecbe881: T,
+    ///A hoisted value.
+    pub k_bf661a5b37: T,
+    ///A hoisted value.
+    pub k_c037323efd: T,
+    ///A hoisted value.
+    pub k_c037353efd: T,
+    ///A hoisted value.
+    pub k_c0bfe7ceda: T,
+    ///A hoisted value.
+    pub k_c0d12ba986: T,
+    ///A hoisted value.
+    pub k_c135382d62: T,
+    ///A hoisted value.
+    pub k_c154a4af3b: T,
+    ///A hoisted value.
+    pub k_c1632f933d: T,
+    ///A hoisted value.
+    pub k_c16330933d: T,
+    ///A hoisted value.
+    pub k_c1710a46cf: T,
+    ///A hoisted value.
+    pub k_c180c247f8: T,
+    ///A hoisted value.
+    pub k_c1ba39a735: T,
+    ///A hoisted value.
+    pub k_c1f7d20697: T,
+    ///A hoisted value.
+    pub k_c1f7d30697: T,
+    ///A hoisted value.
+    pub k_c1f7d50697: T,
+    ///A hoisted value.
+    pub k_c1f7d80697: T,
+    ///A hoisted value.
+    pub k_c21836681c: T,
+    ///A hoisted value.
+    pub k_c21d458fac: T,
+    ///A hoisted value.
+    pub k_c22c2250c1: T,
+    ///A hoisted value.
+    pub k_c22c2550c1: T,
+    ///A hoisted value.
+    pub k_c255177e68: T,
+    ///A hoisted value.
+    pub k_c58d5c43e2: T,
+    ///A hoisted value.
+    pub k_c58d5d43e2: T,
+    ///A hoisted value.
+    pub k_c58d5e43e2: T,
+    ///A hoisted value.
+    pub k_c58d5f43e2: T,
+    ///A hoisted value.
+    pub k_c5eded556f: T,
+    ///A hoisted value.
+    pub k_c6c25611f1: T,
+    ///A hoisted value.
+    pub k_c7085b9f76: T,
+    ///A hoisted value.
+    pub k_c96edd14e0: T,
+    ///A hoisted value.
+    pub k_cabe07458a: T,
+    ///A hoisted value.
+    pub k_cb77e50c3a: T,
+    ///A hoisted value.
+    pub k_ce14e2a217: T,
+    ///A hoisted value.
+    pub k_ceb4c6688d: T,
+    ///A hoisted value.
+    pub k_d00d2f0ca9: T,
+    ///A hoisted value.
+    pub k_d00d340ca9: T,
+    ///A hoisted value.
+    pub k_d00d350ca9: T,
+    ///A hoisted value.
+    pub k_d00d360ca9: T,
+    ///A hoisted value.
+    pub k_d177ea5734: T,
+    ///A hoisted value.
+    pub k_d2b46863a7: T,
+    ///A hoisted value.
+    pub k_d2cfab1501: T,
+    ///A hoisted value.
+    pub k_d3be0ba73f: T,
+    ///A hoisted value.
+    pub k_d4a8e848be: T,
+    ///A hoisted value.
+    pub k_d4ba4f1c86: T,
+    ///A hoisted value.
+    pub k_d6c3e8bdf7: T,
+    ///A hoisted value.
+    pub k_d7f8bd430e: T,
+    ///A hoisted value.
+    pub k_d8b05b021c: T,
+    ///A hoisted value.
+    pub k_d92ee356d7: T,
+    ///A hoisted value.
+    pub k_da683f172b: T,
+    ///A hoisted value.
+    pub k_da6840172b: T,
+    ///A hoisted value.
+    pub k_da6842172b: T,
+    ///A hoisted value.
+    pub k_da6845172b: T,
+    ///A hoisted value.
+    pub k_da93107645: T,
+    ///A hoisted value.
+    pub k_dae6dbe894: T,
+    ///A hoisted value.
+    pub k_db2075f090: T,
+    ///A hoisted value.
+    pub k_db20bae850: T,
+    ///A hoisted value.
+    pub k_dc4ba714eb: T,
+    ///A hoisted value.
+    pub k_dd61f9107f: T,
+    ///A hoisted value.
+    pub k_dd61fc107f: T,
+    ///A hoisted value.
+    pub k_e20ee655a0: T,
+    ///A hoisted value.
+    pub k_e21cca2f87: T,
+    ///A hoisted value.
+    pub k_e2c7ca14ee: T,
+    ///A hoisted value.
+    pub k_e3652a825a: T,
+    ///A hoisted value.
+    pub k_e3d160843c: T,
+    ///A hoisted value.
+    pub k_e3d163843c: T,
+    ///A hoisted value.
+    pub k_e40900c3e7: T,
+    ///A hoisted value.
+    pub k_e4ac1d53d4: T,
+    ///A hoisted value.
+    pub k_e4c7ca6ad2: T,
+    ///A hoisted value.
+    pub k_e4ccf296a2: T,
+    ///A hoisted value.
+    pub k_e5a48b1a6e: T,
+    ///A hoisted value.
+    pub k_e5eb0af87c: T,
+    ///A hoisted value.
+    pub k_e62889e57c: T,
+    ///A hoisted value.
+    pub k_e6de8be0db: T,
+    ///A hoisted value.
+    pub k_e7b6c2620d: T,
+    ///A hoisted value.
+    pub k_e7b6c5620d: T,
+    ///A hoisted value.
+    pub k_e7c4ddfc1e: T,
+    ///A hoisted value.
+    pub k_e7c79ae598: T,
+    ///A hoisted value.
+    pub k_e95148a132: T,
+    ///A hoisted value.
+    pub k_ea45958062: T,
+    ///A hoisted value.
+    pub k_eab0b97970: T,
+    ///A hoisted value.
+    pub k_eac820c486: T,
+    ///A hoisted value.
+    pub k_eb01aa29f1: T,
+    ///A hoisted value.
+    pub k_eb592f952c: T,
+    ///A hoisted value.
+    pub k_eb9bc41a2a: T,
+    ///A hoisted value.
+    pub k_ec3b1cb028: T,
+    ///A hoisted value.
+    pub k_ed0984a74e: T,
+    ///A hoisted value.
+    pub k_ee9cc9f8be: T,
+    ///A hoisted value.
+    pub k_eeb39407cd: T,
+    ///A hoisted value.
+    pub k_eeed68a406: T,
+    ///A hoisted value.
+    pub k_ef3a37b3f5: T,
+    ///A hoisted value.
+    pub k_ef839286a3: T,
+    ///A hoisted value.
+    pub k_ef839386a3: T,
+    ///A hoisted value.
+    pub k_ef839586a3: T,
+    ///A hoisted value.
+    pub k_ef839886a3: T,
+    ///A hoisted value.
+    pub k_ef96fb666f: T,
+    ///A hoisted value.
+    pub k_f189ff523c: T,
+    ///A hoisted value.
+    pub k_f21c74fcf0: T,
+    ///A hoisted value.
+    pub k_f233639235: T,
+    ///A hoisted value.
+    pub k_f39fd44b6d: T,
+    ///A hoisted value.
+    pub k_f3b11d9553: T,
+    ///A hoisted value.
+    pub k_f3d16ec568: T,
+    ///A hoisted value.
+    pub k_f41070ea3a: T,
+    ///A hoisted value.
+    pub k_f489a7fecd: T,
+    ///A hoisted value.
+    pub k_f4cb9c14f8: T,
+    ///A hoisted value.
+    pub k_f4de0ae233: T,
+    ///A hoisted value.
+    pub k_f560e78276: T,
+    ///A hoisted value.
+    pub k_f65d1a7d03: T,
+    ///A hoisted value.
+    pub k_f7c61e6674: T,
+    ///A hoisted value.
+    pub k_f823950da3: T,
+    ///A hoisted value.
+    pub k_f880e6d98b: T,
+    ///A hoisted value.
+    pub k_f8905fc6d4: T,
+    ///A hoisted value.
+    pub k_f89060c6d4: T,
+    ///A hoisted value.
+    pub k_f8cf2ba40c: T,
+    ///A hoisted value.
+    pub k_f99daf8d7b: T,
+    ///A hoisted value.
+    pub k_f9c7cabaa5: T,
+    ///A hoisted value.
+    pub k_f9d9faa03c: T,
+    ///A hoisted value.
+    pub k_fa2a62c523: T,
+    ///A hoisted value.
+    pub k_fa2a64c523: T,
+    ///A hoisted value.
+    pub k_fa2a65c523: T,
+    ///A hoisted value.
+    pub k_fa2a67c523: T,
+    ///A hoisted value.
+    pub k_fa8c33ea3d: T,
+    ///A hoisted value.
+    pub k_fadac9146f: T,
+    ///A hoisted value.
+    pub k_fadacc146f: T,
+    ///A hoisted value.
+    pub k_fbc03feabd: T,
+    ///A hoisted value.
+    pub k_fbef89d92a: T,
+    ///A hoisted value.
+    pub k_fd2d014617: T,
+    ///A hoisted value.
+    pub k_fdb3eb3897: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -2176,66 +1656,161 @@ impl<T: Real> Prepared<T> {
         let girder_damping = p[24];
         let ramp_damping = p[25];
         let riding_mass = p[26];
-        let h_1748819521 = T::c(-0.5) * ramp_length;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_54ce4ccc21 = h_1748819521 * h_7a402b5b5c;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_00a92dd8c3 = h_54ce4ccc21 + h_af693278f2;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
+            * elevation_deg;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
         let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_342e9b834a = T::c(-0.5) * h_d16e7331ff;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_df1d65b4fb = h_342e9b834a + h_48045c1351;
+        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
+        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
+        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
+        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
+        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
+        let h_836c65164c = h_fcda51dd62 * ramp_length;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
+        let h_dc56d7a0d4 = T::c(0.16666666666666666) * h_eaa9498167;
+        let h_0ee170c36b = h_836c65164c + h_dc56d7a0d4;
+        let h_bd0cf58eb2 = h_0ee170c36b * ramp_length;
+        let k_00173aa410 = h_bd0cf58eb2;
+        let h_31ddc52093 = T::c(0.009523809523809525) * h_1fee1cc90a;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
+        let h_14df7624b6 = T::c(0.03333333333333333) * h_3211f27028;
+        let h_05cbbcd07c = T::c(-0.03333333333333333) + h_14df7624b6;
+        let h_b780a45eda = h_05cbbcd07c * h_9dcd04426b;
+        let h_82eda33f2a = h_31ddc52093 + h_b780a45eda;
+        let k_01c252c163 = h_82eda33f2a;
+        let h_29bf413149 = T::c(0.16666666666666666) * h_9dcd04426b;
+        let h_a68619fed2 = T::c(-0.08333333333333333) * h_1fee1cc90a;
+        let h_eacbd9fbc7 = h_29bf413149 + h_a68619fed2;
+        let k_0201bc30d3 = h_eacbd9fbc7;
+        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
+        let k_028a8bd8a0 = h_27a43a9d22;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_209543c954 = T::c(-0.16666666666666666) * h_8dbed87d34;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_cffb501f9f = T::c(0.08333333333333333) * h_98215528fe;
+        let h_b033778d69 = h_209543c954 + h_cffb501f9f;
+        let k_036c51c821 = h_b033778d69;
+        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
+        let h_c7b8b1eb9e = h_77c8e3be9f * h_adf94cd3c4;
+        let h_8b30e07afe = T::c(-0.06666666666666667) * h_c7b8b1eb9e;
+        let h_974afe1af6 = T::c(0.004761904761904762) + h_8b30e07afe;
+        let h_cde47377ce = h_7a402b5b5c * h_974afe1af6;
+        let k_039788ec1d = h_cde47377ce;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_295ab40543 = h_df1d65b4fb * h_f8cff2ec95;
-        let h_052e8da243 = T::c(-8.0) * h_295ab40543;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_97104deaa6 = T::c(-0.5) * h_1fee1cc90a;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_49afa657a2 = h_97104deaa6 + h_9dcd04426b;
-        let h_0616d34d5f = T::c(-0.009523809523809525) * h_49afa657a2;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
-        let h_b03011e81a = T::c(-0.1111111111111111) * h_54124f950c;
+        let h_0be3470786 = h_b4a3bca409 * h_f8cff2ec95;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_3eb5a00133 = T::c(6.0) * h_6a512a8187;
+        let h_1eac35682e = h_0be3470786 * h_3eb5a00133;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
+        let h_070fe96fbf = T::c(-4.0) * h_54124f950c;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_9faa9f1796 = h_71a17f4947 * ramp_support;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
         let h_de8d3fc6c2 = h_70401606d2.recip();
         let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
+        let h_33a5caddab = T::c(-12.0) * h_b9ca03f5c8;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_296b48841e = h_c538eca1d5 * ramp_support;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_a10daae97e = h_296b48841e * h_50ff316469;
+        let h_cabbaa224b = T::c(6.0) * h_a10daae97e;
+        let h_9bea8455d0 = h_33a5caddab + h_cabbaa224b;
+        let h_73f2702b9f = h_9bea8455d0 * ramp_support;
+        let h_95c41db51f = h_070fe96fbf + h_73f2702b9f;
+        let h_318b9d1cb6 = h_95c41db51f * h_f8cff2ec95;
+        let h_450b39f902 = h_1eac35682e + h_318b9d1cb6;
+        let k_03aef29aff = h_450b39f902;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_7f5bd80982 = h_df4771bc26 + h_e0a3ef142e;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e698b8135e = h_64a3138809 + h_7f5bd80982 + h_8cf89c6b89;
+        let k_03cd25e58a = h_e698b8135e;
+        let h_c66ccfd1ff = -(ground_damping);
+        let h_536bd48556 = h_c66ccfd1ff * support_d;
+        let k_03e14ea735 = h_536bd48556;
+        let h_e159fb2b95 = ground_damping * support_a;
+        let k_03e153a735 = h_e159fb2b95;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
+        let k_046fb40702 = h_1b40491d85;
+        let h_9205de02cf = h_6a512a8187 * pivot_z;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
+        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
+        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
+        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
+        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
+        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
+        let k_04f60f76bf = h_f9ff1ffdb0;
+        let h_1927cf0aae = T::c(-0.16666666666666666) * pivot_z;
+        let h_33c85ed430 = h_1927cf0aae * h_9dcd04426b;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_ed6e22e637 = T::c(0.08333333333333333) * h_64aa0f8809;
+        let h_f8bde8d180 = h_33c85ed430 + h_ed6e22e637;
+        let k_05b4efa34a = h_f8bde8d180;
+        let k_06c38d7605 = h_ea1fb527ac;
+        let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
+        let h_e03b7855f3 = T::c(-0.16666666666666666) * h_a82e457895;
+        let h_18772d4639 = h_1c6304b33a + h_e03b7855f3;
+        let h_c7cca110ea = h_18772d4639 * h_8dbed87d34;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
+        let h_e0e45bf8e9 = T::c(-0.03333333333333333) * h_a42b851733;
+        let h_14e6468faf = h_c7cca110ea + h_e0e45bf8e9;
+        let k_06f02362a2 = h_14e6468faf;
+        let h_0f71456c3d = T::c(2.0) * h_54124f950c;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
@@ -2257,18 +1832,22 @@ impl<T: Real> Prepared<T> {
         let h_0735d39b9b = h_4a3a26ec29.recip();
         let h_4d447ee8fd = h_0735d39b9b * ramp_support;
         let h_bd6a2566c8 = h_2700e14367 + h_4d447ee8fd;
-        let h_70141b43a5 = h_bd6a2566c8 * ramp_support;
-        let h_e4d1d4ebf5 = T::c(0.3333333333333333) * h_70141b43a5;
-        let h_fa7f9cf456 = T::c(-0.6666666666666666) * h_b9ca03f5c8;
-        let h_55ab1552b7 = h_e4d1d4ebf5 + h_fa7f9cf456;
-        let h_bc1c56f4b5 = h_55ab1552b7 * ramp_support;
-        let h_fa5fc8e786 = h_b03011e81a + h_bc1c56f4b5;
-        let h_14c7042a85 = h_c0a22ca4b2 * h_fa5fc8e786;
-        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
+        let h_89040c7b85 = h_3c132b9cde * h_bd6a2566c8;
+        let h_a724a3c1dc = T::c(12.0) * h_b9ca03f5c8;
+        let h_e8c96e9c29 = h_89040c7b85 + h_a724a3c1dc;
+        let h_c0d1f30d8b = h_e8c96e9c29 * ramp_support;
+        let h_0b2ba58738 = h_0f71456c3d + h_c0d1f30d8b;
+        let h_1887ee5cf9 = h_0b2ba58738 * h_f8cff2ec95;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_5221e55a5e = T::c(18.0) * h_3708d58b00;
+        let h_c88d1ba362 = T::c(-6.0) * h_b9ca03f5c8;
+        let h_a6d65e1802 = h_5221e55a5e + h_c88d1ba362;
+        let h_658096d389 = h_a6d65e1802 * h_f8cff2ec95;
+        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
+        let h_80f3fdf455 = T::c(-18.0) * h_916001e609;
         let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -2286,698 +1865,2005 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_fe0fbf578a = h_93cdbf615c * ramp_length;
-        let h_adde983e86 = T::c(-0.3333333333333333) * h_c0a22ca4b2 * h_fe0fbf578a;
-        let h_726074cfc8 = h_5ddcd9e367 + h_adde983e86;
-        let h_27424f861c = h_726074cfc8 * ramp_length;
-        let h_077dffc10e = T::c(0.3333333333333333) * h_b9ca03f5c8;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_5523ee55e2 = -(h_3708d58b00);
-        let h_99b467408d = h_077dffc10e + h_5523ee55e2;
-        let h_c50b136dc6 = h_99b467408d * h_c0a22ca4b2;
-        let h_89140a56ff = h_27424f861c + h_c50b136dc6;
-        let h_1a5ca01678 = h_89140a56ff * ramp_length;
-        let h_d04b83dc84 = h_14c7042a85 + h_1a5ca01678;
-        let h_1009feb822 = T::c(-36.0) * h_d04b83dc84;
-        let h_77c7027acc = support_a * support_a;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_13c862876b = h_23c00a2b54 * h_f8cff2ec95;
+        let h_4cb8abc5c9 = h_f8cff2ec95 * h_fe0fbf578a;
+        let h_c2cbf877f2 = T::c(6.0) * h_4cb8abc5c9;
+        let h_9d1688d3bc = h_80f3fdf455 + h_c2cbf877f2;
+        let h_e8e784323e = h_9d1688d3bc * ramp_length;
+        let h_9467b3540d = h_658096d389 + h_e8e784323e;
+        let h_86193abad7 = h_9467b3540d * ramp_length;
+        let h_0cbe422a02 = h_1887ee5cf9 + h_86193abad7;
+        let k_07bb5ce23e = h_0cbe422a02;
         let h_757b781cd7 = support_d * support_d;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_b19c6358f1 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_14cf452b0d = T::c(0.5) * h_b19c6358f1;
-        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
-        let h_2e8841cd71 = h_0886cfb077 * pivot_x;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_8f292a18d6 = h_64a3138809 * h_768825418a;
-        let h_fcdfd062cd = h_2e8841cd71 + h_8f292a18d6;
-        let h_7cd6f63e21 = h_fcdfd062cd * ramp_length;
-        let h_1599b464f2 = -(h_7cd6f63e21);
-        let h_50af629c46 = h_489487a9e7.recip();
-        let h_6b84873ef1 = h_3d4163b9a1 * h_50af629c46;
-        let h_2a58a79ba9 = h_6b84873ef1 + h_919cbba54a;
-        let h_73b754fed9 = h_2a58a79ba9 * ramp_support;
-        let h_96ff040628 = T::c(-0.6) * h_d16e7331ff;
-        let h_81cae98e37 = h_73b754fed9 + h_96ff040628;
-        let h_a4f71c78c3 = h_81cae98e37 * h_f8cff2ec95;
-        let h_161d94941e = T::c(-6.0) * h_a4f71c78c3;
-        let h_401f615901 = T::c(-0.3333333333333333) * h_1fee1cc90a;
-        let h_2e56487a2b = h_3d4163b9a1 * h_9ffefc4aa0;
-        let h_53e8f54f51 = T::c(1.0) + h_2e56487a2b;
-        let h_7d526324b6 = h_53e8f54f51 * h_9dcd04426b;
-        let h_cb31ff42be = h_401f615901 + h_7d526324b6;
-        let h_16472a1af0 = T::c(-0.004761904761904762) * h_cb31ff42be;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let h_c5025466c0 = gravity * h_5a58d6506a;
+        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
+        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
+        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
+        let h_1636385a15 = h_6e8ee48e00 * h_7a402b5b5c;
+        let h_ce4e0bbb5c = T::c(0.3333333333333333) * h_1636385a15;
+        let h_05ff10f411 = h_7903b7316d + h_ce4e0bbb5c;
+        let h_cd1efb7857 = h_05ff10f411 * ramp_length;
+        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
+        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
+        let h_ac411aa86c = h_cd1efb7857 + h_df8828cab9;
+        let k_0892c63a17 = h_ac411aa86c;
+        let h_79be72484c = T::c(0.004761904761904762) * h_3211f27028;
+        let h_158d46dbd2 = T::c(-0.004761904761904762) + h_79be72484c;
+        let h_72bac3945d = h_158d46dbd2 * h_9dcd04426b;
+        let h_9759d2ac17 = T::c(0.0015873015873015873) * h_1fee1cc90a;
+        let h_c9b0839239 = h_72bac3945d + h_9759d2ac17;
+        let k_08a5aa658d = h_c9b0839239;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let k_0a743eb88c = support_d;
         let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
-        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
-        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
-        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_a3e26267b5 = T::c(2.7) * h_3708d58b00;
-        let h_bc17e8da07 = T::c(-4.5) * h_b9ca03f5c8;
-        let h_002bf098a0 = h_a3e26267b5 + h_bc17e8da07;
-        let h_06f91e791b = h_002bf098a0 * h_77c8e3be9f;
-        let h_0bbc4b3c96 = h_06f91e791b + h_2318376db4;
-        let h_0ca66d9e61 = h_0bbc4b3c96 * h_af693278f2;
-        let h_0280af5e46 = T::c(0.9) * h_b9ca03f5c8;
-        let h_2fa195ae94 = T::c(-6.75) * h_3708d58b00;
-        let h_2186d32e2d = h_0280af5e46 + h_2fa195ae94;
-        let h_4d6bbda9a8 = h_2186d32e2d * h_7a402b5b5c;
-        let h_4cc9f62794 = T::c(-0.45) * h_7a402b5b5c * h_fe0fbf578a;
-        let h_c6d92108b1 = T::c(2.7) * h_4d447ee8fd * h_7a402b5b5c;
-        let h_13c58cc091 = h_4cc9f62794 + h_c6d92108b1;
-        let h_5a53c5fa64 = h_13c58cc091 * ramp_length;
-        let h_76bb96b673 = h_4d6bbda9a8 + h_5a53c5fa64;
-        let h_3943f863fa = h_76bb96b673 * ramp_length;
-        let h_503bd9b92a = T::c(-3.75) * h_b9ca03f5c8;
-        let h_e7a94069d6 = T::c(9.0) * h_3708d58b00;
-        let h_12bd8676ce = h_503bd9b92a + h_e7a94069d6;
-        let h_46cda6b663 = h_12bd8676ce * h_af693278f2;
-        let h_cabc2a057f = h_3943f863fa + h_46cda6b663;
-        let h_50b7f0264f = h_cabc2a057f * ramp_length;
-        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
-        let h_a91799b4d0 = h_2fa195ae94 + h_cee5ebf400;
-        let h_9f37828868 = h_77c8e3be9f * h_a91799b4d0;
-        let h_0140fa4df0 = h_5e2f11d8b8 + h_9f37828868;
-        let h_9a5a0ca8fa = h_0140fa4df0 * h_7a402b5b5c;
-        let h_13bc18da6b = h_50b7f0264f + h_9a5a0ca8fa;
-        let h_87820417f7 = h_13bc18da6b * ramp_length;
-        let h_6c276dc3b7 = h_0ca66d9e61 + h_87820417f7;
-        let h_2680f4bf39 = h_6c276dc3b7 * ramp_length;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_1a0bb703d4 = T::c(-0.75) * h_2318376db4;
-        let h_5e7908341e = T::c(-0.15) * h_2700e14367;
-        let h_a56365d73d = T::c(-0.45) * h_4d447ee8fd;
-        let h_c20b0b238c = h_5e7908341e + h_a56365d73d;
-        let h_032dc41047 = h_c20b0b238c * ramp_support;
-        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
-        let h_2021051025 = h_032dc41047 + h_39e9b3f66d;
-        let h_396cd370e2 = h_2021051025 * h_77c8e3be9f;
-        let h_c10582fc55 = h_1a0bb703d4 + h_396cd370e2;
-        let h_34aa2adea0 = h_5259e7fcd5 * h_c10582fc55;
-        let h_46e45d86c1 = h_2680f4bf39 + h_34aa2adea0;
-        let h_1a8226f729 = T::c(0.3333333333333333) * h_46e45d86c1;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_1be2c1918e = T::c(0.016666666666666666) * h_98215528fe;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_79f34ab3d9 = T::c(0.3333333333333333) * h_2e533ffd02 * h_6a512a8187;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_7b9ba85b1b = T::c(-1.6) * h_0886cfb077 * h_c538eca1d5;
-        let h_0c86e93fca = h_79f34ab3d9 + h_7b9ba85b1b;
-        let h_5ba2156ea9 = h_0c86e93fca * ramp_length;
-        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
-        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
-        let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
-        let h_f39feb7bf9 = T::c(3.0) * h_21e884bf55;
-        let h_0b126a410e = h_00d55f2179 + h_f39feb7bf9;
-        let h_8315247e9c = h_0b126a410e * ramp_mass_per_length;
-        let h_5fa5aee693 = h_5ba2156ea9 + h_8315247e9c;
-        let h_7ca22cbc56 = h_5fa5aee693 * ramp_length;
-        let h_ba9782b88f = T::c(-2.6666666666666665) * h_21e884bf55;
-        let h_0db73a92ee = h_2318376db4 + h_ba9782b88f;
-        let h_f0c7ff4e6e = h_0db73a92ee * h_9dcd04426b;
-        let h_92da01d083 = h_7ca22cbc56 + h_f0c7ff4e6e;
-        let h_b839fb93c6 = h_92da01d083 * ramp_length;
-        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
-        let h_2f5997e8b5 = h_21e884bf55 + h_ff15fe5f97;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_ca5999fa1f = h_2f5997e8b5 * h_b04482ee9e;
-        let h_694342361e = h_b839fb93c6 + h_ca5999fa1f;
-        let h_a6f105cdcd = h_694342361e * ramp_length;
-        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
-        let h_fd51781d66 = T::c(-0.06666666666666667) * h_5fee21deb1 * h_9ffefc4aa0
-            * h_c538eca1d5 * h_fdac39ae61;
-        let h_1c1156e722 = h_a6f105cdcd + h_fd51781d66;
-        let h_38fc3f0147 = T::c(-14.0) * h_77c8e3be9f * h_adf94cd3c4;
-        let h_8a2f88d58b = T::c(1.0) + h_38fc3f0147;
-        let h_1da41d125a = h_7a402b5b5c * h_8a2f88d58b;
-        let h_1c78442550 = T::c(-0.004761904761904762) * h_1da41d125a;
-        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_6f2734b530 = T::c(0.35714285714285715) * h_2e533ffd02;
-        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
-        let h_9129d0fda6 = T::c(-1.7142857142857142) * h_740cae9db3;
-        let h_366b8ba78b = h_6f2734b530 + h_9129d0fda6;
-        let h_06414b97b3 = h_366b8ba78b * ramp_length;
-        let h_6a413240d0 = T::c(-0.42857142857142855) * h_6a512a8187;
-        let h_d160077d4f = T::c(3.0) * h_9826bfc815;
-        let h_8b6d8772dc = h_6a413240d0 + h_d160077d4f;
-        let h_d6e2cfca3b = h_8b6d8772dc * ramp_mass_per_length;
-        let h_6e39b043d4 = h_06414b97b3 + h_d6e2cfca3b;
-        let h_137291fae4 = h_6e39b043d4 * ramp_length;
-        let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
-        let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
-        let h_ae13aa260f = h_5b2a35a620 * h_9dcd04426b;
-        let h_e19ab297a1 = h_137291fae4 + h_ae13aa260f;
-        let h_2d086ee732 = h_e19ab297a1 * ramp_length;
-        let h_20c3b130d2 = h_adf94cd3c4 * h_de8d3fc6c2;
-        let h_88d4395d2b = h_d16e7331ff * h_de8d3fc6c2;
-        let h_697a7c65e5 = T::c(-0.8571428571428571) * h_88d4395d2b;
-        let h_296b48841e = h_c538eca1d5 * ramp_support;
-        let h_4b2426215e = h_296b48841e * h_919cbba54a;
-        let h_79a79670a9 = T::c(0.21428571428571427) * h_4b2426215e;
-        let h_3481b8bc73 = h_697a7c65e5 + h_79a79670a9;
-        let h_63cb4be877 = h_3481b8bc73 * ramp_support;
-        let h_2ba9f32da0 = h_20c3b130d2 + h_63cb4be877;
-        let h_94e4474458 = h_2ba9f32da0 * h_5175444006;
-        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
-        let h_ee5dd7bd73 = h_94e4474458 + h_e3403376eb;
-        let h_f79665857c = h_b04482ee9e * h_ee5dd7bd73;
-        let h_b0ef14361c = h_2d086ee732 + h_f79665857c;
-        let h_21c85ad89f = T::c(-0.03333333333333333) * h_b0ef14361c;
-        let h_97819dbdd0 = T::c(-5.0) * h_9826bfc815;
-        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
-        let h_d10863ccad = h_97819dbdd0 + h_bfbc4d46c8;
-        let h_7a200f9659 = h_7a402b5b5c * h_d10863ccad;
-        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
-        let h_a41de9a148 = h_af693278f2 * h_b4a3bca409;
-        let h_8cb66c21a6 = h_7a200f9659 + h_a41de9a148;
-        let h_350c378512 = h_8cb66c21a6 * ramp_length;
-        let h_4bcb14ced1 = T::c(10.0) * h_de8d3fc6c2;
-        let h_49bde30efa = T::c(5.0) * h_20c3b130d2;
-        let h_d73df65a3f = -(h_d16e7331ff);
-        let h_afb9c7a637 = h_296b48841e * h_d73df65a3f;
-        let h_fe7ea67613 = h_49bde30efa + h_afb9c7a637;
-        let h_1c2705cfbd = h_fe7ea67613 * ramp_support;
-        let h_73feb7249f = h_9ffefc4aa0 * h_de8d3fc6c2;
-        let h_3d892161e4 = T::c(-10.0) * h_73feb7249f;
-        let h_f0a053a089 = h_1c2705cfbd + h_3d892161e4;
-        let h_693f5c8969 = h_f0a053a089 * ramp_support;
-        let h_f3c4c5c120 = h_4bcb14ced1 + h_693f5c8969;
-        let h_12b41d3b55 = h_f3c4c5c120 * ramp_support;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_9ecff5f046 = T::c(3.3333333333333335) * h_50ff316469;
-        let h_ab665e409a = h_12b41d3b55 + h_9ecff5f046;
-        let h_361f62e1e1 = h_ab665e409a * ramp_support;
-        let h_e1ef6bc3fa = T::c(-1.6666666666666667) * h_6a512a8187;
-        let h_77027b8b3a = h_361f62e1e1 + h_e1ef6bc3fa;
-        let h_3e2a6acc44 = h_77027b8b3a * h_af693278f2;
-        let h_b82de15306 = h_350c378512 + h_3e2a6acc44;
-        let h_226ffff949 = T::c(-0.05) * h_b82de15306;
-        let h_54789aa3f0 = T::c(0.5) * h_5175444006;
-        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
-        let h_3f889ab151 = h_54789aa3f0 * h_674b29f070;
-        let h_18b77396d9 = h_768825418a + h_d160077d4f;
-        let h_281641d92f = h_18b77396d9 * ramp_mass_per_length;
-        let h_9160ecaefc = T::c(-2.0) * h_c538eca1d5;
-        let h_1f51cc14c8 = h_9160ecaefc * h_9dcd04426b;
-        let h_928098c3cb = T::c(0.5) * h_da8628fa83;
-        let h_d892f80e32 = h_1fee1cc90a * h_928098c3cb;
-        let h_a613e47936 = h_1f51cc14c8 + h_d892f80e32;
-        let h_6c1c6a4606 = h_a613e47936 * ramp_length;
-        let h_b8e89d6246 = h_281641d92f + h_6c1c6a4606;
-        let h_841e1098f0 = h_b8e89d6246 * ramp_length;
-        let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
-        let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
-        let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
-        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
-        let h_deedda7570 = -(h_1fee1cc90a);
-        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
-        let h_284ef7b0b5 = h_17699b4622 * ramp_length;
-        let h_2928506161 = T::c(-0.16666666666666666) * h_00a92dd8c3;
-        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
-        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
-        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
-        let h_2b54874cb9 = h_a3fd57e3d2 + h_ef234cea9f;
-        let h_3fb547b848 = h_2b54874cb9 * h_f8cff2ec95;
-        let h_1cd4fb68d8 = T::c(-1.5) * h_4d447ee8fd * h_f8cff2ec95;
-        let h_f255fb505b = T::c(0.5) * h_f8cff2ec95 * h_fe0fbf578a;
-        let h_2749a85897 = h_1cd4fb68d8 + h_f255fb505b;
-        let h_e0be8af4e7 = h_2749a85897 * ramp_length;
-        let h_b0257a14ea = h_3fb547b848 + h_e0be8af4e7;
-        let h_28312f2d2d = h_b0257a14ea * ramp_length;
-        let h_03e61b54cf = T::c(-0.5) * h_70141b43a5;
-        let h_e3cfb48878 = h_03e61b54cf + h_b9ca03f5c8;
-        let h_337f58c368 = h_e3cfb48878 * ramp_support;
-        let h_50abce262a = T::c(0.16666666666666666) * h_54124f950c;
-        let h_975f94691a = h_337f58c368 + h_50abce262a;
-        let h_45f2856360 = h_975f94691a * h_f8cff2ec95;
-        let h_ff1f6d2eac = h_28312f2d2d + h_45f2856360;
-        let h_2b501f78eb = T::c(24.0) * h_ff1f6d2eac;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let h_2be218d080 = -(h_e14fd72b95);
-        let h_2d0ec2fd3e = T::c(0.5) * h_23905b835c;
-        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
-        let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
-        let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_3028dab2c2 = T::c(0.009523809523809525) * h_49afa657a2;
-        let h_30df35cf1b = T::c(-0.5) * h_de8d3fc6c2;
-        let h_c8b0411471 = T::c(0.16666666666666666) * h_23c00a2b54;
-        let h_0dff18f4ea = h_30df35cf1b + h_c8b0411471;
-        let h_7f27542c4e = T::c(-0.5) * h_296b48841e * h_adf94cd3c4;
-        let h_733f19333c = h_73feb7249f + h_7f27542c4e;
-        let h_f42904ec0d = h_733f19333c * ramp_support;
-        let h_7725665371 = h_0dff18f4ea + h_f42904ec0d;
-        let h_32484e577f = h_7725665371 * h_c0a22ca4b2;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
-        let h_334b2f8871 = gravity * h_a1b083d044;
-        let h_a10daae97e = h_296b48841e * h_50ff316469;
-        let h_cd39cf4787 = T::c(-0.5) * h_a10daae97e;
-        let h_1c03f84ceb = h_b9ca03f5c8 + h_cd39cf4787;
-        let h_7be93ec185 = h_1c03f84ceb * ramp_support;
-        let h_ac28b3389d = T::c(0.3333333333333333) * h_54124f950c;
-        let h_03226bebaa = h_7be93ec185 + h_ac28b3389d;
-        let h_53559bda41 = h_03226bebaa * h_c0a22ca4b2;
-        let h_3781cad1ab = h_b4a3bca409 * h_e3403376eb;
-        let h_685c53da56 = h_3781cad1ab * h_c0a22ca4b2;
-        let h_4482a55bcf = h_53559bda41 + h_685c53da56;
-        let h_34758b939f = T::c(-12.0) * h_4482a55bcf;
-        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
-        let h_f6909190da = h_92190f905e * h_d16e7331ff;
-        let h_8951129ce6 = h_733f19333c + h_f6909190da;
-        let h_b421b4c4b6 = h_8951129ce6 * ramp_support;
-        let h_adc3340d71 = h_0dff18f4ea + h_b421b4c4b6;
-        let h_39c145f206 = h_adc3340d71 * h_f8cff2ec95;
-        let h_76821df74b = h_03226bebaa * h_f8cff2ec95;
-        let h_e605b0b44c = h_3781cad1ab * h_f8cff2ec95;
-        let h_3a2dd1bec2 = h_76821df74b + h_e605b0b44c;
-        let h_5672c3d5ef = h_73b754fed9 + h_d73df65a3f;
-        let h_3c1068bf1d = h_5672c3d5ef * h_c0a22ca4b2;
-        let h_3c28d904ca = T::c(-12.0) * h_39c145f206;
-        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
-        let h_2fdea6c868 = h_00b50a5bf0 + h_6a512a8187;
-        let h_4d1e871155 = h_2fdea6c868 * h_9dcd04426b;
-        let h_576054b52f = T::c(-0.75) * h_6a512a8187;
-        let h_d679748a06 = h_576054b52f + h_d160077d4f;
-        let h_2f4e452a63 = h_d679748a06 * ramp_mass_per_length;
-        let h_db2b8b85df = T::c(0.6) * h_2e533ffd02;
-        let h_e08f50d113 = T::c(-2.25) * h_740cae9db3;
-        let h_0f5f5bfd15 = h_db2b8b85df + h_e08f50d113;
-        let h_47f75ac8a1 = h_0f5f5bfd15 * ramp_length;
-        let h_236e3b6dd1 = h_2f4e452a63 + h_47f75ac8a1;
-        let h_873abc734f = h_236e3b6dd1 * ramp_length;
-        let h_c5aa1095e3 = h_4d1e871155 + h_873abc734f;
-        let h_14ace61be1 = h_bb9fa26f7c * h_c5aa1095e3;
-        let h_1ac574f6a6 = T::c(0.15) * h_674b29f070 * h_a86135c5da;
-        let h_205965c7a0 = h_14ace61be1 + h_1ac574f6a6;
-        let h_3c47ec0832 = T::c(-0.3333333333333333) * h_205965c7a0;
-        let h_cda7c745bb = h_5fee21deb1 * h_77c8e3be9f;
-        let h_335f1efe9c = T::c(-0.8333333333333334) * h_cda7c745bb;
-        let h_790420f560 = h_1fee1cc90a * h_92190f905e;
-        let h_798748df92 = h_0886cfb077 + h_790420f560;
-        let h_b39d4ba592 = h_798748df92 * ramp_length;
-        let h_54e69b7594 = h_335f1efe9c + h_b39d4ba592;
-        let h_3d777ada69 = T::c(0.1) * h_54e69b7594;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
-        let h_3ee6451ea6 = T::c(-0.6666666666666666) * h_a42b851733;
-        let h_6c1d9d852a = h_7a402b5b5c * h_c57cd3ecdd;
-        let h_f3d0a4d839 = h_3ee6451ea6 + h_6c1d9d852a;
-        let h_4275b27119 = h_f3d0a4d839 * ramp_length;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_b481d84cc7 = T::c(-0.6666666666666666) * h_5a58d6506a * h_b04482ee9e;
-        let h_25715299fc = T::c(-0.4) * h_1fee1cc90a * h_8848f41800;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_d271e0bced = h_25715299fc + h_6fc0cd2daa;
-        let h_da03d5e325 = h_d271e0bced * ramp_length;
-        let h_7c11d458af = h_b481d84cc7 + h_da03d5e325;
-        let h_9039208701 = h_7c11d458af * ramp_length;
-        let h_42b179262a = T::c(-0.25) * h_9039208701;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
-        let h_44101bc23a = h_21b536a3ca * turret_x;
-        let h_d9d31bb91b = T::c(-3.3333333333333335) * h_9826bfc815;
-        let h_c268085074 = h_6a512a8187 + h_d9d31bb91b;
-        let h_3e89a19c0a = h_9dcd04426b * h_c268085074;
-        let h_5c42c6b44d = h_92190f905e + h_d160077d4f;
-        let h_98d2e563a8 = h_5c42c6b44d * ramp_mass_per_length;
-        let h_ec77304427 = T::c(0.23809523809523808) * h_2e533ffd02;
-        let h_f6025b0959 = T::c(-1.3333333333333333) * h_740cae9db3;
-        let h_fd02ff3a85 = h_ec77304427 + h_f6025b0959;
-        let h_ce908e55dc = h_fd02ff3a85 * ramp_length;
-        let h_fc81109117 = h_98d2e563a8 + h_ce908e55dc;
-        let h_f6d5eb10c9 = h_fc81109117 * ramp_length;
-        let h_d8a53f2e26 = h_3e89a19c0a + h_f6d5eb10c9;
-        let h_105d30e72b = h_d8a53f2e26 * ramp_length;
-        let h_2ebe4218de = T::c(-0.8333333333333334) * h_6a512a8187;
-        let h_0b4c13e37f = T::c(1.6666666666666667) * h_de8d3fc6c2;
-        let h_21a0a344fb = T::c(-0.3333333333333333) * h_20c3b130d2;
-        let h_adb0f9d7e7 = T::c(0.09523809523809523) * h_296b48841e * h_d16e7331ff;
-        let h_de57fc8c27 = h_21a0a344fb + h_adb0f9d7e7;
-        let h_741b407c63 = h_77c8e3be9f * h_de57fc8c27;
-        let h_f821ec87b4 = h_0b4c13e37f + h_741b407c63;
-        let h_5e8748b23d = h_77c8e3be9f * h_f821ec87b4;
-        let h_6467a6ac42 = h_2ebe4218de + h_5e8748b23d;
-        let h_840d93a03a = h_6467a6ac42 * h_b04482ee9e;
-        let h_417fd95a57 = h_105d30e72b + h_840d93a03a;
-        let h_46c8e0b3d1 = T::c(0.2) * h_417fd95a57;
-        let h_4820ede338 = h_adc3340d71 * h_c0a22ca4b2;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_6d98f0aa6d = T::c(4.0) * h_18d84ec9b9;
+        let k_0c0f4a8fa2 = h_6d98f0aa6d;
+        let h_e8ad164f10 = gravity * h_6a512a8187;
+        let h_3fd29b0266 = h_9dcd04426b * h_e8ad164f10;
+        let h_5127a8ac14 = T::c(0.5) * h_3fd29b0266;
+        let h_c8a445264c = T::c(-0.3333333333333333) * h_a42b851733;
+        let h_113560f397 = h_5127a8ac14 + h_c8a445264c;
+        let h_1c4b5e3c9c = h_113560f397 * ramp_length;
+        let k_0c1768a99f = h_1c4b5e3c9c;
+        let k_0c7d854371 = h_14e6468faf;
+        let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
+        let k_0cbdd3b132 = h_91f4fcda97;
+        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
+        let k_0cdea79358 = h_ce04c7e55e;
+        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
+        let k_0cdeaa9358 = h_c6164e632f;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
-        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let h_90bd4ca55e = h_1fee1cc90a * h_576054b52f;
-        let h_18c4cc638a = h_0886cfb077 + h_90bd4ca55e;
-        let h_b2670c8c70 = h_18c4cc638a * h_bb9fa26f7c;
-        let h_4addc5adbf = T::c(0.3333333333333333) * h_b2670c8c70;
-        let h_9c5b34ea40 = T::c(-3.6666666666666665) * h_9ffefc4aa0;
+        let k_0eb6799831 = h_4927dce37d;
+        let h_919cbba54a = h_a862679693.recip();
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let h_50af629c46 = h_489487a9e7.recip();
+        let h_c550b291d2 = h_50af629c46 * ramp_support;
+        let h_6ee78fdfe3 = T::c(2.0) * h_c550b291d2;
+        let h_768a2e7a07 = h_569431c7e7 + h_6ee78fdfe3;
+        let h_2d5c03f2a5 = h_768a2e7a07 * ramp_support;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_c60513a043 = h_2d5c03f2a5 + h_446a32e2b9;
+        let h_b4ab9d649a = h_c60513a043 * h_f8cff2ec95;
+        let k_0f111fe242 = h_b4ab9d649a;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
+        let h_1fdd18c145 = T::c(1.5) * h_9826bfc815;
+        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
+        let h_445caeecce = h_1fdd18c145 + h_92190f905e;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_3260b5c075 = h_445caeecce * h_89e613965b;
+        let h_702dba6992 = T::c(0.25) * h_da8628fa83;
+        let h_9684d1c54c = h_64a3138809 * h_702dba6992;
+        let h_36da30f946 = h_9dcd04426b * pivot_x;
+        let h_5e8313e819 = -(h_c538eca1d5);
+        let h_d2e0f8df51 = h_36da30f946 * h_5e8313e819;
+        let h_9f795c497b = h_9684d1c54c + h_d2e0f8df51;
+        let h_cfe4561f77 = h_9f795c497b * ramp_length;
+        let h_507240ed06 = h_3260b5c075 + h_cfe4561f77;
+        let h_780c1f39ab = h_507240ed06 * ramp_length;
+        let h_ae97bbb593 = -(h_9826bfc815);
+        let h_fb76c2cd77 = T::c(0.5) * h_6a512a8187;
+        let h_9f39f93aa0 = h_ae97bbb593 + h_fb76c2cd77;
+        let h_915191caac = h_36da30f946 * h_9f39f93aa0;
+        let h_904ca8d0c3 = h_780c1f39ab + h_915191caac;
+        let h_32dd3d1bb5 = h_904ca8d0c3 * ramp_length;
+        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
+        let h_d3e88a4bc3 = T::c(0.25) * h_5175444006;
+        let h_08ca3cfabf = h_674b29f070 * h_d3e88a4bc3;
+        let h_ca8868ae99 = h_08ca3cfabf * pivot_x;
+        let h_6993fb5a90 = h_32dd3d1bb5 + h_ca8868ae99;
+        let k_0f83689d96 = h_6993fb5a90;
+        let h_5361d08556 = h_c66ccfd1ff * support_a;
+        let k_0fd4641968 = h_5361d08556;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let k_0fd4671968 = h_e14fd72b95;
+        let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
+        let k_0febb2a049 = h_7129c4634e;
+        let k_10180218d2 = h_cde47377ce;
+        let h_5700fd6973 = T::c(0.5) * ground_damping;
+        let k_11175297e3 = h_5700fd6973;
+        let k_11175797e3 = h_5700fd6973;
+        let h_1eda133e93 = T::c(-0.08333333333333333) * h_64aa0f8809;
+        let h_abe58db3c9 = T::c(0.16666666666666666) * pivot_z;
+        let h_ee6cf45b6a = h_9dcd04426b * h_abe58db3c9;
+        let h_47e0b44f07 = h_1eda133e93 + h_ee6cf45b6a;
+        let k_125ed53565 = h_47e0b44f07;
+        let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
+        let h_1b1b8822fd = T::c(-0.25) * h_62f7252f1e;
+        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
+        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
+        let h_a912674305 = h_1b1b8822fd + h_4f0bc5713a;
+        let h_4263aca3ff = h_a912674305 * h_bb9fa26f7c;
+        let k_12d7460700 = h_4263aca3ff;
+        let h_52c2aa5e1d = T::c(0.05) * h_1fee1cc90a;
+        let h_95e57fc47b = T::c(-0.08333333333333333) * h_9dcd04426b;
+        let h_4127258a85 = h_52c2aa5e1d + h_95e57fc47b;
+        let h_faaca557b1 = h_4127258a85 * ramp_length;
+        let k_12d7480700 = h_faaca557b1;
+        let h_6ef3d65bc0 = T::c(-0.05) * h_674b29f070 * h_a86135c5da;
+        let h_44b51957ca = T::c(0.25) * h_6a512a8187;
+        let h_00969fc357 = h_44b51957ca + h_ae97bbb593;
+        let h_040aff83cf = h_00969fc357 * ramp_mass_per_length;
+        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
+        let h_affa0c20c7 = T::c(0.75) * h_740cae9db3;
+        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
+        let h_d5d9820ac0 = T::c(-0.2) * h_2e533ffd02;
+        let h_fa83ce0fd4 = h_affa0c20c7 + h_d5d9820ac0;
+        let h_47f18b0e81 = h_fa83ce0fd4 * ramp_length;
+        let h_d819147a15 = h_040aff83cf + h_47f18b0e81;
+        let h_100d551a65 = h_d819147a15 * ramp_length;
+        let h_30776ceff0 = T::c(0.5) * h_9826bfc815;
+        let h_2630b78c7b = h_30776ceff0 + h_92190f905e;
+        let h_d6004b7cb6 = h_2630b78c7b * h_9dcd04426b;
+        let h_305efff300 = h_100d551a65 + h_d6004b7cb6;
+        let h_bbeb7469f9 = h_305efff300 * h_bb9fa26f7c;
+        let h_e340285f14 = h_6ef3d65bc0 + h_bbeb7469f9;
+        let k_12d7490700 = h_e340285f14;
+        let h_b23c26e384 = T::c(-0.016666666666666666) * h_9dcd04426b;
+        let h_df58037708 = T::c(0.016666666666666666) * h_1fee1cc90a;
+        let h_428cc91fa0 = h_b23c26e384 + h_df58037708;
+        let h_d5ec698915 = h_428cc91fa0 * ramp_length;
+        let k_12d74b0700 = h_d5ec698915;
+        let h_31dd5b35e7 = T::c(0.004761904761904762) * h_1fee1cc90a;
+        let h_f22f5efa80 = T::c(0.016666666666666666) * h_3211f27028;
+        let h_a0bcedcc60 = T::c(-0.016666666666666666) + h_f22f5efa80;
+        let h_4d035a5ce0 = h_9dcd04426b * h_a0bcedcc60;
+        let h_143af65805 = h_31dd5b35e7 + h_4d035a5ce0;
+        let k_12f4a4a41b = h_143af65805;
+        let h_26ab6300a2 = h_9dcd04426b * h_9f39f93aa0;
+        let h_5e40b61c94 = h_445caeecce * ramp_mass_per_length;
+        let h_5d61d81519 = h_5e8313e819 * h_9dcd04426b;
+        let h_a5e9a65be3 = h_1fee1cc90a * h_702dba6992;
+        let h_1679814196 = h_5d61d81519 + h_a5e9a65be3;
+        let h_73e07a01c1 = h_1679814196 * ramp_length;
+        let h_56e4387ccb = h_5e40b61c94 + h_73e07a01c1;
+        let h_e377767976 = h_56e4387ccb * ramp_length;
+        let h_185bcd15d6 = h_26ab6300a2 + h_e377767976;
+        let h_116f1d8364 = h_185bcd15d6 * ramp_length;
+        let h_bdf98313e2 = h_08ca3cfabf + h_116f1d8364;
+        let k_13056e5873 = h_bdf98313e2;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
+        let k_137c933399 = h_f43f9290eb;
+        let k_137c953399 = h_450b39f902;
+        let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
+        let h_db39e62e60 = T::c(-4.0) * h_d16e7331ff;
+        let h_97b5092b2f = h_c57cd3ecdd * h_db39e62e60;
+        let h_dbeebc63c3 = h_23def9d0d9 + h_97b5092b2f;
+        let h_09d9dfc622 = h_dbeebc63c3 * h_f8cff2ec95;
+        let k_137c963399 = h_09d9dfc622;
+        let h_1c83669216 = T::c(0.16666666666666666) * h_50ff316469;
+        let h_3253e51cde = T::c(0.5) * h_de8d3fc6c2;
+        let h_73feb7249f = h_9ffefc4aa0 * h_de8d3fc6c2;
+        let h_0fe3a8301a = T::c(-0.5) * h_73feb7249f;
+        let h_65634dd655 = h_296b48841e * h_d16e7331ff;
+        let h_6850451b8b = T::c(-0.05) * h_65634dd655;
+        let h_20c3b130d2 = h_adf94cd3c4 * h_de8d3fc6c2;
+        let h_c6c301fb8b = T::c(0.25) * h_20c3b130d2;
+        let h_3eb68b18ae = h_6850451b8b + h_c6c301fb8b;
+        let h_9641c3e414 = h_3eb68b18ae * ramp_support;
+        let h_8f9fbf3ea3 = h_0fe3a8301a + h_9641c3e414;
+        let h_49f5faf24a = h_8f9fbf3ea3 * ramp_support;
+        let h_43858f224e = h_3253e51cde + h_49f5faf24a;
+        let h_c8cd48655c = h_43858f224e * ramp_support;
+        let h_1cb57e5fa0 = h_1c83669216 + h_c8cd48655c;
+        let h_857fe83638 = h_1cb57e5fa0 * ramp_support;
+        let h_900b332f2e = T::c(-0.08333333333333333) * h_6a512a8187;
+        let h_a319e9788e = h_857fe83638 + h_900b332f2e;
+        let h_6eac6f0775 = h_8dbed87d34 * h_a319e9788e;
+        let h_daab0b4227 = h_8dbed87d34 * h_b4a3bca409;
+        let h_0f696db3e5 = T::c(0.05) * h_daab0b4227;
+        let h_331af97dd5 = T::c(-0.25) * h_9826bfc815;
+        let h_fc478df75a = T::c(0.03333333333333333) * h_6a512a8187;
+        let h_950506c473 = h_331af97dd5 + h_fc478df75a;
+        let h_a089e4a0ec = h_7a402b5b5c * h_950506c473;
+        let h_3cc4513131 = h_0f696db3e5 + h_a089e4a0ec;
+        let h_953aa8f9f0 = h_3cc4513131 * ramp_length;
+        let h_42fdd3beb0 = h_6eac6f0775 + h_953aa8f9f0;
+        let k_13bc58a2d2 = h_42fdd3beb0;
+        let h_18df08a825 = h_95c41db51f * h_c0a22ca4b2;
+        let h_3e2d0581e4 = h_b4a3bca409 * h_c0a22ca4b2;
+        let h_dd2e4bde73 = h_3e2d0581e4 * h_3eb5a00133;
+        let h_3c745230b2 = h_18df08a825 + h_dd2e4bde73;
+        let k_13c71064d3 = h_3c745230b2;
+        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
+        let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
+        let h_0dd8828e53 = h_9b39a27782 * ramp_length;
+        let h_73ee3defaf = T::c(0.3333333333333333) * h_eaa9498167;
+        let h_2c9f4e04dc = h_0dd8828e53 + h_73ee3defaf;
+        let h_cf0afe2af0 = h_2c9f4e04dc * ramp_length;
+        let k_148e07b072 = h_cf0afe2af0;
+        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
+        let k_15264fc4a9 = h_3fbca03b1d;
         let h_87d2343fff = h_adf94cd3c4 * ramp_support;
-        let h_d7c8ae39d1 = T::c(7.0) * h_87d2343fff;
-        let h_43bd2eb007 = h_9c5b34ea40 + h_d7c8ae39d1;
-        let h_3d097b7eb5 = h_43bd2eb007 * ramp_support;
-        let h_e731297ad0 = T::c(1.0) + h_3d097b7eb5;
-        let h_0f450f1634 = h_7a402b5b5c * h_e731297ad0;
-        let h_4afd9f941f = T::c(-0.007142857142857143) * h_0f450f1634;
-        let h_46598cd26e = h_1fee1cc90a * h_6a413240d0;
-        let h_8f37ad3e8e = h_0886cfb077 + h_46598cd26e;
-        let h_457256a5eb = h_8f37ad3e8e * ramp_length;
-        let h_a3151263bb = T::c(-0.5) * h_cda7c745bb;
-        let h_73f5a185ef = h_457256a5eb + h_a3151263bb;
-        let h_4f3bd5fdb3 = T::c(0.03333333333333333) * h_73f5a185ef;
-        let h_4ff2bb5990 = h_7725665371 * h_f8cff2ec95;
+        let h_1b1a9e631f = -(h_87d2343fff);
+        let h_a435c07e4d = h_1b1a9e631f + h_9ffefc4aa0;
+        let k_152650c4a9 = h_a435c07e4d;
+        let k_152651c4a9 = h_a435c07e4d;
+        let h_811528de3b = -(h_a82e457895);
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
+        let k_152656c4a9 = h_49ef634b61;
+        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
+        let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
+        let h_81e9f75701 = h_5fee21deb1 * h_ae55ca7013;
+        let h_3ac40762e1 = h_81e9f75701 * h_fdac39ae61;
+        let h_9d50af0b84 = T::c(-0.03333333333333333) * h_3ac40762e1;
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
+        let h_6b5f48e508 = h_6a0e839f8d * h_9dcd04426b;
+        let h_027fa76ff2 = T::c(-0.8) * h_6b5f48e508;
+        let h_7d725c022f = h_6a512a8187 * h_da8628fa83;
+        let h_5d5d7ebfca = h_1fee1cc90a * h_7d725c022f;
+        let h_1c36c370b9 = T::c(0.16666666666666666) * h_5d5d7ebfca;
+        let h_2dc68b0088 = h_027fa76ff2 + h_1c36c370b9;
+        let h_0377ce0d65 = h_2dc68b0088 * ramp_length;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
+        let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
+        let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
+        let h_25220132e6 = h_1c204a3193 + h_98b6e4c957;
+        let h_2eeed67658 = h_25220132e6 * ramp_mass_per_length;
+        let h_9bb3a84a52 = h_0377ce0d65 + h_2eeed67658;
+        let h_a32eed308c = h_9bb3a84a52 * ramp_length;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
+        let h_a73a78bd72 = h_6f72b0dcec + h_c207b222bf;
+        let h_cb9c3fd7d2 = h_9dcd04426b * h_a73a78bd72;
+        let h_10f39b601a = h_a32eed308c + h_cb9c3fd7d2;
+        let h_4130a4a1c3 = h_10f39b601a * ramp_length;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_b32d1c579e = h_9826bfc815 * h_fb76c2cd77;
+        let h_25c9ee502e = h_82e059cd1e + h_b32d1c579e;
+        let h_970b3bb70a = h_25c9ee502e * h_b04482ee9e;
+        let h_108758b67d = h_4130a4a1c3 + h_970b3bb70a;
+        let h_ddaf66de4f = h_108758b67d * ramp_length;
+        let h_e70cad1b06 = h_9d50af0b84 + h_ddaf66de4f;
+        let k_15331ea9c7 = h_e70cad1b06;
+        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
+        let h_4840474863 = T::c(-2.25) * h_3708d58b00;
+        let h_ac4866aece = h_1ccfb350a4 + h_4840474863;
+        let h_5b83f7f419 = h_77c8e3be9f * h_ac4866aece;
+        let h_9a0b963eaa = T::c(-0.16666666666666666) * h_2318376db4;
+        let h_c4b5dbe0cf = h_5b83f7f419 + h_9a0b963eaa;
+        let h_59fd2cafe7 = h_7a402b5b5c * h_c4b5dbe0cf;
+        let h_3afdd68b4c = gravity * h_0735d39b9b;
+        let h_2818009615 = h_3afdd68b4c * h_9dcd04426b;
+        let h_2349c06499 = T::c(0.9) * h_2818009615;
+        let h_8ecb03c9dd = h_7a402b5b5c * h_fe0fbf578a;
+        let h_eb27bd274a = T::c(-0.15) * h_8ecb03c9dd;
+        let h_056d6eee0a = h_2349c06499 + h_eb27bd274a;
+        let h_d99c4f35c9 = h_056d6eee0a * ramp_length;
+        let h_078ba250b3 = T::c(0.3) * h_b9ca03f5c8;
+        let h_db9a4c1f98 = h_078ba250b3 + h_4840474863;
+        let h_dbfcc820a0 = h_7a402b5b5c * h_db9a4c1f98;
+        let h_821e23c1fe = h_d99c4f35c9 + h_dbfcc820a0;
+        let h_ed5fe329b4 = h_821e23c1fe * ramp_length;
+        let h_168f965d7c = T::c(3.0) * h_3708d58b00;
+        let h_f535c51bd6 = T::c(-1.25) * h_b9ca03f5c8;
+        let h_2013507bca = h_168f965d7c + h_f535c51bd6;
+        let h_f773736e5e = h_2013507bca * h_8dbed87d34;
+        let h_462d03f03f = h_ed5fe329b4 + h_f773736e5e;
+        let h_7f8ba00341 = h_462d03f03f * ramp_length;
+        let h_f470dbe733 = h_59fd2cafe7 + h_7f8ba00341;
+        let h_32d48eb90c = h_f470dbe733 * ramp_length;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_b0c95435b2 = T::c(-1.5) * h_b9ca03f5c8;
+        let h_b9c2ccc767 = T::c(0.9) * h_3708d58b00;
+        let h_6716403586 = h_b0c95435b2 + h_b9c2ccc767;
+        let h_da62f02b40 = h_6716403586 * h_77c8e3be9f;
+        let h_cefca03375 = h_165638748c + h_da62f02b40;
+        let h_d9b9cd6b67 = h_8dbed87d34 * h_cefca03375;
+        let h_18e4d7aac7 = h_32d48eb90c + h_d9b9cd6b67;
+        let h_61682c4552 = h_18e4d7aac7 * ramp_length;
+        let h_90baba8559 = T::c(-0.05) * h_9ffefc4aa0;
+        let h_38de80e79b = h_90baba8559 * h_b9ca03f5c8;
+        let h_c60f1fef72 = T::c(-0.15) * h_4d447ee8fd;
+        let h_18c1606d91 = h_38de80e79b + h_c60f1fef72;
+        let h_33aa7d3bfd = h_18c1606d91 * ramp_support;
+        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
+        let h_f9adaa24bc = h_33aa7d3bfd + h_7b7132dfb7;
+        let h_5d4201a346 = h_77c8e3be9f * h_f9adaa24bc;
+        let h_dfa08651e3 = T::c(-0.25) * h_2318376db4;
+        let h_090e15aa3b = h_5d4201a346 + h_dfa08651e3;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_ba1b3866be = h_090e15aa3b * h_5259e7fcd5;
+        let h_1632f4cb4d = h_61682c4552 + h_ba1b3866be;
+        let k_156e5de194 = h_1632f4cb4d;
+        let h_9c1ee0a825 = T::c(-0.004761904761904762) * h_9dcd04426b;
+        let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
+        let h_a5e9bc5790 = h_9c1ee0a825 + h_ec3e13eb50;
+        let k_15ff8cad59 = h_a5e9bc5790;
+        let k_15ff8dad59 = h_82eda33f2a;
+        let h_2b9c5f76f0 = T::c(-0.009523809523809525) * h_65634dd655;
+        let h_8ba5a874c1 = T::c(0.03333333333333333) * h_20c3b130d2;
+        let h_76f18d9cfd = h_2b9c5f76f0 + h_8ba5a874c1;
+        let h_dd2632cd9c = h_76f18d9cfd * h_77c8e3be9f;
+        let h_f1b42ac0a9 = T::c(-0.16666666666666666) * h_de8d3fc6c2;
+        let h_cba2383654 = h_dd2632cd9c + h_f1b42ac0a9;
+        let h_dce536a4bf = h_77c8e3be9f * h_cba2383654;
+        let h_0fc40d16cd = h_1c6304b33a + h_dce536a4bf;
+        let h_04251a6e46 = h_0fc40d16cd * h_b04482ee9e;
+        let h_46854e3706 = T::c(0.13333333333333333) * h_740cae9db3;
+        let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
+        let h_4125cd509b = h_46854e3706 + h_69ced2eacd;
+        let h_5b28052845 = h_4125cd509b * ramp_length;
+        let h_ae2fa179c6 = T::c(-0.3) * h_9826bfc815;
+        let h_f8b81b06d8 = h_ae2fa179c6 + h_fc478df75a;
+        let h_f190e7b6e6 = h_f8b81b06d8 * ramp_mass_per_length;
+        let h_fb20b39aa7 = h_5b28052845 + h_f190e7b6e6;
+        let h_9f65ac2700 = h_fb20b39aa7 * ramp_length;
+        let h_859d38087a = T::c(0.3333333333333333) * h_9826bfc815;
+        let h_c04e335ff4 = T::c(-0.1) * h_6a512a8187;
+        let h_8eb8f7dd07 = h_859d38087a + h_c04e335ff4;
+        let h_ff9002a112 = h_8eb8f7dd07 * h_9dcd04426b;
+        let h_b0868e00a0 = h_9f65ac2700 + h_ff9002a112;
+        let h_de82d0afbe = h_b0868e00a0 * ramp_length;
+        let h_97b0ffe6f3 = h_04251a6e46 + h_de82d0afbe;
+        let k_15ff8ead59 = h_97b0ffe6f3;
+        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
+        let h_c8440373e4 = T::c(0.1) * h_0886cfb077;
+        let h_c82f93a67e = T::c(-0.03333333333333333) * h_6a512a8187;
+        let h_fa7107a411 = h_1fee1cc90a * h_c82f93a67e;
+        let h_23480d58b0 = h_c8440373e4 + h_fa7107a411;
+        let h_64c326a7ba = h_23480d58b0 * ramp_length;
+        let h_cda7c745bb = h_5fee21deb1 * h_77c8e3be9f;
+        let h_97f02b0ce2 = T::c(-0.08333333333333333) * h_cda7c745bb;
+        let h_c9bdc84d9f = h_64c326a7ba + h_97f02b0ce2;
+        let k_15ff8fad59 = h_c9bdc84d9f;
+        let k_16257770e1 = h_fed14a3e65;
+        let k_16257c70e1 = h_fed14a3e65;
+        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
+        let h_8022c09fa5 = h_00b50a5bf0 + h_4b4b000796;
+        let h_51791cf8a6 = h_475b0c0bd9 * h_8022c09fa5;
+        let h_920e6ac555 = h_c538eca1d5 * pivot_z;
+        let h_5d75f4917a = h_920e6ac555 * h_9dcd04426b;
+        let h_ff36aa0ef4 = h_da8628fa83 * pivot_z;
+        let h_f557d35eca = h_1fee1cc90a * h_ff36aa0ef4;
+        let h_b8a29dfdbe = T::c(-0.25) * h_f557d35eca;
+        let h_8fc7d9b3b7 = h_5d75f4917a + h_b8a29dfdbe;
+        let h_846f77d35c = h_8fc7d9b3b7 * ramp_length;
+        let h_dd2c2ff0a7 = h_51791cf8a6 + h_846f77d35c;
+        let h_76b900e181 = h_dd2c2ff0a7 * ramp_length;
+        let h_36d354f946 = h_9dcd04426b * pivot_z;
+        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
+        let h_82ac9e4b76 = h_9826bfc815 + h_e3403376eb;
+        let h_fb7eeceaca = h_36d354f946 * h_82ac9e4b76;
+        let h_66f3ed3248 = h_76b900e181 + h_fb7eeceaca;
+        let h_55ff8fc1c4 = h_66f3ed3248 * ramp_length;
+        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
+        let h_cfab577f6f = h_475b0c0bd9 * h_c738b73b74;
+        let h_da44a60a0c = T::c(-0.25) * h_cfab577f6f;
+        let h_6e364a872e = h_55ff8fc1c4 + h_da44a60a0c;
+        let k_16c39d90ad = h_6e364a872e;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_ee8727b36b = T::c(6.0) * h_de8d3fc6c2;
+        let h_317acbd9c0 = h_a699831094 + h_ee8727b36b;
+        let h_56c1cfb6cc = T::c(-12.0) * h_73feb7249f;
+        let h_18ad1a8bc9 = h_296b48841e * h_adf94cd3c4;
+        let h_bc40199a19 = T::c(6.0) * h_18ad1a8bc9;
+        let h_02e4b761e0 = h_56c1cfb6cc + h_bc40199a19;
+        let h_b20e5e5450 = h_6a512a8187 * h_d16e7331ff;
+        let h_90430d4a80 = T::c(4.0) * h_b20e5e5450;
+        let h_15dc37b860 = h_02e4b761e0 + h_90430d4a80;
+        let h_c0e44580c0 = h_15dc37b860 * ramp_support;
+        let h_5891687649 = h_317acbd9c0 + h_c0e44580c0;
+        let h_b842e299f9 = h_5891687649 * h_c0a22ca4b2;
+        let k_19e2f34dbb = h_b842e299f9;
+        let h_ca14a28bef = h_02e4b761e0 * ramp_support;
+        let h_dac305033e = h_317acbd9c0 + h_ca14a28bef;
+        let h_2783b8a5f5 = h_c0a22ca4b2 * h_dac305033e;
+        let k_19e2f44dbb = h_2783b8a5f5;
+        let h_8f6c6d05fe = T::c(0.8) * h_b9ca03f5c8;
+        let h_add70e6324 = T::c(-2.5) * h_3708d58b00;
+        let h_945e58a9fa = h_8f6c6d05fe + h_add70e6324;
+        let h_3ce7df405c = h_945e58a9fa * h_9dcd04426b;
+        let h_9f456b84c2 = T::c(-0.16666666666666666) * h_b9ca03f5c8;
+        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
+        let h_14598f1148 = h_9f456b84c2 + h_ef234cea9f;
+        let h_7262320411 = h_14598f1148 * ramp_mass_per_length;
+        let h_72cf513257 = h_0735d39b9b * h_07c5426bce;
+        let h_0009df5ed8 = h_1fee1cc90a * h_93cdbf615c;
+        let h_fd1fa389a8 = T::c(0.07142857142857142) * h_0009df5ed8;
+        let h_8b8a61d177 = h_72cf513257 + h_fd1fa389a8;
+        let h_7f1eb62d64 = h_8b8a61d177 * ramp_length;
+        let h_806de27a1f = h_7262320411 + h_7f1eb62d64;
+        let h_791d05e452 = h_806de27a1f * ramp_length;
+        let h_45baec6ef4 = h_3ce7df405c + h_791d05e452;
+        let h_72054feaf9 = h_45baec6ef4 * ramp_length;
+        let h_7f25d0101f = T::c(2.5) * h_3708d58b00;
+        let h_96740a8bd5 = h_7f25d0101f + h_b0c95435b2;
+        let h_17315e2c01 = h_77c8e3be9f * h_96740a8bd5;
+        let h_70d6089ce3 = T::c(0.1) * h_2318376db4;
+        let h_8f8c06da5f = h_17315e2c01 + h_70d6089ce3;
+        let h_933ecf6032 = h_8f8c06da5f * ramp_mass_per_length;
+        let h_2752e44b6b = h_72054feaf9 + h_933ecf6032;
+        let h_2b17465fd1 = h_2752e44b6b * ramp_length;
+        let h_0fecb81414 = T::c(-1.5) * h_3708d58b00;
+        let h_e8328eaab6 = T::c(1.3333333333333333) * h_b9ca03f5c8;
+        let h_ccc1c0a78e = h_0fecb81414 + h_e8328eaab6;
+        let h_cb9712a8d6 = h_77c8e3be9f * h_ccc1c0a78e;
+        let h_07af6de2c6 = h_cb9712a8d6 + h_dfa08651e3;
+        let h_b7c5657bf6 = h_07af6de2c6 * h_9dcd04426b;
+        let h_1fca9145c8 = h_2b17465fd1 + h_b7c5657bf6;
+        let h_5e8edac649 = h_1fca9145c8 * ramp_length;
+        let h_32b35048d8 = T::c(0.5) * h_3708d58b00;
+        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
+        let h_fd445aee34 = h_32b35048d8 + h_a3fd57e3d2;
+        let h_9644f3b144 = h_77c8e3be9f * h_fd445aee34;
+        let h_e11ffe34b8 = T::c(0.16666666666666666) * h_2318376db4;
+        let h_fcae3ff590 = h_9644f3b144 + h_e11ffe34b8;
+        let h_e070a38f9a = h_b04482ee9e * h_fcae3ff590;
+        let h_d6b3288bab = h_5e8edac649 + h_e070a38f9a;
+        let h_f64c1868b8 = h_d6b3288bab * ramp_length;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_9805ca55d3 = T::c(-0.07142857142857142) * h_4d447ee8fd;
+        let h_e7d9e7abb6 = T::c(0.03333333333333333) * h_2700e14367;
+        let h_fd9b9f47ce = h_9805ca55d3 + h_e7d9e7abb6;
+        let h_ff976d271f = h_5c40cb00c0 * h_fd9b9f47ce;
+        let h_3d978dbfe5 = h_f64c1868b8 + h_ff976d271f;
+        let k_1a4a47a41f = h_3d978dbfe5;
+        let k_1b2fc87421 = h_f49a799b3d;
+        let k_1b2fcd7421 = h_0b5647693e;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
+        let h_4bd45cd131 = T::c(2.5) * h_b9ca03f5c8;
+        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
+        let h_2c25253288 = h_4bd45cd131 + h_8a3880b878;
+        let h_2d0fa05071 = h_2c25253288 * h_8dbed87d34;
+        let h_436659adec = T::c(-0.6) * h_b9ca03f5c8;
+        let h_75cf0c7ae2 = T::c(4.5) * h_3708d58b00;
+        let h_cef521da8b = h_436659adec + h_75cf0c7ae2;
+        let h_08425b3777 = h_7a402b5b5c * h_cef521da8b;
+        let h_1723eefea0 = T::c(-1.8) * h_2818009615;
+        let h_252de15eaf = T::c(0.3) * h_8ecb03c9dd;
+        let h_fc5693399e = h_1723eefea0 + h_252de15eaf;
+        let h_a28b5fe03a = h_fc5693399e * ramp_length;
+        let h_cd0c52b0e4 = h_08425b3777 + h_a28b5fe03a;
+        let h_827135cc4e = h_cd0c52b0e4 * ramp_length;
+        let h_c1af84ace5 = h_2d0fa05071 + h_827135cc4e;
+        let h_624aea2304 = h_c1af84ace5 * ramp_length;
+        let h_e021f55cfa = T::c(-4.0) * h_b9ca03f5c8;
+        let h_99f2a0f8a1 = h_75cf0c7ae2 + h_e021f55cfa;
+        let h_9440655d0f = h_77c8e3be9f * h_99f2a0f8a1;
+        let h_2a0a2a2b75 = h_165638748c + h_9440655d0f;
+        let h_d8cc0694f3 = h_2a0a2a2b75 * h_7a402b5b5c;
+        let h_35e7c7a881 = h_624aea2304 + h_d8cc0694f3;
+        let h_681725a676 = h_35e7c7a881 * ramp_length;
+        let h_b258565569 = T::c(-1.8) * h_3708d58b00;
+        let h_f859b64c98 = T::c(3.0) * h_b9ca03f5c8;
+        let h_720aae78e2 = h_b258565569 + h_f859b64c98;
+        let h_307126cddc = h_720aae78e2 * h_77c8e3be9f;
+        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
+        let h_0b94b8836c = h_307126cddc + h_ff15fe5f97;
+        let h_fcb7d1e3cc = h_0b94b8836c * h_8dbed87d34;
+        let h_7d31c12ac1 = h_681725a676 + h_fcb7d1e3cc;
+        let h_8d7ef273ab = h_7d31c12ac1 * ramp_length;
+        let h_08df95c262 = -(h_b9ca03f5c8);
+        let h_ab0808a7a7 = T::c(0.1) * h_9ffefc4aa0;
+        let h_2cd2db1dfc = h_ab0808a7a7 * h_b9ca03f5c8;
+        let h_377cd50f7e = T::c(0.3) * h_4d447ee8fd;
+        let h_2c93e59eca = h_2cd2db1dfc + h_377cd50f7e;
+        let h_4ab2df5847 = h_2c93e59eca * ramp_support;
+        let h_84d959633b = h_08df95c262 + h_4ab2df5847;
+        let h_a6593fa726 = h_77c8e3be9f * h_84d959633b;
+        let h_7299cb5fa4 = h_6f72b0dcec + h_a6593fa726;
+        let h_ba1cff6ca3 = h_5259e7fcd5 * h_7299cb5fa4;
+        let h_decc884d62 = h_8d7ef273ab + h_ba1cff6ca3;
+        let k_1cdaddf1cc = h_decc884d62;
+        let h_1be2c1918e = T::c(0.016666666666666666) * h_98215528fe;
+        let k_1d769e6ee9 = h_1be2c1918e;
+        let h_920cba02cf = h_6a512a8187 * pivot_x;
+        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
+        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
+        let h_6ac842612e = T::c(-0.6666666666666666) * h_d1892fc5c8;
+        let h_0b56712505 = h_4c7759bbad + h_6ac842612e;
+        let h_7121490677 = h_0b56712505 * ramp_length;
+        let k_1d9296dc30 = h_7121490677;
+        let h_abde81b3c9 = T::c(0.16666666666666666) * pivot_x;
+        let h_530699b6fd = h_9dcd04426b * h_abde81b3c9;
+        let h_7bff573f9e = T::c(-0.08333333333333333) * h_64a3138809;
+        let h_b38bf18f49 = h_530699b6fd + h_7bff573f9e;
+        let k_1e7a34baed = h_b38bf18f49;
+        let h_567d334839 = T::c(0.03333333333333333) * h_a42b851733;
+        let h_e9c9f2e739 = T::c(0.16666666666666666) * h_a82e457895;
+        let h_ced501c353 = h_900b332f2e + h_e9c9f2e739;
+        let h_b7b631eb18 = h_8dbed87d34 * h_ced501c353;
+        let h_5e1318094d = h_567d334839 + h_b7b631eb18;
+        let k_1f941fe7ed = h_5e1318094d;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_20166b1629 = h_aa3c533991;
+        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
+        let h_c3fdea705f = h_1eee1147ef * h_4474594de3;
+        let k_203b69e24c = h_c3fdea705f;
+        let h_7160484e5c = T::c(0.06666666666666667) * h_c7b8b1eb9e;
+        let h_70f55cafd2 = T::c(-0.004761904761904762) + h_7160484e5c;
+        let h_c0e22941e5 = h_70f55cafd2 * h_7a402b5b5c;
+        let k_205032b956 = h_c0e22941e5;
+        let h_2240601de9 = h_9dcd04426b * h_e3403376eb;
+        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
+        let h_bfa9c97da4 = h_2240601de9 + h_bb3fadde30;
+        let h_d4a6dcbdd3 = h_bfa9c97da4 * ramp_length;
+        let k_207be83140 = h_d4a6dcbdd3;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
+        let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let h_0030446d60 = T::c(0.25) * h_2318376db4;
+        let h_b81306a745 = T::c(0.05) * h_9ffefc4aa0;
+        let h_6dcd973dcf = h_b81306a745 * h_b9ca03f5c8;
+        let h_f8bba50f09 = T::c(0.15) * h_4d447ee8fd;
+        let h_2e4aa14df5 = h_6dcd973dcf + h_f8bba50f09;
+        let h_af146a6021 = h_2e4aa14df5 * ramp_support;
+        let h_29c3b4b09f = h_a3fd57e3d2 + h_af146a6021;
+        let h_9ae85b48ac = h_29c3b4b09f * h_77c8e3be9f;
+        let h_e3b75b6839 = h_0030446d60 + h_9ae85b48ac;
+        let h_540cce7569 = h_5259e7fcd5 * h_e3b75b6839;
+        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
+        let h_ea907c53a7 = T::c(-0.9) * h_3708d58b00;
+        let h_096af5d6f3 = h_39e9b3f66d + h_ea907c53a7;
+        let h_3ba15eaa3b = h_096af5d6f3 * h_77c8e3be9f;
+        let h_b291eee021 = h_3ba15eaa3b + h_82e059cd1e;
+        let h_53ed5853a5 = h_8dbed87d34 * h_b291eee021;
+        let h_38d9eb6311 = T::c(1.25) * h_b9ca03f5c8;
+        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
+        let h_13ed1196ef = h_38d9eb6311 + h_fe0c90e902;
+        let h_6429e6c272 = h_13ed1196ef * h_8dbed87d34;
+        let h_3e057a2f4b = T::c(2.25) * h_3708d58b00;
+        let h_64dedb0667 = T::c(-0.3) * h_b9ca03f5c8;
+        let h_150746d427 = h_3e057a2f4b + h_64dedb0667;
+        let h_5a4e2b2a53 = h_150746d427 * h_7a402b5b5c;
+        let h_2446a6de07 = T::c(-0.9) * h_2818009615;
+        let h_9b285e2f24 = T::c(0.15) * h_8ecb03c9dd;
+        let h_18b6dce369 = h_2446a6de07 + h_9b285e2f24;
+        let h_b03c08461e = h_18b6dce369 * ramp_length;
+        let h_c9942e41a5 = h_5a4e2b2a53 + h_b03c08461e;
+        let h_e3810d403b = h_c9942e41a5 * ramp_length;
+        let h_b62a408e31 = h_6429e6c272 + h_e3810d403b;
+        let h_21f7438a14 = h_b62a408e31 * ramp_length;
+        let h_db6a5cc04b = T::c(-2.0) * h_b9ca03f5c8;
+        let h_759e5358ec = h_3e057a2f4b + h_db6a5cc04b;
+        let h_b8f6e40560 = h_759e5358ec * h_77c8e3be9f;
+        let h_884ae9da4d = h_b8f6e40560 + h_e11ffe34b8;
+        let h_ccb3d31f8d = h_7a402b5b5c * h_884ae9da4d;
+        let h_6a2eb5dc3b = h_21f7438a14 + h_ccb3d31f8d;
+        let h_e532631896 = h_6a2eb5dc3b * ramp_length;
+        let h_3b61f2c6bf = h_53ed5853a5 + h_e532631896;
+        let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
+        let h_de9f7c4608 = h_540cce7569 + h_a1de1ff03a;
+        let k_21989fa62a = h_de9f7c4608;
+        let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
+        let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
+        let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
+        let h_3ae210fbb3 = h_f6057817ae * ramp_length;
+        let k_21ea066c4e = h_3ae210fbb3;
+        let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
+        let k_230d11a24e = h_10d479e91b;
+        let k_24352e9bfc = h_b4ab9d649a;
+        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let k_244e63b195 = h_7ae66814c2;
+        let k_248f64c65d = h_aa3c533991;
+        let h_00070f769f = h_9dcd04426b * h_fc478df75a;
+        let h_ed20116330 = T::c(-0.014285714285714285) * h_62f7252f1e;
+        let h_38e5c25255 = h_00070f769f + h_ed20116330;
+        let h_1031b2e149 = h_38e5c25255 * ramp_length;
+        let h_26223c890c = T::c(-0.016666666666666666) * h_cda7c745bb;
+        let h_4b8a2fb587 = h_1031b2e149 + h_26223c890c;
+        let k_2578f0947d = h_4b8a2fb587;
+        let k_2578f2947d = h_a5e9bc5790;
+        let h_856fb8d291 = T::c(-0.03333333333333333) * h_20c3b130d2;
+        let h_88d4395d2b = h_d16e7331ff * h_de8d3fc6c2;
+        let h_0df3f0b8a4 = T::c(0.02857142857142857) * h_88d4395d2b;
+        let h_4b2426215e = h_296b48841e * h_919cbba54a;
+        let h_43496a488d = T::c(-0.007142857142857143) * h_4b2426215e;
+        let h_aa5636a41f = h_0df3f0b8a4 + h_43496a488d;
+        let h_8b04f43ba5 = h_aa5636a41f * ramp_support;
+        let h_6390337be1 = h_856fb8d291 + h_8b04f43ba5;
+        let h_54696fbee4 = h_5175444006 * h_6390337be1;
+        let h_fcad23b52c = T::c(0.016666666666666666) * h_6a512a8187;
+        let h_68c8e6b3a7 = h_54696fbee4 + h_fcad23b52c;
+        let h_38b6446d5a = h_68c8e6b3a7 * h_b04482ee9e;
+        let h_5d55350b93 = T::c(0.06666666666666667) * h_9826bfc815;
+        let h_a99469d2a8 = h_5d55350b93 + h_c82f93a67e;
+        let h_5853e3dabd = h_9dcd04426b * h_a99469d2a8;
+        let h_1c34fb6180 = T::c(-0.1) * h_9826bfc815;
+        let h_5bcc449c15 = T::c(0.014285714285714285) * h_6a512a8187;
+        let h_58b2d59cbb = h_1c34fb6180 + h_5bcc449c15;
+        let h_5c94492ff2 = h_58b2d59cbb * ramp_mass_per_length;
+        let h_2fa8835be3 = T::c(0.05714285714285714) * h_740cae9db3;
+        let h_6c7e984b58 = T::c(-0.011904761904761904) * h_2e533ffd02;
+        let h_924fd6d9ad = h_2fa8835be3 + h_6c7e984b58;
+        let h_bd2a8aec17 = h_924fd6d9ad * ramp_length;
+        let h_54800adeb2 = h_5c94492ff2 + h_bd2a8aec17;
+        let h_97c474fb94 = h_54800adeb2 * ramp_length;
+        let h_b0ef613ec6 = h_5853e3dabd + h_97c474fb94;
+        let h_4b533ed718 = h_b0ef613ec6 * ramp_length;
+        let h_ce0c3f3b29 = h_38b6446d5a + h_4b533ed718;
+        let k_2578f3947d = h_ce0c3f3b29;
+        let k_2578f5947d = h_c9b0839239;
+        let k_25aeb18550 = h_5e862e711c;
+        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
+        let k_25aeb28550 = h_1aba44d3f1;
+        let k_26dd7d0c31 = h_536bd48556;
+        let k_26dd800c31 = h_e159fb2b95;
+        let k_280af17eb8 = h_0ab7e72840;
+        let h_2c0b972c22 = T::c(0.16666666666666666) * h_8dbed87d34;
+        let h_9b7868a320 = T::c(-0.08333333333333333) * h_98215528fe;
+        let h_5b14a96150 = h_2c0b972c22 + h_9b7868a320;
+        let k_2817f065f3 = h_5b14a96150;
+        let k_2a86b2f597 = h_ac411aa86c;
+        let k_2a917415a4 = h_6993fb5a90;
+        let h_5155781644 = T::c(0.08333333333333333) * h_3fd29b0266;
+        let h_e79b9e4f87 = h_5155781644 + h_e0e45bf8e9;
+        let k_2aa0d3a6cc = h_e79b9e4f87;
+        let h_7d0f1c69d2 = T::c(0.03333333333333333) * h_64a3138809;
+        let k_2b4633da29 = h_7d0f1c69d2;
+        let h_161026b2fb = T::c(0.002380952380952381) * h_3211f27028;
+        let h_6b3c49139b = T::c(-0.002380952380952381) + h_161026b2fb;
+        let h_10704f0227 = h_6b3c49139b * h_9dcd04426b;
+        let h_f096561aba = T::c(0.0007936507936507937) * h_1fee1cc90a;
+        let h_391cb9eff0 = h_10704f0227 + h_f096561aba;
+        let k_2b7499a428 = h_391cb9eff0;
+        let k_2b8af19c00 = h_0cbe422a02;
+        let k_2c5e9100df = h_2783b8a5f5;
+        let h_8b494b7525 = T::c(0.3333333333333333) * h_de8d3fc6c2;
+        let h_57cce0c1f3 = T::c(-0.06666666666666667) * h_20c3b130d2;
+        let h_c61211a87c = T::c(0.01904761904761905) * h_65634dd655;
+        let h_bc77af3fdc = h_57cce0c1f3 + h_c61211a87c;
+        let h_997df8a233 = h_77c8e3be9f * h_bc77af3fdc;
+        let h_e536b7560e = h_8b494b7525 + h_997df8a233;
+        let h_21902117a6 = h_77c8e3be9f * h_e536b7560e;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_6147d9edf5 = h_21902117a6 + h_49695acf71;
+        let h_36d9af69a9 = h_6147d9edf5 * h_b04482ee9e;
+        let h_1dd8834d4d = T::c(0.047619047619047616) * h_2e533ffd02;
+        let h_b6450bfb99 = T::c(-0.26666666666666666) * h_740cae9db3;
+        let h_714102151a = h_1dd8834d4d + h_b6450bfb99;
+        let h_3b00ccdb5d = h_714102151a * ramp_length;
+        let h_ae1d6f180c = T::c(-0.06666666666666667) * h_6a512a8187;
+        let h_f768070347 = T::c(0.6) * h_9826bfc815;
+        let h_f2a05cc98d = h_ae1d6f180c + h_f768070347;
+        let h_d7697a6cf4 = h_f2a05cc98d * ramp_mass_per_length;
+        let h_8cb3cd76d9 = h_3b00ccdb5d + h_d7697a6cf4;
+        let h_18c53e3d4e = h_8cb3cd76d9 * ramp_length;
+        let h_4a6b531a94 = T::c(-0.6666666666666666) * h_9826bfc815;
+        let h_7cca8cfa1e = T::c(0.2) * h_6a512a8187;
+        let h_8da2913207 = h_4a6b531a94 + h_7cca8cfa1e;
+        let h_5c5df7ce8f = h_8da2913207 * h_9dcd04426b;
+        let h_3fb8204630 = h_18c53e3d4e + h_5c5df7ce8f;
+        let h_9cdf4da6b8 = h_3fb8204630 * ramp_length;
+        let h_368baab6bd = h_36d9af69a9 + h_9cdf4da6b8;
+        let k_2c9ee1100e = h_368baab6bd;
+        let h_d9febd3e77 = T::c(0.06666666666666667) * h_20c3b130d2;
+        let h_0baaddc2df = T::c(-0.05714285714285714) * h_88d4395d2b;
+        let h_bdfea026ca = T::c(0.014285714285714285) * h_4b2426215e;
+        let h_fe660b400f = h_0baaddc2df + h_bdfea026ca;
+        let h_f688441558 = h_fe660b400f * ramp_support;
+        let h_37759b21c1 = h_d9febd3e77 + h_f688441558;
+        let h_a2bd2beffe = h_37759b21c1 * h_5175444006;
+        let h_68fab3753d = h_a2bd2beffe + h_c82f93a67e;
+        let h_538f629551 = h_68fab3753d * h_b04482ee9e;
+        let h_d3fdb9cbd8 = T::c(-0.13333333333333333) * h_9826bfc815;
+        let h_e912ad3cf3 = T::c(0.06666666666666667) * h_6a512a8187;
+        let h_b3615d6816 = h_d3fdb9cbd8 + h_e912ad3cf3;
+        let h_28366e0a50 = h_9dcd04426b * h_b3615d6816;
+        let h_6c21280f7f = T::c(0.2) * h_9826bfc815;
+        let h_8973bed6f9 = T::c(-0.02857142857142857) * h_6a512a8187;
+        let h_c3a8dc58e3 = h_6c21280f7f + h_8973bed6f9;
+        let h_1faf4ae8e1 = h_c3a8dc58e3 * ramp_mass_per_length;
+        let h_ce20821d87 = T::c(0.023809523809523808) * h_2e533ffd02;
+        let h_ce411817c8 = T::c(-0.11428571428571428) * h_740cae9db3;
+        let h_22145c466f = h_ce20821d87 + h_ce411817c8;
+        let h_77297bec8d = h_22145c466f * ramp_length;
+        let h_2e22caaf5e = h_1faf4ae8e1 + h_77297bec8d;
+        let h_30d6a9f15c = h_2e22caaf5e * ramp_length;
+        let h_32cf7d16e2 = h_28366e0a50 + h_30d6a9f15c;
+        let h_5df3ae31a3 = h_32cf7d16e2 * ramp_length;
+        let h_31e0376aa9 = h_538f629551 + h_5df3ae31a3;
+        let k_2c9ee4100e = h_31e0376aa9;
+        let k_2cce799636 = h_e14fd72b95;
+        let k_2cce7c9636 = h_5361d08556;
+        let h_48045c1351 = h_919cbba54a * ramp_support;
+        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
+        let h_a3590510a8 = h_960d6b67ad * h_c0a22ca4b2;
+        let k_2d0040d47b = h_a3590510a8;
+        let h_341811f7fa = T::c(0.3333333333333333) * h_a42b851733;
+        let h_97eb17cb79 = T::c(-0.5) * h_3fd29b0266;
+        let h_cf188a2653 = h_341811f7fa + h_97eb17cb79;
+        let h_9c9b9c1218 = h_cf188a2653 * ramp_length;
+        let k_2d5eb40432 = h_9c9b9c1218;
+        let h_b602b0289e = T::c(-0.05238095238095238) * h_9ffefc4aa0;
+        let h_cb96730f54 = T::c(0.1) * h_87d2343fff;
+        let h_3ec096f2fe = h_b602b0289e + h_cb96730f54;
+        let h_daa002b722 = h_3ec096f2fe * ramp_support;
+        let h_b1da85527a = T::c(0.014285714285714285) + h_daa002b722;
+        let h_0344ee251b = h_7a402b5b5c * h_b1da85527a;
+        let k_2d6bc517f6 = h_0344ee251b;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
+        let k_2e1ca87e88 = h_47a8feae56;
+        let h_025e0198cd = T::c(-0.5) * h_cfab577f6f;
+        let h_2429103298 = -(h_6a512a8187);
+        let h_3870c89119 = T::c(2.0) * h_9826bfc815;
+        let h_9204b6740b = h_2429103298 + h_3870c89119;
+        let h_83902b1b36 = h_36d354f946 * h_9204b6740b;
+        let h_7e91b8e22f = T::c(-3.0) * h_9826bfc815;
+        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
+        let h_53e3766aa4 = h_7e91b8e22f + h_bfbc4d46c8;
+        let h_227ad50432 = h_475b0c0bd9 * h_53e3766aa4;
+        let h_28d3671bb8 = T::c(-0.5) * h_f557d35eca;
+        let h_d0171db448 = T::c(2.0) * h_5d75f4917a;
+        let h_291ec4e375 = h_28d3671bb8 + h_d0171db448;
+        let h_d6e306de79 = h_291ec4e375 * ramp_length;
+        let h_28856f8dd2 = h_227ad50432 + h_d6e306de79;
+        let h_f0877e06d9 = h_28856f8dd2 * ramp_length;
+        let h_28a669b379 = h_83902b1b36 + h_f0877e06d9;
+        let h_671299d5ed = h_28a669b379 * ramp_length;
+        let h_19b02196ea = h_025e0198cd + h_671299d5ed;
+        let k_2e621ca3fb = h_19b02196ea;
+        let h_9457b36b0f = T::c(0.08333333333333333) * h_87d2343fff;
+        let h_31db845d66 = h_90baba8559 + h_9457b36b0f;
+        let h_b5610180d7 = h_31db845d66 * ramp_support;
+        let h_ce02ba0b2d = T::c(0.016666666666666666) + h_b5610180d7;
+        let h_c7129fee3c = h_7a402b5b5c * h_ce02ba0b2d;
+        let k_316c901042 = h_c7129fee3c;
+        let k_321604639a = h_1be2c1918e;
+        let k_326402e2c8 = h_c0e22941e5;
+        let k_328873d9ea = h_1b40491d85;
+        let k_3385f2c4b6 = h_09d9dfc622;
+        let k_33b8b455b7 = h_c66ccfd1ff;
+        let k_33b8b755b7 = h_c66ccfd1ff;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
+        let k_34a5f8cbaf = h_1311133cb4;
+        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
+        let k_34f87544f2 = h_65a9ab02b6;
+        let k_35b36fbc0b = h_c9bdc84d9f;
+        let k_36ddef2e2f = h_d4a6dcbdd3;
+        let k_37374b76a7 = h_91f4fcda97;
+        let h_85babebe71 = gravity * h_df4771bc26;
+        let k_3755bf0b4b = h_85babebe71;
+        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
+        let k_3755c00b4b = h_3f1ac196f4;
+        let k_37f89fb430 = h_91f4fcda97;
+        let h_0df3c35c9d = T::c(-0.3333333333333333) * h_9dcd04426b;
+        let h_5bd34de9ef = T::c(0.16666666666666666) * h_1fee1cc90a;
+        let h_f58e9a6232 = h_0df3c35c9d + h_5bd34de9ef;
+        let k_3842eb3abf = h_f58e9a6232;
+        let k_3847a33c15 = h_f0ab53e620;
+        let k_38ba9a9c8d = h_42fdd3beb0;
+        let k_38cb5ab00b = h_42fdd3beb0;
+        let k_3917cb7c3f = h_e79b9e4f87;
+        let h_192050639c = T::c(-0.16666666666666666) * h_87d2343fff;
+        let h_f90bf54e38 = h_192050639c + h_ab0808a7a7;
+        let h_537d7e7f7a = h_f90bf54e38 * ramp_support;
+        let h_403b8e0232 = T::c(-0.03333333333333333) + h_537d7e7f7a;
+        let h_1ac0778641 = h_403b8e0232 * h_7a402b5b5c;
+        let k_3a07797809 = h_1ac0778641;
+        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
+        let h_04c4da379c = ground_damping * h_fb73a00bc1;
+        let k_3a207400d8 = h_04c4da379c;
+        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
+        let h_c383476dc5 = ground_damping * h_0bfa205de8;
+        let k_3a207900d8 = h_c383476dc5;
+        let h_e3795560e4 = h_5891687649 * h_f8cff2ec95;
+        let k_3a968516d6 = h_e3795560e4;
+        let k_3ac37454b5 = h_0344ee251b;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let h_8e5ce436b5 = gravity * h_c538eca1d5;
+        let h_ea1aa03cb4 = h_8e5ce436b5 * h_9dcd04426b;
+        let h_195917b2ef = T::c(0.15) * h_ea1aa03cb4;
+        let h_fa13debbae = h_7a402b5b5c * h_b4a3bca409;
+        let h_7edc092e69 = T::c(-0.02857142857142857) * h_fa13debbae;
+        let h_d3d8331cdd = h_195917b2ef + h_7edc092e69;
+        let h_2fb172a09f = h_d3d8331cdd * ramp_length;
+        let h_d32b45e15d = h_2fb172a09f + h_a089e4a0ec;
+        let h_598cc1a989 = h_d32b45e15d * ramp_length;
+        let h_92f32c23d5 = T::c(-0.65) * h_20c3b130d2;
+        let h_6c84812c1d = T::c(-0.07142857142857142) * h_4b2426215e;
+        let h_9a82003be5 = T::c(0.35) * h_88d4395d2b;
+        let h_41ea7c225f = h_6c84812c1d + h_9a82003be5;
+        let h_9e65083fae = h_41ea7c225f * ramp_support;
+        let h_509d1dde14 = h_92f32c23d5 + h_9e65083fae;
+        let h_0d97a3ceae = h_509d1dde14 * ramp_support;
+        let h_8d5fe30bb8 = T::c(0.5) * h_73feb7249f;
+        let h_0996435c64 = h_0d97a3ceae + h_8d5fe30bb8;
+        let h_10854b5896 = h_0996435c64 * h_43138696bd;
+        let h_0f8135f8d7 = h_10854b5896 + h_900b332f2e;
+        let h_91edbe17ce = h_0f8135f8d7 * h_8dbed87d34;
+        let h_36abd30ada = h_598cc1a989 + h_91edbe17ce;
+        let k_3bc381a5fe = h_36abd30ada;
+        let k_3c2e64d13d = h_d4a6dcbdd3;
+        let h_4906ddc20c = T::c(6.0) * h_c550b291d2;
+        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
+        let h_875a62fa02 = h_4906ddc20c + h_ca90ec5e20;
+        let h_64617408b4 = h_875a62fa02 * ramp_support;
+        let h_761c7de4bc = T::c(3.6) * h_d16e7331ff;
+        let h_127f086311 = h_64617408b4 + h_761c7de4bc;
+        let h_4d3c3cf3fb = h_127f086311 * h_f8cff2ec95;
+        let k_3cb4c39c0a = h_4d3c3cf3fb;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_3d21fb4ad7 = h_43bde59b47;
+        let h_178d45687d = T::c(-0.03333333333333333) * h_64aa0f8809;
+        let k_3dec46ecdb = h_178d45687d;
+        let h_5b284eecd1 = T::c(-0.1) * h_9ffefc4aa0;
+        let h_ea01593ec6 = T::c(0.16666666666666666) * h_87d2343fff;
+        let h_a56182b8f9 = h_5b284eecd1 + h_ea01593ec6;
+        let h_8c4c04a261 = h_a56182b8f9 * ramp_support;
+        let h_e37dda44a0 = T::c(0.03333333333333333) + h_8c4c04a261;
+        let h_451f39ec2a = h_7a402b5b5c * h_e37dda44a0;
+        let k_3dfb670e81 = h_451f39ec2a;
+        let h_cfa160520b = T::c(12.0) * h_c550b291d2;
+        let h_f36032ec35 = T::c(-12.0) * h_919cbba54a;
+        let h_995e9928de = h_cfa160520b + h_f36032ec35;
+        let h_91c68aea5f = h_995e9928de * ramp_support;
+        let h_d7f6c6b370 = T::c(7.2) * h_d16e7331ff;
+        let h_5aa490c207 = h_91c68aea5f + h_d7f6c6b370;
+        let h_693697ed65 = h_5aa490c207 * h_f8cff2ec95;
+        let k_3e4a3d2f16 = h_693697ed65;
+        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
+        let k_3feb833930 = h_4fac948ad1;
+        let h_2fedf4c4f1 = T::c(-0.009523809523809525) * h_9dcd04426b;
+        let h_02f3db4cca = h_2fedf4c4f1 + h_31dd5b35e7;
+        let k_405638bce0 = h_02f3db4cca;
+        let h_7ffeb3b2d6 = T::c(-0.08333333333333333) * h_87d2343fff;
+        let h_7905ee4664 = h_7ffeb3b2d6 + h_b81306a745;
+        let h_7c00a2e16d = h_7905ee4664 * ramp_support;
+        let h_64bf71b435 = T::c(-0.016666666666666666) + h_7c00a2e16d;
+        let h_17844ed0d1 = h_64bf71b435 * h_7a402b5b5c;
+        let k_405639035a = h_17844ed0d1;
+        let k_4105c86987 = h_4b8a2fb587;
+        let k_4105c96987 = h_c9bdc84d9f;
+        let k_4105ca6987 = h_e70cad1b06;
+        let h_21922de358 = T::c(0.03333333333333333) * h_1fee1cc90a;
+        let k_410c79d6b7 = h_21922de358;
+        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
+        let k_42a4ad89b5 = h_9396c3d265;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let k_438f04148a = h_fd74b42291;
+        let k_4439aaec7f = h_b033778d69;
+        let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
+        let k_4762ea9c10 = h_8db51cdd4f;
+        let k_47ea8c388e = h_eacbd9fbc7;
+        let h_2ff2984a84 = h_dac305033e * h_f8cff2ec95;
+        let k_493dfd51d1 = h_2ff2984a84;
+        let k_493dfe51d1 = h_e3795560e4;
+        let k_49a127ab43 = h_cde47377ce;
+        let k_49eb898936 = h_1c4b5e3c9c;
+        let k_4b26189766 = h_7ae66814c2;
+        let k_4b52294c8c = h_65a9ab02b6;
+        let h_592a674d33 = T::c(0.02619047619047619) * h_9ffefc4aa0;
+        let h_ae1ea9e273 = T::c(-0.05) * h_87d2343fff;
+        let h_907fc30e38 = h_592a674d33 + h_ae1ea9e273;
+        let h_626bb96560 = h_907fc30e38 * ramp_support;
+        let h_caeaa75334 = T::c(-0.007142857142857143) + h_626bb96560;
+        let h_ed95520d8d = h_7a402b5b5c * h_caeaa75334;
+        let k_4bd22302f9 = h_ed95520d8d;
+        let h_0fdcb17470 = T::c(-0.0031746031746031746) * h_1fee1cc90a;
+        let h_af58341a91 = T::c(-0.009523809523809525) * h_3211f27028;
+        let h_d50811502a = T::c(0.009523809523809525) + h_af58341a91;
+        let h_bf4ae554b8 = h_9dcd04426b * h_d50811502a;
+        let h_179a0e4501 = h_0fdcb17470 + h_bf4ae554b8;
+        let k_4c35cb9b5e = h_179a0e4501;
+        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
+        let k_4ca08418d7 = h_afcac5950b;
+        let h_585f2d285a = h_c1c5c3a5ac * h_c57cd3ecdd;
+        let h_53a2e16729 = h_585f2d285a + h_a699831094;
+        let h_f2e07d79a6 = h_53a2e16729 * h_c0a22ca4b2;
+        let k_4ca08518d7 = h_f2e07d79a6;
+        let h_a71708ddc4 = T::c(-6.0) * h_6a512a8187;
+        let h_3e73cff646 = h_3e2d0581e4 * h_a71708ddc4;
+        let h_db59305a9a = T::c(-6.0) * h_a10daae97e;
+        let h_7610bf267f = h_a724a3c1dc + h_db59305a9a;
+        let h_2ae6da40ec = h_7610bf267f * ramp_support;
+        let h_d1eb4c5f4f = T::c(4.0) * h_54124f950c;
+        let h_176671318d = h_2ae6da40ec + h_d1eb4c5f4f;
+        let h_aea8efa670 = h_176671318d * h_c0a22ca4b2;
+        let h_b6a2fa3359 = h_3e73cff646 + h_aea8efa670;
+        let k_4ca08618d7 = h_b6a2fa3359;
+        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let k_4ca08718d7 = h_2412579e10;
+        let h_008b6531c6 = h_98b6e4c957 + h_ff15fe5f97;
+        let h_8584f97664 = h_008b6531c6 * h_8dbed87d34;
+        let h_d1cab45a0a = T::c(-2.0) * h_21e884bf55;
+        let h_67243fba77 = h_165638748c + h_d1cab45a0a;
+        let h_6bce792843 = h_67243fba77 * h_7a402b5b5c;
+        let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
+        let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
+        let h_0db17a57a3 = h_6a512a8187 * h_fa13debbae;
+        let h_c492744318 = T::c(-0.3) * h_0db17a57a3;
+        let h_a45af79c77 = h_a53ae1ff3a + h_c492744318;
+        let h_7d995e2e7f = h_a45af79c77 * ramp_length;
+        let h_29e6dd707a = h_6bce792843 + h_7d995e2e7f;
+        let h_a0e765f819 = h_29e6dd707a * ramp_length;
+        let h_c0900ba276 = h_8584f97664 + h_a0e765f819;
+        let h_7bd146f483 = h_c0900ba276 * ramp_length;
+        let h_fdab829071 = T::c(0.05) * h_a10daae97e;
+        let h_cdaffd9754 = h_a3fd57e3d2 + h_fdab829071;
+        let h_31c7909961 = h_77c8e3be9f * h_cdaffd9754;
+        let h_02a3a660fb = h_31c7909961 + h_6f72b0dcec;
+        let h_ee7c741cc2 = h_02a3a660fb * h_5259e7fcd5;
+        let h_7c566a70ea = h_7bd146f483 + h_ee7c741cc2;
+        let k_4d46bb49b8 = h_7c566a70ea;
+        let h_e7a40beead = h_c0a22ca4b2 * h_dbeebc63c3;
+        let k_4d5e9f9afa = h_e7a40beead;
+        let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
+        let k_4e2c087ea4 = h_ccbed13ec8;
+        let h_3678339dfe = T::c(8.0) * h_48045c1351;
+        let h_ad66559279 = h_3678339dfe + h_db39e62e60;
+        let h_a8f2b08af1 = h_ad66559279 * h_c0a22ca4b2;
+        let k_4eb3e22fe7 = h_a8f2b08af1;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_cef42fe885 = T::c(-4.0) * h_c550b291d2;
+        let h_a0023ce435 = h_b34b77f871 + h_cef42fe885;
+        let h_7a177bebad = h_a0023ce435 * ramp_support;
+        let h_8bb93e9de3 = h_7a177bebad + h_db39e62e60;
+        let h_8dc03a364c = h_8bb93e9de3 * h_c0a22ca4b2;
+        let k_4eb3e32fe7 = h_8dc03a364c;
+        let h_4d35124aa4 = T::c(-4.0) * h_b20e5e5450;
+        let h_57480b658e = T::c(-6.0) * h_18ad1a8bc9;
+        let h_8eb2929efd = T::c(12.0) * h_73feb7249f;
+        let h_5bde4a036f = h_57480b658e + h_8eb2929efd;
+        let h_78d10d2f54 = h_4d35124aa4 + h_5bde4a036f;
+        let h_51806e3566 = h_78d10d2f54 * ramp_support;
+        let h_dfbbcef7ed = T::c(-6.0) * h_de8d3fc6c2;
+        let h_f5d6a699f0 = h_23def9d0d9 + h_dfbbcef7ed;
+        let h_eb1f1b2607 = h_51806e3566 + h_f5d6a699f0;
+        let h_0197dd2d67 = h_c0a22ca4b2 * h_eb1f1b2607;
+        let k_4eb3e42fe7 = h_0197dd2d67;
+        let k_4eb3e52fe7 = h_f2e07d79a6;
+        let h_57075ad057 = T::c(0.02857142857142857) * h_fa13debbae;
+        let h_fb52cca636 = T::c(-0.15) * h_ea1aa03cb4;
+        let h_78885adf0e = h_57075ad057 + h_fb52cca636;
+        let h_6352d018a8 = h_78885adf0e * ramp_length;
+        let h_992834adcb = T::c(0.25) * h_9826bfc815;
+        let h_8600bb2afe = h_992834adcb + h_c82f93a67e;
+        let h_b945f54628 = h_7a402b5b5c * h_8600bb2afe;
+        let h_21e9131ee1 = h_6352d018a8 + h_b945f54628;
+        let h_6bfd74116e = h_21e9131ee1 * ramp_length;
+        let h_2fe7a21e32 = T::c(-0.35) * h_88d4395d2b;
+        let h_dc84dc7e61 = T::c(0.07142857142857142) * h_4b2426215e;
+        let h_059986bb5c = h_2fe7a21e32 + h_dc84dc7e61;
+        let h_565b00d80b = h_059986bb5c * ramp_support;
+        let h_f2d6720dbc = T::c(0.65) * h_20c3b130d2;
+        let h_303407a5c6 = h_565b00d80b + h_f2d6720dbc;
+        let h_a51d3a5309 = h_303407a5c6 * ramp_support;
+        let h_7af6c9b1a8 = h_0fe3a8301a + h_a51d3a5309;
+        let h_570cae717b = h_43138696bd * h_7af6c9b1a8;
+        let h_00e023eed4 = h_1c6304b33a + h_570cae717b;
+        let h_99712ac21a = h_00e023eed4 * h_8dbed87d34;
+        let h_0c2195e5c8 = h_6bfd74116e + h_99712ac21a;
+        let k_4f762597a4 = h_0c2195e5c8;
+        let h_3b44bf06ad = h_4b4b000796 * h_64a3138809;
+        let h_e29e5471fc = h_36da30f946 * h_e3403376eb;
+        let h_f3303f1ec4 = h_3b44bf06ad + h_e29e5471fc;
+        let h_e4ae3883c7 = h_f3303f1ec4 * ramp_length;
+        let k_4f9105feed = h_e4ae3883c7;
+        let h_2205ca2d11 = h_127f086311 * h_c0a22ca4b2;
+        let k_4fab22b1ad = h_2205ca2d11;
+        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
         let h_55f4db825f = h_1fee1cc90a * h_768825418a;
         let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
         let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
-        let h_58248eff92 = T::c(-0.5) * h_6ed93613c2;
-        let h_aec0de7055 = h_81cae98e37 * h_c0a22ca4b2;
-        let h_599a1011ec = T::c(-12.0) * h_aec0de7055;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
-        let h_785c08c0ea = h_ad42af8da6 * support_a;
-        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
-        let h_60ad9e1a2e = T::c(0.06666666666666667) * h_73f5a185ef;
-        let h_a196e4faae = T::c(-0.6) * h_1fee1cc90a;
-        let h_f782350de8 = h_9dcd04426b + h_a196e4faae;
-        let h_4f2f0e0b76 = h_f782350de8 * ramp_length;
-        let h_619bf86ac1 = T::c(-0.08333333333333333) * h_4f2f0e0b76;
-        let h_64238fdb2a = T::c(-0.1) * h_417fd95a57;
-        let h_6452a9b4ca = -(h_0b606b693e);
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_651c2cdd48 = T::c(-0.2) * h_417fd95a57;
-        let h_65a9c51005 = T::c(-4.0) * h_3c1068bf1d;
-        let h_65ed78f8ac = T::c(2.0) * h_13c862876b;
-        let h_b9059d49f9 = T::c(-0.2857142857142857) * h_1fee1cc90a;
-        let h_377225a4a1 = h_7d526324b6 + h_b9059d49f9;
-        let h_6a14a3debe = T::c(-0.03333333333333333) * h_377225a4a1;
-        let h_6d98f0aa6d = T::c(4.0) * h_18d84ec9b9;
-        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
-        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
-        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
-        let h_0de1d2b80a = h_bb8c0fce9e * h_fdac39ae61 * ramp_mass_per_length;
-        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
+        let k_50a048898c = h_6ed93613c2;
+        let k_516b8d4273 = h_5e1318094d;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_569ff8d0b6 = h_1aba44d3f1 + h_fda7dc28f5;
+        let h_c4d4d1426f = gravity * h_7f5bd80982;
+        let h_2c570fe538 = h_569ff8d0b6 + h_c4d4d1426f;
+        let k_5183c758dd = h_2c570fe538;
+        let h_ac4c4c3215 = h_5e862e711c + h_98215528fe;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
+        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
+        let h_d2112792d6 = gravity * h_740f732f7b;
+        let h_c4e39920a6 = h_ac4c4c3215 + h_d2112792d6;
+        let k_5183c858dd = h_c4e39920a6;
+        let h_2c3b8cd38e = T::c(0.25) * h_cfab577f6f;
+        let h_35e3170d02 = h_36d354f946 * h_9f39f93aa0;
+        let h_7b1cac7bca = h_445caeecce * h_475b0c0bd9;
+        let h_1a98f838ba = h_64aa0f8809 * h_702dba6992;
+        let h_f3c5a2489d = -(h_5d75f4917a);
+        let h_2df0fd391b = h_1a98f838ba + h_f3c5a2489d;
+        let h_b69842ef3e = h_2df0fd391b * ramp_length;
+        let h_5aa6e5a4a2 = h_7b1cac7bca + h_b69842ef3e;
+        let h_c08e79e442 = h_5aa6e5a4a2 * ramp_length;
+        let h_9569bc4986 = h_35e3170d02 + h_c08e79e442;
+        let h_b36dc0e056 = h_9569bc4986 * ramp_length;
+        let h_8d56e91915 = h_2c3b8cd38e + h_b36dc0e056;
+        let k_5186b7ebb5 = h_8d56e91915;
+        let k_527959376f = h_4b8a2fb587;
+        let k_52795a376f = h_c9bdc84d9f;
+        let k_52795b376f = h_e70cad1b06;
+        let h_b58b88c0eb = -(h_c57cd3ecdd);
+        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
+        let k_52a25929f8 = h_a6ae022208;
+        let k_53cfebd969 = h_8cf89c6b89;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_55818fb105 = h_e4ae3883c7;
+        let k_560dade499 = h_4b8a2fb587;
+        let k_560daee499 = h_c9bdc84d9f;
+        let k_560dafe499 = h_e70cad1b06;
+        let k_562922dd78 = h_ccbed13ec8;
+        let k_56da3c9c18 = h_c3fdea705f;
+        let h_33b48dce0a = h_c0a22ca4b2 * h_c60513a043;
+        let k_56f351b1b1 = h_33b48dce0a;
+        let h_127be00d28 = T::c(-1.5) * h_21e884bf55;
+        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
+        let h_1be4e63825 = h_127be00d28 + h_961da65bd6;
+        let h_53bf618d66 = h_1be4e63825 * h_8dbed87d34;
+        let h_1240b35245 = h_9826bfc815 * h_e5dce690ee;
+        let h_74837c6c85 = h_1240b35245 + h_82e059cd1e;
+        let h_1ed1805e77 = h_74837c6c85 * h_7a402b5b5c;
+        let h_51eba18172 = T::c(-1.25) * h_6223989564;
+        let h_7331cdbea5 = T::c(0.3) * h_0db17a57a3;
+        let h_c9bd752c05 = h_51eba18172 + h_7331cdbea5;
+        let h_aaf1fc9b60 = h_c9bd752c05 * ramp_length;
+        let h_08246be6c0 = h_1ed1805e77 + h_aaf1fc9b60;
+        let h_8d8108e961 = h_08246be6c0 * ramp_length;
+        let h_fbf918476e = h_53bf618d66 + h_8d8108e961;
+        let h_9ce481e076 = h_fbf918476e * ramp_length;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_8877dea659 = T::c(-0.05) * h_a10daae97e;
+        let h_8c00b56729 = h_7b7132dfb7 + h_8877dea659;
+        let h_f4aee3e86a = h_77c8e3be9f * h_8c00b56729;
+        let h_307abaef14 = h_5e2f11d8b8 + h_f4aee3e86a;
+        let h_fb9d0798c1 = h_307abaef14 * h_5259e7fcd5;
+        let h_995bfa4f4e = h_9ce481e076 + h_fb9d0798c1;
+        let k_580851470b = h_995bfa4f4e;
+        let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
+        let k_583ab465ed = h_483cbd6584;
+        let k_58a17207a1 = h_ccbed13ec8;
+        let k_58bf854d3f = h_d4a6dcbdd3;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
+        let k_5bca342ef8 = h_1c4b5e3c9c;
+        let k_5c50629770 = h_33b48dce0a;
+        let k_5c6da26916 = h_a435c07e4d;
+        let k_5c6da36916 = h_a435c07e4d;
+        let k_5c6da46916 = h_3fbca03b1d;
+        let k_5c6da56916 = h_49ef634b61;
+        let k_5c9cd28ec3 = h_a5e9bc5790;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let k_5e528ba0e1 = h_a5e9bc5790;
+        let k_5e656c378b = h_d4a6dcbdd3;
+        let k_5e6fb11a00 = h_36abd30ada;
+        let k_5edd6c1434 = h_995bfa4f4e;
+        let h_ab9cc9eb5d = h_0b2ba58738 * h_c0a22ca4b2;
+        let h_240ed6eea5 = h_a6d65e1802 * h_c0a22ca4b2;
+        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
+        let h_9124b23d97 = T::c(-18.0) * h_5ddcd9e367;
+        let h_0aafcb5a06 = h_c0a22ca4b2 * h_fe0fbf578a;
+        let h_c24c8a8e21 = T::c(6.0) * h_0aafcb5a06;
+        let h_4127662e63 = h_9124b23d97 + h_c24c8a8e21;
+        let h_5938f4f6f4 = h_4127662e63 * ramp_length;
+        let h_d1a71812e3 = h_240ed6eea5 + h_5938f4f6f4;
+        let h_ef6e7666da = h_d1a71812e3 * ramp_length;
+        let h_518ffd80bc = h_ab9cc9eb5d + h_ef6e7666da;
+        let k_5f2274b1b5 = h_518ffd80bc;
+        let k_5f955aeb1f = h_47e0b44f07;
+        let k_60b17fa53c = h_b38bf18f49;
+        let k_60e5ca7a14 = h_3ae210fbb3;
+        let h_fa624ea1a5 = T::c(-0.25) * h_fa13debbae;
+        let h_ae46332b46 = h_ea1aa03cb4 + h_fa624ea1a5;
+        let h_4eeb3851e5 = h_ae46332b46 * ramp_length;
+        let h_9874a0d245 = h_7a402b5b5c * h_8022c09fa5;
+        let h_3080be3cbe = h_4eeb3851e5 + h_9874a0d245;
+        let h_41c8f2cda9 = h_3080be3cbe * ramp_length;
+        let h_bd56b31807 = h_82ac9e4b76 * h_8dbed87d34;
+        let h_95aaef7861 = h_41c8f2cda9 + h_bd56b31807;
+        let h_1c8e10d9cf = h_95aaef7861 * ramp_length;
+        let h_78e011108e = h_7a402b5b5c * h_c738b73b74;
+        let h_d5aba5c233 = T::c(-0.25) * h_78e011108e;
+        let h_bc60080e38 = h_1c8e10d9cf + h_d5aba5c233;
+        let k_61a63ffe87 = h_bc60080e38;
+        let k_61d38f1426 = h_5b14a96150;
+        let h_9d2cfe022c = h_2429103298 * h_36da30f946;
+        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
+        let h_a3938fb59b = h_9d2cfe022c + h_f65318dc4e;
+        let h_b222cb8f18 = h_a3938fb59b * ramp_length;
+        let k_62028b53d4 = h_b222cb8f18;
+        let k_624e54aa62 = h_4b8a2fb587;
+        let k_624e55aa62 = h_c9bdc84d9f;
+        let k_624e56aa62 = h_e70cad1b06;
+        let k_633233f381 = h_afcac5950b;
+        let k_633235f381 = h_a8f2b08af1;
+        let h_5023122378 = h_5bde4a036f * ramp_support;
+        let h_3afd6f8c96 = h_5023122378 + h_f5d6a699f0;
+        let h_510b80a198 = h_3afd6f8c96 * h_c0a22ca4b2;
+        let k_633236f381 = h_510b80a198;
+        let h_97ce3821b7 = T::c(-7.2) * h_d16e7331ff;
+        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
+        let h_d0c34cee5a = T::c(-12.0) * h_c550b291d2;
+        let h_96da19612f = h_469b1f611c + h_d0c34cee5a;
+        let h_aaaed20c07 = h_96da19612f * ramp_support;
+        let h_d02440e7c9 = h_97ce3821b7 + h_aaaed20c07;
+        let h_bf7e26b24f = h_c0a22ca4b2 * h_d02440e7c9;
+        let k_633238f381 = h_bf7e26b24f;
+        let k_6343686146 = h_cde47377ce;
+        let k_6359dcd9f7 = h_e4ae3883c7;
+        let k_63a6059774 = h_518ffd80bc;
+        let k_63fd01cd5e = h_42fdd3beb0;
+        let k_6431512996 = h_10d479e91b;
+        let h_6ce9316fac = T::c(-0.08333333333333333) * h_3fd29b0266;
+        let h_c407f865c1 = h_567d334839 + h_6ce9316fac;
+        let k_6472e3e397 = h_c407f865c1;
+        let k_64bf1f8d5f = h_eacbd9fbc7;
+        let k_65bcc7a525 = h_e4ae3883c7;
+        let k_65de8cc44d = h_6993fb5a90;
+        let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
+        let h_f8b99f549b = h_5b284eecd1 * h_b9ca03f5c8;
+        let h_a659f85b94 = h_a237d0d9f4 + h_f8b99f549b;
+        let h_8c8270c56f = h_a659f85b94 * ramp_support;
+        let h_c279326496 = h_8c8270c56f + h_b9ca03f5c8;
+        let h_18f1e220e8 = h_77c8e3be9f * h_c279326496;
+        let h_565c8f24d6 = h_18f1e220e8 + h_5e2f11d8b8;
+        let h_a117d1ef92 = h_5259e7fcd5 * h_565c8f24d6;
+        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
+        let h_ed44e29ab7 = T::c(1.8) * h_3708d58b00;
+        let h_da1b836c34 = h_647ff02d98 + h_ed44e29ab7;
+        let h_583b89f25b = h_77c8e3be9f * h_da1b836c34;
+        let h_fa6ddf0456 = h_583b89f25b + h_961da65bd6;
+        let h_5cfc890656 = h_8dbed87d34 * h_fa6ddf0456;
+        let h_0473354a60 = T::c(4.0) * h_b9ca03f5c8;
+        let h_144e679fca = T::c(-4.5) * h_3708d58b00;
+        let h_7631ed8fe0 = h_0473354a60 + h_144e679fca;
+        let h_ae5308c77f = h_7631ed8fe0 * h_77c8e3be9f;
+        let h_bfb8ec5091 = h_82e059cd1e + h_ae5308c77f;
+        let h_512125e313 = h_7a402b5b5c * h_bfb8ec5091;
+        let h_8b56630992 = T::c(-2.5) * h_b9ca03f5c8;
+        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
+        let h_a504fc1c25 = h_8b56630992 + h_e61e23fc90;
+        let h_62b922e28a = h_8dbed87d34 * h_a504fc1c25;
+        let h_28ff963238 = T::c(1.8) * h_2818009615;
+        let h_40f262c39a = T::c(-0.3) * h_8ecb03c9dd;
+        let h_d3dbfe38fd = h_28ff963238 + h_40f262c39a;
+        let h_77d06dd809 = h_d3dbfe38fd * ramp_length;
+        let h_f9b091ef19 = T::c(0.6) * h_b9ca03f5c8;
+        let h_bbafe2d192 = h_144e679fca + h_f9b091ef19;
+        let h_aa708e5c71 = h_7a402b5b5c * h_bbafe2d192;
+        let h_0809d98341 = h_77d06dd809 + h_aa708e5c71;
+        let h_ae0eb45e42 = h_0809d98341 * ramp_length;
+        let h_2c1019fc99 = h_62b922e28a + h_ae0eb45e42;
+        let h_84924372fc = h_2c1019fc99 * ramp_length;
+        let h_b0e0e2d1e6 = h_512125e313 + h_84924372fc;
+        let h_ac08a9f362 = h_b0e0e2d1e6 * ramp_length;
+        let h_ff4c12ea50 = h_5cfc890656 + h_ac08a9f362;
+        let h_df27da0a1e = h_ff4c12ea50 * ramp_length;
+        let h_1d6099f066 = h_a117d1ef92 + h_df27da0a1e;
+        let k_6640df3c58 = h_1d6099f066;
+        let k_672b28d3ba = h_e698b8135e;
+        let k_67cc5bc4e6 = h_bdf98313e2;
+        let k_68c5530fcd = h_e159fb2b95;
+        let k_68c5560fcd = h_536bd48556;
+        let k_691422cc40 = h_f43f9290eb;
+        let h_975868af1e = h_1fee1cc90a * h_abde81b3c9;
+        let h_b64f1e9fa7 = T::c(-0.3333333333333333) * h_36da30f946;
+        let h_2a23f1a9ef = h_975868af1e + h_b64f1e9fa7;
+        let k_69ac69f511 = h_2a23f1a9ef;
+        let k_6ad6239f71 = h_faaca557b1;
+        let k_6ba29d0cb2 = h_2ff2984a84;
+        let k_6ba99c3cee = h_1b40491d85;
+        let k_6d608cfb59 = h_9c9b9c1218;
+        let k_6dd3d8ea30 = h_6993fb5a90;
+        let k_6e6828019d = h_43bde59b47;
+        let h_62b44edc0c = T::c(-0.05) * h_daab0b4227;
+        let h_85f6ca85e4 = h_62b44edc0c + h_b945f54628;
+        let h_0d2a05c044 = h_85f6ca85e4 * ramp_length;
+        let h_0ab95172fd = T::c(-0.16666666666666666) * h_50ff316469;
+        let h_30df35cf1b = T::c(-0.5) * h_de8d3fc6c2;
+        let h_1389b18e03 = T::c(0.05) * h_65634dd655;
+        let h_ddc093ffee = T::c(-0.25) * h_20c3b130d2;
+        let h_c069f14d36 = h_1389b18e03 + h_ddc093ffee;
+        let h_95cb5cd641 = h_c069f14d36 * ramp_support;
+        let h_8a75f7120d = h_8d5fe30bb8 + h_95cb5cd641;
+        let h_34d3e7166c = h_8a75f7120d * ramp_support;
+        let h_d53019a6a5 = h_30df35cf1b + h_34d3e7166c;
+        let h_927a0aaed4 = h_d53019a6a5 * ramp_support;
+        let h_e36acc1af9 = h_0ab95172fd + h_927a0aaed4;
+        let h_1409312b80 = h_e36acc1af9 * ramp_support;
+        let h_778f7dfc8b = h_1409312b80 + h_1c6304b33a;
+        let h_e30d529e39 = h_778f7dfc8b * h_8dbed87d34;
+        let h_80c4a8f204 = h_0d2a05c044 + h_e30d529e39;
+        let k_6ee3ae054d = h_80c4a8f204;
+        let k_6fd08d6409 = h_f43f9290eb;
+        let k_6fd08e6409 = h_09d9dfc622;
+        let k_6fd08f6409 = h_450b39f902;
+        let k_6fe0e2cbc9 = h_6993fb5a90;
+        let k_70e65bedaa = h_ce0c3f3b29;
+        let k_70e65eedaa = h_97b0ffe6f3;
+        let k_7209ef9df8 = h_7c566a70ea;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
+        let k_726c3dafea = h_e48d826f7f;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let k_7378362581 = h_17844ed0d1;
+        let k_73b7f92bd5 = h_eacbd9fbc7;
+        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
+        let k_745805888e = h_66bb09a098;
+        let k_75d2ac732b = h_36abd30ada;
+        let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
+        let k_75dc4cd170 = h_9e77c3aef0;
+        let h_4f7209f54d = h_a699831094 * h_f8cff2ec95;
+        let k_766bd36bab = h_4f7209f54d;
+        let h_394ec4bb72 = h_ad66559279 * h_f8cff2ec95;
+        let k_766bd56bab = h_394ec4bb72;
+        let h_c8ad3c4ac8 = h_3afd6f8c96 * h_f8cff2ec95;
+        let k_766bd66bab = h_c8ad3c4ac8;
+        let h_9e4893eec3 = h_d02440e7c9 * h_f8cff2ec95;
+        let k_766bd86bab = h_9e4893eec3;
+        let k_768357977f = h_2205ca2d11;
+        let h_78f03a322b = h_5aa490c207 * h_c0a22ca4b2;
+        let k_77da37cabe = h_78f03a322b;
+        let k_7866e00eda = h_9e77c3aef0;
+        let h_7a43cd342c = T::c(-0.01904761904761905) * h_1fee1cc90a;
+        let h_2b4f3c05d2 = T::c(-0.06666666666666667) * h_3211f27028;
+        let h_cd97d70196 = T::c(0.06666666666666667) + h_2b4f3c05d2;
+        let h_a630db60ea = h_9dcd04426b * h_cd97d70196;
+        let h_b6e746f5f5 = h_7a43cd342c + h_a630db60ea;
+        let k_786c50beee = h_b6e746f5f5;
+        let h_6b05d97317 = T::c(0.009523809523809525) * h_9dcd04426b;
+        let h_d3fc2de2c2 = T::c(-0.004761904761904762) * h_1fee1cc90a;
+        let h_4679d453a6 = h_6b05d97317 + h_d3fc2de2c2;
+        let k_786c51beee = h_4679d453a6;
+        let k_7942dfe173 = h_80c4a8f204;
+        let k_79ac8fede4 = h_367da36714;
+        let k_79af5efc44 = h_d4a6dcbdd3;
+        let k_7a69981450 = h_995bfa4f4e;
+        let h_506efd4f65 = h_eb1f1b2607 * h_f8cff2ec95;
+        let k_7abc2e1c3b = h_506efd4f65;
+        let h_70141b43a5 = h_bd6a2566c8 * ramp_support;
+        let h_480d156043 = T::c(12.0) * h_70141b43a5;
+        let h_f804c9f4cf = T::c(-24.0) * h_b9ca03f5c8;
+        let h_6b9df272b3 = h_480d156043 + h_f804c9f4cf;
+        let h_0f6ed4903c = h_6b9df272b3 * ramp_support;
+        let h_039c3be0ec = h_070fe96fbf + h_0f6ed4903c;
+        let h_6d2c866140 = h_039c3be0ec * h_f8cff2ec95;
+        let h_e8ffbf0656 = T::c(-36.0) * h_3708d58b00;
+        let h_60f983a7ad = h_a724a3c1dc + h_e8ffbf0656;
+        let h_0b17030d8b = h_60f983a7ad * h_f8cff2ec95;
+        let h_31841900df = T::c(-12.0) * h_4cb8abc5c9;
+        let h_c2441fda7a = T::c(36.0) * h_916001e609;
+        let h_0de7e8e5a6 = h_31841900df + h_c2441fda7a;
+        let h_d3cda9e46f = h_0de7e8e5a6 * ramp_length;
+        let h_ffded63aba = h_0b17030d8b + h_d3cda9e46f;
+        let h_809fd00625 = h_ffded63aba * ramp_length;
+        let h_7d0c4bdf02 = h_6d2c866140 + h_809fd00625;
+        let k_7abc2f1c3b = h_7d0c4bdf02;
+        let k_7abc311c3b = h_c8ad3c4ac8;
+        let h_3f0503d6f1 = h_176671318d * h_f8cff2ec95;
+        let h_ac7529ec3f = h_0be3470786 * h_a71708ddc4;
+        let h_e1d15186d4 = h_3f0503d6f1 + h_ac7529ec3f;
+        let k_7abc341c3b = h_e1d15186d4;
+        let k_7b22dced88 = h_cf0afe2af0;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_7b95632626 = h_3a06a777b5;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7b9faf94cc = h_36abd30ada;
+        let k_7be4bf5857 = h_bdf98313e2;
+        let k_7bfce608ee = h_2783b8a5f5;
+        let k_7bfce908ee = h_b842e299f9;
+        let k_7ceb284ab0 = h_451f39ec2a;
+        let k_7d3446143a = h_e79b9e4f87;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let k_7f736f19c9 = h_bdf98313e2;
+        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
+        let k_7f74213e67 = h_2dc450f8db;
+        let k_7f74223e67 = h_e7a40beead;
+        let k_7f74233e67 = h_3c745230b2;
+        let k_7fbd6549d3 = h_8d56e91915;
+        let h_8eeb794f69 = T::c(-4.0) * h_18d84ec9b9;
+        let k_83347cd0ab = h_8eeb794f69;
+        let k_833481d0ab = h_4f7209f54d;
+        let h_2663a57c48 = h_53a2e16729 * h_f8cff2ec95;
+        let k_833482d0ab = h_2663a57c48;
+        let k_833483d0ab = h_e1d15186d4;
+        let h_21b536a3ca = gravity * turret_mass;
+        let k_83707ffca4 = h_21b536a3ca;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
+        let k_837080fca4 = h_44101bc23a;
+        let k_83aebaf72f = h_43bde59b47;
+        let h_6f6f77d70e = h_1927cf0aae * h_1fee1cc90a;
+        let h_e99955bd98 = T::c(0.3333333333333333) * h_36d354f946;
+        let h_b3b96abcde = h_6f6f77d70e + h_e99955bd98;
+        let k_83e8d07b3a = h_b3b96abcde;
+        let k_85297f6c7a = h_a5e9bc5790;
+        let k_853aa87b41 = h_0c2195e5c8;
+        let k_85a77af39c = h_14e6468faf;
+        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let k_86150b2d27 = h_80537bf44e;
+        let k_875d622203 = h_31e0376aa9;
+        let k_875d632203 = h_368baab6bd;
         let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
         let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
         let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
         let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
         let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
-        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
-        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
-        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
-        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
-        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
-        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
-        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
-        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
-        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
-        let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
-        let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
+        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
+        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
+        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
+        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
+        let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
+        let h_3ce886dfcd = h_04ea829e61 * h_0735d39b9b;
+        let h_01171b7e41 = h_3b7b607ad0 + h_3ce886dfcd;
+        let h_cacdb7ee4e = h_01171b7e41 * ramp_length;
+        let h_0778f85c23 = h_6f91f47590 + h_cacdb7ee4e;
+        let h_362ec9f272 = h_0778f85c23 * ramp_length;
         let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
         let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
         let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
         let h_5f84de386e = h_9247c0c720 * h_9dcd04426b;
-        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
-        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
-        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
-        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
-        let h_3e83dfd3a2 = h_93cdbf615c * h_b9059d49f9;
-        let h_459c482dc2 = T::c(2.0) * h_0735d39b9b * h_9dcd04426b;
-        let h_c3c37e7a75 = h_3e83dfd3a2 + h_459c482dc2;
-        let h_c60fa9e419 = h_c3c37e7a75 * ramp_length;
-        let h_df307337fc = h_6f91f47590 + h_c60fa9e419;
-        let h_a5aa99eb1d = h_df307337fc * ramp_length;
-        let h_fdbdf072f8 = h_5f84de386e + h_a5aa99eb1d;
-        let h_ef62d884b5 = h_fdbdf072f8 * ramp_length;
-        let h_3ec700d1d5 = h_c5c7e8bbc5 + h_ef62d884b5;
-        let h_aa71086fbf = h_3ec700d1d5 * ramp_length;
-        let h_79effac30c = h_63efa2fea8 + h_aa71086fbf;
-        let h_33b407e11f = h_79effac30c * ramp_length;
-        let h_1a0580a27c = h_0cf7a4437c + h_33b407e11f;
-        let h_e4ff29ccce = h_1a0580a27c * ramp_length;
-        let h_78a6da632e = h_0de1d2b80a + h_e4ff29ccce;
-        let h_704e87d6d7 = T::c(-0.25) * h_78a6da632e;
-        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
-        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
-        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
-        let h_d0c957575f = h_4be541c5e8 * ramp_length;
-        let h_70ceb24978 = T::c(0.5) * h_d0c957575f;
-        let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
-        let h_164e160751 = T::c(-0.4) * h_a42b851733;
-        let h_72cf862531 = h_164e160751 + h_6c1d9d852a;
-        let h_bdd898663c = T::c(-2.25) * h_21e884bf55;
-        let h_7a358e6a5f = h_2318376db4 + h_bdd898663c;
-        let h_22f8e1dfdf = h_7a358e6a5f * h_af693278f2;
-        let h_21e9d54b25 = h_5e2f11d8b8 + h_f39feb7bf9;
-        let h_5746a7b5d8 = h_21e9d54b25 * h_7a402b5b5c;
-        let h_d1f6cc910d = h_296b48841e * h_7a402b5b5c;
-        let h_030727371b = T::c(-1.875) * h_6a512a8187 * h_d1f6cc910d;
-        let h_fa13debbae = h_7a402b5b5c * h_b4a3bca409;
-        let h_2fcf2edba9 = T::c(0.45) * h_6a512a8187 * h_fa13debbae;
-        let h_ef67539011 = h_030727371b + h_2fcf2edba9;
-        let h_76df2c2882 = h_ef67539011 * ramp_length;
-        let h_c4bb37a8bc = h_5746a7b5d8 + h_76df2c2882;
-        let h_3c8e838394 = h_c4bb37a8bc * ramp_length;
-        let h_7eec3b745e = h_22f8e1dfdf + h_3c8e838394;
-        let h_87c54e81ca = h_7eec3b745e * ramp_length;
-        let h_16f4b62a5e = T::c(0.75) * h_b9ca03f5c8;
-        let h_1ff7b6a927 = T::c(-0.075) * h_a10daae97e;
-        let h_2eac4aecfb = h_16f4b62a5e + h_1ff7b6a927;
-        let h_40930423d1 = h_2eac4aecfb * h_77c8e3be9f;
-        let h_ca23fb440e = h_1a0bb703d4 + h_40930423d1;
-        let h_e49ee6dbc5 = h_5259e7fcd5 * h_ca23fb440e;
-        let h_9298ce3bd8 = h_87c54e81ca + h_e49ee6dbc5;
-        let h_72fd8b9629 = T::c(-0.6666666666666666) * h_9298ce3bd8;
-        let h_9b88daa217 = h_c57cd3ecdd * h_d16e7331ff;
-        let h_f18a3663eb = h_adf94cd3c4 * h_e3403376eb;
-        let h_d8a9714eb5 = h_9b88daa217 + h_f18a3663eb;
-        let h_bd9711fad1 = h_c0a22ca4b2 * h_d8a9714eb5;
-        let h_7638a36f09 = T::c(-4.0) * h_bd9711fad1;
-        let h_7786afbb1b = T::c(-12.0) * h_4820ede338;
+        let h_c3fa3aec02 = h_362ec9f272 + h_5f84de386e;
+        let h_2c03e86f3e = h_c3fa3aec02 * ramp_length;
+        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
+        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
+        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
+        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
+        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
+        let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
+        let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
+        let h_99cb1037ad = h_2c03e86f3e + h_c5c7e8bbc5;
+        let h_1d441a0398 = h_99cb1037ad * ramp_length;
+        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
+        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
+        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
+        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
+        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
+        let h_2f94a945d2 = h_1d441a0398 + h_63efa2fea8;
+        let h_f30b6c98bd = h_2f94a945d2 * ramp_length;
+        let h_b71ead8984 = h_0cf7a4437c + h_f30b6c98bd;
+        let h_11597e4b1c = h_b71ead8984 * ramp_length;
+        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
+        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
+        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
+        let h_29079482c1 = h_5c40cb00c0 * h_bb8c0fce9e;
+        let h_5bf5cee32d = h_11597e4b1c + h_29079482c1;
+        let k_875d642203 = h_5bf5cee32d;
+        let k_88f555a696 = h_4b8a2fb587;
+        let h_232df8fc4e = h_5175444006 * h_674b29f070;
+        let h_0798fc6663 = T::c(-0.5) * h_232df8fc4e;
+        let h_9bcf010ab7 = h_9204b6740b * h_9dcd04426b;
+        let h_541c5ed72d = h_53e3766aa4 * ramp_mass_per_length;
+        let h_a1202871c2 = T::c(2.0) * h_740cae9db3;
+        let h_e713516c7f = T::c(-0.5) * h_2e533ffd02;
+        let h_4cb8a43ede = h_a1202871c2 + h_e713516c7f;
+        let h_a24a97b4bf = h_4cb8a43ede * ramp_length;
+        let h_56345bbc09 = h_541c5ed72d + h_a24a97b4bf;
+        let h_fa0dbe38ca = h_56345bbc09 * ramp_length;
+        let h_fe7d8ea3d3 = h_9bcf010ab7 + h_fa0dbe38ca;
+        let h_4d78a855d6 = h_fe7d8ea3d3 * ramp_length;
+        let h_bde08690ef = h_0798fc6663 + h_4d78a855d6;
+        let k_8954e53031 = h_bde08690ef;
+        let k_8a0ec0f2de = h_6e364a872e;
+        let h_4922d0817f = T::c(24.0) * h_b9ca03f5c8;
+        let h_83aec12841 = T::c(-12.0) * h_70141b43a5;
+        let h_d098422092 = h_4922d0817f + h_83aec12841;
+        let h_2493f388f3 = h_d098422092 * ramp_support;
+        let h_2ae2ce9f96 = h_2493f388f3 + h_d1eb4c5f4f;
+        let h_03e8ca2ca5 = h_2ae2ce9f96 * h_f8cff2ec95;
+        let h_44dae9e44b = T::c(-36.0) * h_916001e609;
+        let h_a864199704 = T::c(12.0) * h_4cb8abc5c9;
+        let h_1352c117b5 = h_44dae9e44b + h_a864199704;
+        let h_232a3f03c0 = h_1352c117b5 * ramp_length;
+        let h_12158390be = T::c(36.0) * h_3708d58b00;
+        let h_8197597c58 = h_12158390be + h_33a5caddab;
+        let h_26630b9830 = h_8197597c58 * h_f8cff2ec95;
+        let h_e48cb79a2d = h_232a3f03c0 + h_26630b9830;
+        let h_563d3a0f36 = h_e48cb79a2d * ramp_length;
+        let h_aa7687c3e3 = h_03e8ca2ca5 + h_563d3a0f36;
+        let k_8b0c54fb19 = h_aa7687c3e3;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_7ef4a45685 = T::c(-0.002380952380952381) * h_cb31ff42be;
-        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
-        let h_8391c7b772 = T::c(-0.06666666666666667) * h_b0ef14361c;
-        let h_8452a56d8e = T::c(36.0) * h_d04b83dc84;
-        let h_8532558bc9 = T::c(-0.5) * h_9039208701;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let h_eedb6a112e = h_c0a22ca4b2 * h_df1d65b4fb;
-        let h_877a57234b = T::c(-8.0) * h_eedb6a112e;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_8793907c2c = girder_damping * h_7228565c2c;
-        let h_36d354f946 = h_9dcd04426b * pivot_z;
-        let h_ec5e9f6bcd = T::c(-0.5) * h_64aa0f8809;
-        let h_94954c5f00 = h_36d354f946 + h_ec5e9f6bcd;
-        let h_8b7ca51de3 = T::c(-0.16666666666666666) * h_94954c5f00;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let h_912d421aa0 = T::c(-0.014285714285714285) * h_0f450f1634;
-        let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
-        let h_92b18cfa15 = T::c(-0.004761904761904762) * h_49afa657a2;
-        let h_044e667577 = h_5b2a35a620 * h_af693278f2;
-        let h_a548681f41 = T::c(0.5) * h_fa13debbae;
-        let h_eedb84b797 = T::c(-2.0) * h_d1f6cc910d;
-        let h_c31c3ccdbf = h_a548681f41 + h_eedb84b797;
-        let h_499880c505 = h_c31c3ccdbf * ramp_length;
-        let h_7e2218fea6 = h_18b77396d9 * h_7a402b5b5c;
-        let h_43cdd16907 = h_499880c505 + h_7e2218fea6;
-        let h_3c60763b0d = h_43cdd16907 * ramp_length;
-        let h_4ce94f4943 = h_044e667577 + h_3c60763b0d;
-        let h_1c677dad29 = h_4ce94f4943 * ramp_length;
-        let h_4ddfdfa1ff = h_54789aa3f0 * h_7a402b5b5c * h_c538eca1d5;
-        let h_92daca1c82 = h_1c677dad29 + h_4ddfdfa1ff;
-        let h_cc6c7cef9e = h_5672c3d5ef * h_f8cff2ec95;
-        let h_9404350974 = T::c(-2.0) * h_cc6c7cef9e;
-        let h_74277aa81a = gravity * h_1c30d8aeff;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
-        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
-        let h_9cac9dce47 = T::c(-0.016666666666666666) * h_377225a4a1;
-        let h_9cfa994302 = T::c(-4.0) * h_cc6c7cef9e;
-        let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
-        let h_36da30f946 = h_9dcd04426b * pivot_x;
-        let h_92a878a95b = h_36da30f946 * h_5b2a35a620;
-        let h_678389a2f9 = h_64a3138809 * h_928098c3cb;
-        let h_a75ccaa9b7 = h_36da30f946 * h_9160ecaefc;
-        let h_70b2235a55 = h_678389a2f9 + h_a75ccaa9b7;
-        let h_85a7202bb5 = h_70b2235a55 * ramp_length;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_b332749d76 = h_18b77396d9 * h_89e613965b;
-        let h_71e1cbddd5 = h_85a7202bb5 + h_b332749d76;
-        let h_a5fdd21a06 = h_71e1cbddd5 * ramp_length;
-        let h_b2bd848f16 = h_92a878a95b + h_a5fdd21a06;
-        let h_13159a4589 = h_b2bd848f16 * ramp_length;
-        let h_156a67efe0 = h_3f889ab151 * pivot_x;
-        let h_a259b72b77 = h_13159a4589 + h_156a67efe0;
-        let h_f8ac76b50e = T::c(-2.0) * h_a82e457895;
-        let h_30e4801880 = h_6a512a8187 + h_f8ac76b50e;
-        let h_485256fd55 = h_30e4801880 * h_af693278f2;
-        let h_a7150b578f = h_164e160751 + h_485256fd55;
-        let h_a7deb0a953 = T::c(0.2) * h_54e69b7594;
-        let h_24b1f7082b = -(h_812ea82cd7);
-        let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
-        let h_aac3c974b0 = -(h_8a21cdc6c3);
-        let h_aea501a642 = T::c(-0.2) * h_54e69b7594;
-        let h_af5d5c9fbf = T::c(-0.5) * h_78a6da632e;
-        let h_b119ca93db = T::c(0.5) * h_92daca1c82;
-        let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let h_b59a088557 = T::c(-12.0) * h_4ff2bb5990;
-        let h_262e86eaea = T::c(5.0) * h_87d2343fff;
-        let h_70141986fa = T::c(-3.0) * h_9ffefc4aa0;
-        let h_d927b20026 = h_262e86eaea + h_70141986fa;
-        let h_22160ba4e2 = h_d927b20026 * ramp_support;
-        let h_277c0d9211 = T::c(1.0) + h_22160ba4e2;
-        let h_ba2856589c = h_277c0d9211 * h_7a402b5b5c;
-        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
-        let h_bbb5a7d338 = T::c(-6.0) * h_aec0de7055;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let h_3d4bf4e579 = T::c(-4.333333333333333) * h_20c3b130d2;
-        let h_3e753c3af7 = T::c(2.3333333333333335) * h_88d4395d2b;
-        let h_f69fc0d91c = T::c(-0.47619047619047616) * h_4b2426215e;
-        let h_200c090186 = h_3e753c3af7 + h_f69fc0d91c;
-        let h_5df617f379 = h_200c090186 * ramp_support;
-        let h_5146167556 = h_3d4bf4e579 + h_5df617f379;
-        let h_33a18331a4 = h_5146167556 * ramp_support;
-        let h_e909e0d662 = T::c(3.3333333333333335) * h_73feb7249f;
-        let h_614139ae23 = h_33a18331a4 + h_e909e0d662;
-        let h_d357e0f22f = h_43138696bd * h_614139ae23;
-        let h_d6ea9b2625 = T::c(-0.5555555555555556) * h_6a512a8187;
-        let h_c691a58e8c = h_d357e0f22f + h_d6ea9b2625;
-        let h_118f5f4f26 = h_af693278f2 * h_c691a58e8c;
-        let h_b72cc5dd16 = T::c(-0.19047619047619047) * h_fa13debbae;
-        let h_ccf271a1b8 = h_b72cc5dd16 + h_d1f6cc910d;
-        let h_7779d47702 = h_ccf271a1b8 * ramp_length;
-        let h_13f647bfb3 = T::c(-1.6666666666666667) * h_9826bfc815;
-        let h_e95d3e3d2d = T::c(0.2222222222222222) * h_6a512a8187;
-        let h_fecdf6a78e = h_13f647bfb3 + h_e95d3e3d2d;
-        let h_fe78fd877a = h_7a402b5b5c * h_fecdf6a78e;
-        let h_505df53156 = h_7779d47702 + h_fe78fd877a;
-        let h_f67e472249 = h_505df53156 * ramp_length;
-        let h_63ff71d3d4 = h_118f5f4f26 + h_f67e472249;
-        let h_c6d7b678fe = T::c(-0.15) * h_63ff71d3d4;
-        let h_c86f693927 = T::c(-24.0) * h_ff1f6d2eac;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
-            + h_a1b083d044;
-        let h_3311ad1c93 = gravity * h_31928e0e60;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_c8c1c9b3bc = h_3311ad1c93 + h_fd74b42291;
-        let h_39d69992d5 = -(h_9ffefc4aa0);
-        let h_c8ffc152e7 = h_39d69992d5 + h_87d2343fff;
-        let h_763e409273 = T::c(-0.5) * h_64a3138809;
-        let h_c956289752 = h_36da30f946 + h_763e409273;
-        let h_ca5457b975 = T::c(0.16666666666666666) * h_00a92dd8c3;
-        let h_39d23ec730 = T::c(-0.75) * h_5259e7fcd5 * h_5a58d6506a;
-        let h_b9329f749e = h_5a58d6506a * h_af693278f2;
-        let h_df3c71a0c9 = h_54ce4ccc21 * h_8848f41800;
-        let h_05a98acd6a = h_b9329f749e + h_df3c71a0c9;
-        let h_c707972a27 = h_05a98acd6a * ramp_length;
-        let h_cbc424ed62 = h_39d23ec730 + h_c707972a27;
-        let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
-        let h_d0fb3e9ec6 = T::c(0.004761904761904762) * h_1da41d125a;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let h_d27f2de3ed = T::c(-0.03333333333333333) * h_ba2856589c;
-        let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_d7e4aff5b8 = T::c(0.6666666666666666) * h_9298ce3bd8;
-        let h_d806b023bf = T::c(-2.0) * h_3c1068bf1d;
-        let h_1563ebefe0 = h_3f889ab151 * pivot_z;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8d0f61948f = h_0c2195e5c8;
+        let h_50a41d5185 = T::c(0.13333333333333333) * h_9826bfc815;
+        let h_48ebbee229 = h_50a41d5185 + h_ae1d6f180c;
+        let h_195e590676 = h_48ebbee229 * h_9dcd04426b;
+        let h_3649b749b6 = T::c(-0.2) * h_9826bfc815;
+        let h_eb0ac77296 = T::c(0.02857142857142857) * h_6a512a8187;
+        let h_a3ad4fe674 = h_3649b749b6 + h_eb0ac77296;
+        let h_37b66149cb = h_a3ad4fe674 * ramp_mass_per_length;
+        let h_14026be381 = T::c(0.11428571428571428) * h_740cae9db3;
+        let h_4d1c626131 = h_14026be381 + h_69ced2eacd;
+        let h_7a9d956ce4 = h_4d1c626131 * ramp_length;
+        let h_998f0e8eaa = h_37b66149cb + h_7a9d956ce4;
+        let h_b0b1e8aae4 = h_998f0e8eaa * ramp_length;
+        let h_13bfb14be4 = h_195e590676 + h_b0b1e8aae4;
+        let h_238ead46bd = h_13bfb14be4 * ramp_length;
+        let h_4689d03d96 = T::c(-0.014285714285714285) * h_4b2426215e;
+        let h_cdc4c3fb5d = T::c(0.05714285714285714) * h_88d4395d2b;
+        let h_66b29cc5ec = h_4689d03d96 + h_cdc4c3fb5d;
+        let h_a4f303420c = h_66b29cc5ec * ramp_support;
+        let h_accff47159 = h_57cce0c1f3 + h_a4f303420c;
+        let h_e970839426 = h_5175444006 * h_accff47159;
+        let h_789ccbe8ab = h_e970839426 + h_fc478df75a;
+        let h_b9dcb3cd34 = h_789ccbe8ab * h_b04482ee9e;
+        let h_e1a418745a = h_238ead46bd + h_b9dcb3cd34;
+        let k_8d16021c6e = h_e1a418745a;
+        let h_176dff65b5 = T::c(-0.2) * h_6a512a8187;
+        let h_86c21aca14 = T::c(0.6666666666666666) * h_9826bfc815;
+        let h_e7dfe2e5df = h_176dff65b5 + h_86c21aca14;
+        let h_5046229785 = h_9dcd04426b * h_e7dfe2e5df;
+        let h_c40ef2009e = T::c(-0.6) * h_9826bfc815;
+        let h_349f1f30b4 = h_c40ef2009e + h_e912ad3cf3;
+        let h_1221d075a8 = h_349f1f30b4 * ramp_mass_per_length;
+        let h_8fc0ed702c = T::c(-0.047619047619047616) * h_2e533ffd02;
+        let h_9246e223dd = T::c(0.26666666666666666) * h_740cae9db3;
+        let h_2daf8aae4d = h_8fc0ed702c + h_9246e223dd;
+        let h_e4e8085e06 = h_2daf8aae4d * ramp_length;
+        let h_02d507ed72 = h_1221d075a8 + h_e4e8085e06;
+        let h_84f4fc860a = h_02d507ed72 * ramp_length;
+        let h_a4c20f382c = h_5046229785 + h_84f4fc860a;
+        let h_44add1d9a9 = h_a4c20f382c * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_ba07a2d61a = T::c(-0.01904761904761905) * h_65634dd655;
+        let h_9a200bbd5f = h_ba07a2d61a + h_d9febd3e77;
+        let h_b95c6acf38 = h_77c8e3be9f * h_9a200bbd5f;
+        let h_bd1aa6ba85 = T::c(-0.3333333333333333) * h_de8d3fc6c2;
+        let h_56e905e56c = h_b95c6acf38 + h_bd1aa6ba85;
+        let h_caed307247 = h_56e905e56c * h_77c8e3be9f;
+        let h_bd1af27e50 = h_8293b6b4eb + h_caed307247;
+        let h_7acbb40c1d = h_b04482ee9e * h_bd1af27e50;
+        let h_267d93ce09 = h_44add1d9a9 + h_7acbb40c1d;
+        let k_8d16051c6e = h_267d93ce09;
+        let k_8d8ce5e547 = h_7129c4634e;
+        let h_552c2881e5 = T::c(0.25) * h_fa13debbae;
+        let h_e0904197ba = -(h_ea1aa03cb4);
+        let h_2a8d5babdb = h_552c2881e5 + h_e0904197ba;
+        let h_3de2475495 = h_2a8d5babdb * ramp_length;
+        let h_acb2882e0e = h_445caeecce * h_7a402b5b5c;
+        let h_e946231dc2 = h_3de2475495 + h_acb2882e0e;
+        let h_c809fcec17 = h_e946231dc2 * ramp_length;
+        let h_e3bb4fa61a = h_8dbed87d34 * h_9f39f93aa0;
+        let h_83f7b8d896 = h_c809fcec17 + h_e3bb4fa61a;
+        let h_4a53433651 = h_83f7b8d896 * ramp_length;
+        let h_cd5adc7d4e = T::c(0.25) * h_78e011108e;
+        let h_c78d706325 = h_4a53433651 + h_cd5adc7d4e;
+        let k_8dd5a44439 = h_c78d706325;
+        let k_8e99a867ff = h_143af65805;
+        let k_8eb1f09c81 = h_36abd30ada;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
+        let k_8f8d6f1dec = h_e7934a32e7;
+        let k_8fac629698 = h_e4ae3883c7;
+        let k_90b36d5eee = h_3ae210fbb3;
+        let k_90b9b9a685 = h_eacbd9fbc7;
+        let k_9178336308 = h_8db51cdd4f;
+        let k_91fa786ebe = h_9e77c3aef0;
+        let k_9250be7cb2 = h_c407f865c1;
+        let k_93404d821e = h_91f4fcda97;
+        let k_96c8eb6803 = h_3d978dbfe5;
+        let h_9c12df5455 = T::c(-0.02619047619047619) * h_9ffefc4aa0;
+        let h_f948dafa15 = T::c(0.05) * h_87d2343fff;
+        let h_99e591ab93 = h_9c12df5455 + h_f948dafa15;
+        let h_0315a71b20 = h_99e591ab93 * ramp_support;
+        let h_80c72d9006 = T::c(0.007142857142857143) + h_0315a71b20;
+        let h_ee8f3790de = h_7a402b5b5c * h_80c72d9006;
+        let k_982b201843 = h_ee8f3790de;
+        let h_cc635eb889 = T::c(0.5) * h_cfab577f6f;
+        let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
+        let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
         let h_00ec39237b = h_36d354f946 * h_5b2a35a620;
+        let h_d160077d4f = T::c(3.0) * h_9826bfc815;
+        let h_18b77396d9 = h_768825418a + h_d160077d4f;
         let h_8d85e0d502 = h_18b77396d9 * h_475b0c0bd9;
-        let h_763b7940f5 = h_36d354f946 * h_9160ecaefc;
-        let h_a047c962df = h_64aa0f8809 * h_928098c3cb;
-        let h_10298cd54e = h_763b7940f5 + h_a047c962df;
-        let h_a09c664bfe = h_10298cd54e * ramp_length;
-        let h_ca0b8e6a4c = h_8d85e0d502 + h_a09c664bfe;
-        let h_082a244db0 = h_ca0b8e6a4c * ramp_length;
-        let h_c03dfcce47 = h_00ec39237b + h_082a244db0;
-        let h_69a061091a = h_c03dfcce47 * ramp_length;
-        let h_d839f32ade = h_1563ebefe0 + h_69a061091a;
-        let h_d8900462eb = T::c(0.5) * h_1c1156e722;
-        let h_d92ec79f0b = T::c(2.0) * h_18d84ec9b9;
-        let h_d9c03e4a51 = T::c(-12.0) * h_a4f71c78c3;
-        let h_da5f2856da = T::c(0.014285714285714285) * h_0f450f1634;
-        let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
-        let h_dcf76ed578 = T::c(-12.0) * h_3a2dd1bec2;
-        let h_de5d78fe00 = cm_height * h_ad42af8da6;
-        let h_e159fb2b95 = ground_damping * support_a;
-        let h_e1b56106e8 = T::c(-0.06666666666666667) * h_73f5a185ef;
-        let h_e4654284ef = T::c(12.0) * h_ff1f6d2eac;
-        let h_e760dd9486 = h_d8a9714eb5 * h_f8cff2ec95;
-        let h_e78d84c97e = T::c(-0.5) * h_4275b27119;
-        let h_e87b450dc8 = T::c(0.05) * h_b82de15306;
-        let h_e9235c3a32 = T::c(0.15) * h_63ff71d3d4;
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
-        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
-        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
-        let h_ebabe063c9 = T::c(-12.0) * h_32484e577f;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let h_ee025faf82 = T::c(0.06666666666666667) * h_377225a4a1;
-        let h_ee79312363 = T::c(0.5) * h_4275b27119;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let h_f2230099b1 = T::c(0.06666666666666667) * h_b0ef14361c;
-        let h_f2d1e6fdbf = T::c(-18.0) * h_d04b83dc84;
-        let h_f2ed32f91b = T::c(-4.0) * h_e760dd9486;
-        let h_f486922fde = T::c(0.007142857142857143) * h_0f450f1634;
-        let h_f50c8dbe84 = T::c(-0.5) * h_d839f32ade;
-        let h_f8064a4fc4 = T::c(-0.016666666666666666) * h_ba2856589c;
-        let h_fb9edb394d = -(h_1c1156e722);
-        let h_fcde442cc7 = T::c(0.3333333333333333) * h_cbc424ed62;
-        let h_fdf627f2d7 = T::c(-0.5) * h_92daca1c82;
+        let h_428c8e85e1 = T::c(-2.0) * h_5d75f4917a;
+        let h_67c8a33389 = T::c(0.5) * h_f557d35eca;
+        let h_39232ce6c8 = h_428c8e85e1 + h_67c8a33389;
+        let h_dd619202b5 = h_39232ce6c8 * ramp_length;
+        let h_8544c3a306 = h_8d85e0d502 + h_dd619202b5;
+        let h_f2e841a0f9 = h_8544c3a306 * ramp_length;
+        let h_a2ef2411fe = h_00ec39237b + h_f2e841a0f9;
+        let h_e49ffb1bc7 = h_a2ef2411fe * ramp_length;
+        let h_0d225e174e = h_cc635eb889 + h_e49ffb1bc7;
+        let k_986fdf9086 = h_0d225e174e;
+        let k_9965549067 = h_e4ae3883c7;
+        let k_9997e824c7 = h_e340285f14;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
+        let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
+        let h_12fdef82b7 = h_2efb8da702 + h_88277bea77;
+        let h_1ef8cc6f38 = h_12fdef82b7 * ramp_length;
+        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
+        let h_258a62dbaf = h_1ef8cc6f38 + h_a2bda19fda;
+        let k_9c58f905ed = h_258a62dbaf;
+        let k_9d176a6d32 = h_b38bf18f49;
+        let k_9d9bfb1304 = h_eacbd9fbc7;
+        let k_9dbdb42fcd = h_97b0ffe6f3;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e760391cd = h_1632f4cb4d;
+        let k_9fa71250a8 = h_b033778d69;
+        let k_a01b3df69d = h_b842e299f9;
+        let k_a212def8bd = h_e7a40beead;
+        let k_a212dff8bd = h_3c745230b2;
+        let k_a212e1f8bd = h_2dc450f8db;
+        let k_a54c2fa192 = h_8793907c2c;
+        let k_a5bd8dfee0 = h_a5e9bc5790;
+        let k_a5d7030855 = h_995bfa4f4e;
+        let k_a5e4dc1f3b = h_c407f865c1;
+        let k_a67fbbeda0 = h_c9b0839239;
+        let k_a6ba1d955e = h_d5ec698915;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
+        let k_a729aab06b = h_b07f281c51;
+        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
+        let k_a729adb06b = h_078c7409d9;
+        let k_a7a124a1b3 = h_97b0ffe6f3;
+        let k_a7a125a1b3 = h_ce0c3f3b29;
+        let k_a8ccbd680d = h_391cb9eff0;
+        let k_a9b3481820 = h_0c2195e5c8;
+        let k_aaa446a6c6 = h_e79b9e4f87;
+        let k_aaa8d252c1 = h_a6ae022208;
+        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
+        let k_ab790062cf = h_03e6fa15c4;
+        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
+        let h_03a88bc9a4 = T::c(-0.16666666666666666) * h_1636385a15;
+        let h_2f564d24ca = T::c(0.3333333333333333) * h_7d04912891;
+        let h_4070f5e0c9 = h_03a88bc9a4 + h_2f564d24ca;
+        let h_b0e94a5ba1 = h_4070f5e0c9 * ramp_length;
+        let h_75bf49695c = h_638ee5ef69 + h_b0e94a5ba1;
+        let k_ad58bc26e6 = h_75bf49695c;
+        let k_adc7eaeda4 = h_82eda33f2a;
+        let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
+        let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
+        let h_1a4faff6cb = h_6f466cfbf9 + h_859cab57a1;
+        let h_aea509ad3e = h_1a4faff6cb * ramp_length;
+        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
+        let h_54db499633 = h_aea509ad3e + h_ea6e4a4cea;
+        let k_af9bba298e = h_54db499633;
+        let k_afef5f4ab1 = ground_stiffness;
+        let k_afef644ab1 = ground_stiffness;
+        let h_689e533b8f = T::c(0.03333333333333333) * h_cda7c745bb;
+        let h_2ce7f7571e = h_9dcd04426b * h_ae1d6f180c;
+        let h_38f41ba00c = h_1fee1cc90a * h_eb0ac77296;
+        let h_b90fd866db = h_2ce7f7571e + h_38f41ba00c;
+        let h_839ffa6816 = h_b90fd866db * ramp_length;
+        let h_cbbaf29e79 = h_689e533b8f + h_839ffa6816;
+        let k_b070e82527 = h_cbbaf29e79;
+        let h_03497a1218 = T::c(-3.0) * h_21e884bf55;
+        let h_e0be5dd994 = T::c(0.4) * h_2318376db4;
+        let h_9b91a4f07c = h_03497a1218 + h_e0be5dd994;
+        let h_b9456e6904 = h_9b91a4f07c * ramp_mass_per_length;
+        let h_af360f4c06 = T::c(-0.3333333333333333) * h_5d5d7ebfca;
+        let h_e5b1cfa45d = T::c(1.6) * h_6b5f48e508;
+        let h_76f746c52e = h_af360f4c06 + h_e5b1cfa45d;
+        let h_e24f05fd21 = h_76f746c52e * ramp_length;
+        let h_c1f6985b88 = h_b9456e6904 + h_e24f05fd21;
+        let h_02cb26a92c = h_c1f6985b88 * ramp_length;
+        let h_8f499f7c41 = T::c(2.6666666666666665) * h_21e884bf55;
+        let h_bb665056db = -(h_2318376db4);
+        let h_49745e0f0c = h_8f499f7c41 + h_bb665056db;
+        let h_05fe0b0310 = h_49745e0f0c * h_9dcd04426b;
+        let h_5ea550f022 = h_02cb26a92c + h_05fe0b0310;
+        let h_077d26025c = h_5ea550f022 * ramp_length;
+        let h_f9b8bf806e = h_2429103298 * h_9826bfc815;
+        let h_9e3ac1ed1e = h_961da65bd6 + h_f9b8bf806e;
+        let h_ea1442b5c9 = h_9e3ac1ed1e * h_b04482ee9e;
+        let h_ed2ddef43f = h_077d26025c + h_ea1442b5c9;
+        let h_0b072eb443 = h_ed2ddef43f * ramp_length;
+        let h_eddb02a84b = T::c(0.06666666666666667) * h_3ac40762e1;
+        let h_7f181e8df4 = h_0b072eb443 + h_eddb02a84b;
+        let k_b070ea2527 = h_7f181e8df4;
+        let h_9363e5f550 = h_176dff65b5 * h_9dcd04426b;
+        let h_e5fe8c7ad1 = h_1fee1cc90a * h_e912ad3cf3;
+        let h_a481ed07d9 = h_9363e5f550 + h_e5fe8c7ad1;
+        let h_be82a2f8d2 = h_a481ed07d9 * ramp_length;
+        let h_cbdb28a6fe = T::c(0.16666666666666666) * h_cda7c745bb;
+        let h_4550277760 = h_be82a2f8d2 + h_cbdb28a6fe;
+        let k_b070eb2527 = h_4550277760;
+        let k_b08390147d = h_bc60080e38;
+        let k_b0d8d412f8 = h_14e6468faf;
+        let k_b14d27451a = h_9e77c3aef0;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
+        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
+        let k_b1f52362d2 = h_3e65567fe2;
+        let h_9ffc2d3592 = T::c(-0.16666666666666666) * h_cda7c745bb;
+        let h_03e8d9d525 = h_7cca8cfa1e * h_9dcd04426b;
+        let h_c9fcf9574c = h_1fee1cc90a * h_ae1d6f180c;
+        let h_7d4cd299b8 = h_03e8d9d525 + h_c9fcf9574c;
+        let h_d32d4aef89 = h_7d4cd299b8 * ramp_length;
+        let h_36fa82ec1d = h_9ffc2d3592 + h_d32d4aef89;
+        let k_b202f6e11f = h_36fa82ec1d;
+        let h_0ca9fd0194 = T::c(-0.06666666666666667) * h_3ac40762e1;
+        let h_945091bf83 = T::c(0.3333333333333333) * h_5d5d7ebfca;
+        let h_bb1400bc89 = T::c(-1.6) * h_6b5f48e508;
+        let h_b9f3829abd = h_945091bf83 + h_bb1400bc89;
+        let h_67d6c94d4c = h_b9f3829abd * ramp_length;
+        let h_f39feb7bf9 = T::c(3.0) * h_21e884bf55;
+        let h_0b126a410e = h_00d55f2179 + h_f39feb7bf9;
+        let h_8315247e9c = h_0b126a410e * ramp_mass_per_length;
+        let h_297fa1394c = h_67d6c94d4c + h_8315247e9c;
+        let h_1f92edb888 = h_297fa1394c * ramp_length;
+        let h_ba9782b88f = T::c(-2.6666666666666665) * h_21e884bf55;
+        let h_0db73a92ee = h_2318376db4 + h_ba9782b88f;
+        let h_f0c7ff4e6e = h_0db73a92ee * h_9dcd04426b;
+        let h_be327b3f6b = h_1f92edb888 + h_f0c7ff4e6e;
+        let h_824c46bc52 = h_be327b3f6b * ramp_length;
+        let h_2f5997e8b5 = h_21e884bf55 + h_ff15fe5f97;
+        let h_ca5999fa1f = h_2f5997e8b5 * h_b04482ee9e;
+        let h_f22c7060f4 = h_824c46bc52 + h_ca5999fa1f;
+        let h_c8cdc74afc = h_f22c7060f4 * ramp_length;
+        let h_050c9b78a2 = h_0ca9fd0194 + h_c8cdc74afc;
+        let k_b202f7e11f = h_050c9b78a2;
+        let h_94c320b1f1 = h_1fee1cc90a * h_8973bed6f9;
+        let h_98cf40b522 = h_9dcd04426b * h_e912ad3cf3;
+        let h_827a4231b8 = h_94c320b1f1 + h_98cf40b522;
+        let h_508b233f35 = h_827a4231b8 * ramp_length;
+        let h_d8dc27bf3b = T::c(-0.03333333333333333) * h_cda7c745bb;
+        let h_e6edba8d52 = h_508b233f35 + h_d8dc27bf3b;
+        let k_b202f9e11f = h_e6edba8d52;
+        let k_b296a2bc2b = h_c78d706325;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_475342f789 = h_45deab066b + h_8ebce7ecc8;
+        let h_cfd66a3ff6 = h_2d0863fb02 + h_475342f789;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_ebae8d1fd9 = chassis_pitch_inertia + h_ea8e0537be;
+        let h_5598d9fb3e = h_cfd66a3ff6 + h_ebae8d1fd9;
+        let h_448c4bf693 = T::c(0.5) * h_5598d9fb3e;
+        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
+        let h_0570be72ad = h_5ec9703597 * h_d847e5de7d;
+        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
+        let h_3c1db10271 = h_0570be72ad + h_e6d9ed9b41;
+        let h_f9b3372307 = h_3c1db10271 * ramp_length;
+        let h_1eaa433cda = h_448c4bf693 + h_f9b3372307;
+        let k_b2a0e46813 = h_1eaa433cda;
+        let k_b3bb02e25b = h_bc60080e38;
+        let k_b595ee8531 = h_c0e22941e5;
+        let k_b659068b42 = h_0b606b693e;
+        let k_b6590b8b42 = h_f490559b3d;
+        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
+        let h_82eb008c50 = T::c(0.06666666666666667) * h_2700e14367;
+        let h_f61657b3de = h_6e20625762 + h_82eb008c50;
+        let h_4018a1e955 = h_5c40cb00c0 * h_f61657b3de;
+        let h_0a4fa62c0d = T::c(5.0) * h_3708d58b00;
+        let h_b6b1ab774c = h_0a4fa62c0d + h_647ff02d98;
+        let h_bf0e48f426 = h_77c8e3be9f * h_b6b1ab774c;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_8cf8578bc3 = h_bf0e48f426 + h_de8316ba0b;
+        let h_3d7f9e2db8 = h_8cf8578bc3 * ramp_mass_per_length;
+        let h_2db320f79d = T::c(1.6) * h_b9ca03f5c8;
+        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
+        let h_e8521e5c22 = h_2db320f79d + h_97cfd3d960;
+        let h_233d93e421 = h_9dcd04426b * h_e8521e5c22;
+        let h_02ba29b0d8 = T::c(-0.3333333333333333) * h_b9ca03f5c8;
+        let h_88312bbd3f = h_02ba29b0d8 + h_168f965d7c;
+        let h_4708be2328 = h_88312bbd3f * ramp_mass_per_length;
+        let h_0a2f2eaef0 = -(h_0735d39b9b * h_9dcd04426b);
+        let h_a8e3bfdba4 = T::c(0.14285714285714285) * h_0009df5ed8;
+        let h_bc0d291b5a = h_0a2f2eaef0 + h_a8e3bfdba4;
+        let h_7971da67cf = h_bc0d291b5a * ramp_length;
+        let h_fb5f616949 = h_4708be2328 + h_7971da67cf;
+        let h_d2971ff572 = h_fb5f616949 * ramp_length;
+        let h_30c2cef189 = h_233d93e421 + h_d2971ff572;
+        let h_433be1872d = h_30c2cef189 * ramp_length;
+        let h_c1cd77460a = h_3d7f9e2db8 + h_433be1872d;
+        let h_52f6ef712b = h_c1cd77460a * ramp_length;
+        let h_273508fa37 = T::c(2.6666666666666665) * h_b9ca03f5c8;
+        let h_36f140b9ae = h_273508fa37 + h_fe0c90e902;
+        let h_64d2a62ffb = h_36f140b9ae * h_77c8e3be9f;
+        let h_ef59e2c697 = h_5e2f11d8b8 + h_64d2a62ffb;
+        let h_aeaa87f815 = h_9dcd04426b * h_ef59e2c697;
+        let h_188bdb038f = h_52f6ef712b + h_aeaa87f815;
+        let h_3ca6bcb452 = h_188bdb038f * ramp_length;
+        let h_919140f325 = h_08df95c262 + h_3708d58b00;
+        let h_1b4be30283 = h_77c8e3be9f * h_919140f325;
+        let h_14100cf6a8 = h_165638748c + h_1b4be30283;
+        let h_3ea2353dde = h_14100cf6a8 * h_b04482ee9e;
+        let h_594a1280f6 = h_3ca6bcb452 + h_3ea2353dde;
+        let h_8739282e4d = h_594a1280f6 * ramp_length;
+        let h_bb0f577a3a = h_4018a1e955 + h_8739282e4d;
+        let k_b7aa0dedaa = h_bb0f577a3a;
+        let k_b7af367183 = h_d4a6dcbdd3;
+        let h_f7d76f185f = -(h_8793907c2c);
+        let k_b93afd5c2c = h_f7d76f185f;
+        let k_b94b1c3689 = h_ccbed13ec8;
+        let k_b98af6a731 = h_143af65805;
+        let h_585a76e8bc = h_1f3b511ea5 + turret_mass;
+        let h_5d294d7025 = h_585a76e8bc + h_69ca79d154;
+        let h_e4f154fb89 = T::c(0.5) * h_5d294d7025;
+        let h_bd6249023c = h_e4f154fb89 + stabilizer_mass;
+        let k_b9f6876817 = h_bd6249023c;
+        let k_ba010f12ee = h_80c4a8f204;
+        let k_ba6ae28fd5 = h_2dc450f8db;
+        let k_ba862a7d80 = h_6e364a872e;
+        let h_b1dd140057 = ground_damping * h_757b781cd7;
+        let k_bab2667272 = h_b1dd140057;
+        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
+        let k_bab26b7272 = h_4a8fc04e40;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
+        let h_8ada77bc55 = -(h_c022b795ad);
+        let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
+        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
+        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
+        let k_bc0b12be1a = h_09a2b58092;
+        let k_bc29563ea3 = h_7c566a70ea;
+        let k_bd49000970 = h_75bf49695c;
+        let k_bd7c6c83ee = h_a5e9bc5790;
+        let h_5897ac916a = h_36da30f946 * h_9204b6740b;
+        let h_82cf8e2384 = h_53e3766aa4 * h_89e613965b;
+        let h_8d889ceba4 = T::c(-0.5) * pivot_x;
+        let h_addaf2ff34 = h_2e533ffd02 * h_8d889ceba4;
+        let h_92078ec555 = h_c538eca1d5 * pivot_x;
+        let h_b5bf89c8b3 = h_04ea829e61 * h_92078ec555;
+        let h_48a157302e = h_addaf2ff34 + h_b5bf89c8b3;
+        let h_bf597e3475 = h_48a157302e * ramp_length;
+        let h_3e60878cec = h_82cf8e2384 + h_bf597e3475;
+        let h_a5fbb1e662 = h_3e60878cec * ramp_length;
+        let h_fb61d46374 = h_5897ac916a + h_a5fbb1e662;
+        let h_9fd07d8c6d = h_fb61d46374 * ramp_length;
+        let h_ffc0da98fe = h_232df8fc4e * h_8d889ceba4;
+        let h_cb25410e76 = h_9fd07d8c6d + h_ffc0da98fe;
+        let k_bf3ecbe881 = h_cb25410e76;
+        let k_bf661a5b37 = h_64a3138809;
+        let k_c037323efd = h_5700fd6973;
+        let k_c037353efd = h_5700fd6973;
+        let k_c0bfe7ceda = h_ccbed13ec8;
+        let k_c0d12ba986 = h_1632f4cb4d;
+        let k_c135382d62 = h_5b14a96150;
+        let k_c154a4af3b = h_b38bf18f49;
+        let k_c1632f933d = h_97b0ffe6f3;
+        let k_c16330933d = h_ce0c3f3b29;
+        let k_c1710a46cf = h_bb0f577a3a;
+        let k_c180c247f8 = h_3ae210fbb3;
+        let k_c1ba39a735 = h_3d978dbfe5;
+        let k_c1f7d20697 = h_0197dd2d67;
+        let h_15f7a700b1 = h_039c3be0ec * h_c0a22ca4b2;
+        let h_b6cc29b1a4 = T::c(-12.0) * h_0aafcb5a06;
+        let h_e05fd469ad = T::c(36.0) * h_5ddcd9e367;
+        let h_4c358a679f = h_b6cc29b1a4 + h_e05fd469ad;
+        let h_ad21d35a2e = h_4c358a679f * ramp_length;
+        let h_bcdb15fe61 = h_60f983a7ad * h_c0a22ca4b2;
+        let h_0a7ecda2f4 = h_ad21d35a2e + h_bcdb15fe61;
+        let h_446697b8ff = h_0a7ecda2f4 * ramp_length;
+        let h_27de5f193a = h_15f7a700b1 + h_446697b8ff;
+        let k_c1f7d30697 = h_27de5f193a;
+        let k_c1f7d50697 = h_510b80a198;
+        let k_c1f7d80697 = h_b6a2fa3359;
+        let k_c21836681c = h_bd0cf58eb2;
+        let k_c21d458fac = h_ed95520d8d;
+        let k_c22c2250c1 = h_2ff2984a84;
+        let k_c22c2550c1 = h_e3795560e4;
+        let k_c255177e68 = h_eacbd9fbc7;
+        let k_c58d5c43e2 = h_4b8a2fb587;
+        let k_c58d5d43e2 = h_c9bdc84d9f;
+        let k_c58d5e43e2 = h_e70cad1b06;
+        let k_c58d5f43e2 = h_cf0afe2af0;
+        let k_c5eded556f = h_decc884d62;
+        let h_096458e145 = T::c(0.5) * turret_mass;
+        let k_c6c25611f1 = h_096458e145;
+        let k_c7085b9f76 = h_6e364a872e;
+        let k_c96edd14e0 = h_bd0cf58eb2;
+        let h_caa2151af4 = h_2ae2ce9f96 * h_c0a22ca4b2;
+        let h_3eee73a0d7 = T::c(12.0) * h_0aafcb5a06;
+        let h_8778980f3e = T::c(-36.0) * h_5ddcd9e367;
+        let h_dd2f200cb6 = h_3eee73a0d7 + h_8778980f3e;
+        let h_c45f958fac = h_dd2f200cb6 * ramp_length;
+        let h_c5fe2e8d56 = h_8197597c58 * h_c0a22ca4b2;
+        let h_572f46c382 = h_c45f958fac + h_c5fe2e8d56;
+        let h_f677d5ae29 = h_572f46c382 * ramp_length;
+        let h_7be1a3bdf5 = h_caa2151af4 + h_f677d5ae29;
+        let k_cabe07458a = h_7be1a3bdf5;
+        let k_cb77e50c3a = h_bdf98313e2;
+        let h_0c8c091ae7 = -(h_f0ab53e620);
+        let k_ce14e2a217 = h_0c8c091ae7;
+        let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
+        let k_ceb4c6688d = h_0b1128c74e;
+        let k_d00d2f0ca9 = h_2663a57c48;
+        let k_d00d340ca9 = h_394ec4bb72;
+        let h_faab5ea7e8 = h_8bb93e9de3 * h_f8cff2ec95;
+        let k_d00d350ca9 = h_faab5ea7e8;
+        let k_d00d360ca9 = h_506efd4f65;
+        let k_d177ea5734 = h_17844ed0d1;
+        let k_d2b46863a7 = h_5e1318094d;
+        let k_d2cfab1501 = support_d;
+        let k_d3be0ba73f = h_391cb9eff0;
+        let k_d4a8e848be = h_7c566a70ea;
+        let k_d4ba4f1c86 = h_e48d826f7f;
+        let h_1d247a2d9f = T::c(0.5) * pivot_x;
+        let h_c6cebe4a8b = h_1d247a2d9f * h_232df8fc4e;
+        let h_92a878a95b = h_36da30f946 * h_5b2a35a620;
+        let h_02837f3f42 = T::c(-2.0) * h_92078ec555 * h_9dcd04426b;
+        let h_791af3ece6 = h_1d247a2d9f * h_2e533ffd02;
+        let h_5ec708e16a = h_02837f3f42 + h_791af3ece6;
+        let h_6f10400f64 = h_5ec708e16a * ramp_length;
+        let h_b332749d76 = h_18b77396d9 * h_89e613965b;
+        let h_0369fa89d5 = h_6f10400f64 + h_b332749d76;
+        let h_d45adb1b3b = h_0369fa89d5 * ramp_length;
+        let h_7c281b162e = h_92a878a95b + h_d45adb1b3b;
+        let h_f474b49000 = h_7c281b162e * ramp_length;
+        let h_cdca44c3c8 = h_c6cebe4a8b + h_f474b49000;
+        let k_d6c3e8bdf7 = h_cdca44c3c8;
+        let k_d7f8bd430e = h_a3590510a8;
+        let k_d8b05b021c = h_c78d706325;
+        let k_d92ee356d7 = h_b38bf18f49;
+        let k_da683f172b = h_97b0ffe6f3;
+        let k_da6840172b = h_bb0f577a3a;
+        let k_da6842172b = h_ce0c3f3b29;
+        let k_da6845172b = h_e70cad1b06;
+        let k_da93107645 = h_9e77c3aef0;
+        let k_dae6dbe894 = h_14e6468faf;
+        let k_db2075f090 = h_56b66b8d62;
+        let k_db20bae850 = h_f8bde8d180;
+        let k_dc4ba714eb = h_143af65805;
+        let k_dd61f9107f = ground_damping;
+        let k_dd61fc107f = ground_damping;
+        let k_e20ee655a0 = h_9e77c3aef0;
+        let k_e21cca2f87 = h_995bfa4f4e;
+        let k_e2c7ca14ee = h_3d978dbfe5;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_90c70ccb26 = T::c(4.0) * h_c550b291d2;
+        let h_827458ad21 = h_3f5f94e20c + h_90c70ccb26;
+        let h_cffce20d1e = h_827458ad21 * ramp_support;
+        let h_03e2bf992f = h_c1c5c3a5ac + h_cffce20d1e;
+        let h_f8c63c4ac6 = h_03e2bf992f * h_c0a22ca4b2;
+        let k_e3652a825a = h_f8c63c4ac6;
+        let k_e3d160843c = h_b07f281c51;
+        let k_e3d163843c = h_078c7409d9;
+        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
+        let h_c87ef0868e = h_c022b795ad + h_e38b5ca32d;
+        let h_a1abf83cb1 = h_c87ef0868e * ramp_length;
+        let k_e40900c3e7 = h_a1abf83cb1;
+        let k_e4ac1d53d4 = h_ce0c3f3b29;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_fc286750e3 = h_5598d9fb3e + h_8c461d9ab9;
+        let k_e4c7ca6ad2 = h_fc286750e3;
+        let k_e4ccf296a2 = h_1be2c1918e;
+        let k_e5a48b1a6e = h_4679d453a6;
+        let h_29dc30669a = -(h_569ff8d0b6);
+        let h_4a4d9767b3 = h_0ab7e72840 + h_e0a3ef142e;
+        let h_759aa54adb = -(h_4a4d9767b3);
+        let h_a963b01adb = h_0aad632840 + h_759aa54adb;
+        let h_ebeb04db27 = gravity * h_a963b01adb;
+        let h_f52f6e1286 = h_29dc30669a + h_ebeb04db27;
+        let k_e5eb0af87c = h_f52f6e1286;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e6de8be0db = h_75bf49695c;
+        let k_e7b6c2620d = h_c383476dc5;
+        let k_e7b6c5620d = h_04c4da379c;
+        let k_e7c4ddfc1e = h_a3590510a8;
+        let h_cccaa11305 = T::c(0.3333333333333333) * h_36da30f946;
+        let h_f91a60eadb = T::c(-0.16666666666666666) * h_64a3138809;
+        let h_414cfc417c = h_cccaa11305 + h_f91a60eadb;
+        let k_e7c79ae598 = h_414cfc417c;
+        let k_e95148a132 = h_f8bde8d180;
+        let h_c3fdaace24 = h_bb9fa26f7c * h_d847e5de7d;
+        let k_ea45958062 = h_c3fdaace24;
+        let k_eab0b97970 = h_bdf98313e2;
+        let k_eac820c486 = h_65a9ab02b6;
+        let h_4d52ecdc77 = T::c(-0.1) * h_87d2343fff;
+        let h_eb7f6aef01 = T::c(0.05238095238095238) * h_9ffefc4aa0;
+        let h_dc482e9027 = h_4d52ecdc77 + h_eb7f6aef01;
+        let h_977ab40207 = h_dc482e9027 * ramp_support;
+        let h_edac9b1561 = T::c(-0.014285714285714285) + h_977ab40207;
+        let h_0c75fa1c27 = h_7a402b5b5c * h_edac9b1561;
+        let k_eb01aa29f1 = h_0c75fa1c27;
+        let k_eb592f952c = h_cde47377ce;
+        let k_eb9bc41a2a = h_80c4a8f204;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
+        let k_ec3b1cb028 = h_c9de7fa8bb;
+        let k_ed0984a74e = h_bd0cf58eb2;
+        let k_ee9cc9f8be = h_b38bf18f49;
+        let k_eeb39407cd = h_9c9b9c1218;
+        let k_eeed68a406 = h_f9b3372307;
+        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef839286a3 = h_faaca557b1;
+        let k_ef839386a3 = h_e340285f14;
+        let k_ef839586a3 = h_d5ec698915;
+        let k_ef839886a3 = h_4263aca3ff;
+        let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
+        let k_ef96fb666f = h_b4404bac15;
+        let k_f189ff523c = h_c0e22941e5;
+        let k_f21c74fcf0 = h_967e269873;
+        let k_f233639235 = h_7129c4634e;
+        let k_f39fd44b6d = h_c407f865c1;
+        let k_f3b11d9553 = h_bdf98313e2;
+        let k_f3d16ec568 = h_ccbed13ec8;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f489a7fecd = h_5e1318094d;
+        let k_f4cb9c14f8 = h_391cb9eff0;
+        let k_f4de0ae233 = h_4d3c3cf3fb;
+        let k_f560e78276 = h_f8bde8d180;
+        let h_aff9247653 = h_1fee1cc90a * h_abe58db3c9;
+        let h_f9ffb2f2bc = T::c(-0.3333333333333333) * h_36d354f946;
+        let h_227d25ecbd = h_aff9247653 + h_f9ffb2f2bc;
+        let k_f65d1a7d03 = h_227d25ecbd;
+        let k_f7c61e6674 = h_3b03d724de;
+        let k_f823950da3 = h_6993fb5a90;
+        let k_f880e6d98b = h_ed95520d8d;
+        let k_f8905fc6d4 = h_98215528fe;
+        let k_f89060c6d4 = h_fda7dc28f5;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let k_f8cf2ba40c = h_9b8f73249c;
+        let k_f99daf8d7b = h_42fdd3beb0;
+        let k_f9c7cabaa5 = h_e79b9e4f87;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_c1652061af = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33;
+        let h_f3785bf74f = gravity * h_c1652061af;
+        let h_9a576c9f1a = h_9dbe4ca36b + h_f3785bf74f + h_fd74b42291;
+        let k_f9d9faa03c = h_9a576c9f1a;
+        let k_fa2a62c523 = h_cbbaf29e79;
+        let k_fa2a64c523 = h_7f181e8df4;
+        let k_fa2a65c523 = h_4550277760;
+        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
+        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
+        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
+        let h_f5cdd051c3 = T::c(-0.6666666666666666) * h_eaa9498167;
+        let h_4b1b04ff05 = h_0246c1dfbe + h_f5cdd051c3;
+        let h_07b6028e45 = h_4b1b04ff05 * ramp_length;
+        let k_fa2a67c523 = h_07b6028e45;
+        let h_131c27094f = T::c(0.5) * carriage_mass;
+        let k_fa8c33ea3d = h_131c27094f;
+        let k_fadac9146f = h_ce0c3f3b29;
+        let k_fadacc146f = h_97b0ffe6f3;
+        let k_fbc03feabd = h_ccbed13ec8;
+        let h_c54af230c2 = -(h_ac4c4c3215);
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_5e9dcbb9fa = -(h_585a76e8bc);
+        let h_e0c10340db = h_42d3ff96dd + h_5e9dcbb9fa;
+        let h_f7c992a4e0 = gravity * h_e0c10340db;
+        let h_5213836a6d = h_c54af230c2 + h_f7c992a4e0;
+        let k_fbef89d92a = h_5213836a6d;
+        let h_a33ea402b7 = h_03e2bf992f * h_f8cff2ec95;
+        let k_fd2d014617 = h_a33ea402b7;
+        let k_fdb3eb3897 = h_4263aca3ff;
         Prepared {
             gravity,
             chassis_mass,
@@ -3006,804 +3892,544 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
-            h_1748819521,
-            h_7a402b5b5c,
-            h_54ce4ccc21,
-            h_af693278f2,
-            h_00a92dd8c3,
-            h_5971121d5f,
-            h_0797f68aef,
-            h_42f2602eec,
-            h_71797d61e8,
-            h_0188fd8430,
-            h_bb9fa26f7c,
-            h_dcc9016816,
-            h_d16e7331ff,
-            h_342e9b834a,
-            h_a862679693,
-            h_919cbba54a,
-            h_48045c1351,
-            h_df1d65b4fb,
-            h_c0a22ca4b2,
-            h_f8cff2ec95,
-            h_295ab40543,
-            h_052e8da243,
-            h_1fee1cc90a,
-            h_97104deaa6,
-            h_9dcd04426b,
-            h_49afa657a2,
-            h_0616d34d5f,
-            h_6116794c7e,
-            h_0da615611b,
-            h_5ec9703597,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_07a9ea4683,
-            h_0ab7e72840,
-            h_0b5647693e,
-            h_0b606b693e,
-            h_fb99ddbe5c,
-            h_0ca49569f6,
-            h_a272403f70,
-            h_28154c7629,
-            h_77c8e3be9f,
-            h_21e9c9c221,
-            h_2318376db4,
-            h_9ffefc4aa0,
-            h_54124f950c,
-            h_b03011e81a,
-            h_3d4163b9a1,
-            h_af65d6e2f2,
-            h_6a512a8187,
-            h_43138696bd,
-            h_9923dbf3f1,
-            h_71a17f4947,
-            h_9faa9f1796,
-            h_49de9da116,
-            h_c2ef46d381,
-            h_70401606d2,
-            h_de8d3fc6c2,
-            h_b9ca03f5c8,
-            h_2700e14367,
-            h_489487a9e7,
-            h_0469810c10,
-            h_68023a5fb3,
-            h_8c25c8eba1,
-            h_4e75fd6ec2,
-            h_bb417a9728,
-            h_45565a5aef,
-            h_7eac800008,
-            h_468baa57eb,
-            h_9f588371a8,
-            h_958878b1b9,
-            h_e07c74bb34,
-            h_0e1d485ad2,
-            h_1f00febf80,
-            h_3c1325540e,
-            h_55c2bdae81,
-            h_d24a0eb08c,
-            h_4a3a26ec29,
-            h_0735d39b9b,
-            h_4d447ee8fd,
-            h_bd6a2566c8,
-            h_70141b43a5,
-            h_e4d1d4ebf5,
-            h_fa7f9cf456,
-            h_55ab1552b7,
-            h_bc1c56f4b5,
-            h_fa5fc8e786,
-            h_14c7042a85,
-            h_5ddcd9e367,
-            h_5175444006,
-            h_8ddcbc886b,
-            h_278d52cc6b,
-            h_3c132b9cde,
-            h_7e6e3a6ae1,
-            h_b67bef4d7e,
-            h_3a7b8c95ba,
-            h_a321e002ef,
-            h_bf6e573563,
-            h_0081aa224b,
-            h_a1c1556de7,
-            h_5df7a9ea60,
-            h_46b067f4a1,
-            h_a86135c5da,
-            h_d0d4e347a2,
-            h_61787c1a6a,
-            h_9157c19ba9,
-            h_fdac39ae61,
-            h_ce6b30cdbb,
-            h_93cdbf615c,
-            h_fe0fbf578a,
-            h_adde983e86,
-            h_726074cfc8,
-            h_27424f861c,
-            h_077dffc10e,
-            h_3708d58b00,
-            h_5523ee55e2,
-            h_99b467408d,
-            h_c50b136dc6,
-            h_89140a56ff,
-            h_1a5ca01678,
-            h_d04b83dc84,
-            h_1009feb822,
-            h_77c7027acc,
-            h_130d0bbd52,
-            h_adf94cd3c4,
-            h_23c00a2b54,
-            h_13c862876b,
-            h_757b781cd7,
-            h_2738090a83,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_b19c6358f1,
-            h_14cf452b0d,
-            h_0886cfb077,
-            h_2e8841cd71,
-            h_64a3138809,
-            h_768825418a,
-            h_8f292a18d6,
-            h_fcdfd062cd,
-            h_7cd6f63e21,
-            h_1599b464f2,
-            h_50af629c46,
-            h_6b84873ef1,
-            h_2a58a79ba9,
-            h_73b754fed9,
-            h_96ff040628,
-            h_81cae98e37,
-            h_a4f71c78c3,
-            h_161d94941e,
-            h_401f615901,
-            h_2e56487a2b,
-            h_53e8f54f51,
-            h_7d526324b6,
-            h_cb31ff42be,
-            h_16472a1af0,
-            h_b5671880b7,
-            h_48456cd35e,
-            h_7b8d99f1a3,
-            h_8848f41800,
-            h_cc670909f4,
-            h_18d84ec9b9,
-            h_77872a87cf,
-            h_15baeaf1c7,
-            h_7da40c1705,
-            h_9af506dbaf,
-            h_72dd334d0b,
-            h_1a1728ca22,
-            h_1a3d66ffaa,
-            h_a3e26267b5,
-            h_bc17e8da07,
-            h_002bf098a0,
-            h_06f91e791b,
-            h_0bbc4b3c96,
-            h_0ca66d9e61,
-            h_0280af5e46,
-            h_2fa195ae94,
-            h_2186d32e2d,
-            h_4d6bbda9a8,
-            h_4cc9f62794,
-            h_c6d92108b1,
-            h_13c58cc091,
-            h_5a53c5fa64,
-            h_76bb96b673,
-            h_3943f863fa,
-            h_503bd9b92a,
-            h_e7a94069d6,
-            h_12bd8676ce,
-            h_46cda6b663,
-            h_cabc2a057f,
-            h_50b7f0264f,
-            h_5e2f11d8b8,
-            h_cee5ebf400,
-            h_a91799b4d0,
-            h_9f37828868,
-            h_0140fa4df0,
-            h_9a5a0ca8fa,
-            h_13bc18da6b,
-            h_87820417f7,
-            h_6c276dc3b7,
-            h_2680f4bf39,
-            h_5259e7fcd5,
-            h_1a0bb703d4,
-            h_5e7908341e,
-            h_a56365d73d,
-            h_c20b0b238c,
-            h_032dc41047,
-            h_39e9b3f66d,
-            h_2021051025,
-            h_396cd370e2,
-            h_c10582fc55,
-            h_34aa2adea0,
-            h_46e45d86c1,
-            h_1a8226f729,
-            h_98215528fe,
-            h_1be2c1918e,
-            h_3306d3d848,
-            h_5508b30e94,
-            h_98704c943d,
-            h_000ae8d525,
-            h_620db3d190,
-            h_e0aa23bfaa,
-            h_da8628fa83,
-            h_2e533ffd02,
-            h_79f34ab3d9,
-            h_522de4af53,
-            h_f96e560eac,
-            h_0127de4b8b,
-            h_52e7911c55,
-            h_7ca6ad0536,
-            h_c79376ad46,
-            h_c538eca1d5,
-            h_7b9ba85b1b,
-            h_0c86e93fca,
-            h_5ba2156ea9,
-            h_00d55f2179,
-            h_9826bfc815,
-            h_21e884bf55,
-            h_f39feb7bf9,
-            h_0b126a410e,
-            h_8315247e9c,
-            h_5fa5aee693,
-            h_7ca22cbc56,
-            h_ba9782b88f,
-            h_0db73a92ee,
-            h_f0c7ff4e6e,
-            h_92da01d083,
-            h_b839fb93c6,
-            h_ff15fe5f97,
-            h_2f5997e8b5,
-            h_b04482ee9e,
-            h_ca5999fa1f,
-            h_694342361e,
-            h_a6f105cdcd,
-            h_5fee21deb1,
-            h_fd51781d66,
-            h_1c1156e722,
-            h_38fc3f0147,
-            h_8a2f88d58b,
-            h_1da41d125a,
-            h_1c78442550,
-            h_1eee1147ef,
-            h_21b536a3ca,
-            h_6f2734b530,
-            h_740cae9db3,
-            h_9129d0fda6,
-            h_366b8ba78b,
-            h_06414b97b3,
-            h_6a413240d0,
-            h_d160077d4f,
-            h_8b6d8772dc,
-            h_d6e2cfca3b,
-            h_6e39b043d4,
-            h_137291fae4,
-            h_b9585ac255,
-            h_5b2a35a620,
-            h_ae13aa260f,
-            h_e19ab297a1,
-            h_2d086ee732,
-            h_20c3b130d2,
-            h_88d4395d2b,
-            h_697a7c65e5,
-            h_296b48841e,
-            h_4b2426215e,
-            h_79a79670a9,
-            h_3481b8bc73,
-            h_63cb4be877,
-            h_2ba9f32da0,
-            h_94e4474458,
-            h_e3403376eb,
-            h_ee5dd7bd73,
-            h_f79665857c,
-            h_b0ef14361c,
-            h_21c85ad89f,
-            h_97819dbdd0,
-            h_bfbc4d46c8,
-            h_d10863ccad,
-            h_7a200f9659,
-            h_b4a3bca409,
-            h_a41de9a148,
-            h_8cb66c21a6,
-            h_350c378512,
-            h_4bcb14ced1,
-            h_49bde30efa,
-            h_d73df65a3f,
-            h_afb9c7a637,
-            h_fe7ea67613,
-            h_1c2705cfbd,
-            h_73feb7249f,
-            h_3d892161e4,
-            h_f0a053a089,
-            h_693f5c8969,
-            h_f3c4c5c120,
-            h_12b41d3b55,
-            h_50ff316469,
-            h_9ecff5f046,
-            h_ab665e409a,
-            h_361f62e1e1,
-            h_e1ef6bc3fa,
-            h_77027b8b3a,
-            h_3e2a6acc44,
-            h_b82de15306,
-            h_226ffff949,
-            h_54789aa3f0,
-            h_674b29f070,
-            h_3f889ab151,
-            h_18b77396d9,
-            h_281641d92f,
-            h_9160ecaefc,
-            h_1f51cc14c8,
-            h_928098c3cb,
-            h_d892f80e32,
-            h_a613e47936,
-            h_6c1c6a4606,
-            h_b8e89d6246,
-            h_841e1098f0,
-            h_dc92c4c8e5,
-            h_4c8582ac49,
-            h_23905b835c,
-            h_0aad632840,
-            h_367da36714,
-            h_56b66b8d62,
-            h_214b01b72a,
-            h_8cf89c6b89,
-            h_e6fef619ed,
-            h_1c30d8aeff,
-            h_24829c7498,
-            h_deedda7570,
-            h_17699b4622,
-            h_284ef7b0b5,
-            h_2928506161,
-            h_2a1175d8dd,
-            h_a3fd57e3d2,
-            h_ef234cea9f,
-            h_2b54874cb9,
-            h_3fb547b848,
-            h_1cd4fb68d8,
-            h_f255fb505b,
-            h_2749a85897,
-            h_e0be8af4e7,
-            h_b0257a14ea,
-            h_28312f2d2d,
-            h_03e61b54cf,
-            h_e3cfb48878,
-            h_337f58c368,
-            h_50abce262a,
-            h_975f94691a,
-            h_45f2856360,
-            h_ff1f6d2eac,
-            h_2b501f78eb,
-            h_e14fd72b95,
-            h_2be218d080,
-            h_2d0ec2fd3e,
-            h_2dc450f8db,
-            h_6f7c5d0550,
-            h_2e81cc36e2,
-            h_3028dab2c2,
-            h_30df35cf1b,
-            h_c8b0411471,
-            h_0dff18f4ea,
-            h_7f27542c4e,
-            h_733f19333c,
-            h_f42904ec0d,
-            h_7725665371,
-            h_32484e577f,
-            h_78aa5ab5a7,
-            h_cd3c155089,
-            h_a1b083d044,
-            h_334b2f8871,
-            h_a10daae97e,
-            h_cd39cf4787,
-            h_1c03f84ceb,
-            h_7be93ec185,
-            h_ac28b3389d,
-            h_03226bebaa,
-            h_53559bda41,
-            h_3781cad1ab,
-            h_685c53da56,
-            h_4482a55bcf,
-            h_34758b939f,
-            h_92190f905e,
-            h_f6909190da,
-            h_8951129ce6,
-            h_b421b4c4b6,
-            h_adc3340d71,
-            h_39c145f206,
-            h_76821df74b,
-            h_e605b0b44c,
-            h_3a2dd1bec2,
-            h_5672c3d5ef,
-            h_3c1068bf1d,
-            h_3c28d904ca,
-            h_00b50a5bf0,
-            h_2fdea6c868,
-            h_4d1e871155,
-            h_576054b52f,
-            h_d679748a06,
-            h_2f4e452a63,
-            h_db2b8b85df,
-            h_e08f50d113,
-            h_0f5f5bfd15,
-            h_47f75ac8a1,
-            h_236e3b6dd1,
-            h_873abc734f,
-            h_c5aa1095e3,
-            h_14ace61be1,
-            h_1ac574f6a6,
-            h_205965c7a0,
-            h_3c47ec0832,
-            h_cda7c745bb,
-            h_335f1efe9c,
-            h_790420f560,
-            h_798748df92,
-            h_b39d4ba592,
-            h_54e69b7594,
-            h_3d777ada69,
-            h_c57cd3ecdd,
-            h_a82e457895,
-            h_3fbca03b1d,
-            h_812ea82cd7,
-            h_a42b851733,
-            h_3ee6451ea6,
-            h_6c1d9d852a,
-            h_f3d0a4d839,
-            h_4275b27119,
-            h_139461169d,
-            h_02e55d5bc1,
-            h_97ed1c708f,
-            h_a9675d2eb4,
-            h_5a58d6506a,
-            h_b481d84cc7,
-            h_25715299fc,
-            h_6fc0cd2daa,
-            h_d271e0bced,
-            h_da03d5e325,
-            h_7c11d458af,
-            h_9039208701,
-            h_42b179262a,
-            h_43bde59b47,
-            h_44101bc23a,
-            h_d9d31bb91b,
-            h_c268085074,
-            h_3e89a19c0a,
-            h_5c42c6b44d,
-            h_98d2e563a8,
-            h_ec77304427,
-            h_f6025b0959,
-            h_fd02ff3a85,
-            h_ce908e55dc,
-            h_fc81109117,
-            h_f6d5eb10c9,
-            h_d8a53f2e26,
-            h_105d30e72b,
-            h_2ebe4218de,
-            h_0b4c13e37f,
-            h_21a0a344fb,
-            h_adb0f9d7e7,
-            h_de57fc8c27,
-            h_741b407c63,
-            h_f821ec87b4,
-            h_5e8748b23d,
-            h_6467a6ac42,
-            h_840d93a03a,
-            h_417fd95a57,
-            h_46c8e0b3d1,
-            h_4820ede338,
-            h_475b0c0bd9,
-            h_4927dce37d,
-            h_4a8fc04e40,
-            h_90bd4ca55e,
-            h_18c4cc638a,
-            h_b2670c8c70,
-            h_4addc5adbf,
-            h_9c5b34ea40,
-            h_87d2343fff,
-            h_d7c8ae39d1,
-            h_43bd2eb007,
-            h_3d097b7eb5,
-            h_e731297ad0,
-            h_0f450f1634,
-            h_4afd9f941f,
-            h_46598cd26e,
-            h_8f37ad3e8e,
-            h_457256a5eb,
-            h_a3151263bb,
-            h_73f5a185ef,
-            h_4f3bd5fdb3,
-            h_4ff2bb5990,
-            h_55f4db825f,
-            h_f6c0ee8227,
-            h_6ed93613c2,
-            h_58248eff92,
-            h_aec0de7055,
-            h_599a1011ec,
-            h_5c4b5c867f,
-            h_5e862e711c,
-            h_ad42af8da6,
-            h_3c239a2b99,
-            h_785c08c0ea,
-            h_5fa63fb420,
-            h_60ad9e1a2e,
-            h_a196e4faae,
-            h_f782350de8,
-            h_4f2f0e0b76,
-            h_619bf86ac1,
-            h_64238fdb2a,
-            h_6452a9b4ca,
-            h_64aa0f8809,
-            h_651c2cdd48,
-            h_65a9c51005,
-            h_65ed78f8ac,
-            h_b9059d49f9,
-            h_377225a4a1,
-            h_6a14a3debe,
-            h_6d98f0aa6d,
-            h_8855873e11,
-            h_b9373cf0e6,
-            h_bb8c0fce9e,
-            h_0de1d2b80a,
-            h_1ccfb350a4,
-            h_8c432d0e29,
-            h_575bb0f13c,
-            h_8af1bd95c0,
-            h_5c09821722,
-            h_0cf7a4437c,
-            h_bfc456dc4f,
-            h_e61e23fc90,
-            h_3ee5b0a529,
-            h_9c42cc0352,
-            h_45f39ed48a,
-            h_63efa2fea8,
-            h_a690f4e8e1,
-            h_e12cbcf935,
-            h_dfb4ea4cb1,
-            h_f2364194dd,
-            h_c5c7e8bbc5,
-            h_8671cc99a6,
-            h_bbdab45f3f,
-            h_9247c0c720,
-            h_5f84de386e,
-            h_8a3880b878,
-            h_baf0fa88d4,
-            h_4c5faea34b,
-            h_6f91f47590,
-            h_3e83dfd3a2,
-            h_459c482dc2,
-            h_c3c37e7a75,
-            h_c60fa9e419,
-            h_df307337fc,
-            h_a5aa99eb1d,
-            h_fdbdf072f8,
-            h_ef62d884b5,
-            h_3ec700d1d5,
-            h_aa71086fbf,
-            h_79effac30c,
-            h_33b407e11f,
-            h_1a0580a27c,
-            h_e4ff29ccce,
-            h_78a6da632e,
-            h_704e87d6d7,
-            h_01d07ccc31,
-            h_2e81b5cd71,
-            h_4be541c5e8,
-            h_d0c957575f,
-            h_70ceb24978,
-            h_7129c4634e,
-            h_164e160751,
-            h_72cf862531,
-            h_bdd898663c,
-            h_7a358e6a5f,
-            h_22f8e1dfdf,
-            h_21e9d54b25,
-            h_5746a7b5d8,
-            h_d1f6cc910d,
-            h_030727371b,
-            h_fa13debbae,
-            h_2fcf2edba9,
-            h_ef67539011,
-            h_76df2c2882,
-            h_c4bb37a8bc,
-            h_3c8e838394,
-            h_7eec3b745e,
-            h_87c54e81ca,
-            h_16f4b62a5e,
-            h_1ff7b6a927,
-            h_2eac4aecfb,
-            h_40930423d1,
-            h_ca23fb440e,
-            h_e49ee6dbc5,
-            h_9298ce3bd8,
-            h_72fd8b9629,
-            h_9b88daa217,
-            h_f18a3663eb,
-            h_d8a9714eb5,
-            h_bd9711fad1,
-            h_7638a36f09,
-            h_7786afbb1b,
-            h_d483bddb69,
-            h_77d7539ee5,
-            h_7b5538fcbf,
-            h_7ef4a45685,
-            h_80537bf44e,
-            h_8391c7b772,
-            h_8452a56d8e,
-            h_8532558bc9,
-            h_875ef1f1d0,
-            h_eedb6a112e,
-            h_877a57234b,
-            h_7228565c2c,
-            h_8793907c2c,
-            h_36d354f946,
-            h_ec5e9f6bcd,
-            h_94954c5f00,
-            h_8b7ca51de3,
-            h_8f21f83c47,
-            h_912d421aa0,
-            h_91f4fcda97,
-            h_92b18cfa15,
-            h_044e667577,
-            h_a548681f41,
-            h_eedb84b797,
-            h_c31c3ccdbf,
-            h_499880c505,
-            h_7e2218fea6,
-            h_43cdd16907,
-            h_3c60763b0d,
-            h_4ce94f4943,
-            h_1c677dad29,
-            h_4ddfdfa1ff,
-            h_92daca1c82,
-            h_cc6c7cef9e,
-            h_9404350974,
-            h_74277aa81a,
-            h_fda7dc28f5,
-            h_95d1d7678b,
-            h_9b8f73249c,
-            h_9cac9dce47,
-            h_9cfa994302,
-            h_9e77c3aef0,
-            h_36da30f946,
-            h_92a878a95b,
-            h_678389a2f9,
-            h_a75ccaa9b7,
-            h_70b2235a55,
-            h_85a7202bb5,
-            h_89e613965b,
-            h_b332749d76,
-            h_71e1cbddd5,
-            h_a5fdd21a06,
-            h_b2bd848f16,
-            h_13159a4589,
-            h_156a67efe0,
-            h_a259b72b77,
-            h_f8ac76b50e,
-            h_30e4801880,
-            h_485256fd55,
-            h_a7150b578f,
-            h_a7deb0a953,
-            h_24b1f7082b,
-            h_8a21cdc6c3,
-            h_aac3c974b0,
-            h_aea501a642,
-            h_af5d5c9fbf,
-            h_b119ca93db,
-            h_b1dd140057,
-            h_b59a088557,
-            h_262e86eaea,
-            h_70141986fa,
-            h_d927b20026,
-            h_22160ba4e2,
-            h_277c0d9211,
-            h_ba2856589c,
-            h_bb75f7d7a1,
-            h_bbb5a7d338,
-            h_c9d142b208,
-            h_c02e5d6dad,
-            h_3d4bf4e579,
-            h_3e753c3af7,
-            h_f69fc0d91c,
-            h_200c090186,
-            h_5df617f379,
-            h_5146167556,
-            h_33a18331a4,
-            h_e909e0d662,
-            h_614139ae23,
-            h_d357e0f22f,
-            h_d6ea9b2625,
-            h_c691a58e8c,
-            h_118f5f4f26,
-            h_b72cc5dd16,
-            h_ccf271a1b8,
-            h_7779d47702,
-            h_13f647bfb3,
-            h_e95d3e3d2d,
-            h_fecdf6a78e,
-            h_fe78fd877a,
-            h_505df53156,
-            h_f67e472249,
-            h_63ff71d3d4,
-            h_c6d7b678fe,
-            h_c86f693927,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_930be219a3,
-            h_31928e0e60,
-            h_3311ad1c93,
-            h_813c2804ce,
-            h_fd74b42291,
-            h_c8c1c9b3bc,
-            h_39d69992d5,
-            h_c8ffc152e7,
-            h_763e409273,
-            h_c956289752,
-            h_ca5457b975,
-            h_39d23ec730,
-            h_b9329f749e,
-            h_df3c71a0c9,
-            h_05a98acd6a,
-            h_c707972a27,
-            h_cbc424ed62,
-            h_ccbed13ec8,
-            h_d0fb3e9ec6,
-            h_725fd782fd,
-            h_d1fb7d2da5,
-            h_d20622289d,
-            h_d27f2de3ed,
-            h_d2f4a37bc3,
-            h_d7e4aff5b8,
-            h_d806b023bf,
-            h_1563ebefe0,
-            h_00ec39237b,
-            h_8d85e0d502,
-            h_763b7940f5,
-            h_a047c962df,
-            h_10298cd54e,
-            h_a09c664bfe,
-            h_ca0b8e6a4c,
-            h_082a244db0,
-            h_c03dfcce47,
-            h_69a061091a,
-            h_d839f32ade,
-            h_d8900462eb,
-            h_d92ec79f0b,
-            h_d9c03e4a51,
-            h_da5f2856da,
-            h_dc1a7f77cf,
-            h_dcf76ed578,
-            h_de5d78fe00,
-            h_e159fb2b95,
-            h_e1b56106e8,
-            h_e4654284ef,
-            h_e760dd9486,
-            h_e78d84c97e,
-            h_e87b450dc8,
-            h_e9235c3a32,
             h_ea1fb527ac,
-            h_b2fd87a6f4,
-            h_eb664e2486,
-            h_ebabe063c9,
-            h_edab4337ca,
-            h_ee025faf82,
-            h_ee79312363,
-            h_f0ab53e620,
-            h_eeff3ee8e5,
-            h_f2230099b1,
-            h_f2d1e6fdbf,
-            h_f2ed32f91b,
-            h_f486922fde,
-            h_f50c8dbe84,
-            h_f8064a4fc4,
-            h_fb9edb394d,
-            h_fcde442cc7,
-            h_fdf627f2d7,
+            k_00173aa410,
+            k_01c252c163,
+            k_0201bc30d3,
+            k_028a8bd8a0,
+            k_036c51c821,
+            k_039788ec1d,
+            k_03aef29aff,
+            k_03cd25e58a,
+            k_03e14ea735,
+            k_03e153a735,
+            k_046fb40702,
+            k_04f60f76bf,
+            k_05b4efa34a,
+            k_06c38d7605,
+            k_06f02362a2,
+            k_07bb5ce23e,
+            k_081556eedb,
+            k_081559eedb,
+            k_0892c63a17,
+            k_08a5aa658d,
+            k_08cd940edb,
+            k_08cd970edb,
+            k_0a743eb88c,
+            k_0c0f4a8fa2,
+            k_0c1768a99f,
+            k_0c7d854371,
+            k_0cbdd3b132,
+            k_0cdea79358,
+            k_0cdeaa9358,
+            k_0d5232f899,
+            k_0eb6799831,
+            k_0f111fe242,
+            k_0f801711b1,
+            k_0f83689d96,
+            k_0fd4641968,
+            k_0fd4671968,
+            k_0febb2a049,
+            k_10180218d2,
+            k_11175297e3,
+            k_11175797e3,
+            k_125ed53565,
+            k_12d7460700,
+            k_12d7480700,
+            k_12d7490700,
+            k_12d74b0700,
+            k_12f4a4a41b,
+            k_13056e5873,
+            k_137c933399,
+            k_137c953399,
+            k_137c963399,
+            k_13bc58a2d2,
+            k_13c71064d3,
+            k_148e07b072,
+            k_15264fc4a9,
+            k_152650c4a9,
+            k_152651c4a9,
+            k_152656c4a9,
+            k_15331ea9c7,
+            k_156e5de194,
+            k_15ff8cad59,
+            k_15ff8dad59,
+            k_15ff8ead59,
+            k_15ff8fad59,
+            k_16257770e1,
+            k_16257c70e1,
+            k_16c39d90ad,
+            k_19e2f34dbb,
+            k_19e2f44dbb,
+            k_1a4a47a41f,
+            k_1b2fc87421,
+            k_1b2fcd7421,
+            k_1bf6c900c3,
+            k_1cdaddf1cc,
+            k_1d769e6ee9,
+            k_1d9296dc30,
+            k_1e7a34baed,
+            k_1f941fe7ed,
+            k_20166b1629,
+            k_203b69e24c,
+            k_205032b956,
+            k_207be83140,
+            k_20e0fc7ec2,
+            k_21989fa62a,
+            k_21ea066c4e,
+            k_230d11a24e,
+            k_24352e9bfc,
+            k_244e63b195,
+            k_248f64c65d,
+            k_2578f0947d,
+            k_2578f2947d,
+            k_2578f3947d,
+            k_2578f5947d,
+            k_25aeb18550,
+            k_25aeb28550,
+            k_26dd7d0c31,
+            k_26dd800c31,
+            k_280af17eb8,
+            k_2817f065f3,
+            k_2a86b2f597,
+            k_2a917415a4,
+            k_2aa0d3a6cc,
+            k_2b4633da29,
+            k_2b7499a428,
+            k_2b8af19c00,
+            k_2c5e9100df,
+            k_2c9ee1100e,
+            k_2c9ee4100e,
+            k_2cce799636,
+            k_2cce7c9636,
+            k_2d0040d47b,
+            k_2d5eb40432,
+            k_2d6bc517f6,
+            k_2e1ca87e88,
+            k_2e621ca3fb,
+            k_316c901042,
+            k_321604639a,
+            k_326402e2c8,
+            k_328873d9ea,
+            k_3385f2c4b6,
+            k_33b8b455b7,
+            k_33b8b755b7,
+            k_33c535b19d,
+            k_34a5f8cbaf,
+            k_34f87544f2,
+            k_35b36fbc0b,
+            k_36ddef2e2f,
+            k_37374b76a7,
+            k_3755bf0b4b,
+            k_3755c00b4b,
+            k_37f89fb430,
+            k_3842eb3abf,
+            k_3847a33c15,
+            k_38ba9a9c8d,
+            k_38cb5ab00b,
+            k_3917cb7c3f,
+            k_3a07797809,
+            k_3a207400d8,
+            k_3a207900d8,
+            k_3a968516d6,
+            k_3ac37454b5,
+            k_3b4eea89b2,
+            k_3bc381a5fe,
+            k_3c2e64d13d,
+            k_3cb4c39c0a,
+            k_3d21fb4ad7,
+            k_3dec46ecdb,
+            k_3dfb670e81,
+            k_3e4a3d2f16,
+            k_3feb833930,
+            k_405638bce0,
+            k_405639035a,
+            k_4105c86987,
+            k_4105c96987,
+            k_4105ca6987,
+            k_410c79d6b7,
+            k_42a4ad89b5,
+            k_438f04148a,
+            k_4439aaec7f,
+            k_4762ea9c10,
+            k_47ea8c388e,
+            k_493dfd51d1,
+            k_493dfe51d1,
+            k_49a127ab43,
+            k_49eb898936,
+            k_4b26189766,
+            k_4b52294c8c,
+            k_4bd22302f9,
+            k_4c35cb9b5e,
+            k_4ca08418d7,
+            k_4ca08518d7,
+            k_4ca08618d7,
+            k_4ca08718d7,
+            k_4d46bb49b8,
+            k_4d5e9f9afa,
+            k_4e2c087ea4,
+            k_4eb3e22fe7,
+            k_4eb3e32fe7,
+            k_4eb3e42fe7,
+            k_4eb3e52fe7,
+            k_4f762597a4,
+            k_4f9105feed,
+            k_4fab22b1ad,
+            k_50a048898c,
+            k_516b8d4273,
+            k_5183c758dd,
+            k_5183c858dd,
+            k_5186b7ebb5,
+            k_527959376f,
+            k_52795a376f,
+            k_52795b376f,
+            k_52a25929f8,
+            k_53cfebd969,
+            k_553fd90650,
+            k_553fde0650,
+            k_55818fb105,
+            k_560dade499,
+            k_560daee499,
+            k_560dafe499,
+            k_562922dd78,
+            k_56da3c9c18,
+            k_56f351b1b1,
+            k_580851470b,
+            k_583ab465ed,
+            k_58a17207a1,
+            k_58bf854d3f,
+            k_5b05b96a2c,
+            k_5b05ba6a2c,
+            k_5bca342ef8,
+            k_5c50629770,
+            k_5c6da26916,
+            k_5c6da36916,
+            k_5c6da46916,
+            k_5c6da56916,
+            k_5c9cd28ec3,
+            k_5cd3f6998c,
+            k_5e528ba0e1,
+            k_5e656c378b,
+            k_5e6fb11a00,
+            k_5edd6c1434,
+            k_5f2274b1b5,
+            k_5f955aeb1f,
+            k_60b17fa53c,
+            k_60e5ca7a14,
+            k_61a63ffe87,
+            k_61d38f1426,
+            k_62028b53d4,
+            k_624e54aa62,
+            k_624e55aa62,
+            k_624e56aa62,
+            k_633233f381,
+            k_633235f381,
+            k_633236f381,
+            k_633238f381,
+            k_6343686146,
+            k_6359dcd9f7,
+            k_63a6059774,
+            k_63fd01cd5e,
+            k_6431512996,
+            k_6472e3e397,
+            k_64bf1f8d5f,
+            k_65bcc7a525,
+            k_65de8cc44d,
+            k_6640df3c58,
+            k_672b28d3ba,
+            k_67cc5bc4e6,
+            k_68c5530fcd,
+            k_68c5560fcd,
+            k_691422cc40,
+            k_69ac69f511,
+            k_6ad6239f71,
+            k_6ba29d0cb2,
+            k_6ba99c3cee,
+            k_6d608cfb59,
+            k_6dd3d8ea30,
+            k_6e6828019d,
+            k_6ee3ae054d,
+            k_6fd08d6409,
+            k_6fd08e6409,
+            k_6fd08f6409,
+            k_6fe0e2cbc9,
+            k_70e65bedaa,
+            k_70e65eedaa,
+            k_7209ef9df8,
+            k_726c3dafea,
+            k_726ea85237,
+            k_7378362581,
+            k_73b7f92bd5,
+            k_745805888e,
+            k_75d2ac732b,
+            k_75dc4cd170,
+            k_766bd36bab,
+            k_766bd56bab,
+            k_766bd66bab,
+            k_766bd86bab,
+            k_768357977f,
+            k_77da37cabe,
+            k_7866e00eda,
+            k_786c50beee,
+            k_786c51beee,
+            k_7942dfe173,
+            k_79ac8fede4,
+            k_79af5efc44,
+            k_7a69981450,
+            k_7abc2e1c3b,
+            k_7abc2f1c3b,
+            k_7abc311c3b,
+            k_7abc341c3b,
+            k_7b22dced88,
+            k_7b95632626,
+            k_7b95682626,
+            k_7b9faf94cc,
+            k_7be4bf5857,
+            k_7bfce608ee,
+            k_7bfce908ee,
+            k_7ceb284ab0,
+            k_7d3446143a,
+            k_7f61fa587c,
+            k_7f61ff587c,
+            k_7f736f19c9,
+            k_7f74213e67,
+            k_7f74223e67,
+            k_7f74233e67,
+            k_7fbd6549d3,
+            k_83347cd0ab,
+            k_833481d0ab,
+            k_833482d0ab,
+            k_833483d0ab,
+            k_83707ffca4,
+            k_837080fca4,
+            k_83aebaf72f,
+            k_83e8d07b3a,
+            k_85297f6c7a,
+            k_853aa87b41,
+            k_85a77af39c,
+            k_86150b2d27,
+            k_875d622203,
+            k_875d632203,
+            k_875d642203,
+            k_88f555a696,
+            k_8954e53031,
+            k_8a0ec0f2de,
+            k_8b0c54fb19,
+            k_8b29212920,
+            k_8d0f61948f,
+            k_8d16021c6e,
+            k_8d16051c6e,
+            k_8d8ce5e547,
+            k_8dd5a44439,
+            k_8e99a867ff,
+            k_8eb1f09c81,
+            k_8f8d6f1dec,
+            k_8fac629698,
+            k_90b36d5eee,
+            k_90b9b9a685,
+            k_9178336308,
+            k_91fa786ebe,
+            k_9250be7cb2,
+            k_93404d821e,
+            k_96c8eb6803,
+            k_982b201843,
+            k_986fdf9086,
+            k_9965549067,
+            k_9997e824c7,
+            k_9be8ab0bd1,
+            k_9be8b00bd1,
+            k_9c58f905ed,
+            k_9d176a6d32,
+            k_9d9bfb1304,
+            k_9dbdb42fcd,
+            k_9dea713861,
+            k_9e760391cd,
+            k_9fa71250a8,
+            k_a01b3df69d,
+            k_a212def8bd,
+            k_a212dff8bd,
+            k_a212e1f8bd,
+            k_a54c2fa192,
+            k_a5bd8dfee0,
+            k_a5d7030855,
+            k_a5e4dc1f3b,
+            k_a67fbbeda0,
+            k_a6ba1d955e,
+            k_a6e9e3c42c,
+            k_a6e9e8c42c,
+            k_a729aab06b,
+            k_a729adb06b,
+            k_a7a124a1b3,
+            k_a7a125a1b3,
+            k_a8ccbd680d,
+            k_a9b3481820,
+            k_aaa446a6c6,
+            k_aaa8d252c1,
+            k_ab790062cf,
+            k_ad58bc26e6,
+            k_adc7eaeda4,
+            k_af9bba298e,
+            k_afef5f4ab1,
+            k_afef644ab1,
+            k_b070e82527,
+            k_b070ea2527,
+            k_b070eb2527,
+            k_b08390147d,
+            k_b0d8d412f8,
+            k_b14d27451a,
+            k_b1f52362d2,
+            k_b202f6e11f,
+            k_b202f7e11f,
+            k_b202f9e11f,
+            k_b296a2bc2b,
+            k_b2a0e46813,
+            k_b3bb02e25b,
+            k_b595ee8531,
+            k_b659068b42,
+            k_b6590b8b42,
+            k_b7aa0dedaa,
+            k_b7af367183,
+            k_b93afd5c2c,
+            k_b94b1c3689,
+            k_b98af6a731,
+            k_b9f6876817,
+            k_ba010f12ee,
+            k_ba6ae28fd5,
+            k_ba862a7d80,
+            k_bab2667272,
+            k_bab26b7272,
+            k_bc06b311ea,
+            k_bc0b12be1a,
+            k_bc29563ea3,
+            k_bd49000970,
+            k_bd7c6c83ee,
+            k_bf3ecbe881,
+            k_bf661a5b37,
+            k_c037323efd,
+            k_c037353efd,
+            k_c0bfe7ceda,
+            k_c0d12ba986,
+            k_c135382d62,
+            k_c154a4af3b,
+            k_c1632f933d,
+            k_c16330933d,
+            k_c1710a46cf,
+            k_c180c247f8,
+            k_c1ba39a735,
+            k_c1f7d20697,
+            k_c1f7d30697,
+            k_c1f7d50697,
+            k_c1f7d80697,
+            k_c21836681c,
+            k_c21d458fac,
+            k_c22c2250c1,
+            k_c22c2550c1,
+            k_c255177e68,
+            k_c58d5c43e2,
+            k_c58d5d43e2,
+            k_c58d5e43e2,
+            k_c58d5f43e2,
+            k_c5eded556f,
+            k_c6c25611f1,
+            k_c7085b9f76,
+            k_c96edd14e0,
+            k_cabe07458a,
+            k_cb77e50c3a,
+            k_ce14e2a217,
+            k_ceb4c6688d,
+            k_d00d2f0ca9,
+            k_d00d340ca9,
+            k_d00d350ca9,
+            k_d00d360ca9,
+            k_d177ea5734,
+            k_d2b46863a7,
+            k_d2cfab1501,
+            k_d3be0ba73f,
+            k_d4a8e848be,
+            k_d4ba4f1c86,
+            k_d6c3e8bdf7,
+            k_d7f8bd430e,
+            k_d8b05b021c,
+            k_d92ee356d7,
+            k_da683f172b,
+            k_da6840172b,
+            k_da6842172b,
+            k_da6845172b,
+            k_da93107645,
+            k_dae6dbe894,
+            k_db2075f090,
+            k_db20bae850,
+            k_dc4ba714eb,
+            k_dd61f9107f,
+            k_dd61fc107f,
+            k_e20ee655a0,
+            k_e21cca2f87,
+            k_e2c7ca14ee,
+            k_e3652a825a,
+            k_e3d160843c,
+            k_e3d163843c,
+            k_e40900c3e7,
+            k_e4ac1d53d4,
+            k_e4c7ca6ad2,
+            k_e4ccf296a2,
+            k_e5a48b1a6e,
+            k_e5eb0af87c,
+            k_e62889e57c,
+            k_e6de8be0db,
+            k_e7b6c2620d,
+            k_e7b6c5620d,
+            k_e7c4ddfc1e,
+            k_e7c79ae598,
+            k_e95148a132,
+            k_ea45958062,
+            k_eab0b97970,
+            k_eac820c486,
+            k_eb01aa29f1,
+            k_eb592f952c,
+            k_eb9bc41a2a,
+            k_ec3b1cb028,
+            k_ed0984a74e,
+            k_ee9cc9f8be,
+            k_eeb39407cd,
+            k_eeed68a406,
+            k_ef3a37b3f5,
+            k_ef839286a3,
+            k_ef839386a3,
+            k_ef839586a3,
+            k_ef839886a3,
+            k_ef96fb666f,
+            k_f189ff523c,
+            k_f21c74fcf0,
+            k_f233639235,
+            k_f39fd44b6d,
+            k_f3b11d9553,
+            k_f3d16ec568,
+            k_f41070ea3a,
+            k_f489a7fecd,
+            k_f4cb9c14f8,
+            k_f4de0ae233,
+            k_f560e78276,
+            k_f65d1a7d03,
+            k_f7c61e6674,
+            k_f823950da3,
+            k_f880e6d98b,
+            k_f8905fc6d4,
+            k_f89060c6d4,
+            k_f8cf2ba40c,
+            k_f99daf8d7b,
+            k_f9c7cabaa5,
+            k_f9d9faa03c,
+            k_fa2a62c523,
+            k_fa2a64c523,
+            k_fa2a65c523,
+            k_fa2a67c523,
+            k_fa8c33ea3d,
+            k_fadac9146f,
+            k_fadacc146f,
+            k_fbc03feabd,
+            k_fbef89d92a,
+            k_fd2d014617,
+            k_fdb3eb3897,
         }
     }
 }
@@ -3838,7 +4464,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi5)
 ///- `26`: f[5] (equation of xi6)
 ///
-///Total ops: 404 per call (741 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
+///Total ops: 391 per call (1263 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -3860,349 +4486,320 @@ pub fn dynamics<T: Real>(
     let dxi6 = v[5];
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
-    let t_1cd220ee15 = pre.h_ccbed13ec8 * xi6;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
-    let t_d54e569f4d = pre.h_2d0ec2fd3e * xi4;
-    let t_3b21af2cc8 = t_013a4de10d + t_1cd220ee15 + t_93ce09c9c2 + t_d54e569f4d;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_1d3ec2bf65 = t_3b21af2cc8 * t_609dea5a76;
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
-    let t_93a80eb513 = pre.h_24829c7498 + t_1d3ec2bf65 + t_3b0a7caeb8;
-    let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
-    let t_a6488500e4 = T::c(0.16666666666666666) * t_8693a5ec29;
-    let t_38895970d6 = pre.h_49afa657a2 * t_a6488500e4;
-    let t_1328615439 = pre.h_ccbed13ec8 * t_8693a5ec29;
-    let t_d79247607b = T::c(-0.03333333333333333) * xi6;
-    let t_090a01c067 = pre.h_64aa0f8809 * t_d79247607b;
-    let t_b75e41315b = T::c(0.3333333333333333) * xi5;
-    let t_14c09fde2b = pre.h_94954c5f00 * t_b75e41315b;
-    let t_a29b8360df = pre.h_d839f32ade * xi4;
-    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
-    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
-    let t_fef37534e5 = t_090a01c067 + t_14c09fde2b + t_a29b8360df - t_f047130bff;
-    let t_265492fa69 = t_8693a5ec29 * t_fef37534e5;
-    let t_45ec860bfa = pre.h_0616d34d5f * xi6;
-    let t_4a65703023 = pre.h_6a14a3debe * xi5;
-    let t_ebfe0c126a = t_45ec860bfa + t_4a65703023;
-    let t_80e51d4567 = t_ebfe0c126a * xi5;
-    let t_1d3838c1af = pre.h_1599b464f2 * xi3;
-    let t_60a90c8c90 = pre.h_c956289752 * t_b75e41315b;
-    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
-    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
-    let t_a39bbd3dcb = pre.h_64a3138809 * t_d79247607b;
-    let t_7d30b15fca = t_1d3838c1af + t_60a90c8c90 + t_815d707768 + t_a39bbd3dcb;
-    let t_8547214794 = t_609dea5a76 * t_7d30b15fca;
-    let t_0d8bd70dc2 = xi6 * xi6;
-    let t_c64326ffbe = pre.h_16472a1af0 * t_0d8bd70dc2;
-    let t_f0868e3e23 = T::c(-0.5) * xi4;
-    let t_1aeecd95d4 = pre.h_78a6da632e * t_f0868e3e23;
-    let t_c20de73db0 = pre.h_8391c7b772 * xi6;
-    let t_e8c4693edd = pre.h_651c2cdd48 * xi5;
-    let t_b641a7e15c = t_1aeecd95d4 + t_c20de73db0 + t_e8c4693edd;
-    let t_f36088de5f = t_b641a7e15c * xi4;
-    let t_4f0ee7b925 = pre.h_9039208701 * t_f0758e3e23;
-    let t_53a9f6ff5d = pre.h_a7deb0a953 * xi5;
-    let t_5949d5dba5 = pre.h_60ad9e1a2e * xi6;
-    let t_78e9fec6bc = pre.h_1c1156e722 * xi4;
-    let t_0286f907eb = t_4f0ee7b925 + t_53a9f6ff5d + t_5949d5dba5 + t_78e9fec6bc;
-    let t_f400624389 = t_0286f907eb * xi3;
-    let t_0b14a9cee3 = pre.h_b19c6358f1 + t_265492fa69 + t_80e51d4567 + t_8547214794
-        + t_c64326ffbe + t_f36088de5f + t_f400624389;
-    let t_5dfcc16a12 = pre.h_7cd6f63e21 * t_a05e710e12;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_6ee75451d7 = pre.h_d0c957575f * t_97c4fe423a;
-    let t_25152f89ed = pre.h_4addc5adbf + t_5dfcc16a12 + t_6ee75451d7;
-    let t_35c7952073 = pre.h_a259b72b77 * t_3db86a19e1;
-    let t_38eb5a72c6 = pre.h_f50c8dbe84 * t_609dea5a76;
-    let t_4330626239 = pre.h_3c47ec0832 + t_35c7952073 + t_38eb5a72c6;
-    let t_3be1770284 = pre.h_c956289752 * t_a6488500e4;
-    let t_bef2139b50 = pre.h_8b7ca51de3 * t_609dea5a76;
-    let t_992a52f8e6 = pre.h_619bf86ac1 + t_3be1770284 + t_bef2139b50;
-    let t_7c4a422bbb = pre.h_91f4fcda97 * t_609dea5a76;
-    let t_63b059096c = pre.h_64a3138809 * t_8693a5ec29;
-    let t_d7e2d9424d = pre.h_284ef7b0b5 + t_63b059096c;
-    let t_a750aa1bee = T::c(-0.016666666666666666) * t_d7e2d9424d;
-    let t_9c99ba9998 = t_7c4a422bbb + t_a750aa1bee;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_cc0d35b126 = pre.h_0b5647693e * (-contact_a);
-    let t_233caf6382 = t_b63e0a7361 + t_cc0d35b126;
-    let t_1c3e10cfb9 = t_233caf6382 * xi1;
-    let t_207f386575 = contact_d * pre.h_e14fd72b95;
-    let t_225ca7203b = pre.h_23905b835c * (-dxi4);
-    let t_cdfc18aecf = T::c(-0.3333333333333333) * dxi5;
-    let t_89156c5006 = pre.h_49afa657a2 * t_cdfc18aecf;
-    let t_c81d935aac = dxi3 * pre.h_6ed93613c2;
-    let t_976fb0f192 = T::c(0.03333333333333333) * dxi6;
-    let t_d45caa62c0 = pre.h_1fee1cc90a * t_976fb0f192;
-    let t_d7e7006bbd = t_225ca7203b + t_89156c5006 + t_c81d935aac + t_d45caa62c0;
-    let t_4dac3bcaad = t_609dea5a76 * t_d7e7006bbd;
-    let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
-    let t_288fed2219 = pre.h_6116794c7e * t_97c4fe423a;
-    let t_b3c19a4b98 = t_3b21af2cc8 * t_8693a5ec29;
-    let t_5c2e9d0ae0 = t_288fed2219 + t_b3c19a4b98;
-    let t_a99e9ff427 = dxi1 * t_5c2e9d0ae0;
-    let t_2df00e2089 = t_207f386575 + t_4dac3bcaad + t_9dec5c87d9 + t_a99e9ff427;
-    let t_77ee03981d = dxi1 * t_2df00e2089;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dda72b2f08 = dxi0 * pre.ground_damping;
-    let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
-    let t_d3f848595c = contact_a * t_8f577cec85;
-    let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
-    let t_29f7165ad4 = t_1c3e10cfb9 + t_77ee03981d - t_b02c359793;
-    let t_018f692025 = pre.h_c6d7b678fe * xi6;
-    let t_1e72140a8d = pre.h_1a8226f729 * xi4;
-    let t_2731e2bf67 = pre.h_226ffff949 * xi5;
-    let t_8f1cd5e9c5 = t_018f692025 + t_1e72140a8d + t_2731e2bf67;
-    let t_135463dc70 = t_8f1cd5e9c5 * xi4;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
-    let t_dba154cc3a = T::c(-0.6666666666666666) * xi4;
-    let t_b1f11ab48d = pre.h_9298ce3bd8 * t_dba154cc3a;
-    let t_0ba2980668 = pre.h_cbc424ed62 * xi3;
-    let t_cb9778e98d = T::c(0.3333333333333333) * t_0ba2980668;
-    let t_c323c3ad07 = t_62ef7b10b9 + t_b1f11ab48d + t_cb9778e98d;
-    let t_6d9a12d1e4 = t_c323c3ad07 * xi3;
-    let t_2b40f494ec = pre.h_1c78442550 * xi6;
-    let t_73e39a9619 = pre.h_ba2856589c * xi5;
-    let t_d7cfc74df5 = T::c(-0.016666666666666666) * t_73e39a9619;
-    let t_ffccd982fc = t_2b40f494ec + t_d7cfc74df5;
-    let t_74ec230dd1 = t_ffccd982fc * xi5;
-    let t_967975bd82 = pre.h_4afd9f941f * t_0d8bd70dc2;
-    let t_f7ce4e5cf5 = pre.h_0ca49569f6 + t_135463dc70 + t_6d9a12d1e4 + t_74ec230dd1
-        + t_967975bd82;
-    let t_169211e278 = t_8693a5ec29 * t_f7ce4e5cf5;
-    let t_36c7efec3d = dxi3 * pre.h_9039208701;
-    let t_56d9e0f370 = dxi5 * pre.h_aea501a642;
-    let t_8ad44fe36e = dxi6 * pre.h_e1b56106e8;
-    let t_f287b172d3 = pre.h_1c1156e722 * (-dxi4);
-    let t_b8e10349b8 = t_36c7efec3d + t_56d9e0f370 + t_8ad44fe36e + t_f287b172d3;
-    let t_2bef800f1b = t_b8e10349b8 * xi3;
-    let t_468ef33e29 = pre.h_9e77c3aef0 * xi6;
-    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
-    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
-    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
-    let t_ac7fe05cde = t_468ef33e29 + t_6d32bd8419 + t_83e6bc8a47 + t_845cad7cd1;
-    let t_249a924dce = t_8693a5ec29 * t_ac7fe05cde;
-    let t_5278b6a6cf = T::c(0.5) * t_f047130bff;
-    let t_903058b29d = pre.h_8b7ca51de3 * xi5;
-    let t_d46ce5036b = pre.h_d839f32ade * t_f0868e3e23;
-    let t_fd151356c9 = pre.h_91f4fcda97 * xi6;
-    let t_16f4473d2d = t_5278b6a6cf + t_903058b29d + t_d46ce5036b + t_fd151356c9;
-    let t_de5c2c51c3 = t_16f4473d2d * t_609dea5a76;
-    let t_6804a557d5 = t_249a924dce + t_de5c2c51c3;
-    let t_31f7d35f7f = dxi1 * t_6804a557d5;
-    let t_7e0c209729 = dxi3 * pre.h_fb9edb394d;
-    let t_83a8c23d2b = dxi4 * pre.h_78a6da632e;
-    let t_8c81ac5757 = dxi5 * pre.h_46c8e0b3d1;
-    let t_dd24556242 = dxi6 * pre.h_f2230099b1;
-    let t_161dc5a676 = t_7e0c209729 + t_83a8c23d2b + t_8c81ac5757 + t_dd24556242;
-    let t_36760adbcf = t_161dc5a676 * xi4;
-    let t_5e18f7b1c2 = pre.h_64a3138809 * t_976fb0f192;
-    let t_70589e49c3 = pre.h_c956289752 * t_cdfc18aecf;
-    let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
-    let t_bf32b73571 = pre.h_a259b72b77 * (-dxi4);
-    let t_f7968e1b3f = t_5e18f7b1c2 + t_70589e49c3 + t_a12ec930fa + t_bf32b73571;
-    let t_617f041a17 = t_609dea5a76 * t_f7968e1b3f;
-    let t_4188f36f2d = pre.h_d839f32ade * (-dxi4);
-    let t_9d2db5dc48 = pre.h_94954c5f00 * t_cdfc18aecf;
-    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
-    let t_de75645a19 = pre.h_64aa0f8809 * t_976fb0f192;
-    let t_d9ab5332ee = t_4188f36f2d + t_9d2db5dc48 + t_dcb66e3ceb + t_de75645a19;
-    let t_90c498ce35 = t_8693a5ec29 * t_d9ab5332ee;
-    let t_3021c2a205 = dxi6 * pre.h_3028dab2c2;
-    let t_b39f7e791c = dxi3 * pre.h_aea501a642;
-    let t_c22dba3ce9 = dxi5 * pre.h_ee025faf82;
-    let t_f3544622a3 = dxi4 * pre.h_46c8e0b3d1;
-    let t_ff234be90c = t_3021c2a205 + t_b39f7e791c + t_c22dba3ce9 + t_f3544622a3;
-    let t_b36f6457a1 = t_ff234be90c * xi5;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_1b1100d247 = dxi6 * pre.h_cb31ff42be;
-    let t_5d5ca0dae6 = dxi5 * pre.h_49afa657a2;
-    let t_b83a3c9119 = t_1b1100d247 + t_5d5ca0dae6;
-    let t_4498e3bdd5 = T::c(0.009523809523809525) * t_b83a3c9119;
-    let t_ca5b692633 = dxi3 * pre.h_e1b56106e8;
-    let t_f6137b0402 = dxi4 * pre.h_f2230099b1;
-    let t_9a7b43d5ab = t_4498e3bdd5 + t_ca5b692633 + t_f6137b0402;
-    let t_fff342d5fd = t_9a7b43d5ab * xi6;
-    let t_388af00a9b = t_2bef800f1b + t_31f7d35f7f + t_36760adbcf + t_617f041a17
-        + t_90c498ce35 + t_b36f6457a1 + t_fff342d5fd - t_7ad80cfc58;
-    let t_9c3800c1bb = dxi1 * t_388af00a9b;
-    let t_7450afe854 = pre.h_ee79312363 * xi3;
-    let t_793fb8b586 = pre.h_1be2c1918e * xi6;
-    let t_b5696c2efc = pre.h_92daca1c82 * t_f0868e3e23;
-    let t_b91a9b770a = pre.h_2928506161 * xi5;
-    let t_9c2f5602b0 = t_7450afe854 + t_793fb8b586 + t_b5696c2efc + t_b91a9b770a;
-    let t_ab66ec59df = t_609dea5a76 * t_9c2f5602b0;
-    let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
-    let t_dd1a97d58c = pre.h_0b606b693e * xi0;
-    let t_fbc255b757 = t_4aebb920db + t_dd1a97d58c;
-    let t_b5e6dcc473 = contact_d * t_fbc255b757;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_e87f7465cb = t_4275d300e4 + t_68edc90905;
-    let t_4215c386e1 = contact_a * t_e87f7465cb;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
-    let t_045fef6a14 = t_169211e278 + t_9c3800c1bb + t_ab66ec59df + t_b5e6dcc473
-        - t_752dbe9fc2;
-    let t_0c5c748751 = dxi4 * pre.h_3a2dd1bec2;
-    let t_12a91a7d6e = pre.h_4482a55bcf * xi4;
-    let t_3e9e1e86f0 = t_0c5c748751 + t_12a91a7d6e;
-    let t_10d63b2d41 = T::c(12.0) * t_3e9e1e86f0;
-    let t_5c3dcba3a6 = pre.h_4275b27119 * t_3db86a19e1;
-    let t_6544d07900 = pre.h_bd9711fad1 * xi5;
-    let t_c89874067f = dxi5 * pre.h_e760dd9486;
-    let t_5684f7445f = t_6544d07900 + t_c89874067f;
-    let t_6057593daf = T::c(4.0) * t_5684f7445f;
-    let t_1f31a69fb5 = T::c(0.08333333333333333) * t_454dc0c082;
-    let t_aca82ad8ea = pre.h_d7e4aff5b8 * xi4;
-    let t_cc71da966d = T::c(-0.6666666666666666) * t_0ba2980668;
-    let t_77c667809c = t_1f31a69fb5 + t_aca82ad8ea + t_cc71da966d;
-    let t_6dec07ef11 = t_609dea5a76 * t_77c667809c;
-    let t_6759f5594e = dxi6 * pre.h_13c862876b;
-    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
-    let t_0a5974cab8 = t_6759f5594e + t_b022e86015;
-    let t_9577a07aff = T::c(-2.0) * t_0a5974cab8;
-    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
-    let t_9f5398da12 = pre.h_d8900462eb * xi4;
-    let t_b085126074 = pre.h_3d777ada69 * xi5;
-    let t_109235c466 = t_4f0ee7b925 + t_81ea66dded + t_9f5398da12 + t_b085126074;
+    let t_562f47eec9 = pre.k_83aebaf72f * t_8693a5ec29;
+    let t_1027f418d5 = pre.k_b7af367183 * xi3;
+    let t_540ad8af87 = pre.k_fbc03feabd * xi6;
+    let t_aa8114b15a = pre.k_f3b11d9553 * xi4;
+    let t_c374a4366f = pre.k_47ea8c388e * xi5;
+    let t_eec3a7ecc5 = t_1027f418d5 + t_540ad8af87 + t_aa8114b15a + t_c374a4366f;
+    let t_6f33cdaf16 = t_609dea5a76 * t_eec3a7ecc5;
+    let t_c12adf8bbe = pre.k_672b28d3ba + t_562f47eec9 + t_6f33cdaf16;
+    let t_c2b3703e54 = pre.k_36ddef2e2f * t_8693a5ec29;
+    let t_c76e3d8e11 = pre.k_67cc5bc4e6 * t_8693a5ec29;
+    let t_1336a09a03 = pre.k_90b9b9a685 * t_8693a5ec29;
+    let t_9854a0410e = pre.k_c0bfe7ceda * t_8693a5ec29;
+    let t_285df59b28 = pre.k_bc0b12be1a * xi3;
+    let t_3c66006bc1 = pre.k_986fdf9086 * xi4;
+    let t_4e85566f11 = pre.k_3dec46ecdb * xi6;
+    let t_cbd13b8a47 = pre.k_83e8d07b3a * xi5;
+    let t_1ec093cb0b = pre.k_34a5f8cbaf + t_285df59b28 + t_3c66006bc1 + t_4e85566f11
+        + t_cbd13b8a47;
+    let t_1411e494b8 = t_1ec093cb0b * t_8693a5ec29;
+    let t_1f55f2c71a = pre.k_ceb4c6688d * xi6;
+    let t_52478bb72c = pre.k_62028b53d4 * xi3;
+    let t_9fdc42d06d = pre.k_d6c3e8bdf7 * xi4;
+    let t_bcea909614 = pre.k_e7c79ae598 * xi5;
+    let t_5d908fb167 = pre.k_0eb6799831 + t_1f55f2c71a + t_52478bb72c + t_9fdc42d06d
+        + t_bcea909614;
+    let t_1ba1fae285 = t_5d908fb167 * t_609dea5a76;
+    let t_6e054fe0f2 = pre.k_a67fbbeda0 * xi6;
+    let t_dddff457a4 = pre.k_8d16021c6e * xi4;
+    let t_fa8523f467 = pre.k_405638bce0 * xi5;
+    let t_e8ae7e423c = t_6e054fe0f2 + t_dddff457a4 + t_fa8523f467;
+    let t_5f30b8fa5b = t_e8ae7e423c * xi6;
+    let t_a696b73f5a = pre.k_8d16051c6e * xi4;
+    let t_ea9a9ed6a3 = pre.k_adc7eaeda4 * xi5;
+    let t_a2ebce8ba8 = t_a696b73f5a + t_ea9a9ed6a3;
+    let t_667a72e8bb = t_a2ebce8ba8 * xi5;
+    let t_5e65988f8b = pre.k_b202f6e11f * xi5;
+    let t_5f1a4319a3 = pre.k_7b22dced88 * xi3;
+    let t_a0d1a1e4fe = pre.k_b202f7e11f * xi4;
+    let t_d77b6d5b5c = pre.k_b202f9e11f * xi6;
+    let t_d8ed270dcc = t_5e65988f8b + t_5f1a4319a3 + t_a0d1a1e4fe + t_d77b6d5b5c;
+    let t_73ecac0146 = t_d8ed270dcc * xi3;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_aa0c269ca2 = pre.k_b7aa0dedaa * t_c3aef83d3d;
+    let t_c104f1cbe6 = pre.k_e4c7ca6ad2 + t_1411e494b8 + t_1ba1fae285 + t_5f30b8fa5b
+        + t_667a72e8bb + t_73ecac0146 + t_aa0c269ca2;
+    let t_2f06412923 = pre.k_65bcc7a525 * t_8693a5ec29;
+    let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
+    let t_1a004cc305 = pre.k_fdb3eb3897 + t_2f06412923 + t_8b0265dc19;
+    let t_04b2cea8d6 = pre.k_16c39d90ad * t_609dea5a76;
+    let t_bc2514483d = pre.k_f823950da3 * t_8693a5ec29;
+    let t_abae9f628f = pre.k_9997e824c7 + t_04b2cea8d6 + t_bc2514483d;
+    let t_b04cbef05c = pre.k_9d176a6d32 * t_8693a5ec29;
+    let t_dfaa10b561 = pre.k_f560e78276 * t_609dea5a76;
+    let t_80df76afa0 = pre.k_6ad6239f71 + t_b04cbef05c + t_dfaa10b561;
+    let t_632cbf9a71 = pre.k_91fa786ebe * t_8693a5ec29;
+    let t_9535632512 = pre.k_0cbdd3b132 * t_609dea5a76;
+    let t_0e3cdde09e = pre.k_a6ba1d955e + t_632cbf9a71 + t_9535632512;
+    let t_35ea1e5d03 = contact_d * pre.k_0fd4671968;
+    let t_41bd6a3dc1 = contact_a * pre.k_0fd4641968;
+    let t_92a75e69fe = pre.k_f3d16ec568 * xi6;
+    let t_a304f4e14a = pre.k_7f736f19c9 * xi4;
+    let t_a4fa0ec86a = pre.k_64bf1f8d5f * xi5;
+    let t_ad5ba3fb74 = pre.k_5e656c378b * xi3;
+    let t_cbb1f55c3e = t_92a75e69fe + t_a304f4e14a + t_a4fa0ec86a + t_ad5ba3fb74;
+    let t_bd2687b489 = t_8693a5ec29 * t_cbb1f55c3e;
+    let t_f65ffc7114 = pre.k_ea45958062 * t_609dea5a76;
+    let t_f68ec8b919 = t_bd2687b489 + t_f65ffc7114;
+    let t_a82813bd1b = dxi1 * t_f68ec8b919;
+    let t_3bfeee2d66 = dxi5 * pre.k_3842eb3abf;
+    let t_87165dc9da = dxi6 * pre.k_410c79d6b7;
+    let t_b9e512c3ed = dxi4 * pre.k_8954e53031;
+    let t_f9c347c007 = dxi3 * pre.k_50a048898c;
+    let t_060a5aca60 = t_3bfeee2d66 + t_87165dc9da + t_b9e512c3ed + t_f9c347c007;
+    let t_d28c0f6621 = t_060a5aca60 * t_609dea5a76;
+    let t_7438083766 = t_35ea1e5d03 + t_41bd6a3dc1 + t_a82813bd1b + t_d28c0f6621;
+    let t_3cffe46245 = dxi1 * t_7438083766;
+    let t_bd9e67b526 = dxi0 * pre.k_33b8b455b7;
+    let t_d9dcd25ab5 = pre.k_16257c70e1 * xi0;
+    let t_d2bd24716e = t_bd9e67b526 + t_d9dcd25ab5;
+    let t_751e366538 = contact_d * t_d2bd24716e;
+    let t_4a472d07de = dxi0 * pre.k_33b8b755b7;
+    let t_e693c5cb20 = pre.k_16257770e1 * xi0;
+    let t_dd7a14f87a = t_4a472d07de + t_e693c5cb20;
+    let t_ae4356109f = contact_a * t_dd7a14f87a;
+    let t_21f189fb30 = contact_d * pre.k_b659068b42;
+    let t_7324ee68fd = contact_a * pre.k_b6590b8b42;
+    let t_a8ca1cb9a5 = t_21f189fb30 + t_7324ee68fd;
+    let t_ebcba9fc09 = t_a8ca1cb9a5 * xi1;
+    let t_46bd03d73e = pre.k_fbef89d92a + t_3cffe46245 + t_751e366538 + t_ae4356109f
+        + t_ebcba9fc09;
+    let t_09fa5fbcfb = pre.k_a9b3481820 * xi4;
+    let t_6e3ae799da = pre.k_c21d458fac * xi6;
+    let t_8039c7aba7 = pre.k_205032b956 * xi5;
+    let t_25fa426a18 = t_09fa5fbcfb + t_6e3ae799da + t_8039c7aba7;
+    let t_1eb9806429 = t_25fa426a18 * xi6;
+    let t_283059391b = pre.k_156e5de194 * t_c3aef83d3d;
+    let t_a2d5d37bf8 = pre.k_7378362581 * xi5;
+    let t_c24fe26eef = pre.k_eb9bc41a2a * xi4;
+    let t_02f70e2d6f = t_a2d5d37bf8 + t_c24fe26eef;
+    let t_dd7c7ecb79 = t_02f70e2d6f * xi5;
+    let t_0764b82bfd = pre.k_1f941fe7ed * xi5;
+    let t_4ebd6ebfec = pre.k_bc29563ea3 * xi4;
+    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
+    let t_ff8f4bd1db = pre.k_9250be7cb2 * xi6;
+    let t_eb2a99b758 = t_0764b82bfd + t_4ebd6ebfec + t_bb1956d09c + t_ff8f4bd1db;
+    let t_e4ba7e1b03 = t_eb2a99b758 * xi3;
+    let t_c74094f001 = pre.k_20166b1629 + t_1eb9806429 + t_283059391b + t_dd7c7ecb79
+        + t_e4ba7e1b03;
+    let t_34a99c1044 = t_8693a5ec29 * t_c74094f001;
+    let t_5041e20bb4 = dxi0 * pre.k_2cce799636;
+    let t_b0f93c3d48 = pre.k_9be8b00bd1 * xi0;
+    let t_cba78762da = t_5041e20bb4 + t_b0f93c3d48;
+    let t_37866f5b27 = contact_d * t_cba78762da;
+    let t_00ec93619e = pre.k_49eb898936 * xi3;
+    let t_66bdf1aeb6 = pre.k_e4ccf296a2 * xi6;
+    let t_77c7df18e7 = pre.k_9fa71250a8 * xi5;
+    let t_d468ba4fcf = pre.k_b3bb02e25b * xi4;
+    let t_9c43799680 = t_00ec93619e + t_66bdf1aeb6 + t_77c7df18e7 + t_d468ba4fcf;
+    let t_898451a1ac = t_609dea5a76 * t_9c43799680;
+    let t_e26ff6fe4d = contact_a * pre.k_7b95682626;
+    let t_fdc5ee14ac = contact_d * pre.k_7b95632626;
+    let t_74004d212a = pre.k_ce14e2a217 + t_e26ff6fe4d + t_fdc5ee14ac;
+    let t_cb30022ac6 = t_74004d212a * xi1;
+    let t_1e4c8ceff0 = dxi4 * pre.k_2c9ee4100e;
+    let t_37a1b72c15 = dxi3 * pre.k_b070e82527;
+    let t_82ae6ec050 = dxi5 * pre.k_e5a48b1a6e;
+    let t_9dc92f592b = dxi6 * pre.k_4c35cb9b5e;
+    let t_1849f28cf1 = t_1e4c8ceff0 + t_37a1b72c15 + t_82ae6ec050 + t_9dc92f592b;
+    let t_0ff1015a31 = t_1849f28cf1 * xi6;
+    let t_40d8679fa8 = dxi3 * pre.k_e40900c3e7;
+    let t_8947e18b62 = dxi5 * pre.k_f65d1a7d03;
+    let t_b29dcfd7b6 = dxi6 * pre.k_583ab465ed;
+    let t_ddca15a120 = dxi4 * pre.k_2e621ca3fb;
+    let t_43f107dc35 = t_40d8679fa8 + t_8947e18b62 + t_b29dcfd7b6 + t_ddca15a120;
+    let t_3d30b0a30e = t_43f107dc35 * t_8693a5ec29;
+    let t_17ef483948 = pre.k_ba862a7d80 * xi4;
+    let t_5be52d8db5 = pre.k_c180c247f8 * xi3;
+    let t_870f9edfc8 = pre.k_05b4efa34a * xi5;
+    let t_9c68bfad3c = pre.k_37f89fb430 * xi6;
+    let t_4e60e060d0 = pre.k_3feb833930 + t_17ef483948 + t_5be52d8db5 + t_870f9edfc8
+        + t_9c68bfad3c;
+    let t_007a08c6d2 = t_4e60e060d0 * t_609dea5a76;
+    let t_107d77587c = pre.k_8fac629698 * xi3;
+    let t_ac744cb2b7 = pre.k_60b17fa53c * xi5;
+    let t_b8df4ab288 = pre.k_2a917415a4 * xi4;
+    let t_e9ab36232e = pre.k_e20ee655a0 * xi6;
+    let t_628294a5e3 = pre.k_6ba99c3cee + t_107d77587c + t_ac744cb2b7 + t_b8df4ab288
+        + t_e9ab36232e;
+    let t_429d151c69 = t_628294a5e3 * t_8693a5ec29;
+    let t_363fedc226 = t_007a08c6d2 + t_429d151c69;
+    let t_4910d4bb78 = dxi1 * t_363fedc226;
+    let t_445280e0f9 = dxi6 * pre.k_786c51beee;
+    let t_62ec50b6cb = dxi3 * pre.k_b070eb2527;
+    let t_7e7346a59d = dxi4 * pre.k_2c9ee1100e;
+    let t_9d43bfc76d = dxi5 * pre.k_786c50beee;
+    let t_f664f866ab = t_445280e0f9 + t_62ec50b6cb + t_7e7346a59d + t_9d43bfc76d;
+    let t_7f000c33d1 = t_f664f866ab * xi5;
+    let t_4dd207620e = dxi3 * pre.k_b070ea2527;
+    let t_7651ef266a = dxi5 * pre.k_875d632203;
+    let t_d2b6659c9e = dxi4 * pre.k_875d642203;
+    let t_eda4b0f116 = dxi6 * pre.k_875d622203;
+    let t_2f86460781 = t_4dd207620e + t_7651ef266a + t_d2b6659c9e + t_eda4b0f116;
+    let t_8ea7e9e9c9 = t_2f86460781 * xi4;
+    let t_3ce854c4ad = dxi6 * pre.k_2b4633da29;
+    let t_71d61a7a8c = dxi3 * pre.k_1d9296dc30;
+    let t_a0543a1dac = dxi4 * pre.k_bf3ecbe881;
+    let t_ad72516fdd = dxi5 * pre.k_69ac69f511;
+    let t_fe21793320 = t_3ce854c4ad + t_71d61a7a8c + t_a0543a1dac + t_ad72516fdd;
+    let t_8f13ef2783 = t_609dea5a76 * t_fe21793320;
+    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
+    let t_59f172addd = dxi4 * pre.k_fa2a64c523;
+    let t_a0f28da10e = dxi5 * pre.k_fa2a65c523;
+    let t_e7c2138dd3 = dxi6 * pre.k_fa2a62c523;
+    let t_333957a1fc = t_2a44be4522 + t_59f172addd + t_a0f28da10e + t_e7c2138dd3;
+    let t_d03c750684 = t_333957a1fc * xi3;
+    let t_ded38db083 = contact_a * pre.k_0cdea79358;
+    let t_e7557cf051 = contact_d * pre.k_0cdeaa9358;
+    let t_e0d0dc1445 = pre.k_b93afd5c2c + t_0ff1015a31 + t_3d30b0a30e + t_4910d4bb78
+        + t_7f000c33d1 + t_8ea7e9e9c9 + t_8f13ef2783 + t_d03c750684 + t_ded38db083
+        + t_e7557cf051;
+    let t_cc83a0cdac = dxi1 * t_e0d0dc1445;
+    let t_a7a51c28c2 = pre.k_9be8ab0bd1 * xi0;
+    let t_fe6c5a0e5c = dxi0 * pre.k_2cce7c9636;
+    let t_9ce63e637d = t_a7a51c28c2 + t_fe6c5a0e5c;
+    let t_f6ea01d2ad = contact_a * t_9ce63e637d;
+    let t_f59e49319f = pre.k_e5eb0af87c + t_34a99c1044 + t_37866f5b27 + t_898451a1ac
+        + t_cb30022ac6 + t_cc83a0cdac + t_f6ea01d2ad;
+    let t_1ba924e61c = pre.k_4ca08618d7 * xi4;
+    let t_674415f6b2 = pre.k_b0d8d412f8 * xi5;
+    let t_9dc86f20b2 = pre.k_a5d7030855 * xi4;
+    let t_bc0f01e944 = pre.k_2a86b2f597 * xi3;
+    let t_cba2279c9d = pre.k_3917cb7c3f * xi6;
+    let t_3c57912503 = t_674415f6b2 + t_9dc86f20b2 + t_bc0f01e944 + t_cba2279c9d;
+    let t_1df32b1a84 = t_3c57912503 * t_609dea5a76;
+    let t_27604e1097 = dxi5 * pre.k_833482d0ab;
+    let t_2fedf6e0fb = dxi3 * pre.k_83347cd0ab;
+    let t_336e5b19a8 = pre.k_4ca08418d7 * xi6;
+    let t_66ed6134e7 = dxi6 * pre.k_833481d0ab;
+    let t_6a6017a9c9 = dxi4 * pre.k_833483d0ab;
+    let t_a7b2002864 = pre.k_4ca08518d7 * xi5;
+    let t_b95d7f2865 = pre.k_4ca08718d7 * xi3;
+    let t_c31da10ae4 = pre.k_5bca342ef8 * t_8693a5ec29;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_d7958d3228 = t_109235c466 * t_4169bae1ff;
-    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
-    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
-    let t_e5d4d744a0 = t_b9ed38d9a2 + t_be8ed0627b;
-    let t_f00e36c113 = T::c(-4.0) * t_e5d4d744a0;
-    let t_4349d9ea43 = t_10d63b2d41 + t_5c3dcba3a6 + t_6057593daf + t_6dec07ef11
-        + t_9577a07aff + t_d7958d3228 + t_f00e36c113;
-    let t_03a33c6212 = dxi4 * pre.h_c86f693927;
-    let t_6795b5abd5 = pre.h_46e45d86c1 * t_dba154cc3a;
-    let t_acb92ad8ea = pre.h_d7e4aff5b8 * xi3;
-    let t_be63f2a4e8 = pre.h_e87b450dc8 * xi5;
-    let t_c333c6908c = pre.h_e9235c3a32 * xi6;
-    let t_05aa545db9 = t_6795b5abd5 + t_acb92ad8ea + t_be63f2a4e8 + t_c333c6908c;
-    let t_407403e105 = t_05aa545db9 * t_609dea5a76;
-    let t_4f860d6ed7 = pre.h_92daca1c82 * t_a05e710e12;
-    let t_12ac427d6e = pre.h_4482a55bcf * xi3;
-    let t_5698a3cb4c = dxi5 * pre.h_39c145f206;
-    let t_a006810980 = dxi6 * pre.h_4ff2bb5990;
-    let t_a7d7578caf = dxi3 * pre.h_3a2dd1bec2;
-    let t_d400e1d861 = pre.h_4820ede338 * xi5;
-    let t_d8217b4ec4 = pre.h_32484e577f * xi6;
-    let t_40764679d0 = t_12ac427d6e + t_5698a3cb4c + t_a006810980 + t_a7d7578caf
-        + t_d400e1d861 + t_d8217b4ec4;
-    let t_5bd2d15ce5 = T::c(12.0) * t_40764679d0;
-    let t_0988e1c703 = pre.h_21c85ad89f * xi6;
-    let t_88379c30be = pre.h_64238fdb2a * xi5;
-    let t_9f3b90da12 = pre.h_d8900462eb * xi3;
-    let t_ec659df01d = t_0988e1c703 + t_1aeecd95d4 + t_88379c30be + t_9f3b90da12;
-    let t_699859a24f = t_4169bae1ff * t_ec659df01d;
-    let t_7d09104ad2 = pre.h_8452a56d8e * xi4;
-    let t_9f82ac5b23 = t_03a33c6212 + t_407403e105 + t_4f860d6ed7 + t_5bd2d15ce5
-        + t_699859a24f + t_7d09104ad2;
-    let t_6c60d7d3bf = pre.h_2928506161 * t_8693a5ec29;
-    let t_362b8680c2 = dxi4 * pre.h_39c145f206;
-    let t_d40445d861 = pre.h_4820ede338 * xi4;
-    let t_d00c605c2c = t_362b8680c2 + t_d40445d861;
-    let t_6cca6ef76d = T::c(12.0) * t_d00c605c2c;
-    let t_3372abd9f5 = T::c(0.03333333333333333) * t_73e39a9619;
-    let t_3ff9c1aad1 = pre.h_d0fb3e9ec6 * xi6;
-    let t_4ebe76a415 = T::c(0.08333333333333333) * xi3;
-    let t_60cdc81506 = pre.h_a7150b578f * t_4ebe76a415;
-    let t_be6756a4e8 = pre.h_e87b450dc8 * xi4;
-    let t_3563929eb5 = t_3372abd9f5 + t_3ff9c1aad1 + t_60cdc81506 + t_be6756a4e8;
-    let t_b3cf630ec2 = t_3563929eb5 * t_609dea5a76;
-    let t_75a4ec88aa = dxi6 * pre.h_295ab40543;
-    let t_dd36458369 = pre.h_eedb6a112e * xi6;
-    let t_4bd255235a = t_75a4ec88aa + t_dd36458369;
-    let t_cecc2543d6 = T::c(8.0) * t_4bd255235a;
-    let t_883b0030be = pre.h_64238fdb2a * xi4;
-    let t_b099766074 = pre.h_3d777ada69 * xi3;
-    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
-    let t_b217e9507a = t_4a65703023 + t_883b0030be + t_b099766074 + t_c00a143230;
-    let t_cf1614a10d = t_4169bae1ff * t_b217e9507a;
-    let t_65306c78ff = pre.h_bd9711fad1 * xi3;
-    let t_745449ce52 = pre.h_3c1068bf1d * xi5;
-    let t_9556f466c3 = dxi3 * pre.h_e760dd9486;
-    let t_d63403c192 = dxi5 * pre.h_cc6c7cef9e;
-    let t_8aebc96655 = t_65306c78ff + t_745449ce52 + t_9556f466c3 + t_d63403c192;
-    let t_d5dcf8e911 = T::c(4.0) * t_8aebc96655;
-    let t_03804e2c6d = t_6c60d7d3bf + t_6cca6ef76d + t_b3cf630ec2 + t_cecc2543d6
-        + t_cf1614a10d + t_d5dcf8e911;
-    let t_12bb786218 = dxi6 * pre.h_a4f71c78c3;
-    let t_758e05edeb = dxi4 * pre.h_4ff2bb5990;
-    let t_c62587e2d9 = pre.h_aec0de7055 * xi6;
-    let t_d81adf4ec4 = pre.h_32484e577f * xi4;
-    let t_b829bd39d5 = t_12bb786218 + t_758e05edeb + t_c62587e2d9 + t_d81adf4ec4;
-    let t_1032919c99 = T::c(12.0) * t_b829bd39d5;
-    let t_79d0e88845 = dxi5 * pre.h_295ab40543;
-    let t_dd395d8369 = pre.h_eedb6a112e * xi5;
-    let t_e4af59fca1 = t_79d0e88845 + t_dd395d8369;
-    let t_7f499bf8f5 = T::c(8.0) * t_e4af59fca1;
-    let t_87ab1fb052 = pre.h_1be2c1918e * t_8693a5ec29;
-    let t_277abc18d0 = pre.h_72cf862531 * t_4ebe76a415;
-    let t_3ff629aad1 = pre.h_d0fb3e9ec6 * xi5;
-    let t_b4c09028d6 = pre.h_da5f2856da * xi6;
-    let t_c32cea908c = pre.h_e9235c3a32 * xi4;
-    let t_213dadd861 = t_277abc18d0 + t_3ff629aad1 + t_b4c09028d6 + t_c32cea908c;
-    let t_c0aa238337 = t_213dadd861 * t_609dea5a76;
-    let t_499cdfd866 = dxi3 * pre.h_13c862876b;
-    let t_b018c46015 = pre.h_2a1175d8dd * xi3;
-    let t_881593dc45 = t_499cdfd866 + t_b018c46015;
-    let t_d400aa2dcf = T::c(-2.0) * t_881593dc45;
-    let t_0981d5c703 = pre.h_21c85ad89f * xi4;
-    let t_81fb72dded = pre.h_4f3bd5fdb3 * xi3;
-    let t_299b6dcd60 = pre.h_49afa657a2 * xi5;
-    let t_d5b329ebc6 = pre.h_cb31ff42be * xi6;
-    let t_728d4f8414 = t_299b6dcd60 + t_d5b329ebc6;
-    let t_9422b8471a = T::c(-0.004761904761904762) * t_728d4f8414;
-    let t_e203b84ad3 = t_0981d5c703 + t_81fb72dded + t_9422b8471a;
-    let t_f2975b2dfe = t_4169bae1ff * t_e203b84ad3;
-    let t_517ab9e382 = t_1032919c99 + t_7f499bf8f5 + t_87ab1fb052 + t_c0aa238337
-        + t_d400aa2dcf + t_f2975b2dfe;
+    let t_0ec90473ba = pre.k_c58d5c43e2 * xi6;
+    let t_5b10d4019c = pre.k_c58d5e43e2 * xi4;
+    let t_5eef950846 = pre.k_c58d5f43e2 * xi3;
+    let t_d8a971b519 = pre.k_c58d5d43e2 * xi5;
+    let t_7ea8cabcb2 = t_0ec90473ba + t_5b10d4019c + t_5eef950846 + t_d8a971b519;
+    let t_f3ca792a9c = t_4169bae1ff * t_7ea8cabcb2;
+    let t_7b8fd00d4e = t_1ba924e61c + t_1df32b1a84 + t_27604e1097 + t_2fedf6e0fb
+        + t_336e5b19a8 + t_66ed6134e7 + t_6a6017a9c9 + t_a7b2002864 + t_b95d7f2865
+        + t_c31da10ae4 + t_f3ca792a9c;
+    let t_1d40f8395f = dxi5 * pre.k_7abc2e1c3b;
+    let t_360d9f7e55 = dxi3 * pre.k_7abc341c3b;
+    let t_36971090b3 = dxi6 * pre.k_7abc311c3b;
+    let t_869afb5aba = pre.k_b08390147d * t_8693a5ec29;
+    let t_9aa578ea8c = pre.k_c1f7d20697 * xi5;
+    let t_a3fa034270 = pre.k_c1f7d30697 * xi4;
+    let t_bce67c910a = pre.k_c1f7d50697 * xi6;
+    let t_39f4b9983e = pre.k_5e6fb11a00 * xi6;
+    let t_4d7a668e22 = pre.k_38cb5ab00b * xi5;
+    let t_740cd46f86 = pre.k_c5eded556f * xi4;
+    let t_926fb21f83 = pre.k_5edd6c1434 * xi3;
+    let t_256d87dc51 = t_39f4b9983e + t_4d7a668e22 + t_740cd46f86 + t_926fb21f83;
+    let t_d6fcca192c = t_256d87dc51 * t_609dea5a76;
+    let t_d72a34b52e = pre.k_c1f7d80697 * xi3;
+    let t_dde8de8f69 = dxi4 * pre.k_7abc2f1c3b;
+    let t_28da816e4f = pre.k_da6840172b * xi4;
+    let t_9b83af10c2 = pre.k_da6842172b * xi6;
+    let t_d87e29de24 = pre.k_da6845172b * xi3;
+    let t_f9b688002d = pre.k_da683f172b * xi5;
+    let t_7803e338ff = t_28da816e4f + t_9b83af10c2 + t_d87e29de24 + t_f9b688002d;
+    let t_f0852c1a36 = t_4169bae1ff * t_7803e338ff;
+    let t_70fec6ce98 = t_1d40f8395f + t_360d9f7e55 + t_36971090b3 + t_869afb5aba
+        + t_9aa578ea8c + t_a3fa034270 + t_bce67c910a + t_d6fcca192c + t_d72a34b52e
+        + t_dde8de8f69 + t_f0852c1a36;
+    let t_0d3e0e2d4b = pre.k_4eb3e22fe7 * xi6;
+    let t_50015c6f50 = dxi6 * pre.k_d00d340ca9;
+    let t_5b63ed5f75 = pre.k_4eb3e52fe7 * xi3;
+    let t_6033ed74b5 = pre.k_036c51c821 * t_8693a5ec29;
+    let t_6692273501 = dxi3 * pre.k_d00d2f0ca9;
+    let t_481fc5bba5 = pre.k_15ff8fad59 * xi3;
+    let t_533d30a5b7 = pre.k_15ff8dad59 * xi5;
+    let t_5c27ced5be = pre.k_15ff8cad59 * xi6;
+    let t_721e517644 = pre.k_15ff8ead59 * xi4;
+    let t_ec6400f227 = t_481fc5bba5 + t_533d30a5b7 + t_5c27ced5be + t_721e517644;
+    let t_67c55649f2 = t_4169bae1ff * t_ec6400f227;
+    let t_01c7be82a2 = pre.k_dae6dbe894 * xi3;
+    let t_390780d280 = pre.k_38ba9a9c8d * xi4;
+    let t_8446f7c105 = pre.k_7ceb284ab0 * xi5;
+    let t_b027df6c69 = pre.k_6343686146 * xi6;
+    let t_badae5d4da = t_01c7be82a2 + t_390780d280 + t_8446f7c105 + t_b027df6c69;
+    let t_72b97e4b91 = t_609dea5a76 * t_badae5d4da;
+    let t_7b80421969 = dxi5 * pre.k_d00d350ca9;
+    let t_b92ad9e1a3 = pre.k_4eb3e42fe7 * xi4;
+    let t_b9c70f7f1e = pre.k_4eb3e32fe7 * xi5;
+    let t_eb74cb7f5e = dxi4 * pre.k_d00d360ca9;
+    let t_ae0e511b87 = t_0d3e0e2d4b + t_50015c6f50 + t_5b63ed5f75 + t_6033ed74b5
+        + t_6692273501 + t_67c55649f2 + t_72b97e4b91 + t_7b80421969 + t_b92ad9e1a3
+        + t_b9c70f7f1e + t_eb74cb7f5e;
+    let t_08f15267e2 = dxi4 * pre.k_766bd66bab;
+    let t_0e11992e87 = pre.k_633236f381 * xi4;
+    let t_8da3d2d753 = pre.k_2578f0947d * xi3;
+    let t_9cc444da1c = pre.k_2578f3947d * xi4;
+    let t_a61e3bdd50 = pre.k_2578f5947d * xi6;
+    let t_f357575348 = pre.k_2578f2947d * xi5;
+    let t_fd3b91a7ec = t_8da3d2d753 + t_9cc444da1c + t_a61e3bdd50 + t_f357575348;
+    let t_2c8418fafa = t_4169bae1ff * t_fd3b91a7ec;
+    let t_371a0937b0 = pre.k_1d769e6ee9 * t_8693a5ec29;
+    let t_52f1d381c0 = dxi3 * pre.k_766bd36bab;
+    let t_600a6d75f5 = pre.k_633235f381 * xi5;
+    let t_7133ffdde7 = pre.k_633233f381 * xi3;
+    let t_a4f817372c = pre.k_633238f381 * xi6;
+    let t_bfeb035f80 = dxi6 * pre.k_766bd86bab;
+    let t_cd35014b83 = dxi5 * pre.k_766bd56bab;
+    let t_0795d0fbc7 = pre.k_3ac37454b5 * xi6;
+    let t_1bd68d32da = pre.k_8eb1f09c81 * xi4;
+    let t_5deda984fb = pre.k_49a127ab43 * xi5;
+    let t_9dc0b112a3 = pre.k_aaa446a6c6 * xi3;
+    let t_d7fab3562a = t_0795d0fbc7 + t_1bd68d32da + t_5deda984fb + t_9dc0b112a3;
+    let t_f5b81f35da = t_609dea5a76 * t_d7fab3562a;
+    let t_497527cfcd = t_08f15267e2 + t_0e11992e87 + t_2c8418fafa + t_371a0937b0
+        + t_52f1d381c0 + t_600a6d75f5 + t_7133ffdde7 + t_a4f817372c + t_bfeb035f80
+        + t_cd35014b83 + t_f5b81f35da;
     [
-        pre.h_1a1728ca22,
-        t_93a80eb513,
-        t_1c92c98cf0,
-        t_5d2cad2887,
-        t_38895970d6,
-        t_1328615439,
-        t_0b14a9cee3,
-        t_25152f89ed,
-        t_4330626239,
-        t_992a52f8e6,
-        t_9c99ba9998,
-        pre.h_8532558bc9,
-        pre.h_d8900462eb,
-        pre.h_3d777ada69,
-        pre.h_4f3bd5fdb3,
-        pre.h_af5d5c9fbf,
-        pre.h_64238fdb2a,
-        pre.h_21c85ad89f,
-        pre.h_6a14a3debe,
-        pre.h_92b18cfa15,
-        pre.h_16472a1af0,
-        t_29f7165ad4,
-        t_045fef6a14,
-        t_4349d9ea43,
-        t_9f82ac5b23,
-        t_03804e2c6d,
-        t_517ab9e382,
+        pre.k_8f8d6f1dec,
+        t_c12adf8bbe,
+        t_c2b3703e54,
+        t_c76e3d8e11,
+        t_1336a09a03,
+        t_9854a0410e,
+        t_c104f1cbe6,
+        t_1a004cc305,
+        t_abae9f628f,
+        t_80df76afa0,
+        t_0e3cdde09e,
+        pre.k_148e07b072,
+        pre.k_15331ea9c7,
+        pre.k_35b36fbc0b,
+        pre.k_88f555a696,
+        pre.k_c1710a46cf,
+        pre.k_9dbdb42fcd,
+        pre.k_e4ac1d53d4,
+        pre.k_01c252c163,
+        pre.k_85297f6c7a,
+        pre.k_08a5aa658d,
+        t_46bd03d73e,
+        t_f59e49319f,
+        t_7b8fd00d4e,
+        t_70fec6ce98,
+        t_ae0e511b87,
+        t_497527cfcd,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -4212,7 +4809,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 266 per call (749 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
+///Total ops: 245 per call (813 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -4234,211 +4831,189 @@ pub fn energies<T: Real>(
     let dxi6 = v[5];
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_08962972bb = dxi3 * pre.h_3d777ada69;
-    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
-    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
-    let t_e50c45b750 = t_08962972bb + t_aec09e5c5b + t_e8f5c18a82;
-    let t_115538a26e = dxi5 * t_e50c45b750;
-    let t_0c1c5b2216 = dxi0 * pre.h_24829c7498;
-    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
-    let t_b085126074 = pre.h_3d777ada69 * xi5;
-    let t_ca10a2cddf = pre.h_42b179262a * xi3;
-    let t_ae92934684 = T::c(0.5) * xi4;
-    let t_e4ff700532 = pre.h_1c1156e722 * t_ae92934684;
-    let t_d04686a38c = t_81ea66dded + t_b085126074 + t_ca10a2cddf + t_e4ff700532;
-    let t_610e783b83 = t_d04686a38c * xi3;
-    let t_1943c65db4 = pre.h_9cac9dce47 * xi5;
-    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
-    let t_afba3483d0 = t_1943c65db4 + t_c00a143230;
-    let t_71ed73f6dd = t_afba3483d0 * xi5;
-    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
-    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
-    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
-    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
-    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
-    let t_25428be8eb = t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47 + t_845cad7cd1;
+    let t_7151a249cc = dxi4 * pre.k_ef839386a3;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_7442456507 = t_25428be8eb * t_609dea5a76;
-    let t_0988e1c703 = pre.h_21c85ad89f * xi6;
-    let t_49dc49eaae = pre.h_704e87d6d7 * xi4;
-    let t_88379c30be = pre.h_64238fdb2a * xi5;
-    let t_48a61d6193 = t_0988e1c703 + t_49dc49eaae + t_88379c30be;
-    let t_8ea14f4e6d = t_48a61d6193 * xi4;
-    let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
-    let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
-    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
-    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
-    let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
-    let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
-    let t_377909bf69 = t_5b37a43b67 + t_80f769c70c + t_a6cfc10281 + t_cf07248a73;
-    let t_bb36957d02 = t_377909bf69 * t_8693a5ec29;
-    let t_0d8bd70dc2 = xi6 * xi6;
-    let t_bd63cf44c6 = pre.h_7ef4a45685 * t_0d8bd70dc2;
-    let t_3600adaa81 = pre.h_14cf452b0d + t_610e783b83 + t_71ed73f6dd + t_7442456507
-        + t_8ea14f4e6d + t_bb36957d02 + t_bd63cf44c6;
-    let t_3c9cb79776 = dxi1 * t_3600adaa81;
-    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
-    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
-    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
-    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
-    let t_469b01c234 = dxi0 * pre.h_6116794c7e;
-    let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
-    let t_8d6b2ec160 = t_469b01c234 + t_a12ec930fa;
-    let t_2179e19f4c = T::c(-0.5) * t_8d6b2ec160;
-    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
-    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
-    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
-    let t_99c7f61a82 = t_04336bfe01 + t_2179e19f4c + t_b39c211913 + t_eeef53c2c4;
-    let t_8b3007fc14 = t_8693a5ec29 * t_99c7f61a82;
-    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
-    let t_8654e3f7b6 = dxi0 * pre.h_23905b835c * xi4;
-    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
-    let t_05350d0717 = t_8654e3f7b6 + t_dcb66e3ceb;
-    let t_071e5d1d35 = T::c(0.5) * t_05350d0717;
-    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
-    let t_185a568658 = dxi0 * pre.h_6ed93613c2 * xi3;
-    let t_3d65347296 = dxi4 * pre.h_d839f32ade;
-    let t_5a9436de18 = t_185a568658 + t_3d65347296;
-    let t_66e70ff6bd = T::c(-0.5) * t_5a9436de18;
-    let t_6d970ec8c2 = dxi0 * pre.h_1fee1cc90a * t_dc33d18a55;
-    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
-    let t_b82354c732 = dxi0 * pre.h_49afa657a2 * t_b1a1d1163b;
-    let t_285bdbad7b = t_071e5d1d35 + t_0f5d28801c + t_66e70ff6bd + t_6d970ec8c2
-        + t_a6fda102ae + t_b82354c732;
-    let t_a91de951b4 = t_285bdbad7b * t_609dea5a76;
-    let t_168d231985 = t_0c1c5b2216 + t_3c9cb79776 + t_58f6a0e58c + t_812edd296d
-        + t_863dd340c3 + t_8b3007fc14 + t_916958a227 + t_a91de951b4;
-    let t_2135917d69 = dxi1 * t_168d231985;
-    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
-    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
-    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
-    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
-    let t_17d9ff6dfc = t_10900ad1c6 + t_1c12cffd5b + t_76a686d15c + t_bee583480b;
-    let t_6581254b2e = dxi0 * t_17d9ff6dfc * t_8693a5ec29;
-    let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_7725fcec19 = pre.h_1a1728ca22 * t_6fbca15245;
-    let t_7865e4847e = dxi4 * pre.h_704e87d6d7;
-    let t_825c6c78f0 = dxi6 * pre.h_21c85ad89f;
-    let t_913a9605fb = dxi5 * pre.h_64238fdb2a;
-    let t_ee37bee606 = dxi3 * pre.h_d8900462eb;
-    let t_6fc731fdab = t_7865e4847e + t_825c6c78f0 + t_913a9605fb + t_ee37bee606;
-    let t_928240cdfa = dxi4 * t_6fc731fdab;
-    let t_86cba7fe27 = dxi3 * dxi3;
-    let t_bf580b6f9b = pre.h_42b179262a * t_86cba7fe27;
-    let t_3bacddddca = dxi6 * pre.h_7ef4a45685;
-    let t_6a2a80cd50 = dxi3 * pre.h_4f3bd5fdb3;
-    let t_0f3bcc5389 = t_3bacddddca + t_6a2a80cd50;
-    let t_df8f05dc84 = dxi6 * t_0f3bcc5389;
-    let t_db67098a00 = t_115538a26e + t_2135917d69 + t_6581254b2e + t_7725fcec19
-        + t_928240cdfa + t_bf580b6f9b + t_df8f05dc84;
+    let t_26732d4e9c = pre.k_6e6828019d * t_8693a5ec29;
+    let t_3aa2f1a424 = pre.k_0201bc30d3 * xi5;
+    let t_3eacfec77c = pre.k_4e2c087ea4 * xi6;
+    let t_59e72cdd99 = pre.k_13056e5873 * xi4;
+    let t_63643782c0 = pre.k_3c2e64d13d * xi3;
+    let t_7169a797f9 = t_3aa2f1a424 + t_3eacfec77c + t_59e72cdd99 + t_63643782c0;
+    let t_8b247f4d15 = t_609dea5a76 * t_7169a797f9;
+    let t_4f29bd5714 = pre.k_03cd25e58a + t_26732d4e9c + t_8b247f4d15;
+    let t_7ecb14fb2d = dxi0 * t_4f29bd5714;
+    let t_9d9b70cd62 = dxi5 * pre.k_ef839286a3;
+    let t_dfbe99c1cb = pre.k_5186b7ebb5 * xi4;
+    let t_68473b6847 = pre.k_d4ba4f1c86 + t_dfbe99c1cb;
+    let t_2c1ed2640a = t_68473b6847 * t_8693a5ec29;
+    let t_0f686883d7 = pre.k_4105ca6987 * xi4;
+    let t_8a902db0ea = pre.k_4105c86987 * xi6;
+    let t_968c83b9ba = pre.k_ef3a37b3f5 * t_8693a5ec29;
+    let t_9c16b83bd6 = pre.k_ed0984a74e * xi3;
+    let t_9844c9a2fe = t_0f686883d7 + t_8a902db0ea + t_968c83b9ba + t_9c16b83bd6;
+    let t_655c8f6435 = t_9844c9a2fe * xi3;
+    let t_4dd7fea464 = pre.k_da93107645 * xi6;
+    let t_705ce53e5c = pre.k_6359dcd9f7 * xi3;
+    let t_890d174f84 = pre.k_1e7a34baed * xi5;
+    let t_c0b2754054 = pre.k_6dd3d8ea30 * xi4;
+    let t_ebf682aaee = pre.k_328873d9ea + t_4dd7fea464 + t_705ce53e5c + t_890d174f84
+        + t_c0b2754054;
+    let t_7195e06550 = t_609dea5a76 * t_ebf682aaee;
+    let t_3dbf21bb78 = pre.k_c1632f933d * xi4;
+    let t_462d050e6a = pre.k_5e528ba0e1 * xi6;
+    let t_55a1825b33 = pre.k_4105c96987 * xi3;
+    let t_8d6071efb6 = pre.k_b98af6a731 * xi5;
+    let t_c617bc5845 = pre.k_125ed53565 * t_8693a5ec29;
+    let t_fc79b5c419 = t_3dbf21bb78 + t_462d050e6a + t_55a1825b33 + t_8d6071efb6
+        + t_c617bc5845;
+    let t_a2e5f4d8c1 = t_fc79b5c419 * xi5;
+    let t_1d5f77c644 = pre.k_d3be0ba73f * xi6;
+    let t_3b98f7d46a = pre.k_c16330933d * xi4;
+    let t_b4202583e9 = pre.k_6431512996 * t_8693a5ec29;
+    let t_e51727e1c4 = t_1d5f77c644 + t_3b98f7d46a + t_b4202583e9;
+    let t_b0bb127321 = t_e51727e1c4 * xi6;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_b8515f7661 = pre.k_c1ba39a735 * t_c3aef83d3d;
+    let t_20415af3f5 = pre.k_b2a0e46813 + t_2c1ed2640a + t_655c8f6435 + t_7195e06550
+        + t_a2e5f4d8c1 + t_b0bb127321 + t_b8515f7661;
+    let t_be097667e8 = dxi1 * t_20415af3f5;
+    let t_45f51d711a = dxi6 * pre.k_93404d821e;
+    let t_e5bcaa47c3 = dxi4 * pre.k_8a0ec0f2de;
+    let t_f884ea2511 = dxi5 * pre.k_db20bae850;
+    let t_de4d79c0be = t_45f51d711a + t_e5bcaa47c3 + t_f884ea2511;
+    let t_c44dd54a19 = t_609dea5a76 * t_de4d79c0be;
+    let t_1c2bbbb20a = dxi6 * pre.k_75dc4cd170;
+    let t_5ee62b915c = dxi5 * pre.k_d92ee356d7;
+    let t_9b914f4bbb = dxi4 * pre.k_6fe0e2cbc9;
+    let t_2975230c1b = t_1c2bbbb20a + t_5ee62b915c + t_9b914f4bbb;
+    let t_eb4715edc5 = t_2975230c1b * t_8693a5ec29;
+    let t_fdc57432f5 = dxi6 * pre.k_ef839586a3;
+    let t_94cb01d889 = t_7151a249cc + t_7ecb14fb2d + t_9d9b70cd62 + t_be097667e8
+        + t_c44dd54a19 + t_eb4715edc5 + t_fdc57432f5;
+    let t_1b811eb8e5 = dxi1 * t_94cb01d889;
+    let t_56b6b1d208 = dxi4 * pre.k_96c8eb6803;
+    let t_fb22aaae4f = dxi6 * pre.k_fadac9146f;
+    let t_ffa3673a86 = dxi5 * pre.k_fadacc146f;
+    let t_dc973cb221 = t_56b6b1d208 + t_fb22aaae4f + t_ffa3673a86;
+    let t_3de2ef88bd = dxi4 * t_dc973cb221;
+    let t_614ad12919 = dxi4 * pre.k_7be4bf5857;
+    let t_94844ea654 = dxi6 * pre.k_58a17207a1;
+    let t_99f89bef61 = dxi5 * pre.k_9d9bfb1304;
+    let t_b392269edc = t_614ad12919 + t_94844ea654 + t_99f89bef61;
+    let t_7ff26ba3cc = t_8693a5ec29 * t_b392269edc;
+    let t_9c0fbabc8f = dxi0 * pre.k_b9f6876817;
+    let t_8d28ce7e1b = t_7ff26ba3cc + t_9c0fbabc8f;
+    let t_67b8cd5171 = dxi0 * t_8d28ce7e1b;
+    let t_2941e12872 = dxi0 * pre.k_58bf854d3f * t_8693a5ec29;
+    let t_78ccb0a232 = dxi3 * pre.k_c21836681c;
+    let t_7e9d08c119 = dxi5 * pre.k_560daee499;
+    let t_4937747de5 = pre.k_4f9105feed * t_8693a5ec29;
+    let t_c477587815 = pre.k_60e5ca7a14 * t_609dea5a76;
+    let t_a93e4d7777 = pre.k_ef839886a3 + t_4937747de5 + t_c477587815;
+    let t_b4aa5a08e6 = dxi1 * t_a93e4d7777;
+    let t_ca63d805c9 = dxi4 * pre.k_560dafe499;
+    let t_cd9520a466 = dxi6 * pre.k_560dade499;
+    let t_a1469182c9 = t_2941e12872 + t_78ccb0a232 + t_7e9d08c119 + t_b4aa5a08e6
+        + t_ca63d805c9 + t_cd9520a466;
+    let t_6ac535a8de = dxi3 * t_a1469182c9;
+    let t_37455b5085 = dxi6 * pre.k_a8ccbd680d;
+    let t_662637d335 = dxi5 * pre.k_a5bd8dfee0;
+    let t_2a90f8614a = t_37455b5085 + t_662637d335;
+    let t_a646c572da = dxi6 * t_2a90f8614a;
+    let t_4e4990b259 = dxi5 * dxi5;
+    let t_a9b674a4e7 = pre.k_8e99a867ff * t_4e4990b259;
+    let t_0a3c1f92af = t_1b811eb8e5 + t_3de2ef88bd + t_67b8cd5171 + t_6ac535a8de
+        + t_a646c572da + t_a9b674a4e7;
+    let t_097adb3bb4 = pre.k_5f2274b1b5 * t_c3aef83d3d;
     let t_0c53895804 = xi0 * xi0;
-    let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
-    let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
-    let t_7f6550d096 = contact_d * t_9cb6bb42b3;
-    let t_bd299a5ec0 = t_2459ecbdfa + t_7f6550d096;
-    let t_027feb264b = T::c(0.5) * t_bd299a5ec0;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_0825ba2d8d = t_82a5780a23 * xi1;
-    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
-    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
-    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
-    let t_3ca003a764 = t_b022e86015 + t_be8ed0627b;
-    let t_4bfdfe6dab = T::c(2.0) * t_3ca003a764;
-    let t_8344ae9718 = pre.h_34758b939f * xi4;
-    let t_8c8e6def8d = pre.h_7638a36f09 * xi5;
-    let t_a35dabef33 = t_4bfdfe6dab + t_8344ae9718 + t_8c8e6def8d;
-    let t_4e1151a0c1 = t_a35dabef33 * xi3;
-    let t_36412281d7 = pre.h_f2d1e6fdbf * xi4;
-    let t_d400e1d861 = pre.h_4820ede338 * xi5;
-    let t_d8217b4ec4 = pre.h_32484e577f * xi6;
-    let t_64c10d4f0f = t_d400e1d861 + t_d8217b4ec4;
-    let t_c6a8ee5e0c = T::c(-12.0) * t_64c10d4f0f;
-    let t_ac6427c077 = t_36412281d7 + t_c6a8ee5e0c;
-    let t_616aa93ab7 = t_ac6427c077 * xi4;
-    let t_4a1ed3930d = pre.h_877a57234b * xi6;
-    let t_d47fe08eec = pre.h_d806b023bf * xi5;
-    let t_b30dc17b8f = t_4a1ed3930d + t_d47fe08eec;
-    let t_90ab0ab731 = t_b30dc17b8f * xi5;
-    let t_9adce1b9f3 = pre.h_bbb5a7d338 * t_0d8bd70dc2;
-    let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
-    let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
-    let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
-    let t_b2edc56fa3 = pre.h_00a92dd8c3 * t_b1a1d1163b;
-    let t_0cf3211b7a = t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42 + t_b2edc56fa3;
-    let t_d35de57a55 = t_0cf3211b7a * t_8693a5ec29;
-    let t_27e79a8599 = pre.h_f8064a4fc4 * xi5;
-    let t_2b40f494ec = pre.h_1c78442550 * xi6;
-    let t_88385a7cd4 = t_27e79a8599 + t_2b40f494ec;
-    let t_02383ec4ca = t_88385a7cd4 * xi5;
-    let t_018f692025 = pre.h_c6d7b678fe * xi6;
-    let t_1e72140a8d = pre.h_1a8226f729 * xi4;
-    let t_2731e2bf67 = pre.h_226ffff949 * xi5;
-    let t_8f1cd5e9c5 = t_018f692025 + t_1e72140a8d + t_2731e2bf67;
-    let t_135463dc70 = t_8f1cd5e9c5 * xi4;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
-    let t_c4834b38b6 = pre.h_72fd8b9629 * xi4;
-    let t_d0efe90e2c = pre.h_fcde442cc7 * xi3;
-    let t_3491d74fb4 = t_62ef7b10b9 + t_c4834b38b6 + t_d0efe90e2c;
-    let t_1b71e2abbb = t_3491d74fb4 * xi3;
-    let t_967975bd82 = pre.h_4afd9f941f * t_0d8bd70dc2;
-    let t_5145b2e14b = pre.h_0ca49569f6 + t_02383ec4ca + t_135463dc70 + t_1b71e2abbb
-        + t_967975bd82;
-    let t_f07ecce4ac = t_5145b2e14b * t_609dea5a76;
-    let t_b819c4f0b4 = pre.h_c8c1c9b3bc + t_027feb264b + t_0825ba2d8d + t_155be2aac1
-        + t_4e1151a0c1 + t_616aa93ab7 + t_90ab0ab731 + t_9adce1b9f3 + t_d35de57a55
-        + t_f07ecce4ac;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_674093d87f = t_6fbca15245 * t_de33480727;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_56cb672a60 = T::c(0.5) * dxi1 * t_7ad80cfc58;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_c1d0eeb098 = t_56cb672a60 + t_a6a8516a3d;
-    let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
-    let t_31634cb2d9 = dxi6 * pre.h_161d94941e;
-    let t_702d17965d = dxi3 * pre.h_65ed78f8ac;
-    let t_8fcd47695a = t_31634cb2d9 + t_702d17965d;
-    let t_9ce4662e5d = dxi6 * t_8fcd47695a;
-    let t_b8c9d213a3 = pre.h_d92ec79f0b * t_86cba7fe27;
-    let t_1864f9ebbd = dxi4 * pre.h_e4654284ef;
-    let t_5698a3cb4c = dxi5 * pre.h_39c145f206;
-    let t_a006810980 = dxi6 * pre.h_4ff2bb5990;
-    let t_a7d7578caf = dxi3 * pre.h_3a2dd1bec2;
-    let t_1d0e6a9a61 = t_5698a3cb4c + t_a006810980 + t_a7d7578caf;
-    let t_b789655c29 = T::c(-12.0) * t_1d0e6a9a61;
-    let t_2a0cbd6bd9 = t_1864f9ebbd + t_b789655c29;
-    let t_ea08462195 = dxi4 * t_2a0cbd6bd9;
-    let t_126a3327fc = dxi6 * pre.h_052e8da243;
-    let t_82f6a6bdcb = dxi3 * pre.h_f2ed32f91b;
-    let t_a5f39f77fa = dxi5 * pre.h_9404350974;
-    let t_898ee1dbc6 = t_126a3327fc + t_82f6a6bdcb + t_a5f39f77fa;
-    let t_eab1e00f54 = dxi5 * t_898ee1dbc6;
-    let t_f2203356b7 = t_674093d87f + t_68da5bacf5 + t_9ce4662e5d + t_b8c9d213a3
-        + t_ea08462195 + t_eab1e00f54;
-    [t_db67098a00, t_b819c4f0b4, t_f2203356b7]
+    let t_0c4f082a8c = contact_d * pre.k_553fd90650 * t_0c53895804;
+    let t_0286813ea7 = pre.k_f233639235 * t_8693a5ec29;
+    let t_47a9c88574 = pre.k_4fab22b1ad * xi6;
+    let t_aff0bada55 = pre.k_7bfce608ee * xi4;
+    let t_ebada30a8b = t_0286813ea7 + t_47a9c88574 + t_aff0bada55;
+    let t_22ba65585a = t_ebada30a8b * xi6;
+    let t_317e716fd5 = pre.k_8dd5a44439 * t_8693a5ec29 * xi4;
+    let t_3ae778182e = pre.k_a212e1f8bd * xi6;
+    let t_3c93037d15 = pre.k_a212dff8bd * xi4;
+    let t_a6b0c11713 = pre.k_244e63b195 * xi3;
+    let t_daa66b5c82 = pre.k_eeb39407cd * t_8693a5ec29;
+    let t_5628c52982 = t_3ae778182e + t_3c93037d15 + t_a6b0c11713 + t_daa66b5c82;
+    let t_4a9ea2cdc9 = t_5628c52982 * xi3;
+    let t_229b8c304b = pre.k_2d0040d47b * xi6;
+    let t_7bb62401c6 = pre.k_a212def8bd * xi3;
+    let t_95bac5f4dc = pre.k_7bfce908ee * xi4;
+    let t_ac341a6c0e = pre.k_56f351b1b1 * xi5;
+    let t_d566882758 = pre.k_61d38f1426 * t_8693a5ec29;
+    let t_afb3997edd = t_229b8c304b + t_7bb62401c6 + t_95bac5f4dc + t_ac341a6c0e
+        + t_d566882758;
+    let t_52a8512eb6 = t_afb3997edd * xi5;
+    let t_86055b56fe = pre.k_5183c858dd * xi0;
+    let t_10c98358c0 = contact_a * pre.k_1b2fcd7421 * xi0;
+    let t_6675a9deb9 = contact_a * pre.k_a729adb06b;
+    let t_ebc42b68dd = contact_d * pre.k_a729aab06b;
+    let t_3c1e497bff = pre.k_33c535b19d + t_6675a9deb9 + t_ebc42b68dd;
+    let t_57c67f825c = t_3c1e497bff * xi1;
+    let t_8b5628824f = contact_d * pre.k_1b2fc87421 * xi0;
+    let t_fa0cbb0205 = pre.k_5183c758dd + t_10c98358c0 + t_57c67f825c + t_8b5628824f;
+    let t_9c005946dd = t_fa0cbb0205 * xi1;
+    let t_bf01403c51 = contact_a * pre.k_553fde0650 * t_0c53895804;
+    let t_54117496d3 = pre.k_a5e4dc1f3b * xi6;
+    let t_66d463ac77 = pre.k_bd49000970 * xi3;
+    let t_6d660efc52 = pre.k_d4a8e848be * xi4;
+    let t_d18f77e91c = t_54117496d3 + t_66d463ac77 + t_6d660efc52;
+    let t_48fd4f8b7b = t_d18f77e91c * xi3;
+    let t_a3058f2577 = pre.k_9e760391cd * t_c3aef83d3d;
+    let t_4f8e3469a8 = pre.k_853aa87b41 * xi4;
+    let t_dc5fdccb05 = pre.k_f880e6d98b * xi6;
+    let t_c076a56542 = t_4f8e3469a8 + t_dc5fdccb05;
+    let t_cec27e085d = t_c076a56542 * xi6;
+    let t_161a03955c = pre.k_405639035a * xi5;
+    let t_45a6055451 = pre.k_7942dfe173 * xi4;
+    let t_51fcdf5eac = pre.k_326402e2c8 * xi6;
+    let t_f701f8a31a = pre.k_f489a7fecd * xi3;
+    let t_23640db8ab = t_161a03955c + t_45a6055451 + t_51fcdf5eac + t_f701f8a31a;
+    let t_e38d86ad5e = t_23640db8ab * xi5;
+    let t_09a4dcd9ad = pre.k_e62889e57c + t_48fd4f8b7b + t_a3058f2577 + t_cec27e085d
+        + t_e38d86ad5e;
+    let t_c732c2551d = t_09a4dcd9ad * t_609dea5a76;
+    let t_2ac797dd81 = pre.k_f9d9faa03c + t_097adb3bb4 + t_0c4f082a8c + t_22ba65585a
+        + t_317e716fd5 + t_4a9ea2cdc9 + t_52a8512eb6 + t_86055b56fe + t_9c005946dd
+        + t_bf01403c51 + t_c732c2551d;
+    let t_8f239bee8c = dxi5 * pre.k_eac820c486;
+    let t_ed9c341767 = dxi6 * pre.k_3cb4c39c0a;
+    let t_4bc361abb7 = t_8f239bee8c + t_ed9c341767;
+    let t_23317957af = dxi6 * t_4bc361abb7;
+    let t_2f7a300e3b = dxi6 * pre.k_c22c2250c1;
+    let t_8831bb66bd = dxi4 * pre.k_2b8af19c00;
+    let t_f6da59e069 = dxi5 * pre.k_c22c2550c1;
+    let t_98774bb57a = t_2f7a300e3b + t_8831bb66bd + t_f6da59e069;
+    let t_5d8b7eb8ae = dxi4 * t_98774bb57a;
+    let t_0ddee1fcae = dxi3 * pre.k_56da3c9c18;
+    let t_49a28e042c = dxi6 * pre.k_6fd08d6409;
+    let t_e740863f69 = dxi5 * pre.k_6fd08e6409;
+    let t_fc701704cd = dxi4 * pre.k_6fd08f6409;
+    let t_a0f0f8aa43 = t_0ddee1fcae + t_49a28e042c + t_e740863f69 + t_fc701704cd;
+    let t_b5b1b1a9ca = dxi3 * t_a0f0f8aa43;
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_06f7788f57 = contact_a * pre.k_11175797e3;
+    let t_de5fa19441 = contact_d * pre.k_11175297e3;
+    let t_a97fa98350 = t_06f7788f57 + t_de5fa19441;
+    let t_bc4669b76b = t_53b55f61c0 * t_a97fa98350;
+    let t_c5724799e1 = pre.k_24352e9bfc * t_4e4990b259;
+    let t_3865732ccf = contact_d * pre.k_03e14ea735;
+    let t_a5be55eb7f = contact_a * pre.k_03e153a735;
+    let t_2e93d8fe61 = t_3865732ccf + t_a5be55eb7f;
+    let t_06e0012cff = dxi0 * t_2e93d8fe61;
+    let t_24727ac8c6 = contact_a * pre.k_e7b6c5620d;
+    let t_97f69bac66 = contact_d * pre.k_e7b6c2620d;
+    let t_e750756c76 = pre.k_4762ea9c10 + t_24727ac8c6 + t_97f69bac66;
+    let t_56bfcdc1d8 = dxi1 * t_e750756c76;
+    let t_79c1f9473f = t_06e0012cff + t_56bfcdc1d8;
+    let t_e93fcadbf4 = dxi1 * t_79c1f9473f;
+    let t_a963689ba0 = t_23317957af + t_5d8b7eb8ae + t_b5b1b1a9ca + t_bc4669b76b
+        + t_c5724799e1 + t_e93fcadbf4;
+    [t_0a3c1f92af, t_2ac797dd81, t_a963689ba0]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -4465,7 +5040,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 312 per call (735 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
+///Total ops: 292 per call (803 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -4488,288 +5063,264 @@ pub fn terms<T: Real>(
     let contact_a = u[0];
     let contact_d = u[1];
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
-    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
-    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
-    let t_3abe172f65 = T::c(0.5) * dxi1;
-    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
-    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
-    let t_76992012b6 = dxi1 * t_a84c29a074;
-    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
-    let t_a074c33e7a = dxi0 * pre.h_367da36714;
-    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
-    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
-    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
-    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
-    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
-    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
-    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
-    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
-    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
-    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
-    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
-    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
-    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
-    let t_ec00ce61ac = dxi1 * t_899d819bca;
-    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
-    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_562bb851cd = pre.k_5cd3f6998c * t_53b55f61c0;
+    let t_340529bcc0 = dxi1 * pre.k_ef96fb666f;
+    let t_d642ce0e39 = dxi0 * pre.k_280af17eb8;
+    let t_02bf9ebd12 = t_340529bcc0 + t_d642ce0e39;
+    let t_5fd355edb9 = dxi1 * t_02bf9ebd12;
+    let t_90daf5bcf1 = pre.k_f7c61e6674 * t_53b55f61c0;
+    let t_0fe9fe78a9 = t_5fd355edb9 + t_90daf5bcf1;
+    let t_af0a3fd38b = dxi1 * pre.k_42a4ad89b5;
+    let t_b7eb2c8a74 = dxi0 * pre.k_79ac8fede4;
+    let t_b90a0006f8 = t_af0a3fd38b + t_b7eb2c8a74;
+    let t_1c0714bee3 = dxi1 * t_b90a0006f8;
+    let t_f60484ceb2 = pre.k_3b4eea89b2 * t_53b55f61c0;
+    let t_f12a9cdefe = t_1c0714bee3 + t_f60484ceb2;
+    let t_5440cf8bc1 = pre.k_c6c25611f1 * t_53b55f61c0;
+    let t_3f846a7462 = dxi0 * pre.k_db2075f090;
+    let t_8de6ca2a56 = dxi1 * pre.k_bc06b311ea;
+    let t_24156abab0 = t_3f846a7462 + t_8de6ca2a56;
+    let t_7982caabf9 = dxi1 * t_24156abab0;
+    let t_2d68914bf9 = t_5440cf8bc1 + t_7982caabf9;
+    let t_0296cdf87b = dxi0 * pre.k_9dea713861;
+    let t_413b53426c = dxi1 * pre.k_f41070ea3a;
+    let t_58f1cfa3b4 = t_0296cdf87b + t_413b53426c;
+    let t_1bf73395ac = dxi1 * t_58f1cfa3b4;
+    let t_591914f037 = pre.k_fa8c33ea3d * t_53b55f61c0;
+    let t_739b2457af = t_1bf73395ac + t_591914f037;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
-    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
+    let t_614dd41846 = pre.k_028a8bd8a0 * t_4169bae1ff;
+    let t_0fc4329615 = dxi3 * pre.k_12d7460700;
+    let t_58d22badff = dxi5 * pre.k_c154a4af3b;
+    let t_5df750b3f8 = dxi3 * pre.k_9965549067;
+    let t_6ae109f402 = dxi4 * pre.k_0f83689d96;
+    let t_fe8faed57b = dxi6 * pre.k_b14d27451a;
+    let t_5ede0fa9f3 = t_58d22badff + t_5df750b3f8 + t_6ae109f402 + t_fe8faed57b;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_991dc474eb = pre.h_43bde59b47 * t_8693a5ec29;
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
-    let t_ae92934684 = T::c(0.5) * xi4;
-    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
-    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
-    let t_ebdc86139c = pre.h_1fee1cc90a * t_dc33d18a55;
-    let t_4842660bab = t_013a4de10d + t_3e0a3c12e1 + t_93ce09c9c2 + t_ebdc86139c;
-    let t_ef609c521a = t_4842660bab * t_609dea5a76;
-    let t_e575a0d0f6 = pre.h_64a3138809 + t_991dc474eb + t_ef609c521a;
-    let t_38d3472107 = dxi0 * t_e575a0d0f6;
-    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
-    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
-    let t_b085126074 = pre.h_3d777ada69 * xi5;
-    let t_ca10a2cddf = pre.h_42b179262a * xi3;
-    let t_e4ff700532 = pre.h_1c1156e722 * t_ae92934684;
-    let t_d04686a38c = t_81ea66dded + t_b085126074 + t_ca10a2cddf + t_e4ff700532;
-    let t_610e783b83 = t_d04686a38c * xi3;
-    let t_1943c65db4 = pre.h_9cac9dce47 * xi5;
-    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
-    let t_afba3483d0 = t_1943c65db4 + t_c00a143230;
-    let t_71ed73f6dd = t_afba3483d0 * xi5;
-    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
-    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
-    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
-    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
-    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
-    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
-    let t_25428be8eb = t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47 + t_845cad7cd1;
-    let t_7442456507 = t_25428be8eb * t_609dea5a76;
-    let t_0988e1c703 = pre.h_21c85ad89f * xi6;
-    let t_49dc49eaae = pre.h_704e87d6d7 * xi4;
-    let t_88379c30be = pre.h_64238fdb2a * xi5;
-    let t_48a61d6193 = t_0988e1c703 + t_49dc49eaae + t_88379c30be;
-    let t_8ea14f4e6d = t_48a61d6193 * xi4;
-    let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
-    let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
-    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
-    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
-    let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
-    let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
-    let t_377909bf69 = t_5b37a43b67 + t_80f769c70c + t_a6cfc10281 + t_cf07248a73;
-    let t_bb36957d02 = t_377909bf69 * t_8693a5ec29;
+    let t_1846059fca = t_5ede0fa9f3 * t_8693a5ec29;
+    let t_1b87275728 = pre.k_79af5efc44 * xi3;
+    let t_45fbb21885 = pre.k_c255177e68 * xi5;
+    let t_859cec8989 = pre.k_cb77e50c3a * xi4;
+    let t_acbec7dd93 = pre.k_562922dd78 * xi6;
+    let t_b87d0890b3 = t_1b87275728 + t_45fbb21885 + t_859cec8989 + t_acbec7dd93;
+    let t_49706a3211 = t_609dea5a76 * t_b87d0890b3;
+    let t_6b8e001af2 = pre.k_3d21fb4ad7 * t_8693a5ec29;
+    let t_8b93dc7fc3 = pre.k_bf661a5b37 + t_49706a3211 + t_6b8e001af2;
+    let t_3e3703e3a7 = dxi0 * t_8b93dc7fc3;
+    let t_53bebfbb09 = dxi6 * pre.k_12d74b0700;
+    let t_627cbe2391 = pre.k_624e56aa62 * xi3;
+    let t_66d54500be = pre.k_a7a125a1b3 * xi6;
+    let t_bff7bc2aab = pre.k_e2c7ca14ee * xi4;
+    let t_d9d13d7ede = t_627cbe2391 + t_66d54500be + t_bff7bc2aab;
+    let t_109c8354a7 = t_d9d13d7ede * xi4;
+    let t_64c188a6ea = pre.k_dc4ba714eb * xi5;
+    let t_9770bf952a = pre.k_624e55aa62 * xi3;
+    let t_ca0b2c6aea = pre.k_a7a124a1b3 * xi4;
+    let t_d5e5816cfe = pre.k_bd7c6c83ee * xi6;
+    let t_8d6c242ba5 = t_64c188a6ea + t_9770bf952a + t_ca0b2c6aea + t_d5e5816cfe;
+    let t_8bc6da2469 = t_8d6c242ba5 * xi5;
+    let t_446baf6c11 = pre.k_7fbd6549d3 * xi4;
+    let t_606660253c = pre.k_230d11a24e * xi6;
+    let t_a623d08a13 = pre.k_5f955aeb1f * xi5;
+    let t_e3dad4f96c = pre.k_04f60f76bf * xi3;
+    let t_a4e3ec4062 = pre.k_726c3dafea + t_446baf6c11 + t_606660253c + t_a623d08a13
+        + t_e3dad4f96c;
+    let t_99e635503e = t_8693a5ec29 * t_a4e3ec4062;
+    let t_493a2c5ddf = pre.k_c96edd14e0 * xi3;
+    let t_e289f48b8c = pre.k_624e54aa62 * xi6;
+    let t_e1c33ab7dc = t_493a2c5ddf + t_e289f48b8c;
+    let t_a9ee1c51b7 = t_e1c33ab7dc * xi3;
     let t_0d8bd70dc2 = xi6 * xi6;
-    let t_bd63cf44c6 = pre.h_7ef4a45685 * t_0d8bd70dc2;
-    let t_56e1ac7c9f = pre.h_07a9ea4683 + t_610e783b83 + t_71ed73f6dd + t_7442456507
-        + t_8ea14f4e6d + t_bb36957d02 + t_bd63cf44c6;
-    let t_68e88db2b3 = dxi1 * t_56e1ac7c9f;
-    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
-    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
-    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
-    let t_0a009f36a9 = dxi3 * pre.h_70ceb24978;
-    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
-    let t_855e1865d3 = dxi4 * pre.h_f50c8dbe84;
-    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
-    let t_cce753957e = t_0a009f36a9 + t_0f5d28801c + t_855e1865d3 + t_a6fda102ae;
-    let t_95279a5c00 = t_609dea5a76 * t_cce753957e;
-    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
-    let t_8a80e56650 = T::c(-0.5) * dxi3;
-    let t_958c27b95c = pre.h_7cd6f63e21 * t_8a80e56650;
-    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
-    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
-    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
-    let t_749c8f05b5 = t_04336bfe01 + t_958c27b95c + t_b39c211913 + t_eeef53c2c4;
-    let t_9e3af55b0c = t_749c8f05b5 * t_8693a5ec29;
-    let t_029d18b5e6 = t_38d3472107 + t_58f6a0e58c + t_68e88db2b3 + t_812edd296d
-        + t_863dd340c3 + t_916958a227 + t_95279a5c00 + t_9e3af55b0c;
-    let t_22aa0d52f6 = dxi1 * t_029d18b5e6;
-    let t_7865e4847e = dxi4 * pre.h_704e87d6d7;
-    let t_825c6c78f0 = dxi6 * pre.h_21c85ad89f;
-    let t_913a9605fb = dxi5 * pre.h_64238fdb2a;
-    let t_12b188183e = t_7865e4847e + t_825c6c78f0 + t_913a9605fb;
-    let t_90bca7a5e7 = dxi4 * t_12b188183e;
+    let t_b0d4afbdea = pre.k_f4cb9c14f8 * t_0d8bd70dc2;
+    let t_25695334f6 = pre.k_55818fb105 * xi3;
+    let t_6757c0deb2 = pre.k_7866e00eda * xi6;
+    let t_748421c473 = pre.k_ee9cc9f8be * xi5;
+    let t_b60de2fce6 = pre.k_65de8cc44d * xi4;
+    let t_edcd9cc36c = pre.k_046fb40702 + t_25695334f6 + t_6757c0deb2 + t_748421c473
+        + t_b60de2fce6;
+    let t_c4ee54510c = t_609dea5a76 * t_edcd9cc36c;
+    let t_13572f20f2 = pre.k_eeed68a406 + t_109c8354a7 + t_8bc6da2469 + t_99e635503e
+        + t_a9ee1c51b7 + t_b0d4afbdea + t_c4ee54510c;
+    let t_5d1be0807b = dxi1 * t_13572f20f2;
+    let t_07bc246079 = dxi4 * pre.k_c7085b9f76;
+    let t_16b27250c7 = dxi3 * pre.k_21ea066c4e;
+    let t_209dff5b6f = dxi5 * pre.k_e95148a132;
+    let t_39e69a8ac5 = dxi6 * pre.k_37374b76a7;
+    let t_54235ee0f7 = t_07bc246079 + t_16b27250c7 + t_209dff5b6f + t_39e69a8ac5;
+    let t_8fccbdac08 = t_54235ee0f7 * t_609dea5a76;
+    let t_baccc90752 = dxi5 * pre.k_12d7480700;
+    let t_c73beaebf5 = dxi4 * pre.k_12d7490700;
+    let t_0841c64a53 = t_0fc4329615 + t_1846059fca + t_3e3703e3a7 + t_53bebfbb09
+        + t_5d1be0807b + t_8fccbdac08 + t_baccc90752 + t_c73beaebf5;
+    let t_1ed4f6c6ee = dxi1 * t_0841c64a53;
+    let t_0ea104d426 = dxi6 * pre.k_5c9cd28ec3;
+    let t_cadc92c574 = dxi5 * pre.k_12f4a4a41b;
+    let t_b0a36aac5e = t_0ea104d426 + t_cadc92c574;
+    let t_44e28d196e = dxi5 * t_b0a36aac5e;
+    let t_2535613bec = dxi6 * pre.k_527959376f;
+    let t_3eae1a1553 = dxi3 * pre.k_00173aa410;
+    let t_fda2b93a2b = dxi5 * pre.k_52795a376f;
+    let t_7b56d32790 = t_2535613bec + t_3eae1a1553 + t_fda2b93a2b;
+    let t_7f09ba095c = dxi3 * t_7b56d32790;
+    let t_7bb4774eb0 = dxi5 * pre.k_73b7f92bd5;
+    let t_9351ae5cfd = dxi3 * pre.k_207be83140;
+    let t_e1ce3ba4cb = dxi4 * pre.k_eab0b97970;
+    let t_f0ed2eb500 = dxi6 * pre.k_b94b1c3689;
+    let t_d4296b3490 = t_7bb4774eb0 + t_9351ae5cfd + t_e1ce3ba4cb + t_f0ed2eb500;
+    let t_af8041da51 = t_8693a5ec29 * t_d4296b3490;
+    let t_fbb37c307f = dxi0 * pre.k_f8cf2ba40c;
+    let t_962c1d85ba = t_af8041da51 + t_fbb37c307f;
+    let t_d246924b96 = dxi0 * t_962c1d85ba;
+    let t_0f5a505fdc = dxi6 * pre.k_70e65bedaa;
+    let t_1e21676365 = dxi3 * pre.k_52795b376f;
+    let t_c0d25ec340 = dxi5 * pre.k_70e65eedaa;
+    let t_f46e77db41 = dxi4 * pre.k_1a4a47a41f;
+    let t_632b57ad62 = t_0f5a505fdc + t_1e21676365 + t_c0d25ec340 + t_f46e77db41;
+    let t_dc5bec38a2 = dxi4 * t_632b57ad62;
     let t_f41cc89485 = dxi6 * dxi6;
-    let t_abec1d9a3c = pre.h_7ef4a45685 * t_f41cc89485;
-    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
-    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
-    let t_2d8b556db7 = t_aec09e5c5b + t_e8f5c18a82;
-    let t_cb58c20ee9 = dxi5 * t_2d8b556db7;
-    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
-    let t_5fb5ae31c4 = pre.h_6ed93613c2 * t_8a80e56650;
-    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
-    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
-    let t_8cbe71ce25 = t_1c12cffd5b + t_5fb5ae31c4 + t_76a686d15c + t_bee583480b;
-    let t_2c75c8a2cf = t_8693a5ec29 * t_8cbe71ce25;
-    let t_b35787e225 = dxi0 * pre.h_9b8f73249c;
-    let t_75f6b2b377 = t_2c75c8a2cf + t_b35787e225;
-    let t_e55cea5081 = dxi0 * t_75f6b2b377;
-    let t_1d989ba3d9 = dxi5 * pre.h_3d777ada69;
-    let t_59e30f94d0 = dxi6 * pre.h_4f3bd5fdb3;
-    let t_eca98573a5 = pre.h_1c1156e722 * t_3acf232f65;
-    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
-    let t_e2171beec9 = t_1d989ba3d9 + t_59e30f94d0 + t_eca98573a5 + t_fa20d59d0d;
-    let t_e778f8d0ae = dxi3 * t_e2171beec9;
-    let t_b3a9cd5b47 = t_22aa0d52f6 + t_90bca7a5e7 + t_abec1d9a3c + t_cb58c20ee9
-        + t_e55cea5081 + t_e778f8d0ae;
-    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
-    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
-    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
-    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
-    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
-    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_f2c77bd1bf = pre.k_2b7499a428 * t_f41cc89485;
+    let t_6764e7841f = t_1ed4f6c6ee + t_44e28d196e + t_7f09ba095c + t_d246924b96
+        + t_dc5bec38a2 + t_f2c77bd1bf;
+    let t_45740a093a = dxi1 * pre.k_b1f52362d2;
+    let t_a2f3da887c = dxi0 * pre.k_53cfebd969;
+    let t_b5ee80d328 = t_45740a093a + t_a2f3da887c;
+    let t_4e7782b0a7 = dxi1 * t_b5ee80d328;
+    let t_81ae60403a = pre.k_ab790062cf * t_53b55f61c0;
+    let t_91877d16ab = t_4e7782b0a7 + t_81ae60403a;
     let t_0c53895804 = xi0 * xi0;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
-    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
-    let t_b6f8350ad0 = t_2a2927b46e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
-    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
-    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
-    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
-    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
-    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
-    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_4d34f59aa3 = contact_d * pre.k_a6e9e3c42c;
+    let t_f6bd04ee23 = contact_a * pre.k_a6e9e8c42c;
+    let t_8522dd6511 = t_4d34f59aa3 + t_f6bd04ee23;
+    let t_0344740fe3 = t_0c53895804 * t_8522dd6511;
+    let t_15c0d031e6 = contact_d * pre.k_e3d160843c;
+    let t_239f8e10b0 = contact_a * pre.k_e3d163843c;
+    let t_9edcf4ed22 = t_15c0d031e6 + t_239f8e10b0;
+    let t_8bd9306db9 = t_9edcf4ed22 * xi1;
+    let t_d42022f685 = contact_d * pre.k_7f61fa587c;
+    let t_efa38fc9a4 = contact_a * pre.k_7f61ff587c;
+    let t_c9623aa8c5 = t_d42022f685 + t_efa38fc9a4;
+    let t_f38e2a207b = t_c9623aa8c5 * xi0;
+    let t_8de295b4f2 = t_8bd9306db9 + t_f38e2a207b;
+    let t_d2ffcc6a4b = t_8de295b4f2 * xi1;
+    let t_16f5be3e5d = t_0344740fe3 + t_d2ffcc6a4b;
+    let t_2219b487ad = pre.k_0d5232f899 * xi0;
+    let t_2ded98c541 = pre.k_ec3b1cb028 + t_2219b487ad;
     let t_24bb1aee6f = xi1 * xi1;
-    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
-    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
-    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
-    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
-    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
-    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
-    let t_711668a91c = pre.h_21b536a3ca * xi0;
-    let t_f4a272d176 = pre.h_44101bc23a * xi1;
-    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
-    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
-    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
-    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
-    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
-    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
-    let t_3ca003a764 = t_b022e86015 + t_be8ed0627b;
-    let t_4bfdfe6dab = T::c(2.0) * t_3ca003a764;
-    let t_8344ae9718 = pre.h_34758b939f * xi4;
-    let t_8c8e6def8d = pre.h_7638a36f09 * xi5;
-    let t_a35dabef33 = t_4bfdfe6dab + t_8344ae9718 + t_8c8e6def8d;
-    let t_4e1151a0c1 = t_a35dabef33 * xi3;
-    let t_36412281d7 = pre.h_f2d1e6fdbf * xi4;
-    let t_d400e1d861 = pre.h_4820ede338 * xi5;
-    let t_d8217b4ec4 = pre.h_32484e577f * xi6;
-    let t_64c10d4f0f = t_d400e1d861 + t_d8217b4ec4;
-    let t_c6a8ee5e0c = T::c(-12.0) * t_64c10d4f0f;
-    let t_ac6427c077 = t_36412281d7 + t_c6a8ee5e0c;
-    let t_616aa93ab7 = t_ac6427c077 * xi4;
-    let t_4a1ed3930d = pre.h_877a57234b * xi6;
-    let t_d47fe08eec = pre.h_d806b023bf * xi5;
-    let t_b30dc17b8f = t_4a1ed3930d + t_d47fe08eec;
-    let t_90ab0ab731 = t_b30dc17b8f * xi5;
-    let t_9adce1b9f3 = pre.h_bbb5a7d338 * t_0d8bd70dc2;
-    let t_2a3fd675f4 = t_4e1151a0c1 + t_616aa93ab7 + t_90ab0ab731 + t_9adce1b9f3;
-    let t_23c98d49e0 = pre.h_0ca49569f6 * t_609dea5a76;
-    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
-    let t_82916cd2ee = pre.h_98215528fe * xi0;
-    let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
-    let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
-    let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
-    let t_b2edc56fa3 = pre.h_00a92dd8c3 * t_b1a1d1163b;
-    let t_0cf3211b7a = t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42 + t_b2edc56fa3;
-    let t_d35de57a55 = t_0cf3211b7a * t_8693a5ec29;
-    let t_9bfa35426f = pre.h_fd74b42291 + t_23c98d49e0 + t_3fb2bfb718 + t_82916cd2ee
-        + t_d35de57a55;
-    let t_27e79a8599 = pre.h_f8064a4fc4 * xi5;
-    let t_2b40f494ec = pre.h_1c78442550 * xi6;
-    let t_88385a7cd4 = t_27e79a8599 + t_2b40f494ec;
-    let t_02383ec4ca = t_88385a7cd4 * xi5;
-    let t_018f692025 = pre.h_c6d7b678fe * xi6;
-    let t_1e72140a8d = pre.h_1a8226f729 * xi4;
-    let t_2731e2bf67 = pre.h_226ffff949 * xi5;
-    let t_8f1cd5e9c5 = t_018f692025 + t_1e72140a8d + t_2731e2bf67;
-    let t_135463dc70 = t_8f1cd5e9c5 * xi4;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
-    let t_c4834b38b6 = pre.h_72fd8b9629 * xi4;
-    let t_d0efe90e2c = pre.h_fcde442cc7 * xi3;
-    let t_3491d74fb4 = t_62ef7b10b9 + t_c4834b38b6 + t_d0efe90e2c;
-    let t_1b71e2abbb = t_3491d74fb4 * xi3;
-    let t_967975bd82 = pre.h_4afd9f941f * t_0d8bd70dc2;
-    let t_4f05aa1e27 = t_02383ec4ca + t_135463dc70 + t_1b71e2abbb + t_967975bd82;
-    let t_41db707e50 = t_4f05aa1e27 * t_609dea5a76;
-    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
-    let t_fff3183476 = pre.h_5e862e711c * xi0;
-    let t_e01c1ceba3 = pre.h_334b2f8871 + t_97008b529a + t_fff3183476;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
-    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
-    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
-    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_674093d87f = t_6fbca15245 * t_de33480727;
-    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
-    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
-    let t_126a3327fc = dxi6 * pre.h_052e8da243;
-    let t_a5f39f77fa = dxi5 * pre.h_9404350974;
-    let t_4fe2f69e70 = t_126a3327fc + t_a5f39f77fa;
-    let t_6f4bdcf3d3 = dxi5 * t_4fe2f69e70;
-    let t_74b9fe8ffc = pre.h_161d94941e * t_f41cc89485;
-    let t_6759f5594e = dxi6 * pre.h_13c862876b;
-    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
-    let t_e24af0242d = t_6759f5594e + t_b9ed38d9a2;
-    let t_07aa91cbab = T::c(2.0) * t_e24af0242d;
-    let t_2e22bee1ef = dxi4 * pre.h_dcf76ed578;
-    let t_5474f6164c = dxi5 * pre.h_f2ed32f91b;
-    let t_14e9ea43c0 = t_07aa91cbab + t_2e22bee1ef + t_5474f6164c;
-    let t_c3e4716bd4 = dxi3 * t_14e9ea43c0;
-    let t_1864f9ebbd = dxi4 * pre.h_e4654284ef;
-    let t_5698a3cb4c = dxi5 * pre.h_39c145f206;
-    let t_a006810980 = dxi6 * pre.h_4ff2bb5990;
-    let t_acc0a69cd8 = t_5698a3cb4c + t_a006810980;
-    let t_8d99c778d0 = T::c(-12.0) * t_acc0a69cd8;
-    let t_918acfc12c = t_1864f9ebbd + t_8d99c778d0;
-    let t_c7352d5190 = dxi4 * t_918acfc12c;
-    let t_fe1f778512 = t_6f4bdcf3d3 + t_74b9fe8ffc + t_c3e4716bd4 + t_c7352d5190;
+    let t_9785bd9be1 = pre.k_726ea85237 * t_24bb1aee6f;
+    let t_5a240b944a = pre.k_3755bf0b4b * xi1;
+    let t_aaf78067e4 = pre.k_3755c00b4b * xi0;
+    let t_82b2dcf6b8 = pre.k_2e1ca87e88 + t_5a240b944a + t_aaf78067e4;
+    let t_d53cc003f7 = pre.k_837080fca4 * xi1;
+    let t_e3a339d724 = pre.k_83707ffca4 * xi0;
+    let t_6395008a4f = pre.k_8b29212920 + t_d53cc003f7 + t_e3a339d724;
+    let t_7f3aafd011 = pre.k_5b05ba6a2c * xi1;
+    let t_c09d6b02f7 = pre.k_5b05b96a2c * xi0;
+    let t_4648eb1271 = pre.k_1bf6c900c3 + t_7f3aafd011 + t_c09d6b02f7;
+    let t_a275bf89ed = pre.k_4b26189766 * xi3;
+    let t_c818ef4e0d = pre.k_7f74213e67 * xi6;
+    let t_3570a07918 = t_a275bf89ed + t_c818ef4e0d;
+    let t_1c0c065b53 = t_3570a07918 * xi3;
+    let t_89c922baf3 = pre.k_19e2f44dbb * xi6;
+    let t_d548af54ce = pre.k_7f74233e67 * xi3;
+    let t_e25acb8f6d = pre.k_63a6059774 * xi4;
+    let t_2776d7f69a = t_89c922baf3 + t_d548af54ce + t_e25acb8f6d;
+    let t_9d9b96f332 = t_2776d7f69a * xi4;
+    let t_0339ab817a = pre.k_19e2f34dbb * xi4;
+    let t_4d4574757c = pre.k_d7f8bd430e * xi6;
+    let t_9f36e2e947 = pre.k_7f74223e67 * xi3;
+    let t_df3bc4a232 = pre.k_5c50629770 * xi5;
+    let t_cef6757e22 = t_0339ab817a + t_4d4574757c + t_9f36e2e947 + t_df3bc4a232;
+    let t_c563cb8eb7 = t_cef6757e22 * xi5;
+    let t_ead55f2b01 = pre.k_768357977f * t_0d8bd70dc2;
+    let t_e137b00081 = t_1c0c065b53 + t_9d9b96f332 + t_c563cb8eb7 + t_ead55f2b01;
+    let t_172c5e7cf0 = pre.k_f8905fc6d4 * xi0;
+    let t_464fd78e9e = pre.k_f89060c6d4 * xi1;
+    let t_b4abdf4f40 = pre.k_248f64c65d * t_609dea5a76;
+    let t_871ad19b5f = pre.k_c135382d62 * xi5;
+    let t_ab548d91da = pre.k_6d608cfb59 * xi3;
+    let t_bf71b1b7be = pre.k_8d8ce5e547 * xi6;
+    let t_cede376da7 = pre.k_d8b05b021c * xi4;
+    let t_ea0ae133f9 = t_871ad19b5f + t_ab548d91da + t_bf71b1b7be + t_cede376da7;
+    let t_dc018cd1b9 = t_8693a5ec29 * t_ea0ae133f9;
+    let t_913258100e = pre.k_438f04148a + t_172c5e7cf0 + t_464fd78e9e + t_b4abdf4f40
+        + t_dc018cd1b9;
+    let t_2d083bd1d1 = pre.k_d2b46863a7 * xi3;
+    let t_9384fa9097 = pre.k_b595ee8531 * xi6;
+    let t_c310d117b0 = pre.k_6ee3ae054d * xi4;
+    let t_e3aa93ac8f = pre.k_d177ea5734 * xi5;
+    let t_8c262c92bb = t_2d083bd1d1 + t_9384fa9097 + t_c310d117b0 + t_e3aa93ac8f;
+    let t_44a3e82e71 = t_8c262c92bb * xi5;
+    let t_54b83ea314 = pre.k_f39fd44b6d * xi6;
+    let t_b93d2aa0ad = pre.k_ad58bc26e6 * xi3;
+    let t_7587bfc35d = t_54b83ea314 + t_b93d2aa0ad;
+    let t_4bfb255bec = t_7587bfc35d * xi3;
+    let t_748082a459 = pre.k_4bd22302f9 * t_0d8bd70dc2;
+    let t_be1fd4ebe2 = pre.k_4d46bb49b8 * xi3;
+    let t_c386c40827 = pre.k_8d0f61948f * xi6;
+    let t_c553dffd47 = pre.k_c0d12ba986 * xi4;
+    let t_de1bf88c0b = t_be1fd4ebe2 + t_c386c40827 + t_c553dffd47;
+    let t_914e6f094b = t_de1bf88c0b * xi4;
+    let t_a5f982dc09 = t_44a3e82e71 + t_4bfb255bec + t_748082a459 + t_914e6f094b;
+    let t_0a3d70ba08 = t_609dea5a76 * t_a5f982dc09;
+    let t_1351e66587 = pre.k_25aeb28550 * xi1;
+    let t_63f3ac975b = pre.k_25aeb18550 * xi0;
+    let t_03464f48f2 = pre.k_20e0fc7ec2 + t_1351e66587 + t_63f3ac975b;
+    let t_1245c29028 = contact_a * pre.k_3a207400d8;
+    let t_a18e45cff0 = contact_d * pre.k_3a207900d8;
+    let t_290f059f85 = t_1245c29028 + t_a18e45cff0;
+    let t_bf87dc80fe = dxi1 * t_290f059f85;
+    let t_3441950873 = contact_a * pre.k_68c5530fcd;
+    let t_b3837db727 = contact_d * pre.k_68c5560fcd;
+    let t_73ea82a098 = t_3441950873 + t_b3837db727;
+    let t_bfdd310c91 = dxi0 * t_73ea82a098;
+    let t_ef12c475c8 = t_bf87dc80fe + t_bfdd310c91;
+    let t_3ac35b4d2a = dxi1 * t_ef12c475c8;
+    let t_2936b099e7 = contact_a * pre.k_c037323efd;
+    let t_4b59df7dec = contact_d * pre.k_c037353efd;
+    let t_e73a628f88 = t_2936b099e7 + t_4b59df7dec;
+    let t_a77beed1fd = t_53b55f61c0 * t_e73a628f88;
+    let t_7b6848c7bd = t_3ac35b4d2a + t_a77beed1fd;
+    let t_9b3aff9fee = pre.k_9178336308 * t_4169bae1ff;
+    let t_322e07eb55 = dxi5 * pre.k_137c963399;
+    let t_34da783649 = dxi6 * pre.k_137c933399;
+    let t_7faabb0021 = dxi3 * pre.k_203b69e24c;
+    let t_e37be182dd = t_322e07eb55 + t_34da783649 + t_7faabb0021;
+    let t_27c95a0de2 = dxi3 * t_e37be182dd;
+    let t_42a38602a0 = dxi6 * pre.k_34f87544f2;
+    let t_9b4add9f29 = dxi5 * pre.k_0f111fe242;
+    let t_97757bb686 = t_42a38602a0 + t_9b4add9f29;
+    let t_81543244eb = dxi5 * t_97757bb686;
+    let t_15f270677e = dxi3 * pre.k_137c953399;
+    let t_385fc0bdaa = dxi5 * pre.k_493dfe51d1;
+    let t_4ca10e9d4c = dxi4 * pre.k_07bb5ce23e;
+    let t_8f818b583f = dxi6 * pre.k_493dfd51d1;
+    let t_1eb67b2e97 = t_15f270677e + t_385fc0bdaa + t_4ca10e9d4c + t_8f818b583f;
+    let t_a43053879c = dxi4 * t_1eb67b2e97;
+    let t_e2024c6795 = pre.k_f4de0ae233 * t_f41cc89485;
+    let t_69b182b4b4 = t_27c95a0de2 + t_81543244eb + t_a43053879c + t_e2024c6795;
     [
-        t_25102ba046,
-        t_60ab75ba6a,
-        t_164edb7174,
-        t_8680f437f9,
-        t_66ec6e1b7d,
-        t_16fd76f3c8,
-        t_b3a9cd5b47,
-        t_51a087f912,
-        t_b96bf47182,
-        t_6db7324a89,
-        t_730bd47604,
-        t_38adbfa9c7,
-        t_f1ba619c36,
-        t_b7267c339a,
-        t_2a3fd675f4,
-        t_9bfa35426f,
-        t_41db707e50,
-        t_e01c1ceba3,
-        t_c1aac38575,
-        t_314b075055,
-        t_fe1f778512,
+        t_562bb851cd,
+        t_0fe9fe78a9,
+        t_f12a9cdefe,
+        t_2d68914bf9,
+        t_739b2457af,
+        t_614dd41846,
+        t_6764e7841f,
+        t_91877d16ab,
+        t_16f5be3e5d,
+        t_2ded98c541,
+        t_9785bd9be1,
+        t_82b2dcf6b8,
+        t_6395008a4f,
+        t_4648eb1271,
+        t_e137b00081,
+        t_913258100e,
+        t_0a3d70ba08,
+        t_03464f48f2,
+        t_7b6848c7bd,
+        t_9b3aff9fee,
+        t_69b182b4b4,
     ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
@@ -4817,7 +5368,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dxi5dxi6
 ///- `20`: K[5][5] = d2V/dxi6dxi6
 ///
-///Total ops: 106 per call (397 hoisted to `Prepared::new`; 6125 in the expression trees before elimination).
+///Total ops: 108 per call (610 hoisted to `Prepared::new`; 6125 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -4832,122 +5383,118 @@ pub fn stiffness<T: Real>(
     let xi6 = q[5];
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_57d20eb594 = contact_a * pre.k_afef5f4ab1;
+    let t_c5b7ca5c92 = contact_d * pre.k_afef644ab1;
+    let t_537896aff0 = t_57d20eb594 + t_c5b7ca5c92;
+    let t_981cb2aa47 = contact_a * pre.k_08cd970edb;
+    let t_d1f596a76c = contact_d * pre.k_08cd940edb;
+    let t_faffb62b75 = t_981cb2aa47 + t_d1f596a76c;
+    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
+    let t_1a7ef3b50f = pre.k_13bc58a2d2 * xi4;
+    let t_27127889e6 = pre.k_039788ec1d * xi6;
+    let t_5633851600 = pre.k_316c901042 * xi5;
+    let t_1effb2ac3c = t_1a7ef3b50f + t_27127889e6 + t_5633851600;
+    let t_096413664a = t_1effb2ac3c * xi5;
+    let t_0d8bd70dc2 = xi6 * xi6;
+    let t_9cf1191992 = pre.k_982b201843 * t_0d8bd70dc2;
+    let t_736c9495d8 = pre.k_75d2ac732b * xi6;
+    let t_7f4805ff08 = pre.k_21989fa62a * xi4;
+    let t_deb68cb730 = t_736c9495d8 + t_7f4805ff08;
+    let t_b4f2943189 = t_deb68cb730 * xi4;
+    let t_03113e0bf1 = pre.k_9c58f905ed * xi3;
+    let t_77c2493f63 = pre.k_580851470b * xi4;
+    let t_bc22443fc9 = pre.k_7d3446143a * xi6;
+    let t_fc31e217a7 = pre.k_85a77af39c * xi5;
+    let t_4f5192d5be = t_03113e0bf1 + t_77c2493f63 + t_bc22443fc9 + t_fc31e217a7;
+    let t_eb39de757c = t_4f5192d5be * xi3;
+    let t_2008dd01f6 = pre.k_745805888e + t_096413664a + t_9cf1191992 + t_b4f2943189
+        + t_eb39de757c;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_b766d4c998 = pre.h_46e45d86c1 * xi4;
-    let t_03e5e58da5 = T::c(-0.3333333333333333) * t_b766d4c998;
-    let t_be63f2a4e8 = pre.h_e87b450dc8 * xi5;
-    let t_c333c6908c = pre.h_e9235c3a32 * xi6;
-    let t_e65f83a4fc = t_be63f2a4e8 + t_c333c6908c;
-    let t_99a28fd09f = t_03e5e58da5 + t_e65f83a4fc;
-    let t_3960790634 = t_99a28fd09f * xi4;
-    let t_0d8bd70dc2 = xi6 * xi6;
-    let t_3a823f51dc = pre.h_f486922fde * t_0d8bd70dc2;
-    let t_0ba2980668 = pre.h_cbc424ed62 * xi3;
-    let t_71a8659353 = T::c(-0.3333333333333333) * t_0ba2980668;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_1f31a69fb5 = T::c(0.08333333333333333) * t_454dc0c082;
-    let t_aca82ad8ea = pre.h_d7e4aff5b8 * xi4;
-    let t_f99ca9efd4 = t_1f31a69fb5 + t_aca82ad8ea;
-    let t_e87ba01f87 = t_71a8659353 + t_f99ca9efd4;
-    let t_660f8e098f = t_e87ba01f87 * xi3;
-    let t_3ff9c1aad1 = pre.h_d0fb3e9ec6 * xi6;
-    let t_73e39a9619 = pre.h_ba2856589c * xi5;
-    let t_db33741d51 = T::c(0.016666666666666666) * t_73e39a9619;
-    let t_fefd2cee63 = t_3ff9c1aad1 + t_db33741d51;
-    let t_bc714be8be = t_fefd2cee63 * xi5;
-    let t_ac22d73892 = pre.h_d2f4a37bc3 + t_3960790634 + t_3a823f51dc + t_660f8e098f
-        + t_bc714be8be;
-    let t_662a847b0b = t_609dea5a76 * t_ac22d73892;
-    let t_7450afe854 = pre.h_ee79312363 * xi3;
-    let t_793fb8b586 = pre.h_1be2c1918e * xi6;
-    let t_b91a9b770a = pre.h_2928506161 * xi5;
-    let t_ef8b06f679 = pre.h_fdf627f2d7 * xi4;
-    let t_458cecb77d = t_7450afe854 + t_793fb8b586 + t_b91a9b770a + t_ef8b06f679;
-    let t_d78b069af9 = t_458cecb77d * t_8693a5ec29;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_a330def024 = pre.h_f0ab53e620 + t_292bf851bd + t_662a847b0b + t_d78b069af9
-        + t_dd2b917d63;
-    let t_cc71da966d = T::c(-0.6666666666666666) * t_0ba2980668;
-    let t_8bb0a8b1a4 = t_cc71da966d + t_f99ca9efd4;
-    let t_0df0631718 = t_8693a5ec29 * t_8bb0a8b1a4;
-    let t_c124b695bf = pre.h_e78d84c97e * t_609dea5a76;
-    let t_0b6d40510d = t_0df0631718 + t_c124b695bf;
-    let t_80a6b15bd5 = pre.h_b119ca93db * t_609dea5a76;
-    let t_45004233fe = T::c(-0.6666666666666666) * t_b766d4c998;
-    let t_acb92ad8ea = pre.h_d7e4aff5b8 * xi3;
-    let t_7117fbbbce = t_45004233fe + t_acb92ad8ea + t_e65f83a4fc;
-    let t_e29f9c64c1 = t_7117fbbbce * t_8693a5ec29;
-    let t_c77b4da65b = t_80a6b15bd5 + t_e29f9c64c1;
-    let t_74995747f9 = pre.h_ca5457b975 * t_609dea5a76;
-    let t_3372abd9f5 = T::c(0.03333333333333333) * t_73e39a9619;
-    let t_4ebe76a415 = T::c(0.08333333333333333) * xi3;
-    let t_60cdc81506 = pre.h_a7150b578f * t_4ebe76a415;
-    let t_be6756a4e8 = pre.h_e87b450dc8 * xi4;
-    let t_3563929eb5 = t_3372abd9f5 + t_3ff9c1aad1 + t_60cdc81506 + t_be6756a4e8;
-    let t_a82a8e2bdb = t_3563929eb5 * t_8693a5ec29;
-    let t_2b143ba778 = t_74995747f9 + t_a82a8e2bdb;
-    let t_109e8b7137 = pre.h_7129c4634e * t_609dea5a76;
-    let t_277abc18d0 = pre.h_72cf862531 * t_4ebe76a415;
-    let t_3ff629aad1 = pre.h_d0fb3e9ec6 * xi5;
-    let t_b4c09028d6 = pre.h_da5f2856da * xi6;
-    let t_c32cea908c = pre.h_e9235c3a32 * xi4;
-    let t_213dadd861 = t_277abc18d0 + t_3ff629aad1 + t_b4c09028d6 + t_c32cea908c;
-    let t_f73debb828 = t_213dadd861 * t_8693a5ec29;
-    let t_b2178f5426 = t_109e8b7137 + t_f73debb828;
-    let t_d5451f84f5 = T::c(0.6666666666666666) * t_609dea5a76;
-    let t_461f1c17f5 = pre.h_cbc424ed62 * t_d5451f84f5;
-    let t_34f14cc006 = pre.h_80537bf44e + t_461f1c17f5;
-    let t_31d83e1b40 = pre.h_72fd8b9629 * t_609dea5a76;
-    let t_c75010cd68 = pre.h_34758b939f + t_31d83e1b40;
-    let t_4b63721788 = T::c(-0.08333333333333333) * t_609dea5a76;
-    let t_0684b09b07 = pre.h_a7150b578f * t_4b63721788;
-    let t_5d7e278193 = pre.h_7638a36f09 + t_0684b09b07;
-    let t_19622bde20 = pre.h_72cf862531 * t_4b63721788;
-    let t_dc0f48dd2b = pre.h_2dc450f8db + t_19622bde20;
-    let t_8e4ff81e97 = pre.h_46e45d86c1 * t_d5451f84f5;
-    let t_9fefa6d5c0 = pre.h_1009feb822 + t_8e4ff81e97;
-    let t_36bfb12a27 = pre.h_226ffff949 * t_609dea5a76;
-    let t_5582e9f15a = pre.h_7786afbb1b + t_36bfb12a27;
-    let t_b5b3acc209 = pre.h_c6d7b678fe * t_609dea5a76;
-    let t_0091325728 = pre.h_ebabe063c9 + t_b5b3acc209;
-    let t_74ca6be2e8 = pre.h_d27f2de3ed * t_609dea5a76;
-    let t_4472908ffb = pre.h_65a9c51005 + t_74ca6be2e8;
-    let t_ab90cc5ba3 = pre.h_1c78442550 * t_609dea5a76;
-    let t_3ff4690796 = pre.h_877a57234b + t_ab90cc5ba3;
-    let t_e71fe2b9db = pre.h_912d421aa0 * t_609dea5a76;
-    let t_42079ece63 = pre.h_599a1011ec + t_e71fe2b9db;
+    let t_3fa245af27 = t_2008dd01f6 * t_609dea5a76;
+    let t_915e61f6e1 = pre.k_4439aaec7f * xi5;
+    let t_b4501134d3 = pre.k_61a63ffe87 * xi4;
+    let t_ddfb9885de = pre.k_321604639a * xi6;
+    let t_ee532705b3 = pre.k_0c1768a99f * xi3;
+    let t_ae87fe5a60 = t_915e61f6e1 + t_b4501134d3 + t_ddfb9885de + t_ee532705b3;
+    let t_a0e3b8aff8 = t_8693a5ec29 * t_ae87fe5a60;
+    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
+    let t_105a3d346c = pre.k_3847a33c15 + t_214ef61eb6 + t_3fa245af27 + t_a0e3b8aff8
+        + t_a4d3a9f356;
+    let t_075a753aa0 = pre.k_e21cca2f87 * xi4;
+    let t_5e96aa17e5 = pre.k_06f02362a2 * xi5;
+    let t_de787ea3fd = pre.k_0892c63a17 * xi3;
+    let t_f5cbe06d16 = pre.k_2aa0d3a6cc * xi6;
+    let t_027d397308 = t_075a753aa0 + t_5e96aa17e5 + t_de787ea3fd + t_f5cbe06d16;
+    let t_03c6df871f = t_027d397308 * t_8693a5ec29;
+    let t_5f27e610e7 = pre.k_2d5eb40432 * t_609dea5a76;
+    let t_deb1665c54 = t_03c6df871f + t_5f27e610e7;
+    let t_076be7dd07 = pre.k_b296a2bc2b * t_609dea5a76;
+    let t_50b379e2d3 = pre.k_f99daf8d7b * xi5;
+    let t_6d46e933e1 = pre.k_7b9faf94cc * xi6;
+    let t_7d5c00c864 = pre.k_1cdaddf1cc * xi4;
+    let t_b5e5883a82 = pre.k_7a69981450 * xi3;
+    let t_8b4d153421 = t_50b379e2d3 + t_6d46e933e1 + t_7d5c00c864 + t_b5e5883a82;
+    let t_f32626c7c6 = t_8693a5ec29 * t_8b4d153421;
+    let t_59581d2628 = t_076be7dd07 + t_f32626c7c6;
+    let t_36b3665324 = pre.k_3dfb670e81 * xi5;
+    let t_7ae7df98cb = pre.k_0c7d854371 * xi3;
+    let t_c06bb5f0bc = pre.k_10180218d2 * xi6;
+    let t_d1b35f9997 = pre.k_63fd01cd5e * xi4;
+    let t_32093f638d = t_36b3665324 + t_7ae7df98cb + t_c06bb5f0bc + t_d1b35f9997;
+    let t_448e2585ee = t_32093f638d * t_8693a5ec29;
+    let t_58d0074af6 = pre.k_2817f065f3 * t_609dea5a76;
+    let t_e82ba870c0 = t_448e2585ee + t_58d0074af6;
+    let t_7a0b4027be = pre.k_0febb2a049 * t_609dea5a76;
+    let t_5b3d1b3d30 = pre.k_f9c7cabaa5 * xi3;
+    let t_87a456c574 = pre.k_2d6bc517f6 * xi6;
+    let t_b1bdfd2f0b = pre.k_3bc381a5fe * xi4;
+    let t_c46eefe96e = pre.k_eb592f952c * xi5;
+    let t_30ccf8433f = t_5b3d1b3d30 + t_87a456c574 + t_b1bdfd2f0b + t_c46eefe96e;
+    let t_e6bcf97bbe = t_30ccf8433f * t_8693a5ec29;
+    let t_5a4e33248b = t_7a0b4027be + t_e6bcf97bbe;
+    let t_c33438e4e4 = pre.k_af9bba298e * t_609dea5a76;
+    let t_02e5ab9386 = pre.k_86150b2d27 + t_c33438e4e4;
+    let t_43ee2af9c2 = pre.k_7209ef9df8 * t_609dea5a76;
+    let t_f2e8fc2d38 = pre.k_13c71064d3 + t_43ee2af9c2;
+    let t_0037ed5a81 = pre.k_516b8d4273 * t_609dea5a76;
+    let t_c5d510a398 = pre.k_4d5e9f9afa + t_0037ed5a81;
+    let t_219c6fa607 = pre.k_6472e3e397 * t_609dea5a76;
+    let t_57513feea3 = pre.k_ba6ae28fd5 + t_219c6fa607;
+    let t_5ee7c4510c = pre.k_6640df3c58 * t_609dea5a76;
+    let t_041912f6f2 = pre.k_cabe07458a + t_5ee7c4510c;
+    let t_66bd0e5da3 = pre.k_ba010f12ee * t_609dea5a76;
+    let t_66738408f6 = pre.k_a01b3df69d + t_66bd0e5da3;
+    let t_028f984f7f = pre.k_4f762597a4 * t_609dea5a76;
+    let t_34a57a05e3 = pre.k_2c5e9100df + t_028f984f7f;
+    let t_e87bbaf7c4 = pre.k_3a07797809 * t_609dea5a76;
+    let t_fff4458b03 = pre.k_e3652a825a + t_e87bbaf7c4;
+    let t_9603748521 = pre.k_f189ff523c * t_609dea5a76;
+    let t_bb4f163aa3 = pre.k_e7c4ddfc1e + t_9603748521;
+    let t_9bdcad80f8 = pre.k_eb01aa29f1 * t_609dea5a76;
+    let t_43d8cc9bd9 = pre.k_77da37cabe + t_9bdcad80f8;
     [
-        t_de9a2b62cd,
-        t_0214eb6304,
+        t_537896aff0,
+        t_faffb62b75,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_a330def024,
-        t_0b6d40510d,
-        t_c77b4da65b,
-        t_2b143ba778,
-        t_b2178f5426,
-        t_34f14cc006,
-        t_c75010cd68,
-        t_5d7e278193,
-        t_dc0f48dd2b,
-        t_9fefa6d5c0,
-        t_5582e9f15a,
-        t_0091325728,
-        t_4472908ffb,
-        t_3ff4690796,
-        t_42079ece63,
+        t_105a3d346c,
+        t_deb1665c54,
+        t_59581d2628,
+        t_e82ba870c0,
+        t_5a4e33248b,
+        t_02e5ab9386,
+        t_f2e8fc2d38,
+        t_c5d510a398,
+        t_57513feea3,
+        t_041912f6f2,
+        t_66738408f6,
+        t_34a57a05e3,
+        t_fff4458b03,
+        t_bb4f163aa3,
+        t_43d8cc9bd9,
     ]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
@@ -4975,7 +5522,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 9 per call (184 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
+///Total ops: 10 per call (186 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
 #[inline(always)]
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
@@ -4985,36 +5532,37 @@ pub fn damping<T: Real>(
 ) -> [T; 21] {
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_6f3d61cdfe = pre.ground_damping * t_65b57353c6;
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_fff08690a3 = contact_d * pre.h_2be218d080;
-    let t_b8b34a0d97 = t_58eaa1564d + t_fff08690a3;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
+    let t_8a7af43ff9 = contact_a * pre.k_dd61f9107f;
+    let t_aefe800ada = contact_d * pre.k_dd61fc107f;
+    let t_e4a7c3cc27 = t_8a7af43ff9 + t_aefe800ada;
+    let t_509f080e6c = contact_a * pre.k_26dd800c31;
+    let t_d8a8a61ef9 = contact_d * pre.k_26dd7d0c31;
+    let t_0d80b2c493 = t_509f080e6c + t_d8a8a61ef9;
+    let t_0f1732be74 = contact_d * pre.k_bab2667272;
+    let t_7cd8080af7 = contact_a * pre.k_bab26b7272;
+    let t_318044bebd = pre.k_a54c2fa192 + t_0f1732be74 + t_7cd8080af7;
     [
-        t_6f3d61cdfe,
-        t_b8b34a0d97,
+        t_e4a7c3cc27,
+        t_0d80b2c493,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_7ad80cfc58,
+        t_318044bebd,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.h_6d98f0aa6d,
-        pre.h_dcf76ed578,
-        pre.h_f2ed32f91b,
-        pre.h_65ed78f8ac,
-        pre.h_2b501f78eb,
-        pre.h_3c28d904ca,
-        pre.h_b59a088557,
-        pre.h_9cfa994302,
-        pre.h_052e8da243,
-        pre.h_d9c03e4a51,
+        pre.k_0c0f4a8fa2,
+        pre.k_03aef29aff,
+        pre.k_3385f2c4b6,
+        pre.k_691422cc40,
+        pre.k_8b0c54fb19,
+        pre.k_3a968516d6,
+        pre.k_6ba29d0cb2,
+        pre.k_fd2d014617,
+        pre.k_4b52294c8c,
+        pre.k_3e4a3d2f16,
     ]
 }
 ///The model's named outputs, then their time derivatives.
@@ -5029,7 +5577,7 @@ pub fn damping<T: Real>(
 ///- `6`: d/dt tip_deflection
 ///- `7`: d/dt tip_direction
 ///
-///Total ops: 25 per call (20 hoisted to `Prepared::new`; 159 in the expression trees before elimination).
+///Total ops: 27 per call (21 hoisted to `Prepared::new`; 159 in the expression trees before elimination).
 #[inline(always)]
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
@@ -5049,37 +5597,36 @@ pub fn outputs<T: Real>(
     let dxi4 = v[3];
     let dxi5 = v[4];
     let dxi6 = v[5];
-    let t_638e9492c4 = pre.support_a * xi1;
-    let t_0611818731 = t_638e9492c4 + xi0;
-    let t_29ca90b203 = pre.support_d * xi1;
-    let t_f0a6c4b24b = t_29ca90b203 - xi0;
-    let t_b960503c0c = pre.h_aac3c974b0 * xi3;
-    let t_af2e50db8c = pre.h_3fbca03b1d * xi4;
-    let t_0b03f2e43f = xi5 + xi6;
-    let t_b05d48f2f6 = pre.h_c8ffc152e7 * t_0b03f2e43f;
-    let t_c39f31eea0 = pre.h_d1fb7d2da5 * xi3;
-    let t_999c5e84d5 = t_b05d48f2f6 + t_c39f31eea0 + xi1;
-    let t_2a37047eea = pre.h_2e81cc36e2 + t_af2e50db8c - t_999c5e84d5;
-    let t_0ccd3fa0bd = dxi1 * pre.support_a;
-    let t_ddc8945e76 = dxi0 + t_0ccd3fa0bd;
-    let t_0cc31ba0bd = dxi1 * pre.support_d;
-    let t_378e9e85d0 = t_0cc31ba0bd - dxi0;
-    let t_b33053c170 = dxi3 * pre.h_aac3c974b0;
-    let t_1e110f1694 = dxi4 * pre.h_3fbca03b1d;
-    let t_dbe9b83cf6 = dxi5 + dxi6;
-    let t_82031fad7e = pre.h_c8ffc152e7 * t_dbe9b83cf6;
-    let t_b882d19549 = dxi3 * pre.h_d1fb7d2da5;
-    let t_5a131e56cd = dxi1 + t_82031fad7e + t_b882d19549;
-    let t_9b60c84a19 = t_1e110f1694 - t_5a131e56cd;
+    let t_1bd6c1cc6e = pre.k_f21c74fcf0 * xi1;
+    let t_44e6a57713 = t_1bd6c1cc6e - xi0;
+    let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
+    let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
+    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
+    let t_14203ccaeb = pre.k_152656c4a9 * xi3;
+    let t_91a908d791 = pre.k_15264fc4a9 * xi4;
+    let t_de51d756bf = pre.k_152650c4a9 * xi5;
+    let t_e420415300 = pre.k_152651c4a9 * xi6;
+    let t_fa8fa39567 = pre.k_06c38d7605 + t_14203ccaeb + t_91a908d791 + t_de51d756bf
+        + t_e420415300 - xi1;
+    let t_c091fc4382 = dxi1 * pre.k_0f801711b1;
+    let t_347bc1c425 = t_c091fc4382 - dxi0;
+    let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
+    let t_c2c063f1ed = t_18c0a6279b - dxi0;
+    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
+    let t_89f53bdc9c = dxi6 * pre.k_5c6da26916;
+    let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
+    let t_e338251c5f = dxi5 * pre.k_5c6da36916;
+    let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
+    let t_afb36c93a1 = t_89f53bdc9c + t_8ae7be057f + t_e338251c5f + t_f0e10ea393 - dxi1;
     [
-        (-t_0611818731),
-        t_f0a6c4b24b,
-        t_b960503c0c,
-        t_2a37047eea,
-        (-t_ddc8945e76),
-        t_378e9e85d0,
-        t_b33053c170,
-        t_9b60c84a19,
+        t_44e6a57713,
+        t_6ff3d09e8b,
+        t_b02eb4b50c,
+        t_fa8fa39567,
+        t_347bc1c425,
+        t_c2c063f1ed,
+        t_7f65a6a36d,
+        t_afb36c93a1,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.

@@ -502,7 +502,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1023 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 905 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -560,2051 +560,1815 @@ pub struct Prepared<T> {
     ///A parameter.
     pub riding_mass: T,
     ///A hoisted value.
-    pub h_3d4163b9a1: T,
-    ///A hoisted value.
-    pub h_af65d6e2f2: T,
-    ///A hoisted value.
-    pub h_6a512a8187: T,
-    ///A hoisted value.
-    pub h_77c8e3be9f: T,
-    ///A hoisted value.
-    pub h_43138696bd: T,
-    ///A hoisted value.
-    pub h_9923dbf3f1: T,
-    ///A hoisted value.
-    pub h_49de9da116: T,
-    ///A hoisted value.
-    pub h_c2ef46d381: T,
-    ///A hoisted value.
-    pub h_3306d3d848: T,
-    ///A hoisted value.
-    pub h_bb9fa26f7c: T,
-    ///A hoisted value.
-    pub h_c957e088d3: T,
-    ///A hoisted value.
-    pub h_dcc9016816: T,
-    ///A hoisted value.
-    pub h_38de96e8ff: T,
-    ///A hoisted value.
-    pub h_c5e9027b04: T,
-    ///A hoisted value.
-    pub h_42362561ea: T,
-    ///A hoisted value.
-    pub h_9ffefc4aa0: T,
-    ///A hoisted value.
-    pub h_0b57b03e42: T,
-    ///A hoisted value.
-    pub h_71f85edbc5: T,
-    ///A hoisted value.
-    pub h_a862679693: T,
-    ///A hoisted value.
-    pub h_489487a9e7: T,
-    ///A hoisted value.
-    pub h_0469810c10: T,
-    ///A hoisted value.
-    pub h_68023a5fb3: T,
-    ///A hoisted value.
-    pub h_8c25c8eba1: T,
-    ///A hoisted value.
-    pub h_4e75fd6ec2: T,
-    ///A hoisted value.
-    pub h_bb417a9728: T,
-    ///A hoisted value.
-    pub h_45565a5aef: T,
-    ///A hoisted value.
-    pub h_7eac800008: T,
-    ///A hoisted value.
-    pub h_468baa57eb: T,
-    ///A hoisted value.
-    pub h_9f588371a8: T,
-    ///A hoisted value.
-    pub h_958878b1b9: T,
-    ///A hoisted value.
-    pub h_e07c74bb34: T,
-    ///A hoisted value.
-    pub h_0e1d485ad2: T,
-    ///A hoisted value.
-    pub h_1f00febf80: T,
-    ///A hoisted value.
-    pub h_3c1325540e: T,
-    ///A hoisted value.
-    pub h_55c2bdae81: T,
-    ///A hoisted value.
-    pub h_d24a0eb08c: T,
-    ///A hoisted value.
-    pub h_4a3a26ec29: T,
-    ///A hoisted value.
-    pub h_0735d39b9b: T,
-    ///A hoisted value.
-    pub h_4d447ee8fd: T,
-    ///A hoisted value.
-    pub h_8855873e11: T,
-    ///A hoisted value.
-    pub h_9ba9ff6a8d: T,
-    ///A hoisted value.
-    pub h_5175444006: T,
-    ///A hoisted value.
-    pub h_fdac39ae61: T,
-    ///A hoisted value.
-    pub h_29ba8f813a: T,
-    ///A hoisted value.
-    pub h_a272403f70: T,
-    ///A hoisted value.
-    pub h_28154c7629: T,
-    ///A hoisted value.
-    pub h_21e9c9c221: T,
-    ///A hoisted value.
-    pub h_2318376db4: T,
-    ///A hoisted value.
-    pub h_00d55f2179: T,
-    ///A hoisted value.
-    pub h_3708d58b00: T,
-    ///A hoisted value.
-    pub h_a690f4e8e1: T,
-    ///A hoisted value.
-    pub h_bb800d25fe: T,
-    ///A hoisted value.
-    pub h_2f40feba9a: T,
-    ///A hoisted value.
-    pub h_ad9ca60141: T,
-    ///A hoisted value.
-    pub h_a5192c9a50: T,
-    ///A hoisted value.
-    pub h_b3157fdc5b: T,
-    ///A hoisted value.
-    pub h_8671cc99a6: T,
-    ///A hoisted value.
-    pub h_be114ab0bc: T,
-    ///A hoisted value.
-    pub h_88ce7f788e: T,
-    ///A hoisted value.
-    pub h_9dcd04426b: T,
-    ///A hoisted value.
-    pub h_2ca541bc5b: T,
-    ///A hoisted value.
-    pub h_09309be496: T,
-    ///A hoisted value.
-    pub h_8a3880b878: T,
-    ///A hoisted value.
-    pub h_df04066d79: T,
-    ///A hoisted value.
-    pub h_16c57001e0: T,
-    ///A hoisted value.
-    pub h_8ddcbc886b: T,
-    ///A hoisted value.
-    pub h_278d52cc6b: T,
-    ///A hoisted value.
-    pub h_3c132b9cde: T,
-    ///A hoisted value.
-    pub h_7e6e3a6ae1: T,
-    ///A hoisted value.
-    pub h_b67bef4d7e: T,
-    ///A hoisted value.
-    pub h_3a7b8c95ba: T,
-    ///A hoisted value.
-    pub h_a321e002ef: T,
-    ///A hoisted value.
-    pub h_bf6e573563: T,
-    ///A hoisted value.
-    pub h_0081aa224b: T,
-    ///A hoisted value.
-    pub h_a1c1556de7: T,
-    ///A hoisted value.
-    pub h_5df7a9ea60: T,
-    ///A hoisted value.
-    pub h_46b067f4a1: T,
-    ///A hoisted value.
-    pub h_a86135c5da: T,
-    ///A hoisted value.
-    pub h_d0d4e347a2: T,
-    ///A hoisted value.
-    pub h_61787c1a6a: T,
-    ///A hoisted value.
-    pub h_9157c19ba9: T,
-    ///A hoisted value.
-    pub h_ce6b30cdbb: T,
-    ///A hoisted value.
-    pub h_93cdbf615c: T,
-    ///A hoisted value.
-    pub h_1fee1cc90a: T,
-    ///A hoisted value.
-    pub h_b9059d49f9: T,
-    ///A hoisted value.
-    pub h_3e83dfd3a2: T,
-    ///A hoisted value.
-    pub h_459c482dc2: T,
-    ///A hoisted value.
-    pub h_c3c37e7a75: T,
-    ///A hoisted value.
-    pub h_c60fa9e419: T,
-    ///A hoisted value.
-    pub h_95f1e5df4e: T,
-    ///A hoisted value.
-    pub h_5f38e6c587: T,
-    ///A hoisted value.
-    pub h_f72f8dccec: T,
-    ///A hoisted value.
-    pub h_badde32fcb: T,
-    ///A hoisted value.
-    pub h_3fef02ae89: T,
-    ///A hoisted value.
-    pub h_1681ac75b7: T,
-    ///A hoisted value.
-    pub h_3c39ea6d6a: T,
-    ///A hoisted value.
-    pub h_e61e23fc90: T,
-    ///A hoisted value.
-    pub h_8062eb137f: T,
-    ///A hoisted value.
-    pub h_b46155a3c3: T,
-    ///A hoisted value.
-    pub h_17c98c2a5e: T,
-    ///A hoisted value.
-    pub h_1e5f25376f: T,
-    ///A hoisted value.
-    pub h_3ea0e23617: T,
-    ///A hoisted value.
-    pub h_3b743523b5: T,
-    ///A hoisted value.
-    pub h_8c432d0e29: T,
-    ///A hoisted value.
-    pub h_e95654e958: T,
-    ///A hoisted value.
-    pub h_4e266a53d0: T,
-    ///A hoisted value.
-    pub h_d3fd3fce4d: T,
-    ///A hoisted value.
-    pub h_ff15fe5f97: T,
-    ///A hoisted value.
-    pub h_585ca01179: T,
-    ///A hoisted value.
-    pub h_b04482ee9e: T,
-    ///A hoisted value.
-    pub h_5c7204d2d7: T,
-    ///A hoisted value.
-    pub h_877bae2c81: T,
-    ///A hoisted value.
-    pub h_6c5816aef5: T,
-    ///A hoisted value.
-    pub h_cf0f372a09: T,
-    ///A hoisted value.
-    pub h_0049057d10: T,
-    ///A hoisted value.
-    pub h_1748819521: T,
-    ///A hoisted value.
-    pub h_7a402b5b5c: T,
-    ///A hoisted value.
-    pub h_54ce4ccc21: T,
-    ///A hoisted value.
-    pub h_af693278f2: T,
-    ///A hoisted value.
-    pub h_00a92dd8c3: T,
-    ///A hoisted value.
-    pub h_adf94cd3c4: T,
-    ///A hoisted value.
-    pub h_87d2343fff: T,
-    ///A hoisted value.
-    pub h_84e64e772a: T,
-    ///A hoisted value.
-    pub h_cfd8c480d0: T,
-    ///A hoisted value.
-    pub h_bb7b834fe8: T,
-    ///A hoisted value.
-    pub h_a0b7d95c88: T,
-    ///A hoisted value.
-    pub h_3ee54177be: T,
-    ///A hoisted value.
-    pub h_8232f98e15: T,
-    ///A hoisted value.
-    pub h_0171b2c49e: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_0797f68aef: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_71797d61e8: T,
-    ///A hoisted value.
-    pub h_0188fd8430: T,
-    ///A hoisted value.
-    pub h_5259e7fcd5: T,
-    ///A hoisted value.
-    pub h_522de4af53: T,
-    ///A hoisted value.
-    pub h_f96e560eac: T,
-    ///A hoisted value.
-    pub h_0127de4b8b: T,
-    ///A hoisted value.
-    pub h_71a17f4947: T,
-    ///A hoisted value.
-    pub h_52e7911c55: T,
-    ///A hoisted value.
-    pub h_7ca6ad0536: T,
-    ///A hoisted value.
-    pub h_c79376ad46: T,
-    ///A hoisted value.
-    pub h_c538eca1d5: T,
-    ///A hoisted value.
-    pub h_296b48841e: T,
-    ///A hoisted value.
-    pub h_50ff316469: T,
-    ///A hoisted value.
-    pub h_a10daae97e: T,
-    ///A hoisted value.
-    pub h_1ff7b6a927: T,
-    ///A hoisted value.
-    pub h_acd473d18e: T,
-    ///A hoisted value.
-    pub h_2305cf7381: T,
-    ///A hoisted value.
-    pub h_0a0efe2c16: T,
-    ///A hoisted value.
-    pub h_1a0bb703d4: T,
-    ///A hoisted value.
-    pub h_532cf6ea8e: T,
-    ///A hoisted value.
-    pub h_0f2c450ce1: T,
-    ///A hoisted value.
-    pub h_9826bfc815: T,
-    ///A hoisted value.
-    pub h_21e884bf55: T,
-    ///A hoisted value.
-    pub h_bdd898663c: T,
-    ///A hoisted value.
-    pub h_7a358e6a5f: T,
-    ///A hoisted value.
-    pub h_22f8e1dfdf: T,
-    ///A hoisted value.
-    pub h_5e2f11d8b8: T,
-    ///A hoisted value.
-    pub h_f39feb7bf9: T,
-    ///A hoisted value.
-    pub h_21e9d54b25: T,
-    ///A hoisted value.
-    pub h_5746a7b5d8: T,
-    ///A hoisted value.
-    pub h_d1f6cc910d: T,
-    ///A hoisted value.
-    pub h_030727371b: T,
-    ///A hoisted value.
-    pub h_5508b30e94: T,
-    ///A hoisted value.
-    pub h_98704c943d: T,
-    ///A hoisted value.
-    pub h_000ae8d525: T,
-    ///A hoisted value.
-    pub h_620db3d190: T,
-    ///A hoisted value.
-    pub h_e0aa23bfaa: T,
-    ///A hoisted value.
-    pub h_da8628fa83: T,
-    ///A hoisted value.
-    pub h_b4a3bca409: T,
-    ///A hoisted value.
-    pub h_fa13debbae: T,
-    ///A hoisted value.
-    pub h_2fcf2edba9: T,
-    ///A hoisted value.
-    pub h_ef67539011: T,
-    ///A hoisted value.
-    pub h_76df2c2882: T,
-    ///A hoisted value.
-    pub h_c4bb37a8bc: T,
-    ///A hoisted value.
-    pub h_3c8e838394: T,
-    ///A hoisted value.
-    pub h_7eec3b745e: T,
-    ///A hoisted value.
-    pub h_87c54e81ca: T,
-    ///A hoisted value.
-    pub h_9bc2a50b22: T,
-    ///A hoisted value.
-    pub h_01c5357efd: T,
-    ///A hoisted value.
-    pub h_c0a22ca4b2: T,
-    ///A hoisted value.
-    pub h_5ddcd9e367: T,
-    ///A hoisted value.
-    pub h_fe0fbf578a: T,
-    ///A hoisted value.
-    pub h_adde983e86: T,
-    ///A hoisted value.
-    pub h_726074cfc8: T,
-    ///A hoisted value.
-    pub h_27424f861c: T,
-    ///A hoisted value.
-    pub h_5523ee55e2: T,
-    ///A hoisted value.
-    pub h_7f57db270e: T,
-    ///A hoisted value.
-    pub h_b203aed377: T,
-    ///A hoisted value.
-    pub h_d379dfb09c: T,
-    ///A hoisted value.
-    pub h_4fd6952f1f: T,
-    ///A hoisted value.
-    pub h_9104484863: T,
-    ///A hoisted value.
-    pub h_54124f950c: T,
-    ///A hoisted value.
-    pub h_b03011e81a: T,
-    ///A hoisted value.
-    pub h_5f18d587f2: T,
-    ///A hoisted value.
-    pub h_9e6bc947f8: T,
-    ///A hoisted value.
-    pub h_0ffcc40f03: T,
-    ///A hoisted value.
-    pub h_9f757ab7c7: T,
-    ///A hoisted value.
-    pub h_45f05567e6: T,
-    ///A hoisted value.
-    pub h_e213f88f2c: T,
-    ///A hoisted value.
-    pub h_b110d81ceb: T,
-    ///A hoisted value.
-    pub h_a5b95f9874: T,
-    ///A hoisted value.
-    pub h_eb84f73594: T,
-    ///A hoisted value.
-    pub h_031452e7bd: T,
-    ///A hoisted value.
-    pub h_d16e7331ff: T,
-    ///A hoisted value.
-    pub h_342e9b834a: T,
-    ///A hoisted value.
-    pub h_919cbba54a: T,
-    ///A hoisted value.
-    pub h_48045c1351: T,
-    ///A hoisted value.
-    pub h_df1d65b4fb: T,
-    ///A hoisted value.
-    pub h_f8cff2ec95: T,
-    ///A hoisted value.
-    pub h_295ab40543: T,
-    ///A hoisted value.
-    pub h_051d7498a5: T,
-    ///A hoisted value.
-    pub h_052e8da243: T,
-    ///A hoisted value.
-    pub h_97104deaa6: T,
-    ///A hoisted value.
-    pub h_49afa657a2: T,
-    ///A hoisted value.
-    pub h_0616d34d5f: T,
-    ///A hoisted value.
-    pub h_6116794c7e: T,
-    ///A hoisted value.
-    pub h_0da615611b: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_97a2065a8d: T,
-    ///A hoisted value.
-    pub h_0b8d6a006e: T,
-    ///A hoisted value.
-    pub h_8c461d9ab9: T,
-    ///A hoisted value.
-    pub h_07a9ea4683: T,
-    ///A hoisted value.
-    pub h_32d32e57ce: T,
-    ///A hoisted value.
-    pub h_2e56487a2b: T,
-    ///A hoisted value.
-    pub h_53e8f54f51: T,
-    ///A hoisted value.
-    pub h_7d526324b6: T,
-    ///A hoisted value.
-    pub h_20b08b6e3e: T,
-    ///A hoisted value.
-    pub h_0a7a03b046: T,
-    ///A hoisted value.
-    pub h_0ab7e72840: T,
-    ///A hoisted value.
-    pub h_0b5647693e: T,
-    ///A hoisted value.
-    pub h_0b606b693e: T,
-    ///A hoisted value.
-    pub h_0886cfb077: T,
-    ///A hoisted value.
-    pub h_49695acf71: T,
-    ///A hoisted value.
-    pub h_9a62f2f4c8: T,
-    ///A hoisted value.
-    pub h_1291beebf1: T,
-    ///A hoisted value.
-    pub h_18724d68ee: T,
-    ///A hoisted value.
-    pub h_5fee21deb1: T,
-    ///A hoisted value.
-    pub h_cda7c745bb: T,
-    ///A hoisted value.
-    pub h_7512d671ef: T,
-    ///A hoisted value.
-    pub h_11a10ac3ad: T,
-    ///A hoisted value.
-    pub h_0b869be9f1: T,
-    ///A hoisted value.
-    pub h_fb99ddbe5c: T,
-    ///A hoisted value.
-    pub h_0ca49569f6: T,
-    ///A hoisted value.
-    pub h_13c564afd7: T,
-    ///A hoisted value.
-    pub h_5de7ac5345: T,
-    ///A hoisted value.
-    pub h_38cc9367d0: T,
-    ///A hoisted value.
-    pub h_04480bd5eb: T,
-    ///A hoisted value.
-    pub h_6bf29150c4: T,
-    ///A hoisted value.
-    pub h_15111503b3: T,
-    ///A hoisted value.
-    pub h_0d7e139a09: T,
-    ///A hoisted value.
-    pub h_9c5b34ea40: T,
-    ///A hoisted value.
-    pub h_d7c8ae39d1: T,
-    ///A hoisted value.
-    pub h_43bd2eb007: T,
-    ///A hoisted value.
-    pub h_3d097b7eb5: T,
-    ///A hoisted value.
-    pub h_e731297ad0: T,
-    ///A hoisted value.
-    pub h_0f450f1634: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_130d0bbd52: T,
-    ///A hoisted value.
-    pub h_23c00a2b54: T,
-    ///A hoisted value.
-    pub h_13c862876b: T,
-    ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_2738090a83: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_b19c6358f1: T,
-    ///A hoisted value.
-    pub h_14cf452b0d: T,
-    ///A hoisted value.
-    pub h_2e8841cd71: T,
-    ///A hoisted value.
-    pub h_64a3138809: T,
-    ///A hoisted value.
-    pub h_768825418a: T,
-    ///A hoisted value.
-    pub h_8f292a18d6: T,
-    ///A hoisted value.
-    pub h_fcdfd062cd: T,
-    ///A hoisted value.
-    pub h_7cd6f63e21: T,
-    ///A hoisted value.
-    pub h_1599b464f2: T,
-    ///A hoisted value.
-    pub h_50af629c46: T,
-    ///A hoisted value.
-    pub h_6b84873ef1: T,
-    ///A hoisted value.
-    pub h_2a58a79ba9: T,
-    ///A hoisted value.
-    pub h_73b754fed9: T,
-    ///A hoisted value.
-    pub h_96ff040628: T,
-    ///A hoisted value.
-    pub h_81cae98e37: T,
-    ///A hoisted value.
-    pub h_a4f71c78c3: T,
-    ///A hoisted value.
-    pub h_161d94941e: T,
-    ///A hoisted value.
-    pub h_401f615901: T,
-    ///A hoisted value.
-    pub h_cb31ff42be: T,
-    ///A hoisted value.
-    pub h_16472a1af0: T,
-    ///A hoisted value.
-    pub h_b5671880b7: T,
-    ///A hoisted value.
-    pub h_48456cd35e: T,
-    ///A hoisted value.
-    pub h_7b8d99f1a3: T,
-    ///A hoisted value.
-    pub h_8848f41800: T,
-    ///A hoisted value.
-    pub h_cc670909f4: T,
-    ///A hoisted value.
-    pub h_18d84ec9b9: T,
-    ///A hoisted value.
-    pub h_77872a87cf: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_7da40c1705: T,
-    ///A hoisted value.
-    pub h_9af506dbaf: T,
-    ///A hoisted value.
-    pub h_72dd334d0b: T,
-    ///A hoisted value.
-    pub h_1a1728ca22: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_adddec3aa6: T,
-    ///A hoisted value.
-    pub h_223a8c6cca: T,
-    ///A hoisted value.
-    pub h_8cc6a11317: T,
-    ///A hoisted value.
-    pub h_cb662c1b5c: T,
-    ///A hoisted value.
-    pub h_4b2426215e: T,
-    ///A hoisted value.
-    pub h_f69fc0d91c: T,
-    ///A hoisted value.
-    pub h_b5d27d406b: T,
-    ///A hoisted value.
-    pub h_289cfaa5b9: T,
-    ///A hoisted value.
-    pub h_e775ffac9f: T,
-    ///A hoisted value.
-    pub h_f4899bc479: T,
-    ///A hoisted value.
-    pub h_8861eec3cb: T,
-    ///A hoisted value.
-    pub h_7abe52cbd5: T,
-    ///A hoisted value.
-    pub h_50f4e3f12f: T,
-    ///A hoisted value.
-    pub h_31e45ff906: T,
-    ///A hoisted value.
-    pub h_d6ea9b2625: T,
-    ///A hoisted value.
-    pub h_c959003805: T,
-    ///A hoisted value.
-    pub h_78d9c90fca: T,
-    ///A hoisted value.
-    pub h_b72cc5dd16: T,
-    ///A hoisted value.
-    pub h_ccf271a1b8: T,
-    ///A hoisted value.
-    pub h_7779d47702: T,
-    ///A hoisted value.
-    pub h_13f647bfb3: T,
-    ///A hoisted value.
-    pub h_e95d3e3d2d: T,
-    ///A hoisted value.
-    pub h_fecdf6a78e: T,
-    ///A hoisted value.
-    pub h_fe78fd877a: T,
-    ///A hoisted value.
-    pub h_505df53156: T,
-    ///A hoisted value.
-    pub h_f67e472249: T,
-    ///A hoisted value.
-    pub h_3791ad1cb1: T,
-    ///A hoisted value.
-    pub h_1be19640ab: T,
-    ///A hoisted value.
-    pub h_98215528fe: T,
-    ///A hoisted value.
-    pub h_1be2c1918e: T,
-    ///A hoisted value.
-    pub h_740cae9db3: T,
-    ///A hoisted value.
-    pub h_143f72ab3f: T,
-    ///A hoisted value.
-    pub h_2e533ffd02: T,
-    ///A hoisted value.
-    pub h_4b4b000796: T,
-    ///A hoisted value.
-    pub h_36c732accc: T,
-    ///A hoisted value.
-    pub h_30ee2678ca: T,
-    ///A hoisted value.
-    pub h_448f35d2b6: T,
-    ///A hoisted value.
-    pub h_0b126a410e: T,
-    ///A hoisted value.
-    pub h_8315247e9c: T,
-    ///A hoisted value.
-    pub h_4dba70de58: T,
-    ///A hoisted value.
-    pub h_23c2fe8e84: T,
-    ///A hoisted value.
-    pub h_ba9782b88f: T,
-    ///A hoisted value.
-    pub h_0db73a92ee: T,
-    ///A hoisted value.
-    pub h_f0c7ff4e6e: T,
-    ///A hoisted value.
-    pub h_fc1116124d: T,
-    ///A hoisted value.
-    pub h_a077ede0e6: T,
-    ///A hoisted value.
-    pub h_2f5997e8b5: T,
-    ///A hoisted value.
-    pub h_ca5999fa1f: T,
-    ///A hoisted value.
-    pub h_56ea7e4cae: T,
-    ///A hoisted value.
-    pub h_9ce1cb63b7: T,
-    ///A hoisted value.
-    pub h_fd51781d66: T,
-    ///A hoisted value.
-    pub h_50085a1d7d: T,
-    ///A hoisted value.
-    pub h_1ea0fc927a: T,
-    ///A hoisted value.
-    pub h_1eee1147ef: T,
-    ///A hoisted value.
-    pub h_3f9c43805d: T,
-    ///A hoisted value.
-    pub h_0b28dc2b0b: T,
-    ///A hoisted value.
-    pub h_7d889aa9ad: T,
-    ///A hoisted value.
-    pub h_20853048a0: T,
-    ///A hoisted value.
-    pub h_7f27542c4e: T,
-    ///A hoisted value.
-    pub h_956754c093: T,
-    ///A hoisted value.
-    pub h_92190f905e: T,
-    ///A hoisted value.
-    pub h_f6909190da: T,
-    ///A hoisted value.
-    pub h_c9df26efdc: T,
-    ///A hoisted value.
-    pub h_2c3154ab1f: T,
-    ///A hoisted value.
-    pub h_9ba2889c83: T,
-    ///A hoisted value.
-    pub h_c8b0411471: T,
-    ///A hoisted value.
-    pub h_b568c02fe4: T,
-    ///A hoisted value.
-    pub h_459145aaf4: T,
-    ///A hoisted value.
-    pub h_b6d928c857: T,
-    ///A hoisted value.
-    pub h_21a25d606f: T,
-    ///A hoisted value.
-    pub h_21b536a3ca: T,
-    ///A hoisted value.
-    pub h_54789aa3f0: T,
-    ///A hoisted value.
-    pub h_674b29f070: T,
-    ///A hoisted value.
-    pub h_3f889ab151: T,
-    ///A hoisted value.
-    pub h_d160077d4f: T,
-    ///A hoisted value.
-    pub h_18b77396d9: T,
-    ///A hoisted value.
-    pub h_281641d92f: T,
-    ///A hoisted value.
-    pub h_9160ecaefc: T,
-    ///A hoisted value.
-    pub h_1f51cc14c8: T,
-    ///A hoisted value.
-    pub h_928098c3cb: T,
-    ///A hoisted value.
-    pub h_d892f80e32: T,
-    ///A hoisted value.
-    pub h_a613e47936: T,
-    ///A hoisted value.
-    pub h_6c1c6a4606: T,
-    ///A hoisted value.
-    pub h_b8e89d6246: T,
-    ///A hoisted value.
-    pub h_841e1098f0: T,
-    ///A hoisted value.
-    pub h_b9585ac255: T,
-    ///A hoisted value.
-    pub h_5b2a35a620: T,
-    ///A hoisted value.
-    pub h_ae13aa260f: T,
-    ///A hoisted value.
-    pub h_dc92c4c8e5: T,
-    ///A hoisted value.
-    pub h_4c8582ac49: T,
-    ///A hoisted value.
-    pub h_23905b835c: T,
-    ///A hoisted value.
-    pub h_0aad632840: T,
-    ///A hoisted value.
-    pub h_367da36714: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_214b01b72a: T,
-    ///A hoisted value.
-    pub h_8cf89c6b89: T,
-    ///A hoisted value.
-    pub h_e6fef619ed: T,
-    ///A hoisted value.
-    pub h_1c30d8aeff: T,
-    ///A hoisted value.
-    pub h_24829c7498: T,
-    ///A hoisted value.
-    pub h_c00a322bde: T,
-    ///A hoisted value.
-    pub h_31f39b5a0d: T,
-    ///A hoisted value.
-    pub h_e6f5c15070: T,
-    ///A hoisted value.
-    pub h_24ad59af68: T,
-    ///A hoisted value.
-    pub h_01254d50b9: T,
-    ///A hoisted value.
-    pub h_4291d909cf: T,
-    ///A hoisted value.
-    pub h_49323a6596: T,
-    ///A hoisted value.
-    pub h_38ea9fbc5b: T,
-    ///A hoisted value.
-    pub h_3ed7386aa8: T,
-    ///A hoisted value.
-    pub h_b03cbb340d: T,
-    ///A hoisted value.
-    pub h_f26afa0525: T,
-    ///A hoisted value.
-    pub h_2a6c3fbde4: T,
-    ///A hoisted value.
-    pub h_3f8fefe235: T,
-    ///A hoisted value.
-    pub h_941026f105: T,
-    ///A hoisted value.
-    pub h_284abf92e7: T,
-    ///A hoisted value.
-    pub h_4dd70c3656: T,
-    ///A hoisted value.
-    pub h_90268163cf: T,
-    ///A hoisted value.
-    pub h_ead52aef29: T,
-    ///A hoisted value.
-    pub h_678c575228: T,
-    ///A hoisted value.
-    pub h_69001ff1a9: T,
-    ///A hoisted value.
-    pub h_b117953f15: T,
-    ///A hoisted value.
-    pub h_79f1264f85: T,
-    ///A hoisted value.
-    pub h_2d8a4717d3: T,
-    ///A hoisted value.
-    pub h_c1e6103c9a: T,
-    ///A hoisted value.
-    pub h_e2f10b9d94: T,
-    ///A hoisted value.
-    pub h_d6f6f806fd: T,
-    ///A hoisted value.
-    pub h_813abc627e: T,
-    ///A hoisted value.
-    pub h_9998ec3502: T,
-    ///A hoisted value.
-    pub h_e0fa39fda8: T,
-    ///A hoisted value.
-    pub h_c6a7dfc76e: T,
-    ///A hoisted value.
-    pub h_82336e17a4: T,
-    ///A hoisted value.
-    pub h_924dd511e1: T,
-    ///A hoisted value.
-    pub h_e3403376eb: T,
-    ///A hoisted value.
-    pub h_6cc2b9c5e7: T,
-    ///A hoisted value.
-    pub h_6f005d7ee1: T,
-    ///A hoisted value.
-    pub h_8d2da7a0b4: T,
-    ///A hoisted value.
-    pub h_264a27d7ec: T,
-    ///A hoisted value.
-    pub h_35057d3541: T,
-    ///A hoisted value.
-    pub h_41d7c9b401: T,
-    ///A hoisted value.
-    pub h_27372792cc: T,
-    ///A hoisted value.
-    pub h_deedda7570: T,
-    ///A hoisted value.
-    pub h_17699b4622: T,
-    ///A hoisted value.
-    pub h_284ef7b0b5: T,
-    ///A hoisted value.
-    pub h_2928506161: T,
-    ///A hoisted value.
-    pub h_2a1175d8dd: T,
-    ///A hoisted value.
-    pub h_e14fd72b95: T,
-    ///A hoisted value.
-    pub h_2be218d080: T,
-    ///A hoisted value.
-    pub h_2d0ec2fd3e: T,
-    ///A hoisted value.
-    pub h_2dc450f8db: T,
-    ///A hoisted value.
-    pub h_6f2734b530: T,
-    ///A hoisted value.
-    pub h_9129d0fda6: T,
-    ///A hoisted value.
-    pub h_366b8ba78b: T,
-    ///A hoisted value.
-    pub h_06414b97b3: T,
-    ///A hoisted value.
-    pub h_6a413240d0: T,
-    ///A hoisted value.
-    pub h_8b6d8772dc: T,
-    ///A hoisted value.
-    pub h_d6e2cfca3b: T,
-    ///A hoisted value.
-    pub h_6e39b043d4: T,
-    ///A hoisted value.
-    pub h_137291fae4: T,
-    ///A hoisted value.
-    pub h_e19ab297a1: T,
-    ///A hoisted value.
-    pub h_2d086ee732: T,
-    ///A hoisted value.
-    pub h_5b9814f093: T,
-    ///A hoisted value.
-    pub h_79a79670a9: T,
-    ///A hoisted value.
-    pub h_4d43d4d3ff: T,
-    ///A hoisted value.
-    pub h_d476d9d997: T,
-    ///A hoisted value.
-    pub h_07ec4ce1f3: T,
-    ///A hoisted value.
-    pub h_4bd0b86e01: T,
-    ///A hoisted value.
-    pub h_1345d22425: T,
-    ///A hoisted value.
-    pub h_665e429c8c: T,
-    ///A hoisted value.
-    pub h_d902daaddb: T,
-    ///A hoisted value.
-    pub h_2e237cab5f: T,
-    ///A hoisted value.
-    pub h_6f7c5d0550: T,
-    ///A hoisted value.
-    pub h_2e81cc36e2: T,
-    ///A hoisted value.
-    pub h_20bb45173c: T,
-    ///A hoisted value.
-    pub h_dc66b8a5e9: T,
-    ///A hoisted value.
-    pub h_b2ca0b269d: T,
-    ///A hoisted value.
-    pub h_2ef78de775: T,
-    ///A hoisted value.
-    pub h_e06597fe98: T,
-    ///A hoisted value.
-    pub h_9c1962b39b: T,
-    ///A hoisted value.
-    pub h_30f659d1ad: T,
-    ///A hoisted value.
-    pub h_c7b8b1eb9e: T,
-    ///A hoisted value.
-    pub h_bca97f5576: T,
-    ///A hoisted value.
-    pub h_239dd065d6: T,
-    ///A hoisted value.
-    pub h_93c6bd8472: T,
-    ///A hoisted value.
-    pub h_3163419ccb: T,
-    ///A hoisted value.
-    pub h_64aa0f8809: T,
-    ///A hoisted value.
-    pub h_31a018678d: T,
-    ///A hoisted value.
-    pub h_31e844077c: T,
-    ///A hoisted value.
-    pub h_78aa5ab5a7: T,
-    ///A hoisted value.
-    pub h_cd3c155089: T,
-    ///A hoisted value.
-    pub h_a1b083d044: T,
-    ///A hoisted value.
-    pub h_334b2f8871: T,
-    ///A hoisted value.
-    pub h_3114a799ab: T,
-    ///A hoisted value.
-    pub h_45b4c3ea6c: T,
-    ///A hoisted value.
-    pub h_c50bbc3c19: T,
-    ///A hoisted value.
-    pub h_33c974064d: T,
-    ///A hoisted value.
-    pub h_350177c780: T,
-    ///A hoisted value.
-    pub h_c479f939cc: T,
-    ///A hoisted value.
-    pub h_516a520db5: T,
-    ///A hoisted value.
-    pub h_9eec06537e: T,
-    ///A hoisted value.
-    pub h_36e34c2fc9: T,
-    ///A hoisted value.
-    pub h_379249848d: T,
-    ///A hoisted value.
-    pub h_38d6af3859: T,
-    ///A hoisted value.
-    pub h_3a24d33cd9: T,
-    ///A hoisted value.
-    pub h_d73df65a3f: T,
-    ///A hoisted value.
-    pub h_5672c3d5ef: T,
-    ///A hoisted value.
-    pub h_3c1068bf1d: T,
-    ///A hoisted value.
-    pub h_00b50a5bf0: T,
-    ///A hoisted value.
-    pub h_2fdea6c868: T,
-    ///A hoisted value.
-    pub h_4d1e871155: T,
-    ///A hoisted value.
-    pub h_576054b52f: T,
-    ///A hoisted value.
-    pub h_d679748a06: T,
-    ///A hoisted value.
-    pub h_2f4e452a63: T,
-    ///A hoisted value.
-    pub h_db2b8b85df: T,
-    ///A hoisted value.
-    pub h_e08f50d113: T,
-    ///A hoisted value.
-    pub h_0f5f5bfd15: T,
-    ///A hoisted value.
-    pub h_47f75ac8a1: T,
-    ///A hoisted value.
-    pub h_236e3b6dd1: T,
-    ///A hoisted value.
-    pub h_873abc734f: T,
-    ///A hoisted value.
-    pub h_c5aa1095e3: T,
-    ///A hoisted value.
-    pub h_14ace61be1: T,
-    ///A hoisted value.
-    pub h_1ac574f6a6: T,
-    ///A hoisted value.
-    pub h_205965c7a0: T,
-    ///A hoisted value.
-    pub h_3c47ec0832: T,
-    ///A hoisted value.
-    pub h_3cfc38a2d7: T,
-    ///A hoisted value.
-    pub h_335f1efe9c: T,
-    ///A hoisted value.
-    pub h_790420f560: T,
-    ///A hoisted value.
-    pub h_798748df92: T,
-    ///A hoisted value.
-    pub h_b39d4ba592: T,
-    ///A hoisted value.
-    pub h_54e69b7594: T,
-    ///A hoisted value.
-    pub h_3d777ada69: T,
-    ///A hoisted value.
-    pub h_96ab6d5b8e: T,
-    ///A hoisted value.
-    pub h_3e8dc1a406: T,
-    ///A hoisted value.
-    pub h_c57cd3ecdd: T,
-    ///A hoisted value.
-    pub h_a82e457895: T,
-    ///A hoisted value.
-    pub h_3fbca03b1d: T,
-    ///A hoisted value.
-    pub h_d9d31bb91b: T,
-    ///A hoisted value.
-    pub h_c268085074: T,
-    ///A hoisted value.
-    pub h_3e89a19c0a: T,
-    ///A hoisted value.
-    pub h_5c42c6b44d: T,
-    ///A hoisted value.
-    pub h_98d2e563a8: T,
-    ///A hoisted value.
-    pub h_ec77304427: T,
-    ///A hoisted value.
-    pub h_f6025b0959: T,
-    ///A hoisted value.
-    pub h_fd02ff3a85: T,
-    ///A hoisted value.
-    pub h_ce908e55dc: T,
-    ///A hoisted value.
-    pub h_fc81109117: T,
-    ///A hoisted value.
-    pub h_f6d5eb10c9: T,
-    ///A hoisted value.
-    pub h_d8a53f2e26: T,
-    ///A hoisted value.
-    pub h_105d30e72b: T,
-    ///A hoisted value.
-    pub h_2ebe4218de: T,
-    ///A hoisted value.
-    pub h_9407ec404c: T,
-    ///A hoisted value.
-    pub h_adb0f9d7e7: T,
-    ///A hoisted value.
-    pub h_267d3ae40e: T,
-    ///A hoisted value.
-    pub h_6027c6f976: T,
-    ///A hoisted value.
-    pub h_d29c5af80a: T,
-    ///A hoisted value.
-    pub h_3c7f5801bb: T,
-    ///A hoisted value.
-    pub h_d2ee607c1e: T,
-    ///A hoisted value.
-    pub h_1c3b68e202: T,
-    ///A hoisted value.
-    pub h_c1fe1fb6f6: T,
-    ///A hoisted value.
-    pub h_32531976c1: T,
-    ///A hoisted value.
-    pub h_40f18cb440: T,
-    ///A hoisted value.
-    pub h_cd39cf4787: T,
-    ///A hoisted value.
-    pub h_97c077d886: T,
-    ///A hoisted value.
-    pub h_17bddcc256: T,
-    ///A hoisted value.
-    pub h_ac28b3389d: T,
-    ///A hoisted value.
-    pub h_de5f95818b: T,
-    ///A hoisted value.
-    pub h_5b721dd49a: T,
-    ///A hoisted value.
-    pub h_3781cad1ab: T,
-    ///A hoisted value.
-    pub h_e605b0b44c: T,
-    ///A hoisted value.
-    pub h_43a53d5779: T,
-    ///A hoisted value.
-    pub h_416944cdfb: T,
-    ///A hoisted value.
-    pub h_812ea82cd7: T,
-    ///A hoisted value.
-    pub h_a42b851733: T,
-    ///A hoisted value.
-    pub h_3ee6451ea6: T,
-    ///A hoisted value.
-    pub h_6c1d9d852a: T,
-    ///A hoisted value.
-    pub h_f3d0a4d839: T,
-    ///A hoisted value.
-    pub h_4275b27119: T,
-    ///A hoisted value.
-    pub h_139461169d: T,
-    ///A hoisted value.
-    pub h_02e55d5bc1: T,
-    ///A hoisted value.
-    pub h_97ed1c708f: T,
-    ///A hoisted value.
-    pub h_a9675d2eb4: T,
-    ///A hoisted value.
-    pub h_5a58d6506a: T,
-    ///A hoisted value.
-    pub h_b481d84cc7: T,
-    ///A hoisted value.
-    pub h_25715299fc: T,
-    ///A hoisted value.
-    pub h_6fc0cd2daa: T,
-    ///A hoisted value.
-    pub h_d271e0bced: T,
-    ///A hoisted value.
-    pub h_da03d5e325: T,
-    ///A hoisted value.
-    pub h_7c11d458af: T,
-    ///A hoisted value.
-    pub h_9039208701: T,
-    ///A hoisted value.
-    pub h_42b179262a: T,
-    ///A hoisted value.
-    pub h_43bde59b47: T,
-    ///A hoisted value.
-    pub h_44101bc23a: T,
-    ///A hoisted value.
-    pub h_47c477dcbf: T,
-    ///A hoisted value.
-    pub h_492322eb1c: T,
-    ///A hoisted value.
-    pub h_475b0c0bd9: T,
-    ///A hoisted value.
-    pub h_4927dce37d: T,
-    ///A hoisted value.
-    pub h_36da30f946: T,
-    ///A hoisted value.
-    pub h_763e409273: T,
-    ///A hoisted value.
-    pub h_c956289752: T,
-    ///A hoisted value.
-    pub h_4a19d28db6: T,
-    ///A hoisted value.
-    pub h_4a8fc04e40: T,
-    ///A hoisted value.
-    pub h_90bd4ca55e: T,
-    ///A hoisted value.
-    pub h_18c4cc638a: T,
-    ///A hoisted value.
-    pub h_b2670c8c70: T,
-    ///A hoisted value.
-    pub h_4addc5adbf: T,
-    ///A hoisted value.
-    pub h_4afd9f941f: T,
-    ///A hoisted value.
-    pub h_779ecf7306: T,
-    ///A hoisted value.
-    pub h_89ba2ff9ad: T,
-    ///A hoisted value.
-    pub h_4c23ccf3e0: T,
-    ///A hoisted value.
-    pub h_164e160751: T,
-    ///A hoisted value.
-    pub h_72cf862531: T,
-    ///A hoisted value.
-    pub h_4d97c9dde7: T,
-    ///A hoisted value.
-    pub h_6fe9459803: T,
-    ///A hoisted value.
-    pub h_a56365d73d: T,
-    ///A hoisted value.
-    pub h_ec75b0b0d1: T,
-    ///A hoisted value.
-    pub h_c4cf7e2d27: T,
-    ///A hoisted value.
-    pub h_dc0fd28c77: T,
-    ///A hoisted value.
-    pub h_aaa2dac8cb: T,
-    ///A hoisted value.
-    pub h_894b530cf3: T,
-    ///A hoisted value.
-    pub h_66d50b44ee: T,
-    ///A hoisted value.
-    pub h_4929ff9f19: T,
-    ///A hoisted value.
-    pub h_5e3a0ef34c: T,
-    ///A hoisted value.
-    pub h_a3e26267b5: T,
-    ///A hoisted value.
-    pub h_7e56aa13e3: T,
-    ///A hoisted value.
-    pub h_9d94ce6444: T,
-    ///A hoisted value.
-    pub h_635639f310: T,
-    ///A hoisted value.
-    pub h_197c6f7801: T,
-    ///A hoisted value.
-    pub h_4cc9f62794: T,
-    ///A hoisted value.
-    pub h_c6d92108b1: T,
-    ///A hoisted value.
-    pub h_13c58cc091: T,
-    ///A hoisted value.
-    pub h_5a53c5fa64: T,
-    ///A hoisted value.
-    pub h_000f6b97cb: T,
-    ///A hoisted value.
-    pub h_2fa195ae94: T,
-    ///A hoisted value.
-    pub h_d758d7b929: T,
-    ///A hoisted value.
-    pub h_b151d273d2: T,
-    ///A hoisted value.
-    pub h_7ef82a42f3: T,
-    ///A hoisted value.
-    pub h_46fb5cdeb7: T,
-    ///A hoisted value.
-    pub h_ac9e595d71: T,
-    ///A hoisted value.
-    pub h_e7a94069d6: T,
-    ///A hoisted value.
-    pub h_77f654ef75: T,
-    ///A hoisted value.
-    pub h_f99f9d7a24: T,
-    ///A hoisted value.
-    pub h_7a3171d212: T,
-    ///A hoisted value.
-    pub h_014e299100: T,
-    ///A hoisted value.
-    pub h_5f404387c3: T,
-    ///A hoisted value.
-    pub h_634b85a476: T,
-    ///A hoisted value.
-    pub h_f8627f6b72: T,
-    ///A hoisted value.
-    pub h_be065c0e48: T,
-    ///A hoisted value.
-    pub h_1b778624f7: T,
-    ///A hoisted value.
-    pub h_1bb775a3cf: T,
-    ///A hoisted value.
-    pub h_c3ca13d0e0: T,
-    ///A hoisted value.
-    pub h_cc0c1b765d: T,
-    ///A hoisted value.
-    pub h_4ea28ce167: T,
-    ///A hoisted value.
-    pub h_46598cd26e: T,
-    ///A hoisted value.
-    pub h_8f37ad3e8e: T,
-    ///A hoisted value.
-    pub h_457256a5eb: T,
-    ///A hoisted value.
-    pub h_a3151263bb: T,
-    ///A hoisted value.
-    pub h_73f5a185ef: T,
-    ///A hoisted value.
-    pub h_4f3bd5fdb3: T,
-    ///A hoisted value.
-    pub h_4ff3af5cd0: T,
-    ///A hoisted value.
-    pub h_c8ec4ccd32: T,
-    ///A hoisted value.
-    pub h_e933317fc3: T,
-    ///A hoisted value.
-    pub h_c9f3ea7fbf: T,
-    ///A hoisted value.
-    pub h_51dec30e62: T,
-    ///A hoisted value.
-    pub h_7007070282: T,
-    ///A hoisted value.
-    pub h_7999ab0a47: T,
-    ///A hoisted value.
-    pub h_7ab5715502: T,
-    ///A hoisted value.
-    pub h_34af39c5b7: T,
-    ///A hoisted value.
-    pub h_1c21e96e58: T,
-    ///A hoisted value.
-    pub h_d66a617737: T,
-    ///A hoisted value.
-    pub h_52cd01874b: T,
-    ///A hoisted value.
-    pub h_7417faf830: T,
-    ///A hoisted value.
-    pub h_5313d3e380: T,
-    ///A hoisted value.
-    pub h_e6f4cefd62: T,
-    ///A hoisted value.
-    pub h_ef234cea9f: T,
-    ///A hoisted value.
-    pub h_e81a243f59: T,
-    ///A hoisted value.
-    pub h_d7751487f0: T,
-    ///A hoisted value.
-    pub h_1cd4fb68d8: T,
-    ///A hoisted value.
-    pub h_f255fb505b: T,
-    ///A hoisted value.
-    pub h_2749a85897: T,
-    ///A hoisted value.
-    pub h_e0be8af4e7: T,
-    ///A hoisted value.
-    pub h_3eb3a90893: T,
-    ///A hoisted value.
-    pub h_5b429efeca: T,
-    ///A hoisted value.
-    pub h_4cd2628652: T,
-    ///A hoisted value.
-    pub h_36b6ecf5bc: T,
-    ///A hoisted value.
-    pub h_4df31e8c52: T,
-    ///A hoisted value.
-    pub h_50abce262a: T,
-    ///A hoisted value.
-    pub h_c7fa777ee0: T,
-    ///A hoisted value.
-    pub h_caacbaa26a: T,
-    ///A hoisted value.
-    pub h_83b0e9ee85: T,
-    ///A hoisted value.
-    pub h_57f446ab68: T,
-    ///A hoisted value.
-    pub h_55f4db825f: T,
-    ///A hoisted value.
-    pub h_f6c0ee8227: T,
-    ///A hoisted value.
-    pub h_6ed93613c2: T,
-    ///A hoisted value.
-    pub h_58248eff92: T,
-    ///A hoisted value.
-    pub h_5877ed8b5f: T,
-    ///A hoisted value.
-    pub h_aec0de7055: T,
-    ///A hoisted value.
-    pub h_599a1011ec: T,
-    ///A hoisted value.
-    pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_5e862e711c: T,
-    ///A hoisted value.
-    pub h_5e93d50916: T,
-    ///A hoisted value.
-    pub h_ad42af8da6: T,
-    ///A hoisted value.
-    pub h_3c239a2b99: T,
-    ///A hoisted value.
-    pub h_785c08c0ea: T,
-    ///A hoisted value.
-    pub h_5fa63fb420: T,
-    ///A hoisted value.
-    pub h_a19d9be90b: T,
-    ///A hoisted value.
-    pub h_5fe913ac75: T,
-    ///A hoisted value.
-    pub h_60ad9e1a2e: T,
-    ///A hoisted value.
-    pub h_613b1e50b8: T,
-    ///A hoisted value.
-    pub h_a196e4faae: T,
-    ///A hoisted value.
-    pub h_f782350de8: T,
-    ///A hoisted value.
-    pub h_4f2f0e0b76: T,
-    ///A hoisted value.
-    pub h_619bf86ac1: T,
-    ///A hoisted value.
-    pub h_8a1c0d4797: T,
-    ///A hoisted value.
-    pub h_61e88af187: T,
-    ///A hoisted value.
-    pub h_6452a9b4ca: T,
-    ///A hoisted value.
-    pub h_64572c8837: T,
-    ///A hoisted value.
-    pub h_65a9c51005: T,
-    ///A hoisted value.
-    pub h_65ed78f8ac: T,
-    ///A hoisted value.
-    pub h_671e561bc4: T,
-    ///A hoisted value.
-    pub h_377225a4a1: T,
-    ///A hoisted value.
-    pub h_6a14a3debe: T,
-    ///A hoisted value.
-    pub h_6d98f0aa6d: T,
-    ///A hoisted value.
-    pub h_823bd75f11: T,
-    ///A hoisted value.
-    pub h_f82c372606: T,
-    ///A hoisted value.
-    pub h_6e83e95ac1: T,
-    ///A hoisted value.
-    pub h_01d07ccc31: T,
-    ///A hoisted value.
-    pub h_2e81b5cd71: T,
-    ///A hoisted value.
-    pub h_4be541c5e8: T,
-    ///A hoisted value.
-    pub h_d0c957575f: T,
-    ///A hoisted value.
-    pub h_70ceb24978: T,
-    ///A hoisted value.
-    pub h_7129c4634e: T,
-    ///A hoisted value.
-    pub h_73556ca58d: T,
-    ///A hoisted value.
-    pub h_9b88daa217: T,
-    ///A hoisted value.
-    pub h_f18a3663eb: T,
-    ///A hoisted value.
-    pub h_d8a9714eb5: T,
-    ///A hoisted value.
-    pub h_bd9711fad1: T,
-    ///A hoisted value.
-    pub h_7638a36f09: T,
-    ///A hoisted value.
-    pub h_80f6e4cf9c: T,
-    ///A hoisted value.
-    pub h_833b6b5aaf: T,
-    ///A hoisted value.
-    pub h_98cbac788e: T,
-    ///A hoisted value.
-    pub h_828c0ae776: T,
-    ///A hoisted value.
-    pub h_fa8f39a0e5: T,
-    ///A hoisted value.
-    pub h_ee2a98e643: T,
-    ///A hoisted value.
-    pub h_0f7cd636ea: T,
-    ///A hoisted value.
-    pub h_01f9a82297: T,
-    ///A hoisted value.
-    pub h_5fd13ba363: T,
-    ///A hoisted value.
-    pub h_530eb5eed5: T,
-    ///A hoisted value.
-    pub h_300e55acc4: T,
-    ///A hoisted value.
-    pub h_2d0709eaef: T,
-    ///A hoisted value.
-    pub h_7c4069462a: T,
-    ///A hoisted value.
-    pub h_183f731390: T,
-    ///A hoisted value.
-    pub h_68d8f66e53: T,
-    ///A hoisted value.
-    pub h_20f485be5b: T,
-    ///A hoisted value.
-    pub h_8a48d90b2e: T,
-    ///A hoisted value.
-    pub h_ca9ec3a0b1: T,
-    ///A hoisted value.
-    pub h_7caad1eef2: T,
-    ///A hoisted value.
-    pub h_e8a1b77db8: T,
-    ///A hoisted value.
-    pub h_c4c820a486: T,
-    ///A hoisted value.
-    pub h_58ca4d0407: T,
-    ///A hoisted value.
-    pub h_87bfc1fefa: T,
-    ///A hoisted value.
-    pub h_8ee4bec4f3: T,
-    ///A hoisted value.
-    pub h_bb2e9fc2d2: T,
-    ///A hoisted value.
-    pub h_d8c1d20967: T,
-    ///A hoisted value.
-    pub h_b86acbe50d: T,
-    ///A hoisted value.
-    pub h_96a5e05024: T,
-    ///A hoisted value.
-    pub h_ae40d7bfee: T,
-    ///A hoisted value.
-    pub h_82480a59c6: T,
-    ///A hoisted value.
-    pub h_77c6ccc0d1: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_77d7539ee5: T,
-    ///A hoisted value.
-    pub h_7b5538fcbf: T,
-    ///A hoisted value.
-    pub h_7f8517dbd0: T,
-    ///A hoisted value.
-    pub h_80537bf44e: T,
-    ///A hoisted value.
-    pub h_0a5b7d6c11: T,
-    ///A hoisted value.
-    pub h_b042a87533: T,
-    ///A hoisted value.
-    pub h_1f08d32f7f: T,
-    ///A hoisted value.
-    pub h_b8ff897151: T,
-    ///A hoisted value.
-    pub h_d4f327fb20: T,
-    ///A hoisted value.
-    pub h_f8c820fc70: T,
-    ///A hoisted value.
-    pub h_70f3817829: T,
-    ///A hoisted value.
-    pub h_5999ef3e60: T,
-    ///A hoisted value.
-    pub h_7af08a69d5: T,
-    ///A hoisted value.
-    pub h_66959d7fb0: T,
-    ///A hoisted value.
-    pub h_323af96146: T,
-    ///A hoisted value.
-    pub h_eb0108240c: T,
-    ///A hoisted value.
-    pub h_264cca060f: T,
-    ///A hoisted value.
-    pub h_65aaf7785c: T,
-    ///A hoisted value.
-    pub h_ad43db2968: T,
-    ///A hoisted value.
-    pub h_7ff5602709: T,
-    ///A hoisted value.
-    pub h_da25bf0cdd: T,
-    ///A hoisted value.
-    pub h_8a87ba70b8: T,
-    ///A hoisted value.
-    pub h_f7f40e2fc7: T,
-    ///A hoisted value.
-    pub h_9b5762c566: T,
-    ///A hoisted value.
-    pub h_1359dff5b8: T,
-    ///A hoisted value.
-    pub h_1716b3da1a: T,
-    ///A hoisted value.
-    pub h_4b15d0de79: T,
-    ///A hoisted value.
-    pub h_c07101294f: T,
-    ///A hoisted value.
-    pub h_412b8e5b9b: T,
-    ///A hoisted value.
-    pub h_8b69c97b51: T,
-    ///A hoisted value.
-    pub h_a1cc496050: T,
-    ///A hoisted value.
-    pub h_81c71e54ce: T,
-    ///A hoisted value.
-    pub h_83a1c73dd2: T,
-    ///A hoisted value.
-    pub h_8532558bc9: T,
-    ///A hoisted value.
-    pub h_8711053c69: T,
-    ///A hoisted value.
-    pub h_875ef1f1d0: T,
-    ///A hoisted value.
-    pub h_eedb6a112e: T,
-    ///A hoisted value.
-    pub h_877a57234b: T,
-    ///A hoisted value.
-    pub h_7228565c2c: T,
-    ///A hoisted value.
-    pub h_8793907c2c: T,
-    ///A hoisted value.
-    pub h_a22ad6be2d: T,
-    ///A hoisted value.
-    pub h_d831162e45: T,
-    ///A hoisted value.
-    pub h_6f9200b355: T,
-    ///A hoisted value.
-    pub h_1cfb0a0028: T,
-    ///A hoisted value.
-    pub h_49de36366c: T,
-    ///A hoisted value.
-    pub h_5fe65b908f: T,
-    ///A hoisted value.
-    pub h_8178dc39b4: T,
-    ///A hoisted value.
-    pub h_fee0624569: T,
-    ///A hoisted value.
-    pub h_99b241efbd: T,
-    ///A hoisted value.
-    pub h_7961bed897: T,
-    ///A hoisted value.
-    pub h_6cf96f9a97: T,
-    ///A hoisted value.
-    pub h_da419c76f8: T,
-    ///A hoisted value.
-    pub h_dd16f680ac: T,
-    ///A hoisted value.
-    pub h_eebf3613dc: T,
-    ///A hoisted value.
-    pub h_994acd2084: T,
-    ///A hoisted value.
-    pub h_ba7b22b083: T,
-    ///A hoisted value.
-    pub h_7a533ab6a6: T,
-    ///A hoisted value.
-    pub h_2bd271f574: T,
-    ///A hoisted value.
-    pub h_639864b223: T,
-    ///A hoisted value.
-    pub h_ef1b0ced14: T,
-    ///A hoisted value.
-    pub h_484c1cd77b: T,
-    ///A hoisted value.
-    pub h_a478e3cb39: T,
-    ///A hoisted value.
-    pub h_f7b0a3e8cb: T,
-    ///A hoisted value.
-    pub h_dd5f5c51fe: T,
-    ///A hoisted value.
-    pub h_8817d4ce76: T,
-    ///A hoisted value.
-    pub h_f8ac76b50e: T,
-    ///A hoisted value.
-    pub h_30e4801880: T,
-    ///A hoisted value.
-    pub h_485256fd55: T,
-    ///A hoisted value.
-    pub h_c6e93f95f2: T,
-    ///A hoisted value.
-    pub h_8843fcb6c6: T,
-    ///A hoisted value.
-    pub h_8ad693c7b4: T,
-    ///A hoisted value.
-    pub h_36d354f946: T,
-    ///A hoisted value.
-    pub h_ec5e9f6bcd: T,
-    ///A hoisted value.
-    pub h_94954c5f00: T,
-    ///A hoisted value.
-    pub h_8b7ca51de3: T,
-    ///A hoisted value.
-    pub h_8f21f83c47: T,
-    ///A hoisted value.
-    pub h_912d421aa0: T,
-    ///A hoisted value.
-    pub h_91f4fcda97: T,
-    ///A hoisted value.
-    pub h_9285f05b07: T,
-    ///A hoisted value.
-    pub h_92b18cfa15: T,
-    ///A hoisted value.
-    pub h_044e667577: T,
-    ///A hoisted value.
-    pub h_a548681f41: T,
-    ///A hoisted value.
-    pub h_eedb84b797: T,
-    ///A hoisted value.
-    pub h_c31c3ccdbf: T,
-    ///A hoisted value.
-    pub h_499880c505: T,
-    ///A hoisted value.
-    pub h_7e2218fea6: T,
-    ///A hoisted value.
-    pub h_43cdd16907: T,
-    ///A hoisted value.
-    pub h_3c60763b0d: T,
-    ///A hoisted value.
-    pub h_4ce94f4943: T,
-    ///A hoisted value.
-    pub h_1c677dad29: T,
-    ///A hoisted value.
-    pub h_4ddfdfa1ff: T,
-    ///A hoisted value.
-    pub h_92daca1c82: T,
-    ///A hoisted value.
-    pub h_93ab0c2350: T,
-    ///A hoisted value.
-    pub h_cc6c7cef9e: T,
-    ///A hoisted value.
-    pub h_9404350974: T,
-    ///A hoisted value.
-    pub h_94a821e35e: T,
-    ///A hoisted value.
-    pub h_74277aa81a: T,
-    ///A hoisted value.
-    pub h_fda7dc28f5: T,
-    ///A hoisted value.
-    pub h_95d1d7678b: T,
-    ///A hoisted value.
-    pub h_975df97663: T,
-    ///A hoisted value.
-    pub h_9b8f73249c: T,
-    ///A hoisted value.
-    pub h_9cac9dce47: T,
-    ///A hoisted value.
-    pub h_9cfa994302: T,
-    ///A hoisted value.
-    pub h_9d4a0e1cae: T,
-    ///A hoisted value.
-    pub h_a42e655a9a: T,
-    ///A hoisted value.
-    pub h_a0b3d25de3: T,
-    ///A hoisted value.
-    pub h_a0d975a0ab: T,
-    ///A hoisted value.
-    pub h_163ef442c8: T,
-    ///A hoisted value.
-    pub h_685c53da56: T,
-    ///A hoisted value.
-    pub h_c1e41f04e0: T,
-    ///A hoisted value.
-    pub h_a11df80915: T,
-    ///A hoisted value.
-    pub h_92a878a95b: T,
-    ///A hoisted value.
-    pub h_678389a2f9: T,
-    ///A hoisted value.
-    pub h_a75ccaa9b7: T,
-    ///A hoisted value.
-    pub h_70b2235a55: T,
-    ///A hoisted value.
-    pub h_85a7202bb5: T,
-    ///A hoisted value.
-    pub h_89e613965b: T,
-    ///A hoisted value.
-    pub h_b332749d76: T,
-    ///A hoisted value.
-    pub h_71e1cbddd5: T,
-    ///A hoisted value.
-    pub h_a5fdd21a06: T,
-    ///A hoisted value.
-    pub h_b2bd848f16: T,
-    ///A hoisted value.
-    pub h_13159a4589: T,
-    ///A hoisted value.
-    pub h_156a67efe0: T,
-    ///A hoisted value.
-    pub h_a259b72b77: T,
-    ///A hoisted value.
-    pub h_eb2b90635e: T,
-    ///A hoisted value.
-    pub h_5845920ba3: T,
-    ///A hoisted value.
-    pub h_80513b7e04: T,
-    ///A hoisted value.
-    pub h_a25ef71a9e: T,
-    ///A hoisted value.
-    pub h_a2eb2fbc48: T,
-    ///A hoisted value.
-    pub h_a3201ca8d7: T,
-    ///A hoisted value.
-    pub h_a5528c012c: T,
-    ///A hoisted value.
-    pub h_a7150b578f: T,
-    ///A hoisted value.
-    pub h_a7deb0a953: T,
-    ///A hoisted value.
-    pub h_33736e29ec: T,
-    ///A hoisted value.
-    pub h_ccf0400e0c: T,
-    ///A hoisted value.
-    pub h_20244308b7: T,
-    ///A hoisted value.
-    pub h_128f1341d6: T,
-    ///A hoisted value.
-    pub h_04f19b2162: T,
-    ///A hoisted value.
-    pub h_a9f92fd9ec: T,
-    ///A hoisted value.
-    pub h_24b1f7082b: T,
-    ///A hoisted value.
-    pub h_8a21cdc6c3: T,
-    ///A hoisted value.
-    pub h_aac3c974b0: T,
-    ///A hoisted value.
-    pub h_aea501a642: T,
-    ///A hoisted value.
-    pub h_b01336bc3f: T,
-    ///A hoisted value.
-    pub h_cd7a202d30: T,
-    ///A hoisted value.
-    pub h_1647628900: T,
-    ///A hoisted value.
-    pub h_b11039c74f: T,
-    ///A hoisted value.
-    pub h_b119ca93db: T,
-    ///A hoisted value.
-    pub h_b1dd140057: T,
-    ///A hoisted value.
-    pub h_b8b7e754f8: T,
-    ///A hoisted value.
-    pub h_ba256a1857: T,
-    ///A hoisted value.
-    pub h_262e86eaea: T,
-    ///A hoisted value.
-    pub h_70141986fa: T,
-    ///A hoisted value.
-    pub h_d927b20026: T,
-    ///A hoisted value.
-    pub h_22160ba4e2: T,
-    ///A hoisted value.
-    pub h_277c0d9211: T,
-    ///A hoisted value.
-    pub h_ba2856589c: T,
-    ///A hoisted value.
-    pub h_bb75f7d7a1: T,
-    ///A hoisted value.
-    pub h_bbb5a7d338: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_c02e5d6dad: T,
-    ///A hoisted value.
-    pub h_c293283742: T,
-    ///A hoisted value.
-    pub h_c30ba6e459: T,
-    ///A hoisted value.
-    pub h_1b11a9599e: T,
-    ///A hoisted value.
-    pub h_7f4812e227: T,
-    ///A hoisted value.
-    pub h_8e6450c4d8: T,
-    ///A hoisted value.
-    pub h_930be219a3: T,
-    ///A hoisted value.
-    pub h_31928e0e60: T,
-    ///A hoisted value.
-    pub h_3311ad1c93: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_fd74b42291: T,
-    ///A hoisted value.
-    pub h_c8c1c9b3bc: T,
-    ///A hoisted value.
-    pub h_39d69992d5: T,
-    ///A hoisted value.
-    pub h_c8ffc152e7: T,
-    ///A hoisted value.
-    pub h_ca5457b975: T,
-    ///A hoisted value.
-    pub h_39d23ec730: T,
-    ///A hoisted value.
-    pub h_b9329f749e: T,
-    ///A hoisted value.
-    pub h_df3c71a0c9: T,
-    ///A hoisted value.
-    pub h_05a98acd6a: T,
-    ///A hoisted value.
-    pub h_c707972a27: T,
-    ///A hoisted value.
-    pub h_cbc424ed62: T,
-    ///A hoisted value.
-    pub h_725fd782fd: T,
-    ///A hoisted value.
-    pub h_d1fb7d2da5: T,
-    ///A hoisted value.
-    pub h_d20622289d: T,
-    ///A hoisted value.
-    pub h_d21a767345: T,
-    ///A hoisted value.
-    pub h_d2f4a37bc3: T,
-    ///A hoisted value.
-    pub h_d6cde90eee: T,
-    ///A hoisted value.
-    pub h_d806b023bf: T,
-    ///A hoisted value.
-    pub h_1563ebefe0: T,
-    ///A hoisted value.
-    pub h_00ec39237b: T,
-    ///A hoisted value.
-    pub h_8d85e0d502: T,
-    ///A hoisted value.
-    pub h_763b7940f5: T,
-    ///A hoisted value.
-    pub h_a047c962df: T,
-    ///A hoisted value.
-    pub h_10298cd54e: T,
-    ///A hoisted value.
-    pub h_a09c664bfe: T,
-    ///A hoisted value.
-    pub h_ca0b8e6a4c: T,
-    ///A hoisted value.
-    pub h_082a244db0: T,
-    ///A hoisted value.
-    pub h_c03dfcce47: T,
-    ///A hoisted value.
-    pub h_69a061091a: T,
-    ///A hoisted value.
-    pub h_d839f32ade: T,
-    ///A hoisted value.
-    pub h_d9c03e4a51: T,
-    ///A hoisted value.
-    pub h_dc1a7f77cf: T,
-    ///A hoisted value.
-    pub h_de5d78fe00: T,
-    ///A hoisted value.
-    pub h_defb11ace2: T,
-    ///A hoisted value.
-    pub h_dfe8ac1556: T,
-    ///A hoisted value.
-    pub h_a5a77a98a3: T,
-    ///A hoisted value.
-    pub h_a1b5f64b5b: T,
-    ///A hoisted value.
-    pub h_afb9c7a637: T,
-    ///A hoisted value.
-    pub h_e61c826f96: T,
-    ///A hoisted value.
-    pub h_c93e03b88b: T,
-    ///A hoisted value.
-    pub h_989bc07d3b: T,
-    ///A hoisted value.
-    pub h_d477f83df9: T,
-    ///A hoisted value.
-    pub h_ac632a77f7: T,
-    ///A hoisted value.
-    pub h_3c3820bbd0: T,
-    ///A hoisted value.
-    pub h_9ecff5f046: T,
-    ///A hoisted value.
-    pub h_6ba98873f0: T,
-    ///A hoisted value.
-    pub h_5d908761fa: T,
-    ///A hoisted value.
-    pub h_e1ef6bc3fa: T,
-    ///A hoisted value.
-    pub h_37e8534ae3: T,
-    ///A hoisted value.
-    pub h_00c6f2cf0f: T,
-    ///A hoisted value.
-    pub h_97819dbdd0: T,
-    ///A hoisted value.
-    pub h_bfbc4d46c8: T,
-    ///A hoisted value.
-    pub h_d10863ccad: T,
-    ///A hoisted value.
-    pub h_7a200f9659: T,
-    ///A hoisted value.
-    pub h_a41de9a148: T,
-    ///A hoisted value.
-    pub h_8cb66c21a6: T,
-    ///A hoisted value.
-    pub h_350c378512: T,
-    ///A hoisted value.
-    pub h_e122b8fdee: T,
-    ///A hoisted value.
-    pub h_e159fb2b95: T,
-    ///A hoisted value.
-    pub h_e18b894425: T,
-    ///A hoisted value.
-    pub h_e1b56106e8: T,
-    ///A hoisted value.
-    pub h_e49c9ccdf4: T,
-    ///A hoisted value.
-    pub h_e5e2413315: T,
-    ///A hoisted value.
-    pub h_e760dd9486: T,
-    ///A hoisted value.
-    pub h_e78d84c97e: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
-    pub h_b2fd87a6f4: T,
+    pub k_00173aa410: T,
     ///A hoisted value.
-    pub h_eb664e2486: T,
+    pub k_00338947e8: T,
     ///A hoisted value.
-    pub h_edab4337ca: T,
+    pub k_01c252c163: T,
     ///A hoisted value.
-    pub h_ee025faf82: T,
+    pub k_01e182a11a: T,
     ///A hoisted value.
-    pub h_ee79312363: T,
+    pub k_0201bc30d3: T,
     ///A hoisted value.
-    pub h_f0ab53e620: T,
+    pub k_0282a74618: T,
     ///A hoisted value.
-    pub h_eeff3ee8e5: T,
+    pub k_028a8bd8a0: T,
     ///A hoisted value.
-    pub h_f2ed32f91b: T,
+    pub k_036c51c821: T,
     ///A hoisted value.
-    pub h_f397c19830: T,
+    pub k_039788ec1d: T,
     ///A hoisted value.
-    pub h_f50c8dbe84: T,
+    pub k_03aef29aff: T,
     ///A hoisted value.
-    pub h_f8064a4fc4: T,
+    pub k_03cd25e58a: T,
     ///A hoisted value.
-    pub h_f907efc669: T,
+    pub k_03e14ea735: T,
     ///A hoisted value.
-    pub h_fa5f6a7c52: T,
+    pub k_03e153a735: T,
     ///A hoisted value.
-    pub h_fa76651546: T,
+    pub k_046fb40702: T,
     ///A hoisted value.
-    pub h_fcde442cc7: T,
+    pub k_04f60f76bf: T,
     ///A hoisted value.
-    pub h_fdf627f2d7: T,
+    pub k_05438272f4: T,
+    ///A hoisted value.
+    pub k_05b4efa34a: T,
+    ///A hoisted value.
+    pub k_06c38d7605: T,
+    ///A hoisted value.
+    pub k_06d27b1e8d: T,
+    ///A hoisted value.
+    pub k_06f02362a2: T,
+    ///A hoisted value.
+    pub k_07a9061504: T,
+    ///A hoisted value.
+    pub k_07bb5ce23e: T,
+    ///A hoisted value.
+    pub k_081556eedb: T,
+    ///A hoisted value.
+    pub k_081559eedb: T,
+    ///A hoisted value.
+    pub k_0892c63a17: T,
+    ///A hoisted value.
+    pub k_08a5aa658d: T,
+    ///A hoisted value.
+    pub k_08cd940edb: T,
+    ///A hoisted value.
+    pub k_08cd970edb: T,
+    ///A hoisted value.
+    pub k_0a0fb59bed: T,
+    ///A hoisted value.
+    pub k_0a45f4991f: T,
+    ///A hoisted value.
+    pub k_0a743eb88c: T,
+    ///A hoisted value.
+    pub k_0c0f4a8fa2: T,
+    ///A hoisted value.
+    pub k_0c1768a99f: T,
+    ///A hoisted value.
+    pub k_0c7d854371: T,
+    ///A hoisted value.
+    pub k_0cbdd3b132: T,
+    ///A hoisted value.
+    pub k_0cc3f2125e: T,
+    ///A hoisted value.
+    pub k_0cdea79358: T,
+    ///A hoisted value.
+    pub k_0cdeaa9358: T,
+    ///A hoisted value.
+    pub k_0d5232f899: T,
+    ///A hoisted value.
+    pub k_0d9353d693: T,
+    ///A hoisted value.
+    pub k_0da0a1a61d: T,
+    ///A hoisted value.
+    pub k_0e6262b2f7: T,
+    ///A hoisted value.
+    pub k_0eb6799831: T,
+    ///A hoisted value.
+    pub k_0f111fe242: T,
+    ///A hoisted value.
+    pub k_0f801711b1: T,
+    ///A hoisted value.
+    pub k_0f83689d96: T,
+    ///A hoisted value.
+    pub k_0fd4641968: T,
+    ///A hoisted value.
+    pub k_0fd4671968: T,
+    ///A hoisted value.
+    pub k_0febb2a049: T,
+    ///A hoisted value.
+    pub k_10180218d2: T,
+    ///A hoisted value.
+    pub k_10cde78e22: T,
+    ///A hoisted value.
+    pub k_11175297e3: T,
+    ///A hoisted value.
+    pub k_11175797e3: T,
+    ///A hoisted value.
+    pub k_125ed53565: T,
+    ///A hoisted value.
+    pub k_12847ecbcf: T,
+    ///A hoisted value.
+    pub k_12d73d0700: T,
+    ///A hoisted value.
+    pub k_12d7460700: T,
+    ///A hoisted value.
+    pub k_12d7480700: T,
+    ///A hoisted value.
+    pub k_12d7490700: T,
+    ///A hoisted value.
+    pub k_12d74a0700: T,
+    ///A hoisted value.
+    pub k_12d74b0700: T,
+    ///A hoisted value.
+    pub k_12f4a4a41b: T,
+    ///A hoisted value.
+    pub k_13056e5873: T,
+    ///A hoisted value.
+    pub k_137c913399: T,
+    ///A hoisted value.
+    pub k_137c933399: T,
+    ///A hoisted value.
+    pub k_137c943399: T,
+    ///A hoisted value.
+    pub k_137c953399: T,
+    ///A hoisted value.
+    pub k_137c963399: T,
+    ///A hoisted value.
+    pub k_13bc58a2d2: T,
+    ///A hoisted value.
+    pub k_13c71064d3: T,
+    ///A hoisted value.
+    pub k_142cd528b6: T,
+    ///A hoisted value.
+    pub k_145414977c: T,
+    ///A hoisted value.
+    pub k_147325b886: T,
+    ///A hoisted value.
+    pub k_148e07b072: T,
+    ///A hoisted value.
+    pub k_15264bc4a9: T,
+    ///A hoisted value.
+    pub k_15264fc4a9: T,
+    ///A hoisted value.
+    pub k_152650c4a9: T,
+    ///A hoisted value.
+    pub k_152651c4a9: T,
+    ///A hoisted value.
+    pub k_152652c4a9: T,
+    ///A hoisted value.
+    pub k_152656c4a9: T,
+    ///A hoisted value.
+    pub k_15331ea9c7: T,
+    ///A hoisted value.
+    pub k_156e5de194: T,
+    ///A hoisted value.
+    pub k_15ff8bad59: T,
+    ///A hoisted value.
+    pub k_15ff8cad59: T,
+    ///A hoisted value.
+    pub k_15ff8dad59: T,
+    ///A hoisted value.
+    pub k_15ff8ead59: T,
+    ///A hoisted value.
+    pub k_15ff8fad59: T,
+    ///A hoisted value.
+    pub k_15ff9aad59: T,
+    ///A hoisted value.
+    pub k_16257770e1: T,
+    ///A hoisted value.
+    pub k_16257c70e1: T,
+    ///A hoisted value.
+    pub k_16abd3e2e5: T,
+    ///A hoisted value.
+    pub k_16c39d90ad: T,
+    ///A hoisted value.
+    pub k_16fea7e816: T,
+    ///A hoisted value.
+    pub k_16feb0e816: T,
+    ///A hoisted value.
+    pub k_198f960247: T,
+    ///A hoisted value.
+    pub k_19e2f34dbb: T,
+    ///A hoisted value.
+    pub k_19e2f44dbb: T,
+    ///A hoisted value.
+    pub k_19e2f54dbb: T,
+    ///A hoisted value.
+    pub k_19e2fe4dbb: T,
+    ///A hoisted value.
+    pub k_1a4a47a41f: T,
+    ///A hoisted value.
+    pub k_1b2fc87421: T,
+    ///A hoisted value.
+    pub k_1b2fcd7421: T,
+    ///A hoisted value.
+    pub k_1bf6c900c3: T,
+    ///A hoisted value.
+    pub k_1cdaddf1cc: T,
+    ///A hoisted value.
+    pub k_1d769e6ee9: T,
+    ///A hoisted value.
+    pub k_1d9296dc30: T,
+    ///A hoisted value.
+    pub k_1dbbbf7b0c: T,
+    ///A hoisted value.
+    pub k_1e45cb7dcf: T,
+    ///A hoisted value.
+    pub k_1e45d67dcf: T,
+    ///A hoisted value.
+    pub k_1e66077a72: T,
+    ///A hoisted value.
+    pub k_1e7a34baed: T,
+    ///A hoisted value.
+    pub k_1f941fe7ed: T,
+    ///A hoisted value.
+    pub k_20166b1629: T,
+    ///A hoisted value.
+    pub k_203b69e24c: T,
+    ///A hoisted value.
+    pub k_205032b956: T,
+    ///A hoisted value.
+    pub k_207be83140: T,
+    ///A hoisted value.
+    pub k_20e0fc7ec2: T,
+    ///A hoisted value.
+    pub k_21989fa62a: T,
+    ///A hoisted value.
+    pub k_21ea066c4e: T,
+    ///A hoisted value.
+    pub k_221485cb55: T,
+    ///A hoisted value.
+    pub k_22e161ab0f: T,
+    ///A hoisted value.
+    pub k_22ee350bc8: T,
+    ///A hoisted value.
+    pub k_22f38d3f6f: T,
+    ///A hoisted value.
+    pub k_230d11a24e: T,
+    ///A hoisted value.
+    pub k_23def02147: T,
+    ///A hoisted value.
+    pub k_241ef6a425: T,
+    ///A hoisted value.
+    pub k_24352e9bfc: T,
+    ///A hoisted value.
+    pub k_244e08a2af: T,
+    ///A hoisted value.
+    pub k_244e63b195: T,
+    ///A hoisted value.
+    pub k_248f64c65d: T,
+    ///A hoisted value.
+    pub k_2578e7947d: T,
+    ///A hoisted value.
+    pub k_2578f0947d: T,
+    ///A hoisted value.
+    pub k_2578f2947d: T,
+    ///A hoisted value.
+    pub k_2578f3947d: T,
+    ///A hoisted value.
+    pub k_2578f5947d: T,
+    ///A hoisted value.
+    pub k_25aeb18550: T,
+    ///A hoisted value.
+    pub k_25aeb28550: T,
+    ///A hoisted value.
+    pub k_26dd7d0c31: T,
+    ///A hoisted value.
+    pub k_26dd800c31: T,
+    ///A hoisted value.
+    pub k_27dda4f4f2: T,
+    ///A hoisted value.
+    pub k_280af17eb8: T,
+    ///A hoisted value.
+    pub k_281082a0ab: T,
+    ///A hoisted value.
+    pub k_2817f065f3: T,
+    ///A hoisted value.
+    pub k_2837c38bd1: T,
+    ///A hoisted value.
+    pub k_2850b3fdcb: T,
+    ///A hoisted value.
+    pub k_291eaf6fcf: T,
+    ///A hoisted value.
+    pub k_299f66ca0f: T,
+    ///A hoisted value.
+    pub k_2a86b2f597: T,
+    ///A hoisted value.
+    pub k_2a917415a4: T,
+    ///A hoisted value.
+    pub k_2aa0d3a6cc: T,
+    ///A hoisted value.
+    pub k_2b4633da29: T,
+    ///A hoisted value.
+    pub k_2b7499a428: T,
+    ///A hoisted value.
+    pub k_2b8af19c00: T,
+    ///A hoisted value.
+    pub k_2c5e9100df: T,
+    ///A hoisted value.
+    pub k_2c9ed6100e: T,
+    ///A hoisted value.
+    pub k_2c9ee1100e: T,
+    ///A hoisted value.
+    pub k_2c9ee3100e: T,
+    ///A hoisted value.
+    pub k_2c9ee4100e: T,
+    ///A hoisted value.
+    pub k_2cce799636: T,
+    ///A hoisted value.
+    pub k_2cce7c9636: T,
+    ///A hoisted value.
+    pub k_2d0036d47b: T,
+    ///A hoisted value.
+    pub k_2d003fd47b: T,
+    ///A hoisted value.
+    pub k_2d0040d47b: T,
+    ///A hoisted value.
+    pub k_2d5eb40432: T,
+    ///A hoisted value.
+    pub k_2d6bc517f6: T,
+    ///A hoisted value.
+    pub k_2e1ca87e88: T,
+    ///A hoisted value.
+    pub k_2e621ca3fb: T,
+    ///A hoisted value.
+    pub k_2f394b8534: T,
+    ///A hoisted value.
+    pub k_2ffbb7bc6c: T,
+    ///A hoisted value.
+    pub k_316c901042: T,
+    ///A hoisted value.
+    pub k_321604639a: T,
+    ///A hoisted value.
+    pub k_324404427b: T,
+    ///A hoisted value.
+    pub k_326402e2c8: T,
+    ///A hoisted value.
+    pub k_3265f343ed: T,
+    ///A hoisted value.
+    pub k_328873d9ea: T,
+    ///A hoisted value.
+    pub k_329c88a56e: T,
+    ///A hoisted value.
+    pub k_3385f2c4b6: T,
+    ///A hoisted value.
+    pub k_33b8b455b7: T,
+    ///A hoisted value.
+    pub k_33b8b755b7: T,
+    ///A hoisted value.
+    pub k_33c535b19d: T,
+    ///A hoisted value.
+    pub k_3424e017c7: T,
+    ///A hoisted value.
+    pub k_34a5f8cbaf: T,
+    ///A hoisted value.
+    pub k_34f87544f2: T,
+    ///A hoisted value.
+    pub k_34f87644f2: T,
+    ///A hoisted value.
+    pub k_34f87f44f2: T,
+    ///A hoisted value.
+    pub k_355f809c06: T,
+    ///A hoisted value.
+    pub k_35b36fbc0b: T,
+    ///A hoisted value.
+    pub k_36ddef2e2f: T,
+    ///A hoisted value.
+    pub k_37374b76a7: T,
+    ///A hoisted value.
+    pub k_3755bf0b4b: T,
+    ///A hoisted value.
+    pub k_3755c00b4b: T,
+    ///A hoisted value.
+    pub k_37f89fb430: T,
+    ///A hoisted value.
+    pub k_3842eb3abf: T,
+    ///A hoisted value.
+    pub k_3847a33c15: T,
+    ///A hoisted value.
+    pub k_385b6294ed: T,
+    ///A hoisted value.
+    pub k_38ba9a9c8d: T,
+    ///A hoisted value.
+    pub k_38cb5ab00b: T,
+    ///A hoisted value.
+    pub k_3917cb7c3f: T,
+    ///A hoisted value.
+    pub k_3a07797809: T,
+    ///A hoisted value.
+    pub k_3a207400d8: T,
+    ///A hoisted value.
+    pub k_3a207900d8: T,
+    ///A hoisted value.
+    pub k_3a968516d6: T,
+    ///A hoisted value.
+    pub k_3ac37454b5: T,
+    ///A hoisted value.
+    pub k_3b4eea89b2: T,
+    ///A hoisted value.
+    pub k_3b7fa97ba5: T,
+    ///A hoisted value.
+    pub k_3b7faa7ba5: T,
+    ///A hoisted value.
+    pub k_3b7fab7ba5: T,
+    ///A hoisted value.
+    pub k_3b7fac7ba5: T,
+    ///A hoisted value.
+    pub k_3b7faf7ba5: T,
+    ///A hoisted value.
+    pub k_3b7fb67ba5: T,
+    ///A hoisted value.
+    pub k_3bb4bf83bd: T,
+    ///A hoisted value.
+    pub k_3bb4c083bd: T,
+    ///A hoisted value.
+    pub k_3bb4c183bd: T,
+    ///A hoisted value.
+    pub k_3bb4c283bd: T,
+    ///A hoisted value.
+    pub k_3bb4c383bd: T,
+    ///A hoisted value.
+    pub k_3bb4c483bd: T,
+    ///A hoisted value.
+    pub k_3bc381a5fe: T,
+    ///A hoisted value.
+    pub k_3c2e64d13d: T,
+    ///A hoisted value.
+    pub k_3cb4c39c0a: T,
+    ///A hoisted value.
+    pub k_3d21fb4ad7: T,
+    ///A hoisted value.
+    pub k_3dec46ecdb: T,
+    ///A hoisted value.
+    pub k_3dfb670e81: T,
+    ///A hoisted value.
+    pub k_3e0e0c473f: T,
+    ///A hoisted value.
+    pub k_3e4a3d2f16: T,
+    ///A hoisted value.
+    pub k_3ef0caebaa: T,
+    ///A hoisted value.
+    pub k_3feb833930: T,
+    ///A hoisted value.
+    pub k_405637bce0: T,
+    ///A hoisted value.
+    pub k_405638bce0: T,
+    ///A hoisted value.
+    pub k_405639035a: T,
+    ///A hoisted value.
+    pub k_40563ebce0: T,
+    ///A hoisted value.
+    pub k_40b5724bae: T,
+    ///A hoisted value.
+    pub k_4105c76987: T,
+    ///A hoisted value.
+    pub k_4105c86987: T,
+    ///A hoisted value.
+    pub k_4105c96987: T,
+    ///A hoisted value.
+    pub k_4105ca6987: T,
+    ///A hoisted value.
+    pub k_4105ce6987: T,
+    ///A hoisted value.
+    pub k_410c79d6b7: T,
+    ///A hoisted value.
+    pub k_417477c9ff: T,
+    ///A hoisted value.
+    pub k_41d65c9b59: T,
+    ///A hoisted value.
+    pub k_42a4ad89b5: T,
+    ///A hoisted value.
+    pub k_438f04148a: T,
+    ///A hoisted value.
+    pub k_4439aaec7f: T,
+    ///A hoisted value.
+    pub k_445d2b251a: T,
+    ///A hoisted value.
+    pub k_446748a93e: T,
+    ///A hoisted value.
+    pub k_44ef7fb1a6: T,
+    ///A hoisted value.
+    pub k_4538ed1e92: T,
+    ///A hoisted value.
+    pub k_454757800b: T,
+    ///A hoisted value.
+    pub k_4762ea9c10: T,
+    ///A hoisted value.
+    pub k_47ea8c388e: T,
+    ///A hoisted value.
+    pub k_493df351d1: T,
+    ///A hoisted value.
+    pub k_493dfc51d1: T,
+    ///A hoisted value.
+    pub k_493dfd51d1: T,
+    ///A hoisted value.
+    pub k_493dfe51d1: T,
+    ///A hoisted value.
+    pub k_49a127ab43: T,
+    ///A hoisted value.
+    pub k_49eb898936: T,
+    ///A hoisted value.
+    pub k_4a8006fdb1: T,
+    ///A hoisted value.
+    pub k_4b26189766: T,
+    ///A hoisted value.
+    pub k_4b52294c8c: T,
+    ///A hoisted value.
+    pub k_4b58adf494: T,
+    ///A hoisted value.
+    pub k_4bd22302f9: T,
+    ///A hoisted value.
+    pub k_4c35bd9b5e: T,
+    ///A hoisted value.
+    pub k_4c35cb9b5e: T,
+    ///A hoisted value.
+    pub k_4c97b15d07: T,
+    ///A hoisted value.
+    pub k_4c9f5ce557: T,
+    ///A hoisted value.
+    pub k_4ca08218d7: T,
+    ///A hoisted value.
+    pub k_4ca08318d7: T,
+    ///A hoisted value.
+    pub k_4ca08418d7: T,
+    ///A hoisted value.
+    pub k_4ca08518d7: T,
+    ///A hoisted value.
+    pub k_4ca08618d7: T,
+    ///A hoisted value.
+    pub k_4ca08718d7: T,
+    ///A hoisted value.
+    pub k_4d46bb49b8: T,
+    ///A hoisted value.
+    pub k_4d5e9f9afa: T,
+    ///A hoisted value.
+    pub k_4dba73f282: T,
+    ///A hoisted value.
+    pub k_4e2c087ea4: T,
+    ///A hoisted value.
+    pub k_4eb3e02fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e12fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e22fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e32fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e42fe7: T,
+    ///A hoisted value.
+    pub k_4eb3e52fe7: T,
+    ///A hoisted value.
+    pub k_4f762597a4: T,
+    ///A hoisted value.
+    pub k_4f9105feed: T,
+    ///A hoisted value.
+    pub k_4fab22b1ad: T,
+    ///A hoisted value.
+    pub k_4fd399ed6f: T,
+    ///A hoisted value.
+    pub k_50042f4fab: T,
+    ///A hoisted value.
+    pub k_50134b7f9d: T,
+    ///A hoisted value.
+    pub k_50a048898c: T,
+    ///A hoisted value.
+    pub k_516b8d4273: T,
+    ///A hoisted value.
+    pub k_5183c758dd: T,
+    ///A hoisted value.
+    pub k_5183c858dd: T,
+    ///A hoisted value.
+    pub k_5186b7ebb5: T,
+    ///A hoisted value.
+    pub k_52794f376f: T,
+    ///A hoisted value.
+    pub k_527958376f: T,
+    ///A hoisted value.
+    pub k_527959376f: T,
+    ///A hoisted value.
+    pub k_52795a376f: T,
+    ///A hoisted value.
+    pub k_52795b376f: T,
+    ///A hoisted value.
+    pub k_52a25929f8: T,
+    ///A hoisted value.
+    pub k_533668fd4a: T,
+    ///A hoisted value.
+    pub k_533669fd4a: T,
+    ///A hoisted value.
+    pub k_53366afd4a: T,
+    ///A hoisted value.
+    pub k_53366bfd4a: T,
+    ///A hoisted value.
+    pub k_53366efd4a: T,
+    ///A hoisted value.
+    pub k_533675fd4a: T,
+    ///A hoisted value.
+    pub k_53cfebd969: T,
+    ///A hoisted value.
+    pub k_541d226929: T,
+    ///A hoisted value.
+    pub k_546c5f8baa: T,
+    ///A hoisted value.
+    pub k_553fd90650: T,
+    ///A hoisted value.
+    pub k_553fde0650: T,
+    ///A hoisted value.
+    pub k_55818fb105: T,
+    ///A hoisted value.
+    pub k_560dabe499: T,
+    ///A hoisted value.
+    pub k_560dace499: T,
+    ///A hoisted value.
+    pub k_560dade499: T,
+    ///A hoisted value.
+    pub k_560daee499: T,
+    ///A hoisted value.
+    pub k_560dafe499: T,
+    ///A hoisted value.
+    pub k_562922dd78: T,
+    ///A hoisted value.
+    pub k_56da3c9c18: T,
+    ///A hoisted value.
+    pub k_56f351b1b1: T,
+    ///A hoisted value.
+    pub k_580851470b: T,
+    ///A hoisted value.
+    pub k_583ab465ed: T,
+    ///A hoisted value.
+    pub k_5851e2b870: T,
+    ///A hoisted value.
+    pub k_58a17207a1: T,
+    ///A hoisted value.
+    pub k_58bf854d3f: T,
+    ///A hoisted value.
+    pub k_5942265275: T,
+    ///A hoisted value.
+    pub k_5a4bbc55ba: T,
+    ///A hoisted value.
+    pub k_5b05b96a2c: T,
+    ///A hoisted value.
+    pub k_5b05ba6a2c: T,
+    ///A hoisted value.
+    pub k_5bca342ef8: T,
+    ///A hoisted value.
+    pub k_5c29dcf020: T,
+    ///A hoisted value.
+    pub k_5c50629770: T,
+    ///A hoisted value.
+    pub k_5c6da06916: T,
+    ///A hoisted value.
+    pub k_5c6da16916: T,
+    ///A hoisted value.
+    pub k_5c6da26916: T,
+    ///A hoisted value.
+    pub k_5c6da36916: T,
+    ///A hoisted value.
+    pub k_5c6da46916: T,
+    ///A hoisted value.
+    pub k_5c6da56916: T,
+    ///A hoisted value.
+    pub k_5c9ccc8ec3: T,
+    ///A hoisted value.
+    pub k_5c9cd18ec3: T,
+    ///A hoisted value.
+    pub k_5c9cd28ec3: T,
+    ///A hoisted value.
+    pub k_5cd3f6998c: T,
+    ///A hoisted value.
+    pub k_5dd2201d9b: T,
+    ///A hoisted value.
+    pub k_5e527da0e1: T,
+    ///A hoisted value.
+    pub k_5e528aa0e1: T,
+    ///A hoisted value.
+    pub k_5e528ba0e1: T,
+    ///A hoisted value.
+    pub k_5e656c378b: T,
+    ///A hoisted value.
+    pub k_5e6fb11a00: T,
+    ///A hoisted value.
+    pub k_5edd6c1434: T,
+    ///A hoisted value.
+    pub k_5eee3e453d: T,
+    ///A hoisted value.
+    pub k_5f2274b1b5: T,
+    ///A hoisted value.
+    pub k_5f8ecbbe60: T,
+    ///A hoisted value.
+    pub k_5f955aeb1f: T,
+    ///A hoisted value.
+    pub k_5fc98cb69c: T,
+    ///A hoisted value.
+    pub k_5fed8ab96f: T,
+    ///A hoisted value.
+    pub k_6033f66009: T,
+    ///A hoisted value.
+    pub k_6034036009: T,
+    ///A hoisted value.
+    pub k_60b17fa53c: T,
+    ///A hoisted value.
+    pub k_60e5ca7a14: T,
+    ///A hoisted value.
+    pub k_6166cb24f0: T,
+    ///A hoisted value.
+    pub k_61a63ffe87: T,
+    ///A hoisted value.
+    pub k_61d38f1426: T,
+    ///A hoisted value.
+    pub k_62028b53d4: T,
+    ///A hoisted value.
+    pub k_624e53aa62: T,
+    ///A hoisted value.
+    pub k_624e54aa62: T,
+    ///A hoisted value.
+    pub k_624e55aa62: T,
+    ///A hoisted value.
+    pub k_624e56aa62: T,
+    ///A hoisted value.
+    pub k_624e62aa62: T,
+    ///A hoisted value.
+    pub k_629be3e8ea: T,
+    ///A hoisted value.
+    pub k_633233f381: T,
+    ///A hoisted value.
+    pub k_633235f381: T,
+    ///A hoisted value.
+    pub k_633236f381: T,
+    ///A hoisted value.
+    pub k_633237f381: T,
+    ///A hoisted value.
+    pub k_633238f381: T,
+    ///A hoisted value.
+    pub k_63323af381: T,
+    ///A hoisted value.
+    pub k_6343686146: T,
+    ///A hoisted value.
+    pub k_6359dcd9f7: T,
+    ///A hoisted value.
+    pub k_63a6059774: T,
+    ///A hoisted value.
+    pub k_63ec28d1d5: T,
+    ///A hoisted value.
+    pub k_63fd01cd5e: T,
+    ///A hoisted value.
+    pub k_6412ce6dc0: T,
+    ///A hoisted value.
+    pub k_6431512996: T,
+    ///A hoisted value.
+    pub k_644571e96b: T,
+    ///A hoisted value.
+    pub k_6472e3e397: T,
+    ///A hoisted value.
+    pub k_64bf1f8d5f: T,
+    ///A hoisted value.
+    pub k_6505727b01: T,
+    ///A hoisted value.
+    pub k_65bcc7a525: T,
+    ///A hoisted value.
+    pub k_65de8cc44d: T,
+    ///A hoisted value.
+    pub k_6640df3c58: T,
+    ///A hoisted value.
+    pub k_672b28d3ba: T,
+    ///A hoisted value.
+    pub k_67cc5bc4e6: T,
+    ///A hoisted value.
+    pub k_67faa1fff8: T,
+    ///A hoisted value.
+    pub k_681a0d1d38: T,
+    ///A hoisted value.
+    pub k_687fe09c6c: T,
+    ///A hoisted value.
+    pub k_68c5530fcd: T,
+    ///A hoisted value.
+    pub k_68c5560fcd: T,
+    ///A hoisted value.
+    pub k_691422cc40: T,
+    ///A hoisted value.
+    pub k_692fda2696: T,
+    ///A hoisted value.
+    pub k_69ac69f511: T,
+    ///A hoisted value.
+    pub k_6ad6239f71: T,
+    ///A hoisted value.
+    pub k_6ba29d0cb2: T,
+    ///A hoisted value.
+    pub k_6ba99c3cee: T,
+    ///A hoisted value.
+    pub k_6be54b776e: T,
+    ///A hoisted value.
+    pub k_6d608cfb59: T,
+    ///A hoisted value.
+    pub k_6dd3d8ea30: T,
+    ///A hoisted value.
+    pub k_6e5434977a: T,
+    ///A hoisted value.
+    pub k_6e6828019d: T,
+    ///A hoisted value.
+    pub k_6eb7c37eae: T,
+    ///A hoisted value.
+    pub k_6ee3ae054d: T,
+    ///A hoisted value.
+    pub k_6fa6e0a04a: T,
+    ///A hoisted value.
+    pub k_6fa6e2a04a: T,
+    ///A hoisted value.
+    pub k_6fa6e3a04a: T,
+    ///A hoisted value.
+    pub k_6fa6e4a04a: T,
+    ///A hoisted value.
+    pub k_6fa6efa04a: T,
+    ///A hoisted value.
+    pub k_6fd08b6409: T,
+    ///A hoisted value.
+    pub k_6fd08c6409: T,
+    ///A hoisted value.
+    pub k_6fd08d6409: T,
+    ///A hoisted value.
+    pub k_6fd08e6409: T,
+    ///A hoisted value.
+    pub k_6fd08f6409: T,
+    ///A hoisted value.
+    pub k_6fe0e2cbc9: T,
+    ///A hoisted value.
+    pub k_707c72d792: T,
+    ///A hoisted value.
+    pub k_70e659edaa: T,
+    ///A hoisted value.
+    pub k_70e65bedaa: T,
+    ///A hoisted value.
+    pub k_70e65cedaa: T,
+    ///A hoisted value.
+    pub k_70e65eedaa: T,
+    ///A hoisted value.
+    pub k_7209ef9df8: T,
+    ///A hoisted value.
+    pub k_725ce46926: T,
+    ///A hoisted value.
+    pub k_726c3dafea: T,
+    ///A hoisted value.
+    pub k_726ea85237: T,
+    ///A hoisted value.
+    pub k_7378362581: T,
+    ///A hoisted value.
+    pub k_73b7f92bd5: T,
+    ///A hoisted value.
+    pub k_745805888e: T,
+    ///A hoisted value.
+    pub k_759f008893: T,
+    ///A hoisted value.
+    pub k_75d2ac732b: T,
+    ///A hoisted value.
+    pub k_75dc4cd170: T,
+    ///A hoisted value.
+    pub k_75fee6634a: T,
+    ///A hoisted value.
+    pub k_7627af67f1: T,
+    ///A hoisted value.
+    pub k_766bd36bab: T,
+    ///A hoisted value.
+    pub k_766bd56bab: T,
+    ///A hoisted value.
+    pub k_766bd66bab: T,
+    ///A hoisted value.
+    pub k_766bd76bab: T,
+    ///A hoisted value.
+    pub k_766bd86bab: T,
+    ///A hoisted value.
+    pub k_766bda6bab: T,
+    ///A hoisted value.
+    pub k_768357977f: T,
+    ///A hoisted value.
+    pub k_777bc063f0: T,
+    ///A hoisted value.
+    pub k_77da37cabe: T,
+    ///A hoisted value.
+    pub k_7866e00eda: T,
+    ///A hoisted value.
+    pub k_786c50beee: T,
+    ///A hoisted value.
+    pub k_786c51beee: T,
+    ///A hoisted value.
+    pub k_786c52beee: T,
+    ///A hoisted value.
+    pub k_786c5bbeee: T,
+    ///A hoisted value.
+    pub k_7942dfe173: T,
+    ///A hoisted value.
+    pub k_79ac8fede4: T,
+    ///A hoisted value.
+    pub k_79af5efc44: T,
+    ///A hoisted value.
+    pub k_79eb48883d: T,
+    ///A hoisted value.
+    pub k_7a69981450: T,
+    ///A hoisted value.
+    pub k_7abc2b1c3b: T,
+    ///A hoisted value.
+    pub k_7abc2e1c3b: T,
+    ///A hoisted value.
+    pub k_7abc2f1c3b: T,
+    ///A hoisted value.
+    pub k_7abc301c3b: T,
+    ///A hoisted value.
+    pub k_7abc311c3b: T,
+    ///A hoisted value.
+    pub k_7abc341c3b: T,
+    ///A hoisted value.
+    pub k_7ad57edcda: T,
+    ///A hoisted value.
+    pub k_7b22dced88: T,
+    ///A hoisted value.
+    pub k_7b308a075e: T,
+    ///A hoisted value.
+    pub k_7b95632626: T,
+    ///A hoisted value.
+    pub k_7b95682626: T,
+    ///A hoisted value.
+    pub k_7b9faf94cc: T,
+    ///A hoisted value.
+    pub k_7bb1ad1473: T,
+    ///A hoisted value.
+    pub k_7be4bf5857: T,
+    ///A hoisted value.
+    pub k_7bfce608ee: T,
+    ///A hoisted value.
+    pub k_7bfce708ee: T,
+    ///A hoisted value.
+    pub k_7bfce908ee: T,
+    ///A hoisted value.
+    pub k_7bfcec08ee: T,
+    ///A hoisted value.
+    pub k_7ceb284ab0: T,
+    ///A hoisted value.
+    pub k_7d3446143a: T,
+    ///A hoisted value.
+    pub k_7dc07bec8d: T,
+    ///A hoisted value.
+    pub k_7e2311ae86: T,
+    ///A hoisted value.
+    pub k_7f61fa587c: T,
+    ///A hoisted value.
+    pub k_7f61ff587c: T,
+    ///A hoisted value.
+    pub k_7f736f19c9: T,
+    ///A hoisted value.
+    pub k_7f74203e67: T,
+    ///A hoisted value.
+    pub k_7f74213e67: T,
+    ///A hoisted value.
+    pub k_7f74223e67: T,
+    ///A hoisted value.
+    pub k_7f74233e67: T,
+    ///A hoisted value.
+    pub k_7f742f3e67: T,
+    ///A hoisted value.
+    pub k_7f9bd1d609: T,
+    ///A hoisted value.
+    pub k_7fbd6549d3: T,
+    ///A hoisted value.
+    pub k_815a55e0a3: T,
+    ///A hoisted value.
+    pub k_825030b1c9: T,
+    ///A hoisted value.
+    pub k_8278c69f43: T,
+    ///A hoisted value.
+    pub k_833477d0ab: T,
+    ///A hoisted value.
+    pub k_83347cd0ab: T,
+    ///A hoisted value.
+    pub k_833480d0ab: T,
+    ///A hoisted value.
+    pub k_833481d0ab: T,
+    ///A hoisted value.
+    pub k_833482d0ab: T,
+    ///A hoisted value.
+    pub k_833483d0ab: T,
+    ///A hoisted value.
+    pub k_83707ffca4: T,
+    ///A hoisted value.
+    pub k_837080fca4: T,
+    ///A hoisted value.
+    pub k_83aebaf72f: T,
+    ///A hoisted value.
+    pub k_83e8d07b3a: T,
+    ///A hoisted value.
+    pub k_8504562786: T,
+    ///A hoisted value.
+    pub k_85297f6c7a: T,
+    ///A hoisted value.
+    pub k_853aa87b41: T,
+    ///A hoisted value.
+    pub k_85a77af39c: T,
+    ///A hoisted value.
+    pub k_86150b2d27: T,
+    ///A hoisted value.
+    pub k_865bd533b8: T,
+    ///A hoisted value.
+    pub k_875d582203: T,
+    ///A hoisted value.
+    pub k_875d612203: T,
+    ///A hoisted value.
+    pub k_875d622203: T,
+    ///A hoisted value.
+    pub k_875d632203: T,
+    ///A hoisted value.
+    pub k_875d642203: T,
+    ///A hoisted value.
+    pub k_87ad419788: T,
+    ///A hoisted value.
+    pub k_88564a888e: T,
+    ///A hoisted value.
+    pub k_88f555a696: T,
+    ///A hoisted value.
+    pub k_8954e53031: T,
+    ///A hoisted value.
+    pub k_8987cd57d0: T,
+    ///A hoisted value.
+    pub k_8a0ec0f2de: T,
+    ///A hoisted value.
+    pub k_8b0c54fb19: T,
+    ///A hoisted value.
+    pub k_8b270c08f0: T,
+    ///A hoisted value.
+    pub k_8b29212920: T,
+    ///A hoisted value.
+    pub k_8b82cda309: T,
+    ///A hoisted value.
+    pub k_8d0f61948f: T,
+    ///A hoisted value.
+    pub k_8d12f194fb: T,
+    ///A hoisted value.
+    pub k_8d15f81c6e: T,
+    ///A hoisted value.
+    pub k_8d16021c6e: T,
+    ///A hoisted value.
+    pub k_8d16031c6e: T,
+    ///A hoisted value.
+    pub k_8d16051c6e: T,
+    ///A hoisted value.
+    pub k_8d243dcc3e: T,
+    ///A hoisted value.
+    pub k_8d8ce5e547: T,
+    ///A hoisted value.
+    pub k_8dd5a44439: T,
+    ///A hoisted value.
+    pub k_8e7fdc8116: T,
+    ///A hoisted value.
+    pub k_8e99a867ff: T,
+    ///A hoisted value.
+    pub k_8eb1f09c81: T,
+    ///A hoisted value.
+    pub k_8f8d6f1dec: T,
+    ///A hoisted value.
+    pub k_8fac629698: T,
+    ///A hoisted value.
+    pub k_906871ef2e: T,
+    ///A hoisted value.
+    pub k_90acce0a86: T,
+    ///A hoisted value.
+    pub k_90b36d5eee: T,
+    ///A hoisted value.
+    pub k_90b9b9a685: T,
+    ///A hoisted value.
+    pub k_9178336308: T,
+    ///A hoisted value.
+    pub k_91fa786ebe: T,
+    ///A hoisted value.
+    pub k_9250be7cb2: T,
+    ///A hoisted value.
+    pub k_92d84f8ed5: T,
+    ///A hoisted value.
+    pub k_933ffa3049: T,
+    ///A hoisted value.
+    pub k_93404d821e: T,
+    ///A hoisted value.
+    pub k_9456ca4744: T,
+    ///A hoisted value.
+    pub k_94d1ee38ce: T,
+    ///A hoisted value.
+    pub k_9534602a95: T,
+    ///A hoisted value.
+    pub k_96c8eb6803: T,
+    ///A hoisted value.
+    pub k_97b6c4659d: T,
+    ///A hoisted value.
+    pub k_982b201843: T,
+    ///A hoisted value.
+    pub k_986fdf9086: T,
+    ///A hoisted value.
+    pub k_99615c03c8: T,
+    ///A hoisted value.
+    pub k_9965549067: T,
+    ///A hoisted value.
+    pub k_998a5a97aa: T,
+    ///A hoisted value.
+    pub k_9997e824c7: T,
+    ///A hoisted value.
+    pub k_9a421d24bf: T,
+    ///A hoisted value.
+    pub k_9b676ece97: T,
+    ///A hoisted value.
+    pub k_9ba1f30fd5: T,
+    ///A hoisted value.
+    pub k_9be57bfc41: T,
+    ///A hoisted value.
+    pub k_9be8ab0bd1: T,
+    ///A hoisted value.
+    pub k_9be8b00bd1: T,
+    ///A hoisted value.
+    pub k_9c388e3345: T,
+    ///A hoisted value.
+    pub k_9c38933345: T,
+    ///A hoisted value.
+    pub k_9c3ac990cd: T,
+    ///A hoisted value.
+    pub k_9c4fd4a3eb: T,
+    ///A hoisted value.
+    pub k_9c58f905ed: T,
+    ///A hoisted value.
+    pub k_9d176a6d32: T,
+    ///A hoisted value.
+    pub k_9d9bfb1304: T,
+    ///A hoisted value.
+    pub k_9db2fda720: T,
+    ///A hoisted value.
+    pub k_9dbdb42fcd: T,
+    ///A hoisted value.
+    pub k_9dea713861: T,
+    ///A hoisted value.
+    pub k_9e5098ed9c: T,
+    ///A hoisted value.
+    pub k_9e760391cd: T,
+    ///A hoisted value.
+    pub k_9eec7d02de: T,
+    ///A hoisted value.
+    pub k_9f7fc82d04: T,
+    ///A hoisted value.
+    pub k_9fa71250a8: T,
+    ///A hoisted value.
+    pub k_a01b3df69d: T,
+    ///A hoisted value.
+    pub k_a0e9a8c8a7: T,
+    ///A hoisted value.
+    pub k_a0f1fbc492: T,
+    ///A hoisted value.
+    pub k_a176fa680a: T,
+    ///A hoisted value.
+    pub k_a198bde693: T,
+    ///A hoisted value.
+    pub k_a212def8bd: T,
+    ///A hoisted value.
+    pub k_a212dff8bd: T,
+    ///A hoisted value.
+    pub k_a212e0f8bd: T,
+    ///A hoisted value.
+    pub k_a212e1f8bd: T,
+    ///A hoisted value.
+    pub k_a212e3f8bd: T,
+    ///A hoisted value.
+    pub k_a23c5b111e: T,
+    ///A hoisted value.
+    pub k_a2ca411b8a: T,
+    ///A hoisted value.
+    pub k_a344c5e1bc: T,
+    ///A hoisted value.
+    pub k_a4176692ba: T,
+    ///A hoisted value.
+    pub k_a46a18613d: T,
+    ///A hoisted value.
+    pub k_a4b7072dd9: T,
+    ///A hoisted value.
+    pub k_a54c2fa192: T,
+    ///A hoisted value.
+    pub k_a5bd7ffee0: T,
+    ///A hoisted value.
+    pub k_a5bd8cfee0: T,
+    ///A hoisted value.
+    pub k_a5bd8dfee0: T,
+    ///A hoisted value.
+    pub k_a5d7030855: T,
+    ///A hoisted value.
+    pub k_a5e4dc1f3b: T,
+    ///A hoisted value.
+    pub k_a67fbbeda0: T,
+    ///A hoisted value.
+    pub k_a6ba1d955e: T,
+    ///A hoisted value.
+    pub k_a6e9e3c42c: T,
+    ///A hoisted value.
+    pub k_a6e9e8c42c: T,
+    ///A hoisted value.
+    pub k_a726ddf9ed: T,
+    ///A hoisted value.
+    pub k_a729aab06b: T,
+    ///A hoisted value.
+    pub k_a729adb06b: T,
+    ///A hoisted value.
+    pub k_a767881846: T,
+    ///A hoisted value.
+    pub k_a7a124a1b3: T,
+    ///A hoisted value.
+    pub k_a7a125a1b3: T,
+    ///A hoisted value.
+    pub k_a7a126a1b3: T,
+    ///A hoisted value.
+    pub k_a7a12fa1b3: T,
+    ///A hoisted value.
+    pub k_a857ce9ce4: T,
+    ///A hoisted value.
+    pub k_a857cf9ce4: T,
+    ///A hoisted value.
+    pub k_a857d09ce4: T,
+    ///A hoisted value.
+    pub k_a857d19ce4: T,
+    ///A hoisted value.
+    pub k_a857d49ce4: T,
+    ///A hoisted value.
+    pub k_a857db9ce4: T,
+    ///A hoisted value.
+    pub k_a8ccbd680d: T,
+    ///A hoisted value.
+    pub k_a902aa8b71: T,
+    ///A hoisted value.
+    pub k_a911be875a: T,
+    ///A hoisted value.
+    pub k_a9adca5d5b: T,
+    ///A hoisted value.
+    pub k_a9b3481820: T,
+    ///A hoisted value.
+    pub k_a9ebfcb010: T,
+    ///A hoisted value.
+    pub k_a9ffbb0902: T,
+    ///A hoisted value.
+    pub k_aaa446a6c6: T,
+    ///A hoisted value.
+    pub k_aaa8d252c1: T,
+    ///A hoisted value.
+    pub k_ab790062cf: T,
+    ///A hoisted value.
+    pub k_abfd88a4e1: T,
+    ///A hoisted value.
+    pub k_ad58bc26e6: T,
+    ///A hoisted value.
+    pub k_ada1347558: T,
+    ///A hoisted value.
+    pub k_ada1397558: T,
+    ///A hoisted value.
+    pub k_ada13d7558: T,
+    ///A hoisted value.
+    pub k_ada13e7558: T,
+    ///A hoisted value.
+    pub k_ada13f7558: T,
+    ///A hoisted value.
+    pub k_ada1407558: T,
+    ///A hoisted value.
+    pub k_adc7eaeda4: T,
+    ///A hoisted value.
+    pub k_adf7c87603: T,
+    ///A hoisted value.
+    pub k_af4e0f59bf: T,
+    ///A hoisted value.
+    pub k_af9bba298e: T,
+    ///A hoisted value.
+    pub k_afef5f4ab1: T,
+    ///A hoisted value.
+    pub k_afef644ab1: T,
+    ///A hoisted value.
+    pub k_b062750a64: T,
+    ///A hoisted value.
+    pub k_b070de2527: T,
+    ///A hoisted value.
+    pub k_b070e82527: T,
+    ///A hoisted value.
+    pub k_b070e92527: T,
+    ///A hoisted value.
+    pub k_b070ea2527: T,
+    ///A hoisted value.
+    pub k_b070eb2527: T,
+    ///A hoisted value.
+    pub k_b07328df61: T,
+    ///A hoisted value.
+    pub k_b08390147d: T,
+    ///A hoisted value.
+    pub k_b0d8d412f8: T,
+    ///A hoisted value.
+    pub k_b14d27451a: T,
+    ///A hoisted value.
+    pub k_b1f52362d2: T,
+    ///A hoisted value.
+    pub k_b202ebe11f: T,
+    ///A hoisted value.
+    pub k_b202f6e11f: T,
+    ///A hoisted value.
+    pub k_b202f7e11f: T,
+    ///A hoisted value.
+    pub k_b202f8e11f: T,
+    ///A hoisted value.
+    pub k_b202f9e11f: T,
+    ///A hoisted value.
+    pub k_b240d2420c: T,
+    ///A hoisted value.
+    pub k_b296a2bc2b: T,
+    ///A hoisted value.
+    pub k_b2a0e46813: T,
+    ///A hoisted value.
+    pub k_b3207ae772: T,
+    ///A hoisted value.
+    pub k_b3bb02e25b: T,
+    ///A hoisted value.
+    pub k_b426d3a3e5: T,
+    ///A hoisted value.
+    pub k_b595ee8531: T,
+    ///A hoisted value.
+    pub k_b62effc402: T,
+    ///A hoisted value.
+    pub k_b659068b42: T,
+    ///A hoisted value.
+    pub k_b6590b8b42: T,
+    ///A hoisted value.
+    pub k_b7720ddb3b: T,
+    ///A hoisted value.
+    pub k_b7aa0dedaa: T,
+    ///A hoisted value.
+    pub k_b7af367183: T,
+    ///A hoisted value.
+    pub k_b93afd5c2c: T,
+    ///A hoisted value.
+    pub k_b94b1c3689: T,
+    ///A hoisted value.
+    pub k_b98af6a731: T,
+    ///A hoisted value.
+    pub k_b9f6876817: T,
+    ///A hoisted value.
+    pub k_b9fcaba7ae: T,
+    ///A hoisted value.
+    pub k_ba010f12ee: T,
+    ///A hoisted value.
+    pub k_ba4c891345: T,
+    ///A hoisted value.
+    pub k_ba6ae28fd5: T,
+    ///A hoisted value.
+    pub k_ba862a7d80: T,
+    ///A hoisted value.
+    pub k_bab2667272: T,
+    ///A hoisted value.
+    pub k_bab26b7272: T,
+    ///A hoisted value.
+    pub k_bae4edaf69: T,
+    ///A hoisted value.
+    pub k_bba57e0f36: T,
+    ///A hoisted value.
+    pub k_bc06b311ea: T,
+    ///A hoisted value.
+    pub k_bc0b12be1a: T,
+    ///A hoisted value.
+    pub k_bc29563ea3: T,
+    ///A hoisted value.
+    pub k_bccf883640: T,
+    ///A hoisted value.
+    pub k_bd49000970: T,
+    ///A hoisted value.
+    pub k_bd7c6b83ee: T,
+    ///A hoisted value.
+    pub k_bd7c6c83ee: T,
+    ///A hoisted value.
+    pub k_bd7c7683ee: T,
+    ///A hoisted value.
+    pub k_bdb6443930: T,
+    ///A hoisted value.
+    pub k_bebf86867f: T,
+    ///A hoisted value.
+    pub k_bf3ecbe881: T,
+    ///A hoisted value.
+    pub k_bf661a5b37: T,
+    ///A hoisted value.
+    pub k_bf847ed633: T,
+    ///A hoisted value.
+    pub k_bf98382e06: T,
+    ///A hoisted value.
+    pub k_c02ed2e4a1: T,
+    ///A hoisted value.
+    pub k_c034d3d712: T,
+    ///A hoisted value.
+    pub k_c037323efd: T,
+    ///A hoisted value.
+    pub k_c037353efd: T,
+    ///A hoisted value.
+    pub k_c0bfe7ceda: T,
+    ///A hoisted value.
+    pub k_c0d12ba986: T,
+    ///A hoisted value.
+    pub k_c122c81c5d: T,
+    ///A hoisted value.
+    pub k_c135382d62: T,
+    ///A hoisted value.
+    pub k_c154a4af3b: T,
+    ///A hoisted value.
+    pub k_c16322933d: T,
+    ///A hoisted value.
+    pub k_c1632f933d: T,
+    ///A hoisted value.
+    pub k_c16330933d: T,
+    ///A hoisted value.
+    pub k_c16331933d: T,
+    ///A hoisted value.
+    pub k_c1710a46cf: T,
+    ///A hoisted value.
+    pub k_c180c247f8: T,
+    ///A hoisted value.
+    pub k_c1ba39a735: T,
+    ///A hoisted value.
+    pub k_c1f7cf0697: T,
+    ///A hoisted value.
+    pub k_c1f7d20697: T,
+    ///A hoisted value.
+    pub k_c1f7d30697: T,
+    ///A hoisted value.
+    pub k_c1f7d40697: T,
+    ///A hoisted value.
+    pub k_c1f7d50697: T,
+    ///A hoisted value.
+    pub k_c1f7d80697: T,
+    ///A hoisted value.
+    pub k_c21836681c: T,
+    ///A hoisted value.
+    pub k_c21d458fac: T,
+    ///A hoisted value.
+    pub k_c22c1850c1: T,
+    ///A hoisted value.
+    pub k_c22c2250c1: T,
+    ///A hoisted value.
+    pub k_c22c2350c1: T,
+    ///A hoisted value.
+    pub k_c22c2550c1: T,
+    ///A hoisted value.
+    pub k_c255177e68: T,
+    ///A hoisted value.
+    pub k_c2cf0b207c: T,
+    ///A hoisted value.
+    pub k_c4091c2303: T,
+    ///A hoisted value.
+    pub k_c4cea7fbcd: T,
+    ///A hoisted value.
+    pub k_c4f3a1c11c: T,
+    ///A hoisted value.
+    pub k_c58d5b43e2: T,
+    ///A hoisted value.
+    pub k_c58d5c43e2: T,
+    ///A hoisted value.
+    pub k_c58d5d43e2: T,
+    ///A hoisted value.
+    pub k_c58d5e43e2: T,
+    ///A hoisted value.
+    pub k_c58d5f43e2: T,
+    ///A hoisted value.
+    pub k_c58d6a43e2: T,
+    ///A hoisted value.
+    pub k_c5a3043124: T,
+    ///A hoisted value.
+    pub k_c5eded556f: T,
+    ///A hoisted value.
+    pub k_c6c25611f1: T,
+    ///A hoisted value.
+    pub k_c7085b9f76: T,
+    ///A hoisted value.
+    pub k_c742803702: T,
+    ///A hoisted value.
+    pub k_c76a4385b8: T,
+    ///A hoisted value.
+    pub k_c7a4857291: T,
+    ///A hoisted value.
+    pub k_c82d272b65: T,
+    ///A hoisted value.
+    pub k_c836fb3f44: T,
+    ///A hoisted value.
+    pub k_c90248a739: T,
+    ///A hoisted value.
+    pub k_c96edd14e0: T,
+    ///A hoisted value.
+    pub k_c98b6ae829: T,
+    ///A hoisted value.
+    pub k_cabe07458a: T,
+    ///A hoisted value.
+    pub k_cacf943c23: T,
+    ///A hoisted value.
+    pub k_cae5421e9b: T,
+    ///A hoisted value.
+    pub k_cb77e50c3a: T,
+    ///A hoisted value.
+    pub k_cc09066709: T,
+    ///A hoisted value.
+    pub k_cd4439ca3b: T,
+    ///A hoisted value.
+    pub k_ce14e2a217: T,
+    ///A hoisted value.
+    pub k_ce644f4420: T,
+    ///A hoisted value.
+    pub k_ceb4c6688d: T,
+    ///A hoisted value.
+    pub k_d00d2a0ca9: T,
+    ///A hoisted value.
+    pub k_d00d2f0ca9: T,
+    ///A hoisted value.
+    pub k_d00d330ca9: T,
+    ///A hoisted value.
+    pub k_d00d340ca9: T,
+    ///A hoisted value.
+    pub k_d00d350ca9: T,
+    ///A hoisted value.
+    pub k_d00d360ca9: T,
+    ///A hoisted value.
+    pub k_d0443e0787: T,
+    ///A hoisted value.
+    pub k_d177ea5734: T,
+    ///A hoisted value.
+    pub k_d1cf5a961e: T,
+    ///A hoisted value.
+    pub k_d2805a3e41: T,
+    ///A hoisted value.
+    pub k_d2b46863a7: T,
+    ///A hoisted value.
+    pub k_d2cfab1501: T,
+    ///A hoisted value.
+    pub k_d3be0ba73f: T,
+    ///A hoisted value.
+    pub k_d4a8e848be: T,
+    ///A hoisted value.
+    pub k_d4ba4f1c86: T,
+    ///A hoisted value.
+    pub k_d4c83a1616: T,
+    ///A hoisted value.
+    pub k_d52fdbe3cc: T,
+    ///A hoisted value.
+    pub k_d6c3e8bdf7: T,
+    ///A hoisted value.
+    pub k_d7f8bc430e: T,
+    ///A hoisted value.
+    pub k_d7f8bd430e: T,
+    ///A hoisted value.
+    pub k_d7f8c7430e: T,
+    ///A hoisted value.
+    pub k_d8b05b021c: T,
+    ///A hoisted value.
+    pub k_d92ee356d7: T,
+    ///A hoisted value.
+    pub k_d95da340a3: T,
+    ///A hoisted value.
+    pub k_d9b1bc8802: T,
+    ///A hoisted value.
+    pub k_da683c172b: T,
+    ///A hoisted value.
+    pub k_da683f172b: T,
+    ///A hoisted value.
+    pub k_da6840172b: T,
+    ///A hoisted value.
+    pub k_da6841172b: T,
+    ///A hoisted value.
+    pub k_da6842172b: T,
+    ///A hoisted value.
+    pub k_da6845172b: T,
+    ///A hoisted value.
+    pub k_da93107645: T,
+    ///A hoisted value.
+    pub k_dac6a99417: T,
+    ///A hoisted value.
+    pub k_dae6dbe894: T,
+    ///A hoisted value.
+    pub k_db2075f090: T,
+    ///A hoisted value.
+    pub k_db20bae850: T,
+    ///A hoisted value.
+    pub k_db497a5398: T,
+    ///A hoisted value.
+    pub k_dc4ba714eb: T,
+    ///A hoisted value.
+    pub k_dd229c0507: T,
+    ///A hoisted value.
+    pub k_dd61f9107f: T,
+    ///A hoisted value.
+    pub k_dd61fc107f: T,
+    ///A hoisted value.
+    pub k_ddbcb90f58: T,
+    ///A hoisted value.
+    pub k_ddf00a1cb8: T,
+    ///A hoisted value.
+    pub k_de33f100e9: T,
+    ///A hoisted value.
+    pub k_de600f52ce: T,
+    ///A hoisted value.
+    pub k_e022d58ed2: T,
+    ///A hoisted value.
+    pub k_e20d30558a: T,
+    ///A hoisted value.
+    pub k_e20ee655a0: T,
+    ///A hoisted value.
+    pub k_e21cca2f87: T,
+    ///A hoisted value.
+    pub k_e2c7ca14ee: T,
+    ///A hoisted value.
+    pub k_e3652a825a: T,
+    ///A hoisted value.
+    pub k_e3b440e22a: T,
+    ///A hoisted value.
+    pub k_e3d160843c: T,
+    ///A hoisted value.
+    pub k_e3d163843c: T,
+    ///A hoisted value.
+    pub k_e40900c3e7: T,
+    ///A hoisted value.
+    pub k_e472fcebbf: T,
+    ///A hoisted value.
+    pub k_e4ac1d53d4: T,
+    ///A hoisted value.
+    pub k_e4c7ca6ad2: T,
+    ///A hoisted value.
+    pub k_e4ccf296a2: T,
+    ///A hoisted value.
+    pub k_e594e180e8: T,
+    ///A hoisted value.
+    pub k_e5a47d1a6e: T,
+    ///A hoisted value.
+    pub k_e5a48b1a6e: T,
+    ///A hoisted value.
+    pub k_e5a48c1a6e: T,
+    ///A hoisted value.
+    pub k_e5cae55f01: T,
+    ///A hoisted value.
+    pub k_e5eb0af87c: T,
+    ///A hoisted value.
+    pub k_e5f03a8757: T,
+    ///A hoisted value.
+    pub k_e62889e57c: T,
+    ///A hoisted value.
+    pub k_e68edf2d01: T,
+    ///A hoisted value.
+    pub k_e6de8be0db: T,
+    ///A hoisted value.
+    pub k_e7b6c2620d: T,
+    ///A hoisted value.
+    pub k_e7b6c5620d: T,
+    ///A hoisted value.
+    pub k_e7c4ddfc1e: T,
+    ///A hoisted value.
+    pub k_e7c79ae598: T,
+    ///A hoisted value.
+    pub k_e8f27b0358: T,
+    ///A hoisted value.
+    pub k_e95148a132: T,
+    ///A hoisted value.
+    pub k_e9be274cfc: T,
+    ///A hoisted value.
+    pub k_ea45958062: T,
+    ///A hoisted value.
+    pub k_eab0b97970: T,
+    ///A hoisted value.
+    pub k_eac812c486: T,
+    ///A hoisted value.
+    pub k_eac81fc486: T,
+    ///A hoisted value.
+    pub k_eac820c486: T,
+    ///A hoisted value.
+    pub k_eb01aa29f1: T,
+    ///A hoisted value.
+    pub k_eb020348e3: T,
+    ///A hoisted value.
+    pub k_eb592f952c: T,
+    ///A hoisted value.
+    pub k_eb9bc41a2a: T,
+    ///A hoisted value.
+    pub k_ebf83dcd43: T,
+    ///A hoisted value.
+    pub k_ec3b1cb028: T,
+    ///A hoisted value.
+    pub k_ed0984a74e: T,
+    ///A hoisted value.
+    pub k_ed75f914f5: T,
+    ///A hoisted value.
+    pub k_ee9cc9f8be: T,
+    ///A hoisted value.
+    pub k_eeb39407cd: T,
+    ///A hoisted value.
+    pub k_eeed68a406: T,
+    ///A hoisted value.
+    pub k_ef3a37b3f5: T,
+    ///A hoisted value.
+    pub k_ef67a04751: T,
+    ///A hoisted value.
+    pub k_ef838f86a3: T,
+    ///A hoisted value.
+    pub k_ef839286a3: T,
+    ///A hoisted value.
+    pub k_ef839386a3: T,
+    ///A hoisted value.
+    pub k_ef839486a3: T,
+    ///A hoisted value.
+    pub k_ef839586a3: T,
+    ///A hoisted value.
+    pub k_ef839886a3: T,
+    ///A hoisted value.
+    pub k_ef9633e281: T,
+    ///A hoisted value.
+    pub k_ef96fb666f: T,
+    ///A hoisted value.
+    pub k_eff9d46e1c: T,
+    ///A hoisted value.
+    pub k_f0822f489b: T,
+    ///A hoisted value.
+    pub k_f1045cd3b7: T,
+    ///A hoisted value.
+    pub k_f189ff523c: T,
+    ///A hoisted value.
+    pub k_f21c74fcf0: T,
+    ///A hoisted value.
+    pub k_f233639235: T,
+    ///A hoisted value.
+    pub k_f2f5f13cc1: T,
+    ///A hoisted value.
+    pub k_f39fd44b6d: T,
+    ///A hoisted value.
+    pub k_f3b11d9553: T,
+    ///A hoisted value.
+    pub k_f3d16ec568: T,
+    ///A hoisted value.
+    pub k_f41070ea3a: T,
+    ///A hoisted value.
+    pub k_f489a7fecd: T,
+    ///A hoisted value.
+    pub k_f4cb9c14f8: T,
+    ///A hoisted value.
+    pub k_f4de0ae233: T,
+    ///A hoisted value.
+    pub k_f560e78276: T,
+    ///A hoisted value.
+    pub k_f63ef1569b: T,
+    ///A hoisted value.
+    pub k_f6414e2361: T,
+    ///A hoisted value.
+    pub k_f641572361: T,
+    ///A hoisted value.
+    pub k_f65d1a7d03: T,
+    ///A hoisted value.
+    pub k_f7c61e6674: T,
+    ///A hoisted value.
+    pub k_f823950da3: T,
+    ///A hoisted value.
+    pub k_f880e6d98b: T,
+    ///A hoisted value.
+    pub k_f8905fc6d4: T,
+    ///A hoisted value.
+    pub k_f89060c6d4: T,
+    ///A hoisted value.
+    pub k_f8cf2ba40c: T,
+    ///A hoisted value.
+    pub k_f99daf8d7b: T,
+    ///A hoisted value.
+    pub k_f9c7cabaa5: T,
+    ///A hoisted value.
+    pub k_f9d9faa03c: T,
+    ///A hoisted value.
+    pub k_f9f299db69: T,
+    ///A hoisted value.
+    pub k_fa2a60c523: T,
+    ///A hoisted value.
+    pub k_fa2a62c523: T,
+    ///A hoisted value.
+    pub k_fa2a63c523: T,
+    ///A hoisted value.
+    pub k_fa2a64c523: T,
+    ///A hoisted value.
+    pub k_fa2a65c523: T,
+    ///A hoisted value.
+    pub k_fa2a67c523: T,
+    ///A hoisted value.
+    pub k_fa8c33ea3d: T,
+    ///A hoisted value.
+    pub k_fadabf146f: T,
+    ///A hoisted value.
+    pub k_fadac9146f: T,
+    ///A hoisted value.
+    pub k_fadaca146f: T,
+    ///A hoisted value.
+    pub k_fadacc146f: T,
+    ///A hoisted value.
+    pub k_fbc03feabd: T,
+    ///A hoisted value.
+    pub k_fbef89d92a: T,
+    ///A hoisted value.
+    pub k_fd2d014617: T,
+    ///A hoisted value.
+    pub k_fd4df19a5e: T,
+    ///A hoisted value.
+    pub k_fdb3eb3897: T,
+    ///A hoisted value.
+    pub k_ff99cde23a: T,
+    ///A hoisted value.
+    pub k_ffbb415ce9: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -2636,25 +2400,195 @@ impl<T: Real> Prepared<T> {
         let girder_damping = p[24];
         let ramp_damping = p[25];
         let riding_mass = p[26];
+        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
+            * elevation_deg;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
+        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
+        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
+        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
+        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
+        let h_836c65164c = h_fcda51dd62 * ramp_length;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
+        let h_dc56d7a0d4 = T::c(0.16666666666666666) * h_eaa9498167;
+        let h_0ee170c36b = h_836c65164c + h_dc56d7a0d4;
+        let h_bd0cf58eb2 = h_0ee170c36b * ramp_length;
+        let k_00173aa410 = h_bd0cf58eb2;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
+        let h_c7b8b1eb9e = h_77c8e3be9f * h_adf94cd3c4;
+        let h_c385deb021 = T::c(-0.02857142857142857) * h_c7b8b1eb9e;
+        let h_9c180a49cf = T::c(0.007142857142857143) + h_c385deb021;
+        let h_3d7bffe549 = h_7a402b5b5c * h_9c180a49cf;
+        let k_00338947e8 = h_3d7bffe549;
+        let h_31ddc52093 = T::c(0.009523809523809525) * h_1fee1cc90a;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
+        let h_14df7624b6 = T::c(0.03333333333333333) * h_3211f27028;
+        let h_05cbbcd07c = T::c(-0.03333333333333333) + h_14df7624b6;
+        let h_b780a45eda = h_05cbbcd07c * h_9dcd04426b;
+        let h_82eda33f2a = h_31ddc52093 + h_b780a45eda;
+        let k_01c252c163 = h_82eda33f2a;
+        let h_9d94a32d9b = T::c(-0.03333333333333333) * pivot_x;
+        let h_a59526d2d8 = h_1fee1cc90a * h_9d94a32d9b;
+        let h_36da30f946 = h_9dcd04426b * pivot_x;
+        let h_a97a2eee3f = T::c(0.06666666666666667) * h_36da30f946;
+        let h_e300afbb36 = h_a59526d2d8 + h_a97a2eee3f;
+        let k_01e182a11a = h_e300afbb36;
+        let h_29bf413149 = T::c(0.16666666666666666) * h_9dcd04426b;
+        let h_a68619fed2 = T::c(-0.08333333333333333) * h_1fee1cc90a;
+        let h_eacbd9fbc7 = h_29bf413149 + h_a68619fed2;
+        let k_0201bc30d3 = h_eacbd9fbc7;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_1be2c1918e = T::c(0.016666666666666666) * h_98215528fe;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_938373c710 = T::c(-0.03333333333333333) * h_8dbed87d34;
+        let h_b06a944249 = h_1be2c1918e + h_938373c710;
+        let k_0282a74618 = h_b06a944249;
+        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
+        let k_028a8bd8a0 = h_27a43a9d22;
+        let h_209543c954 = T::c(-0.16666666666666666) * h_8dbed87d34;
+        let h_cffb501f9f = T::c(0.08333333333333333) * h_98215528fe;
+        let h_b033778d69 = h_209543c954 + h_cffb501f9f;
+        let k_036c51c821 = h_b033778d69;
+        let h_8b30e07afe = T::c(-0.06666666666666667) * h_c7b8b1eb9e;
+        let h_974afe1af6 = T::c(0.004761904761904762) + h_8b30e07afe;
+        let h_cde47377ce = h_7a402b5b5c * h_974afe1af6;
+        let k_039788ec1d = h_cde47377ce;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_0be3470786 = h_b4a3bca409 * h_f8cff2ec95;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_3eb5a00133 = T::c(6.0) * h_6a512a8187;
+        let h_1eac35682e = h_0be3470786 * h_3eb5a00133;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
+        let h_070fe96fbf = T::c(-4.0) * h_54124f950c;
+        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
-        let h_c5e9027b04 = h_38de96e8ff.recip();
-        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_0b57b03e42 = h_42362561ea * h_9ffefc4aa0;
-        let h_71f85edbc5 = T::c(-0.13333333333333333) * h_0b57b03e42;
+        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
+        let h_de8d3fc6c2 = h_70401606d2.recip();
+        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
+        let h_33a5caddab = T::c(-12.0) * h_b9ca03f5c8;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_296b48841e = h_c538eca1d5 * ramp_support;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_a10daae97e = h_296b48841e * h_50ff316469;
+        let h_cabbaa224b = T::c(6.0) * h_a10daae97e;
+        let h_9bea8455d0 = h_33a5caddab + h_cabbaa224b;
+        let h_73f2702b9f = h_9bea8455d0 * ramp_support;
+        let h_95c41db51f = h_070fe96fbf + h_73f2702b9f;
+        let h_318b9d1cb6 = h_95c41db51f * h_f8cff2ec95;
+        let h_450b39f902 = h_1eac35682e + h_318b9d1cb6;
+        let k_03aef29aff = h_450b39f902;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_7f5bd80982 = h_df4771bc26 + h_e0a3ef142e;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_e698b8135e = h_64a3138809 + h_7f5bd80982 + h_8cf89c6b89;
+        let k_03cd25e58a = h_e698b8135e;
+        let h_c66ccfd1ff = -(ground_damping);
+        let h_536bd48556 = h_c66ccfd1ff * support_d;
+        let k_03e14ea735 = h_536bd48556;
+        let h_e159fb2b95 = ground_damping * support_a;
+        let k_03e153a735 = h_e159fb2b95;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
+        let k_046fb40702 = h_1b40491d85;
+        let h_9205de02cf = h_6a512a8187 * pivot_z;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
+        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
+        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
+        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
+        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
+        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
+        let k_04f60f76bf = h_f9ff1ffdb0;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_919cbba54a = h_a862679693.recip();
+        let h_48045c1351 = h_919cbba54a * ramp_support;
+        let h_25b02d9b2f = T::c(-8.0) * h_48045c1351;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_960d6b67ad = h_25b02d9b2f + h_c1c5c3a5ac;
+        let h_a3590510a8 = h_960d6b67ad * h_c0a22ca4b2;
+        let k_05438272f4 = h_a3590510a8;
+        let h_1927cf0aae = T::c(-0.16666666666666666) * pivot_z;
+        let h_33c85ed430 = h_1927cf0aae * h_9dcd04426b;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_ed6e22e637 = T::c(0.08333333333333333) * h_64aa0f8809;
+        let h_f8bde8d180 = h_33c85ed430 + h_ed6e22e637;
+        let k_05b4efa34a = h_f8bde8d180;
+        let k_06c38d7605 = h_ea1fb527ac;
+        let h_57a5a00dbc = T::c(-0.000937950937950938) * h_1fee1cc90a;
+        let h_89a2c1c08c = T::c(-0.0031746031746031746) * h_3211f27028;
+        let h_374cadfbb0 = T::c(0.0031746031746031746) + h_89a2c1c08c;
+        let h_62cc076ac2 = h_374cadfbb0 * h_9dcd04426b;
+        let h_886797d56e = h_57a5a00dbc + h_62cc076ac2;
+        let k_06d27b1e8d = h_886797d56e;
+        let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
+        let h_e03b7855f3 = T::c(-0.16666666666666666) * h_a82e457895;
+        let h_18772d4639 = h_1c6304b33a + h_e03b7855f3;
+        let h_c7cca110ea = h_18772d4639 * h_8dbed87d34;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
+        let h_e0e45bf8e9 = T::c(-0.03333333333333333) * h_a42b851733;
+        let h_14e6468faf = h_c7cca110ea + h_e0e45bf8e9;
+        let k_06f02362a2 = h_14e6468faf;
+        let h_55aef301fe = T::c(0.0016594516594516595) * h_3211f27028;
+        let h_d8dece752d = T::c(-0.0016594516594516595) + h_55aef301fe;
+        let h_37282409f1 = h_9dcd04426b * h_d8dece752d;
+        let h_51380c5785 = T::c(0.0004884004884004884) * h_1fee1cc90a;
+        let h_0498f3f8a7 = h_37282409f1 + h_51380c5785;
+        let k_07a9061504 = h_0498f3f8a7;
+        let h_0f71456c3d = T::c(2.0) * h_54124f950c;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
+        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
@@ -2675,35 +2609,23 @@ impl<T: Real> Prepared<T> {
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
         let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
-        let h_9ba9ff6a8d = h_71f85edbc5 + h_8855873e11;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
-        let h_29ba8f813a = h_9ba9ff6a8d * h_fdac39ae61 * ramp_mass_per_length;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
+        let h_bd6a2566c8 = h_2700e14367 + h_4d447ee8fd;
+        let h_89040c7b85 = h_3c132b9cde * h_bd6a2566c8;
+        let h_a724a3c1dc = T::c(12.0) * h_b9ca03f5c8;
+        let h_e8c96e9c29 = h_89040c7b85 + h_a724a3c1dc;
+        let h_c0d1f30d8b = h_e8c96e9c29 * ramp_support;
+        let h_0b2ba58738 = h_0f71456c3d + h_c0d1f30d8b;
+        let h_1887ee5cf9 = h_0b2ba58738 * h_f8cff2ec95;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
-        let h_bb800d25fe = T::c(6.0) * h_42362561ea;
-        let h_2f40feba9a = h_a690f4e8e1 + h_bb800d25fe;
-        let h_ad9ca60141 = h_2f40feba9a * h_77c8e3be9f;
-        let h_a5192c9a50 = h_00d55f2179 + h_ad9ca60141;
-        let h_b3157fdc5b = h_a5192c9a50 * ramp_mass_per_length;
-        let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
-        let h_be114ab0bc = T::c(-3.2) * h_42362561ea;
-        let h_88ce7f788e = h_8671cc99a6 + h_be114ab0bc;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_2ca541bc5b = h_88ce7f788e * h_9dcd04426b;
-        let h_09309be496 = T::c(0.6666666666666666) * h_42362561ea;
-        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
-        let h_df04066d79 = h_09309be496 + h_8a3880b878;
-        let h_16c57001e0 = h_df04066d79 * ramp_mass_per_length;
+        let h_5221e55a5e = T::c(18.0) * h_3708d58b00;
+        let h_c88d1ba362 = T::c(-6.0) * h_b9ca03f5c8;
+        let h_a6d65e1802 = h_5221e55a5e + h_c88d1ba362;
+        let h_658096d389 = h_a6d65e1802 * h_f8cff2ec95;
+        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
+        let h_80f3fdf455 = T::c(-18.0) * h_916001e609;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -2717,952 +2639,2953 @@ impl<T: Real> Prepared<T> {
         let h_d0d4e347a2 = T::c(-6.0) * h_a86135c5da;
         let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
         let h_9157c19ba9 = h_61787c1a6a * ramp_length;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_b9059d49f9 = T::c(-0.2857142857142857) * h_1fee1cc90a;
-        let h_3e83dfd3a2 = h_93cdbf615c * h_b9059d49f9;
-        let h_459c482dc2 = T::c(2.0) * h_0735d39b9b * h_9dcd04426b;
-        let h_c3c37e7a75 = h_3e83dfd3a2 + h_459c482dc2;
-        let h_c60fa9e419 = h_c3c37e7a75 * ramp_length;
-        let h_95f1e5df4e = h_16c57001e0 + h_c60fa9e419;
-        let h_5f38e6c587 = h_95f1e5df4e * ramp_length;
-        let h_f72f8dccec = h_2ca541bc5b + h_5f38e6c587;
-        let h_badde32fcb = h_f72f8dccec * ramp_length;
-        let h_3fef02ae89 = h_b3157fdc5b + h_badde32fcb;
-        let h_1681ac75b7 = h_3fef02ae89 * ramp_length;
-        let h_3c39ea6d6a = T::c(-5.333333333333333) * h_42362561ea;
-        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
-        let h_8062eb137f = h_3c39ea6d6a + h_e61e23fc90;
-        let h_b46155a3c3 = h_77c8e3be9f * h_8062eb137f;
-        let h_17c98c2a5e = h_2318376db4 + h_b46155a3c3;
-        let h_1e5f25376f = h_17c98c2a5e * h_9dcd04426b;
-        let h_3ea0e23617 = h_1681ac75b7 + h_1e5f25376f;
-        let h_3b743523b5 = h_3ea0e23617 * ramp_length;
-        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
-        let h_e95654e958 = T::c(2.0) * h_42362561ea;
-        let h_4e266a53d0 = h_8c432d0e29 + h_e95654e958;
-        let h_d3fd3fce4d = h_4e266a53d0 * h_77c8e3be9f;
-        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
-        let h_585ca01179 = h_d3fd3fce4d + h_ff15fe5f97;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_5c7204d2d7 = h_585ca01179 * h_b04482ee9e;
-        let h_877bae2c81 = h_3b743523b5 + h_5c7204d2d7;
-        let h_6c5816aef5 = h_877bae2c81 * ramp_length;
-        let h_cf0f372a09 = h_29ba8f813a + h_6c5816aef5;
-        let h_0049057d10 = T::c(-0.25) * h_cf0f372a09;
-        let h_1748819521 = T::c(-0.5) * ramp_length;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_54ce4ccc21 = h_1748819521 * h_7a402b5b5c;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_00a92dd8c3 = h_54ce4ccc21 + h_af693278f2;
-        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
-        let h_84e64e772a = T::c(5.567073170731708) * h_87d2343fff;
-        let h_cfd8c480d0 = T::c(-3.8597560975609757) * h_9ffefc4aa0;
-        let h_bb7b834fe8 = h_84e64e772a + h_cfd8c480d0;
-        let h_a0b7d95c88 = h_bb7b834fe8 * ramp_support;
-        let h_3ee54177be = T::c(1.0) + h_a0b7d95c88;
-        let h_8232f98e15 = h_3ee54177be * h_7a402b5b5c;
-        let h_0171b2c49e = T::c(-0.011832611832611833) * h_8232f98e15;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_522de4af53 = T::c(3.0) * ramp_length;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_296b48841e = h_c538eca1d5 * ramp_support;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_a10daae97e = h_296b48841e * h_50ff316469;
-        let h_1ff7b6a927 = T::c(-0.075) * h_a10daae97e;
-        let h_acd473d18e = T::c(0.75) * h_42362561ea;
-        let h_2305cf7381 = h_1ff7b6a927 + h_acd473d18e;
-        let h_0a0efe2c16 = h_2305cf7381 * h_77c8e3be9f;
-        let h_1a0bb703d4 = T::c(-0.75) * h_2318376db4;
-        let h_532cf6ea8e = h_0a0efe2c16 + h_1a0bb703d4;
-        let h_0f2c450ce1 = h_5259e7fcd5 * h_532cf6ea8e;
-        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
-        let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
-        let h_bdd898663c = T::c(-2.25) * h_21e884bf55;
-        let h_7a358e6a5f = h_2318376db4 + h_bdd898663c;
-        let h_22f8e1dfdf = h_7a358e6a5f * h_af693278f2;
-        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_f39feb7bf9 = T::c(3.0) * h_21e884bf55;
-        let h_21e9d54b25 = h_5e2f11d8b8 + h_f39feb7bf9;
-        let h_5746a7b5d8 = h_21e9d54b25 * h_7a402b5b5c;
-        let h_d1f6cc910d = h_296b48841e * h_7a402b5b5c;
-        let h_030727371b = T::c(-1.875) * h_6a512a8187 * h_d1f6cc910d;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
-        let h_fa13debbae = h_7a402b5b5c * h_b4a3bca409;
-        let h_2fcf2edba9 = T::c(0.45) * h_6a512a8187 * h_fa13debbae;
-        let h_ef67539011 = h_030727371b + h_2fcf2edba9;
-        let h_76df2c2882 = h_ef67539011 * ramp_length;
-        let h_c4bb37a8bc = h_5746a7b5d8 + h_76df2c2882;
-        let h_3c8e838394 = h_c4bb37a8bc * ramp_length;
-        let h_7eec3b745e = h_22f8e1dfdf + h_3c8e838394;
-        let h_87c54e81ca = h_7eec3b745e * ramp_length;
-        let h_9bc2a50b22 = h_0f2c450ce1 + h_87c54e81ca;
-        let h_01c5357efd = T::c(-0.6666666666666666) * h_9bc2a50b22;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
         let h_fe0fbf578a = h_93cdbf615c * ramp_length;
-        let h_adde983e86 = T::c(-0.3333333333333333) * h_c0a22ca4b2 * h_fe0fbf578a;
-        let h_726074cfc8 = h_5ddcd9e367 + h_adde983e86;
-        let h_27424f861c = h_726074cfc8 * ramp_length;
-        let h_5523ee55e2 = -(h_3708d58b00);
-        let h_7f57db270e = T::c(0.3333333333333333) * h_42362561ea;
-        let h_b203aed377 = h_5523ee55e2 + h_7f57db270e;
-        let h_d379dfb09c = h_b203aed377 * h_c0a22ca4b2;
-        let h_4fd6952f1f = h_27424f861c + h_d379dfb09c;
-        let h_9104484863 = h_4fd6952f1f * ramp_length;
-        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
-        let h_b03011e81a = T::c(-0.1111111111111111) * h_54124f950c;
-        let h_5f18d587f2 = h_0b57b03e42 + h_4d447ee8fd;
-        let h_9e6bc947f8 = h_5f18d587f2 * ramp_support;
-        let h_0ffcc40f03 = T::c(0.3333333333333333) * h_9e6bc947f8;
-        let h_9f757ab7c7 = T::c(-0.6666666666666666) * h_42362561ea;
-        let h_45f05567e6 = h_0ffcc40f03 + h_9f757ab7c7;
-        let h_e213f88f2c = h_45f05567e6 * ramp_support;
-        let h_b110d81ceb = h_b03011e81a + h_e213f88f2c;
-        let h_a5b95f9874 = h_b110d81ceb * h_c0a22ca4b2;
-        let h_eb84f73594 = h_9104484863 + h_a5b95f9874;
-        let h_031452e7bd = T::c(-18.0) * h_eb84f73594;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_342e9b834a = T::c(-0.5) * h_d16e7331ff;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_df1d65b4fb = h_342e9b834a + h_48045c1351;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_295ab40543 = h_df1d65b4fb * h_f8cff2ec95;
-        let h_051d7498a5 = T::c(-17.6) * h_295ab40543;
-        let h_052e8da243 = T::c(-8.0) * h_295ab40543;
-        let h_97104deaa6 = T::c(-0.5) * h_1fee1cc90a;
-        let h_49afa657a2 = h_97104deaa6 + h_9dcd04426b;
-        let h_0616d34d5f = T::c(-0.009523809523809525) * h_49afa657a2;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_07a9ea4683 = T::c(0.5) * h_8c461d9ab9;
-        let h_32d32e57ce = T::c(-0.25) * h_1fee1cc90a;
-        let h_2e56487a2b = h_3d4163b9a1 * h_9ffefc4aa0;
-        let h_53e8f54f51 = T::c(1.0) + h_2e56487a2b;
-        let h_7d526324b6 = h_53e8f54f51 * h_9dcd04426b;
-        let h_20b08b6e3e = h_32d32e57ce + h_7d526324b6;
-        let h_0a7a03b046 = T::c(0.009523809523809525) * h_20b08b6e3e;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
-        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
-        let h_9a62f2f4c8 = h_1fee1cc90a * h_49695acf71;
-        let h_1291beebf1 = h_0886cfb077 + h_9a62f2f4c8;
-        let h_18724d68ee = h_1291beebf1 * ramp_length;
-        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
-        let h_cda7c745bb = h_5fee21deb1 * h_77c8e3be9f;
-        let h_7512d671ef = T::c(-1.1666666666666667) * h_cda7c745bb;
-        let h_11a10ac3ad = h_18724d68ee + h_7512d671ef;
-        let h_0b869be9f1 = T::c(-0.014285714285714285) * h_11a10ac3ad;
-        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
-        let h_0ca49569f6 = T::c(0.5) * h_fb99ddbe5c;
-        let h_13c564afd7 = T::c(-3.764705882352941) * h_9ffefc4aa0;
-        let h_5de7ac5345 = T::c(3.176470588235294) * h_87d2343fff;
-        let h_38cc9367d0 = h_13c564afd7 + h_5de7ac5345;
-        let h_04480bd5eb = h_38cc9367d0 * ramp_support;
-        let h_6bf29150c4 = T::c(1.0) + h_04480bd5eb;
-        let h_15111503b3 = h_6bf29150c4 * h_7a402b5b5c;
-        let h_0d7e139a09 = T::c(0.013492063492063493) * h_15111503b3;
-        let h_9c5b34ea40 = T::c(-3.6666666666666665) * h_9ffefc4aa0;
-        let h_d7c8ae39d1 = T::c(7.0) * h_87d2343fff;
-        let h_43bd2eb007 = h_9c5b34ea40 + h_d7c8ae39d1;
-        let h_3d097b7eb5 = h_43bd2eb007 * ramp_support;
-        let h_e731297ad0 = T::c(1.0) + h_3d097b7eb5;
-        let h_0f450f1634 = h_7a402b5b5c * h_e731297ad0;
-        let h_77c7027acc = support_a * support_a;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_13c862876b = h_23c00a2b54 * h_f8cff2ec95;
+        let h_4cb8abc5c9 = h_f8cff2ec95 * h_fe0fbf578a;
+        let h_c2cbf877f2 = T::c(6.0) * h_4cb8abc5c9;
+        let h_9d1688d3bc = h_80f3fdf455 + h_c2cbf877f2;
+        let h_e8e784323e = h_9d1688d3bc * ramp_length;
+        let h_9467b3540d = h_658096d389 + h_e8e784323e;
+        let h_86193abad7 = h_9467b3540d * ramp_length;
+        let h_0cbe422a02 = h_1887ee5cf9 + h_86193abad7;
+        let k_07bb5ce23e = h_0cbe422a02;
         let h_757b781cd7 = support_d * support_d;
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let h_c5025466c0 = gravity * h_5a58d6506a;
+        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
+        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
+        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
+        let h_1636385a15 = h_6e8ee48e00 * h_7a402b5b5c;
+        let h_ce4e0bbb5c = T::c(0.3333333333333333) * h_1636385a15;
+        let h_05ff10f411 = h_7903b7316d + h_ce4e0bbb5c;
+        let h_cd1efb7857 = h_05ff10f411 * ramp_length;
+        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
+        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
+        let h_ac411aa86c = h_cd1efb7857 + h_df8828cab9;
+        let k_0892c63a17 = h_ac411aa86c;
+        let h_79be72484c = T::c(0.004761904761904762) * h_3211f27028;
+        let h_158d46dbd2 = T::c(-0.004761904761904762) + h_79be72484c;
+        let h_72bac3945d = h_158d46dbd2 * h_9dcd04426b;
+        let h_9759d2ac17 = T::c(0.0015873015873015873) * h_1fee1cc90a;
+        let h_c9b0839239 = h_72bac3945d + h_9759d2ac17;
+        let k_08a5aa658d = h_c9b0839239;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let h_ba41860a19 = T::c(16.17142857142857) * h_d16e7331ff;
+        let h_22c6a5bb84 = T::c(-34.57142857142857) * h_919cbba54a;
+        let h_50af629c46 = h_489487a9e7.recip();
+        let h_c550b291d2 = h_50af629c46 * ramp_support;
+        let h_3939c56a5e = T::c(34.57142857142857) * h_c550b291d2;
+        let h_197ca1aaff = h_22c6a5bb84 + h_3939c56a5e;
+        let h_e6934f4eb8 = h_197ca1aaff * ramp_support;
+        let h_8fb61d33fd = h_ba41860a19 + h_e6934f4eb8;
+        let h_251af541af = h_8fb61d33fd * h_f8cff2ec95;
+        let k_0a0fb59bed = h_251af541af;
+        let h_8cf561d8f9 = T::c(0.0012987012987012987) * h_1fee1cc90a;
+        let h_02dd399c89 = h_72bac3945d + h_8cf561d8f9;
+        let k_0a45f4991f = h_02dd399c89;
+        let k_0a743eb88c = support_d;
+        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
+        let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
+        let h_6d98f0aa6d = T::c(4.0) * h_18d84ec9b9;
+        let k_0c0f4a8fa2 = h_6d98f0aa6d;
+        let h_e8ad164f10 = gravity * h_6a512a8187;
+        let h_3fd29b0266 = h_9dcd04426b * h_e8ad164f10;
+        let h_5127a8ac14 = T::c(0.5) * h_3fd29b0266;
+        let h_c8a445264c = T::c(-0.3333333333333333) * h_a42b851733;
+        let h_113560f397 = h_5127a8ac14 + h_c8a445264c;
+        let h_1c4b5e3c9c = h_113560f397 * ramp_length;
+        let k_0c1768a99f = h_1c4b5e3c9c;
+        let k_0c7d854371 = h_14e6468faf;
+        let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
+        let k_0cbdd3b132 = h_91f4fcda97;
+        let h_7de5e9de68 = T::c(-0.03333333333333333) * h_9dcd04426b;
+        let h_df58037708 = T::c(0.016666666666666666) * h_1fee1cc90a;
+        let h_97e604a594 = h_7de5e9de68 + h_df58037708;
+        let k_0cc3f2125e = h_97e604a594;
+        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
+        let k_0cdea79358 = h_ce04c7e55e;
+        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
+        let k_0cdeaa9358 = h_c6164e632f;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
+        let h_ca4522bbf5 = T::c(-0.0380952380952381) * h_c7b8b1eb9e;
+        let h_0003bd45ea = T::c(0.003463203463203463) + h_ca4522bbf5;
+        let h_f8167f391c = h_0003bd45ea * h_7a402b5b5c;
+        let k_0d9353d693 = h_f8167f391c;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_90c70ccb26 = T::c(4.0) * h_c550b291d2;
+        let h_827458ad21 = h_3f5f94e20c + h_90c70ccb26;
+        let h_cffce20d1e = h_827458ad21 * ramp_support;
+        let h_03e2bf992f = h_c1c5c3a5ac + h_cffce20d1e;
+        let h_f8c63c4ac6 = h_03e2bf992f * h_c0a22ca4b2;
+        let k_0da0a1a61d = h_f8c63c4ac6;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
+        let h_db39e62e60 = T::c(-4.0) * h_d16e7331ff;
+        let h_97b5092b2f = h_c57cd3ecdd * h_db39e62e60;
+        let h_dbeebc63c3 = h_23def9d0d9 + h_97b5092b2f;
+        let h_09d9dfc622 = h_dbeebc63c3 * h_f8cff2ec95;
+        let k_0e6262b2f7 = h_09d9dfc622;
+        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
+        let k_0eb6799831 = h_4927dce37d;
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let h_6ee78fdfe3 = T::c(2.0) * h_c550b291d2;
+        let h_768a2e7a07 = h_569431c7e7 + h_6ee78fdfe3;
+        let h_2d5c03f2a5 = h_768a2e7a07 * ramp_support;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_c60513a043 = h_2d5c03f2a5 + h_446a32e2b9;
+        let h_b4ab9d649a = h_c60513a043 * h_f8cff2ec95;
+        let k_0f111fe242 = h_b4ab9d649a;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
+        let h_1fdd18c145 = T::c(1.5) * h_9826bfc815;
+        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
+        let h_445caeecce = h_1fdd18c145 + h_92190f905e;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_3260b5c075 = h_445caeecce * h_89e613965b;
+        let h_702dba6992 = T::c(0.25) * h_da8628fa83;
+        let h_9684d1c54c = h_64a3138809 * h_702dba6992;
+        let h_5e8313e819 = -(h_c538eca1d5);
+        let h_d2e0f8df51 = h_36da30f946 * h_5e8313e819;
+        let h_9f795c497b = h_9684d1c54c + h_d2e0f8df51;
+        let h_cfe4561f77 = h_9f795c497b * ramp_length;
+        let h_507240ed06 = h_3260b5c075 + h_cfe4561f77;
+        let h_780c1f39ab = h_507240ed06 * ramp_length;
+        let h_ae97bbb593 = -(h_9826bfc815);
+        let h_fb76c2cd77 = T::c(0.5) * h_6a512a8187;
+        let h_9f39f93aa0 = h_ae97bbb593 + h_fb76c2cd77;
+        let h_915191caac = h_36da30f946 * h_9f39f93aa0;
+        let h_904ca8d0c3 = h_780c1f39ab + h_915191caac;
+        let h_32dd3d1bb5 = h_904ca8d0c3 * ramp_length;
+        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
+        let h_d3e88a4bc3 = T::c(0.25) * h_5175444006;
+        let h_08ca3cfabf = h_674b29f070 * h_d3e88a4bc3;
+        let h_ca8868ae99 = h_08ca3cfabf * pivot_x;
+        let h_6993fb5a90 = h_32dd3d1bb5 + h_ca8868ae99;
+        let k_0f83689d96 = h_6993fb5a90;
+        let h_5361d08556 = h_c66ccfd1ff * support_a;
+        let k_0fd4641968 = h_5361d08556;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let k_0fd4671968 = h_e14fd72b95;
+        let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
+        let k_0febb2a049 = h_7129c4634e;
+        let k_10180218d2 = h_cde47377ce;
+        let h_fa13debbae = h_7a402b5b5c * h_b4a3bca409;
+        let h_c76fee2682 = T::c(0.007142857142857143) * h_fa13debbae;
+        let h_8e5ce436b5 = gravity * h_c538eca1d5;
+        let h_ea1aa03cb4 = h_8e5ce436b5 * h_9dcd04426b;
+        let h_ebc766ea63 = T::c(-0.06428571428571428) * h_ea1aa03cb4;
+        let h_da78765d66 = h_c76fee2682 + h_ebc766ea63;
+        let h_2088a3006e = h_da78765d66 * ramp_length;
+        let h_6176834ce7 = T::c(-0.014285714285714285) * h_6a512a8187;
+        let h_7a37617192 = T::c(0.10714285714285714) * h_9826bfc815;
+        let h_592fed6662 = h_6176834ce7 + h_7a37617192;
+        let h_60a2e02226 = h_592fed6662 * h_7a402b5b5c;
+        let h_a11d84a243 = h_2088a3006e + h_60a2e02226;
+        let h_9b461ae563 = h_a11d84a243 * ramp_length;
+        let h_14f2a93a5f = T::c(0.03571428571428571) * h_6a512a8187;
+        let h_20c3b130d2 = h_adf94cd3c4 * h_de8d3fc6c2;
+        let h_3e7c97324d = T::c(-2.65) * h_20c3b130d2;
+        let h_4d871a1d24 = h_919cbba54a * h_de8d3fc6c2;
+        let h_09ef1b5e0d = T::c(-4.357142857142857) * h_4d871a1d24;
+        let h_79f1264f85 = h_d24a0eb08c.recip();
+        let h_2d8a4717d3 = h_296b48841e * h_79f1264f85;
+        let h_8277c80010 = T::c(-0.35714285714285715) * h_2d8a4717d3;
+        let h_914f1c2ba3 = h_50af629c46 * h_de8d3fc6c2;
+        let h_9d02fae290 = T::c(1.9642857142857142) * h_914f1c2ba3;
+        let h_0c1b6481d6 = h_8277c80010 + h_9d02fae290;
+        let h_5e4f6a6980 = h_0c1b6481d6 * ramp_support;
+        let h_124aca08b1 = h_09ef1b5e0d + h_5e4f6a6980;
+        let h_067c0a2632 = h_124aca08b1 * ramp_support;
+        let h_88d4395d2b = h_d16e7331ff * h_de8d3fc6c2;
+        let h_c35d6d3738 = T::c(4.85) * h_88d4395d2b;
+        let h_54caf85e41 = h_067c0a2632 + h_c35d6d3738;
+        let h_a16aadbaeb = h_54caf85e41 * ramp_support;
+        let h_3b3bed52c1 = h_3e7c97324d + h_a16aadbaeb;
+        let h_565d5cab92 = h_3b3bed52c1 * ramp_support;
+        let h_73feb7249f = h_9ffefc4aa0 * h_de8d3fc6c2;
+        let h_8d5fe30bb8 = T::c(0.5) * h_73feb7249f;
+        let h_8605ca792e = h_565d5cab92 + h_8d5fe30bb8;
+        let h_aea0c52a03 = h_43138696bd * h_8605ca792e;
+        let h_86303782f0 = h_14f2a93a5f + h_aea0c52a03;
+        let h_e5f8b8e6d1 = h_86303782f0 * h_8dbed87d34;
+        let h_7630b711df = h_9b461ae563 + h_e5f8b8e6d1;
+        let k_10cde78e22 = h_7630b711df;
+        let h_5700fd6973 = T::c(0.5) * ground_damping;
+        let k_11175297e3 = h_5700fd6973;
+        let k_11175797e3 = h_5700fd6973;
+        let h_1eda133e93 = T::c(-0.08333333333333333) * h_64aa0f8809;
+        let h_abe58db3c9 = T::c(0.16666666666666666) * pivot_z;
+        let h_ee6cf45b6a = h_9dcd04426b * h_abe58db3c9;
+        let h_47e0b44f07 = h_1eda133e93 + h_ee6cf45b6a;
+        let k_125ed53565 = h_47e0b44f07;
+        let h_86e28a2c80 = T::c(0.03333333333333333) * h_9ffefc4aa0;
+        let h_33a7220087 = h_86e28a2c80 * h_c57cd3ecdd;
+        let h_abf6941812 = T::c(-0.016666666666666666) * h_6a512a8187;
+        let h_eb889f19b7 = h_33a7220087 + h_abf6941812;
+        let h_1d7a3f9b37 = h_8dbed87d34 * h_eb889f19b7;
+        let h_efc04dc5b9 = T::c(-0.004761904761904762) * h_a42b851733;
+        let h_d126934855 = h_1d7a3f9b37 + h_efc04dc5b9;
+        let k_12847ecbcf = h_d126934855;
+        let h_688ecce0a7 = T::c(-0.007142857142857143) * h_1fee1cc90a;
+        let h_cfa67974be = T::c(0.007142857142857143) * h_9dcd04426b;
+        let h_5396dcab5e = h_688ecce0a7 + h_cfa67974be;
+        let h_830380e3d1 = h_5396dcab5e * ramp_length;
+        let k_12d73d0700 = h_830380e3d1;
+        let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
+        let h_1b1b8822fd = T::c(-0.25) * h_62f7252f1e;
+        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
+        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
+        let h_a912674305 = h_1b1b8822fd + h_4f0bc5713a;
+        let h_4263aca3ff = h_a912674305 * h_bb9fa26f7c;
+        let k_12d7460700 = h_4263aca3ff;
+        let h_52c2aa5e1d = T::c(0.05) * h_1fee1cc90a;
+        let h_95e57fc47b = T::c(-0.08333333333333333) * h_9dcd04426b;
+        let h_4127258a85 = h_52c2aa5e1d + h_95e57fc47b;
+        let h_faaca557b1 = h_4127258a85 * ramp_length;
+        let k_12d7480700 = h_faaca557b1;
+        let h_6ef3d65bc0 = T::c(-0.05) * h_674b29f070 * h_a86135c5da;
+        let h_44b51957ca = T::c(0.25) * h_6a512a8187;
+        let h_00969fc357 = h_44b51957ca + h_ae97bbb593;
+        let h_040aff83cf = h_00969fc357 * ramp_mass_per_length;
+        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
+        let h_affa0c20c7 = T::c(0.75) * h_740cae9db3;
+        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
+        let h_d5d9820ac0 = T::c(-0.2) * h_2e533ffd02;
+        let h_fa83ce0fd4 = h_affa0c20c7 + h_d5d9820ac0;
+        let h_47f18b0e81 = h_fa83ce0fd4 * ramp_length;
+        let h_d819147a15 = h_040aff83cf + h_47f18b0e81;
+        let h_100d551a65 = h_d819147a15 * ramp_length;
+        let h_30776ceff0 = T::c(0.5) * h_9826bfc815;
+        let h_2630b78c7b = h_30776ceff0 + h_92190f905e;
+        let h_d6004b7cb6 = h_2630b78c7b * h_9dcd04426b;
+        let h_305efff300 = h_100d551a65 + h_d6004b7cb6;
+        let h_bbeb7469f9 = h_305efff300 * h_bb9fa26f7c;
+        let h_e340285f14 = h_6ef3d65bc0 + h_bbeb7469f9;
+        let k_12d7490700 = h_e340285f14;
+        let h_75f4fb71e0 = T::c(0.016666666666666666) * h_9dcd04426b;
+        let h_3930987af3 = h_688ecce0a7 + h_75f4fb71e0;
+        let h_6f8cefc244 = h_3930987af3 * ramp_length;
+        let k_12d74a0700 = h_6f8cefc244;
+        let h_b23c26e384 = T::c(-0.016666666666666666) * h_9dcd04426b;
+        let h_428cc91fa0 = h_b23c26e384 + h_df58037708;
+        let h_d5ec698915 = h_428cc91fa0 * ramp_length;
+        let k_12d74b0700 = h_d5ec698915;
+        let h_31dd5b35e7 = T::c(0.004761904761904762) * h_1fee1cc90a;
+        let h_f22f5efa80 = T::c(0.016666666666666666) * h_3211f27028;
+        let h_a0bcedcc60 = T::c(-0.016666666666666666) + h_f22f5efa80;
+        let h_4d035a5ce0 = h_9dcd04426b * h_a0bcedcc60;
+        let h_143af65805 = h_31dd5b35e7 + h_4d035a5ce0;
+        let k_12f4a4a41b = h_143af65805;
+        let h_26ab6300a2 = h_9dcd04426b * h_9f39f93aa0;
+        let h_5e40b61c94 = h_445caeecce * ramp_mass_per_length;
+        let h_5d61d81519 = h_5e8313e819 * h_9dcd04426b;
+        let h_a5e9a65be3 = h_1fee1cc90a * h_702dba6992;
+        let h_1679814196 = h_5d61d81519 + h_a5e9a65be3;
+        let h_73e07a01c1 = h_1679814196 * ramp_length;
+        let h_56e4387ccb = h_5e40b61c94 + h_73e07a01c1;
+        let h_e377767976 = h_56e4387ccb * ramp_length;
+        let h_185bcd15d6 = h_26ab6300a2 + h_e377767976;
+        let h_116f1d8364 = h_185bcd15d6 * ramp_length;
+        let h_bdf98313e2 = h_08ca3cfabf + h_116f1d8364;
+        let k_13056e5873 = h_bdf98313e2;
+        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
+        let k_137c913399 = h_f43f9290eb;
+        let k_137c933399 = h_f43f9290eb;
+        let k_137c943399 = h_09d9dfc622;
+        let k_137c953399 = h_450b39f902;
+        let k_137c963399 = h_09d9dfc622;
+        let h_1c83669216 = T::c(0.16666666666666666) * h_50ff316469;
+        let h_3253e51cde = T::c(0.5) * h_de8d3fc6c2;
+        let h_0fe3a8301a = T::c(-0.5) * h_73feb7249f;
+        let h_65634dd655 = h_296b48841e * h_d16e7331ff;
+        let h_6850451b8b = T::c(-0.05) * h_65634dd655;
+        let h_c6c301fb8b = T::c(0.25) * h_20c3b130d2;
+        let h_3eb68b18ae = h_6850451b8b + h_c6c301fb8b;
+        let h_9641c3e414 = h_3eb68b18ae * ramp_support;
+        let h_8f9fbf3ea3 = h_0fe3a8301a + h_9641c3e414;
+        let h_49f5faf24a = h_8f9fbf3ea3 * ramp_support;
+        let h_43858f224e = h_3253e51cde + h_49f5faf24a;
+        let h_c8cd48655c = h_43858f224e * ramp_support;
+        let h_1cb57e5fa0 = h_1c83669216 + h_c8cd48655c;
+        let h_857fe83638 = h_1cb57e5fa0 * ramp_support;
+        let h_900b332f2e = T::c(-0.08333333333333333) * h_6a512a8187;
+        let h_a319e9788e = h_857fe83638 + h_900b332f2e;
+        let h_6eac6f0775 = h_8dbed87d34 * h_a319e9788e;
+        let h_daab0b4227 = h_8dbed87d34 * h_b4a3bca409;
+        let h_0f696db3e5 = T::c(0.05) * h_daab0b4227;
+        let h_331af97dd5 = T::c(-0.25) * h_9826bfc815;
+        let h_fc478df75a = T::c(0.03333333333333333) * h_6a512a8187;
+        let h_950506c473 = h_331af97dd5 + h_fc478df75a;
+        let h_a089e4a0ec = h_7a402b5b5c * h_950506c473;
+        let h_3cc4513131 = h_0f696db3e5 + h_a089e4a0ec;
+        let h_953aa8f9f0 = h_3cc4513131 * ramp_length;
+        let h_42fdd3beb0 = h_6eac6f0775 + h_953aa8f9f0;
+        let k_13bc58a2d2 = h_42fdd3beb0;
+        let h_18df08a825 = h_95c41db51f * h_c0a22ca4b2;
+        let h_3e2d0581e4 = h_b4a3bca409 * h_c0a22ca4b2;
+        let h_dd2e4bde73 = h_3e2d0581e4 * h_3eb5a00133;
+        let h_3c745230b2 = h_18df08a825 + h_dd2e4bde73;
+        let k_13c71064d3 = h_3c745230b2;
+        let h_19d6a562fd = T::c(-17.6) * h_48045c1351;
+        let h_db08e51f1f = T::c(8.8) * h_d16e7331ff;
+        let h_6b68614323 = h_19d6a562fd + h_db08e51f1f;
+        let h_02091c614e = h_6b68614323 * h_f8cff2ec95;
+        let k_142cd528b6 = h_02091c614e;
+        let k_145414977c = h_f8167f391c;
+        let h_56cabca698 = T::c(0.0380952380952381) * h_c7b8b1eb9e;
+        let h_1ec2fd17f1 = T::c(-0.003463203463203463) + h_56cabca698;
+        let h_b0b13c7103 = h_1ec2fd17f1 * h_7a402b5b5c;
+        let k_147325b886 = h_b0b13c7103;
+        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
+        let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
+        let h_0dd8828e53 = h_9b39a27782 * ramp_length;
+        let h_73ee3defaf = T::c(0.3333333333333333) * h_eaa9498167;
+        let h_2c9f4e04dc = h_0dd8828e53 + h_73ee3defaf;
+        let h_cf0afe2af0 = h_2c9f4e04dc * ramp_length;
+        let k_148e07b072 = h_cf0afe2af0;
+        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
+        let h_1b1a9e631f = -(h_87d2343fff);
+        let h_a435c07e4d = h_1b1a9e631f + h_9ffefc4aa0;
+        let k_15264bc4a9 = h_a435c07e4d;
+        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
+        let k_15264fc4a9 = h_3fbca03b1d;
+        let k_152650c4a9 = h_a435c07e4d;
+        let k_152651c4a9 = h_a435c07e4d;
+        let k_152652c4a9 = h_a435c07e4d;
+        let h_811528de3b = -(h_a82e457895);
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
+        let k_152656c4a9 = h_49ef634b61;
+        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
+        let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
+        let h_81e9f75701 = h_5fee21deb1 * h_ae55ca7013;
+        let h_3ac40762e1 = h_81e9f75701 * h_fdac39ae61;
+        let h_9d50af0b84 = T::c(-0.03333333333333333) * h_3ac40762e1;
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
+        let h_6b5f48e508 = h_6a0e839f8d * h_9dcd04426b;
+        let h_027fa76ff2 = T::c(-0.8) * h_6b5f48e508;
+        let h_7d725c022f = h_6a512a8187 * h_da8628fa83;
+        let h_5d5d7ebfca = h_1fee1cc90a * h_7d725c022f;
+        let h_1c36c370b9 = T::c(0.16666666666666666) * h_5d5d7ebfca;
+        let h_2dc68b0088 = h_027fa76ff2 + h_1c36c370b9;
+        let h_0377ce0d65 = h_2dc68b0088 * ramp_length;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
+        let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
+        let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
+        let h_25220132e6 = h_1c204a3193 + h_98b6e4c957;
+        let h_2eeed67658 = h_25220132e6 * ramp_mass_per_length;
+        let h_9bb3a84a52 = h_0377ce0d65 + h_2eeed67658;
+        let h_a32eed308c = h_9bb3a84a52 * ramp_length;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
+        let h_a73a78bd72 = h_6f72b0dcec + h_c207b222bf;
+        let h_cb9c3fd7d2 = h_9dcd04426b * h_a73a78bd72;
+        let h_10f39b601a = h_a32eed308c + h_cb9c3fd7d2;
+        let h_4130a4a1c3 = h_10f39b601a * ramp_length;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_b32d1c579e = h_9826bfc815 * h_fb76c2cd77;
+        let h_25c9ee502e = h_82e059cd1e + h_b32d1c579e;
+        let h_970b3bb70a = h_25c9ee502e * h_b04482ee9e;
+        let h_108758b67d = h_4130a4a1c3 + h_970b3bb70a;
+        let h_ddaf66de4f = h_108758b67d * ramp_length;
+        let h_e70cad1b06 = h_9d50af0b84 + h_ddaf66de4f;
+        let k_15331ea9c7 = h_e70cad1b06;
+        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
+        let h_4840474863 = T::c(-2.25) * h_3708d58b00;
+        let h_ac4866aece = h_1ccfb350a4 + h_4840474863;
+        let h_5b83f7f419 = h_77c8e3be9f * h_ac4866aece;
+        let h_9a0b963eaa = T::c(-0.16666666666666666) * h_2318376db4;
+        let h_c4b5dbe0cf = h_5b83f7f419 + h_9a0b963eaa;
+        let h_59fd2cafe7 = h_7a402b5b5c * h_c4b5dbe0cf;
+        let h_3afdd68b4c = gravity * h_0735d39b9b;
+        let h_2818009615 = h_3afdd68b4c * h_9dcd04426b;
+        let h_2349c06499 = T::c(0.9) * h_2818009615;
+        let h_8ecb03c9dd = h_7a402b5b5c * h_fe0fbf578a;
+        let h_eb27bd274a = T::c(-0.15) * h_8ecb03c9dd;
+        let h_056d6eee0a = h_2349c06499 + h_eb27bd274a;
+        let h_d99c4f35c9 = h_056d6eee0a * ramp_length;
+        let h_078ba250b3 = T::c(0.3) * h_b9ca03f5c8;
+        let h_db9a4c1f98 = h_078ba250b3 + h_4840474863;
+        let h_dbfcc820a0 = h_7a402b5b5c * h_db9a4c1f98;
+        let h_821e23c1fe = h_d99c4f35c9 + h_dbfcc820a0;
+        let h_ed5fe329b4 = h_821e23c1fe * ramp_length;
+        let h_168f965d7c = T::c(3.0) * h_3708d58b00;
+        let h_f535c51bd6 = T::c(-1.25) * h_b9ca03f5c8;
+        let h_2013507bca = h_168f965d7c + h_f535c51bd6;
+        let h_f773736e5e = h_2013507bca * h_8dbed87d34;
+        let h_462d03f03f = h_ed5fe329b4 + h_f773736e5e;
+        let h_7f8ba00341 = h_462d03f03f * ramp_length;
+        let h_f470dbe733 = h_59fd2cafe7 + h_7f8ba00341;
+        let h_32d48eb90c = h_f470dbe733 * ramp_length;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_b0c95435b2 = T::c(-1.5) * h_b9ca03f5c8;
+        let h_b9c2ccc767 = T::c(0.9) * h_3708d58b00;
+        let h_6716403586 = h_b0c95435b2 + h_b9c2ccc767;
+        let h_da62f02b40 = h_6716403586 * h_77c8e3be9f;
+        let h_cefca03375 = h_165638748c + h_da62f02b40;
+        let h_d9b9cd6b67 = h_8dbed87d34 * h_cefca03375;
+        let h_18e4d7aac7 = h_32d48eb90c + h_d9b9cd6b67;
+        let h_61682c4552 = h_18e4d7aac7 * ramp_length;
+        let h_90baba8559 = T::c(-0.05) * h_9ffefc4aa0;
+        let h_38de80e79b = h_90baba8559 * h_b9ca03f5c8;
+        let h_c60f1fef72 = T::c(-0.15) * h_4d447ee8fd;
+        let h_18c1606d91 = h_38de80e79b + h_c60f1fef72;
+        let h_33aa7d3bfd = h_18c1606d91 * ramp_support;
+        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
+        let h_f9adaa24bc = h_33aa7d3bfd + h_7b7132dfb7;
+        let h_5d4201a346 = h_77c8e3be9f * h_f9adaa24bc;
+        let h_dfa08651e3 = T::c(-0.25) * h_2318376db4;
+        let h_090e15aa3b = h_5d4201a346 + h_dfa08651e3;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_ba1b3866be = h_090e15aa3b * h_5259e7fcd5;
+        let h_1632f4cb4d = h_61682c4552 + h_ba1b3866be;
+        let k_156e5de194 = h_1632f4cb4d;
+        let h_b0474310f7 = T::c(-0.002380952380952381) * h_1fee1cc90a;
+        let h_af58341a91 = T::c(-0.009523809523809525) * h_3211f27028;
+        let h_d50811502a = T::c(0.009523809523809525) + h_af58341a91;
+        let h_bf4ae554b8 = h_9dcd04426b * h_d50811502a;
+        let h_a4c30001ef = h_b0474310f7 + h_bf4ae554b8;
+        let k_15ff8bad59 = h_a4c30001ef;
+        let h_9c1ee0a825 = T::c(-0.004761904761904762) * h_9dcd04426b;
+        let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
+        let h_a5e9bc5790 = h_9c1ee0a825 + h_ec3e13eb50;
+        let k_15ff8cad59 = h_a5e9bc5790;
+        let k_15ff8dad59 = h_82eda33f2a;
+        let h_2b9c5f76f0 = T::c(-0.009523809523809525) * h_65634dd655;
+        let h_8ba5a874c1 = T::c(0.03333333333333333) * h_20c3b130d2;
+        let h_76f18d9cfd = h_2b9c5f76f0 + h_8ba5a874c1;
+        let h_dd2632cd9c = h_76f18d9cfd * h_77c8e3be9f;
+        let h_f1b42ac0a9 = T::c(-0.16666666666666666) * h_de8d3fc6c2;
+        let h_cba2383654 = h_dd2632cd9c + h_f1b42ac0a9;
+        let h_dce536a4bf = h_77c8e3be9f * h_cba2383654;
+        let h_0fc40d16cd = h_1c6304b33a + h_dce536a4bf;
+        let h_04251a6e46 = h_0fc40d16cd * h_b04482ee9e;
+        let h_46854e3706 = T::c(0.13333333333333333) * h_740cae9db3;
+        let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
+        let h_4125cd509b = h_46854e3706 + h_69ced2eacd;
+        let h_5b28052845 = h_4125cd509b * ramp_length;
+        let h_ae2fa179c6 = T::c(-0.3) * h_9826bfc815;
+        let h_f8b81b06d8 = h_ae2fa179c6 + h_fc478df75a;
+        let h_f190e7b6e6 = h_f8b81b06d8 * ramp_mass_per_length;
+        let h_fb20b39aa7 = h_5b28052845 + h_f190e7b6e6;
+        let h_9f65ac2700 = h_fb20b39aa7 * ramp_length;
+        let h_859d38087a = T::c(0.3333333333333333) * h_9826bfc815;
+        let h_c04e335ff4 = T::c(-0.1) * h_6a512a8187;
+        let h_8eb8f7dd07 = h_859d38087a + h_c04e335ff4;
+        let h_ff9002a112 = h_8eb8f7dd07 * h_9dcd04426b;
+        let h_b0868e00a0 = h_9f65ac2700 + h_ff9002a112;
+        let h_de82d0afbe = h_b0868e00a0 * ramp_length;
+        let h_97b0ffe6f3 = h_04251a6e46 + h_de82d0afbe;
+        let k_15ff8ead59 = h_97b0ffe6f3;
+        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
+        let h_c8440373e4 = T::c(0.1) * h_0886cfb077;
+        let h_c82f93a67e = T::c(-0.03333333333333333) * h_6a512a8187;
+        let h_fa7107a411 = h_1fee1cc90a * h_c82f93a67e;
+        let h_23480d58b0 = h_c8440373e4 + h_fa7107a411;
+        let h_64c326a7ba = h_23480d58b0 * ramp_length;
+        let h_cda7c745bb = h_5fee21deb1 * h_77c8e3be9f;
+        let h_97f02b0ce2 = T::c(-0.08333333333333333) * h_cda7c745bb;
+        let h_c9bdc84d9f = h_64c326a7ba + h_97f02b0ce2;
+        let k_15ff8fad59 = h_c9bdc84d9f;
+        let h_8ca448710a = T::c(-0.0015873015873015873) * h_1fee1cc90a;
+        let h_8d7eef0d78 = T::c(0.0031746031746031746) * h_9dcd04426b;
+        let h_86e8a37c3d = h_8ca448710a + h_8d7eef0d78;
+        let k_15ff9aad59 = h_86e8a37c3d;
+        let k_16257770e1 = h_fed14a3e65;
+        let k_16257c70e1 = h_fed14a3e65;
+        let h_0556d357fb = T::c(-0.10952380952380952) * h_87d2343fff;
+        let h_f36802100f = T::c(0.07142857142857142) * h_9ffefc4aa0;
+        let h_940bd21725 = h_0556d357fb + h_f36802100f;
+        let h_b5ee9bc31a = h_940bd21725 * ramp_support;
+        let h_8a7199c30e = T::c(-0.01904761904761905) + h_b5ee9bc31a;
+        let h_dd50c3fa05 = h_7a402b5b5c * h_8a7199c30e;
+        let k_16abd3e2e5 = h_dd50c3fa05;
+        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
+        let h_8022c09fa5 = h_00b50a5bf0 + h_4b4b000796;
+        let h_51791cf8a6 = h_475b0c0bd9 * h_8022c09fa5;
+        let h_920e6ac555 = h_c538eca1d5 * pivot_z;
+        let h_5d75f4917a = h_920e6ac555 * h_9dcd04426b;
+        let h_ff36aa0ef4 = h_da8628fa83 * pivot_z;
+        let h_f557d35eca = h_1fee1cc90a * h_ff36aa0ef4;
+        let h_b8a29dfdbe = T::c(-0.25) * h_f557d35eca;
+        let h_8fc7d9b3b7 = h_5d75f4917a + h_b8a29dfdbe;
+        let h_846f77d35c = h_8fc7d9b3b7 * ramp_length;
+        let h_dd2c2ff0a7 = h_51791cf8a6 + h_846f77d35c;
+        let h_76b900e181 = h_dd2c2ff0a7 * ramp_length;
+        let h_36d354f946 = h_9dcd04426b * pivot_z;
+        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
+        let h_82ac9e4b76 = h_9826bfc815 + h_e3403376eb;
+        let h_fb7eeceaca = h_36d354f946 * h_82ac9e4b76;
+        let h_66f3ed3248 = h_76b900e181 + h_fb7eeceaca;
+        let h_55ff8fc1c4 = h_66f3ed3248 * ramp_length;
+        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
+        let h_cfab577f6f = h_475b0c0bd9 * h_c738b73b74;
+        let h_da44a60a0c = T::c(-0.25) * h_cfab577f6f;
+        let h_6e364a872e = h_55ff8fc1c4 + h_da44a60a0c;
+        let k_16c39d90ad = h_6e364a872e;
+        let k_16fea7e816 = h_02091c614e;
+        let h_2c9e6533ac = T::c(8.342857142857143) * h_d16e7331ff;
+        let h_cfa160520b = T::c(12.0) * h_c550b291d2;
+        let h_f36032ec35 = T::c(-12.0) * h_919cbba54a;
+        let h_995e9928de = h_cfa160520b + h_f36032ec35;
+        let h_91c68aea5f = h_995e9928de * ramp_support;
+        let h_09fa53eac8 = h_2c9e6533ac + h_91c68aea5f;
+        let h_7f6c39b80a = h_09fa53eac8 * h_f8cff2ec95;
+        let k_16feb0e816 = h_7f6c39b80a;
+        let h_278a91b708 = T::c(0.016666666666666666) * h_64a3138809;
+        let h_f9ba70fd06 = h_9d94a32d9b * h_9dcd04426b;
+        let h_948a6ad73d = h_278a91b708 + h_f9ba70fd06;
+        let k_198f960247 = h_948a6ad73d;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_ee8727b36b = T::c(6.0) * h_de8d3fc6c2;
+        let h_317acbd9c0 = h_a699831094 + h_ee8727b36b;
+        let h_56c1cfb6cc = T::c(-12.0) * h_73feb7249f;
+        let h_18ad1a8bc9 = h_296b48841e * h_adf94cd3c4;
+        let h_bc40199a19 = T::c(6.0) * h_18ad1a8bc9;
+        let h_02e4b761e0 = h_56c1cfb6cc + h_bc40199a19;
+        let h_b20e5e5450 = h_6a512a8187 * h_d16e7331ff;
+        let h_90430d4a80 = T::c(4.0) * h_b20e5e5450;
+        let h_15dc37b860 = h_02e4b761e0 + h_90430d4a80;
+        let h_c0e44580c0 = h_15dc37b860 * ramp_support;
+        let h_5891687649 = h_317acbd9c0 + h_c0e44580c0;
+        let h_b842e299f9 = h_5891687649 * h_c0a22ca4b2;
+        let k_19e2f34dbb = h_b842e299f9;
+        let h_ca14a28bef = h_02e4b761e0 * ramp_support;
+        let h_dac305033e = h_317acbd9c0 + h_ca14a28bef;
+        let h_2783b8a5f5 = h_c0a22ca4b2 * h_dac305033e;
+        let k_19e2f44dbb = h_2783b8a5f5;
+        let k_19e2f54dbb = h_b842e299f9;
+        let k_19e2fe4dbb = h_2783b8a5f5;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_9805ca55d3 = T::c(-0.07142857142857142) * h_4d447ee8fd;
+        let h_c6ecaefbcf = h_86e28a2c80 * h_b9ca03f5c8;
+        let h_b79676565c = h_9805ca55d3 + h_c6ecaefbcf;
+        let h_1ef166d1da = h_5c40cb00c0 * h_b79676565c;
+        let h_8f6c6d05fe = T::c(0.8) * h_b9ca03f5c8;
+        let h_add70e6324 = T::c(-2.5) * h_3708d58b00;
+        let h_945e58a9fa = h_8f6c6d05fe + h_add70e6324;
+        let h_3ce7df405c = h_945e58a9fa * h_9dcd04426b;
+        let h_9f456b84c2 = T::c(-0.16666666666666666) * h_b9ca03f5c8;
+        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
+        let h_14598f1148 = h_9f456b84c2 + h_ef234cea9f;
+        let h_7262320411 = h_14598f1148 * ramp_mass_per_length;
+        let h_72cf513257 = h_0735d39b9b * h_07c5426bce;
+        let h_0009df5ed8 = h_1fee1cc90a * h_93cdbf615c;
+        let h_fd1fa389a8 = T::c(0.07142857142857142) * h_0009df5ed8;
+        let h_8b8a61d177 = h_72cf513257 + h_fd1fa389a8;
+        let h_7f1eb62d64 = h_8b8a61d177 * ramp_length;
+        let h_806de27a1f = h_7262320411 + h_7f1eb62d64;
+        let h_791d05e452 = h_806de27a1f * ramp_length;
+        let h_45baec6ef4 = h_3ce7df405c + h_791d05e452;
+        let h_72054feaf9 = h_45baec6ef4 * ramp_length;
+        let h_7f25d0101f = T::c(2.5) * h_3708d58b00;
+        let h_96740a8bd5 = h_7f25d0101f + h_b0c95435b2;
+        let h_17315e2c01 = h_77c8e3be9f * h_96740a8bd5;
+        let h_70d6089ce3 = T::c(0.1) * h_2318376db4;
+        let h_8f8c06da5f = h_17315e2c01 + h_70d6089ce3;
+        let h_933ecf6032 = h_8f8c06da5f * ramp_mass_per_length;
+        let h_2752e44b6b = h_72054feaf9 + h_933ecf6032;
+        let h_2b17465fd1 = h_2752e44b6b * ramp_length;
+        let h_0fecb81414 = T::c(-1.5) * h_3708d58b00;
+        let h_e8328eaab6 = T::c(1.3333333333333333) * h_b9ca03f5c8;
+        let h_ccc1c0a78e = h_0fecb81414 + h_e8328eaab6;
+        let h_cb9712a8d6 = h_77c8e3be9f * h_ccc1c0a78e;
+        let h_07af6de2c6 = h_cb9712a8d6 + h_dfa08651e3;
+        let h_b7c5657bf6 = h_07af6de2c6 * h_9dcd04426b;
+        let h_1fca9145c8 = h_2b17465fd1 + h_b7c5657bf6;
+        let h_5e8edac649 = h_1fca9145c8 * ramp_length;
+        let h_32b35048d8 = T::c(0.5) * h_3708d58b00;
+        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
+        let h_fd445aee34 = h_32b35048d8 + h_a3fd57e3d2;
+        let h_9644f3b144 = h_77c8e3be9f * h_fd445aee34;
+        let h_e11ffe34b8 = T::c(0.16666666666666666) * h_2318376db4;
+        let h_fcae3ff590 = h_9644f3b144 + h_e11ffe34b8;
+        let h_e070a38f9a = h_b04482ee9e * h_fcae3ff590;
+        let h_d6b3288bab = h_5e8edac649 + h_e070a38f9a;
+        let h_f64c1868b8 = h_d6b3288bab * ramp_length;
+        let h_d29c27858c = h_1ef166d1da + h_f64c1868b8;
+        let k_1a4a47a41f = h_d29c27858c;
+        let k_1b2fc87421 = h_f49a799b3d;
+        let k_1b2fcd7421 = h_0b5647693e;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
+        let h_4bd45cd131 = T::c(2.5) * h_b9ca03f5c8;
+        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
+        let h_2c25253288 = h_4bd45cd131 + h_8a3880b878;
+        let h_2d0fa05071 = h_2c25253288 * h_8dbed87d34;
+        let h_436659adec = T::c(-0.6) * h_b9ca03f5c8;
+        let h_75cf0c7ae2 = T::c(4.5) * h_3708d58b00;
+        let h_cef521da8b = h_436659adec + h_75cf0c7ae2;
+        let h_08425b3777 = h_7a402b5b5c * h_cef521da8b;
+        let h_1723eefea0 = T::c(-1.8) * h_2818009615;
+        let h_252de15eaf = T::c(0.3) * h_8ecb03c9dd;
+        let h_fc5693399e = h_1723eefea0 + h_252de15eaf;
+        let h_a28b5fe03a = h_fc5693399e * ramp_length;
+        let h_cd0c52b0e4 = h_08425b3777 + h_a28b5fe03a;
+        let h_827135cc4e = h_cd0c52b0e4 * ramp_length;
+        let h_c1af84ace5 = h_2d0fa05071 + h_827135cc4e;
+        let h_624aea2304 = h_c1af84ace5 * ramp_length;
+        let h_e021f55cfa = T::c(-4.0) * h_b9ca03f5c8;
+        let h_99f2a0f8a1 = h_75cf0c7ae2 + h_e021f55cfa;
+        let h_9440655d0f = h_77c8e3be9f * h_99f2a0f8a1;
+        let h_2a0a2a2b75 = h_165638748c + h_9440655d0f;
+        let h_d8cc0694f3 = h_2a0a2a2b75 * h_7a402b5b5c;
+        let h_35e7c7a881 = h_624aea2304 + h_d8cc0694f3;
+        let h_681725a676 = h_35e7c7a881 * ramp_length;
+        let h_b258565569 = T::c(-1.8) * h_3708d58b00;
+        let h_f859b64c98 = T::c(3.0) * h_b9ca03f5c8;
+        let h_720aae78e2 = h_b258565569 + h_f859b64c98;
+        let h_307126cddc = h_720aae78e2 * h_77c8e3be9f;
+        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
+        let h_0b94b8836c = h_307126cddc + h_ff15fe5f97;
+        let h_fcb7d1e3cc = h_0b94b8836c * h_8dbed87d34;
+        let h_7d31c12ac1 = h_681725a676 + h_fcb7d1e3cc;
+        let h_8d7ef273ab = h_7d31c12ac1 * ramp_length;
+        let h_08df95c262 = -(h_b9ca03f5c8);
+        let h_ab0808a7a7 = T::c(0.1) * h_9ffefc4aa0;
+        let h_2cd2db1dfc = h_ab0808a7a7 * h_b9ca03f5c8;
+        let h_377cd50f7e = T::c(0.3) * h_4d447ee8fd;
+        let h_2c93e59eca = h_2cd2db1dfc + h_377cd50f7e;
+        let h_4ab2df5847 = h_2c93e59eca * ramp_support;
+        let h_84d959633b = h_08df95c262 + h_4ab2df5847;
+        let h_a6593fa726 = h_77c8e3be9f * h_84d959633b;
+        let h_7299cb5fa4 = h_6f72b0dcec + h_a6593fa726;
+        let h_ba1cff6ca3 = h_5259e7fcd5 * h_7299cb5fa4;
+        let h_decc884d62 = h_8d7ef273ab + h_ba1cff6ca3;
+        let k_1cdaddf1cc = h_decc884d62;
+        let k_1d769e6ee9 = h_1be2c1918e;
+        let h_920cba02cf = h_6a512a8187 * pivot_x;
+        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
+        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
+        let h_6ac842612e = T::c(-0.6666666666666666) * h_d1892fc5c8;
+        let h_0b56712505 = h_4c7759bbad + h_6ac842612e;
+        let h_7121490677 = h_0b56712505 * ramp_length;
+        let k_1d9296dc30 = h_7121490677;
+        let k_1dbbbf7b0c = h_97e604a594;
+        let h_455e297cb4 = T::c(-0.0007215007215007215) * h_1fee1cc90a;
+        let h_e5f60013aa = T::c(0.001443001443001443) * h_9dcd04426b;
+        let h_6683fd2c14 = h_455e297cb4 + h_e5f60013aa;
+        let k_1e45cb7dcf = h_6683fd2c14;
+        let h_4d71a4c3ff = T::c(-0.0025974025974025974) * h_1fee1cc90a;
+        let h_196f573c8a = h_4d71a4c3ff + h_bf4ae554b8;
+        let k_1e45d67dcf = h_196f573c8a;
+        let h_4e4795d5b6 = T::c(0.02857142857142857) * h_c7b8b1eb9e;
+        let h_a75bac0e2c = T::c(-0.007142857142857143) + h_4e4795d5b6;
+        let h_b5a04525bc = h_7a402b5b5c * h_a75bac0e2c;
+        let k_1e66077a72 = h_b5a04525bc;
+        let h_abde81b3c9 = T::c(0.16666666666666666) * pivot_x;
+        let h_530699b6fd = h_9dcd04426b * h_abde81b3c9;
+        let h_7bff573f9e = T::c(-0.08333333333333333) * h_64a3138809;
+        let h_b38bf18f49 = h_530699b6fd + h_7bff573f9e;
+        let k_1e7a34baed = h_b38bf18f49;
+        let h_567d334839 = T::c(0.03333333333333333) * h_a42b851733;
+        let h_e9c9f2e739 = T::c(0.16666666666666666) * h_a82e457895;
+        let h_ced501c353 = h_900b332f2e + h_e9c9f2e739;
+        let h_b7b631eb18 = h_8dbed87d34 * h_ced501c353;
+        let h_5e1318094d = h_567d334839 + h_b7b631eb18;
+        let k_1f941fe7ed = h_5e1318094d;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_20166b1629 = h_aa3c533991;
+        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
+        let h_c3fdea705f = h_1eee1147ef * h_4474594de3;
+        let k_203b69e24c = h_c3fdea705f;
+        let h_7160484e5c = T::c(0.06666666666666667) * h_c7b8b1eb9e;
+        let h_70f55cafd2 = T::c(-0.004761904761904762) + h_7160484e5c;
+        let h_c0e22941e5 = h_70f55cafd2 * h_7a402b5b5c;
+        let k_205032b956 = h_c0e22941e5;
+        let h_2240601de9 = h_9dcd04426b * h_e3403376eb;
+        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
+        let h_bfa9c97da4 = h_2240601de9 + h_bb3fadde30;
+        let h_d4a6dcbdd3 = h_bfa9c97da4 * ramp_length;
+        let k_207be83140 = h_d4a6dcbdd3;
+        let h_5e862e711c = gravity * riding_mass;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
+        let k_20e0fc7ec2 = h_9dbe4ca36b;
+        let h_0030446d60 = T::c(0.25) * h_2318376db4;
+        let h_b81306a745 = T::c(0.05) * h_9ffefc4aa0;
+        let h_6dcd973dcf = h_b81306a745 * h_b9ca03f5c8;
+        let h_f8bba50f09 = T::c(0.15) * h_4d447ee8fd;
+        let h_2e4aa14df5 = h_6dcd973dcf + h_f8bba50f09;
+        let h_af146a6021 = h_2e4aa14df5 * ramp_support;
+        let h_29c3b4b09f = h_a3fd57e3d2 + h_af146a6021;
+        let h_9ae85b48ac = h_29c3b4b09f * h_77c8e3be9f;
+        let h_e3b75b6839 = h_0030446d60 + h_9ae85b48ac;
+        let h_540cce7569 = h_5259e7fcd5 * h_e3b75b6839;
+        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
+        let h_ea907c53a7 = T::c(-0.9) * h_3708d58b00;
+        let h_096af5d6f3 = h_39e9b3f66d + h_ea907c53a7;
+        let h_3ba15eaa3b = h_096af5d6f3 * h_77c8e3be9f;
+        let h_b291eee021 = h_3ba15eaa3b + h_82e059cd1e;
+        let h_53ed5853a5 = h_8dbed87d34 * h_b291eee021;
+        let h_38d9eb6311 = T::c(1.25) * h_b9ca03f5c8;
+        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
+        let h_13ed1196ef = h_38d9eb6311 + h_fe0c90e902;
+        let h_6429e6c272 = h_13ed1196ef * h_8dbed87d34;
+        let h_3e057a2f4b = T::c(2.25) * h_3708d58b00;
+        let h_64dedb0667 = T::c(-0.3) * h_b9ca03f5c8;
+        let h_150746d427 = h_3e057a2f4b + h_64dedb0667;
+        let h_5a4e2b2a53 = h_150746d427 * h_7a402b5b5c;
+        let h_2446a6de07 = T::c(-0.9) * h_2818009615;
+        let h_9b285e2f24 = T::c(0.15) * h_8ecb03c9dd;
+        let h_18b6dce369 = h_2446a6de07 + h_9b285e2f24;
+        let h_b03c08461e = h_18b6dce369 * ramp_length;
+        let h_c9942e41a5 = h_5a4e2b2a53 + h_b03c08461e;
+        let h_e3810d403b = h_c9942e41a5 * ramp_length;
+        let h_b62a408e31 = h_6429e6c272 + h_e3810d403b;
+        let h_21f7438a14 = h_b62a408e31 * ramp_length;
+        let h_db6a5cc04b = T::c(-2.0) * h_b9ca03f5c8;
+        let h_759e5358ec = h_3e057a2f4b + h_db6a5cc04b;
+        let h_b8f6e40560 = h_759e5358ec * h_77c8e3be9f;
+        let h_884ae9da4d = h_b8f6e40560 + h_e11ffe34b8;
+        let h_ccb3d31f8d = h_7a402b5b5c * h_884ae9da4d;
+        let h_6a2eb5dc3b = h_21f7438a14 + h_ccb3d31f8d;
+        let h_e532631896 = h_6a2eb5dc3b * ramp_length;
+        let h_3b61f2c6bf = h_53ed5853a5 + h_e532631896;
+        let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
+        let h_de9f7c4608 = h_540cce7569 + h_a1de1ff03a;
+        let k_21989fa62a = h_de9f7c4608;
+        let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
+        let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
+        let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
+        let h_3ae210fbb3 = h_f6057817ae * ramp_length;
+        let k_21ea066c4e = h_3ae210fbb3;
+        let h_5b3334c72f = T::c(0.05714285714285714) * h_9ffefc4aa0;
+        let h_99251928e7 = T::c(-0.03333333333333333) * h_87d2343fff;
+        let h_6415014eb5 = h_5b3334c72f + h_99251928e7;
+        let h_224f6398cf = h_6415014eb5 * ramp_support;
+        let h_2e10f5401f = T::c(-0.016666666666666666) + h_224f6398cf;
+        let h_843ce7b402 = h_2e10f5401f * h_7a402b5b5c;
+        let k_221485cb55 = h_843ce7b402;
+        let k_22e161ab0f = h_b5a04525bc;
+        let h_7d0f1c69d2 = T::c(0.03333333333333333) * h_64a3138809;
+        let h_fe91b67f87 = T::c(-0.06666666666666667) * h_36da30f946;
+        let h_3e29fd169b = h_7d0f1c69d2 + h_fe91b67f87;
+        let k_22ee350bc8 = h_3e29fd169b;
+        let h_1dafc14fa3 = T::c(0.04285714285714286) * h_87d2343fff;
+        let h_e2275ab1e1 = T::c(-0.050793650793650794) * h_9ffefc4aa0;
+        let h_1c916acb68 = h_1dafc14fa3 + h_e2275ab1e1;
+        let h_f99665b7a6 = h_1c916acb68 * ramp_support;
+        let h_47068f1957 = T::c(0.013492063492063493) + h_f99665b7a6;
+        let h_e2ab5a7306 = h_47068f1957 * h_7a402b5b5c;
+        let k_22f38d3f6f = h_e2ab5a7306;
+        let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
+        let k_230d11a24e = h_10d479e91b;
+        let h_4f3ed95600 = T::c(-0.002380952380952381) + h_56cabca698;
+        let h_a3005ca1ad = h_4f3ed95600 * h_7a402b5b5c;
+        let k_23def02147 = h_a3005ca1ad;
+        let h_161026b2fb = T::c(0.002380952380952381) * h_3211f27028;
+        let h_6b3c49139b = T::c(-0.002380952380952381) + h_161026b2fb;
+        let h_10704f0227 = h_6b3c49139b * h_9dcd04426b;
+        let h_848107ebd9 = T::c(0.0006493506493506494) * h_1fee1cc90a;
+        let h_c80efaf885 = h_10704f0227 + h_848107ebd9;
+        let k_241ef6a425 = h_c80efaf885;
+        let k_24352e9bfc = h_b4ab9d649a;
+        let h_ce4912ce68 = T::c(-0.014285714285714285) * h_64a3138809;
+        let k_244e08a2af = h_ce4912ce68;
+        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let k_244e63b195 = h_7ae66814c2;
+        let k_248f64c65d = h_aa3c533991;
+        let k_2578e7947d = h_886797d56e;
+        let h_26223c890c = T::c(-0.016666666666666666) * h_cda7c745bb;
+        let h_00070f769f = h_9dcd04426b * h_fc478df75a;
+        let h_a1d56fd8df = h_1fee1cc90a * h_6176834ce7;
+        let h_5d644a1ba2 = h_00070f769f + h_a1d56fd8df;
+        let h_7f8b477a08 = h_5d644a1ba2 * ramp_length;
+        let h_a803f328f0 = h_26223c890c + h_7f8b477a08;
+        let k_2578f0947d = h_a803f328f0;
+        let k_2578f2947d = h_a5e9bc5790;
+        let h_856fb8d291 = T::c(-0.03333333333333333) * h_20c3b130d2;
+        let h_0df3f0b8a4 = T::c(0.02857142857142857) * h_88d4395d2b;
+        let h_4b2426215e = h_296b48841e * h_919cbba54a;
+        let h_43496a488d = T::c(-0.007142857142857143) * h_4b2426215e;
+        let h_aa5636a41f = h_0df3f0b8a4 + h_43496a488d;
+        let h_8b04f43ba5 = h_aa5636a41f * ramp_support;
+        let h_6390337be1 = h_856fb8d291 + h_8b04f43ba5;
+        let h_54696fbee4 = h_5175444006 * h_6390337be1;
+        let h_fcad23b52c = T::c(0.016666666666666666) * h_6a512a8187;
+        let h_68c8e6b3a7 = h_54696fbee4 + h_fcad23b52c;
+        let h_38b6446d5a = h_68c8e6b3a7 * h_b04482ee9e;
+        let h_5d55350b93 = T::c(0.06666666666666667) * h_9826bfc815;
+        let h_a99469d2a8 = h_5d55350b93 + h_c82f93a67e;
+        let h_5853e3dabd = h_9dcd04426b * h_a99469d2a8;
+        let h_1c34fb6180 = T::c(-0.1) * h_9826bfc815;
+        let h_5bcc449c15 = T::c(0.014285714285714285) * h_6a512a8187;
+        let h_58b2d59cbb = h_1c34fb6180 + h_5bcc449c15;
+        let h_5c94492ff2 = h_58b2d59cbb * ramp_mass_per_length;
+        let h_2fa8835be3 = T::c(0.05714285714285714) * h_740cae9db3;
+        let h_6c7e984b58 = T::c(-0.011904761904761904) * h_2e533ffd02;
+        let h_924fd6d9ad = h_2fa8835be3 + h_6c7e984b58;
+        let h_bd2a8aec17 = h_924fd6d9ad * ramp_length;
+        let h_54800adeb2 = h_5c94492ff2 + h_bd2a8aec17;
+        let h_97c474fb94 = h_54800adeb2 * ramp_length;
+        let h_b0ef613ec6 = h_5853e3dabd + h_97c474fb94;
+        let h_4b533ed718 = h_b0ef613ec6 * ramp_length;
+        let h_ce0c3f3b29 = h_38b6446d5a + h_4b533ed718;
+        let k_2578f3947d = h_ce0c3f3b29;
+        let k_2578f5947d = h_c9b0839239;
+        let k_25aeb18550 = h_5e862e711c;
+        let h_1aba44d3f1 = h_5e862e711c * pivot_x;
+        let k_25aeb28550 = h_1aba44d3f1;
+        let k_26dd7d0c31 = h_536bd48556;
+        let k_26dd800c31 = h_e159fb2b95;
+        let h_737c11c490 = T::c(-38.17142857142857) * h_48045c1351;
+        let h_c0194f6c0a = T::c(19.085714285714285) * h_d16e7331ff;
+        let h_82828b345f = h_737c11c490 + h_c0194f6c0a;
+        let h_81fcb11d8d = h_82828b345f * h_f8cff2ec95;
+        let k_27dda4f4f2 = h_81fcb11d8d;
+        let k_280af17eb8 = h_0ab7e72840;
+        let k_281082a0ab = h_886797d56e;
+        let h_2c0b972c22 = T::c(0.16666666666666666) * h_8dbed87d34;
+        let h_9b7868a320 = T::c(-0.08333333333333333) * h_98215528fe;
+        let h_5b14a96150 = h_2c0b972c22 + h_9b7868a320;
+        let k_2817f065f3 = h_5b14a96150;
+        let h_66595aaae2 = h_6176834ce7 * h_9dcd04426b;
+        let h_e98e9eb570 = T::c(0.002380952380952381) * h_62f7252f1e;
+        let h_6b0deefcc7 = h_66595aaae2 + h_e98e9eb570;
+        let h_02f4929667 = h_6b0deefcc7 * ramp_length;
+        let h_7c365d414c = T::c(0.016666666666666666) * h_cda7c745bb;
+        let h_c506bd4d2e = h_02f4929667 + h_7c365d414c;
+        let k_2837c38bd1 = h_c506bd4d2e;
+        let k_2850b3fdcb = h_b0b13c7103;
+        let h_5065669212 = T::c(0.03333333333333333) * pivot_z;
+        let h_27c23133b9 = h_5065669212 * h_9dcd04426b;
+        let h_4098492cd5 = h_10d479e91b + h_27c23133b9;
+        let k_291eaf6fcf = h_4098492cd5;
+        let h_a8557acf33 = T::c(0.014285714285714285) * h_a42b851733;
+        let h_feffdc3bbc = T::c(-0.03571428571428571) * h_3fd29b0266;
+        let h_e48688fdfe = h_a8557acf33 + h_feffdc3bbc;
+        let k_299f66ca0f = h_e48688fdfe;
+        let k_2a86b2f597 = h_ac411aa86c;
+        let k_2a917415a4 = h_6993fb5a90;
+        let h_5155781644 = T::c(0.08333333333333333) * h_3fd29b0266;
+        let h_e79b9e4f87 = h_5155781644 + h_e0e45bf8e9;
+        let k_2aa0d3a6cc = h_e79b9e4f87;
+        let k_2b4633da29 = h_7d0f1c69d2;
+        let h_f096561aba = T::c(0.0007936507936507937) * h_1fee1cc90a;
+        let h_391cb9eff0 = h_10704f0227 + h_f096561aba;
+        let k_2b7499a428 = h_391cb9eff0;
+        let k_2b8af19c00 = h_0cbe422a02;
+        let k_2c5e9100df = h_2783b8a5f5;
+        let h_8e478b69c5 = T::c(-0.15873015873015872) * h_914f1c2ba3;
+        let h_e8703b2982 = T::c(0.031746031746031744) * h_2d8a4717d3;
+        let h_88ad8a454f = h_8e478b69c5 + h_e8703b2982;
+        let h_1abd459a32 = h_88ad8a454f * ramp_support;
+        let h_a88d7e6567 = T::c(0.3) * h_4d871a1d24;
+        let h_b6f6543f86 = h_1abd459a32 + h_a88d7e6567;
+        let h_79c5ed2e48 = h_b6f6543f86 * ramp_support;
+        let h_9cd73cfe24 = T::c(-0.24761904761904763) * h_88d4395d2b;
+        let h_d0af0cad0f = h_79c5ed2e48 + h_9cd73cfe24;
+        let h_221bb31f03 = h_d0af0cad0f * ramp_support;
+        let h_d9febd3e77 = T::c(0.06666666666666667) * h_20c3b130d2;
+        let h_10312d42fb = h_221bb31f03 + h_d9febd3e77;
+        let h_36e7b19104 = h_10312d42fb * h_5175444006;
+        let h_050e5cb070 = h_36e7b19104 + h_5bcc449c15;
+        let h_1d3d291c66 = h_050e5cb070 * h_b04482ee9e;
+        let h_b4a40b2b95 = T::c(0.011111111111111112) * h_6a512a8187;
+        let h_edaf71db37 = T::c(-0.08571428571428572) * h_9826bfc815;
+        let h_da711d4588 = h_b4a40b2b95 + h_edaf71db37;
+        let h_6910fe9e8a = h_da711d4588 * ramp_mass_per_length;
+        let h_65224770ca = T::c(0.044444444444444446) * h_740cae9db3;
+        let h_df2b2b2ec9 = T::c(-0.007936507936507936) * h_2e533ffd02;
+        let h_1b78d5cd98 = h_65224770ca + h_df2b2b2ec9;
+        let h_8eb304354c = h_1b78d5cd98 * ramp_length;
+        let h_cc0b868374 = h_6910fe9e8a + h_8eb304354c;
+        let h_370c77e82c = h_cc0b868374 * ramp_length;
+        let h_8973bed6f9 = T::c(-0.02857142857142857) * h_6a512a8187;
+        let h_f5ce4d9e2c = T::c(0.05714285714285714) * h_9826bfc815;
+        let h_dad23e9c3a = h_8973bed6f9 + h_f5ce4d9e2c;
+        let h_3e908ec532 = h_9dcd04426b * h_dad23e9c3a;
+        let h_1c79ce7095 = h_370c77e82c + h_3e908ec532;
+        let h_c6c3e3fe0b = h_1c79ce7095 * ramp_length;
+        let h_c22c8cee92 = h_1d3d291c66 + h_c6c3e3fe0b;
+        let k_2c9ed6100e = h_c22c8cee92;
+        let h_8b494b7525 = T::c(0.3333333333333333) * h_de8d3fc6c2;
+        let h_57cce0c1f3 = T::c(-0.06666666666666667) * h_20c3b130d2;
+        let h_c61211a87c = T::c(0.01904761904761905) * h_65634dd655;
+        let h_bc77af3fdc = h_57cce0c1f3 + h_c61211a87c;
+        let h_997df8a233 = h_77c8e3be9f * h_bc77af3fdc;
+        let h_e536b7560e = h_8b494b7525 + h_997df8a233;
+        let h_21902117a6 = h_77c8e3be9f * h_e536b7560e;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_6147d9edf5 = h_21902117a6 + h_49695acf71;
+        let h_36d9af69a9 = h_6147d9edf5 * h_b04482ee9e;
+        let h_1dd8834d4d = T::c(0.047619047619047616) * h_2e533ffd02;
+        let h_b6450bfb99 = T::c(-0.26666666666666666) * h_740cae9db3;
+        let h_714102151a = h_1dd8834d4d + h_b6450bfb99;
+        let h_3b00ccdb5d = h_714102151a * ramp_length;
+        let h_ae1d6f180c = T::c(-0.06666666666666667) * h_6a512a8187;
+        let h_f768070347 = T::c(0.6) * h_9826bfc815;
+        let h_f2a05cc98d = h_ae1d6f180c + h_f768070347;
+        let h_d7697a6cf4 = h_f2a05cc98d * ramp_mass_per_length;
+        let h_8cb3cd76d9 = h_3b00ccdb5d + h_d7697a6cf4;
+        let h_18c53e3d4e = h_8cb3cd76d9 * ramp_length;
+        let h_4a6b531a94 = T::c(-0.6666666666666666) * h_9826bfc815;
+        let h_7cca8cfa1e = T::c(0.2) * h_6a512a8187;
+        let h_8da2913207 = h_4a6b531a94 + h_7cca8cfa1e;
+        let h_5c5df7ce8f = h_8da2913207 * h_9dcd04426b;
+        let h_3fb8204630 = h_18c53e3d4e + h_5c5df7ce8f;
+        let h_9cdf4da6b8 = h_3fb8204630 * ramp_length;
+        let h_368baab6bd = h_36d9af69a9 + h_9cdf4da6b8;
+        let k_2c9ee1100e = h_368baab6bd;
+        let h_50a41d5185 = T::c(0.13333333333333333) * h_9826bfc815;
+        let h_511d016483 = h_50a41d5185 + h_8973bed6f9;
+        let h_08ff4e0358 = h_511d016483 * h_9dcd04426b;
+        let h_264ef73c51 = h_9dcd04426b * h_b4a3bca409;
+        let h_91b54f6e02 = T::c(0.01904761904761905) * h_264ef73c51;
+        let h_9086cbe7f1 = T::c(0.004761904761904762) * h_6a512a8187;
+        let h_08cc7d10dc = h_9086cbe7f1 + h_edaf71db37;
+        let h_e2a83d5a0c = h_08cc7d10dc * ramp_mass_per_length;
+        let h_55df7672a3 = h_91b54f6e02 + h_e2a83d5a0c;
+        let h_13fd292e67 = h_55df7672a3 * ramp_length;
+        let h_9a892c8f08 = h_08ff4e0358 + h_13fd292e67;
+        let h_2c91a1bb89 = h_9a892c8f08 * ramp_length;
+        let h_48e8802152 = T::c(-0.06666666666666667) * h_de8d3fc6c2;
+        let h_687df6cd85 = T::c(0.13333333333333333) * h_88d4395d2b;
+        let h_788d44496d = T::c(-0.08571428571428572) * h_4d871a1d24;
+        let h_300e55acc4 = h_296b48841e * h_50af629c46;
+        let h_922f9f832a = T::c(0.01904761904761905) * h_300e55acc4;
+        let h_7769e9b1bc = h_788d44496d + h_922f9f832a;
+        let h_d6a05e09ec = h_7769e9b1bc * ramp_support;
+        let h_612427a7e3 = h_687df6cd85 + h_d6a05e09ec;
+        let h_c2693362d1 = h_612427a7e3 * ramp_support;
+        let h_d2a8e37c81 = h_57cce0c1f3 + h_c2693362d1;
+        let h_ff09bf1c61 = h_77c8e3be9f * h_d2a8e37c81;
+        let h_541ddb5cec = h_48e8802152 + h_ff09bf1c61;
+        let h_f59e5ffbe6 = h_541ddb5cec * h_77c8e3be9f;
+        let h_7ef4ce0829 = h_f59e5ffbe6 + h_fc478df75a;
+        let h_d138f1479e = h_7ef4ce0829 * h_b04482ee9e;
+        let h_ef2d0c5db1 = h_2c91a1bb89 + h_d138f1479e;
+        let k_2c9ee3100e = h_ef2d0c5db1;
+        let h_0baaddc2df = T::c(-0.05714285714285714) * h_88d4395d2b;
+        let h_bdfea026ca = T::c(0.014285714285714285) * h_4b2426215e;
+        let h_fe660b400f = h_0baaddc2df + h_bdfea026ca;
+        let h_f688441558 = h_fe660b400f * ramp_support;
+        let h_37759b21c1 = h_d9febd3e77 + h_f688441558;
+        let h_a2bd2beffe = h_37759b21c1 * h_5175444006;
+        let h_68fab3753d = h_a2bd2beffe + h_c82f93a67e;
+        let h_538f629551 = h_68fab3753d * h_b04482ee9e;
+        let h_d3fdb9cbd8 = T::c(-0.13333333333333333) * h_9826bfc815;
+        let h_e912ad3cf3 = T::c(0.06666666666666667) * h_6a512a8187;
+        let h_b3615d6816 = h_d3fdb9cbd8 + h_e912ad3cf3;
+        let h_28366e0a50 = h_9dcd04426b * h_b3615d6816;
+        let h_6c21280f7f = T::c(0.2) * h_9826bfc815;
+        let h_c3a8dc58e3 = h_6c21280f7f + h_8973bed6f9;
+        let h_1faf4ae8e1 = h_c3a8dc58e3 * ramp_mass_per_length;
+        let h_ce20821d87 = T::c(0.023809523809523808) * h_2e533ffd02;
+        let h_ce411817c8 = T::c(-0.11428571428571428) * h_740cae9db3;
+        let h_22145c466f = h_ce20821d87 + h_ce411817c8;
+        let h_77297bec8d = h_22145c466f * ramp_length;
+        let h_2e22caaf5e = h_1faf4ae8e1 + h_77297bec8d;
+        let h_30d6a9f15c = h_2e22caaf5e * ramp_length;
+        let h_32cf7d16e2 = h_28366e0a50 + h_30d6a9f15c;
+        let h_5df3ae31a3 = h_32cf7d16e2 * ramp_length;
+        let h_31e0376aa9 = h_538f629551 + h_5df3ae31a3;
+        let k_2c9ee4100e = h_31e0376aa9;
+        let k_2cce799636 = h_e14fd72b95;
+        let k_2cce7c9636 = h_5361d08556;
+        let k_2d0036d47b = h_a3590510a8;
+        let k_2d003fd47b = h_f8c63c4ac6;
+        let k_2d0040d47b = h_a3590510a8;
+        let h_341811f7fa = T::c(0.3333333333333333) * h_a42b851733;
+        let h_97eb17cb79 = T::c(-0.5) * h_3fd29b0266;
+        let h_cf188a2653 = h_341811f7fa + h_97eb17cb79;
+        let h_9c9b9c1218 = h_cf188a2653 * ramp_length;
+        let k_2d5eb40432 = h_9c9b9c1218;
+        let h_b602b0289e = T::c(-0.05238095238095238) * h_9ffefc4aa0;
+        let h_cb96730f54 = T::c(0.1) * h_87d2343fff;
+        let h_3ec096f2fe = h_b602b0289e + h_cb96730f54;
+        let h_daa002b722 = h_3ec096f2fe * ramp_support;
+        let h_b1da85527a = T::c(0.014285714285714285) + h_daa002b722;
+        let h_0344ee251b = h_7a402b5b5c * h_b1da85527a;
+        let k_2d6bc517f6 = h_0344ee251b;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
+        let k_2e1ca87e88 = h_47a8feae56;
+        let h_025e0198cd = T::c(-0.5) * h_cfab577f6f;
+        let h_2429103298 = -(h_6a512a8187);
+        let h_3870c89119 = T::c(2.0) * h_9826bfc815;
+        let h_9204b6740b = h_2429103298 + h_3870c89119;
+        let h_83902b1b36 = h_36d354f946 * h_9204b6740b;
+        let h_7e91b8e22f = T::c(-3.0) * h_9826bfc815;
+        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
+        let h_53e3766aa4 = h_7e91b8e22f + h_bfbc4d46c8;
+        let h_227ad50432 = h_475b0c0bd9 * h_53e3766aa4;
+        let h_28d3671bb8 = T::c(-0.5) * h_f557d35eca;
+        let h_d0171db448 = T::c(2.0) * h_5d75f4917a;
+        let h_291ec4e375 = h_28d3671bb8 + h_d0171db448;
+        let h_d6e306de79 = h_291ec4e375 * ramp_length;
+        let h_28856f8dd2 = h_227ad50432 + h_d6e306de79;
+        let h_f0877e06d9 = h_28856f8dd2 * ramp_length;
+        let h_28a669b379 = h_83902b1b36 + h_f0877e06d9;
+        let h_671299d5ed = h_28a669b379 * ramp_length;
+        let h_19b02196ea = h_025e0198cd + h_671299d5ed;
+        let k_2e621ca3fb = h_19b02196ea;
+        let k_2f394b8534 = h_843ce7b402;
+        let h_34f87ccecd = T::c(0.03333333333333333) * h_8dbed87d34;
+        let h_58662857fe = h_34f87ccecd + h_7129c4634e;
+        let k_2ffbb7bc6c = h_58662857fe;
+        let h_9457b36b0f = T::c(0.08333333333333333) * h_87d2343fff;
+        let h_31db845d66 = h_90baba8559 + h_9457b36b0f;
+        let h_b5610180d7 = h_31db845d66 * ramp_support;
+        let h_ce02ba0b2d = T::c(0.016666666666666666) + h_b5610180d7;
+        let h_c7129fee3c = h_7a402b5b5c * h_ce02ba0b2d;
+        let k_316c901042 = h_c7129fee3c;
+        let k_321604639a = h_1be2c1918e;
+        let k_324404427b = h_81fcb11d8d;
+        let k_326402e2c8 = h_c0e22941e5;
+        let h_04ed3ccbc4 = T::c(-0.03333333333333333) * h_50ff316469;
+        let h_12f053bf30 = T::c(-0.1) * h_de8d3fc6c2;
+        let h_14c82a4319 = T::c(-0.15) * h_300e55acc4;
+        let h_db83cc8082 = T::c(0.7714285714285715) * h_4d871a1d24;
+        let h_d9c0f00bdf = h_14c82a4319 + h_db83cc8082;
+        let h_0e4e08cdae = h_d9c0f00bdf * ramp_support;
+        let h_4ca5949ef7 = T::c(-1.55) * h_88d4395d2b;
+        let h_6467475e11 = h_0e4e08cdae + h_4ca5949ef7;
+        let h_345d75cd03 = h_6467475e11 * ramp_support;
+        let h_a147427aa2 = T::c(1.45) * h_20c3b130d2;
+        let h_caa4675056 = h_345d75cd03 + h_a147427aa2;
+        let h_0ca8190345 = h_caa4675056 * ramp_support;
+        let h_70777272d1 = h_0ca8190345 + h_0fe3a8301a;
+        let h_f1a62c4374 = h_70777272d1 * ramp_support;
+        let h_1df6cb8bbe = h_12f053bf30 + h_f1a62c4374;
+        let h_839bd087f7 = h_1df6cb8bbe * ramp_support;
+        let h_2d4593b7b3 = h_04ed3ccbc4 + h_839bd087f7;
+        let h_64aee4dfe4 = h_2d4593b7b3 * ramp_support;
+        let h_ec5bc732d6 = h_64aee4dfe4 + h_fcad23b52c;
+        let h_112ca5df2e = h_8dbed87d34 * h_ec5bc732d6;
+        let h_c98917aa7a = T::c(0.05) * h_9826bfc815;
+        let h_d7b00664ee = h_9086cbe7f1 + h_c98917aa7a;
+        let h_be67f71fe3 = h_7a402b5b5c * h_d7b00664ee;
+        let h_98a1b825ed = T::c(-0.02142857142857143) * h_fa13debbae;
+        let h_dd486ad875 = T::c(0.05) * h_ea1aa03cb4;
+        let h_5b936d0d53 = h_98a1b825ed + h_dd486ad875;
+        let h_e8e217edd4 = h_5b936d0d53 * ramp_length;
+        let h_a13fde0b87 = h_be67f71fe3 + h_e8e217edd4;
+        let h_929d51d1e3 = h_a13fde0b87 * ramp_length;
+        let h_154794e030 = h_112ca5df2e + h_929d51d1e3;
+        let k_3265f343ed = h_154794e030;
+        let k_328873d9ea = h_1b40491d85;
+        let h_810ec4fe6a = T::c(-0.05) * h_9826bfc815;
+        let h_fab51a1147 = T::c(-0.004761904761904762) * h_6a512a8187;
+        let h_80455f94b3 = h_810ec4fe6a + h_fab51a1147;
+        let h_a8034d4f31 = h_7a402b5b5c * h_80455f94b3;
+        let h_20d16d418a = T::c(0.02142857142857143) * h_fa13debbae;
+        let h_924d83b9fe = T::c(-0.05) * h_ea1aa03cb4;
+        let h_e2859c2eb1 = h_20d16d418a + h_924d83b9fe;
+        let h_d3408300b6 = h_e2859c2eb1 * ramp_length;
+        let h_4ddf71208e = h_a8034d4f31 + h_d3408300b6;
+        let h_4ebfea6cdd = h_4ddf71208e * ramp_length;
+        let h_5cc9861d2c = T::c(0.1) * h_de8d3fc6c2;
+        let h_3390469c82 = T::c(1.55) * h_88d4395d2b;
+        let h_024f950a0b = T::c(-0.7714285714285715) * h_4d871a1d24;
+        let h_86aaef3744 = T::c(0.15) * h_300e55acc4;
+        let h_d0cd861315 = h_024f950a0b + h_86aaef3744;
+        let h_66b6340bc7 = h_d0cd861315 * ramp_support;
+        let h_cbe213582c = h_3390469c82 + h_66b6340bc7;
+        let h_2f84a519e4 = h_cbe213582c * ramp_support;
+        let h_c97fa859a1 = T::c(-1.45) * h_20c3b130d2;
+        let h_2aae16c61a = h_2f84a519e4 + h_c97fa859a1;
+        let h_a381d06e47 = h_2aae16c61a * ramp_support;
+        let h_75883052d1 = h_8d5fe30bb8 + h_a381d06e47;
+        let h_bc8649f058 = h_75883052d1 * ramp_support;
+        let h_b8e61fce8c = h_5cc9861d2c + h_bc8649f058;
+        let h_8a70ce5be6 = h_b8e61fce8c * ramp_support;
+        let h_a4a20ffc9b = T::c(0.03333333333333333) * h_50ff316469;
+        let h_cbae9b4132 = h_8a70ce5be6 + h_a4a20ffc9b;
+        let h_dff4eeffa4 = h_cbae9b4132 * ramp_support;
+        let h_db01c32368 = h_abf6941812 + h_dff4eeffa4;
+        let h_d9bccbb8f0 = h_8dbed87d34 * h_db01c32368;
+        let h_39d5a05630 = h_4ebfea6cdd + h_d9bccbb8f0;
+        let k_329c88a56e = h_39d5a05630;
+        let k_3385f2c4b6 = h_09d9dfc622;
+        let k_33b8b455b7 = h_c66ccfd1ff;
+        let k_33b8b755b7 = h_c66ccfd1ff;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let h_938c986364 = T::c(-0.006349206349206349) * h_3211f27028;
+        let h_eed006b7d7 = T::c(0.006349206349206349) + h_938c986364;
+        let h_611b8766f3 = h_9dcd04426b * h_eed006b7d7;
+        let h_cd24502963 = T::c(-0.001875901875901876) * h_1fee1cc90a;
+        let h_9517c0d725 = h_611b8766f3 + h_cd24502963;
+        let k_3424e017c7 = h_9517c0d725;
+        let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
+        let k_34a5f8cbaf = h_1311133cb4;
+        let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
+        let k_34f87544f2 = h_65a9ab02b6;
+        let h_a33ea402b7 = h_03e2bf992f * h_f8cff2ec95;
+        let k_34f87644f2 = h_a33ea402b7;
+        let k_34f87f44f2 = h_65a9ab02b6;
+        let h_1d1bbd5128 = T::c(-16.4) * h_919cbba54a;
+        let h_6a9b33fce7 = T::c(16.4) * h_c550b291d2;
+        let h_8b455d23b2 = h_1d1bbd5128 + h_6a9b33fce7;
+        let h_3ef28f22af = h_8b455d23b2 * ramp_support;
+        let h_44b3d351db = T::c(8.17142857142857) * h_d16e7331ff;
+        let h_f298a8741b = h_3ef28f22af + h_44b3d351db;
+        let h_c684027af3 = h_f298a8741b * h_f8cff2ec95;
+        let k_355f809c06 = h_c684027af3;
+        let k_35b36fbc0b = h_c9bdc84d9f;
+        let k_36ddef2e2f = h_d4a6dcbdd3;
+        let k_37374b76a7 = h_91f4fcda97;
+        let h_85babebe71 = gravity * h_df4771bc26;
+        let k_3755bf0b4b = h_85babebe71;
+        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
+        let k_3755c00b4b = h_3f1ac196f4;
+        let k_37f89fb430 = h_91f4fcda97;
+        let h_0df3c35c9d = T::c(-0.3333333333333333) * h_9dcd04426b;
+        let h_5bd34de9ef = T::c(0.16666666666666666) * h_1fee1cc90a;
+        let h_f58e9a6232 = h_0df3c35c9d + h_5bd34de9ef;
+        let k_3842eb3abf = h_f58e9a6232;
+        let k_3847a33c15 = h_f0ab53e620;
+        let h_5f1ee6fe73 = T::c(-0.09134199134199134) * h_9ffefc4aa0;
+        let h_de4a7ca073 = T::c(0.13174603174603175) * h_87d2343fff;
+        let h_483e6dd4f6 = h_5f1ee6fe73 + h_de4a7ca073;
+        let h_d38fb9f079 = h_483e6dd4f6 * ramp_support;
+        let h_1ffe4c717c = T::c(0.023665223665223667) + h_d38fb9f079;
+        let h_a252d206c1 = h_1ffe4c717c * h_7a402b5b5c;
+        let k_385b6294ed = h_a252d206c1;
+        let k_38ba9a9c8d = h_42fdd3beb0;
+        let k_38cb5ab00b = h_42fdd3beb0;
+        let k_3917cb7c3f = h_e79b9e4f87;
+        let h_192050639c = T::c(-0.16666666666666666) * h_87d2343fff;
+        let h_f90bf54e38 = h_192050639c + h_ab0808a7a7;
+        let h_537d7e7f7a = h_f90bf54e38 * ramp_support;
+        let h_403b8e0232 = T::c(-0.03333333333333333) + h_537d7e7f7a;
+        let h_1ac0778641 = h_403b8e0232 * h_7a402b5b5c;
+        let k_3a07797809 = h_1ac0778641;
+        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
+        let h_04c4da379c = ground_damping * h_fb73a00bc1;
+        let k_3a207400d8 = h_04c4da379c;
+        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
+        let h_c383476dc5 = ground_damping * h_0bfa205de8;
+        let k_3a207900d8 = h_c383476dc5;
+        let h_e3795560e4 = h_5891687649 * h_f8cff2ec95;
+        let k_3a968516d6 = h_e3795560e4;
+        let k_3ac37454b5 = h_0344ee251b;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let k_3b7fa97ba5 = h_86e8a37c3d;
+        let h_4d1902e9a3 = T::c(-0.02857142857142857) * h_9826bfc815;
+        let h_09adc0d2fe = h_4d1902e9a3 + h_5bcc449c15;
+        let h_8e24eb466e = h_09adc0d2fe * h_9dcd04426b;
+        let h_64f97e98aa = T::c(-0.022222222222222223) * h_740cae9db3;
+        let h_83001789a5 = T::c(0.003968253968253968) * h_2e533ffd02;
+        let h_7ed498f89e = h_64f97e98aa + h_83001789a5;
+        let h_1cf94c4504 = h_7ed498f89e * ramp_length;
+        let h_75acca30bb = T::c(0.04285714285714286) * h_9826bfc815;
+        let h_8fac7bd5da = T::c(-0.005555555555555556) * h_6a512a8187;
+        let h_7f143d4636 = h_75acca30bb + h_8fac7bd5da;
+        let h_2f8ce106c7 = h_7f143d4636 * ramp_mass_per_length;
+        let h_c3fec3837b = h_1cf94c4504 + h_2f8ce106c7;
+        let h_c45b76d9f7 = h_c3fec3837b * ramp_length;
+        let h_19abdc17a5 = h_8e24eb466e + h_c45b76d9f7;
+        let h_2bd1ca0ed3 = h_19abdc17a5 * ramp_length;
+        let h_4ec2dd4340 = T::c(-0.007142857142857143) * h_6a512a8187;
+        let h_03e904058c = T::c(0.12380952380952381) * h_88d4395d2b;
+        let h_3b0c6f8f62 = T::c(-0.015873015873015872) * h_2d8a4717d3;
+        let h_8ebf86d087 = T::c(0.07936507936507936) * h_914f1c2ba3;
+        let h_9369492965 = h_3b0c6f8f62 + h_8ebf86d087;
+        let h_428ec254cd = h_9369492965 * ramp_support;
+        let h_fceb57ed3b = T::c(-0.15) * h_4d871a1d24;
+        let h_b6b64f36e3 = h_428ec254cd + h_fceb57ed3b;
+        let h_eac1c1d609 = h_b6b64f36e3 * ramp_support;
+        let h_d4911aedb3 = h_03e904058c + h_eac1c1d609;
+        let h_de3110da33 = h_d4911aedb3 * ramp_support;
+        let h_a45fb0bd6f = h_856fb8d291 + h_de3110da33;
+        let h_8fb06f1400 = h_5175444006 * h_a45fb0bd6f;
+        let h_5997637980 = h_4ec2dd4340 + h_8fb06f1400;
+        let h_f5561108c5 = h_5997637980 * h_b04482ee9e;
+        let h_e0137e3883 = h_2bd1ca0ed3 + h_f5561108c5;
+        let k_3b7faa7ba5 = h_e0137e3883;
+        let h_2d7787ce96 = T::c(-0.0007215007215007215) * h_9dcd04426b;
+        let h_e6c81ffa28 = T::c(0.00036075036075036075) * h_1fee1cc90a;
+        let h_89566378e8 = h_2d7787ce96 + h_e6c81ffa28;
+        let k_3b7fab7ba5 = h_89566378e8;
+        let k_3b7fac7ba5 = h_886797d56e;
+        let h_3cb413b308 = T::c(0.007142857142857143) * h_cda7c745bb;
+        let h_88b44d7412 = T::c(0.005555555555555556) * h_62f7252f1e;
+        let h_d8ef0ad5c9 = h_66595aaae2 + h_88b44d7412;
+        let h_8eddf0c0e1 = h_d8ef0ad5c9 * ramp_length;
+        let h_3f56d15328 = h_3cb413b308 + h_8eddf0c0e1;
+        let k_3b7faf7ba5 = h_3f56d15328;
+        let h_a4ff864cc4 = T::c(0.0009768009768009768) * h_1fee1cc90a;
+        let h_d663d7f8f4 = T::c(0.003318903318903319) * h_3211f27028;
+        let h_20008a6266 = T::c(-0.003318903318903319) + h_d663d7f8f4;
+        let h_c52ec078d2 = h_20008a6266 * h_9dcd04426b;
+        let h_87204cbcf8 = h_a4ff864cc4 + h_c52ec078d2;
+        let k_3b7fb67ba5 = h_87204cbcf8;
+        let h_2748afa9b2 = T::c(38.17142857142857) * h_48045c1351;
+        let h_da3c25452c = T::c(-19.085714285714285) * h_d16e7331ff;
+        let h_d60da1bc0a = h_2748afa9b2 + h_da3c25452c;
+        let h_5157f462ad = h_c0a22ca4b2 * h_d60da1bc0a;
+        let k_3bb4bf83bd = h_5157f462ad;
+        let h_0636d9c82d = T::c(-16.34285714285714) * h_d16e7331ff;
+        let h_79f1787fb6 = T::c(-32.8) * h_c550b291d2;
+        let h_d70d01c77b = T::c(32.8) * h_919cbba54a;
+        let h_c7745548e8 = h_79f1787fb6 + h_d70d01c77b;
+        let h_4ed5b346a6 = h_c7745548e8 * ramp_support;
+        let h_5ca23283dd = h_0636d9c82d + h_4ed5b346a6;
+        let h_8fdfd53f54 = h_5ca23283dd * h_c0a22ca4b2;
+        let k_3bb4c083bd = h_8fdfd53f54;
+        let h_69ef183a17 = T::c(-8.8) * h_d16e7331ff;
+        let h_6b08051059 = T::c(17.6) * h_48045c1351;
+        let h_c3adbe7d8a = h_69ef183a17 + h_6b08051059;
+        let h_e59b7fdadf = h_c0a22ca4b2 * h_c3adbe7d8a;
+        let k_3bb4c183bd = h_e59b7fdadf;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_cef42fe885 = T::c(-4.0) * h_c550b291d2;
+        let h_a0023ce435 = h_b34b77f871 + h_cef42fe885;
+        let h_7a177bebad = h_a0023ce435 * ramp_support;
+        let h_8bb93e9de3 = h_7a177bebad + h_db39e62e60;
+        let h_8dc03a364c = h_8bb93e9de3 * h_c0a22ca4b2;
+        let k_3bb4c283bd = h_8dc03a364c;
+        let h_4d35124aa4 = T::c(-4.0) * h_b20e5e5450;
+        let h_57480b658e = T::c(-6.0) * h_18ad1a8bc9;
+        let h_8eb2929efd = T::c(12.0) * h_73feb7249f;
+        let h_5bde4a036f = h_57480b658e + h_8eb2929efd;
+        let h_78d10d2f54 = h_4d35124aa4 + h_5bde4a036f;
+        let h_51806e3566 = h_78d10d2f54 * ramp_support;
+        let h_dfbbcef7ed = T::c(-6.0) * h_de8d3fc6c2;
+        let h_f5d6a699f0 = h_23def9d0d9 + h_dfbbcef7ed;
+        let h_eb1f1b2607 = h_51806e3566 + h_f5d6a699f0;
+        let h_0197dd2d67 = h_c0a22ca4b2 * h_eb1f1b2607;
+        let k_3bb4c383bd = h_0197dd2d67;
+        let h_585f2d285a = h_c1c5c3a5ac * h_c57cd3ecdd;
+        let h_53a2e16729 = h_585f2d285a + h_a699831094;
+        let h_f2e07d79a6 = h_53a2e16729 * h_c0a22ca4b2;
+        let k_3bb4c483bd = h_f2e07d79a6;
+        let h_195917b2ef = T::c(0.15) * h_ea1aa03cb4;
+        let h_7edc092e69 = T::c(-0.02857142857142857) * h_fa13debbae;
+        let h_d3d8331cdd = h_195917b2ef + h_7edc092e69;
+        let h_2fb172a09f = h_d3d8331cdd * ramp_length;
+        let h_d32b45e15d = h_2fb172a09f + h_a089e4a0ec;
+        let h_598cc1a989 = h_d32b45e15d * ramp_length;
+        let h_92f32c23d5 = T::c(-0.65) * h_20c3b130d2;
+        let h_6c84812c1d = T::c(-0.07142857142857142) * h_4b2426215e;
+        let h_9a82003be5 = T::c(0.35) * h_88d4395d2b;
+        let h_41ea7c225f = h_6c84812c1d + h_9a82003be5;
+        let h_9e65083fae = h_41ea7c225f * ramp_support;
+        let h_509d1dde14 = h_92f32c23d5 + h_9e65083fae;
+        let h_0d97a3ceae = h_509d1dde14 * ramp_support;
+        let h_0996435c64 = h_0d97a3ceae + h_8d5fe30bb8;
+        let h_10854b5896 = h_0996435c64 * h_43138696bd;
+        let h_0f8135f8d7 = h_10854b5896 + h_900b332f2e;
+        let h_91edbe17ce = h_0f8135f8d7 * h_8dbed87d34;
+        let h_36abd30ada = h_598cc1a989 + h_91edbe17ce;
+        let k_3bc381a5fe = h_36abd30ada;
+        let k_3c2e64d13d = h_d4a6dcbdd3;
+        let h_4906ddc20c = T::c(6.0) * h_c550b291d2;
+        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
+        let h_875a62fa02 = h_4906ddc20c + h_ca90ec5e20;
+        let h_64617408b4 = h_875a62fa02 * ramp_support;
+        let h_761c7de4bc = T::c(3.6) * h_d16e7331ff;
+        let h_127f086311 = h_64617408b4 + h_761c7de4bc;
+        let h_4d3c3cf3fb = h_127f086311 * h_f8cff2ec95;
+        let k_3cb4c39c0a = h_4d3c3cf3fb;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_3d21fb4ad7 = h_43bde59b47;
+        let h_9d9b7f2d9b = T::c(-0.03333333333333333) * pivot_z;
+        let h_16d5deadb2 = h_1fee1cc90a * h_9d9b7f2d9b;
+        let k_3dec46ecdb = h_16d5deadb2;
+        let h_5b284eecd1 = T::c(-0.1) * h_9ffefc4aa0;
+        let h_ea01593ec6 = T::c(0.16666666666666666) * h_87d2343fff;
+        let h_a56182b8f9 = h_5b284eecd1 + h_ea01593ec6;
+        let h_8c4c04a261 = h_a56182b8f9 * ramp_support;
+        let h_e37dda44a0 = T::c(0.03333333333333333) + h_8c4c04a261;
+        let h_451f39ec2a = h_7a402b5b5c * h_e37dda44a0;
+        let k_3dfb670e81 = h_451f39ec2a;
+        let h_80ad619e41 = h_9d9b7f2d9b * h_9dcd04426b;
+        let h_3312c6de65 = h_80ad619e41 + h_91f4fcda97;
+        let k_3e0e0c473f = h_3312c6de65;
+        let h_d7f6c6b370 = T::c(7.2) * h_d16e7331ff;
+        let h_5aa490c207 = h_91c68aea5f + h_d7f6c6b370;
+        let h_693697ed65 = h_5aa490c207 * h_f8cff2ec95;
+        let k_3e4a3d2f16 = h_693697ed65;
+        let h_31a018678d = T::c(-0.007142857142857143) * h_64aa0f8809;
+        let k_3ef0caebaa = h_31a018678d;
+        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
+        let k_3feb833930 = h_4fac948ad1;
+        let h_a6a147cc20 = T::c(-0.01904761904761905) * h_3211f27028;
+        let h_b6145f1653 = T::c(0.01904761904761905) + h_a6a147cc20;
+        let h_c44e34618e = h_9dcd04426b * h_b6145f1653;
+        let h_d3fc2de2c2 = T::c(-0.004761904761904762) * h_1fee1cc90a;
+        let h_141a7fa703 = h_c44e34618e + h_d3fc2de2c2;
+        let k_405637bce0 = h_141a7fa703;
+        let h_2fedf4c4f1 = T::c(-0.009523809523809525) * h_9dcd04426b;
+        let h_02f3db4cca = h_2fedf4c4f1 + h_31dd5b35e7;
+        let k_405638bce0 = h_02f3db4cca;
+        let h_7ffeb3b2d6 = T::c(-0.08333333333333333) * h_87d2343fff;
+        let h_7905ee4664 = h_7ffeb3b2d6 + h_b81306a745;
+        let h_7c00a2e16d = h_7905ee4664 * ramp_support;
+        let h_64bf71b435 = T::c(-0.016666666666666666) + h_7c00a2e16d;
+        let h_17844ed0d1 = h_64bf71b435 * h_7a402b5b5c;
+        let k_405639035a = h_17844ed0d1;
+        let h_0fdcb17470 = T::c(-0.0031746031746031746) * h_1fee1cc90a;
+        let h_c629f09aca = T::c(0.006349206349206349) * h_9dcd04426b;
+        let h_fba073949a = h_0fdcb17470 + h_c629f09aca;
+        let k_40563ebce0 = h_fba073949a;
+        let h_9bbbe2e6c4 = T::c(0.002380952380952381) + h_ca4522bbf5;
+        let h_f8db4b390a = h_7a402b5b5c * h_9bbbe2e6c4;
+        let k_40b5724bae = h_f8db4b390a;
+        let k_4105c76987 = h_c506bd4d2e;
+        let k_4105c86987 = h_a803f328f0;
+        let k_4105c96987 = h_c9bdc84d9f;
+        let k_4105ca6987 = h_e70cad1b06;
+        let k_4105ce6987 = h_3f56d15328;
+        let h_21922de358 = T::c(0.03333333333333333) * h_1fee1cc90a;
+        let k_410c79d6b7 = h_21922de358;
+        let h_150622693f = T::c(0.06666666666666667) * h_9dcd04426b;
+        let h_9c3740e1d7 = T::c(-0.03333333333333333) * h_1fee1cc90a;
+        let h_a67101f90e = h_150622693f + h_9c3740e1d7;
+        let k_417477c9ff = h_a67101f90e;
+        let h_0f158afe3b = T::c(0.007142857142857143) * h_64a3138809;
+        let k_41d65c9b59 = h_0f158afe3b;
+        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
+        let k_42a4ad89b5 = h_9396c3d265;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let k_438f04148a = h_fd74b42291;
+        let k_4439aaec7f = h_b033778d69;
+        let h_086b9a9cce = T::c(-0.001443001443001443) * h_9dcd04426b;
+        let h_3f252b0e55 = T::c(0.0007215007215007215) * h_1fee1cc90a;
+        let h_7bb1f12938 = h_086b9a9cce + h_3f252b0e55;
+        let k_445d2b251a = h_7bb1f12938;
+        let k_446748a93e = h_154794e030;
+        let h_57029cca58 = h_c0a22ca4b2 * h_f298a8741b;
+        let k_44ef7fb1a6 = h_57029cca58;
+        let k_4538ed1e92 = h_7f6c39b80a;
+        let h_e78d1b22dc = T::c(0.007142857142857143) * h_1fee1cc90a;
+        let k_454757800b = h_e78d1b22dc;
+        let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
+        let k_4762ea9c10 = h_8db51cdd4f;
+        let k_47ea8c388e = h_eacbd9fbc7;
+        let h_2ff2984a84 = h_dac305033e * h_f8cff2ec95;
+        let k_493df351d1 = h_2ff2984a84;
+        let k_493dfc51d1 = h_e3795560e4;
+        let k_493dfd51d1 = h_2ff2984a84;
+        let k_493dfe51d1 = h_e3795560e4;
+        let k_49a127ab43 = h_cde47377ce;
+        let k_49eb898936 = h_1c4b5e3c9c;
+        let k_4a8006fdb1 = h_a3005ca1ad;
+        let k_4b26189766 = h_7ae66814c2;
+        let k_4b52294c8c = h_65a9ab02b6;
+        let k_4b58adf494 = h_f8167f391c;
+        let h_592a674d33 = T::c(0.02619047619047619) * h_9ffefc4aa0;
+        let h_ae1ea9e273 = T::c(-0.05) * h_87d2343fff;
+        let h_907fc30e38 = h_592a674d33 + h_ae1ea9e273;
+        let h_626bb96560 = h_907fc30e38 * ramp_support;
+        let h_caeaa75334 = T::c(-0.007142857142857143) + h_626bb96560;
+        let h_ed95520d8d = h_7a402b5b5c * h_caeaa75334;
+        let k_4bd22302f9 = h_ed95520d8d;
+        let h_5753185155 = T::c(0.001875901875901876) * h_1fee1cc90a;
+        let h_49d59093d5 = T::c(0.006349206349206349) * h_3211f27028;
+        let h_8a9f92d97c = T::c(-0.006349206349206349) + h_49d59093d5;
+        let h_8d30ad357a = h_8a9f92d97c * h_9dcd04426b;
+        let h_2df3cc9111 = h_5753185155 + h_8d30ad357a;
+        let k_4c35bd9b5e = h_2df3cc9111;
+        let h_179a0e4501 = h_0fdcb17470 + h_bf4ae554b8;
+        let k_4c35cb9b5e = h_179a0e4501;
+        let h_854393b8bf = T::c(0.014285714285714285) * h_64aa0f8809;
+        let k_4c97b15d07 = h_854393b8bf;
+        let k_4c9f5ce557 = h_b5a04525bc;
+        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
+        let k_4ca08218d7 = h_afcac5950b;
+        let k_4ca08318d7 = h_f2e07d79a6;
+        let k_4ca08418d7 = h_afcac5950b;
+        let k_4ca08518d7 = h_f2e07d79a6;
+        let h_a71708ddc4 = T::c(-6.0) * h_6a512a8187;
+        let h_3e73cff646 = h_3e2d0581e4 * h_a71708ddc4;
+        let h_db59305a9a = T::c(-6.0) * h_a10daae97e;
+        let h_7610bf267f = h_a724a3c1dc + h_db59305a9a;
+        let h_2ae6da40ec = h_7610bf267f * ramp_support;
+        let h_d1eb4c5f4f = T::c(4.0) * h_54124f950c;
+        let h_176671318d = h_2ae6da40ec + h_d1eb4c5f4f;
+        let h_aea8efa670 = h_176671318d * h_c0a22ca4b2;
+        let h_b6a2fa3359 = h_3e73cff646 + h_aea8efa670;
+        let k_4ca08618d7 = h_b6a2fa3359;
+        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let k_4ca08718d7 = h_2412579e10;
+        let h_008b6531c6 = h_98b6e4c957 + h_ff15fe5f97;
+        let h_8584f97664 = h_008b6531c6 * h_8dbed87d34;
+        let h_d1cab45a0a = T::c(-2.0) * h_21e884bf55;
+        let h_67243fba77 = h_165638748c + h_d1cab45a0a;
+        let h_6bce792843 = h_67243fba77 * h_7a402b5b5c;
+        let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
+        let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
+        let h_0db17a57a3 = h_6a512a8187 * h_fa13debbae;
+        let h_c492744318 = T::c(-0.3) * h_0db17a57a3;
+        let h_a45af79c77 = h_a53ae1ff3a + h_c492744318;
+        let h_7d995e2e7f = h_a45af79c77 * ramp_length;
+        let h_29e6dd707a = h_6bce792843 + h_7d995e2e7f;
+        let h_a0e765f819 = h_29e6dd707a * ramp_length;
+        let h_c0900ba276 = h_8584f97664 + h_a0e765f819;
+        let h_7bd146f483 = h_c0900ba276 * ramp_length;
+        let h_fdab829071 = T::c(0.05) * h_a10daae97e;
+        let h_cdaffd9754 = h_a3fd57e3d2 + h_fdab829071;
+        let h_31c7909961 = h_77c8e3be9f * h_cdaffd9754;
+        let h_02a3a660fb = h_31c7909961 + h_6f72b0dcec;
+        let h_ee7c741cc2 = h_02a3a660fb * h_5259e7fcd5;
+        let h_7c566a70ea = h_7bd146f483 + h_ee7c741cc2;
+        let k_4d46bb49b8 = h_7c566a70ea;
+        let h_e7a40beead = h_c0a22ca4b2 * h_dbeebc63c3;
+        let k_4d5e9f9afa = h_e7a40beead;
+        let h_540a937a35 = T::c(0.050793650793650794) * h_9ffefc4aa0;
+        let h_8f9f943af2 = T::c(-0.04285714285714286) * h_87d2343fff;
+        let h_4ac602eed4 = h_540a937a35 + h_8f9f943af2;
+        let h_a866a3cc84 = h_4ac602eed4 * ramp_support;
+        let h_7f5bf4840d = T::c(-0.013492063492063493) + h_a866a3cc84;
+        let h_f6dd695b93 = h_7a402b5b5c * h_7f5bf4840d;
+        let k_4dba73f282 = h_f6dd695b93;
+        let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
+        let k_4e2c087ea4 = h_ccbed13ec8;
+        let h_3678339dfe = T::c(8.0) * h_48045c1351;
+        let h_ad66559279 = h_3678339dfe + h_db39e62e60;
+        let h_a8f2b08af1 = h_ad66559279 * h_c0a22ca4b2;
+        let k_4eb3e02fe7 = h_a8f2b08af1;
+        let k_4eb3e12fe7 = h_8dc03a364c;
+        let k_4eb3e22fe7 = h_a8f2b08af1;
+        let k_4eb3e32fe7 = h_8dc03a364c;
+        let k_4eb3e42fe7 = h_0197dd2d67;
+        let k_4eb3e52fe7 = h_f2e07d79a6;
+        let h_57075ad057 = T::c(0.02857142857142857) * h_fa13debbae;
+        let h_fb52cca636 = T::c(-0.15) * h_ea1aa03cb4;
+        let h_78885adf0e = h_57075ad057 + h_fb52cca636;
+        let h_6352d018a8 = h_78885adf0e * ramp_length;
+        let h_992834adcb = T::c(0.25) * h_9826bfc815;
+        let h_8600bb2afe = h_992834adcb + h_c82f93a67e;
+        let h_b945f54628 = h_7a402b5b5c * h_8600bb2afe;
+        let h_21e9131ee1 = h_6352d018a8 + h_b945f54628;
+        let h_6bfd74116e = h_21e9131ee1 * ramp_length;
+        let h_2fe7a21e32 = T::c(-0.35) * h_88d4395d2b;
+        let h_dc84dc7e61 = T::c(0.07142857142857142) * h_4b2426215e;
+        let h_059986bb5c = h_2fe7a21e32 + h_dc84dc7e61;
+        let h_565b00d80b = h_059986bb5c * ramp_support;
+        let h_f2d6720dbc = T::c(0.65) * h_20c3b130d2;
+        let h_303407a5c6 = h_565b00d80b + h_f2d6720dbc;
+        let h_a51d3a5309 = h_303407a5c6 * ramp_support;
+        let h_7af6c9b1a8 = h_0fe3a8301a + h_a51d3a5309;
+        let h_570cae717b = h_43138696bd * h_7af6c9b1a8;
+        let h_00e023eed4 = h_1c6304b33a + h_570cae717b;
+        let h_99712ac21a = h_00e023eed4 * h_8dbed87d34;
+        let h_0c2195e5c8 = h_6bfd74116e + h_99712ac21a;
+        let k_4f762597a4 = h_0c2195e5c8;
+        let h_3b44bf06ad = h_4b4b000796 * h_64a3138809;
+        let h_e29e5471fc = h_36da30f946 * h_e3403376eb;
+        let h_f3303f1ec4 = h_3b44bf06ad + h_e29e5471fc;
+        let h_e4ae3883c7 = h_f3303f1ec4 * ramp_length;
+        let k_4f9105feed = h_e4ae3883c7;
+        let h_2205ca2d11 = h_127f086311 * h_c0a22ca4b2;
+        let k_4fab22b1ad = h_2205ca2d11;
+        let k_4fd399ed6f = h_87204cbcf8;
+        let h_985da6ddd4 = T::c(0.007142857142857143) * h_98215528fe;
+        let k_50042f4fab = h_985da6ddd4;
+        let k_50134b7f9d = h_87204cbcf8;
+        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
+        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
+        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
+        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
+        let k_50a048898c = h_6ed93613c2;
+        let k_516b8d4273 = h_5e1318094d;
+        let h_fda7dc28f5 = h_98215528fe * pivot_x;
+        let h_569ff8d0b6 = h_1aba44d3f1 + h_fda7dc28f5;
+        let h_c4d4d1426f = gravity * h_7f5bd80982;
+        let h_2c570fe538 = h_569ff8d0b6 + h_c4d4d1426f;
+        let k_5183c758dd = h_2c570fe538;
+        let h_ac4c4c3215 = h_5e862e711c + h_98215528fe;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
+        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
+        let h_d2112792d6 = gravity * h_740f732f7b;
+        let h_c4e39920a6 = h_ac4c4c3215 + h_d2112792d6;
+        let k_5183c858dd = h_c4e39920a6;
+        let h_2c3b8cd38e = T::c(0.25) * h_cfab577f6f;
+        let h_35e3170d02 = h_36d354f946 * h_9f39f93aa0;
+        let h_7b1cac7bca = h_445caeecce * h_475b0c0bd9;
+        let h_1a98f838ba = h_64aa0f8809 * h_702dba6992;
+        let h_f3c5a2489d = -(h_5d75f4917a);
+        let h_2df0fd391b = h_1a98f838ba + h_f3c5a2489d;
+        let h_b69842ef3e = h_2df0fd391b * ramp_length;
+        let h_5aa6e5a4a2 = h_7b1cac7bca + h_b69842ef3e;
+        let h_c08e79e442 = h_5aa6e5a4a2 * ramp_length;
+        let h_9569bc4986 = h_35e3170d02 + h_c08e79e442;
+        let h_b36dc0e056 = h_9569bc4986 * ramp_length;
+        let h_8d56e91915 = h_2c3b8cd38e + h_b36dc0e056;
+        let k_5186b7ebb5 = h_8d56e91915;
+        let k_52794f376f = h_3f56d15328;
+        let k_527958376f = h_c506bd4d2e;
+        let k_527959376f = h_a803f328f0;
+        let k_52795a376f = h_c9bdc84d9f;
+        let k_52795b376f = h_e70cad1b06;
+        let h_b58b88c0eb = -(h_c57cd3ecdd);
+        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
+        let k_52a25929f8 = h_a6ae022208;
+        let h_394ec4bb72 = h_ad66559279 * h_f8cff2ec95;
+        let k_533668fd4a = h_394ec4bb72;
+        let h_5023122378 = h_5bde4a036f * ramp_support;
+        let h_3afd6f8c96 = h_5023122378 + h_f5d6a699f0;
+        let h_c8ad3c4ac8 = h_3afd6f8c96 * h_f8cff2ec95;
+        let k_533669fd4a = h_c8ad3c4ac8;
+        let h_63048a02ad = h_d60da1bc0a * h_f8cff2ec95;
+        let k_53366afd4a = h_63048a02ad;
+        let h_0da82e801e = T::c(-8.342857142857143) * h_d16e7331ff;
+        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
+        let h_d0c34cee5a = T::c(-12.0) * h_c550b291d2;
+        let h_96da19612f = h_469b1f611c + h_d0c34cee5a;
+        let h_aaaed20c07 = h_96da19612f * ramp_support;
+        let h_30bce37cff = h_0da82e801e + h_aaaed20c07;
+        let h_79ae0a9bbd = h_30bce37cff * h_f8cff2ec95;
+        let k_53366bfd4a = h_79ae0a9bbd;
+        let h_4f7209f54d = h_a699831094 * h_f8cff2ec95;
+        let k_53366efd4a = h_4f7209f54d;
+        let h_660b979ca8 = T::c(69.14285714285714) * h_919cbba54a;
+        let h_9b098ccacf = T::c(-69.14285714285714) * h_c550b291d2;
+        let h_87aec21ed4 = h_660b979ca8 + h_9b098ccacf;
+        let h_4e569f70e8 = h_87aec21ed4 * ramp_support;
+        let h_e3ec8b679f = T::c(-32.34285714285714) * h_d16e7331ff;
+        let h_2646b2eb91 = h_4e569f70e8 + h_e3ec8b679f;
+        let h_f8127b10a5 = h_2646b2eb91 * h_f8cff2ec95;
+        let k_533675fd4a = h_f8127b10a5;
+        let k_53cfebd969 = h_8cf89c6b89;
+        let k_541d226929 = h_e78d1b22dc;
+        let k_546c5f8baa = h_97e604a594;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_55818fb105 = h_e4ae3883c7;
+        let k_560dabe499 = h_3f56d15328;
+        let k_560dace499 = h_c506bd4d2e;
+        let k_560dade499 = h_a803f328f0;
+        let k_560daee499 = h_c9bdc84d9f;
+        let k_560dafe499 = h_e70cad1b06;
+        let k_562922dd78 = h_ccbed13ec8;
+        let k_56da3c9c18 = h_c3fdea705f;
+        let h_33b48dce0a = h_c0a22ca4b2 * h_c60513a043;
+        let k_56f351b1b1 = h_33b48dce0a;
+        let h_127be00d28 = T::c(-1.5) * h_21e884bf55;
+        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
+        let h_1be4e63825 = h_127be00d28 + h_961da65bd6;
+        let h_53bf618d66 = h_1be4e63825 * h_8dbed87d34;
+        let h_1240b35245 = h_9826bfc815 * h_e5dce690ee;
+        let h_74837c6c85 = h_1240b35245 + h_82e059cd1e;
+        let h_1ed1805e77 = h_74837c6c85 * h_7a402b5b5c;
+        let h_51eba18172 = T::c(-1.25) * h_6223989564;
+        let h_7331cdbea5 = T::c(0.3) * h_0db17a57a3;
+        let h_c9bd752c05 = h_51eba18172 + h_7331cdbea5;
+        let h_aaf1fc9b60 = h_c9bd752c05 * ramp_length;
+        let h_08246be6c0 = h_1ed1805e77 + h_aaf1fc9b60;
+        let h_8d8108e961 = h_08246be6c0 * ramp_length;
+        let h_fbf918476e = h_53bf618d66 + h_8d8108e961;
+        let h_9ce481e076 = h_fbf918476e * ramp_length;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_8877dea659 = T::c(-0.05) * h_a10daae97e;
+        let h_8c00b56729 = h_7b7132dfb7 + h_8877dea659;
+        let h_f4aee3e86a = h_77c8e3be9f * h_8c00b56729;
+        let h_307abaef14 = h_5e2f11d8b8 + h_f4aee3e86a;
+        let h_fb9d0798c1 = h_307abaef14 * h_5259e7fcd5;
+        let h_995bfa4f4e = h_9ce481e076 + h_fb9d0798c1;
+        let k_580851470b = h_995bfa4f4e;
+        let h_be0ea790d5 = h_1fee1cc90a * h_5065669212;
+        let k_583ab465ed = h_be0ea790d5;
+        let k_5851e2b870 = h_3312c6de65;
+        let k_58a17207a1 = h_ccbed13ec8;
+        let k_58bf854d3f = h_d4a6dcbdd3;
+        let k_5942265275 = h_97e604a594;
+        let h_7dcf17f389 = T::c(0.004761904761904762) * h_a42b851733;
+        let h_d8696faea0 = T::c(-0.03333333333333333) * h_a82e457895;
+        let h_3b47ea7fb9 = h_d8696faea0 + h_fcad23b52c;
+        let h_9365c266b7 = h_3b47ea7fb9 * h_8dbed87d34;
+        let h_f77879916e = h_7dcf17f389 + h_9365c266b7;
+        let k_5a4bbc55ba = h_f77879916e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
+        let k_5bca342ef8 = h_1c4b5e3c9c;
+        let k_5c29dcf020 = h_985da6ddd4;
+        let k_5c50629770 = h_33b48dce0a;
+        let k_5c6da06916 = h_a435c07e4d;
+        let k_5c6da16916 = h_a435c07e4d;
+        let k_5c6da26916 = h_a435c07e4d;
+        let k_5c6da36916 = h_a435c07e4d;
+        let k_5c6da46916 = h_3fbca03b1d;
+        let k_5c6da56916 = h_49ef634b61;
+        let k_5c9ccc8ec3 = h_86e8a37c3d;
+        let k_5c9cd18ec3 = h_a4c30001ef;
+        let k_5c9cd28ec3 = h_a5e9bc5790;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let h_d7025575e3 = h_82828b345f * h_c0a22ca4b2;
+        let k_5dd2201d9b = h_d7025575e3;
+        let k_5e527da0e1 = h_86e8a37c3d;
+        let k_5e528aa0e1 = h_a4c30001ef;
+        let k_5e528ba0e1 = h_a5e9bc5790;
+        let k_5e656c378b = h_d4a6dcbdd3;
+        let k_5e6fb11a00 = h_36abd30ada;
+        let k_5edd6c1434 = h_995bfa4f4e;
+        let h_0ce92ac550 = T::c(-0.05714285714285714) * h_9ffefc4aa0;
+        let h_c8185e7f50 = T::c(0.03333333333333333) * h_87d2343fff;
+        let h_cb0e9f6cb2 = h_0ce92ac550 + h_c8185e7f50;
+        let h_948aab0801 = h_cb0e9f6cb2 * ramp_support;
+        let h_06dc01b7d1 = T::c(0.016666666666666666) + h_948aab0801;
+        let h_e449fa2e84 = h_06dc01b7d1 * h_7a402b5b5c;
+        let k_5eee3e453d = h_e449fa2e84;
+        let h_ab9cc9eb5d = h_0b2ba58738 * h_c0a22ca4b2;
+        let h_240ed6eea5 = h_a6d65e1802 * h_c0a22ca4b2;
+        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
+        let h_9124b23d97 = T::c(-18.0) * h_5ddcd9e367;
+        let h_0aafcb5a06 = h_c0a22ca4b2 * h_fe0fbf578a;
+        let h_c24c8a8e21 = T::c(6.0) * h_0aafcb5a06;
+        let h_4127662e63 = h_9124b23d97 + h_c24c8a8e21;
+        let h_5938f4f6f4 = h_4127662e63 * ramp_length;
+        let h_d1a71812e3 = h_240ed6eea5 + h_5938f4f6f4;
+        let h_ef6e7666da = h_d1a71812e3 * ramp_length;
+        let h_518ffd80bc = h_ab9cc9eb5d + h_ef6e7666da;
+        let k_5f2274b1b5 = h_518ffd80bc;
+        let k_5f8ecbbe60 = h_d126934855;
+        let k_5f955aeb1f = h_47e0b44f07;
+        let k_5fc98cb69c = h_b842e299f9;
+        let k_5fed8ab96f = h_f43f9290eb;
+        let k_6033f66009 = h_7f6c39b80a;
+        let k_6034036009 = h_02091c614e;
+        let k_60b17fa53c = h_b38bf18f49;
+        let k_60e5ca7a14 = h_3ae210fbb3;
+        let h_f397c19830 = T::c(-0.007142857142857143) * h_98215528fe;
+        let k_6166cb24f0 = h_f397c19830;
+        let h_fa624ea1a5 = T::c(-0.25) * h_fa13debbae;
+        let h_ae46332b46 = h_ea1aa03cb4 + h_fa624ea1a5;
+        let h_4eeb3851e5 = h_ae46332b46 * ramp_length;
+        let h_9874a0d245 = h_7a402b5b5c * h_8022c09fa5;
+        let h_3080be3cbe = h_4eeb3851e5 + h_9874a0d245;
+        let h_41c8f2cda9 = h_3080be3cbe * ramp_length;
+        let h_bd56b31807 = h_82ac9e4b76 * h_8dbed87d34;
+        let h_95aaef7861 = h_41c8f2cda9 + h_bd56b31807;
+        let h_1c8e10d9cf = h_95aaef7861 * ramp_length;
+        let h_78e011108e = h_7a402b5b5c * h_c738b73b74;
+        let h_d5aba5c233 = T::c(-0.25) * h_78e011108e;
+        let h_bc60080e38 = h_1c8e10d9cf + h_d5aba5c233;
+        let k_61a63ffe87 = h_bc60080e38;
+        let k_61d38f1426 = h_5b14a96150;
+        let h_9d2cfe022c = h_2429103298 * h_36da30f946;
+        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
+        let h_a3938fb59b = h_9d2cfe022c + h_f65318dc4e;
+        let h_b222cb8f18 = h_a3938fb59b * ramp_length;
+        let k_62028b53d4 = h_b222cb8f18;
+        let k_624e53aa62 = h_c506bd4d2e;
+        let k_624e54aa62 = h_a803f328f0;
+        let k_624e55aa62 = h_c9bdc84d9f;
+        let k_624e56aa62 = h_e70cad1b06;
+        let k_624e62aa62 = h_3f56d15328;
+        let k_629be3e8ea = h_843ce7b402;
+        let k_633233f381 = h_afcac5950b;
+        let k_633235f381 = h_a8f2b08af1;
+        let h_510b80a198 = h_3afd6f8c96 * h_c0a22ca4b2;
+        let k_633236f381 = h_510b80a198;
+        let k_633237f381 = h_e59b7fdadf;
+        let h_97ce3821b7 = T::c(-7.2) * h_d16e7331ff;
+        let h_d02440e7c9 = h_97ce3821b7 + h_aaaed20c07;
+        let h_bf7e26b24f = h_c0a22ca4b2 * h_d02440e7c9;
+        let k_633238f381 = h_bf7e26b24f;
+        let h_8ff71ded2f = h_30bce37cff * h_c0a22ca4b2;
+        let k_63323af381 = h_8ff71ded2f;
+        let k_6343686146 = h_cde47377ce;
+        let k_6359dcd9f7 = h_e4ae3883c7;
+        let k_63a6059774 = h_518ffd80bc;
+        let k_63ec28d1d5 = h_b5a04525bc;
+        let k_63fd01cd5e = h_42fdd3beb0;
+        let k_6412ce6dc0 = h_154794e030;
+        let k_6431512996 = h_10d479e91b;
+        let h_02768a54b2 = T::c(16.34285714285714) * h_d16e7331ff;
+        let h_0dc1d33c5f = T::c(32.8) * h_c550b291d2;
+        let h_769ecf0155 = T::c(-32.8) * h_919cbba54a;
+        let h_be447aa04d = h_0dc1d33c5f + h_769ecf0155;
+        let h_8e8057de6e = h_be447aa04d * ramp_support;
+        let h_6986a4f7cc = h_02768a54b2 + h_8e8057de6e;
+        let h_1cc4973eae = h_6986a4f7cc * h_c0a22ca4b2;
+        let k_644571e96b = h_1cc4973eae;
+        let h_6ce9316fac = T::c(-0.08333333333333333) * h_3fd29b0266;
+        let h_c407f865c1 = h_567d334839 + h_6ce9316fac;
+        let k_6472e3e397 = h_c407f865c1;
+        let k_64bf1f8d5f = h_eacbd9fbc7;
+        let k_6505727b01 = h_e78d1b22dc;
+        let k_65bcc7a525 = h_e4ae3883c7;
+        let k_65de8cc44d = h_6993fb5a90;
+        let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
+        let h_f8b99f549b = h_5b284eecd1 * h_b9ca03f5c8;
+        let h_a659f85b94 = h_a237d0d9f4 + h_f8b99f549b;
+        let h_8c8270c56f = h_a659f85b94 * ramp_support;
+        let h_c279326496 = h_8c8270c56f + h_b9ca03f5c8;
+        let h_18f1e220e8 = h_77c8e3be9f * h_c279326496;
+        let h_565c8f24d6 = h_18f1e220e8 + h_5e2f11d8b8;
+        let h_a117d1ef92 = h_5259e7fcd5 * h_565c8f24d6;
+        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
+        let h_ed44e29ab7 = T::c(1.8) * h_3708d58b00;
+        let h_da1b836c34 = h_647ff02d98 + h_ed44e29ab7;
+        let h_583b89f25b = h_77c8e3be9f * h_da1b836c34;
+        let h_fa6ddf0456 = h_583b89f25b + h_961da65bd6;
+        let h_5cfc890656 = h_8dbed87d34 * h_fa6ddf0456;
+        let h_0473354a60 = T::c(4.0) * h_b9ca03f5c8;
+        let h_144e679fca = T::c(-4.5) * h_3708d58b00;
+        let h_7631ed8fe0 = h_0473354a60 + h_144e679fca;
+        let h_ae5308c77f = h_7631ed8fe0 * h_77c8e3be9f;
+        let h_bfb8ec5091 = h_82e059cd1e + h_ae5308c77f;
+        let h_512125e313 = h_7a402b5b5c * h_bfb8ec5091;
+        let h_8b56630992 = T::c(-2.5) * h_b9ca03f5c8;
+        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
+        let h_a504fc1c25 = h_8b56630992 + h_e61e23fc90;
+        let h_62b922e28a = h_8dbed87d34 * h_a504fc1c25;
+        let h_28ff963238 = T::c(1.8) * h_2818009615;
+        let h_40f262c39a = T::c(-0.3) * h_8ecb03c9dd;
+        let h_d3dbfe38fd = h_28ff963238 + h_40f262c39a;
+        let h_77d06dd809 = h_d3dbfe38fd * ramp_length;
+        let h_f9b091ef19 = T::c(0.6) * h_b9ca03f5c8;
+        let h_bbafe2d192 = h_144e679fca + h_f9b091ef19;
+        let h_aa708e5c71 = h_7a402b5b5c * h_bbafe2d192;
+        let h_0809d98341 = h_77d06dd809 + h_aa708e5c71;
+        let h_ae0eb45e42 = h_0809d98341 * ramp_length;
+        let h_2c1019fc99 = h_62b922e28a + h_ae0eb45e42;
+        let h_84924372fc = h_2c1019fc99 * ramp_length;
+        let h_b0e0e2d1e6 = h_512125e313 + h_84924372fc;
+        let h_ac08a9f362 = h_b0e0e2d1e6 * ramp_length;
+        let h_ff4c12ea50 = h_5cfc890656 + h_ac08a9f362;
+        let h_df27da0a1e = h_ff4c12ea50 * ramp_length;
+        let h_1d6099f066 = h_a117d1ef92 + h_df27da0a1e;
+        let k_6640df3c58 = h_1d6099f066;
+        let k_672b28d3ba = h_e698b8135e;
+        let k_67cc5bc4e6 = h_bdf98313e2;
+        let k_67faa1fff8 = h_6683fd2c14;
+        let k_681a0d1d38 = h_2ff2984a84;
+        let h_3b802b0135 = T::c(4.357142857142857) * h_4d871a1d24;
+        let h_5ec17ac966 = T::c(-1.9642857142857142) * h_914f1c2ba3;
+        let h_9ca1403149 = T::c(0.35714285714285715) * h_2d8a4717d3;
+        let h_ef2a6652a0 = h_5ec17ac966 + h_9ca1403149;
+        let h_e1e0756430 = h_ef2a6652a0 * ramp_support;
+        let h_22b33c06b5 = h_3b802b0135 + h_e1e0756430;
+        let h_61a6e4e77b = h_22b33c06b5 * ramp_support;
+        let h_d221b87981 = T::c(-4.85) * h_88d4395d2b;
+        let h_addc2e96c2 = h_61a6e4e77b + h_d221b87981;
+        let h_1b8c7033fe = h_addc2e96c2 * ramp_support;
+        let h_29a1ed19b1 = T::c(2.65) * h_20c3b130d2;
+        let h_253942fad2 = h_1b8c7033fe + h_29a1ed19b1;
+        let h_b87b24c596 = h_253942fad2 * ramp_support;
+        let h_e4cc108ea3 = h_0fe3a8301a + h_b87b24c596;
+        let h_0112856501 = h_43138696bd * h_e4cc108ea3;
+        let h_86260b7bd7 = T::c(-0.03571428571428571) * h_6a512a8187;
+        let h_9975a5b405 = h_0112856501 + h_86260b7bd7;
+        let h_2ff377430f = h_8dbed87d34 * h_9975a5b405;
+        let h_899303b37b = T::c(-0.10714285714285714) * h_9826bfc815;
+        let h_6a3e103302 = h_5bcc449c15 + h_899303b37b;
+        let h_72fa0f1aaf = h_6a3e103302 * h_7a402b5b5c;
+        let h_ad625d4ec3 = T::c(0.06428571428571428) * h_ea1aa03cb4;
+        let h_e13dc1d9ae = T::c(-0.007142857142857143) * h_fa13debbae;
+        let h_a11d4cf4d1 = h_ad625d4ec3 + h_e13dc1d9ae;
+        let h_994da95036 = h_a11d4cf4d1 * ramp_length;
+        let h_571b3bd83f = h_72fa0f1aaf + h_994da95036;
+        let h_f885d7bcab = h_571b3bd83f * ramp_length;
+        let h_c9bf741013 = h_2ff377430f + h_f885d7bcab;
+        let k_687fe09c6c = h_c9bf741013;
+        let k_68c5530fcd = h_e159fb2b95;
+        let k_68c5560fcd = h_536bd48556;
+        let k_691422cc40 = h_f43f9290eb;
+        let k_692fda2696 = h_39d5a05630;
+        let h_975868af1e = h_1fee1cc90a * h_abde81b3c9;
+        let h_b64f1e9fa7 = T::c(-0.3333333333333333) * h_36da30f946;
+        let h_2a23f1a9ef = h_975868af1e + h_b64f1e9fa7;
+        let k_69ac69f511 = h_2a23f1a9ef;
+        let k_6ad6239f71 = h_faaca557b1;
+        let k_6ba29d0cb2 = h_2ff2984a84;
+        let k_6ba99c3cee = h_1b40491d85;
+        let k_6be54b776e = h_0f158afe3b;
+        let k_6d608cfb59 = h_9c9b9c1218;
+        let k_6dd3d8ea30 = h_6993fb5a90;
+        let k_6e5434977a = h_57029cca58;
+        let k_6e6828019d = h_43bde59b47;
+        let h_0d51e0f686 = T::c(0.014285714285714285) * h_64a3138809;
+        let k_6eb7c37eae = h_0d51e0f686;
+        let h_62b44edc0c = T::c(-0.05) * h_daab0b4227;
+        let h_85f6ca85e4 = h_62b44edc0c + h_b945f54628;
+        let h_0d2a05c044 = h_85f6ca85e4 * ramp_length;
+        let h_0ab95172fd = T::c(-0.16666666666666666) * h_50ff316469;
+        let h_30df35cf1b = T::c(-0.5) * h_de8d3fc6c2;
+        let h_1389b18e03 = T::c(0.05) * h_65634dd655;
+        let h_ddc093ffee = T::c(-0.25) * h_20c3b130d2;
+        let h_c069f14d36 = h_1389b18e03 + h_ddc093ffee;
+        let h_95cb5cd641 = h_c069f14d36 * ramp_support;
+        let h_8a75f7120d = h_8d5fe30bb8 + h_95cb5cd641;
+        let h_34d3e7166c = h_8a75f7120d * ramp_support;
+        let h_d53019a6a5 = h_30df35cf1b + h_34d3e7166c;
+        let h_927a0aaed4 = h_d53019a6a5 * ramp_support;
+        let h_e36acc1af9 = h_0ab95172fd + h_927a0aaed4;
+        let h_1409312b80 = h_e36acc1af9 * ramp_support;
+        let h_778f7dfc8b = h_1409312b80 + h_1c6304b33a;
+        let h_e30d529e39 = h_778f7dfc8b * h_8dbed87d34;
+        let h_80c4a8f204 = h_0d2a05c044 + h_e30d529e39;
+        let k_6ee3ae054d = h_80c4a8f204;
+        let k_6fa6e0a04a = h_02dd399c89;
+        let k_6fa6e2a04a = h_a4c30001ef;
+        let h_8bdd12c558 = T::c(-0.002380952380952381) * h_6a512a8187;
+        let h_5b45facf18 = h_75acca30bb + h_8bdd12c558;
+        let h_3892246ec8 = h_5b45facf18 * ramp_mass_per_length;
+        let h_e8dd1eaa61 = T::c(-0.009523809523809525) * h_264ef73c51;
+        let h_47f226a83a = h_3892246ec8 + h_e8dd1eaa61;
+        let h_4143c24647 = h_47f226a83a * ramp_length;
+        let h_adf7206383 = T::c(-0.06666666666666667) * h_9826bfc815;
+        let h_e855cb029e = h_5bcc449c15 + h_adf7206383;
+        let h_ceb8754c27 = h_9dcd04426b * h_e855cb029e;
+        let h_6a30f6f2ff = h_4143c24647 + h_ceb8754c27;
+        let h_2a15da0940 = h_6a30f6f2ff * ramp_length;
+        let h_0458c92d54 = T::c(-0.06666666666666667) * h_88d4395d2b;
+        let h_3e1a9d2a39 = T::c(-0.009523809523809525) * h_300e55acc4;
+        let h_c6c1c710ed = T::c(0.04285714285714286) * h_4d871a1d24;
+        let h_34e7e8038a = h_3e1a9d2a39 + h_c6c1c710ed;
+        let h_8e11e498fd = h_34e7e8038a * ramp_support;
+        let h_49a0bee6af = h_0458c92d54 + h_8e11e498fd;
+        let h_6cc993857d = h_49a0bee6af * ramp_support;
+        let h_853269a9bc = h_6cc993857d + h_8ba5a874c1;
+        let h_77c67da9ef = h_77c8e3be9f * h_853269a9bc;
+        let h_f083419056 = T::c(0.03333333333333333) * h_de8d3fc6c2;
+        let h_f52f6a1d1c = h_77c67da9ef + h_f083419056;
+        let h_5fa85a55f7 = h_77c8e3be9f * h_f52f6a1d1c;
+        let h_432c2c6059 = h_5fa85a55f7 + h_abf6941812;
+        let h_698056f236 = h_432c2c6059 * h_b04482ee9e;
+        let h_3a73ba1af6 = h_2a15da0940 + h_698056f236;
+        let k_6fa6e3a04a = h_3a73ba1af6;
+        let k_6fa6e4a04a = h_c506bd4d2e;
+        let k_6fa6efa04a = h_89566378e8;
+        let k_6fd08b6409 = h_f43f9290eb;
+        let k_6fd08c6409 = h_09d9dfc622;
+        let k_6fd08d6409 = h_f43f9290eb;
+        let k_6fd08e6409 = h_09d9dfc622;
+        let k_6fd08f6409 = h_450b39f902;
+        let k_6fe0e2cbc9 = h_6993fb5a90;
+        let k_707c72d792 = h_f8db4b390a;
+        let k_70e659edaa = h_e0137e3883;
+        let k_70e65bedaa = h_ce0c3f3b29;
+        let k_70e65cedaa = h_3a73ba1af6;
+        let k_70e65eedaa = h_97b0ffe6f3;
+        let k_7209ef9df8 = h_7c566a70ea;
+        let k_725ce46926 = h_e48688fdfe;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
+        let k_726c3dafea = h_e48d826f7f;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let k_7378362581 = h_17844ed0d1;
+        let k_73b7f92bd5 = h_eacbd9fbc7;
+        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
+        let k_745805888e = h_66bb09a098;
+        let h_2e2406c228 = T::c(-0.07142857142857142) * h_9ffefc4aa0;
+        let h_ee2a4c06b9 = T::c(0.10952380952380952) * h_87d2343fff;
+        let h_46946e6955 = h_2e2406c228 + h_ee2a4c06b9;
+        let h_b95b803911 = h_46946e6955 * ramp_support;
+        let h_99b49ed19d = T::c(0.01904761904761905) + h_b95b803911;
+        let h_8002cde397 = h_7a402b5b5c * h_99b49ed19d;
+        let k_759f008893 = h_8002cde397;
+        let k_75d2ac732b = h_36abd30ada;
+        let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
+        let k_75dc4cd170 = h_9e77c3aef0;
+        let k_75fee6634a = h_e78d1b22dc;
+        let k_7627af67f1 = h_0498f3f8a7;
+        let k_766bd36bab = h_4f7209f54d;
+        let k_766bd56bab = h_394ec4bb72;
+        let k_766bd66bab = h_c8ad3c4ac8;
+        let h_7634610eb6 = h_c3adbe7d8a * h_f8cff2ec95;
+        let k_766bd76bab = h_7634610eb6;
+        let h_9e4893eec3 = h_d02440e7c9 * h_f8cff2ec95;
+        let k_766bd86bab = h_9e4893eec3;
+        let k_766bda6bab = h_79ae0a9bbd;
+        let k_768357977f = h_2205ca2d11;
+        let k_777bc063f0 = h_e449fa2e84;
+        let h_78f03a322b = h_5aa490c207 * h_c0a22ca4b2;
+        let k_77da37cabe = h_78f03a322b;
+        let k_7866e00eda = h_9e77c3aef0;
+        let h_7a43cd342c = T::c(-0.01904761904761905) * h_1fee1cc90a;
+        let h_2b4f3c05d2 = T::c(-0.06666666666666667) * h_3211f27028;
+        let h_cd97d70196 = T::c(0.06666666666666667) + h_2b4f3c05d2;
+        let h_a630db60ea = h_9dcd04426b * h_cd97d70196;
+        let h_b6e746f5f5 = h_7a43cd342c + h_a630db60ea;
+        let k_786c50beee = h_b6e746f5f5;
+        let h_6b05d97317 = T::c(0.009523809523809525) * h_9dcd04426b;
+        let h_4679d453a6 = h_6b05d97317 + h_d3fc2de2c2;
+        let k_786c51beee = h_4679d453a6;
+        let h_53ffb8b455 = T::c(0.01904761904761905) * h_3211f27028;
+        let h_6f8c422587 = T::c(-0.01904761904761905) + h_53ffb8b455;
+        let h_431ec88aea = h_6f8c422587 * h_9dcd04426b;
+        let h_12724e011f = h_31dd5b35e7 + h_431ec88aea;
+        let k_786c52beee = h_12724e011f;
+        let h_105f49a050 = T::c(-0.006349206349206349) * h_9dcd04426b;
+        let h_e250da7ef8 = T::c(0.0031746031746031746) * h_1fee1cc90a;
+        let h_21f37503bf = h_105f49a050 + h_e250da7ef8;
+        let k_786c5bbeee = h_21f37503bf;
+        let k_7942dfe173 = h_80c4a8f204;
+        let k_79ac8fede4 = h_367da36714;
+        let k_79af5efc44 = h_d4a6dcbdd3;
+        let k_79eb48883d = h_4098492cd5;
+        let k_7a69981450 = h_995bfa4f4e;
+        let k_7abc2b1c3b = h_c8ad3c4ac8;
+        let h_506efd4f65 = h_eb1f1b2607 * h_f8cff2ec95;
+        let k_7abc2e1c3b = h_506efd4f65;
+        let h_70141b43a5 = h_bd6a2566c8 * ramp_support;
+        let h_480d156043 = T::c(12.0) * h_70141b43a5;
+        let h_f804c9f4cf = T::c(-24.0) * h_b9ca03f5c8;
+        let h_6b9df272b3 = h_480d156043 + h_f804c9f4cf;
+        let h_0f6ed4903c = h_6b9df272b3 * ramp_support;
+        let h_039c3be0ec = h_070fe96fbf + h_0f6ed4903c;
+        let h_6d2c866140 = h_039c3be0ec * h_f8cff2ec95;
+        let h_e8ffbf0656 = T::c(-36.0) * h_3708d58b00;
+        let h_60f983a7ad = h_a724a3c1dc + h_e8ffbf0656;
+        let h_0b17030d8b = h_60f983a7ad * h_f8cff2ec95;
+        let h_31841900df = T::c(-12.0) * h_4cb8abc5c9;
+        let h_c2441fda7a = T::c(36.0) * h_916001e609;
+        let h_0de7e8e5a6 = h_31841900df + h_c2441fda7a;
+        let h_d3cda9e46f = h_0de7e8e5a6 * ramp_length;
+        let h_ffded63aba = h_0b17030d8b + h_d3cda9e46f;
+        let h_809fd00625 = h_ffded63aba * ramp_length;
+        let h_7d0c4bdf02 = h_6d2c866140 + h_809fd00625;
+        let k_7abc2f1c3b = h_7d0c4bdf02;
+        let k_7abc301c3b = h_506efd4f65;
+        let k_7abc311c3b = h_c8ad3c4ac8;
+        let h_3f0503d6f1 = h_176671318d * h_f8cff2ec95;
+        let h_ac7529ec3f = h_0be3470786 * h_a71708ddc4;
+        let h_e1d15186d4 = h_3f0503d6f1 + h_ac7529ec3f;
+        let k_7abc341c3b = h_e1d15186d4;
+        let h_4b18bae3b6 = T::c(-0.014285714285714285) * h_a42b851733;
+        let h_69c2799a26 = T::c(0.03571428571428571) * h_3fd29b0266;
+        let h_c956782c9b = h_4b18bae3b6 + h_69c2799a26;
+        let k_7ad57edcda = h_c956782c9b;
+        let k_7b22dced88 = h_cf0afe2af0;
+        let k_7b308a075e = h_97e604a594;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_7b95632626 = h_3a06a777b5;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7b9faf94cc = h_36abd30ada;
+        let k_7bb1ad1473 = h_e2ab5a7306;
+        let k_7be4bf5857 = h_bdf98313e2;
+        let k_7bfce608ee = h_2783b8a5f5;
+        let k_7bfce708ee = h_b842e299f9;
+        let k_7bfce908ee = h_b842e299f9;
+        let k_7bfcec08ee = h_2783b8a5f5;
+        let k_7ceb284ab0 = h_451f39ec2a;
+        let k_7d3446143a = h_e79b9e4f87;
+        let h_2a4a9dc8ad = T::c(-0.05476190476190476) * h_87d2343fff;
+        let h_5fdbe2c7f3 = T::c(0.03571428571428571) * h_9ffefc4aa0;
+        let h_dcbdeb2ff3 = h_2a4a9dc8ad + h_5fdbe2c7f3;
+        let h_690fe7e240 = h_dcbdeb2ff3 * ramp_support;
+        let h_19d404bfe5 = T::c(-0.009523809523809525) + h_690fe7e240;
+        let h_f65ca5917a = h_19d404bfe5 * h_7a402b5b5c;
+        let k_7dc07bec8d = h_f65ca5917a;
+        let k_7e2311ae86 = h_f6dd695b93;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let k_7f736f19c9 = h_bdf98313e2;
+        let k_7f74203e67 = h_e7a40beead;
+        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
+        let k_7f74213e67 = h_2dc450f8db;
+        let k_7f74223e67 = h_e7a40beead;
+        let k_7f74233e67 = h_3c745230b2;
+        let k_7f742f3e67 = h_2dc450f8db;
+        let k_7f9bd1d609 = h_3d7bffe549;
+        let k_7fbd6549d3 = h_8d56e91915;
+        let k_815a55e0a3 = h_0f158afe3b;
+        let h_66f3e82c0e = h_8fb61d33fd * h_c0a22ca4b2;
+        let k_825030b1c9 = h_66f3e82c0e;
+        let k_8278c69f43 = h_886797d56e;
+        let k_833477d0ab = h_4f7209f54d;
+        let h_8eeb794f69 = T::c(-4.0) * h_18d84ec9b9;
+        let k_83347cd0ab = h_8eeb794f69;
+        let h_2663a57c48 = h_53a2e16729 * h_f8cff2ec95;
+        let k_833480d0ab = h_2663a57c48;
+        let k_833481d0ab = h_4f7209f54d;
+        let k_833482d0ab = h_2663a57c48;
+        let k_833483d0ab = h_e1d15186d4;
+        let h_21b536a3ca = gravity * turret_mass;
+        let k_83707ffca4 = h_21b536a3ca;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
+        let k_837080fca4 = h_44101bc23a;
+        let k_83aebaf72f = h_43bde59b47;
+        let h_6f6f77d70e = h_1927cf0aae * h_1fee1cc90a;
+        let h_e99955bd98 = T::c(0.3333333333333333) * h_36d354f946;
+        let h_b3b96abcde = h_6f6f77d70e + h_e99955bd98;
+        let k_83e8d07b3a = h_b3b96abcde;
+        let h_67d7ac4104 = T::c(0.09134199134199134) * h_9ffefc4aa0;
+        let h_b0d47457cb = T::c(-0.13174603174603175) * h_87d2343fff;
+        let h_b9a25e2da4 = h_67d7ac4104 + h_b0d47457cb;
+        let h_1e3dd077f3 = h_b9a25e2da4 * ramp_support;
+        let h_98aea97a55 = T::c(-0.023665223665223667) + h_1e3dd077f3;
+        let h_126df012be = h_7a402b5b5c * h_98aea97a55;
+        let k_8504562786 = h_126df012be;
+        let k_85297f6c7a = h_a5e9bc5790;
+        let k_853aa87b41 = h_0c2195e5c8;
+        let k_85a77af39c = h_14e6468faf;
+        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let k_86150b2d27 = h_80537bf44e;
+        let k_865bd533b8 = h_d126934855;
+        let k_875d582203 = h_c22c8cee92;
+        let k_875d612203 = h_ef2d0c5db1;
+        let k_875d622203 = h_31e0376aa9;
+        let k_875d632203 = h_368baab6bd;
+        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
+        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
+        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
+        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
+        let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
+        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
+        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
+        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
+        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
+        let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
+        let h_3ce886dfcd = h_04ea829e61 * h_0735d39b9b;
+        let h_01171b7e41 = h_3b7b607ad0 + h_3ce886dfcd;
+        let h_cacdb7ee4e = h_01171b7e41 * ramp_length;
+        let h_0778f85c23 = h_6f91f47590 + h_cacdb7ee4e;
+        let h_362ec9f272 = h_0778f85c23 * ramp_length;
+        let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
+        let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
+        let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
+        let h_5f84de386e = h_9247c0c720 * h_9dcd04426b;
+        let h_c3fa3aec02 = h_362ec9f272 + h_5f84de386e;
+        let h_2c03e86f3e = h_c3fa3aec02 * ramp_length;
+        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
+        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
+        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
+        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
+        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
+        let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
+        let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
+        let h_99cb1037ad = h_2c03e86f3e + h_c5c7e8bbc5;
+        let h_1d441a0398 = h_99cb1037ad * ramp_length;
+        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
+        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
+        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
+        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
+        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
+        let h_2f94a945d2 = h_1d441a0398 + h_63efa2fea8;
+        let h_f30b6c98bd = h_2f94a945d2 * ramp_length;
+        let h_b71ead8984 = h_0cf7a4437c + h_f30b6c98bd;
+        let h_11597e4b1c = h_b71ead8984 * ramp_length;
+        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
+        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
+        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
+        let h_29079482c1 = h_5c40cb00c0 * h_bb8c0fce9e;
+        let h_5bf5cee32d = h_11597e4b1c + h_29079482c1;
+        let k_875d642203 = h_5bf5cee32d;
+        let k_87ad419788 = h_66f3e82c0e;
+        let k_88564a888e = h_6f8cefc244;
+        let k_88f555a696 = h_a803f328f0;
+        let h_232df8fc4e = h_5175444006 * h_674b29f070;
+        let h_0798fc6663 = T::c(-0.5) * h_232df8fc4e;
+        let h_9bcf010ab7 = h_9204b6740b * h_9dcd04426b;
+        let h_541c5ed72d = h_53e3766aa4 * ramp_mass_per_length;
+        let h_a1202871c2 = T::c(2.0) * h_740cae9db3;
+        let h_e713516c7f = T::c(-0.5) * h_2e533ffd02;
+        let h_4cb8a43ede = h_a1202871c2 + h_e713516c7f;
+        let h_a24a97b4bf = h_4cb8a43ede * ramp_length;
+        let h_56345bbc09 = h_541c5ed72d + h_a24a97b4bf;
+        let h_fa0dbe38ca = h_56345bbc09 * ramp_length;
+        let h_fe7d8ea3d3 = h_9bcf010ab7 + h_fa0dbe38ca;
+        let h_4d78a855d6 = h_fe7d8ea3d3 * ramp_length;
+        let h_bde08690ef = h_0798fc6663 + h_4d78a855d6;
+        let k_8954e53031 = h_bde08690ef;
+        let k_8987cd57d0 = h_c956782c9b;
+        let k_8a0ec0f2de = h_6e364a872e;
+        let h_4922d0817f = T::c(24.0) * h_b9ca03f5c8;
+        let h_83aec12841 = T::c(-12.0) * h_70141b43a5;
+        let h_d098422092 = h_4922d0817f + h_83aec12841;
+        let h_2493f388f3 = h_d098422092 * ramp_support;
+        let h_2ae2ce9f96 = h_2493f388f3 + h_d1eb4c5f4f;
+        let h_03e8ca2ca5 = h_2ae2ce9f96 * h_f8cff2ec95;
+        let h_44dae9e44b = T::c(-36.0) * h_916001e609;
+        let h_a864199704 = T::c(12.0) * h_4cb8abc5c9;
+        let h_1352c117b5 = h_44dae9e44b + h_a864199704;
+        let h_232a3f03c0 = h_1352c117b5 * ramp_length;
+        let h_12158390be = T::c(36.0) * h_3708d58b00;
+        let h_8197597c58 = h_12158390be + h_33a5caddab;
+        let h_26630b9830 = h_8197597c58 * h_f8cff2ec95;
+        let h_e48cb79a2d = h_232a3f03c0 + h_26630b9830;
+        let h_563d3a0f36 = h_e48cb79a2d * ramp_length;
+        let h_aa7687c3e3 = h_03e8ca2ca5 + h_563d3a0f36;
+        let k_8b0c54fb19 = h_aa7687c3e3;
+        let h_04ca0413c3 = h_6b68614323 * h_c0a22ca4b2;
+        let k_8b270c08f0 = h_04ca0413c3;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8b82cda309 = h_a3005ca1ad;
+        let k_8d0f61948f = h_0c2195e5c8;
+        let k_8d12f194fb = h_e2ab5a7306;
+        let h_237683b4ce = T::c(-0.3) * h_4d871a1d24;
+        let h_e701252742 = T::c(-0.031746031746031744) * h_2d8a4717d3;
+        let h_f94441d71e = T::c(0.15873015873015872) * h_914f1c2ba3;
+        let h_ca0e96b99e = h_e701252742 + h_f94441d71e;
+        let h_d1adbfe592 = h_ca0e96b99e * ramp_support;
+        let h_170419199d = h_237683b4ce + h_d1adbfe592;
+        let h_4a226177fb = h_170419199d * ramp_support;
+        let h_a99e97fe04 = T::c(0.24761904761904763) * h_88d4395d2b;
+        let h_6c72a76176 = h_4a226177fb + h_a99e97fe04;
+        let h_b46b598e27 = h_6c72a76176 * ramp_support;
+        let h_645cfaf194 = h_57cce0c1f3 + h_b46b598e27;
+        let h_fd15f4e5b6 = h_5175444006 * h_645cfaf194;
+        let h_fbf322c964 = h_6176834ce7 + h_fd15f4e5b6;
+        let h_3de3e420eb = h_b04482ee9e * h_fbf322c964;
+        let h_2eda058ee7 = T::c(-0.05714285714285714) * h_9826bfc815;
+        let h_eb0ac77296 = T::c(0.02857142857142857) * h_6a512a8187;
+        let h_69d31068ec = h_2eda058ee7 + h_eb0ac77296;
+        let h_3b2d5a2e9d = h_69d31068ec * h_9dcd04426b;
+        let h_710e5cac6a = T::c(-0.011111111111111112) * h_6a512a8187;
+        let h_ea1bc40799 = T::c(0.08571428571428572) * h_9826bfc815;
+        let h_fbb9f76e3e = h_710e5cac6a + h_ea1bc40799;
+        let h_0914ee013e = h_fbb9f76e3e * ramp_mass_per_length;
+        let h_07e79d7924 = T::c(0.007936507936507936) * h_2e533ffd02;
+        let h_e8e93fea9b = T::c(-0.044444444444444446) * h_740cae9db3;
+        let h_8966ff3eba = h_07e79d7924 + h_e8e93fea9b;
+        let h_ef0940fc0d = h_8966ff3eba * ramp_length;
+        let h_2e6ae868c1 = h_0914ee013e + h_ef0940fc0d;
+        let h_cfdd57d9c7 = h_2e6ae868c1 * ramp_length;
+        let h_9437531046 = h_3b2d5a2e9d + h_cfdd57d9c7;
+        let h_a3220bdd38 = h_9437531046 * ramp_length;
+        let h_fe32739e45 = h_3de3e420eb + h_a3220bdd38;
+        let k_8d15f81c6e = h_fe32739e45;
+        let h_48ebbee229 = h_50a41d5185 + h_ae1d6f180c;
+        let h_195e590676 = h_48ebbee229 * h_9dcd04426b;
+        let h_3649b749b6 = T::c(-0.2) * h_9826bfc815;
+        let h_a3ad4fe674 = h_3649b749b6 + h_eb0ac77296;
+        let h_37b66149cb = h_a3ad4fe674 * ramp_mass_per_length;
+        let h_14026be381 = T::c(0.11428571428571428) * h_740cae9db3;
+        let h_4d1c626131 = h_14026be381 + h_69ced2eacd;
+        let h_7a9d956ce4 = h_4d1c626131 * ramp_length;
+        let h_998f0e8eaa = h_37b66149cb + h_7a9d956ce4;
+        let h_b0b1e8aae4 = h_998f0e8eaa * ramp_length;
+        let h_13bfb14be4 = h_195e590676 + h_b0b1e8aae4;
+        let h_238ead46bd = h_13bfb14be4 * ramp_length;
+        let h_4689d03d96 = T::c(-0.014285714285714285) * h_4b2426215e;
+        let h_cdc4c3fb5d = T::c(0.05714285714285714) * h_88d4395d2b;
+        let h_66b29cc5ec = h_4689d03d96 + h_cdc4c3fb5d;
+        let h_a4f303420c = h_66b29cc5ec * ramp_support;
+        let h_accff47159 = h_57cce0c1f3 + h_a4f303420c;
+        let h_e970839426 = h_5175444006 * h_accff47159;
+        let h_789ccbe8ab = h_e970839426 + h_fc478df75a;
+        let h_b9dcb3cd34 = h_789ccbe8ab * h_b04482ee9e;
+        let h_e1a418745a = h_238ead46bd + h_b9dcb3cd34;
+        let k_8d16021c6e = h_e1a418745a;
+        let h_29fe8e5ea5 = T::c(-0.01904761904761905) * h_300e55acc4;
+        let h_6426bf7cbe = T::c(0.08571428571428572) * h_4d871a1d24;
+        let h_1a41eb7076 = h_29fe8e5ea5 + h_6426bf7cbe;
+        let h_2f737864df = h_1a41eb7076 * ramp_support;
+        let h_d3f201fbb7 = T::c(-0.13333333333333333) * h_88d4395d2b;
+        let h_ca17eaae35 = h_2f737864df + h_d3f201fbb7;
+        let h_20bfaa80b4 = h_ca17eaae35 * ramp_support;
+        let h_603107957c = h_20bfaa80b4 + h_d9febd3e77;
+        let h_b0a190024a = h_603107957c * h_77c8e3be9f;
+        let h_ce3dc44846 = T::c(0.06666666666666667) * h_de8d3fc6c2;
+        let h_b50a468b39 = h_b0a190024a + h_ce3dc44846;
+        let h_2c041dcfd5 = h_77c8e3be9f * h_b50a468b39;
+        let h_ca375ef2b3 = h_2c041dcfd5 + h_c82f93a67e;
+        let h_0a3fad6227 = h_b04482ee9e * h_ca375ef2b3;
+        let h_42170efa6b = h_d3fdb9cbd8 + h_eb0ac77296;
+        let h_9982cb369a = h_42170efa6b * h_9dcd04426b;
+        let h_6bf34dc657 = h_ea1bc40799 + h_fab51a1147;
+        let h_3ded0701cf = h_6bf34dc657 * ramp_mass_per_length;
+        let h_3f8e59c470 = T::c(-0.01904761904761905) * h_264ef73c51;
+        let h_a93c1bcf55 = h_3ded0701cf + h_3f8e59c470;
+        let h_be4cc3cf3a = h_a93c1bcf55 * ramp_length;
+        let h_272c489502 = h_9982cb369a + h_be4cc3cf3a;
+        let h_b5b33923fa = h_272c489502 * ramp_length;
+        let h_226bb7a478 = h_0a3fad6227 + h_b5b33923fa;
+        let k_8d16031c6e = h_226bb7a478;
+        let h_176dff65b5 = T::c(-0.2) * h_6a512a8187;
+        let h_86c21aca14 = T::c(0.6666666666666666) * h_9826bfc815;
+        let h_e7dfe2e5df = h_176dff65b5 + h_86c21aca14;
+        let h_5046229785 = h_9dcd04426b * h_e7dfe2e5df;
+        let h_c40ef2009e = T::c(-0.6) * h_9826bfc815;
+        let h_349f1f30b4 = h_c40ef2009e + h_e912ad3cf3;
+        let h_1221d075a8 = h_349f1f30b4 * ramp_mass_per_length;
+        let h_8fc0ed702c = T::c(-0.047619047619047616) * h_2e533ffd02;
+        let h_9246e223dd = T::c(0.26666666666666666) * h_740cae9db3;
+        let h_2daf8aae4d = h_8fc0ed702c + h_9246e223dd;
+        let h_e4e8085e06 = h_2daf8aae4d * ramp_length;
+        let h_02d507ed72 = h_1221d075a8 + h_e4e8085e06;
+        let h_84f4fc860a = h_02d507ed72 * ramp_length;
+        let h_a4c20f382c = h_5046229785 + h_84f4fc860a;
+        let h_44add1d9a9 = h_a4c20f382c * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_ba07a2d61a = T::c(-0.01904761904761905) * h_65634dd655;
+        let h_9a200bbd5f = h_ba07a2d61a + h_d9febd3e77;
+        let h_b95c6acf38 = h_77c8e3be9f * h_9a200bbd5f;
+        let h_bd1aa6ba85 = T::c(-0.3333333333333333) * h_de8d3fc6c2;
+        let h_56e905e56c = h_b95c6acf38 + h_bd1aa6ba85;
+        let h_caed307247 = h_56e905e56c * h_77c8e3be9f;
+        let h_bd1af27e50 = h_8293b6b4eb + h_caed307247;
+        let h_7acbb40c1d = h_b04482ee9e * h_bd1af27e50;
+        let h_267d93ce09 = h_44add1d9a9 + h_7acbb40c1d;
+        let k_8d16051c6e = h_267d93ce09;
+        let h_4171b8f48e = T::c(32.34285714285714) * h_d16e7331ff;
+        let h_8731e2ca19 = T::c(-69.14285714285714) * h_919cbba54a;
+        let h_ef11d88d97 = T::c(69.14285714285714) * h_c550b291d2;
+        let h_80b96b1919 = h_8731e2ca19 + h_ef11d88d97;
+        let h_94632b4cfb = h_80b96b1919 * ramp_support;
+        let h_fe890c16ca = h_4171b8f48e + h_94632b4cfb;
+        let h_1289fa975d = h_f8cff2ec95 * h_fe890c16ca;
+        let k_8d243dcc3e = h_1289fa975d;
+        let k_8d8ce5e547 = h_7129c4634e;
+        let h_552c2881e5 = T::c(0.25) * h_fa13debbae;
+        let h_e0904197ba = -(h_ea1aa03cb4);
+        let h_2a8d5babdb = h_552c2881e5 + h_e0904197ba;
+        let h_3de2475495 = h_2a8d5babdb * ramp_length;
+        let h_acb2882e0e = h_445caeecce * h_7a402b5b5c;
+        let h_e946231dc2 = h_3de2475495 + h_acb2882e0e;
+        let h_c809fcec17 = h_e946231dc2 * ramp_length;
+        let h_e3bb4fa61a = h_8dbed87d34 * h_9f39f93aa0;
+        let h_83f7b8d896 = h_c809fcec17 + h_e3bb4fa61a;
+        let h_4a53433651 = h_83f7b8d896 * ramp_length;
+        let h_cd5adc7d4e = T::c(0.25) * h_78e011108e;
+        let h_c78d706325 = h_4a53433651 + h_cd5adc7d4e;
+        let k_8dd5a44439 = h_c78d706325;
+        let k_8e7fdc8116 = h_e2ab5a7306;
+        let k_8e99a867ff = h_143af65805;
+        let k_8eb1f09c81 = h_36abd30ada;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
+        let k_8f8d6f1dec = h_e7934a32e7;
+        let k_8fac629698 = h_e4ae3883c7;
+        let k_906871ef2e = h_948a6ad73d;
+        let k_90acce0a86 = h_d7025575e3;
+        let k_90b36d5eee = h_3ae210fbb3;
+        let k_90b9b9a685 = h_eacbd9fbc7;
+        let k_9178336308 = h_8db51cdd4f;
+        let k_91fa786ebe = h_9e77c3aef0;
+        let k_9250be7cb2 = h_c407f865c1;
+        let k_92d84f8ed5 = h_4098492cd5;
+        let k_933ffa3049 = h_2df3cc9111;
+        let k_93404d821e = h_91f4fcda97;
+        let h_58abbd7535 = T::c(0.04567099567099567) * h_9ffefc4aa0;
+        let h_6b973b4470 = T::c(-0.06587301587301587) * h_87d2343fff;
+        let h_2d2d2fb6be = h_58abbd7535 + h_6b973b4470;
+        let h_6676c72867 = h_2d2d2fb6be * ramp_support;
+        let h_437ad3e6b0 = T::c(-0.011832611832611833) + h_6676c72867;
+        let h_9323052930 = h_437ad3e6b0 * h_7a402b5b5c;
+        let k_9456ca4744 = h_9323052930;
+        let k_94d1ee38ce = h_39d5a05630;
+        let k_9534602a95 = h_e48688fdfe;
+        let k_96c8eb6803 = h_d29c27858c;
+        let k_97b6c4659d = h_39d5a05630;
+        let h_9c12df5455 = T::c(-0.02619047619047619) * h_9ffefc4aa0;
+        let h_f948dafa15 = T::c(0.05) * h_87d2343fff;
+        let h_99e591ab93 = h_9c12df5455 + h_f948dafa15;
+        let h_0315a71b20 = h_99e591ab93 * ramp_support;
+        let h_80c72d9006 = T::c(0.007142857142857143) + h_0315a71b20;
+        let h_ee8f3790de = h_7a402b5b5c * h_80c72d9006;
+        let k_982b201843 = h_ee8f3790de;
+        let h_cc635eb889 = T::c(0.5) * h_cfab577f6f;
+        let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
+        let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
+        let h_00ec39237b = h_36d354f946 * h_5b2a35a620;
+        let h_d160077d4f = T::c(3.0) * h_9826bfc815;
+        let h_18b77396d9 = h_768825418a + h_d160077d4f;
+        let h_8d85e0d502 = h_18b77396d9 * h_475b0c0bd9;
+        let h_428c8e85e1 = T::c(-2.0) * h_5d75f4917a;
+        let h_67c8a33389 = T::c(0.5) * h_f557d35eca;
+        let h_39232ce6c8 = h_428c8e85e1 + h_67c8a33389;
+        let h_dd619202b5 = h_39232ce6c8 * ramp_length;
+        let h_8544c3a306 = h_8d85e0d502 + h_dd619202b5;
+        let h_f2e841a0f9 = h_8544c3a306 * ramp_length;
+        let h_a2ef2411fe = h_00ec39237b + h_f2e841a0f9;
+        let h_e49ffb1bc7 = h_a2ef2411fe * ramp_length;
+        let h_0d225e174e = h_cc635eb889 + h_e49ffb1bc7;
+        let k_986fdf9086 = h_0d225e174e;
+        let k_99615c03c8 = h_7630b711df;
+        let k_9965549067 = h_e4ae3883c7;
+        let k_998a5a97aa = h_b06a944249;
+        let k_9997e824c7 = h_e340285f14;
+        let k_9a421d24bf = h_e3795560e4;
+        let k_9b676ece97 = h_c9bf741013;
+        let k_9ba1f30fd5 = h_b5a04525bc;
+        let k_9be57bfc41 = h_c9bf741013;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let k_9c388e3345 = h_04ca0413c3;
+        let h_7965c5241d = h_09fa53eac8 * h_c0a22ca4b2;
+        let k_9c38933345 = h_7965c5241d;
+        let k_9c3ac990cd = h_886797d56e;
+        let k_9c4fd4a3eb = h_c956782c9b;
+        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
+        let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
+        let h_12fdef82b7 = h_2efb8da702 + h_88277bea77;
+        let h_1ef8cc6f38 = h_12fdef82b7 * ramp_length;
+        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
+        let h_258a62dbaf = h_1ef8cc6f38 + h_a2bda19fda;
+        let k_9c58f905ed = h_258a62dbaf;
+        let k_9d176a6d32 = h_b38bf18f49;
+        let k_9d9bfb1304 = h_eacbd9fbc7;
+        let k_9db2fda720 = h_0498f3f8a7;
+        let k_9dbdb42fcd = h_97b0ffe6f3;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e5098ed9c = h_02dd399c89;
+        let k_9e760391cd = h_1632f4cb4d;
+        let k_9eec7d02de = h_f65ca5917a;
+        let k_9f7fc82d04 = h_a252d206c1;
+        let k_9fa71250a8 = h_b033778d69;
+        let k_a01b3df69d = h_b842e299f9;
+        let k_a0e9a8c8a7 = h_154794e030;
+        let k_a0f1fbc492 = h_948a6ad73d;
+        let k_a176fa680a = h_c80efaf885;
+        let k_a198bde693 = h_58662857fe;
+        let k_a212def8bd = h_e7a40beead;
+        let k_a212dff8bd = h_3c745230b2;
+        let k_a212e0f8bd = h_e7a40beead;
+        let k_a212e1f8bd = h_2dc450f8db;
+        let k_a212e3f8bd = h_2dc450f8db;
+        let k_a23c5b111e = h_c9bf741013;
+        let k_a2ca411b8a = h_0f158afe3b;
+        let h_c840383e03 = T::c(-0.014285714285714285) * h_1fee1cc90a;
+        let k_a344c5e1bc = h_c840383e03;
+        let k_a4176692ba = h_81fcb11d8d;
+        let k_a46a18613d = h_b0b13c7103;
+        let k_a4b7072dd9 = h_3d7bffe549;
+        let k_a54c2fa192 = h_8793907c2c;
+        let k_a5bd7ffee0 = h_86e8a37c3d;
+        let k_a5bd8cfee0 = h_a4c30001ef;
+        let k_a5bd8dfee0 = h_a5e9bc5790;
+        let k_a5d7030855 = h_995bfa4f4e;
+        let k_a5e4dc1f3b = h_c407f865c1;
+        let k_a67fbbeda0 = h_c9b0839239;
+        let k_a6ba1d955e = h_d5ec698915;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let k_a726ddf9ed = h_d7025575e3;
+        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
+        let k_a729aab06b = h_b07f281c51;
+        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
+        let k_a729adb06b = h_078c7409d9;
+        let k_a767881846 = h_f8167f391c;
+        let k_a7a124a1b3 = h_97b0ffe6f3;
+        let k_a7a125a1b3 = h_ce0c3f3b29;
+        let k_a7a126a1b3 = h_3a73ba1af6;
+        let k_a7a12fa1b3 = h_e0137e3883;
+        let k_a857ce9ce4 = h_a8f2b08af1;
+        let k_a857cf9ce4 = h_510b80a198;
+        let k_a857d09ce4 = h_5157f462ad;
+        let k_a857d19ce4 = h_8ff71ded2f;
+        let k_a857d49ce4 = h_afcac5950b;
+        let h_c48f530e03 = h_2646b2eb91 * h_c0a22ca4b2;
+        let k_a857db9ce4 = h_c48f530e03;
+        let k_a8ccbd680d = h_391cb9eff0;
+        let k_a902aa8b71 = h_f8db4b390a;
+        let h_ea7ad8c450 = h_6986a4f7cc * h_f8cff2ec95;
+        let k_a911be875a = h_ea7ad8c450;
+        let k_a9adca5d5b = h_31a018678d;
+        let k_a9b3481820 = h_0c2195e5c8;
+        let k_a9ebfcb010 = h_886797d56e;
+        let h_1d7509e5bc = T::c(-0.04567099567099567) * h_9ffefc4aa0;
+        let h_ac1c78296b = T::c(0.06587301587301587) * h_87d2343fff;
+        let h_be94837691 = h_1d7509e5bc + h_ac1c78296b;
+        let h_2da8a075fa = h_be94837691 * ramp_support;
+        let h_466f66a7ac = T::c(0.011832611832611833) + h_2da8a075fa;
+        let h_033520c8db = h_466f66a7ac * h_7a402b5b5c;
+        let k_a9ffbb0902 = h_033520c8db;
+        let k_aaa446a6c6 = h_e79b9e4f87;
+        let k_aaa8d252c1 = h_a6ae022208;
+        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
+        let k_ab790062cf = h_03e6fa15c4;
+        let k_abfd88a4e1 = h_f397c19830;
+        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
+        let h_03a88bc9a4 = T::c(-0.16666666666666666) * h_1636385a15;
+        let h_2f564d24ca = T::c(0.3333333333333333) * h_7d04912891;
+        let h_4070f5e0c9 = h_03a88bc9a4 + h_2f564d24ca;
+        let h_b0e94a5ba1 = h_4070f5e0c9 * ramp_length;
+        let h_75bf49695c = h_638ee5ef69 + h_b0e94a5ba1;
+        let k_ad58bc26e6 = h_75bf49695c;
+        let k_ada1347558 = h_63048a02ad;
+        let k_ada1397558 = h_2663a57c48;
+        let h_83b7441298 = h_5ca23283dd * h_f8cff2ec95;
+        let k_ada13d7558 = h_83b7441298;
+        let k_ada13e7558 = h_7634610eb6;
+        let h_faab5ea7e8 = h_8bb93e9de3 * h_f8cff2ec95;
+        let k_ada13f7558 = h_faab5ea7e8;
+        let k_ada1407558 = h_506efd4f65;
+        let k_adc7eaeda4 = h_82eda33f2a;
+        let k_adf7c87603 = h_830380e3d1;
+        let k_af4e0f59bf = h_843ce7b402;
+        let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
+        let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
+        let h_1a4faff6cb = h_6f466cfbf9 + h_859cab57a1;
+        let h_aea509ad3e = h_1a4faff6cb * ramp_length;
+        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
+        let h_54db499633 = h_aea509ad3e + h_ea6e4a4cea;
+        let k_af9bba298e = h_54db499633;
+        let k_afef5f4ab1 = ground_stiffness;
+        let k_afef644ab1 = ground_stiffness;
+        let k_b062750a64 = h_e449fa2e84;
+        let h_80f3105cf1 = h_1fee1cc90a * h_710e5cac6a;
+        let h_a40e30f78f = h_9dcd04426b * h_eb0ac77296;
+        let h_aefa6db73f = h_80f3105cf1 + h_a40e30f78f;
+        let h_2095e6fd71 = h_aefa6db73f * ramp_length;
+        let h_3c4f142af0 = T::c(-0.014285714285714285) * h_cda7c745bb;
+        let h_671ea8c0e7 = h_2095e6fd71 + h_3c4f142af0;
+        let k_b070de2527 = h_671ea8c0e7;
+        let h_689e533b8f = T::c(0.03333333333333333) * h_cda7c745bb;
+        let h_2ce7f7571e = h_9dcd04426b * h_ae1d6f180c;
+        let h_38f41ba00c = h_1fee1cc90a * h_eb0ac77296;
+        let h_b90fd866db = h_2ce7f7571e + h_38f41ba00c;
+        let h_839ffa6816 = h_b90fd866db * ramp_length;
+        let h_cbbaf29e79 = h_689e533b8f + h_839ffa6816;
+        let k_b070e82527 = h_cbbaf29e79;
+        let h_6cd6e97fb8 = h_1fee1cc90a * h_fab51a1147;
+        let h_3808aab6fd = h_6cd6e97fb8 + h_a40e30f78f;
+        let h_9a1859d833 = h_3808aab6fd * ramp_length;
+        let h_d8dc27bf3b = T::c(-0.03333333333333333) * h_cda7c745bb;
+        let h_77bf3b33c4 = h_9a1859d833 + h_d8dc27bf3b;
+        let k_b070e92527 = h_77bf3b33c4;
+        let h_03497a1218 = T::c(-3.0) * h_21e884bf55;
+        let h_e0be5dd994 = T::c(0.4) * h_2318376db4;
+        let h_9b91a4f07c = h_03497a1218 + h_e0be5dd994;
+        let h_b9456e6904 = h_9b91a4f07c * ramp_mass_per_length;
+        let h_af360f4c06 = T::c(-0.3333333333333333) * h_5d5d7ebfca;
+        let h_e5b1cfa45d = T::c(1.6) * h_6b5f48e508;
+        let h_76f746c52e = h_af360f4c06 + h_e5b1cfa45d;
+        let h_e24f05fd21 = h_76f746c52e * ramp_length;
+        let h_c1f6985b88 = h_b9456e6904 + h_e24f05fd21;
+        let h_02cb26a92c = h_c1f6985b88 * ramp_length;
+        let h_8f499f7c41 = T::c(2.6666666666666665) * h_21e884bf55;
+        let h_bb665056db = -(h_2318376db4);
+        let h_49745e0f0c = h_8f499f7c41 + h_bb665056db;
+        let h_05fe0b0310 = h_49745e0f0c * h_9dcd04426b;
+        let h_5ea550f022 = h_02cb26a92c + h_05fe0b0310;
+        let h_077d26025c = h_5ea550f022 * ramp_length;
+        let h_f9b8bf806e = h_2429103298 * h_9826bfc815;
+        let h_9e3ac1ed1e = h_961da65bd6 + h_f9b8bf806e;
+        let h_ea1442b5c9 = h_9e3ac1ed1e * h_b04482ee9e;
+        let h_ed2ddef43f = h_077d26025c + h_ea1442b5c9;
+        let h_0b072eb443 = h_ed2ddef43f * ramp_length;
+        let h_eddb02a84b = T::c(0.06666666666666667) * h_3ac40762e1;
+        let h_7f181e8df4 = h_0b072eb443 + h_eddb02a84b;
+        let k_b070ea2527 = h_7f181e8df4;
+        let h_9363e5f550 = h_176dff65b5 * h_9dcd04426b;
+        let h_e5fe8c7ad1 = h_1fee1cc90a * h_e912ad3cf3;
+        let h_a481ed07d9 = h_9363e5f550 + h_e5fe8c7ad1;
+        let h_be82a2f8d2 = h_a481ed07d9 * ramp_length;
+        let h_cbdb28a6fe = T::c(0.16666666666666666) * h_cda7c745bb;
+        let h_4550277760 = h_be82a2f8d2 + h_cbdb28a6fe;
+        let k_b070eb2527 = h_4550277760;
+        let k_b07328df61 = h_0f158afe3b;
+        let k_b08390147d = h_bc60080e38;
+        let k_b0d8d412f8 = h_14e6468faf;
+        let k_b14d27451a = h_9e77c3aef0;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
+        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
+        let k_b1f52362d2 = h_3e65567fe2;
+        let h_6a08265406 = h_1fee1cc90a * h_b4a40b2b95;
+        let h_f9d712f235 = h_8973bed6f9 * h_9dcd04426b;
+        let h_de4a23b04e = h_6a08265406 + h_f9d712f235;
+        let h_67df52a645 = h_de4a23b04e * ramp_length;
+        let h_ff393e8177 = T::c(0.014285714285714285) * h_cda7c745bb;
+        let h_a1f022f39c = h_67df52a645 + h_ff393e8177;
+        let k_b202ebe11f = h_a1f022f39c;
+        let h_9ffc2d3592 = T::c(-0.16666666666666666) * h_cda7c745bb;
+        let h_03e8d9d525 = h_7cca8cfa1e * h_9dcd04426b;
+        let h_c9fcf9574c = h_1fee1cc90a * h_ae1d6f180c;
+        let h_7d4cd299b8 = h_03e8d9d525 + h_c9fcf9574c;
+        let h_d32d4aef89 = h_7d4cd299b8 * ramp_length;
+        let h_36fa82ec1d = h_9ffc2d3592 + h_d32d4aef89;
+        let k_b202f6e11f = h_36fa82ec1d;
+        let h_0ca9fd0194 = T::c(-0.06666666666666667) * h_3ac40762e1;
+        let h_945091bf83 = T::c(0.3333333333333333) * h_5d5d7ebfca;
+        let h_bb1400bc89 = T::c(-1.6) * h_6b5f48e508;
+        let h_b9f3829abd = h_945091bf83 + h_bb1400bc89;
+        let h_67d6c94d4c = h_b9f3829abd * ramp_length;
+        let h_f39feb7bf9 = T::c(3.0) * h_21e884bf55;
+        let h_0b126a410e = h_00d55f2179 + h_f39feb7bf9;
+        let h_8315247e9c = h_0b126a410e * ramp_mass_per_length;
+        let h_297fa1394c = h_67d6c94d4c + h_8315247e9c;
+        let h_1f92edb888 = h_297fa1394c * ramp_length;
+        let h_ba9782b88f = T::c(-2.6666666666666665) * h_21e884bf55;
+        let h_0db73a92ee = h_2318376db4 + h_ba9782b88f;
+        let h_f0c7ff4e6e = h_0db73a92ee * h_9dcd04426b;
+        let h_be327b3f6b = h_1f92edb888 + h_f0c7ff4e6e;
+        let h_824c46bc52 = h_be327b3f6b * ramp_length;
+        let h_2f5997e8b5 = h_21e884bf55 + h_ff15fe5f97;
+        let h_ca5999fa1f = h_2f5997e8b5 * h_b04482ee9e;
+        let h_f22c7060f4 = h_824c46bc52 + h_ca5999fa1f;
+        let h_c8cdc74afc = h_f22c7060f4 * ramp_length;
+        let h_050c9b78a2 = h_0ca9fd0194 + h_c8cdc74afc;
+        let k_b202f7e11f = h_050c9b78a2;
+        let h_947ef7f680 = h_1fee1cc90a * h_9086cbe7f1;
+        let h_26bf86b1b9 = h_947ef7f680 + h_f9d712f235;
+        let h_fce924a25e = h_26bf86b1b9 * ramp_length;
+        let h_d09e7edd5c = h_689e533b8f + h_fce924a25e;
+        let k_b202f8e11f = h_d09e7edd5c;
+        let h_94c320b1f1 = h_1fee1cc90a * h_8973bed6f9;
+        let h_98cf40b522 = h_9dcd04426b * h_e912ad3cf3;
+        let h_827a4231b8 = h_94c320b1f1 + h_98cf40b522;
+        let h_508b233f35 = h_827a4231b8 * ramp_length;
+        let h_e6edba8d52 = h_508b233f35 + h_d8dc27bf3b;
+        let k_b202f9e11f = h_e6edba8d52;
+        let k_b240d2420c = h_843ce7b402;
+        let k_b296a2bc2b = h_c78d706325;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_475342f789 = h_45deab066b + h_8ebce7ecc8;
+        let h_cfd66a3ff6 = h_2d0863fb02 + h_475342f789;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_b19c6358f1 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_8c461d9ab9 + h_8ebce7ecc8 + h_ca355debad;
-        let h_14cf452b0d = T::c(0.5) * h_b19c6358f1;
-        let h_2e8841cd71 = h_0886cfb077 * pivot_x;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_8f292a18d6 = h_64a3138809 * h_768825418a;
-        let h_fcdfd062cd = h_2e8841cd71 + h_8f292a18d6;
-        let h_7cd6f63e21 = h_fcdfd062cd * ramp_length;
-        let h_1599b464f2 = -(h_7cd6f63e21);
-        let h_50af629c46 = h_489487a9e7.recip();
-        let h_6b84873ef1 = h_3d4163b9a1 * h_50af629c46;
-        let h_2a58a79ba9 = h_6b84873ef1 + h_919cbba54a;
-        let h_73b754fed9 = h_2a58a79ba9 * ramp_support;
-        let h_96ff040628 = T::c(-0.6) * h_d16e7331ff;
-        let h_81cae98e37 = h_73b754fed9 + h_96ff040628;
-        let h_a4f71c78c3 = h_81cae98e37 * h_f8cff2ec95;
-        let h_161d94941e = T::c(-6.0) * h_a4f71c78c3;
-        let h_401f615901 = T::c(-0.3333333333333333) * h_1fee1cc90a;
-        let h_cb31ff42be = h_401f615901 + h_7d526324b6;
-        let h_16472a1af0 = T::c(-0.004761904761904762) * h_cb31ff42be;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_18d84ec9b9 = h_cc670909f4 * h_f8cff2ec95;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
-        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
-        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
-        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
-        let h_223a8c6cca = T::c(3.3333333333333335) * h_adddec3aa6;
-        let h_8cc6a11317 = h_c5e9027b04 * h_d16e7331ff;
-        let h_cb662c1b5c = T::c(2.3333333333333335) * h_8cc6a11317;
-        let h_4b2426215e = h_296b48841e * h_919cbba54a;
-        let h_f69fc0d91c = T::c(-0.47619047619047616) * h_4b2426215e;
-        let h_b5d27d406b = h_cb662c1b5c + h_f69fc0d91c;
-        let h_289cfaa5b9 = h_b5d27d406b * ramp_support;
-        let h_e775ffac9f = h_adf94cd3c4 * h_c5e9027b04;
-        let h_f4899bc479 = T::c(-4.333333333333333) * h_e775ffac9f;
-        let h_8861eec3cb = h_289cfaa5b9 + h_f4899bc479;
-        let h_7abe52cbd5 = h_8861eec3cb * ramp_support;
-        let h_50f4e3f12f = h_223a8c6cca + h_7abe52cbd5;
-        let h_31e45ff906 = h_43138696bd * h_50f4e3f12f;
-        let h_d6ea9b2625 = T::c(-0.5555555555555556) * h_6a512a8187;
-        let h_c959003805 = h_31e45ff906 + h_d6ea9b2625;
-        let h_78d9c90fca = h_af693278f2 * h_c959003805;
-        let h_b72cc5dd16 = T::c(-0.19047619047619047) * h_fa13debbae;
-        let h_ccf271a1b8 = h_b72cc5dd16 + h_d1f6cc910d;
-        let h_7779d47702 = h_ccf271a1b8 * ramp_length;
-        let h_13f647bfb3 = T::c(-1.6666666666666667) * h_9826bfc815;
-        let h_e95d3e3d2d = T::c(0.2222222222222222) * h_6a512a8187;
-        let h_fecdf6a78e = h_13f647bfb3 + h_e95d3e3d2d;
-        let h_fe78fd877a = h_7a402b5b5c * h_fecdf6a78e;
-        let h_505df53156 = h_7779d47702 + h_fe78fd877a;
-        let h_f67e472249 = h_505df53156 * ramp_length;
-        let h_3791ad1cb1 = h_78d9c90fca + h_f67e472249;
-        let h_1be19640ab = T::c(0.15) * h_3791ad1cb1;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_1be2c1918e = T::c(0.016666666666666666) * h_98215528fe;
-        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
-        let h_143f72ab3f = T::c(-1.6) * h_6a512a8187 * h_740cae9db3;
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
-        let h_36c732accc = h_2e533ffd02 * h_4b4b000796;
-        let h_30ee2678ca = h_143f72ab3f + h_36c732accc;
-        let h_448f35d2b6 = h_30ee2678ca * ramp_length;
-        let h_0b126a410e = h_00d55f2179 + h_f39feb7bf9;
-        let h_8315247e9c = h_0b126a410e * ramp_mass_per_length;
-        let h_4dba70de58 = h_448f35d2b6 + h_8315247e9c;
-        let h_23c2fe8e84 = h_4dba70de58 * ramp_length;
-        let h_ba9782b88f = T::c(-2.6666666666666665) * h_21e884bf55;
-        let h_0db73a92ee = h_2318376db4 + h_ba9782b88f;
-        let h_f0c7ff4e6e = h_0db73a92ee * h_9dcd04426b;
-        let h_fc1116124d = h_23c2fe8e84 + h_f0c7ff4e6e;
-        let h_a077ede0e6 = h_fc1116124d * ramp_length;
-        let h_2f5997e8b5 = h_21e884bf55 + h_ff15fe5f97;
-        let h_ca5999fa1f = h_2f5997e8b5 * h_b04482ee9e;
-        let h_56ea7e4cae = h_a077ede0e6 + h_ca5999fa1f;
-        let h_9ce1cb63b7 = h_56ea7e4cae * ramp_length;
-        let h_fd51781d66 = T::c(-0.06666666666666667) * h_5fee21deb1 * h_9ffefc4aa0
-            * h_c538eca1d5 * h_fdac39ae61;
-        let h_50085a1d7d = h_9ce1cb63b7 + h_fd51781d66;
-        let h_1ea0fc927a = -(h_50085a1d7d);
-        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
-        let h_3f9c43805d = T::c(-0.6952380952380952) * h_d16e7331ff;
-        let h_0b28dc2b0b = h_3f9c43805d + h_73b754fed9;
-        let h_7d889aa9ad = h_0b28dc2b0b * h_f8cff2ec95;
-        let h_20853048a0 = T::c(-12.0) * h_7d889aa9ad;
-        let h_7f27542c4e = T::c(-0.5) * h_296b48841e * h_adf94cd3c4;
-        let h_956754c093 = h_7f27542c4e + h_adddec3aa6;
-        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
-        let h_f6909190da = h_92190f905e * h_d16e7331ff;
-        let h_c9df26efdc = h_956754c093 + h_f6909190da;
-        let h_2c3154ab1f = h_c9df26efdc * ramp_support;
-        let h_9ba2889c83 = T::c(-0.5) * h_c5e9027b04;
-        let h_c8b0411471 = T::c(0.16666666666666666) * h_23c00a2b54;
-        let h_b568c02fe4 = h_9ba2889c83 + h_c8b0411471;
-        let h_459145aaf4 = h_2c3154ab1f + h_b568c02fe4;
-        let h_b6d928c857 = h_459145aaf4 * h_c0a22ca4b2;
-        let h_21a25d606f = T::c(-12.0) * h_b6d928c857;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_54789aa3f0 = T::c(0.5) * h_5175444006;
-        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
-        let h_3f889ab151 = h_54789aa3f0 * h_674b29f070;
-        let h_d160077d4f = T::c(3.0) * h_9826bfc815;
-        let h_18b77396d9 = h_768825418a + h_d160077d4f;
-        let h_281641d92f = h_18b77396d9 * ramp_mass_per_length;
-        let h_9160ecaefc = T::c(-2.0) * h_c538eca1d5;
-        let h_1f51cc14c8 = h_9160ecaefc * h_9dcd04426b;
-        let h_928098c3cb = T::c(0.5) * h_da8628fa83;
-        let h_d892f80e32 = h_1fee1cc90a * h_928098c3cb;
-        let h_a613e47936 = h_1f51cc14c8 + h_d892f80e32;
-        let h_6c1c6a4606 = h_a613e47936 * ramp_length;
-        let h_b8e89d6246 = h_281641d92f + h_6c1c6a4606;
-        let h_841e1098f0 = h_b8e89d6246 * ramp_length;
-        let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
-        let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
-        let h_ae13aa260f = h_5b2a35a620 * h_9dcd04426b;
-        let h_dc92c4c8e5 = h_841e1098f0 + h_ae13aa260f;
-        let h_4c8582ac49 = h_dc92c4c8e5 * ramp_length;
-        let h_23905b835c = h_3f889ab151 + h_4c8582ac49;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_214b01b72a = h_367da36714 + h_56b66b8d62;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_1c30d8aeff = h_214b01b72a + h_e6fef619ed;
-        let h_24829c7498 = h_0ab7e72840 + h_1c30d8aeff + h_64a3138809;
-        let h_c00a322bde = T::c(-0.42857142857142855) * h_1fee1cc90a;
-        let h_31f39b5a0d = h_9dcd04426b + h_c00a322bde;
-        let h_e6f5c15070 = h_31f39b5a0d * ramp_length;
-        let h_24ad59af68 = T::c(0.016666666666666666) * h_e6f5c15070;
-        let h_01254d50b9 = T::c(-1.5555555555555556) * h_740cae9db3;
-        let h_4291d909cf = T::c(0.2777777777777778) * h_2e533ffd02;
-        let h_49323a6596 = h_01254d50b9 + h_4291d909cf;
-        let h_38ea9fbc5b = h_49323a6596 * ramp_length;
-        let h_3ed7386aa8 = T::c(-0.3888888888888889) * h_6a512a8187;
-        let h_b03cbb340d = h_3ed7386aa8 + h_d160077d4f;
-        let h_f26afa0525 = h_b03cbb340d * ramp_mass_per_length;
-        let h_2a6c3fbde4 = h_38ea9fbc5b + h_f26afa0525;
-        let h_3f8fefe235 = h_2a6c3fbde4 * ramp_length;
-        let h_941026f105 = h_3f8fefe235 + h_ae13aa260f;
-        let h_284abf92e7 = h_941026f105 * ramp_length;
-        let h_4dd70c3656 = T::c(-2.3333333333333335) * h_e775ffac9f;
-        let h_90268163cf = T::c(8.666666666666666) * h_8cc6a11317;
-        let h_ead52aef29 = h_919cbba54a * h_c5e9027b04;
-        let h_678c575228 = T::c(-10.5) * h_ead52aef29;
-        let h_69001ff1a9 = h_50af629c46 * h_c5e9027b04;
-        let h_b117953f15 = T::c(5.555555555555555) * h_69001ff1a9;
-        let h_79f1264f85 = h_d24a0eb08c.recip();
-        let h_2d8a4717d3 = h_296b48841e * h_79f1264f85;
-        let h_c1e6103c9a = T::c(-1.1111111111111112) * h_2d8a4717d3;
-        let h_e2f10b9d94 = h_b117953f15 + h_c1e6103c9a;
-        let h_d6f6f806fd = h_e2f10b9d94 * ramp_support;
-        let h_813abc627e = h_678c575228 + h_d6f6f806fd;
-        let h_9998ec3502 = h_813abc627e * ramp_support;
-        let h_e0fa39fda8 = h_90268163cf + h_9998ec3502;
-        let h_c6a7dfc76e = h_e0fa39fda8 * ramp_support;
-        let h_82336e17a4 = h_4dd70c3656 + h_c6a7dfc76e;
-        let h_924dd511e1 = h_5175444006 * h_82336e17a4;
-        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
-        let h_6cc2b9c5e7 = h_924dd511e1 + h_e3403376eb;
-        let h_6f005d7ee1 = h_6cc2b9c5e7 * h_b04482ee9e;
-        let h_8d2da7a0b4 = h_284abf92e7 + h_6f005d7ee1;
-        let h_264a27d7ec = T::c(0.014285714285714285) * h_8d2da7a0b4;
-        let h_35057d3541 = T::c(-0.29431438127090304) * h_1fee1cc90a;
-        let h_41d7c9b401 = h_35057d3541 + h_7d526324b6;
-        let h_27372792cc = T::c(-0.003318903318903319) * h_41d7c9b401;
-        let h_deedda7570 = -(h_1fee1cc90a);
-        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
-        let h_284ef7b0b5 = h_17699b4622 * ramp_length;
-        let h_2928506161 = T::c(-0.16666666666666666) * h_00a92dd8c3;
-        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let h_2be218d080 = -(h_e14fd72b95);
-        let h_2d0ec2fd3e = T::c(0.5) * h_23905b835c;
-        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
-        let h_6f2734b530 = T::c(0.35714285714285715) * h_2e533ffd02;
-        let h_9129d0fda6 = T::c(-1.7142857142857142) * h_740cae9db3;
-        let h_366b8ba78b = h_6f2734b530 + h_9129d0fda6;
-        let h_06414b97b3 = h_366b8ba78b * ramp_length;
-        let h_6a413240d0 = T::c(-0.42857142857142855) * h_6a512a8187;
-        let h_8b6d8772dc = h_6a413240d0 + h_d160077d4f;
-        let h_d6e2cfca3b = h_8b6d8772dc * ramp_mass_per_length;
-        let h_6e39b043d4 = h_06414b97b3 + h_d6e2cfca3b;
-        let h_137291fae4 = h_6e39b043d4 * ramp_length;
-        let h_e19ab297a1 = h_137291fae4 + h_ae13aa260f;
-        let h_2d086ee732 = h_e19ab297a1 * ramp_length;
-        let h_5b9814f093 = T::c(-0.8571428571428571) * h_8cc6a11317;
-        let h_79a79670a9 = T::c(0.21428571428571427) * h_4b2426215e;
-        let h_4d43d4d3ff = h_5b9814f093 + h_79a79670a9;
-        let h_d476d9d997 = h_4d43d4d3ff * ramp_support;
-        let h_07ec4ce1f3 = h_d476d9d997 + h_e775ffac9f;
-        let h_4bd0b86e01 = h_07ec4ce1f3 * h_5175444006;
-        let h_1345d22425 = h_4bd0b86e01 + h_e3403376eb;
-        let h_665e429c8c = h_1345d22425 * h_b04482ee9e;
-        let h_d902daaddb = h_2d086ee732 + h_665e429c8c;
-        let h_2e237cab5f = T::c(-0.03333333333333333) * h_d902daaddb;
-        let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
-        let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_20bb45173c = h_956754c093 * ramp_support;
-        let h_dc66b8a5e9 = h_20bb45173c + h_b568c02fe4;
-        let h_b2ca0b269d = h_c0a22ca4b2 * h_dc66b8a5e9;
-        let h_2ef78de775 = T::c(-12.0) * h_b2ca0b269d;
-        let h_e06597fe98 = T::c(-0.2727272727272727) * h_1fee1cc90a;
-        let h_9c1962b39b = h_7d526324b6 + h_e06597fe98;
-        let h_30f659d1ad = T::c(-0.004761904761904762) * h_9c1962b39b;
-        let h_c7b8b1eb9e = h_77c8e3be9f * h_adf94cd3c4;
-        let h_bca97f5576 = T::c(-14.0) * h_c7b8b1eb9e;
-        let h_239dd065d6 = T::c(1.0) + h_bca97f5576;
-        let h_93c6bd8472 = h_239dd065d6 * h_7a402b5b5c;
-        let h_3163419ccb = T::c(0.004761904761904762) * h_93c6bd8472;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_31a018678d = T::c(-0.007142857142857143) * h_64aa0f8809;
-        let h_31e844077c = T::c(-0.5) * h_cf0f372a09;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
-        let h_334b2f8871 = gravity * h_a1b083d044;
-        let h_3114a799ab = T::c(-11.0) * h_c7b8b1eb9e;
-        let h_45b4c3ea6c = T::c(1.0) + h_3114a799ab;
-        let h_c50bbc3c19 = h_45b4c3ea6c * h_7a402b5b5c;
-        let h_33c974064d = T::c(-0.003463203463203463) * h_c50bbc3c19;
-        let h_350177c780 = T::c(-0.01904761904761905) * h_20b08b6e3e;
-        let h_c479f939cc = T::c(-0.4677685950413223) * h_d16e7331ff;
-        let h_516a520db5 = h_73b754fed9 + h_c479f939cc;
-        let h_9eec06537e = h_516a520db5 * h_c0a22ca4b2;
-        let h_36e34c2fc9 = T::c(-34.57142857142857) * h_9eec06537e;
-        let h_379249848d = T::c(-0.15) * h_3791ad1cb1;
-        let h_38d6af3859 = T::c(-38.17142857142857) * h_295ab40543;
-        let h_3a24d33cd9 = T::c(-0.023665223665223667) * h_8232f98e15;
-        let h_d73df65a3f = -(h_d16e7331ff);
-        let h_5672c3d5ef = h_73b754fed9 + h_d73df65a3f;
-        let h_3c1068bf1d = h_5672c3d5ef * h_c0a22ca4b2;
-        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
-        let h_2fdea6c868 = h_00b50a5bf0 + h_6a512a8187;
-        let h_4d1e871155 = h_2fdea6c868 * h_9dcd04426b;
-        let h_576054b52f = T::c(-0.75) * h_6a512a8187;
-        let h_d679748a06 = h_576054b52f + h_d160077d4f;
-        let h_2f4e452a63 = h_d679748a06 * ramp_mass_per_length;
-        let h_db2b8b85df = T::c(0.6) * h_2e533ffd02;
-        let h_e08f50d113 = T::c(-2.25) * h_740cae9db3;
-        let h_0f5f5bfd15 = h_db2b8b85df + h_e08f50d113;
-        let h_47f75ac8a1 = h_0f5f5bfd15 * ramp_length;
-        let h_236e3b6dd1 = h_2f4e452a63 + h_47f75ac8a1;
-        let h_873abc734f = h_236e3b6dd1 * ramp_length;
-        let h_c5aa1095e3 = h_4d1e871155 + h_873abc734f;
-        let h_14ace61be1 = h_bb9fa26f7c * h_c5aa1095e3;
-        let h_1ac574f6a6 = T::c(0.15) * h_674b29f070 * h_a86135c5da;
-        let h_205965c7a0 = h_14ace61be1 + h_1ac574f6a6;
-        let h_3c47ec0832 = T::c(-0.3333333333333333) * h_205965c7a0;
-        let h_3cfc38a2d7 = T::c(0.0031746031746031746) * h_49afa657a2;
-        let h_335f1efe9c = T::c(-0.8333333333333334) * h_cda7c745bb;
-        let h_790420f560 = h_1fee1cc90a * h_92190f905e;
-        let h_798748df92 = h_0886cfb077 + h_790420f560;
-        let h_b39d4ba592 = h_798748df92 * ramp_length;
-        let h_54e69b7594 = h_335f1efe9c + h_b39d4ba592;
-        let h_3d777ada69 = T::c(0.1) * h_54e69b7594;
-        let h_96ab6d5b8e = h_dc66b8a5e9 * h_f8cff2ec95;
-        let h_3e8dc1a406 = T::c(-12.0) * h_96ab6d5b8e;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let h_d9d31bb91b = T::c(-3.3333333333333335) * h_9826bfc815;
-        let h_c268085074 = h_6a512a8187 + h_d9d31bb91b;
-        let h_3e89a19c0a = h_9dcd04426b * h_c268085074;
-        let h_5c42c6b44d = h_92190f905e + h_d160077d4f;
-        let h_98d2e563a8 = h_5c42c6b44d * ramp_mass_per_length;
-        let h_ec77304427 = T::c(0.23809523809523808) * h_2e533ffd02;
-        let h_f6025b0959 = T::c(-1.3333333333333333) * h_740cae9db3;
-        let h_fd02ff3a85 = h_ec77304427 + h_f6025b0959;
-        let h_ce908e55dc = h_fd02ff3a85 * ramp_length;
-        let h_fc81109117 = h_98d2e563a8 + h_ce908e55dc;
-        let h_f6d5eb10c9 = h_fc81109117 * ramp_length;
-        let h_d8a53f2e26 = h_3e89a19c0a + h_f6d5eb10c9;
-        let h_105d30e72b = h_d8a53f2e26 * ramp_length;
-        let h_2ebe4218de = T::c(-0.8333333333333334) * h_6a512a8187;
-        let h_9407ec404c = T::c(-0.3333333333333333) * h_e775ffac9f;
-        let h_adb0f9d7e7 = T::c(0.09523809523809523) * h_296b48841e * h_d16e7331ff;
-        let h_267d3ae40e = h_9407ec404c + h_adb0f9d7e7;
-        let h_6027c6f976 = h_267d3ae40e * h_77c8e3be9f;
-        let h_d29c5af80a = T::c(1.6666666666666667) * h_c5e9027b04;
-        let h_3c7f5801bb = h_6027c6f976 + h_d29c5af80a;
-        let h_d2ee607c1e = h_3c7f5801bb * h_77c8e3be9f;
-        let h_1c3b68e202 = h_2ebe4218de + h_d2ee607c1e;
-        let h_c1fe1fb6f6 = h_1c3b68e202 * h_b04482ee9e;
-        let h_32531976c1 = h_105d30e72b + h_c1fe1fb6f6;
-        let h_40f18cb440 = T::c(-0.2) * h_32531976c1;
-        let h_cd39cf4787 = T::c(-0.5) * h_a10daae97e;
-        let h_97c077d886 = h_42362561ea + h_cd39cf4787;
-        let h_17bddcc256 = h_97c077d886 * ramp_support;
-        let h_ac28b3389d = T::c(0.3333333333333333) * h_54124f950c;
-        let h_de5f95818b = h_17bddcc256 + h_ac28b3389d;
-        let h_5b721dd49a = h_de5f95818b * h_f8cff2ec95;
-        let h_3781cad1ab = h_b4a3bca409 * h_e3403376eb;
-        let h_e605b0b44c = h_3781cad1ab * h_f8cff2ec95;
-        let h_43a53d5779 = h_5b721dd49a + h_e605b0b44c;
-        let h_416944cdfb = T::c(-12.0) * h_43a53d5779;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
-        let h_3ee6451ea6 = T::c(-0.6666666666666666) * h_a42b851733;
-        let h_6c1d9d852a = h_7a402b5b5c * h_c57cd3ecdd;
-        let h_f3d0a4d839 = h_3ee6451ea6 + h_6c1d9d852a;
-        let h_4275b27119 = h_f3d0a4d839 * ramp_length;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_b481d84cc7 = T::c(-0.6666666666666666) * h_5a58d6506a * h_b04482ee9e;
-        let h_25715299fc = T::c(-0.4) * h_1fee1cc90a * h_8848f41800;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_d271e0bced = h_25715299fc + h_6fc0cd2daa;
-        let h_da03d5e325 = h_d271e0bced * ramp_length;
-        let h_7c11d458af = h_b481d84cc7 + h_da03d5e325;
-        let h_9039208701 = h_7c11d458af * ramp_length;
-        let h_42b179262a = T::c(-0.25) * h_9039208701;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
-        let h_44101bc23a = h_21b536a3ca * turret_x;
-        let h_47c477dcbf = T::c(0.2) * h_32531976c1;
-        let h_492322eb1c = T::c(-36.0) * h_eb84f73594;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
-        let h_36da30f946 = h_9dcd04426b * pivot_x;
-        let h_763e409273 = T::c(-0.5) * h_64a3138809;
-        let h_c956289752 = h_36da30f946 + h_763e409273;
-        let h_4a19d28db6 = T::c(-0.03333333333333333) * h_c956289752;
-        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let h_90bd4ca55e = h_1fee1cc90a * h_576054b52f;
-        let h_18c4cc638a = h_0886cfb077 + h_90bd4ca55e;
-        let h_b2670c8c70 = h_18c4cc638a * h_bb9fa26f7c;
-        let h_4addc5adbf = T::c(0.3333333333333333) * h_b2670c8c70;
-        let h_4afd9f941f = T::c(-0.007142857142857143) * h_0f450f1634;
-        let h_779ecf7306 = T::c(-0.49825783972125437) * h_d16e7331ff;
-        let h_89ba2ff9ad = h_73b754fed9 + h_779ecf7306;
-        let h_4c23ccf3e0 = h_89ba2ff9ad * h_c0a22ca4b2;
-        let h_164e160751 = T::c(-0.4) * h_a42b851733;
-        let h_72cf862531 = h_164e160751 + h_6c1d9d852a;
-        let h_4d97c9dde7 = T::c(0.03571428571428571) * h_72cf862531;
-        let h_6fe9459803 = T::c(-0.15) * h_0b57b03e42;
-        let h_a56365d73d = T::c(-0.45) * h_4d447ee8fd;
-        let h_ec75b0b0d1 = h_6fe9459803 + h_a56365d73d;
-        let h_c4cf7e2d27 = h_ec75b0b0d1 * ramp_support;
-        let h_dc0fd28c77 = T::c(1.5) * h_42362561ea;
-        let h_aaa2dac8cb = h_c4cf7e2d27 + h_dc0fd28c77;
-        let h_894b530cf3 = h_77c8e3be9f * h_aaa2dac8cb;
-        let h_66d50b44ee = h_1a0bb703d4 + h_894b530cf3;
-        let h_4929ff9f19 = h_5259e7fcd5 * h_66d50b44ee;
-        let h_5e3a0ef34c = T::c(-4.5) * h_42362561ea;
-        let h_a3e26267b5 = T::c(2.7) * h_3708d58b00;
-        let h_7e56aa13e3 = h_5e3a0ef34c + h_a3e26267b5;
-        let h_9d94ce6444 = h_77c8e3be9f * h_7e56aa13e3;
-        let h_635639f310 = h_2318376db4 + h_9d94ce6444;
-        let h_197c6f7801 = h_635639f310 * h_af693278f2;
-        let h_4cc9f62794 = T::c(-0.45) * h_7a402b5b5c * h_fe0fbf578a;
-        let h_c6d92108b1 = T::c(2.7) * h_4d447ee8fd * h_7a402b5b5c;
-        let h_13c58cc091 = h_4cc9f62794 + h_c6d92108b1;
-        let h_5a53c5fa64 = h_13c58cc091 * ramp_length;
-        let h_000f6b97cb = T::c(0.9) * h_42362561ea;
-        let h_2fa195ae94 = T::c(-6.75) * h_3708d58b00;
-        let h_d758d7b929 = h_000f6b97cb + h_2fa195ae94;
-        let h_b151d273d2 = h_7a402b5b5c * h_d758d7b929;
-        let h_7ef82a42f3 = h_5a53c5fa64 + h_b151d273d2;
-        let h_46fb5cdeb7 = h_7ef82a42f3 * ramp_length;
-        let h_ac9e595d71 = T::c(-3.75) * h_42362561ea;
-        let h_e7a94069d6 = T::c(9.0) * h_3708d58b00;
-        let h_77f654ef75 = h_ac9e595d71 + h_e7a94069d6;
-        let h_f99f9d7a24 = h_77f654ef75 * h_af693278f2;
-        let h_7a3171d212 = h_46fb5cdeb7 + h_f99f9d7a24;
-        let h_014e299100 = h_7a3171d212 * ramp_length;
-        let h_5f404387c3 = h_2fa195ae94 + h_bb800d25fe;
-        let h_634b85a476 = h_5f404387c3 * h_77c8e3be9f;
-        let h_f8627f6b72 = h_5e2f11d8b8 + h_634b85a476;
-        let h_be065c0e48 = h_7a402b5b5c * h_f8627f6b72;
-        let h_1b778624f7 = h_014e299100 + h_be065c0e48;
-        let h_1bb775a3cf = h_1b778624f7 * ramp_length;
-        let h_c3ca13d0e0 = h_197c6f7801 + h_1bb775a3cf;
-        let h_cc0c1b765d = h_c3ca13d0e0 * ramp_length;
-        let h_4ea28ce167 = h_4929ff9f19 + h_cc0c1b765d;
-        let h_46598cd26e = h_1fee1cc90a * h_6a413240d0;
-        let h_8f37ad3e8e = h_0886cfb077 + h_46598cd26e;
-        let h_457256a5eb = h_8f37ad3e8e * ramp_length;
-        let h_a3151263bb = T::c(-0.5) * h_cda7c745bb;
-        let h_73f5a185ef = h_457256a5eb + h_a3151263bb;
-        let h_4f3bd5fdb3 = T::c(0.03333333333333333) * h_73f5a185ef;
-        let h_4ff3af5cd0 = T::c(0.009523809523809525) * h_9c1962b39b;
-        let h_c8ec4ccd32 = T::c(-16.0) * h_c7b8b1eb9e;
-        let h_e933317fc3 = T::c(1.0) + h_c8ec4ccd32;
-        let h_c9f3ea7fbf = h_7a402b5b5c * h_e933317fc3;
-        let h_51dec30e62 = T::c(0.002380952380952381) * h_c9f3ea7fbf;
-        let h_7007070282 = T::c(5.75) * h_87d2343fff;
-        let h_7999ab0a47 = T::c(-3.75) * h_9ffefc4aa0;
-        let h_7ab5715502 = h_7007070282 + h_7999ab0a47;
-        let h_34af39c5b7 = h_7ab5715502 * ramp_support;
-        let h_1c21e96e58 = T::c(1.0) + h_34af39c5b7;
-        let h_d66a617737 = h_1c21e96e58 * h_7a402b5b5c;
-        let h_52cd01874b = T::c(-0.01904761904761905) * h_d66a617737;
-        let h_7417faf830 = h_516a520db5 * h_f8cff2ec95;
-        let h_5313d3e380 = T::c(-34.57142857142857) * h_7417faf830;
-        let h_e6f4cefd62 = T::c(-0.5) * h_42362561ea;
-        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
-        let h_e81a243f59 = h_e6f4cefd62 + h_ef234cea9f;
-        let h_d7751487f0 = h_e81a243f59 * h_f8cff2ec95;
-        let h_1cd4fb68d8 = T::c(-1.5) * h_4d447ee8fd * h_f8cff2ec95;
-        let h_f255fb505b = T::c(0.5) * h_f8cff2ec95 * h_fe0fbf578a;
-        let h_2749a85897 = h_1cd4fb68d8 + h_f255fb505b;
-        let h_e0be8af4e7 = h_2749a85897 * ramp_length;
-        let h_3eb3a90893 = h_d7751487f0 + h_e0be8af4e7;
-        let h_5b429efeca = h_3eb3a90893 * ramp_length;
-        let h_4cd2628652 = T::c(-0.5) * h_9e6bc947f8;
-        let h_36b6ecf5bc = h_42362561ea + h_4cd2628652;
-        let h_4df31e8c52 = h_36b6ecf5bc * ramp_support;
-        let h_50abce262a = T::c(0.16666666666666666) * h_54124f950c;
-        let h_c7fa777ee0 = h_4df31e8c52 + h_50abce262a;
-        let h_caacbaa26a = h_c7fa777ee0 * h_f8cff2ec95;
-        let h_83b0e9ee85 = h_5b429efeca + h_caacbaa26a;
-        let h_57f446ab68 = T::c(12.0) * h_83b0e9ee85;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
-        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
-        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
-        let h_58248eff92 = T::c(-0.5) * h_6ed93613c2;
-        let h_5877ed8b5f = T::c(0.011832611832611833) * h_8232f98e15;
-        let h_aec0de7055 = h_81cae98e37 * h_c0a22ca4b2;
-        let h_599a1011ec = T::c(-12.0) * h_aec0de7055;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_5e862e711c = gravity * riding_mass;
-        let h_5e93d50916 = T::c(-0.0016594516594516595) * h_41d7c9b401;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let h_3c239a2b99 = -(h_ad42af8da6 * support_d);
-        let h_785c08c0ea = h_ad42af8da6 * support_a;
-        let h_5fa63fb420 = h_3c239a2b99 + h_785c08c0ea;
-        let h_a19d9be90b = h_89ba2ff9ad * h_f8cff2ec95;
-        let h_5fe913ac75 = T::c(-16.4) * h_a19d9be90b;
-        let h_60ad9e1a2e = T::c(0.06666666666666667) * h_73f5a185ef;
-        let h_613b1e50b8 = T::c(-32.8) * h_4c23ccf3e0;
-        let h_a196e4faae = T::c(-0.6) * h_1fee1cc90a;
-        let h_f782350de8 = h_9dcd04426b + h_a196e4faae;
-        let h_4f2f0e0b76 = h_f782350de8 * ramp_length;
-        let h_619bf86ac1 = T::c(-0.08333333333333333) * h_4f2f0e0b76;
-        let h_8a1c0d4797 = h_0b28dc2b0b * h_c0a22ca4b2;
-        let h_61e88af187 = T::c(-12.0) * h_8a1c0d4797;
-        let h_6452a9b4ca = -(h_0b606b693e);
-        let h_64572c8837 = T::c(0.3333333333333333) * h_4ea28ce167;
-        let h_65a9c51005 = T::c(-4.0) * h_3c1068bf1d;
-        let h_65ed78f8ac = T::c(2.0) * h_13c862876b;
-        let h_671e561bc4 = T::c(-69.14285714285714) * h_9eec06537e;
-        let h_377225a4a1 = h_7d526324b6 + h_b9059d49f9;
-        let h_6a14a3debe = T::c(-0.03333333333333333) * h_377225a4a1;
-        let h_6d98f0aa6d = T::c(4.0) * h_18d84ec9b9;
-        let h_823bd75f11 = T::c(-0.29545454545454547) * h_1fee1cc90a;
-        let h_f82c372606 = h_7d526324b6 + h_823bd75f11;
-        let h_6e83e95ac1 = T::c(0.0031746031746031746) * h_f82c372606;
-        let h_01d07ccc31 = h_64aa0f8809 * h_768825418a;
-        let h_2e81b5cd71 = h_0886cfb077 * pivot_z;
-        let h_4be541c5e8 = h_01d07ccc31 + h_2e81b5cd71;
-        let h_d0c957575f = h_4be541c5e8 * ramp_length;
-        let h_70ceb24978 = T::c(0.5) * h_d0c957575f;
-        let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
-        let h_73556ca58d = T::c(-32.8) * h_a19d9be90b;
-        let h_9b88daa217 = h_c57cd3ecdd * h_d16e7331ff;
-        let h_f18a3663eb = h_adf94cd3c4 * h_e3403376eb;
-        let h_d8a9714eb5 = h_9b88daa217 + h_f18a3663eb;
-        let h_bd9711fad1 = h_c0a22ca4b2 * h_d8a9714eb5;
-        let h_7638a36f09 = T::c(-4.0) * h_bd9711fad1;
-        let h_80f6e4cf9c = T::c(0.09523809523809523) * h_6a512a8187;
-        let h_833b6b5aaf = h_80f6e4cf9c + h_9826bfc815;
-        let h_98cbac788e = h_7a402b5b5c * h_833b6b5aaf;
-        let h_828c0ae776 = T::c(-0.42857142857142855) * h_fa13debbae;
-        let h_fa8f39a0e5 = h_828c0ae776 + h_d1f6cc910d;
-        let h_ee2a98e643 = h_fa8f39a0e5 * ramp_length;
-        let h_0f7cd636ea = h_98cbac788e + h_ee2a98e643;
-        let h_01f9a82297 = h_0f7cd636ea * ramp_length;
-        let h_5fd13ba363 = T::c(29.0) * h_e775ffac9f;
-        let h_530eb5eed5 = T::c(-31.0) * h_8cc6a11317;
-        let h_300e55acc4 = h_296b48841e * h_50af629c46;
-        let h_2d0709eaef = T::c(-3.0) * h_300e55acc4;
-        let h_7c4069462a = T::c(15.428571428571429) * h_ead52aef29;
-        let h_183f731390 = h_2d0709eaef + h_7c4069462a;
-        let h_68d8f66e53 = h_183f731390 * ramp_support;
-        let h_20f485be5b = h_530eb5eed5 + h_68d8f66e53;
-        let h_8a48d90b2e = h_20f485be5b * ramp_support;
-        let h_ca9ec3a0b1 = h_5fd13ba363 + h_8a48d90b2e;
-        let h_7caad1eef2 = h_ca9ec3a0b1 * ramp_support;
-        let h_e8a1b77db8 = T::c(-10.0) * h_adddec3aa6;
-        let h_c4c820a486 = h_7caad1eef2 + h_e8a1b77db8;
-        let h_58ca4d0407 = h_c4c820a486 * ramp_support;
-        let h_87bfc1fefa = T::c(-2.0) * h_c5e9027b04;
-        let h_8ee4bec4f3 = h_58ca4d0407 + h_87bfc1fefa;
-        let h_bb2e9fc2d2 = h_8ee4bec4f3 * ramp_support;
-        let h_d8c1d20967 = T::c(-0.6666666666666666) * h_50ff316469;
-        let h_b86acbe50d = h_bb2e9fc2d2 + h_d8c1d20967;
-        let h_96a5e05024 = h_b86acbe50d * ramp_support;
-        let h_ae40d7bfee = h_4b4b000796 + h_96a5e05024;
-        let h_82480a59c6 = h_ae40d7bfee * h_af693278f2;
-        let h_77c6ccc0d1 = h_01f9a82297 + h_82480a59c6;
-        let h_d483bddb69 = cm_height + turret_z;
-        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_7f8517dbd0 = T::c(-69.14285714285714) * h_7417faf830;
-        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
-        let h_0a5b7d6c11 = T::c(2.3333333333333335) * h_c5e9027b04;
-        let h_b042a87533 = T::c(-4.666666666666667) * h_8cc6a11317;
-        let h_1f08d32f7f = T::c(-0.6666666666666666) * h_300e55acc4;
-        let h_b8ff897151 = T::c(3.0) * h_ead52aef29;
-        let h_d4f327fb20 = h_1f08d32f7f + h_b8ff897151;
-        let h_f8c820fc70 = h_d4f327fb20 * ramp_support;
-        let h_70f3817829 = h_b042a87533 + h_f8c820fc70;
-        let h_5999ef3e60 = h_70f3817829 * ramp_support;
-        let h_7af08a69d5 = T::c(2.3333333333333335) * h_e775ffac9f;
-        let h_66959d7fb0 = h_5999ef3e60 + h_7af08a69d5;
-        let h_323af96146 = h_66959d7fb0 * h_77c8e3be9f;
-        let h_eb0108240c = h_0a5b7d6c11 + h_323af96146;
-        let h_264cca060f = h_77c8e3be9f * h_eb0108240c;
-        let h_65aaf7785c = T::c(-1.1666666666666667) * h_6a512a8187;
-        let h_ad43db2968 = h_264cca060f + h_65aaf7785c;
-        let h_7ff5602709 = h_ad43db2968 * h_b04482ee9e;
-        let h_da25bf0cdd = T::c(-0.6666666666666666) * h_2e533ffd02 * ramp_support;
-        let h_8a87ba70b8 = h_49695acf71 + h_d160077d4f;
-        let h_f7f40e2fc7 = h_8a87ba70b8 * ramp_mass_per_length;
-        let h_9b5762c566 = h_da25bf0cdd + h_f7f40e2fc7;
-        let h_1359dff5b8 = h_9b5762c566 * ramp_length;
-        let h_1716b3da1a = T::c(-4.666666666666667) * h_9826bfc815;
-        let h_4b15d0de79 = h_1716b3da1a + h_6a512a8187;
-        let h_c07101294f = h_4b15d0de79 * h_9dcd04426b;
-        let h_412b8e5b9b = h_1359dff5b8 + h_c07101294f;
-        let h_8b69c97b51 = h_412b8e5b9b * ramp_length;
-        let h_a1cc496050 = h_7ff5602709 + h_8b69c97b51;
-        let h_81c71e54ce = T::c(0.014285714285714285) * h_a1cc496050;
-        let h_83a1c73dd2 = T::c(0.023665223665223667) * h_8232f98e15;
-        let h_8532558bc9 = T::c(-0.5) * h_9039208701;
-        let h_8711053c69 = T::c(-16.4) * h_4c23ccf3e0;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let h_eedb6a112e = h_c0a22ca4b2 * h_df1d65b4fb;
-        let h_877a57234b = T::c(-8.0) * h_eedb6a112e;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_8793907c2c = girder_damping * h_7228565c2c;
-        let h_a22ad6be2d = T::c(-7.777777777777778) * h_adddec3aa6;
-        let h_d831162e45 = T::c(41.22222222222222) * h_e775ffac9f;
-        let h_6f9200b355 = T::c(-75.44444444444444) * h_8cc6a11317;
-        let h_1cfb0a0028 = T::c(5.555555555555555) * h_2d8a4717d3;
-        let h_49de36366c = T::c(-30.555555555555557) * h_69001ff1a9;
-        let h_5fe65b908f = h_1cfb0a0028 + h_49de36366c;
-        let h_8178dc39b4 = h_5fe65b908f * ramp_support;
-        let h_fee0624569 = T::c(67.77777777777777) * h_ead52aef29;
-        let h_99b241efbd = h_8178dc39b4 + h_fee0624569;
-        let h_7961bed897 = h_99b241efbd * ramp_support;
-        let h_6cf96f9a97 = h_6f9200b355 + h_7961bed897;
-        let h_da419c76f8 = h_6cf96f9a97 * ramp_support;
-        let h_dd16f680ac = h_d831162e45 + h_da419c76f8;
-        let h_eebf3613dc = h_dd16f680ac * ramp_support;
-        let h_994acd2084 = h_a22ad6be2d + h_eebf3613dc;
-        let h_ba7b22b083 = h_43138696bd * h_994acd2084;
-        let h_7a533ab6a6 = h_ba7b22b083 + h_d6ea9b2625;
-        let h_2bd271f574 = h_7a533ab6a6 * h_af693278f2;
-        let h_639864b223 = T::c(-0.1111111111111111) * h_fa13debbae;
-        let h_ef1b0ced14 = h_639864b223 + h_d1f6cc910d;
-        let h_484c1cd77b = h_ef1b0ced14 * ramp_length;
-        let h_a478e3cb39 = h_484c1cd77b + h_fe78fd877a;
-        let h_f7b0a3e8cb = h_a478e3cb39 * ramp_length;
-        let h_dd5f5c51fe = h_2bd271f574 + h_f7b0a3e8cb;
-        let h_8817d4ce76 = T::c(-0.06428571428571428) * h_dd5f5c51fe;
-        let h_f8ac76b50e = T::c(-2.0) * h_a82e457895;
-        let h_30e4801880 = h_6a512a8187 + h_f8ac76b50e;
-        let h_485256fd55 = h_30e4801880 * h_af693278f2;
-        let h_c6e93f95f2 = T::c(0.2857142857142857) * h_a42b851733;
-        let h_8843fcb6c6 = h_485256fd55 + h_c6e93f95f2;
-        let h_8ad693c7b4 = T::c(0.006637806637806638) * h_41d7c9b401;
-        let h_36d354f946 = h_9dcd04426b * pivot_z;
-        let h_ec5e9f6bcd = T::c(-0.5) * h_64aa0f8809;
-        let h_94954c5f00 = h_36d354f946 + h_ec5e9f6bcd;
-        let h_8b7ca51de3 = T::c(-0.16666666666666666) * h_94954c5f00;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let h_912d421aa0 = T::c(-0.014285714285714285) * h_0f450f1634;
-        let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
-        let h_9285f05b07 = T::c(-0.0007215007215007215) * h_49afa657a2;
-        let h_92b18cfa15 = T::c(-0.004761904761904762) * h_49afa657a2;
-        let h_044e667577 = h_5b2a35a620 * h_af693278f2;
-        let h_a548681f41 = T::c(0.5) * h_fa13debbae;
-        let h_eedb84b797 = T::c(-2.0) * h_d1f6cc910d;
-        let h_c31c3ccdbf = h_a548681f41 + h_eedb84b797;
-        let h_499880c505 = h_c31c3ccdbf * ramp_length;
-        let h_7e2218fea6 = h_18b77396d9 * h_7a402b5b5c;
-        let h_43cdd16907 = h_499880c505 + h_7e2218fea6;
-        let h_3c60763b0d = h_43cdd16907 * ramp_length;
-        let h_4ce94f4943 = h_044e667577 + h_3c60763b0d;
-        let h_1c677dad29 = h_4ce94f4943 * ramp_length;
-        let h_4ddfdfa1ff = h_54789aa3f0 * h_7a402b5b5c * h_c538eca1d5;
-        let h_92daca1c82 = h_1c677dad29 + h_4ddfdfa1ff;
-        let h_93ab0c2350 = T::c(-38.17142857142857) * h_eedb6a112e;
-        let h_cc6c7cef9e = h_5672c3d5ef * h_f8cff2ec95;
-        let h_9404350974 = T::c(-2.0) * h_cc6c7cef9e;
-        let h_94a821e35e = T::c(0.06428571428571428) * h_dd5f5c51fe;
-        let h_74277aa81a = gravity * h_1c30d8aeff;
-        let h_fda7dc28f5 = h_98215528fe * pivot_x;
-        let h_95d1d7678b = h_74277aa81a + h_785c08c0ea + h_fda7dc28f5;
-        let h_975df97663 = T::c(-0.03571428571428571) * h_72cf862531;
-        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
-        let h_9cac9dce47 = T::c(-0.016666666666666666) * h_377225a4a1;
-        let h_9cfa994302 = T::c(-4.0) * h_cc6c7cef9e;
-        let h_9d4a0e1cae = T::c(0.03333333333333333) * h_94954c5f00;
-        let h_a42e655a9a = h_459145aaf4 * h_f8cff2ec95;
-        let h_a0b3d25de3 = T::c(-12.0) * h_a42e655a9a;
-        let h_a0d975a0ab = T::c(-0.009523809523809525) * h_d66a617737;
-        let h_163ef442c8 = h_c0a22ca4b2 * h_de5f95818b;
-        let h_685c53da56 = h_3781cad1ab * h_c0a22ca4b2;
-        let h_c1e41f04e0 = h_163ef442c8 + h_685c53da56;
-        let h_a11df80915 = T::c(-12.0) * h_c1e41f04e0;
-        let h_92a878a95b = h_36da30f946 * h_5b2a35a620;
-        let h_678389a2f9 = h_64a3138809 * h_928098c3cb;
-        let h_a75ccaa9b7 = h_36da30f946 * h_9160ecaefc;
-        let h_70b2235a55 = h_678389a2f9 + h_a75ccaa9b7;
-        let h_85a7202bb5 = h_70b2235a55 * ramp_length;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_b332749d76 = h_18b77396d9 * h_89e613965b;
-        let h_71e1cbddd5 = h_85a7202bb5 + h_b332749d76;
-        let h_a5fdd21a06 = h_71e1cbddd5 * ramp_length;
-        let h_b2bd848f16 = h_92a878a95b + h_a5fdd21a06;
-        let h_13159a4589 = h_b2bd848f16 * ramp_length;
-        let h_156a67efe0 = h_3f889ab151 * pivot_x;
-        let h_a259b72b77 = h_13159a4589 + h_156a67efe0;
-        let h_eb2b90635e = h_1fee1cc90a * h_3ed7386aa8;
-        let h_5845920ba3 = h_0886cfb077 + h_eb2b90635e;
-        let h_80513b7e04 = h_5845920ba3 * ramp_length;
-        let h_a25ef71a9e = h_80513b7e04 + h_a3151263bb;
-        let h_a2eb2fbc48 = T::c(-0.006349206349206349) * h_f82c372606;
-        let h_a3201ca8d7 = T::c(0.6666666666666666) * h_9bc2a50b22;
-        let h_a5528c012c = T::c(36.0) * h_eb84f73594;
-        let h_a7150b578f = h_164e160751 + h_485256fd55;
-        let h_a7deb0a953 = T::c(0.2) * h_54e69b7594;
-        let h_33736e29ec = T::c(-3.4285714285714284) * h_9ffefc4aa0;
-        let h_ccf0400e0c = T::c(2.0) * h_87d2343fff;
-        let h_20244308b7 = h_33736e29ec + h_ccf0400e0c;
-        let h_128f1341d6 = h_20244308b7 * ramp_support;
-        let h_04f19b2162 = T::c(1.0) + h_128f1341d6;
-        let h_a9f92fd9ec = h_04f19b2162 * h_7a402b5b5c;
-        let h_24b1f7082b = -(h_812ea82cd7);
-        let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
-        let h_aac3c974b0 = -(h_8a21cdc6c3);
-        let h_aea501a642 = T::c(-0.2) * h_54e69b7594;
-        let h_b01336bc3f = T::c(0.003463203463203463) * h_c50bbc3c19;
-        let h_cd7a202d30 = T::c(-4.0) * h_c7b8b1eb9e;
-        let h_1647628900 = T::c(1.0) + h_cd7a202d30;
-        let h_b11039c74f = h_1647628900 * h_7a402b5b5c;
-        let h_b119ca93db = T::c(0.5) * h_92daca1c82;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_ebae8d1fd9 = chassis_pitch_inertia + h_ea8e0537be;
+        let h_5598d9fb3e = h_cfd66a3ff6 + h_ebae8d1fd9;
+        let h_448c4bf693 = T::c(0.5) * h_5598d9fb3e;
+        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
+        let h_0570be72ad = h_5ec9703597 * h_d847e5de7d;
+        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
+        let h_3c1db10271 = h_0570be72ad + h_e6d9ed9b41;
+        let h_f9b3372307 = h_3c1db10271 * ramp_length;
+        let h_1eaa433cda = h_448c4bf693 + h_f9b3372307;
+        let k_b2a0e46813 = h_1eaa433cda;
+        let k_b3207ae772 = h_f6dd695b93;
+        let k_b3bb02e25b = h_bc60080e38;
+        let k_b426d3a3e5 = h_0498f3f8a7;
+        let k_b595ee8531 = h_c0e22941e5;
+        let k_b62effc402 = h_f8db4b390a;
+        let k_b659068b42 = h_0b606b693e;
+        let k_b6590b8b42 = h_f490559b3d;
+        let h_ea99a0b3ab = T::c(-0.06666666666666667) * h_36d354f946;
+        let h_b479f00426 = h_be0ea790d5 + h_ea99a0b3ab;
+        let k_b7720ddb3b = h_b479f00426;
+        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
+        let h_82eb008c50 = T::c(0.06666666666666667) * h_2700e14367;
+        let h_f61657b3de = h_6e20625762 + h_82eb008c50;
+        let h_4018a1e955 = h_5c40cb00c0 * h_f61657b3de;
+        let h_0a4fa62c0d = T::c(5.0) * h_3708d58b00;
+        let h_b6b1ab774c = h_0a4fa62c0d + h_647ff02d98;
+        let h_bf0e48f426 = h_77c8e3be9f * h_b6b1ab774c;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_8cf8578bc3 = h_bf0e48f426 + h_de8316ba0b;
+        let h_3d7f9e2db8 = h_8cf8578bc3 * ramp_mass_per_length;
+        let h_2db320f79d = T::c(1.6) * h_b9ca03f5c8;
+        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
+        let h_e8521e5c22 = h_2db320f79d + h_97cfd3d960;
+        let h_233d93e421 = h_9dcd04426b * h_e8521e5c22;
+        let h_02ba29b0d8 = T::c(-0.3333333333333333) * h_b9ca03f5c8;
+        let h_88312bbd3f = h_02ba29b0d8 + h_168f965d7c;
+        let h_4708be2328 = h_88312bbd3f * ramp_mass_per_length;
+        let h_0a2f2eaef0 = -(h_0735d39b9b * h_9dcd04426b);
+        let h_a8e3bfdba4 = T::c(0.14285714285714285) * h_0009df5ed8;
+        let h_bc0d291b5a = h_0a2f2eaef0 + h_a8e3bfdba4;
+        let h_7971da67cf = h_bc0d291b5a * ramp_length;
+        let h_fb5f616949 = h_4708be2328 + h_7971da67cf;
+        let h_d2971ff572 = h_fb5f616949 * ramp_length;
+        let h_30c2cef189 = h_233d93e421 + h_d2971ff572;
+        let h_433be1872d = h_30c2cef189 * ramp_length;
+        let h_c1cd77460a = h_3d7f9e2db8 + h_433be1872d;
+        let h_52f6ef712b = h_c1cd77460a * ramp_length;
+        let h_273508fa37 = T::c(2.6666666666666665) * h_b9ca03f5c8;
+        let h_36f140b9ae = h_273508fa37 + h_fe0c90e902;
+        let h_64d2a62ffb = h_36f140b9ae * h_77c8e3be9f;
+        let h_ef59e2c697 = h_5e2f11d8b8 + h_64d2a62ffb;
+        let h_aeaa87f815 = h_9dcd04426b * h_ef59e2c697;
+        let h_188bdb038f = h_52f6ef712b + h_aeaa87f815;
+        let h_3ca6bcb452 = h_188bdb038f * ramp_length;
+        let h_919140f325 = h_08df95c262 + h_3708d58b00;
+        let h_1b4be30283 = h_77c8e3be9f * h_919140f325;
+        let h_14100cf6a8 = h_165638748c + h_1b4be30283;
+        let h_3ea2353dde = h_14100cf6a8 * h_b04482ee9e;
+        let h_594a1280f6 = h_3ca6bcb452 + h_3ea2353dde;
+        let h_8739282e4d = h_594a1280f6 * ramp_length;
+        let h_bb0f577a3a = h_4018a1e955 + h_8739282e4d;
+        let k_b7aa0dedaa = h_bb0f577a3a;
+        let k_b7af367183 = h_d4a6dcbdd3;
+        let h_f7d76f185f = -(h_8793907c2c);
+        let k_b93afd5c2c = h_f7d76f185f;
+        let k_b94b1c3689 = h_ccbed13ec8;
+        let k_b98af6a731 = h_143af65805;
+        let h_585a76e8bc = h_1f3b511ea5 + turret_mass;
+        let h_5d294d7025 = h_585a76e8bc + h_69ca79d154;
+        let h_e4f154fb89 = T::c(0.5) * h_5d294d7025;
+        let h_bd6249023c = h_e4f154fb89 + stabilizer_mass;
+        let k_b9f6876817 = h_bd6249023c;
+        let k_b9fcaba7ae = h_154794e030;
+        let k_ba010f12ee = h_80c4a8f204;
+        let k_ba4c891345 = h_e78d1b22dc;
+        let k_ba6ae28fd5 = h_2dc450f8db;
+        let k_ba862a7d80 = h_6e364a872e;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let h_b8b7e754f8 = T::c(-0.013492063492063493) * h_15111503b3;
-        let h_ba256a1857 = T::c(-0.004761904761904762) * h_93c6bd8472;
-        let h_262e86eaea = T::c(5.0) * h_87d2343fff;
-        let h_70141986fa = T::c(-3.0) * h_9ffefc4aa0;
-        let h_d927b20026 = h_262e86eaea + h_70141986fa;
-        let h_22160ba4e2 = h_d927b20026 * ramp_support;
-        let h_277c0d9211 = T::c(1.0) + h_22160ba4e2;
-        let h_ba2856589c = h_277c0d9211 * h_7a402b5b5c;
-        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
-        let h_bbb5a7d338 = T::c(-6.0) * h_aec0de7055;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let h_c293283742 = T::c(-0.007142857142857143) * h_b11039c74f;
-        let h_c30ba6e459 = T::c(-0.1) * h_32531976c1;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let k_bab2667272 = h_b1dd140057;
+        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
+        let k_bab26b7272 = h_4a8fc04e40;
+        let k_bae4edaf69 = h_e78d1b22dc;
+        let h_585b808604 = T::c(0.06666666666666667) * h_36d354f946;
+        let h_cffdfac98f = h_16d5deadb2 + h_585b808604;
+        let k_bba57e0f36 = h_cffdfac98f;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
+        let h_8ada77bc55 = -(h_c022b795ad);
+        let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
+        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
+        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
+        let k_bc0b12be1a = h_09a2b58092;
+        let k_bc29563ea3 = h_7c566a70ea;
+        let k_bccf883640 = h_2783b8a5f5;
+        let k_bd49000970 = h_75bf49695c;
+        let k_bd7c6b83ee = h_a4c30001ef;
+        let k_bd7c6c83ee = h_a5e9bc5790;
+        let k_bd7c7683ee = h_86e8a37c3d;
+        let k_bdb6443930 = h_86e8a37c3d;
+        let k_bebf86867f = h_89566378e8;
+        let h_5897ac916a = h_36da30f946 * h_9204b6740b;
+        let h_82cf8e2384 = h_53e3766aa4 * h_89e613965b;
+        let h_8d889ceba4 = T::c(-0.5) * pivot_x;
+        let h_addaf2ff34 = h_2e533ffd02 * h_8d889ceba4;
+        let h_92078ec555 = h_c538eca1d5 * pivot_x;
+        let h_b5bf89c8b3 = h_04ea829e61 * h_92078ec555;
+        let h_48a157302e = h_addaf2ff34 + h_b5bf89c8b3;
+        let h_bf597e3475 = h_48a157302e * ramp_length;
+        let h_3e60878cec = h_82cf8e2384 + h_bf597e3475;
+        let h_a5fbb1e662 = h_3e60878cec * ramp_length;
+        let h_fb61d46374 = h_5897ac916a + h_a5fbb1e662;
+        let h_9fd07d8c6d = h_fb61d46374 * ramp_length;
+        let h_ffc0da98fe = h_232df8fc4e * h_8d889ceba4;
+        let h_cb25410e76 = h_9fd07d8c6d + h_ffc0da98fe;
+        let k_bf3ecbe881 = h_cb25410e76;
+        let k_bf661a5b37 = h_64a3138809;
+        let k_bf847ed633 = h_8002cde397;
+        let h_878cd32331 = T::c(-0.0019536019536019536) * h_1fee1cc90a;
+        let h_52a7aa13de = T::c(-0.006637806637806638) * h_3211f27028;
+        let h_b4f966e046 = T::c(0.006637806637806638) + h_52a7aa13de;
+        let h_ca32058ffc = h_9dcd04426b * h_b4f966e046;
+        let h_68ecf045fa = h_878cd32331 + h_ca32058ffc;
+        let k_bf98382e06 = h_68ecf045fa;
+        let k_c02ed2e4a1 = h_f8167f391c;
+        let k_c034d3d712 = h_f77879916e;
+        let k_c037323efd = h_5700fd6973;
+        let k_c037353efd = h_5700fd6973;
+        let k_c0bfe7ceda = h_ccbed13ec8;
+        let k_c0d12ba986 = h_1632f4cb4d;
+        let k_c122c81c5d = h_97e604a594;
+        let k_c135382d62 = h_5b14a96150;
+        let k_c154a4af3b = h_b38bf18f49;
+        let k_c16322933d = h_e0137e3883;
+        let k_c1632f933d = h_97b0ffe6f3;
+        let k_c16330933d = h_ce0c3f3b29;
+        let k_c16331933d = h_3a73ba1af6;
+        let k_c1710a46cf = h_bb0f577a3a;
+        let k_c180c247f8 = h_3ae210fbb3;
+        let k_c1ba39a735 = h_d29c27858c;
+        let k_c1f7cf0697 = h_510b80a198;
+        let k_c1f7d20697 = h_0197dd2d67;
+        let h_15f7a700b1 = h_039c3be0ec * h_c0a22ca4b2;
+        let h_b6cc29b1a4 = T::c(-12.0) * h_0aafcb5a06;
+        let h_e05fd469ad = T::c(36.0) * h_5ddcd9e367;
+        let h_4c358a679f = h_b6cc29b1a4 + h_e05fd469ad;
+        let h_ad21d35a2e = h_4c358a679f * ramp_length;
+        let h_bcdb15fe61 = h_60f983a7ad * h_c0a22ca4b2;
+        let h_0a7ecda2f4 = h_ad21d35a2e + h_bcdb15fe61;
+        let h_446697b8ff = h_0a7ecda2f4 * ramp_length;
+        let h_27de5f193a = h_15f7a700b1 + h_446697b8ff;
+        let k_c1f7d30697 = h_27de5f193a;
+        let k_c1f7d40697 = h_0197dd2d67;
+        let k_c1f7d50697 = h_510b80a198;
+        let k_c1f7d80697 = h_b6a2fa3359;
+        let k_c21836681c = h_bd0cf58eb2;
+        let k_c21d458fac = h_ed95520d8d;
+        let k_c22c1850c1 = h_2ff2984a84;
+        let k_c22c2250c1 = h_2ff2984a84;
+        let k_c22c2350c1 = h_e3795560e4;
+        let k_c22c2550c1 = h_e3795560e4;
+        let k_c255177e68 = h_eacbd9fbc7;
+        let k_c2cf0b207c = h_b06a944249;
+        let k_c4091c2303 = h_3d7bffe549;
+        let k_c4cea7fbcd = h_7630b711df;
+        let k_c4f3a1c11c = h_89566378e8;
+        let k_c58d5b43e2 = h_c506bd4d2e;
+        let k_c58d5c43e2 = h_a803f328f0;
+        let k_c58d5d43e2 = h_c9bdc84d9f;
+        let k_c58d5e43e2 = h_e70cad1b06;
+        let k_c58d5f43e2 = h_cf0afe2af0;
+        let k_c58d6a43e2 = h_3f56d15328;
+        let k_c5a3043124 = h_89566378e8;
+        let k_c5eded556f = h_decc884d62;
+        let h_096458e145 = T::c(0.5) * turret_mass;
+        let k_c6c25611f1 = h_096458e145;
+        let k_c7085b9f76 = h_6e364a872e;
+        let k_c742803702 = h_b0b13c7103;
+        let k_c76a4385b8 = h_9323052930;
+        let k_c7a4857291 = h_f397c19830;
+        let k_c82d272b65 = h_a4c30001ef;
+        let k_c836fb3f44 = h_4098492cd5;
+        let k_c90248a739 = h_c80efaf885;
+        let k_c96edd14e0 = h_bd0cf58eb2;
+        let k_c98b6ae829 = h_c956782c9b;
+        let h_caa2151af4 = h_2ae2ce9f96 * h_c0a22ca4b2;
+        let h_3eee73a0d7 = T::c(12.0) * h_0aafcb5a06;
+        let h_8778980f3e = T::c(-36.0) * h_5ddcd9e367;
+        let h_dd2f200cb6 = h_3eee73a0d7 + h_8778980f3e;
+        let h_c45f958fac = h_dd2f200cb6 * ramp_length;
+        let h_c5fe2e8d56 = h_8197597c58 * h_c0a22ca4b2;
+        let h_572f46c382 = h_c45f958fac + h_c5fe2e8d56;
+        let h_f677d5ae29 = h_572f46c382 * ramp_length;
+        let h_7be1a3bdf5 = h_caa2151af4 + h_f677d5ae29;
+        let k_cabe07458a = h_7be1a3bdf5;
+        let k_cacf943c23 = h_58662857fe;
+        let h_5d0d36d708 = T::c(0.007142857142857143) * h_64aa0f8809;
+        let k_cae5421e9b = h_5d0d36d708;
+        let k_cb77e50c3a = h_bdf98313e2;
+        let k_cc09066709 = h_f6dd695b93;
+        let k_cd4439ca3b = h_2dc450f8db;
+        let h_0c8c091ae7 = -(h_f0ab53e620);
+        let k_ce14e2a217 = h_0c8c091ae7;
+        let h_ff3f261cb1 = T::c(-0.014285714285714285) * h_64aa0f8809;
+        let k_ce644f4420 = h_ff3f261cb1;
+        let k_ceb4c6688d = h_a59526d2d8;
+        let k_d00d2a0ca9 = h_394ec4bb72;
+        let k_d00d2f0ca9 = h_2663a57c48;
+        let k_d00d330ca9 = h_faab5ea7e8;
+        let k_d00d340ca9 = h_394ec4bb72;
+        let k_d00d350ca9 = h_faab5ea7e8;
+        let k_d00d360ca9 = h_506efd4f65;
+        let k_d0443e0787 = h_7630b711df;
+        let k_d177ea5734 = h_17844ed0d1;
+        let k_d1cf5a961e = h_e48688fdfe;
+        let k_d2805a3e41 = h_3f56d15328;
+        let k_d2b46863a7 = h_5e1318094d;
+        let k_d2cfab1501 = support_d;
+        let k_d3be0ba73f = h_391cb9eff0;
+        let k_d4a8e848be = h_7c566a70ea;
+        let k_d4ba4f1c86 = h_e48d826f7f;
+        let k_d4c83a1616 = h_e0137e3883;
+        let k_d52fdbe3cc = h_31a018678d;
+        let h_1d247a2d9f = T::c(0.5) * pivot_x;
+        let h_c6cebe4a8b = h_1d247a2d9f * h_232df8fc4e;
+        let h_92a878a95b = h_36da30f946 * h_5b2a35a620;
+        let h_02837f3f42 = T::c(-2.0) * h_92078ec555 * h_9dcd04426b;
+        let h_791af3ece6 = h_1d247a2d9f * h_2e533ffd02;
+        let h_5ec708e16a = h_02837f3f42 + h_791af3ece6;
+        let h_6f10400f64 = h_5ec708e16a * ramp_length;
+        let h_b332749d76 = h_18b77396d9 * h_89e613965b;
+        let h_0369fa89d5 = h_6f10400f64 + h_b332749d76;
+        let h_d45adb1b3b = h_0369fa89d5 * ramp_length;
+        let h_7c281b162e = h_92a878a95b + h_d45adb1b3b;
+        let h_f474b49000 = h_7c281b162e * ramp_length;
+        let h_cdca44c3c8 = h_c6cebe4a8b + h_f474b49000;
+        let k_d6c3e8bdf7 = h_cdca44c3c8;
+        let k_d7f8bc430e = h_f8c63c4ac6;
+        let k_d7f8bd430e = h_a3590510a8;
+        let k_d7f8c7430e = h_a3590510a8;
+        let k_d8b05b021c = h_c78d706325;
+        let k_d92ee356d7 = h_b38bf18f49;
+        let k_d95da340a3 = h_0f158afe3b;
+        let k_d9b1bc8802 = h_d126934855;
+        let k_da683c172b = h_e0137e3883;
+        let k_da683f172b = h_97b0ffe6f3;
+        let k_da6840172b = h_bb0f577a3a;
+        let k_da6841172b = h_3a73ba1af6;
+        let k_da6842172b = h_ce0c3f3b29;
+        let k_da6845172b = h_e70cad1b06;
+        let k_da93107645 = h_9e77c3aef0;
+        let k_dac6a99417 = h_f6dd695b93;
+        let k_dae6dbe894 = h_14e6468faf;
+        let k_db2075f090 = h_56b66b8d62;
+        let k_db20bae850 = h_f8bde8d180;
+        let k_db497a5398 = h_985da6ddd4;
+        let k_dc4ba714eb = h_143af65805;
+        let k_dd229c0507 = h_948a6ad73d;
+        let k_dd61f9107f = ground_damping;
+        let k_dd61fc107f = ground_damping;
+        let k_ddbcb90f58 = h_e7a40beead;
+        let k_ddf00a1cb8 = h_f65ca5917a;
+        let k_de33f100e9 = h_f77879916e;
+        let k_de600f52ce = h_89566378e8;
+        let k_e022d58ed2 = h_e48688fdfe;
+        let k_e20d30558a = h_948a6ad73d;
+        let k_e20ee655a0 = h_9e77c3aef0;
+        let k_e21cca2f87 = h_995bfa4f4e;
+        let k_e2c7ca14ee = h_d29c27858c;
+        let k_e3652a825a = h_f8c63c4ac6;
+        let k_e3b440e22a = h_251af541af;
+        let k_e3d160843c = h_b07f281c51;
+        let k_e3d163843c = h_078c7409d9;
+        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
+        let h_c87ef0868e = h_c022b795ad + h_e38b5ca32d;
+        let h_a1abf83cb1 = h_c87ef0868e * ramp_length;
+        let k_e40900c3e7 = h_a1abf83cb1;
+        let k_e472fcebbf = h_89566378e8;
+        let k_e4ac1d53d4 = h_ce0c3f3b29;
+        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
+        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
+        let h_fc286750e3 = h_5598d9fb3e + h_8c461d9ab9;
+        let k_e4c7ca6ad2 = h_fc286750e3;
+        let k_e4ccf296a2 = h_1be2c1918e;
+        let k_e594e180e8 = h_948a6ad73d;
+        let k_e5a47d1a6e = h_21f37503bf;
+        let k_e5a48b1a6e = h_4679d453a6;
+        let k_e5a48c1a6e = h_12724e011f;
+        let k_e5cae55f01 = h_5d0d36d708;
+        let h_29dc30669a = -(h_569ff8d0b6);
+        let h_4a4d9767b3 = h_0ab7e72840 + h_e0a3ef142e;
+        let h_759aa54adb = -(h_4a4d9767b3);
+        let h_a963b01adb = h_0aad632840 + h_759aa54adb;
+        let h_ebeb04db27 = gravity * h_a963b01adb;
+        let h_f52f6e1286 = h_29dc30669a + h_ebeb04db27;
+        let k_e5eb0af87c = h_f52f6e1286;
+        let k_e5f03a8757 = h_f8db4b390a;
+        let k_e62889e57c = h_aa3c533991;
+        let h_3e9a713cb1 = T::c(0.05476190476190476) * h_87d2343fff;
+        let h_80dc70d038 = T::c(-0.03571428571428571) * h_9ffefc4aa0;
+        let h_3796d5a95a = h_3e9a713cb1 + h_80dc70d038;
+        let h_5ad8b2f49f = h_3796d5a95a * ramp_support;
+        let h_b2f96a5970 = T::c(0.009523809523809525) + h_5ad8b2f49f;
+        let h_cb236b12ff = h_7a402b5b5c * h_b2f96a5970;
+        let k_e68edf2d01 = h_cb236b12ff;
+        let k_e6de8be0db = h_75bf49695c;
+        let k_e7b6c2620d = h_c383476dc5;
+        let k_e7b6c5620d = h_04c4da379c;
+        let k_e7c4ddfc1e = h_a3590510a8;
+        let h_cccaa11305 = T::c(0.3333333333333333) * h_36da30f946;
+        let h_f91a60eadb = T::c(-0.16666666666666666) * h_64a3138809;
+        let h_414cfc417c = h_cccaa11305 + h_f91a60eadb;
+        let k_e7c79ae598 = h_414cfc417c;
+        let k_e8f27b0358 = h_a3005ca1ad;
+        let k_e95148a132 = h_f8bde8d180;
+        let k_e9be274cfc = h_d126934855;
+        let h_c3fdaace24 = h_bb9fa26f7c * h_d847e5de7d;
+        let k_ea45958062 = h_c3fdaace24;
+        let k_eab0b97970 = h_bdf98313e2;
+        let k_eac812c486 = h_65a9ab02b6;
+        let k_eac81fc486 = h_a33ea402b7;
+        let k_eac820c486 = h_65a9ab02b6;
+        let h_4d52ecdc77 = T::c(-0.1) * h_87d2343fff;
+        let h_eb7f6aef01 = T::c(0.05238095238095238) * h_9ffefc4aa0;
+        let h_dc482e9027 = h_4d52ecdc77 + h_eb7f6aef01;
+        let h_977ab40207 = h_dc482e9027 * ramp_support;
+        let h_edac9b1561 = T::c(-0.014285714285714285) + h_977ab40207;
+        let h_0c75fa1c27 = h_7a402b5b5c * h_edac9b1561;
+        let k_eb01aa29f1 = h_0c75fa1c27;
+        let k_eb020348e3 = h_f77879916e;
+        let k_eb592f952c = h_cde47377ce;
+        let k_eb9bc41a2a = h_80c4a8f204;
+        let h_2e46858a7a = h_c0a22ca4b2 * h_fe890c16ca;
+        let k_ebf83dcd43 = h_2e46858a7a;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
+        let k_ec3b1cb028 = h_c9de7fa8bb;
+        let k_ed0984a74e = h_bd0cf58eb2;
+        let k_ed75f914f5 = h_c80efaf885;
+        let k_ee9cc9f8be = h_b38bf18f49;
+        let k_eeb39407cd = h_9c9b9c1218;
+        let k_eeed68a406 = h_f9b3372307;
+        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef67a04751 = h_7630b711df;
+        let k_ef838f86a3 = h_830380e3d1;
+        let k_ef839286a3 = h_faaca557b1;
+        let k_ef839386a3 = h_e340285f14;
+        let k_ef839486a3 = h_6f8cefc244;
+        let k_ef839586a3 = h_d5ec698915;
+        let k_ef839886a3 = h_4263aca3ff;
+        let k_ef9633e281 = h_e78d1b22dc;
+        let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
+        let k_ef96fb666f = h_b4404bac15;
+        let k_eff9d46e1c = h_9323052930;
+        let k_f0822f489b = h_7965c5241d;
+        let k_f1045cd3b7 = h_3a73ba1af6;
+        let k_f189ff523c = h_c0e22941e5;
+        let k_f21c74fcf0 = h_967e269873;
+        let k_f233639235 = h_7129c4634e;
+        let k_f2f5f13cc1 = h_e449fa2e84;
+        let k_f39fd44b6d = h_c407f865c1;
+        let k_f3b11d9553 = h_bdf98313e2;
+        let k_f3d16ec568 = h_ccbed13ec8;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f489a7fecd = h_5e1318094d;
+        let k_f4cb9c14f8 = h_391cb9eff0;
+        let k_f4de0ae233 = h_4d3c3cf3fb;
+        let k_f560e78276 = h_f8bde8d180;
+        let k_f63ef1569b = h_a33ea402b7;
+        let k_f6414e2361 = h_04ca0413c3;
+        let k_f641572361 = h_7965c5241d;
+        let h_aff9247653 = h_1fee1cc90a * h_abe58db3c9;
+        let h_f9ffb2f2bc = T::c(-0.3333333333333333) * h_36d354f946;
+        let h_227d25ecbd = h_aff9247653 + h_f9ffb2f2bc;
+        let k_f65d1a7d03 = h_227d25ecbd;
+        let k_f7c61e6674 = h_3b03d724de;
+        let k_f823950da3 = h_6993fb5a90;
+        let k_f880e6d98b = h_ed95520d8d;
+        let k_f8905fc6d4 = h_98215528fe;
+        let k_f89060c6d4 = h_fda7dc28f5;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let k_f8cf2ba40c = h_9b8f73249c;
+        let k_f99daf8d7b = h_42fdd3beb0;
+        let k_f9c7cabaa5 = h_e79b9e4f87;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
-            + h_a1b083d044;
-        let h_3311ad1c93 = gravity * h_31928e0e60;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let h_c8c1c9b3bc = h_3311ad1c93 + h_fd74b42291;
-        let h_39d69992d5 = -(h_9ffefc4aa0);
-        let h_c8ffc152e7 = h_39d69992d5 + h_87d2343fff;
-        let h_ca5457b975 = T::c(0.16666666666666666) * h_00a92dd8c3;
-        let h_39d23ec730 = T::c(-0.75) * h_5259e7fcd5 * h_5a58d6506a;
-        let h_b9329f749e = h_5a58d6506a * h_af693278f2;
-        let h_df3c71a0c9 = h_54ce4ccc21 * h_8848f41800;
-        let h_05a98acd6a = h_b9329f749e + h_df3c71a0c9;
-        let h_c707972a27 = h_05a98acd6a * ramp_length;
-        let h_cbc424ed62 = h_39d23ec730 + h_c707972a27;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_d1fb7d2da5 = h_725fd782fd + h_a82e457895;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let h_d21a767345 = T::c(-24.0) * h_83b0e9ee85;
-        let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
-        let h_d6cde90eee = T::c(0.001443001443001443) * h_49afa657a2;
-        let h_d806b023bf = T::c(-2.0) * h_3c1068bf1d;
-        let h_1563ebefe0 = h_3f889ab151 * pivot_z;
-        let h_00ec39237b = h_36d354f946 * h_5b2a35a620;
-        let h_8d85e0d502 = h_18b77396d9 * h_475b0c0bd9;
-        let h_763b7940f5 = h_36d354f946 * h_9160ecaefc;
-        let h_a047c962df = h_64aa0f8809 * h_928098c3cb;
-        let h_10298cd54e = h_763b7940f5 + h_a047c962df;
-        let h_a09c664bfe = h_10298cd54e * ramp_length;
-        let h_ca0b8e6a4c = h_8d85e0d502 + h_a09c664bfe;
-        let h_082a244db0 = h_ca0b8e6a4c * ramp_length;
-        let h_c03dfcce47 = h_00ec39237b + h_082a244db0;
-        let h_69a061091a = h_c03dfcce47 * ramp_length;
-        let h_d839f32ade = h_1563ebefe0 + h_69a061091a;
-        let h_d9c03e4a51 = T::c(-12.0) * h_a4f71c78c3;
-        let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
-        let h_de5d78fe00 = cm_height * h_ad42af8da6;
-        let h_defb11ace2 = T::c(0.5) * h_50085a1d7d;
-        let h_dfe8ac1556 = T::c(-0.06666666666666667) * h_d902daaddb;
-        let h_a5a77a98a3 = T::c(10.0) * h_c5e9027b04;
-        let h_a1b5f64b5b = T::c(5.0) * h_e775ffac9f;
-        let h_afb9c7a637 = h_296b48841e * h_d73df65a3f;
-        let h_e61c826f96 = h_a1b5f64b5b + h_afb9c7a637;
-        let h_c93e03b88b = h_e61c826f96 * ramp_support;
-        let h_989bc07d3b = h_c93e03b88b + h_e8a1b77db8;
-        let h_d477f83df9 = h_989bc07d3b * ramp_support;
-        let h_ac632a77f7 = h_a5a77a98a3 + h_d477f83df9;
-        let h_3c3820bbd0 = h_ac632a77f7 * ramp_support;
-        let h_9ecff5f046 = T::c(3.3333333333333335) * h_50ff316469;
-        let h_6ba98873f0 = h_3c3820bbd0 + h_9ecff5f046;
-        let h_5d908761fa = h_6ba98873f0 * ramp_support;
-        let h_e1ef6bc3fa = T::c(-1.6666666666666667) * h_6a512a8187;
-        let h_37e8534ae3 = h_5d908761fa + h_e1ef6bc3fa;
-        let h_00c6f2cf0f = h_37e8534ae3 * h_af693278f2;
-        let h_97819dbdd0 = T::c(-5.0) * h_9826bfc815;
-        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
-        let h_d10863ccad = h_97819dbdd0 + h_bfbc4d46c8;
-        let h_7a200f9659 = h_7a402b5b5c * h_d10863ccad;
-        let h_a41de9a148 = h_af693278f2 * h_b4a3bca409;
-        let h_8cb66c21a6 = h_7a200f9659 + h_a41de9a148;
-        let h_350c378512 = h_8cb66c21a6 * ramp_length;
-        let h_e122b8fdee = h_00c6f2cf0f + h_350c378512;
-        let h_e159fb2b95 = ground_damping * support_a;
-        let h_e18b894425 = T::c(-0.002380952380952381) * h_c9f3ea7fbf;
-        let h_e1b56106e8 = T::c(-0.06666666666666667) * h_73f5a185ef;
-        let h_e49c9ccdf4 = T::c(24.0) * h_83b0e9ee85;
-        let h_e5e2413315 = T::c(-17.6) * h_eedb6a112e;
-        let h_e760dd9486 = h_d8a9714eb5 * h_f8cff2ec95;
-        let h_e78d84c97e = T::c(-0.5) * h_4275b27119;
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
-        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
-        let h_eb664e2486 = h_98215528fe + h_b2fd87a6f4;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let h_ee025faf82 = T::c(0.06666666666666667) * h_377225a4a1;
-        let h_ee79312363 = T::c(0.5) * h_4275b27119;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let h_f2ed32f91b = T::c(-4.0) * h_e760dd9486;
-        let h_f397c19830 = T::c(-0.007142857142857143) * h_98215528fe;
-        let h_f50c8dbe84 = T::c(-0.5) * h_d839f32ade;
-        let h_f8064a4fc4 = T::c(-0.016666666666666666) * h_ba2856589c;
-        let h_f907efc669 = T::c(0.06666666666666667) * h_d902daaddb;
-        let h_fa5f6a7c52 = T::c(0.03333333333333333) * h_00a92dd8c3;
-        let h_fa76651546 = T::c(-0.014285714285714285) * h_a25ef71a9e;
-        let h_fcde442cc7 = T::c(0.3333333333333333) * h_cbc424ed62;
-        let h_fdf627f2d7 = T::c(-0.5) * h_92daca1c82;
+        let h_c1652061af = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33;
+        let h_f3785bf74f = gravity * h_c1652061af;
+        let h_9a576c9f1a = h_9dbe4ca36b + h_f3785bf74f + h_fd74b42291;
+        let k_f9d9faa03c = h_9a576c9f1a;
+        let k_f9f299db69 = h_97e604a594;
+        let k_fa2a60c523 = h_671ea8c0e7;
+        let k_fa2a62c523 = h_cbbaf29e79;
+        let k_fa2a63c523 = h_77bf3b33c4;
+        let k_fa2a64c523 = h_7f181e8df4;
+        let k_fa2a65c523 = h_4550277760;
+        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
+        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
+        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
+        let h_f5cdd051c3 = T::c(-0.6666666666666666) * h_eaa9498167;
+        let h_4b1b04ff05 = h_0246c1dfbe + h_f5cdd051c3;
+        let h_07b6028e45 = h_4b1b04ff05 * ramp_length;
+        let k_fa2a67c523 = h_07b6028e45;
+        let h_131c27094f = T::c(0.5) * carriage_mass;
+        let k_fa8c33ea3d = h_131c27094f;
+        let k_fadabf146f = h_e0137e3883;
+        let k_fadac9146f = h_ce0c3f3b29;
+        let k_fadaca146f = h_3a73ba1af6;
+        let k_fadacc146f = h_97b0ffe6f3;
+        let k_fbc03feabd = h_ccbed13ec8;
+        let h_c54af230c2 = -(h_ac4c4c3215);
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_5e9dcbb9fa = -(h_585a76e8bc);
+        let h_e0c10340db = h_42d3ff96dd + h_5e9dcbb9fa;
+        let h_f7c992a4e0 = gravity * h_e0c10340db;
+        let h_5213836a6d = h_c54af230c2 + h_f7c992a4e0;
+        let k_fbef89d92a = h_5213836a6d;
+        let k_fd2d014617 = h_a33ea402b7;
+        let k_fd4df19a5e = h_31a018678d;
+        let k_fdb3eb3897 = h_4263aca3ff;
+        let k_ff99cde23a = h_c684027af3;
+        let k_ffbb415ce9 = h_65a9ab02b6;
         Prepared {
             gravity,
             chassis_mass,
@@ -3691,1029 +5614,911 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
-            h_3d4163b9a1,
-            h_af65d6e2f2,
-            h_6a512a8187,
-            h_77c8e3be9f,
-            h_43138696bd,
-            h_9923dbf3f1,
-            h_49de9da116,
-            h_c2ef46d381,
-            h_3306d3d848,
-            h_bb9fa26f7c,
-            h_c957e088d3,
-            h_dcc9016816,
-            h_38de96e8ff,
-            h_c5e9027b04,
-            h_42362561ea,
-            h_9ffefc4aa0,
-            h_0b57b03e42,
-            h_71f85edbc5,
-            h_a862679693,
-            h_489487a9e7,
-            h_0469810c10,
-            h_68023a5fb3,
-            h_8c25c8eba1,
-            h_4e75fd6ec2,
-            h_bb417a9728,
-            h_45565a5aef,
-            h_7eac800008,
-            h_468baa57eb,
-            h_9f588371a8,
-            h_958878b1b9,
-            h_e07c74bb34,
-            h_0e1d485ad2,
-            h_1f00febf80,
-            h_3c1325540e,
-            h_55c2bdae81,
-            h_d24a0eb08c,
-            h_4a3a26ec29,
-            h_0735d39b9b,
-            h_4d447ee8fd,
-            h_8855873e11,
-            h_9ba9ff6a8d,
-            h_5175444006,
-            h_fdac39ae61,
-            h_29ba8f813a,
-            h_a272403f70,
-            h_28154c7629,
-            h_21e9c9c221,
-            h_2318376db4,
-            h_00d55f2179,
-            h_3708d58b00,
-            h_a690f4e8e1,
-            h_bb800d25fe,
-            h_2f40feba9a,
-            h_ad9ca60141,
-            h_a5192c9a50,
-            h_b3157fdc5b,
-            h_8671cc99a6,
-            h_be114ab0bc,
-            h_88ce7f788e,
-            h_9dcd04426b,
-            h_2ca541bc5b,
-            h_09309be496,
-            h_8a3880b878,
-            h_df04066d79,
-            h_16c57001e0,
-            h_8ddcbc886b,
-            h_278d52cc6b,
-            h_3c132b9cde,
-            h_7e6e3a6ae1,
-            h_b67bef4d7e,
-            h_3a7b8c95ba,
-            h_a321e002ef,
-            h_bf6e573563,
-            h_0081aa224b,
-            h_a1c1556de7,
-            h_5df7a9ea60,
-            h_46b067f4a1,
-            h_a86135c5da,
-            h_d0d4e347a2,
-            h_61787c1a6a,
-            h_9157c19ba9,
-            h_ce6b30cdbb,
-            h_93cdbf615c,
-            h_1fee1cc90a,
-            h_b9059d49f9,
-            h_3e83dfd3a2,
-            h_459c482dc2,
-            h_c3c37e7a75,
-            h_c60fa9e419,
-            h_95f1e5df4e,
-            h_5f38e6c587,
-            h_f72f8dccec,
-            h_badde32fcb,
-            h_3fef02ae89,
-            h_1681ac75b7,
-            h_3c39ea6d6a,
-            h_e61e23fc90,
-            h_8062eb137f,
-            h_b46155a3c3,
-            h_17c98c2a5e,
-            h_1e5f25376f,
-            h_3ea0e23617,
-            h_3b743523b5,
-            h_8c432d0e29,
-            h_e95654e958,
-            h_4e266a53d0,
-            h_d3fd3fce4d,
-            h_ff15fe5f97,
-            h_585ca01179,
-            h_b04482ee9e,
-            h_5c7204d2d7,
-            h_877bae2c81,
-            h_6c5816aef5,
-            h_cf0f372a09,
-            h_0049057d10,
-            h_1748819521,
-            h_7a402b5b5c,
-            h_54ce4ccc21,
-            h_af693278f2,
-            h_00a92dd8c3,
-            h_adf94cd3c4,
-            h_87d2343fff,
-            h_84e64e772a,
-            h_cfd8c480d0,
-            h_bb7b834fe8,
-            h_a0b7d95c88,
-            h_3ee54177be,
-            h_8232f98e15,
-            h_0171b2c49e,
-            h_5971121d5f,
-            h_0797f68aef,
-            h_42f2602eec,
-            h_71797d61e8,
-            h_0188fd8430,
-            h_5259e7fcd5,
-            h_522de4af53,
-            h_f96e560eac,
-            h_0127de4b8b,
-            h_71a17f4947,
-            h_52e7911c55,
-            h_7ca6ad0536,
-            h_c79376ad46,
-            h_c538eca1d5,
-            h_296b48841e,
-            h_50ff316469,
-            h_a10daae97e,
-            h_1ff7b6a927,
-            h_acd473d18e,
-            h_2305cf7381,
-            h_0a0efe2c16,
-            h_1a0bb703d4,
-            h_532cf6ea8e,
-            h_0f2c450ce1,
-            h_9826bfc815,
-            h_21e884bf55,
-            h_bdd898663c,
-            h_7a358e6a5f,
-            h_22f8e1dfdf,
-            h_5e2f11d8b8,
-            h_f39feb7bf9,
-            h_21e9d54b25,
-            h_5746a7b5d8,
-            h_d1f6cc910d,
-            h_030727371b,
-            h_5508b30e94,
-            h_98704c943d,
-            h_000ae8d525,
-            h_620db3d190,
-            h_e0aa23bfaa,
-            h_da8628fa83,
-            h_b4a3bca409,
-            h_fa13debbae,
-            h_2fcf2edba9,
-            h_ef67539011,
-            h_76df2c2882,
-            h_c4bb37a8bc,
-            h_3c8e838394,
-            h_7eec3b745e,
-            h_87c54e81ca,
-            h_9bc2a50b22,
-            h_01c5357efd,
-            h_c0a22ca4b2,
-            h_5ddcd9e367,
-            h_fe0fbf578a,
-            h_adde983e86,
-            h_726074cfc8,
-            h_27424f861c,
-            h_5523ee55e2,
-            h_7f57db270e,
-            h_b203aed377,
-            h_d379dfb09c,
-            h_4fd6952f1f,
-            h_9104484863,
-            h_54124f950c,
-            h_b03011e81a,
-            h_5f18d587f2,
-            h_9e6bc947f8,
-            h_0ffcc40f03,
-            h_9f757ab7c7,
-            h_45f05567e6,
-            h_e213f88f2c,
-            h_b110d81ceb,
-            h_a5b95f9874,
-            h_eb84f73594,
-            h_031452e7bd,
-            h_d16e7331ff,
-            h_342e9b834a,
-            h_919cbba54a,
-            h_48045c1351,
-            h_df1d65b4fb,
-            h_f8cff2ec95,
-            h_295ab40543,
-            h_051d7498a5,
-            h_052e8da243,
-            h_97104deaa6,
-            h_49afa657a2,
-            h_0616d34d5f,
-            h_6116794c7e,
-            h_0da615611b,
-            h_5ec9703597,
-            h_97a2065a8d,
-            h_0b8d6a006e,
-            h_8c461d9ab9,
-            h_07a9ea4683,
-            h_32d32e57ce,
-            h_2e56487a2b,
-            h_53e8f54f51,
-            h_7d526324b6,
-            h_20b08b6e3e,
-            h_0a7a03b046,
-            h_0ab7e72840,
-            h_0b5647693e,
-            h_0b606b693e,
-            h_0886cfb077,
-            h_49695acf71,
-            h_9a62f2f4c8,
-            h_1291beebf1,
-            h_18724d68ee,
-            h_5fee21deb1,
-            h_cda7c745bb,
-            h_7512d671ef,
-            h_11a10ac3ad,
-            h_0b869be9f1,
-            h_fb99ddbe5c,
-            h_0ca49569f6,
-            h_13c564afd7,
-            h_5de7ac5345,
-            h_38cc9367d0,
-            h_04480bd5eb,
-            h_6bf29150c4,
-            h_15111503b3,
-            h_0d7e139a09,
-            h_9c5b34ea40,
-            h_d7c8ae39d1,
-            h_43bd2eb007,
-            h_3d097b7eb5,
-            h_e731297ad0,
-            h_0f450f1634,
-            h_77c7027acc,
-            h_130d0bbd52,
-            h_23c00a2b54,
-            h_13c862876b,
-            h_757b781cd7,
-            h_2738090a83,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_b19c6358f1,
-            h_14cf452b0d,
-            h_2e8841cd71,
-            h_64a3138809,
-            h_768825418a,
-            h_8f292a18d6,
-            h_fcdfd062cd,
-            h_7cd6f63e21,
-            h_1599b464f2,
-            h_50af629c46,
-            h_6b84873ef1,
-            h_2a58a79ba9,
-            h_73b754fed9,
-            h_96ff040628,
-            h_81cae98e37,
-            h_a4f71c78c3,
-            h_161d94941e,
-            h_401f615901,
-            h_cb31ff42be,
-            h_16472a1af0,
-            h_b5671880b7,
-            h_48456cd35e,
-            h_7b8d99f1a3,
-            h_8848f41800,
-            h_cc670909f4,
-            h_18d84ec9b9,
-            h_77872a87cf,
-            h_15baeaf1c7,
-            h_7da40c1705,
-            h_9af506dbaf,
-            h_72dd334d0b,
-            h_1a1728ca22,
-            h_1a3d66ffaa,
-            h_adddec3aa6,
-            h_223a8c6cca,
-            h_8cc6a11317,
-            h_cb662c1b5c,
-            h_4b2426215e,
-            h_f69fc0d91c,
-            h_b5d27d406b,
-            h_289cfaa5b9,
-            h_e775ffac9f,
-            h_f4899bc479,
-            h_8861eec3cb,
-            h_7abe52cbd5,
-            h_50f4e3f12f,
-            h_31e45ff906,
-            h_d6ea9b2625,
-            h_c959003805,
-            h_78d9c90fca,
-            h_b72cc5dd16,
-            h_ccf271a1b8,
-            h_7779d47702,
-            h_13f647bfb3,
-            h_e95d3e3d2d,
-            h_fecdf6a78e,
-            h_fe78fd877a,
-            h_505df53156,
-            h_f67e472249,
-            h_3791ad1cb1,
-            h_1be19640ab,
-            h_98215528fe,
-            h_1be2c1918e,
-            h_740cae9db3,
-            h_143f72ab3f,
-            h_2e533ffd02,
-            h_4b4b000796,
-            h_36c732accc,
-            h_30ee2678ca,
-            h_448f35d2b6,
-            h_0b126a410e,
-            h_8315247e9c,
-            h_4dba70de58,
-            h_23c2fe8e84,
-            h_ba9782b88f,
-            h_0db73a92ee,
-            h_f0c7ff4e6e,
-            h_fc1116124d,
-            h_a077ede0e6,
-            h_2f5997e8b5,
-            h_ca5999fa1f,
-            h_56ea7e4cae,
-            h_9ce1cb63b7,
-            h_fd51781d66,
-            h_50085a1d7d,
-            h_1ea0fc927a,
-            h_1eee1147ef,
-            h_3f9c43805d,
-            h_0b28dc2b0b,
-            h_7d889aa9ad,
-            h_20853048a0,
-            h_7f27542c4e,
-            h_956754c093,
-            h_92190f905e,
-            h_f6909190da,
-            h_c9df26efdc,
-            h_2c3154ab1f,
-            h_9ba2889c83,
-            h_c8b0411471,
-            h_b568c02fe4,
-            h_459145aaf4,
-            h_b6d928c857,
-            h_21a25d606f,
-            h_21b536a3ca,
-            h_54789aa3f0,
-            h_674b29f070,
-            h_3f889ab151,
-            h_d160077d4f,
-            h_18b77396d9,
-            h_281641d92f,
-            h_9160ecaefc,
-            h_1f51cc14c8,
-            h_928098c3cb,
-            h_d892f80e32,
-            h_a613e47936,
-            h_6c1c6a4606,
-            h_b8e89d6246,
-            h_841e1098f0,
-            h_b9585ac255,
-            h_5b2a35a620,
-            h_ae13aa260f,
-            h_dc92c4c8e5,
-            h_4c8582ac49,
-            h_23905b835c,
-            h_0aad632840,
-            h_367da36714,
-            h_56b66b8d62,
-            h_214b01b72a,
-            h_8cf89c6b89,
-            h_e6fef619ed,
-            h_1c30d8aeff,
-            h_24829c7498,
-            h_c00a322bde,
-            h_31f39b5a0d,
-            h_e6f5c15070,
-            h_24ad59af68,
-            h_01254d50b9,
-            h_4291d909cf,
-            h_49323a6596,
-            h_38ea9fbc5b,
-            h_3ed7386aa8,
-            h_b03cbb340d,
-            h_f26afa0525,
-            h_2a6c3fbde4,
-            h_3f8fefe235,
-            h_941026f105,
-            h_284abf92e7,
-            h_4dd70c3656,
-            h_90268163cf,
-            h_ead52aef29,
-            h_678c575228,
-            h_69001ff1a9,
-            h_b117953f15,
-            h_79f1264f85,
-            h_2d8a4717d3,
-            h_c1e6103c9a,
-            h_e2f10b9d94,
-            h_d6f6f806fd,
-            h_813abc627e,
-            h_9998ec3502,
-            h_e0fa39fda8,
-            h_c6a7dfc76e,
-            h_82336e17a4,
-            h_924dd511e1,
-            h_e3403376eb,
-            h_6cc2b9c5e7,
-            h_6f005d7ee1,
-            h_8d2da7a0b4,
-            h_264a27d7ec,
-            h_35057d3541,
-            h_41d7c9b401,
-            h_27372792cc,
-            h_deedda7570,
-            h_17699b4622,
-            h_284ef7b0b5,
-            h_2928506161,
-            h_2a1175d8dd,
-            h_e14fd72b95,
-            h_2be218d080,
-            h_2d0ec2fd3e,
-            h_2dc450f8db,
-            h_6f2734b530,
-            h_9129d0fda6,
-            h_366b8ba78b,
-            h_06414b97b3,
-            h_6a413240d0,
-            h_8b6d8772dc,
-            h_d6e2cfca3b,
-            h_6e39b043d4,
-            h_137291fae4,
-            h_e19ab297a1,
-            h_2d086ee732,
-            h_5b9814f093,
-            h_79a79670a9,
-            h_4d43d4d3ff,
-            h_d476d9d997,
-            h_07ec4ce1f3,
-            h_4bd0b86e01,
-            h_1345d22425,
-            h_665e429c8c,
-            h_d902daaddb,
-            h_2e237cab5f,
-            h_6f7c5d0550,
-            h_2e81cc36e2,
-            h_20bb45173c,
-            h_dc66b8a5e9,
-            h_b2ca0b269d,
-            h_2ef78de775,
-            h_e06597fe98,
-            h_9c1962b39b,
-            h_30f659d1ad,
-            h_c7b8b1eb9e,
-            h_bca97f5576,
-            h_239dd065d6,
-            h_93c6bd8472,
-            h_3163419ccb,
-            h_64aa0f8809,
-            h_31a018678d,
-            h_31e844077c,
-            h_78aa5ab5a7,
-            h_cd3c155089,
-            h_a1b083d044,
-            h_334b2f8871,
-            h_3114a799ab,
-            h_45b4c3ea6c,
-            h_c50bbc3c19,
-            h_33c974064d,
-            h_350177c780,
-            h_c479f939cc,
-            h_516a520db5,
-            h_9eec06537e,
-            h_36e34c2fc9,
-            h_379249848d,
-            h_38d6af3859,
-            h_3a24d33cd9,
-            h_d73df65a3f,
-            h_5672c3d5ef,
-            h_3c1068bf1d,
-            h_00b50a5bf0,
-            h_2fdea6c868,
-            h_4d1e871155,
-            h_576054b52f,
-            h_d679748a06,
-            h_2f4e452a63,
-            h_db2b8b85df,
-            h_e08f50d113,
-            h_0f5f5bfd15,
-            h_47f75ac8a1,
-            h_236e3b6dd1,
-            h_873abc734f,
-            h_c5aa1095e3,
-            h_14ace61be1,
-            h_1ac574f6a6,
-            h_205965c7a0,
-            h_3c47ec0832,
-            h_3cfc38a2d7,
-            h_335f1efe9c,
-            h_790420f560,
-            h_798748df92,
-            h_b39d4ba592,
-            h_54e69b7594,
-            h_3d777ada69,
-            h_96ab6d5b8e,
-            h_3e8dc1a406,
-            h_c57cd3ecdd,
-            h_a82e457895,
-            h_3fbca03b1d,
-            h_d9d31bb91b,
-            h_c268085074,
-            h_3e89a19c0a,
-            h_5c42c6b44d,
-            h_98d2e563a8,
-            h_ec77304427,
-            h_f6025b0959,
-            h_fd02ff3a85,
-            h_ce908e55dc,
-            h_fc81109117,
-            h_f6d5eb10c9,
-            h_d8a53f2e26,
-            h_105d30e72b,
-            h_2ebe4218de,
-            h_9407ec404c,
-            h_adb0f9d7e7,
-            h_267d3ae40e,
-            h_6027c6f976,
-            h_d29c5af80a,
-            h_3c7f5801bb,
-            h_d2ee607c1e,
-            h_1c3b68e202,
-            h_c1fe1fb6f6,
-            h_32531976c1,
-            h_40f18cb440,
-            h_cd39cf4787,
-            h_97c077d886,
-            h_17bddcc256,
-            h_ac28b3389d,
-            h_de5f95818b,
-            h_5b721dd49a,
-            h_3781cad1ab,
-            h_e605b0b44c,
-            h_43a53d5779,
-            h_416944cdfb,
-            h_812ea82cd7,
-            h_a42b851733,
-            h_3ee6451ea6,
-            h_6c1d9d852a,
-            h_f3d0a4d839,
-            h_4275b27119,
-            h_139461169d,
-            h_02e55d5bc1,
-            h_97ed1c708f,
-            h_a9675d2eb4,
-            h_5a58d6506a,
-            h_b481d84cc7,
-            h_25715299fc,
-            h_6fc0cd2daa,
-            h_d271e0bced,
-            h_da03d5e325,
-            h_7c11d458af,
-            h_9039208701,
-            h_42b179262a,
-            h_43bde59b47,
-            h_44101bc23a,
-            h_47c477dcbf,
-            h_492322eb1c,
-            h_475b0c0bd9,
-            h_4927dce37d,
-            h_36da30f946,
-            h_763e409273,
-            h_c956289752,
-            h_4a19d28db6,
-            h_4a8fc04e40,
-            h_90bd4ca55e,
-            h_18c4cc638a,
-            h_b2670c8c70,
-            h_4addc5adbf,
-            h_4afd9f941f,
-            h_779ecf7306,
-            h_89ba2ff9ad,
-            h_4c23ccf3e0,
-            h_164e160751,
-            h_72cf862531,
-            h_4d97c9dde7,
-            h_6fe9459803,
-            h_a56365d73d,
-            h_ec75b0b0d1,
-            h_c4cf7e2d27,
-            h_dc0fd28c77,
-            h_aaa2dac8cb,
-            h_894b530cf3,
-            h_66d50b44ee,
-            h_4929ff9f19,
-            h_5e3a0ef34c,
-            h_a3e26267b5,
-            h_7e56aa13e3,
-            h_9d94ce6444,
-            h_635639f310,
-            h_197c6f7801,
-            h_4cc9f62794,
-            h_c6d92108b1,
-            h_13c58cc091,
-            h_5a53c5fa64,
-            h_000f6b97cb,
-            h_2fa195ae94,
-            h_d758d7b929,
-            h_b151d273d2,
-            h_7ef82a42f3,
-            h_46fb5cdeb7,
-            h_ac9e595d71,
-            h_e7a94069d6,
-            h_77f654ef75,
-            h_f99f9d7a24,
-            h_7a3171d212,
-            h_014e299100,
-            h_5f404387c3,
-            h_634b85a476,
-            h_f8627f6b72,
-            h_be065c0e48,
-            h_1b778624f7,
-            h_1bb775a3cf,
-            h_c3ca13d0e0,
-            h_cc0c1b765d,
-            h_4ea28ce167,
-            h_46598cd26e,
-            h_8f37ad3e8e,
-            h_457256a5eb,
-            h_a3151263bb,
-            h_73f5a185ef,
-            h_4f3bd5fdb3,
-            h_4ff3af5cd0,
-            h_c8ec4ccd32,
-            h_e933317fc3,
-            h_c9f3ea7fbf,
-            h_51dec30e62,
-            h_7007070282,
-            h_7999ab0a47,
-            h_7ab5715502,
-            h_34af39c5b7,
-            h_1c21e96e58,
-            h_d66a617737,
-            h_52cd01874b,
-            h_7417faf830,
-            h_5313d3e380,
-            h_e6f4cefd62,
-            h_ef234cea9f,
-            h_e81a243f59,
-            h_d7751487f0,
-            h_1cd4fb68d8,
-            h_f255fb505b,
-            h_2749a85897,
-            h_e0be8af4e7,
-            h_3eb3a90893,
-            h_5b429efeca,
-            h_4cd2628652,
-            h_36b6ecf5bc,
-            h_4df31e8c52,
-            h_50abce262a,
-            h_c7fa777ee0,
-            h_caacbaa26a,
-            h_83b0e9ee85,
-            h_57f446ab68,
-            h_55f4db825f,
-            h_f6c0ee8227,
-            h_6ed93613c2,
-            h_58248eff92,
-            h_5877ed8b5f,
-            h_aec0de7055,
-            h_599a1011ec,
-            h_5c4b5c867f,
-            h_5e862e711c,
-            h_5e93d50916,
-            h_ad42af8da6,
-            h_3c239a2b99,
-            h_785c08c0ea,
-            h_5fa63fb420,
-            h_a19d9be90b,
-            h_5fe913ac75,
-            h_60ad9e1a2e,
-            h_613b1e50b8,
-            h_a196e4faae,
-            h_f782350de8,
-            h_4f2f0e0b76,
-            h_619bf86ac1,
-            h_8a1c0d4797,
-            h_61e88af187,
-            h_6452a9b4ca,
-            h_64572c8837,
-            h_65a9c51005,
-            h_65ed78f8ac,
-            h_671e561bc4,
-            h_377225a4a1,
-            h_6a14a3debe,
-            h_6d98f0aa6d,
-            h_823bd75f11,
-            h_f82c372606,
-            h_6e83e95ac1,
-            h_01d07ccc31,
-            h_2e81b5cd71,
-            h_4be541c5e8,
-            h_d0c957575f,
-            h_70ceb24978,
-            h_7129c4634e,
-            h_73556ca58d,
-            h_9b88daa217,
-            h_f18a3663eb,
-            h_d8a9714eb5,
-            h_bd9711fad1,
-            h_7638a36f09,
-            h_80f6e4cf9c,
-            h_833b6b5aaf,
-            h_98cbac788e,
-            h_828c0ae776,
-            h_fa8f39a0e5,
-            h_ee2a98e643,
-            h_0f7cd636ea,
-            h_01f9a82297,
-            h_5fd13ba363,
-            h_530eb5eed5,
-            h_300e55acc4,
-            h_2d0709eaef,
-            h_7c4069462a,
-            h_183f731390,
-            h_68d8f66e53,
-            h_20f485be5b,
-            h_8a48d90b2e,
-            h_ca9ec3a0b1,
-            h_7caad1eef2,
-            h_e8a1b77db8,
-            h_c4c820a486,
-            h_58ca4d0407,
-            h_87bfc1fefa,
-            h_8ee4bec4f3,
-            h_bb2e9fc2d2,
-            h_d8c1d20967,
-            h_b86acbe50d,
-            h_96a5e05024,
-            h_ae40d7bfee,
-            h_82480a59c6,
-            h_77c6ccc0d1,
-            h_d483bddb69,
-            h_77d7539ee5,
-            h_7b5538fcbf,
-            h_7f8517dbd0,
-            h_80537bf44e,
-            h_0a5b7d6c11,
-            h_b042a87533,
-            h_1f08d32f7f,
-            h_b8ff897151,
-            h_d4f327fb20,
-            h_f8c820fc70,
-            h_70f3817829,
-            h_5999ef3e60,
-            h_7af08a69d5,
-            h_66959d7fb0,
-            h_323af96146,
-            h_eb0108240c,
-            h_264cca060f,
-            h_65aaf7785c,
-            h_ad43db2968,
-            h_7ff5602709,
-            h_da25bf0cdd,
-            h_8a87ba70b8,
-            h_f7f40e2fc7,
-            h_9b5762c566,
-            h_1359dff5b8,
-            h_1716b3da1a,
-            h_4b15d0de79,
-            h_c07101294f,
-            h_412b8e5b9b,
-            h_8b69c97b51,
-            h_a1cc496050,
-            h_81c71e54ce,
-            h_83a1c73dd2,
-            h_8532558bc9,
-            h_8711053c69,
-            h_875ef1f1d0,
-            h_eedb6a112e,
-            h_877a57234b,
-            h_7228565c2c,
-            h_8793907c2c,
-            h_a22ad6be2d,
-            h_d831162e45,
-            h_6f9200b355,
-            h_1cfb0a0028,
-            h_49de36366c,
-            h_5fe65b908f,
-            h_8178dc39b4,
-            h_fee0624569,
-            h_99b241efbd,
-            h_7961bed897,
-            h_6cf96f9a97,
-            h_da419c76f8,
-            h_dd16f680ac,
-            h_eebf3613dc,
-            h_994acd2084,
-            h_ba7b22b083,
-            h_7a533ab6a6,
-            h_2bd271f574,
-            h_639864b223,
-            h_ef1b0ced14,
-            h_484c1cd77b,
-            h_a478e3cb39,
-            h_f7b0a3e8cb,
-            h_dd5f5c51fe,
-            h_8817d4ce76,
-            h_f8ac76b50e,
-            h_30e4801880,
-            h_485256fd55,
-            h_c6e93f95f2,
-            h_8843fcb6c6,
-            h_8ad693c7b4,
-            h_36d354f946,
-            h_ec5e9f6bcd,
-            h_94954c5f00,
-            h_8b7ca51de3,
-            h_8f21f83c47,
-            h_912d421aa0,
-            h_91f4fcda97,
-            h_9285f05b07,
-            h_92b18cfa15,
-            h_044e667577,
-            h_a548681f41,
-            h_eedb84b797,
-            h_c31c3ccdbf,
-            h_499880c505,
-            h_7e2218fea6,
-            h_43cdd16907,
-            h_3c60763b0d,
-            h_4ce94f4943,
-            h_1c677dad29,
-            h_4ddfdfa1ff,
-            h_92daca1c82,
-            h_93ab0c2350,
-            h_cc6c7cef9e,
-            h_9404350974,
-            h_94a821e35e,
-            h_74277aa81a,
-            h_fda7dc28f5,
-            h_95d1d7678b,
-            h_975df97663,
-            h_9b8f73249c,
-            h_9cac9dce47,
-            h_9cfa994302,
-            h_9d4a0e1cae,
-            h_a42e655a9a,
-            h_a0b3d25de3,
-            h_a0d975a0ab,
-            h_163ef442c8,
-            h_685c53da56,
-            h_c1e41f04e0,
-            h_a11df80915,
-            h_92a878a95b,
-            h_678389a2f9,
-            h_a75ccaa9b7,
-            h_70b2235a55,
-            h_85a7202bb5,
-            h_89e613965b,
-            h_b332749d76,
-            h_71e1cbddd5,
-            h_a5fdd21a06,
-            h_b2bd848f16,
-            h_13159a4589,
-            h_156a67efe0,
-            h_a259b72b77,
-            h_eb2b90635e,
-            h_5845920ba3,
-            h_80513b7e04,
-            h_a25ef71a9e,
-            h_a2eb2fbc48,
-            h_a3201ca8d7,
-            h_a5528c012c,
-            h_a7150b578f,
-            h_a7deb0a953,
-            h_33736e29ec,
-            h_ccf0400e0c,
-            h_20244308b7,
-            h_128f1341d6,
-            h_04f19b2162,
-            h_a9f92fd9ec,
-            h_24b1f7082b,
-            h_8a21cdc6c3,
-            h_aac3c974b0,
-            h_aea501a642,
-            h_b01336bc3f,
-            h_cd7a202d30,
-            h_1647628900,
-            h_b11039c74f,
-            h_b119ca93db,
-            h_b1dd140057,
-            h_b8b7e754f8,
-            h_ba256a1857,
-            h_262e86eaea,
-            h_70141986fa,
-            h_d927b20026,
-            h_22160ba4e2,
-            h_277c0d9211,
-            h_ba2856589c,
-            h_bb75f7d7a1,
-            h_bbb5a7d338,
-            h_c9d142b208,
-            h_c02e5d6dad,
-            h_c293283742,
-            h_c30ba6e459,
-            h_1b11a9599e,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_930be219a3,
-            h_31928e0e60,
-            h_3311ad1c93,
-            h_813c2804ce,
-            h_fd74b42291,
-            h_c8c1c9b3bc,
-            h_39d69992d5,
-            h_c8ffc152e7,
-            h_ca5457b975,
-            h_39d23ec730,
-            h_b9329f749e,
-            h_df3c71a0c9,
-            h_05a98acd6a,
-            h_c707972a27,
-            h_cbc424ed62,
-            h_725fd782fd,
-            h_d1fb7d2da5,
-            h_d20622289d,
-            h_d21a767345,
-            h_d2f4a37bc3,
-            h_d6cde90eee,
-            h_d806b023bf,
-            h_1563ebefe0,
-            h_00ec39237b,
-            h_8d85e0d502,
-            h_763b7940f5,
-            h_a047c962df,
-            h_10298cd54e,
-            h_a09c664bfe,
-            h_ca0b8e6a4c,
-            h_082a244db0,
-            h_c03dfcce47,
-            h_69a061091a,
-            h_d839f32ade,
-            h_d9c03e4a51,
-            h_dc1a7f77cf,
-            h_de5d78fe00,
-            h_defb11ace2,
-            h_dfe8ac1556,
-            h_a5a77a98a3,
-            h_a1b5f64b5b,
-            h_afb9c7a637,
-            h_e61c826f96,
-            h_c93e03b88b,
-            h_989bc07d3b,
-            h_d477f83df9,
-            h_ac632a77f7,
-            h_3c3820bbd0,
-            h_9ecff5f046,
-            h_6ba98873f0,
-            h_5d908761fa,
-            h_e1ef6bc3fa,
-            h_37e8534ae3,
-            h_00c6f2cf0f,
-            h_97819dbdd0,
-            h_bfbc4d46c8,
-            h_d10863ccad,
-            h_7a200f9659,
-            h_a41de9a148,
-            h_8cb66c21a6,
-            h_350c378512,
-            h_e122b8fdee,
-            h_e159fb2b95,
-            h_e18b894425,
-            h_e1b56106e8,
-            h_e49c9ccdf4,
-            h_e5e2413315,
-            h_e760dd9486,
-            h_e78d84c97e,
             h_ea1fb527ac,
-            h_b2fd87a6f4,
-            h_eb664e2486,
-            h_edab4337ca,
-            h_ee025faf82,
-            h_ee79312363,
-            h_f0ab53e620,
-            h_eeff3ee8e5,
-            h_f2ed32f91b,
-            h_f397c19830,
-            h_f50c8dbe84,
-            h_f8064a4fc4,
-            h_f907efc669,
-            h_fa5f6a7c52,
-            h_fa76651546,
-            h_fcde442cc7,
-            h_fdf627f2d7,
+            k_00173aa410,
+            k_00338947e8,
+            k_01c252c163,
+            k_01e182a11a,
+            k_0201bc30d3,
+            k_0282a74618,
+            k_028a8bd8a0,
+            k_036c51c821,
+            k_039788ec1d,
+            k_03aef29aff,
+            k_03cd25e58a,
+            k_03e14ea735,
+            k_03e153a735,
+            k_046fb40702,
+            k_04f60f76bf,
+            k_05438272f4,
+            k_05b4efa34a,
+            k_06c38d7605,
+            k_06d27b1e8d,
+            k_06f02362a2,
+            k_07a9061504,
+            k_07bb5ce23e,
+            k_081556eedb,
+            k_081559eedb,
+            k_0892c63a17,
+            k_08a5aa658d,
+            k_08cd940edb,
+            k_08cd970edb,
+            k_0a0fb59bed,
+            k_0a45f4991f,
+            k_0a743eb88c,
+            k_0c0f4a8fa2,
+            k_0c1768a99f,
+            k_0c7d854371,
+            k_0cbdd3b132,
+            k_0cc3f2125e,
+            k_0cdea79358,
+            k_0cdeaa9358,
+            k_0d5232f899,
+            k_0d9353d693,
+            k_0da0a1a61d,
+            k_0e6262b2f7,
+            k_0eb6799831,
+            k_0f111fe242,
+            k_0f801711b1,
+            k_0f83689d96,
+            k_0fd4641968,
+            k_0fd4671968,
+            k_0febb2a049,
+            k_10180218d2,
+            k_10cde78e22,
+            k_11175297e3,
+            k_11175797e3,
+            k_125ed53565,
+            k_12847ecbcf,
+            k_12d73d0700,
+            k_12d7460700,
+            k_12d7480700,
+            k_12d7490700,
+            k_12d74a0700,
+            k_12d74b0700,
+            k_12f4a4a41b,
+            k_13056e5873,
+            k_137c913399,
+            k_137c933399,
+            k_137c943399,
+            k_137c953399,
+            k_137c963399,
+            k_13bc58a2d2,
+            k_13c71064d3,
+            k_142cd528b6,
+            k_145414977c,
+            k_147325b886,
+            k_148e07b072,
+            k_15264bc4a9,
+            k_15264fc4a9,
+            k_152650c4a9,
+            k_152651c4a9,
+            k_152652c4a9,
+            k_152656c4a9,
+            k_15331ea9c7,
+            k_156e5de194,
+            k_15ff8bad59,
+            k_15ff8cad59,
+            k_15ff8dad59,
+            k_15ff8ead59,
+            k_15ff8fad59,
+            k_15ff9aad59,
+            k_16257770e1,
+            k_16257c70e1,
+            k_16abd3e2e5,
+            k_16c39d90ad,
+            k_16fea7e816,
+            k_16feb0e816,
+            k_198f960247,
+            k_19e2f34dbb,
+            k_19e2f44dbb,
+            k_19e2f54dbb,
+            k_19e2fe4dbb,
+            k_1a4a47a41f,
+            k_1b2fc87421,
+            k_1b2fcd7421,
+            k_1bf6c900c3,
+            k_1cdaddf1cc,
+            k_1d769e6ee9,
+            k_1d9296dc30,
+            k_1dbbbf7b0c,
+            k_1e45cb7dcf,
+            k_1e45d67dcf,
+            k_1e66077a72,
+            k_1e7a34baed,
+            k_1f941fe7ed,
+            k_20166b1629,
+            k_203b69e24c,
+            k_205032b956,
+            k_207be83140,
+            k_20e0fc7ec2,
+            k_21989fa62a,
+            k_21ea066c4e,
+            k_221485cb55,
+            k_22e161ab0f,
+            k_22ee350bc8,
+            k_22f38d3f6f,
+            k_230d11a24e,
+            k_23def02147,
+            k_241ef6a425,
+            k_24352e9bfc,
+            k_244e08a2af,
+            k_244e63b195,
+            k_248f64c65d,
+            k_2578e7947d,
+            k_2578f0947d,
+            k_2578f2947d,
+            k_2578f3947d,
+            k_2578f5947d,
+            k_25aeb18550,
+            k_25aeb28550,
+            k_26dd7d0c31,
+            k_26dd800c31,
+            k_27dda4f4f2,
+            k_280af17eb8,
+            k_281082a0ab,
+            k_2817f065f3,
+            k_2837c38bd1,
+            k_2850b3fdcb,
+            k_291eaf6fcf,
+            k_299f66ca0f,
+            k_2a86b2f597,
+            k_2a917415a4,
+            k_2aa0d3a6cc,
+            k_2b4633da29,
+            k_2b7499a428,
+            k_2b8af19c00,
+            k_2c5e9100df,
+            k_2c9ed6100e,
+            k_2c9ee1100e,
+            k_2c9ee3100e,
+            k_2c9ee4100e,
+            k_2cce799636,
+            k_2cce7c9636,
+            k_2d0036d47b,
+            k_2d003fd47b,
+            k_2d0040d47b,
+            k_2d5eb40432,
+            k_2d6bc517f6,
+            k_2e1ca87e88,
+            k_2e621ca3fb,
+            k_2f394b8534,
+            k_2ffbb7bc6c,
+            k_316c901042,
+            k_321604639a,
+            k_324404427b,
+            k_326402e2c8,
+            k_3265f343ed,
+            k_328873d9ea,
+            k_329c88a56e,
+            k_3385f2c4b6,
+            k_33b8b455b7,
+            k_33b8b755b7,
+            k_33c535b19d,
+            k_3424e017c7,
+            k_34a5f8cbaf,
+            k_34f87544f2,
+            k_34f87644f2,
+            k_34f87f44f2,
+            k_355f809c06,
+            k_35b36fbc0b,
+            k_36ddef2e2f,
+            k_37374b76a7,
+            k_3755bf0b4b,
+            k_3755c00b4b,
+            k_37f89fb430,
+            k_3842eb3abf,
+            k_3847a33c15,
+            k_385b6294ed,
+            k_38ba9a9c8d,
+            k_38cb5ab00b,
+            k_3917cb7c3f,
+            k_3a07797809,
+            k_3a207400d8,
+            k_3a207900d8,
+            k_3a968516d6,
+            k_3ac37454b5,
+            k_3b4eea89b2,
+            k_3b7fa97ba5,
+            k_3b7faa7ba5,
+            k_3b7fab7ba5,
+            k_3b7fac7ba5,
+            k_3b7faf7ba5,
+            k_3b7fb67ba5,
+            k_3bb4bf83bd,
+            k_3bb4c083bd,
+            k_3bb4c183bd,
+            k_3bb4c283bd,
+            k_3bb4c383bd,
+            k_3bb4c483bd,
+            k_3bc381a5fe,
+            k_3c2e64d13d,
+            k_3cb4c39c0a,
+            k_3d21fb4ad7,
+            k_3dec46ecdb,
+            k_3dfb670e81,
+            k_3e0e0c473f,
+            k_3e4a3d2f16,
+            k_3ef0caebaa,
+            k_3feb833930,
+            k_405637bce0,
+            k_405638bce0,
+            k_405639035a,
+            k_40563ebce0,
+            k_40b5724bae,
+            k_4105c76987,
+            k_4105c86987,
+            k_4105c96987,
+            k_4105ca6987,
+            k_4105ce6987,
+            k_410c79d6b7,
+            k_417477c9ff,
+            k_41d65c9b59,
+            k_42a4ad89b5,
+            k_438f04148a,
+            k_4439aaec7f,
+            k_445d2b251a,
+            k_446748a93e,
+            k_44ef7fb1a6,
+            k_4538ed1e92,
+            k_454757800b,
+            k_4762ea9c10,
+            k_47ea8c388e,
+            k_493df351d1,
+            k_493dfc51d1,
+            k_493dfd51d1,
+            k_493dfe51d1,
+            k_49a127ab43,
+            k_49eb898936,
+            k_4a8006fdb1,
+            k_4b26189766,
+            k_4b52294c8c,
+            k_4b58adf494,
+            k_4bd22302f9,
+            k_4c35bd9b5e,
+            k_4c35cb9b5e,
+            k_4c97b15d07,
+            k_4c9f5ce557,
+            k_4ca08218d7,
+            k_4ca08318d7,
+            k_4ca08418d7,
+            k_4ca08518d7,
+            k_4ca08618d7,
+            k_4ca08718d7,
+            k_4d46bb49b8,
+            k_4d5e9f9afa,
+            k_4dba73f282,
+            k_4e2c087ea4,
+            k_4eb3e02fe7,
+            k_4eb3e12fe7,
+            k_4eb3e22fe7,
+            k_4eb3e32fe7,
+            k_4eb3e42fe7,
+            k_4eb3e52fe7,
+            k_4f762597a4,
+            k_4f9105feed,
+            k_4fab22b1ad,
+            k_4fd399ed6f,
+            k_50042f4fab,
+            k_50134b7f9d,
+            k_50a048898c,
+            k_516b8d4273,
+            k_5183c758dd,
+            k_5183c858dd,
+            k_5186b7ebb5,
+            k_52794f376f,
+            k_527958376f,
+            k_527959376f,
+            k_52795a376f,
+            k_52795b376f,
+            k_52a25929f8,
+            k_533668fd4a,
+            k_533669fd4a,
+            k_53366afd4a,
+            k_53366bfd4a,
+            k_53366efd4a,
+            k_533675fd4a,
+            k_53cfebd969,
+            k_541d226929,
+            k_546c5f8baa,
+            k_553fd90650,
+            k_553fde0650,
+            k_55818fb105,
+            k_560dabe499,
+            k_560dace499,
+            k_560dade499,
+            k_560daee499,
+            k_560dafe499,
+            k_562922dd78,
+            k_56da3c9c18,
+            k_56f351b1b1,
+            k_580851470b,
+            k_583ab465ed,
+            k_5851e2b870,
+            k_58a17207a1,
+            k_58bf854d3f,
+            k_5942265275,
+            k_5a4bbc55ba,
+            k_5b05b96a2c,
+            k_5b05ba6a2c,
+            k_5bca342ef8,
+            k_5c29dcf020,
+            k_5c50629770,
+            k_5c6da06916,
+            k_5c6da16916,
+            k_5c6da26916,
+            k_5c6da36916,
+            k_5c6da46916,
+            k_5c6da56916,
+            k_5c9ccc8ec3,
+            k_5c9cd18ec3,
+            k_5c9cd28ec3,
+            k_5cd3f6998c,
+            k_5dd2201d9b,
+            k_5e527da0e1,
+            k_5e528aa0e1,
+            k_5e528ba0e1,
+            k_5e656c378b,
+            k_5e6fb11a00,
+            k_5edd6c1434,
+            k_5eee3e453d,
+            k_5f2274b1b5,
+            k_5f8ecbbe60,
+            k_5f955aeb1f,
+            k_5fc98cb69c,
+            k_5fed8ab96f,
+            k_6033f66009,
+            k_6034036009,
+            k_60b17fa53c,
+            k_60e5ca7a14,
+            k_6166cb24f0,
+            k_61a63ffe87,
+            k_61d38f1426,
+            k_62028b53d4,
+            k_624e53aa62,
+            k_624e54aa62,
+            k_624e55aa62,
+            k_624e56aa62,
+            k_624e62aa62,
+            k_629be3e8ea,
+            k_633233f381,
+            k_633235f381,
+            k_633236f381,
+            k_633237f381,
+            k_633238f381,
+            k_63323af381,
+            k_6343686146,
+            k_6359dcd9f7,
+            k_63a6059774,
+            k_63ec28d1d5,
+            k_63fd01cd5e,
+            k_6412ce6dc0,
+            k_6431512996,
+            k_644571e96b,
+            k_6472e3e397,
+            k_64bf1f8d5f,
+            k_6505727b01,
+            k_65bcc7a525,
+            k_65de8cc44d,
+            k_6640df3c58,
+            k_672b28d3ba,
+            k_67cc5bc4e6,
+            k_67faa1fff8,
+            k_681a0d1d38,
+            k_687fe09c6c,
+            k_68c5530fcd,
+            k_68c5560fcd,
+            k_691422cc40,
+            k_692fda2696,
+            k_69ac69f511,
+            k_6ad6239f71,
+            k_6ba29d0cb2,
+            k_6ba99c3cee,
+            k_6be54b776e,
+            k_6d608cfb59,
+            k_6dd3d8ea30,
+            k_6e5434977a,
+            k_6e6828019d,
+            k_6eb7c37eae,
+            k_6ee3ae054d,
+            k_6fa6e0a04a,
+            k_6fa6e2a04a,
+            k_6fa6e3a04a,
+            k_6fa6e4a04a,
+            k_6fa6efa04a,
+            k_6fd08b6409,
+            k_6fd08c6409,
+            k_6fd08d6409,
+            k_6fd08e6409,
+            k_6fd08f6409,
+            k_6fe0e2cbc9,
+            k_707c72d792,
+            k_70e659edaa,
+            k_70e65bedaa,
+            k_70e65cedaa,
+            k_70e65eedaa,
+            k_7209ef9df8,
+            k_725ce46926,
+            k_726c3dafea,
+            k_726ea85237,
+            k_7378362581,
+            k_73b7f92bd5,
+            k_745805888e,
+            k_759f008893,
+            k_75d2ac732b,
+            k_75dc4cd170,
+            k_75fee6634a,
+            k_7627af67f1,
+            k_766bd36bab,
+            k_766bd56bab,
+            k_766bd66bab,
+            k_766bd76bab,
+            k_766bd86bab,
+            k_766bda6bab,
+            k_768357977f,
+            k_777bc063f0,
+            k_77da37cabe,
+            k_7866e00eda,
+            k_786c50beee,
+            k_786c51beee,
+            k_786c52beee,
+            k_786c5bbeee,
+            k_7942dfe173,
+            k_79ac8fede4,
+            k_79af5efc44,
+            k_79eb48883d,
+            k_7a69981450,
+            k_7abc2b1c3b,
+            k_7abc2e1c3b,
+            k_7abc2f1c3b,
+            k_7abc301c3b,
+            k_7abc311c3b,
+            k_7abc341c3b,
+            k_7ad57edcda,
+            k_7b22dced88,
+            k_7b308a075e,
+            k_7b95632626,
+            k_7b95682626,
+            k_7b9faf94cc,
+            k_7bb1ad1473,
+            k_7be4bf5857,
+            k_7bfce608ee,
+            k_7bfce708ee,
+            k_7bfce908ee,
+            k_7bfcec08ee,
+            k_7ceb284ab0,
+            k_7d3446143a,
+            k_7dc07bec8d,
+            k_7e2311ae86,
+            k_7f61fa587c,
+            k_7f61ff587c,
+            k_7f736f19c9,
+            k_7f74203e67,
+            k_7f74213e67,
+            k_7f74223e67,
+            k_7f74233e67,
+            k_7f742f3e67,
+            k_7f9bd1d609,
+            k_7fbd6549d3,
+            k_815a55e0a3,
+            k_825030b1c9,
+            k_8278c69f43,
+            k_833477d0ab,
+            k_83347cd0ab,
+            k_833480d0ab,
+            k_833481d0ab,
+            k_833482d0ab,
+            k_833483d0ab,
+            k_83707ffca4,
+            k_837080fca4,
+            k_83aebaf72f,
+            k_83e8d07b3a,
+            k_8504562786,
+            k_85297f6c7a,
+            k_853aa87b41,
+            k_85a77af39c,
+            k_86150b2d27,
+            k_865bd533b8,
+            k_875d582203,
+            k_875d612203,
+            k_875d622203,
+            k_875d632203,
+            k_875d642203,
+            k_87ad419788,
+            k_88564a888e,
+            k_88f555a696,
+            k_8954e53031,
+            k_8987cd57d0,
+            k_8a0ec0f2de,
+            k_8b0c54fb19,
+            k_8b270c08f0,
+            k_8b29212920,
+            k_8b82cda309,
+            k_8d0f61948f,
+            k_8d12f194fb,
+            k_8d15f81c6e,
+            k_8d16021c6e,
+            k_8d16031c6e,
+            k_8d16051c6e,
+            k_8d243dcc3e,
+            k_8d8ce5e547,
+            k_8dd5a44439,
+            k_8e7fdc8116,
+            k_8e99a867ff,
+            k_8eb1f09c81,
+            k_8f8d6f1dec,
+            k_8fac629698,
+            k_906871ef2e,
+            k_90acce0a86,
+            k_90b36d5eee,
+            k_90b9b9a685,
+            k_9178336308,
+            k_91fa786ebe,
+            k_9250be7cb2,
+            k_92d84f8ed5,
+            k_933ffa3049,
+            k_93404d821e,
+            k_9456ca4744,
+            k_94d1ee38ce,
+            k_9534602a95,
+            k_96c8eb6803,
+            k_97b6c4659d,
+            k_982b201843,
+            k_986fdf9086,
+            k_99615c03c8,
+            k_9965549067,
+            k_998a5a97aa,
+            k_9997e824c7,
+            k_9a421d24bf,
+            k_9b676ece97,
+            k_9ba1f30fd5,
+            k_9be57bfc41,
+            k_9be8ab0bd1,
+            k_9be8b00bd1,
+            k_9c388e3345,
+            k_9c38933345,
+            k_9c3ac990cd,
+            k_9c4fd4a3eb,
+            k_9c58f905ed,
+            k_9d176a6d32,
+            k_9d9bfb1304,
+            k_9db2fda720,
+            k_9dbdb42fcd,
+            k_9dea713861,
+            k_9e5098ed9c,
+            k_9e760391cd,
+            k_9eec7d02de,
+            k_9f7fc82d04,
+            k_9fa71250a8,
+            k_a01b3df69d,
+            k_a0e9a8c8a7,
+            k_a0f1fbc492,
+            k_a176fa680a,
+            k_a198bde693,
+            k_a212def8bd,
+            k_a212dff8bd,
+            k_a212e0f8bd,
+            k_a212e1f8bd,
+            k_a212e3f8bd,
+            k_a23c5b111e,
+            k_a2ca411b8a,
+            k_a344c5e1bc,
+            k_a4176692ba,
+            k_a46a18613d,
+            k_a4b7072dd9,
+            k_a54c2fa192,
+            k_a5bd7ffee0,
+            k_a5bd8cfee0,
+            k_a5bd8dfee0,
+            k_a5d7030855,
+            k_a5e4dc1f3b,
+            k_a67fbbeda0,
+            k_a6ba1d955e,
+            k_a6e9e3c42c,
+            k_a6e9e8c42c,
+            k_a726ddf9ed,
+            k_a729aab06b,
+            k_a729adb06b,
+            k_a767881846,
+            k_a7a124a1b3,
+            k_a7a125a1b3,
+            k_a7a126a1b3,
+            k_a7a12fa1b3,
+            k_a857ce9ce4,
+            k_a857cf9ce4,
+            k_a857d09ce4,
+            k_a857d19ce4,
+            k_a857d49ce4,
+            k_a857db9ce4,
+            k_a8ccbd680d,
+            k_a902aa8b71,
+            k_a911be875a,
+            k_a9adca5d5b,
+            k_a9b3481820,
+            k_a9ebfcb010,
+            k_a9ffbb0902,
+            k_aaa446a6c6,
+            k_aaa8d252c1,
+            k_ab790062cf,
+            k_abfd88a4e1,
+            k_ad58bc26e6,
+            k_ada1347558,
+            k_ada1397558,
+            k_ada13d7558,
+            k_ada13e7558,
+            k_ada13f7558,
+            k_ada1407558,
+            k_adc7eaeda4,
+            k_adf7c87603,
+            k_af4e0f59bf,
+            k_af9bba298e,
+            k_afef5f4ab1,
+            k_afef644ab1,
+            k_b062750a64,
+            k_b070de2527,
+            k_b070e82527,
+            k_b070e92527,
+            k_b070ea2527,
+            k_b070eb2527,
+            k_b07328df61,
+            k_b08390147d,
+            k_b0d8d412f8,
+            k_b14d27451a,
+            k_b1f52362d2,
+            k_b202ebe11f,
+            k_b202f6e11f,
+            k_b202f7e11f,
+            k_b202f8e11f,
+            k_b202f9e11f,
+            k_b240d2420c,
+            k_b296a2bc2b,
+            k_b2a0e46813,
+            k_b3207ae772,
+            k_b3bb02e25b,
+            k_b426d3a3e5,
+            k_b595ee8531,
+            k_b62effc402,
+            k_b659068b42,
+            k_b6590b8b42,
+            k_b7720ddb3b,
+            k_b7aa0dedaa,
+            k_b7af367183,
+            k_b93afd5c2c,
+            k_b94b1c3689,
+            k_b98af6a731,
+            k_b9f6876817,
+            k_b9fcaba7ae,
+            k_ba010f12ee,
+            k_ba4c891345,
+            k_ba6ae28fd5,
+            k_ba862a7d80,
+            k_bab2667272,
+            k_bab26b7272,
+            k_bae4edaf69,
+            k_bba57e0f36,
+            k_bc06b311ea,
+            k_bc0b12be1a,
+            k_bc29563ea3,
+            k_bccf883640,
+            k_bd49000970,
+            k_bd7c6b83ee,
+            k_bd7c6c83ee,
+            k_bd7c7683ee,
+            k_bdb6443930,
+            k_bebf86867f,
+            k_bf3ecbe881,
+            k_bf661a5b37,
+            k_bf847ed633,
+            k_bf98382e06,
+            k_c02ed2e4a1,
+            k_c034d3d712,
+            k_c037323efd,
+            k_c037353efd,
+            k_c0bfe7ceda,
+            k_c0d12ba986,
+            k_c122c81c5d,
+            k_c135382d62,
+            k_c154a4af3b,
+            k_c16322933d,
+            k_c1632f933d,
+            k_c16330933d,
+            k_c16331933d,
+            k_c1710a46cf,
+            k_c180c247f8,
+            k_c1ba39a735,
+            k_c1f7cf0697,
+            k_c1f7d20697,
+            k_c1f7d30697,
+            k_c1f7d40697,
+            k_c1f7d50697,
+            k_c1f7d80697,
+            k_c21836681c,
+            k_c21d458fac,
+            k_c22c1850c1,
+            k_c22c2250c1,
+            k_c22c2350c1,
+            k_c22c2550c1,
+            k_c255177e68,
+            k_c2cf0b207c,
+            k_c4091c2303,
+            k_c4cea7fbcd,
+            k_c4f3a1c11c,
+            k_c58d5b43e2,
+            k_c58d5c43e2,
+            k_c58d5d43e2,
+            k_c58d5e43e2,
+            k_c58d5f43e2,
+            k_c58d6a43e2,
+            k_c5a3043124,
+            k_c5eded556f,
+            k_c6c25611f1,
+            k_c7085b9f76,
+            k_c742803702,
+            k_c76a4385b8,
+            k_c7a4857291,
+            k_c82d272b65,
+            k_c836fb3f44,
+            k_c90248a739,
+            k_c96edd14e0,
+            k_c98b6ae829,
+            k_cabe07458a,
+            k_cacf943c23,
+            k_cae5421e9b,
+            k_cb77e50c3a,
+            k_cc09066709,
+            k_cd4439ca3b,
+            k_ce14e2a217,
+            k_ce644f4420,
+            k_ceb4c6688d,
+            k_d00d2a0ca9,
+            k_d00d2f0ca9,
+            k_d00d330ca9,
+            k_d00d340ca9,
+            k_d00d350ca9,
+            k_d00d360ca9,
+            k_d0443e0787,
+            k_d177ea5734,
+            k_d1cf5a961e,
+            k_d2805a3e41,
+            k_d2b46863a7,
+            k_d2cfab1501,
+            k_d3be0ba73f,
+            k_d4a8e848be,
+            k_d4ba4f1c86,
+            k_d4c83a1616,
+            k_d52fdbe3cc,
+            k_d6c3e8bdf7,
+            k_d7f8bc430e,
+            k_d7f8bd430e,
+            k_d7f8c7430e,
+            k_d8b05b021c,
+            k_d92ee356d7,
+            k_d95da340a3,
+            k_d9b1bc8802,
+            k_da683c172b,
+            k_da683f172b,
+            k_da6840172b,
+            k_da6841172b,
+            k_da6842172b,
+            k_da6845172b,
+            k_da93107645,
+            k_dac6a99417,
+            k_dae6dbe894,
+            k_db2075f090,
+            k_db20bae850,
+            k_db497a5398,
+            k_dc4ba714eb,
+            k_dd229c0507,
+            k_dd61f9107f,
+            k_dd61fc107f,
+            k_ddbcb90f58,
+            k_ddf00a1cb8,
+            k_de33f100e9,
+            k_de600f52ce,
+            k_e022d58ed2,
+            k_e20d30558a,
+            k_e20ee655a0,
+            k_e21cca2f87,
+            k_e2c7ca14ee,
+            k_e3652a825a,
+            k_e3b440e22a,
+            k_e3d160843c,
+            k_e3d163843c,
+            k_e40900c3e7,
+            k_e472fcebbf,
+            k_e4ac1d53d4,
+            k_e4c7ca6ad2,
+            k_e4ccf296a2,
+            k_e594e180e8,
+            k_e5a47d1a6e,
+            k_e5a48b1a6e,
+            k_e5a48c1a6e,
+            k_e5cae55f01,
+            k_e5eb0af87c,
+            k_e5f03a8757,
+            k_e62889e57c,
+            k_e68edf2d01,
+            k_e6de8be0db,
+            k_e7b6c2620d,
+            k_e7b6c5620d,
+            k_e7c4ddfc1e,
+            k_e7c79ae598,
+            k_e8f27b0358,
+            k_e95148a132,
+            k_e9be274cfc,
+            k_ea45958062,
+            k_eab0b97970,
+            k_eac812c486,
+            k_eac81fc486,
+            k_eac820c486,
+            k_eb01aa29f1,
+            k_eb020348e3,
+            k_eb592f952c,
+            k_eb9bc41a2a,
+            k_ebf83dcd43,
+            k_ec3b1cb028,
+            k_ed0984a74e,
+            k_ed75f914f5,
+            k_ee9cc9f8be,
+            k_eeb39407cd,
+            k_eeed68a406,
+            k_ef3a37b3f5,
+            k_ef67a04751,
+            k_ef838f86a3,
+            k_ef839286a3,
+            k_ef839386a3,
+            k_ef839486a3,
+            k_ef839586a3,
+            k_ef839886a3,
+            k_ef9633e281,
+            k_ef96fb666f,
+            k_eff9d46e1c,
+            k_f0822f489b,
+            k_f1045cd3b7,
+            k_f189ff523c,
+            k_f21c74fcf0,
+            k_f233639235,
+            k_f2f5f13cc1,
+            k_f39fd44b6d,
+            k_f3b11d9553,
+            k_f3d16ec568,
+            k_f41070ea3a,
+            k_f489a7fecd,
+            k_f4cb9c14f8,
+            k_f4de0ae233,
+            k_f560e78276,
+            k_f63ef1569b,
+            k_f6414e2361,
+            k_f641572361,
+            k_f65d1a7d03,
+            k_f7c61e6674,
+            k_f823950da3,
+            k_f880e6d98b,
+            k_f8905fc6d4,
+            k_f89060c6d4,
+            k_f8cf2ba40c,
+            k_f99daf8d7b,
+            k_f9c7cabaa5,
+            k_f9d9faa03c,
+            k_f9f299db69,
+            k_fa2a60c523,
+            k_fa2a62c523,
+            k_fa2a63c523,
+            k_fa2a64c523,
+            k_fa2a65c523,
+            k_fa2a67c523,
+            k_fa8c33ea3d,
+            k_fadabf146f,
+            k_fadac9146f,
+            k_fadaca146f,
+            k_fadacc146f,
+            k_fbc03feabd,
+            k_fbef89d92a,
+            k_fd2d014617,
+            k_fd4df19a5e,
+            k_fdb3eb3897,
+            k_ff99cde23a,
+            k_ffbb415ce9,
         }
     }
 }
@@ -4765,7 +6570,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi7)
 ///- `43`: f[7] (equation of xi8)
 ///
-///Total ops: 701 per call (940 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
+///Total ops: 687 per call (1793 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -4793,604 +6598,542 @@ pub fn dynamics<T: Real>(
     let contact_d = u[1];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_a05e710e12 = T::c(-0.5) * t_8693a5ec29;
-    let t_3b0a7caeb8 = pre.h_6116794c7e * t_a05e710e12;
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
-    let t_f60cb389a7 = T::c(0.007142857142857143) * xi8;
-    let t_41f469e0d9 = pre.h_1fee1cc90a * t_f60cb389a7;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
-    let t_29a279cd60 = pre.h_49afa657a2 * xi7;
-    let t_c1b167d33d = T::c(-0.03333333333333333) * t_29a279cd60;
-    let t_d54e569f4d = pre.h_2d0ec2fd3e * xi4;
-    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
-    let t_ebdc86139c = pre.h_1fee1cc90a * t_dc33d18a55;
-    let t_4409e3541f = t_013a4de10d + t_41f469e0d9 + t_93ce09c9c2 + t_c1b167d33d
-        + t_d54e569f4d + t_ebdc86139c;
-    let t_77a4b8d7bb = t_4409e3541f * t_609dea5a76;
-    let t_4ba7cd6934 = pre.h_24829c7498 + t_3b0a7caeb8 + t_77a4b8d7bb;
-    let t_1c92c98cf0 = pre.h_6ed93613c2 * t_a05e710e12;
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_5d2cad2887 = pre.h_23905b835c * t_3db86a19e1;
-    let t_a6488500e4 = T::c(0.16666666666666666) * t_8693a5ec29;
-    let t_38895970d6 = pre.h_49afa657a2 * t_a6488500e4;
-    let t_948020c068 = pre.h_1fee1cc90a * t_8693a5ec29;
-    let t_7463f718ca = T::c(-0.016666666666666666) * t_948020c068;
-    let t_1b7f233a9d = T::c(-0.03333333333333333) * t_8693a5ec29;
-    let t_1dcbf53264 = pre.h_49afa657a2 * t_1b7f233a9d;
-    let t_2696c88ae4 = T::c(0.007142857142857143) * t_948020c068;
-    let t_66e91fae88 = xi7 * xi7;
-    let t_8c6cec4b17 = pre.h_9c1962b39b * t_66e91fae88;
-    let t_0d8bd70dc2 = xi6 * xi6;
-    let t_aeff1e901a = pre.h_cb31ff42be * t_0d8bd70dc2;
-    let t_be11ead9cf = t_8c6cec4b17 + t_aeff1e901a;
-    let t_2e5ce2441d = T::c(-0.004761904761904762) * t_be11ead9cf;
-    let t_45ec860bfa = pre.h_0616d34d5f * xi6;
-    let t_4a65703023 = pre.h_6a14a3debe * xi5;
-    let t_f64c1949ce = T::c(0.01904761904761905) * xi7;
-    let t_5db593805d = pre.h_20b08b6e3e * t_f64c1949ce;
-    let t_299179cd60 = pre.h_49afa657a2 * xi8;
-    let t_823d642ff3 = T::c(0.006349206349206349) * t_299179cd60;
-    let t_e5f5d7ee04 = t_45ec860bfa + t_4a65703023 + t_5db593805d + t_823d642ff3;
-    let t_910fcb899a = t_e5f5d7ee04 * xi5;
-    let t_f0868e3e23 = T::c(-0.5) * xi4;
-    let t_423c67d38a = pre.h_cf0f372a09 * t_f0868e3e23;
-    let t_4d4661b6de = pre.h_40f18cb440 * xi5;
-    let t_56ec6438eb = pre.h_dfe8ac1556 * xi6;
-    let t_2f13183e76 = pre.h_a1cc496050 * xi7;
-    let t_435ebfd236 = pre.h_8d2da7a0b4 * xi8;
-    let t_5679275eee = t_2f13183e76 + t_435ebfd236;
-    let t_a3e4743790 = T::c(0.02857142857142857) * t_5679275eee;
-    let t_4a116a364f = t_423c67d38a + t_4d4661b6de + t_56ec6438eb + t_a3e4743790;
-    let t_cd52d6ea47 = t_4a116a364f * xi4;
-    let t_d79247607b = T::c(-0.03333333333333333) * xi6;
-    let t_090a01c067 = pre.h_64aa0f8809 * t_d79247607b;
-    let t_b75e41315b = T::c(0.3333333333333333) * xi5;
-    let t_14c09fde2b = pre.h_94954c5f00 * t_b75e41315b;
-    let t_fb90a3bdcc = T::c(0.014285714285714285) * xi8;
-    let t_25e7941a06 = pre.h_64aa0f8809 * t_fb90a3bdcc;
-    let t_e09f816411 = T::c(-0.06666666666666667) * xi7;
-    let t_99a34bff01 = pre.h_94954c5f00 * t_e09f816411;
-    let t_a29b8360df = pre.h_d839f32ade * xi4;
-    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
-    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
-    let t_0ce51d9a30 = t_090a01c067 + t_14c09fde2b + t_25e7941a06 + t_99a34bff01
-        + t_a29b8360df - t_f047130bff;
-    let t_d2da9baeb2 = t_0ce51d9a30 * t_8693a5ec29;
-    let t_a5549c3662 = pre.h_27372792cc * xi8;
-    let t_e1570827a1 = T::c(-0.001443001443001443) * t_29a279cd60;
-    let t_d3610f8ae8 = pre.h_f82c372606 * xi6;
-    let t_e9e3085284 = T::c(0.006349206349206349) * t_d3610f8ae8;
-    let t_ede999cecf = t_a5549c3662 + t_e1570827a1 + t_e9e3085284;
-    let t_d533d5c66a = t_ede999cecf * xi8;
-    let t_1d3838c1af = pre.h_1599b464f2 * xi3;
-    let t_60a90c8c90 = pre.h_c956289752 * t_b75e41315b;
-    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
-    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
-    let t_a39bbd3dcb = pre.h_64a3138809 * t_d79247607b;
-    let t_c50ed44f4b = pre.h_c956289752 * t_e09f816411;
-    let t_d9b8af744c = pre.h_64a3138809 * t_fb90a3bdcc;
-    let t_878d958b54 = t_1d3838c1af + t_60a90c8c90 + t_815d707768 + t_a39bbd3dcb
-        + t_c50ed44f4b + t_d9b8af744c;
-    let t_df5abc4251 = t_609dea5a76 * t_878d958b54;
-    let t_4f0ee7b925 = pre.h_9039208701 * t_f0758e3e23;
-    let t_53a9f6ff5d = pre.h_a7deb0a953 * xi5;
-    let t_5949d5dba5 = pre.h_60ad9e1a2e * xi6;
-    let t_8a6af3160d = pre.h_50085a1d7d * xi4;
-    let t_507aca3743 = pre.h_11a10ac3ad * xi7;
-    let t_f3e63bbde4 = pre.h_a25ef71a9e * xi8;
-    let t_5d6c7f18a9 = t_507aca3743 + t_f3e63bbde4;
-    let t_c8d98e878a = T::c(-0.02857142857142857) * t_5d6c7f18a9;
-    let t_2de8b31eac = t_4f0ee7b925 + t_53a9f6ff5d + t_5949d5dba5 + t_8a6af3160d
-        + t_c8d98e878a;
-    let t_e8dd92f76a = t_2de8b31eac * xi3;
-    let t_abadef060b = pre.h_b19c6358f1 + t_2e5ce2441d + t_910fcb899a + t_cd52d6ea47
-        + t_d2da9baeb2 + t_d533d5c66a + t_df5abc4251 + t_e8dd92f76a;
-    let t_5dfcc16a12 = pre.h_7cd6f63e21 * t_a05e710e12;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_6ee75451d7 = pre.h_d0c957575f * t_97c4fe423a;
-    let t_25152f89ed = pre.h_4addc5adbf + t_5dfcc16a12 + t_6ee75451d7;
-    let t_35c7952073 = pre.h_a259b72b77 * t_3db86a19e1;
-    let t_38eb5a72c6 = pre.h_f50c8dbe84 * t_609dea5a76;
-    let t_4330626239 = pre.h_3c47ec0832 + t_35c7952073 + t_38eb5a72c6;
-    let t_3be1770284 = pre.h_c956289752 * t_a6488500e4;
-    let t_90d4c25812 = pre.h_94954c5f00 * t_609dea5a76;
-    let t_dbe2f09b99 = T::c(-0.16666666666666666) * t_90d4c25812;
-    let t_e6a25204e1 = pre.h_619bf86ac1 + t_3be1770284 + t_dbe2f09b99;
-    let t_037d55fb6d = pre.h_64aa0f8809 * t_609dea5a76;
-    let t_3db1a4caa9 = T::c(0.016666666666666666) * t_037d55fb6d;
-    let t_63b059096c = pre.h_64a3138809 * t_8693a5ec29;
-    let t_d7e2d9424d = pre.h_284ef7b0b5 + t_63b059096c;
-    let t_a750aa1bee = T::c(-0.016666666666666666) * t_d7e2d9424d;
-    let t_cc5371a28a = t_3db1a4caa9 + t_a750aa1bee;
-    let t_4cc0ce9b0b = pre.h_c956289752 * t_1b7f233a9d;
-    let t_f7f8727dfb = T::c(0.03333333333333333) * t_90d4c25812;
-    let t_c19200c130 = pre.h_24ad59af68 + t_4cc0ce9b0b + t_f7f8727dfb;
-    let t_9722b58e63 = T::c(0.007142857142857143) * t_d7e2d9424d;
-    let t_c9c8d943f8 = T::c(-0.007142857142857143) * t_037d55fb6d;
-    let t_3ed6ce4793 = t_9722b58e63 + t_c9c8d943f8;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_cc0d35b126 = pre.h_0b5647693e * (-contact_a);
-    let t_233caf6382 = t_b63e0a7361 + t_cc0d35b126;
-    let t_1c3e10cfb9 = t_233caf6382 * xi1;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dda72b2f08 = dxi0 * pre.ground_damping;
-    let t_8f577cec85 = t_cb1d38b742 + t_dda72b2f08;
-    let t_d3f848595c = contact_a * t_8f577cec85;
-    let t_eee7eaa126 = contact_d * t_8f577cec85;
-    let t_b02c359793 = pre.h_eb664e2486 + t_d3f848595c + t_eee7eaa126;
-    let t_288fed2219 = pre.h_6116794c7e * t_97c4fe423a;
-    let t_c03bd5532d = t_4409e3541f * t_8693a5ec29;
-    let t_ffbd2510b8 = t_288fed2219 + t_c03bd5532d;
-    let t_10806ef4a5 = dxi1 * t_ffbd2510b8;
-    let t_207f386575 = contact_d * pre.h_e14fd72b95;
-    let t_9dec5c87d9 = pre.h_e159fb2b95 * (-contact_a);
-    let t_7cc6f0a5ee = T::c(0.06666666666666667) * dxi7;
-    let t_cdfc18aecf = T::c(-0.3333333333333333) * dxi5;
-    let t_84b1e0cb52 = t_7cc6f0a5ee + t_cdfc18aecf;
-    let t_0dfe6e9c91 = pre.h_49afa657a2 * t_84b1e0cb52;
-    let t_225ca7203b = pre.h_23905b835c * (-dxi4);
-    let t_0c46ab3aa1 = T::c(-0.014285714285714285) * dxi8;
-    let t_657ba38ee0 = pre.h_1fee1cc90a * t_0c46ab3aa1;
-    let t_c81d935aac = dxi3 * pre.h_6ed93613c2;
-    let t_976fb0f192 = T::c(0.03333333333333333) * dxi6;
-    let t_d45caa62c0 = pre.h_1fee1cc90a * t_976fb0f192;
-    let t_580d1f9382 = t_0dfe6e9c91 + t_225ca7203b + t_657ba38ee0 + t_c81d935aac
-        + t_d45caa62c0;
-    let t_da4510b97a = t_580d1f9382 * t_609dea5a76;
-    let t_f14f1b65d2 = t_10806ef4a5 + t_207f386575 + t_9dec5c87d9 + t_da4510b97a;
-    let t_fe4b88be40 = dxi1 * t_f14f1b65d2;
-    let t_de04b354e4 = t_1c3e10cfb9 + t_fe4b88be40 - t_b02c359793;
-    let t_d81c3c5893 = T::c(0.03333333333333333) * xi7;
-    let t_52ed6e225e = pre.h_00a92dd8c3 * t_d81c3c5893;
-    let t_7450afe854 = pre.h_ee79312363 * xi3;
-    let t_1d3ff16075 = T::c(-0.007142857142857143) * xi8;
-    let t_99c8d693e3 = pre.h_98215528fe * t_1d3ff16075;
-    let t_e342f555c0 = T::c(0.016666666666666666) * xi6;
-    let t_9fd8622ca2 = pre.h_98215528fe * t_e342f555c0;
-    let t_b5696c2efc = pre.h_92daca1c82 * t_f0868e3e23;
-    let t_7d58a4f1d2 = T::c(-0.16666666666666666) * xi5;
-    let t_cef2351ea6 = pre.h_00a92dd8c3 * t_7d58a4f1d2;
-    let t_8bfd8e001d = t_52ed6e225e + t_7450afe854 + t_99c8d693e3 + t_9fd8622ca2
-        + t_b5696c2efc + t_cef2351ea6;
-    let t_0e5267897a = t_609dea5a76 * t_8bfd8e001d;
-    let t_4e2fe50142 = pre.h_8232f98e15 * xi8;
-    let t_517c4b55b2 = T::c(-0.011832611832611833) * t_4e2fe50142;
-    let t_5835dfd72d = pre.h_33c974064d * xi7;
-    let t_facfb68cff = pre.h_0d7e139a09 * xi6;
-    let t_465729f5f2 = t_517c4b55b2 + t_5835dfd72d + t_facfb68cff;
-    let t_04796b1ace = t_465729f5f2 * xi8;
-    let t_e3466955c0 = T::c(0.016666666666666666) * xi7;
-    let t_519f24b058 = pre.h_a9f92fd9ec * t_e3466955c0;
-    let t_92024e42d8 = pre.h_b11039c74f * t_f60cb389a7;
-    let t_73e39a9619 = pre.h_ba2856589c * xi5;
-    let t_d7cfc74df5 = T::c(-0.016666666666666666) * t_73e39a9619;
-    let t_dc24216c75 = pre.h_ba256a1857 * xi6;
-    let t_bdcb04b610 = t_519f24b058 + t_92024e42d8 + t_d7cfc74df5 + t_dc24216c75;
-    let t_6a8fd65dc7 = t_bdcb04b610 * xi5;
-    let t_847a400a56 = pre.h_e18b894425 * xi7;
-    let t_4f645a0f3d = pre.h_0f450f1634 * xi6;
-    let t_b914280ac4 = T::c(-0.007142857142857143) * t_4f645a0f3d;
-    let t_fc0024e11b = t_847a400a56 + t_b914280ac4;
-    let t_86b1a97ffe = t_fc0024e11b * xi6;
-    let t_46d7d3a1fb = pre.h_4d97c9dde7 * xi8;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
-    let t_6fce8e43c6 = pre.h_8843fcb6c6 * t_e3466955c0;
-    let t_dba154cc3a = T::c(-0.6666666666666666) * xi4;
-    let t_81e5192d5b = pre.h_9bc2a50b22 * t_dba154cc3a;
-    let t_0ba2980668 = pre.h_cbc424ed62 * xi3;
-    let t_cb9778e98d = T::c(0.3333333333333333) * t_0ba2980668;
-    let t_74aa924987 = t_46d7d3a1fb + t_62ef7b10b9 + t_6fce8e43c6 + t_81e5192d5b
-        + t_cb9778e98d;
-    let t_9869de0ab9 = t_74aa924987 * xi3;
-    let t_198d08809e = pre.h_77c6ccc0d1 * xi7;
-    let t_6ac77fc1cc = pre.h_e122b8fdee * xi5;
-    let t_d2da225a6b = t_198d08809e + t_6ac77fc1cc;
-    let t_35bea10ec0 = T::c(-0.05) * t_d2da225a6b;
-    let t_50187e4f5e = pre.h_379249848d * xi6;
-    let t_6917e22d20 = pre.h_94a821e35e * xi8;
-    let t_bba21c0505 = pre.h_64572c8837 * xi4;
-    let t_a36574a206 = t_35bea10ec0 + t_50187e4f5e + t_6917e22d20 + t_bba21c0505;
-    let t_c5ed751b67 = t_a36574a206 * xi4;
-    let t_eec6c7e259 = pre.h_a0d975a0ab * t_66e91fae88;
-    let t_46197fe1c4 = pre.h_0ca49569f6 + t_04796b1ace + t_6a8fd65dc7 + t_86b1a97ffe
-        + t_9869de0ab9 + t_c5ed751b67 + t_eec6c7e259;
-    let t_97493f65dc = t_46197fe1c4 * t_8693a5ec29;
-    let t_4aebb920db = dxi0 * pre.h_e14fd72b95;
-    let t_dd1a97d58c = pre.h_0b606b693e * xi0;
-    let t_fbc255b757 = t_4aebb920db + t_dd1a97d58c;
-    let t_b5e6dcc473 = contact_d * t_fbc255b757;
-    let t_4275d300e4 = dxi0 * pre.h_e159fb2b95;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_e87f7465cb = t_4275d300e4 + t_68edc90905;
-    let t_4215c386e1 = contact_a * t_e87f7465cb;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_752dbe9fc2 = pre.h_95d1d7678b + t_4215c386e1 + t_b5304ab382;
-    let t_4ed92eef36 = T::c(-0.006349206349206349) * dxi8;
-    let t_b87e738d21 = T::c(0.009523809523809525) * dxi6;
-    let t_f8905beaaf = t_4ed92eef36 + t_b87e738d21;
-    let t_376660f122 = pre.h_49afa657a2 * t_f8905beaaf;
-    let t_7e01007b72 = dxi4 * pre.h_47c477dcbf;
-    let t_b39f7e791c = dxi3 * pre.h_aea501a642;
-    let t_c22dba3ce9 = dxi5 * pre.h_ee025faf82;
-    let t_db06fcddaf = dxi7 * pre.h_350177c780;
-    let t_029cec2096 = t_376660f122 + t_7e01007b72 + t_b39f7e791c + t_c22dba3ce9
-        + t_db06fcddaf;
-    let t_265b142c17 = t_029cec2096 * xi5;
-    let t_0051f9fb10 = pre.h_94954c5f00 * t_7d58a4f1d2;
-    let t_5278b6a6cf = T::c(0.5) * t_f047130bff;
-    let t_5bc31aa590 = pre.h_94954c5f00 * t_d81c3c5893;
-    let t_d46ce5036b = pre.h_d839f32ade * t_f0868e3e23;
-    let t_e6b0e70f02 = pre.h_64aa0f8809 * t_1d3ff16075;
-    let t_ecc072a7c1 = pre.h_64aa0f8809 * t_e342f555c0;
-    let t_9ba8fa2d6d = t_0051f9fb10 + t_5278b6a6cf + t_5bc31aa590 + t_d46ce5036b
-        + t_e6b0e70f02 + t_ecc072a7c1;
-    let t_00002e4061 = t_609dea5a76 * t_9ba8fa2d6d;
-    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
-    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
-    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
-    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
-    let t_96c5025f40 = pre.h_64a3138809 * t_f60cb389a7;
-    let t_eda57249e5 = pre.h_4a19d28db6 * xi7;
-    let t_c0878c3106 = t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47 + t_845cad7cd1
-        + t_96c5025f40 + t_eda57249e5;
-    let t_3e5a455f73 = t_8693a5ec29 * t_c0878c3106;
-    let t_c98443e6c6 = t_00002e4061 + t_3e5a455f73;
-    let t_29f5473e7d = dxi1 * t_c98443e6c6;
-    let t_11410bcf32 = dxi4 * pre.h_f907efc669;
-    let t_1b1100d247 = dxi6 * pre.h_cb31ff42be;
-    let t_5d5ca0dae6 = dxi5 * pre.h_49afa657a2;
-    let t_b83a3c9119 = t_1b1100d247 + t_5d5ca0dae6;
-    let t_4498e3bdd5 = T::c(0.009523809523809525) * t_b83a3c9119;
-    let t_ca5b692633 = dxi3 * pre.h_e1b56106e8;
-    let t_e6c829395a = dxi8 * pre.h_a2eb2fbc48;
-    let t_51d01034b2 = t_11410bcf32 + t_4498e3bdd5 + t_ca5b692633 + t_e6c829395a;
-    let t_45c7fdfd8c = t_51d01034b2 * xi6;
-    let t_0bd681c63c = pre.h_64aa0f8809 * t_0c46ab3aa1;
-    let t_4188f36f2d = pre.h_d839f32ade * (-dxi4);
-    let t_7a56ca37b2 = pre.h_94954c5f00 * t_7cc6f0a5ee;
-    let t_9d2db5dc48 = pre.h_94954c5f00 * t_cdfc18aecf;
-    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
-    let t_de75645a19 = pre.h_64aa0f8809 * t_976fb0f192;
-    let t_7c0dda8b43 = t_0bd681c63c + t_4188f36f2d + t_7a56ca37b2 + t_9d2db5dc48
-        + t_dcb66e3ceb + t_de75645a19;
-    let t_503b5ca089 = t_7c0dda8b43 * t_8693a5ec29;
-    let t_0451f8995c = pre.h_c956289752 * t_7cc6f0a5ee;
-    let t_5e18f7b1c2 = pre.h_64a3138809 * t_976fb0f192;
-    let t_70589e49c3 = pre.h_c956289752 * t_cdfc18aecf;
-    let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
-    let t_bf32b73571 = pre.h_a259b72b77 * (-dxi4);
-    let t_f4e7a72131 = pre.h_64a3138809 * t_0c46ab3aa1;
-    let t_516d63e936 = t_0451f8995c + t_5e18f7b1c2 + t_70589e49c3 + t_a12ec930fa
-        + t_bf32b73571 + t_f4e7a72131;
-    let t_8b3ed779bd = t_516d63e936 * t_609dea5a76;
-    let t_04f25ac61f = dxi7 * pre.h_4ff3af5cd0;
-    let t_8732348084 = dxi5 * pre.h_350177c780;
-    let t_a056ffeaa2 = dxi8 * pre.h_d6cde90eee;
-    let t_f9ec6a38d3 = T::c(-0.02857142857142857) * dxi4;
-    let t_c777d3933e = pre.h_a1cc496050 * t_f9ec6a38d3;
-    let t_5e58fb7a04 = T::c(0.02857142857142857) * dxi3;
-    let t_f028deb1b9 = pre.h_11a10ac3ad * t_5e58fb7a04;
-    let t_b648ca4454 = t_04f25ac61f + t_8732348084 + t_a056ffeaa2 + t_c777d3933e
-        + t_f028deb1b9;
-    let t_a80718fa4d = t_b648ca4454 * xi7;
-    let t_267e6a0634 = dxi7 * pre.h_11a10ac3ad;
-    let t_6d0a21469d = dxi8 * pre.h_a25ef71a9e;
-    let t_a62c3b1e46 = t_267e6a0634 + t_6d0a21469d;
-    let t_1f6d8b5d5c = T::c(0.02857142857142857) * t_a62c3b1e46;
-    let t_36c7efec3d = dxi3 * pre.h_9039208701;
-    let t_56d9e0f370 = dxi5 * pre.h_aea501a642;
-    let t_8ad44fe36e = dxi6 * pre.h_e1b56106e8;
-    let t_94d89ab0c7 = pre.h_50085a1d7d * (-dxi4);
-    let t_f1e962a909 = t_1f6d8b5d5c + t_36c7efec3d + t_56d9e0f370 + t_8ad44fe36e
-        + t_94d89ab0c7;
-    let t_a8a5b6d88a = t_f1e962a909 * xi3;
-    let t_10e2516c62 = pre.h_a25ef71a9e * t_5e58fb7a04;
-    let t_2cdb04fb65 = dxi6 * pre.h_a2eb2fbc48;
-    let t_4efed2ef36 = T::c(-0.006349206349206349) * dxi5;
-    let t_a983f429eb = T::c(0.001443001443001443) * dxi7;
-    let t_17abd105c6 = t_4efed2ef36 + t_a983f429eb;
-    let t_445dfed2ce = pre.h_49afa657a2 * t_17abd105c6;
-    let t_bfe7b8839a = dxi8 * pre.h_8ad693c7b4;
-    let t_e13e1054e5 = pre.h_8d2da7a0b4 * t_f9ec6a38d3;
-    let t_f5838c31e4 = t_10e2516c62 + t_2cdb04fb65 + t_445dfed2ce + t_bfe7b8839a
-        + t_e13e1054e5;
-    let t_abeec8ad48 = t_f5838c31e4 * xi8;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_0f4ea73e08 = dxi6 * pre.h_f907efc669;
-    let t_111cecebde = dxi3 * pre.h_1ea0fc927a;
-    let t_7d13771ae9 = dxi5 * pre.h_47c477dcbf;
-    let t_b3bfaa0e36 = dxi4 * pre.h_cf0f372a09;
-    let t_600c853281 = dxi7 * pre.h_a1cc496050;
-    let t_ac76334f83 = dxi8 * pre.h_8d2da7a0b4;
-    let t_74d693b639 = t_600c853281 + t_ac76334f83;
-    let t_ccc8ae85d1 = T::c(-0.02857142857142857) * t_74d693b639;
-    let t_4c283fc853 = t_0f4ea73e08 + t_111cecebde + t_7d13771ae9 + t_b3bfaa0e36
-        + t_ccc8ae85d1;
-    let t_d493121932 = t_4c283fc853 * xi4;
-    let t_cf6b57b30e = t_265b142c17 + t_29f5473e7d + t_45c7fdfd8c + t_503b5ca089
-        + t_8b3ed779bd + t_a80718fa4d + t_a8a5b6d88a + t_abeec8ad48 + t_d493121932
-        - t_7ad80cfc58;
-    let t_d90f6ebbb6 = dxi1 * t_cf6b57b30e;
-    let t_0c278183ca = t_0e5267897a + t_97493f65dc + t_b5e6dcc473 + t_d90f6ebbb6
-        - t_752dbe9fc2;
-    let t_653e547900 = pre.h_bd9711fad1 * xi7;
-    let t_6544d07900 = pre.h_bd9711fad1 * xi5;
-    let t_943d224615 = dxi7 * pre.h_e760dd9486;
-    let t_c89874067f = dxi5 * pre.h_e760dd9486;
-    let t_b95dfb7bed = t_653e547900 + t_6544d07900 + t_943d224615 + t_c89874067f;
-    let t_18542be62d = T::c(4.0) * t_b95dfb7bed;
-    let t_5c3dcba3a6 = pre.h_4275b27119 * t_3db86a19e1;
-    let t_1f31a69fb5 = T::c(0.08333333333333333) * t_454dc0c082;
-    let t_4db37378a7 = pre.h_975df97663 * xi8;
-    let t_dc30ad8a55 = T::c(-0.016666666666666666) * xi7;
-    let t_8c4a8e25c8 = pre.h_8843fcb6c6 * t_dc30ad8a55;
-    let t_cc71da966d = T::c(-0.6666666666666666) * t_0ba2980668;
-    let t_e0ed4389cd = pre.h_a3201ca8d7 * xi4;
-    let t_6cb062f11a = t_1f31a69fb5 + t_4db37378a7 + t_8c4a8e25c8 + t_cc71da966d
-        + t_e0ed4389cd;
-    let t_82a742ff14 = t_609dea5a76 * t_6cb062f11a;
-    let t_4774981dbe = dxi8 * pre.h_13c862876b;
-    let t_6759f5594e = dxi6 * pre.h_13c862876b;
-    let t_aff3646015 = pre.h_2a1175d8dd * xi8;
-    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
-    let t_81a7a7ace8 = t_4774981dbe + t_6759f5594e + t_aff3646015 + t_b022e86015;
-    let t_9e0a1586b0 = T::c(-2.0) * t_81a7a7ace8;
-    let t_3cd66e341f = pre.h_c1e41f04e0 * xi4;
-    let t_e158052219 = dxi4 * pre.h_43a53d5779;
-    let t_9db6028ba0 = t_3cd66e341f + t_e158052219;
-    let t_cfcc3a9473 = T::c(12.0) * t_9db6028ba0;
-    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
-    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
-    let t_e5d4d744a0 = t_b9ed38d9a2 + t_be8ed0627b;
-    let t_f00e36c113 = T::c(-4.0) * t_e5d4d744a0;
+    let t_562f47eec9 = pre.k_83aebaf72f * t_8693a5ec29;
+    let t_1027f418d5 = pre.k_b7af367183 * xi3;
+    let t_540ad8af87 = pre.k_fbc03feabd * xi6;
+    let t_aa8114b15a = pre.k_f3b11d9553 * xi4;
+    let t_c374a4366f = pre.k_47ea8c388e * xi5;
+    let t_e59e06fd66 = pre.k_0cc3f2125e * xi7;
+    let t_e88a206e12 = pre.k_454757800b * xi8;
+    let t_4784401b1c = t_1027f418d5 + t_540ad8af87 + t_aa8114b15a + t_c374a4366f
+        + t_e59e06fd66 + t_e88a206e12;
+    let t_d7282224cd = t_4784401b1c * t_609dea5a76;
+    let t_4cdd1319d5 = pre.k_672b28d3ba + t_562f47eec9 + t_d7282224cd;
+    let t_c2b3703e54 = pre.k_36ddef2e2f * t_8693a5ec29;
+    let t_c76e3d8e11 = pre.k_67cc5bc4e6 * t_8693a5ec29;
+    let t_1336a09a03 = pre.k_90b9b9a685 * t_8693a5ec29;
+    let t_9854a0410e = pre.k_c0bfe7ceda * t_8693a5ec29;
+    let t_d302d5c73e = pre.k_7b308a075e * t_8693a5ec29;
+    let t_494491df99 = pre.k_6505727b01 * t_8693a5ec29;
+    let t_3b5e79eb9e = pre.k_b202ebe11f * xi8;
+    let t_5f1a4319a3 = pre.k_7b22dced88 * xi3;
+    let t_33a48c935d = t_3b5e79eb9e + t_5f1a4319a3;
+    let t_0f5d576cdb = t_33a48c935d * xi3;
+    let t_0c8f0812e1 = pre.k_8d16031c6e * xi7;
+    let t_37f6d7ab8d = pre.k_b7aa0dedaa * xi4;
+    let t_a0e929e4fe = pre.k_b202f7e11f * xi3;
+    let t_a693a33f5a = pre.k_8d16051c6e * xi5;
+    let t_ffc95caa7a = pre.k_8d15f81c6e * xi8;
+    let t_0b7dbf713a = t_0c8f0812e1 + t_37f6d7ab8d + t_a0e929e4fe + t_a693a33f5a
+        + t_ffc95caa7a;
+    let t_5f3548cb72 = t_0b7dbf713a * xi4;
+    let t_5e5e7c8f8b = pre.k_b202f6e11f * xi3;
+    let t_acf95cd2f7 = pre.k_40563ebce0 * xi8;
+    let t_e651e4f59f = pre.k_405637bce0 * xi7;
+    let t_ea9a9ed6a3 = pre.k_adc7eaeda4 * xi5;
+    let t_cb3bf9a083 = t_5e5e7c8f8b + t_acf95cd2f7 + t_e651e4f59f + t_ea9a9ed6a3;
+    let t_6863f5fd6f = t_cb3bf9a083 * xi5;
+    let t_6e054fe0f2 = pre.k_a67fbbeda0 * xi6;
+    let t_b102534c0d = pre.k_3424e017c7 * xi8;
+    let t_d78c195b5c = pre.k_b202f9e11f * xi3;
+    let t_dddff457a4 = pre.k_8d16021c6e * xi4;
+    let t_fa8523f467 = pre.k_405638bce0 * xi5;
+    let t_4e500caf26 = t_6e054fe0f2 + t_b102534c0d + t_d78c195b5c + t_dddff457a4
+        + t_fa8523f467;
+    let t_88f7e1240b = t_4e500caf26 * xi6;
+    let t_1f55f2c71a = pre.k_ceb4c6688d * xi6;
+    let t_52478bb72c = pre.k_62028b53d4 * xi3;
+    let t_62f5bb3579 = pre.k_6eb7c37eae * xi8;
+    let t_9fdc42d06d = pre.k_d6c3e8bdf7 * xi4;
+    let t_bcea909614 = pre.k_e7c79ae598 * xi5;
+    let t_c807601b3a = pre.k_22ee350bc8 * xi7;
+    let t_ddf3cad946 = pre.k_0eb6799831 + t_1f55f2c71a + t_52478bb72c + t_62f5bb3579
+        + t_9fdc42d06d + t_bcea909614 + t_c807601b3a;
+    let t_ba2187aa81 = t_609dea5a76 * t_ddf3cad946;
+    let t_f03fe582cf = xi8 * xi8;
+    let t_d46543a02d = pre.k_4fd399ed6f * t_f03fe582cf;
+    let t_285df59b28 = pre.k_bc0b12be1a * xi3;
+    let t_371a838d09 = pre.k_4c97b15d07 * xi8;
+    let t_3c66006bc1 = pre.k_986fdf9086 * xi4;
+    let t_4e85566f11 = pre.k_3dec46ecdb * xi6;
+    let t_cbd13b8a47 = pre.k_83e8d07b3a * xi5;
+    let t_f3c28bb03c = pre.k_b7720ddb3b * xi7;
+    let t_c4769c3fdf = pre.k_34a5f8cbaf + t_285df59b28 + t_371a838d09 + t_3c66006bc1
+        + t_4e85566f11 + t_cbd13b8a47 + t_f3c28bb03c;
+    let t_e66737938d = t_8693a5ec29 * t_c4769c3fdf;
+    let t_442e8c3b03 = pre.k_b202f8e11f * xi3;
+    let t_7a3a516f0b = pre.k_9e5098ed9c * xi7;
+    let t_d0b75ee8e0 = pre.k_445d2b251a * xi8;
+    let t_4d535b738a = t_442e8c3b03 + t_7a3a516f0b + t_d0b75ee8e0;
+    let t_fdac77b003 = t_4d535b738a * xi7;
+    let t_b42944d17b = pre.k_e4c7ca6ad2 + t_0f5d576cdb + t_5f3548cb72 + t_6863f5fd6f
+        + t_88f7e1240b + t_ba2187aa81 + t_d46543a02d + t_e66737938d + t_fdac77b003;
+    let t_2f06412923 = pre.k_65bcc7a525 * t_8693a5ec29;
+    let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
+    let t_1a004cc305 = pre.k_fdb3eb3897 + t_2f06412923 + t_8b0265dc19;
+    let t_04b2cea8d6 = pre.k_16c39d90ad * t_609dea5a76;
+    let t_bc2514483d = pre.k_f823950da3 * t_8693a5ec29;
+    let t_abae9f628f = pre.k_9997e824c7 + t_04b2cea8d6 + t_bc2514483d;
+    let t_b04cbef05c = pre.k_9d176a6d32 * t_8693a5ec29;
+    let t_dfaa10b561 = pre.k_f560e78276 * t_609dea5a76;
+    let t_80df76afa0 = pre.k_6ad6239f71 + t_b04cbef05c + t_dfaa10b561;
+    let t_632cbf9a71 = pre.k_91fa786ebe * t_8693a5ec29;
+    let t_9535632512 = pre.k_0cbdd3b132 * t_609dea5a76;
+    let t_0e3cdde09e = pre.k_a6ba1d955e + t_632cbf9a71 + t_9535632512;
+    let t_64b506ecb6 = pre.k_79eb48883d * t_609dea5a76;
+    let t_d05fc13338 = pre.k_906871ef2e * t_8693a5ec29;
+    let t_39d8cfe0d0 = pre.k_88564a888e + t_64b506ecb6 + t_d05fc13338;
+    let t_1111b12cbe = pre.k_41d65c9b59 * t_8693a5ec29;
+    let t_af4ce90259 = pre.k_a9adca5d5b * t_609dea5a76;
+    let t_79e4323e75 = pre.k_adf7c87603 + t_1111b12cbe + t_af4ce90259;
+    let t_35ea1e5d03 = contact_d * pre.k_0fd4671968;
+    let t_1f04069974 = dxi8 * pre.k_a344c5e1bc;
+    let t_3bfeee2d66 = dxi5 * pre.k_3842eb3abf;
+    let t_7034015299 = dxi7 * pre.k_417477c9ff;
+    let t_87165dc9da = dxi6 * pre.k_410c79d6b7;
+    let t_b9e512c3ed = dxi4 * pre.k_8954e53031;
+    let t_f9c347c007 = dxi3 * pre.k_50a048898c;
+    let t_f712567f4b = t_1f04069974 + t_3bfeee2d66 + t_7034015299 + t_87165dc9da
+        + t_b9e512c3ed + t_f9c347c007;
+    let t_3f46d2d6f7 = t_609dea5a76 * t_f712567f4b;
+    let t_41bd6a3dc1 = contact_a * pre.k_0fd4641968;
+    let t_82bd5a2e58 = pre.k_bae4edaf69 * xi8;
+    let t_92a75e69fe = pre.k_f3d16ec568 * xi6;
+    let t_a304f4e14a = pre.k_7f736f19c9 * xi4;
+    let t_a4fa0ec86a = pre.k_64bf1f8d5f * xi5;
+    let t_ad5ba3fb74 = pre.k_5e656c378b * xi3;
+    let t_aed18d092f = pre.k_c122c81c5d * xi7;
+    let t_53f7c69a71 = t_82bd5a2e58 + t_92a75e69fe + t_a304f4e14a + t_a4fa0ec86a
+        + t_ad5ba3fb74 + t_aed18d092f;
+    let t_2cff14c42d = t_53f7c69a71 * t_8693a5ec29;
+    let t_f65ffc7114 = pre.k_ea45958062 * t_609dea5a76;
+    let t_9d9b553118 = t_2cff14c42d + t_f65ffc7114;
+    let t_7a29642b71 = dxi1 * t_9d9b553118;
+    let t_3260227acb = t_35ea1e5d03 + t_3f46d2d6f7 + t_41bd6a3dc1 + t_7a29642b71;
+    let t_1c735165cf = dxi1 * t_3260227acb;
+    let t_bd9e67b526 = dxi0 * pre.k_33b8b455b7;
+    let t_d9dcd25ab5 = pre.k_16257c70e1 * xi0;
+    let t_d2bd24716e = t_bd9e67b526 + t_d9dcd25ab5;
+    let t_751e366538 = contact_d * t_d2bd24716e;
+    let t_4a472d07de = dxi0 * pre.k_33b8b755b7;
+    let t_e693c5cb20 = pre.k_16257770e1 * xi0;
+    let t_dd7a14f87a = t_4a472d07de + t_e693c5cb20;
+    let t_ae4356109f = contact_a * t_dd7a14f87a;
+    let t_21f189fb30 = contact_d * pre.k_b659068b42;
+    let t_7324ee68fd = contact_a * pre.k_b6590b8b42;
+    let t_a8ca1cb9a5 = t_21f189fb30 + t_7324ee68fd;
+    let t_ebcba9fc09 = t_a8ca1cb9a5 * xi1;
+    let t_3f1aa1b95d = pre.k_fbef89d92a + t_1c735165cf + t_751e366538 + t_ae4356109f
+        + t_ebcba9fc09;
+    let t_5041e20bb4 = dxi0 * pre.k_2cce799636;
+    let t_b0f93c3d48 = pre.k_9be8b00bd1 * xi0;
+    let t_cba78762da = t_5041e20bb4 + t_b0f93c3d48;
+    let t_37866f5b27 = contact_d * t_cba78762da;
+    let t_64c53de81a = dxi8 * pre.k_bf98382e06;
+    let t_69326cfcb6 = dxi5 * pre.k_e5a47d1a6e;
+    let t_98a3dde8f8 = dxi7 * pre.k_67faa1fff8;
+    let t_ad8c4e6714 = dxi4 * pre.k_2c9ed6100e;
+    let t_aefc7b720b = dxi3 * pre.k_b070de2527;
+    let t_c2a664e0c1 = dxi6 * pre.k_933ffa3049;
+    let t_bd8abc85ea = t_64c53de81a + t_69326cfcb6 + t_98a3dde8f8 + t_ad8c4e6714
+        + t_aefc7b720b + t_c2a664e0c1;
+    let t_03b5d5e2b4 = t_bd8abc85ea * xi8;
+    let t_445280e0f9 = dxi6 * pre.k_786c51beee;
+    let t_5fa0fe38d2 = dxi8 * pre.k_786c5bbeee;
+    let t_62ec50b6cb = dxi3 * pre.k_b070eb2527;
+    let t_7e7346a59d = dxi4 * pre.k_2c9ee1100e;
+    let t_9d43bfc76d = dxi5 * pre.k_786c50beee;
+    let t_b3d1a724d2 = dxi7 * pre.k_786c52beee;
+    let t_4e6c4902c6 = t_445280e0f9 + t_5fa0fe38d2 + t_62ec50b6cb + t_7e7346a59d
+        + t_9d43bfc76d + t_b3d1a724d2;
+    let t_54db023135 = t_4e6c4902c6 * xi5;
+    let t_03a86ca873 = dxi8 * pre.k_fa2a60c523;
+    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
+    let t_59f172addd = dxi4 * pre.k_fa2a64c523;
+    let t_a0f28da10e = dxi5 * pre.k_fa2a65c523;
+    let t_ccef859697 = dxi7 * pre.k_fa2a63c523;
+    let t_e7c2138dd3 = dxi6 * pre.k_fa2a62c523;
+    let t_47ba39fa5e = t_03a86ca873 + t_2a44be4522 + t_59f172addd + t_a0f28da10e
+        + t_ccef859697 + t_e7c2138dd3;
+    let t_62f331368c = t_47ba39fa5e * xi3;
+    let t_4dd207620e = dxi3 * pre.k_b070ea2527;
+    let t_5d158fd253 = dxi8 * pre.k_875d582203;
+    let t_625ab767bd = dxi7 * pre.k_875d612203;
+    let t_7651ef266a = dxi5 * pre.k_875d632203;
+    let t_d2b6659c9e = dxi4 * pre.k_875d642203;
+    let t_eda4b0f116 = dxi6 * pre.k_875d622203;
+    let t_b46a09fc8c = t_4dd207620e + t_5d158fd253 + t_625ab767bd + t_7651ef266a
+        + t_d2b6659c9e + t_eda4b0f116;
+    let t_6e5e861f06 = t_b46a09fc8c * xi4;
+    let t_3ce854c4ad = dxi6 * pre.k_2b4633da29;
+    let t_71d61a7a8c = dxi3 * pre.k_1d9296dc30;
+    let t_a0543a1dac = dxi4 * pre.k_bf3ecbe881;
+    let t_ad72516fdd = dxi5 * pre.k_69ac69f511;
+    let t_d40e538da6 = dxi7 * pre.k_01e182a11a;
+    let t_fdf37006bf = dxi8 * pre.k_244e08a2af;
+    let t_a802e62738 = t_3ce854c4ad + t_71d61a7a8c + t_a0543a1dac + t_ad72516fdd
+        + t_d40e538da6 + t_fdf37006bf;
+    let t_91af62258f = t_609dea5a76 * t_a802e62738;
+    let t_40d8679fa8 = dxi3 * pre.k_e40900c3e7;
+    let t_4d9b72ceec = dxi8 * pre.k_ce644f4420;
+    let t_8947e18b62 = dxi5 * pre.k_f65d1a7d03;
+    let t_b29dcfd7b6 = dxi6 * pre.k_583ab465ed;
+    let t_ddca15a120 = dxi4 * pre.k_2e621ca3fb;
+    let t_fa44816bee = dxi7 * pre.k_bba57e0f36;
+    let t_6a334465d9 = t_40d8679fa8 + t_4d9b72ceec + t_8947e18b62 + t_b29dcfd7b6
+        + t_ddca15a120 + t_fa44816bee;
+    let t_a4e13142c9 = t_6a334465d9 * t_8693a5ec29;
+    let t_0ec2a0288c = dxi5 * pre.k_e5a48c1a6e;
+    let t_4524e4a648 = dxi3 * pre.k_b070e92527;
+    let t_4befc4bf2b = dxi7 * pre.k_1e45d67dcf;
+    let t_783e08a0a2 = dxi4 * pre.k_2c9ee3100e;
+    let t_a649f230b8 = dxi8 * pre.k_1e45cb7dcf;
+    let t_459e3a63aa = t_0ec2a0288c + t_4524e4a648 + t_4befc4bf2b + t_783e08a0a2
+        + t_a649f230b8;
+    let t_b00355e9d6 = t_459e3a63aa * xi7;
+    let t_1e4c8ceff0 = dxi4 * pre.k_2c9ee4100e;
+    let t_37a1b72c15 = dxi3 * pre.k_b070e82527;
+    let t_6005fa9a31 = dxi8 * pre.k_4c35bd9b5e;
+    let t_82ae6ec050 = dxi5 * pre.k_e5a48b1a6e;
+    let t_9dc92f592b = dxi6 * pre.k_4c35cb9b5e;
+    let t_464a828502 = t_1e4c8ceff0 + t_37a1b72c15 + t_6005fa9a31 + t_82ae6ec050
+        + t_9dc92f592b;
+    let t_cf0f96710e = t_464a828502 * xi6;
+    let t_ded38db083 = contact_a * pre.k_0cdea79358;
+    let t_e7557cf051 = contact_d * pre.k_0cdeaa9358;
+    let t_17ef483948 = pre.k_ba862a7d80 * xi4;
+    let t_5be52d8db5 = pre.k_c180c247f8 * xi3;
+    let t_635d81723e = pre.k_3ef0caebaa * xi8;
+    let t_870f9edfc8 = pre.k_05b4efa34a * xi5;
+    let t_9c68bfad3c = pre.k_37f89fb430 * xi6;
+    let t_cd9fd41c4d = pre.k_c836fb3f44 * xi7;
+    let t_80ce928f9e = pre.k_3feb833930 + t_17ef483948 + t_5be52d8db5 + t_635d81723e
+        + t_870f9edfc8 + t_9c68bfad3c + t_cd9fd41c4d;
+    let t_2feb862b43 = t_609dea5a76 * t_80ce928f9e;
+    let t_107d77587c = pre.k_8fac629698 * xi3;
+    let t_896d5e6673 = pre.k_6be54b776e * xi8;
+    let t_ac744cb2b7 = pre.k_60b17fa53c * xi5;
+    let t_b8df4ab288 = pre.k_2a917415a4 * xi4;
+    let t_e9ab36232e = pre.k_e20ee655a0 * xi6;
+    let t_f4c1625bed = pre.k_e20d30558a * xi7;
+    let t_39a3b45ff9 = pre.k_6ba99c3cee + t_107d77587c + t_896d5e6673 + t_ac744cb2b7
+        + t_b8df4ab288 + t_e9ab36232e + t_f4c1625bed;
+    let t_62d71cadfb = t_39a3b45ff9 * t_8693a5ec29;
+    let t_9a8eb4df09 = t_2feb862b43 + t_62d71cadfb;
+    let t_ee925faaaa = dxi1 * t_9a8eb4df09;
+    let t_940eda2149 = pre.k_b93afd5c2c + t_03b5d5e2b4 + t_54db023135 + t_62f331368c
+        + t_6e5e861f06 + t_91af62258f + t_a4e13142c9 + t_b00355e9d6 + t_cf0f96710e
+        + t_ded38db083 + t_e7557cf051 + t_ee925faaaa;
+    let t_793da13330 = dxi1 * t_940eda2149;
+    let t_00ec93619e = pre.k_49eb898936 * xi3;
+    let t_15620e0810 = pre.k_2ffbb7bc6c * xi7;
+    let t_66bdf1aeb6 = pre.k_e4ccf296a2 * xi6;
+    let t_77c7df18e7 = pre.k_9fa71250a8 * xi5;
+    let t_7adc8ec314 = pre.k_c7a4857291 * xi8;
+    let t_d468ba4fcf = pre.k_b3bb02e25b * xi4;
+    let t_357e0ee747 = t_00ec93619e + t_15620e0810 + t_66bdf1aeb6 + t_77c7df18e7
+        + t_7adc8ec314 + t_d468ba4fcf;
+    let t_9fe4143f14 = t_357e0ee747 * t_609dea5a76;
+    let t_e26ff6fe4d = contact_a * pre.k_7b95682626;
+    let t_fdc5ee14ac = contact_d * pre.k_7b95632626;
+    let t_74004d212a = pre.k_ce14e2a217 + t_e26ff6fe4d + t_fdc5ee14ac;
+    let t_cb30022ac6 = t_74004d212a * xi1;
+    let t_38e3e9face = pre.k_156e5de194 * xi4;
+    let t_3f45399738 = pre.k_97b6c4659d * xi7;
+    let t_4ec0d6bfec = pre.k_bc29563ea3 * xi3;
+    let t_c253466eef = pre.k_eb9bc41a2a * xi5;
+    let t_eeee74d37d = pre.k_9b676ece97 * xi8;
+    let t_2893a002c8 = t_38e3e9face + t_3f45399738 + t_4ec0d6bfec + t_c253466eef
+        + t_eeee74d37d;
+    let t_212a1fc86c = t_2893a002c8 * xi4;
+    let t_0fdc953f8f = pre.k_c742803702 * xi8;
+    let t_636e902ea2 = pre.k_7dc07bec8d * xi7;
+    let t_b4f356023a = pre.k_5a4bbc55ba * xi3;
+    let t_3307e63d9b = t_0fdc953f8f + t_636e902ea2 + t_b4f356023a;
+    let t_37705c21c1 = t_3307e63d9b * xi7;
+    let t_964d2749a7 = pre.k_7ad57edcda * xi8;
+    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
+    let t_506b81ae45 = t_964d2749a7 + t_bb1956d09c;
+    let t_50c886d2a1 = t_506b81ae45 * xi3;
+    let t_591a419757 = pre.k_eff9d46e1c * t_f03fe582cf;
+    let t_07791c2bfd = pre.k_1f941fe7ed * xi3;
+    let t_62b53a3382 = pre.k_777bc063f0 * xi7;
+    let t_a2d5d37bf8 = pre.k_7378362581 * xi5;
+    let t_cc5198cb23 = pre.k_c4091c2303 * xi8;
+    let t_9a5e19dc32 = t_07791c2bfd + t_62b53a3382 + t_a2d5d37bf8 + t_cc5198cb23;
+    let t_63c89ec1b9 = t_9a5e19dc32 * xi5;
+    let t_09fa5fbcfb = pre.k_a9b3481820 * xi4;
+    let t_6e3ae799da = pre.k_c21d458fac * xi6;
+    let t_8039c7aba7 = pre.k_205032b956 * xi5;
+    let t_8bd17b71c9 = pre.k_8e7fdc8116 * xi8;
+    let t_e2a88721ea = pre.k_e8f27b0358 * xi7;
+    let t_ff7e3fd1db = pre.k_9250be7cb2 * xi3;
+    let t_5947f16502 = t_09fa5fbcfb + t_6e3ae799da + t_8039c7aba7 + t_8bd17b71c9
+        + t_e2a88721ea + t_ff7e3fd1db;
+    let t_b286c46ee1 = t_5947f16502 * xi6;
+    let t_10cf3ebc75 = pre.k_20166b1629 + t_212a1fc86c + t_37705c21c1 + t_50c886d2a1
+        + t_591a419757 + t_63c89ec1b9 + t_b286c46ee1;
+    let t_f5a94558a0 = t_10cf3ebc75 * t_8693a5ec29;
+    let t_a7a51c28c2 = pre.k_9be8ab0bd1 * xi0;
+    let t_fe6c5a0e5c = dxi0 * pre.k_2cce7c9636;
+    let t_9ce63e637d = t_a7a51c28c2 + t_fe6c5a0e5c;
+    let t_f6ea01d2ad = contact_a * t_9ce63e637d;
+    let t_7c833dc215 = pre.k_e5eb0af87c + t_37866f5b27 + t_793da13330 + t_9fe4143f14
+        + t_cb30022ac6 + t_f5a94558a0 + t_f6ea01d2ad;
+    let t_035d9eac71 = pre.k_4ca08218d7 * xi8;
+    let t_0cad7375a5 = pre.k_4ca08318d7 * xi7;
+    let t_1ba924e61c = pre.k_4ca08618d7 * xi4;
+    let t_27604e1097 = dxi5 * pre.k_833482d0ab;
+    let t_2fedf6e0fb = dxi3 * pre.k_83347cd0ab;
+    let t_336e5b19a8 = pre.k_4ca08418d7 * xi6;
+    let t_34529b8861 = dxi8 * pre.k_833477d0ab;
+    let t_0ec90473ba = pre.k_c58d5c43e2 * xi6;
+    let t_5b10d4019c = pre.k_c58d5e43e2 * xi4;
+    let t_5eef950846 = pre.k_c58d5f43e2 * xi3;
+    let t_7cf442a712 = pre.k_c58d5b43e2 * xi7;
+    let t_a486ada8f0 = pre.k_c58d6a43e2 * xi8;
+    let t_d8a971b519 = pre.k_c58d5d43e2 * xi5;
+    let t_1f0d0598ca = t_0ec90473ba + t_5b10d4019c + t_5eef950846 + t_7cf442a712
+        + t_a486ada8f0 + t_d8a971b519;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
-    let t_a24c2d299f = pre.h_defb11ace2 * xi4;
-    let t_b085126074 = pre.h_3d777ada69 * xi5;
-    let t_cc3fb06ec0 = T::c(-0.014285714285714285) * t_5d6c7f18a9;
-    let t_f1a1fa1b6a = t_4f0ee7b925 + t_81ea66dded + t_a24c2d299f + t_b085126074
-        + t_cc3fb06ec0;
-    let t_f3481a9c98 = t_4169bae1ff * t_f1a1fa1b6a;
-    let t_5e98936bf9 = t_18542be62d + t_5c3dcba3a6 + t_82a742ff14 + t_9e0a1586b0
-        + t_cfcc3a9473 + t_f00e36c113 + t_f3481a9c98;
-    let t_4f860d6ed7 = pre.h_92daca1c82 * t_a05e710e12;
-    let t_640bcee9c2 = pre.h_a5528c012c * xi4;
-    let t_1649955823 = T::c(0.05) * t_d2da225a6b;
-    let t_6c47f76dd9 = pre.h_4ea28ce167 * t_dba154cc3a;
-    let t_6e62e71d7c = pre.h_8817d4ce76 * xi8;
-    let t_9f6daf80b0 = pre.h_1be19640ab * xi6;
-    let t_e0d53b89cd = pre.h_a3201ca8d7 * xi3;
-    let t_d76f97d0c2 = t_1649955823 + t_6c47f76dd9 + t_6e62e71d7c + t_9f6daf80b0
-        + t_e0d53b89cd;
-    let t_a7034dfda3 = t_609dea5a76 * t_d76f97d0c2;
-    let t_1cbd43dace = pre.h_2e237cab5f * xi6;
-    let t_2033abba72 = pre.h_c30ba6e459 * xi5;
-    let t_a23425299f = pre.h_defb11ace2 * xi3;
-    let t_ec12736846 = T::c(0.014285714285714285) * t_5679275eee;
-    let t_2843f8a63c = t_1cbd43dace + t_2033abba72 + t_423c67d38a + t_a23425299f
-        + t_ec12736846;
-    let t_b61d0bcc49 = t_2843f8a63c * t_4169bae1ff;
-    let t_1599126324 = pre.h_b2ca0b269d * xi8;
-    let t_15ad766324 = pre.h_b2ca0b269d * xi6;
-    let t_3cd306341f = pre.h_c1e41f04e0 * xi3;
-    let t_6950b6db57 = pre.h_b6d928c857 * xi7;
-    let t_695742db57 = pre.h_b6d928c857 * xi5;
-    let t_838ff60b2c = dxi8 * pre.h_96ab6d5b8e;
-    let t_a1472a7516 = dxi6 * pre.h_96ab6d5b8e;
-    let t_a1f1d001af = dxi3 * pre.h_43a53d5779;
-    let t_ae925c2785 = dxi7 * pre.h_a42e655a9a;
-    let t_b9ebe8b9b3 = dxi5 * pre.h_a42e655a9a;
-    let t_bc990fc446 = t_1599126324 + t_15ad766324 + t_3cd306341f + t_6950b6db57
-        + t_695742db57 + t_838ff60b2c + t_a1472a7516 + t_a1f1d001af + t_ae925c2785
-        + t_b9ebe8b9b3;
-    let t_fa8f380edb = T::c(12.0) * t_bc990fc446;
-    let t_fad4386cde = dxi4 * pre.h_d21a767345;
-    let t_85b2d3f228 = t_4f860d6ed7 + t_640bcee9c2 + t_a7034dfda3 + t_b61d0bcc49
-        + t_fa8f380edb + t_fad4386cde;
-    let t_75a4ec88aa = dxi6 * pre.h_295ab40543;
-    let t_dd36458369 = pre.h_eedb6a112e * xi6;
-    let t_4bd255235a = t_75a4ec88aa + t_dd36458369;
-    let t_31b8692755 = dxi8 * pre.h_295ab40543;
-    let t_dd14398369 = pre.h_eedb6a112e * xi8;
-    let t_a4a516d53b = t_31b8692755 + t_dd14398369;
-    let t_7237d255d7 = t_4bd255235a + t_a4a516d53b;
-    let t_3ce243b157 = T::c(8.0) * t_7237d255d7;
-    let t_3372abd9f5 = T::c(0.03333333333333333) * t_73e39a9619;
-    let t_4ebe76a415 = T::c(0.08333333333333333) * xi3;
-    let t_60cdc81506 = pre.h_a7150b578f * t_4ebe76a415;
-    let t_ce1292ac8d = T::c(0.05) * xi4;
-    let t_98f2812e6a = pre.h_e122b8fdee * t_ce1292ac8d;
-    let t_9e865781cd = pre.h_b11039c74f * t_1d3ff16075;
-    let t_a48e75a369 = pre.h_3163419ccb * xi6;
-    let t_fb3a8e75a5 = pre.h_a9f92fd9ec * t_dc30ad8a55;
-    let t_ce88294811 = t_3372abd9f5 + t_60cdc81506 + t_98f2812e6a + t_9e865781cd
-        + t_a48e75a369 + t_fb3a8e75a5;
-    let t_4607b16540 = t_609dea5a76 * t_ce88294811;
-    let t_20370fba72 = pre.h_c30ba6e459 * xi4;
-    let t_ab49321efd = pre.h_0a7a03b046 * xi7;
-    let t_b099766074 = pre.h_3d777ada69 * xi3;
-    let t_b99ea86482 = T::c(0.0031746031746031746) * t_299179cd60;
-    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
-    let t_e101fed8e5 = t_20370fba72 + t_4a65703023 + t_ab49321efd + t_b099766074
-        + t_b99ea86482 + t_c00a143230;
-    let t_6054eb082e = t_4169bae1ff * t_e101fed8e5;
-    let t_b270f7c784 = pre.h_00a92dd8c3 * t_8693a5ec29;
-    let t_7928e0eb17 = T::c(-0.16666666666666666) * t_b270f7c784;
-    let t_25cb8dd657 = dxi4 * pre.h_a42e655a9a;
-    let t_695ad6db57 = pre.h_b6d928c857 * xi4;
-    let t_9b9be4e87e = t_25cb8dd657 + t_695ad6db57;
-    let t_85f6ecf26b = T::c(12.0) * t_9b9be4e87e;
-    let t_09927dffb9 = dxi7 * pre.h_cc6c7cef9e;
-    let t_745b25ce52 = pre.h_3c1068bf1d * xi7;
-    let t_745449ce52 = pre.h_3c1068bf1d * xi5;
-    let t_d63403c192 = dxi5 * pre.h_cc6c7cef9e;
-    let t_4e8afa6209 = t_745449ce52 + t_d63403c192;
-    let t_65306c78ff = pre.h_bd9711fad1 * xi3;
-    let t_9556f466c3 = dxi3 * pre.h_e760dd9486;
-    let t_897cfbc475 = t_65306c78ff + t_9556f466c3;
-    let t_eeed793547 = t_4e8afa6209 + t_897cfbc475;
-    let t_ae37a972a1 = t_09927dffb9 + t_745b25ce52 + t_eeed793547;
-    let t_c83aad614f = T::c(4.0) * t_ae37a972a1;
-    let t_e93960aed7 = t_3ce243b157 + t_4607b16540 + t_6054eb082e + t_7928e0eb17
-        + t_85f6ecf26b + t_c83aad614f;
-    let t_277abc18d0 = pre.h_72cf862531 * t_4ebe76a415;
-    let t_3a53ba8e0f = pre.h_b8b7e754f8 * xi8;
-    let t_8de6b3a9f3 = T::c(0.014285714285714285) * t_4f645a0f3d;
-    let t_9f748b80b0 = pre.h_1be19640ab * xi4;
-    let t_a49895a369 = pre.h_3163419ccb * xi5;
-    let t_e3026f30eb = pre.h_51dec30e62 * xi7;
-    let t_e22e76b966 = t_277abc18d0 + t_3a53ba8e0f + t_8de6b3a9f3 + t_9f748b80b0
-        + t_a49895a369 + t_e3026f30eb;
-    let t_5bab8cf5d4 = t_609dea5a76 * t_e22e76b966;
-    let t_79d0e88845 = dxi5 * pre.h_295ab40543;
-    let t_dd395d8369 = pre.h_eedb6a112e * xi5;
-    let t_e4af59fca1 = t_79d0e88845 + t_dd395d8369;
-    let t_7f499bf8f5 = T::c(8.0) * t_e4af59fca1;
-    let t_499cdfd866 = dxi3 * pre.h_13c862876b;
-    let t_b018c46015 = pre.h_2a1175d8dd * xi3;
-    let t_881593dc45 = t_499cdfd866 + t_b018c46015;
-    let t_d400aa2dcf = T::c(-2.0) * t_881593dc45;
-    let t_6377904906 = t_7f499bf8f5 + t_d400aa2dcf;
-    let t_f0b20a0a4a = pre.h_98215528fe * t_8693a5ec29;
-    let t_66ef122285 = T::c(0.016666666666666666) * t_f0b20a0a4a;
-    let t_1cb667dace = pre.h_2e237cab5f * xi4;
-    let t_779c701ad1 = pre.h_6e83e95ac1 * xi8;
-    let t_81fb72dded = pre.h_4f3bd5fdb3 * xi3;
-    let t_299b6dcd60 = pre.h_49afa657a2 * xi5;
-    let t_d5b329ebc6 = pre.h_cb31ff42be * xi6;
-    let t_728d4f8414 = t_299b6dcd60 + t_d5b329ebc6;
-    let t_9422b8471a = T::c(-0.004761904761904762) * t_728d4f8414;
-    let t_a21fdbf531 = t_1cb667dace + t_779c701ad1 + t_81fb72dded + t_9422b8471a;
-    let t_9c710756cf = t_4169bae1ff * t_a21fdbf531;
-    let t_a5d5d478d5 = dxi7 * pre.h_295ab40543;
-    let t_dd32e18369 = pre.h_eedb6a112e * xi7;
-    let t_4f75f57008 = t_a5d5d478d5 + t_dd32e18369;
-    let t_a1ac98d9ff = T::c(17.6) * t_4f75f57008;
-    let t_12bb786218 = dxi6 * pre.h_a4f71c78c3;
-    let t_2f926ff0bc = pre.h_8a1c0d4797 * xi8;
-    let t_c62587e2d9 = pre.h_aec0de7055 * xi6;
-    let t_15a6ea6324 = pre.h_b2ca0b269d * xi4;
-    let t_bd60df86e9 = dxi4 * pre.h_96ab6d5b8e;
-    let t_c9513f91cd = t_15a6ea6324 + t_bd60df86e9;
-    let t_d0b375223a = dxi8 * pre.h_7d889aa9ad;
-    let t_8f523947be = t_12bb786218 + t_2f926ff0bc + t_c62587e2d9 + t_c9513f91cd
-        + t_d0b375223a;
-    let t_ae2142803e = T::c(12.0) * t_8f523947be;
-    let t_764f027614 = t_5bab8cf5d4 + t_6377904906 + t_66ef122285 + t_9c710756cf
-        + t_a1ac98d9ff + t_ae2142803e;
-    let t_02a06f7454 = T::c(4.0) * t_eeed793547;
-    let t_5d70822a72 = T::c(38.17142857142857) * t_a4a516d53b;
-    let t_3aaa0e7612 = pre.h_b01336bc3f * xi8;
-    let t_91daad5632 = pre.h_77c6ccc0d1 * t_ce1292ac8d;
-    let t_1066275ea1 = pre.h_8843fcb6c6 * xi3;
-    let t_bcb5f45966 = pre.h_a9f92fd9ec * xi5;
-    let t_841d89f132 = t_1066275ea1 + t_bcb5f45966;
-    let t_945b0a4368 = T::c(-0.016666666666666666) * t_841d89f132;
-    let t_a3b823195a = pre.h_d66a617737 * t_f64c1949ce;
-    let t_e305d330eb = pre.h_51dec30e62 * xi6;
-    let t_991f546a70 = t_3aaa0e7612 + t_91daad5632 + t_945b0a4368 + t_a3b823195a
-        + t_e305d330eb;
-    let t_695c0da46a = t_609dea5a76 * t_991f546a70;
-    let t_7bd285fb34 = T::c(0.03333333333333333) * t_b270f7c784;
-    let t_7dd7d10642 = T::c(17.6) * t_4bd255235a;
-    let t_0440046a89 = pre.h_9285f05b07 * xi8;
-    let t_0837682f75 = pre.h_81c71e54ce * xi4;
-    let t_0b769289d3 = pre.h_30f659d1ad * xi7;
-    let t_46bc866441 = pre.h_0b869be9f1 * xi3;
-    let t_ab503e1efd = pre.h_0a7a03b046 * xi5;
-    let t_27f75b6272 = t_0440046a89 + t_0837682f75 + t_0b769289d3 + t_46bc866441
-        + t_ab503e1efd;
-    let t_a432c468d6 = t_27f75b6272 * t_4169bae1ff;
-    let t_28cee5cbac = pre.h_4c23ccf3e0 * xi7;
-    let t_ea0f0d525b = dxi7 * pre.h_a19d9be90b;
-    let t_b28b8ebaf6 = t_28cee5cbac + t_ea0f0d525b;
-    let t_e383ce0a09 = T::c(32.8) * t_b28b8ebaf6;
-    let t_bbefdd488a = t_02a06f7454 + t_5d70822a72 + t_695c0da46a + t_7bd285fb34
-        + t_7dd7d10642 + t_85f6ecf26b + t_a432c468d6 + t_e383ce0a09;
-    let t_4850e68f73 = T::c(38.17142857142857) * t_4f75f57008;
-    let t_2f7dfbf0bc = pre.h_8a1c0d4797 * xi6;
-    let t_dc93342906 = dxi6 * pre.h_7d889aa9ad;
-    let t_d49dc12dbf = t_2f7dfbf0bc + t_c9513f91cd + t_dc93342906;
-    let t_6dd447d733 = T::c(12.0) * t_d49dc12dbf;
-    let t_02f6823b69 = T::c(0.023665223665223667) * t_4e2fe50142;
-    let t_3a5a368e0f = pre.h_b8b7e754f8 * xi6;
-    let t_3a7dee7612 = pre.h_b01336bc3f * xi7;
-    let t_4d8e5378a7 = pre.h_975df97663 * xi3;
-    let t_6e555f1d7c = pre.h_8817d4ce76 * xi4;
-    let t_e741b23736 = pre.h_c293283742 * xi5;
-    let t_073bcc7042 = t_02f6823b69 + t_3a5a368e0f + t_3a7dee7612 + t_4d8e5378a7
-        + t_6e555f1d7c + t_e741b23736;
-    let t_be86fcdea1 = t_073bcc7042 * t_609dea5a76;
-    let t_8a61aa8608 = dxi8 * pre.h_7417faf830;
-    let t_8bf51e9bf7 = pre.h_9eec06537e * xi8;
-    let t_8e8b1c1487 = t_8a61aa8608 + t_8bf51e9bf7;
-    let t_c7ec269dba = T::c(69.14285714285714) * t_8e8b1c1487;
-    let t_dd74bc8eba = T::c(-0.007142857142857143) * t_f0b20a0a4a;
-    let t_041a646a89 = pre.h_9285f05b07 * xi7;
-    let t_595656e784 = pre.h_264a27d7ec * xi4;
-    let t_b884af12aa = pre.h_fa76651546 * xi3;
-    let t_68a1cd4356 = t_299b6dcd60 + t_d3610f8ae8;
-    let t_fc28720be4 = T::c(0.0031746031746031746) * t_68a1cd4356;
-    let t_f1c1dc65aa = t_041a646a89 + t_595656e784 + t_a5549c3662 + t_b884af12aa
-        + t_fc28720be4;
-    let t_fb48e99851 = t_4169bae1ff * t_f1c1dc65aa;
-    let t_c54bbf2b27 = t_4850e68f73 + t_6377904906 + t_6dd447d733 + t_be86fcdea1
-        + t_c7ec269dba + t_dd74bc8eba + t_fb48e99851;
+    let t_40eed6d236 = t_1f0d0598ca * t_4169bae1ff;
+    let t_4d6f54aa51 = pre.k_d1cf5a961e * xi8;
+    let t_674415f6b2 = pre.k_b0d8d412f8 * xi5;
+    let t_987f84adc7 = pre.k_e9be274cfc * xi7;
+    let t_9dc86f20b2 = pre.k_a5d7030855 * xi4;
+    let t_bc0f01e944 = pre.k_2a86b2f597 * xi3;
+    let t_cba2279c9d = pre.k_3917cb7c3f * xi6;
+    let t_dc4dbd4d8c = t_4d6f54aa51 + t_674415f6b2 + t_987f84adc7 + t_9dc86f20b2
+        + t_bc0f01e944 + t_cba2279c9d;
+    let t_4bbc444cc4 = t_609dea5a76 * t_dc4dbd4d8c;
+    let t_66ed6134e7 = dxi6 * pre.k_833481d0ab;
+    let t_6a6017a9c9 = dxi4 * pre.k_833483d0ab;
+    let t_a15e3f86ef = dxi7 * pre.k_833480d0ab;
+    let t_a7b2002864 = pre.k_4ca08518d7 * xi5;
+    let t_b95d7f2865 = pre.k_4ca08718d7 * xi3;
+    let t_c31da10ae4 = pre.k_5bca342ef8 * t_8693a5ec29;
+    let t_5eb0b926e2 = t_035d9eac71 + t_0cad7375a5 + t_1ba924e61c + t_27604e1097
+        + t_2fedf6e0fb + t_336e5b19a8 + t_34529b8861 + t_40eed6d236 + t_4bbc444cc4
+        + t_66ed6134e7 + t_6a6017a9c9 + t_a15e3f86ef + t_a7b2002864 + t_b95d7f2865
+        + t_c31da10ae4;
+    let t_1d40f8395f = dxi5 * pre.k_7abc2e1c3b;
+    let t_360d9f7e55 = dxi3 * pre.k_7abc341c3b;
+    let t_36971090b3 = dxi6 * pre.k_7abc311c3b;
+    let t_869afb5aba = pre.k_b08390147d * t_8693a5ec29;
+    let t_9aa578ea8c = pre.k_c1f7d20697 * xi5;
+    let t_9da8e767a5 = dxi8 * pre.k_7abc2b1c3b;
+    let t_9ee6581976 = pre.k_c1f7cf0697 * xi8;
+    let t_a3fa034270 = pre.k_c1f7d30697 * xi4;
+    let t_39f4b9983e = pre.k_5e6fb11a00 * xi6;
+    let t_4d7a668e22 = pre.k_38cb5ab00b * xi5;
+    let t_5bdaa13547 = pre.k_10cde78e22 * xi8;
+    let t_740cd46f86 = pre.k_c5eded556f * xi4;
+    let t_926fb21f83 = pre.k_5edd6c1434 * xi3;
+    let t_aed7e55d71 = pre.k_446748a93e * xi7;
+    let t_580cbd2394 = t_39f4b9983e + t_4d7a668e22 + t_5bdaa13547 + t_740cd46f86
+        + t_926fb21f83 + t_aed7e55d71;
+    let t_ba36f85cf5 = t_580cbd2394 * t_609dea5a76;
+    let t_bce67c910a = pre.k_c1f7d50697 * xi6;
+    let t_28da816e4f = pre.k_da6840172b * xi4;
+    let t_9b83af10c2 = pre.k_da6842172b * xi6;
+    let t_abf0294c48 = pre.k_da683c172b * xi8;
+    let t_d7d7f11d11 = pre.k_da6841172b * xi7;
+    let t_d87e29de24 = pre.k_da6845172b * xi3;
+    let t_f9b688002d = pre.k_da683f172b * xi5;
+    let t_d719f168f5 = t_28da816e4f + t_9b83af10c2 + t_abf0294c48 + t_d7d7f11d11
+        + t_d87e29de24 + t_f9b688002d;
+    let t_c517e2751a = t_4169bae1ff * t_d719f168f5;
+    let t_d5f8aed268 = dxi7 * pre.k_7abc301c3b;
+    let t_d6f4c98447 = pre.k_c1f7d40697 * xi7;
+    let t_d72a34b52e = pre.k_c1f7d80697 * xi3;
+    let t_dde8de8f69 = dxi4 * pre.k_7abc2f1c3b;
+    let t_f3c923c42a = t_1d40f8395f + t_360d9f7e55 + t_36971090b3 + t_869afb5aba
+        + t_9aa578ea8c + t_9da8e767a5 + t_9ee6581976 + t_a3fa034270 + t_ba36f85cf5
+        + t_bce67c910a + t_c517e2751a + t_d5f8aed268 + t_d6f4c98447 + t_d72a34b52e
+        + t_dde8de8f69;
+    let t_0d3e0e2d4b = pre.k_4eb3e22fe7 * xi6;
+    let t_50015c6f50 = dxi6 * pre.k_d00d340ca9;
+    let t_5b63ed5f75 = pre.k_4eb3e52fe7 * xi3;
+    let t_6033ed74b5 = pre.k_036c51c821 * t_8693a5ec29;
+    let t_6692273501 = dxi3 * pre.k_d00d2f0ca9;
+    let t_7b80421969 = dxi5 * pre.k_d00d350ca9;
+    let t_a0e1c19c16 = pre.k_4eb3e12fe7 * xi7;
+    let t_01c7be82a2 = pre.k_dae6dbe894 * xi3;
+    let t_390780d280 = pre.k_38ba9a9c8d * xi4;
+    let t_8446f7c105 = pre.k_7ceb284ab0 * xi5;
+    let t_b027df6c69 = pre.k_6343686146 * xi6;
+    let t_b88c76da6f = pre.k_1e66077a72 * xi8;
+    let t_b967f03b26 = pre.k_af4e0f59bf * xi7;
+    let t_e6579334ab = t_01c7be82a2 + t_390780d280 + t_8446f7c105 + t_b027df6c69
+        + t_b88c76da6f + t_b967f03b26;
+    let t_ae6e955fbd = t_609dea5a76 * t_e6579334ab;
+    let t_b8e323d4e5 = pre.k_4eb3e02fe7 * xi8;
+    let t_b92ad9e1a3 = pre.k_4eb3e42fe7 * xi4;
+    let t_b9c70f7f1e = pre.k_4eb3e32fe7 * xi5;
+    let t_c92196edca = dxi8 * pre.k_d00d2a0ca9;
+    let t_d9a07e4f91 = dxi7 * pre.k_d00d330ca9;
+    let t_481fc5bba5 = pre.k_15ff8fad59 * xi3;
+    let t_533d30a5b7 = pre.k_15ff8dad59 * xi5;
+    let t_5c27ced5be = pre.k_15ff8cad59 * xi6;
+    let t_721e517644 = pre.k_15ff8ead59 * xi4;
+    let t_9656469127 = pre.k_15ff9aad59 * xi8;
+    let t_e55bbaa889 = pre.k_15ff8bad59 * xi7;
+    let t_ce650d86b0 = t_481fc5bba5 + t_533d30a5b7 + t_5c27ced5be + t_721e517644
+        + t_9656469127 + t_e55bbaa889;
+    let t_ead8660151 = t_4169bae1ff * t_ce650d86b0;
+    let t_eb74cb7f5e = dxi4 * pre.k_d00d360ca9;
+    let t_b85769e416 = t_0d3e0e2d4b + t_50015c6f50 + t_5b63ed5f75 + t_6033ed74b5
+        + t_6692273501 + t_7b80421969 + t_a0e1c19c16 + t_ae6e955fbd + t_b8e323d4e5
+        + t_b92ad9e1a3 + t_b9c70f7f1e + t_c92196edca + t_d9a07e4f91 + t_ead8660151
+        + t_eb74cb7f5e;
+    let t_08f15267e2 = dxi4 * pre.k_766bd66bab;
+    let t_0e11992e87 = pre.k_633236f381 * xi4;
+    let t_1bec917af8 = pre.k_63323af381 * xi8;
+    let t_2e15845096 = dxi8 * pre.k_766bda6bab;
+    let t_371a0937b0 = pre.k_1d769e6ee9 * t_8693a5ec29;
+    let t_8da3d2d753 = pre.k_2578f0947d * xi3;
+    let t_9cc444da1c = pre.k_2578f3947d * xi4;
+    let t_a61e3bdd50 = pre.k_2578f5947d * xi6;
+    let t_b053cdf2fc = pre.k_2578e7947d * xi8;
+    let t_f357575348 = pre.k_2578f2947d * xi5;
+    let t_ab4b9ec9b0 = t_8da3d2d753 + t_9cc444da1c + t_a61e3bdd50 + t_b053cdf2fc
+        + t_f357575348;
+    let t_4c711f9af4 = t_4169bae1ff * t_ab4b9ec9b0;
+    let t_52f1d381c0 = dxi3 * pre.k_766bd36bab;
+    let t_600a6d75f5 = pre.k_633235f381 * xi5;
+    let t_7133ffdde7 = pre.k_633233f381 * xi3;
+    let t_7465ac37e8 = dxi7 * pre.k_766bd76bab;
+    let t_a4f817372c = pre.k_633238f381 * xi6;
+    let t_abc435edd0 = pre.k_633237f381 * xi7;
+    let t_bfeb035f80 = dxi6 * pre.k_766bd86bab;
+    let t_cd35014b83 = dxi5 * pre.k_766bd56bab;
+    let t_0795d0fbc7 = pre.k_3ac37454b5 * xi6;
+    let t_19a969232b = pre.k_4dba73f282 * xi8;
+    let t_1bd68d32da = pre.k_8eb1f09c81 * xi4;
+    let t_5deda984fb = pre.k_49a127ab43 * xi5;
+    let t_9dc0b112a3 = pre.k_aaa446a6c6 * xi3;
+    let t_d7d9dd800a = pre.k_b62effc402 * xi7;
+    let t_cd125009e6 = t_0795d0fbc7 + t_19a969232b + t_1bd68d32da + t_5deda984fb
+        + t_9dc0b112a3 + t_d7d9dd800a;
+    let t_d557787060 = t_609dea5a76 * t_cd125009e6;
+    let t_7e73cdb6f9 = t_08f15267e2 + t_0e11992e87 + t_1bec917af8 + t_2e15845096
+        + t_371a0937b0 + t_4c711f9af4 + t_52f1d381c0 + t_600a6d75f5 + t_7133ffdde7
+        + t_7465ac37e8 + t_a4f817372c + t_abc435edd0 + t_bfeb035f80 + t_cd35014b83
+        + t_d557787060;
+    let t_00c7f30c17 = pre.k_bf847ed633 * xi7;
+    let t_39295c8a67 = pre.k_6412ce6dc0 * xi4;
+    let t_66aec9a01c = pre.k_145414977c * xi8;
+    let t_889ee3d968 = pre.k_5f8ecbbe60 * xi3;
+    let t_d19e1d52c6 = pre.k_629be3e8ea * xi5;
+    let t_fe3c37ece5 = pre.k_707c72d792 * xi6;
+    let t_33ec591375 = t_00c7f30c17 + t_39295c8a67 + t_66aec9a01c + t_889ee3d968
+        + t_d19e1d52c6 + t_fe3c37ece5;
+    let t_2dc2804dcc = t_33ec591375 * t_609dea5a76;
+    let t_2f2a04ad3a = dxi5 * pre.k_ada13f7558;
+    let t_3779a38ece = dxi8 * pre.k_ada1347558;
+    let t_4b102e8aae = pre.k_6fa6efa04a * xi8;
+    let t_adeff530b0 = pre.k_6fa6e2a04a * xi5;
+    let t_cd09b850df = pre.k_6fa6e0a04a * xi7;
+    let t_da62a4e6af = pre.k_6fa6e4a04a * xi3;
+    let t_fbbc3da067 = pre.k_6fa6e3a04a * xi4;
+    let t_226bc45dad = t_4b102e8aae + t_adeff530b0 + t_cd09b850df + t_da62a4e6af
+        + t_fbbc3da067;
+    let t_3ab3e05177 = t_226bc45dad * t_4169bae1ff;
+    let t_3be5d6bd21 = pre.k_3bb4c383bd * xi4;
+    let t_67650b3f35 = dxi6 * pre.k_ada13e7558;
+    let t_8185ac63ae = pre.k_3bb4c183bd * xi6;
+    let t_94e4a13986 = pre.k_3bb4bf83bd * xi8;
+    let t_a4770009f7 = dxi7 * pre.k_ada13d7558;
+    let t_abff71cc0b = pre.k_3bb4c483bd * xi3;
+    let t_c92126f4a3 = pre.k_3bb4c283bd * xi5;
+    let t_e2c422e38f = pre.k_3bb4c083bd * xi7;
+    let t_ece0f967a8 = dxi4 * pre.k_ada1407558;
+    let t_f6101fc7fa = dxi3 * pre.k_ada1397558;
+    let t_fc6b037234 = pre.k_cacf943c23 * t_8693a5ec29;
+    let t_6f60600409 = t_2dc2804dcc + t_2f2a04ad3a + t_3779a38ece + t_3ab3e05177
+        + t_3be5d6bd21 + t_67650b3f35 + t_8185ac63ae + t_94e4a13986 + t_a4770009f7
+        + t_abff71cc0b + t_c92126f4a3 + t_e2c422e38f + t_ece0f967a8 + t_f6101fc7fa
+        + t_fc6b037234;
+    let t_358633e2bc = pre.k_a857cf9ce4 * xi4;
+    let t_422a0ad513 = dxi6 * pre.k_53366bfd4a;
+    let t_522699ba61 = dxi4 * pre.k_533669fd4a;
+    let t_59ba290bcc = dxi8 * pre.k_533675fd4a;
+    let t_71ca1d67bc = dxi5 * pre.k_533668fd4a;
+    let t_acda9e3b99 = pre.k_abfd88a4e1 * t_8693a5ec29;
+    let t_ba8236dc0c = pre.k_a857db9ce4 * xi8;
+    let t_bd71fa96ca = pre.k_a857d09ce4 * xi7;
+    let t_c1bff62689 = pre.k_a857ce9ce4 * xi5;
+    let t_dab2aa2e99 = pre.k_a857d19ce4 * xi6;
+    let t_e0f1b4319b = pre.k_a857d49ce4 * xi3;
+    let t_eb538140ac = dxi7 * pre.k_53366afd4a;
+    let t_0473b9f0b0 = pre.k_4c9f5ce557 * xi5;
+    let t_16cd42ede2 = pre.k_ef67a04751 * xi4;
+    let t_1fbe4b1fae = pre.k_385b6294ed * xi8;
+    let t_5800ffce2b = pre.k_b3207ae772 * xi6;
+    let t_67b9b51b14 = pre.k_0d9353d693 * xi7;
+    let t_f9ecd4c6f3 = pre.k_9534602a95 * xi3;
+    let t_11157d68a4 = t_0473b9f0b0 + t_16cd42ede2 + t_1fbe4b1fae + t_5800ffce2b
+        + t_67b9b51b14 + t_f9ecd4c6f3;
+    let t_ef68a5eec6 = t_11157d68a4 * t_609dea5a76;
+    let t_0a67a20956 = pre.k_3b7faf7ba5 * xi3;
+    let t_2000764537 = pre.k_3b7fa97ba5 * xi5;
+    let t_49ae74df2c = pre.k_3b7fac7ba5 * xi6;
+    let t_90512a893b = pre.k_3b7fb67ba5 * xi8;
+    let t_a1e680bc47 = pre.k_3b7faa7ba5 * xi4;
+    let t_c406cef7ec = pre.k_3b7fab7ba5 * xi7;
+    let t_2c3b2a5df8 = t_0a67a20956 + t_2000764537 + t_49ae74df2c + t_90512a893b
+        + t_a1e680bc47 + t_c406cef7ec;
+    let t_f55a3492dd = t_2c3b2a5df8 * t_4169bae1ff;
+    let t_faf508f4f3 = dxi3 * pre.k_53366efd4a;
+    let t_5a7ae0bfe9 = t_358633e2bc + t_422a0ad513 + t_522699ba61 + t_59ba290bcc
+        + t_71ca1d67bc + t_acda9e3b99 + t_ba8236dc0c + t_bd71fa96ca + t_c1bff62689
+        + t_dab2aa2e99 + t_e0f1b4319b + t_eb538140ac + t_ef68a5eec6 + t_f55a3492dd
+        + t_faf508f4f3;
     [
-        pre.h_1a1728ca22,
-        t_4ba7cd6934,
-        t_1c92c98cf0,
-        t_5d2cad2887,
-        t_38895970d6,
-        t_7463f718ca,
-        t_1dcbf53264,
-        t_2696c88ae4,
-        t_abadef060b,
-        t_25152f89ed,
-        t_4330626239,
-        t_e6a25204e1,
-        t_cc5371a28a,
-        t_c19200c130,
-        t_3ed6ce4793,
-        pre.h_8532558bc9,
-        pre.h_defb11ace2,
-        pre.h_3d777ada69,
-        pre.h_4f3bd5fdb3,
-        pre.h_0b869be9f1,
-        pre.h_fa76651546,
-        pre.h_31e844077c,
-        pre.h_c30ba6e459,
-        pre.h_2e237cab5f,
-        pre.h_81c71e54ce,
-        pre.h_264a27d7ec,
-        pre.h_6a14a3debe,
-        pre.h_92b18cfa15,
-        pre.h_0a7a03b046,
-        pre.h_3cfc38a2d7,
-        pre.h_16472a1af0,
+        pre.k_8f8d6f1dec,
+        t_4cdd1319d5,
+        t_c2b3703e54,
+        t_c76e3d8e11,
+        t_1336a09a03,
+        t_9854a0410e,
+        t_d302d5c73e,
+        t_494491df99,
+        t_b42944d17b,
+        t_1a004cc305,
+        t_abae9f628f,
+        t_80df76afa0,
+        t_0e3cdde09e,
+        t_39d8cfe0d0,
+        t_79e4323e75,
+        pre.k_148e07b072,
+        pre.k_15331ea9c7,
+        pre.k_35b36fbc0b,
+        pre.k_88f555a696,
+        pre.k_2837c38bd1,
+        pre.k_d2805a3e41,
+        pre.k_c1710a46cf,
+        pre.k_9dbdb42fcd,
+        pre.k_e4ac1d53d4,
+        pre.k_f1045cd3b7,
+        pre.k_d4c83a1616,
+        pre.k_01c252c163,
+        pre.k_85297f6c7a,
+        pre.k_c82d272b65,
+        pre.k_bdb6443930,
+        pre.k_08a5aa658d,
         T::c(0.0),
-        pre.h_6e83e95ac1,
-        pre.h_30f659d1ad,
-        pre.h_9285f05b07,
-        pre.h_27372792cc,
-        t_de04b354e4,
-        t_0c278183ca,
-        t_5e98936bf9,
-        t_85b2d3f228,
-        t_e93960aed7,
-        t_764f027614,
-        t_bbefdd488a,
-        t_c54bbf2b27,
+        pre.k_a9ebfcb010,
+        pre.k_0a45f4991f,
+        pre.k_c5a3043124,
+        pre.k_50134b7f9d,
+        t_3f1aa1b95d,
+        t_7c833dc215,
+        t_5eb0b926e2,
+        t_f3c923c42a,
+        t_b85769e416,
+        t_7e73cdb6f9,
+        t_6f60600409,
+        t_5a7ae0bfe9,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -5400,7 +7143,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 433 per call (945 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
+///Total ops: 397 per call (1080 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -5426,341 +7169,288 @@ pub fn energies<T: Real>(
     let dxi8 = v[7];
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_600c853281 = dxi7 * pre.h_a1cc496050;
-    let t_ac76334f83 = dxi8 * pre.h_8d2da7a0b4;
-    let t_74d693b639 = t_600c853281 + t_ac76334f83;
-    let t_0402caa270 = T::c(0.014285714285714285) * t_74d693b639;
-    let t_4a4d12daf7 = dxi4 * pre.h_0049057d10;
-    let t_67e6829df3 = dxi6 * pre.h_2e237cab5f;
-    let t_9f83e5b929 = dxi5 * pre.h_c30ba6e459;
-    let t_14b9dc4e17 = t_0402caa270 + t_4a4d12daf7 + t_67e6829df3 + t_9f83e5b929;
-    let t_196a0a0e30 = dxi4 * t_14b9dc4e17;
-    let t_1d989ba3d9 = dxi5 * pre.h_3d777ada69;
-    let t_267e6a0634 = dxi7 * pre.h_11a10ac3ad;
-    let t_6d0a21469d = dxi8 * pre.h_a25ef71a9e;
-    let t_a62c3b1e46 = t_267e6a0634 + t_6d0a21469d;
-    let t_51d3689552 = T::c(-0.014285714285714285) * t_a62c3b1e46;
-    let t_59e30f94d0 = dxi6 * pre.h_4f3bd5fdb3;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
-    let t_bd8c1f8615 = pre.h_50085a1d7d * t_3acf232f65;
-    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
-    let t_576fee6527 = t_1d989ba3d9 + t_51d3689552 + t_59e30f94d0 + t_bd8c1f8615
-        + t_fa20d59d0d;
-    let t_24d4418e13 = dxi3 * t_576fee6527;
-    let t_104ee46fec = dxi6 * pre.h_6e83e95ac1;
-    let t_82c92c5798 = dxi7 * pre.h_9285f05b07;
-    let t_aa334de0d1 = dxi8 * pre.h_5e93d50916;
-    let t_38f12847f4 = t_104ee46fec + t_82c92c5798 + t_aa334de0d1;
-    let t_37491287a0 = dxi8 * t_38f12847f4;
-    let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_7725fcec19 = pre.h_1a1728ca22 * t_6fbca15245;
-    let t_5bc879f95a = dxi8 * pre.h_3cfc38a2d7;
-    let t_5c73de7652 = dxi7 * pre.h_0a7a03b046;
-    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
-    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
-    let t_f7fcea8fcb = t_5bc879f95a + t_5c73de7652 + t_aec09e5c5b + t_e8f5c18a82;
-    let t_9f65ef07b0 = dxi5 * t_f7fcea8fcb;
+    let t_2ce520f1da = dxi8 * pre.k_560dabe499;
+    let t_78ccb0a232 = dxi3 * pre.k_c21836681c;
+    let t_ae2e89825d = dxi7 * pre.k_560dace499;
+    let t_cd9520a466 = dxi6 * pre.k_560dade499;
+    let t_f305c19395 = t_2ce520f1da + t_78ccb0a232 + t_ae2e89825d + t_cd9520a466;
+    let t_0fd07d1ead = dxi3 * t_f305c19395;
+    let t_382d6c2764 = dxi7 * pre.k_a176fa680a;
+    let t_3cf8c91b21 = dxi8 * pre.k_e472fcebbf;
+    let t_c4ada59b63 = t_382d6c2764 + t_3cf8c91b21;
+    let t_187ab493dc = dxi7 * t_c4ada59b63;
+    let t_1c3e117657 = dxi7 * pre.k_a5bd8cfee0;
+    let t_47854a6324 = dxi8 * pre.k_a5bd7ffee0;
+    let t_5207863ef0 = dxi3 * pre.k_560daee499;
+    let t_ce33203f2a = dxi6 * pre.k_a5bd8dfee0;
+    let t_ed5e552662 = dxi4 * pre.k_fadacc146f;
+    let t_f28a0811d8 = dxi5 * pre.k_8e99a867ff;
+    let t_f21cb7e8cb = t_1c3e117657 + t_47854a6324 + t_5207863ef0 + t_ce33203f2a
+        + t_ed5e552662 + t_f28a0811d8;
+    let t_993aa1680b = dxi5 * t_f21cb7e8cb;
+    let t_37455b5085 = dxi6 * pre.k_a8ccbd680d;
+    let t_594b3dbba2 = dxi8 * pre.k_281082a0ab;
+    let t_7c22f6372a = t_37455b5085 + t_594b3dbba2;
+    let t_a271e04b35 = dxi6 * t_7c22f6372a;
+    let t_006f1cf1a2 = dxi8 * pre.k_fadabf146f;
+    let t_3e87b96a95 = dxi3 * pre.k_560dafe499;
+    let t_56b6b1d208 = dxi4 * pre.k_96c8eb6803;
+    let t_76fa9f4397 = dxi7 * pre.k_fadaca146f;
+    let t_fb22aaae4f = dxi6 * pre.k_fadac9146f;
+    let t_803be87ff1 = t_006f1cf1a2 + t_3e87b96a95 + t_56b6b1d208 + t_76fa9f4397
+        + t_fb22aaae4f;
+    let t_afeaa3ef4d = dxi4 * t_803be87ff1;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_10900ad1c6 = dxi3 * pre.h_58248eff92;
-    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
-    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
-    let t_37799ca74a = T::c(-0.03333333333333333) * dxi7;
-    let t_679391b4ec = pre.h_49afa657a2 * t_37799ca74a;
-    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
-    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
-    let t_1a5c66e6d5 = T::c(0.007142857142857143) * dxi8;
-    let t_9c8d85b99b = pre.h_1fee1cc90a * t_1a5c66e6d5;
-    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
-    let t_adcbda4611 = t_10900ad1c6 + t_1c12cffd5b + t_679391b4ec + t_76a686d15c
-        + t_9c8d85b99b + t_bee583480b;
-    let t_ce8d0037dc = dxi0 * t_8693a5ec29 * t_adcbda4611;
-    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
-    let t_469b01c234 = dxi0 * pre.h_6116794c7e;
-    let t_a12ec930fa = dxi3 * pre.h_7cd6f63e21;
-    let t_8d6b2ec160 = t_469b01c234 + t_a12ec930fa;
-    let t_2179e19f4c = T::c(-0.5) * t_8d6b2ec160;
-    let t_2382c6df68 = pre.h_c956289752 * t_37799ca74a;
-    let t_8c2d834b23 = pre.h_64a3138809 * t_1a5c66e6d5;
-    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
-    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
-    let t_543b46fa9d = t_04336bfe01 + t_2179e19f4c + t_2382c6df68 + t_8c2d834b23
-        + t_b39c211913 + t_eeef53c2c4;
-    let t_0045816573 = t_543b46fa9d * t_8693a5ec29;
-    let t_0c1c5b2216 = dxi0 * pre.h_24829c7498;
-    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
-    let t_b085126074 = pre.h_3d777ada69 * xi5;
-    let t_ae92934684 = T::c(0.5) * xi4;
-    let t_b8d2df17aa = pre.h_50085a1d7d * t_ae92934684;
-    let t_ca10a2cddf = pre.h_42b179262a * xi3;
-    let t_507aca3743 = pre.h_11a10ac3ad * xi7;
-    let t_f3e63bbde4 = pre.h_a25ef71a9e * xi8;
-    let t_5d6c7f18a9 = t_507aca3743 + t_f3e63bbde4;
-    let t_cc3fb06ec0 = T::c(-0.014285714285714285) * t_5d6c7f18a9;
-    let t_188f36e233 = t_81ea66dded + t_b085126074 + t_b8d2df17aa + t_ca10a2cddf
-        + t_cc3fb06ec0;
-    let t_7779f39929 = t_188f36e233 * xi3;
-    let t_d78f23607b = T::c(-0.03333333333333333) * xi7;
-    let t_549cc5769e = pre.h_94954c5f00 * t_d78f23607b;
-    let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
-    let t_f60cb389a7 = T::c(0.007142857142857143) * xi8;
-    let t_69f86aaaa6 = pre.h_64aa0f8809 * t_f60cb389a7;
-    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
-    let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
-    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
-    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
-    let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
-    let t_3fba4baf95 = t_549cc5769e + t_5b37a43b67 + t_69f86aaaa6 + t_80f769c70c
-        + t_a6cfc10281 + t_cf07248a73;
-    let t_b3a91c9752 = t_3fba4baf95 * t_8693a5ec29;
-    let t_041a646a89 = pre.h_9285f05b07 * xi7;
-    let t_7795741ad1 = pre.h_6e83e95ac1 * xi6;
-    let t_a17af74ec2 = pre.h_5e93d50916 * xi8;
-    let t_0d6b8dde5c = t_041a646a89 + t_7795741ad1 + t_a17af74ec2;
-    let t_bae358a693 = t_0d6b8dde5c * xi8;
-    let t_47fbc254da = pre.h_c956289752 * t_d78f23607b;
-    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
-    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
-    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
-    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
-    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
-    let t_96c5025f40 = pre.h_64a3138809 * t_f60cb389a7;
-    let t_9290d5ddaa = t_47fbc254da + t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47
-        + t_845cad7cd1 + t_96c5025f40;
-    let t_c8e0e8931e = t_609dea5a76 * t_9290d5ddaa;
-    let t_66e91fae88 = xi7 * xi7;
-    let t_8c6cec4b17 = pre.h_9c1962b39b * t_66e91fae88;
-    let t_0d8bd70dc2 = xi6 * xi6;
-    let t_aeff1e901a = pre.h_cb31ff42be * t_0d8bd70dc2;
-    let t_be11ead9cf = t_8c6cec4b17 + t_aeff1e901a;
-    let t_d314ab4f7b = T::c(-0.002380952380952381) * t_be11ead9cf;
-    let t_1943c65db4 = pre.h_9cac9dce47 * xi5;
-    let t_ab49321efd = pre.h_0a7a03b046 * xi7;
-    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
-    let t_d9e5feeb79 = pre.h_3cfc38a2d7 * xi8;
-    let t_5618755482 = t_1943c65db4 + t_ab49321efd + t_c00a143230 + t_d9e5feeb79;
-    let t_d97337a0ff = t_5618755482 * xi5;
-    let t_1cbd43dace = pre.h_2e237cab5f * xi6;
-    let t_2033abba72 = pre.h_c30ba6e459 * xi5;
-    let t_7e14dc5b1e = pre.h_0049057d10 * xi4;
-    let t_2f13183e76 = pre.h_a1cc496050 * xi7;
-    let t_435ebfd236 = pre.h_8d2da7a0b4 * xi8;
-    let t_5679275eee = t_2f13183e76 + t_435ebfd236;
-    let t_ec12736846 = T::c(0.014285714285714285) * t_5679275eee;
-    let t_1def184312 = t_1cbd43dace + t_2033abba72 + t_7e14dc5b1e + t_ec12736846;
-    let t_ec20cf2726 = t_1def184312 * xi4;
-    let t_5eed7f461e = pre.h_14cf452b0d + t_7779f39929 + t_b3a91c9752 + t_bae358a693
-        + t_c8e0e8931e + t_d314ab4f7b + t_d97337a0ff + t_ec20cf2726;
-    let t_29629fc798 = dxi1 * t_5eed7f461e;
-    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
-    let t_5f338b3035 = dxi7 * pre.h_24ad59af68;
-    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
-    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
-    let t_8654e3f7b6 = dxi0 * pre.h_23905b835c * xi4;
-    let t_dcb66e3ceb = dxi3 * pre.h_d0c957575f;
-    let t_05350d0717 = t_8654e3f7b6 + t_dcb66e3ceb;
-    let t_071e5d1d35 = T::c(0.5) * t_05350d0717;
-    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
-    let t_185a568658 = dxi0 * pre.h_6ed93613c2 * xi3;
-    let t_3d65347296 = dxi4 * pre.h_d839f32ade;
-    let t_5a9436de18 = t_185a568658 + t_3d65347296;
-    let t_66e70ff6bd = T::c(-0.5) * t_5a9436de18;
-    let t_5870c0dc6b = dxi0 * pre.h_49afa657a2;
-    let t_69abb4ba68 = t_5870c0dc6b * t_b1a1d1163b;
-    let t_8ba467d256 = dxi7 * pre.h_9d4a0e1cae;
-    let t_99f3194124 = t_5870c0dc6b * t_d78f23607b;
-    let t_9f8479200d = dxi8 * pre.h_31a018678d;
-    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
-    let t_d47ddac6dd = dxi0 * pre.h_1fee1cc90a;
-    let t_b747e53202 = t_d47ddac6dd * t_dc33d18a55;
-    let t_d292555908 = t_d47ddac6dd * t_f60cb389a7;
-    let t_723a75cbf3 = t_071e5d1d35 + t_0f5d28801c + t_66e70ff6bd + t_69abb4ba68
-        + t_8ba467d256 + t_99f3194124 + t_9f8479200d + t_a6fda102ae + t_b747e53202
-        + t_d292555908;
-    let t_b473581875 = t_609dea5a76 * t_723a75cbf3;
-    let t_bd12f1f9fb = pre.h_284ef7b0b5 * t_1a5c66e6d5;
-    let t_ba5f7e04ad = t_0045816573 + t_0c1c5b2216 + t_29629fc798 + t_58f6a0e58c
-        + t_5f338b3035 + t_812edd296d + t_863dd340c3 + t_916958a227 + t_b473581875
-        + t_bd12f1f9fb;
-    let t_fa74b52bcd = dxi1 * t_ba5f7e04ad;
-    let t_f41cc89485 = dxi6 * dxi6;
-    let t_5255eddba9 = pre.h_cb31ff42be * t_f41cc89485;
-    let t_fcc5930bf5 = dxi7 * dxi7;
-    let t_cc1bf5a97e = pre.h_9c1962b39b * t_fcc5930bf5;
-    let t_eb1f9bc465 = t_5255eddba9 + t_cc1bf5a97e;
-    let t_fdfa3d3cb6 = T::c(-0.002380952380952381) * t_eb1f9bc465;
-    let t_f7007c2109 = t_196a0a0e30 + t_24d4418e13 + t_37491287a0 + t_7725fcec19
-        + t_9f65ef07b0 + t_ce8d0037dc + t_fa74b52bcd + t_fdfa3d3cb6;
+    let t_614ad12919 = dxi4 * pre.k_7be4bf5857;
+    let t_7fc8b2deaf = dxi8 * pre.k_75fee6634a;
+    let t_94844ea654 = dxi6 * pre.k_58a17207a1;
+    let t_99f89bef61 = dxi5 * pre.k_9d9bfb1304;
+    let t_d2367b1d06 = dxi7 * pre.k_1dbbbf7b0c;
+    let t_f708779f64 = dxi3 * pre.k_58bf854d3f;
+    let t_b2f8b59777 = t_614ad12919 + t_7fc8b2deaf + t_94844ea654 + t_99f89bef61
+        + t_d2367b1d06 + t_f708779f64;
+    let t_d7caea3f1f = dxi0 * t_8693a5ec29 * t_b2f8b59777;
+    let t_53b55f61c0 = dxi0 * dxi0;
+    let t_ea4d64b623 = pre.k_b9f6876817 * t_53b55f61c0;
+    let t_039c5a0d76 = dxi8 * dxi8;
+    let t_ea9a1996a7 = pre.k_7627af67f1 * t_039c5a0d76;
+    let t_0064c9bd1c = dxi3 * pre.k_ef839886a3;
+    let t_1c2bbbb20a = dxi6 * pre.k_75dc4cd170;
+    let t_3225ff758c = dxi8 * pre.k_d95da340a3;
+    let t_3c0d292563 = dxi3 * pre.k_4f9105feed;
+    let t_5ee62b915c = dxi5 * pre.k_d92ee356d7;
+    let t_675851e101 = dxi7 * pre.k_198f960247;
+    let t_9b914f4bbb = dxi4 * pre.k_6fe0e2cbc9;
+    let t_eed5c9d617 = dxi0 * pre.k_6e6828019d;
+    let t_00af691f3c = t_1c2bbbb20a + t_3225ff758c + t_3c0d292563 + t_5ee62b915c
+        + t_675851e101 + t_9b914f4bbb + t_eed5c9d617;
+    let t_2d1ea6aa46 = t_00af691f3c * t_8693a5ec29;
+    let t_54a3481566 = dxi0 * pre.k_03cd25e58a;
+    let t_18dc135b23 = dxi0 * pre.k_4e2c087ea4 * xi6;
+    let t_2463e81789 = dxi8 * pre.k_d52fdbe3cc;
+    let t_450b0c2dca = dxi0 * pre.k_13056e5873 * xi4;
+    let t_45f51d711a = dxi6 * pre.k_93404d821e;
+    let t_6fd50f8303 = dxi0 * pre.k_0201bc30d3 * xi5;
+    let t_86d4d15b52 = dxi0 * pre.k_3c2e64d13d * xi3;
+    let t_92a2c7c615 = dxi0 * pre.k_ef9633e281 * xi8;
+    let t_c1d427fe96 = dxi0 * pre.k_f9f299db69 * xi7;
+    let t_ca59da1a78 = dxi3 * pre.k_60e5ca7a14;
+    let t_dd5b20c6a9 = dxi7 * pre.k_92d84f8ed5;
+    let t_e5bcaa47c3 = dxi4 * pre.k_8a0ec0f2de;
+    let t_f884ea2511 = dxi5 * pre.k_db20bae850;
+    let t_03a61f3fd0 = t_18dc135b23 + t_2463e81789 + t_450b0c2dca + t_45f51d711a
+        + t_6fd50f8303 + t_86d4d15b52 + t_92a2c7c615 + t_c1d427fe96 + t_ca59da1a78
+        + t_dd5b20c6a9 + t_e5bcaa47c3 + t_f884ea2511;
+    let t_560c8e828e = t_03a61f3fd0 * t_609dea5a76;
+    let t_7151a249cc = dxi4 * pre.k_ef839386a3;
+    let t_750c3c40dd = dxi8 * pre.k_ef838f86a3;
+    let t_9d9b70cd62 = dxi5 * pre.k_ef839286a3;
+    let t_ec20cc55b3 = dxi7 * pre.k_ef839486a3;
+    let t_fdc57432f5 = dxi6 * pre.k_ef839586a3;
+    let t_f03fe582cf = xi8 * xi8;
+    let t_1e0c284369 = pre.k_9db2fda720 * t_f03fe582cf;
+    let t_4dd7fea464 = pre.k_da93107645 * xi6;
+    let t_533a3bc3cd = pre.k_a2ca411b8a * xi8;
+    let t_705ce53e5c = pre.k_6359dcd9f7 * xi3;
+    let t_890d174f84 = pre.k_1e7a34baed * xi5;
+    let t_b012c5cff8 = pre.k_e594e180e8 * xi7;
+    let t_c0b2754054 = pre.k_6dd3d8ea30 * xi4;
+    let t_070028f9f3 = pre.k_328873d9ea + t_4dd7fea464 + t_533a3bc3cd + t_705ce53e5c
+        + t_890d174f84 + t_b012c5cff8 + t_c0b2754054;
+    let t_60ab816467 = t_070028f9f3 * t_609dea5a76;
+    let t_39e93f2a11 = pre.k_c4f3a1c11c * xi8;
+    let t_4b1191a01b = pre.k_c90248a739 * xi7;
+    let t_f46dab5a18 = pre.k_4105c76987 * xi3;
+    let t_2d27ecab73 = t_39e93f2a11 + t_4b1191a01b + t_f46dab5a18;
+    let t_6cfd3000d3 = t_2d27ecab73 * xi7;
+    let t_06b35a658d = pre.k_5851e2b870 * xi7;
+    let t_5c3efec15c = pre.k_ef3a37b3f5 * xi3;
+    let t_8f52e96005 = pre.k_6431512996 * xi6;
+    let t_bd02a0240c = pre.k_125ed53565 * xi5;
+    let t_dfbe99c1cb = pre.k_5186b7ebb5 * xi4;
+    let t_e10f3954a4 = pre.k_cae5421e9b * xi8;
+    let t_a3d58fe142 = pre.k_d4ba4f1c86 + t_06b35a658d + t_5c3efec15c + t_8f52e96005
+        + t_bd02a0240c + t_dfbe99c1cb + t_e10f3954a4;
+    let t_a0d01ac23d = t_8693a5ec29 * t_a3d58fe142;
+    let t_66432ac335 = pre.k_4105ce6987 * xi8;
+    let t_9c16b83bd6 = pre.k_ed0984a74e * xi3;
+    let t_74f80a6a49 = t_66432ac335 + t_9c16b83bd6;
+    let t_bbc1919c2f = t_74f80a6a49 * xi3;
+    let t_55a1825b33 = pre.k_4105c96987 * xi3;
+    let t_8881578b36 = pre.k_5e528aa0e1 * xi7;
+    let t_8d6071efb6 = pre.k_b98af6a731 * xi5;
+    let t_f3a8469a7e = pre.k_5e527da0e1 * xi8;
+    let t_545e1723ee = t_55a1825b33 + t_8881578b36 + t_8d6071efb6 + t_f3a8469a7e;
+    let t_c03008b9bf = t_545e1723ee * xi5;
+    let t_1d5f77c644 = pre.k_d3be0ba73f * xi6;
+    let t_3b98f7d46a = pre.k_c16330933d * xi4;
+    let t_4629dd0e6a = pre.k_5e528ba0e1 * xi5;
+    let t_4fd079f36c = pre.k_9c3ac990cd * xi8;
+    let t_8a9ab1b0ea = pre.k_4105c86987 * xi3;
+    let t_807c9f0717 = t_1d5f77c644 + t_3b98f7d46a + t_4629dd0e6a + t_4fd079f36c
+        + t_8a9ab1b0ea;
+    let t_f5d5b8663c = t_807c9f0717 * xi6;
+    let t_0f807083d7 = pre.k_4105ca6987 * xi3;
+    let t_1f264f6a0f = pre.k_c1ba39a735 * xi4;
+    let t_3dc2c5bb78 = pre.k_c1632f933d * xi5;
+    let t_5d3093c690 = pre.k_c16322933d * xi8;
+    let t_a0bb28aecf = pre.k_c16331933d * xi7;
+    let t_abdaafe6fc = t_0f807083d7 + t_1f264f6a0f + t_3dc2c5bb78 + t_5d3093c690
+        + t_a0bb28aecf;
+    let t_fff71fb22a = t_abdaafe6fc * xi4;
+    let t_6e07596134 = pre.k_b2a0e46813 + t_1e0c284369 + t_60ab816467 + t_6cfd3000d3
+        + t_a0d01ac23d + t_bbc1919c2f + t_c03008b9bf + t_f5d5b8663c + t_fff71fb22a;
+    let t_fdf98cf4bc = dxi1 * t_6e07596134;
+    let t_406a15a15c = t_0064c9bd1c + t_2d1ea6aa46 + t_54a3481566 + t_560c8e828e
+        + t_7151a249cc + t_750c3c40dd + t_9d9b70cd62 + t_ec20cc55b3 + t_fdc57432f5
+        + t_fdf98cf4bc;
+    let t_fc5e847a1a = dxi1 * t_406a15a15c;
+    let t_bcabf2f853 = t_0fd07d1ead + t_187ab493dc + t_993aa1680b + t_a271e04b35
+        + t_afeaa3ef4d + t_d7caea3f1f + t_ea4d64b623 + t_ea9a1996a7 + t_fc5e847a1a;
     let t_0c53895804 = xi0 * xi0;
-    let t_9cb6bb42b3 = pre.ground_stiffness * t_0c53895804;
-    let t_2459ecbdfa = contact_a * t_9cb6bb42b3;
-    let t_7f6550d096 = contact_d * t_9cb6bb42b3;
-    let t_bd299a5ec0 = t_2459ecbdfa + t_7f6550d096;
-    let t_027feb264b = T::c(0.5) * t_bd299a5ec0;
-    let t_480db3dcae = pre.h_0b606b693e * (-contact_d) * xi0;
-    let t_82f4dd7a2c = contact_a * pre.h_0b5647693e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_82a5780a23 = pre.h_95d1d7678b + t_480db3dcae + t_82f4dd7a2c + t_905c1cd813;
-    let t_0825ba2d8d = t_82a5780a23 * xi1;
-    let t_155be2aac1 = pre.h_eb664e2486 * xi0;
-    let t_176d1c12dc = pre.h_bbb5a7d338 * xi6;
-    let t_dd32e18369 = pre.h_eedb6a112e * xi7;
-    let t_64b3a32298 = T::c(-17.6) * t_dd32e18369;
-    let t_7074ab7b54 = t_176d1c12dc + t_64b3a32298;
-    let t_2994cc726f = t_7074ab7b54 * xi6;
-    let t_1d105a2f88 = pre.h_98215528fe * t_f60cb389a7;
-    let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
-    let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
-    let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
-    let t_b2edc56fa3 = pre.h_00a92dd8c3 * t_b1a1d1163b;
-    let t_ba933e7855 = pre.h_00a92dd8c3 * t_d78f23607b;
-    let t_22105b6d3e = t_1d105a2f88 + t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42
-        + t_b2edc56fa3 + t_ba933e7855;
-    let t_34d1ed0af5 = t_22105b6d3e * t_8693a5ec29;
-    let t_605f41b3ec = pre.h_65a9c51005 * xi7;
-    let t_dd14398369 = pre.h_eedb6a112e * xi8;
-    let t_dd36458369 = pre.h_eedb6a112e * xi6;
-    let t_4f6124a689 = t_dd14398369 + t_dd36458369;
-    let t_91c41ec1f6 = T::c(-8.0) * t_4f6124a689;
-    let t_d47fe08eec = pre.h_d806b023bf * xi5;
-    let t_2aef716f5e = t_605f41b3ec + t_91c41ec1f6 + t_d47fe08eec;
-    let t_3da183893e = t_2aef716f5e * xi5;
-    let t_4cfc109c06 = pre.h_8711053c69 * t_66e91fae88;
-    let t_3457ce70b4 = pre.h_61e88af187 * xi6;
-    let t_b2840fe2f7 = T::c(-38.17142857142857) * t_dd32e18369;
-    let t_ff5ce8bb83 = pre.h_36e34c2fc9 * xi8;
-    let t_67992586fa = t_3457ce70b4 + t_b2840fe2f7 + t_ff5ce8bb83;
-    let t_5d8e578d2a = t_67992586fa * xi8;
-    let t_36ad5932d3 = pre.h_01c5357efd * xi4;
-    let t_46d7d3a1fb = pre.h_4d97c9dde7 * xi8;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
-    let t_e3466955c0 = T::c(0.016666666666666666) * xi7;
-    let t_6fce8e43c6 = pre.h_8843fcb6c6 * t_e3466955c0;
-    let t_d0efe90e2c = pre.h_fcde442cc7 * xi3;
-    let t_cfeb2eac59 = t_36ad5932d3 + t_46d7d3a1fb + t_62ef7b10b9 + t_6fce8e43c6
-        + t_d0efe90e2c;
-    let t_11e3f2e154 = t_cfeb2eac59 * xi3;
-    let t_27e79a8599 = pre.h_f8064a4fc4 * xi5;
-    let t_519f24b058 = pre.h_a9f92fd9ec * t_e3466955c0;
-    let t_92024e42d8 = pre.h_b11039c74f * t_f60cb389a7;
-    let t_dc24216c75 = pre.h_ba256a1857 * xi6;
-    let t_9fa63d0169 = t_27e79a8599 + t_519f24b058 + t_92024e42d8 + t_dc24216c75;
-    let t_649a7d3a24 = t_9fa63d0169 * xi5;
-    let t_5835dfd72d = pre.h_33c974064d * xi7;
-    let t_8654cb4a3b = pre.h_0171b2c49e * xi8;
-    let t_facfb68cff = pre.h_0d7e139a09 * xi6;
-    let t_81da64e669 = t_5835dfd72d + t_8654cb4a3b + t_facfb68cff;
-    let t_80b9f36dd8 = t_81da64e669 * xi8;
-    let t_10a78f98fd = pre.h_4afd9f941f * xi6;
-    let t_847a400a56 = pre.h_e18b894425 * xi7;
-    let t_ee45d54236 = t_10a78f98fd + t_847a400a56;
-    let t_c286364acf = t_ee45d54236 * xi6;
-    let t_198d08809e = pre.h_77c6ccc0d1 * xi7;
-    let t_6ac77fc1cc = pre.h_e122b8fdee * xi5;
-    let t_d2da225a6b = t_198d08809e + t_6ac77fc1cc;
-    let t_35bea10ec0 = T::c(-0.05) * t_d2da225a6b;
-    let t_50187e4f5e = pre.h_379249848d * xi6;
-    let t_6917e22d20 = pre.h_94a821e35e * xi8;
-    let t_bba21c0505 = pre.h_64572c8837 * xi4;
-    let t_a36574a206 = t_35bea10ec0 + t_50187e4f5e + t_6917e22d20 + t_bba21c0505;
-    let t_c5ed751b67 = t_a36574a206 * xi4;
-    let t_eec6c7e259 = pre.h_a0d975a0ab * t_66e91fae88;
-    let t_52fe20eddb = pre.h_0ca49569f6 + t_11e3f2e154 + t_649a7d3a24 + t_80b9f36dd8
-        + t_c286364acf + t_c5ed751b67 + t_eec6c7e259;
-    let t_a28022e219 = t_52fe20eddb * t_609dea5a76;
-    let t_06e1e01d38 = pre.h_a11df80915 * xi4;
-    let t_653e547900 = pre.h_bd9711fad1 * xi7;
-    let t_6544d07900 = pre.h_bd9711fad1 * xi5;
-    let t_b654de2411 = t_653e547900 + t_6544d07900;
-    let t_227d4ffe50 = T::c(-4.0) * t_b654de2411;
-    let t_aff3646015 = pre.h_2a1175d8dd * xi8;
-    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
-    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
-    let t_a65f69ed74 = t_aff3646015 + t_b022e86015 + t_be8ed0627b;
-    let t_f5af4057cc = T::c(2.0) * t_a65f69ed74;
-    let t_9bb2e0c572 = t_06e1e01d38 + t_227d4ffe50 + t_f5af4057cc;
-    let t_be9485b583 = t_9bb2e0c572 * xi3;
-    let t_1599126324 = pre.h_b2ca0b269d * xi8;
-    let t_15ad766324 = pre.h_b2ca0b269d * xi6;
-    let t_6950b6db57 = pre.h_b6d928c857 * xi7;
-    let t_695742db57 = pre.h_b6d928c857 * xi5;
-    let t_9b636e4013 = t_1599126324 + t_15ad766324 + t_6950b6db57 + t_695742db57;
-    let t_b6e73ab2f0 = T::c(-12.0) * t_9b636e4013;
-    let t_ff892702bd = pre.h_031452e7bd * xi4;
-    let t_d15cfa3412 = t_b6e73ab2f0 + t_ff892702bd;
-    let t_eab45e8186 = t_d15cfa3412 * xi4;
-    let t_1ce76104bf = pre.h_c8c1c9b3bc + t_027feb264b + t_0825ba2d8d + t_155be2aac1
-        + t_2994cc726f + t_34d1ed0af5 + t_3da183893e + t_4cfc109c06 + t_5d8e578d2a
-        + t_a28022e219 + t_be9485b583 + t_eab45e8186;
-    let t_04ea433f7f = pre.h_5fe913ac75 * t_fcc5930bf5;
-    let t_1a148c4466 = dxi4 * pre.h_416944cdfb;
-    let t_4774981dbe = dxi8 * pre.h_13c862876b;
-    let t_6759f5594e = dxi6 * pre.h_13c862876b;
-    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
-    let t_8f8945c70d = t_4774981dbe + t_6759f5594e + t_b9ed38d9a2;
-    let t_61aabf9e03 = T::c(2.0) * t_8f8945c70d;
-    let t_943d224615 = dxi7 * pre.h_e760dd9486;
-    let t_c89874067f = dxi5 * pre.h_e760dd9486;
-    let t_71c4337c12 = t_943d224615 + t_c89874067f;
-    let t_e631f518ad = T::c(-4.0) * t_71c4337c12;
-    let t_9879df8621 = t_1a148c4466 + t_61aabf9e03 + t_e631f518ad;
-    let t_2c1880282f = dxi3 * t_9879df8621;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_674093d87f = t_6fbca15245 * t_de33480727;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
-    let t_56cb672a60 = T::c(0.5) * dxi1 * t_7ad80cfc58;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_c1d0eeb098 = t_56cb672a60 + t_a6a8516a3d;
-    let t_68da5bacf5 = dxi1 * t_c1d0eeb098;
-    let t_31b8692755 = dxi8 * pre.h_295ab40543;
-    let t_75a4ec88aa = dxi6 * pre.h_295ab40543;
-    let t_e55192bbe8 = t_31b8692755 + t_75a4ec88aa;
-    let t_33b8d2af45 = T::c(-8.0) * t_e55192bbe8;
-    let t_84f7a60686 = dxi7 * pre.h_9cfa994302;
-    let t_a5f39f77fa = dxi5 * pre.h_9404350974;
-    let t_58a41eab1c = t_33b8d2af45 + t_84f7a60686 + t_a5f39f77fa;
-    let t_8201e30421 = dxi5 * t_58a41eab1c;
-    let t_31634cb2d9 = dxi6 * pre.h_161d94941e;
-    let t_a5d5d478d5 = dxi7 * pre.h_295ab40543;
-    let t_e04da1245e = T::c(-17.6) * t_a5d5d478d5;
-    let t_c0f649bd79 = t_31634cb2d9 + t_e04da1245e;
-    let t_842250a65b = dxi6 * t_c0f649bd79;
-    let t_1c95a7644a = T::c(-38.17142857142857) * t_a5d5d478d5;
-    let t_2025669d9f = dxi6 * pre.h_20853048a0;
-    let t_a063ba3781 = dxi8 * pre.h_5313d3e380;
-    let t_f2d8f9be17 = t_1c95a7644a + t_2025669d9f + t_a063ba3781;
-    let t_8490f2bf2d = dxi8 * t_f2d8f9be17;
-    let t_838ff60b2c = dxi8 * pre.h_96ab6d5b8e;
-    let t_a1472a7516 = dxi6 * pre.h_96ab6d5b8e;
-    let t_ae925c2785 = dxi7 * pre.h_a42e655a9a;
-    let t_b9ebe8b9b3 = dxi5 * pre.h_a42e655a9a;
-    let t_77adefb444 = t_838ff60b2c + t_a1472a7516 + t_ae925c2785 + t_b9ebe8b9b3;
-    let t_8838c2605f = T::c(-12.0) * t_77adefb444;
-    let t_b93dd4b151 = dxi4 * pre.h_57f446ab68;
-    let t_88994c5be1 = t_8838c2605f + t_b93dd4b151;
-    let t_c851580b3e = dxi4 * t_88994c5be1;
-    let t_4119b0e0a6 = t_04ea433f7f + t_2c1880282f + t_674093d87f + t_68da5bacf5
-        + t_8201e30421 + t_842250a65b + t_8490f2bf2d + t_c851580b3e;
-    [t_f7007c2109, t_1ce76104bf, t_4119b0e0a6]
+    let t_0c4f082a8c = contact_d * pre.k_553fd90650 * t_0c53895804;
+    let t_22916c304b = pre.k_2d0040d47b * xi5;
+    let t_3af824182e = pre.k_a212e1f8bd * xi3;
+    let t_47a9c88574 = pre.k_4fab22b1ad * xi6;
+    let t_549beedfd5 = pre.k_f641572361 * xi8;
+    let t_aff0bada55 = pre.k_7bfce608ee * xi4;
+    let t_ee8072e6e8 = pre.k_f6414e2361 * xi7;
+    let t_11946cae0a = t_22916c304b + t_3af824182e + t_47a9c88574 + t_549beedfd5
+        + t_aff0bada55 + t_ee8072e6e8;
+    let t_30880a1834 = t_11946cae0a * xi6;
+    let t_45a9695451 = pre.k_7942dfe173 * xi5;
+    let t_6d6976fc52 = pre.k_d4a8e848be * xi3;
+    let t_8fe4ce3b33 = pre.k_a23c5b111e * xi8;
+    let t_e2b5226bba = pre.k_692fda2696 * xi7;
+    let t_f4656272a2 = pre.k_9e760391cd * xi4;
+    let t_152ac01d74 = t_45a9695451 + t_6d6976fc52 + t_8fe4ce3b33 + t_e2b5226bba
+        + t_f4656272a2;
+    let t_0caa48457a = t_152ac01d74 * xi4;
+    let t_66d463ac77 = pre.k_bd49000970 * xi3;
+    let t_af4b018f28 = pre.k_8987cd57d0 * xi8;
+    let t_c0a348f3d8 = t_66d463ac77 + t_af4b018f28;
+    let t_479118de84 = t_c0a348f3d8 * xi3;
+    let t_4f8e3469a8 = pre.k_853aa87b41 * xi4;
+    let t_5200075eac = pre.k_326402e2c8 * xi5;
+    let t_54227096d3 = pre.k_a5e4dc1f3b * xi3;
+    let t_dc5fdccb05 = pre.k_f880e6d98b * xi6;
+    let t_dfc7ebb6f3 = pre.k_8d12f194fb * xi8;
+    let t_e3cb7811f7 = pre.k_23def02147 * xi7;
+    let t_9c35dcb94e = t_4f8e3469a8 + t_5200075eac + t_54227096d3 + t_dc5fdccb05
+        + t_dfc7ebb6f3 + t_e3cb7811f7;
+    let t_51a5b7ade4 = t_9c35dcb94e * xi6;
+    let t_7c8a2217e1 = pre.k_a46a18613d * xi8;
+    let t_8803db1a3d = pre.k_eb020348e3 * xi3;
+    let t_bfb5a5b541 = pre.k_ddf00a1cb8 * xi7;
+    let t_ba793ba8fd = t_7c8a2217e1 + t_8803db1a3d + t_bfb5a5b541;
+    let t_599b4b49f1 = t_ba793ba8fd * xi7;
+    let t_a62da9afc6 = pre.k_c76a4385b8 * t_f03fe582cf;
+    let t_006dbb7490 = pre.k_a4b7072dd9 * xi8;
+    let t_161a03955c = pre.k_405639035a * xi5;
+    let t_e2f69e55f8 = pre.k_b062750a64 * xi7;
+    let t_f701f8a31a = pre.k_f489a7fecd * xi3;
+    let t_ee06243d67 = t_006dbb7490 + t_161a03955c + t_e2f69e55f8 + t_f701f8a31a;
+    let t_e3d3e61170 = t_ee06243d67 * xi5;
+    let t_af50080bf4 = pre.k_e62889e57c + t_0caa48457a + t_479118de84 + t_51a5b7ade4
+        + t_599b4b49f1 + t_a62da9afc6 + t_e3d3e61170;
+    let t_41ef7dbae6 = t_609dea5a76 * t_af50080bf4;
+    let t_05ed53b6a9 = pre.k_a212e0f8bd * xi3;
+    let t_939cc0d24d = pre.k_44ef7fb1a6 * xi7;
+    let t_aaace575b9 = pre.k_5dd2201d9b * xi8;
+    let t_389309a4ac = t_05ed53b6a9 + t_939cc0d24d + t_aaace575b9;
+    let t_70911e0f16 = t_389309a4ac * xi7;
+    let t_7bb62401c6 = pre.k_a212def8bd * xi3;
+    let t_ac341a6c0e = pre.k_56f351b1b1 * xi5;
+    let t_ba825033c6 = pre.k_2d0036d47b * xi8;
+    let t_c40f56cc98 = pre.k_2d003fd47b * xi7;
+    let t_71bd287560 = t_7bb62401c6 + t_ac341a6c0e + t_ba825033c6 + t_c40f56cc98;
+    let t_8002e4f812 = t_71bd287560 * xi5;
+    let t_86055b56fe = pre.k_5183c858dd * xi0;
+    let t_89348ef6e8 = pre.k_825030b1c9 * t_f03fe582cf;
+    let t_10c98358c0 = contact_a * pre.k_1b2fcd7421 * xi0;
+    let t_6675a9deb9 = contact_a * pre.k_a729adb06b;
+    let t_ebc42b68dd = contact_d * pre.k_a729aab06b;
+    let t_3c1e497bff = pre.k_33c535b19d + t_6675a9deb9 + t_ebc42b68dd;
+    let t_57c67f825c = t_3c1e497bff * xi1;
+    let t_8b5628824f = contact_d * pre.k_1b2fc87421 * xi0;
+    let t_fa0cbb0205 = pre.k_5183c758dd + t_10c98358c0 + t_57c67f825c + t_8b5628824f;
+    let t_9c005946dd = t_fa0cbb0205 * xi1;
+    let t_237d527196 = pre.k_0282a74618 * xi7;
+    let t_8c5263abd7 = pre.k_f233639235 * xi6;
+    let t_95c75588d9 = pre.k_8dd5a44439 * xi4;
+    let t_bfeb26fd60 = pre.k_50042f4fab * xi8;
+    let t_c74f0da48f = pre.k_eeb39407cd * xi3;
+    let t_e354fd0bba = pre.k_61d38f1426 * xi5;
+    let t_b648fea333 = t_237d527196 + t_8c5263abd7 + t_95c75588d9 + t_bfeb26fd60
+        + t_c74f0da48f + t_e354fd0bba;
+    let t_b9bee848a3 = t_8693a5ec29 * t_b648fea333;
+    let t_bf01403c51 = contact_a * pre.k_553fde0650 * t_0c53895804;
+    let t_6fc5396ee0 = pre.k_a212e3f8bd * xi8;
+    let t_a6b0c11713 = pre.k_244e63b195 * xi3;
+    let t_18cabddb29 = t_6fc5396ee0 + t_a6b0c11713;
+    let t_c9e8345d22 = t_18cabddb29 * xi3;
+    let t_25a6045c6f = pre.k_7bfce708ee * xi7;
+    let t_3c82037d15 = pre.k_a212dff8bd * xi3;
+    let t_95be39f4dc = pre.k_7bfce908ee * xi5;
+    let t_b62191adc8 = pre.k_5f2274b1b5 * xi4;
+    let t_c53d062abc = pre.k_7bfcec08ee * xi8;
+    let t_20b747925b = t_25a6045c6f + t_3c82037d15 + t_95be39f4dc + t_b62191adc8
+        + t_c53d062abc;
+    let t_e403436f06 = t_20b747925b * xi4;
+    let t_81e3950cad = pre.k_f9d9faa03c + t_0c4f082a8c + t_30880a1834 + t_41ef7dbae6
+        + t_70911e0f16 + t_8002e4f812 + t_86055b56fe + t_89348ef6e8 + t_9c005946dd
+        + t_b9bee848a3 + t_bf01403c51 + t_c9e8345d22 + t_e403436f06;
+    let t_2f7a300e3b = dxi6 * pre.k_c22c2250c1;
+    let t_8831bb66bd = dxi4 * pre.k_2b8af19c00;
+    let t_8f8521a5ed = dxi8 * pre.k_c22c1850c1;
+    let t_af6fa8ae33 = dxi7 * pre.k_c22c2350c1;
+    let t_da154e3c66 = dxi3 * pre.k_6fd08f6409;
+    let t_b5d3327731 = t_2f7a300e3b + t_8831bb66bd + t_8f8521a5ed + t_af6fa8ae33
+        + t_da154e3c66;
+    let t_57654feb7c = dxi4 * t_b5d3327731;
+    let t_1706437672 = dxi4 * pre.k_c22c2550c1;
+    let t_7c612586aa = dxi5 * pre.k_24352e9bfc;
+    let t_9a64660178 = dxi3 * pre.k_6fd08e6409;
+    let t_a3bde4d98e = dxi8 * pre.k_eac812c486;
+    let t_b049db8d34 = dxi6 * pre.k_eac820c486;
+    let t_c47f3a8d76 = dxi7 * pre.k_eac81fc486;
+    let t_eb4c6b69b2 = t_1706437672 + t_7c612586aa + t_9a64660178 + t_a3bde4d98e
+        + t_b049db8d34 + t_c47f3a8d76;
+    let t_5cb5abe8e5 = dxi5 * t_eb4c6b69b2;
+    let t_0ddee1fcae = dxi3 * pre.k_56da3c9c18;
+    let t_49a28e042c = dxi6 * pre.k_6fd08d6409;
+    let t_b886351ad2 = dxi7 * pre.k_6fd08c6409;
+    let t_e510ce9d8e = dxi8 * pre.k_6fd08b6409;
+    let t_9841ccce99 = t_0ddee1fcae + t_49a28e042c + t_b886351ad2 + t_e510ce9d8e;
+    let t_8aac7d5d9a = dxi3 * t_9841ccce99;
+    let t_06f7788f57 = contact_a * pre.k_11175797e3;
+    let t_de5fa19441 = contact_d * pre.k_11175297e3;
+    let t_a97fa98350 = t_06f7788f57 + t_de5fa19441;
+    let t_bc4669b76b = t_53b55f61c0 * t_a97fa98350;
+    let t_c03e8bea60 = pre.k_0a0fb59bed * t_039c5a0d76;
+    let t_aedb22955d = dxi7 * pre.k_16fea7e816;
+    let t_eb055bfb8b = dxi8 * pre.k_16feb0e816;
+    let t_ed9c341767 = dxi6 * pre.k_3cb4c39c0a;
+    let t_c203ae3ffc = t_aedb22955d + t_eb055bfb8b + t_ed9c341767;
+    let t_cbc5c7c1ba = dxi6 * t_c203ae3ffc;
+    let t_4c550424d5 = dxi8 * pre.k_27dda4f4f2;
+    let t_5e0de34c40 = dxi7 * pre.k_355f809c06;
+    let t_3ffe7c9fd7 = t_4c550424d5 + t_5e0de34c40;
+    let t_cdc39b4ead = dxi7 * t_3ffe7c9fd7;
+    let t_3865732ccf = contact_d * pre.k_03e14ea735;
+    let t_a5be55eb7f = contact_a * pre.k_03e153a735;
+    let t_2e93d8fe61 = t_3865732ccf + t_a5be55eb7f;
+    let t_06e0012cff = dxi0 * t_2e93d8fe61;
+    let t_24727ac8c6 = contact_a * pre.k_e7b6c5620d;
+    let t_97f69bac66 = contact_d * pre.k_e7b6c2620d;
+    let t_e750756c76 = pre.k_4762ea9c10 + t_24727ac8c6 + t_97f69bac66;
+    let t_56bfcdc1d8 = dxi1 * t_e750756c76;
+    let t_79c1f9473f = t_06e0012cff + t_56bfcdc1d8;
+    let t_e93fcadbf4 = dxi1 * t_79c1f9473f;
+    let t_119564f6a8 = t_57654feb7c + t_5cb5abe8e5 + t_8aac7d5d9a + t_bc4669b76b
+        + t_c03e8bea60 + t_cbc5c7c1ba + t_cdc39b4ead + t_e93fcadbf4;
+    [t_bcabf2f853, t_81e3950cad, t_119564f6a8]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -5787,7 +7477,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 478 per call (933 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
+///Total ops: 440 per call (1070 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -5814,418 +7504,371 @@ pub fn terms<T: Real>(
     let contact_a = u[0];
     let contact_d = u[1];
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
-    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
-    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
-    let t_3abe172f65 = T::c(0.5) * dxi1;
-    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
-    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
-    let t_76992012b6 = dxi1 * t_a84c29a074;
-    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
-    let t_a074c33e7a = dxi0 * pre.h_367da36714;
-    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
-    let t_8bb3253c6a = t_a074c33e7a + t_f374f4a29a;
-    let t_6ac924a918 = dxi1 * t_8bb3253c6a;
-    let t_164edb7174 = t_0e4bcd6e60 + t_6ac924a918;
-    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
-    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
-    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
-    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
-    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
-    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
-    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
-    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
-    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
-    let t_ec00ce61ac = dxi1 * t_899d819bca;
-    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
-    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_562bb851cd = pre.k_5cd3f6998c * t_53b55f61c0;
+    let t_340529bcc0 = dxi1 * pre.k_ef96fb666f;
+    let t_d642ce0e39 = dxi0 * pre.k_280af17eb8;
+    let t_02bf9ebd12 = t_340529bcc0 + t_d642ce0e39;
+    let t_5fd355edb9 = dxi1 * t_02bf9ebd12;
+    let t_90daf5bcf1 = pre.k_f7c61e6674 * t_53b55f61c0;
+    let t_0fe9fe78a9 = t_5fd355edb9 + t_90daf5bcf1;
+    let t_af0a3fd38b = dxi1 * pre.k_42a4ad89b5;
+    let t_b7eb2c8a74 = dxi0 * pre.k_79ac8fede4;
+    let t_b90a0006f8 = t_af0a3fd38b + t_b7eb2c8a74;
+    let t_1c0714bee3 = dxi1 * t_b90a0006f8;
+    let t_f60484ceb2 = pre.k_3b4eea89b2 * t_53b55f61c0;
+    let t_f12a9cdefe = t_1c0714bee3 + t_f60484ceb2;
+    let t_5440cf8bc1 = pre.k_c6c25611f1 * t_53b55f61c0;
+    let t_3f846a7462 = dxi0 * pre.k_db2075f090;
+    let t_8de6ca2a56 = dxi1 * pre.k_bc06b311ea;
+    let t_24156abab0 = t_3f846a7462 + t_8de6ca2a56;
+    let t_7982caabf9 = dxi1 * t_24156abab0;
+    let t_2d68914bf9 = t_5440cf8bc1 + t_7982caabf9;
+    let t_0296cdf87b = dxi0 * pre.k_9dea713861;
+    let t_413b53426c = dxi1 * pre.k_f41070ea3a;
+    let t_58f1cfa3b4 = t_0296cdf87b + t_413b53426c;
+    let t_1bf73395ac = dxi1 * t_58f1cfa3b4;
+    let t_591914f037 = pre.k_fa8c33ea3d * t_53b55f61c0;
+    let t_739b2457af = t_1bf73395ac + t_591914f037;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_86aa6ee32d = T::c(0.5) * t_4169bae1ff;
-    let t_16fd76f3c8 = pre.chassis_pitch_inertia * t_86aa6ee32d;
-    let t_600c853281 = dxi7 * pre.h_a1cc496050;
-    let t_ac76334f83 = dxi8 * pre.h_8d2da7a0b4;
-    let t_74d693b639 = t_600c853281 + t_ac76334f83;
-    let t_0402caa270 = T::c(0.014285714285714285) * t_74d693b639;
-    let t_4a4d12daf7 = dxi4 * pre.h_0049057d10;
-    let t_67e6829df3 = dxi6 * pre.h_2e237cab5f;
-    let t_9f83e5b929 = dxi5 * pre.h_c30ba6e459;
-    let t_14b9dc4e17 = t_0402caa270 + t_4a4d12daf7 + t_67e6829df3 + t_9f83e5b929;
-    let t_196a0a0e30 = dxi4 * t_14b9dc4e17;
-    let t_1d989ba3d9 = dxi5 * pre.h_3d777ada69;
-    let t_267e6a0634 = dxi7 * pre.h_11a10ac3ad;
-    let t_6d0a21469d = dxi8 * pre.h_a25ef71a9e;
-    let t_a62c3b1e46 = t_267e6a0634 + t_6d0a21469d;
-    let t_51d3689552 = T::c(-0.014285714285714285) * t_a62c3b1e46;
-    let t_59e30f94d0 = dxi6 * pre.h_4f3bd5fdb3;
-    let t_3acf232f65 = T::c(0.5) * dxi4;
-    let t_bd8c1f8615 = pre.h_50085a1d7d * t_3acf232f65;
-    let t_fa20d59d0d = dxi3 * pre.h_42b179262a;
-    let t_576fee6527 = t_1d989ba3d9 + t_51d3689552 + t_59e30f94d0 + t_bd8c1f8615
-        + t_fa20d59d0d;
-    let t_24d4418e13 = dxi3 * t_576fee6527;
-    let t_104ee46fec = dxi6 * pre.h_6e83e95ac1;
-    let t_82c92c5798 = dxi7 * pre.h_9285f05b07;
-    let t_aa334de0d1 = dxi8 * pre.h_5e93d50916;
-    let t_38f12847f4 = t_104ee46fec + t_82c92c5798 + t_aa334de0d1;
-    let t_37491287a0 = dxi8 * t_38f12847f4;
-    let t_8b41ce5783 = T::c(-0.016666666666666666) * dxi6;
-    let t_04336bfe01 = pre.h_64a3138809 * t_8b41ce5783;
-    let t_37799ca74a = T::c(-0.03333333333333333) * dxi7;
-    let t_2382c6df68 = pre.h_c956289752 * t_37799ca74a;
-    let t_1a5c66e6d5 = T::c(0.007142857142857143) * dxi8;
-    let t_8c2d834b23 = pre.h_64a3138809 * t_1a5c66e6d5;
-    let t_8a80e56650 = T::c(-0.5) * dxi3;
-    let t_958c27b95c = pre.h_7cd6f63e21 * t_8a80e56650;
-    let t_681298bbf1 = T::c(0.16666666666666666) * dxi5;
-    let t_b39c211913 = pre.h_c956289752 * t_681298bbf1;
-    let t_eeef53c2c4 = pre.h_a259b72b77 * t_3acf232f65;
-    let t_847c595563 = t_04336bfe01 + t_2382c6df68 + t_8c2d834b23 + t_958c27b95c
-        + t_b39c211913 + t_eeef53c2c4;
+    let t_614dd41846 = pre.k_028a8bd8a0 * t_4169bae1ff;
+    let t_0ea104d426 = dxi6 * pre.k_5c9cd28ec3;
+    let t_0f5baaf10c = dxi3 * pre.k_52795a376f;
+    let t_2827aff2d7 = dxi7 * pre.k_5c9cd18ec3;
+    let t_49e9ef2518 = dxi4 * pre.k_70e65eedaa;
+    let t_cadc92c574 = dxi5 * pre.k_12f4a4a41b;
+    let t_de9743ebec = dxi8 * pre.k_5c9ccc8ec3;
+    let t_9c3cc76895 = t_0ea104d426 + t_0f5baaf10c + t_2827aff2d7 + t_49e9ef2518
+        + t_cadc92c574 + t_de9743ebec;
+    let t_094ec157c0 = dxi5 * t_9c3cc76895;
+    let t_fcc5930bf5 = dxi7 * dxi7;
+    let t_3064a388ef = pre.k_241ef6a425 * t_fcc5930bf5;
+    let t_7008efca2d = dxi8 * pre.k_b426d3a3e5;
+    let t_7d6e01beab = dxi7 * pre.k_bebf86867f;
+    let t_bac1f6813f = dxi6 * pre.k_06d27b1e8d;
+    let t_ef89f52614 = t_7008efca2d + t_7d6e01beab + t_bac1f6813f;
+    let t_45c14e06a2 = dxi8 * t_ef89f52614;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_0faa185d82 = t_847c595563 * t_8693a5ec29;
-    let t_58f6a0e58c = dxi4 * pre.h_3c47ec0832;
-    let t_5f338b3035 = dxi7 * pre.h_24ad59af68;
-    let t_81ea66dded = pre.h_4f3bd5fdb3 * xi6;
-    let t_b085126074 = pre.h_3d777ada69 * xi5;
-    let t_ae92934684 = T::c(0.5) * xi4;
-    let t_b8d2df17aa = pre.h_50085a1d7d * t_ae92934684;
-    let t_ca10a2cddf = pre.h_42b179262a * xi3;
-    let t_507aca3743 = pre.h_11a10ac3ad * xi7;
-    let t_f3e63bbde4 = pre.h_a25ef71a9e * xi8;
-    let t_5d6c7f18a9 = t_507aca3743 + t_f3e63bbde4;
-    let t_cc3fb06ec0 = T::c(-0.014285714285714285) * t_5d6c7f18a9;
-    let t_188f36e233 = t_81ea66dded + t_b085126074 + t_b8d2df17aa + t_ca10a2cddf
-        + t_cc3fb06ec0;
-    let t_7779f39929 = t_188f36e233 * xi3;
-    let t_d78f23607b = T::c(-0.03333333333333333) * xi7;
-    let t_549cc5769e = pre.h_94954c5f00 * t_d78f23607b;
-    let t_5b37a43b67 = pre.h_d839f32ade * t_ae92934684;
-    let t_f60cb389a7 = T::c(0.007142857142857143) * xi8;
-    let t_69f86aaaa6 = pre.h_64aa0f8809 * t_f60cb389a7;
-    let t_dc33d18a55 = T::c(-0.016666666666666666) * xi6;
-    let t_80f769c70c = pre.h_64aa0f8809 * t_dc33d18a55;
-    let t_71c2f9e93f = pre.h_d0c957575f * xi3;
-    let t_f047130bff = pre.h_dc1a7f77cf + t_71c2f9e93f;
-    let t_a6cfc10281 = T::c(-0.5) * t_f047130bff;
-    let t_b1a1d1163b = T::c(0.16666666666666666) * xi5;
-    let t_cf07248a73 = pre.h_94954c5f00 * t_b1a1d1163b;
-    let t_3fba4baf95 = t_549cc5769e + t_5b37a43b67 + t_69f86aaaa6 + t_80f769c70c
-        + t_a6cfc10281 + t_cf07248a73;
-    let t_b3a91c9752 = t_3fba4baf95 * t_8693a5ec29;
-    let t_041a646a89 = pre.h_9285f05b07 * xi7;
-    let t_7795741ad1 = pre.h_6e83e95ac1 * xi6;
-    let t_a17af74ec2 = pre.h_5e93d50916 * xi8;
-    let t_0d6b8dde5c = t_041a646a89 + t_7795741ad1 + t_a17af74ec2;
-    let t_bae358a693 = t_0d6b8dde5c * xi8;
-    let t_47fbc254da = pre.h_c956289752 * t_d78f23607b;
-    let t_55f84cb150 = pre.h_64a3138809 * t_dc33d18a55;
-    let t_f0758e3e23 = T::c(-0.5) * xi3;
-    let t_6d32bd8419 = pre.h_7cd6f63e21 * t_f0758e3e23;
-    let t_8e638f5546 = pre.h_a259b72b77 * xi4;
-    let t_815d707768 = pre.h_4927dce37d + t_8e638f5546;
-    let t_83e6bc8a47 = T::c(0.5) * t_815d707768;
-    let t_845cad7cd1 = pre.h_c956289752 * t_b1a1d1163b;
-    let t_96c5025f40 = pre.h_64a3138809 * t_f60cb389a7;
-    let t_9290d5ddaa = t_47fbc254da + t_55f84cb150 + t_6d32bd8419 + t_83e6bc8a47
-        + t_845cad7cd1 + t_96c5025f40;
-    let t_c8e0e8931e = t_609dea5a76 * t_9290d5ddaa;
+    let t_0285aac730 = dxi8 * pre.k_ba4c891345;
+    let t_7ac7bf0117 = dxi7 * pre.k_5942265275;
+    let t_7bb4774eb0 = dxi5 * pre.k_73b7f92bd5;
+    let t_9351ae5cfd = dxi3 * pre.k_207be83140;
+    let t_e1ce3ba4cb = dxi4 * pre.k_eab0b97970;
+    let t_f0ed2eb500 = dxi6 * pre.k_b94b1c3689;
+    let t_9c59102bc8 = t_0285aac730 + t_7ac7bf0117 + t_7bb4774eb0 + t_9351ae5cfd
+        + t_e1ce3ba4cb + t_f0ed2eb500;
+    let t_61036fb01d = t_8693a5ec29 * t_9c59102bc8;
+    let t_fbb37c307f = dxi0 * pre.k_f8cf2ba40c;
+    let t_8a8cfd4f1e = t_61036fb01d + t_fbb37c307f;
+    let t_7614faab90 = dxi0 * t_8a8cfd4f1e;
+    let t_0fc4329615 = dxi3 * pre.k_12d7460700;
+    let t_53bebfbb09 = dxi6 * pre.k_12d74b0700;
+    let t_777600ca4b = dxi7 * pre.k_12d74a0700;
+    let t_a57c6b54cf = dxi8 * pre.k_12d73d0700;
+    let t_07bc246079 = dxi4 * pre.k_c7085b9f76;
+    let t_16b27250c7 = dxi3 * pre.k_21ea066c4e;
+    let t_209dff5b6f = dxi5 * pre.k_e95148a132;
+    let t_39e69a8ac5 = dxi6 * pre.k_37374b76a7;
+    let t_a25f581a2d = dxi8 * pre.k_fd4df19a5e;
+    let t_004739aea4 = pre.k_546c5f8baa * xi7;
+    let t_1b87275728 = pre.k_79af5efc44 * xi3;
+    let t_42d802b0d8 = pre.k_541d226929 * xi8;
+    let t_45fbb21885 = pre.k_c255177e68 * xi5;
+    let t_859cec8989 = pre.k_cb77e50c3a * xi4;
+    let t_acbec7dd93 = pre.k_562922dd78 * xi6;
+    let t_cf0ec0c851 = t_004739aea4 + t_1b87275728 + t_42d802b0d8 + t_45fbb21885
+        + t_859cec8989 + t_acbec7dd93;
+    let t_d8161edc44 = dxi0 * t_cf0ec0c851;
+    let t_f0cebe9f33 = dxi7 * pre.k_291eaf6fcf;
+    let t_d237c5e5e5 = t_07bc246079 + t_16b27250c7 + t_209dff5b6f + t_39e69a8ac5
+        + t_a25f581a2d + t_d8161edc44 + t_f0cebe9f33;
+    let t_ade7cfa7c1 = t_609dea5a76 * t_d237c5e5e5;
+    let t_6b8e001af2 = pre.k_3d21fb4ad7 * t_8693a5ec29;
+    let t_a6eb901637 = pre.k_bf661a5b37 + t_6b8e001af2;
+    let t_b05b40e813 = dxi0 * t_a6eb901637;
+    let t_58d22badff = dxi5 * pre.k_c154a4af3b;
+    let t_5df750b3f8 = dxi3 * pre.k_9965549067;
+    let t_6ae109f402 = dxi4 * pre.k_0f83689d96;
+    let t_a09246be36 = dxi8 * pre.k_815a55e0a3;
+    let t_b0892dd2be = dxi7 * pre.k_a0f1fbc492;
+    let t_fe8faed57b = dxi6 * pre.k_b14d27451a;
+    let t_10ad51d19c = t_58d22badff + t_5df750b3f8 + t_6ae109f402 + t_a09246be36
+        + t_b0892dd2be + t_fe8faed57b;
+    let t_b9adf82525 = t_10ad51d19c * t_8693a5ec29;
+    let t_baccc90752 = dxi5 * pre.k_12d7480700;
+    let t_c73beaebf5 = dxi4 * pre.k_12d7490700;
+    let t_446baf6c11 = pre.k_7fbd6549d3 * xi4;
+    let t_606660253c = pre.k_230d11a24e * xi6;
+    let t_9483a7e2c4 = pre.k_e5cae55f01 * xi8;
+    let t_a623d08a13 = pre.k_5f955aeb1f * xi5;
+    let t_d2510fc276 = pre.k_3e0e0c473f * xi7;
+    let t_e3dad4f96c = pre.k_04f60f76bf * xi3;
+    let t_e62d2cf267 = pre.k_726c3dafea + t_446baf6c11 + t_606660253c + t_9483a7e2c4
+        + t_a623d08a13 + t_d2510fc276 + t_e3dad4f96c;
+    let t_108aff3e5a = t_8693a5ec29 * t_e62d2cf267;
+    let t_564b4b3f89 = pre.k_8278c69f43 * xi8;
+    let t_d01e2af928 = pre.k_f4cb9c14f8 * xi6;
+    let t_d5e2096cfe = pre.k_bd7c6c83ee * xi5;
+    let t_4ff9b7245d = t_564b4b3f89 + t_d01e2af928 + t_d5e2096cfe;
+    let t_21fd6f4c46 = t_4ff9b7245d * xi6;
+    let t_03852c11be = pre.k_624e62aa62 * xi8;
+    let t_493a2c5ddf = pre.k_c96edd14e0 * xi3;
+    let t_628dbe2391 = pre.k_624e56aa62 * xi4;
+    let t_975c5b952a = pre.k_624e55aa62 * xi5;
+    let t_dc683e127f = pre.k_624e53aa62 * xi7;
+    let t_e289f48b8c = pre.k_624e54aa62 * xi6;
+    let t_3086763199 = t_03852c11be + t_493a2c5ddf + t_628dbe2391 + t_975c5b952a
+        + t_dc683e127f + t_e289f48b8c;
+    let t_5ba044aa80 = t_3086763199 * xi3;
     let t_66e91fae88 = xi7 * xi7;
-    let t_8c6cec4b17 = pre.h_9c1962b39b * t_66e91fae88;
-    let t_0d8bd70dc2 = xi6 * xi6;
-    let t_aeff1e901a = pre.h_cb31ff42be * t_0d8bd70dc2;
-    let t_be11ead9cf = t_8c6cec4b17 + t_aeff1e901a;
-    let t_d314ab4f7b = T::c(-0.002380952380952381) * t_be11ead9cf;
-    let t_1943c65db4 = pre.h_9cac9dce47 * xi5;
-    let t_ab49321efd = pre.h_0a7a03b046 * xi7;
-    let t_c00a143230 = pre.h_92b18cfa15 * xi6;
-    let t_d9e5feeb79 = pre.h_3cfc38a2d7 * xi8;
-    let t_5618755482 = t_1943c65db4 + t_ab49321efd + t_c00a143230 + t_d9e5feeb79;
-    let t_d97337a0ff = t_5618755482 * xi5;
-    let t_1cbd43dace = pre.h_2e237cab5f * xi6;
-    let t_2033abba72 = pre.h_c30ba6e459 * xi5;
-    let t_7e14dc5b1e = pre.h_0049057d10 * xi4;
-    let t_2f13183e76 = pre.h_a1cc496050 * xi7;
-    let t_435ebfd236 = pre.h_8d2da7a0b4 * xi8;
-    let t_5679275eee = t_2f13183e76 + t_435ebfd236;
-    let t_ec12736846 = T::c(0.014285714285714285) * t_5679275eee;
-    let t_1def184312 = t_1cbd43dace + t_2033abba72 + t_7e14dc5b1e + t_ec12736846;
-    let t_ec20cf2726 = t_1def184312 * xi4;
-    let t_d0b2afcd9e = pre.h_07a9ea4683 + t_7779f39929 + t_b3a91c9752 + t_bae358a693
-        + t_c8e0e8931e + t_d314ab4f7b + t_d97337a0ff + t_ec20cf2726;
-    let t_751853b7ec = dxi1 * t_d0b2afcd9e;
-    let t_812edd296d = dxi5 * pre.h_619bf86ac1;
-    let t_863dd340c3 = dxi3 * pre.h_4addc5adbf;
-    let t_916958a227 = pre.h_284ef7b0b5 * t_8b41ce5783;
-    let t_bd12f1f9fb = pre.h_284ef7b0b5 * t_1a5c66e6d5;
-    let t_0a009f36a9 = dxi3 * pre.h_70ceb24978;
-    let t_0f5d28801c = dxi6 * pre.h_91f4fcda97;
-    let t_013a4de10d = pre.h_6ed93613c2 * t_f0758e3e23;
-    let t_3e0a3c12e1 = pre.h_23905b835c * t_ae92934684;
-    let t_41f469e0d9 = pre.h_1fee1cc90a * t_f60cb389a7;
-    let t_6c61677ac0 = pre.h_49afa657a2 * t_d78f23607b;
-    let t_93ce09c9c2 = pre.h_49afa657a2 * t_b1a1d1163b;
-    let t_ebdc86139c = pre.h_1fee1cc90a * t_dc33d18a55;
-    let t_485aad40ef = t_013a4de10d + t_3e0a3c12e1 + t_41f469e0d9 + t_6c61677ac0
-        + t_93ce09c9c2 + t_ebdc86139c;
-    let t_7d709da6b6 = dxi0 * t_485aad40ef;
-    let t_855e1865d3 = dxi4 * pre.h_f50c8dbe84;
-    let t_8ba467d256 = dxi7 * pre.h_9d4a0e1cae;
-    let t_9f8479200d = dxi8 * pre.h_31a018678d;
-    let t_a6fda102ae = dxi5 * pre.h_8b7ca51de3;
-    let t_3326c5069d = t_0a009f36a9 + t_0f5d28801c + t_7d709da6b6 + t_855e1865d3
-        + t_8ba467d256 + t_9f8479200d + t_a6fda102ae;
-    let t_d9d9c8c52c = t_3326c5069d * t_609dea5a76;
-    let t_991dc474eb = pre.h_43bde59b47 * t_8693a5ec29;
-    let t_4868862067 = pre.h_64a3138809 + t_991dc474eb;
-    let t_dc03244d1b = dxi0 * t_4868862067;
-    let t_faecbc7253 = t_0faa185d82 + t_58f6a0e58c + t_5f338b3035 + t_751853b7ec
-        + t_812edd296d + t_863dd340c3 + t_916958a227 + t_bd12f1f9fb + t_d9d9c8c52c
-        + t_dc03244d1b;
-    let t_57cd919cfd = dxi1 * t_faecbc7253;
-    let t_1c12cffd5b = pre.h_49afa657a2 * t_681298bbf1;
-    let t_5fb5ae31c4 = pre.h_6ed93613c2 * t_8a80e56650;
-    let t_679391b4ec = pre.h_49afa657a2 * t_37799ca74a;
-    let t_76a686d15c = pre.h_1fee1cc90a * t_8b41ce5783;
-    let t_9c8d85b99b = pre.h_1fee1cc90a * t_1a5c66e6d5;
-    let t_bee583480b = pre.h_23905b835c * t_3acf232f65;
-    let t_a6ad0e56e4 = t_1c12cffd5b + t_5fb5ae31c4 + t_679391b4ec + t_76a686d15c
-        + t_9c8d85b99b + t_bee583480b;
-    let t_73e4a6df3a = t_8693a5ec29 * t_a6ad0e56e4;
-    let t_b35787e225 = dxi0 * pre.h_9b8f73249c;
-    let t_6015097fc9 = t_73e4a6df3a + t_b35787e225;
-    let t_918c0fcdf2 = dxi0 * t_6015097fc9;
-    let t_5bc879f95a = dxi8 * pre.h_3cfc38a2d7;
-    let t_5c73de7652 = dxi7 * pre.h_0a7a03b046;
-    let t_aec09e5c5b = dxi5 * pre.h_9cac9dce47;
-    let t_e8f5c18a82 = dxi6 * pre.h_92b18cfa15;
-    let t_f7fcea8fcb = t_5bc879f95a + t_5c73de7652 + t_aec09e5c5b + t_e8f5c18a82;
-    let t_9f65ef07b0 = dxi5 * t_f7fcea8fcb;
+    let t_854c82c2cf = pre.k_ed75f914f5 * t_66e91fae88;
+    let t_25695334f6 = pre.k_55818fb105 * xi3;
+    let t_6757c0deb2 = pre.k_7866e00eda * xi6;
+    let t_748421c473 = pre.k_ee9cc9f8be * xi5;
+    let t_b60de2fce6 = pre.k_65de8cc44d * xi4;
+    let t_e6f4e095a2 = pre.k_dd229c0507 * xi7;
+    let t_f4d7133ed6 = pre.k_b07328df61 * xi8;
+    let t_670c98f91c = pre.k_046fb40702 + t_25695334f6 + t_6757c0deb2 + t_748421c473
+        + t_b60de2fce6 + t_e6f4e095a2 + t_f4d7133ed6;
+    let t_96950e3b7c = t_609dea5a76 * t_670c98f91c;
+    let t_64c188a6ea = pre.k_dc4ba714eb * xi5;
+    let t_bc204fb5a8 = pre.k_bd7c6b83ee * xi7;
+    let t_2be63d0c85 = t_64c188a6ea + t_bc204fb5a8;
+    let t_9de522c08f = t_2be63d0c85 * xi5;
+    let t_1d53c300d5 = pre.k_de600f52ce * xi7;
+    let t_4bce5cddc1 = pre.k_bd7c7683ee * xi5;
+    let t_8d1f09171c = pre.k_07a9061504 * xi8;
+    let t_4ce286f430 = t_1d53c300d5 + t_4bce5cddc1 + t_8d1f09171c;
+    let t_df5ecb7bad = t_4ce286f430 * xi8;
+    let t_66d54500be = pre.k_a7a125a1b3 * xi6;
+    let t_7875e419df = pre.k_a7a12fa1b3 * xi8;
+    let t_bcce99723f = pre.k_a7a126a1b3 * xi7;
+    let t_bff7bc2aab = pre.k_e2c7ca14ee * xi4;
+    let t_ca07886aea = pre.k_a7a124a1b3 * xi5;
+    let t_434389afd3 = t_66d54500be + t_7875e419df + t_bcce99723f + t_bff7bc2aab
+        + t_ca07886aea;
+    let t_e7f4708ee0 = t_434389afd3 * xi4;
+    let t_d2a8b7e402 = pre.k_eeed68a406 + t_108aff3e5a + t_21fd6f4c46 + t_5ba044aa80
+        + t_854c82c2cf + t_96950e3b7c + t_9de522c08f + t_df5ecb7bad + t_e7f4708ee0;
+    let t_ca91a2ce32 = dxi1 * t_d2a8b7e402;
+    let t_f32ef62db3 = t_0fc4329615 + t_53bebfbb09 + t_777600ca4b + t_a57c6b54cf
+        + t_ade7cfa7c1 + t_b05b40e813 + t_b9adf82525 + t_baccc90752 + t_c73beaebf5
+        + t_ca91a2ce32;
+    let t_ac86809903 = dxi1 * t_f32ef62db3;
+    let t_0f5a505fdc = dxi6 * pre.k_70e65bedaa;
+    let t_1e21676365 = dxi3 * pre.k_52795b376f;
+    let t_622e4186cf = dxi7 * pre.k_70e65cedaa;
+    let t_9ff8b795c5 = dxi8 * pre.k_70e659edaa;
+    let t_f46e77db41 = dxi4 * pre.k_1a4a47a41f;
+    let t_5477837c5f = t_0f5a505fdc + t_1e21676365 + t_622e4186cf + t_9ff8b795c5
+        + t_f46e77db41;
+    let t_c92b1ff077 = dxi4 * t_5477837c5f;
+    let t_2535613bec = dxi6 * pre.k_527959376f;
+    let t_3eae1a1553 = dxi3 * pre.k_00173aa410;
+    let t_770a5c5f4f = dxi7 * pre.k_527958376f;
+    let t_e154398649 = dxi8 * pre.k_52794f376f;
+    let t_297fb63ff1 = t_2535613bec + t_3eae1a1553 + t_770a5c5f4f + t_e154398649;
+    let t_f293eac320 = dxi3 * t_297fb63ff1;
     let t_f41cc89485 = dxi6 * dxi6;
-    let t_5255eddba9 = pre.h_cb31ff42be * t_f41cc89485;
-    let t_fcc5930bf5 = dxi7 * dxi7;
-    let t_cc1bf5a97e = pre.h_9c1962b39b * t_fcc5930bf5;
-    let t_eb1f9bc465 = t_5255eddba9 + t_cc1bf5a97e;
-    let t_fdfa3d3cb6 = T::c(-0.002380952380952381) * t_eb1f9bc465;
-    let t_b84787f809 = t_196a0a0e30 + t_24d4418e13 + t_37491287a0 + t_57cd919cfd
-        + t_918c0fcdf2 + t_9f65ef07b0 + t_fdfa3d3cb6;
-    let t_5975c63bec = pre.riding_mass * t_6fbca15245;
-    let t_42e7202b38 = pre.h_0188fd8430 * t_3abe172f65;
-    let t_f109a0e8bc = dxi0 * pre.h_8cf89c6b89;
-    let t_a294fe0d20 = t_42e7202b38 + t_f109a0e8bc;
-    let t_b19dbbb406 = dxi1 * t_a294fe0d20;
-    let t_51a087f912 = t_5975c63bec + t_b19dbbb406;
+    let t_f2c77bd1bf = pre.k_2b7499a428 * t_f41cc89485;
+    let t_def3561f0c = t_094ec157c0 + t_3064a388ef + t_45c14e06a2 + t_7614faab90
+        + t_ac86809903 + t_c92b1ff077 + t_f293eac320 + t_f2c77bd1bf;
+    let t_45740a093a = dxi1 * pre.k_b1f52362d2;
+    let t_a2f3da887c = dxi0 * pre.k_53cfebd969;
+    let t_b5ee80d328 = t_45740a093a + t_a2f3da887c;
+    let t_4e7782b0a7 = dxi1 * t_b5ee80d328;
+    let t_81ae60403a = pre.k_ab790062cf * t_53b55f61c0;
+    let t_91877d16ab = t_4e7782b0a7 + t_81ae60403a;
     let t_0c53895804 = xi0 * xi0;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
-    let t_3518fbccdd = pre.h_0b606b693e * (-contact_d);
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_2a2927b46e = t_3518fbccdd + t_7e41951fb3;
-    let t_b6f8350ad0 = t_2a2927b46e * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
-    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
-    let t_681d90c8d9 = t_b6f8350ad0 + t_d15ff291e7;
-    let t_8fc47c09b6 = t_681d90c8d9 * xi1;
-    let t_b96bf47182 = t_2f7209fba9 + t_8fc47c09b6;
-    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
-    let t_6db7324a89 = pre.h_edab4337ca + t_fcf7d16e83;
+    let t_4d34f59aa3 = contact_d * pre.k_a6e9e3c42c;
+    let t_f6bd04ee23 = contact_a * pre.k_a6e9e8c42c;
+    let t_8522dd6511 = t_4d34f59aa3 + t_f6bd04ee23;
+    let t_0344740fe3 = t_0c53895804 * t_8522dd6511;
+    let t_15c0d031e6 = contact_d * pre.k_e3d160843c;
+    let t_239f8e10b0 = contact_a * pre.k_e3d163843c;
+    let t_9edcf4ed22 = t_15c0d031e6 + t_239f8e10b0;
+    let t_8bd9306db9 = t_9edcf4ed22 * xi1;
+    let t_d42022f685 = contact_d * pre.k_7f61fa587c;
+    let t_efa38fc9a4 = contact_a * pre.k_7f61ff587c;
+    let t_c9623aa8c5 = t_d42022f685 + t_efa38fc9a4;
+    let t_f38e2a207b = t_c9623aa8c5 * xi0;
+    let t_8de295b4f2 = t_8bd9306db9 + t_f38e2a207b;
+    let t_d2ffcc6a4b = t_8de295b4f2 * xi1;
+    let t_16f5be3e5d = t_0344740fe3 + t_d2ffcc6a4b;
+    let t_2219b487ad = pre.k_0d5232f899 * xi0;
+    let t_2ded98c541 = pre.k_ec3b1cb028 + t_2219b487ad;
     let t_24bb1aee6f = xi1 * xi1;
-    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
-    let t_317eb006b0 = pre.h_5fa63fb420 * xi1;
-    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
-    let t_2c5861dcf6 = pre.h_de5d78fe00 + t_aa52a875a1;
-    let t_99ba5817a9 = T::c(2.0) * t_2c5861dcf6;
-    let t_38adbfa9c7 = t_317eb006b0 + t_99ba5817a9;
-    let t_711668a91c = pre.h_21b536a3ca * xi0;
-    let t_f4a272d176 = pre.h_44101bc23a * xi1;
-    let t_f1ba619c36 = pre.h_77d7539ee5 + t_711668a91c + t_f4a272d176;
-    let t_38ab30f6da = pre.h_bb75f7d7a1 * xi1;
-    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
-    let t_b7267c339a = pre.h_c02e5d6dad + t_38ab30f6da + t_eb36adf478;
-    let t_176d1c12dc = pre.h_bbb5a7d338 * xi6;
-    let t_dd32e18369 = pre.h_eedb6a112e * xi7;
-    let t_64b3a32298 = T::c(-17.6) * t_dd32e18369;
-    let t_7074ab7b54 = t_176d1c12dc + t_64b3a32298;
-    let t_2994cc726f = t_7074ab7b54 * xi6;
-    let t_605f41b3ec = pre.h_65a9c51005 * xi7;
-    let t_dd14398369 = pre.h_eedb6a112e * xi8;
-    let t_dd36458369 = pre.h_eedb6a112e * xi6;
-    let t_4f6124a689 = t_dd14398369 + t_dd36458369;
-    let t_91c41ec1f6 = T::c(-8.0) * t_4f6124a689;
-    let t_d47fe08eec = pre.h_d806b023bf * xi5;
-    let t_2aef716f5e = t_605f41b3ec + t_91c41ec1f6 + t_d47fe08eec;
-    let t_3da183893e = t_2aef716f5e * xi5;
-    let t_4cfc109c06 = pre.h_8711053c69 * t_66e91fae88;
-    let t_3457ce70b4 = pre.h_61e88af187 * xi6;
-    let t_b2840fe2f7 = T::c(-38.17142857142857) * t_dd32e18369;
-    let t_ff5ce8bb83 = pre.h_36e34c2fc9 * xi8;
-    let t_67992586fa = t_3457ce70b4 + t_b2840fe2f7 + t_ff5ce8bb83;
-    let t_5d8e578d2a = t_67992586fa * xi8;
-    let t_06e1e01d38 = pre.h_a11df80915 * xi4;
-    let t_653e547900 = pre.h_bd9711fad1 * xi7;
-    let t_6544d07900 = pre.h_bd9711fad1 * xi5;
-    let t_b654de2411 = t_653e547900 + t_6544d07900;
-    let t_227d4ffe50 = T::c(-4.0) * t_b654de2411;
-    let t_aff3646015 = pre.h_2a1175d8dd * xi8;
-    let t_b022e86015 = pre.h_2a1175d8dd * xi6;
-    let t_be8ed0627b = pre.h_1eee1147ef * xi3;
-    let t_a65f69ed74 = t_aff3646015 + t_b022e86015 + t_be8ed0627b;
-    let t_f5af4057cc = T::c(2.0) * t_a65f69ed74;
-    let t_9bb2e0c572 = t_06e1e01d38 + t_227d4ffe50 + t_f5af4057cc;
-    let t_be9485b583 = t_9bb2e0c572 * xi3;
-    let t_1599126324 = pre.h_b2ca0b269d * xi8;
-    let t_15ad766324 = pre.h_b2ca0b269d * xi6;
-    let t_6950b6db57 = pre.h_b6d928c857 * xi7;
-    let t_695742db57 = pre.h_b6d928c857 * xi5;
-    let t_9b636e4013 = t_1599126324 + t_15ad766324 + t_6950b6db57 + t_695742db57;
-    let t_b6e73ab2f0 = T::c(-12.0) * t_9b636e4013;
-    let t_ff892702bd = pre.h_031452e7bd * xi4;
-    let t_d15cfa3412 = t_b6e73ab2f0 + t_ff892702bd;
-    let t_eab45e8186 = t_d15cfa3412 * xi4;
-    let t_19a6f6cfa4 = t_2994cc726f + t_3da183893e + t_4cfc109c06 + t_5d8e578d2a
-        + t_be9485b583 + t_eab45e8186;
-    let t_23c98d49e0 = pre.h_0ca49569f6 * t_609dea5a76;
-    let t_1d105a2f88 = pre.h_98215528fe * t_f60cb389a7;
-    let t_2f2ed0f4e2 = pre.h_4275b27119 * t_f0758e3e23;
-    let t_340f594bed = pre.h_98215528fe * t_dc33d18a55;
-    let t_7d04658c42 = pre.h_92daca1c82 * t_ae92934684;
-    let t_b2edc56fa3 = pre.h_00a92dd8c3 * t_b1a1d1163b;
-    let t_ba933e7855 = pre.h_00a92dd8c3 * t_d78f23607b;
-    let t_22105b6d3e = t_1d105a2f88 + t_2f2ed0f4e2 + t_340f594bed + t_7d04658c42
-        + t_b2edc56fa3 + t_ba933e7855;
-    let t_34d1ed0af5 = t_22105b6d3e * t_8693a5ec29;
-    let t_3fb2bfb718 = pre.h_fda7dc28f5 * xi1;
-    let t_82916cd2ee = pre.h_98215528fe * xi0;
-    let t_f996b4d8d0 = pre.h_fd74b42291 + t_23c98d49e0 + t_34d1ed0af5 + t_3fb2bfb718
-        + t_82916cd2ee;
-    let t_36ad5932d3 = pre.h_01c5357efd * xi4;
-    let t_46d7d3a1fb = pre.h_4d97c9dde7 * xi8;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_62ef7b10b9 = T::c(-0.08333333333333333) * t_454dc0c082;
-    let t_e3466955c0 = T::c(0.016666666666666666) * xi7;
-    let t_6fce8e43c6 = pre.h_8843fcb6c6 * t_e3466955c0;
-    let t_d0efe90e2c = pre.h_fcde442cc7 * xi3;
-    let t_cfeb2eac59 = t_36ad5932d3 + t_46d7d3a1fb + t_62ef7b10b9 + t_6fce8e43c6
-        + t_d0efe90e2c;
-    let t_11e3f2e154 = t_cfeb2eac59 * xi3;
-    let t_27e79a8599 = pre.h_f8064a4fc4 * xi5;
-    let t_519f24b058 = pre.h_a9f92fd9ec * t_e3466955c0;
-    let t_92024e42d8 = pre.h_b11039c74f * t_f60cb389a7;
-    let t_dc24216c75 = pre.h_ba256a1857 * xi6;
-    let t_9fa63d0169 = t_27e79a8599 + t_519f24b058 + t_92024e42d8 + t_dc24216c75;
-    let t_649a7d3a24 = t_9fa63d0169 * xi5;
-    let t_5835dfd72d = pre.h_33c974064d * xi7;
-    let t_8654cb4a3b = pre.h_0171b2c49e * xi8;
-    let t_facfb68cff = pre.h_0d7e139a09 * xi6;
-    let t_81da64e669 = t_5835dfd72d + t_8654cb4a3b + t_facfb68cff;
-    let t_80b9f36dd8 = t_81da64e669 * xi8;
-    let t_10a78f98fd = pre.h_4afd9f941f * xi6;
-    let t_847a400a56 = pre.h_e18b894425 * xi7;
-    let t_ee45d54236 = t_10a78f98fd + t_847a400a56;
-    let t_c286364acf = t_ee45d54236 * xi6;
-    let t_198d08809e = pre.h_77c6ccc0d1 * xi7;
-    let t_6ac77fc1cc = pre.h_e122b8fdee * xi5;
-    let t_d2da225a6b = t_198d08809e + t_6ac77fc1cc;
-    let t_35bea10ec0 = T::c(-0.05) * t_d2da225a6b;
-    let t_50187e4f5e = pre.h_379249848d * xi6;
-    let t_6917e22d20 = pre.h_94a821e35e * xi8;
-    let t_bba21c0505 = pre.h_64572c8837 * xi4;
-    let t_a36574a206 = t_35bea10ec0 + t_50187e4f5e + t_6917e22d20 + t_bba21c0505;
-    let t_c5ed751b67 = t_a36574a206 * xi4;
-    let t_eec6c7e259 = pre.h_a0d975a0ab * t_66e91fae88;
-    let t_ec157f8589 = t_11e3f2e154 + t_649a7d3a24 + t_80b9f36dd8 + t_c286364acf
-        + t_c5ed751b67 + t_eec6c7e259;
-    let t_ae727c6549 = t_609dea5a76 * t_ec157f8589;
-    let t_97008b529a = pre.h_875ef1f1d0 * xi1;
-    let t_fff3183476 = pre.h_5e862e711c * xi0;
-    let t_e01c1ceba3 = pre.h_334b2f8871 + t_97008b529a + t_fff3183476;
-    let t_259c4e001b = pre.h_e14fd72b95 * (-contact_d);
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_58aa57d95e = t_259c4e001b + t_58eaa1564d;
-    let t_a6a8516a3d = dxi0 * t_58aa57d95e;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7465a47e36 = t_b8008b667d + t_da57903c07;
-    let t_fa77cd50cb = t_3abe172f65 * t_7465a47e36;
-    let t_0e9e9ff4cd = t_a6a8516a3d + t_fa77cd50cb;
-    let t_3e17c8f3fb = dxi1 * t_0e9e9ff4cd;
-    let t_0fa208b89c = contact_d * pre.ground_damping;
-    let t_f0c88bf803 = contact_a * pre.ground_damping;
-    let t_de33480727 = t_0fa208b89c + t_f0c88bf803;
-    let t_674093d87f = t_6fbca15245 * t_de33480727;
-    let t_c1aac38575 = t_3e17c8f3fb + t_674093d87f;
-    let t_314b075055 = pre.h_8793907c2c * t_86aa6ee32d;
-    let t_04ea433f7f = pre.h_5fe913ac75 * t_fcc5930bf5;
-    let t_1a148c4466 = dxi4 * pre.h_416944cdfb;
-    let t_4774981dbe = dxi8 * pre.h_13c862876b;
-    let t_6759f5594e = dxi6 * pre.h_13c862876b;
-    let t_b9ed38d9a2 = dxi3 * pre.h_18d84ec9b9;
-    let t_8f8945c70d = t_4774981dbe + t_6759f5594e + t_b9ed38d9a2;
-    let t_61aabf9e03 = T::c(2.0) * t_8f8945c70d;
-    let t_943d224615 = dxi7 * pre.h_e760dd9486;
-    let t_c89874067f = dxi5 * pre.h_e760dd9486;
-    let t_71c4337c12 = t_943d224615 + t_c89874067f;
-    let t_e631f518ad = T::c(-4.0) * t_71c4337c12;
-    let t_9879df8621 = t_1a148c4466 + t_61aabf9e03 + t_e631f518ad;
-    let t_2c1880282f = dxi3 * t_9879df8621;
-    let t_31b8692755 = dxi8 * pre.h_295ab40543;
-    let t_75a4ec88aa = dxi6 * pre.h_295ab40543;
-    let t_e55192bbe8 = t_31b8692755 + t_75a4ec88aa;
-    let t_33b8d2af45 = T::c(-8.0) * t_e55192bbe8;
-    let t_84f7a60686 = dxi7 * pre.h_9cfa994302;
-    let t_a5f39f77fa = dxi5 * pre.h_9404350974;
-    let t_58a41eab1c = t_33b8d2af45 + t_84f7a60686 + t_a5f39f77fa;
-    let t_8201e30421 = dxi5 * t_58a41eab1c;
-    let t_31634cb2d9 = dxi6 * pre.h_161d94941e;
-    let t_a5d5d478d5 = dxi7 * pre.h_295ab40543;
-    let t_e04da1245e = T::c(-17.6) * t_a5d5d478d5;
-    let t_c0f649bd79 = t_31634cb2d9 + t_e04da1245e;
-    let t_842250a65b = dxi6 * t_c0f649bd79;
-    let t_1c95a7644a = T::c(-38.17142857142857) * t_a5d5d478d5;
-    let t_2025669d9f = dxi6 * pre.h_20853048a0;
-    let t_a063ba3781 = dxi8 * pre.h_5313d3e380;
-    let t_f2d8f9be17 = t_1c95a7644a + t_2025669d9f + t_a063ba3781;
-    let t_8490f2bf2d = dxi8 * t_f2d8f9be17;
-    let t_838ff60b2c = dxi8 * pre.h_96ab6d5b8e;
-    let t_a1472a7516 = dxi6 * pre.h_96ab6d5b8e;
-    let t_ae925c2785 = dxi7 * pre.h_a42e655a9a;
-    let t_b9ebe8b9b3 = dxi5 * pre.h_a42e655a9a;
-    let t_77adefb444 = t_838ff60b2c + t_a1472a7516 + t_ae925c2785 + t_b9ebe8b9b3;
-    let t_8838c2605f = T::c(-12.0) * t_77adefb444;
-    let t_b93dd4b151 = dxi4 * pre.h_57f446ab68;
-    let t_88994c5be1 = t_8838c2605f + t_b93dd4b151;
-    let t_c851580b3e = dxi4 * t_88994c5be1;
-    let t_3e921bcff9 = t_04ea433f7f + t_2c1880282f + t_8201e30421 + t_842250a65b
-        + t_8490f2bf2d + t_c851580b3e;
+    let t_9785bd9be1 = pre.k_726ea85237 * t_24bb1aee6f;
+    let t_5a240b944a = pre.k_3755bf0b4b * xi1;
+    let t_aaf78067e4 = pre.k_3755c00b4b * xi0;
+    let t_82b2dcf6b8 = pre.k_2e1ca87e88 + t_5a240b944a + t_aaf78067e4;
+    let t_d53cc003f7 = pre.k_837080fca4 * xi1;
+    let t_e3a339d724 = pre.k_83707ffca4 * xi0;
+    let t_6395008a4f = pre.k_8b29212920 + t_d53cc003f7 + t_e3a339d724;
+    let t_7f3aafd011 = pre.k_5b05ba6a2c * xi1;
+    let t_c09d6b02f7 = pre.k_5b05b96a2c * xi0;
+    let t_4648eb1271 = pre.k_1bf6c900c3 + t_7f3aafd011 + t_c09d6b02f7;
+    let t_df3bc4a232 = pre.k_5c50629770 * xi5;
+    let t_f159bafab0 = pre.k_d7f8bc430e * xi7;
+    let t_6a63ef32d6 = t_df3bc4a232 + t_f159bafab0;
+    let t_16722c0bad = t_6a63ef32d6 * xi5;
+    let t_5d07a8d6aa = pre.k_a726ddf9ed * xi7;
+    let t_950ee2ba74 = pre.k_d7f8c7430e * xi5;
+    let t_b0b71a4e51 = pre.k_87ad419788 * xi8;
+    let t_8444952dcd = t_5d07a8d6aa + t_950ee2ba74 + t_b0b71a4e51;
+    let t_181eb3cbea = t_8444952dcd * xi8;
+    let t_033cff817a = pre.k_19e2f34dbb * xi5;
+    let t_3a519fc2bd = pre.k_19e2f54dbb * xi7;
+    let t_89c922baf3 = pre.k_19e2f44dbb * xi6;
+    let t_d9a2d49ddf = pre.k_19e2fe4dbb * xi8;
+    let t_e25acb8f6d = pre.k_63a6059774 * xi4;
+    let t_75ca6a67dd = t_033cff817a + t_3a519fc2bd + t_89c922baf3 + t_d9a2d49ddf
+        + t_e25acb8f6d;
+    let t_1853bf9997 = t_75ca6a67dd * xi4;
+    let t_47016d2ac1 = pre.k_9c38933345 * xi8;
+    let t_4d3b14757c = pre.k_d7f8bd430e * xi5;
+    let t_6290e4ade7 = pre.k_768357977f * xi6;
+    let t_9257247558 = pre.k_9c388e3345 * xi7;
+    let t_d80667930c = t_47016d2ac1 + t_4d3b14757c + t_6290e4ade7 + t_9257247558;
+    let t_54c6f2bad9 = t_d80667930c * xi6;
+    let t_885249ae2c = pre.k_6e5434977a * t_66e91fae88;
+    let t_06d49c0bcc = pre.k_7f74203e67 * xi7;
+    let t_8754427aad = pre.k_7f742f3e67 * xi8;
+    let t_9f4b06e947 = pre.k_7f74223e67 * xi5;
+    let t_a275bf89ed = pre.k_4b26189766 * xi3;
+    let t_c818ef4e0d = pre.k_7f74213e67 * xi6;
+    let t_d559af54ce = pre.k_7f74233e67 * xi4;
+    let t_8182ffd5ff = t_06d49c0bcc + t_8754427aad + t_9f4b06e947 + t_a275bf89ed
+        + t_c818ef4e0d + t_d559af54ce;
+    let t_a345e157a2 = t_8182ffd5ff * xi3;
+    let t_980ee75f3c = t_16722c0bad + t_181eb3cbea + t_1853bf9997 + t_54c6f2bad9
+        + t_885249ae2c + t_a345e157a2;
+    let t_172c5e7cf0 = pre.k_f8905fc6d4 * xi0;
+    let t_464fd78e9e = pre.k_f89060c6d4 * xi1;
+    let t_871ad19b5f = pre.k_c135382d62 * xi5;
+    let t_ab548d91da = pre.k_6d608cfb59 * xi3;
+    let t_b31a6ed7e5 = pre.k_c2cf0b207c * xi7;
+    let t_bf71b1b7be = pre.k_8d8ce5e547 * xi6;
+    let t_cede376da7 = pre.k_d8b05b021c * xi4;
+    let t_d4ea9cd457 = pre.k_5c29dcf020 * xi8;
+    let t_6cd37aad99 = t_871ad19b5f + t_ab548d91da + t_b31a6ed7e5 + t_bf71b1b7be
+        + t_cede376da7 + t_d4ea9cd457;
+    let t_5a956a108a = t_6cd37aad99 * t_8693a5ec29;
+    let t_b4abdf4f40 = pre.k_248f64c65d * t_609dea5a76;
+    let t_fde7e07887 = pre.k_438f04148a + t_172c5e7cf0 + t_464fd78e9e + t_5a956a108a
+        + t_b4abdf4f40;
+    let t_09704ce8f2 = pre.k_9c4fd4a3eb * xi8;
+    let t_2d013fd1d1 = pre.k_d2b46863a7 * xi5;
+    let t_54b83ea314 = pre.k_f39fd44b6d * xi6;
+    let t_912f0f77ab = pre.k_c034d3d712 * xi7;
+    let t_b93d2aa0ad = pre.k_ad58bc26e6 * xi3;
+    let t_be0ed4ebe2 = pre.k_4d46bb49b8 * xi4;
+    let t_b6e4f817dd = t_09704ce8f2 + t_2d013fd1d1 + t_54b83ea314 + t_912f0f77ab
+        + t_b93d2aa0ad + t_be0ed4ebe2;
+    let t_13350e1556 = t_b6e4f817dd * xi3;
+    let t_538358eccd = pre.k_22f38d3f6f * xi8;
+    let t_6541758bbe = pre.k_4bd22302f9 * xi6;
+    let t_938eda9097 = pre.k_b595ee8531 * xi5;
+    let t_d61e357f83 = pre.k_8b82cda309 * xi7;
+    let t_ff0cccd621 = t_538358eccd + t_6541758bbe + t_938eda9097 + t_d61e357f83;
+    let t_23d4d194ef = t_ff0cccd621 * xi6;
+    let t_b8ac19c1b7 = pre.k_f2f5f13cc1 * xi7;
+    let t_e3aa93ac8f = pre.k_d177ea5734 * xi5;
+    let t_d74117d55f = t_b8ac19c1b7 + t_e3aa93ac8f;
+    let t_34ad804721 = t_d74117d55f * xi5;
+    let t_2fa56e4511 = pre.k_9456ca4744 * xi8;
+    let t_3921f19d06 = pre.k_147325b886 * xi7;
+    let t_40b26a039e = pre.k_7f9bd1d609 * xi5;
+    let t_fbb630a5ed = t_2fa56e4511 + t_3921f19d06 + t_40b26a039e;
+    let t_59077c96ae = t_fbb630a5ed * xi8;
+    let t_179a1c3dbb = pre.k_9be57bfc41 * xi8;
+    let t_1b27479a18 = pre.k_329c88a56e * xi7;
+    let t_c3147517b0 = pre.k_6ee3ae054d * xi5;
+    let t_c386c40827 = pre.k_8d0f61948f * xi6;
+    let t_c553dffd47 = pre.k_c0d12ba986 * xi4;
+    let t_5a00adb22c = t_179a1c3dbb + t_1b27479a18 + t_c3147517b0 + t_c386c40827
+        + t_c553dffd47;
+    let t_85725701fa = t_5a00adb22c * xi4;
+    let t_b74925fedc = pre.k_9eec7d02de * t_66e91fae88;
+    let t_5426d52254 = t_13350e1556 + t_23d4d194ef + t_34ad804721 + t_59077c96ae
+        + t_85725701fa + t_b74925fedc;
+    let t_78a5088fa0 = t_5426d52254 * t_609dea5a76;
+    let t_1351e66587 = pre.k_25aeb28550 * xi1;
+    let t_63f3ac975b = pre.k_25aeb18550 * xi0;
+    let t_03464f48f2 = pre.k_20e0fc7ec2 + t_1351e66587 + t_63f3ac975b;
+    let t_1245c29028 = contact_a * pre.k_3a207400d8;
+    let t_a18e45cff0 = contact_d * pre.k_3a207900d8;
+    let t_290f059f85 = t_1245c29028 + t_a18e45cff0;
+    let t_bf87dc80fe = dxi1 * t_290f059f85;
+    let t_3441950873 = contact_a * pre.k_68c5530fcd;
+    let t_b3837db727 = contact_d * pre.k_68c5560fcd;
+    let t_73ea82a098 = t_3441950873 + t_b3837db727;
+    let t_bfdd310c91 = dxi0 * t_73ea82a098;
+    let t_ef12c475c8 = t_bf87dc80fe + t_bfdd310c91;
+    let t_3ac35b4d2a = dxi1 * t_ef12c475c8;
+    let t_2936b099e7 = contact_a * pre.k_c037323efd;
+    let t_4b59df7dec = contact_d * pre.k_c037353efd;
+    let t_e73a628f88 = t_2936b099e7 + t_4b59df7dec;
+    let t_a77beed1fd = t_53b55f61c0 * t_e73a628f88;
+    let t_7b6848c7bd = t_3ac35b4d2a + t_a77beed1fd;
+    let t_9b3aff9fee = pre.k_9178336308 * t_4169bae1ff;
+    let t_0fa19fd8e5 = dxi3 * pre.k_137c963399;
+    let t_42a38602a0 = dxi6 * pre.k_34f87544f2;
+    let t_49d1c69d7c = dxi7 * pre.k_34f87644f2;
+    let t_90369f4129 = dxi4 * pre.k_493dfe51d1;
+    let t_9b4add9f29 = dxi5 * pre.k_0f111fe242;
+    let t_ea85f6f3a1 = dxi8 * pre.k_34f87f44f2;
+    let t_fd48b5ce3b = t_0fa19fd8e5 + t_42a38602a0 + t_49d1c69d7c + t_90369f4129
+        + t_9b4add9f29 + t_ea85f6f3a1;
+    let t_156594272f = dxi5 * t_fd48b5ce3b;
+    let t_34da783649 = dxi6 * pre.k_137c933399;
+    let t_7faabb0021 = dxi3 * pre.k_203b69e24c;
+    let t_d02b1848bf = dxi7 * pre.k_137c943399;
+    let t_d8ff4ba152 = dxi8 * pre.k_137c913399;
+    let t_89cf12c4ef = t_34da783649 + t_7faabb0021 + t_d02b1848bf + t_d8ff4ba152;
+    let t_1ecd23f806 = dxi3 * t_89cf12c4ef;
+    let t_393593ec63 = pre.k_ff99cde23a * t_fcc5930bf5;
+    let t_1ec63e2178 = dxi6 * pre.k_6033f66009;
+    let t_5a28fc6fa1 = dxi7 * pre.k_324404427b;
+    let t_7a70afbafe = dxi8 * pre.k_e3b440e22a;
+    let t_106dc92858 = t_1ec63e2178 + t_5a28fc6fa1 + t_7a70afbafe;
+    let t_811f36e37c = dxi8 * t_106dc92858;
+    let t_4bf4d164f5 = dxi6 * pre.k_f4de0ae233;
+    let t_8718cd0d01 = dxi7 * pre.k_6034036009;
+    let t_4bc51fb683 = t_4bf4d164f5 + t_8718cd0d01;
+    let t_e8699ec0b6 = dxi6 * t_4bc51fb683;
+    let t_15f270677e = dxi3 * pre.k_137c953399;
+    let t_4ca10e9d4c = dxi4 * pre.k_07bb5ce23e;
+    let t_697e8c330d = dxi8 * pre.k_493df351d1;
+    let t_7fd9c7e9a5 = dxi7 * pre.k_493dfc51d1;
+    let t_8f818b583f = dxi6 * pre.k_493dfd51d1;
+    let t_03ed074580 = t_15f270677e + t_4ca10e9d4c + t_697e8c330d + t_7fd9c7e9a5
+        + t_8f818b583f;
+    let t_f99bca4d1c = dxi4 * t_03ed074580;
+    let t_c13b82110e = t_156594272f + t_1ecd23f806 + t_393593ec63 + t_811f36e37c
+        + t_e8699ec0b6 + t_f99bca4d1c;
     [
-        t_25102ba046,
-        t_60ab75ba6a,
-        t_164edb7174,
-        t_8680f437f9,
-        t_66ec6e1b7d,
-        t_16fd76f3c8,
-        t_b84787f809,
-        t_51a087f912,
-        t_b96bf47182,
-        t_6db7324a89,
-        t_730bd47604,
-        t_38adbfa9c7,
-        t_f1ba619c36,
-        t_b7267c339a,
-        t_19a6f6cfa4,
-        t_f996b4d8d0,
-        t_ae727c6549,
-        t_e01c1ceba3,
-        t_c1aac38575,
-        t_314b075055,
-        t_3e921bcff9,
+        t_562bb851cd,
+        t_0fe9fe78a9,
+        t_f12a9cdefe,
+        t_2d68914bf9,
+        t_739b2457af,
+        t_614dd41846,
+        t_def3561f0c,
+        t_91877d16ab,
+        t_16f5be3e5d,
+        t_2ded98c541,
+        t_9785bd9be1,
+        t_82b2dcf6b8,
+        t_6395008a4f,
+        t_4648eb1271,
+        t_980ee75f3c,
+        t_fde7e07887,
+        t_78a5088fa0,
+        t_03464f48f2,
+        t_7b6848c7bd,
+        t_9b3aff9fee,
+        t_c13b82110e,
     ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
@@ -6299,7 +7942,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi7dxi8
 ///- `35`: K[7][7] = d2V/dxi8dxi8
 ///
-///Total ops: 194 per call (517 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
+///Total ops: 202 per call (861 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -6316,217 +7959,209 @@ pub fn stiffness<T: Real>(
     let xi8 = q[7];
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_f03fe582cf = xi8 * xi8;
-    let t_11a44ef9fa = pre.h_5877ed8b5f * t_f03fe582cf;
-    let t_a48e75a369 = pre.h_3163419ccb * xi6;
-    let t_dc30ad8a55 = T::c(-0.016666666666666666) * xi7;
-    let t_fb3a8e75a5 = pre.h_a9f92fd9ec * t_dc30ad8a55;
-    let t_8ef08111c7 = t_a48e75a369 + t_fb3a8e75a5;
-    let t_e767163736 = pre.h_c293283742 * xi8;
-    let t_ca6fe83eff = t_8ef08111c7 + t_e767163736;
-    let t_73e39a9619 = pre.h_ba2856589c * xi5;
-    let t_db33741d51 = T::c(0.016666666666666666) * t_73e39a9619;
-    let t_6c463898d5 = t_ca6fe83eff + t_db33741d51;
-    let t_5cd25eb9cd = t_6c463898d5 * xi5;
-    let t_62345f450c = pre.h_4ea28ce167 * xi4;
-    let t_622934f479 = T::c(-0.3333333333333333) * t_62345f450c;
-    let t_198d08809e = pre.h_77c6ccc0d1 * xi7;
-    let t_6ac77fc1cc = pre.h_e122b8fdee * xi5;
-    let t_d2da225a6b = t_198d08809e + t_6ac77fc1cc;
-    let t_1649955823 = T::c(0.05) * t_d2da225a6b;
-    let t_9f6daf80b0 = pre.h_1be19640ab * xi6;
-    let t_0b7509e544 = t_1649955823 + t_9f6daf80b0;
-    let t_6e62e71d7c = pre.h_8817d4ce76 * xi8;
-    let t_caa5b45197 = t_0b7509e544 + t_6e62e71d7c;
-    let t_c11e125069 = t_622934f479 + t_caa5b45197;
-    let t_647682cd6a = t_c11e125069 * xi4;
-    let t_3aaa0e7612 = pre.h_b01336bc3f * xi8;
-    let t_4d5a4d9887 = pre.h_d66a617737 * xi7;
-    let t_8724009ad4 = T::c(0.009523809523809525) * t_4d5a4d9887;
-    let t_bd40972062 = t_3aaa0e7612 + t_8724009ad4;
-    let t_781fd0b4be = t_bd40972062 * xi7;
-    let t_0ba2980668 = pre.h_cbc424ed62 * xi3;
-    let t_71a8659353 = T::c(-0.3333333333333333) * t_0ba2980668;
-    let t_4db37378a7 = pre.h_975df97663 * xi8;
-    let t_8c4a8e25c8 = pre.h_8843fcb6c6 * t_dc30ad8a55;
-    let t_432279f621 = t_4db37378a7 + t_8c4a8e25c8;
-    let t_545f5bddad = pre.h_a7150b578f * xi5;
-    let t_e6cb2a5056 = pre.h_72cf862531 * xi6;
-    let t_454dc0c082 = t_545f5bddad + t_e6cb2a5056;
-    let t_1f31a69fb5 = T::c(0.08333333333333333) * t_454dc0c082;
-    let t_e0ed4389cd = pre.h_a3201ca8d7 * xi4;
-    let t_74f2437656 = t_1f31a69fb5 + t_e0ed4389cd;
-    let t_9fcbbfa4c9 = t_432279f621 + t_74f2437656;
-    let t_f8dd68abfb = t_71a8659353 + t_9fcbbfa4c9;
-    let t_7fd25bffbe = t_f8dd68abfb * xi3;
-    let t_4f645a0f3d = pre.h_0f450f1634 * xi6;
-    let t_4e901b5858 = T::c(0.007142857142857143) * t_4f645a0f3d;
-    let t_3a53ba8e0f = pre.h_b8b7e754f8 * xi8;
-    let t_e3026f30eb = pre.h_51dec30e62 * xi7;
-    let t_a0bffc2ea6 = t_3a53ba8e0f + t_e3026f30eb;
-    let t_53ac2e2485 = t_4e901b5858 + t_a0bffc2ea6;
-    let t_b2f1648361 = t_53ac2e2485 * xi6;
-    let t_1e9f4027aa = pre.h_d2f4a37bc3 + t_11a44ef9fa + t_5cd25eb9cd + t_647682cd6a
-        + t_781fd0b4be + t_7fd25bffbe + t_b2f1648361;
+    let t_57d20eb594 = contact_a * pre.k_afef5f4ab1;
+    let t_c5b7ca5c92 = contact_d * pre.k_afef644ab1;
+    let t_537896aff0 = t_57d20eb594 + t_c5b7ca5c92;
+    let t_981cb2aa47 = contact_a * pre.k_08cd970edb;
+    let t_d1f596a76c = contact_d * pre.k_08cd940edb;
+    let t_faffb62b75 = t_981cb2aa47 + t_d1f596a76c;
+    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
+    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_4de465e328 = t_1e9f4027aa * t_609dea5a76;
-    let t_4d8ba7d081 = pre.h_f397c19830 * xi8;
-    let t_7450afe854 = pre.h_ee79312363 * xi3;
-    let t_76f45134a7 = pre.h_fa5f6a7c52 * xi7;
-    let t_793fb8b586 = pre.h_1be2c1918e * xi6;
-    let t_b91a9b770a = pre.h_2928506161 * xi5;
-    let t_ef8b06f679 = pre.h_fdf627f2d7 * xi4;
-    let t_35b8c8dfd9 = t_4d8ba7d081 + t_7450afe854 + t_76f45134a7 + t_793fb8b586
-        + t_b91a9b770a + t_ef8b06f679;
-    let t_7f60ef6d1f = t_35b8c8dfd9 * t_8693a5ec29;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_e84b2fc11e = pre.h_f0ab53e620 + t_292bf851bd + t_4de465e328 + t_7f60ef6d1f
-        + t_dd2b917d63;
-    let t_c124b695bf = pre.h_e78d84c97e * t_609dea5a76;
-    let t_cc71da966d = T::c(-0.6666666666666666) * t_0ba2980668;
-    let t_2579504b71 = t_9fcbbfa4c9 + t_cc71da966d;
-    let t_d349b39103 = t_2579504b71 * t_8693a5ec29;
-    let t_da124985d0 = t_c124b695bf + t_d349b39103;
-    let t_e0d53b89cd = pre.h_a3201ca8d7 * xi3;
-    let t_f6075135f0 = T::c(-0.6666666666666666) * t_62345f450c;
-    let t_49457810f9 = t_caa5b45197 + t_e0d53b89cd + t_f6075135f0;
-    let t_2251ee3a65 = t_49457810f9 * t_8693a5ec29;
-    let t_80a6b15bd5 = pre.h_b119ca93db * t_609dea5a76;
-    let t_baa304412d = t_2251ee3a65 + t_80a6b15bd5;
-    let t_3372abd9f5 = T::c(0.03333333333333333) * t_73e39a9619;
-    let t_4ebe76a415 = T::c(0.08333333333333333) * xi3;
-    let t_60cdc81506 = pre.h_a7150b578f * t_4ebe76a415;
-    let t_ce1292ac8d = T::c(0.05) * xi4;
-    let t_98f2812e6a = pre.h_e122b8fdee * t_ce1292ac8d;
-    let t_5045086ef4 = t_3372abd9f5 + t_60cdc81506 + t_98f2812e6a + t_ca6fe83eff;
-    let t_0f178dca69 = t_5045086ef4 * t_8693a5ec29;
-    let t_74995747f9 = pre.h_ca5457b975 * t_609dea5a76;
-    let t_8caa8c42e6 = t_0f178dca69 + t_74995747f9;
-    let t_109e8b7137 = pre.h_7129c4634e * t_609dea5a76;
-    let t_277abc18d0 = pre.h_72cf862531 * t_4ebe76a415;
-    let t_8de6b3a9f3 = T::c(0.014285714285714285) * t_4f645a0f3d;
-    let t_9f748b80b0 = pre.h_1be19640ab * xi4;
-    let t_a49895a369 = pre.h_3163419ccb * xi5;
-    let t_84685b50b2 = t_277abc18d0 + t_8de6b3a9f3 + t_9f748b80b0 + t_a0bffc2ea6
-        + t_a49895a369;
-    let t_f9bcd1efe3 = t_84685b50b2 * t_8693a5ec29;
-    let t_e73ae37676 = t_109e8b7137 + t_f9bcd1efe3;
-    let t_4dfe0815a7 = T::c(-0.03333333333333333) * t_609dea5a76;
-    let t_2eed7e537a = pre.h_00a92dd8c3 * t_4dfe0815a7;
-    let t_340ed78b4b = T::c(0.01904761904761905) * t_4d5a4d9887;
-    let t_91daad5632 = pre.h_77c6ccc0d1 * t_ce1292ac8d;
-    let t_1066275ea1 = pre.h_8843fcb6c6 * xi3;
-    let t_bcb5f45966 = pre.h_a9f92fd9ec * xi5;
-    let t_841d89f132 = t_1066275ea1 + t_bcb5f45966;
-    let t_945b0a4368 = T::c(-0.016666666666666666) * t_841d89f132;
-    let t_e305d330eb = pre.h_51dec30e62 * xi6;
-    let t_28484992d1 = t_340ed78b4b + t_3aaa0e7612 + t_91daad5632 + t_945b0a4368
-        + t_e305d330eb;
-    let t_b9f78120d3 = t_28484992d1 * t_8693a5ec29;
-    let t_8f4ac9a7d5 = t_2eed7e537a + t_b9f78120d3;
-    let t_fe4b1350f3 = T::c(0.007142857142857143) * t_609dea5a76;
-    let t_325b0bbe45 = pre.h_98215528fe * t_fe4b1350f3;
-    let t_3a5a368e0f = pre.h_b8b7e754f8 * xi6;
-    let t_3a7dee7612 = pre.h_b01336bc3f * xi7;
-    let t_4d8e5378a7 = pre.h_975df97663 * xi3;
-    let t_6e555f1d7c = pre.h_8817d4ce76 * xi4;
-    let t_dd67670305 = pre.h_83a1c73dd2 * xi8;
-    let t_e741b23736 = pre.h_c293283742 * xi5;
-    let t_78762b4f5b = t_3a5a368e0f + t_3a7dee7612 + t_4d8e5378a7 + t_6e555f1d7c
-        + t_dd67670305 + t_e741b23736;
-    let t_500506ca80 = t_78762b4f5b * t_8693a5ec29;
-    let t_194f39912f = t_325b0bbe45 + t_500506ca80;
-    let t_d5451f84f5 = T::c(0.6666666666666666) * t_609dea5a76;
-    let t_461f1c17f5 = pre.h_cbc424ed62 * t_d5451f84f5;
-    let t_34f14cc006 = pre.h_80537bf44e + t_461f1c17f5;
-    let t_8da54a05e5 = pre.h_01c5357efd * t_609dea5a76;
-    let t_de7d949bbc = pre.h_a11df80915 + t_8da54a05e5;
-    let t_4b63721788 = T::c(-0.08333333333333333) * t_609dea5a76;
-    let t_0684b09b07 = pre.h_a7150b578f * t_4b63721788;
-    let t_5d7e278193 = pre.h_7638a36f09 + t_0684b09b07;
-    let t_19622bde20 = pre.h_72cf862531 * t_4b63721788;
-    let t_dc0f48dd2b = pre.h_2dc450f8db + t_19622bde20;
-    let t_1235f5f359 = T::c(0.016666666666666666) * t_609dea5a76;
-    let t_39fff4ec41 = pre.h_8843fcb6c6 * t_1235f5f359;
-    let t_3518ebbb23 = pre.h_7638a36f09 + t_39fff4ec41;
-    let t_dde8d29218 = pre.h_4d97c9dde7 * t_609dea5a76;
-    let t_2f92bbdbb1 = pre.h_2dc450f8db + t_dde8d29218;
-    let t_eaf7a79b98 = pre.h_4ea28ce167 * t_d5451f84f5;
-    let t_fa3f313c1b = pre.h_492322eb1c + t_eaf7a79b98;
-    let t_bc56b1f7ad = T::c(-0.05) * t_609dea5a76;
-    let t_eb2a4e5453 = pre.h_e122b8fdee * t_bc56b1f7ad;
-    let t_8b7101ed4e = pre.h_21a25d606f + t_eb2a4e5453;
-    let t_dcbfc452db = pre.h_379249848d * t_609dea5a76;
-    let t_cc38c5bfae = pre.h_2ef78de775 + t_dcbfc452db;
-    let t_ff026b1440 = pre.h_77c6ccc0d1 * t_bc56b1f7ad;
-    let t_52a6603d8a = pre.h_21a25d606f + t_ff026b1440;
-    let t_62803c12b6 = pre.h_94a821e35e * t_609dea5a76;
-    let t_e31b7fcb7f = pre.h_2ef78de775 + t_62803c12b6;
-    let t_e9b05cead0 = pre.h_ba2856589c * t_4dfe0815a7;
-    let t_e899f289e7 = pre.h_65a9c51005 + t_e9b05cead0;
-    let t_ddd47fb110 = pre.h_ba256a1857 * t_609dea5a76;
-    let t_e0c3d6ee1f = pre.h_877a57234b + t_ddd47fb110;
-    let t_9f359e3798 = pre.h_a9f92fd9ec * t_1235f5f359;
-    let t_a68d7adf4a = pre.h_65a9c51005 + t_9f359e3798;
-    let t_78bb59e1ed = pre.h_b11039c74f * t_fe4b1350f3;
-    let t_bf08a26f6b = pre.h_877a57234b + t_78bb59e1ed;
-    let t_e71fe2b9db = pre.h_912d421aa0 * t_609dea5a76;
-    let t_42079ece63 = pre.h_599a1011ec + t_e71fe2b9db;
-    let t_fac771ef0d = pre.h_e18b894425 * t_609dea5a76;
-    let t_f822aa6a15 = pre.h_e5e2413315 + t_fac771ef0d;
-    let t_e380408376 = pre.h_0d7e139a09 * t_609dea5a76;
-    let t_eb3c2d1465 = pre.h_61e88af187 + t_e380408376;
-    let t_d6ada67523 = pre.h_52cd01874b * t_609dea5a76;
-    let t_e2117378a2 = pre.h_613b1e50b8 + t_d6ada67523;
-    let t_b45cd1e695 = pre.h_33c974064d * t_609dea5a76;
-    let t_3fa7505585 = pre.h_93ab0c2350 + t_b45cd1e695;
-    let t_ef0140bf8e = pre.h_3a24d33cd9 * t_609dea5a76;
-    let t_f20b6ff092 = pre.h_671e561bc4 + t_ef0140bf8e;
+    let t_3654fe2403 = pre.k_a767881846 * xi7;
+    let t_780cba736a = pre.k_a9ffbb0902 * xi8;
+    let t_0f1e8186d3 = t_3654fe2403 + t_780cba736a;
+    let t_10a19f7946 = t_0f1e8186d3 * xi8;
+    let t_66e91fae88 = xi7 * xi7;
+    let t_6c5557893b = pre.k_e68edf2d01 * t_66e91fae88;
+    let t_157881d4f6 = pre.k_982b201843 * xi6;
+    let t_270f5089e6 = pre.k_039788ec1d * xi5;
+    let t_344e7fb017 = pre.k_e5f03a8757 * xi7;
+    let t_632a0dd254 = pre.k_7e2311ae86 * xi8;
+    let t_4db924c77c = t_157881d4f6 + t_270f5089e6 + t_344e7fb017 + t_632a0dd254;
+    let t_8665e28c55 = t_4db924c77c * xi6;
+    let t_1a7b8fb50f = pre.k_13bc58a2d2 * xi5;
+    let t_69c1957760 = pre.k_c4cea7fbcd * xi8;
+    let t_736c9495d8 = pre.k_75d2ac732b * xi6;
+    let t_77bee13f63 = pre.k_580851470b * xi3;
+    let t_7f4805ff08 = pre.k_21989fa62a * xi4;
+    let t_838a84fbc0 = pre.k_a0e9a8c8a7 * xi7;
+    let t_e8769c8c3e = t_1a7b8fb50f + t_69c1957760 + t_736c9495d8 + t_77bee13f63
+        + t_7f4805ff08 + t_838a84fbc0;
+    let t_bc3fa13487 = t_e8769c8c3e * xi4;
+    let t_057147b615 = pre.k_b240d2420c * xi7;
+    let t_4e8b5a2155 = pre.k_22e161ab0f * xi8;
+    let t_5633851600 = pre.k_316c901042 * xi5;
+    let t_0c6e2d928a = t_057147b615 + t_4e8b5a2155 + t_5633851600;
+    let t_ec7d255094 = t_0c6e2d928a * xi5;
+    let t_03113e0bf1 = pre.k_9c58f905ed * xi3;
+    let t_0c414a8edf = pre.k_12847ecbcf * xi7;
+    let t_5801235322 = pre.k_725ce46926 * xi8;
+    let t_bc22443fc9 = pre.k_7d3446143a * xi6;
+    let t_fc31e217a7 = pre.k_85a77af39c * xi5;
+    let t_85558f8bad = t_03113e0bf1 + t_0c414a8edf + t_5801235322 + t_bc22443fc9
+        + t_fc31e217a7;
+    let t_fe51df6b04 = t_85558f8bad * xi3;
+    let t_d2f03c40a0 = pre.k_745805888e + t_10a19f7946 + t_6c5557893b + t_8665e28c55
+        + t_bc3fa13487 + t_ec7d255094 + t_fe51df6b04;
+    let t_abee880f03 = t_609dea5a76 * t_d2f03c40a0;
+    let t_527059e1c4 = pre.k_a198bde693 * xi7;
+    let t_915e61f6e1 = pre.k_4439aaec7f * xi5;
+    let t_b4501134d3 = pre.k_61a63ffe87 * xi4;
+    let t_cf56f14b55 = pre.k_6166cb24f0 * xi8;
+    let t_ddfb9885de = pre.k_321604639a * xi6;
+    let t_ee532705b3 = pre.k_0c1768a99f * xi3;
+    let t_b935c64680 = t_527059e1c4 + t_915e61f6e1 + t_b4501134d3 + t_cf56f14b55
+        + t_ddfb9885de + t_ee532705b3;
+    let t_b667273c9c = t_8693a5ec29 * t_b935c64680;
+    let t_39715cca44 = pre.k_3847a33c15 + t_214ef61eb6 + t_a4d3a9f356 + t_abee880f03
+        + t_b667273c9c;
+    let t_5f27e610e7 = pre.k_2d5eb40432 * t_609dea5a76;
+    let t_075a753aa0 = pre.k_e21cca2f87 * xi4;
+    let t_5e96aa17e5 = pre.k_06f02362a2 * xi5;
+    let t_a6379d2daf = pre.k_299f66ca0f * xi8;
+    let t_ca0c583a2d = pre.k_d9b1bc8802 * xi7;
+    let t_de787ea3fd = pre.k_0892c63a17 * xi3;
+    let t_f5cbe06d16 = pre.k_2aa0d3a6cc * xi6;
+    let t_cfa69086c9 = t_075a753aa0 + t_5e96aa17e5 + t_a6379d2daf + t_ca0c583a2d
+        + t_de787ea3fd + t_f5cbe06d16;
+    let t_d4ca8ab174 = t_8693a5ec29 * t_cfa69086c9;
+    let t_ad0a3323e1 = t_5f27e610e7 + t_d4ca8ab174;
+    let t_076be7dd07 = pre.k_b296a2bc2b * t_609dea5a76;
+    let t_24cfe5dcd1 = pre.k_b9fcaba7ae * xi7;
+    let t_4163af830d = pre.k_99615c03c8 * xi8;
+    let t_50b379e2d3 = pre.k_f99daf8d7b * xi5;
+    let t_6d46e933e1 = pre.k_7b9faf94cc * xi6;
+    let t_7d5c00c864 = pre.k_1cdaddf1cc * xi4;
+    let t_b5e5883a82 = pre.k_7a69981450 * xi3;
+    let t_8296b59c28 = t_24cfe5dcd1 + t_4163af830d + t_50b379e2d3 + t_6d46e933e1
+        + t_7d5c00c864 + t_b5e5883a82;
+    let t_b1d2ae26b8 = t_8296b59c28 * t_8693a5ec29;
+    let t_3ffcc63782 = t_076be7dd07 + t_b1d2ae26b8;
+    let t_58d0074af6 = pre.k_2817f065f3 * t_609dea5a76;
+    let t_36b3665324 = pre.k_3dfb670e81 * xi5;
+    let t_396ae20611 = pre.k_221485cb55 * xi7;
+    let t_7ae7df98cb = pre.k_0c7d854371 * xi3;
+    let t_c06bb5f0bc = pre.k_10180218d2 * xi6;
+    let t_cf3386daf8 = pre.k_63ec28d1d5 * xi8;
+    let t_d1b35f9997 = pre.k_63fd01cd5e * xi4;
+    let t_b8aacafe6a = t_36b3665324 + t_396ae20611 + t_7ae7df98cb + t_c06bb5f0bc
+        + t_cf3386daf8 + t_d1b35f9997;
+    let t_78d91e1be5 = t_8693a5ec29 * t_b8aacafe6a;
+    let t_bfbfc80879 = t_58d0074af6 + t_78d91e1be5;
+    let t_0c5ade0f40 = pre.k_a902aa8b71 * xi7;
+    let t_382383dd37 = pre.k_cc09066709 * xi8;
+    let t_5b3d1b3d30 = pre.k_f9c7cabaa5 * xi3;
+    let t_87a456c574 = pre.k_2d6bc517f6 * xi6;
+    let t_b1bdfd2f0b = pre.k_3bc381a5fe * xi4;
+    let t_c46eefe96e = pre.k_eb592f952c * xi5;
+    let t_ece3c3f28d = t_0c5ade0f40 + t_382383dd37 + t_5b3d1b3d30 + t_87a456c574
+        + t_b1bdfd2f0b + t_c46eefe96e;
+    let t_2da1835cb5 = t_8693a5ec29 * t_ece3c3f28d;
+    let t_7a0b4027be = pre.k_0febb2a049 * t_609dea5a76;
+    let t_d1cb5c61de = t_2da1835cb5 + t_7a0b4027be;
+    let t_18fc71b501 = pre.k_998a5a97aa * t_609dea5a76;
+    let t_55399913e0 = pre.k_865bd533b8 * xi3;
+    let t_6c23be5bf1 = pre.k_3265f343ed * xi4;
+    let t_7b7992d675 = pre.k_759f008893 * xi7;
+    let t_7def34a08c = pre.k_2f394b8534 * xi5;
+    let t_f792c89e6f = pre.k_4b58adf494 * xi8;
+    let t_f8a1f96ef8 = pre.k_40b5724bae * xi6;
+    let t_58218cf028 = t_55399913e0 + t_6c23be5bf1 + t_7b7992d675 + t_7def34a08c
+        + t_f792c89e6f + t_f8a1f96ef8;
+    let t_b9aace7b39 = t_58218cf028 * t_8693a5ec29;
+    let t_138e1d771e = t_18fc71b501 + t_b9aace7b39;
+    let t_1cf3108723 = pre.k_db497a5398 * t_609dea5a76;
+    let t_129af87bae = pre.k_dac6a99417 * xi6;
+    let t_2a1adf0c19 = pre.k_9ba1f30fd5 * xi5;
+    let t_80d3853816 = pre.k_d0443e0787 * xi4;
+    let t_b797253ccc = pre.k_c02ed2e4a1 * xi7;
+    let t_dbd85e06c9 = pre.k_9f7fc82d04 * xi8;
+    let t_f4322c7482 = pre.k_e022d58ed2 * xi3;
+    let t_c4fc131eb4 = t_129af87bae + t_2a1adf0c19 + t_80d3853816 + t_b797253ccc
+        + t_dbd85e06c9 + t_f4322c7482;
+    let t_dddc776785 = t_8693a5ec29 * t_c4fc131eb4;
+    let t_ef51f27a07 = t_1cf3108723 + t_dddc776785;
+    let t_c33438e4e4 = pre.k_af9bba298e * t_609dea5a76;
+    let t_02e5ab9386 = pre.k_86150b2d27 + t_c33438e4e4;
+    let t_43ee2af9c2 = pre.k_7209ef9df8 * t_609dea5a76;
+    let t_f2e8fc2d38 = pre.k_13c71064d3 + t_43ee2af9c2;
+    let t_0037ed5a81 = pre.k_516b8d4273 * t_609dea5a76;
+    let t_c5d510a398 = pre.k_4d5e9f9afa + t_0037ed5a81;
+    let t_219c6fa607 = pre.k_6472e3e397 * t_609dea5a76;
+    let t_57513feea3 = pre.k_ba6ae28fd5 + t_219c6fa607;
+    let t_41d1381088 = pre.k_de33f100e9 * t_609dea5a76;
+    let t_306367dd92 = pre.k_ddbcb90f58 + t_41d1381088;
+    let t_367c432fc3 = pre.k_c98b6ae829 * t_609dea5a76;
+    let t_2074edc850 = pre.k_cd4439ca3b + t_367c432fc3;
+    let t_5ee7c4510c = pre.k_6640df3c58 * t_609dea5a76;
+    let t_041912f6f2 = pre.k_cabe07458a + t_5ee7c4510c;
+    let t_66bd0e5da3 = pre.k_ba010f12ee * t_609dea5a76;
+    let t_66738408f6 = pre.k_a01b3df69d + t_66bd0e5da3;
+    let t_028f984f7f = pre.k_4f762597a4 * t_609dea5a76;
+    let t_34a57a05e3 = pre.k_2c5e9100df + t_028f984f7f;
+    let t_e1d8cbfb25 = pre.k_94d1ee38ce * t_609dea5a76;
+    let t_48a35dc824 = pre.k_5fc98cb69c + t_e1d8cbfb25;
+    let t_05982b0a3a = pre.k_687fe09c6c * t_609dea5a76;
+    let t_ceee50f69e = pre.k_bccf883640 + t_05982b0a3a;
+    let t_e87bbaf7c4 = pre.k_3a07797809 * t_609dea5a76;
+    let t_fff4458b03 = pre.k_e3652a825a + t_e87bbaf7c4;
+    let t_9603748521 = pre.k_f189ff523c * t_609dea5a76;
+    let t_bb4f163aa3 = pre.k_e7c4ddfc1e + t_9603748521;
+    let t_fa3a97980a = pre.k_5eee3e453d * t_609dea5a76;
+    let t_b4c79e614d = pre.k_0da0a1a61d + t_fa3a97980a;
+    let t_cc706a394c = pre.k_00338947e8 * t_609dea5a76;
+    let t_cfd6814ff9 = pre.k_05438272f4 + t_cc706a394c;
+    let t_9bdcad80f8 = pre.k_eb01aa29f1 * t_609dea5a76;
+    let t_43d8cc9bd9 = pre.k_77da37cabe + t_9bdcad80f8;
+    let t_1720a1a0dd = pre.k_4a8006fdb1 * t_609dea5a76;
+    let t_90eabfae5d = pre.k_8b270c08f0 + t_1720a1a0dd;
+    let t_aea89eb436 = pre.k_7bb1ad1473 * t_609dea5a76;
+    let t_2f8b64548b = pre.k_f0822f489b + t_aea89eb436;
+    let t_2ffadeeb9c = pre.k_16abd3e2e5 * t_609dea5a76;
+    let t_3791a51fb9 = pre.k_644571e96b + t_2ffadeeb9c;
+    let t_c34743d20d = pre.k_2850b3fdcb * t_609dea5a76;
+    let t_85aa357e8d = pre.k_90acce0a86 + t_c34743d20d;
+    let t_c2e5b4ca56 = pre.k_8504562786 * t_609dea5a76;
+    let t_a250f7a07d = pre.k_ebf83dcd43 + t_c2e5b4ca56;
     [
-        t_de9a2b62cd,
-        t_0214eb6304,
+        t_537896aff0,
+        t_faffb62b75,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_e84b2fc11e,
-        t_da124985d0,
-        t_baa304412d,
-        t_8caa8c42e6,
-        t_e73ae37676,
-        t_8f4ac9a7d5,
-        t_194f39912f,
-        t_34f14cc006,
-        t_de7d949bbc,
-        t_5d7e278193,
-        t_dc0f48dd2b,
-        t_3518ebbb23,
-        t_2f92bbdbb1,
-        t_fa3f313c1b,
-        t_8b7101ed4e,
-        t_cc38c5bfae,
-        t_52a6603d8a,
-        t_e31b7fcb7f,
-        t_e899f289e7,
-        t_e0c3d6ee1f,
-        t_a68d7adf4a,
-        t_bf08a26f6b,
-        t_42079ece63,
-        t_f822aa6a15,
-        t_eb3c2d1465,
-        t_e2117378a2,
-        t_3fa7505585,
-        t_f20b6ff092,
+        t_39715cca44,
+        t_ad0a3323e1,
+        t_3ffcc63782,
+        t_bfbfc80879,
+        t_d1cb5c61de,
+        t_138e1d771e,
+        t_ef51f27a07,
+        t_02e5ab9386,
+        t_f2e8fc2d38,
+        t_c5d510a398,
+        t_57513feea3,
+        t_306367dd92,
+        t_2074edc850,
+        t_041912f6f2,
+        t_66738408f6,
+        t_34a57a05e3,
+        t_48a35dc824,
+        t_ceee50f69e,
+        t_fff4458b03,
+        t_bb4f163aa3,
+        t_b4c79e614d,
+        t_cfd6814ff9,
+        t_43d8cc9bd9,
+        t_90eabfae5d,
+        t_2f8b64548b,
+        t_3791a51fb9,
+        t_85aa357e8d,
+        t_a250f7a07d,
     ]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
@@ -6569,7 +8204,7 @@ pub fn stiffness<T: Real>(
 ///- `34`: C[6][7]
 ///- `35`: C[7][7]
 ///
-///Total ops: 9 per call (198 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
+///Total ops: 10 per call (211 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
 #[inline(always)]
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
@@ -6579,51 +8214,52 @@ pub fn damping<T: Real>(
 ) -> [T; 36] {
     let contact_a = u[0];
     let contact_d = u[1];
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_6f3d61cdfe = pre.ground_damping * t_65b57353c6;
-    let t_58eaa1564d = contact_a * pre.h_e159fb2b95;
-    let t_fff08690a3 = contact_d * pre.h_2be218d080;
-    let t_b8b34a0d97 = t_58eaa1564d + t_fff08690a3;
-    let t_b8008b667d = contact_a * pre.h_4a8fc04e40;
-    let t_da57903c07 = contact_d * pre.h_b1dd140057;
-    let t_7ad80cfc58 = pre.h_8793907c2c + t_b8008b667d + t_da57903c07;
+    let t_8a7af43ff9 = contact_a * pre.k_dd61f9107f;
+    let t_aefe800ada = contact_d * pre.k_dd61fc107f;
+    let t_e4a7c3cc27 = t_8a7af43ff9 + t_aefe800ada;
+    let t_509f080e6c = contact_a * pre.k_26dd800c31;
+    let t_d8a8a61ef9 = contact_d * pre.k_26dd7d0c31;
+    let t_0d80b2c493 = t_509f080e6c + t_d8a8a61ef9;
+    let t_0f1732be74 = contact_d * pre.k_bab2667272;
+    let t_7cd8080af7 = contact_a * pre.k_bab26b7272;
+    let t_318044bebd = pre.k_a54c2fa192 + t_0f1732be74 + t_7cd8080af7;
     [
-        t_6f3d61cdfe,
-        t_b8b34a0d97,
+        t_e4a7c3cc27,
+        t_0d80b2c493,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_7ad80cfc58,
+        t_318044bebd,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.h_6d98f0aa6d,
-        pre.h_416944cdfb,
-        pre.h_f2ed32f91b,
-        pre.h_65ed78f8ac,
-        pre.h_f2ed32f91b,
-        pre.h_65ed78f8ac,
-        pre.h_e49c9ccdf4,
-        pre.h_a0b3d25de3,
-        pre.h_3e8dc1a406,
-        pre.h_a0b3d25de3,
-        pre.h_3e8dc1a406,
-        pre.h_9cfa994302,
-        pre.h_052e8da243,
-        pre.h_9cfa994302,
-        pre.h_052e8da243,
-        pre.h_d9c03e4a51,
-        pre.h_051d7498a5,
-        pre.h_20853048a0,
-        pre.h_73556ca58d,
-        pre.h_38d6af3859,
-        pre.h_7f8517dbd0,
+        pre.k_0c0f4a8fa2,
+        pre.k_03aef29aff,
+        pre.k_3385f2c4b6,
+        pre.k_691422cc40,
+        pre.k_0e6262b2f7,
+        pre.k_5fed8ab96f,
+        pre.k_8b0c54fb19,
+        pre.k_3a968516d6,
+        pre.k_6ba29d0cb2,
+        pre.k_9a421d24bf,
+        pre.k_681a0d1d38,
+        pre.k_fd2d014617,
+        pre.k_4b52294c8c,
+        pre.k_f63ef1569b,
+        pre.k_ffbb415ce9,
+        pre.k_3e4a3d2f16,
+        pre.k_142cd528b6,
+        pre.k_4538ed1e92,
+        pre.k_a911be875a,
+        pre.k_a4176692ba,
+        pre.k_8d243dcc3e,
     ]
 }
 ///The model's named outputs, then their time derivatives.
@@ -6638,7 +8274,7 @@ pub fn damping<T: Real>(
 ///- `6`: d/dt tip_deflection
 ///- `7`: d/dt tip_direction
 ///
-///Total ops: 29 per call (20 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
+///Total ops: 35 per call (21 hoisted to `Prepared::new`; 191 in the expression trees before elimination).
 #[inline(always)]
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
@@ -6662,37 +8298,41 @@ pub fn outputs<T: Real>(
     let dxi6 = v[5];
     let dxi7 = v[6];
     let dxi8 = v[7];
-    let t_638e9492c4 = pre.support_a * xi1;
-    let t_0611818731 = t_638e9492c4 + xi0;
-    let t_29ca90b203 = pre.support_d * xi1;
-    let t_f0a6c4b24b = t_29ca90b203 - xi0;
-    let t_b960503c0c = pre.h_aac3c974b0 * xi3;
-    let t_873a082b75 = xi5 + xi6 + xi7 + xi8;
-    let t_010d7d819a = pre.h_c8ffc152e7 * t_873a082b75;
-    let t_c39f31eea0 = pre.h_d1fb7d2da5 * xi3;
-    let t_f8ea9be909 = t_010d7d819a + t_c39f31eea0 + xi1;
-    let t_af2e50db8c = pre.h_3fbca03b1d * xi4;
-    let t_e2b3034190 = pre.h_2e81cc36e2 + t_af2e50db8c - t_f8ea9be909;
-    let t_0ccd3fa0bd = dxi1 * pre.support_a;
-    let t_ddc8945e76 = dxi0 + t_0ccd3fa0bd;
-    let t_0cc31ba0bd = dxi1 * pre.support_d;
-    let t_378e9e85d0 = t_0cc31ba0bd - dxi0;
-    let t_b33053c170 = dxi3 * pre.h_aac3c974b0;
-    let t_785b231d11 = dxi5 + dxi6 + dxi7 + dxi8;
-    let t_2f7de43b3c = pre.h_c8ffc152e7 * t_785b231d11;
-    let t_b882d19549 = dxi3 * pre.h_d1fb7d2da5;
-    let t_bc5925bce5 = dxi1 + t_2f7de43b3c + t_b882d19549;
-    let t_1e110f1694 = dxi4 * pre.h_3fbca03b1d;
-    let t_5c5be89d0f = t_1e110f1694 - t_bc5925bce5;
+    let t_1bd6c1cc6e = pre.k_f21c74fcf0 * xi1;
+    let t_44e6a57713 = t_1bd6c1cc6e - xi0;
+    let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
+    let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
+    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
+    let t_14203ccaeb = pre.k_152656c4a9 * xi3;
+    let t_91a908d791 = pre.k_15264fc4a9 * xi4;
+    let t_d0adfebcf5 = pre.k_152652c4a9 * xi7;
+    let t_de51d756bf = pre.k_152650c4a9 * xi5;
+    let t_e420415300 = pre.k_152651c4a9 * xi6;
+    let t_ffdbd659d8 = pre.k_15264bc4a9 * xi8;
+    let t_3fddce256e = pre.k_06c38d7605 + t_14203ccaeb + t_91a908d791 + t_d0adfebcf5
+        + t_de51d756bf + t_e420415300 + t_ffdbd659d8 - xi1;
+    let t_c091fc4382 = dxi1 * pre.k_0f801711b1;
+    let t_347bc1c425 = t_c091fc4382 - dxi0;
+    let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
+    let t_c2c063f1ed = t_18c0a6279b - dxi0;
+    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
+    let t_75296bd062 = dxi7 * pre.k_5c6da16916;
+    let t_89f53bdc9c = dxi6 * pre.k_5c6da26916;
+    let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
+    let t_d82fa25cf6 = dxi8 * pre.k_5c6da06916;
+    let t_e338251c5f = dxi5 * pre.k_5c6da36916;
+    let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
+    let t_02e54c1230 = t_75296bd062 + t_89f53bdc9c + t_8ae7be057f + t_d82fa25cf6
+        + t_e338251c5f + t_f0e10ea393 - dxi1;
     [
-        (-t_0611818731),
-        t_f0a6c4b24b,
-        t_b960503c0c,
-        t_e2b3034190,
-        (-t_ddc8945e76),
-        t_378e9e85d0,
-        t_b33053c170,
-        t_5c5be89d0f,
+        t_44e6a57713,
+        t_6ff3d09e8b,
+        t_b02eb4b50c,
+        t_3fddce256e,
+        t_347bc1c425,
+        t_c2c063f1ed,
+        t_7f65a6a36d,
+        t_02e54c1230,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.

@@ -123,7 +123,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("one_dof.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 31 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 20 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -137,67 +137,45 @@ pub struct Prepared<T> {
     ///A parameter.
     pub ramp_length: T,
     ///A hoisted value.
-    pub h_ea1fb527ac: T,
+    pub k_05f57a7dcb: T,
     ///A hoisted value.
-    pub h_450cfe02f3: T,
+    pub k_09fbddfa54: T,
     ///A hoisted value.
-    pub h_bcaa8d1793: T,
+    pub k_111d0601db: T,
     ///A hoisted value.
-    pub h_77234d8651: T,
+    pub k_11c8e2e53e: T,
     ///A hoisted value.
-    pub h_284f327837: T,
+    pub k_1da992942e: T,
     ///A hoisted value.
-    pub h_1cb4c1b5fe: T,
+    pub k_21599d2509: T,
     ///A hoisted value.
-    pub h_acf8d5fb92: T,
+    pub k_311f305dae: T,
     ///A hoisted value.
-    pub h_d9816c1ad0: T,
+    pub k_441ca38c72: T,
     ///A hoisted value.
-    pub h_b627014264: T,
+    pub k_5183c658dd: T,
     ///A hoisted value.
-    pub h_1209530266: T,
+    pub k_525321d786: T,
     ///A hoisted value.
-    pub h_4791548034: T,
+    pub k_61767e7a8e: T,
     ///A hoisted value.
-    pub h_1302a91397: T,
+    pub k_63007344cc: T,
     ///A hoisted value.
-    pub h_196ce4ef58: T,
+    pub k_709ff536ba: T,
     ///A hoisted value.
-    pub h_b930fb5774: T,
+    pub k_775d134138: T,
     ///A hoisted value.
-    pub h_421481165e: T,
+    pub k_7787bcd631: T,
     ///A hoisted value.
-    pub h_5a5cd4708f: T,
+    pub k_c6c73488fb: T,
     ///A hoisted value.
-    pub h_25a4ea8183: T,
+    pub k_ccd3d96822: T,
     ///A hoisted value.
-    pub h_45da2a0149: T,
+    pub k_e1647b9471: T,
     ///A hoisted value.
-    pub h_2d3d05f557: T,
+    pub k_e64d8f856c: T,
     ///A hoisted value.
-    pub h_8bf40ec0e4: T,
-    ///A hoisted value.
-    pub h_bea4b19174: T,
-    ///A hoisted value.
-    pub h_346327df83: T,
-    ///A hoisted value.
-    pub h_08858cae6a: T,
-    ///A hoisted value.
-    pub h_53020e0442: T,
-    ///A hoisted value.
-    pub h_5c2e50e701: T,
-    ///A hoisted value.
-    pub h_666aac9971: T,
-    ///A hoisted value.
-    pub h_6aff0bb25d: T,
-    ///A hoisted value.
-    pub h_8fb6ca8bcf: T,
-    ///A hoisted value.
-    pub h_9228403d66: T,
-    ///A hoisted value.
-    pub h_c6ac97fac9: T,
-    ///A hoisted value.
-    pub h_fcc68df7f1: T,
+    pub k_e6e121c9b9: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -207,75 +185,82 @@ impl<T: Real> Prepared<T> {
         let friction = p[2];
         let elevation_deg = p[3];
         let ramp_length = p[4];
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
-        let h_450cfe02f3 = h_ea1fb527ac.cos();
+        let k_05f57a7dcb = rocket_mass;
+        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
+        let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
+        let h_7efd908110 = h_d4dff94e2b.sin();
         let h_bcaa8d1793 = gravity * rocket_mass;
-        let h_77234d8651 = h_450cfe02f3 * h_bcaa8d1793;
-        let h_284f327837 = h_450cfe02f3 * h_450cfe02f3;
-        let h_1cb4c1b5fe = h_ea1fb527ac.sin();
-        let h_acf8d5fb92 = h_1cb4c1b5fe * h_1cb4c1b5fe;
-        let h_d9816c1ad0 = h_284f327837 + h_acf8d5fb92;
-        let h_b627014264 = h_77234d8651 * h_d9816c1ad0;
-        let h_1209530266 = -(h_b627014264);
-        let h_4791548034 = T::c(3.141592653589793) * h_77234d8651;
-        let h_1302a91397 = T::c(-0.005555555555555556) * h_4791548034;
-        let h_196ce4ef58 = friction * h_284f327837;
-        let h_b930fb5774 = friction * h_acf8d5fb92;
-        let h_421481165e = h_196ce4ef58 + h_b930fb5774;
-        let h_5a5cd4708f = h_421481165e * h_450cfe02f3;
-        let h_25a4ea8183 = h_5a5cd4708f * h_bcaa8d1793;
-        let h_45da2a0149 = h_1cb4c1b5fe * rocket_mass;
-        let h_2d3d05f557 = h_1cb4c1b5fe * h_acf8d5fb92;
-        let h_8bf40ec0e4 = friction * h_2d3d05f557;
-        let h_bea4b19174 = h_196ce4ef58 * h_1cb4c1b5fe;
-        let h_346327df83 = h_8bf40ec0e4 + h_bea4b19174;
-        let h_08858cae6a = T::c(3.141592653589793) * h_346327df83 * h_bcaa8d1793;
-        let h_53020e0442 = T::c(0.005555555555555556) * h_08858cae6a;
-        let h_5c2e50e701 = h_5a5cd4708f * rocket_mass;
-        let h_666aac9971 = h_1cb4c1b5fe * h_bcaa8d1793;
-        let h_6aff0bb25d = gravity * h_5a5cd4708f;
-        let h_8fb6ca8bcf = gravity * h_1cb4c1b5fe;
-        let h_9228403d66 = -(h_25a4ea8183);
-        let h_c6ac97fac9 = -(h_450cfe02f3);
+        let h_f4282b838e = h_7efd908110 * h_bcaa8d1793;
+        let k_09fbddfa54 = h_f4282b838e;
+        let h_1694bc4c6a = h_d4dff94e2b.cos();
+        let h_0a4a559082 = T::c(3.141592653589793) * T::c(-0.005555555555555556)
+            * h_1694bc4c6a * h_bcaa8d1793;
+        let k_111d0601db = h_0a4a559082;
+        let h_89725b5852 = -(h_1694bc4c6a);
+        let k_11c8e2e53e = h_89725b5852;
+        let k_1da992942e = h_7efd908110;
+        let h_45ef0f4217 = -(h_7efd908110);
+        let h_a0e3f83f73 = gravity * h_45ef0f4217;
+        let k_21599d2509 = h_a0e3f83f73;
+        let h_8d6de778f9 = h_1694bc4c6a * h_1694bc4c6a;
+        let h_4a124e4874 = friction * h_8d6de778f9;
+        let h_057c7def41 = h_7efd908110 * h_7efd908110;
+        let h_4d1e897fdf = friction * h_057c7def41;
+        let h_32e985c3d1 = h_4a124e4874 + h_4d1e897fdf;
+        let h_988cbb9974 = h_32e985c3d1 * h_89725b5852;
+        let h_f0c2b97129 = h_988cbb9974 * h_bcaa8d1793;
+        let k_311f305dae = h_f0c2b97129;
+        let h_635194efcc = h_988cbb9974 * rocket_mass;
+        let k_441ca38c72 = h_635194efcc;
+        let k_5183c658dd = h_f4282b838e;
+        let h_8bfc62fc9a = gravity * h_988cbb9974;
+        let k_525321d786 = h_8bfc62fc9a;
+        let k_61767e7a8e = h_89725b5852;
+        let h_69e0044d7d = h_45ef0f4217 * rocket_mass;
+        let k_63007344cc = h_69e0044d7d;
+        let k_709ff536ba = h_7efd908110;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
+        let k_775d134138 = h_fcc68df7f1;
+        let h_c5e179f3fe = h_057c7def41 + h_8d6de778f9;
+        let h_06b220386c = h_89725b5852 * h_bcaa8d1793 * h_c5e179f3fe;
+        let k_7787bcd631 = h_06b220386c;
+        let k_c6c73488fb = h_f0c2b97129;
+        let k_ccd3d96822 = h_fcc68df7f1;
+        let k_e1647b9471 = h_f0c2b97129;
+        let h_48139afd73 = h_4a124e4874 * h_7efd908110;
+        let h_0e078852ee = h_057c7def41 * h_7efd908110;
+        let h_be74e2e8f2 = friction * h_0e078852ee;
+        let h_f569ae1f19 = h_48139afd73 + h_be74e2e8f2;
+        let h_b164a85281 = h_5249c27cc6 * h_bcaa8d1793 * h_f569ae1f19;
+        let k_e64d8f856c = h_b164a85281;
+        let h_66ee136ea3 = h_45ef0f4217 * h_bcaa8d1793;
+        let k_e6e121c9b9 = h_66ee136ea3;
         Prepared {
             gravity,
             rocket_mass,
             friction,
             elevation_deg,
             ramp_length,
-            h_ea1fb527ac,
-            h_450cfe02f3,
-            h_bcaa8d1793,
-            h_77234d8651,
-            h_284f327837,
-            h_1cb4c1b5fe,
-            h_acf8d5fb92,
-            h_d9816c1ad0,
-            h_b627014264,
-            h_1209530266,
-            h_4791548034,
-            h_1302a91397,
-            h_196ce4ef58,
-            h_b930fb5774,
-            h_421481165e,
-            h_5a5cd4708f,
-            h_25a4ea8183,
-            h_45da2a0149,
-            h_2d3d05f557,
-            h_8bf40ec0e4,
-            h_bea4b19174,
-            h_346327df83,
-            h_08858cae6a,
-            h_53020e0442,
-            h_5c2e50e701,
-            h_666aac9971,
-            h_6aff0bb25d,
-            h_8fb6ca8bcf,
-            h_9228403d66,
-            h_c6ac97fac9,
-            h_fcc68df7f1,
+            k_05f57a7dcb,
+            k_09fbddfa54,
+            k_111d0601db,
+            k_11c8e2e53e,
+            k_1da992942e,
+            k_21599d2509,
+            k_311f305dae,
+            k_441ca38c72,
+            k_5183c658dd,
+            k_525321d786,
+            k_61767e7a8e,
+            k_63007344cc,
+            k_709ff536ba,
+            k_775d134138,
+            k_7787bcd631,
+            k_c6c73488fb,
+            k_ccd3d96822,
+            k_e1647b9471,
+            k_e64d8f856c,
+            k_e6e121c9b9,
         }
     }
 }
@@ -285,7 +270,7 @@ impl<T: Real> Prepared<T> {
 ///- `0`: M[0][0] (row xi2, column xi2)
 ///- `1`: f[0] (equation of xi2)
 ///
-///Total ops: 3 per call (13 hoisted to `Prepared::new`; 31 in the expression trees before elimination).
+///Total ops: 3 per call (15 hoisted to `Prepared::new`; 31 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -295,10 +280,9 @@ pub fn dynamics<T: Real>(
 ) -> [T; 2] {
     let thrust = u[0];
     let sliding = u[1];
-    let t_263292dcfb = pre.h_25a4ea8183 * sliding;
-    let t_f024b8e2e0 = pre.h_666aac9971 + t_263292dcfb;
-    let t_0b8be447bb = thrust - t_f024b8e2e0;
-    [pre.rocket_mass, t_0b8be447bb]
+    let t_ee89666651 = pre.k_c6c73488fb * sliding;
+    let t_948d2d1258 = pre.k_e6e121c9b9 + t_ee89666651 + thrust;
+    [pre.k_05f57a7dcb, t_948d2d1258]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
 ///
@@ -318,9 +302,9 @@ pub fn energies<T: Real>(
     let xi2 = q[0];
     let dxi2 = v[0];
     let t_cf5445d804 = dxi2 * dxi2;
-    let t_22fc2a802e = pre.h_fcc68df7f1 * t_cf5445d804;
-    let t_1da1bac639 = pre.h_666aac9971 * xi2;
-    [t_22fc2a802e, t_1da1bac639, T::c(0.0)]
+    let t_fac4800fe5 = pre.k_ccd3d96822 * t_cf5445d804;
+    let t_8996c32b83 = pre.k_5183c658dd * xi2;
+    [t_fac4800fe5, t_8996c32b83, T::c(0.0)]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -334,9 +318,9 @@ pub fn terms<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; NU]) ->
     let xi2 = q[0];
     let dxi2 = v[0];
     let t_cf5445d804 = dxi2 * dxi2;
-    let t_22fc2a802e = pre.h_fcc68df7f1 * t_cf5445d804;
-    let t_1da1bac639 = pre.h_666aac9971 * xi2;
-    [t_22fc2a802e, t_1da1bac639]
+    let t_074c290f08 = pre.k_775d134138 * t_cf5445d804;
+    let t_678f8c7626 = pre.k_09fbddfa54 * xi2;
+    [t_074c290f08, t_678f8c7626]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
 ///
@@ -353,9 +337,9 @@ pub fn forces<T: Real>(
 ) -> [T; 1] {
     let thrust = u[0];
     let sliding = u[1];
-    let t_5515723563 = pre.h_9228403d66 * sliding;
-    let t_bc8b1f0595 = t_5515723563 + thrust;
-    [t_bc8b1f0595]
+    let t_01caa04ab0 = pre.k_311f305dae * sliding;
+    let t_e379d46e01 = t_01caa04ab0 + thrust;
+    [t_e379d46e01]
 }
 ///K = d2V/dq dq (upper triangle): Newton's matrix for the static state, and the stiffness of the modes.
 ///
@@ -405,11 +389,11 @@ pub fn outputs<T: Real>(
 ) -> [T; 4] {
     let xi2 = q[0];
     let dxi2 = v[0];
-    let t_460029fddf = pre.h_c6ac97fac9 * xi2;
-    let t_610480caa4 = pre.h_1cb4c1b5fe * xi2;
-    let t_857c5633e6 = dxi2 * pre.h_c6ac97fac9;
-    let t_ae77544b78 = dxi2 * pre.h_1cb4c1b5fe;
-    [t_460029fddf, t_610480caa4, t_857c5633e6, t_ae77544b78]
+    let t_42d70d244f = pre.k_61767e7a8e * xi2;
+    let t_a2161579f7 = pre.k_1da992942e * xi2;
+    let t_8c974795be = dxi2 * pre.k_11c8e2e53e;
+    let t_adaae08388 = dxi2 * pre.k_709ff536ba;
+    [t_42d70d244f, t_a2161579f7, t_8c974795be, t_adaae08388]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
@@ -443,7 +427,7 @@ pub fn input_jacobian<T: Real>(
     u: &[T; NU],
     a: &[T; N],
 ) -> [T; 2] {
-    [T::c(1.0), pre.h_9228403d66]
+    [T::c(1.0), pre.k_e1647b9471]
 }
 ///dr/dp (row-major: equation, parameter) of the residual r = f - M a.
 ///
@@ -454,7 +438,7 @@ pub fn input_jacobian<T: Real>(
 ///- `3`: dr[0]/delevation_deg
 ///- `4`: dr[0]/dramp_length
 ///
-///Total ops: 8 per call (28 hoisted to `Prepared::new`; 106 in the expression trees before elimination).
+///Total ops: 8 per call (29 hoisted to `Prepared::new`; 106 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -465,14 +449,14 @@ pub fn parameter_jacobian<T: Real>(
 ) -> [T; 5] {
     let sliding = u[1];
     let a0 = a[0];
-    let t_27d33f7cae = pre.h_5c2e50e701 * sliding;
-    let t_47a5429a03 = pre.h_45da2a0149 + t_27d33f7cae;
-    let t_3cbc93769c = pre.h_6aff0bb25d * sliding;
-    let t_2d2c34769b = a0 + pre.h_8fb6ca8bcf + t_3cbc93769c;
-    let t_959f3eec7e = pre.h_1209530266 * sliding;
-    let t_000dc17c23 = pre.h_53020e0442 * sliding;
-    let t_a0e8b769ba = pre.h_1302a91397 + t_000dc17c23;
-    [(-t_47a5429a03), (-t_2d2c34769b), t_959f3eec7e, t_a0e8b769ba, T::c(0.0)]
+    let t_a0df693305 = pre.k_441ca38c72 * sliding;
+    let t_909eba8f1d = pre.k_63007344cc + t_a0df693305;
+    let t_fb8a9541ea = pre.k_525321d786 * sliding;
+    let t_2b022300d6 = pre.k_21599d2509 + t_fb8a9541ea - a0;
+    let t_3df8374451 = pre.k_7787bcd631 * sliding;
+    let t_ae39fc0075 = pre.k_e64d8f856c * sliding;
+    let t_f535f9e61a = pre.k_111d0601db + t_ae39fc0075;
+    [t_909eba8f1d, t_2b022300d6, t_3df8374451, t_f535f9e61a, T::c(0.0)]
 }
 ///The derived defaults, in the order of the derived parameters.
 ///

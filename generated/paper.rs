@@ -464,7 +464,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("paper.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 548 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1528 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -518,1101 +518,3061 @@ pub struct Prepared<T> {
     ///A parameter.
     pub ramp_rotary_inertia: T,
     ///A hoisted value.
-    pub h_a272403f70: T,
-    ///A hoisted value.
-    pub h_b5671880b7: T,
-    ///A hoisted value.
-    pub h_48456cd35e: T,
-    ///A hoisted value.
-    pub h_77c8e3be9f: T,
-    ///A hoisted value.
-    pub h_7b8d99f1a3: T,
-    ///A hoisted value.
-    pub h_8848f41800: T,
-    ///A hoisted value.
-    pub h_bb9fa26f7c: T,
-    ///A hoisted value.
-    pub h_adf94cd3c4: T,
-    ///A hoisted value.
-    pub h_158423fc7e: T,
-    ///A hoisted value.
-    pub h_bcaa8d1793: T,
-    ///A hoisted value.
-    pub h_5550888ce0: T,
-    ///A hoisted value.
-    pub h_005df187a1: T,
-    ///A hoisted value.
-    pub h_0cff2d90ec: T,
-    ///A hoisted value.
-    pub h_3d4163b9a1: T,
-    ///A hoisted value.
-    pub h_af65d6e2f2: T,
-    ///A hoisted value.
-    pub h_6a512a8187: T,
-    ///A hoisted value.
-    pub h_23c00a2b54: T,
-    ///A hoisted value.
-    pub h_9ffefc4aa0: T,
-    ///A hoisted value.
-    pub h_139461169d: T,
-    ///A hoisted value.
-    pub h_e50bf6c17f: T,
-    ///A hoisted value.
-    pub h_78c65c81b0: T,
-    ///A hoisted value.
-    pub h_f31b3b32e6: T,
-    ///A hoisted value.
-    pub h_482f7a490d: T,
-    ///A hoisted value.
-    pub h_101f8703e6: T,
-    ///A hoisted value.
-    pub h_4d994c1514: T,
-    ///A hoisted value.
-    pub h_0258961ef0: T,
-    ///A hoisted value.
-    pub h_2127c3e197: T,
-    ///A hoisted value.
-    pub h_964efbff0e: T,
-    ///A hoisted value.
-    pub h_dcc9016816: T,
-    ///A hoisted value.
-    pub h_80da4a5b07: T,
-    ///A hoisted value.
-    pub h_d011143204: T,
-    ///A hoisted value.
-    pub h_538bb06b8c: T,
-    ///A hoisted value.
-    pub h_69536b1aa7: T,
-    ///A hoisted value.
-    pub h_697d0bd67a: T,
-    ///A hoisted value.
-    pub h_7105dc2507: T,
-    ///A hoisted value.
-    pub h_d9e5ff2a54: T,
-    ///A hoisted value.
-    pub h_ecdd84df09: T,
-    ///A hoisted value.
-    pub h_21b097203a: T,
-    ///A hoisted value.
-    pub h_a862679693: T,
-    ///A hoisted value.
-    pub h_e222eb197f: T,
-    ///A hoisted value.
-    pub h_6fe3062dde: T,
-    ///A hoisted value.
-    pub h_87d2343fff: T,
-    ///A hoisted value.
-    pub h_19422548fd: T,
-    ///A hoisted value.
-    pub h_1227f97241: T,
-    ///A hoisted value.
-    pub h_13337a5a99: T,
-    ///A hoisted value.
-    pub h_15f1b6f77b: T,
-    ///A hoisted value.
-    pub h_43138696bd: T,
-    ///A hoisted value.
-    pub h_42bba4ea6d: T,
-    ///A hoisted value.
-    pub h_199e761799: T,
-    ///A hoisted value.
-    pub h_25f4049133: T,
-    ///A hoisted value.
-    pub h_5175444006: T,
-    ///A hoisted value.
-    pub h_42551de1e4: T,
-    ///A hoisted value.
-    pub h_018f909414: T,
-    ///A hoisted value.
-    pub h_026a2f59c6: T,
-    ///A hoisted value.
-    pub h_d16e7331ff: T,
-    ///A hoisted value.
-    pub h_5c10294a04: T,
-    ///A hoisted value.
-    pub h_f736ab07f8: T,
-    ///A hoisted value.
-    pub h_a33ce4d970: T,
-    ///A hoisted value.
-    pub h_03b4282459: T,
-    ///A hoisted value.
-    pub h_50ff316469: T,
-    ///A hoisted value.
-    pub h_eaf8259476: T,
-    ///A hoisted value.
-    pub h_4cf4058622: T,
-    ///A hoisted value.
-    pub h_03ea6ac355: T,
-    ///A hoisted value.
-    pub h_3aca476933: T,
-    ///A hoisted value.
-    pub h_044f432065: T,
-    ///A hoisted value.
-    pub h_21b536a3ca: T,
-    ///A hoisted value.
-    pub h_7b5538fcbf: T,
-    ///A hoisted value.
-    pub h_058ed069f4: T,
-    ///A hoisted value.
-    pub h_2de9b37488: T,
-    ///A hoisted value.
-    pub h_0e85d8a8f7: T,
-    ///A hoisted value.
-    pub h_5a044d0e8f: T,
-    ///A hoisted value.
-    pub h_059a2b81fb: T,
-    ///A hoisted value.
-    pub h_cc670909f4: T,
-    ///A hoisted value.
-    pub h_aff26445dd: T,
-    ///A hoisted value.
-    pub h_45010117f5: T,
-    ///A hoisted value.
-    pub h_05d498ce67: T,
-    ///A hoisted value.
-    pub h_05d64175ff: T,
-    ///A hoisted value.
-    pub h_06176c3fc3: T,
-    ///A hoisted value.
-    pub h_48ab3cb21b: T,
-    ///A hoisted value.
-    pub h_0820b47325: T,
-    ///A hoisted value.
-    pub h_9b7470c96f: T,
-    ///A hoisted value.
-    pub h_09cf03680c: T,
-    ///A hoisted value.
-    pub h_c959d782ab: T,
-    ///A hoisted value.
-    pub h_11cb596f6f: T,
-    ///A hoisted value.
-    pub h_c3dec62c44: T,
-    ///A hoisted value.
-    pub h_7db5a15585: T,
-    ///A hoisted value.
-    pub h_3c8f210c7c: T,
-    ///A hoisted value.
-    pub h_0aa758b949: T,
-    ///A hoisted value.
-    pub h_0aad632840: T,
-    ///A hoisted value.
-    pub h_0ab7e72840: T,
-    ///A hoisted value.
-    pub h_9a7f2a1aca: T,
-    ///A hoisted value.
-    pub h_0b11dfcc6e: T,
-    ///A hoisted value.
-    pub h_0b15cdd8e5: T,
-    ///A hoisted value.
-    pub h_0b22b51638: T,
-    ///A hoisted value.
-    pub h_0b5647693e: T,
-    ///A hoisted value.
-    pub h_0b606b693e: T,
-    ///A hoisted value.
-    pub h_ec51114d9e: T,
-    ///A hoisted value.
-    pub h_0d8474fff6: T,
-    ///A hoisted value.
-    pub h_0dd4c0fccc: T,
-    ///A hoisted value.
-    pub h_e440db9e8a: T,
-    ///A hoisted value.
-    pub h_b2558184c8: T,
-    ///A hoisted value.
-    pub h_0ec3b54a48: T,
-    ///A hoisted value.
-    pub h_10b70b4f9c: T,
-    ///A hoisted value.
-    pub h_11e022e735: T,
-    ///A hoisted value.
-    pub h_15baeaf1c7: T,
-    ///A hoisted value.
-    pub h_50f153c6d9: T,
-    ///A hoisted value.
-    pub h_82608730dc: T,
-    ///A hoisted value.
-    pub h_1220e4cc29: T,
-    ///A hoisted value.
-    pub h_1236f3a8e2: T,
-    ///A hoisted value.
-    pub h_77c7027acc: T,
-    ///A hoisted value.
-    pub h_130d0bbd52: T,
-    ///A hoisted value.
-    pub h_3c885c096b: T,
-    ///A hoisted value.
-    pub h_9bafe113a0: T,
-    ///A hoisted value.
-    pub h_158974b670: T,
-    ///A hoisted value.
-    pub h_c57cd3ecdd: T,
-    ///A hoisted value.
-    pub h_50130d72b9: T,
-    ///A hoisted value.
-    pub h_f14d3853ae: T,
-    ///A hoisted value.
-    pub h_b9546f6a5f: T,
-    ///A hoisted value.
-    pub h_2e834f29ec: T,
-    ///A hoisted value.
-    pub h_54b991812a: T,
-    ///A hoisted value.
-    pub h_f8dd5244d6: T,
-    ///A hoisted value.
-    pub h_18f7a45767: T,
-    ///A hoisted value.
-    pub h_7a402b5b5c: T,
-    ///A hoisted value.
-    pub h_812ea82cd7: T,
-    ///A hoisted value.
-    pub h_a2d42e691b: T,
-    ///A hoisted value.
-    pub h_e72ce16905: T,
-    ///A hoisted value.
-    pub h_9038576ebb: T,
-    ///A hoisted value.
-    pub h_c810be47a5: T,
-    ///A hoisted value.
-    pub h_db3767da4b: T,
-    ///A hoisted value.
-    pub h_171a5e6aea: T,
-    ///A hoisted value.
-    pub h_c61d262ca8: T,
-    ///A hoisted value.
-    pub h_1813a8afb6: T,
-    ///A hoisted value.
-    pub h_30681fcf3b: T,
-    ///A hoisted value.
-    pub h_bcc8492336: T,
-    ///A hoisted value.
-    pub h_183f00a911: T,
-    ///A hoisted value.
-    pub h_e11df2b39a: T,
-    ///A hoisted value.
-    pub h_190db0cb92: T,
-    ///A hoisted value.
-    pub h_19ae0261b7: T,
-    ///A hoisted value.
-    pub h_1a3d66ffaa: T,
-    ///A hoisted value.
-    pub h_1a9a2df925: T,
-    ///A hoisted value.
-    pub h_14b7c2d2f9: T,
-    ///A hoisted value.
-    pub h_dec961d676: T,
-    ///A hoisted value.
-    pub h_1dfac1b02c: T,
-    ///A hoisted value.
-    pub h_1fa9e7c0b5: T,
-    ///A hoisted value.
-    pub h_966d7a9873: T,
-    ///A hoisted value.
-    pub h_203ff57a59: T,
-    ///A hoisted value.
-    pub h_234a43fba8: T,
-    ///A hoisted value.
-    pub h_253982a8f0: T,
-    ///A hoisted value.
-    pub h_25f317680f: T,
-    ///A hoisted value.
-    pub h_757b781cd7: T,
-    ///A hoisted value.
-    pub h_2738090a83: T,
-    ///A hoisted value.
-    pub h_a57b1d3a1a: T,
-    ///A hoisted value.
-    pub h_540112d6d4: T,
-    ///A hoisted value.
-    pub h_27be232e66: T,
-    ///A hoisted value.
-    pub h_02e55d5bc1: T,
-    ///A hoisted value.
-    pub h_97ed1c708f: T,
-    ///A hoisted value.
-    pub h_a9675d2eb4: T,
-    ///A hoisted value.
-    pub h_5a58d6506a: T,
-    ///A hoisted value.
-    pub h_106a37ce01: T,
-    ///A hoisted value.
-    pub h_e5dce690ee: T,
-    ///A hoisted value.
-    pub h_1e5cfd08b6: T,
-    ///A hoisted value.
-    pub h_ff61352f40: T,
-    ///A hoisted value.
-    pub h_5a7a83cdb1: T,
-    ///A hoisted value.
-    pub h_174fbcb098: T,
-    ///A hoisted value.
-    pub h_b0bb39ca64: T,
-    ///A hoisted value.
-    pub h_e019385a86: T,
-    ///A hoisted value.
-    pub h_96c0743785: T,
-    ///A hoisted value.
-    pub h_1fee1cc90a: T,
-    ///A hoisted value.
-    pub h_bbc95514b2: T,
-    ///A hoisted value.
-    pub h_97aa5f92e8: T,
-    ///A hoisted value.
-    pub h_a01bf31dfc: T,
-    ///A hoisted value.
-    pub h_8ebc1332a4: T,
-    ///A hoisted value.
-    pub h_8ec3c8118f: T,
-    ///A hoisted value.
-    pub h_2947a368ca: T,
-    ///A hoisted value.
-    pub h_569a879325: T,
-    ///A hoisted value.
-    pub h_342c90bcd4: T,
-    ///A hoisted value.
-    pub h_83acf5d989: T,
-    ///A hoisted value.
-    pub h_b3275f8a9b: T,
-    ///A hoisted value.
-    pub h_51d96e6a46: T,
-    ///A hoisted value.
-    pub h_5c76d4e2f5: T,
-    ///A hoisted value.
-    pub h_9b1cc43ffa: T,
-    ///A hoisted value.
-    pub h_2a0c9a8dec: T,
-    ///A hoisted value.
-    pub h_2b0ac972bd: T,
-    ///A hoisted value.
-    pub h_dd98c53862: T,
-    ///A hoisted value.
-    pub h_f97ec30195: T,
-    ///A hoisted value.
-    pub h_d55097e327: T,
-    ///A hoisted value.
-    pub h_8ebce7ecc8: T,
-    ///A hoisted value.
-    pub h_55c67ee7a7: T,
-    ///A hoisted value.
-    pub h_75da81431b: T,
-    ///A hoisted value.
-    pub h_ca355debad: T,
-    ///A hoisted value.
-    pub h_42f2602eec: T,
-    ///A hoisted value.
-    pub h_5971121d5f: T,
-    ///A hoisted value.
-    pub h_5ec9703597: T,
-    ///A hoisted value.
-    pub h_d74796b8a0: T,
-    ///A hoisted value.
-    pub h_2c05ffdd02: T,
-    ///A hoisted value.
-    pub h_2c61410569: T,
-    ///A hoisted value.
-    pub h_c3a3ab7bb5: T,
-    ///A hoisted value.
-    pub h_2d77c66734: T,
-    ///A hoisted value.
-    pub h_2e53a10d47: T,
-    ///A hoisted value.
-    pub h_6f7c5d0550: T,
-    ///A hoisted value.
-    pub h_2e81cc36e2: T,
-    ///A hoisted value.
-    pub h_2ed083a11a: T,
-    ///A hoisted value.
-    pub h_2ed7dc2bd5: T,
-    ///A hoisted value.
-    pub h_2edeb82bd5: T,
-    ///A hoisted value.
-    pub h_4834add02d: T,
-    ///A hoisted value.
-    pub h_2f1b3ad428: T,
-    ///A hoisted value.
-    pub h_b948fde516: T,
-    ///A hoisted value.
-    pub h_2d364cc38d: T,
-    ///A hoisted value.
-    pub h_17550e1ec5: T,
-    ///A hoisted value.
-    pub h_2fc5c63695: T,
-    ///A hoisted value.
-    pub h_bc7302f8c7: T,
-    ///A hoisted value.
-    pub h_69d3465531: T,
-    ///A hoisted value.
-    pub h_333424e6dd: T,
-    ///A hoisted value.
-    pub h_34b86f9d60: T,
-    ///A hoisted value.
-    pub h_36281abd82: T,
-    ///A hoisted value.
-    pub h_b425e71853: T,
-    ///A hoisted value.
-    pub h_f9c3474ab2: T,
-    ///A hoisted value.
-    pub h_36374e72ea: T,
-    ///A hoisted value.
-    pub h_379e973181: T,
-    ///A hoisted value.
-    pub h_39dc285618: T,
-    ///A hoisted value.
-    pub h_39e2b45618: T,
-    ///A hoisted value.
-    pub h_a832bcb640: T,
-    ///A hoisted value.
-    pub h_3a948d57e6: T,
-    ///A hoisted value.
-    pub h_3ad1436933: T,
-    ///A hoisted value.
-    pub h_3c95cb8d79: T,
-    ///A hoisted value.
-    pub h_3d9ded0c16: T,
-    ///A hoisted value.
-    pub h_3e43adc912: T,
-    ///A hoisted value.
-    pub h_ee12c7eebc: T,
-    ///A hoisted value.
-    pub h_3fa7c1e54f: T,
-    ///A hoisted value.
-    pub h_fc69cb6b99: T,
-    ///A hoisted value.
-    pub h_b72df08c1d: T,
-    ///A hoisted value.
-    pub h_41202989af: T,
-    ///A hoisted value.
-    pub h_179ba4a80d: T,
-    ///A hoisted value.
-    pub h_67a2e3c2bf: T,
-    ///A hoisted value.
-    pub h_d87284bf04: T,
-    ///A hoisted value.
-    pub h_1e8cf0fbfe: T,
-    ///A hoisted value.
-    pub h_612ba13bbd: T,
-    ///A hoisted value.
-    pub h_e3d3bf6f0a: T,
-    ///A hoisted value.
-    pub h_41f6659a10: T,
-    ///A hoisted value.
-    pub h_69cc6a5531: T,
-    ///A hoisted value.
-    pub h_4201cd5314: T,
-    ///A hoisted value.
-    pub h_566d619056: T,
-    ///A hoisted value.
-    pub h_095c9132f5: T,
-    ///A hoisted value.
-    pub h_42f9a0ca1a: T,
-    ///A hoisted value.
-    pub h_b49d10caba: T,
-    ///A hoisted value.
-    pub h_21db90f31f: T,
-    ///A hoisted value.
-    pub h_00bf8a0fb8: T,
-    ///A hoisted value.
-    pub h_331dda0d7b: T,
-    ///A hoisted value.
-    pub h_dd1967bdce: T,
-    ///A hoisted value.
-    pub h_7dc71f099e: T,
-    ///A hoisted value.
-    pub h_a46c279bd9: T,
-    ///A hoisted value.
-    pub h_adbbfed1d1: T,
-    ///A hoisted value.
-    pub h_9b5d8bb453: T,
-    ///A hoisted value.
-    pub h_ecff3163a3: T,
-    ///A hoisted value.
-    pub h_ca3f35ccda: T,
-    ///A hoisted value.
-    pub h_6ebbc2e7ba: T,
-    ///A hoisted value.
-    pub h_589473e8c1: T,
-    ///A hoisted value.
-    pub h_f73a476528: T,
-    ///A hoisted value.
-    pub h_b1efecf346: T,
-    ///A hoisted value.
-    pub h_8a59920a3c: T,
-    ///A hoisted value.
-    pub h_560ebe4c2c: T,
-    ///A hoisted value.
-    pub h_eecd471bfa: T,
-    ///A hoisted value.
-    pub h_9ee93a9f8c: T,
-    ///A hoisted value.
-    pub h_84bbf264e8: T,
-    ///A hoisted value.
-    pub h_91541b7bdb: T,
-    ///A hoisted value.
-    pub h_e3e16f707a: T,
-    ///A hoisted value.
-    pub h_a3952bea6a: T,
-    ///A hoisted value.
-    pub h_436039996d: T,
-    ///A hoisted value.
-    pub h_4376fd6642: T,
-    ///A hoisted value.
-    pub h_45dfef09a7: T,
-    ///A hoisted value.
-    pub h_46250bcef0: T,
-    ///A hoisted value.
-    pub h_479ff499ff: T,
-    ///A hoisted value.
-    pub h_47a67099ff: T,
-    ///A hoisted value.
-    pub h_4a0a35a9bd: T,
-    ///A hoisted value.
-    pub h_4a2383319e: T,
-    ///A hoisted value.
-    pub h_58611c7d66: T,
-    ///A hoisted value.
-    pub h_079ac01c02: T,
-    ///A hoisted value.
-    pub h_84b8e4f88c: T,
-    ///A hoisted value.
-    pub h_da44d61bd3: T,
-    ///A hoisted value.
-    pub h_8fc1ee99ef: T,
-    ///A hoisted value.
-    pub h_38d17441b0: T,
-    ///A hoisted value.
-    pub h_4cc929831e: T,
-    ///A hoisted value.
-    pub h_4cecf98622: T,
-    ///A hoisted value.
-    pub h_4d5117d961: T,
-    ///A hoisted value.
-    pub h_4d93eeefdb: T,
-    ///A hoisted value.
-    pub h_4e44e075d7: T,
-    ///A hoisted value.
-    pub h_4e57612d67: T,
-    ///A hoisted value.
-    pub h_49de2beb58: T,
-    ///A hoisted value.
-    pub h_046c666e79: T,
-    ///A hoisted value.
-    pub h_9dcd04426b: T,
-    ///A hoisted value.
-    pub h_6fc0cd2daa: T,
-    ///A hoisted value.
-    pub h_5dd6b8d1e3: T,
-    ///A hoisted value.
-    pub h_e0b8a211dc: T,
-    ///A hoisted value.
-    pub h_0f23f7d63a: T,
-    ///A hoisted value.
-    pub h_fb795a8db8: T,
-    ///A hoisted value.
-    pub h_5245b9a6ee: T,
-    ///A hoisted value.
-    pub h_528135adc7: T,
-    ///A hoisted value.
-    pub h_54f0dfd3a8: T,
-    ///A hoisted value.
-    pub h_56b66b8d62: T,
-    ///A hoisted value.
-    pub h_56bd678d62: T,
-    ///A hoisted value.
-    pub h_5da5c38542: T,
-    ///A hoisted value.
-    pub h_596ee6282e: T,
-    ///A hoisted value.
-    pub h_5c4b5c867f: T,
-    ///A hoisted value.
-    pub h_5d6bfaab1a: T,
-    ///A hoisted value.
-    pub h_fd0377f9a5: T,
-    ///A hoisted value.
-    pub h_5f0cd95f3d: T,
-    ///A hoisted value.
-    pub h_5f4b15963f: T,
-    ///A hoisted value.
-    pub h_6083c9a248: T,
-    ///A hoisted value.
-    pub h_6452a9b4ca: T,
-    ///A hoisted value.
-    pub h_64733855a5: T,
-    ///A hoisted value.
-    pub h_3211f27028: T,
-    ///A hoisted value.
-    pub h_429aee7767: T,
-    ///A hoisted value.
-    pub h_8b261c8fda: T,
-    ///A hoisted value.
-    pub h_a442f4294d: T,
-    ///A hoisted value.
-    pub h_674e48e100: T,
-    ///A hoisted value.
-    pub h_67ddb11373: T,
-    ///A hoisted value.
-    pub h_28e5f36f38: T,
-    ///A hoisted value.
-    pub h_ea69842ea0: T,
-    ///A hoisted value.
-    pub h_bb0516a8b8: T,
-    ///A hoisted value.
-    pub h_67ec219f52: T,
-    ///A hoisted value.
-    pub h_6aee910bb3: T,
-    ///A hoisted value.
-    pub h_8f469a9529: T,
-    ///A hoisted value.
-    pub h_114e6d5141: T,
-    ///A hoisted value.
-    pub h_e0a3ef142e: T,
-    ///A hoisted value.
-    pub h_6b11421df4: T,
-    ///A hoisted value.
-    pub h_6b5534b694: T,
-    ///A hoisted value.
-    pub h_6b643c553d: T,
-    ///A hoisted value.
-    pub h_6e07ac9d68: T,
-    ///A hoisted value.
-    pub h_6e0ec89d68: T,
-    ///A hoisted value.
-    pub h_6edc083c69: T,
-    ///A hoisted value.
-    pub h_6fb3ed8358: T,
-    ///A hoisted value.
-    pub h_7228565c2c: T,
-    ///A hoisted value.
-    pub h_725e5a5169: T,
-    ///A hoisted value.
-    pub h_726d2c27d8: T,
-    ///A hoisted value.
-    pub h_74d509f73e: T,
-    ///A hoisted value.
-    pub h_75a4271bc3: T,
-    ///A hoisted value.
-    pub h_77872a87cf: T,
-    ///A hoisted value.
-    pub h_d483bddb69: T,
-    ///A hoisted value.
-    pub h_77d7539ee5: T,
-    ///A hoisted value.
-    pub h_1403832f26: T,
-    ///A hoisted value.
-    pub h_7918fdf426: T,
-    ///A hoisted value.
-    pub h_79ec8ad888: T,
-    ///A hoisted value.
-    pub h_7a637cb9ec: T,
-    ///A hoisted value.
-    pub h_7aa874955a: T,
-    ///A hoisted value.
-    pub h_08e79d817d: T,
-    ///A hoisted value.
-    pub h_631e562471: T,
-    ///A hoisted value.
-    pub h_8ee1feffc4: T,
-    ///A hoisted value.
-    pub h_12f8c3ccd1: T,
-    ///A hoisted value.
-    pub h_e86924ef65: T,
-    ///A hoisted value.
-    pub h_7b7838a8d7: T,
-    ///A hoisted value.
-    pub h_7ce26fc73f: T,
-    ///A hoisted value.
-    pub h_801b2b5f6a: T,
-    ///A hoisted value.
-    pub h_462b6c1090: T,
-    ///A hoisted value.
-    pub h_f0386ea5c4: T,
-    ///A hoisted value.
-    pub h_ecbf2e2556: T,
-    ///A hoisted value.
-    pub h_99bed3dcbf: T,
-    ///A hoisted value.
-    pub h_8081821115: T,
-    ///A hoisted value.
-    pub h_80f4b1769f: T,
-    ///A hoisted value.
-    pub h_80fbbd769f: T,
-    ///A hoisted value.
-    pub h_813c2804ce: T,
-    ///A hoisted value.
-    pub h_825d203239: T,
-    ///A hoisted value.
-    pub h_83f6a78d42: T,
-    ///A hoisted value.
-    pub h_854bd799af: T,
-    ///A hoisted value.
-    pub h_3eed379180: T,
-    ///A hoisted value.
-    pub h_876f5ae9b5: T,
-    ///A hoisted value.
-    pub h_890fd4fc25: T,
-    ///A hoisted value.
-    pub h_8bf99ec0e1: T,
-    ///A hoisted value.
-    pub h_8caaa46a18: T,
-    ///A hoisted value.
-    pub h_8dbcebe4ce: T,
-    ///A hoisted value.
-    pub h_8de7fb8e53: T,
-    ///A hoisted value.
-    pub h_8f21f83c47: T,
-    ///A hoisted value.
-    pub h_8fd048cb3f: T,
-    ///A hoisted value.
-    pub h_7d4f6491ee: T,
-    ///A hoisted value.
-    pub h_9075f24ea1: T,
-    ///A hoisted value.
-    pub h_91d8be6e2a: T,
-    ///A hoisted value.
-    pub h_a9b263285f: T,
-    ///A hoisted value.
-    pub h_62d22758c0: T,
-    ///A hoisted value.
-    pub h_91e9a3954e: T,
-    ///A hoisted value.
-    pub h_93754b7d36: T,
-    ///A hoisted value.
-    pub h_93a2b58703: T,
-    ///A hoisted value.
-    pub h_948ea1f2e3: T,
-    ///A hoisted value.
-    pub h_e6bcc6c229: T,
-    ///A hoisted value.
-    pub h_2c38b537c1: T,
-    ///A hoisted value.
-    pub h_1c59ee0c11: T,
-    ///A hoisted value.
-    pub h_4be3183395: T,
-    ///A hoisted value.
-    pub h_81540dd7d0: T,
-    ///A hoisted value.
-    pub h_95b016478c: T,
-    ///A hoisted value.
-    pub h_96145f0a11: T,
-    ///A hoisted value.
-    pub h_967e269873: T,
-    ///A hoisted value.
-    pub h_efef0c6928: T,
-    ///A hoisted value.
-    pub h_97f4533ec0: T,
-    ///A hoisted value.
-    pub h_4147330079: T,
-    ///A hoisted value.
-    pub h_f391fc9457: T,
-    ///A hoisted value.
-    pub h_c8f20e50d9: T,
-    ///A hoisted value.
-    pub h_4b7cfdc46f: T,
-    ///A hoisted value.
-    pub h_9964a54c68: T,
-    ///A hoisted value.
-    pub h_d524f2d528: T,
-    ///A hoisted value.
-    pub h_9970badd0e: T,
-    ///A hoisted value.
-    pub h_725fd782fd: T,
-    ///A hoisted value.
-    pub h_99c8c03bea: T,
-    ///A hoisted value.
-    pub h_2429103298: T,
-    ///A hoisted value.
-    pub h_d386f3bfa8: T,
-    ///A hoisted value.
-    pub h_0fe4dd9199: T,
-    ///A hoisted value.
-    pub h_37509c791c: T,
-    ///A hoisted value.
-    pub h_71368efa0b: T,
-    ///A hoisted value.
-    pub h_18cdd51ca1: T,
-    ///A hoisted value.
-    pub h_f775eb4c6a: T,
-    ///A hoisted value.
-    pub h_f9dd95a71b: T,
-    ///A hoisted value.
-    pub h_9d6a67f0d6: T,
-    ///A hoisted value.
-    pub h_cc60683d48: T,
-    ///A hoisted value.
-    pub h_0543e9e54a: T,
-    ///A hoisted value.
-    pub h_9a64f9081a: T,
-    ///A hoisted value.
-    pub h_9af5949311: T,
-    ///A hoisted value.
-    pub h_9bcff3da55: T,
-    ///A hoisted value.
-    pub h_9c3aff980e: T,
-    ///A hoisted value.
-    pub h_9cef4bb687: T,
-    ///A hoisted value.
-    pub h_9dd19337b8: T,
-    ///A hoisted value.
-    pub h_ab82e5a805: T,
-    ///A hoisted value.
-    pub h_9dd3e11162: T,
-    ///A hoisted value.
-    pub h_9e2c8b59d3: T,
-    ///A hoisted value.
-    pub h_20caf418ac: T,
-    ///A hoisted value.
-    pub h_07dd80d55d: T,
-    ///A hoisted value.
-    pub h_8a984e3b0a: T,
-    ///A hoisted value.
-    pub h_f74db6d58c: T,
-    ///A hoisted value.
-    pub h_eb0c424e31: T,
-    ///A hoisted value.
-    pub h_9ea5a7e7c1: T,
-    ///A hoisted value.
-    pub h_9f3b8f82ea: T,
-    ///A hoisted value.
-    pub h_9fe860d46c: T,
-    ///A hoisted value.
-    pub h_d91486d82c: T,
-    ///A hoisted value.
-    pub h_a3b6dc575b: T,
-    ///A hoisted value.
-    pub h_077dc3df06: T,
-    ///A hoisted value.
-    pub h_a56a03f8d4: T,
-    ///A hoisted value.
-    pub h_a576742fb4: T,
-    ///A hoisted value.
-    pub h_a5846fb61c: T,
-    ///A hoisted value.
-    pub h_a5f3045a03: T,
-    ///A hoisted value.
-    pub h_a75850feb1: T,
-    ///A hoisted value.
-    pub h_1058768c03: T,
-    ///A hoisted value.
-    pub h_90af9c1d66: T,
-    ///A hoisted value.
-    pub h_950d4fe1e3: T,
-    ///A hoisted value.
-    pub h_e9c288057c: T,
-    ///A hoisted value.
-    pub h_9edb9b696f: T,
-    ///A hoisted value.
-    pub h_2747e63c5e: T,
-    ///A hoisted value.
-    pub h_b2ce93fd4a: T,
-    ///A hoisted value.
-    pub h_c1c4e44d53: T,
-    ///A hoisted value.
-    pub h_0c6000fc98: T,
-    ///A hoisted value.
-    pub h_4bf4c3c451: T,
-    ///A hoisted value.
-    pub h_21ee87dba5: T,
-    ///A hoisted value.
-    pub h_b639f49737: T,
-    ///A hoisted value.
-    pub h_1697643a18: T,
-    ///A hoisted value.
-    pub h_1e0bab4273: T,
-    ///A hoisted value.
-    pub h_dd01813892: T,
-    ///A hoisted value.
-    pub h_1df7a63295: T,
-    ///A hoisted value.
-    pub h_98e4cf3fa3: T,
-    ///A hoisted value.
-    pub h_a8df64d2b7: T,
-    ///A hoisted value.
-    pub h_a8f5659d33: T,
-    ///A hoisted value.
-    pub h_a9347daf04: T,
-    ///A hoisted value.
-    pub h_24b1f7082b: T,
-    ///A hoisted value.
-    pub h_8a21cdc6c3: T,
-    ///A hoisted value.
-    pub h_aac3c974b0: T,
-    ///A hoisted value.
-    pub h_ad3226b1b2: T,
-    ///A hoisted value.
-    pub h_ad42af8da6: T,
-    ///A hoisted value.
-    pub h_adaf8bb645: T,
-    ///A hoisted value.
-    pub h_af78657f5a: T,
-    ///A hoisted value.
-    pub h_e11716b39a: T,
-    ///A hoisted value.
-    pub h_b08673defc: T,
-    ///A hoisted value.
-    pub h_13e005cdfd: T,
-    ///A hoisted value.
-    pub h_b2fcd19b9f: T,
-    ///A hoisted value.
-    pub h_b44de0ff42: T,
-    ///A hoisted value.
-    pub h_b46f5b940d: T,
-    ///A hoisted value.
-    pub h_b4b09f4155: T,
-    ///A hoisted value.
-    pub h_b53b46de50: T,
-    ///A hoisted value.
-    pub h_b541c2de50: T,
-    ///A hoisted value.
-    pub h_b5d1722200: T,
-    ///A hoisted value.
-    pub h_b936ebffd7: T,
-    ///A hoisted value.
-    pub h_b9557118ea: T,
-    ///A hoisted value.
-    pub h_b9f6f318de: T,
-    ///A hoisted value.
-    pub h_bc6bdf793a: T,
-    ///A hoisted value.
-    pub h_c9d142b208: T,
-    ///A hoisted value.
-    pub h_c02e5d6dad: T,
-    ///A hoisted value.
-    pub h_c0600daecf: T,
-    ///A hoisted value.
-    pub h_c1d7a90dc4: T,
-    ///A hoisted value.
-    pub h_47879f2c62: T,
-    ///A hoisted value.
-    pub h_9bd753ff07: T,
-    ///A hoisted value.
-    pub h_a088cd425c: T,
-    ///A hoisted value.
-    pub h_67fcca7e14: T,
-    ///A hoisted value.
-    pub h_2f4be34459: T,
-    ///A hoisted value.
-    pub h_32cbfd7b42: T,
-    ///A hoisted value.
-    pub h_bf3178b54f: T,
-    ///A hoisted value.
-    pub h_164495f9fc: T,
-    ///A hoisted value.
-    pub h_65cb7874ec: T,
-    ///A hoisted value.
-    pub h_1c87bee396: T,
-    ///A hoisted value.
-    pub h_3fa76323c8: T,
-    ///A hoisted value.
-    pub h_994614f054: T,
-    ///A hoisted value.
-    pub h_89e1d33d13: T,
-    ///A hoisted value.
-    pub h_aa934546e3: T,
-    ///A hoisted value.
-    pub h_2050263c63: T,
-    ///A hoisted value.
-    pub h_b40dc68925: T,
-    ///A hoisted value.
-    pub h_c2a8345f54: T,
-    ///A hoisted value.
-    pub h_c34ade92d7: T,
-    ///A hoisted value.
-    pub h_c36233335f: T,
-    ///A hoisted value.
-    pub h_c3b14e09ca: T,
-    ///A hoisted value.
-    pub h_c47cc45a1a: T,
-    ///A hoisted value.
-    pub h_c8261a67cc: T,
-    ///A hoisted value.
-    pub h_c8dd28b4b5: T,
-    ///A hoisted value.
-    pub h_c98f3832f1: T,
-    ///A hoisted value.
-    pub h_c9de7fa8bb: T,
-    ///A hoisted value.
-    pub h_cb146f67ee: T,
-    ///A hoisted value.
-    pub h_ccf3ff8924: T,
-    ///A hoisted value.
-    pub h_cd28d3d479: T,
-    ///A hoisted value.
-    pub h_cf0805360c: T,
-    ///A hoisted value.
-    pub h_cfb933c616: T,
-    ///A hoisted value.
-    pub h_d20622289d: T,
-    ///A hoisted value.
-    pub h_d2a0f742c5: T,
-    ///A hoisted value.
-    pub h_cd89fefe83: T,
-    ///A hoisted value.
-    pub h_a7f26b2b8b: T,
-    ///A hoisted value.
-    pub h_1b5f3c051b: T,
-    ///A hoisted value.
-    pub h_d3fbbecb0f: T,
-    ///A hoisted value.
-    pub h_d4115ec4c2: T,
-    ///A hoisted value.
-    pub h_d7caccea98: T,
-    ///A hoisted value.
-    pub h_d8c9ab5b4d: T,
-    ///A hoisted value.
-    pub h_dc276c5dce: T,
-    ///A hoisted value.
-    pub h_dc30511fcd: T,
-    ///A hoisted value.
-    pub h_dca21bfbf9: T,
-    ///A hoisted value.
-    pub h_dd973db20a: T,
-    ///A hoisted value.
-    pub h_e1de3958fd: T,
-    ///A hoisted value.
-    pub h_e4eccca770: T,
-    ///A hoisted value.
-    pub h_e5281e142d: T,
-    ///A hoisted value.
-    pub h_e777cc2619: T,
-    ///A hoisted value.
-    pub h_e7c0b8a717: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
     ///A hoisted value.
-    pub h_ea4e87fba4: T,
+    pub k_002cace1b3: T,
     ///A hoisted value.
-    pub h_ea62f82ea0: T,
+    pub k_007fb137ed: T,
     ///A hoisted value.
-    pub h_f0ab53e620: T,
+    pub k_00f132f3ba: T,
     ///A hoisted value.
-    pub h_eeff3ee8e5: T,
+    pub k_01357fdc48: T,
     ///A hoisted value.
-    pub h_4d007922bb: T,
+    pub k_013712d27e: T,
     ///A hoisted value.
-    pub h_ef87b3a04f: T,
+    pub k_017f837665: T,
     ///A hoisted value.
-    pub h_f1d666fb91: T,
+    pub k_018616d2d6: T,
     ///A hoisted value.
-    pub h_f65350a29b: T,
+    pub k_01b7320a24: T,
     ///A hoisted value.
-    pub h_f8899adb34: T,
+    pub k_01e5e672c1: T,
     ///A hoisted value.
-    pub h_f8f11d3355: T,
+    pub k_01e847d312: T,
     ///A hoisted value.
-    pub h_fb18812176: T,
+    pub k_01f91ae8df: T,
     ///A hoisted value.
-    pub h_7f4812e227: T,
+    pub k_01f91ce8df: T,
     ///A hoisted value.
-    pub h_8e6450c4d8: T,
+    pub k_0200af6105: T,
     ///A hoisted value.
-    pub h_6c0dafb4f2: T,
+    pub k_02388a159c: T,
     ///A hoisted value.
-    pub h_f641723e69: T,
+    pub k_027725cb10: T,
     ///A hoisted value.
-    pub h_fb4d7e3d01: T,
+    pub k_029796025e: T,
     ///A hoisted value.
-    pub h_fbb1d06bcb: T,
+    pub k_0299dfe242: T,
     ///A hoisted value.
-    pub h_fc95143077: T,
+    pub k_02af8bc958: T,
+    ///A hoisted value.
+    pub k_02d4ad7410: T,
+    ///A hoisted value.
+    pub k_02e070710e: T,
+    ///A hoisted value.
+    pub k_02e075710e: T,
+    ///A hoisted value.
+    pub k_0329b3ba4b: T,
+    ///A hoisted value.
+    pub k_0363a7f8f7: T,
+    ///A hoisted value.
+    pub k_0374d57326: T,
+    ///A hoisted value.
+    pub k_03cd25e58a: T,
+    ///A hoisted value.
+    pub k_03ea9bdd47: T,
+    ///A hoisted value.
+    pub k_041f793dc1: T,
+    ///A hoisted value.
+    pub k_0450042da6: T,
+    ///A hoisted value.
+    pub k_046a533efb: T,
+    ///A hoisted value.
+    pub k_04aa46fcb2: T,
+    ///A hoisted value.
+    pub k_04b63daa19: T,
+    ///A hoisted value.
+    pub k_04bedb568e: T,
+    ///A hoisted value.
+    pub k_04c434b39d: T,
+    ///A hoisted value.
+    pub k_04cb4e0514: T,
+    ///A hoisted value.
+    pub k_0511939789: T,
+    ///A hoisted value.
+    pub k_056f770040: T,
+    ///A hoisted value.
+    pub k_0572cd2d7c: T,
+    ///A hoisted value.
+    pub k_05931fafab: T,
+    ///A hoisted value.
+    pub k_05ecfd07e1: T,
+    ///A hoisted value.
+    pub k_05f2150dfd: T,
+    ///A hoisted value.
+    pub k_06007c626d: T,
+    ///A hoisted value.
+    pub k_0628257e9f: T,
+    ///A hoisted value.
+    pub k_064834e377: T,
+    ///A hoisted value.
+    pub k_06801d8ecc: T,
+    ///A hoisted value.
+    pub k_06acdb43e6: T,
+    ///A hoisted value.
+    pub k_06c38d7605: T,
+    ///A hoisted value.
+    pub k_070eaa88dd: T,
+    ///A hoisted value.
+    pub k_073c9940a3: T,
+    ///A hoisted value.
+    pub k_0767f040c1: T,
+    ///A hoisted value.
+    pub k_0776d80225: T,
+    ///A hoisted value.
+    pub k_0809e16639: T,
+    ///A hoisted value.
+    pub k_081556eedb: T,
+    ///A hoisted value.
+    pub k_081559eedb: T,
+    ///A hoisted value.
+    pub k_081ca9cc95: T,
+    ///A hoisted value.
+    pub k_08571d6fec: T,
+    ///A hoisted value.
+    pub k_086ac414e7: T,
+    ///A hoisted value.
+    pub k_08b8637620: T,
+    ///A hoisted value.
+    pub k_08cd940edb: T,
+    ///A hoisted value.
+    pub k_08cd970edb: T,
+    ///A hoisted value.
+    pub k_08f56fd5d9: T,
+    ///A hoisted value.
+    pub k_091bc56dab: T,
+    ///A hoisted value.
+    pub k_095d80ee9b: T,
+    ///A hoisted value.
+    pub k_095d85ee9b: T,
+    ///A hoisted value.
+    pub k_09eb07ce1f: T,
+    ///A hoisted value.
+    pub k_09fbdbfa54: T,
+    ///A hoisted value.
+    pub k_09fbdcfa54: T,
+    ///A hoisted value.
+    pub k_0a4f0ae711: T,
+    ///A hoisted value.
+    pub k_0a743eb88c: T,
+    ///A hoisted value.
+    pub k_0b01c1cdc1: T,
+    ///A hoisted value.
+    pub k_0b13fd913f: T,
+    ///A hoisted value.
+    pub k_0b311b9df4: T,
+    ///A hoisted value.
+    pub k_0b6566c01d: T,
+    ///A hoisted value.
+    pub k_0b8425e1a4: T,
+    ///A hoisted value.
+    pub k_0be2a7dd61: T,
+    ///A hoisted value.
+    pub k_0c100e2b75: T,
+    ///A hoisted value.
+    pub k_0c106d2d6b: T,
+    ///A hoisted value.
+    pub k_0c1768a99f: T,
+    ///A hoisted value.
+    pub k_0c279b14b9: T,
+    ///A hoisted value.
+    pub k_0c4111800c: T,
+    ///A hoisted value.
+    pub k_0c6fee1fb9: T,
+    ///A hoisted value.
+    pub k_0c7f9636f0: T,
+    ///A hoisted value.
+    pub k_0c9f34f252: T,
+    ///A hoisted value.
+    pub k_0cb0fa596a: T,
+    ///A hoisted value.
+    pub k_0cb46b2a72: T,
+    ///A hoisted value.
+    pub k_0cdcb5be7e: T,
+    ///A hoisted value.
+    pub k_0ce4bd98d8: T,
+    ///A hoisted value.
+    pub k_0ceb4fbc0f: T,
+    ///A hoisted value.
+    pub k_0d29bda6a9: T,
+    ///A hoisted value.
+    pub k_0d406c8081: T,
+    ///A hoisted value.
+    pub k_0d4e407c53: T,
+    ///A hoisted value.
+    pub k_0d5232f899: T,
+    ///A hoisted value.
+    pub k_0d7ca13f0e: T,
+    ///A hoisted value.
+    pub k_0dbc9de5bf: T,
+    ///A hoisted value.
+    pub k_0dc3157015: T,
+    ///A hoisted value.
+    pub k_0dc5d9b788: T,
+    ///A hoisted value.
+    pub k_0df0afbf0d: T,
+    ///A hoisted value.
+    pub k_0e1dee6e19: T,
+    ///A hoisted value.
+    pub k_0e4dcd9ec1: T,
+    ///A hoisted value.
+    pub k_0eaedb3bf4: T,
+    ///A hoisted value.
+    pub k_0ed57f9881: T,
+    ///A hoisted value.
+    pub k_0f16193717: T,
+    ///A hoisted value.
+    pub k_0f801711b1: T,
+    ///A hoisted value.
+    pub k_0f93822c32: T,
+    ///A hoisted value.
+    pub k_0ff84f286e: T,
+    ///A hoisted value.
+    pub k_101f9c0803: T,
+    ///A hoisted value.
+    pub k_10223adad1: T,
+    ///A hoisted value.
+    pub k_106be28676: T,
+    ///A hoisted value.
+    pub k_10d66b730b: T,
+    ///A hoisted value.
+    pub k_10f0915e61: T,
+    ///A hoisted value.
+    pub k_11642986a3: T,
+    ///A hoisted value.
+    pub k_118313e598: T,
+    ///A hoisted value.
+    pub k_11c8dfe53e: T,
+    ///A hoisted value.
+    pub k_11d07018d4: T,
+    ///A hoisted value.
+    pub k_11eb049cb9: T,
+    ///A hoisted value.
+    pub k_121fbec8f1: T,
+    ///A hoisted value.
+    pub k_1261b7e61e: T,
+    ///A hoisted value.
+    pub k_128eeb0c8c: T,
+    ///A hoisted value.
+    pub k_12c1486ee2: T,
+    ///A hoisted value.
+    pub k_12e729f3c0: T,
+    ///A hoisted value.
+    pub k_12ebf8f833: T,
+    ///A hoisted value.
+    pub k_1320c5a998: T,
+    ///A hoisted value.
+    pub k_133c0715c6: T,
+    ///A hoisted value.
+    pub k_1367937697: T,
+    ///A hoisted value.
+    pub k_139b7cbc77: T,
+    ///A hoisted value.
+    pub k_139b7dbc77: T,
+    ///A hoisted value.
+    pub k_13a31f3beb: T,
+    ///A hoisted value.
+    pub k_13b339f6b1: T,
+    ///A hoisted value.
+    pub k_13bafe239f: T,
+    ///A hoisted value.
+    pub k_13d094f512: T,
+    ///A hoisted value.
+    pub k_1410ed599e: T,
+    ///A hoisted value.
+    pub k_1413006073: T,
+    ///A hoisted value.
+    pub k_1437adb573: T,
+    ///A hoisted value.
+    pub k_14feb79435: T,
+    ///A hoisted value.
+    pub k_152656c4a9: T,
+    ///A hoisted value.
+    pub k_15766d7e17: T,
+    ///A hoisted value.
+    pub k_158cfa3321: T,
+    ///A hoisted value.
+    pub k_16257770e1: T,
+    ///A hoisted value.
+    pub k_16257c70e1: T,
+    ///A hoisted value.
+    pub k_1651644750: T,
+    ///A hoisted value.
+    pub k_16611cbaa6: T,
+    ///A hoisted value.
+    pub k_168532cabb: T,
+    ///A hoisted value.
+    pub k_16ae257d47: T,
+    ///A hoisted value.
+    pub k_17245e4c13: T,
+    ///A hoisted value.
+    pub k_173b5019b1: T,
+    ///A hoisted value.
+    pub k_1815898938: T,
+    ///A hoisted value.
+    pub k_18158a8938: T,
+    ///A hoisted value.
+    pub k_1821bbe64f: T,
+    ///A hoisted value.
+    pub k_1863a65db6: T,
+    ///A hoisted value.
+    pub k_1873fec88e: T,
+    ///A hoisted value.
+    pub k_187dce7e50: T,
+    ///A hoisted value.
+    pub k_18865c26c1: T,
+    ///A hoisted value.
+    pub k_18cbe031ae: T,
+    ///A hoisted value.
+    pub k_18cbe231ae: T,
+    ///A hoisted value.
+    pub k_18d9b34e8f: T,
+    ///A hoisted value.
+    pub k_1975ece2f7: T,
+    ///A hoisted value.
+    pub k_1985294a30: T,
+    ///A hoisted value.
+    pub k_1988b57799: T,
+    ///A hoisted value.
+    pub k_19c1bbb681: T,
+    ///A hoisted value.
+    pub k_19cb2e1bee: T,
+    ///A hoisted value.
+    pub k_19de5a7bb2: T,
+    ///A hoisted value.
+    pub k_19ec1b4775: T,
+    ///A hoisted value.
+    pub k_1a5b18f26d: T,
+    ///A hoisted value.
+    pub k_1a87b82ce1: T,
+    ///A hoisted value.
+    pub k_1a895a0da5: T,
+    ///A hoisted value.
+    pub k_1b21118884: T,
+    ///A hoisted value.
+    pub k_1b2fc87421: T,
+    ///A hoisted value.
+    pub k_1b2fcd7421: T,
+    ///A hoisted value.
+    pub k_1b77d3c03b: T,
+    ///A hoisted value.
+    pub k_1b7b6fe6de: T,
+    ///A hoisted value.
+    pub k_1b8a8dec26: T,
+    ///A hoisted value.
+    pub k_1ba8256692: T,
+    ///A hoisted value.
+    pub k_1be09fda5f: T,
+    ///A hoisted value.
+    pub k_1be2338f32: T,
+    ///A hoisted value.
+    pub k_1bf6c900c3: T,
+    ///A hoisted value.
+    pub k_1c101862f3: T,
+    ///A hoisted value.
+    pub k_1c58e30915: T,
+    ///A hoisted value.
+    pub k_1c9f112294: T,
+    ///A hoisted value.
+    pub k_1ca7100310: T,
+    ///A hoisted value.
+    pub k_1cb0ef5f6c: T,
+    ///A hoisted value.
+    pub k_1cfad19098: T,
+    ///A hoisted value.
+    pub k_1cfd31ccc9: T,
+    ///A hoisted value.
+    pub k_1d6147ad06: T,
+    ///A hoisted value.
+    pub k_1d6d8a2834: T,
+    ///A hoisted value.
+    pub k_1da995942e: T,
+    ///A hoisted value.
+    pub k_1e30d71eea: T,
+    ///A hoisted value.
+    pub k_1e5e1a5ef5: T,
+    ///A hoisted value.
+    pub k_1e6043be8d: T,
+    ///A hoisted value.
+    pub k_1e952afa42: T,
+    ///A hoisted value.
+    pub k_1eae9893f5: T,
+    ///A hoisted value.
+    pub k_1f3e34f162: T,
+    ///A hoisted value.
+    pub k_1f4079c927: T,
+    ///A hoisted value.
+    pub k_1f683f7bae: T,
+    ///A hoisted value.
+    pub k_1fc81d511e: T,
+    ///A hoisted value.
+    pub k_202bd5cc1d: T,
+    ///A hoisted value.
+    pub k_20521b5006: T,
+    ///A hoisted value.
+    pub k_2094d14150: T,
+    ///A hoisted value.
+    pub k_20b94f6a85: T,
+    ///A hoisted value.
+    pub k_210eb63f0c: T,
+    ///A hoisted value.
+    pub k_213e583594: T,
+    ///A hoisted value.
+    pub k_21599d2509: T,
+    ///A hoisted value.
+    pub k_22275c7875: T,
+    ///A hoisted value.
+    pub k_223ee1ddf9: T,
+    ///A hoisted value.
+    pub k_225aa0637c: T,
+    ///A hoisted value.
+    pub k_2263db2cea: T,
+    ///A hoisted value.
+    pub k_227054dc41: T,
+    ///A hoisted value.
+    pub k_22a698147f: T,
+    ///A hoisted value.
+    pub k_22c4307e09: T,
+    ///A hoisted value.
+    pub k_22f4771cc2: T,
+    ///A hoisted value.
+    pub k_22fd526e1f: T,
+    ///A hoisted value.
+    pub k_23678623fe: T,
+    ///A hoisted value.
+    pub k_23b6cd8c0b: T,
+    ///A hoisted value.
+    pub k_23d5f9ab6c: T,
+    ///A hoisted value.
+    pub k_244e63b195: T,
+    ///A hoisted value.
+    pub k_245ac61ed7: T,
+    ///A hoisted value.
+    pub k_24830e6dfc: T,
+    ///A hoisted value.
+    pub k_250818e4da: T,
+    ///A hoisted value.
+    pub k_2572588474: T,
+    ///A hoisted value.
+    pub k_25bf391f61: T,
+    ///A hoisted value.
+    pub k_25dfe6dfb4: T,
+    ///A hoisted value.
+    pub k_2608070750: T,
+    ///A hoisted value.
+    pub k_2656946156: T,
+    ///A hoisted value.
+    pub k_266d701cf5: T,
+    ///A hoisted value.
+    pub k_268326b5a6: T,
+    ///A hoisted value.
+    pub k_2683a39f93: T,
+    ///A hoisted value.
+    pub k_26b1df5527: T,
+    ///A hoisted value.
+    pub k_270f122ae3: T,
+    ///A hoisted value.
+    pub k_271c98a8f1: T,
+    ///A hoisted value.
+    pub k_2734f54e12: T,
+    ///A hoisted value.
+    pub k_2743ecd7ab: T,
+    ///A hoisted value.
+    pub k_274b7ed17b: T,
+    ///A hoisted value.
+    pub k_27625209e0: T,
+    ///A hoisted value.
+    pub k_2776738a1c: T,
+    ///A hoisted value.
+    pub k_279965c0fe: T,
+    ///A hoisted value.
+    pub k_27e839070d: T,
+    ///A hoisted value.
+    pub k_2809d02891: T,
+    ///A hoisted value.
+    pub k_280af17eb8: T,
+    ///A hoisted value.
+    pub k_285019d019: T,
+    ///A hoisted value.
+    pub k_28628c9add: T,
+    ///A hoisted value.
+    pub k_2867511c3d: T,
+    ///A hoisted value.
+    pub k_289f0afcd7: T,
+    ///A hoisted value.
+    pub k_28a4b0c671: T,
+    ///A hoisted value.
+    pub k_28ca603269: T,
+    ///A hoisted value.
+    pub k_28f42fa311: T,
+    ///A hoisted value.
+    pub k_28fb5c95eb: T,
+    ///A hoisted value.
+    pub k_298f0e6946: T,
+    ///A hoisted value.
+    pub k_29f3329713: T,
+    ///A hoisted value.
+    pub k_2a13834dc6: T,
+    ///A hoisted value.
+    pub k_2a530f2bc1: T,
+    ///A hoisted value.
+    pub k_2a6a576d20: T,
+    ///A hoisted value.
+    pub k_2aa8330c42: T,
+    ///A hoisted value.
+    pub k_2ac04474b4: T,
+    ///A hoisted value.
+    pub k_2adf09b331: T,
+    ///A hoisted value.
+    pub k_2b4df59d70: T,
+    ///A hoisted value.
+    pub k_2ba6ab4270: T,
+    ///A hoisted value.
+    pub k_2c49aa6c3c: T,
+    ///A hoisted value.
+    pub k_2c783f7ef9: T,
+    ///A hoisted value.
+    pub k_2ca81965a9: T,
+    ///A hoisted value.
+    pub k_2ccb95f0ec: T,
+    ///A hoisted value.
+    pub k_2cf5013fe1: T,
+    ///A hoisted value.
+    pub k_2d024efab9: T,
+    ///A hoisted value.
+    pub k_2d061f8568: T,
+    ///A hoisted value.
+    pub k_2d424b9b9a: T,
+    ///A hoisted value.
+    pub k_2d77a6dc1b: T,
+    ///A hoisted value.
+    pub k_2d8e2180be: T,
+    ///A hoisted value.
+    pub k_2db3b741c4: T,
+    ///A hoisted value.
+    pub k_2e1a00d20d: T,
+    ///A hoisted value.
+    pub k_2e1ca87e88: T,
+    ///A hoisted value.
+    pub k_2e5016f3eb: T,
+    ///A hoisted value.
+    pub k_2eb10e31cd: T,
+    ///A hoisted value.
+    pub k_2ed91a8c2e: T,
+    ///A hoisted value.
+    pub k_2ee0f96156: T,
+    ///A hoisted value.
+    pub k_2efcc23dc0: T,
+    ///A hoisted value.
+    pub k_2f0ca430cc: T,
+    ///A hoisted value.
+    pub k_2f1c855437: T,
+    ///A hoisted value.
+    pub k_2f1e3bb362: T,
+    ///A hoisted value.
+    pub k_2f280a6086: T,
+    ///A hoisted value.
+    pub k_2f2f4db2f3: T,
+    ///A hoisted value.
+    pub k_2f56ecf5ef: T,
+    ///A hoisted value.
+    pub k_2fc01ee29a: T,
+    ///A hoisted value.
+    pub k_2fc1a80b1e: T,
+    ///A hoisted value.
+    pub k_2fdbc31d44: T,
+    ///A hoisted value.
+    pub k_30322088f1: T,
+    ///A hoisted value.
+    pub k_308498206e: T,
+    ///A hoisted value.
+    pub k_30d9bc18fc: T,
+    ///A hoisted value.
+    pub k_3116124500: T,
+    ///A hoisted value.
+    pub k_316277ccee: T,
+    ///A hoisted value.
+    pub k_31778998b7: T,
+    ///A hoisted value.
+    pub k_324e1e970e: T,
+    ///A hoisted value.
+    pub k_32ab4a2213: T,
+    ///A hoisted value.
+    pub k_32b605eaf4: T,
+    ///A hoisted value.
+    pub k_33c535b19d: T,
+    ///A hoisted value.
+    pub k_33dd34380f: T,
+    ///A hoisted value.
+    pub k_347f8902d5: T,
+    ///A hoisted value.
+    pub k_349ab16417: T,
+    ///A hoisted value.
+    pub k_34ac536b91: T,
+    ///A hoisted value.
+    pub k_3508c55eb6: T,
+    ///A hoisted value.
+    pub k_350ce11819: T,
+    ///A hoisted value.
+    pub k_35a787b21e: T,
+    ///A hoisted value.
+    pub k_35d1c82718: T,
+    ///A hoisted value.
+    pub k_35ded7ebb7: T,
+    ///A hoisted value.
+    pub k_365f6a6fbf: T,
+    ///A hoisted value.
+    pub k_366f1cbeae: T,
+    ///A hoisted value.
+    pub k_3676f9875a: T,
+    ///A hoisted value.
+    pub k_36d2e3a9dd: T,
+    ///A hoisted value.
+    pub k_36e744d4c1: T,
+    ///A hoisted value.
+    pub k_36f6448808: T,
+    ///A hoisted value.
+    pub k_36fbebdd27: T,
+    ///A hoisted value.
+    pub k_3747962a09: T,
+    ///A hoisted value.
+    pub k_3755bf0b4b: T,
+    ///A hoisted value.
+    pub k_3755c00b4b: T,
+    ///A hoisted value.
+    pub k_37a01b6d09: T,
+    ///A hoisted value.
+    pub k_37e2e9f138: T,
+    ///A hoisted value.
+    pub k_37e5c1d372: T,
+    ///A hoisted value.
+    pub k_3847a33c15: T,
+    ///A hoisted value.
+    pub k_384f96fdc1: T,
+    ///A hoisted value.
+    pub k_3864018fbe: T,
+    ///A hoisted value.
+    pub k_38d2e7236f: T,
+    ///A hoisted value.
+    pub k_39556a28d3: T,
+    ///A hoisted value.
+    pub k_397d9cce37: T,
+    ///A hoisted value.
+    pub k_398d76a9a9: T,
+    ///A hoisted value.
+    pub k_3991865b5e: T,
+    ///A hoisted value.
+    pub k_39fc34877b: T,
+    ///A hoisted value.
+    pub k_3a18cf642f: T,
+    ///A hoisted value.
+    pub k_3a23db7e4d: T,
+    ///A hoisted value.
+    pub k_3a3b2e5f34: T,
+    ///A hoisted value.
+    pub k_3a5085de2f: T,
+    ///A hoisted value.
+    pub k_3a5919d098: T,
+    ///A hoisted value.
+    pub k_3a9ea3a5e0: T,
+    ///A hoisted value.
+    pub k_3ae8987a4c: T,
+    ///A hoisted value.
+    pub k_3b078b8460: T,
+    ///A hoisted value.
+    pub k_3b234decf8: T,
+    ///A hoisted value.
+    pub k_3b4eea89b2: T,
+    ///A hoisted value.
+    pub k_3b5ba7f90f: T,
+    ///A hoisted value.
+    pub k_3c074edad2: T,
+    ///A hoisted value.
+    pub k_3c9a2409bd: T,
+    ///A hoisted value.
+    pub k_3ca3d7ece4: T,
+    ///A hoisted value.
+    pub k_3ceec1b1ec: T,
+    ///A hoisted value.
+    pub k_3e0e694cb5: T,
+    ///A hoisted value.
+    pub k_3e10642d59: T,
+    ///A hoisted value.
+    pub k_3e10662d59: T,
+    ///A hoisted value.
+    pub k_3e57a80894: T,
+    ///A hoisted value.
+    pub k_3ebd2811ef: T,
+    ///A hoisted value.
+    pub k_3f4152cd11: T,
+    ///A hoisted value.
+    pub k_3f9a3968e9: T,
+    ///A hoisted value.
+    pub k_3fa550258a: T,
+    ///A hoisted value.
+    pub k_3fa952a714: T,
+    ///A hoisted value.
+    pub k_3fcde2dd94: T,
+    ///A hoisted value.
+    pub k_3ffbdbf94c: T,
+    ///A hoisted value.
+    pub k_40940d9e86: T,
+    ///A hoisted value.
+    pub k_40ad7a97d1: T,
+    ///A hoisted value.
+    pub k_4104aa2599: T,
+    ///A hoisted value.
+    pub k_410e8d2ee6: T,
+    ///A hoisted value.
+    pub k_411519a67e: T,
+    ///A hoisted value.
+    pub k_416b45d53f: T,
+    ///A hoisted value.
+    pub k_41872cfa58: T,
+    ///A hoisted value.
+    pub k_418c748b37: T,
+    ///A hoisted value.
+    pub k_41c77e5f42: T,
+    ///A hoisted value.
+    pub k_41d7b8afce: T,
+    ///A hoisted value.
+    pub k_41e453e325: T,
+    ///A hoisted value.
+    pub k_42010c19b2: T,
+    ///A hoisted value.
+    pub k_421c9a74da: T,
+    ///A hoisted value.
+    pub k_422340e332: T,
+    ///A hoisted value.
+    pub k_42a4ad89b5: T,
+    ///A hoisted value.
+    pub k_42b74a9a6b: T,
+    ///A hoisted value.
+    pub k_42cb4dd1d2: T,
+    ///A hoisted value.
+    pub k_42e439036a: T,
+    ///A hoisted value.
+    pub k_42feac48d1: T,
+    ///A hoisted value.
+    pub k_431a392486: T,
+    ///A hoisted value.
+    pub k_433642ee7c: T,
+    ///A hoisted value.
+    pub k_43404019e9: T,
+    ///A hoisted value.
+    pub k_4374bc8193: T,
+    ///A hoisted value.
+    pub k_4416683793: T,
+    ///A hoisted value.
+    pub k_441ab92f9c: T,
+    ///A hoisted value.
+    pub k_44a4b0a4ad: T,
+    ///A hoisted value.
+    pub k_44b3d18bd5: T,
+    ///A hoisted value.
+    pub k_44e2a3c291: T,
+    ///A hoisted value.
+    pub k_44e2a4c291: T,
+    ///A hoisted value.
+    pub k_451a769449: T,
+    ///A hoisted value.
+    pub k_4527c334a4: T,
+    ///A hoisted value.
+    pub k_4568c5f441: T,
+    ///A hoisted value.
+    pub k_45769adbf7: T,
+    ///A hoisted value.
+    pub k_45919a3b4b: T,
+    ///A hoisted value.
+    pub k_4609025da6: T,
+    ///A hoisted value.
+    pub k_465f26b82f: T,
+    ///A hoisted value.
+    pub k_46810f59c0: T,
+    ///A hoisted value.
+    pub k_46db80fd60: T,
+    ///A hoisted value.
+    pub k_46e34c4612: T,
+    ///A hoisted value.
+    pub k_4710705c74: T,
+    ///A hoisted value.
+    pub k_4724ffc89a: T,
+    ///A hoisted value.
+    pub k_472ec6f9d2: T,
+    ///A hoisted value.
+    pub k_474388af11: T,
+    ///A hoisted value.
+    pub k_477ec8959b: T,
+    ///A hoisted value.
+    pub k_47af04ae18: T,
+    ///A hoisted value.
+    pub k_47b1176f4d: T,
+    ///A hoisted value.
+    pub k_47b73ad734: T,
+    ///A hoisted value.
+    pub k_482379946c: T,
+    ///A hoisted value.
+    pub k_487f8fef75: T,
+    ///A hoisted value.
+    pub k_4988746e12: T,
+    ///A hoisted value.
+    pub k_49c45b0bec: T,
+    ///A hoisted value.
+    pub k_49eb898936: T,
+    ///A hoisted value.
+    pub k_49f9909c38: T,
+    ///A hoisted value.
+    pub k_4a1265d860: T,
+    ///A hoisted value.
+    pub k_4a49d439bb: T,
+    ///A hoisted value.
+    pub k_4a4bb11661: T,
+    ///A hoisted value.
+    pub k_4a56058846: T,
+    ///A hoisted value.
+    pub k_4a5901f08f: T,
+    ///A hoisted value.
+    pub k_4a9a52ece6: T,
+    ///A hoisted value.
+    pub k_4af28bf2f9: T,
+    ///A hoisted value.
+    pub k_4af53c60ac: T,
+    ///A hoisted value.
+    pub k_4afffd3a7f: T,
+    ///A hoisted value.
+    pub k_4b26189766: T,
+    ///A hoisted value.
+    pub k_4b37d8364c: T,
+    ///A hoisted value.
+    pub k_4b693bbd03: T,
+    ///A hoisted value.
+    pub k_4bf5dc2460: T,
+    ///A hoisted value.
+    pub k_4c0cf20a8c: T,
+    ///A hoisted value.
+    pub k_4c7293039a: T,
+    ///A hoisted value.
+    pub k_4c8ce908f6: T,
+    ///A hoisted value.
+    pub k_4cb9cf131c: T,
+    ///A hoisted value.
+    pub k_4cd0d03b3a: T,
+    ///A hoisted value.
+    pub k_4ce3f0c450: T,
+    ///A hoisted value.
+    pub k_4d47e2d6e0: T,
+    ///A hoisted value.
+    pub k_4d497ffcc1: T,
+    ///A hoisted value.
+    pub k_4d4982fcc1: T,
+    ///A hoisted value.
+    pub k_4d689ba52c: T,
+    ///A hoisted value.
+    pub k_4d6f34c1c6: T,
+    ///A hoisted value.
+    pub k_4d99fe74f8: T,
+    ///A hoisted value.
+    pub k_4de704b7aa: T,
+    ///A hoisted value.
+    pub k_4e5d2de537: T,
+    ///A hoisted value.
+    pub k_4e66ab98be: T,
+    ///A hoisted value.
+    pub k_4e828a0eea: T,
+    ///A hoisted value.
+    pub k_4ef6a31e21: T,
+    ///A hoisted value.
+    pub k_4f16c2ac0a: T,
+    ///A hoisted value.
+    pub k_5016e89cae: T,
+    ///A hoisted value.
+    pub k_5021b5e07b: T,
+    ///A hoisted value.
+    pub k_502817b80a: T,
+    ///A hoisted value.
+    pub k_50577989c3: T,
+    ///A hoisted value.
+    pub k_5075b97d05: T,
+    ///A hoisted value.
+    pub k_50779e984c: T,
+    ///A hoisted value.
+    pub k_50803955b4: T,
+    ///A hoisted value.
+    pub k_50ba4098b0: T,
+    ///A hoisted value.
+    pub k_50d3e527a5: T,
+    ///A hoisted value.
+    pub k_50e36b2de4: T,
+    ///A hoisted value.
+    pub k_5105811432: T,
+    ///A hoisted value.
+    pub k_512389aac5: T,
+    ///A hoisted value.
+    pub k_512a5f8911: T,
+    ///A hoisted value.
+    pub k_513800fcbc: T,
+    ///A hoisted value.
+    pub k_51522a421f: T,
+    ///A hoisted value.
+    pub k_5183c758dd: T,
+    ///A hoisted value.
+    pub k_5183c858dd: T,
+    ///A hoisted value.
+    pub k_5195d895df: T,
+    ///A hoisted value.
+    pub k_519ee5e0a1: T,
+    ///A hoisted value.
+    pub k_51a0b0ee18: T,
+    ///A hoisted value.
+    pub k_51e58b9fe9: T,
+    ///A hoisted value.
+    pub k_524231c855: T,
+    ///A hoisted value.
+    pub k_52540950b7: T,
+    ///A hoisted value.
+    pub k_5262386acc: T,
+    ///A hoisted value.
+    pub k_5290b15640: T,
+    ///A hoisted value.
+    pub k_52a25929f8: T,
+    ///A hoisted value.
+    pub k_52dbe123f7: T,
+    ///A hoisted value.
+    pub k_52e48d78f5: T,
+    ///A hoisted value.
+    pub k_53238b67a9: T,
+    ///A hoisted value.
+    pub k_532ca8ebcf: T,
+    ///A hoisted value.
+    pub k_5363fffc6d: T,
+    ///A hoisted value.
+    pub k_538b2426c8: T,
+    ///A hoisted value.
+    pub k_53c5105dca: T,
+    ///A hoisted value.
+    pub k_53c87e231c: T,
+    ///A hoisted value.
+    pub k_5427bf358e: T,
+    ///A hoisted value.
+    pub k_5496aa322f: T,
+    ///A hoisted value.
+    pub k_54a523d539: T,
+    ///A hoisted value.
+    pub k_54f26035ef: T,
+    ///A hoisted value.
+    pub k_54f29eeda9: T,
+    ///A hoisted value.
+    pub k_54f50a20e2: T,
+    ///A hoisted value.
+    pub k_54fef2ecb0: T,
+    ///A hoisted value.
+    pub k_55219798e3: T,
+    ///A hoisted value.
+    pub k_553f36f0a8: T,
+    ///A hoisted value.
+    pub k_553fd90650: T,
+    ///A hoisted value.
+    pub k_553fde0650: T,
+    ///A hoisted value.
+    pub k_554f772f91: T,
+    ///A hoisted value.
+    pub k_555c691759: T,
+    ///A hoisted value.
+    pub k_55665cba2f: T,
+    ///A hoisted value.
+    pub k_5589895d0d: T,
+    ///A hoisted value.
+    pub k_559c312249: T,
+    ///A hoisted value.
+    pub k_55ac648b0a: T,
+    ///A hoisted value.
+    pub k_55cd231ebc: T,
+    ///A hoisted value.
+    pub k_55f3dbeec0: T,
+    ///A hoisted value.
+    pub k_56077c9ec8: T,
+    ///A hoisted value.
+    pub k_568dd921d2: T,
+    ///A hoisted value.
+    pub k_56ac7bc82f: T,
+    ///A hoisted value.
+    pub k_56bf5aac8b: T,
+    ///A hoisted value.
+    pub k_56f6c7d516: T,
+    ///A hoisted value.
+    pub k_5702408fe1: T,
+    ///A hoisted value.
+    pub k_5739593b70: T,
+    ///A hoisted value.
+    pub k_5763927fa8: T,
+    ///A hoisted value.
+    pub k_579ca6c13f: T,
+    ///A hoisted value.
+    pub k_57a23317d5: T,
+    ///A hoisted value.
+    pub k_57af239cb8: T,
+    ///A hoisted value.
+    pub k_57ca260893: T,
+    ///A hoisted value.
+    pub k_5877490baa: T,
+    ///A hoisted value.
+    pub k_587afc4feb: T,
+    ///A hoisted value.
+    pub k_588187c8d2: T,
+    ///A hoisted value.
+    pub k_5884841bc0: T,
+    ///A hoisted value.
+    pub k_58869c8d66: T,
+    ///A hoisted value.
+    pub k_5895e74dad: T,
+    ///A hoisted value.
+    pub k_592b96a2cb: T,
+    ///A hoisted value.
+    pub k_594260b36c: T,
+    ///A hoisted value.
+    pub k_596914b3ce: T,
+    ///A hoisted value.
+    pub k_59a5753b30: T,
+    ///A hoisted value.
+    pub k_59cb8749d4: T,
+    ///A hoisted value.
+    pub k_5a22e80aa9: T,
+    ///A hoisted value.
+    pub k_5a5be9385e: T,
+    ///A hoisted value.
+    pub k_5a8a309796: T,
+    ///A hoisted value.
+    pub k_5a9b5f3856: T,
+    ///A hoisted value.
+    pub k_5ae6e86557: T,
+    ///A hoisted value.
+    pub k_5ae73b6ef2: T,
+    ///A hoisted value.
+    pub k_5b05b96a2c: T,
+    ///A hoisted value.
+    pub k_5b05ba6a2c: T,
+    ///A hoisted value.
+    pub k_5b124c3302: T,
+    ///A hoisted value.
+    pub k_5b124e3302: T,
+    ///A hoisted value.
+    pub k_5b3a4bd90e: T,
+    ///A hoisted value.
+    pub k_5b6d525101: T,
+    ///A hoisted value.
+    pub k_5b764de009: T,
+    ///A hoisted value.
+    pub k_5b818a76e3: T,
+    ///A hoisted value.
+    pub k_5ba67b4326: T,
+    ///A hoisted value.
+    pub k_5be78d5f01: T,
+    ///A hoisted value.
+    pub k_5c3ad8745b: T,
+    ///A hoisted value.
+    pub k_5c49938511: T,
+    ///A hoisted value.
+    pub k_5c6bc200a7: T,
+    ///A hoisted value.
+    pub k_5c6da56916: T,
+    ///A hoisted value.
+    pub k_5cab36f54c: T,
+    ///A hoisted value.
+    pub k_5cc7920ce8: T,
+    ///A hoisted value.
+    pub k_5cd3e4b617: T,
+    ///A hoisted value.
+    pub k_5cd3f6998c: T,
+    ///A hoisted value.
+    pub k_5ceba6a445: T,
+    ///A hoisted value.
+    pub k_5cfd421632: T,
+    ///A hoisted value.
+    pub k_5d38c995c2: T,
+    ///A hoisted value.
+    pub k_5d665b78d9: T,
+    ///A hoisted value.
+    pub k_5d8d8a505d: T,
+    ///A hoisted value.
+    pub k_5d8fc8fb08: T,
+    ///A hoisted value.
+    pub k_5da4981999: T,
+    ///A hoisted value.
+    pub k_5dd5a60005: T,
+    ///A hoisted value.
+    pub k_5de0c4a633: T,
+    ///A hoisted value.
+    pub k_5e2078b98f: T,
+    ///A hoisted value.
+    pub k_5e2a8c5fa8: T,
+    ///A hoisted value.
+    pub k_5e92585005: T,
+    ///A hoisted value.
+    pub k_5eb92a95f3: T,
+    ///A hoisted value.
+    pub k_5ebfc44d43: T,
+    ///A hoisted value.
+    pub k_5ef280ec5c: T,
+    ///A hoisted value.
+    pub k_5f06eaf570: T,
+    ///A hoisted value.
+    pub k_5f3866902b: T,
+    ///A hoisted value.
+    pub k_5f44156035: T,
+    ///A hoisted value.
+    pub k_5f4c3063c9: T,
+    ///A hoisted value.
+    pub k_5f4cde1b3d: T,
+    ///A hoisted value.
+    pub k_5f68f87ad4: T,
+    ///A hoisted value.
+    pub k_5f9281656c: T,
+    ///A hoisted value.
+    pub k_6019365588: T,
+    ///A hoisted value.
+    pub k_603cb18cc2: T,
+    ///A hoisted value.
+    pub k_603f4fb1e0: T,
+    ///A hoisted value.
+    pub k_604cf55790: T,
+    ///A hoisted value.
+    pub k_6067f67933: T,
+    ///A hoisted value.
+    pub k_610d9766e6: T,
+    ///A hoisted value.
+    pub k_613016dd14: T,
+    ///A hoisted value.
+    pub k_61549d45e0: T,
+    ///A hoisted value.
+    pub k_61767d7a8e: T,
+    ///A hoisted value.
+    pub k_617afbafec: T,
+    ///A hoisted value.
+    pub k_6214a06887: T,
+    ///A hoisted value.
+    pub k_622e841184: T,
+    ///A hoisted value.
+    pub k_624a7b0550: T,
+    ///A hoisted value.
+    pub k_625a67bbc0: T,
+    ///A hoisted value.
+    pub k_625f8f21c0: T,
+    ///A hoisted value.
+    pub k_625f9021c0: T,
+    ///A hoisted value.
+    pub k_626445e654: T,
+    ///A hoisted value.
+    pub k_62aba317d1: T,
+    ///A hoisted value.
+    pub k_62aba417d1: T,
+    ///A hoisted value.
+    pub k_62fa71db5f: T,
+    ///A hoisted value.
+    pub k_63007344cc: T,
+    ///A hoisted value.
+    pub k_6355e2e17f: T,
+    ///A hoisted value.
+    pub k_638fcc263e: T,
+    ///A hoisted value.
+    pub k_63904988c2: T,
+    ///A hoisted value.
+    pub k_6399d60cdc: T,
+    ///A hoisted value.
+    pub k_63a5b7b5bc: T,
+    ///A hoisted value.
+    pub k_63b81cf6ec: T,
+    ///A hoisted value.
+    pub k_6402c09a41: T,
+    ///A hoisted value.
+    pub k_642202e2ff: T,
+    ///A hoisted value.
+    pub k_643f4b1554: T,
+    ///A hoisted value.
+    pub k_647fc1412d: T,
+    ///A hoisted value.
+    pub k_64974183ec: T,
+    ///A hoisted value.
+    pub k_649b1589b7: T,
+    ///A hoisted value.
+    pub k_649ebeb032: T,
+    ///A hoisted value.
+    pub k_6505a2a8d4: T,
+    ///A hoisted value.
+    pub k_650a097971: T,
+    ///A hoisted value.
+    pub k_6516e4e643: T,
+    ///A hoisted value.
+    pub k_65639c812e: T,
+    ///A hoisted value.
+    pub k_658207ae90: T,
+    ///A hoisted value.
+    pub k_65dc805186: T,
+    ///A hoisted value.
+    pub k_65dc825186: T,
+    ///A hoisted value.
+    pub k_65ef75ff43: T,
+    ///A hoisted value.
+    pub k_65fd69b679: T,
+    ///A hoisted value.
+    pub k_6641382892: T,
+    ///A hoisted value.
+    pub k_6682e71a96: T,
+    ///A hoisted value.
+    pub k_66ab7016c3: T,
+    ///A hoisted value.
+    pub k_66f00dd5a4: T,
+    ///A hoisted value.
+    pub k_672b28d3ba: T,
+    ///A hoisted value.
+    pub k_67588eb3b0: T,
+    ///A hoisted value.
+    pub k_675d8a6c52: T,
+    ///A hoisted value.
+    pub k_67c85f5e09: T,
+    ///A hoisted value.
+    pub k_67c864ff86: T,
+    ///A hoisted value.
+    pub k_67c866ff86: T,
+    ///A hoisted value.
+    pub k_67e19a99bd: T,
+    ///A hoisted value.
+    pub k_681275d93a: T,
+    ///A hoisted value.
+    pub k_683556a29b: T,
+    ///A hoisted value.
+    pub k_688fb4ae0a: T,
+    ///A hoisted value.
+    pub k_6899d68cd6: T,
+    ///A hoisted value.
+    pub k_6911a42049: T,
+    ///A hoisted value.
+    pub k_6913e45362: T,
+    ///A hoisted value.
+    pub k_6938f1d24c: T,
+    ///A hoisted value.
+    pub k_697dbb21f0: T,
+    ///A hoisted value.
+    pub k_69e555b24f: T,
+    ///A hoisted value.
+    pub k_6ab423dceb: T,
+    ///A hoisted value.
+    pub k_6ab7d1a551: T,
+    ///A hoisted value.
+    pub k_6b03a39f99: T,
+    ///A hoisted value.
+    pub k_6b1cfb41de: T,
+    ///A hoisted value.
+    pub k_6b488f41ad: T,
+    ///A hoisted value.
+    pub k_6b62b3595a: T,
+    ///A hoisted value.
+    pub k_6ba578bd70: T,
+    ///A hoisted value.
+    pub k_6bb2e07bd5: T,
+    ///A hoisted value.
+    pub k_6bc39d48ad: T,
+    ///A hoisted value.
+    pub k_6bdaf84e33: T,
+    ///A hoisted value.
+    pub k_6be17b30d8: T,
+    ///A hoisted value.
+    pub k_6be17c30d8: T,
+    ///A hoisted value.
+    pub k_6be17d30d8: T,
+    ///A hoisted value.
+    pub k_6c1df52d74: T,
+    ///A hoisted value.
+    pub k_6c3014fde8: T,
+    ///A hoisted value.
+    pub k_6c3f73a83b: T,
+    ///A hoisted value.
+    pub k_6c9010bdd9: T,
+    ///A hoisted value.
+    pub k_6c910bddcc: T,
+    ///A hoisted value.
+    pub k_6c9b764687: T,
+    ///A hoisted value.
+    pub k_6caee44132: T,
+    ///A hoisted value.
+    pub k_6cc3825798: T,
+    ///A hoisted value.
+    pub k_6d153f7817: T,
+    ///A hoisted value.
+    pub k_6d3f89560a: T,
+    ///A hoisted value.
+    pub k_6d410a042b: T,
+    ///A hoisted value.
+    pub k_6d410f042b: T,
+    ///A hoisted value.
+    pub k_6d8b481619: T,
+    ///A hoisted value.
+    pub k_6d916cfe23: T,
+    ///A hoisted value.
+    pub k_6debcda076: T,
+    ///A hoisted value.
+    pub k_6e08f70ed0: T,
+    ///A hoisted value.
+    pub k_6e20c9869a: T,
+    ///A hoisted value.
+    pub k_6e2f88422e: T,
+    ///A hoisted value.
+    pub k_6e335a244f: T,
+    ///A hoisted value.
+    pub k_6e46c39eef: T,
+    ///A hoisted value.
+    pub k_6e4ecfc61b: T,
+    ///A hoisted value.
+    pub k_6e5057374d: T,
+    ///A hoisted value.
+    pub k_6e698ae492: T,
+    ///A hoisted value.
+    pub k_6e879f167b: T,
+    ///A hoisted value.
+    pub k_6e904fc954: T,
+    ///A hoisted value.
+    pub k_6e9060818a: T,
+    ///A hoisted value.
+    pub k_6ee2bf789c: T,
+    ///A hoisted value.
+    pub k_6ee7eeefd5: T,
+    ///A hoisted value.
+    pub k_6eeb6b3617: T,
+    ///A hoisted value.
+    pub k_6f3cb3b741: T,
+    ///A hoisted value.
+    pub k_6f4e622c6b: T,
+    ///A hoisted value.
+    pub k_6f527242e6: T,
+    ///A hoisted value.
+    pub k_6f94471e11: T,
+    ///A hoisted value.
+    pub k_6faa67d3a9: T,
+    ///A hoisted value.
+    pub k_6fdb1eeb87: T,
+    ///A hoisted value.
+    pub k_6fdceb1dfe: T,
+    ///A hoisted value.
+    pub k_700d1edcf2: T,
+    ///A hoisted value.
+    pub k_70269c0525: T,
+    ///A hoisted value.
+    pub k_7029d4e2a2: T,
+    ///A hoisted value.
+    pub k_702a22bc6d: T,
+    ///A hoisted value.
+    pub k_704a68e5ea: T,
+    ///A hoisted value.
+    pub k_70711cdf75: T,
+    ///A hoisted value.
+    pub k_70775861f2: T,
+    ///A hoisted value.
+    pub k_7089951e77: T,
+    ///A hoisted value.
+    pub k_709ff636ba: T,
+    ///A hoisted value.
+    pub k_70b9437a3e: T,
+    ///A hoisted value.
+    pub k_70c6ce0a64: T,
+    ///A hoisted value.
+    pub k_70cfd4c719: T,
+    ///A hoisted value.
+    pub k_71089e8def: T,
+    ///A hoisted value.
+    pub k_7109c86d54: T,
+    ///A hoisted value.
+    pub k_710bdd553b: T,
+    ///A hoisted value.
+    pub k_7126768ee1: T,
+    ///A hoisted value.
+    pub k_714add08ff: T,
+    ///A hoisted value.
+    pub k_7150204f5b: T,
+    ///A hoisted value.
+    pub k_71541c1cd0: T,
+    ///A hoisted value.
+    pub k_71551f6295: T,
+    ///A hoisted value.
+    pub k_71587cbc9e: T,
+    ///A hoisted value.
+    pub k_715e29891b: T,
+    ///A hoisted value.
+    pub k_71bfb5d3f2: T,
+    ///A hoisted value.
+    pub k_71d1e784b8: T,
+    ///A hoisted value.
+    pub k_726ea85237: T,
+    ///A hoisted value.
+    pub k_72d19dd776: T,
+    ///A hoisted value.
+    pub k_72e2f26bbf: T,
+    ///A hoisted value.
+    pub k_73268c0b61: T,
+    ///A hoisted value.
+    pub k_73375553b7: T,
+    ///A hoisted value.
+    pub k_73d453e6c5: T,
+    ///A hoisted value.
+    pub k_73da3144e3: T,
+    ///A hoisted value.
+    pub k_73da3344e3: T,
+    ///A hoisted value.
+    pub k_73e20b7172: T,
+    ///A hoisted value.
+    pub k_743041e43b: T,
+    ///A hoisted value.
+    pub k_7449a51522: T,
+    ///A hoisted value.
+    pub k_749a79481f: T,
+    ///A hoisted value.
+    pub k_74c4095411: T,
+    ///A hoisted value.
+    pub k_74ff6a9b38: T,
+    ///A hoisted value.
+    pub k_751ad25078: T,
+    ///A hoisted value.
+    pub k_7546171336: T,
+    ///A hoisted value.
+    pub k_756a78f227: T,
+    ///A hoisted value.
+    pub k_75808391e9: T,
+    ///A hoisted value.
+    pub k_75c31a733f: T,
+    ///A hoisted value.
+    pub k_75d5bfdfbf: T,
+    ///A hoisted value.
+    pub k_75dba71b5a: T,
+    ///A hoisted value.
+    pub k_75e8a7d8e1: T,
+    ///A hoisted value.
+    pub k_7600feb914: T,
+    ///A hoisted value.
+    pub k_762636a249: T,
+    ///A hoisted value.
+    pub k_762e82bd92: T,
+    ///A hoisted value.
+    pub k_76ad78859e: T,
+    ///A hoisted value.
+    pub k_77059f10c1: T,
+    ///A hoisted value.
+    pub k_775cf60a3b: T,
+    ///A hoisted value.
+    pub k_775d134138: T,
+    ///A hoisted value.
+    pub k_77c79ea4d1: T,
+    ///A hoisted value.
+    pub k_77f7679b02: T,
+    ///A hoisted value.
+    pub k_78a4bcbb60: T,
+    ///A hoisted value.
+    pub k_78b93b821f: T,
+    ///A hoisted value.
+    pub k_78d7d2e458: T,
+    ///A hoisted value.
+    pub k_79a2058e6f: T,
+    ///A hoisted value.
+    pub k_79ac8fede4: T,
+    ///A hoisted value.
+    pub k_79af456ecb: T,
+    ///A hoisted value.
+    pub k_79e18fd35e: T,
+    ///A hoisted value.
+    pub k_7a3ca3dfc4: T,
+    ///A hoisted value.
+    pub k_7a43830460: T,
+    ///A hoisted value.
+    pub k_7a9ed093e7: T,
+    ///A hoisted value.
+    pub k_7aaf17349e: T,
+    ///A hoisted value.
+    pub k_7b05721c0a: T,
+    ///A hoisted value.
+    pub k_7b1f2fa101: T,
+    ///A hoisted value.
+    pub k_7b445ea62e: T,
+    ///A hoisted value.
+    pub k_7b904ed91b: T,
+    ///A hoisted value.
+    pub k_7b95632626: T,
+    ///A hoisted value.
+    pub k_7b95682626: T,
+    ///A hoisted value.
+    pub k_7bb420dd6d: T,
+    ///A hoisted value.
+    pub k_7be0b00775: T,
+    ///A hoisted value.
+    pub k_7c210542d9: T,
+    ///A hoisted value.
+    pub k_7c3ec68c69: T,
+    ///A hoisted value.
+    pub k_7ca1b817e2: T,
+    ///A hoisted value.
+    pub k_7ca9e08ac9: T,
+    ///A hoisted value.
+    pub k_7ccdf5a79d: T,
+    ///A hoisted value.
+    pub k_7ce4917751: T,
+    ///A hoisted value.
+    pub k_7d5c5c78df: T,
+    ///A hoisted value.
+    pub k_7d6467f524: T,
+    ///A hoisted value.
+    pub k_7dfcc0840c: T,
+    ///A hoisted value.
+    pub k_7e078bd045: T,
+    ///A hoisted value.
+    pub k_7e283c5f21: T,
+    ///A hoisted value.
+    pub k_7e348fb72f: T,
+    ///A hoisted value.
+    pub k_7f3f344fd7: T,
+    ///A hoisted value.
+    pub k_7f61fa587c: T,
+    ///A hoisted value.
+    pub k_7f61ff587c: T,
+    ///A hoisted value.
+    pub k_7fc7982c12: T,
+    ///A hoisted value.
+    pub k_7fe5d64697: T,
+    ///A hoisted value.
+    pub k_7ff8797db5: T,
+    ///A hoisted value.
+    pub k_8006c4633a: T,
+    ///A hoisted value.
+    pub k_80236739c1: T,
+    ///A hoisted value.
+    pub k_80236a39c1: T,
+    ///A hoisted value.
+    pub k_802e72c835: T,
+    ///A hoisted value.
+    pub k_804ecc00c7: T,
+    ///A hoisted value.
+    pub k_80fc0cd2f6: T,
+    ///A hoisted value.
+    pub k_810ee39709: T,
+    ///A hoisted value.
+    pub k_81119547ff: T,
+    ///A hoisted value.
+    pub k_8123b5db91: T,
+    ///A hoisted value.
+    pub k_81403ef146: T,
+    ///A hoisted value.
+    pub k_81b6fe258d: T,
+    ///A hoisted value.
+    pub k_81c02d2022: T,
+    ///A hoisted value.
+    pub k_81ca590b29: T,
+    ///A hoisted value.
+    pub k_82789fed8c: T,
+    ///A hoisted value.
+    pub k_828569c760: T,
+    ///A hoisted value.
+    pub k_82c20b6609: T,
+    ///A hoisted value.
+    pub k_82d5e4439b: T,
+    ///A hoisted value.
+    pub k_8300bb2882: T,
+    ///A hoisted value.
+    pub k_83506f81d4: T,
+    ///A hoisted value.
+    pub k_8351e2b549: T,
+    ///A hoisted value.
+    pub k_83707ffca4: T,
+    ///A hoisted value.
+    pub k_837080fca4: T,
+    ///A hoisted value.
+    pub k_83f8d10961: T,
+    ///A hoisted value.
+    pub k_84d08a1f93: T,
+    ///A hoisted value.
+    pub k_84de5f7f09: T,
+    ///A hoisted value.
+    pub k_851eddf78a: T,
+    ///A hoisted value.
+    pub k_8523abbd46: T,
+    ///A hoisted value.
+    pub k_853c099607: T,
+    ///A hoisted value.
+    pub k_853d5b4aec: T,
+    ///A hoisted value.
+    pub k_857cc27552: T,
+    ///A hoisted value.
+    pub k_858ebef131: T,
+    ///A hoisted value.
+    pub k_859601eb4e: T,
+    ///A hoisted value.
+    pub k_859be2ec0d: T,
+    ///A hoisted value.
+    pub k_85bfdcbe44: T,
+    ///A hoisted value.
+    pub k_861e44ba1c: T,
+    ///A hoisted value.
+    pub k_8630392bcb: T,
+    ///A hoisted value.
+    pub k_86a89a5fe6: T,
+    ///A hoisted value.
+    pub k_86c7a12f64: T,
+    ///A hoisted value.
+    pub k_86f1998914: T,
+    ///A hoisted value.
+    pub k_8757e41200: T,
+    ///A hoisted value.
+    pub k_878fe484a4: T,
+    ///A hoisted value.
+    pub k_87aed97a1b: T,
+    ///A hoisted value.
+    pub k_87e1409380: T,
+    ///A hoisted value.
+    pub k_87fd04ee24: T,
+    ///A hoisted value.
+    pub k_881d3966a0: T,
+    ///A hoisted value.
+    pub k_888dc32991: T,
+    ///A hoisted value.
+    pub k_88a3aa0353: T,
+    ///A hoisted value.
+    pub k_89074d614a: T,
+    ///A hoisted value.
+    pub k_89235a7faa: T,
+    ///A hoisted value.
+    pub k_895dde32d0: T,
+    ///A hoisted value.
+    pub k_895de032d0: T,
+    ///A hoisted value.
+    pub k_897d704787: T,
+    ///A hoisted value.
+    pub k_898c96d999: T,
+    ///A hoisted value.
+    pub k_89a294415f: T,
+    ///A hoisted value.
+    pub k_89c24fcf36: T,
+    ///A hoisted value.
+    pub k_89d4b400d3: T,
+    ///A hoisted value.
+    pub k_8a6e3d9d67: T,
+    ///A hoisted value.
+    pub k_8a8f44a270: T,
+    ///A hoisted value.
+    pub k_8ae9e016d2: T,
+    ///A hoisted value.
+    pub k_8b19b9288c: T,
+    ///A hoisted value.
+    pub k_8b222fb465: T,
+    ///A hoisted value.
+    pub k_8b29212920: T,
+    ///A hoisted value.
+    pub k_8b2ac0c64f: T,
+    ///A hoisted value.
+    pub k_8b53fbde50: T,
+    ///A hoisted value.
+    pub k_8b5afc967b: T,
+    ///A hoisted value.
+    pub k_8b6802993f: T,
+    ///A hoisted value.
+    pub k_8b7b6aac75: T,
+    ///A hoisted value.
+    pub k_8b84ca3749: T,
+    ///A hoisted value.
+    pub k_8b974f141b: T,
+    ///A hoisted value.
+    pub k_8bab928dde: T,
+    ///A hoisted value.
+    pub k_8bb4128d01: T,
+    ///A hoisted value.
+    pub k_8bb74908b5: T,
+    ///A hoisted value.
+    pub k_8bc05e6513: T,
+    ///A hoisted value.
+    pub k_8bed75f546: T,
+    ///A hoisted value.
+    pub k_8bed77f546: T,
+    ///A hoisted value.
+    pub k_8c5b9ba753: T,
+    ///A hoisted value.
+    pub k_8c8bef5d5c: T,
+    ///A hoisted value.
+    pub k_8ca4d5c52c: T,
+    ///A hoisted value.
+    pub k_8ccb0394bb: T,
+    ///A hoisted value.
+    pub k_8cede5ed35: T,
+    ///A hoisted value.
+    pub k_8d00711013: T,
+    ///A hoisted value.
+    pub k_8d7278ebf1: T,
+    ///A hoisted value.
+    pub k_8d731d9637: T,
+    ///A hoisted value.
+    pub k_8dc344a247: T,
+    ///A hoisted value.
+    pub k_8e32602971: T,
+    ///A hoisted value.
+    pub k_8e39935616: T,
+    ///A hoisted value.
+    pub k_8ed98d58d1: T,
+    ///A hoisted value.
+    pub k_8f3c6e0ed0: T,
+    ///A hoisted value.
+    pub k_8f6795804b: T,
+    ///A hoisted value.
+    pub k_8f7a73ef6c: T,
+    ///A hoisted value.
+    pub k_8f8d6f1dec: T,
+    ///A hoisted value.
+    pub k_8f9745ce0f: T,
+    ///A hoisted value.
+    pub k_8fd497c83c: T,
+    ///A hoisted value.
+    pub k_9005fb0a14: T,
+    ///A hoisted value.
+    pub k_903fc018dc: T,
+    ///A hoisted value.
+    pub k_90465740d6: T,
+    ///A hoisted value.
+    pub k_905fbe56fc: T,
+    ///A hoisted value.
+    pub k_90f91682c6: T,
+    ///A hoisted value.
+    pub k_91d09d5786: T,
+    ///A hoisted value.
+    pub k_91dd8ef60b: T,
+    ///A hoisted value.
+    pub k_91f3603fb2: T,
+    ///A hoisted value.
+    pub k_92217bf46f: T,
+    ///A hoisted value.
+    pub k_92283814c3: T,
+    ///A hoisted value.
+    pub k_9231bec79f: T,
+    ///A hoisted value.
+    pub k_92477fd39b: T,
+    ///A hoisted value.
+    pub k_92a603031a: T,
+    ///A hoisted value.
+    pub k_92d27aed7e: T,
+    ///A hoisted value.
+    pub k_93139ef60f: T,
+    ///A hoisted value.
+    pub k_9419da2cad: T,
+    ///A hoisted value.
+    pub k_942bb63d7a: T,
+    ///A hoisted value.
+    pub k_9433f83233: T,
+    ///A hoisted value.
+    pub k_94ab041843: T,
+    ///A hoisted value.
+    pub k_953fbc2cf3: T,
+    ///A hoisted value.
+    pub k_95634c961e: T,
+    ///A hoisted value.
+    pub k_957f9fc14a: T,
+    ///A hoisted value.
+    pub k_9593d014f2: T,
+    ///A hoisted value.
+    pub k_95a37fc026: T,
+    ///A hoisted value.
+    pub k_95e576871b: T,
+    ///A hoisted value.
+    pub k_95ecbd7d47: T,
+    ///A hoisted value.
+    pub k_962ea58bbc: T,
+    ///A hoisted value.
+    pub k_964c9ee2fc: T,
+    ///A hoisted value.
+    pub k_964d5b5373: T,
+    ///A hoisted value.
+    pub k_9659f6859d: T,
+    ///A hoisted value.
+    pub k_968ecb677c: T,
+    ///A hoisted value.
+    pub k_9690daa710: T,
+    ///A hoisted value.
+    pub k_96a68e2110: T,
+    ///A hoisted value.
+    pub k_96b8a1e3f5: T,
+    ///A hoisted value.
+    pub k_96ea36692c: T,
+    ///A hoisted value.
+    pub k_9705f33886: T,
+    ///A hoisted value.
+    pub k_979f787d58: T,
+    ///A hoisted value.
+    pub k_97f721080f: T,
+    ///A hoisted value.
+    pub k_97fc831bdd: T,
+    ///A hoisted value.
+    pub k_9818687afc: T,
+    ///A hoisted value.
+    pub k_983b016365: T,
+    ///A hoisted value.
+    pub k_983def52a1: T,
+    ///A hoisted value.
+    pub k_985cc255a9: T,
+    ///A hoisted value.
+    pub k_9872636af3: T,
+    ///A hoisted value.
+    pub k_988c2741ff: T,
+    ///A hoisted value.
+    pub k_9897997574: T,
+    ///A hoisted value.
+    pub k_98b6c302b0: T,
+    ///A hoisted value.
+    pub k_98c59a7999: T,
+    ///A hoisted value.
+    pub k_98d94803c5: T,
+    ///A hoisted value.
+    pub k_98d989c0e2: T,
+    ///A hoisted value.
+    pub k_98fed7a3eb: T,
+    ///A hoisted value.
+    pub k_990ef06524: T,
+    ///A hoisted value.
+    pub k_99437c20d6: T,
+    ///A hoisted value.
+    pub k_995954d18d: T,
+    ///A hoisted value.
+    pub k_996b321087: T,
+    ///A hoisted value.
+    pub k_996d7499b0: T,
+    ///A hoisted value.
+    pub k_9987a80586: T,
+    ///A hoisted value.
+    pub k_99990b5a87: T,
+    ///A hoisted value.
+    pub k_99990d5a87: T,
+    ///A hoisted value.
+    pub k_99cadc2840: T,
+    ///A hoisted value.
+    pub k_99ec97d258: T,
+    ///A hoisted value.
+    pub k_9a4d9048a0: T,
+    ///A hoisted value.
+    pub k_9a64ebc0c6: T,
+    ///A hoisted value.
+    pub k_9a64ecc0c6: T,
+    ///A hoisted value.
+    pub k_9a8906b97d: T,
+    ///A hoisted value.
+    pub k_9aa4ac296b: T,
+    ///A hoisted value.
+    pub k_9aa4ae296b: T,
+    ///A hoisted value.
+    pub k_9ab8520f23: T,
+    ///A hoisted value.
+    pub k_9ace4c129f: T,
+    ///A hoisted value.
+    pub k_9aec6d32f6: T,
+    ///A hoisted value.
+    pub k_9b711ab3c1: T,
+    ///A hoisted value.
+    pub k_9b9edb7f95: T,
+    ///A hoisted value.
+    pub k_9bc504699d: T,
+    ///A hoisted value.
+    pub k_9bd4818bc0: T,
+    ///A hoisted value.
+    pub k_9be8ab0bd1: T,
+    ///A hoisted value.
+    pub k_9be8b00bd1: T,
+    ///A hoisted value.
+    pub k_9bfc3c9241: T,
+    ///A hoisted value.
+    pub k_9c08a841ae: T,
+    ///A hoisted value.
+    pub k_9c19005dc7: T,
+    ///A hoisted value.
+    pub k_9c39463b39: T,
+    ///A hoisted value.
+    pub k_9c488434c3: T,
+    ///A hoisted value.
+    pub k_9c58f905ed: T,
+    ///A hoisted value.
+    pub k_9c76be3c00: T,
+    ///A hoisted value.
+    pub k_9ca30c087c: T,
+    ///A hoisted value.
+    pub k_9cd3dd4eb5: T,
+    ///A hoisted value.
+    pub k_9ce8fc3a89: T,
+    ///A hoisted value.
+    pub k_9cf0653151: T,
+    ///A hoisted value.
+    pub k_9d33d20df4: T,
+    ///A hoisted value.
+    pub k_9d3b9e45f0: T,
+    ///A hoisted value.
+    pub k_9d99ec096f: T,
+    ///A hoisted value.
+    pub k_9dab0dc587: T,
+    ///A hoisted value.
+    pub k_9db8909fcb: T,
+    ///A hoisted value.
+    pub k_9dd4516fff: T,
+    ///A hoisted value.
+    pub k_9dea713861: T,
+    ///A hoisted value.
+    pub k_9e11fcb009: T,
+    ///A hoisted value.
+    pub k_9e1d5b9617: T,
+    ///A hoisted value.
+    pub k_9e21af5903: T,
+    ///A hoisted value.
+    pub k_9e309349ef: T,
+    ///A hoisted value.
+    pub k_9e5987047b: T,
+    ///A hoisted value.
+    pub k_9e74d30fb6: T,
+    ///A hoisted value.
+    pub k_9eac6acced: T,
+    ///A hoisted value.
+    pub k_9ec4e24004: T,
+    ///A hoisted value.
+    pub k_9f1484e4fc: T,
+    ///A hoisted value.
+    pub k_9f24140770: T,
+    ///A hoisted value.
+    pub k_9f3cb70a27: T,
+    ///A hoisted value.
+    pub k_9f47abc751: T,
+    ///A hoisted value.
+    pub k_9f859a9d34: T,
+    ///A hoisted value.
+    pub k_9f952f1ea5: T,
+    ///A hoisted value.
+    pub k_9fad883c4e: T,
+    ///A hoisted value.
+    pub k_a00a0118fd: T,
+    ///A hoisted value.
+    pub k_a063c4720f: T,
+    ///A hoisted value.
+    pub k_a0d4f6b835: T,
+    ///A hoisted value.
+    pub k_a0f9d7a777: T,
+    ///A hoisted value.
+    pub k_a1023df05a: T,
+    ///A hoisted value.
+    pub k_a13bc410f7: T,
+    ///A hoisted value.
+    pub k_a166f8286c: T,
+    ///A hoisted value.
+    pub k_a17d122e3e: T,
+    ///A hoisted value.
+    pub k_a1a2671bc7: T,
+    ///A hoisted value.
+    pub k_a1a361ee46: T,
+    ///A hoisted value.
+    pub k_a1bccd78f7: T,
+    ///A hoisted value.
+    pub k_a24bf3d10b: T,
+    ///A hoisted value.
+    pub k_a26c1e41aa: T,
+    ///A hoisted value.
+    pub k_a2916e6875: T,
+    ///A hoisted value.
+    pub k_a29db22f01: T,
+    ///A hoisted value.
+    pub k_a2c4646638: T,
+    ///A hoisted value.
+    pub k_a2d34a5f2e: T,
+    ///A hoisted value.
+    pub k_a2e4f5c225: T,
+    ///A hoisted value.
+    pub k_a2f52f790a: T,
+    ///A hoisted value.
+    pub k_a2f530790a: T,
+    ///A hoisted value.
+    pub k_a30ca48eda: T,
+    ///A hoisted value.
+    pub k_a333d7a41a: T,
+    ///A hoisted value.
+    pub k_a3863b2950: T,
+    ///A hoisted value.
+    pub k_a3973cb55f: T,
+    ///A hoisted value.
+    pub k_a3c76b843c: T,
+    ///A hoisted value.
+    pub k_a3decc96cb: T,
+    ///A hoisted value.
+    pub k_a40ef2a0fd: T,
+    ///A hoisted value.
+    pub k_a41874f796: T,
+    ///A hoisted value.
+    pub k_a43ccc0e30: T,
+    ///A hoisted value.
+    pub k_a443ffa01a: T,
+    ///A hoisted value.
+    pub k_a4b5e5727a: T,
+    ///A hoisted value.
+    pub k_a4edd08dd0: T,
+    ///A hoisted value.
+    pub k_a4f7e83259: T,
+    ///A hoisted value.
+    pub k_a53fe315ee: T,
+    ///A hoisted value.
+    pub k_a55a52bd5f: T,
+    ///A hoisted value.
+    pub k_a58ef0295a: T,
+    ///A hoisted value.
+    pub k_a5a236d6ca: T,
+    ///A hoisted value.
+    pub k_a5b445ee33: T,
+    ///A hoisted value.
+    pub k_a61e9eea18: T,
+    ///A hoisted value.
+    pub k_a634d31566: T,
+    ///A hoisted value.
+    pub k_a64f3d101b: T,
+    ///A hoisted value.
+    pub k_a687c5da40: T,
+    ///A hoisted value.
+    pub k_a6a7167507: T,
+    ///A hoisted value.
+    pub k_a6e9e3c42c: T,
+    ///A hoisted value.
+    pub k_a6e9e8c42c: T,
+    ///A hoisted value.
+    pub k_a70e8336c8: T,
+    ///A hoisted value.
+    pub k_a721869912: T,
+    ///A hoisted value.
+    pub k_a729aab06b: T,
+    ///A hoisted value.
+    pub k_a729adb06b: T,
+    ///A hoisted value.
+    pub k_a744aac96a: T,
+    ///A hoisted value.
+    pub k_a74f8da00c: T,
+    ///A hoisted value.
+    pub k_a75efa5cad: T,
+    ///A hoisted value.
+    pub k_a7c82f739e: T,
+    ///A hoisted value.
+    pub k_a80575a754: T,
+    ///A hoisted value.
+    pub k_a873340bdf: T,
+    ///A hoisted value.
+    pub k_a8943501d5: T,
+    ///A hoisted value.
+    pub k_a8ada6b0d8: T,
+    ///A hoisted value.
+    pub k_a8b04078f2: T,
+    ///A hoisted value.
+    pub k_a901066a4c: T,
+    ///A hoisted value.
+    pub k_a93c2ef151: T,
+    ///A hoisted value.
+    pub k_a97a1d3b53: T,
+    ///A hoisted value.
+    pub k_a9d2614851: T,
+    ///A hoisted value.
+    pub k_a9e037dd4a: T,
+    ///A hoisted value.
+    pub k_a9e1a8d848: T,
+    ///A hoisted value.
+    pub k_aa0a9b93c9: T,
+    ///A hoisted value.
+    pub k_aa3f85393a: T,
+    ///A hoisted value.
+    pub k_aaa8d252c1: T,
+    ///A hoisted value.
+    pub k_aae2d6b054: T,
+    ///A hoisted value.
+    pub k_aafd1586f2: T,
+    ///A hoisted value.
+    pub k_ab0b7ce714: T,
+    ///A hoisted value.
+    pub k_abbd6e3830: T,
+    ///A hoisted value.
+    pub k_abd3129d44: T,
+    ///A hoisted value.
+    pub k_abea0571be: T,
+    ///A hoisted value.
+    pub k_ac916c491a: T,
+    ///A hoisted value.
+    pub k_acc4b8ed38: T,
+    ///A hoisted value.
+    pub k_ace5303fb8: T,
+    ///A hoisted value.
+    pub k_ad1f9497a3: T,
+    ///A hoisted value.
+    pub k_ad37ebea63: T,
+    ///A hoisted value.
+    pub k_ad4efac110: T,
+    ///A hoisted value.
+    pub k_ad52739ee7: T,
+    ///A hoisted value.
+    pub k_ad699f47ac: T,
+    ///A hoisted value.
+    pub k_ad80eddc1c: T,
+    ///A hoisted value.
+    pub k_ad8558dcf3: T,
+    ///A hoisted value.
+    pub k_ad8ef27374: T,
+    ///A hoisted value.
+    pub k_ada9c26f93: T,
+    ///A hoisted value.
+    pub k_adb6f72965: T,
+    ///A hoisted value.
+    pub k_ae6a82fd63: T,
+    ///A hoisted value.
+    pub k_ae85771e5c: T,
+    ///A hoisted value.
+    pub k_aec4cf2af6: T,
+    ///A hoisted value.
+    pub k_aeca1de599: T,
+    ///A hoisted value.
+    pub k_af085f8962: T,
+    ///A hoisted value.
+    pub k_af4c847cd3: T,
+    ///A hoisted value.
+    pub k_afa024c936: T,
+    ///A hoisted value.
+    pub k_afef5f4ab1: T,
+    ///A hoisted value.
+    pub k_afef644ab1: T,
+    ///A hoisted value.
+    pub k_b00bf1957f: T,
+    ///A hoisted value.
+    pub k_b0739d02e8: T,
+    ///A hoisted value.
+    pub k_b073d63234: T,
+    ///A hoisted value.
+    pub k_b08da156f5: T,
+    ///A hoisted value.
+    pub k_b092bb32d1: T,
+    ///A hoisted value.
+    pub k_b0d8eb8e67: T,
+    ///A hoisted value.
+    pub k_b100bb4e40: T,
+    ///A hoisted value.
+    pub k_b11acabb2b: T,
+    ///A hoisted value.
+    pub k_b1386c8715: T,
+    ///A hoisted value.
+    pub k_b15e612035: T,
+    ///A hoisted value.
+    pub k_b176117aaa: T,
+    ///A hoisted value.
+    pub k_b1773fc354: T,
+    ///A hoisted value.
+    pub k_b1f02d2447: T,
+    ///A hoisted value.
+    pub k_b1f70a470d: T,
+    ///A hoisted value.
+    pub k_b263665c04: T,
+    ///A hoisted value.
+    pub k_b28a0f3319: T,
+    ///A hoisted value.
+    pub k_b2a0e46813: T,
+    ///A hoisted value.
+    pub k_b2aac63787: T,
+    ///A hoisted value.
+    pub k_b2e7f52bb4: T,
+    ///A hoisted value.
+    pub k_b2ef5fade5: T,
+    ///A hoisted value.
+    pub k_b309ba7922: T,
+    ///A hoisted value.
+    pub k_b33ab9892d: T,
+    ///A hoisted value.
+    pub k_b3839f3313: T,
+    ///A hoisted value.
+    pub k_b3cae74719: T,
+    ///A hoisted value.
+    pub k_b3cba52fa8: T,
+    ///A hoisted value.
+    pub k_b3ce18034c: T,
+    ///A hoisted value.
+    pub k_b4b294720a: T,
+    ///A hoisted value.
+    pub k_b4bebdb82c: T,
+    ///A hoisted value.
+    pub k_b4f3f10018: T,
+    ///A hoisted value.
+    pub k_b50c04fa22: T,
+    ///A hoisted value.
+    pub k_b511713d55: T,
+    ///A hoisted value.
+    pub k_b518ee9099: T,
+    ///A hoisted value.
+    pub k_b5aded71d3: T,
+    ///A hoisted value.
+    pub k_b5baa37b93: T,
+    ///A hoisted value.
+    pub k_b5e26e4b4e: T,
+    ///A hoisted value.
+    pub k_b6018118e2: T,
+    ///A hoisted value.
+    pub k_b650525ad5: T,
+    ///A hoisted value.
+    pub k_b659068b42: T,
+    ///A hoisted value.
+    pub k_b6590b8b42: T,
+    ///A hoisted value.
+    pub k_b674fa2d97: T,
+    ///A hoisted value.
+    pub k_b68bbf4b8b: T,
+    ///A hoisted value.
+    pub k_b696df116d: T,
+    ///A hoisted value.
+    pub k_b6a476c0e1: T,
+    ///A hoisted value.
+    pub k_b6b6462ce1: T,
+    ///A hoisted value.
+    pub k_b715e98d70: T,
+    ///A hoisted value.
+    pub k_b7b34a65ca: T,
+    ///A hoisted value.
+    pub k_b82f97846f: T,
+    ///A hoisted value.
+    pub k_b86fcd1b85: T,
+    ///A hoisted value.
+    pub k_b8771838a4: T,
+    ///A hoisted value.
+    pub k_b8a2c31b04: T,
+    ///A hoisted value.
+    pub k_b904e7353e: T,
+    ///A hoisted value.
+    pub k_b922ae2bea: T,
+    ///A hoisted value.
+    pub k_b9a1838d01: T,
+    ///A hoisted value.
+    pub k_b9f6876817: T,
+    ///A hoisted value.
+    pub k_ba2b367b01: T,
+    ///A hoisted value.
+    pub k_ba819e143d: T,
+    ///A hoisted value.
+    pub k_baa6827e83: T,
+    ///A hoisted value.
+    pub k_bac2e540df: T,
+    ///A hoisted value.
+    pub k_baf4a1699f: T,
+    ///A hoisted value.
+    pub k_bb99e7c4be: T,
+    ///A hoisted value.
+    pub k_bc033655d8: T,
+    ///A hoisted value.
+    pub k_bc06b311ea: T,
+    ///A hoisted value.
+    pub k_bc83585cd5: T,
+    ///A hoisted value.
+    pub k_bc9f1ac1a3: T,
+    ///A hoisted value.
+    pub k_bcb61164e0: T,
+    ///A hoisted value.
+    pub k_bcf9b8f7f0: T,
+    ///A hoisted value.
+    pub k_bd270804e8: T,
+    ///A hoisted value.
+    pub k_bd270904e8: T,
+    ///A hoisted value.
+    pub k_bd49000970: T,
+    ///A hoisted value.
+    pub k_bd5d21a47b: T,
+    ///A hoisted value.
+    pub k_bd8fe25509: T,
+    ///A hoisted value.
+    pub k_bd94be1673: T,
+    ///A hoisted value.
+    pub k_bda112fc3b: T,
+    ///A hoisted value.
+    pub k_bdba4fde0d: T,
+    ///A hoisted value.
+    pub k_bdd0c799d9: T,
+    ///A hoisted value.
+    pub k_be0e3964c4: T,
+    ///A hoisted value.
+    pub k_bec9be8ff2: T,
+    ///A hoisted value.
+    pub k_beca85d967: T,
+    ///A hoisted value.
+    pub k_becea5c984: T,
+    ///A hoisted value.
+    pub k_bee18d3aa3: T,
+    ///A hoisted value.
+    pub k_bf2bb84bdb: T,
+    ///A hoisted value.
+    pub k_bf539be299: T,
+    ///A hoisted value.
+    pub k_bf6e2368cd: T,
+    ///A hoisted value.
+    pub k_bf6e2468cd: T,
+    ///A hoisted value.
+    pub k_bf6f5e0e10: T,
+    ///A hoisted value.
+    pub k_bf792869d7: T,
+    ///A hoisted value.
+    pub k_bf7f4b979a: T,
+    ///A hoisted value.
+    pub k_bf7f4d979a: T,
+    ///A hoisted value.
+    pub k_bf887e5576: T,
+    ///A hoisted value.
+    pub k_bf96c186c7: T,
+    ///A hoisted value.
+    pub k_bf9f74fa1d: T,
+    ///A hoisted value.
+    pub k_bfdd0057eb: T,
+    ///A hoisted value.
+    pub k_bfe710bc87: T,
+    ///A hoisted value.
+    pub k_bfe7d9b98b: T,
+    ///A hoisted value.
+    pub k_bfe8b02515: T,
+    ///A hoisted value.
+    pub k_bfe8b22515: T,
+    ///A hoisted value.
+    pub k_c00d7fa1d2: T,
+    ///A hoisted value.
+    pub k_c02b992ad2: T,
+    ///A hoisted value.
+    pub k_c030113653: T,
+    ///A hoisted value.
+    pub k_c08a727705: T,
+    ///A hoisted value.
+    pub k_c0957c63aa: T,
+    ///A hoisted value.
+    pub k_c0958163aa: T,
+    ///A hoisted value.
+    pub k_c09c13d2f9: T,
+    ///A hoisted value.
+    pub k_c0c6294a3b: T,
+    ///A hoisted value.
+    pub k_c0f7b819ae: T,
+    ///A hoisted value.
+    pub k_c122933a2a: T,
+    ///A hoisted value.
+    pub k_c130b6fd2d: T,
+    ///A hoisted value.
+    pub k_c157257ba1: T,
+    ///A hoisted value.
+    pub k_c197995734: T,
+    ///A hoisted value.
+    pub k_c1be1e3a4f: T,
+    ///A hoisted value.
+    pub k_c21836681c: T,
+    ///A hoisted value.
+    pub k_c2a9491ce2: T,
+    ///A hoisted value.
+    pub k_c2ad3bb627: T,
+    ///A hoisted value.
+    pub k_c30d96166f: T,
+    ///A hoisted value.
+    pub k_c333de4ca4: T,
+    ///A hoisted value.
+    pub k_c33bf75098: T,
+    ///A hoisted value.
+    pub k_c387419dc6: T,
+    ///A hoisted value.
+    pub k_c3ab444c57: T,
+    ///A hoisted value.
+    pub k_c42ebe1216: T,
+    ///A hoisted value.
+    pub k_c42f4d2f60: T,
+    ///A hoisted value.
+    pub k_c46c9230f8: T,
+    ///A hoisted value.
+    pub k_c4724de78c: T,
+    ///A hoisted value.
+    pub k_c4f17aa050: T,
+    ///A hoisted value.
+    pub k_c4f9586fb4: T,
+    ///A hoisted value.
+    pub k_c597f45318: T,
+    ///A hoisted value.
+    pub k_c5deeafe85: T,
+    ///A hoisted value.
+    pub k_c6575eb9e6: T,
+    ///A hoisted value.
+    pub k_c69049e39d: T,
+    ///A hoisted value.
+    pub k_c6af20dff6: T,
+    ///A hoisted value.
+    pub k_c6b0ca882d: T,
+    ///A hoisted value.
+    pub k_c6c25611f1: T,
+    ///A hoisted value.
+    pub k_c70cef6a04: T,
+    ///A hoisted value.
+    pub k_c78d691766: T,
+    ///A hoisted value.
+    pub k_c78e26e9d1: T,
+    ///A hoisted value.
+    pub k_c7b8a03f1c: T,
+    ///A hoisted value.
+    pub k_c7e548ee26: T,
+    ///A hoisted value.
+    pub k_c839033159: T,
+    ///A hoisted value.
+    pub k_c86c5e94e4: T,
+    ///A hoisted value.
+    pub k_c8c75b929b: T,
+    ///A hoisted value.
+    pub k_c8e055d6c3: T,
+    ///A hoisted value.
+    pub k_c8ecda6b58: T,
+    ///A hoisted value.
+    pub k_c91b288f85: T,
+    ///A hoisted value.
+    pub k_c9269cab93: T,
+    ///A hoisted value.
+    pub k_c92a4ba45c: T,
+    ///A hoisted value.
+    pub k_c92dd8950d: T,
+    ///A hoisted value.
+    pub k_c94799ad38: T,
+    ///A hoisted value.
+    pub k_c977c8052f: T,
+    ///A hoisted value.
+    pub k_c981b1acdf: T,
+    ///A hoisted value.
+    pub k_c9f451044a: T,
+    ///A hoisted value.
+    pub k_ca1de9a485: T,
+    ///A hoisted value.
+    pub k_caff84921a: T,
+    ///A hoisted value.
+    pub k_cb2498d717: T,
+    ///A hoisted value.
+    pub k_cb733d7d20: T,
+    ///A hoisted value.
+    pub k_cb9b4496ad: T,
+    ///A hoisted value.
+    pub k_cbcdbbdbb5: T,
+    ///A hoisted value.
+    pub k_cbe134c271: T,
+    ///A hoisted value.
+    pub k_cbf2d4d4b0: T,
+    ///A hoisted value.
+    pub k_cc093b4c23: T,
+    ///A hoisted value.
+    pub k_cc1c3af362: T,
+    ///A hoisted value.
+    pub k_cc5a7416c1: T,
+    ///A hoisted value.
+    pub k_cc6b2f2a40: T,
+    ///A hoisted value.
+    pub k_ccaff4664f: T,
+    ///A hoisted value.
+    pub k_ccb8e47740: T,
+    ///A hoisted value.
+    pub k_ccd3d96822: T,
+    ///A hoisted value.
+    pub k_ccde28fc03: T,
+    ///A hoisted value.
+    pub k_cce612c41f: T,
+    ///A hoisted value.
+    pub k_ccf1bcf26a: T,
+    ///A hoisted value.
+    pub k_cd1a253356: T,
+    ///A hoisted value.
+    pub k_cd4fcb98d1: T,
+    ///A hoisted value.
+    pub k_cdabd7030d: T,
+    ///A hoisted value.
+    pub k_cddafacb85: T,
+    ///A hoisted value.
+    pub k_cdf0796049: T,
+    ///A hoisted value.
+    pub k_ce14e2a217: T,
+    ///A hoisted value.
+    pub k_cec22c9b76: T,
+    ///A hoisted value.
+    pub k_cee3c361fb: T,
+    ///A hoisted value.
+    pub k_cf28f59bf6: T,
+    ///A hoisted value.
+    pub k_cf5ce8824f: T,
+    ///A hoisted value.
+    pub k_cfa2dd89f9: T,
+    ///A hoisted value.
+    pub k_cfd03aa9f9: T,
+    ///A hoisted value.
+    pub k_d02fbefa6a: T,
+    ///A hoisted value.
+    pub k_d060d11d1b: T,
+    ///A hoisted value.
+    pub k_d08fde8d66: T,
+    ///A hoisted value.
+    pub k_d09bc99521: T,
+    ///A hoisted value.
+    pub k_d0a54f25ea: T,
+    ///A hoisted value.
+    pub k_d0e18bd309: T,
+    ///A hoisted value.
+    pub k_d0ff7c2d43: T,
+    ///A hoisted value.
+    pub k_d163bf99ba: T,
+    ///A hoisted value.
+    pub k_d1701626a0: T,
+    ///A hoisted value.
+    pub k_d1afda863d: T,
+    ///A hoisted value.
+    pub k_d1bccc7896: T,
+    ///A hoisted value.
+    pub k_d1ce58505a: T,
+    ///A hoisted value.
+    pub k_d1d162431a: T,
+    ///A hoisted value.
+    pub k_d1e0cc1510: T,
+    ///A hoisted value.
+    pub k_d208c2285c: T,
+    ///A hoisted value.
+    pub k_d20d2649fa: T,
+    ///A hoisted value.
+    pub k_d22e8b421e: T,
+    ///A hoisted value.
+    pub k_d26fec50c7: T,
+    ///A hoisted value.
+    pub k_d27ffe897c: T,
+    ///A hoisted value.
+    pub k_d2cfab1501: T,
+    ///A hoisted value.
+    pub k_d326901b72: T,
+    ///A hoisted value.
+    pub k_d32e8a0faf: T,
+    ///A hoisted value.
+    pub k_d33e9218b1: T,
+    ///A hoisted value.
+    pub k_d33ffddd14: T,
+    ///A hoisted value.
+    pub k_d346a58d4e: T,
+    ///A hoisted value.
+    pub k_d37ec8e049: T,
+    ///A hoisted value.
+    pub k_d38371205f: T,
+    ///A hoisted value.
+    pub k_d388bfedf5: T,
+    ///A hoisted value.
+    pub k_d3fd621ad5: T,
+    ///A hoisted value.
+    pub k_d42edbab12: T,
+    ///A hoisted value.
+    pub k_d441080b5d: T,
+    ///A hoisted value.
+    pub k_d4cd05e68b: T,
+    ///A hoisted value.
+    pub k_d4e9d0d5ba: T,
+    ///A hoisted value.
+    pub k_d5439108b3: T,
+    ///A hoisted value.
+    pub k_d579f5abd4: T,
+    ///A hoisted value.
+    pub k_d58e539953: T,
+    ///A hoisted value.
+    pub k_d594d0f521: T,
+    ///A hoisted value.
+    pub k_d610ea13f6: T,
+    ///A hoisted value.
+    pub k_d61bf0a419: T,
+    ///A hoisted value.
+    pub k_d679fb499b: T,
+    ///A hoisted value.
+    pub k_d6babc0865: T,
+    ///A hoisted value.
+    pub k_d6cd0f5195: T,
+    ///A hoisted value.
+    pub k_d6d75c777e: T,
+    ///A hoisted value.
+    pub k_d6e67b828b: T,
+    ///A hoisted value.
+    pub k_d6f3a37cfe: T,
+    ///A hoisted value.
+    pub k_d6f6116646: T,
+    ///A hoisted value.
+    pub k_d7aee0bfb2: T,
+    ///A hoisted value.
+    pub k_d7cfafd176: T,
+    ///A hoisted value.
+    pub k_d7df7353a9: T,
+    ///A hoisted value.
+    pub k_d7df7653a9: T,
+    ///A hoisted value.
+    pub k_d7fdb97abd: T,
+    ///A hoisted value.
+    pub k_d80845bf63: T,
+    ///A hoisted value.
+    pub k_d821540df5: T,
+    ///A hoisted value.
+    pub k_d8321e47fb: T,
+    ///A hoisted value.
+    pub k_d897efa7d7: T,
+    ///A hoisted value.
+    pub k_d8d1ddaf3c: T,
+    ///A hoisted value.
+    pub k_d8e1181116: T,
+    ///A hoisted value.
+    pub k_d90c0149f2: T,
+    ///A hoisted value.
+    pub k_d916f1b26c: T,
+    ///A hoisted value.
+    pub k_d91bcf94ed: T,
+    ///A hoisted value.
+    pub k_d91c055de6: T,
+    ///A hoisted value.
+    pub k_d96943e13d: T,
+    ///A hoisted value.
+    pub k_d977a7d022: T,
+    ///A hoisted value.
+    pub k_d9881b7c82: T,
+    ///A hoisted value.
+    pub k_d99be8af0d: T,
+    ///A hoisted value.
+    pub k_d9b541a5e7: T,
+    ///A hoisted value.
+    pub k_d9cbefbb11: T,
+    ///A hoisted value.
+    pub k_da2196dc10: T,
+    ///A hoisted value.
+    pub k_da2264d9f3: T,
+    ///A hoisted value.
+    pub k_da40cb7ed8: T,
+    ///A hoisted value.
+    pub k_da5fdf36eb: T,
+    ///A hoisted value.
+    pub k_db2075f090: T,
+    ///A hoisted value.
+    pub k_db7bd9c87a: T,
+    ///A hoisted value.
+    pub k_dbb1d2ec96: T,
+    ///A hoisted value.
+    pub k_dbcc46127b: T,
+    ///A hoisted value.
+    pub k_dbde829ef6: T,
+    ///A hoisted value.
+    pub k_dc4f74b821: T,
+    ///A hoisted value.
+    pub k_dc5ca4e892: T,
+    ///A hoisted value.
+    pub k_dc62cc4f94: T,
+    ///A hoisted value.
+    pub k_dc62cd4f94: T,
+    ///A hoisted value.
+    pub k_dc8f9ac65b: T,
+    ///A hoisted value.
+    pub k_dc9e21ad06: T,
+    ///A hoisted value.
+    pub k_dcad219a33: T,
+    ///A hoisted value.
+    pub k_dcd885b2cc: T,
+    ///A hoisted value.
+    pub k_dce35659e7: T,
+    ///A hoisted value.
+    pub k_dcf30f1f3f: T,
+    ///A hoisted value.
+    pub k_dd41010899: T,
+    ///A hoisted value.
+    pub k_dd6935b102: T,
+    ///A hoisted value.
+    pub k_dd80085506: T,
+    ///A hoisted value.
+    pub k_de287a2da9: T,
+    ///A hoisted value.
+    pub k_de287b2da9: T,
+    ///A hoisted value.
+    pub k_de6dc5f07f: T,
+    ///A hoisted value.
+    pub k_deb73568ea: T,
+    ///A hoisted value.
+    pub k_df00469345: T,
+    ///A hoisted value.
+    pub k_df04ddfc17: T,
+    ///A hoisted value.
+    pub k_df33aee215: T,
+    ///A hoisted value.
+    pub k_df49d426b2: T,
+    ///A hoisted value.
+    pub k_df89004ad8: T,
+    ///A hoisted value.
+    pub k_dfa22d0317: T,
+    ///A hoisted value.
+    pub k_dfc2a9763e: T,
+    ///A hoisted value.
+    pub k_dfd0bf8037: T,
+    ///A hoisted value.
+    pub k_e007a9ecb0: T,
+    ///A hoisted value.
+    pub k_e008fdf413: T,
+    ///A hoisted value.
+    pub k_e03f18bdfc: T,
+    ///A hoisted value.
+    pub k_e042b521ae: T,
+    ///A hoisted value.
+    pub k_e0f09dceb3: T,
+    ///A hoisted value.
+    pub k_e12107b272: T,
+    ///A hoisted value.
+    pub k_e140668402: T,
+    ///A hoisted value.
+    pub k_e1763dca8a: T,
+    ///A hoisted value.
+    pub k_e18119ceb1: T,
+    ///A hoisted value.
+    pub k_e1ba490ce6: T,
+    ///A hoisted value.
+    pub k_e1bf62cdb8: T,
+    ///A hoisted value.
+    pub k_e1c42cc68b: T,
+    ///A hoisted value.
+    pub k_e245a5f39c: T,
+    ///A hoisted value.
+    pub k_e2b3ebd192: T,
+    ///A hoisted value.
+    pub k_e2b688e85f: T,
+    ///A hoisted value.
+    pub k_e30b491bf9: T,
+    ///A hoisted value.
+    pub k_e30b800850: T,
+    ///A hoisted value.
+    pub k_e339e0baa8: T,
+    ///A hoisted value.
+    pub k_e339e1baa8: T,
+    ///A hoisted value.
+    pub k_e3b25b00cd: T,
+    ///A hoisted value.
+    pub k_e3d160843c: T,
+    ///A hoisted value.
+    pub k_e3d163843c: T,
+    ///A hoisted value.
+    pub k_e3ec7d3052: T,
+    ///A hoisted value.
+    pub k_e4c7ca6ad2: T,
+    ///A hoisted value.
+    pub k_e4c94ebb4b: T,
+    ///A hoisted value.
+    pub k_e4d107f69f: T,
+    ///A hoisted value.
+    pub k_e4e5e81431: T,
+    ///A hoisted value.
+    pub k_e52fa1735f: T,
+    ///A hoisted value.
+    pub k_e545703fc9: T,
+    ///A hoisted value.
+    pub k_e569ae6098: T,
+    ///A hoisted value.
+    pub k_e56fa9a832: T,
+    ///A hoisted value.
+    pub k_e5ac9ee2c2: T,
+    ///A hoisted value.
+    pub k_e5b6f3d004: T,
+    ///A hoisted value.
+    pub k_e5eb0af87c: T,
+    ///A hoisted value.
+    pub k_e5f2d1dc06: T,
+    ///A hoisted value.
+    pub k_e5f978e7fe: T,
+    ///A hoisted value.
+    pub k_e6318cdd23: T,
+    ///A hoisted value.
+    pub k_e639e5f962: T,
+    ///A hoisted value.
+    pub k_e6512698e3: T,
+    ///A hoisted value.
+    pub k_e6de8be0db: T,
+    ///A hoisted value.
+    pub k_e748e630f6: T,
+    ///A hoisted value.
+    pub k_e76073d029: T,
+    ///A hoisted value.
+    pub k_e7693647bf: T,
+    ///A hoisted value.
+    pub k_e798f48d2f: T,
+    ///A hoisted value.
+    pub k_e7ac724962: T,
+    ///A hoisted value.
+    pub k_e7e519eb90: T,
+    ///A hoisted value.
+    pub k_e833783f98: T,
+    ///A hoisted value.
+    pub k_e88883a2e9: T,
+    ///A hoisted value.
+    pub k_e896a7642f: T,
+    ///A hoisted value.
+    pub k_e8a2c99612: T,
+    ///A hoisted value.
+    pub k_e8a4b9032e: T,
+    ///A hoisted value.
+    pub k_e8c3e0b50c: T,
+    ///A hoisted value.
+    pub k_e8ca68fb11: T,
+    ///A hoisted value.
+    pub k_e908cd9e53: T,
+    ///A hoisted value.
+    pub k_e94c250a2a: T,
+    ///A hoisted value.
+    pub k_e9566836fa: T,
+    ///A hoisted value.
+    pub k_e968289a2f: T,
+    ///A hoisted value.
+    pub k_e96a82db37: T,
+    ///A hoisted value.
+    pub k_e96dc43e5e: T,
+    ///A hoisted value.
+    pub k_e9a7b265ed: T,
+    ///A hoisted value.
+    pub k_e9ee60aac2: T,
+    ///A hoisted value.
+    pub k_ea2626b44b: T,
+    ///A hoisted value.
+    pub k_ea32e1e4be: T,
+    ///A hoisted value.
+    pub k_ea3afa1999: T,
+    ///A hoisted value.
+    pub k_ea558e4dfc: T,
+    ///A hoisted value.
+    pub k_ea991776f0: T,
+    ///A hoisted value.
+    pub k_ea9f71c303: T,
+    ///A hoisted value.
+    pub k_eab03e89c5: T,
+    ///A hoisted value.
+    pub k_eab03f89c5: T,
+    ///A hoisted value.
+    pub k_eac0a45ebe: T,
+    ///A hoisted value.
+    pub k_eacd1c3d63: T,
+    ///A hoisted value.
+    pub k_eadc92f916: T,
+    ///A hoisted value.
+    pub k_eb267aa945: T,
+    ///A hoisted value.
+    pub k_eb4308d7f8: T,
+    ///A hoisted value.
+    pub k_eb87c65a0e: T,
+    ///A hoisted value.
+    pub k_eba127038e: T,
+    ///A hoisted value.
+    pub k_ebbe50a748: T,
+    ///A hoisted value.
+    pub k_ec1f0fcb94: T,
+    ///A hoisted value.
+    pub k_ec3b1cb028: T,
+    ///A hoisted value.
+    pub k_ec57a4f33a: T,
+    ///A hoisted value.
+    pub k_ecbdc7b6e4: T,
+    ///A hoisted value.
+    pub k_ecc1ab44e5: T,
+    ///A hoisted value.
+    pub k_ecdcb3104f: T,
+    ///A hoisted value.
+    pub k_ece7255e59: T,
+    ///A hoisted value.
+    pub k_ed0b0acfbb: T,
+    ///A hoisted value.
+    pub k_ed3426c91d: T,
+    ///A hoisted value.
+    pub k_eda7437210: T,
+    ///A hoisted value.
+    pub k_edb0b3ed38: T,
+    ///A hoisted value.
+    pub k_edcb669eb0: T,
+    ///A hoisted value.
+    pub k_ee4468edee: T,
+    ///A hoisted value.
+    pub k_ee5f802e8b: T,
+    ///A hoisted value.
+    pub k_ee9552a6ff: T,
+    ///A hoisted value.
+    pub k_ee9d630894: T,
+    ///A hoisted value.
+    pub k_eeb39407cd: T,
+    ///A hoisted value.
+    pub k_eecb5e70a6: T,
+    ///A hoisted value.
+    pub k_ef0be79151: T,
+    ///A hoisted value.
+    pub k_ef1f730513: T,
+    ///A hoisted value.
+    pub k_ef3ab7602c: T,
+    ///A hoisted value.
+    pub k_ef5c22eb42: T,
+    ///A hoisted value.
+    pub k_ef96fb666f: T,
+    ///A hoisted value.
+    pub k_efa2179afd: T,
+    ///A hoisted value.
+    pub k_f01a36cbc1: T,
+    ///A hoisted value.
+    pub k_f02a966a14: T,
+    ///A hoisted value.
+    pub k_f03dab91cc: T,
+    ///A hoisted value.
+    pub k_f0bee3de3a: T,
+    ///A hoisted value.
+    pub k_f0d2b85be1: T,
+    ///A hoisted value.
+    pub k_f0ec9c1c57: T,
+    ///A hoisted value.
+    pub k_f13360288e: T,
+    ///A hoisted value.
+    pub k_f165a60a86: T,
+    ///A hoisted value.
+    pub k_f17eb435c7: T,
+    ///A hoisted value.
+    pub k_f21c74fcf0: T,
+    ///A hoisted value.
+    pub k_f231403246: T,
+    ///A hoisted value.
+    pub k_f236322435: T,
+    ///A hoisted value.
+    pub k_f24dc91bbd: T,
+    ///A hoisted value.
+    pub k_f256e709e3: T,
+    ///A hoisted value.
+    pub k_f282239c78: T,
+    ///A hoisted value.
+    pub k_f2a089085f: T,
+    ///A hoisted value.
+    pub k_f2db654d27: T,
+    ///A hoisted value.
+    pub k_f2db674d27: T,
+    ///A hoisted value.
+    pub k_f303d83e3a: T,
+    ///A hoisted value.
+    pub k_f31cc62518: T,
+    ///A hoisted value.
+    pub k_f33ed495dd: T,
+    ///A hoisted value.
+    pub k_f38aff52f4: T,
+    ///A hoisted value.
+    pub k_f398b60651: T,
+    ///A hoisted value.
+    pub k_f3e4fdd06e: T,
+    ///A hoisted value.
+    pub k_f3fdd01bad: T,
+    ///A hoisted value.
+    pub k_f41070ea3a: T,
+    ///A hoisted value.
+    pub k_f432adbce5: T,
+    ///A hoisted value.
+    pub k_f436c67dbf: T,
+    ///A hoisted value.
+    pub k_f452d84cc4: T,
+    ///A hoisted value.
+    pub k_f45f27a751: T,
+    ///A hoisted value.
+    pub k_f498e2a229: T,
+    ///A hoisted value.
+    pub k_f4c56890ab: T,
+    ///A hoisted value.
+    pub k_f51080af73: T,
+    ///A hoisted value.
+    pub k_f522284fd5: T,
+    ///A hoisted value.
+    pub k_f540d43c6b: T,
+    ///A hoisted value.
+    pub k_f5d6505247: T,
+    ///A hoisted value.
+    pub k_f62689ee55: T,
+    ///A hoisted value.
+    pub k_f6268eee55: T,
+    ///A hoisted value.
+    pub k_f6268fee55: T,
+    ///A hoisted value.
+    pub k_f75c08eecb: T,
+    ///A hoisted value.
+    pub k_f76304e467: T,
+    ///A hoisted value.
+    pub k_f784cfb1a4: T,
+    ///A hoisted value.
+    pub k_f7aeb1761d: T,
+    ///A hoisted value.
+    pub k_f7c61e6674: T,
+    ///A hoisted value.
+    pub k_f88c00d833: T,
+    ///A hoisted value.
+    pub k_f8d5ef8a2f: T,
+    ///A hoisted value.
+    pub k_f92ba4686b: T,
+    ///A hoisted value.
+    pub k_f9b7feb03a: T,
+    ///A hoisted value.
+    pub k_f9c5f00009: T,
+    ///A hoisted value.
+    pub k_f9d9faa03c: T,
+    ///A hoisted value.
+    pub k_fa251d9597: T,
+    ///A hoisted value.
+    pub k_fa2e552ae6: T,
+    ///A hoisted value.
+    pub k_fa7ef6d995: T,
+    ///A hoisted value.
+    pub k_fa8c33ea3d: T,
+    ///A hoisted value.
+    pub k_fa8f7d0fc3: T,
+    ///A hoisted value.
+    pub k_faa54098a7: T,
+    ///A hoisted value.
+    pub k_fad723d1df: T,
+    ///A hoisted value.
+    pub k_fae73d8fc1: T,
+    ///A hoisted value.
+    pub k_fb03f3b7f6: T,
+    ///A hoisted value.
+    pub k_fb382914e8: T,
+    ///A hoisted value.
+    pub k_fb5452319e: T,
+    ///A hoisted value.
+    pub k_fb84dd09cd: T,
+    ///A hoisted value.
+    pub k_fbb3d2a243: T,
+    ///A hoisted value.
+    pub k_fbbb33e5cd: T,
+    ///A hoisted value.
+    pub k_fbef89d92a: T,
+    ///A hoisted value.
+    pub k_fbf8295193: T,
+    ///A hoisted value.
+    pub k_fc3c915370: T,
+    ///A hoisted value.
+    pub k_fc3e4f9449: T,
+    ///A hoisted value.
+    pub k_fc4626924c: T,
+    ///A hoisted value.
+    pub k_fc605fe0f6: T,
+    ///A hoisted value.
+    pub k_fcb1caf873: T,
+    ///A hoisted value.
+    pub k_fcb7f5754f: T,
+    ///A hoisted value.
+    pub k_fcb9820b76: T,
+    ///A hoisted value.
+    pub k_fcc6c6df93: T,
+    ///A hoisted value.
+    pub k_fd479e3893: T,
+    ///A hoisted value.
+    pub k_fd546d821d: T,
+    ///A hoisted value.
+    pub k_fdc52e4e6e: T,
+    ///A hoisted value.
+    pub k_fdc53046ce: T,
+    ///A hoisted value.
+    pub k_fddf88ba2f: T,
+    ///A hoisted value.
+    pub k_fde4ca4846: T,
+    ///A hoisted value.
+    pub k_fe096b3b19: T,
+    ///A hoisted value.
+    pub k_fe1b843120: T,
+    ///A hoisted value.
+    pub k_fe4fec3b59: T,
+    ///A hoisted value.
+    pub k_fe52e33fb0: T,
+    ///A hoisted value.
+    pub k_fe79e80022: T,
+    ///A hoisted value.
+    pub k_fe82a712f0: T,
+    ///A hoisted value.
+    pub k_fec6b508cc: T,
+    ///A hoisted value.
+    pub k_ff166ff813: T,
+    ///A hoisted value.
+    pub k_ffbbc24c7c: T,
+    ///A hoisted value.
+    pub k_ffcab258b7: T,
+    ///A hoisted value.
+    pub k_ffe1d8379f: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -1642,6 +3602,36 @@ impl<T: Real> Prepared<T> {
         let ramp_support = p[22];
         let ramp_length = p[23];
         let ramp_rotary_inertia = p[24];
+        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
+            * elevation_deg;
+        let h_30681fcf3b = pivot_x * rocket_mass;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_bcc8492336 = h_30681fcf3b * h_50ff316469;
+        let k_002cace1b3 = h_bcc8492336;
+        let h_24424289f6 = -(friction);
+        let h_bcaa8d1793 = gravity * rocket_mass;
+        let h_44799504ba = h_24424289f6 * h_bcaa8d1793;
+        let h_7d18d35ab2 = h_44799504ba * pivot_x;
+        let k_007fb137ed = h_7d18d35ab2;
+        let k_00f132f3ba = pivot_x;
+        let h_0e81779363 = T::c(-2.0) * rocket_mass;
+        let h_19ea417e49 = h_0e81779363 * h_50ff316469;
+        let k_01357fdc48 = h_19ea417e49;
+        let h_0cff2d90ec = ramp_support * rocket_mass;
+        let h_eaf8259476 = h_0cff2d90ec * h_50ff316469;
+        let h_4cf4058622 = h_eaf8259476 * pivot_z;
+        let k_013712d27e = h_4cf4058622;
+        let k_017f837665 = h_bcc8492336;
+        let h_45ad47cda4 = T::c(2.0) * pivot_z;
+        let h_ca53d53ba2 = h_45ad47cda4 * h_eaf8259476;
+        let k_018616d2d6 = h_ca53d53ba2;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_34f3e761a3 = h_eaf8259476 * h_f333e14148;
+        let k_01b7320a24 = h_34f3e761a3;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
@@ -1651,25 +3641,18 @@ impl<T: Real> Prepared<T> {
         let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
-        let h_bcaa8d1793 = gravity * rocket_mass;
-        let h_5550888ce0 = h_158423fc7e * h_bcaa8d1793;
-        let h_005df187a1 = T::c(1.3333333333333333) * h_5550888ce0;
-        let h_0cff2d90ec = ramp_support * rocket_mass;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
-        let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_482f7a490d = h_9ffefc4aa0 * h_f31b3b32e6;
-        let h_101f8703e6 = h_23c00a2b54 + h_482f7a490d;
-        let h_4d994c1514 = h_0cff2d90ec * h_101f8703e6;
-        let h_0258961ef0 = T::c(2.0) * h_4d994c1514;
-        let h_2127c3e197 = friction * ramp_support;
-        let h_964efbff0e = h_2127c3e197 * h_bcaa8d1793;
+        let h_a57b1d3a1a = h_77c8e3be9f * rocket_mass;
+        let h_540112d6d4 = h_158423fc7e * h_a57b1d3a1a;
+        let h_4d5117d961 = T::c(0.5) * h_540112d6d4;
+        let k_01e5e672c1 = h_4d5117d961;
+        let h_e440db9e8a = friction * h_bcaa8d1793;
+        let h_e11df2b39a = h_e440db9e8a * pivot_z;
+        let k_01e847d312 = h_e11df2b39a;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_c1ac26a8d0 = h_2318376db4 * h_adf94cd3c4;
+        let h_0286191892 = T::c(3.0) * h_c1ac26a8d0;
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_80da4a5b07 = T::c(-4.0) * h_dcc9016816;
         let h_d011143204 = T::c(-4.0) * ramp_length;
@@ -1685,7 +3668,7 @@ impl<T: Real> Prepared<T> {
         let h_6fe3062dde = h_e222eb197f.recip();
         let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let h_19422548fd = h_6fe3062dde * h_87d2343fff;
-        let h_1227f97241 = -(h_19422548fd);
+        let h_4b1635227e = T::c(-6.0) * h_19422548fd;
         let h_13337a5a99 = h_697d0bd67a * h_77c8e3be9f;
         let h_15f1b6f77b = h_dcc9016816 * ramp_support;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
@@ -1696,200 +3679,29 @@ impl<T: Real> Prepared<T> {
         let h_42551de1e4 = h_13337a5a99 + h_25f4049133 + h_5175444006 + h_a862679693;
         let h_018f909414 = h_42551de1e4.recip();
         let h_026a2f59c6 = h_018f909414 * h_9ffefc4aa0;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_5c10294a04 = h_d16e7331ff * h_f31b3b32e6;
-        let h_f736ab07f8 = h_026a2f59c6 + h_5c10294a04;
-        let h_a33ce4d970 = h_1227f97241 + h_f736ab07f8;
-        let h_03b4282459 = h_964efbff0e * h_a33ce4d970;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_eaf8259476 = h_0cff2d90ec * h_50ff316469;
-        let h_4cf4058622 = h_eaf8259476 * pivot_z;
-        let h_03ea6ac355 = -(h_4cf4058622);
-        let h_3aca476933 = h_50ff316469 * pivot_x;
-        let h_044f432065 = T::c(-4.0) * h_3aca476933;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_2de9b37488 = -(h_f736ab07f8);
-        let h_0e85d8a8f7 = h_19422548fd + h_2de9b37488;
-        let h_5a044d0e8f = h_0e85d8a8f7 * h_bcaa8d1793;
-        let h_059a2b81fb = T::c(1.3333333333333333) * h_5a044d0e8f;
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_aff26445dd = h_cc670909f4 * ramp_area_moment;
-        let h_45010117f5 = h_aff26445dd * ramp_modulus;
-        let h_05d498ce67 = T::c(2.0) * h_45010117f5;
-        let h_05d64175ff = h_158423fc7e * rocket_mass;
-        let h_06176c3fc3 = h_5550888ce0 * h_77c8e3be9f;
-        let h_48ab3cb21b = h_0e85d8a8f7 * rocket_mass;
-        let h_0820b47325 = T::c(-8.0) * h_48ab3cb21b;
-        let h_9b7470c96f = h_50ff316469 * rocket_mass;
-        let h_09cf03680c = T::c(-2.0) * h_9b7470c96f;
-        let h_c959d782ab = h_026a2f59c6 + h_1227f97241;
-        let h_11cb596f6f = h_c959d782ab * ramp_support;
-        let h_c3dec62c44 = h_adf94cd3c4 * h_f31b3b32e6;
-        let h_7db5a15585 = T::c(0.5) * h_c3dec62c44;
-        let h_3c8f210c7c = h_11cb596f6f + h_7db5a15585;
-        let h_0aa758b949 = h_3c8f210c7c * rocket_mass;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_9a7f2a1aca = h_0cff2d90ec * h_158423fc7e;
-        let h_0b11dfcc6e = T::c(4.0) * h_9a7f2a1aca;
-        let h_0b15cdd8e5 = T::c(-16.0) * h_05d64175ff;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let h_ec51114d9e = h_158423fc7e * ramp_support;
-        let h_0d8474fff6 = T::c(4.0) * h_ec51114d9e;
-        let h_0dd4c0fccc = h_101f8703e6 * h_964efbff0e;
-        let h_e440db9e8a = friction * h_bcaa8d1793;
-        let h_b2558184c8 = h_0e85d8a8f7 * h_e440db9e8a;
-        let h_0ec3b54a48 = T::c(-1.3333333333333333) * h_b2558184c8;
-        let h_10b70b4f9c = h_50ff316469 * h_964efbff0e;
-        let h_11e022e735 = friction * rocket_mass;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_82608730dc = gravity * h_50f153c6d9;
-        let h_1220e4cc29 = h_058ed069f4 + h_82608730dc + h_bcaa8d1793;
-        let h_1236f3a8e2 = T::c(8.0) * h_0aa758b949;
-        let h_77c7027acc = support_a * support_a;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_3c885c096b = h_a33ce4d970 * h_bcaa8d1793;
+        let h_4e7eb93f1e = T::c(6.0) * h_026a2f59c6;
+        let h_3cb0482049 = h_4b1635227e + h_4e7eb93f1e;
+        let h_eec8df3cd7 = h_3cb0482049 * ramp_support;
+        let h_4c996ae909 = h_0286191892 + h_eec8df3cd7;
+        let h_18b1ddd575 = h_4c996ae909 * rocket_mass;
+        let k_01f91ae8df = h_18b1ddd575;
+        let h_d524f2d528 = h_8848f41800 * rocket_mass;
+        let h_9970badd0e = h_9ffefc4aa0 * h_d524f2d528;
+        let k_01f91ce8df = h_9970badd0e;
+        let h_a78c525189 = -(pivot_x);
+        let k_0200af6105 = h_a78c525189;
+        let h_4cecf98622 = h_eaf8259476 * pivot_x;
+        let k_02388a159c = h_4cecf98622;
         let h_9bafe113a0 = friction * h_77c8e3be9f;
-        let h_158974b670 = h_3c885c096b * h_9bafe113a0;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_50130d72b9 = T::c(1.0) + h_c57cd3ecdd;
-        let h_f14d3853ae = gravity * ramp_support;
-        let h_b9546f6a5f = h_f14d3853ae * ramp_mass_per_length;
-        let h_2e834f29ec = h_50130d72b9 * h_b9546f6a5f;
-        let h_54b991812a = h_6a512a8187 * h_f14d3853ae;
-        let h_f8dd5244d6 = T::c(-0.75) * ramp_mass_per_length;
-        let h_18f7a45767 = h_54b991812a * h_f8dd5244d6;
+        let h_3fb08f99f7 = h_9bafe113a0 * h_bcaa8d1793;
+        let h_1227f97241 = -(h_19422548fd);
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_8af88f07e6 = h_2318376db4 * h_d16e7331ff;
+        let h_1ca81c5b93 = h_026a2f59c6 + h_8af88f07e6;
+        let h_a4388e19ee = h_1227f97241 + h_1ca81c5b93;
+        let h_b00ad15d0f = h_3fb08f99f7 * h_a4388e19ee;
+        let k_027725cb10 = h_b00ad15d0f;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_a2d42e691b = T::c(-0.16666666666666666) * h_812ea82cd7;
-        let h_e72ce16905 = h_7a402b5b5c * h_a2d42e691b;
-        let h_9038576ebb = h_18f7a45767 + h_e72ce16905;
-        let h_c810be47a5 = h_9038576ebb * ramp_length;
-        let h_db3767da4b = h_2e834f29ec + h_c810be47a5;
-        let h_171a5e6aea = T::c(-0.5) * h_db3767da4b;
-        let h_c61d262ca8 = h_0cff2d90ec * h_a33ce4d970;
-        let h_1813a8afb6 = T::c(-12.0) * h_c61d262ca8;
-        let h_30681fcf3b = pivot_x * rocket_mass;
-        let h_bcc8492336 = h_30681fcf3b * h_50ff316469;
-        let h_183f00a911 = T::c(-2.0) * h_bcc8492336;
-        let h_e11df2b39a = h_e440db9e8a * pivot_z;
-        let h_190db0cb92 = -(h_e11df2b39a);
-        let h_19ae0261b7 = T::c(-6.0) * h_05d64175ff;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_1a9a2df925 = h_158423fc7e * h_e440db9e8a;
-        let h_14b7c2d2f9 = h_11cb596f6f + h_c3dec62c44;
-        let h_dec961d676 = h_0cff2d90ec * h_14b7c2d2f9;
-        let h_1dfac1b02c = T::c(2.0) * h_dec961d676;
-        let h_1fa9e7c0b5 = h_11e022e735 * h_158423fc7e;
-        let h_966d7a9873 = -(support_d);
-        let h_203ff57a59 = h_966d7a9873 + support_a;
-        let h_234a43fba8 = -(h_9b7470c96f);
-        let h_253982a8f0 = T::c(-3.0) * h_9a7f2a1aca;
-        let h_25f317680f = T::c(-8.0) * h_05d64175ff;
-        let h_757b781cd7 = support_d * support_d;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_a57b1d3a1a = h_77c8e3be9f * rocket_mass;
-        let h_540112d6d4 = h_158423fc7e * h_a57b1d3a1a;
-        let h_27be232e66 = T::c(-4.0) * h_540112d6d4;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_106a37ce01 = h_5a58d6506a * ramp_support;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_1e5cfd08b6 = h_106a37ce01 + h_e5dce690ee;
-        let h_ff61352f40 = h_1e5cfd08b6 * ramp_support;
-        let h_5a7a83cdb1 = T::c(1.0) + h_ff61352f40;
-        let h_174fbcb098 = h_5a7a83cdb1 * h_7a402b5b5c;
-        let h_b0bb39ca64 = T::c(-0.75) * h_7a402b5b5c;
-        let h_e019385a86 = h_106a37ce01 + h_6a512a8187;
-        let h_96c0743785 = h_b0bb39ca64 * h_e019385a86;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_bbc95514b2 = gravity * h_8848f41800;
-        let h_97aa5f92e8 = h_1fee1cc90a * h_bbc95514b2;
-        let h_a01bf31dfc = T::c(-0.16666666666666666) * h_97aa5f92e8;
-        let h_8ebc1332a4 = h_96c0743785 + h_a01bf31dfc;
-        let h_8ec3c8118f = h_8ebc1332a4 * ramp_length;
-        let h_2947a368ca = h_174fbcb098 + h_8ec3c8118f;
-        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
-        let h_342c90bcd4 = h_569a879325 * h_b0bb39ca64;
-        let h_83acf5d989 = h_5a58d6506a * h_b9546f6a5f;
-        let h_b3275f8a9b = T::c(-0.5) * h_97aa5f92e8;
-        let h_51d96e6a46 = h_83acf5d989 + h_b3275f8a9b;
-        let h_5c76d4e2f5 = h_51d96e6a46 * ramp_length;
-        let h_9b1cc43ffa = h_342c90bcd4 + h_5c76d4e2f5;
-        let h_2a0c9a8dec = T::c(0.6666666666666666) * h_9b1cc43ffa;
-        let h_2b0ac972bd = h_3c8f210c7c * h_e440db9e8a;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_2c05ffdd02 = h_130d0bbd52 + h_2738090a83 + h_8ebce7ecc8 + h_ca355debad
-            + h_d74796b8a0 + ramp_rotary_inertia;
-        let h_2c61410569 = T::c(-2.0) * h_540112d6d4;
-        let h_c3a3ab7bb5 = h_5550888ce0 * h_9bafe113a0;
-        let h_2d77c66734 = T::c(-0.5) * h_c3a3ab7bb5;
-        let h_2e53a10d47 = T::c(-8.0) * h_158423fc7e;
-        let h_6f7c5d0550 = T::c(3.141592653589793) * elevation_deg;
-        let h_2e81cc36e2 = T::c(0.005555555555555556) * h_6f7c5d0550;
-        let h_2ed083a11a = T::c(6.0) * h_9a7f2a1aca;
-        let h_2ed7dc2bd5 = h_4d994c1514 * pivot_z;
-        let h_2edeb82bd5 = h_4d994c1514 * pivot_x;
-        let h_4834add02d = h_a33ce4d970 * h_a57b1d3a1a;
-        let h_2f1b3ad428 = T::c(4.0) * h_4834add02d;
-        let h_b948fde516 = -(h_018f909414);
-        let h_2d364cc38d = h_9ffefc4aa0 * h_b948fde516;
-        let h_17550e1ec5 = h_19422548fd + h_2d364cc38d;
-        let h_2fc5c63695 = h_17550e1ec5 * h_bcaa8d1793;
-        let h_bc7302f8c7 = h_101f8703e6 * rocket_mass;
-        let h_69d3465531 = h_bc7302f8c7 * pivot_x;
-        let h_333424e6dd = T::c(2.0) * h_69d3465531;
-        let h_34b86f9d60 = T::c(-4.0) * h_05d64175ff;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
-        let h_b425e71853 = h_50ff316469 * ramp_support;
-        let h_f9c3474ab2 = h_b425e71853 * h_bcaa8d1793;
-        let h_36374e72ea = T::c(-1.25) * h_f9c3474ab2;
-        let h_379e973181 = T::c(-2.0) * h_9a7f2a1aca;
-        let h_39dc285618 = h_11e022e735 * pivot_z;
-        let h_39e2b45618 = h_11e022e735 * pivot_x;
-        let h_a832bcb640 = h_5550888ce0 * ramp_support;
-        let h_3a948d57e6 = T::c(2.0) * h_a832bcb640;
-        let h_3ad1436933 = h_50ff316469 * pivot_z;
-        let h_3c95cb8d79 = -(h_a832bcb640);
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_3e43adc912 = T::c(8.0) * h_ec51114d9e;
-        let h_ee12c7eebc = friction * gravity;
-        let h_3fa7c1e54f = h_b425e71853 * h_ee12c7eebc;
-        let h_fc69cb6b99 = pivot_z * rocket_mass;
-        let h_b72df08c1d = h_50ff316469 * h_fc69cb6b99;
-        let h_41202989af = T::c(-2.0) * h_b72df08c1d;
-        let h_179ba4a80d = h_5a58d6506a * h_f14d3853ae;
-        let h_67a2e3c2bf = T::c(-0.5) * h_bbc95514b2 * ramp_length;
-        let h_d87284bf04 = h_179ba4a80d + h_67a2e3c2bf;
-        let h_1e8cf0fbfe = h_d87284bf04 * ramp_length;
-        let h_612ba13bbd = gravity * h_77c8e3be9f;
-        let h_e3d3bf6f0a = T::c(-0.75) * h_5a58d6506a * h_612ba13bbd;
-        let h_41f6659a10 = h_1e8cf0fbfe + h_e3d3bf6f0a;
-        let h_69cc6a5531 = h_bc7302f8c7 * pivot_z;
-        let h_4201cd5314 = T::c(4.0) * h_69cc6a5531;
-        let h_566d619056 = h_6fe3062dde * h_77c8e3be9f;
-        let h_095c9132f5 = T::c(-1.1666666666666667) * h_566d619056;
-        let h_42f9a0ca1a = T::c(0.3333333333333333) * h_f31b3b32e6;
-        let h_b49d10caba = h_095c9132f5 + h_42f9a0ca1a;
-        let h_21db90f31f = h_7a402b5b5c * h_b49d10caba;
-        let h_00bf8a0fb8 = h_6fe3062dde * h_b9546f6a5f;
         let h_331dda0d7b = T::c(-4.0) * ramp_support;
         let h_dd1967bdce = h_331dda0d7b + ramp_length;
         let h_7dc71f099e = h_dd1967bdce * ramp_length;
@@ -1901,299 +3713,2402 @@ impl<T: Real> Prepared<T> {
         let h_6ebbc2e7ba = h_ca3f35ccda * ramp_length;
         let h_589473e8c1 = h_5175444006 + h_6ebbc2e7ba;
         let h_f73a476528 = h_589473e8c1.recip();
-        let h_b1efecf346 = T::c(-0.3333333333333333) * h_7a402b5b5c * h_f73a476528
-            * ramp_length;
-        let h_8a59920a3c = h_00bf8a0fb8 + h_b1efecf346;
-        let h_560ebe4c2c = h_8a59920a3c * ramp_length;
-        let h_eecd471bfa = h_21db90f31f + h_560ebe4c2c;
-        let h_9ee93a9f8c = h_eecd471bfa * ramp_length;
-        let h_84bbf264e8 = T::c(0.5) * h_566d619056;
-        let h_91541b7bdb = T::c(-0.3333333333333333) * h_f31b3b32e6;
-        let h_e3e16f707a = h_84bbf264e8 + h_91541b7bdb;
-        let h_a3952bea6a = h_b9546f6a5f * h_e3e16f707a;
-        let h_436039996d = h_9ee93a9f8c + h_a3952bea6a;
-        let h_4376fd6642 = T::c(0.5) * h_2c05ffdd02;
-        let h_45dfef09a7 = h_cc670909f4 * h_e440db9e8a;
-        let h_46250bcef0 = T::c(2.0) * h_bcc8492336;
-        let h_479ff499ff = h_b425e71853 * pivot_x;
-        let h_47a67099ff = h_b425e71853 * pivot_z;
-        let h_4a0a35a9bd = T::c(-2.0) * h_69cc6a5531;
-        let h_4a2383319e = T::c(4.0) * h_b72df08c1d;
-        let h_58611c7d66 = T::c(-0.6666666666666666) * h_569a879325;
-        let h_079ac01c02 = T::c(-0.4) * h_8848f41800;
-        let h_84b8e4f88c = h_079ac01c02 * ramp_length;
-        let h_da44d61bd3 = h_106a37ce01 + h_84b8e4f88c;
-        let h_8fc1ee99ef = h_da44d61bd3 * ramp_length;
-        let h_38d17441b0 = h_58611c7d66 + h_8fc1ee99ef;
-        let h_4cc929831e = h_38d17441b0 * ramp_length;
-        let h_4cecf98622 = h_eaf8259476 * pivot_x;
-        let h_4d5117d961 = T::c(0.5) * h_540112d6d4;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
-        let h_4e44e075d7 = h_11e022e735 * h_b425e71853;
-        let h_4e57612d67 = T::c(0.5) * h_c3a3ab7bb5;
-        let h_49de2beb58 = h_58611c7d66 * ramp_mass_per_length;
-        let h_046c666e79 = h_079ac01c02 * h_1fee1cc90a;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_5dd6b8d1e3 = h_046c666e79 + h_6fc0cd2daa;
-        let h_e0b8a211dc = h_5dd6b8d1e3 * ramp_length;
-        let h_0f23f7d63a = h_49de2beb58 + h_e0b8a211dc;
-        let h_fb795a8db8 = h_0f23f7d63a * ramp_length;
-        let h_5245b9a6ee = T::c(-0.5) * h_fb795a8db8;
-        let h_528135adc7 = T::c(-12.0) * h_05d64175ff;
-        let h_54f0dfd3a8 = T::c(0.5) * ramp_rotary_inertia;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_5da5c38542 = h_50ff316469 * h_bcaa8d1793;
-        let h_596ee6282e = T::c(-1.25) * h_5da5c38542;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let h_5d6bfaab1a = T::c(-4.0) * h_dec961d676;
-        let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
-        let h_5f0cd95f3d = T::c(-2.0) * h_fd0377f9a5;
-        let h_5f4b15963f = h_3c8f210c7c * h_bcaa8d1793;
-        let h_6083c9a248 = h_101f8703e6 * h_e440db9e8a;
-        let h_6452a9b4ca = -(h_0b606b693e);
-        let h_64733855a5 = h_50ff316469 * h_e440db9e8a;
-        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
-        let h_429aee7767 = h_3211f27028 * h_5a58d6506a;
-        let h_8b261c8fda = h_429aee7767 + h_50ff316469;
-        let h_a442f4294d = h_8b261c8fda * rocket_mass;
-        let h_674e48e100 = T::c(-2.0) * h_a442f4294d;
-        let h_67ddb11373 = T::c(-2.0) * h_4834add02d;
-        let h_28e5f36f38 = cm_height * gravity;
-        let h_ea69842ea0 = gravity * pivot_z;
-        let h_bb0516a8b8 = h_28e5f36f38 + h_ea69842ea0;
-        let h_67ec219f52 = h_bb0516a8b8 * rocket_mass;
-        let h_6aee910bb3 = T::c(2.0) * h_9a7f2a1aca;
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_6b11421df4 = h_114e6d5141 + h_30681fcf3b + h_e0a3ef142e;
-        let h_6b5534b694 = T::c(0.5) * h_05d64175ff;
-        let h_6b643c553d = T::c(4.0) * h_48ab3cb21b;
-        let h_6e07ac9d68 = h_ee12c7eebc * pivot_x;
-        let h_6e0ec89d68 = h_ee12c7eebc * pivot_z;
-        let h_6edc083c69 = T::c(-4.0) * h_158423fc7e;
-        let h_6fb3ed8358 = T::c(0.5) * h_2947a368ca;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_725e5a5169 = T::c(-0.5) * h_06176c3fc3;
-        let h_726d2c27d8 = -(h_0b5647693e);
-        let h_74d509f73e = T::c(-4.0) * h_50ff316469;
-        let h_75a4271bc3 = T::c(0.5) * h_06176c3fc3;
+        let h_9de2e0ef2e = h_f73a476528 * ramp_length;
+        let h_253fb86a8e = h_7a402b5b5c * h_9de2e0ef2e;
+        let h_9b27acf59e = T::c(0.6666666666666666) * h_253fb86a8e;
+        let h_718a238952 = h_6fe3062dde * ramp_mass_per_length;
+        let h_f14d3853ae = gravity * ramp_support;
+        let h_6f4efed999 = h_718a238952 * h_f14d3853ae;
+        let h_c9f709cb40 = T::c(-2.0) * h_6f4efed999;
+        let h_3a0577ab0f = h_9b27acf59e + h_c9f709cb40;
+        let h_56b8b344ed = h_3a0577ab0f * ramp_length;
+        let h_566d619056 = h_6fe3062dde * h_77c8e3be9f;
+        let h_8307e21b87 = T::c(2.3333333333333335) * h_566d619056;
+        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
+        let h_9204924847 = h_8307e21b87 + h_ff15fe5f97;
+        let h_93898abd85 = h_7a402b5b5c * h_9204924847;
+        let h_65472ef02e = h_56b8b344ed + h_93898abd85;
+        let h_1e7fb146c3 = h_65472ef02e * ramp_length;
+        let h_1697643a18 = -(h_566d619056);
+        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
+        let h_35301df8fe = h_1697643a18 + h_961da65bd6;
+        let h_b9546f6a5f = h_f14d3853ae * ramp_mass_per_length;
+        let h_707b21aad5 = h_35301df8fe * h_b9546f6a5f;
+        let h_dbbc25ec5d = h_1e7fb146c3 + h_707b21aad5;
+        let k_029796025e = h_dbbc25ec5d;
+        let h_e32eb7c74d = T::c(-2.0) * h_19422548fd;
+        let h_fb19412019 = T::c(2.0) * h_026a2f59c6;
+        let h_cdb8ef2237 = h_e32eb7c74d + h_fb19412019;
+        let h_131c4913aa = h_cdb8ef2237 * ramp_support;
+        let h_f2d43e5a8c = h_131c4913aa + h_c1ac26a8d0;
+        let h_7a677e8c6e = h_e440db9e8a * h_f2d43e5a8c;
+        let k_0299dfe242 = h_7a677e8c6e;
+        let h_ba0414b266 = h_9ffefc4aa0 * pivot_z;
+        let h_3c4c718d7f = h_ba0414b266 * h_d524f2d528;
+        let h_cbc8b61acc = -(h_3c4c718d7f);
+        let k_02af8bc958 = h_cbc8b61acc;
+        let k_02d4ad7410 = rocket_mass;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let k_02e070710e = h_fed14a3e65;
+        let k_02e075710e = h_fed14a3e65;
+        let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
+        let k_0329b3ba4b = h_c21db32db3;
+        let h_69e9b6ae42 = T::c(4.0) * h_19422548fd;
+        let h_7f851fd360 = T::c(-4.0) * h_026a2f59c6;
+        let h_1f5e1243c3 = h_69e9b6ae42 + h_7f851fd360;
+        let h_4240fedbe2 = h_1f5e1243c3 * ramp_support;
+        let h_49a30619c7 = T::c(-4.0) * h_c1ac26a8d0;
+        let h_bdc29d6b2c = h_4240fedbe2 + h_49a30619c7;
+        let h_ecd93affec = h_0cff2d90ec * h_bdc29d6b2c;
+        let k_0363a7f8f7 = h_ecd93affec;
+        let h_d61f59302f = T::c(2.0) * h_eaf8259476;
+        let k_0374d57326 = h_d61f59302f;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_77872a87cf = carriage_mass + turret_mass;
+        let h_ca1388b654 = h_77872a87cf * turret_x;
+        let h_2b5edd82ea = h_0ab7e72840 + h_ca1388b654;
+        let h_9aecffc294 = h_2b5edd82ea + h_30681fcf3b;
+        let h_345c148df7 = -(stabilizer_mass);
+        let h_e0d2a46915 = h_345c148df7 * support_d;
+        let h_18d34d4a7c = h_9aecffc294 + h_e0d2a46915;
+        let k_03cd25e58a = h_18d34d4a7c;
+        let h_9a7f2a1aca = h_0cff2d90ec * h_158423fc7e;
+        let h_2ed083a11a = T::c(6.0) * h_9a7f2a1aca;
+        let k_03ea9bdd47 = h_2ed083a11a;
+        let h_e86a5d60d3 = h_77c8e3be9f * h_bcaa8d1793;
+        let h_f6c69efc0a = h_a4388e19ee * h_e86a5d60d3;
+        let k_041f793dc1 = h_f6c69efc0a;
+        let h_2e53a10d47 = T::c(-8.0) * h_158423fc7e;
+        let k_0450042da6 = h_2e53a10d47;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let k_046a533efb = h_ad42af8da6;
+        let h_1bb1e51964 = -(h_9a7f2a1aca);
+        let k_04aa46fcb2 = h_1bb1e51964;
+        let h_2127c3e197 = friction * ramp_support;
+        let h_5550888ce0 = h_158423fc7e * h_bcaa8d1793;
+        let h_83f6a78d42 = h_2127c3e197 * h_5550888ce0;
+        let h_a9ab9bc816 = T::c(4.0) * h_83f6a78d42;
+        let k_04b63daa19 = h_a9ab9bc816;
+        let k_04bedb568e = rocket_mass;
+        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
+        let h_056a8c2f00 = h_158423fc7e * h_3e90b964c2;
+        let k_04c434b39d = h_056a8c2f00;
+        let k_04cb4e0514 = rocket_mass;
+        let h_3ad1436933 = h_50ff316469 * pivot_z;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_41465c8c5b = h_3ad1436933 * h_a09ea164a6;
+        let k_0511939789 = h_41465c8c5b;
+        let h_b425e71853 = h_50ff316469 * ramp_support;
+        let k_056f770040 = h_b425e71853;
+        let h_868d09f645 = T::c(2.0) * h_c1ac26a8d0;
+        let h_8c46304bf3 = T::c(-4.0) * h_19422548fd;
+        let h_cd383b2be0 = T::c(4.0) * h_026a2f59c6;
+        let h_6b77521e63 = h_8c46304bf3 + h_cd383b2be0;
+        let h_e3d88f2af3 = h_6b77521e63 * ramp_support;
+        let h_1c6a2b69bb = h_868d09f645 + h_e3d88f2af3;
+        let h_5f72a75ca0 = h_1c6a2b69bb * rocket_mass;
+        let k_0572cd2d7c = h_5f72a75ca0;
+        let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
+        let h_982f5a8f51 = h_158423fc7e * h_fcc68df7f1;
+        let k_05931fafab = h_982f5a8f51;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
+        let h_1c5445e677 = h_23c00a2b54 + h_54124f950c;
+        let h_f4406a919f = h_1c5445e677 * rocket_mass;
+        let h_b572db907b = h_45b443cda4 * h_f4406a919f;
+        let k_05ecfd07e1 = h_b572db907b;
+        let h_fc69cb6b99 = pivot_z * rocket_mass;
+        let k_05f2150dfd = h_fc69cb6b99;
+        let h_72380b1841 = T::c(-4.0) * h_1ca81c5b93;
+        let h_2d4a0163a8 = h_69e9b6ae42 + h_72380b1841;
+        let h_01433342f9 = h_0cff2d90ec * h_2d4a0163a8;
+        let k_06007c626d = h_01433342f9;
+        let h_9a8cad1647 = friction * h_1c5445e677;
+        let h_14e4842c5a = h_9a8cad1647 * h_bcaa8d1793;
+        let k_0628257e9f = h_14e4842c5a;
+        let h_5da5c38542 = h_50ff316469 * h_bcaa8d1793;
+        let h_78de2f9b46 = h_5da5c38542 * ramp_support;
+        let h_7bb78a14b8 = T::c(-1.25) * h_78de2f9b46;
+        let k_064834e377 = h_7bb78a14b8;
+        let k_06801d8ecc = h_5f72a75ca0;
+        let h_94b55e0a6c = friction * h_5550888ce0;
+        let h_73eb268400 = T::c(0.6666666666666666) * h_94b55e0a6c;
+        let k_06acdb43e6 = h_73eb268400;
+        let k_06c38d7605 = h_ea1fb527ac;
+        let h_17ba763d4e = h_1c6a2b69bb * h_e440db9e8a;
+        let k_070eaa88dd = h_17ba763d4e;
+        let k_073c9940a3 = h_bcaa8d1793;
+        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
+        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
+        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_429aee7767 = h_3211f27028 * h_5a58d6506a;
+        let h_3006705727 = h_429aee7767 * pivot_x;
+        let h_3aca476933 = h_50ff316469 * pivot_x;
+        let h_1b32a7be8f = h_3006705727 + h_3aca476933;
+        let h_f424b36513 = h_1b32a7be8f * rocket_mass;
+        let k_0767f040c1 = h_f424b36513;
+        let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
+        let h_3bf5e1a978 = h_0e81779363 * h_fd0377f9a5;
+        let k_0776d80225 = h_3bf5e1a978;
+        let h_a1ed477516 = T::c(-2.0) * h_1c5445e677;
+        let h_67e6bc3a97 = h_0cff2d90ec * h_a1ed477516;
+        let k_0809e16639 = h_67e6bc3a97;
+        let h_757b781cd7 = support_d * support_d;
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let k_081ca9cc95 = h_44799504ba;
+        let k_08571d6fec = h_bcc8492336;
+        let h_106a37ce01 = h_5a58d6506a * ramp_support;
+        let h_806eabf549 = T::c(0.5) * h_106a37ce01;
+        let h_d35602195a = T::c(-0.2) * h_8848f41800 * ramp_length;
+        let h_ed7da4dd81 = h_806eabf549 + h_d35602195a;
+        let h_1983b2794f = h_ed7da4dd81 * ramp_length;
+        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let h_b6f917b328 = T::c(-0.3333333333333333) * h_569a879325;
+        let h_4e07bbdd5e = h_1983b2794f + h_b6f917b328;
+        let h_ef623fd73e = h_4e07bbdd5e * ramp_length;
+        let k_086ac414e7 = h_ef623fd73e;
+        let k_08b8637620 = h_3bf5e1a978;
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let h_9b7470c96f = h_50ff316469 * rocket_mass;
+        let h_af78657f5a = T::c(8.0) * h_9b7470c96f;
+        let k_08f56fd5d9 = h_af78657f5a;
+        let h_a27fe9562d = -(h_1c5445e677);
+        let h_c6cf517b3c = h_0cff2d90ec * h_a27fe9562d;
+        let k_091bc56dab = h_c6cf517b3c;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_095d80ee9b = h_aa62610c86;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_095d85ee9b = h_3a06a777b5;
+        let k_09eb07ce1f = h_d61f59302f;
+        let k_09fbdbfa54 = h_bcaa8d1793;
+        let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
+        let k_09fbdcfa54 = h_80f4b1769f;
+        let h_74d509f73e = T::c(-4.0) * h_50ff316469;
+        let h_159ac5c71e = h_30681fcf3b * h_74d509f73e;
+        let k_0a4f0ae711 = h_159ac5c71e;
+        let k_0a743eb88c = support_d;
+        let k_0b01c1cdc1 = h_83f6a78d42;
+        let h_b72df08c1d = h_50ff316469 * h_fc69cb6b99;
+        let h_9cef4bb687 = T::c(2.0) * h_b72df08c1d;
+        let k_0b13fd913f = h_9cef4bb687;
+        let h_b9f6f318de = T::c(12.0) * h_9a7f2a1aca;
+        let k_0b311b9df4 = h_b9f6f318de;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_0b6566c01d = h_fea8d4907f;
+        let h_37055fe80e = T::c(-2.0) * friction;
+        let h_ecfeaa9c01 = h_37055fe80e * h_bcaa8d1793;
+        let h_39a924405b = h_ecfeaa9c01 * pivot_x;
+        let k_0b8425e1a4 = h_39a924405b;
+        let h_9321e4a650 = T::c(-3.0) * h_c1ac26a8d0;
+        let h_2bd09358b1 = T::c(6.0) * h_19422548fd;
+        let h_32e62ce167 = T::c(-6.0) * h_026a2f59c6;
+        let h_9b08924ea2 = h_2bd09358b1 + h_32e62ce167;
+        let h_dff3cf2474 = h_9b08924ea2 * ramp_support;
+        let h_1dd16c68ea = h_9321e4a650 + h_dff3cf2474;
+        let h_5f10386214 = h_1dd16c68ea * rocket_mass;
+        let k_0be2a7dd61 = h_5f10386214;
+        let h_1d54c1b182 = h_1c5445e677 * pivot_x;
+        let h_3a0d89721b = h_0cff2d90ec * h_1d54c1b182;
+        let h_55d465cb1d = T::c(-2.0) * h_3a0d89721b;
+        let k_0c100e2b75 = h_55d465cb1d;
+        let h_c39e9ee05a = h_3e90b964c2 * h_50ff316469;
+        let k_0c106d2d6b = h_c39e9ee05a;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_50130d72b9 = T::c(1.0) + h_c57cd3ecdd;
+        let h_bb52e3ce40 = T::c(0.5) * h_50130d72b9;
+        let h_5089775553 = h_b9546f6a5f * h_bb52e3ce40;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
+        let h_0d68cd1ea3 = T::c(-0.08333333333333333) * h_a42b851733;
+        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
+        let h_59cb8d124d = h_5fee21deb1 * h_f14d3853ae;
+        let h_8426a795f4 = T::c(-0.375) * h_59cb8d124d;
+        let h_eff9edcd9c = h_0d68cd1ea3 + h_8426a795f4;
+        let h_c31602e8cd = h_eff9edcd9c * ramp_length;
+        let h_76041d9488 = h_5089775553 + h_c31602e8cd;
+        let k_0c1768a99f = h_76041d9488;
+        let k_0c279b14b9 = h_67e6bc3a97;
+        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
+        let h_8b261c8fda = h_429aee7767 + h_50ff316469;
+        let h_675448e150 = h_4f6e71a2e4 * h_8b261c8fda;
+        let k_0c4111800c = h_675448e150;
+        let k_0c6fee1fb9 = h_eaf8259476;
+        let h_044f432065 = T::c(-4.0) * h_3aca476933;
+        let k_0c7f9636f0 = h_044f432065;
+        let k_0c9f34f252 = h_19ea417e49;
+        let h_05d64175ff = h_158423fc7e * rocket_mass;
+        let k_0cb0fa596a = h_05d64175ff;
+        let h_46250bcef0 = T::c(2.0) * h_bcc8492336;
+        let k_0cb46b2a72 = h_46250bcef0;
+        let h_f1b2fd99ff = h_50ff316469 * h_f333e14148;
+        let k_0cdcb5be7e = h_f1b2fd99ff;
+        let k_0ce4bd98d8 = h_d61f59302f;
+        let k_0ceb4fbc0f = h_55d465cb1d;
+        let k_0d29bda6a9 = h_eaf8259476;
+        let h_f451fad0f5 = T::c(-1.3333333333333333) * h_5550888ce0;
+        let k_0d406c8081 = h_f451fad0f5;
+        let h_7afc519e99 = T::c(4.0) * h_bcc8492336;
+        let k_0d4e407c53 = h_7afc519e99;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
+        let k_0d7ca13f0e = h_f1b2fd99ff;
+        let h_81a90559ed = T::c(2.0) * h_1c5445e677;
+        let h_a33da83ac7 = h_0cff2d90ec * h_81a90559ed;
+        let k_0dbc9de5bf = h_a33da83ac7;
+        let k_0dc3157015 = h_0e81779363;
+        let h_698379627f = h_a78c525189 * h_eaf8259476;
+        let k_0dc5d9b788 = h_698379627f;
+        let h_11e022e735 = friction * rocket_mass;
+        let h_c1d6640ec3 = -(h_11e022e735);
+        let k_0df0afbf0d = h_c1d6640ec3;
+        let h_1397b186ba = h_3ad1436933 * h_3d4163b9a1;
+        let k_0e1dee6e19 = h_1397b186ba;
+        let h_b5d1722200 = T::c(-2.0) * h_158423fc7e;
+        let k_0e4dcd9ec1 = h_b5d1722200;
+        let k_0eaedb3bf4 = h_159ac5c71e;
+        let h_345afcba9b = h_45b443cda4 * h_eaf8259476;
+        let k_0ed57f9881 = h_345afcba9b;
+        let h_5c7c5684d4 = T::c(2.0) * h_1ca81c5b93;
+        let h_0931c78485 = h_5c7c5684d4 + h_e32eb7c74d;
+        let h_fd05bda47b = h_0931c78485 * h_a57b1d3a1a;
+        let k_0f16193717 = h_fd05bda47b;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_375a0068eb = T::c(2.0) * h_19422548fd;
+        let h_a15acb7ee3 = T::c(-2.0) * h_1ca81c5b93;
+        let h_1c989b0a32 = h_375a0068eb + h_a15acb7ee3;
+        let h_66f9ba4de0 = h_1c989b0a32 * h_a57b1d3a1a;
+        let k_0f93822c32 = h_66f9ba4de0;
+        let h_5eab504d64 = h_1c6a2b69bb * h_bcaa8d1793;
+        let k_0ff84f286e = h_5eab504d64;
+        let h_41202989af = T::c(-2.0) * h_b72df08c1d;
+        let k_101f9c0803 = h_41202989af;
+        let h_90b833db02 = T::c(-1.3333333333333333) * h_94b55e0a6c;
+        let k_10223adad1 = h_90b833db02;
+        let k_106be28676 = h_eaf8259476;
+        let h_9fe860d46c = T::c(-6.0) * h_9a7f2a1aca;
+        let k_10d66b730b = h_9fe860d46c;
+        let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
+        let k_10f0915e61 = h_9f6c29308b;
+        let k_11642986a3 = h_19ea417e49;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_bbc95514b2 = gravity * h_8848f41800;
+        let h_97aa5f92e8 = h_1fee1cc90a * h_bbc95514b2;
+        let h_368cc1e60f = T::c(0.08333333333333333) * h_97aa5f92e8;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_5682120a9b = T::c(0.375) * h_106a37ce01;
+        let h_085c532576 = h_49695acf71 + h_5682120a9b;
+        let h_a73bea2820 = h_085c532576 * h_7a402b5b5c;
+        let h_208a5696c4 = h_368cc1e60f + h_a73bea2820;
+        let h_3d51244652 = h_208a5696c4 * ramp_length;
+        let h_4797d89173 = T::c(-0.375) * h_6a512a8187;
+        let h_de5f452bde = T::c(-0.5) * h_106a37ce01;
+        let h_322d2bf53c = h_4797d89173 + h_de5f452bde;
+        let h_93c8447080 = h_322d2bf53c * h_b9546f6a5f;
+        let h_aecfed7dbb = h_3d51244652 + h_93c8447080;
+        let k_118313e598 = h_aecfed7dbb;
+        let h_a7932e5189 = -(pivot_z);
+        let k_11c8dfe53e = h_a7932e5189;
+        let h_ceedb3b6aa = T::c(2.0) * h_158423fc7e;
+        let k_11d07018d4 = h_ceedb3b6aa;
+        let h_ba0b30b266 = h_9ffefc4aa0 * pivot_x;
+        let h_4cf0c8e30e = h_ba0b30b266 * h_d524f2d528;
+        let h_1a9dca8bc4 = T::c(-2.0) * h_4cf0c8e30e;
+        let k_11eb049cb9 = h_1a9dca8bc4;
+        let h_5f9a0f3b0e = h_24424289f6 * h_5da5c38542;
+        let k_121fbec8f1 = h_5f9a0f3b0e;
+        let k_1261b7e61e = h_540112d6d4;
+        let h_ea41cc580a = h_11e022e735 * h_a78c525189;
+        let k_128eeb0c8c = h_ea41cc580a;
+        let h_f3d873a1d4 = T::c(4.0) * rocket_mass;
+        let h_c605ef2a97 = h_158423fc7e * h_f3d873a1d4;
+        let k_12c1486ee2 = h_c605ef2a97;
+        let h_9228b79641 = h_0e81779363 * h_3aca476933;
+        let k_12e729f3c0 = h_9228b79641;
+        let h_88a83837d4 = T::c(-1.3333333333333333) * h_05d64175ff;
+        let k_12ebf8f833 = h_88a83837d4;
+        let h_812e0e3e07 = T::c(2.0) * h_5550888ce0;
+        let k_1320c5a998 = h_812e0e3e07;
+        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
+        let k_133c0715c6 = h_cc670909f4;
+        let h_1d4e35b182 = h_1c5445e677 * pivot_z;
+        let h_85c3c78ec7 = h_0cff2d90ec * h_1d4e35b182;
+        let k_1367937697 = h_85c3c78ec7;
+        let h_6bec8323d7 = h_0e81779363 * pivot_x;
+        let k_139b7cbc77 = h_6bec8323d7;
+        let h_1fe9c8964e = -(rocket_mass);
+        let k_139b7dbc77 = h_1fe9c8964e;
+        let h_a80d2eb0ea = h_50ff316469 * h_a09ea164a6;
+        let k_13a31f3beb = h_a80d2eb0ea;
+        let k_13b339f6b1 = h_b572db907b;
+        let h_8aba3ea3e7 = h_5550888ce0 * h_a272403f70;
+        let k_13bafe239f = h_8aba3ea3e7;
+        let k_13d094f512 = h_19ea417e49;
+        let h_441376e14d = h_5550888ce0 * h_a09ea164a6;
+        let k_1410ed599e = h_441376e14d;
+        let k_1413006073 = h_44799504ba;
+        let k_1437adb573 = h_3bf5e1a978;
+        let h_d8b78b9841 = h_3ad1436933 * h_a272403f70;
+        let k_14feb79435 = h_d8b78b9841;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
+        let k_152656c4a9 = h_dfefcad078;
+        let k_15766d7e17 = h_675448e150;
+        let k_158cfa3321 = h_bcc8492336;
+        let k_16257770e1 = h_fed14a3e65;
+        let k_16257c70e1 = h_fed14a3e65;
+        let k_1651644750 = h_a7932e5189;
+        let k_16611cbaa6 = h_f451fad0f5;
+        let k_168532cabb = rocket_mass;
+        let h_a5d4929c71 = h_3d4163b9a1 * h_5da5c38542;
+        let k_16ae257d47 = h_a5d4929c71;
+        let k_17245e4c13 = h_c39e9ee05a;
+        let h_46e1ef0004 = h_1fe9c8964e * h_fd0377f9a5;
+        let k_173b5019b1 = h_46e1ef0004;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_1815898938 = h_0b606b693e;
+        let k_18158a8938 = h_fed14a3e65;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let k_1821bbe64f = h_f32cd54148;
+        let h_fd22c13d01 = h_0cff2d90ec * h_1c5445e677;
+        let h_c2c563d927 = h_f32cd54148 * h_fd22c13d01;
+        let k_1863a65db6 = h_c2c563d927;
+        let h_c959d782ab = h_026a2f59c6 + h_1227f97241;
+        let h_11cb596f6f = h_c959d782ab * ramp_support;
+        let h_2b31a9250e = h_11cb596f6f + h_c1ac26a8d0;
+        let h_86760de487 = h_bcaa8d1793 * ramp_support;
+        let h_ba303f91ad = h_2b31a9250e * h_86760de487;
+        let k_1873fec88e = h_ba303f91ad;
+        let h_7e8525e925 = T::c(1.25) * h_50ff316469 * h_f14d3853ae;
+        let k_187dce7e50 = h_7e8525e925;
+        let k_18865c26c1 = h_4cf4058622;
+        let k_18cbe031ae = h_5f72a75ca0;
+        let k_18cbe231ae = h_9970badd0e;
+        let h_ead249ae91 = h_4f6e71a2e4 * h_50ff316469;
+        let k_18d9b34e8f = h_ead249ae91;
+        let h_2759aeaf32 = T::c(-4.0) * h_cc670909f4;
+        let h_2adafb8475 = h_2759aeaf32 * ramp_area_moment;
+        let k_1975ece2f7 = h_2adafb8475;
+        let h_8613cbbb7f = T::c(2.0) * h_f4406a919f;
+        let k_1985294a30 = h_8613cbbb7f;
+        let k_1988b57799 = h_f451fad0f5;
+        let h_754b59e8f9 = h_0e81779363 * h_158423fc7e;
+        let k_19c1bbb681 = h_754b59e8f9;
+        let h_7cad836284 = T::c(2.0) * h_83f6a78d42;
+        let k_19cb2e1bee = h_7cad836284;
+        let h_2f27bade35 = h_50ff316469 * h_f3d873a1d4;
+        let k_19de5a7bb2 = h_2f27bade35;
+        let k_19ec1b4775 = h_bcaa8d1793;
+        let h_39d69992d5 = -(h_9ffefc4aa0);
+        let h_03f268c0cf = h_39d69992d5 * h_d524f2d528;
+        let h_5e614a8893 = h_03f268c0cf * pivot_x;
+        let k_1a5b18f26d = h_5e614a8893;
+        let h_900a85d6eb = T::c(-2.0) * h_eaf8259476;
+        let k_1a87b82ce1 = h_900a85d6eb;
+        let h_6d65c65f54 = h_44799504ba * h_cc670909f4;
+        let k_1a895a0da5 = h_6d65c65f54;
+        let k_1b21118884 = h_9970badd0e;
+        let k_1b2fc87421 = h_f49a799b3d;
+        let k_1b2fcd7421 = h_0b5647693e;
+        let k_1b77d3c03b = gravity;
+        let h_91c5dee746 = T::c(-0.5) * h_77c8e3be9f;
+        let h_bde081e3b1 = h_91c5dee746 * h_94b55e0a6c;
+        let k_1b7b6fe6de = h_bde081e3b1;
+        let k_1b8a8dec26 = h_d61f59302f;
+        let h_ee12c7eebc = friction * gravity;
+        let h_3fa7c1e54f = h_b425e71853 * h_ee12c7eebc;
+        let k_1ba8256692 = h_3fa7c1e54f;
+        let k_1be09fda5f = h_50ff316469;
+        let k_1be2338f32 = h_4f6e71a2e4;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
+        let h_2d3dc9e00e = h_1b32a7be8f * h_4f6e71a2e4;
+        let k_1c101862f3 = h_2d3dc9e00e;
+        let h_f8899adb34 = T::c(8.0) * h_9a7f2a1aca;
+        let k_1c58e30915 = h_f8899adb34;
+        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
+        let k_1c9f112294 = h_2d778736f7;
+        let k_1ca7100310 = h_50ff316469;
+        let k_1cb0ef5f6c = h_7bb78a14b8;
+        let k_1cfad19098 = h_1a9dca8bc4;
+        let h_bcc8044384 = h_ee12c7eebc * h_fea8d4907f;
+        let k_1cfd31ccc9 = h_bcc8044384;
+        let k_1d6147ad06 = h_9228b79641;
+        let k_1d6d8a2834 = h_3bf5e1a978;
+        let k_1da995942e = pivot_x;
+        let h_6aee910bb3 = T::c(2.0) * h_9a7f2a1aca;
+        let k_1e30d71eea = h_6aee910bb3;
+        let h_d253fbd6a4 = h_018f909414 * h_39d69992d5;
+        let h_6d22c2f7d5 = h_19422548fd + h_d253fbd6a4;
+        let h_737fe8b0ef = h_6d22c2f7d5 * ramp_support;
+        let h_e3f1fa01bd = -(h_c1ac26a8d0);
+        let h_21092b5408 = h_737fe8b0ef + h_e3f1fa01bd;
+        let h_db538c582a = h_21092b5408 * h_86760de487;
+        let k_1e5e1a5ef5 = h_db538c582a;
+        let h_a9347daf04 = T::c(-4.0) * h_b72df08c1d;
+        let k_1e6043be8d = h_a9347daf04;
+        let k_1e952afa42 = h_675448e150;
+        let h_39b4becf74 = T::c(4.0) * h_1ca81c5b93;
+        let h_2a65b5c857 = h_39b4becf74 + h_8c46304bf3;
+        let h_8cea3b58c8 = h_2a65b5c857 * rocket_mass;
+        let k_1eae9893f5 = h_8cea3b58c8;
+        let k_1f3e34f162 = h_d61f59302f;
+        let k_1f4079c927 = h_50ff316469;
+        let h_0f30fc4b8a = T::c(-16.0) * h_026a2f59c6;
+        let h_fad0e733ec = T::c(16.0) * h_19422548fd;
+        let h_cfd8706a16 = h_0f30fc4b8a + h_fad0e733ec;
+        let h_5e0835a58b = h_cfd8706a16 * rocket_mass;
+        let k_1f683f7bae = h_5e0835a58b;
+        let h_93754b7d36 = -(h_eaf8259476);
+        let k_1fc81d511e = h_93754b7d36;
+        let h_7ce26fc73f = T::c(1.25) * h_5da5c38542;
+        let k_202bd5cc1d = h_7ce26fc73f;
+        let k_20521b5006 = h_159ac5c71e;
+        let k_2094d14150 = h_ead249ae91;
+        let h_cfb933c616 = T::c(0.6666666666666666) * h_5550888ce0;
+        let k_20b94f6a85 = h_cfb933c616;
+        let h_ed4a788427 = -(gravity);
+        let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
+        let k_210eb63f0c = h_965ef3fdd8;
+        let h_0b15cdd8e5 = T::c(-16.0) * h_05d64175ff;
+        let k_213e583594 = h_0b15cdd8e5;
+        let k_21599d2509 = h_ed4a788427;
+        let k_22275c7875 = h_93754b7d36;
+        let h_612ba13bbd = gravity * h_77c8e3be9f;
+        let h_9bcff3da55 = h_158423fc7e * h_612ba13bbd;
+        let h_166ee1c5f9 = T::c(0.5) * h_9bcff3da55;
+        let k_223ee1ddf9 = h_166ee1c5f9;
+        let k_225aa0637c = h_1fe9c8964e;
+        let k_2263db2cea = h_4cf4058622;
+        let h_23a6866dc9 = T::c(-2.0) * h_9970badd0e;
+        let k_227054dc41 = h_23a6866dc9;
+        let k_22a698147f = h_bde081e3b1;
+        let k_22c4307e09 = h_441376e14d;
+        let k_22f4771cc2 = h_159ac5c71e;
+        let k_22fd526e1f = h_41202989af;
+        let k_23678623fe = h_5f9a0f3b0e;
+        let k_23b6cd8c0b = h_f8899adb34;
+        let k_23d5f9ab6c = h_ca53d53ba2;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
+        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
+        let k_244e63b195 = h_7ae66814c2;
+        let h_6caf145e88 = -(h_77c8e3be9f);
+        let h_de327b421c = h_5550888ce0 * h_6caf145e88;
+        let k_245ac61ed7 = h_de327b421c;
+        let k_24830e6dfc = h_2d778736f7;
+        let h_050861d3ed = h_4797d89173 * h_f14d3853ae;
+        let h_2d6967d0c8 = T::c(-0.08333333333333333) * gravity * h_812ea82cd7;
+        let h_51db457da3 = h_050861d3ed + h_2d6967d0c8;
+        let h_3f9858ed95 = h_51db457da3 * ramp_length;
+        let h_b249803f3b = h_bb52e3ce40 * h_f14d3853ae;
+        let h_001985932c = h_3f9858ed95 + h_b249803f3b;
+        let k_250818e4da = h_001985932c;
+        let k_2572588474 = h_b72df08c1d;
+        let h_cb146f67ee = T::c(-2.0) * h_83f6a78d42;
+        let k_25bf391f61 = h_cb146f67ee;
+        let k_25dfe6dfb4 = h_46250bcef0;
+        let k_2608070750 = h_754b59e8f9;
+        let k_2656946156 = h_8aba3ea3e7;
+        let k_266d701cf5 = h_441376e14d;
+        let h_a7a21aee2c = h_1fe9c8964e * h_50ff316469;
+        let k_268326b5a6 = h_a7a21aee2c;
+        let h_ea4e87fba4 = h_158423fc7e * h_ee12c7eebc;
+        let h_a9fecc2051 = T::c(-0.6666666666666666) * h_ea4e87fba4;
+        let k_2683a39f93 = h_a9fecc2051;
+        let k_26b1df5527 = h_eaf8259476;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_270f122ae3 = h_e1ac83d9e3;
+        let h_2a37935f40 = h_1c5445e677 * h_1fe9c8964e;
+        let k_271c98a8f1 = h_2a37935f40;
+        let h_ca66b8c3f3 = T::c(-4.0) * h_4cf0c8e30e;
+        let k_2734f54e12 = h_ca66b8c3f3;
+        let k_2743ecd7ab = h_441376e14d;
+        let h_2bdc0bf85a = T::c(-1.25) * h_bcaa8d1793;
+        let h_63818db35f = h_2bdc0bf85a * h_cc670909f4;
+        let k_274b7ed17b = h_63818db35f;
+        let h_5f0cd95f3d = T::c(-2.0) * h_fd0377f9a5;
+        let k_27625209e0 = h_5f0cd95f3d;
+        let k_2776738a1c = h_41202989af;
+        let h_5b6a906137 = T::c(-4.0) * h_5550888ce0;
+        let k_279965c0fe = h_5b6a906137;
+        let k_27e839070d = h_f424b36513;
+        let h_c6dfa486a3 = -(turret_x);
+        let k_2809d02891 = h_c6dfa486a3;
+        let k_280af17eb8 = h_0ab7e72840;
+        let k_285019d019 = h_754b59e8f9;
+        let k_28628c9add = h_c21db32db3;
+        let h_13071b66a9 = h_a09ea164a6 * h_ea4e87fba4;
+        let k_2867511c3d = h_13071b66a9;
+        let k_289f0afcd7 = h_4cf0c8e30e;
+        let k_28a4b0c671 = h_c39e9ee05a;
+        let k_28ca603269 = h_fed14a3e65;
+        let k_28f42fa311 = h_19ea417e49;
+        let k_28fb5c95eb = h_46e1ef0004;
+        let k_298f0e6946 = h_540112d6d4;
+        let k_29f3329713 = h_30681fcf3b;
+        let h_4e1477f24d = h_2a65b5c857 * h_a57b1d3a1a;
+        let k_2a13834dc6 = h_4e1477f24d;
+        let h_c3a3ab7bb5 = h_5550888ce0 * h_9bafe113a0;
+        let k_2a530f2bc1 = h_c3a3ab7bb5;
+        let k_2a6a576d20 = h_345c148df7;
+        let h_06176c3fc3 = h_5550888ce0 * h_77c8e3be9f;
+        let h_75a4271bc3 = T::c(0.5) * h_06176c3fc3;
+        let k_2aa8330c42 = h_75a4271bc3;
+        let k_2ac04474b4 = h_46250bcef0;
+        let k_2adf09b331 = ground_stiffness;
+        let k_2b4df59d70 = h_056a8c2f00;
+        let k_2ba6ab4270 = h_a9347daf04;
+        let k_2c49aa6c3c = h_55d465cb1d;
+        let k_2c783f7ef9 = h_345afcba9b;
+        let k_2ca81965a9 = h_540112d6d4;
+        let h_7e68cadae7 = h_6b77521e63 * rocket_mass;
+        let k_2ccb95f0ec = h_7e68cadae7;
+        let k_2cf5013fe1 = pivot_z;
+        let h_f1d666fb91 = h_8b261c8fda * h_fc69cb6b99;
+        let h_c1d5c12be9 = T::c(2.0) * h_f1d666fb91;
+        let k_2d024efab9 = h_c1d5c12be9;
+        let h_3393af5666 = T::c(2.6666666666666665) * h_19422548fd;
+        let h_dee8e184ab = T::c(-2.6666666666666665) * h_026a2f59c6;
+        let h_4cfe35f0f0 = h_3393af5666 + h_dee8e184ab;
+        let h_a289933407 = h_4cfe35f0f0 * h_bcaa8d1793;
+        let k_2d061f8568 = h_a289933407;
+        let k_2d424b9b9a = h_50ff316469;
+        let k_2d77a6dc1b = h_1397b186ba;
+        let k_2d8e2180be = h_c605ef2a97;
+        let k_2db3b741c4 = h_cfb933c616;
+        let k_2e1a00d20d = h_bde081e3b1;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
+        let h_f067f671f1 = cm_height * h_2d9b982833;
+        let k_2e1ca87e88 = h_f067f671f1;
+        let h_5231c3864f = T::c(-2.0) * h_026a2f59c6;
+        let h_9a6a4484cd = h_375a0068eb + h_5231c3864f;
+        let h_0b62eceb57 = h_9a6a4484cd * ramp_support;
+        let h_66bc272a59 = h_0b62eceb57 + h_e3f1fa01bd;
+        let h_6df751726c = h_66bc272a59 * h_bcaa8d1793;
+        let k_2e5016f3eb = h_6df751726c;
+        let h_25f317680f = T::c(-8.0) * h_05d64175ff;
+        let k_2eb10e31cd = h_25f317680f;
+        let k_2ed91a8c2e = h_fc69cb6b99;
+        let k_2ee0f96156 = h_4cecf98622;
+        let h_1fa966163a = T::c(1.25) * h_78de2f9b46;
+        let k_2efcc23dc0 = h_1fa966163a;
+        let h_7d11c75ab2 = h_44799504ba * pivot_z;
+        let k_2f0ca430cc = h_7d11c75ab2;
+        let k_2f1c855437 = h_441376e14d;
+        let k_2f1e3bb362 = h_75a4271bc3;
+        let k_2f280a6086 = h_ed4a788427;
+        let k_2f2f4db2f3 = h_fea8d4907f;
+        let h_52d35d0fca = h_5550888ce0 * h_91c5dee746;
+        let k_2f56ecf5ef = h_52d35d0fca;
+        let h_6edc083c69 = T::c(-4.0) * h_158423fc7e;
+        let k_2fc01ee29a = h_6edc083c69;
+        let h_36ae3d47d6 = h_50ff316469 * h_f32cd54148;
+        let k_2fc1a80b1e = h_36ae3d47d6;
+        let k_2fdbc31d44 = h_d61f59302f;
+        let h_ec51114d9e = h_158423fc7e * ramp_support;
+        let h_b4b09f4155 = T::c(6.0) * h_ec51114d9e;
+        let k_30322088f1 = h_b4b09f4155;
+        let h_b8ca92e141 = h_2127c3e197 * h_5da5c38542;
+        let k_308498206e = h_b8ca92e141;
+        let h_56004af250 = T::c(0.3333333333333333) * h_97aa5f92e8;
+        let h_a63f819afa = h_5a58d6506a * ramp_mass_per_length;
+        let h_0e42a47029 = h_a63f819afa * h_f14d3853ae;
+        let h_6f48fb8956 = T::c(-0.6666666666666666) * h_0e42a47029;
+        let h_06695f110e = h_56004af250 + h_6f48fb8956;
+        let h_0efc50c735 = h_06695f110e * ramp_length;
+        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
+        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
+        let h_9f00e8e08c = h_0efc50c735 + h_df8828cab9;
+        let k_30d9bc18fc = h_9f00e8e08c;
+        let h_3eed379180 = gravity * h_50ff316469;
+        let h_a576742fb4 = T::c(-1.25) * h_3eed379180;
+        let k_3116124500 = h_a576742fb4;
+        let k_316277ccee = h_0e81779363;
+        let k_31778998b7 = h_c1d6640ec3;
+        let k_324e1e970e = h_ead249ae91;
+        let h_63ea875b4b = h_3ad1436933 * ramp_support;
+        let k_32ab4a2213 = h_63ea875b4b;
+        let h_a442f4294d = h_8b261c8fda * rocket_mass;
+        let k_32b605eaf4 = h_a442f4294d;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let k_33dd34380f = h_1fa966163a;
+        let k_347f8902d5 = h_c39e9ee05a;
+        let k_349ab16417 = h_fc69cb6b99;
+        let k_34ac536b91 = h_4cecf98622;
+        let h_ab6d3f46e2 = T::c(-2.0) * h_5550888ce0;
+        let k_3508c55eb6 = h_ab6d3f46e2;
+        let k_350ce11819 = h_41202989af;
+        let k_35a787b21e = h_9f6c29308b;
+        let h_005df187a1 = T::c(1.3333333333333333) * h_5550888ce0;
+        let k_35d1c82718 = h_005df187a1;
+        let h_ae4f6fd847 = T::c(-3.0) * h_ec51114d9e;
+        let k_35ded7ebb7 = h_ae4f6fd847;
+        let h_3718245b2e = h_1fe9c8964e * h_8b261c8fda;
+        let k_365f6a6fbf = h_3718245b2e;
+        let h_fbc7554c3c = -(h_77872a87cf);
+        let k_366f1cbeae = h_fbc7554c3c;
+        let h_e75c7bbe47 = T::c(2.5) * h_1c5445e677 * h_bcaa8d1793;
+        let k_3676f9875a = h_e75c7bbe47;
+        let h_b57d0e6980 = T::c(6.0) * h_1ca81c5b93;
+        let h_b3793d0353 = h_4b1635227e + h_b57d0e6980;
+        let h_e2db8832ac = h_0cff2d90ec * h_b3793d0353;
+        let k_36d2e3a9dd = h_e2db8832ac;
+        let k_36e744d4c1 = h_25f317680f;
+        let h_379e973181 = T::c(-2.0) * h_9a7f2a1aca;
+        let k_36f6448808 = h_379e973181;
+        let k_36fbebdd27 = h_19ea417e49;
+        let k_3747962a09 = h_34f3e761a3;
+        let h_9afa133015 = h_0ab7e72840 + h_e0d2a46915;
+        let h_dd6cacfd3d = gravity * h_9afa133015;
+        let k_3755bf0b4b = h_dd6cacfd3d;
+        let k_3755c00b4b = h_2d9b982833;
+        let k_37a01b6d09 = h_ca53d53ba2;
+        let k_37e2e9f138 = h_41202989af;
+        let k_37e5c1d372 = h_30681fcf3b;
+        let k_3847a33c15 = h_f0ab53e620;
+        let k_384f96fdc1 = h_4d5117d961;
+        let k_3864018fbe = h_41202989af;
+        let k_38d2e7236f = h_25f317680f;
+        let h_39e0d39291 = h_a78c525189 * h_fd22c13d01;
+        let k_39556a28d3 = h_39e0d39291;
+        let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
+        let k_397d9cce37 = h_14bd3e67c9;
+        let k_398d76a9a9 = h_3c4c718d7f;
+        let h_e8ed1d723c = h_9a6a4484cd * rocket_mass;
+        let k_3991865b5e = h_e8ed1d723c;
+        let k_39fc34877b = h_bcaa8d1793;
+        let k_3a18cf642f = h_eaf8259476;
+        let h_7c3c896e6b = T::c(0.6666666666666666) * gravity * h_158423fc7e;
+        let k_3a23db7e4d = h_7c3c896e6b;
+        let k_3a3b2e5f34 = h_19ea417e49;
+        let h_cc9863f4d9 = -(h_ee12c7eebc);
+        let k_3a5085de2f = h_cc9863f4d9;
+        let h_f03af173ae = h_0931c78485 * rocket_mass;
+        let k_3a5919d098 = h_f03af173ae;
+        let k_3a9ea3a5e0 = h_900a85d6eb;
+        let k_3ae8987a4c = h_19ea417e49;
+        let h_4653e2354a = h_a7932e5189 * h_eaf8259476;
+        let k_3b078b8460 = h_4653e2354a;
+        let k_3b234decf8 = h_4e1477f24d;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let h_8ab78f240d = T::c(0.6666666666666666) * h_5a58d6506a;
+        let h_5546ad6378 = h_8ab78f240d * h_f14d3853ae;
+        let h_1e8e045a41 = h_bbc95514b2 * ramp_length;
+        let h_a3efbf3605 = T::c(-0.3333333333333333) * h_1e8e045a41;
+        let h_aed23d03b9 = h_5546ad6378 + h_a3efbf3605;
+        let h_96e6fd6302 = h_aed23d03b9 * ramp_length;
+        let h_5ad953b1cf = T::c(-0.5) * h_5a58d6506a;
+        let h_df15e2477f = h_5ad953b1cf * h_612ba13bbd;
+        let h_ba6c2a9972 = h_96e6fd6302 + h_df15e2477f;
+        let k_3b5ba7f90f = h_ba6c2a9972;
+        let k_3c074edad2 = h_b00ad15d0f;
+        let h_1fa9e7c0b5 = h_11e022e735 * h_158423fc7e;
+        let h_de6bde2d12 = h_1fa9e7c0b5 * h_6caf145e88;
+        let k_3c9a2409bd = h_de6bde2d12;
+        let k_3ca3d7ece4 = h_bcaa8d1793;
+        let k_3ceec1b1ec = h_67e6bc3a97;
+        let h_93a2b58703 = T::c(-2.5) * h_5da5c38542;
+        let k_3e0e694cb5 = h_93a2b58703;
+        let k_3e10642d59 = h_fd05bda47b;
+        let k_3e10662d59 = h_fd22c13d01;
+        let k_3e57a80894 = h_fea8d4907f;
+        let k_3ebd2811ef = h_7bb78a14b8;
+        let k_3f4152cd11 = h_fed14a3e65;
+        let k_3f9a3968e9 = h_4cf4058622;
+        let k_3fa550258a = h_76041d9488;
+        let k_3fa952a714 = h_5da5c38542;
+        let h_596ee6282e = T::c(-1.25) * h_5da5c38542;
+        let k_3fcde2dd94 = h_596ee6282e;
+        let k_3ffbdbf94c = rocket_mass;
+        let k_40940d9e86 = h_ead249ae91;
+        let k_40ad7a97d1 = h_9228b79641;
+        let k_4104aa2599 = h_4cecf98622;
+        let k_410e8d2ee6 = h_4653e2354a;
+        let h_0014a2d317 = T::c(0.6666666666666666) * h_0e42a47029;
+        let h_a40fa12947 = T::c(-0.3333333333333333) * h_97aa5f92e8;
+        let h_f0332f1f58 = h_0014a2d317 + h_a40fa12947;
+        let h_73e754adf2 = h_f0332f1f58 * ramp_length;
+        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
+        let h_e8fac06f93 = h_73e754adf2 + h_ea6e4a4cea;
+        let k_411519a67e = h_e8fac06f93;
+        let h_83fc961e04 = -(h_158423fc7e);
+        let h_1fe7ea7f34 = h_83fc961e04 * h_f14d3853ae;
+        let k_416b45d53f = h_1fe7ea7f34;
+        let k_41872cfa58 = h_a7932e5189;
+        let h_c8dd28b4b5 = T::c(-4.0) * h_9a7f2a1aca;
+        let k_418c748b37 = h_c8dd28b4b5;
+        let h_5bb84011e8 = h_3d4163b9a1 * h_5550888ce0;
+        let k_41c77e5f42 = h_5bb84011e8;
+        let h_bd10b1dc9a = -(h_1ca81c5b93);
+        let h_5603b87edf = h_19422548fd + h_bd10b1dc9a;
+        let h_0a6251aa68 = h_5603b87edf * h_e86a5d60d3;
+        let k_41d7b8afce = h_0a6251aa68;
+        let h_825d203239 = T::c(1.25) * h_eaf8259476;
+        let k_41e453e325 = h_825d203239;
+        let k_42010c19b2 = h_b572db907b;
+        let h_e019385a86 = h_106a37ce01 + h_6a512a8187;
+        let h_8abd4a163e = T::c(-0.375) * h_7a402b5b5c * h_e019385a86;
+        let h_d98c83ab5e = T::c(-0.08333333333333333) * h_97aa5f92e8;
+        let h_6a0ed23e9b = h_8abd4a163e + h_d98c83ab5e;
+        let h_623dcf34bf = h_6a0ed23e9b * ramp_length;
+        let h_84b95565d7 = h_6a512a8187 + h_806eabf549;
+        let h_c401563413 = h_84b95565d7 * ramp_support;
+        let h_514644d01f = T::c(0.5) + h_c401563413;
+        let h_d3948648cc = h_514644d01f * h_7a402b5b5c;
+        let h_b832050000 = h_623dcf34bf + h_d3948648cc;
+        let k_421c9a74da = h_b832050000;
+        let k_422340e332 = h_bcc8492336;
+        let h_add90c6a04 = h_3b03d724de * h_757b781cd7;
+        let k_42a4ad89b5 = h_add90c6a04;
+        let k_42b74a9a6b = h_3bf5e1a978;
+        let k_42cb4dd1d2 = h_9970badd0e;
+        let k_42e439036a = h_4cecf98622;
+        let k_42feac48d1 = h_056a8c2f00;
+        let k_431a392486 = h_3bf5e1a978;
+        let h_952bca9cfd = h_3aca476933 * h_a09ea164a6;
+        let k_433642ee7c = h_952bca9cfd;
+        let h_3d8815a1b8 = h_a78c525189 * h_ee12c7eebc;
+        let k_43404019e9 = h_3d8815a1b8;
+        let k_4374bc8193 = h_9b7470c96f;
+        let h_ccd3ff8264 = T::c(0.16666666666666666) * h_97aa5f92e8;
+        let h_eb49cdcf31 = T::c(-0.3333333333333333) * h_0e42a47029;
+        let h_da71c70112 = h_ccd3ff8264 + h_eb49cdcf31;
+        let h_79ae2db0a6 = h_da71c70112 * ramp_length;
+        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
+        let h_d976b2699b = h_79ae2db0a6 + h_a2bda19fda;
+        let k_4416683793 = h_d976b2699b;
+        let k_441ab92f9c = h_1fe9c8964e;
+        let k_44a4b0a4ad = rocket_mass;
+        let h_0cf36bf1b6 = T::c(1.3333333333333333) * h_94b55e0a6c;
+        let k_44b3d18bd5 = h_0cf36bf1b6;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_cbba484488 = -(h_5ec9703597);
+        let k_44e2a3c291 = h_cbba484488;
+        let k_44e2a4c291 = h_a78c525189;
+        let k_451a769449 = h_19ea417e49;
+        let k_4527c334a4 = h_7ce26fc73f;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_abeb80b69a = -(h_9aecffc294);
+        let h_988e03e4d9 = h_0aad632840 + h_abeb80b69a;
+        let k_4568c5f441 = h_988e03e4d9;
+        let h_c64f742e45 = T::c(-4.0) * h_f4406a919f;
+        let k_45769adbf7 = h_c64f742e45;
+        let h_a32c7f28f6 = T::c(8.0) * h_6fe3062dde;
+        let h_c796bcc62e = h_87d2343fff * h_a32c7f28f6;
+        let h_d79be8407f = T::c(-8.0) * h_026a2f59c6;
+        let h_71cf6afb80 = h_c796bcc62e + h_d79be8407f;
+        let h_e2216de3ef = h_71cf6afb80 * rocket_mass;
+        let k_45919a3b4b = h_e2216de3ef;
+        let k_4609025da6 = h_14bd3e67c9;
+        let k_465f26b82f = h_bcc8044384;
+        let h_3c9218a600 = T::c(0.25) * h_5a58d6506a * h_612ba13bbd;
+        let h_7b25860d69 = T::c(0.16666666666666666) * h_1e8e045a41;
+        let h_a6a2a3eb78 = T::c(-0.3333333333333333) * h_5a58d6506a;
+        let h_e17460fe6a = h_a6a2a3eb78 * h_f14d3853ae;
+        let h_64d98a67b8 = h_7b25860d69 + h_e17460fe6a;
+        let h_dc5e446f80 = h_64d98a67b8 * ramp_length;
+        let h_713e054991 = h_3c9218a600 + h_dc5e446f80;
+        let k_46810f59c0 = h_713e054991;
+        let h_6e0ec89d68 = h_ee12c7eebc * pivot_z;
+        let k_46db80fd60 = h_6e0ec89d68;
+        let k_46e34c4612 = h_06176c3fc3;
+        let k_4710705c74 = h_5f9a0f3b0e;
+        let k_4724ffc89a = h_a442f4294d;
+        let k_472ec6f9d2 = h_d61f59302f;
+        let k_474388af11 = h_93754b7d36;
+        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
+        let k_477ec8959b = h_2412579e10;
+        let h_6226eafe6a = h_50ff316469 * h_a78c525189;
+        let k_47af04ae18 = h_6226eafe6a;
+        let k_47b1176f4d = h_ead249ae91;
+        let k_47b73ad734 = h_46250bcef0;
+        let k_482379946c = h_d61f59302f;
+        let k_487f8fef75 = h_ca53d53ba2;
+        let k_4988746e12 = h_005df187a1;
+        let k_49c45b0bec = h_90b833db02;
+        let k_49eb898936 = h_76041d9488;
+        let h_4745e80606 = h_77c8e3be9f * h_a63f819afa;
+        let h_61969f9968 = T::c(0.16666666666666666) * h_4745e80606;
+        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
+        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_936e9b73bf = T::c(-0.25) * h_5a58d6506a * h_9dcd04426b;
+        let h_132060cd2f = h_576d215eac + h_936e9b73bf;
+        let h_a36e4d5d9f = h_132060cd2f * ramp_length;
+        let h_c5fe84be9c = h_61969f9968 + h_a36e4d5d9f;
+        let h_49a7110022 = h_c5fe84be9c * ramp_length;
+        let k_49f9909c38 = h_49a7110022;
+        let k_4a1265d860 = h_8613cbbb7f;
+        let k_4a49d439bb = h_03f268c0cf;
+        let k_4a4bb11661 = h_9970badd0e;
+        let k_4a56058846 = h_eaf8259476;
+        let k_4a5901f08f = pivot_x;
+        let k_4a9a52ece6 = h_23a6866dc9;
+        let k_4af28bf2f9 = h_50ff316469;
+        let k_4af53c60ac = h_f03af173ae;
+        let k_4afffd3a7f = h_4cf4058622;
+        let k_4b26189766 = h_7ae66814c2;
+        let k_4b37d8364c = h_e440db9e8a;
+        let k_4b693bbd03 = rocket_mass;
+        let k_4bf5dc2460 = h_ca53d53ba2;
+        let h_b3b24ff9a0 = h_1c5445e677 * ramp_support;
+        let h_196294d4d8 = h_2bdc0bf85a * h_b3b24ff9a0;
+        let k_4c0cf20a8c = h_196294d4d8;
+        let k_4c7293039a = h_a27fe9562d;
+        let k_4c8ce908f6 = h_19ea417e49;
+        let k_4cb9cf131c = h_d61f59302f;
+        let k_4cd0d03b3a = h_056a8c2f00;
+        let k_4ce3f0c450 = h_41202989af;
+        let k_4d47e2d6e0 = h_93a2b58703;
+        let k_4d497ffcc1 = h_967e269873;
+        let k_4d4982fcc1 = support_d;
+        let k_4d689ba52c = h_2d3dc9e00e;
+        let k_4d6f34c1c6 = h_952bca9cfd;
+        let k_4d99fe74f8 = h_b9f6f318de;
+        let k_4de704b7aa = h_001985932c;
+        let h_ab9d293b29 = h_967e269873 + support_d;
+        let k_4e5d2de537 = h_ab9d293b29;
+        let h_de4203beac = h_1fa9e7c0b5 * h_91c5dee746;
+        let k_4e66ab98be = h_de4203beac;
+        let h_eb4cdfb13a = h_1fe9c8964e * pivot_x;
+        let k_4e828a0eea = h_eb4cdfb13a;
+        let k_4ef6a31e21 = h_159ac5c71e;
+        let k_4f16c2ac0a = h_44799504ba;
+        let k_5016e89cae = rocket_mass;
+        let h_479ff499ff = h_b425e71853 * pivot_x;
+        let k_5021b5e07b = h_479ff499ff;
+        let k_502817b80a = h_93754b7d36;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
+        let h_0b11dfcc6e = T::c(4.0) * h_9a7f2a1aca;
+        let k_5075b97d05 = h_0b11dfcc6e;
+        let k_50779e984c = h_159ac5c71e;
+        let h_2ef94981f7 = h_131c4913aa + h_868d09f645;
+        let h_b630d36b8d = h_0cff2d90ec * h_2ef94981f7;
+        let k_50803955b4 = h_b630d36b8d;
+        let k_50ba4098b0 = h_9b7470c96f;
+        let k_50d3e527a5 = h_0e81779363;
+        let h_f0fa020e13 = T::c(-2.0) * girder_arm * girder_stiffness;
+        let k_50e36b2de4 = h_f0fa020e13;
+        let h_7589c1394d = T::c(4.0) * h_94b55e0a6c;
+        let k_5105811432 = h_7589c1394d;
+        let k_512389aac5 = h_e440db9e8a;
+        let h_b315af0ba4 = h_0931c78485 * h_86760de487;
+        let k_512a5f8911 = h_b315af0ba4;
+        let k_513800fcbc = h_c39e9ee05a;
+        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
+        let h_4a3cc0e158 = h_8b261c8fda * h_eb53bbb13a;
+        let k_51522a421f = h_4a3cc0e158;
+        let h_f1f13d8d27 = h_2b5edd82ea + h_e0d2a46915;
+        let h_ac156f6a98 = gravity * h_f1f13d8d27;
+        let h_b888dfb47c = h_80f4b1769f + h_ac156f6a98;
+        let k_5183c758dd = h_b888dfb47c;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_b4bc80ee48 = gravity * h_5014c7988d;
+        let h_b21b7fc9b5 = h_b4bc80ee48 + h_bcaa8d1793;
+        let k_5183c858dd = h_b21b7fc9b5;
+        let k_5195d895df = h_fc69cb6b99;
+        let k_519ee5e0a1 = h_f424b36513;
+        let k_51a0b0ee18 = h_f1b2fd99ff;
+        let k_51e58b9fe9 = h_06176c3fc3;
+        let k_524231c855 = h_a80d2eb0ea;
+        let h_f85c4a6001 = h_14e4842c5a * h_3d4163b9a1;
+        let k_52540950b7 = h_f85c4a6001;
+        let k_5262386acc = h_cb146f67ee;
+        let k_5290b15640 = h_056a8c2f00;
+        let h_b58b88c0eb = -(h_c57cd3ecdd);
+        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
+        let k_52a25929f8 = h_a6ae022208;
+        let k_52dbe123f7 = h_4cf4058622;
+        let h_82dd147bac = h_1f5e1243c3 * rocket_mass;
+        let k_52e48d78f5 = h_82dd147bac;
+        let k_53238b67a9 = h_3bf5e1a978;
+        let k_532ca8ebcf = rocket_mass;
+        let h_53c72dddac = h_3d4163b9a1 * h_94b55e0a6c;
+        let k_5363fffc6d = h_53c72dddac;
+        let k_538b2426c8 = h_0b11dfcc6e;
+        let k_53c5105dca = h_f4406a919f;
+        let k_53c87e231c = h_3bf5e1a978;
+        let k_5427bf358e = h_4cecf98622;
+        let k_5496aa322f = h_eb53bbb13a;
+        let k_54a523d539 = h_bde081e3b1;
+        let k_54f26035ef = h_52d35d0fca;
+        let k_54f29eeda9 = h_3bf5e1a978;
+        let k_54f50a20e2 = h_754b59e8f9;
+        let k_54fef2ecb0 = h_2d3dc9e00e;
+        let h_1093d67a32 = T::c(2.0) * h_3c4c718d7f;
+        let k_55219798e3 = h_1093d67a32;
+        let h_964efbff0e = h_2127c3e197 * h_bcaa8d1793;
+        let h_08e79b602d = h_2d4a0163a8 * h_964efbff0e;
+        let k_553f36f0a8 = h_08e79b602d;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_554f772f91 = h_6d65c65f54;
+        let k_555c691759 = h_b425e71853;
+        let k_55665cba2f = h_c2c563d927;
+        let k_5589895d0d = h_2ed083a11a;
+        let k_559c312249 = h_25f317680f;
+        let k_55ac648b0a = h_a7a21aee2c;
+        let k_55cd231ebc = h_b8ca92e141;
+        let k_55f3dbeec0 = h_b5d1722200;
+        let k_56077c9ec8 = h_46e1ef0004;
+        let h_1c84473fd8 = h_0cff2d90ec * h_2a65b5c857;
+        let k_568dd921d2 = h_1c84473fd8;
+        let k_56ac7bc82f = h_3718245b2e;
+        let h_2f7f5d04af = h_1fe9c8964e * h_3ad1436933;
+        let k_56bf5aac8b = h_2f7f5d04af;
+        let k_56f6c7d516 = h_f1b2fd99ff;
+        let k_5702408fe1 = rocket_mass;
+        let h_3732592b11 = h_1d4e35b182 * h_1fe9c8964e;
+        let k_5739593b70 = h_3732592b11;
+        let k_5763927fa8 = h_d61f59302f;
+        let h_890fd4fc25 = T::c(3.0) * h_9b7470c96f;
+        let k_579ca6c13f = h_890fd4fc25;
+        let k_57a23317d5 = h_159ac5c71e;
+        let h_b13a808011 = T::c(-1.3333333333333333) * h_158423fc7e;
+        let h_ab65b4e0d3 = gravity * h_b13a808011;
+        let k_57af239cb8 = h_ab65b4e0d3;
+        let k_57ca260893 = h_d61f59302f;
+        let k_5877490baa = h_52d35d0fca;
+        let k_587afc4feb = h_900a85d6eb;
+        let k_588187c8d2 = h_698379627f;
+        let k_5884841bc0 = h_d61f59302f;
+        let h_4a2383319e = T::c(4.0) * h_b72df08c1d;
+        let k_58869c8d66 = h_4a2383319e;
+        let h_61acfee444 = h_eaf8259476 * h_f32cd54148;
+        let k_5895e74dad = h_61acfee444;
+        let h_876f5ae9b5 = T::c(-2.5) * h_3eed379180;
+        let k_592b96a2cb = h_876f5ae9b5;
+        let h_bfd0b4d7c9 = T::c(4.0) * h_f4406a919f;
+        let k_594260b36c = h_bfd0b4d7c9;
+        let k_596914b3ce = h_4f6e71a2e4;
+        let k_59a5753b30 = h_a33da83ac7;
+        let k_59cb8749d4 = h_53c72dddac;
+        let k_5a22e80aa9 = h_9cef4bb687;
+        let k_5a5be9385e = h_c21db32db3;
+        let k_5a8a309796 = h_eb4cdfb13a;
+        let k_5a9b5f3856 = h_30681fcf3b;
+        let k_5ae6e86557 = h_e8fac06f93;
+        let k_5ae73b6ef2 = h_7589c1394d;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
+        let k_5b05ba6a2c = h_4d93eeefdb;
+        let h_35cc123641 = T::c(-6.0) * h_1ca81c5b93;
+        let h_cec5fb0958 = h_2bd09358b1 + h_35cc123641;
+        let h_424e60868f = h_0cff2d90ec * h_cec5fb0958;
+        let k_5b124c3302 = h_424e60868f;
+        let k_5b124e3302 = h_2a37935f40;
+        let k_5b3a4bd90e = h_41465c8c5b;
+        let h_2c09b119c4 = T::c(-2.0) * h_f4406a919f;
+        let k_5b6d525101 = h_2c09b119c4;
+        let h_717b46ffc6 = T::c(-1.25) * h_9b7470c96f;
+        let k_5b764de009 = h_717b46ffc6;
+        let k_5b818a76e3 = h_fd22c13d01;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_5ba67b4326 = h_0173152e12;
+        let k_5be78d5f01 = h_d61f59302f;
+        let k_5c3ad8745b = h_14bd3e67c9;
+        let k_5c49938511 = h_c21db32db3;
+        let k_5c6bc200a7 = h_1fe9c8964e;
+        let k_5c6da56916 = h_dfefcad078;
+        let k_5cab36f54c = h_93754b7d36;
+        let k_5cc7920ce8 = h_900a85d6eb;
+        let k_5cd3e4b617 = h_ed4a788427;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let k_5ceba6a445 = h_19ea417e49;
+        let k_5cfd421632 = h_6aee910bb3;
+        let h_fa7e32e61d = h_ed4a788427 * turret_x;
+        let k_5d38c995c2 = h_fa7e32e61d;
+        let h_f91be23895 = h_2a65b5c857 * h_bcaa8d1793;
+        let k_5d665b78d9 = h_f91be23895;
+        let h_f5919d3320 = h_45ad47cda4 * h_50ff316469;
+        let k_5d8d8a505d = h_f5919d3320;
+        let k_5d8fc8fb08 = h_c21db32db3;
+        let h_2f43e86d33 = T::c(-16.0) * h_19422548fd;
+        let h_ce0cea6c3f = T::c(16.0) * h_1ca81c5b93;
+        let h_3d516f4342 = h_2f43e86d33 + h_ce0cea6c3f;
+        let h_93e5290493 = h_3d516f4342 * rocket_mass;
+        let k_5da4981999 = h_93e5290493;
+        let k_5dd5a60005 = h_19ea417e49;
+        let h_fd8352fdf0 = T::c(0.6666666666666666) * h_566d619056;
+        let h_e7bb214764 = h_fd8352fdf0 + h_ff15fe5f97;
+        let h_df19e651f6 = h_9dcd04426b * h_e7bb214764;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_a57898cba4 = T::c(-1.6666666666666667) * h_566d619056;
+        let h_b02987b0e5 = h_6f72b0dcec + h_a57898cba4;
+        let h_bf69027e73 = h_b02987b0e5 * ramp_mass_per_length;
+        let h_950d4fe1e3 = h_6fe3062dde * h_9dcd04426b;
+        let h_0b480c4719 = T::c(1.4) * h_950d4fe1e3;
+        let h_1058768c03 = h_1fee1cc90a * h_f73a476528;
+        let h_63108b5d3c = T::c(-0.4) * h_1058768c03;
+        let h_6f72c5f78e = h_0b480c4719 + h_63108b5d3c;
+        let h_f888c16a03 = h_6f72c5f78e * ramp_length;
+        let h_a103710eb3 = h_bf69027e73 + h_f888c16a03;
+        let h_f41c7d51bb = h_a103710eb3 * ramp_length;
+        let h_edfc18a633 = h_df19e651f6 + h_f41c7d51bb;
+        let h_a684917eaf = h_edfc18a633 * ramp_length;
+        let k_5de0c4a633 = h_a684917eaf;
+        let h_bd6bde50b4 = T::c(-0.08333333333333333) * h_1fee1cc90a * h_6a512a8187;
+        let h_fd94b4e84b = T::c(-0.375) * h_c57cd3ecdd * ramp_mass_per_length;
+        let h_3a97380e9e = h_bd6bde50b4 + h_fd94b4e84b;
+        let h_7a1f3016c9 = h_3a97380e9e * ramp_length;
+        let h_c252b6f3be = h_9dcd04426b * h_bb52e3ce40;
+        let h_b360720db3 = h_7a1f3016c9 + h_c252b6f3be;
+        let k_5e2078b98f = h_b360720db3;
+        let k_5e2a8c5fa8 = h_9228b79641;
+        let k_5e92585005 = h_ca53d53ba2;
+        let k_5eb92a95f3 = h_c39e9ee05a;
+        let k_5ebfc44d43 = h_4a2383319e;
+        let h_7aa874955a = -(h_bcaa8d1793);
+        let k_5ef280ec5c = h_7aa874955a;
+        let k_5f06eaf570 = h_9228b79641;
+        let k_5f3866902b = h_2ed083a11a;
+        let k_5f44156035 = h_0b11dfcc6e;
+        let k_5f4c3063c9 = h_2d3dc9e00e;
+        let k_5f4cde1b3d = h_9b7470c96f;
+        let k_5f68f87ad4 = h_4f6e71a2e4;
+        let h_2c04a13e9d = h_06176c3fc3 * h_24424289f6;
+        let k_5f9281656c = h_2c04a13e9d;
+        let k_6019365588 = h_4a3cc0e158;
+        let h_a832bcb640 = h_5550888ce0 * ramp_support;
+        let k_603cb18cc2 = h_a832bcb640;
+        let k_603f4fb1e0 = h_9cef4bb687;
+        let k_604cf55790 = h_f32cd54148;
+        let k_6067f67933 = h_596ee6282e;
+        let h_9a3cb5db21 = T::c(-8.0) * h_1ca81c5b93;
+        let h_37956cf3e4 = h_9a3cb5db21 + h_c796bcc62e;
+        let h_9ab0c60709 = h_0cff2d90ec * h_37956cf3e4;
+        let k_610d9766e6 = h_9ab0c60709;
+        let k_613016dd14 = h_698379627f;
+        let k_61549d45e0 = h_9b7470c96f;
+        let k_61767d7a8e = h_a7932e5189;
+        let k_617afbafec = h_698379627f;
+        let h_0254705028 = h_1d54c1b182 * h_1fe9c8964e;
+        let k_6214a06887 = h_0254705028;
+        let h_8beadce0a3 = h_a78c525189 * h_bcaa8d1793;
+        let k_622e841184 = h_8beadce0a3;
+        let k_624a7b0550 = h_b8ca92e141;
+        let k_625a67bbc0 = h_6aee910bb3;
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_f83fbbbeae = h_42d3ff96dd * support_a;
+        let k_625f8f21c0 = h_f83fbbbeae;
+        let k_625f9021c0 = h_345c148df7;
+        let h_c0d1961ac4 = h_37055fe80e * h_5da5c38542;
+        let k_626445e654 = h_c0d1961ac4;
+        let h_ea2e28c85b = T::c(-2.0) * h_ca1388b654;
+        let k_62aba317d1 = h_ea2e28c85b;
+        let k_62aba417d1 = h_fbc7554c3c;
+        let h_5674751183 = h_ed4a788427 * pivot_x;
+        let k_62fa71db5f = h_5674751183;
+        let h_f340b20428 = chassis_mass + h_77872a87cf;
+        let h_c2fe4c6785 = h_f340b20428 + rocket_mass;
+        let h_bfab64f0df = -(h_c2fe4c6785);
+        let h_a03c8cede9 = h_42d3ff96dd + h_bfab64f0df;
+        let k_63007344cc = h_a03c8cede9;
+        let h_253982a8f0 = T::c(-3.0) * h_9a7f2a1aca;
+        let k_6355e2e17f = h_253982a8f0;
+        let k_638fcc263e = h_8aba3ea3e7;
+        let k_63904988c2 = h_c6cf517b3c;
+        let h_83bdc7e10c = T::c(-2.0) * h_c1ac26a8d0;
+        let h_7b5ba6b277 = h_0b62eceb57 + h_83bdc7e10c;
+        let h_e67dad122f = h_0cff2d90ec * h_7b5ba6b277;
+        let k_6399d60cdc = h_e67dad122f;
+        let k_63a5b7b5bc = h_5f72a75ca0;
+        let k_63b81cf6ec = h_41202989af;
+        let k_6402c09a41 = h_50ff316469;
+        let k_642202e2ff = h_ca53d53ba2;
+        let h_9cd548b21d = h_a7932e5189 * h_bcaa8d1793;
+        let k_643f4b1554 = h_9cd548b21d;
+        let k_647fc1412d = h_fcc68df7f1;
+        let k_64974183ec = h_1bb1e51964;
+        let k_649b1589b7 = h_159ac5c71e;
+        let k_649ebeb032 = h_a7a21aee2c;
+        let k_6505a2a8d4 = h_eaf8259476;
+        let k_650a097971 = h_41202989af;
+        let k_6516e4e643 = h_2d778736f7;
+        let k_65639c812e = h_6aee910bb3;
+        let h_dde27f2adc = h_158423fc7e * h_4f6e71a2e4;
+        let k_658207ae90 = h_dde27f2adc;
+        let h_c36233335f = T::c(3.0) * h_9a7f2a1aca;
+        let k_65dc805186 = h_c36233335f;
+        let k_65dc825186 = h_9b7470c96f;
+        let k_65ef75ff43 = h_14bd3e67c9;
+        let k_65fd69b679 = h_596ee6282e;
+        let k_6641382892 = h_0b11dfcc6e;
+        let k_6682e71a96 = h_c6cf517b3c;
+        let h_9f5fa2b444 = h_e440db9e8a * h_f32cd54148;
+        let k_66ab7016c3 = h_9f5fa2b444;
+        let k_66f00dd5a4 = h_c21db32db3;
+        let k_672b28d3ba = h_18d34d4a7c;
+        let k_67588eb3b0 = h_0b11dfcc6e;
+        let k_675d8a6c52 = h_41202989af;
+        let k_67c85f5e09 = h_2c04a13e9d;
+        let k_67c864ff86 = h_0e81779363;
+        let k_67c866ff86 = h_900a85d6eb;
+        let k_67e19a99bd = h_9228b79641;
+        let k_681275d93a = h_ca66b8c3f3;
+        let k_683556a29b = h_a7a21aee2c;
+        let h_095c9132f5 = T::c(-1.1666666666666667) * h_566d619056;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_2d12466a47 = h_095c9132f5 + h_165638748c;
+        let h_343d8335b5 = h_2d12466a47 * h_7a402b5b5c;
+        let h_00105584d8 = T::c(-0.3333333333333333) * h_253fb86a8e;
+        let h_55c4c27b27 = h_00105584d8 + h_6f4efed999;
+        let h_83680abb96 = h_55c4c27b27 * ramp_length;
+        let h_99c20a44df = h_343d8335b5 + h_83680abb96;
+        let h_6097f91a5c = h_99c20a44df * ramp_length;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_84bbf264e8 = T::c(0.5) * h_566d619056;
+        let h_b0598ac6b6 = h_82e059cd1e + h_84bbf264e8;
+        let h_691b561955 = h_b0598ac6b6 * h_b9546f6a5f;
+        let h_b6c483cae5 = h_6097f91a5c + h_691b561955;
+        let k_688fb4ae0a = h_b6c483cae5;
+        let k_6899d68cd6 = h_9b7470c96f;
+        let k_6911a42049 = h_c39e9ee05a;
+        let k_6913e45362 = h_ca53d53ba2;
+        let h_0f2d90338d = h_1c5445e677 * h_fc69cb6b99;
+        let h_67e8d60867 = T::c(4.0) * h_0f2d90338d;
+        let k_6938f1d24c = h_67e8d60867;
+        let k_697dbb21f0 = h_1fa966163a;
+        let k_69e555b24f = h_ead249ae91;
+        let k_6ab423dceb = h_0e81779363;
+        let k_6ab7d1a551 = h_46e1ef0004;
+        let k_6b03a39f99 = h_9b7470c96f;
+        let k_6b1cfb41de = h_c39e9ee05a;
+        let k_6b488f41ad = h_34f3e761a3;
+        let k_6b62b3595a = h_a7a21aee2c;
+        let k_6ba578bd70 = h_4f6e71a2e4;
+        let k_6bb2e07bd5 = h_d61f59302f;
+        let k_6bc39d48ad = h_a78c525189;
+        let k_6bdaf84e33 = h_2f27bade35;
+        let k_6be17b30d8 = h_05d64175ff;
+        let k_6be17c30d8 = h_379e973181;
+        let k_6be17d30d8 = h_540112d6d4;
+        let k_6c1df52d74 = h_1fe9c8964e;
+        let k_6c3014fde8 = h_c21db32db3;
+        let k_6c3f73a83b = h_8aba3ea3e7;
+        let k_6c9010bdd9 = h_ead249ae91;
+        let k_6c910bddcc = h_1fa966163a;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
+        let k_6c9b764687 = h_a8095d87f3;
+        let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
+        let k_6caee44132 = h_84a11e5f05;
+        let k_6cc3825798 = h_a9347daf04;
+        let h_67cf5ac17c = h_50ff316469 * h_a7932e5189;
+        let k_6d153f7817 = h_67cf5ac17c;
+        let k_6d3f89560a = h_a9347daf04;
+        let k_6d410a042b = support_d;
+        let k_6d410f042b = h_967e269873;
+        let h_bbdc1d9b93 = h_6edc083c69 * h_a57b1d3a1a;
+        let k_6d8b481619 = h_bbdc1d9b93;
+        let k_6d916cfe23 = h_01433342f9;
+        let k_6debcda076 = h_06176c3fc3;
+        let k_6e08f70ed0 = h_2c09b119c4;
+        let k_6e20c9869a = pivot_z;
+        let h_4f524d5f4b = h_11e022e735 * h_fea8d4907f;
+        let k_6e2f88422e = h_4f524d5f4b;
+        let k_6e335a244f = h_b425e71853;
+        let k_6e46c39eef = h_3bf5e1a978;
+        let k_6e4ecfc61b = h_ca53d53ba2;
+        let k_6e5057374d = h_4d5117d961;
+        let k_6e698ae492 = h_c1d5c12be9;
+        let k_6e879f167b = h_bcc8492336;
+        let k_6e904fc954 = h_4cf4058622;
+        let k_6e9060818a = pivot_z;
+        let k_6ee2bf789c = h_0e81779363;
+        let k_6ee7eeefd5 = h_f85c4a6001;
+        let k_6eeb6b3617 = h_a7a21aee2c;
+        let k_6f3cb3b741 = h_19ea417e49;
+        let k_6f4e622c6b = h_3bf5e1a978;
+        let k_6f527242e6 = h_7cad836284;
+        let h_24da969783 = T::c(-1.3333333333333333) * h_ea4e87fba4;
+        let k_6f94471e11 = h_24da969783;
+        let h_c0336efde0 = h_81a90559ed * h_fc69cb6b99;
+        let k_6faa67d3a9 = h_c0336efde0;
+        let k_6fdb1eeb87 = h_345afcba9b;
+        let k_6fdceb1dfe = h_9228b79641;
+        let k_700d1edcf2 = h_b425e71853;
+        let k_70269c0525 = h_9f00e8e08c;
+        let k_7029d4e2a2 = h_9cef4bb687;
+        let k_702a22bc6d = h_9f6c29308b;
+        let h_a6471dc3f7 = T::c(-2.5) * h_9b7470c96f;
+        let k_704a68e5ea = h_a6471dc3f7;
+        let k_70711cdf75 = h_0b11dfcc6e;
+        let h_2e5e34f8e6 = h_cdb8ef2237 * rocket_mass;
+        let k_70775861f2 = h_2e5e34f8e6;
+        let k_7089951e77 = h_82dd147bac;
+        let k_709ff636ba = pivot_x;
+        let k_70b9437a3e = h_2d778736f7;
+        let k_70c6ce0a64 = rocket_mass;
+        let h_f7eb30f6b0 = h_2759aeaf32 * ramp_modulus;
+        let k_70cfd4c719 = h_f7eb30f6b0;
+        let k_71089e8def = h_93754b7d36;
+        let h_cd28d3d479 = T::c(3.0) * h_ec51114d9e;
+        let k_7109c86d54 = h_cd28d3d479;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
+        let k_7126768ee1 = h_1397b186ba;
+        let k_714add08ff = h_056a8c2f00;
+        let k_7150204f5b = h_d61f59302f;
+        let k_71541c1cd0 = h_73eb268400;
+        let k_71551f6295 = h_c39e9ee05a;
+        let k_71587cbc9e = h_19ea417e49;
+        let h_0c8c091ae7 = -(h_f0ab53e620);
+        let k_715e29891b = h_0c8c091ae7;
+        let h_f03b9909e8 = h_f4406a919f * pivot_x;
+        let k_71bfb5d3f2 = h_f03b9909e8;
+        let k_71d1e784b8 = h_982f5a8f51;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let k_72d19dd776 = h_b8ca92e141;
+        let h_24250a00fe = T::c(-2.5) * h_bcaa8d1793 * h_cc670909f4;
+        let k_72e2f26bbf = h_24250a00fe;
+        let h_142f4fd051 = T::c(-4.0) * h_0f2d90338d;
+        let k_73268c0b61 = h_142f4fd051;
+        let k_73375553b7 = h_93754b7d36;
+        let k_73d453e6c5 = h_d61f59302f;
+        let k_73da3144e3 = h_50ff316469;
+        let h_b77da8a9bc = h_158423fc7e * h_a09ea164a6;
+        let k_73da3344e3 = h_b77da8a9bc;
+        let k_73e20b7172 = h_c605ef2a97;
+        let h_9d8bd28985 = T::c(-16.0) * h_1ca81c5b93;
+        let h_71dc77af5b = h_9d8bd28985 + h_fad0e733ec;
+        let h_42817367eb = h_0cff2d90ec * h_71dc77af5b;
+        let k_743041e43b = h_42817367eb;
+        let h_e9968ce2cf = T::c(-4.0) * h_94b55e0a6c;
+        let k_7449a51522 = h_e9968ce2cf;
+        let k_749a79481f = h_345afcba9b;
+        let k_74c4095411 = h_dde27f2adc;
+        let k_74ff6a9b38 = h_c21db32db3;
+        let k_751ad25078 = h_b572db907b;
+        let k_7546171336 = h_9cef4bb687;
+        let k_756a78f227 = h_2f27bade35;
+        let k_75808391e9 = h_1fe9c8964e;
+        let h_bae5e8a700 = T::c(-0.6666666666666666) * h_1fa9e7c0b5;
+        let k_75c31a733f = h_bae5e8a700;
+        let k_75d5bfdfbf = h_9f6c29308b;
+        let k_75dba71b5a = h_eb53bbb13a;
+        let k_75e8a7d8e1 = h_424e60868f;
+        let h_a441bc709d = T::c(-0.5) * h_50130d72b9 * h_b9546f6a5f;
+        let h_19ed028812 = T::c(0.375) * h_59cb8d124d;
+        let h_2e38aff5de = T::c(0.08333333333333333) * h_a42b851733;
+        let h_53edb7a522 = h_19ed028812 + h_2e38aff5de;
+        let h_ec42632cd8 = h_53edb7a522 * ramp_length;
+        let h_0fd5770c57 = h_a441bc709d + h_ec42632cd8;
+        let k_7600feb914 = h_0fd5770c57;
+        let k_762636a249 = h_ead249ae91;
+        let k_762e82bd92 = h_46250bcef0;
+        let k_76ad78859e = h_b3b24ff9a0;
+        let k_77059f10c1 = h_2f7f5d04af;
+        let k_775cf60a3b = h_52d35d0fca;
+        let k_775d134138 = h_fcc68df7f1;
+        let k_77c79ea4d1 = h_93754b7d36;
+        let h_170743712c = T::c(0.25) * h_4745e80606;
+        let h_72fad62434 = h_9dcd04426b * h_a6a2a3eb78;
+        let h_9e55b5eb8a = T::c(0.16666666666666666) * h_cc4d1631c9;
+        let h_b9f72ffda1 = h_72fad62434 + h_9e55b5eb8a;
+        let h_e410c35fb4 = h_b9f72ffda1 * ramp_length;
+        let h_0e082c7aaf = h_170743712c + h_e410c35fb4;
+        let k_77f7679b02 = h_0e082c7aaf;
+        let k_78a4bcbb60 = h_754b59e8f9;
+        let k_78b93b821f = h_74d509f73e;
+        let h_2c1a59e611 = T::c(0.25) * h_5da5c38542;
+        let k_78d7d2e458 = h_2c1a59e611;
+        let k_79a2058e6f = h_4f6e71a2e4;
+        let k_79ac8fede4 = h_e0d2a46915;
+        let k_79af456ecb = h_056a8c2f00;
+        let k_79e18fd35e = h_4a2383319e;
+        let k_7a3ca3dfc4 = h_6edc083c69;
+        let k_7a43830460 = h_4a3cc0e158;
+        let h_14e139d590 = T::c(-8.0) * h_6fe3062dde;
+        let h_63c93de580 = h_14e139d590 * h_87d2343fff;
+        let h_98f68db10d = T::c(8.0) * h_1ca81c5b93;
+        let h_76b1aae290 = h_63c93de580 + h_98f68db10d;
+        let h_f7d4c2f367 = h_76b1aae290 * rocket_mass;
+        let k_7a9ed093e7 = h_f7d4c2f367;
+        let k_7aaf17349e = h_9f00e8e08c;
+        let k_7b05721c0a = h_3bf5e1a978;
+        let k_7b1f2fa101 = h_90b833db02;
+        let k_7b445ea62e = h_f424b36513;
+        let k_7b904ed91b = h_825d203239;
+        let k_7b95632626 = h_3a06a777b5;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7bb420dd6d = h_e67dad122f;
+        let k_7be0b00775 = h_4cf4058622;
+        let h_0cfe26299a = h_1c989b0a32 * h_964efbff0e;
+        let k_7c210542d9 = h_0cfe26299a;
+        let k_7c3ec68c69 = h_c36233335f;
+        let k_7ca1b817e2 = h_1bb1e51964;
+        let h_4e57612d67 = T::c(0.5) * h_c3a3ab7bb5;
+        let k_7ca9e08ac9 = h_4e57612d67;
+        let k_7ccdf5a79d = h_4f6e71a2e4;
+        let k_7ce4917751 = h_9fe860d46c;
+        let k_7d5c5c78df = h_ead249ae91;
+        let k_7d6467f524 = h_2f7f5d04af;
+        let k_7dfcc0840c = h_44799504ba;
+        let h_1e2ff21cf9 = T::c(6.0) * h_c1ac26a8d0;
+        let h_20eb4b5cdd = T::c(12.0) * h_026a2f59c6;
+        let h_d9f99202f5 = T::c(-12.0) * h_19422548fd;
+        let h_c7d6f8ee24 = h_20eb4b5cdd + h_d9f99202f5;
+        let h_68f39085d7 = h_c7d6f8ee24 * ramp_support;
+        let h_8865ae68b3 = h_1e2ff21cf9 + h_68f39085d7;
+        let h_c23565c7fd = h_8865ae68b3 * rocket_mass;
+        let k_7e078bd045 = h_c23565c7fd;
+        let k_7e283c5f21 = h_19ea417e49;
+        let k_7e348fb72f = h_0173152e12;
+        let k_7f3f344fd7 = h_eb4cdfb13a;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let k_7fc7982c12 = h_de327b421c;
+        let k_7fe5d64697 = h_1a9dca8bc4;
+        let k_7ff8797db5 = h_345afcba9b;
+        let h_2b6d9e0487 = T::c(-0.25) * h_78de2f9b46;
+        let k_8006c4633a = h_2b6d9e0487;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_80236739c1 = h_f490559b3d;
+        let k_80236a39c1 = h_0b606b693e;
+        let k_802e72c835 = h_36ae3d47d6;
+        let k_804ecc00c7 = h_b572db907b;
+        let k_80fc0cd2f6 = h_c0336efde0;
+        let k_810ee39709 = h_a9ab9bc816;
+        let k_81119547ff = h_345afcba9b;
+        let k_8123b5db91 = h_3fa7c1e54f;
+        let k_81403ef146 = h_9228b79641;
+        let k_81b6fe258d = h_50ff316469;
+        let k_81c02d2022 = h_9b7470c96f;
+        let k_81ca590b29 = h_a9347daf04;
+        let k_82789fed8c = rocket_mass;
+        let k_828569c760 = h_540112d6d4;
+        let k_82c20b6609 = h_345afcba9b;
+        let h_f8f11d3355 = T::c(-4.0) * h_9970badd0e;
+        let k_82d5e4439b = h_f8f11d3355;
+        let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_76582a363e = h_46faab9065 * h_5550888ce0;
+        let k_8300bb2882 = h_76582a363e;
+        let k_83506f81d4 = h_982f5a8f51;
+        let k_8351e2b549 = h_812e0e3e07;
+        let h_21b536a3ca = gravity * turret_mass;
+        let k_83707ffca4 = h_21b536a3ca;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let k_837080fca4 = h_36281abd82;
+        let h_ec400c577e = T::c(-0.5) * h_540112d6d4;
+        let k_83f8d10961 = h_ec400c577e;
+        let k_84d08a1f93 = h_fea8d4907f;
+        let h_e11716b39a = h_e440db9e8a * pivot_x;
+        let k_84de5f7f09 = h_e11716b39a;
+        let k_851eddf78a = h_50ff316469;
+        let h_d4ee8d9039 = T::c(4.0) * h_5550888ce0;
+        let k_8523abbd46 = h_d4ee8d9039;
+        let k_853c099607 = h_0fd5770c57;
+        let k_853d5b4aec = h_044f432065;
+        let k_857cc27552 = h_c6cf517b3c;
+        let k_858ebef131 = h_b8ca92e141;
+        let k_859601eb4e = h_46e1ef0004;
+        let k_859be2ec0d = h_4a2383319e;
+        let k_85bfdcbe44 = h_19ea417e49;
+        let k_861e44ba1c = h_2f7f5d04af;
+        let k_8630392bcb = h_ecd93affec;
+        let h_7426647354 = T::c(4.0) * h_50ff316469;
+        let k_86a89a5fe6 = h_7426647354;
+        let k_86c7a12f64 = h_de327b421c;
+        let k_86f1998914 = h_bbdc1d9b93;
+        let h_5a03bde0f2 = T::c(2.0) * friction;
+        let h_af76b66052 = h_5a03bde0f2 * h_9a7f2a1aca;
+        let k_8757e41200 = h_af76b66052;
+        let k_878fe484a4 = h_0b11dfcc6e;
+        let h_84675da296 = T::c(6.0) * h_05d64175ff;
+        let k_87aed97a1b = h_84675da296;
+        let k_87e1409380 = pivot_z;
+        let k_87fd04ee24 = h_66f9ba4de0;
+        let k_881d3966a0 = h_9b7470c96f;
+        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
+        let k_888dc32991 = h_8bd9ef57a1;
+        let k_88a3aa0353 = h_0b11dfcc6e;
+        let k_89074d614a = h_83f6a78d42;
+        let k_89235a7faa = h_c21db32db3;
+        let k_895dde32d0 = h_2ed083a11a;
+        let k_895de032d0 = h_890fd4fc25;
+        let k_897d704787 = h_2ed083a11a;
+        let h_8e93894dd7 = h_158423fc7e * h_6caf145e88;
+        let k_898c96d999 = h_8e93894dd7;
+        let k_89a294415f = h_fd0377f9a5;
+        let k_89c24fcf36 = h_d61f59302f;
+        let k_89d4b400d3 = h_4cf4058622;
+        let k_8a6e3d9d67 = h_93754b7d36;
+        let k_8a8f44a270 = h_5f9a0f3b0e;
+        let k_8ae9e016d2 = h_4a2383319e;
+        let k_8b19b9288c = h_67e6bc3a97;
+        let k_8b222fb465 = h_7d11c75ab2;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
-        let h_1403832f26 = h_50ff316469 * h_f14d3853ae;
-        let h_7918fdf426 = T::c(1.25) * h_1403832f26;
-        let h_79ec8ad888 = h_11e022e735 * h_50ff316469;
-        let h_7a637cb9ec = -(h_4cecf98622);
-        let h_7aa874955a = -(h_bcaa8d1793);
-        let h_08e79d817d = h_50130d72b9 * h_9dcd04426b;
-        let h_631e562471 = T::c(-0.16666666666666666) * h_1fee1cc90a * h_6a512a8187;
-        let h_8ee1feffc4 = h_c57cd3ecdd * h_f8dd5244d6;
-        let h_12f8c3ccd1 = h_631e562471 + h_8ee1feffc4;
-        let h_e86924ef65 = h_12f8c3ccd1 * ramp_length;
-        let h_7b7838a8d7 = h_08e79d817d + h_e86924ef65;
-        let h_7ce26fc73f = T::c(1.25) * h_5da5c38542;
-        let h_801b2b5f6a = T::c(-1.3333333333333333) * h_1a9a2df925;
-        let h_462b6c1090 = h_b948fde516 * ramp_area_moment;
-        let h_f0386ea5c4 = h_3211f27028 * h_6fe3062dde * ramp_area_moment;
-        let h_ecbf2e2556 = h_462b6c1090 + h_f0386ea5c4;
-        let h_99bed3dcbf = h_ecbf2e2556 * ramp_modulus;
-        let h_8081821115 = T::c(8.0) * h_99bed3dcbf;
-        let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
-        let h_80fbbd769f = h_bcaa8d1793 * pivot_z;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_825d203239 = T::c(1.25) * h_eaf8259476;
-        let h_83f6a78d42 = h_2127c3e197 * h_5550888ce0;
-        let h_854bd799af = T::c(1.25) * h_f9c3474ab2;
-        let h_3eed379180 = gravity * h_50ff316469;
-        let h_876f5ae9b5 = T::c(-2.5) * h_3eed379180;
-        let h_890fd4fc25 = T::c(3.0) * h_9b7470c96f;
-        let h_8bf99ec0e1 = T::c(4.0) * h_0aa758b949;
-        let h_8caaa46a18 = T::c(-6.0) * h_c61d262ca8;
-        let h_8dbcebe4ce = h_3c885c096b * ramp_support;
-        let h_8de7fb8e53 = h_50f153c6d9 + h_77872a87cf + rocket_mass;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let h_8fd048cb3f = T::c(-4.0) * h_bcc8492336;
-        let h_7d4f6491ee = h_101f8703e6 * h_bcaa8d1793;
-        let h_9075f24ea1 = T::c(2.5) * h_7d4f6491ee;
-        let h_91d8be6e2a = T::c(1.25) * h_7d4f6491ee;
-        let h_a9b263285f = h_101f8703e6 * ramp_support;
-        let h_62d22758c0 = h_a9b263285f * h_bcaa8d1793;
-        let h_91e9a3954e = T::c(-1.25) * h_62d22758c0;
-        let h_93754b7d36 = -(h_eaf8259476);
-        let h_93a2b58703 = T::c(-2.5) * h_5da5c38542;
-        let h_948ea1f2e3 = T::c(-8.0) * h_c61d262ca8;
-        let h_e6bcc6c229 = T::c(-0.5) * h_c3dec62c44;
-        let h_2c38b537c1 = h_b948fde516 + h_e6bcc6c229;
-        let h_1c59ee0c11 = h_2c38b537c1 * ramp_area_moment;
-        let h_4be3183395 = h_1c59ee0c11 + h_f0386ea5c4;
-        let h_81540dd7d0 = h_4be3183395 * ramp_modulus;
-        let h_95b016478c = T::c(-8.0) * h_81540dd7d0;
-        let h_96145f0a11 = h_11e022e735 * h_fd0377f9a5;
-        let h_967e269873 = -(support_a);
-        let h_efef0c6928 = gravity * h_114e6d5141;
-        let h_97f4533ec0 = h_36281abd82 + h_4d93eeefdb + h_80f4b1769f + h_efef0c6928;
-        let h_4147330079 = h_569a879325 * h_f8dd5244d6;
-        let h_f391fc9457 = T::c(-0.5) * h_1fee1cc90a * h_8848f41800;
-        let h_c8f20e50d9 = h_6fc0cd2daa + h_f391fc9457;
-        let h_4b7cfdc46f = h_c8f20e50d9 * ramp_length;
-        let h_9964a54c68 = h_4147330079 + h_4b7cfdc46f;
-        let h_d524f2d528 = h_8848f41800 * rocket_mass;
-        let h_9970badd0e = h_9ffefc4aa0 * h_d524f2d528;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_99c8c03bea = h_725fd782fd + h_b425e71853;
-        let h_2429103298 = -(h_6a512a8187);
-        let h_d386f3bfa8 = T::c(-1.3333333333333333) * h_106a37ce01;
-        let h_0fe4dd9199 = h_2429103298 + h_d386f3bfa8;
-        let h_37509c791c = h_0fe4dd9199 * h_b9546f6a5f;
-        let h_71368efa0b = T::c(-0.4444444444444444) * h_6a512a8187;
-        let h_18cdd51ca1 = h_106a37ce01 + h_71368efa0b;
-        let h_f775eb4c6a = h_18cdd51ca1 * h_7a402b5b5c;
-        let h_f9dd95a71b = T::c(0.2222222222222222) * h_97aa5f92e8;
-        let h_9d6a67f0d6 = h_f775eb4c6a + h_f9dd95a71b;
-        let h_cc60683d48 = h_9d6a67f0d6 * ramp_length;
-        let h_0543e9e54a = h_37509c791c + h_cc60683d48;
-        let h_9a64f9081a = T::c(0.375) * h_0543e9e54a;
-        let h_9af5949311 = T::c(-4.0) * h_45010117f5;
-        let h_9bcff3da55 = h_158423fc7e * h_612ba13bbd;
-        let h_9c3aff980e = T::c(-4.0) * h_9b7470c96f;
-        let h_9cef4bb687 = T::c(2.0) * h_b72df08c1d;
-        let h_9dd19337b8 = T::c(2.0) * h_4cf4058622;
-        let h_ab82e5a805 = h_17550e1ec5 * h_e440db9e8a;
-        let h_9dd3e11162 = T::c(1.3333333333333333) * h_ab82e5a805;
-        let h_9e2c8b59d3 = T::c(6.0) * h_0aa758b949;
-        let h_20caf418ac = h_50130d72b9 * h_f14d3853ae;
-        let h_07dd80d55d = T::c(-0.75) * h_54b991812a;
-        let h_8a984e3b0a = gravity * h_a2d42e691b;
-        let h_f74db6d58c = h_07dd80d55d + h_8a984e3b0a;
-        let h_eb0c424e31 = h_f74db6d58c * ramp_length;
-        let h_9ea5a7e7c1 = h_20caf418ac + h_eb0c424e31;
-        let h_9f3b8f82ea = T::c(-0.6666666666666666) * h_1a9a2df925;
-        let h_9fe860d46c = T::c(-6.0) * h_9a7f2a1aca;
-        let h_d91486d82c = h_17550e1ec5 * rocket_mass;
-        let h_a3b6dc575b = T::c(4.0) * h_d91486d82c;
-        let h_077dc3df06 = h_bcaa8d1793 * h_cc670909f4;
-        let h_a56a03f8d4 = T::c(-1.25) * h_077dc3df06;
-        let h_a576742fb4 = T::c(-1.25) * h_3eed379180;
-        let h_a5846fb61c = T::c(-0.25) * h_fb795a8db8;
-        let h_a5f3045a03 = h_50ff316469 * h_ee12c7eebc;
-        let h_a75850feb1 = h_158423fc7e * h_f14d3853ae;
-        let h_1058768c03 = h_1fee1cc90a * h_f73a476528;
-        let h_90af9c1d66 = T::c(0.6) * h_1058768c03;
-        let h_950d4fe1e3 = h_6fe3062dde * h_9dcd04426b;
-        let h_e9c288057c = T::c(-2.1) * h_950d4fe1e3;
-        let h_9edb9b696f = h_90af9c1d66 + h_e9c288057c;
-        let h_2747e63c5e = h_9edb9b696f * ramp_length;
-        let h_b2ce93fd4a = T::c(2.5) * h_566d619056;
-        let h_c1c4e44d53 = T::c(-0.75) * h_f31b3b32e6;
-        let h_0c6000fc98 = h_b2ce93fd4a + h_c1c4e44d53;
-        let h_4bf4c3c451 = h_0c6000fc98 * ramp_mass_per_length;
-        let h_21ee87dba5 = h_2747e63c5e + h_4bf4c3c451;
-        let h_b639f49737 = h_21ee87dba5 * ramp_length;
-        let h_1697643a18 = -(h_566d619056);
-        let h_1e0bab4273 = h_1697643a18 + h_f31b3b32e6;
-        let h_dd01813892 = h_1e0bab4273 * h_9dcd04426b;
-        let h_1df7a63295 = h_b639f49737 + h_dd01813892;
-        let h_98e4cf3fa3 = h_1df7a63295 * ramp_length;
-        let h_a8df64d2b7 = T::c(-0.6666666666666666) * h_98e4cf3fa3;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_a9347daf04 = T::c(-4.0) * h_b72df08c1d;
-        let h_24b1f7082b = -(h_812ea82cd7);
-        let h_8a21cdc6c3 = h_24b1f7082b + h_c57cd3ecdd;
-        let h_aac3c974b0 = -(h_8a21cdc6c3);
-        let h_ad3226b1b2 = T::c(4.0) * h_bc7302f8c7;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let h_adaf8bb645 = T::c(-2.5) * h_077dc3df06;
-        let h_af78657f5a = T::c(8.0) * h_9b7470c96f;
-        let h_e11716b39a = h_e440db9e8a * pivot_x;
-        let h_b08673defc = -(h_e11716b39a);
-        let h_13e005cdfd = h_8b261c8fda * h_bcaa8d1793;
-        let h_b2fcd19b9f = T::c(1.25) * h_13e005cdfd;
-        let h_b44de0ff42 = h_14b7c2d2f9 * h_bcaa8d1793 * ramp_support;
-        let h_b46f5b940d = T::c(12.0) * h_0aa758b949;
-        let h_b4b09f4155 = T::c(6.0) * h_ec51114d9e;
-        let h_b53b46de50 = h_9970badd0e * pivot_z;
-        let h_b541c2de50 = h_9970badd0e * pivot_x;
-        let h_b5d1722200 = T::c(-2.0) * h_158423fc7e;
-        let h_b936ebffd7 = T::c(8.0) * h_d91486d82c;
-        let h_b9557118ea = h_14b7c2d2f9 * h_964efbff0e;
-        let h_b9f6f318de = T::c(12.0) * h_9a7f2a1aca;
-        let h_bc6bdf793a = T::c(4.0) * h_69d3465531;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let h_c0600daecf = h_30681fcf3b * h_8b261c8fda;
-        let h_c1d7a90dc4 = T::c(0.5) * h_db3767da4b;
-        let h_47879f2c62 = T::c(-0.3333333333333333) * h_569a879325
-            * ramp_mass_per_length;
-        let h_9bd753ff07 = T::c(-0.6) * h_f31b3b32e6;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8b2ac0c64f = h_eaf8259476;
+        let k_8b53fbde50 = h_de327b421c;
+        let k_8b5afc967b = h_a832bcb640;
+        let k_8b6802993f = h_7aa874955a;
+        let k_8b7b6aac75 = h_25f317680f;
+        let k_8b84ca3749 = pivot_x;
+        let h_3e7e5c086f = T::c(-2.6666666666666665) * h_19422548fd;
+        let h_c4f2aa67c8 = T::c(2.6666666666666665) * h_1ca81c5b93;
+        let h_4c1fdecf87 = h_3e7e5c086f + h_c4f2aa67c8;
+        let h_06a83bf14a = h_4c1fdecf87 * h_bcaa8d1793;
+        let k_8b974f141b = h_06a83bf14a;
+        let k_8bab928dde = h_c1d6640ec3;
+        let k_8bb4128d01 = h_5f9a0f3b0e;
+        let k_8bb74908b5 = h_e1ac83d9e3;
+        let h_462164ee2c = h_1f5e1243c3 * h_e440db9e8a;
+        let k_8bc05e6513 = h_462164ee2c;
+        let k_8bed75f546 = h_2ed083a11a;
+        let k_8bed77f546 = h_ead249ae91;
+        let k_8c5b9ba753 = h_25f317680f;
+        let k_8c8bef5d5c = h_7e8525e925;
+        let k_8ca4d5c52c = h_fc69cb6b99;
+        let k_8ccb0394bb = h_698379627f;
+        let k_8cede5ed35 = h_eaf8259476;
+        let k_8d00711013 = h_9ab0c60709;
+        let k_8d7278ebf1 = h_39e0d39291;
+        let k_8d731d9637 = h_1fe9c8964e;
+        let h_95bffc9c4a = T::c(-0.3333333333333333) * h_4745e80606;
+        let h_994614f054 = T::c(-0.6666666666666666) * h_566d619056;
+        let h_49cc5256cf = h_2318376db4 + h_994614f054;
+        let h_73762a47e0 = h_49cc5256cf * h_9dcd04426b;
+        let h_43e384ed74 = T::c(-0.6) * h_2318376db4;
         let h_a088cd425c = T::c(1.6666666666666667) * h_566d619056;
-        let h_67fcca7e14 = h_9bd753ff07 + h_a088cd425c;
-        let h_2f4be34459 = h_67fcca7e14 * ramp_mass_per_length;
+        let h_84f0b1c0c4 = h_43e384ed74 + h_a088cd425c;
+        let h_16b45b9e00 = h_84f0b1c0c4 * ramp_mass_per_length;
         let h_32cbfd7b42 = T::c(0.4) * h_1058768c03;
         let h_bf3178b54f = T::c(-1.4) * h_950d4fe1e3;
         let h_164495f9fc = h_32cbfd7b42 + h_bf3178b54f;
         let h_65cb7874ec = h_164495f9fc * ramp_length;
-        let h_1c87bee396 = h_2f4be34459 + h_65cb7874ec;
-        let h_3fa76323c8 = h_1c87bee396 * ramp_length;
-        let h_994614f054 = T::c(-0.6666666666666666) * h_566d619056;
-        let h_89e1d33d13 = h_994614f054 + h_f31b3b32e6;
-        let h_aa934546e3 = h_89e1d33d13 * h_9dcd04426b;
-        let h_2050263c63 = h_3fa76323c8 + h_aa934546e3;
-        let h_b40dc68925 = h_2050263c63 * ramp_length;
-        let h_c2a8345f54 = h_47879f2c62 + h_b40dc68925;
-        let h_c34ade92d7 = h_11e022e735 * h_ec51114d9e;
-        let h_c36233335f = T::c(3.0) * h_9a7f2a1aca;
-        let h_c3b14e09ca = h_ec51114d9e * h_ee12c7eebc;
-        let h_c47cc45a1a = h_cc670909f4 * ramp_modulus;
-        let h_c8261a67cc = gravity * h_158423fc7e;
-        let h_c8dd28b4b5 = T::c(-4.0) * h_9a7f2a1aca;
-        let h_c98f3832f1 = T::c(2.0) * h_05d64175ff;
-        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
-        let h_cb146f67ee = T::c(-2.0) * h_83f6a78d42;
-        let h_ccf3ff8924 = -(h_8b261c8fda);
-        let h_cd28d3d479 = T::c(3.0) * h_ec51114d9e;
-        let h_cf0805360c = -(h_b425e71853);
-        let h_cfb933c616 = T::c(0.6666666666666666) * h_5550888ce0;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let h_d2a0f742c5 = T::c(-0.6666666666666666) * h_9b1cc43ffa;
-        let h_cd89fefe83 = T::c(-0.5) * h_f31b3b32e6;
-        let h_a7f26b2b8b = h_84bbf264e8 + h_cd89fefe83;
-        let h_1b5f3c051b = h_a7f26b2b8b * h_b9546f6a5f;
-        let h_d3fbbecb0f = h_1b5f3c051b + h_9ee93a9f8c;
-        let h_d4115ec4c2 = gravity * h_203ff57a59;
-        let h_d7caccea98 = T::c(2.0) * h_bc7302f8c7;
-        let h_d8c9ab5b4d = T::c(-0.3333333333333333) * h_9b1cc43ffa;
-        let h_dc276c5dce = T::c(2.0) * h_9b7470c96f;
-        let h_dc30511fcd = T::c(-4.0) * h_c61d262ca8;
-        let h_dca21bfbf9 = T::c(-4.0) * h_b541c2de50;
-        let h_dd973db20a = -(h_b72df08c1d);
-        let h_e1de3958fd = T::c(-4.0) * h_48ab3cb21b;
+        let h_2753fff5d6 = h_16b45b9e00 + h_65cb7874ec;
+        let h_cc0f381691 = h_2753fff5d6 * ramp_length;
+        let h_534f24b58d = h_73762a47e0 + h_cc0f381691;
+        let h_c391081a34 = h_534f24b58d * ramp_length;
+        let h_9ad290ac0e = h_95bffc9c4a + h_c391081a34;
+        let k_8dc344a247 = h_9ad290ac0e;
+        let k_8e32602971 = h_18b1ddd575;
+        let k_8e39935616 = h_0173152e12;
+        let k_8ed98d58d1 = h_4d5117d961;
+        let k_8f3c6e0ed0 = h_78de2f9b46;
+        let k_8f6795804b = h_ead249ae91;
+        let k_8f7a73ef6c = h_34f3e761a3;
+        let h_4e4f550928 = h_5014c7988d + rocket_mass;
+        let k_8f8d6f1dec = h_4e4f550928;
+        let k_8f9745ce0f = h_345afcba9b;
+        let h_182f570cd0 = h_8ab78f240d * h_9dcd04426b;
+        let h_2620ba63e2 = T::c(-0.3333333333333333) * h_cc4d1631c9;
+        let h_a7cf51931b = h_182f570cd0 + h_2620ba63e2;
+        let h_0470ac19f4 = h_a7cf51931b * ramp_length;
+        let h_1532df1a00 = h_91c5dee746 * h_a63f819afa;
+        let h_6e6955a1c1 = h_0470ac19f4 + h_1532df1a00;
+        let k_8fd497c83c = h_6e6955a1c1;
+        let h_f17e4aa5a2 = h_11e022e735 * h_b5d1722200;
+        let k_9005fb0a14 = h_f17e4aa5a2;
+        let k_903fc018dc = h_93754b7d36;
+        let k_90465740d6 = h_b5d1722200;
+        let k_905fbe56fc = h_3732592b11;
+        let k_90f91682c6 = h_754b59e8f9;
+        let h_538734e2e8 = h_4f6e71a2e4 * h_fd0377f9a5;
+        let k_91d09d5786 = h_538734e2e8;
+        let h_c85fce71c3 = h_bfd0b4d7c9 * pivot_x;
+        let k_91dd8ef60b = h_c85fce71c3;
+        let k_91f3603fb2 = h_b630d36b8d;
+        let k_92217bf46f = h_c39e9ee05a;
+        let k_92283814c3 = h_ca53d53ba2;
+        let h_282d13d8d9 = T::c(4.0) * h_9970badd0e;
+        let k_9231bec79f = h_282d13d8d9;
+        let k_92477fd39b = h_196294d4d8;
+        let h_b6ba8b1561 = T::c(2.0) * h_85c3c78ec7;
+        let k_92a603031a = h_b6ba8b1561;
+        let k_92d27aed7e = h_f4406a919f;
+        let k_93139ef60f = h_eaf8259476;
+        let k_9419da2cad = h_7e8525e925;
+        let k_942bb63d7a = h_cb146f67ee;
+        let k_9433f83233 = h_85c3c78ec7;
+        let k_94ab041843 = h_8cea3b58c8;
+        let k_953fbc2cf3 = h_7bb78a14b8;
+        let k_95634c961e = h_3ad1436933;
+        let h_a0d9f95385 = h_50ff316469 * h_a272403f70;
+        let k_957f9fc14a = h_a0d9f95385;
+        let k_9593d014f2 = h_19ea417e49;
+        let k_95a37fc026 = h_5f9a0f3b0e;
+        let k_95e576871b = h_4d5117d961;
+        let k_95ecbd7d47 = h_479ff499ff;
+        let k_962ea58bbc = h_5f0cd95f3d;
+        let h_fcb24c0dc1 = T::c(-4.0) * h_3ad1436933;
+        let k_964c9ee2fc = h_fcb24c0dc1;
+        let k_964d5b5373 = h_eaf8259476;
+        let k_9659f6859d = h_a78c525189;
+        let k_968ecb677c = h_30681fcf3b;
+        let k_9690daa710 = h_19ea417e49;
+        let k_96a68e2110 = h_4f6e71a2e4;
+        let h_74aa56a13f = T::c(-1.3333333333333333) * h_026a2f59c6;
+        let h_ee129c3e68 = T::c(1.3333333333333333) * h_19422548fd;
+        let h_c960903ea5 = h_74aa56a13f + h_ee129c3e68;
+        let h_80b86ed482 = h_c960903ea5 * h_e440db9e8a;
+        let k_96b8a1e3f5 = h_80b86ed482;
+        let k_96ea36692c = h_b8ca92e141;
+        let h_3e43adc912 = T::c(8.0) * h_ec51114d9e;
+        let k_9705f33886 = h_3e43adc912;
+        let k_979f787d58 = h_93754b7d36;
+        let h_86d21bd369 = h_158423fc7e * h_46faab9065;
+        let k_97f721080f = h_86d21bd369;
+        let k_97fc831bdd = h_825d203239;
+        let k_9818687afc = h_9fe860d46c;
+        let k_983b016365 = h_b425e71853;
+        let k_983def52a1 = h_b8ca92e141;
+        let k_985cc255a9 = h_d61f59302f;
+        let k_9872636af3 = h_17ba763d4e;
+        let k_988c2741ff = h_bcc8492336;
+        let k_9897997574 = h_4e57612d67;
+        let k_98b6c302b0 = h_93754b7d36;
+        let k_98c59a7999 = h_4cecf98622;
+        let k_98d94803c5 = h_bfd0b4d7c9;
+        let k_98d989c0e2 = h_ab6d3f46e2;
+        let k_98fed7a3eb = h_005df187a1;
+        let k_990ef06524 = h_d976b2699b;
+        let k_99437c20d6 = h_158423fc7e;
+        let h_a934cdf45a = h_4cfe35f0f0 * h_e440db9e8a;
+        let k_995954d18d = h_a934cdf45a;
+        let h_990d467e00 = h_a1ed477516 * h_fc69cb6b99;
+        let k_996b321087 = h_990d467e00;
+        let k_996d7499b0 = h_4a3cc0e158;
+        let k_9987a80586 = h_3bf5e1a978;
+        let k_99990b5a87 = h_cd28d3d479;
+        let k_99990d5a87 = h_50ff316469;
+        let k_99cadc2840 = h_479ff499ff;
+        let k_99ec97d258 = h_159ac5c71e;
+        let k_9a4d9048a0 = h_01433342f9;
+        let k_9a64ebc0c6 = h_ab9d293b29;
+        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
+        let h_53c4d87414 = -(h_3d9ded0c16);
+        let k_9a64ecc0c6 = h_53c4d87414;
+        let k_9a8906b97d = h_74d509f73e;
+        let k_9aa4ac296b = h_3718245b2e;
+        let k_9aa4ae296b = h_e67dad122f;
+        let k_9ab8520f23 = h_44799504ba;
+        let k_9ace4c129f = h_c39e9ee05a;
+        let h_2b19dc17a2 = friction * h_9a7f2a1aca;
+        let k_9aec6d32f6 = h_2b19dc17a2;
+        let k_9b711ab3c1 = h_ca53d53ba2;
+        let k_9b9edb7f95 = h_1a9dca8bc4;
+        let k_9bc504699d = h_ca53d53ba2;
+        let k_9bd4818bc0 = h_bcaa8d1793;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let k_9bfc3c9241 = h_93754b7d36;
+        let k_9c08a841ae = h_2412579e10;
+        let k_9c19005dc7 = h_bcc8492336;
+        let k_9c39463b39 = h_2ed083a11a;
+        let k_9c488434c3 = rocket_mass;
+        let h_a01bf31dfc = T::c(-0.16666666666666666) * h_97aa5f92e8;
+        let h_c68bfe1723 = T::c(0.3333333333333333) * h_0e42a47029;
+        let h_3ed3625782 = h_a01bf31dfc + h_c68bfe1723;
+        let h_5343fe7c5e = h_3ed3625782 * ramp_length;
+        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
+        let h_58091d3967 = h_5343fe7c5e + h_638ee5ef69;
+        let k_9c58f905ed = h_58091d3967;
+        let h_556ea31412 = T::c(2.0) * h_9970badd0e;
+        let k_9c76be3c00 = h_556ea31412;
+        let k_9ca30c087c = h_de4203beac;
+        let h_0a09ee32f5 = h_158423fc7e * h_a272403f70;
+        let k_9cd3dd4eb5 = h_0a09ee32f5;
         let h_e4eccca770 = h_8b261c8fda * h_e440db9e8a;
-        let h_e5281e142d = h_ee12c7eebc * h_fd0377f9a5;
-        let h_e777cc2619 = T::c(4.0) * h_9b7470c96f;
-        let h_e7c0b8a717 = -(h_fc69cb6b99);
-        let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
-            * elevation_deg;
-        let h_ea4e87fba4 = h_158423fc7e * h_ee12c7eebc;
-        let h_ea62f82ea0 = gravity * pivot_x;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let h_4d007922bb = girder_arm * girder_stiffness;
-        let h_ef87b3a04f = T::c(-2.0) * h_4d007922bb;
-        let h_f1d666fb91 = h_8b261c8fda * h_fc69cb6b99;
-        let h_f65350a29b = T::c(-2.0) * h_05d64175ff;
-        let h_f8899adb34 = T::c(8.0) * h_9a7f2a1aca;
-        let h_f8f11d3355 = T::c(-4.0) * h_9970badd0e;
-        let h_fb18812176 = h_28e5f36f38 * stabilizer_mass;
+        let k_9ce8fc3a89 = h_e4eccca770;
+        let k_9cf0653151 = h_c2c563d927;
+        let k_9d33d20df4 = h_25f317680f;
+        let k_9d3b9e45f0 = ground_stiffness;
+        let h_4a356643be = h_91c5dee746 * h_ea4e87fba4;
+        let k_9d99ec096f = h_4a356643be;
+        let k_9dab0dc587 = h_ca53d53ba2;
+        let k_9db8909fcb = h_d61f59302f;
+        let h_1bad099c27 = T::c(-2.0) * h_3c4c718d7f;
+        let k_9dd4516fff = h_1bad099c27;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e11fcb009 = h_a442f4294d;
+        let k_9e1d5b9617 = h_596ee6282e;
+        let k_9e21af5903 = h_93754b7d36;
+        let k_9e309349ef = h_50ff316469;
+        let k_9e5987047b = h_13071b66a9;
+        let k_9e74d30fb6 = h_538734e2e8;
+        let k_9eac6acced = h_0173152e12;
+        let k_9ec4e24004 = h_4e1477f24d;
+        let k_9f1484e4fc = h_7cad836284;
+        let k_9f24140770 = h_93754b7d36;
+        let h_371c541752 = h_1fe9c8964e * h_3aca476933;
+        let k_9f3cb70a27 = h_371c541752;
+        let h_528135adc7 = T::c(-12.0) * h_05d64175ff;
+        let k_9f47abc751 = h_528135adc7;
+        let k_9f859a9d34 = h_5bb84011e8;
+        let k_9f952f1ea5 = h_540112d6d4;
+        let k_9fad883c4e = h_45b443cda4;
+        let h_69b98559de = h_a7932e5189 * h_ee12c7eebc;
+        let k_a00a0118fd = h_69b98559de;
+        let h_5f0591239e = h_37055fe80e * h_5550888ce0;
+        let k_a063c4720f = h_5f0591239e;
+        let k_a0d4f6b835 = h_dde27f2adc;
+        let k_a0f9d7a777 = h_b8ca92e141;
+        let k_a1023df05a = h_14e4842c5a;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_13d4bc0806 = h_158423fc7e * h_225734decc;
+        let k_a13bc410f7 = h_13d4bc0806;
+        let k_a166f8286c = h_cfb933c616;
+        let k_a17d122e3e = h_2a37935f40;
+        let k_a1a2671bc7 = h_61acfee444;
+        let k_a1a361ee46 = h_93754b7d36;
+        let k_a1bccd78f7 = h_990d467e00;
+        let k_a24bf3d10b = h_2d778736f7;
+        let k_a26c1e41aa = h_30681fcf3b;
+        let k_a2916e6875 = h_f7d4c2f367;
+        let k_a29db22f01 = h_76041d9488;
+        let k_a2c4646638 = h_82dd147bac;
+        let k_a2d34a5f2e = h_540112d6d4;
+        let k_a2e4f5c225 = h_1093d67a32;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_9d1af5427a = -(h_d55097e327);
+        let k_a2f52f790a = h_9d1af5427a;
+        let k_a2f530790a = h_c6dfa486a3;
+        let k_a30ca48eda = h_7aa874955a;
+        let k_a333d7a41a = h_c8dd28b4b5;
+        let k_a3863b2950 = h_8613cbbb7f;
+        let k_a3973cb55f = h_556ea31412;
+        let k_a3c76b843c = h_eaf8259476;
+        let k_a3decc96cb = h_bcaa8d1793;
+        let h_19ae0261b7 = T::c(-6.0) * h_05d64175ff;
+        let k_a40ef2a0fd = h_19ae0261b7;
+        let k_a41874f796 = h_9cef4bb687;
+        let h_a54fb16841 = T::c(-2.0) * h_f1d666fb91;
+        let k_a43ccc0e30 = h_a54fb16841;
+        let k_a443ffa01a = h_7aa874955a;
+        let k_a4b5e5727a = h_2d778736f7;
+        let h_127b156fd8 = T::c(-0.6666666666666666) * h_5550888ce0;
+        let k_a4edd08dd0 = h_127b156fd8;
+        let k_a4f7e83259 = h_4d5117d961;
+        let h_18923b1906 = T::c(1.25) * h_bcaa8d1793;
+        let h_3e5b94a610 = h_18923b1906 * h_8b261c8fda;
+        let k_a53fe315ee = h_3e5b94a610;
+        let k_a55a52bd5f = h_0fd5770c57;
+        let k_a58ef0295a = h_990d467e00;
+        let k_a5a236d6ca = h_44799504ba;
+        let k_a5b445ee33 = h_52d35d0fca;
+        let k_a61e9eea18 = h_c605ef2a97;
+        let k_a634d31566 = h_7d18d35ab2;
+        let k_a64f3d101b = h_2ed083a11a;
+        let k_a687c5da40 = h_6226eafe6a;
+        let k_a6a7167507 = h_1bb1e51964;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let k_a70e8336c8 = h_1a9dca8bc4;
+        let k_a721869912 = h_bde081e3b1;
+        let h_abb678d456 = T::c(0.5) * h_d20622289d;
+        let k_a729aab06b = h_abb678d456;
+        let h_6e848068f9 = T::c(0.5) * h_5c4b5c867f;
+        let k_a729adb06b = h_6e848068f9;
+        let k_a744aac96a = h_540112d6d4;
+        let k_a74f8da00c = h_9228b79641;
+        let k_a75efa5cad = h_a442f4294d;
+        let k_a7c82f739e = h_e1ac83d9e3;
+        let k_a80575a754 = h_2ed083a11a;
+        let k_a873340bdf = h_f1d666fb91;
+        let k_a8943501d5 = h_9b7470c96f;
+        let k_a8ada6b0d8 = h_c39e9ee05a;
+        let k_a8b04078f2 = h_23a6866dc9;
+        let k_a901066a4c = h_03f268c0cf;
+        let k_a93c2ef151 = h_5e614a8893;
+        let k_a97a1d3b53 = h_83fc961e04;
+        let k_a9d2614851 = h_8cea3b58c8;
+        let h_5eedb13876 = T::c(-2.0) * h_ea4e87fba4;
+        let k_a9e037dd4a = h_5eedb13876;
+        let k_a9e1a8d848 = h_eaf8259476;
+        let k_aa0a9b93c9 = h_c21db32db3;
+        let k_aa3f85393a = h_1fe9c8964e;
+        let k_aaa8d252c1 = h_a6ae022208;
+        let h_c590959678 = h_18923b1906 * h_1c5445e677;
+        let k_aae2d6b054 = h_c590959678;
+        let k_aafd1586f2 = h_05d64175ff;
+        let k_ab0b7ce714 = h_f8899adb34;
+        let h_2ba4d91d63 = h_0e81779363 * h_8b261c8fda;
+        let k_abbd6e3830 = h_2ba4d91d63;
+        let k_abd3129d44 = h_5f0591239e;
+        let h_ccf3ff8924 = -(h_8b261c8fda);
+        let k_abea0571be = h_ccf3ff8924;
+        let h_77b98bcf4a = h_4c1fdecf87 * h_e440db9e8a;
+        let k_ac916c491a = h_77b98bcf4a;
+        let k_acc4b8ed38 = h_fc69cb6b99;
+        let k_ace5303fb8 = h_c6cf517b3c;
+        let k_ad1f9497a3 = h_e2216de3ef;
+        let k_ad37ebea63 = h_4653e2354a;
+        let k_ad4efac110 = h_c3a3ab7bb5;
+        let k_ad52739ee7 = h_dde27f2adc;
+        let k_ad699f47ac = h_ab6d3f46e2;
+        let k_ad80eddc1c = h_7aa874955a;
+        let k_ad8558dcf3 = h_76041d9488;
+        let k_ad8ef27374 = h_6edc083c69;
+        let k_ada9c26f93 = h_fcc68df7f1;
+        let k_adb6f72965 = h_e2216de3ef;
+        let k_ae6a82fd63 = h_2d778736f7;
+        let k_ae85771e5c = h_900a85d6eb;
+        let k_aec4cf2af6 = h_a7a21aee2c;
+        let k_aeca1de599 = h_44799504ba;
+        let k_af085f8962 = h_41202989af;
+        let k_af4c847cd3 = h_900a85d6eb;
+        let k_afa024c936 = h_c1d5c12be9;
+        let k_afef5f4ab1 = ground_stiffness;
+        let k_afef644ab1 = ground_stiffness;
+        let k_b00bf1957f = h_93754b7d36;
+        let k_b0739d02e8 = h_7cad836284;
+        let k_b073d63234 = h_fd22c13d01;
+        let k_b08da156f5 = h_19ea417e49;
+        let h_263a27a278 = h_a7932e5189 * h_fd22c13d01;
+        let k_b092bb32d1 = h_263a27a278;
+        let k_b0d8eb8e67 = h_76582a363e;
+        let k_b100bb4e40 = h_a7a21aee2c;
+        let k_b11acabb2b = h_056a8c2f00;
+        let k_b1386c8715 = h_698379627f;
+        let k_b15e612035 = h_ead249ae91;
+        let k_b176117aaa = h_d61f59302f;
+        let k_b1773fc354 = h_7cad836284;
+        let k_b1f02d2447 = h_93754b7d36;
+        let k_b1f70a470d = h_b72df08c1d;
+        let k_b263665c04 = h_dde27f2adc;
+        let k_b28a0f3319 = h_4653e2354a;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_5824a0fae8 = h_130d0bbd52 + h_2738090a83 + h_653e6e7365 + h_8ada4f61f5
+            + h_c46e96cf7f + h_d74796b8a0 + ramp_rotary_inertia;
+        let h_7dea499595 = T::c(0.5) * h_5824a0fae8;
+        let k_b2a0e46813 = h_7dea499595;
+        let k_b2aac63787 = h_9b7470c96f;
+        let k_b2e7f52bb4 = h_1bb1e51964;
+        let k_b2ef5fade5 = h_d61f59302f;
+        let k_b309ba7922 = h_1fa966163a;
+        let k_b33ab9892d = h_441376e14d;
+        let k_b3839f3313 = h_19ea417e49;
+        let h_2b0a5e801e = h_0931c78485 * h_e86a5d60d3;
+        let k_b3cae74719 = h_2b0a5e801e;
+        let k_b3cba52fa8 = h_900a85d6eb;
+        let k_b3ce18034c = h_6aee910bb3;
+        let k_b4b294720a = h_82dd147bac;
+        let k_b4bebdb82c = h_fea8d4907f;
+        let k_b4f3f10018 = h_900a85d6eb;
+        let k_b50c04fa22 = h_9b7470c96f;
+        let k_b511713d55 = h_25f317680f;
+        let k_b518ee9099 = h_900a85d6eb;
+        let k_b5aded71d3 = h_1fa966163a;
+        let k_b5baa37b93 = h_b425e71853;
+        let k_b5e26e4b4e = h_a9347daf04;
+        let k_b6018118e2 = h_441376e14d;
+        let k_b650525ad5 = h_2f7f5d04af;
+        let k_b659068b42 = h_0b606b693e;
+        let k_b6590b8b42 = h_f490559b3d;
+        let k_b674fa2d97 = h_ead249ae91;
+        let k_b68bbf4b8b = h_a9347daf04;
+        let k_b696df116d = h_379e973181;
+        let k_b6a476c0e1 = h_73eb268400;
+        let k_b6b6462ce1 = h_3ad1436933;
+        let k_b715e98d70 = h_754b59e8f9;
+        let k_b7b34a65ca = h_2c04a13e9d;
+        let k_b82f97846f = rocket_mass;
+        let k_b86fcd1b85 = h_7bb78a14b8;
+        let h_eec5e88872 = T::c(2.5) * h_5da5c38542;
+        let k_b8771838a4 = h_eec5e88872;
+        let k_b8a2c31b04 = h_3bf5e1a978;
+        let k_b904e7353e = h_f451fad0f5;
+        let k_b922ae2bea = h_8613cbbb7f;
+        let k_b9a1838d01 = h_479ff499ff;
+        let h_49ed7eade1 = T::c(0.5) * h_c2fe4c6785;
+        let h_0f52c566bf = h_49ed7eade1 + stabilizer_mass;
+        let k_b9f6876817 = h_0f52c566bf;
+        let h_40be2abc36 = h_6caf145e88 * h_ea4e87fba4;
+        let k_ba2b367b01 = h_40be2abc36;
+        let k_ba819e143d = h_5eab504d64;
+        let k_baa6827e83 = h_4653e2354a;
+        let k_bac2e540df = h_ead249ae91;
+        let k_baf4a1699f = h_b8ca92e141;
+        let k_bb99e7c4be = h_379e973181;
+        let k_bc033655d8 = h_af76b66052;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
+        let k_bc83585cd5 = h_2c04a13e9d;
+        let h_4ec74c8344 = T::c(-1.3333333333333333) * h_1ca81c5b93;
+        let h_97c15b82eb = h_4ec74c8344 + h_ee129c3e68;
+        let h_826d646376 = h_97c15b82eb * h_bcaa8d1793;
+        let k_bc9f1ac1a3 = h_826d646376;
+        let k_bcb61164e0 = h_41202989af;
+        let k_bcf9b8f7f0 = h_0e81779363;
+        let k_bd270804e8 = stabilizer_mass;
+        let h_f82ebfbeae = h_42d3ff96dd * support_d;
+        let k_bd270904e8 = h_f82ebfbeae;
+        let k_bd49000970 = h_d976b2699b;
+        let k_bd5d21a47b = h_c21db32db3;
+        let k_bd8fe25509 = h_345afcba9b;
+        let h_196e39894d = h_1f5e1243c3 * h_bcaa8d1793;
+        let k_bd94be1673 = h_196e39894d;
+        let k_bda112fc3b = h_a0d9f95385;
+        let h_385ecdd4e3 = T::c(-0.6666666666666666) * h_94b55e0a6c;
+        let k_bdba4fde0d = h_385ecdd4e3;
+        let k_bdd0c799d9 = h_44799504ba;
+        let k_be0e3964c4 = h_e67dad122f;
+        let k_bec9be8ff2 = h_93a2b58703;
+        let k_beca85d967 = h_c6cf517b3c;
+        let h_76d1b5ecba = T::c(8.0) * h_026a2f59c6;
+        let h_10d2048cd3 = h_63c93de580 + h_76d1b5ecba;
+        let h_15548549a8 = h_10d2048cd3 * ramp_support;
+        let h_d3552b702b = T::c(4.0) * h_c1ac26a8d0;
+        let h_54c3f6cbb5 = h_15548549a8 + h_d3552b702b;
+        let h_09357e1253 = h_54c3f6cbb5 * rocket_mass;
+        let k_becea5c984 = h_09357e1253;
+        let k_bee18d3aa3 = h_eaf8259476;
+        let k_bf2bb84bdb = h_4cecf98622;
+        let k_bf539be299 = h_f7d4c2f367;
+        let k_bf6e2368cd = h_aa62610c86;
+        let k_bf6e2468cd = h_f490559b3d;
+        let k_bf6f5e0e10 = h_225734decc;
+        let h_565a584813 = h_2d4a0163a8 * rocket_mass;
+        let k_bf792869d7 = h_565a584813;
+        let k_bf7f4b979a = h_3bf5e1a978;
+        let k_bf7f4d979a = h_900a85d6eb;
+        let k_bf887e5576 = h_0f2d90338d;
+        let k_bf96c186c7 = h_75a4271bc3;
+        let h_ed4230c987 = T::c(0.6666666666666666) * h_05d64175ff;
+        let k_bf9f74fa1d = h_ed4230c987;
+        let k_bfdd0057eb = h_39e0d39291;
+        let k_bfe710bc87 = h_93754b7d36;
+        let k_bfe7d9b98b = h_754b59e8f9;
+        let k_bfe8b02515 = h_2a37935f40;
+        let k_bfe8b22515 = h_01433342f9;
+        let k_c00d7fa1d2 = h_30681fcf3b;
+        let k_c02b992ad2 = h_de327b421c;
+        let k_c030113653 = h_c590959678;
+        let k_c08a727705 = h_538734e2e8;
+        let h_513145bb64 = -(h_77c7027acc);
+        let k_c0957c63aa = h_513145bb64;
+        let h_9bbe20fdc1 = -(h_757b781cd7);
+        let k_c0958163aa = h_9bbe20fdc1;
+        let k_c09c13d2f9 = h_253982a8f0;
+        let k_c0c6294a3b = h_8e93894dd7;
+        let k_c0f7b819ae = h_596ee6282e;
+        let k_c122933a2a = h_c39e9ee05a;
+        let k_c130b6fd2d = h_ca53d53ba2;
+        let k_c157257ba1 = h_9228b79641;
+        let k_c197995734 = h_93a2b58703;
+        let k_c1be1e3a4f = h_fc69cb6b99;
+        let k_c21836681c = h_49a7110022;
+        let k_c2a9491ce2 = pivot_x;
+        let k_c2ad3bb627 = h_159ac5c71e;
+        let k_c30d96166f = h_e9968ce2cf;
+        let k_c333de4ca4 = h_d61f59302f;
+        let k_c33bf75098 = h_8613cbbb7f;
+        let k_c387419dc6 = rocket_mass;
+        let k_c3ab444c57 = h_19ae0261b7;
+        let k_c42ebe1216 = h_1fa966163a;
+        let h_54f0dfd3a8 = T::c(0.5) * ramp_rotary_inertia;
+        let k_c42f4d2f60 = h_54f0dfd3a8;
+        let k_c46c9230f8 = h_540112d6d4;
+        let k_c4724de78c = h_371c541752;
+        let k_c4f17aa050 = h_dde27f2adc;
+        let k_c4f9586fb4 = h_2a37935f40;
+        let k_c597f45318 = h_93a2b58703;
+        let k_c5deeafe85 = h_5f0cd95f3d;
+        let k_c6575eb9e6 = h_fd05bda47b;
+        let k_c69049e39d = h_44799504ba;
+        let k_c6af20dff6 = h_e11df2b39a;
+        let k_c6b0ca882d = h_e8fac06f93;
+        let h_096458e145 = T::c(0.5) * turret_mass;
+        let k_c6c25611f1 = h_096458e145;
+        let k_c70cef6a04 = h_675448e150;
+        let h_02001449d2 = T::c(4.0) * h_3c4c718d7f;
+        let k_c78d691766 = h_02001449d2;
+        let k_c78e26e9d1 = h_6aee910bb3;
+        let k_c7b8a03f1c = h_eec5e88872;
+        let k_c7e548ee26 = h_9b7470c96f;
+        let k_c839033159 = h_ecd93affec;
+        let k_c86c5e94e4 = h_1fa966163a;
+        let k_c8c75b929b = h_f7d4c2f367;
+        let k_c8e055d6c3 = h_345afcba9b;
+        let k_c8ecda6b58 = h_63818db35f;
+        let k_c91b288f85 = h_c21db32db3;
+        let k_c9269cab93 = h_f5919d3320;
+        let k_c92a4ba45c = h_3e5b94a610;
+        let k_c92dd8950d = h_e1ac83d9e3;
+        let h_b06d0771bb = T::c(12.0) * h_19422548fd;
+        let h_cd4f6a3a17 = T::c(-12.0) * h_1ca81c5b93;
+        let h_8d3adc5ea2 = h_b06d0771bb + h_cd4f6a3a17;
+        let h_63044fe08c = h_0cff2d90ec * h_8d3adc5ea2;
+        let k_c94799ad38 = h_63044fe08c;
+        let k_c977c8052f = h_b360720db3;
+        let k_c981b1acdf = rocket_mass;
+        let k_c9f451044a = h_0cf36bf1b6;
+        let k_ca1de9a485 = h_85c3c78ec7;
+        let k_caff84921a = h_eaf8259476;
+        let k_cb2498d717 = h_30681fcf3b;
+        let k_cb733d7d20 = h_14bd3e67c9;
+        let k_cb9b4496ad = h_eaf8259476;
+        let k_cbcdbbdbb5 = h_5bb84011e8;
+        let k_cbe134c271 = h_e1ac83d9e3;
+        let k_cbf2d4d4b0 = h_7d11c75ab2;
+        let k_cc093b4c23 = h_e9968ce2cf;
+        let k_cc1c3af362 = h_25f317680f;
+        let k_cc5a7416c1 = h_1fe9c8964e;
+        let k_cc6b2f2a40 = h_fd0377f9a5;
+        let h_0c55ebefcb = h_11e022e735 * h_b13a808011;
+        let k_ccaff4664f = h_0c55ebefcb;
+        let k_ccb8e47740 = h_25f317680f;
+        let k_ccd3d96822 = h_fcc68df7f1;
+        let k_ccde28fc03 = h_0b11dfcc6e;
+        let k_cce612c41f = h_2f7f5d04af;
+        let k_ccf1bcf26a = h_698379627f;
+        let k_cd1a253356 = h_93754b7d36;
+        let k_cd4fcb98d1 = h_a80d2eb0ea;
+        let k_cdabd7030d = h_813c2804ce;
+        let k_cddafacb85 = h_4cf4058622;
+        let k_cdf0796049 = h_9cef4bb687;
+        let k_ce14e2a217 = h_0c8c091ae7;
+        let h_0ca4fa3d43 = T::c(-4.0) * h_83f6a78d42;
+        let k_cec22c9b76 = h_0ca4fa3d43;
+        let k_cee3c361fb = h_1fe9c8964e;
+        let k_cf28f59bf6 = h_5b6a906137;
+        let k_cf5ce8824f = h_9228b79641;
+        let k_cfa2dd89f9 = stabilizer_mass;
+        let k_cfd03aa9f9 = h_eaf8259476;
+        let k_d02fbefa6a = h_cfb933c616;
+        let k_d060d11d1b = h_44799504ba;
+        let k_d08fde8d66 = h_41202989af;
+        let k_d09bc99521 = h_1397b186ba;
+        let h_4d29850c4a = h_ceedb3b6aa * h_f14d3853ae;
+        let k_d0a54f25ea = h_4d29850c4a;
+        let k_d0e18bd309 = h_196294d4d8;
+        let k_d0ff7c2d43 = h_eaf8259476;
+        let k_d163bf99ba = h_7aa874955a;
+        let k_d1701626a0 = h_b77da8a9bc;
+        let k_d1afda863d = h_345afcba9b;
+        let k_d1bccc7896 = h_19ea417e49;
+        let k_d1ce58505a = h_8e93894dd7;
+        let h_38d3c66c01 = h_5550888ce0 * h_5a03bde0f2;
+        let k_d1d162431a = h_38d3c66c01;
+        let k_d1e0cc1510 = h_3c4c718d7f;
+        let k_d208c2285c = h_698379627f;
+        let k_d20d2649fa = h_90b833db02;
+        let k_d22e8b421e = h_b77da8a9bc;
+        let k_d26fec50c7 = h_a442f4294d;
+        let k_d27ffe897c = h_b5d1722200;
+        let k_d2cfab1501 = support_d;
+        let k_d326901b72 = h_9cef4bb687;
+        let k_d32e8a0faf = h_b4b09f4155;
+        let h_06a6d3a83a = h_2d4a0163a8 * h_86760de487;
+        let k_d33e9218b1 = h_06a6d3a83a;
+        let k_d33ffddd14 = h_f8899adb34;
+        let k_d346a58d4e = h_75a4271bc3;
+        let k_d37ec8e049 = h_5bb84011e8;
+        let k_d38371205f = h_c6dfa486a3;
+        let h_6c626b35f1 = h_3aca476933 * h_3d4163b9a1;
+        let k_d388bfedf5 = h_6c626b35f1;
+        let k_d3fd621ad5 = h_b77da8a9bc;
+        let k_d42edbab12 = h_09357e1253;
+        let k_d441080b5d = h_fd05bda47b;
+        let k_d4cd05e68b = h_698379627f;
+        let k_d4e9d0d5ba = h_7ce26fc73f;
+        let k_d5439108b3 = h_63044fe08c;
+        let h_0fdc1c6221 = h_ea4e87fba4 * ramp_support;
+        let k_d579f5abd4 = h_0fdc1c6221;
+        let k_d58e539953 = h_5f9a0f3b0e;
+        let k_d594d0f521 = h_a80d2eb0ea;
+        let k_d610ea13f6 = h_1fa966163a;
+        let k_d61bf0a419 = h_eaf8259476;
+        let k_d679fb499b = h_55d465cb1d;
+        let h_f9214550ad = T::c(-0.5) * h_9bcff3da55;
+        let k_d6babc0865 = h_f9214550ad;
+        let k_d6cd0f5195 = h_900a85d6eb;
+        let k_d6d75c777e = h_50ff316469;
+        let k_d6e67b828b = h_3bf5e1a978;
+        let k_d6f3a37cfe = h_698379627f;
+        let k_d6f6116646 = h_f8899adb34;
+        let h_e938e1633e = h_1b32a7be8f * h_1fe9c8964e;
+        let k_d7aee0bfb2 = h_e938e1633e;
+        let k_d7cfafd176 = h_2c04a13e9d;
+        let k_d7df7353a9 = h_f490559b3d;
+        let k_d7df7653a9 = h_0b606b693e;
+        let k_d7fdb97abd = h_2ba4d91d63;
+        let h_189f0cc876 = T::c(8.0) * h_018f909414;
+        let h_cae82f71de = h_14e139d590 * h_3211f27028;
+        let h_b325275d17 = h_189f0cc876 + h_cae82f71de + h_d3552b702b;
+        let h_d12d2c72f5 = h_b325275d17 * h_c0a22ca4b2;
+        let k_d80845bf63 = h_d12d2c72f5;
+        let k_d821540df5 = h_53c72dddac;
+        let k_d8321e47fb = h_a7a21aee2c;
+        let k_d897efa7d7 = h_7cad836284;
+        let h_eb2ee46a1b = T::c(-2.0) * h_0b5647693e;
+        let k_d8d1ddaf3c = h_eb2ee46a1b;
+        let k_d8e1181116 = h_9228b79641;
+        let k_d90c0149f2 = h_9228b79641;
+        let k_d916f1b26c = h_3a0d89721b;
+        let k_d91bcf94ed = h_b832050000;
+        let k_d91c055de6 = h_441376e14d;
+        let h_33a2ab1bf2 = friction * h_eaf8259476;
+        let k_d96943e13d = h_33a2ab1bf2;
+        let k_d977a7d022 = h_6bec8323d7;
+        let k_d9881b7c82 = h_a7a21aee2c;
+        let k_d99be8af0d = h_83fc961e04;
+        let k_d9b541a5e7 = h_9228b79641;
+        let k_d9cbefbb11 = h_345afcba9b;
+        let k_da2196dc10 = h_cc9863f4d9;
+        let k_da2264d9f3 = h_b9f6f318de;
+        let k_da40cb7ed8 = h_46250bcef0;
+        let h_f93c52f581 = h_1c989b0a32 * rocket_mass;
+        let k_da5fdf36eb = h_f93c52f581;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let k_db2075f090 = h_56b66b8d62;
+        let h_6e73ca8550 = h_7b5ba6b277 * h_86760de487;
+        let k_db7bd9c87a = h_6e73ca8550;
+        let k_dbb1d2ec96 = h_9b7470c96f;
+        let k_dbcc46127b = h_c39e9ee05a;
+        let k_dbde829ef6 = h_a7a21aee2c;
+        let h_324c479944 = h_2a65b5c857 * h_e440db9e8a;
+        let k_dc4f74b821 = h_324c479944;
+        let k_dc5ca4e892 = h_e4eccca770;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_d4a8cbfc3f = -(h_75da81431b);
+        let k_dc62cc4f94 = h_d4a8cbfc3f;
+        let k_dc62cd4f94 = h_c6dfa486a3;
+        let k_dc8f9ac65b = h_a442f4294d;
+        let k_dc9e21ad06 = h_4653e2354a;
+        let k_dcad219a33 = h_3bf5e1a978;
+        let k_dcd885b2cc = h_7cad836284;
+        let k_dce35659e7 = h_86d21bd369;
+        let k_dcf30f1f3f = h_2c04a13e9d;
+        let k_dd41010899 = h_85c3c78ec7;
+        let k_dd6935b102 = h_46250bcef0;
+        let k_dd80085506 = h_cc9863f4d9;
+        let k_de287a2da9 = h_a7a21aee2c;
+        let k_de287b2da9 = h_eaf8259476;
+        let h_c5fa4e5c02 = h_7b5ba6b277 * h_964efbff0e;
+        let k_de6dc5f07f = h_c5fa4e5c02;
+        let h_0fa311d47b = T::c(-8.0) * h_018f909414;
+        let h_a0431c239e = h_3211f27028 * h_a32c7f28f6;
+        let h_1e7f0739f2 = h_0fa311d47b + h_a0431c239e;
+        let h_9bf11c0d1a = h_1e7f0739f2 * h_c0a22ca4b2;
+        let k_deb73568ea = h_9bf11c0d1a;
+        let k_df00469345 = h_e8ed1d723c;
+        let k_df04ddfc17 = h_ecfeaa9c01;
+        let h_2d89bf57d0 = T::c(1.3333333333333333) * h_026a2f59c6;
+        let h_437a68bff9 = T::c(-1.3333333333333333) * h_19422548fd;
+        let h_f03df33fef = h_2d89bf57d0 + h_437a68bff9;
+        let h_b861672c40 = h_bcaa8d1793 * h_f03df33fef;
+        let k_df33aee215 = h_b861672c40;
+        let h_3dc9982408 = gravity * h_ab9d293b29;
+        let k_df49d426b2 = h_3dc9982408;
+        let h_c39bd7dadc = h_0931c78485 * h_3fb08f99f7;
+        let k_df89004ad8 = h_c39bd7dadc;
+        let k_dfa22d0317 = pivot_x;
+        let k_dfc2a9763e = h_50ff316469;
+        let k_dfd0bf8037 = h_345afcba9b;
+        let k_e007a9ecb0 = h_ead249ae91;
+        let h_95c7683228 = T::c(0.3333333333333333) * h_4745e80606;
+        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
+        let h_cd98e04c9f = h_5ad953b1cf * h_9dcd04426b;
+        let h_0676f09f15 = h_12b1cbf7d7 + h_cd98e04c9f;
+        let h_e8c01f65fc = h_0676f09f15 * ramp_length;
+        let h_582f692c77 = h_95c7683228 + h_e8c01f65fc;
+        let h_134a58cb78 = h_582f692c77 * ramp_length;
+        let k_e008fdf413 = h_134a58cb78;
+        let h_9a95f47ace = -(h_5da5c38542);
+        let k_e03f18bdfc = h_9a95f47ace;
+        let k_e042b521ae = h_754b59e8f9;
+        let k_e0f09dceb3 = h_717b46ffc6;
+        let k_e12107b272 = h_c85fce71c3;
+        let k_e140668402 = h_fa7e32e61d;
+        let k_e1763dca8a = h_ed4a788427;
+        let k_e18119ceb1 = h_8cea3b58c8;
+        let k_e1ba490ce6 = h_dde27f2adc;
+        let k_e1bf62cdb8 = h_30681fcf3b;
+        let k_e1c42cc68b = h_f4406a919f;
+        let k_e245a5f39c = h_2f27bade35;
+        let k_e2b3ebd192 = h_c21db32db3;
+        let k_e2b688e85f = h_fc69cb6b99;
+        let k_e30b491bf9 = h_93a2b58703;
+        let h_5484a1cc7e = T::c(4.0) * h_3ad1436933;
+        let k_e30b800850 = h_5484a1cc7e;
+        let k_e339e0baa8 = h_0b606b693e;
+        let k_e339e1baa8 = h_3a06a777b5;
+        let k_e3b25b00cd = h_9a95f47ace;
+        let k_e3d160843c = h_abb678d456;
+        let k_e3d163843c = h_6e848068f9;
+        let k_e3ec7d3052 = h_056a8c2f00;
+        let k_e4c7ca6ad2 = h_5824a0fae8;
+        let k_e4c94ebb4b = h_9b7470c96f;
+        let k_e4d107f69f = h_4d5117d961;
+        let k_e4e5e81431 = h_b8ca92e141;
+        let k_e52fa1735f = h_c21db32db3;
+        let k_e545703fc9 = h_7aa874955a;
+        let k_e569ae6098 = h_f8f11d3355;
+        let k_e56fa9a832 = h_8e93894dd7;
+        let k_e5ac9ee2c2 = h_379e973181;
+        let k_e5b6f3d004 = h_127b156fd8;
+        let h_a058be7aed = -(h_2b5edd82ea);
+        let h_a94cd875bd = h_0aad632840 + h_a058be7aed;
+        let h_43a4ecb563 = gravity * h_a94cd875bd;
+        let h_37b8bc655b = h_43a4ecb563 + h_8beadce0a3;
+        let k_e5eb0af87c = h_37b8bc655b;
+        let k_e5f2d1dc06 = h_23a6866dc9;
+        let k_e5f978e7fe = h_345afcba9b;
+        let k_e6318cdd23 = h_2f27bade35;
+        let k_e639e5f962 = h_9fe860d46c;
+        let k_e6512698e3 = h_fd05bda47b;
+        let k_e6de8be0db = h_d976b2699b;
+        let k_e748e630f6 = h_1fe9c8964e;
+        let k_e76073d029 = h_06a6d3a83a;
+        let k_e7693647bf = h_056a8c2f00;
+        let k_e798f48d2f = h_5b6a906137;
+        let k_e7ac724962 = h_03f268c0cf;
+        let k_e7e519eb90 = h_41202989af;
+        let k_e833783f98 = h_78de2f9b46;
+        let k_e88883a2e9 = h_952bca9cfd;
+        let k_e896a7642f = h_528135adc7;
+        let k_e8a2c99612 = h_33a2ab1bf2;
+        let k_e8a4b9032e = h_d61f59302f;
+        let k_e8c3e0b50c = h_9cef4bb687;
+        let k_e8ca68fb11 = h_f1b2fd99ff;
+        let k_e908cd9e53 = h_3bf5e1a978;
+        let k_e94c250a2a = h_385ecdd4e3;
+        let h_5914a0bdc9 = h_11e022e735 * h_a7932e5189;
+        let k_e9566836fa = h_5914a0bdc9;
+        let k_e968289a2f = h_4653e2354a;
+        let k_e96a82db37 = h_19ea417e49;
+        let h_80fbbd769f = h_bcaa8d1793 * pivot_z;
+        let k_e96dc43e5e = h_80fbbd769f;
+        let k_e9a7b265ed = h_2f27bade35;
+        let k_e9ee60aac2 = h_1bad099c27;
+        let k_ea2626b44b = rocket_mass;
+        let k_ea32e1e4be = h_4e57612d67;
+        let k_ea3afa1999 = h_056a8c2f00;
+        let k_ea558e4dfc = h_8aba3ea3e7;
+        let k_ea991776f0 = h_5f0cd95f3d;
+        let k_ea9f71c303 = h_952bca9cfd;
+        let k_eab03e89c5 = h_fed14a3e65;
+        let k_eab03f89c5 = h_f490559b3d;
+        let k_eac0a45ebe = h_e67dad122f;
+        let k_eacd1c3d63 = h_8aba3ea3e7;
+        let k_eadc92f916 = h_6edc083c69;
+        let k_eb267aa945 = h_c39e9ee05a;
+        let k_eb4308d7f8 = h_34f3e761a3;
+        let k_eb87c65a0e = h_61acfee444;
+        let k_eba127038e = h_3bf5e1a978;
+        let k_ebbe50a748 = h_c39e9ee05a;
+        let k_ec1f0fcb94 = h_f8899adb34;
+        let h_f2339c9cdb = cm_height * h_8f21f83c47;
+        let k_ec3b1cb028 = h_f2339c9cdb;
+        let k_ec57a4f33a = h_39e0d39291;
+        let h_890b7ebfd9 = h_21092b5408 * h_964efbff0e;
+        let k_ecbdc7b6e4 = h_890b7ebfd9;
+        let k_ecc1ab44e5 = h_1fa966163a;
+        let k_ecdcb3104f = h_3e5b94a610;
+        let k_ece7255e59 = h_4a356643be;
+        let h_cf764a7601 = h_ed4a788427 * h_fd0377f9a5;
+        let k_ed0b0acfbb = h_cf764a7601;
+        let h_45c74def41 = T::c(-2.0) * h_0b606b693e;
+        let k_ed3426c91d = h_45c74def41;
+        let k_eda7437210 = h_23a6866dc9;
+        let k_edb0b3ed38 = h_08e79b602d;
+        let k_edcb669eb0 = h_4cf4058622;
+        let k_ee4468edee = h_19ea417e49;
+        let k_ee5f802e8b = pivot_z;
+        let k_ee9552a6ff = h_4f524d5f4b;
+        let k_ee9d630894 = h_f03b9909e8;
+        let k_eeb39407cd = h_0fd5770c57;
+        let k_eecb5e70a6 = h_b8ca92e141;
+        let k_ef0be79151 = h_19ea417e49;
+        let k_ef1f730513 = h_a576742fb4;
+        let k_ef3ab7602c = h_b72df08c1d;
+        let k_ef5c22eb42 = h_c0d1961ac4;
+        let h_a834422dc1 = h_3b03d724de * h_77c7027acc;
+        let k_ef96fb666f = h_a834422dc1;
+        let k_efa2179afd = h_03f268c0cf;
+        let k_f01a36cbc1 = h_ecd93affec;
+        let k_f02a966a14 = h_b9f6f318de;
+        let k_f03dab91cc = h_19ea417e49;
+        let h_39dc285618 = h_11e022e735 * pivot_z;
+        let k_f0bee3de3a = h_39dc285618;
+        let k_f0d2b85be1 = h_ed4a788427;
+        let k_f0ec9c1c57 = h_45b443cda4;
+        let k_f13360288e = h_d4ee8d9039;
+        let k_f165a60a86 = h_9228b79641;
+        let k_f17eb435c7 = h_41465c8c5b;
+        let k_f21c74fcf0 = h_967e269873;
+        let h_217b4665ee = T::c(1.3333333333333333) * h_1ca81c5b93;
+        let h_3e21226f8a = h_217b4665ee + h_437a68bff9;
+        let h_486ef5073b = h_3e21226f8a * h_e440db9e8a;
+        let k_f231403246 = h_486ef5073b;
+        let k_f236322435 = h_900a85d6eb;
+        let h_4d54d7c2af = h_331dda0d7b * h_5550888ce0;
+        let k_f24dc91bbd = h_4d54d7c2af;
+        let h_8f1293267a = T::c(-0.5) * h_566d619056;
+        let h_f1bb5940ca = h_6f72b0dcec + h_8f1293267a;
+        let h_3ab6ada63f = h_b9546f6a5f * h_f1bb5940ca;
+        let h_974084af25 = T::c(1.1666666666666667) * h_566d619056;
+        let h_9796e7fb0b = h_82e059cd1e + h_974084af25;
+        let h_7f48614fa0 = h_7a402b5b5c * h_9796e7fb0b;
+        let h_198c22061a = -(h_6f4efed999);
+        let h_63531ca07d = T::c(0.3333333333333333) * h_253fb86a8e;
+        let h_ab3d09b342 = h_198c22061a + h_63531ca07d;
+        let h_cdc343e252 = h_ab3d09b342 * ramp_length;
+        let h_a03c5ca0a7 = h_7f48614fa0 + h_cdc343e252;
+        let h_7d85398c83 = h_a03c5ca0a7 * ramp_length;
+        let h_f3b4f2077a = h_3ab6ada63f + h_7d85398c83;
+        let k_f256e709e3 = h_f3b4f2077a;
+        let k_f282239c78 = h_50ff316469;
+        let k_f2a089085f = h_3bf5e1a978;
+        let k_f2db654d27 = h_8e93894dd7;
+        let k_f2db674d27 = h_c21db32db3;
+        let k_f303d83e3a = h_056a8c2f00;
+        let k_f31cc62518 = h_61acfee444;
+        let k_f33ed495dd = h_5f0591239e;
+        let k_f38aff52f4 = h_06176c3fc3;
+        let k_f398b60651 = h_159ac5c71e;
+        let k_f3e4fdd06e = h_a9347daf04;
+        let k_f3fdd01bad = h_ead249ae91;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f432adbce5 = h_2f27bade35;
+        let k_f436c67dbf = h_159ac5c71e;
+        let h_9c57153ca8 = -(h_7228565c2c);
+        let k_f452d84cc4 = h_9c57153ca8;
+        let k_f45f27a751 = h_fcc68df7f1;
+        let h_3ec948faca = h_4240fedbe2 + h_83bdc7e10c;
+        let h_bf6bffef2a = h_3ec948faca * rocket_mass;
+        let k_f498e2a229 = h_bf6bffef2a;
+        let k_f4c56890ab = h_7cad836284;
+        let k_f51080af73 = h_698379627f;
+        let k_f522284fd5 = h_75a4271bc3;
+        let k_f540d43c6b = h_890b7ebfd9;
+        let k_f5d6505247 = h_4cf4058622;
+        let k_f62689ee55 = h_05d64175ff;
+        let k_f6268eee55 = h_379e973181;
+        let k_f6268fee55 = h_540112d6d4;
+        let k_f75c08eecb = h_a78c525189;
+        let k_f76304e467 = h_253982a8f0;
+        let k_f784cfb1a4 = rocket_mass;
+        let k_f7aeb1761d = h_2f7f5d04af;
+        let k_f7c61e6674 = h_3b03d724de;
+        let k_f88c00d833 = h_f5919d3320;
+        let k_f8d5ef8a2f = h_f4406a919f;
+        let k_f92ba4686b = h_4d29850c4a;
+        let k_f9b7feb03a = h_4e1477f24d;
+        let k_f9c5f00009 = h_3aca476933;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_6c0dafb4f2 = h_7f4812e227 + h_8e6450c4d8;
-        let h_f641723e69 = gravity * h_6c0dafb4f2;
-        let h_fb4d7e3d01 = h_67ec219f52 + h_77d7539ee5 + h_c02e5d6dad + h_f641723e69;
-        let h_fbb1d06bcb = T::c(4.0) * h_45010117f5;
-        let h_fc95143077 = h_3c885c096b * h_77c8e3be9f;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_c1652061af = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33;
+        let h_f3785bf74f = gravity * h_c1652061af;
+        let h_9b8d28f2cb = h_a8095d87f3 + h_f3785bf74f;
+        let k_f9d9faa03c = h_9b8d28f2cb;
+        let k_fa251d9597 = h_538734e2e8;
+        let k_fa2e552ae6 = h_a9347daf04;
+        let k_fa7ef6d995 = h_253982a8f0;
+        let h_131c27094f = T::c(0.5) * carriage_mass;
+        let k_fa8c33ea3d = h_131c27094f;
+        let k_fa8f7d0fc3 = h_5f9a0f3b0e;
+        let k_faa54098a7 = h_aecfed7dbb;
+        let k_fad723d1df = h_a7a21aee2c;
+        let k_fae73d8fc1 = h_2ed083a11a;
+        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
+        let k_fb03f3b7f6 = h_80537bf44e;
+        let k_fb382914e8 = h_e2216de3ef;
+        let k_fb5452319e = h_75a4271bc3;
+        let k_fb84dd09cd = h_e11df2b39a;
+        let k_fbb3d2a243 = h_9b7470c96f;
+        let k_fbbb33e5cd = h_c3a3ab7bb5;
+        let h_56bb0ae0cf = -(h_f340b20428);
+        let h_8d4bea9a62 = h_42d3ff96dd + h_56bb0ae0cf;
+        let h_5836fca38a = gravity * h_8d4bea9a62;
+        let h_a677969e0b = h_5836fca38a + h_7aa874955a;
+        let k_fbef89d92a = h_a677969e0b;
+        let k_fbf8295193 = h_19ea417e49;
+        let k_fc3c915370 = h_5f9a0f3b0e;
+        let h_0d075197a8 = T::c(-4.0) * h_3c4c718d7f;
+        let k_fc3e4f9449 = h_0d075197a8;
+        let h_677f068c70 = T::c(8.0) * h_c1ac26a8d0;
+        let h_645f0bdf09 = T::c(16.0) * h_026a2f59c6;
+        let h_aa93abfcf8 = h_2f43e86d33 + h_645f0bdf09;
+        let h_d0349a5458 = h_aa93abfcf8 * ramp_support;
+        let h_27b7ec5f93 = h_677f068c70 + h_d0349a5458;
+        let h_d29d65d1a7 = h_27b7ec5f93 * rocket_mass;
+        let k_fc4626924c = h_d29d65d1a7;
+        let k_fc605fe0f6 = h_7d18d35ab2;
+        let k_fcb1caf873 = h_159ac5c71e;
+        let k_fcb7f5754f = h_4cf4058622;
+        let k_fcb9820b76 = h_ead249ae91;
+        let k_fcc6c6df93 = h_0173152e12;
+        let k_fd479e3893 = h_c23565c7fd;
+        let k_fd546d821d = h_ca53d53ba2;
+        let k_fdc52e4e6e = h_900a85d6eb;
+        let k_fdc53046ce = h_4f6e71a2e4;
+        let k_fddf88ba2f = h_44799504ba;
+        let k_fde4ca4846 = h_44799504ba;
+        let k_fe096b3b19 = h_b425e71853;
+        let k_fe1b843120 = h_46250bcef0;
+        let k_fe4fec3b59 = h_cb146f67ee;
+        let h_bb665056db = -(h_2318376db4);
+        let h_529bf363f1 = h_566d619056 + h_bb665056db;
+        let h_75cb847b12 = h_529bf363f1 * h_b9546f6a5f;
+        let h_317c849030 = T::c(2.0) * h_6f4efed999;
+        let h_6fd9b3785a = T::c(-0.6666666666666666) * h_253fb86a8e;
+        let h_6fdd612f0f = h_317c849030 + h_6fd9b3785a;
+        let h_0900b0e2bc = h_6fdd612f0f * ramp_length;
+        let h_dadc6a4154 = T::c(-2.3333333333333335) * h_566d619056;
+        let h_01787542af = h_961da65bd6 + h_dadc6a4154;
+        let h_906818d579 = h_01787542af * h_7a402b5b5c;
+        let h_d0d1398bcd = h_0900b0e2bc + h_906818d579;
+        let h_add73e580e = h_d0d1398bcd * ramp_length;
+        let h_1a09f33fb4 = h_75cb847b12 + h_add73e580e;
+        let k_fe52e33fb0 = h_1a09f33fb4;
+        let k_fe79e80022 = h_698379627f;
+        let k_fe82a712f0 = h_de327b421c;
+        let k_fec6b508cc = h_4e57612d67;
+        let k_ff166ff813 = h_1093d67a32;
+        let k_ffbbc24c7c = h_982f5a8f51;
+        let k_ffcab258b7 = h_754b59e8f9;
+        let k_ffe1d8379f = h_eec5e88872;
         Prepared {
             gravity,
             chassis_mass,
@@ -2220,554 +6135,1534 @@ impl<T: Real> Prepared<T> {
             ramp_support,
             ramp_length,
             ramp_rotary_inertia,
-            h_a272403f70,
-            h_b5671880b7,
-            h_48456cd35e,
-            h_77c8e3be9f,
-            h_7b8d99f1a3,
-            h_8848f41800,
-            h_bb9fa26f7c,
-            h_adf94cd3c4,
-            h_158423fc7e,
-            h_bcaa8d1793,
-            h_5550888ce0,
-            h_005df187a1,
-            h_0cff2d90ec,
-            h_3d4163b9a1,
-            h_af65d6e2f2,
-            h_6a512a8187,
-            h_23c00a2b54,
-            h_9ffefc4aa0,
-            h_139461169d,
-            h_e50bf6c17f,
-            h_78c65c81b0,
-            h_f31b3b32e6,
-            h_482f7a490d,
-            h_101f8703e6,
-            h_4d994c1514,
-            h_0258961ef0,
-            h_2127c3e197,
-            h_964efbff0e,
-            h_dcc9016816,
-            h_80da4a5b07,
-            h_d011143204,
-            h_538bb06b8c,
-            h_69536b1aa7,
-            h_697d0bd67a,
-            h_7105dc2507,
-            h_d9e5ff2a54,
-            h_ecdd84df09,
-            h_21b097203a,
-            h_a862679693,
-            h_e222eb197f,
-            h_6fe3062dde,
-            h_87d2343fff,
-            h_19422548fd,
-            h_1227f97241,
-            h_13337a5a99,
-            h_15f1b6f77b,
-            h_43138696bd,
-            h_42bba4ea6d,
-            h_199e761799,
-            h_25f4049133,
-            h_5175444006,
-            h_42551de1e4,
-            h_018f909414,
-            h_026a2f59c6,
-            h_d16e7331ff,
-            h_5c10294a04,
-            h_f736ab07f8,
-            h_a33ce4d970,
-            h_03b4282459,
-            h_50ff316469,
-            h_eaf8259476,
-            h_4cf4058622,
-            h_03ea6ac355,
-            h_3aca476933,
-            h_044f432065,
-            h_21b536a3ca,
-            h_7b5538fcbf,
-            h_058ed069f4,
-            h_2de9b37488,
-            h_0e85d8a8f7,
-            h_5a044d0e8f,
-            h_059a2b81fb,
-            h_cc670909f4,
-            h_aff26445dd,
-            h_45010117f5,
-            h_05d498ce67,
-            h_05d64175ff,
-            h_06176c3fc3,
-            h_48ab3cb21b,
-            h_0820b47325,
-            h_9b7470c96f,
-            h_09cf03680c,
-            h_c959d782ab,
-            h_11cb596f6f,
-            h_c3dec62c44,
-            h_7db5a15585,
-            h_3c8f210c7c,
-            h_0aa758b949,
-            h_0aad632840,
-            h_0ab7e72840,
-            h_9a7f2a1aca,
-            h_0b11dfcc6e,
-            h_0b15cdd8e5,
-            h_0b22b51638,
-            h_0b5647693e,
-            h_0b606b693e,
-            h_ec51114d9e,
-            h_0d8474fff6,
-            h_0dd4c0fccc,
-            h_e440db9e8a,
-            h_b2558184c8,
-            h_0ec3b54a48,
-            h_10b70b4f9c,
-            h_11e022e735,
-            h_15baeaf1c7,
-            h_50f153c6d9,
-            h_82608730dc,
-            h_1220e4cc29,
-            h_1236f3a8e2,
-            h_77c7027acc,
-            h_130d0bbd52,
-            h_3c885c096b,
-            h_9bafe113a0,
-            h_158974b670,
-            h_c57cd3ecdd,
-            h_50130d72b9,
-            h_f14d3853ae,
-            h_b9546f6a5f,
-            h_2e834f29ec,
-            h_54b991812a,
-            h_f8dd5244d6,
-            h_18f7a45767,
-            h_7a402b5b5c,
-            h_812ea82cd7,
-            h_a2d42e691b,
-            h_e72ce16905,
-            h_9038576ebb,
-            h_c810be47a5,
-            h_db3767da4b,
-            h_171a5e6aea,
-            h_c61d262ca8,
-            h_1813a8afb6,
-            h_30681fcf3b,
-            h_bcc8492336,
-            h_183f00a911,
-            h_e11df2b39a,
-            h_190db0cb92,
-            h_19ae0261b7,
-            h_1a3d66ffaa,
-            h_1a9a2df925,
-            h_14b7c2d2f9,
-            h_dec961d676,
-            h_1dfac1b02c,
-            h_1fa9e7c0b5,
-            h_966d7a9873,
-            h_203ff57a59,
-            h_234a43fba8,
-            h_253982a8f0,
-            h_25f317680f,
-            h_757b781cd7,
-            h_2738090a83,
-            h_a57b1d3a1a,
-            h_540112d6d4,
-            h_27be232e66,
-            h_02e55d5bc1,
-            h_97ed1c708f,
-            h_a9675d2eb4,
-            h_5a58d6506a,
-            h_106a37ce01,
-            h_e5dce690ee,
-            h_1e5cfd08b6,
-            h_ff61352f40,
-            h_5a7a83cdb1,
-            h_174fbcb098,
-            h_b0bb39ca64,
-            h_e019385a86,
-            h_96c0743785,
-            h_1fee1cc90a,
-            h_bbc95514b2,
-            h_97aa5f92e8,
-            h_a01bf31dfc,
-            h_8ebc1332a4,
-            h_8ec3c8118f,
-            h_2947a368ca,
-            h_569a879325,
-            h_342c90bcd4,
-            h_83acf5d989,
-            h_b3275f8a9b,
-            h_51d96e6a46,
-            h_5c76d4e2f5,
-            h_9b1cc43ffa,
-            h_2a0c9a8dec,
-            h_2b0ac972bd,
-            h_dd98c53862,
-            h_f97ec30195,
-            h_d55097e327,
-            h_8ebce7ecc8,
-            h_55c67ee7a7,
-            h_75da81431b,
-            h_ca355debad,
-            h_42f2602eec,
-            h_5971121d5f,
-            h_5ec9703597,
-            h_d74796b8a0,
-            h_2c05ffdd02,
-            h_2c61410569,
-            h_c3a3ab7bb5,
-            h_2d77c66734,
-            h_2e53a10d47,
-            h_6f7c5d0550,
-            h_2e81cc36e2,
-            h_2ed083a11a,
-            h_2ed7dc2bd5,
-            h_2edeb82bd5,
-            h_4834add02d,
-            h_2f1b3ad428,
-            h_b948fde516,
-            h_2d364cc38d,
-            h_17550e1ec5,
-            h_2fc5c63695,
-            h_bc7302f8c7,
-            h_69d3465531,
-            h_333424e6dd,
-            h_34b86f9d60,
-            h_36281abd82,
-            h_b425e71853,
-            h_f9c3474ab2,
-            h_36374e72ea,
-            h_379e973181,
-            h_39dc285618,
-            h_39e2b45618,
-            h_a832bcb640,
-            h_3a948d57e6,
-            h_3ad1436933,
-            h_3c95cb8d79,
-            h_3d9ded0c16,
-            h_3e43adc912,
-            h_ee12c7eebc,
-            h_3fa7c1e54f,
-            h_fc69cb6b99,
-            h_b72df08c1d,
-            h_41202989af,
-            h_179ba4a80d,
-            h_67a2e3c2bf,
-            h_d87284bf04,
-            h_1e8cf0fbfe,
-            h_612ba13bbd,
-            h_e3d3bf6f0a,
-            h_41f6659a10,
-            h_69cc6a5531,
-            h_4201cd5314,
-            h_566d619056,
-            h_095c9132f5,
-            h_42f9a0ca1a,
-            h_b49d10caba,
-            h_21db90f31f,
-            h_00bf8a0fb8,
-            h_331dda0d7b,
-            h_dd1967bdce,
-            h_7dc71f099e,
-            h_a46c279bd9,
-            h_adbbfed1d1,
-            h_9b5d8bb453,
-            h_ecff3163a3,
-            h_ca3f35ccda,
-            h_6ebbc2e7ba,
-            h_589473e8c1,
-            h_f73a476528,
-            h_b1efecf346,
-            h_8a59920a3c,
-            h_560ebe4c2c,
-            h_eecd471bfa,
-            h_9ee93a9f8c,
-            h_84bbf264e8,
-            h_91541b7bdb,
-            h_e3e16f707a,
-            h_a3952bea6a,
-            h_436039996d,
-            h_4376fd6642,
-            h_45dfef09a7,
-            h_46250bcef0,
-            h_479ff499ff,
-            h_47a67099ff,
-            h_4a0a35a9bd,
-            h_4a2383319e,
-            h_58611c7d66,
-            h_079ac01c02,
-            h_84b8e4f88c,
-            h_da44d61bd3,
-            h_8fc1ee99ef,
-            h_38d17441b0,
-            h_4cc929831e,
-            h_4cecf98622,
-            h_4d5117d961,
-            h_4d93eeefdb,
-            h_4e44e075d7,
-            h_4e57612d67,
-            h_49de2beb58,
-            h_046c666e79,
-            h_9dcd04426b,
-            h_6fc0cd2daa,
-            h_5dd6b8d1e3,
-            h_e0b8a211dc,
-            h_0f23f7d63a,
-            h_fb795a8db8,
-            h_5245b9a6ee,
-            h_528135adc7,
-            h_54f0dfd3a8,
-            h_56b66b8d62,
-            h_56bd678d62,
-            h_5da5c38542,
-            h_596ee6282e,
-            h_5c4b5c867f,
-            h_5d6bfaab1a,
-            h_fd0377f9a5,
-            h_5f0cd95f3d,
-            h_5f4b15963f,
-            h_6083c9a248,
-            h_6452a9b4ca,
-            h_64733855a5,
-            h_3211f27028,
-            h_429aee7767,
-            h_8b261c8fda,
-            h_a442f4294d,
-            h_674e48e100,
-            h_67ddb11373,
-            h_28e5f36f38,
-            h_ea69842ea0,
-            h_bb0516a8b8,
-            h_67ec219f52,
-            h_6aee910bb3,
-            h_8f469a9529,
-            h_114e6d5141,
-            h_e0a3ef142e,
-            h_6b11421df4,
-            h_6b5534b694,
-            h_6b643c553d,
-            h_6e07ac9d68,
-            h_6e0ec89d68,
-            h_6edc083c69,
-            h_6fb3ed8358,
-            h_7228565c2c,
-            h_725e5a5169,
-            h_726d2c27d8,
-            h_74d509f73e,
-            h_75a4271bc3,
-            h_77872a87cf,
-            h_d483bddb69,
-            h_77d7539ee5,
-            h_1403832f26,
-            h_7918fdf426,
-            h_79ec8ad888,
-            h_7a637cb9ec,
-            h_7aa874955a,
-            h_08e79d817d,
-            h_631e562471,
-            h_8ee1feffc4,
-            h_12f8c3ccd1,
-            h_e86924ef65,
-            h_7b7838a8d7,
-            h_7ce26fc73f,
-            h_801b2b5f6a,
-            h_462b6c1090,
-            h_f0386ea5c4,
-            h_ecbf2e2556,
-            h_99bed3dcbf,
-            h_8081821115,
-            h_80f4b1769f,
-            h_80fbbd769f,
-            h_813c2804ce,
-            h_825d203239,
-            h_83f6a78d42,
-            h_854bd799af,
-            h_3eed379180,
-            h_876f5ae9b5,
-            h_890fd4fc25,
-            h_8bf99ec0e1,
-            h_8caaa46a18,
-            h_8dbcebe4ce,
-            h_8de7fb8e53,
-            h_8f21f83c47,
-            h_8fd048cb3f,
-            h_7d4f6491ee,
-            h_9075f24ea1,
-            h_91d8be6e2a,
-            h_a9b263285f,
-            h_62d22758c0,
-            h_91e9a3954e,
-            h_93754b7d36,
-            h_93a2b58703,
-            h_948ea1f2e3,
-            h_e6bcc6c229,
-            h_2c38b537c1,
-            h_1c59ee0c11,
-            h_4be3183395,
-            h_81540dd7d0,
-            h_95b016478c,
-            h_96145f0a11,
-            h_967e269873,
-            h_efef0c6928,
-            h_97f4533ec0,
-            h_4147330079,
-            h_f391fc9457,
-            h_c8f20e50d9,
-            h_4b7cfdc46f,
-            h_9964a54c68,
-            h_d524f2d528,
-            h_9970badd0e,
-            h_725fd782fd,
-            h_99c8c03bea,
-            h_2429103298,
-            h_d386f3bfa8,
-            h_0fe4dd9199,
-            h_37509c791c,
-            h_71368efa0b,
-            h_18cdd51ca1,
-            h_f775eb4c6a,
-            h_f9dd95a71b,
-            h_9d6a67f0d6,
-            h_cc60683d48,
-            h_0543e9e54a,
-            h_9a64f9081a,
-            h_9af5949311,
-            h_9bcff3da55,
-            h_9c3aff980e,
-            h_9cef4bb687,
-            h_9dd19337b8,
-            h_ab82e5a805,
-            h_9dd3e11162,
-            h_9e2c8b59d3,
-            h_20caf418ac,
-            h_07dd80d55d,
-            h_8a984e3b0a,
-            h_f74db6d58c,
-            h_eb0c424e31,
-            h_9ea5a7e7c1,
-            h_9f3b8f82ea,
-            h_9fe860d46c,
-            h_d91486d82c,
-            h_a3b6dc575b,
-            h_077dc3df06,
-            h_a56a03f8d4,
-            h_a576742fb4,
-            h_a5846fb61c,
-            h_a5f3045a03,
-            h_a75850feb1,
-            h_1058768c03,
-            h_90af9c1d66,
-            h_950d4fe1e3,
-            h_e9c288057c,
-            h_9edb9b696f,
-            h_2747e63c5e,
-            h_b2ce93fd4a,
-            h_c1c4e44d53,
-            h_0c6000fc98,
-            h_4bf4c3c451,
-            h_21ee87dba5,
-            h_b639f49737,
-            h_1697643a18,
-            h_1e0bab4273,
-            h_dd01813892,
-            h_1df7a63295,
-            h_98e4cf3fa3,
-            h_a8df64d2b7,
-            h_a8f5659d33,
-            h_a9347daf04,
-            h_24b1f7082b,
-            h_8a21cdc6c3,
-            h_aac3c974b0,
-            h_ad3226b1b2,
-            h_ad42af8da6,
-            h_adaf8bb645,
-            h_af78657f5a,
-            h_e11716b39a,
-            h_b08673defc,
-            h_13e005cdfd,
-            h_b2fcd19b9f,
-            h_b44de0ff42,
-            h_b46f5b940d,
-            h_b4b09f4155,
-            h_b53b46de50,
-            h_b541c2de50,
-            h_b5d1722200,
-            h_b936ebffd7,
-            h_b9557118ea,
-            h_b9f6f318de,
-            h_bc6bdf793a,
-            h_c9d142b208,
-            h_c02e5d6dad,
-            h_c0600daecf,
-            h_c1d7a90dc4,
-            h_47879f2c62,
-            h_9bd753ff07,
-            h_a088cd425c,
-            h_67fcca7e14,
-            h_2f4be34459,
-            h_32cbfd7b42,
-            h_bf3178b54f,
-            h_164495f9fc,
-            h_65cb7874ec,
-            h_1c87bee396,
-            h_3fa76323c8,
-            h_994614f054,
-            h_89e1d33d13,
-            h_aa934546e3,
-            h_2050263c63,
-            h_b40dc68925,
-            h_c2a8345f54,
-            h_c34ade92d7,
-            h_c36233335f,
-            h_c3b14e09ca,
-            h_c47cc45a1a,
-            h_c8261a67cc,
-            h_c8dd28b4b5,
-            h_c98f3832f1,
-            h_c9de7fa8bb,
-            h_cb146f67ee,
-            h_ccf3ff8924,
-            h_cd28d3d479,
-            h_cf0805360c,
-            h_cfb933c616,
-            h_d20622289d,
-            h_d2a0f742c5,
-            h_cd89fefe83,
-            h_a7f26b2b8b,
-            h_1b5f3c051b,
-            h_d3fbbecb0f,
-            h_d4115ec4c2,
-            h_d7caccea98,
-            h_d8c9ab5b4d,
-            h_dc276c5dce,
-            h_dc30511fcd,
-            h_dca21bfbf9,
-            h_dd973db20a,
-            h_e1de3958fd,
-            h_e4eccca770,
-            h_e5281e142d,
-            h_e777cc2619,
-            h_e7c0b8a717,
             h_ea1fb527ac,
-            h_ea4e87fba4,
-            h_ea62f82ea0,
-            h_f0ab53e620,
-            h_eeff3ee8e5,
-            h_4d007922bb,
-            h_ef87b3a04f,
-            h_f1d666fb91,
-            h_f65350a29b,
-            h_f8899adb34,
-            h_f8f11d3355,
-            h_fb18812176,
-            h_7f4812e227,
-            h_8e6450c4d8,
-            h_6c0dafb4f2,
-            h_f641723e69,
-            h_fb4d7e3d01,
-            h_fbb1d06bcb,
-            h_fc95143077,
+            k_002cace1b3,
+            k_007fb137ed,
+            k_00f132f3ba,
+            k_01357fdc48,
+            k_013712d27e,
+            k_017f837665,
+            k_018616d2d6,
+            k_01b7320a24,
+            k_01e5e672c1,
+            k_01e847d312,
+            k_01f91ae8df,
+            k_01f91ce8df,
+            k_0200af6105,
+            k_02388a159c,
+            k_027725cb10,
+            k_029796025e,
+            k_0299dfe242,
+            k_02af8bc958,
+            k_02d4ad7410,
+            k_02e070710e,
+            k_02e075710e,
+            k_0329b3ba4b,
+            k_0363a7f8f7,
+            k_0374d57326,
+            k_03cd25e58a,
+            k_03ea9bdd47,
+            k_041f793dc1,
+            k_0450042da6,
+            k_046a533efb,
+            k_04aa46fcb2,
+            k_04b63daa19,
+            k_04bedb568e,
+            k_04c434b39d,
+            k_04cb4e0514,
+            k_0511939789,
+            k_056f770040,
+            k_0572cd2d7c,
+            k_05931fafab,
+            k_05ecfd07e1,
+            k_05f2150dfd,
+            k_06007c626d,
+            k_0628257e9f,
+            k_064834e377,
+            k_06801d8ecc,
+            k_06acdb43e6,
+            k_06c38d7605,
+            k_070eaa88dd,
+            k_073c9940a3,
+            k_0767f040c1,
+            k_0776d80225,
+            k_0809e16639,
+            k_081556eedb,
+            k_081559eedb,
+            k_081ca9cc95,
+            k_08571d6fec,
+            k_086ac414e7,
+            k_08b8637620,
+            k_08cd940edb,
+            k_08cd970edb,
+            k_08f56fd5d9,
+            k_091bc56dab,
+            k_095d80ee9b,
+            k_095d85ee9b,
+            k_09eb07ce1f,
+            k_09fbdbfa54,
+            k_09fbdcfa54,
+            k_0a4f0ae711,
+            k_0a743eb88c,
+            k_0b01c1cdc1,
+            k_0b13fd913f,
+            k_0b311b9df4,
+            k_0b6566c01d,
+            k_0b8425e1a4,
+            k_0be2a7dd61,
+            k_0c100e2b75,
+            k_0c106d2d6b,
+            k_0c1768a99f,
+            k_0c279b14b9,
+            k_0c4111800c,
+            k_0c6fee1fb9,
+            k_0c7f9636f0,
+            k_0c9f34f252,
+            k_0cb0fa596a,
+            k_0cb46b2a72,
+            k_0cdcb5be7e,
+            k_0ce4bd98d8,
+            k_0ceb4fbc0f,
+            k_0d29bda6a9,
+            k_0d406c8081,
+            k_0d4e407c53,
+            k_0d5232f899,
+            k_0d7ca13f0e,
+            k_0dbc9de5bf,
+            k_0dc3157015,
+            k_0dc5d9b788,
+            k_0df0afbf0d,
+            k_0e1dee6e19,
+            k_0e4dcd9ec1,
+            k_0eaedb3bf4,
+            k_0ed57f9881,
+            k_0f16193717,
+            k_0f801711b1,
+            k_0f93822c32,
+            k_0ff84f286e,
+            k_101f9c0803,
+            k_10223adad1,
+            k_106be28676,
+            k_10d66b730b,
+            k_10f0915e61,
+            k_11642986a3,
+            k_118313e598,
+            k_11c8dfe53e,
+            k_11d07018d4,
+            k_11eb049cb9,
+            k_121fbec8f1,
+            k_1261b7e61e,
+            k_128eeb0c8c,
+            k_12c1486ee2,
+            k_12e729f3c0,
+            k_12ebf8f833,
+            k_1320c5a998,
+            k_133c0715c6,
+            k_1367937697,
+            k_139b7cbc77,
+            k_139b7dbc77,
+            k_13a31f3beb,
+            k_13b339f6b1,
+            k_13bafe239f,
+            k_13d094f512,
+            k_1410ed599e,
+            k_1413006073,
+            k_1437adb573,
+            k_14feb79435,
+            k_152656c4a9,
+            k_15766d7e17,
+            k_158cfa3321,
+            k_16257770e1,
+            k_16257c70e1,
+            k_1651644750,
+            k_16611cbaa6,
+            k_168532cabb,
+            k_16ae257d47,
+            k_17245e4c13,
+            k_173b5019b1,
+            k_1815898938,
+            k_18158a8938,
+            k_1821bbe64f,
+            k_1863a65db6,
+            k_1873fec88e,
+            k_187dce7e50,
+            k_18865c26c1,
+            k_18cbe031ae,
+            k_18cbe231ae,
+            k_18d9b34e8f,
+            k_1975ece2f7,
+            k_1985294a30,
+            k_1988b57799,
+            k_19c1bbb681,
+            k_19cb2e1bee,
+            k_19de5a7bb2,
+            k_19ec1b4775,
+            k_1a5b18f26d,
+            k_1a87b82ce1,
+            k_1a895a0da5,
+            k_1b21118884,
+            k_1b2fc87421,
+            k_1b2fcd7421,
+            k_1b77d3c03b,
+            k_1b7b6fe6de,
+            k_1b8a8dec26,
+            k_1ba8256692,
+            k_1be09fda5f,
+            k_1be2338f32,
+            k_1bf6c900c3,
+            k_1c101862f3,
+            k_1c58e30915,
+            k_1c9f112294,
+            k_1ca7100310,
+            k_1cb0ef5f6c,
+            k_1cfad19098,
+            k_1cfd31ccc9,
+            k_1d6147ad06,
+            k_1d6d8a2834,
+            k_1da995942e,
+            k_1e30d71eea,
+            k_1e5e1a5ef5,
+            k_1e6043be8d,
+            k_1e952afa42,
+            k_1eae9893f5,
+            k_1f3e34f162,
+            k_1f4079c927,
+            k_1f683f7bae,
+            k_1fc81d511e,
+            k_202bd5cc1d,
+            k_20521b5006,
+            k_2094d14150,
+            k_20b94f6a85,
+            k_210eb63f0c,
+            k_213e583594,
+            k_21599d2509,
+            k_22275c7875,
+            k_223ee1ddf9,
+            k_225aa0637c,
+            k_2263db2cea,
+            k_227054dc41,
+            k_22a698147f,
+            k_22c4307e09,
+            k_22f4771cc2,
+            k_22fd526e1f,
+            k_23678623fe,
+            k_23b6cd8c0b,
+            k_23d5f9ab6c,
+            k_244e63b195,
+            k_245ac61ed7,
+            k_24830e6dfc,
+            k_250818e4da,
+            k_2572588474,
+            k_25bf391f61,
+            k_25dfe6dfb4,
+            k_2608070750,
+            k_2656946156,
+            k_266d701cf5,
+            k_268326b5a6,
+            k_2683a39f93,
+            k_26b1df5527,
+            k_270f122ae3,
+            k_271c98a8f1,
+            k_2734f54e12,
+            k_2743ecd7ab,
+            k_274b7ed17b,
+            k_27625209e0,
+            k_2776738a1c,
+            k_279965c0fe,
+            k_27e839070d,
+            k_2809d02891,
+            k_280af17eb8,
+            k_285019d019,
+            k_28628c9add,
+            k_2867511c3d,
+            k_289f0afcd7,
+            k_28a4b0c671,
+            k_28ca603269,
+            k_28f42fa311,
+            k_28fb5c95eb,
+            k_298f0e6946,
+            k_29f3329713,
+            k_2a13834dc6,
+            k_2a530f2bc1,
+            k_2a6a576d20,
+            k_2aa8330c42,
+            k_2ac04474b4,
+            k_2adf09b331,
+            k_2b4df59d70,
+            k_2ba6ab4270,
+            k_2c49aa6c3c,
+            k_2c783f7ef9,
+            k_2ca81965a9,
+            k_2ccb95f0ec,
+            k_2cf5013fe1,
+            k_2d024efab9,
+            k_2d061f8568,
+            k_2d424b9b9a,
+            k_2d77a6dc1b,
+            k_2d8e2180be,
+            k_2db3b741c4,
+            k_2e1a00d20d,
+            k_2e1ca87e88,
+            k_2e5016f3eb,
+            k_2eb10e31cd,
+            k_2ed91a8c2e,
+            k_2ee0f96156,
+            k_2efcc23dc0,
+            k_2f0ca430cc,
+            k_2f1c855437,
+            k_2f1e3bb362,
+            k_2f280a6086,
+            k_2f2f4db2f3,
+            k_2f56ecf5ef,
+            k_2fc01ee29a,
+            k_2fc1a80b1e,
+            k_2fdbc31d44,
+            k_30322088f1,
+            k_308498206e,
+            k_30d9bc18fc,
+            k_3116124500,
+            k_316277ccee,
+            k_31778998b7,
+            k_324e1e970e,
+            k_32ab4a2213,
+            k_32b605eaf4,
+            k_33c535b19d,
+            k_33dd34380f,
+            k_347f8902d5,
+            k_349ab16417,
+            k_34ac536b91,
+            k_3508c55eb6,
+            k_350ce11819,
+            k_35a787b21e,
+            k_35d1c82718,
+            k_35ded7ebb7,
+            k_365f6a6fbf,
+            k_366f1cbeae,
+            k_3676f9875a,
+            k_36d2e3a9dd,
+            k_36e744d4c1,
+            k_36f6448808,
+            k_36fbebdd27,
+            k_3747962a09,
+            k_3755bf0b4b,
+            k_3755c00b4b,
+            k_37a01b6d09,
+            k_37e2e9f138,
+            k_37e5c1d372,
+            k_3847a33c15,
+            k_384f96fdc1,
+            k_3864018fbe,
+            k_38d2e7236f,
+            k_39556a28d3,
+            k_397d9cce37,
+            k_398d76a9a9,
+            k_3991865b5e,
+            k_39fc34877b,
+            k_3a18cf642f,
+            k_3a23db7e4d,
+            k_3a3b2e5f34,
+            k_3a5085de2f,
+            k_3a5919d098,
+            k_3a9ea3a5e0,
+            k_3ae8987a4c,
+            k_3b078b8460,
+            k_3b234decf8,
+            k_3b4eea89b2,
+            k_3b5ba7f90f,
+            k_3c074edad2,
+            k_3c9a2409bd,
+            k_3ca3d7ece4,
+            k_3ceec1b1ec,
+            k_3e0e694cb5,
+            k_3e10642d59,
+            k_3e10662d59,
+            k_3e57a80894,
+            k_3ebd2811ef,
+            k_3f4152cd11,
+            k_3f9a3968e9,
+            k_3fa550258a,
+            k_3fa952a714,
+            k_3fcde2dd94,
+            k_3ffbdbf94c,
+            k_40940d9e86,
+            k_40ad7a97d1,
+            k_4104aa2599,
+            k_410e8d2ee6,
+            k_411519a67e,
+            k_416b45d53f,
+            k_41872cfa58,
+            k_418c748b37,
+            k_41c77e5f42,
+            k_41d7b8afce,
+            k_41e453e325,
+            k_42010c19b2,
+            k_421c9a74da,
+            k_422340e332,
+            k_42a4ad89b5,
+            k_42b74a9a6b,
+            k_42cb4dd1d2,
+            k_42e439036a,
+            k_42feac48d1,
+            k_431a392486,
+            k_433642ee7c,
+            k_43404019e9,
+            k_4374bc8193,
+            k_4416683793,
+            k_441ab92f9c,
+            k_44a4b0a4ad,
+            k_44b3d18bd5,
+            k_44e2a3c291,
+            k_44e2a4c291,
+            k_451a769449,
+            k_4527c334a4,
+            k_4568c5f441,
+            k_45769adbf7,
+            k_45919a3b4b,
+            k_4609025da6,
+            k_465f26b82f,
+            k_46810f59c0,
+            k_46db80fd60,
+            k_46e34c4612,
+            k_4710705c74,
+            k_4724ffc89a,
+            k_472ec6f9d2,
+            k_474388af11,
+            k_477ec8959b,
+            k_47af04ae18,
+            k_47b1176f4d,
+            k_47b73ad734,
+            k_482379946c,
+            k_487f8fef75,
+            k_4988746e12,
+            k_49c45b0bec,
+            k_49eb898936,
+            k_49f9909c38,
+            k_4a1265d860,
+            k_4a49d439bb,
+            k_4a4bb11661,
+            k_4a56058846,
+            k_4a5901f08f,
+            k_4a9a52ece6,
+            k_4af28bf2f9,
+            k_4af53c60ac,
+            k_4afffd3a7f,
+            k_4b26189766,
+            k_4b37d8364c,
+            k_4b693bbd03,
+            k_4bf5dc2460,
+            k_4c0cf20a8c,
+            k_4c7293039a,
+            k_4c8ce908f6,
+            k_4cb9cf131c,
+            k_4cd0d03b3a,
+            k_4ce3f0c450,
+            k_4d47e2d6e0,
+            k_4d497ffcc1,
+            k_4d4982fcc1,
+            k_4d689ba52c,
+            k_4d6f34c1c6,
+            k_4d99fe74f8,
+            k_4de704b7aa,
+            k_4e5d2de537,
+            k_4e66ab98be,
+            k_4e828a0eea,
+            k_4ef6a31e21,
+            k_4f16c2ac0a,
+            k_5016e89cae,
+            k_5021b5e07b,
+            k_502817b80a,
+            k_50577989c3,
+            k_5075b97d05,
+            k_50779e984c,
+            k_50803955b4,
+            k_50ba4098b0,
+            k_50d3e527a5,
+            k_50e36b2de4,
+            k_5105811432,
+            k_512389aac5,
+            k_512a5f8911,
+            k_513800fcbc,
+            k_51522a421f,
+            k_5183c758dd,
+            k_5183c858dd,
+            k_5195d895df,
+            k_519ee5e0a1,
+            k_51a0b0ee18,
+            k_51e58b9fe9,
+            k_524231c855,
+            k_52540950b7,
+            k_5262386acc,
+            k_5290b15640,
+            k_52a25929f8,
+            k_52dbe123f7,
+            k_52e48d78f5,
+            k_53238b67a9,
+            k_532ca8ebcf,
+            k_5363fffc6d,
+            k_538b2426c8,
+            k_53c5105dca,
+            k_53c87e231c,
+            k_5427bf358e,
+            k_5496aa322f,
+            k_54a523d539,
+            k_54f26035ef,
+            k_54f29eeda9,
+            k_54f50a20e2,
+            k_54fef2ecb0,
+            k_55219798e3,
+            k_553f36f0a8,
+            k_553fd90650,
+            k_553fde0650,
+            k_554f772f91,
+            k_555c691759,
+            k_55665cba2f,
+            k_5589895d0d,
+            k_559c312249,
+            k_55ac648b0a,
+            k_55cd231ebc,
+            k_55f3dbeec0,
+            k_56077c9ec8,
+            k_568dd921d2,
+            k_56ac7bc82f,
+            k_56bf5aac8b,
+            k_56f6c7d516,
+            k_5702408fe1,
+            k_5739593b70,
+            k_5763927fa8,
+            k_579ca6c13f,
+            k_57a23317d5,
+            k_57af239cb8,
+            k_57ca260893,
+            k_5877490baa,
+            k_587afc4feb,
+            k_588187c8d2,
+            k_5884841bc0,
+            k_58869c8d66,
+            k_5895e74dad,
+            k_592b96a2cb,
+            k_594260b36c,
+            k_596914b3ce,
+            k_59a5753b30,
+            k_59cb8749d4,
+            k_5a22e80aa9,
+            k_5a5be9385e,
+            k_5a8a309796,
+            k_5a9b5f3856,
+            k_5ae6e86557,
+            k_5ae73b6ef2,
+            k_5b05b96a2c,
+            k_5b05ba6a2c,
+            k_5b124c3302,
+            k_5b124e3302,
+            k_5b3a4bd90e,
+            k_5b6d525101,
+            k_5b764de009,
+            k_5b818a76e3,
+            k_5ba67b4326,
+            k_5be78d5f01,
+            k_5c3ad8745b,
+            k_5c49938511,
+            k_5c6bc200a7,
+            k_5c6da56916,
+            k_5cab36f54c,
+            k_5cc7920ce8,
+            k_5cd3e4b617,
+            k_5cd3f6998c,
+            k_5ceba6a445,
+            k_5cfd421632,
+            k_5d38c995c2,
+            k_5d665b78d9,
+            k_5d8d8a505d,
+            k_5d8fc8fb08,
+            k_5da4981999,
+            k_5dd5a60005,
+            k_5de0c4a633,
+            k_5e2078b98f,
+            k_5e2a8c5fa8,
+            k_5e92585005,
+            k_5eb92a95f3,
+            k_5ebfc44d43,
+            k_5ef280ec5c,
+            k_5f06eaf570,
+            k_5f3866902b,
+            k_5f44156035,
+            k_5f4c3063c9,
+            k_5f4cde1b3d,
+            k_5f68f87ad4,
+            k_5f9281656c,
+            k_6019365588,
+            k_603cb18cc2,
+            k_603f4fb1e0,
+            k_604cf55790,
+            k_6067f67933,
+            k_610d9766e6,
+            k_613016dd14,
+            k_61549d45e0,
+            k_61767d7a8e,
+            k_617afbafec,
+            k_6214a06887,
+            k_622e841184,
+            k_624a7b0550,
+            k_625a67bbc0,
+            k_625f8f21c0,
+            k_625f9021c0,
+            k_626445e654,
+            k_62aba317d1,
+            k_62aba417d1,
+            k_62fa71db5f,
+            k_63007344cc,
+            k_6355e2e17f,
+            k_638fcc263e,
+            k_63904988c2,
+            k_6399d60cdc,
+            k_63a5b7b5bc,
+            k_63b81cf6ec,
+            k_6402c09a41,
+            k_642202e2ff,
+            k_643f4b1554,
+            k_647fc1412d,
+            k_64974183ec,
+            k_649b1589b7,
+            k_649ebeb032,
+            k_6505a2a8d4,
+            k_650a097971,
+            k_6516e4e643,
+            k_65639c812e,
+            k_658207ae90,
+            k_65dc805186,
+            k_65dc825186,
+            k_65ef75ff43,
+            k_65fd69b679,
+            k_6641382892,
+            k_6682e71a96,
+            k_66ab7016c3,
+            k_66f00dd5a4,
+            k_672b28d3ba,
+            k_67588eb3b0,
+            k_675d8a6c52,
+            k_67c85f5e09,
+            k_67c864ff86,
+            k_67c866ff86,
+            k_67e19a99bd,
+            k_681275d93a,
+            k_683556a29b,
+            k_688fb4ae0a,
+            k_6899d68cd6,
+            k_6911a42049,
+            k_6913e45362,
+            k_6938f1d24c,
+            k_697dbb21f0,
+            k_69e555b24f,
+            k_6ab423dceb,
+            k_6ab7d1a551,
+            k_6b03a39f99,
+            k_6b1cfb41de,
+            k_6b488f41ad,
+            k_6b62b3595a,
+            k_6ba578bd70,
+            k_6bb2e07bd5,
+            k_6bc39d48ad,
+            k_6bdaf84e33,
+            k_6be17b30d8,
+            k_6be17c30d8,
+            k_6be17d30d8,
+            k_6c1df52d74,
+            k_6c3014fde8,
+            k_6c3f73a83b,
+            k_6c9010bdd9,
+            k_6c910bddcc,
+            k_6c9b764687,
+            k_6caee44132,
+            k_6cc3825798,
+            k_6d153f7817,
+            k_6d3f89560a,
+            k_6d410a042b,
+            k_6d410f042b,
+            k_6d8b481619,
+            k_6d916cfe23,
+            k_6debcda076,
+            k_6e08f70ed0,
+            k_6e20c9869a,
+            k_6e2f88422e,
+            k_6e335a244f,
+            k_6e46c39eef,
+            k_6e4ecfc61b,
+            k_6e5057374d,
+            k_6e698ae492,
+            k_6e879f167b,
+            k_6e904fc954,
+            k_6e9060818a,
+            k_6ee2bf789c,
+            k_6ee7eeefd5,
+            k_6eeb6b3617,
+            k_6f3cb3b741,
+            k_6f4e622c6b,
+            k_6f527242e6,
+            k_6f94471e11,
+            k_6faa67d3a9,
+            k_6fdb1eeb87,
+            k_6fdceb1dfe,
+            k_700d1edcf2,
+            k_70269c0525,
+            k_7029d4e2a2,
+            k_702a22bc6d,
+            k_704a68e5ea,
+            k_70711cdf75,
+            k_70775861f2,
+            k_7089951e77,
+            k_709ff636ba,
+            k_70b9437a3e,
+            k_70c6ce0a64,
+            k_70cfd4c719,
+            k_71089e8def,
+            k_7109c86d54,
+            k_710bdd553b,
+            k_7126768ee1,
+            k_714add08ff,
+            k_7150204f5b,
+            k_71541c1cd0,
+            k_71551f6295,
+            k_71587cbc9e,
+            k_715e29891b,
+            k_71bfb5d3f2,
+            k_71d1e784b8,
+            k_726ea85237,
+            k_72d19dd776,
+            k_72e2f26bbf,
+            k_73268c0b61,
+            k_73375553b7,
+            k_73d453e6c5,
+            k_73da3144e3,
+            k_73da3344e3,
+            k_73e20b7172,
+            k_743041e43b,
+            k_7449a51522,
+            k_749a79481f,
+            k_74c4095411,
+            k_74ff6a9b38,
+            k_751ad25078,
+            k_7546171336,
+            k_756a78f227,
+            k_75808391e9,
+            k_75c31a733f,
+            k_75d5bfdfbf,
+            k_75dba71b5a,
+            k_75e8a7d8e1,
+            k_7600feb914,
+            k_762636a249,
+            k_762e82bd92,
+            k_76ad78859e,
+            k_77059f10c1,
+            k_775cf60a3b,
+            k_775d134138,
+            k_77c79ea4d1,
+            k_77f7679b02,
+            k_78a4bcbb60,
+            k_78b93b821f,
+            k_78d7d2e458,
+            k_79a2058e6f,
+            k_79ac8fede4,
+            k_79af456ecb,
+            k_79e18fd35e,
+            k_7a3ca3dfc4,
+            k_7a43830460,
+            k_7a9ed093e7,
+            k_7aaf17349e,
+            k_7b05721c0a,
+            k_7b1f2fa101,
+            k_7b445ea62e,
+            k_7b904ed91b,
+            k_7b95632626,
+            k_7b95682626,
+            k_7bb420dd6d,
+            k_7be0b00775,
+            k_7c210542d9,
+            k_7c3ec68c69,
+            k_7ca1b817e2,
+            k_7ca9e08ac9,
+            k_7ccdf5a79d,
+            k_7ce4917751,
+            k_7d5c5c78df,
+            k_7d6467f524,
+            k_7dfcc0840c,
+            k_7e078bd045,
+            k_7e283c5f21,
+            k_7e348fb72f,
+            k_7f3f344fd7,
+            k_7f61fa587c,
+            k_7f61ff587c,
+            k_7fc7982c12,
+            k_7fe5d64697,
+            k_7ff8797db5,
+            k_8006c4633a,
+            k_80236739c1,
+            k_80236a39c1,
+            k_802e72c835,
+            k_804ecc00c7,
+            k_80fc0cd2f6,
+            k_810ee39709,
+            k_81119547ff,
+            k_8123b5db91,
+            k_81403ef146,
+            k_81b6fe258d,
+            k_81c02d2022,
+            k_81ca590b29,
+            k_82789fed8c,
+            k_828569c760,
+            k_82c20b6609,
+            k_82d5e4439b,
+            k_8300bb2882,
+            k_83506f81d4,
+            k_8351e2b549,
+            k_83707ffca4,
+            k_837080fca4,
+            k_83f8d10961,
+            k_84d08a1f93,
+            k_84de5f7f09,
+            k_851eddf78a,
+            k_8523abbd46,
+            k_853c099607,
+            k_853d5b4aec,
+            k_857cc27552,
+            k_858ebef131,
+            k_859601eb4e,
+            k_859be2ec0d,
+            k_85bfdcbe44,
+            k_861e44ba1c,
+            k_8630392bcb,
+            k_86a89a5fe6,
+            k_86c7a12f64,
+            k_86f1998914,
+            k_8757e41200,
+            k_878fe484a4,
+            k_87aed97a1b,
+            k_87e1409380,
+            k_87fd04ee24,
+            k_881d3966a0,
+            k_888dc32991,
+            k_88a3aa0353,
+            k_89074d614a,
+            k_89235a7faa,
+            k_895dde32d0,
+            k_895de032d0,
+            k_897d704787,
+            k_898c96d999,
+            k_89a294415f,
+            k_89c24fcf36,
+            k_89d4b400d3,
+            k_8a6e3d9d67,
+            k_8a8f44a270,
+            k_8ae9e016d2,
+            k_8b19b9288c,
+            k_8b222fb465,
+            k_8b29212920,
+            k_8b2ac0c64f,
+            k_8b53fbde50,
+            k_8b5afc967b,
+            k_8b6802993f,
+            k_8b7b6aac75,
+            k_8b84ca3749,
+            k_8b974f141b,
+            k_8bab928dde,
+            k_8bb4128d01,
+            k_8bb74908b5,
+            k_8bc05e6513,
+            k_8bed75f546,
+            k_8bed77f546,
+            k_8c5b9ba753,
+            k_8c8bef5d5c,
+            k_8ca4d5c52c,
+            k_8ccb0394bb,
+            k_8cede5ed35,
+            k_8d00711013,
+            k_8d7278ebf1,
+            k_8d731d9637,
+            k_8dc344a247,
+            k_8e32602971,
+            k_8e39935616,
+            k_8ed98d58d1,
+            k_8f3c6e0ed0,
+            k_8f6795804b,
+            k_8f7a73ef6c,
+            k_8f8d6f1dec,
+            k_8f9745ce0f,
+            k_8fd497c83c,
+            k_9005fb0a14,
+            k_903fc018dc,
+            k_90465740d6,
+            k_905fbe56fc,
+            k_90f91682c6,
+            k_91d09d5786,
+            k_91dd8ef60b,
+            k_91f3603fb2,
+            k_92217bf46f,
+            k_92283814c3,
+            k_9231bec79f,
+            k_92477fd39b,
+            k_92a603031a,
+            k_92d27aed7e,
+            k_93139ef60f,
+            k_9419da2cad,
+            k_942bb63d7a,
+            k_9433f83233,
+            k_94ab041843,
+            k_953fbc2cf3,
+            k_95634c961e,
+            k_957f9fc14a,
+            k_9593d014f2,
+            k_95a37fc026,
+            k_95e576871b,
+            k_95ecbd7d47,
+            k_962ea58bbc,
+            k_964c9ee2fc,
+            k_964d5b5373,
+            k_9659f6859d,
+            k_968ecb677c,
+            k_9690daa710,
+            k_96a68e2110,
+            k_96b8a1e3f5,
+            k_96ea36692c,
+            k_9705f33886,
+            k_979f787d58,
+            k_97f721080f,
+            k_97fc831bdd,
+            k_9818687afc,
+            k_983b016365,
+            k_983def52a1,
+            k_985cc255a9,
+            k_9872636af3,
+            k_988c2741ff,
+            k_9897997574,
+            k_98b6c302b0,
+            k_98c59a7999,
+            k_98d94803c5,
+            k_98d989c0e2,
+            k_98fed7a3eb,
+            k_990ef06524,
+            k_99437c20d6,
+            k_995954d18d,
+            k_996b321087,
+            k_996d7499b0,
+            k_9987a80586,
+            k_99990b5a87,
+            k_99990d5a87,
+            k_99cadc2840,
+            k_99ec97d258,
+            k_9a4d9048a0,
+            k_9a64ebc0c6,
+            k_9a64ecc0c6,
+            k_9a8906b97d,
+            k_9aa4ac296b,
+            k_9aa4ae296b,
+            k_9ab8520f23,
+            k_9ace4c129f,
+            k_9aec6d32f6,
+            k_9b711ab3c1,
+            k_9b9edb7f95,
+            k_9bc504699d,
+            k_9bd4818bc0,
+            k_9be8ab0bd1,
+            k_9be8b00bd1,
+            k_9bfc3c9241,
+            k_9c08a841ae,
+            k_9c19005dc7,
+            k_9c39463b39,
+            k_9c488434c3,
+            k_9c58f905ed,
+            k_9c76be3c00,
+            k_9ca30c087c,
+            k_9cd3dd4eb5,
+            k_9ce8fc3a89,
+            k_9cf0653151,
+            k_9d33d20df4,
+            k_9d3b9e45f0,
+            k_9d99ec096f,
+            k_9dab0dc587,
+            k_9db8909fcb,
+            k_9dd4516fff,
+            k_9dea713861,
+            k_9e11fcb009,
+            k_9e1d5b9617,
+            k_9e21af5903,
+            k_9e309349ef,
+            k_9e5987047b,
+            k_9e74d30fb6,
+            k_9eac6acced,
+            k_9ec4e24004,
+            k_9f1484e4fc,
+            k_9f24140770,
+            k_9f3cb70a27,
+            k_9f47abc751,
+            k_9f859a9d34,
+            k_9f952f1ea5,
+            k_9fad883c4e,
+            k_a00a0118fd,
+            k_a063c4720f,
+            k_a0d4f6b835,
+            k_a0f9d7a777,
+            k_a1023df05a,
+            k_a13bc410f7,
+            k_a166f8286c,
+            k_a17d122e3e,
+            k_a1a2671bc7,
+            k_a1a361ee46,
+            k_a1bccd78f7,
+            k_a24bf3d10b,
+            k_a26c1e41aa,
+            k_a2916e6875,
+            k_a29db22f01,
+            k_a2c4646638,
+            k_a2d34a5f2e,
+            k_a2e4f5c225,
+            k_a2f52f790a,
+            k_a2f530790a,
+            k_a30ca48eda,
+            k_a333d7a41a,
+            k_a3863b2950,
+            k_a3973cb55f,
+            k_a3c76b843c,
+            k_a3decc96cb,
+            k_a40ef2a0fd,
+            k_a41874f796,
+            k_a43ccc0e30,
+            k_a443ffa01a,
+            k_a4b5e5727a,
+            k_a4edd08dd0,
+            k_a4f7e83259,
+            k_a53fe315ee,
+            k_a55a52bd5f,
+            k_a58ef0295a,
+            k_a5a236d6ca,
+            k_a5b445ee33,
+            k_a61e9eea18,
+            k_a634d31566,
+            k_a64f3d101b,
+            k_a687c5da40,
+            k_a6a7167507,
+            k_a6e9e3c42c,
+            k_a6e9e8c42c,
+            k_a70e8336c8,
+            k_a721869912,
+            k_a729aab06b,
+            k_a729adb06b,
+            k_a744aac96a,
+            k_a74f8da00c,
+            k_a75efa5cad,
+            k_a7c82f739e,
+            k_a80575a754,
+            k_a873340bdf,
+            k_a8943501d5,
+            k_a8ada6b0d8,
+            k_a8b04078f2,
+            k_a901066a4c,
+            k_a93c2ef151,
+            k_a97a1d3b53,
+            k_a9d2614851,
+            k_a9e037dd4a,
+            k_a9e1a8d848,
+            k_aa0a9b93c9,
+            k_aa3f85393a,
+            k_aaa8d252c1,
+            k_aae2d6b054,
+            k_aafd1586f2,
+            k_ab0b7ce714,
+            k_abbd6e3830,
+            k_abd3129d44,
+            k_abea0571be,
+            k_ac916c491a,
+            k_acc4b8ed38,
+            k_ace5303fb8,
+            k_ad1f9497a3,
+            k_ad37ebea63,
+            k_ad4efac110,
+            k_ad52739ee7,
+            k_ad699f47ac,
+            k_ad80eddc1c,
+            k_ad8558dcf3,
+            k_ad8ef27374,
+            k_ada9c26f93,
+            k_adb6f72965,
+            k_ae6a82fd63,
+            k_ae85771e5c,
+            k_aec4cf2af6,
+            k_aeca1de599,
+            k_af085f8962,
+            k_af4c847cd3,
+            k_afa024c936,
+            k_afef5f4ab1,
+            k_afef644ab1,
+            k_b00bf1957f,
+            k_b0739d02e8,
+            k_b073d63234,
+            k_b08da156f5,
+            k_b092bb32d1,
+            k_b0d8eb8e67,
+            k_b100bb4e40,
+            k_b11acabb2b,
+            k_b1386c8715,
+            k_b15e612035,
+            k_b176117aaa,
+            k_b1773fc354,
+            k_b1f02d2447,
+            k_b1f70a470d,
+            k_b263665c04,
+            k_b28a0f3319,
+            k_b2a0e46813,
+            k_b2aac63787,
+            k_b2e7f52bb4,
+            k_b2ef5fade5,
+            k_b309ba7922,
+            k_b33ab9892d,
+            k_b3839f3313,
+            k_b3cae74719,
+            k_b3cba52fa8,
+            k_b3ce18034c,
+            k_b4b294720a,
+            k_b4bebdb82c,
+            k_b4f3f10018,
+            k_b50c04fa22,
+            k_b511713d55,
+            k_b518ee9099,
+            k_b5aded71d3,
+            k_b5baa37b93,
+            k_b5e26e4b4e,
+            k_b6018118e2,
+            k_b650525ad5,
+            k_b659068b42,
+            k_b6590b8b42,
+            k_b674fa2d97,
+            k_b68bbf4b8b,
+            k_b696df116d,
+            k_b6a476c0e1,
+            k_b6b6462ce1,
+            k_b715e98d70,
+            k_b7b34a65ca,
+            k_b82f97846f,
+            k_b86fcd1b85,
+            k_b8771838a4,
+            k_b8a2c31b04,
+            k_b904e7353e,
+            k_b922ae2bea,
+            k_b9a1838d01,
+            k_b9f6876817,
+            k_ba2b367b01,
+            k_ba819e143d,
+            k_baa6827e83,
+            k_bac2e540df,
+            k_baf4a1699f,
+            k_bb99e7c4be,
+            k_bc033655d8,
+            k_bc06b311ea,
+            k_bc83585cd5,
+            k_bc9f1ac1a3,
+            k_bcb61164e0,
+            k_bcf9b8f7f0,
+            k_bd270804e8,
+            k_bd270904e8,
+            k_bd49000970,
+            k_bd5d21a47b,
+            k_bd8fe25509,
+            k_bd94be1673,
+            k_bda112fc3b,
+            k_bdba4fde0d,
+            k_bdd0c799d9,
+            k_be0e3964c4,
+            k_bec9be8ff2,
+            k_beca85d967,
+            k_becea5c984,
+            k_bee18d3aa3,
+            k_bf2bb84bdb,
+            k_bf539be299,
+            k_bf6e2368cd,
+            k_bf6e2468cd,
+            k_bf6f5e0e10,
+            k_bf792869d7,
+            k_bf7f4b979a,
+            k_bf7f4d979a,
+            k_bf887e5576,
+            k_bf96c186c7,
+            k_bf9f74fa1d,
+            k_bfdd0057eb,
+            k_bfe710bc87,
+            k_bfe7d9b98b,
+            k_bfe8b02515,
+            k_bfe8b22515,
+            k_c00d7fa1d2,
+            k_c02b992ad2,
+            k_c030113653,
+            k_c08a727705,
+            k_c0957c63aa,
+            k_c0958163aa,
+            k_c09c13d2f9,
+            k_c0c6294a3b,
+            k_c0f7b819ae,
+            k_c122933a2a,
+            k_c130b6fd2d,
+            k_c157257ba1,
+            k_c197995734,
+            k_c1be1e3a4f,
+            k_c21836681c,
+            k_c2a9491ce2,
+            k_c2ad3bb627,
+            k_c30d96166f,
+            k_c333de4ca4,
+            k_c33bf75098,
+            k_c387419dc6,
+            k_c3ab444c57,
+            k_c42ebe1216,
+            k_c42f4d2f60,
+            k_c46c9230f8,
+            k_c4724de78c,
+            k_c4f17aa050,
+            k_c4f9586fb4,
+            k_c597f45318,
+            k_c5deeafe85,
+            k_c6575eb9e6,
+            k_c69049e39d,
+            k_c6af20dff6,
+            k_c6b0ca882d,
+            k_c6c25611f1,
+            k_c70cef6a04,
+            k_c78d691766,
+            k_c78e26e9d1,
+            k_c7b8a03f1c,
+            k_c7e548ee26,
+            k_c839033159,
+            k_c86c5e94e4,
+            k_c8c75b929b,
+            k_c8e055d6c3,
+            k_c8ecda6b58,
+            k_c91b288f85,
+            k_c9269cab93,
+            k_c92a4ba45c,
+            k_c92dd8950d,
+            k_c94799ad38,
+            k_c977c8052f,
+            k_c981b1acdf,
+            k_c9f451044a,
+            k_ca1de9a485,
+            k_caff84921a,
+            k_cb2498d717,
+            k_cb733d7d20,
+            k_cb9b4496ad,
+            k_cbcdbbdbb5,
+            k_cbe134c271,
+            k_cbf2d4d4b0,
+            k_cc093b4c23,
+            k_cc1c3af362,
+            k_cc5a7416c1,
+            k_cc6b2f2a40,
+            k_ccaff4664f,
+            k_ccb8e47740,
+            k_ccd3d96822,
+            k_ccde28fc03,
+            k_cce612c41f,
+            k_ccf1bcf26a,
+            k_cd1a253356,
+            k_cd4fcb98d1,
+            k_cdabd7030d,
+            k_cddafacb85,
+            k_cdf0796049,
+            k_ce14e2a217,
+            k_cec22c9b76,
+            k_cee3c361fb,
+            k_cf28f59bf6,
+            k_cf5ce8824f,
+            k_cfa2dd89f9,
+            k_cfd03aa9f9,
+            k_d02fbefa6a,
+            k_d060d11d1b,
+            k_d08fde8d66,
+            k_d09bc99521,
+            k_d0a54f25ea,
+            k_d0e18bd309,
+            k_d0ff7c2d43,
+            k_d163bf99ba,
+            k_d1701626a0,
+            k_d1afda863d,
+            k_d1bccc7896,
+            k_d1ce58505a,
+            k_d1d162431a,
+            k_d1e0cc1510,
+            k_d208c2285c,
+            k_d20d2649fa,
+            k_d22e8b421e,
+            k_d26fec50c7,
+            k_d27ffe897c,
+            k_d2cfab1501,
+            k_d326901b72,
+            k_d32e8a0faf,
+            k_d33e9218b1,
+            k_d33ffddd14,
+            k_d346a58d4e,
+            k_d37ec8e049,
+            k_d38371205f,
+            k_d388bfedf5,
+            k_d3fd621ad5,
+            k_d42edbab12,
+            k_d441080b5d,
+            k_d4cd05e68b,
+            k_d4e9d0d5ba,
+            k_d5439108b3,
+            k_d579f5abd4,
+            k_d58e539953,
+            k_d594d0f521,
+            k_d610ea13f6,
+            k_d61bf0a419,
+            k_d679fb499b,
+            k_d6babc0865,
+            k_d6cd0f5195,
+            k_d6d75c777e,
+            k_d6e67b828b,
+            k_d6f3a37cfe,
+            k_d6f6116646,
+            k_d7aee0bfb2,
+            k_d7cfafd176,
+            k_d7df7353a9,
+            k_d7df7653a9,
+            k_d7fdb97abd,
+            k_d80845bf63,
+            k_d821540df5,
+            k_d8321e47fb,
+            k_d897efa7d7,
+            k_d8d1ddaf3c,
+            k_d8e1181116,
+            k_d90c0149f2,
+            k_d916f1b26c,
+            k_d91bcf94ed,
+            k_d91c055de6,
+            k_d96943e13d,
+            k_d977a7d022,
+            k_d9881b7c82,
+            k_d99be8af0d,
+            k_d9b541a5e7,
+            k_d9cbefbb11,
+            k_da2196dc10,
+            k_da2264d9f3,
+            k_da40cb7ed8,
+            k_da5fdf36eb,
+            k_db2075f090,
+            k_db7bd9c87a,
+            k_dbb1d2ec96,
+            k_dbcc46127b,
+            k_dbde829ef6,
+            k_dc4f74b821,
+            k_dc5ca4e892,
+            k_dc62cc4f94,
+            k_dc62cd4f94,
+            k_dc8f9ac65b,
+            k_dc9e21ad06,
+            k_dcad219a33,
+            k_dcd885b2cc,
+            k_dce35659e7,
+            k_dcf30f1f3f,
+            k_dd41010899,
+            k_dd6935b102,
+            k_dd80085506,
+            k_de287a2da9,
+            k_de287b2da9,
+            k_de6dc5f07f,
+            k_deb73568ea,
+            k_df00469345,
+            k_df04ddfc17,
+            k_df33aee215,
+            k_df49d426b2,
+            k_df89004ad8,
+            k_dfa22d0317,
+            k_dfc2a9763e,
+            k_dfd0bf8037,
+            k_e007a9ecb0,
+            k_e008fdf413,
+            k_e03f18bdfc,
+            k_e042b521ae,
+            k_e0f09dceb3,
+            k_e12107b272,
+            k_e140668402,
+            k_e1763dca8a,
+            k_e18119ceb1,
+            k_e1ba490ce6,
+            k_e1bf62cdb8,
+            k_e1c42cc68b,
+            k_e245a5f39c,
+            k_e2b3ebd192,
+            k_e2b688e85f,
+            k_e30b491bf9,
+            k_e30b800850,
+            k_e339e0baa8,
+            k_e339e1baa8,
+            k_e3b25b00cd,
+            k_e3d160843c,
+            k_e3d163843c,
+            k_e3ec7d3052,
+            k_e4c7ca6ad2,
+            k_e4c94ebb4b,
+            k_e4d107f69f,
+            k_e4e5e81431,
+            k_e52fa1735f,
+            k_e545703fc9,
+            k_e569ae6098,
+            k_e56fa9a832,
+            k_e5ac9ee2c2,
+            k_e5b6f3d004,
+            k_e5eb0af87c,
+            k_e5f2d1dc06,
+            k_e5f978e7fe,
+            k_e6318cdd23,
+            k_e639e5f962,
+            k_e6512698e3,
+            k_e6de8be0db,
+            k_e748e630f6,
+            k_e76073d029,
+            k_e7693647bf,
+            k_e798f48d2f,
+            k_e7ac724962,
+            k_e7e519eb90,
+            k_e833783f98,
+            k_e88883a2e9,
+            k_e896a7642f,
+            k_e8a2c99612,
+            k_e8a4b9032e,
+            k_e8c3e0b50c,
+            k_e8ca68fb11,
+            k_e908cd9e53,
+            k_e94c250a2a,
+            k_e9566836fa,
+            k_e968289a2f,
+            k_e96a82db37,
+            k_e96dc43e5e,
+            k_e9a7b265ed,
+            k_e9ee60aac2,
+            k_ea2626b44b,
+            k_ea32e1e4be,
+            k_ea3afa1999,
+            k_ea558e4dfc,
+            k_ea991776f0,
+            k_ea9f71c303,
+            k_eab03e89c5,
+            k_eab03f89c5,
+            k_eac0a45ebe,
+            k_eacd1c3d63,
+            k_eadc92f916,
+            k_eb267aa945,
+            k_eb4308d7f8,
+            k_eb87c65a0e,
+            k_eba127038e,
+            k_ebbe50a748,
+            k_ec1f0fcb94,
+            k_ec3b1cb028,
+            k_ec57a4f33a,
+            k_ecbdc7b6e4,
+            k_ecc1ab44e5,
+            k_ecdcb3104f,
+            k_ece7255e59,
+            k_ed0b0acfbb,
+            k_ed3426c91d,
+            k_eda7437210,
+            k_edb0b3ed38,
+            k_edcb669eb0,
+            k_ee4468edee,
+            k_ee5f802e8b,
+            k_ee9552a6ff,
+            k_ee9d630894,
+            k_eeb39407cd,
+            k_eecb5e70a6,
+            k_ef0be79151,
+            k_ef1f730513,
+            k_ef3ab7602c,
+            k_ef5c22eb42,
+            k_ef96fb666f,
+            k_efa2179afd,
+            k_f01a36cbc1,
+            k_f02a966a14,
+            k_f03dab91cc,
+            k_f0bee3de3a,
+            k_f0d2b85be1,
+            k_f0ec9c1c57,
+            k_f13360288e,
+            k_f165a60a86,
+            k_f17eb435c7,
+            k_f21c74fcf0,
+            k_f231403246,
+            k_f236322435,
+            k_f24dc91bbd,
+            k_f256e709e3,
+            k_f282239c78,
+            k_f2a089085f,
+            k_f2db654d27,
+            k_f2db674d27,
+            k_f303d83e3a,
+            k_f31cc62518,
+            k_f33ed495dd,
+            k_f38aff52f4,
+            k_f398b60651,
+            k_f3e4fdd06e,
+            k_f3fdd01bad,
+            k_f41070ea3a,
+            k_f432adbce5,
+            k_f436c67dbf,
+            k_f452d84cc4,
+            k_f45f27a751,
+            k_f498e2a229,
+            k_f4c56890ab,
+            k_f51080af73,
+            k_f522284fd5,
+            k_f540d43c6b,
+            k_f5d6505247,
+            k_f62689ee55,
+            k_f6268eee55,
+            k_f6268fee55,
+            k_f75c08eecb,
+            k_f76304e467,
+            k_f784cfb1a4,
+            k_f7aeb1761d,
+            k_f7c61e6674,
+            k_f88c00d833,
+            k_f8d5ef8a2f,
+            k_f92ba4686b,
+            k_f9b7feb03a,
+            k_f9c5f00009,
+            k_f9d9faa03c,
+            k_fa251d9597,
+            k_fa2e552ae6,
+            k_fa7ef6d995,
+            k_fa8c33ea3d,
+            k_fa8f7d0fc3,
+            k_faa54098a7,
+            k_fad723d1df,
+            k_fae73d8fc1,
+            k_fb03f3b7f6,
+            k_fb382914e8,
+            k_fb5452319e,
+            k_fb84dd09cd,
+            k_fbb3d2a243,
+            k_fbbb33e5cd,
+            k_fbef89d92a,
+            k_fbf8295193,
+            k_fc3c915370,
+            k_fc3e4f9449,
+            k_fc4626924c,
+            k_fc605fe0f6,
+            k_fcb1caf873,
+            k_fcb7f5754f,
+            k_fcb9820b76,
+            k_fcc6c6df93,
+            k_fd479e3893,
+            k_fd546d821d,
+            k_fdc52e4e6e,
+            k_fdc53046ce,
+            k_fddf88ba2f,
+            k_fde4ca4846,
+            k_fe096b3b19,
+            k_fe1b843120,
+            k_fe4fec3b59,
+            k_fe52e33fb0,
+            k_fe79e80022,
+            k_fe82a712f0,
+            k_fec6b508cc,
+            k_ff166ff813,
+            k_ffbbc24c7c,
+            k_ffcab258b7,
+            k_ffe1d8379f,
         }
     }
 }
@@ -2789,7 +7684,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 391 per call (172 hoisted to `Prepared::new`; 2776 in the expression trees before elimination).
+///Total ops: 373 per call (226 hoisted to `Prepared::new`; 2776 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -2808,362 +7703,340 @@ pub fn dynamics<T: Real>(
     let sliding = u[1];
     let contact_a = u[2];
     let contact_d = u[3];
+    let t_30d41d5008 = pre.k_b2aac63787 * xi2;
+    let t_0334b45875 = pre.k_98b6c302b0 + t_30d41d5008;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_6625bcbd0c = pre.rocket_mass * t_8693a5ec29;
-    let t_f7bd5706cb = pre.h_eaf8259476 * xi3;
-    let t_ea3c116944 = t_609dea5a76 * t_f7bd5706cb;
-    let t_b384f27cb1 = t_6625bcbd0c + t_ea3c116944;
-    let t_5a225864c5 = pre.h_9b7470c96f * t_609dea5a76;
-    let t_8c49eb8eae = xi2 * xi3;
-    let t_e03d51997f = t_5a225864c5 * t_8c49eb8eae;
-    let t_3883b8f035 = t_e03d51997f - t_b384f27cb1;
-    let t_ea227748b9 = t_3883b8f035 * xi2;
-    let t_8f693eb77e = pre.h_6b11421df4 + t_ea227748b9;
-    let t_4909e15445 = (-t_8693a5ec29) * t_f7bd5706cb;
-    let t_947f7d44b5 = pre.rocket_mass * t_609dea5a76;
-    let t_4e7d8381de = pre.h_9b7470c96f * t_8693a5ec29;
-    let t_dba7be6776 = T::c(2.0) * t_4e7d8381de * t_8c49eb8eae;
-    let t_f7ba79086d = t_4909e15445 + t_947f7d44b5 + t_dba7be6776;
-    let t_0c559a5d64 = pre.h_eaf8259476 * (-t_8693a5ec29);
-    let t_977f17205a = t_4e7d8381de * xi2;
-    let t_0fd782f39f = t_0c559a5d64 + t_977f17205a;
-    let t_32bb642c4f = t_0fd782f39f * xi2;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_145f9a200f = pre.h_379e973181 * t_f3340962e1;
-    let t_0d13768de9 = pre.h_05d64175ff * xi2;
-    let t_ea4b89c59f = t_0d13768de9 * t_f3340962e1;
-    let t_e946c23358 = t_145f9a200f + t_ea4b89c59f;
-    let t_bc8a5873b5 = t_e946c23358 * xi2;
-    let t_0382c94c03 = pre.h_b72df08c1d * t_8693a5ec29;
-    let t_254f802def = pre.h_bcc8492336 * t_609dea5a76;
-    let t_ed6acef77b = t_0382c94c03 + t_254f802def;
-    let t_6984a6505d = T::c(2.0) * t_ed6acef77b;
-    let t_e6b53d68cd = pre.h_540112d6d4 * xi3;
-    let t_644bc23467 = t_6984a6505d + t_e6b53d68cd;
-    let t_f1434729e5 = t_644bc23467 * xi3;
-    let t_c67a6f375b = pre.rocket_mass + t_bc8a5873b5 + t_f1434729e5;
-    let t_00b45eaa04 = t_c67a6f375b * xi2;
-    let t_2d47f065fb = pre.h_30681fcf3b * t_8693a5ec29;
-    let t_4510286e63 = pre.h_4cf4058622 * t_8693a5ec29;
-    let t_b12f03c204 = pre.h_4cecf98622 * t_609dea5a76;
-    let t_a6c7f6f5e2 = t_4510286e63 + t_b12f03c204;
-    let t_e7525ce9fd = t_a6c7f6f5e2 * xi3;
-    let t_ce3978bc97 = t_2d47f065fb + t_e7525ce9fd;
-    let t_0d33dcea9b = T::c(-2.0) * t_ce3978bc97;
-    let t_334396b583 = T::c(2.0) * t_609dea5a76;
-    let t_6a6cdb9d42 = pre.h_fc69cb6b99 * t_334396b583;
-    let t_6e81108280 = t_00b45eaa04 + t_0d33dcea9b + t_6a6cdb9d42;
-    let t_c21c714223 = t_6e81108280 * xi2;
-    let t_d0f63c01a7 = pre.h_2c05ffdd02 + t_c21c714223;
-    let t_0b2a562a25 = pre.h_30681fcf3b * t_609dea5a76;
-    let t_019fcf70db = pre.h_4cecf98622 * (-t_8693a5ec29);
-    let t_9d58577ba9 = pre.h_4cf4058622 * t_609dea5a76;
-    let t_766be9969c = t_019fcf70db + t_9d58577ba9;
-    let t_1035e06e1a = t_766be9969c * xi3;
-    let t_8ab48e43f2 = pre.h_fc69cb6b99 * t_8693a5ec29;
-    let t_d384458efa = pre.h_bcc8492336 * t_8693a5ec29;
-    let t_9f611e685d = T::c(2.0) * t_d384458efa;
-    let t_1759ede65e = pre.h_b72df08c1d * t_609dea5a76;
-    let t_d8ddb286dc = T::c(-2.0) * t_1759ede65e;
-    let t_ddcc41b282 = t_9f611e685d + t_d8ddb286dc;
-    let t_9ed8ac9582 = t_ddcc41b282 * xi3;
-    let t_c1cf20ff10 = pre.h_234a43fba8 * t_8c49eb8eae;
-    let t_eddc3e3bec = t_9ed8ac9582 + t_c1cf20ff10;
-    let t_b3b99466ac = t_eddc3e3bec * xi2;
-    let t_7be58c4644 = t_0b2a562a25 + t_1035e06e1a + t_8ab48e43f2 + t_b3b99466ac;
-    let t_3817e862c5 = pre.h_9b7470c96f * xi2;
-    let t_e6230f1968 = t_1759ede65e + t_3817e862c5;
-    let t_ce04c1e4e9 = pre.h_eaf8259476 + t_d384458efa - t_e6230f1968;
-    let t_244dc614cf = t_ce04c1e4e9 * xi2;
-    let t_9aaab2b8be = t_244dc614cf + t_766be9969c;
-    let t_64fdad0ca1 = t_9aaab2b8be * xi2;
-    let t_033c351fdd = pre.h_540112d6d4 * t_f3340962e1;
-    let t_4c00c06c8e = pre.h_c8dd28b4b5 * t_f3340962e1;
-    let t_6809392504 = T::c(4.0) * t_ea4b89c59f;
-    let t_9b45eef65d = t_4c00c06c8e + t_6809392504;
-    let t_e35b39d87b = t_9b45eef65d * xi2;
-    let t_fffd640658 = pre.rocket_mass + t_033c351fdd + t_e35b39d87b;
-    let t_6224c46ee0 = t_0d13768de9 * xi3;
-    let t_1ff2b0118a = T::c(2.0) * t_6224c46ee0;
-    let t_f6a64ec79d = pre.h_253982a8f0 * xi3;
-    let t_b3ac97ad6f = t_1ff2b0118a + t_f6a64ec79d;
-    let t_05f2731f8b = t_b3ac97ad6f * xi2;
-    let t_8da4b388c4 = t_05f2731f8b + t_e6b53d68cd;
-    let t_6dea38dc28 = t_8da4b388c4 * xi2;
-    let t_49ab612a26 = pre.h_379e973181 + t_0d13768de9;
-    let t_b5ecc965d0 = t_49ab612a26 * xi2;
-    let t_35561d61c8 = pre.h_540112d6d4 + t_b5ecc965d0;
+    let t_145254724e = t_609dea5a76 * xi2;
+    let t_56a22b4bd0 = t_0334b45875 * t_145254724e * xi3;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_764cd17d3a = pre.k_cee3c361fb * t_99b46e71ca;
+    let t_ea4f31a152 = pre.k_672b28d3ba + t_56a22b4bd0 + t_764cd17d3a;
+    let t_069c59847b = pre.k_f784cfb1a4 * t_609dea5a76;
+    let t_61ab797470 = pre.k_18d9b34e8f * xi2;
+    let t_7982ee39be = pre.k_9f24140770 + t_61ab797470;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_1ebb2b65e5 = t_7982ee39be * t_99b81271ca;
+    let t_7989c806a8 = t_069c59847b + t_1ebb2b65e5;
+    let t_b5eb16a657 = pre.k_a8943501d5 * xi2;
+    let t_2e6371f051 = pre.k_5cab36f54c + t_b5eb16a657;
+    let t_44532eecb0 = t_2e6371f051 * t_99b46e71ca;
+    let t_146823112f = pre.k_10f0915e61 * t_145254724e;
     let t_8c4cff8eae = xi2 * xi2;
-    let t_368313da8a = t_35561d61c8 * t_8c4cff8eae;
-    let t_f243e8fe2b = pre.h_5245b9a6ee + t_368313da8a;
-    let t_642cba4a1e = t_609dea5a76 * thrust;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_cca21a7952 = pre.h_eaf8259476 * t_415fbae1ff;
-    let t_69e7b06c18 = t_334396b583 * t_cca21a7952;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_b75f5157f8 = T::c(-2.0) * t_cf5445d804;
-    let t_b06081e8bc = t_4e7d8381de * t_b75f5157f8;
-    let t_4140d088ad = t_69e7b06c18 + t_b06081e8bc;
-    let t_8063324dc5 = t_4140d088ad * xi3;
-    let t_4ee86342dd = dxi1 * pre.rocket_mass;
-    let t_23ae1a48de = T::c(2.0) * dxi3;
-    let t_d069d41bf8 = pre.h_eaf8259476 * t_23ae1a48de;
-    let t_c38ce1ef15 = t_4ee86342dd + t_d069d41bf8;
-    let t_ef2563307d = dxi1 * t_c38ce1ef15;
-    let t_0cd4bfcc7c = t_609dea5a76 * t_ef2563307d;
-    let t_1b2bda8dc3 = T::c(-4.0) * t_415fbae1ff * t_5a225864c5;
+    let t_2959866427 = pre.k_82789fed8c * t_8c4cff8eae;
+    let t_dabddab395 = pre.k_a41874f796 * xi2;
+    let t_ef5e47b2a1 = pre.k_5895e74dad + t_dabddab395;
+    let t_1a5880756d = t_99b46e71ca * t_ef5e47b2a1;
+    let t_ad19542e2f = pre.k_0cb46b2a72 * xi2;
+    let t_9e5af691d9 = pre.k_6b488f41ad + t_ad19542e2f;
+    let t_2e2e45acc9 = t_145254724e * t_9e5af691d9;
+    let t_05c455170e = t_8c4cff8eae * xi3;
+    let t_564703cbdd = pre.k_aafd1586f2 * xi2;
+    let t_6005a41750 = pre.k_e5ac9ee2c2 + t_564703cbdd;
+    let t_7229a22a89 = t_6005a41750 * xi2;
+    let t_67b52f52d4 = pre.k_298f0e6946 + t_7229a22a89;
+    let t_dbbec7170d = t_05c455170e * t_67b52f52d4;
+    let t_bc2ecf30eb = t_1a5880756d + t_2e2e45acc9 + t_dbbec7170d;
+    let t_73989fb311 = t_bc2ecf30eb * xi3;
+    let t_d71fbd8180 = pre.k_d977a7d022 * t_99b46e71ca;
+    let t_336ec64f68 = pre.k_e4c7ca6ad2 + t_146823112f + t_2959866427 + t_73989fb311
+        + t_d71fbd8180;
+    let t_fedb9b4b21 = pre.k_fe1b843120 * xi2;
+    let t_2b2e880df0 = pre.k_d4cd05e68b + t_fedb9b4b21;
+    let t_0e18cddf72 = t_2b2e880df0 * t_8693a5ec29;
+    let t_d366d29cc1 = pre.k_d08fde8d66 * xi2;
+    let t_04d20d5c56 = pre.k_4afffd3a7f + t_d366d29cc1;
+    let t_76710428bc = t_04d20d5c56 * t_609dea5a76;
+    let t_ac18b0bd24 = pre.k_268326b5a6 * t_8c4cff8eae;
+    let t_e16b7b99c6 = t_0e18cddf72 + t_76710428bc + t_ac18b0bd24;
+    let t_13d2babb1b = t_e16b7b99c6 * xi3;
+    let t_df81bf2a87 = pre.k_c00d7fa1d2 * t_609dea5a76;
+    let t_f785e8a426 = pre.k_acc4b8ed38 * t_8693a5ec29;
+    let t_4f2de6712c = t_13d2babb1b + t_df81bf2a87 + t_f785e8a426;
+    let t_25febfe9e9 = pre.k_de287a2da9 * xi2;
+    let t_a803f72ee7 = pre.k_de287b2da9 + t_25febfe9e9;
+    let t_67d9da8b74 = t_8c4cff8eae * t_a803f72ee7;
+    let t_f062a502c3 = pre.k_f7aeb1761d * xi2;
+    let t_7bfbb63ec6 = pre.k_3f9a3968e9 + t_f062a502c3;
+    let t_6f34b3e4ee = t_145254724e * t_7bfbb63ec6;
+    let t_05d7ee9990 = pre.k_988c2741ff * xi2;
+    let t_b1ef726ed1 = pre.k_0dc5d9b788 + t_05d7ee9990;
+    let t_abd9884604 = t_99b46e71ca * t_b1ef726ed1;
+    let t_de9bd36880 = t_67d9da8b74 + t_6f34b3e4ee + t_abd9884604;
+    let t_cbf57a8275 = pre.k_a61e9eea18 * xi2;
+    let t_5bd677d239 = pre.k_a333d7a41a + t_cbf57a8275;
+    let t_bab7e2618c = t_5bd677d239 * xi2;
+    let t_6e82f07dd0 = pre.k_c46c9230f8 + t_bab7e2618c;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_cba733315f = t_6e82f07dd0 * t_f3340962e1;
+    let t_ad39c5be95 = pre.k_c387419dc6 + t_cba733315f;
+    let t_180d46f191 = pre.k_e1ba490ce6 * xi2;
+    let t_637bee7d37 = pre.k_6355e2e17f + t_180d46f191;
+    let t_6642d9d425 = t_637bee7d37 * xi2;
+    let t_00f881f6f2 = pre.k_828569c760 + t_6642d9d425;
+    let t_fe9962d7bb = t_00f881f6f2 * xi2 * xi3;
+    let t_a6685478c3 = pre.k_6be17b30d8 * xi2;
+    let t_ca5f9e3bf2 = pre.k_6be17c30d8 + t_a6685478c3;
+    let t_9d65441cde = t_ca5f9e3bf2 * xi2;
+    let t_867b6de836 = pre.k_6be17d30d8 + t_9d65441cde;
+    let t_5cd53ba692 = t_867b6de836 * t_8c4cff8eae;
+    let t_7f5230feb1 = pre.k_e008fdf413 + t_5cd53ba692;
+    let t_7cd4ee4adf = contact_a * pre.k_16257770e1;
+    let t_7e97a58e00 = contact_d * pre.k_16257c70e1;
+    let t_34662d6014 = t_7cd4ee4adf + t_7e97a58e00;
+    let t_73f5d79a6a = t_34662d6014 * xi0;
+    let t_bf94203fd8 = t_609dea5a76 * t_8693a5ec29;
+    let t_7d493f6260 = pre.k_bdd0c799d9 * sliding * t_bf94203fd8;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_bb7e3759ba = t_0c559a5d64 * t_4169bae1ff;
-    let t_78c9b9d37f = t_1b2bda8dc3 + t_bb7e3759ba;
-    let t_10c17ba520 = t_78c9b9d37f * xi3;
-    let t_cf50e1d804 = dxi2 * dxi3;
-    let t_3c30741517 = T::c(-4.0) * t_cf50e1d804;
-    let t_7ccb260a5c = t_3c30741517 * t_4e7d8381de;
-    let t_32de912aae = t_4169bae1ff * xi3;
-    let t_140b33b7eb = t_32de912aae * t_4e7d8381de;
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_b7a84af54f = T::c(-2.0) * t_4162dee1ff;
-    let t_eafc49fac1 = t_5a225864c5 * t_b7a84af54f;
-    let t_af845a5416 = t_140b33b7eb + t_eafc49fac1;
-    let t_8f67b33d77 = t_af845a5416 * xi2;
-    let t_7b534a8375 = t_0cd4bfcc7c + t_10c17ba520 + t_7ccb260a5c + t_8f67b33d77;
-    let t_8713ec7636 = t_7b534a8375 * xi2;
-    let t_95193cabf2 = contact_a * pre.h_726d2c27d8;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_18df36f278 = t_95193cabf2 + t_b63e0a7361;
-    let t_9325004ce9 = t_18df36f278 * xi1;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_0a7777e66d = t_de9a2b62cd * xi0;
-    let t_8911807cf3 = pre.h_1220e4cc29 + t_0a7777e66d;
-    let t_2223e05146 = pre.h_eaf8259476 * t_cf50e1d804;
-    let t_a461b074bd = pre.rocket_mass * t_415fbae1ff;
-    let t_7516a1e8e7 = t_2223e05146 + t_a461b074bd;
-    let t_27452c2d8e = T::c(2.0) * t_7516a1e8e7;
-    let t_db3dd289ea = sliding * t_609dea5a76;
-    let t_de0e5a20d4 = pre.h_e440db9e8a * (-t_db3dd289ea);
-    let t_58522780ed = t_27452c2d8e + t_de0e5a20d4;
-    let t_f64c4ff9ee = t_58522780ed * t_8693a5ec29;
-    let t_3d510c2046 = t_642cba4a1e + t_8063324dc5 + t_8713ec7636 + t_9325004ce9
-        + t_f64c4ff9ee - t_8911807cf3;
-    let t_278c6db0d9 = pre.h_dc276c5dce * t_cf5445d804;
-    let t_6197f93673 = T::c(-4.0) * dxi2;
-    let t_21144cbe2d = pre.h_bcc8492336 * t_6197f93673;
-    let t_437a7ef08f = dxi1 * pre.h_4cf4058622;
-    let t_53fdd56c87 = t_21144cbe2d + t_437a7ef08f;
-    let t_8f13947e51 = dxi1 * t_53fdd56c87;
-    let t_d401f81af8 = pre.h_854bd799af + t_8f13947e51;
-    let t_57ce93a9d4 = t_609dea5a76 * t_d401f81af8;
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_359cc346a6 = pre.h_06176c3fc3 * t_3db86a19e1;
-    let t_5f8ad047a8 = pre.h_2d77c66734 * t_609dea5a76;
-    let t_646217a345 = pre.h_2c61410569 * t_415fbae1ff;
-    let t_baead309f0 = t_359cc346a6 + t_5f8ad047a8 + t_646217a345;
-    let t_77408f1c4d = t_baead309f0 * xi3;
-    let t_bac534db54 = pre.h_cf0805360c * thrust;
-    let t_07176841f1 = dxi1 * pre.h_7a637cb9ec;
-    let t_228b8ec301 = pre.h_b72df08c1d * t_6197f93673;
-    let t_5ea433e09a = t_07176841f1 + t_228b8ec301;
-    let t_067fb35bd8 = dxi1 * t_5ea433e09a;
+    let t_32db2d2aae = t_4169bae1ff * xi2;
+    let t_0eec29078e = pre.k_3ffbdbf94c * t_32db2d2aae;
+    let t_246e62f90c = t_0eec29078e + thrust;
+    let t_a1944ee808 = t_246e62f90c * t_609dea5a76;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_ab184d5472 = pre.k_fdc53046ce * t_415fbae1ff * t_8693a5ec29;
+    let t_21f189fb30 = contact_d * pre.k_b659068b42;
+    let t_7324ee68fd = contact_a * pre.k_b6590b8b42;
+    let t_a8ca1cb9a5 = t_21f189fb30 + t_7324ee68fd;
+    let t_ebcba9fc09 = t_a8ca1cb9a5 * xi1;
+    let t_966728bed2 = pre.k_b3839f3313 * xi2;
+    let t_7e75c348a8 = pre.k_7150204f5b + t_966728bed2;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_80c94b25cc = t_609dea5a76 * t_7e75c348a8 * t_fdd0c76e0f;
+    let t_b05d8e61da = pre.k_5eb92a95f3 * xi2;
+    let t_7c397a8349 = pre.k_73d453e6c5 + t_b05d8e61da;
+    let t_b0b490a000 = dxi2 * t_7c397a8349 * t_8693a5ec29;
+    let t_01b11b2934 = t_80c94b25cc + t_b0b490a000;
+    let t_efc2abab91 = dxi3 * t_01b11b2934;
+    let t_11bd4b7a25 = pre.k_eb267aa945 * xi2;
+    let t_c763fab527 = pre.k_5884841bc0 + t_11bd4b7a25;
+    let t_3067903601 = t_415fbae1ff * t_609dea5a76 * t_c763fab527;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_6d039d523e = pre.k_e96a82db37 * t_cf5445d804;
+    let t_fafd976626 = pre.k_81c02d2022 * xi2;
+    let t_7a0fd865c7 = pre.k_71089e8def + t_fafd976626;
+    let t_a1b6f65086 = t_32db2d2aae * t_7a0fd865c7;
+    let t_b4b42cc835 = t_6d039d523e + t_a1b6f65086;
+    let t_573d37cf7a = t_8693a5ec29 * t_b4b42cc835;
+    let t_351d7c5bcc = t_3067903601 + t_573d37cf7a;
+    let t_f03cc946df = t_351d7c5bcc * xi3;
+    let t_2c9bb65821 = pre.k_fbef89d92a + t_73f5d79a6a + t_7d493f6260 + t_a1944ee808
+        + t_ab184d5472 + t_ebcba9fc09 + t_efc2abab91 + t_f03cc946df;
+    let t_b83047eafd = contact_a * pre.k_9be8ab0bd1;
+    let t_e1b2fdb1f2 = contact_d * pre.k_9be8b00bd1;
+    let t_09bca30506 = t_b83047eafd + t_e1b2fdb1f2;
+    let t_0e273f911e = t_09bca30506 * xi0;
+    let t_3582fe6074 = dxi2 * t_fdd0c76e0f;
+    let t_1745bf1a57 = pre.k_6ab423dceb * t_3582fe6074;
+    let t_93c5d76bb0 = pre.k_6e20c9869a * thrust;
+    let t_a35b925703 = pre.k_19ec1b4775 * xi2;
+    let t_8ebed2c994 = pre.k_8ca4d5c52c * t_fdd0c76e0f;
+    let t_c9e3359e53 = dxi2 * pre.k_1c9f112294;
+    let t_9970b92cf8 = t_8ebed2c994 + t_c9e3359e53;
+    let t_ee12f51c6e = dxi1 * t_9970b92cf8;
+    let t_5b9c3cf927 = t_93c5d76bb0 + t_a35b925703 + t_ee12f51c6e;
+    let t_35882a1b8a = t_5b9c3cf927 * t_8693a5ec29;
+    let t_cf80233b6b = pre.k_54f50a20e2 * xi2;
+    let t_92d4f278db = pre.k_67588eb3b0 + t_cf80233b6b;
+    let t_b20182c2ec = t_92d4f278db * xi2;
+    let t_d3767feecb = pre.k_53238b67a9 + t_b20182c2ec;
+    let t_5bba058d7d = dxi1 * t_05c455170e * t_d3767feecb;
+    let t_16ec8f6332 = dxi2 * xi2;
+    let t_228959bf1a = pre.k_f432adbce5 * xi2;
+    let t_63d468acec = pre.k_fdc52e4e6e + t_228959bf1a;
+    let t_6d269ccc0d = t_16ec8f6332 * t_63d468acec;
+    let t_9e567cf521 = pre.k_859be2ec0d * xi2;
+    let t_a93c214ff9 = pre.k_a1a2671bc7 + t_9e567cf521;
+    let t_12220ceef3 = dxi2 * t_a93c214ff9;
+    let t_9e99a10de2 = pre.k_12e729f3c0 * xi2;
+    let t_7d39e9268f = pre.k_2c783f7ef9 + t_9e99a10de2;
+    let t_4b373792f7 = t_7d39e9268f * t_fdd0c76e0f;
+    let t_0ddc7a9d94 = t_12220ceef3 + t_4b373792f7;
+    let t_c8f65e00e4 = t_0ddc7a9d94 * t_609dea5a76;
+    let t_614d6023f7 = pre.k_99ec97d258 * xi2;
+    let t_bf9421555e = pre.k_d9cbefbb11 + t_614d6023f7;
+    let t_8a3aa429ad = dxi2 * t_bf9421555e;
+    let t_5b099a3b77 = pre.k_af085f8962 * xi2;
+    let t_1d9e1f1b1e = pre.k_92283814c3 + t_5b099a3b77;
+    let t_c4dc52cc55 = t_1d9e1f1b1e * t_fdd0c76e0f;
+    let t_6672196775 = t_8a3aa429ad + t_c4dc52cc55;
+    let t_f11d0d28ad = t_6672196775 * t_8693a5ec29;
+    let t_d4d47bcb62 = t_5bba058d7d + t_6d269ccc0d + t_c8f65e00e4 + t_f11d0d28ad;
+    let t_49e3671c3c = dxi3 * t_d4d47bcb62;
+    let t_5f83f2a4c2 = pre.k_8bb4128d01 * xi2;
+    let t_bf8cdc8806 = pre.k_a0f9d7a777 + t_5f83f2a4c2;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_32eb67e36e = sliding * t_eaec3b5d05;
-    let t_2806c569dd = pre.h_10b70b4f9c * t_32eb67e36e;
+    let t_1b811eb4eb = t_bf8cdc8806 * t_eaec3b5d05 * xi2;
+    let t_35b0086350 = pre.k_121fbec8f1 * xi2;
+    let t_091e053412 = pre.k_858ebef131 + t_35b0086350;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_04d1eb6d18 = sliding * t_9d412dc3b2;
-    let t_86bbf4f768 = pre.h_10b70b4f9c * t_04d1eb6d18;
-    let t_877f2f7fec = t_067fb35bd8 + t_2806c569dd + t_86bbf4f768;
-    let t_c77b15eb74 = t_8693a5ec29 * t_877f2f7fec;
-    let t_4bc13fbe33 = t_278c6db0d9 + t_57ce93a9d4 + t_77408f1c4d + t_bac534db54
-        + t_c77b15eb74;
-    let t_1b5f848b8f = t_4bc13fbe33 * xi3;
-    let t_b1f1214bd4 = pre.h_bcc8492336 * t_3c30741517;
-    let t_eaa2b7bcea = pre.h_4cf4058622 * t_23ae1a48de;
-    let t_eb87eec5fb = dxi1 * pre.h_fc69cb6b99;
-    let t_bda36a8a6b = t_eaa2b7bcea + t_eb87eec5fb;
-    let t_cd56339393 = dxi1 * t_bda36a8a6b;
-    let t_f2d8c60084 = pre.h_bcaa8d1793 + t_b1f1214bd4 + t_cd56339393;
-    let t_2aaf8ac7b3 = t_8693a5ec29 * t_f2d8c60084;
-    let t_1e4d9edf5e = pre.h_4cecf98622 * t_23ae1a48de;
-    let t_de682c1c27 = dxi1 * pre.h_30681fcf3b;
-    let t_4df7af05a6 = t_1e4d9edf5e + t_de682c1c27;
-    let t_0cac2c0ba7 = dxi1 * t_4df7af05a6;
-    let t_66419e7a74 = T::c(4.0) * t_cf50e1d804;
-    let t_5b8fcda8ae = pre.h_b72df08c1d * t_66419e7a74;
-    let t_04fc1d1f09 = t_0cac2c0ba7 + t_5b8fcda8ae;
-    let t_90d2d9cf23 = t_04fc1d1f09 * t_609dea5a76;
-    let t_d709aae9c0 = T::c(-2.0) * t_7516a1e8e7;
-    let t_027497f866 = pre.h_9b7470c96f * t_66419e7a74;
-    let t_87d731378f = t_6224c46ee0 * t_b7a84af54f;
-    let t_1aa563e6ee = pre.h_34b86f9d60 * t_415fbae1ff;
-    let t_8239ead702 = pre.h_cfb933c616 * t_8693a5ec29;
-    let t_c4c7b4d574 = pre.h_9f3b8f82ea * t_609dea5a76;
-    let t_7095de1096 = t_1aa563e6ee + t_8239ead702 + t_c4c7b4d574;
-    let t_c3586b4ba1 = t_7095de1096 * xi3;
-    let t_f3e97d84f2 = pre.h_0b11dfcc6e * t_4162dee1ff;
-    let t_6477e9a85f = t_c3586b4ba1 + t_f3e97d84f2;
-    let t_f4871707e3 = t_6477e9a85f * xi3;
-    let t_a5e3491ece = t_87d731378f + t_f4871707e3;
-    let t_44ff2d7033 = t_a5e3491ece * xi2;
-    let t_40956a7650 = t_0382c94c03 * t_4162dee1ff;
-    let t_abb7f81545 = t_254f802def * t_4162dee1ff;
-    let t_7ac874fff8 = t_40956a7650 + t_abb7f81545;
-    let t_e77d00c020 = T::c(-2.0) * t_7ac874fff8;
-    let t_11f0b1545f = pre.h_50ff316469 * thrust;
-    let t_59f8b862f4 = pre.h_bcc8492336 * t_4169bae1ff;
-    let t_a8b7f8c24f = pre.h_64733855a5 * t_04d1eb6d18;
-    let t_e32def3037 = pre.h_64733855a5 * t_32eb67e36e;
-    let t_e406a9528d = t_a8b7f8c24f + t_e32def3037;
-    let t_098b44048b = t_59f8b862f4 - t_e406a9528d;
-    let t_4013f326e3 = t_098b44048b * t_8693a5ec29;
-    let t_28b4af756d = pre.h_dd973db20a * t_4169bae1ff;
-    let t_16bd392da2 = pre.h_596ee6282e + t_28b4af756d;
-    let t_5832864428 = t_16bd392da2 * t_609dea5a76;
-    let t_42fb09bae8 = pre.h_a832bcb640 * (-t_8693a5ec29);
-    let t_e9ea8b8061 = pre.h_2ed083a11a * t_415fbae1ff;
-    let t_feab3ca0d2 = pre.h_83f6a78d42 * t_609dea5a76;
-    let t_aa217bfb3f = t_42fb09bae8 + t_e9ea8b8061 + t_feab3ca0d2;
-    let t_6613e9ffb8 = t_aa217bfb3f * xi3;
-    let t_f1aa47e9df = pre.h_2c61410569 * t_4162dee1ff;
-    let t_ad78388e9f = t_11f0b1545f + t_4013f326e3 + t_5832864428 + t_6613e9ffb8
-        + t_f1aa47e9df;
-    let t_ecc9dae5fd = t_ad78388e9f * xi3;
-    let t_c2ac46c4b6 = t_027497f866 + t_44ff2d7033 + t_e77d00c020 + t_ecc9dae5fd;
-    let t_f5e4989708 = t_c2ac46c4b6 * xi2;
-    let t_631fe34393 = t_1b5f848b8f + t_2aaf8ac7b3 + t_90d2d9cf23 + t_d709aae9c0
-        + t_f5e4989708;
-    let t_0da0a8ffd7 = t_631fe34393 * xi2;
-    let t_548e7d4130 = pre.pivot_x * thrust;
-    let t_bf7dd0f03b = pre.h_e11df2b39a * t_db3dd289ea;
-    let t_b75e70977d = pre.h_4cf4058622 * t_cf50e1d804;
-    let t_c582c1f0a2 = pre.h_fc69cb6b99 * t_415fbae1ff;
-    let t_b626ee245a = t_b75e70977d + t_c582c1f0a2;
-    let t_de11e892b0 = T::c(-2.0) * t_b626ee245a;
-    let t_65ece73750 = t_548e7d4130 + t_bf7dd0f03b + t_de11e892b0;
-    let t_3578bab646 = t_609dea5a76 * t_65ece73750;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_b5304ab382 = t_be5875dc08 * xi1;
-    let t_cb93ae0264 = pre.h_e11df2b39a * sliding;
-    let t_68e883a3b9 = pre.h_97f4533ec0 + t_b5304ab382 + t_cb93ae0264;
-    let t_57bd91d1db = pre.h_bcc8492336 * t_b75f5157f8;
-    let t_c58781e118 = pre.h_9dd19337b8 * t_415fbae1ff;
-    let t_434b11605c = t_57bd91d1db + t_c58781e118;
-    let t_b0d8b82bcf = t_434b11605c * t_8693a5ec29;
-    let t_3a073df392 = pre.h_b72df08c1d * t_cf5445d804;
-    let t_e1ac626a97 = pre.h_4cecf98622 * t_415fbae1ff;
-    let t_d5ea8c8b13 = t_3a073df392 + t_e1ac626a97;
-    let t_a8a6e992d3 = T::c(2.0) * t_d5ea8c8b13;
-    let t_435024e0fd = pre.h_c1d7a90dc4 + t_a8a6e992d3;
-    let t_f8831d811d = t_435024e0fd * t_609dea5a76;
-    let t_f88ac7f49d = pre.h_d8c9ab5b4d * t_8693a5ec29 * xi3;
-    let t_de113c1a1e = t_b0d8b82bcf + t_f8831d811d + t_f88ac7f49d;
-    let t_8d5703aa60 = t_de113c1a1e * xi3;
-    let t_93218c4ce9 = t_18df36f278 * xi0;
-    let t_1601c73730 = pre.pivot_z * thrust;
-    let t_368ae06c9f = pre.h_30681fcf3b * t_415fbae1ff;
-    let t_57c56ba017 = pre.h_4cecf98622 * t_cf50e1d804;
-    let t_99dbaaccd8 = t_368ae06c9f + t_57c56ba017;
-    let t_17edb6604e = T::c(2.0) * t_99dbaaccd8;
-    let t_e96e279dc7 = pre.h_e11716b39a * (-t_db3dd289ea);
-    let t_03a80f5109 = t_1601c73730 + t_17edb6604e + t_e96e279dc7;
-    let t_efa6f3b258 = t_03a80f5109 * t_8693a5ec29;
-    let t_32531daeb0 = t_0da0a8ffd7 + t_3578bab646 + t_8d5703aa60 + t_93218c4ce9
-        + t_efa6f3b258 - t_68e883a3b9;
-    let t_94d174d960 = pre.h_6aee910bb3 * t_cf5445d804;
-    let t_92a73f2dde = pre.h_c3a3ab7bb5 * t_8693a5ec29;
-    let t_eed6bc6612 = pre.h_06176c3fc3 * t_609dea5a76;
-    let t_698048ea2e = t_92a73f2dde + t_eed6bc6612;
-    let t_be75de6f92 = T::c(-0.5) * t_698048ea2e;
-    let t_5a838a1325 = t_94d174d960 + t_be75de6f92;
-    let t_2918248d44 = t_5a838a1325 * xi3;
-    let t_9277c07600 = pre.h_2c61410569 * t_cf50e1d804;
-    let t_c20a938c06 = pre.h_854bd799af * t_8693a5ec29;
-    let t_9a61d59610 = t_2918248d44 + t_9277c07600 + t_c20a938c06;
-    let t_051e14d620 = t_9a61d59610 * xi3;
-    let t_fef6d0f8df = pre.h_5da5c38542 * t_8693a5ec29;
-    let t_5adb82beaa = T::c(-2.5) * t_fef6d0f8df;
-    let t_01eda6ff00 = pre.h_540112d6d4 * t_4169bae1ff;
-    let t_da9e0e68d7 = pre.h_a832bcb640 * t_609dea5a76;
-    let t_ef07d16ee8 = pre.h_83f6a78d42 * t_8693a5ec29;
-    let t_36c1b7e3a4 = t_da9e0e68d7 + t_ef07d16ee8;
-    let t_98bac772cb = T::c(2.0) * t_36c1b7e3a4;
-    let t_29147040c5 = t_01eda6ff00 + t_98bac772cb;
-    let t_a9cae7d571 = pre.h_34b86f9d60 * t_cf5445d804;
-    let t_bfc1655173 = t_29147040c5 + t_a9cae7d571;
-    let t_860adaab1c = t_bfc1655173 * xi3;
-    let t_c1720ed086 = pre.h_f8899adb34 * t_cf50e1d804;
-    let t_f4d8e651f3 = t_5adb82beaa + t_860adaab1c + t_c1720ed086;
-    let t_6feaa97142 = t_f4d8e651f3 * xi3;
-    let t_7df3433252 = T::c(2.0) * t_4169bae1ff * t_ea4b89c59f;
-    let t_bf7471b026 = pre.h_9b7470c96f * t_b7a84af54f;
-    let t_542eab75d5 = pre.h_25f317680f * t_cf50e1d804;
-    let t_286b675cdc = pre.h_1a9a2df925 * t_8693a5ec29;
-    let t_b732255c97 = pre.h_5550888ce0 * t_609dea5a76;
-    let t_46b5f23f23 = t_286b675cdc + t_b732255c97;
-    let t_a3a117285f = T::c(-2.0) * t_46b5f23f23;
-    let t_ff7b737c28 = pre.h_253982a8f0 * t_4169bae1ff;
-    let t_13dfa82051 = t_a3a117285f + t_ff7b737c28;
-    let t_70c0faad69 = t_13dfa82051 * xi3;
-    let t_50103c0a65 = t_542eab75d5 + t_70c0faad69;
-    let t_db901dfd35 = t_50103c0a65 * xi3;
-    let t_d4d00f484e = t_7df3433252 + t_bf7471b026 + t_db901dfd35;
-    let t_74a73a712d = t_d4d00f484e * xi2;
-    let t_b0110c449d = t_6feaa97142 + t_74a73a712d + t_ef2563307d;
-    let t_2fb624dd90 = t_b0110c449d * xi2;
-    let t_715a5e0251 = pre.h_bcaa8d1793 * t_609dea5a76;
-    let t_a4118d29a3 = pre.h_e440db9e8a * t_04d1eb6d18;
-    let t_fcbc74e405 = pre.h_e440db9e8a * t_32eb67e36e;
-    let t_ad1c56b6d2 = t_a4118d29a3 + t_fcbc74e405;
-    let t_f931e64102 = t_8693a5ec29 * t_ad1c56b6d2;
-    let t_0825b2a8a9 = t_715a5e0251 + t_f931e64102;
-    let t_5aa3f0b8f9 = t_051e14d620 + t_2fb624dd90 + thrust - t_0825b2a8a9;
-    let t_037bafb498 = pre.h_db3767da4b * t_3db86a19e1;
-    let t_9983db30d3 = pre.h_2a0c9a8dec * t_609dea5a76;
-    let t_ce842c2240 = pre.h_9af5949311 + t_9983db30d3;
-    let t_1b6d59b228 = t_ce842c2240 * xi3;
-    let t_a5343fb0a5 = t_94d174d960 - t_698048ea2e;
-    let t_7949b67102 = t_a5343fb0a5 * xi3;
-    let t_fd83239ea8 = pre.h_540112d6d4 * t_cf50e1d804;
-    let t_45024b73a4 = t_cca21a7952 + t_fd83239ea8;
-    let t_b3cf102722 = T::c(-2.0) * t_45024b73a4;
-    let t_231f5420d9 = pre.h_dc276c5dce * t_415fbae1ff;
-    let t_241c13f2dc = T::c(-1.25) * t_fef6d0f8df;
-    let t_620b5008a8 = T::c(-1.3333333333333333) * t_46b5f23f23;
-    let t_d12488e62b = pre.h_379e973181 * t_4169bae1ff;
-    let t_54c2baa5a3 = t_620b5008a8 + t_d12488e62b;
-    let t_1601976319 = t_54c2baa5a3 * xi3;
-    let t_af6637c666 = pre.h_34b86f9d60 * t_cf50e1d804;
-    let t_d0008641f1 = t_0d13768de9 * t_32de912aae;
-    let t_9dde1fe4d0 = t_1601976319 + t_af6637c666 + t_d0008641f1;
-    let t_5fe974088b = t_9dde1fe4d0 * xi2;
-    let t_a6eecea87b = pre.h_2ed083a11a * t_cf50e1d804;
-    let t_f55d49f0ca = pre.h_05d64175ff * t_b75f5157f8;
-    let t_9c130749f3 = t_29147040c5 + t_f55d49f0ca;
-    let t_ed46c5ea19 = t_9c130749f3 * xi3;
-    let t_4128ab1e71 = t_231f5420d9 + t_241c13f2dc + t_5fe974088b + t_a6eecea87b
-        + t_ed46c5ea19;
-    let t_f7084d5d3d = t_4128ab1e71 * xi2;
-    let t_c0221535e2 = t_7949b67102 + t_b3cf102722 + t_c20a938c06 + t_f7084d5d3d;
-    let t_c5aa4d1aaf = t_c0221535e2 * xi2;
-    let t_ce4b251b24 = t_037bafb498 + t_1b6d59b228 + t_c5aa4d1aaf;
+    let t_a6f3669c88 = t_091e053412 * t_9d412dc3b2 * xi2;
+    let t_6318498832 = t_1b811eb4eb + t_a6f3669c88;
+    let t_004d7d51d3 = t_6318498832 * t_99b81271ca;
+    let t_f206286d7b = pre.k_fb84dd09cd * t_eaec3b5d05;
+    let t_f284541a5a = pre.k_007fb137ed * t_bf94203fd8;
+    let t_937cf4a5d1 = pre.k_8b222fb465 + t_004d7d51d3 + t_f206286d7b + t_f284541a5a;
+    let t_50a0be74c4 = sliding * t_937cf4a5d1;
+    let t_1a5bc981d1 = pre.k_9e1d5b9617 * xi2;
+    let t_54fc8b4dae = pre.k_2efcc23dc0 + t_1a5bc981d1;
+    let t_71c55cb485 = t_54fc8b4dae * xi2;
+    let t_583a37a7da = pre.k_56bf5aac8b * xi2;
+    let t_c5d8565fc0 = pre.k_18865c26c1 + t_583a37a7da;
+    let t_5ac313ace4 = t_c5d8565fc0 * t_fdd0c76e0f;
+    let t_a9103908e2 = pre.k_57a23317d5 * xi2;
+    let t_ce5bcdf789 = pre.k_749a79481f + t_a9103908e2;
+    let t_fd745cc629 = dxi2 * t_ce5bcdf789;
+    let t_fb0d077922 = t_5ac313ace4 + t_fd745cc629;
+    let t_c9ae4521e7 = dxi1 * t_fb0d077922;
+    let t_f16f6724e0 = pre.k_603f4fb1e0 * t_cf5445d804;
+    let t_3c9c91902f = pre.k_49eb898936 + t_71c55cb485 + t_c9ae4521e7 + t_f16f6724e0;
+    let t_2271580a90 = t_3c9c91902f * t_609dea5a76;
+    let t_0cabed441b = pre.k_f282239c78 * thrust * xi2;
+    let t_5a8e455fbe = pre.k_28628c9add * thrust;
+    let t_5b06e09000 = t_0cabed441b + t_5a8e455fbe;
+    let t_77ee09aada = t_5b06e09000 * xi2;
+    let t_7b36408343 = pre.k_9c19005dc7 * xi2;
+    let t_7c930923e5 = pre.k_fe79e80022 + t_7b36408343;
+    let t_0bc76547d8 = t_7c930923e5 * t_fdd0c76e0f;
+    let t_9fe82cc579 = pre.k_fa2e552ae6 * xi2;
+    let t_c327882c59 = pre.k_4bf5dc2460 + t_9fe82cc579;
+    let t_dfa40c22d6 = dxi2 * t_c327882c59;
+    let t_9020448f2a = t_0bc76547d8 + t_dfa40c22d6;
+    let t_0e930dab9c = dxi1 * t_9020448f2a;
+    let t_d5dd65ab1e = pre.k_81403ef146 * t_cf5445d804;
+    let t_0db029f5f5 = t_0e930dab9c + t_d5dd65ab1e;
+    let t_a6ea3ec31f = t_0db029f5f5 * t_8693a5ec29;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_b50797225b = pre.k_6c9010bdd9 * t_8f57f52af0;
+    let t_995e569379 = pre.k_d02fbefa6a * xi2;
+    let t_862df12417 = pre.k_9f859a9d34 + t_995e569379;
+    let t_7226a88860 = t_862df12417 * xi2;
+    let t_840232863c = pre.k_fb5452319e + t_7226a88860;
+    let t_27715e14ce = t_840232863c * xi2;
+    let t_d073a0b1ea = pre.k_e6de8be0db + t_27715e14ce;
+    let t_b12d0b2e05 = t_8693a5ec29 * t_d073a0b1ea;
+    let t_547d1cdc05 = pre.k_79af456ecb * xi2;
+    let t_62463fe73a = pre.k_9c39463b39 + t_547d1cdc05;
+    let t_f52b3fa8dd = t_62463fe73a * xi2;
+    let t_f1376aae79 = pre.k_6e46c39eef + t_f52b3fa8dd;
+    let t_f7a9ba1422 = t_3582fe6074 * t_f1376aae79;
+    let t_d7fc39b581 = pre.k_e94c250a2a * xi2;
+    let t_f16dd740aa = pre.k_0b01c1cdc1 + t_d7fc39b581;
+    let t_bf1723de7a = t_f16dd740aa * xi2;
+    let t_b9377be434 = pre.k_1b7b6fe6de + t_bf1723de7a;
+    let t_f909931d31 = t_145254724e * t_b9377be434;
+    let t_0a9a54b441 = t_b12d0b2e05 + t_f7a9ba1422 + t_f909931d31;
+    let t_d0044bc9e1 = t_0a9a54b441 * xi3;
+    let t_02d0fc6f91 = t_2271580a90 + t_77ee09aada + t_a6ea3ec31f + t_b50797225b
+        + t_d0044bc9e1;
+    let t_8b14d81ada = t_02d0fc6f91 * xi3;
+    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
+    let t_13a5a2953e = dxi2 * pre.k_4609025da6;
+    let t_2b599d247b = pre.k_5a9b5f3856 * t_fdd0c76e0f;
+    let t_07c29c6ee5 = t_13a5a2953e + t_2b599d247b;
+    let t_44c1ba6b4c = dxi1 * t_07c29c6ee5;
+    let t_6989c81b2b = t_01c344a45b + t_44c1ba6b4c;
+    let t_a8c5d80168 = t_609dea5a76 * t_6989c81b2b;
+    let t_e26ff6fe4d = contact_a * pre.k_7b95682626;
+    let t_fdc5ee14ac = contact_d * pre.k_7b95632626;
+    let t_74004d212a = pre.k_ce14e2a217 + t_e26ff6fe4d + t_fdc5ee14ac;
+    let t_cb30022ac6 = t_74004d212a * xi1;
+    let t_2f882f66da = pre.k_e5eb0af87c + t_0e273f911e + t_1745bf1a57 + t_35882a1b8a
+        + t_49e3671c3c + t_50a0be74c4 + t_8b14d81ada + t_a8c5d80168 + t_cb30022ac6;
+    let t_332d0baccb = pre.k_2eb10e31cd * xi2;
+    let t_5c30adb628 = pre.k_23b6cd8c0b + t_332d0baccb;
+    let t_272a8b0cc0 = t_5c30adb628 * xi2;
+    let t_8b9333de36 = pre.k_431a392486 + t_272a8b0cc0;
+    let t_44d076d88b = dxi2 * t_8b9333de36 * xi3;
+    let t_12ff6b25bd = pre.k_9593d014f2 * xi2;
+    let t_3ecc6cbd17 = pre.k_0374d57326 + t_12ff6b25bd;
+    let t_9225e780a7 = t_3ecc6cbd17 * t_fdd0c76e0f;
+    let t_c9a8468953 = t_44d076d88b + t_9225e780a7;
+    let t_04786fa300 = dxi3 * t_c9a8468953;
+    let t_bff59c9314 = pre.k_8b6802993f * t_609dea5a76;
+    let t_14cbeef6b0 = pre.k_7dfcc0840c * t_eaec3b5d05;
+    let t_9297035384 = pre.k_c69049e39d * t_9d412dc3b2;
+    let t_4b572d2287 = t_14cbeef6b0 + t_9297035384;
+    let t_ceda994e97 = sliding * t_4b572d2287 * t_8693a5ec29;
+    let t_ef2029f6d6 = pre.k_c597f45318 * xi2;
+    let t_88da4346f2 = pre.k_c42ebe1216 + t_ef2029f6d6;
+    let t_86c35b767b = t_8693a5ec29 * t_88da4346f2;
+    let t_46c97985d9 = pre.k_ad699f47ac * xi2;
+    let t_494d01c386 = pre.k_2743ecd7ab + t_46c97985d9;
+    let t_432ae47dbf = t_494d01c386 * xi2;
+    let t_3f50675694 = pre.k_54f26035ef + t_432ae47dbf;
+    let t_1f022b25cf = t_3f50675694 * t_609dea5a76;
+    let t_2e784870c0 = pre.k_abd3129d44 * xi2;
+    let t_1d30469921 = pre.k_9f1484e4fc + t_2e784870c0;
+    let t_9483657c4d = t_1d30469921 * xi2;
+    let t_638de5e939 = pre.k_22a698147f + t_9483657c4d;
+    let t_417a508e85 = t_638de5e939 * t_8693a5ec29;
+    let t_5fd15af5e1 = pre.k_74c4095411 * xi2;
+    let t_d524eefe1c = pre.k_c09c13d2f9 + t_5fd15af5e1;
+    let t_2cbc47c331 = t_d524eefe1c * xi2;
+    let t_db72e31abf = pre.k_9f952f1ea5 + t_2cbc47c331;
+    let t_e56c28cc4f = t_32db2d2aae * t_db72e31abf;
+    let t_30fd25864a = pre.k_04c434b39d * xi2;
+    let t_f85b51b0ae = pre.k_5cfd421632 + t_30fd25864a;
+    let t_eb3a299d02 = t_cf5445d804 * t_f85b51b0ae;
+    let t_cb7fba249d = t_1f022b25cf + t_417a508e85 + t_e56c28cc4f + t_eb3a299d02;
+    let t_890a8f386e = t_cb7fba249d * xi3;
+    let t_00d37d0c56 = t_86c35b767b + t_890a8f386e;
+    let t_f60047ac52 = t_00d37d0c56 * xi3;
+    let t_fc91db579f = pre.k_168532cabb * t_32db2d2aae;
+    let t_7623e2ab73 = t_04786fa300 + t_bff59c9314 + t_ceda994e97 + t_f60047ac52
+        + t_fc91db579f + thrust;
+    let t_735d614a41 = pre.k_2b4df59d70 * xi2;
+    let t_4cd26ae46f = pre.k_5589895d0d + t_735d614a41;
+    let t_cec85d7b9d = t_4cd26ae46f * xi2;
+    let t_29c6d62718 = pre.k_b8a2c31b04 + t_cec85d7b9d;
+    let t_05175f2361 = dxi3 * t_16ec8f6332 * t_29c6d62718;
+    let t_3e9ba12d62 = pre.k_7d5c5c78df * xi2;
+    let t_66fcc3ca2f = pre.k_ae85771e5c + t_3e9ba12d62;
+    let t_3be09b2cfe = t_3582fe6074 * t_66fcc3ca2f;
+    let t_8c3eed8298 = pre.k_65fd69b679 * xi2;
+    let t_fdeb82cc1d = pre.k_b5aded71d3 + t_8c3eed8298;
+    let t_aba0d6a0f2 = t_fdeb82cc1d * xi2;
+    let t_b24cea73de = pre.k_3fa550258a + t_aba0d6a0f2;
+    let t_58abc4dcbb = t_8693a5ec29 * t_b24cea73de;
+    let t_a3547b5cd8 = pre.k_e042b521ae * xi2;
+    let t_f4c89fca54 = pre.k_625a67bbc0 + t_a3547b5cd8;
+    let t_085e332381 = t_8f57f52af0 * t_f4c89fca54;
+    let t_274a8a4281 = pre.k_0cb0fa596a * xi2;
+    let t_7950ef35c4 = pre.k_36f6448808 + t_274a8a4281;
+    let t_141b37994e = t_7950ef35c4 * xi2;
+    let t_65e3af864b = pre.k_2ca81965a9 + t_141b37994e;
+    let t_307d73afc6 = t_4169bae1ff * t_65e3af864b * t_8c4cff8eae;
+    let t_4f2f09b011 = pre.k_10223adad1 * xi2;
+    let t_ee62d762e3 = pre.k_19cb2e1bee + t_4f2f09b011;
+    let t_4cafa3a9c7 = t_ee62d762e3 * xi2;
+    let t_aed7c7c344 = pre.k_b7b34a65ca + t_4cafa3a9c7;
+    let t_329df03720 = t_99b46e71ca * t_aed7c7c344;
+    let t_4887e63083 = pre.k_1988b57799 * xi2;
+    let t_81d2b64e90 = pre.k_b33ab9892d + t_4887e63083;
+    let t_befe0fb021 = t_81d2b64e90 * xi2;
+    let t_08fc9b1a72 = pre.k_fe82a712f0 + t_befe0fb021;
+    let t_ce71874b82 = t_08fc9b1a72 * xi2;
+    let t_73cfb03f24 = pre.k_c6b0ca882d + t_ce71874b82;
+    let t_8969286ffc = t_609dea5a76 * t_73cfb03f24;
+    let t_a196c1b530 = pre.k_477ec8959b + t_085e332381 + t_307d73afc6 + t_329df03720
+        + t_8969286ffc;
+    let t_5be0b4cd67 = t_a196c1b530 * xi3;
+    let t_58f6aca751 = t_05175f2361 + t_3be09b2cfe + t_58abc4dcbb + t_5be0b4cd67;
     [
-        pre.h_8de7fb8e53,
-        t_8f693eb77e,
-        t_f7ba79086d,
-        t_32bb642c4f,
-        t_d0f63c01a7,
-        t_7be58c4644,
-        t_64fdad0ca1,
-        t_fffd640658,
-        t_6dea38dc28,
-        t_f243e8fe2b,
-        t_3d510c2046,
-        t_32531daeb0,
-        t_5aa3f0b8f9,
-        t_ce4b251b24,
+        pre.k_8f8d6f1dec,
+        t_ea4f31a152,
+        t_7989c806a8,
+        t_44532eecb0,
+        t_336ec64f68,
+        t_4f2de6712c,
+        t_de9bd36880,
+        t_ad39c5be95,
+        t_fe9962d7bb,
+        t_7f5230feb1,
+        t_2c9bb65821,
+        t_2f882f66da,
+        t_7623e2ab73,
+        t_58f6aca751,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -3173,7 +8046,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 181 per call (175 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
+///Total ops: 166 per call (179 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -3191,149 +8064,151 @@ pub fn energies<T: Real>(
     let dxi3 = v[3];
     let contact_a = u[2];
     let contact_d = u[3];
-    let t_16e96b6332 = dxi2 * xi3;
+    let t_fa51834fd0 = pre.k_ad52739ee7 * xi2;
+    let t_fc3b855b04 = pre.k_bb99e7c4be + t_fa51834fd0;
+    let t_77abd6d4f7 = t_fc3b855b04 * xi2;
+    let t_8cc9695110 = pre.k_384f96fdc1 + t_77abd6d4f7;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_145d4c4518 = t_8cc9695110 * t_cf5445d804 * xi3;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_7e1f917cd4 = t_16e96b6332 * t_8693a5ec29;
-    let t_194a3dd9ff = pre.h_7a637cb9ec * t_7e1f917cd4;
-    let t_65354cb90f = dxi0 * pre.h_6b11421df4;
-    let t_85bf3b00a0 = dxi1 * pre.h_4376fd6642;
-    let t_a3c99cd6c9 = pre.h_4cf4058622 * xi3;
-    let t_07a319c565 = pre.h_30681fcf3b + t_a3c99cd6c9;
-    let t_e98a671ef6 = dxi2 * t_609dea5a76;
-    let t_b7f55f81e4 = t_07a319c565 * t_e98a671ef6;
-    let t_9284561113 = t_194a3dd9ff + t_65354cb90f + t_85bf3b00a0 + t_b7f55f81e4;
-    let t_085eb25424 = dxi1 * t_9284561113;
-    let t_5f886662f6 = dxi0 * pre.rocket_mass;
-    let t_3c613de7fb = t_5f886662f6 * t_e98a671ef6;
-    let t_155d52dce7 = dxi0 * pre.h_93754b7d36;
-    let t_5a37268a37 = t_155d52dce7 * t_7e1f917cd4;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_69f2a9879d = t_cf5445d804 * t_f3340962e1;
-    let t_2a00944b80 = pre.h_379e973181 * t_69f2a9879d;
-    let t_a642ca063f = dxi3 * pre.h_540112d6d4;
-    let t_3d3c456039 = t_16e96b6332 * t_a642ca063f;
-    let t_31c8d160e3 = pre.h_234a43fba8 * t_16e96b6332;
-    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
-    let t_320cf81eeb = pre.h_bcc8492336 * t_5e388e43d5;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_078ef84af8 = pre.h_b72df08c1d * t_99b81271ca;
-    let t_033c351fdd = pre.h_540112d6d4 * t_f3340962e1;
-    let t_7964d26ff8 = pre.rocket_mass + t_033c351fdd;
-    let t_71e026e569 = T::c(0.5) * t_7964d26ff8;
-    let t_144ef0724e = t_609dea5a76 * xi3;
-    let t_9708b525c4 = pre.h_bcc8492336 * t_144ef0724e;
-    let t_3ed53e3546 = t_078ef84af8 + t_71e026e569 + t_9708b525c4;
-    let t_339d2db45d = dxi1 * t_3ed53e3546;
-    let t_6350eabcf4 = dxi3 * pre.h_eaf8259476;
-    let t_3c5eeb3c96 = dxi3 * pre.h_dd973db20a;
-    let t_4e074eef46 = dxi0 * pre.h_9b7470c96f;
-    let t_e2f2a95c97 = t_4e074eef46 * xi3;
-    let t_41674d6576 = t_3c5eeb3c96 + t_e2f2a95c97;
-    let t_d9bcf92bb6 = t_41674d6576 * t_609dea5a76;
-    let t_4cafe670af = t_31c8d160e3 + t_320cf81eeb + t_339d2db45d + t_6350eabcf4
-        + t_d9bcf92bb6;
-    let t_0e8253a123 = dxi1 * t_4cafe670af;
-    let t_6f25a35a2f = pre.h_c98f3832f1 * t_69f2a9879d;
-    let t_8f388a23f9 = t_4e074eef46 * t_5e388e43d5;
-    let t_27a02656e4 = dxi3 * pre.h_c98f3832f1 * t_16e96b6332;
-    let t_86cba7fe27 = dxi3 * dxi3;
-    let t_0e9b5215c8 = pre.h_9a7f2a1aca * t_86cba7fe27;
-    let t_5c644c4a4e = dxi1 * pre.h_9a7f2a1aca * t_f3340962e1;
-    let t_efbfc5a8a2 = dxi3 * pre.h_9b7470c96f;
-    let t_2ef25249d3 = t_5c644c4a4e + t_efbfc5a8a2;
-    let t_8b32a4aa06 = dxi1 * t_2ef25249d3;
-    let t_954d6347e4 = t_0e9b5215c8 + t_8b32a4aa06;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_18784cece9 = t_4169bae1ff * t_f3340962e1;
-    let t_9c78d8fa4b = t_18784cece9 + t_86cba7fe27;
-    let t_6e213bb1e4 = pre.h_6b5534b694 * t_9c78d8fa4b * xi2;
-    let t_fcf47576b7 = t_27a02656e4 + t_6e213bb1e4 - t_954d6347e4;
-    let t_a24ff1bcd1 = t_fcf47576b7 * xi2;
-    let t_20d031e1db = pre.h_253982a8f0 * t_16e96b6332;
-    let t_d0f8c3c293 = T::c(0.5) * t_a642ca063f;
-    let t_73c2a9660e = t_20d031e1db + t_d0f8c3c293;
-    let t_f8261d7066 = dxi3 * t_73c2a9660e;
-    let t_67121f4944 = t_0e8253a123 + t_6f25a35a2f + t_8f388a23f9 + t_a24ff1bcd1
-        + t_f8261d7066;
-    let t_3f791ca9d2 = t_67121f4944 * xi2;
-    let t_5c6fc94004 = pre.h_fc69cb6b99 * t_4169bae1ff * t_609dea5a76;
-    let t_11ba6c008b = dxi0 * pre.h_eaf8259476 * (-xi3);
-    let t_2a6c804d01 = dxi3 * pre.h_4cf4058622;
-    let t_615c29c86d = pre.h_41202989af * t_16e96b6332;
-    let t_2707d766ba = t_11ba6c008b + t_2a6c804d01 + t_615c29c86d;
-    let t_9fe05995d5 = t_2707d766ba * t_609dea5a76;
-    let t_4eecb6f42c = t_07a319c565 * t_8693a5ec29;
-    let t_c492409abb = pre.h_4cecf98622 * t_144ef0724e;
-    let t_cbd724619d = t_4eecb6f42c + t_c492409abb;
-    let t_f036ac10c8 = -(dxi1 * t_cbd724619d);
-    let t_cec73e2816 = dxi3 * pre.h_4cecf98622;
-    let t_d56b87bce9 = t_5f886662f6 + t_cec73e2816;
-    let t_270e420b05 = T::c(2.0) * t_16e96b6332;
-    let t_98807f0bf3 = pre.h_bcc8492336 * t_270e420b05;
-    let t_a14987793e = t_98807f0bf3 - t_d56b87bce9;
-    let t_f8eb173a13 = t_8693a5ec29 * t_a14987793e;
-    let t_9fc8f8db9b = t_9fe05995d5 + t_f036ac10c8 + t_f8eb173a13;
-    let t_63e0930555 = dxi1 * t_9fc8f8db9b;
-    let t_250345939c = dxi3 * t_155d52dce7;
-    let t_96d716b858 = t_270e420b05 * t_4e074eef46;
-    let t_a44702a606 = t_250345939c + t_96d716b858;
-    let t_8d00e70c66 = t_8693a5ec29 * t_a44702a606;
-    let t_10cbe0dc13 = t_2a00944b80 + t_3d3c456039 + t_3f791ca9d2 + t_5c6fc94004
-        + t_63e0930555 + t_8d00e70c66;
-    let t_64bd419924 = t_10cbe0dc13 * xi2;
-    let t_7aa765f563 = pre.h_a5846fb61c * t_86cba7fe27;
-    let t_7ec861b08f = dxi1 * dxi2 * pre.h_fc69cb6b99 * t_8693a5ec29;
-    let t_31f1253314 = pre.h_540112d6d4 * t_69f2a9879d;
+    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
+    let t_96ece199dc = dxi0 * xi2;
+    let t_1a2c44aa21 = pre.k_b674fa2d97 * t_96ece199dc;
+    let t_5593bc58b2 = dxi0 * pre.k_22275c7875;
+    let t_d5defddb80 = t_1a2c44aa21 + t_5593bc58b2;
+    let t_41293a2cb7 = t_5013fb5b43 * t_d5defddb80;
+    let t_27b4445118 = t_145d4c4518 + t_41293a2cb7;
+    let t_94509cb68e = t_27b4445118 * xi3;
+    let t_776a5591d8 = pre.k_61549d45e0 * t_96ece199dc;
+    let t_8c152a5b6e = dxi0 * pre.k_b1f02d2447;
+    let t_4391d2ccec = t_776a5591d8 + t_8c152a5b6e;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_694c766fc9 = t_4391d2ccec * t_99b46e71ca;
+    let t_8c49eb8eae = xi2 * xi3;
+    let t_31dd52d39c = pre.k_b263665c04 * xi2;
+    let t_ba52736191 = pre.k_fa7ef6d995 + t_31dd52d39c;
+    let t_7de18ddf22 = t_ba52736191 * xi2;
+    let t_a25888abdd = pre.k_a2d34a5f2e + t_7de18ddf22;
+    let t_a339a80a2e = dxi2 * t_8c49eb8eae * t_a25888abdd;
+    let t_5d1c494920 = pre.k_83506f81d4 * xi2;
+    let t_56d17d1123 = pre.k_04aa46fcb2 + t_5d1c494920;
+    let t_e7c341dc0a = t_56d17d1123 * xi2;
+    let t_759441a225 = pre.k_01e5e672c1 + t_e7c341dc0a;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_4db8c00978 = t_759441a225 * t_8c4cff8eae;
+    let t_5df587df48 = pre.k_c21836681c + t_4db8c00978;
+    let t_fc50a5de77 = dxi3 * t_5df587df48;
+    let t_801f73271d = t_694c766fc9 + t_a339a80a2e + t_fc50a5de77;
+    let t_bf297b97e6 = dxi3 * t_801f73271d;
+    let t_4d1cbe6984 = pre.k_dbde829ef6 * xi2;
+    let t_678b19662b = pre.k_caff84921a + t_4d1cbe6984;
+    let t_0220106685 = t_678b19662b * t_8c4cff8eae;
+    let t_56080e3203 = pre.k_7d6467f524 * xi2;
+    let t_0a78e444c4 = pre.k_013712d27e + t_56080e3203;
+    let t_b6d87df717 = t_0a78e444c4 * t_609dea5a76 * xi2;
+    let t_f6500ff4f8 = pre.k_158cfa3321 * xi2;
+    let t_02e6fd2359 = pre.k_f51080af73 + t_f6500ff4f8;
+    let t_e3266af144 = t_02e6fd2359 * t_99b46e71ca;
+    let t_88728daefe = t_0220106685 + t_b6d87df717 + t_e3266af144;
+    let t_0cde80ae88 = dxi3 * t_88728daefe;
+    let t_aca0274a42 = dxi2 * pre.k_d9881b7c82 * t_8c4cff8eae;
+    let t_0df492e326 = pre.k_25dfe6dfb4 * xi2;
+    let t_38c368faa8 = pre.k_b1386c8715 + t_0df492e326;
+    let t_f16c025996 = t_38c368faa8 * t_5013fb5b43;
+    let t_6d1d4519d2 = t_aca0274a42 + t_f16c025996;
+    let t_34fab455fd = t_6d1d4519d2 * xi3;
+    let t_fcfcde0b5b = pre.k_05931fafab * xi2;
+    let t_bf9cb2f1a0 = pre.k_b2e7f52bb4 + t_fcfcde0b5b;
+    let t_455fdb3535 = t_bf9cb2f1a0 * xi2;
+    let t_ac2df3fe60 = pre.k_8ed98d58d1 + t_455fdb3535;
+    let t_1d4de94160 = t_8c4cff8eae * t_ac2df3fe60 * xi3;
+    let t_2b7c256fa8 = pre.k_2572588474 * xi2;
+    let t_11ec7e62cf = pre.k_baa6827e83 + t_2b7c256fa8;
+    let t_df2f6321e0 = t_11ec7e62cf * t_99b46e71ca;
+    let t_efa5c52f04 = t_1d4de94160 + t_df2f6321e0;
+    let t_239fabdd6e = t_efa5c52f04 * xi3;
+    let t_c21e4665cb = pre.k_422340e332 * xi2;
+    let t_83b6c4c2f6 = pre.k_d6f3a37cfe + t_c21e4665cb;
+    let t_c893a9e594 = t_83b6c4c2f6 * t_8c49eb8eae;
+    let t_ee479ea708 = pre.k_5195d895df * xi2;
+    let t_cf2bf36ff6 = t_c893a9e594 + t_ee479ea708;
+    let t_41e14f05e6 = t_609dea5a76 * t_cf2bf36ff6;
+    let t_64965d4154 = pre.k_f45f27a751 * t_8c4cff8eae;
+    let t_b6d4457f2b = pre.k_7f3f344fd7 * t_99b46e71ca;
+    let t_100a98593f = pre.k_b2a0e46813 + t_239fabdd6e + t_41e14f05e6 + t_64965d4154
+        + t_b6d4457f2b;
+    let t_3e268e6687 = dxi1 * t_100a98593f;
+    let t_54a3481566 = dxi0 * pre.k_03cd25e58a;
+    let t_1bf1826435 = dxi2 * pre.k_a26c1e41aa;
+    let t_e04faa47b5 = pre.k_2776738a1c * xi2;
+    let t_d5e56907a0 = pre.k_7be0b00775 + t_e04faa47b5;
+    let t_65c1be8f90 = dxi2 * t_d5e56907a0;
+    let t_4092e6371e = dxi0 * pre.k_cd1a253356;
+    let t_b3e7e5eca0 = pre.k_b50c04fa22 * t_96ece199dc;
+    let t_0d7534c26d = t_4092e6371e + t_b3e7e5eca0;
+    let t_8674261cb6 = t_0d7534c26d * xi2;
+    let t_3fd53c1878 = t_65c1be8f90 + t_8674261cb6;
+    let t_edd46b9762 = t_3fd53c1878 * xi3;
+    let t_7b0b8d2c9f = t_1bf1826435 + t_edd46b9762;
+    let t_5b6711a7dc = t_609dea5a76 * t_7b0b8d2c9f;
+    let t_37101c6d1d = pre.k_e748e630f6 * t_96ece199dc;
+    let t_e2fc19fae0 = dxi2 * pre.k_2ed91a8c2e;
+    let t_15570c3719 = t_37101c6d1d + t_e2fc19fae0;
+    let t_87598e759e = t_15570c3719 * t_8693a5ec29;
+    let t_4d17991215 = t_0cde80ae88 + t_34fab455fd + t_3e268e6687 + t_54a3481566
+        + t_5b6711a7dc + t_87598e759e;
+    let t_e8ce3a5247 = dxi1 * t_4d17991215;
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_85082b0995 = pre.h_8de7fb8e53 * t_53b55f61c0;
-    let t_87685c148e = pre.rocket_mass * t_cf5445d804;
-    let t_9ae73daf16 = t_31f1253314 + t_85082b0995 + t_87685c148e;
-    let t_d0a2bf7e3d = T::c(0.5) * t_9ae73daf16;
-    let t_20c45239ac = t_085eb25424 + t_3c613de7fb + t_5a37268a37 + t_64bd419924
-        + t_7aa765f563 + t_7ec861b08f + t_d0a2bf7e3d;
-    let t_614084d982 = pre.h_171a5e6aea * t_99b81271ca;
-    let t_88b94467ca = pre.h_05d498ce67 * t_f3340962e1;
-    let t_c2dd857590 = t_609dea5a76 * t_f3340962e1;
-    let t_992343c0d4 = pre.h_d8c9ab5b4d * t_c2dd857590;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_8ad6f3e3b5 = T::c(0.5) * t_de9a2b62cd * xi0;
-    let t_93dfd51e0c = pre.h_1220e4cc29 + t_8ad6f3e3b5;
-    let t_bd72006809 = t_93dfd51e0c * xi0;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_905c1cd813 = T::c(0.5) * t_be5875dc08 * xi1;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_d9c5a6d001 = t_0214eb6304 * xi0;
-    let t_f7176510cb = pre.h_97f4533ec0 + t_905c1cd813 + t_d9c5a6d001;
-    let t_c2b80d588b = t_f7176510cb * xi1;
-    let t_a3e56fd4f5 = pre.h_75a4271bc3 * t_f3340962e1;
-    let t_9cb784a76c = pre.h_bcaa8d1793 + t_a3e56fd4f5;
-    let t_0a105c65d9 = t_609dea5a76 * t_9cb784a76c;
-    let t_0be37d78ca = pre.h_4e57612d67 * xi3;
-    let t_aa4ccebb4c = pre.h_36374e72ea + t_0be37d78ca;
-    let t_3950ab5f84 = t_99b81271ca * t_aa4ccebb4c;
-    let t_f0ec8e07e8 = pre.h_83f6a78d42 * (-xi3);
-    let t_819eb30c4a = pre.h_7ce26fc73f + t_f0ec8e07e8;
-    let t_09769267fd = t_819eb30c4a * t_99b81271ca;
-    let t_21914a0816 = pre.h_3c95cb8d79 * t_c2dd857590;
-    let t_59b7b7b3b6 = pre.h_5550888ce0 * t_c2dd857590;
-    let t_9a6e737587 = pre.h_1a9a2df925 * t_8693a5ec29 * t_f3340962e1;
-    let t_59d7f18618 = t_59b7b7b3b6 + t_9a6e737587;
-    let t_9040806f28 = T::c(0.6666666666666666) * t_59d7f18618 * xi2;
-    let t_826d239345 = t_09769267fd + t_21914a0816 + t_9040806f28;
-    let t_7f3b5d9b3b = t_826d239345 * xi2;
-    let t_c6bf3d7476 = t_0a105c65d9 + t_3950ab5f84 + t_7f3b5d9b3b;
-    let t_fa918e9c7c = t_c6bf3d7476 * xi2;
-    let t_9582a646fb = pre.h_fb4d7e3d01 + t_614084d982 + t_88b94467ca + t_992343c0d4
-        + t_bd72006809 + t_c2b80d588b + t_fa918e9c7c;
-    [t_20c45239ac, t_9582a646fb, T::c(0.0)]
+    let t_ea4d64b623 = pre.k_b9f6876817 * t_53b55f61c0;
+    let t_fac4800fe5 = pre.k_ccd3d96822 * t_cf5445d804;
+    let t_ff89c26d77 = dxi0 * dxi2 * pre.k_9c488434c3 * t_609dea5a76;
+    let t_6a7fec7c9d = t_94509cb68e + t_bf297b97e6 + t_e8ce3a5247 + t_ea4d64b623
+        + t_fac4800fe5 + t_ff89c26d77;
+    let t_7881ad0978 = pre.k_4527c334a4 * xi2;
+    let t_f2f8565d03 = pre.k_064834e377 + t_7881ad0978;
+    let t_7dc28f1794 = t_f2f8565d03 * xi2;
+    let t_315f4f0103 = pre.k_eeb39407cd + t_7dc28f1794;
+    let t_569637b9f1 = t_315f4f0103 * t_8693a5ec29;
+    let t_06c7963b85 = pre.k_71541c1cd0 * xi2;
+    let t_f14a3cfab3 = pre.k_d821540df5 + t_06c7963b85;
+    let t_175950ea31 = t_f14a3cfab3 * xi2;
+    let t_5bd10dbf7d = pre.k_7ca9e08ac9 + t_175950ea31;
+    let t_bbff6ef916 = t_5bd10dbf7d * t_99b46e71ca;
+    let t_d0660ffe7a = pre.k_244e63b195 + t_bbff6ef916;
+    let t_e09e88fbe0 = t_d0660ffe7a * xi3;
+    let t_8047cd3f8c = t_569637b9f1 + t_e09e88fbe0;
+    let t_0ebc250408 = t_8047cd3f8c * xi3;
+    let t_3830602c38 = pre.k_2db3b741c4 * xi2;
+    let t_d8307c1172 = pre.k_cbcdbbdbb5 + t_3830602c38;
+    let t_6f05c2be02 = t_d8307c1172 * xi2;
+    let t_ae3ed94f0c = pre.k_2f1e3bb362 + t_6f05c2be02;
+    let t_94f5585624 = t_ae3ed94f0c * xi2;
+    let t_30bc77355a = pre.k_bd49000970 + t_94f5585624;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_5a38ad6f20 = t_30bc77355a * t_f3340962e1;
+    let t_fd536cfafd = pre.k_3ca3d7ece4 * xi2;
+    let t_65c3a4cc89 = t_5a38ad6f20 + t_fd536cfafd;
+    let t_2fc947ec53 = t_609dea5a76 * t_65c3a4cc89;
+    let t_6675a9deb9 = contact_a * pre.k_a729adb06b;
+    let t_ebc42b68dd = contact_d * pre.k_a729aab06b;
+    let t_3c1e497bff = pre.k_33c535b19d + t_6675a9deb9 + t_ebc42b68dd;
+    let t_57c67f825c = t_3c1e497bff * xi1;
+    let t_9f05b9f435 = contact_a * pre.k_1b2fcd7421;
+    let t_b2b900370d = contact_d * pre.k_1b2fc87421;
+    let t_be1166486e = t_9f05b9f435 + t_b2b900370d;
+    let t_a261f65b40 = t_be1166486e * xi0;
+    let t_03f8376064 = pre.k_5183c758dd + t_57c67f825c + t_a261f65b40;
+    let t_9b1711257d = t_03f8376064 * xi1;
+    let t_a91bd27545 = contact_d * pre.k_553fd90650;
+    let t_fefb179f24 = contact_a * pre.k_553fde0650;
+    let t_f0f4662807 = t_a91bd27545 + t_fefb179f24;
+    let t_f654461505 = t_f0f4662807 * xi0;
+    let t_dff0e1410d = pre.k_5183c858dd + t_f654461505;
+    let t_fb74548ca8 = t_dff0e1410d * xi0;
+    let t_2b5bbba048 = pre.k_f9d9faa03c + t_0ebc250408 + t_2fc947ec53 + t_9b1711257d
+        + t_fb74548ca8;
+    [t_6a7fec7c9d, t_2b5bbba048, T::c(0.0)]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -3357,7 +8232,7 @@ pub fn energies<T: Real>(
 ///- `16`: Ep7,2 [paper (14)-(16)]: ramp axial force
 ///- `17`: Ep7,3 [paper (17)-(19)]: ramp transversal force (regime 0 <= xi2 <= l9)
 ///
-///Total ops: 236 per call (148 hoisted to `Prepared::new`; 1247 in the expression trees before elimination).
+///Total ops: 220 per call (175 hoisted to `Prepared::new`; 1247 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -3376,225 +8251,217 @@ pub fn terms<T: Real>(
     let contact_a = u[2];
     let contact_d = u[3];
     let t_53b55f61c0 = dxi0 * dxi0;
-    let t_6fbca15245 = T::c(0.5) * t_53b55f61c0;
-    let t_25102ba046 = pre.chassis_mass * t_6fbca15245;
-    let t_0e4bcd6e60 = pre.stabilizer_mass * t_6fbca15245;
-    let t_1906369e54 = dxi0 * pre.h_0ab7e72840;
-    let t_3abe172f65 = T::c(0.5) * dxi1;
-    let t_22eab0fa30 = pre.h_130d0bbd52 * t_3abe172f65;
-    let t_a84c29a074 = t_1906369e54 + t_22eab0fa30;
-    let t_76992012b6 = dxi1 * t_a84c29a074;
-    let t_60ab75ba6a = t_0e4bcd6e60 + t_76992012b6;
-    let t_4fc28b2db6 = pre.h_0aad632840 * (-dxi0);
-    let t_f374f4a29a = pre.h_2738090a83 * t_3abe172f65;
-    let t_a5f48b62ce = t_4fc28b2db6 + t_f374f4a29a;
-    let t_4d529d4b3a = dxi1 * t_a5f48b62ce;
-    let t_8a4138c47d = t_0e4bcd6e60 + t_4d529d4b3a;
-    let t_1df197dd4d = dxi0 * pre.h_56b66b8d62;
-    let t_c6d034b0c5 = pre.h_8ebce7ecc8 * t_3abe172f65;
-    let t_68e0e5ae90 = t_1df197dd4d + t_c6d034b0c5;
-    let t_15b5f27f6c = dxi1 * t_68e0e5ae90;
-    let t_81e8221b83 = t_6fbca15245 * pre.turret_mass;
-    let t_8680f437f9 = t_15b5f27f6c + t_81e8221b83;
-    let t_9cdcd6ce8d = dxi0 * pre.h_1a3d66ffaa;
-    let t_ee340e7281 = pre.h_ca355debad * t_3abe172f65;
-    let t_899d819bca = t_9cdcd6ce8d + t_ee340e7281;
-    let t_ec00ce61ac = dxi1 * t_899d819bca;
-    let t_f778db0538 = pre.carriage_mass * t_6fbca15245;
-    let t_66ec6e1b7d = t_ec00ce61ac + t_f778db0538;
+    let t_562bb851cd = pre.k_5cd3f6998c * t_53b55f61c0;
+    let t_340529bcc0 = dxi1 * pre.k_ef96fb666f;
+    let t_d642ce0e39 = dxi0 * pre.k_280af17eb8;
+    let t_02bf9ebd12 = t_340529bcc0 + t_d642ce0e39;
+    let t_5fd355edb9 = dxi1 * t_02bf9ebd12;
+    let t_90daf5bcf1 = pre.k_f7c61e6674 * t_53b55f61c0;
+    let t_0fe9fe78a9 = t_5fd355edb9 + t_90daf5bcf1;
+    let t_af0a3fd38b = dxi1 * pre.k_42a4ad89b5;
+    let t_b7eb2c8a74 = dxi0 * pre.k_79ac8fede4;
+    let t_b90a0006f8 = t_af0a3fd38b + t_b7eb2c8a74;
+    let t_1c0714bee3 = dxi1 * t_b90a0006f8;
+    let t_f60484ceb2 = pre.k_3b4eea89b2 * t_53b55f61c0;
+    let t_f12a9cdefe = t_1c0714bee3 + t_f60484ceb2;
+    let t_5440cf8bc1 = pre.k_c6c25611f1 * t_53b55f61c0;
+    let t_3f846a7462 = dxi0 * pre.k_db2075f090;
+    let t_8de6ca2a56 = dxi1 * pre.k_bc06b311ea;
+    let t_24156abab0 = t_3f846a7462 + t_8de6ca2a56;
+    let t_7982caabf9 = dxi1 * t_24156abab0;
+    let t_2d68914bf9 = t_5440cf8bc1 + t_7982caabf9;
+    let t_0296cdf87b = dxi0 * pre.k_9dea713861;
+    let t_413b53426c = dxi1 * pre.k_f41070ea3a;
+    let t_58f1cfa3b4 = t_0296cdf87b + t_413b53426c;
+    let t_1bf73395ac = dxi1 * t_58f1cfa3b4;
+    let t_591914f037 = pre.k_fa8c33ea3d * t_53b55f61c0;
+    let t_739b2457af = t_1bf73395ac + t_591914f037;
+    let t_86cba7fe27 = dxi3 * dxi3;
+    let t_47c484d8ff = pre.k_95e576871b * t_86cba7fe27;
+    let t_43cd8f6caf = pre.k_ffbbc24c7c * t_86cba7fe27 * xi2;
+    let t_f15a61e6cd = pre.k_7ca1b817e2 * t_86cba7fe27;
+    let t_3de6446b88 = t_43cd8f6caf + t_f15a61e6cd;
+    let t_5047ea0596 = t_3de6446b88 * xi2;
+    let t_0cadd9ddce = t_47c484d8ff + t_5047ea0596;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_17cde31383 = t_0cadd9ddce * t_8c4cff8eae;
+    let t_96ece199dc = dxi0 * xi2;
+    let t_5c501d9a1d = pre.k_762636a249 * t_96ece199dc;
+    let t_9a5da2ca81 = dxi0 * pre.k_bfe710bc87;
+    let t_6a45ab816f = t_5c501d9a1d + t_9a5da2ca81;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_14a13cf7e5 = dxi0 * t_8693a5ec29;
-    let t_12f4fdbdab = dxi1 * pre.rocket_mass * t_14a13cf7e5;
-    let t_6350eabcf4 = dxi3 * pre.h_eaf8259476;
-    let t_f7364a0d88 = t_14a13cf7e5 * t_6350eabcf4;
-    let t_3eff8bb9cb = t_12f4fdbdab + t_f7364a0d88;
-    let t_4e074eef46 = dxi0 * pre.h_9b7470c96f;
-    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
-    let t_cdd35d7624 = T::c(2.0) * t_5013fb5b43;
-    let t_5ddd71ef72 = t_4e074eef46 * t_cdd35d7624;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_8f5b692af0 = t_cf5445d804 * xi3;
-    let t_9a73c45b25 = pre.h_379e973181 * t_8f5b692af0;
-    let t_cf50e1d804 = dxi2 * dxi3;
-    let t_fd83239ea8 = pre.h_540112d6d4 * t_cf50e1d804;
-    let t_9210e5ab5e = t_5ddd71ef72 + t_9a73c45b25 + t_fd83239ea8;
-    let t_4d36a27a40 = t_9210e5ab5e * xi3;
-    let t_33bcb140e0 = dxi3 * t_609dea5a76;
-    let t_45da7fdbdb = pre.h_4cf4058622 * t_33bcb140e0;
-    let t_2d47f065fb = pre.h_30681fcf3b * t_8693a5ec29;
-    let t_4510286e63 = pre.h_4cf4058622 * t_8693a5ec29;
-    let t_b12f03c204 = pre.h_4cecf98622 * t_609dea5a76;
-    let t_a6c7f6f5e2 = t_4510286e63 + t_b12f03c204;
-    let t_e7525ce9fd = t_a6c7f6f5e2 * xi3;
-    let t_ce3978bc97 = t_2d47f065fb + t_e7525ce9fd;
-    let t_a6c0c4edf0 = pre.h_fc69cb6b99 * t_609dea5a76;
-    let t_30f9ecf571 = t_a6c0c4edf0 - t_ce3978bc97;
-    let t_69fee14fd9 = dxi1 * t_30f9ecf571;
-    let t_6112dd9cf6 = pre.h_bcc8492336 * t_cdd35d7624;
-    let t_b06d93ac3a = pre.h_eaf8259476 * (-dxi0);
-    let t_6224f881ee = t_609dea5a76 * t_b06d93ac3a;
-    let t_e98a671ef6 = dxi2 * t_609dea5a76;
-    let t_fbef53118f = pre.h_41202989af * t_e98a671ef6;
-    let t_e4aeb0d1f4 = t_6112dd9cf6 + t_6224f881ee + t_fbef53118f;
-    let t_97dfa40c5b = t_e4aeb0d1f4 * xi3;
-    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
-    let t_f6a1e5b854 = pre.h_7a637cb9ec * t_5e388e43d5;
-    let t_73f869a601 = t_45da7fdbdb + t_69fee14fd9 + t_97dfa40c5b + t_f6a1e5b854;
-    let t_a01653f611 = dxi1 * t_73f869a601;
-    let t_be0a059247 = dxi2 * pre.h_234a43fba8;
-    let t_de2c4e81e1 = t_4e074eef46 * t_609dea5a76;
-    let t_15ac8767cc = t_be0a059247 + t_de2c4e81e1;
-    let t_1969b7e795 = t_15ac8767cc * xi3;
-    let t_320cf81eeb = pre.h_bcc8492336 * t_5e388e43d5;
-    let t_a022a163f5 = pre.h_dd973db20a * t_33bcb140e0;
-    let t_0382c94c03 = pre.h_b72df08c1d * t_8693a5ec29;
-    let t_254f802def = pre.h_bcc8492336 * t_609dea5a76;
-    let t_c4ff3e0b1d = pre.h_4d5117d961 * xi3;
-    let t_3305b12dde = t_0382c94c03 + t_254f802def + t_c4ff3e0b1d;
-    let t_f2a5c884f7 = dxi1 * t_3305b12dde * xi3;
-    let t_4f6ec61e43 = t_1969b7e795 + t_320cf81eeb + t_6350eabcf4 + t_a022a163f5
-        + t_f2a5c884f7;
-    let t_09c962632f = dxi1 * t_4f6ec61e43;
-    let t_efbfc5a8a2 = dxi3 * pre.h_9b7470c96f;
-    let t_1f2ca545fa = t_14a13cf7e5 * t_efbfc5a8a2;
-    let t_86cba7fe27 = dxi3 * dxi3;
-    let t_04dccc1414 = pre.h_540112d6d4 * t_86cba7fe27;
+    let t_2f120fd318 = t_6a45ab816f * t_8693a5ec29;
+    let t_2376845976 = dxi3 * pre.k_1261b7e61e;
+    let t_2f509cf99d = dxi3 * xi2;
+    let t_4e446a2f4f = pre.k_a0d4f6b835 * t_2f509cf99d;
+    let t_f660cd64f3 = dxi3 * pre.k_f76304e467;
+    let t_e87e6ff3ab = t_4e446a2f4f + t_f660cd64f3;
+    let t_ffbe779ff1 = t_e87e6ff3ab * xi2;
+    let t_876a3e7374 = t_2376845976 + t_ffbe779ff1;
+    let t_6f4cdc445c = t_876a3e7374 * xi2;
+    let t_1da265be9e = pre.k_47b73ad734 * xi2;
+    let t_e99d7aff3d = pre.k_8ccb0394bb + t_1da265be9e;
+    let t_5c7e5ce2f8 = t_8693a5ec29 * t_e99d7aff3d;
+    let t_a42b50790d = pre.k_6b62b3595a * t_8c4cff8eae;
+    let t_b1105e9af8 = t_5c7e5ce2f8 + t_a42b50790d;
+    let t_b3d23ee8d8 = dxi1 * t_b1105e9af8;
+    let t_da5e00f844 = t_2f120fd318 + t_6f4cdc445c + t_b3d23ee8d8;
+    let t_249032ee8e = dxi2 * t_da5e00f844;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_a72bb947db = pre.rocket_mass * t_4169bae1ff;
-    let t_c23088790e = t_04dccc1414 + t_a72bb947db;
-    let t_6201285b4d = T::c(0.5) * t_c23088790e;
-    let t_0e9b5215c8 = pre.h_9a7f2a1aca * t_86cba7fe27;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_5c644c4a4e = dxi1 * pre.h_9a7f2a1aca * t_f3340962e1;
-    let t_2ef25249d3 = t_5c644c4a4e + t_efbfc5a8a2;
-    let t_8b32a4aa06 = dxi1 * t_2ef25249d3;
-    let t_954d6347e4 = t_0e9b5215c8 + t_8b32a4aa06;
-    let t_142d430ff4 = pre.h_05d64175ff * t_86cba7fe27;
-    let t_812dbfc4c2 = pre.h_05d64175ff * t_4169bae1ff * t_f3340962e1;
-    let t_8eb03bf61c = t_142d430ff4 + t_812dbfc4c2;
-    let t_461e19ffc9 = T::c(0.5) * t_8eb03bf61c * xi2;
-    let t_69cfe87669 = pre.h_c98f3832f1 * t_cf50e1d804 * xi3;
-    let t_a362624912 = t_461e19ffc9 + t_69cfe87669 - t_954d6347e4;
-    let t_b56b4c2acb = t_a362624912 * xi2;
-    let t_aea60deda0 = pre.h_253982a8f0 * t_cf50e1d804;
-    let t_fc87567d3c = pre.h_c98f3832f1 * t_8f5b692af0;
-    let t_4c11e513dd = t_aea60deda0 + t_fc87567d3c;
-    let t_f7ecbe4f14 = t_4c11e513dd * xi3;
-    let t_3da6376849 = t_09c962632f + t_1f2ca545fa + t_6201285b4d + t_b56b4c2acb
-        + t_f7ecbe4f14;
-    let t_e2dccf0642 = t_3da6376849 * xi2;
-    let t_31559ac89b = t_4d36a27a40 + t_a01653f611 + t_e2dccf0642 - t_3eff8bb9cb;
-    let t_427ca7d9f0 = t_31559ac89b * xi2;
-    let t_5a4f8a6655 = pre.h_30681fcf3b * t_e98a671ef6;
-    let t_94e621ddfc = pre.h_fc69cb6b99 * t_5013fb5b43;
-    let t_5fdab1a80c = pre.h_4cf4058622 * t_e98a671ef6;
-    let t_e0908021bd = pre.h_7a637cb9ec * t_5013fb5b43;
-    let t_25a1bee2a1 = t_5fdab1a80c + t_e0908021bd;
-    let t_b0a10ee765 = t_25a1bee2a1 * xi3;
-    let t_dacd760789 = dxi0 * pre.h_30681fcf3b;
-    let t_df559176bf = pre.h_d74796b8a0 * t_3abe172f65;
-    let t_d04bd5b292 = t_5a4f8a6655 + t_94e621ddfc + t_b0a10ee765 + t_dacd760789
-        + t_df559176bf;
-    let t_8c889ffb53 = dxi1 * t_d04bd5b292;
-    let t_3ac1bb2f65 = T::c(0.5) * dxi0;
-    let t_7adcff215b = t_3ac1bb2f65 + t_e98a671ef6;
-    let t_7ae07b3ec9 = dxi0 * t_7adcff215b;
-    let t_fc84b8e6c0 = T::c(0.5) * t_cf5445d804;
-    let t_e14d055304 = t_7ae07b3ec9 + t_fc84b8e6c0;
-    let t_9489a375f2 = pre.rocket_mass * t_e14d055304;
-    let t_5c343e0c26 = pre.h_4d5117d961 * t_8f5b692af0;
-    let t_bee4a7fb3e = t_5013fb5b43 * t_b06d93ac3a;
-    let t_b2c06398cc = t_5c343e0c26 + t_bee4a7fb3e;
-    let t_f5f1a2a717 = t_b2c06398cc * xi3;
-    let t_0d1897181a = t_427ca7d9f0 + t_8c889ffb53 + t_9489a375f2 + t_f5f1a2a717;
-    let t_7aa765f563 = pre.h_a5846fb61c * t_86cba7fe27;
-    let t_86cb8a6206 = pre.h_54f0dfd3a8 * t_4169bae1ff;
+    let t_af47418d0b = pre.k_b1f70a470d * xi2;
+    let t_5ad439791d = pre.k_b28a0f3319 + t_af47418d0b;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_4a8ad1a16e = t_4169bae1ff * t_5ad439791d * t_99b46e71ca;
+    let t_71b70490c8 = pre.k_017f837665 * xi2;
+    let t_6cce519f66 = pre.k_588187c8d2 + t_71b70490c8;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_49dd3518d8 = t_6cce519f66 * t_fdd0c76e0f;
+    let t_35c89dc72d = dxi0 * pre.k_903fc018dc;
+    let t_e4f3e03560 = pre.k_fbb3d2a243 * t_96ece199dc;
+    let t_8a28feba26 = t_35c89dc72d + t_e4f3e03560;
+    let t_fbf332b24d = t_8a28feba26 * xi2;
+    let t_ddb86c7f77 = t_49dd3518d8 + t_fbf332b24d;
+    let t_797d19867f = dxi1 * t_ddb86c7f77;
+    let t_3a0efbfdf5 = pre.k_e7e519eb90 * xi2;
+    let t_200404594e = pre.k_fcb7f5754f + t_3a0efbfdf5;
+    let t_f304f3e608 = dxi1 * dxi2 * t_200404594e;
+    let t_a7b61d1016 = t_797d19867f + t_f304f3e608;
+    let t_bee260f97a = t_609dea5a76 * t_a7b61d1016;
+    let t_70c55523c9 = pre.k_71d1e784b8 * xi2;
+    let t_1ea7ace71d = pre.k_64974183ec + t_70c55523c9;
+    let t_5c0b17c48e = t_1ea7ace71d * xi2;
+    let t_c862bf428b = pre.k_a4f7e83259 + t_5c0b17c48e;
+    let t_0f93b5dde7 = t_4169bae1ff * t_8c4cff8eae * t_c862bf428b;
+    let t_0319f90b56 = pre.k_658207ae90 * xi2;
+    let t_89c0b7d40b = pre.k_b696df116d + t_0319f90b56;
+    let t_03084b6803 = t_89c0b7d40b * xi2;
+    let t_7079e3c988 = pre.k_e4d107f69f + t_03084b6803;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_25a8d4a05c = t_7079e3c988 * t_cf5445d804;
+    let t_249f12f49b = t_0f93b5dde7 + t_25a8d4a05c;
+    let t_df8983abed = t_249f12f49b * xi3;
+    let t_231e6d42ec = t_249032ee8e + t_4a8ad1a16e + t_bee260f97a + t_df8983abed;
+    let t_27bbeb3ba4 = t_231e6d42ec * xi3;
+    let t_14b8c151bc = dxi1 * pre.k_05f2150dfd * t_8693a5ec29;
+    let t_183a548834 = dxi2 * pre.k_775d134138;
+    let t_4f40e09daa = t_14b8c151bc + t_183a548834;
+    let t_53dce0f77c = dxi2 * t_4f40e09daa;
+    let t_21e814f23b = pre.k_ada9c26f93 * t_8c4cff8eae;
+    let t_674684fe1e = pre.k_5a8a309796 * t_99b46e71ca;
+    let t_9ac4265038 = pre.k_6caee44132 + t_21e814f23b + t_674684fe1e;
+    let t_1bf06cc463 = dxi1 * t_9ac4265038;
+    let t_28399fa283 = dxi3 * pre.k_613016dd14;
+    let t_2d15004ccd = dxi0 * pre.k_5c6bc200a7;
+    let t_adcf884f76 = pre.k_6e879f167b * t_2f509cf99d;
+    let t_918f3f53b3 = t_28399fa283 + t_2d15004ccd + t_adcf884f76;
+    let t_3b2598fdea = t_918f3f53b3 * t_99b46e71ca;
+    let t_e887ec2798 = pre.k_649ebeb032 * t_2f509cf99d;
+    let t_ea8196275b = dxi3 * pre.k_cfd03aa9f9;
+    let t_0327da3b05 = t_e887ec2798 + t_ea8196275b;
+    let t_3f8f3f5e41 = t_0327da3b05 * t_8c4cff8eae;
+    let t_c408f50704 = dxi0 * pre.k_e1bf62cdb8;
+    let t_0affd3e148 = t_1bf06cc463 + t_3b2598fdea + t_3f8f3f5e41 + t_c408f50704;
+    let t_655f613afd = dxi1 * t_0affd3e148;
+    let t_2b2f99860f = dxi3 * pre.k_89d4b400d3;
+    let t_dd5b0d05a3 = pre.k_77059f10c1 * t_2f509cf99d;
+    let t_4c9f1800a3 = t_2b2f99860f + t_dd5b0d05a3;
+    let t_acd4fcd0b0 = t_4c9f1800a3 * xi2;
+    let t_c19b45fc27 = pre.k_349ab16417 * t_fdd0c76e0f;
+    let t_dda2fb5a92 = t_acd4fcd0b0 + t_c19b45fc27;
+    let t_05cc03083a = dxi1 * t_dda2fb5a92;
+    let t_a2347bb538 = dxi0 * pre.k_44a4b0a4ad;
+    let t_dc7e392db2 = dxi1 * pre.k_29f3329713;
+    let t_0dbe3b2a0d = t_a2347bb538 + t_dc7e392db2;
+    let t_9b825e0cf7 = dxi2 * t_0dbe3b2a0d;
+    let t_7cd3c3c638 = t_05cc03083a + t_9b825e0cf7;
+    let t_9409acdf9a = t_609dea5a76 * t_7cd3c3c638;
+    let t_9437d750f9 = pre.k_647fc1412d * t_53b55f61c0;
+    let t_6710dc74a2 = dxi0 * dxi3 * pre.k_a1a361ee46;
+    let t_7fd96d4c87 = dxi0 * pre.k_6b03a39f99 * t_2f509cf99d;
+    let t_74aaac7024 = t_6710dc74a2 + t_7fd96d4c87;
+    let t_cb703628f7 = t_74aaac7024 * t_99b46e71ca;
+    let t_45fba44435 = t_17cde31383 + t_27bbeb3ba4 + t_53dce0f77c + t_655f613afd
+        + t_9409acdf9a + t_9437d750f9 + t_cb703628f7;
+    let t_958a7acc61 = pre.k_49f9909c38 * t_86cba7fe27;
+    let t_499f428394 = pre.k_c42f4d2f60 * t_4169bae1ff;
     let t_0c53895804 = xi0 * xi0;
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_2f7209fba9 = T::c(0.5) * t_0c53895804 * t_de9a2b62cd;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_a8bdf2d977 = t_292bf851bd + t_dd2b917d63;
-    let t_d15ff291e7 = T::c(0.5) * t_a8bdf2d977 * xi1;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_d9c5a6d001 = t_0214eb6304 * xi0;
-    let t_9fc32ce3bd = t_d15ff291e7 + t_d9c5a6d001;
-    let t_bc26a54298 = t_9fc32ce3bd * xi1;
-    let t_6f87ffa249 = t_2f7209fba9 + t_bc26a54298;
-    let t_fcf7d16e83 = pre.h_8f21f83c47 * xi0;
-    let t_bbf45d0c71 = pre.h_c9de7fa8bb + t_fcf7d16e83;
+    let t_4d34f59aa3 = contact_d * pre.k_a6e9e3c42c;
+    let t_f6bd04ee23 = contact_a * pre.k_a6e9e8c42c;
+    let t_8522dd6511 = t_4d34f59aa3 + t_f6bd04ee23;
+    let t_0344740fe3 = t_0c53895804 * t_8522dd6511;
+    let t_15c0d031e6 = contact_d * pre.k_e3d160843c;
+    let t_239f8e10b0 = contact_a * pre.k_e3d163843c;
+    let t_9edcf4ed22 = t_15c0d031e6 + t_239f8e10b0;
+    let t_8bd9306db9 = t_9edcf4ed22 * xi1;
+    let t_d42022f685 = contact_d * pre.k_7f61fa587c;
+    let t_efa38fc9a4 = contact_a * pre.k_7f61ff587c;
+    let t_c9623aa8c5 = t_d42022f685 + t_efa38fc9a4;
+    let t_f38e2a207b = t_c9623aa8c5 * xi0;
+    let t_8de295b4f2 = t_8bd9306db9 + t_f38e2a207b;
+    let t_d2ffcc6a4b = t_8de295b4f2 * xi1;
+    let t_16f5be3e5d = t_0344740fe3 + t_d2ffcc6a4b;
+    let t_2219b487ad = pre.k_0d5232f899 * xi0;
+    let t_2ded98c541 = pre.k_ec3b1cb028 + t_2219b487ad;
     let t_24bb1aee6f = xi1 * xi1;
-    let t_730bd47604 = pre.h_eeff3ee8e5 * t_24bb1aee6f;
-    let t_aa52a875a1 = pre.h_ad42af8da6 * xi0;
-    let t_f2923280fd = pre.h_fb18812176 + t_aa52a875a1;
-    let t_d1f56b4b0a = T::c(2.0) * t_f2923280fd;
-    let t_e815ced1d2 = pre.h_efef0c6928 * xi1;
-    let t_df3fe6f303 = t_d1f56b4b0a + t_e815ced1d2;
-    let t_711668a91c = pre.h_21b536a3ca * xi0;
-    let t_cea9d8914a = pre.h_36281abd82 * xi1;
-    let t_bd06e5be2c = pre.h_77d7539ee5 + t_711668a91c + t_cea9d8914a;
-    let t_6865d52749 = pre.h_4d93eeefdb * xi1;
-    let t_eb36adf478 = pre.h_7b5538fcbf * xi0;
-    let t_989c119758 = pre.h_c02e5d6dad + t_6865d52749 + t_eb36adf478;
-    let t_88b94467ca = pre.h_05d498ce67 * t_f3340962e1;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_aba9353552 = pre.h_f9c3474ab2 * t_99b81271ca;
-    let t_89fc184cc8 = pre.h_5da5c38542 * xi2;
-    let t_70030fc112 = t_89fc184cc8 * t_99b81271ca;
-    let t_715a5e0251 = pre.h_bcaa8d1793 * t_609dea5a76;
-    let t_c2b3e8a127 = t_70030fc112 + t_715a5e0251 - t_aba9353552;
-    let t_4b625fe081 = t_c2b3e8a127 * xi2;
-    let t_514dd69f03 = pre.h_80f4b1769f * xi1;
-    let t_d8b53a6476 = pre.h_bcaa8d1793 * xi0;
-    let t_344f30f564 = pre.h_67ec219f52 + t_4b625fe081 + t_514dd69f03 + t_d8b53a6476;
-    let t_86ff09dbe6 = pre.h_d8c9ab5b4d * t_609dea5a76 * t_f3340962e1;
-    let t_286b675cdc = pre.h_1a9a2df925 * t_8693a5ec29;
-    let t_b732255c97 = pre.h_5550888ce0 * t_609dea5a76;
-    let t_46b5f23f23 = t_286b675cdc + t_b732255c97;
-    let t_a2380e3c58 = T::c(0.6666666666666666) * t_46b5f23f23 * t_f3340962e1 * xi2;
-    let t_da9e0e68d7 = pre.h_a832bcb640 * t_609dea5a76;
-    let t_ef07d16ee8 = pre.h_83f6a78d42 * t_8693a5ec29;
-    let t_36c1b7e3a4 = t_da9e0e68d7 + t_ef07d16ee8;
-    let t_a98289e4e3 = -(t_36c1b7e3a4 * t_f3340962e1);
-    let t_5205eb90b3 = t_a2380e3c58 + t_a98289e4e3;
-    let t_1035501adc = t_5205eb90b3 * xi2;
-    let t_92a73f2dde = pre.h_c3a3ab7bb5 * t_8693a5ec29;
-    let t_eed6bc6612 = pre.h_06176c3fc3 * t_609dea5a76;
-    let t_698048ea2e = t_92a73f2dde + t_eed6bc6612;
-    let t_b344922499 = T::c(0.5) * t_698048ea2e * t_f3340962e1;
-    let t_e965d3d738 = t_1035501adc + t_b344922499;
-    let t_d164c2a6b0 = t_e965d3d738 * xi2;
-    let t_4b695ef3fc = t_86ff09dbe6 + t_d164c2a6b0;
-    let t_614084d982 = pre.h_171a5e6aea * t_99b81271ca;
-    let t_c1c0aecdbf = T::c(0.25) * t_70030fc112;
-    let t_ff97a02c44 = T::c(-0.25) * t_aba9353552;
-    let t_38e32fd367 = t_c1c0aecdbf + t_ff97a02c44;
-    let t_8a296fb449 = t_38e32fd367 * xi2;
-    let t_e3182c78e3 = t_614084d982 + t_8a296fb449;
+    let t_9785bd9be1 = pre.k_726ea85237 * t_24bb1aee6f;
+    let t_5a240b944a = pre.k_3755bf0b4b * xi1;
+    let t_aaf78067e4 = pre.k_3755c00b4b * xi0;
+    let t_82b2dcf6b8 = pre.k_2e1ca87e88 + t_5a240b944a + t_aaf78067e4;
+    let t_d53cc003f7 = pre.k_837080fca4 * xi1;
+    let t_e3a339d724 = pre.k_83707ffca4 * xi0;
+    let t_6395008a4f = pre.k_8b29212920 + t_d53cc003f7 + t_e3a339d724;
+    let t_7f3aafd011 = pre.k_5b05ba6a2c * xi1;
+    let t_c09d6b02f7 = pre.k_5b05b96a2c * xi0;
+    let t_4648eb1271 = pre.k_1bf6c900c3 + t_7f3aafd011 + t_c09d6b02f7;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_6ba2c215cc = pre.k_4b26189766 * t_f3340962e1;
+    let t_5b32d293ec = pre.k_3fa952a714 * xi2;
+    let t_87c4d4febd = pre.k_16ae257d47 + t_5b32d293ec;
+    let t_44c2ee9abc = t_87c4d4febd * t_99b46e71ca * xi3;
+    let t_63b590ccb2 = pre.k_09fbdbfa54 * xi0;
+    let t_c5c3ff4be2 = pre.k_09fbdcfa54 * xi1;
+    let t_fa8cf57edc = pre.k_073c9940a3 * t_609dea5a76 * xi2;
+    let t_bf46aee82a = pre.k_6c9b764687 + t_44c2ee9abc + t_63b590ccb2 + t_c5c3ff4be2
+        + t_fa8cf57edc;
+    let t_660d536b2c = pre.k_06acdb43e6 * xi2;
+    let t_3adcbe165d = pre.k_59cb8749d4 + t_660d536b2c;
+    let t_5a9c871a17 = t_3adcbe165d * xi2;
+    let t_88b2737c9c = pre.k_9897997574 + t_5a9c871a17;
+    let t_3d3c90a057 = t_88b2737c9c * t_99b46e71ca;
+    let t_aa826be508 = pre.k_20b94f6a85 * xi2;
+    let t_c6360fc0f3 = pre.k_41c77e5f42 + t_aa826be508;
+    let t_28df5c979f = t_c6360fc0f3 * xi2;
+    let t_658041333d = pre.k_d346a58d4e + t_28df5c979f;
+    let t_a46e9340bf = t_658041333d * xi2;
+    let t_0c24061ed7 = pre.k_4416683793 + t_a46e9340bf;
+    let t_ed0a60ff53 = t_0c24061ed7 * t_609dea5a76;
+    let t_9860da8c0d = t_3d3c90a057 + t_ed0a60ff53;
+    let t_9a0e2cc24c = t_9860da8c0d * t_f3340962e1;
+    let t_82d67b34a6 = pre.k_78d7d2e458 * xi2;
+    let t_9f01f74ae5 = pre.k_8006c4633a + t_82d67b34a6;
+    let t_663fe86a01 = t_9f01f74ae5 * xi2;
+    let t_449a1bf3ba = pre.k_853c099607 + t_663fe86a01;
+    let t_1cbd35f38e = t_449a1bf3ba * t_8693a5ec29 * xi3;
     [
-        t_25102ba046,
-        t_60ab75ba6a,
-        t_8a4138c47d,
-        t_8680f437f9,
-        t_66ec6e1b7d,
-        t_0d1897181a,
-        t_7aa765f563,
-        t_86cb8a6206,
-        t_6f87ffa249,
-        t_bbf45d0c71,
-        t_730bd47604,
-        t_df3fe6f303,
-        t_bd06e5be2c,
-        t_989c119758,
-        t_88b94467ca,
-        t_344f30f564,
-        t_4b695ef3fc,
-        t_e3182c78e3,
+        t_562bb851cd,
+        t_0fe9fe78a9,
+        t_f12a9cdefe,
+        t_2d68914bf9,
+        t_739b2457af,
+        t_45fba44435,
+        t_958a7acc61,
+        t_499f428394,
+        t_16f5be3e5d,
+        t_2ded98c541,
+        t_9785bd9be1,
+        t_82b2dcf6b8,
+        t_6395008a4f,
+        t_4648eb1271,
+        t_6ba2c215cc,
+        t_bf46aee82a,
+        t_9a0e2cc24c,
+        t_1cbd35f38e,
     ]
 }
 ///Generalised forces Q_i of the point forces (dissipation excluded).
@@ -3605,7 +8472,7 @@ pub fn terms<T: Real>(
 ///- `2`: Q[2] (along xi2)
 ///- `3`: Q[3] (along xi3)
 ///
-///Total ops: 41 per call (18 hoisted to `Prepared::new`; 219 in the expression trees before elimination).
+///Total ops: 43 per call (19 hoisted to `Prepared::new`; 219 in the expression trees before elimination).
 #[inline(always)]
 pub fn forces<T: Real>(
     pre: &Prepared<T>,
@@ -3620,40 +8487,39 @@ pub fn forces<T: Real>(
     let sliding = u[1];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_f82aed55b0 = sliding * (-t_8693a5ec29);
-    let t_3e1fac9a99 = pre.h_e440db9e8a * t_609dea5a76 * t_f82aed55b0;
     let t_642cba4a1e = t_609dea5a76 * thrust;
-    let t_7bdd9fe432 = t_3e1fac9a99 + t_642cba4a1e;
+    let t_155a9713e6 = sliding * t_8693a5ec29;
+    let t_cf5dd236ae = pre.k_d060d11d1b * t_155a9713e6 * t_609dea5a76;
+    let t_ad5272400b = t_642cba4a1e + t_cf5dd236ae;
+    let t_3f0ad5cee2 = pre.k_66f00dd5a4 * thrust;
+    let t_58f5c041c8 = pre.k_9e309349ef * thrust * xi2;
+    let t_003ddebec1 = t_3f0ad5cee2 + t_58f5c041c8;
+    let t_8c49eb8eae = xi2 * xi3;
+    let t_1232e4da0d = t_003ddebec1 * t_8c49eb8eae;
+    let t_7ad7e60aa0 = pre.k_ee5f802e8b * t_8693a5ec29 * thrust;
+    let t_8b462771b4 = pre.k_c2a9491ce2 * t_642cba4a1e;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_3cb0078711 = pre.h_e11df2b39a * t_eaec3b5d05;
-    let t_928a19db49 = pre.h_64733855a5 * (-xi3) * xi2;
-    let t_a55543fadf = pre.h_10b70b4f9c * xi3;
-    let t_ff600b6781 = t_928a19db49 + t_a55543fadf;
-    let t_8cfdcbc78b = t_ff600b6781 * xi2;
-    let t_5edb5e7dd6 = t_609dea5a76 * t_8cfdcbc78b;
-    let t_b0c0bda3f5 = pre.h_b08673defc + t_5edb5e7dd6;
-    let t_75c95e4293 = t_609dea5a76 * t_b0c0bda3f5;
+    let t_bafec90957 = pre.k_01e847d312 * t_eaec3b5d05;
+    let t_24edc93698 = pre.k_95a37fc026 * xi2;
+    let t_5ce860f158 = pre.k_e4e5e81431 + t_24edc93698;
+    let t_a1e0dd4e9d = t_5ce860f158 * t_609dea5a76 * t_8c49eb8eae;
+    let t_030deb36e1 = pre.k_fc605fe0f6 + t_a1e0dd4e9d;
+    let t_680eb0f7e0 = t_030deb36e1 * t_609dea5a76;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_e1cf91a734 = t_8cfdcbc78b * t_9d412dc3b2;
-    let t_151e13d32d = t_75c95e4293 + t_e1cf91a734;
-    let t_badb25868b = t_151e13d32d * t_8693a5ec29;
-    let t_8a484e727c = pre.h_190db0cb92 + t_3cb0078711 + t_badb25868b;
-    let t_a3203195c9 = sliding * t_8a484e727c;
-    let t_065f4a2734 = pre.pivot_x * t_609dea5a76;
-    let t_986247c7fe = pre.pivot_z * t_8693a5ec29;
-    let t_2e193843f7 = pre.h_b425e71853 * (-xi3);
-    let t_4827eddfaf = pre.h_50ff316469 * xi2 * xi3;
-    let t_396d720343 = t_2e193843f7 + t_4827eddfaf;
-    let t_cc9d655df2 = t_396d720343 * xi2;
-    let t_6138107156 = t_065f4a2734 + t_986247c7fe + t_cc9d655df2;
-    let t_bc78600650 = t_6138107156 * thrust;
-    let t_bd7b978624 = t_a3203195c9 + t_bc78600650;
-    let t_7646ff5009 = pre.h_e440db9e8a * t_9d412dc3b2;
-    let t_793971e191 = pre.h_e440db9e8a * t_eaec3b5d05;
-    let t_88a5d09eb1 = t_7646ff5009 + t_793971e191;
-    let t_6d22713561 = t_88a5d09eb1 * t_f82aed55b0;
-    let t_29b6b907d5 = t_6d22713561 + thrust;
-    [t_7bdd9fe432, t_bd7b978624, t_29b6b907d5, T::c(0.0)]
+    let t_df681ce6ab = pre.k_4710705c74 * xi2;
+    let t_c270094f16 = pre.k_eecb5e70a6 + t_df681ce6ab;
+    let t_97bb4e1c51 = t_8c49eb8eae * t_9d412dc3b2 * t_c270094f16;
+    let t_bf1134ce89 = t_680eb0f7e0 + t_97bb4e1c51;
+    let t_e17a73e58f = t_8693a5ec29 * t_bf1134ce89;
+    let t_c30bc5de30 = pre.k_cbf2d4d4b0 + t_bafec90957 + t_e17a73e58f;
+    let t_b0963dd3d0 = sliding * t_c30bc5de30;
+    let t_983942be43 = t_1232e4da0d + t_7ad7e60aa0 + t_8b462771b4 + t_b0963dd3d0;
+    let t_1d3ff0f961 = pre.k_aeca1de599 * t_9d412dc3b2;
+    let t_6ba4bc973b = pre.k_9ab8520f23 * t_eaec3b5d05;
+    let t_a6574431e2 = t_1d3ff0f961 + t_6ba4bc973b;
+    let t_2fc65e67f4 = t_155a9713e6 * t_a6574431e2;
+    let t_b2cf8539a0 = t_2fc65e67f4 + thrust;
+    [t_ad5272400b, t_983942be43, t_b2cf8539a0, T::c(0.0)]
 }
 ///K = d2V/dq dq (upper triangle): Newton's matrix for the static state, and the stiffness of the modes.
 ///
@@ -3669,7 +8535,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi2dxi3
 ///- `9`: K[3][3] = d2V/dxi3dxi3
 ///
-///Total ops: 116 per call (82 hoisted to `Prepared::new`; 1268 in the expression trees before elimination).
+///Total ops: 135 per call (122 hoisted to `Prepared::new`; 1268 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -3682,122 +8548,133 @@ pub fn stiffness<T: Real>(
     let xi3 = q[3];
     let contact_a = u[2];
     let contact_d = u[3];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
-    let t_3b7863bd24 = contact_d * pre.h_6452a9b4ca;
-    let t_7e41951fb3 = contact_a * pre.h_0b5647693e;
-    let t_0214eb6304 = t_3b7863bd24 + t_7e41951fb3;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
+    let t_57d20eb594 = contact_a * pre.k_afef5f4ab1;
+    let t_c5b7ca5c92 = contact_d * pre.k_afef644ab1;
+    let t_537896aff0 = t_57d20eb594 + t_c5b7ca5c92;
+    let t_981cb2aa47 = contact_a * pre.k_08cd970edb;
+    let t_d1f596a76c = contact_d * pre.k_08cd940edb;
+    let t_faffb62b75 = t_981cb2aa47 + t_d1f596a76c;
+    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
+    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_06c8121bec = pre.h_c1d7a90dc4 * t_8693a5ec29;
-    let t_92a73f2dde = pre.h_c3a3ab7bb5 * t_8693a5ec29;
-    let t_eed6bc6612 = pre.h_06176c3fc3 * t_609dea5a76;
-    let t_698048ea2e = t_92a73f2dde + t_eed6bc6612;
-    let t_be75de6f92 = T::c(-0.5) * t_698048ea2e;
-    let t_da9e0e68d7 = pre.h_a832bcb640 * t_609dea5a76;
-    let t_ef07d16ee8 = pre.h_83f6a78d42 * t_8693a5ec29;
-    let t_36c1b7e3a4 = t_da9e0e68d7 + t_ef07d16ee8;
-    let t_286b675cdc = pre.h_1a9a2df925 * t_8693a5ec29;
-    let t_b732255c97 = pre.h_5550888ce0 * t_609dea5a76;
-    let t_46b5f23f23 = t_286b675cdc + t_b732255c97;
-    let t_27566c3745 = t_46b5f23f23 * xi2;
-    let t_459073ca46 = T::c(-0.6666666666666666) * t_27566c3745;
-    let t_476a3599b6 = t_36c1b7e3a4 + t_459073ca46;
-    let t_c9f40a61ef = t_476a3599b6 * xi2;
-    let t_edd796d7b2 = t_be75de6f92 + t_c9f40a61ef;
-    let t_793dbc4e06 = t_edd796d7b2 * xi2;
-    let t_6cb2f04982 = pre.h_9b1cc43ffa * t_609dea5a76;
-    let t_a2c9e67e63 = T::c(0.3333333333333333) * t_6cb2f04982;
-    let t_88f76adfdb = t_793dbc4e06 + t_a2c9e67e63;
-    let t_53153b2bc9 = t_88f76adfdb * xi3;
-    let t_89fc184cc8 = pre.h_5da5c38542 * xi2;
-    let t_a7cbfeeff3 = T::c(-1.25) * t_8693a5ec29;
-    let t_442c8934af = t_89fc184cc8 * t_a7cbfeeff3;
-    let t_c20a938c06 = pre.h_854bd799af * t_8693a5ec29;
-    let t_2d6b958068 = t_442c8934af + t_c20a938c06;
-    let t_83868820cb = t_2d6b958068 * xi2;
-    let t_fa024389af = t_06c8121bec + t_53153b2bc9 + t_83868820cb;
-    let t_8353ce81a6 = t_fa024389af * xi3;
-    let t_a8293b4f26 = pre.h_7aa874955a * t_609dea5a76 * xi2;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_d7201370d0 = pre.h_f0ab53e620 + t_292bf851bd + t_8353ce81a6 + t_a8293b4f26
-        + t_dd2b917d63;
-    let t_00c254ed65 = pre.h_bcaa8d1793 * (-t_8693a5ec29);
-    let t_6098a9f9f0 = t_609dea5a76 * t_89fc184cc8;
-    let t_1b3bffc4dc = T::c(2.5) * t_6098a9f9f0;
-    let t_bd2e31caa8 = pre.h_36374e72ea * t_609dea5a76;
-    let t_d3985ee262 = pre.h_c3a3ab7bb5 * t_609dea5a76;
-    let t_97098ae41c = T::c(0.5) * t_d3985ee262;
-    let t_a18a08ff08 = pre.h_725e5a5169 * t_8693a5ec29;
-    let t_a2a13c577c = pre.h_5550888ce0 * t_8693a5ec29;
-    let t_09d40cbbc2 = T::c(-2.0) * t_a2a13c577c;
-    let t_0072af6273 = pre.h_1a9a2df925 * t_609dea5a76;
-    let t_35599e3c56 = T::c(2.0) * t_0072af6273;
-    let t_afd3d68380 = t_09d40cbbc2 + t_35599e3c56;
-    let t_44ad68d530 = t_afd3d68380 * xi2;
-    let t_12ad9f7c6a = pre.h_3a948d57e6 * t_8693a5ec29;
-    let t_b0de6f7ac9 = pre.h_cb146f67ee * t_609dea5a76;
-    let t_7e12402a8c = t_12ad9f7c6a + t_b0de6f7ac9;
-    let t_91cc9ee1ad = t_44ad68d530 + t_7e12402a8c;
-    let t_a5b961103b = t_91cc9ee1ad * xi2;
-    let t_a8559ba688 = t_97098ae41c + t_a18a08ff08 + t_a5b961103b;
-    let t_d84a15db35 = t_a8559ba688 * xi3;
-    let t_dec0003457 = t_1b3bffc4dc + t_bd2e31caa8 + t_d84a15db35;
-    let t_2c1356f047 = t_dec0003457 * xi3;
-    let t_298affd123 = t_00c254ed65 + t_2c1356f047;
-    let t_710b7a74e8 = pre.h_171a5e6aea * t_609dea5a76;
-    let t_ff5a09952c = pre.h_2a0c9a8dec * t_8693a5ec29;
-    let t_d0c4fec648 = T::c(1.3333333333333333) * t_0072af6273;
-    let t_e6b060263e = T::c(-1.3333333333333333) * t_a2a13c577c;
-    let t_ec120c765d = t_d0c4fec648 + t_e6b060263e;
-    let t_3569b52ab1 = t_ec120c765d * xi2;
-    let t_778dd2c194 = t_3569b52ab1 + t_7e12402a8c;
-    let t_755e424436 = t_778dd2c194 * xi2;
-    let t_f9107ea31e = pre.h_06176c3fc3 * (-t_8693a5ec29);
-    let t_d2476fddb4 = t_755e424436 + t_d3985ee262 + t_f9107ea31e;
-    let t_ffa2d2f1df = t_d2476fddb4 * xi2;
-    let t_1f94717250 = t_ff5a09952c + t_ffa2d2f1df;
-    let t_e2abb14594 = t_1f94717250 * xi3;
-    let t_8830238bab = T::c(1.25) * t_6098a9f9f0;
-    let t_92d6947cb8 = t_8830238bab + t_bd2e31caa8;
-    let t_e7ac5a2acb = t_92d6947cb8 * xi2;
-    let t_d8ae978fe3 = t_710b7a74e8 + t_e2abb14594 + t_e7ac5a2acb;
-    let t_85cd7f445c = T::c(2.5) * t_8693a5ec29;
-    let t_06eda1f99e = pre.h_5da5c38542 * t_85cd7f445c;
-    let t_c2355e14d0 = T::c(4.0) * t_27566c3745;
-    let t_ffcc2586e3 = T::c(-2.0) * t_36c1b7e3a4;
-    let t_77fc044359 = t_c2355e14d0 + t_ffcc2586e3;
-    let t_8753f54d8e = t_77fc044359 * xi3;
-    let t_23f5287562 = t_06eda1f99e + t_8753f54d8e;
-    let t_75f46e6c17 = t_23f5287562 * xi3;
-    let t_1ef328ad25 = pre.h_f9c3474ab2 * t_a7cbfeeff3;
-    let t_ee9b88646d = t_85cd7f445c * t_89fc184cc8;
-    let t_57d652a829 = T::c(-4.0) * t_36c1b7e3a4;
-    let t_cb3271ed5a = t_57d652a829 + t_c2355e14d0;
-    let t_f0beecc939 = t_cb3271ed5a * xi2;
-    let t_7f089d4f87 = t_698048ea2e + t_f0beecc939;
-    let t_ef88cb7640 = t_7f089d4f87 * xi3;
-    let t_0cfa3d3ba4 = t_1ef328ad25 + t_ee9b88646d + t_ef88cb7640;
-    let t_f838f1dad3 = T::c(1.3333333333333333) * t_27566c3745;
-    let t_21c3c5739e = t_f838f1dad3 + t_ffcc2586e3;
-    let t_43594a8d27 = t_21c3c5739e * xi2;
-    let t_0f205e08c7 = t_43594a8d27 + t_698048ea2e;
-    let t_f85733f90f = t_0f205e08c7 * xi2;
-    let t_fe9f2b6bcf = T::c(-0.6666666666666666) * t_6cb2f04982;
-    let t_f875aa53aa = pre.h_fbb1d06bcb + t_f85733f90f + t_fe9f2b6bcf;
+    let t_145254724e = t_609dea5a76 * xi2;
+    let t_a78133d64d = pre.k_5ef280ec5c * t_145254724e;
+    let t_1a8c593215 = pre.k_54a523d539 * t_8693a5ec29;
+    let t_0e827e5e14 = pre.k_89074d614a * t_8693a5ec29;
+    let t_8cbb37bb16 = pre.k_603cb18cc2 * t_609dea5a76;
+    let t_7758cf91f7 = pre.k_bdba4fde0d * t_8693a5ec29;
+    let t_b6bec0a657 = pre.k_e5b6f3d004 * t_609dea5a76;
+    let t_77f14f9759 = t_7758cf91f7 + t_b6bec0a657;
+    let t_f017099c24 = t_77f14f9759 * xi2;
+    let t_4661316c4a = t_0e827e5e14 + t_8cbb37bb16 + t_f017099c24;
+    let t_bf20001509 = t_4661316c4a * xi2;
+    let t_dc9742019c = pre.k_2f56ecf5ef * t_609dea5a76;
+    let t_caaa886840 = t_1a8c593215 + t_bf20001509 + t_dc9742019c;
+    let t_56319d31c4 = t_caaa886840 * xi2;
+    let t_8d05f90b44 = pre.k_9c58f905ed * t_609dea5a76;
+    let t_20ebe29316 = t_56319d31c4 + t_8d05f90b44;
+    let t_3cb0e538e1 = t_20ebe29316 * xi3;
+    let t_4087ea2734 = pre.k_0c1768a99f * t_8693a5ec29;
+    let t_b01a9c4e58 = pre.k_c86c5e94e4 * t_8693a5ec29;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_d4f5bdd8a0 = pre.k_3fcde2dd94 * t_99b46e71ca;
+    let t_e992d30832 = t_b01a9c4e58 + t_d4f5bdd8a0;
+    let t_90f8b6f447 = t_e992d30832 * xi2;
+    let t_827a1048c5 = t_3cb0e538e1 + t_4087ea2734 + t_90f8b6f447;
+    let t_ecc7ee4db0 = t_827a1048c5 * xi3;
+    let t_2ae44cf03f = pre.k_3847a33c15 + t_214ef61eb6 + t_a4d3a9f356 + t_a78133d64d
+        + t_ecc7ee4db0;
+    let t_62b15b1d5a = pre.k_ad80eddc1c * t_8693a5ec29;
+    let t_368979a919 = pre.k_a5b445ee33 * t_8693a5ec29;
+    let t_2b2aecfe7e = pre.k_fe4fec3b59 * t_609dea5a76;
+    let t_342add7ab3 = pre.k_b6018118e2 * t_8693a5ec29;
+    let t_ad12e902bb = pre.k_d1d162431a * t_609dea5a76;
+    let t_b0e3ab1d2a = pre.k_98d989c0e2 * t_8693a5ec29;
+    let t_0b999304a6 = t_ad12e902bb + t_b0e3ab1d2a;
+    let t_ded1d62f2e = t_0b999304a6 * xi2;
+    let t_1e9cbd19d9 = t_2b2aecfe7e + t_342add7ab3 + t_ded1d62f2e;
+    let t_ba4c02c5fb = t_1e9cbd19d9 * xi2;
+    let t_c778a50a4d = pre.k_fec6b508cc * t_609dea5a76;
+    let t_bfeda43a68 = t_368979a919 + t_ba4c02c5fb + t_c778a50a4d;
+    let t_dd0734f344 = t_bfeda43a68 * xi3;
+    let t_e7edb5b7d8 = pre.k_1cb0ef5f6c * t_609dea5a76;
+    let t_ffa0b0a4f4 = pre.k_c7b8a03f1c * t_145254724e;
+    let t_c941807585 = t_dd0734f344 + t_e7edb5b7d8 + t_ffa0b0a4f4;
+    let t_d8d40061bb = t_c941807585 * xi3;
+    let t_d1639f3d5b = t_62b15b1d5a + t_d8d40061bb;
+    let t_14d431725d = pre.k_a55a52bd5f * t_609dea5a76;
+    let t_5df1a5c0ca = pre.k_7fc7982c12 * t_8693a5ec29;
+    let t_93ea5ec164 = pre.k_1410ed599e * t_8693a5ec29;
+    let t_bcf7d92326 = pre.k_44b3d18bd5 * t_609dea5a76;
+    let t_d63b6ad09a = pre.k_16611cbaa6 * t_8693a5ec29;
+    let t_96713d3cc1 = t_bcf7d92326 + t_d63b6ad09a;
+    let t_e8d1e3345f = t_96713d3cc1 * xi2;
+    let t_f1fcde637d = pre.k_942bb63d7a * t_609dea5a76;
+    let t_f53fb9835e = t_93ea5ec164 + t_e8d1e3345f + t_f1fcde637d;
+    let t_cf355806b1 = t_f53fb9835e * xi2;
+    let t_f6a244ab35 = pre.k_fbbb33e5cd * t_609dea5a76;
+    let t_ab1b5a8444 = t_5df1a5c0ca + t_cf355806b1 + t_f6a244ab35;
+    let t_41f925f583 = t_ab1b5a8444 * xi2;
+    let t_fbf58fbbc2 = pre.k_5ae6e86557 * t_8693a5ec29;
+    let t_c5a73b832d = t_41f925f583 + t_fbf58fbbc2;
+    let t_89973104f8 = t_c5a73b832d * xi3;
+    let t_90bd0c1dd0 = pre.k_202bd5cc1d * t_145254724e;
+    let t_dc9617cfdb = pre.k_953fbc2cf3 * t_609dea5a76;
+    let t_7b0430d63a = t_90bd0c1dd0 + t_dc9617cfdb;
+    let t_95d1998395 = t_7b0430d63a * xi2;
+    let t_87f53cae93 = t_14d431725d + t_89973104f8 + t_95d1998395;
+    let t_21b102b7e3 = pre.k_b8771838a4 * t_8693a5ec29;
+    let t_0b2c9a2950 = pre.k_5262386acc * t_8693a5ec29;
+    let t_af85596629 = pre.k_eacd1c3d63 * t_609dea5a76;
+    let t_7a60de57b0 = pre.k_8523abbd46 * t_609dea5a76;
+    let t_b27f00664c = pre.k_5ae73b6ef2 * t_8693a5ec29;
+    let t_59b3315bc5 = t_7a60de57b0 + t_b27f00664c;
+    let t_dfd1f40ec5 = t_59b3315bc5 * xi2;
+    let t_e62f13a6aa = t_0b2c9a2950 + t_af85596629 + t_dfd1f40ec5;
+    let t_e0f2592602 = t_e62f13a6aa * xi3;
+    let t_bfb4f6cb5a = t_21b102b7e3 + t_e0f2592602;
+    let t_9f8d4dd4c7 = t_bfb4f6cb5a * xi3;
+    let t_17d755bf2e = pre.k_2a530f2bc1 * t_8693a5ec29;
+    let t_3a8d086e9f = pre.k_46e34c4612 * t_609dea5a76;
+    let t_6df299e482 = pre.k_f24dc91bbd * t_609dea5a76;
+    let t_30149d95ea = pre.k_f13360288e * t_609dea5a76;
+    let t_dbe310a60a = pre.k_5105811432 * t_8693a5ec29;
+    let t_5156b88b42 = t_30149d95ea + t_dbe310a60a;
+    let t_a51d5874b2 = t_5156b88b42 * xi2;
+    let t_e931922a7d = pre.k_cec22c9b76 * t_8693a5ec29;
+    let t_d9a7e35745 = t_6df299e482 + t_a51d5874b2 + t_e931922a7d;
+    let t_b15d467f44 = t_d9a7e35745 * xi2;
+    let t_a84cfe89e9 = t_17d755bf2e + t_3a8d086e9f + t_b15d467f44;
+    let t_5b6805ceb5 = t_a84cfe89e9 * xi3;
+    let t_91b0749fcd = pre.k_b86fcd1b85 * t_8693a5ec29;
+    let t_b47aef7845 = pre.k_ffe1d8379f * t_99b46e71ca;
+    let t_ddcc91c2b7 = t_5b6805ceb5 + t_91b0749fcd + t_b47aef7845;
+    let t_33bef722cf = pre.k_70269c0525 * t_609dea5a76;
+    let t_0dfec5e0fc = pre.k_ea558e4dfc * t_609dea5a76;
+    let t_aeb9f69904 = pre.k_c9f451044a * t_8693a5ec29;
+    let t_d164db8e35 = pre.k_98fed7a3eb * t_609dea5a76;
+    let t_188d3610a0 = t_aeb9f69904 + t_d164db8e35;
+    let t_bbec381c41 = t_188d3610a0 * xi2;
+    let t_bf2247c481 = pre.k_25bf391f61 * t_8693a5ec29;
+    let t_377337ef84 = t_0dfec5e0fc + t_bbec381c41 + t_bf2247c481;
+    let t_144fd1731a = t_377337ef84 * xi2;
+    let t_1b1e2f1eb6 = pre.k_f38aff52f4 * t_609dea5a76;
+    let t_d241b39d86 = pre.k_ad4efac110 * t_8693a5ec29;
+    let t_d6499957ba = t_144fd1731a + t_1b1e2f1eb6 + t_d241b39d86;
+    let t_70d09d3a01 = t_d6499957ba * xi2;
+    let t_85bb540dec = pre.k_fb03f3b7f6 + t_33bef722cf + t_70d09d3a01;
     [
-        t_de9a2b62cd,
-        t_0214eb6304,
+        t_537896aff0,
+        t_faffb62b75,
         T::c(0.0),
         T::c(0.0),
-        t_d7201370d0,
-        t_298affd123,
-        t_d8ae978fe3,
-        t_75f46e6c17,
-        t_0cfa3d3ba4,
-        t_f875aa53aa,
+        t_2ae44cf03f,
+        t_d1639f3d5b,
+        t_87f53cae93,
+        t_9f8d4dd4c7,
+        t_ddcc91c2b7,
+        t_85bb540dec,
     ]
 }
 ///C = d2D/ddq ddq (upper triangle): the damping matrix of the modes.
@@ -3851,7 +8728,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 81 per call (19 hoisted to `Prepared::new`; 386 in the expression trees before elimination).
+///Total ops: 85 per call (20 hoisted to `Prepared::new`; 386 in the expression trees before elimination).
 #[inline(always)]
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
@@ -3867,89 +8744,88 @@ pub fn outputs<T: Real>(
     let dxi1 = v[1];
     let dxi2 = v[2];
     let dxi3 = v[3];
-    let t_638e9492c4 = pre.support_a * xi1;
-    let t_0611818731 = t_638e9492c4 + xi0;
-    let t_29ca90b203 = pre.support_d * xi1;
-    let t_f0a6c4b24b = t_29ca90b203 - xi0;
-    let t_b960503c0c = pre.h_aac3c974b0 * xi3;
-    let t_29f8831a0a = pre.h_99c8c03bea * xi3;
-    let t_e7805d5773 = t_29f8831a0a + xi1;
-    let t_55b69ed3d9 = pre.h_2e81cc36e2 - t_e7805d5773;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_0ecb6400b8 = pre.h_50ff316469 * t_8c4cff8eae;
+    let t_1bd6c1cc6e = pre.k_f21c74fcf0 * xi1;
+    let t_44e6a57713 = t_1bd6c1cc6e - xi0;
+    let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
+    let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
+    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
+    let t_14203ccaeb = pre.k_152656c4a9 * xi3;
+    let t_88578480f3 = pre.k_06c38d7605 + t_14203ccaeb - xi1;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_1e14fc8b48 = t_0ecb6400b8 * t_609dea5a76;
-    let t_5c7781c41a = pre.h_b425e71853 * xi2;
-    let t_4b3da70348 = t_5c7781c41a * t_609dea5a76;
-    let t_403f7eaa40 = t_1e14fc8b48 - t_4b3da70348;
-    let t_02fe03367e = t_403f7eaa40 * xi3;
     let t_99b46e71ca = t_8693a5ec29 * xi2;
-    let t_d6371c90d9 = pre.pivot_z * xi1;
-    let t_3d91946787 = t_99b46e71ca + t_d6371c90d9;
-    let t_b958d37c18 = pre.pivot_x + t_02fe03367e - t_3d91946787;
+    let t_af08764e9a = pre.k_61767d7a8e * xi1;
+    let t_54bdfc1acf = pre.k_aa0a9b93c9 * t_609dea5a76;
     let t_145254724e = t_609dea5a76 * xi2;
-    let t_3c5d1b13fc = (-t_8693a5ec29) * t_5c7781c41a;
-    let t_418227626d = t_0ecb6400b8 * t_8693a5ec29;
-    let t_ca08b3244e = t_3c5d1b13fc + t_418227626d;
-    let t_4f7ae63414 = t_ca08b3244e * xi3;
-    let t_5629d6c782 = pre.pivot_x * xi1;
-    let t_cf321b454b = pre.h_813c2804ce + t_145254724e + t_4f7ae63414 + t_5629d6c782
+    let t_c8627f7b0c = pre.k_dfc2a9763e * t_145254724e;
+    let t_331e3b454f = t_54bdfc1acf + t_c8627f7b0c;
+    let t_8c49eb8eae = xi2 * xi3;
+    let t_e2cd27f72c = t_331e3b454f * t_8c49eb8eae;
+    let t_8dfd38113e = pre.k_dfa22d0317 + t_af08764e9a + t_e2cd27f72c - t_99b46e71ca;
+    let t_2d24b67438 = pre.k_1da995942e * xi1;
+    let t_81b4eda4bb = pre.k_5c49938511 * t_8693a5ec29;
+    let t_df8315956e = pre.k_851eddf78a * t_99b46e71ca;
+    let t_64acf4c9e0 = t_81b4eda4bb + t_df8315956e;
+    let t_ce9d0b38ca = t_64acf4c9e0 * t_8c49eb8eae;
+    let t_3e44fe2c0e = pre.k_cdabd7030d + t_145254724e + t_2d24b67438 + t_ce9d0b38ca
         + xi0;
-    let t_0ccd3fa0bd = dxi1 * pre.support_a;
-    let t_ddc8945e76 = dxi0 + t_0ccd3fa0bd;
-    let t_0cc31ba0bd = dxi1 * pre.support_d;
-    let t_378e9e85d0 = t_0cc31ba0bd - dxi0;
-    let t_b33053c170 = dxi3 * pre.h_aac3c974b0;
-    let t_a98a892cae = dxi3 * pre.h_99c8c03bea;
-    let t_13410f504a = dxi1 + t_a98a892cae;
-    let t_1316939482 = dxi3 * t_1e14fc8b48;
-    let t_2bd6ad714d = dxi1 * pre.pivot_z;
-    let t_77bc30fd84 = dxi3 * t_5c7781c41a;
+    let t_c091fc4382 = dxi1 * pre.k_0f801711b1;
+    let t_347bc1c425 = t_c091fc4382 - dxi0;
+    let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
+    let t_c2c063f1ed = t_18c0a6279b - dxi0;
+    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
+    let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
+    let t_8441aa1077 = t_8ae7be057f - dxi1;
+    let t_3531df7c42 = dxi3 * pre.k_74ff6a9b38 * t_609dea5a76;
+    let t_d65e89960a = dxi3 * pre.k_2d424b9b9a * t_145254724e;
+    let t_98319b514d = t_3531df7c42 + t_d65e89960a;
+    let t_1a87b371bb = t_98319b514d * xi2;
+    let t_c97df4f809 = pre.k_983b016365 * t_8693a5ec29;
+    let t_da019e9ffb = pre.k_0b6566c01d * t_99b46e71ca;
+    let t_c6e9f4032b = t_c97df4f809 + t_da019e9ffb;
     let t_fdd0c76e0f = dxi1 * xi2;
-    let t_d8ba3166e4 = t_77bc30fd84 + t_fdd0c76e0f;
-    let t_3008aa9571 = t_609dea5a76 * t_d8ba3166e4;
-    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
-    let t_a3b3d6b5e1 = t_2bd6ad714d + t_3008aa9571 + t_5013fb5b43;
-    let t_6ae71e89d9 = dxi1 * t_8c4cff8eae;
-    let t_329a9f82d1 = (-t_8693a5ec29) * t_6ae71e89d9;
-    let t_23b17e48de = T::c(2.0) * dxi2;
-    let t_9857e5e6cf = t_145254724e * t_23b17e48de;
-    let t_83cc39fa32 = t_329a9f82d1 + t_9857e5e6cf;
-    let t_037025c0c8 = pre.h_50ff316469 * t_83cc39fa32;
-    let t_16ab7e5160 = dxi1 * t_5c7781c41a * t_8693a5ec29;
+    let t_40b8951c49 = t_c6e9f4032b * t_fdd0c76e0f;
+    let t_653a310fb5 = pre.k_cbe134c271 * t_145254724e;
+    let t_682e1bef9b = pre.k_89235a7faa * t_609dea5a76;
+    let t_4bafb99aae = t_653a310fb5 + t_682e1bef9b;
+    let t_fdf95d42a7 = dxi2 * t_4bafb99aae;
+    let t_76675958d0 = t_40b8951c49 + t_fdf95d42a7;
+    let t_2eaa0c0c94 = t_76675958d0 * xi3;
+    let t_c94ef52f28 = pre.k_11c8dfe53e - t_145254724e;
+    let t_8eb9088df2 = dxi1 * t_c94ef52f28;
+    let t_f4d4088024 = -(dxi2 * t_8693a5ec29);
+    let t_2a904321f9 = t_1a87b371bb + t_2eaa0c0c94 + t_8eb9088df2 + t_f4d4088024;
+    let t_97baabd4be = pre.k_709ff636ba - t_99b46e71ca;
+    let t_89f27ca204 = dxi1 * t_97baabd4be;
+    let t_408383df6f = dxi3 * pre.k_6402c09a41 * t_99b46e71ca;
+    let t_e3c36fad9d = dxi3 * pre.k_bd5d21a47b * t_8693a5ec29;
+    let t_de858bbfc4 = t_408383df6f + t_e3c36fad9d;
+    let t_e2da6e05e6 = t_de858bbfc4 * xi2;
     let t_e98a671ef6 = dxi2 * t_609dea5a76;
-    let t_92be6b95a9 = pre.h_cf0805360c * t_e98a671ef6;
-    let t_269bd7e420 = t_037025c0c8 + t_16ab7e5160 + t_92be6b95a9;
-    let t_9f269cd391 = t_269bd7e420 * xi3;
-    let t_a637402d17 = t_1316939482 + t_9f269cd391 - t_a3b3d6b5e1;
-    let t_2bddc9714d = dxi1 * pre.pivot_x;
-    let t_3b358c9130 = dxi3 * t_418227626d;
-    let t_58588ec418 = (-t_8693a5ec29) * t_d8ba3166e4;
-    let t_0090e16451 = dxi1 * t_4b3da70348;
-    let t_3076ffb922 = pre.h_b425e71853 * t_5013fb5b43;
-    let t_027ddc9156 = t_0090e16451 + t_3076ffb922;
-    let t_596e28a40c = t_23b17e48de * t_99b46e71ca;
-    let t_89cd220c8f = t_609dea5a76 * t_6ae71e89d9;
-    let t_16669f42d5 = t_596e28a40c + t_89cd220c8f;
-    let t_fc108d9e08 = pre.h_50ff316469 * t_16669f42d5;
-    let t_fbe8a715d9 = t_fc108d9e08 - t_027ddc9156;
-    let t_8ab7f77796 = t_fbe8a715d9 * xi3;
-    let t_a6ba43f050 = dxi0 + t_2bddc9714d + t_3b358c9130 + t_58588ec418 + t_8ab7f77796
-        + t_e98a671ef6;
+    let t_213c6a5250 = pre.k_270f122ae3 * t_99b46e71ca;
+    let t_d5275a8c96 = pre.k_5a5be9385e * t_8693a5ec29;
+    let t_8e08cbbf61 = t_213c6a5250 + t_d5275a8c96;
+    let t_5508e45b18 = dxi2 * t_8e08cbbf61;
+    let t_1b210d75f5 = pre.k_d6d75c777e * t_145254724e;
+    let t_ef891de7d1 = pre.k_6c3014fde8 * t_609dea5a76;
+    let t_5fd7a121bb = t_1b210d75f5 + t_ef891de7d1;
+    let t_c180454777 = t_5fd7a121bb * t_fdd0c76e0f;
+    let t_b18ff33a88 = t_5508e45b18 + t_c180454777;
+    let t_febc52cf71 = t_b18ff33a88 * xi3;
+    let t_e6e3101b6b = dxi0 + t_89f27ca204 + t_e2da6e05e6 + t_e98a671ef6 + t_febc52cf71;
     [
-        (-t_0611818731),
-        t_f0a6c4b24b,
-        t_b960503c0c,
-        t_55b69ed3d9,
-        t_b958d37c18,
-        t_cf321b454b,
-        (-t_ddc8945e76),
-        t_378e9e85d0,
-        t_b33053c170,
-        (-t_13410f504a),
-        t_a637402d17,
-        t_a6ba43f050,
+        t_44e6a57713,
+        t_6ff3d09e8b,
+        t_b02eb4b50c,
+        t_88578480f3,
+        t_8dfd38113e,
+        t_3e44fe2c0e,
+        t_347bc1c425,
+        t_c2c063f1ed,
+        t_7f65a6a36d,
+        t_8441aa1077,
+        t_2a904321f9,
+        t_e6e3101b6b,
     ]
 }
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
@@ -3988,7 +8864,7 @@ pub fn outputs<T: Real>(
 ///- `30`: dr[3]/ddxi2
 ///- `31`: dr[3]/ddxi3
 ///
-///Total ops: 868 per call (134 hoisted to `Prepared::new`; 7745 in the expression trees before elimination).
+///Total ops: 1012 per call (218 hoisted to `Prepared::new`; 7745 in the expression trees before elimination).
 #[inline(always)]
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
@@ -4011,770 +8887,915 @@ pub fn jacobians<T: Real>(
     let a1 = a[1];
     let a2 = a[2];
     let a3 = a[3];
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_de9a2b62cd = t_ac6c09c30b + t_baba4c8dac;
+    let t_3248deff2f = contact_a * pre.k_02e070710e;
+    let t_c38d7ea9e8 = contact_d * pre.k_02e075710e;
+    let t_f4c368814a = t_3248deff2f + t_c38d7ea9e8;
+    let t_8bfdd3a85b = pre.k_4374bc8193 * xi2;
+    let t_3b596ea71f = pre.k_1fc81d511e + t_8bfdd3a85b;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_cf50e1d804 = dxi2 * dxi3;
-    let t_2223e05146 = pre.h_eaf8259476 * t_cf50e1d804;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_a461b074bd = pre.rocket_mass * t_415fbae1ff;
-    let t_7516a1e8e7 = t_2223e05146 + t_a461b074bd;
-    let t_27452c2d8e = T::c(2.0) * t_7516a1e8e7;
-    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
-    let t_77e8ca1b99 = T::c(-2.0) * t_609dea5a76;
-    let t_bdfc794cac = t_6a54d48b6c * t_77e8ca1b99;
-    let t_b508935491 = t_27452c2d8e + t_bdfc794cac;
-    let t_0f4a02b73b = t_609dea5a76 * t_b508935491;
-    let t_95193cabf2 = contact_a * pre.h_726d2c27d8;
-    let t_b63e0a7361 = contact_d * pre.h_0b606b693e;
-    let t_18df36f278 = t_95193cabf2 + t_b63e0a7361;
-    let t_3e53a274db = a2 * pre.h_eaf8259476;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_72a3129578 = pre.h_09cf03680c * t_cf5445d804;
-    let t_daadc11eb2 = t_3e53a274db + t_72a3129578;
-    let t_598f68450f = t_609dea5a76 * t_daadc11eb2;
-    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
-    let t_cca21a7952 = pre.h_eaf8259476 * t_415fbae1ff;
-    let t_d19127fc25 = t_7ca3b12037 * t_cca21a7952;
-    let t_14adc8825f = t_598f68450f + t_d19127fc25;
-    let t_75863de5da = t_14adc8825f * xi3;
-    let t_15a2e65c1f = a2 * pre.h_09cf03680c;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_e51c77d366 = pre.h_93754b7d36 * t_4169bae1ff;
-    let t_93d76a90d5 = t_15a2e65c1f + t_e51c77d366;
-    let t_aa127e1d13 = t_609dea5a76 * t_93d76a90d5;
-    let t_dda85e8841 = pre.h_eaf8259476 * (-a1);
-    let t_e7054e8a35 = pre.h_e777cc2619 * t_415fbae1ff;
-    let t_416a3f7f1a = t_dda85e8841 + t_e7054e8a35;
-    let t_e79fe111ec = t_416a3f7f1a * t_8693a5ec29;
-    let t_3b7e0eb1ff = t_aa127e1d13 + t_e79fe111ec;
-    let t_0861f6ea00 = t_3b7e0eb1ff * xi3;
-    let t_5a225864c5 = pre.h_9b7470c96f * t_609dea5a76;
-    let t_45df9a8de3 = t_4169bae1ff * t_5a225864c5;
-    let t_4e7d8381de = pre.h_9b7470c96f * t_8693a5ec29;
-    let t_d7c193dcfe = a1 * t_4e7d8381de;
-    let t_567b8e3291 = t_45df9a8de3 + t_d7c193dcfe;
-    let t_239b997fca = t_567b8e3291 * xi3;
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_320d99e504 = T::c(2.0) * t_8693a5ec29;
-    let t_522bb6b01f = pre.h_9b7470c96f * t_320d99e504;
-    let t_5044afdf9e = t_4162dee1ff * t_522bb6b01f;
-    let t_6398b9021b = t_5a225864c5 * (-a3);
-    let t_4d739977b4 = t_239b997fca + t_5044afdf9e + t_6398b9021b;
-    let t_651e107e7b = t_4d739977b4 * xi2;
-    let t_7956a6da64 = pre.h_9c3aff980e * t_cf50e1d804;
-    let t_43aefbdc54 = a1 * pre.rocket_mass;
-    let t_8abde4604d = a3 * pre.h_eaf8259476;
-    let t_88e5b4bfcd = t_43aefbdc54 + t_8abde4604d;
-    let t_774c7b36e1 = t_7956a6da64 + t_88e5b4bfcd;
-    let t_b3d4e3000a = t_609dea5a76 * t_774c7b36e1;
-    let t_43fda7884d = dxi1 * t_8693a5ec29;
-    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
-    let t_3fed31cb51 = pre.h_eaf8259476 * t_c2bce0e6ff;
-    let t_a5577596a3 = pre.rocket_mass * (-dxi1);
-    let t_fe112c12da = t_3fed31cb51 + t_a5577596a3;
-    let t_d3fadbc66c = t_43fda7884d * t_fe112c12da;
-    let t_368c0757e2 = t_0861f6ea00 + t_651e107e7b + t_b3d4e3000a + t_d3fadbc66c;
-    let t_a52c01990b = t_368c0757e2 * xi2;
-    let t_103dba252c = a2 * pre.rocket_mass;
-    let t_0e0bbd980e = t_103dba252c - thrust;
-    let t_f15c0b639d = t_0e0bbd980e * t_8693a5ec29;
-    let t_050170e738 = t_0f4a02b73b + t_18df36f278 + t_6a54d48b6c + t_75863de5da
-        + t_a52c01990b + t_f15c0b639d;
-    let t_01f7505d8a = pre.h_9c3aff980e * t_415fbae1ff;
-    let t_ef6cce6495 = a1 * pre.h_eaf8259476;
-    let t_8e4a99eba9 = t_01f7505d8a + t_ef6cce6495;
-    let t_2e7b6e4f56 = t_609dea5a76 * t_8e4a99eba9;
-    let t_83338d6188 = t_8693a5ec29 * t_93d76a90d5;
-    let t_baea5e0817 = t_2e7b6e4f56 + t_83338d6188;
-    let t_1987f78c71 = t_baea5e0817 * xi3;
-    let t_6125f974b4 = T::c(-4.0) * t_4162dee1ff * t_5a225864c5;
-    let t_944547abbb = a3 * T::c(-2.0) * t_4e7d8381de;
-    let t_1069d9ba81 = a1 * T::c(-2.0);
-    let t_5a686aafa1 = t_1069d9ba81 * t_5a225864c5;
-    let t_de8d5c83ea = t_4169bae1ff * t_522bb6b01f;
-    let t_397afe0bee = t_5a686aafa1 + t_de8d5c83ea;
-    let t_ea60471e82 = t_397afe0bee * xi3;
-    let t_ea72d96fa3 = t_6125f974b4 + t_944547abbb + t_ea60471e82;
-    let t_6c2d39ff2b = t_ea72d96fa3 * xi2;
-    let t_4ee86342dd = dxi1 * pre.rocket_mass;
-    let t_23ae1a48de = T::c(2.0) * dxi3;
-    let t_d069d41bf8 = pre.h_eaf8259476 * t_23ae1a48de;
-    let t_c38ce1ef15 = t_4ee86342dd + t_d069d41bf8;
-    let t_c9655670e8 = dxi1 * t_609dea5a76;
-    let t_8315a36477 = t_c38ce1ef15 * t_c9655670e8;
-    let t_f47e8b25de = t_774c7b36e1 * t_8693a5ec29;
-    let t_f0a3e4f521 = t_1987f78c71 + t_6c2d39ff2b + t_8315a36477 + t_f47e8b25de;
-    let t_334396b583 = T::c(2.0) * t_609dea5a76;
-    let t_69e7b06c18 = t_334396b583 * t_cca21a7952;
-    let t_936234b327 = t_8693a5ec29 * t_daadc11eb2;
-    let t_4cb82059c1 = (-a1) * t_5a225864c5;
-    let t_aaedee0de8 = t_4169bae1ff * t_4e7d8381de;
-    let t_432678762a = t_4cb82059c1 + t_aaedee0de8;
-    let t_19368bae06 = t_432678762a * xi2;
-    let t_5dfe7db3a5 = t_19368bae06 + t_baea5e0817;
-    let t_f8e676f0f8 = t_5dfe7db3a5 * xi2;
-    let t_d5fb67e6a6 = t_69e7b06c18 + t_936234b327 + t_f8e676f0f8;
-    let t_31b43b2008 = a2 * pre.h_4cf4058622;
-    let t_3a073df392 = pre.h_b72df08c1d * t_cf5445d804;
-    let t_e1ac626a97 = pre.h_4cecf98622 * t_415fbae1ff;
-    let t_d5ea8c8b13 = t_3a073df392 + t_e1ac626a97;
-    let t_4a9ec6d46b = T::c(-2.0) * t_d5ea8c8b13;
-    let t_145cfd2f63 = pre.h_171a5e6aea + t_31b43b2008 + t_4a9ec6d46b;
-    let t_0502b960b7 = t_145cfd2f63 * t_8693a5ec29;
-    let t_935086fc4a = a2 * pre.h_4cecf98622;
-    let t_c58781e118 = pre.h_9dd19337b8 * t_415fbae1ff;
-    let t_e3cf2ad1ff = pre.h_183f00a911 * t_cf5445d804;
-    let t_d6c0fc8ed4 = t_935086fc4a + t_c58781e118 + t_e3cf2ad1ff;
-    let t_2d94a38369 = t_609dea5a76 * t_d6c0fc8ed4;
-    let t_6cb2f04982 = pre.h_9b1cc43ffa * t_609dea5a76;
-    let t_c40da7b54f = T::c(-0.3333333333333333) * t_6cb2f04982 * xi3;
-    let t_893d06b4d7 = t_0502b960b7 + t_2d94a38369 + t_c40da7b54f;
-    let t_359b95105b = t_893d06b4d7 * xi3;
-    let t_4c8d324d94 = pre.h_4cecf98622 * t_c2bce0e6ff;
-    let t_8c9b95ba47 = pre.h_30681fcf3b * (-dxi1);
-    let t_84f5f5dd0e = t_4c8d324d94 + t_8c9b95ba47;
-    let t_30e81d9cb3 = dxi1 * t_84f5f5dd0e;
-    let t_a7f1d5bee4 = a1 * T::c(2.0);
-    let t_550675c819 = pre.h_fc69cb6b99 * t_a7f1d5bee4;
-    let t_7ecac68fb5 = pre.h_a9347daf04 * t_cf50e1d804;
-    let t_850f00c483 = a3 * pre.h_4cf4058622;
-    let t_6c3e649b35 = t_30e81d9cb3 + t_550675c819 + t_7ecac68fb5 + t_850f00c483;
-    let t_41aa711118 = t_6c3e649b35 * t_8693a5ec29;
-    let t_b28e8b7885 = pre.h_bcc8492336 * (-a3);
-    let t_c62f35ce77 = pre.h_41202989af * t_4162dee1ff;
-    let t_f7aa9cb7c1 = t_b28e8b7885 + t_c62f35ce77;
-    let t_254dbcb3b1 = t_609dea5a76 * t_f7aa9cb7c1;
-    let t_59f8b862f4 = pre.h_bcc8492336 * t_4169bae1ff;
-    let t_7659889557 = pre.h_b72df08c1d * t_1069d9ba81;
-    let t_4a29256119 = t_59f8b862f4 + t_7659889557;
-    let t_e9c5bd9b56 = pre.h_64733855a5 * sliding;
-    let t_391fc8550b = t_4a29256119 - t_e9c5bd9b56;
-    let t_3e3efe3912 = t_391fc8550b * t_609dea5a76;
-    let t_da9e0e68d7 = pre.h_a832bcb640 * t_609dea5a76;
-    let t_ef07d16ee8 = pre.h_83f6a78d42 * t_8693a5ec29;
-    let t_36c1b7e3a4 = t_da9e0e68d7 + t_ef07d16ee8;
-    let t_552c8a0ef0 = -(t_36c1b7e3a4 * xi3);
-    let t_44236c466c = a0 * pre.h_9b7470c96f;
-    let t_49239c867a = pre.h_b72df08c1d * t_4169bae1ff;
-    let t_07caadcd21 = t_44236c466c + t_49239c867a;
-    let t_fd5a21445d = pre.h_bcc8492336 * t_a7f1d5bee4;
-    let t_01cbf4b9e4 = pre.h_7ce26fc73f + t_07caadcd21 + t_fd5a21445d;
-    let t_e74ebdea8d = t_01cbf4b9e4 * t_8693a5ec29;
-    let t_e775bb7799 = t_3e3efe3912 + t_552c8a0ef0 + t_e74ebdea8d;
-    let t_2f1fc5e73c = t_e775bb7799 * xi3;
-    let t_286b675cdc = pre.h_1a9a2df925 * t_8693a5ec29;
-    let t_b732255c97 = pre.h_5550888ce0 * t_609dea5a76;
-    let t_46b5f23f23 = t_286b675cdc + t_b732255c97;
-    let t_f3340962e1 = xi3 * xi3;
-    let t_b386cd9bc9 = t_f3340962e1 * xi2;
-    let t_74503edd7e = T::c(0.6666666666666666) * t_46b5f23f23 * t_b386cd9bc9;
-    let t_094bebd8d7 = pre.h_b72df08c1d * (-a3);
-    let t_2059f09b49 = pre.h_46250bcef0 * t_4162dee1ff;
-    let t_2c11e8ff70 = t_094bebd8d7 + t_2059f09b49;
-    let t_fbbd644378 = t_2c11e8ff70 * t_8693a5ec29;
-    let t_6afea8bb93 = t_254dbcb3b1 + t_2f1fc5e73c + t_74503edd7e + t_fbbd644378;
-    let t_9a258e4ba4 = t_6afea8bb93 * xi2;
-    let t_0f160df942 = a3 * pre.h_4cecf98622;
-    let t_6ff75b0ea6 = pre.h_8fd048cb3f * t_cf50e1d804;
-    let t_8f47df51c3 = pre.h_30681fcf3b * t_a7f1d5bee4;
-    let t_8fa35e2198 = a0 * pre.rocket_mass;
-    let t_956d7bc6e9 = pre.h_bcaa8d1793 + t_8fa35e2198;
-    let t_eaa2b7bcea = pre.h_4cf4058622 * t_23ae1a48de;
-    let t_eb87eec5fb = dxi1 * pre.h_fc69cb6b99;
-    let t_bda36a8a6b = t_eaa2b7bcea + t_eb87eec5fb;
-    let t_cd56339393 = dxi1 * t_bda36a8a6b;
-    let t_10ce2f7ac7 = t_0f160df942 + t_6ff75b0ea6 + t_8f47df51c3 + t_956d7bc6e9
-        + t_cd56339393;
-    let t_ace0461a20 = t_10ce2f7ac7 * t_609dea5a76;
-    let t_92a73f2dde = pre.h_c3a3ab7bb5 * t_8693a5ec29;
-    let t_eed6bc6612 = pre.h_06176c3fc3 * t_609dea5a76;
-    let t_698048ea2e = t_92a73f2dde + t_eed6bc6612;
-    let t_284aed003d = T::c(0.5) * t_698048ea2e * xi3;
-    let t_c22728dee2 = dxi1 * pre.h_03ea6ac355;
-    let t_bb42288007 = T::c(4.0) * dxi2;
-    let t_c8ed1839f0 = pre.h_bcc8492336 * t_bb42288007;
-    let t_3917e5afd5 = t_c22728dee2 + t_c8ed1839f0;
-    let t_2f96b8d094 = dxi1 * t_3917e5afd5;
-    let t_656a5a94a2 = a0 * pre.h_93754b7d36;
-    let t_0028a039c3 = a1 * pre.h_4cecf98622;
-    let t_ab4a693c0d = a2 * pre.h_b72df08c1d;
-    let t_115485bfdc = t_0028a039c3 + t_ab4a693c0d;
-    let t_81b488377c = T::c(-2.0) * t_115485bfdc;
-    let t_0b5b0d9d16 = pre.h_36374e72ea + t_2f96b8d094 + t_656a5a94a2 + t_81b488377c;
-    let t_5f9e85a9b3 = t_0b5b0d9d16 * t_8693a5ec29;
-    let t_59ac96e250 = pre.h_10b70b4f9c * sliding;
-    let t_9e4d2b20f6 = pre.h_4cf4058622 * t_a7f1d5bee4;
-    let t_e6e23a3227 = a2 * pre.h_183f00a911;
-    let t_db5c778078 = t_9e4d2b20f6 + t_e6e23a3227;
-    let t_6197f93673 = T::c(-4.0) * dxi2;
-    let t_228b8ec301 = pre.h_b72df08c1d * t_6197f93673;
-    let t_c3045f3982 = pre.h_4cecf98622 * (-dxi1);
-    let t_7bed9b1e25 = t_228b8ec301 + t_c3045f3982;
-    let t_e8c951becc = dxi1 * t_7bed9b1e25;
-    let t_ee7b116a5b = t_db5c778078 + t_e8c951becc;
-    let t_2a69a11e9c = t_59ac96e250 + t_ee7b116a5b;
-    let t_982601ef50 = t_2a69a11e9c * t_609dea5a76;
-    let t_a0af1a197d = t_284aed003d + t_5f9e85a9b3 + t_982601ef50;
-    let t_ceb7bdeb94 = t_a0af1a197d * xi3;
-    let t_67e33a586d = t_41aa711118 + t_9a258e4ba4 + t_ace0461a20 + t_ceb7bdeb94;
-    let t_8c1810d23c = t_67e33a586d * xi2;
-    let t_b75e70977d = pre.h_4cf4058622 * t_cf50e1d804;
-    let t_c582c1f0a2 = pre.h_fc69cb6b99 * t_415fbae1ff;
-    let t_b626ee245a = t_b75e70977d + t_c582c1f0a2;
-    let t_3bc3f04afb = T::c(2.0) * t_b626ee245a;
-    let t_692da7bedb = pre.pivot_x * (-thrust);
-    let t_c7374f80e1 = a2 * pre.h_30681fcf3b;
-    let t_804ef81070 = t_3bc3f04afb + t_692da7bedb + t_c7374f80e1;
-    let t_9f980742d6 = t_804ef81070 * t_8693a5ec29;
-    let t_a3d7e2c60a = pre.h_e11716b39a * sliding;
-    let t_292bf851bd = contact_a * pre.h_5c4b5c867f;
-    let t_dd2b917d63 = contact_d * pre.h_d20622289d;
-    let t_be5875dc08 = pre.h_f0ab53e620 + t_292bf851bd + t_dd2b917d63;
-    let t_1601c73730 = pre.pivot_z * thrust;
-    let t_368ae06c9f = pre.h_30681fcf3b * t_415fbae1ff;
-    let t_57c56ba017 = pre.h_4cecf98622 * t_cf50e1d804;
-    let t_99dbaaccd8 = t_368ae06c9f + t_57c56ba017;
-    let t_17edb6604e = T::c(2.0) * t_99dbaaccd8;
-    let t_6159cf41db = pre.h_e11df2b39a * sliding * t_8693a5ec29;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_0764b8eeda = t_3b596ea71f * t_99b46e71ca * xi3;
+    let t_145254724e = t_609dea5a76 * xi2;
+    let t_42bf22e232 = pre.k_532ca8ebcf * t_145254724e;
+    let t_ba30bc2308 = t_0764b8eeda + t_42bf22e232;
+    let t_303d545e52 = a1 * t_ba30bc2308;
+    let t_83b1a3d2c7 = pre.k_512389aac5 * sliding;
     let t_db3dd289ea = sliding * t_609dea5a76;
-    let t_fbe7224103 = pre.h_e11716b39a * t_db3dd289ea;
-    let t_c710e2ba80 = t_6159cf41db + t_fbe7224103;
-    let t_a808ee2301 = T::c(-2.0) * t_c710e2ba80;
-    let t_e9488429ce = a2 * pre.h_e7c0b8a717;
-    let t_c854412d8a = t_1601c73730 + t_17edb6604e + t_a808ee2301 + t_e9488429ce;
-    let t_cc66095038 = t_609dea5a76 * t_c854412d8a;
-    let t_66576ef7f3 = t_359b95105b + t_8c1810d23c + t_9f980742d6 + t_a3d7e2c60a
-        + t_cc66095038 - t_be5875dc08;
-    let t_09e50b41a5 = t_10ce2f7ac7 * t_8693a5ec29;
-    let t_278c6db0d9 = pre.h_dc276c5dce * t_cf5445d804;
-    let t_7124fe8f48 = t_8693a5ec29 * t_db3dd289ea;
-    let t_0297d35b53 = pre.h_10b70b4f9c * t_7124fe8f48;
-    let t_1a4b59840a = T::c(2.0) * t_115485bfdc;
-    let t_c13ae933c1 = a0 * pre.h_eaf8259476;
-    let t_4c85b07468 = pre.h_854bd799af + t_c13ae933c1;
-    let t_21144cbe2d = pre.h_bcc8492336 * t_6197f93673;
-    let t_437a7ef08f = dxi1 * pre.h_4cf4058622;
-    let t_53fdd56c87 = t_21144cbe2d + t_437a7ef08f;
-    let t_8f13947e51 = dxi1 * t_53fdd56c87;
-    let t_8449c4bbaa = t_0297d35b53 + t_1a4b59840a + t_4c85b07468 + t_8f13947e51;
-    let t_b39fd61a45 = t_609dea5a76 * t_8449c4bbaa;
-    let t_2fb69e5568 = t_278c6db0d9 + t_b39fd61a45;
+    let t_0656e27819 = pre.k_df04ddfc17 * t_db3dd289ea;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_5ebd4d23ee = pre.k_596914b3ce * t_415fbae1ff;
+    let t_00217bff11 = a3 * xi2;
+    let t_9173b101cb = pre.k_6eeb6b3617 * xi2;
+    let t_70c4f177a0 = pre.k_6505a2a8d4 + t_9173b101cb;
+    let t_bb30f960ce = t_00217bff11 * t_70c4f177a0;
+    let t_7d3fdc21cc = pre.k_6911a42049 * xi2;
+    let t_3ab7a486e0 = pre.k_5763927fa8 + t_7d3fdc21cc;
+    let t_cf50e1d804 = dxi2 * dxi3;
+    let t_e59ffdeaef = t_3ab7a486e0 * t_cf50e1d804;
+    let t_94d62028da = t_0656e27819 + t_5ebd4d23ee + t_bb30f960ce + t_e59ffdeaef;
+    let t_da111704de = t_609dea5a76 * t_94d62028da;
+    let t_eea3bf5fdf = contact_a * pre.k_d7df7353a9;
+    let t_f13d8d8461 = contact_d * pre.k_d7df7653a9;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_05fd59584c = dxi3 * t_fdd0c76e0f;
+    let t_062ed4f599 = pre.k_324e1e970e * xi2;
+    let t_9bd114d247 = pre.k_5cc7920ce8 + t_062ed4f599;
+    let t_299dbd9c0a = t_05fd59584c * t_9bd114d247;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_32db2d2aae = t_4169bae1ff * xi2;
+    let t_5fe78061e3 = pre.k_6c1df52d74 * t_32db2d2aae;
+    let t_bb8ecad9e4 = a2 * pre.k_ea2626b44b;
+    let t_b279407e46 = t_299dbd9c0a + t_5fe78061e3 + t_bb8ecad9e4 - thrust;
+    let t_f6d06d6888 = t_8693a5ec29 * t_b279407e46;
+    let t_c07f93ffb8 = pre.k_881d3966a0 * xi2;
+    let t_f9143d47c3 = pre.k_73375553b7 + t_c07f93ffb8;
+    let t_024dd27332 = t_32db2d2aae * t_f9143d47c3;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_852fbcc140 = pre.k_d1bccc7896 * t_cf5445d804;
+    let t_5d024fc444 = pre.k_451a769449 * xi2;
+    let t_f58f463f77 = pre.k_964d5b5373 + t_5d024fc444;
+    let t_f8613009a0 = a2 * t_f58f463f77;
+    let t_c665fb7cdd = t_024dd27332 + t_852fbcc140 + t_f8613009a0;
+    let t_04ace3b921 = t_609dea5a76 * t_c665fb7cdd;
+    let t_2ded953c02 = pre.k_19de5a7bb2 * xi2;
+    let t_176152a4a3 = pre.k_f236322435 + t_2ded953c02;
+    let t_94a2d7c952 = t_176152a4a3 * t_415fbae1ff * t_8693a5ec29;
+    let t_ddce4781da = t_04ace3b921 + t_94a2d7c952;
+    let t_f767f82ec0 = t_ddce4781da * xi3;
+    let t_0bb65217ac = t_303d545e52 + t_83b1a3d2c7 + t_da111704de + t_eea3bf5fdf
+        + t_f13d8d8461 + t_f6d06d6888 + t_f767f82ec0;
+    let t_0e6be70d6c = pre.k_04cb4e0514 * t_4169bae1ff;
+    let t_323c6ada2b = pre.k_9ace4c129f * xi2;
+    let t_0983162726 = pre.k_5be78d5f01 + t_323c6ada2b;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_bfcfd19537 = t_0983162726 * t_4162dee1ff;
+    let t_8d1f6cb427 = t_0e6be70d6c + t_bfcfd19537;
+    let t_333547a21c = t_609dea5a76 * t_8d1f6cb427;
+    let t_0b7e21e430 = pre.k_4b693bbd03 * t_8693a5ec29;
+    let t_51a42a257f = pre.k_ee4468edee * xi2;
+    let t_6632da0e9b = pre.k_a9e1a8d848 + t_51a42a257f;
+    let t_a86275ccb2 = t_609dea5a76 * t_6632da0e9b * xi3;
+    let t_61b7481bf6 = t_0b7e21e430 + t_a86275ccb2;
+    let t_846dc46133 = a1 * t_61b7481bf6;
+    let t_a6a88d8d12 = pre.k_0c106d2d6b * t_cf50e1d804;
+    let t_cb863b84f3 = pre.k_71587cbc9e * xi2;
+    let t_be041d472b = pre.k_3a18cf642f + t_cb863b84f3;
+    let t_d235bebd28 = a3 * t_be041d472b;
+    let t_26fabe25d7 = t_a6a88d8d12 + t_d235bebd28;
+    let t_b91c6535d9 = t_26fabe25d7 * t_8693a5ec29;
+    let t_b1454a629e = t_415fbae1ff * t_609dea5a76;
+    let t_1e1db6ffed = pre.k_92217bf46f * t_b1454a629e;
+    let t_d6bf46f8a1 = pre.k_e007a9ecb0 * xi2;
+    let t_f6a4943bc7 = pre.k_474388af11 + t_d6bf46f8a1;
+    let t_65b7622692 = t_4169bae1ff * t_f6a4943bc7;
+    let t_7955ec88fc = a2 * pre.k_11642986a3;
+    let t_b42d6babf0 = t_65b7622692 + t_7955ec88fc;
+    let t_58a6a42124 = t_8693a5ec29 * t_b42d6babf0;
+    let t_145c8a6272 = t_1e1db6ffed + t_58a6a42124;
+    let t_d632ca2e7b = t_145c8a6272 * xi3;
+    let t_24e0296b8d = t_333547a21c + t_846dc46133 + t_b91c6535d9 + t_d632ca2e7b;
+    let t_b26bece6e2 = pre.k_01357fdc48 * xi2;
+    let t_0c23612279 = pre.k_4a56058846 + t_b26bece6e2;
+    let t_065b266f97 = a2 * t_0c23612279;
+    let t_5183fe1534 = pre.k_9690daa710 * t_cf5445d804;
+    let t_710fa9659b = pre.k_c7e548ee26 * xi2;
+    let t_e167dfc8b1 = pre.k_979f787d58 + t_710fa9659b;
+    let t_9d71d82912 = t_32db2d2aae * t_e167dfc8b1;
+    let t_31ab7b16b3 = t_065b266f97 + t_5183fe1534 + t_9d71d82912;
+    let t_26f149495d = t_31ab7b16b3 * t_8693a5ec29;
+    let t_c788ccfa40 = pre.k_683556a29b * xi2;
+    let t_aba0e39383 = pre.k_bee18d3aa3 + t_c788ccfa40;
+    let t_6799a303c9 = a1 * t_145254724e * t_aba0e39383;
+    let t_2552fe56c1 = pre.k_c122933a2a * xi2;
+    let t_44ea1c03d0 = pre.k_2fdbc31d44 + t_2552fe56c1;
+    let t_a4880a0e84 = t_44ea1c03d0 * t_b1454a629e;
+    let t_15ae72c282 = t_26f149495d + t_6799a303c9 + t_a4880a0e84;
+    let t_2a93640174 = contact_a * pre.k_80236739c1;
+    let t_37b4dea5d1 = contact_d * pre.k_80236a39c1;
+    let t_01fb451391 = t_2a93640174 + t_37b4dea5d1;
+    let t_a8bfdce6d8 = pre.k_861e44ba1c * xi2;
+    let t_eb5f5595e0 = pre.k_6e904fc954 + t_a8bfdce6d8;
+    let t_0a402cd96b = t_00217bff11 * t_eb5f5595e0;
+    let t_92e25d9f2b = pre.k_9659f6859d * thrust;
+    let t_948817d342 = pre.k_4e828a0eea * t_32db2d2aae;
+    let t_256692f333 = pre.k_762e82bd92 * xi2;
+    let t_f4777f3315 = pre.k_8f7a73ef6c + t_256692f333;
+    let t_d371aca5f2 = t_f4777f3315 * t_fdd0c76e0f;
+    let t_0c27b634df = pre.k_6cc3825798 * xi2;
+    let t_353f67a84d = pre.k_642202e2ff + t_0c27b634df;
+    let t_f7c27e5069 = dxi2 * t_353f67a84d;
+    let t_47b81fdaa2 = t_d371aca5f2 + t_f7c27e5069;
+    let t_b46738985e = dxi3 * t_47b81fdaa2;
+    let t_be78f42e86 = a2 * pre.k_968ecb677c;
+    let t_e4228a1ba3 = pre.k_35a787b21e * t_415fbae1ff;
+    let t_2d319f5a94 = t_0a402cd96b + t_92e25d9f2b + t_948817d342 + t_b46738985e
+        + t_be78f42e86 + t_e4228a1ba3;
+    let t_0c1c6422ec = t_2d319f5a94 * t_8693a5ec29;
+    let t_2496e6a65b = pre.k_84de5f7f09 * sliding;
+    let t_42ad0547c6 = contact_d * pre.k_095d85ee9b;
+    let t_90d99551ad = dxi2 * pre.k_6fdceb1dfe;
+    let t_1b44dedf3b = pre.k_2ba6ab4270 * xi2;
+    let t_bb60448d3f = pre.k_018616d2d6 + t_1b44dedf3b;
+    let t_92f506a1f2 = dxi1 * t_bb60448d3f;
+    let t_4d7eb877af = t_90d99551ad + t_92f506a1f2;
+    let t_5c25571dc0 = dxi2 * t_4d7eb877af;
+    let t_1edd31c540 = pre.k_08571d6fec * xi2;
+    let t_d85db60e56 = pre.k_617afbafec + t_1edd31c540;
+    let t_a54d094cc7 = t_32db2d2aae * t_d85db60e56;
+    let t_fca5278cca = sliding * xi2;
+    let t_aa89d08bfd = pre.k_d58e539953 * t_fca5278cca;
+    let t_cdcb0dda48 = pre.k_baf4a1699f * sliding;
+    let t_485c00a75e = t_aa89d08bfd + t_cdcb0dda48;
+    let t_ced299d823 = t_485c00a75e * xi2;
+    let t_d97dbf2dca = pre.k_c157257ba1 * xi2;
+    let t_3d728d485b = pre.k_02388a159c + t_d97dbf2dca;
+    let t_f7b18fff9b = a2 * t_3d728d485b;
+    let t_fcf2c37368 = t_5c25571dc0 + t_a54d094cc7 + t_ced299d823 + t_f7b18fff9b;
+    let t_4b122349f3 = t_609dea5a76 * t_fcf2c37368;
+    let t_25e526a6df = dxi2 * pre.k_3864018fbe;
+    let t_968fa8ec3a = pre.k_0d4e407c53 * xi2;
+    let t_6da1fac980 = pre.k_3747962a09 + t_968fa8ec3a;
+    let t_dae4008a00 = dxi1 * t_6da1fac980;
+    let t_c4819a2064 = t_25e526a6df + t_dae4008a00;
+    let t_487e688596 = dxi2 * t_c4819a2064;
+    let t_99b7ca7385 = pre.k_675d8a6c52 * xi2;
+    let t_5e750e3f71 = pre.k_f5d6505247 + t_99b7ca7385;
+    let t_89c745f740 = a2 * t_5e750e3f71;
+    let t_4c7b8a0c70 = a0 * pre.k_8a6e3d9d67;
+    let t_51381a50d9 = a0 * pre.k_6899d68cd6;
+    let t_3bcff953ae = pre.k_d4e9d0d5ba + t_51381a50d9;
+    let t_8d86a925e2 = t_3bcff953ae * xi2;
+    let t_4c8a907948 = pre.k_3ebd2811ef + t_4c7b8a0c70 + t_8d86a925e2;
+    let t_9c63e66973 = t_4c8a907948 * xi2;
+    let t_88cea28a27 = pre.k_ef3ab7602c * xi2;
+    let t_47c5a9f266 = pre.k_ad37ebea63 + t_88cea28a27;
+    let t_a59855d39e = t_32db2d2aae * t_47c5a9f266;
+    let t_dc68644e1d = pre.k_7600feb914 + t_487e688596 + t_89c745f740 + t_9c63e66973
+        + t_a59855d39e;
+    let t_5e03a2dd51 = t_8693a5ec29 * t_dc68644e1d;
+    let t_4e29f27c8c = pre.k_b6a476c0e1 * xi2;
+    let t_e706b55ed1 = pre.k_5363fffc6d + t_4e29f27c8c;
+    let t_c33423fdf5 = t_e706b55ed1 * xi2;
+    let t_8f4b723b6f = pre.k_ea32e1e4be + t_c33423fdf5;
+    let t_63346ee2c6 = t_8f4b723b6f * t_99b46e71ca;
+    let t_2d61cacd6a = pre.k_a166f8286c * xi2;
+    let t_76a9ac7de4 = pre.k_d37ec8e049 + t_2d61cacd6a;
+    let t_3db75380be = t_76a9ac7de4 * xi2;
+    let t_3d47c45ca1 = pre.k_bf96c186c7 + t_3db75380be;
+    let t_8461b637d0 = t_3d47c45ca1 * xi2;
+    let t_558f4b58da = pre.k_990ef06524 + t_8461b637d0;
+    let t_a793a41cb3 = t_558f4b58da * t_609dea5a76;
+    let t_7693343920 = t_63346ee2c6 + t_a793a41cb3;
+    let t_cd80c0fbb1 = t_7693343920 * xi3;
+    let t_649a1e0cfb = t_4b122349f3 + t_5e03a2dd51 + t_cd80c0fbb1;
+    let t_9491044f35 = t_649a1e0cfb * xi3;
+    let t_3fd5ff573f = pre.k_702a22bc6d * t_99b46e71ca;
+    let t_6885cdc96a = pre.k_dd6935b102 * xi2;
+    let t_a1b2561067 = pre.k_01b7320a24 + t_6885cdc96a;
+    let t_063eb484da = t_99b46e71ca * t_a1b2561067;
+    let t_72607f820e = pre.k_bcb61164e0 * xi2;
+    let t_064cea1de0 = pre.k_9b711ab3c1 + t_72607f820e;
+    let t_f2d20b4ffc = t_064cea1de0 * t_145254724e;
+    let t_66a7b49336 = t_063eb484da + t_f2d20b4ffc;
+    let t_661af92033 = t_66a7b49336 * xi3;
+    let t_9e1d635dd0 = pre.k_70b9437a3e * t_145254724e;
+    let t_66a7b68914 = t_3fd5ff573f + t_661af92033 + t_9e1d635dd0;
+    let t_9b100305f1 = a1 * t_66a7b68914;
+    let t_bcc588d37f = contact_a * pre.k_095d80ee9b;
+    let t_5a03c44da5 = a2 * pre.k_75dba71b5a;
+    let t_632b686c4b = pre.k_66ab7016c3 * sliding * t_8693a5ec29;
+    let t_7bbd7970ba = a0 * pre.k_70c6ce0a64;
+    let t_d546673978 = pre.k_a3decc96cb + t_7bbd7970ba;
+    let t_6ee325e8a0 = t_d546673978 * xi2;
+    let t_7d0974f8b0 = pre.k_87e1409380 * thrust;
+    let t_076678548b = pre.k_c4724de78c * xi2;
+    let t_057137f367 = pre.k_4104aa2599 + t_076678548b;
+    let t_830e9972cf = t_00217bff11 * t_057137f367;
+    let t_90216037e6 = pre.k_e2b688e85f * t_32db2d2aae;
+    let t_9e048b9fd1 = pre.k_24830e6dfc * t_415fbae1ff;
+    let t_cd03a5c82b = pre.k_650a097971 * xi2;
+    let t_a502658daa = pre.k_fd546d821d + t_cd03a5c82b;
+    let t_6c9bfd158f = t_a502658daa * t_fdd0c76e0f;
+    let t_56c3cc5633 = pre.k_c2ad3bb627 * xi2;
+    let t_d243de6b0d = pre.k_82c20b6609 + t_56c3cc5633;
+    let t_7792bcefc8 = dxi2 * t_d243de6b0d;
+    let t_ab448035d2 = t_6c9bfd158f + t_7792bcefc8;
+    let t_c979003c88 = dxi3 * t_ab448035d2;
+    let t_d221d9c7ea = pre.k_0b8425e1a4 * t_db3dd289ea;
+    let t_d94744bcd9 = t_5a03c44da5 + t_632b686c4b + t_6ee325e8a0 + t_7d0974f8b0
+        + t_830e9972cf + t_90216037e6 + t_9e048b9fd1 + t_c979003c88 + t_d221d9c7ea;
+    let t_c1293be485 = t_609dea5a76 * t_d94744bcd9;
+    let t_fe31d66d4e = pre.k_715e29891b + t_0c1c6422ec + t_2496e6a65b + t_42ad0547c6
+        + t_9491044f35 + t_9b100305f1 + t_bcc588d37f + t_c1293be485;
+    let t_94c1d71f75 = pre.k_5a22e80aa9 * xi2;
+    let t_487de60e27 = pre.k_e968289a2f + t_94c1d71f75;
+    let t_12d5f32710 = a3 * t_487de60e27;
+    let t_71ccb5c67a = dxi2 * pre.k_8ae9e016d2;
+    let t_3fe9ca37ae = pre.k_20521b5006 * xi2;
+    let t_b2f5d5c492 = pre.k_81119547ff + t_3fe9ca37ae;
+    let t_b8290b0102 = dxi1 * t_b2f5d5c492;
+    let t_7890b394eb = t_71ccb5c67a + t_b8290b0102;
+    let t_b27b016543 = dxi3 * t_7890b394eb;
+    let t_fcaeb1a21d = pre.k_cb2498d717 * t_4169bae1ff;
+    let t_00d643d563 = t_12d5f32710 + t_b27b016543 + t_fcaeb1a21d;
+    let t_094795c0ae = t_00d643d563 * t_609dea5a76;
+    let t_641ae17839 = pre.k_a4b5e5727a * t_8693a5ec29;
+    let t_df7b79e775 = pre.k_6d3f89560a * xi2;
+    let t_8002eaa329 = pre.k_c130b6fd2d + t_df7b79e775;
+    let t_10d0336c02 = t_8002eaa329 * t_8693a5ec29;
+    let t_bd632d1161 = pre.k_649b1589b7 * xi2;
+    let t_685a28570b = pre.k_dfd0bf8037 + t_bd632d1161;
+    let t_4f4f0ec0ca = t_609dea5a76 * t_685a28570b;
+    let t_0ce458c73e = pre.k_e7693647bf * xi2;
+    let t_f98853d865 = pre.k_fae73d8fc1 + t_0ce458c73e;
+    let t_d9ea088ca2 = t_f98853d865 * xi2;
+    let t_e5242fb072 = pre.k_08b8637620 + t_d9ea088ca2;
+    let t_d869f88a2f = t_e5242fb072 * xi2 * xi3;
+    let t_cd3340d8f0 = t_10d0336c02 + t_4f4f0ec0ca + t_d869f88a2f;
+    let t_866940a6aa = t_cd3340d8f0 * xi3;
+    let t_a26bf3a180 = pre.k_5c3ad8745b * t_609dea5a76;
+    let t_b2764a4df1 = pre.k_67c864ff86 * xi2;
+    let t_60d9737160 = t_641ae17839 + t_866940a6aa + t_a26bf3a180 + t_b2764a4df1;
+    let t_25f1c274ce = a1 * t_60d9737160;
+    let t_5466c4f1c6 = pre.k_6ee2bf789c * t_415fbae1ff;
+    let t_46e9dd8c6c = pre.k_08f56fd5d9 * xi2;
+    let t_584385abb4 = pre.k_587afc4feb + t_46e9dd8c6c;
+    let t_5f00f7d1ff = t_584385abb4 * t_cf50e1d804;
+    let t_f49ad72d34 = pre.k_579ca6c13f * xi2;
+    let t_3cab60f3a2 = pre.k_67c866ff86 + t_f49ad72d34;
+    let t_982e80e527 = t_00217bff11 * t_3cab60f3a2;
+    let t_9ef1e77904 = pre.k_a063c4720f * xi2;
+    let t_a45789eb60 = pre.k_6f527242e6 + t_9ef1e77904;
+    let t_4220aeaff5 = t_a45789eb60 * xi2;
+    let t_08e6a27e0b = pre.k_a721869912 + t_4220aeaff5;
+    let t_4deb997659 = t_08e6a27e0b * t_609dea5a76;
+    let t_15a76c7615 = pre.k_9f47abc751 * xi2;
+    let t_c3a15ca89b = pre.k_da2264d9f3 + t_15a76c7615;
+    let t_16b6c49244 = t_c3a15ca89b * xi2;
+    let t_52cb3922d2 = pre.k_42b74a9a6b + t_16b6c49244;
+    let t_580357518d = t_415fbae1ff * t_52cb3922d2;
+    let t_55fccb8729 = pre.k_1320c5a998 * xi2;
+    let t_194a0edee0 = pre.k_2656946156 + t_55fccb8729;
+    let t_b3de00e19e = t_194a0edee0 * xi2;
+    let t_d2af796f36 = pre.k_2aa8330c42 + t_b3de00e19e;
+    let t_d60bf9e802 = t_8693a5ec29 * t_d2af796f36;
+    let t_f4bc69affc = t_4deb997659 + t_580357518d + t_d60bf9e802;
+    let t_2affcd9e56 = t_f4bc69affc * xi3;
+    let t_8ca02d626b = pre.k_ccb8e47740 * xi2;
+    let t_088ed58755 = pre.k_0b311b9df4 + t_8ca02d626b;
+    let t_100d618f70 = t_088ed58755 * xi2;
+    let t_6d0ba04f19 = pre.k_6d8b481619 + t_100d618f70;
+    let t_3da306a204 = t_05fd59584c * t_6d0ba04f19;
+    let t_6ba42f9bc5 = a2 * xi2;
+    let t_591254d9f4 = pre.k_b15e612035 * t_6ba42f9bc5;
+    let t_7132f25822 = pre.k_bac2e540df * t_cf5445d804;
+    let t_894129d31f = pre.k_e52fa1735f * thrust;
+    let t_35ac13d47b = pre.k_0a4f0ae711 * t_415fbae1ff;
+    let t_610fb182f5 = a2 * pre.k_e8c3e0b50c;
+    let t_87f0766f9b = a0 * pre.k_8cede5ed35;
+    let t_1da4f4a394 = pre.k_72d19dd776 * sliding;
+    let t_20b7b05be9 = pre.k_626445e654 * t_fca5278cca;
+    let t_f9147d0a95 = t_1da4f4a394 + t_20b7b05be9;
+    let t_df26500b82 = t_609dea5a76 * t_8693a5ec29 * t_f9147d0a95;
+    let t_01dbf07bb6 = a0 * pre.k_36fbebdd27;
+    let t_86ff3ffb62 = pre.k_bec9be8ff2 + t_01dbf07bb6;
+    let t_f3c8dfe430 = t_86ff3ffb62 * xi2;
+    let t_ee97f8db53 = pre.k_101f9c0803 * xi2;
+    let t_ea2f4e2b2e = pre.k_52dbe123f7 + t_ee97f8db53;
+    let t_f4a19252f7 = t_4169bae1ff * t_ea2f4e2b2e;
+    let t_6ae86567f5 = pre.k_b309ba7922 + t_35ac13d47b + t_610fb182f5 + t_87f0766f9b
+        + t_df26500b82 + t_f3c8dfe430 + t_f4a19252f7;
+    let t_9a7a0b6a60 = t_609dea5a76 * t_6ae86567f5;
+    let t_d58e1791a2 = thrust * xi2;
+    let t_bbce6991fe = pre.k_8bb74908b5 * t_d58e1791a2;
+    let t_5ed1bffbcd = a2 * pre.k_67e19a99bd;
+    let t_8d4e2878e9 = pre.k_81ca590b29 * t_415fbae1ff;
+    let t_8c0447607c = pre.k_96ea36692c * sliding;
+    let t_b90e2dca0e = pre.k_ef5c22eb42 * t_fca5278cca;
+    let t_34f6db5894 = t_8c0447607c + t_b90e2dca0e;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_b97420b004 = t_59ac96e250 * t_9d412dc3b2;
-    let t_f33a331886 = t_b97420b004 + t_ee7b116a5b;
-    let t_4cd85c91b2 = t_8693a5ec29 * t_f33a331886;
-    let t_de3c80da44 = pre.h_b425e71853 * (-thrust);
-    let t_c7ecb8e4ed = t_4cd85c91b2 + t_de3c80da44;
-    let t_11660190f6 = t_2fb69e5568 + t_c7ecb8e4ed;
-    let t_646217a345 = pre.h_2c61410569 * t_415fbae1ff;
-    let t_5f8ad047a8 = pre.h_2d77c66734 * t_609dea5a76;
-    let t_c37ea148e5 = pre.h_06176c3fc3 * t_8693a5ec29;
-    let t_cd174b5bda = T::c(0.5) * t_c37ea148e5;
-    let t_e253c86cc2 = t_5f8ad047a8 + t_cd174b5bda;
-    let t_e9d8513ea1 = t_646217a345 + t_e253c86cc2;
-    let t_e8509ee2cf = t_e9d8513ea1 * xi3;
-    let t_612b913532 = t_11660190f6 + t_e8509ee2cf;
-    let t_9436fe15c3 = t_612b913532 * xi3;
-    let t_1e4d9edf5e = pre.h_4cecf98622 * t_23ae1a48de;
-    let t_de682c1c27 = dxi1 * pre.h_30681fcf3b;
-    let t_4df7af05a6 = t_1e4d9edf5e + t_de682c1c27;
-    let t_0cac2c0ba7 = dxi1 * t_4df7af05a6;
-    let t_79a7c8f5c6 = pre.h_fc69cb6b99 * t_1069d9ba81;
-    let t_9b2c99f2b3 = pre.h_4a2383319e * t_cf50e1d804;
-    let t_afd9eba050 = pre.h_4cf4058622 * (-a3);
-    let t_0157a048ab = t_0cac2c0ba7 + t_79a7c8f5c6 + t_9b2c99f2b3 + t_afd9eba050;
-    let t_a78d626e71 = t_0157a048ab * t_609dea5a76;
-    let t_d709aae9c0 = T::c(-2.0) * t_7516a1e8e7;
-    let t_be0048a679 = a3 * pre.h_9cef4bb687;
-    let t_f294df57c3 = pre.h_8fd048cb3f * t_4162dee1ff;
-    let t_f369db93d0 = t_be0048a679 + t_f294df57c3;
-    let t_0610fc6d91 = t_609dea5a76 * t_f369db93d0;
-    let t_0991cef364 = pre.h_a9347daf04 * t_4162dee1ff;
-    let t_443df1d9d9 = a3 * pre.h_183f00a911;
-    let t_2dde1bcabf = t_0991cef364 + t_443df1d9d9;
-    let t_0bfd3af78c = t_2dde1bcabf * t_8693a5ec29;
-    let t_480b0759ce = T::c(-2.0) * t_88e5b4bfcd;
-    let t_4cf84052cf = pre.h_af78657f5a * t_cf50e1d804;
-    let t_1db3522c53 = a3 * pre.h_890fd4fc25;
-    let t_4fcb48e8e6 = pre.h_528135adc7 * t_415fbae1ff;
-    let t_ae90c40e21 = a1 * pre.h_2ed083a11a;
-    let t_5822b434c6 = pre.h_1a9a2df925 * t_77e8ca1b99;
-    let t_c46aceefa4 = pre.h_5550888ce0 * t_320d99e504;
-    let t_ea659694fe = t_5822b434c6 + t_c46aceefa4;
-    let t_c60cbfa8bf = t_4fcb48e8e6 + t_ae90c40e21 + t_ea659694fe;
-    let t_24e85d23c6 = t_c60cbfa8bf * xi3;
-    let t_8cd861d53e = pre.h_b9f6f318de * t_4162dee1ff;
-    let t_52ccd73dc8 = t_24e85d23c6 + t_8cd861d53e;
-    let t_605067b0ef = t_52ccd73dc8 * xi3;
-    let t_0d10128de9 = pre.h_05d64175ff * xi3;
-    let t_950e63a7ca = a1 * t_0d10128de9;
-    let t_6ab7cf4206 = T::c(-4.0) * t_950e63a7ca;
-    let t_d750ba3f3f = pre.h_25f317680f * t_4162dee1ff;
-    let t_2e5b0fe281 = t_6ab7cf4206 + t_d750ba3f3f;
-    let t_8c49eb8eae = xi2 * xi3;
-    let t_67e9e5b678 = t_2e5b0fe281 * t_8c49eb8eae;
-    let t_3028735f7b = t_1db3522c53 + t_605067b0ef + t_67e9e5b678;
-    let t_5a4b5369cf = t_3028735f7b * xi2;
-    let t_e0edff1748 = t_9d412dc3b2 * t_e9c5bd9b56;
-    let t_32ba3d9ae4 = T::c(-2.0) * t_e0edff1748;
-    let t_141ad661ee = a1 * pre.h_b72df08c1d;
-    let t_cfa8fda975 = T::c(-4.0) * t_141ad661ee;
-    let t_daf8b55437 = pre.h_46250bcef0 * t_4169bae1ff;
-    let t_bd74f2738d = t_32ba3d9ae4 + t_cfa8fda975 + t_daf8b55437;
-    let t_2d19520c35 = t_8693a5ec29 * t_bd74f2738d;
-    let t_46eb710b4a = a1 * pre.h_540112d6d4;
-    let t_eb01d67205 = pre.h_a832bcb640 * t_8693a5ec29;
-    let t_969fdeb684 = t_46eb710b4a + t_eb01d67205;
-    let t_3ab093b5da = T::c(-2.0) * t_969fdeb684;
-    let t_52a0aa6e61 = pre.h_83f6a78d42 * t_334396b583;
-    let t_d46afce602 = pre.h_b9f6f318de * t_415fbae1ff;
-    let t_c90baab619 = t_3ab093b5da + t_52a0aa6e61 + t_d46afce602;
-    let t_2e40a8c633 = t_c90baab619 * xi3;
-    let t_5b230cddce = pre.h_27be232e66 * t_4162dee1ff;
-    let t_11f0b1545f = pre.h_50ff316469 * thrust;
-    let t_95c43c7e56 = a2 * pre.h_9b7470c96f;
-    let t_983c649b7f = t_11f0b1545f + t_95c43c7e56;
-    let t_d478919d6d = T::c(2.0) * t_983c649b7f;
-    let t_a3546891dd = pre.h_64733855a5 * t_7124fe8f48;
-    let t_7e9514e6ce = t_07caadcd21 + t_a3546891dd;
-    let t_352e8aeda9 = T::c(-2.0) * t_7e9514e6ce;
-    let t_fdcf3955cb = a1 * pre.h_8fd048cb3f;
-    let t_8f6f186fd4 = pre.h_93a2b58703 + t_352e8aeda9 + t_fdcf3955cb;
-    let t_d7c927b143 = t_609dea5a76 * t_8f6f186fd4;
-    let t_86565089cc = t_2d19520c35 + t_2e40a8c633 + t_5b230cddce + t_d478919d6d
-        + t_d7c927b143;
-    let t_b619018331 = t_86565089cc * xi3;
-    let t_3c09b6e342 = t_0610fc6d91 + t_0bfd3af78c + t_480b0759ce + t_4cf84052cf
-        + t_5a4b5369cf + t_b619018331;
-    let t_e23a6bda86 = t_3c09b6e342 * xi2;
-    let t_c3249f1cb0 = t_09e50b41a5 + t_9436fe15c3 + t_a78d626e71 + t_d709aae9c0
-        + t_e23a6bda86;
-    let t_375e72c941 = pre.h_d2a0f742c5 * t_8693a5ec29 * xi3;
-    let t_a8a6e992d3 = T::c(2.0) * t_d5ea8c8b13;
-    let t_c524cfe4fe = a2 * pre.h_03ea6ac355;
-    let t_972467960c = pre.h_c1d7a90dc4 + t_a8a6e992d3 + t_c524cfe4fe;
-    let t_8e9b7c0fcd = t_609dea5a76 * t_972467960c;
-    let t_6576fd9ac0 = pre.h_27be232e66 * t_415fbae1ff;
-    let t_36f307c869 = pre.h_c3a3ab7bb5 * (-t_609dea5a76);
-    let t_8844752ed5 = t_36f307c869 + t_c37ea148e5;
-    let t_edf1bb9f0a = t_6576fd9ac0 + t_8844752ed5;
-    let t_75b03dc42e = t_edf1bb9f0a * xi3;
-    let t_f5b98f6766 = t_4a29256119 - t_e0edff1748;
-    let t_4a6a70ec92 = t_8693a5ec29 * t_f5b98f6766;
-    let t_22bbe8e743 = a1 * pre.h_0b11dfcc6e;
-    let t_87a6e1f919 = pre.h_005df187a1 * t_8693a5ec29;
-    let t_ee8606aec4 = pre.h_801b2b5f6a * t_609dea5a76;
-    let t_8c80a21dea = t_87a6e1f919 + t_ee8606aec4;
-    let t_f4b3bc498e = pre.h_25f317680f * t_415fbae1ff;
-    let t_d1dd8c0176 = t_22bbe8e743 + t_8c80a21dea + t_f4b3bc498e;
-    let t_0c118d5794 = t_d1dd8c0176 * xi3;
-    let t_57392ce609 = pre.h_05d64175ff * t_4162dee1ff;
-    let t_ec721793c6 = t_57392ce609 + t_950e63a7ca;
-    let t_866e0e4017 = T::c(-2.0) * t_ec721793c6 * xi2;
-    let t_f3e97d84f2 = pre.h_0b11dfcc6e * t_4162dee1ff;
-    let t_c3442bce4a = t_0c118d5794 + t_866e0e4017 + t_f3e97d84f2;
-    let t_75bb6493b6 = t_c3442bce4a * xi2;
-    let t_6942c430d9 = pre.h_bcc8492336 * t_1069d9ba81;
-    let t_2241ef634b = pre.h_596ee6282e + t_6942c430d9 - t_7e9514e6ce;
-    let t_ea590ed986 = t_2241ef634b * t_609dea5a76;
-    let t_f1aa47e9df = pre.h_2c61410569 * t_4162dee1ff;
-    let t_30d1eebf69 = t_2e40a8c633 + t_4a6a70ec92 + t_75bb6493b6 + t_983c649b7f
-        + t_ea590ed986 + t_f1aa47e9df;
-    let t_aeee5c6681 = t_30d1eebf69 * xi2;
-    let t_e24a78e6e2 = t_11660190f6 + t_75b03dc42e + t_aeee5c6681;
-    let t_90547f489f = t_e24a78e6e2 * xi2;
-    let t_dc01585846 = t_8693a5ec29 * t_d6c0fc8ed4;
-    let t_c37f5360ae = t_375e72c941 + t_8e9b7c0fcd + t_90547f489f + t_dc01585846;
-    let t_5b301663cc = t_b386cd9bc9 * t_ea659694fe;
-    let t_758f70aee9 = pre.h_a832bcb640 * t_7ca3b12037;
-    let t_9d5798d692 = t_52a0aa6e61 + t_758f70aee9;
-    let t_1d290d8a3e = t_9d5798d692 * xi3;
-    let t_16843d7637 = a1 * pre.h_bcc8492336;
-    let t_8f27935ce1 = t_16843d7637 + t_44236c466c;
-    let t_e83a30094d = T::c(-2.0) * t_8f27935ce1;
-    let t_4928cc047b = pre.h_93a2b58703 + t_e83a30094d;
-    let t_5c78127d72 = t_4928cc047b * t_609dea5a76;
-    let t_9d4dd39367 = t_141ad661ee * t_7ca3b12037;
-    let t_ca8222fe38 = t_1d290d8a3e + t_5c78127d72 + t_9d4dd39367;
-    let t_d562fc1a5b = t_ca8222fe38 * xi3;
-    let t_d40331770f = t_5b301663cc + t_d562fc1a5b;
-    let t_22b6706794 = t_d40331770f * xi2;
-    let t_3150302aff = t_e253c86cc2 * xi3;
-    let t_93e54fee1e = t_0028a039c3 + t_4c85b07468;
-    let t_854892620d = t_609dea5a76 * t_93e54fee1e;
-    let t_f6642398c1 = a1 * pre.h_4cf4058622;
-    let t_cffa1bb291 = t_8693a5ec29 * t_f6642398c1;
-    let t_d3f6a8e27a = t_854892620d + t_cffa1bb291;
-    let t_504348416f = t_3150302aff + t_d3f6a8e27a;
-    let t_74750d34ea = t_504348416f * xi3;
-    let t_e321b1f8ed = a1 * pre.h_30681fcf3b;
-    let t_343b19d187 = t_956d7bc6e9 + t_e321b1f8ed;
-    let t_8c05f28048 = t_343b19d187 * t_8693a5ec29;
-    let t_3c8b8db39b = a1 * pre.h_fc69cb6b99;
-    let t_88d67146ba = t_3c8b8db39b + t_6a54d48b6c;
-    let t_b237d1542f = t_88d67146ba * (-t_609dea5a76);
-    let t_c8dc01296a = t_22b6706794 + t_74750d34ea + t_8c05f28048 + t_b237d1542f;
-    let t_4dc861cdeb = a1 * pre.h_dc276c5dce;
-    let t_6a76d3ed4e = pre.h_0b15cdd8e5 * t_cf50e1d804;
-    let t_6f42597e68 = a3 * pre.h_2ed083a11a;
-    let t_778cc5a9cd = pre.h_9a7f2a1aca * t_4169bae1ff;
-    let t_0434ec3191 = T::c(-6.0) * t_778cc5a9cd;
-    let t_3abbf96fd3 = a2 * pre.h_25f317680f;
-    let t_74b03cf7e5 = T::c(-4.0) * t_46b5f23f23;
-    let t_63f25513e3 = t_0434ec3191 + t_3abbf96fd3 + t_74b03cf7e5;
-    let t_ce0b1ad05a = t_63f25513e3 * xi3;
-    let t_2bba8c1c54 = t_4dc861cdeb + t_6a76d3ed4e + t_6f42597e68 + t_ce0b1ad05a;
-    let t_0f3e9f9c10 = t_2bba8c1c54 * xi3;
-    let t_7f8569b8a7 = a3 * pre.h_19ae0261b7;
-    let t_706a27ba62 = t_0d10128de9 * t_4169bae1ff;
-    let t_f695b9de81 = T::c(6.0) * t_706a27ba62;
-    let t_cbcbd6d417 = t_7f8569b8a7 + t_f695b9de81;
-    let t_7dcbfc732e = t_8c49eb8eae * t_cbcbd6d417;
-    let t_9003ca8905 = pre.h_9c3aff980e * t_4162dee1ff;
-    let t_2beacc3dcd = t_0f3e9f9c10 + t_7dcbfc732e + t_9003ca8905;
-    let t_a2717301b1 = t_2beacc3dcd * xi2;
-    let t_01eda6ff00 = pre.h_540112d6d4 * t_4169bae1ff;
-    let t_98bac772cb = T::c(2.0) * t_36c1b7e3a4;
-    let t_29147040c5 = t_01eda6ff00 + t_98bac772cb;
-    let t_a9cae7d571 = pre.h_34b86f9d60 * t_cf5445d804;
-    let t_f1b90b832b = a2 * pre.h_0b11dfcc6e;
-    let t_0540fd1603 = t_29147040c5 + t_a9cae7d571 + t_f1b90b832b;
-    let t_11d4a3d67d = t_0540fd1603 * xi3;
-    let t_b3973e0dc1 = t_4928cc047b * t_8693a5ec29;
-    let t_f1da689fa5 = pre.h_b72df08c1d * t_609dea5a76 * t_a7f1d5bee4;
-    let t_9fbe62226d = t_b3973e0dc1 + t_f1da689fa5;
-    let t_63de7ae9e2 = pre.h_540112d6d4 * (-a3);
-    let t_c1720ed086 = pre.h_f8899adb34 * t_cf50e1d804;
-    let t_cb3c7cda5f = t_63de7ae9e2 + t_c1720ed086;
-    let t_a17693139c = t_9fbe62226d + t_cb3c7cda5f;
-    let t_2564ec6184 = t_11d4a3d67d + t_a17693139c;
-    let t_bb3b5ed7f2 = t_2564ec6184 * xi3;
-    let t_ef2563307d = dxi1 * t_c38ce1ef15;
-    let t_50402df008 = t_a2717301b1 + t_bb3b5ed7f2 + t_ef2563307d;
-    let t_28188f542a = pre.h_0b11dfcc6e * t_cf5445d804;
-    let t_b26b663ecb = a2 * pre.h_2c61410569;
-    let t_a795b5b788 = t_28188f542a + t_b26b663ecb - t_698048ea2e;
-    let t_30e962f7c5 = t_a795b5b788 * xi3;
-    let t_9277c07600 = pre.h_2c61410569 * t_cf50e1d804;
-    let t_6bfc1c6d30 = a2 * pre.h_f8899adb34;
-    let t_42ee3e7d58 = T::c(4.0) * t_36c1b7e3a4;
-    let t_6558a3600b = T::c(2.0) * t_01eda6ff00;
-    let t_7c21f47a05 = t_42ee3e7d58 + t_6558a3600b;
-    let t_ee3fdf7af0 = pre.h_25f317680f * t_cf5445d804;
-    let t_db4d571ffe = t_6bfc1c6d30 + t_7c21f47a05 + t_ee3fdf7af0;
-    let t_8d1c6dd377 = t_db4d571ffe * xi3;
-    let t_0301961231 = a3 * pre.h_c36233335f;
-    let t_347c268fb4 = a1 * pre.h_9b7470c96f;
-    let t_542eab75d5 = pre.h_25f317680f * t_cf50e1d804;
-    let t_66dfd3f61b = T::c(4.0) * t_706a27ba62;
-    let t_96c309c075 = a3 * pre.h_f65350a29b;
-    let t_90246205b5 = t_66dfd3f61b + t_96c309c075;
-    let t_ccf26e1dd4 = t_90246205b5 * xi2;
-    let t_6475af3c90 = t_0301961231 + t_347c268fb4 + t_542eab75d5 + t_ccf26e1dd4
-        + t_ce0b1ad05a;
-    let t_a7aa0adda1 = t_6475af3c90 * xi2;
-    let t_4a2ade00a8 = t_8d1c6dd377 + t_a17693139c + t_a7aa0adda1;
-    let t_d84f3f16f3 = t_4a2ade00a8 * xi2;
-    let t_ac21ee90e0 = (-t_609dea5a76) * t_f6642398c1;
-    let t_b08c1c3d8b = t_8693a5ec29 * t_93e54fee1e;
-    let t_e0b60700d8 = t_ac21ee90e0 + t_b08c1c3d8b;
-    let t_291b78e49a = t_30e962f7c5 + t_9277c07600 + t_d84f3f16f3 + t_e0b60700d8;
-    let t_16062d8e8b = pre.h_c1d7a90dc4 * t_609dea5a76;
-    let t_aeb9b71acd = t_8844752ed5 * xi3;
-    let t_42ca93d0ac = -(t_141ad661ee * t_8693a5ec29);
-    let t_65868d0e6e = pre.h_596ee6282e - t_8f27935ce1;
-    let t_46c8b6c3f7 = t_609dea5a76 * t_65868d0e6e;
-    let t_e2895b72e2 = t_8c49eb8eae * t_8c80a21dea;
-    let t_2cbfc539ef = t_1d290d8a3e + t_42ca93d0ac + t_46c8b6c3f7 + t_e2895b72e2;
-    let t_f20f24af60 = t_2cbfc539ef * xi2;
-    let t_9dc1dc641b = t_aeb9b71acd + t_d3f6a8e27a + t_f20f24af60;
-    let t_8a06c4a996 = t_9dc1dc641b * xi2;
-    let t_a7f32853cb = t_16062d8e8b + t_375e72c941 + t_8a06c4a996;
-    let t_23a2c158af = a3 * pre.h_540112d6d4;
-    let t_94d03653e4 = t_23a2c158af + t_ef6cce6495;
-    let t_252f118c7e = T::c(-2.0) * t_94d03653e4;
-    let t_34c3d61bea = pre.h_b9f6f318de * t_cf50e1d804;
-    let t_ed80f254d0 = a2 * pre.h_2ed083a11a;
-    let t_8eca89674d = t_7c21f47a05 + t_a9cae7d571 + t_ed80f254d0;
-    let t_6181d87e03 = t_8eca89674d * xi3;
-    let t_5b7847ffdb = a3 * pre.h_34b86f9d60;
-    let t_4dd061454a = t_5b7847ffdb + t_66dfd3f61b;
-    let t_3fc560820a = t_4dd061454a * xi2;
-    let t_2873c03526 = a2 * pre.h_05d64175ff;
-    let t_1322d52f22 = t_2873c03526 + t_778cc5a9cd;
-    let t_62f4ac3e93 = T::c(-6.0) * t_1322d52f22;
-    let t_0b55d90184 = t_62f4ac3e93 + t_74b03cf7e5;
-    let t_4af2b6b65f = t_0b55d90184 * xi3;
-    let t_69128974b1 = T::c(3.0) * t_347c268fb4;
-    let t_70316fd7a5 = pre.h_528135adc7 * t_cf50e1d804;
-    let t_0c74712369 = t_3fc560820a + t_4af2b6b65f + t_69128974b1 + t_6f42597e68
-        + t_70316fd7a5;
-    let t_e18cc8a000 = t_0c74712369 * xi2;
-    let t_dfbbf563c1 = t_252f118c7e + t_34c3d61bea + t_6181d87e03 + t_9fbe62226d
-        + t_e18cc8a000 + t_e7054e8a35;
-    let t_620756792d = t_dfbbf563c1 * xi2;
-    let t_7b6aedc805 = a2 * pre.h_540112d6d4;
-    let t_b9b41ef022 = t_698048ea2e + t_7b6aedc805;
-    let t_94d174d960 = pre.h_6aee910bb3 * t_cf5445d804;
-    let t_e1ecca0cdb = t_94d174d960 - t_b9b41ef022;
-    let t_707c6a5c45 = t_e1ecca0cdb * xi3;
-    let t_fd83239ea8 = pre.h_540112d6d4 * t_cf50e1d804;
-    let t_45024b73a4 = t_cca21a7952 + t_fd83239ea8;
-    let t_b3cf102722 = T::c(-2.0) * t_45024b73a4;
-    let t_04d28a2a8e = t_620756792d + t_707c6a5c45 + t_b3cf102722 + t_e0b60700d8;
-    let t_0d13768de9 = pre.h_05d64175ff * xi2;
-    let t_50797afcf5 = t_0d13768de9 * t_4169bae1ff;
-    let t_620b5008a8 = T::c(-1.3333333333333333) * t_46b5f23f23;
-    let t_b2a5dbd80c = T::c(-2.0) * t_1322d52f22;
-    let t_41597514c8 = t_50797afcf5 + t_620b5008a8 + t_b2a5dbd80c;
-    let t_62efb7c959 = t_41597514c8 * xi2;
-    let t_8d01a33867 = a2 * pre.h_c36233335f;
-    let t_c5d74991a9 = pre.h_f65350a29b * t_cf5445d804;
-    let t_ea9898654f = t_29147040c5 + t_62efb7c959 + t_8d01a33867 + t_c5d74991a9;
-    let t_24d13da68d = t_ea9898654f * xi2;
-    let t_f7f5de98c1 = t_24d13da68d + t_e1ecca0cdb;
-    let t_4adce55c50 = t_f7f5de98c1 * xi2;
-    let t_f545b33893 = T::c(0.6666666666666666) * t_6cb2f04982;
-    let t_331092209b = pre.h_9af5949311 + t_4adce55c50 + t_f545b33893;
-    let t_6350eabcf4 = dxi3 * pre.h_eaf8259476;
-    let t_95ed9d74f1 = t_4ee86342dd + t_6350eabcf4;
-    let t_2c732552e6 = t_334396b583 * t_95ed9d74f1;
-    let t_23a79e48de = T::c(2.0) * dxi1;
-    let t_2decc1c722 = t_23a79e48de * t_4e7d8381de * xi3;
-    let t_e8bdfffcd8 = t_5a225864c5 * t_c2bce0e6ff;
-    let t_619651cf86 = t_2decc1c722 + t_e8bdfffcd8;
-    let t_7e4ce5c559 = t_619651cf86 * xi2;
-    let t_c2c35ce6ff = T::c(-2.0) * dxi1;
-    let t_8c75c2e2a8 = pre.h_eaf8259476 * t_8693a5ec29 * t_c2c35ce6ff;
-    let t_df7542090b = t_5a225864c5 * t_6197f93673;
-    let t_e0eb2085dc = t_8c75c2e2a8 + t_df7542090b;
-    let t_e6deb45a47 = t_e0eb2085dc * xi3;
-    let t_4b0bca6809 = t_2c732552e6 + t_7e4ce5c559 + t_e6deb45a47;
-    let t_e95544b9e8 = t_4b0bca6809 * xi2;
+    let t_8f54c1bb12 = t_34f6db5894 * t_9d412dc3b2;
+    let t_93dc30fe30 = pre.k_da40cb7ed8 * xi2;
+    let t_eb8c4ebe96 = pre.k_ccf1bcf26a + t_93dc30fe30;
+    let t_da0a1986b7 = t_4169bae1ff * t_eb8c4ebe96;
+    let t_510c828c4a = t_5ed1bffbcd + t_8d4e2878e9 + t_8f54c1bb12 + t_da0a1986b7;
+    let t_cc09ead6a9 = t_510c828c4a * t_8693a5ec29;
+    let t_338ac32946 = t_2affcd9e56 + t_3da306a204 + t_591254d9f4 + t_7132f25822
+        + t_894129d31f + t_9a7a0b6a60 + t_bbce6991fe + t_cc09ead6a9;
+    let t_d11a95f0f1 = t_338ac32946 * xi3;
+    let t_22c5e6dc36 = pre.k_c1be1e3a4f * t_4169bae1ff;
+    let t_8b6c0ca1fc = pre.k_d90c0149f2 * xi2;
+    let t_40e9ff3a81 = pre.k_bf2bb84bdb + t_8b6c0ca1fc;
+    let t_5ade3c69bf = a3 * t_40e9ff3a81;
+    let t_5b1dfcd05c = a0 * pre.k_04bedb568e;
+    let t_b2c462377f = dxi2 * pre.k_f398b60651;
+    let t_14c03173db = pre.k_1e6043be8d * xi2;
+    let t_9a309c8e61 = pre.k_6e4ecfc61b + t_14c03173db;
+    let t_d87266f411 = dxi1 * t_9a309c8e61;
+    let t_261452b82e = t_b2c462377f + t_d87266f411;
+    let t_e8f8af8a12 = dxi3 * t_261452b82e;
+    let t_8bb6373b0c = pre.k_9bd4818bc0 + t_22c5e6dc36 + t_5ade3c69bf + t_5b1dfcd05c
+        + t_e8f8af8a12;
+    let t_ea8588aa62 = t_8693a5ec29 * t_8bb6373b0c;
+    let t_0b6467911c = t_094795c0ae + t_25f1c274ce + t_5466c4f1c6 + t_5f00f7d1ff
+        + t_982e80e527 + t_d11a95f0f1 + t_ea8588aa62;
+    let t_b6923eaa6b = pre.k_4988746e12 * xi2;
+    let t_ef8b40e877 = pre.k_13bafe239f + t_b6923eaa6b;
+    let t_78b9f80baa = t_ef8b40e877 * xi2;
+    let t_f4936622d9 = pre.k_51e58b9fe9 + t_78b9f80baa;
+    let t_8ed9453735 = t_f4936622d9 * xi2;
+    let t_f5e10e00b5 = pre.k_7aaf17349e + t_8ed9453735;
+    let t_2d111ca625 = t_8693a5ec29 * t_f5e10e00b5;
+    let t_c2762c58a3 = pre.k_d20d2649fa * xi2;
+    let t_0665c15a65 = pre.k_b0739d02e8 + t_c2762c58a3;
+    let t_c4cd98428a = t_0665c15a65 * xi2;
+    let t_bb87c136d8 = pre.k_d7cfafd176 + t_c4cd98428a;
+    let t_618fb5ffa8 = t_145254724e * t_bb87c136d8;
+    let t_7f9181da09 = pre.k_559c312249 * xi2;
+    let t_cf3670b091 = pre.k_f02a966a14 + t_7f9181da09;
+    let t_b9948701bd = t_cf3670b091 * xi2;
+    let t_1bd8342fa7 = pre.k_86f1998914 + t_b9948701bd;
+    let t_c6f5d52069 = dxi2 * t_1bd8342fa7 * t_fdd0c76e0f;
+    let t_a5ba3726f0 = t_2d111ca625 + t_618fb5ffa8 + t_c6f5d52069;
+    let t_0cd545bd12 = t_a5ba3726f0 * xi3;
+    let t_0dbf5ba0c5 = dxi2 * pre.k_d9b541a5e7;
+    let t_83303f4111 = pre.k_f3e4fdd06e * xi2;
+    let t_ead6da79bd = pre.k_487f8fef75 + t_83303f4111;
+    let t_a8b7d5a487 = dxi1 * t_ead6da79bd;
+    let t_6931cf76f1 = t_0dbf5ba0c5 + t_a8b7d5a487;
+    let t_305a9cdcd1 = dxi2 * t_6931cf76f1;
+    let t_71f92715cf = pre.k_a74f8da00c * xi2;
+    let t_8f70972d8c = pre.k_34ac536b91 + t_71f92715cf;
+    let t_63fad580a1 = a2 * t_8f70972d8c;
+    let t_f22e863fc0 = pre.k_002cace1b3 * xi2;
+    let t_9d4eb3fb13 = pre.k_d208c2285c + t_f22e863fc0;
+    let t_8ae953bf8d = t_32db2d2aae * t_9d4eb3fb13;
+    let t_75f66b13cb = pre.k_308498206e * sliding;
+    let t_9e81d7039f = pre.k_8a8f44a270 * t_fca5278cca;
+    let t_646dd58c79 = t_75f66b13cb + t_9e81d7039f;
+    let t_8cfb1aa484 = t_646dd58c79 * t_9d412dc3b2 * xi2;
+    let t_b8b62f1eac = t_305a9cdcd1 + t_63fad580a1 + t_8ae953bf8d + t_8cfb1aa484;
+    let t_30488d9404 = t_8693a5ec29 * t_b8b62f1eac;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_306741c78a = a2 * pre.k_dbb1d2ec96 * t_8c4cff8eae;
+    let t_c4c0c6778d = pre.k_2608070750 * xi2;
+    let t_851c140cbf = pre.k_878fe484a4 + t_c4c0c6778d;
+    let t_d7685284fa = t_851c140cbf * xi2;
+    let t_f51970bc08 = pre.k_dcad219a33 + t_d7685284fa;
+    let t_385eb197cc = t_4162dee1ff * t_8c4cff8eae * t_f51970bc08;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_3ab5e48a9b = pre.k_40940d9e86 * t_8f57f52af0;
+    let t_1b01ec6d8a = pre.k_624a7b0550 * sliding;
+    let t_a893098a91 = pre.k_fc3c915370 * t_fca5278cca;
+    let t_a7300345b5 = t_1b01ec6d8a + t_a893098a91;
+    let t_0d2096bff2 = t_145254724e * t_8693a5ec29 * t_a7300345b5;
+    let t_baaec652a8 = pre.k_b650525ad5 * xi2;
+    let t_14acda6e17 = pre.k_cddafacb85 + t_baaec652a8;
+    let t_1eca9698a5 = t_14acda6e17 * t_32db2d2aae;
+    let t_c2f6c0998e = pre.k_7546171336 * xi2;
+    let t_8df6e063ac = pre.k_410e8d2ee6 + t_c2f6c0998e;
+    let t_2ea5d230c0 = a2 * t_8df6e063ac;
+    let t_402da4fb46 = pre.k_f436c67dbf * xi2;
+    let t_6bdc635bec = pre.k_7ff8797db5 + t_402da4fb46;
+    let t_2d0ea615f5 = dxi1 * t_6bdc635bec;
+    let t_b7477e6701 = dxi2 * pre.k_7029d4e2a2;
+    let t_545c15449a = t_2d0ea615f5 + t_b7477e6701;
+    let t_371d5dac7f = dxi2 * t_545c15449a;
+    let t_58d3210cd5 = a0 * pre.k_0c6fee1fb9;
+    let t_051e94c237 = a0 * pre.k_55ac648b0a;
+    let t_6b62ee6d6f = pre.k_c0f7b819ae + t_051e94c237;
+    let t_88cccad675 = t_6b62ee6d6f * xi2;
+    let t_83aeffcb5e = pre.k_697dbb21f0 + t_58d3210cd5 + t_88cccad675;
+    let t_c4f10bc402 = t_83aeffcb5e * xi2;
+    let t_a540e8e030 = pre.k_a29db22f01 + t_0d2096bff2 + t_1eca9698a5 + t_2ea5d230c0
+        + t_371d5dac7f + t_c4f10bc402;
+    let t_3f9157c834 = t_609dea5a76 * t_a540e8e030;
+    let t_0b8951b354 = pre.k_81b6fe258d * t_d58e1791a2;
+    let t_404b406fe8 = pre.k_c91b288f85 * thrust;
+    let t_9c5746ebf3 = t_0b8951b354 + t_404b406fe8;
+    let t_43333a6480 = t_9c5746ebf3 * xi2;
+    let t_2757f4cc9a = pre.k_1d6147ad06 * xi2;
+    let t_b34061d206 = pre.k_6fdb1eeb87 + t_2757f4cc9a;
+    let t_778880fcb5 = t_145254724e * t_b34061d206;
+    let t_82067afef3 = pre.k_22fd526e1f * xi2;
+    let t_de3782cc69 = pre.k_9bc504699d + t_82067afef3;
+    let t_867883bf33 = t_99b46e71ca * t_de3782cc69;
+    let t_7466f7b2a8 = pre.k_bfe7d9b98b * xi2;
+    let t_ee70397ad5 = pre.k_538b2426c8 + t_7466f7b2a8;
+    let t_4d8d209097 = t_ee70397ad5 * xi2;
+    let t_98278e5efe = pre.k_d6e67b828b + t_4d8d209097;
+    let t_e690e3205e = t_8c4cff8eae * t_98278e5efe * xi3;
+    let t_b7f1630fbb = t_778880fcb5 + t_867883bf33 + t_e690e3205e;
+    let t_ffd80fc4c6 = a1 * t_b7f1630fbb;
+    let t_44bcc0251d = t_0cd545bd12 + t_30488d9404 + t_306741c78a + t_385eb197cc
+        + t_3ab5e48a9b + t_3f9157c834 + t_43333a6480 + t_ffd80fc4c6;
+    let t_895bc8ca07 = a0 * pre.k_5016e89cae;
+    let t_f64d653140 = pre.k_39fc34877b + t_895bc8ca07;
+    let t_1f9f212fed = t_8693a5ec29 * t_f64d653140;
+    let t_3f9db30748 = pre.k_5496aa322f * t_609dea5a76;
+    let t_4dc6cba0ca = pre.k_37e5c1d372 * t_8693a5ec29;
+    let t_589b57fba9 = pre.k_350ce11819 * xi2;
+    let t_8d2d55233b = pre.k_edcb669eb0 + t_589b57fba9;
+    let t_07f54c2a97 = t_8693a5ec29 * t_8d2d55233b;
+    let t_1f8cb437b1 = pre.k_cf5ce8824f * xi2;
+    let t_980e2f61ff = pre.k_5427bf358e + t_1f8cb437b1;
+    let t_0f846708e7 = t_609dea5a76 * t_980e2f61ff;
+    let t_e3b3ba5e3e = t_07f54c2a97 + t_0f846708e7;
+    let t_930b2df72f = t_e3b3ba5e3e * xi3;
+    let t_b81a4b0abd = t_3f9db30748 + t_4dc6cba0ca + t_930b2df72f;
+    let t_2242167647 = a1 * t_b81a4b0abd;
+    let t_3578f8d700 = a0 * pre.k_f03dab91cc;
+    let t_289642258f = pre.k_3e0e694cb5 + t_3578f8d700;
+    let t_9a44b4e44c = t_289642258f * xi2;
+    let t_a300c92859 = a0 * pre.k_d0ff7c2d43;
+    let t_b54086ef96 = pre.k_33dd34380f + t_9a44b4e44c + t_a300c92859;
+    let t_db484a8f8d = t_609dea5a76 * t_b54086ef96;
+    let t_4701e948e9 = pre.k_8351e2b549 * xi2;
+    let t_b148cb1f11 = pre.k_638fcc263e + t_4701e948e9;
+    let t_1f155c45f1 = t_b148cb1f11 * xi2;
+    let t_fb9f964cef = pre.k_f522284fd5 + t_1f155c45f1;
+    let t_5f441dd212 = t_8693a5ec29 * t_fb9f964cef;
+    let t_cdc33e72c0 = pre.k_f33ed495dd * xi2;
+    let t_183398326a = pre.k_dcd885b2cc + t_cdc33e72c0;
+    let t_adb75814fd = t_183398326a * xi2;
+    let t_e1fdca6708 = pre.k_2e1a00d20d + t_adb75814fd;
+    let t_756f8e0936 = t_609dea5a76 * t_e1fdca6708;
+    let t_624054c6b4 = t_5f441dd212 + t_756f8e0936;
+    let t_f43193be6a = t_624054c6b4 * xi3;
+    let t_6897577273 = t_db484a8f8d + t_f43193be6a;
+    let t_3322ca628e = t_6897577273 * xi3;
+    let t_b628e35e6b = pre.k_081ca9cc95 * t_db3dd289ea;
+    let t_af64cf4c36 = t_1f9f212fed + t_2242167647 + t_3322ca628e + t_b628e35e6b;
+    let t_1ce7e7beaa = pre.k_5702408fe1 * t_4169bae1ff;
+    let t_417a4799cb = pre.k_8bed77f546 * xi2;
+    let t_7a3b93abf8 = pre.k_5f06eaf570 * t_8693a5ec29;
+    let t_e98d73ba6b = pre.k_d326901b72 * t_609dea5a76;
+    let t_ea434f9535 = t_417a4799cb + t_7a3b93abf8 + t_e98d73ba6b;
+    let t_23088b3e36 = a1 * t_ea434f9535 * xi3;
+    let t_39f60cce49 = a0 * pre.k_ef0be79151;
+    let t_32c6e24b59 = pre.k_4d47e2d6e0 + t_39f60cce49;
+    let t_29a0b77257 = t_32c6e24b59 * t_8693a5ec29;
+    let t_9cfdd1444a = pre.k_213e583594 * xi2;
+    let t_5938ef79a4 = pre.k_ec1f0fcb94 + t_9cfdd1444a;
+    let t_349f7cb2e4 = t_5938ef79a4 * t_cf50e1d804;
+    let t_6d8ed7d66d = pre.k_e798f48d2f * xi2;
+    let t_9000844245 = pre.k_266d701cf5 + t_6d8ed7d66d;
+    let t_0dcbff1a42 = t_609dea5a76 * t_9000844245;
+    let t_7a72436a44 = pre.k_42feac48d1 * t_cf5445d804;
+    let t_d78781227f = pre.k_7449a51522 * xi2;
+    let t_942044f851 = pre.k_b1773fc354 + t_d78781227f;
+    let t_a6202c461e = t_8693a5ec29 * t_942044f851;
+    let t_bb5f125d61 = pre.k_38d2e7236f * xi2;
+    let t_041e5b4cc4 = pre.k_5075b97d05 + t_bb5f125d61;
+    let t_afeac11363 = a2 * t_041e5b4cc4;
+    let t_750043290d = pre.k_87aed97a1b * xi2;
+    let t_4bd937d393 = pre.k_e639e5f962 + t_750043290d;
+    let t_7190a3a4bf = t_4bd937d393 * xi2;
+    let t_995786569b = pre.k_a744aac96a + t_7190a3a4bf;
+    let t_b30d67a6ae = t_4169bae1ff * t_995786569b;
+    let t_e6475b716c = t_0dcbff1a42 + t_7a72436a44 + t_a6202c461e + t_afeac11363
+        + t_b30d67a6ae;
+    let t_fafa0fdadb = t_e6475b716c * xi3;
+    let t_f563d0b0ae = pre.k_a40ef2a0fd * xi2;
+    let t_ad7d759c6f = pre.k_8bed75f546 + t_f563d0b0ae;
+    let t_3bd30d8ea2 = t_ad7d759c6f * xi2;
+    let t_25bcea24ae = pre.k_173b5019b1 + t_3bd30d8ea2;
+    let t_ff7a896853 = a3 * t_25bcea24ae;
+    let t_25e72fc8ae = t_29a0b77257 + t_349f7cb2e4 + t_fafa0fdadb + t_ff7a896853;
+    let t_4bd8fc6d68 = t_25e72fc8ae * xi3;
+    let t_f64434c852 = pre.k_17245e4c13 * xi2;
+    let t_a0772eebeb = pre.k_b2ef5fade5 + t_f64434c852;
+    let t_ae222074ee = t_4162dee1ff * t_a0772eebeb;
+    let t_7ba715cc2f = t_1ce7e7beaa + t_23088b3e36 + t_4bd8fc6d68 + t_ae222074ee;
+    let t_21924bc6fc = pre.k_65dc825186 * t_8c4cff8eae;
+    let t_ff383103c6 = pre.k_40ad7a97d1 * xi2;
+    let t_189fe719e6 = pre.k_42e439036a + t_ff383103c6;
+    let t_2767c827b8 = t_189fe719e6 * t_8693a5ec29;
+    let t_c633292b32 = pre.k_cdf0796049 * xi2;
+    let t_a4ab919dab = pre.k_dc9e21ad06 + t_c633292b32;
+    let t_48ee1c6f1e = t_609dea5a76 * t_a4ab919dab;
+    let t_9f90d06865 = t_21924bc6fc + t_2767c827b8 + t_48ee1c6f1e;
+    let t_2d3a072118 = a1 * t_9f90d06865;
+    let t_bfbe50ad03 = pre.k_ffcab258b7 * xi2;
+    let t_3535e1c799 = pre.k_65dc805186 + t_bfbe50ad03;
+    let t_8d843a7c9e = t_3535e1c799 * xi2;
+    let t_aad9817945 = pre.k_28fb5c95eb + t_8d843a7c9e;
+    let t_882f1204b7 = t_00217bff11 * t_aad9817945;
+    let t_0e71f5a7c0 = pre.k_8b7b6aac75 * xi2;
+    let t_8a3876a2b8 = pre.k_ab0b7ce714 + t_0e71f5a7c0;
+    let t_cf59e75775 = t_8a3876a2b8 * xi2;
+    let t_6ba4f73db5 = pre.k_e908cd9e53 + t_cf59e75775;
+    let t_0d6c42059b = a2 * t_6ba4f73db5;
+    let t_584cdc12d8 = pre.k_36e744d4c1 * xi2;
+    let t_96d226cf14 = pre.k_ccde28fc03 + t_584cdc12d8;
+    let t_3336fcb7d4 = t_96d226cf14 * t_cf5445d804;
+    let t_a40979a573 = pre.k_cf28f59bf6 * xi2;
+    let t_66c57d827e = pre.k_8300bb2882 + t_a40979a573;
+    let t_bc4f750f4c = t_66c57d827e * xi2;
+    let t_b7e71e2ffc = pre.k_8b53fbde50 + t_bc4f750f4c;
+    let t_412275be72 = t_609dea5a76 * t_b7e71e2ffc;
+    let t_90a56302eb = pre.k_2d8e2180be * xi2;
+    let t_9ce616891d = pre.k_9818687afc + t_90a56302eb;
+    let t_a3eb45ced4 = t_9ce616891d * xi2;
+    let t_19f8d8509c = pre.k_9e74d30fb6 + t_a3eb45ced4;
+    let t_52f025b536 = t_19f8d8509c * t_32db2d2aae;
+    let t_c85a8a2028 = pre.k_c30d96166f * xi2;
+    let t_306435d7f5 = pre.k_810ee39709 + t_c85a8a2028;
+    let t_6ae79ee215 = t_306435d7f5 * xi2;
+    let t_d0f3178b4f = pre.k_67c85f5e09 + t_6ae79ee215;
+    let t_eec7ca9a4e = t_8693a5ec29 * t_d0f3178b4f;
+    let t_a45a6d6863 = t_0d6c42059b + t_3336fcb7d4 + t_412275be72 + t_52f025b536
+        + t_eec7ca9a4e;
+    let t_b6a7983f42 = t_a45a6d6863 * xi3;
+    let t_0860602dd0 = a0 * pre.k_4c8ce908f6;
+    let t_9dcfe981af = pre.k_c197995734 + t_0860602dd0;
+    let t_0bc9ff89ec = t_9dcfe981af * xi2;
+    let t_f51eb49085 = a0 * pre.k_cb9b4496ad;
+    let t_2e8d12c252 = pre.k_d610ea13f6 + t_0bc9ff89ec + t_f51eb49085;
+    let t_dd33d64669 = t_2e8d12c252 * t_8693a5ec29;
+    let t_9626f92ca1 = pre.k_8c5b9ba753 * xi2;
+    let t_782d9cc1f7 = pre.k_d33ffddd14 + t_9626f92ca1;
+    let t_ad547c7cae = t_782d9cc1f7 * xi2;
+    let t_a9c45def31 = pre.k_eba127038e + t_ad547c7cae;
+    let t_fdc03bcc27 = t_a9c45def31 * t_cf50e1d804;
+    let t_ab1ebde774 = t_2d3a072118 + t_882f1204b7 + t_b6a7983f42 + t_dd33d64669
+        + t_fdc03bcc27;
+    let t_906018b008 = a0 * pre.k_b100bb4e40;
+    let t_6bbc4fad37 = pre.k_6067f67933 + t_906018b008;
+    let t_c7d6b93b97 = t_6bbc4fad37 * xi2;
+    let t_eab58a08e3 = a0 * pre.k_a3c76b843c;
+    let t_44d5aaecc1 = pre.k_ecc1ab44e5 + t_c7d6b93b97 + t_eab58a08e3;
+    let t_c45265a688 = t_44d5aaecc1 * xi2;
+    let t_ba71e4ffbe = pre.k_ad8558dcf3 + t_c45265a688;
+    let t_68d3d68eab = t_609dea5a76 * t_ba71e4ffbe;
+    let t_0cfe9fb6ba = pre.k_9f3cb70a27 * xi2;
+    let t_8c5c689957 = pre.k_98c59a7999 + t_0cfe9fb6ba;
+    let t_d4036f20b0 = t_145254724e * t_8c5c689957;
+    let t_4a9c18d94a = pre.k_cce612c41f * xi2;
+    let t_babe49e6a6 = pre.k_2263db2cea + t_4a9c18d94a;
+    let t_d5e2aeabf5 = t_99b46e71ca * t_babe49e6a6;
+    let t_3c706364ca = t_d4036f20b0 + t_d5e2aeabf5;
+    let t_bc0dab574f = a1 * t_3c706364ca;
+    let t_a04e2e981d = pre.k_35d1c82718 * xi2;
+    let t_f2a5f0eef9 = pre.k_6c3f73a83b + t_a04e2e981d;
+    let t_a8e681ff86 = t_f2a5f0eef9 * xi2;
+    let t_350ec7c6ae = pre.k_6debcda076 + t_a8e681ff86;
+    let t_55f854675c = t_350ec7c6ae * xi2;
+    let t_f43106eefb = pre.k_30d9bc18fc + t_55f854675c;
+    let t_588891a220 = t_8693a5ec29 * t_f43106eefb;
+    let t_529b577115 = pre.k_49c45b0bec * xi2;
+    let t_9625d0ef95 = pre.k_d897efa7d7 + t_529b577115;
+    let t_1bbf3c22ea = t_9625d0ef95 * xi2;
+    let t_49e9c9ae7f = pre.k_dcf30f1f3f + t_1bbf3c22ea;
+    let t_7c174effee = t_145254724e * t_49e9c9ae7f;
+    let t_966484f8ce = t_588891a220 + t_7c174effee;
+    let t_c05409ee87 = t_966484f8ce * xi3;
+    let t_00a21a0a92 = t_68d3d68eab + t_bc0dab574f + t_c05409ee87;
+    let t_dfad9bf55b = a0 * pre.k_7e283c5f21;
+    let t_5da8800152 = pre.k_e30b491bf9 + t_dfad9bf55b;
+    let t_2cbe9bad8c = t_5da8800152 * xi2;
+    let t_fefbf91e80 = a0 * pre.k_0d29bda6a9;
+    let t_52ed314315 = pre.k_6c910bddcc + t_2cbe9bad8c + t_fefbf91e80;
+    let t_80447768f4 = t_52ed314315 * t_8693a5ec29;
+    let t_3b77ca1d03 = pre.k_4cd0d03b3a * xi2;
+    let t_2204408051 = pre.k_895dde32d0 + t_3b77ca1d03;
+    let t_c19f41216a = t_2204408051 * xi2;
+    let t_585627b2f7 = pre.k_bf7f4b979a + t_c19f41216a;
+    let t_8e3c423c6b = t_00217bff11 * t_585627b2f7;
+    let t_71b76c625c = pre.k_5e2a8c5fa8 * xi2;
+    let t_7e6070cbc8 = pre.k_2ee0f96156 + t_71b76c625c;
+    let t_99963175d1 = t_7e6070cbc8 * t_8693a5ec29;
+    let t_3aae1a9a07 = pre.k_0b13fd913f * xi2;
+    let t_696ee8da46 = pre.k_3b078b8460 + t_3aae1a9a07;
+    let t_9bc79b04c7 = t_609dea5a76 * t_696ee8da46;
+    let t_a9148713e9 = pre.k_895de032d0 * xi2;
+    let t_634a75a88c = pre.k_bf7f4d979a + t_a9148713e9;
+    let t_f2b705d4fa = t_634a75a88c * xi2;
+    let t_06388e592d = t_99963175d1 + t_9bc79b04c7 + t_f2b705d4fa;
+    let t_a11764a7ec = a1 * t_06388e592d;
+    let t_a894504742 = pre.k_e9a7b265ed * xi2;
+    let t_147b1245aa = pre.k_af4c847cd3 + t_a894504742;
+    let t_acc3ef73f8 = t_147b1245aa * t_415fbae1ff;
+    let t_4e193adb07 = pre.k_e3ec7d3052 * xi2;
+    let t_b81da7a1e2 = pre.k_65639c812e + t_4e193adb07;
+    let t_0c3fef2ef7 = t_b81da7a1e2 * t_cf5445d804;
+    let t_8ef64f2f2b = pre.k_cc093b4c23 * xi2;
+    let t_e99498c921 = pre.k_04b63daa19 + t_8ef64f2f2b;
+    let t_1d9ec22b39 = t_e99498c921 * xi2;
+    let t_4911341bf2 = pre.k_bc83585cd5 + t_1d9ec22b39;
+    let t_37bda70769 = t_4911341bf2 * t_8693a5ec29;
+    let t_2dd67b1c9e = pre.k_c3ab444c57 * xi2;
+    let t_21ff417721 = pre.k_03ea9bdd47 + t_2dd67b1c9e;
+    let t_15308783bf = t_21ff417721 * xi2;
+    let t_1c0f227b03 = pre.k_56077c9ec8 + t_15308783bf;
+    let t_45a22374d2 = a2 * t_1c0f227b03;
+    let t_26bff0704f = pre.k_12c1486ee2 * xi2;
+    let t_a92ce6cff9 = pre.k_7ce4917751 + t_26bff0704f;
+    let t_6ca47c6c86 = t_a92ce6cff9 * xi2;
+    let t_e288f06d41 = pre.k_c08a727705 + t_6ca47c6c86;
+    let t_550905b14e = t_32db2d2aae * t_e288f06d41;
+    let t_3ede09e613 = pre.k_279965c0fe * xi2;
+    let t_1f62001d47 = pre.k_b0d8eb8e67 + t_3ede09e613;
+    let t_665d2d433c = t_1f62001d47 * xi2;
+    let t_e23dc2f3f5 = pre.k_245ac61ed7 + t_665d2d433c;
+    let t_c43fb6798a = t_609dea5a76 * t_e23dc2f3f5;
+    let t_714680de46 = t_0c3fef2ef7 + t_37bda70769 + t_45a22374d2 + t_550905b14e
+        + t_c43fb6798a;
+    let t_c60ee6aae0 = t_714680de46 * xi3;
+    let t_bca9b07c55 = pre.k_e896a7642f * xi2;
+    let t_68902e8c99 = pre.k_4d99fe74f8 + t_bca9b07c55;
+    let t_5687803f68 = t_68902e8c99 * xi2;
+    let t_4f9de31bd2 = pre.k_f2a089085f + t_5687803f68;
+    let t_e8d1355c39 = t_4f9de31bd2 * t_cf50e1d804;
+    let t_d43b99126b = t_80447768f4 + t_8e3c423c6b + t_a11764a7ec + t_acc3ef73f8
+        + t_c60ee6aae0 + t_e8d1355c39;
+    let t_6ed3c7fd93 = pre.k_0d406c8081 * xi2;
+    let t_6947db8424 = pre.k_d91c055de6 + t_6ed3c7fd93;
+    let t_e463ab9ab2 = t_6947db8424 * xi2;
+    let t_65e851f1e6 = pre.k_86c7a12f64 + t_e463ab9ab2;
+    let t_b572231996 = t_65e851f1e6 * xi2;
+    let t_e4315a5304 = pre.k_411519a67e + t_b572231996;
+    let t_a5206b3cb4 = t_609dea5a76 * t_e4315a5304;
+    let t_3361183f95 = pre.k_90f91682c6 * xi2;
+    let t_5660445958 = pre.k_7c3ec68c69 + t_3361183f95;
+    let t_dfee09cfed = t_5660445958 * xi2;
+    let t_32472841e2 = pre.k_6ab7d1a551 + t_dfee09cfed;
+    let t_ab8a5a049e = t_32472841e2 * t_6ba42f9bc5;
+    let t_6453168834 = pre.k_7b1f2fa101 * xi2;
+    let t_b786beb75b = pre.k_f4c56890ab + t_6453168834;
+    let t_179465c796 = t_b786beb75b * xi2;
+    let t_fcdfeeb3ad = pre.k_5f9281656c + t_179465c796;
+    let t_b0cd631bdd = t_99b46e71ca * t_fcdfeeb3ad;
+    let t_c82a1c2fcd = pre.k_285019d019 * xi2;
+    let t_e4554d22b3 = pre.k_c78e26e9d1 + t_c82a1c2fcd;
+    let t_cee6743d0e = t_8f57f52af0 * t_e4554d22b3;
+    let t_85cf5d5c1c = pre.k_f62689ee55 * xi2;
+    let t_11a93a3e1a = pre.k_f6268eee55 + t_85cf5d5c1c;
+    let t_621a8ab416 = t_11a93a3e1a * xi2;
+    let t_556a75cf5b = pre.k_f6268fee55 + t_621a8ab416;
+    let t_fecbd75150 = t_4169bae1ff * t_556a75cf5b * t_8c4cff8eae;
+    let t_f43d8b5f0b = pre.k_9c08a841ae + t_a5206b3cb4 + t_ab8a5a049e + t_b0cd631bdd
+        + t_cee6743d0e + t_fecbd75150;
+    let t_e82b2cfbcd = pre.k_347f8902d5 * xi2;
+    let t_a9fb433c79 = pre.k_57ca260893 + t_e82b2cfbcd;
+    let t_0bded10e4d = dxi2 * t_609dea5a76 * t_a9fb433c79;
+    let t_07f6ca27a0 = pre.k_69e555b24f * xi2;
+    let t_54852ed872 = pre.k_b3cba52fa8 + t_07f6ca27a0;
+    let t_e9c4c5b5ef = t_54852ed872 * t_8693a5ec29 * t_fdd0c76e0f;
+    let t_fa8e6b18e3 = t_0bded10e4d + t_e9c4c5b5ef;
+    let t_58342f2048 = t_fa8e6b18e3 * xi3;
+    let t_6807950544 = pre.k_5f68f87ad4 * t_fdd0c76e0f;
+    let t_2f509cf99d = dxi3 * xi2;
+    let t_1df0bff5cf = pre.k_5dd5a60005 * xi2;
+    let t_7b6a8794cc = pre.k_1f3e34f162 + t_1df0bff5cf;
+    let t_ce2ffd2fa1 = t_2f509cf99d * t_7b6a8794cc;
+    let t_1f58de5b31 = t_6807950544 + t_ce2ffd2fa1;
+    let t_8581fcbf7e = t_1f58de5b31 * t_609dea5a76;
     let t_5013fb5b43 = dxi2 * t_8693a5ec29;
-    let t_a1d0acedaf = pre.rocket_mass * t_5013fb5b43;
+    let t_ec47b25733 = pre.k_1be2338f32 * t_5013fb5b43;
+    let t_42fb2debbd = t_58342f2048 + t_8581fcbf7e + t_ec47b25733;
+    let t_d63655c22e = pre.k_28a4b0c671 * xi2;
+    let t_16500510cb = pre.k_985cc255a9 + t_d63655c22e;
+    let t_2b6324601f = dxi1 * t_16500510cb * t_609dea5a76;
+    let t_e3ca637912 = pre.k_71551f6295 * t_5013fb5b43;
+    let t_9b14862c17 = t_2b6324601f + t_e3ca637912;
+    let t_4ecd2fc686 = t_9b14862c17 * xi3;
+    let t_51623e8c97 = pre.k_ebbe50a748 * xi2;
+    let t_269c13e20f = pre.k_482379946c + t_51623e8c97;
+    let t_9e6f354136 = dxi3 * t_269c13e20f;
+    let t_cc647e4d83 = dxi1 * pre.k_79a2058e6f;
+    let t_6c827881c2 = t_9e6f354136 + t_cc647e4d83;
+    let t_917384324d = t_6c827881c2 * t_8693a5ec29;
+    let t_362041cb45 = t_4ecd2fc686 + t_917384324d;
+    let t_9c2d485244 = pre.k_3a3b2e5f34 * xi2;
+    let t_c789bf1e95 = pre.k_e8a4b9032e + t_9c2d485244;
+    let t_061101e379 = t_609dea5a76 * t_c789bf1e95 * t_fdd0c76e0f;
+    let t_7718ead8a1 = pre.k_6b1cfb41de * xi2;
+    let t_e105ccbffc = pre.k_9db8909fcb + t_7718ead8a1;
+    let t_d97bdceebf = t_5013fb5b43 * t_e105ccbffc;
+    let t_0e3fb227f3 = t_061101e379 + t_d97bdceebf;
+    let t_1c4ff8a54c = dxi2 * pre.k_cb733d7d20;
+    let t_acc387429c = pre.k_f165a60a86 * xi2;
+    let t_ef1cffd05a = pre.k_bd8fe25509 + t_acc387429c;
+    let t_f363c5973b = t_2f509cf99d * t_ef1cffd05a;
+    let t_fbb87ac21f = pre.k_a24bf3d10b * t_fdd0c76e0f;
+    let t_0a0df37021 = t_1c4ff8a54c + t_f363c5973b + t_fbb87ac21f;
+    let t_3536325737 = t_0a0df37021 * t_609dea5a76;
+    let t_118affb887 = pre.k_75d5bfdfbf * t_fdd0c76e0f;
+    let t_d15d3d7fda = pre.k_37e2e9f138 * xi2;
+    let t_c7657be8bb = pre.k_23d5f9ab6c + t_d15d3d7fda;
+    let t_7e32a692e9 = t_2f509cf99d * t_c7657be8bb;
+    let t_903b39bf7e = dxi2 * pre.k_6516e4e643;
+    let t_603fa97fbd = t_118affb887 + t_7e32a692e9 + t_903b39bf7e;
+    let t_4fd0ede73e = t_603fa97fbd * t_8693a5ec29;
+    let t_16ec8f6332 = dxi2 * xi2;
+    let t_6ba6c53553 = pre.k_50d3e527a5 * t_16ec8f6332;
+    let t_f717cc2a6c = pre.k_78a4bcbb60 * xi2;
+    let t_bcb057b555 = pre.k_6641382892 + t_f717cc2a6c;
+    let t_8e061f12e5 = t_bcb057b555 * xi2;
+    let t_7bc95c7f88 = pre.k_7b05721c0a + t_8e061f12e5;
+    let t_3c79d2ecdf = dxi3 * t_7bc95c7f88 * t_8c4cff8eae;
+    let t_3433e5ddd3 = pre.k_ea3afa1999 * xi2;
+    let t_026461fe07 = pre.k_a80575a754 + t_3433e5ddd3;
+    let t_10e7e66bb0 = t_026461fe07 * xi2;
+    let t_55284471df = pre.k_53c87e231c + t_10e7e66bb0;
+    let t_5f06281bd7 = t_16ec8f6332 * xi3;
+    let t_66a528bf6e = t_55284471df * t_5f06281bd7;
+    let t_e68ffe6f90 = pre.k_b5e26e4b4e * xi2;
+    let t_96bd6e789d = pre.k_9dab0dc587 + t_e68ffe6f90;
+    let t_146be9b6d8 = dxi2 * t_96bd6e789d;
+    let t_434f2b5897 = pre.k_2ac04474b4 * xi2;
+    let t_adbff537f3 = pre.k_eb4308d7f8 + t_434f2b5897;
+    let t_603eb47896 = t_adbff537f3 * t_fdd0c76e0f;
+    let t_4e17d57601 = t_146be9b6d8 + t_603eb47896;
+    let t_9bf6e4637e = t_4e17d57601 * t_8693a5ec29;
+    let t_fcf62d2829 = pre.k_fcb1caf873 * xi2;
+    let t_bc1fd9e9df = pre.k_e5f978e7fe + t_fcf62d2829;
+    let t_734ac82293 = dxi2 * t_bc1fd9e9df;
+    let t_0da135b78f = pre.k_63b81cf6ec * xi2;
+    let t_ec0a7e3497 = pre.k_5e92585005 + t_0da135b78f;
+    let t_f2c4eb91e5 = t_ec0a7e3497 * t_fdd0c76e0f;
+    let t_74bba7b46b = t_734ac82293 + t_f2c4eb91e5;
+    let t_c4b2d74054 = t_609dea5a76 * t_74bba7b46b;
+    let t_c022f333ac = t_3c79d2ecdf + t_66a528bf6e + t_9bf6e4637e + t_c4b2d74054;
+    let t_84a1772f7c = t_c022f333ac * xi3;
+    let t_7c9b8a54a6 = t_3536325737 + t_4fd0ede73e + t_6ba6c53553 + t_84a1772f7c;
+    let t_2d6c700da7 = pre.k_0dc3157015 * t_fdd0c76e0f;
+    let t_cc536ac138 = pre.k_f303d83e3a * xi2;
+    let t_e745556753 = pre.k_5f3866902b + t_cc536ac138;
+    let t_9f294f4825 = t_e745556753 * xi2;
+    let t_d7627c6825 = pre.k_9987a80586 + t_9f294f4825;
+    let t_05eefc4385 = t_d7627c6825 * t_fdd0c76e0f * xi3;
+    let t_7fb5dd0cae = dxi2 * pre.k_22f4771cc2;
+    let t_b5ec356ed2 = pre.k_b68bbf4b8b * xi2;
+    let t_b2bffba079 = pre.k_6913e45362 + t_b5ec356ed2;
+    let t_c2e0766be9 = dxi1 * t_b2bffba079;
+    let t_83e36ef29f = t_7fb5dd0cae + t_c2e0766be9;
+    let t_5aead277dd = t_83e36ef29f * t_8693a5ec29;
+    let t_0380ac2b1f = dxi2 * pre.k_58869c8d66;
+    let t_512bcfc193 = pre.k_4ef6a31e21 * xi2;
+    let t_5f81292c01 = pre.k_d1afda863d + t_512bcfc193;
+    let t_207c632042 = dxi1 * t_5f81292c01;
+    let t_39402283fa = t_0380ac2b1f + t_207c632042;
+    let t_646368de0c = t_39402283fa * t_609dea5a76;
+    let t_884c79bc41 = pre.k_e245a5f39c * t_16ec8f6332;
+    let t_7e75bb0d0e = t_05eefc4385 + t_5aead277dd + t_646368de0c + t_884c79bc41;
+    let t_427c1e84cf = t_7e75bb0d0e * xi3;
+    let t_1c7067aaa6 = pre.k_756a78f227 * xi2;
+    let t_65df9fcaa2 = pre.k_3a9ea3a5e0 + t_1c7067aaa6;
+    let t_67babd69e3 = t_2f509cf99d * t_65df9fcaa2;
+    let t_cac5b93cba = pre.k_50779e984c * xi2;
+    let t_fc9ab18b3a = pre.k_c8e055d6c3 + t_cac5b93cba;
+    let t_10251357ca = dxi3 * t_fc9ab18b3a;
+    let t_aa6e057030 = dxi1 * pre.k_ae6a82fd63;
+    let t_5eca4a1e86 = t_10251357ca + t_aa6e057030;
+    let t_6f48b3ec78 = t_5eca4a1e86 * t_8693a5ec29;
+    let t_29dc6f475a = pre.k_79e18fd35e * xi2;
+    let t_81e14a6a11 = pre.k_f31cc62518 + t_29dc6f475a;
+    let t_0ee45d5251 = dxi3 * t_81e14a6a11;
+    let t_7f050c1167 = dxi1 * pre.k_65ef75ff43;
+    let t_4d91b14f1a = t_0ee45d5251 + t_7f050c1167;
+    let t_aa9e98e4dc = t_4d91b14f1a * t_609dea5a76;
+    let t_cc298b94b3 = t_2d6c700da7 + t_427c1e84cf + t_67babd69e3 + t_6f48b3ec78
+        + t_aa9e98e4dc;
+    let t_7aafbf0e00 = pre.k_4ce3f0c450 * xi2;
+    let t_45612a4cc2 = pre.k_37a01b6d09 + t_7aafbf0e00;
+    let t_4d82c86c0c = t_45612a4cc2 * t_fdd0c76e0f;
+    let t_863bcace86 = pre.k_0eaedb3bf4 * xi2;
+    let t_8c917848f2 = pre.k_8f9745ce0f + t_863bcace86;
+    let t_fac73f70b5 = dxi2 * t_8c917848f2;
+    let t_4e90bbd605 = t_4d82c86c0c + t_fac73f70b5;
+    let t_19e3e36ba1 = t_4e90bbd605 * t_8693a5ec29;
+    let t_90c08dcbb9 = pre.k_d8e1181116 * xi2;
+    let t_5b21d5e82b = pre.k_0ed57f9881 + t_90c08dcbb9;
+    let t_2a7e96cbbc = t_5b21d5e82b * t_fdd0c76e0f;
+    let t_bc98ee0f7a = pre.k_5ebfc44d43 * xi2;
+    let t_bba2b60ff1 = pre.k_eb87c65a0e + t_bc98ee0f7a;
+    let t_861e10227d = dxi2 * t_bba2b60ff1;
+    let t_038117da76 = t_2a7e96cbbc + t_861e10227d;
+    let t_34b41f25b3 = t_038117da76 * t_609dea5a76;
+    let t_4d487daf08 = pre.k_19c1bbb681 * xi2;
+    let t_a326b1f3bc = pre.k_70711cdf75 + t_4d487daf08;
+    let t_cf55c61efb = t_a326b1f3bc * xi2;
+    let t_1a5c1292e3 = pre.k_0776d80225 + t_cf55c61efb;
+    let t_6ae71e89d9 = dxi1 * t_8c4cff8eae;
+    let t_6df33f124f = t_6ae71e89d9 * xi3;
+    let t_40ed0f4a5d = t_1a5c1292e3 * t_6df33f124f;
+    let t_35c232d26c = pre.k_6bdaf84e33 * xi2;
+    let t_e6b3a4bf43 = pre.k_b4f3f10018 + t_35c232d26c;
+    let t_98f60193ba = t_16ec8f6332 * t_e6b3a4bf43;
+    let t_f88597ddfd = t_19e3e36ba1 + t_34b41f25b3 + t_40ed0f4a5d + t_98f60193ba;
+    let t_2f15d2021e = pre.k_7ccdf5a79d * t_fdd0c76e0f;
+    let t_667caa3fd2 = pre.k_73e20b7172 * xi2;
+    let t_3d9fbf66dc = pre.k_10d66b730b + t_667caa3fd2;
+    let t_a4c28f3349 = t_3d9fbf66dc * xi2;
+    let t_32acaef877 = pre.k_91d09d5786 + t_a4c28f3349;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_8511a9a7e5 = t_32acaef877 * t_f3340962e1 * t_fdd0c76e0f;
+    let t_2621bc3f7e = pre.k_85bfdcbe44 * xi2;
+    let t_2b0ca7c210 = pre.k_c333de4ca4 + t_2621bc3f7e;
+    let t_8feed69055 = t_2b0ca7c210 * t_2f509cf99d;
+    let t_631cc1c1ab = t_2f15d2021e + t_8511a9a7e5 + t_8feed69055;
     let t_16e96b6332 = dxi2 * xi3;
-    let t_2f78e81f9c = pre.h_eaf8259476 * t_609dea5a76;
-    let t_d3fceec22c = t_16e96b6332 * t_2f78e81f9c;
-    let t_2abf8710c3 = t_a1d0acedaf + t_d3fceec22c;
-    let t_f3e12dc1ac = T::c(2.0) * t_2abf8710c3;
-    let t_679d473d70 = t_e95544b9e8 + t_f3e12dc1ac;
-    let t_896346649f = t_23a79e48de * t_2f78e81f9c;
-    let t_a08f4ebdbd = t_4e7d8381de * t_6197f93673;
-    let t_ad94b1f03a = t_896346649f + t_a08f4ebdbd;
-    let t_182869e269 = t_ad94b1f03a * xi3;
-    let t_e59e500a98 = t_320d99e504 * t_95ed9d74f1;
-    let t_fdd3eb6e0f = dxi1 * xi3;
-    let t_c982198231 = t_5a225864c5 * t_fdd3eb6e0f;
-    let t_efbfc5a8a2 = dxi3 * pre.h_9b7470c96f;
-    let t_e884269b98 = t_8693a5ec29 * t_efbfc5a8a2;
-    let t_aa16aa1ef1 = t_c982198231 + t_e884269b98;
-    let t_e8d5358bdb = T::c(-4.0) * t_aa16aa1ef1 * xi2;
-    let t_92d613e8f0 = t_182869e269 + t_e59e500a98 + t_e8d5358bdb;
-    let t_f03f7daecd = t_5a225864c5 * t_c2c35ce6ff * xi2;
-    let t_f7b9ee1530 = t_ad94b1f03a + t_f03f7daecd;
-    let t_d1faf3aab8 = t_f7b9ee1530 * xi2;
-    let t_fa4f221adc = dxi2 * pre.h_eaf8259476 * t_320d99e504;
-    let t_709f70f1f7 = t_d1faf3aab8 + t_fa4f221adc;
-    let t_a46af91a10 = pre.h_30681fcf3b * t_5013fb5b43;
-    let t_7c36235b3c = pre.h_4cf4058622 * t_5013fb5b43;
-    let t_ab2bae5755 = dxi2 * pre.h_4cecf98622;
-    let t_fc779c9597 = t_609dea5a76 * t_ab2bae5755;
-    let t_09fc6627d8 = t_7c36235b3c + t_fc779c9597;
-    let t_beab1c2abc = t_09fc6627d8 * xi3;
-    let t_e62d256dff = t_a46af91a10 + t_beab1c2abc;
-    let t_2c268c44e9 = T::c(2.0) * t_e62d256dff;
-    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
-    let t_f794103220 = t_609dea5a76 * t_c2b93ce6ff;
-    let t_57e90cb367 = pre.h_fc69cb6b99 * t_f794103220;
-    let t_2a6c804d01 = dxi3 * pre.h_4cf4058622;
-    let t_ae18d0ff81 = t_2a6c804d01 + t_eb87eec5fb;
-    let t_0127110248 = t_8693a5ec29 * t_ae18d0ff81;
-    let t_cec73e2816 = dxi3 * pre.h_4cecf98622;
-    let t_30244137fa = t_cec73e2816 + t_de682c1c27;
-    let t_f50b26b68b = t_30244137fa * t_609dea5a76;
-    let t_ceb9c172fe = t_0127110248 + t_f50b26b68b;
-    let t_4923b23f8d = T::c(2.0) * t_ceb9c172fe;
-    let t_4d9e7ec6fe = pre.h_4cecf98622 * t_c2c35ce6ff;
-    let t_e10d125867 = t_228b8ec301 + t_4d9e7ec6fe;
-    let t_015e946037 = t_8693a5ec29 * t_e10d125867;
-    let t_e6b53d68cd = pre.h_540112d6d4 * xi3;
-    let t_9e12527531 = t_c2b93ce6ff * t_e6b53d68cd;
-    let t_8e633096f2 = pre.h_4cf4058622 * t_23a79e48de;
-    let t_d2b3bd5a14 = t_21144cbe2d + t_8e633096f2;
-    let t_cbf72e7a13 = t_609dea5a76 * t_d2b3bd5a14;
-    let t_2e79d40e3f = t_015e946037 + t_9e12527531 + t_cbf72e7a13;
-    let t_5aa98d91af = t_2e79d40e3f * xi3;
-    let t_81b162f2a0 = pre.rocket_mass * t_c2b93ce6ff;
-    let t_3f03ae43fd = dxi3 * pre.h_0b11dfcc6e;
-    let t_df6e1c4ff6 = t_0d10128de9 * t_6197f93673;
-    let t_0e5b94f6ad = t_3f03ae43fd + t_df6e1c4ff6;
-    let t_9e4914d38e = t_0e5b94f6ad * xi3;
-    let t_42cb9d169b = t_0d10128de9 * xi2;
-    let t_db5a7d647f = t_42cb9d169b * t_c2bce0e6ff;
-    let t_28334100b8 = t_9e4914d38e + t_db5a7d647f;
-    let t_1df2be3a78 = t_28334100b8 * xi2;
-    let t_4899a75174 = pre.h_2ed083a11a * t_16e96b6332;
-    let t_a03406b824 = pre.h_b72df08c1d * t_c9655670e8;
-    let t_a642ca063f = dxi3 * pre.h_540112d6d4;
-    let t_bc1c6c3c68 = t_a03406b824 + t_a642ca063f;
-    let t_4bd9c69084 = T::c(-2.0) * t_bc1c6c3c68;
-    let t_7b2bc8e4f4 = pre.h_bcc8492336 * t_23a79e48de * t_8693a5ec29;
-    let t_6b067b024e = t_4899a75174 + t_4bd9c69084 + t_7b2bc8e4f4;
-    let t_3727ed6ede = t_6b067b024e * xi3;
-    let t_6ea31c4969 = dxi3 * pre.h_bcc8492336 * t_609dea5a76;
-    let t_d9b3510c3b = dxi3 * pre.h_b72df08c1d;
-    let t_7283e38ef3 = t_8693a5ec29 * t_d9b3510c3b;
-    let t_5ca9457033 = t_6ea31c4969 + t_7283e38ef3;
-    let t_8be62516d0 = T::c(-2.0) * t_5ca9457033;
-    let t_be7c2466a7 = t_1df2be3a78 + t_3727ed6ede + t_8be62516d0;
-    let t_bcbef74485 = t_be7c2466a7 * xi2;
-    let t_40698881c6 = t_4923b23f8d + t_5aa98d91af + t_81b162f2a0 + t_bcbef74485;
-    let t_851f25fd5c = t_40698881c6 * xi2;
-    let t_ab5538605d = t_2c268c44e9 + t_57e90cb367 + t_851f25fd5c;
-    let t_1e5a1b50ee = t_30244137fa * t_320d99e504;
-    let t_9af5839b4d = t_77e8ca1b99 * t_ae18d0ff81;
-    let t_0268227347 = t_8693a5ec29 * t_d2b3bd5a14;
-    let t_532d2bb6d0 = pre.h_b72df08c1d * t_bb42288007;
-    let t_8123c626c5 = pre.h_4cecf98622 * t_23a79e48de;
-    let t_f6c3984b4f = t_532d2bb6d0 + t_8123c626c5;
-    let t_e7764d6d2e = t_609dea5a76 * t_f6c3984b4f;
-    let t_21a535150a = t_0268227347 + t_e7764d6d2e;
-    let t_c8885bfabc = t_21a535150a * xi3;
-    let t_019ad265c1 = t_c2c35ce6ff * t_e6b53d68cd;
-    let t_3c940633e3 = pre.h_bcc8492336 * t_c9655670e8;
-    let t_6ccb3496e3 = pre.h_b72df08c1d * t_43fda7884d;
-    let t_aa2cccee4f = t_3c940633e3 + t_6ccb3496e3;
-    let t_b16a30efbb = T::c(-4.0) * t_aa2cccee4f;
-    let t_b92cb820b1 = dxi2 * pre.h_9b7470c96f;
-    let t_e7448918a4 = T::c(4.0) * t_b92cb820b1;
-    let t_c43505273b = t_019ad265c1 + t_b16a30efbb + t_e7448918a4;
-    let t_081e6453fe = t_c43505273b * xi3;
-    let t_5ab70f7342 = T::c(4.0) * t_609dea5a76 * t_d9b3510c3b;
-    let t_5fbec6291a = T::c(-2.0) * t_95ed9d74f1;
-    let t_785dc3135c = dxi3 * pre.h_8fd048cb3f * t_8693a5ec29;
-    let t_619b513673 = T::c(-4.0) * dxi1;
-    let t_a1681a0d1e = t_0d13768de9 * t_619b513673 * t_f3340962e1;
-    let t_37d239c137 = dxi1 * t_f3340962e1;
-    let t_ba1e13cfcb = pre.h_2ed083a11a * t_37d239c137;
-    let t_f9dc2c66d2 = T::c(4.0) * t_efbfc5a8a2;
-    let t_f8a959511c = t_a1681a0d1e + t_ba1e13cfcb + t_f9dc2c66d2;
-    let t_7cb070fd93 = t_f8a959511c * xi2;
-    let t_5cdd1e6c32 = t_081e6453fe + t_5ab70f7342 + t_5fbec6291a + t_785dc3135c
-        + t_7cb070fd93;
-    let t_de4895febf = t_5cdd1e6c32 * xi2;
-    let t_06fd77446f = t_1e5a1b50ee + t_9af5839b4d + t_c8885bfabc + t_de4895febf;
-    let t_175e1c3faf = t_320d99e504 * t_ab2bae5755;
-    let t_1daa00ad88 = pre.h_eaf8259476 * t_c2b93ce6ff;
-    let t_90f85fc27e = t_42cb9d169b * t_c2c35ce6ff;
-    let t_f8a24f3d9d = pre.h_0b11dfcc6e * t_fdd3eb6e0f;
-    let t_6e6987164a = t_90f85fc27e + t_f8a24f3d9d;
-    let t_338eff69ca = t_6e6987164a * xi2;
-    let t_e2410740bb = pre.h_540112d6d4 * t_fdd3eb6e0f;
-    let t_f2fd266d6d = t_aa2cccee4f + t_e2410740bb;
-    let t_a948f6d4f7 = T::c(-2.0) * t_f2fd266d6d;
-    let t_67a37bf44d = t_338eff69ca + t_a948f6d4f7 + t_e7448918a4;
-    let t_e864e1b54d = t_67a37bf44d * xi2;
-    let t_d3416615ed = t_1daa00ad88 + t_21a535150a + t_e864e1b54d;
-    let t_51e94aab15 = t_d3416615ed * xi2;
-    let t_9c6521f486 = pre.h_4cf4058622 * t_f794103220;
-    let t_dd5702bff9 = t_175e1c3faf + t_51e94aab15 + t_9c6521f486;
-    let t_3ce502d37c = T::c(4.0) * t_0d13768de9 * t_37d239c137;
-    let t_45a0eff95c = pre.h_9b7470c96f * t_c2bce0e6ff;
-    let t_b0d43b407f = pre.h_9fe860d46c * t_37d239c137;
-    let t_8a0cd8b0cd = t_3ce502d37c + t_45a0eff95c + t_b0d43b407f;
-    let t_7ad4b61996 = t_8a0cd8b0cd * xi2;
-    let t_4c511ffda1 = pre.h_540112d6d4 * t_37d239c137;
-    let t_e7d083f723 = t_4c511ffda1 + t_95ed9d74f1;
-    let t_d754b2a998 = T::c(2.0) * t_e7d083f723;
-    let t_8fd6b6675e = t_7ad4b61996 + t_d754b2a998;
-    let t_676bf3b7b4 = t_8fd6b6675e * xi2;
-    let t_43465f8ea6 = pre.h_540112d6d4 * t_c2bce0e6ff;
-    let t_9c41bbd0a6 = pre.h_0b11dfcc6e * t_16e96b6332;
-    let t_d631f53d67 = t_43465f8ea6 + t_9c41bbd0a6;
-    let t_2615927219 = t_d631f53d67 * xi3;
-    let t_88414d4815 = dxi2 * t_0d10128de9;
-    let t_61d414fb9f = T::c(-8.0) * t_88414d4815;
-    let t_dac9d74e51 = dxi3 * pre.h_f8899adb34;
-    let t_04368835a4 = t_61d414fb9f + t_dac9d74e51;
-    let t_0eb419c15c = t_04368835a4 * xi3;
-    let t_bd642ef820 = T::c(-8.0) * dxi3 * t_42cb9d169b;
-    let t_9ca5cba14e = t_0eb419c15c + t_bd642ef820;
-    let t_7ac0abcf71 = t_9ca5cba14e * xi2;
-    let t_0f5e3a633d = t_2615927219 + t_7ac0abcf71;
-    let t_7a8f1347e5 = pre.h_eaf8259476 * t_23a79e48de;
-    let t_e53d46fa83 = pre.h_9b7470c96f * t_c2c35ce6ff;
-    let t_fd0669c1a3 = t_61d414fb9f + t_e53d46fa83;
-    let t_a2a2f82134 = t_fd0669c1a3 * xi2;
-    let t_deef21f1d9 = pre.h_f8899adb34 * t_16e96b6332;
-    let t_5549140f79 = t_7a8f1347e5 + t_a2a2f82134 + t_deef21f1d9;
-    let t_f0af815b66 = t_5549140f79 * xi2;
-    let t_211f1ae9a0 = t_9e12527531 + t_f0af815b66;
-    let t_ae1afd93db = t_b92cb820b1 + t_e2410740bb;
-    let t_1019ec0cd3 = T::c(2.0) * t_ae1afd93db;
-    let t_b59464387e = pre.h_9a7f2a1aca * t_619b513673 * xi3;
-    let t_f74f62dbb5 = t_23a79e48de * t_42cb9d169b;
-    let t_676acc9e7b = t_b59464387e + t_f74f62dbb5;
-    let t_820b6c1df4 = t_676acc9e7b * xi2;
-    let t_3c4f18d89f = t_1019ec0cd3 + t_820b6c1df4;
-    let t_889d45c57e = t_3c4f18d89f * xi2;
-    let t_e897462d8c = t_1daa00ad88 + t_889d45c57e;
-    let t_049d9c4541 = t_e897462d8c * xi2;
-    let t_84a09a2342 = dxi3 * t_0d13768de9;
-    let t_2a3bd10142 = t_84a09a2342 + t_88414d4815;
-    let t_5484cdae56 = T::c(-4.0) * t_2a3bd10142;
-    let t_64512b1c18 = pre.h_9b7470c96f * t_23a79e48de;
-    let t_f26e972e0b = dxi3 * pre.h_2ed083a11a;
-    let t_75122f0db8 = t_5484cdae56 + t_64512b1c18 + t_f26e972e0b;
-    let t_62a86d6321 = t_75122f0db8 * xi2;
-    let t_bdb46d7abc = dxi1 * pre.h_eaf8259476;
-    let t_194ead1758 = t_a642ca063f + t_bdb46d7abc;
-    let t_e01880c86d = T::c(-2.0) * t_194ead1758;
-    let t_d4b296ce56 = t_62a86d6321 + t_9c41bbd0a6 + t_e01880c86d;
-    let t_7805657750 = t_d4b296ce56 * xi2;
-    let t_6b5944e1f4 = pre.h_540112d6d4 * t_c2b93ce6ff;
-    let t_8c8795f363 = t_0d13768de9 * t_6197f93673;
-    let t_faed02f952 = dxi2 * pre.h_2ed083a11a;
-    let t_d832ad7e77 = t_8c8795f363 + t_faed02f952;
-    let t_d8b31269f5 = t_d832ad7e77 * xi2;
-    let t_d15bf771bd = t_6b5944e1f4 + t_d8b31269f5;
-    let t_19131a2216 = t_d15bf771bd * xi2;
+    let t_b076a6945c = pre.k_9d33d20df4 * xi2;
+    let t_7f31b8b0de = pre.k_5f44156035 + t_b076a6945c;
+    let t_a242489f66 = t_16e96b6332 * t_7f31b8b0de;
+    let t_2a9ff0c8f5 = pre.k_cc1c3af362 * xi2;
+    let t_a8614c0fa6 = pre.k_1c58e30915 + t_2a9ff0c8f5;
+    let t_9ff3afb996 = t_a8614c0fa6 * xi2;
+    let t_53727c1b75 = pre.k_6f4e622c6b + t_9ff3afb996;
+    let t_cc746eb179 = dxi3 * t_53727c1b75;
+    let t_fcb3206c44 = t_a242489f66 + t_cc746eb179;
+    let t_8e30ded035 = t_fcb3206c44 * xi3;
+    let t_2661f8fa6a = pre.k_b511713d55 * xi2;
+    let t_9e7a03145c = pre.k_d6f6116646 + t_2661f8fa6a;
+    let t_d37b9083b0 = t_9e7a03145c * xi2;
+    let t_3e0ac4b7ba = pre.k_1d6d8a2834 + t_d37b9083b0;
+    let t_19427a4ac3 = t_16e96b6332 * t_3e0ac4b7ba;
+    let t_ec971af4be = pre.k_28f42fa311 * xi2;
+    let t_4cbb4ba34c = pre.k_1b8a8dec26 + t_ec971af4be;
+    let t_90931f1965 = t_4cbb4ba34c * t_fdd0c76e0f;
+    let t_1c4fc855d2 = t_19427a4ac3 + t_90931f1965;
+    let t_7250db85d1 = pre.k_c4f17aa050 * xi2;
+    let t_9c95a5411b = pre.k_418c748b37 + t_7250db85d1;
+    let t_44a00fe059 = t_9c95a5411b * xi2;
+    let t_51d0d76b7a = pre.k_fa251d9597 + t_44a00fe059;
+    let t_2626eb1f6d = t_51d0d76b7a * t_6df33f124f;
+    let t_628dbe0423 = pre.k_f3fdd01bad * xi2;
+    let t_0296594739 = pre.k_d6cd0f5195 + t_628dbe0423;
+    let t_82bc6cb34d = t_0296594739 * t_16ec8f6332;
+    let t_11dc4bd5a6 = t_2626eb1f6d + t_82bc6cb34d;
+    let t_3120d7a620 = pre.k_714add08ff * xi2;
+    let t_e8cea2e18d = pre.k_88a3aa0353 + t_3120d7a620;
+    let t_22a32264b6 = t_5f06281bd7 * t_e8cea2e18d;
+    let t_aa7f31a88f = pre.k_5290b15640 * xi2;
+    let t_6eed83926f = pre.k_897d704787 + t_aa7f31a88f;
+    let t_8fa74482c9 = t_6eed83926f * xi2;
+    let t_f9a20dbd21 = pre.k_1437adb573 + t_8fa74482c9;
+    let t_370084aa1e = t_2f509cf99d * t_f9a20dbd21;
+    let t_48f6064ed4 = pre.k_2094d14150 * xi2;
+    let t_9e2d14232e = pre.k_1a87b82ce1 + t_48f6064ed4;
+    let t_952bfef15f = t_9e2d14232e * t_fdd0c76e0f;
+    let t_899f28b93f = t_22a32264b6 + t_370084aa1e + t_952bfef15f;
+    let t_8d2dea5c98 = pre.k_b11acabb2b * xi2;
+    let t_b221ca8ee6 = pre.k_a64f3d101b + t_8d2dea5c98;
+    let t_30ccf8ff76 = t_b221ca8ee6 * xi2;
+    let t_38428328d2 = pre.k_54f29eeda9 + t_30ccf8ff76;
+    let t_54f0e2c317 = t_16ec8f6332 * t_38428328d2;
     [
-        (-t_de9a2b62cd),
-        t_050170e738,
-        t_f0a3e4f521,
-        t_d5fb67e6a6,
-        t_18df36f278,
-        t_66576ef7f3,
-        t_c3249f1cb0,
-        t_c37f5360ae,
+        t_f4c368814a,
+        t_0bb65217ac,
+        t_24e0296b8d,
+        t_15ae72c282,
+        t_01fb451391,
+        t_fe31d66d4e,
+        t_0b6467911c,
+        t_44bcc0251d,
         T::c(0.0),
-        t_c8dc01296a,
-        t_50402df008,
-        t_291b78e49a,
+        t_af64cf4c36,
+        t_7ba715cc2f,
+        t_ab1ebde774,
         T::c(0.0),
-        t_a7f32853cb,
-        t_04d28a2a8e,
-        t_331092209b,
+        t_00a21a0a92,
+        t_d43b99126b,
+        t_f43d8b5f0b,
         T::c(0.0),
-        t_679d473d70,
-        t_92d613e8f0,
-        t_709f70f1f7,
+        t_42fb2debbd,
+        t_362041cb45,
+        t_0e3fb227f3,
         T::c(0.0),
-        t_ab5538605d,
-        t_06fd77446f,
-        t_dd5702bff9,
+        t_7c9b8a54a6,
+        t_cc298b94b3,
+        t_f88597ddfd,
         T::c(0.0),
-        t_676bf3b7b4,
-        t_0f5e3a633d,
-        t_211f1ae9a0,
+        t_631cc1c1ab,
+        t_8e30ded035,
+        t_1c4fc855d2,
         T::c(0.0),
-        t_049d9c4541,
-        t_7805657750,
-        t_19131a2216,
+        t_11dc4bd5a6,
+        t_899f28b93f,
+        t_54f0e2c317,
     ]
 }
 ///dr/du (row-major: equation, input) of the residual r = f - M a.
@@ -4797,7 +9818,7 @@ pub fn jacobians<T: Real>(
 ///- `14`: dr[3]/dcontact_a
 ///- `15`: dr[3]/dcontact_d
 ///
-///Total ops: 45 per call (24 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
+///Total ops: 48 per call (26 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
 #[inline(always)]
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -4812,54 +9833,55 @@ pub fn input_jacobian<T: Real>(
     let xi3 = q[3];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_2cccffc2ef = pre.h_e440db9e8a * (-t_8693a5ec29) * t_609dea5a76;
-    let t_68f13d0905 = pre.h_0b5647693e * xi1;
-    let t_cb1d38b742 = pre.ground_stiffness * xi0;
-    let t_dd0f8f3570 = t_68f13d0905 + t_cb1d38b742;
-    let t_dd1debd58c = pre.h_0b606b693e * xi1;
-    let t_47f2b18243 = t_dd1debd58c - t_cb1d38b742;
-    let t_065f4a2734 = pre.pivot_x * t_609dea5a76;
-    let t_986247c7fe = pre.pivot_z * t_8693a5ec29;
-    let t_2e193843f7 = pre.h_b425e71853 * (-xi3);
-    let t_4827eddfaf = pre.h_50ff316469 * xi2 * xi3;
-    let t_396d720343 = t_2e193843f7 + t_4827eddfaf;
-    let t_cc9d655df2 = t_396d720343 * xi2;
-    let t_6138107156 = t_065f4a2734 + t_986247c7fe + t_cc9d655df2;
+    let t_bf94203fd8 = t_609dea5a76 * t_8693a5ec29;
+    let t_d1573f0db2 = pre.k_4f16c2ac0a * t_bf94203fd8;
+    let t_16d03b34e1 = pre.k_eab03f89c5 * xi1;
+    let t_93fe69cec0 = pre.k_eab03e89c5 * xi0;
+    let t_1c7d0b225f = t_16d03b34e1 + t_93fe69cec0;
+    let t_5f15e0e0bf = pre.k_18158a8938 * xi0;
+    let t_b0ca642689 = pre.k_1815898938 * xi1;
+    let t_4a4addb10e = t_5f15e0e0bf + t_b0ca642689;
+    let t_4765d3a5b5 = pre.k_1be09fda5f * xi2;
+    let t_d8af37656d = pre.k_0329b3ba4b + t_4765d3a5b5;
+    let t_5225ecb04c = t_d8af37656d * xi2 * xi3;
+    let t_86a0313663 = pre.k_6e9060818a * t_8693a5ec29;
+    let t_9140a70669 = pre.k_00f132f3ba * t_609dea5a76;
+    let t_4635c17c88 = t_5225ecb04c + t_86a0313663 + t_9140a70669;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_3cb0078711 = pre.h_e11df2b39a * t_eaec3b5d05;
-    let t_928a19db49 = pre.h_64733855a5 * (-xi3) * xi2;
-    let t_a55543fadf = pre.h_10b70b4f9c * xi3;
-    let t_ff600b6781 = t_928a19db49 + t_a55543fadf;
-    let t_8cfdcbc78b = t_ff600b6781 * xi2;
-    let t_5edb5e7dd6 = t_609dea5a76 * t_8cfdcbc78b;
-    let t_b0c0bda3f5 = pre.h_b08673defc + t_5edb5e7dd6;
-    let t_75c95e4293 = t_609dea5a76 * t_b0c0bda3f5;
+    let t_6437b62617 = pre.k_c6af20dff6 * t_eaec3b5d05;
+    let t_3da6275b4a = pre.k_23678623fe * xi2;
+    let t_1623cdeb0a = pre.k_55cd231ebc + t_3da6275b4a;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_e1cf91a734 = t_8cfdcbc78b * t_9d412dc3b2;
-    let t_151e13d32d = t_75c95e4293 + t_e1cf91a734;
-    let t_badb25868b = t_151e13d32d * t_8693a5ec29;
-    let t_8a484e727c = pre.h_190db0cb92 + t_3cb0078711 + t_badb25868b;
-    let t_68edc90905 = pre.h_0b5647693e * xi0;
-    let t_bb2105173d = pre.h_5c4b5c867f * xi1;
-    let t_e24bb9afd6 = t_68edc90905 + t_bb2105173d;
-    let t_2a63485022 = pre.h_d20622289d * (-xi1);
-    let t_dd1a97d58c = pre.h_0b606b693e * xi0;
-    let t_56b6ed7bb5 = t_2a63485022 + t_dd1a97d58c;
-    let t_7646ff5009 = pre.h_e440db9e8a * t_9d412dc3b2;
-    let t_793971e191 = pre.h_e440db9e8a * t_eaec3b5d05;
-    let t_88a5d09eb1 = t_7646ff5009 + t_793971e191;
-    let t_4938b50387 = (-t_8693a5ec29) * t_88a5d09eb1;
+    let t_60b50ffb95 = t_1623cdeb0a * t_9d412dc3b2 * xi2;
+    let t_38fbf2cf86 = pre.k_983def52a1 * t_eaec3b5d05;
+    let t_8616a255b6 = pre.k_fa8f7d0fc3 * t_eaec3b5d05 * xi2;
+    let t_3fa91a3331 = t_38fbf2cf86 + t_8616a255b6;
+    let t_aa7bdee61c = t_3fa91a3331 * xi2;
+    let t_ecf9e66ed3 = t_60b50ffb95 + t_aa7bdee61c;
+    let t_c61e0769bf = t_8693a5ec29 * t_ecf9e66ed3 * xi3;
+    let t_ff394d7156 = pre.k_a634d31566 * t_bf94203fd8;
+    let t_d7645920a0 = pre.k_2f0ca430cc + t_6437b62617 + t_c61e0769bf + t_ff394d7156;
+    let t_35575e8040 = pre.k_bf6e2368cd * xi1;
+    let t_e45a2dea29 = pre.k_bf6e2468cd * xi0;
+    let t_0c82b5cec5 = t_35575e8040 + t_e45a2dea29;
+    let t_14980e58b4 = pre.k_e339e0baa8 * xi0;
+    let t_bc5937e083 = pre.k_e339e1baa8 * xi1;
+    let t_0189e63bab = t_14980e58b4 + t_bc5937e083;
+    let t_331cefe151 = pre.k_fddf88ba2f * t_eaec3b5d05;
+    let t_876327a6f0 = pre.k_1413006073 * t_9d412dc3b2;
+    let t_b4b9df1e92 = t_331cefe151 + t_876327a6f0;
+    let t_96275b14cb = t_8693a5ec29 * t_b4b9df1e92;
     [
         t_609dea5a76,
-        t_2cccffc2ef,
-        (-t_dd0f8f3570),
-        t_47f2b18243,
-        t_6138107156,
-        t_8a484e727c,
-        (-t_e24bb9afd6),
-        t_56b6ed7bb5,
+        t_d1573f0db2,
+        t_1c7d0b225f,
+        t_4a4addb10e,
+        t_4635c17c88,
+        t_d7645920a0,
+        t_0c82b5cec5,
+        t_0189e63bab,
         T::c(1.0),
-        t_4938b50387,
+        t_96275b14cb,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -4972,7 +9994,7 @@ pub fn input_jacobian<T: Real>(
 ///- `98`: dr[3]/dramp_length
 ///- `99`: dr[3]/dramp_rotary_inertia
 ///
-///Total ops: 1404 per call (422 hoisted to `Prepared::new`; 17792 in the expression trees before elimination).
+///Total ops: 1360 per call (751 hoisted to `Prepared::new`; 17792 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -4998,1288 +10020,1287 @@ pub fn parameter_jacobian<T: Real>(
     let a3 = a[3];
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_db3dd289ea = sliding * t_609dea5a76;
-    let t_7124fe8f48 = t_8693a5ec29 * t_db3dd289ea;
-    let t_410813943f = pre.h_11e022e735 * t_7124fe8f48;
-    let t_0e0f6c279d = pre.h_8de7fb8e53 + t_410813943f;
-    let t_4f9508ab2e = a0 + pre.gravity;
-    let t_668e051e63 = pre.h_203ff57a59 * (-a1);
-    let t_bc1160b25b = T::c(-2.0) * t_4f9508ab2e;
-    let t_75d9a19911 = t_668e051e63 + t_bc1160b25b;
-    let t_e8dee2c630 = a1 * pre.turret_x;
-    let t_c02f389ac6 = t_4f9508ab2e + t_e8dee2c630;
-    let t_2edeb35f2f = a1 * pre.pivot_x;
-    let t_2ad9d45f1a = t_2edeb35f2f + t_4f9508ab2e;
-    let t_9dfc301408 = a2 * t_609dea5a76;
-    let t_a919dc30d6 = t_2ad9d45f1a + t_9dfc301408;
-    let t_cbe3413329 = a2 * T::c(-2.0);
-    let t_80827f8136 = pre.h_50ff316469 * t_cbe3413329;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_f5306f32b3 = pre.h_b425e71853 * (-t_4169bae1ff);
-    let t_71cdf8a410 = t_80827f8136 + t_f5306f32b3;
-    let t_05bb23a028 = t_71cdf8a410 * t_8693a5ec29;
+    let t_155a9713e6 = sliding * t_8693a5ec29;
+    let t_dcf96c8399 = t_155a9713e6 * t_609dea5a76;
+    let t_82cea3bb5e = pre.k_8bab928dde * t_dcf96c8399;
+    let t_44c08a53c3 = pre.k_63007344cc + t_82cea3bb5e;
+    let t_f41e431ebc = pre.k_2f280a6086 - a0;
+    let t_084e2d1baf = a1 * pre.k_4e5d2de537;
+    let t_422dce0d77 = a0 * T::c(-2.0);
+    let t_89a9f3e002 = pre.k_bf6f5e0e10 + t_084e2d1baf + t_422dce0d77;
+    let t_541d67b818 = a1 * pre.k_d38371205f;
+    let t_d376e2f350 = pre.k_f0d2b85be1 + t_541d67b818 - a0;
+    let t_96017a92d6 = a1 * pre.k_2809d02891;
+    let t_a5110c5a67 = pre.k_e1763dca8a + t_96017a92d6 - a0;
+    let t_59d3677595 = pre.k_dd80085506 * t_dcf96c8399;
+    let t_2f509cf99d = dxi3 * xi2;
+    let t_32e271a7bb = pre.k_5ba67b4326 * xi2;
+    let t_d561ffa24d = pre.k_cd4fcb98d1 + t_32e271a7bb;
+    let t_8416ee7d46 = t_2f509cf99d * t_d561ffa24d;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_ac17188b88 = t_8416ee7d46 + t_fdd0c76e0f;
+    let t_cc22593d67 = dxi1 * t_ac17188b88;
+    let t_655bfd860b = t_cc22593d67 - a2;
+    let t_5acba9d545 = t_609dea5a76 * t_655bfd860b;
+    let t_ffa6c1c7ba = pre.k_9a8906b97d * xi2;
+    let t_17d9c57532 = pre.k_13a31f3beb + t_ffa6c1c7ba;
     let t_415fbae1ff = dxi1 * dxi2;
-    let t_10fb5ebc41 = pre.h_74d509f73e * t_415fbae1ff;
-    let t_8712369986 = a1 * pre.h_b425e71853;
-    let t_d715ee96d4 = t_10fb5ebc41 + t_8712369986;
-    let t_1c50091dd2 = t_609dea5a76 * t_d715ee96d4;
-    let t_3ac473904c = t_05bb23a028 + t_1c50091dd2;
-    let t_04c203e4d8 = t_3ac473904c * xi3;
-    let t_500cdf0dbc = a3 * pre.h_b425e71853;
-    let t_acbb3f4db2 = a1 + t_500cdf0dbc;
-    let t_cf50e1d804 = dxi2 * dxi3;
-    let t_f7e7a7f953 = pre.h_74d509f73e * t_cf50e1d804;
-    let t_58d15db80b = t_acbb3f4db2 + t_f7e7a7f953;
-    let t_379468114b = t_58d15db80b * t_8693a5ec29;
-    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
-    let t_7a5e12b230 = pre.h_50ff316469 * t_8480f2e73e;
-    let t_34242a668f = a1 * t_609dea5a76;
-    let t_91c23b1637 = pre.h_50ff316469 * (-t_34242a668f);
-    let t_7a2d1eb4ed = t_7a5e12b230 + t_91c23b1637;
-    let t_5dbbff7928 = t_7a2d1eb4ed * xi3;
-    let t_011964f19b = (-a3) * t_8693a5ec29;
-    let t_c3b61cd737 = pre.h_50ff316469 * t_011964f19b;
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_77e8ca1b99 = T::c(-2.0) * t_609dea5a76;
-    let t_192c1fc8f3 = t_4162dee1ff * t_77e8ca1b99;
-    let t_cad72aa2f7 = pre.h_50ff316469 * t_192c1fc8f3;
-    let t_42f5296988 = t_5dbbff7928 + t_c3b61cd737 + t_cad72aa2f7;
-    let t_4c3bc7652d = t_42f5296988 * xi2;
-    let t_8be14e110e = T::c(2.0) * t_4162dee1ff;
-    let t_fa4fbf4958 = pre.h_b425e71853 * t_8be14e110e;
-    let t_06d469603f = t_4169bae1ff + t_fa4fbf4958;
-    let t_ddf2549130 = t_06d469603f * t_609dea5a76;
-    let t_9515b83c49 = t_04c203e4d8 + t_379468114b + t_4c3bc7652d + t_ddf2549130;
-    let t_1d0799e4d0 = t_9515b83c49 * xi2;
-    let t_334396b583 = T::c(2.0) * t_609dea5a76;
-    let t_dfcbbf72ec = t_334396b583 * t_415fbae1ff;
-    let t_b34be9d0bc = pre.h_b425e71853 * t_dfcbbf72ec;
+    let t_354c4bd57d = t_17d9c57532 * t_415fbae1ff;
+    let t_d308c8d9bd = a1 * xi2;
+    let t_a063e7fbf0 = pre.k_3e57a80894 * xi2;
+    let t_d79afaf7a3 = pre.k_6e335a244f + t_a063e7fbf0;
+    let t_4b2e162a9f = t_d308c8d9bd * t_d79afaf7a3;
+    let t_55c8664f6e = t_354c4bd57d + t_4b2e162a9f;
+    let t_05ae73a260 = t_55c8664f6e * t_609dea5a76;
     let t_cf5445d804 = dxi2 * dxi2;
-    let t_b75f5157f8 = T::c(-2.0) * t_cf5445d804;
-    let t_154f0287dc = pre.h_50ff316469 * t_b75f5157f8;
-    let t_e35c901766 = a2 * pre.h_b425e71853;
-    let t_5fd0dc1ef9 = t_154f0287dc + t_e35c901766;
-    let t_eca6d56a1b = t_5fd0dc1ef9 * t_8693a5ec29;
-    let t_99b39c7f60 = t_b34be9d0bc + t_eca6d56a1b;
-    let t_896c918a5e = t_99b39c7f60 * xi3;
-    let t_4261de5736 = pre.h_ee12c7eebc * sliding * (-t_609dea5a76);
-    let t_23b17e48de = T::c(2.0) * dxi2;
-    let t_1fdf7143ff = dxi3 * pre.h_b425e71853;
-    let t_aa8ac7f1a3 = dxi1 + t_1fdf7143ff;
-    let t_7acf81535c = t_23b17e48de * t_aa8ac7f1a3;
-    let t_3132a7af63 = t_4261de5736 + t_7acf81535c;
-    let t_c8b32ce07f = t_3132a7af63 * t_8693a5ec29;
-    let t_3ab498b302 = t_1d0799e4d0 + t_896c918a5e + t_c8b32ce07f - t_a919dc30d6;
-    let t_79f166ea56 = contact_d * pre.support_d;
-    let t_abc6d30449 = contact_a * pre.h_967e269873;
-    let t_0ff671e7d0 = t_79f166ea56 + t_abc6d30449;
-    let t_1ba723b058 = t_0ff671e7d0 * xi1;
+    let t_1d09e68945 = pre.k_9eac6acced * t_cf5445d804;
+    let t_6ba42f9bc5 = a2 * xi2;
+    let t_53903cc6c7 = pre.k_8e39935616 * t_6ba42f9bc5;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_32db2d2aae = t_4169bae1ff * xi2;
+    let t_a5d7c13aa5 = pre.k_1ca7100310 * xi2;
+    let t_fbf6017b73 = pre.k_5d8fc8fb08 + t_a5d7c13aa5;
+    let t_92ba9ff44e = t_32db2d2aae * t_fbf6017b73;
+    let t_dc89bc1135 = a2 * pre.k_555c691759;
+    let t_da800759d9 = t_1d09e68945 + t_53903cc6c7 + t_92ba9ff44e + t_dc89bc1135;
+    let t_b8f876e2ed = t_8693a5ec29 * t_da800759d9;
+    let t_7a4175e388 = t_05ae73a260 + t_b8f876e2ed;
+    let t_9108d7ff22 = t_7a4175e388 * xi3;
+    let t_f1885921ce = pre.k_78b93b821f * xi2;
+    let t_8dd2fa4652 = pre.k_d594d0f521 + t_f1885921ce;
+    let t_cf50e1d804 = dxi2 * dxi3;
+    let t_6f21dbe435 = t_8dd2fa4652 * t_cf50e1d804;
+    let t_d373e921d3 = T::c(2.0) * t_415fbae1ff;
+    let t_df7a103b6a = a3 * pre.k_b5baa37b93;
+    let t_00217bff11 = a3 * xi2;
+    let t_e64e4603ac = pre.k_2f2f4db2f3 * t_00217bff11;
+    let t_93765b1db4 = t_df7a103b6a + t_e64e4603ac;
+    let t_f0c7510196 = t_93765b1db4 * xi2;
+    let t_c01d359b2c = t_6f21dbe435 + t_d308c8d9bd + t_d373e921d3 + t_f0c7510196;
+    let t_9bdcaac780 = t_8693a5ec29 * t_c01d359b2c;
+    let t_dc8620f102 = a1 * pre.k_f75c08eecb;
+    let t_3c11f191a1 = pre.k_21599d2509 + t_59d3677595 + t_5acba9d545 + t_9108d7ff22
+        + t_9bdcaac780 + t_dc8620f102 - a0;
+    let t_223ba1ebf4 = contact_d * pre.k_4d4982fcc1;
+    let t_c0317f73e4 = contact_a * pre.k_4d497ffcc1;
+    let t_3253ff8d25 = t_223ba1ebf4 + t_c0317f73e4;
+    let t_1ce26b6877 = t_3253ff8d25 * xi1;
     let t_65b57353c6 = contact_a + contact_d;
     let t_aaf965c9df = -(t_65b57353c6 * xi0);
-    let t_5dcd9879d5 = t_1ba723b058 + t_aaf965c9df;
-    let t_e7fae658b6 = pre.h_bcaa8d1793 * (-t_8693a5ec29) * t_db3dd289ea;
-    let t_3493a7af79 = pre.rocket_mass * (-a1);
-    let t_5de32dc52b = pre.h_77872a87cf * (-a1);
-    let t_ac6c09c30b = contact_a * pre.ground_stiffness;
-    let t_408bdba07c = t_ac6c09c30b * xi1;
-    let t_5a5041aef0 = a1 * pre.stabilizer_mass;
-    let t_581f693a1f = t_408bdba07c + t_5a5041aef0;
-    let t_baba4c8dac = contact_d * pre.ground_stiffness;
-    let t_974d605935 = t_baba4c8dac * xi1;
-    let t_6c4b042d26 = t_5a5041aef0 + t_974d605935;
-    let t_320d99e504 = T::c(2.0) * t_8693a5ec29;
-    let t_d80b901d49 = t_320d99e504 * t_cf50e1d804;
-    let t_355880d6f1 = pre.h_a442f4294d * t_d80b901d49;
-    let t_162b6dfdca = pre.h_9970badd0e * t_011964f19b;
-    let t_19da8d473d = pre.h_9970badd0e * (-t_34242a668f);
-    let t_85a25115c6 = pre.h_9970badd0e * t_8480f2e73e;
-    let t_70fd8e4278 = t_19da8d473d + t_85a25115c6;
-    let t_3a6f460bea = t_70fd8e4278 * xi3;
-    let t_97a7bbf47d = pre.h_9970badd0e * t_192c1fc8f3;
-    let t_ce97b62283 = t_162b6dfdca + t_3a6f460bea + t_97a7bbf47d;
-    let t_1ffba6e6f3 = t_ce97b62283 * xi2;
-    let t_b7e1ea5c01 = t_334396b583 * t_4162dee1ff;
-    let t_9e6ea9e79e = pre.h_a442f4294d * t_b7e1ea5c01;
-    let t_c954cbb7b1 = pre.h_a442f4294d * (-t_4169bae1ff);
-    let t_e5c0136ea4 = pre.h_9970badd0e * t_cbe3413329;
-    let t_73e0780222 = t_c954cbb7b1 + t_e5c0136ea4;
-    let t_c84924d513 = t_73e0780222 * t_8693a5ec29;
-    let t_1172dc6e9b = a1 * pre.h_a442f4294d;
-    let t_c4289af752 = pre.h_f8f11d3355 * t_415fbae1ff;
-    let t_944423470d = t_1172dc6e9b + t_c4289af752;
-    let t_f79a534c3e = t_609dea5a76 * t_944423470d;
-    let t_1358ed596e = t_c84924d513 + t_f79a534c3e;
-    let t_a6b4aaa88c = t_1358ed596e * xi3;
-    let t_e4c91ad924 = pre.h_f8f11d3355 * t_cf50e1d804;
-    let t_ed09020c97 = a3 * pre.h_a442f4294d;
-    let t_2074fa5fce = t_e4c91ad924 + t_ed09020c97;
-    let t_ce0a325bf0 = t_2074fa5fce * t_8693a5ec29;
-    let t_12b83b895f = t_1ffba6e6f3 + t_9e6ea9e79e + t_a6b4aaa88c + t_ce0a325bf0;
-    let t_8501b219a8 = t_12b83b895f * xi2;
-    let t_8b02f49051 = pre.h_a442f4294d * t_dfcbbf72ec;
-    let t_278f89088f = pre.h_9970badd0e * t_b75f5157f8;
-    let t_7c2ca8ad05 = a2 * pre.h_a442f4294d;
-    let t_2e466374b9 = t_278f89088f + t_7c2ca8ad05;
-    let t_dd661865a8 = t_2e466374b9 * t_8693a5ec29;
-    let t_24c0c1d308 = t_8b02f49051 + t_dd661865a8;
-    let t_e14242de1d = t_24c0c1d308 * xi3;
-    let t_471e908fcf = t_355880d6f1 + t_8501b219a8 + t_e14242de1d;
-    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
-    let t_cc36fb3241 = t_7ca3b12037 * t_cf50e1d804;
-    let t_2c7bc4e694 = pre.h_4d994c1514 * t_cc36fb3241;
-    let t_076beb30b7 = pre.h_4d994c1514 * t_192c1fc8f3;
-    let t_319eaf0125 = a3 * pre.h_bc7302f8c7 * t_8693a5ec29;
-    let t_547d694da7 = pre.h_bc7302f8c7 * t_b7e1ea5c01;
-    let t_6c59ded1ce = pre.h_bc7302f8c7 * t_4169bae1ff * (-t_8693a5ec29);
-    let t_eaf585bfc1 = pre.h_bc7302f8c7 * t_34242a668f;
-    let t_6cc92ce6c6 = t_6c59ded1ce + t_eaf585bfc1;
-    let t_c22e4f0b81 = t_6cc92ce6c6 * xi3;
-    let t_65921cd903 = t_319eaf0125 + t_547d694da7 + t_c22e4f0b81;
-    let t_32c9f6806a = t_65921cd903 * xi2;
-    let t_b8d7dd57ea = pre.h_4d994c1514 * (-a3);
-    let t_c93d2f522c = pre.h_ad3226b1b2 * t_cf50e1d804;
-    let t_1d9d44b4de = t_b8d7dd57ea + t_c93d2f522c;
-    let t_a6c904f4b7 = t_1d9d44b4de * t_8693a5ec29;
-    let t_5c264043d1 = pre.h_ad3226b1b2 * t_415fbae1ff;
-    let t_8e925d738a = pre.h_4d994c1514 * (-a1);
-    let t_c5a4cc42c2 = t_5c264043d1 + t_8e925d738a;
-    let t_1453f7e608 = t_609dea5a76 * t_c5a4cc42c2;
-    let t_070a92f301 = a2 * pre.h_d7caccea98;
-    let t_9a33930dba = pre.h_4d994c1514 * t_4169bae1ff;
-    let t_c833ac992f = t_070a92f301 + t_9a33930dba;
-    let t_4859ccad48 = t_8693a5ec29 * t_c833ac992f;
-    let t_41b88f06a1 = t_1453f7e608 + t_4859ccad48;
-    let t_e189178862 = t_41b88f06a1 * xi3;
-    let t_b9ede990cc = t_076beb30b7 + t_32c9f6806a + t_a6c904f4b7 + t_e189178862;
-    let t_9b8e0a478b = t_b9ede990cc * xi2;
-    let t_053f05740b = pre.h_4d994c1514 * (-a2);
-    let t_08c76b955b = T::c(2.0) * t_cf5445d804;
-    let t_a501fed7c7 = pre.h_bc7302f8c7 * t_08c76b955b;
-    let t_1951af352b = t_053f05740b + t_a501fed7c7;
-    let t_0db0273194 = t_1951af352b * t_8693a5ec29;
-    let t_6c4d6dbdf9 = pre.h_4d994c1514 * t_415fbae1ff * t_77e8ca1b99;
-    let t_65c742f82e = t_0db0273194 + t_6c4d6dbdf9;
-    let t_cdf9a6a18d = t_65c742f82e * xi3;
-    let t_aa6c9a1f2a = t_2c7bc4e694 + t_9b8e0a478b + t_cdf9a6a18d;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_440934993d = T::c(-0.3333333333333333) * t_99b81271ca;
-    let t_62e6a32354 = pre.h_9964a54c68 * t_440934993d;
-    let t_97c4fe423a = T::c(0.5) * t_609dea5a76;
-    let t_a6815ee0c6 = pre.h_7b7838a8d7 * t_97c4fe423a;
-    let t_9d8849aa78 = t_62e6a32354 + t_a6815ee0c6;
-    let t_4aab7cfb06 = t_9d8849aa78 * xi3;
+    let t_ea77c2ee05 = t_1ce26b6877 + t_aaf965c9df;
+    let t_eef5e9bbd7 = pre.k_a443ffa01a * t_dcf96c8399;
+    let t_66eb86146f = a1 * pre.k_75808391e9;
+    let t_34da2adce9 = a1 * pre.k_366f1cbeae;
+    let t_0a219ce474 = contact_a * xi1;
+    let t_00cec125d7 = pre.k_3f4152cd11 * t_0a219ce474;
+    let t_8bed408ade = a1 * pre.k_2a6a576d20;
+    let t_8b8cfd9bd6 = t_00cec125d7 + t_8bed408ade;
+    let t_d3b6c91fb7 = contact_d * xi1;
+    let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
+    let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
+    let t_58e8adb135 = t_2c9a7f911d + t_ff431fa9bb;
+    let t_6789344d71 = pre.k_82d5e4439b * xi2;
+    let t_73db1c71a0 = pre.k_15766d7e17 + t_6789344d71;
+    let t_9820a3f8b7 = t_415fbae1ff * t_73db1c71a0;
+    let t_2d3078db04 = pre.k_4a49d439bb * xi2;
+    let t_84dc98826c = pre.k_dc8f9ac65b + t_2d3078db04;
+    let t_e8957c232e = t_84dc98826c * t_d308c8d9bd;
+    let t_b0c384d5c9 = t_9820a3f8b7 + t_e8957c232e;
+    let t_47133e777e = t_609dea5a76 * t_b0c384d5c9;
+    let t_286a6b005e = pre.k_227054dc41 * t_cf5445d804;
+    let t_7df7149c7c = pre.k_4a4bb11661 * xi2;
+    let t_cbf372473c = pre.k_365f6a6fbf + t_7df7149c7c;
+    let t_4304d7036f = t_32db2d2aae * t_cbf372473c;
+    let t_adf1476118 = pre.k_eda7437210 * t_6ba42f9bc5;
+    let t_e03c786dc0 = a2 * pre.k_4724ffc89a;
+    let t_77e77218ea = t_286a6b005e + t_4304d7036f + t_adf1476118 + t_e03c786dc0;
+    let t_8023b7ffc7 = t_77e77218ea * t_8693a5ec29;
+    let t_d6ba49db6c = t_47133e777e + t_8023b7ffc7;
+    let t_304d3ebf78 = t_d6ba49db6c * xi3;
+    let t_00ee167c5a = pre.k_a901066a4c * t_00217bff11;
+    let t_8e26035729 = a3 * pre.k_9e11fcb009;
+    let t_fc0c1fd350 = t_00ee167c5a + t_8e26035729;
+    let t_4dfc95ba90 = t_fc0c1fd350 * xi2;
+    let t_acb9636f46 = pre.k_e569ae6098 * xi2;
+    let t_0df4bfbac7 = pre.k_1e952afa42 + t_acb9636f46;
+    let t_5cae42b08e = t_0df4bfbac7 * t_cf50e1d804;
+    let t_0778c4ceac = t_4dfc95ba90 + t_5cae42b08e;
+    let t_bcdebb354f = t_0778c4ceac * t_8693a5ec29;
+    let t_33bcb140e0 = dxi3 * t_609dea5a76;
+    let t_0544b428f1 = t_33bcb140e0 * t_fdd0c76e0f;
+    let t_96044a981e = pre.k_4a9a52ece6 * xi2;
+    let t_202d134b77 = pre.k_0c4111800c + t_96044a981e;
+    let t_c397846aa8 = t_0544b428f1 * t_202d134b77;
+    let t_2b643ed0a0 = t_304d3ebf78 + t_bcdebb354f + t_c397846aa8;
+    let t_6d3dac33d8 = pre.k_f8d5ef8a2f * xi2;
+    let t_95cf457686 = pre.k_ace5303fb8 + t_6d3dac33d8;
+    let t_1a4b7156de = t_95cf457686 * t_d308c8d9bd;
+    let t_518ef05c89 = pre.k_594260b36c * xi2;
+    let t_5c5d8236a9 = pre.k_3ceec1b1ec + t_518ef05c89;
+    let t_d0a35f8dad = t_415fbae1ff * t_5c5d8236a9;
+    let t_c5a452f0e4 = t_1a4b7156de + t_d0a35f8dad;
+    let t_9421c2188f = t_609dea5a76 * t_c5a452f0e4;
+    let t_14c9ce1674 = a2 * pre.k_857cc27552;
+    let t_255db6f828 = pre.k_a3863b2950 * t_cf5445d804;
+    let t_2f1bb839d4 = pre.k_a17d122e3e * xi2;
+    let t_f86a616b0d = pre.k_b073d63234 + t_2f1bb839d4;
+    let t_d7c61ed818 = t_32db2d2aae * t_f86a616b0d;
+    let t_f7800e8916 = pre.k_c33bf75098 * t_6ba42f9bc5;
+    let t_3df40c33ee = t_14c9ce1674 + t_255db6f828 + t_d7c61ed818 + t_f7800e8916;
+    let t_b2009b7424 = t_3df40c33ee * t_8693a5ec29;
+    let t_461d4aa6c2 = t_9421c2188f + t_b2009b7424;
+    let t_1e43ff95c6 = t_461d4aa6c2 * xi3;
+    let t_22ff8c1f97 = a3 * pre.k_beca85d967;
+    let t_44f98cb363 = pre.k_e1c42cc68b * t_00217bff11;
+    let t_d651e50637 = t_22ff8c1f97 + t_44f98cb363;
+    let t_783bca9079 = t_d651e50637 * xi2;
+    let t_453f96ec77 = pre.k_98d94803c5 * xi2;
+    let t_e3a144133a = pre.k_0809e16639 + t_453f96ec77;
+    let t_7d00a9ee3d = t_cf50e1d804 * t_e3a144133a;
+    let t_0718abad4b = t_783bca9079 + t_7d00a9ee3d;
+    let t_add424566f = t_0718abad4b * t_8693a5ec29;
+    let t_4a3507414a = pre.k_4a1265d860 * xi2;
+    let t_ce4275b36a = pre.k_8b19b9288c + t_4a3507414a;
+    let t_e0bb3b2dae = t_0544b428f1 * t_ce4275b36a;
+    let t_c4781c9b99 = t_1e43ff95c6 + t_add424566f + t_e0bb3b2dae;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_6287ff4ff8 = pre.k_c981b1acdf * t_99b46e71ca;
+    let t_a6919b2127 = pre.k_e0f09dceb3 * xi2;
+    let t_ce7bd738dd = pre.k_97fc831bdd + t_a6919b2127;
+    let t_ca4d121bda = t_ce7bd738dd * xi2;
+    let t_65582819e7 = pre.k_5e2078b98f + t_ca4d121bda;
+    let t_b52a502aac = t_609dea5a76 * t_65582819e7;
+    let t_145254724e = t_609dea5a76 * xi2;
+    let t_0211fdec54 = pre.k_75c31a733f * xi2;
+    let t_fcf22255eb = pre.k_9aec6d32f6 + t_0211fdec54;
+    let t_2e559fd039 = t_fcf22255eb * xi2;
+    let t_990d53f54d = pre.k_9ca30c087c + t_2e559fd039;
+    let t_15718ad43d = t_145254724e * t_990d53f54d;
+    let t_0317a2e89f = pre.k_bf9f74fa1d * xi2;
+    let t_f9f7260c29 = pre.k_a6a7167507 + t_0317a2e89f;
+    let t_3b689cfbec = t_f9f7260c29 * xi2;
+    let t_b855ff7dbb = pre.k_6e5057374d + t_3b689cfbec;
+    let t_5dc2d5c30d = t_b855ff7dbb * xi2;
+    let t_abbeebb644 = pre.k_77f7679b02 + t_5dc2d5c30d;
+    let t_1f7799b8f1 = t_8693a5ec29 * t_abbeebb644;
+    let t_3f9045c286 = t_15718ad43d + t_1f7799b8f1;
+    let t_cdfa3d91b8 = t_3f9045c286 * xi3;
+    let t_a055a6f5c2 = t_b52a502aac + t_cdfa3d91b8;
+    let t_f34b4cd82e = t_a055a6f5c2 * xi3;
+    let t_bf94203fd8 = t_609dea5a76 * t_8693a5ec29;
+    let t_155804782d = pre.k_128eeb0c8c * t_bf94203fd8;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_32eb67e36e = sliding * t_eaec3b5d05;
-    let t_64a717bca5 = pre.h_39dc285618 * t_32eb67e36e;
+    let t_c23a70bd72 = pre.k_f0bee3de3a * t_eaec3b5d05;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_ef27212096 = pre.k_ee9552a6ff * xi2;
+    let t_06a5e861ea = pre.k_e8a2c99612 + t_ef27212096;
+    let t_a20e7c38e6 = t_eaec3b5d05 * xi2;
+    let t_360677c93b = t_06a5e861ea * t_a20e7c38e6;
+    let t_d0ff55da63 = pre.k_6e2f88422e * xi2;
+    let t_8bbe9c77a4 = pre.k_d96943e13d + t_d0ff55da63;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_04d1eb6d18 = sliding * t_9d412dc3b2;
-    let t_4f40a322e5 = pre.h_4e44e075d7 * t_04d1eb6d18;
-    let t_a49d40865c = pre.h_4e44e075d7 * t_32eb67e36e;
-    let t_a05f365c5e = t_4f40a322e5 + t_a49d40865c;
-    let t_126e98072a = t_8693a5ec29 * t_a05f365c5e;
-    let t_309a5fad3a = T::c(-0.5) * t_609dea5a76;
-    let t_27a1eb51c5 = pre.h_96145f0a11 * t_309a5fad3a;
-    let t_3db86a19e1 = T::c(0.5) * t_8693a5ec29;
-    let t_5feede731e = pre.h_540112d6d4 * t_3db86a19e1;
-    let t_256489b341 = t_27a1eb51c5 + t_5feede731e;
-    let t_16951a9cc3 = t_256489b341 * xi3;
-    let t_a96a19be7b = pre.h_825d203239 * t_609dea5a76;
-    let t_367e2be799 = t_126e98072a + t_16951a9cc3 + t_a96a19be7b;
-    let t_0a2666bdc5 = t_367e2be799 * xi3;
-    let t_6625bcbd0c = pre.rocket_mass * t_8693a5ec29;
-    let t_57d6d4b474 = pre.h_79ec8ad888 * t_04d1eb6d18;
-    let t_ad337217ec = pre.h_79ec8ad888 * t_32eb67e36e;
-    let t_36ff8b4a3f = t_57d6d4b474 + t_ad337217ec;
-    let t_4ddc78da10 = t_36ff8b4a3f * (-t_8693a5ec29);
-    let t_5a225864c5 = pre.h_9b7470c96f * t_609dea5a76;
-    let t_6ba7667505 = T::c(-1.25) * t_5a225864c5;
-    let t_61151bf5d1 = pre.h_9a7f2a1aca * (-t_8693a5ec29);
-    let t_f3aadfef63 = pre.h_c34ade92d7 * t_609dea5a76;
-    let t_02202a1aac = t_61151bf5d1 + t_f3aadfef63;
-    let t_e181e69541 = t_02202a1aac * xi3;
-    let t_eb1d163c61 = t_4ddc78da10 + t_6ba7667505 + t_e181e69541;
-    let t_163bd851f4 = t_eb1d163c61 * xi3;
+    let t_a1dc597419 = t_9d412dc3b2 * xi2;
+    let t_d5ac7c4b45 = t_8bbe9c77a4 * t_a1dc597419;
+    let t_fd10fba81c = t_360677c93b + t_d5ac7c4b45;
+    let t_e1e089eae2 = t_99b81271ca * t_fd10fba81c;
+    let t_61ebc63dd9 = pre.k_e9566836fa + t_155804782d + t_c23a70bd72 + t_e1e089eae2;
+    let t_f4d7f157c8 = sliding * t_61ebc63dd9;
+    let t_2973b4fb5f = pre.k_4568c5f441 + t_6287ff4ff8 + t_f34b4cd82e + t_f4d7f157c8;
+    let t_61d88bc0c5 = a0 * pre.k_9a64ebc0c6;
+    let t_d2186dbac2 = a1 * pre.k_9a64ecc0c6;
+    let t_a1650c9262 = pre.k_df49d426b2 + t_61d88bc0c5 + t_d2186dbac2;
+    let t_479d3f19b5 = a1 * pre.k_a2f52f790a;
+    let t_bb73d6ddbd = a0 * pre.k_a2f530790a;
+    let t_0ae5d3feb0 = pre.k_5d38c995c2 + t_479d3f19b5 + t_bb73d6ddbd;
+    let t_5200c56833 = a1 * pre.k_dc62cc4f94;
+    let t_ab7ac3f5d6 = a0 * pre.k_dc62cd4f94;
+    let t_382dc63a5f = pre.k_e140668402 + t_5200c56833 + t_ab7ac3f5d6;
+    let t_006469cc58 = pre.k_4de704b7aa * t_609dea5a76;
+    let t_269b260770 = pre.k_46810f59c0 * t_99b81271ca;
+    let t_9c4c1f4ab0 = t_006469cc58 + t_269b260770;
+    let t_fe79cb40c8 = t_9c4c1f4ab0 * xi3;
+    let t_039b771f11 = a0 * pre.k_44e2a4c291;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_c905217eae = pre.k_44e2a3c291 - t_8c4cff8eae;
+    let t_0ca05c1d7c = a1 * t_c905217eae;
+    let t_9c0c87f46f = pre.k_853d5b4aec * xi2;
+    let t_6313060475 = pre.k_e88883a2e9 + t_9c0c87f46f;
+    let t_30c569dd57 = t_6313060475 * t_cf50e1d804;
+    let t_8d672c74b9 = a3 * pre.k_99cadc2840;
+    let t_cb801fa92e = pre.k_47af04ae18 * t_00217bff11;
+    let t_66635f7261 = a0 + pre.k_1b77d3c03b + t_8d672c74b9 + t_cb801fa92e;
+    let t_324813b905 = t_66635f7261 * xi2;
+    let t_3e766408ff = pre.k_9fad883c4e * t_d308c8d9bd;
+    let t_850e464688 = a2 * pre.k_41872cfa58;
+    let t_618aed3a8b = pre.k_2fc1a80b1e * xi2;
+    let t_cf0f477d11 = pre.k_5b3a4bd90e + t_618aed3a8b;
+    let t_228c58e957 = t_2f509cf99d * t_cf0f477d11;
+    let t_886fe9217f = pre.k_2cf5013fe1 * t_fdd0c76e0f;
+    let t_eb4a17628f = dxi2 * pre.k_f0ec9c1c57;
+    let t_2bf3daf554 = t_228c58e957 + t_886fe9217f + t_eb4a17628f;
+    let t_a2c1e09652 = dxi1 * t_2bf3daf554;
+    let t_bd23a2d790 = t_30c569dd57 + t_324813b905 + t_3e766408ff + t_850e464688
+        + t_a2c1e09652;
+    let t_1588327618 = t_8693a5ec29 * t_bd23a2d790;
+    let t_48d562c025 = t_cf50e1d804 * xi2;
+    let t_633a047b72 = pre.k_86a89a5fe6 * xi2;
+    let t_78f98c936e = pre.k_957f9fc14a + t_633a047b72;
+    let t_513b7594c9 = t_48d562c025 * t_78f98c936e;
+    let t_44f334029a = pre.k_e30b800850 * xi2;
+    let t_1e6ed22dd5 = pre.k_14feb79435 + t_44f334029a;
+    let t_2fa795fa5b = t_1e6ed22dd5 * t_cf50e1d804;
+    let t_38566b24d8 = pre.k_56f6c7d516 * xi2;
+    let t_c27e5f52f9 = pre.k_433642ee7c + t_38566b24d8;
+    let t_49de488181 = t_2f509cf99d * t_c27e5f52f9;
+    let t_5b466da7a3 = pre.k_4a5901f08f * t_fdd0c76e0f;
+    let t_dc6f78fa80 = dxi2 * pre.k_1821bbe64f;
+    let t_09aef76349 = t_49de488181 + t_5b466da7a3 + t_dc6f78fa80;
+    let t_a0653134fa = dxi1 * t_09aef76349;
+    let t_adbb4ecf2c = pre.k_604cf55790 * t_d308c8d9bd;
+    let t_43b3af3d60 = pre.k_b6b6462ce1 * t_00217bff11;
+    let t_7b6b1d1a6a = a3 * pre.k_2d77a6dc1b;
+    let t_74ac04552f = t_43b3af3d60 + t_7b6b1d1a6a;
+    let t_e4e08eee61 = t_74ac04552f * xi2;
+    let t_f242881b33 = a2 * pre.k_6bc39d48ad;
+    let t_2452b0028a = t_2fa795fa5b + t_a0653134fa + t_adbb4ecf2c + t_e4e08eee61
+        + t_f242881b33;
+    let t_9ae5c4b67a = t_2452b0028a * t_609dea5a76;
+    let t_3582fe6074 = dxi2 * t_fdd0c76e0f;
+    let t_cc6edda823 = T::c(-2.0) * t_3582fe6074;
+    let t_1d75673d9a = pre.k_46db80fd60 * t_eaec3b5d05;
+    let t_d749dbbdf5 = pre.k_465f26b82f * xi2;
+    let t_ea72029224 = pre.k_1ba8256692 + t_d749dbbdf5;
+    let t_e9c96c4f24 = t_a1dc597419 * t_ea72029224;
+    let t_84c128e4a8 = pre.k_1cfd31ccc9 * xi2;
+    let t_e88e912ceb = pre.k_8123b5db91 + t_84c128e4a8;
+    let t_fa6e44032d = t_a20e7c38e6 * t_e88e912ceb;
+    let t_ef58bffb8b = t_e9c96c4f24 + t_fa6e44032d;
+    let t_d9e9471eea = t_99b81271ca * t_ef58bffb8b;
+    let t_faa27b4f8a = pre.k_43404019e9 * t_bf94203fd8;
+    let t_0bab0bf23e = pre.k_a00a0118fd + t_1d75673d9a + t_d9e9471eea + t_faa27b4f8a;
+    let t_e414b7404d = sliding * t_0bab0bf23e;
+    let t_5bf6d84049 = pre.k_1f4079c927 * t_00217bff11;
+    let t_f24d525141 = a3 * pre.k_e2b3ebd192;
+    let t_557ffbef9f = t_5bf6d84049 + t_f24d525141;
+    let t_ed71fa3ccd = t_557ffbef9f * t_8c4cff8eae;
+    let t_3ed52c5f9e = pre.k_802e72c835 * xi2;
+    let t_30fc0c1f42 = pre.k_0511939789 + t_3ed52c5f9e;
+    let t_20157de6bf = t_30fc0c1f42 * t_d308c8d9bd;
+    let t_a509dec900 = pre.k_f9c5f00009 * xi2;
+    let t_b396d78876 = pre.k_d388bfedf5 + t_a509dec900;
+    let t_4f7a1612bb = t_b396d78876 * t_fdd0c76e0f;
+    let t_88716c7957 = pre.k_964c9ee2fc * xi2;
+    let t_e484105dd0 = pre.k_f17eb435c7 + t_88716c7957;
+    let t_780c6a34dd = dxi2 * t_e484105dd0;
+    let t_aff92eef4e = t_4f7a1612bb + t_780c6a34dd;
+    let t_58f47fb4e3 = dxi1 * t_aff92eef4e;
+    let t_59b4cd351a = pre.k_0cdcb5be7e * t_cf5445d804;
+    let t_8523db787e = pre.k_0d7ca13f0e * t_6ba42f9bc5;
+    let t_bc9b835584 = a2 * pre.k_b9a1838d01;
+    let t_1a8cad809b = t_20157de6bf + t_58f47fb4e3 + t_59b4cd351a + t_8523db787e
+        + t_bc9b835584;
+    let t_0ab76d48fd = t_1a8cad809b * t_8693a5ec29;
+    let t_1e0f41c998 = pre.k_f88c00d833 * t_cf5445d804;
+    let t_090408d569 = a2 * pre.k_5d8d8a505d;
+    let t_3e044726f7 = a0 * pre.k_b4bebdb82c;
+    let t_b6d385f087 = pre.k_ef1f730513 + t_3e044726f7;
+    let t_8543dbf7f2 = t_b6d385f087 * xi2;
+    let t_8a04697b88 = a0 * pre.k_700d1edcf2;
+    let t_3ba629180a = pre.k_187dce7e50 + t_090408d569 + t_8543dbf7f2 + t_8a04697b88;
+    let t_6606640944 = t_3ba629180a * xi2;
+    let t_64d6e33fa3 = pre.k_e8ca68fb11 * xi2;
+    let t_6e9543145e = pre.k_ea9f71c303 + t_64d6e33fa3;
+    let t_853d88d498 = t_6e9543145e * t_d308c8d9bd;
+    let t_488540acdf = pre.k_0c7f9636f0 * xi2;
+    let t_4a68930e89 = pre.k_4d6f34c1c6 + t_488540acdf;
+    let t_cc5387655e = dxi2 * t_4a68930e89;
+    let t_ea25614657 = pre.k_6d153f7817 * xi2;
+    let t_075dce2f2e = pre.k_32ab4a2213 + t_ea25614657;
+    let t_fe878773f6 = t_075dce2f2e * t_fdd0c76e0f;
+    let t_2ea461b7cb = t_cc5387655e + t_fe878773f6;
+    let t_9e9855119e = dxi1 * t_2ea461b7cb;
+    let t_c3c4ef0f9f = a2 * pre.k_7126768ee1;
+    let t_4a32b7eebe = t_1e0f41c998 + t_6606640944 + t_853d88d498 + t_9e9855119e
+        + t_c3c4ef0f9f;
+    let t_91b77fbe55 = t_4a32b7eebe * t_609dea5a76;
+    let t_944345a9dc = a2 * pre.k_4af28bf2f9 * t_8c4cff8eae;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_b79f62a4bb = pre.k_a7c82f739e * t_8f57f52af0;
+    let t_73041aa4f4 = a1 * t_8c4cff8eae;
+    let t_fa1992edaf = pre.k_d99be8af0d * xi2;
+    let t_b22dd4a681 = pre.k_d22e8b421e + t_fa1992edaf;
+    let t_19e0c3ad28 = t_b22dd4a681 * xi2;
+    let t_849c88c43c = pre.k_898c96d999 + t_19e0c3ad28;
+    let t_8108089a7c = t_73041aa4f4 * t_849c88c43c;
+    let t_4a8f33844a = pre.k_2683a39f93 * xi2;
+    let t_f1640c7ae4 = pre.k_d579f5abd4 + t_4a8f33844a;
+    let t_40f6f9e3f4 = t_f1640c7ae4 * xi2;
+    let t_feda989a79 = pre.k_ece7255e59 + t_40f6f9e3f4;
+    let t_8f16bcb680 = t_145254724e * t_feda989a79;
+    let t_38ab816e42 = pre.k_ad8ef27374 * xi2;
+    let t_9055605fd3 = pre.k_30322088f1 + t_38ab816e42;
+    let t_ec4ca4d952 = t_9055605fd3 * xi2;
+    let t_b20dda5996 = pre.k_27625209e0 + t_ec4ca4d952;
+    let t_a17b2c56ad = t_3582fe6074 * t_b20dda5996;
+    let t_7b1a4fdfaf = pre.k_3a23db7e4d * xi2;
+    let t_986d04cf16 = pre.k_416b45d53f + t_7b1a4fdfaf;
+    let t_82b0fec4fc = t_986d04cf16 * xi2;
+    let t_4d865cd753 = pre.k_223ee1ddf9 + t_82b0fec4fc;
+    let t_fb02353172 = t_4d865cd753 * t_99b46e71ca;
+    let t_eff365ad23 = t_8108089a7c + t_8f16bcb680 + t_a17b2c56ad + t_fb02353172;
+    let t_bda7d49f73 = t_eff365ad23 * xi3;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_3173c064fe = t_4162dee1ff * t_8c4cff8eae;
+    let t_c7fdd5165a = pre.k_0e4dcd9ec1 * xi2;
+    let t_0a7e0b265c = pre.k_dce35659e7 + t_c7fdd5165a;
+    let t_fa13573ba1 = t_0a7e0b265c * xi2;
+    let t_f3b565a8e5 = pre.k_962ea58bbc + t_fa13573ba1;
+    let t_bf5623ab81 = t_3173c064fe * t_f3b565a8e5;
+    let t_bd5b1fa765 = t_0ab76d48fd + t_91b77fbe55 + t_944345a9dc + t_b79f62a4bb
+        + t_bda7d49f73 + t_bf5623ab81;
+    let t_f0318ef2a9 = t_bd5b1fa765 * xi3;
+    let t_ecd380f7da = pre.k_62fa71db5f + t_039b771f11 + t_0ca05c1d7c + t_1588327618
+        + t_513b7594c9 + t_9ae5c4b67a + t_cc6edda823 + t_e414b7404d + t_ed71fa3ccd
+        + t_f0318ef2a9;
+    let t_588a3a7d4b = contact_a * pre.k_c0957c63aa;
+    let t_7c4b310bc1 = contact_d * pre.k_c0958163aa;
+    let t_1d45ab4670 = t_588a3a7d4b + t_7c4b310bc1;
+    let t_1b4a6dcc15 = t_1d45ab4670 * xi1;
+    let t_3b0e18da86 = contact_d * pre.k_6d410a042b;
+    let t_c1821b99a7 = contact_a * pre.k_6d410f042b;
+    let t_63882d0a95 = t_3b0e18da86 + t_c1821b99a7;
+    let t_85d6899bee = t_63882d0a95 * xi0;
+    let t_f7eae34a3d = t_1b4a6dcc15 + t_85d6899bee;
+    let t_ed8468e543 = pre.k_f452d84cc4 * xi1;
+    let t_1c407270e7 = pre.k_50e36b2de4 * xi1;
+    let t_cb82c04809 = pre.k_e3b25b00cd * xi2;
+    let t_fd5153b8a2 = pre.k_8f3c6e0ed0 + t_cb82c04809;
+    let t_000167f671 = t_a20e7c38e6 * t_fd5153b8a2;
+    let t_d5579b55e7 = pre.k_e03f18bdfc * xi2;
+    let t_3cffcd741a = pre.k_e833783f98 + t_d5579b55e7;
+    let t_9dcdf1a1a7 = t_3cffcd741a * t_a1dc597419;
+    let t_9e3fb9b96d = t_000167f671 + t_9dcdf1a1a7;
+    let t_373f00af26 = t_99b81271ca * t_9e3fb9b96d;
+    let t_99301dd215 = pre.k_e96dc43e5e * t_eaec3b5d05;
+    let t_e811218aa4 = pre.k_622e841184 * t_bf94203fd8;
+    let t_43bccdffba = pre.k_643f4b1554 + t_373f00af26 + t_99301dd215 + t_e811218aa4;
+    let t_aae532cad2 = sliding * t_43bccdffba;
+    let t_4615303358 = pre.k_a4edd08dd0 * xi2;
+    let t_0ca36b288c = pre.k_8b5afc967b + t_4615303358;
+    let t_4af1218cb2 = t_0ca36b288c * xi2;
+    let t_34105d478b = pre.k_5877490baa + t_4af1218cb2;
     let t_f3340962e1 = xi3 * xi3;
-    let t_b386cd9bc9 = t_f3340962e1 * xi2;
-    let t_c0b4367fda = T::c(0.6666666666666666) * t_8693a5ec29;
-    let t_92e02a1d9d = pre.h_05d64175ff * t_c0b4367fda;
-    let t_1af6cadd60 = T::c(-0.6666666666666666) * t_609dea5a76;
-    let t_e62473be09 = pre.h_1fa9e7c0b5 * t_1af6cadd60;
-    let t_cbcc1c8ead = t_92e02a1d9d + t_e62473be09;
-    let t_af0e1cc53f = t_b386cd9bc9 * t_cbcc1c8ead;
-    let t_5a8d80140d = t_163bd851f4 + t_af0e1cc53f;
-    let t_cbb8dfcc84 = t_5a8d80140d * xi2;
-    let t_d202f1118c = t_0a2666bdc5 + t_6625bcbd0c + t_cbb8dfcc84;
-    let t_64b48a4996 = t_d202f1118c * xi2;
-    let t_9b5ebb7096 = pre.h_39e2b45618 * t_7124fe8f48;
-    let t_b069edc924 = pre.h_39dc285618 * sliding;
-    let t_f08dc167b7 = pre.h_6b11421df4 + t_9b5ebb7096 + t_b069edc924;
-    let t_8ccf0f4889 = t_4aab7cfb06 + t_64a717bca5 + t_64b48a4996 - t_f08dc167b7;
-    let t_83b921475d = a0 * pre.h_203ff57a59;
-    let t_bc7d135e0e = a1 * pre.h_3d9ded0c16;
-    let t_64464d0a40 = pre.h_d4115ec4c2 + t_83b921475d + t_bc7d135e0e;
-    let t_f46abcff97 = a1 * pre.h_d55097e327;
-    let t_57beb006d7 = a0 * pre.turret_x;
-    let t_fe8ae4a3af = pre.h_0b22b51638 + t_57beb006d7;
-    let t_3e63ef3d49 = t_f46abcff97 + t_fe8ae4a3af;
-    let t_531fa89321 = a1 * pre.h_75da81431b;
-    let t_7735712d1f = t_531fa89321 + t_fe8ae4a3af;
-    let t_c713849b22 = pre.h_9ea5a7e7c1 * t_97c4fe423a;
-    let t_dd6a441540 = pre.h_41f6659a10 * t_440934993d;
-    let t_e2e239cade = t_c713849b22 + t_dd6a441540;
-    let t_ff46ed125a = t_e2e239cade * xi3;
-    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
-    let t_068c8901a9 = t_aa8ac7f1a3 * t_c2b93ce6ff;
-    let t_02956abc0d = pre.pivot_x * t_4169bae1ff;
-    let t_1069d9ba81 = a1 * T::c(-2.0);
-    let t_0b3d6f3dca = pre.pivot_z * t_1069d9ba81;
-    let t_0ddbebb243 = pre.h_479ff499ff * t_8be14e110e;
-    let t_66419e7a74 = T::c(4.0) * t_cf50e1d804;
-    let t_14b8e7582e = pre.h_3ad1436933 * t_66419e7a74;
-    let t_fc9bbed593 = pre.h_47a67099ff * (-a3);
-    let t_8718fe4dbd = t_02956abc0d + t_0b3d6f3dca + t_0ddbebb243 + t_14b8e7582e
-        + t_fc9bbed593;
-    let t_6b26c21d1a = t_609dea5a76 * t_8718fe4dbd;
-    let t_11e213ccce = a3 * pre.h_479ff499ff;
-    let t_157433f0ca = pre.pivot_z * t_4169bae1ff;
-    let t_40b35ce35e = pre.h_47a67099ff * t_4162dee1ff;
-    let t_a3cbbcfb80 = t_2edeb35f2f + t_40b35ce35e;
-    let t_1c74a28bbd = T::c(2.0) * t_a3cbbcfb80;
-    let t_af7b9ae226 = pre.h_044f432065 * t_cf50e1d804;
-    let t_9faa4fc000 = t_11e213ccce + t_157433f0ca + t_1c74a28bbd + t_4f9508ab2e
-        + t_af7b9ae226;
-    let t_7c938a2a35 = t_8693a5ec29 * t_9faa4fc000;
-    let t_a7f1d5bee4 = a1 * T::c(2.0);
-    let t_0cfbe0ce5c = pre.h_47a67099ff * t_a7f1d5bee4;
-    let t_203f54ce95 = pre.h_3aca476933 * t_cbe3413329;
-    let t_3dc7f8ac36 = pre.h_3fa7c1e54f * t_04d1eb6d18;
-    let t_913100fe40 = T::c(-4.0) * t_415fbae1ff;
-    let t_624d398d85 = pre.h_3ad1436933 * t_913100fe40;
-    let t_9201f271ee = pre.h_3fa7c1e54f * t_32eb67e36e;
-    let t_a72d283772 = pre.h_479ff499ff * (-t_4169bae1ff);
-    let t_aea7ba7ad9 = t_0cfbe0ce5c + t_203f54ce95 + t_3dc7f8ac36 + t_624d398d85
-        + t_9201f271ee + t_a72d283772;
-    let t_3fd2b7aac4 = t_8693a5ec29 * t_aea7ba7ad9;
-    let t_4b72fecd8b = pre.h_50ff316469 * t_08c76b955b;
-    let t_7752bb7e42 = a1 * pre.h_479ff499ff;
-    let t_b83cdfe31e = a2 * pre.h_3ad1436933;
-    let t_6482799e32 = t_7752bb7e42 + t_b83cdfe31e;
-    let t_419b420573 = T::c(2.0) * t_6482799e32;
-    let t_f6eeb6e42b = a0 * pre.h_b425e71853;
-    let t_939a5fde5b = pre.h_7918fdf426 + t_f6eeb6e42b;
-    let t_d9b22d4078 = pre.h_044f432065 * t_415fbae1ff;
-    let t_f9458f3cf7 = pre.h_47a67099ff * t_4169bae1ff;
-    let t_a4663449f3 = t_419b420573 + t_939a5fde5b + t_d9b22d4078 + t_f9458f3cf7;
-    let t_58a570bf64 = t_609dea5a76 * t_a4663449f3;
-    let t_7898fbea31 = pre.h_9bcff3da55 * t_3db86a19e1;
-    let t_f2021a56d6 = pre.h_5f0cd95f3d * t_415fbae1ff;
-    let t_f267983c78 = pre.h_e5281e142d * t_309a5fad3a;
-    let t_e2176547e4 = t_7898fbea31 + t_f2021a56d6 + t_f267983c78;
-    let t_69d3f07c91 = t_e2176547e4 * xi3;
-    let t_9ca9a47fdc = t_3fd2b7aac4 + t_4b72fecd8b + t_58a570bf64 + t_69d3f07c91;
-    let t_8b08776fb9 = t_9ca9a47fdc * xi3;
-    let t_07df51459a = pre.h_ea4e87fba4 * t_1af6cadd60;
-    let t_5fac77e91b = pre.h_c8261a67cc * t_c0b4367fda;
-    let t_944a034170 = pre.h_ec51114d9e * t_a7f1d5bee4;
-    let t_da1fe9577a = pre.h_6edc083c69 * t_415fbae1ff;
-    let t_27ed322f18 = t_07df51459a + t_5fac77e91b + t_944a034170 + t_da1fe9577a;
-    let t_aa4dce2873 = t_27ed322f18 * xi3;
-    let t_cfb37b97ec = pre.h_0d8474fff6 * t_4162dee1ff;
-    let t_397bcec015 = t_aa4dce2873 + t_cfb37b97ec;
-    let t_462e2bcad1 = t_397bcec015 * xi3;
-    let t_46d4c311b7 = a3 * pre.h_50ff316469;
-    let t_1280b6a850 = pre.h_b5d1722200 * t_4162dee1ff;
-    let t_97e8619e22 = pre.h_158423fc7e * (-a1) * xi3;
-    let t_736c957930 = t_1280b6a850 + t_97e8619e22;
-    let t_8c49eb8eae = xi2 * xi3;
-    let t_e02c4ff002 = t_736c957930 * t_8c49eb8eae;
-    let t_352641f973 = t_462e2bcad1 + t_46d4c311b7 + t_e02c4ff002;
-    let t_4d9d5f7d1a = t_352641f973 * xi2;
-    let t_b7a84af54f = T::c(-2.0) * t_4162dee1ff;
-    let t_1b1adddba3 = pre.h_3aca476933 * t_b7a84af54f;
-    let t_1df26d9cf7 = a3 * pre.h_3ad1436933;
-    let t_4e73dfed28 = t_1b1adddba3 + t_1df26d9cf7;
-    let t_5854788ae9 = t_4e73dfed28 * t_609dea5a76;
-    let t_39d80f904f = pre.h_3aca476933 * t_4169bae1ff;
-    let t_590d5df093 = pre.h_3ad1436933 * t_1069d9ba81;
-    let t_2c9c9cd586 = pre.h_a5f3045a03 * t_32eb67e36e;
-    let t_749d528ca2 = pre.h_a5f3045a03 * t_04d1eb6d18;
-    let t_4cf95a72c5 = t_2c9c9cd586 + t_749d528ca2;
-    let t_6aad04fd7f = t_39d80f904f + t_590d5df093 - t_4cf95a72c5;
-    let t_05c4589a21 = t_6aad04fd7f * t_8693a5ec29;
-    let t_153cc0dacd = pre.h_c3b14e09ca * t_609dea5a76;
-    let t_8bd45729cb = a1 * pre.h_fd0377f9a5;
-    let t_8fd287c06a = pre.h_a75850feb1 * t_8693a5ec29;
-    let t_2eb237e65a = t_8bd45729cb + t_8fd287c06a;
-    let t_c2673de54a = pre.h_b4b09f4155 * t_415fbae1ff;
-    let t_bf5a189d0f = t_153cc0dacd + t_c2673de54a - t_2eb237e65a;
-    let t_100410cf13 = t_bf5a189d0f * xi3;
-    let t_4d5b5ea7da = pre.h_3aca476933 * t_1069d9ba81;
-    let t_92c792c178 = a0 * pre.h_50ff316469;
-    let t_eaf74a974f = pre.h_3ad1436933 * t_4169bae1ff;
-    let t_8dfe2f875a = t_92c792c178 + t_eaf74a974f;
-    let t_998a13dce6 = pre.h_a576742fb4 + t_4d5b5ea7da - t_8dfe2f875a;
-    let t_2bb3181977 = t_609dea5a76 * t_998a13dce6;
-    let t_99a3a26be6 = a2 * pre.h_50ff316469;
-    let t_b35bf6f7b9 = pre.h_5f0cd95f3d * t_4162dee1ff;
-    let t_6287c0ba18 = t_05c4589a21 + t_100410cf13 + t_2bb3181977 + t_99a3a26be6
-        + t_b35bf6f7b9;
-    let t_5a76affac4 = t_6287c0ba18 * xi3;
-    let t_25c09b6980 = pre.h_3ad1436933 * t_b7a84af54f;
-    let t_45dce46482 = pre.h_3aca476933 * (-a3);
-    let t_dba01af61d = t_25c09b6980 + t_45dce46482;
-    let t_a6bf3f9c2c = t_8693a5ec29 * t_dba01af61d;
-    let t_b4f6b3a990 = pre.h_50ff316469 * t_66419e7a74;
-    let t_a8dff4c4d4 = t_4d9d5f7d1a + t_5854788ae9 + t_5a76affac4 + t_a6bf3f9c2c
-        + t_b4f6b3a990 - t_acbb3f4db2;
-    let t_dc435883bd = t_a8dff4c4d4 * xi2;
-    let t_c31d193a36 = t_068c8901a9 + t_6b26c21d1a + t_7c938a2a35 + t_8b08776fb9
-        + t_dc435883bd;
-    let t_1cd27e5fec = t_c31d193a36 * xi2;
-    let t_2c373d7625 = a1 * pre.h_5ec9703597;
-    let t_b6dc7280b8 = a0 * pre.pivot_x;
-    let t_f1b772d416 = pre.h_6e0ec89d68 * sliding;
-    let t_de3705b85c = pre.h_ea62f82ea0 + t_2c373d7625 + t_b6dc7280b8 + t_f1b772d416;
-    let t_92afedc6da = pre.h_6e0ec89d68 * t_db3dd289ea;
-    let t_b89d7eb30b = pre.pivot_x * (-a2);
-    let t_2bd6ad714d = dxi1 * pre.pivot_z;
-    let t_41313b2cd5 = dxi3 * pre.h_47a67099ff;
-    let t_4b7a45cab7 = t_2bd6ad714d + t_41313b2cd5;
-    let t_d75e795f07 = t_4b7a45cab7 * t_c2b93ce6ff;
-    let t_69553d8169 = t_92afedc6da + t_b89d7eb30b + t_d75e795f07;
-    let t_61c8312834 = t_609dea5a76 * t_69553d8169;
-    let t_1fb0da41f6 = dxi2 * pre.h_3ad1436933;
-    let t_90f8677996 = dxi1 * pre.h_479ff499ff;
-    let t_f93c1ed47e = t_1fb0da41f6 + t_90f8677996;
-    let t_2696228cb7 = t_23b17e48de * t_f93c1ed47e;
-    let t_deb4816b92 = pre.h_47a67099ff * (-a2);
-    let t_b51591bc6d = t_2696228cb7 + t_deb4816b92;
-    let t_0ae1b216eb = t_609dea5a76 * t_b51591bc6d;
-    let t_5f983a074a = a2 * pre.h_479ff499ff;
-    let t_63cc06a063 = pre.h_3aca476933 * t_c2b93ce6ff;
-    let t_23a79e48de = T::c(2.0) * dxi1;
-    let t_c9de307cc2 = pre.h_47a67099ff * t_23a79e48de;
-    let t_b351091fc8 = t_63cc06a063 + t_c9de307cc2;
-    let t_cfec05fa6d = dxi2 * t_b351091fc8;
-    let t_a55ff8cf17 = t_5f983a074a + t_cfec05fa6d;
-    let t_2abf7b8ce5 = t_8693a5ec29 * t_a55ff8cf17;
-    let t_507c63a862 = t_0ae1b216eb + t_2abf7b8ce5;
-    let t_763cc5df67 = t_507c63a862 * xi3;
-    let t_862d64c511 = pre.h_6e07ac9d68 * t_db3dd289ea;
-    let t_b1ac8525bf = a2 * pre.pivot_z;
-    let t_4516cf1a99 = t_862d64c511 + t_b1ac8525bf;
-    let t_2bddc9714d = dxi1 * pre.pivot_x;
-    let t_8d022c0a3f = dxi3 * pre.h_479ff499ff;
-    let t_8b890b658a = t_2bddc9714d + t_8d022c0a3f;
-    let t_fe8706221d = t_23b17e48de * t_8b890b658a;
-    let t_f3ddaf89aa = t_fe8706221d - t_4516cf1a99;
-    let t_899da5d0ba = t_8693a5ec29 * t_f3ddaf89aa;
-    let t_128efd716f = t_1cd27e5fec + t_61c8312834 + t_763cc5df67 + t_899da5d0ba
-        - t_de3705b85c;
-    let t_1baa87b058 = t_0ff671e7d0 * xi0;
-    let t_3a1014b4c6 = contact_a * pre.h_77c7027acc;
-    let t_e9e349a023 = contact_d * pre.h_757b781cd7;
-    let t_e9f1ae0410 = t_3a1014b4c6 + t_e9e349a023;
-    let t_fd26172185 = t_e9f1ae0410 * (-xi1);
-    let t_c20c53b477 = t_1baa87b058 + t_fd26172185;
-    let t_6947a2d6ec = pre.h_7228565c2c * (-xi1);
-    let t_acf170ea48 = pre.h_ef87b3a04f * xi1;
-    let t_61058a75a4 = pre.h_80fbbd769f * t_32eb67e36e;
-    let t_144ef0724e = t_609dea5a76 * xi3;
-    let t_415635ae04 = pre.h_725e5a5169 * t_144ef0724e;
-    let t_3e34e29456 = pre.h_f9c3474ab2 * t_32eb67e36e;
-    let t_b10e2d6d26 = pre.h_f9c3474ab2 * t_04d1eb6d18;
-    let t_85a83e5d68 = t_3e34e29456 + t_b10e2d6d26;
-    let t_e4407aeb02 = t_85a83e5d68 * t_8693a5ec29;
-    let t_aecde70f5e = t_415635ae04 + t_e4407aeb02;
-    let t_331613ad46 = t_aecde70f5e * xi3;
-    let t_cc34a9967f = pre.h_5550888ce0 * t_b386cd9bc9;
-    let t_cede41b5b7 = t_1af6cadd60 * t_cc34a9967f;
-    let t_16ec3ffa43 = pre.h_a832bcb640 * t_144ef0724e;
-    let t_1e5e3a25c1 = pre.h_5da5c38542 * t_04d1eb6d18;
-    let t_9680186ed7 = pre.h_5da5c38542 * t_32eb67e36e;
-    let t_ae823ca8ec = t_1e5e3a25c1 + t_9680186ed7;
-    let t_dd2b0f69dd = (-t_8693a5ec29) * t_ae823ca8ec;
-    let t_05606547bd = t_16ec3ffa43 + t_dd2b0f69dd;
-    let t_f17b43e5c0 = t_05606547bd * xi3;
-    let t_4bf4213251 = t_cede41b5b7 + t_f17b43e5c0;
-    let t_d8ae444ef3 = t_4bf4213251 * xi2;
-    let t_568b0063e1 = t_331613ad46 + t_d8ae444ef3;
-    let t_b5baacb79c = t_568b0063e1 * xi2;
-    let t_18d0cb5d14 = pre.h_80f4b1769f * t_7124fe8f48;
-    let t_2b5ab8aeab = pre.h_80fbbd769f * sliding;
-    let t_181cc9ca51 = t_18d0cb5d14 + t_2b5ab8aeab;
-    let t_7e0258531d = t_61058a75a4 + t_b5baacb79c - t_181cc9ca51;
-    let t_83dde6549f = pre.h_eaf8259476 * t_8be14e110e;
-    let t_a72bb947db = pre.rocket_mass * t_4169bae1ff;
-    let t_a7e3b8ea80 = t_83dde6549f + t_a72bb947db;
-    let t_17a4444fb3 = t_609dea5a76 * t_a7e3b8ea80;
-    let t_01f7505d8a = pre.h_9c3aff980e * t_415fbae1ff;
-    let t_5ad68f5d62 = pre.h_eaf8259476 * t_a7f1d5bee4;
-    let t_c6415dc80f = t_01f7505d8a + t_5ad68f5d62;
-    let t_676aecf4fa = t_609dea5a76 * t_c6415dc80f;
-    let t_15a2e65c1f = a2 * pre.h_09cf03680c;
-    let t_6aee77e4c1 = pre.h_eaf8259476 * (-t_4169bae1ff);
-    let t_57ff3e114d = t_15a2e65c1f + t_6aee77e4c1;
-    let t_9079ac1451 = t_57ff3e114d * t_8693a5ec29;
-    let t_202708457d = t_676aecf4fa + t_9079ac1451;
-    let t_4f25943722 = t_202708457d * xi3;
-    let t_0b9d63c2e9 = pre.rocket_mass * t_a7f1d5bee4;
-    let t_7956a6da64 = pre.h_9c3aff980e * t_cf50e1d804;
-    let t_8abde4604d = a3 * pre.h_eaf8259476;
-    let t_6d1254b7fc = t_0b9d63c2e9 + t_7956a6da64 + t_8abde4604d;
-    let t_6b58620ad0 = t_6d1254b7fc * t_8693a5ec29;
-    let t_4e7d8381de = pre.h_9b7470c96f * t_8693a5ec29;
-    let t_aaedee0de8 = t_4169bae1ff * t_4e7d8381de;
-    let t_cccadea58d = pre.h_09cf03680c * t_34242a668f;
-    let t_50b87156eb = t_aaedee0de8 + t_cccadea58d;
-    let t_1450c87cb7 = t_50b87156eb * xi3;
-    let t_cad31638c0 = pre.h_9b7470c96f * t_192c1fc8f3;
-    let t_f708b690f7 = t_4e7d8381de * (-a3);
-    let t_f079efe3cb = t_1450c87cb7 + t_cad31638c0 + t_f708b690f7;
-    let t_dbb7ad9868 = t_f079efe3cb * xi2;
-    let t_2a11970fc7 = t_17a4444fb3 + t_4f25943722 + t_6b58620ad0 + t_dbb7ad9868;
-    let t_4003b1f283 = t_2a11970fc7 * xi2;
-    let t_8fa35e2198 = a0 * pre.rocket_mass;
-    let t_956d7bc6e9 = pre.h_bcaa8d1793 + t_8fa35e2198;
-    let t_4ee86342dd = dxi1 * pre.rocket_mass;
-    let t_6350eabcf4 = dxi3 * pre.h_eaf8259476;
-    let t_95ed9d74f1 = t_4ee86342dd + t_6350eabcf4;
-    let t_356dad8a49 = t_23b17e48de * t_95ed9d74f1;
-    let t_6a54d48b6c = pre.h_e440db9e8a * sliding;
-    let t_a8df5d5ec9 = t_6a54d48b6c * (-t_609dea5a76);
-    let t_2092e9aa1b = t_356dad8a49 + t_a8df5d5ec9;
-    let t_61d3148e45 = t_2092e9aa1b * t_8693a5ec29;
-    let t_0339484e87 = pre.h_eaf8259476 * t_dfcbbf72ec;
-    let t_3e53a274db = a2 * pre.h_eaf8259476;
-    let t_72a3129578 = pre.h_09cf03680c * t_cf5445d804;
-    let t_daadc11eb2 = t_3e53a274db + t_72a3129578;
-    let t_936234b327 = t_8693a5ec29 * t_daadc11eb2;
-    let t_34700f2fd4 = t_0339484e87 + t_936234b327;
-    let t_6cec59a9e3 = t_34700f2fd4 * xi3;
-    let t_abb7d62129 = pre.rocket_mass * (-a2);
-    let t_eacc43665e = t_abb7d62129 + thrust;
-    let t_7bdd90b097 = t_609dea5a76 * t_eacc43665e;
-    let t_ecd655c0ab = pre.h_30681fcf3b * t_1069d9ba81;
-    let t_9185e2cb5a = t_4003b1f283 + t_61d3148e45 + t_6cec59a9e3 + t_7bdd90b097
-        + t_ecd655c0ab - t_956d7bc6e9;
-    let t_2b3aee0f12 = t_8693a5ec29 * t_eacc43665e;
-    let t_4a26d32001 = pre.h_eaf8259476 * t_320d99e504 * t_415fbae1ff;
-    let t_99d4865495 = pre.h_9b7470c96f * t_08c76b955b;
-    let t_d347962f27 = pre.h_eaf8259476 * (-a2);
-    let t_c04a741dad = t_99d4865495 + t_d347962f27;
-    let t_9c78ea2735 = t_609dea5a76 * t_c04a741dad;
-    let t_847a0c943b = t_4a26d32001 + t_9c78ea2735;
-    let t_75c59bc701 = t_847a0c943b * xi3;
-    let t_79a7c8f5c6 = pre.h_fc69cb6b99 * t_1069d9ba81;
-    let t_5a72e7bf4b = t_95ed9d74f1 * t_c2b93ce6ff;
-    let t_a0040e7c89 = pre.h_e440db9e8a * t_db3dd289ea;
-    let t_98a6611aa4 = t_5a72e7bf4b + t_a0040e7c89;
-    let t_ba4bdb5a17 = t_609dea5a76 * t_98a6611aa4;
-    let t_6e54a273f1 = t_1069d9ba81 * t_4e7d8381de;
-    let t_da4f711708 = pre.h_9b7470c96f * t_4169bae1ff * (-t_609dea5a76);
-    let t_82bc6507ea = t_6e54a273f1 + t_da4f711708;
-    let t_9124cbe41e = t_82bc6507ea * xi3;
-    let t_c8435d2aa7 = a3 * t_5a225864c5;
-    let t_ff63ab105a = t_4e7d8381de * t_b7a84af54f;
-    let t_a0ee5088eb = t_9124cbe41e + t_c8435d2aa7 + t_ff63ab105a;
-    let t_3afc829e4f = t_a0ee5088eb * xi2;
-    let t_1ffc99a7cf = t_8693a5ec29 * t_c6415dc80f;
-    let t_212af92f0c = pre.h_eaf8259476 * t_4169bae1ff;
-    let t_3fced4ff61 = a2 * T::c(2.0);
-    let t_da37d03e49 = pre.h_9b7470c96f * t_3fced4ff61;
-    let t_ec1a69ae35 = t_212af92f0c + t_da37d03e49;
-    let t_e9d964e3d5 = t_609dea5a76 * t_ec1a69ae35;
-    let t_bd6d9678a8 = t_1ffc99a7cf + t_e9d964e3d5;
-    let t_aeeaab1b68 = t_bd6d9678a8 * xi3;
-    let t_bfe2a648f4 = t_8693a5ec29 * t_a7e3b8ea80;
-    let t_027497f866 = pre.h_9b7470c96f * t_66419e7a74;
-    let t_b02ca5ff07 = pre.rocket_mass * t_1069d9ba81;
-    let t_c2dd26579f = pre.h_eaf8259476 * (-a3);
-    let t_d9640d52cd = t_027497f866 + t_b02ca5ff07 + t_c2dd26579f;
-    let t_d43af76a9e = t_609dea5a76 * t_d9640d52cd;
-    let t_8fd8f01188 = t_3afc829e4f + t_aeeaab1b68 + t_bfe2a648f4 + t_d43af76a9e;
-    let t_da9a8aa1dd = t_8fd8f01188 * xi2;
-    let t_e47967a2aa = t_2b3aee0f12 + t_75c59bc701 + t_79a7c8f5c6 + t_ba4bdb5a17
-        + t_da9a8aa1dd - t_6a54d48b6c;
-    let t_afaae45b38 = pre.h_e0a3ef142e * t_1069d9ba81;
-    let t_244f41f7ea = a0 * pre.h_77872a87cf;
-    let t_37aee680cb = pre.h_058ed069f4 + t_244f41f7ea;
-    let t_542b43e311 = t_afaae45b38 - t_37aee680cb;
-    let t_73bb5959da = pre.h_56bd678d62 * t_1069d9ba81;
-    let t_c63331042e = pre.h_a8f5659d33 * t_1069d9ba81;
-    let t_56118253a8 = a1 * pre.h_0ab7e72840;
-    let t_82f8517a2c = contact_a * pre.h_0b5647693e * xi1;
-    let t_48d0aaf3eb = t_56118253a8 + t_82f8517a2c;
-    let t_c2d0c791ee = T::c(-2.0) * t_48d0aaf3eb;
-    let t_408f7fa07c = t_ac6c09c30b * xi0;
-    let t_721a3cd5bd = a0 * pre.stabilizer_mass;
-    let t_e7c34d62ce = pre.h_ad42af8da6 + t_721a3cd5bd;
-    let t_8bea9ade02 = t_408f7fa07c + t_e7c34d62ce;
-    let t_7898af9bd2 = t_c2d0c791ee - t_8bea9ade02;
-    let t_7659904dfd = contact_d * pre.h_0b606b693e * xi1;
-    let t_e0f3097d7e = a1 * pre.h_0aad632840;
-    let t_8eff3cbe13 = t_7659904dfd + t_e0f3097d7e;
-    let t_68f4f18441 = T::c(-2.0) * t_8eff3cbe13;
-    let t_974a4c5935 = t_baba4c8dac * xi0;
-    let t_0d9b606141 = t_68f4f18441 + t_974a4c5935 + t_e7c34d62ce;
-    let t_2cf0180e1e = pre.h_c0600daecf * t_d80b901d49;
-    let t_8ffa6e4bc4 = a3 * pre.h_c0600daecf;
-    let t_e4c3c5cc1b = pre.h_dca21bfbf9 * t_cf50e1d804;
-    let t_e9a10b14d0 = pre.h_f1d666fb91 * t_8be14e110e;
-    let t_13f44ec4c8 = t_8ffa6e4bc4 + t_e4c3c5cc1b + t_e9a10b14d0;
-    let t_107067b004 = t_13f44ec4c8 * t_8693a5ec29;
-    let t_0ec1be1130 = a3 * pre.h_b53b46de50;
-    let t_64bec84558 = pre.h_b541c2de50 * t_b7a84af54f;
-    let t_7ad3e98e3b = t_0ec1be1130 + t_64bec84558;
-    let t_037cbfd399 = t_609dea5a76 * t_7ad3e98e3b;
-    let t_43ef60f153 = a3 * pre.h_9970badd0e;
-    let t_733b153647 = pre.h_d91486d82c * t_a7f1d5bee4 * xi3;
-    let t_8426ca140a = pre.h_a3b6dc575b * t_4162dee1ff;
-    let t_01ddeca761 = t_733b153647 + t_8426ca140a;
-    let t_6c9b4087f9 = t_01ddeca761 * t_8c49eb8eae;
-    let t_211ab44952 = pre.h_1236f3a8e2 * t_4162dee1ff;
-    let t_37f6d6e301 = pre.h_b936ebffd7 * t_415fbae1ff;
-    let t_21028bb779 = T::c(-1.3333333333333333) * t_8693a5ec29;
-    let t_5cb7c65560 = pre.h_2fc5c63695 * t_21028bb779;
-    let t_9906159e28 = pre.h_9dd3e11162 * t_609dea5a76;
-    let t_fc8ce57402 = a1 * pre.h_8bf99ec0e1;
-    let t_f196c30485 = t_37f6d6e301 + t_5cb7c65560 + t_9906159e28 + t_fc8ce57402;
-    let t_a0b2f81102 = t_f196c30485 * xi3;
-    let t_8a4b780909 = t_211ab44952 + t_a0b2f81102;
-    let t_993295beeb = t_8a4b780909 * xi3;
-    let t_bae7cd9d8a = t_43ef60f153 + t_6c9b4087f9 + t_993295beeb;
-    let t_439fa99135 = t_bae7cd9d8a * xi2;
-    let t_94af949884 = pre.h_9970badd0e * t_66419e7a74;
-    let t_a254391bb7 = pre.h_a442f4294d * (-a3);
-    let t_189e92100d = a0 * pre.h_9970badd0e;
-    let t_fa59aa4011 = pre.h_b53b46de50 * t_4169bae1ff;
-    let t_1f84292374 = t_189e92100d + t_fa59aa4011;
-    let t_ddc9871e7b = pre.h_b541c2de50 * t_1069d9ba81;
-    let t_9b912fcb42 = pre.h_a56a03f8d4 + t_ddc9871e7b - t_1f84292374;
-    let t_058723537d = t_609dea5a76 * t_9b912fcb42;
-    let t_3d64f2c183 = pre.h_cc670909f4 * thrust;
-    let t_90b0d9e826 = pre.h_5f4b15963f * t_8693a5ec29;
-    let t_ef7919f1e7 = a1 * pre.h_dec961d676;
-    let t_acc46a3b78 = t_90b0d9e826 + t_ef7919f1e7;
-    let t_22315dc231 = T::c(-2.0) * t_acc46a3b78;
-    let t_2b80056d69 = pre.h_2b0ac972bd * t_334396b583;
-    let t_5c5a0cbcf0 = pre.h_b46f5b940d * t_415fbae1ff;
-    let t_e0bfad2208 = t_22315dc231 + t_2b80056d69 + t_5c5a0cbcf0;
-    let t_44c9cdc607 = t_e0bfad2208 * xi3;
-    let t_8c670c62dc = pre.h_5d6bfaab1a * t_4162dee1ff;
-    let t_0dcb4afac2 = pre.h_45dfef09a7 * t_32eb67e36e;
-    let t_43c715572f = pre.h_45dfef09a7 * t_04d1eb6d18;
-    let t_bffb4c6272 = t_0dcb4afac2 + t_43c715572f;
-    let t_709ec3fc9d = pre.h_b541c2de50 * t_4169bae1ff;
-    let t_f82a5d5e77 = pre.h_b53b46de50 * t_1069d9ba81;
-    let t_d0f50868eb = t_709ec3fc9d + t_f82a5d5e77 - t_bffb4c6272;
-    let t_c0efc92ec0 = t_8693a5ec29 * t_d0f50868eb;
-    let t_dad0eac7b2 = a2 * pre.h_9970badd0e;
-    let t_6610fdaf1e = t_058723537d + t_3d64f2c183 + t_44c9cdc607 + t_8c670c62dc
-        + t_c0efc92ec0 + t_dad0eac7b2;
-    let t_a462958832 = t_6610fdaf1e * xi3;
-    let t_622f59687b = pre.h_b53b46de50 * t_b7a84af54f;
-    let t_8b80316e52 = pre.h_b541c2de50 * (-a3);
-    let t_3ebcc93c35 = t_622f59687b + t_8b80316e52;
-    let t_e92c24ec36 = t_3ebcc93c35 * t_8693a5ec29;
-    let t_835f675c1c = t_037cbfd399 + t_439fa99135 + t_94af949884 + t_a254391bb7
-        + t_a462958832 + t_e92c24ec36;
-    let t_6164aa77ad = t_835f675c1c * xi2;
-    let t_d1c8e96cc6 = pre.h_f1d666fb91 * (-a3);
-    let t_d99931d7d8 = pre.h_b53b46de50 * t_66419e7a74;
-    let t_e8c5040d88 = pre.h_c0600daecf * t_8be14e110e;
-    let t_f132951149 = t_d1c8e96cc6 + t_d99931d7d8 + t_e8c5040d88;
-    let t_8f88481ccc = t_609dea5a76 * t_f132951149;
-    let t_31c104b7dd = pre.h_ccf3ff8924 * thrust;
-    let t_308a1e7597 = pre.h_e4eccca770 * t_32eb67e36e;
-    let t_558dc3e1f4 = pre.h_c0600daecf * (-t_4169bae1ff);
-    let t_8b6d3d3b04 = pre.h_b541c2de50 * t_cbe3413329;
-    let t_8ee8049c01 = pre.h_e4eccca770 * t_04d1eb6d18;
-    let t_bba80e1cb9 = pre.h_b53b46de50 * t_913100fe40;
-    let t_c6d5cc90a7 = pre.h_f1d666fb91 * t_a7f1d5bee4;
-    let t_550cad747a = t_308a1e7597 + t_558dc3e1f4 + t_8b6d3d3b04 + t_8ee8049c01
-        + t_bba80e1cb9 + t_c6d5cc90a7;
-    let t_3e491b2097 = t_550cad747a * t_8693a5ec29;
-    let t_4db753a773 = pre.h_9970badd0e * t_08c76b955b;
-    let t_ffe2ff95ec = a0 * pre.h_a442f4294d;
-    let t_51eeecfc13 = pre.h_b2fcd19b9f + t_ffe2ff95ec;
-    let t_72f68f2902 = pre.h_dca21bfbf9 * t_415fbae1ff;
-    let t_cadda0d34e = pre.h_f1d666fb91 * t_4169bae1ff;
-    let t_dd96098b7e = a2 * pre.h_b53b46de50;
-    let t_ede95b39e9 = a1 * pre.h_c0600daecf;
-    let t_f96089c73c = t_dd96098b7e + t_ede95b39e9;
-    let t_eeb65ed052 = T::c(2.0) * t_f96089c73c;
-    let t_f768ee3209 = t_51eeecfc13 + t_72f68f2902 + t_cadda0d34e + t_eeb65ed052;
-    let t_7afb3bd3ff = t_609dea5a76 * t_f768ee3209;
-    let t_4d3f52ce8e = pre.h_b9557118ea * (-t_609dea5a76);
-    let t_873644f6aa = pre.h_b44de0ff42 * t_8693a5ec29;
-    let t_e43d11adca = pre.h_5d6bfaab1a * t_415fbae1ff;
-    let t_bb5174e3ae = t_4d3f52ce8e + t_873644f6aa + t_e43d11adca;
-    let t_7e8f35af77 = t_bb5174e3ae * xi3;
-    let t_f9f47954a5 = t_31c104b7dd + t_3e491b2097 + t_4db753a773 + t_7afb3bd3ff
-        + t_7e8f35af77;
-    let t_b2d07ab689 = t_f9f47954a5 * xi3;
-    let t_b87244aee6 = pre.h_674e48e100 * t_cf50e1d804;
-    let t_b8460da604 = t_107067b004 + t_6164aa77ad + t_8f88481ccc + t_b2d07ab689
-        + t_b87244aee6;
-    let t_9db3dae17a = t_b8460da604 * xi2;
-    let t_48780eac9f = pre.h_b541c2de50 * t_c2b93ce6ff;
-    let t_dabf39c748 = pre.h_f1d666fb91 * t_23a79e48de;
-    let t_92452d8a46 = t_48780eac9f + t_dabf39c748;
-    let t_8998a8d79f = dxi2 * t_92452d8a46;
-    let t_b6806ad86f = a2 * pre.h_c0600daecf;
-    let t_db15f82d3e = t_8998a8d79f + t_b6806ad86f;
-    let t_60f4150f3a = t_8693a5ec29 * t_db15f82d3e;
-    let t_c7d3cfb162 = dxi2 * pre.h_b53b46de50;
-    let t_e2fff157dc = dxi1 * pre.h_c0600daecf;
-    let t_8d1648da52 = t_c7d3cfb162 + t_e2fff157dc;
-    let t_9140eaeb7d = t_23b17e48de * t_8d1648da52;
-    let t_ae074cc87c = pre.h_f1d666fb91 * (-a2);
-    let t_bc1e273e9e = pre.h_6fb3ed8358 + t_9140eaeb7d + t_ae074cc87c;
-    let t_9bc7e4d9c5 = t_609dea5a76 * t_bc1e273e9e;
-    let t_f3630bd120 = (-t_8693a5ec29) * xi3;
-    let t_c1914c4a55 = pre.h_d3fbbecb0f * t_f3630bd120;
-    let t_02f7b170b1 = t_60f4150f3a + t_9bc7e4d9c5 + t_c1914c4a55;
-    let t_e114631e5d = t_02f7b170b1 * xi3;
-    let t_f5760455c2 = pre.h_f1d666fb91 * t_77e8ca1b99 * t_cf50e1d804;
-    let t_9314167422 = t_2cf0180e1e + t_9db3dae17a + t_e114631e5d + t_f5760455c2;
-    let t_34ae2873e4 = pre.h_2ed7dc2bd5 * t_334396b583 * t_cf50e1d804;
-    let t_77df4356ef = pre.h_2edeb82bd5 * t_cc36fb3241;
-    let t_3007737077 = pre.h_436039996d * t_99b81271ca;
-    let t_37411670da = a2 * pre.h_2ed7dc2bd5;
-    let t_7032e7826b = dxi1 * pre.h_2edeb82bd5;
-    let t_8e611a8807 = dxi2 * pre.h_69cc6a5531;
-    let t_b401cbd9de = t_7032e7826b + t_8e611a8807;
-    let t_f403db1c7e = t_b401cbd9de * t_c2b93ce6ff;
-    let t_a3a4f66d4e = pre.h_9a64f9081a + t_37411670da + t_f403db1c7e;
-    let t_635a4385c5 = t_609dea5a76 * t_a3a4f66d4e;
-    let t_6b54c89003 = pre.h_69d3465531 * t_23b17e48de;
-    let t_c2c35ce6ff = T::c(-2.0) * dxi1;
-    let t_ee2ced1a55 = pre.h_2ed7dc2bd5 * t_c2c35ce6ff;
-    let t_ed6253befb = t_6b54c89003 + t_ee2ced1a55;
-    let t_21145e2b8e = dxi2 * t_ed6253befb;
-    let t_ba8220bc21 = pre.h_2edeb82bd5 * (-a2);
-    let t_648a4c00b8 = t_21145e2b8e + t_ba8220bc21;
-    let t_8ccdb91728 = t_648a4c00b8 * t_8693a5ec29;
-    let t_dc6e8838e2 = t_3007737077 + t_635a4385c5 + t_8ccdb91728;
-    let t_9a2a8af124 = t_dc6e8838e2 * xi3;
-    let t_030450d275 = pre.h_0dd4c0fccc * t_32eb67e36e;
-    let t_6ba87ba01e = pre.h_0dd4c0fccc * t_04d1eb6d18;
-    let t_739e182a1f = t_030450d275 + t_6ba87ba01e;
-    let t_b77918cd93 = a2 * pre.h_333424e6dd;
-    let t_b9b03e67f6 = pre.h_4201cd5314 * t_415fbae1ff;
-    let t_bad59c468a = pre.h_2edeb82bd5 * t_4169bae1ff;
-    let t_dae509de02 = pre.h_2ed7dc2bd5 * t_1069d9ba81;
-    let t_b8ae748e45 = t_b77918cd93 + t_b9b03e67f6 + t_bad59c468a + t_dae509de02
-        - t_739e182a1f;
-    let t_28c17a0a5d = t_8693a5ec29 * t_b8ae748e45;
-    let t_226e03c0c7 = pre.h_2f1b3ad428 * t_415fbae1ff;
-    let t_4a5bcd8de5 = pre.h_158974b670 * t_609dea5a76;
-    let t_f963df7199 = pre.h_fc95143077 * (-t_8693a5ec29);
-    let t_921ba23497 = t_226e03c0c7 + t_4a5bcd8de5 + t_f963df7199;
-    let t_59a2a30a00 = t_921ba23497 * xi3;
-    let t_59cc8b1b09 = pre.h_bc7302f8c7 * t_b75f5157f8;
-    let t_5df50f4d74 = pre.h_a9b263285f * thrust;
-    let t_0336289fbc = pre.h_bc6bdf793a * t_415fbae1ff;
-    let t_6eae2fba75 = pre.h_2ed7dc2bd5 * t_4169bae1ff;
-    let t_a3c9d3f31a = a0 * pre.h_4d994c1514;
-    let t_642be8ef5b = t_6eae2fba75 + t_a3c9d3f31a;
-    let t_47ec7f240f = a2 * pre.h_69cc6a5531;
-    let t_7e0e9348a3 = a1 * pre.h_2edeb82bd5;
-    let t_d6585bc33e = t_47ec7f240f + t_7e0e9348a3;
-    let t_e777698780 = T::c(-2.0) * t_d6585bc33e;
-    let t_78748d0416 = pre.h_91e9a3954e + t_0336289fbc + t_e777698780 - t_642be8ef5b;
-    let t_70af06da7d = t_609dea5a76 * t_78748d0416;
-    let t_cced35c893 = t_28c17a0a5d + t_59a2a30a00 + t_59cc8b1b09 + t_5df50f4d74
-        + t_70af06da7d;
-    let t_6ad4e37c9f = t_cced35c893 * xi3;
-    let t_17471213e0 = pre.h_2edeb82bd5 * (-a3);
-    let t_ba01ca5cbe = pre.h_2ed7dc2bd5 * t_b7a84af54f;
-    let t_bd0f23a466 = pre.h_bc6bdf793a * t_cf50e1d804;
-    let t_906fc47859 = t_17471213e0 + t_ba01ca5cbe + t_bd0f23a466;
-    let t_72718888ea = t_8693a5ec29 * t_906fc47859;
-    let t_9b1224065c = pre.h_0258961ef0 * t_cf50e1d804;
-    let t_0c1b6beb98 = a3 * pre.h_4d994c1514;
-    let t_0106931edf = pre.h_333424e6dd * t_4162dee1ff;
-    let t_194fe44c42 = pre.h_69cc6a5531 * (-a3);
-    let t_4740273046 = t_0106931edf + t_194fe44c42;
-    let t_3dbd3089bc = t_4740273046 * t_609dea5a76;
-    let t_2e20a38631 = pre.h_03b4282459 * t_77e8ca1b99;
-    let t_5ab9cc1c6e = pre.h_1813a8afb6 * t_415fbae1ff;
-    let t_3fa6958e78 = a1 * pre.h_4834add02d;
-    let t_8f7fbd0afe = pre.h_8dbcebe4ce * t_8693a5ec29;
-    let t_769dddddd3 = t_3fa6958e78 + t_8f7fbd0afe;
-    let t_f464c27814 = T::c(2.0) * t_769dddddd3;
-    let t_55fb3397da = t_2e20a38631 + t_5ab9cc1c6e + t_f464c27814;
-    let t_15648ecf3f = t_55fb3397da * xi3;
-    let t_76dbd673c0 = a2 * pre.h_bc7302f8c7;
-    let t_86a4c0b522 = pre.h_101f8703e6 * thrust;
-    let t_9db378a9d2 = t_76dbd673c0 + t_86a4c0b522;
-    let t_300e690d06 = pre.h_2f1b3ad428 * t_4162dee1ff;
-    let t_3350940e1f = a0 * pre.h_bc7302f8c7;
-    let t_36a5876f93 = pre.h_69cc6a5531 * t_4169bae1ff;
-    let t_91abe1ba23 = pre.h_69d3465531 * t_a7f1d5bee4;
-    let t_6b92bd40c9 = pre.h_91d8be6e2a + t_3350940e1f + t_36a5876f93 + t_91abe1ba23;
-    let t_c85a5f462d = t_609dea5a76 * t_6b92bd40c9;
-    let t_20b38510ca = pre.h_69d3465531 * (-t_4169bae1ff);
-    let t_5b942b81e1 = pre.h_6083c9a248 * t_32eb67e36e;
-    let t_a945043d74 = pre.h_6083c9a248 * t_04d1eb6d18;
-    let t_ab13ff65bf = pre.h_69cc6a5531 * t_a7f1d5bee4;
-    let t_179d9ba14f = t_20b38510ca + t_5b942b81e1 + t_a945043d74 + t_ab13ff65bf;
-    let t_ed360aec3a = t_179d9ba14f * t_8693a5ec29;
-    let t_96286a8b16 = t_15648ecf3f + t_300e690d06 + t_c85a5f462d + t_ed360aec3a
-        - t_9db378a9d2;
-    let t_5057e69c08 = t_96286a8b16 * xi3;
-    let t_64115c83f0 = pre.h_69cc6a5531 * t_8be14e110e;
-    let t_aba208d486 = a3 * pre.h_69d3465531;
-    let t_22ee4f412e = t_64115c83f0 + t_aba208d486;
-    let t_5bd7c63516 = t_22ee4f412e * t_8693a5ec29;
-    let t_3c30741517 = T::c(-4.0) * t_cf50e1d804;
-    let t_6b1da98090 = pre.h_bc7302f8c7 * t_3c30741517;
-    let t_6ee3045b82 = pre.h_059a2b81fb * t_8693a5ec29;
-    let t_b515454294 = a1 * pre.h_dc30511fcd;
-    let t_cc6934ed29 = pre.h_0820b47325 * t_415fbae1ff;
-    let t_ebe9d60f0e = pre.h_0ec3b54a48 * t_609dea5a76;
-    let t_4ddc910cb9 = t_6ee3045b82 + t_b515454294 + t_cc6934ed29 + t_ebe9d60f0e;
-    let t_27021af816 = t_4ddc910cb9 * xi3;
-    let t_d190680c39 = pre.h_948ea1f2e3 * t_4162dee1ff;
-    let t_add2994a92 = t_27021af816 + t_d190680c39;
-    let t_881bf2e928 = t_add2994a92 * xi3;
-    let t_8a2f1d7afd = pre.h_bc7302f8c7 * (-a3);
-    let t_8e8dd74e65 = pre.h_e1de3958fd * t_4162dee1ff;
-    let t_c31c09d93c = pre.h_48ab3cb21b * t_1069d9ba81 * xi3;
-    let t_cea554c301 = t_8e8dd74e65 + t_c31c09d93c;
-    let t_f74626591d = t_8c49eb8eae * t_cea554c301;
-    let t_bbb1dbcb9c = t_881bf2e928 + t_8a2f1d7afd + t_f74626591d;
-    let t_9a36075121 = t_bbb1dbcb9c * xi2;
-    let t_67eb773951 = t_0c1b6beb98 + t_3dbd3089bc + t_5057e69c08 + t_5bd7c63516
-        + t_6b1da98090 + t_9a36075121;
-    let t_cfb6fa4f58 = t_67eb773951 * xi2;
-    let t_0e66415aea = pre.h_69cc6a5531 * t_3c30741517;
-    let t_7f4f50fab5 = pre.h_2edeb82bd5 * t_b7a84af54f;
-    let t_90b2e8d6c4 = a3 * pre.h_2ed7dc2bd5;
-    let t_eb401863c2 = t_0e66415aea + t_7f4f50fab5 + t_90b2e8d6c4;
-    let t_df05ef0003 = t_609dea5a76 * t_eb401863c2;
-    let t_e9eadc200e = t_6ad4e37c9f + t_72718888ea + t_9b1224065c + t_cfb6fa4f58
-        + t_df05ef0003;
-    let t_c097ac0e86 = t_e9eadc200e * xi2;
-    let t_d95bc29e73 = t_34ae2873e4 + t_77df4356ef + t_9a2a8af124 + t_c097ac0e86;
-    let t_08756664f7 = pre.h_11e022e735 * t_32eb67e36e;
-    let t_ac39e23cf9 = pre.h_11e022e735 * t_04d1eb6d18;
-    let t_12c002b877 = t_08756664f7 + t_ac39e23cf9;
-    let t_5da4a28277 = t_12c002b877 * t_8693a5ec29;
-    let t_947f7d44b5 = pre.rocket_mass * t_609dea5a76;
-    let t_0fdec04c6c = t_5da4a28277 + t_947f7d44b5;
-    let t_74b925b261 = pre.h_9a7f2a1aca * t_609dea5a76;
-    let t_8be6a00014 = pre.h_c34ade92d7 * t_8693a5ec29;
-    let t_0631b07a22 = t_74b925b261 + t_8be6a00014;
-    let t_96676d07f8 = T::c(2.0) * t_0631b07a22 * xi3;
-    let t_e0d4e2df18 = T::c(-2.5) * t_4e7d8381de;
-    let t_d64c88fdbe = t_96676d07f8 + t_e0d4e2df18;
-    let t_128d69fbaf = t_d64c88fdbe * xi3;
-    let t_000a738e21 = pre.h_05d64175ff * t_609dea5a76;
-    let t_5268ca6675 = pre.h_1fa9e7c0b5 * t_8693a5ec29;
-    let t_e8428e2409 = t_000a738e21 + t_5268ca6675;
-    let t_873e1c980c = T::c(-2.0) * t_b386cd9bc9 * t_e8428e2409;
-    let t_6462112ed3 = t_128d69fbaf + t_873e1c980c;
-    let t_e0d4d4cad8 = t_6462112ed3 * xi2;
-    let t_08da7120e0 = pre.h_825d203239 * t_8693a5ec29;
-    let t_5c6c8fb7bb = pre.h_540112d6d4 * t_609dea5a76;
-    let t_6c83c46581 = pre.h_96145f0a11 * t_8693a5ec29;
-    let t_a0cf3e8857 = t_5c6c8fb7bb + t_6c83c46581;
-    let t_245e0dbcaa = t_a0cf3e8857 * xi3;
-    let t_24683298ea = T::c(-0.5) * t_245e0dbcaa;
-    let t_93b0957dc0 = t_08da7120e0 + t_24683298ea;
-    let t_e6477eb5c9 = t_93b0957dc0 * xi3;
-    let t_9bc8705977 = t_e0d4d4cad8 + t_e6477eb5c9 - t_0fdec04c6c;
-    let t_add4a3477c = t_7752bb7e42 + t_939a5fde5b;
-    let t_3ab650e018 = t_8693a5ec29 * t_add4a3477c;
-    let t_f985d2bffc = pre.h_47a67099ff * (-t_34242a668f);
-    let t_2037883f9f = t_3ab650e018 + t_f985d2bffc;
-    let t_0d68c30b6a = pre.h_fd0377f9a5 * (-a2);
-    let t_59f7165ec5 = pre.h_ec51114d9e * t_08c76b955b;
-    let t_053aae8297 = pre.h_e5281e142d * t_8693a5ec29;
-    let t_92a44bdc55 = pre.h_9bcff3da55 * t_609dea5a76;
-    let t_f04e914bc4 = t_053aae8297 + t_92a44bdc55;
-    let t_6a2b7c65f5 = T::c(-0.5) * t_f04e914bc4;
-    let t_08f01559eb = t_0d68c30b6a + t_59f7165ec5 + t_6a2b7c65f5;
-    let t_22cae20e0f = t_08f01559eb * xi3;
-    let t_4e172a4c7d = pre.h_5f0cd95f3d * t_cf50e1d804;
-    let t_b1346c4ce4 = t_2037883f9f + t_22cae20e0f + t_4e172a4c7d;
-    let t_2791d61f4e = t_b1346c4ce4 * xi3;
-    let t_0e9f62ecee = pre.h_50ff316469 * t_b7a84af54f;
-    let t_32de912aae = t_4169bae1ff * xi3;
-    let t_479d187bcf = T::c(2.0) * t_32de912aae;
-    let t_51b187a746 = pre.h_158423fc7e * t_479d187bcf;
-    let t_6f0db820ed = a3 * pre.h_b5d1722200;
-    let t_9d6b6db044 = t_51b187a746 + t_6f0db820ed;
-    let t_15372fa744 = t_8c49eb8eae * t_9d6b6db044;
-    let t_22d9b94a9b = pre.h_2e53a10d47 * t_cf50e1d804;
-    let t_7c5fe8ff8f = a2 * pre.h_6edc083c69;
-    let t_6211f4f5fe = pre.h_c8261a67cc * t_609dea5a76;
-    let t_8c12c9416b = pre.h_ea4e87fba4 * t_8693a5ec29;
-    let t_d6add07561 = t_6211f4f5fe + t_8c12c9416b;
-    let t_811e4fdd15 = T::c(-2.0) * t_d6add07561;
-    let t_ee9727c663 = pre.h_ec51114d9e * t_4169bae1ff;
-    let t_a60c0d575b = T::c(-3.0) * t_ee9727c663;
-    let t_e073ebb3ef = t_7c5fe8ff8f + t_811e4fdd15 + t_a60c0d575b;
-    let t_6dca246dac = t_e073ebb3ef * xi3;
-    let t_ab5ebd305f = a1 * pre.h_50ff316469;
-    let t_ad6e1f610f = a3 * pre.h_cd28d3d479;
-    let t_0c73a88822 = t_22d9b94a9b + t_6dca246dac + t_ab5ebd305f + t_ad6e1f610f;
-    let t_49c1fbdc31 = t_0c73a88822 * xi3;
-    let t_a3408725b9 = t_0e9f62ecee + t_15372fa744 + t_49c1fbdc31;
-    let t_857e42a0e2 = t_a3408725b9 * xi2;
-    let t_62a6d705a7 = a2 * pre.h_0d8474fff6;
-    let t_7c9b7d7400 = pre.h_6edc083c69 * t_cf5445d804;
-    let t_9a76568391 = pre.h_fd0377f9a5 * t_4169bae1ff;
-    let t_abbf986701 = pre.h_c3b14e09ca * t_8693a5ec29;
-    let t_de8180b313 = pre.h_a75850feb1 * t_609dea5a76;
-    let t_0876e2700c = t_abbf986701 + t_de8180b313;
-    let t_b3e0eefe06 = T::c(2.0) * t_0876e2700c;
-    let t_9cc246bc56 = t_9a76568391 + t_b3e0eefe06;
-    let t_2858cdb4f8 = t_62a6d705a7 + t_7c9b7d7400 + t_9cc246bc56;
-    let t_05c19d5cfe = t_2858cdb4f8 * xi3;
-    let t_00fe92d2ac = a1 * pre.h_3aca476933;
-    let t_39b00e08d5 = t_00fe92d2ac + t_92c792c178;
-    let t_0d6064c7e1 = T::c(-2.0) * t_39b00e08d5;
-    let t_1517d042d3 = pre.h_876f5ae9b5 + t_0d6064c7e1;
-    let t_1ea209e28e = t_1517d042d3 * t_8693a5ec29;
-    let t_2e81b47173 = pre.h_3e43adc912 * t_cf50e1d804;
-    let t_7a839eec59 = pre.h_fd0377f9a5 * (-a3);
-    let t_d1bd3796a9 = T::c(2.0) * t_34242a668f;
-    let t_c3de131da5 = pre.h_3ad1436933 * t_d1bd3796a9;
-    let t_6144ed65b7 = t_05c19d5cfe + t_1ea209e28e + t_2e81b47173 + t_7a839eec59
-        + t_c3de131da5;
-    let t_e26d23a6fc = t_6144ed65b7 * xi3;
-    let t_e720e5ed81 = t_06d469603f + t_857e42a0e2 + t_e26d23a6fc;
-    let t_52a614e490 = t_e720e5ed81 * xi2;
-    let t_5c100f8312 = t_2ad9d45f1a * t_609dea5a76;
-    let t_2ed7a75f2f = a1 * pre.pivot_z;
-    let t_5cdbb64822 = pre.h_ee12c7eebc * t_32eb67e36e;
-    let t_698b4778ee = pre.h_ee12c7eebc * t_04d1eb6d18;
-    let t_d33a09bd85 = t_2ed7a75f2f + t_5cdbb64822 + t_698b4778ee;
-    let t_7794d73f0e = t_8693a5ec29 * t_d33a09bd85;
-    let t_dc0773e9ae = a2 + t_5c100f8312 + t_7794d73f0e;
-    let t_857753d73b = t_2791d61f4e + t_52a614e490 - t_dc0773e9ae;
-    let t_3b78d1aeb4 = pre.h_bcaa8d1793 * t_32eb67e36e;
-    let t_71749c0b22 = pre.h_bcaa8d1793 * t_04d1eb6d18;
-    let t_8633dad2f0 = t_3b78d1aeb4 + t_71749c0b22;
-    let t_33d3d259ce = (-t_8693a5ec29) * t_8633dad2f0;
-    let t_91f07b4e9e = pre.h_725e5a5169 * t_8693a5ec29 * t_f3340962e1;
-    let t_57ebda5ea7 = pre.h_a832bcb640 * t_320d99e504 * t_f3340962e1;
-    let t_8a7fe23d0b = t_7ca3b12037 * t_cc34a9967f;
-    let t_da08eda23b = t_57ebda5ea7 + t_8a7fe23d0b;
-    let t_f1d021099d = t_da08eda23b * xi2;
-    let t_3fd71293c4 = t_33d3d259ce + t_91f07b4e9e + t_f1d021099d;
-    let t_397c3d2fa7 = a1 * pre.h_eaf8259476 * t_99b81271ca;
-    let t_9f43080417 = pre.rocket_mass * (-t_34242a668f);
-    let t_abcec3bc4a = t_6e54a273f1 * t_8c49eb8eae;
-    let t_aeaeef2685 = t_397c3d2fa7 + t_9f43080417 + t_abcec3bc4a;
-    let t_6c640c5f52 = pre.h_eaf8259476 * t_34242a668f * xi3;
+    let t_beeb0ade25 = t_145254724e * t_34105d478b * t_f3340962e1;
+    let t_64bee9aa72 = t_aae532cad2 + t_beeb0ade25;
+    let t_12f716205a = a0 * pre.k_139b7dbc77;
+    let t_0ee4aa69ea = a2 * pre.k_225aa0637c;
+    let t_328e9b358a = pre.k_b82f97846f * t_fdd0c76e0f;
+    let t_908f8649c0 = pre.k_fbf8295193 * xi2;
+    let t_30d548c408 = pre.k_09eb07ce1f + t_908f8649c0;
+    let t_91f214bfd9 = t_2f509cf99d * t_30d548c408;
+    let t_f4b50e88a8 = t_328e9b358a + t_91f214bfd9;
+    let t_457a612196 = dxi1 * t_f4b50e88a8;
+    let t_39dae48008 = t_0ee4aa69ea + t_457a612196 + thrust;
+    let t_78a1c17442 = t_39dae48008 * t_609dea5a76;
+    let t_0482028971 = pre.k_b08da156f5 * t_6ba42f9bc5;
+    let t_f0fb56d6e5 = pre.k_5f4cde1b3d * xi2;
+    let t_a355c398a7 = pre.k_9bfc3c9241 + t_f0fb56d6e5;
+    let t_1e800e1dcc = t_32db2d2aae * t_a355c398a7;
+    let t_cc032c9753 = pre.k_6f3cb3b741 * t_cf5445d804;
+    let t_d23ed035fa = a2 * pre.k_26b1df5527;
+    let t_7d3f09e33b = t_0482028971 + t_1e800e1dcc + t_cc032c9753 + t_d23ed035fa;
+    let t_c140fa43b0 = t_7d3f09e33b * t_8693a5ec29;
+    let t_70f30b38e1 = pre.k_dbcc46127b * xi2;
+    let t_2955ac06ac = pre.k_6bb2e07bd5 + t_70f30b38e1;
+    let t_365c3049cc = t_2955ac06ac * t_415fbae1ff;
+    let t_df1d44e39b = pre.k_3ae8987a4c * xi2;
+    let t_d91b3da31f = pre.k_4cb9cf131c + t_df1d44e39b;
+    let t_de66eb6416 = t_d308c8d9bd * t_d91b3da31f;
+    let t_aabd656845 = t_365c3049cc + t_de66eb6416;
+    let t_e28e048d5f = t_609dea5a76 * t_aabd656845;
+    let t_dc8a6c9e8f = t_c140fa43b0 + t_e28e048d5f;
+    let t_7f88e7d6ca = t_dc8a6c9e8f * xi3;
+    let t_2758abed4e = a3 * pre.k_d61bf0a419;
+    let t_c7e30848a0 = pre.k_aec4cf2af6 * t_00217bff11;
+    let t_21a32cf3ab = t_2758abed4e + t_c7e30848a0;
+    let t_740026e6f6 = t_21a32cf3ab * xi2;
+    let t_645d4af3b3 = pre.k_a8ada6b0d8 * xi2;
+    let t_aa5273cdfb = pre.k_b176117aaa + t_645d4af3b3;
+    let t_89843409b5 = t_aa5273cdfb * t_cf50e1d804;
+    let t_8b7d49a619 = pre.k_6ba578bd70 * t_415fbae1ff;
+    let t_bea40ad647 = pre.k_96a68e2110 * t_d308c8d9bd;
+    let t_5a572fca61 = t_740026e6f6 + t_89843409b5 + t_8b7d49a619 + t_bea40ad647;
+    let t_b8a1a33607 = t_5a572fca61 * t_8693a5ec29;
+    let t_b8b407a3c0 = pre.k_fde4ca4846 * t_dcf96c8399;
+    let t_c968dd1687 = a1 * pre.k_139b7cbc77;
+    let t_3f448b2b39 = pre.k_a30ca48eda + t_12f716205a + t_78a1c17442 + t_7f88e7d6ca
+        + t_b8a1a33607 + t_b8b407a3c0 + t_c968dd1687;
+    let t_0eb082b70d = a2 * pre.k_cc5a7416c1;
+    let t_eb893a1afa = pre.k_0c9f34f252 * xi2;
+    let t_d3515303b2 = pre.k_0ce4bd98d8 + t_eb893a1afa;
+    let t_406773c3ad = t_2f509cf99d * t_d3515303b2;
+    let t_e206149fc2 = pre.k_02d4ad7410 * t_fdd0c76e0f;
+    let t_f53d8b56c1 = t_406773c3ad + t_e206149fc2;
+    let t_b2b3b78e2f = dxi1 * t_f53d8b56c1;
+    let t_7fcd1dae54 = t_0eb082b70d + t_b2b3b78e2f + thrust;
+    let t_00b6d72764 = t_7fcd1dae54 * t_8693a5ec29;
+    let t_5aba90b255 = pre.k_bcf9b8f7f0 * t_415fbae1ff;
+    let t_564bb2ecb2 = a3 * pre.k_9e21af5903;
+    let t_8524e6c7c7 = pre.k_50ba4098b0 * t_00217bff11;
+    let t_8299d4cd8d = t_564bb2ecb2 + t_8524e6c7c7;
+    let t_c80f49cafe = t_8299d4cd8d * xi2;
+    let t_d4e5203fb1 = pre.k_316277ccee * t_d308c8d9bd;
+    let t_b5fdd9a850 = pre.k_e6318cdd23 * xi2;
+    let t_812ace630e = pre.k_b518ee9099 + t_b5fdd9a850;
+    let t_e410dbc3db = t_812ace630e * t_cf50e1d804;
+    let t_41acb0eef8 = t_5aba90b255 + t_c80f49cafe + t_d4e5203fb1 + t_e410dbc3db;
+    let t_12eddae8ba = t_41acb0eef8 * t_609dea5a76;
+    let t_a028c718d7 = pre.k_4b37d8364c * t_eaec3b5d05;
+    let t_c14efee484 = pre.k_a5a236d6ca + t_a028c718d7;
+    let t_5211c6e36f = sliding * t_c14efee484;
+    let t_8e8e6f67a7 = a1 * pre.k_397d9cce37;
+    let t_11e3934e64 = pre.k_513800fcbc * xi2;
+    let t_468ea69996 = pre.k_472ec6f9d2 + t_11e3934e64;
+    let t_a060b0f6b5 = t_415fbae1ff * t_468ea69996;
+    let t_8548b98a09 = pre.k_5ceba6a445 * xi2;
+    let t_6fca5fa28e = pre.k_89c24fcf36 + t_8548b98a09;
+    let t_dec03b67fe = t_6fca5fa28e * t_d308c8d9bd;
+    let t_4f722199d5 = t_a060b0f6b5 + t_dec03b67fe;
+    let t_70c2daac2c = t_4f722199d5 * t_8693a5ec29;
+    let t_0ad319db85 = pre.k_8f6795804b * t_6ba42f9bc5;
+    let t_2d6c145931 = pre.k_d8321e47fb * xi2;
+    let t_75f390fd37 = pre.k_8b2ac0c64f + t_2d6c145931;
+    let t_26e7ebc0d2 = t_32db2d2aae * t_75f390fd37;
+    let t_40888a8940 = pre.k_47b1176f4d * t_cf5445d804;
+    let t_ec79afa29c = a2 * pre.k_77c79ea4d1;
+    let t_6d65e7d431 = t_0ad319db85 + t_26e7ebc0d2 + t_40888a8940 + t_ec79afa29c;
+    let t_8bdd278612 = t_609dea5a76 * t_6d65e7d431;
+    let t_b7e47c0698 = t_70c2daac2c + t_8bdd278612;
+    let t_97a4447e1d = t_b7e47c0698 * xi3;
+    let t_8ebd6cce45 = t_00b6d72764 + t_12eddae8ba + t_5211c6e36f + t_8e8e6f67a7
+        + t_97a4447e1d;
+    let t_972f5c9402 = a1 * pre.k_62aba317d1;
+    let t_f763025d0b = a0 * pre.k_62aba417d1;
+    let t_884913ed0d = pre.k_50577989c3 + t_972f5c9402 + t_f763025d0b;
+    let t_a6f29bce2e = a1 * pre.k_888dc32991;
+    let t_f0637d7acc = a1 * pre.k_710bdd553b;
+    let t_40c5e402d2 = pre.k_d8d1ddaf3c * t_0a219ce474;
+    let t_c9226ecb63 = a1 * pre.k_625f8f21c0;
+    let t_d9166f8270 = contact_a * pre.k_28ca603269 * xi0;
+    let t_e5e244efb5 = a0 * pre.k_625f9021c0;
+    let t_af05e02dac = pre.k_210eb63f0c + t_40c5e402d2 + t_c9226ecb63 + t_d9166f8270
+        + t_e5e244efb5;
+    let t_10cbf59005 = a0 * pre.k_bd270804e8;
+    let t_4045f18ee0 = contact_d * pre.k_9d3b9e45f0 * xi0;
+    let t_a8162ab443 = pre.k_ed3426c91d * t_d3b6c91fb7;
+    let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
+    let t_e5cdfb35e4 = pre.k_046a533efb + t_10cbf59005 + t_4045f18ee0 + t_a8162ab443
+        + t_d49aa7fe71;
+    let t_130f07e1c7 = pre.k_9231bec79f * xi2;
+    let t_14bfacead9 = pre.k_d7fdb97abd + t_130f07e1c7;
+    let t_032334738a = t_14bfacead9 * t_48d562c025;
+    let t_a05c93f122 = pre.k_681275d93a * xi2;
+    let t_596047c387 = pre.k_1c101862f3 + t_a05c93f122;
+    let t_8edae51ac0 = t_596047c387 * t_cf50e1d804;
+    let t_4197114f0f = pre.k_a93c2ef151 * t_00217bff11;
+    let t_b5ebe9d342 = a3 * pre.k_519ee5e0a1;
+    let t_bf0a4f01ea = t_4197114f0f + t_b5ebe9d342;
+    let t_90639767be = t_bf0a4f01ea * xi2;
+    let t_05fd59584c = dxi3 * t_fdd0c76e0f;
+    let t_a0bd5c5364 = pre.k_9dd4516fff * xi2;
+    let t_cee893aa45 = pre.k_6e698ae492 + t_a0bd5c5364;
+    let t_92cf32a5d3 = t_05fd59584c * t_cee893aa45;
+    let t_613243bdbd = t_8edae51ac0 + t_90639767be + t_92cf32a5d3;
+    let t_76d7882c05 = t_613243bdbd * t_8693a5ec29;
+    let t_ce335c6b2a = pre.k_1a895a0da5 * xi2;
+    let t_f6084f0526 = pre.k_9ce8fc3a89 + t_ce335c6b2a;
+    let t_8ab91a1c66 = t_a1dc597419 * t_f6084f0526;
+    let t_c43d17a443 = pre.k_554f772f91 * xi2;
+    let t_bde0b68843 = pre.k_dc5ca4e892 + t_c43d17a443;
+    let t_f0e625b1cf = t_a20e7c38e6 * t_bde0b68843;
+    let t_088b1bf2a2 = t_8ab91a1c66 + t_f0e625b1cf;
+    let t_f6e561eb68 = t_155a9713e6 * xi3;
+    let t_83351874ce = t_088b1bf2a2 * t_f6e561eb68;
+    let t_6a978fc985 = pre.k_d1e0cc1510 * t_00217bff11;
+    let t_91ff89f205 = a3 * pre.k_7a43830460;
+    let t_07d599946f = t_6a978fc985 + t_91ff89f205;
+    let t_5a602c0f32 = t_07d599946f * xi2;
+    let t_e70bdc702f = pre.k_c78d691766 * xi2;
+    let t_e0dcfb0e9b = pre.k_a43ccc0e30 + t_e70bdc702f;
+    let t_ebcf96ae6c = t_cf50e1d804 * t_e0dcfb0e9b;
+    let t_7f3e8f2ed2 = pre.k_7fe5d64697 * xi2;
+    let t_5ab5b949db = pre.k_4d689ba52c + t_7f3e8f2ed2;
+    let t_f17995d1fa = t_05fd59584c * t_5ab5b949db;
+    let t_3e298fe885 = t_5a602c0f32 + t_ebcf96ae6c + t_f17995d1fa;
+    let t_902d270e57 = t_3e298fe885 * t_609dea5a76;
+    let t_2e86e7a506 = pre.k_9c76be3c00 * t_8f57f52af0;
+    let t_9db6d6c96e = pre.k_abea0571be * thrust;
+    let t_607eadd7d8 = pre.k_133c0715c6 * thrust;
+    let t_c96e0db101 = a2 * pre.k_1b21118884;
+    let t_56e8b91fa0 = t_607eadd7d8 + t_c96e0db101;
+    let t_e2e8f1f4a6 = t_56e8b91fa0 * xi2;
+    let t_cc47ddcce5 = t_9db6d6c96e + t_e2e8f1f4a6;
+    let t_324b6fb9f1 = t_cc47ddcce5 * xi2;
+    let t_fd8c0ae94e = pre.k_e9ee60aac2 * xi2;
+    let t_659d5949f8 = pre.k_2d024efab9 + t_fd8c0ae94e;
+    let t_4f3c50e14b = t_659d5949f8 * t_d308c8d9bd;
+    let t_699745923c = pre.k_1cfad19098 * t_6ba42f9bc5;
+    let t_b9fb1d41ed = pre.k_289f0afcd7 * xi2;
+    let t_813de98983 = pre.k_d7aee0bfb2 + t_b9fb1d41ed;
+    let t_6acc94499e = t_813de98983 * t_fdd0c76e0f;
+    let t_fc3d3224c0 = pre.k_fc3e4f9449 * xi2;
+    let t_191c7e2621 = pre.k_afa024c936 + t_fc3d3224c0;
+    let t_e15a415ef9 = dxi2 * t_191c7e2621;
+    let t_a08e0fd5b1 = t_6acc94499e + t_e15a415ef9;
+    let t_d53f22a2c9 = dxi1 * t_a08e0fd5b1;
+    let t_d6d57e37f3 = pre.k_a70e8336c8 * t_cf5445d804;
+    let t_e16b10df56 = a2 * pre.k_27e839070d;
+    let t_77269b241a = t_4f3c50e14b + t_699745923c + t_d53f22a2c9 + t_d6d57e37f3
+        + t_e16b10df56;
+    let t_468362ba31 = t_77269b241a * t_8693a5ec29;
+    let t_8db4e352ae = pre.k_a2c4646638 * xi2;
+    let t_8aadf88dbf = pre.k_d42edbab12 + t_8db4e352ae;
+    let t_8943c0c3a4 = t_8aadf88dbf * xi2;
+    let t_cb90f7cf5b = pre.k_c839033159 + t_8943c0c3a4;
+    let t_55fc473ab3 = t_3173c064fe * t_cb90f7cf5b;
+    let t_358e5a5aec = pre.k_02af8bc958 * xi2;
+    let t_4c431096a9 = pre.k_a873340bdf + t_358e5a5aec;
+    let t_069e5bec49 = t_4c431096a9 * t_fdd0c76e0f;
+    let t_0485ca4107 = pre.k_2734f54e12 * xi2;
+    let t_32f5b9a937 = pre.k_5f4c3063c9 + t_0485ca4107;
+    let t_2a1aaa813e = dxi2 * t_32f5b9a937;
+    let t_5c4eee2746 = t_069e5bec49 + t_2a1aaa813e;
+    let t_06eb05fa43 = dxi1 * t_5c4eee2746;
+    let t_46e4fee928 = pre.k_ff166ff813 * t_cf5445d804;
+    let t_744e8f85c5 = a2 * pre.k_a2e4f5c225;
+    let t_46d42e804b = a0 * pre.k_efa2179afd;
+    let t_99176b96ec = pre.k_c8ecda6b58 + t_46d42e804b;
+    let t_7c753b92de = t_99176b96ec * xi2;
+    let t_ca41c62b05 = a0 * pre.k_32b605eaf4;
+    let t_a70a35204c = pre.k_ecdcb3104f + t_744e8f85c5 + t_7c753b92de + t_ca41c62b05;
+    let t_5df7f2d739 = t_a70a35204c * xi2;
+    let t_6f0ca31114 = a2 * pre.k_51522a421f;
+    let t_e9adee8e24 = pre.k_11eb049cb9 * xi2;
+    let t_3055cc9289 = pre.k_54fef2ecb0 + t_e9adee8e24;
+    let t_bb749a0c27 = t_3055cc9289 * t_d308c8d9bd;
+    let t_6b4917604c = pre.k_421c9a74da + t_06eb05fa43 + t_46e4fee928 + t_5df7f2d739
+        + t_6f0ca31114 + t_bb749a0c27;
+    let t_826afa25bd = t_609dea5a76 * t_6b4917604c;
+    let t_665461b5e6 = pre.k_df00469345 * xi2;
+    let t_73be9c3975 = pre.k_0572cd2d7c + t_665461b5e6;
+    let t_972e13a2cf = t_73be9c3975 * xi2;
+    let t_61103f3386 = pre.k_7bb420dd6d + t_972e13a2cf;
+    let t_3bee030c8e = t_61103f3386 * t_73041aa4f4;
+    let t_d2d47ba9c0 = pre.k_df33aee215 * xi2;
+    let t_ddb0ea7eef = pre.k_2e5016f3eb + t_d2d47ba9c0;
+    let t_970819933b = t_ddb0ea7eef * xi2;
+    let t_e01026bc8e = pre.k_1873fec88e + t_970819933b;
+    let t_3af026ed78 = t_e01026bc8e * xi2;
+    let t_f8c7f51fbc = pre.k_f256e709e3 + t_3af026ed78;
+    let t_7821539428 = t_8693a5ec29 * t_f8c7f51fbc;
+    let t_8f0e7d45fc = pre.k_adb6f72965 * xi2;
+    let t_c6f627b3a7 = pre.k_fd479e3893 + t_8f0e7d45fc;
+    let t_176fe64524 = t_c6f627b3a7 * xi2;
+    let t_e3511ad956 = pre.k_8630392bcb + t_176fe64524;
+    let t_91b0b39e3d = t_3582fe6074 * t_e3511ad956;
+    let t_211a8e169d = pre.k_96b8a1e3f5 * xi2;
+    let t_ce5f689fe8 = pre.k_0299dfe242 + t_211a8e169d;
+    let t_6e4f2f73d7 = t_ce5f689fe8 * xi2;
+    let t_be92e0c5d8 = pre.k_ecbdc7b6e4 + t_6e4f2f73d7;
+    let t_a905e67a6f = t_145254724e * t_be92e0c5d8;
+    let t_4066f0b97b = t_3bee030c8e + t_7821539428 + t_91b0b39e3d + t_a905e67a6f;
+    let t_c6c4560005 = t_4066f0b97b * xi3;
+    let t_c7ef82025c = t_2e86e7a506 + t_324b6fb9f1 + t_468362ba31 + t_55fc473ab3
+        + t_826afa25bd + t_c6c4560005;
+    let t_d30cd15177 = t_c7ef82025c * xi3;
+    let t_832462ee9b = a3 * pre.k_56ac7bc82f;
+    let t_d113eadbcc = pre.k_42cb4dd1d2 * t_00217bff11;
+    let t_f1bc6a7bce = t_832462ee9b + t_d113eadbcc;
+    let t_d85c222c4a = t_8c4cff8eae * t_f1bc6a7bce;
+    let t_0154c31430 = t_032334738a + t_76d7882c05 + t_83351874ce + t_902d270e57
+        + t_d30cd15177 + t_d85c222c4a;
+    let t_a3eb41dbf0 = pre.k_905fbe56fc * t_00217bff11;
+    let t_b27f7e4910 = a3 * pre.k_9433f83233;
+    let t_8c61c8b306 = t_a3eb41dbf0 + t_b27f7e4910;
+    let t_78a2239140 = t_8c61c8b306 * xi2;
+    let t_ca1a9d2755 = pre.k_73268c0b61 * xi2;
+    let t_7d3ccd8b39 = pre.k_92a603031a + t_ca1a9d2755;
+    let t_797cae37de = t_7d3ccd8b39 * t_cf50e1d804;
+    let t_d5fb6d6b63 = pre.k_13b339f6b1 * xi2;
+    let t_af81b66154 = pre.k_d679fb499b + t_d5fb6d6b63;
+    let t_c087470648 = t_05fd59584c * t_af81b66154;
+    let t_cf7c9da582 = t_78a2239140 + t_797cae37de + t_c087470648;
+    let t_4909912ad3 = t_609dea5a76 * t_cf7c9da582;
+    let t_1811bdce22 = pre.k_e12107b272 * xi2;
+    let t_21b54bfb69 = pre.k_2c49aa6c3c + t_1811bdce22;
+    let t_400199fef5 = t_21b54bfb69 * t_cf50e1d804;
+    let t_c669de7012 = pre.k_80fc0cd2f6 * xi2;
+    let t_02d77d9105 = pre.k_9cf0653151 + t_c669de7012;
+    let t_937f63b391 = t_02d77d9105 * t_05fd59584c;
+    let t_a91f43f60e = a3 * pre.k_8d7278ebf1;
+    let t_dbfbd61a71 = pre.k_71bfb5d3f2 * t_00217bff11;
+    let t_b939ea1ee6 = t_a91f43f60e + t_dbfbd61a71;
+    let t_dca2003a44 = t_b939ea1ee6 * xi2;
+    let t_06455bb5ce = t_400199fef5 + t_937f63b391 + t_dca2003a44;
+    let t_50d825f421 = t_06455bb5ce * t_8693a5ec29;
+    let t_55110619ef = a3 * pre.k_5b818a76e3;
+    let t_a35f50ca5a = pre.k_c4f9586fb4 * t_00217bff11;
+    let t_b5c1409d84 = t_55110619ef + t_a35f50ca5a;
+    let t_6b0ab05fbd = t_8c4cff8eae * t_b5c1409d84;
+    let t_a39d5c119b = pre.k_45769adbf7 * xi2;
+    let t_aec00b62a9 = pre.k_59a5753b30 + t_a39d5c119b;
+    let t_78e34c80a4 = t_48d562c025 * t_aec00b62a9;
+    let t_dabc3eddff = pre.k_0628257e9f * xi2;
+    let t_cdb401b305 = pre.k_52540950b7 + t_dabc3eddff;
+    let t_325813d9c3 = t_a1dc597419 * t_cdb401b305;
+    let t_7681c1bfd9 = pre.k_a1023df05a * xi2;
+    let t_0726a18be4 = pre.k_6ee7eeefd5 + t_7681c1bfd9;
+    let t_3a4b22b155 = t_0726a18be4 * t_a20e7c38e6;
+    let t_181693339a = t_325813d9c3 + t_3a4b22b155;
+    let t_a015666076 = t_181693339a * t_f6e561eb68;
+    let t_8786af2032 = pre.k_f231403246 * xi2;
+    let t_f15ee4a3a4 = pre.k_7c210542d9 + t_8786af2032;
+    let t_6a006d8901 = t_f15ee4a3a4 * xi2;
+    let t_49b14cc6fa = pre.k_027725cb10 + t_6a006d8901;
+    let t_04a65da229 = t_145254724e * t_49b14cc6fa;
+    let t_52b086dbc2 = pre.k_3a5919d098 * xi2;
+    let t_d1387c3761 = pre.k_06007c626d + t_52b086dbc2;
+    let t_e62c62b175 = t_d1387c3761 * xi2;
+    let t_bd3a1c7a0b = pre.k_e6512698e3 + t_e62c62b175;
+    let t_1758b1095b = t_73041aa4f4 * t_bd3a1c7a0b;
+    let t_be8666a7c5 = pre.k_bc9f1ac1a3 * xi2;
+    let t_f5fdcdebd3 = pre.k_512a5f8911 + t_be8666a7c5;
+    let t_56d8f81a56 = t_f5fdcdebd3 * xi2;
+    let t_e6cbca670f = pre.k_41d7b8afce + t_56d8f81a56;
+    let t_18991f329a = t_e6cbca670f * xi2;
+    let t_abfea220be = pre.k_688fb4ae0a + t_18991f329a;
+    let t_2c0bee17b9 = t_8693a5ec29 * t_abfea220be;
+    let t_6acf38c690 = pre.k_a2916e6875 * xi2;
+    let t_5c084a9f6c = pre.k_d5439108b3 + t_6acf38c690;
+    let t_4cde900d24 = t_5c084a9f6c * xi2;
+    let t_8396eee219 = pre.k_2a13834dc6 + t_4cde900d24;
+    let t_3eb919e5f1 = t_3582fe6074 * t_8396eee219;
+    let t_e449177423 = t_04a65da229 + t_1758b1095b + t_2c0bee17b9 + t_3eb919e5f1;
+    let t_147e808cec = t_e449177423 * xi3;
+    let t_f2eb60f507 = pre.k_e18119ceb1 * xi2;
+    let t_e03e7cb545 = pre.k_610d9766e6 + t_f2eb60f507;
+    let t_c1399fe4d9 = t_e03e7cb545 * xi2;
+    let t_12439aa91e = pre.k_9ec4e24004 + t_c1399fe4d9;
+    let t_1a58384676 = t_12439aa91e * t_3173c064fe;
+    let t_897e95b05b = pre.k_804ecc00c7 * t_cf5445d804;
+    let t_921ce7eb0a = a2 * pre.k_39556a28d3;
+    let t_b146e64f2b = pre.k_05ecfd07e1 * t_6ba42f9bc5;
+    let t_27cad9fa96 = pre.k_6faa67d3a9 * xi2;
+    let t_bffde50d2f = pre.k_1863a65db6 + t_27cad9fa96;
+    let t_d716e520a5 = t_bffde50d2f * t_d308c8d9bd;
+    let t_b139bdd976 = pre.k_6938f1d24c * xi2;
+    let t_eb2da6b6ba = pre.k_55665cba2f + t_b139bdd976;
+    let t_498a5d3497 = dxi2 * t_eb2da6b6ba;
+    let t_e6c6be2cc8 = pre.k_6214a06887 * xi2;
+    let t_1e9f255b89 = pre.k_d916f1b26c + t_e6c6be2cc8;
+    let t_ade7ef9eba = t_1e9f255b89 * t_fdd0c76e0f;
+    let t_147dc5fd6a = t_498a5d3497 + t_ade7ef9eba;
+    let t_e22b6525b9 = dxi1 * t_147dc5fd6a;
+    let t_832278a43e = t_897e95b05b + t_921ce7eb0a + t_b146e64f2b + t_d716e520a5
+        + t_e22b6525b9;
+    let t_2b092241ae = t_832278a43e * t_8693a5ec29;
+    let t_8a0d67f4bd = pre.k_76ad78859e * thrust;
+    let t_336f3015b3 = a2 * pre.k_271c98a8f1;
+    let t_d40dc9348a = pre.k_4c7293039a * thrust;
+    let t_b89af27441 = t_336f3015b3 + t_d40dc9348a;
+    let t_9b69b6e04c = t_b89af27441 * xi2;
+    let t_7aa7712e4a = t_8a0d67f4bd + t_9b69b6e04c;
+    let t_6e6adcb56c = t_7aa7712e4a * xi2;
+    let t_9c6f9e7f8e = pre.k_6e08f70ed0 * t_8f57f52af0;
+    let t_f9d150d9c8 = a0 * pre.k_53c5105dca;
+    let t_d185765104 = pre.k_aae2d6b054 + t_f9d150d9c8;
+    let t_151c671007 = t_d185765104 * xi2;
+    let t_d0f200569f = a0 * pre.k_6682e71a96;
+    let t_efc16f654b = a2 * pre.k_a58ef0295a;
+    let t_5bed936bd4 = pre.k_d0e18bd309 + t_151c671007 + t_d0f200569f + t_efc16f654b;
+    let t_0e762b0b83 = t_5bed936bd4 * xi2;
+    let t_14ceeb71b9 = pre.k_91dd8ef60b * xi2;
+    let t_948cc80c9f = pre.k_0ceb4fbc0f + t_14ceeb71b9;
+    let t_9aa98aac8c = dxi2 * t_948cc80c9f;
+    let t_e9eb87e42c = pre.k_bf887e5576 * xi2;
+    let t_53e3184be7 = pre.k_b092bb32d1 + t_e9eb87e42c;
+    let t_b1067ea9e2 = t_53e3184be7 * t_fdd0c76e0f;
+    let t_a5858537c9 = t_9aa98aac8c + t_b1067ea9e2;
+    let t_1249b4e87f = dxi1 * t_a5858537c9;
+    let t_2ef37f11d5 = a2 * pre.k_ca1de9a485;
+    let t_4c3ba797c0 = pre.k_996b321087 * t_cf5445d804;
+    let t_86023e574a = pre.k_42010c19b2 * xi2;
+    let t_768e9f3e79 = pre.k_0c100e2b75 + t_86023e574a;
+    let t_7d315daa98 = t_768e9f3e79 * t_d308c8d9bd;
+    let t_1b5e62d1da = pre.k_faa54098a7 + t_0e762b0b83 + t_1249b4e87f + t_2ef37f11d5
+        + t_4c3ba797c0 + t_7d315daa98;
+    let t_bf03465da0 = t_1b5e62d1da * t_609dea5a76;
+    let t_c7ed1996e6 = t_147e808cec + t_1a58384676 + t_2b092241ae + t_6e6adcb56c
+        + t_9c6f9e7f8e + t_bf03465da0;
+    let t_b70d0c6a66 = t_c7ed1996e6 * xi3;
+    let t_401775f12c = t_4909912ad3 + t_50d825f421 + t_6b0ab05fbd + t_78e34c80a4
+        + t_a015666076 + t_b70d0c6a66;
+    let t_2bd2814403 = pre.k_8d731d9637 * t_609dea5a76;
+    let t_bad1723b2e = pre.k_9005fb0a14 * xi2;
+    let t_ad97c5f86f = pre.k_8757e41200 + t_bad1723b2e;
+    let t_7276974eeb = t_ad97c5f86f * xi2;
+    let t_0b43970b91 = pre.k_4e66ab98be + t_7276974eeb;
+    let t_19479908d5 = t_0b43970b91 * t_8693a5ec29;
+    let t_b7897cf4ba = pre.k_b715e98d70 * xi2;
+    let t_0a9d454f59 = pre.k_b3ce18034c + t_b7897cf4ba;
+    let t_f2dc05ad28 = t_0a9d454f59 * xi2;
+    let t_10a28f9352 = pre.k_83f8d10961 + t_f2dc05ad28;
+    let t_ca4a3da4ff = t_10a28f9352 * t_609dea5a76;
+    let t_f7629db2eb = t_19479908d5 + t_ca4a3da4ff;
+    let t_5f3f3e20a2 = t_f7629db2eb * xi3;
+    let t_36254f389c = pre.k_704a68e5ea * xi2;
+    let t_570ece388b = pre.k_7b904ed91b + t_36254f389c;
+    let t_f020b933c1 = t_570ece388b * t_8693a5ec29;
+    let t_0254657c21 = t_5f3f3e20a2 + t_f020b933c1;
+    let t_8e45f6c48a = t_0254657c21 * xi3;
+    let t_2ba2c726cf = pre.k_31778998b7 * t_9d412dc3b2;
+    let t_feceffc856 = pre.k_0df0afbf0d * t_eaec3b5d05;
+    let t_7be7205810 = t_2ba2c726cf + t_feceffc856;
+    let t_e2cacf08b7 = t_155a9713e6 * t_7be7205810;
+    let t_d08e946a0a = t_2bd2814403 + t_8e45f6c48a + t_e2cacf08b7;
+    let t_6b59843b15 = a1 * pre.k_0200af6105;
+    let t_6d20eaee94 = pre.k_5cd3e4b617 + t_6b59843b15 - a0;
+    let t_1bad402685 = t_609dea5a76 * t_6d20eaee94;
+    let t_30bb5097bf = pre.k_da2196dc10 * t_eaec3b5d05;
+    let t_81e68332af = pre.k_3a5085de2f * t_9d412dc3b2;
+    let t_d0d3b7429a = t_30bb5097bf + t_81e68332af;
+    let t_3e2536ba79 = t_155a9713e6 * t_d0d3b7429a;
+    let t_dcee2972e5 = pre.k_fcc6c6df93 * xi2;
+    let t_e9e753ef20 = pre.k_524231c855 + t_dcee2972e5;
+    let t_e8bf86b67e = t_2f509cf99d * t_e9e753ef20;
+    let t_d6120e86c3 = t_e8bf86b67e + t_fdd0c76e0f;
+    let t_5ed7326aa0 = dxi1 * t_d6120e86c3;
     let t_1f97f937f2 = a1 * t_8693a5ec29;
-    let t_9e83517735 = pre.rocket_mass * t_1f97f937f2;
-    let t_c256801ad6 = t_6c640c5f52 + t_9e83517735;
-    let t_e12144cf8c = pre.h_9b7470c96f * t_8c49eb8eae * t_d1bd3796a9;
-    let t_bf6645eb92 = t_e12144cf8c - t_c256801ad6;
-    let t_57f3afc39d = pre.h_f1d666fb91 * (-t_34242a668f);
-    let t_73c2e48fbf = t_51eeecfc13 + t_ede95b39e9;
-    let t_9018469f4f = t_73c2e48fbf * t_8693a5ec29;
-    let t_4c53b5c6ac = t_57f3afc39d + t_9018469f4f;
-    let t_787fddcce5 = pre.h_5d6bfaab1a * t_cf50e1d804;
-    let t_9c02b2cfe9 = pre.h_b9557118ea * t_8693a5ec29;
-    let t_c82764ab2e = pre.h_b44de0ff42 * t_609dea5a76;
-    let t_2d207b9ee0 = t_9c02b2cfe9 + t_c82764ab2e;
-    let t_7d7f67d0a8 = pre.h_dec961d676 * t_cbe3413329;
-    let t_caa8e1687a = pre.h_8bf99ec0e1 * t_cf5445d804;
-    let t_199ea647c0 = t_7d7f67d0a8 + t_caa8e1687a - t_2d207b9ee0;
-    let t_9531893ad3 = t_199ea647c0 * xi3;
-    let t_9fc0382c1a = t_4c53b5c6ac + t_787fddcce5 + t_9531893ad3;
-    let t_515981dc13 = t_9fc0382c1a * xi3;
-    let t_91f5d0905d = pre.h_5f4b15963f * t_609dea5a76;
-    let t_e5f2d67deb = pre.h_2b0ac972bd * t_8693a5ec29;
-    let t_535a180927 = t_91f5d0905d + t_e5f2d67deb;
-    let t_19f4f3f4fa = T::c(4.0) * t_535a180927;
-    let t_39d1032f8d = a2 * pre.h_0aa758b949;
-    let t_94c6ac62b9 = pre.h_d91486d82c * t_cf5445d804;
-    let t_f9dac5b85d = t_39d1032f8d + t_94c6ac62b9;
-    let t_502ab7c4f6 = T::c(8.0) * t_f9dac5b85d;
-    let t_528e15a69d = pre.h_1dfac1b02c * t_4169bae1ff;
-    let t_43653f3627 = t_19f4f3f4fa + t_502ab7c4f6 + t_528e15a69d;
-    let t_12e230f6da = t_43653f3627 * xi3;
-    let t_33cd336189 = a3 * T::c(-2.0);
-    let t_3e40e115aa = pre.h_dec961d676 * t_33cd336189;
-    let t_45ca8b67eb = pre.h_b53b46de50 * t_d1bd3796a9;
-    let t_26b4dd43ba = T::c(16.0) * t_cf50e1d804;
-    let t_5ec164a167 = pre.h_0aa758b949 * t_26b4dd43ba;
-    let t_a13b8b8b9d = a1 * pre.h_b541c2de50;
-    let t_af5b29b873 = t_189e92100d + t_a13b8b8b9d;
-    let t_be3c96dfe6 = T::c(-2.0) * t_af5b29b873;
-    let t_5445c60c4f = pre.h_adaf8bb645 + t_be3c96dfe6;
-    let t_b549253b28 = t_5445c60c4f * t_8693a5ec29;
-    let t_e2ca5addd1 = t_12e230f6da + t_3e40e115aa + t_45ca8b67eb + t_5ec164a167
-        + t_b549253b28;
-    let t_08d2328440 = t_e2ca5addd1 * xi3;
-    let t_b1a6c435e5 = pre.h_a442f4294d * t_8be14e110e;
-    let t_61131df65e = pre.h_9970badd0e * t_b7a84af54f;
-    let t_630fbeab22 = pre.h_d91486d82c * t_32de912aae;
-    let t_177b6f2100 = T::c(-4.0) * t_630fbeab22;
-    let t_97aa793dd0 = a3 * pre.h_a3b6dc575b;
-    let t_835e1cd4c0 = t_177b6f2100 + t_97aa793dd0;
-    let t_7122b9a44a = t_835e1cd4c0 * t_8c49eb8eae;
-    let t_0623390e29 = pre.h_d91486d82c * t_26b4dd43ba;
-    let t_91bbe7a7e1 = pre.h_ab82e5a805 * t_8693a5ec29;
-    let t_f575ee7a19 = pre.h_2fc5c63695 * t_609dea5a76;
-    let t_253ab9b52b = t_91bbe7a7e1 + t_f575ee7a19;
-    let t_7dc230f48c = T::c(4.0) * t_253ab9b52b;
-    let t_8beed5af03 = a2 * pre.h_b936ebffd7;
-    let t_23bfb7b3df = pre.h_0aa758b949 * t_4169bae1ff;
-    let t_d889558563 = T::c(-6.0) * t_23bfb7b3df;
-    let t_fe51a48bd5 = t_7dc230f48c + t_8beed5af03 + t_d889558563;
-    let t_706ddcd664 = t_fe51a48bd5 * xi3;
-    let t_7786e2eac5 = a3 * pre.h_9e2c8b59d3;
-    let t_95bdb81c91 = a1 * pre.h_9970badd0e;
-    let t_ac6f37a725 = t_0623390e29 + t_706ddcd664 + t_7786e2eac5 + t_95bdb81c91;
-    let t_bc6c1bf8a8 = t_ac6f37a725 * xi3;
-    let t_7d9ddfe5d1 = t_61131df65e + t_7122b9a44a + t_bc6c1bf8a8;
-    let t_e2cd4f9a02 = t_7d9ddfe5d1 * xi2;
-    let t_eb0fd1988d = t_08d2328440 + t_b1a6c435e5 + t_e2cd4f9a02;
-    let t_86de5d9781 = t_eb0fd1988d * xi2;
-    let t_8d437a8fea = t_515981dc13 + t_86de5d9781;
-    let t_11359df2fa = a2 * pre.h_0820b47325;
-    let t_daf4659607 = pre.h_b2558184c8 * t_8693a5ec29;
-    let t_eda5f0b87f = pre.h_5a044d0e8f * t_609dea5a76;
-    let t_de7d260c75 = t_daf4659607 + t_eda5f0b87f;
-    let t_42543742dd = T::c(-4.0) * t_de7d260c75;
-    let t_3a1eb90bf9 = pre.h_c61d262ca8 * t_4169bae1ff;
-    let t_842c1a22a9 = T::c(6.0) * t_3a1eb90bf9;
-    let t_92a249a1c5 = t_11359df2fa + t_42543742dd + t_842c1a22a9;
-    let t_12544a05cb = t_92a249a1c5 * xi3;
-    let t_f569db2a23 = T::c(-16.0) * t_cf50e1d804;
-    let t_56e841f102 = pre.h_48ab3cb21b * t_f569db2a23;
-    let t_6ec61ea4b4 = pre.h_bc7302f8c7 * (-a1);
-    let t_e97f4edc03 = a3 * pre.h_8caaa46a18;
-    let t_03ac5e6ea6 = t_12544a05cb + t_56e841f102 + t_6ec61ea4b4 + t_e97f4edc03;
-    let t_3ebd7a89e1 = t_03ac5e6ea6 * xi3;
-    let t_4067a04d5e = pre.h_d7caccea98 * t_4162dee1ff;
-    let t_5ff4b0be9b = a3 * pre.h_e1de3958fd;
-    let t_cbb3d79577 = pre.h_6b643c553d * t_32de912aae;
-    let t_c2517127d7 = t_5ff4b0be9b + t_cbb3d79577;
-    let t_5e9e984a44 = t_8c49eb8eae * t_c2517127d7;
-    let t_971b3d99e3 = t_3ebd7a89e1 + t_4067a04d5e + t_5e9e984a44;
-    let t_3efff6efbf = t_971b3d99e3 * xi2;
-    let t_87de50df62 = pre.h_4d994c1514 * t_b7a84af54f;
-    let t_0dea15ca40 = pre.h_c61d262ca8 * t_f569db2a23;
-    let t_1b8840f8fe = a1 * pre.h_69d3465531;
-    let t_4d729b49af = t_1b8840f8fe + t_3350940e1f;
-    let t_cceedabbed = T::c(2.0) * t_4d729b49af;
-    let t_a22d1ce28c = pre.h_9075f24ea1 + t_cceedabbed;
-    let t_666caee28b = t_8693a5ec29 * t_a22d1ce28c;
-    let t_43fb241497 = pre.h_67ddb11373 * t_4169bae1ff;
-    let t_63b57b48a4 = pre.h_48ab3cb21b * t_cf5445d804;
-    let t_b1ab717151 = a2 * pre.h_c61d262ca8;
-    let t_22be9eaed1 = t_63b57b48a4 + t_b1ab717151;
-    let t_8dd25e47eb = T::c(-8.0) * t_22be9eaed1;
-    let t_98321bf0ca = pre.h_8dbcebe4ce * t_609dea5a76;
-    let t_f6b695e2cd = pre.h_03b4282459 * t_8693a5ec29;
-    let t_26b630c268 = t_98321bf0ca + t_f6b695e2cd;
-    let t_be71efe732 = T::c(-4.0) * t_26b630c268;
-    let t_33dc9de1a0 = t_43fb241497 + t_8dd25e47eb + t_be71efe732;
-    let t_6f9cda6876 = t_33dc9de1a0 * xi3;
-    let t_e9bb3cebbf = a3 * T::c(2.0);
-    let t_7730997190 = pre.h_4834add02d * t_e9bb3cebbf;
-    let t_8206fa9059 = pre.h_4a0a35a9bd * t_34242a668f;
-    let t_81bf43358c = t_0dea15ca40 + t_666caee28b + t_6f9cda6876 + t_7730997190
-        + t_8206fa9059;
-    let t_a81854bab1 = t_81bf43358c * xi3;
-    let t_c35a51725d = t_3efff6efbf + t_87de50df62 + t_a81854bab1;
-    let t_3418736f8c = t_c35a51725d * xi2;
-    let t_3d28605328 = pre.h_fc95143077 * t_609dea5a76;
-    let t_41a96ea819 = pre.h_158974b670 * t_8693a5ec29;
-    let t_15ec35673b = t_3d28605328 + t_41a96ea819;
-    let t_c96c09097b = pre.h_4834add02d * t_3fced4ff61;
-    let t_d19aab5fb7 = pre.h_dc30511fcd * t_cf5445d804;
-    let t_c6c8a06b3b = t_15ec35673b + t_c96c09097b + t_d19aab5fb7;
-    let t_3848a5ba1d = t_c6c8a06b3b * xi3;
-    let t_a54760a956 = pre.h_2f1b3ad428 * t_cf50e1d804;
-    let t_8ef613ec86 = pre.h_2ed7dc2bd5 * t_34242a668f;
-    let t_ab0274534c = t_7e0e9348a3 + t_a3c9d3f31a;
-    let t_d629f60713 = pre.h_91e9a3954e - t_ab0274534c;
-    let t_9740c85146 = t_8693a5ec29 * t_d629f60713;
-    let t_c580639adc = t_8ef613ec86 + t_9740c85146;
-    let t_327cd42d7d = t_3848a5ba1d + t_a54760a956 + t_c580639adc;
-    let t_6d610c0ef8 = t_327cd42d7d * xi3;
-    let t_7f2e02aeaf = t_3418736f8c + t_6d610c0ef8;
-    let t_2483fc770c = pre.h_7b7838a8d7 * t_3db86a19e1;
-    let t_28e4cf918a = T::c(-1.25) * t_4e7d8381de;
-    let t_3a0a4ca07e = T::c(-1.3333333333333333) * t_8c49eb8eae * t_e8428e2409;
-    let t_d156bb3bbe = t_28e4cf918a + t_3a0a4ca07e + t_96676d07f8;
-    let t_cd2adee488 = t_d156bb3bbe * xi2;
-    let t_3cd14e5592 = t_08da7120e0 + t_cd2adee488 - t_245e0dbcaa;
-    let t_50913d8e41 = t_3cd14e5592 * xi2;
-    let t_317e0ad98b = T::c(0.6666666666666666) * t_144ef0724e;
-    let t_8ea6109202 = pre.h_9964a54c68 * t_317e0ad98b;
-    let t_c8e2ffcfcd = t_2483fc770c + t_50913d8e41 + t_8ea6109202;
-    let t_b510dff432 = a3 * pre.h_4cc929831e;
-    let t_cb7559d601 = pre.h_9ea5a7e7c1 * t_8693a5ec29;
-    let t_f0e7e12fd6 = t_b510dff432 + t_cb7559d601;
-    let t_2954937354 = T::c(0.5) * t_f0e7e12fd6;
-    let t_d0f840daa1 = pre.h_41f6659a10 * t_317e0ad98b;
-    let t_122ef3bcdd = t_2954937354 + t_d0f840daa1;
-    let t_6ee5853410 = pre.h_50ff316469 * t_23a79e48de;
-    let t_76d7e62ed4 = dxi3 * pre.h_b4b09f4155;
-    let t_df770a68a2 = t_6ee5853410 + t_76d7e62ed4;
-    let t_62d46665b9 = dxi2 * t_df770a68a2;
-    let t_49c65ad37d = pre.h_ec51114d9e * t_e9bb3cebbf;
-    let t_05912f954c = pre.h_158423fc7e * (-a3);
-    let t_9848af58ae = pre.h_158423fc7e * t_32de912aae;
-    let t_37989b6b4e = t_05912f954c + t_9848af58ae;
-    let t_9c4cbdaad6 = t_37989b6b4e * xi2;
-    let t_65de257b93 = T::c(-1.3333333333333333) * t_d6add07561;
-    let t_569fc5cbdf = a2 * pre.h_158423fc7e;
-    let t_8f92f7a617 = t_569fc5cbdf + t_ee9727c663;
-    let t_9c75a17d72 = T::c(-2.0) * t_8f92f7a617;
-    let t_4f386ccdb6 = t_65de257b93 + t_9c75a17d72;
-    let t_df278432c4 = t_4f386ccdb6 * xi3;
-    let t_fa86104639 = pre.h_6edc083c69 * t_cf50e1d804;
-    let t_0381aa4354 = t_49c65ad37d + t_9c4cbdaad6 + t_ab5ebd305f + t_df278432c4
-        + t_fa86104639;
-    let t_9b9482c50d = t_0381aa4354 * xi2;
-    let t_1a414cf7fa = pre.h_a576742fb4 - t_39b00e08d5;
-    let t_9dc6cf5c5e = t_1a414cf7fa * t_8693a5ec29;
-    let t_0468d1849e = pre.h_158423fc7e * t_b75f5157f8;
-    let t_d360ff4990 = a2 * pre.h_cd28d3d479;
-    let t_1e298feafe = t_0468d1849e + t_9cc246bc56 + t_d360ff4990;
-    let t_bca97e4be2 = t_1e298feafe * xi3;
-    let t_16984be138 = a3 * pre.h_fd0377f9a5;
-    let t_6beba7addd = t_16984be138 + t_8712369986;
-    let t_ce35ee425d = pre.h_3ad1436933 * t_34242a668f;
-    let t_b10eae886f = t_62d46665b9 + t_9b9482c50d + t_9dc6cf5c5e + t_bca97e4be2
-        + t_ce35ee425d - t_6beba7addd;
-    let t_39383102c6 = t_b10eae886f * xi2;
-    let t_55064a9948 = dxi3 * pre.h_fd0377f9a5;
-    let t_96465454b5 = dxi1 * pre.h_b425e71853;
-    let t_155396c1ed = t_55064a9948 + t_96465454b5;
-    let t_d6cc910f8d = t_155396c1ed * t_c2b93ce6ff;
-    let t_5a3121828e = a2 * pre.h_fd0377f9a5;
-    let t_261385d7e9 = t_5a3121828e + t_f04e914bc4;
-    let t_d3da0fcc92 = t_59f7165ec5 - t_261385d7e9;
-    let t_f249c3a054 = t_d3da0fcc92 * xi3;
-    let t_b502e690ea = t_2037883f9f + t_39383102c6 + t_d6cc910f8d + t_f249c3a054;
-    let t_a196a36721 = t_b502e690ea * xi2;
-    let t_3f778f23b8 = T::c(-4.0) * xi3;
-    let t_b1c843887e = pre.h_aff26445dd * t_3f778f23b8;
-    let t_3871bb73c6 = pre.h_c47cc45a1a * t_3f778f23b8;
-    let t_351fbe530d = pre.h_3a948d57e6 * t_99b81271ca;
-    let t_c8f5acd18d = pre.h_5550888ce0 * t_21028bb779 * t_8c49eb8eae;
-    let t_99bc6a1999 = t_351fbe530d + t_c8f5acd18d;
-    let t_4597116e4c = t_99bc6a1999 * xi2;
-    let t_fb22d80238 = pre.h_06176c3fc3 * t_f3630bd120;
-    let t_64adbccd2f = t_4597116e4c + t_fb22d80238;
-    let t_140e4310ab = t_64adbccd2f * xi2;
-    let t_8ea44ea492 = (-a1) * t_4e7d8381de * xi2;
-    let t_b89686cc3b = pre.h_eaf8259476 * t_1f97f937f2;
-    let t_8fe337a22a = t_8ea44ea492 + t_b89686cc3b;
-    let t_16059b3c28 = t_8fe337a22a * xi2;
-    let t_44fed57277 = pre.h_eaf8259476 * (-t_34242a668f);
-    let t_9a5d47dd63 = pre.h_9b7470c96f * t_34242a668f * xi2;
-    let t_19c9807663 = t_44fed57277 + t_9a5d47dd63;
-    let t_96b8b138af = t_19c9807663 * xi2;
-    let t_23d36e94d6 = a3 * pre.h_a8df64d2b7;
-    let t_7209148208 = dxi3 * pre.h_b46f5b940d;
-    let t_df989e1744 = pre.h_9970badd0e * t_23a79e48de;
-    let t_5d9bac8855 = t_7209148208 + t_df989e1744;
-    let t_259c11b3f6 = dxi2 * t_5d9bac8855;
-    let t_bd8ef17cd2 = a2 * pre.h_9e2c8b59d3;
-    let t_d65c0f37a3 = t_535a180927 + t_94c6ac62b9;
-    let t_cde8594e8e = T::c(4.0) * t_d65c0f37a3;
-    let t_7b4fc8fa0c = t_528e15a69d + t_bd8ef17cd2 + t_cde8594e8e;
-    let t_550188d438 = t_7b4fc8fa0c * xi3;
-    let t_643260c1e4 = pre.h_b53b46de50 * t_34242a668f;
-    let t_7d9ceb8280 = pre.h_a442f4294d * (-a1);
-    let t_13534d8389 = a2 * pre.h_a3b6dc575b;
-    let t_54bc472dc3 = T::c(-4.0) * t_23bfb7b3df;
-    let t_c8d7a0d6f0 = T::c(2.6666666666666665) * t_253ab9b52b;
-    let t_57af549082 = t_13534d8389 + t_54bc472dc3 + t_c8d7a0d6f0;
-    let t_16d260abf0 = t_57af549082 * xi3;
-    let t_86ae88e3d1 = pre.h_d91486d82c * t_e9bb3cebbf;
-    let t_d65990f3ba = T::c(-2.0) * t_630fbeab22;
-    let t_eaf1d51fa9 = t_86ae88e3d1 + t_d65990f3ba;
-    let t_836d82db07 = t_eaf1d51fa9 * xi2;
-    let t_b22a8bff3b = a3 * pre.h_8bf99ec0e1;
-    let t_dd6b95021b = pre.h_b936ebffd7 * t_cf50e1d804;
-    let t_29c9b701b4 = t_16d260abf0 + t_836d82db07 + t_95bdb81c91 + t_b22a8bff3b
-        + t_dd6b95021b;
-    let t_d9998a7578 = t_29c9b701b4 * xi2;
-    let t_767a40e48d = pre.h_a56a03f8d4 - t_af5b29b873;
-    let t_f758eef69e = t_767a40e48d * t_8693a5ec29;
-    let t_954ca6718f = t_259c11b3f6 + t_3e40e115aa + t_550188d438 + t_643260c1e4
-        + t_7d9ceb8280 + t_d9998a7578 + t_f758eef69e;
-    let t_1b31c549c0 = t_954ca6718f * xi2;
-    let t_5cf07daa9a = a2 * pre.h_dec961d676;
-    let t_d08f7f0530 = t_2d207b9ee0 + t_5cf07daa9a;
-    let t_446fdeac39 = T::c(-2.0) * t_d08f7f0530;
-    let t_df99e528d3 = t_446fdeac39 + t_caa8e1687a;
-    let t_6ebbe0a335 = t_df99e528d3 * xi3;
-    let t_775a5a330a = pre.h_a442f4294d * t_c2c35ce6ff;
-    let t_ebf59c9872 = dxi3 * pre.h_5d6bfaab1a;
-    let t_efd01a2c7d = t_775a5a330a + t_ebf59c9872;
-    let t_f444ac1007 = dxi2 * t_efd01a2c7d;
-    let t_8cc10dc772 = t_1b31c549c0 + t_4c53b5c6ac + t_6ebbe0a335 + t_f444ac1007;
-    let t_3a823cf469 = t_8cc10dc772 * xi2;
-    let t_44fd649a09 = pre.h_d3fbbecb0f * t_334396b583;
-    let t_7c500f54b6 = pre.h_8081821115 + t_44fd649a09;
-    let t_8f149c6658 = t_7c500f54b6 * xi3;
-    let t_ba33dcd4c1 = pre.h_2947a368ca * t_3db86a19e1;
-    let t_6c547161c1 = t_23d36e94d6 + t_3a823cf469 + t_8f149c6658 + t_ba33dcd4c1;
-    let t_181e7308ac = pre.h_9a64f9081a * t_8693a5ec29;
-    let t_4e6cefc025 = pre.h_4d994c1514 * t_23a79e48de;
-    let t_b5a9020a2d = dxi3 * pre.h_2f1b3ad428;
-    let t_88f0f32de4 = t_4e6cefc025 + t_b5a9020a2d;
-    let t_1dac7100c1 = dxi2 * t_88f0f32de4;
-    let t_48ad98f71e = a2 * pre.h_4834add02d;
-    let t_134b821301 = t_15ec35673b + t_48ad98f71e;
-    let t_cfe82795e5 = T::c(2.0) * t_134b821301;
-    let t_b31238d566 = t_cfe82795e5 + t_d19aab5fb7;
-    let t_3871d15a30 = t_b31238d566 * xi3;
-    let t_12c29fed17 = pre.h_69cc6a5531 * (-t_34242a668f);
-    let t_630c095783 = a2 * pre.h_8caaa46a18;
-    let t_664b3e4fc9 = t_26b630c268 + t_63b57b48a4;
-    let t_c9e8060651 = T::c(-4.0) * t_664b3e4fc9;
-    let t_457a52f8f3 = t_43fb241497 + t_630c095783 + t_c9e8060651;
-    let t_281dab1b5f = t_457a52f8f3 * xi3;
-    let t_de04f65a4f = pre.h_bc7302f8c7 * t_c2c35ce6ff;
-    let t_e53e40cf22 = dxi3 * pre.h_1813a8afb6;
-    let t_6726554238 = t_de04f65a4f + t_e53e40cf22;
-    let t_787162da12 = dxi2 * t_6726554238;
-    let t_996e799eb4 = a1 * pre.h_4d994c1514;
-    let t_a4dbd11a4a = pre.h_91d8be6e2a + t_4d729b49af;
-    let t_e67399b3c0 = t_8693a5ec29 * t_a4dbd11a4a;
-    let t_4f40fba078 = T::c(4.0) * t_3a1eb90bf9;
-    let t_6188869d29 = T::c(-2.6666666666666665) * t_de7d260c75;
-    let t_c9ec3ce129 = a2 * pre.h_e1de3958fd;
-    let t_2ab18502ee = t_4f40fba078 + t_6188869d29 + t_c9ec3ce129;
-    let t_478f53f46c = t_2ab18502ee * xi3;
-    let t_b34fd98de0 = pre.h_48ab3cb21b * t_33cd336189;
-    let t_c4d1cf456d = pre.h_48ab3cb21b * t_479d187bcf;
-    let t_7203faeb10 = t_b34fd98de0 + t_c4d1cf456d;
-    let t_80a6a4586e = t_7203faeb10 * xi2;
-    let t_8d333137cf = pre.h_0820b47325 * t_cf50e1d804;
-    let t_d5479c83ef = a3 * pre.h_dc30511fcd;
-    let t_eaf43bd686 = t_478f53f46c + t_6ec61ea4b4 + t_80a6a4586e + t_8d333137cf
-        + t_d5479c83ef;
-    let t_f10d228ea8 = t_eaf43bd686 * xi2;
-    let t_732d012f3c = t_12c29fed17 + t_281dab1b5f + t_7730997190 + t_787162da12
-        + t_996e799eb4 + t_e67399b3c0 + t_f10d228ea8;
-    let t_88c60aa568 = t_732d012f3c * xi2;
-    let t_7f4418de46 = t_1dac7100c1 + t_3871d15a30 + t_88c60aa568 + t_c580639adc;
-    let t_3e1152153b = t_7f4418de46 * xi2;
-    let t_ebce5ec866 = pre.h_436039996d * t_77e8ca1b99;
-    let t_f20819ab5e = pre.h_95b016478c + t_ebce5ec866;
-    let t_617ac301de = t_f20819ab5e * xi3;
-    let t_887425234a = a3 * pre.h_c2a8345f54;
-    let t_d6d8ac40a7 = t_181e7308ac + t_3e1152153b + t_617ac301de + t_887425234a;
+    let t_608a50318a = pre.k_1651644750 * t_1f97f937f2;
+    let t_543468b0b7 = pre.k_0450042da6 * xi2;
+    let t_5477dc7f1b = pre.k_9705f33886 + t_543468b0b7;
+    let t_df2940ae19 = t_5477dc7f1b * xi2;
+    let t_4b44da1219 = pre.k_ea991776f0 + t_df2940ae19;
+    let t_3b094fd590 = t_4b44da1219 * t_cf50e1d804;
+    let t_c2e69a91c3 = pre.k_7a3ca3dfc4 * xi2;
+    let t_dcd56f2262 = pre.k_d1701626a0 + t_c2e69a91c3;
+    let t_147edadd1e = t_cf5445d804 * t_dcd56f2262;
+    let t_73b4d00fb5 = pre.k_eadc92f916 * t_6ba42f9bc5;
+    let t_a6f9a631a7 = a2 * pre.k_97f721080f;
+    let t_ec5c28a93c = t_73b4d00fb5 + t_a6f9a631a7;
+    let t_7fb177c677 = t_ec5c28a93c * xi2;
+    let t_e16bd69dbd = pre.k_a13bc410f7 * xi2;
+    let t_7dbd33a11b = pre.k_f92ba4686b + t_e16bd69dbd;
+    let t_7837fbbbf1 = t_7dbd33a11b * xi2;
+    let t_0add59b990 = pre.k_d6babc0865 + t_7837fbbbf1;
+    let t_94e2b0b17b = t_0add59b990 * t_609dea5a76;
+    let t_e73648d4d7 = pre.k_11d07018d4 * xi2;
+    let t_946050ef7b = pre.k_35ded7ebb7 + t_e73648d4d7;
+    let t_40c54a8de8 = t_946050ef7b * xi2;
+    let t_f96fc1221c = pre.k_cc6b2f2a40 + t_40c54a8de8;
+    let t_9c1cfbe0bb = t_32db2d2aae * t_f96fc1221c;
+    let t_ac2d4905c5 = a2 * pre.k_d1ce58505a;
+    let t_fd069dafff = pre.k_a9e037dd4a * xi2;
+    let t_60960b0b55 = pre.k_2867511c3d + t_fd069dafff;
+    let t_9c530d30e2 = t_60960b0b55 * xi2;
+    let t_f201bdee48 = pre.k_9d99ec096f + t_9c530d30e2;
+    let t_d9110c23d9 = t_8693a5ec29 * t_f201bdee48;
+    let t_e462526122 = t_147edadd1e + t_7fb177c677 + t_94e2b0b17b + t_9c1cfbe0bb
+        + t_ac2d4905c5 + t_d9110c23d9;
+    let t_a7a3692d23 = t_e462526122 * xi3;
+    let t_1c65172bf7 = a0 * pre.k_056f770040;
+    let t_aece4b24fd = pre.k_51a0b0ee18 * xi2;
+    let t_050c3cd913 = pre.k_95ecbd7d47 + t_aece4b24fd;
+    let t_ae89063452 = a1 * t_050c3cd913;
+    let t_2f9a897d6c = a0 * pre.k_7e348fb72f;
+    let t_dd2c42c1ea = pre.k_592b96a2cb + t_2f9a897d6c;
+    let t_b3d5f45050 = t_dd2c42c1ea * xi2;
+    let t_061d700fa3 = pre.k_8c8bef5d5c + t_1c65172bf7 + t_ae89063452 + t_b3d5f45050;
+    let t_ab40e3c7b0 = t_061d700fa3 * t_8693a5ec29;
+    let t_34242a668f = a1 * t_609dea5a76;
+    let t_dcb16633f5 = pre.k_c9269cab93 * xi2;
+    let t_9b48fdc602 = pre.k_d09bc99521 + t_dcb16633f5;
+    let t_c6ef47c69a = t_34242a668f * t_9b48fdc602;
+    let t_8ef0c0280e = a3 * pre.k_c0c6294a3b;
+    let t_686da9ee4a = a3 * pre.k_99990b5a87;
+    let t_e425da8d69 = pre.k_d27ffe897c * t_00217bff11;
+    let t_7fd1b8f812 = t_686da9ee4a + t_e425da8d69;
+    let t_e3ae8f0028 = t_7fd1b8f812 * xi2;
+    let t_7b3097e50c = t_8ef0c0280e + t_e3ae8f0028;
+    let t_c8859b0743 = t_7b3097e50c * xi2;
+    let t_d6fef9e8e4 = pre.k_99990d5a87 * t_73041aa4f4;
+    let t_e495b6a4b7 = t_3b094fd590 + t_a7a3692d23 + t_ab40e3c7b0 + t_c6ef47c69a
+        + t_c8859b0743 + t_d6fef9e8e4;
+    let t_85b574bd92 = t_e495b6a4b7 * xi3;
+    let t_21289b75c4 = t_1bad402685 + t_3e2536ba79 + t_5ed7326aa0 + t_608a50318a
+        + t_85b574bd92 - a2;
+    let t_404671e03f = pre.k_d163bf99ba * t_eaec3b5d05;
+    let t_d393d2d3ee = pre.k_e545703fc9 * t_9d412dc3b2;
+    let t_611ee30294 = t_404671e03f + t_d393d2d3ee;
+    let t_46f808ad7d = t_155a9713e6 * t_611ee30294;
+    let t_760356b92c = pre.k_3508c55eb6 * xi2;
+    let t_66bc354ef3 = pre.k_22c4307e09 + t_760356b92c;
+    let t_f7cd14f2db = t_66bc354ef3 * xi2;
+    let t_490a87d3a3 = pre.k_775cf60a3b + t_f7cd14f2db;
+    let t_af43672cdb = t_490a87d3a3 * t_8693a5ec29 * t_f3340962e1;
+    let t_661549a8fb = t_46f808ad7d + t_af43672cdb;
+    let t_166b3753f1 = pre.k_aa3f85393a * t_34242a668f;
+    let t_f6971d3ff0 = pre.k_13d094f512 * xi2;
+    let t_1427350984 = pre.k_106be28676 + t_f6971d3ff0;
+    let t_4da66422aa = a1 * t_1427350984 * t_99b81271ca;
+    let t_544fc54d2e = t_166b3753f1 + t_4da66422aa;
+    let t_1a9cf4fef4 = pre.k_441ab92f9c * t_1f97f937f2;
+    let t_c84eac9893 = pre.k_fcb9820b76 * xi2;
+    let t_fb437e9143 = pre.k_502817b80a + t_c84eac9893;
+    let t_33b2bb449b = t_34242a668f * t_fb437e9143 * xi3;
+    let t_25baca3b88 = t_1a9cf4fef4 + t_33b2bb449b;
+    let t_d03ecffbec = pre.k_1f683f7bae * xi2;
+    let t_3c8630d5c8 = pre.k_fc4626924c + t_d03ecffbec;
+    let t_78a8f9fe1d = t_3c8630d5c8 * xi2;
+    let t_cf3e36428d = pre.k_0363a7f8f7 + t_78a8f9fe1d;
+    let t_00eb2ff7cc = t_cf3e36428d * t_cf50e1d804;
+    let t_8f8c5d26e0 = pre.k_55219798e3 * xi2;
+    let t_51756f6d67 = pre.k_6019365588 + t_8f8c5d26e0;
+    let t_1cb09117a9 = t_34242a668f * t_51756f6d67;
+    let t_98f24d9194 = pre.k_7089951e77 * t_00217bff11;
+    let t_ebb41a9ff2 = a3 * pre.k_01f91ae8df;
+    let t_71d40737f9 = t_98f24d9194 + t_ebb41a9ff2;
+    let t_0668a39940 = t_71d40737f9 * xi2;
+    let t_f6dfd6acd1 = a3 * pre.k_eac0a45ebe;
+    let t_aa379a0cc9 = t_0668a39940 + t_f6dfd6acd1;
+    let t_9d6fa216a2 = t_aa379a0cc9 * xi2;
+    let t_ac8f8d3363 = pre.k_01f91ce8df * t_73041aa4f4;
+    let t_031f85de0e = pre.k_fb382914e8 * t_6ba42f9bc5;
+    let t_96e0043629 = a2 * pre.k_becea5c984;
+    let t_85cb1adbaf = t_031f85de0e + t_96e0043629;
+    let t_176a215a11 = t_85cb1adbaf * xi2;
+    let t_97406079d9 = pre.k_2ccb95f0ec * xi2;
+    let t_a1b2670d8c = pre.k_0be2a7dd61 + t_97406079d9;
+    let t_d5ed22f3fa = t_a1b2670d8c * xi2;
+    let t_30dc54a501 = pre.k_91f3603fb2 + t_d5ed22f3fa;
+    let t_19e502a17e = t_30dc54a501 * t_32db2d2aae;
+    let t_b3e7a7c9e2 = pre.k_bd94be1673 * xi2;
+    let t_a60915a8f4 = pre.k_ba819e143d + t_b3e7a7c9e2;
+    let t_7e60de2f2e = t_a60915a8f4 * xi2;
+    let t_d99b585547 = pre.k_1e5e1a5ef5 + t_7e60de2f2e;
+    let t_2b7df39fd9 = t_609dea5a76 * t_d99b585547;
+    let t_b8472b49a3 = pre.k_8bc05e6513 * xi2;
+    let t_66461f0389 = pre.k_070eaa88dd + t_b8472b49a3;
+    let t_1e9a1d1431 = t_66461f0389 * xi2;
+    let t_05bed176a9 = pre.k_f540d43c6b + t_1e9a1d1431;
+    let t_82db49e69c = t_05bed176a9 * t_8693a5ec29;
+    let t_10afa9f21d = pre.k_ad1f9497a3 * xi2;
+    let t_6f876d3c41 = pre.k_63a5b7b5bc + t_10afa9f21d;
+    let t_95c77d254f = t_6f876d3c41 * t_cf5445d804;
+    let t_dd61038c49 = a2 * pre.k_6399d60cdc;
+    let t_d8f5eba171 = t_176a215a11 + t_19e502a17e + t_2b7df39fd9 + t_82db49e69c
+        + t_95c77d254f + t_dd61038c49;
+    let t_d4f4c8c271 = t_d8f5eba171 * xi3;
+    let t_2d36f4939c = pre.k_9b9edb7f95 * xi2;
+    let t_e7b694db1f = pre.k_7b445ea62e + t_2d36f4939c;
+    let t_29a6e2bad0 = a1 * t_e7b694db1f;
+    let t_42e2a0c875 = a0 * pre.k_d26fec50c7;
+    let t_3dc63e99b1 = a0 * pre.k_a8b04078f2;
+    let t_76bf2f0c47 = pre.k_72e2f26bbf + t_3dc63e99b1;
+    let t_5c3298593c = t_76bf2f0c47 * xi2;
+    let t_0486a077e7 = pre.k_a53fe315ee + t_29a6e2bad0 + t_42e2a0c875 + t_5c3298593c;
+    let t_f9574c637a = t_0486a077e7 * t_8693a5ec29;
+    let t_8872915231 = t_00eb2ff7cc + t_1cb09117a9 + t_9d6fa216a2 + t_ac8f8d3363
+        + t_d4f4c8c271 + t_f9574c637a;
+    let t_6fda4fa0ef = t_8872915231 * xi3;
+    let t_0a507d0ff3 = pre.k_e5f2d1dc06 * xi2;
+    let t_f4ad1bcb5a = pre.k_c70cef6a04 + t_0a507d0ff3;
+    let t_c879d0ca76 = t_05fd59584c * t_f4ad1bcb5a;
+    let t_ea3a70c6f0 = t_6fda4fa0ef + t_c879d0ca76;
+    let t_6a57673743 = pre.k_1985294a30 * xi2;
+    let t_842c94cf37 = pre.k_0c279b14b9 + t_6a57673743;
+    let t_00094ed3e4 = t_05fd59584c * t_842c94cf37;
+    let t_81b8915cac = pre.k_bf792869d7 * xi2;
+    let t_787ea8240c = pre.k_36d2e3a9dd + t_81b8915cac;
+    let t_8c6297a7c4 = t_787ea8240c * xi2;
+    let t_1c3d78ac01 = pre.k_87fd04ee24 + t_8c6297a7c4;
+    let t_112ecc44ee = t_1c3d78ac01 * t_32db2d2aae;
+    let t_30893bdf7c = pre.k_c8c75b929b * t_6ba42f9bc5;
+    let t_d2f6e7f652 = a2 * pre.k_8d00711013;
+    let t_fb7bac4dcd = t_30893bdf7c + t_d2f6e7f652;
+    let t_16e09bfd49 = t_fb7bac4dcd * xi2;
+    let t_0459e1407c = pre.k_dc4f74b821 * xi2;
+    let t_851e5e214d = pre.k_553f36f0a8 + t_0459e1407c;
+    let t_4be4322ac6 = t_851e5e214d * xi2;
+    let t_3c2937fd8b = pre.k_3c074edad2 + t_4be4322ac6;
+    let t_60b77fecbf = t_3c2937fd8b * t_8693a5ec29;
+    let t_aa746b922e = a2 * pre.k_d441080b5d;
+    let t_0dee303b68 = pre.k_5d665b78d9 * xi2;
+    let t_51cdd291b1 = pre.k_e76073d029 + t_0dee303b68;
+    let t_20a89254df = t_51cdd291b1 * xi2;
+    let t_2410aef961 = pre.k_041f793dc1 + t_20a89254df;
+    let t_ab922107d9 = t_2410aef961 * t_609dea5a76;
+    let t_82f215ac55 = pre.k_bf539be299 * xi2;
+    let t_f988989319 = pre.k_9a4d9048a0 + t_82f215ac55;
+    let t_aedb86c63d = t_cf5445d804 * t_f988989319;
+    let t_4a95a29e3d = t_112ecc44ee + t_16e09bfd49 + t_60b77fecbf + t_aa746b922e
+        + t_ab922107d9 + t_aedb86c63d;
+    let t_3baf2c207d = t_4a95a29e3d * xi3;
+    let t_4cedffb683 = pre.k_a1bccd78f7 * xi2;
+    let t_18cbf2021f = pre.k_1367937697 + t_4cedffb683;
+    let t_4db16628d7 = t_18cbf2021f * t_34242a668f;
+    let t_7e2ed65b5a = pre.k_5b124e3302 * t_73041aa4f4;
+    let t_0d753dff0f = a3 * pre.k_c6575eb9e6;
+    let t_49e3264589 = pre.k_1eae9893f5 * t_00217bff11;
+    let t_c6a893acfd = a3 * pre.k_5b124c3302;
+    let t_9ce02b62f7 = t_49e3264589 + t_c6a893acfd;
+    let t_3e77065d51 = t_9ce02b62f7 * xi2;
+    let t_af6cced44a = t_0d753dff0f + t_3e77065d51;
+    let t_d33de297e2 = t_af6cced44a * xi2;
+    let t_e4b7f48131 = pre.k_5da4981999 * xi2;
+    let t_79bfc430eb = pre.k_743041e43b + t_e4b7f48131;
+    let t_25cba7c88f = t_79bfc430eb * xi2;
+    let t_c88205828f = pre.k_f9b7feb03a + t_25cba7c88f;
+    let t_db3ccbf511 = t_c88205828f * t_cf50e1d804;
+    let t_89c656c1ea = a0 * pre.k_b922ae2bea;
+    let t_f56500413f = pre.k_3676f9875a + t_89c656c1ea;
+    let t_46a0a2b533 = t_f56500413f * xi2;
+    let t_593b09f220 = pre.k_751ad25078 * xi2;
+    let t_a83c14859a = pre.k_ec57a4f33a + t_593b09f220;
+    let t_4b7220d4bb = a1 * t_a83c14859a;
+    let t_8857fc08c8 = a0 * pre.k_091bc56dab;
+    let t_ae9a8cd9d4 = pre.k_92477fd39b + t_46a0a2b533 + t_4b7220d4bb + t_8857fc08c8;
+    let t_f33df42116 = t_8693a5ec29 * t_ae9a8cd9d4;
+    let t_9398945af1 = t_3baf2c207d + t_4db16628d7 + t_7e2ed65b5a + t_d33de297e2
+        + t_db3ccbf511 + t_f33df42116;
+    let t_95e0c503e0 = t_9398945af1 * xi3;
+    let t_b78fdf95b5 = t_00094ed3e4 + t_95e0c503e0;
+    let t_b830085fdb = pre.k_5b764de009 * xi2;
+    let t_baea796892 = pre.k_41e453e325 + t_b830085fdb;
+    let t_e0f5e6d6a8 = t_baea796892 * xi2;
+    let t_9dd6113d22 = pre.k_c977c8052f + t_e0f5e6d6a8;
+    let t_3e7b463eb2 = t_8693a5ec29 * t_9dd6113d22;
+    let t_8342679c82 = pre.k_12ebf8f833 * xi2;
+    let t_78438b6aac = pre.k_1e30d71eea + t_8342679c82;
+    let t_acac843931 = t_78438b6aac * xi2;
+    let t_20e88ebd2d = pre.k_859601eb4e + t_acac843931;
+    let t_cda8d2fd0d = t_20e88ebd2d * xi2;
+    let t_8d2f3e8b3c = pre.k_8fd497c83c + t_cda8d2fd0d;
+    let t_be5a35b708 = t_609dea5a76 * t_8d2f3e8b3c;
+    let t_7a2c2b9ac5 = pre.k_ccaff4664f * xi2;
+    let t_22cf0815d5 = pre.k_bc033655d8 + t_7a2c2b9ac5;
+    let t_800350908a = t_22cf0815d5 * xi2;
+    let t_e841d1f945 = pre.k_3c9a2409bd + t_800350908a;
+    let t_f671396ca5 = t_99b46e71ca * t_e841d1f945;
+    let t_072134edc8 = t_be5a35b708 + t_f671396ca5;
+    let t_d70c6e3b93 = t_072134edc8 * xi3;
+    let t_5da02d59b2 = t_3e7b463eb2 + t_d70c6e3b93;
+    let t_20439f2ab1 = pre.k_250818e4da * t_8693a5ec29;
+    let t_8d99061285 = pre.k_3b5ba7f90f * t_609dea5a76 * xi3;
+    let t_f3618bce8d = a3 * pre.k_086ac414e7;
+    let t_678e515232 = t_20439f2ab1 + t_8d99061285 + t_f3618bce8d;
+    let t_8eaec7b301 = pre.k_2fc01ee29a * xi2;
+    let t_0dbe81c652 = pre.k_d32e8a0faf + t_8eaec7b301;
+    let t_1cca386546 = t_0dbe81c652 * xi2;
+    let t_ab02421896 = pre.k_c5deeafe85 + t_1cca386546;
+    let t_1eb69be949 = t_48d562c025 * t_ab02421896;
+    let t_38a10e9c6f = a0 * pre.k_84d08a1f93;
+    let t_fb9fda2034 = pre.k_3116124500 + t_38a10e9c6f;
+    let t_7909144a71 = t_fb9fda2034 * xi2;
+    let t_7b0a3a29ab = a0 * pre.k_fe096b3b19;
+    let t_5babbd7cee = pre.k_9419da2cad + t_7909144a71 + t_7b0a3a29ab;
+    let t_bc6d1e4830 = t_5babbd7cee * xi2;
+    let t_af9cac25e8 = pre.k_a687c5da40 * xi2;
+    let t_0468008972 = pre.k_5021b5e07b + t_af9cac25e8;
+    let t_da39e817f1 = t_0468008972 * t_d308c8d9bd;
+    let t_fb37ae4061 = t_bc6d1e4830 + t_da39e817f1;
+    let t_33081e3451 = t_8693a5ec29 * t_fb37ae4061;
+    let t_d4cc1a6278 = pre.k_95634c961e * xi2;
+    let t_57089beac9 = pre.k_0e1dee6e19 + t_d4cc1a6278;
+    let t_a39f6228b5 = t_609dea5a76 * t_d308c8d9bd;
+    let t_8f47d2cc80 = t_57089beac9 * t_a39f6228b5;
+    let t_fe10d08f1d = pre.k_73da3144e3 * xi2;
+    let t_962cd1ad82 = pre.k_f2db674d27 + t_fe10d08f1d;
+    let t_a72e58f65c = t_73041aa4f4 * t_962cd1ad82;
+    let t_7a8a3cd440 = pre.k_6f94471e11 * xi2;
+    let t_6234bff708 = pre.k_9e5987047b + t_7a8a3cd440;
+    let t_a998c2d783 = t_6234bff708 * xi2;
+    let t_d884005cf1 = pre.k_ba2b367b01 + t_a998c2d783;
+    let t_1452c1f899 = t_99b46e71ca * t_d884005cf1;
+    let t_8997fe2eab = a2 * pre.k_e56fa9a832;
+    let t_00dfb171ee = a2 * pre.k_7109c86d54;
+    let t_ee4a2935ac = pre.k_90465740d6 * t_6ba42f9bc5;
+    let t_6d569a6ac7 = t_00dfb171ee + t_ee4a2935ac;
+    let t_c1a0cf4add = t_6d569a6ac7 * xi2;
+    let t_348c562d75 = t_8997fe2eab + t_c1a0cf4add;
+    let t_1a99c4b964 = t_348c562d75 * xi2;
+    let t_09697b9754 = pre.k_99437c20d6 * xi2;
+    let t_58119be350 = pre.k_9cd3dd4eb5 + t_09697b9754;
+    let t_842a549c60 = t_58119be350 * xi2;
+    let t_6a727e656d = pre.k_89a294415f + t_842a549c60;
+    let t_d39b2d4213 = t_4169bae1ff * t_8c4cff8eae;
+    let t_b88b775cb0 = t_6a727e656d * t_d39b2d4213;
+    let t_a3035b6b9f = pre.k_57af239cb8 * xi2;
+    let t_dcc86b6ab3 = pre.k_d0a54f25ea + t_a3035b6b9f;
+    let t_b13756ca61 = t_dcc86b6ab3 * xi2;
+    let t_ff570ffad7 = pre.k_ed0b0acfbb + t_b13756ca61;
+    let t_d9b9cb45b9 = t_145254724e * t_ff570ffad7;
+    let t_be3a198727 = pre.k_55f3dbeec0 * xi2;
+    let t_a7e5abb787 = pre.k_d3fd621ad5 + t_be3a198727;
+    let t_eb173dec96 = t_8f57f52af0 * t_a7e5abb787;
+    let t_b46213dd3c = t_1452c1f899 + t_1a99c4b964 + t_b88b775cb0 + t_d9b9cb45b9
+        + t_eb173dec96;
+    let t_bfe1a8cef9 = t_b46213dd3c * xi3;
+    let t_4b8051d8ad = pre.k_c92dd8950d * xi2;
+    let t_cde7565f84 = pre.k_bda112fc3b + t_4b8051d8ad;
+    let t_e3c9eba949 = t_3582fe6074 * t_cde7565f84;
+    let t_20b505dfaf = a3 * pre.k_73da3344e3;
+    let t_f16584af4a = pre.k_a97a1d3b53 * t_00217bff11;
+    let t_b6f2c32189 = t_20b505dfaf + t_f16584af4a;
+    let t_554f7a8588 = t_b6f2c32189 * xi2;
+    let t_fc6c40c039 = a3 * pre.k_f2db654d27;
+    let t_7470e598c4 = t_554f7a8588 + t_fc6c40c039;
+    let t_f858a4cdce = t_7470e598c4 * t_8c4cff8eae;
+    let t_d5a1dde125 = t_1eb69be949 + t_33081e3451 + t_8f47d2cc80 + t_a72e58f65c
+        + t_bfe1a8cef9 + t_e3c9eba949 + t_f858a4cdce;
+    let t_5e34912f34 = pre.k_1975ece2f7 * xi3;
+    let t_0aab278d22 = pre.k_70cfd4c719 * xi3;
+    let t_5f2cb4fac3 = pre.k_b904e7353e * xi2;
+    let t_ebb5cddd55 = pre.k_2f1c855437 + t_5f2cb4fac3;
+    let t_da2826417f = t_ebb5cddd55 * xi2;
+    let t_9bb8981255 = pre.k_c02b992ad2 + t_da2826417f;
+    let t_d0301dc3a5 = t_99b81271ca * t_9bb8981255 * xi2;
+    let t_85295c8710 = pre.k_fad723d1df * xi2;
+    let t_384dd04c7d = pre.k_93139ef60f + t_85295c8710;
+    let t_febc6d3a16 = t_384dd04c7d * t_8693a5ec29 * t_d308c8d9bd;
+    let t_f531372f3a = pre.k_e4c94ebb4b * xi2;
+    let t_1cd48f5597 = pre.k_b00bf1957f + t_f531372f3a;
+    let t_7d38024525 = t_1cd48f5597 * t_a39f6228b5;
+    let t_1d45362a9d = pre.k_b4b294720a * t_6ba42f9bc5;
+    let t_30b754167c = a2 * pre.k_8e32602971;
+    let t_a67052aaff = t_1d45362a9d + t_30b754167c;
+    let t_4660efe30e = t_a67052aaff * xi2;
+    let t_91344cf55a = a2 * pre.k_be0e3964c4;
+    let t_7c7cf184d4 = t_4660efe30e + t_91344cf55a;
+    let t_57f9253901 = t_7c7cf184d4 * xi2;
+    let t_d6b04848dc = pre.k_995954d18d * xi2;
+    let t_2f820f6611 = pre.k_9872636af3 + t_d6b04848dc;
+    let t_9d887cb34c = t_2f820f6611 * xi2;
+    let t_ef1527365a = pre.k_de6dc5f07f + t_9d887cb34c;
+    let t_5bb23bb347 = t_99b46e71ca * t_ef1527365a;
+    let t_4c32e17840 = pre.k_70775861f2 * xi2;
+    let t_08df98138e = pre.k_f498e2a229 + t_4c32e17840;
+    let t_85888474ec = t_08df98138e * xi2;
+    let t_d1c287b24f = pre.k_50803955b4 + t_85888474ec;
+    let t_7cd2f66991 = t_d1c287b24f * t_d39b2d4213;
+    let t_8e85d03487 = pre.k_52e48d78f5 * xi2;
+    let t_c706a9305a = pre.k_06801d8ecc + t_8e85d03487;
+    let t_aa611125fb = t_8f57f52af0 * t_c706a9305a;
+    let t_5d062f7db4 = pre.k_2d061f8568 * xi2;
+    let t_6b892c5e12 = pre.k_0ff84f286e + t_5d062f7db4;
+    let t_ad908147f7 = t_6b892c5e12 * xi2;
+    let t_e37766f2ca = pre.k_db7bd9c87a + t_ad908147f7;
+    let t_b98b2dd951 = t_e37766f2ca * xi2;
+    let t_21f22c6622 = pre.k_fe52e33fb0 + t_b98b2dd951;
+    let t_c016d26068 = t_21f22c6622 * t_609dea5a76;
+    let t_754cdd04b1 = pre.k_deb73568ea + t_57f9253901 + t_5bb23bb347 + t_7cd2f66991
+        + t_aa611125fb + t_c016d26068;
+    let t_06d1f94e6f = t_754cdd04b1 * xi3;
+    let t_6d782d10d0 = pre.k_a3973cb55f * xi2;
+    let t_d9551767f6 = pre.k_abbd6e3830 + t_6d782d10d0;
+    let t_171c384586 = t_3582fe6074 * t_d9551767f6;
+    let t_684846400b = pre.k_45919a3b4b * xi2;
+    let t_185ba24043 = pre.k_7e078bd045 + t_684846400b;
+    let t_a2d2980f9d = t_185ba24043 * xi2;
+    let t_93170bca05 = pre.k_f01a36cbc1 + t_a2d2980f9d;
+    let t_315fef2970 = t_48d562c025 * t_93170bca05;
+    let t_abb036c56c = pre.k_398d76a9a9 * xi2;
+    let t_c7ef145a6e = pre.k_996d7499b0 + t_abb036c56c;
+    let t_47c27a1c02 = t_a39f6228b5 * t_c7ef145a6e;
+    let t_3e21d66342 = pre.k_18cbe231ae * xi2;
+    let t_d54d00e8fa = pre.k_9aa4ac296b + t_3e21d66342;
+    let t_4d862dae7d = t_73041aa4f4 * t_d54d00e8fa;
+    let t_5dc788ad4e = a0 * pre.k_a75efa5cad;
+    let t_2da5c238d5 = a0 * pre.k_e7ac724962;
+    let t_130e1dc9f9 = pre.k_274b7ed17b + t_2da5c238d5;
+    let t_c991e345e0 = t_130e1dc9f9 * xi2;
+    let t_e295368383 = pre.k_c92a4ba45c + t_5dc788ad4e + t_c991e345e0;
+    let t_75ca10e190 = t_e295368383 * xi2;
+    let t_ca49648d6c = pre.k_1a5b18f26d * xi2;
+    let t_a573365616 = pre.k_0767f040c1 + t_ca49648d6c;
+    let t_8a2a7bb9a5 = t_a573365616 * t_d308c8d9bd;
+    let t_afcb0632ad = pre.k_d91bcf94ed + t_75ca10e190 + t_8a2a7bb9a5;
+    let t_7ef3de46d5 = t_8693a5ec29 * t_afcb0632ad;
+    let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
+    let t_43e4564dd2 = pre.k_3991865b5e * t_00217bff11;
+    let t_b470d416be = a3 * pre.k_18cbe031ae;
+    let t_9c720240e5 = t_43e4564dd2 + t_b470d416be;
+    let t_9ab024a853 = t_9c720240e5 * xi2;
+    let t_d3c88f52d2 = a3 * pre.k_9aa4ae296b;
+    let t_20d800e099 = t_9ab024a853 + t_d3c88f52d2;
+    let t_fbf7782bc3 = t_20d800e099 * t_8c4cff8eae;
+    let t_992641d42b = t_06d1f94e6f + t_171c384586 + t_315fef2970 + t_47c27a1c02
+        + t_4d862dae7d + t_7ef3de46d5 + t_f05c2ba4c4 + t_fbf7782bc3;
+    let t_a831a7c1e4 = pre.k_bfe8b02515 * xi2;
+    let t_5726fc38ab = pre.k_3e10662d59 + t_a831a7c1e4;
+    let t_1a4597fee2 = t_5726fc38ab * t_73041aa4f4;
+    let t_07b0183586 = pre.k_5739593b70 * xi2;
+    let t_3d74a93fe4 = pre.k_dd41010899 + t_07b0183586;
+    let t_73564bcff5 = t_3d74a93fe4 * t_a39f6228b5;
+    let t_45167b2aa8 = a3 * pre.k_bfe8b22515;
+    let t_9ef44ea41a = pre.k_4af53c60ac * t_00217bff11;
+    let t_564dc87790 = t_45167b2aa8 + t_9ef44ea41a;
+    let t_2075d3d7a4 = t_564dc87790 * xi2;
+    let t_708673fd44 = a3 * pre.k_3e10642d59;
+    let t_ae211270f8 = t_2075d3d7a4 + t_708673fd44;
+    let t_89dfe0c64f = t_8c4cff8eae * t_ae211270f8;
+    let t_9b4128aebb = a3 * pre.k_8dc344a247;
+    let t_18494b40d2 = a2 * pre.k_75e8a7d8e1;
+    let t_1ee9b6f833 = pre.k_a9d2614851 * t_6ba42f9bc5;
+    let t_19cca66a2f = t_18494b40d2 + t_1ee9b6f833;
+    let t_556967bb26 = t_19cca66a2f * xi2;
+    let t_9e7bdaee77 = a2 * pre.k_0f16193717;
+    let t_68217da9e0 = t_556967bb26 + t_9e7bdaee77;
+    let t_64b73565c9 = t_68217da9e0 * xi2;
+    let t_da4bde4399 = pre.k_8b974f141b * xi2;
+    let t_214e3ca055 = pre.k_d33e9218b1 + t_da4bde4399;
+    let t_433308003a = t_214e3ca055 * xi2;
+    let t_b935b1b6d8 = pre.k_b3cae74719 + t_433308003a;
+    let t_e365692a2c = t_b935b1b6d8 * xi2;
+    let t_87496a63c9 = pre.k_029796025e + t_e365692a2c;
+    let t_6d06c65bc1 = t_609dea5a76 * t_87496a63c9;
+    let t_b5c7b7582a = pre.k_94ab041843 * xi2;
+    let t_1998f3107d = pre.k_6d916cfe23 + t_b5c7b7582a;
+    let t_6e6c9ff892 = t_1998f3107d * t_8f57f52af0;
+    let t_ed926c0cf7 = pre.k_da5fdf36eb * xi2;
+    let t_892c343436 = pre.k_568dd921d2 + t_ed926c0cf7;
+    let t_c213366d9c = t_892c343436 * xi2;
+    let t_277208fa84 = pre.k_0f93822c32 + t_c213366d9c;
+    let t_b556f48f8b = t_277208fa84 * t_d39b2d4213;
+    let t_a64a932d63 = pre.k_ac916c491a * xi2;
+    let t_ae6c643c53 = pre.k_edb0b3ed38 + t_a64a932d63;
+    let t_1f522cd4c4 = t_ae6c643c53 * xi2;
+    let t_f7c787ea4f = pre.k_df89004ad8 + t_1f522cd4c4;
+    let t_d3d4324922 = t_99b46e71ca * t_f7c787ea4f;
+    let t_e1d9d71167 = pre.k_d80845bf63 + t_64b73565c9 + t_6d06c65bc1 + t_6e6c9ff892
+        + t_b556f48f8b + t_d3d4324922;
+    let t_a78ddf5300 = t_e1d9d71167 * xi3;
+    let t_9851d0467e = pre.k_7a9ed093e7 * xi2;
+    let t_8eb7ac99c9 = pre.k_c94799ad38 + t_9851d0467e;
+    let t_70cf928e6c = t_8eb7ac99c9 * xi2;
+    let t_3091341c28 = pre.k_3b234decf8 + t_70cf928e6c;
+    let t_d43ef3b04e = t_3091341c28 * t_48d562c025;
+    let t_30532ce894 = pre.k_5b6d525101 * xi2;
+    let t_a19fb105d8 = pre.k_0dbc9de5bf + t_30532ce894;
+    let t_d55b8c0b7d = t_3582fe6074 * t_a19fb105d8;
+    let t_69cca03b74 = a0 * pre.k_63904988c2;
+    let t_26aa42ad80 = a0 * pre.k_92d27aed7e;
+    let t_328db4c1fc = pre.k_c030113653 + t_26aa42ad80;
+    let t_d85a327a0b = t_328db4c1fc * xi2;
+    let t_697d7aa013 = pre.k_4c0cf20a8c + t_69cca03b74 + t_d85a327a0b;
+    let t_34304fa71a = t_697d7aa013 * xi2;
+    let t_921ad44a0e = pre.k_ee9d630894 * xi2;
+    let t_f71cb5bf14 = pre.k_bfdd0057eb + t_921ad44a0e;
+    let t_783a18ee76 = t_d308c8d9bd * t_f71cb5bf14;
+    let t_bb7088432d = pre.k_118313e598 + t_34304fa71a + t_783a18ee76;
+    let t_eac193a7b4 = t_8693a5ec29 * t_bb7088432d;
+    let t_ab95d8a81c = t_1a4597fee2 + t_73564bcff5 + t_89dfe0c64f + t_9b4128aebb
+        + t_a78ddf5300 + t_d43ef3b04e + t_d55b8c0b7d + t_eac193a7b4;
     [
-        (-t_0e0f6c279d),
-        (-t_4f9508ab2e),
-        t_75d9a19911,
-        (-t_c02f389ac6),
-        (-t_c02f389ac6),
+        t_44c08a53c3,
+        t_f41e431ebc,
+        t_89a9f3e002,
+        t_d376e2f350,
+        t_a5110c5a67,
         T::c(0.0),
-        t_3ab498b302,
-        t_5dcd9879d5,
-        T::c(0.0),
-        T::c(0.0),
+        t_3c11f191a1,
+        t_ea77c2ee05,
         T::c(0.0),
         T::c(0.0),
-        t_e7fae658b6,
-        T::c(0.0),
-        t_3493a7af79,
-        T::c(0.0),
-        t_5de32dc52b,
         T::c(0.0),
         T::c(0.0),
-        (-t_581f693a1f),
-        t_6c4b042d26,
+        t_eef5e9bbd7,
         T::c(0.0),
-        t_471e908fcf,
-        t_aa6c9a1f2a,
+        t_66eb86146f,
         T::c(0.0),
-        t_8ccf0f4889,
-        T::c(0.0),
-        (-t_64464d0a40),
-        (-t_3e63ef3d49),
-        (-t_7735712d1f),
-        t_ff46ed125a,
-        t_128efd716f,
-        t_c20c53b477,
-        t_6947a2d6ec,
-        t_acf170ea48,
+        t_34da2adce9,
         T::c(0.0),
         T::c(0.0),
-        t_7e0258531d,
+        t_8b8cfd9bd6,
+        t_58e8adb135,
         T::c(0.0),
-        t_9185e2cb5a,
-        t_e47967a2aa,
-        t_542b43e311,
-        t_73bb5959da,
-        t_c63331042e,
-        t_7898af9bd2,
-        t_0d9b606141,
+        t_2b643ed0a0,
+        t_c4781c9b99,
         T::c(0.0),
-        t_9314167422,
-        t_d95bc29e73,
+        t_2973b4fb5f,
+        T::c(0.0),
+        t_a1650c9262,
+        t_0ae5d3feb0,
+        t_382dc63a5f,
+        t_fe79cb40c8,
+        t_ecd380f7da,
+        t_f7eae34a3d,
+        t_ed8468e543,
+        t_1c407270e7,
+        T::c(0.0),
+        T::c(0.0),
+        t_64bee9aa72,
+        T::c(0.0),
+        t_3f448b2b39,
+        t_8ebd6cce45,
+        t_884913ed0d,
+        t_a6f29bce2e,
+        t_f0637d7acc,
+        t_af05e02dac,
+        t_e5cdfb35e4,
+        T::c(0.0),
+        t_0154c31430,
+        t_401775f12c,
         (-a1),
-        t_9bc8705977,
+        t_d08e946a0a,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_857753d73b,
+        t_21289b75c4,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_3fd71293c4,
+        t_661549a8fb,
         T::c(0.0),
-        t_aeaeef2685,
-        t_bf6645eb92,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_8d437a8fea,
-        t_7f2e02aeaf,
-        T::c(0.0),
-        t_c8e2ffcfcd,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_122ef3bcdd,
-        t_a196a36721,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_b1c843887e,
-        t_3871bb73c6,
-        t_140e4310ab,
-        T::c(0.0),
-        t_16059b3c28,
-        t_96b8b138af,
+        t_544fc54d2e,
+        t_25baca3b88,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_6c547161c1,
-        t_d6d8ac40a7,
+        t_ea3a70c6f0,
+        t_b78fdf95b5,
+        T::c(0.0),
+        t_5da02d59b2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_678e515232,
+        t_d5a1dde125,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_5e34912f34,
+        t_0aab278d22,
+        t_d0301dc3a5,
+        T::c(0.0),
+        t_febc6d3a16,
+        t_7d38024525,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_992641d42b,
+        t_ab95d8a81c,
         T::c(0.0),
     ]
 }

@@ -89,6 +89,9 @@ enum Node {
     Constant(f64),
     /// An operation on other values.
     Op(Op, Vec<usize>),
+    /// A value of the parameters under a name of its own (a coefficient κ, named by where it
+    /// is used, so that a change of its value leaves the code that reads it unchanged).
+    Alias(String, usize),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -172,6 +175,7 @@ impl Graph {
             Node::Parameter(i) => (format!("p:{}", self.parameter_keys[*i]), true),
             Node::Argument(a) => (format!("a:{a}"), false),
             Node::Constant(c) => (format!("c:{:016x}", c.to_bits()), true),
+            Node::Alias(name, v) => (format!("n:{name}"), self.is_static[*v]),
             Node::Op(op, args) => {
                 let mut names: Vec<&str> = args.iter().map(|&a| self.names[a].as_str()).collect();
                 if matches!(op, Op::Add | Op::Mul) {
@@ -190,6 +194,7 @@ impl Graph {
             Node::Parameter(i) => self.parameter_keys[*i].clone(),
             Node::Argument(a) => a.clone(),
             Node::Constant(_) => key.clone(),
+            Node::Alias(name, _) => name.clone(),
             Node::Op(..) => {
                 let hex = format!("{:016x}", fnv(&key));
                 let prefix = if is_static { "h" } else { "t" };
@@ -310,25 +315,35 @@ impl Graph {
         Ok((outputs, listing))
     }
 
-    /// The hoisted values the functions read, in dependency order, with their code.
-    pub fn prepare(&self, used: &HashSet<usize>) -> Vec<(Ident, TokenStream)> {
+    /// `Prepared`: the hoisted values the functions read (its fields) and the statements of
+    /// `Prepared::new` computing them, in dependency order.
+    pub fn prepare(&self, used: &HashSet<usize>) -> (Vec<Ident>, Vec<TokenStream>) {
         let mut order = vec![];
         let mut seen = HashSet::new();
         let mut roots: Vec<usize> = used.iter().copied().collect();
         roots.sort_by(|&a, &b| self.names[a].cmp(&self.names[b]));
-        let hoisted = |g: &Graph, n: usize| g.is_static[n] && matches!(g.nodes[n], Node::Op(..));
-        for r in roots {
+        let hoisted = |g: &Graph, n: usize| {
+            g.is_static[n] && matches!(g.nodes[n], Node::Op(..) | Node::Alias(..))
+        };
+        for &r in &roots {
             self.post_order(r, &mut seen, &mut order, &hoisted);
         }
-        order
-            .into_iter()
-            .map(|n| {
-                (
-                    format_ident!("{}", self.names[n]),
-                    self.expression(n, Context::Prepare),
-                )
+        let body = order
+            .iter()
+            .map(|&n| {
+                let name = format_ident!("{}", self.names[n]);
+                let e = match &self.nodes[n] {
+                    Node::Alias(_, v) => self.reference(*v, Context::Prepare),
+                    _ => self.expression(n, Context::Prepare),
+                };
+                quote!(let #name = #e;)
             })
-            .collect()
+            .collect();
+        let fields = roots
+            .iter()
+            .map(|&n| format_ident!("{}", self.names[n]))
+            .collect();
+        (fields, body)
     }
 
     /// Depth-first post-order of the values under `n` that `keep` selects.
@@ -342,10 +357,14 @@ impl Graph {
         if !keep(self, n) || !seen.insert(n) {
             return;
         }
-        if let Node::Op(_, args) = &self.nodes[n] {
-            for &a in args {
-                self.post_order(a, seen, order, keep);
+        match &self.nodes[n] {
+            Node::Op(_, args) => {
+                for &a in args {
+                    self.post_order(a, seen, order, keep);
+                }
             }
+            Node::Alias(_, v) => self.post_order(*v, seen, order, keep),
+            _ => {}
         }
         order.push(n);
     }
@@ -403,7 +422,7 @@ impl Graph {
         }
         match &self.nodes[n] {
             Node::Constant(c) => constant(*c, context),
-            Node::Parameter(_) | Node::Op(..) if self.is_static[n] => {
+            Node::Parameter(_) | Node::Op(..) | Node::Alias(..) if self.is_static[n] => {
                 let name = format_ident!("{}", self.names[n]);
                 match context {
                     Context::Call => quote!(pre.#name),
@@ -575,31 +594,19 @@ fn state_functions(e: AtomView, state: &[Symbol], out: &mut Vec<Atom>) {
 }
 
 /// The coefficients κ of a model: expressions of the parameters alone, each computed once
-/// per launch, by which the state monomials of every function are multiplied.
+/// per launch, by which the state monomials of every function are multiplied. Each is named
+/// by where it is used (the function's output and the monomial), so that a model change that
+/// alters a coefficient's value rewrites its line in `Prepared::new`, not the code that reads
+/// it.
 pub struct Coefficients {
     state: Vec<Symbol>,
     /// The κ expressions (shorthands expanded).
     pub values: Vec<Atom>,
-    index: HashMap<Atom, usize>,
+    /// Their Rust names (`k_<hash of the place>`).
+    pub names: Vec<String>,
+    index: HashMap<String, usize>,
     /// The symbol standing for each κ in the per-call expressions.
     pub symbols: Vec<Symbol>,
-}
-
-/// The rational factor of an expression's first term.
-fn leading_factor(e: &Atom) -> Atom {
-    let first = match e.as_view() {
-        AtomView::Add(a) => a.iter().next().map(|t| t.to_owned()).unwrap_or(Atom::num(1)),
-        _ => e.clone(),
-    };
-    match first.as_view() {
-        AtomView::Num(_) => first.clone(),
-        AtomView::Mul(m) => m
-            .iter()
-            .find(|f| matches!(f, AtomView::Num(_)))
-            .map(|f| f.to_owned())
-            .unwrap_or(Atom::num(1)),
-        _ => Atom::num(1),
-    }
 }
 
 impl Coefficients {
@@ -610,6 +617,7 @@ impl Coefficients {
         Coefficients {
             state,
             values: vec![],
+            names: vec![],
             index: HashMap::new(),
             symbols: vec![],
         }
@@ -643,32 +651,35 @@ impl Coefficients {
         Ok(terms)
     }
 
-    /// The symbol of coefficient `c` (normalised to a leading factor of 1), and that factor.
-    fn kappa(&mut self, c: &Atom) -> (Atom, Atom) {
-        let r = leading_factor(c);
-        let normal = (c / &r).expand();
-        if let AtomView::Num(_) = normal.as_view() {
-            return (c.clone(), Atom::num(1));
-        }
-        let k = match self.index.get(&normal) {
+    /// The symbol of the coefficient of `monomial` at `place`.
+    fn kappa(&mut self, place: &str, monomial: &Atom, c: &Atom) -> Atom {
+        let key = format!("{place}|{monomial}");
+        let k = match self.index.get(&key) {
             Some(&k) => k,
             None => {
                 let k = self.values.len();
-                self.values.push(normal.clone());
-                self.symbols.push(symbol!(&format!("kappa_{k}")));
-                self.index.insert(normal, k);
+                let hex = format!("{:016x}", fnv(&key));
+                let name = format!("k_{}", &hex[..NAME_DIGITS]);
+                self.values.push(c.clone());
+                self.symbols
+                    .push(symbol!(&format!("launcher_kappa_{}", &hex[..NAME_DIGITS])));
+                self.names.push(name);
+                self.index.insert(key, k);
                 k
             }
         };
-        (r, Atom::var(self.symbols[k]))
+        Atom::var(self.symbols[k])
     }
 
-    /// `e` rewritten as Σ r κ m over state monomials m.
-    pub fn separate(&mut self, model: &Model, e: &Atom) -> Result<Atom, String> {
+    /// `e`, used at `place` (a function's output), rewritten as Σ κ m over state monomials m.
+    pub fn separate(&mut self, model: &Model, place: &str, e: &Atom) -> Result<Atom, String> {
         let mut out = Atom::num(0);
         for (monomial, c) in self.terms(model, e)? {
-            let (r, kappa) = self.kappa(&c);
-            out += r * kappa * monomial;
+            if let AtomView::Num(_) = c.as_view() {
+                out += c * monomial;
+            } else {
+                out += self.kappa(place, &monomial, &c) * monomial;
+            }
         }
         Ok(out)
     }
@@ -721,7 +732,7 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
         } else {
             f.outputs
                 .iter()
-                .map(|(_, e)| coefficients.separate(model, e))
+                .map(|(label, e)| coefficients.separate(model, &format!("{}/{label}", f.name), e))
                 .collect::<Result<Vec<_>, _>>()?
         };
         if std::env::var_os("LAUNCHER_DERIVE_VERBOSE").is_some() {
@@ -738,10 +749,19 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
     let auxiliaries = model
         .auxiliaries
         .iter()
-        .map(|a| coefficients.separate(model, &a.definition))
+        .map(|a| {
+            let place = format!("auxiliary/{}", a.symbol.get_stripped_name());
+            coefficients.separate(model, &place, &a.definition)
+        })
         .collect::<Result<Vec<_>, _>>()?;
-    // The coefficients, once per launch, in one evaluator.
+    // The coefficients, once per launch, in one evaluator, each under its name.
     let (kappa_values, _) = graph.add_evaluator("coefficients", &coefficients.values, &params)?;
+    let kappa_values = coefficients
+        .names
+        .iter()
+        .zip(kappa_values)
+        .map(|(name, v)| graph.intern(Node::Alias(name.clone(), v)))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut call_inputs = params.clone();
     call_inputs.extend(
         state
@@ -779,14 +799,13 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
         let (outputs, listing) = graph.add_evaluator(&f.name, exprs, inputs)?;
         emitted.push(render_function(model, &graph, &mut hoisted, f, &outputs, listing, tree)?);
     }
-    let values = graph.prepare(&hoisted);
+    let (names, body) = graph.prepare(&hoisted);
     let keys: Vec<_> = model
         .parameters
         .iter()
         .map(|p| format_ident!("{}", p.key))
         .collect();
     let indices = (0..keys.len()).map(Literal::usize_unsuffixed);
-    let (names, exprs): (Vec<_>, Vec<_>) = values.into_iter().unzip();
     let doc = format!(
         "Everything that depends on the parameters only: the parameters by name and {} values computed once per launch.",
         names.len()
@@ -803,7 +822,7 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
             /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
             pub fn new(p: &[T]) -> Self {
                 #(let #keys = p[#indices];)*
-                #(let #names = #exprs;)*
+                #(#body)*
                 Prepared { #(#keys,)* #(#names,)* }
             }
         }
@@ -845,7 +864,9 @@ fn render_function(
     };
     if context == Context::Call {
         // The hoisted values this function reads, and what they cost once per launch.
-        let is_hoisted = |g: &Graph, n: usize| g.is_static[n] && matches!(g.nodes[n], Node::Op(..));
+        let is_hoisted = |g: &Graph, n: usize| {
+            g.is_static[n] && matches!(g.nodes[n], Node::Op(..) | Node::Alias(..))
+        };
         let mut roots = vec![];
         let mut seen_root = HashSet::new();
         let mut stack: Vec<usize> = outputs.to_vec();
