@@ -595,1961 +595,983 @@ pub struct Prepared<T> {
     pub ramp_damping: T,
     ///A parameter.
     pub riding_mass: T,
-    ///A hoisted value.
     pub h_1efb143a19: T,
-    ///A hoisted value.
     pub h_35eee45934: T,
-    ///A hoisted value.
     pub h_64f74f5a3f: T,
-    ///A hoisted value.
     pub h_7375f6352b: T,
-    ///A hoisted value.
     pub h_8122e35132: T,
-    ///A hoisted value.
     pub h_949e51c7c5: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
-    ///A hoisted value.
     pub h_fdf7bbe19c: T,
-    ///A hoisted value.
     pub k_00173aa410: T,
-    ///A hoisted value.
     pub k_001bfcc451: T,
-    ///A hoisted value.
     pub k_00ae1df1d9: T,
-    ///A hoisted value.
     pub k_00f132f3ba: T,
-    ///A hoisted value.
     pub k_014d36ef04: T,
-    ///A hoisted value.
     pub k_01b780ed42: T,
-    ///A hoisted value.
     pub k_01d6dc1cc0: T,
-    ///A hoisted value.
     pub k_0200af6105: T,
-    ///A hoisted value.
     pub k_0265fcda91: T,
-    ///A hoisted value.
     pub k_027ff798bc: T,
-    ///A hoisted value.
     pub k_028a8bd8a0: T,
-    ///A hoisted value.
     pub k_029796025e: T,
-    ///A hoisted value.
     pub k_02d4ad7410: T,
-    ///A hoisted value.
     pub k_02e070710e: T,
-    ///A hoisted value.
     pub k_02e075710e: T,
-    ///A hoisted value.
     pub k_03cd25e58a: T,
-    ///A hoisted value.
     pub k_03e14ea735: T,
-    ///A hoisted value.
     pub k_03e153a735: T,
-    ///A hoisted value.
     pub k_043bff5076: T,
-    ///A hoisted value.
     pub k_045e9572d8: T,
-    ///A hoisted value.
     pub k_046a533efb: T,
-    ///A hoisted value.
     pub k_046fb40702: T,
-    ///A hoisted value.
     pub k_048712cbb0: T,
-    ///A hoisted value.
     pub k_04a6f17120: T,
-    ///A hoisted value.
     pub k_04bedb568e: T,
-    ///A hoisted value.
     pub k_04cb4e0514: T,
-    ///A hoisted value.
     pub k_04f60f76bf: T,
-    ///A hoisted value.
     pub k_0528dcc528: T,
-    ///A hoisted value.
     pub k_05634de51f: T,
-    ///A hoisted value.
     pub k_05b47b26c1: T,
-    ///A hoisted value.
     pub k_05f2150dfd: T,
-    ///A hoisted value.
     pub k_0607320e6c: T,
-    ///A hoisted value.
     pub k_060ead1f6b: T,
-    ///A hoisted value.
     pub k_06465ef420: T,
-    ///A hoisted value.
     pub k_06bd8c1ffb: T,
-    ///A hoisted value.
     pub k_06c38d7605: T,
-    ///A hoisted value.
     pub k_071ec94b82: T,
-    ///A hoisted value.
     pub k_073c9940a3: T,
-    ///A hoisted value.
     pub k_07b03028b3: T,
-    ///A hoisted value.
     pub k_07c5a709e0: T,
-    ///A hoisted value.
     pub k_081556eedb: T,
-    ///A hoisted value.
     pub k_081559eedb: T,
-    ///A hoisted value.
     pub k_081ca9cc95: T,
-    ///A hoisted value.
     pub k_082784af7a: T,
-    ///A hoisted value.
     pub k_083236f49a: T,
-    ///A hoisted value.
     pub k_086ac414e7: T,
-    ///A hoisted value.
     pub k_086ac614e7: T,
-    ///A hoisted value.
     pub k_08a740f0d2: T,
-    ///A hoisted value.
     pub k_08cd940edb: T,
-    ///A hoisted value.
     pub k_08cd970edb: T,
-    ///A hoisted value.
     pub k_095d80ee9b: T,
-    ///A hoisted value.
     pub k_095d85ee9b: T,
-    ///A hoisted value.
     pub k_097d53c0ec: T,
-    ///A hoisted value.
     pub k_09a3036fa0: T,
-    ///A hoisted value.
     pub k_09fbdbfa54: T,
-    ///A hoisted value.
     pub k_09fbdcfa54: T,
-    ///A hoisted value.
     pub k_0a592c8108: T,
-    ///A hoisted value.
     pub k_0a743eb88c: T,
-    ///A hoisted value.
     pub k_0acf563111: T,
-    ///A hoisted value.
     pub k_0c1768a99f: T,
-    ///A hoisted value.
     pub k_0c26eb8f9a: T,
-    ///A hoisted value.
     pub k_0cdea79358: T,
-    ///A hoisted value.
     pub k_0cdeaa9358: T,
-    ///A hoisted value.
     pub k_0d073149cd: T,
-    ///A hoisted value.
     pub k_0d18185925: T,
-    ///A hoisted value.
     pub k_0d5232f899: T,
-    ///A hoisted value.
     pub k_0dc3157015: T,
-    ///A hoisted value.
     pub k_0df0afbf0d: T,
-    ///A hoisted value.
     pub k_0df5a0d53b: T,
-    ///A hoisted value.
     pub k_0e0196e318: T,
-    ///A hoisted value.
     pub k_0eb6799831: T,
-    ///A hoisted value.
     pub k_0f6194bc6c: T,
-    ///A hoisted value.
     pub k_0f801711b1: T,
-    ///A hoisted value.
     pub k_0fd4641968: T,
-    ///A hoisted value.
     pub k_0fd4671968: T,
-    ///A hoisted value.
     pub k_0ffb159d5a: T,
-    ///A hoisted value.
     pub k_10eb03e53d: T,
-    ///A hoisted value.
     pub k_10f0915e61: T,
-    ///A hoisted value.
     pub k_11175297e3: T,
-    ///A hoisted value.
     pub k_11175797e3: T,
-    ///A hoisted value.
     pub k_1124d884a2: T,
-    ///A hoisted value.
     pub k_1133063885: T,
-    ///A hoisted value.
     pub k_118313e598: T,
-    ///A hoisted value.
     pub k_11c8dfe53e: T,
-    ///A hoisted value.
     pub k_11f0c4f9bd: T,
-    ///A hoisted value.
     pub k_11f670867b: T,
-    ///A hoisted value.
     pub k_123e4cefa7: T,
-    ///A hoisted value.
     pub k_12b6eb606c: T,
-    ///A hoisted value.
     pub k_12d7460700: T,
-    ///A hoisted value.
     pub k_133eb2c085: T,
-    ///A hoisted value.
     pub k_13922a7e4e: T,
-    ///A hoisted value.
     pub k_139b7cbc77: T,
-    ///A hoisted value.
     pub k_139b7dbc77: T,
-    ///A hoisted value.
     pub k_13f04bf771: T,
-    ///A hoisted value.
     pub k_1413006073: T,
-    ///A hoisted value.
     pub k_142f4f076c: T,
-    ///A hoisted value.
     pub k_14c2ede2f8: T,
-    ///A hoisted value.
     pub k_150cab7bde: T,
-    ///A hoisted value.
     pub k_152656c4a9: T,
-    ///A hoisted value.
     pub k_1545ab98d3: T,
-    ///A hoisted value.
     pub k_155c5aa52c: T,
-    ///A hoisted value.
     pub k_155cf9c2b5: T,
-    ///A hoisted value.
     pub k_16257770e1: T,
-    ///A hoisted value.
     pub k_16257c70e1: T,
-    ///A hoisted value.
     pub k_16362a0947: T,
-    ///A hoisted value.
     pub k_1651644750: T,
-    ///A hoisted value.
     pub k_165cc86c5d: T,
-    ///A hoisted value.
     pub k_168532cabb: T,
-    ///A hoisted value.
     pub k_174eaa7862: T,
-    ///A hoisted value.
     pub k_1815898938: T,
-    ///A hoisted value.
     pub k_18158a8938: T,
-    ///A hoisted value.
     pub k_1821bbe64f: T,
-    ///A hoisted value.
     pub k_1848e5990d: T,
-    ///A hoisted value.
     pub k_1975ece2f7: T,
-    ///A hoisted value.
     pub k_19ec1b4775: T,
-    ///A hoisted value.
     pub k_19f4e40ce2: T,
-    ///A hoisted value.
     pub k_1a49ed3523: T,
-    ///A hoisted value.
     pub k_1aa2d3b250: T,
-    ///A hoisted value.
     pub k_1b2fc87421: T,
-    ///A hoisted value.
     pub k_1b2fcd7421: T,
-    ///A hoisted value.
     pub k_1b5300ffd6: T,
-    ///A hoisted value.
     pub k_1b6954f26b: T,
-    ///A hoisted value.
     pub k_1b77d3c03b: T,
-    ///A hoisted value.
     pub k_1ba04ccc6a: T,
-    ///A hoisted value.
     pub k_1be2338f32: T,
-    ///A hoisted value.
     pub k_1be577c05e: T,
-    ///A hoisted value.
     pub k_1bf6c900c3: T,
-    ///A hoisted value.
     pub k_1c4046d2c4: T,
-    ///A hoisted value.
     pub k_1c4170b354: T,
-    ///A hoisted value.
     pub k_1c9f112294: T,
-    ///A hoisted value.
     pub k_1d0010ed76: T,
-    ///A hoisted value.
     pub k_1d2342bb6d: T,
-    ///A hoisted value.
     pub k_1d9296dc30: T,
-    ///A hoisted value.
     pub k_1da995942e: T,
-    ///A hoisted value.
     pub k_20166b1629: T,
-    ///A hoisted value.
     pub k_201a4ef488: T,
-    ///A hoisted value.
     pub k_203b69e24c: T,
-    ///A hoisted value.
     pub k_207be83140: T,
-    ///A hoisted value.
     pub k_208d9998a2: T,
-    ///A hoisted value.
     pub k_20e0fc7ec2: T,
-    ///A hoisted value.
     pub k_20e57e535d: T,
-    ///A hoisted value.
     pub k_2101e95847: T,
-    ///A hoisted value.
     pub k_2101ec5847: T,
-    ///A hoisted value.
     pub k_210eb63f0c: T,
-    ///A hoisted value.
     pub k_21599d2509: T,
-    ///A hoisted value.
     pub k_21bf6c4350: T,
-    ///A hoisted value.
     pub k_21ea066c4e: T,
-    ///A hoisted value.
     pub k_22423e6478: T,
-    ///A hoisted value.
     pub k_225aa0637c: T,
-    ///A hoisted value.
     pub k_22ca6de105: T,
-    ///A hoisted value.
     pub k_23476a01ce: T,
-    ///A hoisted value.
     pub k_240e212f54: T,
-    ///A hoisted value.
     pub k_244e63b195: T,
-    ///A hoisted value.
     pub k_24830e6dfc: T,
-    ///A hoisted value.
     pub k_248f64c65d: T,
-    ///A hoisted value.
     pub k_24b9069714: T,
-    ///A hoisted value.
     pub k_250818e4da: T,
-    ///A hoisted value.
     pub k_25aeb18550: T,
-    ///A hoisted value.
     pub k_25aeb28550: T,
-    ///A hoisted value.
     pub k_25ed17cc3b: T,
-    ///A hoisted value.
     pub k_25ed18cc3b: T,
-    ///A hoisted value.
     pub k_25f00f4a42: T,
-    ///A hoisted value.
     pub k_26035bd29a: T,
-    ///A hoisted value.
     pub k_263907c8af: T,
-    ///A hoisted value.
     pub k_26dd7d0c31: T,
-    ///A hoisted value.
     pub k_26dd800c31: T,
-    ///A hoisted value.
     pub k_27a0a2f1c4: T,
-    ///A hoisted value.
     pub k_2809d02891: T,
-    ///A hoisted value.
     pub k_280af17eb8: T,
-    ///A hoisted value.
     pub k_28ca603269: T,
-    ///A hoisted value.
     pub k_28ecc33d88: T,
-    ///A hoisted value.
     pub k_290990e999: T,
-    ///A hoisted value.
     pub k_29b6447812: T,
-    ///A hoisted value.
     pub k_29f3329713: T,
-    ///A hoisted value.
     pub k_2a6a576d20: T,
-    ///A hoisted value.
     pub k_2aace1f58f: T,
-    ///A hoisted value.
     pub k_2ab1e2ea95: T,
-    ///A hoisted value.
     pub k_2adf09b331: T,
-    ///A hoisted value.
     pub k_2bce937c8c: T,
-    ///A hoisted value.
     pub k_2cb959a95c: T,
-    ///A hoisted value.
     pub k_2ccdb88cfe: T,
-    ///A hoisted value.
     pub k_2cce799636: T,
-    ///A hoisted value.
     pub k_2cce7c9636: T,
-    ///A hoisted value.
     pub k_2cf5013fe1: T,
-    ///A hoisted value.
     pub k_2dea4fc621: T,
-    ///A hoisted value.
     pub k_2e1ca87e88: T,
-    ///A hoisted value.
     pub k_2ed2b1127b: T,
-    ///A hoisted value.
     pub k_2ed91a8c2e: T,
-    ///A hoisted value.
     pub k_2f280a6086: T,
-    ///A hoisted value.
     pub k_2f93934ed3: T,
-    ///A hoisted value.
     pub k_2fcdc43b74: T,
-    ///A hoisted value.
     pub k_30d9bc18fc: T,
-    ///A hoisted value.
     pub k_315a308706: T,
-    ///A hoisted value.
     pub k_316277ccee: T,
-    ///A hoisted value.
     pub k_31778998b7: T,
-    ///A hoisted value.
     pub k_31808eec74: T,
-    ///A hoisted value.
     pub k_323cd04cec: T,
-    ///A hoisted value.
     pub k_324f2004c7: T,
-    ///A hoisted value.
     pub k_328873d9ea: T,
-    ///A hoisted value.
     pub k_33259c21d6: T,
-    ///A hoisted value.
     pub k_3341ff912e: T,
-    ///A hoisted value.
     pub k_3356e0aafd: T,
-    ///A hoisted value.
     pub k_33763013d6: T,
-    ///A hoisted value.
     pub k_338bfc7629: T,
-    ///A hoisted value.
     pub k_33b8b455b7: T,
-    ///A hoisted value.
     pub k_33b8b755b7: T,
-    ///A hoisted value.
     pub k_33c535b19d: T,
-    ///A hoisted value.
     pub k_33e575d79f: T,
-    ///A hoisted value.
     pub k_33e586c05d: T,
-    ///A hoisted value.
     pub k_33e8ac3e7f: T,
-    ///A hoisted value.
     pub k_349ab16417: T,
-    ///A hoisted value.
     pub k_34a5f8cbaf: T,
-    ///A hoisted value.
     pub k_35a787b21e: T,
-    ///A hoisted value.
     pub k_366f1cbeae: T,
-    ///A hoisted value.
     pub k_36b413b4a6: T,
-    ///A hoisted value.
     pub k_372fb6e20c: T,
-    ///A hoisted value.
     pub k_3755bf0b4b: T,
-    ///A hoisted value.
     pub k_3755c00b4b: T,
-    ///A hoisted value.
     pub k_37dd80258d: T,
-    ///A hoisted value.
     pub k_37e5c1d372: T,
-    ///A hoisted value.
     pub k_38121fda3f: T,
-    ///A hoisted value.
     pub k_3847a33c15: T,
-    ///A hoisted value.
     pub k_3943c98757: T,
-    ///A hoisted value.
     pub k_395bf6b5cb: T,
-    ///A hoisted value.
     pub k_396fb08904: T,
-    ///A hoisted value.
     pub k_397d9cce37: T,
-    ///A hoisted value.
     pub k_39fc34877b: T,
-    ///A hoisted value.
     pub k_3a207400d8: T,
-    ///A hoisted value.
     pub k_3a207900d8: T,
-    ///A hoisted value.
     pub k_3a5085de2f: T,
-    ///A hoisted value.
     pub k_3a9a0dbf42: T,
-    ///A hoisted value.
     pub k_3b4eea89b2: T,
-    ///A hoisted value.
     pub k_3b58506788: T,
-    ///A hoisted value.
     pub k_3b5ba7f90f: T,
-    ///A hoisted value.
     pub k_3c2e64d13d: T,
-    ///A hoisted value.
     pub k_3c55874bbb: T,
-    ///A hoisted value.
     pub k_3c67163297: T,
-    ///A hoisted value.
     pub k_3c6d11f668: T,
-    ///A hoisted value.
     pub k_3ca3d7ece4: T,
-    ///A hoisted value.
     pub k_3d0b15d71b: T,
-    ///A hoisted value.
     pub k_3d21fb4ad7: T,
-    ///A hoisted value.
     pub k_3da685cb19: T,
-    ///A hoisted value.
     pub k_3e45914825: T,
-    ///A hoisted value.
     pub k_3f4152cd11: T,
-    ///A hoisted value.
     pub k_3fa550258a: T,
-    ///A hoisted value.
     pub k_3fac156c17: T,
-    ///A hoisted value.
     pub k_3fc68cda2c: T,
-    ///A hoisted value.
     pub k_3feb833930: T,
-    ///A hoisted value.
     pub k_3ffbdbf94c: T,
-    ///A hoisted value.
     pub k_411519a67e: T,
-    ///A hoisted value.
     pub k_41872cfa58: T,
-    ///A hoisted value.
     pub k_421c9a74da: T,
-    ///A hoisted value.
     pub k_42a4ad89b5: T,
-    ///A hoisted value.
     pub k_42a6eb8b78: T,
-    ///A hoisted value.
     pub k_42e18926ea: T,
-    ///A hoisted value.
     pub k_42fffe9eee: T,
-    ///A hoisted value.
     pub k_435fa33984: T,
-    ///A hoisted value.
     pub k_4385b09649: T,
-    ///A hoisted value.
     pub k_438f04148a: T,
-    ///A hoisted value.
     pub k_441ab92f9c: T,
-    ///A hoisted value.
     pub k_442bfc4176: T,
-    ///A hoisted value.
     pub k_44a1c63e79: T,
-    ///A hoisted value.
     pub k_44a4b0a4ad: T,
-    ///A hoisted value.
     pub k_44e2a3c291: T,
-    ///A hoisted value.
     pub k_44e2a4c291: T,
-    ///A hoisted value.
     pub k_455199191d: T,
-    ///A hoisted value.
     pub k_4568c5f441: T,
-    ///A hoisted value.
     pub k_4609025da6: T,
-    ///A hoisted value.
     pub k_4611f1527b: T,
-    ///A hoisted value.
     pub k_4637c3ad6b: T,
-    ///A hoisted value.
     pub k_46810f59c0: T,
-    ///A hoisted value.
     pub k_468429211c: T,
-    ///A hoisted value.
     pub k_46863341fd: T,
-    ///A hoisted value.
     pub k_46e5c94bb9: T,
-    ///A hoisted value.
     pub k_4762ea9c10: T,
-    ///A hoisted value.
     pub k_477ec8959b: T,
-    ///A hoisted value.
     pub k_484afa74d6: T,
-    ///A hoisted value.
     pub k_48d3283529: T,
-    ///A hoisted value.
     pub k_496fe928dc: T,
-    ///A hoisted value.
     pub k_49bf35fe87: T,
-    ///A hoisted value.
     pub k_49eb898936: T,
-    ///A hoisted value.
     pub k_4a5901f08f: T,
-    ///A hoisted value.
     pub k_4a8a767468: T,
-    ///A hoisted value.
     pub k_4ab23e2514: T,
-    ///A hoisted value.
     pub k_4abfcdfae6: T,
-    ///A hoisted value.
     pub k_4ac09ea3a9: T,
-    ///A hoisted value.
     pub k_4b26189766: T,
-    ///A hoisted value.
     pub k_4b64f82da2: T,
-    ///A hoisted value.
     pub k_4b693bbd03: T,
-    ///A hoisted value.
     pub k_4ba9951d21: T,
-    ///A hoisted value.
     pub k_4bc363dc85: T,
-    ///A hoisted value.
     pub k_4bd6c08d79: T,
-    ///A hoisted value.
     pub k_4c55fda490: T,
-    ///A hoisted value.
     pub k_4d39c7c488: T,
-    ///A hoisted value.
     pub k_4d497ffcc1: T,
-    ///A hoisted value.
     pub k_4d4982fcc1: T,
-    ///A hoisted value.
     pub k_4d813f5f4d: T,
-    ///A hoisted value.
     pub k_4d8e31e612: T,
-    ///A hoisted value.
     pub k_4dcaed4fc1: T,
-    ///A hoisted value.
     pub k_4de704b7aa: T,
-    ///A hoisted value.
     pub k_4e0802f7cd: T,
-    ///A hoisted value.
     pub k_4e2cd504cf: T,
-    ///A hoisted value.
     pub k_4e545fdd8e: T,
-    ///A hoisted value.
     pub k_4e5d2de537: T,
-    ///A hoisted value.
     pub k_4e828a0eea: T,
-    ///A hoisted value.
     pub k_4ea415d476: T,
-    ///A hoisted value.
     pub k_4ee2bf4931: T,
-    ///A hoisted value.
     pub k_4f1f8b2d3a: T,
-    ///A hoisted value.
     pub k_4f1f8e2d3a: T,
-    ///A hoisted value.
     pub k_4f37919e8a: T,
-    ///A hoisted value.
     pub k_4f6ca06adf: T,
-    ///A hoisted value.
     pub k_4f9105feed: T,
-    ///A hoisted value.
     pub k_4fa2a52961: T,
-    ///A hoisted value.
     pub k_5016e89cae: T,
-    ///A hoisted value.
     pub k_50577989c3: T,
-    ///A hoisted value.
     pub k_505db2a7d1: T,
-    ///A hoisted value.
     pub k_50953112eb: T,
-    ///A hoisted value.
     pub k_50a048898c: T,
-    ///A hoisted value.
     pub k_50c03905fd: T,
-    ///A hoisted value.
     pub k_50c4406edd: T,
-    ///A hoisted value.
     pub k_50d3e527a5: T,
-    ///A hoisted value.
     pub k_50e36b2de4: T,
-    ///A hoisted value.
     pub k_5183c758dd: T,
-    ///A hoisted value.
     pub k_5183c858dd: T,
-    ///A hoisted value.
     pub k_5195d895df: T,
-    ///A hoisted value.
     pub k_51b13ec9ed: T,
-    ///A hoisted value.
     pub k_52332b4ea9: T,
-    ///A hoisted value.
     pub k_52a25929f8: T,
-    ///A hoisted value.
     pub k_532ca8ebcf: T,
-    ///A hoisted value.
     pub k_53cfebd969: T,
-    ///A hoisted value.
     pub k_53efa68c35: T,
-    ///A hoisted value.
     pub k_53f1ceeaa7: T,
-    ///A hoisted value.
     pub k_547991157d: T,
-    ///A hoisted value.
     pub k_5496aa322f: T,
-    ///A hoisted value.
     pub k_54b0ad65d6: T,
-    ///A hoisted value.
     pub k_551002d3be: T,
-    ///A hoisted value.
     pub k_553fd90650: T,
-    ///A hoisted value.
     pub k_553fde0650: T,
-    ///A hoisted value.
     pub k_55818fb105: T,
-    ///A hoisted value.
     pub k_55dc07728d: T,
-    ///A hoisted value.
     pub k_561f396abd: T,
-    ///A hoisted value.
     pub k_5667732957: T,
-    ///A hoisted value.
     pub k_56a4c4562a: T,
-    ///A hoisted value.
     pub k_56a7679c41: T,
-    ///A hoisted value.
     pub k_56da3c9c18: T,
-    ///A hoisted value.
     pub k_56fc74ab82: T,
-    ///A hoisted value.
     pub k_56fc75ab82: T,
-    ///A hoisted value.
     pub k_56fc76ab82: T,
-    ///A hoisted value.
     pub k_5702408fe1: T,
-    ///A hoisted value.
     pub k_571b4f93d3: T,
-    ///A hoisted value.
     pub k_5884a28f8a: T,
-    ///A hoisted value.
     pub k_58bf854d3f: T,
-    ///A hoisted value.
     pub k_5947e29709: T,
-    ///A hoisted value.
     pub k_596914b3ce: T,
-    ///A hoisted value.
     pub k_5a12e65e2e: T,
-    ///A hoisted value.
     pub k_5a355819eb: T,
-    ///A hoisted value.
     pub k_5a449d7d1f: T,
-    ///A hoisted value.
     pub k_5a80e1380f: T,
-    ///A hoisted value.
     pub k_5a80e4380f: T,
-    ///A hoisted value.
     pub k_5a8a309796: T,
-    ///A hoisted value.
     pub k_5a9b5f3856: T,
-    ///A hoisted value.
     pub k_5aaf9be3ef: T,
-    ///A hoisted value.
     pub k_5ae6e86557: T,
-    ///A hoisted value.
     pub k_5b05b96a2c: T,
-    ///A hoisted value.
     pub k_5b05ba6a2c: T,
-    ///A hoisted value.
     pub k_5b6fdb91ca: T,
-    ///A hoisted value.
     pub k_5b841c04a6: T,
-    ///A hoisted value.
     pub k_5b9a5e363e: T,
-    ///A hoisted value.
     pub k_5c3ad8745b: T,
-    ///A hoisted value.
     pub k_5c4792aca9: T,
-    ///A hoisted value.
     pub k_5c6bc200a7: T,
-    ///A hoisted value.
     pub k_5c6da56916: T,
-    ///A hoisted value.
     pub k_5cd3e4b617: T,
-    ///A hoisted value.
     pub k_5cd3f6998c: T,
-    ///A hoisted value.
     pub k_5d38c995c2: T,
-    ///A hoisted value.
     pub k_5d5b169e55: T,
-    ///A hoisted value.
     pub k_5de0c2a633: T,
-    ///A hoisted value.
     pub k_5de0c4a633: T,
-    ///A hoisted value.
     pub k_5debd67161: T,
-    ///A hoisted value.
     pub k_5e2078b98f: T,
-    ///A hoisted value.
     pub k_5e656c378b: T,
-    ///A hoisted value.
     pub k_5ef280ec5c: T,
-    ///A hoisted value.
     pub k_5f373a5cb0: T,
-    ///A hoisted value.
     pub k_5f3bd96891: T,
-    ///A hoisted value.
     pub k_5f68f87ad4: T,
-    ///A hoisted value.
     pub k_604cf55790: T,
-    ///A hoisted value.
     pub k_60d42db0e5: T,
-    ///A hoisted value.
     pub k_60e5ca7a14: T,
-    ///A hoisted value.
     pub k_61442237d6: T,
-    ///A hoisted value.
     pub k_6146953c6b: T,
-    ///A hoisted value.
     pub k_61767d7a8e: T,
-    ///A hoisted value.
     pub k_61d2568a55: T,
-    ///A hoisted value.
     pub k_62028b53d4: T,
-    ///A hoisted value.
     pub k_6222e556cd: T,
-    ///A hoisted value.
     pub k_625f8f21c0: T,
-    ///A hoisted value.
     pub k_625f9021c0: T,
-    ///A hoisted value.
     pub k_62aba317d1: T,
-    ///A hoisted value.
     pub k_62aba417d1: T,
-    ///A hoisted value.
     pub k_62fa71db5f: T,
-    ///A hoisted value.
     pub k_63007344cc: T,
-    ///A hoisted value.
     pub k_6359dcd9f7: T,
-    ///A hoisted value.
     pub k_63a169ad25: T,
-    ///A hoisted value.
     pub k_63ac459b54: T,
-    ///A hoisted value.
     pub k_640ebbeea6: T,
-    ///A hoisted value.
     pub k_642547e2fc: T,
-    ///A hoisted value.
     pub k_6428064f87: T,
-    ///A hoisted value.
     pub k_64316a0cea: T,
-    ///A hoisted value.
     pub k_647fc1412d: T,
-    ///A hoisted value.
     pub k_648a09f49c: T,
-    ///A hoisted value.
     pub k_64db83b73c: T,
-    ///A hoisted value.
     pub k_6516e4e643: T,
-    ///A hoisted value.
     pub k_655b6214b4: T,
-    ///A hoisted value.
     pub k_65840a01ef: T,
-    ///A hoisted value.
     pub k_65a0dd5a56: T,
-    ///A hoisted value.
     pub k_65aaffecdd: T,
-    ///A hoisted value.
     pub k_65ef75ff43: T,
-    ///A hoisted value.
     pub k_661ee933e6: T,
-    ///A hoisted value.
     pub k_67100fb6ea: T,
-    ///A hoisted value.
     pub k_672b28d3ba: T,
-    ///A hoisted value.
     pub k_67c373c40b: T,
-    ///A hoisted value.
     pub k_67c864ff86: T,
-    ///A hoisted value.
     pub k_6875f629f4: T,
-    ///A hoisted value.
     pub k_6878792100: T,
-    ///A hoisted value.
     pub k_688fb4ae0a: T,
-    ///A hoisted value.
     pub k_68b91417ff: T,
-    ///A hoisted value.
     pub k_68c5530fcd: T,
-    ///A hoisted value.
     pub k_68c5560fcd: T,
-    ///A hoisted value.
     pub k_6900000370: T,
-    ///A hoisted value.
     pub k_699eb9280e: T,
-    ///A hoisted value.
     pub k_6ab423dceb: T,
-    ///A hoisted value.
     pub k_6adc632f4e: T,
-    ///A hoisted value.
     pub k_6ae71d4864: T,
-    ///A hoisted value.
     pub k_6ba578bd70: T,
-    ///A hoisted value.
     pub k_6ba99c3cee: T,
-    ///A hoisted value.
     pub k_6bc39d48ad: T,
-    ///A hoisted value.
     pub k_6c150237ae: T,
-    ///A hoisted value.
     pub k_6c1df52d74: T,
-    ///A hoisted value.
     pub k_6c8153b728: T,
-    ///A hoisted value.
     pub k_6c8154b728: T,
-    ///A hoisted value.
     pub k_6c8156b728: T,
-    ///A hoisted value.
     pub k_6c83aff199: T,
-    ///A hoisted value.
     pub k_6c9b764687: T,
-    ///A hoisted value.
     pub k_6ca363f31a: T,
-    ///A hoisted value.
     pub k_6caee44132: T,
-    ///A hoisted value.
     pub k_6d410a042b: T,
-    ///A hoisted value.
     pub k_6d410f042b: T,
-    ///A hoisted value.
     pub k_6d608cfb59: T,
-    ///A hoisted value.
     pub k_6e20c9869a: T,
-    ///A hoisted value.
     pub k_6e2de81307: T,
-    ///A hoisted value.
     pub k_6e3b2da709: T,
-    ///A hoisted value.
     pub k_6e6828019d: T,
-    ///A hoisted value.
     pub k_6e9060818a: T,
-    ///A hoisted value.
     pub k_6ee2bf789c: T,
-    ///A hoisted value.
     pub k_70269c0525: T,
-    ///A hoisted value.
     pub k_702a22bc6d: T,
-    ///A hoisted value.
     pub k_70630e9c88: T,
-    ///A hoisted value.
     pub k_709ff636ba: T,
-    ///A hoisted value.
     pub k_70b9437a3e: T,
-    ///A hoisted value.
     pub k_70c6ce0a64: T,
-    ///A hoisted value.
     pub k_70cfd4c719: T,
-    ///A hoisted value.
     pub k_710bdd553b: T,
-    ///A hoisted value.
     pub k_715e29891b: T,
-    ///A hoisted value.
     pub k_71d823114c: T,
-    ///A hoisted value.
     pub k_7248152905: T,
-    ///A hoisted value.
     pub k_7260287d3b: T,
-    ///A hoisted value.
     pub k_726c3dafea: T,
-    ///A hoisted value.
     pub k_726ea85237: T,
-    ///A hoisted value.
     pub k_73b29c1a46: T,
-    ///A hoisted value.
     pub k_741ffa8a45: T,
-    ///A hoisted value.
     pub k_745805888e: T,
-    ///A hoisted value.
     pub k_748434298a: T,
-    ///A hoisted value.
     pub k_74d9406e2c: T,
-    ///A hoisted value.
     pub k_74d9416e2c: T,
-    ///A hoisted value.
     pub k_75808391e9: T,
-    ///A hoisted value.
     pub k_75ceaccb3f: T,
-    ///A hoisted value.
     pub k_75d5bfdfbf: T,
-    ///A hoisted value.
     pub k_75dba71b5a: T,
-    ///A hoisted value.
     pub k_7600feb914: T,
-    ///A hoisted value.
     pub k_761b2ca8dd: T,
-    ///A hoisted value.
     pub k_775d134138: T,
-    ///A hoisted value.
     pub k_7788858bdd: T,
-    ///A hoisted value.
     pub k_77f7679b02: T,
-    ///A hoisted value.
     pub k_796870e5a7: T,
-    ///A hoisted value.
     pub k_79a2058e6f: T,
-    ///A hoisted value.
     pub k_79ac8fede4: T,
-    ///A hoisted value.
     pub k_79af5efc44: T,
-    ///A hoisted value.
     pub k_79c05f6343: T,
-    ///A hoisted value.
     pub k_79dd24fba2: T,
-    ///A hoisted value.
     pub k_7a4fd1a7a4: T,
-    ///A hoisted value.
     pub k_7aaf17349e: T,
-    ///A hoisted value.
     pub k_7b22dced88: T,
-    ///A hoisted value.
     pub k_7b33918559: T,
-    ///A hoisted value.
     pub k_7b95632626: T,
-    ///A hoisted value.
     pub k_7b95682626: T,
-    ///A hoisted value.
     pub k_7bacfed138: T,
-    ///A hoisted value.
     pub k_7c5e4d447a: T,
-    ///A hoisted value.
     pub k_7ccdf5a79d: T,
-    ///A hoisted value.
     pub k_7d28a0673b: T,
-    ///A hoisted value.
     pub k_7d51887a5e: T,
-    ///A hoisted value.
     pub k_7d518d7a5e: T,
-    ///A hoisted value.
     pub k_7d77e2a5b2: T,
-    ///A hoisted value.
     pub k_7dce4a6807: T,
-    ///A hoisted value.
     pub k_7dfcc0840c: T,
-    ///A hoisted value.
     pub k_7e06aedd76: T,
-    ///A hoisted value.
     pub k_7e5d74e03c: T,
-    ///A hoisted value.
     pub k_7ea83b89d7: T,
-    ///A hoisted value.
     pub k_7ec298cb46: T,
-    ///A hoisted value.
     pub k_7ed7d789bb: T,
-    ///A hoisted value.
     pub k_7f02517671: T,
-    ///A hoisted value.
     pub k_7f3f344fd7: T,
-    ///A hoisted value.
     pub k_7f51f3b732: T,
-    ///A hoisted value.
     pub k_7f61fa587c: T,
-    ///A hoisted value.
     pub k_7f61ff587c: T,
-    ///A hoisted value.
     pub k_7f8482e8ac: T,
-    ///A hoisted value.
     pub k_7f8c2cd7b2: T,
-    ///A hoisted value.
     pub k_80236739c1: T,
-    ///A hoisted value.
     pub k_80236a39c1: T,
-    ///A hoisted value.
     pub k_8088ca704a: T,
-    ///A hoisted value.
     pub k_824f591f0e: T,
-    ///A hoisted value.
     pub k_82789fed8c: T,
-    ///A hoisted value.
     pub k_8298aa5eba: T,
-    ///A hoisted value.
     pub k_82e80939a2: T,
-    ///A hoisted value.
     pub k_83707ffca4: T,
-    ///A hoisted value.
     pub k_837080fca4: T,
-    ///A hoisted value.
     pub k_838bc06adb: T,
-    ///A hoisted value.
     pub k_83aebaf72f: T,
-    ///A hoisted value.
     pub k_841e94b5d9: T,
-    ///A hoisted value.
     pub k_84aaffe701: T,
-    ///A hoisted value.
     pub k_84c467ffd4: T,
-    ///A hoisted value.
     pub k_84ff3aefcc: T,
-    ///A hoisted value.
     pub k_85c3f62673: T,
-    ///A hoisted value.
     pub k_872cc65bea: T,
-    ///A hoisted value.
     pub k_8760396237: T,
-    ///A hoisted value.
     pub k_87e1409380: T,
-    ///A hoisted value.
     pub k_87e9f77da9: T,
-    ///A hoisted value.
     pub k_87fa6fc948: T,
-    ///A hoisted value.
     pub k_888c6673f5: T,
-    ///A hoisted value.
     pub k_888dc32991: T,
-    ///A hoisted value.
     pub k_888f90afa3: T,
-    ///A hoisted value.
     pub k_88a9f0a3e0: T,
-    ///A hoisted value.
     pub k_88e67c5112: T,
-    ///A hoisted value.
     pub k_8980c69e7b: T,
-    ///A hoisted value.
     pub k_89ef25d351: T,
-    ///A hoisted value.
     pub k_8ad48da548: T,
-    ///A hoisted value.
     pub k_8b0c54fb19: T,
-    ///A hoisted value.
     pub k_8b27276ba3: T,
-    ///A hoisted value.
     pub k_8b272a6ba3: T,
-    ///A hoisted value.
     pub k_8b29212920: T,
-    ///A hoisted value.
     pub k_8b6802993f: T,
-    ///A hoisted value.
     pub k_8b70eee9e8: T,
-    ///A hoisted value.
     pub k_8b84ca3749: T,
-    ///A hoisted value.
     pub k_8c0661c9a1: T,
-    ///A hoisted value.
     pub k_8c8f6f1cbb: T,
-    ///A hoisted value.
     pub k_8ca4d5c52c: T,
-    ///A hoisted value.
     pub k_8d07713bc2: T,
-    ///A hoisted value.
     pub k_8d1671bd3a: T,
-    ///A hoisted value.
     pub k_8d16ea3060: T,
-    ///A hoisted value.
     pub k_8d731d9637: T,
-    ///A hoisted value.
     pub k_8dc344a247: T,
-    ///A hoisted value.
     pub k_8dc346a247: T,
-    ///A hoisted value.
     pub k_8dc68b5a9c: T,
-    ///A hoisted value.
     pub k_8df7c06d38: T,
-    ///A hoisted value.
     pub k_8e00fa01f1: T,
-    ///A hoisted value.
     pub k_8e0306e746: T,
-    ///A hoisted value.
     pub k_8e72cfc58c: T,
-    ///A hoisted value.
     pub k_8e903ecaa3: T,
-    ///A hoisted value.
     pub k_8ecf5cc22a: T,
-    ///A hoisted value.
     pub k_8f5fbf74fd: T,
-    ///A hoisted value.
     pub k_8f8d6f1dec: T,
-    ///A hoisted value.
     pub k_8fac629698: T,
-    ///A hoisted value.
     pub k_8fd497c83c: T,
-    ///A hoisted value.
     pub k_90f85703b1: T,
-    ///A hoisted value.
     pub k_9178336308: T,
-    ///A hoisted value.
     pub k_928dec0cf9: T,
-    ///A hoisted value.
     pub k_928f4ea967: T,
-    ///A hoisted value.
     pub k_92a3bd3a48: T,
-    ///A hoisted value.
     pub k_93544b169d: T,
-    ///A hoisted value.
     pub k_94fd58bfc5: T,
-    ///A hoisted value.
     pub k_9521fb7599: T,
-    ///A hoisted value.
     pub k_95c7d497b5: T,
-    ///A hoisted value.
     pub k_960fae31ce: T,
-    ///A hoisted value.
     pub k_96158d7951: T,
-    ///A hoisted value.
     pub k_9659f6859d: T,
-    ///A hoisted value.
     pub k_968ecb677c: T,
-    ///A hoisted value.
     pub k_96a68e2110: T,
-    ///A hoisted value.
     pub k_97135b6a26: T,
-    ///A hoisted value.
     pub k_97b78a83d5: T,
-    ///A hoisted value.
     pub k_97f8acaf6e: T,
-    ///A hoisted value.
     pub k_9808560f21: T,
-    ///A hoisted value.
     pub k_990ef06524: T,
-    ///A hoisted value.
     pub k_9920369991: T,
-    ///A hoisted value.
     pub k_9965549067: T,
-    ///A hoisted value.
     pub k_999f43be20: T,
-    ///A hoisted value.
     pub k_99e3ae6a4d: T,
-    ///A hoisted value.
     pub k_9a64ebc0c6: T,
-    ///A hoisted value.
     pub k_9a64ecc0c6: T,
-    ///A hoisted value.
     pub k_9a9ed4cb29: T,
-    ///A hoisted value.
     pub k_9ab8520f23: T,
-    ///A hoisted value.
     pub k_9abaafe66c: T,
-    ///A hoisted value.
     pub k_9ad7293e30: T,
-    ///A hoisted value.
     pub k_9b117a0543: T,
-    ///A hoisted value.
     pub k_9bd4818bc0: T,
-    ///A hoisted value.
     pub k_9be8ab0bd1: T,
-    ///A hoisted value.
     pub k_9be8b00bd1: T,
-    ///A hoisted value.
     pub k_9c08a841ae: T,
-    ///A hoisted value.
     pub k_9c488434c3: T,
-    ///A hoisted value.
     pub k_9c58f905ed: T,
-    ///A hoisted value.
     pub k_9cac8777e5: T,
-    ///A hoisted value.
     pub k_9d3b9e45f0: T,
-    ///A hoisted value.
     pub k_9d500bbf2b: T,
-    ///A hoisted value.
     pub k_9d58266edb: T,
-    ///A hoisted value.
     pub k_9dea713861: T,
-    ///A hoisted value.
     pub k_9e219ee5cc: T,
-    ///A hoisted value.
     pub k_9e219fe5cc: T,
-    ///A hoisted value.
     pub k_9e3c9e1046: T,
-    ///A hoisted value.
     pub k_9eafb99d04: T,
-    ///A hoisted value.
     pub k_9f0f7284b6: T,
-    ///A hoisted value.
     pub k_9fad883c4e: T,
-    ///A hoisted value.
     pub k_a12504dbf8: T,
-    ///A hoisted value.
     pub k_a1a5e5fee9: T,
-    ///A hoisted value.
     pub k_a2359fe62d: T,
-    ///A hoisted value.
     pub k_a24bf3d10b: T,
-    ///A hoisted value.
     pub k_a26c1e41aa: T,
-    ///A hoisted value.
     pub k_a29db22f01: T,
-    ///A hoisted value.
     pub k_a2b0b166cf: T,
-    ///A hoisted value.
     pub k_a2cf364a9c: T,
-    ///A hoisted value.
     pub k_a2f52f790a: T,
-    ///A hoisted value.
     pub k_a2f530790a: T,
-    ///A hoisted value.
     pub k_a30ca48eda: T,
-    ///A hoisted value.
     pub k_a3decc96cb: T,
-    ///A hoisted value.
     pub k_a476e073a0: T,
-    ///A hoisted value.
     pub k_a4b5e5727a: T,
-    ///A hoisted value.
     pub k_a54c2fa192: T,
-    ///A hoisted value.
     pub k_a55a52bd5f: T,
-    ///A hoisted value.
     pub k_a59551a9ec: T,
-    ///A hoisted value.
     pub k_a651fc757f: T,
-    ///A hoisted value.
     pub k_a6e9e3c42c: T,
-    ///A hoisted value.
     pub k_a6e9e8c42c: T,
-    ///A hoisted value.
     pub k_a729aab06b: T,
-    ///A hoisted value.
     pub k_a729adb06b: T,
-    ///A hoisted value.
     pub k_a72c9b3b2c: T,
-    ///A hoisted value.
     pub k_a81b20b0ea: T,
-    ///A hoisted value.
     pub k_a81d697263: T,
-    ///A hoisted value.
     pub k_a84bbb0ef0: T,
-    ///A hoisted value.
     pub k_a865f5cd66: T,
-    ///A hoisted value.
     pub k_a882e90d13: T,
-    ///A hoisted value.
     pub k_a90a3b2457: T,
-    ///A hoisted value.
     pub k_aa3f85393a: T,
-    ///A hoisted value.
     pub k_aa6b42f245: T,
-    ///A hoisted value.
     pub k_aa759ab3cd: T,
-    ///A hoisted value.
     pub k_aa766ff102: T,
-    ///A hoisted value.
     pub k_aa780ad772: T,
-    ///A hoisted value.
     pub k_aa935793f8: T,
-    ///A hoisted value.
     pub k_aaa8d252c1: T,
-    ///A hoisted value.
     pub k_ab14868754: T,
-    ///A hoisted value.
     pub k_ab430e6b6b: T,
-    ///A hoisted value.
     pub k_ab4976a7c4: T,
-    ///A hoisted value.
     pub k_ab790062cf: T,
-    ///A hoisted value.
     pub k_ab7970653b: T,
-    ///A hoisted value.
     pub k_ac36ff5adc: T,
-    ///A hoisted value.
     pub k_aca010a2fc: T,
-    ///A hoisted value.
     pub k_acc4b8ed38: T,
-    ///A hoisted value.
     pub k_ad17d30c7e: T,
-    ///A hoisted value.
     pub k_ad2f047c1d: T,
-    ///A hoisted value.
     pub k_ad58bc26e6: T,
-    ///A hoisted value.
     pub k_ad6426c1a2: T,
-    ///A hoisted value.
     pub k_ad80eddc1c: T,
-    ///A hoisted value.
     pub k_ad8558dcf3: T,
-    ///A hoisted value.
     pub k_ada9c26f93: T,
-    ///A hoisted value.
     pub k_adc8cf0794: T,
-    ///A hoisted value.
     pub k_adc8d00794: T,
-    ///A hoisted value.
     pub k_ae6a82fd63: T,
-    ///A hoisted value.
     pub k_ae84804ede: T,
-    ///A hoisted value.
     pub k_aeca1de599: T,
-    ///A hoisted value.
     pub k_af068ead01: T,
-    ///A hoisted value.
     pub k_af3e07f479: T,
-    ///A hoisted value.
     pub k_af56822859: T,
-    ///A hoisted value.
     pub k_afef5f4ab1: T,
-    ///A hoisted value.
     pub k_afef644ab1: T,
-    ///A hoisted value.
     pub k_b15b82f186: T,
-    ///A hoisted value.
     pub k_b1f52362d2: T,
-    ///A hoisted value.
     pub k_b21551d3d8: T,
-    ///A hoisted value.
     pub k_b25c199109: T,
-    ///A hoisted value.
     pub k_b27be09434: T,
-    ///A hoisted value.
     pub k_b2a0e46813: T,
-    ///A hoisted value.
     pub k_b33f61c544: T,
-    ///A hoisted value.
     pub k_b33f62c544: T,
-    ///A hoisted value.
     pub k_b350d18af7: T,
-    ///A hoisted value.
     pub k_b3533419b2: T,
-    ///A hoisted value.
     pub k_b3b522e768: T,
-    ///A hoisted value.
     pub k_b3dff248c8: T,
-    ///A hoisted value.
     pub k_b44784086f: T,
-    ///A hoisted value.
     pub k_b48dfd027d: T,
-    ///A hoisted value.
     pub k_b48dfe027d: T,
-    ///A hoisted value.
     pub k_b4a2e7294d: T,
-    ///A hoisted value.
     pub k_b54e058ee2: T,
-    ///A hoisted value.
     pub k_b57059a22e: T,
-    ///A hoisted value.
     pub k_b5de607c06: T,
-    ///A hoisted value.
     pub k_b5de657c06: T,
-    ///A hoisted value.
     pub k_b5e64f0697: T,
-    ///A hoisted value.
     pub k_b61d7d3538: T,
-    ///A hoisted value.
     pub k_b659068b42: T,
-    ///A hoisted value.
     pub k_b6590b8b42: T,
-    ///A hoisted value.
     pub k_b6e7dadfec: T,
-    ///A hoisted value.
     pub k_b6fe076277: T,
-    ///A hoisted value.
     pub k_b76498165a: T,
-    ///A hoisted value.
     pub k_b7740274c3: T,
-    ///A hoisted value.
     pub k_b7af367183: T,
-    ///A hoisted value.
     pub k_b82f97846f: T,
-    ///A hoisted value.
     pub k_b92c5f2899: T,
-    ///A hoisted value.
     pub k_b93afd5c2c: T,
-    ///A hoisted value.
     pub k_b9a8fc355c: T,
-    ///A hoisted value.
     pub k_b9c9761e01: T,
-    ///A hoisted value.
     pub k_b9f6876817: T,
-    ///A hoisted value.
     pub k_ba6099f212: T,
-    ///A hoisted value.
     pub k_ba75ef5f76: T,
-    ///A hoisted value.
     pub k_ba76185ddc: T,
-    ///A hoisted value.
     pub k_bab2667272: T,
-    ///A hoisted value.
     pub k_bab26b7272: T,
-    ///A hoisted value.
     pub k_bac6caf386: T,
-    ///A hoisted value.
     pub k_bc06b311ea: T,
-    ///A hoisted value.
     pub k_bc0b12be1a: T,
-    ///A hoisted value.
     pub k_bc1a008d48: T,
-    ///A hoisted value.
     pub k_bcbcb8dbe1: T,
-    ///A hoisted value.
     pub k_bcf7bc5820: T,
-    ///A hoisted value.
     pub k_bcf9b8f7f0: T,
-    ///A hoisted value.
     pub k_bd270804e8: T,
-    ///A hoisted value.
     pub k_bd270904e8: T,
-    ///A hoisted value.
     pub k_bd49000970: T,
-    ///A hoisted value.
     pub k_bd53f8bd2c: T,
-    ///A hoisted value.
     pub k_bda7e391fd: T,
-    ///A hoisted value.
     pub k_bea5afea2a: T,
-    ///A hoisted value.
     pub k_bed8831e1b: T,
-    ///A hoisted value.
     pub k_bf661a5b37: T,
-    ///A hoisted value.
     pub k_bf6e2368cd: T,
-    ///A hoisted value.
     pub k_bf6e2468cd: T,
-    ///A hoisted value.
     pub k_bf6f5e0e10: T,
-    ///A hoisted value.
     pub k_bfcc80a37c: T,
-    ///A hoisted value.
     pub k_c00c21955f: T,
-    ///A hoisted value.
     pub k_c00c24955f: T,
-    ///A hoisted value.
     pub k_c00d7fa1d2: T,
-    ///A hoisted value.
     pub k_c037323efd: T,
-    ///A hoisted value.
     pub k_c037353efd: T,
-    ///A hoisted value.
     pub k_c087e6ff48: T,
-    ///A hoisted value.
     pub k_c0957c63aa: T,
-    ///A hoisted value.
     pub k_c0958163aa: T,
-    ///A hoisted value.
     pub k_c0a95a4c88: T,
-    ///A hoisted value.
     pub k_c126e08d97: T,
-    ///A hoisted value.
     pub k_c12bab06f7: T,
-    ///A hoisted value.
     pub k_c161170bfe: T,
-    ///A hoisted value.
     pub k_c180c247f8: T,
-    ///A hoisted value.
     pub k_c1be1e3a4f: T,
-    ///A hoisted value.
     pub k_c21836681c: T,
-    ///A hoisted value.
     pub k_c25849ed45: T,
-    ///A hoisted value.
     pub k_c279245b1f: T,
-    ///A hoisted value.
     pub k_c28026a904: T,
-    ///A hoisted value.
     pub k_c2a9491ce2: T,
-    ///A hoisted value.
     pub k_c2bc89e0aa: T,
-    ///A hoisted value.
     pub k_c2d545eae4: T,
-    ///A hoisted value.
     pub k_c387419dc6: T,
-    ///A hoisted value.
     pub k_c431804016: T,
-    ///A hoisted value.
     pub k_c43f863186: T,
-    ///A hoisted value.
     pub k_c4f911e7ba: T,
-    ///A hoisted value.
     pub k_c51d14f6dd: T,
-    ///A hoisted value.
     pub k_c62911f242: T,
-    ///A hoisted value.
     pub k_c63a606394: T,
-    ///A hoisted value.
     pub k_c65e243e6d: T,
-    ///A hoisted value.
     pub k_c682c7e7d8: T,
-    ///A hoisted value.
     pub k_c69049e39d: T,
-    ///A hoisted value.
     pub k_c6b0ca882d: T,
-    ///A hoisted value.
     pub k_c6c25611f1: T,
-    ///A hoisted value.
     pub k_c71ccc2d3c: T,
-    ///A hoisted value.
     pub k_c7763604f6: T,
-    ///A hoisted value.
     pub k_c83a573deb: T,
-    ///A hoisted value.
     pub k_c83a583deb: T,
-    ///A hoisted value.
     pub k_c93361dc82: T,
-    ///A hoisted value.
     pub k_c96edd14e0: T,
-    ///A hoisted value.
     pub k_c977c8052f: T,
-    ///A hoisted value.
     pub k_c981b1acdf: T,
-    ///A hoisted value.
     pub k_ca4ef266d6: T,
-    ///A hoisted value.
     pub k_ca8b00e2bd: T,
-    ///A hoisted value.
     pub k_caa6095e52: T,
-    ///A hoisted value.
     pub k_cb2498d717: T,
-    ///A hoisted value.
     pub k_cb34594d43: T,
-    ///A hoisted value.
     pub k_cb5e0206f7: T,
-    ///A hoisted value.
     pub k_cb5e0306f7: T,
-    ///A hoisted value.
     pub k_cb733d7d20: T,
-    ///A hoisted value.
     pub k_cb914c31b3: T,
-    ///A hoisted value.
     pub k_cbed83091f: T,
-    ///A hoisted value.
     pub k_cc1efae432: T,
-    ///A hoisted value.
     pub k_cc5a7416c1: T,
-    ///A hoisted value.
     pub k_cc79d7b14e: T,
-    ///A hoisted value.
     pub k_ccd3d96822: T,
-    ///A hoisted value.
     pub k_cd8f8fb91c: T,
-    ///A hoisted value.
     pub k_cdabd7030d: T,
-    ///A hoisted value.
     pub k_cdc1970e08: T,
-    ///A hoisted value.
     pub k_cdf34a7588: T,
-    ///A hoisted value.
     pub k_ce14e2a217: T,
-    ///A hoisted value.
     pub k_ce3e22bf59: T,
-    ///A hoisted value.
     pub k_cee3c361fb: T,
-    ///A hoisted value.
     pub k_cef7ffb517: T,
-    ///A hoisted value.
     pub k_cf8edf42e4: T,
-    ///A hoisted value.
     pub k_cfa2dd89f9: T,
-    ///A hoisted value.
     pub k_d0c6da59bf: T,
-    ///A hoisted value.
     pub k_d163bf99ba: T,
-    ///A hoisted value.
     pub k_d1b39a560e: T,
-    ///A hoisted value.
     pub k_d22d0bf9ef: T,
-    ///A hoisted value.
     pub k_d22e313add: T,
-    ///A hoisted value.
     pub k_d24480db43: T,
-    ///A hoisted value.
     pub k_d276797b97: T,
-    ///A hoisted value.
     pub k_d2cfab1501: T,
-    ///A hoisted value.
     pub k_d359fadcbe: T,
-    ///A hoisted value.
     pub k_d369aea374: T,
-    ///A hoisted value.
     pub k_d38371205f: T,
-    ///A hoisted value.
     pub k_d4ba4f1c86: T,
-    ///A hoisted value.
     pub k_d4d6b66705: T,
-    ///A hoisted value.
     pub k_d51643830d: T,
-    ///A hoisted value.
     pub k_d53285e119: T,
-    ///A hoisted value.
     pub k_d5655552d7: T,
-    ///A hoisted value.
     pub k_d570195e72: T,
-    ///A hoisted value.
     pub k_d57859f14e: T,
-    ///A hoisted value.
     pub k_d676156c0b: T,
-    ///A hoisted value.
     pub k_d6e79dcf08: T,
-    ///A hoisted value.
     pub k_d71e211644: T,
-    ///A hoisted value.
     pub k_d740fc56c6: T,
-    ///A hoisted value.
     pub k_d7a2549abe: T,
-    ///A hoisted value.
     pub k_d7a7154e48: T,
-    ///A hoisted value.
     pub k_d7df7353a9: T,
-    ///A hoisted value.
     pub k_d7df7653a9: T,
-    ///A hoisted value.
     pub k_d80845bf63: T,
-    ///A hoisted value.
     pub k_d8d1ddaf3c: T,
-    ///A hoisted value.
     pub k_d91bcf94ed: T,
-    ///A hoisted value.
     pub k_d977a7d022: T,
-    ///A hoisted value.
     pub k_d9fd3466ca: T,
-    ///A hoisted value.
     pub k_da2196dc10: T,
-    ///A hoisted value.
     pub k_db2075f090: T,
-    ///A hoisted value.
     pub k_dc298ede61: T,
-    ///A hoisted value.
     pub k_dc386dc513: T,
-    ///A hoisted value.
     pub k_dc3d909de6: T,
-    ///A hoisted value.
     pub k_dc62cc4f94: T,
-    ///A hoisted value.
     pub k_dc62cd4f94: T,
-    ///A hoisted value.
     pub k_dcb1e688bf: T,
-    ///A hoisted value.
     pub k_dcffdf600a: T,
-    ///A hoisted value.
     pub k_dd61f9107f: T,
-    ///A hoisted value.
     pub k_dd61fc107f: T,
-    ///A hoisted value.
     pub k_dd80ce1297: T,
-    ///A hoisted value.
     pub k_ddaddc8db4: T,
-    ///A hoisted value.
     pub k_de8977a227: T,
-    ///A hoisted value.
     pub k_deb73568ea: T,
-    ///A hoisted value.
     pub k_df0b4e56dc: T,
-    ///A hoisted value.
     pub k_df49d426b2: T,
-    ///A hoisted value.
     pub k_dfa22d0317: T,
-    ///A hoisted value.
     pub k_dff97c2d37: T,
-    ///A hoisted value.
     pub k_e008fdf413: T,
-    ///A hoisted value.
     pub k_e138d48de0: T,
-    ///A hoisted value.
     pub k_e140668402: T,
-    ///A hoisted value.
     pub k_e1763dca8a: T,
-    ///A hoisted value.
     pub k_e1bf62cdb8: T,
-    ///A hoisted value.
     pub k_e20935f056: T,
-    ///A hoisted value.
     pub k_e2426eaa24: T,
-    ///A hoisted value.
     pub k_e2608c774d: T,
-    ///A hoisted value.
     pub k_e283b1b900: T,
-    ///A hoisted value.
     pub k_e29de2d0a8: T,
-    ///A hoisted value.
     pub k_e2b688e85f: T,
-    ///A hoisted value.
     pub k_e32c75d357: T,
-    ///A hoisted value.
     pub k_e330be218f: T,
-    ///A hoisted value.
     pub k_e33915b3b4: T,
-    ///A hoisted value.
     pub k_e339e0baa8: T,
-    ///A hoisted value.
     pub k_e339e1baa8: T,
-    ///A hoisted value.
     pub k_e35a0f59cc: T,
-    ///A hoisted value.
     pub k_e3d160843c: T,
-    ///A hoisted value.
     pub k_e3d163843c: T,
-    ///A hoisted value.
     pub k_e40900c3e7: T,
-    ///A hoisted value.
     pub k_e43f6f6e50: T,
-    ///A hoisted value.
     pub k_e4c7ca6ad2: T,
-    ///A hoisted value.
     pub k_e4e2b0e837: T,
-    ///A hoisted value.
     pub k_e545703fc9: T,
-    ///A hoisted value.
     pub k_e58701af95: T,
-    ///A hoisted value.
     pub k_e5c8c2988d: T,
-    ///A hoisted value.
     pub k_e5eb0af87c: T,
-    ///A hoisted value.
     pub k_e62889e57c: T,
-    ///A hoisted value.
     pub k_e6dbc866f6: T,
-    ///A hoisted value.
     pub k_e6de8be0db: T,
-    ///A hoisted value.
     pub k_e73df69bca: T,
-    ///A hoisted value.
     pub k_e748e630f6: T,
-    ///A hoisted value.
     pub k_e7990d99f4: T,
-    ///A hoisted value.
     pub k_e7b6c2620d: T,
-    ///A hoisted value.
     pub k_e7b6c5620d: T,
-    ///A hoisted value.
     pub k_e7d62a6cf3: T,
-    ///A hoisted value.
     pub k_e7f40bd470: T,
-    ///A hoisted value.
     pub k_e80e5fa598: T,
-    ///A hoisted value.
     pub k_e91bccc471: T,
-    ///A hoisted value.
     pub k_e9c933af67: T,
-    ///A hoisted value.
     pub k_e9e5444b62: T,
-    ///A hoisted value.
     pub k_ea2626b44b: T,
-    ///A hoisted value.
     pub k_ea45958062: T,
-    ///A hoisted value.
     pub k_ea80a59228: T,
-    ///A hoisted value.
     pub k_eab03e89c5: T,
-    ///A hoisted value.
     pub k_eab03f89c5: T,
-    ///A hoisted value.
     pub k_eba0208398: T,
-    ///A hoisted value.
     pub k_ec3b1cb028: T,
-    ///A hoisted value.
     pub k_ec72075ab6: T,
-    ///A hoisted value.
     pub k_ed0984a74e: T,
-    ///A hoisted value.
     pub k_ed17c00778: T,
-    ///A hoisted value.
     pub k_ed3426c91d: T,
-    ///A hoisted value.
     pub k_ed858bf8ac: T,
-    ///A hoisted value.
     pub k_ed88b83d99: T,
-    ///A hoisted value.
     pub k_edc9a314b2: T,
-    ///A hoisted value.
     pub k_ee5f802e8b: T,
-    ///A hoisted value.
     pub k_eea820a6d6: T,
-    ///A hoisted value.
     pub k_eeb39407cd: T,
-    ///A hoisted value.
     pub k_eee2dd496e: T,
-    ///A hoisted value.
     pub k_eeed68a406: T,
-    ///A hoisted value.
     pub k_ef3a37b3f5: T,
-    ///A hoisted value.
     pub k_ef839886a3: T,
-    ///A hoisted value.
     pub k_ef96fb666f: T,
-    ///A hoisted value.
     pub k_f02511b46a: T,
-    ///A hoisted value.
     pub k_f0d2b85be1: T,
-    ///A hoisted value.
     pub k_f0e037c7b1: T,
-    ///A hoisted value.
     pub k_f0ec9c1c57: T,
-    ///A hoisted value.
     pub k_f185b27dab: T,
-    ///A hoisted value.
     pub k_f1bf398ecd: T,
-    ///A hoisted value.
     pub k_f1ddaf6670: T,
-    ///A hoisted value.
     pub k_f21c74fcf0: T,
-    ///A hoisted value.
     pub k_f256e709e3: T,
-    ///A hoisted value.
     pub k_f41070ea3a: T,
-    ///A hoisted value.
     pub k_f452d84cc4: T,
-    ///A hoisted value.
     pub k_f45f27a751: T,
-    ///A hoisted value.
     pub k_f462dc8db5: T,
-    ///A hoisted value.
     pub k_f4a58e3c73: T,
-    ///A hoisted value.
     pub k_f5356f714f: T,
-    ///A hoisted value.
     pub k_f5b4fc9703: T,
-    ///A hoisted value.
     pub k_f5d3748e18: T,
-    ///A hoisted value.
     pub k_f72814c9b8: T,
-    ///A hoisted value.
     pub k_f75484625a: T,
-    ///A hoisted value.
     pub k_f759ba06a1: T,
-    ///A hoisted value.
     pub k_f75c08eecb: T,
-    ///A hoisted value.
     pub k_f784cfb1a4: T,
-    ///A hoisted value.
     pub k_f7c61e6674: T,
-    ///A hoisted value.
     pub k_f7ff0ed6d4: T,
-    ///A hoisted value.
     pub k_f85d5bd4c0: T,
-    ///A hoisted value.
     pub k_f8905fc6d4: T,
-    ///A hoisted value.
     pub k_f89060c6d4: T,
-    ///A hoisted value.
     pub k_f8cf2ba40c: T,
-    ///A hoisted value.
     pub k_f8d94df873: T,
-    ///A hoisted value.
     pub k_f8ee6b3ca6: T,
-    ///A hoisted value.
     pub k_f99af24148: T,
-    ///A hoisted value.
     pub k_f9d9faa03c: T,
-    ///A hoisted value.
     pub k_fa2a67c523: T,
-    ///A hoisted value.
     pub k_fa2f8fc506: T,
-    ///A hoisted value.
     pub k_fa303b8394: T,
-    ///A hoisted value.
     pub k_fa8c33ea3d: T,
-    ///A hoisted value.
     pub k_faa54098a7: T,
-    ///A hoisted value.
     pub k_fab6348500: T,
-    ///A hoisted value.
     pub k_fb03f3b7f6: T,
-    ///A hoisted value.
     pub k_fb1e14e2db: T,
-    ///A hoisted value.
     pub k_fb42f8e13a: T,
-    ///A hoisted value.
     pub k_fb6f01d798: T,
-    ///A hoisted value.
     pub k_fbef89d92a: T,
-    ///A hoisted value.
     pub k_fce9a3caf5: T,
-    ///A hoisted value.
     pub k_fd0127f0d1: T,
-    ///A hoisted value.
     pub k_fd84ac5df1: T,
-    ///A hoisted value.
     pub k_fd97c65bf5: T,
-    ///A hoisted value.
     pub k_fdc53046ce: T,
-    ///A hoisted value.
     pub k_fddf88ba2f: T,
-    ///A hoisted value.
     pub k_fe28700303: T,
-    ///A hoisted value.
     pub k_fe52e33fb0: T,
-    ///A hoisted value.
     pub k_fecb119054: T,
-    ///A hoisted value.
     pub k_ff2909e3f6: T,
-    ///A hoisted value.
     pub k_ff950adfe3: T,
 }
 impl<T: Real> Prepared<T> {

@@ -600,3653 +600,1829 @@ pub struct Prepared<T> {
     pub ramp_damping: T,
     ///A parameter.
     pub riding_mass: T,
-    ///A hoisted value.
     pub h_0a189be19c: T,
-    ///A hoisted value.
     pub h_1275f42c97: T,
-    ///A hoisted value.
     pub h_1efb143a19: T,
-    ///A hoisted value.
     pub h_3145aba407: T,
-    ///A hoisted value.
     pub h_35eee45934: T,
-    ///A hoisted value.
     pub h_4658648d10: T,
-    ///A hoisted value.
     pub h_53c0659e66: T,
-    ///A hoisted value.
     pub h_65f521642f: T,
-    ///A hoisted value.
     pub h_732e67006f: T,
-    ///A hoisted value.
     pub h_7375f6352b: T,
-    ///A hoisted value.
     pub h_8591743bc3: T,
-    ///A hoisted value.
     pub h_8b0881d439: T,
-    ///A hoisted value.
     pub h_93bb5f8564: T,
-    ///A hoisted value.
     pub h_949e51c7c5: T,
-    ///A hoisted value.
     pub h_9e38d16020: T,
-    ///A hoisted value.
     pub h_b352416f8e: T,
-    ///A hoisted value.
     pub h_c13648dbac: T,
-    ///A hoisted value.
     pub h_d921ae034d: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
-    ///A hoisted value.
     pub h_ee21e2f6dc: T,
-    ///A hoisted value.
     pub h_f194157f5a: T,
-    ///A hoisted value.
     pub h_fdf7bbe19c: T,
-    ///A hoisted value.
     pub k_00046a1806: T,
-    ///A hoisted value.
     pub k_00138dbb97: T,
-    ///A hoisted value.
     pub k_00173aa410: T,
-    ///A hoisted value.
     pub k_001a32d357: T,
-    ///A hoisted value.
     pub k_001bfcc451: T,
-    ///A hoisted value.
     pub k_0026a42845: T,
-    ///A hoisted value.
     pub k_00478e1803: T,
-    ///A hoisted value.
     pub k_00ae1df1d9: T,
-    ///A hoisted value.
     pub k_00b3e7438c: T,
-    ///A hoisted value.
     pub k_00f132f3ba: T,
-    ///A hoisted value.
     pub k_0141ed7d74: T,
-    ///A hoisted value.
     pub k_014371512a: T,
-    ///A hoisted value.
     pub k_014d36ef04: T,
-    ///A hoisted value.
     pub k_0197be6fbb: T,
-    ///A hoisted value.
     pub k_01b0ceb9d6: T,
-    ///A hoisted value.
     pub k_01b780ed42: T,
-    ///A hoisted value.
     pub k_01d584e21d: T,
-    ///A hoisted value.
     pub k_01d6dc1cc0: T,
-    ///A hoisted value.
     pub k_01dda263ec: T,
-    ///A hoisted value.
     pub k_0200af6105: T,
-    ///A hoisted value.
     pub k_0258fd78b9: T,
-    ///A hoisted value.
     pub k_0265fcda91: T,
-    ///A hoisted value.
     pub k_026ac83283: T,
-    ///A hoisted value.
     pub k_026db13a2c: T,
-    ///A hoisted value.
     pub k_027ff798bc: T,
-    ///A hoisted value.
     pub k_028a8bd8a0: T,
-    ///A hoisted value.
     pub k_029796025e: T,
-    ///A hoisted value.
     pub k_02d4ad7410: T,
-    ///A hoisted value.
     pub k_02e070710e: T,
-    ///A hoisted value.
     pub k_02e075710e: T,
-    ///A hoisted value.
     pub k_03010329fe: T,
-    ///A hoisted value.
     pub k_03164d22fa: T,
-    ///A hoisted value.
     pub k_0330bf5cc1: T,
-    ///A hoisted value.
     pub k_034ddb64b2: T,
-    ///A hoisted value.
     pub k_03740450ce: T,
-    ///A hoisted value.
     pub k_0395389179: T,
-    ///A hoisted value.
     pub k_039a36de9c: T,
-    ///A hoisted value.
     pub k_03aff7b719: T,
-    ///A hoisted value.
     pub k_03c84fac75: T,
-    ///A hoisted value.
     pub k_03cd25e58a: T,
-    ///A hoisted value.
     pub k_03e14ea735: T,
-    ///A hoisted value.
     pub k_03e153a735: T,
-    ///A hoisted value.
     pub k_0408e2364e: T,
-    ///A hoisted value.
     pub k_043bff5076: T,
-    ///A hoisted value.
     pub k_04520cd688: T,
-    ///A hoisted value.
     pub k_045e9572d8: T,
-    ///A hoisted value.
     pub k_0463fcf231: T,
-    ///A hoisted value.
     pub k_046a533efb: T,
-    ///A hoisted value.
     pub k_046fb40702: T,
-    ///A hoisted value.
     pub k_048712cbb0: T,
-    ///A hoisted value.
     pub k_04a6f17120: T,
-    ///A hoisted value.
     pub k_04bedb568e: T,
-    ///A hoisted value.
     pub k_04cb4e0514: T,
-    ///A hoisted value.
     pub k_04db88089a: T,
-    ///A hoisted value.
     pub k_04f60f76bf: T,
-    ///A hoisted value.
     pub k_0528dcc528: T,
-    ///A hoisted value.
     pub k_05634de51f: T,
-    ///A hoisted value.
     pub k_058a6f5dd3: T,
-    ///A hoisted value.
     pub k_0599e1829e: T,
-    ///A hoisted value.
     pub k_05b47b26c1: T,
-    ///A hoisted value.
     pub k_05f2150dfd: T,
-    ///A hoisted value.
     pub k_0607320e6c: T,
-    ///A hoisted value.
     pub k_060ead1f6b: T,
-    ///A hoisted value.
     pub k_06465ef420: T,
-    ///A hoisted value.
     pub k_067a317406: T,
-    ///A hoisted value.
     pub k_068a4faf9e: T,
-    ///A hoisted value.
     pub k_069f9c4f71: T,
-    ///A hoisted value.
     pub k_06a339b8f7: T,
-    ///A hoisted value.
     pub k_06aedbb2ab: T,
-    ///A hoisted value.
     pub k_06bd8c1ffb: T,
-    ///A hoisted value.
     pub k_06c38d7605: T,
-    ///A hoisted value.
     pub k_07014ced3e: T,
-    ///A hoisted value.
     pub k_071ec94b82: T,
-    ///A hoisted value.
     pub k_073c9940a3: T,
-    ///A hoisted value.
     pub k_07b03028b3: T,
-    ///A hoisted value.
     pub k_07bb5ce23e: T,
-    ///A hoisted value.
     pub k_07c5a709e0: T,
-    ///A hoisted value.
     pub k_07e7673a7c: T,
-    ///A hoisted value.
     pub k_07ed7561b8: T,
-    ///A hoisted value.
     pub k_081556eedb: T,
-    ///A hoisted value.
     pub k_081559eedb: T,
-    ///A hoisted value.
     pub k_081ca9cc95: T,
-    ///A hoisted value.
     pub k_082784af7a: T,
-    ///A hoisted value.
     pub k_083236f49a: T,
-    ///A hoisted value.
     pub k_086ac114e7: T,
-    ///A hoisted value.
     pub k_086ac414e7: T,
-    ///A hoisted value.
     pub k_086ac614e7: T,
-    ///A hoisted value.
     pub k_088347a968: T,
-    ///A hoisted value.
     pub k_089de2ac38: T,
-    ///A hoisted value.
     pub k_08a740f0d2: T,
-    ///A hoisted value.
     pub k_08cd940edb: T,
-    ///A hoisted value.
     pub k_08cd970edb: T,
-    ///A hoisted value.
     pub k_092048bd95: T,
-    ///A hoisted value.
     pub k_095d80ee9b: T,
-    ///A hoisted value.
     pub k_095d85ee9b: T,
-    ///A hoisted value.
     pub k_0966fd6450: T,
-    ///A hoisted value.
     pub k_097d53c0ec: T,
-    ///A hoisted value.
     pub k_0989f38342: T,
-    ///A hoisted value.
     pub k_09a3036fa0: T,
-    ///A hoisted value.
     pub k_09fbdbfa54: T,
-    ///A hoisted value.
     pub k_09fbdcfa54: T,
-    ///A hoisted value.
     pub k_0a2e84f31e: T,
-    ///A hoisted value.
     pub k_0a36033322: T,
-    ///A hoisted value.
     pub k_0a592c8108: T,
-    ///A hoisted value.
     pub k_0a743eb88c: T,
-    ///A hoisted value.
     pub k_0acf563111: T,
-    ///A hoisted value.
     pub k_0ad65466bc: T,
-    ///A hoisted value.
     pub k_0ad65b66bc: T,
-    ///A hoisted value.
     pub k_0b24ac7dba: T,
-    ///A hoisted value.
     pub k_0b664cb5ca: T,
-    ///A hoisted value.
     pub k_0bc77d145a: T,
-    ///A hoisted value.
     pub k_0c1768a99f: T,
-    ///A hoisted value.
     pub k_0c26ea8f9a: T,
-    ///A hoisted value.
     pub k_0c26eb8f9a: T,
-    ///A hoisted value.
     pub k_0c716cae43: T,
-    ///A hoisted value.
     pub k_0cbd440269: T,
-    ///A hoisted value.
     pub k_0cc76b9b5d: T,
-    ///A hoisted value.
     pub k_0ccf5705f3: T,
-    ///A hoisted value.
     pub k_0cd03d855c: T,
-    ///A hoisted value.
     pub k_0cdea79358: T,
-    ///A hoisted value.
     pub k_0cdeaa9358: T,
-    ///A hoisted value.
     pub k_0d073149cd: T,
-    ///A hoisted value.
     pub k_0d18185925: T,
-    ///A hoisted value.
     pub k_0d5232f899: T,
-    ///A hoisted value.
     pub k_0d9e7fe6d2: T,
-    ///A hoisted value.
     pub k_0db3d30089: T,
-    ///A hoisted value.
     pub k_0dc3157015: T,
-    ///A hoisted value.
     pub k_0df0afbf0d: T,
-    ///A hoisted value.
     pub k_0df5a0d53b: T,
-    ///A hoisted value.
     pub k_0e0196e318: T,
-    ///A hoisted value.
     pub k_0e114adce0: T,
-    ///A hoisted value.
     pub k_0eb6799831: T,
-    ///A hoisted value.
     pub k_0f6194bc6c: T,
-    ///A hoisted value.
     pub k_0f6a3c3c6a: T,
-    ///A hoisted value.
     pub k_0f6a413c6a: T,
-    ///A hoisted value.
     pub k_0f801711b1: T,
-    ///A hoisted value.
     pub k_0f83689d96: T,
-    ///A hoisted value.
     pub k_0fd4641968: T,
-    ///A hoisted value.
     pub k_0fd4671968: T,
-    ///A hoisted value.
     pub k_0ffb159d5a: T,
-    ///A hoisted value.
     pub k_1061b7e908: T,
-    ///A hoisted value.
     pub k_108308b645: T,
-    ///A hoisted value.
     pub k_10be0e3ed7: T,
-    ///A hoisted value.
     pub k_10d2fabb46: T,
-    ///A hoisted value.
     pub k_10eb03e53d: T,
-    ///A hoisted value.
     pub k_10f0915e61: T,
-    ///A hoisted value.
     pub k_10f799584f: T,
-    ///A hoisted value.
     pub k_10fdd63a7a: T,
-    ///A hoisted value.
     pub k_11175297e3: T,
-    ///A hoisted value.
     pub k_11175797e3: T,
-    ///A hoisted value.
     pub k_1123eaf2b7: T,
-    ///A hoisted value.
     pub k_11248de5f7: T,
-    ///A hoisted value.
     pub k_1124d884a2: T,
-    ///A hoisted value.
     pub k_1133063885: T,
-    ///A hoisted value.
     pub k_118313e598: T,
-    ///A hoisted value.
     pub k_11c8dfe53e: T,
-    ///A hoisted value.
     pub k_11f0c4f9bd: T,
-    ///A hoisted value.
     pub k_121776011a: T,
-    ///A hoisted value.
     pub k_121d1862ff: T,
-    ///A hoisted value.
     pub k_1221d396a1: T,
-    ///A hoisted value.
     pub k_123e4cefa7: T,
-    ///A hoisted value.
     pub k_12b6eb606c: T,
-    ///A hoisted value.
     pub k_12d7460700: T,
-    ///A hoisted value.
     pub k_12d7490700: T,
-    ///A hoisted value.
     pub k_13056e5873: T,
-    ///A hoisted value.
     pub k_131bfaa55e: T,
-    ///A hoisted value.
     pub k_133eb2c085: T,
-    ///A hoisted value.
     pub k_137c953399: T,
-    ///A hoisted value.
     pub k_137ee914f0: T,
-    ///A hoisted value.
     pub k_13922a7e4e: T,
-    ///A hoisted value.
     pub k_139b7cbc77: T,
-    ///A hoisted value.
     pub k_139b7dbc77: T,
-    ///A hoisted value.
     pub k_13aee0cfba: T,
-    ///A hoisted value.
     pub k_13bf51907c: T,
-    ///A hoisted value.
     pub k_13ca52cfc6: T,
-    ///A hoisted value.
     pub k_13f04bf771: T,
-    ///A hoisted value.
     pub k_1413006073: T,
-    ///A hoisted value.
     pub k_141bdaae0f: T,
-    ///A hoisted value.
     pub k_141be1ae0f: T,
-    ///A hoisted value.
     pub k_142f4f076c: T,
-    ///A hoisted value.
     pub k_1456abc3dc: T,
-    ///A hoisted value.
     pub k_149402c99e: T,
-    ///A hoisted value.
     pub k_14a9197163: T,
-    ///A hoisted value.
     pub k_14c2ede2f8: T,
-    ///A hoisted value.
     pub k_14d3945852: T,
-    ///A hoisted value.
     pub k_1503bcde57: T,
-    ///A hoisted value.
     pub k_150cab7bde: T,
-    ///A hoisted value.
     pub k_15264fc4a9: T,
-    ///A hoisted value.
     pub k_152656c4a9: T,
-    ///A hoisted value.
     pub k_1545ab98d3: T,
-    ///A hoisted value.
     pub k_155c5aa52c: T,
-    ///A hoisted value.
     pub k_155cf9c2b5: T,
-    ///A hoisted value.
     pub k_156e5de194: T,
-    ///A hoisted value.
     pub k_15790d6ba5: T,
-    ///A hoisted value.
     pub k_16257770e1: T,
-    ///A hoisted value.
     pub k_16257c70e1: T,
-    ///A hoisted value.
     pub k_162b6a582a: T,
-    ///A hoisted value.
     pub k_16362a0947: T,
-    ///A hoisted value.
     pub k_163dd48aff: T,
-    ///A hoisted value.
     pub k_1651644750: T,
-    ///A hoisted value.
     pub k_165cc86c5d: T,
-    ///A hoisted value.
     pub k_167be61a85: T,
-    ///A hoisted value.
     pub k_168532cabb: T,
-    ///A hoisted value.
     pub k_174eaa7862: T,
-    ///A hoisted value.
     pub k_1815898938: T,
-    ///A hoisted value.
     pub k_18158a8938: T,
-    ///A hoisted value.
     pub k_1821bbe64f: T,
-    ///A hoisted value.
     pub k_1848e5990d: T,
-    ///A hoisted value.
     pub k_1881be8d09: T,
-    ///A hoisted value.
     pub k_189dd1fe6b: T,
-    ///A hoisted value.
     pub k_18ab46a798: T,
-    ///A hoisted value.
     pub k_18df7bf1d2: T,
-    ///A hoisted value.
     pub k_190c705fdc: T,
-    ///A hoisted value.
     pub k_1975ece2f7: T,
-    ///A hoisted value.
     pub k_1975ede2f7: T,
-    ///A hoisted value.
     pub k_19ec1b4775: T,
-    ///A hoisted value.
     pub k_19f4e40ce2: T,
-    ///A hoisted value.
     pub k_1a49ed3523: T,
-    ///A hoisted value.
     pub k_1a4a47a41f: T,
-    ///A hoisted value.
     pub k_1a6bc1197b: T,
-    ///A hoisted value.
     pub k_1a95f027f3: T,
-    ///A hoisted value.
     pub k_1aa2d3b250: T,
-    ///A hoisted value.
     pub k_1af056866d: T,
-    ///A hoisted value.
     pub k_1b2fc87421: T,
-    ///A hoisted value.
     pub k_1b2fcd7421: T,
-    ///A hoisted value.
     pub k_1b5300ffd6: T,
-    ///A hoisted value.
     pub k_1b6954f26b: T,
-    ///A hoisted value.
     pub k_1b77d3c03b: T,
-    ///A hoisted value.
     pub k_1b83b89a00: T,
-    ///A hoisted value.
     pub k_1b98c8316e: T,
-    ///A hoisted value.
     pub k_1ba04ccc6a: T,
-    ///A hoisted value.
     pub k_1ba676cef9: T,
-    ///A hoisted value.
     pub k_1be13c8045: T,
-    ///A hoisted value.
     pub k_1be2338f32: T,
-    ///A hoisted value.
     pub k_1be577c05e: T,
-    ///A hoisted value.
     pub k_1bf6c900c3: T,
-    ///A hoisted value.
     pub k_1c047117db: T,
-    ///A hoisted value.
     pub k_1c32eaffad: T,
-    ///A hoisted value.
     pub k_1c4046d2c4: T,
-    ///A hoisted value.
     pub k_1c4170b354: T,
-    ///A hoisted value.
     pub k_1c9f112294: T,
-    ///A hoisted value.
     pub k_1cd6122c58: T,
-    ///A hoisted value.
     pub k_1d0010ed76: T,
-    ///A hoisted value.
     pub k_1d2342bb6d: T,
-    ///A hoisted value.
     pub k_1d9296dc30: T,
-    ///A hoisted value.
     pub k_1d9cca25f0: T,
-    ///A hoisted value.
     pub k_1da995942e: T,
-    ///A hoisted value.
     pub k_1df459afe8: T,
-    ///A hoisted value.
     pub k_1e70b09540: T,
-    ///A hoisted value.
     pub k_1f5cc71c0c: T,
-    ///A hoisted value.
     pub k_1f758b21ac: T,
-    ///A hoisted value.
     pub k_1f906b2b94: T,
-    ///A hoisted value.
     pub k_1fdd9aa469: T,
-    ///A hoisted value.
     pub k_1fdd9da469: T,
-    ///A hoisted value.
     pub k_1fe5ebac43: T,
-    ///A hoisted value.
     pub k_20166b1629: T,
-    ///A hoisted value.
     pub k_201a4ef488: T,
-    ///A hoisted value.
     pub k_203b69e24c: T,
-    ///A hoisted value.
     pub k_207be83140: T,
-    ///A hoisted value.
     pub k_208cb94671: T,
-    ///A hoisted value.
     pub k_208d9998a2: T,
-    ///A hoisted value.
     pub k_209694ef51: T,
-    ///A hoisted value.
     pub k_20b11e9a57: T,
-    ///A hoisted value.
     pub k_20e0fc7ec2: T,
-    ///A hoisted value.
     pub k_20e57e535d: T,
-    ///A hoisted value.
     pub k_20f9c132fa: T,
-    ///A hoisted value.
     pub k_2101e95847: T,
-    ///A hoisted value.
     pub k_2101ec5847: T,
-    ///A hoisted value.
     pub k_21021fe33c: T,
-    ///A hoisted value.
     pub k_210eb63f0c: T,
-    ///A hoisted value.
     pub k_2122f7fe97: T,
-    ///A hoisted value.
     pub k_21599d2509: T,
-    ///A hoisted value.
     pub k_21989fa62a: T,
-    ///A hoisted value.
     pub k_21ac3af742: T,
-    ///A hoisted value.
     pub k_21bf6c4350: T,
-    ///A hoisted value.
     pub k_21c2bdaf8b: T,
-    ///A hoisted value.
     pub k_21e436151c: T,
-    ///A hoisted value.
     pub k_21e437151c: T,
-    ///A hoisted value.
     pub k_21ea066c4e: T,
-    ///A hoisted value.
     pub k_22056a7b7f: T,
-    ///A hoisted value.
     pub k_220bd00eb6: T,
-    ///A hoisted value.
     pub k_2230566db1: T,
-    ///A hoisted value.
     pub k_22423e6478: T,
-    ///A hoisted value.
     pub k_225aa0637c: T,
-    ///A hoisted value.
     pub k_22935ffbe6: T,
-    ///A hoisted value.
     pub k_22ca6de105: T,
-    ///A hoisted value.
     pub k_22cc107304: T,
-    ///A hoisted value.
     pub k_22f858ecbc: T,
-    ///A hoisted value.
     pub k_231af610a5: T,
-    ///A hoisted value.
     pub k_23476a01ce: T,
-    ///A hoisted value.
     pub k_240e212f54: T,
-    ///A hoisted value.
     pub k_244e63b195: T,
-    ///A hoisted value.
     pub k_24830e6dfc: T,
-    ///A hoisted value.
     pub k_248f64c65d: T,
-    ///A hoisted value.
     pub k_24a806e79b: T,
-    ///A hoisted value.
     pub k_24b9069714: T,
-    ///A hoisted value.
     pub k_24ff28798e: T,
-    ///A hoisted value.
     pub k_25020543cc: T,
-    ///A hoisted value.
     pub k_250818e4da: T,
-    ///A hoisted value.
     pub k_2542b6a979: T,
-    ///A hoisted value.
     pub k_258ff76029: T,
-    ///A hoisted value.
     pub k_25aeb18550: T,
-    ///A hoisted value.
     pub k_25aeb28550: T,
-    ///A hoisted value.
     pub k_25b1ff1f40: T,
-    ///A hoisted value.
     pub k_25ed17cc3b: T,
-    ///A hoisted value.
     pub k_25ed18cc3b: T,
-    ///A hoisted value.
     pub k_25f00f4a42: T,
-    ///A hoisted value.
     pub k_26035bd29a: T,
-    ///A hoisted value.
     pub k_263907c8af: T,
-    ///A hoisted value.
     pub k_2661de65e0: T,
-    ///A hoisted value.
     pub k_26a1eb4191: T,
-    ///A hoisted value.
     pub k_26b92d1ea5: T,
-    ///A hoisted value.
     pub k_26dd7d0c31: T,
-    ///A hoisted value.
     pub k_26dd800c31: T,
-    ///A hoisted value.
     pub k_27398d6fe3: T,
-    ///A hoisted value.
     pub k_27a0a2f1c4: T,
-    ///A hoisted value.
     pub k_27a207a768: T,
-    ///A hoisted value.
     pub k_27d0941cac: T,
-    ///A hoisted value.
     pub k_2809d02891: T,
-    ///A hoisted value.
     pub k_280af17eb8: T,
-    ///A hoisted value.
     pub k_285598bfa0: T,
-    ///A hoisted value.
     pub k_28883f6d7f: T,
-    ///A hoisted value.
     pub k_28ca603269: T,
-    ///A hoisted value.
     pub k_28ecc33d88: T,
-    ///A hoisted value.
     pub k_290990e999: T,
-    ///A hoisted value.
     pub k_29b6447812: T,
-    ///A hoisted value.
     pub k_29f3329713: T,
-    ///A hoisted value.
     pub k_29f8911d57: T,
-    ///A hoisted value.
     pub k_2a0e50c8f2: T,
-    ///A hoisted value.
     pub k_2a3dafa60d: T,
-    ///A hoisted value.
     pub k_2a6a576d20: T,
-    ///A hoisted value.
     pub k_2a917415a4: T,
-    ///A hoisted value.
     pub k_2aace1f58f: T,
-    ///A hoisted value.
     pub k_2ab1e2ea95: T,
-    ///A hoisted value.
     pub k_2abec511bb: T,
-    ///A hoisted value.
     pub k_2adf09b331: T,
-    ///A hoisted value.
     pub k_2ae4c16391: T,
-    ///A hoisted value.
     pub k_2af31df35d: T,
-    ///A hoisted value.
     pub k_2b8af19c00: T,
-    ///A hoisted value.
     pub k_2b907a6943: T,
-    ///A hoisted value.
     pub k_2bce937c8c: T,
-    ///A hoisted value.
     pub k_2c13cf9cb1: T,
-    ///A hoisted value.
     pub k_2c3e09dd25: T,
-    ///A hoisted value.
     pub k_2c81988852: T,
-    ///A hoisted value.
     pub k_2cb959a95c: T,
-    ///A hoisted value.
     pub k_2ccdfa6a78: T,
-    ///A hoisted value.
     pub k_2cce799636: T,
-    ///A hoisted value.
     pub k_2cce7c9636: T,
-    ///A hoisted value.
     pub k_2cf5013fe1: T,
-    ///A hoisted value.
     pub k_2d8cd6c571: T,
-    ///A hoisted value.
     pub k_2dea4fc621: T,
-    ///A hoisted value.
     pub k_2e03069857: T,
-    ///A hoisted value.
     pub k_2e1ca87e88: T,
-    ///A hoisted value.
     pub k_2e336c693d: T,
-    ///A hoisted value.
     pub k_2e4e8ec646: T,
-    ///A hoisted value.
     pub k_2e5bc4a300: T,
-    ///A hoisted value.
     pub k_2e621ca3fb: T,
-    ///A hoisted value.
     pub k_2e88e27965: T,
-    ///A hoisted value.
     pub k_2ed2b1127b: T,
-    ///A hoisted value.
     pub k_2ed91a8c2e: T,
-    ///A hoisted value.
     pub k_2eec65afb0: T,
-    ///A hoisted value.
     pub k_2ef28ec7c7: T,
-    ///A hoisted value.
     pub k_2f280a6086: T,
-    ///A hoisted value.
     pub k_2f53519537: T,
-    ///A hoisted value.
     pub k_2f5d8c88fa: T,
-    ///A hoisted value.
     pub k_2f93934ed3: T,
-    ///A hoisted value.
     pub k_2fcdc43b74: T,
-    ///A hoisted value.
     pub k_30865bdc33: T,
-    ///A hoisted value.
     pub k_30a3b13fe4: T,
-    ///A hoisted value.
     pub k_30d9bc18fc: T,
-    ///A hoisted value.
     pub k_315a308706: T,
-    ///A hoisted value.
     pub k_315a358706: T,
-    ///A hoisted value.
     pub k_316277ccee: T,
-    ///A hoisted value.
     pub k_31778998b7: T,
-    ///A hoisted value.
     pub k_31808eec74: T,
-    ///A hoisted value.
     pub k_323cd04cec: T,
-    ///A hoisted value.
     pub k_324f2004c7: T,
-    ///A hoisted value.
     pub k_328873d9ea: T,
-    ///A hoisted value.
     pub k_32eab7b1c9: T,
-    ///A hoisted value.
     pub k_32ec025ff8: T,
-    ///A hoisted value.
     pub k_32ff832450: T,
-    ///A hoisted value.
     pub k_330fb180fb: T,
-    ///A hoisted value.
     pub k_33259c21d6: T,
-    ///A hoisted value.
     pub k_3341ff912e: T,
-    ///A hoisted value.
     pub k_335317a7fd: T,
-    ///A hoisted value.
     pub k_3356e0aafd: T,
-    ///A hoisted value.
     pub k_33763013d6: T,
-    ///A hoisted value.
     pub k_338bfc7629: T,
-    ///A hoisted value.
     pub k_33a606ca30: T,
-    ///A hoisted value.
     pub k_33b8b455b7: T,
-    ///A hoisted value.
     pub k_33b8b755b7: T,
-    ///A hoisted value.
     pub k_33c535b19d: T,
-    ///A hoisted value.
     pub k_33e575d79f: T,
-    ///A hoisted value.
     pub k_33e586c05d: T,
-    ///A hoisted value.
     pub k_33e8ac3e7f: T,
-    ///A hoisted value.
     pub k_342fe2dfed: T,
-    ///A hoisted value.
     pub k_3436c7266a: T,
-    ///A hoisted value.
     pub k_349ab16417: T,
-    ///A hoisted value.
     pub k_34a5f8cbaf: T,
-    ///A hoisted value.
     pub k_34e7c329db: T,
-    ///A hoisted value.
     pub k_3561d0bd0f: T,
-    ///A hoisted value.
     pub k_3561d5bd0f: T,
-    ///A hoisted value.
     pub k_35971212bd: T,
-    ///A hoisted value.
     pub k_35a787b21e: T,
-    ///A hoisted value.
     pub k_35db7eb87c: T,
-    ///A hoisted value.
     pub k_36454988c1: T,
-    ///A hoisted value.
     pub k_36609ce4dd: T,
-    ///A hoisted value.
     pub k_366f1cbeae: T,
-    ///A hoisted value.
     pub k_36825befcc: T,
-    ///A hoisted value.
     pub k_36b413b4a6: T,
-    ///A hoisted value.
     pub k_372fb6e20c: T,
-    ///A hoisted value.
     pub k_3755bf0b4b: T,
-    ///A hoisted value.
     pub k_3755c00b4b: T,
-    ///A hoisted value.
     pub k_37d79fcc36: T,
-    ///A hoisted value.
     pub k_37dd80258d: T,
-    ///A hoisted value.
     pub k_37e5c1d372: T,
-    ///A hoisted value.
     pub k_38121fda3f: T,
-    ///A hoisted value.
     pub k_3838c8673e: T,
-    ///A hoisted value.
     pub k_3847a33c15: T,
-    ///A hoisted value.
     pub k_38da1d1f43: T,
-    ///A hoisted value.
     pub k_3943c98757: T,
-    ///A hoisted value.
     pub k_395bf1b5cb: T,
-    ///A hoisted value.
     pub k_395bf6b5cb: T,
-    ///A hoisted value.
     pub k_396af0d0ba: T,
-    ///A hoisted value.
     pub k_396fb08904: T,
-    ///A hoisted value.
     pub k_397d9cce37: T,
-    ///A hoisted value.
     pub k_39c2dc789d: T,
-    ///A hoisted value.
     pub k_39e435c025: T,
-    ///A hoisted value.
     pub k_39fc34877b: T,
-    ///A hoisted value.
     pub k_3a207400d8: T,
-    ///A hoisted value.
     pub k_3a207900d8: T,
-    ///A hoisted value.
     pub k_3a5085de2f: T,
-    ///A hoisted value.
     pub k_3a778f6d00: T,
-    ///A hoisted value.
     pub k_3a8d7fbb18: T,
-    ///A hoisted value.
     pub k_3a968516d6: T,
-    ///A hoisted value.
     pub k_3a9a0dbf42: T,
-    ///A hoisted value.
     pub k_3abd0283fd: T,
-    ///A hoisted value.
     pub k_3ac329ec0f: T,
-    ///A hoisted value.
     pub k_3b4eea89b2: T,
-    ///A hoisted value.
     pub k_3b58506788: T,
-    ///A hoisted value.
     pub k_3b5ba7f90f: T,
-    ///A hoisted value.
     pub k_3b5e525741: T,
-    ///A hoisted value.
     pub k_3bb06de67d: T,
-    ///A hoisted value.
     pub k_3bb072e67d: T,
-    ///A hoisted value.
     pub k_3bfbc12419: T,
-    ///A hoisted value.
     pub k_3c2e64d13d: T,
-    ///A hoisted value.
     pub k_3c3b1c26bb: T,
-    ///A hoisted value.
     pub k_3c55874bbb: T,
-    ///A hoisted value.
     pub k_3c56be8591: T,
-    ///A hoisted value.
     pub k_3c67163297: T,
-    ///A hoisted value.
     pub k_3c6d11f668: T,
-    ///A hoisted value.
     pub k_3c8f3f434a: T,
-    ///A hoisted value.
     pub k_3c9afb0d24: T,
-    ///A hoisted value.
     pub k_3ca3d7ece4: T,
-    ///A hoisted value.
     pub k_3cc59311c5: T,
-    ///A hoisted value.
     pub k_3d0b15d71b: T,
-    ///A hoisted value.
     pub k_3d21fb4ad7: T,
-    ///A hoisted value.
     pub k_3da685cb19: T,
-    ///A hoisted value.
     pub k_3dabeb7d02: T,
-    ///A hoisted value.
     pub k_3dfdbef04c: T,
-    ///A hoisted value.
     pub k_3e2bafcb7b: T,
-    ///A hoisted value.
     pub k_3e45914825: T,
-    ///A hoisted value.
     pub k_3e5dc1e3a9: T,
-    ///A hoisted value.
     pub k_3e5e5c011a: T,
-    ///A hoisted value.
     pub k_3eed8f871c: T,
-    ///A hoisted value.
     pub k_3f4152cd11: T,
-    ///A hoisted value.
     pub k_3fa550258a: T,
-    ///A hoisted value.
     pub k_3fac156c17: T,
-    ///A hoisted value.
     pub k_3fc68cda2c: T,
-    ///A hoisted value.
     pub k_3fd475cb2d: T,
-    ///A hoisted value.
     pub k_3feb833930: T,
-    ///A hoisted value.
     pub k_3ffbdbf94c: T,
-    ///A hoisted value.
     pub k_40782057d7: T,
-    ///A hoisted value.
     pub k_409629a5e8: T,
-    ///A hoisted value.
     pub k_40c680791a: T,
-    ///A hoisted value.
     pub k_4105ca6987: T,
-    ///A hoisted value.
     pub k_411519a67e: T,
-    ///A hoisted value.
     pub k_411fe13567: T,
-    ///A hoisted value.
     pub k_41275cc5db: T,
-    ///A hoisted value.
     pub k_4171894a9f: T,
-    ///A hoisted value.
     pub k_41872cfa58: T,
-    ///A hoisted value.
     pub k_421c9a74da: T,
-    ///A hoisted value.
     pub k_423288c9b8: T,
-    ///A hoisted value.
     pub k_42a4ad89b5: T,
-    ///A hoisted value.
     pub k_42b969de7f: T,
-    ///A hoisted value.
     pub k_42da32782c: T,
-    ///A hoisted value.
     pub k_42e18926ea: T,
-    ///A hoisted value.
     pub k_42fffe9eee: T,
-    ///A hoisted value.
     pub k_4340df1e03: T,
-    ///A hoisted value.
     pub k_435fa33984: T,
-    ///A hoisted value.
     pub k_4385b09649: T,
-    ///A hoisted value.
     pub k_438f04148a: T,
-    ///A hoisted value.
     pub k_43d4d53c9b: T,
-    ///A hoisted value.
     pub k_440ff6a34f: T,
-    ///A hoisted value.
     pub k_441ab92f9c: T,
-    ///A hoisted value.
     pub k_442bfc4176: T,
-    ///A hoisted value.
     pub k_44a1c63e79: T,
-    ///A hoisted value.
     pub k_44a4b0a4ad: T,
-    ///A hoisted value.
     pub k_44e2a3c291: T,
-    ///A hoisted value.
     pub k_44e2a4c291: T,
-    ///A hoisted value.
     pub k_44e5a4f17c: T,
-    ///A hoisted value.
     pub k_452f69fe21: T,
-    ///A hoisted value.
     pub k_455199191d: T,
-    ///A hoisted value.
     pub k_4568c5f441: T,
-    ///A hoisted value.
     pub k_45fa94be5f: T,
-    ///A hoisted value.
     pub k_45fa96be5f: T,
-    ///A hoisted value.
     pub k_45fa9bbe5f: T,
-    ///A hoisted value.
     pub k_4609025da6: T,
-    ///A hoisted value.
     pub k_4611f1527b: T,
-    ///A hoisted value.
     pub k_4637c3ad6b: T,
-    ///A hoisted value.
     pub k_46810f59c0: T,
-    ///A hoisted value.
     pub k_468429211c: T,
-    ///A hoisted value.
     pub k_46863341fd: T,
-    ///A hoisted value.
     pub k_46e5c94bb9: T,
-    ///A hoisted value.
     pub k_46ec6ced32: T,
-    ///A hoisted value.
     pub k_4762ea9c10: T,
-    ///A hoisted value.
     pub k_477ec8959b: T,
-    ///A hoisted value.
     pub k_477ec9959b: T,
-    ///A hoisted value.
     pub k_484afa74d6: T,
-    ///A hoisted value.
     pub k_48d3283529: T,
-    ///A hoisted value.
     pub k_490544372e: T,
-    ///A hoisted value.
     pub k_4913e86dad: T,
-    ///A hoisted value.
     pub k_496fe928dc: T,
-    ///A hoisted value.
     pub k_49a4b4e404: T,
-    ///A hoisted value.
     pub k_49bcd67d70: T,
-    ///A hoisted value.
     pub k_49bf35fe87: T,
-    ///A hoisted value.
     pub k_49eb898936: T,
-    ///A hoisted value.
     pub k_4a185fda1e: T,
-    ///A hoisted value.
     pub k_4a33005fe7: T,
-    ///A hoisted value.
     pub k_4a5901f08f: T,
-    ///A hoisted value.
     pub k_4a8a767468: T,
-    ///A hoisted value.
     pub k_4a8faf1bba: T,
-    ///A hoisted value.
     pub k_4a98cb6325: T,
-    ///A hoisted value.
     pub k_4ab23e2514: T,
-    ///A hoisted value.
     pub k_4abfcdfae6: T,
-    ///A hoisted value.
     pub k_4ac09ea3a9: T,
-    ///A hoisted value.
     pub k_4ad4c62325: T,
-    ///A hoisted value.
     pub k_4b26189766: T,
-    ///A hoisted value.
     pub k_4b64f82da2: T,
-    ///A hoisted value.
     pub k_4b693bbd03: T,
-    ///A hoisted value.
     pub k_4ba9951d21: T,
-    ///A hoisted value.
     pub k_4bc0a48893: T,
-    ///A hoisted value.
     pub k_4bc363dc85: T,
-    ///A hoisted value.
     pub k_4bd6c08d79: T,
-    ///A hoisted value.
     pub k_4bdc11af58: T,
-    ///A hoisted value.
     pub k_4c32be05b9: T,
-    ///A hoisted value.
     pub k_4c55fda490: T,
-    ///A hoisted value.
     pub k_4c6989718a: T,
-    ///A hoisted value.
     pub k_4c8206efa2: T,
-    ///A hoisted value.
     pub k_4c90ef0e74: T,
-    ///A hoisted value.
     pub k_4cc1ef302f: T,
-    ///A hoisted value.
     pub k_4d39c7c488: T,
-    ///A hoisted value.
     pub k_4d46bb49b8: T,
-    ///A hoisted value.
     pub k_4d497ffcc1: T,
-    ///A hoisted value.
     pub k_4d4982fcc1: T,
-    ///A hoisted value.
     pub k_4d813f5f4d: T,
-    ///A hoisted value.
     pub k_4d8e31e612: T,
-    ///A hoisted value.
     pub k_4d8e32e612: T,
-    ///A hoisted value.
     pub k_4dcaed4fc1: T,
-    ///A hoisted value.
     pub k_4de704b7aa: T,
-    ///A hoisted value.
     pub k_4e0802f7cd: T,
-    ///A hoisted value.
     pub k_4e2cd504cf: T,
-    ///A hoisted value.
     pub k_4e545fdd8e: T,
-    ///A hoisted value.
     pub k_4e5d2de537: T,
-    ///A hoisted value.
     pub k_4e828a0eea: T,
-    ///A hoisted value.
     pub k_4ea415d476: T,
-    ///A hoisted value.
     pub k_4ee2bf4931: T,
-    ///A hoisted value.
     pub k_4f16b0106e: T,
-    ///A hoisted value.
     pub k_4f1f8b2d3a: T,
-    ///A hoisted value.
     pub k_4f1f8e2d3a: T,
-    ///A hoisted value.
     pub k_4f37919e8a: T,
-    ///A hoisted value.
     pub k_4f6ca06adf: T,
-    ///A hoisted value.
     pub k_4f6f5dbad0: T,
-    ///A hoisted value.
     pub k_4f886c99bb: T,
-    ///A hoisted value.
     pub k_4f9105feed: T,
-    ///A hoisted value.
     pub k_4fa2a52961: T,
-    ///A hoisted value.
     pub k_4fc5f81526: T,
-    ///A hoisted value.
     pub k_4fd0589f7d: T,
-    ///A hoisted value.
     pub k_4ff01ec871: T,
-    ///A hoisted value.
     pub k_5016e89cae: T,
-    ///A hoisted value.
     pub k_5046052a84: T,
-    ///A hoisted value.
     pub k_50577989c3: T,
-    ///A hoisted value.
     pub k_505db2a7d1: T,
-    ///A hoisted value.
     pub k_50953112eb: T,
-    ///A hoisted value.
     pub k_50a048898c: T,
-    ///A hoisted value.
     pub k_50c03905fd: T,
-    ///A hoisted value.
     pub k_50c4406edd: T,
-    ///A hoisted value.
     pub k_50d3e527a5: T,
-    ///A hoisted value.
     pub k_50e36b2de4: T,
-    ///A hoisted value.
     pub k_510beda7b3: T,
-    ///A hoisted value.
     pub k_5111dd0747: T,
-    ///A hoisted value.
     pub k_51219514f2: T,
-    ///A hoisted value.
     pub k_514aa279c6: T,
-    ///A hoisted value.
     pub k_5183c758dd: T,
-    ///A hoisted value.
     pub k_5183c858dd: T,
-    ///A hoisted value.
     pub k_5186b7ebb5: T,
-    ///A hoisted value.
     pub k_5195d895df: T,
-    ///A hoisted value.
     pub k_51b13ec9ed: T,
-    ///A hoisted value.
     pub k_5229b6b3ed: T,
-    ///A hoisted value.
     pub k_52332b4ea9: T,
-    ///A hoisted value.
     pub k_52795b376f: T,
-    ///A hoisted value.
     pub k_528f4577cb: T,
-    ///A hoisted value.
     pub k_5298dc76bb: T,
-    ///A hoisted value.
     pub k_52a25929f8: T,
-    ///A hoisted value.
     pub k_52a8141fe7: T,
-    ///A hoisted value.
     pub k_53048928b5: T,
-    ///A hoisted value.
     pub k_5327328cda: T,
-    ///A hoisted value.
     pub k_532ca8ebcf: T,
-    ///A hoisted value.
     pub k_5399ecee70: T,
-    ///A hoisted value.
     pub k_53cfebd969: T,
-    ///A hoisted value.
     pub k_53efa68c35: T,
-    ///A hoisted value.
     pub k_53f1ceeaa7: T,
-    ///A hoisted value.
     pub k_547991157d: T,
-    ///A hoisted value.
     pub k_5488bc8abc: T,
-    ///A hoisted value.
     pub k_5496aa322f: T,
-    ///A hoisted value.
     pub k_54b0ad65d6: T,
-    ///A hoisted value.
     pub k_54f660ba2e: T,
-    ///A hoisted value.
     pub k_551002d3be: T,
-    ///A hoisted value.
     pub k_551007d3be: T,
-    ///A hoisted value.
     pub k_553fd90650: T,
-    ///A hoisted value.
     pub k_553fde0650: T,
-    ///A hoisted value.
     pub k_55818fb105: T,
-    ///A hoisted value.
     pub k_55dc07728d: T,
-    ///A hoisted value.
     pub k_560dafe499: T,
-    ///A hoisted value.
     pub k_561f396abd: T,
-    ///A hoisted value.
     pub k_565a93163a: T,
-    ///A hoisted value.
     pub k_5667732957: T,
-    ///A hoisted value.
     pub k_56677a2957: T,
-    ///A hoisted value.
     pub k_566b0d13a0: T,
-    ///A hoisted value.
     pub k_566b0e13a0: T,
-    ///A hoisted value.
     pub k_56a4c4562a: T,
-    ///A hoisted value.
     pub k_56a7679c41: T,
-    ///A hoisted value.
     pub k_56ac3c52a6: T,
-    ///A hoisted value.
     pub k_56da3c9c18: T,
-    ///A hoisted value.
     pub k_56fc71ab82: T,
-    ///A hoisted value.
     pub k_56fc74ab82: T,
-    ///A hoisted value.
     pub k_56fc75ab82: T,
-    ///A hoisted value.
     pub k_56fc76ab82: T,
-    ///A hoisted value.
     pub k_5702408fe1: T,
-    ///A hoisted value.
     pub k_571b4f93d3: T,
-    ///A hoisted value.
     pub k_574c9580cb: T,
-    ///A hoisted value.
     pub k_57f2eddef9: T,
-    ///A hoisted value.
     pub k_57f2eedef9: T,
-    ///A hoisted value.
     pub k_580851470b: T,
-    ///A hoisted value.
     pub k_581520c282: T,
-    ///A hoisted value.
     pub k_5884a28f8a: T,
-    ///A hoisted value.
     pub k_58bf854d3f: T,
-    ///A hoisted value.
     pub k_58eae36bbd: T,
-    ///A hoisted value.
     pub k_5938b4d70c: T,
-    ///A hoisted value.
     pub k_5944ddfc30: T,
-    ///A hoisted value.
     pub k_5947e29709: T,
-    ///A hoisted value.
     pub k_595d0b0707: T,
-    ///A hoisted value.
     pub k_596914b3ce: T,
-    ///A hoisted value.
     pub k_59c5f1aebc: T,
-    ///A hoisted value.
     pub k_59fda21251: T,
-    ///A hoisted value.
     pub k_5a12e65e2e: T,
-    ///A hoisted value.
     pub k_5a355819eb: T,
-    ///A hoisted value.
     pub k_5a449d7d1f: T,
-    ///A hoisted value.
     pub k_5a80e1380f: T,
-    ///A hoisted value.
     pub k_5a80e4380f: T,
-    ///A hoisted value.
     pub k_5a8a309796: T,
-    ///A hoisted value.
     pub k_5a9b5f3856: T,
-    ///A hoisted value.
     pub k_5ae3ff70bc: T,
-    ///A hoisted value.
     pub k_5ae6e86557: T,
-    ///A hoisted value.
     pub k_5b05b96a2c: T,
-    ///A hoisted value.
     pub k_5b05ba6a2c: T,
-    ///A hoisted value.
     pub k_5b6fdb91ca: T,
-    ///A hoisted value.
     pub k_5b841c04a6: T,
-    ///A hoisted value.
     pub k_5b9a5e363e: T,
-    ///A hoisted value.
     pub k_5bf821b114: T,
-    ///A hoisted value.
     pub k_5c3ad8745b: T,
-    ///A hoisted value.
     pub k_5c3ca735ca: T,
-    ///A hoisted value.
     pub k_5c4792aca9: T,
-    ///A hoisted value.
     pub k_5c4f9339df: T,
-    ///A hoisted value.
     pub k_5c6bc200a7: T,
-    ///A hoisted value.
     pub k_5c6da46916: T,
-    ///A hoisted value.
     pub k_5c6da56916: T,
-    ///A hoisted value.
     pub k_5cabd365e9: T,
-    ///A hoisted value.
     pub k_5cd3e4b617: T,
-    ///A hoisted value.
     pub k_5cd3f6998c: T,
-    ///A hoisted value.
     pub k_5d2fb88242: T,
-    ///A hoisted value.
     pub k_5d35e26df4: T,
-    ///A hoisted value.
     pub k_5d38c995c2: T,
-    ///A hoisted value.
     pub k_5d5b169e55: T,
-    ///A hoisted value.
     pub k_5d8690a0e5: T,
-    ///A hoisted value.
     pub k_5de0bda633: T,
-    ///A hoisted value.
     pub k_5de0c2a633: T,
-    ///A hoisted value.
     pub k_5de0c4a633: T,
-    ///A hoisted value.
     pub k_5debd67161: T,
-    ///A hoisted value.
     pub k_5dee3b7a5d: T,
-    ///A hoisted value.
     pub k_5e2078b98f: T,
-    ///A hoisted value.
     pub k_5e656c378b: T,
-    ///A hoisted value.
     pub k_5ef280ec5c: T,
-    ///A hoisted value.
     pub k_5f105f0e88: T,
-    ///A hoisted value.
     pub k_5f2274b1b5: T,
-    ///A hoisted value.
     pub k_5f373a5cb0: T,
-    ///A hoisted value.
     pub k_5f376f53d1: T,
-    ///A hoisted value.
     pub k_5f3bd96891: T,
-    ///A hoisted value.
     pub k_5f650b569e: T,
-    ///A hoisted value.
     pub k_5f68f87ad4: T,
-    ///A hoisted value.
     pub k_5f8efd8a90: T,
-    ///A hoisted value.
     pub k_60090b80b5: T,
-    ///A hoisted value.
     pub k_604cf55790: T,
-    ///A hoisted value.
     pub k_60d42db0e5: T,
-    ///A hoisted value.
     pub k_60e5ca7a14: T,
-    ///A hoisted value.
     pub k_61442237d6: T,
-    ///A hoisted value.
     pub k_6146953c6b: T,
-    ///A hoisted value.
     pub k_61767d7a8e: T,
-    ///A hoisted value.
     pub k_61a63ffe87: T,
-    ///A hoisted value.
     pub k_61b6bbeec2: T,
-    ///A hoisted value.
     pub k_61d2568a55: T,
-    ///A hoisted value.
     pub k_61d25d8a55: T,
-    ///A hoisted value.
     pub k_62028b53d4: T,
-    ///A hoisted value.
     pub k_6216ac6cbb: T,
-    ///A hoisted value.
     pub k_6222e556cd: T,
-    ///A hoisted value.
     pub k_624e56aa62: T,
-    ///A hoisted value.
     pub k_625f8f21c0: T,
-    ///A hoisted value.
     pub k_625f9021c0: T,
-    ///A hoisted value.
     pub k_62716a4367: T,
-    ///A hoisted value.
     pub k_6289cf7ead: T,
-    ///A hoisted value.
     pub k_62aba317d1: T,
-    ///A hoisted value.
     pub k_62aba417d1: T,
-    ///A hoisted value.
     pub k_62acd02b7a: T,
-    ///A hoisted value.
     pub k_62d5db89aa: T,
-    ///A hoisted value.
     pub k_62fa71db5f: T,
-    ///A hoisted value.
     pub k_62fb838068: T,
-    ///A hoisted value.
     pub k_63007344cc: T,
-    ///A hoisted value.
     pub k_6359dcd9f7: T,
-    ///A hoisted value.
     pub k_6392e76444: T,
-    ///A hoisted value.
     pub k_63a169ad25: T,
-    ///A hoisted value.
     pub k_63a6059774: T,
-    ///A hoisted value.
     pub k_63a903dd21: T,
-    ///A hoisted value.
     pub k_63ac459b54: T,
-    ///A hoisted value.
     pub k_640ebbeea6: T,
-    ///A hoisted value.
     pub k_640eccf023: T,
-    ///A hoisted value.
     pub k_642547e2fc: T,
-    ///A hoisted value.
     pub k_6428064f87: T,
-    ///A hoisted value.
     pub k_64316a0cea: T,
-    ///A hoisted value.
     pub k_6448e46294: T,
-    ///A hoisted value.
     pub k_647fc1412d: T,
-    ///A hoisted value.
     pub k_648a09f49c: T,
-    ///A hoisted value.
     pub k_64d17e83b7: T,
-    ///A hoisted value.
     pub k_64db83b73c: T,
-    ///A hoisted value.
     pub k_6516e4e643: T,
-    ///A hoisted value.
     pub k_6517f9d77b: T,
-    ///A hoisted value.
     pub k_655b6214b4: T,
-    ///A hoisted value.
     pub k_65840a01ef: T,
-    ///A hoisted value.
     pub k_65933520f9: T,
-    ///A hoisted value.
     pub k_65a0dd5a56: T,
-    ///A hoisted value.
     pub k_65a31a6ad7: T,
-    ///A hoisted value.
     pub k_65aaffecdd: T,
-    ///A hoisted value.
     pub k_65de8cc44d: T,
-    ///A hoisted value.
     pub k_65ef75ff43: T,
-    ///A hoisted value.
     pub k_661ee933e6: T,
-    ///A hoisted value.
     pub k_662ef28104: T,
-    ///A hoisted value.
     pub k_6668ffc8a6: T,
-    ///A hoisted value.
     pub k_668181fe82: T,
-    ///A hoisted value.
     pub k_669e547efb: T,
-    ///A hoisted value.
     pub k_66a0a9c546: T,
-    ///A hoisted value.
     pub k_670b80db8b: T,
-    ///A hoisted value.
     pub k_67100fb6ea: T,
-    ///A hoisted value.
     pub k_672b28d3ba: T,
-    ///A hoisted value.
     pub k_67c373c40b: T,
-    ///A hoisted value.
     pub k_67c864ff86: T,
-    ///A hoisted value.
     pub k_67cae13cda: T,
-    ///A hoisted value.
     pub k_67da040f7d: T,
-    ///A hoisted value.
     pub k_6875f629f4: T,
-    ///A hoisted value.
     pub k_6878792100: T,
-    ///A hoisted value.
     pub k_688fb4ae0a: T,
-    ///A hoisted value.
     pub k_68b91417ff: T,
-    ///A hoisted value.
     pub k_68c5530fcd: T,
-    ///A hoisted value.
     pub k_68c5560fcd: T,
-    ///A hoisted value.
     pub k_68d0619562: T,
-    ///A hoisted value.
     pub k_68e9e089ca: T,
-    ///A hoisted value.
     pub k_68ffff0370: T,
-    ///A hoisted value.
     pub k_6900000370: T,
-    ///A hoisted value.
     pub k_69002f36e1: T,
-    ///A hoisted value.
     pub k_692ba0ce46: T,
-    ///A hoisted value.
     pub k_699eb9280e: T,
-    ///A hoisted value.
     pub k_6a7e32629b: T,
-    ///A hoisted value.
     pub k_6ab423dceb: T,
-    ///A hoisted value.
     pub k_6ab585fc33: T,
-    ///A hoisted value.
     pub k_6adc632f4e: T,
-    ///A hoisted value.
     pub k_6b1d860206: T,
-    ///A hoisted value.
     pub k_6b5319cdfc: T,
-    ///A hoisted value.
     pub k_6ba578bd70: T,
-    ///A hoisted value.
     pub k_6ba99c3cee: T,
-    ///A hoisted value.
     pub k_6bc39d48ad: T,
-    ///A hoisted value.
     pub k_6c150237ae: T,
-    ///A hoisted value.
     pub k_6c1df52d74: T,
-    ///A hoisted value.
     pub k_6c33cc031e: T,
-    ///A hoisted value.
     pub k_6c3a3ae930: T,
-    ///A hoisted value.
     pub k_6c814fb728: T,
-    ///A hoisted value.
     pub k_6c8153b728: T,
-    ///A hoisted value.
     pub k_6c8154b728: T,
-    ///A hoisted value.
     pub k_6c8156b728: T,
-    ///A hoisted value.
     pub k_6c83aff199: T,
-    ///A hoisted value.
     pub k_6c9b764687: T,
-    ///A hoisted value.
     pub k_6ca363f31a: T,
-    ///A hoisted value.
     pub k_6ca36ff18f: T,
-    ///A hoisted value.
     pub k_6caee44132: T,
-    ///A hoisted value.
     pub k_6d410a042b: T,
-    ///A hoisted value.
     pub k_6d410f042b: T,
-    ///A hoisted value.
     pub k_6d608cfb59: T,
-    ///A hoisted value.
     pub k_6dd3d8ea30: T,
-    ///A hoisted value.
     pub k_6e20c9869a: T,
-    ///A hoisted value.
     pub k_6e2de81307: T,
-    ///A hoisted value.
     pub k_6e3b2da709: T,
-    ///A hoisted value.
     pub k_6e55723739: T,
-    ///A hoisted value.
     pub k_6e63b7da21: T,
-    ///A hoisted value.
     pub k_6e6828019d: T,
-    ///A hoisted value.
     pub k_6e7aa479be: T,
-    ///A hoisted value.
     pub k_6e9060818a: T,
-    ///A hoisted value.
     pub k_6e93a3c0bf: T,
-    ///A hoisted value.
     pub k_6ed44fe8eb: T,
-    ///A hoisted value.
     pub k_6ee2bf789c: T,
-    ///A hoisted value.
     pub k_6ee492f50a: T,
-    ///A hoisted value.
     pub k_6f5a805677: T,
-    ///A hoisted value.
     pub k_6fd08f6409: T,
-    ///A hoisted value.
     pub k_6fe0e2cbc9: T,
-    ///A hoisted value.
     pub k_70269c0525: T,
-    ///A hoisted value.
     pub k_702a22bc6d: T,
-    ///A hoisted value.
     pub k_7037c287cc: T,
-    ///A hoisted value.
     pub k_705129ac65: T,
-    ///A hoisted value.
     pub k_70630e9c88: T,
-    ///A hoisted value.
     pub k_709ff636ba: T,
-    ///A hoisted value.
     pub k_70b9437a3e: T,
-    ///A hoisted value.
     pub k_70c6ce0a64: T,
-    ///A hoisted value.
     pub k_70c70d3776: T,
-    ///A hoisted value.
     pub k_70cfcfc719: T,
-    ///A hoisted value.
     pub k_70cfd4c719: T,
-    ///A hoisted value.
     pub k_70f0f40fed: T,
-    ///A hoisted value.
     pub k_70f0f50fed: T,
-    ///A hoisted value.
     pub k_70f0f60fed: T,
-    ///A hoisted value.
     pub k_70feb17777: T,
-    ///A hoisted value.
     pub k_710bdd553b: T,
-    ///A hoisted value.
     pub k_715e29891b: T,
-    ///A hoisted value.
     pub k_718eb67e41: T,
-    ///A hoisted value.
     pub k_71cda24513: T,
-    ///A hoisted value.
     pub k_71d823114c: T,
-    ///A hoisted value.
     pub k_7248152905: T,
-    ///A hoisted value.
     pub k_7260287d3b: T,
-    ///A hoisted value.
     pub k_726c3dafea: T,
-    ///A hoisted value.
     pub k_726ea85237: T,
-    ///A hoisted value.
     pub k_72a4639af0: T,
-    ///A hoisted value.
     pub k_72a4e1b6e7: T,
-    ///A hoisted value.
     pub k_72a721ff05: T,
-    ///A hoisted value.
     pub k_72d4a81f63: T,
-    ///A hoisted value.
     pub k_72ec52e9e7: T,
-    ///A hoisted value.
     pub k_730d640013: T,
-    ///A hoisted value.
     pub k_73b29c1a46: T,
-    ///A hoisted value.
     pub k_73f08761f3: T,
-    ///A hoisted value.
     pub k_741ffa8a45: T,
-    ///A hoisted value.
     pub k_745805888e: T,
-    ///A hoisted value.
     pub k_7463a7dbbc: T,
-    ///A hoisted value.
     pub k_748434298a: T,
-    ///A hoisted value.
     pub k_74d9406e2c: T,
-    ///A hoisted value.
     pub k_74d9416e2c: T,
-    ///A hoisted value.
     pub k_75808391e9: T,
-    ///A hoisted value.
     pub k_759fb65e6e: T,
-    ///A hoisted value.
     pub k_75ceaccb3f: T,
-    ///A hoisted value.
     pub k_75d5bfdfbf: T,
-    ///A hoisted value.
     pub k_75dba71b5a: T,
-    ///A hoisted value.
     pub k_7600feb914: T,
-    ///A hoisted value.
     pub k_7611f70bf4: T,
-    ///A hoisted value.
     pub k_761b2ca8dd: T,
-    ///A hoisted value.
     pub k_761f0d43b2: T,
-    ///A hoisted value.
     pub k_7717253d83: T,
-    ///A hoisted value.
     pub k_772ae85a57: T,
-    ///A hoisted value.
     pub k_775d134138: T,
-    ///A hoisted value.
     pub k_7788858bdd: T,
-    ///A hoisted value.
     pub k_778fe532e9: T,
-    ///A hoisted value.
     pub k_77f7679b02: T,
-    ///A hoisted value.
     pub k_7837f3e8bf: T,
-    ///A hoisted value.
     pub k_78c90a4e20: T,
-    ///A hoisted value.
     pub k_78d92c65a4: T,
-    ///A hoisted value.
     pub k_78d92e65a4: T,
-    ///A hoisted value.
     pub k_78d93165a4: T,
-    ///A hoisted value.
     pub k_796870e5a7: T,
-    ///A hoisted value.
     pub k_7968de83ab: T,
-    ///A hoisted value.
     pub k_79954e5e92: T,
-    ///A hoisted value.
     pub k_79a2058e6f: T,
-    ///A hoisted value.
     pub k_79ac8fede4: T,
-    ///A hoisted value.
     pub k_79af5efc44: T,
-    ///A hoisted value.
     pub k_79c05f6343: T,
-    ///A hoisted value.
     pub k_79dd24fba2: T,
-    ///A hoisted value.
     pub k_7a44bef380: T,
-    ///A hoisted value.
     pub k_7a8fd201c3: T,
-    ///A hoisted value.
     pub k_7a9ebc37fa: T,
-    ///A hoisted value.
     pub k_7aa6c5e9f6: T,
-    ///A hoisted value.
     pub k_7aaf17349e: T,
-    ///A hoisted value.
     pub k_7ad19b3750: T,
-    ///A hoisted value.
     pub k_7af5116df6: T,
-    ///A hoisted value.
     pub k_7b22dced88: T,
-    ///A hoisted value.
     pub k_7b2fe9f459: T,
-    ///A hoisted value.
     pub k_7b33918559: T,
-    ///A hoisted value.
     pub k_7b717f06b0: T,
-    ///A hoisted value.
     pub k_7b95632626: T,
-    ///A hoisted value.
     pub k_7b95682626: T,
-    ///A hoisted value.
     pub k_7be4773610: T,
-    ///A hoisted value.
     pub k_7be4bf5857: T,
-    ///A hoisted value.
     pub k_7c5e4d447a: T,
-    ///A hoisted value.
     pub k_7c8a96840b: T,
-    ///A hoisted value.
     pub k_7cb1336567: T,
-    ///A hoisted value.
     pub k_7ccdf5a79d: T,
-    ///A hoisted value.
     pub k_7d28a0673b: T,
-    ///A hoisted value.
     pub k_7d28a57c4a: T,
-    ///A hoisted value.
     pub k_7d51887a5e: T,
-    ///A hoisted value.
     pub k_7d518d7a5e: T,
-    ///A hoisted value.
     pub k_7d77e2a5b2: T,
-    ///A hoisted value.
     pub k_7dce4a6807: T,
-    ///A hoisted value.
     pub k_7df90c42f5: T,
-    ///A hoisted value.
     pub k_7dfcc0840c: T,
-    ///A hoisted value.
     pub k_7e06aedd76: T,
-    ///A hoisted value.
     pub k_7e39f9b1a4: T,
-    ///A hoisted value.
     pub k_7e5d74e03c: T,
-    ///A hoisted value.
     pub k_7ea81ef5ad: T,
-    ///A hoisted value.
     pub k_7ea83b89d7: T,
-    ///A hoisted value.
     pub k_7ec298cb46: T,
-    ///A hoisted value.
     pub k_7ed0e61683: T,
-    ///A hoisted value.
     pub k_7ed7d789bb: T,
-    ///A hoisted value.
     pub k_7ef5edc303: T,
-    ///A hoisted value.
     pub k_7f02517671: T,
-    ///A hoisted value.
     pub k_7f28c3859a: T,
-    ///A hoisted value.
     pub k_7f3f344fd7: T,
-    ///A hoisted value.
     pub k_7f51f3b732: T,
-    ///A hoisted value.
     pub k_7f61fa587c: T,
-    ///A hoisted value.
     pub k_7f61ff587c: T,
-    ///A hoisted value.
     pub k_7f736f19c9: T,
-    ///A hoisted value.
     pub k_7f74233e67: T,
-    ///A hoisted value.
     pub k_7f8482e8ac: T,
-    ///A hoisted value.
     pub k_7f8c2cd7b2: T,
-    ///A hoisted value.
     pub k_7fbd6549d3: T,
-    ///A hoisted value.
     pub k_7fe2ee826a: T,
-    ///A hoisted value.
     pub k_80236739c1: T,
-    ///A hoisted value.
     pub k_80236a39c1: T,
-    ///A hoisted value.
     pub k_802587898f: T,
-    ///A hoisted value.
     pub k_805fe56cce: T,
-    ///A hoisted value.
     pub k_8086ab65c5: T,
-    ///A hoisted value.
     pub k_8088ca704a: T,
-    ///A hoisted value.
     pub k_808b28d25e: T,
-    ///A hoisted value.
     pub k_80fcbfe50d: T,
-    ///A hoisted value.
     pub k_817d246ba9: T,
-    ///A hoisted value.
     pub k_81bdd02c93: T,
-    ///A hoisted value.
     pub k_81ce4fa7b0: T,
-    ///A hoisted value.
     pub k_824f591f0e: T,
-    ///A hoisted value.
     pub k_82789fed8c: T,
-    ///A hoisted value.
     pub k_827bc0093a: T,
-    ///A hoisted value.
     pub k_828f3d918b: T,
-    ///A hoisted value.
     pub k_8293af5d9c: T,
-    ///A hoisted value.
     pub k_8298aa5eba: T,
-    ///A hoisted value.
     pub k_82b06243fb: T,
-    ///A hoisted value.
     pub k_82c296243e: T,
-    ///A hoisted value.
     pub k_82d6de1904: T,
-    ///A hoisted value.
     pub k_82d76b6b28: T,
-    ///A hoisted value.
     pub k_82e80939a2: T,
-    ///A hoisted value.
     pub k_82eb5d46b0: T,
-    ///A hoisted value.
     pub k_833001e4b8: T,
-    ///A hoisted value.
     pub k_83707ffca4: T,
-    ///A hoisted value.
     pub k_837080fca4: T,
-    ///A hoisted value.
     pub k_83759876da: T,
-    ///A hoisted value.
     pub k_838bc06adb: T,
-    ///A hoisted value.
     pub k_83aebaf72f: T,
-    ///A hoisted value.
     pub k_841e94b5d9: T,
-    ///A hoisted value.
     pub k_845c10821f: T,
-    ///A hoisted value.
     pub k_84aaffe701: T,
-    ///A hoisted value.
     pub k_84bfed6958: T,
-    ///A hoisted value.
     pub k_84c467ffd4: T,
-    ///A hoisted value.
     pub k_84ff3aefcc: T,
-    ///A hoisted value.
     pub k_8508dbf0c2: T,
-    ///A hoisted value.
     pub k_8554395955: T,
-    ///A hoisted value.
     pub k_85655665f8: T,
-    ///A hoisted value.
     pub k_85adea0059: T,
-    ///A hoisted value.
     pub k_85b5bfcffe: T,
-    ///A hoisted value.
     pub k_85b5c4cffe: T,
-    ///A hoisted value.
     pub k_85c3f62673: T,
-    ///A hoisted value.
     pub k_85ca2fbf7f: T,
-    ///A hoisted value.
     pub k_85ca31bf7f: T,
-    ///A hoisted value.
     pub k_85ca34bf7f: T,
-    ///A hoisted value.
     pub k_865b527f7f: T,
-    ///A hoisted value.
     pub k_8686bb2494: T,
-    ///A hoisted value.
     pub k_870574434a: T,
-    ///A hoisted value.
     pub k_872cc65bea: T,
-    ///A hoisted value.
     pub k_8731e5ab6e: T,
-    ///A hoisted value.
     pub k_873252be33: T,
-    ///A hoisted value.
     pub k_8739666bac: T,
-    ///A hoisted value.
     pub k_875d642203: T,
-    ///A hoisted value.
     pub k_8760396237: T,
-    ///A hoisted value.
     pub k_87e1409380: T,
-    ///A hoisted value.
     pub k_87e9f77da9: T,
-    ///A hoisted value.
     pub k_87f4285550: T,
-    ///A hoisted value.
     pub k_87fa6fc948: T,
-    ///A hoisted value.
     pub k_8811815488: T,
-    ///A hoisted value.
     pub k_888c6673f5: T,
-    ///A hoisted value.
     pub k_888dc32991: T,
-    ///A hoisted value.
     pub k_888f90afa3: T,
-    ///A hoisted value.
     pub k_88a9f0a3e0: T,
-    ///A hoisted value.
     pub k_88e67c5112: T,
-    ///A hoisted value.
     pub k_8954e53031: T,
-    ///A hoisted value.
     pub k_8980c69e7b: T,
-    ///A hoisted value.
     pub k_89a01cdc63: T,
-    ///A hoisted value.
     pub k_89bc7d9c96: T,
-    ///A hoisted value.
     pub k_89ef25d351: T,
-    ///A hoisted value.
     pub k_89f93464f4: T,
-    ///A hoisted value.
     pub k_8a0ec0f2de: T,
-    ///A hoisted value.
     pub k_8a5f076dfc: T,
-    ///A hoisted value.
     pub k_8ad48da548: T,
-    ///A hoisted value.
     pub k_8b0c54fb19: T,
-    ///A hoisted value.
     pub k_8b1e4a538e: T,
-    ///A hoisted value.
     pub k_8b27276ba3: T,
-    ///A hoisted value.
     pub k_8b272a6ba3: T,
-    ///A hoisted value.
     pub k_8b29212920: T,
-    ///A hoisted value.
     pub k_8b6802993f: T,
-    ///A hoisted value.
     pub k_8b70eee9e8: T,
-    ///A hoisted value.
     pub k_8b84ca3749: T,
-    ///A hoisted value.
     pub k_8c0661c9a1: T,
-    ///A hoisted value.
     pub k_8c2028f00f: T,
-    ///A hoisted value.
     pub k_8c34c88e4a: T,
-    ///A hoisted value.
     pub k_8c50c13c9e: T,
-    ///A hoisted value.
     pub k_8c67742f9d: T,
-    ///A hoisted value.
     pub k_8c8f6f1cbb: T,
-    ///A hoisted value.
     pub k_8ca4d5c52c: T,
-    ///A hoisted value.
     pub k_8cb094992c: T,
-    ///A hoisted value.
     pub k_8cf8584ac3: T,
-    ///A hoisted value.
     pub k_8d07713bc2: T,
-    ///A hoisted value.
     pub k_8d1671bd3a: T,
-    ///A hoisted value.
     pub k_8d16ea3060: T,
-    ///A hoisted value.
     pub k_8d1b17e257: T,
-    ///A hoisted value.
     pub k_8d731d9637: T,
-    ///A hoisted value.
     pub k_8dc343a247: T,
-    ///A hoisted value.
     pub k_8dc344a247: T,
-    ///A hoisted value.
     pub k_8dc346a247: T,
-    ///A hoisted value.
     pub k_8dc68b5a9c: T,
-    ///A hoisted value.
     pub k_8dd5a44439: T,
-    ///A hoisted value.
     pub k_8df1add1d8: T,
-    ///A hoisted value.
     pub k_8df7c06d38: T,
-    ///A hoisted value.
     pub k_8e00fa01f1: T,
-    ///A hoisted value.
     pub k_8e0306e746: T,
-    ///A hoisted value.
     pub k_8e72cfc58c: T,
-    ///A hoisted value.
     pub k_8e8dfa3ee4: T,
-    ///A hoisted value.
     pub k_8e903ecaa3: T,
-    ///A hoisted value.
     pub k_8ecf5cc22a: T,
-    ///A hoisted value.
     pub k_8ecf61c22a: T,
-    ///A hoisted value.
     pub k_8f09513e65: T,
-    ///A hoisted value.
     pub k_8f5fbf74fd: T,
-    ///A hoisted value.
     pub k_8f8d6f1dec: T,
-    ///A hoisted value.
     pub k_8fac629698: T,
-    ///A hoisted value.
     pub k_8fb8954f27: T,
-    ///A hoisted value.
     pub k_8fd497c83c: T,
-    ///A hoisted value.
     pub k_8ff68a6e1d: T,
-    ///A hoisted value.
     pub k_906a8edfb3: T,
-    ///A hoisted value.
     pub k_90f85703b1: T,
-    ///A hoisted value.
     pub k_9101dcce3d: T,
-    ///A hoisted value.
     pub k_9178336308: T,
-    ///A hoisted value.
     pub k_91a68c8062: T,
-    ///A hoisted value.
     pub k_91bb5a3eb9: T,
-    ///A hoisted value.
     pub k_91e645e5d9: T,
-    ///A hoisted value.
     pub k_928dec0cf9: T,
-    ///A hoisted value.
     pub k_928f4ea967: T,
-    ///A hoisted value.
     pub k_92a3bd3a48: T,
-    ///A hoisted value.
     pub k_92c8391ada: T,
-    ///A hoisted value.
     pub k_92e5cab0d5: T,
-    ///A hoisted value.
     pub k_9335487bdc: T,
-    ///A hoisted value.
     pub k_93544b169d: T,
-    ///A hoisted value.
     pub k_936c29d8b1: T,
-    ///A hoisted value.
     pub k_9470bca179: T,
-    ///A hoisted value.
     pub k_94e4b57a5e: T,
-    ///A hoisted value.
     pub k_94fd58bfc5: T,
-    ///A hoisted value.
     pub k_9521fb7599: T,
-    ///A hoisted value.
     pub k_95477e155b: T,
-    ///A hoisted value.
     pub k_95477f155b: T,
-    ///A hoisted value.
     pub k_955bde5399: T,
-    ///A hoisted value.
     pub k_95c7d497b5: T,
-    ///A hoisted value.
     pub k_960fae31ce: T,
-    ///A hoisted value.
     pub k_96158d7951: T,
-    ///A hoisted value.
     pub k_9619b6c67e: T,
-    ///A hoisted value.
     pub k_962eda9e62: T,
-    ///A hoisted value.
     pub k_963d6dfa58: T,
-    ///A hoisted value.
     pub k_9659f6859d: T,
-    ///A hoisted value.
     pub k_966a1a361a: T,
-    ///A hoisted value.
     pub k_968967d51d: T,
-    ///A hoisted value.
     pub k_968ecb677c: T,
-    ///A hoisted value.
     pub k_96a68e2110: T,
-    ///A hoisted value.
     pub k_96c5174516: T,
-    ///A hoisted value.
     pub k_96c8eb6803: T,
-    ///A hoisted value.
     pub k_96cbf56993: T,
-    ///A hoisted value.
     pub k_97135b6a26: T,
-    ///A hoisted value.
     pub k_9714133332: T,
-    ///A hoisted value.
     pub k_9757e6d817: T,
-    ///A hoisted value.
     pub k_97b78a83d5: T,
-    ///A hoisted value.
     pub k_97bc22c244: T,
-    ///A hoisted value.
     pub k_97f8acaf6e: T,
-    ///A hoisted value.
     pub k_9808560f21: T,
-    ///A hoisted value.
     pub k_982e740df1: T,
-    ///A hoisted value.
     pub k_98599c2d7e: T,
-    ///A hoisted value.
     pub k_986fdf9086: T,
-    ///A hoisted value.
     pub k_98c8a447e9: T,
-    ///A hoisted value.
     pub k_990ef06524: T,
-    ///A hoisted value.
     pub k_9913799979: T,
-    ///A hoisted value.
     pub k_9920369991: T,
-    ///A hoisted value.
     pub k_9965549067: T,
-    ///A hoisted value.
     pub k_999f43be20: T,
-    ///A hoisted value.
     pub k_99e3ae6a4d: T,
-    ///A hoisted value.
     pub k_9a64ebc0c6: T,
-    ///A hoisted value.
     pub k_9a64ecc0c6: T,
-    ///A hoisted value.
     pub k_9a9ed4cb29: T,
-    ///A hoisted value.
     pub k_9ab8520f23: T,
-    ///A hoisted value.
     pub k_9abaafe66c: T,
-    ///A hoisted value.
     pub k_9ad7293e30: T,
-    ///A hoisted value.
     pub k_9ad8fa3c7c: T,
-    ///A hoisted value.
     pub k_9b117a0543: T,
-    ///A hoisted value.
     pub k_9bd4818bc0: T,
-    ///A hoisted value.
     pub k_9be8ab0bd1: T,
-    ///A hoisted value.
     pub k_9be8b00bd1: T,
-    ///A hoisted value.
     pub k_9bff92d41c: T,
-    ///A hoisted value.
     pub k_9c08a841ae: T,
-    ///A hoisted value.
     pub k_9c09676d18: T,
-    ///A hoisted value.
     pub k_9c488434c3: T,
-    ///A hoisted value.
     pub k_9c58f905ed: T,
-    ///A hoisted value.
     pub k_9c59fe39e1: T,
-    ///A hoisted value.
     pub k_9ca62317d2: T,
-    ///A hoisted value.
     pub k_9cac8777e5: T,
-    ///A hoisted value.
     pub k_9cb78e4c62: T,
-    ///A hoisted value.
     pub k_9d3b9e45f0: T,
-    ///A hoisted value.
     pub k_9d500bbf2b: T,
-    ///A hoisted value.
     pub k_9d58266edb: T,
-    ///A hoisted value.
     pub k_9d5a1a9978: T,
-    ///A hoisted value.
     pub k_9da1838e88: T,
-    ///A hoisted value.
     pub k_9dbf433887: T,
-    ///A hoisted value.
     pub k_9dea713861: T,
-    ///A hoisted value.
     pub k_9e219ee5cc: T,
-    ///A hoisted value.
     pub k_9e219fe5cc: T,
-    ///A hoisted value.
     pub k_9e3c9e1046: T,
-    ///A hoisted value.
     pub k_9e760391cd: T,
-    ///A hoisted value.
     pub k_9e893a68de: T,
-    ///A hoisted value.
     pub k_9eafb99d04: T,
-    ///A hoisted value.
     pub k_9eafbe9d04: T,
-    ///A hoisted value.
     pub k_9ede5fd758: T,
-    ///A hoisted value.
     pub k_9ee4fb3a23: T,
-    ///A hoisted value.
     pub k_9ee4fe3a23: T,
-    ///A hoisted value.
     pub k_9ef670b76f: T,
-    ///A hoisted value.
     pub k_9f0f7284b6: T,
-    ///A hoisted value.
     pub k_9f63728639: T,
-    ///A hoisted value.
     pub k_9f9b3e5cf2: T,
-    ///A hoisted value.
     pub k_9fad883c4e: T,
-    ///A hoisted value.
     pub k_9fd16daf8a: T,
-    ///A hoisted value.
     pub k_a017e81c61: T,
-    ///A hoisted value.
     pub k_a1126b2497: T,
-    ///A hoisted value.
     pub k_a12504dbf8: T,
-    ///A hoisted value.
     pub k_a1a5e5fee9: T,
-    ///A hoisted value.
     pub k_a1bcfcfdec: T,
-    ///A hoisted value.
     pub k_a1cea3cd84: T,
-    ///A hoisted value.
     pub k_a1d99795d5: T,
-    ///A hoisted value.
     pub k_a202a909b6: T,
-    ///A hoisted value.
     pub k_a212dff8bd: T,
-    ///A hoisted value.
     pub k_a21810a9fc: T,
-    ///A hoisted value.
     pub k_a2359fe62d: T,
-    ///A hoisted value.
     pub k_a24bf3d10b: T,
-    ///A hoisted value.
     pub k_a26c1e41aa: T,
-    ///A hoisted value.
     pub k_a29db22f01: T,
-    ///A hoisted value.
     pub k_a2b0b166cf: T,
-    ///A hoisted value.
     pub k_a2b847bb21: T,
-    ///A hoisted value.
     pub k_a2cf364a9c: T,
-    ///A hoisted value.
     pub k_a2db053f7d: T,
-    ///A hoisted value.
     pub k_a2f52f790a: T,
-    ///A hoisted value.
     pub k_a2f530790a: T,
-    ///A hoisted value.
     pub k_a2fa4cf408: T,
-    ///A hoisted value.
     pub k_a2fb8d8223: T,
-    ///A hoisted value.
     pub k_a309f2331c: T,
-    ///A hoisted value.
     pub k_a30ca48eda: T,
-    ///A hoisted value.
     pub k_a31f1319fb: T,
-    ///A hoisted value.
     pub k_a3652b37a6: T,
-    ///A hoisted value.
     pub k_a3decc96cb: T,
-    ///A hoisted value.
     pub k_a476e073a0: T,
-    ///A hoisted value.
     pub k_a4b5e5727a: T,
-    ///A hoisted value.
     pub k_a4c911503b: T,
-    ///A hoisted value.
     pub k_a4eb2bcb16: T,
-    ///A hoisted value.
     pub k_a4eb32cb16: T,
-    ///A hoisted value.
     pub k_a54c2fa192: T,
-    ///A hoisted value.
     pub k_a55a52bd5f: T,
-    ///A hoisted value.
     pub k_a59551a9ec: T,
-    ///A hoisted value.
     pub k_a59a6a547a: T,
-    ///A hoisted value.
     pub k_a5d40d350a: T,
-    ///A hoisted value.
     pub k_a651fc757f: T,
-    ///A hoisted value.
     pub k_a667a3bc01: T,
-    ///A hoisted value.
     pub k_a6e6019efe: T,
-    ///A hoisted value.
     pub k_a6e9e3c42c: T,
-    ///A hoisted value.
     pub k_a6e9e8c42c: T,
-    ///A hoisted value.
     pub k_a729aab06b: T,
-    ///A hoisted value.
     pub k_a729adb06b: T,
-    ///A hoisted value.
     pub k_a72c9b3b2c: T,
-    ///A hoisted value.
     pub k_a7ea1e8c74: T,
-    ///A hoisted value.
     pub k_a81b20b0ea: T,
-    ///A hoisted value.
     pub k_a81d697263: T,
-    ///A hoisted value.
     pub k_a84bbb0ef0: T,
-    ///A hoisted value.
     pub k_a858b9beed: T,
-    ///A hoisted value.
     pub k_a865f0cd66: T,
-    ///A hoisted value.
     pub k_a865f5cd66: T,
-    ///A hoisted value.
     pub k_a882e90d13: T,
-    ///A hoisted value.
     pub k_a8e4e88fbf: T,
-    ///A hoisted value.
     pub k_a90a3b2457: T,
-    ///A hoisted value.
     pub k_a94d7533d9: T,
-    ///A hoisted value.
     pub k_a98bf5dab5: T,
-    ///A hoisted value.
     pub k_aa3f85393a: T,
-    ///A hoisted value.
     pub k_aa424611b7: T,
-    ///A hoisted value.
     pub k_aa424911b7: T,
-    ///A hoisted value.
     pub k_aa5791fe65: T,
-    ///A hoisted value.
     pub k_aa60778157: T,
-    ///A hoisted value.
     pub k_aa6b42f245: T,
-    ///A hoisted value.
     pub k_aa759ab3cd: T,
-    ///A hoisted value.
     pub k_aa766ff102: T,
-    ///A hoisted value.
     pub k_aa780ad772: T,
-    ///A hoisted value.
     pub k_aa84804a46: T,
-    ///A hoisted value.
     pub k_aa935793f8: T,
-    ///A hoisted value.
     pub k_aaa8d252c1: T,
-    ///A hoisted value.
     pub k_ab14868754: T,
-    ///A hoisted value.
     pub k_ab430e6b6b: T,
-    ///A hoisted value.
     pub k_ab4976a7c4: T,
-    ///A hoisted value.
     pub k_ab790062cf: T,
-    ///A hoisted value.
     pub k_ab7970653b: T,
-    ///A hoisted value.
     pub k_ab7977653b: T,
-    ///A hoisted value.
     pub k_aba8daf191: T,
-    ///A hoisted value.
     pub k_abcb06e416: T,
-    ///A hoisted value.
     pub k_abf5a262e5: T,
-    ///A hoisted value.
     pub k_ac2f72ebed: T,
-    ///A hoisted value.
     pub k_ac36ff5adc: T,
-    ///A hoisted value.
     pub k_aca010a2fc: T,
-    ///A hoisted value.
     pub k_acc4b8ed38: T,
-    ///A hoisted value.
     pub k_ad17d30c7e: T,
-    ///A hoisted value.
     pub k_ad1fe9a62e: T,
-    ///A hoisted value.
     pub k_ad2f047c1d: T,
-    ///A hoisted value.
     pub k_ad2f722e04: T,
-    ///A hoisted value.
     pub k_ad429b9079: T,
-    ///A hoisted value.
     pub k_ad58bc26e6: T,
-    ///A hoisted value.
     pub k_ad6426c1a2: T,
-    ///A hoisted value.
     pub k_ad80eddc1c: T,
-    ///A hoisted value.
     pub k_ad84c5084b: T,
-    ///A hoisted value.
     pub k_ad8558dcf3: T,
-    ///A hoisted value.
     pub k_ada9c26f93: T,
-    ///A hoisted value.
     pub k_adc8cf0794: T,
-    ///A hoisted value.
     pub k_adc8d00794: T,
-    ///A hoisted value.
     pub k_ae6a82fd63: T,
-    ///A hoisted value.
     pub k_ae84804ede: T,
-    ///A hoisted value.
     pub k_aeca1de599: T,
-    ///A hoisted value.
     pub k_aed43ece76: T,
-    ///A hoisted value.
     pub k_aed6c5946f: T,
-    ///A hoisted value.
     pub k_af068ead01: T,
-    ///A hoisted value.
     pub k_af3e07f479: T,
-    ///A hoisted value.
     pub k_af4159f853: T,
-    ///A hoisted value.
     pub k_af56822859: T,
-    ///A hoisted value.
     pub k_af56872859: T,
-    ///A hoisted value.
     pub k_af6aca5771: T,
-    ///A hoisted value.
     pub k_af81cad6bf: T,
-    ///A hoisted value.
     pub k_afe3243d59: T,
-    ///A hoisted value.
     pub k_afef5f4ab1: T,
-    ///A hoisted value.
     pub k_afef644ab1: T,
-    ///A hoisted value.
     pub k_aff469f90d: T,
-    ///A hoisted value.
     pub k_b05482b0e2: T,
-    ///A hoisted value.
     pub k_b05592f1bf: T,
-    ///A hoisted value.
     pub k_b070ea2527: T,
-    ///A hoisted value.
     pub k_b14b717b67: T,
-    ///A hoisted value.
     pub k_b14b787b67: T,
-    ///A hoisted value.
     pub k_b15b82f186: T,
-    ///A hoisted value.
     pub k_b1769ca6b3: T,
-    ///A hoisted value.
     pub k_b1e5787113: T,
-    ///A hoisted value.
     pub k_b1f52362d2: T,
-    ///A hoisted value.
     pub k_b202f7e11f: T,
-    ///A hoisted value.
     pub k_b21551d3d8: T,
-    ///A hoisted value.
     pub k_b244498ace: T,
-    ///A hoisted value.
     pub k_b25c199109: T,
-    ///A hoisted value.
     pub k_b27be09434: T,
-    ///A hoisted value.
     pub k_b284f9b4f6: T,
-    ///A hoisted value.
     pub k_b2a0e46813: T,
-    ///A hoisted value.
     pub k_b2da3ae6e5: T,
-    ///A hoisted value.
     pub k_b2fc8eb1c2: T,
-    ///A hoisted value.
     pub k_b2fed9c954: T,
-    ///A hoisted value.
     pub k_b33f61c544: T,
-    ///A hoisted value.
     pub k_b33f62c544: T,
-    ///A hoisted value.
     pub k_b344b0f64c: T,
-    ///A hoisted value.
     pub k_b350d18af7: T,
-    ///A hoisted value.
     pub k_b3533419b2: T,
-    ///A hoisted value.
     pub k_b3b522e768: T,
-    ///A hoisted value.
     pub k_b3bb02e25b: T,
-    ///A hoisted value.
     pub k_b3c33b4719: T,
-    ///A hoisted value.
     pub k_b3d7dccc20: T,
-    ///A hoisted value.
     pub k_b3dff248c8: T,
-    ///A hoisted value.
     pub k_b4005776e8: T,
-    ///A hoisted value.
     pub k_b44784086f: T,
-    ///A hoisted value.
     pub k_b477aa98a0: T,
-    ///A hoisted value.
     pub k_b48dfd027d: T,
-    ///A hoisted value.
     pub k_b48dfe027d: T,
-    ///A hoisted value.
     pub k_b4a2e7294d: T,
-    ///A hoisted value.
     pub k_b4eb5caedf: T,
-    ///A hoisted value.
     pub k_b50a769d57: T,
-    ///A hoisted value.
     pub k_b5212707a8: T,
-    ///A hoisted value.
     pub k_b54c0d39db: T,
-    ///A hoisted value.
     pub k_b54e058ee2: T,
-    ///A hoisted value.
     pub k_b5621741bc: T,
-    ///A hoisted value.
     pub k_b57059a22e: T,
-    ///A hoisted value.
     pub k_b5de607c06: T,
-    ///A hoisted value.
     pub k_b5de657c06: T,
-    ///A hoisted value.
     pub k_b5e64f0697: T,
-    ///A hoisted value.
     pub k_b61d7d3538: T,
-    ///A hoisted value.
     pub k_b625d10437: T,
-    ///A hoisted value.
     pub k_b659068b42: T,
-    ///A hoisted value.
     pub k_b6590b8b42: T,
-    ///A hoisted value.
     pub k_b6d0dcbf00: T,
-    ///A hoisted value.
     pub k_b6d0e1bf00: T,
-    ///A hoisted value.
     pub k_b6e7dadfec: T,
-    ///A hoisted value.
     pub k_b6ebda451a: T,
-    ///A hoisted value.
     pub k_b6ec00af4a: T,
-    ///A hoisted value.
     pub k_b6fe006277: T,
-    ///A hoisted value.
     pub k_b6fe076277: T,
-    ///A hoisted value.
     pub k_b70479e83a: T,
-    ///A hoisted value.
     pub k_b7640b19ed: T,
-    ///A hoisted value.
     pub k_b7640c19ed: T,
-    ///A hoisted value.
     pub k_b76498165a: T,
-    ///A hoisted value.
     pub k_b7740274c3: T,
-    ///A hoisted value.
     pub k_b77bd5c1ad: T,
-    ///A hoisted value.
     pub k_b7aa0dedaa: T,
-    ///A hoisted value.
     pub k_b7af367183: T,
-    ///A hoisted value.
     pub k_b7f07e0795: T,
-    ///A hoisted value.
     pub k_b82f97846f: T,
-    ///A hoisted value.
     pub k_b84af4aba8: T,
-    ///A hoisted value.
     pub k_b858d6177d: T,
-    ///A hoisted value.
     pub k_b878527f91: T,
-    ///A hoisted value.
     pub k_b911a908f2: T,
-    ///A hoisted value.
     pub k_b92c5f2899: T,
-    ///A hoisted value.
     pub k_b93afd5c2c: T,
-    ///A hoisted value.
     pub k_b9a8fc355c: T,
-    ///A hoisted value.
     pub k_b9c9761e01: T,
-    ///A hoisted value.
     pub k_b9ce2af0b6: T,
-    ///A hoisted value.
     pub k_b9e6c50ce9: T,
-    ///A hoisted value.
     pub k_b9f6876817: T,
-    ///A hoisted value.
     pub k_ba1d8bbcc9: T,
-    ///A hoisted value.
     pub k_ba56a25ebd: T,
-    ///A hoisted value.
     pub k_ba6099f212: T,
-    ///A hoisted value.
     pub k_ba75ef5f76: T,
-    ///A hoisted value.
     pub k_ba76185ddc: T,
-    ///A hoisted value.
     pub k_ba862a7d80: T,
-    ///A hoisted value.
     pub k_bab2667272: T,
-    ///A hoisted value.
     pub k_bab26b7272: T,
-    ///A hoisted value.
     pub k_bac6caf386: T,
-    ///A hoisted value.
     pub k_bade0fc1f7: T,
-    ///A hoisted value.
     pub k_bc06b311ea: T,
-    ///A hoisted value.
     pub k_bc0b12be1a: T,
-    ///A hoisted value.
     pub k_bc1a008d48: T,
-    ///A hoisted value.
     pub k_bc29563ea3: T,
-    ///A hoisted value.
     pub k_bc8252beea: T,
-    ///A hoisted value.
     pub k_bcbcb8dbe1: T,
-    ///A hoisted value.
     pub k_bcf7bc5820: T,
-    ///A hoisted value.
     pub k_bcf9b8f7f0: T,
-    ///A hoisted value.
     pub k_bd17017390: T,
-    ///A hoisted value.
     pub k_bd270804e8: T,
-    ///A hoisted value.
     pub k_bd270904e8: T,
-    ///A hoisted value.
     pub k_bd49000970: T,
-    ///A hoisted value.
     pub k_bd50b31916: T,
-    ///A hoisted value.
     pub k_bd53f8bd2c: T,
-    ///A hoisted value.
     pub k_bda7e391fd: T,
-    ///A hoisted value.
     pub k_bdfd1a87fa: T,
-    ///A hoisted value.
     pub k_bdfe006fad: T,
-    ///A hoisted value.
     pub k_be29e08301: T,
-    ///A hoisted value.
     pub k_be423dce0a: T,
-    ///A hoisted value.
     pub k_be5f4cf5cf: T,
-    ///A hoisted value.
     pub k_bea5afea2a: T,
-    ///A hoisted value.
     pub k_bed8831e1b: T,
-    ///A hoisted value.
     pub k_bf32bd6b4f: T,
-    ///A hoisted value.
     pub k_bf3ecbe881: T,
-    ///A hoisted value.
     pub k_bf661a5b37: T,
-    ///A hoisted value.
     pub k_bf6e2368cd: T,
-    ///A hoisted value.
     pub k_bf6e2468cd: T,
-    ///A hoisted value.
     pub k_bf6f5e0e10: T,
-    ///A hoisted value.
     pub k_bfcc80a37c: T,
-    ///A hoisted value.
     pub k_c00c21955f: T,
-    ///A hoisted value.
     pub k_c00c24955f: T,
-    ///A hoisted value.
     pub k_c00d7fa1d2: T,
-    ///A hoisted value.
     pub k_c037323efd: T,
-    ///A hoisted value.
     pub k_c037353efd: T,
-    ///A hoisted value.
     pub k_c081cb104f: T,
-    ///A hoisted value.
     pub k_c087e6ff48: T,
-    ///A hoisted value.
     pub k_c0957c63aa: T,
-    ///A hoisted value.
     pub k_c0958163aa: T,
-    ///A hoisted value.
     pub k_c0a371a396: T,
-    ///A hoisted value.
     pub k_c0a95a4c88: T,
-    ///A hoisted value.
     pub k_c0d12ba986: T,
-    ///A hoisted value.
     pub k_c0e0e914ce: T,
-    ///A hoisted value.
     pub k_c0e2d36f33: T,
-    ///A hoisted value.
     pub k_c126e08d97: T,
-    ///A hoisted value.
     pub k_c12bab06f7: T,
-    ///A hoisted value.
     pub k_c161170bfe: T,
-    ///A hoisted value.
     pub k_c180c247f8: T,
-    ///A hoisted value.
     pub k_c19cd6e352: T,
-    ///A hoisted value.
     pub k_c1a62c8041: T,
-    ///A hoisted value.
     pub k_c1ba39a735: T,
-    ///A hoisted value.
     pub k_c1be1e3a4f: T,
-    ///A hoisted value.
     pub k_c2006dca79: T,
-    ///A hoisted value.
     pub k_c21836681c: T,
-    ///A hoisted value.
     pub k_c2338725d1: T,
-    ///A hoisted value.
     pub k_c25849ed45: T,
-    ///A hoisted value.
     pub k_c25d2f0847: T,
-    ///A hoisted value.
     pub k_c277855e76: T,
-    ///A hoisted value.
     pub k_c279245b1f: T,
-    ///A hoisted value.
     pub k_c28026a904: T,
-    ///A hoisted value.
     pub k_c2980bc565: T,
-    ///A hoisted value.
     pub k_c2a50e8fae: T,
-    ///A hoisted value.
     pub k_c2a9491ce2: T,
-    ///A hoisted value.
     pub k_c2bc89e0aa: T,
-    ///A hoisted value.
     pub k_c2d545eae4: T,
-    ///A hoisted value.
     pub k_c387419dc6: T,
-    ///A hoisted value.
     pub k_c39efed941: T,
-    ///A hoisted value.
     pub k_c3a6a11fd1: T,
-    ///A hoisted value.
     pub k_c42230ca58: T,
-    ///A hoisted value.
     pub k_c431804016: T,
-    ///A hoisted value.
     pub k_c43f863186: T,
-    ///A hoisted value.
     pub k_c48cba35e5: T,
-    ///A hoisted value.
     pub k_c4a5ac900a: T,
-    ///A hoisted value.
     pub k_c4e21f1295: T,
-    ///A hoisted value.
     pub k_c4f911e7ba: T,
-    ///A hoisted value.
     pub k_c501dc902e: T,
-    ///A hoisted value.
     pub k_c51d14f6dd: T,
-    ///A hoisted value.
     pub k_c532b9346b: T,
-    ///A hoisted value.
     pub k_c5a4c8ac92: T,
-    ///A hoisted value.
     pub k_c5ff4d9ce5: T,
-    ///A hoisted value.
     pub k_c62911f242: T,
-    ///A hoisted value.
     pub k_c63a606394: T,
-    ///A hoisted value.
     pub k_c65e243e6d: T,
-    ///A hoisted value.
     pub k_c660deeb5c: T,
-    ///A hoisted value.
     pub k_c69049e39d: T,
-    ///A hoisted value.
     pub k_c69f099633: T,
-    ///A hoisted value.
     pub k_c6b0ca882d: T,
-    ///A hoisted value.
     pub k_c6c25611f1: T,
-    ///A hoisted value.
     pub k_c6d3e8fb59: T,
-    ///A hoisted value.
     pub k_c6d42b8457: T,
-    ///A hoisted value.
     pub k_c6f57cf6f8: T,
-    ///A hoisted value.
     pub k_c7085b9f76: T,
-    ///A hoisted value.
     pub k_c71ccc2d3c: T,
-    ///A hoisted value.
     pub k_c7762f04f6: T,
-    ///A hoisted value.
     pub k_c7763604f6: T,
-    ///A hoisted value.
     pub k_c7b326728a: T,
-    ///A hoisted value.
     pub k_c7f953a423: T,
-    ///A hoisted value.
     pub k_c83a573deb: T,
-    ///A hoisted value.
     pub k_c83a583deb: T,
-    ///A hoisted value.
     pub k_c861257805: T,
-    ///A hoisted value.
     pub k_c8ca3b2126: T,
-    ///A hoisted value.
     pub k_c93361dc82: T,
-    ///A hoisted value.
     pub k_c96edd14e0: T,
-    ///A hoisted value.
     pub k_c977c8052f: T,
-    ///A hoisted value.
     pub k_c981b1acdf: T,
-    ///A hoisted value.
     pub k_c9a52b37b2: T,
-    ///A hoisted value.
     pub k_c9e4418fde: T,
-    ///A hoisted value.
     pub k_ca4d613a4b: T,
-    ///A hoisted value.
     pub k_ca4ef266d6: T,
-    ///A hoisted value.
     pub k_ca68ec3f3e: T,
-    ///A hoisted value.
     pub k_ca8b00e2bd: T,
-    ///A hoisted value.
     pub k_ca8bd80fdc: T,
-    ///A hoisted value.
     pub k_ca9a0feb54: T,
-    ///A hoisted value.
     pub k_caa6095e52: T,
-    ///A hoisted value.
     pub k_cb2498d717: T,
-    ///A hoisted value.
     pub k_cb30049605: T,
-    ///A hoisted value.
     pub k_cb34594d43: T,
-    ///A hoisted value.
     pub k_cb34604d43: T,
-    ///A hoisted value.
     pub k_cb40d305a8: T,
-    ///A hoisted value.
     pub k_cb5e0206f7: T,
-    ///A hoisted value.
     pub k_cb5e0306f7: T,
-    ///A hoisted value.
     pub k_cb733d7d20: T,
-    ///A hoisted value.
     pub k_cb77e50c3a: T,
-    ///A hoisted value.
     pub k_cb914c31b3: T,
-    ///A hoisted value.
     pub k_cbed83091f: T,
-    ///A hoisted value.
     pub k_cc07ce4e27: T,
-    ///A hoisted value.
     pub k_cc1efae432: T,
-    ///A hoisted value.
     pub k_cc3c3f6582: T,
-    ///A hoisted value.
     pub k_cc3c426582: T,
-    ///A hoisted value.
     pub k_cc4adda2a1: T,
-    ///A hoisted value.
     pub k_cc4f31d2b6: T,
-    ///A hoisted value.
     pub k_cc5a7416c1: T,
-    ///A hoisted value.
     pub k_cc66a13181: T,
-    ///A hoisted value.
     pub k_cc79d7b14e: T,
-    ///A hoisted value.
     pub k_ccd3d96822: T,
-    ///A hoisted value.
     pub k_cd0d81a1ea: T,
-    ///A hoisted value.
     pub k_cd649e1d19: T,
-    ///A hoisted value.
     pub k_cd67c672d8: T,
-    ///A hoisted value.
     pub k_cd8f8fb91c: T,
-    ///A hoisted value.
     pub k_cd9a9566d6: T,
-    ///A hoisted value.
     pub k_cdabd7030d: T,
-    ///A hoisted value.
     pub k_cdc1970e08: T,
-    ///A hoisted value.
     pub k_cdf34a7588: T,
-    ///A hoisted value.
     pub k_cdfe328a29: T,
-    ///A hoisted value.
     pub k_ce01f6ceae: T,
-    ///A hoisted value.
     pub k_ce14e2a217: T,
-    ///A hoisted value.
     pub k_ce2e030122: T,
-    ///A hoisted value.
     pub k_ce3e22bf59: T,
-    ///A hoisted value.
     pub k_ce4a4f0086: T,
-    ///A hoisted value.
     pub k_ce9fe6f1a0: T,
-    ///A hoisted value.
     pub k_cee3c361fb: T,
-    ///A hoisted value.
     pub k_cef7ffb517: T,
-    ///A hoisted value.
     pub k_cf1a7206bc: T,
-    ///A hoisted value.
     pub k_cf2862ad59: T,
-    ///A hoisted value.
     pub k_cf8edf42e4: T,
-    ///A hoisted value.
     pub k_cfa2dd89f9: T,
-    ///A hoisted value.
     pub k_cff575443a: T,
-    ///A hoisted value.
     pub k_d0b2493983: T,
-    ///A hoisted value.
     pub k_d0c6da59bf: T,
-    ///A hoisted value.
     pub k_d163bf99ba: T,
-    ///A hoisted value.
     pub k_d1b39a560e: T,
-    ///A hoisted value.
     pub k_d1c27f0282: T,
-    ///A hoisted value.
     pub k_d22d0bf9ef: T,
-    ///A hoisted value.
     pub k_d22e313add: T,
-    ///A hoisted value.
     pub k_d24480db43: T,
-    ///A hoisted value.
     pub k_d276797b97: T,
-    ///A hoisted value.
     pub k_d2cfab1501: T,
-    ///A hoisted value.
     pub k_d34dd694c9: T,
-    ///A hoisted value.
     pub k_d357e34cbf: T,
-    ///A hoisted value.
     pub k_d359fadcbe: T,
-    ///A hoisted value.
     pub k_d369aea374: T,
-    ///A hoisted value.
     pub k_d38371205f: T,
-    ///A hoisted value.
     pub k_d395e8e459: T,
-    ///A hoisted value.
     pub k_d3a41963e0: T,
-    ///A hoisted value.
     pub k_d3df16d6af: T,
-    ///A hoisted value.
     pub k_d3fe97142b: T,
-    ///A hoisted value.
     pub k_d4181c2198: T,
-    ///A hoisted value.
     pub k_d41ca6e27e: T,
-    ///A hoisted value.
     pub k_d424025e9b: T,
-    ///A hoisted value.
     pub k_d4a8e848be: T,
-    ///A hoisted value.
     pub k_d4ac2ac62e: T,
-    ///A hoisted value.
     pub k_d4ba4f1c86: T,
-    ///A hoisted value.
     pub k_d4d6b66705: T,
-    ///A hoisted value.
     pub k_d4d8ab42e0: T,
-    ///A hoisted value.
     pub k_d4d9ba9299: T,
-    ///A hoisted value.
     pub k_d4e8d5f242: T,
-    ///A hoisted value.
     pub k_d4e8d8f242: T,
-    ///A hoisted value.
     pub k_d51643830d: T,
-    ///A hoisted value.
     pub k_d51859db22: T,
-    ///A hoisted value.
     pub k_d5227afdb1: T,
-    ///A hoisted value.
     pub k_d53285e119: T,
-    ///A hoisted value.
     pub k_d552f38d08: T,
-    ///A hoisted value.
     pub k_d5655552d7: T,
-    ///A hoisted value.
     pub k_d570195e72: T,
-    ///A hoisted value.
     pub k_d57859f14e: T,
-    ///A hoisted value.
     pub k_d586485c86: T,
-    ///A hoisted value.
     pub k_d5a7b45c0b: T,
-    ///A hoisted value.
     pub k_d5ec1792b9: T,
-    ///A hoisted value.
     pub k_d5f6a91a70: T,
-    ///A hoisted value.
     pub k_d61779733e: T,
-    ///A hoisted value.
     pub k_d676156c0b: T,
-    ///A hoisted value.
     pub k_d6c3e8bdf7: T,
-    ///A hoisted value.
     pub k_d6e79dcf08: T,
-    ///A hoisted value.
     pub k_d6fc3a750a: T,
-    ///A hoisted value.
     pub k_d71e211644: T,
-    ///A hoisted value.
     pub k_d740fc56c6: T,
-    ///A hoisted value.
     pub k_d74bbe3c68: T,
-    ///A hoisted value.
     pub k_d7873a22d9: T,
-    ///A hoisted value.
     pub k_d7a2549abe: T,
-    ///A hoisted value.
     pub k_d7a7154e48: T,
-    ///A hoisted value.
     pub k_d7df7353a9: T,
-    ///A hoisted value.
     pub k_d7df7653a9: T,
-    ///A hoisted value.
     pub k_d80844bf63: T,
-    ///A hoisted value.
     pub k_d80845bf63: T,
-    ///A hoisted value.
     pub k_d83c1062c1: T,
-    ///A hoisted value.
     pub k_d852aad041: T,
-    ///A hoisted value.
     pub k_d86324ef11: T,
-    ///A hoisted value.
     pub k_d8a6c8b803: T,
-    ///A hoisted value.
     pub k_d8b05b021c: T,
-    ///A hoisted value.
     pub k_d8bc652e6f: T,
-    ///A hoisted value.
     pub k_d8d1ddaf3c: T,
-    ///A hoisted value.
     pub k_d8e8c2bc47: T,
-    ///A hoisted value.
     pub k_d91bcf94ed: T,
-    ///A hoisted value.
     pub k_d9383e194c: T,
-    ///A hoisted value.
     pub k_d977a7d022: T,
-    ///A hoisted value.
     pub k_d9eb3327ea: T,
-    ///A hoisted value.
     pub k_d9fd3466ca: T,
-    ///A hoisted value.
     pub k_da2196dc10: T,
-    ///A hoisted value.
     pub k_da3c2518dc: T,
-    ///A hoisted value.
     pub k_da50028330: T,
-    ///A hoisted value.
     pub k_dab9208fce: T,
-    ///A hoisted value.
     pub k_db2075f090: T,
-    ///A hoisted value.
     pub k_db7b3e3ba7: T,
-    ///A hoisted value.
     pub k_dc00b01819: T,
-    ///A hoisted value.
     pub k_dc298ede61: T,
-    ///A hoisted value.
     pub k_dc386dc513: T,
-    ///A hoisted value.
     pub k_dc3c867c4c: T,
-    ///A hoisted value.
     pub k_dc3d909de6: T,
-    ///A hoisted value.
     pub k_dc5cbad81f: T,
-    ///A hoisted value.
     pub k_dc62cc4f94: T,
-    ///A hoisted value.
     pub k_dc62cd4f94: T,
-    ///A hoisted value.
     pub k_dc73d1a9ab: T,
-    ///A hoisted value.
     pub k_dcb1e688bf: T,
-    ///A hoisted value.
     pub k_dcffdf600a: T,
-    ///A hoisted value.
     pub k_dd481bc6d2: T,
-    ///A hoisted value.
     pub k_dd61f9107f: T,
-    ///A hoisted value.
     pub k_dd61fc107f: T,
-    ///A hoisted value.
     pub k_dd80ce1297: T,
-    ///A hoisted value.
     pub k_ddaddc8db4: T,
-    ///A hoisted value.
     pub k_de8977a227: T,
-    ///A hoisted value.
     pub k_de8d424445: T,
-    ///A hoisted value.
     pub k_deb73568ea: T,
-    ///A hoisted value.
     pub k_deb73a68ea: T,
-    ///A hoisted value.
     pub k_ded7b97cae: T,
-    ///A hoisted value.
     pub k_df0b4e56dc: T,
-    ///A hoisted value.
     pub k_df49d426b2: T,
-    ///A hoisted value.
     pub k_df665f04f2: T,
-    ///A hoisted value.
     pub k_dfa22d0317: T,
-    ///A hoisted value.
     pub k_dfaa7a06f6: T,
-    ///A hoisted value.
     pub k_dff97c2d37: T,
-    ///A hoisted value.
     pub k_e008fdf413: T,
-    ///A hoisted value.
     pub k_e138d48de0: T,
-    ///A hoisted value.
     pub k_e140668402: T,
-    ///A hoisted value.
     pub k_e1763dca8a: T,
-    ///A hoisted value.
     pub k_e1bf62cdb8: T,
-    ///A hoisted value.
     pub k_e1e18837db: T,
-    ///A hoisted value.
     pub k_e20935f056: T,
-    ///A hoisted value.
     pub k_e2426eaa24: T,
-    ///A hoisted value.
     pub k_e2608c774d: T,
-    ///A hoisted value.
     pub k_e283b1b900: T,
-    ///A hoisted value.
     pub k_e29de2d0a8: T,
-    ///A hoisted value.
     pub k_e2b688e85f: T,
-    ///A hoisted value.
     pub k_e2c7ca14ee: T,
-    ///A hoisted value.
     pub k_e30e3699dd: T,
-    ///A hoisted value.
     pub k_e32c75d357: T,
-    ///A hoisted value.
     pub k_e330be218f: T,
-    ///A hoisted value.
     pub k_e33915b3b4: T,
-    ///A hoisted value.
     pub k_e339e0baa8: T,
-    ///A hoisted value.
     pub k_e339e1baa8: T,
-    ///A hoisted value.
     pub k_e35a0f59cc: T,
-    ///A hoisted value.
     pub k_e38f303506: T,
-    ///A hoisted value.
     pub k_e3abd5b0d7: T,
-    ///A hoisted value.
     pub k_e3d160843c: T,
-    ///A hoisted value.
     pub k_e3d163843c: T,
-    ///A hoisted value.
     pub k_e40900c3e7: T,
-    ///A hoisted value.
     pub k_e42e30d656: T,
-    ///A hoisted value.
     pub k_e43f6f6e50: T,
-    ///A hoisted value.
     pub k_e44513955c: T,
-    ///A hoisted value.
     pub k_e453840888: T,
-    ///A hoisted value.
     pub k_e476be9011: T,
-    ///A hoisted value.
     pub k_e4c7ca6ad2: T,
-    ///A hoisted value.
     pub k_e4d790cb34: T,
-    ///A hoisted value.
     pub k_e4e2b0e837: T,
-    ///A hoisted value.
     pub k_e545703fc9: T,
-    ///A hoisted value.
     pub k_e56bb50367: T,
-    ///A hoisted value.
     pub k_e58701af95: T,
-    ///A hoisted value.
     pub k_e5c8c2988d: T,
-    ///A hoisted value.
     pub k_e5eb0af87c: T,
-    ///A hoisted value.
     pub k_e62889e57c: T,
-    ///A hoisted value.
     pub k_e63a7756ee: T,
-    ///A hoisted value.
     pub k_e67781c9a7: T,
-    ///A hoisted value.
     pub k_e694befeb7: T,
-    ///A hoisted value.
     pub k_e6dbc866f6: T,
-    ///A hoisted value.
     pub k_e6de8be0db: T,
-    ///A hoisted value.
     pub k_e73df69bca: T,
-    ///A hoisted value.
     pub k_e748e630f6: T,
-    ///A hoisted value.
     pub k_e752eb27da: T,
-    ///A hoisted value.
     pub k_e7990d99f4: T,
-    ///A hoisted value.
     pub k_e7b6c2620d: T,
-    ///A hoisted value.
     pub k_e7b6c5620d: T,
-    ///A hoisted value.
     pub k_e7d62a6cf3: T,
-    ///A hoisted value.
     pub k_e7f40bd470: T,
-    ///A hoisted value.
     pub k_e80e5fa598: T,
-    ///A hoisted value.
     pub k_e91bccc471: T,
-    ///A hoisted value.
     pub k_e9920a8902: T,
-    ///A hoisted value.
     pub k_e9c933af67: T,
-    ///A hoisted value.
     pub k_e9e5444b62: T,
-    ///A hoisted value.
     pub k_ea2626b44b: T,
-    ///A hoisted value.
     pub k_ea45958062: T,
-    ///A hoisted value.
     pub k_ea6551cb9d: T,
-    ///A hoisted value.
     pub k_ea6d51546c: T,
-    ///A hoisted value.
     pub k_ea7379b339: T,
-    ///A hoisted value.
     pub k_ea80a59228: T,
-    ///A hoisted value.
     pub k_eaa8786209: T,
-    ///A hoisted value.
     pub k_eab03e89c5: T,
-    ///A hoisted value.
     pub k_eab03f89c5: T,
-    ///A hoisted value.
     pub k_eab0b97970: T,
-    ///A hoisted value.
     pub k_eba0208398: T,
-    ///A hoisted value.
     pub k_ebc20cb9eb: T,
-    ///A hoisted value.
     pub k_ebd5db744d: T,
-    ///A hoisted value.
     pub k_ebe1acacfa: T,
-    ///A hoisted value.
     pub k_ec3b1cb028: T,
-    ///A hoisted value.
     pub k_ec3b809b60: T,
-    ///A hoisted value.
     pub k_ec4f0a3eca: T,
-    ///A hoisted value.
     pub k_ec72075ab6: T,
-    ///A hoisted value.
     pub k_ec74b136a5: T,
-    ///A hoisted value.
     pub k_ecd77f1e09: T,
-    ///A hoisted value.
     pub k_ecf70cd415: T,
-    ///A hoisted value.
     pub k_ecf9208f83: T,
-    ///A hoisted value.
     pub k_ed0984a74e: T,
-    ///A hoisted value.
     pub k_ed17c00778: T,
-    ///A hoisted value.
     pub k_ed3426c91d: T,
-    ///A hoisted value.
     pub k_ed513805d4: T,
-    ///A hoisted value.
     pub k_ed65c645eb: T,
-    ///A hoisted value.
     pub k_ed7f2b37fb: T,
-    ///A hoisted value.
     pub k_ed858bf8ac: T,
-    ///A hoisted value.
     pub k_ed88b83d99: T,
-    ///A hoisted value.
     pub k_edc9a314b2: T,
-    ///A hoisted value.
     pub k_edff65351f: T,
-    ///A hoisted value.
     pub k_ee5f802e8b: T,
-    ///A hoisted value.
     pub k_eea820a6d6: T,
-    ///A hoisted value.
     pub k_eeb39407cd: T,
-    ///A hoisted value.
     pub k_eee2dd496e: T,
-    ///A hoisted value.
     pub k_eeed68a406: T,
-    ///A hoisted value.
     pub k_ef3a37b3f5: T,
-    ///A hoisted value.
     pub k_ef839386a3: T,
-    ///A hoisted value.
     pub k_ef839886a3: T,
-    ///A hoisted value.
     pub k_ef96fb666f: T,
-    ///A hoisted value.
     pub k_f02511b46a: T,
-    ///A hoisted value.
     pub k_f05ee748f2: T,
-    ///A hoisted value.
     pub k_f095706db1: T,
-    ///A hoisted value.
     pub k_f0c4a7fead: T,
-    ///A hoisted value.
     pub k_f0cb11ec58: T,
-    ///A hoisted value.
     pub k_f0d2b85be1: T,
-    ///A hoisted value.
     pub k_f0e037c7b1: T,
-    ///A hoisted value.
     pub k_f0ec9c1c57: T,
-    ///A hoisted value.
     pub k_f0f52c63e2: T,
-    ///A hoisted value.
     pub k_f163d2ea91: T,
-    ///A hoisted value.
     pub k_f1704be24d: T,
-    ///A hoisted value.
     pub k_f185b27dab: T,
-    ///A hoisted value.
     pub k_f1ac886e17: T,
-    ///A hoisted value.
     pub k_f1bf398ecd: T,
-    ///A hoisted value.
     pub k_f1ddaf6670: T,
-    ///A hoisted value.
     pub k_f1e1a5ea62: T,
-    ///A hoisted value.
     pub k_f21c74fcf0: T,
-    ///A hoisted value.
     pub k_f256e709e3: T,
-    ///A hoisted value.
     pub k_f39f1d2b94: T,
-    ///A hoisted value.
     pub k_f3a75ed9ea: T,
-    ///A hoisted value.
     pub k_f3aa530bae: T,
-    ///A hoisted value.
     pub k_f3b11d9553: T,
-    ///A hoisted value.
     pub k_f41070ea3a: T,
-    ///A hoisted value.
     pub k_f43fc76890: T,
-    ///A hoisted value.
     pub k_f452d84cc4: T,
-    ///A hoisted value.
     pub k_f45f27a751: T,
-    ///A hoisted value.
     pub k_f462dc8db5: T,
-    ///A hoisted value.
     pub k_f48d5cbf71: T,
-    ///A hoisted value.
     pub k_f4a58e3c73: T,
-    ///A hoisted value.
     pub k_f5356f714f: T,
-    ///A hoisted value.
     pub k_f561a0355e: T,
-    ///A hoisted value.
     pub k_f5b4fc9703: T,
-    ///A hoisted value.
     pub k_f5b5019703: T,
-    ///A hoisted value.
     pub k_f5d3748e18: T,
-    ///A hoisted value.
     pub k_f5f82dd17b: T,
-    ///A hoisted value.
     pub k_f6acb112eb: T,
-    ///A hoisted value.
     pub k_f704acaae4: T,
-    ///A hoisted value.
     pub k_f7216914a0: T,
-    ///A hoisted value.
     pub k_f72814c9b8: T,
-    ///A hoisted value.
     pub k_f75484625a: T,
-    ///A hoisted value.
     pub k_f759ba06a1: T,
-    ///A hoisted value.
     pub k_f75c08eecb: T,
-    ///A hoisted value.
     pub k_f784cfb1a4: T,
-    ///A hoisted value.
     pub k_f7c61e6674: T,
-    ///A hoisted value.
     pub k_f7e7ad268b: T,
-    ///A hoisted value.
     pub k_f7e7c13d59: T,
-    ///A hoisted value.
     pub k_f7ff0ed6d4: T,
-    ///A hoisted value.
     pub k_f85d5bd4c0: T,
-    ///A hoisted value.
     pub k_f8905fc6d4: T,
-    ///A hoisted value.
     pub k_f89060c6d4: T,
-    ///A hoisted value.
     pub k_f8ca88d342: T,
-    ///A hoisted value.
     pub k_f8cf2ba40c: T,
-    ///A hoisted value.
     pub k_f8d94df873: T,
-    ///A hoisted value.
     pub k_f8ee6a3ca6: T,
-    ///A hoisted value.
     pub k_f8ee6b3ca6: T,
-    ///A hoisted value.
     pub k_f928a51be3: T,
-    ///A hoisted value.
     pub k_f991a64ad5: T,
-    ///A hoisted value.
     pub k_f99af24148: T,
-    ///A hoisted value.
     pub k_f9d9faa03c: T,
-    ///A hoisted value.
     pub k_fa2a64c523: T,
-    ///A hoisted value.
     pub k_fa2a67c523: T,
-    ///A hoisted value.
     pub k_fa2f8fc506: T,
-    ///A hoisted value.
     pub k_fa303b8394: T,
-    ///A hoisted value.
     pub k_fa44d2e07c: T,
-    ///A hoisted value.
     pub k_fa71d956a7: T,
-    ///A hoisted value.
     pub k_fa8c33ea3d: T,
-    ///A hoisted value.
     pub k_faa54098a7: T,
-    ///A hoisted value.
     pub k_fab6348500: T,
-    ///A hoisted value.
     pub k_fb03f3b7f6: T,
-    ///A hoisted value.
     pub k_fb09ff698a: T,
-    ///A hoisted value.
     pub k_fb15aba7bf: T,
-    ///A hoisted value.
     pub k_fb1e14e2db: T,
-    ///A hoisted value.
     pub k_fb42f8e13a: T,
-    ///A hoisted value.
     pub k_fb67742b36: T,
-    ///A hoisted value.
     pub k_fb6f01d798: T,
-    ///A hoisted value.
     pub k_fbb2cf2783: T,
-    ///A hoisted value.
     pub k_fbc055063c: T,
-    ///A hoisted value.
     pub k_fbcc1c0f32: T,
-    ///A hoisted value.
     pub k_fbef89d92a: T,
-    ///A hoisted value.
     pub k_fcdc284585: T,
-    ///A hoisted value.
     pub k_fce9a3caf5: T,
-    ///A hoisted value.
     pub k_fd0127f0d1: T,
-    ///A hoisted value.
     pub k_fd2d014617: T,
-    ///A hoisted value.
     pub k_fd412c4015: T,
-    ///A hoisted value.
     pub k_fd41334015: T,
-    ///A hoisted value.
     pub k_fd84ac5df1: T,
-    ///A hoisted value.
     pub k_fd97c65bf5: T,
-    ///A hoisted value.
     pub k_fdb1f61933: T,
-    ///A hoisted value.
     pub k_fdc53046ce: T,
-    ///A hoisted value.
     pub k_fddf88ba2f: T,
-    ///A hoisted value.
     pub k_fe195047fb: T,
-    ///A hoisted value.
     pub k_fe195547fb: T,
-    ///A hoisted value.
     pub k_fe28700303: T,
-    ///A hoisted value.
     pub k_fe52e33fb0: T,
-    ///A hoisted value.
     pub k_febcb53f18: T,
-    ///A hoisted value.
     pub k_fecb119054: T,
-    ///A hoisted value.
     pub k_fef00d7018: T,
-    ///A hoisted value.
     pub k_fefc3efd6d: T,
-    ///A hoisted value.
     pub k_ff2909e3f6: T,
-    ///A hoisted value.
     pub k_ff950adfe3: T,
-    ///A hoisted value.
     pub k_fff80ac497: T,
 }
 impl<T: Real> Prepared<T> {

@@ -615,12057 +615,6031 @@ pub struct Prepared<T> {
     pub ramp_damping: T,
     ///A parameter.
     pub riding_mass: T,
-    ///A hoisted value.
     pub h_0096217fbe: T,
-    ///A hoisted value.
     pub h_0300b9da14: T,
-    ///A hoisted value.
     pub h_03b009816a: T,
-    ///A hoisted value.
     pub h_0563f65451: T,
-    ///A hoisted value.
     pub h_0a189be19c: T,
-    ///A hoisted value.
     pub h_0a8f87e275: T,
-    ///A hoisted value.
     pub h_1275f42c97: T,
-    ///A hoisted value.
     pub h_148d09dd4f: T,
-    ///A hoisted value.
     pub h_176f4bc606: T,
-    ///A hoisted value.
     pub h_19d40de818: T,
-    ///A hoisted value.
     pub h_1a6513b114: T,
-    ///A hoisted value.
     pub h_1ba35166b4: T,
-    ///A hoisted value.
     pub h_1e65a7cd2b: T,
-    ///A hoisted value.
     pub h_1efb143a19: T,
-    ///A hoisted value.
     pub h_20732b7b07: T,
-    ///A hoisted value.
     pub h_225022fd52: T,
-    ///A hoisted value.
     pub h_2e9ea54304: T,
-    ///A hoisted value.
     pub h_3145aba407: T,
-    ///A hoisted value.
     pub h_34830f359c: T,
-    ///A hoisted value.
     pub h_3a2734efb3: T,
-    ///A hoisted value.
     pub h_3bc4797460: T,
-    ///A hoisted value.
     pub h_4658648d10: T,
-    ///A hoisted value.
     pub h_53c0659e66: T,
-    ///A hoisted value.
     pub h_551d849a01: T,
-    ///A hoisted value.
     pub h_5d65a734d3: T,
-    ///A hoisted value.
     pub h_6227a24293: T,
-    ///A hoisted value.
     pub h_65f521642f: T,
-    ///A hoisted value.
     pub h_68577d4030: T,
-    ///A hoisted value.
     pub h_732e67006f: T,
-    ///A hoisted value.
     pub h_7375f6352b: T,
-    ///A hoisted value.
     pub h_7776fd9a14: T,
-    ///A hoisted value.
     pub h_8591743bc3: T,
-    ///A hoisted value.
     pub h_8b0881d439: T,
-    ///A hoisted value.
     pub h_8bfa3d1496: T,
-    ///A hoisted value.
     pub h_8e8d1857cf: T,
-    ///A hoisted value.
     pub h_90d83ad3dd: T,
-    ///A hoisted value.
     pub h_91b8c18495: T,
-    ///A hoisted value.
     pub h_93bb5f8564: T,
-    ///A hoisted value.
     pub h_949e51c7c5: T,
-    ///A hoisted value.
     pub h_9783661625: T,
-    ///A hoisted value.
     pub h_9d4c779723: T,
-    ///A hoisted value.
     pub h_9e38d16020: T,
-    ///A hoisted value.
     pub h_9fbe2853db: T,
-    ///A hoisted value.
     pub h_a38164f566: T,
-    ///A hoisted value.
     pub h_ab8b092968: T,
-    ///A hoisted value.
     pub h_ac6eda9ace: T,
-    ///A hoisted value.
     pub h_b00db7f136: T,
-    ///A hoisted value.
     pub h_b72e07a4b0: T,
-    ///A hoisted value.
     pub h_b75c1ed00c: T,
-    ///A hoisted value.
     pub h_c13648dbac: T,
-    ///A hoisted value.
     pub h_c3a35b0f40: T,
-    ///A hoisted value.
     pub h_cef01f3b7c: T,
-    ///A hoisted value.
     pub h_d20852b142: T,
-    ///A hoisted value.
     pub h_d6df187588: T,
-    ///A hoisted value.
     pub h_d921ae034d: T,
-    ///A hoisted value.
     pub h_de330828cd: T,
-    ///A hoisted value.
     pub h_e6abe415ed: T,
-    ///A hoisted value.
     pub h_ea06ac7f95: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
-    ///A hoisted value.
     pub h_ee0fb9f08c: T,
-    ///A hoisted value.
     pub h_ee21e2f6dc: T,
-    ///A hoisted value.
     pub h_f175d76548: T,
-    ///A hoisted value.
     pub h_f194157f5a: T,
-    ///A hoisted value.
     pub h_f888f8c1ee: T,
-    ///A hoisted value.
     pub k_00046a1806: T,
-    ///A hoisted value.
     pub k_00138dbb97: T,
-    ///A hoisted value.
     pub k_00173aa410: T,
-    ///A hoisted value.
     pub k_001a32d357: T,
-    ///A hoisted value.
     pub k_001bfcc451: T,
-    ///A hoisted value.
     pub k_001fba3bcc: T,
-    ///A hoisted value.
     pub k_0026a42845: T,
-    ///A hoisted value.
     pub k_00478e1803: T,
-    ///A hoisted value.
     pub k_00519d420e: T,
-    ///A hoisted value.
     pub k_0063182b51: T,
-    ///A hoisted value.
     pub k_006a11692f: T,
-    ///A hoisted value.
     pub k_00768154d9: T,
-    ///A hoisted value.
     pub k_008c4825f2: T,
-    ///A hoisted value.
     pub k_009f17b12a: T,
-    ///A hoisted value.
     pub k_00ae1df1d9: T,
-    ///A hoisted value.
     pub k_00b3e7438c: T,
-    ///A hoisted value.
     pub k_00b8a915b1: T,
-    ///A hoisted value.
     pub k_00bbe1e212: T,
-    ///A hoisted value.
     pub k_00bbe2e212: T,
-    ///A hoisted value.
     pub k_00bbe5e212: T,
-    ///A hoisted value.
     pub k_00bbe7e212: T,
-    ///A hoisted value.
     pub k_00bbe8e212: T,
-    ///A hoisted value.
     pub k_00e591de4a: T,
-    ///A hoisted value.
     pub k_00f132f3ba: T,
-    ///A hoisted value.
     pub k_00fbc97607: T,
-    ///A hoisted value.
     pub k_0109a1e65b: T,
-    ///A hoisted value.
     pub k_010a252af6: T,
-    ///A hoisted value.
     pub k_01245eb5f5: T,
-    ///A hoisted value.
     pub k_0131274796: T,
-    ///A hoisted value.
     pub k_013b1aa964: T,
-    ///A hoisted value.
     pub k_0141ed7d74: T,
-    ///A hoisted value.
     pub k_014371512a: T,
-    ///A hoisted value.
     pub k_014d36ef04: T,
-    ///A hoisted value.
     pub k_015a0d48f0: T,
-    ///A hoisted value.
     pub k_0197be6fbb: T,
-    ///A hoisted value.
     pub k_01b0ceb9d6: T,
-    ///A hoisted value.
     pub k_01b3769bef: T,
-    ///A hoisted value.
     pub k_01b780ed42: T,
-    ///A hoisted value.
     pub k_01cab3b152: T,
-    ///A hoisted value.
     pub k_01d1e1fdea: T,
-    ///A hoisted value.
     pub k_01d584e21d: T,
-    ///A hoisted value.
     pub k_01d6dc1cc0: T,
-    ///A hoisted value.
     pub k_01daf926d0: T,
-    ///A hoisted value.
     pub k_01dda263ec: T,
-    ///A hoisted value.
     pub k_01e182a11a: T,
-    ///A hoisted value.
     pub k_0200af6105: T,
-    ///A hoisted value.
     pub k_0201bc30d3: T,
-    ///A hoisted value.
     pub k_020938e111: T,
-    ///A hoisted value.
     pub k_0213cb60f5: T,
-    ///A hoisted value.
     pub k_02464c2ae5: T,
-    ///A hoisted value.
     pub k_0249b0d8c2: T,
-    ///A hoisted value.
     pub k_0249b1d8c2: T,
-    ///A hoisted value.
     pub k_0249b2d8c2: T,
-    ///A hoisted value.
     pub k_0249b3d8c2: T,
-    ///A hoisted value.
     pub k_0249b5d8c2: T,
-    ///A hoisted value.
     pub k_0249b7d8c2: T,
-    ///A hoisted value.
     pub k_024e2beb5e: T,
-    ///A hoisted value.
     pub k_0258fd78b9: T,
-    ///A hoisted value.
     pub k_025d60bd93: T,
-    ///A hoisted value.
     pub k_0263b92e81: T,
-    ///A hoisted value.
     pub k_0265fcda91: T,
-    ///A hoisted value.
     pub k_026ac83283: T,
-    ///A hoisted value.
     pub k_026cbc7612: T,
-    ///A hoisted value.
     pub k_026db13a2c: T,
-    ///A hoisted value.
     pub k_027ff798bc: T,
-    ///A hoisted value.
     pub k_0282a74618: T,
-    ///A hoisted value.
     pub k_028a8bd8a0: T,
-    ///A hoisted value.
     pub k_028d5ca834: T,
-    ///A hoisted value.
     pub k_029796025e: T,
-    ///A hoisted value.
     pub k_029a9a13bd: T,
-    ///A hoisted value.
     pub k_02ba4a2dab: T,
-    ///A hoisted value.
     pub k_02bc5d05cc: T,
-    ///A hoisted value.
     pub k_02c17a518b: T,
-    ///A hoisted value.
     pub k_02caf4bfac: T,
-    ///A hoisted value.
     pub k_02d18752b3: T,
-    ///A hoisted value.
     pub k_02d4ad7410: T,
-    ///A hoisted value.
     pub k_02dd9cbe1f: T,
-    ///A hoisted value.
     pub k_02de60ad4a: T,
-    ///A hoisted value.
     pub k_02e070710e: T,
-    ///A hoisted value.
     pub k_02e075710e: T,
-    ///A hoisted value.
     pub k_02e7fc3acc: T,
-    ///A hoisted value.
     pub k_03010329fe: T,
-    ///A hoisted value.
     pub k_0305fac3d8: T,
-    ///A hoisted value.
     pub k_03164d22fa: T,
-    ///A hoisted value.
     pub k_031e2d8715: T,
-    ///A hoisted value.
     pub k_0320f4e9aa: T,
-    ///A hoisted value.
     pub k_0330bf5cc1: T,
-    ///A hoisted value.
     pub k_033d4a6b03: T,
-    ///A hoisted value.
     pub k_034001be20: T,
-    ///A hoisted value.
     pub k_034ddb64b2: T,
-    ///A hoisted value.
     pub k_0350dca0d2: T,
-    ///A hoisted value.
     pub k_03510a91a1: T,
-    ///A hoisted value.
     pub k_036dc7f97f: T,
-    ///A hoisted value.
     pub k_03740250ce: T,
-    ///A hoisted value.
     pub k_03740350ce: T,
-    ///A hoisted value.
     pub k_03740450ce: T,
-    ///A hoisted value.
     pub k_03740550ce: T,
-    ///A hoisted value.
     pub k_038d9a6b5d: T,
-    ///A hoisted value.
     pub k_0395389179: T,
-    ///A hoisted value.
     pub k_039788ec1d: T,
-    ///A hoisted value.
     pub k_039a36de9c: T,
-    ///A hoisted value.
     pub k_03aff7b719: T,
-    ///A hoisted value.
     pub k_03c84fac75: T,
-    ///A hoisted value.
     pub k_03cd25e58a: T,
-    ///A hoisted value.
     pub k_03dc7ee83c: T,
-    ///A hoisted value.
     pub k_03e14ea735: T,
-    ///A hoisted value.
     pub k_03e153a735: T,
-    ///A hoisted value.
     pub k_03e85a826f: T,
-    ///A hoisted value.
     pub k_03f6dbe848: T,
-    ///A hoisted value.
     pub k_0408e2364e: T,
-    ///A hoisted value.
     pub k_0413c5f0a2: T,
-    ///A hoisted value.
     pub k_0422096a19: T,
-    ///A hoisted value.
     pub k_0430eb9b53: T,
-    ///A hoisted value.
     pub k_043bff5076: T,
-    ///A hoisted value.
     pub k_043d37bd9f: T,
-    ///A hoisted value.
     pub k_0443484ad2: T,
-    ///A hoisted value.
     pub k_04520cd688: T,
-    ///A hoisted value.
     pub k_045e9572d8: T,
-    ///A hoisted value.
     pub k_0463fcf231: T,
-    ///A hoisted value.
     pub k_046a533efb: T,
-    ///A hoisted value.
     pub k_046fb40702: T,
-    ///A hoisted value.
     pub k_048712cbb0: T,
-    ///A hoisted value.
     pub k_04a58ffeed: T,
-    ///A hoisted value.
     pub k_04a6f17120: T,
-    ///A hoisted value.
     pub k_04b6870415: T,
-    ///A hoisted value.
     pub k_04bedb568e: T,
-    ///A hoisted value.
     pub k_04c3e428c7: T,
-    ///A hoisted value.
     pub k_04cb4e0514: T,
-    ///A hoisted value.
     pub k_04db88089a: T,
-    ///A hoisted value.
     pub k_04ef8569aa: T,
-    ///A hoisted value.
     pub k_04f36d9ec4: T,
-    ///A hoisted value.
     pub k_04f60f76bf: T,
-    ///A hoisted value.
     pub k_04f987477d: T,
-    ///A hoisted value.
     pub k_050f7194a5: T,
-    ///A hoisted value.
     pub k_051a7bc532: T,
-    ///A hoisted value.
     pub k_0528dcc528: T,
-    ///A hoisted value.
     pub k_054cfec47f: T,
-    ///A hoisted value.
     pub k_055597ab02: T,
-    ///A hoisted value.
     pub k_05634de51f: T,
-    ///A hoisted value.
     pub k_058774126b: T,
-    ///A hoisted value.
     pub k_058a6f5dd3: T,
-    ///A hoisted value.
     pub k_0597f808ee: T,
-    ///A hoisted value.
     pub k_0599e1829e: T,
-    ///A hoisted value.
     pub k_059c129695: T,
-    ///A hoisted value.
     pub k_05ac08658d: T,
-    ///A hoisted value.
     pub k_05affa5b53: T,
-    ///A hoisted value.
     pub k_05b0d33cff: T,
-    ///A hoisted value.
     pub k_05b47b26c1: T,
-    ///A hoisted value.
     pub k_05b4efa34a: T,
-    ///A hoisted value.
     pub k_05c54120a1: T,
-    ///A hoisted value.
     pub k_05d9e94f91: T,
-    ///A hoisted value.
     pub k_05de1bc91e: T,
-    ///A hoisted value.
     pub k_05de1dc91e: T,
-    ///A hoisted value.
     pub k_05de1ec91e: T,
-    ///A hoisted value.
     pub k_05f2150dfd: T,
-    ///A hoisted value.
     pub k_0607320e6c: T,
-    ///A hoisted value.
     pub k_060b723550: T,
-    ///A hoisted value.
     pub k_060ead1f6b: T,
-    ///A hoisted value.
     pub k_06465ef420: T,
-    ///A hoisted value.
     pub k_064e0b29e0: T,
-    ///A hoisted value.
     pub k_0657438ce9: T,
-    ///A hoisted value.
     pub k_0658fea612: T,
-    ///A hoisted value.
     pub k_066525e23e: T,
-    ///A hoisted value.
     pub k_0673b4a0b6: T,
-    ///A hoisted value.
     pub k_067a317406: T,
-    ///A hoisted value.
     pub k_068a4faf9e: T,
-    ///A hoisted value.
     pub k_069f9c4f71: T,
-    ///A hoisted value.
     pub k_06a339b8f7: T,
-    ///A hoisted value.
     pub k_06aedbb2ab: T,
-    ///A hoisted value.
     pub k_06b3fe4cfb: T,
-    ///A hoisted value.
     pub k_06ba80bf1f: T,
-    ///A hoisted value.
     pub k_06bd8c1ffb: T,
-    ///A hoisted value.
     pub k_06bfde7abe: T,
-    ///A hoisted value.
     pub k_06c2dd6cf3: T,
-    ///A hoisted value.
     pub k_06c357767e: T,
-    ///A hoisted value.
     pub k_06c38d7605: T,
-    ///A hoisted value.
     pub k_06cf9ef461: T,
-    ///A hoisted value.
     pub k_06e4a38a8b: T,
-    ///A hoisted value.
     pub k_06fa2b535f: T,
-    ///A hoisted value.
     pub k_07014ced3e: T,
-    ///A hoisted value.
     pub k_0709e0955a: T,
-    ///A hoisted value.
     pub k_071ec94b82: T,
-    ///A hoisted value.
     pub k_0720bdecbc: T,
-    ///A hoisted value.
     pub k_0734d95bb0: T,
-    ///A hoisted value.
     pub k_07362f6f45: T,
-    ///A hoisted value.
     pub k_073c9940a3: T,
-    ///A hoisted value.
     pub k_075b6294cc: T,
-    ///A hoisted value.
     pub k_076d71805e: T,
-    ///A hoisted value.
     pub k_077ee445d0: T,
-    ///A hoisted value.
     pub k_0798b613bd: T,
-    ///A hoisted value.
     pub k_079c534cd8: T,
-    ///A hoisted value.
     pub k_07a05452a2: T,
-    ///A hoisted value.
     pub k_07a05552a2: T,
-    ///A hoisted value.
     pub k_07a05652a2: T,
-    ///A hoisted value.
     pub k_07a05752a2: T,
-    ///A hoisted value.
     pub k_07a05852a2: T,
-    ///A hoisted value.
     pub k_07b03028b3: T,
-    ///A hoisted value.
     pub k_07bb5ce23e: T,
-    ///A hoisted value.
     pub k_07c1678d02: T,
-    ///A hoisted value.
     pub k_07c5a709e0: T,
-    ///A hoisted value.
     pub k_07cb0c28d4: T,
-    ///A hoisted value.
     pub k_07d5f6bb23: T,
-    ///A hoisted value.
     pub k_07d61fd493: T,
-    ///A hoisted value.
     pub k_07e7673a7c: T,
-    ///A hoisted value.
     pub k_07ec0588ba: T,
-    ///A hoisted value.
     pub k_07ed7561b8: T,
-    ///A hoisted value.
     pub k_0801379973: T,
-    ///A hoisted value.
     pub k_0810df5d75: T,
-    ///A hoisted value.
     pub k_0810e35d75: T,
-    ///A hoisted value.
     pub k_0810e45d75: T,
-    ///A hoisted value.
     pub k_0810e55d75: T,
-    ///A hoisted value.
     pub k_0810e65d75: T,
-    ///A hoisted value.
     pub k_081556eedb: T,
-    ///A hoisted value.
     pub k_081559eedb: T,
-    ///A hoisted value.
     pub k_081ca9cc95: T,
-    ///A hoisted value.
     pub k_082784af7a: T,
-    ///A hoisted value.
     pub k_083236f49a: T,
-    ///A hoisted value.
     pub k_0858ff1aeb: T,
-    ///A hoisted value.
     pub k_086abf14e7: T,
-    ///A hoisted value.
     pub k_086ac014e7: T,
-    ///A hoisted value.
     pub k_086ac114e7: T,
-    ///A hoisted value.
     pub k_086ac214e7: T,
-    ///A hoisted value.
     pub k_086ac414e7: T,
-    ///A hoisted value.
     pub k_086ac614e7: T,
-    ///A hoisted value.
     pub k_08823d55c8: T,
-    ///A hoisted value.
     pub k_088347a968: T,
-    ///A hoisted value.
     pub k_089de2ac38: T,
-    ///A hoisted value.
     pub k_089eeb3c56: T,
-    ///A hoisted value.
     pub k_08a740f0d2: T,
-    ///A hoisted value.
     pub k_08b05c50d3: T,
-    ///A hoisted value.
     pub k_08cd940edb: T,
-    ///A hoisted value.
     pub k_08cd970edb: T,
-    ///A hoisted value.
     pub k_08e2f1b574: T,
-    ///A hoisted value.
     pub k_08f3b1243d: T,
-    ///A hoisted value.
     pub k_091aba9dc0: T,
-    ///A hoisted value.
     pub k_091ee38f32: T,
-    ///A hoisted value.
     pub k_092048bd95: T,
-    ///A hoisted value.
     pub k_0928e08fa8: T,
-    ///A hoisted value.
     pub k_0932dd4cc3: T,
-    ///A hoisted value.
     pub k_095d80ee9b: T,
-    ///A hoisted value.
     pub k_095d85ee9b: T,
-    ///A hoisted value.
     pub k_0966fb6450: T,
-    ///A hoisted value.
     pub k_0966fc6450: T,
-    ///A hoisted value.
     pub k_0966fd6450: T,
-    ///A hoisted value.
     pub k_0966fe6450: T,
-    ///A hoisted value.
     pub k_097d53c0ec: T,
-    ///A hoisted value.
     pub k_097f10d7a4: T,
-    ///A hoisted value.
     pub k_09875e5ee4: T,
-    ///A hoisted value.
     pub k_098888a1bb: T,
-    ///A hoisted value.
     pub k_09888aa1bb: T,
-    ///A hoisted value.
     pub k_09888ba1bb: T,
-    ///A hoisted value.
     pub k_0989f38342: T,
-    ///A hoisted value.
     pub k_09a3036fa0: T,
-    ///A hoisted value.
     pub k_09a7611987: T,
-    ///A hoisted value.
     pub k_09b7469cab: T,
-    ///A hoisted value.
     pub k_09b77b7dd3: T,
-    ///A hoisted value.
     pub k_09cedbb7f0: T,
-    ///A hoisted value.
     pub k_09d1d3d724: T,
-    ///A hoisted value.
     pub k_09d7a7c07a: T,
-    ///A hoisted value.
     pub k_09fbdbfa54: T,
-    ///A hoisted value.
     pub k_09fbdcfa54: T,
-    ///A hoisted value.
     pub k_0a019bcd1e: T,
-    ///A hoisted value.
     pub k_0a0f37d4df: T,
-    ///A hoisted value.
     pub k_0a2e84f31e: T,
-    ///A hoisted value.
     pub k_0a36033322: T,
-    ///A hoisted value.
     pub k_0a3bf26a54: T,
-    ///A hoisted value.
     pub k_0a4a4975ae: T,
-    ///A hoisted value.
     pub k_0a592c8108: T,
-    ///A hoisted value.
     pub k_0a5fae53b2: T,
-    ///A hoisted value.
     pub k_0a73ff9335: T,
-    ///A hoisted value.
     pub k_0a743eb88c: T,
-    ///A hoisted value.
     pub k_0a7e3db2b6: T,
-    ///A hoisted value.
     pub k_0a80d0323e: T,
-    ///A hoisted value.
     pub k_0a83fd915e: T,
-    ///A hoisted value.
     pub k_0abe5cc76b: T,
-    ///A hoisted value.
     pub k_0acc0f24a2: T,
-    ///A hoisted value.
     pub k_0acf563111: T,
-    ///A hoisted value.
     pub k_0ad65466bc: T,
-    ///A hoisted value.
     pub k_0ad65566bc: T,
-    ///A hoisted value.
     pub k_0ad65666bc: T,
-    ///A hoisted value.
     pub k_0ad65766bc: T,
-    ///A hoisted value.
     pub k_0ad65b66bc: T,
-    ///A hoisted value.
     pub k_0add263713: T,
-    ///A hoisted value.
     pub k_0ae5a33803: T,
-    ///A hoisted value.
     pub k_0afde3dd1c: T,
-    ///A hoisted value.
     pub k_0b03ffa1cc: T,
-    ///A hoisted value.
     pub k_0b135547e5: T,
-    ///A hoisted value.
     pub k_0b1aa4fe69: T,
-    ///A hoisted value.
     pub k_0b24ac7dba: T,
-    ///A hoisted value.
     pub k_0b4a2b98bb: T,
-    ///A hoisted value.
     pub k_0b60f403fa: T,
-    ///A hoisted value.
     pub k_0b629508c9: T,
-    ///A hoisted value.
     pub k_0b629929ba: T,
-    ///A hoisted value.
     pub k_0b664cb5ca: T,
-    ///A hoisted value.
     pub k_0b69e2ceef: T,
-    ///A hoisted value.
     pub k_0b6e15ed99: T,
-    ///A hoisted value.
     pub k_0b721fd8a8: T,
-    ///A hoisted value.
     pub k_0b8bd6602b: T,
-    ///A hoisted value.
     pub k_0b99e0cf72: T,
-    ///A hoisted value.
     pub k_0baff5252a: T,
-    ///A hoisted value.
     pub k_0bb3a69550: T,
-    ///A hoisted value.
     pub k_0bc1808572: T,
-    ///A hoisted value.
     pub k_0bc77d145a: T,
-    ///A hoisted value.
     pub k_0bd5e0c30c: T,
-    ///A hoisted value.
     pub k_0bdc591f1b: T,
-    ///A hoisted value.
     pub k_0bf4d1dfd6: T,
-    ///A hoisted value.
     pub k_0c1768a99f: T,
-    ///A hoisted value.
     pub k_0c1948038b: T,
-    ///A hoisted value.
     pub k_0c1b3ed334: T,
-    ///A hoisted value.
     pub k_0c1b7b29e6: T,
-    ///A hoisted value.
     pub k_0c241fcac7: T,
-    ///A hoisted value.
     pub k_0c26e78f9a: T,
-    ///A hoisted value.
     pub k_0c26e88f9a: T,
-    ///A hoisted value.
     pub k_0c26e98f9a: T,
-    ///A hoisted value.
     pub k_0c26ea8f9a: T,
-    ///A hoisted value.
     pub k_0c26eb8f9a: T,
-    ///A hoisted value.
     pub k_0c27b53786: T,
-    ///A hoisted value.
     pub k_0c306cca45: T,
-    ///A hoisted value.
     pub k_0c3601d613: T,
-    ///A hoisted value.
     pub k_0c476d9f17: T,
-    ///A hoisted value.
     pub k_0c4ac401e0: T,
-    ///A hoisted value.
     pub k_0c530f9b06: T,
-    ///A hoisted value.
     pub k_0c5750bee5: T,
-    ///A hoisted value.
     pub k_0c5b8407d4: T,
-    ///A hoisted value.
     pub k_0c673b2b86: T,
-    ///A hoisted value.
     pub k_0c716cae43: T,
-    ///A hoisted value.
     pub k_0c79989dd0: T,
-    ///A hoisted value.
     pub k_0c9e5435e8: T,
-    ///A hoisted value.
     pub k_0c9eafa505: T,
-    ///A hoisted value.
     pub k_0cb8b5830e: T,
-    ///A hoisted value.
     pub k_0cbd440269: T,
-    ///A hoisted value.
     pub k_0cc3f2125e: T,
-    ///A hoisted value.
     pub k_0cc76b9b5d: T,
-    ///A hoisted value.
     pub k_0ccf5705f3: T,
-    ///A hoisted value.
     pub k_0cd03d855c: T,
-    ///A hoisted value.
     pub k_0cd6b37f21: T,
-    ///A hoisted value.
     pub k_0cdea79358: T,
-    ///A hoisted value.
     pub k_0cdeaa9358: T,
-    ///A hoisted value.
     pub k_0ceb007343: T,
-    ///A hoisted value.
     pub k_0ced0e7847: T,
-    ///A hoisted value.
     pub k_0cf695354f: T,
-    ///A hoisted value.
     pub k_0cf697354f: T,
-    ///A hoisted value.
     pub k_0cf699354f: T,
-    ///A hoisted value.
     pub k_0cf69a354f: T,
-    ///A hoisted value.
     pub k_0cf69b354f: T,
-    ///A hoisted value.
     pub k_0d02ed1ef3: T,
-    ///A hoisted value.
     pub k_0d03a87934: T,
-    ///A hoisted value.
     pub k_0d073149cd: T,
-    ///A hoisted value.
     pub k_0d18185925: T,
-    ///A hoisted value.
     pub k_0d2ce4ddfc: T,
-    ///A hoisted value.
     pub k_0d498047c3: T,
-    ///A hoisted value.
     pub k_0d5119f3e5: T,
-    ///A hoisted value.
     pub k_0d5232f899: T,
-    ///A hoisted value.
     pub k_0d9e7fe6d2: T,
-    ///A hoisted value.
     pub k_0da3427c23: T,
-    ///A hoisted value.
     pub k_0daa9da2df: T,
-    ///A hoisted value.
     pub k_0db3d30089: T,
-    ///A hoisted value.
     pub k_0dc3157015: T,
-    ///A hoisted value.
     pub k_0dd9d9bbda: T,
-    ///A hoisted value.
     pub k_0df0afbf0d: T,
-    ///A hoisted value.
     pub k_0df5a0d53b: T,
-    ///A hoisted value.
     pub k_0e0196e318: T,
-    ///A hoisted value.
     pub k_0e114adce0: T,
-    ///A hoisted value.
     pub k_0e3124d0cd: T,
-    ///A hoisted value.
     pub k_0e38a00644: T,
-    ///A hoisted value.
     pub k_0e6293965b: T,
-    ///A hoisted value.
     pub k_0e6558cae9: T,
-    ///A hoisted value.
     pub k_0e73da3141: T,
-    ///A hoisted value.
     pub k_0e890998ff: T,
-    ///A hoisted value.
     pub k_0eb6799831: T,
-    ///A hoisted value.
     pub k_0f0bf97feb: T,
-    ///A hoisted value.
     pub k_0f111fe242: T,
-    ///A hoisted value.
     pub k_0f297a9718: T,
-    ///A hoisted value.
     pub k_0f2f44dc37: T,
-    ///A hoisted value.
     pub k_0f303c6044: T,
-    ///A hoisted value.
     pub k_0f4b12022d: T,
-    ///A hoisted value.
     pub k_0f6194bc6c: T,
-    ///A hoisted value.
     pub k_0f675405b9: T,
-    ///A hoisted value.
     pub k_0f685f8b07: T,
-    ///A hoisted value.
     pub k_0f6a3c3c6a: T,
-    ///A hoisted value.
     pub k_0f6a413c6a: T,
-    ///A hoisted value.
     pub k_0f7c59afb8: T,
-    ///A hoisted value.
     pub k_0f801711b1: T,
-    ///A hoisted value.
     pub k_0f83689d96: T,
-    ///A hoisted value.
     pub k_0f883561b6: T,
-    ///A hoisted value.
     pub k_0f8b129bb5: T,
-    ///A hoisted value.
     pub k_0fd2056d51: T,
-    ///A hoisted value.
     pub k_0fd2921279: T,
-    ///A hoisted value.
     pub k_0fd320f374: T,
-    ///A hoisted value.
     pub k_0fd4641968: T,
-    ///A hoisted value.
     pub k_0fd4671968: T,
-    ///A hoisted value.
     pub k_0fe0b4014f: T,
-    ///A hoisted value.
     pub k_0ff8cfb95e: T,
-    ///A hoisted value.
     pub k_0ffb159d5a: T,
-    ///A hoisted value.
     pub k_10123d71d6: T,
-    ///A hoisted value.
     pub k_1061b7e908: T,
-    ///A hoisted value.
     pub k_1067780808: T,
-    ///A hoisted value.
     pub k_106e0464fd: T,
-    ///A hoisted value.
     pub k_108308b645: T,
-    ///A hoisted value.
     pub k_108bca779d: T,
-    ///A hoisted value.
     pub k_109452cf2f: T,
-    ///A hoisted value.
     pub k_10be0e3ed7: T,
-    ///A hoisted value.
     pub k_10c3e3e4ce: T,
-    ///A hoisted value.
     pub k_10d2fabb46: T,
-    ///A hoisted value.
     pub k_10e6460111: T,
-    ///A hoisted value.
     pub k_10eb03e53d: T,
-    ///A hoisted value.
     pub k_10f0915e61: T,
-    ///A hoisted value.
     pub k_10f799584f: T,
-    ///A hoisted value.
     pub k_10fdd63a7a: T,
-    ///A hoisted value.
     pub k_11175297e3: T,
-    ///A hoisted value.
     pub k_11175797e3: T,
-    ///A hoisted value.
     pub k_1123eaf2b7: T,
-    ///A hoisted value.
     pub k_11248de5f7: T,
-    ///A hoisted value.
     pub k_1124d884a2: T,
-    ///A hoisted value.
     pub k_112e75759c: T,
-    ///A hoisted value.
     pub k_1133063885: T,
-    ///A hoisted value.
     pub k_1143c3fd68: T,
-    ///A hoisted value.
     pub k_114b590311: T,
-    ///A hoisted value.
     pub k_11629ea574: T,
-    ///A hoisted value.
     pub k_1166b31623: T,
-    ///A hoisted value.
     pub k_118313e598: T,
-    ///A hoisted value.
     pub k_1195ff3dde: T,
-    ///A hoisted value.
     pub k_11c481bc69: T,
-    ///A hoisted value.
     pub k_11c8dfe53e: T,
-    ///A hoisted value.
     pub k_11da99d470: T,
-    ///A hoisted value.
     pub k_11e9382add: T,
-    ///A hoisted value.
     pub k_11f0c4f9bd: T,
-    ///A hoisted value.
     pub k_11f20a102d: T,
-    ///A hoisted value.
     pub k_1208bdbab5: T,
-    ///A hoisted value.
     pub k_121776011a: T,
-    ///A hoisted value.
     pub k_121d1862ff: T,
-    ///A hoisted value.
     pub k_1221d396a1: T,
-    ///A hoisted value.
     pub k_12275ae73e: T,
-    ///A hoisted value.
     pub k_123e4cefa7: T,
-    ///A hoisted value.
     pub k_1249cf8c43: T,
-    ///A hoisted value.
     pub k_1259b9e23e: T,
-    ///A hoisted value.
     pub k_125ed53565: T,
-    ///A hoisted value.
     pub k_1284043d4d: T,
-    ///A hoisted value.
     pub k_128454c9fc: T,
-    ///A hoisted value.
     pub k_12847ecbcf: T,
-    ///A hoisted value.
     pub k_128aa2cace: T,
-    ///A hoisted value.
     pub k_129999e9a0: T,
-    ///A hoisted value.
     pub k_12a8beea0a: T,
-    ///A hoisted value.
     pub k_12aec8d1e2: T,
-    ///A hoisted value.
     pub k_12b6eb606c: T,
-    ///A hoisted value.
     pub k_12ba75f9e0: T,
-    ///A hoisted value.
     pub k_12ca5f6a95: T,
-    ///A hoisted value.
     pub k_12d1e765e3: T,
-    ///A hoisted value.
     pub k_12d7460700: T,
-    ///A hoisted value.
     pub k_12d7480700: T,
-    ///A hoisted value.
     pub k_12d7490700: T,
-    ///A hoisted value.
     pub k_12d74a0700: T,
-    ///A hoisted value.
     pub k_12d74b0700: T,
-    ///A hoisted value.
     pub k_12f4a4a41b: T,
-    ///A hoisted value.
     pub k_12faa5d43b: T,
-    ///A hoisted value.
     pub k_13056e5873: T,
-    ///A hoisted value.
     pub k_130d656f21: T,
-    ///A hoisted value.
     pub k_131bfaa55e: T,
-    ///A hoisted value.
     pub k_133170a96f: T,
-    ///A hoisted value.
     pub k_133eb2c085: T,
-    ///A hoisted value.
     pub k_13522c4101: T,
-    ///A hoisted value.
     pub k_135928b3a2: T,
-    ///A hoisted value.
     pub k_1359f2b5fb: T,
-    ///A hoisted value.
     pub k_13642d6f32: T,
-    ///A hoisted value.
     pub k_136d86fd68: T,
-    ///A hoisted value.
     pub k_13780353ad: T,
-    ///A hoisted value.
     pub k_137c933399: T,
-    ///A hoisted value.
     pub k_137c943399: T,
-    ///A hoisted value.
     pub k_137c953399: T,
-    ///A hoisted value.
     pub k_137c963399: T,
-    ///A hoisted value.
     pub k_137ee914f0: T,
-    ///A hoisted value.
     pub k_13800243ac: T,
-    ///A hoisted value.
     pub k_139b7cbc77: T,
-    ///A hoisted value.
     pub k_139b7dbc77: T,
-    ///A hoisted value.
     pub k_13aee0cfba: T,
-    ///A hoisted value.
     pub k_13b0a8c77b: T,
-    ///A hoisted value.
     pub k_13bc58a2d2: T,
-    ///A hoisted value.
     pub k_13bf51907c: T,
-    ///A hoisted value.
     pub k_13ca52cfc6: T,
-    ///A hoisted value.
     pub k_13d70933af: T,
-    ///A hoisted value.
     pub k_13ee57a7c4: T,
-    ///A hoisted value.
     pub k_13f04bf771: T,
-    ///A hoisted value.
     pub k_1413006073: T,
-    ///A hoisted value.
     pub k_141bdaae0f: T,
-    ///A hoisted value.
     pub k_141bdeae0f: T,
-    ///A hoisted value.
     pub k_141bdfae0f: T,
-    ///A hoisted value.
     pub k_141be0ae0f: T,
-    ///A hoisted value.
     pub k_141be1ae0f: T,
-    ///A hoisted value.
     pub k_142cd528b6: T,
-    ///A hoisted value.
     pub k_142f4f076c: T,
-    ///A hoisted value.
     pub k_143f9f3f86: T,
-    ///A hoisted value.
     pub k_14463e550d: T,
-    ///A hoisted value.
     pub k_1456abc3dc: T,
-    ///A hoisted value.
     pub k_1457e411f9: T,
-    ///A hoisted value.
     pub k_1464c1c264: T,
-    ///A hoisted value.
     pub k_148e5e5de8: T,
-    ///A hoisted value.
     pub k_149402c99e: T,
-    ///A hoisted value.
     pub k_149966bcca: T,
-    ///A hoisted value.
     pub k_14a1972506: T,
-    ///A hoisted value.
     pub k_14a63d2f22: T,
-    ///A hoisted value.
     pub k_14a83ed596: T,
-    ///A hoisted value.
     pub k_14a9197163: T,
-    ///A hoisted value.
     pub k_14adf69a51: T,
-    ///A hoisted value.
     pub k_14c2ede2f8: T,
-    ///A hoisted value.
     pub k_14c5f95fa4: T,
-    ///A hoisted value.
     pub k_14d3945852: T,
-    ///A hoisted value.
     pub k_14d6d7de66: T,
-    ///A hoisted value.
     pub k_14e3aad9b6: T,
-    ///A hoisted value.
     pub k_1503bcde57: T,
-    ///A hoisted value.
     pub k_150c27688b: T,
-    ///A hoisted value.
     pub k_150ca018a4: T,
-    ///A hoisted value.
     pub k_150cab7bde: T,
-    ///A hoisted value.
     pub k_151f6d0e83: T,
-    ///A hoisted value.
     pub k_15264fc4a9: T,
-    ///A hoisted value.
     pub k_152650c4a9: T,
-    ///A hoisted value.
     pub k_152651c4a9: T,
-    ///A hoisted value.
     pub k_152652c4a9: T,
-    ///A hoisted value.
     pub k_152656c4a9: T,
-    ///A hoisted value.
     pub k_152d95c195: T,
-    ///A hoisted value.
     pub k_1530cd4c6c: T,
-    ///A hoisted value.
     pub k_1545ab98d3: T,
-    ///A hoisted value.
     pub k_155c5aa52c: T,
-    ///A hoisted value.
     pub k_155cf9c2b5: T,
-    ///A hoisted value.
     pub k_15615e3f49: T,
-    ///A hoisted value.
     pub k_156ad89961: T,
-    ///A hoisted value.
     pub k_156da6574d: T,
-    ///A hoisted value.
     pub k_156e5de194: T,
-    ///A hoisted value.
     pub k_156e80c5bd: T,
-    ///A hoisted value.
     pub k_15790d6ba5: T,
-    ///A hoisted value.
     pub k_157ccc7cbd: T,
-    ///A hoisted value.
     pub k_1580c90b01: T,
-    ///A hoisted value.
     pub k_1583826d21: T,
-    ///A hoisted value.
     pub k_15944202b6: T,
-    ///A hoisted value.
     pub k_15ae9f0f5a: T,
-    ///A hoisted value.
     pub k_15bddd6781: T,
-    ///A hoisted value.
     pub k_15bf5becff: T,
-    ///A hoisted value.
     pub k_15cf87ebe1: T,
-    ///A hoisted value.
     pub k_15dc1238f1: T,
-    ///A hoisted value.
     pub k_15fc22948e: T,
-    ///A hoisted value.
     pub k_1619574d24: T,
-    ///A hoisted value.
     pub k_161d4c6bc8: T,
-    ///A hoisted value.
     pub k_1621cb23e5: T,
-    ///A hoisted value.
     pub k_16256f23f5: T,
-    ///A hoisted value.
     pub k_16257770e1: T,
-    ///A hoisted value.
     pub k_16257c70e1: T,
-    ///A hoisted value.
     pub k_162b6a582a: T,
-    ///A hoisted value.
     pub k_16362a0947: T,
-    ///A hoisted value.
     pub k_163dd48aff: T,
-    ///A hoisted value.
     pub k_1651644750: T,
-    ///A hoisted value.
     pub k_165cc86c5d: T,
-    ///A hoisted value.
     pub k_1662d69518: T,
-    ///A hoisted value.
     pub k_166cb77191: T,
-    ///A hoisted value.
     pub k_167be61a85: T,
-    ///A hoisted value.
     pub k_1682b10a04: T,
-    ///A hoisted value.
     pub k_168532cabb: T,
-    ///A hoisted value.
     pub k_16b023e0a2: T,
-    ///A hoisted value.
     pub k_16bb183c11: T,
-    ///A hoisted value.
     pub k_16c2a073be: T,
-    ///A hoisted value.
     pub k_16e6dfa0c9: T,
-    ///A hoisted value.
     pub k_16f7ed612a: T,
-    ///A hoisted value.
     pub k_16fea7e816: T,
-    ///A hoisted value.
     pub k_1705f5863c: T,
-    ///A hoisted value.
     pub k_171b36d58d: T,
-    ///A hoisted value.
     pub k_174eaa7862: T,
-    ///A hoisted value.
     pub k_176c57e6e3: T,
-    ///A hoisted value.
     pub k_178f78c0af: T,
-    ///A hoisted value.
     pub k_17b87732b1: T,
-    ///A hoisted value.
     pub k_17c9ea8063: T,
-    ///A hoisted value.
     pub k_17d048bc4f: T,
-    ///A hoisted value.
     pub k_180c242fc8: T,
-    ///A hoisted value.
     pub k_1815898938: T,
-    ///A hoisted value.
     pub k_18158a8938: T,
-    ///A hoisted value.
     pub k_1821bbe64f: T,
-    ///A hoisted value.
     pub k_18259cc4be: T,
-    ///A hoisted value.
     pub k_1848e5990d: T,
-    ///A hoisted value.
     pub k_18754aba60: T,
-    ///A hoisted value.
     pub k_1881be8d09: T,
-    ///A hoisted value.
     pub k_1895d290db: T,
-    ///A hoisted value.
     pub k_189dd1fe6b: T,
-    ///A hoisted value.
     pub k_189f159754: T,
-    ///A hoisted value.
     pub k_18a0f3ab20: T,
-    ///A hoisted value.
     pub k_18ab46a798: T,
-    ///A hoisted value.
     pub k_18b28044d2: T,
-    ///A hoisted value.
     pub k_18b5aeb9f5: T,
-    ///A hoisted value.
     pub k_18dd8b9579: T,
-    ///A hoisted value.
     pub k_18def32c6e: T,
-    ///A hoisted value.
     pub k_18df79f1d2: T,
-    ///A hoisted value.
     pub k_18df7af1d2: T,
-    ///A hoisted value.
     pub k_18df7bf1d2: T,
-    ///A hoisted value.
     pub k_18df7cf1d2: T,
-    ///A hoisted value.
     pub k_18e3352f28: T,
-    ///A hoisted value.
     pub k_18f41082d8: T,
-    ///A hoisted value.
     pub k_190c705fdc: T,
-    ///A hoisted value.
     pub k_191fc8905c: T,
-    ///A hoisted value.
     pub k_19310cfdff: T,
-    ///A hoisted value.
     pub k_193bba5077: T,
-    ///A hoisted value.
     pub k_1955bff4a5: T,
-    ///A hoisted value.
     pub k_1955cb07c1: T,
-    ///A hoisted value.
     pub k_1969c18caf: T,
-    ///A hoisted value.
     pub k_1974981a66: T,
-    ///A hoisted value.
     pub k_1975ece2f7: T,
-    ///A hoisted value.
     pub k_1975ede2f7: T,
-    ///A hoisted value.
     pub k_1975eee2f7: T,
-    ///A hoisted value.
     pub k_1975efe2f7: T,
-    ///A hoisted value.
     pub k_1975f0e2f7: T,
-    ///A hoisted value.
     pub k_198f960247: T,
-    ///A hoisted value.
     pub k_19a9e63312: T,
-    ///A hoisted value.
     pub k_19a9e73312: T,
-    ///A hoisted value.
     pub k_19a9e83312: T,
-    ///A hoisted value.
     pub k_19a9e93312: T,
-    ///A hoisted value.
     pub k_19a9eb3312: T,
-    ///A hoisted value.
     pub k_19ad227f38: T,
-    ///A hoisted value.
     pub k_19bb16d02c: T,
-    ///A hoisted value.
     pub k_19c16018f4: T,
-    ///A hoisted value.
     pub k_19e2f34dbb: T,
-    ///A hoisted value.
     pub k_19e2f44dbb: T,
-    ///A hoisted value.
     pub k_19e2f54dbb: T,
-    ///A hoisted value.
     pub k_19e6706205: T,
-    ///A hoisted value.
     pub k_19ec1b4775: T,
-    ///A hoisted value.
     pub k_19f4e40ce2: T,
-    ///A hoisted value.
     pub k_1a01c79cb3: T,
-    ///A hoisted value.
     pub k_1a254a2911: T,
-    ///A hoisted value.
     pub k_1a2ab01f86: T,
-    ///A hoisted value.
     pub k_1a2ec8f3d6: T,
-    ///A hoisted value.
     pub k_1a40370879: T,
-    ///A hoisted value.
     pub k_1a49ed3523: T,
-    ///A hoisted value.
     pub k_1a4a47a41f: T,
-    ///A hoisted value.
     pub k_1a56a47a33: T,
-    ///A hoisted value.
     pub k_1a57137124: T,
-    ///A hoisted value.
     pub k_1a6bc1197b: T,
-    ///A hoisted value.
     pub k_1a81568622: T,
-    ///A hoisted value.
     pub k_1a95f027f3: T,
-    ///A hoisted value.
     pub k_1a9c7f88ae: T,
-    ///A hoisted value.
     pub k_1aa0637cd6: T,
-    ///A hoisted value.
     pub k_1aa2d3b250: T,
-    ///A hoisted value.
     pub k_1aa51fc043: T,
-    ///A hoisted value.
     pub k_1aa93e4752: T,
-    ///A hoisted value.
     pub k_1ac092b00c: T,
-    ///A hoisted value.
     pub k_1ad9efaec8: T,
-    ///A hoisted value.
     pub k_1af056866d: T,
-    ///A hoisted value.
     pub k_1b0031d187: T,
-    ///A hoisted value.
     pub k_1b02cff346: T,
-    ///A hoisted value.
     pub k_1b11428842: T,
-    ///A hoisted value.
     pub k_1b15514fdc: T,
-    ///A hoisted value.
     pub k_1b1b53b4cd: T,
-    ///A hoisted value.
     pub k_1b211766ea: T,
-    ///A hoisted value.
     pub k_1b2c62d7a3: T,
-    ///A hoisted value.
     pub k_1b2fc87421: T,
-    ///A hoisted value.
     pub k_1b2fcd7421: T,
-    ///A hoisted value.
     pub k_1b35f2c152: T,
-    ///A hoisted value.
     pub k_1b5300ffd6: T,
-    ///A hoisted value.
     pub k_1b6954f26b: T,
-    ///A hoisted value.
     pub k_1b6f815216: T,
-    ///A hoisted value.
     pub k_1b77d3c03b: T,
-    ///A hoisted value.
     pub k_1b7ad8a7de: T,
-    ///A hoisted value.
     pub k_1b7b9f2653: T,
-    ///A hoisted value.
     pub k_1b83b89a00: T,
-    ///A hoisted value.
     pub k_1b98c8316e: T,
-    ///A hoisted value.
     pub k_1ba04ccc6a: T,
-    ///A hoisted value.
     pub k_1ba676cef9: T,
-    ///A hoisted value.
     pub k_1be13c8045: T,
-    ///A hoisted value.
     pub k_1be2338f32: T,
-    ///A hoisted value.
     pub k_1be577c05e: T,
-    ///A hoisted value.
     pub k_1bf1d9cb88: T,
-    ///A hoisted value.
     pub k_1bf6c900c3: T,
-    ///A hoisted value.
     pub k_1c00c8ef59: T,
-    ///A hoisted value.
     pub k_1c0226cd7d: T,
-    ///A hoisted value.
     pub k_1c047117db: T,
-    ///A hoisted value.
     pub k_1c11896827: T,
-    ///A hoisted value.
     pub k_1c2c7f8916: T,
-    ///A hoisted value.
     pub k_1c32eaffad: T,
-    ///A hoisted value.
     pub k_1c350ed130: T,
-    ///A hoisted value.
     pub k_1c3fea9271: T,
-    ///A hoisted value.
     pub k_1c4046d2c4: T,
-    ///A hoisted value.
     pub k_1c4170b354: T,
-    ///A hoisted value.
     pub k_1c4fdda13c: T,
-    ///A hoisted value.
     pub k_1c61ae82f5: T,
-    ///A hoisted value.
     pub k_1c69a2222f: T,
-    ///A hoisted value.
     pub k_1c7c2c7e4b: T,
-    ///A hoisted value.
     pub k_1c810053ed: T,
-    ///A hoisted value.
     pub k_1c93003f9a: T,
-    ///A hoisted value.
     pub k_1c9571b197: T,
-    ///A hoisted value.
     pub k_1c9f112294: T,
-    ///A hoisted value.
     pub k_1c9ff45b65: T,
-    ///A hoisted value.
     pub k_1cad99811f: T,
-    ///A hoisted value.
     pub k_1cb20d3393: T,
-    ///A hoisted value.
     pub k_1cd6122c58: T,
-    ///A hoisted value.
     pub k_1cd84ef3d7: T,
-    ///A hoisted value.
     pub k_1ce67ce074: T,
-    ///A hoisted value.
     pub k_1cfbe78380: T,
-    ///A hoisted value.
     pub k_1d0010ed76: T,
-    ///A hoisted value.
     pub k_1d2342bb6d: T,
-    ///A hoisted value.
     pub k_1d2518f49c: T,
-    ///A hoisted value.
     pub k_1d398e6488: T,
-    ///A hoisted value.
     pub k_1d3f146ff2: T,
-    ///A hoisted value.
     pub k_1d5f2def6f: T,
-    ///A hoisted value.
     pub k_1d714beda3: T,
-    ///A hoisted value.
     pub k_1d722075c8: T,
-    ///A hoisted value.
     pub k_1d92169915: T,
-    ///A hoisted value.
     pub k_1d9296dc30: T,
-    ///A hoisted value.
     pub k_1d94126f21: T,
-    ///A hoisted value.
     pub k_1d94ce5a74: T,
-    ///A hoisted value.
     pub k_1d9cca25f0: T,
-    ///A hoisted value.
     pub k_1da4fc7952: T,
-    ///A hoisted value.
     pub k_1da762eff8: T,
-    ///A hoisted value.
     pub k_1da995942e: T,
-    ///A hoisted value.
     pub k_1dbbbf7b0c: T,
-    ///A hoisted value.
     pub k_1dc447288e: T,
-    ///A hoisted value.
     pub k_1de0be154a: T,
-    ///A hoisted value.
     pub k_1de28d72fe: T,
-    ///A hoisted value.
     pub k_1de57ceaa3: T,
-    ///A hoisted value.
     pub k_1df0a1d07e: T,
-    ///A hoisted value.
     pub k_1df459afe8: T,
-    ///A hoisted value.
     pub k_1e0bcc45d8: T,
-    ///A hoisted value.
     pub k_1e0dc1ec92: T,
-    ///A hoisted value.
     pub k_1e1697866d: T,
-    ///A hoisted value.
     pub k_1e20a562d5: T,
-    ///A hoisted value.
     pub k_1e2b029f09: T,
-    ///A hoisted value.
     pub k_1e33acfc54: T,
-    ///A hoisted value.
     pub k_1e45d67dcf: T,
-    ///A hoisted value.
     pub k_1e46abae56: T,
-    ///A hoisted value.
     pub k_1e56afeeee: T,
-    ///A hoisted value.
     pub k_1e6572e8d2: T,
-    ///A hoisted value.
     pub k_1e70b09540: T,
-    ///A hoisted value.
     pub k_1e7598ce18: T,
-    ///A hoisted value.
     pub k_1e7a34baed: T,
-    ///A hoisted value.
     pub k_1e8b7fae7f: T,
-    ///A hoisted value.
     pub k_1eb0593651: T,
-    ///A hoisted value.
     pub k_1eb3f14b56: T,
-    ///A hoisted value.
     pub k_1eb3f24b56: T,
-    ///A hoisted value.
     pub k_1ed4f087c9: T,
-    ///A hoisted value.
     pub k_1eead10901: T,
-    ///A hoisted value.
     pub k_1f09ed1206: T,
-    ///A hoisted value.
     pub k_1f47b27b86: T,
-    ///A hoisted value.
     pub k_1f4de37a8f: T,
-    ///A hoisted value.
     pub k_1f5cc71c0c: T,
-    ///A hoisted value.
     pub k_1f62d205eb: T,
-    ///A hoisted value.
     pub k_1f641dfa08: T,
-    ///A hoisted value.
     pub k_1f758b21ac: T,
-    ///A hoisted value.
     pub k_1f7a138a28: T,
-    ///A hoisted value.
     pub k_1f83c6e0eb: T,
-    ///A hoisted value.
     pub k_1f906b2b94: T,
-    ///A hoisted value.
     pub k_1f941fe7ed: T,
-    ///A hoisted value.
     pub k_1f96d94cbd: T,
-    ///A hoisted value.
     pub k_1fc8ba1e84: T,
-    ///A hoisted value.
     pub k_1fdd0cb699: T,
-    ///A hoisted value.
     pub k_1fdd98a469: T,
-    ///A hoisted value.
     pub k_1fdd99a469: T,
-    ///A hoisted value.
     pub k_1fdd9aa469: T,
-    ///A hoisted value.
     pub k_1fdd9ba469: T,
-    ///A hoisted value.
     pub k_1fdd9da469: T,
-    ///A hoisted value.
     pub k_1fe5ebac43: T,
-    ///A hoisted value.
     pub k_1ff7dcf500: T,
-    ///A hoisted value.
     pub k_200fe12a28: T,
-    ///A hoisted value.
     pub k_2014deecb2: T,
-    ///A hoisted value.
     pub k_20166b1629: T,
-    ///A hoisted value.
     pub k_201a4ef488: T,
-    ///A hoisted value.
     pub k_20222727b4: T,
-    ///A hoisted value.
     pub k_202ba3887f: T,
-    ///A hoisted value.
     pub k_203b69e24c: T,
-    ///A hoisted value.
     pub k_204636417a: T,
-    ///A hoisted value.
     pub k_204a360eec: T,
-    ///A hoisted value.
     pub k_205032b956: T,
-    ///A hoisted value.
     pub k_206524e198: T,
-    ///A hoisted value.
     pub k_207a894d74: T,
-    ///A hoisted value.
     pub k_207be83140: T,
-    ///A hoisted value.
     pub k_208cb94671: T,
-    ///A hoisted value.
     pub k_208d9998a2: T,
-    ///A hoisted value.
     pub k_209694ef51: T,
-    ///A hoisted value.
     pub k_20a82626ff: T,
-    ///A hoisted value.
     pub k_20ab6e17c8: T,
-    ///A hoisted value.
     pub k_20b11e9a57: T,
-    ///A hoisted value.
     pub k_20b987e1e7: T,
-    ///A hoisted value.
     pub k_20c4b7e1ef: T,
-    ///A hoisted value.
     pub k_20c4b9e1ef: T,
-    ///A hoisted value.
     pub k_20c4bae1ef: T,
-    ///A hoisted value.
     pub k_20d6e19404: T,
-    ///A hoisted value.
     pub k_20dfa44221: T,
-    ///A hoisted value.
     pub k_20e0fc7ec2: T,
-    ///A hoisted value.
     pub k_20e57e535d: T,
-    ///A hoisted value.
     pub k_20ea39eee9: T,
-    ///A hoisted value.
     pub k_20efb44775: T,
-    ///A hoisted value.
     pub k_20f0c0022c: T,
-    ///A hoisted value.
     pub k_20f9c132fa: T,
-    ///A hoisted value.
     pub k_21010904ca: T,
-    ///A hoisted value.
     pub k_2101e95847: T,
-    ///A hoisted value.
     pub k_2101ec5847: T,
-    ///A hoisted value.
     pub k_21021fe33c: T,
-    ///A hoisted value.
     pub k_210317b837: T,
-    ///A hoisted value.
     pub k_210534b3b9: T,
-    ///A hoisted value.
     pub k_210eb63f0c: T,
-    ///A hoisted value.
     pub k_211f39d0ea: T,
-    ///A hoisted value.
     pub k_2122f7fe97: T,
-    ///A hoisted value.
     pub k_2129c45575: T,
-    ///A hoisted value.
     pub k_21497cb83f: T,
-    ///A hoisted value.
     pub k_214e6c1d63: T,
-    ///A hoisted value.
     pub k_21599d2509: T,
-    ///A hoisted value.
     pub k_216a70513e: T,
-    ///A hoisted value.
     pub k_2175b571bf: T,
-    ///A hoisted value.
     pub k_217cd2014e: T,
-    ///A hoisted value.
     pub k_218df5c485: T,
-    ///A hoisted value.
     pub k_218df8c485: T,
-    ///A hoisted value.
     pub k_218dfac485: T,
-    ///A hoisted value.
     pub k_218dfbc485: T,
-    ///A hoisted value.
     pub k_21989fa62a: T,
-    ///A hoisted value.
     pub k_21ac3af742: T,
-    ///A hoisted value.
     pub k_21b1c430df: T,
-    ///A hoisted value.
     pub k_21bf6c4350: T,
-    ///A hoisted value.
     pub k_21c2bdaf8b: T,
-    ///A hoisted value.
     pub k_21c631bdab: T,
-    ///A hoisted value.
     pub k_21c9a1b315: T,
-    ///A hoisted value.
     pub k_21ceeb94d8: T,
-    ///A hoisted value.
     pub k_21d5e8fff6: T,
-    ///A hoisted value.
     pub k_21e436151c: T,
-    ///A hoisted value.
     pub k_21e437151c: T,
-    ///A hoisted value.
     pub k_21e438151c: T,
-    ///A hoisted value.
     pub k_21e439151c: T,
-    ///A hoisted value.
     pub k_21e43a151c: T,
-    ///A hoisted value.
     pub k_21e8e449e2: T,
-    ///A hoisted value.
     pub k_21ea066c4e: T,
-    ///A hoisted value.
     pub k_2203083c5c: T,
-    ///A hoisted value.
     pub k_22042eba26: T,
-    ///A hoisted value.
     pub k_22056a7b7f: T,
-    ///A hoisted value.
     pub k_22091973ad: T,
-    ///A hoisted value.
     pub k_220bd00eb6: T,
-    ///A hoisted value.
     pub k_221a263cba: T,
-    ///A hoisted value.
     pub k_2230566db1: T,
-    ///A hoisted value.
     pub k_223212403f: T,
-    ///A hoisted value.
     pub k_22423e6478: T,
-    ///A hoisted value.
     pub k_225aa0637c: T,
-    ///A hoisted value.
     pub k_225d2a8cb5: T,
-    ///A hoisted value.
     pub k_2263baf8bf: T,
-    ///A hoisted value.
     pub k_226687f1e4: T,
-    ///A hoisted value.
     pub k_22935ffbe6: T,
-    ///A hoisted value.
     pub k_22ca6de105: T,
-    ///A hoisted value.
     pub k_22cc107304: T,
-    ///A hoisted value.
     pub k_22e4504d64: T,
-    ///A hoisted value.
     pub k_22ee350bc8: T,
-    ///A hoisted value.
     pub k_22f858ecbc: T,
-    ///A hoisted value.
     pub k_230d11a24e: T,
-    ///A hoisted value.
     pub k_231af610a5: T,
-    ///A hoisted value.
     pub k_2320a744a4: T,
-    ///A hoisted value.
     pub k_2321b94480: T,
-    ///A hoisted value.
     pub k_23239893e1: T,
-    ///A hoisted value.
     pub k_2334efcaa4: T,
-    ///A hoisted value.
     pub k_23382cb240: T,
-    ///A hoisted value.
     pub k_233891a1a8: T,
-    ///A hoisted value.
     pub k_23476a01ce: T,
-    ///A hoisted value.
     pub k_23555998a4: T,
-    ///A hoisted value.
     pub k_235c8d7115: T,
-    ///A hoisted value.
     pub k_236156640b: T,
-    ///A hoisted value.
     pub k_2364a074a2: T,
-    ///A hoisted value.
     pub k_236a4f9b5a: T,
-    ///A hoisted value.
     pub k_236df3f6e2: T,
-    ///A hoisted value.
     pub k_23b1e3cb89: T,
-    ///A hoisted value.
     pub k_23bbcceab4: T,
-    ///A hoisted value.
     pub k_23ddc6cc94: T,
-    ///A hoisted value.
     pub k_23def02147: T,
-    ///A hoisted value.
     pub k_23e9c0f80d: T,
-    ///A hoisted value.
     pub k_23fb647102: T,
-    ///A hoisted value.
     pub k_240cfb46db: T,
-    ///A hoisted value.
     pub k_240e212f54: T,
-    ///A hoisted value.
     pub k_240e3c43b7: T,
-    ///A hoisted value.
     pub k_24150f1aed: T,
-    ///A hoisted value.
     pub k_2415111aed: T,
-    ///A hoisted value.
     pub k_2415121aed: T,
-    ///A hoisted value.
     pub k_2415131aed: T,
-    ///A hoisted value.
     pub k_2415141aed: T,
-    ///A hoisted value.
     pub k_241ef6a425: T,
-    ///A hoisted value.
     pub k_24352e9bfc: T,
-    ///A hoisted value.
     pub k_243a509f81: T,
-    ///A hoisted value.
     pub k_243b2b123e: T,
-    ///A hoisted value.
     pub k_244e63b195: T,
-    ///A hoisted value.
     pub k_2463e4dc11: T,
-    ///A hoisted value.
     pub k_246e214d65: T,
-    ///A hoisted value.
     pub k_2471e4eeb2: T,
-    ///A hoisted value.
     pub k_2476bfc7d1: T,
-    ///A hoisted value.
     pub k_24830e6dfc: T,
-    ///A hoisted value.
     pub k_248f64c65d: T,
-    ///A hoisted value.
     pub k_249fcf44d5: T,
-    ///A hoisted value.
     pub k_24a043e21f: T,
-    ///A hoisted value.
     pub k_24a806e79b: T,
-    ///A hoisted value.
     pub k_24ae15f6be: T,
-    ///A hoisted value.
     pub k_24b9069714: T,
-    ///A hoisted value.
     pub k_24cbdf14dd: T,
-    ///A hoisted value.
     pub k_24f4be3652: T,
-    ///A hoisted value.
     pub k_24fad3216b: T,
-    ///A hoisted value.
     pub k_24fcf1a2ea: T,
-    ///A hoisted value.
     pub k_24ff28798e: T,
-    ///A hoisted value.
     pub k_25020543cc: T,
-    ///A hoisted value.
     pub k_250818e4da: T,
-    ///A hoisted value.
     pub k_2515474013: T,
-    ///A hoisted value.
     pub k_25174b99fa: T,
-    ///A hoisted value.
     pub k_251add69f9: T,
-    ///A hoisted value.
     pub k_251b98b5c4: T,
-    ///A hoisted value.
     pub k_2542b6a979: T,
-    ///A hoisted value.
     pub k_2560a6a119: T,
-    ///A hoisted value.
     pub k_2569ad87e8: T,
-    ///A hoisted value.
     pub k_25746b7253: T,
-    ///A hoisted value.
     pub k_25746c7253: T,
-    ///A hoisted value.
     pub k_25746d7253: T,
-    ///A hoisted value.
     pub k_25746e7253: T,
-    ///A hoisted value.
     pub k_2574717253: T,
-    ///A hoisted value.
     pub k_2574727253: T,
-    ///A hoisted value.
     pub k_257862a9db: T,
-    ///A hoisted value.
     pub k_257ced6dad: T,
-    ///A hoisted value.
     pub k_258ff76029: T,
-    ///A hoisted value.
     pub k_25943f24a4: T,
-    ///A hoisted value.
     pub k_25aeb18550: T,
-    ///A hoisted value.
     pub k_25aeb28550: T,
-    ///A hoisted value.
     pub k_25b1ff1f40: T,
-    ///A hoisted value.
     pub k_25c3fefaba: T,
-    ///A hoisted value.
     pub k_25d099f883: T,
-    ///A hoisted value.
     pub k_25ddfcf021: T,
-    ///A hoisted value.
     pub k_25e03bc0f1: T,
-    ///A hoisted value.
     pub k_25ed17cc3b: T,
-    ///A hoisted value.
     pub k_25ed18cc3b: T,
-    ///A hoisted value.
     pub k_25f00f4a42: T,
-    ///A hoisted value.
     pub k_25fe531955: T,
-    ///A hoisted value.
     pub k_26035bd29a: T,
-    ///A hoisted value.
     pub k_26122be82a: T,
-    ///A hoisted value.
     pub k_2637b92284: T,
-    ///A hoisted value.
     pub k_263907c8af: T,
-    ///A hoisted value.
     pub k_263ada0ad5: T,
-    ///A hoisted value.
     pub k_26491d9ac9: T,
-    ///A hoisted value.
     pub k_26544a10f7: T,
-    ///A hoisted value.
     pub k_2661de65e0: T,
-    ///A hoisted value.
     pub k_267ba739aa: T,
-    ///A hoisted value.
     pub k_26a1eb4191: T,
-    ///A hoisted value.
     pub k_26a63e8323: T,
-    ///A hoisted value.
     pub k_26b92d1ea5: T,
-    ///A hoisted value.
     pub k_26bb71ee09: T,
-    ///A hoisted value.
     pub k_26d6cc44ba: T,
-    ///A hoisted value.
     pub k_26dd7d0c31: T,
-    ///A hoisted value.
     pub k_26dd800c31: T,
-    ///A hoisted value.
     pub k_26e597d7a3: T,
-    ///A hoisted value.
     pub k_2718030b07: T,
-    ///A hoisted value.
     pub k_27398d6fe3: T,
-    ///A hoisted value.
     pub k_2745bb2e2b: T,
-    ///A hoisted value.
     pub k_2757c71889: T,
-    ///A hoisted value.
     pub k_278bd5261a: T,
-    ///A hoisted value.
     pub k_27a0a2f1c4: T,
-    ///A hoisted value.
     pub k_27a207a768: T,
-    ///A hoisted value.
     pub k_27a3048018: T,
-    ///A hoisted value.
     pub k_27afa59c71: T,
-    ///A hoisted value.
     pub k_27b4b1c50a: T,
-    ///A hoisted value.
     pub k_27b7905390: T,
-    ///A hoisted value.
     pub k_27c344d51c: T,
-    ///A hoisted value.
     pub k_27d0941cac: T,
-    ///A hoisted value.
     pub k_27d89111b6: T,
-    ///A hoisted value.
     pub k_27d9227862: T,
-    ///A hoisted value.
     pub k_27e172d636: T,
-    ///A hoisted value.
     pub k_27f2c53d7d: T,
-    ///A hoisted value.
     pub k_2808358009: T,
-    ///A hoisted value.
     pub k_2809d02891: T,
-    ///A hoisted value.
     pub k_280af17eb8: T,
-    ///A hoisted value.
     pub k_281cc9e6bf: T,
-    ///A hoisted value.
     pub k_28219a6bd2: T,
-    ///A hoisted value.
     pub k_28371eaeac: T,
-    ///A hoisted value.
     pub k_283b2e7021: T,
-    ///A hoisted value.
     pub k_2843544ab6: T,
-    ///A hoisted value.
     pub k_28483c4075: T,
-    ///A hoisted value.
     pub k_285598bfa0: T,
-    ///A hoisted value.
     pub k_2857926bf0: T,
-    ///A hoisted value.
     pub k_2857c33b60: T,
-    ///A hoisted value.
     pub k_286216ab0d: T,
-    ///A hoisted value.
     pub k_286e24e011: T,
-    ///A hoisted value.
     pub k_2873cbfa4a: T,
-    ///A hoisted value.
     pub k_28759902b3: T,
-    ///A hoisted value.
     pub k_2879941619: T,
-    ///A hoisted value.
     pub k_287b4b5494: T,
-    ///A hoisted value.
     pub k_28883f6d7f: T,
-    ///A hoisted value.
     pub k_28980905af: T,
-    ///A hoisted value.
     pub k_289fe7f252: T,
-    ///A hoisted value.
     pub k_28b6901edf: T,
-    ///A hoisted value.
     pub k_28ca603269: T,
-    ///A hoisted value.
     pub k_28df89a3e6: T,
-    ///A hoisted value.
     pub k_28e2ef8e9a: T,
-    ///A hoisted value.
     pub k_28ecc33d88: T,
-    ///A hoisted value.
     pub k_28fee116e2: T,
-    ///A hoisted value.
     pub k_2905b9e1f3: T,
-    ///A hoisted value.
     pub k_290990e999: T,
-    ///A hoisted value.
     pub k_2911b336a3: T,
-    ///A hoisted value.
     pub k_291eaf6fcf: T,
-    ///A hoisted value.
     pub k_29511498fe: T,
-    ///A hoisted value.
     pub k_2956b234df: T,
-    ///A hoisted value.
     pub k_295ab1d2e0: T,
-    ///A hoisted value.
     pub k_29807c8175: T,
-    ///A hoisted value.
     pub k_29814da1af: T,
-    ///A hoisted value.
     pub k_298a267b5c: T,
-    ///A hoisted value.
     pub k_298ba91100: T,
-    ///A hoisted value.
     pub k_298e5e1d89: T,
-    ///A hoisted value.
     pub k_299366adf0: T,
-    ///A hoisted value.
     pub k_29a4eaa429: T,
-    ///A hoisted value.
     pub k_29b61ac450: T,
-    ///A hoisted value.
     pub k_29b6447812: T,
-    ///A hoisted value.
     pub k_29b96a08e3: T,
-    ///A hoisted value.
     pub k_29bf6bff18: T,
-    ///A hoisted value.
     pub k_29d858cfcb: T,
-    ///A hoisted value.
     pub k_29dfa7306b: T,
-    ///A hoisted value.
     pub k_29ea7ed004: T,
-    ///A hoisted value.
     pub k_29f3329713: T,
-    ///A hoisted value.
     pub k_29f8911d57: T,
-    ///A hoisted value.
     pub k_29fa3af732: T,
-    ///A hoisted value.
     pub k_2a0e50c8f2: T,
-    ///A hoisted value.
     pub k_2a1cc552fc: T,
-    ///A hoisted value.
     pub k_2a326ddfcd: T,
-    ///A hoisted value.
     pub k_2a3517d177: T,
-    ///A hoisted value.
     pub k_2a3dafa60d: T,
-    ///A hoisted value.
     pub k_2a6a576d20: T,
-    ///A hoisted value.
     pub k_2a71576090: T,
-    ///A hoisted value.
     pub k_2a730adbe5: T,
-    ///A hoisted value.
     pub k_2a86211f50: T,
-    ///A hoisted value.
     pub k_2a917415a4: T,
-    ///A hoisted value.
     pub k_2a99dbb6ed: T,
-    ///A hoisted value.
     pub k_2aace1f58f: T,
-    ///A hoisted value.
     pub k_2ab1e2ea95: T,
-    ///A hoisted value.
     pub k_2ab5c74aed: T,
-    ///A hoisted value.
     pub k_2abec511bb: T,
-    ///A hoisted value.
     pub k_2ad1f9a9da: T,
-    ///A hoisted value.
     pub k_2ad88aaa00: T,
-    ///A hoisted value.
     pub k_2adad58a78: T,
-    ///A hoisted value.
     pub k_2adf09b331: T,
-    ///A hoisted value.
     pub k_2ae1be964f: T,
-    ///A hoisted value.
     pub k_2ae4c16391: T,
-    ///A hoisted value.
     pub k_2af31df35d: T,
-    ///A hoisted value.
     pub k_2afdde1d22: T,
-    ///A hoisted value.
     pub k_2b0aeb17c1: T,
-    ///A hoisted value.
     pub k_2b0bae543a: T,
-    ///A hoisted value.
     pub k_2b43063353: T,
-    ///A hoisted value.
     pub k_2b4633da29: T,
-    ///A hoisted value.
     pub k_2b466b19f9: T,
-    ///A hoisted value.
     pub k_2b52327d5f: T,
-    ///A hoisted value.
     pub k_2b72f52e12: T,
-    ///A hoisted value.
     pub k_2b7499a428: T,
-    ///A hoisted value.
     pub k_2b8af19c00: T,
-    ///A hoisted value.
     pub k_2b907a6943: T,
-    ///A hoisted value.
     pub k_2b9a8a005b: T,
-    ///A hoisted value.
     pub k_2ba0d7f4ec: T,
-    ///A hoisted value.
     pub k_2bc0212dda: T,
-    ///A hoisted value.
     pub k_2bca359427: T,
-    ///A hoisted value.
     pub k_2bce937c8c: T,
-    ///A hoisted value.
     pub k_2bd64ea4cc: T,
-    ///A hoisted value.
     pub k_2bd82aa898: T,
-    ///A hoisted value.
     pub k_2bd8ace5b6: T,
-    ///A hoisted value.
     pub k_2be25d36ed: T,
-    ///A hoisted value.
     pub k_2be370eba1: T,
-    ///A hoisted value.
     pub k_2be371eba1: T,
-    ///A hoisted value.
     pub k_2be372eba1: T,
-    ///A hoisted value.
     pub k_2be375eba1: T,
-    ///A hoisted value.
     pub k_2be377eba1: T,
-    ///A hoisted value.
     pub k_2bfbf8b37f: T,
-    ///A hoisted value.
     pub k_2c13cf9cb1: T,
-    ///A hoisted value.
     pub k_2c16f1ed4b: T,
-    ///A hoisted value.
     pub k_2c3e09dd25: T,
-    ///A hoisted value.
     pub k_2c61900aa8: T,
-    ///A hoisted value.
     pub k_2c81988852: T,
-    ///A hoisted value.
     pub k_2c9ee1100e: T,
-    ///A hoisted value.
     pub k_2c9ee3100e: T,
-    ///A hoisted value.
     pub k_2c9ee4100e: T,
-    ///A hoisted value.
     pub k_2cb959a95c: T,
-    ///A hoisted value.
     pub k_2cccdee03a: T,
-    ///A hoisted value.
     pub k_2ccdfa6a78: T,
-    ///A hoisted value.
     pub k_2cce799636: T,
-    ///A hoisted value.
     pub k_2cce7c9636: T,
-    ///A hoisted value.
     pub k_2cd9c32f98: T,
-    ///A hoisted value.
     pub k_2ce63b5f21: T,
-    ///A hoisted value.
     pub k_2ce9f405b4: T,
-    ///A hoisted value.
     pub k_2cf5013fe1: T,
-    ///A hoisted value.
     pub k_2cfa40b6a0: T,
-    ///A hoisted value.
     pub k_2d003fd47b: T,
-    ///A hoisted value.
     pub k_2d0040d47b: T,
-    ///A hoisted value.
     pub k_2d07dd76c5: T,
-    ///A hoisted value.
     pub k_2d205d37f7: T,
-    ///A hoisted value.
     pub k_2d2ae93a04: T,
-    ///A hoisted value.
     pub k_2d4eb74804: T,
-    ///A hoisted value.
     pub k_2d512077cf: T,
-    ///A hoisted value.
     pub k_2d7b7475b6: T,
-    ///A hoisted value.
     pub k_2d84765d1b: T,
-    ///A hoisted value.
     pub k_2d8cd6c571: T,
-    ///A hoisted value.
     pub k_2d99092a3f: T,
-    ///A hoisted value.
     pub k_2da9eec0d6: T,
-    ///A hoisted value.
     pub k_2dbcea6abb: T,
-    ///A hoisted value.
     pub k_2dd4f9dfa4: T,
-    ///A hoisted value.
     pub k_2dd9f6e88f: T,
-    ///A hoisted value.
     pub k_2de4e87464: T,
-    ///A hoisted value.
     pub k_2de9cb695a: T,
-    ///A hoisted value.
     pub k_2dea4fc621: T,
-    ///A hoisted value.
     pub k_2def1c8923: T,
-    ///A hoisted value.
     pub k_2dfdbeaf61: T,
-    ///A hoisted value.
     pub k_2e03069857: T,
-    ///A hoisted value.
     pub k_2e03c13bfe: T,
-    ///A hoisted value.
     pub k_2e16ce0aef: T,
-    ///A hoisted value.
     pub k_2e17d8f321: T,
-    ///A hoisted value.
     pub k_2e1ca87e88: T,
-    ///A hoisted value.
     pub k_2e336c693d: T,
-    ///A hoisted value.
     pub k_2e414fa916: T,
-    ///A hoisted value.
     pub k_2e4e8ec646: T,
-    ///A hoisted value.
     pub k_2e51cba87b: T,
-    ///A hoisted value.
     pub k_2e5bc4a300: T,
-    ///A hoisted value.
     pub k_2e605c7e72: T,
-    ///A hoisted value.
     pub k_2e621ca3fb: T,
-    ///A hoisted value.
     pub k_2e6f193f4d: T,
-    ///A hoisted value.
     pub k_2e76523025: T,
-    ///A hoisted value.
     pub k_2e78e7131f: T,
-    ///A hoisted value.
     pub k_2e7a1d74e9: T,
-    ///A hoisted value.
     pub k_2e7ba5806a: T,
-    ///A hoisted value.
     pub k_2e80a56873: T,
-    ///A hoisted value.
     pub k_2e88e27965: T,
-    ///A hoisted value.
     pub k_2e93d3cfc9: T,
-    ///A hoisted value.
     pub k_2ec42252cf: T,
-    ///A hoisted value.
     pub k_2ecae53d81: T,
-    ///A hoisted value.
     pub k_2ed0f93881: T,
-    ///A hoisted value.
     pub k_2ed2b1127b: T,
-    ///A hoisted value.
     pub k_2ed41d6a92: T,
-    ///A hoisted value.
     pub k_2ed51d3cc0: T,
-    ///A hoisted value.
     pub k_2ed91a8c2e: T,
-    ///A hoisted value.
     pub k_2eec65afb0: T,
-    ///A hoisted value.
     pub k_2ef242b129: T,
-    ///A hoisted value.
     pub k_2ef28ec7c7: T,
-    ///A hoisted value.
     pub k_2f2686b508: T,
-    ///A hoisted value.
     pub k_2f2687b508: T,
-    ///A hoisted value.
     pub k_2f2688b508: T,
-    ///A hoisted value.
     pub k_2f2689b508: T,
-    ///A hoisted value.
     pub k_2f268db508: T,
-    ///A hoisted value.
     pub k_2f280a6086: T,
-    ///A hoisted value.
     pub k_2f2d3ced1a: T,
-    ///A hoisted value.
     pub k_2f34d36f69: T,
-    ///A hoisted value.
     pub k_2f34d46f69: T,
-    ///A hoisted value.
     pub k_2f34d56f69: T,
-    ///A hoisted value.
     pub k_2f34d66f69: T,
-    ///A hoisted value.
     pub k_2f34d76f69: T,
-    ///A hoisted value.
     pub k_2f53519537: T,
-    ///A hoisted value.
     pub k_2f5d8c88fa: T,
-    ///A hoisted value.
     pub k_2f6339f633: T,
-    ///A hoisted value.
     pub k_2f680c0aba: T,
-    ///A hoisted value.
     pub k_2f8c9766d0: T,
-    ///A hoisted value.
     pub k_2f93934ed3: T,
-    ///A hoisted value.
     pub k_2fa2cc4c49: T,
-    ///A hoisted value.
     pub k_2fac7e9c16: T,
-    ///A hoisted value.
     pub k_2fb129fcd2: T,
-    ///A hoisted value.
     pub k_2fb4f37492: T,
-    ///A hoisted value.
     pub k_2fbc09df20: T,
-    ///A hoisted value.
     pub k_2fbc0adf20: T,
-    ///A hoisted value.
     pub k_2fc2ad911a: T,
-    ///A hoisted value.
     pub k_2fca6bbb4d: T,
-    ///A hoisted value.
     pub k_2fcdc43b74: T,
-    ///A hoisted value.
     pub k_2fd639affa: T,
-    ///A hoisted value.
     pub k_2fd9505c74: T,
-    ///A hoisted value.
     pub k_2fd9aa25d2: T,
-    ///A hoisted value.
     pub k_2fe0634283: T,
-    ///A hoisted value.
     pub k_2fed595468: T,
-    ///A hoisted value.
     pub k_2fef4c143b: T,
-    ///A hoisted value.
     pub k_2ffbb7bc6c: T,
-    ///A hoisted value.
     pub k_300d6221a9: T,
-    ///A hoisted value.
     pub k_300fc57b64: T,
-    ///A hoisted value.
     pub k_3016be24b9: T,
-    ///A hoisted value.
     pub k_30587671b9: T,
-    ///A hoisted value.
     pub k_30865bdc33: T,
-    ///A hoisted value.
     pub k_308e9dc2b6: T,
-    ///A hoisted value.
     pub k_309fbffc55: T,
-    ///A hoisted value.
     pub k_30a3b13fe4: T,
-    ///A hoisted value.
     pub k_30bfd5bb57: T,
-    ///A hoisted value.
     pub k_30c4699ac1: T,
-    ///A hoisted value.
     pub k_30d7ae1628: T,
-    ///A hoisted value.
     pub k_30d9bc18fc: T,
-    ///A hoisted value.
     pub k_30dc1ab248: T,
-    ///A hoisted value.
     pub k_30dcb8e293: T,
-    ///A hoisted value.
     pub k_30dedfde94: T,
-    ///A hoisted value.
     pub k_30f4941b12: T,
-    ///A hoisted value.
     pub k_30f4d47a01: T,
-    ///A hoisted value.
     pub k_3103f13905: T,
-    ///A hoisted value.
     pub k_3157916f92: T,
-    ///A hoisted value.
     pub k_315a308706: T,
-    ///A hoisted value.
     pub k_315a338706: T,
-    ///A hoisted value.
     pub k_315a348706: T,
-    ///A hoisted value.
     pub k_315a358706: T,
-    ///A hoisted value.
     pub k_315a368706: T,
-    ///A hoisted value.
     pub k_316277ccee: T,
-    ///A hoisted value.
     pub k_3165c32ea2: T,
-    ///A hoisted value.
     pub k_316c901042: T,
-    ///A hoisted value.
     pub k_31778998b7: T,
-    ///A hoisted value.
     pub k_317aabca81: T,
-    ///A hoisted value.
     pub k_31808eec74: T,
-    ///A hoisted value.
     pub k_3189f0ad2c: T,
-    ///A hoisted value.
     pub k_318b205e18: T,
-    ///A hoisted value.
     pub k_318f865770: T,
-    ///A hoisted value.
     pub k_319318802b: T,
-    ///A hoisted value.
     pub k_3197d55956: T,
-    ///A hoisted value.
     pub k_3197d65956: T,
-    ///A hoisted value.
     pub k_3197d75956: T,
-    ///A hoisted value.
     pub k_3197d85956: T,
-    ///A hoisted value.
     pub k_3197d95956: T,
-    ///A hoisted value.
     pub k_319a20b4bf: T,
-    ///A hoisted value.
     pub k_31b50ad37d: T,
-    ///A hoisted value.
     pub k_31c6ba98bd: T,
-    ///A hoisted value.
     pub k_31d19c823f: T,
-    ///A hoisted value.
     pub k_31d6f66291: T,
-    ///A hoisted value.
     pub k_31dd079e4d: T,
-    ///A hoisted value.
     pub k_31eb5f3068: T,
-    ///A hoisted value.
     pub k_31eca891b6: T,
-    ///A hoisted value.
     pub k_31fadad33f: T,
-    ///A hoisted value.
     pub k_320ff3bd2f: T,
-    ///A hoisted value.
     pub k_320ff4bd2f: T,
-    ///A hoisted value.
     pub k_320ff5bd2f: T,
-    ///A hoisted value.
     pub k_32139615d3: T,
-    ///A hoisted value.
     pub k_32151903b2: T,
-    ///A hoisted value.
     pub k_321604639a: T,
-    ///A hoisted value.
     pub k_32243b9bcf: T,
-    ///A hoisted value.
     pub k_322fdb6ff4: T,
-    ///A hoisted value.
     pub k_323ae9a429: T,
-    ///A hoisted value.
     pub k_323cd04cec: T,
-    ///A hoisted value.
     pub k_323e87a046: T,
-    ///A hoisted value.
     pub k_324f2004c7: T,
-    ///A hoisted value.
     pub k_3258090c0f: T,
-    ///A hoisted value.
     pub k_326402e2c8: T,
-    ///A hoisted value.
     pub k_327d61348f: T,
-    ///A hoisted value.
     pub k_328650a34b: T,
-    ///A hoisted value.
     pub k_328873d9ea: T,
-    ///A hoisted value.
     pub k_3288be7f58: T,
-    ///A hoisted value.
     pub k_329c88a56e: T,
-    ///A hoisted value.
     pub k_32ae4b5251: T,
-    ///A hoisted value.
     pub k_32bd581442: T,
-    ///A hoisted value.
     pub k_32c5ae5200: T,
-    ///A hoisted value.
     pub k_32d994177a: T,
-    ///A hoisted value.
     pub k_32eab7b1c9: T,
-    ///A hoisted value.
     pub k_32ec025ff8: T,
-    ///A hoisted value.
     pub k_32ff832450: T,
-    ///A hoisted value.
     pub k_3305bedaf3: T,
-    ///A hoisted value.
     pub k_3305c4daf3: T,
-    ///A hoisted value.
     pub k_3305c5daf3: T,
-    ///A hoisted value.
     pub k_3305c8daf3: T,
-    ///A hoisted value.
     pub k_3305c9daf3: T,
-    ///A hoisted value.
     pub k_3305cadaf3: T,
-    ///A hoisted value.
     pub k_3305cbdaf3: T,
-    ///A hoisted value.
     pub k_330fb180fb: T,
-    ///A hoisted value.
     pub k_331a9724b8: T,
-    ///A hoisted value.
     pub k_33259c21d6: T,
-    ///A hoisted value.
     pub k_3341ff912e: T,
-    ///A hoisted value.
     pub k_335317a7fd: T,
-    ///A hoisted value.
     pub k_33542f942a: T,
-    ///A hoisted value.
     pub k_3356e0aafd: T,
-    ///A hoisted value.
     pub k_33763013d6: T,
-    ///A hoisted value.
     pub k_337b3c77bc: T,
-    ///A hoisted value.
     pub k_338579245b: T,
-    ///A hoisted value.
     pub k_338bfc7629: T,
-    ///A hoisted value.
     pub k_33a2ea1021: T,
-    ///A hoisted value.
     pub k_33a606ca30: T,
-    ///A hoisted value.
     pub k_33b49af5f7: T,
-    ///A hoisted value.
     pub k_33b8b455b7: T,
-    ///A hoisted value.
     pub k_33b8b755b7: T,
-    ///A hoisted value.
     pub k_33b8fbe687: T,
-    ///A hoisted value.
     pub k_33c3080bf1: T,
-    ///A hoisted value.
     pub k_33c535b19d: T,
-    ///A hoisted value.
     pub k_33d3b1096f: T,
-    ///A hoisted value.
     pub k_33df8f6327: T,
-    ///A hoisted value.
     pub k_33e575d79f: T,
-    ///A hoisted value.
     pub k_33e586c05d: T,
-    ///A hoisted value.
     pub k_33e8ac3e7f: T,
-    ///A hoisted value.
     pub k_33f7df8284: T,
-    ///A hoisted value.
     pub k_341944d6bb: T,
-    ///A hoisted value.
     pub k_342fe2dfed: T,
-    ///A hoisted value.
     pub k_3436c7266a: T,
-    ///A hoisted value.
     pub k_3436daacc6: T,
-    ///A hoisted value.
     pub k_345410d3dc: T,
-    ///A hoisted value.
     pub k_345cefa05c: T,
-    ///A hoisted value.
     pub k_345d5a06f3: T,
-    ///A hoisted value.
     pub k_345f643d0e: T,
-    ///A hoisted value.
     pub k_347fdf4c44: T,
-    ///A hoisted value.
     pub k_34803c8372: T,
-    ///A hoisted value.
     pub k_349ab16417: T,
-    ///A hoisted value.
     pub k_349baf5964: T,
-    ///A hoisted value.
     pub k_34a5f8cbaf: T,
-    ///A hoisted value.
     pub k_34abc5b861: T,
-    ///A hoisted value.
     pub k_34aeb346c4: T,
-    ///A hoisted value.
     pub k_34cd58b827: T,
-    ///A hoisted value.
     pub k_34dcafa4d9: T,
-    ///A hoisted value.
     pub k_34e7c329db: T,
-    ///A hoisted value.
     pub k_34ee386c19: T,
-    ///A hoisted value.
     pub k_34f87544f2: T,
-    ///A hoisted value.
     pub k_34f87644f2: T,
-    ///A hoisted value.
     pub k_34f8c4be73: T,
-    ///A hoisted value.
     pub k_35060be13a: T,
-    ///A hoisted value.
     pub k_350c4feb4b: T,
-    ///A hoisted value.
     pub k_350df5295c: T,
-    ///A hoisted value.
     pub k_351e64bc6b: T,
-    ///A hoisted value.
     pub k_352e9e83ae: T,
-    ///A hoisted value.
     pub k_353743ff93: T,
-    ///A hoisted value.
     pub k_354574432f: T,
-    ///A hoisted value.
     pub k_3548c1b1ab: T,
-    ///A hoisted value.
     pub k_354cab7a2a: T,
-    ///A hoisted value.
     pub k_355029521c: T,
-    ///A hoisted value.
     pub k_355f809c06: T,
-    ///A hoisted value.
     pub k_3561d0bd0f: T,
-    ///A hoisted value.
     pub k_3561d3bd0f: T,
-    ///A hoisted value.
     pub k_3561d4bd0f: T,
-    ///A hoisted value.
     pub k_3561d5bd0f: T,
-    ///A hoisted value.
     pub k_3561d6bd0f: T,
-    ///A hoisted value.
     pub k_35665a88ed: T,
-    ///A hoisted value.
     pub k_3568e1d2e8: T,
-    ///A hoisted value.
     pub k_3584442b75: T,
-    ///A hoisted value.
     pub k_358fb47f55: T,
-    ///A hoisted value.
     pub k_3593d86e52: T,
-    ///A hoisted value.
     pub k_35971212bd: T,
-    ///A hoisted value.
     pub k_35a787b21e: T,
-    ///A hoisted value.
     pub k_35b1cd6898: T,
-    ///A hoisted value.
     pub k_35b5bafc9e: T,
-    ///A hoisted value.
     pub k_35b7358fdb: T,
-    ///A hoisted value.
     pub k_35c3fdb95b: T,
-    ///A hoisted value.
     pub k_35c826c5e1: T,
-    ///A hoisted value.
     pub k_35c9e62078: T,
-    ///A hoisted value.
     pub k_35d091b88b: T,
-    ///A hoisted value.
     pub k_35db7eb87c: T,
-    ///A hoisted value.
     pub k_3618626441: T,
-    ///A hoisted value.
     pub k_36454988c1: T,
-    ///A hoisted value.
     pub k_36536552cf: T,
-    ///A hoisted value.
     pub k_36536652cf: T,
-    ///A hoisted value.
     pub k_36536752cf: T,
-    ///A hoisted value.
     pub k_36536852cf: T,
-    ///A hoisted value.
     pub k_36536b52cf: T,
-    ///A hoisted value.
     pub k_36609ce4dd: T,
-    ///A hoisted value.
     pub k_366f1cbeae: T,
-    ///A hoisted value.
     pub k_3676623819: T,
-    ///A hoisted value.
     pub k_3676653819: T,
-    ///A hoisted value.
     pub k_3676663819: T,
-    ///A hoisted value.
     pub k_3676673819: T,
-    ///A hoisted value.
     pub k_3676683819: T,
-    ///A hoisted value.
     pub k_367b2eaf66: T,
-    ///A hoisted value.
     pub k_367dcfa83b: T,
-    ///A hoisted value.
     pub k_368259efcc: T,
-    ///A hoisted value.
     pub k_36825aefcc: T,
-    ///A hoisted value.
     pub k_36825befcc: T,
-    ///A hoisted value.
     pub k_36825cefcc: T,
-    ///A hoisted value.
     pub k_3683b03196: T,
-    ///A hoisted value.
     pub k_3688d53811: T,
-    ///A hoisted value.
     pub k_36950c2eaf: T,
-    ///A hoisted value.
     pub k_369c87811d: T,
-    ///A hoisted value.
     pub k_36a8557cd8: T,
-    ///A hoisted value.
     pub k_36ad8a5224: T,
-    ///A hoisted value.
     pub k_36b413b4a6: T,
-    ///A hoisted value.
     pub k_36c43a6749: T,
-    ///A hoisted value.
     pub k_36c976c2c1: T,
-    ///A hoisted value.
     pub k_36cda8d064: T,
-    ///A hoisted value.
     pub k_36d66bc21d: T,
-    ///A hoisted value.
     pub k_36eebcfe58: T,
-    ///A hoisted value.
     pub k_36f6086d83: T,
-    ///A hoisted value.
     pub k_370ebf9903: T,
-    ///A hoisted value.
     pub k_37169f8b64: T,
-    ///A hoisted value.
     pub k_372fb6e20c: T,
-    ///A hoisted value.
     pub k_373001be4f: T,
-    ///A hoisted value.
     pub k_37374b76a7: T,
-    ///A hoisted value.
     pub k_3743231bb9: T,
-    ///A hoisted value.
     pub k_374d0d6276: T,
-    ///A hoisted value.
     pub k_374fe0b917: T,
-    ///A hoisted value.
     pub k_3755bf0b4b: T,
-    ///A hoisted value.
     pub k_3755c00b4b: T,
-    ///A hoisted value.
     pub k_3783707730: T,
-    ///A hoisted value.
     pub k_3784bb649d: T,
-    ///A hoisted value.
     pub k_378b82b898: T,
-    ///A hoisted value.
     pub k_37a290fd1d: T,
-    ///A hoisted value.
     pub k_37a312c382: T,
-    ///A hoisted value.
     pub k_37a5f16eaf: T,
-    ///A hoisted value.
     pub k_37d79fcc36: T,
-    ///A hoisted value.
     pub k_37dbc86afb: T,
-    ///A hoisted value.
     pub k_37dd80258d: T,
-    ///A hoisted value.
     pub k_37e5c1d372: T,
-    ///A hoisted value.
     pub k_37e6896b11: T,
-    ///A hoisted value.
     pub k_37e882f97c: T,
-    ///A hoisted value.
     pub k_37ed1f0cb4: T,
-    ///A hoisted value.
     pub k_37f89fb430: T,
-    ///A hoisted value.
     pub k_3805a54b34: T,
-    ///A hoisted value.
     pub k_3807b44880: T,
-    ///A hoisted value.
     pub k_38121fda3f: T,
-    ///A hoisted value.
     pub k_3815fe64e6: T,
-    ///A hoisted value.
     pub k_38247d0485: T,
-    ///A hoisted value.
     pub k_3838c8673e: T,
-    ///A hoisted value.
     pub k_3842eb3abf: T,
-    ///A hoisted value.
     pub k_3847a33c15: T,
-    ///A hoisted value.
     pub k_3863c22e5d: T,
-    ///A hoisted value.
     pub k_387787d1ee: T,
-    ///A hoisted value.
     pub k_38adf16353: T,
-    ///A hoisted value.
     pub k_38b4fce28f: T,
-    ///A hoisted value.
     pub k_38c2cb3a01: T,
-    ///A hoisted value.
     pub k_38da1d1f43: T,
-    ///A hoisted value.
     pub k_38e82870e5: T,
-    ///A hoisted value.
     pub k_38edd9afb7: T,
-    ///A hoisted value.
     pub k_3901c5a738: T,
-    ///A hoisted value.
     pub k_3904469afa: T,
-    ///A hoisted value.
     pub k_3910a38db4: T,
-    ///A hoisted value.
     pub k_39135e03af: T,
-    ///A hoisted value.
     pub k_3916c28895: T,
-    ///A hoisted value.
     pub k_39417fabd3: T,
-    ///A hoisted value.
     pub k_3943c98757: T,
-    ///A hoisted value.
     pub k_394e40de7f: T,
-    ///A hoisted value.
     pub k_395bf0b5cb: T,
-    ///A hoisted value.
     pub k_395bf1b5cb: T,
-    ///A hoisted value.
     pub k_395bf2b5cb: T,
-    ///A hoisted value.
     pub k_395bf3b5cb: T,
-    ///A hoisted value.
     pub k_395bf6b5cb: T,
-    ///A hoisted value.
     pub k_396aedd0ba: T,
-    ///A hoisted value.
     pub k_396aeed0ba: T,
-    ///A hoisted value.
     pub k_396aefd0ba: T,
-    ///A hoisted value.
     pub k_396af0d0ba: T,
-    ///A hoisted value.
     pub k_396fb08904: T,
-    ///A hoisted value.
     pub k_39712805cb: T,
-    ///A hoisted value.
     pub k_39787719de: T,
-    ///A hoisted value.
     pub k_39789cd50d: T,
-    ///A hoisted value.
     pub k_397d9cce37: T,
-    ///A hoisted value.
     pub k_397e39add6: T,
-    ///A hoisted value.
     pub k_3987f74e04: T,
-    ///A hoisted value.
     pub k_399bb5cfa6: T,
-    ///A hoisted value.
     pub k_39a1daa9c0: T,
-    ///A hoisted value.
     pub k_39b252dd5c: T,
-    ///A hoisted value.
     pub k_39c2dc789d: T,
-    ///A hoisted value.
     pub k_39e15ce27d: T,
-    ///A hoisted value.
     pub k_39e435c025: T,
-    ///A hoisted value.
     pub k_39f1608e3c: T,
-    ///A hoisted value.
     pub k_39fc34877b: T,
-    ///A hoisted value.
     pub k_39fd4c7e8c: T,
-    ///A hoisted value.
     pub k_3a207400d8: T,
-    ///A hoisted value.
     pub k_3a207900d8: T,
-    ///A hoisted value.
     pub k_3a48d73fb6: T,
-    ///A hoisted value.
     pub k_3a5085de2f: T,
-    ///A hoisted value.
     pub k_3a509eabbd: T,
-    ///A hoisted value.
     pub k_3a740d58f0: T,
-    ///A hoisted value.
     pub k_3a778f6d00: T,
-    ///A hoisted value.
     pub k_3a7fa3cfdc: T,
-    ///A hoisted value.
     pub k_3a861da700: T,
-    ///A hoisted value.
     pub k_3a8d7fbb18: T,
-    ///A hoisted value.
     pub k_3a968516d6: T,
-    ///A hoisted value.
     pub k_3a9a0dbf42: T,
-    ///A hoisted value.
     pub k_3abd0283fd: T,
-    ///A hoisted value.
     pub k_3abfb14eb8: T,
-    ///A hoisted value.
     pub k_3ac329ec0f: T,
-    ///A hoisted value.
     pub k_3acaf30267: T,
-    ///A hoisted value.
     pub k_3b03ff90ad: T,
-    ///A hoisted value.
     pub k_3b09122da0: T,
-    ///A hoisted value.
     pub k_3b2da5c00e: T,
-    ///A hoisted value.
     pub k_3b41b6920e: T,
-    ///A hoisted value.
     pub k_3b4eea89b2: T,
-    ///A hoisted value.
     pub k_3b58506788: T,
-    ///A hoisted value.
     pub k_3b5927ae48: T,
-    ///A hoisted value.
     pub k_3b5ba7f90f: T,
-    ///A hoisted value.
     pub k_3b5e525741: T,
-    ///A hoisted value.
     pub k_3b97925a1b: T,
-    ///A hoisted value.
     pub k_3b9dad2ca7: T,
-    ///A hoisted value.
     pub k_3ba16440f1: T,
-    ///A hoisted value.
     pub k_3bb06de67d: T,
-    ///A hoisted value.
     pub k_3bb070e67d: T,
-    ///A hoisted value.
     pub k_3bb071e67d: T,
-    ///A hoisted value.
     pub k_3bb072e67d: T,
-    ///A hoisted value.
     pub k_3bb073e67d: T,
-    ///A hoisted value.
     pub k_3be0ad747b: T,
-    ///A hoisted value.
     pub k_3be4d99c37: T,
-    ///A hoisted value.
     pub k_3bfbc12419: T,
-    ///A hoisted value.
     pub k_3c2e64d13d: T,
-    ///A hoisted value.
     pub k_3c3b1c26bb: T,
-    ///A hoisted value.
     pub k_3c3dd18304: T,
-    ///A hoisted value.
     pub k_3c55874bbb: T,
-    ///A hoisted value.
     pub k_3c56be8591: T,
-    ///A hoisted value.
     pub k_3c67163297: T,
-    ///A hoisted value.
     pub k_3c6bc25a82: T,
-    ///A hoisted value.
     pub k_3c6bc45a82: T,
-    ///A hoisted value.
     pub k_3c6bc55a82: T,
-    ///A hoisted value.
     pub k_3c6bc65a82: T,
-    ///A hoisted value.
     pub k_3c6bc75a82: T,
-    ///A hoisted value.
     pub k_3c6d11f668: T,
-    ///A hoisted value.
     pub k_3c8f3f434a: T,
-    ///A hoisted value.
     pub k_3c936509bb: T,
-    ///A hoisted value.
     pub k_3c9481edf6: T,
-    ///A hoisted value.
     pub k_3c9afb0d24: T,
-    ///A hoisted value.
     pub k_3ca3d7ece4: T,
-    ///A hoisted value.
     pub k_3cb4c39c0a: T,
-    ///A hoisted value.
     pub k_3cc59311c5: T,
-    ///A hoisted value.
     pub k_3cc7847a93: T,
-    ///A hoisted value.
     pub k_3cd0588dff: T,
-    ///A hoisted value.
     pub k_3cd0edae57: T,
-    ///A hoisted value.
     pub k_3cdaa4cda4: T,
-    ///A hoisted value.
     pub k_3ce01f86b2: T,
-    ///A hoisted value.
     pub k_3ce9e2c728: T,
-    ///A hoisted value.
     pub k_3cf7533df5: T,
-    ///A hoisted value.
     pub k_3d0b15d71b: T,
-    ///A hoisted value.
     pub k_3d1bd1d584: T,
-    ///A hoisted value.
     pub k_3d21fb4ad7: T,
-    ///A hoisted value.
     pub k_3d52c774e3: T,
-    ///A hoisted value.
     pub k_3d6ec7a680: T,
-    ///A hoisted value.
     pub k_3d76b38313: T,
-    ///A hoisted value.
     pub k_3d77559b58: T,
-    ///A hoisted value.
     pub k_3d8c973e89: T,
-    ///A hoisted value.
     pub k_3da685cb19: T,
-    ///A hoisted value.
     pub k_3dabeb7d02: T,
-    ///A hoisted value.
     pub k_3de594b6f0: T,
-    ///A hoisted value.
     pub k_3dec46ecdb: T,
-    ///A hoisted value.
     pub k_3def08c889: T,
-    ///A hoisted value.
     pub k_3df8a991f6: T,
-    ///A hoisted value.
     pub k_3dfdbef04c: T,
-    ///A hoisted value.
     pub k_3e0e0c473f: T,
-    ///A hoisted value.
     pub k_3e11987b65: T,
-    ///A hoisted value.
     pub k_3e1cbc6197: T,
-    ///A hoisted value.
     pub k_3e2bafcb7b: T,
-    ///A hoisted value.
     pub k_3e40f4e4d3: T,
-    ///A hoisted value.
     pub k_3e45914825: T,
-    ///A hoisted value.
     pub k_3e4a3d2f16: T,
-    ///A hoisted value.
     pub k_3e4f98495b: T,
-    ///A hoisted value.
     pub k_3e50dae608: T,
-    ///A hoisted value.
     pub k_3e5dc1e3a9: T,
-    ///A hoisted value.
     pub k_3e5e5c011a: T,
-    ///A hoisted value.
     pub k_3e626198bd: T,
-    ///A hoisted value.
     pub k_3e6f67d30f: T,
-    ///A hoisted value.
     pub k_3e6f69d30f: T,
-    ///A hoisted value.
     pub k_3e6f6ad30f: T,
-    ///A hoisted value.
     pub k_3e6f6bd30f: T,
-    ///A hoisted value.
     pub k_3e6f6cd30f: T,
-    ///A hoisted value.
     pub k_3e6f6dd30f: T,
-    ///A hoisted value.
     pub k_3e80040398: T,
-    ///A hoisted value.
     pub k_3e8c157327: T,
-    ///A hoisted value.
     pub k_3e9526a284: T,
-    ///A hoisted value.
     pub k_3eab7f127c: T,
-    ///A hoisted value.
     pub k_3ec3488a2d: T,
-    ///A hoisted value.
     pub k_3eed8f871c: T,
-    ///A hoisted value.
     pub k_3ef7e4be2d: T,
-    ///A hoisted value.
     pub k_3f0a897ca6: T,
-    ///A hoisted value.
     pub k_3f294ac696: T,
-    ///A hoisted value.
     pub k_3f4152cd11: T,
-    ///A hoisted value.
     pub k_3f62725a23: T,
-    ///A hoisted value.
     pub k_3f75087d9f: T,
-    ///A hoisted value.
     pub k_3fa550258a: T,
-    ///A hoisted value.
     pub k_3fa7b89ec0: T,
-    ///A hoisted value.
     pub k_3fa895cef6: T,
-    ///A hoisted value.
     pub k_3fac156c17: T,
-    ///A hoisted value.
     pub k_3fc0f8f7dc: T,
-    ///A hoisted value.
     pub k_3fc68cda2c: T,
-    ///A hoisted value.
     pub k_3fd475cb2d: T,
-    ///A hoisted value.
     pub k_3fe2ab4513: T,
-    ///A hoisted value.
     pub k_3fe5bbad04: T,
-    ///A hoisted value.
     pub k_3feb833930: T,
-    ///A hoisted value.
     pub k_3ffbdbf94c: T,
-    ///A hoisted value.
     pub k_4013076ab1: T,
-    ///A hoisted value.
     pub k_40339d82a2: T,
-    ///A hoisted value.
     pub k_403d361f46: T,
-    ///A hoisted value.
     pub k_4041c9267b: T,
-    ///A hoisted value.
     pub k_404274da3a: T,
-    ///A hoisted value.
     pub k_405637bce0: T,
-    ///A hoisted value.
     pub k_405638bce0: T,
-    ///A hoisted value.
     pub k_405639035a: T,
-    ///A hoisted value.
     pub k_406e492f33: T,
-    ///A hoisted value.
     pub k_40782057d7: T,
-    ///A hoisted value.
     pub k_409629a5e8: T,
-    ///A hoisted value.
     pub k_40b1942f96: T,
-    ///A hoisted value.
     pub k_40b4dc2473: T,
-    ///A hoisted value.
     pub k_40c680791a: T,
-    ///A hoisted value.
     pub k_40d2f6d660: T,
-    ///A hoisted value.
     pub k_40d89560c4: T,
-    ///A hoisted value.
     pub k_4105c76987: T,
-    ///A hoisted value.
     pub k_4105c86987: T,
-    ///A hoisted value.
     pub k_4105c96987: T,
-    ///A hoisted value.
     pub k_4105ca6987: T,
-    ///A hoisted value.
     pub k_410c79d6b7: T,
-    ///A hoisted value.
     pub k_411519a67e: T,
-    ///A hoisted value.
     pub k_4115c6cf8d: T,
-    ///A hoisted value.
     pub k_411fde3567: T,
-    ///A hoisted value.
     pub k_411fdf3567: T,
-    ///A hoisted value.
     pub k_411fe03567: T,
-    ///A hoisted value.
     pub k_411fe13567: T,
-    ///A hoisted value.
     pub k_41275cc5db: T,
-    ///A hoisted value.
     pub k_412cfdcbe5: T,
-    ///A hoisted value.
     pub k_412f9542f2: T,
-    ///A hoisted value.
     pub k_4145d7eec9: T,
-    ///A hoisted value.
     pub k_414e555d97: T,
-    ///A hoisted value.
     pub k_41554e4fb9: T,
-    ///A hoisted value.
     pub k_415757308e: T,
-    ///A hoisted value.
     pub k_416f82cdbf: T,
-    ///A hoisted value.
     pub k_4171894a9f: T,
-    ///A hoisted value.
     pub k_417477c9ff: T,
-    ///A hoisted value.
     pub k_41872cfa58: T,
-    ///A hoisted value.
     pub k_41af882e5d: T,
-    ///A hoisted value.
     pub k_41b4b69b72: T,
-    ///A hoisted value.
     pub k_41bdb080ac: T,
-    ///A hoisted value.
     pub k_41ce879086: T,
-    ///A hoisted value.
     pub k_421c9a74da: T,
-    ///A hoisted value.
     pub k_4220386a8f: T,
-    ///A hoisted value.
     pub k_4221debc9b: T,
-    ///A hoisted value.
     pub k_423288c9b8: T,
-    ///A hoisted value.
     pub k_423e2287b5: T,
-    ///A hoisted value.
     pub k_426d0684f6: T,
-    ///A hoisted value.
     pub k_427be1588a: T,
-    ///A hoisted value.
     pub k_427c9b9fad: T,
-    ///A hoisted value.
     pub k_427e7698a9: T,
-    ///A hoisted value.
     pub k_4294748f34: T,
-    ///A hoisted value.
     pub k_42a4ad89b5: T,
-    ///A hoisted value.
     pub k_42b969de7f: T,
-    ///A hoisted value.
     pub k_42cce940a8: T,
-    ///A hoisted value.
     pub k_42da32782c: T,
-    ///A hoisted value.
     pub k_42e18926ea: T,
-    ///A hoisted value.
     pub k_42f70093d0: T,
-    ///A hoisted value.
     pub k_42fffe9eee: T,
-    ///A hoisted value.
     pub k_431ca726e0: T,
-    ///A hoisted value.
     pub k_4340df1e03: T,
-    ///A hoisted value.
     pub k_4341754577: T,
-    ///A hoisted value.
     pub k_434c3b3107: T,
-    ///A hoisted value.
     pub k_43594d608b: T,
-    ///A hoisted value.
     pub k_435fa33984: T,
-    ///A hoisted value.
     pub k_43624c1d31: T,
-    ///A hoisted value.
     pub k_4367b89c14: T,
-    ///A hoisted value.
     pub k_43756d73a6: T,
-    ///A hoisted value.
     pub k_437893ff19: T,
-    ///A hoisted value.
     pub k_4379d18ff2: T,
-    ///A hoisted value.
     pub k_4385b09649: T,
-    ///A hoisted value.
     pub k_438f04148a: T,
-    ///A hoisted value.
     pub k_4391e45763: T,
-    ///A hoisted value.
     pub k_43a6b2c533: T,
-    ///A hoisted value.
     pub k_43b842857e: T,
-    ///A hoisted value.
     pub k_43d4d53c9b: T,
-    ///A hoisted value.
     pub k_43e2be6728: T,
-    ///A hoisted value.
     pub k_43ea60caff: T,
-    ///A hoisted value.
     pub k_43ecf51f15: T,
-    ///A hoisted value.
     pub k_43f0758458: T,
-    ///A hoisted value.
     pub k_43f76f98dd: T,
-    ///A hoisted value.
     pub k_440ff6a34f: T,
-    ///A hoisted value.
     pub k_441569579e: T,
-    ///A hoisted value.
     pub k_4417d1711f: T,
-    ///A hoisted value.
     pub k_441ab92f9c: T,
-    ///A hoisted value.
     pub k_442bfc4176: T,
-    ///A hoisted value.
     pub k_4439aaec7f: T,
-    ///A hoisted value.
     pub k_444000b3b2: T,
-    ///A hoisted value.
     pub k_44484dcb25: T,
-    ///A hoisted value.
     pub k_445c3770fc: T,
-    ///A hoisted value.
     pub k_4462d0165c: T,
-    ///A hoisted value.
     pub k_4467bb4c17: T,
-    ///A hoisted value.
     pub k_4481b3d4e2: T,
-    ///A hoisted value.
     pub k_448ee83b71: T,
-    ///A hoisted value.
     pub k_44a0e255bd: T,
-    ///A hoisted value.
     pub k_44a1c63e79: T,
-    ///A hoisted value.
     pub k_44a4b0a4ad: T,
-    ///A hoisted value.
     pub k_44b12225a2: T,
-    ///A hoisted value.
     pub k_44b12625a2: T,
-    ///A hoisted value.
     pub k_44b12825a2: T,
-    ///A hoisted value.
     pub k_44b12925a2: T,
-    ///A hoisted value.
     pub k_44b8c34a67: T,
-    ///A hoisted value.
     pub k_44c09990ca: T,
-    ///A hoisted value.
     pub k_44c8dab0d4: T,
-    ///A hoisted value.
     pub k_44dd57ab6a: T,
-    ///A hoisted value.
     pub k_44e2a3c291: T,
-    ///A hoisted value.
     pub k_44e2a4c291: T,
-    ///A hoisted value.
     pub k_44e5a4f17c: T,
-    ///A hoisted value.
     pub k_44ef7fb1a6: T,
-    ///A hoisted value.
     pub k_44f055d830: T,
-    ///A hoisted value.
     pub k_44f056d830: T,
-    ///A hoisted value.
     pub k_44f05bd830: T,
-    ///A hoisted value.
     pub k_44f05cd830: T,
-    ///A hoisted value.
     pub k_452f69fe21: T,
-    ///A hoisted value.
     pub k_4538ed1e92: T,
-    ///A hoisted value.
     pub k_454b12ee3d: T,
-    ///A hoisted value.
     pub k_4550d72aed: T,
-    ///A hoisted value.
     pub k_455199191d: T,
-    ///A hoisted value.
     pub k_455d4e6522: T,
-    ///A hoisted value.
     pub k_456748513b: T,
-    ///A hoisted value.
     pub k_4568c5f441: T,
-    ///A hoisted value.
     pub k_4573b56beb: T,
-    ///A hoisted value.
     pub k_458045eb71: T,
-    ///A hoisted value.
     pub k_4594afd960: T,
-    ///A hoisted value.
     pub k_459825537f: T,
-    ///A hoisted value.
     pub k_459826537f: T,
-    ///A hoisted value.
     pub k_459827537f: T,
-    ///A hoisted value.
     pub k_459828537f: T,
-    ///A hoisted value.
     pub k_459829537f: T,
-    ///A hoisted value.
     pub k_45c195ee09: T,
-    ///A hoisted value.
     pub k_45c5d8d6b0: T,
-    ///A hoisted value.
     pub k_45d46205f0: T,
-    ///A hoisted value.
     pub k_45d527186d: T,
-    ///A hoisted value.
     pub k_45d94b11a1: T,
-    ///A hoisted value.
     pub k_45f0bd8684: T,
-    ///A hoisted value.
     pub k_45f4633507: T,
-    ///A hoisted value.
     pub k_45fa94be5f: T,
-    ///A hoisted value.
     pub k_45fa96be5f: T,
-    ///A hoisted value.
     pub k_45fa98be5f: T,
-    ///A hoisted value.
     pub k_45fa99be5f: T,
-    ///A hoisted value.
     pub k_45fa9abe5f: T,
-    ///A hoisted value.
     pub k_45fa9bbe5f: T,
-    ///A hoisted value.
     pub k_460157f257: T,
-    ///A hoisted value.
     pub k_46037b4113: T,
-    ///A hoisted value.
     pub k_4609025da6: T,
-    ///A hoisted value.
     pub k_4611f1527b: T,
-    ///A hoisted value.
     pub k_461a3e179b: T,
-    ///A hoisted value.
     pub k_462cd4f452: T,
-    ///A hoisted value.
     pub k_4637c3ad6b: T,
-    ///A hoisted value.
     pub k_46392e4054: T,
-    ///A hoisted value.
     pub k_4640841b7d: T,
-    ///A hoisted value.
     pub k_464ea43f4a: T,
-    ///A hoisted value.
     pub k_46557acf28: T,
-    ///A hoisted value.
     pub k_46810f59c0: T,
-    ///A hoisted value.
     pub k_468429211c: T,
-    ///A hoisted value.
     pub k_46863341fd: T,
-    ///A hoisted value.
     pub k_46a021f0a5: T,
-    ///A hoisted value.
     pub k_46a1d7cc0a: T,
-    ///A hoisted value.
     pub k_46a3aa47f6: T,
-    ///A hoisted value.
     pub k_46ac36d914: T,
-    ///A hoisted value.
     pub k_46b35945da: T,
-    ///A hoisted value.
     pub k_46b43f7863: T,
-    ///A hoisted value.
     pub k_46c6e3e99a: T,
-    ///A hoisted value.
     pub k_46c90e8897: T,
-    ///A hoisted value.
     pub k_46d4a6f884: T,
-    ///A hoisted value.
     pub k_46d4a7f884: T,
-    ///A hoisted value.
     pub k_46d4a8f884: T,
-    ///A hoisted value.
     pub k_46e5c94bb9: T,
-    ///A hoisted value.
     pub k_46ec6ced32: T,
-    ///A hoisted value.
     pub k_4746d5db18: T,
-    ///A hoisted value.
     pub k_4749885c81: T,
-    ///A hoisted value.
     pub k_475d703f36: T,
-    ///A hoisted value.
     pub k_4762ea9c10: T,
-    ///A hoisted value.
     pub k_477784777e: T,
-    ///A hoisted value.
     pub k_477ec8959b: T,
-    ///A hoisted value.
     pub k_477ec9959b: T,
-    ///A hoisted value.
     pub k_477eca959b: T,
-    ///A hoisted value.
     pub k_477ecb959b: T,
-    ///A hoisted value.
     pub k_477ecc959b: T,
-    ///A hoisted value.
     pub k_478063e999: T,
-    ///A hoisted value.
     pub k_4781ba0e4a: T,
-    ///A hoisted value.
     pub k_4783abba60: T,
-    ///A hoisted value.
     pub k_4785631f4a: T,
-    ///A hoisted value.
     pub k_47c2804767: T,
-    ///A hoisted value.
     pub k_47c46d65e3: T,
-    ///A hoisted value.
     pub k_47cd7f3707: T,
-    ///A hoisted value.
     pub k_47da993b22: T,
-    ///A hoisted value.
     pub k_47e33b7dac: T,
-    ///A hoisted value.
     pub k_47e5c12d1b: T,
-    ///A hoisted value.
     pub k_47ea8c388e: T,
-    ///A hoisted value.
     pub k_47ee926ca8: T,
-    ///A hoisted value.
     pub k_47fdddc4fe: T,
-    ///A hoisted value.
     pub k_484aa20a3d: T,
-    ///A hoisted value.
     pub k_484afa74d6: T,
-    ///A hoisted value.
     pub k_4861d41944: T,
-    ///A hoisted value.
     pub k_487b8d65ec: T,
-    ///A hoisted value.
     pub k_48828ac37d: T,
-    ///A hoisted value.
     pub k_488dd59a00: T,
-    ///A hoisted value.
     pub k_489860f679: T,
-    ///A hoisted value.
     pub k_48a027ce24: T,
-    ///A hoisted value.
     pub k_48a7981f4e: T,
-    ///A hoisted value.
     pub k_48b7034c11: T,
-    ///A hoisted value.
     pub k_48d3283529: T,
-    ///A hoisted value.
     pub k_48ebf39d87: T,
-    ///A hoisted value.
     pub k_48fcee3f23: T,
-    ///A hoisted value.
     pub k_490544372e: T,
-    ///A hoisted value.
     pub k_4913e86dad: T,
-    ///A hoisted value.
     pub k_49221098b8: T,
-    ///A hoisted value.
     pub k_4934a20b2b: T,
-    ///A hoisted value.
     pub k_4934a30b2b: T,
-    ///A hoisted value.
     pub k_4934a50b2b: T,
-    ///A hoisted value.
     pub k_493dfc51d1: T,
-    ///A hoisted value.
     pub k_493dfd51d1: T,
-    ///A hoisted value.
     pub k_493dfe51d1: T,
-    ///A hoisted value.
     pub k_494b1fcf78: T,
-    ///A hoisted value.
     pub k_494e68253f: T,
-    ///A hoisted value.
     pub k_4960fe9dac: T,
-    ///A hoisted value.
     pub k_496861a127: T,
-    ///A hoisted value.
     pub k_496fe928dc: T,
-    ///A hoisted value.
     pub k_4987b7ef16: T,
-    ///A hoisted value.
     pub k_4993c9f972: T,
-    ///A hoisted value.
     pub k_49a4b4e404: T,
-    ///A hoisted value.
     pub k_49a568878f: T,
-    ///A hoisted value.
     pub k_49a8f44ad5: T,
-    ///A hoisted value.
     pub k_49bcd67d70: T,
-    ///A hoisted value.
     pub k_49bf35fe87: T,
-    ///A hoisted value.
     pub k_49df940ca4: T,
-    ///A hoisted value.
     pub k_49eb898936: T,
-    ///A hoisted value.
     pub k_4a14f2cbde: T,
-    ///A hoisted value.
     pub k_4a185fda1e: T,
-    ///A hoisted value.
     pub k_4a18814e08: T,
-    ///A hoisted value.
     pub k_4a33005fe7: T,
-    ///A hoisted value.
     pub k_4a3cd91244: T,
-    ///A hoisted value.
     pub k_4a46871f21: T,
-    ///A hoisted value.
     pub k_4a46891f21: T,
-    ///A hoisted value.
     pub k_4a468a1f21: T,
-    ///A hoisted value.
     pub k_4a5901f08f: T,
-    ///A hoisted value.
     pub k_4a7c8f5ced: T,
-    ///A hoisted value.
     pub k_4a8a767468: T,
-    ///A hoisted value.
     pub k_4a8faf1bba: T,
-    ///A hoisted value.
     pub k_4a98cb6325: T,
-    ///A hoisted value.
     pub k_4aa58da7a1: T,
-    ///A hoisted value.
     pub k_4aaf6c9642: T,
-    ///A hoisted value.
     pub k_4ab23e2514: T,
-    ///A hoisted value.
     pub k_4ababd67e4: T,
-    ///A hoisted value.
     pub k_4abfcdfae6: T,
-    ///A hoisted value.
     pub k_4ac09ea3a9: T,
-    ///A hoisted value.
     pub k_4acc13881d: T,
-    ///A hoisted value.
     pub k_4ad4c62325: T,
-    ///A hoisted value.
     pub k_4adb91e3bd: T,
-    ///A hoisted value.
     pub k_4b019794ee: T,
-    ///A hoisted value.
     pub k_4b26189766: T,
-    ///A hoisted value.
     pub k_4b39ec5f0f: T,
-    ///A hoisted value.
     pub k_4b4adfc2cb: T,
-    ///A hoisted value.
     pub k_4b52294c8c: T,
-    ///A hoisted value.
     pub k_4b64f82da2: T,
-    ///A hoisted value.
     pub k_4b693bbd03: T,
-    ///A hoisted value.
     pub k_4b934c888f: T,
-    ///A hoisted value.
     pub k_4b9c2fd667: T,
-    ///A hoisted value.
     pub k_4ba9951d21: T,
-    ///A hoisted value.
     pub k_4baecd011d: T,
-    ///A hoisted value.
     pub k_4bb8ad47dc: T,
-    ///A hoisted value.
     pub k_4bbc3b4146: T,
-    ///A hoisted value.
     pub k_4bc0a48893: T,
-    ///A hoisted value.
     pub k_4bc363dc85: T,
-    ///A hoisted value.
     pub k_4bc56f7c79: T,
-    ///A hoisted value.
     pub k_4bd22302f9: T,
-    ///A hoisted value.
     pub k_4bd6c08d79: T,
-    ///A hoisted value.
     pub k_4bd6fbb4a3: T,
-    ///A hoisted value.
     pub k_4bdc11af58: T,
-    ///A hoisted value.
     pub k_4be57d47e6: T,
-    ///A hoisted value.
     pub k_4be800dc55: T,
-    ///A hoisted value.
     pub k_4c32be05b9: T,
-    ///A hoisted value.
     pub k_4c352aa0cc: T,
-    ///A hoisted value.
     pub k_4c35cb9b5e: T,
-    ///A hoisted value.
     pub k_4c480dbcb3: T,
-    ///A hoisted value.
     pub k_4c4ed7f23b: T,
-    ///A hoisted value.
     pub k_4c55fda490: T,
-    ///A hoisted value.
     pub k_4c5a7a1897: T,
-    ///A hoisted value.
     pub k_4c66303d59: T,
-    ///A hoisted value.
     pub k_4c6989718a: T,
-    ///A hoisted value.
     pub k_4c7d2ce3a3: T,
-    ///A hoisted value.
     pub k_4c8206efa2: T,
-    ///A hoisted value.
     pub k_4c8b936ce9: T,
-    ///A hoisted value.
     pub k_4c90ef0e74: T,
-    ///A hoisted value.
     pub k_4ca2318cc7: T,
-    ///A hoisted value.
     pub k_4cc1ef302f: T,
-    ///A hoisted value.
     pub k_4cd779cddf: T,
-    ///A hoisted value.
     pub k_4ce0e342db: T,
-    ///A hoisted value.
     pub k_4ce57c16a1: T,
-    ///A hoisted value.
     pub k_4cf0501226: T,
-    ///A hoisted value.
     pub k_4cfe423fa9: T,
-    ///A hoisted value.
     pub k_4d2c72cbab: T,
-    ///A hoisted value.
     pub k_4d2f576960: T,
-    ///A hoisted value.
     pub k_4d2f5b77b2: T,
-    ///A hoisted value.
     pub k_4d373020ce: T,
-    ///A hoisted value.
     pub k_4d373c3fa5: T,
-    ///A hoisted value.
     pub k_4d39c7c488: T,
-    ///A hoisted value.
     pub k_4d3e8d9b01: T,
-    ///A hoisted value.
     pub k_4d4163ce39: T,
-    ///A hoisted value.
     pub k_4d46bb49b8: T,
-    ///A hoisted value.
     pub k_4d497ffcc1: T,
-    ///A hoisted value.
     pub k_4d4982fcc1: T,
-    ///A hoisted value.
     pub k_4d4ae58128: T,
-    ///A hoisted value.
     pub k_4d50dd35ed: T,
-    ///A hoisted value.
     pub k_4d61c11134: T,
-    ///A hoisted value.
     pub k_4d6a53c933: T,
-    ///A hoisted value.
     pub k_4d813f5f4d: T,
-    ///A hoisted value.
     pub k_4d8e31e612: T,
-    ///A hoisted value.
     pub k_4d8e32e612: T,
-    ///A hoisted value.
     pub k_4d8e33e612: T,
-    ///A hoisted value.
     pub k_4d8e34e612: T,
-    ///A hoisted value.
     pub k_4d8e35e612: T,
-    ///A hoisted value.
     pub k_4d91af6ff4: T,
-    ///A hoisted value.
     pub k_4d9cbfb8df: T,
-    ///A hoisted value.
     pub k_4d9cc74058: T,
-    ///A hoisted value.
     pub k_4dbb28bc83: T,
-    ///A hoisted value.
     pub k_4dc5f620b4: T,
-    ///A hoisted value.
     pub k_4dc9051d2e: T,
-    ///A hoisted value.
     pub k_4dcaed4fc1: T,
-    ///A hoisted value.
     pub k_4de704b7aa: T,
-    ///A hoisted value.
     pub k_4deead9eb5: T,
-    ///A hoisted value.
     pub k_4e0802f7cd: T,
-    ///A hoisted value.
     pub k_4e2b37634d: T,
-    ///A hoisted value.
     pub k_4e2c087ea4: T,
-    ///A hoisted value.
     pub k_4e2cd504cf: T,
-    ///A hoisted value.
     pub k_4e47f990d8: T,
-    ///A hoisted value.
     pub k_4e545fdd8e: T,
-    ///A hoisted value.
     pub k_4e5d2de537: T,
-    ///A hoisted value.
     pub k_4e64c06977: T,
-    ///A hoisted value.
     pub k_4e74a1e338: T,
-    ///A hoisted value.
     pub k_4e7e237ddd: T,
-    ///A hoisted value.
     pub k_4e81e89a86: T,
-    ///A hoisted value.
     pub k_4e828a0eea: T,
-    ///A hoisted value.
     pub k_4e8c9d4111: T,
-    ///A hoisted value.
     pub k_4e93b0def0: T,
-    ///A hoisted value.
     pub k_4e9ab97121: T,
-    ///A hoisted value.
     pub k_4e9f5452a8: T,
-    ///A hoisted value.
     pub k_4ea415d476: T,
-    ///A hoisted value.
     pub k_4ea6dfdb0a: T,
-    ///A hoisted value.
     pub k_4eba3ee089: T,
-    ///A hoisted value.
     pub k_4ee2bf4931: T,
-    ///A hoisted value.
     pub k_4f0225139e: T,
-    ///A hoisted value.
     pub k_4f0b7176dd: T,
-    ///A hoisted value.
     pub k_4f0f186dd3: T,
-    ///A hoisted value.
     pub k_4f13c3cd51: T,
-    ///A hoisted value.
     pub k_4f16b0106e: T,
-    ///A hoisted value.
     pub k_4f1f8b2d3a: T,
-    ///A hoisted value.
     pub k_4f1f8e2d3a: T,
-    ///A hoisted value.
     pub k_4f37919e8a: T,
-    ///A hoisted value.
     pub k_4f3ca17f57: T,
-    ///A hoisted value.
     pub k_4f49995708: T,
-    ///A hoisted value.
     pub k_4f6ca06adf: T,
-    ///A hoisted value.
     pub k_4f6f5dbad0: T,
-    ///A hoisted value.
     pub k_4f84c56889: T,
-    ///A hoisted value.
     pub k_4f886c99bb: T,
-    ///A hoisted value.
     pub k_4f9105feed: T,
-    ///A hoisted value.
     pub k_4f93aa8b8c: T,
-    ///A hoisted value.
     pub k_4f9d0ab46a: T,
-    ///A hoisted value.
     pub k_4fa1bfa08e: T,
-    ///A hoisted value.
     pub k_4fa2a52961: T,
-    ///A hoisted value.
     pub k_4fab22b1ad: T,
-    ///A hoisted value.
     pub k_4fbdacc633: T,
-    ///A hoisted value.
     pub k_4fc5f81526: T,
-    ///A hoisted value.
     pub k_4fd0589f7d: T,
-    ///A hoisted value.
     pub k_4ff01ec871: T,
-    ///A hoisted value.
     pub k_4ffd282810: T,
-    ///A hoisted value.
     pub k_4ffdd03b24: T,
-    ///A hoisted value.
     pub k_501380e692: T,
-    ///A hoisted value.
     pub k_5016e89cae: T,
-    ///A hoisted value.
     pub k_50394d84c2: T,
-    ///A hoisted value.
     pub k_5046052a84: T,
-    ///A hoisted value.
     pub k_50577989c3: T,
-    ///A hoisted value.
     pub k_505db2a7d1: T,
-    ///A hoisted value.
     pub k_506339ecb8: T,
-    ///A hoisted value.
     pub k_5075bc0fa4: T,
-    ///A hoisted value.
     pub k_508acb5ad3: T,
-    ///A hoisted value.
     pub k_50953112eb: T,
-    ///A hoisted value.
     pub k_50a048898c: T,
-    ///A hoisted value.
     pub k_50a4051b76: T,
-    ///A hoisted value.
     pub k_50c03905fd: T,
-    ///A hoisted value.
     pub k_50c4406edd: T,
-    ///A hoisted value.
     pub k_50d3e527a5: T,
-    ///A hoisted value.
     pub k_50e36b2de4: T,
-    ///A hoisted value.
     pub k_510beda7b3: T,
-    ///A hoisted value.
     pub k_5111dd0747: T,
-    ///A hoisted value.
     pub k_51219514f2: T,
-    ///A hoisted value.
     pub k_512ab05b99: T,
-    ///A hoisted value.
     pub k_51307caba5: T,
-    ///A hoisted value.
     pub k_51375d0c34: T,
-    ///A hoisted value.
     pub k_5137ffbe00: T,
-    ///A hoisted value.
     pub k_514aa279c6: T,
-    ///A hoisted value.
     pub k_51533834fe: T,
-    ///A hoisted value.
     pub k_515851824e: T,
-    ///A hoisted value.
     pub k_51717b6271: T,
-    ///A hoisted value.
     pub k_5183c758dd: T,
-    ///A hoisted value.
     pub k_5183c858dd: T,
-    ///A hoisted value.
     pub k_5186b7ebb5: T,
-    ///A hoisted value.
     pub k_5195d895df: T,
-    ///A hoisted value.
     pub k_51b13ec9ed: T,
-    ///A hoisted value.
     pub k_51f7d91b22: T,
-    ///A hoisted value.
     pub k_522172a177: T,
-    ///A hoisted value.
     pub k_5224d9da5a: T,
-    ///A hoisted value.
     pub k_5229b6b3ed: T,
-    ///A hoisted value.
     pub k_52332b4ea9: T,
-    ///A hoisted value.
     pub k_52338c1f51: T,
-    ///A hoisted value.
     pub k_527958376f: T,
-    ///A hoisted value.
     pub k_527959376f: T,
-    ///A hoisted value.
     pub k_52795a376f: T,
-    ///A hoisted value.
     pub k_52795b376f: T,
-    ///A hoisted value.
     pub k_5283073370: T,
-    ///A hoisted value.
     pub k_528f4577cb: T,
-    ///A hoisted value.
     pub k_5291f7b640: T,
-    ///A hoisted value.
     pub k_5298b8ec87: T,
-    ///A hoisted value.
     pub k_5298dc76bb: T,
-    ///A hoisted value.
     pub k_52a25929f8: T,
-    ///A hoisted value.
     pub k_52a8141fe7: T,
-    ///A hoisted value.
     pub k_52acbda268: T,
-    ///A hoisted value.
     pub k_52b4ac85bf: T,
-    ///A hoisted value.
     pub k_52d7d3f8c7: T,
-    ///A hoisted value.
     pub k_52e3dcd66b: T,
-    ///A hoisted value.
     pub k_52eff82aac: T,
-    ///A hoisted value.
     pub k_53048928b5: T,
-    ///A hoisted value.
     pub k_530c181aa5: T,
-    ///A hoisted value.
     pub k_53108fd3e0: T,
-    ///A hoisted value.
     pub k_5327328cda: T,
-    ///A hoisted value.
     pub k_532ca8ebcf: T,
-    ///A hoisted value.
     pub k_5331ddfaf9: T,
-    ///A hoisted value.
     pub k_537fe45813: T,
-    ///A hoisted value.
     pub k_538e915a15: T,
-    ///A hoisted value.
     pub k_5399ecee70: T,
-    ///A hoisted value.
     pub k_53c4ad54bc: T,
-    ///A hoisted value.
     pub k_53cfebd969: T,
-    ///A hoisted value.
     pub k_53efa68c35: T,
-    ///A hoisted value.
     pub k_53f1ceeaa7: T,
-    ///A hoisted value.
     pub k_53f917ca97: T,
-    ///A hoisted value.
     pub k_540b43619e: T,
-    ///A hoisted value.
     pub k_540f0cdcb6: T,
-    ///A hoisted value.
     pub k_5417afe5ca: T,
-    ///A hoisted value.
     pub k_541bc9f7fd: T,
-    ///A hoisted value.
     pub k_5437063aab: T,
-    ///A hoisted value.
     pub k_5447b03612: T,
-    ///A hoisted value.
     pub k_544b86f84d: T,
-    ///A hoisted value.
     pub k_544cf433eb: T,
-    ///A hoisted value.
     pub k_546bf4f93f: T,
-    ///A hoisted value.
     pub k_546c5f8baa: T,
-    ///A hoisted value.
     pub k_547991157d: T,
-    ///A hoisted value.
     pub k_5488bc8abc: T,
-    ///A hoisted value.
     pub k_549358334f: T,
-    ///A hoisted value.
     pub k_5496aa322f: T,
-    ///A hoisted value.
     pub k_549d3daef7: T,
-    ///A hoisted value.
     pub k_54a2b4891b: T,
-    ///A hoisted value.
     pub k_54b0ad65d6: T,
-    ///A hoisted value.
     pub k_54e474405c: T,
-    ///A hoisted value.
     pub k_54f660ba2e: T,
-    ///A hoisted value.
     pub k_54fce9829c: T,
-    ///A hoisted value.
     pub k_551002d3be: T,
-    ///A hoisted value.
     pub k_551005d3be: T,
-    ///A hoisted value.
     pub k_551006d3be: T,
-    ///A hoisted value.
     pub k_551007d3be: T,
-    ///A hoisted value.
     pub k_551008d3be: T,
-    ///A hoisted value.
     pub k_5512bb8094: T,
-    ///A hoisted value.
     pub k_5521b37c81: T,
-    ///A hoisted value.
     pub k_553fd90650: T,
-    ///A hoisted value.
     pub k_553fde0650: T,
-    ///A hoisted value.
     pub k_554664f7d3: T,
-    ///A hoisted value.
     pub k_554854c5a8: T,
-    ///A hoisted value.
     pub k_554b521bc1: T,
-    ///A hoisted value.
     pub k_5566e66d80: T,
-    ///A hoisted value.
     pub k_55818fb105: T,
-    ///A hoisted value.
     pub k_55c3712455: T,
-    ///A hoisted value.
     pub k_55c5eedc1b: T,
-    ///A hoisted value.
     pub k_55c8194e48: T,
-    ///A hoisted value.
     pub k_55dc07728d: T,
-    ///A hoisted value.
     pub k_55e5aca7b5: T,
-    ///A hoisted value.
     pub k_560369b5f1: T,
-    ///A hoisted value.
     pub k_560dace499: T,
-    ///A hoisted value.
     pub k_560dade499: T,
-    ///A hoisted value.
     pub k_560daee499: T,
-    ///A hoisted value.
     pub k_560dafe499: T,
-    ///A hoisted value.
     pub k_5618135b8f: T,
-    ///A hoisted value.
     pub k_561f396abd: T,
-    ///A hoisted value.
     pub k_562922dd78: T,
-    ///A hoisted value.
     pub k_562d35f6a8: T,
-    ///A hoisted value.
     pub k_5640666647: T,
-    ///A hoisted value.
     pub k_565a93163a: T,
-    ///A hoisted value.
     pub k_5667732957: T,
-    ///A hoisted value.
     pub k_5667772957: T,
-    ///A hoisted value.
     pub k_5667782957: T,
-    ///A hoisted value.
     pub k_5667792957: T,
-    ///A hoisted value.
     pub k_56677a2957: T,
-    ///A hoisted value.
     pub k_566b0d13a0: T,
-    ///A hoisted value.
     pub k_566b0e13a0: T,
-    ///A hoisted value.
     pub k_56931992d2: T,
-    ///A hoisted value.
     pub k_569b3660da: T,
-    ///A hoisted value.
     pub k_56a4c4562a: T,
-    ///A hoisted value.
     pub k_56a7679c41: T,
-    ///A hoisted value.
     pub k_56a7ddc461: T,
-    ///A hoisted value.
     pub k_56ac3c52a6: T,
-    ///A hoisted value.
     pub k_56ad7a2e67: T,
-    ///A hoisted value.
     pub k_56be0e688b: T,
-    ///A hoisted value.
     pub k_56da3c9c18: T,
-    ///A hoisted value.
     pub k_56e29d1363: T,
-    ///A hoisted value.
     pub k_56e3d5025c: T,
-    ///A hoisted value.
     pub k_56e448a498: T,
-    ///A hoisted value.
     pub k_56f351b1b1: T,
-    ///A hoisted value.
     pub k_56fc70ab82: T,
-    ///A hoisted value.
     pub k_56fc71ab82: T,
-    ///A hoisted value.
     pub k_56fc72ab82: T,
-    ///A hoisted value.
     pub k_56fc73ab82: T,
-    ///A hoisted value.
     pub k_56fc74ab82: T,
-    ///A hoisted value.
     pub k_56fc75ab82: T,
-    ///A hoisted value.
     pub k_56fc76ab82: T,
-    ///A hoisted value.
     pub k_5702408fe1: T,
-    ///A hoisted value.
     pub k_571b4f93d3: T,
-    ///A hoisted value.
     pub k_571f68fc2c: T,
-    ///A hoisted value.
     pub k_5739960fb2: T,
-    ///A hoisted value.
     pub k_574c9580cb: T,
-    ///A hoisted value.
     pub k_575f4d89b6: T,
-    ///A hoisted value.
     pub k_577867e72e: T,
-    ///A hoisted value.
     pub k_5779a7dfb9: T,
-    ///A hoisted value.
     pub k_577a6b40c6: T,
-    ///A hoisted value.
     pub k_5791073e84: T,
-    ///A hoisted value.
     pub k_5797e9797a: T,
-    ///A hoisted value.
     pub k_57a6e0ed8d: T,
-    ///A hoisted value.
     pub k_57a6e1ed8d: T,
-    ///A hoisted value.
     pub k_57a6e2ed8d: T,
-    ///A hoisted value.
     pub k_57a6e3ed8d: T,
-    ///A hoisted value.
     pub k_57a6e5ed8d: T,
-    ///A hoisted value.
     pub k_57d75dda87: T,
-    ///A hoisted value.
     pub k_57dff443ee: T,
-    ///A hoisted value.
     pub k_57f2eddef9: T,
-    ///A hoisted value.
     pub k_57f2eedef9: T,
-    ///A hoisted value.
     pub k_57f2efdef9: T,
-    ///A hoisted value.
     pub k_57f2f0def9: T,
-    ///A hoisted value.
     pub k_57f2f1def9: T,
-    ///A hoisted value.
     pub k_57fbd1f1c4: T,
-    ///A hoisted value.
     pub k_57fc8b9d81: T,
-    ///A hoisted value.
     pub k_580851470b: T,
-    ///A hoisted value.
     pub k_580ff60dc3: T,
-    ///A hoisted value.
     pub k_581520c282: T,
-    ///A hoisted value.
     pub k_5824a3f0e5: T,
-    ///A hoisted value.
     pub k_583ab465ed: T,
-    ///A hoisted value.
     pub k_583e64ef88: T,
-    ///A hoisted value.
     pub k_5851e2b870: T,
-    ///A hoisted value.
     pub k_5852ba784e: T,
-    ///A hoisted value.
     pub k_5857a1f07b: T,
-    ///A hoisted value.
     pub k_585bfac364: T,
-    ///A hoisted value.
     pub k_585bfdc364: T,
-    ///A hoisted value.
     pub k_585bfec364: T,
-    ///A hoisted value.
     pub k_585bffc364: T,
-    ///A hoisted value.
     pub k_585c00c364: T,
-    ///A hoisted value.
     pub k_5884a28f8a: T,
-    ///A hoisted value.
     pub k_58954f7087: T,
-    ///A hoisted value.
     pub k_5895fc6149: T,
-    ///A hoisted value.
     pub k_589bca10e6: T,
-    ///A hoisted value.
     pub k_58a17207a1: T,
-    ///A hoisted value.
     pub k_58b9309571: T,
-    ///A hoisted value.
     pub k_58bf854d3f: T,
-    ///A hoisted value.
     pub k_58cdf3bd61: T,
-    ///A hoisted value.
     pub k_58dd7a4ad6: T,
-    ///A hoisted value.
     pub k_58e36b79b2: T,
-    ///A hoisted value.
     pub k_58eae36bbd: T,
-    ///A hoisted value.
     pub k_58f5bbad26: T,
-    ///A hoisted value.
     pub k_58f5bcad26: T,
-    ///A hoisted value.
     pub k_58f5bdad26: T,
-    ///A hoisted value.
     pub k_58f5bead26: T,
-    ///A hoisted value.
     pub k_58f5c1ad26: T,
-    ///A hoisted value.
     pub k_58f5c2ad26: T,
-    ///A hoisted value.
     pub k_58f931b4bc: T,
-    ///A hoisted value.
     pub k_5902cd1ab8: T,
-    ///A hoisted value.
     pub k_591b71ca84: T,
-    ///A hoisted value.
     pub k_5938b4d70c: T,
-    ///A hoisted value.
     pub k_593bb2190d: T,
-    ///A hoisted value.
     pub k_59401795eb: T,
-    ///A hoisted value.
     pub k_59402abfd9: T,
-    ///A hoisted value.
     pub k_5942265275: T,
-    ///A hoisted value.
     pub k_5944ddfc30: T,
-    ///A hoisted value.
     pub k_5947e29709: T,
-    ///A hoisted value.
     pub k_5951cb3fcc: T,
-    ///A hoisted value.
     pub k_595d0b0707: T,
-    ///A hoisted value.
     pub k_596914b3ce: T,
-    ///A hoisted value.
     pub k_598d057b41: T,
-    ///A hoisted value.
     pub k_598d067b41: T,
-    ///A hoisted value.
     pub k_598d0b7b41: T,
-    ///A hoisted value.
     pub k_598d0c7b41: T,
-    ///A hoisted value.
     pub k_5993664321: T,
-    ///A hoisted value.
     pub k_59944306bc: T,
-    ///A hoisted value.
     pub k_599c0a48b1: T,
-    ///A hoisted value.
     pub k_59c5f1aebc: T,
-    ///A hoisted value.
     pub k_59ca966224: T,
-    ///A hoisted value.
     pub k_59cbecf506: T,
-    ///A hoisted value.
     pub k_59d7fce56e: T,
-    ///A hoisted value.
     pub k_59e46d6b6d: T,
-    ///A hoisted value.
     pub k_59e9a44afa: T,
-    ///A hoisted value.
     pub k_59eeda7737: T,
-    ///A hoisted value.
     pub k_59f0e8732a: T,
-    ///A hoisted value.
     pub k_59fda21251: T,
-    ///A hoisted value.
     pub k_5a011d98b9: T,
-    ///A hoisted value.
     pub k_5a12e65e2e: T,
-    ///A hoisted value.
     pub k_5a1876d615: T,
-    ///A hoisted value.
     pub k_5a27f3161d: T,
-    ///A hoisted value.
     pub k_5a2c05d66e: T,
-    ///A hoisted value.
     pub k_5a31a3bd71: T,
-    ///A hoisted value.
     pub k_5a334280df: T,
-    ///A hoisted value.
     pub k_5a355819eb: T,
-    ///A hoisted value.
     pub k_5a3f02cae3: T,
-    ///A hoisted value.
     pub k_5a449d7d1f: T,
-    ///A hoisted value.
     pub k_5a4886d777: T,
-    ///A hoisted value.
     pub k_5a4bbc55ba: T,
-    ///A hoisted value.
     pub k_5a51a1afb9: T,
-    ///A hoisted value.
     pub k_5a80e1380f: T,
-    ///A hoisted value.
     pub k_5a80e4380f: T,
-    ///A hoisted value.
     pub k_5a8a309796: T,
-    ///A hoisted value.
     pub k_5a936d0994: T,
-    ///A hoisted value.
     pub k_5a9b5f3856: T,
-    ///A hoisted value.
     pub k_5abe79a59a: T,
-    ///A hoisted value.
     pub k_5ac45467bc: T,
-    ///A hoisted value.
     pub k_5ad74d0e44: T,
-    ///A hoisted value.
     pub k_5ae3ff70bc: T,
-    ///A hoisted value.
     pub k_5ae6e86557: T,
-    ///A hoisted value.
     pub k_5afdbc74e2: T,
-    ///A hoisted value.
     pub k_5b05b96a2c: T,
-    ///A hoisted value.
     pub k_5b05ba6a2c: T,
-    ///A hoisted value.
     pub k_5b263671ab: T,
-    ///A hoisted value.
     pub k_5b2f4d8dad: T,
-    ///A hoisted value.
     pub k_5b45493856: T,
-    ///A hoisted value.
     pub k_5b6fdb91ca: T,
-    ///A hoisted value.
     pub k_5b7494873e: T,
-    ///A hoisted value.
     pub k_5b803adc00: T,
-    ///A hoisted value.
     pub k_5b841c04a6: T,
-    ///A hoisted value.
     pub k_5b9a5e363e: T,
-    ///A hoisted value.
     pub k_5ba1234196: T,
-    ///A hoisted value.
     pub k_5ba57f2c5b: T,
-    ///A hoisted value.
     pub k_5baa765c0a: T,
-    ///A hoisted value.
     pub k_5bba011bc4: T,
-    ///A hoisted value.
     pub k_5bbed2f691: T,
-    ///A hoisted value.
     pub k_5bcf74f888: T,
-    ///A hoisted value.
     pub k_5bf821b114: T,
-    ///A hoisted value.
     pub k_5bfa555094: T,
-    ///A hoisted value.
     pub k_5bfe977bd4: T,
-    ///A hoisted value.
     pub k_5c2691257c: T,
-    ///A hoisted value.
     pub k_5c26ff84fd: T,
-    ///A hoisted value.
     pub k_5c27c91210: T,
-    ///A hoisted value.
     pub k_5c3ad8745b: T,
-    ///A hoisted value.
     pub k_5c3ca735ca: T,
-    ///A hoisted value.
     pub k_5c41466997: T,
-    ///A hoisted value.
     pub k_5c4792aca9: T,
-    ///A hoisted value.
     pub k_5c4f9339df: T,
-    ///A hoisted value.
     pub k_5c50629770: T,
-    ///A hoisted value.
     pub k_5c6bc200a7: T,
-    ///A hoisted value.
     pub k_5c6da16916: T,
-    ///A hoisted value.
     pub k_5c6da26916: T,
-    ///A hoisted value.
     pub k_5c6da36916: T,
-    ///A hoisted value.
     pub k_5c6da46916: T,
-    ///A hoisted value.
     pub k_5c6da56916: T,
-    ///A hoisted value.
     pub k_5c872cd9c9: T,
-    ///A hoisted value.
     pub k_5c87f60297: T,
-    ///A hoisted value.
     pub k_5c9cd18ec3: T,
-    ///A hoisted value.
     pub k_5c9cd28ec3: T,
-    ///A hoisted value.
     pub k_5ca08abff2: T,
-    ///A hoisted value.
     pub k_5cabd365e9: T,
-    ///A hoisted value.
     pub k_5caef7ffb5: T,
-    ///A hoisted value.
     pub k_5cb79d3a39: T,
-    ///A hoisted value.
     pub k_5ccb9be44e: T,
-    ///A hoisted value.
     pub k_5ccfd2aa1e: T,
-    ///A hoisted value.
     pub k_5cd3e4b617: T,
-    ///A hoisted value.
     pub k_5cd3f6998c: T,
-    ///A hoisted value.
     pub k_5ce06d9bb5: T,
-    ///A hoisted value.
     pub k_5cebbfd3cf: T,
-    ///A hoisted value.
     pub k_5d1a823509: T,
-    ///A hoisted value.
     pub k_5d2fb88242: T,
-    ///A hoisted value.
     pub k_5d35e26df4: T,
-    ///A hoisted value.
     pub k_5d38c995c2: T,
-    ///A hoisted value.
     pub k_5d56cabc3e: T,
-    ///A hoisted value.
     pub k_5d5b169e55: T,
-    ///A hoisted value.
     pub k_5d5be6a0c3: T,
-    ///A hoisted value.
     pub k_5d6f679fc9: T,
-    ///A hoisted value.
     pub k_5d798c382a: T,
-    ///A hoisted value.
     pub k_5d80033cf8: T,
-    ///A hoisted value.
     pub k_5d8690a0e5: T,
-    ///A hoisted value.
     pub k_5d9ffaf5de: T,
-    ///A hoisted value.
     pub k_5da99ee94e: T,
-    ///A hoisted value.
     pub k_5dac4da837: T,
-    ///A hoisted value.
     pub k_5de0bda633: T,
-    ///A hoisted value.
     pub k_5de0bea633: T,
-    ///A hoisted value.
     pub k_5de0bfa633: T,
-    ///A hoisted value.
     pub k_5de0c0a633: T,
-    ///A hoisted value.
     pub k_5de0c2a633: T,
-    ///A hoisted value.
     pub k_5de0c4a633: T,
-    ///A hoisted value.
     pub k_5debd67161: T,
-    ///A hoisted value.
     pub k_5dee3b7a5d: T,
-    ///A hoisted value.
     pub k_5df43c1bb0: T,
-    ///A hoisted value.
     pub k_5e15c042d2: T,
-    ///A hoisted value.
     pub k_5e2078b98f: T,
-    ///A hoisted value.
     pub k_5e21fad6d9: T,
-    ///A hoisted value.
     pub k_5e528aa0e1: T,
-    ///A hoisted value.
     pub k_5e528ba0e1: T,
-    ///A hoisted value.
     pub k_5e64a31e2b: T,
-    ///A hoisted value.
     pub k_5e656c378b: T,
-    ///A hoisted value.
     pub k_5e70b02b3a: T,
-    ///A hoisted value.
     pub k_5e7e62d49c: T,
-    ///A hoisted value.
     pub k_5e807dc40a: T,
-    ///A hoisted value.
     pub k_5e97005461: T,
-    ///A hoisted value.
     pub k_5ea069670f: T,
-    ///A hoisted value.
     pub k_5eb1d4d2dc: T,
-    ///A hoisted value.
     pub k_5ebe62e98f: T,
-    ///A hoisted value.
     pub k_5ed2424fd4: T,
-    ///A hoisted value.
     pub k_5ed2434fd4: T,
-    ///A hoisted value.
     pub k_5ed2454fd4: T,
-    ///A hoisted value.
     pub k_5ef280ec5c: T,
-    ///A hoisted value.
     pub k_5ef3e0fad6: T,
-    ///A hoisted value.
     pub k_5f105f0e88: T,
-    ///A hoisted value.
     pub k_5f2274b1b5: T,
-    ///A hoisted value.
     pub k_5f22bcbab3: T,
-    ///A hoisted value.
     pub k_5f2ec033f0: T,
-    ///A hoisted value.
     pub k_5f373a5cb0: T,
-    ///A hoisted value.
     pub k_5f376f53d1: T,
-    ///A hoisted value.
     pub k_5f382d36fa: T,
-    ///A hoisted value.
     pub k_5f3bd96891: T,
-    ///A hoisted value.
     pub k_5f44c1019f: T,
-    ///A hoisted value.
     pub k_5f650b569e: T,
-    ///A hoisted value.
     pub k_5f68f87ad4: T,
-    ///A hoisted value.
     pub k_5f8570e9a6: T,
-    ///A hoisted value.
     pub k_5f8efd8a90: T,
-    ///A hoisted value.
     pub k_5f929d4062: T,
-    ///A hoisted value.
     pub k_5f955aeb1f: T,
-    ///A hoisted value.
     pub k_5fa0e9c534: T,
-    ///A hoisted value.
     pub k_5fa9bd358c: T,
-    ///A hoisted value.
     pub k_5fb47b233d: T,
-    ///A hoisted value.
     pub k_5fcc0aa662: T,
-    ///A hoisted value.
     pub k_5fd1645176: T,
-    ///A hoisted value.
     pub k_5fdaf46d9c: T,
-    ///A hoisted value.
     pub k_5ff19d129e: T,
-    ///A hoisted value.
     pub k_5fff2dc21c: T,
-    ///A hoisted value.
     pub k_60000b7e21: T,
-    ///A hoisted value.
     pub k_60090b80b5: T,
-    ///A hoisted value.
     pub k_6034036009: T,
-    ///A hoisted value.
     pub k_603df0d3f0: T,
-    ///A hoisted value.
     pub k_6042ed9fef: T,
-    ///A hoisted value.
     pub k_604cf55790: T,
-    ///A hoisted value.
     pub k_6063114550: T,
-    ///A hoisted value.
     pub k_6067f06980: T,
-    ///A hoisted value.
     pub k_60a80e8b70: T,
-    ///A hoisted value.
     pub k_60b17fa53c: T,
-    ///A hoisted value.
     pub k_60d42db0e5: T,
-    ///A hoisted value.
     pub k_60e5ca7a14: T,
-    ///A hoisted value.
     pub k_6101ae61bc: T,
-    ///A hoisted value.
     pub k_6108fe425c: T,
-    ///A hoisted value.
     pub k_612608d959: T,
-    ///A hoisted value.
     pub k_61260ad959: T,
-    ///A hoisted value.
     pub k_61260cd959: T,
-    ///A hoisted value.
     pub k_61260dd959: T,
-    ///A hoisted value.
     pub k_61260ed959: T,
-    ///A hoisted value.
     pub k_61260fd959: T,
-    ///A hoisted value.
     pub k_613d16b3b8: T,
-    ///A hoisted value.
     pub k_61442237d6: T,
-    ///A hoisted value.
     pub k_6146953c6b: T,
-    ///A hoisted value.
     pub k_6147f4edf9: T,
-    ///A hoisted value.
     pub k_614f913381: T,
-    ///A hoisted value.
     pub k_615274d95e: T,
-    ///A hoisted value.
     pub k_61767d7a8e: T,
-    ///A hoisted value.
     pub k_617dd2621c: T,
-    ///A hoisted value.
     pub k_6180b0dabf: T,
-    ///A hoisted value.
     pub k_61a63ffe87: T,
-    ///A hoisted value.
     pub k_61a831df2f: T,
-    ///A hoisted value.
     pub k_61b6bbeec2: T,
-    ///A hoisted value.
     pub k_61ca21d240: T,
-    ///A hoisted value.
     pub k_61d2568a55: T,
-    ///A hoisted value.
     pub k_61d25a8a55: T,
-    ///A hoisted value.
     pub k_61d25b8a55: T,
-    ///A hoisted value.
     pub k_61d25c8a55: T,
-    ///A hoisted value.
     pub k_61d25d8a55: T,
-    ///A hoisted value.
     pub k_61d38f1426: T,
-    ///A hoisted value.
     pub k_61db447832: T,
-    ///A hoisted value.
     pub k_61e0cdb159: T,
-    ///A hoisted value.
     pub k_61e2a6669c: T,
-    ///A hoisted value.
     pub k_61e33fd3bb: T,
-    ///A hoisted value.
     pub k_61fa12cf14: T,
-    ///A hoisted value.
     pub k_61fd272f0a: T,
-    ///A hoisted value.
     pub k_62028b53d4: T,
-    ///A hoisted value.
     pub k_62078bd7b1: T,
-    ///A hoisted value.
     pub k_6216ac6cbb: T,
-    ///A hoisted value.
     pub k_6218d5d137: T,
-    ///A hoisted value.
     pub k_6222e556cd: T,
-    ///A hoisted value.
     pub k_624e53aa62: T,
-    ///A hoisted value.
     pub k_624e54aa62: T,
-    ///A hoisted value.
     pub k_624e55aa62: T,
-    ///A hoisted value.
     pub k_624e56aa62: T,
-    ///A hoisted value.
     pub k_624e9e841f: T,
-    ///A hoisted value.
     pub k_625f8f21c0: T,
-    ///A hoisted value.
     pub k_625f9021c0: T,
-    ///A hoisted value.
     pub k_62678ad7d4: T,
-    ///A hoisted value.
     pub k_626cbaff61: T,
-    ///A hoisted value.
     pub k_6270c587f0: T,
-    ///A hoisted value.
     pub k_62716a4367: T,
-    ///A hoisted value.
     pub k_6276809c6e: T,
-    ///A hoisted value.
     pub k_6289cf7ead: T,
-    ///A hoisted value.
     pub k_62aba317d1: T,
-    ///A hoisted value.
     pub k_62aba417d1: T,
-    ///A hoisted value.
     pub k_62acd02b7a: T,
-    ///A hoisted value.
     pub k_62ae6e63a3: T,
-    ///A hoisted value.
     pub k_62bc743e95: T,
-    ///A hoisted value.
     pub k_62d5db89aa: T,
-    ///A hoisted value.
     pub k_62d7335db5: T,
-    ///A hoisted value.
     pub k_62fa71db5f: T,
-    ///A hoisted value.
     pub k_62fb838068: T,
-    ///A hoisted value.
     pub k_63007344cc: T,
-    ///A hoisted value.
     pub k_631e5de06a: T,
-    ///A hoisted value.
     pub k_6321a5877a: T,
-    ///A hoisted value.
     pub k_6338092d5a: T,
-    ///A hoisted value.
     pub k_635641a009: T,
-    ///A hoisted value.
     pub k_6359dcd9f7: T,
-    ///A hoisted value.
     pub k_6392e76444: T,
-    ///A hoisted value.
     pub k_6399695572: T,
-    ///A hoisted value.
     pub k_63a0f8a0a5: T,
-    ///A hoisted value.
     pub k_63a169ad25: T,
-    ///A hoisted value.
     pub k_63a6059774: T,
-    ///A hoisted value.
     pub k_63a903dd21: T,
-    ///A hoisted value.
     pub k_63ac459b54: T,
-    ///A hoisted value.
     pub k_63b0b45f0f: T,
-    ///A hoisted value.
     pub k_63b93e92ac: T,
-    ///A hoisted value.
     pub k_63e6f99bbc: T,
-    ///A hoisted value.
     pub k_63fe17823d: T,
-    ///A hoisted value.
     pub k_63fec39dea: T,
-    ///A hoisted value.
     pub k_64048b49c1: T,
-    ///A hoisted value.
     pub k_640ebbeea6: T,
-    ///A hoisted value.
     pub k_640eccf023: T,
-    ///A hoisted value.
     pub k_642547e2fc: T,
-    ///A hoisted value.
     pub k_6428064f87: T,
-    ///A hoisted value.
     pub k_6431512996: T,
-    ///A hoisted value.
     pub k_64316a0cea: T,
-    ///A hoisted value.
     pub k_644074ae0e: T,
-    ///A hoisted value.
     pub k_6448e46294: T,
-    ///A hoisted value.
     pub k_644d6919d6: T,
-    ///A hoisted value.
     pub k_64600be09b: T,
-    ///A hoisted value.
     pub k_6473f69c46: T,
-    ///A hoisted value.
     pub k_6478d8e4ea: T,
-    ///A hoisted value.
     pub k_647f717062: T,
-    ///A hoisted value.
     pub k_647fc1412d: T,
-    ///A hoisted value.
     pub k_648271e4ce: T,
-    ///A hoisted value.
     pub k_64934bf698: T,
-    ///A hoisted value.
     pub k_649540ed9a: T,
-    ///A hoisted value.
     pub k_64a0a560b0: T,
-    ///A hoisted value.
     pub k_64bf1f8d5f: T,
-    ///A hoisted value.
     pub k_64c0e5243b: T,
-    ///A hoisted value.
     pub k_64ce5bad7f: T,
-    ///A hoisted value.
     pub k_64d17e83b7: T,
-    ///A hoisted value.
     pub k_64db83b73c: T,
-    ///A hoisted value.
     pub k_64e080bf39: T,
-    ///A hoisted value.
     pub k_64e1ac487a: T,
-    ///A hoisted value.
     pub k_6514a508e1: T,
-    ///A hoisted value.
     pub k_6516e4e643: T,
-    ///A hoisted value.
     pub k_6517f9d77b: T,
-    ///A hoisted value.
     pub k_65307a8c21: T,
-    ///A hoisted value.
     pub k_65560309d9: T,
-    ///A hoisted value.
     pub k_655b6214b4: T,
-    ///A hoisted value.
     pub k_655bc33fd3: T,
-    ///A hoisted value.
     pub k_655c269ba9: T,
-    ///A hoisted value.
     pub k_657098c532: T,
-    ///A hoisted value.
     pub k_65723fe20c: T,
-    ///A hoisted value.
     pub k_657b2719eb: T,
-    ///A hoisted value.
     pub k_65840a01ef: T,
-    ///A hoisted value.
     pub k_658cfb0f5d: T,
-    ///A hoisted value.
     pub k_658cfc0f5d: T,
-    ///A hoisted value.
     pub k_658cfd0f5d: T,
-    ///A hoisted value.
     pub k_658cff0f5d: T,
-    ///A hoisted value.
     pub k_65933520f9: T,
-    ///A hoisted value.
     pub k_6599e757e6: T,
-    ///A hoisted value.
     pub k_659d739cc5: T,
-    ///A hoisted value.
     pub k_65a0dd5a56: T,
-    ///A hoisted value.
     pub k_65a31a6ad7: T,
-    ///A hoisted value.
     pub k_65aaffecdd: T,
-    ///A hoisted value.
     pub k_65b7cceb33: T,
-    ///A hoisted value.
     pub k_65cd7acdb0: T,
-    ///A hoisted value.
     pub k_65d7299da3: T,
-    ///A hoisted value.
     pub k_65d79a288b: T,
-    ///A hoisted value.
     pub k_65dd53264b: T,
-    ///A hoisted value.
     pub k_65de8cc44d: T,
-    ///A hoisted value.
     pub k_65ef75ff43: T,
-    ///A hoisted value.
     pub k_660134b392: T,
-    ///A hoisted value.
     pub k_660275da9c: T,
-    ///A hoisted value.
     pub k_661ee933e6: T,
-    ///A hoisted value.
     pub k_662cf00498: T,
-    ///A hoisted value.
     pub k_662ef28104: T,
-    ///A hoisted value.
     pub k_6668ffc8a6: T,
-    ///A hoisted value.
     pub k_6675a41bcb: T,
-    ///A hoisted value.
     pub k_668181fe82: T,
-    ///A hoisted value.
     pub k_6688c708fc: T,
-    ///A hoisted value.
     pub k_668fcca47b: T,
-    ///A hoisted value.
     pub k_669e547efb: T,
-    ///A hoisted value.
     pub k_66a0a9c546: T,
-    ///A hoisted value.
     pub k_66a2e4b84b: T,
-    ///A hoisted value.
     pub k_66ad9d435d: T,
-    ///A hoisted value.
     pub k_670b80db8b: T,
-    ///A hoisted value.
     pub k_67100fb6ea: T,
-    ///A hoisted value.
     pub k_672b28d3ba: T,
-    ///A hoisted value.
     pub k_67335dbdaf: T,
-    ///A hoisted value.
     pub k_673d456fc2: T,
-    ///A hoisted value.
     pub k_6751b109fb: T,
-    ///A hoisted value.
     pub k_675205d12d: T,
-    ///A hoisted value.
     pub k_676746b9c7: T,
-    ///A hoisted value.
     pub k_677b508934: T,
-    ///A hoisted value.
     pub k_677bdd444b: T,
-    ///A hoisted value.
     pub k_677d58bc95: T,
-    ///A hoisted value.
     pub k_6786ce9c20: T,
-    ///A hoisted value.
     pub k_67adcda24a: T,
-    ///A hoisted value.
     pub k_67aef7b4db: T,
-    ///A hoisted value.
     pub k_67c373c40b: T,
-    ///A hoisted value.
     pub k_67c6c013ff: T,
-    ///A hoisted value.
     pub k_67c864ff86: T,
-    ///A hoisted value.
     pub k_67cae13cda: T,
-    ///A hoisted value.
     pub k_67da040f7d: T,
-    ///A hoisted value.
     pub k_67ddc4738a: T,
-    ///A hoisted value.
     pub k_67e027abcc: T,
-    ///A hoisted value.
     pub k_67e3c301da: T,
-    ///A hoisted value.
     pub k_681a0d1d38: T,
-    ///A hoisted value.
     pub k_68377a8d78: T,
-    ///A hoisted value.
     pub k_68377d8d78: T,
-    ///A hoisted value.
     pub k_68377e8d78: T,
-    ///A hoisted value.
     pub k_68377f8d78: T,
-    ///A hoisted value.
     pub k_6837808d78: T,
-    ///A hoisted value.
     pub k_683d0fa148: T,
-    ///A hoisted value.
     pub k_6875f629f4: T,
-    ///A hoisted value.
     pub k_6878792100: T,
-    ///A hoisted value.
     pub k_688250043f: T,
-    ///A hoisted value.
     pub k_688fb4ae0a: T,
-    ///A hoisted value.
     pub k_689ddbd6ef: T,
-    ///A hoisted value.
     pub k_68b91417ff: T,
-    ///A hoisted value.
     pub k_68bad70e97: T,
-    ///A hoisted value.
     pub k_68c5530fcd: T,
-    ///A hoisted value.
     pub k_68c5560fcd: T,
-    ///A hoisted value.
     pub k_68cce202e5: T,
-    ///A hoisted value.
     pub k_68d0619562: T,
-    ///A hoisted value.
     pub k_68e9e089ca: T,
-    ///A hoisted value.
     pub k_68ee815046: T,
-    ///A hoisted value.
     pub k_68f4dc1c56: T,
-    ///A hoisted value.
     pub k_68f78b781e: T,
-    ///A hoisted value.
     pub k_68fffc0370: T,
-    ///A hoisted value.
     pub k_68fffd0370: T,
-    ///A hoisted value.
     pub k_68fffe0370: T,
-    ///A hoisted value.
     pub k_68ffff0370: T,
-    ///A hoisted value.
     pub k_6900000370: T,
-    ///A hoisted value.
     pub k_69002f36e1: T,
-    ///A hoisted value.
     pub k_690924a7f7: T,
-    ///A hoisted value.
     pub k_6910525cea: T,
-    ///A hoisted value.
     pub k_6910a5c7c6: T,
-    ///A hoisted value.
     pub k_6910bd2563: T,
-    ///A hoisted value.
     pub k_692ba0ce46: T,
-    ///A hoisted value.
     pub k_692f78da70: T,
-    ///A hoisted value.
     pub k_692fda2696: T,
-    ///A hoisted value.
     pub k_69300a3ab1: T,
-    ///A hoisted value.
     pub k_693f3ac101: T,
-    ///A hoisted value.
     pub k_694a26caed: T,
-    ///A hoisted value.
     pub k_694a4c7962: T,
-    ///A hoisted value.
     pub k_695e1fc5f3: T,
-    ///A hoisted value.
     pub k_697f6813bb: T,
-    ///A hoisted value.
     pub k_69886793e2: T,
-    ///A hoisted value.
     pub k_6997fdf9c6: T,
-    ///A hoisted value.
     pub k_699eb9280e: T,
-    ///A hoisted value.
     pub k_69ab8917b6: T,
-    ///A hoisted value.
     pub k_69ac69f511: T,
-    ///A hoisted value.
     pub k_69b6981328: T,
-    ///A hoisted value.
     pub k_69b90cd0fb: T,
-    ///A hoisted value.
     pub k_69d6ffbf24: T,
-    ///A hoisted value.
     pub k_69def4b88c: T,
-    ///A hoisted value.
     pub k_69e3299f76: T,
-    ///A hoisted value.
     pub k_69f5b20579: T,
-    ///A hoisted value.
     pub k_69fd9bea37: T,
-    ///A hoisted value.
     pub k_6a218d2e79: T,
-    ///A hoisted value.
     pub k_6a272ea8c9: T,
-    ///A hoisted value.
     pub k_6a698e918c: T,
-    ///A hoisted value.
     pub k_6a6ca5e309: T,
-    ///A hoisted value.
     pub k_6a6ca7e309: T,
-    ///A hoisted value.
     pub k_6a6caae309: T,
-    ///A hoisted value.
     pub k_6a6cabe309: T,
-    ///A hoisted value.
     pub k_6a6cace309: T,
-    ///A hoisted value.
     pub k_6a7be4dd0b: T,
-    ///A hoisted value.
     pub k_6a7e32629b: T,
-    ///A hoisted value.
     pub k_6a96ff53d5: T,
-    ///A hoisted value.
     pub k_6a9bdd4992: T,
-    ///A hoisted value.
     pub k_6aa8c467db: T,
-    ///A hoisted value.
     pub k_6aaab05abf: T,
-    ///A hoisted value.
     pub k_6ab423dceb: T,
-    ///A hoisted value.
     pub k_6ab585fc33: T,
-    ///A hoisted value.
     pub k_6adc34e183: T,
-    ///A hoisted value.
     pub k_6adc632f4e: T,
-    ///A hoisted value.
     pub k_6ae71d4864: T,
-    ///A hoisted value.
     pub k_6aff93dc84: T,
-    ///A hoisted value.
     pub k_6b0f21ddd0: T,
-    ///A hoisted value.
     pub k_6b1d860206: T,
-    ///A hoisted value.
     pub k_6b279e73ea: T,
-    ///A hoisted value.
     pub k_6b2e12d291: T,
-    ///A hoisted value.
     pub k_6b49e63573: T,
-    ///A hoisted value.
     pub k_6b5319cdfc: T,
-    ///A hoisted value.
     pub k_6b697285d0: T,
-    ///A hoisted value.
     pub k_6b6e86a6b3: T,
-    ///A hoisted value.
     pub k_6ba29d0cb2: T,
-    ///A hoisted value.
     pub k_6ba578bd70: T,
-    ///A hoisted value.
     pub k_6ba99c3cee: T,
-    ///A hoisted value.
     pub k_6bae37d452: T,
-    ///A hoisted value.
     pub k_6bbe226fba: T,
-    ///A hoisted value.
     pub k_6bc39d48ad: T,
-    ///A hoisted value.
     pub k_6bccd4cda5: T,
-    ///A hoisted value.
     pub k_6bd0743567: T,
-    ///A hoisted value.
     pub k_6bddbdc303: T,
-    ///A hoisted value.
     pub k_6bfeba31dc: T,
-    ///A hoisted value.
     pub k_6c150237ae: T,
-    ///A hoisted value.
     pub k_6c1714d0e6: T,
-    ///A hoisted value.
     pub k_6c1df52d74: T,
-    ///A hoisted value.
     pub k_6c33cc031e: T,
-    ///A hoisted value.
     pub k_6c3a3ae930: T,
-    ///A hoisted value.
     pub k_6c5eac68ad: T,
-    ///A hoisted value.
     pub k_6c814fb728: T,
-    ///A hoisted value.
     pub k_6c8150b728: T,
-    ///A hoisted value.
     pub k_6c8151b728: T,
-    ///A hoisted value.
     pub k_6c8152b728: T,
-    ///A hoisted value.
     pub k_6c8153b728: T,
-    ///A hoisted value.
     pub k_6c8154b728: T,
-    ///A hoisted value.
     pub k_6c8156b728: T,
-    ///A hoisted value.
     pub k_6c83aff199: T,
-    ///A hoisted value.
     pub k_6c84051a40: T,
-    ///A hoisted value.
     pub k_6c9b764687: T,
-    ///A hoisted value.
     pub k_6c9df8dac0: T,
-    ///A hoisted value.
     pub k_6ca363f31a: T,
-    ///A hoisted value.
     pub k_6ca36ff18f: T,
-    ///A hoisted value.
     pub k_6ca848a5a1: T,
-    ///A hoisted value.
     pub k_6cabeb21ce: T,
-    ///A hoisted value.
     pub k_6cae581794: T,
-    ///A hoisted value.
     pub k_6caee44132: T,
-    ///A hoisted value.
     pub k_6cefc2e2cb: T,
-    ///A hoisted value.
     pub k_6cf88f8029: T,
-    ///A hoisted value.
     pub k_6d077bbffa: T,
-    ///A hoisted value.
     pub k_6d0e823f5e: T,
-    ///A hoisted value.
     pub k_6d2ba4dbf4: T,
-    ///A hoisted value.
     pub k_6d37c33323: T,
-    ///A hoisted value.
     pub k_6d37c3911f: T,
-    ///A hoisted value.
     pub k_6d3b00cb90: T,
-    ///A hoisted value.
     pub k_6d3c1ae8b1: T,
-    ///A hoisted value.
     pub k_6d410a042b: T,
-    ///A hoisted value.
     pub k_6d410f042b: T,
-    ///A hoisted value.
     pub k_6d49d4618c: T,
-    ///A hoisted value.
     pub k_6d608cfb59: T,
-    ///A hoisted value.
     pub k_6d6408d693: T,
-    ///A hoisted value.
     pub k_6d7f735d37: T,
-    ///A hoisted value.
     pub k_6d92158c14: T,
-    ///A hoisted value.
     pub k_6d9b9a9196: T,
-    ///A hoisted value.
     pub k_6dacf967ee: T,
-    ///A hoisted value.
     pub k_6db6972b99: T,
-    ///A hoisted value.
     pub k_6dc1ccabe2: T,
-    ///A hoisted value.
     pub k_6dc28f877e: T,
-    ///A hoisted value.
     pub k_6dd3d8ea30: T,
-    ///A hoisted value.
     pub k_6ddde0b3cc: T,
-    ///A hoisted value.
     pub k_6de1e5bfbc: T,
-    ///A hoisted value.
     pub k_6def09aac8: T,
-    ///A hoisted value.
     pub k_6df7ebeb86: T,
-    ///A hoisted value.
     pub k_6e11320805: T,
-    ///A hoisted value.
     pub k_6e12e97333: T,
-    ///A hoisted value.
     pub k_6e12ea7333: T,
-    ///A hoisted value.
     pub k_6e12eb7333: T,
-    ///A hoisted value.
     pub k_6e1633ce6b: T,
-    ///A hoisted value.
     pub k_6e1634ce6b: T,
-    ///A hoisted value.
     pub k_6e1a42521d: T,
-    ///A hoisted value.
     pub k_6e20c9869a: T,
-    ///A hoisted value.
     pub k_6e2de81307: T,
-    ///A hoisted value.
     pub k_6e3b2da709: T,
-    ///A hoisted value.
     pub k_6e40a34873: T,
-    ///A hoisted value.
     pub k_6e46ff2462: T,
-    ///A hoisted value.
     pub k_6e49810202: T,
-    ///A hoisted value.
     pub k_6e5434977a: T,
-    ///A hoisted value.
     pub k_6e55723739: T,
-    ///A hoisted value.
     pub k_6e55c61567: T,
-    ///A hoisted value.
     pub k_6e63b7da21: T,
-    ///A hoisted value.
     pub k_6e6828019d: T,
-    ///A hoisted value.
     pub k_6e6e3bc2a7: T,
-    ///A hoisted value.
     pub k_6e6f7273ff: T,
-    ///A hoisted value.
     pub k_6e7aa479be: T,
-    ///A hoisted value.
     pub k_6e9060818a: T,
-    ///A hoisted value.
     pub k_6e93a3c0bf: T,
-    ///A hoisted value.
     pub k_6ea37d3ce2: T,
-    ///A hoisted value.
     pub k_6eaa286e96: T,
-    ///A hoisted value.
     pub k_6eca3e7490: T,
-    ///A hoisted value.
     pub k_6ed1f34199: T,
-    ///A hoisted value.
     pub k_6ed44fe8eb: T,
-    ///A hoisted value.
     pub k_6ee2bf789c: T,
-    ///A hoisted value.
     pub k_6ee3ae054d: T,
-    ///A hoisted value.
     pub k_6ee492f50a: T,
-    ///A hoisted value.
     pub k_6efbfa9892: T,
-    ///A hoisted value.
     pub k_6f08e521f2: T,
-    ///A hoisted value.
     pub k_6f0faad392: T,
-    ///A hoisted value.
     pub k_6f112cae3e: T,
-    ///A hoisted value.
     pub k_6f13545f87: T,
-    ///A hoisted value.
     pub k_6f15c492ae: T,
-    ///A hoisted value.
     pub k_6f1b697169: T,
-    ///A hoisted value.
     pub k_6f2ba9ccc5: T,
-    ///A hoisted value.
     pub k_6f36f7b997: T,
-    ///A hoisted value.
     pub k_6f5a805677: T,
-    ///A hoisted value.
     pub k_6f86087c7d: T,
-    ///A hoisted value.
     pub k_6f93192838: T,
-    ///A hoisted value.
     pub k_6f997bcccf: T,
-    ///A hoisted value.
     pub k_6fa8b59ac1: T,
-    ///A hoisted value.
     pub k_6fc81ca01d: T,
-    ///A hoisted value.
     pub k_6fd08c6409: T,
-    ///A hoisted value.
     pub k_6fd08d6409: T,
-    ///A hoisted value.
     pub k_6fd08e6409: T,
-    ///A hoisted value.
     pub k_6fd08f6409: T,
-    ///A hoisted value.
     pub k_6fd39020b8: T,
-    ///A hoisted value.
     pub k_6fe0e2cbc9: T,
-    ///A hoisted value.
     pub k_6fe928fb15: T,
-    ///A hoisted value.
     pub k_6fe92afb15: T,
-    ///A hoisted value.
     pub k_6fe92bfb15: T,
-    ///A hoisted value.
     pub k_6fe92cfb15: T,
-    ///A hoisted value.
     pub k_6feb9f39d4: T,
-    ///A hoisted value.
     pub k_6ff9181bac: T,
-    ///A hoisted value.
     pub k_7018c61e99: T,
-    ///A hoisted value.
     pub k_70269c0525: T,
-    ///A hoisted value.
     pub k_702a22bc6d: T,
-    ///A hoisted value.
     pub k_702c2f488f: T,
-    ///A hoisted value.
     pub k_7037c287cc: T,
-    ///A hoisted value.
     pub k_703923a756: T,
-    ///A hoisted value.
     pub k_705129ac65: T,
-    ///A hoisted value.
     pub k_70540500c3: T,
-    ///A hoisted value.
     pub k_705f867bec: T,
-    ///A hoisted value.
     pub k_705f8a7bec: T,
-    ///A hoisted value.
     pub k_705f8b7bec: T,
-    ///A hoisted value.
     pub k_705f8c7bec: T,
-    ///A hoisted value.
     pub k_705f8d7bec: T,
-    ///A hoisted value.
     pub k_70630e9c88: T,
-    ///A hoisted value.
     pub k_706490c8fd: T,
-    ///A hoisted value.
     pub k_707d311b82: T,
-    ///A hoisted value.
     pub k_709ff636ba: T,
-    ///A hoisted value.
     pub k_70b00a4013: T,
-    ///A hoisted value.
     pub k_70b9437a3e: T,
-    ///A hoisted value.
     pub k_70c11ba90f: T,
-    ///A hoisted value.
     pub k_70c4c91480: T,
-    ///A hoisted value.
     pub k_70c6ce0a64: T,
-    ///A hoisted value.
     pub k_70c70d3776: T,
-    ///A hoisted value.
     pub k_70cfcec719: T,
-    ///A hoisted value.
     pub k_70cfcfc719: T,
-    ///A hoisted value.
     pub k_70cfd0c719: T,
-    ///A hoisted value.
     pub k_70cfd1c719: T,
-    ///A hoisted value.
     pub k_70cfd4c719: T,
-    ///A hoisted value.
     pub k_70e613853d: T,
-    ///A hoisted value.
     pub k_70e616853d: T,
-    ///A hoisted value.
     pub k_70e617853d: T,
-    ///A hoisted value.
     pub k_70e618853d: T,
-    ///A hoisted value.
     pub k_70e619853d: T,
-    ///A hoisted value.
     pub k_70e65bedaa: T,
-    ///A hoisted value.
     pub k_70e65cedaa: T,
-    ///A hoisted value.
     pub k_70e65eedaa: T,
-    ///A hoisted value.
     pub k_70ea410b45: T,
-    ///A hoisted value.
     pub k_70f0f40fed: T,
-    ///A hoisted value.
     pub k_70f0f50fed: T,
-    ///A hoisted value.
     pub k_70f0f60fed: T,
-    ///A hoisted value.
     pub k_70feb17777: T,
-    ///A hoisted value.
     pub k_710bdd553b: T,
-    ///A hoisted value.
     pub k_713e1501b4: T,
-    ///A hoisted value.
     pub k_7140b29a08: T,
-    ///A hoisted value.
     pub k_7144fdf156: T,
-    ///A hoisted value.
     pub k_715d8b706e: T,
-    ///A hoisted value.
     pub k_715e29891b: T,
-    ///A hoisted value.
     pub k_7164f92016: T,
-    ///A hoisted value.
     pub k_71732583ea: T,
-    ///A hoisted value.
     pub k_7175e31bd3: T,
-    ///A hoisted value.
     pub k_718eb67e41: T,
-    ///A hoisted value.
     pub k_719070058b: T,
-    ///A hoisted value.
     pub k_71aaf56bd6: T,
-    ///A hoisted value.
     pub k_71b1060da3: T,
-    ///A hoisted value.
     pub k_71bf6e231e: T,
-    ///A hoisted value.
     pub k_71c45de9a4: T,
-    ///A hoisted value.
     pub k_71cda24513: T,
-    ///A hoisted value.
     pub k_71d823114c: T,
-    ///A hoisted value.
     pub k_71faa8bc44: T,
-    ///A hoisted value.
     pub k_7234993aaf: T,
-    ///A hoisted value.
     pub k_7248152905: T,
-    ///A hoisted value.
     pub k_7254e24039: T,
-    ///A hoisted value.
     pub k_7254e34039: T,
-    ///A hoisted value.
     pub k_7254e44039: T,
-    ///A hoisted value.
     pub k_7260287d3b: T,
-    ///A hoisted value.
     pub k_7263406803: T,
-    ///A hoisted value.
     pub k_726c3dafea: T,
-    ///A hoisted value.
     pub k_726ea85237: T,
-    ///A hoisted value.
     pub k_72a4639af0: T,
-    ///A hoisted value.
     pub k_72a4e1b6e7: T,
-    ///A hoisted value.
     pub k_72a721ff05: T,
-    ///A hoisted value.
     pub k_72b246211f: T,
-    ///A hoisted value.
     pub k_72c4dc4cd4: T,
-    ///A hoisted value.
     pub k_72d4a81f63: T,
-    ///A hoisted value.
     pub k_72d8e6b3f4: T,
-    ///A hoisted value.
     pub k_72ec52e9e7: T,
-    ///A hoisted value.
     pub k_72f0b59c36: T,
-    ///A hoisted value.
     pub k_730d640013: T,
-    ///A hoisted value.
     pub k_7318e6ff39: T,
-    ///A hoisted value.
     pub k_731cf06195: T,
-    ///A hoisted value.
     pub k_7328ba844f: T,
-    ///A hoisted value.
     pub k_732cd012aa: T,
-    ///A hoisted value.
     pub k_7343ea8f82: T,
-    ///A hoisted value.
     pub k_734b7a5789: T,
-    ///A hoisted value.
     pub k_734d04d54a: T,
-    ///A hoisted value.
     pub k_734df200b5: T,
-    ///A hoisted value.
     pub k_734e846570: T,
-    ///A hoisted value.
     pub k_7374f52874: T,
-    ///A hoisted value.
     pub k_73758e1a1b: T,
-    ///A hoisted value.
     pub k_7376986a4c: T,
-    ///A hoisted value.
     pub k_7378362581: T,
-    ///A hoisted value.
     pub k_73876e827f: T,
-    ///A hoisted value.
     pub k_738dc5e238: T,
-    ///A hoisted value.
     pub k_7398233b44: T,
-    ///A hoisted value.
     pub k_73a103f80d: T,
-    ///A hoisted value.
     pub k_73a4d1ef7b: T,
-    ///A hoisted value.
     pub k_73a53bc68c: T,
-    ///A hoisted value.
     pub k_73a77d6119: T,
-    ///A hoisted value.
     pub k_73a77f6119: T,
-    ///A hoisted value.
     pub k_73a7806119: T,
-    ///A hoisted value.
     pub k_73a7816119: T,
-    ///A hoisted value.
     pub k_73a7826119: T,
-    ///A hoisted value.
     pub k_73b29c1a46: T,
-    ///A hoisted value.
     pub k_73b7f92bd5: T,
-    ///A hoisted value.
     pub k_73f08761f3: T,
-    ///A hoisted value.
     pub k_73f83c649c: T,
-    ///A hoisted value.
     pub k_7407d76c9d: T,
-    ///A hoisted value.
     pub k_7415280bc5: T,
-    ///A hoisted value.
     pub k_741ffa8a45: T,
-    ///A hoisted value.
     pub k_74251c25c2: T,
-    ///A hoisted value.
     pub k_743419f9c1: T,
-    ///A hoisted value.
     pub k_74421e646d: T,
-    ///A hoisted value.
     pub k_7455007355: T,
-    ///A hoisted value.
     pub k_745805888e: T,
-    ///A hoisted value.
     pub k_7463a7dbbc: T,
-    ///A hoisted value.
     pub k_748434298a: T,
-    ///A hoisted value.
     pub k_7484e591ed: T,
-    ///A hoisted value.
     pub k_74bd5e6d39: T,
-    ///A hoisted value.
     pub k_74be24f3f9: T,
-    ///A hoisted value.
     pub k_74d9406e2c: T,
-    ///A hoisted value.
     pub k_74d9416e2c: T,
-    ///A hoisted value.
     pub k_74f0c108f3: T,
-    ///A hoisted value.
     pub k_74fde67e57: T,
-    ///A hoisted value.
     pub k_74fe13fd1b: T,
-    ///A hoisted value.
     pub k_74ff56cb8f: T,
-    ///A hoisted value.
     pub k_752db5092b: T,
-    ///A hoisted value.
     pub k_753b25e6a9: T,
-    ///A hoisted value.
     pub k_75696ea109: T,
-    ///A hoisted value.
     pub k_75808391e9: T,
-    ///A hoisted value.
     pub k_758881b3b1: T,
-    ///A hoisted value.
     pub k_759a061bf2: T,
-    ///A hoisted value.
     pub k_759fb65e6e: T,
-    ///A hoisted value.
     pub k_75ae2d1b1a: T,
-    ///A hoisted value.
     pub k_75c907a71c: T,
-    ///A hoisted value.
     pub k_75ceaccb3f: T,
-    ///A hoisted value.
     pub k_75d2ac732b: T,
-    ///A hoisted value.
     pub k_75d5bfdfbf: T,
-    ///A hoisted value.
     pub k_75dba71b5a: T,
-    ///A hoisted value.
     pub k_75dc4cd170: T,
-    ///A hoisted value.
     pub k_7600feb914: T,
-    ///A hoisted value.
     pub k_7611f70bf4: T,
-    ///A hoisted value.
     pub k_761b2ca8dd: T,
-    ///A hoisted value.
     pub k_761f0d43b2: T,
-    ///A hoisted value.
     pub k_762127fe56: T,
-    ///A hoisted value.
     pub k_762f89f137: T,
-    ///A hoisted value.
     pub k_763eed7e2a: T,
-    ///A hoisted value.
     pub k_764bde1800: T,
-    ///A hoisted value.
     pub k_764e245cc2: T,
-    ///A hoisted value.
     pub k_7651de9c5c: T,
-    ///A hoisted value.
     pub k_7677ea1532: T,
-    ///A hoisted value.
     pub k_76815963ed: T,
-    ///A hoisted value.
     pub k_768357977f: T,
-    ///A hoisted value.
     pub k_7696a397b6: T,
-    ///A hoisted value.
     pub k_769c8d3e69: T,
-    ///A hoisted value.
     pub k_76dcc0ba5a: T,
-    ///A hoisted value.
     pub k_76e937a87d: T,
-    ///A hoisted value.
     pub k_76eb78d680: T,
-    ///A hoisted value.
     pub k_7717253d83: T,
-    ///A hoisted value.
     pub k_771fe045d2: T,
-    ///A hoisted value.
     pub k_7722dfd4c0: T,
-    ///A hoisted value.
     pub k_7722e1d4c0: T,
-    ///A hoisted value.
     pub k_7722e2d4c0: T,
-    ///A hoisted value.
     pub k_772ae85a57: T,
-    ///A hoisted value.
     pub k_7732ddb61b: T,
-    ///A hoisted value.
     pub k_7749d260e7: T,
-    ///A hoisted value.
     pub k_775d134138: T,
-    ///A hoisted value.
     pub k_7763fe9f82: T,
-    ///A hoisted value.
     pub k_776a8c483e: T,
-    ///A hoisted value.
     pub k_777bc063f0: T,
-    ///A hoisted value.
     pub k_7788858bdd: T,
-    ///A hoisted value.
     pub k_778fe532e9: T,
-    ///A hoisted value.
     pub k_7791e805c2: T,
-    ///A hoisted value.
     pub k_77c08b763d: T,
-    ///A hoisted value.
     pub k_77d8bedf1e: T,
-    ///A hoisted value.
     pub k_77eb65a8a6: T,
-    ///A hoisted value.
     pub k_77f5e07890: T,
-    ///A hoisted value.
     pub k_77f7679b02: T,
-    ///A hoisted value.
     pub k_7808e5c784: T,
-    ///A hoisted value.
     pub k_782c2595bc: T,
-    ///A hoisted value.
     pub k_7837f3e8bf: T,
-    ///A hoisted value.
     pub k_783ae62d7f: T,
-    ///A hoisted value.
     pub k_7866e00eda: T,
-    ///A hoisted value.
     pub k_786c50beee: T,
-    ///A hoisted value.
     pub k_786c51beee: T,
-    ///A hoisted value.
     pub k_786c52beee: T,
-    ///A hoisted value.
     pub k_7873e55705: T,
-    ///A hoisted value.
     pub k_7874691666: T,
-    ///A hoisted value.
     pub k_7875d5af0c: T,
-    ///A hoisted value.
     pub k_788273cb9c: T,
-    ///A hoisted value.
     pub k_7892995247: T,
-    ///A hoisted value.
     pub k_78b353870e: T,
-    ///A hoisted value.
     pub k_78bbe42db3: T,
-    ///A hoisted value.
     pub k_78c6ab5261: T,
-    ///A hoisted value.
     pub k_78c90a4e20: T,
-    ///A hoisted value.
     pub k_78d92c65a4: T,
-    ///A hoisted value.
     pub k_78d92e65a4: T,
-    ///A hoisted value.
     pub k_78d93065a4: T,
-    ///A hoisted value.
     pub k_78d93165a4: T,
-    ///A hoisted value.
     pub k_78d93265a4: T,
-    ///A hoisted value.
     pub k_78d93365a4: T,
-    ///A hoisted value.
     pub k_78e3e18f8e: T,
-    ///A hoisted value.
     pub k_78e4287b53: T,
-    ///A hoisted value.
     pub k_78f88d30e9: T,
-    ///A hoisted value.
     pub k_7908783483: T,
-    ///A hoisted value.
     pub k_7916ce90be: T,
-    ///A hoisted value.
     pub k_7921245e68: T,
-    ///A hoisted value.
     pub k_793546e377: T,
-    ///A hoisted value.
     pub k_7942dfe173: T,
-    ///A hoisted value.
     pub k_794c729db1: T,
-    ///A hoisted value.
     pub k_795bb67e4d: T,
-    ///A hoisted value.
     pub k_796870e5a7: T,
-    ///A hoisted value.
     pub k_7968de83ab: T,
-    ///A hoisted value.
     pub k_79855b4785: T,
-    ///A hoisted value.
     pub k_79949fef64: T,
-    ///A hoisted value.
     pub k_79954e5e92: T,
-    ///A hoisted value.
     pub k_7996dab281: T,
-    ///A hoisted value.
     pub k_79a2058e6f: T,
-    ///A hoisted value.
     pub k_79ac46ac88: T,
-    ///A hoisted value.
     pub k_79ac8fede4: T,
-    ///A hoisted value.
     pub k_79af5efc44: T,
-    ///A hoisted value.
     pub k_79bf19380d: T,
-    ///A hoisted value.
     pub k_79c05f6343: T,
-    ///A hoisted value.
     pub k_79d8128f31: T,
-    ///A hoisted value.
     pub k_79dd0e298e: T,
-    ///A hoisted value.
     pub k_79dd24fba2: T,
-    ///A hoisted value.
     pub k_79fac714e6: T,
-    ///A hoisted value.
     pub k_7a07188bc5: T,
-    ///A hoisted value.
     pub k_7a071a8bc5: T,
-    ///A hoisted value.
     pub k_7a071b8bc5: T,
-    ///A hoisted value.
     pub k_7a071c8bc5: T,
-    ///A hoisted value.
     pub k_7a2185f692: T,
-    ///A hoisted value.
     pub k_7a3e839b37: T,
-    ///A hoisted value.
     pub k_7a44bef380: T,
-    ///A hoisted value.
     pub k_7a5af9bfee: T,
-    ///A hoisted value.
     pub k_7a67861485: T,
-    ///A hoisted value.
     pub k_7a67c82b5b: T,
-    ///A hoisted value.
     pub k_7a8fd201c3: T,
-    ///A hoisted value.
     pub k_7a9052a43c: T,
-    ///A hoisted value.
     pub k_7a9ebc37fa: T,
-    ///A hoisted value.
     pub k_7aa6c5e9f6: T,
-    ///A hoisted value.
     pub k_7aaf17349e: T,
-    ///A hoisted value.
     pub k_7ad19b3750: T,
-    ///A hoisted value.
     pub k_7ae347be5a: T,
-    ///A hoisted value.
     pub k_7af3177e76: T,
-    ///A hoisted value.
     pub k_7af3187e76: T,
-    ///A hoisted value.
     pub k_7af5116df6: T,
-    ///A hoisted value.
     pub k_7b21b7018a: T,
-    ///A hoisted value.
     pub k_7b22dced88: T,
-    ///A hoisted value.
     pub k_7b2fe9f459: T,
-    ///A hoisted value.
     pub k_7b30369070: T,
-    ///A hoisted value.
     pub k_7b33918559: T,
-    ///A hoisted value.
     pub k_7b387252a1: T,
-    ///A hoisted value.
     pub k_7b6018a2fe: T,
-    ///A hoisted value.
     pub k_7b717f06b0: T,
-    ///A hoisted value.
     pub k_7b95632626: T,
-    ///A hoisted value.
     pub k_7b95682626: T,
-    ///A hoisted value.
     pub k_7ba09d6410: T,
-    ///A hoisted value.
     pub k_7bdb764aa3: T,
-    ///A hoisted value.
     pub k_7be4773610: T,
-    ///A hoisted value.
     pub k_7be4bf5857: T,
-    ///A hoisted value.
     pub k_7bfce608ee: T,
-    ///A hoisted value.
     pub k_7bfce708ee: T,
-    ///A hoisted value.
     pub k_7bfce908ee: T,
-    ///A hoisted value.
     pub k_7c05a6f457: T,
-    ///A hoisted value.
     pub k_7c0bf7c086: T,
-    ///A hoisted value.
     pub k_7c2c1ecc7a: T,
-    ///A hoisted value.
     pub k_7c3e93c09b: T,
-    ///A hoisted value.
     pub k_7c43cf01ce: T,
-    ///A hoisted value.
     pub k_7c44fe3be1: T,
-    ///A hoisted value.
     pub k_7c5bda978c: T,
-    ///A hoisted value.
     pub k_7c5c69bce9: T,
-    ///A hoisted value.
     pub k_7c5e4d447a: T,
-    ///A hoisted value.
     pub k_7c68d4e4b0: T,
-    ///A hoisted value.
     pub k_7c8a4dda9f: T,
-    ///A hoisted value.
     pub k_7c8a96840b: T,
-    ///A hoisted value.
     pub k_7c8baa99a8: T,
-    ///A hoisted value.
     pub k_7c8c344bb2: T,
-    ///A hoisted value.
     pub k_7c9c35265a: T,
-    ///A hoisted value.
     pub k_7cb1336567: T,
-    ///A hoisted value.
     pub k_7cb4c48cd4: T,
-    ///A hoisted value.
     pub k_7ccdf5a79d: T,
-    ///A hoisted value.
     pub k_7d05ad7728: T,
-    ///A hoisted value.
     pub k_7d149b7520: T,
-    ///A hoisted value.
     pub k_7d1d6c9b00: T,
-    ///A hoisted value.
     pub k_7d1d6d9b00: T,
-    ///A hoisted value.
     pub k_7d1d6f9b00: T,
-    ///A hoisted value.
     pub k_7d1d709b00: T,
-    ///A hoisted value.
     pub k_7d1d729b00: T,
-    ///A hoisted value.
     pub k_7d28a0673b: T,
-    ///A hoisted value.
     pub k_7d28a57c4a: T,
-    ///A hoisted value.
     pub k_7d3446143a: T,
-    ///A hoisted value.
     pub k_7d351bc08e: T,
-    ///A hoisted value.
     pub k_7d490d8cc8: T,
-    ///A hoisted value.
     pub k_7d51887a5e: T,
-    ///A hoisted value.
     pub k_7d518d7a5e: T,
-    ///A hoisted value.
     pub k_7d777b34b6: T,
-    ///A hoisted value.
     pub k_7d77e2a5b2: T,
-    ///A hoisted value.
     pub k_7d7b1cb891: T,
-    ///A hoisted value.
     pub k_7d84633364: T,
-    ///A hoisted value.
     pub k_7dc07bec8d: T,
-    ///A hoisted value.
     pub k_7dc8037fb9: T,
-    ///A hoisted value.
     pub k_7dccd66ff2: T,
-    ///A hoisted value.
     pub k_7dce4a6807: T,
-    ///A hoisted value.
     pub k_7de832cbff: T,
-    ///A hoisted value.
     pub k_7df90c42f5: T,
-    ///A hoisted value.
     pub k_7dfcc0840c: T,
-    ///A hoisted value.
     pub k_7e048d249c: T,
-    ///A hoisted value.
     pub k_7e06aedd76: T,
-    ///A hoisted value.
     pub k_7e33c8fdc5: T,
-    ///A hoisted value.
     pub k_7e39f9b1a4: T,
-    ///A hoisted value.
     pub k_7e41f28b94: T,
-    ///A hoisted value.
     pub k_7e5d74e03c: T,
-    ///A hoisted value.
     pub k_7e629e1cbc: T,
-    ///A hoisted value.
     pub k_7e629f1cbc: T,
-    ///A hoisted value.
     pub k_7e7a371c72: T,
-    ///A hoisted value.
     pub k_7e82e3923c: T,
-    ///A hoisted value.
     pub k_7ea81ef5ad: T,
-    ///A hoisted value.
     pub k_7ea83b89d7: T,
-    ///A hoisted value.
     pub k_7eaad049ac: T,
-    ///A hoisted value.
     pub k_7eacd6e6e9: T,
-    ///A hoisted value.
     pub k_7ead3f3b56: T,
-    ///A hoisted value.
     pub k_7ead403b56: T,
-    ///A hoisted value.
     pub k_7ead413b56: T,
-    ///A hoisted value.
     pub k_7ead423b56: T,
-    ///A hoisted value.
     pub k_7ead463b56: T,
-    ///A hoisted value.
     pub k_7ebf9890ef: T,
-    ///A hoisted value.
     pub k_7ec298cb46: T,
-    ///A hoisted value.
     pub k_7ed0e61683: T,
-    ///A hoisted value.
     pub k_7ed4dc51e9: T,
-    ///A hoisted value.
     pub k_7ed7d789bb: T,
-    ///A hoisted value.
     pub k_7edca9b253: T,
-    ///A hoisted value.
     pub k_7ee4765db5: T,
-    ///A hoisted value.
     pub k_7ef3449c8f: T,
-    ///A hoisted value.
     pub k_7ef5edc303: T,
-    ///A hoisted value.
     pub k_7f02517671: T,
-    ///A hoisted value.
     pub k_7f1a1a68ce: T,
-    ///A hoisted value.
     pub k_7f1a1b68ce: T,
-    ///A hoisted value.
     pub k_7f1a1c68ce: T,
-    ///A hoisted value.
     pub k_7f28c3859a: T,
-    ///A hoisted value.
     pub k_7f3d75fce8: T,
-    ///A hoisted value.
     pub k_7f3f344fd7: T,
-    ///A hoisted value.
     pub k_7f4596ea5a: T,
-    ///A hoisted value.
     pub k_7f48a4c52e: T,
-    ///A hoisted value.
     pub k_7f4cbfc204: T,
-    ///A hoisted value.
     pub k_7f51f3b732: T,
-    ///A hoisted value.
     pub k_7f544618bf: T,
-    ///A hoisted value.
     pub k_7f5a7ba6a5: T,
-    ///A hoisted value.
     pub k_7f61fa587c: T,
-    ///A hoisted value.
     pub k_7f61ff587c: T,
-    ///A hoisted value.
     pub k_7f665d9ad3: T,
-    ///A hoisted value.
     pub k_7f736f19c9: T,
-    ///A hoisted value.
     pub k_7f74203e67: T,
-    ///A hoisted value.
     pub k_7f74213e67: T,
-    ///A hoisted value.
     pub k_7f74223e67: T,
-    ///A hoisted value.
     pub k_7f74233e67: T,
-    ///A hoisted value.
     pub k_7f82ca6777: T,
-    ///A hoisted value.
     pub k_7f82ce6777: T,
-    ///A hoisted value.
     pub k_7f82cf6777: T,
-    ///A hoisted value.
     pub k_7f82d06777: T,
-    ///A hoisted value.
     pub k_7f82d16777: T,
-    ///A hoisted value.
     pub k_7f8482e8ac: T,
-    ///A hoisted value.
     pub k_7f8c2cd7b2: T,
-    ///A hoisted value.
     pub k_7f8ebd0f1d: T,
-    ///A hoisted value.
     pub k_7f90cbc6e1: T,
-    ///A hoisted value.
     pub k_7fbd6549d3: T,
-    ///A hoisted value.
     pub k_7fe2ee826a: T,
-    ///A hoisted value.
     pub k_7fe5d107ee: T,
-    ///A hoisted value.
     pub k_800b432f59: T,
-    ///A hoisted value.
     pub k_80146a29ad: T,
-    ///A hoisted value.
     pub k_8018bafa9f: T,
-    ///A hoisted value.
     pub k_80194fa231: T,
-    ///A hoisted value.
     pub k_801dbe72d6: T,
-    ///A hoisted value.
     pub k_80236739c1: T,
-    ///A hoisted value.
     pub k_80236a39c1: T,
-    ///A hoisted value.
     pub k_802587898f: T,
-    ///A hoisted value.
     pub k_8028b27ea6: T,
-    ///A hoisted value.
     pub k_8031226eda: T,
-    ///A hoisted value.
     pub k_803f46cb99: T,
-    ///A hoisted value.
     pub k_8042b4383d: T,
-    ///A hoisted value.
     pub k_8055929936: T,
-    ///A hoisted value.
     pub k_805b82e39a: T,
-    ///A hoisted value.
     pub k_805d6a4d96: T,
-    ///A hoisted value.
     pub k_805fe56cce: T,
-    ///A hoisted value.
     pub k_8061ef09ba: T,
-    ///A hoisted value.
     pub k_8086ab65c5: T,
-    ///A hoisted value.
     pub k_8088ca704a: T,
-    ///A hoisted value.
     pub k_808b28d25e: T,
-    ///A hoisted value.
     pub k_80925e4a77: T,
-    ///A hoisted value.
     pub k_80c83ddabc: T,
-    ///A hoisted value.
     pub k_80ec11b9ce: T,
-    ///A hoisted value.
     pub k_80fcbfe50d: T,
-    ///A hoisted value.
     pub k_812a860081: T,
-    ///A hoisted value.
     pub k_8148061f9c: T,
-    ///A hoisted value.
     pub k_8148c232f4: T,
-    ///A hoisted value.
     pub k_816f9e52b6: T,
-    ///A hoisted value.
     pub k_817d246ba9: T,
-    ///A hoisted value.
     pub k_81976e7a35: T,
-    ///A hoisted value.
     pub k_81a7e8a346: T,
-    ///A hoisted value.
     pub k_81b620aed3: T,
-    ///A hoisted value.
     pub k_81bdd02c93: T,
-    ///A hoisted value.
     pub k_81ce38f70e: T,
-    ///A hoisted value.
     pub k_81ce4fa7b0: T,
-    ///A hoisted value.
     pub k_81d6423b2d: T,
-    ///A hoisted value.
     pub k_82108bbfdc: T,
-    ///A hoisted value.
     pub k_821f1ec116: T,
-    ///A hoisted value.
     pub k_8221f30427: T,
-    ///A hoisted value.
     pub k_8249f96948: T,
-    ///A hoisted value.
     pub k_824f591f0e: T,
-    ///A hoisted value.
     pub k_82699ccdea: T,
-    ///A hoisted value.
     pub k_82789fed8c: T,
-    ///A hoisted value.
     pub k_827bc0093a: T,
-    ///A hoisted value.
     pub k_8280fc152b: T,
-    ///A hoisted value.
     pub k_828f3d918b: T,
-    ///A hoisted value.
     pub k_8293af5d9c: T,
-    ///A hoisted value.
     pub k_8298aa5eba: T,
-    ///A hoisted value.
     pub k_82b06243fb: T,
-    ///A hoisted value.
     pub k_82bb97b01a: T,
-    ///A hoisted value.
     pub k_82c296243e: T,
-    ///A hoisted value.
     pub k_82cd3ab4de: T,
-    ///A hoisted value.
     pub k_82d37054c2: T,
-    ///A hoisted value.
     pub k_82d6de1904: T,
-    ///A hoisted value.
     pub k_82d76b6b28: T,
-    ///A hoisted value.
     pub k_82dee2fd21: T,
-    ///A hoisted value.
     pub k_82e05233fd: T,
-    ///A hoisted value.
     pub k_82e80939a2: T,
-    ///A hoisted value.
     pub k_82eb5d46b0: T,
-    ///A hoisted value.
     pub k_830003780f: T,
-    ///A hoisted value.
     pub k_8307529660: T,
-    ///A hoisted value.
     pub k_831f9e3a4f: T,
-    ///A hoisted value.
     pub k_832666ce18: T,
-    ///A hoisted value.
     pub k_832ce4a7f7: T,
-    ///A hoisted value.
     pub k_833001e4b8: T,
-    ///A hoisted value.
     pub k_83327cd808: T,
-    ///A hoisted value.
     pub k_833e7373ce: T,
-    ///A hoisted value.
     pub k_8346eaa16f: T,
-    ///A hoisted value.
     pub k_8349388930: T,
-    ///A hoisted value.
     pub k_835738b87b: T,
-    ///A hoisted value.
     pub k_83625fc884: T,
-    ///A hoisted value.
     pub k_83707ffca4: T,
-    ///A hoisted value.
     pub k_837080fca4: T,
-    ///A hoisted value.
     pub k_83759876da: T,
-    ///A hoisted value.
     pub k_838bc06adb: T,
-    ///A hoisted value.
     pub k_839212a019: T,
-    ///A hoisted value.
     pub k_83aebaf72f: T,
-    ///A hoisted value.
     pub k_83af2c8d13: T,
-    ///A hoisted value.
     pub k_83b3ff2941: T,
-    ///A hoisted value.
     pub k_83c41b6301: T,
-    ///A hoisted value.
     pub k_83d417dea0: T,
-    ///A hoisted value.
     pub k_83e8d07b3a: T,
-    ///A hoisted value.
     pub k_83f7bdee40: T,
-    ///A hoisted value.
     pub k_8415b8e755: T,
-    ///A hoisted value.
     pub k_841e94b5d9: T,
-    ///A hoisted value.
     pub k_842aa731f6: T,
-    ///A hoisted value.
     pub k_842aacf76a: T,
-    ///A hoisted value.
     pub k_842b938777: T,
-    ///A hoisted value.
     pub k_84330f73e5: T,
-    ///A hoisted value.
     pub k_845a82b317: T,
-    ///A hoisted value.
     pub k_845c10821f: T,
-    ///A hoisted value.
     pub k_845c11821f: T,
-    ///A hoisted value.
     pub k_845c12821f: T,
-    ///A hoisted value.
     pub k_845c13821f: T,
-    ///A hoisted value.
     pub k_847f83b4a2: T,
-    ///A hoisted value.
     pub k_8482dfda8e: T,
-    ///A hoisted value.
     pub k_848a0c8245: T,
-    ///A hoisted value.
     pub k_8496dcb6be: T,
-    ///A hoisted value.
     pub k_84aaffe701: T,
-    ///A hoisted value.
     pub k_84bd67c676: T,
-    ///A hoisted value.
     pub k_84bfed6958: T,
-    ///A hoisted value.
     pub k_84c467ffd4: T,
-    ///A hoisted value.
     pub k_84e19c52e6: T,
-    ///A hoisted value.
     pub k_84f820302c: T,
-    ///A hoisted value.
     pub k_84ff3aefcc: T,
-    ///A hoisted value.
     pub k_8508dbf0c2: T,
-    ///A hoisted value.
     pub k_851db1fc88: T,
-    ///A hoisted value.
     pub k_853aa87b41: T,
-    ///A hoisted value.
     pub k_853ed0dbaf: T,
-    ///A hoisted value.
     pub k_8544ba3c03: T,
-    ///A hoisted value.
     pub k_854b73253f: T,
-    ///A hoisted value.
     pub k_8554395955: T,
-    ///A hoisted value.
     pub k_85598ba443: T,
-    ///A hoisted value.
     pub k_855c1a6c8e: T,
-    ///A hoisted value.
     pub k_85655665f8: T,
-    ///A hoisted value.
     pub k_8586231bb9: T,
-    ///A hoisted value.
     pub k_85a77af39c: T,
-    ///A hoisted value.
     pub k_85adea0059: T,
-    ///A hoisted value.
     pub k_85b5bfcffe: T,
-    ///A hoisted value.
     pub k_85b5c2cffe: T,
-    ///A hoisted value.
     pub k_85b5c3cffe: T,
-    ///A hoisted value.
     pub k_85b5c4cffe: T,
-    ///A hoisted value.
     pub k_85b5c5cffe: T,
-    ///A hoisted value.
     pub k_85b7d36be0: T,
-    ///A hoisted value.
     pub k_85c0134978: T,
-    ///A hoisted value.
     pub k_85c2f1e610: T,
-    ///A hoisted value.
     pub k_85c3f62673: T,
-    ///A hoisted value.
     pub k_85ca2fbf7f: T,
-    ///A hoisted value.
     pub k_85ca31bf7f: T,
-    ///A hoisted value.
     pub k_85ca32bf7f: T,
-    ///A hoisted value.
     pub k_85ca33bf7f: T,
-    ///A hoisted value.
     pub k_85ca34bf7f: T,
-    ///A hoisted value.
     pub k_85ca35bf7f: T,
-    ///A hoisted value.
     pub k_85cc92147a: T,
-    ///A hoisted value.
     pub k_85dd0ee2c2: T,
-    ///A hoisted value.
     pub k_85df970dd0: T,
-    ///A hoisted value.
     pub k_860346d10b: T,
-    ///A hoisted value.
     pub k_8618028d01: T,
-    ///A hoisted value.
     pub k_8621475b58: T,
-    ///A hoisted value.
     pub k_862763d3db: T,
-    ///A hoisted value.
     pub k_865b527f7f: T,
-    ///A hoisted value.
     pub k_8661702a7f: T,
-    ///A hoisted value.
     pub k_8686bb2494: T,
-    ///A hoisted value.
     pub k_869ce7c69b: T,
-    ///A hoisted value.
     pub k_86c405fcf6: T,
-    ///A hoisted value.
     pub k_86d25aa080: T,
-    ///A hoisted value.
     pub k_86e382a865: T,
-    ///A hoisted value.
     pub k_86e383a865: T,
-    ///A hoisted value.
     pub k_86e384a865: T,
-    ///A hoisted value.
     pub k_86e385a865: T,
-    ///A hoisted value.
     pub k_86e4e2e8c6: T,
-    ///A hoisted value.
     pub k_86e94d627f: T,
-    ///A hoisted value.
     pub k_86fcfe854e: T,
-    ///A hoisted value.
     pub k_870574434a: T,
-    ///A hoisted value.
     pub k_870ceded5c: T,
-    ///A hoisted value.
     pub k_870e6c2e90: T,
-    ///A hoisted value.
     pub k_872cc65bea: T,
-    ///A hoisted value.
     pub k_8731e5ab6e: T,
-    ///A hoisted value.
     pub k_873252be33: T,
-    ///A hoisted value.
     pub k_8739666bac: T,
-    ///A hoisted value.
     pub k_873c32aad7: T,
-    ///A hoisted value.
     pub k_873cd68a04: T,
-    ///A hoisted value.
     pub k_8741f5a54a: T,
-    ///A hoisted value.
     pub k_875d612203: T,
-    ///A hoisted value.
     pub k_875d622203: T,
-    ///A hoisted value.
     pub k_875d632203: T,
-    ///A hoisted value.
     pub k_875d642203: T,
-    ///A hoisted value.
     pub k_8760396237: T,
-    ///A hoisted value.
     pub k_8781dc80ac: T,
-    ///A hoisted value.
     pub k_878d9065a6: T,
-    ///A hoisted value.
     pub k_87acb6f732: T,
-    ///A hoisted value.
     pub k_87ad0ee9ab: T,
-    ///A hoisted value.
     pub k_87ca50d737: T,
-    ///A hoisted value.
     pub k_87d4ae2e12: T,
-    ///A hoisted value.
     pub k_87dcdf3710: T,
-    ///A hoisted value.
     pub k_87e1409380: T,
-    ///A hoisted value.
     pub k_87e9f77da9: T,
-    ///A hoisted value.
     pub k_87f21abf6e: T,
-    ///A hoisted value.
     pub k_87f4285550: T,
-    ///A hoisted value.
     pub k_87fa6fc948: T,
-    ///A hoisted value.
     pub k_8802a907cf: T,
-    ///A hoisted value.
     pub k_8811815488: T,
-    ///A hoisted value.
     pub k_88124a22c8: T,
-    ///A hoisted value.
     pub k_88129378c7: T,
-    ///A hoisted value.
     pub k_8816bd8222: T,
-    ///A hoisted value.
     pub k_8819c1c28d: T,
-    ///A hoisted value.
     pub k_88424a1f02: T,
-    ///A hoisted value.
     pub k_887a3ac795: T,
-    ///A hoisted value.
     pub k_88885da81a: T,
-    ///A hoisted value.
     pub k_888860a81a: T,
-    ///A hoisted value.
     pub k_888861a81a: T,
-    ///A hoisted value.
     pub k_888862a81a: T,
-    ///A hoisted value.
     pub k_888863a81a: T,
-    ///A hoisted value.
     pub k_888c6673f5: T,
-    ///A hoisted value.
     pub k_888dc32991: T,
-    ///A hoisted value.
     pub k_888f90afa3: T,
-    ///A hoisted value.
     pub k_8892948328: T,
-    ///A hoisted value.
     pub k_88a41e01d8: T,
-    ///A hoisted value.
     pub k_88b36b4b8c: T,
-    ///A hoisted value.
     pub k_88bafb0ecf: T,
-    ///A hoisted value.
     pub k_88bdbf9155: T,
-    ///A hoisted value.
     pub k_88dc53ad85: T,
-    ///A hoisted value.
     pub k_88de36e54f: T,
-    ///A hoisted value.
     pub k_88e50622b8: T,
-    ///A hoisted value.
     pub k_88e67c5112: T,
-    ///A hoisted value.
     pub k_88faadd169: T,
-    ///A hoisted value.
     pub k_890312b429: T,
-    ///A hoisted value.
     pub k_8904ab73fe: T,
-    ///A hoisted value.
     pub k_892e904389: T,
-    ///A hoisted value.
     pub k_8954e53031: T,
-    ///A hoisted value.
     pub k_8980c69e7b: T,
-    ///A hoisted value.
     pub k_8990c5c4bc: T,
-    ///A hoisted value.
     pub k_89a01cdc63: T,
-    ///A hoisted value.
     pub k_89bc7d9c96: T,
-    ///A hoisted value.
     pub k_89bd0d6a57: T,
-    ///A hoisted value.
     pub k_89c2ada172: T,
-    ///A hoisted value.
     pub k_89de4e775d: T,
-    ///A hoisted value.
     pub k_89eb4cda45: T,
-    ///A hoisted value.
     pub k_89ef25d351: T,
-    ///A hoisted value.
     pub k_89f091a4dd: T,
-    ///A hoisted value.
     pub k_89f348bb98: T,
-    ///A hoisted value.
     pub k_89f3f58d74: T,
-    ///A hoisted value.
     pub k_89f93464f4: T,
-    ///A hoisted value.
     pub k_8a0ec0f2de: T,
-    ///A hoisted value.
     pub k_8a16fcf8c6: T,
-    ///A hoisted value.
     pub k_8a291fd0a0: T,
-    ///A hoisted value.
     pub k_8a5f076dfc: T,
-    ///A hoisted value.
     pub k_8a6c637d7f: T,
-    ///A hoisted value.
     pub k_8a87ee7a63: T,
-    ///A hoisted value.
     pub k_8a8c907560: T,
-    ///A hoisted value.
     pub k_8a95b473df: T,
-    ///A hoisted value.
     pub k_8a9cde8be8: T,
-    ///A hoisted value.
     pub k_8abb420ed3: T,
-    ///A hoisted value.
     pub k_8ac3621ba3: T,
-    ///A hoisted value.
     pub k_8ad48da548: T,
-    ///A hoisted value.
     pub k_8af8367f96: T,
-    ///A hoisted value.
     pub k_8aff0dcd6f: T,
-    ///A hoisted value.
     pub k_8b02715f5b: T,
-    ///A hoisted value.
     pub k_8b0c54fb19: T,
-    ///A hoisted value.
     pub k_8b0d87a749: T,
-    ///A hoisted value.
     pub k_8b16fab4d5: T,
-    ///A hoisted value.
     pub k_8b1aafea65: T,
-    ///A hoisted value.
     pub k_8b1de7e7fa: T,
-    ///A hoisted value.
     pub k_8b1e4a538e: T,
-    ///A hoisted value.
     pub k_8b27276ba3: T,
-    ///A hoisted value.
     pub k_8b272a6ba3: T,
-    ///A hoisted value.
     pub k_8b29212920: T,
-    ///A hoisted value.
     pub k_8b31129b39: T,
-    ///A hoisted value.
     pub k_8b334c4892: T,
-    ///A hoisted value.
     pub k_8b334d4892: T,
-    ///A hoisted value.
     pub k_8b33524892: T,
-    ///A hoisted value.
     pub k_8b5d06930e: T,
-    ///A hoisted value.
     pub k_8b6802993f: T,
-    ///A hoisted value.
     pub k_8b70eee9e8: T,
-    ///A hoisted value.
     pub k_8b72805882: T,
-    ///A hoisted value.
     pub k_8b78cacb3f: T,
-    ///A hoisted value.
     pub k_8b7f13b09f: T,
-    ///A hoisted value.
     pub k_8b8218a244: T,
-    ///A hoisted value.
     pub k_8b828beb65: T,
-    ///A hoisted value.
     pub k_8b82cda309: T,
-    ///A hoisted value.
     pub k_8b84ca3749: T,
-    ///A hoisted value.
     pub k_8bc3db86c4: T,
-    ///A hoisted value.
     pub k_8bda9cc90d: T,
-    ///A hoisted value.
     pub k_8bdd93e3f3: T,
-    ///A hoisted value.
     pub k_8be96bdf14: T,
-    ///A hoisted value.
     pub k_8bf69b9023: T,
-    ///A hoisted value.
     pub k_8c0661c9a1: T,
-    ///A hoisted value.
     pub k_8c12f52af7: T,
-    ///A hoisted value.
     pub k_8c2028f00f: T,
-    ///A hoisted value.
     pub k_8c26372991: T,
-    ///A hoisted value.
     pub k_8c31998bd4: T,
-    ///A hoisted value.
     pub k_8c34c88e4a: T,
-    ///A hoisted value.
     pub k_8c50c13c9e: T,
-    ///A hoisted value.
     pub k_8c67742f9d: T,
-    ///A hoisted value.
     pub k_8c8f6f1cbb: T,
-    ///A hoisted value.
     pub k_8c8f9bcf2e: T,
-    ///A hoisted value.
     pub k_8c937e371f: T,
-    ///A hoisted value.
     pub k_8c9a733658: T,
-    ///A hoisted value.
     pub k_8c9f87c6e6: T,
-    ///A hoisted value.
     pub k_8ca138a447: T,
-    ///A hoisted value.
     pub k_8ca2faede9: T,
-    ///A hoisted value.
     pub k_8ca4d5c52c: T,
-    ///A hoisted value.
     pub k_8cb093992c: T,
-    ///A hoisted value.
     pub k_8cb094992c: T,
-    ///A hoisted value.
     pub k_8cb095992c: T,
-    ///A hoisted value.
     pub k_8cb096992c: T,
-    ///A hoisted value.
     pub k_8cb5593992: T,
-    ///A hoisted value.
     pub k_8cf7fe79c2: T,
-    ///A hoisted value.
     pub k_8cf8584ac3: T,
-    ///A hoisted value.
     pub k_8cffe60660: T,
-    ///A hoisted value.
     pub k_8d0041e06a: T,
-    ///A hoisted value.
     pub k_8d07713bc2: T,
-    ///A hoisted value.
     pub k_8d0f61948f: T,
-    ///A hoisted value.
     pub k_8d11efdf58: T,
-    ///A hoisted value.
     pub k_8d16021c6e: T,
-    ///A hoisted value.
     pub k_8d16031c6e: T,
-    ///A hoisted value.
     pub k_8d16051c6e: T,
-    ///A hoisted value.
     pub k_8d1671bd3a: T,
-    ///A hoisted value.
     pub k_8d16ea3060: T,
-    ///A hoisted value.
     pub k_8d1b17e257: T,
-    ///A hoisted value.
     pub k_8d243dcc3e: T,
-    ///A hoisted value.
     pub k_8d42cf66be: T,
-    ///A hoisted value.
     pub k_8d731d9637: T,
-    ///A hoisted value.
     pub k_8d7ab0def4: T,
-    ///A hoisted value.
     pub k_8d86c8f7bc: T,
-    ///A hoisted value.
     pub k_8d8876f097: T,
-    ///A hoisted value.
     pub k_8d8ce5e547: T,
-    ///A hoisted value.
     pub k_8da212918d: T,
-    ///A hoisted value.
     pub k_8dace6847b: T,
-    ///A hoisted value.
     pub k_8db55dbb5b: T,
-    ///A hoisted value.
     pub k_8db55fbb5b: T,
-    ///A hoisted value.
     pub k_8db561bb5b: T,
-    ///A hoisted value.
     pub k_8db563bb5b: T,
-    ///A hoisted value.
     pub k_8db564bb5b: T,
-    ///A hoisted value.
     pub k_8dc340a247: T,
-    ///A hoisted value.
     pub k_8dc341a247: T,
-    ///A hoisted value.
     pub k_8dc342a247: T,
-    ///A hoisted value.
     pub k_8dc343a247: T,
-    ///A hoisted value.
     pub k_8dc344a247: T,
-    ///A hoisted value.
     pub k_8dc346a247: T,
-    ///A hoisted value.
     pub k_8dc68b5a9c: T,
-    ///A hoisted value.
     pub k_8dd5a44439: T,
-    ///A hoisted value.
     pub k_8ddf9e30b4: T,
-    ///A hoisted value.
     pub k_8de1c4dbcc: T,
-    ///A hoisted value.
     pub k_8de7e188f7: T,
-    ///A hoisted value.
     pub k_8df1add1d8: T,
-    ///A hoisted value.
     pub k_8df7c06d38: T,
-    ///A hoisted value.
     pub k_8e00fa01f1: T,
-    ///A hoisted value.
     pub k_8e0306e746: T,
-    ///A hoisted value.
     pub k_8e2e7765ad: T,
-    ///A hoisted value.
     pub k_8e598eb227: T,
-    ///A hoisted value.
     pub k_8e72cfc58c: T,
-    ///A hoisted value.
     pub k_8e82c36017: T,
-    ///A hoisted value.
     pub k_8e8dfa3ee4: T,
-    ///A hoisted value.
     pub k_8e903ecaa3: T,
-    ///A hoisted value.
     pub k_8e91b68b90: T,
-    ///A hoisted value.
     pub k_8e922d7189: T,
-    ///A hoisted value.
     pub k_8e98edcfe7: T,
-    ///A hoisted value.
     pub k_8e99a867ff: T,
-    ///A hoisted value.
     pub k_8ec586094c: T,
-    ///A hoisted value.
     pub k_8ec821a525: T,
-    ///A hoisted value.
     pub k_8ecc3abac7: T,
-    ///A hoisted value.
     pub k_8ecf5cc22a: T,
-    ///A hoisted value.
     pub k_8ecf5fc22a: T,
-    ///A hoisted value.
     pub k_8ecf60c22a: T,
-    ///A hoisted value.
     pub k_8ecf61c22a: T,
-    ///A hoisted value.
     pub k_8ecf62c22a: T,
-    ///A hoisted value.
     pub k_8eea69376b: T,
-    ///A hoisted value.
     pub k_8ef9f05313: T,
-    ///A hoisted value.
     pub k_8efb84abdb: T,
-    ///A hoisted value.
     pub k_8efd7d312e: T,
-    ///A hoisted value.
     pub k_8efdce9a1b: T,
-    ///A hoisted value.
     pub k_8efe5674b3: T,
-    ///A hoisted value.
     pub k_8f06db2f6b: T,
-    ///A hoisted value.
     pub k_8f09513e65: T,
-    ///A hoisted value.
     pub k_8f192f1691: T,
-    ///A hoisted value.
     pub k_8f272e1c14: T,
-    ///A hoisted value.
     pub k_8f342a0598: T,
-    ///A hoisted value.
     pub k_8f3b67496e: T,
-    ///A hoisted value.
     pub k_8f3ce27bc6: T,
-    ///A hoisted value.
     pub k_8f4cf730e7: T,
-    ///A hoisted value.
     pub k_8f535b1384: T,
-    ///A hoisted value.
     pub k_8f5fbf74fd: T,
-    ///A hoisted value.
     pub k_8f76669b8f: T,
-    ///A hoisted value.
     pub k_8f77818767: T,
-    ///A hoisted value.
     pub k_8f7da4bb14: T,
-    ///A hoisted value.
     pub k_8f854b01f5: T,
-    ///A hoisted value.
     pub k_8f8d6f1dec: T,
-    ///A hoisted value.
     pub k_8fab4b8350: T,
-    ///A hoisted value.
     pub k_8fac629698: T,
-    ///A hoisted value.
     pub k_8fb8954f27: T,
-    ///A hoisted value.
     pub k_8fc6ddb1b4: T,
-    ///A hoisted value.
     pub k_8fcb78e823: T,
-    ///A hoisted value.
     pub k_8fd497c83c: T,
-    ///A hoisted value.
     pub k_8ff68a6e1d: T,
-    ///A hoisted value.
     pub k_900f0f563e: T,
-    ///A hoisted value.
     pub k_904491b021: T,
-    ///A hoisted value.
     pub k_90487839d5: T,
-    ///A hoisted value.
     pub k_906a8edfb3: T,
-    ///A hoisted value.
     pub k_906dcc1f0c: T,
-    ///A hoisted value.
     pub k_907f348656: T,
-    ///A hoisted value.
     pub k_909ace86d8: T,
-    ///A hoisted value.
     pub k_909b824046: T,
-    ///A hoisted value.
     pub k_90b225d096: T,
-    ///A hoisted value.
     pub k_90b336533f: T,
-    ///A hoisted value.
     pub k_90be358ee0: T,
-    ///A hoisted value.
     pub k_90c76e5789: T,
-    ///A hoisted value.
     pub k_90e2a926ff: T,
-    ///A hoisted value.
     pub k_90f85703b1: T,
-    ///A hoisted value.
     pub k_9101dcce3d: T,
-    ///A hoisted value.
     pub k_91042a9c9a: T,
-    ///A hoisted value.
     pub k_910458df95: T,
-    ///A hoisted value.
     pub k_9104fb9c3c: T,
-    ///A hoisted value.
     pub k_9104fc9c3c: T,
-    ///A hoisted value.
     pub k_9105019c3c: T,
-    ///A hoisted value.
     pub k_9105029c3c: T,
-    ///A hoisted value.
     pub k_9105059c3c: T,
-    ///A hoisted value.
     pub k_9105069c3c: T,
-    ///A hoisted value.
     pub k_9105079c3c: T,
-    ///A hoisted value.
     pub k_9105089c3c: T,
-    ///A hoisted value.
     pub k_911a6b1abf: T,
-    ///A hoisted value.
     pub k_9135964cbe: T,
-    ///A hoisted value.
     pub k_913e4d96e3: T,
-    ///A hoisted value.
     pub k_91526a993b: T,
-    ///A hoisted value.
     pub k_91662bae13: T,
-    ///A hoisted value.
     pub k_9178336308: T,
-    ///A hoisted value.
     pub k_9183ae9014: T,
-    ///A hoisted value.
     pub k_91a68c8062: T,
-    ///A hoisted value.
     pub k_91a6dce281: T,
-    ///A hoisted value.
     pub k_91a7157ab4: T,
-    ///A hoisted value.
     pub k_91ba808f53: T,
-    ///A hoisted value.
     pub k_91bb5a3eb9: T,
-    ///A hoisted value.
     pub k_91e645e5d9: T,
-    ///A hoisted value.
     pub k_91f37dde32: T,
-    ///A hoisted value.
     pub k_91f3cf071e: T,
-    ///A hoisted value.
     pub k_920a5b0539: T,
-    ///A hoisted value.
     pub k_921b3212fd: T,
-    ///A hoisted value.
     pub k_92214063d0: T,
-    ///A hoisted value.
     pub k_923a6f2ab6: T,
-    ///A hoisted value.
     pub k_923a732ab6: T,
-    ///A hoisted value.
     pub k_923a742ab6: T,
-    ///A hoisted value.
     pub k_923a752ab6: T,
-    ///A hoisted value.
     pub k_923a762ab6: T,
-    ///A hoisted value.
     pub k_923eb5cdcb: T,
-    ///A hoisted value.
     pub k_9241ab3047: T,
-    ///A hoisted value.
     pub k_9250be7cb2: T,
-    ///A hoisted value.
     pub k_9263e90024: T,
-    ///A hoisted value.
     pub k_927d2f0c0e: T,
-    ///A hoisted value.
     pub k_928c42b212: T,
-    ///A hoisted value.
     pub k_928dec0cf9: T,
-    ///A hoisted value.
     pub k_928f4ea967: T,
-    ///A hoisted value.
     pub k_929520d30c: T,
-    ///A hoisted value.
     pub k_92a3bd3a48: T,
-    ///A hoisted value.
     pub k_92a56bd94f: T,
-    ///A hoisted value.
     pub k_92a7b0fbbc: T,
-    ///A hoisted value.
     pub k_92abaff87e: T,
-    ///A hoisted value.
     pub k_92b50b08e8: T,
-    ///A hoisted value.
     pub k_92bd9315b9: T,
-    ///A hoisted value.
     pub k_92c8391ada: T,
-    ///A hoisted value.
     pub k_92d84f8ed5: T,
-    ///A hoisted value.
     pub k_92d9e5f531: T,
-    ///A hoisted value.
     pub k_92e3c877d5: T,
-    ///A hoisted value.
     pub k_92e5cab0d5: T,
-    ///A hoisted value.
     pub k_92e758c094: T,
-    ///A hoisted value.
     pub k_92f173fa7b: T,
-    ///A hoisted value.
     pub k_92ffb3a86a: T,
-    ///A hoisted value.
     pub k_930f9c1336: T,
-    ///A hoisted value.
     pub k_930f9f1336: T,
-    ///A hoisted value.
     pub k_930fa01336: T,
-    ///A hoisted value.
     pub k_930fa11336: T,
-    ///A hoisted value.
     pub k_930fa21336: T,
-    ///A hoisted value.
     pub k_9318e31f73: T,
-    ///A hoisted value.
     pub k_9327fa6c42: T,
-    ///A hoisted value.
     pub k_9335487bdc: T,
-    ///A hoisted value.
     pub k_93404d821e: T,
-    ///A hoisted value.
     pub k_9350bf0f58: T,
-    ///A hoisted value.
     pub k_93544b169d: T,
-    ///A hoisted value.
     pub k_936c29d8b1: T,
-    ///A hoisted value.
     pub k_937723e531: T,
-    ///A hoisted value.
     pub k_9397d4680b: T,
-    ///A hoisted value.
     pub k_939b3ca863: T,
-    ///A hoisted value.
     pub k_93be7822e2: T,
-    ///A hoisted value.
     pub k_93c3a60538: T,
-    ///A hoisted value.
     pub k_93e961a44b: T,
-    ///A hoisted value.
     pub k_93ebf11241: T,
-    ///A hoisted value.
     pub k_93ee46ce7f: T,
-    ///A hoisted value.
     pub k_93feada2be: T,
-    ///A hoisted value.
     pub k_94024ed68a: T,
-    ///A hoisted value.
     pub k_94024fd68a: T,
-    ///A hoisted value.
     pub k_940250d68a: T,
-    ///A hoisted value.
     pub k_940251d68a: T,
-    ///A hoisted value.
     pub k_940252d68a: T,
-    ///A hoisted value.
     pub k_940290ba58: T,
-    ///A hoisted value.
     pub k_94096f5bb7: T,
-    ///A hoisted value.
     pub k_940c84322d: T,
-    ///A hoisted value.
     pub k_940d705e3a: T,
-    ///A hoisted value.
     pub k_94278bc6ed: T,
-    ///A hoisted value.
     pub k_944e3893b4: T,
-    ///A hoisted value.
     pub k_944e89d842: T,
-    ///A hoisted value.
     pub k_9470bca179: T,
-    ///A hoisted value.
     pub k_947279cf82: T,
-    ///A hoisted value.
     pub k_9477038bb4: T,
-    ///A hoisted value.
     pub k_947d7b5a2b: T,
-    ///A hoisted value.
     pub k_94854cc2e5: T,
-    ///A hoisted value.
     pub k_949fd9c23f: T,
-    ///A hoisted value.
     pub k_94c65801b0: T,
-    ///A hoisted value.
     pub k_94e184b685: T,
-    ///A hoisted value.
     pub k_94e4b57a5e: T,
-    ///A hoisted value.
     pub k_94f84f8e2d: T,
-    ///A hoisted value.
     pub k_94fd58bfc5: T,
-    ///A hoisted value.
     pub k_951041da03: T,
-    ///A hoisted value.
     pub k_951fee4cec: T,
-    ///A hoisted value.
     pub k_9521fb7599: T,
-    ///A hoisted value.
     pub k_95246a7a56: T,
-    ///A hoisted value.
     pub k_95477b155b: T,
-    ///A hoisted value.
     pub k_95477c155b: T,
-    ///A hoisted value.
     pub k_95477d155b: T,
-    ///A hoisted value.
     pub k_95477e155b: T,
-    ///A hoisted value.
     pub k_95477f155b: T,
-    ///A hoisted value.
     pub k_954c227575: T,
-    ///A hoisted value.
     pub k_954c65346a: T,
-    ///A hoisted value.
     pub k_955bde5399: T,
-    ///A hoisted value.
     pub k_9571875759: T,
-    ///A hoisted value.
     pub k_95921099a6: T,
-    ///A hoisted value.
     pub k_9596a92f53: T,
-    ///A hoisted value.
     pub k_95a12325e2: T,
-    ///A hoisted value.
     pub k_95a2ce338e: T,
-    ///A hoisted value.
     pub k_95c7d497b5: T,
-    ///A hoisted value.
     pub k_960fae31ce: T,
-    ///A hoisted value.
     pub k_96107a2395: T,
-    ///A hoisted value.
     pub k_961083e25c: T,
-    ///A hoisted value.
     pub k_96158d7951: T,
-    ///A hoisted value.
     pub k_9619b6c67e: T,
-    ///A hoisted value.
     pub k_962eda9e62: T,
-    ///A hoisted value.
     pub k_9638898c10: T,
-    ///A hoisted value.
     pub k_963d6dfa58: T,
-    ///A hoisted value.
     pub k_964ca11821: T,
-    ///A hoisted value.
     pub k_9659f6859d: T,
-    ///A hoisted value.
     pub k_966a1a361a: T,
-    ///A hoisted value.
     pub k_9676527d15: T,
-    ///A hoisted value.
     pub k_967bef7f07: T,
-    ///A hoisted value.
     pub k_968967d51d: T,
-    ///A hoisted value.
     pub k_968ad2f28b: T,
-    ///A hoisted value.
     pub k_968ecb677c: T,
-    ///A hoisted value.
     pub k_9694d7ef0a: T,
-    ///A hoisted value.
     pub k_96950862d5: T,
-    ///A hoisted value.
     pub k_9698c705f1: T,
-    ///A hoisted value.
     pub k_969b7185cd: T,
-    ///A hoisted value.
     pub k_96a68e2110: T,
-    ///A hoisted value.
     pub k_96b5c46e63: T,
-    ///A hoisted value.
     pub k_96c5174516: T,
-    ///A hoisted value.
     pub k_96c8eb6803: T,
-    ///A hoisted value.
     pub k_96cbf56993: T,
-    ///A hoisted value.
     pub k_96cf1afeba: T,
-    ///A hoisted value.
     pub k_96cf1bfeba: T,
-    ///A hoisted value.
     pub k_96cf1cfeba: T,
-    ///A hoisted value.
     pub k_96ec2b57e8: T,
-    ///A hoisted value.
     pub k_96f388e8bc: T,
-    ///A hoisted value.
     pub k_96f5d52d32: T,
-    ///A hoisted value.
     pub k_96ff941b8f: T,
-    ///A hoisted value.
     pub k_97135b6a26: T,
-    ///A hoisted value.
     pub k_9714133332: T,
-    ///A hoisted value.
     pub k_97264096bd: T,
-    ///A hoisted value.
     pub k_9740d2eb90: T,
-    ///A hoisted value.
     pub k_9744935789: T,
-    ///A hoisted value.
     pub k_9757e6d817: T,
-    ///A hoisted value.
     pub k_975f2c6aa0: T,
-    ///A hoisted value.
     pub k_97601b3022: T,
-    ///A hoisted value.
     pub k_9764e35ced: T,
-    ///A hoisted value.
     pub k_976687d56c: T,
-    ///A hoisted value.
     pub k_979b04cb1d: T,
-    ///A hoisted value.
     pub k_97a71b1af2: T,
-    ///A hoisted value.
     pub k_97ac27029b: T,
-    ///A hoisted value.
     pub k_97b59775b5: T,
-    ///A hoisted value.
     pub k_97b6c4659d: T,
-    ///A hoisted value.
     pub k_97b78a83d5: T,
-    ///A hoisted value.
     pub k_97bc22c244: T,
-    ///A hoisted value.
     pub k_97c3dbca80: T,
-    ///A hoisted value.
     pub k_97c53c5685: T,
-    ///A hoisted value.
     pub k_97c8bc5f74: T,
-    ///A hoisted value.
     pub k_97d434dbaa: T,
-    ///A hoisted value.
     pub k_97f8acaf6e: T,
-    ///A hoisted value.
     pub k_97ff117fbb: T,
-    ///A hoisted value.
     pub k_98002dfb41: T,
-    ///A hoisted value.
     pub k_9808560f21: T,
-    ///A hoisted value.
     pub k_981865d0af: T,
-    ///A hoisted value.
     pub k_982b201843: T,
-    ///A hoisted value.
     pub k_982c00b9f9: T,
-    ///A hoisted value.
     pub k_982e740df1: T,
-    ///A hoisted value.
     pub k_98515dd1a5: T,
-    ///A hoisted value.
     pub k_9858b3544b: T,
-    ///A hoisted value.
     pub k_98599c2d7e: T,
-    ///A hoisted value.
     pub k_985d83723f: T,
-    ///A hoisted value.
     pub k_986fdf9086: T,
-    ///A hoisted value.
     pub k_9871c927aa: T,
-    ///A hoisted value.
     pub k_9898df3e84: T,
-    ///A hoisted value.
     pub k_98c5d0209f: T,
-    ///A hoisted value.
     pub k_98c8a447e9: T,
-    ///A hoisted value.
     pub k_98cf0d0af2: T,
-    ///A hoisted value.
     pub k_98fa223d1b: T,
-    ///A hoisted value.
     pub k_990ef06524: T,
-    ///A hoisted value.
     pub k_9913799979: T,
-    ///A hoisted value.
     pub k_9916e36f1f: T,
-    ///A hoisted value.
     pub k_9919fb55df: T,
-    ///A hoisted value.
     pub k_9920369991: T,
-    ///A hoisted value.
     pub k_992163516f: T,
-    ///A hoisted value.
     pub k_99322de40e: T,
-    ///A hoisted value.
     pub k_995099bbb3: T,
-    ///A hoisted value.
     pub k_995a9a0c91: T,
-    ///A hoisted value.
     pub k_995f55bdc9: T,
-    ///A hoisted value.
     pub k_9965549067: T,
-    ///A hoisted value.
     pub k_9981a5de06: T,
-    ///A hoisted value.
     pub k_99ae1e0601: T,
-    ///A hoisted value.
     pub k_99b06ad861: T,
-    ///A hoisted value.
     pub k_99be1e939e: T,
-    ///A hoisted value.
     pub k_99ce8451ee: T,
-    ///A hoisted value.
     pub k_99e3ae6a4d: T,
-    ///A hoisted value.
     pub k_99e4e9a1ec: T,
-    ///A hoisted value.
     pub k_9a084e88aa: T,
-    ///A hoisted value.
     pub k_9a11399682: T,
-    ///A hoisted value.
     pub k_9a26e05601: T,
-    ///A hoisted value.
     pub k_9a2c309a76: T,
-    ///A hoisted value.
     pub k_9a3651c14a: T,
-    ///A hoisted value.
     pub k_9a38de14b9: T,
-    ///A hoisted value.
     pub k_9a405c57bd: T,
-    ///A hoisted value.
     pub k_9a421d24bf: T,
-    ///A hoisted value.
     pub k_9a64ebc0c6: T,
-    ///A hoisted value.
     pub k_9a64ecc0c6: T,
-    ///A hoisted value.
     pub k_9a6e550da3: T,
-    ///A hoisted value.
     pub k_9a757e2bfe: T,
-    ///A hoisted value.
     pub k_9a9ed4cb29: T,
-    ///A hoisted value.
     pub k_9ab8520f23: T,
-    ///A hoisted value.
     pub k_9abaafe66c: T,
-    ///A hoisted value.
     pub k_9ac3af93af: T,
-    ///A hoisted value.
     pub k_9ac97c935c: T,
-    ///A hoisted value.
     pub k_9ad7293e30: T,
-    ///A hoisted value.
     pub k_9ad8fa3c7c: T,
-    ///A hoisted value.
     pub k_9af938352d: T,
-    ///A hoisted value.
     pub k_9b083d19d2: T,
-    ///A hoisted value.
     pub k_9b117a0543: T,
-    ///A hoisted value.
     pub k_9b4f88f5b1: T,
-    ///A hoisted value.
     pub k_9b565521e5: T,
-    ///A hoisted value.
     pub k_9b5adb18e8: T,
-    ///A hoisted value.
     pub k_9b672dd757: T,
-    ///A hoisted value.
     pub k_9b6c7f60ff: T,
-    ///A hoisted value.
     pub k_9b801a1c5a: T,
-    ///A hoisted value.
     pub k_9bb2539ca0: T,
-    ///A hoisted value.
     pub k_9bc1a0fd73: T,
-    ///A hoisted value.
     pub k_9bc26c811f: T,
-    ///A hoisted value.
     pub k_9bc67fa17d: T,
-    ///A hoisted value.
     pub k_9bca437fba: T,
-    ///A hoisted value.
     pub k_9bd292009b: T,
-    ///A hoisted value.
     pub k_9bd4818bc0: T,
-    ///A hoisted value.
     pub k_9be8ab0bd1: T,
-    ///A hoisted value.
     pub k_9be8b00bd1: T,
-    ///A hoisted value.
     pub k_9bf27e3732: T,
-    ///A hoisted value.
     pub k_9bfcacfb44: T,
-    ///A hoisted value.
     pub k_9bfcfbcd8a: T,
-    ///A hoisted value.
     pub k_9bff92d41c: T,
-    ///A hoisted value.
     pub k_9c05b12f87: T,
-    ///A hoisted value.
     pub k_9c06ca3a2e: T,
-    ///A hoisted value.
     pub k_9c07e791ba: T,
-    ///A hoisted value.
     pub k_9c08a841ae: T,
-    ///A hoisted value.
     pub k_9c09676d18: T,
-    ///A hoisted value.
     pub k_9c0ad29b8d: T,
-    ///A hoisted value.
     pub k_9c388e3345: T,
-    ///A hoisted value.
     pub k_9c472fdb38: T,
-    ///A hoisted value.
     pub k_9c488434c3: T,
-    ///A hoisted value.
     pub k_9c58f905ed: T,
-    ///A hoisted value.
     pub k_9c59fe39e1: T,
-    ///A hoisted value.
     pub k_9c7da379b7: T,
-    ///A hoisted value.
     pub k_9c7da479b7: T,
-    ///A hoisted value.
     pub k_9c7da579b7: T,
-    ///A hoisted value.
     pub k_9c7da679b7: T,
-    ///A hoisted value.
     pub k_9c7da779b7: T,
-    ///A hoisted value.
     pub k_9c9202ce00: T,
-    ///A hoisted value.
     pub k_9ca62317d2: T,
-    ///A hoisted value.
     pub k_9cac8777e5: T,
-    ///A hoisted value.
     pub k_9cb78e4c62: T,
-    ///A hoisted value.
     pub k_9cf0f9d462: T,
-    ///A hoisted value.
     pub k_9d03b4b015: T,
-    ///A hoisted value.
     pub k_9d10d9646d: T,
-    ///A hoisted value.
     pub k_9d137ecdf7: T,
-    ///A hoisted value.
     pub k_9d244a191f: T,
-    ///A hoisted value.
     pub k_9d2b742289: T,
-    ///A hoisted value.
     pub k_9d3b9e45f0: T,
-    ///A hoisted value.
     pub k_9d44f71fa6: T,
-    ///A hoisted value.
     pub k_9d500bbf2b: T,
-    ///A hoisted value.
     pub k_9d52d7c7bb: T,
-    ///A hoisted value.
     pub k_9d58266edb: T,
-    ///A hoisted value.
     pub k_9d5a1a9978: T,
-    ///A hoisted value.
     pub k_9d7c1f009f: T,
-    ///A hoisted value.
     pub k_9d9bfb1304: T,
-    ///A hoisted value.
     pub k_9da1838e88: T,
-    ///A hoisted value.
     pub k_9db64f17a1: T,
-    ///A hoisted value.
     pub k_9db818a3af: T,
-    ///A hoisted value.
     pub k_9dbf433887: T,
-    ///A hoisted value.
     pub k_9de0a740b7: T,
-    ///A hoisted value.
     pub k_9dea713861: T,
-    ///A hoisted value.
     pub k_9df2f948bf: T,
-    ///A hoisted value.
     pub k_9df906cea9: T,
-    ///A hoisted value.
     pub k_9dfc098b04: T,
-    ///A hoisted value.
     pub k_9e1e889f8b: T,
-    ///A hoisted value.
     pub k_9e219ee5cc: T,
-    ///A hoisted value.
     pub k_9e219fe5cc: T,
-    ///A hoisted value.
     pub k_9e3c9e1046: T,
-    ///A hoisted value.
     pub k_9e4210dc8f: T,
-    ///A hoisted value.
     pub k_9e5098ed9c: T,
-    ///A hoisted value.
     pub k_9e62cd1b93: T,
-    ///A hoisted value.
     pub k_9e67e1533b: T,
-    ///A hoisted value.
     pub k_9e6c2e3327: T,
-    ///A hoisted value.
     pub k_9e760391cd: T,
-    ///A hoisted value.
     pub k_9e893a68de: T,
-    ///A hoisted value.
     pub k_9ea371d79f: T,
-    ///A hoisted value.
     pub k_9ea6e33a05: T,
-    ///A hoisted value.
     pub k_9eab7abf78: T,
-    ///A hoisted value.
     pub k_9eafb99d04: T,
-    ///A hoisted value.
     pub k_9eafbc9d04: T,
-    ///A hoisted value.
     pub k_9eafbd9d04: T,
-    ///A hoisted value.
     pub k_9eafbe9d04: T,
-    ///A hoisted value.
     pub k_9eafbf9d04: T,
-    ///A hoisted value.
     pub k_9ece33d9ce: T,
-    ///A hoisted value.
     pub k_9ede5fd758: T,
-    ///A hoisted value.
     pub k_9ee27a840b: T,
-    ///A hoisted value.
     pub k_9ee4fb3a23: T,
-    ///A hoisted value.
     pub k_9ee4fd3a23: T,
-    ///A hoisted value.
     pub k_9ee4fe3a23: T,
-    ///A hoisted value.
     pub k_9ee4ff3a23: T,
-    ///A hoisted value.
     pub k_9ee5003a23: T,
-    ///A hoisted value.
     pub k_9ee86f3511: T,
-    ///A hoisted value.
     pub k_9ee8703511: T,
-    ///A hoisted value.
     pub k_9ee8713511: T,
-    ///A hoisted value.
     pub k_9ee8723511: T,
-    ///A hoisted value.
     pub k_9ee8733511: T,
-    ///A hoisted value.
     pub k_9ee9c3dd17: T,
-    ///A hoisted value.
     pub k_9eec7d02de: T,
-    ///A hoisted value.
     pub k_9ef670b76f: T,
-    ///A hoisted value.
     pub k_9f0f7284b6: T,
-    ///A hoisted value.
     pub k_9f2743a31d: T,
-    ///A hoisted value.
     pub k_9f2be5549a: T,
-    ///A hoisted value.
     pub k_9f3951d941: T,
-    ///A hoisted value.
     pub k_9f6337f6e5: T,
-    ///A hoisted value.
     pub k_9f63728639: T,
-    ///A hoisted value.
     pub k_9f8b0968d4: T,
-    ///A hoisted value.
     pub k_9f96fbc0e7: T,
-    ///A hoisted value.
     pub k_9f9b3e5cf2: T,
-    ///A hoisted value.
     pub k_9fa52ad767: T,
-    ///A hoisted value.
     pub k_9fa71250a8: T,
-    ///A hoisted value.
     pub k_9fad883c4e: T,
-    ///A hoisted value.
     pub k_9fb608668f: T,
-    ///A hoisted value.
     pub k_9fcc0a46ac: T,
-    ///A hoisted value.
     pub k_9fd16daf8a: T,
-    ///A hoisted value.
     pub k_9fe88ca696: T,
-    ///A hoisted value.
     pub k_a003432774: T,
-    ///A hoisted value.
     pub k_a00bf08e2d: T,
-    ///A hoisted value.
     pub k_a0107c08f0: T,
-    ///A hoisted value.
     pub k_a01565b90c: T,
-    ///A hoisted value.
     pub k_a017e81c61: T,
-    ///A hoisted value.
     pub k_a02a5506b2: T,
-    ///A hoisted value.
     pub k_a02eb9a156: T,
-    ///A hoisted value.
     pub k_a02fa77e4a: T,
-    ///A hoisted value.
     pub k_a045cedce0: T,
-    ///A hoisted value.
     pub k_a049e2b880: T,
-    ///A hoisted value.
     pub k_a04ddac08b: T,
-    ///A hoisted value.
     pub k_a05a6b02e4: T,
-    ///A hoisted value.
     pub k_a05d7c2251: T,
-    ///A hoisted value.
     pub k_a073ce78c9: T,
-    ///A hoisted value.
     pub k_a084498148: T,
-    ///A hoisted value.
     pub k_a0918b507e: T,
-    ///A hoisted value.
     pub k_a09ab85830: T,
-    ///A hoisted value.
     pub k_a0ca84a46c: T,
-    ///A hoisted value.
     pub k_a0de4ad0e3: T,
-    ///A hoisted value.
     pub k_a0e25d021f: T,
-    ///A hoisted value.
     pub k_a0e9a8c8a7: T,
-    ///A hoisted value.
     pub k_a0efce2487: T,
-    ///A hoisted value.
     pub k_a0f1fbc492: T,
-    ///A hoisted value.
     pub k_a10ad08d12: T,
-    ///A hoisted value.
     pub k_a1126b2497: T,
-    ///A hoisted value.
     pub k_a12504dbf8: T,
-    ///A hoisted value.
     pub k_a134174229: T,
-    ///A hoisted value.
     pub k_a145aaa8ee: T,
-    ///A hoisted value.
     pub k_a15486e534: T,
-    ///A hoisted value.
     pub k_a15a985444: T,
-    ///A hoisted value.
     pub k_a15ccac8eb: T,
-    ///A hoisted value.
     pub k_a166c9d6e6: T,
-    ///A hoisted value.
     pub k_a16ff8728d: T,
-    ///A hoisted value.
     pub k_a176fa680a: T,
-    ///A hoisted value.
     pub k_a198bde693: T,
-    ///A hoisted value.
     pub k_a1a5e5fee9: T,
-    ///A hoisted value.
     pub k_a1bcfcfdec: T,
-    ///A hoisted value.
     pub k_a1ce0790da: T,
-    ///A hoisted value.
     pub k_a1cea3cd84: T,
-    ///A hoisted value.
     pub k_a1d99795d5: T,
-    ///A hoisted value.
     pub k_a202a909b6: T,
-    ///A hoisted value.
     pub k_a2041816d4: T,
-    ///A hoisted value.
     pub k_a212def8bd: T,
-    ///A hoisted value.
     pub k_a212dff8bd: T,
-    ///A hoisted value.
     pub k_a212e0f8bd: T,
-    ///A hoisted value.
     pub k_a212e1f8bd: T,
-    ///A hoisted value.
     pub k_a21810a9fc: T,
-    ///A hoisted value.
     pub k_a2196e8db9: T,
-    ///A hoisted value.
     pub k_a2214a559f: T,
-    ///A hoisted value.
     pub k_a2258ed751: T,
-    ///A hoisted value.
     pub k_a231753735: T,
-    ///A hoisted value.
     pub k_a2359fe62d: T,
-    ///A hoisted value.
     pub k_a24bf3d10b: T,
-    ///A hoisted value.
     pub k_a25ea26489: T,
-    ///A hoisted value.
     pub k_a25ea36489: T,
-    ///A hoisted value.
     pub k_a25ea46489: T,
-    ///A hoisted value.
     pub k_a25ea56489: T,
-    ///A hoisted value.
     pub k_a26c1e41aa: T,
-    ///A hoisted value.
     pub k_a29db22f01: T,
-    ///A hoisted value.
     pub k_a2b0b166cf: T,
-    ///A hoisted value.
     pub k_a2b847bb21: T,
-    ///A hoisted value.
     pub k_a2ba4ecf76: T,
-    ///A hoisted value.
     pub k_a2ba4fcf76: T,
-    ///A hoisted value.
     pub k_a2ba50cf76: T,
-    ///A hoisted value.
     pub k_a2ba51cf76: T,
-    ///A hoisted value.
     pub k_a2ba52cf76: T,
-    ///A hoisted value.
     pub k_a2bf678e75: T,
-    ///A hoisted value.
     pub k_a2cf364a9c: T,
-    ///A hoisted value.
     pub k_a2db053f7d: T,
-    ///A hoisted value.
     pub k_a2f45e8795: T,
-    ///A hoisted value.
     pub k_a2f52f790a: T,
-    ///A hoisted value.
     pub k_a2f530790a: T,
-    ///A hoisted value.
     pub k_a2fa4cf408: T,
-    ///A hoisted value.
     pub k_a2fb8d8223: T,
-    ///A hoisted value.
     pub k_a309f2331c: T,
-    ///A hoisted value.
     pub k_a30ca48eda: T,
-    ///A hoisted value.
     pub k_a31f1319fb: T,
-    ///A hoisted value.
     pub k_a3448e913e: T,
-    ///A hoisted value.
     pub k_a34490913e: T,
-    ///A hoisted value.
     pub k_a34491913e: T,
-    ///A hoisted value.
     pub k_a34493913e: T,
-    ///A hoisted value.
     pub k_a35aaf4c4a: T,
-    ///A hoisted value.
     pub k_a363df7494: T,
-    ///A hoisted value.
     pub k_a3652b37a6: T,
-    ///A hoisted value.
     pub k_a3b72942cc: T,
-    ///A hoisted value.
     pub k_a3c41f28b7: T,
-    ///A hoisted value.
     pub k_a3c78a32bc: T,
-    ///A hoisted value.
     pub k_a3cbd8b28d: T,
-    ///A hoisted value.
     pub k_a3decc96cb: T,
-    ///A hoisted value.
     pub k_a3e212a7b7: T,
-    ///A hoisted value.
     pub k_a3eec1f6da: T,
-    ///A hoisted value.
     pub k_a410f4cd77: T,
-    ///A hoisted value.
     pub k_a4176692ba: T,
-    ///A hoisted value.
     pub k_a42014c603: T,
-    ///A hoisted value.
     pub k_a42c472da1: T,
-    ///A hoisted value.
     pub k_a432bd3216: T,
-    ///A hoisted value.
     pub k_a45d22a3eb: T,
-    ///A hoisted value.
     pub k_a4726cdf3e: T,
-    ///A hoisted value.
     pub k_a476e073a0: T,
-    ///A hoisted value.
     pub k_a47790ba51: T,
-    ///A hoisted value.
     pub k_a47d1d0c38: T,
-    ///A hoisted value.
     pub k_a4a1e3206e: T,
-    ///A hoisted value.
     pub k_a4a51b54dc: T,
-    ///A hoisted value.
     pub k_a4b5e5727a: T,
-    ///A hoisted value.
     pub k_a4bcca30d1: T,
-    ///A hoisted value.
     pub k_a4bccb30d1: T,
-    ///A hoisted value.
     pub k_a4bccc30d1: T,
-    ///A hoisted value.
     pub k_a4bccd30d1: T,
-    ///A hoisted value.
     pub k_a4c911503b: T,
-    ///A hoisted value.
     pub k_a4c9afb941: T,
-    ///A hoisted value.
     pub k_a4e227edd8: T,
-    ///A hoisted value.
     pub k_a4eb2bcb16: T,
-    ///A hoisted value.
     pub k_a4eb2ccb16: T,
-    ///A hoisted value.
     pub k_a4eb2dcb16: T,
-    ///A hoisted value.
     pub k_a4eb2ecb16: T,
-    ///A hoisted value.
     pub k_a4eb32cb16: T,
-    ///A hoisted value.
     pub k_a4ef6b4205: T,
-    ///A hoisted value.
     pub k_a5126c436e: T,
-    ///A hoisted value.
     pub k_a51a238d7f: T,
-    ///A hoisted value.
     pub k_a520ecedf7: T,
-    ///A hoisted value.
     pub k_a5402989ce: T,
-    ///A hoisted value.
     pub k_a54c2fa192: T,
-    ///A hoisted value.
     pub k_a5507924bf: T,
-    ///A hoisted value.
     pub k_a55a52bd5f: T,
-    ///A hoisted value.
     pub k_a56a0f8cdd: T,
-    ///A hoisted value.
     pub k_a57566d6b8: T,
-    ///A hoisted value.
     pub k_a57567d6b8: T,
-    ///A hoisted value.
     pub k_a57568d6b8: T,
-    ///A hoisted value.
     pub k_a57569d6b8: T,
-    ///A hoisted value.
     pub k_a5756cd6b8: T,
-    ///A hoisted value.
     pub k_a59551a9ec: T,
-    ///A hoisted value.
     pub k_a59a6a547a: T,
-    ///A hoisted value.
     pub k_a5a7f2e688: T,
-    ///A hoisted value.
     pub k_a5aaf7098e: T,
-    ///A hoisted value.
     pub k_a5aafb098e: T,
-    ///A hoisted value.
     pub k_a5aafc098e: T,
-    ///A hoisted value.
     pub k_a5aafd098e: T,
-    ///A hoisted value.
     pub k_a5b28dd54d: T,
-    ///A hoisted value.
     pub k_a5bd8cfee0: T,
-    ///A hoisted value.
     pub k_a5bd8dfee0: T,
-    ///A hoisted value.
     pub k_a5cc029c43: T,
-    ///A hoisted value.
     pub k_a5d40d350a: T,
-    ///A hoisted value.
     pub k_a5db176bd8: T,
-    ///A hoisted value.
     pub k_a5e4dc1f3b: T,
-    ///A hoisted value.
     pub k_a5f0d7e643: T,
-    ///A hoisted value.
     pub k_a61d825960: T,
-    ///A hoisted value.
     pub k_a6261c0cd6: T,
-    ///A hoisted value.
     pub k_a62d7917f8: T,
-    ///A hoisted value.
     pub k_a6360abdd3: T,
-    ///A hoisted value.
     pub k_a63994e45a: T,
-    ///A hoisted value.
     pub k_a6457b14de: T,
-    ///A hoisted value.
     pub k_a64eb37bad: T,
-    ///A hoisted value.
     pub k_a651fc757f: T,
-    ///A hoisted value.
     pub k_a667a3bc01: T,
-    ///A hoisted value.
     pub k_a6717ec4d5: T,
-    ///A hoisted value.
     pub k_a67fa6a0b6: T,
-    ///A hoisted value.
     pub k_a67fbbeda0: T,
-    ///A hoisted value.
     pub k_a69cc87a25: T,
-    ///A hoisted value.
     pub k_a6bd2d6e14: T,
-    ///A hoisted value.
     pub k_a6c0d2f617: T,
-    ///A hoisted value.
     pub k_a6c27f588c: T,
-    ///A hoisted value.
     pub k_a6c280588c: T,
-    ///A hoisted value.
     pub k_a6c40483a8: T,
-    ///A hoisted value.
     pub k_a6d8911139: T,
-    ///A hoisted value.
     pub k_a6e5bc0256: T,
-    ///A hoisted value.
     pub k_a6e6019efe: T,
-    ///A hoisted value.
     pub k_a6e9e3c42c: T,
-    ///A hoisted value.
     pub k_a6e9e8c42c: T,
-    ///A hoisted value.
     pub k_a6fb4dc430: T,
-    ///A hoisted value.
     pub k_a710426d24: T,
-    ///A hoisted value.
     pub k_a7168e836d: T,
-    ///A hoisted value.
     pub k_a729aab06b: T,
-    ///A hoisted value.
     pub k_a729adb06b: T,
-    ///A hoisted value.
     pub k_a72c9b3b2c: T,
-    ///A hoisted value.
     pub k_a7336b21a5: T,
-    ///A hoisted value.
     pub k_a73ef9898f: T,
-    ///A hoisted value.
     pub k_a786cdbd08: T,
-    ///A hoisted value.
     pub k_a788208f9c: T,
-    ///A hoisted value.
     pub k_a7a124a1b3: T,
-    ///A hoisted value.
     pub k_a7a125a1b3: T,
-    ///A hoisted value.
     pub k_a7a126a1b3: T,
-    ///A hoisted value.
     pub k_a7cfdd856e: T,
-    ///A hoisted value.
     pub k_a7ddaec23a: T,
-    ///A hoisted value.
     pub k_a7ea1e8c74: T,
-    ///A hoisted value.
     pub k_a7f202a686: T,
-    ///A hoisted value.
     pub k_a7f302b6fe: T,
-    ///A hoisted value.
     pub k_a7f5610626: T,
-    ///A hoisted value.
     pub k_a81b20b0ea: T,
-    ///A hoisted value.
     pub k_a81d697263: T,
-    ///A hoisted value.
     pub k_a84433e3bc: T,
-    ///A hoisted value.
     pub k_a84bbb0ef0: T,
-    ///A hoisted value.
     pub k_a8507135ab: T,
-    ///A hoisted value.
     pub k_a858b9beed: T,
-    ///A hoisted value.
     pub k_a85d648868: T,
-    ///A hoisted value.
     pub k_a865efcd66: T,
-    ///A hoisted value.
     pub k_a865f0cd66: T,
-    ///A hoisted value.
     pub k_a865f1cd66: T,
-    ///A hoisted value.
     pub k_a865f2cd66: T,
-    ///A hoisted value.
     pub k_a865f5cd66: T,
-    ///A hoisted value.
     pub k_a8711e2d2c: T,
-    ///A hoisted value.
     pub k_a882e90d13: T,
-    ///A hoisted value.
     pub k_a884a18401: T,
-    ///A hoisted value.
     pub k_a8a4844a69: T,
-    ///A hoisted value.
     pub k_a8b4fbb1b4: T,
-    ///A hoisted value.
     pub k_a8b4fcb1b4: T,
-    ///A hoisted value.
     pub k_a8b4fdb1b4: T,
-    ///A hoisted value.
     pub k_a8b4feb1b4: T,
-    ///A hoisted value.
     pub k_a8b4ffb1b4: T,
-    ///A hoisted value.
     pub k_a8baab15d8: T,
-    ///A hoisted value.
     pub k_a8ccbd680d: T,
-    ///A hoisted value.
     pub k_a8d040a3fb: T,
-    ///A hoisted value.
     pub k_a8e4e88fbf: T,
-    ///A hoisted value.
     pub k_a90a3b2457: T,
-    ///A hoisted value.
     pub k_a910fa1b99: T,
-    ///A hoisted value.
     pub k_a911be875a: T,
-    ///A hoisted value.
     pub k_a92411c519: T,
-    ///A hoisted value.
     pub k_a93e304ed9: T,
-    ///A hoisted value.
     pub k_a94d7533d9: T,
-    ///A hoisted value.
     pub k_a959f209c4: T,
-    ///A hoisted value.
     pub k_a95b01d0cc: T,
-    ///A hoisted value.
     pub k_a98bf5dab5: T,
-    ///A hoisted value.
     pub k_a991ee2224: T,
-    ///A hoisted value.
     pub k_a9a603ff19: T,
-    ///A hoisted value.
     pub k_a9b285de24: T,
-    ///A hoisted value.
     pub k_a9b3481820: T,
-    ///A hoisted value.
     pub k_a9c511ad78: T,
-    ///A hoisted value.
     pub k_a9e6de3448: T,
-    ///A hoisted value.
     pub k_aa1ef169bd: T,
-    ///A hoisted value.
     pub k_aa21960ecc: T,
-    ///A hoisted value.
     pub k_aa3da4ea4a: T,
-    ///A hoisted value.
     pub k_aa3f85393a: T,
-    ///A hoisted value.
     pub k_aa424411b7: T,
-    ///A hoisted value.
     pub k_aa424511b7: T,
-    ///A hoisted value.
     pub k_aa424611b7: T,
-    ///A hoisted value.
     pub k_aa424711b7: T,
-    ///A hoisted value.
     pub k_aa424911b7: T,
-    ///A hoisted value.
     pub k_aa544133d4: T,
-    ///A hoisted value.
     pub k_aa564078eb: T,
-    ///A hoisted value.
     pub k_aa564178eb: T,
-    ///A hoisted value.
     pub k_aa564778eb: T,
-    ///A hoisted value.
     pub k_aa5791fe65: T,
-    ///A hoisted value.
     pub k_aa60778157: T,
-    ///A hoisted value.
     pub k_aa63ff4f47: T,
-    ///A hoisted value.
     pub k_aa6b42f245: T,
-    ///A hoisted value.
     pub k_aa6fd94cea: T,
-    ///A hoisted value.
     pub k_aa759ab3cd: T,
-    ///A hoisted value.
     pub k_aa766ff102: T,
-    ///A hoisted value.
     pub k_aa780ad772: T,
-    ///A hoisted value.
     pub k_aa84804a46: T,
-    ///A hoisted value.
     pub k_aa935793f8: T,
-    ///A hoisted value.
     pub k_aa984b07b8: T,
-    ///A hoisted value.
     pub k_aaa1d79f9a: T,
-    ///A hoisted value.
     pub k_aaa8cc85a0: T,
-    ///A hoisted value.
     pub k_aaa8d252c1: T,
-    ///A hoisted value.
     pub k_aab40c9c31: T,
-    ///A hoisted value.
     pub k_aacb0ce421: T,
-    ///A hoisted value.
     pub k_aadbb23acc: T,
-    ///A hoisted value.
     pub k_aadbd11972: T,
-    ///A hoisted value.
     pub k_aae32f1aab: T,
-    ///A hoisted value.
     pub k_aaf1902ff8: T,
-    ///A hoisted value.
     pub k_ab14868754: T,
-    ///A hoisted value.
     pub k_ab17434e13: T,
-    ///A hoisted value.
     pub k_ab20e4ba2c: T,
-    ///A hoisted value.
     pub k_ab430e6b6b: T,
-    ///A hoisted value.
     pub k_ab4976a7c4: T,
-    ///A hoisted value.
     pub k_ab64a670b9: T,
-    ///A hoisted value.
     pub k_ab790062cf: T,
-    ///A hoisted value.
     pub k_ab7970653b: T,
-    ///A hoisted value.
     pub k_ab7974653b: T,
-    ///A hoisted value.
     pub k_ab7975653b: T,
-    ///A hoisted value.
     pub k_ab7976653b: T,
-    ///A hoisted value.
     pub k_ab7977653b: T,
-    ///A hoisted value.
     pub k_aba8daf191: T,
-    ///A hoisted value.
     pub k_abcb06e416: T,
-    ///A hoisted value.
     pub k_abf5a262e5: T,
-    ///A hoisted value.
     pub k_abffd6c333: T,
-    ///A hoisted value.
     pub k_ac1816fc33: T,
-    ///A hoisted value.
     pub k_ac1d1c7130: T,
-    ///A hoisted value.
     pub k_ac2f6febed: T,
-    ///A hoisted value.
     pub k_ac2f70ebed: T,
-    ///A hoisted value.
     pub k_ac2f71ebed: T,
-    ///A hoisted value.
     pub k_ac2f72ebed: T,
-    ///A hoisted value.
     pub k_ac36ff5adc: T,
-    ///A hoisted value.
     pub k_ac39e04314: T,
-    ///A hoisted value.
     pub k_ac3be5c5e5: T,
-    ///A hoisted value.
     pub k_ac476f2dee: T,
-    ///A hoisted value.
     pub k_ac4e63c88e: T,
-    ///A hoisted value.
     pub k_ac65430746: T,
-    ///A hoisted value.
     pub k_ac685df79d: T,
-    ///A hoisted value.
     pub k_ac6c9d8d81: T,
-    ///A hoisted value.
     pub k_ac7cec5b54: T,
-    ///A hoisted value.
     pub k_ac966d0f04: T,
-    ///A hoisted value.
     pub k_aca010a2fc: T,
-    ///A hoisted value.
     pub k_acaabdfa0f: T,
-    ///A hoisted value.
     pub k_acc4b8ed38: T,
-    ///A hoisted value.
     pub k_acd9278585: T,
-    ///A hoisted value.
     pub k_ace547f466: T,
-    ///A hoisted value.
     pub k_acfb850336: T,
-    ///A hoisted value.
     pub k_ad08fda674: T,
-    ///A hoisted value.
     pub k_ad17d30c7e: T,
-    ///A hoisted value.
     pub k_ad1fe9a62e: T,
-    ///A hoisted value.
     pub k_ad2916e3ef: T,
-    ///A hoisted value.
     pub k_ad2f047c1d: T,
-    ///A hoisted value.
     pub k_ad2f722e04: T,
-    ///A hoisted value.
     pub k_ad429b9079: T,
-    ///A hoisted value.
     pub k_ad568dafda: T,
-    ///A hoisted value.
     pub k_ad58bc26e6: T,
-    ///A hoisted value.
     pub k_ad6426c1a2: T,
-    ///A hoisted value.
     pub k_ad80eddc1c: T,
-    ///A hoisted value.
     pub k_ad84c5084b: T,
-    ///A hoisted value.
     pub k_ad8558dcf3: T,
-    ///A hoisted value.
     pub k_ada0cc9679: T,
-    ///A hoisted value.
     pub k_ada9c26f93: T,
-    ///A hoisted value.
     pub k_adab586488: T,
-    ///A hoisted value.
     pub k_adc25afc00: T,
-    ///A hoisted value.
     pub k_adc7eaeda4: T,
-    ///A hoisted value.
     pub k_adc8cf0794: T,
-    ///A hoisted value.
     pub k_adc8d00794: T,
-    ///A hoisted value.
     pub k_adcf2eaee8: T,
-    ///A hoisted value.
     pub k_adf9921ce2: T,
-    ///A hoisted value.
     pub k_adfede41b8: T,
-    ///A hoisted value.
     pub k_ae00c508a5: T,
-    ///A hoisted value.
     pub k_ae07133a0c: T,
-    ///A hoisted value.
     pub k_ae16657947: T,
-    ///A hoisted value.
     pub k_ae21620794: T,
-    ///A hoisted value.
     pub k_ae4385c8df: T,
-    ///A hoisted value.
     pub k_ae4728fc31: T,
-    ///A hoisted value.
     pub k_ae6a82fd63: T,
-    ///A hoisted value.
     pub k_ae7b5df359: T,
-    ///A hoisted value.
     pub k_ae84804ede: T,
-    ///A hoisted value.
     pub k_ae8730e80f: T,
-    ///A hoisted value.
     pub k_ae8731e80f: T,
-    ///A hoisted value.
     pub k_ae8732e80f: T,
-    ///A hoisted value.
     pub k_ae8733e80f: T,
-    ///A hoisted value.
     pub k_ae8737e80f: T,
-    ///A hoisted value.
     pub k_aea3e89fde: T,
-    ///A hoisted value.
     pub k_aeb4f45d5d: T,
-    ///A hoisted value.
     pub k_aeca1de599: T,
-    ///A hoisted value.
     pub k_aecf92aef3: T,
-    ///A hoisted value.
     pub k_aed43ece76: T,
-    ///A hoisted value.
     pub k_aed4c13435: T,
-    ///A hoisted value.
     pub k_aed6c5946f: T,
-    ///A hoisted value.
     pub k_aef1699de6: T,
-    ///A hoisted value.
     pub k_af05e8a3e6: T,
-    ///A hoisted value.
     pub k_af068ead01: T,
-    ///A hoisted value.
     pub k_af2482dfcd: T,
-    ///A hoisted value.
     pub k_af3e07f479: T,
-    ///A hoisted value.
     pub k_af4159f853: T,
-    ///A hoisted value.
     pub k_af49a2ebc4: T,
-    ///A hoisted value.
     pub k_af56822859: T,
-    ///A hoisted value.
     pub k_af56852859: T,
-    ///A hoisted value.
     pub k_af56862859: T,
-    ///A hoisted value.
     pub k_af56872859: T,
-    ///A hoisted value.
     pub k_af56882859: T,
-    ///A hoisted value.
     pub k_af63e1f206: T,
-    ///A hoisted value.
     pub k_af6aca5771: T,
-    ///A hoisted value.
     pub k_af797f9603: T,
-    ///A hoisted value.
     pub k_af7f6ef8a7: T,
-    ///A hoisted value.
     pub k_af81cad6bf: T,
-    ///A hoisted value.
     pub k_af87e0377a: T,
-    ///A hoisted value.
     pub k_af8ca02959: T,
-    ///A hoisted value.
     pub k_af9b6fa4a1: T,
-    ///A hoisted value.
     pub k_afa5933818: T,
-    ///A hoisted value.
     pub k_afcf81079b: T,
-    ///A hoisted value.
     pub k_afd5a25ad4: T,
-    ///A hoisted value.
     pub k_afddd776f1: T,
-    ///A hoisted value.
     pub k_afe3243d59: T,
-    ///A hoisted value.
     pub k_afef5f4ab1: T,
-    ///A hoisted value.
     pub k_afef644ab1: T,
-    ///A hoisted value.
     pub k_aff469f90d: T,
-    ///A hoisted value.
     pub k_b01f20f47b: T,
-    ///A hoisted value.
     pub k_b0218fb15d: T,
-    ///A hoisted value.
     pub k_b02a6aeddf: T,
-    ///A hoisted value.
     pub k_b040f75974: T,
-    ///A hoisted value.
     pub k_b045c02a51: T,
-    ///A hoisted value.
     pub k_b04be8a450: T,
-    ///A hoisted value.
     pub k_b05482b0e2: T,
-    ///A hoisted value.
     pub k_b05592f1bf: T,
-    ///A hoisted value.
     pub k_b059231b9d: T,
-    ///A hoisted value.
     pub k_b05ce48bbc: T,
-    ///A hoisted value.
     pub k_b062750a64: T,
-    ///A hoisted value.
     pub k_b068203ad3: T,
-    ///A hoisted value.
     pub k_b06df2a98c: T,
-    ///A hoisted value.
     pub k_b070e82527: T,
-    ///A hoisted value.
     pub k_b070e92527: T,
-    ///A hoisted value.
     pub k_b070ea2527: T,
-    ///A hoisted value.
     pub k_b070eb2527: T,
-    ///A hoisted value.
     pub k_b087c78dc5: T,
-    ///A hoisted value.
     pub k_b0a64c47ba: T,
-    ///A hoisted value.
     pub k_b0aaff3636: T,
-    ///A hoisted value.
     pub k_b0ab013636: T,
-    ///A hoisted value.
     pub k_b0ab023636: T,
-    ///A hoisted value.
     pub k_b0ab033636: T,
-    ///A hoisted value.
     pub k_b0ab043636: T,
-    ///A hoisted value.
     pub k_b0b463bf36: T,
-    ///A hoisted value.
     pub k_b0bc8ce97e: T,
-    ///A hoisted value.
     pub k_b0c5d2b244: T,
-    ///A hoisted value.
     pub k_b0fb88a15b: T,
-    ///A hoisted value.
     pub k_b101ebe321: T,
-    ///A hoisted value.
     pub k_b10bcb640b: T,
-    ///A hoisted value.
     pub k_b110a2ede4: T,
-    ///A hoisted value.
     pub k_b119bfc499: T,
-    ///A hoisted value.
     pub k_b122359c27: T,
-    ///A hoisted value.
     pub k_b12b6b1fb1: T,
-    ///A hoisted value.
     pub k_b12f454526: T,
-    ///A hoisted value.
     pub k_b1328abe85: T,
-    ///A hoisted value.
     pub k_b14b717b67: T,
-    ///A hoisted value.
     pub k_b14b757b67: T,
-    ///A hoisted value.
     pub k_b14b767b67: T,
-    ///A hoisted value.
     pub k_b14b777b67: T,
-    ///A hoisted value.
     pub k_b14b787b67: T,
-    ///A hoisted value.
     pub k_b14d27451a: T,
-    ///A hoisted value.
     pub k_b15b82f186: T,
-    ///A hoisted value.
     pub k_b1769ca6b3: T,
-    ///A hoisted value.
     pub k_b17bcbddcd: T,
-    ///A hoisted value.
     pub k_b1804e7bf5: T,
-    ///A hoisted value.
     pub k_b195472287: T,
-    ///A hoisted value.
     pub k_b19d742f29: T,
-    ///A hoisted value.
     pub k_b1a15e8b10: T,
-    ///A hoisted value.
     pub k_b1a8630f41: T,
-    ///A hoisted value.
     pub k_b1abf8fa9e: T,
-    ///A hoisted value.
     pub k_b1bed26735: T,
-    ///A hoisted value.
     pub k_b1c6c41143: T,
-    ///A hoisted value.
     pub k_b1d99acca9: T,
-    ///A hoisted value.
     pub k_b1e5787113: T,
-    ///A hoisted value.
     pub k_b1e5d321b0: T,
-    ///A hoisted value.
     pub k_b1ef507b7e: T,
-    ///A hoisted value.
     pub k_b1f52362d2: T,
-    ///A hoisted value.
     pub k_b1fd552daf: T,
-    ///A hoisted value.
     pub k_b1fdbcb4eb: T,
-    ///A hoisted value.
     pub k_b202f6e11f: T,
-    ///A hoisted value.
     pub k_b202f7e11f: T,
-    ///A hoisted value.
     pub k_b202f8e11f: T,
-    ///A hoisted value.
     pub k_b202f9e11f: T,
-    ///A hoisted value.
     pub k_b20b355eb7: T,
-    ///A hoisted value.
     pub k_b21551d3d8: T,
-    ///A hoisted value.
     pub k_b21d0cc831: T,
-    ///A hoisted value.
     pub k_b2287179f7: T,
-    ///A hoisted value.
     pub k_b240d2420c: T,
-    ///A hoisted value.
     pub k_b244498ace: T,
-    ///A hoisted value.
     pub k_b246c59fa7: T,
-    ///A hoisted value.
     pub k_b2490514ce: T,
-    ///A hoisted value.
     pub k_b251f9a34a: T,
-    ///A hoisted value.
     pub k_b256cd520c: T,
-    ///A hoisted value.
     pub k_b25c199109: T,
-    ///A hoisted value.
     pub k_b25ee86f2c: T,
-    ///A hoisted value.
     pub k_b27be09434: T,
-    ///A hoisted value.
     pub k_b28000030b: T,
-    ///A hoisted value.
     pub k_b284f9b4f6: T,
-    ///A hoisted value.
     pub k_b286fcb97d: T,
-    ///A hoisted value.
     pub k_b2a0e46813: T,
-    ///A hoisted value.
     pub k_b2b55009db: T,
-    ///A hoisted value.
     pub k_b2c5aca3bc: T,
-    ///A hoisted value.
     pub k_b2cd8c3a6c: T,
-    ///A hoisted value.
     pub k_b2d2a7ad2c: T,
-    ///A hoisted value.
     pub k_b2da3ae6e5: T,
-    ///A hoisted value.
     pub k_b2da3be6e5: T,
-    ///A hoisted value.
     pub k_b2da3ce6e5: T,
-    ///A hoisted value.
     pub k_b2da3de6e5: T,
-    ///A hoisted value.
     pub k_b2e16cb409: T,
-    ///A hoisted value.
     pub k_b2fc8eb1c2: T,
-    ///A hoisted value.
     pub k_b2fed9c954: T,
-    ///A hoisted value.
     pub k_b325a23d7a: T,
-    ///A hoisted value.
     pub k_b3361e79c8: T,
-    ///A hoisted value.
     pub k_b33b317e2a: T,
-    ///A hoisted value.
     pub k_b33f5c6bb9: T,
-    ///A hoisted value.
     pub k_b33f61c544: T,
-    ///A hoisted value.
     pub k_b33f62c544: T,
-    ///A hoisted value.
     pub k_b344b0f64c: T,
-    ///A hoisted value.
     pub k_b34f021d0f: T,
-    ///A hoisted value.
     pub k_b350d18af7: T,
-    ///A hoisted value.
     pub k_b3533419b2: T,
-    ///A hoisted value.
     pub k_b359df6588: T,
-    ///A hoisted value.
     pub k_b36bf9cf81: T,
-    ///A hoisted value.
     pub k_b379f34dde: T,
-    ///A hoisted value.
     pub k_b37f1e6706: T,
-    ///A hoisted value.
     pub k_b38cb0a363: T,
-    ///A hoisted value.
     pub k_b396c0b4b4: T,
-    ///A hoisted value.
     pub k_b3b522e768: T,
-    ///A hoisted value.
     pub k_b3bb02e25b: T,
-    ///A hoisted value.
     pub k_b3c33b4719: T,
-    ///A hoisted value.
     pub k_b3ca1ad6ac: T,
-    ///A hoisted value.
     pub k_b3ca523bfb: T,
-    ///A hoisted value.
     pub k_b3d7dccc20: T,
-    ///A hoisted value.
     pub k_b3dff248c8: T,
-    ///A hoisted value.
     pub k_b3fc1b3c39: T,
-    ///A hoisted value.
     pub k_b3fe042ec8: T,
-    ///A hoisted value.
     pub k_b3fe552af1: T,
-    ///A hoisted value.
     pub k_b4005776e8: T,
-    ///A hoisted value.
     pub k_b40aa74f63: T,
-    ///A hoisted value.
     pub k_b415291ec8: T,
-    ///A hoisted value.
     pub k_b44784086f: T,
-    ///A hoisted value.
     pub k_b449bd4ec0: T,
-    ///A hoisted value.
     pub k_b449bf4ec0: T,
-    ///A hoisted value.
     pub k_b449c04ec0: T,
-    ///A hoisted value.
     pub k_b44fcb3a82: T,
-    ///A hoisted value.
     pub k_b451fe0eda: T,
-    ///A hoisted value.
     pub k_b47659a66e: T,
-    ///A hoisted value.
     pub k_b477aa98a0: T,
-    ///A hoisted value.
     pub k_b48b44bacd: T,
-    ///A hoisted value.
     pub k_b48dfd027d: T,
-    ///A hoisted value.
     pub k_b48dfe027d: T,
-    ///A hoisted value.
     pub k_b4a2e7294d: T,
-    ///A hoisted value.
     pub k_b4eb5caedf: T,
-    ///A hoisted value.
     pub k_b50203427f: T,
-    ///A hoisted value.
     pub k_b50a769d57: T,
-    ///A hoisted value.
     pub k_b50ab61479: T,
-    ///A hoisted value.
     pub k_b5212707a8: T,
-    ///A hoisted value.
     pub k_b526a34f4b: T,
-    ///A hoisted value.
     pub k_b54c0d39db: T,
-    ///A hoisted value.
     pub k_b54e058ee2: T,
-    ///A hoisted value.
     pub k_b5621741bc: T,
-    ///A hoisted value.
     pub k_b562cbd23d: T,
-    ///A hoisted value.
     pub k_b56ca77443: T,
-    ///A hoisted value.
     pub k_b57059a22e: T,
-    ///A hoisted value.
     pub k_b57146c2b1: T,
-    ///A hoisted value.
     pub k_b595ee8531: T,
-    ///A hoisted value.
     pub k_b59a428903: T,
-    ///A hoisted value.
     pub k_b5b057b729: T,
-    ///A hoisted value.
     pub k_b5b2408659: T,
-    ///A hoisted value.
     pub k_b5b50fb9bb: T,
-    ///A hoisted value.
     pub k_b5c2411e2f: T,
-    ///A hoisted value.
     pub k_b5d9077fa6: T,
-    ///A hoisted value.
     pub k_b5de607c06: T,
-    ///A hoisted value.
     pub k_b5de657c06: T,
-    ///A hoisted value.
     pub k_b5e64f0697: T,
-    ///A hoisted value.
     pub k_b5ea31fe1f: T,
-    ///A hoisted value.
     pub k_b5ea70e577: T,
-    ///A hoisted value.
     pub k_b5eb4c55c1: T,
-    ///A hoisted value.
     pub k_b60dc1c220: T,
-    ///A hoisted value.
     pub k_b616717df6: T,
-    ///A hoisted value.
     pub k_b625d10437: T,
-    ///A hoisted value.
     pub k_b6296440a3: T,
-    ///A hoisted value.
     pub k_b64304c495: T,
-    ///A hoisted value.
     pub k_b64eabe635: T,
-    ///A hoisted value.
     pub k_b65477986b: T,
-    ///A hoisted value.
     pub k_b657cb29f3: T,
-    ///A hoisted value.
     pub k_b659068b42: T,
-    ///A hoisted value.
     pub k_b6590b8b42: T,
-    ///A hoisted value.
     pub k_b66dc51b14: T,
-    ///A hoisted value.
     pub k_b67d8b15d1: T,
-    ///A hoisted value.
     pub k_b692394ff4: T,
-    ///A hoisted value.
     pub k_b6aae9dff2: T,
-    ///A hoisted value.
     pub k_b6b3e7e2b1: T,
-    ///A hoisted value.
     pub k_b6b86d9508: T,
-    ///A hoisted value.
     pub k_b6d0dcbf00: T,
-    ///A hoisted value.
     pub k_b6d0dfbf00: T,
-    ///A hoisted value.
     pub k_b6d0e0bf00: T,
-    ///A hoisted value.
     pub k_b6d0e1bf00: T,
-    ///A hoisted value.
     pub k_b6d0e2bf00: T,
-    ///A hoisted value.
     pub k_b6e2b423a7: T,
-    ///A hoisted value.
     pub k_b6e7dadfec: T,
-    ///A hoisted value.
     pub k_b6e9d92384: T,
-    ///A hoisted value.
     pub k_b6ebda451a: T,
-    ///A hoisted value.
     pub k_b6ec00af4a: T,
-    ///A hoisted value.
     pub k_b6f79850fc: T,
-    ///A hoisted value.
     pub k_b6fe006277: T,
-    ///A hoisted value.
     pub k_b6fe016277: T,
-    ///A hoisted value.
     pub k_b6fe026277: T,
-    ///A hoisted value.
     pub k_b6fe036277: T,
-    ///A hoisted value.
     pub k_b6fe076277: T,
-    ///A hoisted value.
     pub k_b70479e83a: T,
-    ///A hoisted value.
     pub k_b7259b3c43: T,
-    ///A hoisted value.
     pub k_b74e2c0a6a: T,
-    ///A hoisted value.
     pub k_b754e76c5c: T,
-    ///A hoisted value.
     pub k_b761058304: T,
-    ///A hoisted value.
     pub k_b7640b19ed: T,
-    ///A hoisted value.
     pub k_b7640c19ed: T,
-    ///A hoisted value.
     pub k_b76498165a: T,
-    ///A hoisted value.
     pub k_b7720ddb3b: T,
-    ///A hoisted value.
     pub k_b7740274c3: T,
-    ///A hoisted value.
     pub k_b77bd5c1ad: T,
-    ///A hoisted value.
     pub k_b77e31979b: T,
-    ///A hoisted value.
     pub k_b7aa0dedaa: T,
-    ///A hoisted value.
     pub k_b7af367183: T,
-    ///A hoisted value.
     pub k_b7b9772d2e: T,
-    ///A hoisted value.
     pub k_b7e4a75c1f: T,
-    ///A hoisted value.
     pub k_b7f07e0795: T,
-    ///A hoisted value.
     pub k_b7f0fda45f: T,
-    ///A hoisted value.
     pub k_b80ab4ef05: T,
-    ///A hoisted value.
     pub k_b80cd5e20f: T,
-    ///A hoisted value.
     pub k_b817419c1a: T,
-    ///A hoisted value.
     pub k_b82f0639d8: T,
-    ///A hoisted value.
     pub k_b82f97846f: T,
-    ///A hoisted value.
     pub k_b846e3caa3: T,
-    ///A hoisted value.
     pub k_b84af4aba8: T,
-    ///A hoisted value.
     pub k_b84b0194c2: T,
-    ///A hoisted value.
     pub k_b856c1092f: T,
-    ///A hoisted value.
     pub k_b858d6177d: T,
-    ///A hoisted value.
     pub k_b86ef9af78: T,
-    ///A hoisted value.
     pub k_b878527f91: T,
-    ///A hoisted value.
     pub k_b88e446626: T,
-    ///A hoisted value.
     pub k_b8940b4893: T,
-    ///A hoisted value.
     pub k_b8a475a34e: T,
-    ///A hoisted value.
     pub k_b8b2d64176: T,
-    ///A hoisted value.
     pub k_b8bb1139c8: T,
-    ///A hoisted value.
     pub k_b8ca97baf2: T,
-    ///A hoisted value.
     pub k_b8cfd70f1a: T,
-    ///A hoisted value.
     pub k_b8d40f66a6: T,
-    ///A hoisted value.
     pub k_b8d4fdda6c: T,
-    ///A hoisted value.
     pub k_b8f653b64b: T,
-    ///A hoisted value.
     pub k_b906647700: T,
-    ///A hoisted value.
     pub k_b90d5e5536: T,
-    ///A hoisted value.
     pub k_b911a908f2: T,
-    ///A hoisted value.
     pub k_b92c5f2899: T,
-    ///A hoisted value.
     pub k_b93afd5c2c: T,
-    ///A hoisted value.
     pub k_b93f19efe8: T,
-    ///A hoisted value.
     pub k_b94b1c3689: T,
-    ///A hoisted value.
     pub k_b951ff45b9: T,
-    ///A hoisted value.
     pub k_b952308989: T,
-    ///A hoisted value.
     pub k_b96057a6ac: T,
-    ///A hoisted value.
     pub k_b97d1353ff: T,
-    ///A hoisted value.
     pub k_b98af6a731: T,
-    ///A hoisted value.
     pub k_b98ba58ace: T,
-    ///A hoisted value.
     pub k_b9a839a624: T,
-    ///A hoisted value.
     pub k_b9a8fc355c: T,
-    ///A hoisted value.
     pub k_b9c9761e01: T,
-    ///A hoisted value.
     pub k_b9ce2af0b6: T,
-    ///A hoisted value.
     pub k_b9e6c30ce9: T,
-    ///A hoisted value.
     pub k_b9e6c40ce9: T,
-    ///A hoisted value.
     pub k_b9e6c50ce9: T,
-    ///A hoisted value.
     pub k_b9e6c60ce9: T,
-    ///A hoisted value.
     pub k_b9ec85ca5e: T,
-    ///A hoisted value.
     pub k_b9f180049d: T,
-    ///A hoisted value.
     pub k_b9f6876817: T,
-    ///A hoisted value.
     pub k_ba1225c21d: T,
-    ///A hoisted value.
     pub k_ba13c215ce: T,
-    ///A hoisted value.
     pub k_ba1d8bbcc9: T,
-    ///A hoisted value.
     pub k_ba31e3372c: T,
-    ///A hoisted value.
     pub k_ba3e61105f: T,
-    ///A hoisted value.
     pub k_ba56a25ebd: T,
-    ///A hoisted value.
     pub k_ba5e7efa8f: T,
-    ///A hoisted value.
     pub k_ba6099f212: T,
-    ///A hoisted value.
     pub k_ba75ef5f76: T,
-    ///A hoisted value.
     pub k_ba76185ddc: T,
-    ///A hoisted value.
     pub k_ba862a7d80: T,
-    ///A hoisted value.
     pub k_baa0c064d8: T,
-    ///A hoisted value.
     pub k_baa1ac9fde: T,
-    ///A hoisted value.
     pub k_baa5733e37: T,
-    ///A hoisted value.
     pub k_bab2667272: T,
-    ///A hoisted value.
     pub k_bab26b7272: T,
-    ///A hoisted value.
     pub k_bac6caf386: T,
-    ///A hoisted value.
     pub k_bacc23a711: T,
-    ///A hoisted value.
     pub k_bade0fc1f7: T,
-    ///A hoisted value.
     pub k_bae516d714: T,
-    ///A hoisted value.
     pub k_baf9ecab50: T,
-    ///A hoisted value.
     pub k_bb0c7ec707: T,
-    ///A hoisted value.
     pub k_bb500862ff: T,
-    ///A hoisted value.
     pub k_bb5106be1d: T,
-    ///A hoisted value.
     pub k_bb64cdc3ed: T,
-    ///A hoisted value.
     pub k_bb6f11e2ab: T,
-    ///A hoisted value.
     pub k_bb74a550a2: T,
-    ///A hoisted value.
     pub k_bb8d66c404: T,
-    ///A hoisted value.
     pub k_bba0b78510: T,
-    ///A hoisted value.
     pub k_bba57e0f36: T,
-    ///A hoisted value.
     pub k_bbadfcec44: T,
-    ///A hoisted value.
     pub k_bbbaa5227a: T,
-    ///A hoisted value.
     pub k_bbf4f94601: T,
-    ///A hoisted value.
     pub k_bc03de2f6d: T,
-    ///A hoisted value.
     pub k_bc06b311ea: T,
-    ///A hoisted value.
     pub k_bc0870ff6e: T,
-    ///A hoisted value.
     pub k_bc0b12be1a: T,
-    ///A hoisted value.
     pub k_bc12196869: T,
-    ///A hoisted value.
     pub k_bc1a008d48: T,
-    ///A hoisted value.
     pub k_bc249eb306: T,
-    ///A hoisted value.
     pub k_bc24a0b306: T,
-    ///A hoisted value.
     pub k_bc24a1b306: T,
-    ///A hoisted value.
     pub k_bc24a2b306: T,
-    ///A hoisted value.
     pub k_bc24a4b306: T,
-    ///A hoisted value.
     pub k_bc258de0da: T,
-    ///A hoisted value.
     pub k_bc29563ea3: T,
-    ///A hoisted value.
     pub k_bc349cf0c7: T,
-    ///A hoisted value.
     pub k_bc5ceebcc9: T,
-    ///A hoisted value.
     pub k_bc5cefbcc9: T,
-    ///A hoisted value.
     pub k_bc5cf0bcc9: T,
-    ///A hoisted value.
     pub k_bc5cf1bcc9: T,
-    ///A hoisted value.
     pub k_bc5cf2bcc9: T,
-    ///A hoisted value.
     pub k_bc74fe2407: T,
-    ///A hoisted value.
     pub k_bc7a7a0afe: T,
-    ///A hoisted value.
     pub k_bc7a7f0afe: T,
-    ///A hoisted value.
     pub k_bc7a800afe: T,
-    ///A hoisted value.
     pub k_bc7a810afe: T,
-    ///A hoisted value.
     pub k_bc80c021f9: T,
-    ///A hoisted value.
     pub k_bc80c221f9: T,
-    ///A hoisted value.
     pub k_bc80c321f9: T,
-    ///A hoisted value.
     pub k_bc80c421f9: T,
-    ///A hoisted value.
     pub k_bc80c521f9: T,
-    ///A hoisted value.
     pub k_bc8252beea: T,
-    ///A hoisted value.
     pub k_bc8a59b017: T,
-    ///A hoisted value.
     pub k_bca67ab1e4: T,
-    ///A hoisted value.
     pub k_bcbcb8dbe1: T,
-    ///A hoisted value.
     pub k_bcc03ce011: T,
-    ///A hoisted value.
     pub k_bcd2ce00f2: T,
-    ///A hoisted value.
     pub k_bcecec8fe6: T,
-    ///A hoisted value.
     pub k_bcf7bc5820: T,
-    ///A hoisted value.
     pub k_bcf9b8f7f0: T,
-    ///A hoisted value.
     pub k_bcffe3ff65: T,
-    ///A hoisted value.
     pub k_bd0a433ac7: T,
-    ///A hoisted value.
     pub k_bd0a453ac7: T,
-    ///A hoisted value.
     pub k_bd0a463ac7: T,
-    ///A hoisted value.
     pub k_bd0bed9799: T,
-    ///A hoisted value.
     pub k_bd0ff5c013: T,
-    ///A hoisted value.
     pub k_bd17017390: T,
-    ///A hoisted value.
     pub k_bd270804e8: T,
-    ///A hoisted value.
     pub k_bd270904e8: T,
-    ///A hoisted value.
     pub k_bd49000970: T,
-    ///A hoisted value.
     pub k_bd4bff7464: T,
-    ///A hoisted value.
     pub k_bd4dc76ee0: T,
-    ///A hoisted value.
     pub k_bd4df2e564: T,
-    ///A hoisted value.
     pub k_bd50b31916: T,
-    ///A hoisted value.
     pub k_bd53f8bd2c: T,
-    ///A hoisted value.
     pub k_bd6299145d: T,
-    ///A hoisted value.
     pub k_bd6c8f6662: T,
-    ///A hoisted value.
     pub k_bd7c6b83ee: T,
-    ///A hoisted value.
     pub k_bd7c6c83ee: T,
-    ///A hoisted value.
     pub k_bd886bee2f: T,
-    ///A hoisted value.
     pub k_bd934d214a: T,
-    ///A hoisted value.
     pub k_bd96c09a05: T,
-    ///A hoisted value.
     pub k_bda7e391fd: T,
-    ///A hoisted value.
     pub k_bdc72c631d: T,
-    ///A hoisted value.
     pub k_bdc72f631d: T,
-    ///A hoisted value.
     pub k_bdc730631d: T,
-    ///A hoisted value.
     pub k_bdc731631d: T,
-    ///A hoisted value.
     pub k_bdc732631d: T,
-    ///A hoisted value.
     pub k_bdd7c3dd30: T,
-    ///A hoisted value.
     pub k_bdfd1a87fa: T,
-    ///A hoisted value.
     pub k_bdfe006fad: T,
-    ///A hoisted value.
     pub k_be0a1bd2da: T,
-    ///A hoisted value.
     pub k_be0dc3de24: T,
-    ///A hoisted value.
     pub k_be120404df: T,
-    ///A hoisted value.
     pub k_be120d8972: T,
-    ///A hoisted value.
     pub k_be14b3a6d4: T,
-    ///A hoisted value.
     pub k_be18aae380: T,
-    ///A hoisted value.
     pub k_be29e08301: T,
-    ///A hoisted value.
     pub k_be302ba648: T,
-    ///A hoisted value.
     pub k_be40501e6c: T,
-    ///A hoisted value.
     pub k_be423dce0a: T,
-    ///A hoisted value.
     pub k_be521ee04f: T,
-    ///A hoisted value.
     pub k_be5f12df10: T,
-    ///A hoisted value.
     pub k_be5f4cf5cf: T,
-    ///A hoisted value.
     pub k_be64eab2b4: T,
-    ///A hoisted value.
     pub k_be69214004: T,
-    ///A hoisted value.
     pub k_be6a4326e3: T,
-    ///A hoisted value.
     pub k_be7a5c679a: T,
-    ///A hoisted value.
     pub k_be95787697: T,
-    ///A hoisted value.
     pub k_be99c170e6: T,
-    ///A hoisted value.
     pub k_bea5afea2a: T,
-    ///A hoisted value.
     pub k_beaabeea1a: T,
-    ///A hoisted value.
     pub k_beb22ed281: T,
-    ///A hoisted value.
     pub k_bec14eeb53: T,
-    ///A hoisted value.
     pub k_bed56d15b5: T,
-    ///A hoisted value.
     pub k_bed8831e1b: T,
-    ///A hoisted value.
     pub k_bee2c8908f: T,
-    ///A hoisted value.
     pub k_bf0d4f4a60: T,
-    ///A hoisted value.
     pub k_bf32bd6b4f: T,
-    ///A hoisted value.
     pub k_bf3ecbe881: T,
-    ///A hoisted value.
     pub k_bf661a5b37: T,
-    ///A hoisted value.
     pub k_bf6c4c89b7: T,
-    ///A hoisted value.
     pub k_bf6e2368cd: T,
-    ///A hoisted value.
     pub k_bf6e2468cd: T,
-    ///A hoisted value.
     pub k_bf6f5e0e10: T,
-    ///A hoisted value.
     pub k_bfaa6d3275: T,
-    ///A hoisted value.
     pub k_bfb459aaec: T,
-    ///A hoisted value.
     pub k_bfb45aaaec: T,
-    ///A hoisted value.
     pub k_bfb45baaec: T,
-    ///A hoisted value.
     pub k_bfb45caaec: T,
-    ///A hoisted value.
     pub k_bfb45daaec: T,
-    ///A hoisted value.
     pub k_bfc9befed6: T,
-    ///A hoisted value.
     pub k_bfcc80a37c: T,
-    ///A hoisted value.
     pub k_bfcd52fff3: T,
-    ///A hoisted value.
     pub k_bfda18f5a1: T,
-    ///A hoisted value.
     pub k_bffe88482a: T,
-    ///A hoisted value.
     pub k_c00c21955f: T,
-    ///A hoisted value.
     pub k_c00c24955f: T,
-    ///A hoisted value.
     pub k_c00d7fa1d2: T,
-    ///A hoisted value.
     pub k_c00f50ac0c: T,
-    ///A hoisted value.
     pub k_c0104441c3: T,
-    ///A hoisted value.
     pub k_c016e261e7: T,
-    ///A hoisted value.
     pub k_c019b4b078: T,
-    ///A hoisted value.
     pub k_c019d55ee9: T,
-    ///A hoisted value.
     pub k_c020be14fc: T,
-    ///A hoisted value.
     pub k_c034d3d712: T,
-    ///A hoisted value.
     pub k_c037323efd: T,
-    ///A hoisted value.
     pub k_c037353efd: T,
-    ///A hoisted value.
     pub k_c051412505: T,
-    ///A hoisted value.
     pub k_c06121eec2: T,
-    ///A hoisted value.
     pub k_c06da88d2f: T,
-    ///A hoisted value.
     pub k_c06dd1577b: T,
-    ///A hoisted value.
     pub k_c081cb104f: T,
-    ///A hoisted value.
     pub k_c087e6ff48: T,
-    ///A hoisted value.
     pub k_c08b439f50: T,
-    ///A hoisted value.
     pub k_c0957c63aa: T,
-    ///A hoisted value.
     pub k_c0958163aa: T,
-    ///A hoisted value.
     pub k_c0a363621a: T,
-    ///A hoisted value.
     pub k_c0a371a396: T,
-    ///A hoisted value.
     pub k_c0a95a4c88: T,
-    ///A hoisted value.
     pub k_c0af084b0e: T,
-    ///A hoisted value.
     pub k_c0b84ceb4e: T,
-    ///A hoisted value.
     pub k_c0bf49a56d: T,
-    ///A hoisted value.
     pub k_c0c13b992c: T,
-    ///A hoisted value.
     pub k_c0d12ba986: T,
-    ///A hoisted value.
     pub k_c0e0e914ce: T,
-    ///A hoisted value.
     pub k_c0e2d36f33: T,
-    ///A hoisted value.
     pub k_c0e5a6d455: T,
-    ///A hoisted value.
     pub k_c0ee6eff20: T,
-    ///A hoisted value.
     pub k_c0f5197f63: T,
-    ///A hoisted value.
     pub k_c113a520ef: T,
-    ///A hoisted value.
     pub k_c122c81c5d: T,
-    ///A hoisted value.
     pub k_c126e08d97: T,
-    ///A hoisted value.
     pub k_c1275f54fd: T,
-    ///A hoisted value.
     pub k_c1292d5178: T,
-    ///A hoisted value.
     pub k_c12bab06f7: T,
-    ///A hoisted value.
     pub k_c135382d62: T,
-    ///A hoisted value.
     pub k_c138f1fffe: T,
-    ///A hoisted value.
     pub k_c144012f39: T,
-    ///A hoisted value.
     pub k_c154a4af3b: T,
-    ///A hoisted value.
     pub k_c161170bfe: T,
-    ///A hoisted value.
     pub k_c1632f933d: T,
-    ///A hoisted value.
     pub k_c16330933d: T,
-    ///A hoisted value.
     pub k_c16331933d: T,
-    ///A hoisted value.
     pub k_c16a1d3379: T,
-    ///A hoisted value.
     pub k_c16d3d6414: T,
-    ///A hoisted value.
     pub k_c179777e7d: T,
-    ///A hoisted value.
     pub k_c180c247f8: T,
-    ///A hoisted value.
     pub k_c19cd6e352: T,
-    ///A hoisted value.
     pub k_c1a14166b5: T,
-    ///A hoisted value.
     pub k_c1a62c8041: T,
-    ///A hoisted value.
     pub k_c1ba39a735: T,
-    ///A hoisted value.
     pub k_c1be1e3a4f: T,
-    ///A hoisted value.
     pub k_c2006dca79: T,
-    ///A hoisted value.
     pub k_c21836681c: T,
-    ///A hoisted value.
     pub k_c21d458fac: T,
-    ///A hoisted value.
     pub k_c22c2250c1: T,
-    ///A hoisted value.
     pub k_c22c2350c1: T,
-    ///A hoisted value.
     pub k_c22c2550c1: T,
-    ///A hoisted value.
     pub k_c22e926644: T,
-    ///A hoisted value.
     pub k_c2338725d1: T,
-    ///A hoisted value.
     pub k_c24a619903: T,
-    ///A hoisted value.
     pub k_c255177e68: T,
-    ///A hoisted value.
     pub k_c256f8434e: T,
-    ///A hoisted value.
     pub k_c25849ed45: T,
-    ///A hoisted value.
     pub k_c25ca6fcc1: T,
-    ///A hoisted value.
     pub k_c25d2f0847: T,
-    ///A hoisted value.
     pub k_c26a691ba7: T,
-    ///A hoisted value.
     pub k_c277855e76: T,
-    ///A hoisted value.
     pub k_c279245b1f: T,
-    ///A hoisted value.
     pub k_c28026a904: T,
-    ///A hoisted value.
     pub k_c295ced852: T,
-    ///A hoisted value.
     pub k_c2980bc565: T,
-    ///A hoisted value.
     pub k_c2a50e8fae: T,
-    ///A hoisted value.
     pub k_c2a9491ce2: T,
-    ///A hoisted value.
     pub k_c2c9aef59c: T,
-    ///A hoisted value.
     pub k_c2cf0b207c: T,
-    ///A hoisted value.
     pub k_c2d545eae4: T,
-    ///A hoisted value.
     pub k_c2fe1bafb3: T,
-    ///A hoisted value.
     pub k_c2ff884104: T,
-    ///A hoisted value.
     pub k_c300cc1707: T,
-    ///A hoisted value.
     pub k_c33732ab49: T,
-    ///A hoisted value.
     pub k_c345a98e00: T,
-    ///A hoisted value.
     pub k_c370dbe0eb: T,
-    ///A hoisted value.
     pub k_c376bd8044: T,
-    ///A hoisted value.
     pub k_c387419dc6: T,
-    ///A hoisted value.
     pub k_c38800d215: T,
-    ///A hoisted value.
     pub k_c39129e107: T,
-    ///A hoisted value.
     pub k_c39efed941: T,
-    ///A hoisted value.
     pub k_c3a6a11fd1: T,
-    ///A hoisted value.
     pub k_c3aebc0035: T,
-    ///A hoisted value.
     pub k_c3b3f36b9d: T,
-    ///A hoisted value.
     pub k_c3c0bcfb45: T,
-    ///A hoisted value.
     pub k_c3c40506cf: T,
-    ///A hoisted value.
     pub k_c3cc2e173f: T,
-    ///A hoisted value.
     pub k_c3dc01a3e9: T,
-    ///A hoisted value.
     pub k_c3e95dd644: T,
-    ///A hoisted value.
     pub k_c408e59c6d: T,
-    ///A hoisted value.
     pub k_c40e9a1807: T,
-    ///A hoisted value.
     pub k_c42213f305: T,
-    ///A hoisted value.
     pub k_c42230ca58: T,
-    ///A hoisted value.
     pub k_c4265fcd50: T,
-    ///A hoisted value.
     pub k_c428e99aba: T,
-    ///A hoisted value.
     pub k_c42b4b880e: T,
-    ///A hoisted value.
     pub k_c431804016: T,
-    ///A hoisted value.
     pub k_c43f863186: T,
-    ///A hoisted value.
     pub k_c44dbb684a: T,
-    ///A hoisted value.
     pub k_c457899c50: T,
-    ///A hoisted value.
     pub k_c45ee223e2: T,
-    ///A hoisted value.
     pub k_c48cba35e5: T,
-    ///A hoisted value.
     pub k_c4904c3e17: T,
-    ///A hoisted value.
     pub k_c49095a939: T,
-    ///A hoisted value.
     pub k_c4a44bff39: T,
-    ///A hoisted value.
     pub k_c4a44cff39: T,
-    ///A hoisted value.
     pub k_c4a44dff39: T,
-    ///A hoisted value.
     pub k_c4a44fff39: T,
-    ///A hoisted value.
     pub k_c4a5ac900a: T,
-    ///A hoisted value.
     pub k_c4c87e8284: T,
-    ///A hoisted value.
     pub k_c4d9a7094a: T,
-    ///A hoisted value.
     pub k_c4e21f1295: T,
-    ///A hoisted value.
     pub k_c4ea012328: T,
-    ///A hoisted value.
     pub k_c4ed457ae5: T,
-    ///A hoisted value.
     pub k_c4edf07a8d: T,
-    ///A hoisted value.
     pub k_c4f911e7ba: T,
-    ///A hoisted value.
     pub k_c501dc902e: T,
-    ///A hoisted value.
     pub k_c5049b083d: T,
-    ///A hoisted value.
     pub k_c51d14f6dd: T,
-    ///A hoisted value.
     pub k_c532b9346b: T,
-    ///A hoisted value.
     pub k_c555e9207f: T,
-    ///A hoisted value.
     pub k_c5746c965e: T,
-    ///A hoisted value.
     pub k_c5757e7867: T,
-    ///A hoisted value.
     pub k_c576503962: T,
-    ///A hoisted value.
     pub k_c595ff699f: T,
-    ///A hoisted value.
     pub k_c59ea3cf16: T,
-    ///A hoisted value.
     pub k_c59ea4cf16: T,
-    ///A hoisted value.
     pub k_c59ea5cf16: T,
-    ///A hoisted value.
     pub k_c5a4c8ac92: T,
-    ///A hoisted value.
     pub k_c5fcd35849: T,
-    ///A hoisted value.
     pub k_c5ff4d9ce5: T,
-    ///A hoisted value.
     pub k_c60569b91c: T,
-    ///A hoisted value.
     pub k_c6187fd2e0: T,
-    ///A hoisted value.
     pub k_c61a9af260: T,
-    ///A hoisted value.
     pub k_c61bbaf4b2: T,
-    ///A hoisted value.
     pub k_c62221b735: T,
-    ///A hoisted value.
     pub k_c62911f242: T,
-    ///A hoisted value.
     pub k_c637d68600: T,
-    ///A hoisted value.
     pub k_c63a606394: T,
-    ///A hoisted value.
     pub k_c647a47fb5: T,
-    ///A hoisted value.
     pub k_c65e243e6d: T,
-    ///A hoisted value.
     pub k_c6607c9810: T,
-    ///A hoisted value.
     pub k_c660deeb5c: T,
-    ///A hoisted value.
     pub k_c68071a1b1: T,
-    ///A hoisted value.
     pub k_c68d38ce00: T,
-    ///A hoisted value.
     pub k_c69049e39d: T,
-    ///A hoisted value.
     pub k_c69f099633: T,
-    ///A hoisted value.
     pub k_c6a8f1a8a3: T,
-    ///A hoisted value.
     pub k_c6b0ca882d: T,
-    ///A hoisted value.
     pub k_c6c25611f1: T,
-    ///A hoisted value.
     pub k_c6d3e8fb59: T,
-    ///A hoisted value.
     pub k_c6d42b8457: T,
-    ///A hoisted value.
     pub k_c6d7e10f64: T,
-    ///A hoisted value.
     pub k_c6dd86df2b: T,
-    ///A hoisted value.
     pub k_c6f57cf6f8: T,
-    ///A hoisted value.
     pub k_c6fb8db59c: T,
-    ///A hoisted value.
     pub k_c6fda8ac97: T,
-    ///A hoisted value.
     pub k_c7023b3caa: T,
-    ///A hoisted value.
     pub k_c7085b9f76: T,
-    ///A hoisted value.
     pub k_c71ccc2d3c: T,
-    ///A hoisted value.
     pub k_c739cfc19b: T,
-    ///A hoisted value.
     pub k_c7515b5e35: T,
-    ///A hoisted value.
     pub k_c757ed41c6: T,
-    ///A hoisted value.
     pub k_c7620c139f: T,
-    ///A hoisted value.
     pub k_c7762f04f6: T,
-    ///A hoisted value.
     pub k_c7763004f6: T,
-    ///A hoisted value.
     pub k_c7763104f6: T,
-    ///A hoisted value.
     pub k_c7763204f6: T,
-    ///A hoisted value.
     pub k_c7763604f6: T,
-    ///A hoisted value.
     pub k_c77cc1f2fa: T,
-    ///A hoisted value.
     pub k_c795a05cdb: T,
-    ///A hoisted value.
     pub k_c795a15cdb: T,
-    ///A hoisted value.
     pub k_c795a65cdb: T,
-    ///A hoisted value.
     pub k_c795a75cdb: T,
-    ///A hoisted value.
     pub k_c7979e4c33: T,
-    ///A hoisted value.
     pub k_c797c9840a: T,
-    ///A hoisted value.
     pub k_c7a5a0d530: T,
-    ///A hoisted value.
     pub k_c7ba6aaa89: T,
-    ///A hoisted value.
     pub k_c7c03dfbd7: T,
-    ///A hoisted value.
     pub k_c7df54b67e: T,
-    ///A hoisted value.
     pub k_c7e9a292ac: T,
-    ///A hoisted value.
     pub k_c7f953a423: T,
-    ///A hoisted value.
     pub k_c7fa55b200: T,
-    ///A hoisted value.
     pub k_c813876371: T,
-    ///A hoisted value.
     pub k_c815548ed7: T,
-    ///A hoisted value.
     pub k_c8292f2f50: T,
-    ///A hoisted value.
     pub k_c82ac1c8f5: T,
-    ///A hoisted value.
     pub k_c836fb3f44: T,
-    ///A hoisted value.
     pub k_c83a573deb: T,
-    ///A hoisted value.
     pub k_c83a583deb: T,
-    ///A hoisted value.
     pub k_c84671b6fc: T,
-    ///A hoisted value.
     pub k_c851a1fd6c: T,
-    ///A hoisted value.
     pub k_c8524889d0: T,
-    ///A hoisted value.
     pub k_c85270fbcd: T,
-    ///A hoisted value.
     pub k_c861257805: T,
-    ///A hoisted value.
     pub k_c86c8f2185: T,
-    ///A hoisted value.
     pub k_c86e9e2232: T,
-    ///A hoisted value.
     pub k_c87176d5b1: T,
-    ///A hoisted value.
     pub k_c882f84aae: T,
-    ///A hoisted value.
     pub k_c8a214952e: T,
-    ///A hoisted value.
     pub k_c8c06aed79: T,
-    ///A hoisted value.
     pub k_c8ca3b2126: T,
-    ///A hoisted value.
     pub k_c8cfe9ccc8: T,
-    ///A hoisted value.
     pub k_c8d48c202f: T,
-    ///A hoisted value.
     pub k_c8d55bc709: T,
-    ///A hoisted value.
     pub k_c8d8f6a644: T,
-    ///A hoisted value.
     pub k_c90248a739: T,
-    ///A hoisted value.
     pub k_c911d6b2b1: T,
-    ///A hoisted value.
     pub k_c913cf8022: T,
-    ///A hoisted value.
     pub k_c91c815fca: T,
-    ///A hoisted value.
     pub k_c93361dc82: T,
-    ///A hoisted value.
     pub k_c96edd14e0: T,
-    ///A hoisted value.
     pub k_c977c8052f: T,
-    ///A hoisted value.
     pub k_c97bf4c88c: T,
-    ///A hoisted value.
     pub k_c981b1acdf: T,
-    ///A hoisted value.
     pub k_c9a2f4dfdc: T,
-    ///A hoisted value.
     pub k_c9a52b37b2: T,
-    ///A hoisted value.
     pub k_c9a879f2cf: T,
-    ///A hoisted value.
     pub k_c9e3fe7d08: T,
-    ///A hoisted value.
     pub k_c9e4418fde: T,
-    ///A hoisted value.
     pub k_ca061c5f70: T,
-    ///A hoisted value.
     pub k_ca1d341608: T,
-    ///A hoisted value.
     pub k_ca2e504fa1: T,
-    ///A hoisted value.
     pub k_ca4d613a4b: T,
-    ///A hoisted value.
     pub k_ca4ef266d6: T,
-    ///A hoisted value.
     pub k_ca51acc11c: T,
-    ///A hoisted value.
     pub k_ca6575247c: T,
-    ///A hoisted value.
     pub k_ca68ec3f3e: T,
-    ///A hoisted value.
     pub k_ca76d265d4: T,
-    ///A hoisted value.
     pub k_ca809701b9: T,
-    ///A hoisted value.
     pub k_ca8b00e2bd: T,
-    ///A hoisted value.
     pub k_ca8bd80fdc: T,
-    ///A hoisted value.
     pub k_ca8f583114: T,
-    ///A hoisted value.
     pub k_ca93b5440a: T,
-    ///A hoisted value.
     pub k_ca9a0feb54: T,
-    ///A hoisted value.
     pub k_ca9eab7ab9: T,
-    ///A hoisted value.
     pub k_caa0ee8aa4: T,
-    ///A hoisted value.
     pub k_caa6095e52: T,
-    ///A hoisted value.
     pub k_caaa19b443: T,
-    ///A hoisted value.
     pub k_cac9c68163: T,
-    ///A hoisted value.
     pub k_cad58b3432: T,
-    ///A hoisted value.
     pub k_cae03273a6: T,
-    ///A hoisted value.
     pub k_cae0b27bb5: T,
-    ///A hoisted value.
     pub k_caf19fad41: T,
-    ///A hoisted value.
     pub k_cb01564f9b: T,
-    ///A hoisted value.
     pub k_cb04da0ef9: T,
-    ///A hoisted value.
     pub k_cb07171e0f: T,
-    ///A hoisted value.
     pub k_cb2498d717: T,
-    ///A hoisted value.
     pub k_cb30049605: T,
-    ///A hoisted value.
     pub k_cb34594d43: T,
-    ///A hoisted value.
     pub k_cb345d4d43: T,
-    ///A hoisted value.
     pub k_cb345e4d43: T,
-    ///A hoisted value.
     pub k_cb345f4d43: T,
-    ///A hoisted value.
     pub k_cb34604d43: T,
-    ///A hoisted value.
     pub k_cb40d305a8: T,
-    ///A hoisted value.
     pub k_cb48deeb66: T,
-    ///A hoisted value.
     pub k_cb5e0206f7: T,
-    ///A hoisted value.
     pub k_cb5e0306f7: T,
-    ///A hoisted value.
     pub k_cb6c2734e0: T,
-    ///A hoisted value.
     pub k_cb733d7d20: T,
-    ///A hoisted value.
     pub k_cb77e50c3a: T,
-    ///A hoisted value.
     pub k_cb82dc8f0b: T,
-    ///A hoisted value.
     pub k_cb89ab4a98: T,
-    ///A hoisted value.
     pub k_cb914c31b3: T,
-    ///A hoisted value.
     pub k_cba6ab0693: T,
-    ///A hoisted value.
     pub k_cba6af0693: T,
-    ///A hoisted value.
     pub k_cba6b10693: T,
-    ///A hoisted value.
     pub k_cba6b20693: T,
-    ///A hoisted value.
     pub k_cbad65ee65: T,
-    ///A hoisted value.
     pub k_cbba9d7c26: T,
-    ///A hoisted value.
     pub k_cbc78074d6: T,
-    ///A hoisted value.
     pub k_cbd71e7e3f: T,
-    ///A hoisted value.
     pub k_cbed83091f: T,
-    ///A hoisted value.
     pub k_cc07ce4e27: T,
-    ///A hoisted value.
     pub k_cc1efae432: T,
-    ///A hoisted value.
     pub k_cc3c3f6582: T,
-    ///A hoisted value.
     pub k_cc3c416582: T,
-    ///A hoisted value.
     pub k_cc3c426582: T,
-    ///A hoisted value.
     pub k_cc3c436582: T,
-    ///A hoisted value.
     pub k_cc3c446582: T,
-    ///A hoisted value.
     pub k_cc4adda2a1: T,
-    ///A hoisted value.
     pub k_cc4f31d2b6: T,
-    ///A hoisted value.
     pub k_cc5a7416c1: T,
-    ///A hoisted value.
     pub k_cc66a13181: T,
-    ///A hoisted value.
     pub k_cc79d7b14e: T,
-    ///A hoisted value.
     pub k_cc8cb16138: T,
-    ///A hoisted value.
     pub k_cc913fc53d: T,
-    ///A hoisted value.
     pub k_cc91aca470: T,
-    ///A hoisted value.
     pub k_cc941c929d: T,
-    ///A hoisted value.
     pub k_cca81ca725: T,
-    ///A hoisted value.
     pub k_ccb0429551: T,
-    ///A hoisted value.
     pub k_cccef7155f: T,
-    ///A hoisted value.
     pub k_cccf08af78: T,
-    ///A hoisted value.
     pub k_ccd19faf23: T,
-    ///A hoisted value.
     pub k_ccd3d96822: T,
-    ///A hoisted value.
     pub k_cd0d81a1ea: T,
-    ///A hoisted value.
     pub k_cd3d800739: T,
-    ///A hoisted value.
     pub k_cd411eb388: T,
-    ///A hoisted value.
     pub k_cd477f5279: T,
-    ///A hoisted value.
     pub k_cd649e1d19: T,
-    ///A hoisted value.
     pub k_cd67c672d8: T,
-    ///A hoisted value.
     pub k_cd6e641e9a: T,
-    ///A hoisted value.
     pub k_cd73cb1a9c: T,
-    ///A hoisted value.
     pub k_cd8cec8f1a: T,
-    ///A hoisted value.
     pub k_cd8f8fb91c: T,
-    ///A hoisted value.
     pub k_cd99c3ad4f: T,
-    ///A hoisted value.
     pub k_cd9a9566d6: T,
-    ///A hoisted value.
     pub k_cd9cf6566a: T,
-    ///A hoisted value.
     pub k_cda05d3308: T,
-    ///A hoisted value.
     pub k_cdabd7030d: T,
-    ///A hoisted value.
     pub k_cdbe5c9ce4: T,
-    ///A hoisted value.
     pub k_cdc1970e08: T,
-    ///A hoisted value.
     pub k_cdd18f043c: T,
-    ///A hoisted value.
     pub k_cdd55fe490: T,
-    ///A hoisted value.
     pub k_cdd9cb2096: T,
-    ///A hoisted value.
     pub k_cdf34a7588: T,
-    ///A hoisted value.
     pub k_cdfe328a29: T,
-    ///A hoisted value.
     pub k_ce01f6ceae: T,
-    ///A hoisted value.
     pub k_ce098bd516: T,
-    ///A hoisted value.
     pub k_ce098cd516: T,
-    ///A hoisted value.
     pub k_ce14e2a217: T,
-    ///A hoisted value.
     pub k_ce2e030122: T,
-    ///A hoisted value.
     pub k_ce3e22bf59: T,
-    ///A hoisted value.
     pub k_ce4a4f0086: T,
-    ///A hoisted value.
     pub k_ce68b4e702: T,
-    ///A hoisted value.
     pub k_ce6fd0890b: T,
-    ///A hoisted value.
     pub k_ce72f9f334: T,
-    ///A hoisted value.
     pub k_ce8e8424e4: T,
-    ///A hoisted value.
     pub k_ce9b10aa25: T,
-    ///A hoisted value.
     pub k_ce9fe6f1a0: T,
-    ///A hoisted value.
     pub k_cead738c8e: T,
-    ///A hoisted value.
     pub k_ceb4c6688d: T,
-    ///A hoisted value.
     pub k_cebdcb63f5: T,
-    ///A hoisted value.
     pub k_cec09c35b4: T,
-    ///A hoisted value.
     pub k_cec8464b9b: T,
-    ///A hoisted value.
     pub k_ceced81993: T,
-    ///A hoisted value.
     pub k_cedb3208a4: T,
-    ///A hoisted value.
     pub k_cedd477af5: T,
-    ///A hoisted value.
     pub k_cee3c361fb: T,
-    ///A hoisted value.
     pub k_cef1e28f00: T,
-    ///A hoisted value.
     pub k_cef7ffb517: T,
-    ///A hoisted value.
     pub k_cf07015e85: T,
-    ///A hoisted value.
     pub k_cf0b631437: T,
-    ///A hoisted value.
     pub k_cf111828d9: T,
-    ///A hoisted value.
     pub k_cf1a7206bc: T,
-    ///A hoisted value.
     pub k_cf20cf36a2: T,
-    ///A hoisted value.
     pub k_cf225dd548: T,
-    ///A hoisted value.
     pub k_cf2862ad59: T,
-    ///A hoisted value.
     pub k_cf2c2e45d4: T,
-    ///A hoisted value.
     pub k_cf30cb7de2: T,
-    ///A hoisted value.
     pub k_cf3cf14884: T,
-    ///A hoisted value.
     pub k_cf3cf44884: T,
-    ///A hoisted value.
     pub k_cf3cf64884: T,
-    ///A hoisted value.
     pub k_cf3cf74884: T,
-    ///A hoisted value.
     pub k_cf549fe486: T,
-    ///A hoisted value.
     pub k_cf64fb6c5d: T,
-    ///A hoisted value.
     pub k_cf8026af30: T,
-    ///A hoisted value.
     pub k_cf8edf42e4: T,
-    ///A hoisted value.
     pub k_cfa2dd89f9: T,
-    ///A hoisted value.
     pub k_cfb2ae6c46: T,
-    ///A hoisted value.
     pub k_cfd0589035: T,
-    ///A hoisted value.
     pub k_cfe32dd97f: T,
-    ///A hoisted value.
     pub k_cfe32fd97f: T,
-    ///A hoisted value.
     pub k_cfe330d97f: T,
-    ///A hoisted value.
     pub k_cfe331d97f: T,
-    ///A hoisted value.
     pub k_cfe332d97f: T,
-    ///A hoisted value.
     pub k_cff575443a: T,
-    ///A hoisted value.
     pub k_cff5d0ffc1: T,
-    ///A hoisted value.
     pub k_cffe4994d6: T,
-    ///A hoisted value.
     pub k_d0118225e2: T,
-    ///A hoisted value.
     pub k_d0122d4560: T,
-    ///A hoisted value.
     pub k_d02845afa4: T,
-    ///A hoisted value.
     pub k_d028e088a7: T,
-    ///A hoisted value.
     pub k_d02cb9e49e: T,
-    ///A hoisted value.
     pub k_d032ec59a5: T,
-    ///A hoisted value.
     pub k_d04678fdd1: T,
-    ///A hoisted value.
     pub k_d0583e62a8: T,
-    ///A hoisted value.
     pub k_d06eb6082f: T,
-    ///A hoisted value.
     pub k_d079dca13f: T,
-    ///A hoisted value.
     pub k_d08498f10d: T,
-    ///A hoisted value.
     pub k_d0871863b2: T,
-    ///A hoisted value.
     pub k_d090317799: T,
-    ///A hoisted value.
     pub k_d0a5bb1623: T,
-    ///A hoisted value.
     pub k_d0b2493983: T,
-    ///A hoisted value.
     pub k_d0c6da59bf: T,
-    ///A hoisted value.
     pub k_d0eeb21a15: T,
-    ///A hoisted value.
     pub k_d108a7b2bb: T,
-    ///A hoisted value.
     pub k_d10fdebe4e: T,
-    ///A hoisted value.
     pub k_d113c125ed: T,
-    ///A hoisted value.
     pub k_d125818bb3: T,
-    ///A hoisted value.
     pub k_d1259d9908: T,
-    ///A hoisted value.
     pub k_d1395b6edd: T,
-    ///A hoisted value.
     pub k_d13ad9dcd8: T,
-    ///A hoisted value.
     pub k_d14d4256cd: T,
-    ///A hoisted value.
     pub k_d150a2628b: T,
-    ///A hoisted value.
     pub k_d15f87c881: T,
-    ///A hoisted value.
     pub k_d163bf99ba: T,
-    ///A hoisted value.
     pub k_d16a82bece: T,
-    ///A hoisted value.
     pub k_d177ea5734: T,
-    ///A hoisted value.
     pub k_d1a73d7e9e: T,
-    ///A hoisted value.
     pub k_d1abd97bfd: T,
-    ///A hoisted value.
     pub k_d1b39a560e: T,
-    ///A hoisted value.
     pub k_d1b5f461c7: T,
-    ///A hoisted value.
     pub k_d1ba315f2f: T,
-    ///A hoisted value.
     pub k_d1c27f0282: T,
-    ///A hoisted value.
     pub k_d1e21eeb57: T,
-    ///A hoisted value.
     pub k_d2082c2a1c: T,
-    ///A hoisted value.
     pub k_d20bc3e364: T,
-    ///A hoisted value.
     pub k_d20e8d1729: T,
-    ///A hoisted value.
     pub k_d227632b13: T,
-    ///A hoisted value.
     pub k_d22d0bf9ef: T,
-    ///A hoisted value.
     pub k_d22e313add: T,
-    ///A hoisted value.
     pub k_d23e885fda: T,
-    ///A hoisted value.
     pub k_d23f001c01: T,
-    ///A hoisted value.
     pub k_d23f011c01: T,
-    ///A hoisted value.
     pub k_d23f021c01: T,
-    ///A hoisted value.
     pub k_d23f031c01: T,
-    ///A hoisted value.
     pub k_d23f061c01: T,
-    ///A hoisted value.
     pub k_d242600012: T,
-    ///A hoisted value.
     pub k_d24480db43: T,
-    ///A hoisted value.
     pub k_d24de7ae79: T,
-    ///A hoisted value.
     pub k_d2683e73d0: T,
-    ///A hoisted value.
     pub k_d27371b2d0: T,
-    ///A hoisted value.
     pub k_d276797b97: T,
-    ///A hoisted value.
     pub k_d2811169c4: T,
-    ///A hoisted value.
     pub k_d2b46863a7: T,
-    ///A hoisted value.
     pub k_d2bae254f0: T,
-    ///A hoisted value.
     pub k_d2cfab1501: T,
-    ///A hoisted value.
     pub k_d2e7124eeb: T,
-    ///A hoisted value.
     pub k_d2e79daee7: T,
-    ///A hoisted value.
     pub k_d2ed8f7017: T,
-    ///A hoisted value.
     pub k_d2f2278af8: T,
-    ///A hoisted value.
     pub k_d2f7dad6bd: T,
-    ///A hoisted value.
     pub k_d30376c250: T,
-    ///A hoisted value.
     pub k_d3305b0113: T,
-    ///A hoisted value.
     pub k_d34dd694c9: T,
-    ///A hoisted value.
     pub k_d34ed36a4b: T,
-    ///A hoisted value.
     pub k_d357e34cbf: T,
-    ///A hoisted value.
     pub k_d359fadcbe: T,
-    ///A hoisted value.
     pub k_d369aea374: T,
-    ///A hoisted value.
     pub k_d36f6ed9f3: T,
-    ///A hoisted value.
     pub k_d38371205f: T,
-    ///A hoisted value.
     pub k_d395e8e459: T,
-    ///A hoisted value.
     pub k_d397f4eb7c: T,
-    ///A hoisted value.
     pub k_d3a41663e0: T,
-    ///A hoisted value.
     pub k_d3a41763e0: T,
-    ///A hoisted value.
     pub k_d3a41863e0: T,
-    ///A hoisted value.
     pub k_d3a41963e0: T,
-    ///A hoisted value.
     pub k_d3a752c088: T,
-    ///A hoisted value.
     pub k_d3b9785d47: T,
-    ///A hoisted value.
     pub k_d3be0ba73f: T,
-    ///A hoisted value.
     pub k_d3c6b99c39: T,
-    ///A hoisted value.
     pub k_d3cbf87a4a: T,
-    ///A hoisted value.
     pub k_d3df16d6af: T,
-    ///A hoisted value.
     pub k_d3fe97142b: T,
-    ///A hoisted value.
     pub k_d4181c2198: T,
-    ///A hoisted value.
     pub k_d41b6ad18f: T,
-    ///A hoisted value.
     pub k_d41ca6e27e: T,
-    ///A hoisted value.
     pub k_d424025e9b: T,
-    ///A hoisted value.
     pub k_d42640cc57: T,
-    ///A hoisted value.
     pub k_d42aa9482d: T,
-    ///A hoisted value.
     pub k_d45a941d07: T,
-    ///A hoisted value.
     pub k_d45dd9ffa1: T,
-    ///A hoisted value.
     pub k_d46bf2af46: T,
-    ///A hoisted value.
     pub k_d470a988da: T,
-    ///A hoisted value.
     pub k_d474b6c571: T,
-    ///A hoisted value.
     pub k_d476ee77a3: T,
-    ///A hoisted value.
     pub k_d4944ff0cc: T,
-    ///A hoisted value.
     pub k_d4a8e848be: T,
-    ///A hoisted value.
     pub k_d4ac2ac62e: T,
-    ///A hoisted value.
     pub k_d4ba4f1c86: T,
-    ///A hoisted value.
     pub k_d4c55ea45b: T,
-    ///A hoisted value.
     pub k_d4d296dbfd: T,
-    ///A hoisted value.
     pub k_d4d6b66705: T,
-    ///A hoisted value.
     pub k_d4d8ab42e0: T,
-    ///A hoisted value.
     pub k_d4d9ba9299: T,
-    ///A hoisted value.
     pub k_d4e8d3f242: T,
-    ///A hoisted value.
     pub k_d4e8d4f242: T,
-    ///A hoisted value.
     pub k_d4e8d5f242: T,
-    ///A hoisted value.
     pub k_d4e8d6f242: T,
-    ///A hoisted value.
     pub k_d4e8d8f242: T,
-    ///A hoisted value.
     pub k_d4ffe706c0: T,
-    ///A hoisted value.
     pub k_d51643830d: T,
-    ///A hoisted value.
     pub k_d51859db22: T,
-    ///A hoisted value.
     pub k_d51c31d281: T,
-    ///A hoisted value.
     pub k_d5227afdb1: T,
-    ///A hoisted value.
     pub k_d53285e119: T,
-    ///A hoisted value.
     pub k_d5416e0cb0: T,
-    ///A hoisted value.
     pub k_d552f38d08: T,
-    ///A hoisted value.
     pub k_d5655552d7: T,
-    ///A hoisted value.
     pub k_d570195e72: T,
-    ///A hoisted value.
     pub k_d57859f14e: T,
-    ///A hoisted value.
     pub k_d586485c86: T,
-    ///A hoisted value.
     pub k_d5a3b26d6e: T,
-    ///A hoisted value.
     pub k_d5a3b36d6e: T,
-    ///A hoisted value.
     pub k_d5a7b45c0b: T,
-    ///A hoisted value.
     pub k_d5abc29d60: T,
-    ///A hoisted value.
     pub k_d5beebe398: T,
-    ///A hoisted value.
     pub k_d5d29eb3d1: T,
-    ///A hoisted value.
     pub k_d5d43ea0b7: T,
-    ///A hoisted value.
     pub k_d5ec1792b9: T,
-    ///A hoisted value.
     pub k_d5f4d6e6a4: T,
-    ///A hoisted value.
     pub k_d5f6a91a70: T,
-    ///A hoisted value.
     pub k_d5fa22e45c: T,
-    ///A hoisted value.
     pub k_d6149977ee: T,
-    ///A hoisted value.
     pub k_d61779733e: T,
-    ///A hoisted value.
     pub k_d6297a796b: T,
-    ///A hoisted value.
     pub k_d62dc54f67: T,
-    ///A hoisted value.
     pub k_d63479605e: T,
-    ///A hoisted value.
     pub k_d646a9e256: T,
-    ///A hoisted value.
     pub k_d66340e752: T,
-    ///A hoisted value.
     pub k_d66342e752: T,
-    ///A hoisted value.
     pub k_d66343e752: T,
-    ///A hoisted value.
     pub k_d66344e752: T,
-    ///A hoisted value.
     pub k_d66345e752: T,
-    ///A hoisted value.
     pub k_d6693925f7: T,
-    ///A hoisted value.
     pub k_d676156c0b: T,
-    ///A hoisted value.
     pub k_d6791b8725: T,
-    ///A hoisted value.
     pub k_d6908de906: T,
-    ///A hoisted value.
     pub k_d69c3fb593: T,
-    ///A hoisted value.
     pub k_d6a34584af: T,
-    ///A hoisted value.
     pub k_d6b0b9ea69: T,
-    ///A hoisted value.
     pub k_d6c3e8bdf7: T,
-    ///A hoisted value.
     pub k_d6c649c0ad: T,
-    ///A hoisted value.
     pub k_d6c6c63772: T,
-    ///A hoisted value.
     pub k_d6c96acf8b: T,
-    ///A hoisted value.
     pub k_d6df9ac882: T,
-    ///A hoisted value.
     pub k_d6e79dcf08: T,
-    ///A hoisted value.
     pub k_d6fc3a750a: T,
-    ///A hoisted value.
     pub k_d71e211644: T,
-    ///A hoisted value.
     pub k_d740fc56c6: T,
-    ///A hoisted value.
     pub k_d74bbe3c68: T,
-    ///A hoisted value.
     pub k_d74e49a178: T,
-    ///A hoisted value.
     pub k_d751f5f839: T,
-    ///A hoisted value.
     pub k_d75b6afb7b: T,
-    ///A hoisted value.
     pub k_d77fcf1280: T,
-    ///A hoisted value.
     pub k_d7873a22d9: T,
-    ///A hoisted value.
     pub k_d78c2e7d67: T,
-    ///A hoisted value.
     pub k_d798a1af7e: T,
-    ///A hoisted value.
     pub k_d7a2549abe: T,
-    ///A hoisted value.
     pub k_d7a7154e48: T,
-    ///A hoisted value.
     pub k_d7a775d64e: T,
-    ///A hoisted value.
     pub k_d7ae77ca06: T,
-    ///A hoisted value.
     pub k_d7c26d482b: T,
-    ///A hoisted value.
     pub k_d7c789bb92: T,
-    ///A hoisted value.
     pub k_d7d5b499fc: T,
-    ///A hoisted value.
     pub k_d7df7353a9: T,
-    ///A hoisted value.
     pub k_d7df7653a9: T,
-    ///A hoisted value.
     pub k_d7f8bc430e: T,
-    ///A hoisted value.
     pub k_d7f8bd430e: T,
-    ///A hoisted value.
     pub k_d80841bf63: T,
-    ///A hoisted value.
     pub k_d80842bf63: T,
-    ///A hoisted value.
     pub k_d80843bf63: T,
-    ///A hoisted value.
     pub k_d80844bf63: T,
-    ///A hoisted value.
     pub k_d80845bf63: T,
-    ///A hoisted value.
     pub k_d815cdc31c: T,
-    ///A hoisted value.
     pub k_d8208e73e5: T,
-    ///A hoisted value.
     pub k_d83c1062c1: T,
-    ///A hoisted value.
     pub k_d852aad041: T,
-    ///A hoisted value.
     pub k_d85c110fb8: T,
-    ///A hoisted value.
     pub k_d85ec788c6: T,
-    ///A hoisted value.
     pub k_d86324ef11: T,
-    ///A hoisted value.
     pub k_d87856fa54: T,
-    ///A hoisted value.
     pub k_d87cea2332: T,
-    ///A hoisted value.
     pub k_d889eda412: T,
-    ///A hoisted value.
     pub k_d8a6c8b803: T,
-    ///A hoisted value.
     pub k_d8a9eb540b: T,
-    ///A hoisted value.
     pub k_d8ae781e0c: T,
-    ///A hoisted value.
     pub k_d8b05b021c: T,
-    ///A hoisted value.
     pub k_d8bbaae0f1: T,
-    ///A hoisted value.
     pub k_d8bc43b19b: T,
-    ///A hoisted value.
     pub k_d8bc652e6f: T,
-    ///A hoisted value.
     pub k_d8ceb83e4b: T,
-    ///A hoisted value.
     pub k_d8cff00126: T,
-    ///A hoisted value.
     pub k_d8d1ddaf3c: T,
-    ///A hoisted value.
     pub k_d8e69a1e15: T,
-    ///A hoisted value.
     pub k_d8e8c2bc47: T,
-    ///A hoisted value.
     pub k_d8ec7a8499: T,
-    ///A hoisted value.
     pub k_d8fa0011bb: T,
-    ///A hoisted value.
     pub k_d905958c94: T,
-    ///A hoisted value.
     pub k_d91bcf94ed: T,
-    ///A hoisted value.
     pub k_d92ee356d7: T,
-    ///A hoisted value.
     pub k_d9383e194c: T,
-    ///A hoisted value.
     pub k_d977a7d022: T,
-    ///A hoisted value.
     pub k_d99e768940: T,
-    ///A hoisted value.
     pub k_d9af1e42e5: T,
-    ///A hoisted value.
     pub k_d9b565e842: T,
-    ///A hoisted value.
     pub k_d9e203866d: T,
-    ///A hoisted value.
     pub k_d9eb3327ea: T,
-    ///A hoisted value.
     pub k_d9f8495ade: T,
-    ///A hoisted value.
     pub k_d9fd3466ca: T,
-    ///A hoisted value.
     pub k_d9fff34346: T,
-    ///A hoisted value.
     pub k_da120f5753: T,
-    ///A hoisted value.
     pub k_da19771fa4: T,
-    ///A hoisted value.
     pub k_da2196dc10: T,
-    ///A hoisted value.
     pub k_da3c2518dc: T,
-    ///A hoisted value.
     pub k_da47673d91: T,
-    ///A hoisted value.
     pub k_da50028330: T,
-    ///A hoisted value.
     pub k_da6586ff33: T,
-    ///A hoisted value.
     pub k_da6882dc1c: T,
-    ///A hoisted value.
     pub k_da752a3381: T,
-    ///A hoisted value.
     pub k_da828e03f7: T,
-    ///A hoisted value.
     pub k_da8c349f6d: T,
-    ///A hoisted value.
     pub k_da93107645: T,
-    ///A hoisted value.
     pub k_da9720df1d: T,
-    ///A hoisted value.
     pub k_da9de84368: T,
-    ///A hoisted value.
     pub k_dab9208fce: T,
-    ///A hoisted value.
     pub k_dacd8f2955: T,
-    ///A hoisted value.
     pub k_dad294c190: T,
-    ///A hoisted value.
     pub k_daf191ba2a: T,
-    ///A hoisted value.
     pub k_db06019e2f: T,
-    ///A hoisted value.
     pub k_db06786a57: T,
-    ///A hoisted value.
     pub k_db2075f090: T,
-    ///A hoisted value.
     pub k_db20bae850: T,
-    ///A hoisted value.
     pub k_db29e5c69b: T,
-    ///A hoisted value.
     pub k_db7334faea: T,
-    ///A hoisted value.
     pub k_db7b3e3ba7: T,
-    ///A hoisted value.
     pub k_db83deb97c: T,
-    ///A hoisted value.
     pub k_db93a0b1b6: T,
-    ///A hoisted value.
     pub k_dbbe7a22bc: T,
-    ///A hoisted value.
     pub k_dbcd1831f7: T,
-    ///A hoisted value.
     pub k_dbd02748c6: T,
-    ///A hoisted value.
     pub k_dbd5edbbd9: T,
-    ///A hoisted value.
     pub k_dbddfde5ec: T,
-    ///A hoisted value.
     pub k_dbf32b957a: T,
-    ///A hoisted value.
     pub k_dc00b01819: T,
-    ///A hoisted value.
     pub k_dc1a879fea: T,
-    ///A hoisted value.
     pub k_dc298ede61: T,
-    ///A hoisted value.
     pub k_dc2cf47891: T,
-    ///A hoisted value.
     pub k_dc347f5ebd: T,
-    ///A hoisted value.
     pub k_dc386dc513: T,
-    ///A hoisted value.
     pub k_dc3c867c4c: T,
-    ///A hoisted value.
     pub k_dc3d909de6: T,
-    ///A hoisted value.
     pub k_dc4ba714eb: T,
-    ///A hoisted value.
     pub k_dc5cbad81f: T,
-    ///A hoisted value.
     pub k_dc62cc4f94: T,
-    ///A hoisted value.
     pub k_dc62cd4f94: T,
-    ///A hoisted value.
     pub k_dc73d1a9ab: T,
-    ///A hoisted value.
     pub k_dc8454ffda: T,
-    ///A hoisted value.
     pub k_dc9de1eb5e: T,
-    ///A hoisted value.
     pub k_dc9f4c79f4: T,
-    ///A hoisted value.
     pub k_dca63d509d: T,
-    ///A hoisted value.
     pub k_dcac5c78c1: T,
-    ///A hoisted value.
     pub k_dcac5d78c1: T,
-    ///A hoisted value.
     pub k_dcac5e78c1: T,
-    ///A hoisted value.
     pub k_dcac6278c1: T,
-    ///A hoisted value.
     pub k_dcac6378c1: T,
-    ///A hoisted value.
     pub k_dcb1e688bf: T,
-    ///A hoisted value.
     pub k_dcf94ede48: T,
-    ///A hoisted value.
     pub k_dcffdf600a: T,
-    ///A hoisted value.
     pub k_dd1ec3ad31: T,
-    ///A hoisted value.
     pub k_dd229c0507: T,
-    ///A hoisted value.
     pub k_dd481bc6d2: T,
-    ///A hoisted value.
     pub k_dd61f9107f: T,
-    ///A hoisted value.
     pub k_dd61fc107f: T,
-    ///A hoisted value.
     pub k_dd6c40f203: T,
-    ///A hoisted value.
     pub k_dd80ce1297: T,
-    ///A hoisted value.
     pub k_dd8da236a0: T,
-    ///A hoisted value.
     pub k_dd94b138a6: T,
-    ///A hoisted value.
     pub k_dda642632b: T,
-    ///A hoisted value.
     pub k_ddaddc8db4: T,
-    ///A hoisted value.
     pub k_ddbf35fe63: T,
-    ///A hoisted value.
     pub k_ddc067923d: T,
-    ///A hoisted value.
     pub k_ddd32d3561: T,
-    ///A hoisted value.
     pub k_ddd3939b73: T,
-    ///A hoisted value.
     pub k_dddaa87f98: T,
-    ///A hoisted value.
     pub k_dddb0e457f: T,
-    ///A hoisted value.
     pub k_dddbb7918a: T,
-    ///A hoisted value.
     pub k_ddf00a1cb8: T,
-    ///A hoisted value.
     pub k_de02fb0f65: T,
-    ///A hoisted value.
     pub k_de0341f47c: T,
-    ///A hoisted value.
     pub k_de1c302402: T,
-    ///A hoisted value.
     pub k_de23fadc61: T,
-    ///A hoisted value.
     pub k_de340d08a5: T,
-    ///A hoisted value.
     pub k_de60f22142: T,
-    ///A hoisted value.
     pub k_de63a538d3: T,
-    ///A hoisted value.
     pub k_de676c85b0: T,
-    ///A hoisted value.
     pub k_de7b737580: T,
-    ///A hoisted value.
     pub k_de8977a227: T,
-    ///A hoisted value.
     pub k_de8d424445: T,
-    ///A hoisted value.
     pub k_de98da232e: T,
-    ///A hoisted value.
     pub k_de9bea2d7a: T,
-    ///A hoisted value.
     pub k_dea2d03801: T,
-    ///A hoisted value.
     pub k_deb73568ea: T,
-    ///A hoisted value.
     pub k_deb73868ea: T,
-    ///A hoisted value.
     pub k_deb73968ea: T,
-    ///A hoisted value.
     pub k_deb73a68ea: T,
-    ///A hoisted value.
     pub k_deb73b68ea: T,
-    ///A hoisted value.
     pub k_deb875ea55: T,
-    ///A hoisted value.
     pub k_debb3d7c4b: T,
-    ///A hoisted value.
     pub k_ded7b97cae: T,
-    ///A hoisted value.
     pub k_dedd4dd6f2: T,
-    ///A hoisted value.
     pub k_dee04eaf82: T,
-    ///A hoisted value.
     pub k_df07b6808e: T,
-    ///A hoisted value.
     pub k_df08b2a215: T,
-    ///A hoisted value.
     pub k_df0b0ae83f: T,
-    ///A hoisted value.
     pub k_df0b4e56dc: T,
-    ///A hoisted value.
     pub k_df108bfe9c: T,
-    ///A hoisted value.
     pub k_df49d426b2: T,
-    ///A hoisted value.
     pub k_df665f04f2: T,
-    ///A hoisted value.
     pub k_df8081d610: T,
-    ///A hoisted value.
     pub k_df8d5589ab: T,
-    ///A hoisted value.
     pub k_df8d5689ab: T,
-    ///A hoisted value.
     pub k_df8d5789ab: T,
-    ///A hoisted value.
     pub k_df8d5889ab: T,
-    ///A hoisted value.
     pub k_df8d5989ab: T,
-    ///A hoisted value.
     pub k_df8d9465ea: T,
-    ///A hoisted value.
     pub k_dfa22d0317: T,
-    ///A hoisted value.
     pub k_dfa3d29815: T,
-    ///A hoisted value.
     pub k_dfaa7a06f6: T,
-    ///A hoisted value.
     pub k_dfaac73813: T,
-    ///A hoisted value.
     pub k_dfe5ffe8f4: T,
-    ///A hoisted value.
     pub k_dff97c2d37: T,
-    ///A hoisted value.
     pub k_e008fdf413: T,
-    ///A hoisted value.
     pub k_e012f04ee0: T,
-    ///A hoisted value.
     pub k_e02f7a541e: T,
-    ///A hoisted value.
     pub k_e031d7173b: T,
-    ///A hoisted value.
     pub k_e0383c1bdd: T,
-    ///A hoisted value.
     pub k_e060da796d: T,
-    ///A hoisted value.
     pub k_e06306f914: T,
-    ///A hoisted value.
     pub k_e07abf8bbd: T,
-    ///A hoisted value.
     pub k_e0852e6aa3: T,
-    ///A hoisted value.
     pub k_e09f76158a: T,
-    ///A hoisted value.
     pub k_e0b1222667: T,
-    ///A hoisted value.
     pub k_e1013d9c93: T,
-    ///A hoisted value.
     pub k_e10b7fa09c: T,
-    ///A hoisted value.
     pub k_e10f63b30c: T,
-    ///A hoisted value.
     pub k_e1316c88f8: T,
-    ///A hoisted value.
     pub k_e138d48de0: T,
-    ///A hoisted value.
     pub k_e140668402: T,
-    ///A hoisted value.
     pub k_e14cb79eaa: T,
-    ///A hoisted value.
     pub k_e152ce47a4: T,
-    ///A hoisted value.
     pub k_e15e8192f3: T,
-    ///A hoisted value.
     pub k_e164d12cbb: T,
-    ///A hoisted value.
     pub k_e1763dca8a: T,
-    ///A hoisted value.
     pub k_e184d15313: T,
-    ///A hoisted value.
     pub k_e18b2d318d: T,
-    ///A hoisted value.
     pub k_e19f9e76f7: T,
-    ///A hoisted value.
     pub k_e1bf62cdb8: T,
-    ///A hoisted value.
     pub k_e1d2c393a0: T,
-    ///A hoisted value.
     pub k_e1dc2d933a: T,
-    ///A hoisted value.
     pub k_e1e18837db: T,
-    ///A hoisted value.
     pub k_e20935f056: T,
-    ///A hoisted value.
     pub k_e20978b5c0: T,
-    ///A hoisted value.
     pub k_e20d30558a: T,
-    ///A hoisted value.
     pub k_e20ee655a0: T,
-    ///A hoisted value.
     pub k_e21b1e6115: T,
-    ///A hoisted value.
     pub k_e220f4da3b: T,
-    ///A hoisted value.
     pub k_e2426eaa24: T,
-    ///A hoisted value.
     pub k_e242a71142: T,
-    ///A hoisted value.
     pub k_e243776c11: T,
-    ///A hoisted value.
     pub k_e24cda7e4c: T,
-    ///A hoisted value.
     pub k_e24f47e26d: T,
-    ///A hoisted value.
     pub k_e2608c774d: T,
-    ///A hoisted value.
     pub k_e270bc49f9: T,
-    ///A hoisted value.
     pub k_e278cfbaa9: T,
-    ///A hoisted value.
     pub k_e283b1b900: T,
-    ///A hoisted value.
     pub k_e2842fe62b: T,
-    ///A hoisted value.
     pub k_e28cf3d1ef: T,
-    ///A hoisted value.
     pub k_e2922d2bf1: T,
-    ///A hoisted value.
     pub k_e29de2d0a8: T,
-    ///A hoisted value.
     pub k_e2a2c4a34f: T,
-    ///A hoisted value.
     pub k_e2ab27fc5a: T,
-    ///A hoisted value.
     pub k_e2b20783b6: T,
-    ///A hoisted value.
     pub k_e2b688e85f: T,
-    ///A hoisted value.
     pub k_e2c154a12d: T,
-    ///A hoisted value.
     pub k_e2c7ca14ee: T,
-    ///A hoisted value.
     pub k_e2ef8c1353: T,
-    ///A hoisted value.
     pub k_e2f8897a52: T,
-    ///A hoisted value.
     pub k_e2fd67ae20: T,
-    ///A hoisted value.
     pub k_e2fefce9dc: T,
-    ///A hoisted value.
     pub k_e3028c12be: T,
-    ///A hoisted value.
     pub k_e3081281e6: T,
-    ///A hoisted value.
     pub k_e30e3699dd: T,
-    ///A hoisted value.
     pub k_e32c395cdf: T,
-    ///A hoisted value.
     pub k_e32c75d357: T,
-    ///A hoisted value.
     pub k_e330be218f: T,
-    ///A hoisted value.
     pub k_e33915b3b4: T,
-    ///A hoisted value.
     pub k_e339e0baa8: T,
-    ///A hoisted value.
     pub k_e339e1baa8: T,
-    ///A hoisted value.
     pub k_e344bc0f95: T,
-    ///A hoisted value.
     pub k_e3477b62b8: T,
-    ///A hoisted value.
     pub k_e34aeb011a: T,
-    ///A hoisted value.
     pub k_e350f480e3: T,
-    ///A hoisted value.
     pub k_e35a0f59cc: T,
-    ///A hoisted value.
     pub k_e3697e3b80: T,
-    ///A hoisted value.
     pub k_e3774ad9da: T,
-    ///A hoisted value.
     pub k_e38f303506: T,
-    ///A hoisted value.
     pub k_e3974d50d2: T,
-    ///A hoisted value.
     pub k_e3a458359e: T,
-    ///A hoisted value.
     pub k_e3abd5b0d7: T,
-    ///A hoisted value.
     pub k_e3d160843c: T,
-    ///A hoisted value.
     pub k_e3d163843c: T,
-    ///A hoisted value.
     pub k_e3d191ce2b: T,
-    ///A hoisted value.
     pub k_e3dce85721: T,
-    ///A hoisted value.
     pub k_e3f22af233: T,
-    ///A hoisted value.
     pub k_e3f606f0e3: T,
-    ///A hoisted value.
     pub k_e40900c3e7: T,
-    ///A hoisted value.
     pub k_e4098bdf02: T,
-    ///A hoisted value.
     pub k_e42e30d656: T,
-    ///A hoisted value.
     pub k_e4399a9575: T,
-    ///A hoisted value.
     pub k_e43f6f6e50: T,
-    ///A hoisted value.
     pub k_e44513955c: T,
-    ///A hoisted value.
     pub k_e44542079e: T,
-    ///A hoisted value.
     pub k_e453840888: T,
-    ///A hoisted value.
     pub k_e46391c890: T,
-    ///A hoisted value.
     pub k_e476be9011: T,
-    ///A hoisted value.
     pub k_e478d5dc55: T,
-    ///A hoisted value.
     pub k_e482a332c2: T,
-    ///A hoisted value.
     pub k_e493cfb55c: T,
-    ///A hoisted value.
     pub k_e4c7ca6ad2: T,
-    ///A hoisted value.
     pub k_e4ccf296a2: T,
-    ///A hoisted value.
     pub k_e4d58f17f2: T,
-    ///A hoisted value.
     pub k_e4d790cb34: T,
-    ///A hoisted value.
     pub k_e4d91fefb7: T,
-    ///A hoisted value.
     pub k_e4e2b0e837: T,
-    ///A hoisted value.
     pub k_e52d2d3292: T,
-    ///A hoisted value.
     pub k_e5331959fc: T,
-    ///A hoisted value.
     pub k_e545703fc9: T,
-    ///A hoisted value.
     pub k_e56bb50367: T,
-    ///A hoisted value.
     pub k_e56d0f188a: T,
-    ///A hoisted value.
     pub k_e57a0f12f1: T,
-    ///A hoisted value.
     pub k_e58701af95: T,
-    ///A hoisted value.
     pub k_e594e180e8: T,
-    ///A hoisted value.
     pub k_e598cd0b3b: T,
-    ///A hoisted value.
     pub k_e59d1f5302: T,
-    ///A hoisted value.
     pub k_e5a3e7c730: T,
-    ///A hoisted value.
     pub k_e5a48b1a6e: T,
-    ///A hoisted value.
     pub k_e5a48c1a6e: T,
-    ///A hoisted value.
     pub k_e5c8c2988d: T,
-    ///A hoisted value.
     pub k_e5db917243: T,
-    ///A hoisted value.
     pub k_e5deac7584: T,
-    ///A hoisted value.
     pub k_e5eb0af87c: T,
-    ///A hoisted value.
     pub k_e5f03a8757: T,
-    ///A hoisted value.
     pub k_e5f989f1d7: T,
-    ///A hoisted value.
     pub k_e61589dae4: T,
-    ///A hoisted value.
     pub k_e619aa2b06: T,
-    ///A hoisted value.
     pub k_e619d9cf16: T,
-    ///A hoisted value.
     pub k_e62889e57c: T,
-    ///A hoisted value.
     pub k_e62a707071: T,
-    ///A hoisted value.
     pub k_e62e1a13f0: T,
-    ///A hoisted value.
     pub k_e62f487817: T,
-    ///A hoisted value.
     pub k_e63a7756ee: T,
-    ///A hoisted value.
     pub k_e63af9aad2: T,
-    ///A hoisted value.
     pub k_e642510ff6: T,
-    ///A hoisted value.
     pub k_e66e7ddb0c: T,
-    ///A hoisted value.
     pub k_e66e7edb0c: T,
-    ///A hoisted value.
     pub k_e67781c9a7: T,
-    ///A hoisted value.
     pub k_e68360a4e0: T,
-    ///A hoisted value.
     pub k_e6871c1c2c: T,
-    ///A hoisted value.
     pub k_e68edf2d01: T,
-    ///A hoisted value.
     pub k_e694befeb7: T,
-    ///A hoisted value.
     pub k_e697bfd34e: T,
-    ///A hoisted value.
     pub k_e6a185e140: T,
-    ///A hoisted value.
     pub k_e6b46761ed: T,
-    ///A hoisted value.
     pub k_e6ba01f03e: T,
-    ///A hoisted value.
     pub k_e6be9f3ba5: T,
-    ///A hoisted value.
     pub k_e6cf32e1a5: T,
-    ///A hoisted value.
     pub k_e6dbc866f6: T,
-    ///A hoisted value.
     pub k_e6de096d08: T,
-    ///A hoisted value.
     pub k_e6de8be0db: T,
-    ///A hoisted value.
     pub k_e6e4fb5a06: T,
-    ///A hoisted value.
     pub k_e6ef3024ac: T,
-    ///A hoisted value.
     pub k_e6f2e9b10f: T,
-    ///A hoisted value.
     pub k_e71e840ee3: T,
-    ///A hoisted value.
     pub k_e72130a7c6: T,
-    ///A hoisted value.
     pub k_e73df69bca: T,
-    ///A hoisted value.
     pub k_e748e630f6: T,
-    ///A hoisted value.
     pub k_e752eb27da: T,
-    ///A hoisted value.
     pub k_e75aec2296: T,
-    ///A hoisted value.
     pub k_e772bec18b: T,
-    ///A hoisted value.
     pub k_e772c0c18b: T,
-    ///A hoisted value.
     pub k_e772c1c18b: T,
-    ///A hoisted value.
     pub k_e772c3c18b: T,
-    ///A hoisted value.
     pub k_e7974d8503: T,
-    ///A hoisted value.
     pub k_e7990d99f4: T,
-    ///A hoisted value.
     pub k_e7a5341f78: T,
-    ///A hoisted value.
     pub k_e7b6c2620d: T,
-    ///A hoisted value.
     pub k_e7b6c5620d: T,
-    ///A hoisted value.
     pub k_e7c4300dae: T,
-    ///A hoisted value.
     pub k_e7c79ae598: T,
-    ///A hoisted value.
     pub k_e7d62a6cf3: T,
-    ///A hoisted value.
     pub k_e7e2484dc7: T,
-    ///A hoisted value.
     pub k_e7e7d63cbe: T,
-    ///A hoisted value.
     pub k_e7f40bd470: T,
-    ///A hoisted value.
     pub k_e7f56860c9: T,
-    ///A hoisted value.
     pub k_e7f76b944b: T,
-    ///A hoisted value.
     pub k_e7fff92b13: T,
-    ///A hoisted value.
     pub k_e802ec66cd: T,
-    ///A hoisted value.
     pub k_e80e5fa598: T,
-    ///A hoisted value.
     pub k_e82b5456ce: T,
-    ///A hoisted value.
     pub k_e82f9a1e9f: T,
-    ///A hoisted value.
     pub k_e84df8f024: T,
-    ///A hoisted value.
     pub k_e86ec0b14f: T,
-    ///A hoisted value.
     pub k_e87533c9ed: T,
-    ///A hoisted value.
     pub k_e8867ea68d: T,
-    ///A hoisted value.
     pub k_e89802d0ec: T,
-    ///A hoisted value.
     pub k_e89a27d7a7: T,
-    ///A hoisted value.
     pub k_e8eee2017b: T,
-    ///A hoisted value.
     pub k_e8f27b0358: T,
-    ///A hoisted value.
     pub k_e9090d1567: T,
-    ///A hoisted value.
     pub k_e90c274769: T,
-    ///A hoisted value.
     pub k_e91a558ded: T,
-    ///A hoisted value.
     pub k_e91a568ded: T,
-    ///A hoisted value.
     pub k_e91a578ded: T,
-    ///A hoisted value.
     pub k_e91a588ded: T,
-    ///A hoisted value.
     pub k_e91a598ded: T,
-    ///A hoisted value.
     pub k_e91bccc471: T,
-    ///A hoisted value.
     pub k_e93accf147: T,
-    ///A hoisted value.
     pub k_e95148a132: T,
-    ///A hoisted value.
     pub k_e9541641cd: T,
-    ///A hoisted value.
     pub k_e95e3ada6e: T,
-    ///A hoisted value.
     pub k_e962fda41f: T,
-    ///A hoisted value.
     pub k_e98e77af89: T,
-    ///A hoisted value.
     pub k_e9920a8902: T,
-    ///A hoisted value.
     pub k_e9ad14049a: T,
-    ///A hoisted value.
     pub k_e9c933af67: T,
-    ///A hoisted value.
     pub k_e9cfd530eb: T,
-    ///A hoisted value.
     pub k_e9e1dbee2d: T,
-    ///A hoisted value.
     pub k_e9e5444b62: T,
-    ///A hoisted value.
     pub k_e9f5637a3c: T,
-    ///A hoisted value.
     pub k_e9ff011706: T,
-    ///A hoisted value.
     pub k_ea1325cb7f: T,
-    ///A hoisted value.
     pub k_ea172390fe: T,
-    ///A hoisted value.
     pub k_ea2626b44b: T,
-    ///A hoisted value.
     pub k_ea3009ffb3: T,
-    ///A hoisted value.
     pub k_ea3be3144e: T,
-    ///A hoisted value.
     pub k_ea45958062: T,
-    ///A hoisted value.
     pub k_ea4bb2518d: T,
-    ///A hoisted value.
     pub k_ea556beec5: T,
-    ///A hoisted value.
     pub k_ea6551cb9d: T,
-    ///A hoisted value.
     pub k_ea6d51546c: T,
-    ///A hoisted value.
     pub k_ea7379b339: T,
-    ///A hoisted value.
     pub k_ea7b1ad917: T,
-    ///A hoisted value.
     pub k_ea80a59228: T,
-    ///A hoisted value.
     pub k_ea8648434e: T,
-    ///A hoisted value.
     pub k_ea9443aa99: T,
-    ///A hoisted value.
     pub k_ea9ec050e9: T,
-    ///A hoisted value.
     pub k_eaa116824c: T,
-    ///A hoisted value.
     pub k_eaa7d5c3d2: T,
-    ///A hoisted value.
     pub k_eaa8786209: T,
-    ///A hoisted value.
     pub k_eab03e89c5: T,
-    ///A hoisted value.
     pub k_eab03f89c5: T,
-    ///A hoisted value.
     pub k_eab0b97970: T,
-    ///A hoisted value.
     pub k_eac81fc486: T,
-    ///A hoisted value.
     pub k_eac820c486: T,
-    ///A hoisted value.
     pub k_eaf0639f50: T,
-    ///A hoisted value.
     pub k_eaf179f60e: T,
-    ///A hoisted value.
     pub k_eb011706e7: T,
-    ///A hoisted value.
     pub k_eb020348e3: T,
-    ///A hoisted value.
     pub k_eb263f8de9: T,
-    ///A hoisted value.
     pub k_eb5b894048: T,
-    ///A hoisted value.
     pub k_eb62bdae09: T,
-    ///A hoisted value.
     pub k_eb7c47ed1f: T,
-    ///A hoisted value.
     pub k_eb9bc41a2a: T,
-    ///A hoisted value.
     pub k_eba0208398: T,
-    ///A hoisted value.
     pub k_ebaf15e035: T,
-    ///A hoisted value.
     pub k_ebaf3f43d2: T,
-    ///A hoisted value.
     pub k_ebc20cb9eb: T,
-    ///A hoisted value.
     pub k_ebcb0d7e66: T,
-    ///A hoisted value.
     pub k_ebccf7ab5b: T,
-    ///A hoisted value.
     pub k_ebd5db744d: T,
-    ///A hoisted value.
     pub k_ebde6578b9: T,
-    ///A hoisted value.
     pub k_ebe1acacfa: T,
-    ///A hoisted value.
     pub k_ebe22e5b29: T,
-    ///A hoisted value.
     pub k_ebe646ea9a: T,
-    ///A hoisted value.
     pub k_ebef3d8e83: T,
-    ///A hoisted value.
     pub k_ebfef0c2ec: T,
-    ///A hoisted value.
     pub k_ec2828e5dc: T,
-    ///A hoisted value.
     pub k_ec31925d36: T,
-    ///A hoisted value.
     pub k_ec3b1cb028: T,
-    ///A hoisted value.
     pub k_ec3b809b60: T,
-    ///A hoisted value.
     pub k_ec4bc819fb: T,
-    ///A hoisted value.
     pub k_ec4f0a3eca: T,
-    ///A hoisted value.
     pub k_ec72075ab6: T,
-    ///A hoisted value.
     pub k_ec74b136a5: T,
-    ///A hoisted value.
     pub k_ec8210c787: T,
-    ///A hoisted value.
     pub k_ecc3144365: T,
-    ///A hoisted value.
     pub k_ecc79a80f6: T,
-    ///A hoisted value.
     pub k_ecd77f1e09: T,
-    ///A hoisted value.
     pub k_eced50f0d4: T,
-    ///A hoisted value.
     pub k_ecf70cd415: T,
-    ///A hoisted value.
     pub k_ecf9208f83: T,
-    ///A hoisted value.
     pub k_ed0984a74e: T,
-    ///A hoisted value.
     pub k_ed17c00778: T,
-    ///A hoisted value.
     pub k_ed1a4f1006: T,
-    ///A hoisted value.
     pub k_ed1f0f3d97: T,
-    ///A hoisted value.
     pub k_ed20d1ebaf: T,
-    ///A hoisted value.
     pub k_ed26fc6ccd: T,
-    ///A hoisted value.
     pub k_ed3426c91d: T,
-    ///A hoisted value.
     pub k_ed3f1235e1: T,
-    ///A hoisted value.
     pub k_ed4b9d49c9: T,
-    ///A hoisted value.
     pub k_ed513805d4: T,
-    ///A hoisted value.
     pub k_ed6111cd87: T,
-    ///A hoisted value.
     pub k_ed65c645eb: T,
-    ///A hoisted value.
     pub k_ed668c0eaa: T,
-    ///A hoisted value.
     pub k_ed75f914f5: T,
-    ///A hoisted value.
     pub k_ed7f2b37fb: T,
-    ///A hoisted value.
     pub k_ed858bf8ac: T,
-    ///A hoisted value.
     pub k_ed88b83d99: T,
-    ///A hoisted value.
     pub k_eda225d1bb: T,
-    ///A hoisted value.
     pub k_edc809c9ce: T,
-    ///A hoisted value.
     pub k_edc9a314b2: T,
-    ///A hoisted value.
     pub k_edcb62ac67: T,
-    ///A hoisted value.
     pub k_edea53e326: T,
-    ///A hoisted value.
     pub k_edfbe8879a: T,
-    ///A hoisted value.
     pub k_edfe29fba5: T,
-    ///A hoisted value.
     pub k_edff65351f: T,
-    ///A hoisted value.
     pub k_ee047cf5c6: T,
-    ///A hoisted value.
     pub k_ee16acb428: T,
-    ///A hoisted value.
     pub k_ee3e0eaf51: T,
-    ///A hoisted value.
     pub k_ee5f802e8b: T,
-    ///A hoisted value.
     pub k_ee61351aee: T,
-    ///A hoisted value.
     pub k_ee643a87ba: T,
-    ///A hoisted value.
     pub k_ee763efe7b: T,
-    ///A hoisted value.
     pub k_ee78d64fc8: T,
-    ///A hoisted value.
     pub k_ee78d74fc8: T,
-    ///A hoisted value.
     pub k_ee87da8550: T,
-    ///A hoisted value.
     pub k_ee922cf2ef: T,
-    ///A hoisted value.
     pub k_ee9cc9f8be: T,
-    ///A hoisted value.
     pub k_eea72d31b2: T,
-    ///A hoisted value.
     pub k_eea820a6d6: T,
-    ///A hoisted value.
     pub k_eeb39407cd: T,
-    ///A hoisted value.
     pub k_eec467965f: T,
-    ///A hoisted value.
     pub k_eec697693c: T,
-    ///A hoisted value.
     pub k_eee2dd496e: T,
-    ///A hoisted value.
     pub k_eee7b74130: T,
-    ///A hoisted value.
     pub k_eeed68a406: T,
-    ///A hoisted value.
     pub k_eef0f93fa9: T,
-    ///A hoisted value.
     pub k_eefeb9293f: T,
-    ///A hoisted value.
     pub k_ef067da700: T,
-    ///A hoisted value.
     pub k_ef1d8d6e03: T,
-    ///A hoisted value.
     pub k_ef1fccea26: T,
-    ///A hoisted value.
     pub k_ef3a37b3f5: T,
-    ///A hoisted value.
     pub k_ef3a8783ad: T,
-    ///A hoisted value.
     pub k_ef3cb1266f: T,
-    ///A hoisted value.
     pub k_ef3f33eabb: T,
-    ///A hoisted value.
     pub k_ef65bb978e: T,
-    ///A hoisted value.
     pub k_ef680e673e: T,
-    ///A hoisted value.
     pub k_ef839286a3: T,
-    ///A hoisted value.
     pub k_ef839386a3: T,
-    ///A hoisted value.
     pub k_ef839486a3: T,
-    ///A hoisted value.
     pub k_ef839586a3: T,
-    ///A hoisted value.
     pub k_ef839886a3: T,
-    ///A hoisted value.
     pub k_ef8d286309: T,
-    ///A hoisted value.
     pub k_ef96fb666f: T,
-    ///A hoisted value.
     pub k_ef982351fe: T,
-    ///A hoisted value.
     pub k_efabf9df4b: T,
-    ///A hoisted value.
     pub k_efc6c1d934: T,
-    ///A hoisted value.
     pub k_efe34bcbca: T,
-    ///A hoisted value.
     pub k_efed467ba5: T,
-    ///A hoisted value.
     pub k_f0182c3a04: T,
-    ///A hoisted value.
     pub k_f02511b46a: T,
-    ///A hoisted value.
     pub k_f039ee9f97: T,
-    ///A hoisted value.
     pub k_f04ca08f40: T,
-    ///A hoisted value.
     pub k_f05dc2eff3: T,
-    ///A hoisted value.
     pub k_f05ee748f2: T,
-    ///A hoisted value.
     pub k_f05f94d891: T,
-    ///A hoisted value.
     pub k_f06eab02f1: T,
-    ///A hoisted value.
     pub k_f08cd9758b: T,
-    ///A hoisted value.
     pub k_f095706db1: T,
-    ///A hoisted value.
     pub k_f0ad0ca4a5: T,
-    ///A hoisted value.
     pub k_f0bdd98363: T,
-    ///A hoisted value.
     pub k_f0c4a7fead: T,
-    ///A hoisted value.
     pub k_f0cb11ec58: T,
-    ///A hoisted value.
     pub k_f0d2b85be1: T,
-    ///A hoisted value.
     pub k_f0d6a4af8d: T,
-    ///A hoisted value.
     pub k_f0e037c7b1: T,
-    ///A hoisted value.
     pub k_f0ec9c1c57: T,
-    ///A hoisted value.
     pub k_f0f52c63e2: T,
-    ///A hoisted value.
     pub k_f0f866c9d6: T,
-    ///A hoisted value.
     pub k_f10663f9c9: T,
-    ///A hoisted value.
     pub k_f10728eea7: T,
-    ///A hoisted value.
     pub k_f11fda3b15: T,
-    ///A hoisted value.
     pub k_f163d2ea91: T,
-    ///A hoisted value.
     pub k_f1704be24d: T,
-    ///A hoisted value.
     pub k_f1764f739a: T,
-    ///A hoisted value.
     pub k_f178dcb715: T,
-    ///A hoisted value.
     pub k_f18586c482: T,
-    ///A hoisted value.
     pub k_f185b27dab: T,
-    ///A hoisted value.
     pub k_f198b4e68c: T,
-    ///A hoisted value.
     pub k_f1ac886e17: T,
-    ///A hoisted value.
     pub k_f1af14651c: T,
-    ///A hoisted value.
     pub k_f1b26a2eab: T,
-    ///A hoisted value.
     pub k_f1b5272bd4: T,
-    ///A hoisted value.
     pub k_f1bf398ecd: T,
-    ///A hoisted value.
     pub k_f1ced3b053: T,
-    ///A hoisted value.
     pub k_f1d2567628: T,
-    ///A hoisted value.
     pub k_f1ddaf6670: T,
-    ///A hoisted value.
     pub k_f1e1a5ea62: T,
-    ///A hoisted value.
     pub k_f1e4744bf1: T,
-    ///A hoisted value.
     pub k_f1f8b766c8: T,
-    ///A hoisted value.
     pub k_f212649628: T,
-    ///A hoisted value.
     pub k_f2169f5471: T,
-    ///A hoisted value.
     pub k_f21c74fcf0: T,
-    ///A hoisted value.
     pub k_f224578734: T,
-    ///A hoisted value.
     pub k_f233639235: T,
-    ///A hoisted value.
     pub k_f234a96ec0: T,
-    ///A hoisted value.
     pub k_f236888382: T,
-    ///A hoisted value.
     pub k_f256e709e3: T,
-    ///A hoisted value.
     pub k_f25f4f7d71: T,
-    ///A hoisted value.
     pub k_f287bbda2b: T,
-    ///A hoisted value.
     pub k_f28b089d45: T,
-    ///A hoisted value.
     pub k_f29658d3ee: T,
-    ///A hoisted value.
     pub k_f29659d3ee: T,
-    ///A hoisted value.
     pub k_f2965ad3ee: T,
-    ///A hoisted value.
     pub k_f2965bd3ee: T,
-    ///A hoisted value.
     pub k_f2965ed3ee: T,
-    ///A hoisted value.
     pub k_f2dc47baac: T,
-    ///A hoisted value.
     pub k_f2e145e6bf: T,
-    ///A hoisted value.
     pub k_f2e23b22a0: T,
-    ///A hoisted value.
     pub k_f2f5f13cc1: T,
-    ///A hoisted value.
     pub k_f3238615f0: T,
-    ///A hoisted value.
     pub k_f32d2159eb: T,
-    ///A hoisted value.
     pub k_f34767f8d0: T,
-    ///A hoisted value.
     pub k_f349b63511: T,
-    ///A hoisted value.
     pub k_f35756c3d4: T,
-    ///A hoisted value.
     pub k_f362d5dd2c: T,
-    ///A hoisted value.
     pub k_f36bd7b6e9: T,
-    ///A hoisted value.
     pub k_f3725ca6ca: T,
-    ///A hoisted value.
     pub k_f37661d998: T,
-    ///A hoisted value.
     pub k_f37664d998: T,
-    ///A hoisted value.
     pub k_f37665d998: T,
-    ///A hoisted value.
     pub k_f37666d998: T,
-    ///A hoisted value.
     pub k_f37667d998: T,
-    ///A hoisted value.
     pub k_f39f1d2b94: T,
-    ///A hoisted value.
     pub k_f39fcb59a8: T,
-    ///A hoisted value.
     pub k_f39fd44b6d: T,
-    ///A hoisted value.
     pub k_f3a32a24cb: T,
-    ///A hoisted value.
     pub k_f3a75ed9ea: T,
-    ///A hoisted value.
     pub k_f3aa530bae: T,
-    ///A hoisted value.
     pub k_f3ac15d35c: T,
-    ///A hoisted value.
     pub k_f3b11d9553: T,
-    ///A hoisted value.
     pub k_f3c0e2d281: T,
-    ///A hoisted value.
     pub k_f3c0e3d281: T,
-    ///A hoisted value.
     pub k_f3c0e4d281: T,
-    ///A hoisted value.
     pub k_f3c0e9d281: T,
-    ///A hoisted value.
     pub k_f3d16ec568: T,
-    ///A hoisted value.
     pub k_f3f6cba537: T,
-    ///A hoisted value.
     pub k_f41070ea3a: T,
-    ///A hoisted value.
     pub k_f415c86b97: T,
-    ///A hoisted value.
     pub k_f41b24660e: T,
-    ///A hoisted value.
     pub k_f42aa7af5c: T,
-    ///A hoisted value.
     pub k_f43fc76890: T,
-    ///A hoisted value.
     pub k_f452d84cc4: T,
-    ///A hoisted value.
     pub k_f4565e0bc5: T,
-    ///A hoisted value.
     pub k_f45f27a751: T,
-    ///A hoisted value.
     pub k_f462dc8db5: T,
-    ///A hoisted value.
     pub k_f489a7fecd: T,
-    ///A hoisted value.
     pub k_f48d5cbf71: T,
-    ///A hoisted value.
     pub k_f49f8e5bdb: T,
-    ///A hoisted value.
     pub k_f4a58e3c73: T,
-    ///A hoisted value.
     pub k_f4a6e1eb59: T,
-    ///A hoisted value.
     pub k_f4c97442c5: T,
-    ///A hoisted value.
     pub k_f4cb9c14f8: T,
-    ///A hoisted value.
     pub k_f4cf11be70: T,
-    ///A hoisted value.
     pub k_f4db6e0934: T,
-    ///A hoisted value.
     pub k_f4dcd63e75: T,
-    ///A hoisted value.
     pub k_f4de0ae233: T,
-    ///A hoisted value.
     pub k_f5064bf4bd: T,
-    ///A hoisted value.
     pub k_f51cacdb56: T,
-    ///A hoisted value.
     pub k_f52af9776e: T,
-    ///A hoisted value.
     pub k_f5356f714f: T,
-    ///A hoisted value.
     pub k_f544644dba: T,
-    ///A hoisted value.
     pub k_f544b53840: T,
-    ///A hoisted value.
     pub k_f547061dcf: T,
-    ///A hoisted value.
     pub k_f55d1feeee: T,
-    ///A hoisted value.
     pub k_f561a0355e: T,
-    ///A hoisted value.
     pub k_f5678b4eee: T,
-    ///A hoisted value.
     pub k_f569dfb126: T,
-    ///A hoisted value.
     pub k_f5770de2ff: T,
-    ///A hoisted value.
     pub k_f597bbddc1: T,
-    ///A hoisted value.
     pub k_f5aef497be: T,
-    ///A hoisted value.
     pub k_f5b4fc9703: T,
-    ///A hoisted value.
     pub k_f5b4ff9703: T,
-    ///A hoisted value.
     pub k_f5b5009703: T,
-    ///A hoisted value.
     pub k_f5b5019703: T,
-    ///A hoisted value.
     pub k_f5b5029703: T,
-    ///A hoisted value.
     pub k_f5c93c5470: T,
-    ///A hoisted value.
     pub k_f5cad6f823: T,
-    ///A hoisted value.
     pub k_f5d001a484: T,
-    ///A hoisted value.
     pub k_f5d03e1a01: T,
-    ///A hoisted value.
     pub k_f5d3748e18: T,
-    ///A hoisted value.
     pub k_f5d58f776e: T,
-    ///A hoisted value.
     pub k_f5dbc1ca75: T,
-    ///A hoisted value.
     pub k_f5f82dd17b: T,
-    ///A hoisted value.
     pub k_f60bc46601: T,
-    ///A hoisted value.
     pub k_f6181afb22: T,
-    ///A hoisted value.
     pub k_f634e014c3: T,
-    ///A hoisted value.
     pub k_f6364bcd9d: T,
-    ///A hoisted value.
     pub k_f63abbf8c9: T,
-    ///A hoisted value.
     pub k_f63ef1569b: T,
-    ///A hoisted value.
     pub k_f63f710f01: T,
-    ///A hoisted value.
     pub k_f6414e2361: T,
-    ///A hoisted value.
     pub k_f6427aedd2: T,
-    ///A hoisted value.
     pub k_f656cd2a39: T,
-    ///A hoisted value.
     pub k_f65d1a7d03: T,
-    ///A hoisted value.
     pub k_f664b12718: T,
-    ///A hoisted value.
     pub k_f66ae28846: T,
-    ///A hoisted value.
     pub k_f6756442d2: T,
-    ///A hoisted value.
     pub k_f68889ed2a: T,
-    ///A hoisted value.
     pub k_f68962b370: T,
-    ///A hoisted value.
     pub k_f68ac15c0e: T,
-    ///A hoisted value.
     pub k_f691faa711: T,
-    ///A hoisted value.
     pub k_f6acb112eb: T,
-    ///A hoisted value.
     pub k_f6c155bc3f: T,
-    ///A hoisted value.
     pub k_f6d10df2a4: T,
-    ///A hoisted value.
     pub k_f704acaae4: T,
-    ///A hoisted value.
     pub k_f70a62dcd7: T,
-    ///A hoisted value.
     pub k_f70b304e93: T,
-    ///A hoisted value.
     pub k_f70c5469e3: T,
-    ///A hoisted value.
     pub k_f714762f47: T,
-    ///A hoisted value.
     pub k_f7216914a0: T,
-    ///A hoisted value.
     pub k_f7269fac34: T,
-    ///A hoisted value.
     pub k_f72814c9b8: T,
-    ///A hoisted value.
     pub k_f731b8bdfe: T,
-    ///A hoisted value.
     pub k_f751877bae: T,
-    ///A hoisted value.
     pub k_f75484625a: T,
-    ///A hoisted value.
     pub k_f759ba06a1: T,
-    ///A hoisted value.
     pub k_f75c08eecb: T,
-    ///A hoisted value.
     pub k_f76aff82d6: T,
-    ///A hoisted value.
     pub k_f784cfb1a4: T,
-    ///A hoisted value.
     pub k_f78b433a46: T,
-    ///A hoisted value.
     pub k_f7c61e6674: T,
-    ///A hoisted value.
     pub k_f7d502758e: T,
-    ///A hoisted value.
     pub k_f7e2f18274: T,
-    ///A hoisted value.
     pub k_f7e7ad268b: T,
-    ///A hoisted value.
     pub k_f7e7c13d59: T,
-    ///A hoisted value.
     pub k_f7ff0ed6d4: T,
-    ///A hoisted value.
     pub k_f7ff723b98: T,
-    ///A hoisted value.
     pub k_f808521d7e: T,
-    ///A hoisted value.
     pub k_f81aa4c188: T,
-    ///A hoisted value.
     pub k_f8282c44ac: T,
-    ///A hoisted value.
     pub k_f82f37aeef: T,
-    ///A hoisted value.
     pub k_f85d5bd4c0: T,
-    ///A hoisted value.
     pub k_f869bcee21: T,
-    ///A hoisted value.
     pub k_f880e6d98b: T,
-    ///A hoisted value.
     pub k_f885619956: T,
-    ///A hoisted value.
     pub k_f8905fc6d4: T,
-    ///A hoisted value.
     pub k_f89060c6d4: T,
-    ///A hoisted value.
     pub k_f8a2e1144b: T,
-    ///A hoisted value.
     pub k_f8c39c25bf: T,
-    ///A hoisted value.
     pub k_f8c797bcff: T,
-    ///A hoisted value.
     pub k_f8ca88d342: T,
-    ///A hoisted value.
     pub k_f8cb9ac963: T,
-    ///A hoisted value.
     pub k_f8cf2ba40c: T,
-    ///A hoisted value.
     pub k_f8cf7e6ef6: T,
-    ///A hoisted value.
     pub k_f8d94df873: T,
-    ///A hoisted value.
     pub k_f8e1672cd6: T,
-    ///A hoisted value.
     pub k_f8ee673ca6: T,
-    ///A hoisted value.
     pub k_f8ee683ca6: T,
-    ///A hoisted value.
     pub k_f8ee693ca6: T,
-    ///A hoisted value.
     pub k_f8ee6a3ca6: T,
-    ///A hoisted value.
     pub k_f8ee6b3ca6: T,
-    ///A hoisted value.
     pub k_f8f347a2ab: T,
-    ///A hoisted value.
     pub k_f913b10465: T,
-    ///A hoisted value.
     pub k_f928a51be3: T,
-    ///A hoisted value.
     pub k_f929d4d602: T,
-    ///A hoisted value.
     pub k_f92b39a507: T,
-    ///A hoisted value.
     pub k_f92e84ef46: T,
-    ///A hoisted value.
     pub k_f92f694a5f: T,
-    ///A hoisted value.
     pub k_f9512b149a: T,
-    ///A hoisted value.
     pub k_f955d7bb3a: T,
-    ///A hoisted value.
     pub k_f958f83b53: T,
-    ///A hoisted value.
     pub k_f96a108e72: T,
-    ///A hoisted value.
     pub k_f96d7cf462: T,
-    ///A hoisted value.
     pub k_f97e833cb7: T,
-    ///A hoisted value.
     pub k_f9818444b6: T,
-    ///A hoisted value.
     pub k_f991a64ad5: T,
-    ///A hoisted value.
     pub k_f9973a8d4e: T,
-    ///A hoisted value.
     pub k_f99af24148: T,
-    ///A hoisted value.
     pub k_f9baaefbe8: T,
-    ///A hoisted value.
     pub k_f9be9256a9: T,
-    ///A hoisted value.
     pub k_f9d801a961: T,
-    ///A hoisted value.
     pub k_f9d9faa03c: T,
-    ///A hoisted value.
     pub k_f9f299db69: T,
-    ///A hoisted value.
     pub k_f9f5584d4d: T,
-    ///A hoisted value.
     pub k_fa0b6e538b: T,
-    ///A hoisted value.
     pub k_fa1314cc50: T,
-    ///A hoisted value.
     pub k_fa2a62c523: T,
-    ///A hoisted value.
     pub k_fa2a63c523: T,
-    ///A hoisted value.
     pub k_fa2a64c523: T,
-    ///A hoisted value.
     pub k_fa2a65c523: T,
-    ///A hoisted value.
     pub k_fa2a67c523: T,
-    ///A hoisted value.
     pub k_fa2f8fc506: T,
-    ///A hoisted value.
     pub k_fa303b8394: T,
-    ///A hoisted value.
     pub k_fa3495b5e8: T,
-    ///A hoisted value.
     pub k_fa35029678: T,
-    ///A hoisted value.
     pub k_fa351a1d27: T,
-    ///A hoisted value.
     pub k_fa44d2e07c: T,
-    ///A hoisted value.
     pub k_fa44f6f9ed: T,
-    ///A hoisted value.
     pub k_fa4e75179f: T,
-    ///A hoisted value.
     pub k_fa71d956a7: T,
-    ///A hoisted value.
     pub k_fa7256cd20: T,
-    ///A hoisted value.
     pub k_fa874373fe: T,
-    ///A hoisted value.
     pub k_fa874573fe: T,
-    ///A hoisted value.
     pub k_fa874673fe: T,
-    ///A hoisted value.
     pub k_fa874873fe: T,
-    ///A hoisted value.
     pub k_fa8c33ea3d: T,
-    ///A hoisted value.
     pub k_fa8ee2d99c: T,
-    ///A hoisted value.
     pub k_faa54098a7: T,
-    ///A hoisted value.
     pub k_fab6348500: T,
-    ///A hoisted value.
     pub k_fad132f0b0: T,
-    ///A hoisted value.
     pub k_fadac9146f: T,
-    ///A hoisted value.
     pub k_fadaca146f: T,
-    ///A hoisted value.
     pub k_fadacc146f: T,
-    ///A hoisted value.
     pub k_fae5890809: T,
-    ///A hoisted value.
     pub k_faf370e9b2: T,
-    ///A hoisted value.
     pub k_fafbff2fa2: T,
-    ///A hoisted value.
     pub k_fb03f3b7f6: T,
-    ///A hoisted value.
     pub k_fb05d1bd2d: T,
-    ///A hoisted value.
     pub k_fb09ff698a: T,
-    ///A hoisted value.
     pub k_fb15aba7bf: T,
-    ///A hoisted value.
     pub k_fb16693dab: T,
-    ///A hoisted value.
     pub k_fb1e14e2db: T,
-    ///A hoisted value.
     pub k_fb353c8f81: T,
-    ///A hoisted value.
     pub k_fb42f8e13a: T,
-    ///A hoisted value.
     pub k_fb55b2975b: T,
-    ///A hoisted value.
     pub k_fb55ca0e70: T,
-    ///A hoisted value.
     pub k_fb67742b36: T,
-    ///A hoisted value.
     pub k_fb6eabd8d7: T,
-    ///A hoisted value.
     pub k_fb6f01d798: T,
-    ///A hoisted value.
     pub k_fb796170d8: T,
-    ///A hoisted value.
     pub k_fbb2cf2783: T,
-    ///A hoisted value.
     pub k_fbc03feabd: T,
-    ///A hoisted value.
     pub k_fbc055063c: T,
-    ///A hoisted value.
     pub k_fbcc1c0f32: T,
-    ///A hoisted value.
     pub k_fbde053566: T,
-    ///A hoisted value.
     pub k_fbeaf0002b: T,
-    ///A hoisted value.
     pub k_fbeec7655f: T,
-    ///A hoisted value.
     pub k_fbef89d92a: T,
-    ///A hoisted value.
     pub k_fc0962cd8e: T,
-    ///A hoisted value.
     pub k_fc1ed872b0: T,
-    ///A hoisted value.
     pub k_fc2edec71f: T,
-    ///A hoisted value.
     pub k_fc56f3c9e8: T,
-    ///A hoisted value.
     pub k_fc69ab7577: T,
-    ///A hoisted value.
     pub k_fc7a5c9c21: T,
-    ///A hoisted value.
     pub k_fc83e03a0e: T,
-    ///A hoisted value.
     pub k_fc930ea54b: T,
-    ///A hoisted value.
     pub k_fc9c0e831c: T,
-    ///A hoisted value.
     pub k_fcb035f957: T,
-    ///A hoisted value.
     pub k_fcb53837ce: T,
-    ///A hoisted value.
     pub k_fcb9eec28f: T,
-    ///A hoisted value.
     pub k_fcd58d6db5: T,
-    ///A hoisted value.
     pub k_fcdc284585: T,
-    ///A hoisted value.
     pub k_fcdfcbaf3c: T,
-    ///A hoisted value.
     pub k_fce2d7e2d7: T,
-    ///A hoisted value.
     pub k_fce9a3caf5: T,
-    ///A hoisted value.
     pub k_fcf7923c48: T,
-    ///A hoisted value.
     pub k_fcf7db82b7: T,
-    ///A hoisted value.
     pub k_fd0123b1c1: T,
-    ///A hoisted value.
     pub k_fd0127f0d1: T,
-    ///A hoisted value.
     pub k_fd1beba3e5: T,
-    ///A hoisted value.
     pub k_fd2d014617: T,
-    ///A hoisted value.
     pub k_fd412c4015: T,
-    ///A hoisted value.
     pub k_fd412d4015: T,
-    ///A hoisted value.
     pub k_fd412e4015: T,
-    ///A hoisted value.
     pub k_fd412f4015: T,
-    ///A hoisted value.
     pub k_fd41334015: T,
-    ///A hoisted value.
     pub k_fd5a1a1a4d: T,
-    ///A hoisted value.
     pub k_fd690b2a41: T,
-    ///A hoisted value.
     pub k_fd83ca72ff: T,
-    ///A hoisted value.
     pub k_fd84ac5df1: T,
-    ///A hoisted value.
     pub k_fd890a0a81: T,
-    ///A hoisted value.
     pub k_fd97c65bf5: T,
-    ///A hoisted value.
     pub k_fd98965e31: T,
-    ///A hoisted value.
     pub k_fd9ad8ad2c: T,
-    ///A hoisted value.
     pub k_fda2d8f8cf: T,
-    ///A hoisted value.
     pub k_fda46cc69c: T,
-    ///A hoisted value.
     pub k_fda7bbf1cb: T,
-    ///A hoisted value.
     pub k_fdaa1bd79d: T,
-    ///A hoisted value.
     pub k_fdb1f61933: T,
-    ///A hoisted value.
     pub k_fdb8dd259f: T,
-    ///A hoisted value.
     pub k_fdc53046ce: T,
-    ///A hoisted value.
     pub k_fdc87a20c8: T,
-    ///A hoisted value.
     pub k_fdd5fe1b44: T,
-    ///A hoisted value.
     pub k_fddf88ba2f: T,
-    ///A hoisted value.
     pub k_fde2b67ba8: T,
-    ///A hoisted value.
     pub k_fe0b8e3cce: T,
-    ///A hoisted value.
     pub k_fe194f47fb: T,
-    ///A hoisted value.
     pub k_fe195047fb: T,
-    ///A hoisted value.
     pub k_fe195147fb: T,
-    ///A hoisted value.
     pub k_fe195247fb: T,
-    ///A hoisted value.
     pub k_fe195547fb: T,
-    ///A hoisted value.
     pub k_fe273f14de: T,
-    ///A hoisted value.
     pub k_fe28700303: T,
-    ///A hoisted value.
     pub k_fe400199e3: T,
-    ///A hoisted value.
     pub k_fe49a3f916: T,
-    ///A hoisted value.
     pub k_fe49b00a40: T,
-    ///A hoisted value.
     pub k_fe50ed2e30: T,
-    ///A hoisted value.
     pub k_fe52e33fb0: T,
-    ///A hoisted value.
     pub k_fe55b5c21b: T,
-    ///A hoisted value.
     pub k_fe6cec94a0: T,
-    ///A hoisted value.
     pub k_fe714c18af: T,
-    ///A hoisted value.
     pub k_fe75595b7c: T,
-    ///A hoisted value.
     pub k_fe755c5b7c: T,
-    ///A hoisted value.
     pub k_fe755d5b7c: T,
-    ///A hoisted value.
     pub k_fe755e5b7c: T,
-    ///A hoisted value.
     pub k_fe755f5b7c: T,
-    ///A hoisted value.
     pub k_feabd37a03: T,
-    ///A hoisted value.
     pub k_febab38ae7: T,
-    ///A hoisted value.
     pub k_febcb23f18: T,
-    ///A hoisted value.
     pub k_febcb33f18: T,
-    ///A hoisted value.
     pub k_febcb43f18: T,
-    ///A hoisted value.
     pub k_febcb53f18: T,
-    ///A hoisted value.
     pub k_fecb119054: T,
-    ///A hoisted value.
     pub k_fed482dad9: T,
-    ///A hoisted value.
     pub k_fed5f4bab9: T,
-    ///A hoisted value.
     pub k_fef00d7018: T,
-    ///A hoisted value.
     pub k_fefc3efd6d: T,
-    ///A hoisted value.
     pub k_ff160ba4aa: T,
-    ///A hoisted value.
     pub k_ff2909e3f6: T,
-    ///A hoisted value.
     pub k_ff2aef864e: T,
-    ///A hoisted value.
     pub k_ff2faf0839: T,
-    ///A hoisted value.
     pub k_ff453e0c94: T,
-    ///A hoisted value.
     pub k_ff5dc9a072: T,
-    ///A hoisted value.
     pub k_ff68f0fc74: T,
-    ///A hoisted value.
     pub k_ff69c05de6: T,
-    ///A hoisted value.
     pub k_ff8c01ee2c: T,
-    ///A hoisted value.
     pub k_ff950adfe3: T,
-    ///A hoisted value.
     pub k_ff99cde23a: T,
-    ///A hoisted value.
     pub k_ffa21ba57c: T,
-    ///A hoisted value.
     pub k_ffaca9ae51: T,
-    ///A hoisted value.
     pub k_ffbb415ce9: T,
-    ///A hoisted value.
     pub k_fff37889c7: T,
-    ///A hoisted value.
     pub k_fff80ac497: T,
-    ///A hoisted value.
     pub k_ffff9dc879: T,
 }
 impl<T: Real> Prepared<T> {

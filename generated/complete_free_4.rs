@@ -549,1081 +549,543 @@ pub struct Prepared<T> {
     pub ramp_damping: T,
     ///A parameter.
     pub riding_mass: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
-    ///A hoisted value.
     pub k_00173aa410: T,
-    ///A hoisted value.
     pub k_01c252c163: T,
-    ///A hoisted value.
     pub k_0201bc30d3: T,
-    ///A hoisted value.
     pub k_028a8bd8a0: T,
-    ///A hoisted value.
     pub k_036c51c821: T,
-    ///A hoisted value.
     pub k_039788ec1d: T,
-    ///A hoisted value.
     pub k_03aef29aff: T,
-    ///A hoisted value.
     pub k_03cd25e58a: T,
-    ///A hoisted value.
     pub k_03e14ea735: T,
-    ///A hoisted value.
     pub k_03e153a735: T,
-    ///A hoisted value.
     pub k_046fb40702: T,
-    ///A hoisted value.
     pub k_04f60f76bf: T,
-    ///A hoisted value.
     pub k_05b4efa34a: T,
-    ///A hoisted value.
     pub k_06c38d7605: T,
-    ///A hoisted value.
     pub k_06f02362a2: T,
-    ///A hoisted value.
     pub k_07bb5ce23e: T,
-    ///A hoisted value.
     pub k_081556eedb: T,
-    ///A hoisted value.
     pub k_081559eedb: T,
-    ///A hoisted value.
     pub k_0892c63a17: T,
-    ///A hoisted value.
     pub k_08a5aa658d: T,
-    ///A hoisted value.
     pub k_08cd940edb: T,
-    ///A hoisted value.
     pub k_08cd970edb: T,
-    ///A hoisted value.
     pub k_0a743eb88c: T,
-    ///A hoisted value.
     pub k_0c0f4a8fa2: T,
-    ///A hoisted value.
     pub k_0c1768a99f: T,
-    ///A hoisted value.
     pub k_0c7d854371: T,
-    ///A hoisted value.
     pub k_0cbdd3b132: T,
-    ///A hoisted value.
     pub k_0cdea79358: T,
-    ///A hoisted value.
     pub k_0cdeaa9358: T,
-    ///A hoisted value.
     pub k_0d5232f899: T,
-    ///A hoisted value.
     pub k_0eb6799831: T,
-    ///A hoisted value.
     pub k_0f111fe242: T,
-    ///A hoisted value.
     pub k_0f801711b1: T,
-    ///A hoisted value.
     pub k_0f83689d96: T,
-    ///A hoisted value.
     pub k_0fd4641968: T,
-    ///A hoisted value.
     pub k_0fd4671968: T,
-    ///A hoisted value.
     pub k_0febb2a049: T,
-    ///A hoisted value.
     pub k_10180218d2: T,
-    ///A hoisted value.
     pub k_11175297e3: T,
-    ///A hoisted value.
     pub k_11175797e3: T,
-    ///A hoisted value.
     pub k_125ed53565: T,
-    ///A hoisted value.
     pub k_12d7460700: T,
-    ///A hoisted value.
     pub k_12d7480700: T,
-    ///A hoisted value.
     pub k_12d7490700: T,
-    ///A hoisted value.
     pub k_12d74b0700: T,
-    ///A hoisted value.
     pub k_12f4a4a41b: T,
-    ///A hoisted value.
     pub k_13056e5873: T,
-    ///A hoisted value.
     pub k_137c933399: T,
-    ///A hoisted value.
     pub k_137c953399: T,
-    ///A hoisted value.
     pub k_137c963399: T,
-    ///A hoisted value.
     pub k_13bc58a2d2: T,
-    ///A hoisted value.
     pub k_13c71064d3: T,
-    ///A hoisted value.
     pub k_148e07b072: T,
-    ///A hoisted value.
     pub k_15264fc4a9: T,
-    ///A hoisted value.
     pub k_152650c4a9: T,
-    ///A hoisted value.
     pub k_152651c4a9: T,
-    ///A hoisted value.
     pub k_152656c4a9: T,
-    ///A hoisted value.
     pub k_15331ea9c7: T,
-    ///A hoisted value.
     pub k_156e5de194: T,
-    ///A hoisted value.
     pub k_15ff8cad59: T,
-    ///A hoisted value.
     pub k_15ff8dad59: T,
-    ///A hoisted value.
     pub k_15ff8ead59: T,
-    ///A hoisted value.
     pub k_15ff8fad59: T,
-    ///A hoisted value.
     pub k_16257770e1: T,
-    ///A hoisted value.
     pub k_16257c70e1: T,
-    ///A hoisted value.
     pub k_16c39d90ad: T,
-    ///A hoisted value.
     pub k_19e2f34dbb: T,
-    ///A hoisted value.
     pub k_19e2f44dbb: T,
-    ///A hoisted value.
     pub k_1a4a47a41f: T,
-    ///A hoisted value.
     pub k_1b2fc87421: T,
-    ///A hoisted value.
     pub k_1b2fcd7421: T,
-    ///A hoisted value.
     pub k_1bf6c900c3: T,
-    ///A hoisted value.
     pub k_1cdaddf1cc: T,
-    ///A hoisted value.
     pub k_1d769e6ee9: T,
-    ///A hoisted value.
     pub k_1d9296dc30: T,
-    ///A hoisted value.
     pub k_1e7a34baed: T,
-    ///A hoisted value.
     pub k_1f941fe7ed: T,
-    ///A hoisted value.
     pub k_20166b1629: T,
-    ///A hoisted value.
     pub k_203b69e24c: T,
-    ///A hoisted value.
     pub k_205032b956: T,
-    ///A hoisted value.
     pub k_207be83140: T,
-    ///A hoisted value.
     pub k_20e0fc7ec2: T,
-    ///A hoisted value.
     pub k_21989fa62a: T,
-    ///A hoisted value.
     pub k_21ea066c4e: T,
-    ///A hoisted value.
     pub k_230d11a24e: T,
-    ///A hoisted value.
     pub k_24352e9bfc: T,
-    ///A hoisted value.
     pub k_244e63b195: T,
-    ///A hoisted value.
     pub k_248f64c65d: T,
-    ///A hoisted value.
     pub k_2578f0947d: T,
-    ///A hoisted value.
     pub k_2578f2947d: T,
-    ///A hoisted value.
     pub k_2578f3947d: T,
-    ///A hoisted value.
     pub k_2578f5947d: T,
-    ///A hoisted value.
     pub k_25aeb18550: T,
-    ///A hoisted value.
     pub k_25aeb28550: T,
-    ///A hoisted value.
     pub k_26dd7d0c31: T,
-    ///A hoisted value.
     pub k_26dd800c31: T,
-    ///A hoisted value.
     pub k_280af17eb8: T,
-    ///A hoisted value.
     pub k_2817f065f3: T,
-    ///A hoisted value.
     pub k_2a86b2f597: T,
-    ///A hoisted value.
     pub k_2a917415a4: T,
-    ///A hoisted value.
     pub k_2aa0d3a6cc: T,
-    ///A hoisted value.
     pub k_2b4633da29: T,
-    ///A hoisted value.
     pub k_2b7499a428: T,
-    ///A hoisted value.
     pub k_2b8af19c00: T,
-    ///A hoisted value.
     pub k_2c5e9100df: T,
-    ///A hoisted value.
     pub k_2c9ee1100e: T,
-    ///A hoisted value.
     pub k_2c9ee4100e: T,
-    ///A hoisted value.
     pub k_2cce799636: T,
-    ///A hoisted value.
     pub k_2cce7c9636: T,
-    ///A hoisted value.
     pub k_2d0040d47b: T,
-    ///A hoisted value.
     pub k_2d5eb40432: T,
-    ///A hoisted value.
     pub k_2d6bc517f6: T,
-    ///A hoisted value.
     pub k_2e1ca87e88: T,
-    ///A hoisted value.
     pub k_2e621ca3fb: T,
-    ///A hoisted value.
     pub k_316c901042: T,
-    ///A hoisted value.
     pub k_321604639a: T,
-    ///A hoisted value.
     pub k_326402e2c8: T,
-    ///A hoisted value.
     pub k_328873d9ea: T,
-    ///A hoisted value.
     pub k_3385f2c4b6: T,
-    ///A hoisted value.
     pub k_33b8b455b7: T,
-    ///A hoisted value.
     pub k_33b8b755b7: T,
-    ///A hoisted value.
     pub k_33c535b19d: T,
-    ///A hoisted value.
     pub k_34a5f8cbaf: T,
-    ///A hoisted value.
     pub k_34f87544f2: T,
-    ///A hoisted value.
     pub k_35b36fbc0b: T,
-    ///A hoisted value.
     pub k_36ddef2e2f: T,
-    ///A hoisted value.
     pub k_37374b76a7: T,
-    ///A hoisted value.
     pub k_3755bf0b4b: T,
-    ///A hoisted value.
     pub k_3755c00b4b: T,
-    ///A hoisted value.
     pub k_37f89fb430: T,
-    ///A hoisted value.
     pub k_3842eb3abf: T,
-    ///A hoisted value.
     pub k_3847a33c15: T,
-    ///A hoisted value.
     pub k_38ba9a9c8d: T,
-    ///A hoisted value.
     pub k_38cb5ab00b: T,
-    ///A hoisted value.
     pub k_3917cb7c3f: T,
-    ///A hoisted value.
     pub k_3a07797809: T,
-    ///A hoisted value.
     pub k_3a207400d8: T,
-    ///A hoisted value.
     pub k_3a207900d8: T,
-    ///A hoisted value.
     pub k_3a968516d6: T,
-    ///A hoisted value.
     pub k_3ac37454b5: T,
-    ///A hoisted value.
     pub k_3b4eea89b2: T,
-    ///A hoisted value.
     pub k_3bc381a5fe: T,
-    ///A hoisted value.
     pub k_3c2e64d13d: T,
-    ///A hoisted value.
     pub k_3cb4c39c0a: T,
-    ///A hoisted value.
     pub k_3d21fb4ad7: T,
-    ///A hoisted value.
     pub k_3dec46ecdb: T,
-    ///A hoisted value.
     pub k_3dfb670e81: T,
-    ///A hoisted value.
     pub k_3e4a3d2f16: T,
-    ///A hoisted value.
     pub k_3feb833930: T,
-    ///A hoisted value.
     pub k_405638bce0: T,
-    ///A hoisted value.
     pub k_405639035a: T,
-    ///A hoisted value.
     pub k_4105c86987: T,
-    ///A hoisted value.
     pub k_4105c96987: T,
-    ///A hoisted value.
     pub k_4105ca6987: T,
-    ///A hoisted value.
     pub k_410c79d6b7: T,
-    ///A hoisted value.
     pub k_42a4ad89b5: T,
-    ///A hoisted value.
     pub k_438f04148a: T,
-    ///A hoisted value.
     pub k_4439aaec7f: T,
-    ///A hoisted value.
     pub k_4762ea9c10: T,
-    ///A hoisted value.
     pub k_47ea8c388e: T,
-    ///A hoisted value.
     pub k_493dfd51d1: T,
-    ///A hoisted value.
     pub k_493dfe51d1: T,
-    ///A hoisted value.
     pub k_49a127ab43: T,
-    ///A hoisted value.
     pub k_49eb898936: T,
-    ///A hoisted value.
     pub k_4b26189766: T,
-    ///A hoisted value.
     pub k_4b52294c8c: T,
-    ///A hoisted value.
     pub k_4bd22302f9: T,
-    ///A hoisted value.
     pub k_4c35cb9b5e: T,
-    ///A hoisted value.
     pub k_4ca08418d7: T,
-    ///A hoisted value.
     pub k_4ca08518d7: T,
-    ///A hoisted value.
     pub k_4ca08618d7: T,
-    ///A hoisted value.
     pub k_4ca08718d7: T,
-    ///A hoisted value.
     pub k_4d46bb49b8: T,
-    ///A hoisted value.
     pub k_4d5e9f9afa: T,
-    ///A hoisted value.
     pub k_4e2c087ea4: T,
-    ///A hoisted value.
     pub k_4eb3e22fe7: T,
-    ///A hoisted value.
     pub k_4eb3e32fe7: T,
-    ///A hoisted value.
     pub k_4eb3e42fe7: T,
-    ///A hoisted value.
     pub k_4eb3e52fe7: T,
-    ///A hoisted value.
     pub k_4f762597a4: T,
-    ///A hoisted value.
     pub k_4f9105feed: T,
-    ///A hoisted value.
     pub k_4fab22b1ad: T,
-    ///A hoisted value.
     pub k_50a048898c: T,
-    ///A hoisted value.
     pub k_516b8d4273: T,
-    ///A hoisted value.
     pub k_5183c758dd: T,
-    ///A hoisted value.
     pub k_5183c858dd: T,
-    ///A hoisted value.
     pub k_5186b7ebb5: T,
-    ///A hoisted value.
     pub k_527959376f: T,
-    ///A hoisted value.
     pub k_52795a376f: T,
-    ///A hoisted value.
     pub k_52795b376f: T,
-    ///A hoisted value.
     pub k_52a25929f8: T,
-    ///A hoisted value.
     pub k_53cfebd969: T,
-    ///A hoisted value.
     pub k_553fd90650: T,
-    ///A hoisted value.
     pub k_553fde0650: T,
-    ///A hoisted value.
     pub k_55818fb105: T,
-    ///A hoisted value.
     pub k_560dade499: T,
-    ///A hoisted value.
     pub k_560daee499: T,
-    ///A hoisted value.
     pub k_560dafe499: T,
-    ///A hoisted value.
     pub k_562922dd78: T,
-    ///A hoisted value.
     pub k_56da3c9c18: T,
-    ///A hoisted value.
     pub k_56f351b1b1: T,
-    ///A hoisted value.
     pub k_580851470b: T,
-    ///A hoisted value.
     pub k_583ab465ed: T,
-    ///A hoisted value.
     pub k_58a17207a1: T,
-    ///A hoisted value.
     pub k_58bf854d3f: T,
-    ///A hoisted value.
     pub k_5b05b96a2c: T,
-    ///A hoisted value.
     pub k_5b05ba6a2c: T,
-    ///A hoisted value.
     pub k_5bca342ef8: T,
-    ///A hoisted value.
     pub k_5c50629770: T,
-    ///A hoisted value.
     pub k_5c6da26916: T,
-    ///A hoisted value.
     pub k_5c6da36916: T,
-    ///A hoisted value.
     pub k_5c6da46916: T,
-    ///A hoisted value.
     pub k_5c6da56916: T,
-    ///A hoisted value.
     pub k_5c9cd28ec3: T,
-    ///A hoisted value.
     pub k_5cd3f6998c: T,
-    ///A hoisted value.
     pub k_5e528ba0e1: T,
-    ///A hoisted value.
     pub k_5e656c378b: T,
-    ///A hoisted value.
     pub k_5e6fb11a00: T,
-    ///A hoisted value.
     pub k_5edd6c1434: T,
-    ///A hoisted value.
     pub k_5f2274b1b5: T,
-    ///A hoisted value.
     pub k_5f955aeb1f: T,
-    ///A hoisted value.
     pub k_60b17fa53c: T,
-    ///A hoisted value.
     pub k_60e5ca7a14: T,
-    ///A hoisted value.
     pub k_61a63ffe87: T,
-    ///A hoisted value.
     pub k_61d38f1426: T,
-    ///A hoisted value.
     pub k_62028b53d4: T,
-    ///A hoisted value.
     pub k_624e54aa62: T,
-    ///A hoisted value.
     pub k_624e55aa62: T,
-    ///A hoisted value.
     pub k_624e56aa62: T,
-    ///A hoisted value.
     pub k_633233f381: T,
-    ///A hoisted value.
     pub k_633235f381: T,
-    ///A hoisted value.
     pub k_633236f381: T,
-    ///A hoisted value.
     pub k_633238f381: T,
-    ///A hoisted value.
     pub k_6343686146: T,
-    ///A hoisted value.
     pub k_6359dcd9f7: T,
-    ///A hoisted value.
     pub k_63a6059774: T,
-    ///A hoisted value.
     pub k_63fd01cd5e: T,
-    ///A hoisted value.
     pub k_6431512996: T,
-    ///A hoisted value.
     pub k_6472e3e397: T,
-    ///A hoisted value.
     pub k_64bf1f8d5f: T,
-    ///A hoisted value.
     pub k_65bcc7a525: T,
-    ///A hoisted value.
     pub k_65de8cc44d: T,
-    ///A hoisted value.
     pub k_6640df3c58: T,
-    ///A hoisted value.
     pub k_672b28d3ba: T,
-    ///A hoisted value.
     pub k_67cc5bc4e6: T,
-    ///A hoisted value.
     pub k_68c5530fcd: T,
-    ///A hoisted value.
     pub k_68c5560fcd: T,
-    ///A hoisted value.
     pub k_691422cc40: T,
-    ///A hoisted value.
     pub k_69ac69f511: T,
-    ///A hoisted value.
     pub k_6ad6239f71: T,
-    ///A hoisted value.
     pub k_6ba29d0cb2: T,
-    ///A hoisted value.
     pub k_6ba99c3cee: T,
-    ///A hoisted value.
     pub k_6d608cfb59: T,
-    ///A hoisted value.
     pub k_6dd3d8ea30: T,
-    ///A hoisted value.
     pub k_6e6828019d: T,
-    ///A hoisted value.
     pub k_6ee3ae054d: T,
-    ///A hoisted value.
     pub k_6fd08d6409: T,
-    ///A hoisted value.
     pub k_6fd08e6409: T,
-    ///A hoisted value.
     pub k_6fd08f6409: T,
-    ///A hoisted value.
     pub k_6fe0e2cbc9: T,
-    ///A hoisted value.
     pub k_70e65bedaa: T,
-    ///A hoisted value.
     pub k_70e65eedaa: T,
-    ///A hoisted value.
     pub k_7209ef9df8: T,
-    ///A hoisted value.
     pub k_726c3dafea: T,
-    ///A hoisted value.
     pub k_726ea85237: T,
-    ///A hoisted value.
     pub k_7378362581: T,
-    ///A hoisted value.
     pub k_73b7f92bd5: T,
-    ///A hoisted value.
     pub k_745805888e: T,
-    ///A hoisted value.
     pub k_75d2ac732b: T,
-    ///A hoisted value.
     pub k_75dc4cd170: T,
-    ///A hoisted value.
     pub k_766bd36bab: T,
-    ///A hoisted value.
     pub k_766bd56bab: T,
-    ///A hoisted value.
     pub k_766bd66bab: T,
-    ///A hoisted value.
     pub k_766bd86bab: T,
-    ///A hoisted value.
     pub k_768357977f: T,
-    ///A hoisted value.
     pub k_77da37cabe: T,
-    ///A hoisted value.
     pub k_7866e00eda: T,
-    ///A hoisted value.
     pub k_786c50beee: T,
-    ///A hoisted value.
     pub k_786c51beee: T,
-    ///A hoisted value.
     pub k_7942dfe173: T,
-    ///A hoisted value.
     pub k_79ac8fede4: T,
-    ///A hoisted value.
     pub k_79af5efc44: T,
-    ///A hoisted value.
     pub k_7a69981450: T,
-    ///A hoisted value.
     pub k_7abc2e1c3b: T,
-    ///A hoisted value.
     pub k_7abc2f1c3b: T,
-    ///A hoisted value.
     pub k_7abc311c3b: T,
-    ///A hoisted value.
     pub k_7abc341c3b: T,
-    ///A hoisted value.
     pub k_7b22dced88: T,
-    ///A hoisted value.
     pub k_7b95632626: T,
-    ///A hoisted value.
     pub k_7b95682626: T,
-    ///A hoisted value.
     pub k_7b9faf94cc: T,
-    ///A hoisted value.
     pub k_7be4bf5857: T,
-    ///A hoisted value.
     pub k_7bfce608ee: T,
-    ///A hoisted value.
     pub k_7bfce908ee: T,
-    ///A hoisted value.
     pub k_7ceb284ab0: T,
-    ///A hoisted value.
     pub k_7d3446143a: T,
-    ///A hoisted value.
     pub k_7f61fa587c: T,
-    ///A hoisted value.
     pub k_7f61ff587c: T,
-    ///A hoisted value.
     pub k_7f736f19c9: T,
-    ///A hoisted value.
     pub k_7f74213e67: T,
-    ///A hoisted value.
     pub k_7f74223e67: T,
-    ///A hoisted value.
     pub k_7f74233e67: T,
-    ///A hoisted value.
     pub k_7fbd6549d3: T,
-    ///A hoisted value.
     pub k_83347cd0ab: T,
-    ///A hoisted value.
     pub k_833481d0ab: T,
-    ///A hoisted value.
     pub k_833482d0ab: T,
-    ///A hoisted value.
     pub k_833483d0ab: T,
-    ///A hoisted value.
     pub k_83707ffca4: T,
-    ///A hoisted value.
     pub k_837080fca4: T,
-    ///A hoisted value.
     pub k_83aebaf72f: T,
-    ///A hoisted value.
     pub k_83e8d07b3a: T,
-    ///A hoisted value.
     pub k_85297f6c7a: T,
-    ///A hoisted value.
     pub k_853aa87b41: T,
-    ///A hoisted value.
     pub k_85a77af39c: T,
-    ///A hoisted value.
     pub k_86150b2d27: T,
-    ///A hoisted value.
     pub k_875d622203: T,
-    ///A hoisted value.
     pub k_875d632203: T,
-    ///A hoisted value.
     pub k_875d642203: T,
-    ///A hoisted value.
     pub k_88f555a696: T,
-    ///A hoisted value.
     pub k_8954e53031: T,
-    ///A hoisted value.
     pub k_8a0ec0f2de: T,
-    ///A hoisted value.
     pub k_8b0c54fb19: T,
-    ///A hoisted value.
     pub k_8b29212920: T,
-    ///A hoisted value.
     pub k_8d0f61948f: T,
-    ///A hoisted value.
     pub k_8d16021c6e: T,
-    ///A hoisted value.
     pub k_8d16051c6e: T,
-    ///A hoisted value.
     pub k_8d8ce5e547: T,
-    ///A hoisted value.
     pub k_8dd5a44439: T,
-    ///A hoisted value.
     pub k_8e99a867ff: T,
-    ///A hoisted value.
     pub k_8eb1f09c81: T,
-    ///A hoisted value.
     pub k_8f8d6f1dec: T,
-    ///A hoisted value.
     pub k_8fac629698: T,
-    ///A hoisted value.
     pub k_90b36d5eee: T,
-    ///A hoisted value.
     pub k_90b9b9a685: T,
-    ///A hoisted value.
     pub k_9178336308: T,
-    ///A hoisted value.
     pub k_91fa786ebe: T,
-    ///A hoisted value.
     pub k_9250be7cb2: T,
-    ///A hoisted value.
     pub k_93404d821e: T,
-    ///A hoisted value.
     pub k_96c8eb6803: T,
-    ///A hoisted value.
     pub k_982b201843: T,
-    ///A hoisted value.
     pub k_986fdf9086: T,
-    ///A hoisted value.
     pub k_9965549067: T,
-    ///A hoisted value.
     pub k_9997e824c7: T,
-    ///A hoisted value.
     pub k_9be8ab0bd1: T,
-    ///A hoisted value.
     pub k_9be8b00bd1: T,
-    ///A hoisted value.
     pub k_9c58f905ed: T,
-    ///A hoisted value.
     pub k_9d176a6d32: T,
-    ///A hoisted value.
     pub k_9d9bfb1304: T,
-    ///A hoisted value.
     pub k_9dbdb42fcd: T,
-    ///A hoisted value.
     pub k_9dea713861: T,
-    ///A hoisted value.
     pub k_9e760391cd: T,
-    ///A hoisted value.
     pub k_9fa71250a8: T,
-    ///A hoisted value.
     pub k_a01b3df69d: T,
-    ///A hoisted value.
     pub k_a212def8bd: T,
-    ///A hoisted value.
     pub k_a212dff8bd: T,
-    ///A hoisted value.
     pub k_a212e1f8bd: T,
-    ///A hoisted value.
     pub k_a54c2fa192: T,
-    ///A hoisted value.
     pub k_a5bd8dfee0: T,
-    ///A hoisted value.
     pub k_a5d7030855: T,
-    ///A hoisted value.
     pub k_a5e4dc1f3b: T,
-    ///A hoisted value.
     pub k_a67fbbeda0: T,
-    ///A hoisted value.
     pub k_a6ba1d955e: T,
-    ///A hoisted value.
     pub k_a6e9e3c42c: T,
-    ///A hoisted value.
     pub k_a6e9e8c42c: T,
-    ///A hoisted value.
     pub k_a729aab06b: T,
-    ///A hoisted value.
     pub k_a729adb06b: T,
-    ///A hoisted value.
     pub k_a7a124a1b3: T,
-    ///A hoisted value.
     pub k_a7a125a1b3: T,
-    ///A hoisted value.
     pub k_a8ccbd680d: T,
-    ///A hoisted value.
     pub k_a9b3481820: T,
-    ///A hoisted value.
     pub k_aaa446a6c6: T,
-    ///A hoisted value.
     pub k_aaa8d252c1: T,
-    ///A hoisted value.
     pub k_ab790062cf: T,
-    ///A hoisted value.
     pub k_ad58bc26e6: T,
-    ///A hoisted value.
     pub k_adc7eaeda4: T,
-    ///A hoisted value.
     pub k_af9bba298e: T,
-    ///A hoisted value.
     pub k_afef5f4ab1: T,
-    ///A hoisted value.
     pub k_afef644ab1: T,
-    ///A hoisted value.
     pub k_b070e82527: T,
-    ///A hoisted value.
     pub k_b070ea2527: T,
-    ///A hoisted value.
     pub k_b070eb2527: T,
-    ///A hoisted value.
     pub k_b08390147d: T,
-    ///A hoisted value.
     pub k_b0d8d412f8: T,
-    ///A hoisted value.
     pub k_b14d27451a: T,
-    ///A hoisted value.
     pub k_b1f52362d2: T,
-    ///A hoisted value.
     pub k_b202f6e11f: T,
-    ///A hoisted value.
     pub k_b202f7e11f: T,
-    ///A hoisted value.
     pub k_b202f9e11f: T,
-    ///A hoisted value.
     pub k_b296a2bc2b: T,
-    ///A hoisted value.
     pub k_b2a0e46813: T,
-    ///A hoisted value.
     pub k_b3bb02e25b: T,
-    ///A hoisted value.
     pub k_b595ee8531: T,
-    ///A hoisted value.
     pub k_b659068b42: T,
-    ///A hoisted value.
     pub k_b6590b8b42: T,
-    ///A hoisted value.
     pub k_b7aa0dedaa: T,
-    ///A hoisted value.
     pub k_b7af367183: T,
-    ///A hoisted value.
     pub k_b93afd5c2c: T,
-    ///A hoisted value.
     pub k_b94b1c3689: T,
-    ///A hoisted value.
     pub k_b98af6a731: T,
-    ///A hoisted value.
     pub k_b9f6876817: T,
-    ///A hoisted value.
     pub k_ba010f12ee: T,
-    ///A hoisted value.
     pub k_ba6ae28fd5: T,
-    ///A hoisted value.
     pub k_ba862a7d80: T,
-    ///A hoisted value.
     pub k_bab2667272: T,
-    ///A hoisted value.
     pub k_bab26b7272: T,
-    ///A hoisted value.
     pub k_bc06b311ea: T,
-    ///A hoisted value.
     pub k_bc0b12be1a: T,
-    ///A hoisted value.
     pub k_bc29563ea3: T,
-    ///A hoisted value.
     pub k_bd49000970: T,
-    ///A hoisted value.
     pub k_bd7c6c83ee: T,
-    ///A hoisted value.
     pub k_bf3ecbe881: T,
-    ///A hoisted value.
     pub k_bf661a5b37: T,
-    ///A hoisted value.
     pub k_c037323efd: T,
-    ///A hoisted value.
     pub k_c037353efd: T,
-    ///A hoisted value.
     pub k_c0bfe7ceda: T,
-    ///A hoisted value.
     pub k_c0d12ba986: T,
-    ///A hoisted value.
     pub k_c135382d62: T,
-    ///A hoisted value.
     pub k_c154a4af3b: T,
-    ///A hoisted value.
     pub k_c1632f933d: T,
-    ///A hoisted value.
     pub k_c16330933d: T,
-    ///A hoisted value.
     pub k_c1710a46cf: T,
-    ///A hoisted value.
     pub k_c180c247f8: T,
-    ///A hoisted value.
     pub k_c1ba39a735: T,
-    ///A hoisted value.
     pub k_c1f7d20697: T,
-    ///A hoisted value.
     pub k_c1f7d30697: T,
-    ///A hoisted value.
     pub k_c1f7d50697: T,
-    ///A hoisted value.
     pub k_c1f7d80697: T,
-    ///A hoisted value.
     pub k_c21836681c: T,
-    ///A hoisted value.
     pub k_c21d458fac: T,
-    ///A hoisted value.
     pub k_c22c2250c1: T,
-    ///A hoisted value.
     pub k_c22c2550c1: T,
-    ///A hoisted value.
     pub k_c255177e68: T,
-    ///A hoisted value.
     pub k_c58d5c43e2: T,
-    ///A hoisted value.
     pub k_c58d5d43e2: T,
-    ///A hoisted value.
     pub k_c58d5e43e2: T,
-    ///A hoisted value.
     pub k_c58d5f43e2: T,
-    ///A hoisted value.
     pub k_c5eded556f: T,
-    ///A hoisted value.
     pub k_c6c25611f1: T,
-    ///A hoisted value.
     pub k_c7085b9f76: T,
-    ///A hoisted value.
     pub k_c96edd14e0: T,
-    ///A hoisted value.
     pub k_cabe07458a: T,
-    ///A hoisted value.
     pub k_cb77e50c3a: T,
-    ///A hoisted value.
     pub k_ce14e2a217: T,
-    ///A hoisted value.
     pub k_ceb4c6688d: T,
-    ///A hoisted value.
     pub k_d00d2f0ca9: T,
-    ///A hoisted value.
     pub k_d00d340ca9: T,
-    ///A hoisted value.
     pub k_d00d350ca9: T,
-    ///A hoisted value.
     pub k_d00d360ca9: T,
-    ///A hoisted value.
     pub k_d177ea5734: T,
-    ///A hoisted value.
     pub k_d2b46863a7: T,
-    ///A hoisted value.
     pub k_d2cfab1501: T,
-    ///A hoisted value.
     pub k_d3be0ba73f: T,
-    ///A hoisted value.
     pub k_d4a8e848be: T,
-    ///A hoisted value.
     pub k_d4ba4f1c86: T,
-    ///A hoisted value.
     pub k_d6c3e8bdf7: T,
-    ///A hoisted value.
     pub k_d7f8bd430e: T,
-    ///A hoisted value.
     pub k_d8b05b021c: T,
-    ///A hoisted value.
     pub k_d92ee356d7: T,
-    ///A hoisted value.
     pub k_da683f172b: T,
-    ///A hoisted value.
     pub k_da6840172b: T,
-    ///A hoisted value.
     pub k_da6842172b: T,
-    ///A hoisted value.
     pub k_da6845172b: T,
-    ///A hoisted value.
     pub k_da93107645: T,
-    ///A hoisted value.
     pub k_dae6dbe894: T,
-    ///A hoisted value.
     pub k_db2075f090: T,
-    ///A hoisted value.
     pub k_db20bae850: T,
-    ///A hoisted value.
     pub k_dc4ba714eb: T,
-    ///A hoisted value.
     pub k_dd61f9107f: T,
-    ///A hoisted value.
     pub k_dd61fc107f: T,
-    ///A hoisted value.
     pub k_e20ee655a0: T,
-    ///A hoisted value.
     pub k_e21cca2f87: T,
-    ///A hoisted value.
     pub k_e2c7ca14ee: T,
-    ///A hoisted value.
     pub k_e3652a825a: T,
-    ///A hoisted value.
     pub k_e3d160843c: T,
-    ///A hoisted value.
     pub k_e3d163843c: T,
-    ///A hoisted value.
     pub k_e40900c3e7: T,
-    ///A hoisted value.
     pub k_e4ac1d53d4: T,
-    ///A hoisted value.
     pub k_e4c7ca6ad2: T,
-    ///A hoisted value.
     pub k_e4ccf296a2: T,
-    ///A hoisted value.
     pub k_e5a48b1a6e: T,
-    ///A hoisted value.
     pub k_e5eb0af87c: T,
-    ///A hoisted value.
     pub k_e62889e57c: T,
-    ///A hoisted value.
     pub k_e6de8be0db: T,
-    ///A hoisted value.
     pub k_e7b6c2620d: T,
-    ///A hoisted value.
     pub k_e7b6c5620d: T,
-    ///A hoisted value.
     pub k_e7c4ddfc1e: T,
-    ///A hoisted value.
     pub k_e7c79ae598: T,
-    ///A hoisted value.
     pub k_e95148a132: T,
-    ///A hoisted value.
     pub k_ea45958062: T,
-    ///A hoisted value.
     pub k_eab0b97970: T,
-    ///A hoisted value.
     pub k_eac820c486: T,
-    ///A hoisted value.
     pub k_eb01aa29f1: T,
-    ///A hoisted value.
     pub k_eb592f952c: T,
-    ///A hoisted value.
     pub k_eb9bc41a2a: T,
-    ///A hoisted value.
     pub k_ec3b1cb028: T,
-    ///A hoisted value.
     pub k_ed0984a74e: T,
-    ///A hoisted value.
     pub k_ee9cc9f8be: T,
-    ///A hoisted value.
     pub k_eeb39407cd: T,
-    ///A hoisted value.
     pub k_eeed68a406: T,
-    ///A hoisted value.
     pub k_ef3a37b3f5: T,
-    ///A hoisted value.
     pub k_ef839286a3: T,
-    ///A hoisted value.
     pub k_ef839386a3: T,
-    ///A hoisted value.
     pub k_ef839586a3: T,
-    ///A hoisted value.
     pub k_ef839886a3: T,
-    ///A hoisted value.
     pub k_ef96fb666f: T,
-    ///A hoisted value.
     pub k_f189ff523c: T,
-    ///A hoisted value.
     pub k_f21c74fcf0: T,
-    ///A hoisted value.
     pub k_f233639235: T,
-    ///A hoisted value.
     pub k_f39fd44b6d: T,
-    ///A hoisted value.
     pub k_f3b11d9553: T,
-    ///A hoisted value.
     pub k_f3d16ec568: T,
-    ///A hoisted value.
     pub k_f41070ea3a: T,
-    ///A hoisted value.
     pub k_f489a7fecd: T,
-    ///A hoisted value.
     pub k_f4cb9c14f8: T,
-    ///A hoisted value.
     pub k_f4de0ae233: T,
-    ///A hoisted value.
     pub k_f560e78276: T,
-    ///A hoisted value.
     pub k_f65d1a7d03: T,
-    ///A hoisted value.
     pub k_f7c61e6674: T,
-    ///A hoisted value.
     pub k_f823950da3: T,
-    ///A hoisted value.
     pub k_f880e6d98b: T,
-    ///A hoisted value.
     pub k_f8905fc6d4: T,
-    ///A hoisted value.
     pub k_f89060c6d4: T,
-    ///A hoisted value.
     pub k_f8cf2ba40c: T,
-    ///A hoisted value.
     pub k_f99daf8d7b: T,
-    ///A hoisted value.
     pub k_f9c7cabaa5: T,
-    ///A hoisted value.
     pub k_f9d9faa03c: T,
-    ///A hoisted value.
     pub k_fa2a62c523: T,
-    ///A hoisted value.
     pub k_fa2a64c523: T,
-    ///A hoisted value.
     pub k_fa2a65c523: T,
-    ///A hoisted value.
     pub k_fa2a67c523: T,
-    ///A hoisted value.
     pub k_fa8c33ea3d: T,
-    ///A hoisted value.
     pub k_fadac9146f: T,
-    ///A hoisted value.
     pub k_fadacc146f: T,
-    ///A hoisted value.
     pub k_fbc03feabd: T,
-    ///A hoisted value.
     pub k_fbef89d92a: T,
-    ///A hoisted value.
     pub k_fd2d014617: T,
-    ///A hoisted value.
     pub k_fdb3eb3897: T,
 }
 impl<T: Real> Prepared<T> {

@@ -136,45 +136,25 @@ pub struct Prepared<T> {
     pub elevation_deg: T,
     ///A parameter.
     pub ramp_length: T,
-    ///A hoisted value.
     pub k_05f57a7dcb: T,
-    ///A hoisted value.
     pub k_09fbddfa54: T,
-    ///A hoisted value.
     pub k_111d0601db: T,
-    ///A hoisted value.
     pub k_11c8e2e53e: T,
-    ///A hoisted value.
     pub k_1da992942e: T,
-    ///A hoisted value.
     pub k_21599d2509: T,
-    ///A hoisted value.
     pub k_311f305dae: T,
-    ///A hoisted value.
     pub k_441ca38c72: T,
-    ///A hoisted value.
     pub k_5183c658dd: T,
-    ///A hoisted value.
     pub k_525321d786: T,
-    ///A hoisted value.
     pub k_61767e7a8e: T,
-    ///A hoisted value.
     pub k_63007344cc: T,
-    ///A hoisted value.
     pub k_709ff536ba: T,
-    ///A hoisted value.
     pub k_775d134138: T,
-    ///A hoisted value.
     pub k_7787bcd631: T,
-    ///A hoisted value.
     pub k_c6c73488fb: T,
-    ///A hoisted value.
     pub k_ccd3d96822: T,
-    ///A hoisted value.
     pub k_e1647b9471: T,
-    ///A hoisted value.
     pub k_e64d8f856c: T,
-    ///A hoisted value.
     pub k_e6e121c9b9: T,
 }
 impl<T: Real> Prepared<T> {

@@ -517,3061 +517,1533 @@ pub struct Prepared<T> {
     pub ramp_length: T,
     ///A parameter.
     pub ramp_rotary_inertia: T,
-    ///A hoisted value.
     pub h_ea1fb527ac: T,
-    ///A hoisted value.
     pub k_002cace1b3: T,
-    ///A hoisted value.
     pub k_007fb137ed: T,
-    ///A hoisted value.
     pub k_00f132f3ba: T,
-    ///A hoisted value.
     pub k_01357fdc48: T,
-    ///A hoisted value.
     pub k_013712d27e: T,
-    ///A hoisted value.
     pub k_017f837665: T,
-    ///A hoisted value.
     pub k_018616d2d6: T,
-    ///A hoisted value.
     pub k_01b7320a24: T,
-    ///A hoisted value.
     pub k_01e5e672c1: T,
-    ///A hoisted value.
     pub k_01e847d312: T,
-    ///A hoisted value.
     pub k_01f91ae8df: T,
-    ///A hoisted value.
     pub k_01f91ce8df: T,
-    ///A hoisted value.
     pub k_0200af6105: T,
-    ///A hoisted value.
     pub k_02388a159c: T,
-    ///A hoisted value.
     pub k_027725cb10: T,
-    ///A hoisted value.
     pub k_029796025e: T,
-    ///A hoisted value.
     pub k_0299dfe242: T,
-    ///A hoisted value.
     pub k_02af8bc958: T,
-    ///A hoisted value.
     pub k_02d4ad7410: T,
-    ///A hoisted value.
     pub k_02e070710e: T,
-    ///A hoisted value.
     pub k_02e075710e: T,
-    ///A hoisted value.
     pub k_0329b3ba4b: T,
-    ///A hoisted value.
     pub k_0363a7f8f7: T,
-    ///A hoisted value.
     pub k_0374d57326: T,
-    ///A hoisted value.
     pub k_03cd25e58a: T,
-    ///A hoisted value.
     pub k_03ea9bdd47: T,
-    ///A hoisted value.
     pub k_041f793dc1: T,
-    ///A hoisted value.
     pub k_0450042da6: T,
-    ///A hoisted value.
     pub k_046a533efb: T,
-    ///A hoisted value.
     pub k_04aa46fcb2: T,
-    ///A hoisted value.
     pub k_04b63daa19: T,
-    ///A hoisted value.
     pub k_04bedb568e: T,
-    ///A hoisted value.
     pub k_04c434b39d: T,
-    ///A hoisted value.
     pub k_04cb4e0514: T,
-    ///A hoisted value.
     pub k_0511939789: T,
-    ///A hoisted value.
     pub k_056f770040: T,
-    ///A hoisted value.
     pub k_0572cd2d7c: T,
-    ///A hoisted value.
     pub k_05931fafab: T,
-    ///A hoisted value.
     pub k_05ecfd07e1: T,
-    ///A hoisted value.
     pub k_05f2150dfd: T,
-    ///A hoisted value.
     pub k_06007c626d: T,
-    ///A hoisted value.
     pub k_0628257e9f: T,
-    ///A hoisted value.
     pub k_064834e377: T,
-    ///A hoisted value.
     pub k_06801d8ecc: T,
-    ///A hoisted value.
     pub k_06acdb43e6: T,
-    ///A hoisted value.
     pub k_06c38d7605: T,
-    ///A hoisted value.
     pub k_070eaa88dd: T,
-    ///A hoisted value.
     pub k_073c9940a3: T,
-    ///A hoisted value.
     pub k_0767f040c1: T,
-    ///A hoisted value.
     pub k_0776d80225: T,
-    ///A hoisted value.
     pub k_0809e16639: T,
-    ///A hoisted value.
     pub k_081556eedb: T,
-    ///A hoisted value.
     pub k_081559eedb: T,
-    ///A hoisted value.
     pub k_081ca9cc95: T,
-    ///A hoisted value.
     pub k_08571d6fec: T,
-    ///A hoisted value.
     pub k_086ac414e7: T,
-    ///A hoisted value.
     pub k_08b8637620: T,
-    ///A hoisted value.
     pub k_08cd940edb: T,
-    ///A hoisted value.
     pub k_08cd970edb: T,
-    ///A hoisted value.
     pub k_08f56fd5d9: T,
-    ///A hoisted value.
     pub k_091bc56dab: T,
-    ///A hoisted value.
     pub k_095d80ee9b: T,
-    ///A hoisted value.
     pub k_095d85ee9b: T,
-    ///A hoisted value.
     pub k_09eb07ce1f: T,
-    ///A hoisted value.
     pub k_09fbdbfa54: T,
-    ///A hoisted value.
     pub k_09fbdcfa54: T,
-    ///A hoisted value.
     pub k_0a4f0ae711: T,
-    ///A hoisted value.
     pub k_0a743eb88c: T,
-    ///A hoisted value.
     pub k_0b01c1cdc1: T,
-    ///A hoisted value.
     pub k_0b13fd913f: T,
-    ///A hoisted value.
     pub k_0b311b9df4: T,
-    ///A hoisted value.
     pub k_0b6566c01d: T,
-    ///A hoisted value.
     pub k_0b8425e1a4: T,
-    ///A hoisted value.
     pub k_0be2a7dd61: T,
-    ///A hoisted value.
     pub k_0c100e2b75: T,
-    ///A hoisted value.
     pub k_0c106d2d6b: T,
-    ///A hoisted value.
     pub k_0c1768a99f: T,
-    ///A hoisted value.
     pub k_0c279b14b9: T,
-    ///A hoisted value.
     pub k_0c4111800c: T,
-    ///A hoisted value.
     pub k_0c6fee1fb9: T,
-    ///A hoisted value.
     pub k_0c7f9636f0: T,
-    ///A hoisted value.
     pub k_0c9f34f252: T,
-    ///A hoisted value.
     pub k_0cb0fa596a: T,
-    ///A hoisted value.
     pub k_0cb46b2a72: T,
-    ///A hoisted value.
     pub k_0cdcb5be7e: T,
-    ///A hoisted value.
     pub k_0ce4bd98d8: T,
-    ///A hoisted value.
     pub k_0ceb4fbc0f: T,
-    ///A hoisted value.
     pub k_0d29bda6a9: T,
-    ///A hoisted value.
     pub k_0d406c8081: T,
-    ///A hoisted value.
     pub k_0d4e407c53: T,
-    ///A hoisted value.
     pub k_0d5232f899: T,
-    ///A hoisted value.
     pub k_0d7ca13f0e: T,
-    ///A hoisted value.
     pub k_0dbc9de5bf: T,
-    ///A hoisted value.
     pub k_0dc3157015: T,
-    ///A hoisted value.
     pub k_0dc5d9b788: T,
-    ///A hoisted value.
     pub k_0df0afbf0d: T,
-    ///A hoisted value.
     pub k_0e1dee6e19: T,
-    ///A hoisted value.
     pub k_0e4dcd9ec1: T,
-    ///A hoisted value.
     pub k_0eaedb3bf4: T,
-    ///A hoisted value.
     pub k_0ed57f9881: T,
-    ///A hoisted value.
     pub k_0f16193717: T,
-    ///A hoisted value.
     pub k_0f801711b1: T,
-    ///A hoisted value.
     pub k_0f93822c32: T,
-    ///A hoisted value.
     pub k_0ff84f286e: T,
-    ///A hoisted value.
     pub k_101f9c0803: T,
-    ///A hoisted value.
     pub k_10223adad1: T,
-    ///A hoisted value.
     pub k_106be28676: T,
-    ///A hoisted value.
     pub k_10d66b730b: T,
-    ///A hoisted value.
     pub k_10f0915e61: T,
-    ///A hoisted value.
     pub k_11642986a3: T,
-    ///A hoisted value.
     pub k_118313e598: T,
-    ///A hoisted value.
     pub k_11c8dfe53e: T,
-    ///A hoisted value.
     pub k_11d07018d4: T,
-    ///A hoisted value.
     pub k_11eb049cb9: T,
-    ///A hoisted value.
     pub k_121fbec8f1: T,
-    ///A hoisted value.
     pub k_1261b7e61e: T,
-    ///A hoisted value.
     pub k_128eeb0c8c: T,
-    ///A hoisted value.
     pub k_12c1486ee2: T,
-    ///A hoisted value.
     pub k_12e729f3c0: T,
-    ///A hoisted value.
     pub k_12ebf8f833: T,
-    ///A hoisted value.
     pub k_1320c5a998: T,
-    ///A hoisted value.
     pub k_133c0715c6: T,
-    ///A hoisted value.
     pub k_1367937697: T,
-    ///A hoisted value.
     pub k_139b7cbc77: T,
-    ///A hoisted value.
     pub k_139b7dbc77: T,
-    ///A hoisted value.
     pub k_13a31f3beb: T,
-    ///A hoisted value.
     pub k_13b339f6b1: T,
-    ///A hoisted value.
     pub k_13bafe239f: T,
-    ///A hoisted value.
     pub k_13d094f512: T,
-    ///A hoisted value.
     pub k_1410ed599e: T,
-    ///A hoisted value.
     pub k_1413006073: T,
-    ///A hoisted value.
     pub k_1437adb573: T,
-    ///A hoisted value.
     pub k_14feb79435: T,
-    ///A hoisted value.
     pub k_152656c4a9: T,
-    ///A hoisted value.
     pub k_15766d7e17: T,
-    ///A hoisted value.
     pub k_158cfa3321: T,
-    ///A hoisted value.
     pub k_16257770e1: T,
-    ///A hoisted value.
     pub k_16257c70e1: T,
-    ///A hoisted value.
     pub k_1651644750: T,
-    ///A hoisted value.
     pub k_16611cbaa6: T,
-    ///A hoisted value.
     pub k_168532cabb: T,
-    ///A hoisted value.
     pub k_16ae257d47: T,
-    ///A hoisted value.
     pub k_17245e4c13: T,
-    ///A hoisted value.
     pub k_173b5019b1: T,
-    ///A hoisted value.
     pub k_1815898938: T,
-    ///A hoisted value.
     pub k_18158a8938: T,
-    ///A hoisted value.
     pub k_1821bbe64f: T,
-    ///A hoisted value.
     pub k_1863a65db6: T,
-    ///A hoisted value.
     pub k_1873fec88e: T,
-    ///A hoisted value.
     pub k_187dce7e50: T,
-    ///A hoisted value.
     pub k_18865c26c1: T,
-    ///A hoisted value.
     pub k_18cbe031ae: T,
-    ///A hoisted value.
     pub k_18cbe231ae: T,
-    ///A hoisted value.
     pub k_18d9b34e8f: T,
-    ///A hoisted value.
     pub k_1975ece2f7: T,
-    ///A hoisted value.
     pub k_1985294a30: T,
-    ///A hoisted value.
     pub k_1988b57799: T,
-    ///A hoisted value.
     pub k_19c1bbb681: T,
-    ///A hoisted value.
     pub k_19cb2e1bee: T,
-    ///A hoisted value.
     pub k_19de5a7bb2: T,
-    ///A hoisted value.
     pub k_19ec1b4775: T,
-    ///A hoisted value.
     pub k_1a5b18f26d: T,
-    ///A hoisted value.
     pub k_1a87b82ce1: T,
-    ///A hoisted value.
     pub k_1a895a0da5: T,
-    ///A hoisted value.
     pub k_1b21118884: T,
-    ///A hoisted value.
     pub k_1b2fc87421: T,
-    ///A hoisted value.
     pub k_1b2fcd7421: T,
-    ///A hoisted value.
     pub k_1b77d3c03b: T,
-    ///A hoisted value.
     pub k_1b7b6fe6de: T,
-    ///A hoisted value.
     pub k_1b8a8dec26: T,
-    ///A hoisted value.
     pub k_1ba8256692: T,
-    ///A hoisted value.
     pub k_1be09fda5f: T,
-    ///A hoisted value.
     pub k_1be2338f32: T,
-    ///A hoisted value.
     pub k_1bf6c900c3: T,
-    ///A hoisted value.
     pub k_1c101862f3: T,
-    ///A hoisted value.
     pub k_1c58e30915: T,
-    ///A hoisted value.
     pub k_1c9f112294: T,
-    ///A hoisted value.
     pub k_1ca7100310: T,
-    ///A hoisted value.
     pub k_1cb0ef5f6c: T,
-    ///A hoisted value.
     pub k_1cfad19098: T,
-    ///A hoisted value.
     pub k_1cfd31ccc9: T,
-    ///A hoisted value.
     pub k_1d6147ad06: T,
-    ///A hoisted value.
     pub k_1d6d8a2834: T,
-    ///A hoisted value.
     pub k_1da995942e: T,
-    ///A hoisted value.
     pub k_1e30d71eea: T,
-    ///A hoisted value.
     pub k_1e5e1a5ef5: T,
-    ///A hoisted value.
     pub k_1e6043be8d: T,
-    ///A hoisted value.
     pub k_1e952afa42: T,
-    ///A hoisted value.
     pub k_1eae9893f5: T,
-    ///A hoisted value.
     pub k_1f3e34f162: T,
-    ///A hoisted value.
     pub k_1f4079c927: T,
-    ///A hoisted value.
     pub k_1f683f7bae: T,
-    ///A hoisted value.
     pub k_1fc81d511e: T,
-    ///A hoisted value.
     pub k_202bd5cc1d: T,
-    ///A hoisted value.
     pub k_20521b5006: T,
-    ///A hoisted value.
     pub k_2094d14150: T,
-    ///A hoisted value.
     pub k_20b94f6a85: T,
-    ///A hoisted value.
     pub k_210eb63f0c: T,
-    ///A hoisted value.
     pub k_213e583594: T,
-    ///A hoisted value.
     pub k_21599d2509: T,
-    ///A hoisted value.
     pub k_22275c7875: T,
-    ///A hoisted value.
     pub k_223ee1ddf9: T,
-    ///A hoisted value.
     pub k_225aa0637c: T,
-    ///A hoisted value.
     pub k_2263db2cea: T,
-    ///A hoisted value.
     pub k_227054dc41: T,
-    ///A hoisted value.
     pub k_22a698147f: T,
-    ///A hoisted value.
     pub k_22c4307e09: T,
-    ///A hoisted value.
     pub k_22f4771cc2: T,
-    ///A hoisted value.
     pub k_22fd526e1f: T,
-    ///A hoisted value.
     pub k_23678623fe: T,
-    ///A hoisted value.
     pub k_23b6cd8c0b: T,
-    ///A hoisted value.
     pub k_23d5f9ab6c: T,
-    ///A hoisted value.
     pub k_244e63b195: T,
-    ///A hoisted value.
     pub k_245ac61ed7: T,
-    ///A hoisted value.
     pub k_24830e6dfc: T,
-    ///A hoisted value.
     pub k_250818e4da: T,
-    ///A hoisted value.
     pub k_2572588474: T,
-    ///A hoisted value.
     pub k_25bf391f61: T,
-    ///A hoisted value.
     pub k_25dfe6dfb4: T,
-    ///A hoisted value.
     pub k_2608070750: T,
-    ///A hoisted value.
     pub k_2656946156: T,
-    ///A hoisted value.
     pub k_266d701cf5: T,
-    ///A hoisted value.
     pub k_268326b5a6: T,
-    ///A hoisted value.
     pub k_2683a39f93: T,
-    ///A hoisted value.
     pub k_26b1df5527: T,
-    ///A hoisted value.
     pub k_270f122ae3: T,
-    ///A hoisted value.
     pub k_271c98a8f1: T,
-    ///A hoisted value.
     pub k_2734f54e12: T,
-    ///A hoisted value.
     pub k_2743ecd7ab: T,
-    ///A hoisted value.
     pub k_274b7ed17b: T,
-    ///A hoisted value.
     pub k_27625209e0: T,
-    ///A hoisted value.
     pub k_2776738a1c: T,
-    ///A hoisted value.
     pub k_279965c0fe: T,
-    ///A hoisted value.
     pub k_27e839070d: T,
-    ///A hoisted value.
     pub k_2809d02891: T,
-    ///A hoisted value.
     pub k_280af17eb8: T,
-    ///A hoisted value.
     pub k_285019d019: T,
-    ///A hoisted value.
     pub k_28628c9add: T,
-    ///A hoisted value.
     pub k_2867511c3d: T,
-    ///A hoisted value.
     pub k_289f0afcd7: T,
-    ///A hoisted value.
     pub k_28a4b0c671: T,
-    ///A hoisted value.
     pub k_28ca603269: T,
-    ///A hoisted value.
     pub k_28f42fa311: T,
-    ///A hoisted value.
     pub k_28fb5c95eb: T,
-    ///A hoisted value.
     pub k_298f0e6946: T,
-    ///A hoisted value.
     pub k_29f3329713: T,
-    ///A hoisted value.
     pub k_2a13834dc6: T,
-    ///A hoisted value.
     pub k_2a530f2bc1: T,
-    ///A hoisted value.
     pub k_2a6a576d20: T,
-    ///A hoisted value.
     pub k_2aa8330c42: T,
-    ///A hoisted value.
     pub k_2ac04474b4: T,
-    ///A hoisted value.
     pub k_2adf09b331: T,
-    ///A hoisted value.
     pub k_2b4df59d70: T,
-    ///A hoisted value.
     pub k_2ba6ab4270: T,
-    ///A hoisted value.
     pub k_2c49aa6c3c: T,
-    ///A hoisted value.
     pub k_2c783f7ef9: T,
-    ///A hoisted value.
     pub k_2ca81965a9: T,
-    ///A hoisted value.
     pub k_2ccb95f0ec: T,
-    ///A hoisted value.
     pub k_2cf5013fe1: T,
-    ///A hoisted value.
     pub k_2d024efab9: T,
-    ///A hoisted value.
     pub k_2d061f8568: T,
-    ///A hoisted value.
     pub k_2d424b9b9a: T,
-    ///A hoisted value.
     pub k_2d77a6dc1b: T,
-    ///A hoisted value.
     pub k_2d8e2180be: T,
-    ///A hoisted value.
     pub k_2db3b741c4: T,
-    ///A hoisted value.
     pub k_2e1a00d20d: T,
-    ///A hoisted value.
     pub k_2e1ca87e88: T,
-    ///A hoisted value.
     pub k_2e5016f3eb: T,
-    ///A hoisted value.
     pub k_2eb10e31cd: T,
-    ///A hoisted value.
     pub k_2ed91a8c2e: T,
-    ///A hoisted value.
     pub k_2ee0f96156: T,
-    ///A hoisted value.
     pub k_2efcc23dc0: T,
-    ///A hoisted value.
     pub k_2f0ca430cc: T,
-    ///A hoisted value.
     pub k_2f1c855437: T,
-    ///A hoisted value.
     pub k_2f1e3bb362: T,
-    ///A hoisted value.
     pub k_2f280a6086: T,
-    ///A hoisted value.
     pub k_2f2f4db2f3: T,
-    ///A hoisted value.
     pub k_2f56ecf5ef: T,
-    ///A hoisted value.
     pub k_2fc01ee29a: T,
-    ///A hoisted value.
     pub k_2fc1a80b1e: T,
-    ///A hoisted value.
     pub k_2fdbc31d44: T,
-    ///A hoisted value.
     pub k_30322088f1: T,
-    ///A hoisted value.
     pub k_308498206e: T,
-    ///A hoisted value.
     pub k_30d9bc18fc: T,
-    ///A hoisted value.
     pub k_3116124500: T,
-    ///A hoisted value.
     pub k_316277ccee: T,
-    ///A hoisted value.
     pub k_31778998b7: T,
-    ///A hoisted value.
     pub k_324e1e970e: T,
-    ///A hoisted value.
     pub k_32ab4a2213: T,
-    ///A hoisted value.
     pub k_32b605eaf4: T,
-    ///A hoisted value.
     pub k_33c535b19d: T,
-    ///A hoisted value.
     pub k_33dd34380f: T,
-    ///A hoisted value.
     pub k_347f8902d5: T,
-    ///A hoisted value.
     pub k_349ab16417: T,
-    ///A hoisted value.
     pub k_34ac536b91: T,
-    ///A hoisted value.
     pub k_3508c55eb6: T,
-    ///A hoisted value.
     pub k_350ce11819: T,
-    ///A hoisted value.
     pub k_35a787b21e: T,
-    ///A hoisted value.
     pub k_35d1c82718: T,
-    ///A hoisted value.
     pub k_35ded7ebb7: T,
-    ///A hoisted value.
     pub k_365f6a6fbf: T,
-    ///A hoisted value.
     pub k_366f1cbeae: T,
-    ///A hoisted value.
     pub k_3676f9875a: T,
-    ///A hoisted value.
     pub k_36d2e3a9dd: T,
-    ///A hoisted value.
     pub k_36e744d4c1: T,
-    ///A hoisted value.
     pub k_36f6448808: T,
-    ///A hoisted value.
     pub k_36fbebdd27: T,
-    ///A hoisted value.
     pub k_3747962a09: T,
-    ///A hoisted value.
     pub k_3755bf0b4b: T,
-    ///A hoisted value.
     pub k_3755c00b4b: T,
-    ///A hoisted value.
     pub k_37a01b6d09: T,
-    ///A hoisted value.
     pub k_37e2e9f138: T,
-    ///A hoisted value.
     pub k_37e5c1d372: T,
-    ///A hoisted value.
     pub k_3847a33c15: T,
-    ///A hoisted value.
     pub k_384f96fdc1: T,
-    ///A hoisted value.
     pub k_3864018fbe: T,
-    ///A hoisted value.
     pub k_38d2e7236f: T,
-    ///A hoisted value.
     pub k_39556a28d3: T,
-    ///A hoisted value.
     pub k_397d9cce37: T,
-    ///A hoisted value.
     pub k_398d76a9a9: T,
-    ///A hoisted value.
     pub k_3991865b5e: T,
-    ///A hoisted value.
     pub k_39fc34877b: T,
-    ///A hoisted value.
     pub k_3a18cf642f: T,
-    ///A hoisted value.
     pub k_3a23db7e4d: T,
-    ///A hoisted value.
     pub k_3a3b2e5f34: T,
-    ///A hoisted value.
     pub k_3a5085de2f: T,
-    ///A hoisted value.
     pub k_3a5919d098: T,
-    ///A hoisted value.
     pub k_3a9ea3a5e0: T,
-    ///A hoisted value.
     pub k_3ae8987a4c: T,
-    ///A hoisted value.
     pub k_3b078b8460: T,
-    ///A hoisted value.
     pub k_3b234decf8: T,
-    ///A hoisted value.
     pub k_3b4eea89b2: T,
-    ///A hoisted value.
     pub k_3b5ba7f90f: T,
-    ///A hoisted value.
     pub k_3c074edad2: T,
-    ///A hoisted value.
     pub k_3c9a2409bd: T,
-    ///A hoisted value.
     pub k_3ca3d7ece4: T,
-    ///A hoisted value.
     pub k_3ceec1b1ec: T,
-    ///A hoisted value.
     pub k_3e0e694cb5: T,
-    ///A hoisted value.
     pub k_3e10642d59: T,
-    ///A hoisted value.
     pub k_3e10662d59: T,
-    ///A hoisted value.
     pub k_3e57a80894: T,
-    ///A hoisted value.
     pub k_3ebd2811ef: T,
-    ///A hoisted value.
     pub k_3f4152cd11: T,
-    ///A hoisted value.
     pub k_3f9a3968e9: T,
-    ///A hoisted value.
     pub k_3fa550258a: T,
-    ///A hoisted value.
     pub k_3fa952a714: T,
-    ///A hoisted value.
     pub k_3fcde2dd94: T,
-    ///A hoisted value.
     pub k_3ffbdbf94c: T,
-    ///A hoisted value.
     pub k_40940d9e86: T,
-    ///A hoisted value.
     pub k_40ad7a97d1: T,
-    ///A hoisted value.
     pub k_4104aa2599: T,
-    ///A hoisted value.
     pub k_410e8d2ee6: T,
-    ///A hoisted value.
     pub k_411519a67e: T,
-    ///A hoisted value.
     pub k_416b45d53f: T,
-    ///A hoisted value.
     pub k_41872cfa58: T,
-    ///A hoisted value.
     pub k_418c748b37: T,
-    ///A hoisted value.
     pub k_41c77e5f42: T,
-    ///A hoisted value.
     pub k_41d7b8afce: T,
-    ///A hoisted value.
     pub k_41e453e325: T,
-    ///A hoisted value.
     pub k_42010c19b2: T,
-    ///A hoisted value.
     pub k_421c9a74da: T,
-    ///A hoisted value.
     pub k_422340e332: T,
-    ///A hoisted value.
     pub k_42a4ad89b5: T,
-    ///A hoisted value.
     pub k_42b74a9a6b: T,
-    ///A hoisted value.
     pub k_42cb4dd1d2: T,
-    ///A hoisted value.
     pub k_42e439036a: T,
-    ///A hoisted value.
     pub k_42feac48d1: T,
-    ///A hoisted value.
     pub k_431a392486: T,
-    ///A hoisted value.
     pub k_433642ee7c: T,
-    ///A hoisted value.
     pub k_43404019e9: T,
-    ///A hoisted value.
     pub k_4374bc8193: T,
-    ///A hoisted value.
     pub k_4416683793: T,
-    ///A hoisted value.
     pub k_441ab92f9c: T,
-    ///A hoisted value.
     pub k_44a4b0a4ad: T,
-    ///A hoisted value.
     pub k_44b3d18bd5: T,
-    ///A hoisted value.
     pub k_44e2a3c291: T,
-    ///A hoisted value.
     pub k_44e2a4c291: T,
-    ///A hoisted value.
     pub k_451a769449: T,
-    ///A hoisted value.
     pub k_4527c334a4: T,
-    ///A hoisted value.
     pub k_4568c5f441: T,
-    ///A hoisted value.
     pub k_45769adbf7: T,
-    ///A hoisted value.
     pub k_45919a3b4b: T,
-    ///A hoisted value.
     pub k_4609025da6: T,
-    ///A hoisted value.
     pub k_465f26b82f: T,
-    ///A hoisted value.
     pub k_46810f59c0: T,
-    ///A hoisted value.
     pub k_46db80fd60: T,
-    ///A hoisted value.
     pub k_46e34c4612: T,
-    ///A hoisted value.
     pub k_4710705c74: T,
-    ///A hoisted value.
     pub k_4724ffc89a: T,
-    ///A hoisted value.
     pub k_472ec6f9d2: T,
-    ///A hoisted value.
     pub k_474388af11: T,
-    ///A hoisted value.
     pub k_477ec8959b: T,
-    ///A hoisted value.
     pub k_47af04ae18: T,
-    ///A hoisted value.
     pub k_47b1176f4d: T,
-    ///A hoisted value.
     pub k_47b73ad734: T,
-    ///A hoisted value.
     pub k_482379946c: T,
-    ///A hoisted value.
     pub k_487f8fef75: T,
-    ///A hoisted value.
     pub k_4988746e12: T,
-    ///A hoisted value.
     pub k_49c45b0bec: T,
-    ///A hoisted value.
     pub k_49eb898936: T,
-    ///A hoisted value.
     pub k_49f9909c38: T,
-    ///A hoisted value.
     pub k_4a1265d860: T,
-    ///A hoisted value.
     pub k_4a49d439bb: T,
-    ///A hoisted value.
     pub k_4a4bb11661: T,
-    ///A hoisted value.
     pub k_4a56058846: T,
-    ///A hoisted value.
     pub k_4a5901f08f: T,
-    ///A hoisted value.
     pub k_4a9a52ece6: T,
-    ///A hoisted value.
     pub k_4af28bf2f9: T,
-    ///A hoisted value.
     pub k_4af53c60ac: T,
-    ///A hoisted value.
     pub k_4afffd3a7f: T,
-    ///A hoisted value.
     pub k_4b26189766: T,
-    ///A hoisted value.
     pub k_4b37d8364c: T,
-    ///A hoisted value.
     pub k_4b693bbd03: T,
-    ///A hoisted value.
     pub k_4bf5dc2460: T,
-    ///A hoisted value.
     pub k_4c0cf20a8c: T,
-    ///A hoisted value.
     pub k_4c7293039a: T,
-    ///A hoisted value.
     pub k_4c8ce908f6: T,
-    ///A hoisted value.
     pub k_4cb9cf131c: T,
-    ///A hoisted value.
     pub k_4cd0d03b3a: T,
-    ///A hoisted value.
     pub k_4ce3f0c450: T,
-    ///A hoisted value.
     pub k_4d47e2d6e0: T,
-    ///A hoisted value.
     pub k_4d497ffcc1: T,
-    ///A hoisted value.
     pub k_4d4982fcc1: T,
-    ///A hoisted value.
     pub k_4d689ba52c: T,
-    ///A hoisted value.
     pub k_4d6f34c1c6: T,
-    ///A hoisted value.
     pub k_4d99fe74f8: T,
-    ///A hoisted value.
     pub k_4de704b7aa: T,
-    ///A hoisted value.
     pub k_4e5d2de537: T,
-    ///A hoisted value.
     pub k_4e66ab98be: T,
-    ///A hoisted value.
     pub k_4e828a0eea: T,
-    ///A hoisted value.
     pub k_4ef6a31e21: T,
-    ///A hoisted value.
     pub k_4f16c2ac0a: T,
-    ///A hoisted value.
     pub k_5016e89cae: T,
-    ///A hoisted value.
     pub k_5021b5e07b: T,
-    ///A hoisted value.
     pub k_502817b80a: T,
-    ///A hoisted value.
     pub k_50577989c3: T,
-    ///A hoisted value.
     pub k_5075b97d05: T,
-    ///A hoisted value.
     pub k_50779e984c: T,
-    ///A hoisted value.
     pub k_50803955b4: T,
-    ///A hoisted value.
     pub k_50ba4098b0: T,
-    ///A hoisted value.
     pub k_50d3e527a5: T,
-    ///A hoisted value.
     pub k_50e36b2de4: T,
-    ///A hoisted value.
     pub k_5105811432: T,
-    ///A hoisted value.
     pub k_512389aac5: T,
-    ///A hoisted value.
     pub k_512a5f8911: T,
-    ///A hoisted value.
     pub k_513800fcbc: T,
-    ///A hoisted value.
     pub k_51522a421f: T,
-    ///A hoisted value.
     pub k_5183c758dd: T,
-    ///A hoisted value.
     pub k_5183c858dd: T,
-    ///A hoisted value.
     pub k_5195d895df: T,
-    ///A hoisted value.
     pub k_519ee5e0a1: T,
-    ///A hoisted value.
     pub k_51a0b0ee18: T,
-    ///A hoisted value.
     pub k_51e58b9fe9: T,
-    ///A hoisted value.
     pub k_524231c855: T,
-    ///A hoisted value.
     pub k_52540950b7: T,
-    ///A hoisted value.
     pub k_5262386acc: T,
-    ///A hoisted value.
     pub k_5290b15640: T,
-    ///A hoisted value.
     pub k_52a25929f8: T,
-    ///A hoisted value.
     pub k_52dbe123f7: T,
-    ///A hoisted value.
     pub k_52e48d78f5: T,
-    ///A hoisted value.
     pub k_53238b67a9: T,
-    ///A hoisted value.
     pub k_532ca8ebcf: T,
-    ///A hoisted value.
     pub k_5363fffc6d: T,
-    ///A hoisted value.
     pub k_538b2426c8: T,
-    ///A hoisted value.
     pub k_53c5105dca: T,
-    ///A hoisted value.
     pub k_53c87e231c: T,
-    ///A hoisted value.
     pub k_5427bf358e: T,
-    ///A hoisted value.
     pub k_5496aa322f: T,
-    ///A hoisted value.
     pub k_54a523d539: T,
-    ///A hoisted value.
     pub k_54f26035ef: T,
-    ///A hoisted value.
     pub k_54f29eeda9: T,
-    ///A hoisted value.
     pub k_54f50a20e2: T,
-    ///A hoisted value.
     pub k_54fef2ecb0: T,
-    ///A hoisted value.
     pub k_55219798e3: T,
-    ///A hoisted value.
     pub k_553f36f0a8: T,
-    ///A hoisted value.
     pub k_553fd90650: T,
-    ///A hoisted value.
     pub k_553fde0650: T,
-    ///A hoisted value.
     pub k_554f772f91: T,
-    ///A hoisted value.
     pub k_555c691759: T,
-    ///A hoisted value.
     pub k_55665cba2f: T,
-    ///A hoisted value.
     pub k_5589895d0d: T,
-    ///A hoisted value.
     pub k_559c312249: T,
-    ///A hoisted value.
     pub k_55ac648b0a: T,
-    ///A hoisted value.
     pub k_55cd231ebc: T,
-    ///A hoisted value.
     pub k_55f3dbeec0: T,
-    ///A hoisted value.
     pub k_56077c9ec8: T,
-    ///A hoisted value.
     pub k_568dd921d2: T,
-    ///A hoisted value.
     pub k_56ac7bc82f: T,
-    ///A hoisted value.
     pub k_56bf5aac8b: T,
-    ///A hoisted value.
     pub k_56f6c7d516: T,
-    ///A hoisted value.
     pub k_5702408fe1: T,
-    ///A hoisted value.
     pub k_5739593b70: T,
-    ///A hoisted value.
     pub k_5763927fa8: T,
-    ///A hoisted value.
     pub k_579ca6c13f: T,
-    ///A hoisted value.
     pub k_57a23317d5: T,
-    ///A hoisted value.
     pub k_57af239cb8: T,
-    ///A hoisted value.
     pub k_57ca260893: T,
-    ///A hoisted value.
     pub k_5877490baa: T,
-    ///A hoisted value.
     pub k_587afc4feb: T,
-    ///A hoisted value.
     pub k_588187c8d2: T,
-    ///A hoisted value.
     pub k_5884841bc0: T,
-    ///A hoisted value.
     pub k_58869c8d66: T,
-    ///A hoisted value.
     pub k_5895e74dad: T,
-    ///A hoisted value.
     pub k_592b96a2cb: T,
-    ///A hoisted value.
     pub k_594260b36c: T,
-    ///A hoisted value.
     pub k_596914b3ce: T,
-    ///A hoisted value.
     pub k_59a5753b30: T,
-    ///A hoisted value.
     pub k_59cb8749d4: T,
-    ///A hoisted value.
     pub k_5a22e80aa9: T,
-    ///A hoisted value.
     pub k_5a5be9385e: T,
-    ///A hoisted value.
     pub k_5a8a309796: T,
-    ///A hoisted value.
     pub k_5a9b5f3856: T,
-    ///A hoisted value.
     pub k_5ae6e86557: T,
-    ///A hoisted value.
     pub k_5ae73b6ef2: T,
-    ///A hoisted value.
     pub k_5b05b96a2c: T,
-    ///A hoisted value.
     pub k_5b05ba6a2c: T,
-    ///A hoisted value.
     pub k_5b124c3302: T,
-    ///A hoisted value.
     pub k_5b124e3302: T,
-    ///A hoisted value.
     pub k_5b3a4bd90e: T,
-    ///A hoisted value.
     pub k_5b6d525101: T,
-    ///A hoisted value.
     pub k_5b764de009: T,
-    ///A hoisted value.
     pub k_5b818a76e3: T,
-    ///A hoisted value.
     pub k_5ba67b4326: T,
-    ///A hoisted value.
     pub k_5be78d5f01: T,
-    ///A hoisted value.
     pub k_5c3ad8745b: T,
-    ///A hoisted value.
     pub k_5c49938511: T,
-    ///A hoisted value.
     pub k_5c6bc200a7: T,
-    ///A hoisted value.
     pub k_5c6da56916: T,
-    ///A hoisted value.
     pub k_5cab36f54c: T,
-    ///A hoisted value.
     pub k_5cc7920ce8: T,
-    ///A hoisted value.
     pub k_5cd3e4b617: T,
-    ///A hoisted value.
     pub k_5cd3f6998c: T,
-    ///A hoisted value.
     pub k_5ceba6a445: T,
-    ///A hoisted value.
     pub k_5cfd421632: T,
-    ///A hoisted value.
     pub k_5d38c995c2: T,
-    ///A hoisted value.
     pub k_5d665b78d9: T,
-    ///A hoisted value.
     pub k_5d8d8a505d: T,
-    ///A hoisted value.
     pub k_5d8fc8fb08: T,
-    ///A hoisted value.
     pub k_5da4981999: T,
-    ///A hoisted value.
     pub k_5dd5a60005: T,
-    ///A hoisted value.
     pub k_5de0c4a633: T,
-    ///A hoisted value.
     pub k_5e2078b98f: T,
-    ///A hoisted value.
     pub k_5e2a8c5fa8: T,
-    ///A hoisted value.
     pub k_5e92585005: T,
-    ///A hoisted value.
     pub k_5eb92a95f3: T,
-    ///A hoisted value.
     pub k_5ebfc44d43: T,
-    ///A hoisted value.
     pub k_5ef280ec5c: T,
-    ///A hoisted value.
     pub k_5f06eaf570: T,
-    ///A hoisted value.
     pub k_5f3866902b: T,
-    ///A hoisted value.
     pub k_5f44156035: T,
-    ///A hoisted value.
     pub k_5f4c3063c9: T,
-    ///A hoisted value.
     pub k_5f4cde1b3d: T,
-    ///A hoisted value.
     pub k_5f68f87ad4: T,
-    ///A hoisted value.
     pub k_5f9281656c: T,
-    ///A hoisted value.
     pub k_6019365588: T,
-    ///A hoisted value.
     pub k_603cb18cc2: T,
-    ///A hoisted value.
     pub k_603f4fb1e0: T,
-    ///A hoisted value.
     pub k_604cf55790: T,
-    ///A hoisted value.
     pub k_6067f67933: T,
-    ///A hoisted value.
     pub k_610d9766e6: T,
-    ///A hoisted value.
     pub k_613016dd14: T,
-    ///A hoisted value.
     pub k_61549d45e0: T,
-    ///A hoisted value.
     pub k_61767d7a8e: T,
-    ///A hoisted value.
     pub k_617afbafec: T,
-    ///A hoisted value.
     pub k_6214a06887: T,
-    ///A hoisted value.
     pub k_622e841184: T,
-    ///A hoisted value.
     pub k_624a7b0550: T,
-    ///A hoisted value.
     pub k_625a67bbc0: T,
-    ///A hoisted value.
     pub k_625f8f21c0: T,
-    ///A hoisted value.
     pub k_625f9021c0: T,
-    ///A hoisted value.
     pub k_626445e654: T,
-    ///A hoisted value.
     pub k_62aba317d1: T,
-    ///A hoisted value.
     pub k_62aba417d1: T,
-    ///A hoisted value.
     pub k_62fa71db5f: T,
-    ///A hoisted value.
     pub k_63007344cc: T,
-    ///A hoisted value.
     pub k_6355e2e17f: T,
-    ///A hoisted value.
     pub k_638fcc263e: T,
-    ///A hoisted value.
     pub k_63904988c2: T,
-    ///A hoisted value.
     pub k_6399d60cdc: T,
-    ///A hoisted value.
     pub k_63a5b7b5bc: T,
-    ///A hoisted value.
     pub k_63b81cf6ec: T,
-    ///A hoisted value.
     pub k_6402c09a41: T,
-    ///A hoisted value.
     pub k_642202e2ff: T,
-    ///A hoisted value.
     pub k_643f4b1554: T,
-    ///A hoisted value.
     pub k_647fc1412d: T,
-    ///A hoisted value.
     pub k_64974183ec: T,
-    ///A hoisted value.
     pub k_649b1589b7: T,
-    ///A hoisted value.
     pub k_649ebeb032: T,
-    ///A hoisted value.
     pub k_6505a2a8d4: T,
-    ///A hoisted value.
     pub k_650a097971: T,
-    ///A hoisted value.
     pub k_6516e4e643: T,
-    ///A hoisted value.
     pub k_65639c812e: T,
-    ///A hoisted value.
     pub k_658207ae90: T,
-    ///A hoisted value.
     pub k_65dc805186: T,
-    ///A hoisted value.
     pub k_65dc825186: T,
-    ///A hoisted value.
     pub k_65ef75ff43: T,
-    ///A hoisted value.
     pub k_65fd69b679: T,
-    ///A hoisted value.
     pub k_6641382892: T,
-    ///A hoisted value.
     pub k_6682e71a96: T,
-    ///A hoisted value.
     pub k_66ab7016c3: T,
-    ///A hoisted value.
     pub k_66f00dd5a4: T,
-    ///A hoisted value.
     pub k_672b28d3ba: T,
-    ///A hoisted value.
     pub k_67588eb3b0: T,
-    ///A hoisted value.
     pub k_675d8a6c52: T,
-    ///A hoisted value.
     pub k_67c85f5e09: T,
-    ///A hoisted value.
     pub k_67c864ff86: T,
-    ///A hoisted value.
     pub k_67c866ff86: T,
-    ///A hoisted value.
     pub k_67e19a99bd: T,
-    ///A hoisted value.
     pub k_681275d93a: T,
-    ///A hoisted value.
     pub k_683556a29b: T,
-    ///A hoisted value.
     pub k_688fb4ae0a: T,
-    ///A hoisted value.
     pub k_6899d68cd6: T,
-    ///A hoisted value.
     pub k_6911a42049: T,
-    ///A hoisted value.
     pub k_6913e45362: T,
-    ///A hoisted value.
     pub k_6938f1d24c: T,
-    ///A hoisted value.
     pub k_697dbb21f0: T,
-    ///A hoisted value.
     pub k_69e555b24f: T,
-    ///A hoisted value.
     pub k_6ab423dceb: T,
-    ///A hoisted value.
     pub k_6ab7d1a551: T,
-    ///A hoisted value.
     pub k_6b03a39f99: T,
-    ///A hoisted value.
     pub k_6b1cfb41de: T,
-    ///A hoisted value.
     pub k_6b488f41ad: T,
-    ///A hoisted value.
     pub k_6b62b3595a: T,
-    ///A hoisted value.
     pub k_6ba578bd70: T,
-    ///A hoisted value.
     pub k_6bb2e07bd5: T,
-    ///A hoisted value.
     pub k_6bc39d48ad: T,
-    ///A hoisted value.
     pub k_6bdaf84e33: T,
-    ///A hoisted value.
     pub k_6be17b30d8: T,
-    ///A hoisted value.
     pub k_6be17c30d8: T,
-    ///A hoisted value.
     pub k_6be17d30d8: T,
-    ///A hoisted value.
     pub k_6c1df52d74: T,
-    ///A hoisted value.
     pub k_6c3014fde8: T,
-    ///A hoisted value.
     pub k_6c3f73a83b: T,
-    ///A hoisted value.
     pub k_6c9010bdd9: T,
-    ///A hoisted value.
     pub k_6c910bddcc: T,
-    ///A hoisted value.
     pub k_6c9b764687: T,
-    ///A hoisted value.
     pub k_6caee44132: T,
-    ///A hoisted value.
     pub k_6cc3825798: T,
-    ///A hoisted value.
     pub k_6d153f7817: T,
-    ///A hoisted value.
     pub k_6d3f89560a: T,
-    ///A hoisted value.
     pub k_6d410a042b: T,
-    ///A hoisted value.
     pub k_6d410f042b: T,
-    ///A hoisted value.
     pub k_6d8b481619: T,
-    ///A hoisted value.
     pub k_6d916cfe23: T,
-    ///A hoisted value.
     pub k_6debcda076: T,
-    ///A hoisted value.
     pub k_6e08f70ed0: T,
-    ///A hoisted value.
     pub k_6e20c9869a: T,
-    ///A hoisted value.
     pub k_6e2f88422e: T,
-    ///A hoisted value.
     pub k_6e335a244f: T,
-    ///A hoisted value.
     pub k_6e46c39eef: T,
-    ///A hoisted value.
     pub k_6e4ecfc61b: T,
-    ///A hoisted value.
     pub k_6e5057374d: T,
-    ///A hoisted value.
     pub k_6e698ae492: T,
-    ///A hoisted value.
     pub k_6e879f167b: T,
-    ///A hoisted value.
     pub k_6e904fc954: T,
-    ///A hoisted value.
     pub k_6e9060818a: T,
-    ///A hoisted value.
     pub k_6ee2bf789c: T,
-    ///A hoisted value.
     pub k_6ee7eeefd5: T,
-    ///A hoisted value.
     pub k_6eeb6b3617: T,
-    ///A hoisted value.
     pub k_6f3cb3b741: T,
-    ///A hoisted value.
     pub k_6f4e622c6b: T,
-    ///A hoisted value.
     pub k_6f527242e6: T,
-    ///A hoisted value.
     pub k_6f94471e11: T,
-    ///A hoisted value.
     pub k_6faa67d3a9: T,
-    ///A hoisted value.
     pub k_6fdb1eeb87: T,
-    ///A hoisted value.
     pub k_6fdceb1dfe: T,
-    ///A hoisted value.
     pub k_700d1edcf2: T,
-    ///A hoisted value.
     pub k_70269c0525: T,
-    ///A hoisted value.
     pub k_7029d4e2a2: T,
-    ///A hoisted value.
     pub k_702a22bc6d: T,
-    ///A hoisted value.
     pub k_704a68e5ea: T,
-    ///A hoisted value.
     pub k_70711cdf75: T,
-    ///A hoisted value.
     pub k_70775861f2: T,
-    ///A hoisted value.
     pub k_7089951e77: T,
-    ///A hoisted value.
     pub k_709ff636ba: T,
-    ///A hoisted value.
     pub k_70b9437a3e: T,
-    ///A hoisted value.
     pub k_70c6ce0a64: T,
-    ///A hoisted value.
     pub k_70cfd4c719: T,
-    ///A hoisted value.
     pub k_71089e8def: T,
-    ///A hoisted value.
     pub k_7109c86d54: T,
-    ///A hoisted value.
     pub k_710bdd553b: T,
-    ///A hoisted value.
     pub k_7126768ee1: T,
-    ///A hoisted value.
     pub k_714add08ff: T,
-    ///A hoisted value.
     pub k_7150204f5b: T,
-    ///A hoisted value.
     pub k_71541c1cd0: T,
-    ///A hoisted value.
     pub k_71551f6295: T,
-    ///A hoisted value.
     pub k_71587cbc9e: T,
-    ///A hoisted value.
     pub k_715e29891b: T,
-    ///A hoisted value.
     pub k_71bfb5d3f2: T,
-    ///A hoisted value.
     pub k_71d1e784b8: T,
-    ///A hoisted value.
     pub k_726ea85237: T,
-    ///A hoisted value.
     pub k_72d19dd776: T,
-    ///A hoisted value.
     pub k_72e2f26bbf: T,
-    ///A hoisted value.
     pub k_73268c0b61: T,
-    ///A hoisted value.
     pub k_73375553b7: T,
-    ///A hoisted value.
     pub k_73d453e6c5: T,
-    ///A hoisted value.
     pub k_73da3144e3: T,
-    ///A hoisted value.
     pub k_73da3344e3: T,
-    ///A hoisted value.
     pub k_73e20b7172: T,
-    ///A hoisted value.
     pub k_743041e43b: T,
-    ///A hoisted value.
     pub k_7449a51522: T,
-    ///A hoisted value.
     pub k_749a79481f: T,
-    ///A hoisted value.
     pub k_74c4095411: T,
-    ///A hoisted value.
     pub k_74ff6a9b38: T,
-    ///A hoisted value.
     pub k_751ad25078: T,
-    ///A hoisted value.
     pub k_7546171336: T,
-    ///A hoisted value.
     pub k_756a78f227: T,
-    ///A hoisted value.
     pub k_75808391e9: T,
-    ///A hoisted value.
     pub k_75c31a733f: T,
-    ///A hoisted value.
     pub k_75d5bfdfbf: T,
-    ///A hoisted value.
     pub k_75dba71b5a: T,
-    ///A hoisted value.
     pub k_75e8a7d8e1: T,
-    ///A hoisted value.
     pub k_7600feb914: T,
-    ///A hoisted value.
     pub k_762636a249: T,
-    ///A hoisted value.
     pub k_762e82bd92: T,
-    ///A hoisted value.
     pub k_76ad78859e: T,
-    ///A hoisted value.
     pub k_77059f10c1: T,
-    ///A hoisted value.
     pub k_775cf60a3b: T,
-    ///A hoisted value.
     pub k_775d134138: T,
-    ///A hoisted value.
     pub k_77c79ea4d1: T,
-    ///A hoisted value.
     pub k_77f7679b02: T,
-    ///A hoisted value.
     pub k_78a4bcbb60: T,
-    ///A hoisted value.
     pub k_78b93b821f: T,
-    ///A hoisted value.
     pub k_78d7d2e458: T,
-    ///A hoisted value.
     pub k_79a2058e6f: T,
-    ///A hoisted value.
     pub k_79ac8fede4: T,
-    ///A hoisted value.
     pub k_79af456ecb: T,
-    ///A hoisted value.
     pub k_79e18fd35e: T,
-    ///A hoisted value.
     pub k_7a3ca3dfc4: T,
-    ///A hoisted value.
     pub k_7a43830460: T,
-    ///A hoisted value.
     pub k_7a9ed093e7: T,
-    ///A hoisted value.
     pub k_7aaf17349e: T,
-    ///A hoisted value.
     pub k_7b05721c0a: T,
-    ///A hoisted value.
     pub k_7b1f2fa101: T,
-    ///A hoisted value.
     pub k_7b445ea62e: T,
-    ///A hoisted value.
     pub k_7b904ed91b: T,
-    ///A hoisted value.
     pub k_7b95632626: T,
-    ///A hoisted value.
     pub k_7b95682626: T,
-    ///A hoisted value.
     pub k_7bb420dd6d: T,
-    ///A hoisted value.
     pub k_7be0b00775: T,
-    ///A hoisted value.
     pub k_7c210542d9: T,
-    ///A hoisted value.
     pub k_7c3ec68c69: T,
-    ///A hoisted value.
     pub k_7ca1b817e2: T,
-    ///A hoisted value.
     pub k_7ca9e08ac9: T,
-    ///A hoisted value.
     pub k_7ccdf5a79d: T,
-    ///A hoisted value.
     pub k_7ce4917751: T,
-    ///A hoisted value.
     pub k_7d5c5c78df: T,
-    ///A hoisted value.
     pub k_7d6467f524: T,
-    ///A hoisted value.
     pub k_7dfcc0840c: T,
-    ///A hoisted value.
     pub k_7e078bd045: T,
-    ///A hoisted value.
     pub k_7e283c5f21: T,
-    ///A hoisted value.
     pub k_7e348fb72f: T,
-    ///A hoisted value.
     pub k_7f3f344fd7: T,
-    ///A hoisted value.
     pub k_7f61fa587c: T,
-    ///A hoisted value.
     pub k_7f61ff587c: T,
-    ///A hoisted value.
     pub k_7fc7982c12: T,
-    ///A hoisted value.
     pub k_7fe5d64697: T,
-    ///A hoisted value.
     pub k_7ff8797db5: T,
-    ///A hoisted value.
     pub k_8006c4633a: T,
-    ///A hoisted value.
     pub k_80236739c1: T,
-    ///A hoisted value.
     pub k_80236a39c1: T,
-    ///A hoisted value.
     pub k_802e72c835: T,
-    ///A hoisted value.
     pub k_804ecc00c7: T,
-    ///A hoisted value.
     pub k_80fc0cd2f6: T,
-    ///A hoisted value.
     pub k_810ee39709: T,
-    ///A hoisted value.
     pub k_81119547ff: T,
-    ///A hoisted value.
     pub k_8123b5db91: T,
-    ///A hoisted value.
     pub k_81403ef146: T,
-    ///A hoisted value.
     pub k_81b6fe258d: T,
-    ///A hoisted value.
     pub k_81c02d2022: T,
-    ///A hoisted value.
     pub k_81ca590b29: T,
-    ///A hoisted value.
     pub k_82789fed8c: T,
-    ///A hoisted value.
     pub k_828569c760: T,
-    ///A hoisted value.
     pub k_82c20b6609: T,
-    ///A hoisted value.
     pub k_82d5e4439b: T,
-    ///A hoisted value.
     pub k_8300bb2882: T,
-    ///A hoisted value.
     pub k_83506f81d4: T,
-    ///A hoisted value.
     pub k_8351e2b549: T,
-    ///A hoisted value.
     pub k_83707ffca4: T,
-    ///A hoisted value.
     pub k_837080fca4: T,
-    ///A hoisted value.
     pub k_83f8d10961: T,
-    ///A hoisted value.
     pub k_84d08a1f93: T,
-    ///A hoisted value.
     pub k_84de5f7f09: T,
-    ///A hoisted value.
     pub k_851eddf78a: T,
-    ///A hoisted value.
     pub k_8523abbd46: T,
-    ///A hoisted value.
     pub k_853c099607: T,
-    ///A hoisted value.
     pub k_853d5b4aec: T,
-    ///A hoisted value.
     pub k_857cc27552: T,
-    ///A hoisted value.
     pub k_858ebef131: T,
-    ///A hoisted value.
     pub k_859601eb4e: T,
-    ///A hoisted value.
     pub k_859be2ec0d: T,
-    ///A hoisted value.
     pub k_85bfdcbe44: T,
-    ///A hoisted value.
     pub k_861e44ba1c: T,
-    ///A hoisted value.
     pub k_8630392bcb: T,
-    ///A hoisted value.
     pub k_86a89a5fe6: T,
-    ///A hoisted value.
     pub k_86c7a12f64: T,
-    ///A hoisted value.
     pub k_86f1998914: T,
-    ///A hoisted value.
     pub k_8757e41200: T,
-    ///A hoisted value.
     pub k_878fe484a4: T,
-    ///A hoisted value.
     pub k_87aed97a1b: T,
-    ///A hoisted value.
     pub k_87e1409380: T,
-    ///A hoisted value.
     pub k_87fd04ee24: T,
-    ///A hoisted value.
     pub k_881d3966a0: T,
-    ///A hoisted value.
     pub k_888dc32991: T,
-    ///A hoisted value.
     pub k_88a3aa0353: T,
-    ///A hoisted value.
     pub k_89074d614a: T,
-    ///A hoisted value.
     pub k_89235a7faa: T,
-    ///A hoisted value.
     pub k_895dde32d0: T,
-    ///A hoisted value.
     pub k_895de032d0: T,
-    ///A hoisted value.
     pub k_897d704787: T,
-    ///A hoisted value.
     pub k_898c96d999: T,
-    ///A hoisted value.
     pub k_89a294415f: T,
-    ///A hoisted value.
     pub k_89c24fcf36: T,
-    ///A hoisted value.
     pub k_89d4b400d3: T,
-    ///A hoisted value.
     pub k_8a6e3d9d67: T,
-    ///A hoisted value.
     pub k_8a8f44a270: T,
-    ///A hoisted value.
     pub k_8ae9e016d2: T,
-    ///A hoisted value.
     pub k_8b19b9288c: T,
-    ///A hoisted value.
     pub k_8b222fb465: T,
-    ///A hoisted value.
     pub k_8b29212920: T,
-    ///A hoisted value.
     pub k_8b2ac0c64f: T,
-    ///A hoisted value.
     pub k_8b53fbde50: T,
-    ///A hoisted value.
     pub k_8b5afc967b: T,
-    ///A hoisted value.
     pub k_8b6802993f: T,
-    ///A hoisted value.
     pub k_8b7b6aac75: T,
-    ///A hoisted value.
     pub k_8b84ca3749: T,
-    ///A hoisted value.
     pub k_8b974f141b: T,
-    ///A hoisted value.
     pub k_8bab928dde: T,
-    ///A hoisted value.
     pub k_8bb4128d01: T,
-    ///A hoisted value.
     pub k_8bb74908b5: T,
-    ///A hoisted value.
     pub k_8bc05e6513: T,
-    ///A hoisted value.
     pub k_8bed75f546: T,
-    ///A hoisted value.
     pub k_8bed77f546: T,
-    ///A hoisted value.
     pub k_8c5b9ba753: T,
-    ///A hoisted value.
     pub k_8c8bef5d5c: T,
-    ///A hoisted value.
     pub k_8ca4d5c52c: T,
-    ///A hoisted value.
     pub k_8ccb0394bb: T,
-    ///A hoisted value.
     pub k_8cede5ed35: T,
-    ///A hoisted value.
     pub k_8d00711013: T,
-    ///A hoisted value.
     pub k_8d7278ebf1: T,
-    ///A hoisted value.
     pub k_8d731d9637: T,
-    ///A hoisted value.
     pub k_8dc344a247: T,
-    ///A hoisted value.
     pub k_8e32602971: T,
-    ///A hoisted value.
     pub k_8e39935616: T,
-    ///A hoisted value.
     pub k_8ed98d58d1: T,
-    ///A hoisted value.
     pub k_8f3c6e0ed0: T,
-    ///A hoisted value.
     pub k_8f6795804b: T,
-    ///A hoisted value.
     pub k_8f7a73ef6c: T,
-    ///A hoisted value.
     pub k_8f8d6f1dec: T,
-    ///A hoisted value.
     pub k_8f9745ce0f: T,
-    ///A hoisted value.
     pub k_8fd497c83c: T,
-    ///A hoisted value.
     pub k_9005fb0a14: T,
-    ///A hoisted value.
     pub k_903fc018dc: T,
-    ///A hoisted value.
     pub k_90465740d6: T,
-    ///A hoisted value.
     pub k_905fbe56fc: T,
-    ///A hoisted value.
     pub k_90f91682c6: T,
-    ///A hoisted value.
     pub k_91d09d5786: T,
-    ///A hoisted value.
     pub k_91dd8ef60b: T,
-    ///A hoisted value.
     pub k_91f3603fb2: T,
-    ///A hoisted value.
     pub k_92217bf46f: T,
-    ///A hoisted value.
     pub k_92283814c3: T,
-    ///A hoisted value.
     pub k_9231bec79f: T,
-    ///A hoisted value.
     pub k_92477fd39b: T,
-    ///A hoisted value.
     pub k_92a603031a: T,
-    ///A hoisted value.
     pub k_92d27aed7e: T,
-    ///A hoisted value.
     pub k_93139ef60f: T,
-    ///A hoisted value.
     pub k_9419da2cad: T,
-    ///A hoisted value.
     pub k_942bb63d7a: T,
-    ///A hoisted value.
     pub k_9433f83233: T,
-    ///A hoisted value.
     pub k_94ab041843: T,
-    ///A hoisted value.
     pub k_953fbc2cf3: T,
-    ///A hoisted value.
     pub k_95634c961e: T,
-    ///A hoisted value.
     pub k_957f9fc14a: T,
-    ///A hoisted value.
     pub k_9593d014f2: T,
-    ///A hoisted value.
     pub k_95a37fc026: T,
-    ///A hoisted value.
     pub k_95e576871b: T,
-    ///A hoisted value.
     pub k_95ecbd7d47: T,
-    ///A hoisted value.
     pub k_962ea58bbc: T,
-    ///A hoisted value.
     pub k_964c9ee2fc: T,
-    ///A hoisted value.
     pub k_964d5b5373: T,
-    ///A hoisted value.
     pub k_9659f6859d: T,
-    ///A hoisted value.
     pub k_968ecb677c: T,
-    ///A hoisted value.
     pub k_9690daa710: T,
-    ///A hoisted value.
     pub k_96a68e2110: T,
-    ///A hoisted value.
     pub k_96b8a1e3f5: T,
-    ///A hoisted value.
     pub k_96ea36692c: T,
-    ///A hoisted value.
     pub k_9705f33886: T,
-    ///A hoisted value.
     pub k_979f787d58: T,
-    ///A hoisted value.
     pub k_97f721080f: T,
-    ///A hoisted value.
     pub k_97fc831bdd: T,
-    ///A hoisted value.
     pub k_9818687afc: T,
-    ///A hoisted value.
     pub k_983b016365: T,
-    ///A hoisted value.
     pub k_983def52a1: T,
-    ///A hoisted value.
     pub k_985cc255a9: T,
-    ///A hoisted value.
     pub k_9872636af3: T,
-    ///A hoisted value.
     pub k_988c2741ff: T,
-    ///A hoisted value.
     pub k_9897997574: T,
-    ///A hoisted value.
     pub k_98b6c302b0: T,
-    ///A hoisted value.
     pub k_98c59a7999: T,
-    ///A hoisted value.
     pub k_98d94803c5: T,
-    ///A hoisted value.
     pub k_98d989c0e2: T,
-    ///A hoisted value.
     pub k_98fed7a3eb: T,
-    ///A hoisted value.
     pub k_990ef06524: T,
-    ///A hoisted value.
     pub k_99437c20d6: T,
-    ///A hoisted value.
     pub k_995954d18d: T,
-    ///A hoisted value.
     pub k_996b321087: T,
-    ///A hoisted value.
     pub k_996d7499b0: T,
-    ///A hoisted value.
     pub k_9987a80586: T,
-    ///A hoisted value.
     pub k_99990b5a87: T,
-    ///A hoisted value.
     pub k_99990d5a87: T,
-    ///A hoisted value.
     pub k_99cadc2840: T,
-    ///A hoisted value.
     pub k_99ec97d258: T,
-    ///A hoisted value.
     pub k_9a4d9048a0: T,
-    ///A hoisted value.
     pub k_9a64ebc0c6: T,
-    ///A hoisted value.
     pub k_9a64ecc0c6: T,
-    ///A hoisted value.
     pub k_9a8906b97d: T,
-    ///A hoisted value.
     pub k_9aa4ac296b: T,
-    ///A hoisted value.
     pub k_9aa4ae296b: T,
-    ///A hoisted value.
     pub k_9ab8520f23: T,
-    ///A hoisted value.
     pub k_9ace4c129f: T,
-    ///A hoisted value.
     pub k_9aec6d32f6: T,
-    ///A hoisted value.
     pub k_9b711ab3c1: T,
-    ///A hoisted value.
     pub k_9b9edb7f95: T,
-    ///A hoisted value.
     pub k_9bc504699d: T,
-    ///A hoisted value.
     pub k_9bd4818bc0: T,
-    ///A hoisted value.
     pub k_9be8ab0bd1: T,
-    ///A hoisted value.
     pub k_9be8b00bd1: T,
-    ///A hoisted value.
     pub k_9bfc3c9241: T,
-    ///A hoisted value.
     pub k_9c08a841ae: T,
-    ///A hoisted value.
     pub k_9c19005dc7: T,
-    ///A hoisted value.
     pub k_9c39463b39: T,
-    ///A hoisted value.
     pub k_9c488434c3: T,
-    ///A hoisted value.
     pub k_9c58f905ed: T,
-    ///A hoisted value.
     pub k_9c76be3c00: T,
-    ///A hoisted value.
     pub k_9ca30c087c: T,
-    ///A hoisted value.
     pub k_9cd3dd4eb5: T,
-    ///A hoisted value.
     pub k_9ce8fc3a89: T,
-    ///A hoisted value.
     pub k_9cf0653151: T,
-    ///A hoisted value.
     pub k_9d33d20df4: T,
-    ///A hoisted value.
     pub k_9d3b9e45f0: T,
-    ///A hoisted value.
     pub k_9d99ec096f: T,
-    ///A hoisted value.
     pub k_9dab0dc587: T,
-    ///A hoisted value.
     pub k_9db8909fcb: T,
-    ///A hoisted value.
     pub k_9dd4516fff: T,
-    ///A hoisted value.
     pub k_9dea713861: T,
-    ///A hoisted value.
     pub k_9e11fcb009: T,
-    ///A hoisted value.
     pub k_9e1d5b9617: T,
-    ///A hoisted value.
     pub k_9e21af5903: T,
-    ///A hoisted value.
     pub k_9e309349ef: T,
-    ///A hoisted value.
     pub k_9e5987047b: T,
-    ///A hoisted value.
     pub k_9e74d30fb6: T,
-    ///A hoisted value.
     pub k_9eac6acced: T,
-    ///A hoisted value.
     pub k_9ec4e24004: T,
-    ///A hoisted value.
     pub k_9f1484e4fc: T,
-    ///A hoisted value.
     pub k_9f24140770: T,
-    ///A hoisted value.
     pub k_9f3cb70a27: T,
-    ///A hoisted value.
     pub k_9f47abc751: T,
-    ///A hoisted value.
     pub k_9f859a9d34: T,
-    ///A hoisted value.
     pub k_9f952f1ea5: T,
-    ///A hoisted value.
     pub k_9fad883c4e: T,
-    ///A hoisted value.
     pub k_a00a0118fd: T,
-    ///A hoisted value.
     pub k_a063c4720f: T,
-    ///A hoisted value.
     pub k_a0d4f6b835: T,
-    ///A hoisted value.
     pub k_a0f9d7a777: T,
-    ///A hoisted value.
     pub k_a1023df05a: T,
-    ///A hoisted value.
     pub k_a13bc410f7: T,
-    ///A hoisted value.
     pub k_a166f8286c: T,
-    ///A hoisted value.
     pub k_a17d122e3e: T,
-    ///A hoisted value.
     pub k_a1a2671bc7: T,
-    ///A hoisted value.
     pub k_a1a361ee46: T,
-    ///A hoisted value.
     pub k_a1bccd78f7: T,
-    ///A hoisted value.
     pub k_a24bf3d10b: T,
-    ///A hoisted value.
     pub k_a26c1e41aa: T,
-    ///A hoisted value.
     pub k_a2916e6875: T,
-    ///A hoisted value.
     pub k_a29db22f01: T,
-    ///A hoisted value.
     pub k_a2c4646638: T,
-    ///A hoisted value.
     pub k_a2d34a5f2e: T,
-    ///A hoisted value.
     pub k_a2e4f5c225: T,
-    ///A hoisted value.
     pub k_a2f52f790a: T,
-    ///A hoisted value.
     pub k_a2f530790a: T,
-    ///A hoisted value.
     pub k_a30ca48eda: T,
-    ///A hoisted value.
     pub k_a333d7a41a: T,
-    ///A hoisted value.
     pub k_a3863b2950: T,
-    ///A hoisted value.
     pub k_a3973cb55f: T,
-    ///A hoisted value.
     pub k_a3c76b843c: T,
-    ///A hoisted value.
     pub k_a3decc96cb: T,
-    ///A hoisted value.
     pub k_a40ef2a0fd: T,
-    ///A hoisted value.
     pub k_a41874f796: T,
-    ///A hoisted value.
     pub k_a43ccc0e30: T,
-    ///A hoisted value.
     pub k_a443ffa01a: T,
-    ///A hoisted value.
     pub k_a4b5e5727a: T,
-    ///A hoisted value.
     pub k_a4edd08dd0: T,
-    ///A hoisted value.
     pub k_a4f7e83259: T,
-    ///A hoisted value.
     pub k_a53fe315ee: T,
-    ///A hoisted value.
     pub k_a55a52bd5f: T,
-    ///A hoisted value.
     pub k_a58ef0295a: T,
-    ///A hoisted value.
     pub k_a5a236d6ca: T,
-    ///A hoisted value.
     pub k_a5b445ee33: T,
-    ///A hoisted value.
     pub k_a61e9eea18: T,
-    ///A hoisted value.
     pub k_a634d31566: T,
-    ///A hoisted value.
     pub k_a64f3d101b: T,
-    ///A hoisted value.
     pub k_a687c5da40: T,
-    ///A hoisted value.
     pub k_a6a7167507: T,
-    ///A hoisted value.
     pub k_a6e9e3c42c: T,
-    ///A hoisted value.
     pub k_a6e9e8c42c: T,
-    ///A hoisted value.
     pub k_a70e8336c8: T,
-    ///A hoisted value.
     pub k_a721869912: T,
-    ///A hoisted value.
     pub k_a729aab06b: T,
-    ///A hoisted value.
     pub k_a729adb06b: T,
-    ///A hoisted value.
     pub k_a744aac96a: T,
-    ///A hoisted value.
     pub k_a74f8da00c: T,
-    ///A hoisted value.
     pub k_a75efa5cad: T,
-    ///A hoisted value.
     pub k_a7c82f739e: T,
-    ///A hoisted value.
     pub k_a80575a754: T,
-    ///A hoisted value.
     pub k_a873340bdf: T,
-    ///A hoisted value.
     pub k_a8943501d5: T,
-    ///A hoisted value.
     pub k_a8ada6b0d8: T,
-    ///A hoisted value.
     pub k_a8b04078f2: T,
-    ///A hoisted value.
     pub k_a901066a4c: T,
-    ///A hoisted value.
     pub k_a93c2ef151: T,
-    ///A hoisted value.
     pub k_a97a1d3b53: T,
-    ///A hoisted value.
     pub k_a9d2614851: T,
-    ///A hoisted value.
     pub k_a9e037dd4a: T,
-    ///A hoisted value.
     pub k_a9e1a8d848: T,
-    ///A hoisted value.
     pub k_aa0a9b93c9: T,
-    ///A hoisted value.
     pub k_aa3f85393a: T,
-    ///A hoisted value.
     pub k_aaa8d252c1: T,
-    ///A hoisted value.
     pub k_aae2d6b054: T,
-    ///A hoisted value.
     pub k_aafd1586f2: T,
-    ///A hoisted value.
     pub k_ab0b7ce714: T,
-    ///A hoisted value.
     pub k_abbd6e3830: T,
-    ///A hoisted value.
     pub k_abd3129d44: T,
-    ///A hoisted value.
     pub k_abea0571be: T,
-    ///A hoisted value.
     pub k_ac916c491a: T,
-    ///A hoisted value.
     pub k_acc4b8ed38: T,
-    ///A hoisted value.
     pub k_ace5303fb8: T,
-    ///A hoisted value.
     pub k_ad1f9497a3: T,
-    ///A hoisted value.
     pub k_ad37ebea63: T,
-    ///A hoisted value.
     pub k_ad4efac110: T,
-    ///A hoisted value.
     pub k_ad52739ee7: T,
-    ///A hoisted value.
     pub k_ad699f47ac: T,
-    ///A hoisted value.
     pub k_ad80eddc1c: T,
-    ///A hoisted value.
     pub k_ad8558dcf3: T,
-    ///A hoisted value.
     pub k_ad8ef27374: T,
-    ///A hoisted value.
     pub k_ada9c26f93: T,
-    ///A hoisted value.
     pub k_adb6f72965: T,
-    ///A hoisted value.
     pub k_ae6a82fd63: T,
-    ///A hoisted value.
     pub k_ae85771e5c: T,
-    ///A hoisted value.
     pub k_aec4cf2af6: T,
-    ///A hoisted value.
     pub k_aeca1de599: T,
-    ///A hoisted value.
     pub k_af085f8962: T,
-    ///A hoisted value.
     pub k_af4c847cd3: T,
-    ///A hoisted value.
     pub k_afa024c936: T,
-    ///A hoisted value.
     pub k_afef5f4ab1: T,
-    ///A hoisted value.
     pub k_afef644ab1: T,
-    ///A hoisted value.
     pub k_b00bf1957f: T,
-    ///A hoisted value.
     pub k_b0739d02e8: T,
-    ///A hoisted value.
     pub k_b073d63234: T,
-    ///A hoisted value.
     pub k_b08da156f5: T,
-    ///A hoisted value.
     pub k_b092bb32d1: T,
-    ///A hoisted value.
     pub k_b0d8eb8e67: T,
-    ///A hoisted value.
     pub k_b100bb4e40: T,
-    ///A hoisted value.
     pub k_b11acabb2b: T,
-    ///A hoisted value.
     pub k_b1386c8715: T,
-    ///A hoisted value.
     pub k_b15e612035: T,
-    ///A hoisted value.
     pub k_b176117aaa: T,
-    ///A hoisted value.
     pub k_b1773fc354: T,
-    ///A hoisted value.
     pub k_b1f02d2447: T,
-    ///A hoisted value.
     pub k_b1f70a470d: T,
-    ///A hoisted value.
     pub k_b263665c04: T,
-    ///A hoisted value.
     pub k_b28a0f3319: T,
-    ///A hoisted value.
     pub k_b2a0e46813: T,
-    ///A hoisted value.
     pub k_b2aac63787: T,
-    ///A hoisted value.
     pub k_b2e7f52bb4: T,
-    ///A hoisted value.
     pub k_b2ef5fade5: T,
-    ///A hoisted value.
     pub k_b309ba7922: T,
-    ///A hoisted value.
     pub k_b33ab9892d: T,
-    ///A hoisted value.
     pub k_b3839f3313: T,
-    ///A hoisted value.
     pub k_b3cae74719: T,
-    ///A hoisted value.
     pub k_b3cba52fa8: T,
-    ///A hoisted value.
     pub k_b3ce18034c: T,
-    ///A hoisted value.
     pub k_b4b294720a: T,
-    ///A hoisted value.
     pub k_b4bebdb82c: T,
-    ///A hoisted value.
     pub k_b4f3f10018: T,
-    ///A hoisted value.
     pub k_b50c04fa22: T,
-    ///A hoisted value.
     pub k_b511713d55: T,
-    ///A hoisted value.
     pub k_b518ee9099: T,
-    ///A hoisted value.
     pub k_b5aded71d3: T,
-    ///A hoisted value.
     pub k_b5baa37b93: T,
-    ///A hoisted value.
     pub k_b5e26e4b4e: T,
-    ///A hoisted value.
     pub k_b6018118e2: T,
-    ///A hoisted value.
     pub k_b650525ad5: T,
-    ///A hoisted value.
     pub k_b659068b42: T,
-    ///A hoisted value.
     pub k_b6590b8b42: T,
-    ///A hoisted value.
     pub k_b674fa2d97: T,
-    ///A hoisted value.
     pub k_b68bbf4b8b: T,
-    ///A hoisted value.
     pub k_b696df116d: T,
-    ///A hoisted value.
     pub k_b6a476c0e1: T,
-    ///A hoisted value.
     pub k_b6b6462ce1: T,
-    ///A hoisted value.
     pub k_b715e98d70: T,
-    ///A hoisted value.
     pub k_b7b34a65ca: T,
-    ///A hoisted value.
     pub k_b82f97846f: T,
-    ///A hoisted value.
     pub k_b86fcd1b85: T,
-    ///A hoisted value.
     pub k_b8771838a4: T,
-    ///A hoisted value.
     pub k_b8a2c31b04: T,
-    ///A hoisted value.
     pub k_b904e7353e: T,
-    ///A hoisted value.
     pub k_b922ae2bea: T,
-    ///A hoisted value.
     pub k_b9a1838d01: T,
-    ///A hoisted value.
     pub k_b9f6876817: T,
-    ///A hoisted value.
     pub k_ba2b367b01: T,
-    ///A hoisted value.
     pub k_ba819e143d: T,
-    ///A hoisted value.
     pub k_baa6827e83: T,
-    ///A hoisted value.
     pub k_bac2e540df: T,
-    ///A hoisted value.
     pub k_baf4a1699f: T,
-    ///A hoisted value.
     pub k_bb99e7c4be: T,
-    ///A hoisted value.
     pub k_bc033655d8: T,
-    ///A hoisted value.
     pub k_bc06b311ea: T,
-    ///A hoisted value.
     pub k_bc83585cd5: T,
-    ///A hoisted value.
     pub k_bc9f1ac1a3: T,
-    ///A hoisted value.
     pub k_bcb61164e0: T,
-    ///A hoisted value.
     pub k_bcf9b8f7f0: T,
-    ///A hoisted value.
     pub k_bd270804e8: T,
-    ///A hoisted value.
     pub k_bd270904e8: T,
-    ///A hoisted value.
     pub k_bd49000970: T,
-    ///A hoisted value.
     pub k_bd5d21a47b: T,
-    ///A hoisted value.
     pub k_bd8fe25509: T,
-    ///A hoisted value.
     pub k_bd94be1673: T,
-    ///A hoisted value.
     pub k_bda112fc3b: T,
-    ///A hoisted value.
     pub k_bdba4fde0d: T,
-    ///A hoisted value.
     pub k_bdd0c799d9: T,
-    ///A hoisted value.
     pub k_be0e3964c4: T,
-    ///A hoisted value.
     pub k_bec9be8ff2: T,
-    ///A hoisted value.
     pub k_beca85d967: T,
-    ///A hoisted value.
     pub k_becea5c984: T,
-    ///A hoisted value.
     pub k_bee18d3aa3: T,
-    ///A hoisted value.
     pub k_bf2bb84bdb: T,
-    ///A hoisted value.
     pub k_bf539be299: T,
-    ///A hoisted value.
     pub k_bf6e2368cd: T,
-    ///A hoisted value.
     pub k_bf6e2468cd: T,
-    ///A hoisted value.
     pub k_bf6f5e0e10: T,
-    ///A hoisted value.
     pub k_bf792869d7: T,
-    ///A hoisted value.
     pub k_bf7f4b979a: T,
-    ///A hoisted value.
     pub k_bf7f4d979a: T,
-    ///A hoisted value.
     pub k_bf887e5576: T,
-    ///A hoisted value.
     pub k_bf96c186c7: T,
-    ///A hoisted value.
     pub k_bf9f74fa1d: T,
-    ///A hoisted value.
     pub k_bfdd0057eb: T,
-    ///A hoisted value.
     pub k_bfe710bc87: T,
-    ///A hoisted value.
     pub k_bfe7d9b98b: T,
-    ///A hoisted value.
     pub k_bfe8b02515: T,
-    ///A hoisted value.
     pub k_bfe8b22515: T,
-    ///A hoisted value.
     pub k_c00d7fa1d2: T,
-    ///A hoisted value.
     pub k_c02b992ad2: T,
-    ///A hoisted value.
     pub k_c030113653: T,
-    ///A hoisted value.
     pub k_c08a727705: T,
-    ///A hoisted value.
     pub k_c0957c63aa: T,
-    ///A hoisted value.
     pub k_c0958163aa: T,
-    ///A hoisted value.
     pub k_c09c13d2f9: T,
-    ///A hoisted value.
     pub k_c0c6294a3b: T,
-    ///A hoisted value.
     pub k_c0f7b819ae: T,
-    ///A hoisted value.
     pub k_c122933a2a: T,
-    ///A hoisted value.
     pub k_c130b6fd2d: T,
-    ///A hoisted value.
     pub k_c157257ba1: T,
-    ///A hoisted value.
     pub k_c197995734: T,
-    ///A hoisted value.
     pub k_c1be1e3a4f: T,
-    ///A hoisted value.
     pub k_c21836681c: T,
-    ///A hoisted value.
     pub k_c2a9491ce2: T,
-    ///A hoisted value.
     pub k_c2ad3bb627: T,
-    ///A hoisted value.
     pub k_c30d96166f: T,
-    ///A hoisted value.
     pub k_c333de4ca4: T,
-    ///A hoisted value.
     pub k_c33bf75098: T,
-    ///A hoisted value.
     pub k_c387419dc6: T,
-    ///A hoisted value.
     pub k_c3ab444c57: T,
-    ///A hoisted value.
     pub k_c42ebe1216: T,
-    ///A hoisted value.
     pub k_c42f4d2f60: T,
-    ///A hoisted value.
     pub k_c46c9230f8: T,
-    ///A hoisted value.
     pub k_c4724de78c: T,
-    ///A hoisted value.
     pub k_c4f17aa050: T,
-    ///A hoisted value.
     pub k_c4f9586fb4: T,
-    ///A hoisted value.
     pub k_c597f45318: T,
-    ///A hoisted value.
     pub k_c5deeafe85: T,
-    ///A hoisted value.
     pub k_c6575eb9e6: T,
-    ///A hoisted value.
     pub k_c69049e39d: T,
-    ///A hoisted value.
     pub k_c6af20dff6: T,
-    ///A hoisted value.
     pub k_c6b0ca882d: T,
-    ///A hoisted value.
     pub k_c6c25611f1: T,
-    ///A hoisted value.
     pub k_c70cef6a04: T,
-    ///A hoisted value.
     pub k_c78d691766: T,
-    ///A hoisted value.
     pub k_c78e26e9d1: T,
-    ///A hoisted value.
     pub k_c7b8a03f1c: T,
-    ///A hoisted value.
     pub k_c7e548ee26: T,
-    ///A hoisted value.
     pub k_c839033159: T,
-    ///A hoisted value.
     pub k_c86c5e94e4: T,
-    ///A hoisted value.
     pub k_c8c75b929b: T,
-    ///A hoisted value.
     pub k_c8e055d6c3: T,
-    ///A hoisted value.
     pub k_c8ecda6b58: T,
-    ///A hoisted value.
     pub k_c91b288f85: T,
-    ///A hoisted value.
     pub k_c9269cab93: T,
-    ///A hoisted value.
     pub k_c92a4ba45c: T,
-    ///A hoisted value.
     pub k_c92dd8950d: T,
-    ///A hoisted value.
     pub k_c94799ad38: T,
-    ///A hoisted value.
     pub k_c977c8052f: T,
-    ///A hoisted value.
     pub k_c981b1acdf: T,
-    ///A hoisted value.
     pub k_c9f451044a: T,
-    ///A hoisted value.
     pub k_ca1de9a485: T,
-    ///A hoisted value.
     pub k_caff84921a: T,
-    ///A hoisted value.
     pub k_cb2498d717: T,
-    ///A hoisted value.
     pub k_cb733d7d20: T,
-    ///A hoisted value.
     pub k_cb9b4496ad: T,
-    ///A hoisted value.
     pub k_cbcdbbdbb5: T,
-    ///A hoisted value.
     pub k_cbe134c271: T,
-    ///A hoisted value.
     pub k_cbf2d4d4b0: T,
-    ///A hoisted value.
     pub k_cc093b4c23: T,
-    ///A hoisted value.
     pub k_cc1c3af362: T,
-    ///A hoisted value.
     pub k_cc5a7416c1: T,
-    ///A hoisted value.
     pub k_cc6b2f2a40: T,
-    ///A hoisted value.
     pub k_ccaff4664f: T,
-    ///A hoisted value.
     pub k_ccb8e47740: T,
-    ///A hoisted value.
     pub k_ccd3d96822: T,
-    ///A hoisted value.
     pub k_ccde28fc03: T,
-    ///A hoisted value.
     pub k_cce612c41f: T,
-    ///A hoisted value.
     pub k_ccf1bcf26a: T,
-    ///A hoisted value.
     pub k_cd1a253356: T,
-    ///A hoisted value.
     pub k_cd4fcb98d1: T,
-    ///A hoisted value.
     pub k_cdabd7030d: T,
-    ///A hoisted value.
     pub k_cddafacb85: T,
-    ///A hoisted value.
     pub k_cdf0796049: T,
-    ///A hoisted value.
     pub k_ce14e2a217: T,
-    ///A hoisted value.
     pub k_cec22c9b76: T,
-    ///A hoisted value.
     pub k_cee3c361fb: T,
-    ///A hoisted value.
     pub k_cf28f59bf6: T,
-    ///A hoisted value.
     pub k_cf5ce8824f: T,
-    ///A hoisted value.
     pub k_cfa2dd89f9: T,
-    ///A hoisted value.
     pub k_cfd03aa9f9: T,
-    ///A hoisted value.
     pub k_d02fbefa6a: T,
-    ///A hoisted value.
     pub k_d060d11d1b: T,
-    ///A hoisted value.
     pub k_d08fde8d66: T,
-    ///A hoisted value.
     pub k_d09bc99521: T,
-    ///A hoisted value.
     pub k_d0a54f25ea: T,
-    ///A hoisted value.
     pub k_d0e18bd309: T,
-    ///A hoisted value.
     pub k_d0ff7c2d43: T,
-    ///A hoisted value.
     pub k_d163bf99ba: T,
-    ///A hoisted value.
     pub k_d1701626a0: T,
-    ///A hoisted value.
     pub k_d1afda863d: T,
-    ///A hoisted value.
     pub k_d1bccc7896: T,
-    ///A hoisted value.
     pub k_d1ce58505a: T,
-    ///A hoisted value.
     pub k_d1d162431a: T,
-    ///A hoisted value.
     pub k_d1e0cc1510: T,
-    ///A hoisted value.
     pub k_d208c2285c: T,
-    ///A hoisted value.
     pub k_d20d2649fa: T,
-    ///A hoisted value.
     pub k_d22e8b421e: T,
-    ///A hoisted value.
     pub k_d26fec50c7: T,
-    ///A hoisted value.
     pub k_d27ffe897c: T,
-    ///A hoisted value.
     pub k_d2cfab1501: T,
-    ///A hoisted value.
     pub k_d326901b72: T,
-    ///A hoisted value.
     pub k_d32e8a0faf: T,
-    ///A hoisted value.
     pub k_d33e9218b1: T,
-    ///A hoisted value.
     pub k_d33ffddd14: T,
-    ///A hoisted value.
     pub k_d346a58d4e: T,
-    ///A hoisted value.
     pub k_d37ec8e049: T,
-    ///A hoisted value.
     pub k_d38371205f: T,
-    ///A hoisted value.
     pub k_d388bfedf5: T,
-    ///A hoisted value.
     pub k_d3fd621ad5: T,
-    ///A hoisted value.
     pub k_d42edbab12: T,
-    ///A hoisted value.
     pub k_d441080b5d: T,
-    ///A hoisted value.
     pub k_d4cd05e68b: T,
-    ///A hoisted value.
     pub k_d4e9d0d5ba: T,
-    ///A hoisted value.
     pub k_d5439108b3: T,
-    ///A hoisted value.
     pub k_d579f5abd4: T,
-    ///A hoisted value.
     pub k_d58e539953: T,
-    ///A hoisted value.
     pub k_d594d0f521: T,
-    ///A hoisted value.
     pub k_d610ea13f6: T,
-    ///A hoisted value.
     pub k_d61bf0a419: T,
-    ///A hoisted value.
     pub k_d679fb499b: T,
-    ///A hoisted value.
     pub k_d6babc0865: T,
-    ///A hoisted value.
     pub k_d6cd0f5195: T,
-    ///A hoisted value.
     pub k_d6d75c777e: T,
-    ///A hoisted value.
     pub k_d6e67b828b: T,
-    ///A hoisted value.
     pub k_d6f3a37cfe: T,
-    ///A hoisted value.
     pub k_d6f6116646: T,
-    ///A hoisted value.
     pub k_d7aee0bfb2: T,
-    ///A hoisted value.
     pub k_d7cfafd176: T,
-    ///A hoisted value.
     pub k_d7df7353a9: T,
-    ///A hoisted value.
     pub k_d7df7653a9: T,
-    ///A hoisted value.
     pub k_d7fdb97abd: T,
-    ///A hoisted value.
     pub k_d80845bf63: T,
-    ///A hoisted value.
     pub k_d821540df5: T,
-    ///A hoisted value.
     pub k_d8321e47fb: T,
-    ///A hoisted value.
     pub k_d897efa7d7: T,
-    ///A hoisted value.
     pub k_d8d1ddaf3c: T,
-    ///A hoisted value.
     pub k_d8e1181116: T,
-    ///A hoisted value.
     pub k_d90c0149f2: T,
-    ///A hoisted value.
     pub k_d916f1b26c: T,
-    ///A hoisted value.
     pub k_d91bcf94ed: T,
-    ///A hoisted value.
     pub k_d91c055de6: T,
-    ///A hoisted value.
     pub k_d96943e13d: T,
-    ///A hoisted value.
     pub k_d977a7d022: T,
-    ///A hoisted value.
     pub k_d9881b7c82: T,
-    ///A hoisted value.
     pub k_d99be8af0d: T,
-    ///A hoisted value.
     pub k_d9b541a5e7: T,
-    ///A hoisted value.
     pub k_d9cbefbb11: T,
-    ///A hoisted value.
     pub k_da2196dc10: T,
-    ///A hoisted value.
     pub k_da2264d9f3: T,
-    ///A hoisted value.
     pub k_da40cb7ed8: T,
-    ///A hoisted value.
     pub k_da5fdf36eb: T,
-    ///A hoisted value.
     pub k_db2075f090: T,
-    ///A hoisted value.
     pub k_db7bd9c87a: T,
-    ///A hoisted value.
     pub k_dbb1d2ec96: T,
-    ///A hoisted value.
     pub k_dbcc46127b: T,
-    ///A hoisted value.
     pub k_dbde829ef6: T,
-    ///A hoisted value.
     pub k_dc4f74b821: T,
-    ///A hoisted value.
     pub k_dc5ca4e892: T,
-    ///A hoisted value.
     pub k_dc62cc4f94: T,
-    ///A hoisted value.
     pub k_dc62cd4f94: T,
-    ///A hoisted value.
     pub k_dc8f9ac65b: T,
-    ///A hoisted value.
     pub k_dc9e21ad06: T,
-    ///A hoisted value.
     pub k_dcad219a33: T,
-    ///A hoisted value.
     pub k_dcd885b2cc: T,
-    ///A hoisted value.
     pub k_dce35659e7: T,
-    ///A hoisted value.
     pub k_dcf30f1f3f: T,
-    ///A hoisted value.
     pub k_dd41010899: T,
-    ///A hoisted value.
     pub k_dd6935b102: T,
-    ///A hoisted value.
     pub k_dd80085506: T,
-    ///A hoisted value.
     pub k_de287a2da9: T,
-    ///A hoisted value.
     pub k_de287b2da9: T,
-    ///A hoisted value.
     pub k_de6dc5f07f: T,
-    ///A hoisted value.
     pub k_deb73568ea: T,
-    ///A hoisted value.
     pub k_df00469345: T,
-    ///A hoisted value.
     pub k_df04ddfc17: T,
-    ///A hoisted value.
     pub k_df33aee215: T,
-    ///A hoisted value.
     pub k_df49d426b2: T,
-    ///A hoisted value.
     pub k_df89004ad8: T,
-    ///A hoisted value.
     pub k_dfa22d0317: T,
-    ///A hoisted value.
     pub k_dfc2a9763e: T,
-    ///A hoisted value.
     pub k_dfd0bf8037: T,
-    ///A hoisted value.
     pub k_e007a9ecb0: T,
-    ///A hoisted value.
     pub k_e008fdf413: T,
-    ///A hoisted value.
     pub k_e03f18bdfc: T,
-    ///A hoisted value.
     pub k_e042b521ae: T,
-    ///A hoisted value.
     pub k_e0f09dceb3: T,
-    ///A hoisted value.
     pub k_e12107b272: T,
-    ///A hoisted value.
     pub k_e140668402: T,
-    ///A hoisted value.
     pub k_e1763dca8a: T,
-    ///A hoisted value.
     pub k_e18119ceb1: T,
-    ///A hoisted value.
     pub k_e1ba490ce6: T,
-    ///A hoisted value.
     pub k_e1bf62cdb8: T,
-    ///A hoisted value.
     pub k_e1c42cc68b: T,
-    ///A hoisted value.
     pub k_e245a5f39c: T,
-    ///A hoisted value.
     pub k_e2b3ebd192: T,
-    ///A hoisted value.
     pub k_e2b688e85f: T,
-    ///A hoisted value.
     pub k_e30b491bf9: T,
-    ///A hoisted value.
     pub k_e30b800850: T,
-    ///A hoisted value.
     pub k_e339e0baa8: T,
-    ///A hoisted value.
     pub k_e339e1baa8: T,
-    ///A hoisted value.
     pub k_e3b25b00cd: T,
-    ///A hoisted value.
     pub k_e3d160843c: T,
-    ///A hoisted value.
     pub k_e3d163843c: T,
-    ///A hoisted value.
     pub k_e3ec7d3052: T,
-    ///A hoisted value.
     pub k_e4c7ca6ad2: T,
-    ///A hoisted value.
     pub k_e4c94ebb4b: T,
-    ///A hoisted value.
     pub k_e4d107f69f: T,
-    ///A hoisted value.
     pub k_e4e5e81431: T,
-    ///A hoisted value.
     pub k_e52fa1735f: T,
-    ///A hoisted value.
     pub k_e545703fc9: T,
-    ///A hoisted value.
     pub k_e569ae6098: T,
-    ///A hoisted value.
     pub k_e56fa9a832: T,
-    ///A hoisted value.
     pub k_e5ac9ee2c2: T,
-    ///A hoisted value.
     pub k_e5b6f3d004: T,
-    ///A hoisted value.
     pub k_e5eb0af87c: T,
-    ///A hoisted value.
     pub k_e5f2d1dc06: T,
-    ///A hoisted value.
     pub k_e5f978e7fe: T,
-    ///A hoisted value.
     pub k_e6318cdd23: T,
-    ///A hoisted value.
     pub k_e639e5f962: T,
-    ///A hoisted value.
     pub k_e6512698e3: T,
-    ///A hoisted value.
     pub k_e6de8be0db: T,
-    ///A hoisted value.
     pub k_e748e630f6: T,
-    ///A hoisted value.
     pub k_e76073d029: T,
-    ///A hoisted value.
     pub k_e7693647bf: T,
-    ///A hoisted value.
     pub k_e798f48d2f: T,
-    ///A hoisted value.
     pub k_e7ac724962: T,
-    ///A hoisted value.
     pub k_e7e519eb90: T,
-    ///A hoisted value.
     pub k_e833783f98: T,
-    ///A hoisted value.
     pub k_e88883a2e9: T,
-    ///A hoisted value.
     pub k_e896a7642f: T,
-    ///A hoisted value.
     pub k_e8a2c99612: T,
-    ///A hoisted value.
     pub k_e8a4b9032e: T,
-    ///A hoisted value.
     pub k_e8c3e0b50c: T,
-    ///A hoisted value.
     pub k_e8ca68fb11: T,
-    ///A hoisted value.
     pub k_e908cd9e53: T,
-    ///A hoisted value.
     pub k_e94c250a2a: T,
-    ///A hoisted value.
     pub k_e9566836fa: T,
-    ///A hoisted value.
     pub k_e968289a2f: T,
-    ///A hoisted value.
     pub k_e96a82db37: T,
-    ///A hoisted value.
     pub k_e96dc43e5e: T,
-    ///A hoisted value.
     pub k_e9a7b265ed: T,
-    ///A hoisted value.
     pub k_e9ee60aac2: T,
-    ///A hoisted value.
     pub k_ea2626b44b: T,
-    ///A hoisted value.
     pub k_ea32e1e4be: T,
-    ///A hoisted value.
     pub k_ea3afa1999: T,
-    ///A hoisted value.
     pub k_ea558e4dfc: T,
-    ///A hoisted value.
     pub k_ea991776f0: T,
-    ///A hoisted value.
     pub k_ea9f71c303: T,
-    ///A hoisted value.
     pub k_eab03e89c5: T,
-    ///A hoisted value.
     pub k_eab03f89c5: T,
-    ///A hoisted value.
     pub k_eac0a45ebe: T,
-    ///A hoisted value.
     pub k_eacd1c3d63: T,
-    ///A hoisted value.
     pub k_eadc92f916: T,
-    ///A hoisted value.
     pub k_eb267aa945: T,
-    ///A hoisted value.
     pub k_eb4308d7f8: T,
-    ///A hoisted value.
     pub k_eb87c65a0e: T,
-    ///A hoisted value.
     pub k_eba127038e: T,
-    ///A hoisted value.
     pub k_ebbe50a748: T,
-    ///A hoisted value.
     pub k_ec1f0fcb94: T,
-    ///A hoisted value.
     pub k_ec3b1cb028: T,
-    ///A hoisted value.
     pub k_ec57a4f33a: T,
-    ///A hoisted value.
     pub k_ecbdc7b6e4: T,
-    ///A hoisted value.
     pub k_ecc1ab44e5: T,
-    ///A hoisted value.
     pub k_ecdcb3104f: T,
-    ///A hoisted value.
     pub k_ece7255e59: T,
-    ///A hoisted value.
     pub k_ed0b0acfbb: T,
-    ///A hoisted value.
     pub k_ed3426c91d: T,
-    ///A hoisted value.
     pub k_eda7437210: T,
-    ///A hoisted value.
     pub k_edb0b3ed38: T,
-    ///A hoisted value.
     pub k_edcb669eb0: T,
-    ///A hoisted value.
     pub k_ee4468edee: T,
-    ///A hoisted value.
     pub k_ee5f802e8b: T,
-    ///A hoisted value.
     pub k_ee9552a6ff: T,
-    ///A hoisted value.
     pub k_ee9d630894: T,
-    ///A hoisted value.
     pub k_eeb39407cd: T,
-    ///A hoisted value.
     pub k_eecb5e70a6: T,
-    ///A hoisted value.
     pub k_ef0be79151: T,
-    ///A hoisted value.
     pub k_ef1f730513: T,
-    ///A hoisted value.
     pub k_ef3ab7602c: T,
-    ///A hoisted value.
     pub k_ef5c22eb42: T,
-    ///A hoisted value.
     pub k_ef96fb666f: T,
-    ///A hoisted value.
     pub k_efa2179afd: T,
-    ///A hoisted value.
     pub k_f01a36cbc1: T,
-    ///A hoisted value.
     pub k_f02a966a14: T,
-    ///A hoisted value.
     pub k_f03dab91cc: T,
-    ///A hoisted value.
     pub k_f0bee3de3a: T,
-    ///A hoisted value.
     pub k_f0d2b85be1: T,
-    ///A hoisted value.
     pub k_f0ec9c1c57: T,
-    ///A hoisted value.
     pub k_f13360288e: T,
-    ///A hoisted value.
     pub k_f165a60a86: T,
-    ///A hoisted value.
     pub k_f17eb435c7: T,
-    ///A hoisted value.
     pub k_f21c74fcf0: T,
-    ///A hoisted value.
     pub k_f231403246: T,
-    ///A hoisted value.
     pub k_f236322435: T,
-    ///A hoisted value.
     pub k_f24dc91bbd: T,
-    ///A hoisted value.
     pub k_f256e709e3: T,
-    ///A hoisted value.
     pub k_f282239c78: T,
-    ///A hoisted value.
     pub k_f2a089085f: T,
-    ///A hoisted value.
     pub k_f2db654d27: T,
-    ///A hoisted value.
     pub k_f2db674d27: T,
-    ///A hoisted value.
     pub k_f303d83e3a: T,
-    ///A hoisted value.
     pub k_f31cc62518: T,
-    ///A hoisted value.
     pub k_f33ed495dd: T,
-    ///A hoisted value.
     pub k_f38aff52f4: T,
-    ///A hoisted value.
     pub k_f398b60651: T,
-    ///A hoisted value.
     pub k_f3e4fdd06e: T,
-    ///A hoisted value.
     pub k_f3fdd01bad: T,
-    ///A hoisted value.
     pub k_f41070ea3a: T,
-    ///A hoisted value.
     pub k_f432adbce5: T,
-    ///A hoisted value.
     pub k_f436c67dbf: T,
-    ///A hoisted value.
     pub k_f452d84cc4: T,
-    ///A hoisted value.
     pub k_f45f27a751: T,
-    ///A hoisted value.
     pub k_f498e2a229: T,
-    ///A hoisted value.
     pub k_f4c56890ab: T,
-    ///A hoisted value.
     pub k_f51080af73: T,
-    ///A hoisted value.
     pub k_f522284fd5: T,
-    ///A hoisted value.
     pub k_f540d43c6b: T,
-    ///A hoisted value.
     pub k_f5d6505247: T,
-    ///A hoisted value.
     pub k_f62689ee55: T,
-    ///A hoisted value.
     pub k_f6268eee55: T,
-    ///A hoisted value.
     pub k_f6268fee55: T,
-    ///A hoisted value.
     pub k_f75c08eecb: T,
-    ///A hoisted value.
     pub k_f76304e467: T,
-    ///A hoisted value.
     pub k_f784cfb1a4: T,
-    ///A hoisted value.
     pub k_f7aeb1761d: T,
-    ///A hoisted value.
     pub k_f7c61e6674: T,
-    ///A hoisted value.
     pub k_f88c00d833: T,
-    ///A hoisted value.
     pub k_f8d5ef8a2f: T,
-    ///A hoisted value.
     pub k_f92ba4686b: T,
-    ///A hoisted value.
     pub k_f9b7feb03a: T,
-    ///A hoisted value.
     pub k_f9c5f00009: T,
-    ///A hoisted value.
     pub k_f9d9faa03c: T,
-    ///A hoisted value.
     pub k_fa251d9597: T,
-    ///A hoisted value.
     pub k_fa2e552ae6: T,
-    ///A hoisted value.
     pub k_fa7ef6d995: T,
-    ///A hoisted value.
     pub k_fa8c33ea3d: T,
-    ///A hoisted value.
     pub k_fa8f7d0fc3: T,
-    ///A hoisted value.
     pub k_faa54098a7: T,
-    ///A hoisted value.
     pub k_fad723d1df: T,
-    ///A hoisted value.
     pub k_fae73d8fc1: T,
-    ///A hoisted value.
     pub k_fb03f3b7f6: T,
-    ///A hoisted value.
     pub k_fb382914e8: T,
-    ///A hoisted value.
     pub k_fb5452319e: T,
-    ///A hoisted value.
     pub k_fb84dd09cd: T,
-    ///A hoisted value.
     pub k_fbb3d2a243: T,
-    ///A hoisted value.
     pub k_fbbb33e5cd: T,
-    ///A hoisted value.
     pub k_fbef89d92a: T,
-    ///A hoisted value.
     pub k_fbf8295193: T,
-    ///A hoisted value.
     pub k_fc3c915370: T,
-    ///A hoisted value.
     pub k_fc3e4f9449: T,
-    ///A hoisted value.
     pub k_fc4626924c: T,
-    ///A hoisted value.
     pub k_fc605fe0f6: T,
-    ///A hoisted value.
     pub k_fcb1caf873: T,
-    ///A hoisted value.
     pub k_fcb7f5754f: T,
-    ///A hoisted value.
     pub k_fcb9820b76: T,
-    ///A hoisted value.
     pub k_fcc6c6df93: T,
-    ///A hoisted value.
     pub k_fd479e3893: T,
-    ///A hoisted value.
     pub k_fd546d821d: T,
-    ///A hoisted value.
     pub k_fdc52e4e6e: T,
-    ///A hoisted value.
     pub k_fdc53046ce: T,
-    ///A hoisted value.
     pub k_fddf88ba2f: T,
-    ///A hoisted value.
     pub k_fde4ca4846: T,
-    ///A hoisted value.
     pub k_fe096b3b19: T,
-    ///A hoisted value.
     pub k_fe1b843120: T,
-    ///A hoisted value.
     pub k_fe4fec3b59: T,
-    ///A hoisted value.
     pub k_fe52e33fb0: T,
-    ///A hoisted value.
     pub k_fe79e80022: T,
-    ///A hoisted value.
     pub k_fe82a712f0: T,
-    ///A hoisted value.
     pub k_fec6b508cc: T,
-    ///A hoisted value.
     pub k_ff166ff813: T,
-    ///A hoisted value.
     pub k_ffbbc24c7c: T,
-    ///A hoisted value.
     pub k_ffcab258b7: T,
-    ///A hoisted value.
     pub k_ffe1d8379f: T,
 }
 impl<T: Real> Prepared<T> {

@@ -815,7 +815,7 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
         #[derive(Clone, Copy, Debug)]
         pub struct Prepared<T> {
             #(#[doc = "A parameter."] pub #keys: T,)*
-            #(#[doc = "A hoisted value."] pub #names: T,)*
+            #(pub #names: T,)*
         }
 
         impl<T: Real> Prepared<T> {
