@@ -1,4 +1,4 @@
-"""The paper model (shared/MODEL.md) in plain sympy + scipy, written for comparison with the
+"""The paper model (docs/model.md) in plain sympy + scipy, written for comparison with the
 Rust tool: the way an engineer would otherwise do it. It derives M and f with sympy, lambdifies
 them (with common-subexpression elimination), and integrates a launch with scipy's solve_ivp
 (hold until release, slide until exit, both as terminal events).

@@ -1,14 +1,18 @@
 //! Timings of the hot paths: one evaluation of the generated equations, one full reference
-//! launch, and a sweep of 10,000 launches on all cores.
+//! launch, and a sweep on all cores.
 //!
-//!     cargo bench --bench performance            # all three
+//!     cargo bench --bench performance            # all
 //!     cargo bench --bench performance -- launch  # one reference launch only (for bench/compare.sh)
 
 use std::hint::black_box;
 use std::time::Instant;
 
-use launcher::studies::{run, Vary};
-use launcher::{simulate, Case, Equations, ModelKind, Settings};
+use launcher::launch::rest::rest_inputs;
+use launcher::model::generated::paper;
+use launcher::model::{registry, Model};
+use launcher::numerics::linalg::solve_spd;
+use launcher::studies::sweep::{Sweep, Vary};
+use launcher::{simulate, Case, Settings};
 
 fn per_call(label: &str, n: usize, mut f: impl FnMut(usize)) -> f64 {
     for i in 0..n / 10 {
@@ -19,7 +23,7 @@ fn per_call(label: &str, n: usize, mut f: impl FnMut(usize)) -> f64 {
         f(i);
     }
     let each = start.elapsed().as_secs_f64() / n as f64;
-    println!("{label:40} {:>12.3} µs  ({n} runs)", each * 1e6);
+    println!("{label:44} {:>12.3} µs  ({n} runs)", each * 1e6);
     each
 }
 
@@ -27,41 +31,48 @@ fn main() {
     let only = std::env::args().skip(1).find(|a| !a.starts_with('-'));
     let wants = |name: &str| only.as_deref().is_none_or(|o| name.contains(o));
     let case = Case::reference();
+    let model = registry::info("paper").unwrap();
     if wants("rhs") {
-        let eq = Equations::new(ModelKind::Paper, &case.launcher);
+        let r = case.for_model(model).unwrap().resolved;
+        let pre = paper::Equations::prepare::<f64>(&r.parameters);
+        let mut u = rest_inputs(model);
+        u[0] = 9e4;
+        u[1] = 1.0;
         per_call("dynamics: M and f, one evaluation", 2_000_000, |i| {
             let x = i as f64 * 1e-7;
             let q = [-0.005 + x * 1e-3, 0.0002, 3.0 + x, -0.0004];
-            black_box(eq.dynamics(
+            black_box(paper::Equations::dynamics(
+                &pre,
                 black_box(&q),
                 black_box(&[0.0, 0.0, 40.0, 0.01]),
-                &[9e4, 1.0],
+                &u,
             ));
         });
         per_call("dynamics + Cholesky solve for q''", 2_000_000, |i| {
             let x = i as f64 * 1e-7;
             let q = [-0.005 + x * 1e-3, 0.0002, 3.0 + x, -0.0004];
-            let (m, f) = eq.dynamics(
+            let (m, f) = paper::Equations::dynamics(
+                &pre,
                 black_box(&q),
                 black_box(&[0.0, 0.0, 40.0, 0.01]),
-                &[9e4, 1.0],
+                &u,
             );
-            black_box(m.cholesky().map(|c| c.solve(&f)));
+            black_box(solve_spd(&m, &f));
         });
     }
     if wants("launch") {
         let settings = Settings::default();
         let t = per_call("full reference launch (default rtol 1e-9)", 2_000, |_| {
-            black_box(simulate(black_box(&case.launcher), &case.thrust, &settings).unwrap());
+            black_box(simulate(black_box(&case), model, &settings).unwrap());
         });
         println!("RESULT rust_launch_seconds {t:e}");
         let loose = Settings {
             rtol: 1e-6,
-            atol: 1e-9,
+            atol: 1e-8,
             ..Settings::default()
         };
         per_call("full reference launch (rtol 1e-6)", 2_000, |_| {
-            black_box(simulate(black_box(&case.launcher), &case.thrust, &loose).unwrap());
+            black_box(simulate(black_box(&case), model, &loose).unwrap());
         });
     }
     if wants("sweep") {
@@ -70,14 +81,25 @@ fn main() {
             Vary::parse("ramp_length=3.5:10:20").unwrap(),
             Vary::parse("elevation_deg=15:75:20").unwrap(),
         ];
+        let settings = Settings::default();
+        let sweep = Sweep {
+            base: &case,
+            varies: &varies,
+            model,
+            settings: &settings,
+        };
         let start = Instant::now();
-        let outcomes = run(&case, &varies, &Settings::default(), false);
+        let mut ok = 0;
+        let total = sweep
+            .run(2048, |_, _, r| {
+                ok += usize::from(r.is_ok());
+                Ok(())
+            })
+            .unwrap();
         let secs = start.elapsed().as_secs_f64();
-        let ok = outcomes.iter().filter(|o| o.result.is_ok()).count();
         println!(
-            "{:40} {secs:>12.3} s   ({} launches, {ok} ok, {} threads)",
+            "{:44} {secs:>12.3} s   ({total} launches, {ok} ok, {} threads)",
             "sweep of 10,000 launches",
-            outcomes.len(),
             rayon::current_num_threads()
         );
     }

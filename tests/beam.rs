@@ -53,7 +53,13 @@ fn exact_tip(w: f64, p: f64, xp: f64) -> f64 {
             }
     };
     let mut row = 0;
-    let put = |m: &mut DMatrix<f64>, rhs: &mut DVector<f64>, piece: usize, x: f64, k: usize, sign: f64, row: usize| {
+    let put = |m: &mut DMatrix<f64>,
+               rhs: &mut DVector<f64>,
+               piece: usize,
+               x: f64,
+               k: usize,
+               sign: f64,
+               row: usize| {
         for (j, b) in basis(x, k).iter().enumerate() {
             m[(row, 4 * piece + j)] += sign * b;
         }
@@ -109,13 +115,23 @@ fn exact_tip(w: f64, p: f64, xp: f64) -> f64 {
 /// The determinant of the beam's conditions at β (EI y'''' = ρA ω² y, ω = β² √(EI/ρA)).
 fn frequency_determinant(beta: f64) -> f64 {
     let rows = |x: f64, k: usize| -> [f64; 4] {
-        let (c, s, ch, sh) = ((beta * x).cos(), (beta * x).sin(), (beta * x).cosh(), (beta * x).sinh());
+        let (c, s, ch, sh) = (
+            (beta * x).cos(),
+            (beta * x).sin(),
+            (beta * x).cosh(),
+            (beta * x).sinh(),
+        );
         let b = beta;
         match k {
             0 => [c, s, ch, sh],
             1 => [-b * s, b * c, b * sh, b * ch],
             2 => [-b * b * c, -b * b * s, b * b * ch, b * b * sh],
-            _ => [b.powi(3) * s, -b.powi(3) * c, b.powi(3) * sh, b.powi(3) * ch],
+            _ => [
+                b.powi(3) * s,
+                -b.powi(3) * c,
+                b.powi(3) * sh,
+                b.powi(3) * ch,
+            ],
         }
     };
     let mut m = DMatrix::<f64>::zeros(8, 8);
@@ -178,7 +194,11 @@ struct Ritz {
 }
 
 fn ritz(modes: usize, rocket_mass: f64) -> Ritz {
-    let name = if modes == 1 { "complete".to_string() } else { format!("complete_{modes}") };
+    let name = if modes == 1 {
+        "complete".to_string()
+    } else {
+        format!("complete_{modes}")
+    };
     let model = registry::info(&name).unwrap();
     // Raw parameters: elevation 0 is outside the user's range, fine for the equations.
     let params_with = |key_values: &[(&str, f64)]| -> Vec<f64> {
@@ -208,7 +228,10 @@ fn ritz(modes: usize, rocket_mass: f64) -> Ritz {
     };
     let weightless = 1e-9;
     let own = params_with(&[("rocket_mass", rocket_mass)]);
-    let point = params_with(&[("rocket_mass", rocket_mass), ("ramp_mass_per_length", weightless)]);
+    let point = params_with(&[
+        ("rocket_mass", rocket_mass),
+        ("ramp_mass_per_length", weightless),
+    ]);
     // The frequencies: the ramp block of K φ = ω² M φ, rocket at the pivot.
     let eq = equations(&name, &own).unwrap();
     let q = vec![0.0; n];
@@ -235,7 +258,11 @@ fn the_ritz_ramp_converges_to_the_exact_beam() {
     let rocket = 274.0;
     let w = -RHO_A * G;
     let p = -rocket * G;
-    let exact = (exact_tip(w, 0.0, 0.0), exact_tip(0.0, p, L), exact_tip(0.0, p, A / 2.0));
+    let exact = (
+        exact_tip(w, 0.0, 0.0),
+        exact_tip(0.0, p, L),
+        exact_tip(0.0, p, A / 2.0),
+    );
     let frequencies = exact_frequencies();
     println!(
         "exact: own weight tip {:.6e} m, tip load {:.6e} m, span load {:.6e} m, f1 {:.4} Hz, f2 {:.4} Hz",
@@ -247,7 +274,9 @@ fn the_ritz_ramp_converges_to_the_exact_beam() {
         let r = ritz(modes, rocket);
         let e = |a: f64, b: f64| a / b - 1.0;
         let launch_model = registry::resolve("complete", Some(modes)).unwrap();
-        let launch = simulate(&Case::reference(), launch_model, &Settings::default()).unwrap().summary;
+        let launch = simulate(&Case::reference(), launch_model, &Settings::default())
+            .unwrap()
+            .summary;
         println!(
             "| {modes} | {:+.2e} | {:+.2e} | {:+.2e} | {:.4} ({:+.2e}) | {:.4} ({:+.2e}) | {:.4} | {:.5} |",
             e(r.own_weight_tip, exact.0),
@@ -260,7 +289,12 @@ fn the_ritz_ramp_converges_to_the_exact_beam() {
             launch.tip_deflection_at_exit_m.unwrap() * 1e3,
             launch.tip_velocity_at_exit_m_s.unwrap(),
         );
-        errors.push((e(r.own_weight_tip, exact.0), e(r.frequencies[0], frequencies[0]), e(r.tip_load_tip, exact.1), e(r.frequencies[1], frequencies[1])));
+        errors.push((
+            e(r.own_weight_tip, exact.0),
+            e(r.frequencies[0], frequencies[0]),
+            e(r.tip_load_tip, exact.1),
+            e(r.frequencies[1], frequencies[1]),
+        ));
     }
     // The paper's single shape: the sag 31 % short, the first frequency 23 % high.
     assert!((errors[0].0 + 0.31).abs() < 0.01, "{:?}", errors[0]);
@@ -268,12 +302,21 @@ fn the_ritz_ramp_converges_to_the_exact_beam() {
     // Four shape functions: within 1 % on the own-weight sag and the first frequency (the
     // static tip deflections are exact from three on: the tip-load solution, a piecewise
     // cubic, is in their span).
-    assert!(errors[3].0.abs() < 0.01 && errors[3].1.abs() < 0.01, "{:?}", errors[3]);
+    assert!(
+        errors[3].0.abs() < 0.01 && errors[3].1.abs() < 0.01,
+        "{:?}",
+        errors[3]
+    );
     for e in &errors[2..] {
-        assert!(e.0.abs() < 1e-9 && e.2.abs() < 1e-9, "static tip not exact: {e:?}");
+        assert!(
+            e.0.abs() < 1e-9 && e.2.abs() < 1e-9,
+            "static tip not exact: {e:?}"
+        );
     }
     // The first frequency converges from above, monotonically.
-    assert!(errors.windows(2).all(|w| w[1].1 <= w[0].1 + 1e-12 && w[1].1 >= -1e-9));
+    assert!(errors
+        .windows(2)
+        .all(|w| w[1].1 <= w[0].1 + 1e-12 && w[1].1 >= -1e-9));
     // Six: the second frequency within 1 % too.
     assert!(errors[5].3.abs() < 0.01, "{:?}", errors[5]);
 }

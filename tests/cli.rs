@@ -80,19 +80,34 @@ fn json_summary_has_every_key_of_the_quantities_table() {
     for verdict in VERDICTS {
         assert!(v[verdict.key].is_boolean(), "missing {}", verdict.key);
     }
-    for key in ["xi0_m", "xi1_rad", "xi3_m", "ground_compression_a_m", "ground_compression_d_m", "tip_deflection_m"] {
+    for key in [
+        "xi0_m",
+        "xi1_rad",
+        "xi3_m",
+        "ground_compression_a_m",
+        "ground_compression_d_m",
+        "tip_deflection_m",
+    ] {
         assert!(v["static"].get(key).is_some(), "missing static.{key}");
     }
     let exit = v["exit_time_s"].as_f64().unwrap();
     assert!((exit - 0.17538726).abs() < 1e-7, "{exit}");
     // The tip quantities are η at λ = l10: for one shape function, ξ3 itself.
-    let (tip, xi3) = (v["static"]["tip_deflection_m"].as_f64().unwrap(), v["static"]["xi3_m"].as_f64().unwrap());
+    let (tip, xi3) = (
+        v["static"]["tip_deflection_m"].as_f64().unwrap(),
+        v["static"]["xi3_m"].as_f64().unwrap(),
+    );
     assert!((tip - xi3).abs() < 1e-15, "{tip} vs {xi3}");
 }
 
 #[test]
 fn every_model_simulates_and_a_quantity_it_lacks_is_null() {
-    for (model, modes) in [("paper", None), ("complete", None), ("complete", Some("3")), ("one-dof", None)] {
+    for (model, modes) in [
+        ("paper", None),
+        ("complete", None),
+        ("complete", Some("3")),
+        ("one-dof", None),
+    ] {
         let mut args = vec!["simulate", "--json", "--model", model];
         if let Some(m) = modes {
             args.extend(["--ramp-modes", m]);
@@ -104,15 +119,29 @@ fn every_model_simulates_and_a_quantity_it_lacks_is_null() {
         if model == "one-dof" {
             // A rigid launcher has no supports and no ramp deflection: null, never "yes".
             assert!(v["stable"].is_null() && v["ramp_within_allowable"].is_null());
-            assert!(v["min_ground_compression_a_m"].is_null() && v["tip_deflection_at_exit_m"].is_null());
+            assert!(
+                v["min_ground_compression_a_m"].is_null()
+                    && v["tip_deflection_at_exit_m"].is_null()
+            );
             let text = stdout(&launcher(&["simulate", "--model", "one-dof"]));
-            assert!(text.contains("not judged") && !text.contains("  yes"), "{text}");
+            assert!(
+                text.contains("not judged") && !text.contains("  yes"),
+                "{text}"
+            );
         } else {
             assert_eq!(v["stable"], true, "{model}");
         }
     }
-    refused(&["simulate", "--model", "complete", "--ramp-modes", "9"], "--ramp-modes", "no variant with 9");
-    refused(&["simulate", "--model", "nonsense"], "--model", "unknown model");
+    refused(
+        &["simulate", "--model", "complete", "--ramp-modes", "9"],
+        "--ramp-modes",
+        "no variant with 9",
+    );
+    refused(
+        &["simulate", "--model", "nonsense"],
+        "--model",
+        "unknown model",
+    );
 }
 
 #[test]
@@ -121,13 +150,22 @@ fn out_writes_series_summary_and_the_case() {
     let o = launcher(&["simulate", "--out", p(&dir)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = std::fs::read_to_string(dir.join("series.csv")).unwrap();
-    assert!(csv.starts_with("t_s,xi0_m,xi1_rad,xi2_m,xi3_m,dxi0_m_s"), "{}", &csv[..80]);
+    assert!(
+        csv.starts_with("t_s,xi0_m,xi1_rad,xi2_m,xi3_m,dxi0_m_s"),
+        "{}",
+        &csv[..80]
+    );
     assert!(csv.lines().count() > 2000);
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["stable"], true);
     // The launcher file reproduces the launch.
-    let o2 = launcher(&["simulate", "--json", "--config", p(&dir.join("launcher.toml"))]);
+    let o2 = launcher(&[
+        "simulate",
+        "--json",
+        "--config",
+        p(&dir.join("launcher.toml")),
+    ]);
     assert_eq!(json(&o2)["exit_time_s"], summary["exit_time_s"]);
 }
 
@@ -140,23 +178,42 @@ fn a_reused_out_folder_keeps_no_stale_files() {
     std::fs::write(dir.join("notes.txt"), "mine").unwrap();
     let o = launcher(&["simulate", "--out", p(&dir)]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(!dir.join("launch-rocket-travel.png").exists(), "a plot of the earlier run is left");
+    assert!(
+        !dir.join("launch-rocket-travel.png").exists(),
+        "a plot of the earlier run is left"
+    );
     assert!(dir.join("series.csv").exists());
-    assert_eq!(std::fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine", "a user's file is kept");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("notes.txt")).unwrap(),
+        "mine",
+        "a user's file is kept"
+    );
 }
 
 #[test]
 fn an_out_that_is_a_file_is_refused_by_name() {
     let file = temp_file("not-a-folder", "x");
-    refused(&["simulate", "--out", p(&file)], "not-a-folder", "names a file, not a folder");
+    refused(
+        &["simulate", "--out", p(&file)],
+        "not-a-folder",
+        "names a file, not a folder",
+    );
 }
 
 #[test]
 fn plots_mark_the_lift_off_and_the_allowable_deflection() {
     let dir = temp_dir("plots");
     let o = launcher(&[
-        "simulate", "--out", p(&dir), "--plot", "--set", "turret_x=-10", "--set", "rocket_mass=2000",
-        "--set", "girder_stiffness=1e5",
+        "simulate",
+        "--out",
+        p(&dir),
+        "--plot",
+        "--set",
+        "turret_x=-10",
+        "--set",
+        "rocket_mass=2000",
+        "--set",
+        "girder_stiffness=1e5",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let svg = std::fs::read_to_string(dir.join("launch-ground-compression.svg")).unwrap();
@@ -172,9 +229,23 @@ fn plots_mark_the_lift_off_and_the_allowable_deflection() {
 fn after_lift_off_stop_ends_at_the_located_lift_off() {
     let dir = temp_dir("stop");
     let args = [
-        "--set", "turret_x=-10", "--set", "rocket_mass=2000", "--set", "girder_stiffness=1e5",
+        "--set",
+        "turret_x=-10",
+        "--set",
+        "rocket_mass=2000",
+        "--set",
+        "girder_stiffness=1e5",
     ];
-    let mut stop = vec!["simulate", "--json", "--after-lift-off", "stop", "--out", p(&dir), "--output-step", "1e-3"];
+    let mut stop = vec![
+        "simulate",
+        "--json",
+        "--after-lift-off",
+        "stop",
+        "--out",
+        p(&dir),
+        "--output-step",
+        "1e-3",
+    ];
     stop.extend(args);
     let o = launcher(&stop);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -185,10 +256,23 @@ fn after_lift_off_stop_ends_at_the_located_lift_off() {
     assert!(v["exit_time_s"].is_null());
     // The series ends exactly at the located lift-off, where Δ_A = 0.
     let csv = std::fs::read_to_string(dir.join("series.csv")).unwrap();
-    let last: Vec<f64> = csv.lines().last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
-    assert!((last[0] - t).abs() < 1e-12, "series ends at {} not {t}", last[0]);
+    let last: Vec<f64> = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!(
+        (last[0] - t).abs() < 1e-12,
+        "series ends at {} not {t}",
+        last[0]
+    );
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    let a = header.iter().position(|h| *h == "ground_compression_a_m").unwrap();
+    let a = header
+        .iter()
+        .position(|h| *h == "ground_compression_a_m")
+        .unwrap();
     assert!(last[a].abs() < 1e-12, "Δ_A at the end is {}", last[a]);
     // Continuing: the minima come from inside the model; what follows is flagged.
     let mut go_on = vec!["simulate", "--json"];
@@ -196,47 +280,101 @@ fn after_lift_off_stop_ends_at_the_located_lift_off() {
     let v = json(&launcher(&go_on));
     assert_eq!(v["outside_model_after_s"].as_f64(), Some(t));
     assert!(v["min_ground_compression_a_m"].as_f64().unwrap().abs() < 1e-9);
-    assert!(v["outside_model"]["min_ground_compression_a_m"].as_f64().unwrap() < -1e-4);
+    assert!(
+        v["outside_model"]["min_ground_compression_a_m"]
+            .as_f64()
+            .unwrap()
+            < -1e-4
+    );
     assert_eq!(v["stable"], false);
 }
 
 #[test]
 fn implausible_resting_states_are_refused_naming_the_parameters() {
-    refused(&["simulate", "--set", "ground_stiffness=1"], "ground_stiffness", "small-motion range");
-    refused(&["simulate", "--set", "ramp_length=200"], "ramp_length", "small-motion range");
-    refused(&["simulate", "--set", "turret_x=-60"], "turret_x", "not pressed onto the ground");
+    refused(
+        &["simulate", "--set", "ground_stiffness=1"],
+        "ground_stiffness",
+        "small-motion range",
+    );
+    refused(
+        &["simulate", "--set", "ramp_length=200"],
+        "ramp_length",
+        "small-motion range",
+    );
+    refused(
+        &["simulate", "--set", "turret_x=-60"],
+        "turret_x",
+        "not pressed onto the ground",
+    );
     let o = launcher(&["simulate", "--json", "--set", "turret_x=-60"]);
     let v = json(&o);
     assert_eq!(v["error"]["kind"], "implausible");
     assert_eq!(v["error"]["key"], "turret_x");
     // Going on is possible, with the warning in the result.
-    let o = launcher(&["simulate", "--json", "--set", "ground_stiffness=1e5", "--allow-implausible"]);
+    let o = launcher(&[
+        "simulate",
+        "--json",
+        "--set",
+        "ground_stiffness=1e5",
+        "--allow-implausible",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(json(&o)["warnings"][0].as_str().unwrap().contains("small-motion"));
+    assert!(json(&o)["warnings"][0]
+        .as_str()
+        .unwrap()
+        .contains("small-motion"));
 }
 
 #[test]
 fn a_thrust_fit_used_past_its_range_is_reported() {
-    let v = json(&launcher(&["simulate", "--json", "--set", "rocket_mass=7000"]));
+    let v = json(&launcher(&[
+        "simulate",
+        "--json",
+        "--set",
+        "rocket_mass=7000",
+    ]));
     assert_eq!(v["thrust_beyond_range_after_s"].as_f64(), Some(0.5));
     assert!(v["warnings"][0].as_str().unwrap().contains("extrapolated"));
     let v = json(&launcher(&["simulate", "--json"]));
-    assert!(v["thrust_beyond_range_after_s"].is_null() && v["warnings"].as_array().unwrap().is_empty());
+    assert!(
+        v["thrust_beyond_range_after_s"].is_null() && v["warnings"].as_array().unwrap().is_empty()
+    );
 }
 
 #[test]
 fn a_stalled_rocket_says_where_and_leaves_its_partial_output() {
     let table = temp_file("short.csv", "0,60000\n0.02,60000\n");
     let dir = temp_dir("stall");
-    let o = launcher(&["simulate", "--thrust-table", p(&table), "--t-max", "1", "--out", p(&dir)]);
+    let o = launcher(&[
+        "simulate",
+        "--thrust-table",
+        p(&table),
+        "--t-max",
+        "1",
+        "--out",
+        p(&dir),
+    ]);
     assert!(!o.status.success());
     let err = stderr(&o);
-    assert!(err.contains("has not left the ramp by t_max = 1 s") && err.contains("the rocket is at ξ2 ="), "{err}");
-    assert!(std::fs::read_to_string(dir.join("series.csv")).unwrap().lines().count() > 100);
+    assert!(
+        err.contains("has not left the ramp by t_max = 1 s")
+            && err.contains("the rocket is at ξ2 ="),
+        "{err}"
+    );
+    assert!(
+        std::fs::read_to_string(dir.join("series.csv"))
+            .unwrap()
+            .lines()
+            .count()
+            > 100
+    );
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["ended_by"], "no exit");
-    assert!(dir.join("thrust.csv").exists(), "the thrust table is kept beside the result");
+    assert!(
+        dir.join("thrust.csv").exists(),
+        "the thrust table is kept beside the result"
+    );
 }
 
 #[test]
@@ -265,12 +403,20 @@ fn a_full_standard_output_is_an_error_not_a_panic() {
         .unwrap();
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("standard output") && !err.contains("panicked"), "{err}");
+    assert!(
+        err.contains("standard output") && !err.contains("panicked"),
+        "{err}"
+    );
 }
 
 #[test]
 fn eval_prints_the_derived_terms_at_a_state() {
-    let o = launcher(&["eval", "--state", "-0.005,0.0002,1.0,-0.0004,0,0,10,0,0.05", "--json"]);
+    let o = launcher(&[
+        "eval",
+        "--state",
+        "-0.005,0.0002,1.0,-0.0004,0,0,10,0,0.05",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
     let m = v["mass_matrix"].as_array().unwrap();
@@ -278,44 +424,167 @@ fn eval_prints_the_derived_terms_at_a_state() {
     // M[2][2] is the rocket mass: e·e = 1, plus (ξ3 φ′)² m5, tiny here.
     assert!((m[2][2].as_f64().unwrap() - 274.0).abs() < 1e-6);
     assert_eq!(v["sliding"], true);
-    for key in ["rhs", "accelerations", "kinetic_energy_j", "potential_energy_j", "outputs"] {
+    for key in [
+        "rhs",
+        "accelerations",
+        "kinetic_energy_j",
+        "potential_energy_j",
+        "outputs",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
-    refused(&["eval", "--state", "1,2,3"], "--state", "takes 9 numbers xi0,xi1,xi2,xi3,dxi0,dxi1,dxi2,dxi3,t");
-    refused(&["eval", "--state", "nan,0,1,0,0,0,0,0,0"], "--state", "xi0 = nan is not finite");
-    refused(&["eval", "--state", "0,0,7,0,0,0,0,0,0"], "--state", "off the ramp");
-    refused(&["eval", "--state", "0,0,1,0,0,0,0,0,-1"], "--state", "before ignition");
-    let o = launcher(&["eval", "--state", "0,0,1,0,0,0,0,0,0", "--set", "ramp_mass_per_length=1e-300", "--json"]);
-    assert!(!stderr(&o).contains("integration"), "eval integrates nothing: {}", stderr(&o));
+    refused(
+        &["eval", "--state", "1,2,3"],
+        "--state",
+        "takes 9 numbers xi0,xi1,xi2,xi3,dxi0,dxi1,dxi2,dxi3,t",
+    );
+    refused(
+        &["eval", "--state", "nan,0,1,0,0,0,0,0,0"],
+        "--state",
+        "xi0 = nan is not finite",
+    );
+    refused(
+        &["eval", "--state", "0,0,7,0,0,0,0,0,0"],
+        "--state",
+        "off the ramp",
+    );
+    refused(
+        &["eval", "--state", "0,0,1,0,0,0,0,0,-1"],
+        "--state",
+        "before ignition",
+    );
+    let o = launcher(&[
+        "eval",
+        "--state",
+        "0,0,1,0,0,0,0,0,0",
+        "--set",
+        "ramp_mass_per_length=1e-300",
+        "--json",
+    ]);
+    assert!(
+        !stderr(&o).contains("integration"),
+        "eval integrates nothing: {}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn bad_parameters_and_options_are_refused_by_name() {
     let cases: &[(&[&str], &str, &str)] = &[
-        (&["simulate", "--set", "rocket_weight=3"], "rocket_weight", "unknown key"),
-        (&["simulate", "--set", "rocket_mass="], "rocket_mass", "missing value"),
-        (&["simulate", "--set", "rocket_mass=heavy"], "rocket_mass", "not a number"),
-        (&["simulate", "--set", "rocket_mass=nan"], "rocket_mass", "finite"),
-        (&["simulate", "--set", "ground_stiffness=inf"], "ground_stiffness", "finite"),
-        (&["simulate", "--set", "rocket_mass=-274"], "rocket_mass", "positive"),
-        (&["simulate", "--set", "girder_stiffness=0"], "girder_stiffness", "positive"),
-        (&["simulate", "--set", "elevation_deg=0"], "elevation_deg", "positive"),
-        (&["simulate", "--set", "elevation_deg=90"], "elevation_deg", "inside (0, 90)"),
-        (&["simulate", "--set", "ramp_support=6.3"], "ramp_support", "below ramp_length"),
-        (&["simulate", "--set", "ramp_support=-1"], "ramp_support", "positive"),
+        (
+            &["simulate", "--set", "rocket_weight=3"],
+            "rocket_weight",
+            "unknown key",
+        ),
+        (
+            &["simulate", "--set", "rocket_mass="],
+            "rocket_mass",
+            "missing value",
+        ),
+        (
+            &["simulate", "--set", "rocket_mass=heavy"],
+            "rocket_mass",
+            "not a number",
+        ),
+        (
+            &["simulate", "--set", "rocket_mass=nan"],
+            "rocket_mass",
+            "finite",
+        ),
+        (
+            &["simulate", "--set", "ground_stiffness=inf"],
+            "ground_stiffness",
+            "finite",
+        ),
+        (
+            &["simulate", "--set", "rocket_mass=-274"],
+            "rocket_mass",
+            "positive",
+        ),
+        (
+            &["simulate", "--set", "girder_stiffness=0"],
+            "girder_stiffness",
+            "positive",
+        ),
+        (
+            &["simulate", "--set", "elevation_deg=0"],
+            "elevation_deg",
+            "positive",
+        ),
+        (
+            &["simulate", "--set", "elevation_deg=90"],
+            "elevation_deg",
+            "inside (0, 90)",
+        ),
+        (
+            &["simulate", "--set", "ramp_support=6.3"],
+            "ramp_support",
+            "below ramp_length",
+        ),
+        (
+            &["simulate", "--set", "ramp_support=-1"],
+            "ramp_support",
+            "positive",
+        ),
         // The key at fault is named, not the value derived from it.
-        (&["simulate", "--set", "ramp_length=0"], "ramp_length", "positive"),
-        (&["simulate", "--set", "engines=5"], "engines", "3 or 4 unless a thrust table"),
-        (&["simulate", "--set", "friction=-0.1"], "friction", "negative"),
-        (&["simulate", "--model", "complete", "--set", "chassis_pitch_inertia=-5"], "chassis_pitch_inertia", "positive"),
-        (&["simulate", "--model", "complete", "--set", "ground_damping=-1"], "ground_damping", "negative"),
+        (
+            &["simulate", "--set", "ramp_length=0"],
+            "ramp_length",
+            "positive",
+        ),
+        (
+            &["simulate", "--set", "engines=5"],
+            "engines",
+            "3 or 4 unless a thrust table",
+        ),
+        (
+            &["simulate", "--set", "friction=-0.1"],
+            "friction",
+            "negative",
+        ),
+        (
+            &[
+                "simulate",
+                "--model",
+                "complete",
+                "--set",
+                "chassis_pitch_inertia=-5",
+            ],
+            "chassis_pitch_inertia",
+            "positive",
+        ),
+        (
+            &[
+                "simulate",
+                "--model",
+                "complete",
+                "--set",
+                "ground_damping=-1",
+            ],
+            "ground_damping",
+            "negative",
+        ),
         (&["simulate", "--rtol", "0"], "--rtol", "[1e-14, 1)"),
         (&["simulate", "--rtol", "1e-16"], "--rtol", "round-off"),
         (&["simulate", "--atol", "inf"], "--atol", "positive finite"),
         (&["simulate", "--t-max", "0"], "--t-max", "positive finite"),
         (&["simulate", "--t-max", "-1"], "--t-max", "positive finite"),
-        (&["simulate", "--t-max", "nan"], "--t-max", "positive finite"),
-        (&["simulate", "--out", "/tmp/launcher-step", "--output-step", "1e-12"], "--output-step", "at most"),
+        (
+            &["simulate", "--t-max", "nan"],
+            "--t-max",
+            "positive finite",
+        ),
+        (
+            &[
+                "simulate",
+                "--out",
+                "/tmp/launcher-step",
+                "--output-step",
+                "1e-12",
+            ],
+            "--output-step",
+            "at most",
+        ),
     ];
     for (args, key, reason) in cases {
         refused(args, key, reason);
@@ -325,37 +594,80 @@ fn bad_parameters_and_options_are_refused_by_name() {
 #[test]
 fn engines_other_than_3_or_4_are_fine_with_a_thrust_table() {
     let table = temp_file("constant.csv", "t_s,thrust_n\n0,60000\n2,60000\n");
-    let o = launcher(&["simulate", "--json", "--set", "engines=6", "--thrust-table", p(&table)]);
+    let o = launcher(&[
+        "simulate",
+        "--json",
+        "--set",
+        "engines=6",
+        "--thrust-table",
+        p(&table),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
 #[test]
 fn launcher_files_keep_derived_values_derived() {
     let reference = stdout(&launcher(&["params"]));
-    assert!(reference.contains("# ramp_rotary_inertia = "), "{reference}");
+    assert!(
+        reference.contains("# ramp_rotary_inertia = "),
+        "{reference}"
+    );
     // Editing ramp_length in the file gives what --set gives: the inertia follows it.
-    let edited = temp_file("long.toml", &reference.replace("ramp_length = 6.3", "ramp_length = 10.0"));
+    let edited = temp_file(
+        "long.toml",
+        &reference.replace("ramp_length = 6.3", "ramp_length = 10.0"),
+    );
     let from_file = json(&launcher(&["simulate", "--json", "--config", p(&edited)]));
-    let from_set = json(&launcher(&["simulate", "--json", "--set", "ramp_length=10"]));
-    assert_eq!(from_file["max_abs_tip_deflection_m"], from_set["max_abs_tip_deflection_m"]);
+    let from_set = json(&launcher(&[
+        "simulate",
+        "--json",
+        "--set",
+        "ramp_length=10",
+    ]));
+    assert_eq!(
+        from_file["max_abs_tip_deflection_m"],
+        from_set["max_abs_tip_deflection_m"]
+    );
     // A value the user set stays set.
     let set = stdout(&launcher(&["params", "--set", "ramp_rotary_inertia=2e4"]));
     assert!(set.contains("\nramp_rotary_inertia = 20000.0"), "{set}");
     // The complete model's file has its own keys.
     let complete = stdout(&launcher(&["params", "--model", "complete"]));
-    assert!(complete.contains("# chassis_pitch_inertia = ") && complete.contains("ground_damping = 0.0"));
+    assert!(
+        complete.contains("# chassis_pitch_inertia = ")
+            && complete.contains("ground_damping = 0.0")
+    );
 }
 
 #[test]
 fn bad_launcher_files_are_refused_by_name_and_line() {
     let reference = stdout(&launcher(&["params"]));
     let unknown = temp_file("unknown.toml", &format!("{reference}\nrocket_colour = 1\n"));
-    refused(&["simulate", "--config", p(&unknown)], "rocket_colour", "unknown key");
-    let text = temp_file("text.toml", &reference.replace("rocket_mass = 274.0", "rocket_mass = \"heavy\""));
-    refused(&["simulate", "--config", p(&text)], "rocket_mass", "expected a number");
+    refused(
+        &["simulate", "--config", p(&unknown)],
+        "rocket_colour",
+        "unknown key",
+    );
+    let text = temp_file(
+        "text.toml",
+        &reference.replace("rocket_mass = 274.0", "rocket_mass = \"heavy\""),
+    );
+    refused(
+        &["simulate", "--config", p(&text)],
+        "rocket_mass",
+        "expected a number",
+    );
     let broken = temp_file("broken.toml", "gravity = 9.81\n\nrocket_mass = = 3\n");
-    refused(&["simulate", "--config", p(&broken)], "broken.toml, line 3", "not valid TOML");
-    refused(&["simulate", "--config", "/nonexistent/launcher.toml"], "/nonexistent/launcher.toml", "No such file");
+    refused(
+        &["simulate", "--config", p(&broken)],
+        "broken.toml, line 3",
+        "not valid TOML",
+    );
+    refused(
+        &["simulate", "--config", "/nonexistent/launcher.toml"],
+        "/nonexistent/launcher.toml",
+        "No such file",
+    );
     // A partial file keeps the reference values for what it leaves out.
     let partial = temp_file("partial.toml", "rocket_mass = 450\n");
     let v = json(&launcher(&["simulate", "--json", "--config", p(&partial)]));
@@ -365,13 +677,43 @@ fn bad_launcher_files_are_refused_by_name_and_line() {
 #[test]
 fn bad_thrust_tables_are_refused_with_their_line() {
     let cases = [
-        ("unsorted.csv", "0,1000\n0.2,3000\n0.1,2000\n", "line 3", "sort the table"),
-        ("duplicate.csv", "0,1000\n0.1,2000\n0.1,2500\n", "line 3", "duplicate time"),
-        ("negative_time.csv", "-0.1,1000\n0.1,2000\n", "line 1", "negative time"),
-        ("negative_thrust.csv", "0,1000\n0.1,-20\n", "line 2", "negative thrust"),
+        (
+            "unsorted.csv",
+            "0,1000\n0.2,3000\n0.1,2000\n",
+            "line 3",
+            "sort the table",
+        ),
+        (
+            "duplicate.csv",
+            "0,1000\n0.1,2000\n0.1,2500\n",
+            "line 3",
+            "duplicate time",
+        ),
+        (
+            "negative_time.csv",
+            "-0.1,1000\n0.1,2000\n",
+            "line 1",
+            "negative time",
+        ),
+        (
+            "negative_thrust.csv",
+            "0,1000\n0.1,-20\n",
+            "line 2",
+            "negative thrust",
+        ),
         ("short.csv", "0,1000\n", "thrust table", "at least 2 points"),
-        ("text.csv", "t,F\n0,1000\n0.1,lots\n", "line 3", "not a pair of numbers"),
-        ("columns.csv", "0,1000,3\n0.1,2000,4\n", "line 1", "expected 2 columns"),
+        (
+            "text.csv",
+            "t,F\n0,1000\n0.1,lots\n",
+            "line 3",
+            "not a pair of numbers",
+        ),
+        (
+            "columns.csv",
+            "0,1000,3\n0.1,2000,4\n",
+            "line 1",
+            "expected 2 columns",
+        ),
     ];
     for (name, content, place, reason) in cases {
         let path = temp_file(name, content);
@@ -383,14 +725,24 @@ fn bad_thrust_tables_are_refused_with_their_line() {
 fn sweep_writes_one_row_per_case_with_its_index() {
     let dir = temp_dir("sweep").join("not").join("yet");
     let o = launcher(&[
-        "sweep", "--vary", "rocket_mass=274,450,600", "--vary", "engines=3:4:2", "--out", p(&dir), "--series",
+        "sweep",
+        "--vary",
+        "rocket_mass=274,450,600",
+        "--vary",
+        "engines=3:4:2",
+        "--out",
+        p(&dir),
+        "--series",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().collect();
     assert_eq!(rows.len(), 7, "{csv}");
     assert!(rows[0].starts_with("case,rocket_mass,engines,release_time_s,exit_time_s"));
-    assert!(rows[1].starts_with("0,274.0,3.0,") && rows[6].starts_with("5,600.0,4.0,"), "{csv}");
+    assert!(
+        rows[1].starts_with("0,274.0,3.0,") && rows[6].starts_with("5,600.0,4.0,"),
+        "{csv}"
+    );
     for i in 0..6 {
         assert!(dir.join(format!("case-{i:05}.csv")).exists());
     }
@@ -398,26 +750,68 @@ fn sweep_writes_one_row_per_case_with_its_index() {
     let small = launcher(&["sweep", "--vary", "friction=1e-300", "--out", p(&dir)]);
     assert!(small.status.success());
     let csv = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
-    assert!(csv.lines().nth(1).unwrap().starts_with("0,1e-300,"), "{csv}");
-    refused(&["sweep", "--vary", "rocket_mass=1:2:0", "--out", p(&dir)], "--vary", "count");
-    refused(&["sweep", "--vary", "colour=1,2", "--out", p(&dir)], "colour", "unknown key");
+    assert!(
+        csv.lines().nth(1).unwrap().starts_with("0,1e-300,"),
+        "{csv}"
+    );
     refused(
-        &["sweep", "--vary", "rocket_mass=1,2", "--vary", "rocket_mass=3,4", "--out", p(&dir)],
+        &["sweep", "--vary", "rocket_mass=1:2:0", "--out", p(&dir)],
+        "--vary",
+        "count",
+    );
+    refused(
+        &["sweep", "--vary", "colour=1,2", "--out", p(&dir)],
+        "colour",
+        "unknown key",
+    );
+    refused(
+        &[
+            "sweep",
+            "--vary",
+            "rocket_mass=1,2",
+            "--vary",
+            "rocket_mass=3,4",
+            "--out",
+            p(&dir),
+        ],
         "--vary",
         "given twice",
     );
-    refused(&["sweep", "--vary", "rocket_mass=1:5:100000000000", "--out", p(&dir)], "--vary", "at most");
+    refused(
+        &[
+            "sweep",
+            "--vary",
+            "rocket_mass=1:5:100000000000",
+            "--out",
+            p(&dir),
+        ],
+        "--vary",
+        "at most",
+    );
 }
 
 #[test]
 fn sweep_plots_draw_every_case_on_a_colour_scale() {
     let dir = temp_dir("sweep-plot");
-    let o = launcher(&["sweep", "--vary", "rocket_mass=274:600:14", "--out", p(&dir), "--plot"]);
+    let o = launcher(&[
+        "sweep",
+        "--vary",
+        "rocket_mass=274:600:14",
+        "--out",
+        p(&dir),
+        "--plot",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let svg = std::fs::read_to_string(dir.join("sweep-rocket-travel.svg")).unwrap();
-    assert!(svg.contains("all 14 cases, coloured by rocket_mass"), "the title");
+    assert!(
+        svg.contains("all 14 cases, coloured by rocket_mass"),
+        "the title"
+    );
     assert!(svg.contains("14 curves"), "the colour scale's count");
-    assert!(svg.contains("274") && svg.contains("600"), "the scale's ends");
+    assert!(
+        svg.contains("274") && svg.contains("600"),
+        "the scale's ends"
+    );
 }
 
 #[test]
@@ -425,12 +819,27 @@ fn diff_models_names_the_changed_terms() {
     let o = launcher(&["diff-models", "paper", "complete"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
-    assert!(out.contains("only in complete Ep9 [audit 1]: ramp weight"), "{out}");
+    assert!(
+        out.contains("only in complete Ep9 [audit 1]: ramp weight"),
+        "{out}"
+    );
     assert!(out.contains("only in paper    Ep7,3"), "{out}");
-    assert!(out.lines().any(|l| l.starts_with("differs  M[1][1]")), "{out}");
+    assert!(
+        out.lines().any(|l| l.starts_with("differs  M[1][1]")),
+        "{out}"
+    );
     // The rocket's own row is untouched by the corrections.
-    assert!(!out.lines().any(|l| l.starts_with("differs  M[2][2]")), "{out}");
+    assert!(
+        !out.lines().any(|l| l.starts_with("differs  M[2][2]")),
+        "{out}"
+    );
     // On the user's launcher too.
-    let o = launcher(&["diff-models", "paper", "complete", "--set", "rocket_mass=600"]);
+    let o = launcher(&[
+        "diff-models",
+        "paper",
+        "complete",
+        "--set",
+        "rocket_mass=600",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
 }

@@ -34,7 +34,11 @@ fn worst_disagreement(which: Which, case: &Case, n: usize) -> (f64, f64, f64) {
             if k % 10 == 0 {
                 q[t] = [0.0, p.l9, p.l10][(k / 10) % 3];
             }
-            v[t] = if sliding == 1.0 { rng.uniform(0.0, 90.0) } else { 0.0 };
+            v[t] = if sliding == 1.0 {
+                rng.uniform(0.0, 90.0)
+            } else {
+                0.0
+            };
         }
         let contacts = [(k / 2) % 2, (k / 4) % 2].map(|c| c as f64);
         let u = [rng.uniform(0.0, 1.2e5), sliding, contacts[0], contacts[1]];
@@ -61,7 +65,10 @@ fn worst_disagreement(which: Which, case: &Case, n: usize) -> (f64, f64, f64) {
             // An entry can be the small difference of terms of the largest size: floor 1e-5 of it.
             let r = relative(f_gen[i], f_num[i], 1e-5 * f_scale);
             if r > 1e-9 && std::env::var_os("SHOW").is_some() {
-                println!("  state {k} f[{i}]: generated {:e}, numerical {:e}, largest |f| {:e}", f_gen[i], f_num[i], f_scale);
+                println!(
+                    "  state {k} f[{i}]: generated {:e}, numerical {:e}, largest |f| {:e}",
+                    f_gen[i], f_num[i], f_scale
+                );
             }
             worst_f = worst_f.max(r);
         }
@@ -76,9 +83,20 @@ fn worst_disagreement(which: Which, case: &Case, n: usize) -> (f64, f64, f64) {
 
 fn check(which: Which, case: &Case, n: usize) {
     let (m, f, e) = worst_disagreement(which, case, n);
-    println!("{}: {n} states: M {m:.2e}, f {f:.2e}, T, V and D {e:.2e} (relative)", which.name());
-    assert!(m < 1e-10, "{}: mass matrix disagrees by {m:e}", which.name());
-    assert!(f < 1e-8, "{}: right-hand side disagrees by {f:e}", which.name());
+    println!(
+        "{}: {n} states: M {m:.2e}, f {f:.2e}, T, V and D {e:.2e} (relative)",
+        which.name()
+    );
+    assert!(
+        m < 1e-10,
+        "{}: mass matrix disagrees by {m:e}",
+        which.name()
+    );
+    assert!(
+        f < 1e-8,
+        "{}: right-hand side disagrees by {f:e}",
+        which.name()
+    );
     assert!(e < 1e-10, "{}: energies disagree by {e:e}", which.name());
 }
 
@@ -92,7 +110,11 @@ fn paper_model_agrees_with_the_numerical_lagrangian() {
         ("elevation_deg", 20.0),
         ("rocket_mass", 600.0),
     ] {
-        check(Which::Paper, &Case::reference().with(key, value).unwrap(), 60);
+        check(
+            Which::Paper,
+            &Case::reference().with(key, value).unwrap(),
+            60,
+        );
     }
 }
 
@@ -109,12 +131,33 @@ fn complete_models_agree_with_the_numerical_lagrangian() {
         .with("riding_mass", 800.0)
         .unwrap();
     for modes in 1..=6 {
-        check(Which::Complete { rocket: true, modes }, &case, if modes <= 2 { 120 } else { 40 });
-        check(Which::Complete { rocket: false, modes }, &case, 40);
+        check(
+            Which::Complete {
+                rocket: true,
+                modes,
+            },
+            &case,
+            if modes <= 2 { 120 } else { 40 },
+        );
+        check(
+            Which::Complete {
+                rocket: false,
+                modes,
+            },
+            &case,
+            40,
+        );
     }
     check(
-        Which::Complete { rocket: true, modes: 4 },
-        &case.with("ramp_length", 10.0).unwrap().with("elevation_deg", 20.0).unwrap(),
+        Which::Complete {
+            rocket: true,
+            modes: 4,
+        },
+        &case
+            .with("ramp_length", 10.0)
+            .unwrap()
+            .with("elevation_deg", 20.0)
+            .unwrap(),
         40,
     );
 }

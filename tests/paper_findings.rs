@@ -10,11 +10,20 @@ use launcher::Case;
 
 fn check(model: &str, expected: &[(&str, bool)]) {
     let st = run(&Case::reference(), registry::info(model).unwrap()).unwrap();
-    assert_eq!(expected.len(), FINDINGS.len(), "every finding has an expected verdict");
+    assert_eq!(
+        expected.len(),
+        FINDINGS.len(),
+        "every finding has an expected verdict"
+    );
     for f in FINDINGS {
         let j = (f.judge)(&st);
         let want = expected.iter().find(|(k, _)| *k == f.key).map(|(_, v)| *v);
-        println!("{model}: {:<24} {:<5} {}", f.key, format!("{:?}", j.agrees), j.measured);
+        println!(
+            "{model}: {:<24} {:<5} {}",
+            f.key,
+            format!("{:?}", j.agrees),
+            j.measured
+        );
         assert_eq!(j.agrees, want, "{model}: {} — {}", f.claim, j.measured);
     }
 }

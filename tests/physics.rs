@@ -20,7 +20,11 @@ fn solve(m: &[Vec<f64>], f: &[f64]) -> Vec<f64> {
     let n = f.len();
     let mm = nalgebra::DMatrix::from_fn(n, n, |i, j| m[i][j]);
     let ff = nalgebra::DVector::from_column_slice(f);
-    mm.cholesky().expect("M is positive definite").solve(&ff).as_slice().to_vec()
+    mm.cholesky()
+        .expect("M is positive definite")
+        .solve(&ff)
+        .as_slice()
+        .to_vec()
 }
 
 /// T + V over `span` seconds of free vibration with the rocket held part-way up (thrust,
@@ -174,7 +178,10 @@ fn energy_balance_closes_with_thrust_friction_and_damping() {
     ]
     .map(|(n, (g, _, d))| (n, g, d))
     {
-        assert!(dissipated > 1.0, "{name}: the dashpots dissipate ({dissipated} J)");
+        assert!(
+            dissipated > 1.0,
+            "{name}: the dashpots dissipate ({dissipated} J)"
+        );
         assert!(gap < 1e-8, "{name}: energy balance open by {gap:e}");
     }
 }
@@ -254,7 +261,11 @@ fn dense_output_is_fourth_order_accurate_between_steps() {
     let mut ode = Dopri5::new(f, 0.0, SVector::from([1.0, 0.0]), 1.0, opts).unwrap();
     let step = ode.step(1.0).unwrap();
     let mid = step.at(0.05);
-    assert!((mid[0] - 0.05f64.cos()).abs() < 1e-8, "{}", mid[0] - 0.05f64.cos());
+    assert!(
+        (mid[0] - 0.05f64.cos()).abs() < 1e-8,
+        "{}",
+        mid[0] - 0.05f64.cos()
+    );
 }
 
 /// Constant thrust on the rigid model: ξ2 = a t²/2, a = F/m5 − g(sin α + μ cos α).
@@ -270,7 +281,11 @@ fn one_dof_exit_time_matches_the_closed_form() {
     let t_exit = (2.0 * l10 / a).sqrt();
     let got = r.summary.exit_time_s.unwrap();
     println!("exit {got:.15} s, closed form {t_exit:.15} s");
-    assert!((got - t_exit).abs() < 1e-12, "exit time off by {:e} s", got - t_exit);
+    assert!(
+        (got - t_exit).abs() < 1e-12,
+        "exit time off by {:e} s",
+        got - t_exit
+    );
     assert!((r.summary.exit_speed_m_s.unwrap() - a * t_exit).abs() < 1e-9);
     assert_eq!(r.summary.release_time_s, Some(0.0));
 }
@@ -325,7 +340,11 @@ fn static_state_is_an_equilibrium_to_machine_precision() {
             }
         }
         // Compressed ground: the weight over 2c to leading order.
-        assert!(pre_q[0] < 0.0 && (-pre_q[0] - 2.1e5 / 4e7).abs() < 1.0e-3, "{name}: {}", pre_q[0]);
+        assert!(
+            pre_q[0] < 0.0 && (-pre_q[0] - 2.1e5 / 4e7).abs() < 1.0e-3,
+            "{name}: {}",
+            pre_q[0]
+        );
     }
 }
 
@@ -341,14 +360,21 @@ fn held_rocket_solve_matches_a_reduced_system() {
     let mut ff = [0.0; 4];
     for i in 0..4 {
         for j in 0..4 {
-            mm[i][j] = if i == 2 || j == 2 { f64::from(u8::from(i == j)) } else { m[i][j] };
+            mm[i][j] = if i == 2 || j == 2 {
+                f64::from(u8::from(i == j))
+            } else {
+                m[i][j]
+            };
         }
         ff[i] = if i == 2 { 0.0 } else { f[i] };
     }
     let a = solve_spd(&mm, &ff).unwrap();
     let keep = [0, 1, 3];
     let reduced = nalgebra::Matrix3::from_fn(|i, j| m[keep[i]][keep[j]]);
-    let b = reduced.cholesky().unwrap().solve(&nalgebra::Vector3::from_fn(|i, _| f[keep[i]]));
+    let b = reduced
+        .cholesky()
+        .unwrap()
+        .solve(&nalgebra::Vector3::from_fn(|i, _| f[keep[i]]));
     assert_eq!(a[2], 0.0);
     for (k, &i) in keep.iter().enumerate() {
         assert!((a[i] - b[k]).abs() < 1e-12 * b[k].abs().max(1.0));

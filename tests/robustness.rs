@@ -34,7 +34,11 @@ fn lift_off_is_reported_and_stops_the_launch_on_request() {
     let r = simulate(&lifting_case(), model("paper"), &stop).unwrap();
     let lift = r.summary.lift_off.clone().expect("lifts off");
     assert_eq!(lift.support, "A");
-    assert!((0.3..0.5).contains(&lift.time_s), "lift-off at {}", lift.time_s);
+    assert!(
+        (0.3..0.5).contains(&lift.time_s),
+        "lift-off at {}",
+        lift.time_s
+    );
     assert_eq!(r.summary.stable, Some(false));
     assert_eq!(r.summary.ended_by, "lift-off");
     assert_eq!(r.summary.exit_time_s, None);
@@ -49,7 +53,11 @@ fn lift_off_is_reported_and_stops_the_launch_on_request() {
     assert_eq!(r.summary.outside_model_after_s, Some(lift.time_s));
     assert!(r.summary.exit_time_s.unwrap() > lift.time_s);
     let in_model = r.series.column("in_model").unwrap();
-    assert!(r.series.rows.iter().all(|row| (row[0] <= lift.time_s) == (row[in_model] == 1.0)));
+    assert!(r
+        .series
+        .rows
+        .iter()
+        .all(|row| (row[0] <= lift.time_s) == (row[in_model] == 1.0)));
 }
 
 /// With unilateral contact a support leaves the ground and lands again, located as events;
@@ -77,9 +85,16 @@ fn a_support_leaves_the_ground_and_lands_keeping_the_energy_balance() {
     assert_eq!((changes[1].1, changes[1].2), ("A", true));
     assert_eq!(s.lift_off.as_ref().unwrap().time_s, changes[0].0);
     assert_eq!(s.stable, Some(false));
-    assert!(s.outside_model_after_s.is_none(), "what follows a lift-off is inside the model");
+    assert!(
+        s.outside_model_after_s.is_none(),
+        "what follows a lift-off is inside the model"
+    );
     // The energy balance over the series: E(t) − E(0) − ∫ Q·q̇ dt (trapezoids on a fine grid).
-    let col = |k: &str| r.series.column(k).unwrap_or_else(|| panic!("no column {k}"));
+    let col = |k: &str| {
+        r.series
+            .column(k)
+            .unwrap_or_else(|| panic!("no column {k}"))
+    };
     let (e, p) = (col("energy_j"), col("input_power_w"));
     let rows = &r.series.rows;
     let mut work = 0.0;
@@ -89,12 +104,16 @@ fn a_support_leaves_the_ground_and_lands_keeping_the_energy_balance() {
         worst = worst.max((w[1][e] - rows[0][e] - work).abs());
     }
     let scale = work.abs();
-    println!("work {work:.6e} J, worst |ΔE − W| {worst:.3e} J ({:.2e} of the work)", worst / scale);
+    println!(
+        "work {work:.6e} J, worst |ΔE − W| {worst:.3e} J ({:.2e} of the work)",
+        worst / scale
+    );
     assert!(worst < 1e-5 * scale, "energy balance open by {worst:e} J");
     // The energy is continuous across each contact change.
     for (t, _, _) in &changes {
         let i = rows.iter().position(|row| row[0] > *t).unwrap();
-        let jump = (rows[i][e] - rows[i - 1][e]).abs() - (rows[i][p] * (rows[i][0] - rows[i - 1][0])).abs();
+        let jump = (rows[i][e] - rows[i - 1][e]).abs()
+            - (rows[i][p] * (rows[i][0] - rows[i - 1][0])).abs();
         assert!(jump < 1e-6 * scale, "energy jumps by {jump:e} J at {t}");
     }
 }
@@ -108,7 +127,13 @@ fn chattering_contacts_are_a_clear_error() {
     };
     let err = simulate(&lifting_case(), model("complete"), &settings).unwrap_err();
     assert!(
-        matches!(err, Error::Integration { failure: Failure::TooManyContactChanges, .. }),
+        matches!(
+            err,
+            Error::Integration {
+                failure: Failure::TooManyContactChanges,
+                ..
+            }
+        ),
         "{err}"
     );
     assert!(err.to_string().contains("more than 1 times"), "{err}");
@@ -137,7 +162,10 @@ fn integrator_failures_are_errors_that_say_what_happened() {
         }
     };
     assert!(
-        matches!(failure.failure, Failure::StepSizeUnderflow | Failure::NonFinite),
+        matches!(
+            failure.failure,
+            Failure::StepSizeUnderflow | Failure::NonFinite
+        ),
         "{failure:?}"
     );
     // Too many steps.
@@ -161,7 +189,10 @@ fn a_mass_matrix_that_is_not_positive_definite_is_detected() {
     use launcher::numerics::linalg::solve_spd;
     assert!(solve_spd(&[[1.0, 2.0], [2.0, 1.0]], &[1.0, 1.0]).is_none());
     let x = solve_spd(&[[4.0, 2.0], [2.0, 3.0]], &[2.0, 1.0]).unwrap();
-    assert!((4.0 * x[0] + 2.0 * x[1] - 2.0).abs() < 1e-15 && (2.0 * x[0] + 3.0 * x[1] - 1.0).abs() < 1e-15);
+    assert!(
+        (4.0 * x[0] + 2.0 * x[1] - 2.0).abs() < 1e-15
+            && (2.0 * x[0] + 3.0 * x[1] - 1.0).abs() < 1e-15
+    );
 }
 
 fn finite(case: &Case, name: &str) -> Result<(), TestCaseError> {

@@ -59,7 +59,9 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             .map(|(o, r)| (format!("d/dt {}", o.term.label), r.clone())),
     );
     let mut jacobians = full(&d.residual_q, &|i, j| format!("dr[{i}]/d{}", keys[j]));
-    jacobians.extend(full(&d.residual_v, &|i, j| format!("dr[{i}]/dd{}", keys[j])));
+    jacobians.extend(full(&d.residual_v, &|i, j| {
+        format!("dr[{i}]/dd{}", keys[j])
+    }));
     let defaults: Vec<(String, Atom)> = d
         .defaults
         .iter()
@@ -79,7 +81,8 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             (format!("|{}| limit (-1: none)", c.key), e)
         })
         .collect();
-    let sensitive = |outputs: Vec<(String, Atom)>| if model.sensitivities { outputs } else { vec![] };
+    let sensitive =
+        |outputs: Vec<(String, Atom)>| if model.sensitivities { outputs } else { vec![] };
     let f = |name: &str, doc: &str, arguments, outputs| Function {
         name: name.into(),
         doc: doc.into(),
@@ -246,18 +249,23 @@ fn info(model: &Model, listing_file: &str) -> TokenStream {
         let default = float(u.default);
         quote!(InputInfo { key: #key, description: #description, default: #default })
     });
-    let terms = [("kinetic", &model.kinetic), ("potential", &model.potential), ("dissipation", &model.dissipation)]
-        .into_iter()
-        .flat_map(|(kind, ts)| ts.iter().map(move |t| (kind, t)))
-        .map(|(kind, t)| {
-            let (label, source, description) = (&t.label, &t.source, &t.description);
-            quote!(TermInfo { kind: #kind, label: #label, source: #source, description: #description })
-        });
+    let terms = [
+        ("kinetic", &model.kinetic),
+        ("potential", &model.potential),
+        ("dissipation", &model.dissipation),
+    ]
+    .into_iter()
+    .flat_map(|(kind, ts)| ts.iter().map(move |t| (kind, t)))
+    .map(|(kind, t)| {
+        let (label, source, description) = (&t.label, &t.source, &t.description);
+        quote!(TermInfo { kind: #kind, label: #label, source: #source, description: #description })
+    });
     let outputs = model.outputs.iter().map(|o| {
         let (key, description, unit) = (&o.term.label, &o.term.description, &o.unit);
         quote!(OutputInfo { key: #key, description: #description, unit: #unit })
     });
-    let (name, family, title, source) = (&model.name, &model.family, &model.title, &model.source_file);
+    let (name, family, title, source) =
+        (&model.name, &model.family, &model.title, &model.source_file);
     let variant = Literal::usize_unsuffixed(model.variant);
     let sensitivities = model.sensitivities;
     quote! {
@@ -362,7 +370,10 @@ pub fn module(
             }
         }
     } else {
-        let why = format!("{}: no sensitivities are derived (INFO.sensitivities is false)", model.name);
+        let why = format!(
+            "{}: no sensitivities are derived (INFO.sensitivities is false)",
+            model.name
+        );
         quote! {
             fn jacobians<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N]) -> ([[T; N]; N], [[T; N]; N]) {
                 unreachable!(#why)
@@ -480,7 +491,10 @@ pub fn module(
         }
     };
     let file: syn::File = syn::parse2(tokens.clone()).map_err(|e| {
-        let _ = std::fs::write(std::env::temp_dir().join("bad_tokens.rs"), tokens.to_string());
+        let _ = std::fs::write(
+            std::env::temp_dir().join("bad_tokens.rs"),
+            tokens.to_string(),
+        );
         format!("emitted code does not parse: {e}")
     })?;
     let body = prettyplease::unparse(&file);

@@ -246,17 +246,18 @@ impl Graph {
         let mut temp: Vec<Option<usize>> = vec![None; exported.temporary_count];
         let mut out: Vec<Option<usize>> = vec![None; exported.output_count];
         let mut listing = String::new();
-        let leaf = |g: &mut Graph, s: &Slot, temp: &[Option<usize>], out: &[Option<usize>]| {
-            match s {
-                Slot::Param(i) => match &inputs[*i].1 {
-                    Leaf::Parameter(k) => g.intern(Node::Parameter(*k)),
-                    Leaf::Argument(a) => g.intern(Node::Argument(a.clone())),
-                    Leaf::Value(v) => Ok(*v),
-                },
-                Slot::Const(i) => g.intern(Node::Constant(exported.constants[*i])),
-                Slot::Temp(i) => temp[*i].ok_or_else(|| format!("{name}: temporary read before written")),
-                Slot::Out(i) => out[*i].ok_or_else(|| format!("{name}: output read before written")),
+        let leaf = |g: &mut Graph, s: &Slot, temp: &[Option<usize>], out: &[Option<usize>]| match s
+        {
+            Slot::Param(i) => match &inputs[*i].1 {
+                Leaf::Parameter(k) => g.intern(Node::Parameter(*k)),
+                Leaf::Argument(a) => g.intern(Node::Argument(a.clone())),
+                Leaf::Value(v) => Ok(*v),
+            },
+            Slot::Const(i) => g.intern(Node::Constant(exported.constants[*i])),
+            Slot::Temp(i) => {
+                temp[*i].ok_or_else(|| format!("{name}: temporary read before written"))
             }
+            Slot::Out(i) => out[*i].ok_or_else(|| format!("{name}: output read before written")),
         };
         for instr in &exported.instructions {
             listing.push_str(&format!("{instr}\n"));
@@ -284,7 +285,11 @@ impl Graph {
                         Node::Constant(x) if x == 0.5 => {
                             (*o, self.intern(Node::Op(Op::Sqrt, vec![base]))?)
                         }
-                        _ => return Err(format!("{name}: only square roots are supported ({instr})")),
+                        _ => {
+                            return Err(format!(
+                                "{name}: only square roots are supported ({instr})"
+                            ))
+                        }
                     }
                 }
                 Instruction::Fun(o, call, _) => {
@@ -553,11 +558,14 @@ pub fn tree_ops(e: AtomView) -> usize {
 pub fn state_symbols(model: &Model) -> Vec<(Symbol, String)> {
     let mut out: Vec<(Symbol, String)> = vec![];
     out.extend(model.coordinates.iter().map(|c| (c.q, c.key.clone())));
-    out.extend(model.coordinates.iter().map(|c| (c.v, format!("d{}", c.key))));
-    out.extend(model.inputs.iter().map(|u| (u.symbol, u.key.clone())));
     out.extend(
-        (0..model.coordinates.len()).map(|j| (symbol!(&format!("a{j}")), format!("a{j}"))),
+        model
+            .coordinates
+            .iter()
+            .map(|c| (c.v, format!("d{}", c.key))),
     );
+    out.extend(model.inputs.iter().map(|u| (u.symbol, u.key.clone())));
+    out.extend((0..model.coordinates.len()).map(|j| (symbol!(&format!("a{j}")), format!("a{j}"))));
     for p in &model.plus_variables {
         out.push((p.symbol, p.symbol.get_stripped_name().to_string()));
     }
@@ -741,7 +749,12 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
                 .iter()
                 .map(|(_, e)| coefficients.terms(model, e).map(|t| t.len()).unwrap_or(0))
                 .collect();
-            eprintln!("  {}: {} state monomials {:?}", f.name, terms.iter().sum::<usize>(), &terms[..terms.len().min(40)]);
+            eprintln!(
+                "  {}: {} state monomials {:?}",
+                f.name,
+                terms.iter().sum::<usize>(),
+                &terms[..terms.len().min(40)]
+            );
         }
         separated.push(exprs);
     }
@@ -797,7 +810,15 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
             &call_inputs
         };
         let (outputs, listing) = graph.add_evaluator(&f.name, exprs, inputs)?;
-        emitted.push(render_function(model, &graph, &mut hoisted, f, &outputs, listing, tree)?);
+        emitted.push(render_function(
+            model,
+            &graph,
+            &mut hoisted,
+            f,
+            &outputs,
+            listing,
+            tree,
+        )?);
     }
     let (names, body) = graph.prepare(&hoisted);
     let keys: Vec<_> = model
@@ -920,7 +941,10 @@ fn render_function(
         if let Some(&(x, s, c)) = pairs.get(&n) {
             done.insert(s);
             done.insert(c);
-            let (s, c) = (format_ident!("{}", graph.names[s]), format_ident!("{}", graph.names[c]));
+            let (s, c) = (
+                format_ident!("{}", graph.names[s]),
+                format_ident!("{}", graph.names[c]),
+            );
             let x = graph.reference(x, context);
             body.push(quote!(let (#s, #c) = #x.sin_cos();));
             continue;
@@ -992,7 +1016,11 @@ fn render_function(
 
     let name = format_ident!("{}", f.name);
     let n_out = Literal::usize_unsuffixed(outputs.len());
-    let mut doc = vec![f.doc.clone(), String::new(), "Outputs, by index:".to_string()];
+    let mut doc = vec![
+        f.doc.clone(),
+        String::new(),
+        "Outputs, by index:".to_string(),
+    ];
     for (i, (label, _)) in f.outputs.iter().enumerate() {
         doc.push(format!("- `{i}`: {label}"));
     }

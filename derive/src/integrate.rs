@@ -59,10 +59,7 @@ pub fn integrate_piecewise(
             result += integrate(&coefficient, var, lower, upper)?;
             continue;
         }
-        let shifted = coefficient
-            .replace(x.clone())
-            .with(&w + &p.offset)
-            .expand();
+        let shifted = coefficient.replace(x.clone()).with(&w + &p.offset).expand();
         for (j, c) in powers(&shifted, shift)? {
             let m = Atom::num((k + j) as i64 + 1);
             result += c * (p.at_upper.pow(&m) - p.at_lower.pow(&m)) / m;
@@ -74,7 +71,9 @@ pub fn integrate_piecewise(
 /// The terms of `e` by power of `x`: (k, coefficient of x^k), refusing non-polynomials.
 fn powers(e: &Atom, var: Symbol) -> Result<Vec<(u32, Atom)>, String> {
     let x = Atom::var(var);
-    let table: Vec<Atom> = (0..=MAX_DEGREE).map(|k| x.pow(Atom::num(k as i64))).collect();
+    let table: Vec<Atom> = (0..=MAX_DEGREE)
+        .map(|k| x.pow(Atom::num(k as i64)))
+        .collect();
     let mut out = vec![];
     for (power, coefficient) in e.coefficient_list::<u8>(std::slice::from_ref(&x)) {
         if coefficient.contains_symbol(var) {

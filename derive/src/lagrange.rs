@@ -149,9 +149,10 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
                 let dx = partial(&f.point.x, i).expect("positions hold no bare step");
                 let dz = partial(&f.point.z, i).expect("positions hold no bare step");
                 let work = &f.force.x * dx + &f.force.z * dz;
-                let work = f.material.iter().fold(work, |w, (s, at)| {
-                    w.replace(Atom::var(*s)).with(at.clone())
-                });
+                let work = f
+                    .material
+                    .iter()
+                    .fold(work, |w, (s, at)| w.replace(Atom::var(*s)).with(at.clone()));
                 acc + work
             });
             simplify(&q)
@@ -214,7 +215,9 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
     // The Jacobians, where the model asks for sensitivities.
     let rows = if model.sensitivities { n } else { 0 };
     let residual_q = try_grid(rows, n, &|i, j| Ok(simplify(&partial(&residual[i], j)?)))?;
-    let residual_v = grid(rows, n, |i, j| simplify(&residual[i].derivative(coords[j].v)));
+    let residual_v = grid(rows, n, |i, j| {
+        simplify(&residual[i].derivative(coords[j].v))
+    });
     lap("dr/dq, dr/dv");
     let residual_u = grid(rows, model.inputs.len(), |i, k| {
         simplify(&residual[i].derivative(model.inputs[k].symbol))
@@ -266,10 +269,19 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         };
         let computed = model.partial(&a.definition, a.coordinate)?;
         let stated = definitions(derivative);
-        let difference = model.simplify_steps(&simplify(&(computed - stated))).together();
+        let difference = model
+            .simplify_steps(&simplify(&(computed - stated)))
+            .together();
         coincidences.push(CoincidenceResult {
-            label: format!("d/d{} {}", a.coordinate.get_stripped_name(), a.symbol.get_stripped_name()),
-            conditions: ("stated derivative".into(), "derivative of the definition".into()),
+            label: format!(
+                "d/d{} {}",
+                a.coordinate.get_stripped_name(),
+                a.symbol.get_stripped_name()
+            ),
+            conditions: (
+                "stated derivative".into(),
+                "derivative of the definition".into(),
+            ),
             difference,
         });
     }

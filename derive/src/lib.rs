@@ -116,7 +116,10 @@ pub struct Output {
 impl Output {
     /// Every (file name, content) pair.
     pub fn files(&self) -> impl Iterator<Item = &(String, String)> {
-        self.models.iter().flat_map(|g| &g.files).chain(&self.shared)
+        self.models
+            .iter()
+            .flat_map(|g| &g.files)
+            .chain(&self.shared)
     }
 }
 

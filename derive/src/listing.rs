@@ -73,22 +73,43 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
         push((s.item)(&u.key, &u.description));
     }
     if !model.plus_variables.is_empty() || !model.auxiliaries.is_empty() {
-        push((s.heading)("Positive parts and auxiliary functions of the coordinates"));
+        push((s.heading)(
+            "Positive parts and auxiliary functions of the coordinates",
+        ));
         for p in &model.plus_variables {
-            let (u, q) = (p.symbol.get_stripped_name(), p.coordinate.get_stripped_name());
+            let (u, q) = (
+                p.symbol.get_stripped_name(),
+                p.coordinate.get_stripped_name(),
+            );
             push((s.item)(
                 u,
-                &format!("max(0, {q} - {}); its step [{q} > {}] is {}", text(&p.offset), text(&p.offset), p.step.get_stripped_name()),
+                &format!(
+                    "max(0, {q} - {}); its step [{q} > {}] is {}",
+                    text(&p.offset),
+                    text(&p.offset),
+                    p.step.get_stripped_name()
+                ),
             ));
         }
         for a in &model.auxiliaries {
             push((s.item)(
-                &format!("{} (of {})", a.symbol.get_stripped_name(), a.coordinate.get_stripped_name()),
+                &format!(
+                    "{} (of {})",
+                    a.symbol.get_stripped_name(),
+                    a.coordinate.get_stripped_name()
+                ),
                 &a.description,
             ));
             push((s.expr)(&a.definition));
             if let Some(d) = &a.derivative {
-                push((s.item)(&format!("d/d{} {}", a.coordinate.get_stripped_name(), a.symbol.get_stripped_name()), "stated derivative"));
+                push((s.item)(
+                    &format!(
+                        "d/d{} {}",
+                        a.coordinate.get_stripped_name(),
+                        a.symbol.get_stripped_name()
+                    ),
+                    "stated derivative",
+                ));
                 push((s.expr)(d));
             }
         }
@@ -262,9 +283,15 @@ pub fn derivatives_listing(model: &Model, d: &Derived, header: &str) -> String {
         v
     };
     let k = sym(&d.stiffness, "K");
-    section("K = d2V/dq dq (upper triangle; zero entries omitted)", k.iter().map(|(n, e)| (n.clone(), e)).collect());
+    section(
+        "K = d2V/dq dq (upper triangle; zero entries omitted)",
+        k.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
     let c = sym(&d.damping, "C");
-    section("C = d2D/ddq ddq (upper triangle; zero entries omitted)", c.iter().map(|(n, e)| (n.clone(), e)).collect());
+    section(
+        "C = d2D/ddq ddq (upper triangle; zero entries omitted)",
+        c.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
     let rows = |m: &[Vec<Atom>], by: &dyn Fn(usize) -> String| -> Vec<(String, Atom)> {
         let mut v = vec![];
         for (i, row) in m.iter().enumerate() {
@@ -281,14 +308,29 @@ pub fn derivatives_listing(model: &Model, d: &Derived, header: &str) -> String {
     let u = rows(&d.residual_u, &|j| model.inputs[j].key.clone());
     section("dr/du", u.iter().map(|(n, e)| (n.clone(), e)).collect());
     let p = rows(&d.residual_p, &|j| model.parameters[j].key.clone());
-    section("dr/dp (shorthands expanded)", p.iter().map(|(n, e)| (n.clone(), e)).collect());
+    section(
+        "dr/dp (shorthands expanded)",
+        p.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
     let mut defaults = vec![];
     for (i, e, row) in &d.defaults {
-        defaults.push((format!("default of {}", model.parameters[*i].key), e.clone()));
+        defaults.push((
+            format!("default of {}", model.parameters[*i].key),
+            e.clone(),
+        ));
         for (k, de) in row.iter().enumerate() {
-            defaults.push((format!("d({})/d{}", model.parameters[*i].key, model.parameters[k].key), de.clone()));
+            defaults.push((
+                format!(
+                    "d({})/d{}",
+                    model.parameters[*i].key, model.parameters[k].key
+                ),
+                de.clone(),
+            ));
         }
     }
-    section("Derived defaults and their derivatives", defaults.iter().map(|(n, e)| (n.clone(), e)).collect());
+    section(
+        "Derived defaults and their derivatives",
+        defaults.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
     o
 }

@@ -419,9 +419,7 @@ impl Model {
         }
         let mut through = false;
         for p in self.plus_variables.iter().filter(|p| p.coordinate == q) {
-            if e.contains_symbol(p.step)
-                && self.simplify_steps(e).contains_symbol(p.step)
-            {
+            if e.contains_symbol(p.step) && self.simplify_steps(e).contains_symbol(p.step) {
                 return Err(format!(
                     "an expression holding the step {} is differentiated by {}: its derivative would be a Dirac pulse",
                     p.step.get_stripped_name(),
@@ -431,7 +429,11 @@ impl Model {
             out += e.derivative(p.symbol) * Atom::var(p.step);
             through = true;
         }
-        Ok(if through { self.simplify_steps(&out) } else { out })
+        Ok(if through {
+            self.simplify_steps(&out)
+        } else {
+            out
+        })
     }
 
     /// Apply u^k h = u^k (k ≥ 1) and h^j = h for every plus variable u and its step h, and
@@ -493,7 +495,8 @@ impl Model {
 
     /// Add a term of the Rayleigh dissipation function (Q_i = −∂D/∂q̇_i).
     pub fn dissipation(&mut self, label: &str, source: &str, description: &str, expr: Atom) {
-        self.dissipation.push(term(label, source, description, expr));
+        self.dissipation
+            .push(term(label, source, description, expr));
     }
 
     /// Add a force acting at a point.

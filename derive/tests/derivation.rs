@@ -46,14 +46,22 @@ fn generated_folder_is_fresh() {
 
 #[test]
 fn derived_terms_snapshot() {
-    for g in generated().models.iter().filter(|g| SNAPSHOT_MODELS.contains(&g.name.as_str())) {
+    for g in generated()
+        .models
+        .iter()
+        .filter(|g| SNAPSHOT_MODELS.contains(&g.name.as_str()))
+    {
         insta::assert_snapshot!(format!("{}_terms", g.name), g.listing);
     }
 }
 
 #[test]
 fn optimised_instructions_snapshot() {
-    for g in generated().models.iter().filter(|g| SNAPSHOT_MODELS.contains(&g.name.as_str())) {
+    for g in generated()
+        .models
+        .iter()
+        .filter(|g| SNAPSHOT_MODELS.contains(&g.name.as_str()))
+    {
         insta::assert_snapshot!(format!("{}_instructions", g.name), g.instructions);
     }
 }
@@ -64,7 +72,11 @@ fn regimes_and_stated_derivatives_coincide() {
     let paper = output.models.iter().find(|g| g.name == "paper").unwrap();
     assert_eq!(paper.coincidences, vec![("Ep7,3 (18)".to_string(), true)]);
     // Every auxiliary function's stated derivative was checked against its definition.
-    let four = output.models.iter().find(|g| g.name == "complete_4").unwrap();
+    let four = output
+        .models
+        .iter()
+        .find(|g| g.name == "complete_4")
+        .unwrap();
     let checked: Vec<&(String, bool)> = four
         .coincidences
         .iter()
@@ -108,8 +120,14 @@ fn piecewise_integration_is_exact() {
             at_lower: Atom::num(0),
             at_upper: Atom::num(3),
         };
-        let got = integrate_piecewise(&parse!("t_px*t_pp^2"), x, &Atom::num(0), &Atom::num(5), &part)
-            .unwrap();
+        let got = integrate_piecewise(
+            &parse!("t_px*t_pp^2"),
+            x,
+            &Atom::num(0),
+            &Atom::num(5),
+            &part,
+        )
+        .unwrap();
         assert_eq!(got, parse!("153/4"));
         // With a symbolic upper limit u = (y − 2)₊: ∫_0^y (x − 2)₊ dx = u²/2.
         let upper = PositivePart {
@@ -118,8 +136,8 @@ fn piecewise_integration_is_exact() {
             at_lower: Atom::num(0),
             at_upper: parse!("t_u"),
         };
-        let got = integrate_piecewise(&parse!("t_pp"), x, &Atom::num(0), &parse!("t_y"), &upper)
-            .unwrap();
+        let got =
+            integrate_piecewise(&parse!("t_pp"), x, &Atom::num(0), &parse!("t_y"), &upper).unwrap();
         assert_eq!(got, parse!("t_u^2/2"));
     });
 }

@@ -96,7 +96,8 @@ impl Values {
         if describe(key).is_none() {
             return Err(unknown(key));
         }
-        self.set.insert(key.to_string(), (value, origin.to_string()));
+        self.set
+            .insert(key.to_string(), (value, origin.to_string()));
         Ok(())
     }
 
@@ -146,15 +147,13 @@ impl Values {
                     ))
                 }
             };
-            values
-                .set(key, v, file)
-                .map_err(|e| match e {
-                    Error::Parameter { key, reason } => Error::Parameter {
-                        key,
-                        reason: format!("{reason} (in {file})"),
-                    },
-                    other => other,
-                })?;
+            values.set(key, v, file).map_err(|e| match e {
+                Error::Parameter { key, reason } => Error::Parameter {
+                    key,
+                    reason: format!("{reason} (in {file})"),
+                },
+                other => other,
+            })?;
         }
         Ok(values)
     }
@@ -180,11 +179,18 @@ impl Values {
         }
         // Check what is given before deriving from it: each value's own range first, then
         // the bounds by other keys (so that `ramp_length = 0` is blamed on itself).
-        let known = |i: usize, p: &ParameterInfo| given[i] || matches!(p.default, Default::Value(_));
+        let known =
+            |i: usize, p: &ParameterInfo| given[i] || matches!(p.default, Default::Value(_));
         for pass in [false, true] {
             for (i, p) in model.parameters.iter().enumerate() {
                 if known(i, p) {
-                    let other = |k: &str| if pass { model.parameter(k).map(|j| parameters[j]) } else { None };
+                    let other = |k: &str| {
+                        if pass {
+                            model.parameter(k).map(|j| parameters[j])
+                        } else {
+                            None
+                        }
+                    };
                     check(p, parameters[i], &other)?;
                 }
             }
@@ -192,8 +198,10 @@ impl Values {
         derive(&mut parameters, &given);
         for (i, p) in model.parameters.iter().enumerate() {
             if !given[i] {
-                check(p, parameters[i], &|k| model.parameter(k).map(|j| parameters[j]))
-                    .map_err(|e| derived_error(model, p, &parameters, e))?;
+                check(p, parameters[i], &|k| {
+                    model.parameter(k).map(|j| parameters[j])
+                })
+                .map_err(|e| derived_error(model, p, &parameters, e))?;
             }
         }
         let case = |key: &str| -> Result<f64, Error> {

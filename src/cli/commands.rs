@@ -30,7 +30,11 @@ fn note_unused(case: &Case, model: &'static launcher::model::ModelInfo) {
 }
 
 /// The launcher file of a case for a model, with a note naming the thrust table if one is used.
-fn launcher_file(case: &Case, a: &CaseArgs, model: &'static launcher::model::ModelInfo) -> Result<String, Error> {
+fn launcher_file(
+    case: &Case,
+    a: &CaseArgs,
+    model: &'static launcher::model::ModelInfo,
+) -> Result<String, Error> {
     let mc = case.for_model(model)?;
     let mut text = case.values.to_toml(&mc.resolved);
     if let Some(p) = &a.thrust_table {
@@ -43,7 +47,12 @@ fn launcher_file(case: &Case, a: &CaseArgs, model: &'static launcher::model::Mod
 }
 
 /// Write what describes a case into an output folder: `launcher.toml` and the thrust table.
-fn write_case(dir: &OutputDir, case: &Case, a: &CaseArgs, model: &'static launcher::model::ModelInfo) -> Result<(), Error> {
+fn write_case(
+    dir: &OutputDir,
+    case: &Case,
+    a: &CaseArgs,
+    model: &'static launcher::model::ModelInfo,
+) -> Result<(), Error> {
     dir.write("launcher.toml", launcher_file(case, a, model)?.as_bytes())?;
     if let Some(p) = &a.thrust_table {
         let table = launcher::output::files::read_text(p)?;
@@ -53,13 +62,22 @@ fn write_case(dir: &OutputDir, case: &Case, a: &CaseArgs, model: &'static launch
 }
 
 /// Write a launch's files into a folder.
-fn write_launch(dir: &OutputDir, launch: &Launch, allowable: f64, plot: bool) -> Result<Vec<String>, Error> {
+fn write_launch(
+    dir: &OutputDir,
+    launch: &Launch,
+    allowable: f64,
+    plot: bool,
+) -> Result<Vec<String>, Error> {
     let mut written = vec![];
     let json = serde_json::to_string_pretty(&launch.summary).expect("a summary serialises");
     dir.write("summary.json", json.as_bytes())?;
-    dir.write("summary.txt", summary_text(&launch.summary, allowable).as_bytes())?;
+    dir.write(
+        "summary.txt",
+        summary_text(&launch.summary, allowable).as_bytes(),
+    )?;
     dir.write("series.csv", series_csv(&launch.series)?.as_bytes())?;
-    written.extend(["summary.json", "summary.txt", "series.csv", "launcher.toml"].map(String::from));
+    written
+        .extend(["summary.json", "summary.txt", "series.csv", "launcher.toml"].map(String::from));
     if plot {
         for (name, chart) in time_histories(launch, allowable) {
             let stem = format!("launch-{name}");
@@ -144,22 +162,34 @@ pub fn eval_command(a: EvalArgs) -> Result<ExitCode, Error> {
     let mut values = vec![];
     for (e, name) in entries.iter().zip(&names) {
         let v: f64 = e.parse().map_err(|_| {
-            Error::usage("--state", format!("--state: {name} = `{e}` is not a number"))
+            Error::usage(
+                "--state",
+                format!("--state: {name} = `{e}` is not a number"),
+            )
         })?;
         if !v.is_finite() {
-            return Err(Error::usage("--state", format!("--state: {name} = {e} is not finite")));
+            return Err(Error::usage(
+                "--state",
+                format!("--state: {name} = {e} is not finite"),
+            ));
         }
         values.push(v);
     }
     let t = values[values.len() - 1];
     if t < 0.0 {
-        return Err(Error::usage("--state", format!("--state: t = {t} s is before ignition (t ≥ 0)")));
+        return Err(Error::usage(
+            "--state",
+            format!("--state: t = {t} s is before ignition (t ≥ 0)"),
+        ));
     }
     if let (Some(i), Some(l)) = (model.coordinate("xi2"), mc.resolved.get("ramp_length")) {
         if !(0.0..=l).contains(&values[i]) {
             return Err(Error::usage(
                 "--state",
-                format!("--state: xi2 = {} m is off the ramp [0, ramp_length = {l}]", values[i]),
+                format!(
+                    "--state: xi2 = {} m is off the ramp [0, ramp_length = {l}]",
+                    values[i]
+                ),
             ));
         }
     }
@@ -185,9 +215,11 @@ pub fn eval_command(a: EvalArgs) -> Result<ExitCode, Error> {
                 u[k] = if sliding { 1.0 } else { 0.0 };
             }
             let (m, f) = M::dynamics(&pre, &q, &v, &u);
-            let acc = launcher::numerics::linalg::solve_spd(&m, &f).ok_or_else(|| Error::Implausible {
-                reason: "the mass matrix is not positive definite at this state".into(),
-                keys: vec![],
+            let acc = launcher::numerics::linalg::solve_spd(&m, &f).ok_or_else(|| {
+                Error::Implausible {
+                    reason: "the mass matrix is not positive definite at this state".into(),
+                    keys: vec![],
+                }
             })?;
             let [kinetic, potential, dissipation] = M::energies(&pre, &q, &v, &u);
             let mut out = vec![0.0; 2 * info.outputs.len()];
@@ -213,9 +245,18 @@ pub fn eval_command(a: EvalArgs) -> Result<ExitCode, Error> {
             }))
         }
     }
-    let out = registry::visit(model.name, Eval { mc: &mc, values: &values })??;
+    let out = registry::visit(
+        model.name,
+        Eval {
+            mc: &mc,
+            values: &values,
+        },
+    )??;
     let _ = a.json;
-    print(&format!("{}\n", serde_json::to_string_pretty(&out).expect("serialises")))?;
+    print(&format!(
+        "{}\n",
+        serde_json::to_string_pretty(&out).expect("serialises")
+    ))?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -236,7 +277,11 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
     let model = a.model.info()?;
     note_unused(&case, model);
-    let varies = a.vary.iter().map(|v| Vary::parse(v)).collect::<Result<Vec<_>, _>>()?;
+    let varies = a
+        .vary
+        .iter()
+        .map(|v| Vary::parse(v))
+        .collect::<Result<Vec<_>, _>>()?;
     let want_series = a.series || a.plot;
     let settings = a.solver.settings(want_series.then_some(a.output_step));
     let sweep = Sweep {
@@ -252,17 +297,21 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     write_case(&dir, &case, &a.case, model)?;
     // The summary table grows as the cases finish, in case order.
     let summary_path = dir.claim("summary.csv")?;
-    let mut summary = std::io::BufWriter::new(std::fs::File::create(&summary_path).map_err(|e| Error::File {
-        path: summary_path.display().to_string(),
-        reason: e.to_string(),
-    })?);
+    let mut summary = std::io::BufWriter::new(std::fs::File::create(&summary_path).map_err(
+        |e| Error::File {
+            path: summary_path.display().to_string(),
+            reason: e.to_string(),
+        },
+    )?);
     let keys: Vec<String> = varies.iter().map(|v| v.key.clone()).collect();
     let fail = |e: std::io::Error| Error::File {
         path: summary_path.display().to_string(),
         reason: e.to_string(),
     };
     use std::io::Write as _;
-    summary.write_all(csv_line(&summary_header(&keys)).as_bytes()).map_err(fail)?;
+    summary
+        .write_all(csv_line(&summary_header(&keys)).as_bytes())
+        .map_err(fail)?;
     let bar = if std::io::stderr().is_terminal() {
         ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
     } else {
@@ -280,12 +329,22 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     sweep.run(block, |i, point, result| {
         let values: Vec<f64> = point.iter().map(|p| p.1).collect();
         summary
-            .write_all(csv_line(&summary_row(i as usize, &values, result.as_ref().map(|l| &l.summary))).as_bytes())
+            .write_all(
+                csv_line(&summary_row(
+                    i as usize,
+                    &values,
+                    result.as_ref().map(|l| &l.summary),
+                ))
+                .as_bytes(),
+            )
             .map_err(fail)?;
         match result {
             Ok(launch) => {
                 if a.series {
-                    dir.write(&format!("case-{i:05}.csv"), series_csv(&launch.series)?.as_bytes())?;
+                    dir.write(
+                        &format!("case-{i:05}.csv"),
+                        series_csv(&launch.series)?.as_bytes(),
+                    )?;
                 }
                 if a.plot && i % every == 0 {
                     curves.push((i, point[0].1, launch));
@@ -310,11 +369,19 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
 }
 
 /// Families of curves coloured by the first varied key.
-fn sweep_figures(dir: &OutputDir, first: &Vary, curves: &[(u64, f64, Launch)], total: u64, every: u64) -> Result<(), Error> {
+fn sweep_figures(
+    dir: &OutputDir,
+    first: &Vary,
+    curves: &[(u64, f64, Launch)],
+    total: u64,
+    every: u64,
+) -> Result<(), Error> {
     let (lo, hi) = first
         .values
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
     for plot in PLOTS {
         let mut drawn = vec![];
         for (i, value, launch) in curves {
@@ -325,7 +392,11 @@ fn sweep_figures(dir: &OutputDir, first: &Vary, curves: &[(u64, f64, Launch)], t
                 drawn.push(Curve {
                     label: format!("case {i}"),
                     points: points.iter().map(|(t, v)| (*t, v * plot.scale)).collect(),
-                    shade: Some(if hi > lo { (value - lo) / (hi - lo) } else { 0.5 }),
+                    shade: Some(if hi > lo {
+                        (value - lo) / (hi - lo)
+                    } else {
+                        0.5
+                    }),
                 });
             }
         }
@@ -388,14 +459,23 @@ pub fn report_command(a: ReportArgs) -> Result<ExitCode, Error> {
 /// `diff-models`.
 pub fn diff_command(a: DiffArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
-    let (first, second) = (registry::resolve(&a.first, None)?, registry::resolve(&a.second, None)?);
-    print(&launcher::studies::diff::diff(first, second, &case, a.expressions)?)?;
+    let (first, second) = (
+        registry::resolve(&a.first, None)?,
+        registry::resolve(&a.second, None)?,
+    );
+    print(&launcher::studies::diff::diff(
+        first,
+        second,
+        &case,
+        a.expressions,
+    )?)?;
     Ok(ExitCode::SUCCESS)
 }
 
 /// `models`.
 pub fn models_command() -> Result<ExitCode, Error> {
-    let mut o = String::from("model              family         variant  coordinates  parameters  title\n");
+    let mut o =
+        String::from("model              family         variant  coordinates  parameters  title\n");
     for m in registry::models() {
         o.push_str(&format!(
             "{:<18} {:<14} {:>7}  {:>11}  {:>10}  {}\n",

@@ -94,13 +94,19 @@ impl Settings {
         if !(self.atol > 0.0 && self.atol.is_finite()) {
             return Err(Error::usage(
                 "--atol",
-                format!("--atol must be a positive finite number (got {})", self.atol),
+                format!(
+                    "--atol must be a positive finite number (got {})",
+                    self.atol
+                ),
             ));
         }
         if !(self.t_max > 0.0 && self.t_max.is_finite()) {
             return Err(Error::usage(
                 "--t-max",
-                format!("--t-max must be a positive finite time in seconds (got {})", self.t_max),
+                format!(
+                    "--t-max must be a positive finite time in seconds (got {})",
+                    self.t_max
+                ),
             ));
         }
         if let Some(dt) = self.output_step {
@@ -126,7 +132,11 @@ impl Settings {
 }
 
 /// Simulate one launch of a case with a model.
-pub fn simulate(case: &Case, model: &'static ModelInfo, settings: &Settings) -> Result<Launch, Error> {
+pub fn simulate(
+    case: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+) -> Result<Launch, Error> {
     let model_case = case.for_model(model)?;
     struct Run<'a> {
         case: &'a crate::case::ModelCase,

@@ -68,6 +68,12 @@ struct Context<'a, const N: usize, M: Model<N>> {
 
 type State<const N: usize> = Phase<N>;
 
+/// The most outputs a launcher model has.
+const MAX_OUTPUTS: usize = 16;
+
+/// Outputs then their rates.
+type Outputs = [f64; 2 * MAX_OUTPUTS];
+
 impl<const N: usize, M: Model<N>> Context<'_, N, M> {
     /// The input slots at time t = s² in a mode.
     #[inline]
@@ -123,9 +129,10 @@ impl<const N: usize, M: Model<N>> Context<'_, N, M> {
         }
     }
 
-    /// The outputs and their rates at a state.
-    fn outputs(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
-        let mut out = vec![0.0; 2 * M::INFO.outputs.len()];
+    /// The outputs and their rates at a state (the first 2 × INFO.outputs.len() slots).
+    #[inline]
+    fn outputs(&self, s: f64, y: &State<N>, mode: &Mode) -> Outputs {
+        let mut out = [0.0; 2 * MAX_OUTPUTS];
         M::outputs(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut out);
         out
     }
@@ -166,6 +173,18 @@ impl<const N: usize, M: Model<N>> Context<'_, N, M> {
 
     /// The event function, zero at the event.
     fn g(&self, event: Event, s: f64, y: &State<N>, mode: &Mode) -> f64 {
+        self.g_with(event, s, y, mode, None)
+    }
+
+    /// The event function, with the state's outputs when they are at hand.
+    fn g_with(
+        &self,
+        event: Event,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        outputs: Option<&Outputs>,
+    ) -> f64 {
         let travel = self.roles.travel;
         match event {
             Event::Release => self.release_margin(s, y),
@@ -181,7 +200,11 @@ impl<const N: usize, M: Model<N>> Context<'_, N, M> {
             Event::SlideBack => y.q[travel],
             Event::Exit => y.q[travel] - self.ramp_length,
             Event::LiftOff(k) | Event::Leave(k) | Event::Land(k) => {
-                self.outputs(s, y, mode)[self.roles.supports[k].output]
+                let i = self.roles.supports[k].output;
+                match outputs {
+                    Some(o) => o[i],
+                    None => self.outputs(s, y, mode)[i],
+                }
             }
         }
     }
@@ -492,10 +515,19 @@ pub fn simulate<const N: usize, M: Model<N>>(
             let f = move |s: f64, y: &State<N>| ctx.rate(s, y, &m);
             match Dopri5::new(f, s, y, s_max, options) {
                 Ok(i) => i,
-                Err(e) => break 'segments Err(integration_error(&ctx, e.failure, s * s, None, e.to_string())),
+                Err(e) => {
+                    break 'segments Err(integration_error(
+                        &ctx,
+                        e.failure,
+                        s * s,
+                        None,
+                        e.to_string(),
+                    ))
+                }
             }
         };
         let events = ctx.events(&mode, settings.contact, lifted.is_some());
+        let mut ends: Option<(f64, Outputs)> = None;
         loop {
             let step = match integrator.step(s_max) {
                 Ok(step) => step,
@@ -506,11 +538,19 @@ pub fn simulate<const N: usize, M: Model<N>>(
                     break 'segments Err(integration_error(&ctx, e.failure, t, h, e.to_string()));
                 }
             };
+            // The outputs at the step's ends, once: the start's are the last step's end.
+            let o0 = match ends.take() {
+                Some((x, o)) if x == step.x0 => o,
+                _ => ctx.outputs(step.x0, &step.y0, &mode),
+            };
+            let o1 = ctx.outputs(step.x1, &step.y1, &mode);
+            ends = Some((step.x1, o1));
             // The first event of the step that changes the mode or ends the launch.
             let mut first: Option<(f64, Event)> = None;
             for &(event, direction) in &events {
                 let g = |x: f64, y: &State<N>| ctx.g(event, x, y, &mode);
-                let (g0, g1) = (g(step.x0, &step.y0), g(step.x1, &step.y1));
+                let g0 = ctx.g_with(event, step.x0, &step.y0, &mode, Some(&o0));
+                let g1 = ctx.g_with(event, step.x1, &step.y1, &mode, Some(&o1));
                 if direction.crosses(g0, g1) {
                     let at = locate(&step, g, g0, (step.x1, g1), event_tol);
                     if first.is_none_or(|(x, _)| at < x) {
@@ -529,15 +569,32 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 }
             }
             // Extremes and sign changes (observers, not events).
-            let watch = if lifted.is_some() { &mut outside } else { &mut inside };
-            scan::<N, M>(&ctx, &step, s_end, &mode, watch, &mut summary.tip_deflection_sign_changes_s, event_tol);
+            let watch = if lifted.is_some() {
+                &mut outside
+            } else {
+                &mut inside
+            };
+            let o_end = if first.is_none() { Some(&o1) } else { None };
+            scan::<N, M>(
+                &ctx,
+                &step,
+                s_end,
+                &mode,
+                (&o0, o_end),
+                watch,
+                &mut summary.tip_deflection_sign_changes_s,
+                event_tol,
+            );
             let Some((located, event)) = first else {
                 if step.x1 >= s_max {
                     counters += integrator.counters;
                     let reason = if summary.release_time_s.is_none() {
                         "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released".to_string()
                     } else {
-                        format!("the rocket has not left the ramp by t_max = {} s", settings.t_max)
+                        format!(
+                            "the rocket has not left the ramp by t_max = {} s",
+                            settings.t_max
+                        )
                     };
                     y = step.y1;
                     break 'segments Err(Error::NoExit {
@@ -551,12 +608,9 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 continue;
             };
             // Land exactly on the event with one more Runge–Kutta step from the step's start.
-            let (s_event, y_event) = land(
-                &mut integrator,
-                &step,
-                located,
-                &|x, y: &State<N>| ctx.g(event, x, y, &mode),
-            );
+            let (s_event, y_event) = land(&mut integrator, &step, located, &|x, y: &State<N>| {
+                ctx.g(event, x, y, &mode)
+            });
             counters += integrator.counters;
             let t_event = s_event * s_event;
             let out = ctx.outputs(s_event, &y_event, &mode);
@@ -573,7 +627,9 @@ pub fn simulate<const N: usize, M: Model<N>>(
                         summary.ramp_angle_at_exit_rad = Some(out[i]);
                         summary.ramp_rate_at_exit_rad_s = Some(out[n_out + i]);
                     }
-                    if settings.output_step.is_some() && series.rows.last().is_none_or(|r| r[0] < t_event) {
+                    if settings.output_step.is_some()
+                        && series.rows.last().is_none_or(|r| r[0] < t_event)
+                    {
                         record(&mut series, t_event, &y_event, &mode, lifted.is_none());
                     }
                     break 'segments Ok(());
@@ -764,6 +820,7 @@ fn scan<const N: usize, M: Model<N>>(
     step: &Step<Phase<N>>,
     s_end: f64,
     mode: &Mode,
+    (o0, o_end): (&Outputs, Option<&Outputs>),
     watch: &mut Watch,
     sign_changes: &mut Vec<f64>,
     tol: f64,
@@ -771,7 +828,10 @@ fn scan<const N: usize, M: Model<N>>(
     let n_out = M::INFO.outputs.len();
     let out = |x: f64, y: &Phase<N>| ctx.outputs(x, y, mode);
     let y_end = step.at(s_end);
-    let (o0, o1) = (out(step.x0, &step.y0), out(s_end, &y_end));
+    let o1 = match o_end {
+        Some(o) => *o,
+        None => out(s_end, &y_end),
+    };
     let t_of = |x: f64| x * x;
     for (k, support) in ctx.roles.supports.iter().enumerate() {
         let i = support.output;
@@ -785,7 +845,13 @@ fn scan<const N: usize, M: Model<N>>(
     if let Some(i) = ctx.roles.tip {
         let (a0, a1) = (o0[i], o1[i]);
         if (a0 < 0.0) != (a1 < 0.0) && a0 != 0.0 {
-            sign_changes.push(t_of(locate(step, |x, y| out(x, y)[i], a0, (s_end, a1), tol)));
+            sign_changes.push(t_of(locate(
+                step,
+                |x, y| out(x, y)[i],
+                a0,
+                (s_end, a1),
+                tol,
+            )));
         }
         watch.offer_tip(a1, t_of(s_end));
         let (r0, r1) = (o0[n_out + i], o1[n_out + i]);

@@ -24,11 +24,23 @@ pub trait Equations: Send + Sync {
     /// The outputs, then their rates.
     fn outputs(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64>;
     /// ∂r/∂q and ∂r/∂q̇ of r = f − M a (None without sensitivities).
-    fn jacobians(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>)>;
+    fn jacobians(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        u: &[f64],
+        a: &[f64],
+    ) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>)>;
     /// ∂r/∂u, rows by equation.
     fn input_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>>;
     /// ∂r/∂p, rows by equation.
-    fn parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>>;
+    fn parameter_jacobian(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        u: &[f64],
+        a: &[f64],
+    ) -> Option<Vec<Vec<f64>>>;
 }
 
 struct Erased<const N: usize, M: Model<N>> {
@@ -81,7 +93,13 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
         M::outputs(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
         out
     }
-    fn jacobians(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>)> {
+    fn jacobians(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        u: &[f64],
+        a: &[f64],
+    ) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>)> {
         M::INFO.sensitivities.then(|| {
             let (jq, jv) = M::jacobians(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a));
             (rows(jq), rows(jv))
@@ -95,7 +113,13 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
             split(&out, nu)
         })
     }
-    fn parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Option<Vec<Vec<f64>>> {
+    fn parameter_jacobian(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        u: &[f64],
+        a: &[f64],
+    ) -> Option<Vec<Vec<f64>>> {
         M::INFO.sensitivities.then(|| {
             let np = M::INFO.parameters.len();
             let mut out = vec![0.0; N * np];
@@ -120,7 +144,11 @@ pub fn equations(name: &str, p: &[f64]) -> Result<Box<dyn Equations>, Error> {
     if p.len() != info.parameters.len() {
         return Err(Error::usage(
             "--model",
-            format!("{name} takes {} parameters, not {}", info.parameters.len(), p.len()),
+            format!(
+                "{name} takes {} parameters, not {}",
+                info.parameters.len(),
+                p.len()
+            ),
         ));
     }
     registry::visit(name, Make(p))

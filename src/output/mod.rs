@@ -4,6 +4,6 @@ pub mod figures;
 pub mod files;
 pub mod plots;
 pub mod quantities;
+pub mod report;
 pub mod tables;
 pub mod text;
-pub mod report;

@@ -106,7 +106,11 @@ pub fn shade(x: f64) -> RGBColor {
         (94.0, 201.0, 98.0),
         (253.0, 231.0, 37.0),
     ];
-    let x = if x.is_finite() { x.clamp(0.0, 1.0) } else { 0.0 };
+    let x = if x.is_finite() {
+        x.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let f = x * (ANCHORS.len() - 1) as f64;
     let i = (f.floor() as usize).min(ANCHORS.len() - 2);
     let t = f - i as f64;
@@ -189,8 +193,13 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
         .map_err(|e| err(&e))?;
     for m in &chart.limits {
         let style = BLACK.mix(0.6).stroke_width(1);
-        ctx.draw_series(DashedLineSeries::new(vec![(x0, m.at), (x1, m.at)], 6, 4, style))
-            .map_err(|e| err(&e))?;
+        ctx.draw_series(DashedLineSeries::new(
+            vec![(x0, m.at), (x1, m.at)],
+            6,
+            4,
+            style,
+        ))
+        .map_err(|e| err(&e))?;
         ctx.draw_series(std::iter::once(Text::new(
             m.label.clone(),
             (x0 + 0.01 * (x1 - x0), m.at),
@@ -200,8 +209,13 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
     }
     for m in &chart.events {
         let style = RGBColor(200, 0, 0).stroke_width(1);
-        ctx.draw_series(DashedLineSeries::new(vec![(m.at, y0), (m.at, y1)], 4, 4, style))
-            .map_err(|e| err(&e))?;
+        ctx.draw_series(DashedLineSeries::new(
+            vec![(m.at, y0), (m.at, y1)],
+            4,
+            4,
+            style,
+        ))
+        .map_err(|e| err(&e))?;
         ctx.draw_series(std::iter::once(Text::new(
             m.label.clone(),
             (m.at, y1 - 0.04 * (y1 - y0)),
@@ -211,8 +225,11 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Chart) -> Resu
     }
     for (i, curve) in chart.curves.iter().enumerate() {
         let c = colour(chart, i);
-        ctx.draw_series(LineSeries::new(curve.points.iter().copied(), c.stroke_width(2)))
-            .map_err(|e| err(&e))?;
+        ctx.draw_series(LineSeries::new(
+            curve.points.iter().copied(),
+            c.stroke_width(2),
+        ))
+        .map_err(|e| err(&e))?;
     }
     draw_side(&side, chart).map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))
@@ -232,9 +249,17 @@ fn draw_side<DB: DrawingBackend>(
             side.draw(&Rectangle::new([(10, y), (34, y + 1)], shade(x).filled()))?;
         }
         side.draw(&Text::new(tick(&scale.max), (42, top), font.clone()))?;
-        side.draw(&Text::new(tick(&scale.min), (42, bottom - 12), font.clone()))?;
+        side.draw(&Text::new(
+            tick(&scale.min),
+            (42, bottom - 12),
+            font.clone(),
+        ))?;
         let mid = 0.5 * (scale.min + scale.max);
-        side.draw(&Text::new(tick(&mid), (42, (top + bottom) / 2), font.clone()))?;
+        side.draw(&Text::new(
+            tick(&mid),
+            (42, (top + bottom) / 2),
+            font.clone(),
+        ))?;
         side.draw(&Text::new(
             format!("{} curves", chart.curves.len()),
             (8, bottom + 24),
@@ -271,6 +296,10 @@ pub fn save(stem: &Path, chart: &Chart) -> Result<[String; 2], Error> {
     };
     draw(SVGBackend::new(&svg, size).into_drawing_area(), chart).map_err(|e| fail(&svg, e))?;
     draw(BitMapBackend::new(&png, size).into_drawing_area(), chart).map_err(|e| fail(&png, e))?;
-    let name = |p: &Path| p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = |p: &Path| {
+        p.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
     Ok([name(&svg), name(&png)])
 }

@@ -25,18 +25,126 @@ struct Figure {
 
 /// The paper's figures 4, 6–16 (figure 5, the one-degree model's error, is drawn apart).
 static FIGURES: &[Figure] = &[
-    Figure { number: 4, name: "rocket-travel", caption: "rocket travel, 3 and 4 engines", study: "engines", columns: &["xi2_m"], y_label: "travel ξ2 [m]", scale: 1.0, include_zero: true },
-    Figure { number: 6, name: "ground-compression", caption: "ground compression under A and D", study: "engines", columns: &["ground_compression_a_m", "ground_compression_d_m"], y_label: "compression under A and D [mm]", scale: 1e3, include_zero: true },
-    Figure { number: 7, name: "tip-deflection", caption: "sag of the ramp tip", study: "engines", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
-    Figure { number: 8, name: "tip-velocity", caption: "velocity of the tip deflection", study: "engines", columns: &["tip_deflection_rate_m_s"], y_label: "dξ3/dt [m/s]", scale: 1.0, include_zero: true },
-    Figure { number: 9, name: "tip-velocity-ramp-length", caption: "tip velocity for ramp lengths", study: "ramp_length", columns: &["tip_deflection_rate_m_s"], y_label: "dξ3/dt [m/s]", scale: 1.0, include_zero: true },
-    Figure { number: 10, name: "tip-deflection-ramp-length", caption: "tip sag for ramp lengths", study: "ramp_length", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
-    Figure { number: 11, name: "ground-compression-a-ramp-length", caption: "ground compression under A for ramp lengths", study: "ramp_length", columns: &["ground_compression_a_m"], y_label: "compression under A [mm]", scale: 1e3, include_zero: true },
-    Figure { number: 12, name: "rocket-travel-mass", caption: "rocket travel for rocket masses", study: "rocket_mass", columns: &["xi2_m"], y_label: "travel ξ2 [m]", scale: 1.0, include_zero: true },
-    Figure { number: 13, name: "ground-compression-a-mass", caption: "ground compression under A for rocket masses", study: "rocket_mass", columns: &["ground_compression_a_m"], y_label: "compression under A [mm]", scale: 1e3, include_zero: true },
-    Figure { number: 14, name: "tip-deflection-mass", caption: "tip sag for rocket masses", study: "rocket_mass", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
-    Figure { number: 15, name: "ground-compression-a-elevation", caption: "ground compression under A for elevation angles", study: "elevation_deg", columns: &["ground_compression_a_m"], y_label: "compression under A [mm]", scale: 1e3, include_zero: true },
-    Figure { number: 16, name: "tip-deflection-elevation", caption: "tip sag for elevation angles", study: "elevation_deg", columns: &["sag_m"], y_label: "sag of the tip, −ξ3 [mm]", scale: 1e3, include_zero: true },
+    Figure {
+        number: 4,
+        name: "rocket-travel",
+        caption: "rocket travel, 3 and 4 engines",
+        study: "engines",
+        columns: &["xi2_m"],
+        y_label: "travel ξ2 [m]",
+        scale: 1.0,
+        include_zero: true,
+    },
+    Figure {
+        number: 6,
+        name: "ground-compression",
+        caption: "ground compression under A and D",
+        study: "engines",
+        columns: &["ground_compression_a_m", "ground_compression_d_m"],
+        y_label: "compression under A and D [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
+    Figure {
+        number: 7,
+        name: "tip-deflection",
+        caption: "sag of the ramp tip",
+        study: "engines",
+        columns: &["sag_m"],
+        y_label: "sag of the tip, −ξ3 [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
+    Figure {
+        number: 8,
+        name: "tip-velocity",
+        caption: "velocity of the tip deflection",
+        study: "engines",
+        columns: &["tip_deflection_rate_m_s"],
+        y_label: "dξ3/dt [m/s]",
+        scale: 1.0,
+        include_zero: true,
+    },
+    Figure {
+        number: 9,
+        name: "tip-velocity-ramp-length",
+        caption: "tip velocity for ramp lengths",
+        study: "ramp_length",
+        columns: &["tip_deflection_rate_m_s"],
+        y_label: "dξ3/dt [m/s]",
+        scale: 1.0,
+        include_zero: true,
+    },
+    Figure {
+        number: 10,
+        name: "tip-deflection-ramp-length",
+        caption: "tip sag for ramp lengths",
+        study: "ramp_length",
+        columns: &["sag_m"],
+        y_label: "sag of the tip, −ξ3 [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
+    Figure {
+        number: 11,
+        name: "ground-compression-a-ramp-length",
+        caption: "ground compression under A for ramp lengths",
+        study: "ramp_length",
+        columns: &["ground_compression_a_m"],
+        y_label: "compression under A [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
+    Figure {
+        number: 12,
+        name: "rocket-travel-mass",
+        caption: "rocket travel for rocket masses",
+        study: "rocket_mass",
+        columns: &["xi2_m"],
+        y_label: "travel ξ2 [m]",
+        scale: 1.0,
+        include_zero: true,
+    },
+    Figure {
+        number: 13,
+        name: "ground-compression-a-mass",
+        caption: "ground compression under A for rocket masses",
+        study: "rocket_mass",
+        columns: &["ground_compression_a_m"],
+        y_label: "compression under A [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
+    Figure {
+        number: 14,
+        name: "tip-deflection-mass",
+        caption: "tip sag for rocket masses",
+        study: "rocket_mass",
+        columns: &["sag_m"],
+        y_label: "sag of the tip, −ξ3 [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
+    Figure {
+        number: 15,
+        name: "ground-compression-a-elevation",
+        caption: "ground compression under A for elevation angles",
+        study: "elevation_deg",
+        columns: &["ground_compression_a_m"],
+        y_label: "compression under A [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
+    Figure {
+        number: 16,
+        name: "tip-deflection-elevation",
+        caption: "tip sag for elevation angles",
+        study: "elevation_deg",
+        columns: &["sag_m"],
+        y_label: "sag of the tip, −ξ3 [mm]",
+        scale: 1e3,
+        include_zero: true,
+    },
 ];
 
 fn suffix(model: &ModelInfo) -> String {
@@ -66,7 +174,11 @@ fn figures(dir: &OutputDir, st: &Studies) -> Result<(), Error> {
                 let Some(points) = launch.series.pairs(column) else {
                     continue;
                 };
-                let which = if f.columns.len() > 1 { ["A, ", "D, "][k] } else { "" };
+                let which = if f.columns.len() > 1 {
+                    ["A, ", "D, "][k]
+                } else {
+                    ""
+                };
                 curves.push(Curve {
                     label: format!("{which}{}", (study.label)(value)),
                     points: points.iter().map(|(t, v)| (*t, v * f.scale)).collect(),
@@ -129,7 +241,8 @@ fn table(title: &str, label: fn(f64) -> String, launches: &[(f64, &Launch)]) -> 
             mm(e.min_ground_compression_d_m),
             mm(e.max_abs_tip_deflection_m),
             mm(s.tip_deflection_at_exit_m),
-            s.tip_velocity_at_exit_m_s.map_or("–".into(), |x| format!("{x:.5}")),
+            s.tip_velocity_at_exit_m_s
+                .map_or("–".into(), |x| format!("{x:.5}")),
             yes(s.stable),
             yes(s.ramp_within_allowable),
         );
@@ -155,7 +268,11 @@ pub fn write_report(
          the thrust is the paper's fit. Each finding the paper states is judged by the rule \
          beside it; nothing is tuned to agree, and a disagreement is reported as one.\n\n",
     );
-    let set: Vec<String> = case.values.keys().map(|k| format!("{k} = {}", case.values.get(k).unwrap_or(f64::NAN))).collect();
+    let set: Vec<String> = case
+        .values
+        .keys()
+        .map(|k| format!("{k} = {}", case.values.get(k).unwrap_or(f64::NAN)))
+        .collect();
     if !set.is_empty() {
         let _ = writeln!(md, "Values set for this report: {}.\n", set.join(", "));
     }
@@ -189,11 +306,22 @@ pub fn write_report(
         figures(dir, st)?;
         let sfx = suffix(st.model);
         let _ = write!(md, "\n## Figures, {} model\n\n", st.model.name);
-        let mut numbered: Vec<(u32, &str, &str)> = FIGURES.iter().map(|f| (f.number, f.name, f.caption)).collect();
-        numbered.push((5, "one-dof-error", "error of the one-degree model in rocket travel"));
+        let mut numbered: Vec<(u32, &str, &str)> = FIGURES
+            .iter()
+            .map(|f| (f.number, f.name, f.caption))
+            .collect();
+        numbered.push((
+            5,
+            "one-dof-error",
+            "error of the one-degree model in rocket travel",
+        ));
         numbered.sort();
         for (n, name, caption) in numbered {
-            if dir.path().join(format!("fig{n:02}-{name}{sfx}.png")).exists() {
+            if dir
+                .path()
+                .join(format!("fig{n:02}-{name}{sfx}.png"))
+                .exists()
+            {
                 let _ = writeln!(md, "![Fig. {n}: {caption}](fig{n:02}-{name}{sfx}.png)\n");
             }
         }
@@ -202,7 +330,11 @@ pub fn write_report(
             md.push_str(&table(study.key, study.label, &st.of(study.key)));
         }
         let rigid: Vec<(f64, &Launch)> = st.rigid.iter().map(|(e, l)| (*e, l)).collect();
-        md.push_str(&table("One-degree-of-freedom model (rigid launcher), engines", |v| format!("{v} engines"), &rigid));
+        md.push_str(&table(
+            "One-degree-of-freedom model (rigid launcher), engines",
+            |v| format!("{v} engines"),
+            &rigid,
+        ));
     }
     dir.write("report.md", md.as_bytes())?;
     Ok(studies.iter().map(|st| st.model).zip(judged).collect())

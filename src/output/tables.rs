@@ -36,7 +36,11 @@ pub fn summary_header(case_columns: &[String]) -> Vec<String> {
 }
 
 /// One row of a per-case summary table.
-pub fn summary_row(index: usize, case_values: &[f64], result: Result<&Summary, &Error>) -> Vec<String> {
+pub fn summary_row(
+    index: usize,
+    case_values: &[f64],
+    result: Result<&Summary, &Error>,
+) -> Vec<String> {
     let mut row = vec![index.to_string()];
     row.extend(case_values.iter().map(|v| cell(Some(*v))));
     match result {
@@ -49,7 +53,10 @@ pub fn summary_row(index: usize, case_values: &[f64], result: Result<&Summary, &
             row.push(String::new());
         }
         Err(e) => {
-            row.extend(std::iter::repeat_n(String::new(), SUMMARY.len() + VERDICTS.len()));
+            row.extend(std::iter::repeat_n(
+                String::new(),
+                SUMMARY.len() + VERDICTS.len(),
+            ));
             row.push(e.to_string());
         }
     }

@@ -62,8 +62,16 @@ pub fn summary_text(s: &Summary, allowable_tip_deflection: f64) -> String {
         );
     }
     for c in &s.contact_changes {
-        let what = if c.in_contact { "lands" } else { "leaves the ground" };
-        let _ = writeln!(o, "  contact                  {} {what} at t = {:.9} s", c.support, c.time_s);
+        let what = if c.in_contact {
+            "lands"
+        } else {
+            "leaves the ground"
+        };
+        let _ = writeln!(
+            o,
+            "  contact                  {} {what} at t = {:.9} s",
+            c.support, c.time_s
+        );
     }
     if let Some(t) = s.thrust_clamped_from_s {
         let _ = writeln!(o, "  note                     the thrust fit is negative from {t:.4} s and was clamped to 0");

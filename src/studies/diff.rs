@@ -99,7 +99,10 @@ fn term_name(t: &crate::model::TermInfo) -> String {
 
 /// Three states to compare at: the first model's resting state with the rocket part-way up
 /// (below and above the elevating cylinder) and sliding, with some velocities.
-fn states(model: &'static ModelInfo, case: &Case) -> Result<Vec<BTreeMap<String, (f64, f64)>>, Error> {
+fn states(
+    model: &'static ModelInfo,
+    case: &Case,
+) -> Result<Vec<BTreeMap<String, (f64, f64)>>, Error> {
     struct Rest<'a>(&'a [f64]);
     impl Visitor for Rest<'_> {
         type Output = Result<Vec<f64>, String>;
@@ -121,7 +124,10 @@ fn states(model: &'static ModelInfo, case: &Case) -> Result<Vec<BTreeMap<String,
         let scale = 1.0 + 0.7 * k as f64;
         let mut state = BTreeMap::new();
         for (i, c) in model.coordinates.iter().enumerate() {
-            let rate = rates.iter().find(|(key, _)| *key == c.key).map_or(0.02, |r| r.1);
+            let rate = rates
+                .iter()
+                .find(|(key, _)| *key == c.key)
+                .map_or(0.02, |r| r.1);
             let value = if c.key == "xi2" { travel } else { q[i] * scale };
             state.insert(c.key.to_string(), (value, rate * scale));
         }
@@ -148,11 +154,20 @@ pub fn diff(
     let (na, nb) = (numbers(a, case, &states)?, numbers(b, case, &states)?);
     let (ta, tb) = (terms(a.listing), terms(b.listing));
     let expression = |t: &[(String, String)], name: &str| {
-        t.iter().find(|(n, _)| n == name).map(|(_, e)| e.clone()).unwrap_or_default()
+        t.iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, e)| e.clone())
+            .unwrap_or_default()
     };
     let same_coordinates = a.coordinates.len() == b.coordinates.len()
-        && a.coordinates.iter().zip(b.coordinates).all(|(x, y)| x.key == y.key);
-    let comparable = |name: &str| same_coordinates || !(name.starts_with("M[") || name.starts_with("f[") || name.starts_with("Q["));
+        && a.coordinates
+            .iter()
+            .zip(b.coordinates)
+            .all(|(x, y)| x.key == y.key);
+    let comparable = |name: &str| {
+        same_coordinates
+            || !(name.starts_with("M[") || name.starts_with("f[") || name.starts_with("Q["))
+    };
     // Terms in listing order: the energy terms, then T, V, D, then the matrix entries.
     let order = |info: &ModelInfo, n: &BTreeMap<String, f64>| -> Vec<String> {
         let mut names: Vec<String> = info.terms.iter().map(term_name).collect();
@@ -192,7 +207,14 @@ pub fn diff(
                 changed += 1;
                 let _ = writeln!(o, "differs  {name:<60} {x:>16.6e} → {y:>16.6e}");
                 if expressions {
-                    let _ = writeln!(o, "    {}: {}\n    {}: {}\n", a.name, expression(&ta, &name), b.name, expression(&tb, &name));
+                    let _ = writeln!(
+                        o,
+                        "    {}: {}\n    {}: {}\n",
+                        a.name,
+                        expression(&ta, &name),
+                        b.name,
+                        expression(&tb, &name)
+                    );
                 }
             }
             (Some(_), None) => {
@@ -215,7 +237,10 @@ pub fn diff(
         }
     }
     if !same_coordinates {
-        let _ = writeln!(o, "(the models' coordinates differ: M, f and Q are not compared entry by entry)");
+        let _ = writeln!(
+            o,
+            "(the models' coordinates differ: M, f and Q are not compared entry by entry)"
+        );
     }
     let _ = writeln!(
         o,
@@ -224,7 +249,10 @@ pub fn diff(
         same_terms.join(", ")
     );
     if !expressions {
-        let _ = writeln!(o, "(--expressions prints both forms of every term that differs)");
+        let _ = writeln!(
+            o,
+            "(--expressions prints both forms of every term that differs)"
+        );
     }
     Ok(o)
 }

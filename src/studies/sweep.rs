@@ -103,7 +103,10 @@ impl Sweep<'_> {
                 ));
             }
             if v.values.is_empty() {
-                return Err(Error::usage("--vary", format!("--vary {}: no values", v.key)));
+                return Err(Error::usage(
+                    "--vary",
+                    format!("--vary {}: no values", v.key),
+                ));
             }
         }
         let total = self

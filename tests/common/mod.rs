@@ -178,7 +178,10 @@ fn quad<S: Scalar>(a: S, b: S, breaks: &[f64], g: impl Fn(S) -> S) -> S {
 pub enum Which {
     Paper,
     /// The complete model: with or without the rocket, with this many shape functions.
-    Complete { rocket: bool, modes: usize },
+    Complete {
+        rocket: bool,
+        modes: usize,
+    },
     OneDof,
 }
 
@@ -463,7 +466,10 @@ pub fn potential<S: Scalar>(p: &P, q: &[S], which: Which, u: &[f64]) -> S {
         return S::c(g5) * rocket(p, &r, which).1;
     }
     let sliding = u.get(1).copied().unwrap_or(0.0);
-    let (ua, ud) = (u.get(2).copied().unwrap_or(1.0), u.get(3).copied().unwrap_or(1.0));
+    let (ua, ud) = (
+        u.get(2).copied().unwrap_or(1.0),
+        u.get(3).copied().unwrap_or(1.0),
+    );
     let c = S::c;
     let (x0, x1, x2) = (r.x0, r.x1, r.x2);
     let ep1 = c(0.5 * p.c)
@@ -488,14 +494,20 @@ pub fn potential<S: Scalar>(p: &P, q: &[S], which: Which, u: &[f64]) -> S {
     } else {
         c(0.0)
     };
-    if let Which::Complete { rocket: has_rocket, .. } = which {
+    if let Which::Complete {
+        rocket: has_rocket, ..
+    } = which
+    {
         // Ramp weight over the deflected ramp; compression softening less the friction
         // tension below the rocket; the riding rockets at the pivot.
         let ep9 = c(q4) * quad(c(0.0), c(p.l10), &[p.l9], |l| ramp_point(p, &r, l).1);
-        let mut ep72 = -quad(c(0.0), c(p.l10), &[p.l9], |l| c(0.5) * n1(l) * slope(l) * slope(l));
+        let mut ep72 = -quad(c(0.0), c(p.l10), &[p.l9], |l| {
+            c(0.5) * n1(l) * slope(l) * slope(l)
+        });
         if has_rocket {
             ep72 = ep72
-                + c(sliding * p.mu * g5) * beta.cos()
+                + c(sliding * p.mu * g5)
+                    * beta.cos()
                     * quad(c(0.0), x2, &[p.l9], |l| c(0.5) * slope(l) * slope(l));
         }
         let ep10 = c(p.mr * p.g) * body(p, &r, p.l1, p.l7).1;
@@ -529,7 +541,10 @@ pub fn dissipation(p: &P, q: &[f64], v: &[f64], which: Which, u: &[f64]) -> f64 
     let Which::Complete { .. } = which else {
         return 0.0;
     };
-    let (ua, ud) = (u.get(2).copied().unwrap_or(1.0), u.get(3).copied().unwrap_or(1.0));
+    let (ua, ud) = (
+        u.get(2).copied().unwrap_or(1.0),
+        u.get(3).copied().unwrap_or(1.0),
+    );
     let rv = roles(v, which);
     let (a, d) = (rv.x0 + p.l3 * rv.x1, rv.x0 - p.l4 * rv.x1);
     let ground = 0.5 * p.cd * (ua * a * a + ud * d * d);
@@ -594,7 +609,13 @@ fn seed(x: f64, inner: bool, outer: bool) -> H {
 }
 
 /// M and f of M q̈ = f from the numerical Lagrangian.
-pub fn mass_and_rhs(p: &P, q: &[f64], v: &[f64], u: &[f64], which: Which) -> (Vec<Vec<f64>>, Vec<f64>) {
+pub fn mass_and_rhs(
+    p: &P,
+    q: &[f64],
+    v: &[f64],
+    u: &[f64],
+    which: Which,
+) -> (Vec<Vec<f64>>, Vec<f64>) {
     let n = q.len();
     let mut m = vec![vec![0.0; n]; n];
     let mut f = vec![0.0; n];
@@ -625,7 +646,8 @@ pub fn mass_and_rhs(p: &P, q: &[f64], v: &[f64], u: &[f64], which: Which) -> (Ve
         up[i] += h;
         let mut down = v.to_vec();
         down[i] -= h;
-        let dd = (dissipation(p, q, &up, which, u) - dissipation(p, q, &down, which, u)) / (2.0 * h);
+        let dd =
+            (dissipation(p, q, &up, which, u) - dissipation(p, q, &down, which, u)) / (2.0 * h);
         f[i] = qf[i] - dd + dt_dq - dv_dq - convective;
     }
     (m, f)

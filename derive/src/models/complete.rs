@@ -9,8 +9,7 @@ use symbolica::symbol;
 
 use crate::model::{Model, ParameterSpec};
 use crate::models::geometry::{
-    criteria_outputs, curvature, d_lambda, declare, point_kinetic, shared_terms, slope, At,
-    Layout,
+    criteria_outputs, curvature, d_lambda, declare, point_kinetic, shared_terms, slope, At, Layout,
 };
 
 /// The model's name for a layout: `complete`, `complete_4`, `complete_free`, `complete_free_4`.
@@ -44,7 +43,12 @@ pub fn model(layout: Layout) -> Result<Model, String> {
         ),
         "derive/src/models/complete.rs",
     );
-    m.family = if layout.rocket { "complete" } else { "complete_free" }.into();
+    m.family = if layout.rocket {
+        "complete"
+    } else {
+        "complete_free"
+    }
+    .into();
     // Sensitivities are of a launch: the launcher between rockets does without.
     m.sensitivities = layout.rocket;
     m.variant = layout.ramp_modes;
@@ -129,7 +133,10 @@ pub fn model(layout: Layout) -> Result<Model, String> {
     if layout.rocket {
         // The friction tension below the rocket: s μ G5 cos β ½∫₀^ξ2 η′² dλ, with
         // ∫₀^ξ2 φi′φj′ dλ an auxiliary function of ξ2 whose derivative is φi′(ξ2) φj′(ξ2).
-        let chain = l.rocket_chain.as_ref().ok_or("the complete model uses the rocket chain")?;
+        let chain = l
+            .rocket_chain
+            .as_ref()
+            .ok_or("the complete model uses the rocket chain")?;
         let slopes: Vec<Atom> = l
             .shapes(&At::Lambda)
             .iter()
@@ -236,10 +243,7 @@ pub fn model(layout: Layout) -> Result<Model, String> {
         let held: Vec<_> = (0..l.modes)
             .map(|k| symbol!(&format!("contact_shape{}", k + 1)))
             .collect();
-        let material = At::Material(
-            Atom::var(at),
-            held.iter().map(|s| Atom::var(*s)).collect(),
-        );
+        let material = At::Material(Atom::var(at), held.iter().map(|s| Atom::var(*s)).collect());
         let mut bind = vec![(at, l.xi2.clone())];
         for (s, phi) in held.iter().zip(l.shapes(&At::Rocket)) {
             bind.push((*s, phi));

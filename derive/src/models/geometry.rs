@@ -245,32 +245,141 @@ fn legendre(k: usize, y: &Atom) -> Atom {
 pub fn reference_parameters() -> Vec<ParameterSpec> {
     let p = ParameterSpec::positive;
     vec![
-        p("gravity", "g", "g", "m/s^2", 9.81, "gravitational acceleration").stated(),
-        p("chassis_mass", "m1", "m_1", "kg", 16000.0, "bottom construction: chassis, cab, driving aggregates (G1/g)"),
-        p("stabilizer_mass", "m6", "m_6", "kg", 400.0, "each stabilizer A and D (G6/g)"),
-        p("turret_mass", "m2", "m_2", "kg", 3000.0, "top construction: bearing, elevating and revolving gear (G2/g)"),
-        p("carriage_mass", "m3", "m_3", "kg", 1500.0, "carriage (G3/g)"),
-        p("ramp_mass_per_length", "rhoA", "\\rho A_r", "kg/m", 200.0, "launch ramp, mass per length (q4/g)"),
+        p(
+            "gravity",
+            "g",
+            "g",
+            "m/s^2",
+            9.81,
+            "gravitational acceleration",
+        )
+        .stated(),
+        p(
+            "chassis_mass",
+            "m1",
+            "m_1",
+            "kg",
+            16000.0,
+            "bottom construction: chassis, cab, driving aggregates (G1/g)",
+        ),
+        p(
+            "stabilizer_mass",
+            "m6",
+            "m_6",
+            "kg",
+            400.0,
+            "each stabilizer A and D (G6/g)",
+        ),
+        p(
+            "turret_mass",
+            "m2",
+            "m_2",
+            "kg",
+            3000.0,
+            "top construction: bearing, elevating and revolving gear (G2/g)",
+        ),
+        p(
+            "carriage_mass",
+            "m3",
+            "m_3",
+            "kg",
+            1500.0,
+            "carriage (G3/g)",
+        ),
+        p(
+            "ramp_mass_per_length",
+            "rhoA",
+            "\\rho A_r",
+            "kg/m",
+            200.0,
+            "launch ramp, mass per length (q4/g)",
+        ),
         p("rocket_mass", "m5", "m_5", "kg", 274.0, "rocket (G5/g)").stated(),
-        p("ground_stiffness", "c", "c", "N/m", 2.0e7, "ground stiffness under each support"),
-        p("girder_stiffness", "cs", "c_s", "N/m", 5.0e7, "chassis-stabilizer girder connection"),
+        p(
+            "ground_stiffness",
+            "c",
+            "c",
+            "N/m",
+            2.0e7,
+            "ground stiffness under each support",
+        ),
+        p(
+            "girder_stiffness",
+            "cs",
+            "c_s",
+            "N/m",
+            5.0e7,
+            "chassis-stabilizer girder connection",
+        ),
         p("girder_arm", "l5", "l_5", "m", 1.2, "girder arm"),
-        p("ramp_modulus", "E", "E", "Pa", 2.1e11, "ramp elasticity modulus"),
-        p("ramp_area_moment", "Iy", "I_{y,r}", "m^4", 1.2e-4, "ramp area moment of inertia"),
-        p("friction", "mu", "\\mu", "-", 0.05, "rocket-ramp friction coefficient").at_least(0.0),
-        p("elevation_deg", "alpha_deg", "\\alpha", "deg", 45.0, "elevation angle of the ramp")
-            .below(Bound::Exclusive(90.0))
-            .stated(),
-        p("pivot_x", "l1", "l_1", "m", -0.2, "pivot P offset from C along x").any(),
+        p(
+            "ramp_modulus",
+            "E",
+            "E",
+            "Pa",
+            2.1e11,
+            "ramp elasticity modulus",
+        ),
+        p(
+            "ramp_area_moment",
+            "Iy",
+            "I_{y,r}",
+            "m^4",
+            1.2e-4,
+            "ramp area moment of inertia",
+        ),
+        p(
+            "friction",
+            "mu",
+            "\\mu",
+            "-",
+            0.05,
+            "rocket-ramp friction coefficient",
+        )
+        .at_least(0.0),
+        p(
+            "elevation_deg",
+            "alpha_deg",
+            "\\alpha",
+            "deg",
+            45.0,
+            "elevation angle of the ramp",
+        )
+        .below(Bound::Exclusive(90.0))
+        .stated(),
+        p(
+            "pivot_x",
+            "l1",
+            "l_1",
+            "m",
+            -0.2,
+            "pivot P offset from C along x",
+        )
+        .any(),
         p("pivot_z", "l7", "l_7", "m", 1.5, "pivot P height above C").any(),
-        p("turret_x", "l2", "l_2", "m", -0.5, "top construction E and carriage L offset from C along x").any(),
+        p(
+            "turret_x",
+            "l2",
+            "l_2",
+            "m",
+            -0.5,
+            "top construction E and carriage L offset from C along x",
+        )
+        .any(),
         p("turret_z", "l11", "l_{11}", "m", 0.7, "E height above C").any(),
         p("carriage_z", "l8", "l_8", "m", 1.1, "L height above C").any(),
         p("support_a", "l3", "l_3", "m", 2.8, "C to support A"),
         p("support_d", "l4", "l_4", "m", 2.4, "C to support D"),
         p("cm_height", "l6", "l_6", "m", 1.2, "C above the ground"),
-        p("ramp_support", "l9", "l_9", "m", 2.5, "pivot to the elevating cylinder, along the ramp")
-            .below(Bound::Key("ramp_length".into())),
+        p(
+            "ramp_support",
+            "l9",
+            "l_9",
+            "m",
+            2.5,
+            "pivot to the elevating cylinder, along the ramp",
+        )
+        .below(Bound::Key("ramp_length".into())),
         p("ramp_length", "l10", "l_{10}", "m", 6.3, "ramp length").stated(),
     ]
 }
@@ -366,7 +475,10 @@ pub fn declare(m: &mut Model, layout: Layout) -> Result<Launcher, String> {
             )
         } else {
             (
-                format!("amplitude of ramp shape function {} (zero at the tip)", k + 1),
+                format!(
+                    "amplitude of ramp shape function {} (zero at the tip)",
+                    k + 1
+                ),
                 format!("\\xi_{{{}}}", k + 3),
             )
         };
@@ -519,7 +631,11 @@ fn declare_rocket_chain(m: &mut Model, l: &Launcher) -> Result<Vec<[Atom; 4]>, S
                 &l.xi2,
                 values[j].clone(),
                 derivative,
-                &format!("{} of shape function {} at the rocket, lambda = xi2", what[j], k + 1),
+                &format!(
+                    "{} of shape function {} at the rocket, lambda = xi2",
+                    what[j],
+                    k + 1
+                ),
             );
             derivative = Some(s.clone());
             symbols.push(s);
@@ -676,6 +792,12 @@ pub fn criteria_outputs(m: &mut Model, l: &Launcher, rocket: bool) {
             "horizontal position of the rocket S",
             s.x.clone(),
         );
-        m.output("rocket_z", "m", "docs/model.md", "height of the rocket S", s.z);
+        m.output(
+            "rocket_z",
+            "m",
+            "docs/model.md",
+            "height of the rocket S",
+            s.z,
+        );
     }
 }

@@ -70,9 +70,8 @@ pub fn model() -> Result<Model, String> {
     // η/λ, regular at λ = 0 (17), halved.
     let span = &l.l10 * (&l.l10 - &l.l9);
     let w = xi3 * (&lam - &l.l9) / span / Atom::num(2);
-    let part = |ft: &Atom, a: &Atom, b: &Atom| {
-        crate::integrate::integrate(&(ft * &w), l.lambda, a, b)
-    };
+    let part =
+        |ft: &Atom, a: &Atom, b: &Atom| crate::integrate::integrate(&(ft * &w), l.lambda, a, b);
     let zero = Atom::num(0);
     let beyond = part(&ft3, &zero, &l.l9)? + part(&ft2, &l.l9, xi2)? + part(&ft1, xi2, &l.l10)?;
     let within = part(&ft3, &zero, xi2)? + part(&ft4, xi2, &l.l9)? + part(&ft1, &l.l9, &l.l10)?;
