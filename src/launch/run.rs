@@ -491,7 +491,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
         row.push(t);
         row.extend_from_slice(&y.q);
         row.extend_from_slice(&y.v);
-        row.extend_from_slice(&out);
+        row.extend_from_slice(&out[..2 * M::INFO.outputs.len()]);
         row.push(ctx.thrust_scale * ctx.thrust.at(t));
         let u = ctx.inputs(s, mode);
         let [kinetic, potential, dissipation] = M::energies(&ctx.pre, &y.q, &y.v, &u);
