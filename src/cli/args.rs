@@ -247,8 +247,9 @@ pub struct ReportArgs {
     /// Folder for `report.md` and the figures.
     #[arg(long, value_name = "DIR", default_value = "report")]
     pub out: PathBuf,
-    /// Models to report side by side (repeatable; `complete_4` names a ramp variant).
-    #[arg(long = "model", default_values = ["paper", "complete"])]
+    /// Models to report side by side (repeatable; `complete_4` names a ramp variant,
+    /// `NAME+damped` adds the report's dashpots).
+    #[arg(long = "model", default_values = ["paper", "complete", "complete_4+damped"])]
     pub models: Vec<String>,
 }
 

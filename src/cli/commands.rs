@@ -432,19 +432,18 @@ fn sweep_figures(
 /// `report`.
 pub fn report_command(a: ReportArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
-    let models = a
+    let entries = a
         .models
         .iter()
-        .map(|m| registry::resolve(m, None))
+        .map(|m| launcher::output::report::Entry::parse(m, &case))
         .collect::<Result<Vec<_>, _>>()?;
     let start = std::time::Instant::now();
     let dir = OutputDir::create(&a.out)?;
-    let reports = launcher::output::report::write_report(&dir, &case, &models)?;
-    for (model, findings) in &reports {
+    let reports = launcher::output::report::write_report(&dir, &case, &entries)?;
+    for (label, findings) in &reports {
         let agree = findings.iter().filter(|f| f.agrees == Some(true)).count();
         print(&format!(
-            "{} model: {agree} of {} findings of the paper reproduced\n",
-            model.name,
+            "{label}: {agree} of {} findings of the paper reproduced\n",
             findings.len()
         ))?;
     }

@@ -68,3 +68,15 @@ pub fn submatrix<const N: usize>(m: &[[f64; N]; N], keep: &[usize]) -> DMatrix<f
 pub fn subvector<const N: usize>(v: &[f64; N], keep: &[usize]) -> DVector<f64> {
     DVector::from_fn(keep.len(), |i, _| v[keep[i]])
 }
+
+/// The eigenvalues λ of K x = λ M x for symmetric K and symmetric positive definite M,
+/// ascending, or `None` when M is not positive definite.
+pub fn generalized_eigenvalues(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Option<Vec<f64>> {
+    let l = m.clone().cholesky()?.unpack();
+    let l_inv = l.try_inverse()?;
+    let a = &l_inv * k * l_inv.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    let mut values: Vec<f64> = a.symmetric_eigenvalues().iter().copied().collect();
+    values.sort_by(f64::total_cmp);
+    Some(values)
+}

@@ -9,7 +9,55 @@ use crate::case::Case;
 use crate::error::Error;
 use crate::launch::Launch;
 use crate::model::ModelInfo;
+use crate::studies::beam::convergence;
 use crate::studies::paper::{run, travel_error, Judgement, Studies, FINDINGS, STUDIES};
+
+/// The damping of a "damped" report entry: about 5 % of critical on the chassis' heave on the
+/// ground, and 2 % on the ramp's first bending mode (β_r = 2ζ/ω1 at 10 Hz).
+pub const DAMPED: &[(&str, f64)] = &[
+    ("ground_damping", 5e4),
+    ("girder_damping", 5e4),
+    ("ramp_damping", 6.4e-4),
+];
+
+/// One column of the report: a model, the case it is run on, and its label.
+pub struct Entry {
+    /// The model.
+    pub model: &'static ModelInfo,
+    /// The case (the user's, with the entry's own values).
+    pub case: Case,
+    /// How the report names it.
+    pub label: String,
+}
+
+impl Entry {
+    /// A report entry from `NAME` or `NAME+damped` (the dashpots of [`DAMPED`]).
+    pub fn parse(text: &str, case: &Case) -> Result<Entry, Error> {
+        let (name, damped) = match text.strip_suffix("+damped") {
+            Some(n) => (n, true),
+            None => (text, false),
+        };
+        let model = crate::model::registry::resolve(name, None)?;
+        let mut case = case.clone();
+        let mut label = model.name.to_string();
+        if damped {
+            for (k, v) in DAMPED {
+                case = case.with(k, *v)?;
+            }
+            label.push_str(" with damping");
+        }
+        Ok(Entry { model, case, label })
+    }
+
+    fn suffix(&self) -> String {
+        let base = suffix(self.model);
+        if self.label.ends_with("with damping") {
+            format!("{base}-damped")
+        } else {
+            base
+        }
+    }
+}
 
 /// A figure of the paper: number, file name, caption, the study and the series column drawn.
 struct Figure {
@@ -163,9 +211,9 @@ fn figure_file(dir: &OutputDir, stem: &str, chart: &Chart) -> Result<(), Error> 
 }
 
 /// Draw a model's figures into the folder.
-fn figures(dir: &OutputDir, st: &Studies) -> Result<(), Error> {
-    let name = st.model.name;
-    let sfx = suffix(st.model);
+fn figures(dir: &OutputDir, st: &Studies, entry: &Entry) -> Result<(), Error> {
+    let name = entry.label.as_str();
+    let sfx = entry.suffix();
     for f in FIGURES {
         let study = STUDIES.iter().find(|s| s.key == f.study).expect("a study");
         let mut curves = vec![];
@@ -250,23 +298,92 @@ fn table(title: &str, label: fn(f64) -> String, launches: &[(f64, &Launch)]) -> 
     o
 }
 
-/// Run the studies for each model, draw the figures and write `report.md`; each model's
+/// The convergence of the ramp's shape functions to the exact beam: a table and a figure.
+fn convergence_section(dir: &OutputDir, case: &Case) -> Result<String, Error> {
+    let c = convergence(case)?;
+    let [own, tip, span] = c.exact_tips;
+    let (f1, f2) = (c.exact_frequencies[0], c.exact_frequencies[1]);
+    let mut md = String::from("\n## The ramp against the exact beam\n\n");
+    let _ = writeln!(
+        md,
+        "The complete model's ramp of N shape functions, horizontal on rigid supports, against the exact Euler–Bernoulli beam pinned at the pivot and the cylinder and free at the tip (l10 = {} m, l9 = {} m, EI = {:.4e} N m², ρA = {} kg/m). Exact: own-weight tip deflection {:.4} mm, under the rocket at the tip {:.4} mm, at l9/2 {:+.4} mm; first two frequencies {f1:.4} Hz and {f2:.4} Hz. The last two columns are the reference launch with that model.\n",
+        c.beam.length, c.beam.support, c.beam.ei, c.beam.mass_per_length, own * 1e3, tip * 1e3, span * 1e3
+    );
+    md.push_str("| N | own-weight tip error | tip-load error | span-load error | f1 [Hz] | f1 error | f2 [Hz] | f2 error | exit tip deflection [mm] | exit tip velocity [m/s] |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    let e = |a: f64, b: f64| a / b - 1.0;
+    let mut sag = vec![];
+    let mut first = vec![];
+    let mut second = vec![];
+    for (r, exit_tip, exit_rate) in &c.rows {
+        let g1 = r.frequencies[0];
+        let g2 = r.frequencies.get(1).copied();
+        let _ = writeln!(
+            md,
+            "| {} | {:+.2e} | {:+.2e} | {:+.2e} | {g1:.4} | {:+.2e} | {} | {} | {:.4} | {:.5} |",
+            r.modes,
+            e(r.own_weight_tip, own),
+            e(r.tip_load_tip, tip),
+            e(r.span_load_tip, span),
+            e(g1, f1),
+            g2.map_or("–".into(), |g| format!("{g:.3}")),
+            g2.map_or("–".into(), |g| format!("{:+.2e}", e(g, f2))),
+            exit_tip * 1e3,
+            exit_rate
+        );
+        let log = |x: f64| x.abs().max(1e-16).log10();
+        sag.push((r.modes as f64, log(e(r.own_weight_tip, own))));
+        first.push((r.modes as f64, log(e(g1, f1))));
+        if let Some(g) = g2 {
+            second.push((r.modes as f64, log(e(g, f2))));
+        }
+    }
+    let curves = vec![
+        Curve {
+            label: "own-weight tip sag".into(),
+            points: sag,
+            shade: None,
+        },
+        Curve {
+            label: "first frequency".into(),
+            points: first,
+            shade: None,
+        },
+        Curve {
+            label: "second frequency".into(),
+            points: second,
+            shade: None,
+        },
+    ];
+    let chart = Chart::new(
+        "The ramp of N shape functions against the exact beam",
+        "shape functions N",
+        "log10 |relative error|",
+        curves,
+    );
+    figure_file(dir, "convergence", &chart)?;
+    md.push_str("\n![Convergence of the ramp's shape functions](convergence.png)\n");
+    Ok(md)
+}
+
+/// Run the studies for each entry, draw the figures and write `report.md`; each entry's
 /// findings.
 pub fn write_report(
     dir: &OutputDir,
     case: &Case,
-    models: &[&'static ModelInfo],
-) -> Result<Vec<(&'static ModelInfo, Vec<Judgement>)>, Error> {
-    let studies = models
+    entries: &[Entry],
+) -> Result<Vec<(String, Vec<Judgement>)>, Error> {
+    let studies = entries
         .iter()
-        .map(|&m| run(case, m))
+        .map(|e| run(&e.case, e.model))
         .collect::<Result<Vec<_>, _>>()?;
     let mut md = String::from("# Dynamic stability of the launcher: the paper's studies\n\n");
     md.push_str(
         "Generated by `launcher report`. The launcher is the reference launcher of docs/model.md \
          (assumed values: the paper gives none) unless the report was run with --config/--set; \
          the thrust is the paper's fit. Each finding the paper states is judged by the rule \
-         beside it; nothing is tuned to agree, and a disagreement is reported as one.\n\n",
+         beside it; nothing is tuned to agree, and a disagreement is reported as one. A model \
+         \"with damping\" has ground_damping = 5e4 N s/m, girder_damping = 5e4 N s/m and \
+         ramp_damping = 6.4e-4 s (2 % of critical on the ramp's first bending mode).\n\n",
     );
     let set: Vec<String> = case
         .values
@@ -277,11 +394,11 @@ pub fn write_report(
         let _ = writeln!(md, "Values set for this report: {}.\n", set.join(", "));
     }
     md.push_str("## The paper's findings\n\n| finding (paper) | rule |");
-    for st in &studies {
-        let _ = write!(md, " {} model | agrees? |", st.model.name);
+    for e in entries {
+        let _ = write!(md, " {} | agrees? |", e.label);
     }
     md.push_str("\n|---|---|");
-    for _ in &studies {
+    for _ in entries {
         md.push_str("---|---|");
     }
     md.push('\n');
@@ -302,10 +419,11 @@ pub fn write_report(
         }
         md.push('\n');
     }
-    for st in &studies {
-        figures(dir, st)?;
-        let sfx = suffix(st.model);
-        let _ = write!(md, "\n## Figures, {} model\n\n", st.model.name);
+    md.push_str(&convergence_section(dir, case)?);
+    for (st, entry) in studies.iter().zip(entries) {
+        figures(dir, st, entry)?;
+        let sfx = entry.suffix();
+        let _ = write!(md, "\n## Figures, {}\n\n", entry.label);
         let mut numbered: Vec<(u32, &str, &str)> = FIGURES
             .iter()
             .map(|f| (f.number, f.name, f.caption))
@@ -325,7 +443,7 @@ pub fn write_report(
                 let _ = writeln!(md, "![Fig. {n}: {caption}](fig{n:02}-{name}{sfx}.png)\n");
             }
         }
-        let _ = write!(md, "\n## Summary tables, {} model\n", st.model.name);
+        let _ = write!(md, "\n## Summary tables, {}\n", entry.label);
         for study in STUDIES {
             md.push_str(&table(study.key, study.label, &st.of(study.key)));
         }
@@ -337,5 +455,9 @@ pub fn write_report(
         ));
     }
     dir.write("report.md", md.as_bytes())?;
-    Ok(studies.iter().map(|st| st.model).zip(judged).collect())
+    Ok(entries
+        .iter()
+        .map(|e| e.label.clone())
+        .zip(judged)
+        .collect())
 }

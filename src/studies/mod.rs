@@ -1,5 +1,6 @@
 //! Studies over many launches: sweeps, the paper's studies and findings, model comparison.
 
+pub mod beam;
 pub mod diff;
 pub mod paper;
 pub mod sweep;
