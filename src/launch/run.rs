@@ -793,7 +793,7 @@ fn land<const N: usize, F: FnMut(f64, &Phase<N>) -> Phase<N>>(
         if x <= step.x0 {
             return (step.x0, step.y0);
         }
-        y = exact_step(integrator.rhs(), step.x0, &step.y0, &step.f0, x - step.x0);
+        y = exact_step(integrator.rhs(), step.x0, &step.y0, &step.f0, x - step.x0).0;
         integrator.counters.evaluations += 5;
         let value = g(x, &y);
         let d = 1e-6 * h;

@@ -70,6 +70,8 @@ pub struct Step<Y: Vector> {
     pub y1: Y,
     /// The derivative at the start.
     pub f0: Y,
+    /// The stage derivatives k1 … k6 (y1 = y0 + h Σ b_i k_i), for sensitivities.
+    pub k: [Y; 6],
     r: [Y; 4],
 }
 
@@ -142,15 +144,30 @@ impl std::ops::AddAssign for Counters {
     }
 }
 
+/// The Dormand–Prince tableau: the nodes c_i and the rows a_ij of the six stages, the last
+/// row being the weights b_j of the fifth-order solution.
+pub const NODES: [f64; 6] = [0.0, C2, C3, C4, C5, 1.0];
+/// See [`NODES`]: row i holds a_ij for j < i; row 6 the weights b.
+pub const COEFFICIENTS: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [A21, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [A31, A32, 0.0, 0.0, 0.0, 0.0],
+    [A41, A42, A43, 0.0, 0.0, 0.0],
+    [A51, A52, A53, A54, 0.0, 0.0],
+    [A61, A62, A63, A64, A65, 0.0],
+    [A71, 0.0, A73, A74, A75, A76],
+];
+
 /// The state at x0 + h of one Dormand–Prince step from (x0, y0) with f0 = f(x0, y0), without
-/// error control: the fifth-order solution, used to land exactly on an event.
+/// error control: the fifth-order solution, used to land exactly on an event; with its stage
+/// derivatives.
 pub fn exact_step<Y: Vector>(
     f: &mut impl FnMut(f64, &Y) -> Y,
     x0: f64,
     y0: &Y,
     f0: &Y,
     h: f64,
-) -> Y {
+) -> (Y, [Y; 6]) {
     let (y, k1) = (*y0, *f0);
     let k2 = f(x0 + C2 * h, &(y + k1 * (h * A21)));
     let k3 = f(x0 + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
@@ -163,7 +180,8 @@ pub fn exact_step<Y: Vector>(
         x0 + h,
         &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
     );
-    y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h
+    let y1 = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+    (y1, [k1, k2, k3, k4, k5, k6])
 }
 
 /// A Dormand–Prince integrator of y' = f(x, y).
@@ -322,6 +340,7 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dopri5<Y, F> {
                     y0: y,
                     y1: y_new,
                     f0: k1,
+                    k: [k1, k2, k3, k4, k5, k6],
                     r,
                 };
                 self.x = x_new;
