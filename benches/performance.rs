@@ -3,11 +3,13 @@
 //!
 //!     cargo bench --bench performance            # all
 //!     cargo bench --bench performance -- launch  # one reference launch only (for bench/compare.sh)
+//!     cargo bench --bench performance -- sensitivity  # its cost against one launch, per model
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use launcher::launch::rest::rest_inputs;
+use launcher::launch::sensitivities;
 use launcher::model::generated::paper;
 use launcher::model::{registry, Model};
 use launcher::numerics::linalg::solve_spd;
@@ -74,6 +76,33 @@ fn main() {
         per_call("full reference launch (rtol 1e-6)", 2_000, |_| {
             black_box(simulate(black_box(&case), model, &loose).unwrap());
         });
+    }
+    if wants("sensitivity") {
+        // Every outcome against every key, against one launch at the same tolerance,
+        // interleaved so that the machine's noise falls on both alike.
+        for name in ["one_dof", "paper", "complete"] {
+            let model = registry::info(name).unwrap();
+            let settings = Settings::default();
+            let runs = 200;
+            let (mut launch, mut exact) = (0.0, 0.0);
+            for _ in 0..runs {
+                let start = Instant::now();
+                black_box(simulate(black_box(&case), model, &settings).unwrap());
+                launch += start.elapsed().as_secs_f64();
+                let start = Instant::now();
+                let s = black_box(sensitivities(black_box(&case), model, &settings).unwrap());
+                exact += start.elapsed().as_secs_f64();
+                black_box(s.outcomes.len());
+            }
+            let s = sensitivities(&case, model, &settings).unwrap();
+            println!(
+                "sensitivities {name:12} {} outcomes x {} keys: {:.1} launches' time (launch {:.3} ms)",
+                s.outcomes.len(),
+                s.parameters.len(),
+                exact / launch,
+                launch / runs as f64 * 1e3
+            );
+        }
     }
     if wants("sweep") {
         let varies = [

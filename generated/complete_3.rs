@@ -541,10 +541,10 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
         },
     ],
-    sensitivities: true,
+    sensitivities: false,
     listing: include_str!("complete_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 2952 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 946 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -606,2150 +606,685 @@ pub struct Prepared<T> {
     ///A parameter.
     pub riding_mass: T,
     pub h_0300b9da14: T,
-    pub h_0a189be19c: T,
-    pub h_1275f42c97: T,
-    pub h_148d09dd4f: T,
-    pub h_1a6513b114: T,
-    pub h_1ba35166b4: T,
-    pub h_1e65a7cd2b: T,
-    pub h_1efb143a19: T,
-    pub h_20732b7b07: T,
-    pub h_225022fd52: T,
-    pub h_2e9ea54304: T,
-    pub h_3145aba407: T,
-    pub h_3a2734efb3: T,
     pub h_4658648d10: T,
     pub h_53c0659e66: T,
-    pub h_551d849a01: T,
-    pub h_5d65a734d3: T,
-    pub h_65f521642f: T,
-    pub h_68577d4030: T,
-    pub h_732e67006f: T,
-    pub h_7375f6352b: T,
     pub h_8591743bc3: T,
     pub h_8b0881d439: T,
-    pub h_8e8d1857cf: T,
-    pub h_92995511c5: T,
-    pub h_93bb5f8564: T,
-    pub h_949e51c7c5: T,
     pub h_9b39c611b8: T,
-    pub h_9d4c779723: T,
-    pub h_9e38d16020: T,
-    pub h_9fbe2853db: T,
-    pub h_ab8b092968: T,
-    pub h_b72e07a4b0: T,
-    pub h_c13648dbac: T,
-    pub h_c3a35b0f40: T,
     pub h_ce9a7009d7: T,
-    pub h_cef01f3b7c: T,
     pub h_d6df187588: T,
-    pub h_d921ae034d: T,
-    pub h_ea06ac7f95: T,
     pub h_ea1fb527ac: T,
-    pub h_ee21e2f6dc: T,
-    pub h_f194157f5a: T,
-    pub k_00046a1806: T,
-    pub k_00138dbb97: T,
     pub k_00173aa410: T,
     pub k_001a32d357: T,
-    pub k_001bfcc451: T,
-    pub k_0026a42845: T,
     pub k_00478e1803: T,
-    pub k_00519d420e: T,
     pub k_006a11692f: T,
-    pub k_00768154d9: T,
-    pub k_009f17b12a: T,
-    pub k_00ae1df1d9: T,
-    pub k_00b3e7438c: T,
-    pub k_00f132f3ba: T,
-    pub k_0131274796: T,
-    pub k_0141ed7d74: T,
-    pub k_014371512a: T,
     pub k_014d36ef04: T,
-    pub k_0197be6fbb: T,
     pub k_01b0ceb9d6: T,
     pub k_01b3769bef: T,
-    pub k_01b780ed42: T,
-    pub k_01cab3b152: T,
-    pub k_01d584e21d: T,
-    pub k_01d6dc1cc0: T,
     pub k_01daf926d0: T,
-    pub k_01dda263ec: T,
-    pub k_0200af6105: T,
     pub k_0201bc30d3: T,
-    pub k_0249b2d8c2: T,
-    pub k_0249b3d8c2: T,
-    pub k_0249b5d8c2: T,
-    pub k_0249b7d8c2: T,
-    pub k_024e2beb5e: T,
-    pub k_0258fd78b9: T,
     pub k_025d60bd93: T,
-    pub k_0263b92e81: T,
-    pub k_0265fcda91: T,
     pub k_026ac83283: T,
     pub k_026cbc7612: T,
-    pub k_026db13a2c: T,
-    pub k_027ff798bc: T,
     pub k_028a8bd8a0: T,
-    pub k_029796025e: T,
     pub k_02caf4bfac: T,
-    pub k_02d4ad7410: T,
-    pub k_02e070710e: T,
-    pub k_02e075710e: T,
     pub k_03010329fe: T,
     pub k_03164d22fa: T,
-    pub k_0330bf5cc1: T,
-    pub k_034ddb64b2: T,
-    pub k_0350dca0d2: T,
-    pub k_03740450ce: T,
-    pub k_03740550ce: T,
-    pub k_0395389179: T,
-    pub k_039a36de9c: T,
-    pub k_03aff7b719: T,
-    pub k_03c84fac75: T,
     pub k_03cd25e58a: T,
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_03e85a826f: T,
     pub k_0408e2364e: T,
-    pub k_0413c5f0a2: T,
-    pub k_0422096a19: T,
-    pub k_043bff5076: T,
     pub k_04520cd688: T,
-    pub k_045e9572d8: T,
     pub k_0463fcf231: T,
-    pub k_046a533efb: T,
     pub k_046fb40702: T,
-    pub k_048712cbb0: T,
-    pub k_04a6f17120: T,
-    pub k_04bedb568e: T,
-    pub k_04cb4e0514: T,
     pub k_04db88089a: T,
     pub k_04f60f76bf: T,
-    pub k_0528dcc528: T,
-    pub k_055597ab02: T,
-    pub k_05634de51f: T,
-    pub k_058a6f5dd3: T,
-    pub k_0597f808ee: T,
     pub k_0599e1829e: T,
-    pub k_059c129695: T,
-    pub k_05affa5b53: T,
-    pub k_05b0d33cff: T,
-    pub k_05b47b26c1: T,
     pub k_05b4efa34a: T,
-    pub k_05d9e94f91: T,
     pub k_05f2150dfd: T,
-    pub k_0607320e6c: T,
     pub k_060ead1f6b: T,
-    pub k_06465ef420: T,
-    pub k_0657438ce9: T,
-    pub k_067a317406: T,
-    pub k_068a4faf9e: T,
-    pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
-    pub k_06aedbb2ab: T,
-    pub k_06ba80bf1f: T,
-    pub k_06bd8c1ffb: T,
     pub k_06c38d7605: T,
-    pub k_06e4a38a8b: T,
-    pub k_07014ced3e: T,
-    pub k_071ec94b82: T,
     pub k_073c9940a3: T,
-    pub k_07a05452a2: T,
-    pub k_07a05552a2: T,
-    pub k_07a05652a2: T,
-    pub k_07b03028b3: T,
     pub k_07bb5ce23e: T,
-    pub k_07c5a709e0: T,
-    pub k_07e7673a7c: T,
-    pub k_07ec0588ba: T,
-    pub k_07ed7561b8: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
-    pub k_081ca9cc95: T,
-    pub k_082784af7a: T,
-    pub k_083236f49a: T,
-    pub k_086ac114e7: T,
-    pub k_086ac214e7: T,
-    pub k_086ac414e7: T,
-    pub k_086ac614e7: T,
-    pub k_08823d55c8: T,
-    pub k_088347a968: T,
-    pub k_089de2ac38: T,
-    pub k_089eeb3c56: T,
     pub k_08a740f0d2: T,
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
-    pub k_08f3b1243d: T,
-    pub k_091ee38f32: T,
-    pub k_092048bd95: T,
     pub k_0932dd4cc3: T,
-    pub k_095d80ee9b: T,
-    pub k_095d85ee9b: T,
-    pub k_0966fd6450: T,
-    pub k_0966fe6450: T,
-    pub k_097d53c0ec: T,
     pub k_09875e5ee4: T,
-    pub k_0989f38342: T,
     pub k_09a3036fa0: T,
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
-    pub k_0a2e84f31e: T,
-    pub k_0a36033322: T,
     pub k_0a592c8108: T,
     pub k_0a743eb88c: T,
     pub k_0a83fd915e: T,
-    pub k_0acf563111: T,
-    pub k_0ad65466bc: T,
-    pub k_0ad65566bc: T,
-    pub k_0ad65b66bc: T,
     pub k_0add263713: T,
-    pub k_0b03ffa1cc: T,
     pub k_0b135547e5: T,
-    pub k_0b24ac7dba: T,
-    pub k_0b4a2b98bb: T,
-    pub k_0b60f403fa: T,
     pub k_0b664cb5ca: T,
-    pub k_0b69e2ceef: T,
-    pub k_0b6e15ed99: T,
     pub k_0b721fd8a8: T,
     pub k_0bc77d145a: T,
-    pub k_0bf4d1dfd6: T,
     pub k_0c1768a99f: T,
-    pub k_0c1b7b29e6: T,
-    pub k_0c26e98f9a: T,
-    pub k_0c26ea8f9a: T,
-    pub k_0c26eb8f9a: T,
-    pub k_0c476d9f17: T,
-    pub k_0c716cae43: T,
     pub k_0cbd440269: T,
-    pub k_0cc76b9b5d: T,
-    pub k_0ccf5705f3: T,
-    pub k_0cd03d855c: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
-    pub k_0d02ed1ef3: T,
-    pub k_0d03a87934: T,
-    pub k_0d18185925: T,
     pub k_0d5232f899: T,
-    pub k_0d9e7fe6d2: T,
-    pub k_0db3d30089: T,
-    pub k_0dc3157015: T,
-    pub k_0dd9d9bbda: T,
-    pub k_0df0afbf0d: T,
     pub k_0df5a0d53b: T,
-    pub k_0e0196e318: T,
-    pub k_0e114adce0: T,
-    pub k_0e3124d0cd: T,
     pub k_0eb6799831: T,
     pub k_0f111fe242: T,
-    pub k_0f2f44dc37: T,
-    pub k_0f6194bc6c: T,
     pub k_0f6a3c3c6a: T,
     pub k_0f6a413c6a: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
-    pub k_0f883561b6: T,
     pub k_0fd2921279: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
-    pub k_0ff8cfb95e: T,
-    pub k_0ffb159d5a: T,
-    pub k_10123d71d6: T,
     pub k_1061b7e908: T,
-    pub k_1067780808: T,
-    pub k_106e0464fd: T,
-    pub k_108308b645: T,
-    pub k_10be0e3ed7: T,
     pub k_10c3e3e4ce: T,
-    pub k_10d2fabb46: T,
-    pub k_10e6460111: T,
-    pub k_10eb03e53d: T,
     pub k_10f0915e61: T,
-    pub k_10f799584f: T,
-    pub k_10fdd63a7a: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
-    pub k_1123eaf2b7: T,
-    pub k_11248de5f7: T,
-    pub k_1124d884a2: T,
     pub k_1133063885: T,
-    pub k_118313e598: T,
     pub k_11c481bc69: T,
     pub k_11c8dfe53e: T,
-    pub k_11da99d470: T,
     pub k_11e9382add: T,
-    pub k_11f0c4f9bd: T,
-    pub k_1208bdbab5: T,
     pub k_121776011a: T,
-    pub k_121d1862ff: T,
-    pub k_1221d396a1: T,
-    pub k_123e4cefa7: T,
     pub k_125ed53565: T,
     pub k_128aa2cace: T,
-    pub k_12a8beea0a: T,
-    pub k_12b6eb606c: T,
     pub k_12d7460700: T,
     pub k_12d7480700: T,
     pub k_12d7490700: T,
     pub k_12f4a4a41b: T,
     pub k_13056e5873: T,
-    pub k_131bfaa55e: T,
-    pub k_133170a96f: T,
-    pub k_133eb2c085: T,
-    pub k_13522c4101: T,
-    pub k_135928b3a2: T,
-    pub k_1359f2b5fb: T,
     pub k_137c953399: T,
     pub k_137c963399: T,
-    pub k_137ee914f0: T,
-    pub k_139b7cbc77: T,
-    pub k_139b7dbc77: T,
     pub k_13aee0cfba: T,
     pub k_13bc58a2d2: T,
-    pub k_13bf51907c: T,
-    pub k_13ca52cfc6: T,
-    pub k_13ee57a7c4: T,
-    pub k_13f04bf771: T,
-    pub k_1413006073: T,
-    pub k_141bdaae0f: T,
-    pub k_141be0ae0f: T,
-    pub k_141be1ae0f: T,
-    pub k_142f4f076c: T,
     pub k_143f9f3f86: T,
-    pub k_1456abc3dc: T,
-    pub k_149402c99e: T,
-    pub k_149966bcca: T,
-    pub k_14a83ed596: T,
-    pub k_14a9197163: T,
-    pub k_14adf69a51: T,
-    pub k_14c2ede2f8: T,
     pub k_14d3945852: T,
-    pub k_1503bcde57: T,
-    pub k_150cab7bde: T,
     pub k_15264fc4a9: T,
     pub k_152650c4a9: T,
     pub k_152656c4a9: T,
-    pub k_1545ab98d3: T,
-    pub k_155c5aa52c: T,
-    pub k_155cf9c2b5: T,
-    pub k_156ad89961: T,
     pub k_156e5de194: T,
-    pub k_15790d6ba5: T,
-    pub k_1583826d21: T,
-    pub k_15cf87ebe1: T,
-    pub k_161d4c6bc8: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
-    pub k_162b6a582a: T,
-    pub k_16362a0947: T,
-    pub k_163dd48aff: T,
-    pub k_1651644750: T,
     pub k_165cc86c5d: T,
-    pub k_1662d69518: T,
-    pub k_167be61a85: T,
-    pub k_1682b10a04: T,
     pub k_168532cabb: T,
-    pub k_16e6dfa0c9: T,
     pub k_1705f5863c: T,
-    pub k_174eaa7862: T,
-    pub k_176c57e6e3: T,
-    pub k_1815898938: T,
-    pub k_18158a8938: T,
-    pub k_1821bbe64f: T,
     pub k_1848e5990d: T,
     pub k_1881be8d09: T,
-    pub k_189dd1fe6b: T,
-    pub k_18ab46a798: T,
-    pub k_18df7bf1d2: T,
-    pub k_18df7cf1d2: T,
-    pub k_18e3352f28: T,
     pub k_190c705fdc: T,
     pub k_191fc8905c: T,
-    pub k_1974981a66: T,
-    pub k_1975ece2f7: T,
-    pub k_1975ede2f7: T,
-    pub k_1975eee2f7: T,
     pub k_19ad227f38: T,
     pub k_19e2f34dbb: T,
     pub k_19ec1b4775: T,
-    pub k_19f4e40ce2: T,
-    pub k_1a2ab01f86: T,
-    pub k_1a49ed3523: T,
     pub k_1a4a47a41f: T,
     pub k_1a57137124: T,
     pub k_1a6bc1197b: T,
-    pub k_1a81568622: T,
-    pub k_1a95f027f3: T,
     pub k_1aa2d3b250: T,
-    pub k_1ac092b00c: T,
     pub k_1af056866d: T,
-    pub k_1b11428842: T,
-    pub k_1b2c62d7a3: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
-    pub k_1b35f2c152: T,
-    pub k_1b5300ffd6: T,
     pub k_1b6954f26b: T,
-    pub k_1b77d3c03b: T,
-    pub k_1b7ad8a7de: T,
-    pub k_1b83b89a00: T,
-    pub k_1b98c8316e: T,
-    pub k_1ba04ccc6a: T,
     pub k_1ba676cef9: T,
-    pub k_1be13c8045: T,
-    pub k_1be2338f32: T,
-    pub k_1be577c05e: T,
     pub k_1bf6c900c3: T,
-    pub k_1c047117db: T,
-    pub k_1c32eaffad: T,
-    pub k_1c4046d2c4: T,
-    pub k_1c4170b354: T,
-    pub k_1c7c2c7e4b: T,
     pub k_1c9f112294: T,
-    pub k_1cb20d3393: T,
     pub k_1cd6122c58: T,
-    pub k_1d0010ed76: T,
-    pub k_1d2342bb6d: T,
     pub k_1d9296dc30: T,
-    pub k_1d94126f21: T,
-    pub k_1d9cca25f0: T,
     pub k_1da995942e: T,
     pub k_1dc447288e: T,
-    pub k_1df0a1d07e: T,
-    pub k_1df459afe8: T,
-    pub k_1e33acfc54: T,
-    pub k_1e70b09540: T,
     pub k_1e7a34baed: T,
-    pub k_1f09ed1206: T,
-    pub k_1f5cc71c0c: T,
-    pub k_1f758b21ac: T,
-    pub k_1f906b2b94: T,
     pub k_1f941fe7ed: T,
-    pub k_1fdd9aa469: T,
-    pub k_1fdd9ba469: T,
-    pub k_1fdd9da469: T,
-    pub k_1fe5ebac43: T,
     pub k_20166b1629: T,
-    pub k_201a4ef488: T,
     pub k_203b69e24c: T,
-    pub k_204a360eec: T,
     pub k_207be83140: T,
-    pub k_208cb94671: T,
-    pub k_208d9998a2: T,
     pub k_209694ef51: T,
-    pub k_20ab6e17c8: T,
-    pub k_20b11e9a57: T,
     pub k_20c4b7e1ef: T,
     pub k_20c4b9e1ef: T,
     pub k_20c4bae1ef: T,
     pub k_20e0fc7ec2: T,
     pub k_20e57e535d: T,
     pub k_20f9c132fa: T,
-    pub k_21010904ca: T,
-    pub k_2101e95847: T,
-    pub k_2101ec5847: T,
-    pub k_21021fe33c: T,
-    pub k_210317b837: T,
-    pub k_210534b3b9: T,
-    pub k_210eb63f0c: T,
-    pub k_211f39d0ea: T,
-    pub k_2122f7fe97: T,
-    pub k_21497cb83f: T,
-    pub k_214e6c1d63: T,
-    pub k_21599d2509: T,
-    pub k_217cd2014e: T,
     pub k_21989fa62a: T,
-    pub k_21ac3af742: T,
-    pub k_21bf6c4350: T,
-    pub k_21c2bdaf8b: T,
-    pub k_21d5e8fff6: T,
-    pub k_21e436151c: T,
-    pub k_21e437151c: T,
-    pub k_21e438151c: T,
     pub k_21ea066c4e: T,
-    pub k_22056a7b7f: T,
     pub k_220bd00eb6: T,
     pub k_221a263cba: T,
-    pub k_2230566db1: T,
-    pub k_223212403f: T,
-    pub k_22423e6478: T,
-    pub k_225aa0637c: T,
-    pub k_22935ffbe6: T,
     pub k_22ca6de105: T,
-    pub k_22cc107304: T,
     pub k_22f858ecbc: T,
     pub k_231af610a5: T,
-    pub k_2320a744a4: T,
     pub k_2321b94480: T,
-    pub k_23476a01ce: T,
-    pub k_236156640b: T,
-    pub k_236df3f6e2: T,
-    pub k_23b1e3cb89: T,
-    pub k_23ddc6cc94: T,
-    pub k_23fb647102: T,
-    pub k_240e212f54: T,
-    pub k_240e3c43b7: T,
     pub k_24352e9bfc: T,
-    pub k_243a509f81: T,
     pub k_244e63b195: T,
     pub k_2463e4dc11: T,
-    pub k_2476bfc7d1: T,
-    pub k_24830e6dfc: T,
     pub k_248f64c65d: T,
-    pub k_249fcf44d5: T,
-    pub k_24a806e79b: T,
-    pub k_24b9069714: T,
-    pub k_24f4be3652: T,
-    pub k_24fad3216b: T,
-    pub k_24fcf1a2ea: T,
-    pub k_24ff28798e: T,
     pub k_25020543cc: T,
-    pub k_250818e4da: T,
-    pub k_2515474013: T,
-    pub k_251add69f9: T,
-    pub k_2542b6a979: T,
-    pub k_258ff76029: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25b1ff1f40: T,
-    pub k_25d099f883: T,
-    pub k_25e03bc0f1: T,
-    pub k_25ed17cc3b: T,
-    pub k_25ed18cc3b: T,
-    pub k_25f00f4a42: T,
-    pub k_26035bd29a: T,
-    pub k_263907c8af: T,
-    pub k_26491d9ac9: T,
     pub k_2661de65e0: T,
-    pub k_26a1eb4191: T,
     pub k_26a63e8323: T,
-    pub k_26b92d1ea5: T,
-    pub k_26bb71ee09: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
-    pub k_27398d6fe3: T,
+    pub k_271701366f: T,
     pub k_2757c71889: T,
-    pub k_27a0a2f1c4: T,
-    pub k_27a207a768: T,
     pub k_27a3048018: T,
-    pub k_27afa59c71: T,
-    pub k_27b4b1c50a: T,
-    pub k_27c344d51c: T,
-    pub k_27d0941cac: T,
-    pub k_27f2c53d7d: T,
-    pub k_2809d02891: T,
     pub k_280af17eb8: T,
-    pub k_285598bfa0: T,
-    pub k_2857926bf0: T,
-    pub k_2857c33b60: T,
-    pub k_28883f6d7f: T,
-    pub k_289fe7f252: T,
     pub k_28b6901edf: T,
-    pub k_28ca603269: T,
     pub k_28ecc33d88: T,
-    pub k_290990e999: T,
     pub k_29807c8175: T,
-    pub k_298e5e1d89: T,
-    pub k_29a4eaa429: T,
-    pub k_29b6447812: T,
-    pub k_29d858cfcb: T,
     pub k_29f3329713: T,
-    pub k_29f8911d57: T,
-    pub k_2a0e50c8f2: T,
-    pub k_2a3dafa60d: T,
-    pub k_2a6a576d20: T,
     pub k_2a917415a4: T,
-    pub k_2aace1f58f: T,
-    pub k_2ab1e2ea95: T,
-    pub k_2abec511bb: T,
-    pub k_2ad1f9a9da: T,
-    pub k_2adad58a78: T,
-    pub k_2adf09b331: T,
-    pub k_2ae4c16391: T,
     pub k_2af31df35d: T,
     pub k_2b8af19c00: T,
-    pub k_2b907a6943: T,
-    pub k_2b9a8a005b: T,
-    pub k_2bce937c8c: T,
-    pub k_2c13cf9cb1: T,
-    pub k_2c3e09dd25: T,
-    pub k_2c81988852: T,
     pub k_2c9ee1100e: T,
-    pub k_2cb959a95c: T,
-    pub k_2cccdee03a: T,
-    pub k_2ccdfa6a78: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
-    pub k_2ce63b5f21: T,
-    pub k_2cf5013fe1: T,
-    pub k_2cfa40b6a0: T,
-    pub k_2d7b7475b6: T,
-    pub k_2d8cd6c571: T,
     pub k_2d99092a3f: T,
     pub k_2da9eec0d6: T,
-    pub k_2dea4fc621: T,
     pub k_2def1c8923: T,
-    pub k_2dfdbeaf61: T,
-    pub k_2e03069857: T,
-    pub k_2e03c13bfe: T,
     pub k_2e1ca87e88: T,
-    pub k_2e336c693d: T,
-    pub k_2e4e8ec646: T,
-    pub k_2e5bc4a300: T,
     pub k_2e605c7e72: T,
     pub k_2e621ca3fb: T,
-    pub k_2e7ba5806a: T,
-    pub k_2e88e27965: T,
-    pub k_2ed2b1127b: T,
     pub k_2ed91a8c2e: T,
-    pub k_2eec65afb0: T,
-    pub k_2ef28ec7c7: T,
-    pub k_2f280a6086: T,
     pub k_2f34d36f69: T,
     pub k_2f34d46f69: T,
     pub k_2f34d56f69: T,
-    pub k_2f53519537: T,
     pub k_2f5d8c88fa: T,
-    pub k_2f680c0aba: T,
     pub k_2f93934ed3: T,
-    pub k_2fa2cc4c49: T,
-    pub k_2fac7e9c16: T,
-    pub k_2fcdc43b74: T,
-    pub k_2fd9505c74: T,
     pub k_30865bdc33: T,
-    pub k_308e9dc2b6: T,
     pub k_30a3b13fe4: T,
-    pub k_30bfd5bb57: T,
     pub k_30d7ae1628: T,
-    pub k_30d9bc18fc: T,
     pub k_30dedfde94: T,
     pub k_3103f13905: T,
-    pub k_315a308706: T,
-    pub k_315a358706: T,
-    pub k_315a368706: T,
-    pub k_316277ccee: T,
     pub k_316c901042: T,
-    pub k_31778998b7: T,
-    pub k_317aabca81: T,
-    pub k_31808eec74: T,
     pub k_31d6f66291: T,
-    pub k_31eb5f3068: T,
-    pub k_320ff5bd2f: T,
-    pub k_322fdb6ff4: T,
-    pub k_323ae9a429: T,
-    pub k_323cd04cec: T,
     pub k_324f2004c7: T,
     pub k_328873d9ea: T,
     pub k_32ae4b5251: T,
-    pub k_32eab7b1c9: T,
-    pub k_32ec025ff8: T,
-    pub k_32ff832450: T,
-    pub k_330fb180fb: T,
-    pub k_331a9724b8: T,
     pub k_33259c21d6: T,
-    pub k_3341ff912e: T,
-    pub k_335317a7fd: T,
-    pub k_33542f942a: T,
-    pub k_3356e0aafd: T,
+    pub k_333bfd77eb: T,
     pub k_33763013d6: T,
-    pub k_337b3c77bc: T,
-    pub k_338579245b: T,
-    pub k_338bfc7629: T,
-    pub k_33a606ca30: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
-    pub k_33e575d79f: T,
     pub k_33e586c05d: T,
-    pub k_33e8ac3e7f: T,
-    pub k_342fe2dfed: T,
-    pub k_3436c7266a: T,
-    pub k_3436daacc6: T,
-    pub k_345410d3dc: T,
+    pub k_33fc703f67: T,
     pub k_349ab16417: T,
     pub k_34a5f8cbaf: T,
     pub k_34abc5b861: T,
-    pub k_34e7c329db: T,
-    pub k_3561d0bd0f: T,
-    pub k_3561d5bd0f: T,
-    pub k_3561d6bd0f: T,
-    pub k_35665a88ed: T,
-    pub k_358fb47f55: T,
     pub k_3593d86e52: T,
-    pub k_35971212bd: T,
-    pub k_35a787b21e: T,
-    pub k_35b1cd6898: T,
-    pub k_35c3fdb95b: T,
-    pub k_35db7eb87c: T,
     pub k_36454988c1: T,
-    pub k_36536552cf: T,
-    pub k_36536652cf: T,
-    pub k_36536b52cf: T,
-    pub k_36609ce4dd: T,
-    pub k_366f1cbeae: T,
     pub k_3676623819: T,
     pub k_3676673819: T,
     pub k_3676683819: T,
-    pub k_367b2eaf66: T,
-    pub k_367dcfa83b: T,
-    pub k_36825befcc: T,
-    pub k_36825cefcc: T,
-    pub k_3688d53811: T,
-    pub k_36a8557cd8: T,
-    pub k_36ad8a5224: T,
-    pub k_36b413b4a6: T,
-    pub k_36c43a6749: T,
-    pub k_36cda8d064: T,
-    pub k_372fb6e20c: T,
-    pub k_374fe0b917: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
-    pub k_3784bb649d: T,
-    pub k_37d79fcc36: T,
-    pub k_37dd80258d: T,
-    pub k_37e5c1d372: T,
-    pub k_37e6896b11: T,
-    pub k_37e882f97c: T,
-    pub k_3805a54b34: T,
-    pub k_38121fda3f: T,
-    pub k_38247d0485: T,
     pub k_3838c8673e: T,
     pub k_3842eb3abf: T,
     pub k_3847a33c15: T,
-    pub k_387787d1ee: T,
-    pub k_38da1d1f43: T,
-    pub k_38edd9afb7: T,
-    pub k_39135e03af: T,
-    pub k_3943c98757: T,
-    pub k_394e40de7f: T,
-    pub k_395bf0b5cb: T,
-    pub k_395bf1b5cb: T,
-    pub k_395bf6b5cb: T,
-    pub k_396aefd0ba: T,
-    pub k_396af0d0ba: T,
-    pub k_396fb08904: T,
-    pub k_397d9cce37: T,
-    pub k_399bb5cfa6: T,
     pub k_39a1daa9c0: T,
     pub k_39c2dc789d: T,
-    pub k_39e435c025: T,
-    pub k_39fc34877b: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
-    pub k_3a48d73fb6: T,
-    pub k_3a5085de2f: T,
     pub k_3a778f6d00: T,
-    pub k_3a8d7fbb18: T,
+    pub k_3a840a77ef: T,
     pub k_3a968516d6: T,
-    pub k_3a9a0dbf42: T,
-    pub k_3abd0283fd: T,
     pub k_3ac329ec0f: T,
     pub k_3acaf30267: T,
     pub k_3b4eea89b2: T,
-    pub k_3b58506788: T,
-    pub k_3b5ba7f90f: T,
-    pub k_3b5e525741: T,
-    pub k_3ba16440f1: T,
-    pub k_3bb06de67d: T,
-    pub k_3bb072e67d: T,
-    pub k_3bb073e67d: T,
-    pub k_3bfbc12419: T,
     pub k_3c2e64d13d: T,
-    pub k_3c3b1c26bb: T,
     pub k_3c55874bbb: T,
     pub k_3c56be8591: T,
-    pub k_3c67163297: T,
-    pub k_3c6bc25a82: T,
-    pub k_3c6bc45a82: T,
-    pub k_3c6bc55a82: T,
-    pub k_3c6d11f668: T,
-    pub k_3c8f3f434a: T,
-    pub k_3c936509bb: T,
-    pub k_3c9afb0d24: T,
     pub k_3ca3d7ece4: T,
-    pub k_3cc59311c5: T,
-    pub k_3d0b15d71b: T,
     pub k_3d21fb4ad7: T,
-    pub k_3d6ec7a680: T,
-    pub k_3da685cb19: T,
-    pub k_3dabeb7d02: T,
-    pub k_3def08c889: T,
     pub k_3dfdbef04c: T,
-    pub k_3e2bafcb7b: T,
     pub k_3e40f4e4d3: T,
-    pub k_3e45914825: T,
     pub k_3e4a3d2f16: T,
     pub k_3e4f98495b: T,
     pub k_3e5dc1e3a9: T,
-    pub k_3e5e5c011a: T,
-    pub k_3e6f67d30f: T,
-    pub k_3e6f69d30f: T,
-    pub k_3e6f6ad30f: T,
-    pub k_3e6f6bd30f: T,
-    pub k_3e80040398: T,
-    pub k_3e9526a284: T,
-    pub k_3eab7f127c: T,
-    pub k_3eed8f871c: T,
     pub k_3ef7e4be2d: T,
-    pub k_3f4152cd11: T,
     pub k_3f62725a23: T,
     pub k_3fa550258a: T,
-    pub k_3fac156c17: T,
     pub k_3fc68cda2c: T,
     pub k_3fd475cb2d: T,
-    pub k_3fe5bbad04: T,
     pub k_3feb833930: T,
     pub k_3ffbdbf94c: T,
     pub k_40339d82a2: T,
-    pub k_403d361f46: T,
-    pub k_404274da3a: T,
     pub k_405639035a: T,
-    pub k_40782057d7: T,
-    pub k_409629a5e8: T,
-    pub k_40c680791a: T,
     pub k_4105c96987: T,
     pub k_4105ca6987: T,
-    pub k_411519a67e: T,
-    pub k_4115c6cf8d: T,
-    pub k_411fe03567: T,
-    pub k_411fe13567: T,
     pub k_41275cc5db: T,
-    pub k_41554e4fb9: T,
-    pub k_415757308e: T,
-    pub k_416f82cdbf: T,
-    pub k_4171894a9f: T,
-    pub k_41872cfa58: T,
-    pub k_41b4b69b72: T,
-    pub k_421c9a74da: T,
-    pub k_423288c9b8: T,
     pub k_42a4ad89b5: T,
-    pub k_42b969de7f: T,
-    pub k_42cce940a8: T,
-    pub k_42da32782c: T,
     pub k_42e18926ea: T,
-    pub k_42fffe9eee: T,
-    pub k_4340df1e03: T,
     pub k_4341754577: T,
     pub k_435fa33984: T,
-    pub k_4367b89c14: T,
-    pub k_43756d73a6: T,
-    pub k_4385b09649: T,
     pub k_438f04148a: T,
-    pub k_43b842857e: T,
-    pub k_43d4d53c9b: T,
-    pub k_43ea60caff: T,
-    pub k_43f0758458: T,
-    pub k_440ff6a34f: T,
-    pub k_441ab92f9c: T,
-    pub k_442bfc4176: T,
     pub k_4439aaec7f: T,
-    pub k_44484dcb25: T,
     pub k_445c3770fc: T,
-    pub k_44a1c63e79: T,
     pub k_44a4b0a4ad: T,
-    pub k_44c09990ca: T,
-    pub k_44e2a3c291: T,
-    pub k_44e2a4c291: T,
-    pub k_44e5a4f17c: T,
     pub k_44f055d830: T,
     pub k_44f056d830: T,
     pub k_44f05bd830: T,
     pub k_44f05cd830: T,
-    pub k_452f69fe21: T,
-    pub k_455199191d: T,
-    pub k_4568c5f441: T,
-    pub k_4594afd960: T,
-    pub k_459827537f: T,
-    pub k_459828537f: T,
-    pub k_459829537f: T,
-    pub k_45d527186d: T,
-    pub k_45fa94be5f: T,
-    pub k_45fa96be5f: T,
-    pub k_45fa9abe5f: T,
-    pub k_45fa9bbe5f: T,
+    pub k_454d4377f6: T,
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
-    pub k_4637c3ad6b: T,
-    pub k_46810f59c0: T,
     pub k_468429211c: T,
-    pub k_46863341fd: T,
-    pub k_46a021f0a5: T,
     pub k_46b43f7863: T,
     pub k_46c6e3e99a: T,
-    pub k_46d4a6f884: T,
-    pub k_46e5c94bb9: T,
-    pub k_46ec6ced32: T,
     pub k_4749885c81: T,
     pub k_4762ea9c10: T,
-    pub k_477784777e: T,
     pub k_477ec8959b: T,
     pub k_477ec9959b: T,
     pub k_477eca959b: T,
-    pub k_478063e999: T,
-    pub k_47cd7f3707: T,
-    pub k_47e33b7dac: T,
     pub k_47ea8c388e: T,
-    pub k_484afa74d6: T,
-    pub k_48d3283529: T,
     pub k_48ebf39d87: T,
-    pub k_490544372e: T,
     pub k_4913e86dad: T,
-    pub k_4934a50b2b: T,
     pub k_493dfe51d1: T,
-    pub k_4960fe9dac: T,
-    pub k_496fe928dc: T,
-    pub k_49a4b4e404: T,
-    pub k_49bcd67d70: T,
     pub k_49bf35fe87: T,
     pub k_49eb898936: T,
-    pub k_4a14f2cbde: T,
-    pub k_4a185fda1e: T,
-    pub k_4a33005fe7: T,
-    pub k_4a46871f21: T,
-    pub k_4a5901f08f: T,
     pub k_4a8a767468: T,
-    pub k_4a8faf1bba: T,
-    pub k_4a98cb6325: T,
-    pub k_4aaf6c9642: T,
-    pub k_4ab23e2514: T,
-    pub k_4abfcdfae6: T,
     pub k_4ac09ea3a9: T,
-    pub k_4ad4c62325: T,
     pub k_4b019794ee: T,
     pub k_4b26189766: T,
     pub k_4b52294c8c: T,
     pub k_4b64f82da2: T,
-    pub k_4b693bbd03: T,
-    pub k_4ba9951d21: T,
     pub k_4baecd011d: T,
-    pub k_4bb8ad47dc: T,
     pub k_4bc0a48893: T,
-    pub k_4bc363dc85: T,
     pub k_4bc56f7c79: T,
-    pub k_4bd6c08d79: T,
-    pub k_4bd6fbb4a3: T,
     pub k_4bdc11af58: T,
-    pub k_4be800dc55: T,
-    pub k_4c32be05b9: T,
-    pub k_4c480dbcb3: T,
-    pub k_4c55fda490: T,
-    pub k_4c6989718a: T,
-    pub k_4c8206efa2: T,
-    pub k_4c90ef0e74: T,
     pub k_4cc1ef302f: T,
     pub k_4cd779cddf: T,
-    pub k_4ce57c16a1: T,
-    pub k_4d2c72cbab: T,
-    pub k_4d373020ce: T,
-    pub k_4d39c7c488: T,
-    pub k_4d3e8d9b01: T,
-    pub k_4d4163ce39: T,
     pub k_4d46bb49b8: T,
-    pub k_4d497ffcc1: T,
-    pub k_4d4982fcc1: T,
-    pub k_4d4ae58128: T,
-    pub k_4d61c11134: T,
-    pub k_4d813f5f4d: T,
-    pub k_4d8e31e612: T,
-    pub k_4d8e32e612: T,
-    pub k_4d8e33e612: T,
     pub k_4d9cbfb8df: T,
-    pub k_4dcaed4fc1: T,
-    pub k_4de704b7aa: T,
-    pub k_4e0802f7cd: T,
     pub k_4e2cd504cf: T,
-    pub k_4e545fdd8e: T,
-    pub k_4e5d2de537: T,
-    pub k_4e7e237ddd: T,
-    pub k_4e828a0eea: T,
-    pub k_4e93b0def0: T,
-    pub k_4ea415d476: T,
-    pub k_4ee2bf4931: T,
-    pub k_4f0225139e: T,
-    pub k_4f0b7176dd: T,
-    pub k_4f13c3cd51: T,
-    pub k_4f16b0106e: T,
-    pub k_4f1f8b2d3a: T,
-    pub k_4f1f8e2d3a: T,
-    pub k_4f37919e8a: T,
     pub k_4f49995708: T,
-    pub k_4f6ca06adf: T,
-    pub k_4f6f5dbad0: T,
-    pub k_4f886c99bb: T,
     pub k_4f9105feed: T,
     pub k_4f93aa8b8c: T,
-    pub k_4fa1bfa08e: T,
-    pub k_4fa2a52961: T,
     pub k_4fbdacc633: T,
-    pub k_4fc5f81526: T,
-    pub k_4fd0589f7d: T,
     pub k_4ff01ec871: T,
     pub k_4ffd282810: T,
-    pub k_5016e89cae: T,
-    pub k_5046052a84: T,
-    pub k_50577989c3: T,
-    pub k_505db2a7d1: T,
-    pub k_506339ecb8: T,
-    pub k_5075bc0fa4: T,
     pub k_50953112eb: T,
     pub k_50a048898c: T,
-    pub k_50c03905fd: T,
-    pub k_50c4406edd: T,
-    pub k_50d3e527a5: T,
-    pub k_50e36b2de4: T,
-    pub k_510beda7b3: T,
-    pub k_5111dd0747: T,
     pub k_51219514f2: T,
-    pub k_514aa279c6: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
     pub k_5195d895df: T,
-    pub k_51b13ec9ed: T,
-    pub k_522172a177: T,
-    pub k_5224d9da5a: T,
-    pub k_5229b6b3ed: T,
-    pub k_52332b4ea9: T,
     pub k_52795a376f: T,
     pub k_52795b376f: T,
     pub k_528f4577cb: T,
-    pub k_5298dc76bb: T,
     pub k_52a25929f8: T,
     pub k_52a8141fe7: T,
-    pub k_52b4ac85bf: T,
-    pub k_53048928b5: T,
-    pub k_5327328cda: T,
-    pub k_532ca8ebcf: T,
     pub k_5399ecee70: T,
     pub k_53cfebd969: T,
-    pub k_53efa68c35: T,
-    pub k_53f1ceeaa7: T,
-    pub k_540f0cdcb6: T,
     pub k_5417afe5ca: T,
-    pub k_5447b03612: T,
     pub k_546bf4f93f: T,
-    pub k_547991157d: T,
-    pub k_5488bc8abc: T,
-    pub k_5496aa322f: T,
-    pub k_54b0ad65d6: T,
-    pub k_54e474405c: T,
-    pub k_54f660ba2e: T,
-    pub k_54fce9829c: T,
-    pub k_551002d3be: T,
-    pub k_551007d3be: T,
-    pub k_551008d3be: T,
-    pub k_5521b37c81: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
-    pub k_554b521bc1: T,
     pub k_55818fb105: T,
-    pub k_55c5eedc1b: T,
-    pub k_55dc07728d: T,
     pub k_560daee499: T,
     pub k_560dafe499: T,
-    pub k_561f396abd: T,
-    pub k_565a93163a: T,
-    pub k_5667732957: T,
-    pub k_5667792957: T,
-    pub k_56677a2957: T,
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_56a4c4562a: T,
-    pub k_56a7679c41: T,
-    pub k_56a7ddc461: T,
     pub k_56ac3c52a6: T,
     pub k_56da3c9c18: T,
-    pub k_56e3d5025c: T,
     pub k_56f351b1b1: T,
-    pub k_56fc70ab82: T,
-    pub k_56fc71ab82: T,
-    pub k_56fc74ab82: T,
-    pub k_56fc75ab82: T,
-    pub k_56fc76ab82: T,
-    pub k_5702408fe1: T,
-    pub k_571b4f93d3: T,
-    pub k_5739960fb2: T,
     pub k_574c9580cb: T,
-    pub k_577a6b40c6: T,
-    pub k_57d75dda87: T,
-    pub k_57dff443ee: T,
     pub k_57f2eddef9: T,
     pub k_57f2eedef9: T,
     pub k_57f2efdef9: T,
-    pub k_57fbd1f1c4: T,
     pub k_580851470b: T,
-    pub k_581520c282: T,
-    pub k_5824a3f0e5: T,
-    pub k_585bfac364: T,
-    pub k_585bffc364: T,
-    pub k_585c00c364: T,
-    pub k_5884a28f8a: T,
     pub k_58bf854d3f: T,
-    pub k_58eae36bbd: T,
-    pub k_5902cd1ab8: T,
-    pub k_5938b4d70c: T,
     pub k_593bb2190d: T,
-    pub k_59402abfd9: T,
-    pub k_5944ddfc30: T,
     pub k_5947e29709: T,
-    pub k_595d0b0707: T,
-    pub k_596914b3ce: T,
-    pub k_5993664321: T,
-    pub k_59c5f1aebc: T,
     pub k_59e46d6b6d: T,
-    pub k_59eeda7737: T,
-    pub k_59fda21251: T,
-    pub k_5a12e65e2e: T,
-    pub k_5a334280df: T,
-    pub k_5a355819eb: T,
     pub k_5a449d7d1f: T,
-    pub k_5a4886d777: T,
-    pub k_5a80e1380f: T,
-    pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
     pub k_5a936d0994: T,
     pub k_5a9b5f3856: T,
     pub k_5ad74d0e44: T,
-    pub k_5ae3ff70bc: T,
     pub k_5ae6e86557: T,
     pub k_5afdbc74e2: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5b6fdb91ca: T,
-    pub k_5b7494873e: T,
-    pub k_5b841c04a6: T,
-    pub k_5b9a5e363e: T,
     pub k_5bbed2f691: T,
-    pub k_5bf821b114: T,
-    pub k_5bfa555094: T,
-    pub k_5bfe977bd4: T,
-    pub k_5c3ad8745b: T,
-    pub k_5c3ca735ca: T,
-    pub k_5c4792aca9: T,
-    pub k_5c4f9339df: T,
     pub k_5c50629770: T,
     pub k_5c6bc200a7: T,
     pub k_5c6da36916: T,
     pub k_5c6da46916: T,
     pub k_5c6da56916: T,
     pub k_5c872cd9c9: T,
-    pub k_5ca08abff2: T,
-    pub k_5cabd365e9: T,
-    pub k_5cd3e4b617: T,
     pub k_5cd3f6998c: T,
-    pub k_5ce06d9bb5: T,
-    pub k_5cebbfd3cf: T,
-    pub k_5d2fb88242: T,
-    pub k_5d35e26df4: T,
-    pub k_5d38c995c2: T,
-    pub k_5d5b169e55: T,
-    pub k_5d798c382a: T,
     pub k_5d8690a0e5: T,
-    pub k_5dac4da837: T,
-    pub k_5de0bda633: T,
-    pub k_5de0bea633: T,
-    pub k_5de0c2a633: T,
-    pub k_5de0c4a633: T,
-    pub k_5debd67161: T,
     pub k_5dee3b7a5d: T,
-    pub k_5e2078b98f: T,
+    pub k_5e27398f0c: T,
     pub k_5e656c378b: T,
-    pub k_5e70b02b3a: T,
     pub k_5ed2424fd4: T,
     pub k_5ed2434fd4: T,
     pub k_5ed2454fd4: T,
     pub k_5ef280ec5c: T,
-    pub k_5f105f0e88: T,
     pub k_5f2274b1b5: T,
     pub k_5f2ec033f0: T,
-    pub k_5f373a5cb0: T,
-    pub k_5f376f53d1: T,
-    pub k_5f382d36fa: T,
-    pub k_5f3bd96891: T,
     pub k_5f44c1019f: T,
     pub k_5f650b569e: T,
-    pub k_5f68f87ad4: T,
-    pub k_5f8570e9a6: T,
-    pub k_5f8efd8a90: T,
-    pub k_5f929d4062: T,
     pub k_5f955aeb1f: T,
-    pub k_5fa0e9c534: T,
-    pub k_5fdaf46d9c: T,
     pub k_5fff2dc21c: T,
     pub k_60090b80b5: T,
-    pub k_6042ed9fef: T,
-    pub k_604cf55790: T,
-    pub k_6067f06980: T,
+    pub k_6028825eb1: T,
     pub k_60b17fa53c: T,
-    pub k_60d42db0e5: T,
     pub k_60e5ca7a14: T,
     pub k_6108fe425c: T,
-    pub k_612608d959: T,
-    pub k_61260ad959: T,
-    pub k_61260cd959: T,
-    pub k_61260dd959: T,
-    pub k_61442237d6: T,
-    pub k_6146953c6b: T,
     pub k_61767d7a8e: T,
     pub k_617dd2621c: T,
     pub k_61a63ffe87: T,
-    pub k_61b6bbeec2: T,
-    pub k_61d2568a55: T,
-    pub k_61d25c8a55: T,
-    pub k_61d25d8a55: T,
     pub k_61d38f1426: T,
-    pub k_61db447832: T,
-    pub k_61fd272f0a: T,
     pub k_62028b53d4: T,
-    pub k_6216ac6cbb: T,
     pub k_6222e556cd: T,
     pub k_624e55aa62: T,
     pub k_624e56aa62: T,
-    pub k_625f8f21c0: T,
-    pub k_625f9021c0: T,
-    pub k_62716a4367: T,
-    pub k_6289cf7ead: T,
-    pub k_62aba317d1: T,
-    pub k_62aba417d1: T,
     pub k_62acd02b7a: T,
     pub k_62ae6e63a3: T,
-    pub k_62d5db89aa: T,
     pub k_62d7335db5: T,
-    pub k_62fa71db5f: T,
-    pub k_62fb838068: T,
-    pub k_63007344cc: T,
     pub k_631e5de06a: T,
-    pub k_6321a5877a: T,
     pub k_6359dcd9f7: T,
-    pub k_6392e76444: T,
-    pub k_63a0f8a0a5: T,
-    pub k_63a169ad25: T,
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
-    pub k_63ac459b54: T,
-    pub k_640ebbeea6: T,
-    pub k_640eccf023: T,
-    pub k_642547e2fc: T,
-    pub k_6428064f87: T,
-    pub k_64316a0cea: T,
-    pub k_6448e46294: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
     pub k_64bf1f8d5f: T,
-    pub k_64d17e83b7: T,
-    pub k_64db83b73c: T,
-    pub k_64e1ac487a: T,
-    pub k_6516e4e643: T,
-    pub k_6517f9d77b: T,
-    pub k_65560309d9: T,
+    pub k_6540907dce: T,
     pub k_655b6214b4: T,
-    pub k_655bc33fd3: T,
-    pub k_65723fe20c: T,
-    pub k_65840a01ef: T,
-    pub k_65933520f9: T,
-    pub k_65a0dd5a56: T,
-    pub k_65a31a6ad7: T,
     pub k_65aaffecdd: T,
     pub k_65cd7acdb0: T,
     pub k_65de8cc44d: T,
-    pub k_65ef75ff43: T,
     pub k_660275da9c: T,
-    pub k_661ee933e6: T,
     pub k_662ef28104: T,
-    pub k_6668ffc8a6: T,
-    pub k_668181fe82: T,
-    pub k_669e547efb: T,
-    pub k_66a0a9c546: T,
-    pub k_66a2e4b84b: T,
     pub k_66ad9d435d: T,
-    pub k_670b80db8b: T,
-    pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
     pub k_677b508934: T,
-    pub k_67aef7b4db: T,
     pub k_67c373c40b: T,
-    pub k_67c6c013ff: T,
-    pub k_67c864ff86: T,
-    pub k_67cae13cda: T,
-    pub k_67da040f7d: T,
     pub k_67e027abcc: T,
-    pub k_6875f629f4: T,
-    pub k_6878792100: T,
-    pub k_688250043f: T,
-    pub k_688fb4ae0a: T,
-    pub k_68b91417ff: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
-    pub k_68d0619562: T,
-    pub k_68e9e089ca: T,
-    pub k_68fffe0370: T,
-    pub k_68ffff0370: T,
-    pub k_6900000370: T,
     pub k_69002f36e1: T,
-    pub k_6910525cea: T,
-    pub k_692ba0ce46: T,
-    pub k_692f78da70: T,
     pub k_6997fdf9c6: T,
-    pub k_699eb9280e: T,
-    pub k_69ab8917b6: T,
     pub k_69ac69f511: T,
-    pub k_69b6981328: T,
-    pub k_6a272ea8c9: T,
-    pub k_6a7e32629b: T,
-    pub k_6a96ff53d5: T,
     pub k_6ab423dceb: T,
-    pub k_6ab585fc33: T,
-    pub k_6adc632f4e: T,
-    pub k_6ae71d4864: T,
-    pub k_6aff93dc84: T,
-    pub k_6b1d860206: T,
-    pub k_6b5319cdfc: T,
+    pub k_6ad68f5eb8: T,
     pub k_6ba29d0cb2: T,
-    pub k_6ba578bd70: T,
     pub k_6ba99c3cee: T,
-    pub k_6bc39d48ad: T,
-    pub k_6c150237ae: T,
-    pub k_6c1714d0e6: T,
-    pub k_6c1df52d74: T,
-    pub k_6c33cc031e: T,
-    pub k_6c3a3ae930: T,
-    pub k_6c814fb728: T,
-    pub k_6c8150b728: T,
-    pub k_6c8153b728: T,
-    pub k_6c8154b728: T,
-    pub k_6c8156b728: T,
-    pub k_6c83aff199: T,
     pub k_6c9b764687: T,
-    pub k_6ca363f31a: T,
-    pub k_6ca36ff18f: T,
     pub k_6caee44132: T,
     pub k_6cefc2e2cb: T,
-    pub k_6d077bbffa: T,
     pub k_6d37c3911f: T,
-    pub k_6d3c1ae8b1: T,
-    pub k_6d410a042b: T,
-    pub k_6d410f042b: T,
     pub k_6d608cfb59: T,
     pub k_6d92158c14: T,
     pub k_6dacf967ee: T,
     pub k_6dc28f877e: T,
     pub k_6dd3d8ea30: T,
-    pub k_6e12e97333: T,
     pub k_6e20c9869a: T,
-    pub k_6e2de81307: T,
     pub k_6e3b2da709: T,
     pub k_6e55723739: T,
     pub k_6e63b7da21: T,
     pub k_6e6828019d: T,
-    pub k_6e6f7273ff: T,
-    pub k_6e7aa479be: T,
-    pub k_6e9060818a: T,
-    pub k_6e93a3c0bf: T,
-    pub k_6ed1f34199: T,
     pub k_6ed44fe8eb: T,
-    pub k_6ee2bf789c: T,
     pub k_6ee3ae054d: T,
     pub k_6ee492f50a: T,
-    pub k_6f08e521f2: T,
-    pub k_6f15c492ae: T,
-    pub k_6f2ba9ccc5: T,
-    pub k_6f5a805677: T,
-    pub k_6fc81ca01d: T,
     pub k_6fd08e6409: T,
     pub k_6fd08f6409: T,
     pub k_6fe0e2cbc9: T,
     pub k_70269c0525: T,
-    pub k_702a22bc6d: T,
     pub k_7037c287cc: T,
     pub k_705129ac65: T,
-    pub k_705f867bec: T,
-    pub k_705f8c7bec: T,
-    pub k_705f8d7bec: T,
-    pub k_70630e9c88: T,
     pub k_709ff636ba: T,
-    pub k_70b9437a3e: T,
     pub k_70c4c91480: T,
-    pub k_70c6ce0a64: T,
-    pub k_70c70d3776: T,
-    pub k_70cfcec719: T,
-    pub k_70cfcfc719: T,
-    pub k_70cfd4c719: T,
-    pub k_70e613853d: T,
-    pub k_70e618853d: T,
-    pub k_70e619853d: T,
     pub k_70e65eedaa: T,
     pub k_70f0f40fed: T,
     pub k_70f0f50fed: T,
     pub k_70f0f60fed: T,
     pub k_70feb17777: T,
-    pub k_710bdd553b: T,
-    pub k_715e29891b: T,
-    pub k_718eb67e41: T,
     pub k_71bf6e231e: T,
-    pub k_71c45de9a4: T,
-    pub k_71cda24513: T,
     pub k_71d823114c: T,
-    pub k_7248152905: T,
-    pub k_7260287d3b: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
-    pub k_72a4639af0: T,
-    pub k_72a4e1b6e7: T,
-    pub k_72a721ff05: T,
-    pub k_72d4a81f63: T,
-    pub k_72d8e6b3f4: T,
-    pub k_72ec52e9e7: T,
-    pub k_72f0b59c36: T,
-    pub k_730d640013: T,
-    pub k_731cf06195: T,
-    pub k_7374f52874: T,
     pub k_7378362581: T,
-    pub k_73b29c1a46: T,
     pub k_73b7f92bd5: T,
-    pub k_73f08761f3: T,
-    pub k_741ffa8a45: T,
     pub k_745805888e: T,
-    pub k_7463a7dbbc: T,
     pub k_748434298a: T,
-    pub k_74be24f3f9: T,
-    pub k_74d9406e2c: T,
-    pub k_74d9416e2c: T,
-    pub k_74fde67e57: T,
-    pub k_74ff56cb8f: T,
-    pub k_75808391e9: T,
-    pub k_759fb65e6e: T,
-    pub k_75ae2d1b1a: T,
     pub k_75c907a71c: T,
-    pub k_75ceaccb3f: T,
-    pub k_75d5bfdfbf: T,
-    pub k_75dba71b5a: T,
-    pub k_7600feb914: T,
-    pub k_7611f70bf4: T,
-    pub k_761b2ca8dd: T,
     pub k_761f0d43b2: T,
-    pub k_769c8d3e69: T,
-    pub k_76dcc0ba5a: T,
     pub k_7717253d83: T,
-    pub k_7722dfd4c0: T,
     pub k_772ae85a57: T,
     pub k_775d134138: T,
-    pub k_7788858bdd: T,
-    pub k_778fe532e9: T,
-    pub k_77eb65a8a6: T,
-    pub k_77f5e07890: T,
-    pub k_77f7679b02: T,
-    pub k_7837f3e8bf: T,
-    pub k_783ae62d7f: T,
     pub k_786c50beee: T,
-    pub k_7873e55705: T,
-    pub k_788273cb9c: T,
-    pub k_78c90a4e20: T,
-    pub k_78d92c65a4: T,
-    pub k_78d92e65a4: T,
-    pub k_78d93065a4: T,
-    pub k_78d93165a4: T,
-    pub k_78e4287b53: T,
-    pub k_78f88d30e9: T,
-    pub k_793546e377: T,
     pub k_7942dfe173: T,
     pub k_794c729db1: T,
-    pub k_796870e5a7: T,
-    pub k_7968de83ab: T,
-    pub k_79954e5e92: T,
-    pub k_79a2058e6f: T,
-    pub k_79ac46ac88: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
-    pub k_79bf19380d: T,
-    pub k_79c05f6343: T,
-    pub k_79dd24fba2: T,
-    pub k_79fac714e6: T,
-    pub k_7a44bef380: T,
-    pub k_7a8fd201c3: T,
-    pub k_7a9ebc37fa: T,
-    pub k_7aa6c5e9f6: T,
-    pub k_7aaf17349e: T,
     pub k_7ad19b3750: T,
     pub k_7af5116df6: T,
     pub k_7b22dced88: T,
-    pub k_7b2fe9f459: T,
     pub k_7b33918559: T,
-    pub k_7b387252a1: T,
     pub k_7b717f06b0: T,
     pub k_7b95632626: T,
     pub k_7b95682626: T,
     pub k_7ba09d6410: T,
-    pub k_7bdb764aa3: T,
-    pub k_7be4773610: T,
     pub k_7be4bf5857: T,
     pub k_7bfce908ee: T,
     pub k_7c3e93c09b: T,
     pub k_7c5e4d447a: T,
-    pub k_7c68d4e4b0: T,
-    pub k_7c8a4dda9f: T,
-    pub k_7c8a96840b: T,
-    pub k_7c9c35265a: T,
-    pub k_7cb1336567: T,
-    pub k_7ccdf5a79d: T,
-    pub k_7d149b7520: T,
-    pub k_7d28a0673b: T,
-    pub k_7d28a57c4a: T,
-    pub k_7d51887a5e: T,
-    pub k_7d518d7a5e: T,
-    pub k_7d77e2a5b2: T,
-    pub k_7dce4a6807: T,
-    pub k_7df90c42f5: T,
     pub k_7dfcc0840c: T,
-    pub k_7e048d249c: T,
-    pub k_7e06aedd76: T,
-    pub k_7e33c8fdc5: T,
-    pub k_7e39f9b1a4: T,
-    pub k_7e5d74e03c: T,
-    pub k_7ea81ef5ad: T,
-    pub k_7ea83b89d7: T,
-    pub k_7ebf9890ef: T,
-    pub k_7ec298cb46: T,
     pub k_7ed0e61683: T,
-    pub k_7ed7d789bb: T,
-    pub k_7ef3449c8f: T,
-    pub k_7ef5edc303: T,
-    pub k_7f02517671: T,
-    pub k_7f1a1a68ce: T,
-    pub k_7f28c3859a: T,
     pub k_7f3f344fd7: T,
-    pub k_7f4cbfc204: T,
-    pub k_7f51f3b732: T,
-    pub k_7f5a7ba6a5: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f736f19c9: T,
     pub k_7f74223e67: T,
     pub k_7f74233e67: T,
-    pub k_7f8482e8ac: T,
     pub k_7f8c2cd7b2: T,
-    pub k_7f90cbc6e1: T,
     pub k_7fbd6549d3: T,
     pub k_7fe2ee826a: T,
-    pub k_80236739c1: T,
-    pub k_80236a39c1: T,
     pub k_802587898f: T,
-    pub k_8028b27ea6: T,
-    pub k_8042b4383d: T,
     pub k_8055929936: T,
-    pub k_805fe56cce: T,
-    pub k_8086ab65c5: T,
     pub k_8088ca704a: T,
-    pub k_808b28d25e: T,
-    pub k_80925e4a77: T,
-    pub k_80fcbfe50d: T,
-    pub k_817d246ba9: T,
     pub k_81976e7a35: T,
-    pub k_81b620aed3: T,
-    pub k_81bdd02c93: T,
-    pub k_81ce4fa7b0: T,
-    pub k_824f591f0e: T,
+    pub k_81ffff7ddf: T,
     pub k_82789fed8c: T,
     pub k_827bc0093a: T,
-    pub k_8280fc152b: T,
-    pub k_828f3d918b: T,
     pub k_8293af5d9c: T,
-    pub k_8298aa5eba: T,
-    pub k_82b06243fb: T,
     pub k_82bb97b01a: T,
-    pub k_82c296243e: T,
-    pub k_82d37054c2: T,
-    pub k_82d6de1904: T,
     pub k_82d76b6b28: T,
     pub k_82e80939a2: T,
-    pub k_82eb5d46b0: T,
-    pub k_831f9e3a4f: T,
-    pub k_833001e4b8: T,
-    pub k_833e7373ce: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
-    pub k_83759876da: T,
-    pub k_838bc06adb: T,
     pub k_839212a019: T,
     pub k_83aebaf72f: T,
     pub k_83e8d07b3a: T,
-    pub k_841e94b5d9: T,
-    pub k_842aacf76a: T,
-    pub k_84330f73e5: T,
-    pub k_845a82b317: T,
-    pub k_845c10821f: T,
-    pub k_845c11821f: T,
     pub k_847f83b4a2: T,
     pub k_8482dfda8e: T,
-    pub k_84aaffe701: T,
     pub k_84bfed6958: T,
-    pub k_84c467ffd4: T,
-    pub k_84e19c52e6: T,
     pub k_84ff3aefcc: T,
-    pub k_8508dbf0c2: T,
-    pub k_853ed0dbaf: T,
     pub k_8554395955: T,
-    pub k_85655665f8: T,
-    pub k_8586231bb9: T,
     pub k_85a77af39c: T,
-    pub k_85adea0059: T,
     pub k_85b5bfcffe: T,
     pub k_85b5c4cffe: T,
     pub k_85b5c5cffe: T,
     pub k_85c3f62673: T,
-    pub k_85ca2fbf7f: T,
-    pub k_85ca31bf7f: T,
-    pub k_85ca34bf7f: T,
-    pub k_85ca35bf7f: T,
-    pub k_865b527f7f: T,
-    pub k_8661702a7f: T,
-    pub k_8686bb2494: T,
-    pub k_86c405fcf6: T,
-    pub k_86e94d627f: T,
-    pub k_870574434a: T,
     pub k_872cc65bea: T,
-    pub k_8731e5ab6e: T,
-    pub k_873252be33: T,
-    pub k_8739666bac: T,
     pub k_875d632203: T,
     pub k_875d642203: T,
     pub k_8760396237: T,
-    pub k_87ad0ee9ab: T,
     pub k_87ca50d737: T,
-    pub k_87dcdf3710: T,
-    pub k_87e1409380: T,
-    pub k_87e9f77da9: T,
     pub k_87f4285550: T,
     pub k_87fa6fc948: T,
     pub k_8802a907cf: T,
-    pub k_8811815488: T,
-    pub k_88129378c7: T,
-    pub k_8816bd8222: T,
     pub k_88885da81a: T,
     pub k_888862a81a: T,
     pub k_888863a81a: T,
     pub k_888c6673f5: T,
-    pub k_888dc32991: T,
-    pub k_888f90afa3: T,
     pub k_88bafb0ecf: T,
-    pub k_88e67c5112: T,
-    pub k_88faadd169: T,
     pub k_8904ab73fe: T,
     pub k_8954e53031: T,
-    pub k_8980c69e7b: T,
     pub k_8990c5c4bc: T,
     pub k_89a01cdc63: T,
-    pub k_89bc7d9c96: T,
-    pub k_89ef25d351: T,
-    pub k_89f348bb98: T,
-    pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
     pub k_8a16fcf8c6: T,
-    pub k_8a5f076dfc: T,
-    pub k_8a6c637d7f: T,
-    pub k_8a8c907560: T,
     pub k_8ac3621ba3: T,
     pub k_8ad48da548: T,
-    pub k_8af8367f96: T,
     pub k_8b0c54fb19: T,
     pub k_8b1aafea65: T,
-    pub k_8b1e4a538e: T,
-    pub k_8b27276ba3: T,
-    pub k_8b272a6ba3: T,
     pub k_8b29212920: T,
     pub k_8b334c4892: T,
     pub k_8b334d4892: T,
     pub k_8b33524892: T,
     pub k_8b6802993f: T,
-    pub k_8b70eee9e8: T,
-    pub k_8b78cacb3f: T,
     pub k_8b8218a244: T,
     pub k_8b84ca3749: T,
-    pub k_8bc3db86c4: T,
+    pub k_8ba39c7d52: T,
     pub k_8bda9cc90d: T,
-    pub k_8c0661c9a1: T,
     pub k_8c2028f00f: T,
-    pub k_8c34c88e4a: T,
-    pub k_8c50c13c9e: T,
-    pub k_8c67742f9d: T,
     pub k_8c8f6f1cbb: T,
     pub k_8ca2faede9: T,
     pub k_8ca4d5c52c: T,
-    pub k_8cb093992c: T,
-    pub k_8cb094992c: T,
-    pub k_8cf8584ac3: T,
-    pub k_8cffe60660: T,
-    pub k_8d0041e06a: T,
     pub k_8d07713bc2: T,
     pub k_8d16051c6e: T,
-    pub k_8d1671bd3a: T,
-    pub k_8d16ea3060: T,
-    pub k_8d1b17e257: T,
-    pub k_8d731d9637: T,
-    pub k_8d86c8f7bc: T,
-    pub k_8dc342a247: T,
-    pub k_8dc343a247: T,
-    pub k_8dc344a247: T,
-    pub k_8dc346a247: T,
-    pub k_8dc68b5a9c: T,
     pub k_8dd5a44439: T,
     pub k_8df1add1d8: T,
     pub k_8df7c06d38: T,
-    pub k_8e00fa01f1: T,
-    pub k_8e0306e746: T,
-    pub k_8e2e7765ad: T,
-    pub k_8e598eb227: T,
-    pub k_8e72cfc58c: T,
-    pub k_8e8dfa3ee4: T,
-    pub k_8e903ecaa3: T,
     pub k_8e922d7189: T,
     pub k_8e99a867ff: T,
     pub k_8ecf5cc22a: T,
     pub k_8ecf61c22a: T,
     pub k_8ecf62c22a: T,
-    pub k_8ef9f05313: T,
-    pub k_8efb84abdb: T,
     pub k_8efd7d312e: T,
-    pub k_8f09513e65: T,
     pub k_8f272e1c14: T,
-    pub k_8f5fbf74fd: T,
-    pub k_8f77818767: T,
     pub k_8f7da4bb14: T,
-    pub k_8f854b01f5: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
-    pub k_8fb8954f27: T,
-    pub k_8fd497c83c: T,
     pub k_8ff68a6e1d: T,
-    pub k_900f0f563e: T,
-    pub k_90487839d5: T,
-    pub k_906a8edfb3: T,
-    pub k_907f348656: T,
-    pub k_90b225d096: T,
-    pub k_90f85703b1: T,
-    pub k_9101dcce3d: T,
-    pub k_9135964cbe: T,
-    pub k_91662bae13: T,
     pub k_9178336308: T,
     pub k_9183ae9014: T,
     pub k_91a68c8062: T,
-    pub k_91bb5a3eb9: T,
-    pub k_91e645e5d9: T,
-    pub k_91f37dde32: T,
-    pub k_91f3cf071e: T,
-    pub k_921b3212fd: T,
-    pub k_923a6f2ab6: T,
-    pub k_923a752ab6: T,
-    pub k_923a762ab6: T,
-    pub k_928dec0cf9: T,
-    pub k_928f4ea967: T,
-    pub k_92a3bd3a48: T,
-    pub k_92a7b0fbbc: T,
     pub k_92abaff87e: T,
-    pub k_92b50b08e8: T,
-    pub k_92c8391ada: T,
     pub k_92e5cab0d5: T,
     pub k_9318e31f73: T,
-    pub k_9335487bdc: T,
     pub k_9350bf0f58: T,
-    pub k_93544b169d: T,
-    pub k_936c29d8b1: T,
-    pub k_94024ed68a: T,
-    pub k_94024fd68a: T,
-    pub k_940250d68a: T,
-    pub k_940d705e3a: T,
-    pub k_9470bca179: T,
-    pub k_947d7b5a2b: T,
     pub k_94e4b57a5e: T,
-    pub k_94fd58bfc5: T,
-    pub k_951041da03: T,
-    pub k_9521fb7599: T,
-    pub k_95477d155b: T,
-    pub k_95477e155b: T,
-    pub k_95477f155b: T,
-    pub k_954c227575: T,
     pub k_955bde5399: T,
-    pub k_95921099a6: T,
     pub k_95a12325e2: T,
-    pub k_95c7d497b5: T,
-    pub k_960fae31ce: T,
-    pub k_961083e25c: T,
-    pub k_96158d7951: T,
+    pub k_960bbb7bd1: T,
     pub k_9619b6c67e: T,
-    pub k_962eda9e62: T,
     pub k_963d6dfa58: T,
-    pub k_9659f6859d: T,
     pub k_966a1a361a: T,
-    pub k_9676527d15: T,
     pub k_967bef7f07: T,
-    pub k_968967d51d: T,
     pub k_968ad2f28b: T,
-    pub k_968ecb677c: T,
-    pub k_96950862d5: T,
-    pub k_96a68e2110: T,
-    pub k_96c5174516: T,
     pub k_96c8eb6803: T,
     pub k_96cbf56993: T,
-    pub k_96cf1cfeba: T,
-    pub k_96f388e8bc: T,
-    pub k_97135b6a26: T,
-    pub k_9714133332: T,
-    pub k_9757e6d817: T,
-    pub k_97601b3022: T,
-    pub k_97b59775b5: T,
-    pub k_97b78a83d5: T,
-    pub k_97bc22c244: T,
-    pub k_97f8acaf6e: T,
-    pub k_98002dfb41: T,
-    pub k_9808560f21: T,
-    pub k_981865d0af: T,
     pub k_982c00b9f9: T,
-    pub k_982e740df1: T,
-    pub k_98599c2d7e: T,
     pub k_986fdf9086: T,
-    pub k_98c8a447e9: T,
-    pub k_98fa223d1b: T,
-    pub k_990ef06524: T,
     pub k_9913799979: T,
-    pub k_9916e36f1f: T,
-    pub k_9920369991: T,
-    pub k_992163516f: T,
-    pub k_99322de40e: T,
-    pub k_995099bbb3: T,
-    pub k_995a9a0c91: T,
     pub k_9965549067: T,
-    pub k_99b06ad861: T,
-    pub k_99e3ae6a4d: T,
-    pub k_99e4e9a1ec: T,
-    pub k_9a64ebc0c6: T,
-    pub k_9a64ecc0c6: T,
-    pub k_9a9ed4cb29: T,
     pub k_9ab8520f23: T,
-    pub k_9abaafe66c: T,
-    pub k_9ac3af93af: T,
-    pub k_9ad7293e30: T,
     pub k_9ad8fa3c7c: T,
     pub k_9b083d19d2: T,
-    pub k_9b117a0543: T,
     pub k_9b565521e5: T,
-    pub k_9b672dd757: T,
-    pub k_9bc67fa17d: T,
-    pub k_9bd4818bc0: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
-    pub k_9bff92d41c: T,
-    pub k_9c08a841ae: T,
-    pub k_9c09676d18: T,
-    pub k_9c472fdb38: T,
+    pub k_9c19b21ce8: T,
     pub k_9c488434c3: T,
     pub k_9c58f905ed: T,
-    pub k_9c59fe39e1: T,
-    pub k_9c7da379b7: T,
-    pub k_9c7da479b7: T,
-    pub k_9c7da579b7: T,
-    pub k_9ca62317d2: T,
-    pub k_9cac8777e5: T,
-    pub k_9cb78e4c62: T,
-    pub k_9d3b9e45f0: T,
-    pub k_9d500bbf2b: T,
-    pub k_9d58266edb: T,
-    pub k_9d5a1a9978: T,
-    pub k_9d7c1f009f: T,
     pub k_9d9bfb1304: T,
-    pub k_9da1838e88: T,
-    pub k_9db818a3af: T,
     pub k_9dbf433887: T,
     pub k_9dea713861: T,
-    pub k_9e1e889f8b: T,
-    pub k_9e219ee5cc: T,
-    pub k_9e219fe5cc: T,
-    pub k_9e3c9e1046: T,
     pub k_9e760391cd: T,
-    pub k_9e893a68de: T,
     pub k_9eafb99d04: T,
     pub k_9eafbe9d04: T,
     pub k_9eafbf9d04: T,
-    pub k_9ece33d9ce: T,
     pub k_9ede5fd758: T,
-    pub k_9ee27a840b: T,
-    pub k_9ee4fb3a23: T,
-    pub k_9ee4fd3a23: T,
-    pub k_9ee4fe3a23: T,
     pub k_9ef670b76f: T,
-    pub k_9f0f7284b6: T,
-    pub k_9f3951d941: T,
     pub k_9f63728639: T,
     pub k_9f8b0968d4: T,
-    pub k_9f9b3e5cf2: T,
     pub k_9fa71250a8: T,
-    pub k_9fad883c4e: T,
-    pub k_9fd16daf8a: T,
-    pub k_9fe88ca696: T,
-    pub k_a003432774: T,
-    pub k_a00bf08e2d: T,
     pub k_a017e81c61: T,
-    pub k_a04ddac08b: T,
-    pub k_a05d7c2251: T,
     pub k_a0de4ad0e3: T,
-    pub k_a10ad08d12: T,
-    pub k_a1126b2497: T,
-    pub k_a12504dbf8: T,
     pub k_a134174229: T,
-    pub k_a145aaa8ee: T,
-    pub k_a166c9d6e6: T,
-    pub k_a16ff8728d: T,
-    pub k_a1a5e5fee9: T,
-    pub k_a1bcfcfdec: T,
     pub k_a1cea3cd84: T,
-    pub k_a1d99795d5: T,
-    pub k_a202a909b6: T,
-    pub k_a2041816d4: T,
     pub k_a212def8bd: T,
     pub k_a212dff8bd: T,
     pub k_a21810a9fc: T,
     pub k_a2359fe62d: T,
-    pub k_a24bf3d10b: T,
     pub k_a26c1e41aa: T,
-    pub k_a29db22f01: T,
-    pub k_a2b0b166cf: T,
-    pub k_a2b847bb21: T,
-    pub k_a2cf364a9c: T,
-    pub k_a2db053f7d: T,
-    pub k_a2f52f790a: T,
-    pub k_a2f530790a: T,
-    pub k_a2fa4cf408: T,
-    pub k_a2fb8d8223: T,
-    pub k_a309f2331c: T,
-    pub k_a30ca48eda: T,
-    pub k_a31f1319fb: T,
-    pub k_a3652b37a6: T,
-    pub k_a3decc96cb: T,
-    pub k_a3e212a7b7: T,
+    pub k_a3615b1cec: T,
     pub k_a410f4cd77: T,
-    pub k_a476e073a0: T,
-    pub k_a47d1d0c38: T,
-    pub k_a4a1e3206e: T,
-    pub k_a4b5e5727a: T,
-    pub k_a4bcca30d1: T,
-    pub k_a4bccb30d1: T,
-    pub k_a4c911503b: T,
-    pub k_a4eb2bcb16: T,
-    pub k_a4eb2ccb16: T,
-    pub k_a4eb32cb16: T,
-    pub k_a4ef6b4205: T,
     pub k_a54c2fa192: T,
     pub k_a55a52bd5f: T,
-    pub k_a57566d6b8: T,
-    pub k_a57567d6b8: T,
-    pub k_a5756cd6b8: T,
-    pub k_a59551a9ec: T,
-    pub k_a59a6a547a: T,
-    pub k_a5cc029c43: T,
-    pub k_a5d40d350a: T,
-    pub k_a5db176bd8: T,
-    pub k_a6261c0cd6: T,
-    pub k_a62d7917f8: T,
     pub k_a6457b14de: T,
-    pub k_a651fc757f: T,
     pub k_a667a3bc01: T,
-    pub k_a67fa6a0b6: T,
-    pub k_a69cc87a25: T,
-    pub k_a6c0d2f617: T,
-    pub k_a6c40483a8: T,
     pub k_a6e5bc0256: T,
-    pub k_a6e6019efe: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
     pub k_a6fb4dc430: T,
-    pub k_a710426d24: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
-    pub k_a72c9b3b2c: T,
-    pub k_a73ef9898f: T,
-    pub k_a788208f9c: T,
     pub k_a7a124a1b3: T,
-    pub k_a7cfdd856e: T,
     pub k_a7ea1e8c74: T,
     pub k_a81b20b0ea: T,
-    pub k_a81d697263: T,
-    pub k_a84bbb0ef0: T,
-    pub k_a858b9beed: T,
-    pub k_a865efcd66: T,
-    pub k_a865f0cd66: T,
-    pub k_a865f5cd66: T,
-    pub k_a882e90d13: T,
     pub k_a8baab15d8: T,
     pub k_a8e4e88fbf: T,
     pub k_a90a3b2457: T,
     pub k_a92411c519: T,
-    pub k_a93e304ed9: T,
-    pub k_a94d7533d9: T,
-    pub k_a959f209c4: T,
-    pub k_a98bf5dab5: T,
-    pub k_a991ee2224: T,
-    pub k_aa3f85393a: T,
-    pub k_aa424611b7: T,
-    pub k_aa424711b7: T,
-    pub k_aa424911b7: T,
-    pub k_aa5791fe65: T,
     pub k_aa60778157: T,
-    pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
-    pub k_aa766ff102: T,
-    pub k_aa780ad772: T,
-    pub k_aa84804a46: T,
-    pub k_aa935793f8: T,
-    pub k_aaa1d79f9a: T,
     pub k_aaa8d252c1: T,
     pub k_aab40c9c31: T,
-    pub k_ab14868754: T,
-    pub k_ab20e4ba2c: T,
-    pub k_ab430e6b6b: T,
-    pub k_ab4976a7c4: T,
+    pub k_aac76134ae: T,
     pub k_ab790062cf: T,
-    pub k_ab7970653b: T,
-    pub k_ab7976653b: T,
-    pub k_ab7977653b: T,
-    pub k_aba8daf191: T,
     pub k_abcb06e416: T,
-    pub k_abf5a262e5: T,
-    pub k_ac1d1c7130: T,
-    pub k_ac2f71ebed: T,
-    pub k_ac2f72ebed: T,
-    pub k_ac36ff5adc: T,
-    pub k_ac39e04314: T,
     pub k_acc4b8ed38: T,
-    pub k_acd9278585: T,
-    pub k_acfb850336: T,
-    pub k_ad17d30c7e: T,
-    pub k_ad1fe9a62e: T,
-    pub k_ad2f047c1d: T,
-    pub k_ad2f722e04: T,
-    pub k_ad429b9079: T,
     pub k_ad58bc26e6: T,
-    pub k_ad6426c1a2: T,
     pub k_ad80eddc1c: T,
     pub k_ad84c5084b: T,
-    pub k_ad8558dcf3: T,
-    pub k_ada0cc9679: T,
     pub k_ada9c26f93: T,
-    pub k_adab586488: T,
     pub k_adc7eaeda4: T,
-    pub k_adc8cf0794: T,
-    pub k_adc8d00794: T,
-    pub k_adfede41b8: T,
-    pub k_ae00c508a5: T,
-    pub k_ae4385c8df: T,
-    pub k_ae6a82fd63: T,
-    pub k_ae84804ede: T,
-    pub k_aeb4f45d5d: T,
+    pub k_ae0f881cf2: T,
     pub k_aeca1de599: T,
-    pub k_aed43ece76: T,
-    pub k_aed6c5946f: T,
-    pub k_af05e8a3e6: T,
-    pub k_af068ead01: T,
-    pub k_af3e07f479: T,
-    pub k_af4159f853: T,
-    pub k_af56822859: T,
-    pub k_af56872859: T,
-    pub k_af56882859: T,
-    pub k_af6aca5771: T,
-    pub k_af81cad6bf: T,
     pub k_afcf81079b: T,
-    pub k_afe3243d59: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
     pub k_aff469f90d: T,
-    pub k_b01f20f47b: T,
-    pub k_b04be8a450: T,
-    pub k_b05482b0e2: T,
-    pub k_b05592f1bf: T,
     pub k_b070ea2527: T,
     pub k_b070eb2527: T,
-    pub k_b12f454526: T,
-    pub k_b14b717b67: T,
-    pub k_b14b777b67: T,
-    pub k_b14b787b67: T,
     pub k_b15b82f186: T,
-    pub k_b1769ca6b3: T,
-    pub k_b195472287: T,
-    pub k_b19d742f29: T,
-    pub k_b1d99acca9: T,
     pub k_b1e5787113: T,
     pub k_b1f52362d2: T,
-    pub k_b1fdbcb4eb: T,
     pub k_b202f6e11f: T,
     pub k_b202f7e11f: T,
     pub k_b20b355eb7: T,
-    pub k_b21551d3d8: T,
-    pub k_b21d0cc831: T,
     pub k_b2287179f7: T,
-    pub k_b244498ace: T,
-    pub k_b2490514ce: T,
     pub k_b25c199109: T,
-    pub k_b27be09434: T,
     pub k_b284f9b4f6: T,
-    pub k_b286fcb97d: T,
     pub k_b2a0e46813: T,
-    pub k_b2da3ae6e5: T,
-    pub k_b2da3be6e5: T,
-    pub k_b2fc8eb1c2: T,
-    pub k_b2fed9c954: T,
     pub k_b3361e79c8: T,
-    pub k_b33b317e2a: T,
-    pub k_b33f61c544: T,
-    pub k_b33f62c544: T,
     pub k_b344b0f64c: T,
     pub k_b350d18af7: T,
-    pub k_b3533419b2: T,
-    pub k_b3b522e768: T,
     pub k_b3bb02e25b: T,
-    pub k_b3c33b4719: T,
-    pub k_b3ca1ad6ac: T,
-    pub k_b3ca523bfb: T,
-    pub k_b3d7dccc20: T,
     pub k_b3dff248c8: T,
-    pub k_b4005776e8: T,
-    pub k_b44784086f: T,
-    pub k_b449bd4ec0: T,
-    pub k_b47659a66e: T,
-    pub k_b477aa98a0: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
-    pub k_b4a2e7294d: T,
-    pub k_b4eb5caedf: T,
     pub k_b50a769d57: T,
-    pub k_b5212707a8: T,
-    pub k_b54c0d39db: T,
-    pub k_b54e058ee2: T,
-    pub k_b5621741bc: T,
-    pub k_b56ca77443: T,
-    pub k_b57059a22e: T,
-    pub k_b5b057b729: T,
-    pub k_b5c2411e2f: T,
     pub k_b5d9077fa6: T,
-    pub k_b5de607c06: T,
-    pub k_b5de657c06: T,
     pub k_b5e64f0697: T,
-    pub k_b60dc1c220: T,
-    pub k_b61d7d3538: T,
-    pub k_b625d10437: T,
-    pub k_b65477986b: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
-    pub k_b6aae9dff2: T,
-    pub k_b6b86d9508: T,
     pub k_b6d0dcbf00: T,
     pub k_b6d0e1bf00: T,
     pub k_b6d0e2bf00: T,
     pub k_b6e7dadfec: T,
-    pub k_b6ebda451a: T,
-    pub k_b6ec00af4a: T,
-    pub k_b6fe006277: T,
-    pub k_b6fe016277: T,
-    pub k_b6fe076277: T,
-    pub k_b70479e83a: T,
-    pub k_b74e2c0a6a: T,
     pub k_b7640b19ed: T,
     pub k_b7640c19ed: T,
     pub k_b76498165a: T,
@@ -2757,33 +1292,12 @@ pub struct Prepared<T> {
     pub k_b77bd5c1ad: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
-    pub k_b7e4a75c1f: T,
-    pub k_b7f07e0795: T,
-    pub k_b80ab4ef05: T,
-    pub k_b817419c1a: T,
-    pub k_b82f97846f: T,
     pub k_b84af4aba8: T,
-    pub k_b84b0194c2: T,
-    pub k_b858d6177d: T,
     pub k_b878527f91: T,
-    pub k_b8a475a34e: T,
-    pub k_b911a908f2: T,
-    pub k_b92c5f2899: T,
     pub k_b93afd5c2c: T,
-    pub k_b96057a6ac: T,
-    pub k_b97d1353ff: T,
     pub k_b98af6a731: T,
-    pub k_b98ba58ace: T,
     pub k_b9a8fc355c: T,
-    pub k_b9c9761e01: T,
-    pub k_b9ce2af0b6: T,
-    pub k_b9e6c50ce9: T,
-    pub k_b9e6c60ce9: T,
-    pub k_b9ec85ca5e: T,
     pub k_b9f6876817: T,
-    pub k_ba1d8bbcc9: T,
-    pub k_ba56a25ebd: T,
-    pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
     pub k_ba76185ddc: T,
     pub k_ba862a7d80: T,
@@ -2791,450 +1305,142 @@ pub struct Prepared<T> {
     pub k_bab26b7272: T,
     pub k_bac6caf386: T,
     pub k_bade0fc1f7: T,
-    pub k_baf9ecab50: T,
-    pub k_bbadfcec44: T,
     pub k_bc03de2f6d: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
-    pub k_bc1a008d48: T,
-    pub k_bc258de0da: T,
     pub k_bc29563ea3: T,
-    pub k_bc74fe2407: T,
-    pub k_bc8252beea: T,
-    pub k_bcbcb8dbe1: T,
-    pub k_bcf7bc5820: T,
-    pub k_bcf9b8f7f0: T,
-    pub k_bcffe3ff65: T,
-    pub k_bd0a433ac7: T,
     pub k_bd17017390: T,
-    pub k_bd270804e8: T,
-    pub k_bd270904e8: T,
     pub k_bd49000970: T,
-    pub k_bd4df2e564: T,
-    pub k_bd50b31916: T,
     pub k_bd53f8bd2c: T,
     pub k_bd6299145d: T,
     pub k_bd886bee2f: T,
     pub k_bd96c09a05: T,
-    pub k_bda7e391fd: T,
     pub k_bdd7c3dd30: T,
     pub k_bdfd1a87fa: T,
     pub k_bdfe006fad: T,
-    pub k_be29e08301: T,
-    pub k_be423dce0a: T,
     pub k_be521ee04f: T,
-    pub k_be5f12df10: T,
     pub k_be5f4cf5cf: T,
     pub k_be7a5c679a: T,
     pub k_be95787697: T,
     pub k_bea5afea2a: T,
-    pub k_beaabeea1a: T,
-    pub k_bec14eeb53: T,
-    pub k_bed8831e1b: T,
-    pub k_bee2c8908f: T,
-    pub k_bf32bd6b4f: T,
     pub k_bf3ecbe881: T,
     pub k_bf661a5b37: T,
-    pub k_bf6e2368cd: T,
-    pub k_bf6e2468cd: T,
-    pub k_bf6f5e0e10: T,
-    pub k_bfcc80a37c: T,
-    pub k_bfda18f5a1: T,
-    pub k_bffe88482a: T,
-    pub k_c00c21955f: T,
-    pub k_c00c24955f: T,
     pub k_c00d7fa1d2: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
     pub k_c051412505: T,
-    pub k_c06dd1577b: T,
-    pub k_c081cb104f: T,
     pub k_c087e6ff48: T,
-    pub k_c0957c63aa: T,
-    pub k_c0958163aa: T,
-    pub k_c0a371a396: T,
-    pub k_c0a95a4c88: T,
-    pub k_c0b84ceb4e: T,
     pub k_c0d12ba986: T,
-    pub k_c0e0e914ce: T,
-    pub k_c0e2d36f33: T,
-    pub k_c113a520ef: T,
-    pub k_c126e08d97: T,
-    pub k_c12bab06f7: T,
     pub k_c135382d62: T,
     pub k_c154a4af3b: T,
-    pub k_c161170bfe: T,
     pub k_c1632f933d: T,
     pub k_c180c247f8: T,
-    pub k_c19cd6e352: T,
     pub k_c1a62c8041: T,
     pub k_c1ba39a735: T,
-    pub k_c1be1e3a4f: T,
-    pub k_c2006dca79: T,
     pub k_c21836681c: T,
     pub k_c22c2550c1: T,
-    pub k_c2338725d1: T,
     pub k_c255177e68: T,
-    pub k_c256f8434e: T,
-    pub k_c25849ed45: T,
-    pub k_c25d2f0847: T,
-    pub k_c277855e76: T,
     pub k_c279245b1f: T,
     pub k_c28026a904: T,
     pub k_c2980bc565: T,
-    pub k_c2a50e8fae: T,
     pub k_c2a9491ce2: T,
     pub k_c2d545eae4: T,
-    pub k_c370dbe0eb: T,
     pub k_c387419dc6: T,
-    pub k_c38800d215: T,
-    pub k_c39efed941: T,
-    pub k_c3a6a11fd1: T,
-    pub k_c3cc2e173f: T,
-    pub k_c40e9a1807: T,
-    pub k_c42230ca58: T,
-    pub k_c42b4b880e: T,
-    pub k_c431804016: T,
-    pub k_c43f863186: T,
-    pub k_c457899c50: T,
     pub k_c48cba35e5: T,
-    pub k_c4a5ac900a: T,
-    pub k_c4d9a7094a: T,
     pub k_c4e21f1295: T,
-    pub k_c4f911e7ba: T,
     pub k_c501dc902e: T,
     pub k_c51d14f6dd: T,
-    pub k_c532b9346b: T,
-    pub k_c576503962: T,
-    pub k_c59ea3cf16: T,
-    pub k_c5a4c8ac92: T,
-    pub k_c5ff4d9ce5: T,
-    pub k_c6187fd2e0: T,
     pub k_c61a9af260: T,
-    pub k_c62221b735: T,
-    pub k_c62911f242: T,
-    pub k_c63a606394: T,
-    pub k_c65e243e6d: T,
-    pub k_c660deeb5c: T,
-    pub k_c68071a1b1: T,
     pub k_c68d38ce00: T,
     pub k_c69049e39d: T,
     pub k_c69f099633: T,
     pub k_c6b0ca882d: T,
     pub k_c6c25611f1: T,
     pub k_c6d3e8fb59: T,
-    pub k_c6d42b8457: T,
-    pub k_c6f57cf6f8: T,
-    pub k_c6fda8ac97: T,
-    pub k_c7023b3caa: T,
     pub k_c7085b9f76: T,
-    pub k_c71ccc2d3c: T,
-    pub k_c7620c139f: T,
-    pub k_c7762f04f6: T,
-    pub k_c7763004f6: T,
-    pub k_c7763604f6: T,
-    pub k_c797c9840a: T,
-    pub k_c7e9a292ac: T,
-    pub k_c7f953a423: T,
     pub k_c7fa55b200: T,
-    pub k_c83a573deb: T,
-    pub k_c83a583deb: T,
-    pub k_c851a1fd6c: T,
-    pub k_c85270fbcd: T,
     pub k_c861257805: T,
-    pub k_c86c8f2185: T,
-    pub k_c87176d5b1: T,
-    pub k_c8ca3b2126: T,
-    pub k_c8d8f6a644: T,
-    pub k_c93361dc82: T,
+    pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
-    pub k_c977c8052f: T,
-    pub k_c981b1acdf: T,
-    pub k_c9a52b37b2: T,
-    pub k_c9e3fe7d08: T,
-    pub k_c9e4418fde: T,
-    pub k_ca1d341608: T,
-    pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
-    pub k_ca68ec3f3e: T,
-    pub k_ca8b00e2bd: T,
-    pub k_ca8bd80fdc: T,
-    pub k_ca9a0feb54: T,
-    pub k_ca9eab7ab9: T,
     pub k_caa0ee8aa4: T,
-    pub k_caa6095e52: T,
     pub k_cae03273a6: T,
     pub k_cae0b27bb5: T,
     pub k_cb01564f9b: T,
-    pub k_cb04da0ef9: T,
-    pub k_cb2498d717: T,
-    pub k_cb30049605: T,
-    pub k_cb34594d43: T,
-    pub k_cb345f4d43: T,
-    pub k_cb34604d43: T,
-    pub k_cb40d305a8: T,
-    pub k_cb5e0206f7: T,
-    pub k_cb5e0306f7: T,
     pub k_cb6c2734e0: T,
-    pub k_cb733d7d20: T,
     pub k_cb77e50c3a: T,
-    pub k_cb82dc8f0b: T,
-    pub k_cb914c31b3: T,
-    pub k_cbed83091f: T,
-    pub k_cc07ce4e27: T,
-    pub k_cc1efae432: T,
-    pub k_cc3c3f6582: T,
-    pub k_cc3c416582: T,
-    pub k_cc3c426582: T,
-    pub k_cc4adda2a1: T,
     pub k_cc4f31d2b6: T,
-    pub k_cc5a7416c1: T,
-    pub k_cc66a13181: T,
-    pub k_cc79d7b14e: T,
-    pub k_cc913fc53d: T,
     pub k_cc91aca470: T,
-    pub k_cca81ca725: T,
     pub k_ccd3d96822: T,
-    pub k_cd0d81a1ea: T,
     pub k_cd411eb388: T,
-    pub k_cd649e1d19: T,
-    pub k_cd67c672d8: T,
-    pub k_cd73cb1a9c: T,
     pub k_cd8f8fb91c: T,
-    pub k_cd9a9566d6: T,
     pub k_cd9cf6566a: T,
     pub k_cdabd7030d: T,
-    pub k_cdc1970e08: T,
-    pub k_cdd18f043c: T,
-    pub k_cdf34a7588: T,
     pub k_cdfe328a29: T,
-    pub k_ce01f6ceae: T,
     pub k_ce14e2a217: T,
-    pub k_ce2e030122: T,
     pub k_ce3e22bf59: T,
-    pub k_ce4a4f0086: T,
     pub k_ce72f9f334: T,
-    pub k_ce9b10aa25: T,
-    pub k_ce9fe6f1a0: T,
-    pub k_cec09c35b4: T,
     pub k_cedd477af5: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
     pub k_cf0b631437: T,
     pub k_cf1a7206bc: T,
-    pub k_cf20cf36a2: T,
-    pub k_cf2862ad59: T,
-    pub k_cf8026af30: T,
     pub k_cf8edf42e4: T,
-    pub k_cfa2dd89f9: T,
     pub k_cff575443a: T,
-    pub k_d0118225e2: T,
-    pub k_d028e088a7: T,
-    pub k_d032ec59a5: T,
-    pub k_d079dca13f: T,
     pub k_d08498f10d: T,
     pub k_d0871863b2: T,
-    pub k_d0a5bb1623: T,
-    pub k_d0b2493983: T,
-    pub k_d0c6da59bf: T,
-    pub k_d113c125ed: T,
     pub k_d125818bb3: T,
     pub k_d15f87c881: T,
-    pub k_d163bf99ba: T,
     pub k_d177ea5734: T,
-    pub k_d1abd97bfd: T,
-    pub k_d1b39a560e: T,
-    pub k_d1b5f461c7: T,
-    pub k_d1c27f0282: T,
-    pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
     pub k_d23e885fda: T,
-    pub k_d23f001c01: T,
-    pub k_d23f011c01: T,
-    pub k_d23f061c01: T,
-    pub k_d24480db43: T,
     pub k_d2683e73d0: T,
     pub k_d276797b97: T,
     pub k_d2b46863a7: T,
     pub k_d2cfab1501: T,
-    pub k_d2e79daee7: T,
-    pub k_d2f2278af8: T,
     pub k_d3305b0113: T,
-    pub k_d34dd694c9: T,
-    pub k_d357e34cbf: T,
-    pub k_d359fadcbe: T,
-    pub k_d369aea374: T,
-    pub k_d38371205f: T,
-    pub k_d395e8e459: T,
     pub k_d397f4eb7c: T,
-    pub k_d3a41863e0: T,
-    pub k_d3a41963e0: T,
-    pub k_d3b9785d47: T,
-    pub k_d3df16d6af: T,
-    pub k_d3fe97142b: T,
-    pub k_d4181c2198: T,
-    pub k_d41b6ad18f: T,
     pub k_d41ca6e27e: T,
-    pub k_d424025e9b: T,
-    pub k_d476ee77a3: T,
     pub k_d4a8e848be: T,
     pub k_d4ac2ac62e: T,
     pub k_d4ba4f1c86: T,
-    pub k_d4d6b66705: T,
     pub k_d4d8ab42e0: T,
-    pub k_d4d9ba9299: T,
-    pub k_d4e8d5f242: T,
-    pub k_d4e8d6f242: T,
-    pub k_d4e8d8f242: T,
-    pub k_d4ffe706c0: T,
-    pub k_d51643830d: T,
-    pub k_d51859db22: T,
-    pub k_d51c31d281: T,
-    pub k_d5227afdb1: T,
-    pub k_d53285e119: T,
-    pub k_d552f38d08: T,
-    pub k_d5655552d7: T,
-    pub k_d570195e72: T,
-    pub k_d57859f14e: T,
-    pub k_d586485c86: T,
-    pub k_d5a7b45c0b: T,
-    pub k_d5beebe398: T,
     pub k_d5d43ea0b7: T,
-    pub k_d5ec1792b9: T,
-    pub k_d5f6a91a70: T,
     pub k_d6149977ee: T,
-    pub k_d61779733e: T,
-    pub k_d62dc54f67: T,
-    pub k_d63479605e: T,
-    pub k_d646a9e256: T,
-    pub k_d66340e752: T,
-    pub k_d66342e752: T,
-    pub k_d66343e752: T,
-    pub k_d676156c0b: T,
     pub k_d6c3e8bdf7: T,
-    pub k_d6c649c0ad: T,
-    pub k_d6c96acf8b: T,
-    pub k_d6df9ac882: T,
-    pub k_d6e79dcf08: T,
-    pub k_d6fc3a750a: T,
-    pub k_d71e211644: T,
-    pub k_d740fc56c6: T,
-    pub k_d74bbe3c68: T,
-    pub k_d7873a22d9: T,
-    pub k_d7a2549abe: T,
-    pub k_d7a7154e48: T,
     pub k_d7d5b499fc: T,
-    pub k_d7df7353a9: T,
-    pub k_d7df7653a9: T,
-    pub k_d80843bf63: T,
-    pub k_d80844bf63: T,
-    pub k_d80845bf63: T,
-    pub k_d83c1062c1: T,
-    pub k_d852aad041: T,
-    pub k_d86324ef11: T,
     pub k_d87856fa54: T,
-    pub k_d889eda412: T,
-    pub k_d8a6c8b803: T,
-    pub k_d8ae781e0c: T,
     pub k_d8b05b021c: T,
-    pub k_d8bc652e6f: T,
-    pub k_d8cff00126: T,
-    pub k_d8d1ddaf3c: T,
     pub k_d8e69a1e15: T,
-    pub k_d8e8c2bc47: T,
-    pub k_d8ec7a8499: T,
-    pub k_d91bcf94ed: T,
     pub k_d92ee356d7: T,
     pub k_d9383e194c: T,
     pub k_d977a7d022: T,
-    pub k_d99e768940: T,
-    pub k_d9eb3327ea: T,
-    pub k_d9fd3466ca: T,
-    pub k_da2196dc10: T,
-    pub k_da3c2518dc: T,
-    pub k_da50028330: T,
-    pub k_da752a3381: T,
-    pub k_dab9208fce: T,
-    pub k_dad294c190: T,
     pub k_db2075f090: T,
     pub k_db20bae850: T,
-    pub k_db7b3e3ba7: T,
     pub k_dc00b01819: T,
     pub k_dc298ede61: T,
-    pub k_dc386dc513: T,
-    pub k_dc3c867c4c: T,
-    pub k_dc3d909de6: T,
     pub k_dc4ba714eb: T,
-    pub k_dc5cbad81f: T,
-    pub k_dc62cc4f94: T,
-    pub k_dc62cd4f94: T,
-    pub k_dc73d1a9ab: T,
-    pub k_dc9f4c79f4: T,
-    pub k_dca63d509d: T,
-    pub k_dcb1e688bf: T,
-    pub k_dcffdf600a: T,
-    pub k_dd481bc6d2: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
-    pub k_dd80ce1297: T,
-    pub k_dd8da236a0: T,
-    pub k_ddaddc8db4: T,
-    pub k_ddd3939b73: T,
     pub k_dddbb7918a: T,
     pub k_de1c302402: T,
     pub k_de676c85b0: T,
-    pub k_de8977a227: T,
-    pub k_de8d424445: T,
-    pub k_de9bea2d7a: T,
     pub k_dea2d03801: T,
-    pub k_deb73568ea: T,
-    pub k_deb73a68ea: T,
-    pub k_deb73b68ea: T,
-    pub k_debb3d7c4b: T,
     pub k_ded7b97cae: T,
-    pub k_dedd4dd6f2: T,
-    pub k_dee04eaf82: T,
     pub k_df08b2a215: T,
-    pub k_df0b4e56dc: T,
-    pub k_df49d426b2: T,
     pub k_df665f04f2: T,
-    pub k_df8081d610: T,
     pub k_dfa22d0317: T,
     pub k_dfaa7a06f6: T,
-    pub k_dfe5ffe8f4: T,
-    pub k_dff97c2d37: T,
     pub k_e008fdf413: T,
-    pub k_e138d48de0: T,
-    pub k_e140668402: T,
-    pub k_e1763dca8a: T,
-    pub k_e184d15313: T,
     pub k_e1bf62cdb8: T,
     pub k_e1d2c393a0: T,
     pub k_e1e18837db: T,
     pub k_e20935f056: T,
     pub k_e20978b5c0: T,
-    pub k_e21b1e6115: T,
-    pub k_e2426eaa24: T,
-    pub k_e2608c774d: T,
-    pub k_e270bc49f9: T,
-    pub k_e283b1b900: T,
     pub k_e2922d2bf1: T,
     pub k_e29de2d0a8: T,
-    pub k_e2b688e85f: T,
-    pub k_e2c154a12d: T,
     pub k_e2c7ca14ee: T,
-    pub k_e30e3699dd: T,
-    pub k_e32c75d357: T,
-    pub k_e330be218f: T,
-    pub k_e33915b3b4: T,
-    pub k_e339e0baa8: T,
-    pub k_e339e1baa8: T,
     pub k_e350f480e3: T,
-    pub k_e35a0f59cc: T,
-    pub k_e3697e3b80: T,
-    pub k_e3774ad9da: T,
-    pub k_e38f303506: T,
-    pub k_e3a458359e: T,
     pub k_e3abd5b0d7: T,
     pub k_e3d160843c: T,
     pub k_e3d163843c: T,
@@ -3242,321 +1448,109 @@ pub struct Prepared<T> {
     pub k_e40900c3e7: T,
     pub k_e42e30d656: T,
     pub k_e43f6f6e50: T,
-    pub k_e44513955c: T,
-    pub k_e453840888: T,
-    pub k_e476be9011: T,
-    pub k_e478d5dc55: T,
     pub k_e4c7ca6ad2: T,
-    pub k_e4d58f17f2: T,
     pub k_e4d790cb34: T,
-    pub k_e4d91fefb7: T,
     pub k_e4e2b0e837: T,
-    pub k_e5331959fc: T,
-    pub k_e545703fc9: T,
-    pub k_e56bb50367: T,
-    pub k_e58701af95: T,
-    pub k_e598cd0b3b: T,
-    pub k_e5c8c2988d: T,
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
     pub k_e62e1a13f0: T,
-    pub k_e63a7756ee: T,
     pub k_e63af9aad2: T,
-    pub k_e67781c9a7: T,
-    pub k_e68360a4e0: T,
-    pub k_e694befeb7: T,
+    pub k_e63c9d814c: T,
     pub k_e6a185e140: T,
-    pub k_e6b46761ed: T,
     pub k_e6dbc866f6: T,
     pub k_e6de8be0db: T,
-    pub k_e6f2e9b10f: T,
-    pub k_e73df69bca: T,
     pub k_e748e630f6: T,
-    pub k_e752eb27da: T,
-    pub k_e7974d8503: T,
-    pub k_e7990d99f4: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7c79ae598: T,
-    pub k_e7d62a6cf3: T,
     pub k_e7e2484dc7: T,
-    pub k_e7f40bd470: T,
-    pub k_e7f76b944b: T,
-    pub k_e7fff92b13: T,
-    pub k_e80e5fa598: T,
-    pub k_e82f9a1e9f: T,
     pub k_e84df8f024: T,
-    pub k_e86ec0b14f: T,
     pub k_e87533c9ed: T,
-    pub k_e9090d1567: T,
-    pub k_e91bccc471: T,
     pub k_e95148a132: T,
-    pub k_e98e77af89: T,
-    pub k_e9920a8902: T,
-    pub k_e9ad14049a: T,
-    pub k_e9c933af67: T,
-    pub k_e9e1dbee2d: T,
-    pub k_e9e5444b62: T,
-    pub k_ea1325cb7f: T,
-    pub k_ea172390fe: T,
-    pub k_ea2626b44b: T,
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
     pub k_ea6551cb9d: T,
-    pub k_ea6d51546c: T,
     pub k_ea7379b339: T,
-    pub k_ea80a59228: T,
     pub k_eaa116824c: T,
-    pub k_eaa8786209: T,
-    pub k_eab03e89c5: T,
-    pub k_eab03f89c5: T,
     pub k_eab0b97970: T,
-    pub k_eaf0639f50: T,
-    pub k_eaf179f60e: T,
-    pub k_eb011706e7: T,
-    pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
     pub k_eb9bc41a2a: T,
-    pub k_eba0208398: T,
     pub k_ebc20cb9eb: T,
-    pub k_ebccf7ab5b: T,
     pub k_ebd5db744d: T,
-    pub k_ebde6578b9: T,
     pub k_ebe1acacfa: T,
     pub k_ec3b1cb028: T,
-    pub k_ec3b809b60: T,
     pub k_ec4f0a3eca: T,
-    pub k_ec72075ab6: T,
-    pub k_ec74b136a5: T,
-    pub k_ecc79a80f6: T,
     pub k_ecd77f1e09: T,
-    pub k_ecf70cd415: T,
-    pub k_ecf9208f83: T,
     pub k_ed0984a74e: T,
-    pub k_ed17c00778: T,
-    pub k_ed1a4f1006: T,
-    pub k_ed3426c91d: T,
     pub k_ed4b9d49c9: T,
-    pub k_ed513805d4: T,
-    pub k_ed65c645eb: T,
-    pub k_ed7f2b37fb: T,
     pub k_ed858bf8ac: T,
-    pub k_ed88b83d99: T,
-    pub k_edc809c9ce: T,
-    pub k_edea53e326: T,
     pub k_edff65351f: T,
     pub k_ee16acb428: T,
-    pub k_ee3e0eaf51: T,
     pub k_ee5f802e8b: T,
-    pub k_ee643a87ba: T,
     pub k_ee78d64fc8: T,
     pub k_ee78d74fc8: T,
     pub k_ee9cc9f8be: T,
-    pub k_eea820a6d6: T,
     pub k_eeb39407cd: T,
-    pub k_eee2dd496e: T,
     pub k_eeed68a406: T,
-    pub k_ef067da700: T,
-    pub k_ef1fccea26: T,
     pub k_ef3a37b3f5: T,
-    pub k_ef3a8783ad: T,
     pub k_ef65bb978e: T,
     pub k_ef839286a3: T,
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
-    pub k_ef982351fe: T,
     pub k_efabf9df4b: T,
     pub k_efc6c1d934: T,
-    pub k_f02511b46a: T,
     pub k_f05ee748f2: T,
-    pub k_f095706db1: T,
     pub k_f0c4a7fead: T,
-    pub k_f0cb11ec58: T,
-    pub k_f0d2b85be1: T,
-    pub k_f0d6a4af8d: T,
-    pub k_f0e037c7b1: T,
-    pub k_f0ec9c1c57: T,
-    pub k_f0f52c63e2: T,
-    pub k_f11fda3b15: T,
-    pub k_f163d2ea91: T,
-    pub k_f1704be24d: T,
-    pub k_f18586c482: T,
-    pub k_f185b27dab: T,
     pub k_f1ac886e17: T,
-    pub k_f1b5272bd4: T,
     pub k_f1bf398ecd: T,
-    pub k_f1d2567628: T,
     pub k_f1ddaf6670: T,
-    pub k_f1e1a5ea62: T,
-    pub k_f1e4744bf1: T,
     pub k_f212649628: T,
-    pub k_f2169f5471: T,
     pub k_f21c74fcf0: T,
-    pub k_f234a96ec0: T,
     pub k_f236888382: T,
-    pub k_f256e709e3: T,
-    pub k_f29658d3ee: T,
-    pub k_f29659d3ee: T,
-    pub k_f2965ed3ee: T,
-    pub k_f2e145e6bf: T,
     pub k_f2e23b22a0: T,
-    pub k_f3238615f0: T,
     pub k_f34767f8d0: T,
-    pub k_f349b63511: T,
-    pub k_f39f1d2b94: T,
-    pub k_f3a75ed9ea: T,
-    pub k_f3aa530bae: T,
     pub k_f3b11d9553: T,
     pub k_f41070ea3a: T,
-    pub k_f41b24660e: T,
-    pub k_f43fc76890: T,
-    pub k_f452d84cc4: T,
     pub k_f45f27a751: T,
-    pub k_f462dc8db5: T,
     pub k_f489a7fecd: T,
-    pub k_f48d5cbf71: T,
-    pub k_f49f8e5bdb: T,
-    pub k_f4a58e3c73: T,
-    pub k_f4dcd63e75: T,
-    pub k_f5356f714f: T,
     pub k_f544644dba: T,
-    pub k_f544b53840: T,
-    pub k_f561a0355e: T,
-    pub k_f5aef497be: T,
-    pub k_f5b4fc9703: T,
-    pub k_f5b5019703: T,
-    pub k_f5b5029703: T,
-    pub k_f5d03e1a01: T,
-    pub k_f5d3748e18: T,
-    pub k_f5dbc1ca75: T,
-    pub k_f5f82dd17b: T,
-    pub k_f60bc46601: T,
-    pub k_f63abbf8c9: T,
-    pub k_f63f710f01: T,
     pub k_f65d1a7d03: T,
-    pub k_f66ae28846: T,
     pub k_f6756442d2: T,
     pub k_f68889ed2a: T,
     pub k_f68962b370: T,
-    pub k_f68ac15c0e: T,
     pub k_f691faa711: T,
-    pub k_f6acb112eb: T,
-    pub k_f6d10df2a4: T,
-    pub k_f704acaae4: T,
-    pub k_f70a62dcd7: T,
     pub k_f70b304e93: T,
-    pub k_f7216914a0: T,
-    pub k_f72814c9b8: T,
-    pub k_f75484625a: T,
-    pub k_f759ba06a1: T,
-    pub k_f75c08eecb: T,
-    pub k_f76aff82d6: T,
     pub k_f784cfb1a4: T,
     pub k_f78b433a46: T,
     pub k_f7c61e6674: T,
-    pub k_f7e2f18274: T,
-    pub k_f7e7ad268b: T,
-    pub k_f7e7c13d59: T,
     pub k_f7ff0ed6d4: T,
-    pub k_f808521d7e: T,
-    pub k_f85d5bd4c0: T,
-    pub k_f869bcee21: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
-    pub k_f8c39c25bf: T,
     pub k_f8ca88d342: T,
-    pub k_f8cb9ac963: T,
     pub k_f8cf2ba40c: T,
-    pub k_f8d94df873: T,
-    pub k_f8ee693ca6: T,
-    pub k_f8ee6a3ca6: T,
-    pub k_f8ee6b3ca6: T,
     pub k_f928a51be3: T,
-    pub k_f929d4d602: T,
     pub k_f958f83b53: T,
-    pub k_f96a108e72: T,
-    pub k_f991a64ad5: T,
-    pub k_f9973a8d4e: T,
-    pub k_f99af24148: T,
     pub k_f9d9faa03c: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
-    pub k_fa2f8fc506: T,
-    pub k_fa303b8394: T,
     pub k_fa3495b5e8: T,
-    pub k_fa35029678: T,
-    pub k_fa44d2e07c: T,
-    pub k_fa44f6f9ed: T,
-    pub k_fa4e75179f: T,
     pub k_fa71d956a7: T,
-    pub k_fa7256cd20: T,
     pub k_fa8c33ea3d: T,
-    pub k_fa8ee2d99c: T,
-    pub k_faa54098a7: T,
-    pub k_fab6348500: T,
     pub k_fadacc146f: T,
-    pub k_fae5890809: T,
-    pub k_fafbff2fa2: T,
     pub k_fb03f3b7f6: T,
-    pub k_fb09ff698a: T,
     pub k_fb15aba7bf: T,
-    pub k_fb16693dab: T,
-    pub k_fb1e14e2db: T,
     pub k_fb42f8e13a: T,
     pub k_fb55b2975b: T,
-    pub k_fb67742b36: T,
-    pub k_fb6f01d798: T,
-    pub k_fbb2cf2783: T,
-    pub k_fbc055063c: T,
-    pub k_fbcc1c0f32: T,
-    pub k_fbde053566: T,
     pub k_fbef89d92a: T,
-    pub k_fc0962cd8e: T,
-    pub k_fc56f3c9e8: T,
-    pub k_fc7a5c9c21: T,
-    pub k_fc83e03a0e: T,
-    pub k_fcd58d6db5: T,
-    pub k_fcdc284585: T,
     pub k_fce9a3caf5: T,
-    pub k_fd0127f0d1: T,
     pub k_fd2d014617: T,
-    pub k_fd412c4015: T,
-    pub k_fd412d4015: T,
-    pub k_fd41334015: T,
-    pub k_fd5a1a1a4d: T,
-    pub k_fd84ac5df1: T,
     pub k_fd97c65bf5: T,
-    pub k_fda2d8f8cf: T,
-    pub k_fda46cc69c: T,
-    pub k_fda7bbf1cb: T,
-    pub k_fdb1f61933: T,
     pub k_fdc53046ce: T,
-    pub k_fddf88ba2f: T,
-    pub k_fe194f47fb: T,
-    pub k_fe195047fb: T,
-    pub k_fe195547fb: T,
-    pub k_fe28700303: T,
-    pub k_fe52e33fb0: T,
-    pub k_fe75595b7c: T,
-    pub k_fe755e5b7c: T,
-    pub k_fe755f5b7c: T,
-    pub k_feabd37a03: T,
     pub k_febab38ae7: T,
-    pub k_febcb43f18: T,
-    pub k_febcb53f18: T,
-    pub k_fecb119054: T,
-    pub k_fed482dad9: T,
     pub k_fef00d7018: T,
-    pub k_fefc3efd6d: T,
     pub k_ff2909e3f6: T,
-    pub k_ff453e0c94: T,
-    pub k_ff69c05de6: T,
-    pub k_ff8c01ee2c: T,
-    pub k_ff950adfe3: T,
-    pub k_ffaca9ae51: T,
-    pub k_fff80ac497: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -3600,283 +1594,206 @@ impl<T: Real> Prepared<T> {
         let h_1fe9c8964e = -(rocket_mass);
         let k_da17d76745 = h_1fe9c8964e;
         let h_0300b9da14 = k_435fa33984 * k_da17d76745;
-        let k_5aaf9be3ef = h_1fe9c8964e;
-        let h_0a189be19c = T::c(0.0) * k_5aaf9be3ef;
-        let k_7bacfed138 = h_1fe9c8964e;
-        let h_1275f42c97 = k_435fa33984 * k_7bacfed138;
-        let h_a78c525189 = -(pivot_x);
-        let h_35ac32db74 = h_a78c525189 * rocket_mass;
-        let k_999f43be20 = h_35ac32db74;
-        let h_148d09dd4f = k_435fa33984 * k_999f43be20;
-        let k_5f73abaf31 = h_1fe9c8964e;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_9df60e108d = T::c(6.0) * h_d16e7331ff;
-        let k_8e2e7765ad = h_9df60e108d;
-        let h_1a6513b114 = k_5f73abaf31 * k_8e2e7765ad;
-        let k_af82349db0 = h_1fe9c8964e;
-        let h_1ba35166b4 = T::c(0.0) * k_af82349db0;
-        let h_11e022e735 = friction * rocket_mass;
-        let h_ed4a788427 = -(gravity);
-        let h_c57e2a933e = h_11e022e735 * h_ed4a788427;
-        let k_c7b326728a = h_c57e2a933e;
-        let h_1e65a7cd2b = k_435fa33984 * k_c7b326728a;
-        let k_77f043dc03 = h_1fe9c8964e;
-        let h_1efb143a19 = k_435fa33984 * k_77f043dc03;
-        let k_1588353261 = rocket_mass;
-        let h_20732b7b07 = k_1588353261 * k_8e2e7765ad;
-        let k_991ceb30a3 = h_1fe9c8964e;
-        let h_225022fd52 = k_8e2e7765ad * k_991ceb30a3;
-        let k_13922a7e4e = h_35ac32db74;
-        let h_2e9ea54304 = k_13922a7e4e * k_435fa33984;
-        let k_32f068aab2 = h_1fe9c8964e;
-        let h_3145aba407 = T::c(0.0) * k_32f068aab2;
-        let h_0e81779363 = T::c(-2.0) * rocket_mass;
-        let k_8144b1f2e2 = h_0e81779363;
-        let h_3a2734efb3 = k_435fa33984 * k_8144b1f2e2;
         let h_bcaa8d1793 = gravity * rocket_mass;
         let h_e440db9e8a = friction * h_bcaa8d1793;
         let k_c682c7e7d8 = h_e440db9e8a;
         let h_4658648d10 = k_435fa33984 * k_c682c7e7d8;
         let k_0bb92f4456 = h_e440db9e8a;
         let h_53c0659e66 = k_0bb92f4456 * k_435fa33984;
-        let k_66d550a228 = h_1fe9c8964e;
-        let h_551d849a01 = k_66d550a228 * k_8e2e7765ad;
-        let k_83d51d8f1c = h_0e81779363;
-        let h_5d65a734d3 = k_435fa33984 * k_83d51d8f1c;
-        let k_6cfaae05c1 = h_1fe9c8964e;
-        let h_65f521642f = k_435fa33984 * k_6cfaae05c1;
-        let k_9959037f85 = h_0e81779363;
-        let h_68577d4030 = k_435fa33984 * k_9959037f85;
-        let k_d60c9a78fb = h_0e81779363;
-        let h_732e67006f = k_435fa33984 * k_d60c9a78fb;
-        let k_d6c137c919 = rocket_mass;
-        let h_7375f6352b = k_435fa33984 * k_d6c137c919;
         let k_03018a760d = h_1fe9c8964e;
         let h_8591743bc3 = k_03018a760d * k_435fa33984;
         let k_42a6eb8b78 = h_bcaa8d1793;
         let h_8b0881d439 = k_42a6eb8b78 * k_435fa33984;
-        let k_f95e984eda = h_1fe9c8964e;
-        let h_8e8d1857cf = k_435fa33984 * k_f95e984eda;
-        let k_edc9a314b2 = h_1fe9c8964e;
-        let h_92995511c5 = k_435fa33984 * k_edc9a314b2;
-        let k_7a4fd1a7a4 = rocket_mass;
-        let h_93bb5f8564 = k_435fa33984 * k_7a4fd1a7a4;
-        let h_5570603bad = k_435fa33984 * k_435fa33984;
-        let k_369383d67f = h_1fe9c8964e;
-        let h_949e51c7c5 = h_5570603bad * k_369383d67f;
         let k_aca010a2fc = rocket_mass;
         let h_9b39c611b8 = k_435fa33984 * k_aca010a2fc;
-        let k_6beb2decaa = h_c57e2a933e;
-        let h_9d4c779723 = k_435fa33984 * k_6beb2decaa;
-        let k_727c8dabf3 = h_0e81779363;
-        let h_9e38d16020 = k_435fa33984 * k_727c8dabf3;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
-        let k_c2bc89e0aa = h_fc69cb6b99;
-        let h_9fbe2853db = k_435fa33984 * k_c2bc89e0aa;
-        let k_0a8ecf6165 = h_1fe9c8964e;
-        let h_ab8b092968 = k_0a8ecf6165 * k_8e2e7765ad;
-        let k_503c382764 = h_1fe9c8964e;
-        let h_b72e07a4b0 = k_503c382764 * k_8e2e7765ad;
-        let k_d8c9563dba = h_0e81779363;
-        let h_c13648dbac = k_435fa33984 * k_d8c9563dba;
-        let k_2985efc862 = h_1fe9c8964e;
-        let h_c3a35b0f40 = T::c(0.0) * k_2985efc862;
         let k_0d073149cd = h_fc69cb6b99;
         let h_ce9a7009d7 = k_0d073149cd * k_435fa33984;
-        let k_6a59288ae4 = h_1fe9c8964e;
-        let h_cef01f3b7c = k_6a59288ae4 * k_8e2e7765ad;
         let k_cdca018a33 = h_e440db9e8a;
         let h_d6df187588 = k_435fa33984 * k_cdca018a33;
-        let k_11f670867b = h_1fe9c8964e;
-        let h_d921ae034d = T::c(0.0) * k_11f670867b;
-        let k_88a9f0a3e0 = rocket_mass;
-        let h_ea06ac7f95 = k_435fa33984 * k_88a9f0a3e0;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
-        let k_2ccdb88cfe = rocket_mass;
-        let h_ee21e2f6dc = T::c(0.0) * k_2ccdb88cfe;
-        let k_7b01e92d50 = h_1fe9c8964e;
-        let h_f194157f5a = T::c(0.0) * k_7b01e92d50;
-        let k_00046a1806 = h_c57e2a933e;
-        let k_00138dbb97 = h_0e81779363;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
         let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_9f45ebffcc = T::c(0.16666666666666666) * h_5a58d6506a;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_b1d749e4f4 = h_9f45ebffcc * h_b04482ee9e;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
+        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
         let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_77c8e3be9f = ramp_support * ramp_support;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
         let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_e3909e8c9a = T::c(-0.25) * h_5a58d6506a;
-        let h_a5c2f86137 = h_9dcd04426b * h_e3909e8c9a;
-        let h_f2cc12580d = h_576d215eac + h_a5c2f86137;
-        let h_e698f2fa09 = h_f2cc12580d * ramp_length;
-        let h_a52846fb54 = h_b1d749e4f4 + h_e698f2fa09;
-        let h_f8731139e4 = h_a52846fb54 * ramp_length;
-        let k_00173aa410 = h_f8731139e4;
-        let k_001a32d357 = h_c57e2a933e;
-        let k_001bfcc451 = h_1fe9c8964e;
-        let h_f333e14148 = T::c(-2.0) * pivot_x;
-        let k_0026a42845 = h_f333e14148;
+        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
+        let h_836c65164c = h_fcda51dd62 * ramp_length;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
+        let h_dc56d7a0d4 = T::c(0.16666666666666666) * h_eaa9498167;
+        let h_0ee170c36b = h_836c65164c + h_dc56d7a0d4;
+        let h_bd0cf58eb2 = h_0ee170c36b * ramp_length;
+        let k_00173aa410 = h_bd0cf58eb2;
+        let h_0d65d033a4 = -(h_e440db9e8a);
+        let k_001a32d357 = h_0d65d033a4;
         let k_00478e1803 = h_1fe9c8964e;
-        let h_c66a6da473 = T::c(0.3333333333333333) * pivot_x;
-        let h_1f985af1af = h_9dcd04426b * h_c66a6da473;
-        let h_192eab0aae = T::c(-0.16666666666666666) * pivot_x;
-        let h_c64598f686 = h_192eab0aae * h_1fee1cc90a;
-        let h_fd7357afb9 = h_1f985af1af + h_c64598f686;
-        let k_00519d420e = h_fd7357afb9;
         let k_006a11692f = h_e440db9e8a;
-        let k_00768154d9 = h_c57e2a933e;
-        let k_009f17b12a = h_35ac32db74;
-        let k_00ae1df1d9 = h_0e81779363;
-        let k_00b3e7438c = h_1fe9c8964e;
-        let k_00f132f3ba = pivot_x;
-        let k_0131274796 = h_1fe9c8964e;
-        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
-        let k_0141ed7d74 = h_4f6e71a2e4;
-        let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_dc8eee3a77 = T::c(-0.3333333333333333) * h_9205de02cf;
+        let h_5978a12f0a = T::c(-0.5) * h_e440db9e8a;
+        let k_014d36ef04 = h_5978a12f0a;
+        let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
+        let k_01b0ceb9d6 = h_fcc68df7f1;
+        let h_30681fcf3b = pivot_x * rocket_mass;
+        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
+        let k_01b3769bef = h_36b281030b;
+        let h_0e81779363 = T::c(-2.0) * rocket_mass;
+        let k_01daf926d0 = h_0e81779363;
+        let h_29bf413149 = T::c(0.16666666666666666) * h_9dcd04426b;
+        let h_a68619fed2 = T::c(-0.08333333333333333) * h_1fee1cc90a;
+        let h_eacbd9fbc7 = h_29bf413149 + h_a68619fed2;
+        let k_0201bc30d3 = h_eacbd9fbc7;
+        let k_025d60bd93 = h_0e81779363;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
+        let h_75cb6f57b9 = h_1266cc0bdc * h_54124f950c;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
-        let h_f3a6a4057a = T::c(1.5) * pivot_z;
-        let h_e603db34b6 = h_9826bfc815 * h_f3a6a4057a;
-        let h_15a7a1ae66 = h_dc8eee3a77 + h_e603db34b6;
-        let h_49476154fa = h_15a7a1ae66 * ramp_mass_per_length;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_c3d426b16e = h_c0a22ca4b2 * h_c57cd3ecdd;
+        let h_feb40ba806 = h_ae55ca7013 * h_c3d426b16e;
+        let h_7ee2ccc24c = T::c(6.0) * h_feb40ba806;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
+        let h_de8d3fc6c2 = h_70401606d2.recip();
+        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
+        let h_e61f478095 = h_b9ca03f5c8 * h_c0a22ca4b2;
+        let h_ec33b64568 = T::c(-12.0) * h_e61f478095;
+        let h_25715ff34f = h_7ee2ccc24c + h_ec33b64568;
+        let h_8226c72089 = h_25715ff34f * ramp_support;
         let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
         let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_702dba6992 = T::c(0.25) * h_da8628fa83;
-        let h_1a98f838ba = h_64aa0f8809 * h_702dba6992;
-        let h_920e6ac555 = h_c538eca1d5 * pivot_z;
-        let h_d0537fdf06 = -(h_9dcd04426b);
-        let h_4c1b93fcc0 = h_920e6ac555 * h_d0537fdf06;
-        let h_71a8f4c812 = h_1a98f838ba + h_4c1b93fcc0;
-        let h_4c835f2c2c = h_71a8f4c812 * ramp_length;
-        let h_8f5e3106a0 = h_49476154fa + h_4c835f2c2c;
-        let h_62c6df69c9 = h_8f5e3106a0 * ramp_length;
-        let h_a7932e5189 = -(pivot_z);
-        let h_b9261d7f7d = h_9826bfc815 * h_a7932e5189;
-        let h_c296f0dc9b = T::c(0.5) * h_9205de02cf;
-        let h_212322b2e8 = h_b9261d7f7d + h_c296f0dc9b;
-        let h_6f51e759e7 = h_212322b2e8 * h_9dcd04426b;
-        let h_9aa0c99a9f = h_62c6df69c9 + h_6f51e759e7;
-        let h_11104f4c93 = h_9aa0c99a9f * ramp_length;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
-        let h_cfab577f6f = h_475b0c0bd9 * h_c738b73b74;
-        let h_2c3b8cd38e = T::c(0.25) * h_cfab577f6f;
-        let h_8086f3e271 = h_11104f4c93 + h_2c3b8cd38e;
-        let k_014371512a = h_8086f3e271;
-        let h_3a10d2f785 = T::c(-0.5) * friction;
-        let h_e13bded230 = h_3a10d2f785 * h_bcaa8d1793;
-        let k_014d36ef04 = h_e13bded230;
-        let k_0197be6fbb = rocket_mass;
-        let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
-        let k_01b0ceb9d6 = h_fcc68df7f1;
-        let h_f510888a65 = h_f333e14148 * rocket_mass;
-        let k_01b3769bef = h_f510888a65;
-        let k_01b780ed42 = h_1fe9c8964e;
-        let k_01cab3b152 = h_0e81779363;
-        let h_ae97bbb593 = -(h_9826bfc815);
-        let h_fb76c2cd77 = T::c(0.5) * h_6a512a8187;
-        let h_9f39f93aa0 = h_ae97bbb593 + h_fb76c2cd77;
-        let h_26ab6300a2 = h_9dcd04426b * h_9f39f93aa0;
-        let h_1fdd18c145 = T::c(1.5) * h_9826bfc815;
-        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
-        let h_445caeecce = h_1fdd18c145 + h_92190f905e;
-        let h_5e40b61c94 = h_445caeecce * ramp_mass_per_length;
-        let h_5e8313e819 = -(h_c538eca1d5);
-        let h_5d61d81519 = h_5e8313e819 * h_9dcd04426b;
-        let h_a5e9a65be3 = h_1fee1cc90a * h_702dba6992;
-        let h_1679814196 = h_5d61d81519 + h_a5e9a65be3;
-        let h_73e07a01c1 = h_1679814196 * ramp_length;
-        let h_56e4387ccb = h_5e40b61c94 + h_73e07a01c1;
-        let h_e377767976 = h_56e4387ccb * ramp_length;
-        let h_185bcd15d6 = h_26ab6300a2 + h_e377767976;
-        let h_116f1d8364 = h_185bcd15d6 * ramp_length;
-        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
-        let h_232df8fc4e = h_5175444006 * h_674b29f070;
-        let h_8d06eec9c8 = T::c(0.25) * h_232df8fc4e;
-        let h_e52a9e8041 = h_116f1d8364 + h_8d06eec9c8;
-        let k_01d584e21d = h_e52a9e8041;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_14a38f9d2d = h_c57cd3ecdd * pivot_z;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_e662f41f8d = T::c(-0.6666666666666666) * pivot_z;
-        let h_a327f8be9c = h_812ea82cd7 * h_e662f41f8d;
-        let h_a69ee419a7 = h_14a38f9d2d + h_a327f8be9c;
-        let h_5f5e3c58a1 = h_a69ee419a7 * ramp_length;
-        let k_01d6dc1cc0 = h_5f5e3c58a1;
-        let k_01daf926d0 = h_0e81779363;
-        let h_21e4471d26 = h_ed4a788427 * rocket_mass;
-        let k_01dda263ec = h_21e4471d26;
-        let k_0200af6105 = h_a78c525189;
-        let h_29bf413149 = T::c(0.16666666666666666) * h_9dcd04426b;
-        let h_a68619fed2 = T::c(-0.08333333333333333) * h_1fee1cc90a;
-        let h_eacbd9fbc7 = h_29bf413149 + h_a68619fed2;
-        let k_0201bc30d3 = h_eacbd9fbc7;
-        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
-        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
-        let h_de8d3fc6c2 = h_70401606d2.recip();
-        let h_607c996b36 = T::c(0.6666666666666666) * h_de8d3fc6c2;
-        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_20c3b130d2 = h_adf94cd3c4 * h_de8d3fc6c2;
-        let h_44e893f7d9 = T::c(-0.2) * h_20c3b130d2;
-        let h_bf6e573563 = T::c(-20.0) * h_43138696bd;
-        let h_1f0f9fda55 = h_bf6e573563 * h_dcc9016816;
-        let h_a86135c5da = h_5175444006 * ramp_support;
-        let h_275205c771 = h_a86135c5da * ramp_length;
+        let h_88087a12c3 = h_47af4780a6 * h_812ea82cd7 * h_c0a22ca4b2;
+        let h_a300037a0f = h_75cb6f57b9 + h_8226c72089 + h_88087a12c3;
+        let k_026ac83283 = h_a300037a0f;
+        let k_026cbc7612 = rocket_mass;
+        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
+        let k_028a8bd8a0 = h_27a43a9d22;
+        let k_02caf4bfac = h_0d65d033a4;
+        let k_03010329fe = h_30681fcf3b;
+        let k_03164d22fa = h_30681fcf3b;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_0497dad32e = h_269203f3d2 + h_e0a3ef142e;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_6eaf64b99c = h_0497dad32e + h_df4771bc26;
+        let h_0cbc8acf37 = h_64a3138809 + h_6eaf64b99c;
+        let k_03cd25e58a = h_0cbc8acf37;
+        let h_c66ccfd1ff = -(ground_damping);
+        let h_536bd48556 = h_c66ccfd1ff * support_d;
+        let k_03e14ea735 = h_536bd48556;
+        let h_e159fb2b95 = ground_damping * support_a;
+        let k_03e153a735 = h_e159fb2b95;
+        let k_03e85a826f = h_e440db9e8a;
+        let h_a78c525189 = -(pivot_x);
+        let h_35ac32db74 = h_a78c525189 * rocket_mass;
+        let k_0408e2364e = h_35ac32db74;
+        let k_04520cd688 = h_1fe9c8964e;
+        let k_0463fcf231 = h_1fe9c8964e;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
+        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
+        let k_046fb40702 = h_1b40491d85;
+        let k_04db88089a = h_30681fcf3b;
+        let h_9205de02cf = h_6a512a8187 * pivot_z;
+        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
+        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
+        let h_3393fa9bbe = h_a9929960ea + h_cf28152adf;
+        let h_9b231eba27 = h_3393fa9bbe * ramp_length;
+        let k_04f60f76bf = h_9b231eba27;
+        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
+        let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
+        let h_127be00d28 = T::c(-1.5) * h_21e884bf55;
+        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
+        let h_1be4e63825 = h_127be00d28 + h_961da65bd6;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_53bf618d66 = h_1be4e63825 * h_8dbed87d34;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_1240b35245 = h_9826bfc815 * h_e5dce690ee;
+        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_74837c6c85 = h_1240b35245 + h_82e059cd1e;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_1ed1805e77 = h_74837c6c85 * h_7a402b5b5c;
+        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
+        let h_e87c0bc73d = h_a42b851733 * h_da8628fa83;
+        let h_2d20f1cbf0 = T::c(0.3) * h_e87c0bc73d;
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
+        let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
+        let h_51eba18172 = T::c(-1.25) * h_6223989564;
+        let h_55736faa46 = h_2d20f1cbf0 + h_51eba18172;
+        let h_34a51cd651 = h_55736faa46 * ramp_length;
+        let h_488280c0d3 = h_1ed1805e77 + h_34a51cd651;
+        let h_8685a724f9 = h_488280c0d3 * ramp_length;
+        let h_78ad81847f = h_53bf618d66 + h_8685a724f9;
+        let h_20792e4b70 = h_78ad81847f * ramp_length;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
+        let h_c808a52ca2 = h_ae55ca7013 * h_c57cd3ecdd;
+        let h_49326361a4 = T::c(-0.05) * h_c808a52ca2;
+        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
+        let h_03b38faa46 = h_49326361a4 + h_7b7132dfb7;
+        let h_fb5c8a0fd3 = h_03b38faa46 * h_77c8e3be9f;
+        let h_f916e9a51d = h_5e2f11d8b8 + h_fb5c8a0fd3;
+        let h_f102b87a1f = h_5259e7fcd5 * h_f916e9a51d;
+        let h_53f12b81eb = h_20792e4b70 + h_f102b87a1f;
+        let k_0599e1829e = h_53f12b81eb;
+        let h_1927cf0aae = T::c(-0.16666666666666666) * pivot_z;
+        let h_33c85ed430 = h_1927cf0aae * h_9dcd04426b;
+        let h_eaf1098e75 = T::c(0.08333333333333333) * h_1fee1cc90a * pivot_z;
+        let h_595c655c76 = h_33c85ed430 + h_eaf1098e75;
+        let k_05b4efa34a = h_595c655c76;
+        let k_05f2150dfd = h_fc69cb6b99;
+        let k_060ead1f6b = rocket_mass;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
-        let h_40460875e6 = h_489487a9e7 * ramp_support;
-        let h_fee4426b85 = h_275205c771 + h_40460875e6;
-        let h_4e859b20d8 = T::c(-6.0) * h_fee4426b85;
-        let h_8ef29bb475 = h_5175444006 * h_bb9fa26f7c;
-        let h_f7d42f6f82 = h_77c8e3be9f * h_a862679693;
-        let h_d01e3907b2 = h_8ef29bb475 + h_f7d42f6f82;
-        let h_91568b60e8 = T::c(15.0) * h_d01e3907b2;
-        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
-        let h_bfa006def5 = h_1f0f9fda55 + h_4e859b20d8 + h_91568b60e8 + h_d24a0eb08c
-            + h_fdac39ae61;
-        let h_c5d8ad2357 = h_bfa006def5.recip();
-        let h_1012f23ead = T::c(0.4) * h_c5d8ad2357;
-        let h_88d4395d2b = h_d16e7331ff * h_de8d3fc6c2;
-        let h_354bab68c4 = T::c(0.06666666666666667) * h_88d4395d2b;
-        let h_ee6e4e29ac = h_9ffefc4aa0 * h_c5d8ad2357;
-        let h_59707853d8 = T::c(0.22857142857142856) * h_ee6e4e29ac;
-        let h_d87fd95f04 = h_adf94cd3c4 * h_c5d8ad2357;
-        let h_57ae7b9694 = T::c(-0.15714285714285714) * h_d87fd95f04;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -3892,46 +1809,32 @@ impl<T: Real> Prepared<T> {
         let h_1f00febf80 = h_0e1d485ad2 * ramp_support;
         let h_3c1325540e = h_0469810c10 + h_1f00febf80;
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
+        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
         let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_1f8d79d752 = h_4d447ee8fd * h_d16e7331ff;
-        let h_af96ba4c88 = T::c(0.02857142857142857) * h_1f8d79d752;
-        let h_0523fdadf9 = h_57ae7b9694 + h_af96ba4c88;
-        let h_8561435526 = h_0523fdadf9 * ramp_support;
-        let h_7a6f7a5006 = h_59707853d8 + h_8561435526;
-        let h_65f643ceb2 = h_7a6f7a5006 * ramp_support;
-        let h_3d6e9f9194 = h_1012f23ead + h_354bab68c4 + h_65f643ceb2;
-        let h_bb07e7c7c5 = h_3d6e9f9194 * ramp_support;
-        let h_e8374697d9 = h_44e893f7d9 + h_bb07e7c7c5;
-        let h_fd12b19683 = h_77c8e3be9f * h_e8374697d9;
-        let h_f27c386211 = h_607c996b36 + h_fd12b19683;
-        let h_e582ba8905 = h_f27c386211 * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_fb7d4ab819 = T::c(-0.08333333333333333) * h_2318376db4;
-        let h_3d099c6b2b = h_e582ba8905 + h_fb7d4ab819;
-        let h_77ed998953 = h_3d099c6b2b * ramp_support;
-        let h_88176099d9 = h_49695acf71 + h_77ed998953;
-        let h_18385675df = h_88176099d9 * h_9dcd04426b;
-        let h_253d521337 = T::c(0.6) * h_de8d3fc6c2;
-        let h_d5d69e9d17 = h_0735d39b9b * h_43138696bd;
-        let h_760cef2195 = T::c(3.4) * h_d5d69e9d17;
-        let h_9570030278 = h_253d521337 + h_760cef2195;
-        let h_3180dfdd3e = h_9570030278 * ramp_support;
-        let h_7fa17f101d = T::c(-0.03333333333333333) * h_2318376db4;
-        let h_023d4029d7 = h_3180dfdd3e + h_7fa17f101d;
-        let h_8ce2c89cb3 = h_023d4029d7 * ramp_mass_per_length;
-        let h_65092e52df = T::c(-0.13333333333333333) * h_de8d3fc6c2;
-        let h_8aa9038cd5 = T::c(-3.2) * h_d5d69e9d17;
-        let h_8fdce96630 = h_65092e52df + h_8aa9038cd5;
-        let h_053a02d633 = h_8fdce96630 * ramp_mass_per_length;
+        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
+        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
+        let h_82eb008c50 = T::c(0.06666666666666667) * h_2700e14367;
+        let h_f61657b3de = h_6e20625762 + h_82eb008c50;
+        let h_4018a1e955 = h_5c40cb00c0 * h_f61657b3de;
+        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
+        let h_08df95c262 = -(h_b9ca03f5c8);
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_e491f8b10c = h_3708d58b00 * ramp_mass_per_length;
-        let h_0460b6ad4c = T::c(1.7714285714285714) * h_e491f8b10c;
-        let h_c5b03dc0fe = h_0735d39b9b * h_9dcd04426b;
-        let h_2afe470cfe = T::c(-0.5428571428571428) * h_c5b03dc0fe;
+        let h_919140f325 = h_08df95c262 + h_3708d58b00;
+        let h_1b4be30283 = h_77c8e3be9f * h_919140f325;
+        let h_14100cf6a8 = h_165638748c + h_1b4be30283;
+        let h_3ea2353dde = h_14100cf6a8 * h_b04482ee9e;
+        let h_2db320f79d = T::c(1.6) * h_b9ca03f5c8;
+        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
+        let h_e8521e5c22 = h_2db320f79d + h_97cfd3d960;
+        let h_233d93e421 = h_9dcd04426b * h_e8521e5c22;
+        let h_02ba29b0d8 = T::c(-0.3333333333333333) * h_b9ca03f5c8;
+        let h_168f965d7c = T::c(3.0) * h_3708d58b00;
+        let h_88312bbd3f = h_02ba29b0d8 + h_168f965d7c;
+        let h_4708be2328 = h_88312bbd3f * ramp_mass_per_length;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_1b7dfb5829 = h_0735d39b9b * h_d0537fdf06;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_3c132b9cde = T::c(-6.0) * ramp_support;
@@ -3939,326 +1842,281 @@ impl<T: Real> Prepared<T> {
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
         let h_a321e002ef = h_3a7b8c95ba * ramp_length;
+        let h_bf6e573563 = T::c(-20.0) * h_43138696bd;
         let h_0081aa224b = h_a321e002ef + h_bf6e573563;
         let h_a1c1556de7 = h_0081aa224b * ramp_length;
         let h_5df7a9ea60 = h_8ddcbc886b + h_a1c1556de7;
         let h_46b067f4a1 = h_5df7a9ea60 * ramp_length;
+        let h_a86135c5da = h_5175444006 * ramp_support;
         let h_d0d4e347a2 = T::c(-6.0) * h_a86135c5da;
         let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
         let h_9157c19ba9 = h_61787c1a6a * ramp_length;
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_0009df5ed8 = h_1fee1cc90a * h_93cdbf615c;
-        let h_fd1fa389a8 = T::c(0.07142857142857142) * h_0009df5ed8;
-        let h_ef727442cf = h_2afe470cfe + h_fd1fa389a8;
-        let h_26caee6bd2 = h_ef727442cf * ramp_length;
-        let h_da9acb34a0 = h_0460b6ad4c + h_26caee6bd2;
-        let h_0f5c16ecb3 = h_da9acb34a0 * ramp_length;
-        let h_beedaebc5e = h_053a02d633 + h_0f5c16ecb3;
-        let h_d5f4adba16 = h_beedaebc5e * ramp_length;
-        let h_b49aa55803 = h_8ce2c89cb3 + h_d5f4adba16;
-        let h_458f4fcb89 = h_b49aa55803 * ramp_length;
-        let h_70d6089ce3 = T::c(0.1) * h_2318376db4;
-        let h_7e358aebeb = T::c(-2.0) * h_d5d69e9d17;
-        let h_7e9e435952 = -(h_de8d3fc6c2);
-        let h_248034a4f1 = h_7e358aebeb + h_7e9e435952;
-        let h_bb87f901f4 = h_248034a4f1 * ramp_support;
-        let h_75a61398cc = h_70d6089ce3 + h_bb87f901f4;
-        let h_459441ba6c = h_75a61398cc * ramp_support;
-        let h_d857fafc31 = T::c(0.1) * h_6a512a8187;
-        let h_3bdc8a4fa5 = h_459441ba6c + h_d857fafc31;
-        let h_570ac4a656 = h_3bdc8a4fa5 * ramp_mass_per_length;
-        let h_538ef0ffd4 = h_458f4fcb89 + h_570ac4a656;
-        let h_6bbc062376 = h_538ef0ffd4 * ramp_length;
-        let h_2b5c6e1cb5 = h_18385675df + h_6bbc062376;
-        let k_0249b2d8c2 = h_2b5c6e1cb5;
-        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
-        let h_2b4f3c05d2 = T::c(-0.06666666666666667) * h_3211f27028;
-        let h_7bee4a340a = T::c(0.03333333333333333) + h_2b4f3c05d2;
-        let h_f8620730d9 = h_7bee4a340a * ramp_mass_per_length;
-        let k_0249b3d8c2 = h_f8620730d9;
-        let h_106a37ce01 = h_5a58d6506a * ramp_support;
-        let h_e019385a86 = h_106a37ce01 + h_6a512a8187;
-        let h_623ee67930 = h_e019385a86 * ramp_mass_per_length;
-        let h_127eb2b7c5 = T::c(-0.1) * h_623ee67930;
-        let h_f07fc332d4 = T::c(0.03333333333333333) * h_cc4d1631c9;
-        let h_4532b4a87e = h_127eb2b7c5 + h_f07fc332d4;
-        let h_2b948a6178 = h_4532b4a87e * ramp_length;
-        let h_3b80415ea0 = T::c(0.08333333333333333) * h_106a37ce01;
-        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
-        let h_faf19fb710 = h_3b80415ea0 + h_8293b6b4eb;
-        let h_803cca0073 = h_9dcd04426b * h_faf19fb710;
-        let h_ef7f5df88b = h_2b948a6178 + h_803cca0073;
-        let k_0249b5d8c2 = h_ef7f5df88b;
-        let h_acbc9f70b9 = T::c(0.08333333333333333) * h_1fee1cc90a;
-        let k_0249b7d8c2 = h_acbc9f70b9;
-        let k_024e2beb5e = h_0e81779363;
-        let k_0258fd78b9 = h_0e81779363;
-        let k_025d60bd93 = h_0e81779363;
-        let h_f32cd54148 = T::c(-2.0) * pivot_z;
-        let h_9f26065a38 = h_f32cd54148 * rocket_mass;
-        let k_0263b92e81 = h_9f26065a38;
-        let h_e65c781f8d = T::c(-0.6666666666666666) * pivot_x;
-        let h_037c068a93 = h_812ea82cd7 * h_e65c781f8d;
-        let h_14aa9b9d2d = h_c57cd3ecdd * pivot_x;
-        let h_006146b080 = h_037c068a93 + h_14aa9b9d2d;
-        let h_5679eb9698 = h_006146b080 * ramp_length;
-        let k_0265fcda91 = h_5679eb9698;
-        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_68631b6fdb = h_54124f950c * h_c0a22ca4b2;
-        let h_044a8e4551 = T::c(-4.0) * h_68631b6fdb;
-        let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
-        let h_c3d426b16e = h_c0a22ca4b2 * h_c57cd3ecdd;
-        let h_feb40ba806 = h_ae55ca7013 * h_c3d426b16e;
-        let h_7ee2ccc24c = T::c(6.0) * h_feb40ba806;
-        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
-        let h_e61f478095 = h_b9ca03f5c8 * h_c0a22ca4b2;
-        let h_ec33b64568 = T::c(-12.0) * h_e61f478095;
-        let h_25715ff34f = h_7ee2ccc24c + h_ec33b64568;
-        let h_8226c72089 = h_25715ff34f * ramp_support;
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
-        let h_d43141fc6b = h_47af4780a6 * h_8d7cbb1766;
-        let h_6aea5be255 = h_044a8e4551 + h_8226c72089 + h_d43141fc6b;
-        let k_026ac83283 = h_6aea5be255;
-        let k_026cbc7612 = rocket_mass;
-        let k_026db13a2c = h_fc69cb6b99;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
-        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
-        let h_c87ef0868e = h_c022b795ad + h_e38b5ca32d;
-        let h_a1abf83cb1 = h_c87ef0868e * ramp_length;
-        let k_027ff798bc = h_a1abf83cb1;
-        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
-        let k_028a8bd8a0 = h_27a43a9d22;
-        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
-        let h_80da4a5b07 = T::c(-4.0) * h_dcc9016816;
-        let h_d011143204 = T::c(-4.0) * ramp_length;
-        let h_538bb06b8c = h_d011143204 + ramp_support;
-        let h_69536b1aa7 = h_538bb06b8c * ramp_support;
-        let h_697d0bd67a = T::c(6.0) * h_bb9fa26f7c;
-        let h_7105dc2507 = h_69536b1aa7 + h_697d0bd67a;
-        let h_d9e5ff2a54 = h_7105dc2507 * ramp_support;
-        let h_ecdd84df09 = h_80da4a5b07 + h_d9e5ff2a54;
-        let h_21b097203a = h_ecdd84df09 * ramp_support;
-        let h_e222eb197f = h_21b097203a + h_a862679693;
-        let h_6fe3062dde = h_e222eb197f.recip();
-        let h_566d619056 = h_6fe3062dde * h_77c8e3be9f;
-        let h_dadc6a4154 = T::c(-2.3333333333333335) * h_566d619056;
-        let h_01787542af = h_961da65bd6 + h_dadc6a4154;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_906818d579 = h_01787542af * h_7a402b5b5c;
-        let h_331dda0d7b = T::c(-4.0) * ramp_support;
-        let h_dd1967bdce = h_331dda0d7b + ramp_length;
-        let h_7dc71f099e = h_dd1967bdce * ramp_length;
-        let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
-        let h_adbbfed1d1 = h_7dc71f099e + h_a46c279bd9;
-        let h_9b5d8bb453 = h_adbbfed1d1 * ramp_length;
-        let h_ecff3163a3 = T::c(-4.0) * h_43138696bd;
-        let h_ca3f35ccda = h_9b5d8bb453 + h_ecff3163a3;
-        let h_6ebbc2e7ba = h_ca3f35ccda * ramp_length;
-        let h_589473e8c1 = h_5175444006 + h_6ebbc2e7ba;
-        let h_f73a476528 = h_589473e8c1.recip();
-        let h_9de2e0ef2e = h_f73a476528 * ramp_length;
-        let h_253fb86a8e = h_7a402b5b5c * h_9de2e0ef2e;
-        let h_6fd9b3785a = T::c(-0.6666666666666666) * h_253fb86a8e;
-        let h_7ede17d9d3 = gravity * h_6fe3062dde;
-        let h_e9c25034a8 = h_7ede17d9d3 * h_9dcd04426b;
-        let h_d71d12bc18 = T::c(2.0) * h_e9c25034a8;
-        let h_3d2e5108ef = h_6fd9b3785a + h_d71d12bc18;
-        let h_ac2c4fbe5a = h_3d2e5108ef * ramp_length;
-        let h_37bab554e4 = h_906818d579 + h_ac2c4fbe5a;
-        let h_2a30f47cc9 = h_37bab554e4 * ramp_length;
-        let h_8dbed87d34 = gravity * h_9dcd04426b;
-        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
-        let h_a96d953b06 = h_566d619056 + h_ff15fe5f97;
-        let h_f373dad5f5 = h_8dbed87d34 * h_a96d953b06;
-        let h_f774a8c117 = h_2a30f47cc9 + h_f373dad5f5;
-        let k_029796025e = h_f774a8c117;
-        let k_02caf4bfac = h_c57e2a933e;
-        let k_02d4ad7410 = rocket_mass;
+        let h_a8e3bfdba4 = T::c(0.14285714285714285) * h_0009df5ed8;
+        let h_8aa08ccd43 = h_1b7dfb5829 + h_a8e3bfdba4;
+        let h_84ab468fe7 = h_8aa08ccd43 * ramp_length;
+        let h_fa55118aa7 = h_4708be2328 + h_84ab468fe7;
+        let h_e1987a5a35 = h_fa55118aa7 * ramp_length;
+        let h_c267bb66c4 = h_233d93e421 + h_e1987a5a35;
+        let h_1346104aca = h_c267bb66c4 * ramp_length;
+        let h_0a4fa62c0d = T::c(5.0) * h_3708d58b00;
+        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
+        let h_b6b1ab774c = h_0a4fa62c0d + h_647ff02d98;
+        let h_bf0e48f426 = h_77c8e3be9f * h_b6b1ab774c;
+        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
+        let h_8cf8578bc3 = h_bf0e48f426 + h_de8316ba0b;
+        let h_3d7f9e2db8 = h_8cf8578bc3 * ramp_mass_per_length;
+        let h_00dd45aa5d = h_1346104aca + h_3d7f9e2db8;
+        let h_6ff85644fa = h_00dd45aa5d * ramp_length;
+        let h_273508fa37 = T::c(2.6666666666666665) * h_b9ca03f5c8;
+        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
+        let h_36f140b9ae = h_273508fa37 + h_fe0c90e902;
+        let h_64d2a62ffb = h_36f140b9ae * h_77c8e3be9f;
+        let h_ef59e2c697 = h_5e2f11d8b8 + h_64d2a62ffb;
+        let h_aeaa87f815 = h_9dcd04426b * h_ef59e2c697;
+        let h_8d72c6e4aa = h_6ff85644fa + h_aeaa87f815;
+        let h_8f975be2be = h_8d72c6e4aa * ramp_length;
+        let h_eabf9c7583 = h_3ea2353dde + h_8f975be2be;
+        let h_e3dd61655f = h_eabf9c7583 * ramp_length;
+        let h_0737d081e1 = h_4018a1e955 + h_e3dd61655f;
+        let k_06a339b8f7 = h_0737d081e1;
+        let k_06c38d7605 = h_ea1fb527ac;
+        let k_073c9940a3 = h_bcaa8d1793;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_0a4c058bcc = T::c(18.0) * h_3708d58b00 * h_f8cff2ec95;
+        let h_fe0fbf578a = h_93cdbf615c * ramp_length;
+        let h_0aafcb5a06 = h_c0a22ca4b2 * h_fe0fbf578a;
+        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_2262af8f95 = h_0aafcb5a06 * h_5b63aa2483;
+        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
+        let h_80f3fdf455 = T::c(-18.0) * h_916001e609;
+        let h_a1638d8f5b = h_2262af8f95 + h_80f3fdf455;
+        let h_61d090fde3 = h_a1638d8f5b * ramp_length;
+        let h_4a5ace78fb = T::c(-6.0) * ramp_damping;
+        let h_b6f6039d0d = h_4a5ace78fb * h_e61f478095;
+        let h_6053b640a3 = h_0a4c058bcc + h_61d090fde3 + h_b6f6039d0d;
+        let h_6a36786673 = h_6053b640a3 * ramp_length;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_a48a8aa7c3 = h_2318376db4 * h_ca7438a34b;
+        let h_b6480f9948 = T::c(2.0) * h_a48a8aa7c3;
+        let h_e01b7abde2 = h_de87160fef * h_e61f478095;
+        let h_4195ca315e = h_916001e609 + h_e01b7abde2;
+        let h_534c8ba087 = h_3c132b9cde * h_4195ca315e;
+        let h_d5fbb590dd = T::c(12.0) * ramp_damping;
+        let h_5a9edeb3c2 = h_d5fbb590dd * h_e61f478095;
+        let h_51096da4f6 = h_534c8ba087 + h_5a9edeb3c2;
+        let h_b8bfdda0e0 = h_51096da4f6 * ramp_support;
+        let h_ee7d0a8010 = h_6a36786673 + h_b6480f9948 + h_b8bfdda0e0;
+        let k_07bb5ce23e = h_ee7d0a8010;
+        let h_757b781cd7 = support_d * support_d;
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
+        let h_811528de3b = -(h_a82e457895);
+        let k_08a740f0d2 = h_811528de3b;
         let h_fed14a3e65 = -(ground_stiffness);
-        let k_02e070710e = h_fed14a3e65;
-        let k_02e075710e = h_fed14a3e65;
-        let h_30681fcf3b = pivot_x * rocket_mass;
-        let k_03010329fe = h_30681fcf3b;
-        let k_03164d22fa = h_30681fcf3b;
-        let k_0330bf5cc1 = rocket_mass;
-        let k_034ddb64b2 = h_21e4471d26;
-        let k_0350dca0d2 = h_1fe9c8964e;
-        let h_0532e2dde7 = h_c538eca1d5 * h_fdac39ae61;
-        let h_e8e91c3304 = h_0532e2dde7 * h_50ff316469;
-        let h_e87cf4a68f = T::c(0.06666666666666667) * h_e8e91c3304;
-        let h_f2835f14ef = h_6a512a8187 * h_77c8e3be9f;
-        let h_4a7839c3bb = h_c538eca1d5 * h_f2835f14ef;
-        let h_8af580c24f = T::c(2.6666666666666665) * h_4a7839c3bb;
-        let h_bb665056db = -(h_2318376db4);
-        let h_3973bd0e87 = h_8af580c24f + h_bb665056db;
-        let h_94f43ffaf1 = h_3973bd0e87 * ramp_support;
-        let h_b57680dec2 = h_c538eca1d5 * h_c57cd3ecdd;
-        let h_8969fd0fd9 = T::c(1.6) * h_b57680dec2;
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let k_0932dd4cc3 = h_fcc68df7f1;
+        let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
+        let k_09875e5ee4 = h_9f6c29308b;
+        let h_7aa874955a = -(h_bcaa8d1793);
+        let k_09a3036fa0 = h_7aa874955a;
+        let k_09fbdbfa54 = h_bcaa8d1793;
+        let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
+        let k_09fbdcfa54 = h_80f4b1769f;
+        let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
+        let k_0a592c8108 = h_14bd3e67c9;
+        let k_0a743eb88c = support_d;
+        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
+        let k_0a83fd915e = h_7e2b8bbce4;
+        let k_0add263713 = h_0e81779363;
+        let k_0b135547e5 = rocket_mass;
+        let k_0b664cb5ca = h_e440db9e8a;
+        let k_0b721fd8a8 = h_36b281030b;
+        let k_0bc77d145a = h_30681fcf3b;
+        let h_e8ad164f10 = gravity * h_6a512a8187;
+        let h_835779dd93 = T::c(0.5) * h_9dcd04426b * h_e8ad164f10;
+        let h_c8a445264c = T::c(-0.3333333333333333) * h_a42b851733;
+        let h_392b3214b8 = h_835779dd93 + h_c8a445264c;
+        let h_170ad558f0 = h_392b3214b8 * ramp_length;
+        let k_0c1768a99f = h_170ad558f0;
+        let k_0cbd440269 = h_36b281030b;
+        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
+        let k_0cdea79358 = h_ce04c7e55e;
+        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
+        let k_0cdeaa9358 = h_c6164e632f;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
+        let h_a7932e5189 = -(pivot_z);
+        let h_35a805d968 = h_a7932e5189 * rocket_mass;
+        let k_0df5a0d53b = h_35a805d968;
+        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
+        let k_0eb6799831 = h_4927dce37d;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
+        let h_1042d6c191 = h_446a32e2b9 * h_f8cff2ec95;
+        let h_919cbba54a = h_a862679693.recip();
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let h_a8d9193d44 = h_569431c7e7 * h_f8cff2ec95;
+        let h_50af629c46 = h_489487a9e7.recip();
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_a7666f4bc6 = h_50af629c46 * h_ccbd12e321;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_ecc5c44329 = h_a7666f4bc6 * h_e48946fd32;
+        let h_df0413a647 = h_a8d9193d44 + h_ecc5c44329;
+        let h_e6ba1fdac3 = h_df0413a647 * ramp_support;
+        let h_e04d31c064 = h_1042d6c191 + h_e6ba1fdac3;
+        let k_0f111fe242 = h_e04d31c064;
+        let h_0f12c123dc = h_50ff316469 * h_da8628fa83;
+        let h_e827ceabe6 = T::c(1.5) * h_0f12c123dc;
+        let k_0f6a3c3c6a = h_e827ceabe6;
+        let h_4e97a0083d = h_9ffefc4aa0 * h_da8628fa83;
+        let h_c5b749f243 = h_4e97a0083d * h_c57cd3ecdd;
+        let k_0f6a413c6a = h_c5b749f243;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_920cba02cf = h_6a512a8187 * pivot_x;
+        let h_3d5f675d24 = T::c(0.5) * h_920cba02cf;
+        let h_d1cfbea595 = h_9826bfc815 * h_a78c525189;
+        let h_de0adb3376 = h_3d5f675d24 + h_d1cfbea595;
+        let h_ad980145cf = h_9dcd04426b * h_de0adb3376;
+        let h_702dba6992 = T::c(0.25) * h_da8628fa83;
+        let h_9684d1c54c = h_64a3138809 * h_702dba6992;
+        let h_92078ec555 = h_c538eca1d5 * pivot_x;
+        let h_a357098d25 = h_92078ec555 * h_d0537fdf06;
+        let h_8b0da19f4f = h_9684d1c54c + h_a357098d25;
+        let h_61eacff9f4 = h_8b0da19f4f * ramp_length;
+        let h_4477a3d980 = h_9826bfc815 * pivot_x;
+        let h_a52917920b = T::c(1.5) * h_4477a3d980;
+        let h_bf16c15510 = T::c(-0.3333333333333333) * h_920cba02cf;
+        let h_33ce0107d5 = h_a52917920b + h_bf16c15510;
+        let h_e22da46355 = h_33ce0107d5 * ramp_mass_per_length;
+        let h_321ed33af2 = h_61eacff9f4 + h_e22da46355;
+        let h_b94d29ba35 = h_321ed33af2 * ramp_length;
+        let h_3f14f06ace = h_ad980145cf + h_b94d29ba35;
+        let h_92942691a6 = h_3f14f06ace * ramp_length;
+        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
+        let h_d3e88a4bc3 = T::c(0.25) * h_5175444006;
+        let h_08ca3cfabf = h_674b29f070 * h_d3e88a4bc3;
+        let h_ca8868ae99 = h_08ca3cfabf * pivot_x;
+        let h_813e7bdec7 = h_92942691a6 + h_ca8868ae99;
+        let k_0f83689d96 = h_813e7bdec7;
+        let k_0fd2921279 = h_e440db9e8a;
+        let h_5361d08556 = h_c66ccfd1ff * support_a;
+        let k_0fd4641968 = h_5361d08556;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let k_0fd4671968 = h_e14fd72b95;
+        let k_1061b7e908 = h_bcaa8d1793;
+        let k_10c3e3e4ce = h_30681fcf3b;
+        let k_10f0915e61 = h_9f6c29308b;
+        let h_5700fd6973 = T::c(0.5) * ground_damping;
+        let k_11175297e3 = h_5700fd6973;
+        let k_11175797e3 = h_5700fd6973;
+        let k_1133063885 = h_0e81779363;
+        let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
+        let h_e03b7855f3 = T::c(-0.16666666666666666) * h_a82e457895;
+        let h_18772d4639 = h_1c6304b33a + h_e03b7855f3;
+        let h_c7cca110ea = h_18772d4639 * h_8dbed87d34;
+        let h_e0e45bf8e9 = T::c(-0.03333333333333333) * h_a42b851733;
+        let h_14e6468faf = h_c7cca110ea + h_e0e45bf8e9;
+        let k_11c481bc69 = h_14e6468faf;
+        let k_11c8dfe53e = h_a7932e5189;
+        let k_11e9382add = h_7aa874955a;
+        let k_121776011a = h_35a805d968;
+        let h_14ef93b2a4 = h_a68619fed2 * pivot_z;
+        let h_abe58db3c9 = T::c(0.16666666666666666) * pivot_z;
+        let h_ee6cf45b6a = h_9dcd04426b * h_abe58db3c9;
+        let h_cd5e2f4643 = h_14ef93b2a4 + h_ee6cf45b6a;
+        let k_125ed53565 = h_cd5e2f4643;
+        let k_128aa2cace = h_0e81779363;
+        let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
+        let h_1b1b8822fd = T::c(-0.25) * h_62f7252f1e;
+        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
+        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
+        let h_a912674305 = h_1b1b8822fd + h_4f0bc5713a;
+        let h_4263aca3ff = h_a912674305 * h_bb9fa26f7c;
+        let k_12d7460700 = h_4263aca3ff;
+        let h_52c2aa5e1d = T::c(0.05) * h_1fee1cc90a;
+        let h_95e57fc47b = T::c(-0.08333333333333333) * h_9dcd04426b;
+        let h_4127258a85 = h_52c2aa5e1d + h_95e57fc47b;
+        let h_faaca557b1 = h_4127258a85 * ramp_length;
+        let k_12d7480700 = h_faaca557b1;
+        let h_6ef3d65bc0 = T::c(-0.05) * h_674b29f070 * h_a86135c5da;
+        let h_44b51957ca = T::c(0.25) * h_6a512a8187;
+        let h_ae97bbb593 = -(h_9826bfc815);
+        let h_00969fc357 = h_44b51957ca + h_ae97bbb593;
+        let h_040aff83cf = h_00969fc357 * ramp_mass_per_length;
+        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
+        let h_affa0c20c7 = T::c(0.75) * h_740cae9db3;
+        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
+        let h_d5d9820ac0 = T::c(-0.2) * h_2e533ffd02;
+        let h_fa83ce0fd4 = h_affa0c20c7 + h_d5d9820ac0;
+        let h_47f18b0e81 = h_fa83ce0fd4 * ramp_length;
+        let h_d819147a15 = h_040aff83cf + h_47f18b0e81;
+        let h_100d551a65 = h_d819147a15 * ramp_length;
+        let h_30776ceff0 = T::c(0.5) * h_9826bfc815;
+        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
+        let h_2630b78c7b = h_30776ceff0 + h_92190f905e;
+        let h_d6004b7cb6 = h_2630b78c7b * h_9dcd04426b;
+        let h_305efff300 = h_100d551a65 + h_d6004b7cb6;
+        let h_bbeb7469f9 = h_305efff300 * h_bb9fa26f7c;
+        let h_e340285f14 = h_6ef3d65bc0 + h_bbeb7469f9;
+        let k_12d7490700 = h_e340285f14;
+        let h_31dd5b35e7 = T::c(0.004761904761904762) * h_1fee1cc90a;
+        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
+        let h_f22f5efa80 = T::c(0.016666666666666666) * h_3211f27028;
+        let h_a0bcedcc60 = T::c(-0.016666666666666666) + h_f22f5efa80;
+        let h_4d035a5ce0 = h_9dcd04426b * h_a0bcedcc60;
+        let h_143af65805 = h_31dd5b35e7 + h_4d035a5ce0;
+        let k_12f4a4a41b = h_143af65805;
+        let h_fb76c2cd77 = T::c(0.5) * h_6a512a8187;
+        let h_9f39f93aa0 = h_ae97bbb593 + h_fb76c2cd77;
+        let h_26ab6300a2 = h_9dcd04426b * h_9f39f93aa0;
+        let h_1fdd18c145 = T::c(1.5) * h_9826bfc815;
+        let h_445caeecce = h_1fdd18c145 + h_92190f905e;
+        let h_5e40b61c94 = h_445caeecce * ramp_mass_per_length;
+        let h_5e8313e819 = -(h_c538eca1d5);
+        let h_5d61d81519 = h_5e8313e819 * h_9dcd04426b;
+        let h_a5e9a65be3 = h_1fee1cc90a * h_702dba6992;
+        let h_1679814196 = h_5d61d81519 + h_a5e9a65be3;
+        let h_73e07a01c1 = h_1679814196 * ramp_length;
+        let h_56e4387ccb = h_5e40b61c94 + h_73e07a01c1;
+        let h_e377767976 = h_56e4387ccb * ramp_length;
+        let h_185bcd15d6 = h_26ab6300a2 + h_e377767976;
+        let h_116f1d8364 = h_185bcd15d6 * ramp_length;
+        let h_bdf98313e2 = h_08ca3cfabf + h_116f1d8364;
+        let k_13056e5873 = h_bdf98313e2;
         let h_bbd4c7811c = h_812ea82cd7 * h_da8628fa83;
-        let h_e3d45dbcff = T::c(-0.3333333333333333) * h_bbd4c7811c;
-        let h_a6d24fc135 = h_8969fd0fd9 + h_e3d45dbcff;
-        let h_529fb44ea6 = h_a6d24fc135 * ramp_length;
-        let h_08750c8971 = T::c(-3.0) * h_4a7839c3bb;
-        let h_e0be5dd994 = T::c(0.4) * h_2318376db4;
-        let h_d30513c49c = h_08750c8971 + h_e0be5dd994;
-        let h_11a0f19a14 = h_529fb44ea6 + h_d30513c49c;
-        let h_c7086d078d = h_11a0f19a14 * ramp_length;
-        let h_f189d6ba11 = h_94f43ffaf1 + h_c7086d078d;
-        let h_8cac9db7ea = h_f189d6ba11 * ramp_length;
-        let h_834a020522 = h_5e8313e819 * h_f2835f14ef;
-        let h_91398280c6 = h_834a020522 + h_961da65bd6;
-        let h_f97630e977 = h_77c8e3be9f * h_91398280c6;
-        let h_4cffe9ee2a = h_8cac9db7ea + h_f97630e977;
-        let h_ebbc7d6178 = h_4cffe9ee2a * ramp_length;
-        let h_82eb6effee = h_e87cf4a68f + h_ebbc7d6178;
-        let k_03740450ce = h_82eb6effee;
-        let h_6b07e5ef9c = T::c(-0.2) * h_c57cd3ecdd;
-        let h_f98f7790db = T::c(0.06666666666666667) * h_812ea82cd7;
-        let h_dcefedd127 = h_6b07e5ef9c + h_f98f7790db;
-        let h_38e01ddfe2 = h_dcefedd127 * ramp_length;
-        let h_3991e2d215 = T::c(0.16666666666666666) * h_f2835f14ef;
-        let h_3b07f67e87 = h_38e01ddfe2 + h_3991e2d215;
-        let k_03740550ce = h_3b07f67e87;
-        let h_45ad47cda4 = T::c(2.0) * pivot_z;
-        let h_8f233e06f7 = h_45ad47cda4 * rocket_mass;
-        let k_0395389179 = h_8f233e06f7;
-        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
-        let h_3940355876 = T::c(-4.5) * h_d5d69e9d17;
-        let h_738e961cd4 = T::c(-3.0) * h_de8d3fc6c2;
-        let h_cbd3a50d58 = h_3940355876 + h_738e961cd4;
-        let h_9f0bd5488e = h_cbd3a50d58 * ramp_support;
-        let h_dbd0ede167 = h_6f72b0dcec + h_9f0bd5488e;
-        let h_2711fbc592 = h_dbd0ede167 * ramp_support;
-        let h_0d3a85d050 = h_2711fbc592 + h_fb76c2cd77;
-        let h_0f87bae239 = h_0d3a85d050 * ramp_mass_per_length;
-        let h_8540e47180 = T::c(-15.0) * h_d5d69e9d17;
-        let h_98e68d3ba4 = h_7e9e435952 + h_8540e47180;
-        let h_013b80d784 = h_98e68d3ba4 * ramp_mass_per_length;
-        let h_0816b1f8b3 = T::c(0.75) * h_93cdbf615c;
-        let h_0ea7b8fbcf = h_0816b1f8b3 * h_1fee1cc90a;
-        let h_9a4b818259 = T::c(-4.5) * h_c5b03dc0fe;
-        let h_30231be75b = h_0ea7b8fbcf + h_9a4b818259;
-        let h_5fdcade299 = h_30231be75b * ramp_length;
-        let h_f0d0826581 = T::c(11.25) * h_e491f8b10c;
-        let h_2e4b04009a = h_5fdcade299 + h_f0d0826581;
-        let h_ff9e223604 = h_2e4b04009a * ramp_length;
-        let h_9274b43f81 = h_013b80d784 + h_ff9e223604;
-        let h_0b9dea19c4 = h_9274b43f81 * ramp_length;
-        let h_582aa44de5 = T::c(3.0) * h_de8d3fc6c2;
-        let h_dbe017145d = T::c(11.25) * h_d5d69e9d17;
-        let h_5a5bff9a61 = h_582aa44de5 + h_dbe017145d;
-        let h_8167ae7444 = h_5a5bff9a61 * ramp_support;
-        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
-        let h_a7adc6a859 = h_8167ae7444 + h_82e059cd1e;
-        let h_5e206e6f81 = h_a7adc6a859 * ramp_mass_per_length;
-        let h_084b74cd64 = h_0b9dea19c4 + h_5e206e6f81;
-        let h_9e69c7599a = h_084b74cd64 * ramp_length;
-        let h_5c7e06ae5b = h_0f87bae239 + h_9e69c7599a;
-        let h_86e519623c = h_5c7e06ae5b * ramp_length;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
-        let h_fd2725104f = T::c(0.75) * h_d5d69e9d17;
-        let h_dbb51047d8 = h_de8d3fc6c2 + h_fd2725104f;
-        let h_df3b928403 = h_29f88c6087 * h_dbb51047d8;
-        let h_ef9772ecad = h_86e519623c + h_df3b928403;
-        let k_039a36de9c = h_ef9772ecad;
-        let k_03aff7b719 = h_9f26065a38;
-        let k_03c84fac75 = h_0e81779363;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_0497dad32e = h_269203f3d2 + h_e0a3ef142e;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_345c148df7 = -(stabilizer_mass);
-        let h_e0d2a46915 = h_345c148df7 * support_d;
-        let h_9afa133015 = h_0ab7e72840 + h_e0d2a46915;
-        let h_d7dd39ce7f = h_0497dad32e + h_9afa133015;
-        let h_82af5e167b = h_64a3138809 + h_d7dd39ce7f;
-        let k_03cd25e58a = h_82af5e167b;
-        let h_c66ccfd1ff = -(ground_damping);
-        let h_536bd48556 = h_c66ccfd1ff * support_d;
-        let k_03e14ea735 = h_536bd48556;
-        let h_e159fb2b95 = ground_damping * support_a;
-        let k_03e153a735 = h_e159fb2b95;
-        let k_03e85a826f = h_e440db9e8a;
-        let k_0408e2364e = h_35ac32db74;
-        let k_0413c5f0a2 = h_1fe9c8964e;
-        let k_0422096a19 = h_0e81779363;
-        let k_043bff5076 = h_c57e2a933e;
-        let k_04520cd688 = h_1fe9c8964e;
-        let h_03495b2f75 = -(ramp_mass_per_length);
-        let h_aacebbf26f = h_03495b2f75 * h_bb9fa26f7c;
-        let k_045e9572d8 = h_aacebbf26f;
-        let k_0463fcf231 = h_1fe9c8964e;
-        let h_ad42af8da6 = gravity * stabilizer_mass;
-        let k_046a533efb = h_ad42af8da6;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
-        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
-        let k_046fb40702 = h_1b40491d85;
-        let h_1d247a2d9f = T::c(0.5) * pivot_x;
-        let h_87a058758c = h_1d247a2d9f * h_bb9fa26f7c;
-        let k_048712cbb0 = h_87a058758c;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
-        let k_04a6f17120 = h_aa3c533991;
-        let k_04bedb568e = rocket_mass;
-        let k_04cb4e0514 = rocket_mass;
-        let k_04db88089a = h_30681fcf3b;
-        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
-        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
-        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
-        let h_3393fa9bbe = h_a9929960ea + h_cf28152adf;
-        let h_9b231eba27 = h_3393fa9bbe * ramp_length;
-        let k_04f60f76bf = h_9b231eba27;
-        let k_0528dcc528 = h_0e81779363;
-        let k_055597ab02 = h_1fe9c8964e;
-        let k_05634de51f = h_1fe9c8964e;
-        let k_058a6f5dd3 = h_0e81779363;
-        let k_0597f808ee = h_f510888a65;
-        let h_c7c9ff39c1 = T::c(-1.5) * h_4a7839c3bb;
-        let h_599795c38f = h_961da65bd6 + h_c7c9ff39c1;
-        let h_73be2293db = h_599795c38f * h_8dbed87d34;
-        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
-        let h_e87c0bc73d = h_a42b851733 * h_da8628fa83;
-        let h_2d20f1cbf0 = T::c(0.3) * h_e87c0bc73d;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
-        let h_51eba18172 = T::c(-1.25) * h_6223989564;
-        let h_55736faa46 = h_2d20f1cbf0 + h_51eba18172;
-        let h_34a51cd651 = h_55736faa46 * ramp_length;
-        let h_d9516e4770 = T::c(2.0) * h_c538eca1d5;
-        let h_450de848e2 = h_d9516e4770 * h_f2835f14ef;
-        let h_8f4a35fbad = h_450de848e2 + h_82e059cd1e;
-        let h_cd1e111e60 = h_7a402b5b5c * h_8f4a35fbad;
-        let h_51cafc5298 = h_34a51cd651 + h_cd1e111e60;
-        let h_c3258be287 = h_51cafc5298 * ramp_length;
-        let h_8d3e4f4ddd = h_73be2293db + h_c3258be287;
-        let h_0b5ab8d0d1 = h_8d3e4f4ddd * ramp_length;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_c808a52ca2 = h_ae55ca7013 * h_c57cd3ecdd;
-        let h_49326361a4 = T::c(-0.05) * h_c808a52ca2;
-        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
-        let h_03b38faa46 = h_49326361a4 + h_7b7132dfb7;
-        let h_fb5c8a0fd3 = h_03b38faa46 * h_77c8e3be9f;
-        let h_f916e9a51d = h_5e2f11d8b8 + h_fb5c8a0fd3;
-        let h_f102b87a1f = h_5259e7fcd5 * h_f916e9a51d;
-        let h_cd13376f0e = h_0b5ab8d0d1 + h_f102b87a1f;
-        let k_0599e1829e = h_cd13376f0e;
-        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
-        let h_6baa0b6a0d = T::c(0.05) * h_b4a3bca409;
-        let h_5e22377788 = h_6baa0b6a0d * h_8dbed87d34;
-        let h_331af97dd5 = T::c(-0.25) * h_9826bfc815;
-        let h_fc478df75a = T::c(0.03333333333333333) * h_6a512a8187;
-        let h_950506c473 = h_331af97dd5 + h_fc478df75a;
-        let h_a089e4a0ec = h_7a402b5b5c * h_950506c473;
-        let h_e325c01f16 = h_5e22377788 + h_a089e4a0ec;
-        let h_3facc0724c = h_e325c01f16 * ramp_length;
+        let h_39935c36ca = h_bbd4c7811c * h_c0a22ca4b2;
+        let h_21428c7199 = h_39935c36ca * h_5b63aa2483;
+        let h_6c276acf62 = h_5b63aa2483 * h_feb40ba806;
+        let h_76cea81094 = T::c(-12.0) * ramp_damping;
+        let h_d855e58952 = h_76cea81094 * h_e61f478095;
+        let h_fa89adbe83 = h_6c276acf62 + h_d855e58952;
+        let h_3b2e6cb3f1 = h_fa89adbe83 * ramp_support;
+        let h_a909d3535f = T::c(-4.0) * h_a48a8aa7c3;
+        let h_751b5b2a9b = h_21428c7199 + h_3b2e6cb3f1 + h_a909d3535f;
+        let k_137c953399 = h_751b5b2a9b;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
+        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
+        let h_c6954002ee = h_3bd3b66b4b * h_f27d631fbf;
+        let h_b78867e318 = T::c(2.0) * h_c6954002ee;
+        let h_4ff9d9e256 = h_c3d426b16e * h_d16e7331ff;
+        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
+        let h_fbacd4c668 = h_4ff9d9e256 * h_a2c1ecc6d4;
+        let h_2a26adf1df = h_b78867e318 + h_fbacd4c668;
+        let k_137c963399 = h_2a26adf1df;
+        let k_13aee0cfba = rocket_mass;
         let h_1c83669216 = T::c(0.16666666666666666) * h_50ff316469;
         let h_3253e51cde = T::c(0.5) * h_de8d3fc6c2;
         let h_73feb7249f = h_9ffefc4aa0 * h_de8d3fc6c2;
@@ -4266,6 +2124,7 @@ impl<T: Real> Prepared<T> {
         let h_296b48841e = h_c538eca1d5 * ramp_support;
         let h_65634dd655 = h_296b48841e * h_d16e7331ff;
         let h_6850451b8b = T::c(-0.05) * h_65634dd655;
+        let h_20c3b130d2 = h_adf94cd3c4 * h_de8d3fc6c2;
         let h_c6c301fb8b = T::c(0.25) * h_20c3b130d2;
         let h_3eb68b18ae = h_6850451b8b + h_c6c301fb8b;
         let h_9641c3e414 = h_3eb68b18ae * ramp_support;
@@ -4278,1600 +2137,28 @@ impl<T: Real> Prepared<T> {
         let h_900b332f2e = T::c(-0.08333333333333333) * h_6a512a8187;
         let h_a319e9788e = h_857fe83638 + h_900b332f2e;
         let h_6eac6f0775 = h_8dbed87d34 * h_a319e9788e;
-        let h_6a0955a3b4 = h_3facc0724c + h_6eac6f0775;
-        let k_059c129695 = h_6a0955a3b4;
-        let k_05affa5b53 = h_1fe9c8964e;
-        let k_05b0d33cff = h_1fe9c8964e;
-        let h_920cba02cf = h_6a512a8187 * pivot_x;
-        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
-        let h_3c5999f268 = T::c(0.5) * h_4c7759bbad;
-        let h_13d3beb592 = h_c66a6da473 * h_cc4d1631c9;
-        let h_8d889ceba4 = T::c(-0.5) * pivot_x;
-        let h_54da005d38 = h_106a37ce01 * h_8d889ceba4;
-        let h_ca10e2d8ac = T::c(-0.6666666666666666) * h_920cba02cf;
-        let h_6d006306b2 = h_54da005d38 + h_ca10e2d8ac;
-        let h_ed7e6a71f1 = h_6d006306b2 * ramp_mass_per_length;
-        let h_0197daa73f = h_13d3beb592 + h_ed7e6a71f1;
-        let h_3e690b2394 = h_0197daa73f * ramp_length;
-        let h_26e7137fe9 = h_3c5999f268 + h_3e690b2394;
-        let k_05b47b26c1 = h_26e7137fe9;
-        let h_1927cf0aae = T::c(-0.16666666666666666) * pivot_z;
-        let h_33c85ed430 = h_1927cf0aae * h_9dcd04426b;
-        let h_ed6e22e637 = T::c(0.08333333333333333) * h_64aa0f8809;
-        let h_f8bde8d180 = h_33c85ed430 + h_ed6e22e637;
-        let k_05b4efa34a = h_f8bde8d180;
-        let h_21b3be0b1b = T::c(0.05) * h_de8d3fc6c2;
-        let h_7b28eb009c = T::c(3.15) * h_d5d69e9d17;
-        let h_0720e61cbf = h_21b3be0b1b + h_7b28eb009c;
-        let h_d932724d30 = h_0720e61cbf * h_7a402b5b5c;
-        let h_fe0fbf578a = h_93cdbf615c * ramp_length;
-        let h_bafb9d7ec8 = T::c(0.15) * h_8dbed87d34 * h_fe0fbf578a;
-        let h_0dbdf5336a = h_3708d58b00 * h_7a402b5b5c;
-        let h_cb05671076 = T::c(-1.05) * h_0dbdf5336a;
-        let h_6e6c795f56 = h_bafb9d7ec8 + h_cb05671076;
-        let h_e6abf6f2e6 = h_6e6c795f56 * ramp_length;
-        let h_a1e592db3a = h_d932724d30 + h_e6abf6f2e6;
-        let h_86748d1452 = h_a1e592db3a * ramp_length;
-        let h_30df35cf1b = T::c(-0.5) * h_de8d3fc6c2;
-        let h_83b2b242ff = T::c(-5.25) * h_d5d69e9d17;
-        let h_5fe3e55d82 = h_30df35cf1b + h_83b2b242ff;
-        let h_3559799fe0 = h_5fe3e55d82 * ramp_support;
-        let h_596049f277 = T::c(0.03333333333333333) * h_2318376db4;
-        let h_20e0855d6a = h_3559799fe0 + h_596049f277;
-        let h_c744d97a78 = h_20e0855d6a * h_7a402b5b5c;
-        let h_5fe78ef0c6 = h_86748d1452 + h_c744d97a78;
-        let h_08a67ef732 = h_5fe78ef0c6 * ramp_length;
-        let h_50abce262a = T::c(0.16666666666666666) * h_54124f950c;
-        let h_a668b0c42d = T::c(-2.0) * h_73feb7249f;
-        let h_4d82be380c = T::c(1.25) * h_20c3b130d2;
-        let h_6195192393 = T::c(-0.3) * h_88d4395d2b;
-        let h_9292456b13 = T::c(5.25) * h_c5d8ad2357;
-        let h_1fa5a9a97c = T::c(1.05) * h_d87fd95f04;
-        let h_60bbe59ce1 = T::c(-0.15) * h_1f8d79d752;
-        let h_0c29b990c0 = h_1fa5a9a97c + h_60bbe59ce1;
-        let h_7b9fe1ba76 = h_0c29b990c0 * ramp_support;
-        let h_f39fe4f517 = T::c(-3.15) * h_ee6e4e29ac;
-        let h_367bef1100 = h_7b9fe1ba76 + h_f39fe4f517;
-        let h_c9dedf7f2f = h_367bef1100 * ramp_support;
-        let h_5eb8a12fff = h_6195192393 + h_9292456b13 + h_c9dedf7f2f;
-        let h_b4be403e74 = h_5eb8a12fff * ramp_support;
-        let h_b39b5b09e5 = h_4d82be380c + h_b4be403e74;
-        let h_e4fb445b8b = h_b39b5b09e5 * ramp_support;
-        let h_fb1b371cf0 = h_a668b0c42d + h_e4fb445b8b;
-        let h_5deaf10685 = h_fb1b371cf0 * ramp_support;
-        let h_e882b69636 = T::c(1.5) * h_de8d3fc6c2;
-        let h_f566cd54b6 = h_50abce262a + h_5deaf10685 + h_e882b69636;
-        let h_8578fc553d = h_f566cd54b6 * ramp_support;
-        let h_6b67c49f36 = T::c(0.3333333333333333) * h_50ff316469;
-        let h_e6701b08e5 = h_6b67c49f36 + h_fb7d4ab819;
-        let h_5ab362159b = h_8578fc553d + h_e6701b08e5;
-        let h_c27d6ba086 = h_5ab362159b * ramp_support;
-        let h_f7cd893163 = h_900b332f2e + h_c27d6ba086;
-        let h_328861c2b4 = h_7a402b5b5c * h_f7cd893163;
-        let h_4427c75aa2 = h_08a67ef732 + h_328861c2b4;
-        let k_05d9e94f91 = h_4427c75aa2;
-        let k_05f2150dfd = h_fc69cb6b99;
-        let k_0607320e6c = h_4f6e71a2e4;
-        let k_060ead1f6b = rocket_mass;
-        let k_06465ef420 = rocket_mass;
-        let k_0657438ce9 = rocket_mass;
-        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
-        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
-        let h_8022c09fa5 = h_00b50a5bf0 + h_4b4b000796;
-        let h_07254ce751 = h_8022c09fa5 * ramp_mass_per_length;
-        let h_740cae9db3 = h_9dcd04426b * h_c538eca1d5;
-        let h_e9e4eeeca4 = T::c(-0.25) * h_da8628fa83;
-        let h_7523eb2484 = h_1fee1cc90a * h_e9e4eeeca4;
-        let h_8492f6b6f9 = h_740cae9db3 + h_7523eb2484;
-        let h_c99e23a6ce = h_8492f6b6f9 * ramp_length;
-        let h_b5cd8a7cef = h_07254ce751 + h_c99e23a6ce;
-        let h_f83d94f357 = h_b5cd8a7cef * ramp_length;
-        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
-        let h_82ac9e4b76 = h_9826bfc815 + h_e3403376eb;
-        let h_ff6a07fa23 = h_82ac9e4b76 * h_9dcd04426b;
-        let h_847ea2788a = h_f83d94f357 + h_ff6a07fa23;
-        let h_296fdaa188 = h_847ea2788a * ramp_length;
-        let h_e9bf8eae1b = T::c(-0.25) * h_232df8fc4e;
-        let h_94df12a854 = h_296fdaa188 + h_e9bf8eae1b;
-        let k_067a317406 = h_94df12a854;
-        let k_068a4faf9e = h_0e81779363;
-        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
-        let k_069f9c4f71 = h_3e90b964c2;
-        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
-        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
-        let h_c2ba1c3496 = T::c(0.06666666666666667) * h_9ffefc4aa0;
-        let h_8ecc8ed437 = h_b9ca03f5c8 * h_c2ba1c3496;
-        let h_629e868e2b = h_6e20625762 + h_8ecc8ed437;
-        let h_6f8067a450 = h_5c40cb00c0 * h_629e868e2b;
-        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
-        let h_08df95c262 = -(h_b9ca03f5c8);
-        let h_919140f325 = h_08df95c262 + h_3708d58b00;
-        let h_1b4be30283 = h_77c8e3be9f * h_919140f325;
-        let h_14100cf6a8 = h_165638748c + h_1b4be30283;
-        let h_3ea2353dde = h_14100cf6a8 * h_b04482ee9e;
-        let h_0a4fa62c0d = T::c(5.0) * h_3708d58b00;
-        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
-        let h_b6b1ab774c = h_0a4fa62c0d + h_647ff02d98;
-        let h_bf0e48f426 = h_77c8e3be9f * h_b6b1ab774c;
-        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
-        let h_8cf8578bc3 = h_bf0e48f426 + h_de8316ba0b;
-        let h_3d7f9e2db8 = h_8cf8578bc3 * ramp_mass_per_length;
-        let h_02ba29b0d8 = T::c(-0.3333333333333333) * h_b9ca03f5c8;
-        let h_168f965d7c = T::c(3.0) * h_3708d58b00;
-        let h_88312bbd3f = h_02ba29b0d8 + h_168f965d7c;
-        let h_4708be2328 = h_88312bbd3f * ramp_mass_per_length;
-        let h_96681d4c61 = -(h_c5b03dc0fe);
-        let h_a8e3bfdba4 = T::c(0.14285714285714285) * h_0009df5ed8;
-        let h_a417ac5de2 = h_96681d4c61 + h_a8e3bfdba4;
-        let h_dff7ee3a75 = h_a417ac5de2 * ramp_length;
-        let h_daa7c435e5 = h_4708be2328 + h_dff7ee3a75;
-        let h_22b073f418 = h_daa7c435e5 * ramp_length;
-        let h_2db320f79d = T::c(1.6) * h_b9ca03f5c8;
-        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
-        let h_e8521e5c22 = h_2db320f79d + h_97cfd3d960;
-        let h_233d93e421 = h_9dcd04426b * h_e8521e5c22;
-        let h_64eb36dd97 = h_22b073f418 + h_233d93e421;
-        let h_71c636b47f = h_64eb36dd97 * ramp_length;
-        let h_b74e981984 = h_3d7f9e2db8 + h_71c636b47f;
-        let h_5299af61b9 = h_b74e981984 * ramp_length;
-        let h_273508fa37 = T::c(2.6666666666666665) * h_b9ca03f5c8;
-        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
-        let h_36f140b9ae = h_273508fa37 + h_fe0c90e902;
-        let h_64d2a62ffb = h_36f140b9ae * h_77c8e3be9f;
-        let h_ef59e2c697 = h_5e2f11d8b8 + h_64d2a62ffb;
-        let h_aeaa87f815 = h_9dcd04426b * h_ef59e2c697;
-        let h_9d3f8bd8c2 = h_5299af61b9 + h_aeaa87f815;
-        let h_f5c68ff664 = h_9d3f8bd8c2 * ramp_length;
-        let h_455621bd9b = h_3ea2353dde + h_f5c68ff664;
-        let h_c3f8f68cfa = h_455621bd9b * ramp_length;
-        let h_736e381796 = h_6f8067a450 + h_c3f8f68cfa;
-        let k_06a339b8f7 = h_736e381796;
-        let h_249c12d0cb = h_a46c279bd9 * h_bb9fa26f7c;
-        let h_15f1b6f77b = h_dcc9016816 * ramp_support;
-        let h_42bba4ea6d = h_43138696bd * ramp_length;
-        let h_199e761799 = h_15f1b6f77b + h_42bba4ea6d;
-        let h_25f4049133 = T::c(-4.0) * h_199e761799;
-        let h_715b048b50 = h_249c12d0cb + h_25f4049133 + h_5175444006 + h_a862679693;
-        let h_050099f1b3 = h_715b048b50.recip();
-        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
-        let h_9a447ab0bd = h_2318376db4 * h_de8d3fc6c2;
-        let h_6a6b6c5e9b = T::c(0.5) * h_9a447ab0bd;
-        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
-        let h_cf60d3f641 = T::c(-0.25) * h_2700e14367;
-        let h_802ce7aad7 = h_6a6b6c5e9b + h_cf60d3f641;
-        let h_90baba8559 = T::c(-0.05) * h_9ffefc4aa0;
-        let h_6b8dbb0e06 = h_90baba8559 * h_9a447ab0bd;
-        let h_b5ea4a5a42 = h_4d447ee8fd * h_50ff316469;
-        let h_29a5beda3b = T::c(-0.15) * h_b5ea4a5a42;
-        let h_748e6a4585 = h_6a512a8187 * h_c5d8ad2357;
-        let h_c9d92680dd = T::c(1.8) * h_748e6a4585;
-        let h_9b1a228497 = h_29a5beda3b + h_c9d92680dd;
-        let h_8f3066155f = h_9b1a228497 * ramp_support;
-        let h_f0b1a1110d = h_6b8dbb0e06 + h_8f3066155f;
-        let h_88aff1df25 = h_f0b1a1110d * ramp_support;
-        let h_678e39e53d = h_802ce7aad7 + h_88aff1df25;
-        let h_3efe60b18e = h_678e39e53d * ramp_support;
-        let h_8a0d379678 = h_050099f1b3 + h_1ccfb350a4 + h_3efe60b18e;
-        let h_7ff01284be = h_77c8e3be9f * h_8a0d379678;
-        let h_ea192f800b = h_7ff01284be + h_bb665056db;
-        let h_2cc5fd1c34 = h_8dbed87d34 * h_ea192f800b;
-        let h_07c2e39513 = T::c(-2.3333333333333335) * h_050099f1b3;
-        let h_e7dd261d51 = h_3708d58b00 * h_6a512a8187;
-        let h_04ddc146c6 = T::c(-7.65) * h_e7dd261d51;
-        let h_12eae4efce = T::c(-1.5) * h_9a447ab0bd;
-        let h_8fd198b646 = h_04ddc146c6 + h_12eae4efce;
-        let h_9ca88e4fde = h_8fd198b646 * ramp_support;
-        let h_a6ccb6b02d = h_07c2e39513 + h_9ca88e4fde;
-        let h_bc17e8da07 = T::c(-4.5) * h_b9ca03f5c8;
-        let h_4d7d27604e = h_a6ccb6b02d + h_bc17e8da07;
-        let h_11e72a3512 = h_4d7d27604e * h_77c8e3be9f;
-        let h_6a169b9284 = h_11e72a3512 + h_961da65bd6;
-        let h_80c6ad375d = h_6a169b9284 * h_7a402b5b5c;
-        let h_4addcd3686 = T::c(-0.6666666666666666) * h_050099f1b3;
-        let h_2826d0247c = T::c(-1.25) * h_9a447ab0bd;
-        let h_51b0350417 = T::c(-20.25) * h_e7dd261d51;
-        let h_344161a7b7 = h_2826d0247c + h_51b0350417;
-        let h_ee0f14521b = h_344161a7b7 * ramp_support;
-        let h_64c490dc82 = h_4addcd3686 + h_ee0f14521b;
-        let h_f535c51bd6 = T::c(-1.25) * h_b9ca03f5c8;
-        let h_994484f5e9 = h_64c490dc82 + h_f535c51bd6;
-        let h_88426eb443 = h_7a402b5b5c * h_994484f5e9;
-        let h_07ef649901 = T::c(14.4) * h_e7dd261d51;
-        let h_da119038d1 = T::c(0.3) * h_9a447ab0bd;
-        let h_44d3e8ae0b = h_07ef649901 + h_da119038d1;
-        let h_71da3dfc25 = h_44d3e8ae0b * h_7a402b5b5c;
-        let h_9fa372981a = h_0735d39b9b * h_6a512a8187;
-        let h_5ae8ea5b35 = h_8dbed87d34 * h_9fa372981a;
-        let h_27cd3982ba = T::c(-5.55) * h_5ae8ea5b35;
-        let h_1fb65a6341 = h_93cdbf615c * h_a42b851733;
-        let h_93206ded06 = T::c(0.9) * h_1fb65a6341;
-        let h_1beaf1d15d = h_27cd3982ba + h_93206ded06;
-        let h_e619212895 = h_1beaf1d15d * ramp_length;
-        let h_1cc5e2043f = h_71da3dfc25 + h_e619212895;
-        let h_d58181ed62 = h_1cc5e2043f * ramp_length;
-        let h_0c44ef8186 = h_88426eb443 + h_d58181ed62;
-        let h_2768131eb4 = h_0c44ef8186 * ramp_length;
-        let h_0473354a60 = T::c(4.0) * h_b9ca03f5c8;
-        let h_374ee0e70d = T::c(2.0) * h_050099f1b3;
-        let h_92e1befbb9 = T::c(16.5) * h_e7dd261d51;
-        let h_bc36b90741 = T::c(2.0) * h_9a447ab0bd;
-        let h_070aec8d6d = h_92e1befbb9 + h_bc36b90741;
-        let h_d68d17e88a = h_070aec8d6d * ramp_support;
-        let h_9c2039e3e3 = h_374ee0e70d + h_d68d17e88a;
-        let h_43c3bb6449 = h_0473354a60 + h_9c2039e3e3;
-        let h_bdf868ab4d = h_43c3bb6449 * h_8dbed87d34;
-        let h_4fcd20a7fa = h_2768131eb4 + h_bdf868ab4d;
-        let h_afc31507cc = h_4fcd20a7fa * ramp_length;
-        let h_40bc789894 = h_80c6ad375d + h_afc31507cc;
-        let h_68da711124 = h_40bc789894 * ramp_length;
-        let h_fa3512e09b = h_2cc5fd1c34 + h_68da711124;
-        let k_06aedbb2ab = h_fa3512e09b;
-        let k_06ba80bf1f = h_4f6e71a2e4;
-        let h_35a805d968 = h_a7932e5189 * rocket_mass;
-        let k_06bd8c1ffb = h_35a805d968;
-        let k_06c38d7605 = h_ea1fb527ac;
-        let k_06e4a38a8b = h_1fe9c8964e;
-        let k_07014ced3e = h_1fe9c8964e;
-        let k_071ec94b82 = pivot_z;
-        let k_073c9940a3 = h_bcaa8d1793;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
-        let h_569d4c3acb = h_106a37ce01 * h_a56d6eca29;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_60caad8b9f = h_2318376db4 * h_e6378fb974;
-        let h_b20e5e5450 = h_6a512a8187 * h_d16e7331ff;
-        let h_90430d4a80 = T::c(4.0) * h_b20e5e5450;
-        let h_0360f2562c = h_60caad8b9f + h_90430d4a80;
-        let h_a2f0e62616 = h_0360f2562c * h_c0a22ca4b2;
-        let h_62925bb339 = h_569d4c3acb + h_a2f0e62616;
-        let k_07a05452a2 = h_62925bb339;
-        let h_7c3843cd66 = T::c(-12.0) * h_20c3b130d2;
-        let h_db39e62e60 = T::c(-4.0) * h_d16e7331ff;
-        let h_e77fb5ca76 = h_2318376db4 * h_db39e62e60;
-        let h_bb539c151a = h_7c3843cd66 + h_e77fb5ca76;
-        let h_2f2e7dd387 = h_bb539c151a * h_c0a22ca4b2;
-        let h_6f76f4542e = T::c(-108.0) * h_c0a22ca4b2;
-        let h_1fdcb75554 = h_6f76f4542e * h_c5d8ad2357;
-        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
-        let h_9124b23d97 = T::c(-18.0) * h_5ddcd9e367;
-        let h_3fa84579b5 = h_9124b23d97 * h_adf94cd3c4;
-        let h_7904386d2f = T::c(72.0) * h_c0a22ca4b2;
-        let h_65685637fd = h_7904386d2f * h_ee6e4e29ac;
-        let h_460af63519 = h_3fa84579b5 + h_65685637fd;
-        let h_633fbbb9b6 = h_460af63519 * ramp_support;
-        let h_3636f1edbe = h_1fdcb75554 + h_633fbbb9b6;
-        let h_7d1a2cbc6e = h_3636f1edbe * ramp_support;
-        let h_772a2ac75a = h_2f2e7dd387 + h_7d1a2cbc6e;
-        let h_06965fe5e7 = h_772a2ac75a * ramp_support;
-        let h_4d35124aa4 = T::c(-4.0) * h_b20e5e5450;
-        let h_8eb2929efd = T::c(12.0) * h_73feb7249f;
-        let h_3f3011b8c8 = h_4d35124aa4 + h_8eb2929efd;
-        let h_a8579a599b = T::c(2.0) * h_2318376db4;
-        let h_92e460adb8 = h_a8579a599b * h_adf94cd3c4;
-        let h_b49ac29908 = h_3f3011b8c8 + h_92e460adb8;
-        let h_ee92205ea9 = h_b49ac29908 * h_c0a22ca4b2;
-        let h_0aafcb5a06 = h_c0a22ca4b2 * h_fe0fbf578a;
-        let h_183ab1c0aa = T::c(-18.0) * h_0aafcb5a06;
-        let h_3adf186382 = T::c(72.0) * h_5ddcd9e367;
-        let h_dd9b43c496 = h_183ab1c0aa + h_3adf186382;
-        let h_f8d20e752f = h_dd9b43c496 * ramp_length;
-        let h_7e507fd65b = h_06965fe5e7 + h_ee92205ea9 + h_f8d20e752f;
-        let k_07a05552a2 = h_7e507fd65b;
-        let h_50af629c46 = h_489487a9e7.recip();
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
-        let h_938824f3d8 = h_c0a22ca4b2 * h_c550b291d2;
-        let h_92ef4a65be = T::c(-8.0) * h_938824f3d8;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
-        let h_c9852e179e = h_b34b77f871 * h_c0a22ca4b2;
-        let h_cc1607e1ad = h_92ef4a65be + h_c9852e179e;
-        let k_07a05652a2 = h_cc1607e1ad;
-        let h_a22fcdb5b6 = h_920cba02cf * h_d0537fdf06;
-        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
-        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
-        let h_b713f06bb6 = h_a22fcdb5b6 + h_f65318dc4e;
-        let h_40a481ae10 = h_b713f06bb6 * ramp_length;
-        let k_07b03028b3 = h_40a481ae10;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_392edb794d = h_4474594de3 * h_68631b6fdb;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_916001e609 = h_4d447ee8fd * h_f8cff2ec95;
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_e01b7abde2 = h_de87160fef * h_e61f478095;
-        let h_4195ca315e = h_916001e609 + h_e01b7abde2;
-        let h_534c8ba087 = h_3c132b9cde * h_4195ca315e;
-        let h_d5fbb590dd = T::c(12.0) * ramp_damping;
-        let h_5a9edeb3c2 = h_d5fbb590dd * h_e61f478095;
-        let h_51096da4f6 = h_534c8ba087 + h_5a9edeb3c2;
-        let h_b8bfdda0e0 = h_51096da4f6 * ramp_support;
-        let h_8209b311de = T::c(18.0) * ramp_damping;
-        let h_a93375e7aa = h_3708d58b00 * h_c0a22ca4b2;
-        let h_17a05c0ca5 = h_8209b311de * h_a93375e7aa;
-        let h_4a5ace78fb = T::c(-6.0) * ramp_damping;
-        let h_b6f6039d0d = h_4a5ace78fb * h_e61f478095;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
-        let h_2262af8f95 = h_0aafcb5a06 * h_5b63aa2483;
-        let h_20b31b1c61 = T::c(-18.0) * ramp_damping;
-        let h_b6aa34508c = h_20b31b1c61 * h_5ddcd9e367;
-        let h_bf967c51b8 = h_2262af8f95 + h_b6aa34508c;
-        let h_cbabbc86a9 = h_bf967c51b8 * ramp_length;
-        let h_0cc6ee6604 = h_17a05c0ca5 + h_b6f6039d0d + h_cbabbc86a9;
-        let h_ceaa37b0f9 = h_0cc6ee6604 * ramp_length;
-        let h_4fd4d530ac = h_392edb794d + h_b8bfdda0e0 + h_ceaa37b0f9;
-        let k_07bb5ce23e = h_4fd4d530ac;
-        let k_07c5a709e0 = h_a1abf83cb1;
-        let k_07e7673a7c = h_0e81779363;
-        let k_07ec0588ba = h_0e81779363;
-        let k_07ed7561b8 = h_94df12a854;
-        let h_757b781cd7 = support_d * support_d;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let k_081556eedb = h_d20622289d;
-        let h_77c7027acc = support_a * support_a;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let k_081559eedb = h_5c4b5c867f;
-        let k_081ca9cc95 = h_c57e2a933e;
-        let k_082784af7a = h_1fe9c8964e;
-        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
-        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
-        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
-        let k_083236f49a = h_6ed93613c2;
-        let h_b7aa39d9e3 = T::c(-0.5) * h_4a7839c3bb;
-        let h_942b1786ef = h_165638748c + h_b7aa39d9e3;
-        let h_3933483a2f = h_77c8e3be9f * h_942b1786ef;
-        let h_13fe2118d5 = T::c(0.8) * h_b57680dec2;
-        let h_312abc1325 = T::c(-0.16666666666666666) * h_bbd4c7811c;
-        let h_4d4b923930 = h_13fe2118d5 + h_312abc1325;
-        let h_36363e93a7 = h_4d4b923930 * ramp_length;
-        let h_169fbda289 = h_36363e93a7 + h_c7c9ff39c1 + h_de8316ba0b;
-        let h_cbf3ddf24a = h_169fbda289 * ramp_length;
-        let h_2537b5db41 = T::c(1.3333333333333333) * h_4a7839c3bb;
-        let h_0f17fd51fe = h_2537b5db41 + h_5e2f11d8b8;
-        let h_e60e6c93ba = h_0f17fd51fe * ramp_support;
-        let h_c3b681e0fa = h_cbf3ddf24a + h_e60e6c93ba;
-        let h_8ac5cf16dd = h_c3b681e0fa * ramp_length;
-        let h_11b17eaa4d = h_3933483a2f + h_8ac5cf16dd;
-        let h_7caf9ef96e = h_11b17eaa4d * ramp_length;
-        let h_83abdbbe79 = T::c(0.03333333333333333) * h_e8e91c3304;
-        let h_e6052a43ee = h_7caf9ef96e + h_83abdbbe79;
-        let k_086ac114e7 = h_e6052a43ee;
-        let h_cb77ade95e = T::c(-0.1) * h_c57cd3ecdd;
-        let h_e491354acd = T::c(0.03333333333333333) * h_812ea82cd7;
-        let h_a81d75c4f8 = h_cb77ade95e + h_e491354acd;
-        let h_567d07dc1e = h_a81d75c4f8 * ramp_length;
-        let h_e001c4a385 = T::c(0.08333333333333333) * h_f2835f14ef;
-        let h_ebb84a831d = h_567d07dc1e + h_e001c4a385;
-        let k_086ac214e7 = h_ebb84a831d;
-        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
-        let h_21d80edd92 = T::c(-0.2) * h_6e8ee48e00;
-        let h_806eabf549 = T::c(0.5) * h_106a37ce01;
-        let h_d24ec33444 = h_21d80edd92 + h_806eabf549;
-        let h_89d59e27b4 = h_d24ec33444 * ramp_length;
-        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
-        let h_b6f917b328 = T::c(-0.3333333333333333) * h_569a879325;
-        let h_436eb34a84 = h_89d59e27b4 + h_b6f917b328;
-        let h_0d934d34cd = h_436eb34a84 * ramp_length;
-        let k_086ac414e7 = h_0d934d34cd;
-        let h_1156027d18 = T::c(-0.3333333333333333) * h_c57cd3ecdd;
-        let h_913930f328 = T::c(0.25) * h_812ea82cd7;
-        let h_6a27794a5d = h_1156027d18 + h_913930f328;
-        let h_6441c581fd = h_6a27794a5d * h_bb9fa26f7c;
-        let k_086ac614e7 = h_6441c581fd;
-        let k_08823d55c8 = h_21e4471d26;
-        let h_c51c6bb3e2 = T::c(-24.0) * h_e61f478095;
-        let h_f3e16aa28d = h_9ffefc4aa0 * h_e61f478095;
-        let h_5fc9065dcc = h_5ddcd9e367 + h_f3e16aa28d;
-        let h_db8671b91c = T::c(12.0) * ramp_support;
-        let h_e322e89262 = h_5fc9065dcc * h_db8671b91c;
-        let h_90e1a1d01d = h_c51c6bb3e2 + h_e322e89262;
-        let h_b833da5f52 = h_90e1a1d01d * ramp_support;
-        let h_17e358fbb8 = T::c(-36.0) * h_a93375e7aa;
-        let h_b6cc29b1a4 = T::c(-12.0) * h_0aafcb5a06;
-        let h_e05fd469ad = T::c(36.0) * h_5ddcd9e367;
-        let h_4c358a679f = h_b6cc29b1a4 + h_e05fd469ad;
-        let h_ad21d35a2e = h_4c358a679f * ramp_length;
-        let h_b5d0738e92 = T::c(12.0) * h_e61f478095;
-        let h_5c14cf884a = h_17e358fbb8 + h_ad21d35a2e + h_b5d0738e92;
-        let h_eef0b2ed30 = h_5c14cf884a * ramp_length;
-        let h_635373b00e = h_044a8e4551 + h_b833da5f52 + h_eef0b2ed30;
-        let k_088347a968 = h_635373b00e;
-        let k_089de2ac38 = rocket_mass;
-        let k_089eeb3c56 = h_1fe9c8964e;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_811528de3b = -(h_a82e457895);
-        let k_08a740f0d2 = h_811528de3b;
-        let h_f49a799b3d = h_fed14a3e65 * support_d;
-        let k_08cd940edb = h_f49a799b3d;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let k_08cd970edb = h_0b5647693e;
-        let k_08f3b1243d = rocket_mass;
-        let k_091ee38f32 = h_0e81779363;
-        let h_8e5ce436b5 = gravity * h_c538eca1d5;
-        let h_ea1aa03cb4 = h_8e5ce436b5 * h_9dcd04426b;
-        let h_fa13debbae = h_7a402b5b5c * h_b4a3bca409;
-        let h_fa624ea1a5 = T::c(-0.25) * h_fa13debbae;
-        let h_ae46332b46 = h_ea1aa03cb4 + h_fa624ea1a5;
-        let h_4eeb3851e5 = h_ae46332b46 * ramp_length;
-        let h_9874a0d245 = h_7a402b5b5c * h_8022c09fa5;
-        let h_3080be3cbe = h_4eeb3851e5 + h_9874a0d245;
-        let h_41c8f2cda9 = h_3080be3cbe * ramp_length;
-        let h_bd56b31807 = h_82ac9e4b76 * h_8dbed87d34;
-        let h_95aaef7861 = h_41c8f2cda9 + h_bd56b31807;
-        let h_1c8e10d9cf = h_95aaef7861 * ramp_length;
-        let h_60807f06d1 = T::c(-0.25) * h_c738b73b74;
-        let h_ea5e5f66b6 = h_60807f06d1 * h_7a402b5b5c;
-        let h_e043631d48 = h_1c8e10d9cf + h_ea5e5f66b6;
-        let k_092048bd95 = h_e043631d48;
-        let k_0932dd4cc3 = h_fcc68df7f1;
-        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
-        let k_095d80ee9b = h_aa62610c86;
-        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
-        let k_095d85ee9b = h_3a06a777b5;
-        let h_d20069419c = T::c(-0.13333333333333333) * h_9ffefc4aa0;
-        let h_8775a6a19e = h_b9ca03f5c8 * h_d20069419c;
-        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
-        let h_d50bd10c44 = h_8775a6a19e + h_8855873e11;
-        let h_918b02946e = h_5c40cb00c0 * h_d50bd10c44;
-        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
-        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
-        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
-        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
-        let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
-        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
-        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
-        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
-        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
-        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
-        let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
-        let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
-        let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
-        let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
-        let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
-        let h_5f84de386e = h_9247c0c720 * h_9dcd04426b;
-        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
-        let h_53a14a3c37 = T::c(2.0) * h_c5b03dc0fe;
-        let h_2a1bf3d1f1 = h_3b7b607ad0 + h_53a14a3c37;
-        let h_58344fbc11 = h_2a1bf3d1f1 * ramp_length;
-        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
-        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
-        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
-        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
-        let h_0a8dfc35ec = h_58344fbc11 + h_6f91f47590;
-        let h_b43aaa6c91 = h_0a8dfc35ec * ramp_length;
-        let h_cff799cf64 = h_5f84de386e + h_b43aaa6c91;
-        let h_ca6a6d76a4 = h_cff799cf64 * ramp_length;
-        let h_a79d874c36 = h_c5c7e8bbc5 + h_ca6a6d76a4;
-        let h_0da2c364bc = h_a79d874c36 * ramp_length;
-        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
-        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
-        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
-        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
-        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
-        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
-        let h_29d66a264c = h_0da2c364bc + h_63efa2fea8;
-        let h_5b1f7bb7cb = h_29d66a264c * ramp_length;
-        let h_c76634db66 = h_0cf7a4437c + h_5b1f7bb7cb;
-        let h_d059edb06b = h_c76634db66 * ramp_length;
-        let h_a610c0b195 = h_918b02946e + h_d059edb06b;
-        let k_0966fd6450 = h_a610c0b195;
-        let h_8b494b7525 = T::c(0.3333333333333333) * h_de8d3fc6c2;
-        let h_57cce0c1f3 = T::c(-0.06666666666666667) * h_20c3b130d2;
-        let h_c61211a87c = T::c(0.01904761904761905) * h_65634dd655;
-        let h_bc77af3fdc = h_57cce0c1f3 + h_c61211a87c;
-        let h_997df8a233 = h_77c8e3be9f * h_bc77af3fdc;
-        let h_e536b7560e = h_8b494b7525 + h_997df8a233;
-        let h_21902117a6 = h_77c8e3be9f * h_e536b7560e;
-        let h_6147d9edf5 = h_21902117a6 + h_49695acf71;
-        let h_36d9af69a9 = h_6147d9edf5 * h_b04482ee9e;
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_1dd8834d4d = T::c(0.047619047619047616) * h_2e533ffd02;
-        let h_b6450bfb99 = T::c(-0.26666666666666666) * h_740cae9db3;
-        let h_714102151a = h_1dd8834d4d + h_b6450bfb99;
-        let h_3b00ccdb5d = h_714102151a * ramp_length;
-        let h_ae1d6f180c = T::c(-0.06666666666666667) * h_6a512a8187;
-        let h_f768070347 = T::c(0.6) * h_9826bfc815;
-        let h_f2a05cc98d = h_ae1d6f180c + h_f768070347;
-        let h_d7697a6cf4 = h_f2a05cc98d * ramp_mass_per_length;
-        let h_8cb3cd76d9 = h_3b00ccdb5d + h_d7697a6cf4;
-        let h_18c53e3d4e = h_8cb3cd76d9 * ramp_length;
-        let h_4a6b531a94 = T::c(-0.6666666666666666) * h_9826bfc815;
-        let h_7cca8cfa1e = T::c(0.2) * h_6a512a8187;
-        let h_8da2913207 = h_4a6b531a94 + h_7cca8cfa1e;
-        let h_5c5df7ce8f = h_8da2913207 * h_9dcd04426b;
-        let h_3fb8204630 = h_18c53e3d4e + h_5c5df7ce8f;
-        let h_9cdf4da6b8 = h_3fb8204630 * ramp_length;
-        let h_368baab6bd = h_36d9af69a9 + h_9cdf4da6b8;
-        let k_0966fe6450 = h_368baab6bd;
-        let h_9eb2fb389c = T::c(-0.3333333333333333) * pivot_z;
-        let h_8c986ca8a7 = h_812ea82cd7 * h_9eb2fb389c;
-        let h_1d1d5e2d9f = T::c(0.5) * pivot_z;
-        let h_d9fdd75c94 = h_1d1d5e2d9f * h_c57cd3ecdd;
-        let h_66c591147b = h_8c986ca8a7 + h_d9fdd75c94;
-        let h_8aecac06c4 = h_66c591147b * ramp_length;
-        let k_097d53c0ec = h_8aecac06c4;
-        let k_09875e5ee4 = h_8f233e06f7;
-        let k_0989f38342 = h_9f26065a38;
-        let k_09a3036fa0 = h_21e4471d26;
-        let k_09fbdbfa54 = h_bcaa8d1793;
-        let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
-        let k_09fbdcfa54 = h_80f4b1769f;
-        let k_0a2e84f31e = h_35a805d968;
-        let k_0a36033322 = h_736e381796;
-        let k_0a592c8108 = h_9f26065a38;
-        let k_0a743eb88c = support_d;
-        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
-        let k_0a83fd915e = h_7e2b8bbce4;
-        let k_0acf563111 = h_6ed93613c2;
-        let h_c6ad297684 = T::c(4.0) * h_2318376db4;
-        let h_038b0fc18f = h_adf94cd3c4 * h_c6ad297684;
-        let h_9f6c92775c = T::c(8.0) * h_050099f1b3;
-        let h_5f074da958 = h_038b0fc18f + h_9f6c92775c;
-        let h_a724a3c1dc = T::c(12.0) * h_b9ca03f5c8;
-        let h_13b2511f96 = h_5f074da958 + h_a724a3c1dc;
-        let h_2d6b33187f = h_13b2511f96 * h_c0a22ca4b2;
-        let h_cba07c2eee = T::c(-8.0) * h_050099f1b3;
-        let h_1fd11662c0 = h_9ffefc4aa0 * h_cba07c2eee;
-        let h_fb1475aea2 = T::c(24.0) * h_9a447ab0bd;
-        let h_c499f34278 = h_1fd11662c0 + h_fb1475aea2;
-        let h_4565f91810 = h_c0a22ca4b2 * h_c499f34278;
-        let h_a80a60bb15 = h_748e6a4585 * h_c0a22ca4b2;
-        let h_8c3ca0be34 = T::c(144.0) * h_a80a60bb15;
-        let h_883d0504db = T::c(-36.0) * h_a80a60bb15;
-        let h_a7bfed59c6 = h_883d0504db * h_9ffefc4aa0;
-        let h_fdc2c21ba9 = h_a862679693 * h_a862679693;
-        let h_c33fecbc9d = h_a862679693 * h_fdc2c21ba9;
-        let h_5ee2f905e6 = h_dcc9016816 * h_fdc2c21ba9;
-        let h_b8e5f74634 = T::c(-12.0) * h_5ee2f905e6;
-        let h_1d20110661 = h_bb9fa26f7c * h_fdc2c21ba9;
-        let h_d838ac6864 = T::c(66.0) * h_1d20110661;
-        let h_e43f996ee9 = h_fdc2c21ba9 * ramp_length;
-        let h_971603241b = T::c(-220.0) * h_e43f996ee9;
-        let h_420be835ca = T::c(-792.0) * h_489487a9e7;
-        let h_015b28dd28 = T::c(66.0) * h_bb9fa26f7c;
-        let h_c29762678a = T::c(-12.0) * ramp_length;
-        let h_2183c44799 = h_c29762678a + ramp_support;
-        let h_a8d4eb76ee = h_2183c44799 * ramp_support;
-        let h_c91e7bc20d = h_015b28dd28 + h_a8d4eb76ee;
-        let h_9ebe8fee4c = h_c91e7bc20d * ramp_support;
-        let h_f77b61c278 = T::c(-220.0) * h_dcc9016816;
-        let h_6399bb797e = h_9ebe8fee4c + h_f77b61c278;
-        let h_02346c3a80 = h_6399bb797e * ramp_support;
-        let h_3e3b639edf = T::c(495.0) * h_a862679693;
-        let h_aad2b8cfa8 = h_02346c3a80 + h_3e3b639edf;
-        let h_e3a3667bd0 = h_aad2b8cfa8 * ramp_support;
-        let h_7dc73a69f9 = h_420be835ca + h_e3a3667bd0;
-        let h_1ef00b660d = h_7dc73a69f9 * ramp_support;
-        let h_e98f9650dd = T::c(924.0) * h_d24a0eb08c;
-        let h_331c41da8f = h_1ef00b660d + h_e98f9650dd;
-        let h_fa215f87e0 = h_331c41da8f * ramp_support;
-        let h_e8369eb713 = h_a862679693 * h_dcc9016816;
-        let h_fb67b93878 = T::c(-792.0) * h_e8369eb713;
-        let h_35ef18e00f = h_fa215f87e0 + h_fb67b93878;
-        let h_71e1441469 = h_35ef18e00f * ramp_support;
-        let h_8178d3b975 = T::c(495.0) * h_fdc2c21ba9;
-        let h_5d7e1cd82d = h_71e1441469 + h_8178d3b975;
-        let h_a6fcff6333 = h_5d7e1cd82d * ramp_support;
-        let h_1474f3b48e = h_971603241b + h_a6fcff6333;
-        let h_de9fa4d43a = h_1474f3b48e * ramp_support;
-        let h_6ef061325d = h_d838ac6864 + h_de9fa4d43a;
-        let h_c97a5c3c1d = h_6ef061325d * ramp_support;
-        let h_acabc4c6b7 = h_b8e5f74634 + h_c97a5c3c1d;
-        let h_ee3e240a98 = h_acabc4c6b7 * ramp_support;
-        let h_9657663b49 = h_c33fecbc9d + h_ee3e240a98;
-        let h_b1052b9c4b = h_9657663b49.recip();
-        let h_fbb92299bd = h_5175444006 * h_b1052b9c4b;
-        let h_d30f3b4238 = h_7904386d2f * h_fbb92299bd;
-        let h_91f1b23e10 = h_a7bfed59c6 + h_d30f3b4238;
-        let h_f851fe9877 = h_91f1b23e10 * ramp_support;
-        let h_aae0d9e036 = h_8c3ca0be34 + h_f851fe9877;
-        let h_c899137a3c = h_aae0d9e036 * ramp_support;
-        let h_798ac5d8f9 = h_adf94cd3c4 * h_b9ca03f5c8;
-        let h_af01a08272 = h_9a447ab0bd * h_9ffefc4aa0;
-        let h_ca8ac9a245 = h_798ac5d8f9 + h_af01a08272;
-        let h_314ed6ac3b = T::c(-12.0) * h_ca8ac9a245;
-        let h_3a163786b1 = T::c(-36.0) * h_c5d8ad2357;
-        let h_a321323c8e = h_314ed6ac3b + h_3a163786b1;
-        let h_ef9730992c = h_a321323c8e * h_c0a22ca4b2;
-        let h_06955065ac = h_c899137a3c + h_ef9730992c;
-        let h_ad8fd6f911 = h_06955065ac * ramp_support;
-        let h_6208e22e6d = h_4565f91810 + h_ad8fd6f911;
-        let h_b733b3baa0 = h_6208e22e6d * ramp_support;
-        let h_87ca509959 = T::c(72.0) * h_c5d8ad2357;
-        let h_442f91ae03 = h_87ca509959 * h_c0a22ca4b2;
-        let h_0801e46b7c = T::c(-216.0) * h_a80a60bb15;
-        let h_8b79748678 = h_a86135c5da * h_b1052b9c4b;
-        let h_d055495c27 = h_8b79748678 * h_c0a22ca4b2;
-        let h_6693a3cd4f = T::c(-576.0) * h_d055495c27;
-        let h_c5f06797d7 = h_0801e46b7c + h_6693a3cd4f;
-        let h_76e4a8afda = h_c5f06797d7 * ramp_support;
-        let h_09dd09dc92 = h_442f91ae03 + h_76e4a8afda;
-        let h_45c7c9e634 = h_09dd09dc92 * ramp_support;
-        let h_aa145bcaff = h_9a447ab0bd * h_c0a22ca4b2;
-        let h_9ef222ff9d = T::c(-12.0) * h_aa145bcaff;
-        let h_e1542219de = T::c(2016.0) * h_d055495c27;
-        let h_78f1fb1f41 = h_8c3ca0be34 + h_e1542219de;
-        let h_0005e6538f = h_78f1fb1f41 * ramp_support;
-        let h_4de2c57918 = T::c(-4032.0) * h_d055495c27;
-        let h_b9b56873f5 = h_5175444006 * h_5175444006;
-        let h_45995a873f = h_77c8e3be9f * h_b9b56873f5;
-        let h_8fb14f1aea = T::c(66.0) * h_45995a873f;
-        let h_d99b6a97ea = h_b9b56873f5 * ramp_support;
-        let h_235edb83e7 = T::c(-220.0) * h_d99b6a97ea;
-        let h_32435129d0 = T::c(495.0) * h_b9b56873f5;
-        let h_28f72e2833 = h_43138696bd * h_5175444006;
-        let h_0ef1d27868 = T::c(-792.0) * h_28f72e2833;
-        let h_0e6772a9d0 = T::c(66.0) * h_77c8e3be9f;
-        let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
-        let h_3dc7f43093 = h_0ff00f4e4f + ramp_length;
-        let h_0f24c14831 = h_3dc7f43093 * ramp_length;
-        let h_4d6c4c9385 = h_0e6772a9d0 + h_0f24c14831;
-        let h_5a1117e165 = h_4d6c4c9385 * ramp_length;
-        let h_6c8b1a8b88 = T::c(-220.0) * h_43138696bd;
-        let h_3100130d28 = h_5a1117e165 + h_6c8b1a8b88;
-        let h_4235fe8266 = h_3100130d28 * ramp_length;
-        let h_fd4baf8344 = T::c(495.0) * h_5175444006;
-        let h_66a16bcc22 = h_4235fe8266 + h_fd4baf8344;
-        let h_979ca0377b = h_66a16bcc22 * ramp_length;
-        let h_9b8f1a73b2 = T::c(-792.0) * h_a86135c5da;
-        let h_7f7be3dd56 = h_979ca0377b + h_9b8f1a73b2;
-        let h_1836a64eb5 = h_7f7be3dd56 * ramp_length;
-        let h_a8f582b2b9 = T::c(924.0) * h_fdac39ae61;
-        let h_759123e7e2 = h_1836a64eb5 + h_a8f582b2b9;
-        let h_675306c508 = h_759123e7e2 * ramp_length;
-        let h_dad51ba32c = h_0ef1d27868 + h_675306c508;
-        let h_5d0a778f19 = h_dad51ba32c * ramp_length;
-        let h_a33a4db20a = h_32435129d0 + h_5d0a778f19;
-        let h_aeff8c185d = h_a33a4db20a * ramp_length;
-        let h_f7f005c57e = h_235edb83e7 + h_aeff8c185d;
-        let h_bc11f4549f = h_f7f005c57e * ramp_length;
-        let h_063e698613 = h_8fb14f1aea + h_bc11f4549f;
-        let h_4ba0bd191b = h_063e698613 * ramp_length;
-        let h_b89ff48ea5 = h_43138696bd * h_b9b56873f5;
-        let h_83c248481d = T::c(-12.0) * h_b89ff48ea5;
-        let h_970c01afdf = h_4ba0bd191b + h_83c248481d;
-        let h_e7c2298e26 = h_970c01afdf * ramp_length;
-        let h_e93c08fff6 = h_5175444006 * h_b9b56873f5;
-        let h_5f83d415f2 = h_e7c2298e26 + h_e93c08fff6;
-        let h_01e75f510d = h_5f83d415f2.recip();
-        let h_a91d24aed7 = h_01e75f510d * ramp_length;
-        let h_16fc0ba78e = h_7904386d2f * h_a91d24aed7;
-        let h_cb145226a7 = h_b1052b9c4b * ramp_support;
-        let h_5b5e8ff0bc = h_c0a22ca4b2 * h_cb145226a7;
-        let h_b9dd37f43e = T::c(-576.0) * h_5b5e8ff0bc;
-        let h_059c800f5c = h_16fc0ba78e + h_b9dd37f43e;
-        let h_4089629682 = h_059c800f5c * ramp_length;
-        let h_0dc4d1a000 = h_77c8e3be9f * h_b1052b9c4b;
-        let h_534229167b = h_0dc4d1a000 * h_c0a22ca4b2;
-        let h_87afc9fba7 = T::c(2016.0) * h_534229167b;
-        let h_2ad47bc148 = h_4089629682 + h_87afc9fba7;
-        let h_47b659f343 = h_2ad47bc148 * ramp_length;
-        let h_380aec048a = h_43138696bd * h_b1052b9c4b;
-        let h_f2caa15b8c = h_380aec048a * h_c0a22ca4b2;
-        let h_f4b9feffad = T::c(-4032.0) * h_f2caa15b8c;
-        let h_d4671a8996 = h_47b659f343 + h_f4b9feffad;
-        let h_4f404266bb = h_d4671a8996 * ramp_length;
-        let h_02d44334f9 = h_c0a22ca4b2 * h_fbb92299bd;
-        let h_52de220540 = T::c(5040.0) * h_02d44334f9;
-        let h_29d1a93e5e = h_4f404266bb + h_52de220540;
-        let h_8f227a5ceb = h_29d1a93e5e * ramp_length;
-        let h_f83757d498 = h_4de2c57918 + h_883d0504db + h_8f227a5ceb;
-        let h_4fa3804d76 = h_f83757d498 * ramp_length;
-        let h_c7e19ec688 = h_3a163786b1 * h_c0a22ca4b2;
-        let h_facaacbb6c = h_0005e6538f + h_4fa3804d76 + h_c7e19ec688;
-        let h_fdc6f4e765 = h_facaacbb6c * ramp_length;
-        let h_74968b2ed8 = h_45c7c9e634 + h_9ef222ff9d + h_fdc6f4e765;
-        let h_e165a94e7a = h_74968b2ed8 * ramp_length;
-        let h_e7fb6a46a6 = h_2d6b33187f + h_b733b3baa0 + h_e165a94e7a;
-        let k_0ad65466bc = h_e7fb6a46a6;
-        let h_8e5b06d3b4 = T::c(-72.0) * h_5ddcd9e367;
-        let h_b106a39f81 = T::c(18.0) * h_0aafcb5a06;
-        let h_f7fc8959ad = h_8e5b06d3b4 + h_b106a39f81;
-        let h_30065eb15a = h_f7fc8959ad * ramp_length;
-        let h_512fa523be = h_4d35124aa4 + h_60caad8b9f;
-        let h_56d1d6d4b4 = h_512fa523be * h_c0a22ca4b2;
-        let h_ca393702e1 = h_6a512a8187 * h_919cbba54a;
-        let h_30b1329ec7 = T::c(12.0) * h_ca393702e1;
-        let h_f6566ee0df = h_2318376db4 * h_c1c5c3a5ac;
-        let h_8d389d5ca7 = h_30b1329ec7 + h_7c3843cd66 + h_f6566ee0df;
-        let h_0f57502d08 = h_8d389d5ca7 * h_c0a22ca4b2;
-        let h_a46f7fab37 = T::c(18.0) * h_5ddcd9e367;
-        let h_4c6bf561a7 = h_a46f7fab37 * h_adf94cd3c4;
-        let h_23929f8f5e = T::c(-72.0) * h_c0a22ca4b2;
-        let h_90695ff16f = h_23929f8f5e * h_ee6e4e29ac;
-        let h_9d94be7172 = h_4c6bf561a7 + h_90695ff16f;
-        let h_c5b5c7fd16 = h_9d94be7172 * ramp_support;
-        let h_319ccd1cbf = T::c(108.0) * h_c5d8ad2357;
-        let h_9c04ad23bf = T::c(12.0) * h_88d4395d2b;
-        let h_9d370e3c31 = h_319ccd1cbf + h_9c04ad23bf;
-        let h_d62036220e = h_9d370e3c31 * h_c0a22ca4b2;
-        let h_d774f05097 = h_c5b5c7fd16 + h_d62036220e;
-        let h_2e9377d56a = h_d774f05097 * ramp_support;
-        let h_053f2b61cb = h_0f57502d08 + h_2e9377d56a;
-        let h_dec44f5ddc = h_053f2b61cb * ramp_support;
-        let h_189703544f = h_30065eb15a + h_56d1d6d4b4 + h_dec44f5ddc;
-        let k_0ad65566bc = h_189703544f;
-        let h_502edf8b6e = T::c(6.0) * h_aa145bcaff;
-        let h_9d415a6fcd = h_8d7cbb1766 * h_93cdbf615c;
-        let h_547d08b282 = T::c(18.0) * h_9d415a6fcd;
-        let h_76b3434257 = h_6a512a8187 * h_8e5b06d3b4;
-        let h_89b02d2423 = h_547d08b282 + h_76b3434257;
-        let h_b07c10a4a9 = h_89b02d2423 * ramp_length;
-        let h_b76ef87256 = T::c(108.0) * h_c0a22ca4b2 * h_e7dd261d51;
-        let h_592562bc29 = h_502edf8b6e + h_b07c10a4a9 + h_b76ef87256;
-        let h_0495617563 = h_592562bc29 * ramp_length;
-        let h_f6afd7ba48 = T::c(-4.0) * h_2318376db4;
-        let h_c3f2a91dfd = h_adf94cd3c4 * h_f6afd7ba48;
-        let h_c88d1ba362 = T::c(-6.0) * h_b9ca03f5c8;
-        let h_83f69b7cf2 = h_c3f2a91dfd + h_c88d1ba362 + h_cba07c2eee;
-        let h_632b1ed442 = h_83f69b7cf2 * h_c0a22ca4b2;
-        let h_cf98349ab1 = T::c(6.0) * h_c0a22ca4b2;
-        let h_3db7f9d1c6 = h_ca8ac9a245 * h_cf98349ab1;
-        let h_91b987a133 = h_50ff316469 * h_5ddcd9e367;
-        let h_8d5862e980 = T::c(18.0) * h_91b987a133;
-        let h_c1a3f50d4c = T::c(-72.0) * h_a80a60bb15;
-        let h_c34653685e = h_8d5862e980 + h_c1a3f50d4c;
-        let h_8cf5959864 = h_c34653685e * ramp_support;
-        let h_4624f45bd3 = h_3db7f9d1c6 + h_8cf5959864;
-        let h_317f9add8f = h_4624f45bd3 * ramp_support;
-        let h_8be35167b9 = T::c(-12.0) * h_9a447ab0bd;
-        let h_f6e01a6fba = h_9f6c92775c * h_9ffefc4aa0;
-        let h_1d7033874d = h_8be35167b9 + h_f6e01a6fba;
-        let h_348c7e0f3b = h_1d7033874d * h_c0a22ca4b2;
-        let h_3d73f00bb7 = h_317f9add8f + h_348c7e0f3b;
-        let h_9662c069cd = h_3d73f00bb7 * ramp_support;
-        let h_c8005395f8 = h_0495617563 + h_632b1ed442 + h_9662c069cd;
-        let k_0ad65b66bc = h_c8005395f8;
-        let k_0add263713 = h_0e81779363;
-        let k_0b03ffa1cc = h_1fe9c8964e;
-        let k_0b135547e5 = rocket_mass;
-        let h_380e637c91 = T::c(-0.75) * h_d5d69e9d17;
-        let h_def5632453 = h_380e637c91 + h_7e9e435952;
-        let h_04da6c6724 = h_29f88c6087 * h_def5632453;
-        let h_e3680b0204 = T::c(4.5) * h_d5d69e9d17;
-        let h_5ef688cf18 = h_582aa44de5 + h_e3680b0204;
-        let h_546d0e68f1 = h_5ef688cf18 * ramp_support;
-        let h_ab1fc72d71 = h_546d0e68f1 + h_5e2f11d8b8;
-        let h_f0ca4cade0 = h_ab1fc72d71 * ramp_support;
-        let h_7254b6a26b = h_e3403376eb + h_f0ca4cade0;
-        let h_5241eb3970 = h_7254b6a26b * ramp_mass_per_length;
-        let h_88b1e9c241 = T::c(-11.25) * h_d5d69e9d17;
-        let h_b491ba57e8 = h_738e961cd4 + h_88b1e9c241;
-        let h_9845d81987 = h_b491ba57e8 * ramp_support;
-        let h_54a80eae2a = h_165638748c + h_9845d81987;
-        let h_4c82cc3d92 = h_54a80eae2a * ramp_mass_per_length;
-        let h_79343b7a56 = T::c(15.0) * h_d5d69e9d17;
-        let h_cb31f653db = h_79343b7a56 + h_de8d3fc6c2;
-        let h_95852507e5 = h_cb31f653db * ramp_mass_per_length;
-        let h_495f695836 = T::c(-11.25) * h_e491f8b10c;
-        let h_a73e1318f7 = T::c(-0.75) * h_93cdbf615c;
-        let h_99811a3769 = h_1fee1cc90a * h_a73e1318f7;
-        let h_e6ef0047be = T::c(4.5) * h_c5b03dc0fe;
-        let h_d51c05c0f1 = h_99811a3769 + h_e6ef0047be;
-        let h_4d10de8fb7 = h_d51c05c0f1 * ramp_length;
-        let h_e91d31679f = h_495f695836 + h_4d10de8fb7;
-        let h_bf6493bec8 = h_e91d31679f * ramp_length;
-        let h_1868ea3097 = h_95852507e5 + h_bf6493bec8;
-        let h_89c6b6b50f = h_1868ea3097 * ramp_length;
-        let h_4c47604d7b = h_4c82cc3d92 + h_89c6b6b50f;
-        let h_fa0cc2d22e = h_4c47604d7b * ramp_length;
-        let h_d6725ad008 = h_5241eb3970 + h_fa0cc2d22e;
-        let h_05c17d96a5 = h_d6725ad008 * ramp_length;
-        let h_1649f437bc = h_04da6c6724 + h_05c17d96a5;
-        let k_0b24ac7dba = h_1649f437bc;
-        let k_0b4a2b98bb = h_1fe9c8964e;
-        let k_0b60f403fa = rocket_mass;
-        let k_0b664cb5ca = h_e440db9e8a;
-        let k_0b69e2ceef = h_c57e2a933e;
-        let k_0b6e15ed99 = h_c57e2a933e;
-        let k_0b721fd8a8 = h_f510888a65;
-        let k_0bc77d145a = h_30681fcf3b;
-        let k_0bf4d1dfd6 = h_4f6e71a2e4;
-        let h_e8ad164f10 = gravity * h_6a512a8187;
-        let h_835779dd93 = T::c(0.5) * h_9dcd04426b * h_e8ad164f10;
-        let h_c8a445264c = T::c(-0.3333333333333333) * h_a42b851733;
-        let h_392b3214b8 = h_835779dd93 + h_c8a445264c;
-        let h_170ad558f0 = h_392b3214b8 * ramp_length;
-        let k_0c1768a99f = h_170ad558f0;
-        let k_0c1b7b29e6 = h_4f6e71a2e4;
-        let h_176dff65b5 = T::c(-0.2) * h_6a512a8187;
-        let h_9363e5f550 = h_176dff65b5 * h_9dcd04426b;
-        let h_e912ad3cf3 = T::c(0.06666666666666667) * h_6a512a8187;
-        let h_e5fe8c7ad1 = h_1fee1cc90a * h_e912ad3cf3;
-        let h_a481ed07d9 = h_9363e5f550 + h_e5fe8c7ad1;
-        let h_be82a2f8d2 = h_a481ed07d9 * ramp_length;
-        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
-        let h_cda7c745bb = h_5fee21deb1 * h_77c8e3be9f;
-        let h_cbdb28a6fe = T::c(0.16666666666666666) * h_cda7c745bb;
-        let h_4550277760 = h_be82a2f8d2 + h_cbdb28a6fe;
-        let k_0c26e98f9a = h_4550277760;
-        let h_13eb0f1173 = h_3973bd0e87 * h_9dcd04426b;
-        let h_062e3bea1a = h_d30513c49c * ramp_mass_per_length;
-        let h_7d725c022f = h_6a512a8187 * h_da8628fa83;
-        let h_5d5d7ebfca = h_1fee1cc90a * h_7d725c022f;
-        let h_af360f4c06 = T::c(-0.3333333333333333) * h_5d5d7ebfca;
-        let h_6b5f48e508 = h_6a0e839f8d * h_9dcd04426b;
-        let h_e5b1cfa45d = T::c(1.6) * h_6b5f48e508;
-        let h_76f746c52e = h_af360f4c06 + h_e5b1cfa45d;
-        let h_e24f05fd21 = h_76f746c52e * ramp_length;
-        let h_3f7d8c6ebe = h_062e3bea1a + h_e24f05fd21;
-        let h_1bc1c4a2f8 = h_3f7d8c6ebe * ramp_length;
-        let h_3d43f7ff6b = h_13eb0f1173 + h_1bc1c4a2f8;
-        let h_1e40abf194 = h_3d43f7ff6b * ramp_length;
-        let h_dff23dd7aa = h_91398280c6 * h_b04482ee9e;
-        let h_1be507a3bc = h_1e40abf194 + h_dff23dd7aa;
-        let h_0a32ec9773 = h_1be507a3bc * ramp_length;
-        let h_32aea1af07 = h_50ff316469 * h_fdac39ae61;
-        let h_f5847bd3b6 = h_32aea1af07 * h_674b29f070;
-        let h_74302a1eba = T::c(0.06666666666666667) * h_f5847bd3b6;
-        let h_a5bc3c5ede = h_0a32ec9773 + h_74302a1eba;
-        let k_0c26ea8f9a = h_a5bc3c5ede;
-        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
-        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
-        let h_f657835dcb = T::c(-0.6666666666666666) * h_5a58d6506a;
-        let h_7a1343ed15 = h_b04482ee9e * h_f657835dcb;
-        let h_f1aeb7c583 = h_0246c1dfbe + h_7a1343ed15;
-        let h_d450541f90 = h_f1aeb7c583 * ramp_length;
-        let k_0c26eb8f9a = h_d450541f90;
-        let k_0c476d9f17 = h_1fe9c8964e;
-        let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
-        let k_0c716cae43 = h_abb1cc3518;
-        let k_0cbd440269 = h_f510888a65;
-        let k_0cc76b9b5d = h_9f26065a38;
-        let k_0ccf5705f3 = rocket_mass;
-        let k_0cd03d855c = h_0e81779363;
-        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
-        let k_0cdea79358 = h_ce04c7e55e;
-        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
-        let k_0cdeaa9358 = h_c6164e632f;
-        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
-        let h_7ffeb3b2d6 = T::c(-0.08333333333333333) * h_87d2343fff;
-        let h_b81306a745 = T::c(0.05) * h_9ffefc4aa0;
-        let h_7905ee4664 = h_7ffeb3b2d6 + h_b81306a745;
-        let h_7c00a2e16d = h_7905ee4664 * ramp_support;
-        let h_64bf71b435 = T::c(-0.016666666666666666) + h_7c00a2e16d;
-        let h_17844ed0d1 = h_64bf71b435 * h_7a402b5b5c;
-        let k_0d02ed1ef3 = h_17844ed0d1;
-        let k_0d03a87934 = h_1fe9c8964e;
-        let k_0d18185925 = h_35ac32db74;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let k_0d5232f899 = h_8f21f83c47;
-        let k_0d9e7fe6d2 = h_e13bded230;
-        let h_252e9fff44 = h_1d1d5e2d9f * h_2318376db4;
-        let h_e2ab25c8e2 = h_d5d69e9d17 * pivot_z;
-        let h_4902a37698 = T::c(-4.5) * h_e2ab25c8e2;
-        let h_50bb6d4af2 = h_de8d3fc6c2 * pivot_z;
-        let h_f69b78fcc4 = T::c(-3.0) * h_50bb6d4af2;
-        let h_903b3eaf79 = h_4902a37698 + h_f69b78fcc4;
-        let h_34d8e37d0f = h_903b3eaf79 * ramp_support;
-        let h_b34a7aa0d0 = h_252e9fff44 + h_34d8e37d0f;
-        let h_412df29388 = h_b34a7aa0d0 * ramp_support;
-        let h_8c108a4c75 = h_412df29388 + h_c296f0dc9b;
-        let h_751bf77733 = h_8c108a4c75 * ramp_mass_per_length;
-        let h_69570d4e1f = T::c(-15.0) * h_e2ab25c8e2;
-        let h_a59b64f540 = h_a7932e5189 * h_de8d3fc6c2;
-        let h_1984741d75 = h_69570d4e1f + h_a59b64f540;
-        let h_10055cf24a = h_1984741d75 * ramp_mass_per_length;
-        let h_2f97675f3b = h_3708d58b00 * h_475b0c0bd9;
-        let h_9041fa9f35 = T::c(11.25) * h_2f97675f3b;
-        let h_39f29159c6 = h_0816b1f8b3 * h_64aa0f8809;
-        let h_166901fda8 = h_0735d39b9b * pivot_z;
-        let h_b8ccd5761d = h_166901fda8 * h_9dcd04426b;
-        let h_3e3e1aa4d7 = T::c(-4.5) * h_b8ccd5761d;
-        let h_10d0390802 = h_39f29159c6 + h_3e3e1aa4d7;
-        let h_b3e8bbbec5 = h_10d0390802 * ramp_length;
-        let h_48b317c5c9 = h_9041fa9f35 + h_b3e8bbbec5;
-        let h_6bffd920aa = h_48b317c5c9 * ramp_length;
-        let h_bab2009c42 = h_10055cf24a + h_6bffd920aa;
-        let h_10049e7349 = h_bab2009c42 * ramp_length;
-        let h_a093136e58 = h_2318376db4 * pivot_z;
-        let h_740ba142f0 = T::c(-0.3333333333333333) * h_a093136e58;
-        let h_5c19c63124 = T::c(3.0) * h_50bb6d4af2;
-        let h_ea1b83cc60 = T::c(11.25) * h_e2ab25c8e2;
-        let h_97d24ef0e6 = h_5c19c63124 + h_ea1b83cc60;
-        let h_c5d5e10360 = h_97d24ef0e6 * ramp_support;
-        let h_8f72a8ef80 = h_740ba142f0 + h_c5d5e10360;
-        let h_d19ac3b166 = h_8f72a8ef80 * ramp_mass_per_length;
-        let h_a5f31e8140 = h_10049e7349 + h_d19ac3b166;
-        let h_ceecbbfe33 = h_a5f31e8140 * ramp_length;
-        let h_d76d0a3a3e = h_751bf77733 + h_ceecbbfe33;
-        let h_3d27d64376 = h_d76d0a3a3e * ramp_length;
-        let h_f16feed661 = T::c(0.75) * h_e2ab25c8e2;
-        let h_894fbf088b = h_50bb6d4af2 + h_f16feed661;
-        let h_6a9b688301 = h_29f88c6087 * h_894fbf088b;
-        let h_43147c8de8 = h_3d27d64376 + h_6a9b688301;
-        let k_0db3d30089 = h_43147c8de8;
-        let k_0dc3157015 = h_0e81779363;
-        let h_5b284eecd1 = T::c(-0.1) * h_9ffefc4aa0;
-        let h_ea01593ec6 = T::c(0.16666666666666666) * h_87d2343fff;
-        let h_a56182b8f9 = h_5b284eecd1 + h_ea01593ec6;
-        let h_8c4c04a261 = h_a56182b8f9 * ramp_support;
-        let h_e37dda44a0 = T::c(0.03333333333333333) + h_8c4c04a261;
-        let h_451f39ec2a = h_7a402b5b5c * h_e37dda44a0;
-        let k_0dd9d9bbda = h_451f39ec2a;
-        let h_47cdd5f329 = friction * h_1fe9c8964e;
-        let k_0df0afbf0d = h_47cdd5f329;
-        let k_0df5a0d53b = h_35a805d968;
-        let k_0e0196e318 = h_4f6e71a2e4;
-        let h_35138b26d8 = -(h_920cba02cf);
-        let h_0df3b32126 = h_2318376db4 * h_a78c525189;
-        let h_e2a489c8e2 = h_d5d69e9d17 * pivot_x;
-        let h_1dda9d7f21 = T::c(9.0) * h_e2a489c8e2;
-        let h_50b4f14af2 = h_de8d3fc6c2 * pivot_x;
-        let h_32abf57ed6 = T::c(6.0) * h_50b4f14af2;
-        let h_ef84282b75 = h_1dda9d7f21 + h_32abf57ed6;
-        let h_4ba1f4b54f = h_ef84282b75 * ramp_support;
-        let h_482fa14ddd = h_0df3b32126 + h_4ba1f4b54f;
-        let h_3974f68cae = h_482fa14ddd * ramp_support;
-        let h_58d1afee74 = h_35138b26d8 + h_3974f68cae;
-        let h_3e704b6637 = h_58d1afee74 * ramp_mass_per_length;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_45c6b7cadf = h_3708d58b00 * h_89e613965b;
-        let h_2d349dfd01 = T::c(-22.5) * h_45c6b7cadf;
-        let h_1bbc3466ca = h_93cdbf615c * pivot_x;
-        let h_29195c87a4 = T::c(-1.5) * h_1fee1cc90a;
-        let h_9b46fee242 = h_1bbc3466ca * h_29195c87a4;
-        let h_166fddfda8 = h_0735d39b9b * pivot_x;
-        let h_59a12382cb = h_166fddfda8 * h_9dcd04426b;
-        let h_c305fc474a = T::c(9.0) * h_59a12382cb;
-        let h_80dc7bfdce = h_9b46fee242 + h_c305fc474a;
-        let h_be1cd7eec5 = h_80dc7bfdce * ramp_length;
-        let h_c67808e773 = h_2d349dfd01 + h_be1cd7eec5;
-        let h_3a8c35daa9 = h_c67808e773 * ramp_length;
-        let h_3e26b7867e = T::c(30.0) * h_e2a489c8e2;
-        let h_43833d4399 = T::c(2.0) * h_50b4f14af2;
-        let h_93d434f70a = h_3e26b7867e + h_43833d4399;
-        let h_6d5e1305da = h_93d434f70a * ramp_mass_per_length;
-        let h_a59b92019b = h_3a8c35daa9 + h_6d5e1305da;
-        let h_55ca2cd24a = h_a59b92019b * ramp_length;
-        let h_a0998f6e58 = h_2318376db4 * pivot_x;
-        let h_63b95078ad = T::c(0.6666666666666666) * h_a0998f6e58;
-        let h_28589e9a25 = T::c(-22.5) * h_e2a489c8e2;
-        let h_dfbbcef7ed = T::c(-6.0) * h_de8d3fc6c2;
-        let h_2c6aa2cff2 = h_dfbbcef7ed * pivot_x;
-        let h_4751203d75 = h_28589e9a25 + h_2c6aa2cff2;
-        let h_a55fe76cb0 = h_4751203d75 * ramp_support;
-        let h_5dadfce361 = h_63b95078ad + h_a55fe76cb0;
-        let h_b03e4d9e08 = h_5dadfce361 * ramp_mass_per_length;
-        let h_69bd55e537 = h_55ca2cd24a + h_b03e4d9e08;
-        let h_9e16374fb7 = h_69bd55e537 * ramp_length;
-        let h_de0d4e18c3 = h_3e704b6637 + h_9e16374fb7;
-        let h_298d867b0e = h_de0d4e18c3 * ramp_length;
-        let h_4e426bb739 = T::c(-1.5) * pivot_x;
-        let h_20d572b209 = h_4e426bb739 * h_d5d69e9d17;
-        let h_a3e528995b = T::c(-2.0) * h_50b4f14af2;
-        let h_1d69956420 = h_20d572b209 + h_a3e528995b;
-        let h_7d768c9788 = h_1d69956420 * h_29f88c6087;
-        let h_08cb02aaa4 = h_298d867b0e + h_7d768c9788;
-        let k_0e114adce0 = h_08cb02aaa4;
-        let k_0e3124d0cd = h_1fe9c8964e;
-        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
-        let k_0eb6799831 = h_4927dce37d;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
-        let h_d1890a9735 = h_50af629c46 * h_6470360c92;
-        let h_24caa065bf = T::c(2.0) * h_d1890a9735;
-        let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
-        let h_424a71d82a = h_c0a22ca4b2 * h_d8bd336ed0;
-        let h_f27291a2e7 = T::c(-2.0) * h_424a71d82a;
-        let h_210f0cf8ba = h_24caa065bf + h_f27291a2e7;
-        let h_06a11c0955 = h_210f0cf8ba * ramp_support;
-        let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
-        let h_ad2c6b14b4 = h_4474594de3 * h_e26dcacbd0;
-        let h_92e9e83aa9 = h_06a11c0955 + h_ad2c6b14b4;
-        let k_0f111fe242 = h_92e9e83aa9;
-        let k_0f2f44dc37 = h_0e81779363;
-        let k_0f6194bc6c = h_35ac32db74;
-        let h_0f12c123dc = h_50ff316469 * h_da8628fa83;
-        let h_e827ceabe6 = T::c(1.5) * h_0f12c123dc;
-        let k_0f6a3c3c6a = h_e827ceabe6;
-        let h_4e97a0083d = h_9ffefc4aa0 * h_da8628fa83;
-        let h_c5b749f243 = h_4e97a0083d * h_c57cd3ecdd;
-        let k_0f6a413c6a = h_c5b749f243;
-        let h_967e269873 = -(support_a);
-        let k_0f801711b1 = h_967e269873;
-        let h_f3adb0057a = T::c(1.5) * pivot_x;
-        let h_647ad1c3f2 = h_9826bfc815 * h_f3adb0057a;
-        let h_bf16c15510 = T::c(-0.3333333333333333) * h_920cba02cf;
-        let h_c574f01d1c = h_647ad1c3f2 + h_bf16c15510;
-        let h_611af43bf9 = h_c574f01d1c * ramp_mass_per_length;
-        let h_9684d1c54c = h_64a3138809 * h_702dba6992;
-        let h_92078ec555 = h_c538eca1d5 * pivot_x;
-        let h_a357098d25 = h_92078ec555 * h_d0537fdf06;
-        let h_8b0da19f4f = h_9684d1c54c + h_a357098d25;
-        let h_61eacff9f4 = h_8b0da19f4f * ramp_length;
-        let h_81efc15707 = h_611af43bf9 + h_61eacff9f4;
-        let h_23596ac83c = h_81efc15707 * ramp_length;
-        let h_3d5f675d24 = T::c(0.5) * h_920cba02cf;
-        let h_d1cfbea595 = h_9826bfc815 * h_a78c525189;
-        let h_de0adb3376 = h_3d5f675d24 + h_d1cfbea595;
-        let h_ad980145cf = h_9dcd04426b * h_de0adb3376;
-        let h_6499e3e5fd = h_23596ac83c + h_ad980145cf;
-        let h_a30b37d294 = h_6499e3e5fd * ramp_length;
-        let h_1bef3f33fb = h_89e613965b * h_c738b73b74;
-        let h_ddf108e11e = T::c(0.25) * h_1bef3f33fb;
-        let h_698fb814a7 = h_a30b37d294 + h_ddf108e11e;
-        let k_0f83689d96 = h_698fb814a7;
-        let h_babb3532a2 = T::c(-0.3333333333333333) * h_89e613965b;
-        let k_0f883561b6 = h_babb3532a2;
-        let k_0fd2921279 = h_e440db9e8a;
-        let h_5361d08556 = h_c66ccfd1ff * support_a;
-        let k_0fd4641968 = h_5361d08556;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let k_0fd4671968 = h_e14fd72b95;
-        let k_0ff8cfb95e = h_0e81779363;
-        let k_0ffb159d5a = h_0e81779363;
-        let k_10123d71d6 = h_3e90b964c2;
-        let k_1061b7e908 = h_bcaa8d1793;
-        let k_1067780808 = h_0e81779363;
-        let k_106e0464fd = h_f510888a65;
-        let h_82134d7373 = T::c(-0.03333333333333333) * h_f5847bd3b6;
-        let h_77a3245f30 = T::c(0.5) * h_4a7839c3bb;
-        let h_1f54c9076e = h_77a3245f30 + h_82e059cd1e;
-        let h_74958b151b = h_1f54c9076e * h_b04482ee9e;
-        let h_cc81a8cfc3 = T::c(-1.3333333333333333) * h_4a7839c3bb;
-        let h_bf2aa027fd = h_6f72b0dcec + h_cc81a8cfc3;
-        let h_0246b60809 = h_9dcd04426b * h_bf2aa027fd;
-        let h_027fa76ff2 = T::c(-0.8) * h_6b5f48e508;
-        let h_1c36c370b9 = T::c(0.16666666666666666) * h_5d5d7ebfca;
-        let h_2dc68b0088 = h_027fa76ff2 + h_1c36c370b9;
-        let h_0377ce0d65 = h_2dc68b0088 * ramp_length;
-        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
-        let h_5a19d3810d = T::c(1.5) * h_4a7839c3bb;
-        let h_4df7c1c79b = h_1c204a3193 + h_5a19d3810d;
-        let h_b0ef172af9 = h_4df7c1c79b * ramp_mass_per_length;
-        let h_300352b8b9 = h_0377ce0d65 + h_b0ef172af9;
-        let h_3b2d3d2aa1 = h_300352b8b9 * ramp_length;
-        let h_906d2e958d = h_0246b60809 + h_3b2d3d2aa1;
-        let h_9eacfe7b96 = h_906d2e958d * ramp_length;
-        let h_e87b63064e = h_74958b151b + h_9eacfe7b96;
-        let h_ee5e1ad802 = h_e87b63064e * ramp_length;
-        let h_0582f4baec = h_82134d7373 + h_ee5e1ad802;
-        let k_108308b645 = h_0582f4baec;
-        let k_10be0e3ed7 = h_1fe9c8964e;
-        let k_10c3e3e4ce = h_30681fcf3b;
-        let h_99734849dd = T::c(-0.3333333333333333) * h_a0998f6e58;
-        let h_6ba7f310e8 = T::c(11.25) * h_e2a489c8e2;
-        let h_c62352ac29 = T::c(3.0) * h_50b4f14af2;
-        let h_669c7723fe = h_6ba7f310e8 + h_c62352ac29;
-        let h_9efc4ce6ec = h_669c7723fe * ramp_support;
-        let h_508b5923c6 = h_99734849dd + h_9efc4ce6ec;
-        let h_190cd4335e = h_508b5923c6 * ramp_mass_per_length;
-        let h_85312c7f6a = T::c(-15.0) * h_e2a489c8e2;
-        let h_a45ee310cf = h_a78c525189 * h_de8d3fc6c2;
-        let h_af280603cd = h_85312c7f6a + h_a45ee310cf;
-        let h_47f96eda9e = h_af280603cd * ramp_mass_per_length;
-        let h_b661debcc8 = T::c(11.25) * h_45c6b7cadf;
-        let h_4b6deb6479 = T::c(-4.5) * h_59a12382cb;
-        let h_a908a33d68 = h_0816b1f8b3 * h_64a3138809;
-        let h_f0cc3aac13 = h_4b6deb6479 + h_a908a33d68;
-        let h_fc1296d0ef = h_f0cc3aac13 * ramp_length;
-        let h_c542ff31ac = h_b661debcc8 + h_fc1296d0ef;
-        let h_f6ccb4a226 = h_c542ff31ac * ramp_length;
-        let h_24efa50f5c = h_47f96eda9e + h_f6ccb4a226;
-        let h_76d65b8028 = h_24efa50f5c * ramp_length;
-        let h_d894dc2a2f = h_190cd4335e + h_76d65b8028;
-        let h_29c6d300cd = h_d894dc2a2f * ramp_length;
-        let h_976a049b00 = T::c(0.6666666666666666) * h_920cba02cf;
-        let h_6cdc3f5e3f = h_1d247a2d9f * h_2318376db4;
-        let h_4018b721f7 = T::c(-4.5) * h_e2a489c8e2;
-        let h_d0a631b260 = T::c(-3.0) * h_50b4f14af2;
-        let h_da30dcb15d = h_4018b721f7 + h_d0a631b260;
-        let h_de3eee994d = h_da30dcb15d * ramp_support;
-        let h_f195a1abe3 = h_6cdc3f5e3f + h_de3eee994d;
-        let h_a96cf79c9e = h_f195a1abe3 * ramp_support;
-        let h_fd5847d3e3 = h_976a049b00 + h_a96cf79c9e;
-        let h_f0989a2441 = h_fd5847d3e3 * ramp_mass_per_length;
-        let h_7fdf8b9544 = h_29c6d300cd + h_f0989a2441;
-        let h_4fa998d599 = h_7fdf8b9544 * ramp_length;
-        let h_3b9f7fda64 = T::c(-0.5) * h_920cba02cf;
-        let h_522525ab8e = T::c(0.75) * h_e2a489c8e2;
-        let h_dff38b59a8 = h_50b4f14af2 + h_522525ab8e;
-        let h_3f68d51b5e = h_77c8e3be9f * h_dff38b59a8;
-        let h_55e73dfd16 = h_3b9f7fda64 + h_3f68d51b5e;
-        let h_cd70576efa = h_55e73dfd16 * h_9dcd04426b;
-        let h_6d9eb2187d = h_4fa998d599 + h_cd70576efa;
-        let k_10d2fabb46 = h_6d9eb2187d;
-        let k_10e6460111 = h_0e81779363;
-        let k_10eb03e53d = h_4f6e71a2e4;
-        let k_10f0915e61 = h_8f233e06f7;
-        let k_10f799584f = h_ed4a788427;
-        let k_10fdd63a7a = h_9f26065a38;
-        let h_5700fd6973 = T::c(0.5) * ground_damping;
-        let k_11175297e3 = h_5700fd6973;
-        let k_11175797e3 = h_5700fd6973;
-        let k_1123eaf2b7 = h_9f26065a38;
-        let k_11248de5f7 = h_0e81779363;
-        let h_d8a190087a = T::c(0.3333333333333333) * h_8848f41800;
-        let h_5987eb1ecc = h_1fee1cc90a * h_d8a190087a;
-        let h_a27adfc509 = T::c(-0.5) * ramp_mass_per_length;
-        let h_e1f1ddebc3 = h_a27adfc509 * h_e019385a86;
-        let h_a20c69ff78 = h_5987eb1ecc + h_e1f1ddebc3;
-        let h_cf7a7ae635 = h_a20c69ff78 * ramp_length;
-        let k_1124d884a2 = h_cf7a7ae635;
-        let k_1133063885 = h_0e81779363;
-        let h_de5f452bde = T::c(-0.5) * h_106a37ce01;
-        let h_0672bf97c8 = h_768825418a + h_de5f452bde;
-        let h_cc7f0fc258 = h_0672bf97c8 * h_7a402b5b5c;
-        let h_1636385a15 = h_6e8ee48e00 * h_7a402b5b5c;
-        let h_ce4e0bbb5c = T::c(0.3333333333333333) * h_1636385a15;
-        let h_959f52eb67 = h_cc7f0fc258 + h_ce4e0bbb5c;
-        let h_2746427c65 = h_959f52eb67 * ramp_length;
-        let h_8d8de21da5 = h_2746427c65 + h_835779dd93;
-        let k_118313e598 = h_8d8de21da5;
-        let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
-        let h_e03b7855f3 = T::c(-0.16666666666666666) * h_a82e457895;
-        let h_18772d4639 = h_1c6304b33a + h_e03b7855f3;
-        let h_c7cca110ea = h_18772d4639 * h_8dbed87d34;
-        let h_e0e45bf8e9 = T::c(-0.03333333333333333) * h_a42b851733;
-        let h_14e6468faf = h_c7cca110ea + h_e0e45bf8e9;
-        let k_11c481bc69 = h_14e6468faf;
-        let k_11c8dfe53e = h_a7932e5189;
-        let k_11da99d470 = pivot_z;
-        let k_11e9382add = h_21e4471d26;
-        let h_2620ba63e2 = T::c(-0.3333333333333333) * h_cc4d1631c9;
-        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
-        let h_eb9ffbed09 = h_d847e5de7d * h_e019385a86;
-        let h_52c9948bd0 = h_2620ba63e2 + h_eb9ffbed09;
-        let h_21a7b54c12 = h_52c9948bd0 * ramp_length;
-        let k_11f0c4f9bd = h_21a7b54c12;
-        let h_abde81b3c9 = T::c(0.16666666666666666) * pivot_x;
-        let h_530699b6fd = h_9dcd04426b * h_abde81b3c9;
-        let h_7bff573f9e = T::c(-0.08333333333333333) * h_64a3138809;
-        let h_b38bf18f49 = h_530699b6fd + h_7bff573f9e;
-        let k_1208bdbab5 = h_b38bf18f49;
-        let k_121776011a = h_35a805d968;
-        let h_1f416b3189 = T::c(-0.75) * h_e2ab25c8e2;
-        let h_5c20230225 = h_1f416b3189 + h_a59b64f540;
-        let h_8e355f86df = h_5c20230225 * h_77c8e3be9f;
-        let h_c901482357 = h_8e355f86df + h_c296f0dc9b;
-        let h_53630556b1 = h_9dcd04426b * h_c901482357;
-        let h_7188dfe512 = T::c(15.0) * h_e2ab25c8e2;
-        let h_5e06f05f18 = h_50bb6d4af2 + h_7188dfe512;
-        let h_14d96defcd = h_5e06f05f18 * ramp_mass_per_length;
-        let h_1ac75b8701 = T::c(-11.25) * h_2f97675f3b;
-        let h_3f47716d32 = T::c(4.5) * h_b8ccd5761d;
-        let h_e02ebdd31e = h_64aa0f8809 * h_a73e1318f7;
-        let h_fbcec2a376 = h_3f47716d32 + h_e02ebdd31e;
-        let h_df214e814d = h_fbcec2a376 * ramp_length;
-        let h_e955681028 = h_1ac75b8701 + h_df214e814d;
-        let h_d9552c6c42 = h_e955681028 * ramp_length;
-        let h_3cbf8705eb = h_14d96defcd + h_d9552c6c42;
-        let h_a7e015814d = h_3cbf8705eb * ramp_length;
-        let h_b6486654c2 = T::c(0.3333333333333333) * h_a093136e58;
-        let h_4a289b265d = T::c(-11.25) * h_e2ab25c8e2;
-        let h_229d3f94a5 = h_4a289b265d + h_f69b78fcc4;
-        let h_ba8904a901 = h_229d3f94a5 * ramp_support;
-        let h_d46fa2b27f = h_b6486654c2 + h_ba8904a901;
-        let h_be5f6d4051 = h_d46fa2b27f * ramp_mass_per_length;
-        let h_68997384fd = h_a7e015814d + h_be5f6d4051;
-        let h_3d1a34cb09 = h_68997384fd * ramp_length;
-        let h_8d8f28eba4 = T::c(-0.5) * pivot_z;
-        let h_2f11c9be69 = h_2318376db4 * h_8d8f28eba4;
-        let h_5a91f64f6f = T::c(4.5) * h_e2ab25c8e2;
-        let h_a914a71c89 = h_5a91f64f6f + h_5c19c63124;
-        let h_4064ed792e = h_a914a71c89 * ramp_support;
-        let h_2cf36fd105 = h_2f11c9be69 + h_4064ed792e;
-        let h_88a4a5cad0 = h_2cf36fd105 * ramp_support;
-        let h_b5fecd8745 = T::c(-0.6666666666666666) * h_9205de02cf;
-        let h_912ba3309b = h_88a4a5cad0 + h_b5fecd8745;
-        let h_e0994a2960 = h_912ba3309b * ramp_mass_per_length;
-        let h_6f2a4257f7 = h_3d1a34cb09 + h_e0994a2960;
-        let h_c3086bf281 = h_6f2a4257f7 * ramp_length;
-        let h_12fcd2e6c4 = h_53630556b1 + h_c3086bf281;
-        let k_121d1862ff = h_12fcd2e6c4;
-        let k_1221d396a1 = h_ed4a788427;
-        let k_123e4cefa7 = h_0e81779363;
-        let h_1eda133e93 = T::c(-0.08333333333333333) * h_64aa0f8809;
-        let h_abe58db3c9 = T::c(0.16666666666666666) * pivot_z;
-        let h_ee6cf45b6a = h_9dcd04426b * h_abe58db3c9;
-        let h_47e0b44f07 = h_1eda133e93 + h_ee6cf45b6a;
-        let k_125ed53565 = h_47e0b44f07;
-        let k_128aa2cace = h_0e81779363;
-        let k_12a8beea0a = h_c57e2a933e;
-        let h_7234d0f9e8 = h_a7932e5189 * h_bb9fa26f7c;
-        let k_12b6eb606c = h_7234d0f9e8;
-        let h_5cb76bd632 = T::c(-0.25) * h_6a512a8187;
-        let h_14f2d3002c = h_1fee1cc90a * h_5cb76bd632;
-        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
-        let h_4a541cb1e1 = h_14f2d3002c + h_4f0bc5713a;
-        let h_7677e853ad = h_4a541cb1e1 * h_bb9fa26f7c;
-        let k_12d7460700 = h_7677e853ad;
-        let h_52c2aa5e1d = T::c(0.05) * h_1fee1cc90a;
-        let h_95e57fc47b = T::c(-0.08333333333333333) * h_9dcd04426b;
-        let h_4127258a85 = h_52c2aa5e1d + h_95e57fc47b;
-        let h_faaca557b1 = h_4127258a85 * ramp_length;
-        let k_12d7480700 = h_faaca557b1;
-        let h_6ef3d65bc0 = T::c(-0.05) * h_674b29f070 * h_a86135c5da;
-        let h_44b51957ca = T::c(0.25) * h_6a512a8187;
-        let h_00969fc357 = h_44b51957ca + h_ae97bbb593;
-        let h_040aff83cf = h_00969fc357 * ramp_mass_per_length;
-        let h_affa0c20c7 = T::c(0.75) * h_740cae9db3;
-        let h_d5d9820ac0 = T::c(-0.2) * h_2e533ffd02;
-        let h_fa83ce0fd4 = h_affa0c20c7 + h_d5d9820ac0;
-        let h_47f18b0e81 = h_fa83ce0fd4 * ramp_length;
-        let h_d819147a15 = h_040aff83cf + h_47f18b0e81;
-        let h_100d551a65 = h_d819147a15 * ramp_length;
-        let h_30776ceff0 = T::c(0.5) * h_9826bfc815;
-        let h_2630b78c7b = h_30776ceff0 + h_92190f905e;
-        let h_d6004b7cb6 = h_2630b78c7b * h_9dcd04426b;
-        let h_305efff300 = h_100d551a65 + h_d6004b7cb6;
-        let h_bbeb7469f9 = h_305efff300 * h_bb9fa26f7c;
-        let h_e340285f14 = h_6ef3d65bc0 + h_bbeb7469f9;
-        let k_12d7490700 = h_e340285f14;
-        let h_31dd5b35e7 = T::c(0.004761904761904762) * h_1fee1cc90a;
-        let h_f22f5efa80 = T::c(0.016666666666666666) * h_3211f27028;
-        let h_a0bcedcc60 = T::c(-0.016666666666666666) + h_f22f5efa80;
-        let h_4d035a5ce0 = h_9dcd04426b * h_a0bcedcc60;
-        let h_143af65805 = h_31dd5b35e7 + h_4d035a5ce0;
-        let k_12f4a4a41b = h_143af65805;
-        let k_13056e5873 = h_e52a9e8041;
-        let k_131bfaa55e = h_35ac32db74;
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_23def9d0d9 = T::c(2.0) * h_23c00a2b54;
-        let h_f5d6a699f0 = h_23def9d0d9 + h_dfbbcef7ed;
-        let h_8081e663a9 = h_c0a22ca4b2 * h_f5d6a699f0;
-        let h_6d2de5d3d7 = T::c(-6.0) * h_adf94cd3c4;
-        let h_59ab0d3085 = h_296b48841e * h_6d2de5d3d7;
-        let h_ee781e8183 = h_59ab0d3085 * h_c0a22ca4b2;
-        let h_f28f88a146 = h_3f3011b8c8 * h_c0a22ca4b2;
-        let h_685183003c = h_ee781e8183 + h_f28f88a146;
-        let h_f22c42bee9 = h_685183003c * ramp_support;
-        let h_fe9daff9b3 = h_8081e663a9 + h_f22c42bee9;
-        let k_133170a96f = h_fe9daff9b3;
-        let k_133eb2c085 = h_fc69cb6b99;
-        let h_c96de01d38 = h_18772d4639 * h_9dcd04426b;
-        let h_c82f93a67e = T::c(-0.03333333333333333) * h_6a512a8187;
-        let h_fa7107a411 = h_1fee1cc90a * h_c82f93a67e;
-        let h_3621421f94 = h_c96de01d38 + h_fa7107a411;
-        let k_13522c4101 = h_3621421f94;
-        let h_c67b108f67 = pivot_x * ramp_support;
-        let h_bfd59d9e0e = T::c(-0.16666666666666666) * h_c67b108f67;
-        let h_29732ea92d = pivot_x * ramp_length;
-        let h_cb147e2bf4 = T::c(0.08333333333333333) * h_29732ea92d;
-        let h_8495c15430 = h_bfd59d9e0e + h_cb147e2bf4;
-        let k_135928b3a2 = h_8495c15430;
-        let k_1359f2b5fb = h_f510888a65;
-        let h_1573f5dcce = h_8d7cbb1766 * h_da8628fa83;
-        let h_3dbb85b934 = h_1573f5dcce * h_5b63aa2483;
-        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
-        let h_7424092c3d = T::c(6.0) * h_b57680dec2 * h_ca7438a34b;
-        let h_76cea81094 = T::c(-12.0) * ramp_damping;
-        let h_d855e58952 = h_76cea81094 * h_e61f478095;
-        let h_a0cebc9506 = h_7424092c3d + h_d855e58952;
-        let h_4cbb42352d = h_a0cebc9506 * ramp_support;
-        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
-        let h_a7b74fa4b6 = h_68631b6fdb * h_a2c1ecc6d4;
-        let h_6aeb7cf092 = h_3dbb85b934 + h_4cbb42352d + h_a7b74fa4b6;
-        let k_137c953399 = h_6aeb7cf092;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
-        let h_4ff9d9e256 = h_c3d426b16e * h_d16e7331ff;
-        let h_fbacd4c668 = h_4ff9d9e256 * h_a2c1ecc6d4;
-        let h_2c4b74f4aa = h_1abc0dde9e + h_fbacd4c668;
-        let k_137c963399 = h_2c4b74f4aa;
-        let k_137ee914f0 = h_35ac32db74;
-        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
-        let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
-        let k_139b7cbc77 = h_bd74cc9561;
-        let h_a261b2e727 = riding_mass + rocket_mass;
-        let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
-        let h_bf7f5de6f0 = -(h_c79ef3b6eb);
-        let k_139b7dbc77 = h_bf7f5de6f0;
-        let k_13aee0cfba = rocket_mass;
-        let k_13bc58a2d2 = h_6a0955a3b4;
-        let k_13bf51907c = h_1fe9c8964e;
-        let k_13ca52cfc6 = rocket_mass;
-        let k_13ee57a7c4 = h_35ac32db74;
-        let k_13f04bf771 = h_40a481ae10;
-        let k_1413006073 = h_c57e2a933e;
-        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
-        let h_6191806dfb = T::c(-0.2) * h_9ffefc4aa0;
-        let h_db72206b62 = h_6191806dfb * h_b9ca03f5c8;
-        let h_10fa73379e = T::c(-0.1) * h_b5ea4a5a42;
-        let h_9fe75ec6d8 = T::c(0.2) * h_748e6a4585;
-        let h_12de84f6d9 = h_10fa73379e + h_9fe75ec6d8;
-        let h_6a54cc100b = h_12de84f6d9 * ramp_support;
-        let h_7277dd79a5 = T::c(-0.03333333333333333) * h_af01a08272;
-        let h_560da4b83f = h_6a54cc100b + h_7277dd79a5;
-        let h_ee41c0eee8 = h_560da4b83f * ramp_support;
-        let h_ec4c425070 = h_db72206b62 + h_ee41c0eee8;
-        let h_0acee649dc = h_815b3cd6b2 * h_ec4c425070;
-        let h_f0acd4a0b0 = T::c(1.4) * h_e7dd261d51;
-        let h_2a4c7c6b40 = h_6a6b6c5e9b + h_f0acd4a0b0;
-        let h_241671660b = h_2a4c7c6b40 * ramp_support;
-        let h_7bef767816 = T::c(0.6666666666666666) * h_050099f1b3;
-        let h_ea5e497b53 = h_241671660b + h_7bef767816;
-        let h_be6c05e5dd = h_1ccfb350a4 + h_ea5e497b53;
-        let h_16ca8fac6a = h_77c8e3be9f * h_be6c05e5dd;
-        let h_a7b48cbfa0 = h_16ca8fac6a + h_ff15fe5f97;
-        let h_79186f827a = h_9dcd04426b * h_a7b48cbfa0;
-        let h_392372968f = T::c(1.5) * h_9a447ab0bd;
-        let h_a3211e8012 = T::c(14.0) * h_e7dd261d51;
-        let h_72c77de428 = h_392372968f + h_a3211e8012;
-        let h_2e4bafddaa = h_72c77de428 * ramp_support;
-        let h_b20bcfdeae = T::c(1.4) * h_050099f1b3;
-        let h_7f12e74582 = h_2e4bafddaa + h_b20bcfdeae;
-        let h_f859b64c98 = T::c(3.0) * h_b9ca03f5c8;
-        let h_c696385a61 = h_7f12e74582 + h_f859b64c98;
-        let h_59228460a9 = h_9dcd04426b * h_c696385a61;
-        let h_728a5fd552 = T::c(0.16666666666666666) * h_9a447ab0bd;
-        let h_994acbe238 = T::c(9.8) * h_e7dd261d51;
-        let h_342b91fd69 = h_728a5fd552 + h_994acbe238;
-        let h_38e9a2023e = h_342b91fd69 * ramp_mass_per_length;
-        let h_5e334f02ad = h_0009df5ed8 * h_fb76c2cd77;
-        let h_d5e19c4acc = h_9dcd04426b * h_9fa372981a;
-        let h_f3be5625aa = T::c(-3.4) * h_d5e19c4acc;
-        let h_f61346eb0c = h_5e334f02ad + h_f3be5625aa;
-        let h_c016963f1d = h_f61346eb0c * ramp_length;
-        let h_a1b51607cb = h_38e9a2023e + h_c016963f1d;
-        let h_3e0e92fff4 = h_a1b51607cb * ramp_length;
-        let h_43e2bc8403 = T::c(-0.4) * h_050099f1b3;
-        let h_97294be67c = T::c(-0.8) * h_9a447ab0bd;
-        let h_ff16544ec2 = T::c(-15.4) * h_e7dd261d51;
-        let h_d40bc10881 = h_97294be67c + h_ff16544ec2;
-        let h_d5696735c0 = h_d40bc10881 * ramp_support;
-        let h_4d9e37ed70 = h_43e2bc8403 + h_d5696735c0;
-        let h_bedfa12021 = T::c(-0.8) * h_b9ca03f5c8;
-        let h_a38dbdb89a = h_4d9e37ed70 + h_bedfa12021;
-        let h_b0ebed4c77 = h_a38dbdb89a * ramp_mass_per_length;
-        let h_5adb7a7360 = h_3e0e92fff4 + h_b0ebed4c77;
-        let h_f8032fb3f3 = h_5adb7a7360 * ramp_length;
-        let h_54db666c66 = h_59228460a9 + h_f8032fb3f3;
-        let h_4760e418ae = h_54db666c66 * ramp_length;
-        let h_391d834e83 = T::c(-7.0) * h_e7dd261d51;
-        let h_d2531cdff5 = T::c(-1.3333333333333333) * h_9a447ab0bd;
-        let h_7267f21071 = h_391d834e83 + h_d2531cdff5;
-        let h_428b8139a5 = h_7267f21071 * ramp_support;
-        let h_97ce4ed2cf = T::c(-1.6666666666666667) * h_050099f1b3;
-        let h_34b303f490 = h_428b8139a5 + h_97ce4ed2cf;
-        let h_e021f55cfa = T::c(-4.0) * h_b9ca03f5c8;
-        let h_6cc23a28ab = h_34b303f490 + h_e021f55cfa;
-        let h_f86cd2130d = h_6cc23a28ab * h_77c8e3be9f;
-        let h_b7b9f7bb36 = h_6f72b0dcec + h_f86cd2130d;
-        let h_723d570acd = h_b7b9f7bb36 * ramp_mass_per_length;
-        let h_8ab890d8ab = h_4760e418ae + h_723d570acd;
-        let h_a76cff5c6e = h_8ab890d8ab * ramp_length;
-        let h_e8affa01cc = h_79186f827a + h_a76cff5c6e;
-        let h_72fc422cac = h_e8affa01cc * ramp_length;
-        let h_2d984ffc01 = h_0acee649dc + h_72fc422cac;
-        let k_141bdaae0f = h_2d984ffc01;
-        let h_1ca21aa35e = T::c(0.08333333333333333) * h_2318376db4;
-        let h_11f77f829c = T::c(0.2) * h_20c3b130d2;
-        let h_0458c92d54 = T::c(-0.06666666666666667) * h_88d4395d2b;
-        let h_1ae7b08318 = T::c(-0.22857142857142856) * h_ee6e4e29ac;
-        let h_0d84defe48 = T::c(0.15714285714285714) * h_d87fd95f04;
-        let h_3c5427e1fc = T::c(-0.02857142857142857) * h_1f8d79d752;
-        let h_03b060c130 = h_0d84defe48 + h_3c5427e1fc;
-        let h_9d3b554240 = h_03b060c130 * ramp_support;
-        let h_fc541ff682 = h_1ae7b08318 + h_9d3b554240;
-        let h_b0110eb1f0 = h_fc541ff682 * ramp_support;
-        let h_c4594ac777 = T::c(-0.4) * h_c5d8ad2357;
-        let h_351e0c1c43 = h_0458c92d54 + h_b0110eb1f0 + h_c4594ac777;
-        let h_3fe6e0f7c7 = h_351e0c1c43 * ramp_support;
-        let h_006f6af62d = h_11f77f829c + h_3fe6e0f7c7;
-        let h_5dc5eb31e1 = h_006f6af62d * h_77c8e3be9f;
-        let h_ffb59a3cc3 = T::c(-0.6666666666666666) * h_de8d3fc6c2;
-        let h_49713c9931 = h_5dc5eb31e1 + h_ffb59a3cc3;
-        let h_47620b5cdc = h_49713c9931 * ramp_support;
-        let h_af075e253d = h_1ca21aa35e + h_47620b5cdc;
-        let h_38c38afc38 = h_af075e253d * ramp_support;
-        let h_20864881b5 = h_38c38afc38 + h_8293b6b4eb;
-        let h_93a8106909 = h_20864881b5 * h_9dcd04426b;
-        let h_675c862072 = T::c(0.13333333333333333) * h_de8d3fc6c2;
-        let h_88df82d38b = T::c(3.2) * h_d5d69e9d17;
-        let h_028ce842b7 = h_675c862072 + h_88df82d38b;
-        let h_38b042157a = h_028ce842b7 * ramp_mass_per_length;
-        let h_9171b08fdb = T::c(-1.7714285714285714) * h_e491f8b10c;
-        let h_ba4a299f06 = T::c(-0.07142857142857142) * h_0009df5ed8;
-        let h_d698d895e8 = T::c(0.5428571428571428) * h_c5b03dc0fe;
-        let h_7f07b99891 = h_ba4a299f06 + h_d698d895e8;
-        let h_f780402070 = h_7f07b99891 * ramp_length;
-        let h_28def73caf = h_9171b08fdb + h_f780402070;
-        let h_8d7871bd71 = h_28def73caf * ramp_length;
-        let h_a111a82bb1 = h_38b042157a + h_8d7871bd71;
-        let h_a24f799599 = h_a111a82bb1 * ramp_length;
-        let h_637e1367a1 = T::c(-3.4) * h_d5d69e9d17;
-        let h_bdf8fcd556 = T::c(-0.6) * h_de8d3fc6c2;
-        let h_689f8c291a = h_637e1367a1 + h_bdf8fcd556;
-        let h_30b781f73e = h_689f8c291a * ramp_support;
-        let h_9e0b194d76 = h_30b781f73e + h_596049f277;
-        let h_cd01bc8eb5 = h_9e0b194d76 * ramp_mass_per_length;
-        let h_e33dfaef15 = h_a24f799599 + h_cd01bc8eb5;
-        let h_4cdd4a2978 = h_e33dfaef15 * ramp_length;
-        let h_82f995ae99 = T::c(-0.1) * h_2318376db4;
-        let h_1c8a61e24c = T::c(2.0) * h_d5d69e9d17;
-        let h_1adbe39e69 = h_1c8a61e24c + h_de8d3fc6c2;
-        let h_ac78de41fb = h_1adbe39e69 * ramp_support;
-        let h_3df1b93090 = h_82f995ae99 + h_ac78de41fb;
-        let h_48562889be = h_3df1b93090 * ramp_support;
-        let h_c04e335ff4 = T::c(-0.1) * h_6a512a8187;
-        let h_6f831ee1c1 = h_48562889be + h_c04e335ff4;
-        let h_7d58a543ba = h_6f831ee1c1 * ramp_mass_per_length;
-        let h_fef5f81125 = h_4cdd4a2978 + h_7d58a543ba;
-        let h_da009a5289 = h_fef5f81125 * ramp_length;
-        let h_9c77d99c28 = h_93a8106909 + h_da009a5289;
-        let k_141be0ae0f = h_9c77d99c28;
-        let h_75e79ca99b = -(h_c5d8ad2357);
-        let h_1b21bbd507 = T::c(0.8571428571428571) * h_fbb92299bd;
-        let h_212d292ff2 = T::c(0.2) * h_9ffefc4aa0;
-        let h_444bccb3af = h_212d292ff2 * h_748e6a4585;
-        let h_ceba0b56b1 = h_1b21bbd507 + h_444bccb3af;
-        let h_60a3687f82 = h_ceba0b56b1 * ramp_support;
-        let h_8311452a02 = T::c(-0.4) * h_748e6a4585;
-        let h_90752be3e0 = h_60a3687f82 + h_8311452a02;
-        let h_f97e1870e5 = h_90752be3e0 * ramp_support;
-        let h_0e3fc89a2e = h_75e79ca99b + h_f97e1870e5;
-        let h_ccb4a67c9b = h_9a447ab0bd * h_c2ba1c3496;
-        let h_3e5ab465d9 = h_0e3fc89a2e + h_ccb4a67c9b;
-        let h_3a855f2299 = h_3e5ab465d9 * ramp_support;
-        let h_8b95a81ed5 = T::c(0.4) * h_9ffefc4aa0;
-        let h_54d1f19519 = h_8b95a81ed5 * h_b9ca03f5c8;
-        let h_5b1ad24d6b = h_3a855f2299 + h_54d1f19519;
-        let h_94a140cbe0 = h_5b1ad24d6b * h_815b3cd6b2;
-        let h_12da3c9d7a = T::c(-0.3333333333333333) * h_9a447ab0bd;
-        let h_43962d1235 = T::c(6.0) * h_c5d8ad2357;
-        let h_8055d9925f = T::c(-19.6) * h_748e6a4585;
-        let h_d15bed89dd = T::c(-678.8571428571429) * h_8b79748678;
-        let h_b35a11d49c = h_8055d9925f + h_d15bed89dd;
-        let h_87b07da868 = h_b35a11d49c * ramp_support;
-        let h_6bc7f9cd17 = h_43962d1235 + h_87b07da868;
-        let h_a0630d12bc = h_6bc7f9cd17 * ramp_support;
-        let h_c830efd541 = h_12da3c9d7a + h_a0630d12bc;
-        let h_8da87d7a96 = h_c830efd541 * ramp_mass_per_length;
-        let h_f87bf79b2c = -(h_748e6a4585);
-        let h_73f6704c52 = h_d15bed89dd + h_f87bf79b2c;
-        let h_50257dd3fe = h_73f6704c52 * ramp_mass_per_length;
-        let h_7e9cb42e4e = h_b1052b9c4b * ramp_mass_per_length;
-        let h_5f016c0381 = h_5175444006 * h_7e9cb42e4e;
-        let h_3fe6b475a4 = T::c(424.2857142857143) * h_5f016c0381;
-        let h_a6b9c1e36f = h_9dcd04426b * h_b1052b9c4b;
-        let h_15112811a7 = T::c(-10.285714285714286) * h_a6b9c1e36f;
-        let h_3c7f2c7d5f = h_01e75f510d * h_1fee1cc90a;
-        let h_38b05f37d7 = T::c(0.8571428571428571) * h_3c7f2c7d5f;
-        let h_a55d3f3348 = h_15112811a7 + h_38b05f37d7;
-        let h_22be5bbec4 = h_a55d3f3348 * ramp_length;
-        let h_ab55333b8a = h_b04482ee9e * h_b1052b9c4b;
-        let h_62a236ad96 = T::c(56.57142857142857) * h_ab55333b8a;
-        let h_448dd91320 = h_22be5bbec4 + h_62a236ad96;
-        let h_3002c9fff0 = h_448dd91320 * ramp_length;
-        let h_4a3171791f = h_43138696bd * h_7e9cb42e4e;
-        let h_e1bbd5917a = T::c(-188.57142857142858) * h_4a3171791f;
-        let h_fe1d856acf = h_3002c9fff0 + h_e1bbd5917a;
-        let h_de981ff7dd = h_fe1d856acf * ramp_length;
-        let h_083b288f64 = h_3fe6b475a4 + h_de981ff7dd;
-        let h_86626ca4d1 = h_083b288f64 * ramp_length;
-        let h_b5f14ac05b = h_50257dd3fe + h_86626ca4d1;
-        let h_9f77a49bfc = h_b5f14ac05b * ramp_length;
-        let h_4e6023ee49 = T::c(792.0) * h_8b79748678;
-        let h_7cea447e94 = T::c(6.8) * h_748e6a4585;
-        let h_f39a1287f0 = h_4e6023ee49 + h_7cea447e94;
-        let h_e94304e2a6 = h_f39a1287f0 * ramp_support;
-        let h_eb96569513 = h_75e79ca99b + h_e94304e2a6;
-        let h_a591e1a16e = h_eb96569513 * ramp_mass_per_length;
-        let h_5f159a5a2f = h_9f77a49bfc + h_a591e1a16e;
-        let h_de1f63371c = h_5f159a5a2f * ramp_length;
-        let h_8d98ac1979 = h_8da87d7a96 + h_de1f63371c;
-        let h_10d835cb33 = h_8d98ac1979 * ramp_length;
-        let h_32db1fd32d = T::c(-15.0) * h_c5d8ad2357;
-        let h_42fdcf7a6f = T::c(30.8) * h_748e6a4585;
-        let h_8a0661a5a4 = T::c(424.2857142857143) * h_8b79748678;
-        let h_b7c0da6915 = h_42fdcf7a6f + h_8a0661a5a4;
-        let h_9a3901ba92 = h_b7c0da6915 * ramp_support;
-        let h_ab3c9cb724 = h_32db1fd32d + h_9a3901ba92;
-        let h_5b858da197 = h_ab3c9cb724 * ramp_support;
-        let h_8ce7ca9128 = T::c(1.6) * h_9a447ab0bd;
-        let h_b6b6706d09 = h_5b858da197 + h_8ce7ca9128;
-        let h_ae9dae687c = h_b6b6706d09 * ramp_support;
-        let h_e841daa369 = T::c(0.4) * h_050099f1b3;
-        let h_932aeb4b57 = h_ae9dae687c + h_e841daa369;
-        let h_495012280c = h_2db320f79d + h_932aeb4b57;
-        let h_4f63556f5e = h_495012280c * ramp_mass_per_length;
-        let h_81275ba03c = h_10d835cb33 + h_4f63556f5e;
-        let h_3c6b2e7134 = h_81275ba03c * ramp_length;
-        let h_17e350f283 = T::c(20.0) * h_c5d8ad2357;
-        let h_d18c341f05 = T::c(-28.0) * h_748e6a4585;
-        let h_f99ce0f614 = T::c(-188.57142857142858) * h_8b79748678;
-        let h_534df3e7a9 = h_d18c341f05 + h_f99ce0f614;
-        let h_31c9168bf0 = h_534df3e7a9 * ramp_support;
-        let h_1751f5a0ae = h_17e350f283 + h_31c9168bf0;
-        let h_9e1b8cd577 = h_1751f5a0ae * ramp_support;
-        let h_9ffb4967b3 = T::c(-3.0) * h_9a447ab0bd;
-        let h_f2a92e28ef = h_9e1b8cd577 + h_9ffb4967b3;
-        let h_772334d70a = h_f2a92e28ef * ramp_support;
-        let h_f070872a9f = T::c(-1.4) * h_050099f1b3;
-        let h_270e643cd3 = h_772334d70a + h_f070872a9f;
-        let h_b4c4cddcd1 = h_270e643cd3 + h_c88d1ba362;
-        let h_9e77754d1e = h_9dcd04426b * h_b4c4cddcd1;
-        let h_6300d1d5a7 = h_3c6b2e7134 + h_9e77754d1e;
-        let h_27678d6127 = h_6300d1d5a7 * ramp_length;
-        let h_4f0e62352c = T::c(8.0) * h_b9ca03f5c8;
-        let h_bcf6a672e5 = T::c(1.6666666666666667) * h_050099f1b3;
-        let h_7fdf7628f5 = T::c(2.6666666666666665) * h_9a447ab0bd;
-        let h_bade7039ee = T::c(56.57142857142857) * h_8b79748678;
-        let h_f5815fbf51 = T::c(14.0) * h_748e6a4585;
-        let h_8259cd0975 = h_bade7039ee + h_f5815fbf51;
-        let h_8f7b29a53e = h_8259cd0975 * ramp_support;
-        let h_55109a659c = h_32db1fd32d + h_8f7b29a53e;
-        let h_bab834d7f8 = h_55109a659c * ramp_support;
-        let h_637210802a = h_7fdf7628f5 + h_bab834d7f8;
-        let h_d18b1ef8dd = h_637210802a * ramp_support;
-        let h_a7d64e0f67 = h_bcf6a672e5 + h_d18b1ef8dd;
-        let h_499b5f2af9 = h_4f0e62352c + h_a7d64e0f67;
-        let h_2d61473105 = h_499b5f2af9 * h_77c8e3be9f;
-        let h_07849d4e8c = h_2d61473105 + h_5e2f11d8b8;
-        let h_f475bb3a50 = h_07849d4e8c * ramp_mass_per_length;
-        let h_3033b36f49 = h_27678d6127 + h_f475bb3a50;
-        let h_8c431c99c2 = h_3033b36f49 * ramp_length;
-        let h_380bf61cb2 = -(h_9a447ab0bd);
-        let h_6dffcc2371 = T::c(-2.8) * h_748e6a4585;
-        let h_6ff7b7e3fb = T::c(-10.285714285714286) * h_8b79748678;
-        let h_f2401006aa = h_6dffcc2371 + h_6ff7b7e3fb;
-        let h_3a4d1f6801 = h_f2401006aa * ramp_support;
-        let h_7edf941cbf = h_3a4d1f6801 + h_43962d1235;
-        let h_d58be1adff = h_7edf941cbf * ramp_support;
-        let h_ae29eaba2d = h_380bf61cb2 + h_d58be1adff;
-        let h_d8001e6e12 = h_ae29eaba2d * ramp_support;
-        let h_582d9eb80b = h_4addcd3686 + h_d8001e6e12;
-        let h_c7ad1fbcc8 = h_582d9eb80b + h_e021f55cfa;
-        let h_5e3e77f88b = h_77c8e3be9f * h_c7ad1fbcc8;
-        let h_f7a2f66bf5 = h_5e3e77f88b + h_961da65bd6;
-        let h_d4e49ae3df = h_9dcd04426b * h_f7a2f66bf5;
-        let h_e0ccc6aa24 = h_8c431c99c2 + h_d4e49ae3df;
-        let h_f5142de9bf = h_e0ccc6aa24 * ramp_length;
-        let h_8e1f99ab23 = h_94a140cbe0 + h_f5142de9bf;
-        let k_141be1ae0f = h_8e1f99ab23;
-        let h_ace363acb2 = h_106a37ce01 * pivot_x;
-        let h_1d21ee585f = h_920cba02cf + h_ace363acb2;
-        let h_561b070bbc = h_1d21ee585f * ramp_mass_per_length;
-        let h_6f2aaeacf9 = h_cc4d1631c9 * h_e65c781f8d;
-        let h_7dedf72b4e = h_561b070bbc + h_6f2aaeacf9;
-        let h_15b4f98637 = h_7dedf72b4e * ramp_length;
-        let k_142f4f076c = h_15b4f98637;
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
+        let h_daab0b4227 = h_8dbed87d34 * h_b4a3bca409;
+        let h_0f696db3e5 = T::c(0.05) * h_daab0b4227;
+        let h_331af97dd5 = T::c(-0.25) * h_9826bfc815;
+        let h_fc478df75a = T::c(0.03333333333333333) * h_6a512a8187;
+        let h_950506c473 = h_331af97dd5 + h_fc478df75a;
+        let h_a089e4a0ec = h_7a402b5b5c * h_950506c473;
+        let h_3cc4513131 = h_0f696db3e5 + h_a089e4a0ec;
+        let h_953aa8f9f0 = h_3cc4513131 * ramp_length;
+        let h_42fdd3beb0 = h_6eac6f0775 + h_953aa8f9f0;
+        let k_13bc58a2d2 = h_42fdd3beb0;
         let k_143f9f3f86 = rocket_mass;
-        let k_1456abc3dc = h_fa3512e09b;
-        let k_149402c99e = h_1649f437bc;
-        let k_149966bcca = h_f510888a65;
-        let k_14a83ed596 = h_21e4471d26;
-        let h_4477a3d980 = h_9826bfc815 * pivot_x;
-        let h_c1edfd6d2e = h_3b9f7fda64 + h_4477a3d980;
-        let h_11fad757c4 = h_9dcd04426b * h_c1edfd6d2e;
-        let h_4c512ca994 = T::c(0.3333333333333333) * h_920cba02cf;
-        let h_d67d9d7925 = h_4e426bb739 * h_9826bfc815;
-        let h_08a26472a6 = h_4c512ca994 + h_d67d9d7925;
-        let h_1b57fc2e70 = h_08a26472a6 * ramp_mass_per_length;
-        let h_a901632d5a = h_92078ec555 * h_9dcd04426b;
-        let h_f582063ae9 = h_64a3138809 * h_e9e4eeeca4;
-        let h_5e4aa44706 = h_a901632d5a + h_f582063ae9;
-        let h_91042b53f9 = h_5e4aa44706 * ramp_length;
-        let h_18bf420bba = h_1b57fc2e70 + h_91042b53f9;
-        let h_71a2cd2b55 = h_18bf420bba * ramp_length;
-        let h_979a28320e = h_11fad757c4 + h_71a2cd2b55;
-        let h_74f18ef776 = h_979a28320e * ramp_length;
-        let h_fcddd2c2d2 = T::c(-0.25) * h_1bef3f33fb;
-        let h_19ea466923 = h_74f18ef776 + h_fcddd2c2d2;
-        let k_14a9197163 = h_19ea466923;
-        let k_14adf69a51 = h_c57e2a933e;
-        let h_c1355095a0 = h_7a402b5b5c * h_a78c525189;
-        let k_14c2ede2f8 = h_c1355095a0;
         let k_14d3945852 = rocket_mass;
-        let k_1503bcde57 = h_0e81779363;
-        let k_150cab7bde = h_a78c525189;
         let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
         let k_15264fc4a9 = h_3fbca03b1d;
-        let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
-        let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
-        let k_152650c4a9 = h_0cddb80685;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
+        let h_1b1a9e631f = -(h_87d2343fff);
+        let h_a435c07e4d = h_1b1a9e631f + h_9ffefc4aa0;
+        let k_152650c4a9 = h_a435c07e4d;
         let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
         let k_152656c4a9 = h_49ef634b61;
-        let k_1545ab98d3 = h_1fe9c8964e;
-        let k_155c5aa52c = h_fc69cb6b99;
-        let k_155cf9c2b5 = h_9f26065a38;
-        let k_156ad89961 = h_47cdd5f329;
+        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
         let h_4840474863 = T::c(-2.25) * h_3708d58b00;
         let h_ac4866aece = h_1ccfb350a4 + h_4840474863;
         let h_5b83f7f419 = h_77c8e3be9f * h_ac4866aece;
@@ -5890,6 +2177,7 @@ impl<T: Real> Prepared<T> {
         let h_dbfcc820a0 = h_7a402b5b5c * h_db9a4c1f98;
         let h_821e23c1fe = h_d99c4f35c9 + h_dbfcc820a0;
         let h_ed5fe329b4 = h_821e23c1fe * ramp_length;
+        let h_f535c51bd6 = T::c(-1.25) * h_b9ca03f5c8;
         let h_2013507bca = h_168f965d7c + h_f535c51bd6;
         let h_f773736e5e = h_2013507bca * h_8dbed87d34;
         let h_462d03f03f = h_ed5fe329b4 + h_f773736e5e;
@@ -5904,6 +2192,7 @@ impl<T: Real> Prepared<T> {
         let h_d9b9cd6b67 = h_8dbed87d34 * h_cefca03375;
         let h_18e4d7aac7 = h_32d48eb90c + h_d9b9cd6b67;
         let h_61682c4552 = h_18e4d7aac7 * ramp_length;
+        let h_90baba8559 = T::c(-0.05) * h_9ffefc4aa0;
         let h_38de80e79b = h_90baba8559 * h_b9ca03f5c8;
         let h_c60f1fef72 = T::c(-0.15) * h_4d447ee8fd;
         let h_18c1606d91 = h_38de80e79b + h_c60f1fef72;
@@ -5915,516 +2204,166 @@ impl<T: Real> Prepared<T> {
         let h_ba1b3866be = h_090e15aa3b * h_5259e7fcd5;
         let h_1632f4cb4d = h_61682c4552 + h_ba1b3866be;
         let k_156e5de194 = h_1632f4cb4d;
-        let k_15790d6ba5 = h_c57e2a933e;
-        let k_1583826d21 = h_0e81779363;
-        let k_15cf87ebe1 = h_0e81779363;
-        let k_161d4c6bc8 = h_0e81779363;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
-        let k_162b6a582a = h_35ac32db74;
-        let h_c75c015ba4 = gravity * ramp_length;
-        let h_3ca89a9c3a = -(h_c75c015ba4);
-        let k_16362a0947 = h_3ca89a9c3a;
-        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
-        let h_b754f771f4 = T::c(0.05) * h_c808a52ca2;
-        let h_bf1ea7c00f = h_a3fd57e3d2 + h_b754f771f4;
-        let h_d88b6fa93d = h_77c8e3be9f * h_bf1ea7c00f;
-        let h_db9e3472f4 = h_6f72b0dcec + h_d88b6fa93d;
-        let h_4cc0c1a8a7 = h_b04482ee9e * h_db9e3472f4;
-        let h_632b2f43ad = h_5a19d3810d + h_ff15fe5f97;
-        let h_250552a9fa = h_632b2f43ad * h_9dcd04426b;
-        let h_14b6ee9559 = T::c(-0.3) * h_5d5d7ebfca;
-        let h_f581632099 = T::c(1.25) * h_6b5f48e508;
-        let h_bb21bf91ac = h_14b6ee9559 + h_f581632099;
-        let h_078a481e2c = h_bb21bf91ac * ramp_length;
-        let h_9160ecaefc = T::c(-2.0) * h_c538eca1d5;
-        let h_11fb5cb739 = h_9160ecaefc * h_f2835f14ef;
-        let h_8883816057 = h_11fb5cb739 + h_165638748c;
-        let h_6c91307c83 = h_8883816057 * ramp_mass_per_length;
-        let h_f8d7abb7d0 = h_078a481e2c + h_6c91307c83;
-        let h_de1f0ace29 = h_f8d7abb7d0 * ramp_length;
-        let h_cc230b3706 = h_250552a9fa + h_de1f0ace29;
-        let h_c477c2266d = h_cc230b3706 * ramp_length;
-        let h_4faff33519 = h_4cc0c1a8a7 + h_c477c2266d;
-        let k_163dd48aff = h_4faff33519;
-        let k_1651644750 = h_a7932e5189;
         let k_165cc86c5d = rocket_mass;
-        let k_1662d69518 = rocket_mass;
-        let k_167be61a85 = h_fc69cb6b99;
-        let k_1682b10a04 = h_1fe9c8964e;
         let k_168532cabb = rocket_mass;
-        let h_6e328098a7 = friction * h_ed4a788427;
-        let k_16e6dfa0c9 = h_6e328098a7;
+        let h_5b284eecd1 = T::c(-0.1) * h_9ffefc4aa0;
+        let h_ea01593ec6 = T::c(0.16666666666666666) * h_87d2343fff;
+        let h_a56182b8f9 = h_5b284eecd1 + h_ea01593ec6;
+        let h_8c4c04a261 = h_a56182b8f9 * ramp_support;
+        let h_e37dda44a0 = T::c(0.03333333333333333) + h_8c4c04a261;
+        let h_451f39ec2a = h_7a402b5b5c * h_e37dda44a0;
         let k_1705f5863c = h_451f39ec2a;
-        let h_6ed2895a6f = T::c(0.3333333333333333) * h_812ea82cd7;
-        let h_eb1a2ce22f = T::c(-0.5) * h_c57cd3ecdd;
-        let h_90f2c36f01 = h_6ed2895a6f + h_eb1a2ce22f;
-        let h_01cfc21eb8 = h_90f2c36f01 * ramp_length;
-        let k_174eaa7862 = h_01cfc21eb8;
-        let k_176c57e6e3 = h_c57e2a933e;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let k_1815898938 = h_0b606b693e;
-        let k_18158a8938 = h_fed14a3e65;
-        let k_1821bbe64f = h_f32cd54148;
-        let k_1848e5990d = h_21e4471d26;
+        let k_1848e5990d = h_7aa874955a;
         let k_1881be8d09 = rocket_mass;
-        let k_189dd1fe6b = h_f510888a65;
-        let h_36fff69f21 = T::c(-0.25) * pivot_x;
-        let h_3232337f66 = h_36fff69f21 * h_b4a3bca409;
-        let h_b93e84e2ab = h_296b48841e * pivot_x;
-        let h_d7edda719c = h_3232337f66 + h_b93e84e2ab;
-        let h_0d0be675b2 = h_d7edda719c * ramp_length;
-        let h_5ba7dc5781 = h_08a26472a6 + h_0d0be675b2;
-        let h_5c928a8ef8 = h_5ba7dc5781 * ramp_length;
-        let h_8786933f95 = h_c1edfd6d2e * ramp_support;
-        let h_80e13d5d25 = h_5c928a8ef8 + h_8786933f95;
-        let h_10a9a51986 = h_80e13d5d25 * ramp_length;
-        let h_247fe3652c = h_36fff69f21 * h_c738b73b74;
-        let h_8a20b1ab11 = h_10a9a51986 + h_247fe3652c;
-        let k_18ab46a798 = h_8a20b1ab11;
-        let k_18df7bf1d2 = h_a610c0b195;
-        let k_18df7cf1d2 = h_368baab6bd;
-        let k_18e3352f28 = rocket_mass;
         let k_190c705fdc = h_0e81779363;
         let k_191fc8905c = h_0e81779363;
-        let k_1974981a66 = h_47e0b44f07;
-        let h_73201eba62 = T::c(-4.0) * h_8848f41800;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_ff1b7dd0cb = h_73201eba62 * h_c8f2554d78;
-        let k_1975ece2f7 = h_ff1b7dd0cb;
-        let h_2e430bff1a = h_a724a3c1dc * ramp_area_moment;
-        let h_972abce715 = T::c(-6.0) * h_c538eca1d5;
-        let h_64ac682d2a = h_972abce715 * h_c57cd3ecdd;
-        let h_cdec99afe5 = h_64ac682d2a * h_c8f2554d78;
-        let h_fc28146ea9 = h_2e430bff1a + h_cdec99afe5;
-        let h_28da30dc1c = h_fc28146ea9 * ramp_support;
-        let h_355ae48526 = h_c6ad297684 * h_c8f2554d78;
-        let h_593df9f143 = h_6a512a8187 * ramp_area_moment;
-        let h_e8879d2a8b = T::c(-6.0) * h_b4a3bca409;
-        let h_ef0139f4e5 = h_593df9f143 * h_e8879d2a8b;
-        let h_b1f1b15839 = h_28da30dc1c + h_355ae48526 + h_ef0139f4e5;
-        let k_1975ede2f7 = h_b1f1b15839;
-        let h_9b88daa217 = h_c57cd3ecdd * h_d16e7331ff;
-        let h_fde08425e2 = T::c(4.0) * ramp_area_moment;
-        let h_4dcbd44a72 = h_9b88daa217 * h_fde08425e2;
-        let h_74c479d87e = h_593df9f143 * h_e6378fb974;
-        let h_e8489c5c12 = h_4dcbd44a72 + h_74c479d87e;
-        let k_1975eee2f7 = h_e8489c5c12;
         let k_19ad227f38 = rocket_mass;
-        let h_56c1cfb6cc = T::c(-12.0) * h_73feb7249f;
-        let h_6745a293f6 = h_56c1cfb6cc + h_90430d4a80;
-        let h_31e7d05d33 = h_6745a293f6 * h_c0a22ca4b2;
-        let h_ac5d83270e = h_296b48841e * h_cf98349ab1;
-        let h_b59a315ab3 = h_ac5d83270e * h_adf94cd3c4;
-        let h_a9d60a0117 = h_31e7d05d33 + h_b59a315ab3;
-        let h_39661dbf4f = h_a9d60a0117 * ramp_support;
         let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
         let h_b77c4c7fec = h_725fd782fd * h_adf94cd3c4;
         let h_ee8727b36b = T::c(6.0) * h_de8d3fc6c2;
         let h_b8cd847a6c = h_b77c4c7fec + h_ee8727b36b;
         let h_ec11a50c1d = h_b8cd847a6c * h_c0a22ca4b2;
-        let h_7604bf03c3 = h_39661dbf4f + h_ec11a50c1d;
-        let k_19e2f34dbb = h_7604bf03c3;
+        let h_56c1cfb6cc = T::c(-12.0) * h_73feb7249f;
+        let h_b20e5e5450 = h_6a512a8187 * h_d16e7331ff;
+        let h_90430d4a80 = T::c(4.0) * h_b20e5e5450;
+        let h_6745a293f6 = h_56c1cfb6cc + h_90430d4a80;
+        let h_31e7d05d33 = h_6745a293f6 * h_c0a22ca4b2;
+        let h_cfb084d682 = h_296b48841e * h_f27d631fbf;
+        let h_4f3483f540 = T::c(6.0) * h_cfb084d682;
+        let h_325dd5c005 = h_31e7d05d33 + h_4f3483f540;
+        let h_f6d44f7bef = h_325dd5c005 * ramp_support;
+        let h_cda2361454 = h_ec11a50c1d + h_f6d44f7bef;
+        let k_19e2f34dbb = h_cda2361454;
         let k_19ec1b4775 = h_bcaa8d1793;
-        let k_19f4e40ce2 = h_21a7b54c12;
-        let k_1a2ab01f86 = h_0e81779363;
-        let k_1a49ed3523 = h_0e81779363;
-        let h_9805ca55d3 = T::c(-0.07142857142857142) * h_4d447ee8fd;
-        let h_86e28a2c80 = T::c(0.03333333333333333) * h_9ffefc4aa0;
-        let h_c6ecaefbcf = h_86e28a2c80 * h_b9ca03f5c8;
-        let h_b79676565c = h_9805ca55d3 + h_c6ecaefbcf;
-        let h_1ef166d1da = h_5c40cb00c0 * h_b79676565c;
         let h_8f6c6d05fe = T::c(0.8) * h_b9ca03f5c8;
         let h_add70e6324 = T::c(-2.5) * h_3708d58b00;
         let h_945e58a9fa = h_8f6c6d05fe + h_add70e6324;
         let h_3ce7df405c = h_945e58a9fa * h_9dcd04426b;
-        let h_15a388f500 = T::c(-0.5) * h_c5b03dc0fe;
-        let h_a05c9c44ac = h_15a388f500 + h_fd1fa389a8;
-        let h_1c9251906f = h_a05c9c44ac * ramp_length;
         let h_9f456b84c2 = T::c(-0.16666666666666666) * h_b9ca03f5c8;
         let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
         let h_14598f1148 = h_9f456b84c2 + h_ef234cea9f;
         let h_7262320411 = h_14598f1148 * ramp_mass_per_length;
-        let h_f16e66a52b = h_1c9251906f + h_7262320411;
-        let h_7938fc11dc = h_f16e66a52b * ramp_length;
-        let h_05be2da57b = h_3ce7df405c + h_7938fc11dc;
-        let h_07530cc5b0 = h_05be2da57b * ramp_length;
+        let h_72cf513257 = h_0735d39b9b * h_07c5426bce;
+        let h_fd1fa389a8 = T::c(0.07142857142857142) * h_0009df5ed8;
+        let h_8b8a61d177 = h_72cf513257 + h_fd1fa389a8;
+        let h_7f1eb62d64 = h_8b8a61d177 * ramp_length;
+        let h_806de27a1f = h_7262320411 + h_7f1eb62d64;
+        let h_791d05e452 = h_806de27a1f * ramp_length;
+        let h_45baec6ef4 = h_3ce7df405c + h_791d05e452;
+        let h_72054feaf9 = h_45baec6ef4 * ramp_length;
         let h_7f25d0101f = T::c(2.5) * h_3708d58b00;
         let h_96740a8bd5 = h_7f25d0101f + h_b0c95435b2;
         let h_17315e2c01 = h_77c8e3be9f * h_96740a8bd5;
+        let h_70d6089ce3 = T::c(0.1) * h_2318376db4;
         let h_8f8c06da5f = h_17315e2c01 + h_70d6089ce3;
         let h_933ecf6032 = h_8f8c06da5f * ramp_mass_per_length;
-        let h_bc400f2a9b = h_07530cc5b0 + h_933ecf6032;
-        let h_8da6d4b663 = h_bc400f2a9b * ramp_length;
+        let h_2752e44b6b = h_72054feaf9 + h_933ecf6032;
+        let h_2b17465fd1 = h_2752e44b6b * ramp_length;
         let h_0fecb81414 = T::c(-1.5) * h_3708d58b00;
         let h_e8328eaab6 = T::c(1.3333333333333333) * h_b9ca03f5c8;
         let h_ccc1c0a78e = h_0fecb81414 + h_e8328eaab6;
         let h_cb9712a8d6 = h_77c8e3be9f * h_ccc1c0a78e;
         let h_07af6de2c6 = h_cb9712a8d6 + h_dfa08651e3;
         let h_b7c5657bf6 = h_07af6de2c6 * h_9dcd04426b;
-        let h_5d7080c7fa = h_8da6d4b663 + h_b7c5657bf6;
-        let h_8a158ac1f1 = h_5d7080c7fa * ramp_length;
+        let h_1fca9145c8 = h_2b17465fd1 + h_b7c5657bf6;
+        let h_5e8edac649 = h_1fca9145c8 * ramp_length;
         let h_32b35048d8 = T::c(0.5) * h_3708d58b00;
+        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
         let h_fd445aee34 = h_32b35048d8 + h_a3fd57e3d2;
         let h_9644f3b144 = h_77c8e3be9f * h_fd445aee34;
         let h_e11ffe34b8 = T::c(0.16666666666666666) * h_2318376db4;
         let h_fcae3ff590 = h_9644f3b144 + h_e11ffe34b8;
         let h_e070a38f9a = h_b04482ee9e * h_fcae3ff590;
-        let h_a143ee0fa6 = h_8a158ac1f1 + h_e070a38f9a;
-        let h_3e4f5c858e = h_a143ee0fa6 * ramp_length;
-        let h_d72848dc0f = h_1ef166d1da + h_3e4f5c858e;
-        let k_1a4a47a41f = h_d72848dc0f;
+        let h_d6b3288bab = h_5e8edac649 + h_e070a38f9a;
+        let h_f64c1868b8 = h_d6b3288bab * ramp_length;
+        let h_9805ca55d3 = T::c(-0.07142857142857142) * h_4d447ee8fd;
+        let h_e7d9e7abb6 = T::c(0.03333333333333333) * h_2700e14367;
+        let h_fd9b9f47ce = h_9805ca55d3 + h_e7d9e7abb6;
+        let h_ff976d271f = h_5c40cb00c0 * h_fd9b9f47ce;
+        let h_3d978dbfe5 = h_f64c1868b8 + h_ff976d271f;
+        let k_1a4a47a41f = h_3d978dbfe5;
         let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
         let h_89ad03efee = h_69f5aeaa97 + h_adf94cd3c4;
         let h_b21e27bd8d = T::c(-2.0) * h_89ad03efee;
         let k_1a57137124 = h_b21e27bd8d;
         let k_1a6bc1197b = h_30681fcf3b;
-        let k_1a81568622 = h_0e81779363;
-        let k_1a95f027f3 = h_0e81779363;
         let k_1aa2d3b250 = h_1fe9c8964e;
-        let k_1ac092b00c = h_a78c525189;
         let k_1af056866d = h_7e2b8bbce4;
-        let k_1b11428842 = h_abb1cc3518;
-        let k_1b2c62d7a3 = h_fc69cb6b99;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_2c0b972c22 = T::c(0.16666666666666666) * h_8dbed87d34;
-        let h_a47e9bd3db = T::c(-0.08333333333333333) * ramp_length;
-        let h_b4c0fc742d = h_7a402b5b5c * h_a47e9bd3db;
-        let h_f404264e04 = h_2c0b972c22 + h_b4c0fc742d;
-        let k_1b35f2c152 = h_f404264e04;
-        let k_1b5300ffd6 = h_f510888a65;
-        let k_1b6954f26b = h_f510888a65;
-        let k_1b77d3c03b = gravity;
-        let k_1b7ad8a7de = h_0e81779363;
-        let h_4e48e7b739 = T::c(-1.5) * pivot_z;
-        let h_40bd52d046 = h_4e48e7b739 * h_d5d69e9d17;
-        let h_48d8280850 = T::c(-2.0) * h_50bb6d4af2;
-        let h_eef6ad48da = h_40bd52d046 + h_48d8280850;
-        let h_b86570acae = h_29f88c6087 * h_eef6ad48da;
-        let h_1e579a008c = -(h_9205de02cf);
-        let h_092eea9b36 = T::c(6.0) * h_50bb6d4af2;
-        let h_bd2566a9f4 = T::c(9.0) * h_e2ab25c8e2;
-        let h_b114d5699f = h_092eea9b36 + h_bd2566a9f4;
-        let h_7047413189 = h_b114d5699f * ramp_support;
-        let h_8dcbbec4fa = h_2318376db4 * h_a7932e5189;
-        let h_c84325a975 = h_7047413189 + h_8dcbbec4fa;
-        let h_dbae627e9c = h_c84325a975 * ramp_support;
-        let h_fb9e831e6b = h_1e579a008c + h_dbae627e9c;
-        let h_510089c990 = h_fb9e831e6b * ramp_mass_per_length;
-        let h_30b54101c3 = T::c(9.0) * h_b8ccd5761d;
-        let h_1bc2b066ca = h_93cdbf615c * pivot_z;
-        let h_e82c118daf = h_1bc2b066ca * h_29195c87a4;
-        let h_9447235b92 = h_30b54101c3 + h_e82c118daf;
-        let h_5196602d02 = h_9447235b92 * ramp_length;
-        let h_dc088a6787 = T::c(-22.5) * h_2f97675f3b;
-        let h_83b50b01c7 = h_5196602d02 + h_dc088a6787;
-        let h_12723e9d7a = h_83b50b01c7 * ramp_length;
-        let h_0cfc4602ab = T::c(30.0) * h_e2ab25c8e2;
-        let h_aea0ee62f7 = T::c(2.0) * h_50bb6d4af2;
-        let h_dca92ce4ef = h_0cfc4602ab + h_aea0ee62f7;
-        let h_377b86fd4c = h_dca92ce4ef * ramp_mass_per_length;
-        let h_e05100a1bb = h_12723e9d7a + h_377b86fd4c;
-        let h_1f557f0b50 = h_e05100a1bb * ramp_length;
-        let h_40d6737260 = T::c(0.6666666666666666) * h_a093136e58;
-        let h_2c6406cff1 = h_dfbbcef7ed * pivot_z;
-        let h_cea789962a = T::c(-22.5) * h_e2ab25c8e2;
-        let h_efaf8382e4 = h_2c6406cff1 + h_cea789962a;
-        let h_446e13cefd = h_efaf8382e4 * ramp_support;
-        let h_55a744fd89 = h_40d6737260 + h_446e13cefd;
-        let h_b9e067822e = h_55a744fd89 * ramp_mass_per_length;
-        let h_030d112186 = h_1f557f0b50 + h_b9e067822e;
-        let h_e56dffa614 = h_030d112186 * ramp_length;
-        let h_7776ec1d0c = h_510089c990 + h_e56dffa614;
-        let h_c0c2b38899 = h_7776ec1d0c * ramp_length;
-        let h_f669a2d964 = h_b86570acae + h_c0c2b38899;
-        let k_1b83b89a00 = h_f669a2d964;
-        let h_9469811c33 = h_b04482ee9e * h_f916e9a51d;
-        let h_349d48eca4 = h_599795c38f * h_9dcd04426b;
-        let h_07bedf178c = T::c(-1.25) * h_6b5f48e508;
-        let h_33204fa89c = T::c(0.3) * h_5d5d7ebfca;
-        let h_9d881aa411 = h_07bedf178c + h_33204fa89c;
-        let h_1ea603a61e = h_9d881aa411 * ramp_length;
-        let h_fc37f449a9 = h_8f4a35fbad * ramp_mass_per_length;
-        let h_7c547416c7 = h_1ea603a61e + h_fc37f449a9;
-        let h_cee1da1204 = h_7c547416c7 * ramp_length;
-        let h_01d3c1972d = h_349d48eca4 + h_cee1da1204;
-        let h_f0a4f0ba92 = h_01d3c1972d * ramp_length;
-        let h_a8f6b33d3f = h_9469811c33 + h_f0a4f0ba92;
-        let k_1b98c8316e = h_a8f6b33d3f;
-        let k_1ba04ccc6a = h_9f26065a38;
+        let k_1b6954f26b = h_36b281030b;
         let k_1ba676cef9 = rocket_mass;
-        let k_1be13c8045 = h_0e81779363;
-        let k_1be2338f32 = h_4f6e71a2e4;
-        let h_048d808641 = T::c(-1.3333333333333333) * h_6a512a8187;
-        let h_c1907fe62b = -(h_106a37ce01);
-        let h_3784fa82c0 = h_048d808641 + h_c1907fe62b;
-        let h_660a0ddeed = h_3784fa82c0 * ramp_mass_per_length;
-        let h_253cee11ab = T::c(0.6666666666666666) * h_8848f41800;
-        let h_ee8a9b10fd = h_1fee1cc90a * h_253cee11ab;
-        let h_45e1fa0e0e = h_660a0ddeed + h_ee8a9b10fd;
-        let h_791de85914 = h_45e1fa0e0e * ramp_length;
-        let h_15591f4089 = h_0886cfb077 + h_791de85914;
-        let k_1be577c05e = h_15591f4089;
         let h_3e0803397d = carriage_mass * cm_height;
         let h_a8f5659d33 = carriage_mass * carriage_z;
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
-        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
-        let h_1cc5577c15 = h_2711fbc592 + h_bfbc4d46c8;
-        let h_bc6e0c0cc2 = h_1cc5577c15 * ramp_mass_per_length;
-        let h_7902441d1a = h_9e69c7599a + h_bc6e0c0cc2;
-        let h_3c666499e2 = h_7902441d1a * ramp_length;
-        let h_aca6f9b4da = h_77c8e3be9f * h_dbb51047d8;
-        let h_adee87b7be = h_aca6f9b4da + h_e3403376eb;
-        let h_c167cac408 = h_9dcd04426b * h_adee87b7be;
-        let h_59c3e389f2 = h_3c666499e2 + h_c167cac408;
-        let k_1c047117db = h_59c3e389f2;
-        let h_16a60e1ff2 = h_8d889ceba4 * h_c738b73b74;
-        let h_45b443cda4 = T::c(2.0) * pivot_x;
-        let h_bd98141585 = h_45b443cda4 * h_9826bfc815;
-        let h_144bc9dc15 = h_35138b26d8 + h_bd98141585;
-        let h_8d00169341 = h_144bc9dc15 * ramp_support;
-        let h_7e91b8e22f = T::c(-3.0) * h_9826bfc815;
-        let h_5a053f8284 = h_7e91b8e22f * pivot_x;
-        let h_05d01c0481 = h_5a053f8284 + h_976a049b00;
-        let h_1792f58356 = h_296b48841e * h_45b443cda4;
-        let h_263012f357 = h_8d889ceba4 * h_b4a3bca409;
-        let h_38125ab943 = h_1792f58356 + h_263012f357;
-        let h_1f355bf119 = h_38125ab943 * ramp_length;
-        let h_6371462fc2 = h_05d01c0481 + h_1f355bf119;
-        let h_cc44807c18 = h_6371462fc2 * ramp_length;
-        let h_a708bae394 = h_8d00169341 + h_cc44807c18;
-        let h_4fe4280a51 = h_a708bae394 * ramp_length;
-        let h_2ffb7fe07c = h_16a60e1ff2 + h_4fe4280a51;
-        let k_1c32eaffad = h_2ffb7fe07c;
-        let k_1c4046d2c4 = h_0e81779363;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_9c57153ca8 = -(h_7228565c2c);
-        let h_33752465ee = girder_damping * h_9c57153ca8;
-        let k_1c4170b354 = h_33752465ee;
-        let k_1c7c2c7e4b = h_9f26065a38;
-        let h_9da9b87bb3 = h_45b443cda4 * rocket_mass;
-        let k_1c9f112294 = h_9da9b87bb3;
-        let k_1cb20d3393 = h_0e81779363;
+        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
+        let k_1c9f112294 = h_2d778736f7;
         let k_1cd6122c58 = h_0e81779363;
-        let k_1d0010ed76 = ground_damping;
-        let k_1d2342bb6d = h_35ac32db74;
+        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
+        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
         let h_6ac842612e = T::c(-0.6666666666666666) * h_d1892fc5c8;
         let h_0b56712505 = h_4c7759bbad + h_6ac842612e;
         let h_7121490677 = h_0b56712505 * ramp_length;
         let k_1d9296dc30 = h_7121490677;
-        let h_7a554aca6f = T::c(-0.05) * h_adf94cd3c4;
-        let h_ffc7b9f2ec = T::c(0.16666666666666666) * h_69f5aeaa97;
-        let h_cc01c20878 = h_7a554aca6f + h_ffc7b9f2ec;
-        let h_f4c64a9b16 = h_8dbed87d34 * h_cc01c20878;
-        let k_1d94126f21 = h_f4c64a9b16;
-        let h_feca40403c = T::c(0.25) * h_c738b73b74;
-        let h_6a9ae3e950 = h_7a402b5b5c * h_feca40403c;
-        let h_27d62a1494 = h_740cae9db3 * h_ed4a788427;
-        let h_552c2881e5 = T::c(0.25) * h_fa13debbae;
-        let h_0efa9049c5 = h_27d62a1494 + h_552c2881e5;
-        let h_3673441e61 = h_0efa9049c5 * ramp_length;
-        let h_acb2882e0e = h_445caeecce * h_7a402b5b5c;
-        let h_0e502f7c30 = h_3673441e61 + h_acb2882e0e;
-        let h_0680026a00 = h_0e502f7c30 * ramp_length;
-        let h_e3bb4fa61a = h_8dbed87d34 * h_9f39f93aa0;
-        let h_5485f3f23e = h_0680026a00 + h_e3bb4fa61a;
-        let h_7ef6b080f3 = h_5485f3f23e * ramp_length;
-        let h_b9f4329758 = h_6a9ae3e950 + h_7ef6b080f3;
-        let k_1d9cca25f0 = h_b9f4329758;
         let k_1da995942e = pivot_x;
-        let k_1dc447288e = h_c57e2a933e;
-        let k_1df0a1d07e = rocket_mass;
-        let k_1df459afe8 = h_698fb814a7;
-        let k_1e33acfc54 = h_0e81779363;
-        let k_1e70b09540 = h_6d9eb2187d;
+        let k_1dc447288e = h_0d65d033a4;
+        let h_abde81b3c9 = T::c(0.16666666666666666) * pivot_x;
+        let h_530699b6fd = h_9dcd04426b * h_abde81b3c9;
+        let h_7bff573f9e = T::c(-0.08333333333333333) * h_64a3138809;
+        let h_b38bf18f49 = h_530699b6fd + h_7bff573f9e;
         let k_1e7a34baed = h_b38bf18f49;
-        let k_1f09ed1206 = rocket_mass;
-        let k_1f5cc71c0c = h_0e81779363;
-        let k_1f758b21ac = h_f510888a65;
-        let k_1f906b2b94 = h_0e81779363;
         let h_567d334839 = T::c(0.03333333333333333) * h_a42b851733;
         let h_e9c9f2e739 = T::c(0.16666666666666666) * h_a82e457895;
         let h_ced501c353 = h_900b332f2e + h_e9c9f2e739;
         let h_b7b631eb18 = h_8dbed87d34 * h_ced501c353;
         let h_5e1318094d = h_567d334839 + h_b7b631eb18;
         let k_1f941fe7ed = h_5e1318094d;
-        let h_1e3eeabd93 = h_13b2511f96 * h_f8cff2ec95;
-        let h_39a2181702 = h_c499f34278 * h_f8cff2ec95;
-        let h_6553add763 = h_a321323c8e * h_f8cff2ec95;
-        let h_6a0a2221b0 = h_748e6a4585 * h_f8cff2ec95;
-        let h_2317102eaa = T::c(144.0) * h_6a0a2221b0;
-        let h_6cc1fb9f2f = T::c(72.0) * ramp_damping;
-        let h_0db17c9df9 = h_02d44334f9 * h_6cc1fb9f2f;
-        let h_ffc162de42 = h_883d0504db * h_de87160fef;
-        let h_ebf969cb48 = h_0db17c9df9 + h_ffc162de42;
-        let h_f7375a70bb = h_ebf969cb48 * ramp_support;
-        let h_5f5a16c00d = h_2317102eaa + h_f7375a70bb;
-        let h_69e7e65a03 = h_5f5a16c00d * ramp_support;
-        let h_b44f63dba0 = h_6553add763 + h_69e7e65a03;
-        let h_b7526cbe39 = h_b44f63dba0 * ramp_support;
-        let h_3a658e9e40 = h_39a2181702 + h_b7526cbe39;
-        let h_401021f15b = h_3a658e9e40 * ramp_support;
-        let h_49ecda92be = h_c5d8ad2357 * ramp_damping;
-        let h_4576105b9a = h_49ecda92be * h_7904386d2f;
-        let h_3322d53122 = T::c(-216.0) * h_6a0a2221b0;
-        let h_547b0616e9 = h_8b79748678 * h_f8cff2ec95;
-        let h_824a8fc7ad = T::c(-576.0) * h_547b0616e9;
-        let h_9f771900e4 = h_3322d53122 + h_824a8fc7ad;
-        let h_f7aff63707 = h_9f771900e4 * ramp_support;
-        let h_f69c395785 = h_4576105b9a + h_f7aff63707;
-        let h_2d024ccb3a = h_f69c395785 * ramp_support;
-        let h_77b2f56a9a = h_49ecda92be * h_c0a22ca4b2;
-        let h_448cbbca1a = T::c(-36.0) * h_77b2f56a9a;
-        let h_25f15517b9 = T::c(-4032.0) * h_547b0616e9;
-        let h_ad5213f11b = T::c(-36.0) * ramp_damping;
-        let h_deaddea9d0 = h_a80a60bb15 * h_ad5213f11b;
-        let h_88bf3512a1 = h_6470360c92 * h_b1052b9c4b;
-        let h_2521e5ad63 = T::c(-576.0) * h_88bf3512a1;
-        let h_20a30c9fd3 = ramp_damping * ramp_length;
-        let h_df0390d36d = h_01e75f510d * h_20a30c9fd3;
-        let h_e0490af5a4 = h_7904386d2f * h_df0390d36d;
-        let h_0c7318d560 = h_2521e5ad63 + h_e0490af5a4;
-        let h_20b1a74743 = h_0c7318d560 * ramp_length;
-        let h_1c82b28cad = h_b1052b9c4b * ramp_damping;
-        let h_9006738164 = h_1c82b28cad * h_c0a22ca4b2;
-        let h_52b60ae528 = h_77c8e3be9f * h_9006738164;
-        let h_de6e48c8fa = T::c(2016.0) * h_52b60ae528;
-        let h_56b7ed9415 = h_20b1a74743 + h_de6e48c8fa;
-        let h_6f5d24bcae = h_56b7ed9415 * ramp_length;
-        let h_408f2cd8fc = h_43138696bd * h_9006738164;
-        let h_80c4cc58e2 = T::c(-4032.0) * h_408f2cd8fc;
-        let h_72016486bc = h_6f5d24bcae + h_80c4cc58e2;
-        let h_8252e2d624 = h_72016486bc * ramp_length;
-        let h_f9927b1b57 = h_f8cff2ec95 * h_fbb92299bd;
-        let h_8f3b8c8dc9 = T::c(5040.0) * h_f9927b1b57;
-        let h_ab36cda2d1 = h_8252e2d624 + h_8f3b8c8dc9;
-        let h_e9fb70dcfe = h_ab36cda2d1 * ramp_length;
-        let h_3ce2aba3e3 = h_25f15517b9 + h_deaddea9d0 + h_e9fb70dcfe;
-        let h_726c98711f = h_3ce2aba3e3 * ramp_length;
-        let h_5ad4b1a4eb = T::c(2016.0) * h_547b0616e9;
-        let h_17ba18933f = h_2317102eaa + h_5ad4b1a4eb;
-        let h_c61a54968f = h_17ba18933f * ramp_support;
-        let h_a631ff2154 = h_448cbbca1a + h_726c98711f + h_c61a54968f;
-        let h_51eb786dbc = h_a631ff2154 * ramp_length;
-        let h_771b7b0811 = h_76cea81094 * h_aa145bcaff;
-        let h_ecce8d59cb = h_2d024ccb3a + h_51eb786dbc + h_771b7b0811;
-        let h_5468cc7eee = h_ecce8d59cb * ramp_length;
-        let h_bacc882448 = h_1e3eeabd93 + h_401021f15b + h_5468cc7eee;
-        let k_1fdd9aa469 = h_bacc882448;
-        let h_2803e4a199 = h_8d389d5ca7 * h_f8cff2ec95;
-        let h_df713cf561 = h_9d370e3c31 * h_f8cff2ec95;
-        let h_a1c0947835 = T::c(-72.0) * h_c5d8ad2357;
-        let h_0b2abcd3e4 = h_a1c0947835 * h_ca7438a34b;
-        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_effcf61eea = h_75bc08d13f * h_a46f7fab37;
-        let h_f915a2453e = h_0b2abcd3e4 + h_effcf61eea;
-        let h_fbe1992937 = h_f915a2453e * ramp_support;
-        let h_365662bdae = h_df713cf561 + h_fbe1992937;
-        let h_b706cde054 = h_365662bdae * ramp_support;
-        let h_5c639341c6 = h_2803e4a199 + h_b706cde054;
-        let h_3b2caafba5 = h_5c639341c6 * ramp_support;
-        let h_6022dda808 = h_512fa523be * h_f8cff2ec95;
-        let h_6905e09dfb = T::c(-72.0) * ramp_damping;
-        let h_2d170e0926 = h_5ddcd9e367 * h_6905e09dfb;
-        let h_4495b8b30f = h_0aafcb5a06 * h_8209b311de;
-        let h_4e48f0c4f4 = h_2d170e0926 + h_4495b8b30f;
-        let h_b57692807f = h_4e48f0c4f4 * ramp_length;
-        let h_f5f490c708 = h_3b2caafba5 + h_6022dda808 + h_b57692807f;
-        let k_1fdd9ba469 = h_f5f490c708;
-        let h_496562a750 = h_3bd3b66b4b * h_8e5b06d3b4;
-        let h_4671215e99 = h_93cdbf615c * ramp_damping;
-        let h_255bd4e41a = h_4671215e99 * h_8d7cbb1766;
-        let h_9db8b3e600 = T::c(18.0) * h_255bd4e41a;
-        let h_664605b3bb = h_496562a750 + h_9db8b3e600;
-        let h_366c822663 = h_664605b3bb * ramp_length;
-        let h_8471499746 = h_5b63aa2483 * h_aa145bcaff;
-        let h_0197f4453a = h_3bd3b66b4b * h_a93375e7aa;
-        let h_eb442ab79b = T::c(108.0) * h_0197f4453a;
-        let h_51746c7571 = h_366c822663 + h_8471499746 + h_eb442ab79b;
-        let h_46e699adb3 = h_51746c7571 * ramp_length;
-        let h_8945a891d8 = h_83f69b7cf2 * h_f8cff2ec95;
-        let h_3cb1828aaa = h_1d7033874d * h_f8cff2ec95;
-        let h_445d2faeac = h_5b63aa2483 * h_c0a22ca4b2 * h_ca8ac9a245;
-        let h_1f28d2caa8 = h_8209b311de * h_91b987a133;
-        let h_aaec7ec63f = h_6905e09dfb * h_a80a60bb15;
-        let h_d2cb437127 = h_1f28d2caa8 + h_aaec7ec63f;
-        let h_813ead9055 = h_d2cb437127 * ramp_support;
-        let h_5d4c91c061 = h_445d2faeac + h_813ead9055;
-        let h_8b6f27b699 = h_5d4c91c061 * ramp_support;
-        let h_aff711b64a = h_3cb1828aaa + h_8b6f27b699;
-        let h_e8f6e9a0b9 = h_aff711b64a * ramp_support;
-        let h_0ce308a58a = h_46e699adb3 + h_8945a891d8 + h_e8f6e9a0b9;
-        let k_1fdd9da469 = h_0ce308a58a;
-        let h_01a9adffa8 = T::c(4.5) * h_59a12382cb;
-        let h_83390fbd0c = h_64a3138809 * h_a73e1318f7;
-        let h_495d052ab0 = h_01a9adffa8 + h_83390fbd0c;
-        let h_62648994e4 = h_495d052ab0 * ramp_length;
-        let h_6c666ec6ef = T::c(-11.25) * h_45c6b7cadf;
-        let h_77d1e058dd = h_62648994e4 + h_6c666ec6ef;
-        let h_1bb2ebd48b = h_77d1e058dd * ramp_length;
-        let h_5e2e7e153a = T::c(15.0) * h_e2a489c8e2;
-        let h_243279c773 = h_50b4f14af2 + h_5e2e7e153a;
-        let h_236ba6bc6c = h_243279c773 * ramp_mass_per_length;
-        let h_125a2d4edf = h_1bb2ebd48b + h_236ba6bc6c;
-        let h_e09b8ab6d0 = h_125a2d4edf * ramp_length;
-        let h_5880f9e3c8 = T::c(0.3333333333333333) * h_a0998f6e58;
-        let h_f7a1ac34d7 = T::c(-11.25) * h_e2a489c8e2;
-        let h_24eb08ebe7 = h_d0a631b260 + h_f7a1ac34d7;
-        let h_d2565de07b = h_24eb08ebe7 * ramp_support;
-        let h_884a6e64e8 = h_5880f9e3c8 + h_d2565de07b;
-        let h_fb227c1524 = h_884a6e64e8 * ramp_mass_per_length;
-        let h_9e956da63c = h_e09b8ab6d0 + h_fb227c1524;
-        let h_20b6d98ff6 = h_9e956da63c * ramp_length;
-        let h_de2fb0ff05 = T::c(4.5) * h_e2a489c8e2;
-        let h_51056e4d76 = h_c62352ac29 + h_de2fb0ff05;
-        let h_5a3eb5172a = h_51056e4d76 * ramp_support;
-        let h_80f978d1b0 = h_2318376db4 * h_8d889ceba4;
-        let h_839bd146ee = h_5a3eb5172a + h_80f978d1b0;
-        let h_97ad842417 = h_839bd146ee * ramp_support;
-        let h_b6085c92aa = h_3b9f7fda64 + h_97ad842417;
-        let h_ba9f7d053a = h_b6085c92aa * ramp_mass_per_length;
-        let h_18d2fc7e46 = h_20b6d98ff6 + h_ba9f7d053a;
-        let h_45484f4d1c = h_18d2fc7e46 * ramp_length;
-        let h_a547ee3f34 = T::c(-0.75) * h_e2a489c8e2;
-        let h_ed02561212 = h_a45ee310cf + h_a547ee3f34;
-        let h_d3836f9bb1 = h_29f88c6087 * h_ed02561212;
-        let h_f70c341a19 = h_45484f4d1c + h_d3836f9bb1;
-        let k_1fe5ebac43 = h_f70c341a19;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
-        let h_790420f560 = h_1fee1cc90a * h_92190f905e;
-        let h_90d8564bc7 = h_9dcd04426b * h_fb76c2cd77;
-        let h_23f2cc4eb2 = h_790420f560 + h_90d8564bc7;
-        let h_31beb41ca0 = h_23f2cc4eb2 * ramp_length;
-        let k_201a4ef488 = h_31beb41ca0;
         let h_ca02cedce3 = T::c(2.0) * h_8848f41800;
         let h_fea4fe8e81 = h_ca02cedce3 * h_ca7438a34b;
         let k_203b69e24c = h_fea4fe8e81;
-        let k_204a360eec = h_9f26065a38;
+        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
         let h_2240601de9 = h_9dcd04426b * h_e3403376eb;
         let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
         let h_bfa9c97da4 = h_2240601de9 + h_bb3fadde30;
         let h_d4a6dcbdd3 = h_bfa9c97da4 * ramp_length;
         let k_207be83140 = h_d4a6dcbdd3;
-        let k_208cb94671 = h_1fe9c8964e;
-        let k_208d9998a2 = h_f510888a65;
-        let k_209694ef51 = h_0582f4baec;
-        let k_20ab6e17c8 = h_0e81779363;
-        let h_29b171c16c = h_5259e7fcd5 * h_db9e3472f4;
-        let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
-        let h_e7643f76d7 = T::c(-0.3) * h_e87c0bc73d;
-        let h_10cc03f8c0 = h_a53ae1ff3a + h_e7643f76d7;
-        let h_a7c98a61a3 = h_10cc03f8c0 * ramp_length;
-        let h_bfb1501915 = h_7a402b5b5c * h_8883816057;
-        let h_6c5a6c1469 = h_a7c98a61a3 + h_bfb1501915;
-        let h_7792d4fc5a = h_6c5a6c1469 * ramp_length;
-        let h_fd5c938ed3 = h_632b2f43ad * h_8dbed87d34;
-        let h_aa770d0c34 = h_7792d4fc5a + h_fd5c938ed3;
-        let h_d8ef8b4f31 = h_aa770d0c34 * ramp_length;
-        let h_ad06803794 = h_29b171c16c + h_d8ef8b4f31;
-        let k_20b11e9a57 = h_ad06803794;
+        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
+        let h_81e9f75701 = h_5fee21deb1 * h_ae55ca7013;
+        let h_3ac40762e1 = h_81e9f75701 * h_fdac39ae61;
+        let h_9d50af0b84 = T::c(-0.03333333333333333) * h_3ac40762e1;
+        let h_6b5f48e508 = h_6a0e839f8d * h_9dcd04426b;
+        let h_027fa76ff2 = T::c(-0.8) * h_6b5f48e508;
+        let h_7d725c022f = h_6a512a8187 * h_da8628fa83;
+        let h_5d5d7ebfca = h_1fee1cc90a * h_7d725c022f;
+        let h_1c36c370b9 = T::c(0.16666666666666666) * h_5d5d7ebfca;
+        let h_2dc68b0088 = h_027fa76ff2 + h_1c36c370b9;
+        let h_0377ce0d65 = h_2dc68b0088 * ramp_length;
+        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
+        let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
+        let h_25220132e6 = h_1c204a3193 + h_98b6e4c957;
+        let h_2eeed67658 = h_25220132e6 * ramp_mass_per_length;
+        let h_9bb3a84a52 = h_0377ce0d65 + h_2eeed67658;
+        let h_a32eed308c = h_9bb3a84a52 * ramp_length;
+        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
+        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
+        let h_a73a78bd72 = h_6f72b0dcec + h_c207b222bf;
+        let h_cb9c3fd7d2 = h_9dcd04426b * h_a73a78bd72;
+        let h_10f39b601a = h_a32eed308c + h_cb9c3fd7d2;
+        let h_4130a4a1c3 = h_10f39b601a * ramp_length;
+        let h_b32d1c579e = h_9826bfc815 * h_fb76c2cd77;
+        let h_25c9ee502e = h_82e059cd1e + h_b32d1c579e;
+        let h_970b3bb70a = h_25c9ee502e * h_b04482ee9e;
+        let h_108758b67d = h_4130a4a1c3 + h_970b3bb70a;
+        let h_ddaf66de4f = h_108758b67d * ramp_length;
+        let h_e70cad1b06 = h_9d50af0b84 + h_ddaf66de4f;
+        let k_209694ef51 = h_e70cad1b06;
+        let h_ca393702e1 = h_6a512a8187 * h_919cbba54a;
         let h_07b0c74023 = T::c(-1.5) * h_ca393702e1;
         let k_20c4b7e1ef = h_07b0c74023;
         let h_b3208f0b47 = h_919cbba54a * h_c57cd3ecdd;
@@ -6444,25 +2383,8 @@ impl<T: Real> Prepared<T> {
         let k_20e0fc7ec2 = h_334b2f8871;
         let k_20e57e535d = h_fcc68df7f1;
         let k_20f9c132fa = h_fc69cb6b99;
-        let h_3d59982108 = T::c(0.08333333333333333) * h_475b0c0bd9;
-        let k_21010904ca = h_3d59982108;
-        let k_2101e95847 = support_d;
-        let k_2101ec5847 = h_967e269873;
-        let k_21021fe33c = h_94df12a854;
-        let k_210317b837 = h_c57e2a933e;
-        let k_210534b3b9 = h_0e81779363;
-        let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
-        let k_210eb63f0c = h_965ef3fdd8;
-        let k_211f39d0ea = h_c57e2a933e;
-        let k_2122f7fe97 = h_35ac32db74;
-        let h_0df3c35c9d = T::c(-0.3333333333333333) * h_9dcd04426b;
-        let h_5bd34de9ef = T::c(0.16666666666666666) * h_1fee1cc90a;
-        let h_f58e9a6232 = h_0df3c35c9d + h_5bd34de9ef;
-        let k_21497cb83f = h_f58e9a6232;
-        let k_214e6c1d63 = h_e13bded230;
-        let k_21599d2509 = h_ed4a788427;
-        let k_217cd2014e = h_e440db9e8a;
         let h_0030446d60 = T::c(0.25) * h_2318376db4;
+        let h_b81306a745 = T::c(0.05) * h_9ffefc4aa0;
         let h_6dcd973dcf = h_b81306a745 * h_b9ca03f5c8;
         let h_f8bba50f09 = T::c(0.15) * h_4d447ee8fd;
         let h_2e4aa14df5 = h_6dcd973dcf + h_f8bba50f09;
@@ -6503,183 +2425,436 @@ impl<T: Real> Prepared<T> {
         let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
         let h_de9f7c4608 = h_540cce7569 + h_a1de1ff03a;
         let k_21989fa62a = h_de9f7c4608;
-        let k_21ac3af742 = h_0e81779363;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
         let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
         let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
         let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
         let h_3ae210fbb3 = h_f6057817ae * ramp_length;
-        let k_21bf6c4350 = h_3ae210fbb3;
-        let h_1ed0be17e4 = T::c(-0.5) * h_050099f1b3;
-        let h_5e47ce1340 = T::c(-0.5) * h_9a447ab0bd;
-        let h_9abaef432e = T::c(0.9) * h_c5d8ad2357;
-        let h_cb064a5f3f = T::c(0.05) * h_ca8ac9a245;
-        let h_9eafc72b23 = h_748e6a4585 * h_9ffefc4aa0;
-        let h_4b3b0d05ff = T::c(0.15) * h_9eafc72b23;
-        let h_cf7714136d = T::c(-0.9) * h_fbb92299bd;
-        let h_07df665819 = h_4b3b0d05ff + h_cf7714136d;
-        let h_1c17dd4b80 = h_07df665819 * ramp_support;
-        let h_e13300a073 = T::c(-1.8) * h_748e6a4585;
-        let h_39ace40b02 = h_1c17dd4b80 + h_e13300a073;
-        let h_dbbb4440dc = h_39ace40b02 * ramp_support;
-        let h_e5891c5c1b = h_9abaef432e + h_cb064a5f3f + h_dbbb4440dc;
-        let h_790d73cb8a = h_e5891c5c1b * ramp_support;
-        let h_e587ab76d0 = h_5e47ce1340 + h_790d73cb8a;
-        let h_ad85ccbf71 = h_e587ab76d0 * ramp_support;
-        let h_9043379866 = h_1ed0be17e4 + h_ad85ccbf71 + h_b0c95435b2;
-        let h_970e8e9412 = h_77c8e3be9f * h_9043379866;
-        let h_5611e1e969 = h_165638748c + h_970e8e9412;
-        let h_5bb04a468f = h_5611e1e969 * h_8dbed87d34;
-        let h_503bd9b92a = T::c(-3.75) * h_b9ca03f5c8;
-        let h_61d20bdc63 = T::c(9.0) * h_c5d8ad2357;
-        let h_c910bcdb46 = T::c(-16.5) * h_748e6a4585;
-        let h_d8208d65b6 = T::c(-49.5) * h_8b79748678;
-        let h_a34ad8d3cb = h_c910bcdb46 + h_d8208d65b6;
-        let h_628ecad419 = h_a34ad8d3cb * ramp_support;
-        let h_79c0085dd8 = h_61d20bdc63 + h_628ecad419;
-        let h_24c6e77f42 = h_79c0085dd8 * ramp_support;
-        let h_583b278f19 = T::c(-2.0) * h_9a447ab0bd;
-        let h_58c1963e78 = h_24c6e77f42 + h_583b278f19;
-        let h_71f1b820bb = h_58c1963e78 * ramp_support;
-        let h_bf533c083c = -(h_050099f1b3);
-        let h_07f39ff589 = h_503bd9b92a + h_71f1b820bb + h_bf533c083c;
-        let h_8717dec476 = h_07f39ff589 * h_8dbed87d34;
-        let h_200deb8a93 = T::c(1.2) * h_b9ca03f5c8;
-        let h_2e7d603314 = T::c(0.3333333333333333) * h_050099f1b3;
-        let h_1f08744766 = T::c(1.25) * h_9a447ab0bd;
-        let h_2d17a13be8 = T::c(-9.0) * h_c5d8ad2357;
-        let h_14fc720c13 = T::c(148.5) * h_8b79748678;
-        let h_5d23dfa95e = T::c(20.25) * h_748e6a4585;
-        let h_29dcffad79 = h_14fc720c13 + h_5d23dfa95e;
-        let h_98b37aa56d = h_29dcffad79 * ramp_support;
-        let h_e9f5f0635d = h_2d17a13be8 + h_98b37aa56d;
-        let h_b53c7773d0 = h_e9f5f0635d * ramp_support;
-        let h_2134d578e7 = h_1f08744766 + h_b53c7773d0;
-        let h_5d393c185e = h_2134d578e7 * ramp_support;
-        let h_f6552ab23c = h_200deb8a93 + h_2e7d603314 + h_5d393c185e;
-        let h_455b2d2a52 = h_7a402b5b5c * h_f6552ab23c;
-        let h_5d246886ed = T::c(4.5) * h_c5d8ad2357;
-        let h_2019de575b = T::c(-14.4) * h_748e6a4585;
-        let h_dacf9db24f = T::c(-297.0) * h_8b79748678;
-        let h_f4d65e1a0f = h_2019de575b + h_dacf9db24f;
-        let h_9dbb5acc04 = h_f4d65e1a0f * ramp_support;
-        let h_0d51fb3368 = h_5d246886ed + h_9dbb5acc04;
-        let h_b03b521fe0 = h_0d51fb3368 * ramp_support;
-        let h_c8a1ae7c91 = T::c(-0.3) * h_9a447ab0bd;
-        let h_8238d8fc30 = h_b03b521fe0 + h_c8a1ae7c91;
-        let h_870315c75e = h_7a402b5b5c * h_8238d8fc30;
-        let h_595d4a4608 = T::c(-0.9) * h_748e6a4585;
-        let h_c73411c4e8 = T::c(-415.8) * h_8b79748678;
-        let h_74083756a2 = h_595d4a4608 + h_c73411c4e8;
-        let h_239454c5a7 = h_74083756a2 * h_7a402b5b5c;
-        let h_7e744bd1bc = h_7a402b5b5c * h_fbb92299bd;
-        let h_699aba95ee = T::c(297.0) * h_7e744bd1bc;
-        let h_4414086b80 = h_380aec048a * h_7a402b5b5c;
-        let h_32ade02857 = T::c(-148.5) * h_4414086b80;
-        let h_c74ad13b4e = h_0dc4d1a000 * h_7a402b5b5c;
-        let h_42074f1a3b = T::c(49.5) * h_c74ad13b4e;
-        let h_6650352487 = gravity * h_b1052b9c4b;
-        let h_b461abe625 = h_6650352487 * h_9dcd04426b;
-        let h_15727a5a2d = T::c(-9.9) * h_b461abe625;
-        let h_ed0eeda3f4 = h_7a402b5b5c * h_a91d24aed7;
-        let h_5c49b698b2 = T::c(0.9) * h_ed0eeda3f4;
-        let h_b642d23078 = h_15727a5a2d + h_5c49b698b2;
-        let h_626f96cc8d = h_b642d23078 * ramp_length;
-        let h_7a1453845a = h_42074f1a3b + h_626f96cc8d;
-        let h_9525fd1992 = h_7a1453845a * ramp_length;
-        let h_32e2418b17 = h_32ade02857 + h_9525fd1992;
-        let h_e01df57eef = h_32e2418b17 * ramp_length;
-        let h_279138c94f = h_699aba95ee + h_e01df57eef;
-        let h_d5f6a0ef41 = h_279138c94f * ramp_length;
-        let h_0a0395c183 = h_239454c5a7 + h_d5f6a0ef41;
-        let h_8e6a51cbc1 = h_0a0395c183 * ramp_length;
-        let h_21f60f2429 = T::c(-0.9) * h_c5d8ad2357;
-        let h_0403bcf1d6 = T::c(415.8) * h_8b79748678;
-        let h_57d57b6123 = T::c(5.55) * h_748e6a4585;
-        let h_a4d8f77c65 = h_0403bcf1d6 + h_57d57b6123;
-        let h_ab62d11e2a = h_a4d8f77c65 * ramp_support;
-        let h_6b27c1af1c = h_21f60f2429 + h_ab62d11e2a;
-        let h_b9e663b9b9 = h_6b27c1af1c * h_7a402b5b5c;
-        let h_3ddd974112 = h_8e6a51cbc1 + h_b9e663b9b9;
-        let h_f71e85316a = h_3ddd974112 * ramp_length;
-        let h_5b97d60a01 = h_870315c75e + h_f71e85316a;
-        let h_846afa4e36 = h_5b97d60a01 * ramp_length;
-        let h_cb58c497cc = h_455b2d2a52 + h_846afa4e36;
-        let h_8be36f02ae = h_cb58c497cc * ramp_length;
-        let h_3f46ab5f78 = h_8717dec476 + h_8be36f02ae;
-        let h_8649db736b = h_3f46ab5f78 * ramp_length;
-        let h_2528fbd041 = T::c(-4.5) * h_c5d8ad2357;
-        let h_4f0545074a = T::c(9.9) * h_8b79748678;
-        let h_d44db88de1 = T::c(7.65) * h_748e6a4585;
-        let h_412a6cbfc8 = h_4f0545074a + h_d44db88de1;
-        let h_d24da5dfbd = h_412a6cbfc8 * ramp_support;
-        let h_0f05feab80 = h_2528fbd041 + h_d24da5dfbd;
-        let h_30440c9518 = h_0f05feab80 * ramp_support;
-        let h_a6cc30ec04 = h_30440c9518 + h_392372968f;
-        let h_a837f19c5a = h_a6cc30ec04 * ramp_support;
-        let h_ebd606b103 = T::c(1.1666666666666667) * h_050099f1b3;
-        let h_d7d4217f0c = h_0473354a60 + h_a837f19c5a + h_ebd606b103;
-        let h_7ca9b7f351 = h_77c8e3be9f * h_d7d4217f0c;
-        let h_6a6a3fba81 = h_7ca9b7f351 + h_82e059cd1e;
-        let h_c6ba5842b4 = h_6a6a3fba81 * h_7a402b5b5c;
-        let h_ecf2277015 = h_8649db736b + h_c6ba5842b4;
-        let h_ad166ad4b0 = h_ecf2277015 * ramp_length;
-        let h_7b48b000c5 = h_5bb04a468f + h_ad166ad4b0;
-        let k_21c2bdaf8b = h_7b48b000c5;
-        let k_21d5e8fff6 = h_c57e2a933e;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_0e68bcb2d9 = h_656c08bec9 * h_c6ad297684;
-        let h_46748439f5 = h_a724a3c1dc * ramp_modulus;
-        let h_482426c690 = h_64ac682d2a * h_656c08bec9;
-        let h_eb9a191855 = h_46748439f5 + h_482426c690;
-        let h_cbb477f41d = h_eb9a191855 * ramp_support;
-        let h_d7030e65ea = h_6a512a8187 * ramp_modulus;
-        let h_e74580baa3 = h_d7030e65ea * h_e8879d2a8b;
-        let h_32422d73bb = h_0e68bcb2d9 + h_cbb477f41d + h_e74580baa3;
-        let k_21e436151c = h_32422d73bb;
-        let h_4de70f3c7c = h_656c08bec9 * h_f6afd7ba48;
-        let h_52378a63cf = T::c(-12.0) * h_fe0fbf578a;
-        let h_a5293918b5 = h_52378a63cf * ramp_modulus;
-        let h_1cd31b54df = T::c(36.0) * h_4d447ee8fd;
-        let h_b56519f51d = h_1cd31b54df * ramp_modulus;
-        let h_5dd52a394a = h_a5293918b5 + h_b56519f51d;
-        let h_6097c9d3a3 = h_5dd52a394a * ramp_length;
-        let h_e8ffbf0656 = T::c(-36.0) * h_3708d58b00;
-        let h_9d30280520 = h_e8ffbf0656 * ramp_modulus;
-        let h_2e69f6a858 = h_46748439f5 + h_6097c9d3a3 + h_9d30280520;
-        let h_4eee6cdff3 = h_2e69f6a858 * ramp_length;
-        let h_f804c9f4cf = T::c(-24.0) * h_b9ca03f5c8;
-        let h_ae3e12abee = h_f804c9f4cf * ramp_modulus;
-        let h_8f32c76bc4 = h_4d447ee8fd * ramp_modulus;
-        let h_a504a7bc7a = h_656c08bec9 * h_b9ca03f5c8;
-        let h_79e5e22e55 = h_8f32c76bc4 + h_a504a7bc7a;
-        let h_b04c61cd97 = h_79e5e22e55 * h_db8671b91c;
-        let h_cfe01625a0 = h_ae3e12abee + h_b04c61cd97;
-        let h_a14eb75062 = h_cfe01625a0 * ramp_support;
-        let h_e75ec7c188 = h_4de70f3c7c + h_4eee6cdff3 + h_a14eb75062;
-        let k_21e437151c = h_e75ec7c188;
-        let h_1c0d6ae798 = h_f5d6a699f0 * ramp_modulus;
-        let h_5ac46c2329 = h_3f3011b8c8 * ramp_modulus;
-        let h_764fd72417 = h_59ab0d3085 * ramp_modulus;
-        let h_89e24df585 = h_5ac46c2329 + h_764fd72417;
-        let h_a669cb6149 = h_89e24df585 * ramp_support;
-        let h_5b48806b80 = h_1c0d6ae798 + h_a669cb6149;
-        let k_21e438151c = h_5b48806b80;
         let k_21ea066c4e = h_3ae210fbb3;
-        let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
-        let k_22056a7b7f = h_e86751510a;
         let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
         let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
         let k_220bd00eb6 = h_fd0377f9a5;
-        let k_221a263cba = h_c57e2a933e;
-        let k_2230566db1 = h_1fe9c8964e;
+        let k_221a263cba = h_0d65d033a4;
+        let k_22ca6de105 = h_30681fcf3b;
+        let h_69be1ea715 = T::c(0.25) * h_7a402b5b5c;
+        let h_1411648b09 = h_69be1ea715 * h_b4a3bca409;
+        let h_9c82b1bc4f = h_5e8313e819 * h_8dbed87d34;
+        let h_2fc5193c54 = h_1411648b09 + h_9c82b1bc4f;
+        let h_41f3095b72 = h_2fc5193c54 * ramp_length;
+        let h_acb2882e0e = h_445caeecce * h_7a402b5b5c;
+        let h_d629997c92 = h_41f3095b72 + h_acb2882e0e;
+        let h_a670b0e74f = h_d629997c92 * ramp_length;
+        let h_e3bb4fa61a = h_8dbed87d34 * h_9f39f93aa0;
+        let h_e24d16d7ac = h_a670b0e74f + h_e3bb4fa61a;
+        let h_4f8bc9b4c5 = h_e24d16d7ac * ramp_length;
+        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
+        let h_f781aba221 = h_69be1ea715 * h_c738b73b74;
+        let h_267bcb28f8 = h_4f8bc9b4c5 + h_f781aba221;
+        let k_22f858ecbc = h_267bcb28f8;
+        let k_231af610a5 = h_7e2b8bbce4;
+        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
+        let k_2321b94480 = h_4f6e71a2e4;
+        let k_24352e9bfc = h_e04d31c064;
+        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
+        let h_877b74ca0c = h_cc670909f4 * h_e48946fd32;
+        let k_244e63b195 = h_877b74ca0c;
+        let k_2463e4dc11 = h_bcaa8d1793;
+        let k_248f64c65d = h_aa3c533991;
+        let k_25020543cc = h_7aa874955a;
+        let h_5e862e711c = gravity * riding_mass;
+        let k_25aeb18550 = h_5e862e711c;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
+        let k_25b1ff1f40 = h_0e81779363;
+        let k_2661de65e0 = h_e440db9e8a;
+        let k_26a63e8323 = rocket_mass;
+        let k_26dd7d0c31 = h_536bd48556;
+        let k_26dd800c31 = h_e159fb2b95;
+        let k_271701366f = support_d;
+        let k_2757c71889 = h_e440db9e8a;
+        let k_27a3048018 = rocket_mass;
+        let k_280af17eb8 = h_0ab7e72840;
+        let k_28b6901edf = h_5978a12f0a;
+        let k_28ecc33d88 = h_fcc68df7f1;
+        let k_29807c8175 = rocket_mass;
+        let k_29f3329713 = h_30681fcf3b;
+        let k_2a917415a4 = h_813e7bdec7;
+        let k_2af31df35d = h_a82e457895;
+        let k_2b8af19c00 = h_ee7d0a8010;
+        let h_8b494b7525 = T::c(0.3333333333333333) * h_de8d3fc6c2;
+        let h_57cce0c1f3 = T::c(-0.06666666666666667) * h_20c3b130d2;
+        let h_c61211a87c = T::c(0.01904761904761905) * h_65634dd655;
+        let h_bc77af3fdc = h_57cce0c1f3 + h_c61211a87c;
+        let h_997df8a233 = h_77c8e3be9f * h_bc77af3fdc;
+        let h_e536b7560e = h_8b494b7525 + h_997df8a233;
+        let h_21902117a6 = h_77c8e3be9f * h_e536b7560e;
+        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
+        let h_6147d9edf5 = h_21902117a6 + h_49695acf71;
+        let h_36d9af69a9 = h_6147d9edf5 * h_b04482ee9e;
+        let h_1dd8834d4d = T::c(0.047619047619047616) * h_2e533ffd02;
+        let h_b6450bfb99 = T::c(-0.26666666666666666) * h_740cae9db3;
+        let h_714102151a = h_1dd8834d4d + h_b6450bfb99;
+        let h_3b00ccdb5d = h_714102151a * ramp_length;
+        let h_ae1d6f180c = T::c(-0.06666666666666667) * h_6a512a8187;
+        let h_f768070347 = T::c(0.6) * h_9826bfc815;
+        let h_f2a05cc98d = h_ae1d6f180c + h_f768070347;
+        let h_d7697a6cf4 = h_f2a05cc98d * ramp_mass_per_length;
+        let h_8cb3cd76d9 = h_3b00ccdb5d + h_d7697a6cf4;
+        let h_18c53e3d4e = h_8cb3cd76d9 * ramp_length;
+        let h_4a6b531a94 = T::c(-0.6666666666666666) * h_9826bfc815;
+        let h_7cca8cfa1e = T::c(0.2) * h_6a512a8187;
+        let h_8da2913207 = h_4a6b531a94 + h_7cca8cfa1e;
+        let h_5c5df7ce8f = h_8da2913207 * h_9dcd04426b;
+        let h_3fb8204630 = h_18c53e3d4e + h_5c5df7ce8f;
+        let h_9cdf4da6b8 = h_3fb8204630 * ramp_length;
+        let h_368baab6bd = h_36d9af69a9 + h_9cdf4da6b8;
+        let k_2c9ee1100e = h_368baab6bd;
+        let k_2cce799636 = h_e14fd72b95;
+        let k_2cce7c9636 = h_5361d08556;
+        let k_2d99092a3f = h_0e81779363;
+        let k_2da9eec0d6 = h_1fe9c8964e;
+        let k_2def1c8923 = h_7aa874955a;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
+        let k_2e1ca87e88 = h_47a8feae56;
+        let k_2e605c7e72 = h_451f39ec2a;
+        let h_1e579a008c = -(h_9205de02cf);
+        let h_4470a7d980 = h_9826bfc815 * pivot_z;
+        let h_c750802489 = T::c(2.0) * h_4470a7d980;
+        let h_e15702924c = h_1e579a008c + h_c750802489;
+        let h_01c21c37e9 = h_9dcd04426b * h_e15702924c;
+        let h_9dc9b0e4ad = T::c(0.6666666666666666) * h_9205de02cf;
+        let h_d9a1631f52 = T::c(-3.0) * h_4470a7d980;
+        let h_01807b338f = h_9dc9b0e4ad + h_d9a1631f52;
+        let h_53fcd675cd = h_01807b338f * ramp_mass_per_length;
+        let h_ff36aa0ef4 = h_da8628fa83 * pivot_z;
+        let h_f557d35eca = h_1fee1cc90a * h_ff36aa0ef4;
+        let h_28d3671bb8 = T::c(-0.5) * h_f557d35eca;
+        let h_920e6ac555 = h_c538eca1d5 * pivot_z;
+        let h_5d75f4917a = h_920e6ac555 * h_9dcd04426b;
+        let h_d0171db448 = T::c(2.0) * h_5d75f4917a;
+        let h_291ec4e375 = h_28d3671bb8 + h_d0171db448;
+        let h_d6e306de79 = h_291ec4e375 * ramp_length;
+        let h_cb2f3cab50 = h_53fcd675cd + h_d6e306de79;
+        let h_3c91a57783 = h_cb2f3cab50 * ramp_length;
+        let h_803c15a46d = h_01c21c37e9 + h_3c91a57783;
+        let h_1806840879 = h_803c15a46d * ramp_length;
+        let h_c2cef54e88 = h_5175444006 * pivot_z;
+        let h_ef1f1ce7cc = h_674b29f070 * h_c2cef54e88;
+        let h_4e45b143e6 = T::c(-0.5) * h_ef1f1ce7cc;
+        let h_b0b38ca619 = h_1806840879 + h_4e45b143e6;
+        let k_2e621ca3fb = h_b0b38ca619;
+        let k_2ed91a8c2e = h_fc69cb6b99;
+        let h_3e894e78f8 = h_725fd782fd * h_f27d631fbf;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_89b5dbc4ea = h_c1c5c3a5ac * h_c3d426b16e;
+        let h_e3e7f92bef = h_3e894e78f8 + h_89b5dbc4ea;
+        let k_2f34d36f69 = h_e3e7f92bef;
+        let h_9f381fb480 = h_adf94cd3c4 * h_e5dce690ee;
+        let h_dfbbcef7ed = T::c(-6.0) * h_de8d3fc6c2;
+        let h_4d779b607c = h_9f381fb480 + h_dfbbcef7ed;
+        let h_a6b71ae203 = h_4d779b607c * h_c0a22ca4b2;
+        let h_7395c3d56c = T::c(-6.0) * h_cfb084d682;
+        let h_4d35124aa4 = T::c(-4.0) * h_b20e5e5450;
+        let h_8eb2929efd = T::c(12.0) * h_73feb7249f;
+        let h_3f3011b8c8 = h_4d35124aa4 + h_8eb2929efd;
+        let h_f28f88a146 = h_3f3011b8c8 * h_c0a22ca4b2;
+        let h_c2b104fe4e = h_7395c3d56c + h_f28f88a146;
+        let h_af48f49324 = h_c2b104fe4e * ramp_support;
+        let h_796c6e8275 = h_a6b71ae203 + h_af48f49324;
+        let k_2f34d46f69 = h_796c6e8275;
+        let h_db39e62e60 = T::c(-4.0) * h_d16e7331ff;
+        let h_259f22b443 = h_c0a22ca4b2 * h_db39e62e60;
+        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_0b602bfb2f = h_919cbba54a * h_943f5160f8;
+        let h_c550b291d2 = h_50af629c46 * ramp_support;
+        let h_9e5f886712 = h_1266cc0bdc * h_c550b291d2;
+        let h_0c2572fa5c = h_0b602bfb2f + h_9e5f886712;
+        let h_25e3d7d536 = h_0c2572fa5c * ramp_support;
+        let h_961b08fc58 = h_259f22b443 + h_25e3d7d536;
+        let k_2f34d56f69 = h_961b08fc58;
+        let k_2f5d8c88fa = h_e440db9e8a;
+        let k_2f93934ed3 = h_fc69cb6b99;
+        let k_30865bdc33 = h_14bd3e67c9;
+        let k_30a3b13fe4 = rocket_mass;
+        let k_30d7ae1628 = h_42fdd3beb0;
+        let k_30dedfde94 = h_1fe9c8964e;
+        let k_3103f13905 = h_87d2343fff;
+        let h_9457b36b0f = T::c(0.08333333333333333) * h_87d2343fff;
+        let h_31db845d66 = h_90baba8559 + h_9457b36b0f;
+        let h_b5610180d7 = h_31db845d66 * ramp_support;
+        let h_ce02ba0b2d = T::c(0.016666666666666666) + h_b5610180d7;
+        let h_c7129fee3c = h_7a402b5b5c * h_ce02ba0b2d;
+        let k_316c901042 = h_c7129fee3c;
+        let k_31d6f66291 = h_42fdd3beb0;
+        let k_324f2004c7 = h_1fe9c8964e;
+        let k_328873d9ea = h_1b40491d85;
+        let k_32ae4b5251 = h_e440db9e8a;
+        let k_33259c21d6 = h_14bd3e67c9;
+        let k_333bfd77eb = h_49ef634b61;
+        let k_33763013d6 = h_0e81779363;
+        let k_33b8b455b7 = h_c66ccfd1ff;
+        let k_33b8b755b7 = h_c66ccfd1ff;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let k_33e586c05d = h_7aa874955a;
+        let k_33fc703f67 = support_d;
+        let k_349ab16417 = h_fc69cb6b99;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
+        let k_34a5f8cbaf = h_1311133cb4;
+        let k_34abc5b861 = rocket_mass;
+        let k_3593d86e52 = rocket_mass;
+        let k_36454988c1 = h_1fe9c8964e;
+        let h_6056605fd5 = T::c(-2.0) * h_c6954002ee;
         let h_09b9d4d5ff = T::c(4.0) * ramp_damping;
         let h_758380bb25 = h_09b9d4d5ff * h_4ff9d9e256;
-        let h_b5f388f065 = h_3bd3b66b4b * h_c0a22ca4b2 * h_e6378fb974;
-        let h_129aea8981 = h_758380bb25 + h_b5f388f065;
-        let k_223212403f = h_129aea8981;
-        let k_22423e6478 = h_9c57153ca8;
-        let k_225aa0637c = h_1fe9c8964e;
+        let h_c7f29fe86b = h_6056605fd5 + h_758380bb25;
+        let k_3676623819 = h_c7f29fe86b;
+        let h_14920ec1ba = h_4d779b607c * h_f8cff2ec95;
+        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
+        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
+        let h_e03cbad1b5 = h_296b48841e * h_75bc08d13f;
+        let h_cd4c06c4e9 = h_312d9added * h_e03cbad1b5;
+        let h_ed1acea549 = h_3f3011b8c8 * h_f8cff2ec95;
+        let h_3cee591b7b = h_cd4c06c4e9 + h_ed1acea549;
+        let h_19b98fe4b8 = h_3cee591b7b * ramp_support;
+        let h_675e87a48b = h_14920ec1ba + h_19b98fe4b8;
+        let k_3676673819 = h_675e87a48b;
+        let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
+        let h_815e3b03d0 = h_a2c1ecc6d4 * h_e26dcacbd0;
+        let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
+        let h_179d114b9d = h_09b9d4d5ff * h_f2c03e2da9;
+        let h_6e9098af7f = h_1266cc0bdc * h_a7666f4bc6;
+        let h_325b756716 = h_179d114b9d + h_6e9098af7f;
+        let h_d116d5baa1 = h_325b756716 * ramp_support;
+        let h_cb2aa8d652 = h_815e3b03d0 + h_d116d5baa1;
+        let k_3676683819 = h_cb2aa8d652;
+        let h_85babebe71 = gravity * h_df4771bc26;
+        let k_3755bf0b4b = h_85babebe71;
+        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
+        let k_3755c00b4b = h_3f1ac196f4;
+        let k_3838c8673e = h_0e81779363;
+        let h_0df3c35c9d = T::c(-0.3333333333333333) * h_9dcd04426b;
+        let h_5bd34de9ef = T::c(0.16666666666666666) * h_1fee1cc90a;
+        let h_f58e9a6232 = h_0df3c35c9d + h_5bd34de9ef;
+        let k_3842eb3abf = h_f58e9a6232;
+        let k_3847a33c15 = h_f0ab53e620;
+        let k_39a1daa9c0 = rocket_mass;
+        let k_39c2dc789d = rocket_mass;
+        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
+        let h_04c4da379c = ground_damping * h_fb73a00bc1;
+        let k_3a207400d8 = h_04c4da379c;
+        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
+        let h_c383476dc5 = ground_damping * h_0bfa205de8;
+        let k_3a207900d8 = h_c383476dc5;
+        let k_3a778f6d00 = h_5978a12f0a;
+        let k_3a840a77ef = h_3fbca03b1d;
+        let k_3a968516d6 = h_751b5b2a9b;
+        let k_3ac329ec0f = h_e440db9e8a;
+        let k_3acaf30267 = h_e440db9e8a;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let k_3c2e64d13d = h_d4a6dcbdd3;
+        let k_3c55874bbb = rocket_mass;
+        let k_3c56be8591 = rocket_mass;
+        let k_3ca3d7ece4 = h_bcaa8d1793;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_3d21fb4ad7 = h_43bde59b47;
+        let h_802cde3f36 = -(h_fd0377f9a5);
+        let k_3dfdbef04c = h_802cde3f36;
+        let k_3e40f4e4d3 = h_e440db9e8a;
+        let h_208dbe7d3a = h_09b9d4d5ff * h_e26dcacbd0;
+        let h_5377497d2c = h_a2c1ecc6d4 * h_f2c03e2da9;
+        let h_a3652da7ae = h_943f5160f8 * h_a7666f4bc6;
+        let h_7a303ccbd1 = h_5377497d2c + h_a3652da7ae;
+        let h_965496fd5d = h_7a303ccbd1 * ramp_support;
+        let h_fe7405d5f2 = h_208dbe7d3a + h_965496fd5d;
+        let k_3e4a3d2f16 = h_fe7405d5f2;
+        let k_3e4f98495b = rocket_mass;
+        let k_3e5dc1e3a9 = h_30681fcf3b;
+        let k_3ef7e4be2d = h_fcc68df7f1;
+        let h_192050639c = T::c(-0.16666666666666666) * h_87d2343fff;
         let h_ab0808a7a7 = T::c(0.1) * h_9ffefc4aa0;
+        let h_f90bf54e38 = h_192050639c + h_ab0808a7a7;
+        let h_537d7e7f7a = h_f90bf54e38 * ramp_support;
+        let h_403b8e0232 = T::c(-0.03333333333333333) + h_537d7e7f7a;
+        let h_1ac0778641 = h_403b8e0232 * h_7a402b5b5c;
+        let k_3f62725a23 = h_1ac0778641;
+        let k_3fa550258a = h_170ad558f0;
+        let k_3fc68cda2c = h_e440db9e8a;
+        let k_3fd475cb2d = rocket_mass;
+        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
+        let k_3feb833930 = h_4fac948ad1;
+        let k_3ffbdbf94c = rocket_mass;
+        let k_40339d82a2 = h_7aa874955a;
+        let h_7ffeb3b2d6 = T::c(-0.08333333333333333) * h_87d2343fff;
+        let h_7905ee4664 = h_7ffeb3b2d6 + h_b81306a745;
+        let h_7c00a2e16d = h_7905ee4664 * ramp_support;
+        let h_64bf71b435 = T::c(-0.016666666666666666) + h_7c00a2e16d;
+        let h_17844ed0d1 = h_64bf71b435 * h_7a402b5b5c;
+        let k_405639035a = h_17844ed0d1;
+        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
+        let h_c8440373e4 = T::c(0.1) * h_0886cfb077;
+        let h_c82f93a67e = T::c(-0.03333333333333333) * h_6a512a8187;
+        let h_fa7107a411 = h_1fee1cc90a * h_c82f93a67e;
+        let h_23480d58b0 = h_c8440373e4 + h_fa7107a411;
+        let h_64c326a7ba = h_23480d58b0 * ramp_length;
+        let h_cda7c745bb = h_5fee21deb1 * h_77c8e3be9f;
+        let h_97f02b0ce2 = T::c(-0.08333333333333333) * h_cda7c745bb;
+        let h_c9bdc84d9f = h_64c326a7ba + h_97f02b0ce2;
+        let k_4105c96987 = h_c9bdc84d9f;
+        let k_4105ca6987 = h_e70cad1b06;
+        let k_41275cc5db = rocket_mass;
+        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
+        let k_42a4ad89b5 = h_9396c3d265;
+        let k_42e18926ea = h_fcc68df7f1;
+        let k_4341754577 = h_30681fcf3b;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let k_438f04148a = h_fd74b42291;
+        let h_209543c954 = T::c(-0.16666666666666666) * h_8dbed87d34;
+        let h_cffb501f9f = T::c(0.08333333333333333) * h_98215528fe;
+        let h_b033778d69 = h_209543c954 + h_cffb501f9f;
+        let k_4439aaec7f = h_b033778d69;
+        let k_445c3770fc = rocket_mass;
+        let k_44a4b0a4ad = rocket_mass;
+        let h_33604903c1 = T::c(1.3333333333333333) * h_919cbba54a;
+        let h_79f1264f85 = h_d24a0eb08c.recip();
+        let h_d4519023b0 = h_79f1264f85 * ramp_support;
+        let h_961fa1b4d6 = T::c(1.3333333333333333) * h_d4519023b0;
+        let h_a0d9eb32ee = T::c(4.666666666666667) * h_50af629c46;
+        let h_46c1cf82a1 = h_961fa1b4d6 + h_a0d9eb32ee;
+        let h_6e6e56d74c = h_46c1cf82a1 * ramp_support;
+        let h_37a5f3c709 = h_33604903c1 + h_6e6e56d74c;
+        let k_44f055d830 = h_37a5f3c709;
+        let h_e6544c118c = h_919cbba54a + h_c550b291d2;
+        let h_85e06c9e1b = h_a272403f70 * h_e6544c118c;
+        let k_44f056d830 = h_85e06c9e1b;
+        let h_7597d93aea = T::c(1.8) * h_79f1264f85;
+        let k_44f05bd830 = h_7597d93aea;
+        let h_c6ea97b419 = h_50af629c46 + h_d4519023b0;
+        let h_4f62b84d68 = T::c(-3.0) * h_c6ea97b419;
+        let k_44f05cd830 = h_4f62b84d68;
+        let k_454d4377f6 = h_a435c07e4d;
+        let k_4609025da6 = h_14bd3e67c9;
+        let k_4611f1527b = rocket_mass;
+        let k_468429211c = rocket_mass;
+        let k_46b43f7863 = h_cda2361454;
+        let k_46c6e3e99a = h_0e81779363;
+        let k_4749885c81 = h_42fdd3beb0;
+        let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
+        let k_4762ea9c10 = h_8db51cdd4f;
+        let h_2f73de3fa9 = h_1266cc0bdc * h_cc670909f4;
+        let k_477ec8959b = h_2f73de3fa9;
+        let h_99e64f0ef9 = T::c(-6.0) * h_feb40ba806;
+        let h_b5d0738e92 = T::c(12.0) * h_e61f478095;
+        let h_c9603b9e12 = h_99e64f0ef9 + h_b5d0738e92;
+        let h_88b167d63b = h_c9603b9e12 * ramp_support;
+        let h_8f2e919d97 = h_54124f950c * h_943f5160f8;
+        let h_fc31fcd716 = h_312d9added * h_bbd4c7811c;
+        let h_d5419eedc7 = h_88b167d63b + h_8f2e919d97 + h_fc31fcd716;
+        let k_477ec9959b = h_d5419eedc7;
+        let k_477eca959b = h_e3e7f92bef;
+        let k_47ea8c388e = h_eacbd9fbc7;
+        let k_48ebf39d87 = h_1fe9c8964e;
+        let k_4913e86dad = h_4f6e71a2e4;
+        let h_13c11619ef = T::c(6.0) * h_c0a22ca4b2 * h_e03cbad1b5;
+        let h_c7b046d947 = h_6745a293f6 * h_f8cff2ec95;
+        let h_801c11d9b1 = h_13c11619ef + h_c7b046d947;
+        let h_3abf096c3d = h_801c11d9b1 * ramp_support;
+        let h_e4d5ef2f2e = h_b8cd847a6c * h_f8cff2ec95;
+        let h_72dfe9ccda = h_3abf096c3d + h_e4d5ef2f2e;
+        let k_493dfe51d1 = h_72dfe9ccda;
+        let k_49bf35fe87 = rocket_mass;
+        let k_49eb898936 = h_170ad558f0;
+        let k_4a8a767468 = h_35a805d968;
+        let k_4ac09ea3a9 = h_0e81779363;
+        let k_4b019794ee = h_fcc68df7f1;
+        let k_4b26189766 = h_877b74ca0c;
+        let k_4b52294c8c = h_72dfe9ccda;
+        let k_4b64f82da2 = h_30681fcf3b;
+        let k_4baecd011d = h_bcaa8d1793;
+        let k_4bc0a48893 = h_0e81779363;
+        let k_4bc56f7c79 = h_bcaa8d1793;
+        let k_4bdc11af58 = rocket_mass;
+        let k_4cc1ef302f = h_e440db9e8a;
+        let k_4cd779cddf = h_e440db9e8a;
+        let h_b754f771f4 = T::c(0.05) * h_c808a52ca2;
+        let h_bf1ea7c00f = h_a3fd57e3d2 + h_b754f771f4;
+        let h_d88b6fa93d = h_77c8e3be9f * h_bf1ea7c00f;
+        let h_db9e3472f4 = h_6f72b0dcec + h_d88b6fa93d;
+        let h_29b171c16c = h_5259e7fcd5 * h_db9e3472f4;
+        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
+        let h_008b6531c6 = h_98b6e4c957 + h_ff15fe5f97;
+        let h_8584f97664 = h_008b6531c6 * h_8dbed87d34;
+        let h_cbdd38a945 = h_725fd782fd * h_9826bfc815;
+        let h_693f98c318 = h_165638748c + h_cbdd38a945;
+        let h_40ae3c7406 = h_693f98c318 * h_7a402b5b5c;
+        let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
+        let h_e7643f76d7 = T::c(-0.3) * h_e87c0bc73d;
+        let h_10cc03f8c0 = h_a53ae1ff3a + h_e7643f76d7;
+        let h_a7c98a61a3 = h_10cc03f8c0 * ramp_length;
+        let h_07e5e58bd1 = h_40ae3c7406 + h_a7c98a61a3;
+        let h_b68bf24129 = h_07e5e58bd1 * ramp_length;
+        let h_58ca148e9d = h_8584f97664 + h_b68bf24129;
+        let h_ef7d3a1bcb = h_58ca148e9d * ramp_length;
+        let h_e675755f43 = h_29b171c16c + h_ef7d3a1bcb;
+        let k_4d46bb49b8 = h_e675755f43;
+        let k_4d9cbfb8df = rocket_mass;
+        let k_4e2cd504cf = h_30681fcf3b;
+        let k_4f49995708 = rocket_mass;
+        let h_84c7b63e51 = T::c(0.3333333333333333) * h_d1892fc5c8;
+        let h_85753cec2d = h_07c5426bce * h_920cba02cf;
+        let h_4d360d2c74 = h_84c7b63e51 + h_85753cec2d;
+        let h_0b6595ea70 = h_4d360d2c74 * ramp_length;
+        let k_4f9105feed = h_0b6595ea70;
+        let k_4f93aa8b8c = h_0d65d033a4;
+        let k_4fbdacc633 = h_e440db9e8a;
+        let k_4ff01ec871 = rocket_mass;
+        let k_4ffd282810 = h_1fe9c8964e;
+        let k_50953112eb = h_36b281030b;
+        let h_15df016a64 = T::c(-0.6666666666666666) * h_62f7252f1e;
+        let h_13b6e4824b = h_0886cfb077 + h_15df016a64;
+        let h_f8363f9181 = h_13b6e4824b * ramp_length;
+        let k_50a048898c = h_f8363f9181;
+        let h_4bd45cd131 = T::c(2.5) * h_b9ca03f5c8;
+        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
+        let h_2c25253288 = h_4bd45cd131 + h_8a3880b878;
+        let h_2d0fa05071 = h_2c25253288 * h_8dbed87d34;
+        let h_436659adec = T::c(-0.6) * h_b9ca03f5c8;
+        let h_75cf0c7ae2 = T::c(4.5) * h_3708d58b00;
+        let h_cef521da8b = h_436659adec + h_75cf0c7ae2;
+        let h_08425b3777 = h_7a402b5b5c * h_cef521da8b;
+        let h_1723eefea0 = T::c(-1.8) * h_2818009615;
+        let h_252de15eaf = T::c(0.3) * h_8ecb03c9dd;
+        let h_fc5693399e = h_1723eefea0 + h_252de15eaf;
+        let h_a28b5fe03a = h_fc5693399e * ramp_length;
+        let h_cd0c52b0e4 = h_08425b3777 + h_a28b5fe03a;
+        let h_827135cc4e = h_cd0c52b0e4 * ramp_length;
+        let h_c1af84ace5 = h_2d0fa05071 + h_827135cc4e;
+        let h_624aea2304 = h_c1af84ace5 * ramp_length;
+        let h_e021f55cfa = T::c(-4.0) * h_b9ca03f5c8;
+        let h_99f2a0f8a1 = h_75cf0c7ae2 + h_e021f55cfa;
+        let h_9440655d0f = h_77c8e3be9f * h_99f2a0f8a1;
+        let h_2a0a2a2b75 = h_165638748c + h_9440655d0f;
+        let h_d8cc0694f3 = h_2a0a2a2b75 * h_7a402b5b5c;
+        let h_35e7c7a881 = h_624aea2304 + h_d8cc0694f3;
+        let h_681725a676 = h_35e7c7a881 * ramp_length;
+        let h_b258565569 = T::c(-1.8) * h_3708d58b00;
+        let h_f859b64c98 = T::c(3.0) * h_b9ca03f5c8;
+        let h_720aae78e2 = h_b258565569 + h_f859b64c98;
+        let h_307126cddc = h_720aae78e2 * h_77c8e3be9f;
+        let h_0b94b8836c = h_307126cddc + h_ff15fe5f97;
+        let h_fcb7d1e3cc = h_0b94b8836c * h_8dbed87d34;
+        let h_7d31c12ac1 = h_681725a676 + h_fcb7d1e3cc;
+        let h_8d7ef273ab = h_7d31c12ac1 * ramp_length;
         let h_2cd2db1dfc = h_ab0808a7a7 * h_b9ca03f5c8;
         let h_377cd50f7e = T::c(0.3) * h_4d447ee8fd;
         let h_2c93e59eca = h_2cd2db1dfc + h_377cd50f7e;
@@ -6687,127 +2862,274 @@ impl<T: Real> Prepared<T> {
         let h_84d959633b = h_08df95c262 + h_4ab2df5847;
         let h_a6593fa726 = h_77c8e3be9f * h_84d959633b;
         let h_7299cb5fa4 = h_6f72b0dcec + h_a6593fa726;
-        let h_92d422e18f = h_7299cb5fa4 * h_b04482ee9e;
-        let h_b258565569 = T::c(-1.8) * h_3708d58b00;
-        let h_720aae78e2 = h_b258565569 + h_f859b64c98;
-        let h_307126cddc = h_720aae78e2 * h_77c8e3be9f;
-        let h_0b94b8836c = h_307126cddc + h_ff15fe5f97;
-        let h_4321e6d25d = h_0b94b8836c * h_9dcd04426b;
-        let h_75cf0c7ae2 = T::c(4.5) * h_3708d58b00;
-        let h_99f2a0f8a1 = h_75cf0c7ae2 + h_e021f55cfa;
-        let h_9440655d0f = h_77c8e3be9f * h_99f2a0f8a1;
-        let h_2a0a2a2b75 = h_165638748c + h_9440655d0f;
-        let h_a0f7a91c03 = h_2a0a2a2b75 * ramp_mass_per_length;
-        let h_59c13458b1 = T::c(0.3) * h_0009df5ed8;
-        let h_a3c17363c2 = T::c(-1.8) * h_c5b03dc0fe;
-        let h_511285329a = h_59c13458b1 + h_a3c17363c2;
-        let h_2915b97d8d = h_511285329a * ramp_length;
-        let h_436659adec = T::c(-0.6) * h_b9ca03f5c8;
-        let h_cef521da8b = h_436659adec + h_75cf0c7ae2;
-        let h_5b3f3b0600 = h_cef521da8b * ramp_mass_per_length;
-        let h_631964b596 = h_2915b97d8d + h_5b3f3b0600;
-        let h_2aa6314ab7 = h_631964b596 * ramp_length;
-        let h_4bd45cd131 = T::c(2.5) * h_b9ca03f5c8;
-        let h_2c25253288 = h_4bd45cd131 + h_8a3880b878;
-        let h_6613055f7c = h_2c25253288 * h_9dcd04426b;
-        let h_55f3478acd = h_2aa6314ab7 + h_6613055f7c;
-        let h_e93c728236 = h_55f3478acd * ramp_length;
-        let h_79761790dc = h_a0f7a91c03 + h_e93c728236;
-        let h_a9a24b088c = h_79761790dc * ramp_length;
-        let h_b8d3bd9a26 = h_4321e6d25d + h_a9a24b088c;
-        let h_fe0c9a4e3c = h_b8d3bd9a26 * ramp_length;
-        let h_9996b8a3d7 = h_92d422e18f + h_fe0c9a4e3c;
-        let k_22935ffbe6 = h_9996b8a3d7;
-        let k_22ca6de105 = h_30681fcf3b;
-        let k_22cc107304 = h_4f6e71a2e4;
-        let k_22f858ecbc = h_b9f4329758;
-        let k_231af610a5 = h_7e2b8bbce4;
-        let k_2320a744a4 = rocket_mass;
-        let k_2321b94480 = h_4f6e71a2e4;
-        let k_23476a01ce = h_0e81779363;
-        let k_236156640b = h_0e81779363;
-        let h_b37ccc04d9 = T::c(-0.16666666666666666) * h_9dcd04426b;
-        let h_100f276522 = h_acbc9f70b9 + h_b37ccc04d9;
-        let k_236df3f6e2 = h_100f276522;
-        let h_0b87267f0f = T::c(-0.16666666666666666) * h_7a402b5b5c;
-        let k_23b1e3cb89 = h_0b87267f0f;
-        let k_23ddc6cc94 = h_0e81779363;
-        let k_23fb647102 = h_1fe9c8964e;
-        let h_c67109a473 = T::c(0.3333333333333333) * pivot_z;
-        let h_825bef5ba2 = h_c67109a473 * h_cc4d1631c9;
-        let h_a46e7f8e3d = h_106a37ce01 * h_8d8f28eba4;
-        let h_a76af0e3fe = h_a46e7f8e3d + h_b5fecd8745;
-        let h_d71ea6bafa = h_a76af0e3fe * ramp_mass_per_length;
-        let h_48e1080d8c = h_825bef5ba2 + h_d71ea6bafa;
-        let h_b57df08794 = h_48e1080d8c * ramp_length;
-        let h_d659fe87b0 = h_253a9ae764 + h_b57df08794;
-        let k_240e212f54 = h_d659fe87b0;
-        let k_240e3c43b7 = h_9f26065a38;
-        let k_24352e9bfc = h_92e9e83aa9;
-        let k_243a509f81 = h_0e81779363;
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_877b74ca0c = h_cc670909f4 * h_e48946fd32;
-        let k_244e63b195 = h_877b74ca0c;
-        let k_2463e4dc11 = h_bcaa8d1793;
-        let k_2476bfc7d1 = h_1fe9c8964e;
-        let k_24830e6dfc = h_9da9b87bb3;
-        let k_248f64c65d = h_aa3c533991;
-        let k_249fcf44d5 = h_c57e2a933e;
-        let k_24a806e79b = rocket_mass;
-        let k_24b9069714 = h_9da9b87bb3;
-        let k_24f4be3652 = rocket_mass;
-        let k_24fad3216b = h_c57e2a933e;
-        let h_b8ed734579 = T::c(-0.16666666666666666) * h_475b0c0bd9;
-        let k_24fcf1a2ea = h_b8ed734579;
-        let k_24ff28798e = h_43147c8de8;
-        let k_25020543cc = h_21e4471d26;
-        let h_f40ceb413e = T::c(-0.3333333333333333) * h_812ea82cd7;
-        let h_0551a7c20d = gravity * h_f40ceb413e;
-        let h_2a3340e359 = T::c(0.5) * h_c57cd3ecdd;
-        let h_9821310c2d = gravity * h_2a3340e359;
-        let h_e0990ffa16 = h_0551a7c20d + h_9821310c2d;
-        let h_36ddf5c620 = h_e0990ffa16 * ramp_length;
-        let k_250818e4da = h_36ddf5c620;
-        let k_2515474013 = h_e86751510a;
-        let k_251add69f9 = h_47cdd5f329;
-        let h_99e64f0ef9 = T::c(-6.0) * h_feb40ba806;
-        let h_c9603b9e12 = h_99e64f0ef9 + h_b5d0738e92;
-        let h_88b167d63b = h_c9603b9e12 * ramp_support;
-        let h_e4fbadb39c = T::c(-6.0) * h_da8628fa83;
-        let h_ae04d1af5b = h_8d7cbb1766 * h_e4fbadb39c;
-        let h_b3727ab3a5 = T::c(4.0) * h_68631b6fdb;
-        let h_f953e464f5 = h_88b167d63b + h_ae04d1af5b + h_b3727ab3a5;
-        let k_2542b6a979 = h_f953e464f5;
-        let k_258ff76029 = h_4f6e71a2e4;
-        let h_5e862e711c = gravity * riding_mass;
-        let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
-        let k_25b1ff1f40 = h_0e81779363;
-        let k_25d099f883 = h_47cdd5f329;
-        let k_25e03bc0f1 = rocket_mass;
-        let k_25ed17cc3b = h_e14fd72b95;
-        let k_25ed18cc3b = h_c6164e632f;
-        let k_25f00f4a42 = rocket_mass;
-        let h_b36caa58c3 = h_2a3340e359 + h_f40ceb413e;
-        let h_086fcf0646 = h_b36caa58c3 * ramp_length;
-        let k_26035bd29a = h_086fcf0646;
-        let k_263907c8af = pivot_x;
-        let k_26491d9ac9 = h_0e81779363;
-        let k_2661de65e0 = h_e440db9e8a;
-        let k_26a1eb4191 = h_f510888a65;
-        let k_26a63e8323 = rocket_mass;
-        let k_26b92d1ea5 = h_e440db9e8a;
-        let k_26bb71ee09 = h_8f233e06f7;
-        let k_26dd7d0c31 = h_536bd48556;
-        let k_26dd800c31 = h_e159fb2b95;
-        let k_27398d6fe3 = h_9da9b87bb3;
-        let k_2757c71889 = h_e440db9e8a;
-        let k_27a0a2f1c4 = h_f510888a65;
-        let k_27a207a768 = h_94df12a854;
-        let k_27a3048018 = rocket_mass;
-        let k_27afa59c71 = h_0e81779363;
+        let h_ba1cff6ca3 = h_5259e7fcd5 * h_7299cb5fa4;
+        let h_decc884d62 = h_8d7ef273ab + h_ba1cff6ca3;
+        let k_51219514f2 = h_decc884d62;
+        let h_73538682fe = gravity * h_6eaf64b99c;
+        let h_29732ea92d = pivot_x * ramp_length;
+        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
+        let h_49a531bb73 = h_73538682fe + h_c0d7fc20c4;
+        let k_5183c758dd = h_49a531bb73;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_9da521caa3 = carriage_mass + riding_mass;
+        let h_3ee640e167 = h_45f6bfaaf1 + h_9da521caa3;
+        let h_4febda548a = h_3ee640e167 + rocket_mass;
+        let h_9661a589a5 = h_15baeaf1c7 + h_4febda548a;
+        let h_af7933cb19 = gravity * h_9661a589a5;
+        let h_0a9a6a9fa6 = h_98215528fe + h_af7933cb19;
+        let k_5183c858dd = h_0a9a6a9fa6;
+        let h_b9261d7f7d = h_9826bfc815 * h_a7932e5189;
+        let h_c296f0dc9b = T::c(0.5) * h_9205de02cf;
+        let h_212322b2e8 = h_b9261d7f7d + h_c296f0dc9b;
+        let h_6f51e759e7 = h_212322b2e8 * h_9dcd04426b;
+        let h_bd3d1ad6bc = h_a5e9a65be3 * pivot_z;
+        let h_f3c5a2489d = -(h_5d75f4917a);
+        let h_2d63dfb00e = h_bd3d1ad6bc + h_f3c5a2489d;
+        let h_53dc2335db = h_2d63dfb00e * ramp_length;
+        let h_a42bfc4682 = T::c(1.5) * h_4470a7d980;
+        let h_dc8eee3a77 = T::c(-0.3333333333333333) * h_9205de02cf;
+        let h_79dc0a6c08 = h_a42bfc4682 + h_dc8eee3a77;
+        let h_5a29b166d1 = h_79dc0a6c08 * ramp_mass_per_length;
+        let h_479ff6c7bf = h_53dc2335db + h_5a29b166d1;
+        let h_8457d1eeb8 = h_479ff6c7bf * ramp_length;
+        let h_b05b6c35ee = h_6f51e759e7 + h_8457d1eeb8;
+        let h_aed5f4dd18 = h_b05b6c35ee * ramp_length;
+        let h_ca816cae99 = h_08ca3cfabf * pivot_z;
+        let h_dccbb32163 = h_aed5f4dd18 + h_ca816cae99;
+        let k_5186b7ebb5 = h_dccbb32163;
+        let k_5195d895df = h_fc69cb6b99;
+        let k_52795a376f = h_c9bdc84d9f;
+        let k_52795b376f = h_e70cad1b06;
+        let k_528f4577cb = h_0d65d033a4;
+        let h_b58b88c0eb = -(h_c57cd3ecdd);
+        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
+        let k_52a25929f8 = h_a6ae022208;
+        let k_52a8141fe7 = h_0e81779363;
+        let k_5399ecee70 = h_0e81779363;
+        let k_53cfebd969 = h_8cf89c6b89;
+        let k_5417afe5ca = h_0e81779363;
+        let k_546bf4f93f = h_1fe9c8964e;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_55818fb105 = h_0b6595ea70;
+        let k_560daee499 = h_c9bdc84d9f;
+        let k_560dafe499 = h_e70cad1b06;
+        let h_2115c0f050 = T::c(1.3333333333333333) * h_158423fc7e;
+        let k_566b0d13a0 = h_2115c0f050;
+        let h_cf182471cd = T::c(-2.0) * h_87d2343fff * h_8848f41800;
+        let k_566b0e13a0 = h_cf182471cd;
+        let k_56a4c4562a = h_1fe9c8964e;
+        let k_56ac3c52a6 = rocket_mass;
+        let k_56da3c9c18 = h_fea4fe8e81;
+        let h_b2a2db34d6 = h_569431c7e7 * h_c0a22ca4b2;
+        let h_c36216f42b = h_c550b291d2 * h_e48946fd32;
+        let h_bfa578a563 = h_b2a2db34d6 + h_c36216f42b;
+        let h_31dda8dcf0 = h_bfa578a563 * ramp_support;
+        let h_3597625bc1 = h_446a32e2b9 * h_c0a22ca4b2;
+        let h_9f2c2ad36d = h_31dda8dcf0 + h_3597625bc1;
+        let k_56f351b1b1 = h_9f2c2ad36d;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_574c9580cb = h_fea8d4907f;
+        let k_57f2eddef9 = h_d5419eedc7;
+        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
+        let h_f3e16aa28d = h_9ffefc4aa0 * h_e61f478095;
+        let h_5fc9065dcc = h_5ddcd9e367 + h_f3e16aa28d;
+        let h_3365e0f293 = h_5fc9065dcc * ramp_support;
+        let h_ac982f028d = T::c(12.0) * h_3365e0f293;
+        let h_c51c6bb3e2 = T::c(-24.0) * h_e61f478095;
+        let h_1b1122bc57 = h_ac982f028d + h_c51c6bb3e2;
+        let h_5d2fb88c6e = h_1b1122bc57 * ramp_support;
+        let h_a93375e7aa = h_3708d58b00 * h_c0a22ca4b2;
+        let h_17e358fbb8 = T::c(-36.0) * h_a93375e7aa;
+        let h_b6cc29b1a4 = T::c(-12.0) * h_0aafcb5a06;
+        let h_e05fd469ad = T::c(36.0) * h_5ddcd9e367;
+        let h_4c358a679f = h_b6cc29b1a4 + h_e05fd469ad;
+        let h_ad21d35a2e = h_4c358a679f * ramp_length;
+        let h_5c14cf884a = h_17e358fbb8 + h_ad21d35a2e + h_b5d0738e92;
+        let h_eef0b2ed30 = h_5c14cf884a * ramp_length;
+        let h_f5486fc695 = h_5d2fb88c6e + h_75cb6f57b9 + h_eef0b2ed30;
+        let k_57f2eedef9 = h_f5486fc695;
+        let k_57f2efdef9 = h_796c6e8275;
+        let k_580851470b = h_53f12b81eb;
+        let k_58bf854d3f = h_d4a6dcbdd3;
+        let k_593bb2190d = rocket_mass;
+        let k_5947e29709 = h_7aa874955a;
+        let k_59e46d6b6d = rocket_mass;
+        let k_5a449d7d1f = h_d4a6dcbdd3;
+        let k_5a8a309796 = h_35ac32db74;
+        let k_5a936d0994 = h_fcc68df7f1;
+        let k_5a9b5f3856 = h_30681fcf3b;
+        let k_5ad74d0e44 = rocket_mass;
+        let h_c5025466c0 = gravity * h_5a58d6506a;
+        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
+        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
+        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
+        let h_1636385a15 = h_6e8ee48e00 * h_7a402b5b5c;
+        let h_ce4e0bbb5c = T::c(0.3333333333333333) * h_1636385a15;
+        let h_05ff10f411 = h_7903b7316d + h_ce4e0bbb5c;
+        let h_cd1efb7857 = h_05ff10f411 * ramp_length;
+        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
+        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
+        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
+        let h_ac411aa86c = h_cd1efb7857 + h_df8828cab9;
+        let k_5ae6e86557 = h_ac411aa86c;
+        let k_5afdbc74e2 = h_fc69cb6b99;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
+        let k_5b6fdb91ca = h_2d778736f7;
+        let k_5bbed2f691 = rocket_mass;
+        let k_5c50629770 = h_9f2c2ad36d;
+        let k_5c6bc200a7 = h_1fe9c8964e;
+        let k_5c6da36916 = h_a435c07e4d;
+        let k_5c6da46916 = h_3fbca03b1d;
+        let k_5c6da56916 = h_49ef634b61;
+        let k_5c872cd9c9 = rocket_mass;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let h_8829fcec1e = T::c(3.0) * h_da8628fa83;
+        let k_5d8690a0e5 = h_8829fcec1e;
+        let k_5dee3b7a5d = h_da8628fa83;
+        let k_5e27398f0c = pivot_x;
+        let k_5e656c378b = h_d4a6dcbdd3;
+        let h_1ef06a9b14 = T::c(-1.3333333333333333) * h_b20e5e5450;
+        let h_c7e4d4c15c = T::c(-2.3333333333333335) * h_b3208f0b47;
+        let h_6accab5305 = h_1ef06a9b14 + h_c7e4d4c15c;
+        let k_5ed2424fd4 = h_6accab5305;
+        let h_4382319f30 = T::c(2.0) * h_b20e5e5450;
+        let h_3c925fbf7a = h_4382319f30 + h_b3208f0b47;
+        let h_1cf6f9b4f0 = h_3c925fbf7a * ramp_support;
+        let k_5ed2434fd4 = h_1cf6f9b4f0;
+        let h_abc59ae27e = T::c(1.5) * h_ca393702e1;
+        let k_5ed2454fd4 = h_abc59ae27e;
+        let k_5ef280ec5c = h_7aa874955a;
+        let h_acbce7f6c4 = h_3c132b9cde * h_5fc9065dcc;
+        let h_3eddf0405c = h_acbce7f6c4 + h_b5d0738e92;
+        let h_2d6c3b8ac3 = h_3eddf0405c * ramp_support;
+        let h_9124b23d97 = T::c(-18.0) * h_5ddcd9e367;
+        let h_c24c8a8e21 = T::c(6.0) * h_0aafcb5a06;
+        let h_4127662e63 = h_9124b23d97 + h_c24c8a8e21;
+        let h_5938f4f6f4 = h_4127662e63 * ramp_length;
+        let h_976fc4cfc3 = T::c(-6.0) * h_e61f478095;
+        let h_db44b42382 = T::c(18.0) * h_a93375e7aa;
+        let h_01cdf46799 = h_5938f4f6f4 + h_976fc4cfc3 + h_db44b42382;
+        let h_43f020b2ec = h_01cdf46799 * ramp_length;
+        let h_bc2910a652 = h_54124f950c * h_e48946fd32;
+        let h_772675c094 = h_2d6c3b8ac3 + h_43f020b2ec + h_bc2910a652;
+        let k_5f2274b1b5 = h_772675c094;
+        let k_5f2ec033f0 = rocket_mass;
+        let k_5f44c1019f = rocket_mass;
+        let k_5f650b569e = rocket_mass;
+        let k_5f955aeb1f = h_cd5e2f4643;
+        let k_5fff2dc21c = h_b033778d69;
+        let k_60090b80b5 = h_36b281030b;
+        let h_24b1f7082b = -(h_812ea82cd7);
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
+        let k_60b17fa53c = h_b38bf18f49;
+        let k_60e5ca7a14 = h_3ae210fbb3;
+        let k_6108fe425c = h_30681fcf3b;
+        let k_61767d7a8e = h_a7932e5189;
+        let k_617dd2621c = h_2d778736f7;
+        let h_f101229f0f = T::c(-0.25) * h_7a402b5b5c;
+        let h_69eadd455e = h_c738b73b74 * h_f101229f0f;
+        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
+        let h_8022c09fa5 = h_00b50a5bf0 + h_4b4b000796;
+        let h_9874a0d245 = h_7a402b5b5c * h_8022c09fa5;
+        let h_629a307b44 = h_b4a3bca409 * h_f101229f0f;
+        let h_8395c86250 = h_8dbed87d34 * h_c538eca1d5;
+        let h_27e6dede97 = h_629a307b44 + h_8395c86250;
+        let h_d3025b0b07 = h_27e6dede97 * ramp_length;
+        let h_56afa98439 = h_9874a0d245 + h_d3025b0b07;
+        let h_740e18584a = h_56afa98439 * ramp_length;
+        let h_82ac9e4b76 = h_9826bfc815 + h_e3403376eb;
+        let h_bd56b31807 = h_82ac9e4b76 * h_8dbed87d34;
+        let h_c8aaddbddc = h_740e18584a + h_bd56b31807;
+        let h_9d07083f01 = h_c8aaddbddc * ramp_length;
+        let h_f88f50eeba = h_69eadd455e + h_9d07083f01;
+        let k_61a63ffe87 = h_f88f50eeba;
+        let h_2c0b972c22 = T::c(0.16666666666666666) * h_8dbed87d34;
+        let h_9b7868a320 = T::c(-0.08333333333333333) * h_98215528fe;
+        let h_5b14a96150 = h_2c0b972c22 + h_9b7868a320;
+        let k_61d38f1426 = h_5b14a96150;
+        let h_2429103298 = -(h_6a512a8187);
+        let h_9238a2d046 = h_2429103298 * pivot_x;
+        let h_ca5d0e7084 = h_9238a2d046 * h_9dcd04426b;
+        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
+        let h_045aa6ab7c = h_ca5d0e7084 + h_f65318dc4e;
+        let h_da52b7522c = h_045aa6ab7c * ramp_length;
+        let k_62028b53d4 = h_da52b7522c;
+        let k_6222e556cd = h_bcaa8d1793;
+        let k_624e55aa62 = h_c9bdc84d9f;
+        let k_624e56aa62 = h_e70cad1b06;
+        let k_62acd02b7a = rocket_mass;
+        let k_62ae6e63a3 = h_b38bf18f49;
+        let k_62d7335db5 = h_e440db9e8a;
+        let k_631e5de06a = h_35a805d968;
+        let k_6359dcd9f7 = h_0b6595ea70;
+        let k_63a6059774 = h_772675c094;
+        let k_63a903dd21 = rocket_mass;
+        let k_647fc1412d = h_fcc68df7f1;
+        let k_648a09f49c = h_1fe9c8964e;
+        let k_64bf1f8d5f = h_eacbd9fbc7;
+        let k_6540907dce = h_1dbcc7aeef;
+        let k_655b6214b4 = rocket_mass;
+        let k_65aaffecdd = h_50ff316469;
+        let k_65cd7acdb0 = rocket_mass;
+        let k_65de8cc44d = h_813e7bdec7;
+        let k_660275da9c = h_0d65d033a4;
+        let k_662ef28104 = h_5978a12f0a;
+        let k_66ad9d435d = h_35a805d968;
+        let k_672b28d3ba = h_0cbc8acf37;
+        let k_677b508934 = rocket_mass;
+        let k_67c373c40b = h_9f6c29308b;
+        let k_67e027abcc = rocket_mass;
+        let k_68c5530fcd = h_e159fb2b95;
+        let k_68c5560fcd = h_536bd48556;
+        let k_69002f36e1 = h_4f6e71a2e4;
+        let k_6997fdf9c6 = h_fc69cb6b99;
+        let h_975868af1e = h_1fee1cc90a * h_abde81b3c9;
+        let h_fe4fe15f0b = h_0df3c35c9d * pivot_x;
+        let h_4c76fd7c59 = h_975868af1e + h_fe4fe15f0b;
+        let k_69ac69f511 = h_4c76fd7c59;
+        let k_6ab423dceb = h_0e81779363;
+        let k_6ad68f5eb8 = h_a6ae022208;
+        let k_6ba29d0cb2 = h_2a26adf1df;
+        let k_6ba99c3cee = h_1b40491d85;
+        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
+        let k_6c9b764687 = h_a8095d87f3;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
+        let k_6caee44132 = h_84a11e5f05;
+        let k_6cefc2e2cb = h_7e2b8bbce4;
+        let k_6d37c3911f = h_0d65d033a4;
+        let h_341811f7fa = T::c(0.3333333333333333) * h_a42b851733;
+        let h_a79b399ab2 = h_07c5426bce * h_e8ad164f10;
+        let h_3eb1bd9ad6 = h_341811f7fa + h_a79b399ab2;
+        let h_0b02788efe = h_3eb1bd9ad6 * ramp_length;
+        let k_6d608cfb59 = h_0b02788efe;
+        let k_6d92158c14 = h_0e81779363;
+        let k_6dacf967ee = h_35a805d968;
+        let k_6dc28f877e = h_30681fcf3b;
+        let k_6dd3d8ea30 = h_813e7bdec7;
+        let k_6e20c9869a = pivot_z;
+        let k_6e3b2da709 = h_4f6e71a2e4;
+        let k_6e55723739 = h_30681fcf3b;
+        let k_6e63b7da21 = h_4f6e71a2e4;
+        let k_6e6828019d = h_43bde59b47;
+        let k_6ed44fe8eb = h_0e81779363;
+        let h_62b44edc0c = T::c(-0.05) * h_daab0b4227;
+        let h_992834adcb = T::c(0.25) * h_9826bfc815;
+        let h_8600bb2afe = h_992834adcb + h_c82f93a67e;
+        let h_b945f54628 = h_7a402b5b5c * h_8600bb2afe;
+        let h_85f6ca85e4 = h_62b44edc0c + h_b945f54628;
+        let h_0d2a05c044 = h_85f6ca85e4 * ramp_length;
         let h_0ab95172fd = T::c(-0.16666666666666666) * h_50ff316469;
+        let h_30df35cf1b = T::c(-0.5) * h_de8d3fc6c2;
         let h_8d5fe30bb8 = T::c(0.5) * h_73feb7249f;
         let h_1389b18e03 = T::c(0.05) * h_65634dd655;
         let h_ddc093ffee = T::c(-0.25) * h_20c3b130d2;
@@ -6820,353 +3142,407 @@ impl<T: Real> Prepared<T> {
         let h_e36acc1af9 = h_0ab95172fd + h_927a0aaed4;
         let h_1409312b80 = h_e36acc1af9 * ramp_support;
         let h_778f7dfc8b = h_1409312b80 + h_1c6304b33a;
-        let h_1bd49eb972 = h_778f7dfc8b * h_9dcd04426b;
-        let h_992834adcb = T::c(0.25) * h_9826bfc815;
-        let h_8600bb2afe = h_992834adcb + h_c82f93a67e;
-        let h_22c1d2e897 = h_8600bb2afe * ramp_mass_per_length;
-        let h_264ef73c51 = h_9dcd04426b * h_b4a3bca409;
-        let h_b726660eb1 = T::c(-0.05) * h_264ef73c51;
-        let h_180cd9619a = h_22c1d2e897 + h_b726660eb1;
-        let h_c98d0cdceb = h_180cd9619a * ramp_length;
-        let h_f22c727e31 = h_1bd49eb972 + h_c98d0cdceb;
-        let k_27b4b1c50a = h_f22c727e31;
-        let h_975868af1e = h_1fee1cc90a * h_abde81b3c9;
-        let h_9eba07389c = T::c(-0.3333333333333333) * pivot_x;
-        let h_a2f9ff5cea = h_9dcd04426b * h_9eba07389c;
-        let h_79bf84153b = h_975868af1e + h_a2f9ff5cea;
-        let k_27c344d51c = h_79bf84153b;
-        let h_97ede31eca = T::c(-0.05) * h_ca8ac9a245;
-        let h_36e0330a54 = h_8f3066155f + h_97ede31eca;
-        let h_30747f0adb = h_36e0330a54 * ramp_support;
-        let h_4ce4ae470d = h_30747f0adb + h_6a6b6c5e9b;
-        let h_ba2c464929 = h_4ce4ae470d * ramp_support;
-        let h_2f0f95319a = h_050099f1b3 + h_39e9b3f66d + h_ba2c464929;
-        let h_63bc7aa69b = h_2f0f95319a * h_77c8e3be9f;
-        let h_63e5964fa1 = h_63bc7aa69b + h_ff15fe5f97;
-        let h_7f52e378e7 = h_63e5964fa1 * h_8dbed87d34;
-        let h_324586dd3e = h_a6ccb6b02d + h_e021f55cfa;
-        let h_9a1487372c = h_324586dd3e * h_77c8e3be9f;
-        let h_11ff885cf5 = h_961da65bd6 + h_9a1487372c;
-        let h_39d3c82dd4 = h_11ff885cf5 * h_7a402b5b5c;
-        let h_f0aa6a9f08 = T::c(-1.2) * h_b9ca03f5c8;
-        let h_52e38a9bd9 = h_64c490dc82 + h_f0aa6a9f08;
-        let h_b78a4e04dc = h_52e38a9bd9 * h_7a402b5b5c;
-        let h_b04cb58585 = h_b78a4e04dc + h_d58181ed62;
-        let h_135e0169e7 = h_b04cb58585 * ramp_length;
-        let h_c70ebb6538 = T::c(3.75) * h_b9ca03f5c8;
-        let h_00ea54f1a0 = h_9c2039e3e3 + h_c70ebb6538;
-        let h_57cc2cb8b4 = h_00ea54f1a0 * h_8dbed87d34;
-        let h_6cac467c49 = h_135e0169e7 + h_57cc2cb8b4;
-        let h_491164d6af = h_6cac467c49 * ramp_length;
-        let h_6f4b0538cd = h_39d3c82dd4 + h_491164d6af;
-        let h_d4a40bfbd3 = h_6f4b0538cd * ramp_length;
-        let h_155fd045cc = h_7f52e378e7 + h_d4a40bfbd3;
-        let k_27d0941cac = h_155fd045cc;
-        let k_27f2c53d7d = h_21e4471d26;
-        let h_c6dfa486a3 = -(turret_x);
-        let k_2809d02891 = h_c6dfa486a3;
-        let k_280af17eb8 = h_0ab7e72840;
-        let k_285598bfa0 = h_59c3e389f2;
-        let k_2857926bf0 = h_0e81779363;
-        let k_2857c33b60 = h_a78c525189;
-        let k_28883f6d7f = h_1fe9c8964e;
-        let h_379c83ded9 = h_950506c473 * ramp_mass_per_length;
-        let h_ddec44a425 = T::c(0.05) * h_264ef73c51;
-        let h_46b1f08649 = h_379c83ded9 + h_ddec44a425;
-        let h_2dba8e6a84 = h_46b1f08649 * ramp_length;
-        let h_cfea8b0923 = h_9dcd04426b * h_a319e9788e;
-        let h_6363c60c6f = h_2dba8e6a84 + h_cfea8b0923;
-        let k_289fe7f252 = h_6363c60c6f;
-        let k_28b6901edf = h_e13bded230;
-        let k_28ca603269 = h_fed14a3e65;
-        let k_28ecc33d88 = h_fcc68df7f1;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let k_290990e999 = h_6116794c7e;
-        let k_29807c8175 = rocket_mass;
-        let k_298e5e1d89 = h_1fe9c8964e;
-        let k_29a4eaa429 = h_21e4471d26;
-        let h_6a56e3e754 = h_806eabf549 + h_bfbc4d46c8;
-        let h_2d9d54411f = h_6a56e3e754 * ramp_mass_per_length;
-        let h_c13c21f9d5 = h_2620ba63e2 + h_2d9d54411f;
-        let h_ca27ef0442 = h_c13c21f9d5 * ramp_length;
-        let h_ec40fe0cb6 = h_2240601de9 + h_ca27ef0442;
-        let k_29b6447812 = h_ec40fe0cb6;
-        let k_29d858cfcb = h_1fe9c8964e;
-        let k_29f3329713 = h_30681fcf3b;
-        let k_29f8911d57 = h_c57e2a933e;
-        let k_2a0e50c8f2 = h_47cdd5f329;
-        let k_2a3dafa60d = rocket_mass;
-        let k_2a6a576d20 = h_345c148df7;
-        let k_2a917415a4 = h_698fb814a7;
-        let h_d3dbc08cba = T::c(-0.3333333333333333) * h_d1892fc5c8;
-        let h_6212c6d02f = h_3c5999f268 + h_d3dbc08cba;
-        let h_cbed18fcf2 = h_6212c6d02f * ramp_length;
-        let k_2aace1f58f = h_cbed18fcf2;
-        let k_2ab1e2ea95 = h_9b231eba27;
-        let k_2abec511bb = rocket_mass;
-        let k_2ad1f9a9da = h_0e81779363;
-        let k_2adad58a78 = h_1fe9c8964e;
-        let k_2adf09b331 = ground_stiffness;
-        let k_2ae4c16391 = h_c57e2a933e;
-        let k_2af31df35d = h_a82e457895;
-        let k_2b8af19c00 = h_4fd4d530ac;
-        let h_2af8e8f8fb = T::c(1.3333333333333333) * h_9205de02cf;
-        let h_3e552e1976 = T::c(-9.0) * h_e2ab25c8e2;
-        let h_38a9d8c2cd = h_2c6406cff1 + h_3e552e1976;
-        let h_6334ec5f45 = h_38a9d8c2cd * ramp_support;
-        let h_b11e96d7a1 = h_6334ec5f45 + h_a093136e58;
-        let h_98a1e5f383 = h_b11e96d7a1 * ramp_support;
-        let h_c2996cb847 = h_2af8e8f8fb + h_98a1e5f383;
-        let h_6d424b86f9 = h_c2996cb847 * ramp_mass_per_length;
-        let h_9675830055 = T::c(-30.0) * h_e2ab25c8e2;
-        let h_165077d074 = h_48d8280850 + h_9675830055;
-        let h_773fedb1b1 = h_165077d074 * ramp_mass_per_length;
-        let h_545e26a6e9 = T::c(22.5) * h_2f97675f3b;
-        let h_ad3f57fbb2 = T::c(1.5) * h_1fee1cc90a;
-        let h_610fb1ee31 = h_1bc2b066ca * h_ad3f57fbb2;
-        let h_6606a59b1d = T::c(-9.0) * h_b8ccd5761d;
-        let h_d79ccd1506 = h_610fb1ee31 + h_6606a59b1d;
-        let h_9906f0d8b5 = h_d79ccd1506 * ramp_length;
-        let h_ee454becd9 = h_545e26a6e9 + h_9906f0d8b5;
-        let h_f0577ae07c = h_ee454becd9 * ramp_length;
-        let h_0713d36a58 = h_773fedb1b1 + h_f0577ae07c;
-        let h_26cac967ac = h_0713d36a58 * ramp_length;
-        let h_06b3f7b416 = T::c(22.5) * h_e2ab25c8e2;
-        let h_23eee49f7d = h_06b3f7b416 + h_092eea9b36;
-        let h_407477cc2a = h_23eee49f7d * ramp_support;
-        let h_cef5623658 = T::c(-0.6666666666666666) * h_a093136e58;
-        let h_5871d5726e = h_407477cc2a + h_cef5623658;
-        let h_2d2ed63156 = h_5871d5726e * ramp_mass_per_length;
-        let h_25f1a26c1a = h_26cac967ac + h_2d2ed63156;
-        let h_769c8825ae = h_25f1a26c1a * ramp_length;
-        let h_6100500b9e = h_6d424b86f9 + h_769c8825ae;
-        let h_1edcb7ad6f = h_6100500b9e * ramp_length;
-        let h_71896fafd0 = h_d5d69e9d17 * h_f3a6a4057a;
-        let h_870fec7bb3 = h_71896fafd0 + h_aea0ee62f7;
-        let h_02a5669532 = h_77c8e3be9f * h_870fec7bb3;
-        let h_50f7dc1419 = h_02a5669532 + h_1e579a008c;
-        let h_b2f3f41c34 = h_50f7dc1419 * h_9dcd04426b;
-        let h_1700afd587 = h_1edcb7ad6f + h_b2f3f41c34;
-        let k_2b907a6943 = h_1700afd587;
-        let k_2b9a8a005b = h_1fe9c8964e;
-        let k_2bce937c8c = h_0e81779363;
-        let h_1748a131da = gravity * h_8883816057;
-        let h_9a6f248069 = h_8e5ce436b5 * h_c57cd3ecdd;
-        let h_89ff95ca34 = T::c(1.25) * h_9a6f248069;
-        let h_207887f73b = gravity * h_da8628fa83;
-        let h_f9d6209c68 = h_207887f73b * h_812ea82cd7;
-        let h_b727f09a08 = T::c(-0.3) * h_f9d6209c68;
-        let h_4442569b6e = h_89ff95ca34 + h_b727f09a08;
-        let h_d036695a34 = h_4442569b6e * ramp_length;
-        let h_46818b87ed = h_1748a131da + h_d036695a34;
-        let h_a186fcc911 = h_46818b87ed * ramp_length;
-        let h_f14d3853ae = gravity * ramp_support;
-        let h_ff5aa27bd6 = h_632b2f43ad * h_f14d3853ae;
-        let h_ca6d4e3e9b = h_a186fcc911 + h_ff5aa27bd6;
-        let h_8715fbe0cb = h_ca6d4e3e9b * ramp_length;
-        let h_612ba13bbd = gravity * h_77c8e3be9f;
-        let h_d76eae8ca4 = h_612ba13bbd * h_db9e3472f4;
-        let h_b52531f0fe = h_8715fbe0cb + h_d76eae8ca4;
-        let k_2c13cf9cb1 = h_b52531f0fe;
-        let k_2c3e09dd25 = h_9f26065a38;
-        let h_4733e0b7e2 = h_612ba13bbd * h_7299cb5fa4;
-        let h_72bafb2a17 = gravity * h_2a0a2a2b75;
-        let h_3ebe2b9226 = gravity * h_cef521da8b;
-        let h_13d812509f = T::c(0.3) * gravity * h_fe0fbf578a;
-        let h_3cd08428e5 = gravity * h_4d447ee8fd;
-        let h_5e35e0ee5a = T::c(-1.8) * h_3cd08428e5;
-        let h_ccce46f516 = h_13d812509f + h_5e35e0ee5a;
-        let h_bfa99f3e49 = h_ccce46f516 * ramp_length;
-        let h_375f5e35f8 = h_3ebe2b9226 + h_bfa99f3e49;
-        let h_7273cad41a = h_375f5e35f8 * ramp_length;
-        let h_e4c8dfe1a1 = h_2c25253288 * h_f14d3853ae;
-        let h_fbca79b39a = h_7273cad41a + h_e4c8dfe1a1;
-        let h_f35e329680 = h_fbca79b39a * ramp_length;
-        let h_36c51c416b = h_72bafb2a17 + h_f35e329680;
-        let h_308ea76b27 = h_36c51c416b * ramp_length;
-        let h_5062f34ba6 = h_0b94b8836c * h_f14d3853ae;
-        let h_67d43424cf = h_308ea76b27 + h_5062f34ba6;
-        let h_d09d891569 = h_67d43424cf * ramp_length;
-        let h_7d7dbdf74c = h_4733e0b7e2 + h_d09d891569;
-        let k_2c81988852 = h_7d7dbdf74c;
-        let k_2c9ee1100e = h_368baab6bd;
-        let k_2cb959a95c = h_1fee1cc90a;
-        let k_2cccdee03a = h_c57e2a933e;
-        let k_2ccdfa6a78 = h_0e81779363;
-        let k_2cce799636 = h_e14fd72b95;
-        let k_2cce7c9636 = h_5361d08556;
-        let k_2ce63b5f21 = h_0e81779363;
-        let k_2cf5013fe1 = pivot_z;
-        let k_2cfa40b6a0 = h_1fe9c8964e;
-        let k_2d7b7475b6 = h_0e81779363;
-        let k_2d8cd6c571 = h_e52a9e8041;
-        let k_2d99092a3f = h_0e81779363;
-        let k_2da9eec0d6 = h_1fe9c8964e;
-        let k_2dea4fc621 = h_4f6e71a2e4;
-        let k_2def1c8923 = h_21e4471d26;
-        let h_f29c47842f = T::c(-0.3333333333333333) * ramp_mass_per_length;
-        let k_2dfdbeaf61 = h_f29c47842f;
-        let k_2e03069857 = h_1fe9c8964e;
-        let k_2e03c13bfe = rocket_mass;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_28e5f36f38 = cm_height * gravity;
-        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
-        let k_2e1ca87e88 = h_47a8feae56;
-        let k_2e336c693d = h_c57e2a933e;
-        let k_2e4e8ec646 = h_1fe9c8964e;
-        let k_2e5bc4a300 = h_9f26065a38;
-        let k_2e605c7e72 = h_451f39ec2a;
-        let h_025e0198cd = T::c(-0.5) * h_cfab577f6f;
-        let h_f37aacca92 = h_45ad47cda4 * h_9826bfc815;
-        let h_1f25d133dc = h_1e579a008c + h_f37aacca92;
-        let h_01a2229490 = h_1f25d133dc * h_9dcd04426b;
-        let h_12abf52fea = h_2e533ffd02 * h_8d8f28eba4;
-        let h_5d75f4917a = h_920e6ac555 * h_9dcd04426b;
-        let h_d0171db448 = T::c(2.0) * h_5d75f4917a;
-        let h_fa652aa9b2 = h_12abf52fea + h_d0171db448;
-        let h_8be1f16683 = h_fa652aa9b2 * ramp_length;
-        let h_59fe338284 = h_7e91b8e22f * pivot_z;
-        let h_9dc9b0e4ad = T::c(0.6666666666666666) * h_9205de02cf;
-        let h_76826271f0 = h_59fe338284 + h_9dc9b0e4ad;
-        let h_b213133236 = h_76826271f0 * ramp_mass_per_length;
-        let h_5237825883 = h_8be1f16683 + h_b213133236;
-        let h_52bdebc019 = h_5237825883 * ramp_length;
-        let h_36e9ec463d = h_01a2229490 + h_52bdebc019;
-        let h_fb9185e122 = h_36e9ec463d * ramp_length;
-        let h_c73cd9214e = h_025e0198cd + h_fb9185e122;
-        let k_2e621ca3fb = h_c73cd9214e;
-        let k_2e7ba5806a = h_0e81779363;
-        let h_1f5cbe788a = h_144bc9dc15 * h_9dcd04426b;
-        let h_addaf2ff34 = h_2e533ffd02 * h_8d889ceba4;
-        let h_f8aa6e72ab = T::c(2.0) * h_a901632d5a;
-        let h_e7fea8b3e7 = h_addaf2ff34 + h_f8aa6e72ab;
-        let h_1a6387081c = h_e7fea8b3e7 * ramp_length;
-        let h_884c4d2b5c = h_05d01c0481 * ramp_mass_per_length;
-        let h_846dd8fdcc = h_1a6387081c + h_884c4d2b5c;
-        let h_cff00d44d4 = h_846dd8fdcc * ramp_length;
-        let h_44b3034981 = h_1f5cbe788a + h_cff00d44d4;
-        let h_aeca18ebc7 = h_44b3034981 * ramp_length;
-        let h_fb888020db = T::c(-0.5) * h_1bef3f33fb;
-        let h_4d3d24efd5 = h_aeca18ebc7 + h_fb888020db;
-        let k_2e88e27965 = h_4d3d24efd5;
-        let h_8a76dd397f = T::c(-0.6666666666666666) * h_cc4d1631c9;
-        let h_effe008421 = h_623ee67930 + h_8a76dd397f;
-        let h_554ba65f76 = h_effe008421 * ramp_length;
-        let k_2ed2b1127b = h_554ba65f76;
-        let k_2ed91a8c2e = h_fc69cb6b99;
-        let k_2eec65afb0 = h_1fe9c8964e;
-        let h_490bd73308 = h_77c8e3be9f * h_ed02561212;
-        let h_d3f18d6992 = h_3d5f675d24 + h_490bd73308;
-        let h_c238b96809 = h_9dcd04426b * h_d3f18d6992;
-        let h_43d4db737c = h_97ad842417 + h_ca10e2d8ac;
-        let h_fa497cbbb5 = h_43d4db737c * ramp_mass_per_length;
-        let h_0c14e908ac = h_20b6d98ff6 + h_fa497cbbb5;
-        let h_e7805f977e = h_0c14e908ac * ramp_length;
-        let h_182f227a19 = h_c238b96809 + h_e7805f977e;
-        let k_2ef28ec7c7 = h_182f227a19;
-        let k_2f280a6086 = h_ed4a788427;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_3e894e78f8 = h_725fd782fd * h_f27d631fbf;
-        let h_89b5dbc4ea = h_c1c5c3a5ac * h_c3d426b16e;
-        let h_e3e7f92bef = h_3e894e78f8 + h_89b5dbc4ea;
-        let k_2f34d36f69 = h_e3e7f92bef;
-        let k_2f34d46f69 = h_fe9daff9b3;
-        let h_259f22b443 = h_c0a22ca4b2 * h_db39e62e60;
-        let h_40bb6ebd7e = T::c(-4.0) * h_938824f3d8;
-        let h_01451a3aee = h_40bb6ebd7e + h_c9852e179e;
-        let h_9703bb0e05 = h_01451a3aee * ramp_support;
-        let h_1de4cac0c8 = h_259f22b443 + h_9703bb0e05;
-        let k_2f34d56f69 = h_1de4cac0c8;
-        let k_2f53519537 = h_f510888a65;
-        let k_2f5d8c88fa = h_e440db9e8a;
-        let k_2f680c0aba = h_fd7357afb9;
-        let k_2f93934ed3 = h_fc69cb6b99;
-        let k_2fa2cc4c49 = rocket_mass;
-        let h_30a6f11db1 = h_9dcd04426b * h_9eb2fb389c;
-        let h_aff9247653 = h_1fee1cc90a * h_abe58db3c9;
-        let h_b2921765b7 = h_30a6f11db1 + h_aff9247653;
-        let k_2fac7e9c16 = h_b2921765b7;
-        let k_2fcdc43b74 = rocket_mass;
-        let k_2fd9505c74 = h_1fe9c8964e;
-        let k_30865bdc33 = h_9f26065a38;
-        let k_308e9dc2b6 = h_8f233e06f7;
-        let k_30a3b13fe4 = rocket_mass;
-        let k_30bfd5bb57 = h_0e81779363;
-        let k_30d7ae1628 = h_6a0955a3b4;
+        let h_e30d529e39 = h_778f7dfc8b * h_8dbed87d34;
+        let h_80c4a8f204 = h_0d2a05c044 + h_e30d529e39;
+        let k_6ee3ae054d = h_80c4a8f204;
+        let k_6ee492f50a = h_35a805d968;
+        let k_6fd08e6409 = h_2a26adf1df;
+        let k_6fd08f6409 = h_751b5b2a9b;
+        let k_6fe0e2cbc9 = h_813e7bdec7;
         let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
-        let h_c5025466c0 = gravity * h_5a58d6506a;
-        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
         let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
         let h_1a4faff6cb = h_6f466cfbf9 + h_859cab57a1;
         let h_aea509ad3e = h_1a4faff6cb * ramp_length;
-        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
         let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
         let h_54db499633 = h_aea509ad3e + h_ea6e4a4cea;
-        let k_30d9bc18fc = h_54db499633;
-        let k_30dedfde94 = h_1fe9c8964e;
-        let k_3103f13905 = h_87d2343fff;
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
-        let h_cac1703964 = h_12e32dc9ae * h_8848f41800;
-        let h_0fec546a11 = h_6fa570b832 * h_cac1703964;
-        let k_315a308706 = h_0fec546a11;
-        let h_d1eb4c5f4f = T::c(4.0) * h_54124f950c;
-        let h_60fe00c0ca = h_6fa570b832 * h_d1eb4c5f4f;
-        let h_aba2172c2f = h_6fa570b832 * h_a724a3c1dc;
-        let h_5f245736f2 = T::c(-6.0) * h_c808a52ca2;
-        let h_d27cc33f54 = h_5f245736f2 * h_6fa570b832;
-        let h_167fe092ee = h_aba2172c2f + h_d27cc33f54;
-        let h_713c53f5cc = h_167fe092ee * ramp_support;
-        let h_3d0aa1fce9 = h_812ea82cd7 * h_e4fbadb39c;
-        let h_ad6c5ee5cf = h_3d0aa1fce9 * h_6fa570b832;
-        let h_c47a460913 = h_60fe00c0ca + h_713c53f5cc + h_ad6c5ee5cf;
-        let k_315a358706 = h_c47a460913;
-        let h_585f2d285a = h_c1c5c3a5ac * h_c57cd3ecdd;
-        let h_6fa4068f20 = h_585f2d285a * h_6fa570b832;
-        let h_c98bc6d515 = h_6fa570b832 * h_b77c4c7fec;
-        let h_467cfe4e85 = h_6fa4068f20 + h_c98bc6d515;
-        let k_315a368706 = h_467cfe4e85;
-        let k_316277ccee = h_0e81779363;
-        let h_9457b36b0f = T::c(0.08333333333333333) * h_87d2343fff;
-        let h_31db845d66 = h_90baba8559 + h_9457b36b0f;
-        let h_b5610180d7 = h_31db845d66 * ramp_support;
-        let h_ce02ba0b2d = T::c(0.016666666666666666) + h_b5610180d7;
-        let h_c7129fee3c = h_7a402b5b5c * h_ce02ba0b2d;
-        let k_316c901042 = h_c7129fee3c;
-        let k_31778998b7 = h_47cdd5f329;
-        let h_2dc471b366 = T::c(-0.16666666666666666) * ramp_mass_per_length;
-        let k_317aabca81 = h_2dc471b366;
-        let h_85753cec2d = h_07c5426bce * h_920cba02cf;
-        let h_5131f520b2 = h_9eba07389c * h_cc4d1631c9;
-        let h_56784026be = h_106a37ce01 * h_1d247a2d9f;
-        let h_530e23c566 = h_56784026be + h_976a049b00;
-        let h_6f4087b989 = h_530e23c566 * ramp_mass_per_length;
-        let h_edc96064a5 = h_5131f520b2 + h_6f4087b989;
-        let h_c45b7c7052 = h_edc96064a5 * ramp_length;
-        let h_ec74bdf326 = h_85753cec2d + h_c45b7c7052;
-        let k_31808eec74 = h_ec74bdf326;
-        let k_31d6f66291 = h_6a0955a3b4;
-        let k_31eb5f3068 = h_f510888a65;
-        let h_30d545c244 = h_8da2913207 * ramp_support;
-        let h_74efe00430 = T::c(-0.26666666666666666) * h_296b48841e;
-        let h_7ab94781aa = T::c(0.047619047619047616) * h_b4a3bca409;
-        let h_12dbfa9025 = h_74efe00430 + h_7ab94781aa;
-        let h_abe50f703d = h_12dbfa9025 * ramp_length;
-        let h_e82aac17aa = h_abe50f703d + h_f2a05cc98d;
-        let h_975ce2a90d = h_e82aac17aa * ramp_length;
-        let h_a87f8be23d = h_30d545c244 + h_975ce2a90d;
-        let h_0ca77a4107 = h_a87f8be23d * ramp_length;
-        let h_57e90c6a2a = h_6147d9edf5 * h_77c8e3be9f;
-        let h_aa2330c43a = h_0ca77a4107 + h_57e90c6a2a;
-        let k_320ff5bd2f = h_aa2330c43a;
-        let k_322fdb6ff4 = h_f8bde8d180;
-        let k_323ae9a429 = h_f32cd54148;
-        let k_323cd04cec = h_1fe9c8964e;
-        let k_324f2004c7 = h_1fe9c8964e;
-        let k_328873d9ea = h_1b40491d85;
-        let k_32ae4b5251 = h_e440db9e8a;
-        let k_32eab7b1c9 = h_1fe9c8964e;
-        let k_32ec025ff8 = h_1fe9c8964e;
+        let k_70269c0525 = h_54db499633;
+        let k_7037c287cc = rocket_mass;
+        let k_705129ac65 = h_fcc68df7f1;
+        let k_709ff636ba = pivot_x;
+        let k_70c4c91480 = rocket_mass;
+        let h_2b9c5f76f0 = T::c(-0.009523809523809525) * h_65634dd655;
+        let h_8ba5a874c1 = T::c(0.03333333333333333) * h_20c3b130d2;
+        let h_76f18d9cfd = h_2b9c5f76f0 + h_8ba5a874c1;
+        let h_dd2632cd9c = h_76f18d9cfd * h_77c8e3be9f;
+        let h_f1b42ac0a9 = T::c(-0.16666666666666666) * h_de8d3fc6c2;
+        let h_cba2383654 = h_dd2632cd9c + h_f1b42ac0a9;
+        let h_dce536a4bf = h_77c8e3be9f * h_cba2383654;
+        let h_0fc40d16cd = h_1c6304b33a + h_dce536a4bf;
+        let h_04251a6e46 = h_0fc40d16cd * h_b04482ee9e;
+        let h_46854e3706 = T::c(0.13333333333333333) * h_740cae9db3;
+        let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
+        let h_4125cd509b = h_46854e3706 + h_69ced2eacd;
+        let h_5b28052845 = h_4125cd509b * ramp_length;
+        let h_ae2fa179c6 = T::c(-0.3) * h_9826bfc815;
+        let h_f8b81b06d8 = h_ae2fa179c6 + h_fc478df75a;
+        let h_f190e7b6e6 = h_f8b81b06d8 * ramp_mass_per_length;
+        let h_fb20b39aa7 = h_5b28052845 + h_f190e7b6e6;
+        let h_9f65ac2700 = h_fb20b39aa7 * ramp_length;
+        let h_859d38087a = T::c(0.3333333333333333) * h_9826bfc815;
+        let h_c04e335ff4 = T::c(-0.1) * h_6a512a8187;
+        let h_8eb8f7dd07 = h_859d38087a + h_c04e335ff4;
+        let h_ff9002a112 = h_8eb8f7dd07 * h_9dcd04426b;
+        let h_b0868e00a0 = h_9f65ac2700 + h_ff9002a112;
+        let h_de82d0afbe = h_b0868e00a0 * ramp_length;
+        let h_97b0ffe6f3 = h_04251a6e46 + h_de82d0afbe;
+        let k_70e65eedaa = h_97b0ffe6f3;
+        let h_78b5f92193 = T::c(-2.0) * h_c5b749f243;
+        let k_70f0f40fed = h_78b5f92193;
+        let h_f573616bc6 = T::c(-3.0) * h_0f12c123dc;
+        let k_70f0f50fed = h_f573616bc6;
+        let h_e7ccd786cf = T::c(1.8) * h_93cdbf615c;
+        let k_70f0f60fed = h_e7ccd786cf;
+        let k_70feb17777 = h_30681fcf3b;
+        let k_71bf6e231e = rocket_mass;
+        let k_71d823114c = h_1fe9c8964e;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
+        let k_726c3dafea = h_e48d826f7f;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let k_7378362581 = h_17844ed0d1;
+        let k_73b7f92bd5 = h_eacbd9fbc7;
+        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
+        let k_745805888e = h_66bb09a098;
+        let k_748434298a = h_811528de3b;
+        let k_75c907a71c = h_1fe9c8964e;
+        let k_761f0d43b2 = h_2d778736f7;
+        let k_7717253d83 = h_1fe9c8964e;
+        let k_772ae85a57 = h_0e81779363;
+        let k_775d134138 = h_fcc68df7f1;
+        let h_7a43cd342c = T::c(-0.01904761904761905) * h_1fee1cc90a;
+        let h_2b4f3c05d2 = T::c(-0.06666666666666667) * h_3211f27028;
+        let h_cd97d70196 = T::c(0.06666666666666667) + h_2b4f3c05d2;
+        let h_a630db60ea = h_9dcd04426b * h_cd97d70196;
+        let h_b6e746f5f5 = h_7a43cd342c + h_a630db60ea;
+        let k_786c50beee = h_b6e746f5f5;
+        let k_7942dfe173 = h_80c4a8f204;
+        let h_936623ed31 = h_77c8e3be9f * h_919cbba54a;
+        let k_794c729db1 = h_936623ed31;
+        let k_79ac8fede4 = h_367da36714;
+        let k_79af5efc44 = h_d4a6dcbdd3;
+        let k_7ad19b3750 = h_fc69cb6b99;
+        let k_7af5116df6 = h_1fe9c8964e;
+        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
+        let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
+        let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
+        let h_0dd8828e53 = h_9b39a27782 * ramp_length;
+        let h_73ee3defaf = T::c(0.3333333333333333) * h_eaa9498167;
+        let h_2c9f4e04dc = h_0dd8828e53 + h_73ee3defaf;
+        let h_cf0afe2af0 = h_2c9f4e04dc * ramp_length;
+        let k_7b22dced88 = h_cf0afe2af0;
+        let k_7b33918559 = rocket_mass;
+        let k_7b717f06b0 = h_4f6e71a2e4;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_7b95632626 = h_3a06a777b5;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7ba09d6410 = rocket_mass;
+        let k_7be4bf5857 = h_bdf98313e2;
+        let k_7bfce908ee = h_cda2361454;
+        let k_7c3e93c09b = h_1fe9c8964e;
+        let k_7c5e4d447a = h_0e81779363;
+        let k_7dfcc0840c = h_0d65d033a4;
+        let k_7ed0e61683 = h_0d65d033a4;
+        let k_7f3f344fd7 = h_35ac32db74;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let k_7f736f19c9 = h_bdf98313e2;
+        let h_8d5620659f = h_c3d426b16e * h_db39e62e60;
+        let h_dbf88c3ba9 = h_e5dce690ee * h_f27d631fbf;
+        let h_97a4b8e249 = h_8d5620659f + h_dbf88c3ba9;
+        let k_7f74223e67 = h_97a4b8e249;
+        let k_7f74233e67 = h_a300037a0f;
+        let k_7f8c2cd7b2 = h_9f6c29308b;
+        let k_7fbd6549d3 = h_dccbb32163;
+        let k_7fe2ee826a = rocket_mass;
+        let k_802587898f = h_7aa874955a;
+        let k_8055929936 = h_30681fcf3b;
+        let k_8088ca704a = h_35ac32db74;
+        let k_81976e7a35 = rocket_mass;
+        let k_81ffff7ddf = h_a6ae022208;
+        let k_82789fed8c = rocket_mass;
+        let k_827bc0093a = h_fcc68df7f1;
+        let k_8293af5d9c = rocket_mass;
+        let k_82bb97b01a = rocket_mass;
+        let k_82d76b6b28 = h_7aa874955a;
+        let k_82e80939a2 = h_bcaa8d1793;
+        let h_21b536a3ca = gravity * turret_mass;
+        let k_83707ffca4 = h_21b536a3ca;
+        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
+        let k_837080fca4 = h_a9c3dae3c1;
+        let k_839212a019 = h_fcc68df7f1;
+        let k_83aebaf72f = h_43bde59b47;
+        let h_6f6f77d70e = h_1927cf0aae * h_1fee1cc90a;
+        let h_9926dff563 = T::c(0.3333333333333333) * h_9dcd04426b;
+        let h_784a4850ee = h_9926dff563 * pivot_z;
+        let h_0627cae9fd = h_6f6f77d70e + h_784a4850ee;
+        let k_83e8d07b3a = h_0627cae9fd;
+        let k_847f83b4a2 = rocket_mass;
+        let k_8482dfda8e = rocket_mass;
+        let k_84bfed6958 = h_1fe9c8964e;
+        let k_84ff3aefcc = h_5978a12f0a;
+        let k_8554395955 = rocket_mass;
+        let k_85a77af39c = h_14e6468faf;
+        let k_85b5bfcffe = h_e70cad1b06;
+        let k_85b5c4cffe = h_0737d081e1;
+        let k_85b5c5cffe = h_97b0ffe6f3;
+        let k_85c3f62673 = h_0d65d033a4;
+        let k_872cc65bea = h_30681fcf3b;
+        let k_875d632203 = h_368baab6bd;
+        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
+        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
+        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
+        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
+        let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
+        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
+        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
+        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
+        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
+        let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
+        let h_3ce886dfcd = h_04ea829e61 * h_0735d39b9b;
+        let h_01171b7e41 = h_3b7b607ad0 + h_3ce886dfcd;
+        let h_cacdb7ee4e = h_01171b7e41 * ramp_length;
+        let h_0778f85c23 = h_6f91f47590 + h_cacdb7ee4e;
+        let h_362ec9f272 = h_0778f85c23 * ramp_length;
+        let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
+        let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
+        let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
+        let h_5f84de386e = h_9247c0c720 * h_9dcd04426b;
+        let h_c3fa3aec02 = h_362ec9f272 + h_5f84de386e;
+        let h_2c03e86f3e = h_c3fa3aec02 * ramp_length;
+        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
+        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
+        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
+        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
+        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
+        let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
+        let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
+        let h_99cb1037ad = h_2c03e86f3e + h_c5c7e8bbc5;
+        let h_1d441a0398 = h_99cb1037ad * ramp_length;
+        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
+        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
+        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
+        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
+        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
+        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
+        let h_2f94a945d2 = h_1d441a0398 + h_63efa2fea8;
+        let h_f30b6c98bd = h_2f94a945d2 * ramp_length;
+        let h_b71ead8984 = h_0cf7a4437c + h_f30b6c98bd;
+        let h_11597e4b1c = h_b71ead8984 * ramp_length;
+        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
+        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
+        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
+        let h_29079482c1 = h_5c40cb00c0 * h_bb8c0fce9e;
+        let h_5bf5cee32d = h_11597e4b1c + h_29079482c1;
+        let k_875d642203 = h_5bf5cee32d;
+        let k_8760396237 = rocket_mass;
+        let k_87ca50d737 = h_4f6e71a2e4;
+        let k_87f4285550 = h_53f12b81eb;
+        let k_87fa6fc948 = h_7e2b8bbce4;
+        let k_8802a907cf = h_1fe9c8964e;
+        let k_88885da81a = h_c9bdc84d9f;
+        let k_888862a81a = h_97b0ffe6f3;
+        let h_31ddc52093 = T::c(0.009523809523809525) * h_1fee1cc90a;
+        let h_14df7624b6 = T::c(0.03333333333333333) * h_3211f27028;
+        let h_05cbbcd07c = T::c(-0.03333333333333333) + h_14df7624b6;
+        let h_b780a45eda = h_05cbbcd07c * h_9dcd04426b;
+        let h_82eda33f2a = h_31ddc52093 + h_b780a45eda;
+        let k_888863a81a = h_82eda33f2a;
+        let k_888c6673f5 = rocket_mass;
+        let k_88bafb0ecf = h_82eda33f2a;
+        let k_8904ab73fe = rocket_mass;
+        let h_232df8fc4e = h_5175444006 * h_674b29f070;
+        let h_0798fc6663 = T::c(-0.5) * h_232df8fc4e;
+        let h_3870c89119 = T::c(2.0) * h_9826bfc815;
+        let h_9204b6740b = h_2429103298 + h_3870c89119;
+        let h_9bcf010ab7 = h_9204b6740b * h_9dcd04426b;
+        let h_7e91b8e22f = T::c(-3.0) * h_9826bfc815;
+        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
+        let h_53e3766aa4 = h_7e91b8e22f + h_bfbc4d46c8;
+        let h_541c5ed72d = h_53e3766aa4 * ramp_mass_per_length;
+        let h_a1202871c2 = T::c(2.0) * h_740cae9db3;
+        let h_e713516c7f = T::c(-0.5) * h_2e533ffd02;
+        let h_4cb8a43ede = h_a1202871c2 + h_e713516c7f;
+        let h_a24a97b4bf = h_4cb8a43ede * ramp_length;
+        let h_56345bbc09 = h_541c5ed72d + h_a24a97b4bf;
+        let h_fa0dbe38ca = h_56345bbc09 * ramp_length;
+        let h_fe7d8ea3d3 = h_9bcf010ab7 + h_fa0dbe38ca;
+        let h_4d78a855d6 = h_fe7d8ea3d3 * ramp_length;
+        let h_bde08690ef = h_0798fc6663 + h_4d78a855d6;
+        let k_8954e53031 = h_bde08690ef;
+        let k_8990c5c4bc = rocket_mass;
+        let k_89a01cdc63 = h_0e81779363;
+        let h_470573181c = T::c(-0.25) * h_ef1f1ce7cc;
+        let h_b8a29dfdbe = T::c(-0.25) * h_f557d35eca;
+        let h_8fc7d9b3b7 = h_5d75f4917a + h_b8a29dfdbe;
+        let h_846f77d35c = h_8fc7d9b3b7 * ramp_length;
+        let h_3b2b2efd0b = T::c(0.3333333333333333) * h_9205de02cf;
+        let h_c57fec1f22 = T::c(-1.5) * h_4470a7d980;
+        let h_ddd1d638f1 = h_3b2b2efd0b + h_c57fec1f22;
+        let h_a572c1613d = h_ddd1d638f1 * ramp_mass_per_length;
+        let h_0e6e2595b5 = h_846f77d35c + h_a572c1613d;
+        let h_5aa440ac9c = h_0e6e2595b5 * ramp_length;
+        let h_c424062b60 = T::c(-0.5) * h_9205de02cf;
+        let h_f8a58b30d3 = h_4470a7d980 + h_c424062b60;
+        let h_8f315f3340 = h_9dcd04426b * h_f8a58b30d3;
+        let h_9acf8afaa1 = h_5aa440ac9c + h_8f315f3340;
+        let h_aa6d70f6e2 = h_9acf8afaa1 * ramp_length;
+        let h_eaefcdfe01 = h_470573181c + h_aa6d70f6e2;
+        let k_8a0ec0f2de = h_eaefcdfe01;
+        let k_8a16fcf8c6 = h_0e81779363;
+        let h_f2835f14ef = h_6a512a8187 * h_77c8e3be9f;
+        let h_8a3ecab3a2 = h_d16e7331ff * h_f2835f14ef;
+        let k_8ac3621ba3 = h_8a3ecab3a2;
+        let k_8ad48da548 = h_bcaa8d1793;
+        let h_bca8fb2efa = h_8848f41800 * h_ca7438a34b;
+        let h_31c137515f = T::c(4.0) * h_bca8fb2efa;
+        let k_8b0c54fb19 = h_31c137515f;
+        let k_8b1aafea65 = h_bcaa8d1793;
+        let h_56bd678d62 = turret_mass * turret_z;
+        let h_f7ac1ce745 = cm_height * turret_mass;
+        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
+        let h_86c0c2746a = gravity * h_c20fe208e3;
+        let k_8b29212920 = h_86c0c2746a;
+        let h_d6a7b00c58 = T::c(1.8) * h_d16e7331ff * h_da8628fa83;
+        let k_8b334c4892 = h_d6a7b00c58;
+        let h_1dcb528c8e = T::c(3.0) * h_d16e7331ff;
+        let h_5900392b4c = h_1dcb528c8e * h_296b48841e;
+        let h_f5590d30e7 = T::c(-1.5) * h_20c3b130d2;
+        let h_d0df0526f5 = h_5900392b4c + h_f5590d30e7;
+        let k_8b334d4892 = h_d0df0526f5;
+        let h_637af08da9 = -(h_20c3b130d2);
+        let h_d97c1d2105 = h_637af08da9 + h_65634dd655;
+        let h_d0d20f4434 = h_d97c1d2105 * ramp_support;
+        let k_8b33524892 = h_d0d20f4434;
+        let k_8b6802993f = h_7aa874955a;
+        let k_8b8218a244 = h_7aa874955a;
+        let k_8b84ca3749 = pivot_x;
+        let k_8ba39c7d52 = h_a7932e5189;
+        let k_8bda9cc90d = rocket_mass;
+        let k_8c2028f00f = h_e675755f43;
+        let k_8c8f6f1cbb = h_0e81779363;
+        let k_8ca2faede9 = h_5e1318094d;
+        let k_8ca4d5c52c = h_fc69cb6b99;
+        let k_8d07713bc2 = h_30681fcf3b;
+        let h_176dff65b5 = T::c(-0.2) * h_6a512a8187;
+        let h_86c21aca14 = T::c(0.6666666666666666) * h_9826bfc815;
+        let h_e7dfe2e5df = h_176dff65b5 + h_86c21aca14;
+        let h_5046229785 = h_9dcd04426b * h_e7dfe2e5df;
+        let h_c40ef2009e = T::c(-0.6) * h_9826bfc815;
+        let h_e912ad3cf3 = T::c(0.06666666666666667) * h_6a512a8187;
+        let h_349f1f30b4 = h_c40ef2009e + h_e912ad3cf3;
+        let h_1221d075a8 = h_349f1f30b4 * ramp_mass_per_length;
+        let h_8fc0ed702c = T::c(-0.047619047619047616) * h_2e533ffd02;
+        let h_9246e223dd = T::c(0.26666666666666666) * h_740cae9db3;
+        let h_2daf8aae4d = h_8fc0ed702c + h_9246e223dd;
+        let h_e4e8085e06 = h_2daf8aae4d * ramp_length;
+        let h_02d507ed72 = h_1221d075a8 + h_e4e8085e06;
+        let h_84f4fc860a = h_02d507ed72 * ramp_length;
+        let h_a4c20f382c = h_5046229785 + h_84f4fc860a;
+        let h_44add1d9a9 = h_a4c20f382c * ramp_length;
+        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
+        let h_ba07a2d61a = T::c(-0.01904761904761905) * h_65634dd655;
+        let h_d9febd3e77 = T::c(0.06666666666666667) * h_20c3b130d2;
+        let h_9a200bbd5f = h_ba07a2d61a + h_d9febd3e77;
+        let h_b95c6acf38 = h_77c8e3be9f * h_9a200bbd5f;
+        let h_bd1aa6ba85 = T::c(-0.3333333333333333) * h_de8d3fc6c2;
+        let h_56e905e56c = h_b95c6acf38 + h_bd1aa6ba85;
+        let h_caed307247 = h_56e905e56c * h_77c8e3be9f;
+        let h_bd1af27e50 = h_8293b6b4eb + h_caed307247;
+        let h_7acbb40c1d = h_b04482ee9e * h_bd1af27e50;
+        let h_267d93ce09 = h_44add1d9a9 + h_7acbb40c1d;
+        let k_8d16051c6e = h_267d93ce09;
+        let k_8dd5a44439 = h_267bcb28f8;
+        let k_8df1add1d8 = h_9f6c29308b;
+        let k_8df7c06d38 = h_bcaa8d1793;
+        let h_9df60e108d = T::c(6.0) * h_d16e7331ff;
+        let k_8e922d7189 = h_9df60e108d;
+        let k_8e99a867ff = h_143af65805;
+        let k_8ecf5cc22a = h_cf0afe2af0;
+        let k_8ecf61c22a = h_e70cad1b06;
+        let k_8ecf62c22a = h_c9bdc84d9f;
+        let k_8efd7d312e = h_5978a12f0a;
+        let k_8f272e1c14 = h_9f6c29308b;
+        let k_8f7da4bb14 = h_e440db9e8a;
+        let h_245f147e9a = h_1fee1cc90a + rocket_mass;
+        let h_7551a30ae3 = h_245f147e9a + h_3ee640e167;
+        let h_1ede72f701 = h_15baeaf1c7 + h_7551a30ae3;
+        let k_8f8d6f1dec = h_1ede72f701;
+        let k_8fac629698 = h_0b6595ea70;
+        let k_8ff68a6e1d = h_e440db9e8a;
+        let k_9178336308 = h_8db51cdd4f;
+        let k_9183ae9014 = h_0e81779363;
+        let k_91a68c8062 = h_decc884d62;
+        let k_92abaff87e = h_4f6e71a2e4;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_92e5cab0d5 = h_0173152e12;
+        let k_9318e31f73 = h_1fe9c8964e;
+        let k_9350bf0f58 = h_5b14a96150;
+        let k_94e4b57a5e = h_0e81779363;
+        let k_955bde5399 = h_bcaa8d1793;
+        let k_95a12325e2 = h_35a805d968;
+        let k_960bbb7bd1 = h_a7932e5189;
+        let k_9619b6c67e = rocket_mass;
+        let k_963d6dfa58 = rocket_mass;
+        let k_966a1a361a = rocket_mass;
+        let k_967bef7f07 = h_14bd3e67c9;
+        let k_968ad2f28b = h_e440db9e8a;
+        let k_96c8eb6803 = h_3d978dbfe5;
+        let k_96cbf56993 = h_0e81779363;
+        let k_982c00b9f9 = h_eacbd9fbc7;
+        let h_1d1d5e2d9f = T::c(0.5) * pivot_z;
+        let h_c15a657930 = h_1d1d5e2d9f * h_232df8fc4e;
+        let h_25e84d7f30 = T::c(3.0) * h_4470a7d980;
+        let h_b5fecd8745 = T::c(-0.6666666666666666) * h_9205de02cf;
+        let h_476c16f7fb = h_25e84d7f30 + h_b5fecd8745;
+        let h_19b7a3c51f = h_476c16f7fb * ramp_mass_per_length;
+        let h_428c8e85e1 = T::c(-2.0) * h_5d75f4917a;
+        let h_6815eff5ba = h_1d1d5e2d9f * h_2e533ffd02;
+        let h_65f5ff49a9 = h_428c8e85e1 + h_6815eff5ba;
+        let h_3341e7a7d0 = h_65f5ff49a9 * ramp_length;
+        let h_44b30defc7 = h_19b7a3c51f + h_3341e7a7d0;
+        let h_491a7bedbc = h_44b30defc7 * ramp_length;
+        let h_3dbe6039ea = T::c(-2.0) * h_4470a7d980;
+        let h_9d345f6474 = h_3dbe6039ea + h_9205de02cf;
+        let h_6154aabe56 = h_9d345f6474 * h_9dcd04426b;
+        let h_f0b0719fcf = h_491a7bedbc + h_6154aabe56;
+        let h_f044778e79 = h_f0b0719fcf * ramp_length;
+        let h_e5d54f20ca = h_c15a657930 + h_f044778e79;
+        let k_986fdf9086 = h_e5d54f20ca;
+        let k_9913799979 = h_813e7bdec7;
+        let k_9965549067 = h_0b6595ea70;
+        let k_9ab8520f23 = h_0d65d033a4;
+        let k_9ad8fa3c7c = h_e440db9e8a;
+        let k_9b083d19d2 = h_e440db9e8a;
+        let k_9b565521e5 = h_30681fcf3b;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let k_9c19b21ce8 = h_a435c07e4d;
+        let k_9c488434c3 = rocket_mass;
+        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
+        let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
+        let h_12fdef82b7 = h_2efb8da702 + h_88277bea77;
+        let h_1ef8cc6f38 = h_12fdef82b7 * ramp_length;
+        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
+        let h_258a62dbaf = h_1ef8cc6f38 + h_a2bda19fda;
+        let k_9c58f905ed = h_258a62dbaf;
+        let k_9d9bfb1304 = h_eacbd9fbc7;
+        let k_9dbf433887 = h_e440db9e8a;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e760391cd = h_1632f4cb4d;
+        let h_bca0639893 = T::c(-4.0) * h_bca8fb2efa;
+        let k_9eafb99d04 = h_bca0639893;
+        let h_328a3b9554 = h_39935c36ca * h_4a5ace78fb;
+        let h_cb441a3c1e = T::c(4.0) * h_a48a8aa7c3;
+        let h_5060bb9c0d = h_4a5ace78fb * h_feb40ba806;
+        let h_9ec9ea77c4 = h_5060bb9c0d + h_5a9edeb3c2;
+        let h_e8affab3ba = h_9ec9ea77c4 * ramp_support;
+        let h_f58e123bb5 = h_328a3b9554 + h_cb441a3c1e + h_e8affab3ba;
+        let k_9eafbe9d04 = h_f58e123bb5;
+        let k_9eafbf9d04 = h_c7f29fe86b;
+        let k_9ede5fd758 = rocket_mass;
         let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
         let h_f8b99f549b = h_5b284eecd1 * h_b9ca03f5c8;
         let h_a659f85b94 = h_a237d0d9f4 + h_f8b99f549b;
@@ -7180,6 +3556,7 @@ impl<T: Real> Prepared<T> {
         let h_583b89f25b = h_77c8e3be9f * h_da1b836c34;
         let h_fa6ddf0456 = h_583b89f25b + h_961da65bd6;
         let h_5cfc890656 = h_8dbed87d34 * h_fa6ddf0456;
+        let h_0473354a60 = T::c(4.0) * h_b9ca03f5c8;
         let h_144e679fca = T::c(-4.5) * h_3708d58b00;
         let h_7631ed8fe0 = h_0473354a60 + h_144e679fca;
         let h_ae5308c77f = h_7631ed8fe0 * h_77c8e3be9f;
@@ -7204,4804 +3581,380 @@ impl<T: Real> Prepared<T> {
         let h_ff4c12ea50 = h_5cfc890656 + h_ac08a9f362;
         let h_df27da0a1e = h_ff4c12ea50 * ramp_length;
         let h_1d6099f066 = h_a117d1ef92 + h_df27da0a1e;
-        let k_32ff832450 = h_1d6099f066;
-        let k_330fb180fb = h_1fe9c8964e;
-        let k_331a9724b8 = rocket_mass;
-        let k_33259c21d6 = h_9f26065a38;
-        let k_3341ff912e = h_f510888a65;
-        let k_335317a7fd = h_0e81779363;
-        let k_33542f942a = h_4f6e71a2e4;
-        let k_3356e0aafd = h_21e4471d26;
-        let k_33763013d6 = h_0e81779363;
-        let k_337b3c77bc = h_4f6e71a2e4;
-        let h_b945f54628 = h_7a402b5b5c * h_8600bb2afe;
-        let h_77836e3fec = T::c(-0.05) * h_b4a3bca409;
-        let h_bb0ef3e3e1 = h_77836e3fec * h_8dbed87d34;
-        let h_86c16c902a = h_b945f54628 + h_bb0ef3e3e1;
-        let h_a75c995c5d = h_86c16c902a * ramp_length;
-        let h_e30d529e39 = h_778f7dfc8b * h_8dbed87d34;
-        let h_b867240ada = h_a75c995c5d + h_e30d529e39;
-        let k_338579245b = h_b867240ada;
-        let k_338bfc7629 = h_31beb41ca0;
-        let k_33a606ca30 = h_fc69cb6b99;
-        let k_33b8b455b7 = h_c66ccfd1ff;
-        let k_33b8b755b7 = h_c66ccfd1ff;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let k_33c535b19d = h_eeff3ee8e5;
-        let h_502089d2c6 = gravity * h_3b5e04de96;
-        let k_33e575d79f = h_502089d2c6;
-        let k_33e586c05d = h_21e4471d26;
-        let k_33e8ac3e7f = h_9f26065a38;
-        let k_342fe2dfed = h_35ac32db74;
-        let k_3436c7266a = h_c57e2a933e;
-        let k_3436daacc6 = h_0e81779363;
-        let k_345410d3dc = h_b2921765b7;
-        let k_349ab16417 = h_fc69cb6b99;
-        let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
-        let h_5e9d234845 = -(h_dc1a7f77cf);
-        let k_34a5f8cbaf = h_5e9d234845;
-        let k_34abc5b861 = rocket_mass;
-        let k_34e7c329db = h_c73cd9214e;
-        let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_3e9a1432eb = h_999890b5ab * h_a724a3c1dc;
-        let h_9d15e7363f = h_5f245736f2 * h_999890b5ab;
-        let h_eb41fb9177 = h_3e9a1432eb + h_9d15e7363f;
-        let h_5b56be2a2e = h_eb41fb9177 * ramp_support;
-        let h_ae968a2d8b = h_3d0aa1fce9 * h_999890b5ab;
-        let h_cb79bf0815 = h_999890b5ab * h_d1eb4c5f4f;
-        let h_47e0daa3d5 = h_5b56be2a2e + h_ae968a2d8b + h_cb79bf0815;
-        let k_3561d0bd0f = h_47e0daa3d5;
-        let h_070fe96fbf = T::c(-4.0) * h_54124f950c;
-        let h_b42fc44eb7 = h_070fe96fbf * h_999890b5ab;
-        let h_5d60db6484 = h_2700e14367 * h_999890b5ab;
-        let h_b4f317de68 = h_4d447ee8fd * h_999890b5ab;
-        let h_cc07f62912 = h_5d60db6484 + h_b4f317de68;
-        let h_233e252c45 = h_cc07f62912 * h_db8671b91c;
-        let h_f2f4764837 = h_999890b5ab * h_f804c9f4cf;
-        let h_0db86fa82b = h_233e252c45 + h_f2f4764837;
-        let h_bff3968fdb = h_0db86fa82b * ramp_support;
-        let h_33fddcf06b = h_1cd31b54df * h_999890b5ab;
-        let h_87e573c433 = h_52378a63cf * h_999890b5ab;
-        let h_3709776f7e = h_33fddcf06b + h_87e573c433;
-        let h_09c9c3fd01 = h_3709776f7e * ramp_length;
-        let h_34bcd23dab = h_999890b5ab * h_e8ffbf0656;
-        let h_276282984f = h_09c9c3fd01 + h_34bcd23dab + h_3e9a1432eb;
-        let h_d0800a198f = h_276282984f * ramp_length;
-        let h_190ad1cdbf = h_b42fc44eb7 + h_bff3968fdb + h_d0800a198f;
-        let k_3561d5bd0f = h_190ad1cdbf;
-        let h_0fdea4149f = h_59ab0d3085 * h_999890b5ab;
-        let h_505bca7055 = h_3f3011b8c8 * h_999890b5ab;
-        let h_2a675f1e54 = h_0fdea4149f + h_505bca7055;
-        let h_693174cb40 = h_2a675f1e54 * ramp_support;
-        let h_bc27794f37 = h_999890b5ab * h_f5d6a699f0;
-        let h_778c83946e = h_693174cb40 + h_bc27794f37;
-        let k_3561d6bd0f = h_778c83946e;
-        let k_35665a88ed = h_b867240ada;
-        let k_358fb47f55 = h_4f6e71a2e4;
-        let k_3593d86e52 = rocket_mass;
-        let k_35971212bd = h_1fe9c8964e;
-        let k_35a787b21e = h_8f233e06f7;
-        let k_35b1cd6898 = h_0e81779363;
-        let k_35c3fdb95b = rocket_mass;
-        let k_35db7eb87c = h_35ac32db74;
-        let k_36454988c1 = h_1fe9c8964e;
-        let h_79f1264f85 = h_d24a0eb08c.recip();
-        let h_d4519023b0 = h_79f1264f85 * ramp_support;
-        let h_5a002eb176 = T::c(20.0) * h_c0a22ca4b2 * h_d4519023b0;
-        let h_3af67e0d24 = T::c(-16.0) * h_50af629c46;
-        let h_6efe20d703 = h_3af67e0d24 * h_c0a22ca4b2;
-        let h_719dd83c4e = h_5a002eb176 + h_6efe20d703;
-        let h_4690b0901f = h_719dd83c4e * ramp_support;
-        let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
-        let h_6eb72d86cb = T::c(12.0) * h_f2c03e2da9;
-        let h_217290244c = h_4690b0901f + h_6eb72d86cb;
-        let k_36536552cf = h_217290244c;
-        let k_36536652cf = h_189703544f;
-        let h_9f91ea9868 = T::c(-12.0) * h_ca393702e1;
-        let h_4f5055f0bb = h_9f91ea9868 + h_e77fb5ca76;
-        let h_0dc5755c3a = h_4f5055f0bb * h_c0a22ca4b2 * ramp_support;
-        let h_754d64935a = h_90430d4a80 + h_92e460adb8;
-        let h_3a0261534b = h_754d64935a * h_c0a22ca4b2;
-        let h_c7c43a2396 = h_0dc5755c3a + h_3a0261534b;
-        let k_36536b52cf = h_c7c43a2396;
-        let k_36609ce4dd = h_1fe9c8964e;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_fbc7554c3c = -(h_77872a87cf);
-        let k_366f1cbeae = h_fbc7554c3c;
-        let k_3676623819 = h_129aea8981;
-        let h_a38b75ac77 = h_f5d6a699f0 * h_f8cff2ec95;
-        let h_cc00266ee6 = h_296b48841e * h_4a5ace78fb * h_f27d631fbf;
-        let h_ed1acea549 = h_3f3011b8c8 * h_f8cff2ec95;
-        let h_30bb61d9d1 = h_cc00266ee6 + h_ed1acea549;
-        let h_bf5216af05 = h_30bb61d9d1 * ramp_support;
-        let h_5a04a4d72c = h_a38b75ac77 + h_bf5216af05;
-        let k_3676673819 = h_5a04a4d72c;
-        let h_179d114b9d = h_09b9d4d5ff * h_f2c03e2da9;
-        let h_57a18935b1 = T::c(-4.0) * h_d1890a9735;
-        let h_46074294fa = h_179d114b9d + h_57a18935b1;
-        let h_596fd6ad3c = h_46074294fa * ramp_support;
-        let h_815e3b03d0 = h_a2c1ecc6d4 * h_e26dcacbd0;
-        let h_b3d61783fa = h_596fd6ad3c + h_815e3b03d0;
-        let k_3676683819 = h_b3d61783fa;
-        let h_e14b49c7c3 = T::c(-0.08333333333333333) * h_475b0c0bd9;
-        let k_367b2eaf66 = h_e14b49c7c3;
-        let k_367dcfa83b = h_0e81779363;
-        let h_083c9341b5 = T::c(18.0) * h_b9ca03f5c8;
-        let h_086b078444 = T::c(5.333333333333333) * h_9a447ab0bd;
-        let h_636a363040 = T::c(-30.0) * h_c5d8ad2357;
-        let h_6cd660b4b6 = T::c(113.14285714285714) * h_8b79748678;
-        let h_ab9e4a83f5 = T::c(28.0) * h_748e6a4585;
-        let h_cab21c0b97 = h_6cd660b4b6 + h_ab9e4a83f5;
-        let h_e19910aa7d = h_cab21c0b97 * ramp_support;
-        let h_f38d98165d = h_636a363040 + h_e19910aa7d;
-        let h_b72659b37b = h_f38d98165d * ramp_support;
-        let h_aab16a048f = h_086b078444 + h_b72659b37b;
-        let h_a4a9d0fd99 = h_aab16a048f * ramp_support;
-        let h_d91b3f595a = T::c(3.3333333333333335) * h_050099f1b3;
-        let h_563b72a292 = h_083c9341b5 + h_a4a9d0fd99 + h_d91b3f595a;
-        let h_21a6166f0a = h_563b72a292 * h_77c8e3be9f;
-        let h_e446ea7c26 = T::c(-1.2) * h_2318376db4;
-        let h_6a441aa581 = h_21a6166f0a + h_e446ea7c26;
-        let h_7113965246 = h_6a441aa581 * ramp_mass_per_length;
-        let h_58cd91a8c6 = T::c(-12.8) * h_b9ca03f5c8;
-        let h_93d7503a2b = T::c(-2.8) * h_050099f1b3;
-        let h_59774edcaf = T::c(40.0) * h_c5d8ad2357;
-        let h_48c822a67c = T::c(-377.14285714285717) * h_8b79748678;
-        let h_f1fcbfa414 = T::c(-56.0) * h_748e6a4585;
-        let h_56e31b44e0 = h_48c822a67c + h_f1fcbfa414;
-        let h_f158e2942f = h_56e31b44e0 * ramp_support;
-        let h_e2e71bfa85 = h_59774edcaf + h_f158e2942f;
-        let h_6c7f82c4a3 = h_e2e71bfa85 * ramp_support;
-        let h_79aa5c17f6 = T::c(-6.0) * h_9a447ab0bd;
-        let h_93977ece17 = h_6c7f82c4a3 + h_79aa5c17f6;
-        let h_f093cc6150 = h_93977ece17 * ramp_support;
-        let h_7ed85d744a = h_58cd91a8c6 + h_93d7503a2b + h_f093cc6150;
-        let h_591e7ff86b = h_7ed85d744a * h_9dcd04426b;
-        let h_5ca12dae72 = T::c(-0.6666666666666666) * h_9a447ab0bd;
-        let h_142caaa915 = T::c(12.0) * h_c5d8ad2357;
-        let h_0804655be6 = T::c(-1357.7142857142858) * h_8b79748678;
-        let h_68e0fc7103 = T::c(-39.2) * h_748e6a4585;
-        let h_ef10fb8aa5 = h_0804655be6 + h_68e0fc7103;
-        let h_3a2f4bd232 = h_ef10fb8aa5 * ramp_support;
-        let h_fd9c9b4299 = h_142caaa915 + h_3a2f4bd232;
-        let h_a6dcaa42f4 = h_fd9c9b4299 * ramp_support;
-        let h_9099dcff45 = h_5ca12dae72 + h_a6dcaa42f4;
-        let h_d2e22d830d = h_9099dcff45 * ramp_mass_per_length;
-        let h_e28dc6e3a0 = T::c(-2.0) * h_748e6a4585;
-        let h_313f79af8c = h_0804655be6 + h_e28dc6e3a0;
-        let h_ddc62872d2 = h_313f79af8c * ramp_mass_per_length;
-        let h_970f8da10c = T::c(848.5714285714286) * h_5f016c0381;
-        let h_87b08f48c9 = T::c(-377.14285714285717) * h_4a3171791f;
-        let h_2e62d116ea = T::c(113.14285714285714) * h_ab55333b8a;
-        let h_1f0ce6821d = T::c(1.7142857142857142) * h_3c7f2c7d5f;
-        let h_89df6ab0ba = T::c(-20.571428571428573) * h_a6b9c1e36f;
-        let h_2ed264c274 = h_1f0ce6821d + h_89df6ab0ba;
-        let h_8e389a7f75 = h_2ed264c274 * ramp_length;
-        let h_d4e7320b54 = h_2e62d116ea + h_8e389a7f75;
-        let h_e94a2e7d8b = h_d4e7320b54 * ramp_length;
-        let h_0c001cb01a = h_87b08f48c9 + h_e94a2e7d8b;
-        let h_f37f0cb59f = h_0c001cb01a * ramp_length;
-        let h_e7f5e55736 = h_970f8da10c + h_f37f0cb59f;
-        let h_e524686bdd = h_e7f5e55736 * ramp_length;
-        let h_b962d12f36 = h_ddc62872d2 + h_e524686bdd;
-        let h_de2f808a47 = h_b962d12f36 * ramp_length;
-        let h_c02e1fe033 = T::c(13.6) * h_748e6a4585;
-        let h_ce4322108c = T::c(1584.0) * h_8b79748678;
-        let h_f63ad265ff = h_c02e1fe033 + h_ce4322108c;
-        let h_8c66bc9a1d = h_f63ad265ff * ramp_support;
-        let h_a8298b015b = T::c(-2.0) * h_c5d8ad2357;
-        let h_7a9addbcac = h_8c66bc9a1d + h_a8298b015b;
-        let h_f9de7865e6 = h_7a9addbcac * ramp_mass_per_length;
-        let h_73c83dcd19 = h_de2f808a47 + h_f9de7865e6;
-        let h_f19b62ea0c = h_73c83dcd19 * ramp_length;
-        let h_77f4ebf48f = h_d2e22d830d + h_f19b62ea0c;
-        let h_5bfa2bad80 = h_77f4ebf48f * ramp_length;
-        let h_6a0557feaa = T::c(0.8) * h_050099f1b3;
-        let h_9de7375701 = T::c(3.3333333333333335) * h_b9ca03f5c8;
-        let h_87825a7562 = T::c(848.5714285714286) * h_8b79748678;
-        let h_d6448f9467 = T::c(61.6) * h_748e6a4585;
-        let h_7753b55e0d = h_87825a7562 + h_d6448f9467;
-        let h_f6b8a52e32 = h_7753b55e0d * ramp_support;
-        let h_7de84a1e66 = h_636a363040 + h_f6b8a52e32;
-        let h_bd349acb81 = h_7de84a1e66 * ramp_support;
-        let h_dc9d680f7a = T::c(3.2) * h_9a447ab0bd;
-        let h_156f0c3b27 = h_bd349acb81 + h_dc9d680f7a;
-        let h_c6a4abff9f = h_156f0c3b27 * ramp_support;
-        let h_41909d5e58 = h_6a0557feaa + h_9de7375701 + h_c6a4abff9f;
-        let h_743de0882f = h_41909d5e58 * ramp_mass_per_length;
-        let h_72c58265db = h_5bfa2bad80 + h_743de0882f;
-        let h_9907be68bb = h_72c58265db * ramp_length;
-        let h_437009233d = h_591e7ff86b + h_9907be68bb;
-        let h_d5513feba5 = h_437009233d * ramp_length;
-        let h_9fe589b5e3 = h_7113965246 + h_d5513feba5;
-        let h_c4f7e5e633 = h_9fe589b5e3 * ramp_length;
-        let h_d1a943aa38 = T::c(-20.571428571428573) * h_8b79748678;
-        let h_f00cc0cb28 = T::c(-5.6) * h_748e6a4585;
-        let h_be863c15f7 = h_d1a943aa38 + h_f00cc0cb28;
-        let h_152acd203c = h_be863c15f7 * ramp_support;
-        let h_22624b2a06 = h_142caaa915 + h_152acd203c;
-        let h_224c2a1d87 = h_22624b2a06 * ramp_support;
-        let h_47127c001b = h_224c2a1d87 + h_583b278f19;
-        let h_11eb2f2064 = h_47127c001b * ramp_support;
-        let h_3e6aacb4ae = T::c(-10.666666666666666) * h_b9ca03f5c8;
-        let h_fa49ef6be1 = T::c(-1.3333333333333333) * h_050099f1b3;
-        let h_87dd2b0904 = h_11eb2f2064 + h_3e6aacb4ae + h_fa49ef6be1;
-        let h_657c561dd1 = h_77c8e3be9f * h_87dd2b0904;
-        let h_d8ec869c33 = h_657c561dd1 + h_a8579a599b;
-        let h_ec438765bb = h_9dcd04426b * h_d8ec869c33;
-        let h_a471215ff9 = h_c4f7e5e633 + h_ec438765bb;
-        let h_215370f8ec = h_a471215ff9 * ramp_length;
-        let h_5e01abe9c5 = T::c(0.13333333333333333) * h_ca8ac9a245;
-        let h_5ee4cf009d = h_748e6a4585 * h_8b95a81ed5;
-        let h_ed00e62104 = T::c(1.7142857142857142) * h_fbb92299bd;
-        let h_5299061a48 = h_5ee4cf009d + h_ed00e62104;
-        let h_44b7a89c35 = h_5299061a48 * ramp_support;
-        let h_5283b386cb = T::c(-0.8) * h_748e6a4585;
-        let h_2330df77b5 = h_44b7a89c35 + h_5283b386cb;
-        let h_84cd70a71a = h_2330df77b5 * ramp_support;
-        let h_6960ed9e1e = h_5e01abe9c5 + h_84cd70a71a + h_a8298b015b;
-        let h_2151624660 = h_6960ed9e1e * h_77c8e3be9f;
-        let h_4e18fc5d6c = h_1ccfb350a4 + h_2151624660;
-        let h_9481d3e999 = h_4e18fc5d6c * h_77c8e3be9f;
-        let h_354200f94d = h_9481d3e999 + h_ff15fe5f97;
-        let h_749610ff88 = h_354200f94d * h_b04482ee9e;
-        let h_d17ea15567 = h_215370f8ec + h_749610ff88;
-        let k_36825befcc = h_d17ea15567;
-        let h_687df6cd85 = T::c(0.13333333333333333) * h_88d4395d2b;
-        let h_bc6059f1e8 = T::c(-0.8) * h_c5d8ad2357;
-        let h_4d871a1d24 = h_919cbba54a * h_de8d3fc6c2;
-        let h_68205b4625 = T::c(-0.05714285714285714) * h_4d871a1d24;
-        let h_1350cc5849 = T::c(0.3142857142857143) * h_d87fd95f04;
-        let h_cad063297a = T::c(-0.05714285714285714) * h_1f8d79d752;
-        let h_1cf8ee6759 = h_1350cc5849 + h_cad063297a;
-        let h_b366c134c5 = h_1cf8ee6759 * ramp_support;
-        let h_b83243d916 = T::c(-0.45714285714285713) * h_ee6e4e29ac;
-        let h_57c00834b0 = h_68205b4625 + h_b366c134c5 + h_b83243d916;
-        let h_f8a4fbe059 = h_57c00834b0 * ramp_support;
-        let h_82d5dd3ef0 = h_687df6cd85 + h_bc6059f1e8 + h_f8a4fbe059;
-        let h_35fe3b6b27 = h_43138696bd * h_82d5dd3ef0;
-        let h_50b34b41ad = h_35fe3b6b27 + h_ffb59a3cc3;
-        let h_8eb103d749 = h_50b34b41ad * ramp_support;
-        let h_ebc3bb766d = h_8eb103d749 + h_e11ffe34b8;
-        let h_52619982fa = h_ebc3bb766d * ramp_support;
-        let h_357989a187 = h_52619982fa + h_7cca8cfa1e;
-        let h_606f261001 = h_357989a187 * h_9dcd04426b;
-        let h_8f5ac1d81f = T::c(1.2) * h_de8d3fc6c2;
-        let h_bacab69df7 = T::c(4.0) * h_d5d69e9d17;
-        let h_69211e644f = h_8f5ac1d81f + h_bacab69df7;
-        let h_bd59b197cb = h_69211e644f * ramp_support;
-        let h_d862514701 = h_1c204a3193 + h_bd59b197cb;
-        let h_1021f0a91d = h_d862514701 * ramp_support;
-        let h_6340da8dc0 = T::c(-0.13333333333333333) * h_6a512a8187;
-        let h_b44f4c534a = h_1021f0a91d + h_6340da8dc0;
-        let h_01ce007958 = h_b44f4c534a * ramp_mass_per_length;
-        let h_52888119cb = T::c(0.06666666666666667) * h_2318376db4;
-        let h_b04f58db6a = T::c(-6.8) * h_d5d69e9d17;
-        let h_c10a586868 = T::c(-0.8) * h_de8d3fc6c2;
-        let h_22bbd55800 = h_b04f58db6a + h_c10a586868;
-        let h_8257c7f75f = h_22bbd55800 * ramp_support;
-        let h_70ad654621 = h_52888119cb + h_8257c7f75f;
-        let h_1fd57c39d9 = h_70ad654621 * ramp_mass_per_length;
-        let h_65148ad538 = T::c(6.4) * h_d5d69e9d17;
-        let h_f0e7b8aafd = T::c(0.19047619047619047) * h_de8d3fc6c2;
-        let h_efff91e9f3 = h_65148ad538 + h_f0e7b8aafd;
-        let h_cf5687bb13 = h_efff91e9f3 * ramp_mass_per_length;
-        let h_4790094af2 = T::c(-3.5428571428571427) * h_e491f8b10c;
-        let h_4525691f34 = T::c(1.0857142857142856) * h_c5b03dc0fe;
-        let h_b8ecebffa7 = T::c(-0.14285714285714285) * h_0009df5ed8;
-        let h_472233af9e = h_4525691f34 + h_b8ecebffa7;
-        let h_f633ba0e77 = h_472233af9e * ramp_length;
-        let h_75f1f0d1ba = h_4790094af2 + h_f633ba0e77;
-        let h_e047fff32d = h_75f1f0d1ba * ramp_length;
-        let h_3e1372cf9e = h_cf5687bb13 + h_e047fff32d;
-        let h_6840f07a97 = h_3e1372cf9e * ramp_length;
-        let h_241e7570e1 = h_1fd57c39d9 + h_6840f07a97;
-        let h_1703530dc6 = h_241e7570e1 * ramp_length;
-        let h_f879bbdce5 = h_01ce007958 + h_1703530dc6;
-        let h_9c8732e4fa = h_f879bbdce5 * ramp_length;
-        let h_fffaafe869 = h_606f261001 + h_9c8732e4fa;
-        let k_36825cefcc = h_fffaafe869;
-        let k_3688d53811 = rocket_mass;
-        let k_36a8557cd8 = h_1fe9c8964e;
-        let k_36ad8a5224 = h_0e81779363;
-        let k_36b413b4a6 = ground_damping;
-        let k_36c43a6749 = h_9f26065a38;
-        let k_36cda8d064 = h_0e81779363;
-        let k_372fb6e20c = h_fc69cb6b99;
-        let k_374fe0b917 = h_1fe9c8964e;
-        let h_dd6cacfd3d = gravity * h_9afa133015;
-        let k_3755bf0b4b = h_dd6cacfd3d;
-        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
-        let k_3755c00b4b = h_3f1ac196f4;
-        let k_3784bb649d = h_fc69cb6b99;
-        let k_37d79fcc36 = h_47cdd5f329;
-        let h_18d49f35c7 = h_8d8f28eba4 * h_c57cd3ecdd;
-        let h_d47f426ae1 = h_812ea82cd7 * h_c67109a473;
-        let h_383df0b188 = h_18d49f35c7 + h_d47f426ae1;
-        let h_3d87ba99f0 = h_383df0b188 * ramp_length;
-        let k_37dd80258d = h_3d87ba99f0;
-        let k_37e5c1d372 = h_30681fcf3b;
-        let h_5e6e199c56 = T::c(0.08333333333333333) * h_64a3138809;
-        let h_601e009c04 = h_192eab0aae * h_9dcd04426b;
-        let h_d9dadc4f8e = h_5e6e199c56 + h_601e009c04;
-        let k_37e6896b11 = h_d9dadc4f8e;
-        let k_37e882f97c = rocket_mass;
-        let k_3805a54b34 = h_4550277760;
-        let k_38121fda3f = h_fc69cb6b99;
-        let h_aff84f78ea = T::c(0.08333333333333333) * h_7a402b5b5c;
-        let k_38247d0485 = h_aff84f78ea;
-        let k_3838c8673e = h_0e81779363;
-        let k_3842eb3abf = h_f58e9a6232;
-        let k_3847a33c15 = h_f0ab53e620;
-        let k_387787d1ee = h_4f6e71a2e4;
-        let h_b827ac75ce = h_0aafcb5a06 * h_76cea81094;
-        let h_825090be24 = T::c(36.0) * ramp_damping;
-        let h_bf3bb80bd2 = h_5ddcd9e367 * h_825090be24;
-        let h_b9c7d56b16 = h_b827ac75ce + h_bf3bb80bd2;
-        let h_36e7a7e668 = h_b9c7d56b16 * ramp_length;
-        let h_9e2322b6cf = h_a93375e7aa * h_ad5213f11b;
-        let h_106a6bfeba = h_36e7a7e668 + h_5a9edeb3c2 + h_9e2322b6cf;
-        let h_2df2b4e65a = h_106a6bfeba * ramp_length;
-        let h_70246a93c4 = h_4195ca315e * h_db8671b91c;
-        let h_928b15b678 = h_f804c9f4cf * h_f8cff2ec95;
-        let h_4b1ce69ac2 = h_70246a93c4 + h_928b15b678;
-        let h_404e84bd99 = h_4b1ce69ac2 * ramp_support;
-        let h_0abfd0d5dc = h_2df2b4e65a + h_404e84bd99 + h_a7b74fa4b6;
-        let k_38da1d1f43 = h_0abfd0d5dc;
-        let h_5616a97f35 = h_9dcd04426b * h_d857fafc31;
-        let h_81f6f29064 = h_5616a97f35 + h_fa7107a411;
-        let h_2aa6f7a1dc = h_81f6f29064 * ramp_length;
-        let h_97f02b0ce2 = T::c(-0.08333333333333333) * h_cda7c745bb;
-        let h_3430eca172 = h_2aa6f7a1dc + h_97f02b0ce2;
-        let k_38edd9afb7 = h_3430eca172;
-        let h_92aeede5e8 = T::c(0.08333333333333333) * ramp_length;
-        let h_a4a24d249d = T::c(-0.16666666666666666) * ramp_support;
-        let h_3be34044b1 = h_92aeede5e8 + h_a4a24d249d;
-        let k_39135e03af = h_3be34044b1;
-        let k_3943c98757 = h_fc69cb6b99;
-        let k_394e40de7f = h_1fe9c8964e;
-        let h_88c4007365 = h_999890b5ab * h_b77c4c7fec;
-        let h_9ff0ec4e52 = h_585f2d285a * h_999890b5ab;
-        let h_b0cc2117eb = h_88c4007365 + h_9ff0ec4e52;
-        let k_395bf0b5cb = h_b0cc2117eb;
-        let k_395bf1b5cb = h_47e0daa3d5;
-        let h_a029740485 = h_999890b5ab * h_cac1703964;
-        let k_395bf6b5cb = h_a029740485;
-        let k_396aefd0ba = h_4550277760;
-        let k_396af0d0ba = h_a5bc3c5ede;
-        let k_396fb08904 = h_1fe9c8964e;
-        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
-        let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
-        let k_397d9cce37 = h_1ce1912159;
-        let k_399bb5cfa6 = h_b38bf18f49;
-        let k_39a1daa9c0 = rocket_mass;
-        let k_39c2dc789d = rocket_mass;
-        let k_39e435c025 = h_0e81779363;
-        let k_39fc34877b = h_bcaa8d1793;
-        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
-        let h_04c4da379c = ground_damping * h_fb73a00bc1;
-        let k_3a207400d8 = h_04c4da379c;
-        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
-        let h_c383476dc5 = ground_damping * h_0bfa205de8;
-        let k_3a207900d8 = h_c383476dc5;
-        let k_3a48d73fb6 = h_21e4471d26;
-        let k_3a5085de2f = h_6e328098a7;
-        let k_3a778f6d00 = h_e13bded230;
-        let k_3a8d7fbb18 = h_1fe9c8964e;
-        let k_3a968516d6 = h_6aeb7cf092;
-        let k_3a9a0dbf42 = h_8f233e06f7;
-        let k_3abd0283fd = h_c73cd9214e;
-        let k_3ac329ec0f = h_e440db9e8a;
-        let k_3acaf30267 = h_e440db9e8a;
-        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
-        let k_3b4eea89b2 = h_3b03d724de;
-        let k_3b58506788 = h_21e4471d26;
-        let h_0e04d5f476 = h_f14d3853ae * h_f657835dcb;
-        let h_38b090fb9c = h_c75c015ba4 * h_d8a190087a;
-        let h_ef9bb23962 = h_0e04d5f476 + h_38b090fb9c;
-        let h_1cac4b2b92 = h_ef9bb23962 * ramp_length;
-        let h_3d700caeba = T::c(0.5) * h_5a58d6506a;
-        let h_2b282bfe55 = h_3d700caeba * h_612ba13bbd;
-        let h_608c1199d7 = h_1cac4b2b92 + h_2b282bfe55;
-        let k_3b5ba7f90f = h_608c1199d7;
-        let k_3b5e525741 = h_35ac32db74;
-        let k_3ba16440f1 = h_f333e14148;
-        let k_3bb06de67d = h_a5bc3c5ede;
-        let k_3bb072e67d = h_a610c0b195;
-        let k_3bb073e67d = h_368baab6bd;
-        let k_3bfbc12419 = h_0e81779363;
-        let k_3c2e64d13d = h_d4a6dcbdd3;
-        let k_3c3b1c26bb = h_0e81779363;
-        let k_3c55874bbb = rocket_mass;
-        let k_3c56be8591 = rocket_mass;
-        let h_0542463902 = T::c(-0.6666666666666666) * h_812ea82cd7;
-        let h_9423262bd2 = h_0542463902 + h_c57cd3ecdd;
-        let h_241c31a2b9 = h_9423262bd2 * ramp_length;
-        let k_3c67163297 = h_241c31a2b9;
-        let h_9ffc2d3592 = T::c(-0.16666666666666666) * h_cda7c745bb;
-        let h_03e8d9d525 = h_7cca8cfa1e * h_9dcd04426b;
-        let h_c9fcf9574c = h_1fee1cc90a * h_ae1d6f180c;
-        let h_7d4cd299b8 = h_03e8d9d525 + h_c9fcf9574c;
-        let h_d32d4aef89 = h_7d4cd299b8 * ramp_length;
-        let h_36fa82ec1d = h_9ffc2d3592 + h_d32d4aef89;
-        let k_3c6bc25a82 = h_36fa82ec1d;
-        let h_8917f538c2 = T::c(0.01904761904761905) * h_1fee1cc90a;
-        let h_a650980c58 = T::c(0.06666666666666667) * h_3211f27028;
-        let h_23a2fab8c6 = T::c(-0.06666666666666667) + h_a650980c58;
-        let h_b3c86a913d = h_23a2fab8c6 * h_9dcd04426b;
-        let h_1599741c1d = h_8917f538c2 + h_b3c86a913d;
-        let k_3c6bc45a82 = h_1599741c1d;
-        let h_86c21aca14 = T::c(0.6666666666666666) * h_9826bfc815;
-        let h_e7dfe2e5df = h_176dff65b5 + h_86c21aca14;
-        let h_5046229785 = h_9dcd04426b * h_e7dfe2e5df;
-        let h_c40ef2009e = T::c(-0.6) * h_9826bfc815;
-        let h_349f1f30b4 = h_c40ef2009e + h_e912ad3cf3;
-        let h_1221d075a8 = h_349f1f30b4 * ramp_mass_per_length;
-        let h_8fc0ed702c = T::c(-0.047619047619047616) * h_2e533ffd02;
-        let h_9246e223dd = T::c(0.26666666666666666) * h_740cae9db3;
-        let h_2daf8aae4d = h_8fc0ed702c + h_9246e223dd;
-        let h_e4e8085e06 = h_2daf8aae4d * ramp_length;
-        let h_02d507ed72 = h_1221d075a8 + h_e4e8085e06;
-        let h_84f4fc860a = h_02d507ed72 * ramp_length;
-        let h_a4c20f382c = h_5046229785 + h_84f4fc860a;
-        let h_44add1d9a9 = h_a4c20f382c * ramp_length;
-        let h_ba07a2d61a = T::c(-0.01904761904761905) * h_65634dd655;
-        let h_d9febd3e77 = T::c(0.06666666666666667) * h_20c3b130d2;
-        let h_9a200bbd5f = h_ba07a2d61a + h_d9febd3e77;
-        let h_b95c6acf38 = h_77c8e3be9f * h_9a200bbd5f;
-        let h_bd1aa6ba85 = T::c(-0.3333333333333333) * h_de8d3fc6c2;
-        let h_56e905e56c = h_b95c6acf38 + h_bd1aa6ba85;
-        let h_caed307247 = h_56e905e56c * h_77c8e3be9f;
-        let h_bd1af27e50 = h_8293b6b4eb + h_caed307247;
-        let h_7acbb40c1d = h_b04482ee9e * h_bd1af27e50;
-        let h_267d93ce09 = h_44add1d9a9 + h_7acbb40c1d;
-        let k_3c6bc55a82 = h_267d93ce09;
-        let h_0b92ecd7fa = h_1fee1cc90a * h_bfbc4d46c8;
-        let h_2429103298 = -(h_6a512a8187);
-        let h_d222dd18b3 = h_2429103298 * h_9dcd04426b;
-        let h_bd20faafa8 = h_0b92ecd7fa + h_d222dd18b3;
-        let h_95a0595759 = h_bd20faafa8 * ramp_length;
-        let k_3c6d11f668 = h_95a0595759;
-        let k_3c8f3f434a = h_c57e2a933e;
-        let k_3c936509bb = h_0e81779363;
-        let k_3c9afb0d24 = h_f333e14148;
-        let k_3ca3d7ece4 = h_bcaa8d1793;
-        let k_3cc59311c5 = h_30681fcf3b;
-        let k_3d0b15d71b = h_dc1a7f77cf;
-        let h_c8a4e960af = h_a27adfc509 * h_bb9fa26f7c;
-        let k_3d21fb4ad7 = h_c8a4e960af;
-        let k_3d6ec7a680 = h_5e1318094d;
-        let k_3da685cb19 = h_9f26065a38;
-        let k_3dabeb7d02 = h_f510888a65;
-        let k_3def08c889 = h_4f6e71a2e4;
-        let h_802cde3f36 = -(h_fd0377f9a5);
-        let k_3dfdbef04c = h_802cde3f36;
-        let k_3e2bafcb7b = h_c57e2a933e;
-        let k_3e40f4e4d3 = h_e440db9e8a;
-        let h_1112222630 = h_0672bf97c8 * ramp_mass_per_length;
-        let h_89bca20f41 = h_1112222630 + h_5987eb1ecc;
-        let h_5c52076a6e = h_89bca20f41 * ramp_length;
-        let h_fdb6966836 = h_5c52076a6e + h_90d8564bc7;
-        let k_3e45914825 = h_fdb6966836;
-        let h_208dbe7d3a = h_09b9d4d5ff * h_e26dcacbd0;
-        let h_5377497d2c = h_a2c1ecc6d4 * h_f2c03e2da9;
-        let h_e1653dbbcd = T::c(4.0) * h_d1890a9735;
-        let h_51ec807a27 = h_5377497d2c + h_e1653dbbcd;
-        let h_e2f335a7eb = h_51ec807a27 * ramp_support;
-        let h_70574f75c9 = h_208dbe7d3a + h_e2f335a7eb;
-        let k_3e4a3d2f16 = h_70574f75c9;
-        let k_3e4f98495b = rocket_mass;
-        let k_3e5dc1e3a9 = h_30681fcf3b;
-        let k_3e5e5c011a = h_a78c525189;
-        let h_c536d02543 = T::c(0.08333333333333333) * ramp_support;
-        let h_d924bd35be = T::c(-0.05) * ramp_length;
-        let h_7877118740 = h_c536d02543 + h_d924bd35be;
-        let h_b627b85760 = h_7877118740 * ramp_length;
-        let k_3e6f67d30f = h_b627b85760;
-        let k_3e6f69d30f = h_ebb84a831d;
-        let h_e51bd4ffac = T::c(-0.3333333333333333) * h_9826bfc815;
-        let h_c1b4ebb7f6 = h_d857fafc31 + h_e51bd4ffac;
-        let h_4ff37ff19d = h_c1b4ebb7f6 * ramp_support;
-        let h_5ddec72774 = T::c(0.3) * h_9826bfc815;
-        let h_cc13fdcd1e = T::c(-0.13333333333333333) * h_296b48841e;
-        let h_eaf5b64a42 = T::c(0.023809523809523808) * h_b4a3bca409;
-        let h_0ff6072e35 = h_cc13fdcd1e + h_eaf5b64a42;
-        let h_908d29a3c9 = h_0ff6072e35 * ramp_length;
-        let h_2d2c521efa = h_5ddec72774 + h_908d29a3c9 + h_c82f93a67e;
-        let h_7a4e2703de = h_2d2c521efa * ramp_length;
-        let h_e628a18657 = h_4ff37ff19d + h_7a4e2703de;
-        let h_84c2578e32 = h_e628a18657 * ramp_length;
-        let h_1d5ec7be31 = T::c(0.16666666666666666) * h_de8d3fc6c2;
-        let h_856fb8d291 = T::c(-0.03333333333333333) * h_20c3b130d2;
-        let h_bb836fdcb5 = T::c(0.009523809523809525) * h_65634dd655;
-        let h_b9d12102e1 = h_856fb8d291 + h_bb836fdcb5;
-        let h_458f0c802c = h_77c8e3be9f * h_b9d12102e1;
-        let h_5a5a7256c5 = h_1d5ec7be31 + h_458f0c802c;
-        let h_d39bf672ef = h_5a5a7256c5 * h_77c8e3be9f;
-        let h_19c3f2ff48 = h_900b332f2e + h_d39bf672ef;
-        let h_8eebfb73f6 = h_19c3f2ff48 * h_77c8e3be9f;
-        let h_5f56bfc7ba = h_84c2578e32 + h_8eebfb73f6;
-        let k_3e6f6ad30f = h_5f56bfc7ba;
-        let h_8c86fd9cc2 = T::c(-0.009523809523809525) * ramp_length;
-        let h_823892bfce = T::c(-0.03333333333333333) * h_3211f27028;
-        let h_c4bc02574d = T::c(0.03333333333333333) + h_823892bfce;
-        let h_9f17946ebd = h_c4bc02574d * ramp_support;
-        let h_453e6f4ea4 = h_8c86fd9cc2 + h_9f17946ebd;
-        let k_3e6f6bd30f = h_453e6f4ea4;
-        let k_3e80040398 = rocket_mass;
-        let k_3e9526a284 = h_e13bded230;
-        let k_3eab7f127c = h_35a805d968;
-        let k_3eed8f871c = h_c73cd9214e;
-        let k_3ef7e4be2d = h_fcc68df7f1;
-        let k_3f4152cd11 = h_fed14a3e65;
-        let h_192050639c = T::c(-0.16666666666666666) * h_87d2343fff;
-        let h_f90bf54e38 = h_192050639c + h_ab0808a7a7;
-        let h_537d7e7f7a = h_f90bf54e38 * ramp_support;
-        let h_403b8e0232 = T::c(-0.03333333333333333) + h_537d7e7f7a;
-        let h_1ac0778641 = h_403b8e0232 * h_7a402b5b5c;
-        let k_3f62725a23 = h_1ac0778641;
-        let k_3fa550258a = h_170ad558f0;
-        let k_3fac156c17 = h_9da9b87bb3;
-        let k_3fc68cda2c = h_e440db9e8a;
-        let k_3fd475cb2d = rocket_mass;
-        let h_fa2997d4b4 = gravity * h_64bf71b435;
-        let k_3fe5bbad04 = h_fa2997d4b4;
-        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
-        let k_3feb833930 = h_4fac948ad1;
-        let k_3ffbdbf94c = rocket_mass;
-        let k_40339d82a2 = h_21e4471d26;
-        let k_403d361f46 = h_5a04a4d72c;
-        let k_404274da3a = h_1fe9c8964e;
-        let k_405639035a = h_17844ed0d1;
-        let k_40782057d7 = h_9f26065a38;
-        let k_409629a5e8 = h_35ac32db74;
-        let k_40c680791a = rocket_mass;
-        let k_4105c96987 = h_3430eca172;
-        let k_4105ca6987 = h_0582f4baec;
-        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
-        let h_05ff10f411 = h_7903b7316d + h_ce4e0bbb5c;
-        let h_cd1efb7857 = h_05ff10f411 * ramp_length;
-        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
-        let h_ac411aa86c = h_cd1efb7857 + h_df8828cab9;
-        let k_411519a67e = h_ac411aa86c;
-        let k_4115c6cf8d = pivot_z;
-        let h_318530d049 = T::c(-0.16666666666666666) * h_106a37ce01;
-        let h_1774d07f35 = h_176dff65b5 + h_318530d049;
-        let h_130c7952c5 = h_1774d07f35 * h_9dcd04426b;
-        let h_2ea5d59932 = T::c(0.2) * h_106a37ce01;
-        let h_ee38833d8c = T::c(0.13333333333333333) * h_6a512a8187;
-        let h_c4b78891b9 = h_2ea5d59932 + h_ee38833d8c;
-        let h_a2791e523d = h_c4b78891b9 * ramp_mass_per_length;
-        let h_c9df6e4eaa = T::c(-0.06666666666666667) * h_cc4d1631c9;
-        let h_9f685e2f3b = h_a2791e523d + h_c9df6e4eaa;
-        let h_a080a0d271 = h_9f685e2f3b * ramp_length;
-        let h_ab1009a418 = h_130c7952c5 + h_a080a0d271;
-        let k_411fe03567 = h_ab1009a418;
-        let h_c3672eb877 = T::c(2.8) * h_e7dd261d51;
-        let h_c519924970 = h_9a447ab0bd + h_c3672eb877;
-        let h_1eecfcfeb8 = h_c519924970 * ramp_support;
-        let h_b397baf417 = T::c(1.3333333333333333) * h_050099f1b3;
-        let h_d219cddac0 = T::c(5.333333333333333) * h_b9ca03f5c8;
-        let h_52b98e1637 = h_1eecfcfeb8 + h_b397baf417 + h_d219cddac0;
-        let h_2dbc4ca4bc = h_52b98e1637 * h_77c8e3be9f;
-        let h_9cfde17f9d = T::c(-2.0) * h_2318376db4;
-        let h_c384e73f5c = h_2dbc4ca4bc + h_9cfde17f9d;
-        let h_c6026e60c1 = h_9dcd04426b * h_c384e73f5c;
-        let h_5cbb941a59 = T::c(3.0) * h_9a447ab0bd;
-        let h_ed1e7129ea = T::c(28.0) * h_e7dd261d51;
-        let h_53c40c015a = h_5cbb941a59 + h_ed1e7129ea;
-        let h_554cb2958e = h_53c40c015a * ramp_support;
-        let h_7ce1bd58b2 = T::c(6.4) * h_b9ca03f5c8;
-        let h_c32ec95d26 = T::c(2.8) * h_050099f1b3;
-        let h_9936131ca9 = h_554cb2958e + h_7ce1bd58b2 + h_c32ec95d26;
-        let h_b9257404f2 = h_9936131ca9 * h_9dcd04426b;
-        let h_00e57d696b = T::c(-0.8) * h_050099f1b3;
-        let h_462a2ed6ff = T::c(-1.6666666666666667) * h_b9ca03f5c8;
-        let h_8585b4e800 = T::c(-30.8) * h_e7dd261d51;
-        let h_d0c08c203f = T::c(-1.6) * h_9a447ab0bd;
-        let h_134cfc09a1 = h_8585b4e800 + h_d0c08c203f;
-        let h_66066d6236 = h_134cfc09a1 * ramp_support;
-        let h_650db58107 = h_00e57d696b + h_462a2ed6ff + h_66066d6236;
-        let h_58d60fc824 = h_650db58107 * ramp_mass_per_length;
-        let h_28b9dd4dae = T::c(-6.8) * h_d5e19c4acc;
-        let h_39fd75663f = h_0009df5ed8 * h_6a512a8187;
-        let h_77f21cc9d7 = h_28b9dd4dae + h_39fd75663f;
-        let h_01851b3727 = h_77f21cc9d7 * ramp_length;
-        let h_6cc9058c6e = T::c(0.3333333333333333) * h_9a447ab0bd;
-        let h_936d1b68e8 = T::c(19.6) * h_e7dd261d51;
-        let h_7e005def5a = h_6cc9058c6e + h_936d1b68e8;
-        let h_531a57549c = h_7e005def5a * ramp_mass_per_length;
-        let h_e4ae716f4d = h_01851b3727 + h_531a57549c;
-        let h_e413247cbb = h_e4ae716f4d * ramp_length;
-        let h_6d74d5675a = h_58d60fc824 + h_e413247cbb;
-        let h_ca0884ca4e = h_6d74d5675a * ramp_length;
-        let h_aea2068a44 = h_b9257404f2 + h_ca0884ca4e;
-        let h_42bf8c0a59 = h_aea2068a44 * ramp_length;
-        let h_0e7416857e = T::c(-3.3333333333333335) * h_050099f1b3;
-        let h_4157a9d8e4 = T::c(-14.0) * h_e7dd261d51;
-        let h_661fa87531 = T::c(-2.6666666666666665) * h_9a447ab0bd;
-        let h_4ec87215e9 = h_4157a9d8e4 + h_661fa87531;
-        let h_9ed3a4b2c2 = h_4ec87215e9 * ramp_support;
-        let h_cc16912fbe = T::c(-9.0) * h_b9ca03f5c8;
-        let h_fbe3cd1c4f = h_0e7416857e + h_9ed3a4b2c2 + h_cc16912fbe;
-        let h_689f6ea885 = h_77c8e3be9f * h_fbe3cd1c4f;
-        let h_f3256d7e63 = T::c(1.2) * h_2318376db4;
-        let h_98c402d00e = h_689f6ea885 + h_f3256d7e63;
-        let h_c3d5c6a8d2 = h_98c402d00e * ramp_mass_per_length;
-        let h_c5314cbb1e = h_42bf8c0a59 + h_c3d5c6a8d2;
-        let h_c66fbdf2af = h_c5314cbb1e * ramp_length;
-        let h_e5937b01ac = h_c6026e60c1 + h_c66fbdf2af;
-        let h_26259fe15e = h_e5937b01ac * ramp_length;
-        let h_bc5c65415e = T::c(-0.06666666666666667) * h_ca8ac9a245;
-        let h_aca5e2f8cd = T::c(0.4) * h_748e6a4585;
-        let h_eb185d5515 = T::c(-0.2) * h_b5ea4a5a42;
-        let h_293736fb91 = h_aca5e2f8cd + h_eb185d5515;
-        let h_f757d23eb0 = h_293736fb91 * ramp_support;
-        let h_9623d2725f = h_bc5c65415e + h_f757d23eb0;
-        let h_a532bcb0ce = h_77c8e3be9f * h_9623d2725f;
-        let h_224c7141c0 = h_08df95c262 + h_a532bcb0ce;
-        let h_1d6ce706ea = h_224c7141c0 * h_77c8e3be9f;
-        let h_739653ff44 = h_1d6ce706ea + h_961da65bd6;
-        let h_3faf9dcbdc = h_739653ff44 * h_b04482ee9e;
-        let h_37487660da = h_26259fe15e + h_3faf9dcbdc;
-        let k_411fe13567 = h_37487660da;
-        let k_41275cc5db = rocket_mass;
-        let k_41554e4fb9 = h_47cdd5f329;
-        let h_15d1e0a303 = gravity * h_3a10d2f785;
-        let k_415757308e = h_15d1e0a303;
-        let k_416f82cdbf = h_2dc471b366;
-        let k_4171894a9f = h_cd13376f0e;
-        let k_41872cfa58 = h_a7932e5189;
-        let k_41b4b69b72 = rocket_mass;
-        let h_e82079f4c4 = T::c(0.5) * h_7a402b5b5c * h_e019385a86;
-        let h_e80227cf46 = h_6f466cfbf9 + h_e82079f4c4;
-        let h_90c17ed154 = h_e80227cf46 * ramp_length;
-        let k_421c9a74da = h_90c17ed154;
-        let k_423288c9b8 = h_0e81779363;
-        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
-        let k_42a4ad89b5 = h_9396c3d265;
-        let k_42b969de7f = h_30681fcf3b;
-        let k_42cce940a8 = h_0e81779363;
-        let k_42da32782c = pivot_z;
-        let k_42e18926ea = h_fcc68df7f1;
-        let k_42fffe9eee = h_ed4a788427;
-        let k_4340df1e03 = h_21e4471d26;
-        let k_4341754577 = h_30681fcf3b;
-        let k_4367b89c14 = h_c57e2a933e;
-        let k_43756d73a6 = h_21e4471d26;
-        let k_4385b09649 = h_31beb41ca0;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let k_438f04148a = h_fd74b42291;
-        let k_43b842857e = h_1fe9c8964e;
-        let h_05f59493be = T::c(-0.25) * h_b4a3bca409;
-        let h_b0c0f794dd = h_05f59493be + h_296b48841e;
-        let h_a445c4a421 = h_b0c0f794dd * ramp_length;
-        let h_7fbc72ae5e = h_8022c09fa5 + h_a445c4a421;
-        let h_0fb5a8aed2 = h_7fbc72ae5e * ramp_length;
-        let h_48dd83f1ea = h_82ac9e4b76 * ramp_support;
-        let h_8453019251 = h_0fb5a8aed2 + h_48dd83f1ea;
-        let h_2a2b9734bb = h_8453019251 * ramp_length;
-        let h_ad1bae38c3 = h_2a2b9734bb + h_60807f06d1;
-        let k_43d4d53c9b = h_ad1bae38c3;
-        let k_43ea60caff = h_0e81779363;
-        let h_209543c954 = T::c(-0.16666666666666666) * h_8dbed87d34;
-        let h_a25faae17b = h_7a402b5b5c * h_92aeede5e8;
-        let h_c30a8b41f8 = h_209543c954 + h_a25faae17b;
-        let k_43f0758458 = h_c30a8b41f8;
-        let h_4790cfb54b = T::c(2.3333333333333335) * h_050099f1b3;
-        let h_28ea6509f8 = T::c(19.8) * h_8b79748678;
-        let h_edb53b3b0e = T::c(15.3) * h_748e6a4585;
-        let h_f88a3bff64 = h_28ea6509f8 + h_edb53b3b0e;
-        let h_3ddbb8cc92 = h_f88a3bff64 * ramp_support;
-        let h_702b7542d3 = h_2d17a13be8 + h_3ddbb8cc92;
-        let h_22cc9333ec = h_702b7542d3 * ramp_support;
-        let h_e0b2d0ad40 = h_22cc9333ec + h_5cbb941a59;
-        let h_adfc926634 = h_e0b2d0ad40 * ramp_support;
-        let h_e2aa2dfdf0 = T::c(9.0) * h_b9ca03f5c8;
-        let h_7387fa5954 = h_4790cfb54b + h_adfc926634 + h_e2aa2dfdf0;
-        let h_35b942ecc9 = h_7387fa5954 * h_77c8e3be9f;
-        let h_7a36fd9f51 = h_35b942ecc9 + h_ff15fe5f97;
-        let h_44f4bae440 = h_7a36fd9f51 * h_7a402b5b5c;
-        let h_09ca12b4cf = T::c(2.5) * h_9a447ab0bd;
-        let h_586a491e02 = T::c(-18.0) * h_c5d8ad2357;
-        let h_368c32de45 = T::c(40.5) * h_748e6a4585;
-        let h_7e38b0797d = T::c(297.0) * h_8b79748678;
-        let h_fe9f3cc778 = h_368c32de45 + h_7e38b0797d;
-        let h_8efcfea3f9 = h_fe9f3cc778 * ramp_support;
-        let h_a71f62a76b = h_586a491e02 + h_8efcfea3f9;
-        let h_bcf2e569ab = h_a71f62a76b * ramp_support;
-        let h_e6e4005e03 = h_09ca12b4cf + h_bcf2e569ab;
-        let h_5435ca688e = h_e6e4005e03 * ramp_support;
-        let h_c3c2bc688f = h_4bd45cd131 + h_5435ca688e + h_7bef767816;
-        let h_65f1232f03 = h_7a402b5b5c * h_c3c2bc688f;
-        let h_26b9ff9615 = T::c(-297.0) * h_4414086b80;
-        let h_48a483f521 = T::c(-19.8) * h_b461abe625;
-        let h_7b29063217 = T::c(1.8) * h_ed0eeda3f4;
-        let h_7ac1be4aaa = h_48a483f521 + h_7b29063217;
-        let h_bd3d2ac217 = h_7ac1be4aaa * ramp_length;
-        let h_d72c7b6ffd = T::c(99.0) * h_c74ad13b4e;
-        let h_2f4b15e320 = h_bd3d2ac217 + h_d72c7b6ffd;
-        let h_cd8901866a = h_2f4b15e320 * ramp_length;
-        let h_450eaa2253 = h_26b9ff9615 + h_cd8901866a;
-        let h_0fac079bd6 = h_450eaa2253 * ramp_length;
-        let h_5de006c879 = T::c(594.0) * h_7e744bd1bc;
-        let h_07328824d9 = h_0fac079bd6 + h_5de006c879;
-        let h_375f2a5d04 = h_07328824d9 * ramp_length;
-        let h_226a7eb328 = T::c(-831.6) * h_8b79748678;
-        let h_a8a802794d = h_226a7eb328 + h_e13300a073;
-        let h_aeeb6f41ce = h_7a402b5b5c * h_a8a802794d;
-        let h_4ecc37da09 = h_375f2a5d04 + h_aeeb6f41ce;
-        let h_650325501d = h_4ecc37da09 * ramp_length;
-        let h_44a00fe653 = T::c(-1.8) * h_c5d8ad2357;
-        let h_0e42201364 = T::c(831.6) * h_8b79748678;
-        let h_15d9bab3c7 = T::c(11.1) * h_748e6a4585;
-        let h_c9c0ff6dbb = h_0e42201364 + h_15d9bab3c7;
-        let h_8f8fcdc7f3 = h_c9c0ff6dbb * ramp_support;
-        let h_94b74ae51d = h_44a00fe653 + h_8f8fcdc7f3;
-        let h_681b5f907c = h_7a402b5b5c * h_94b74ae51d;
-        let h_14462b6198 = h_650325501d + h_681b5f907c;
-        let h_36afdb3623 = h_14462b6198 * ramp_length;
-        let h_0147472f7d = T::c(-0.6) * h_9a447ab0bd;
-        let h_9427adedf3 = T::c(-28.8) * h_748e6a4585;
-        let h_deb7a3a286 = T::c(-594.0) * h_8b79748678;
-        let h_72db00d7e2 = h_9427adedf3 + h_deb7a3a286;
-        let h_609c350309 = h_72db00d7e2 * ramp_support;
-        let h_2cce27db33 = h_609c350309 + h_61d20bdc63;
-        let h_b9b4026189 = h_2cce27db33 * ramp_support;
-        let h_9adb58505e = h_0147472f7d + h_b9b4026189;
-        let h_db60816df4 = h_7a402b5b5c * h_9adb58505e;
-        let h_66c43cdc3f = h_36afdb3623 + h_db60816df4;
-        let h_a53f162f66 = h_66c43cdc3f * ramp_length;
-        let h_d33662c2dc = h_65f1232f03 + h_a53f162f66;
-        let h_5b62c2197f = h_d33662c2dc * ramp_length;
-        let h_20fa360983 = T::c(-4.0) * h_9a447ab0bd;
-        let h_a0a587ed03 = T::c(-99.0) * h_8b79748678;
-        let h_c40cae654e = T::c(-33.0) * h_748e6a4585;
-        let h_1989c07cd9 = h_a0a587ed03 + h_c40cae654e;
-        let h_39ecac1b1c = h_1989c07cd9 * ramp_support;
-        let h_aab7cfdf5b = T::c(18.0) * h_c5d8ad2357;
-        let h_b1afe90765 = h_39ecac1b1c + h_aab7cfdf5b;
-        let h_a163c87f84 = h_b1afe90765 * ramp_support;
-        let h_35b5ea118d = h_20fa360983 + h_a163c87f84;
-        let h_0fbbdc3783 = h_35b5ea118d * ramp_support;
-        let h_8ff4a3add8 = T::c(-2.0) * h_050099f1b3;
-        let h_bf8d2d9fc4 = T::c(-8.0) * h_b9ca03f5c8;
-        let h_4640c5ea08 = h_0fbbdc3783 + h_8ff4a3add8 + h_bf8d2d9fc4;
-        let h_9c487a9d4d = h_4640c5ea08 * h_8dbed87d34;
-        let h_a1a402b947 = h_5b62c2197f + h_9c487a9d4d;
-        let h_db6b3fc1f9 = h_a1a402b947 * ramp_length;
-        let h_1103028973 = h_44f4bae440 + h_db6b3fc1f9;
-        let h_a8d1dc2b87 = h_1103028973 * ramp_length;
-        let h_1059ee367e = T::c(1.8) * h_c5d8ad2357;
-        let h_a4c388ad01 = T::c(-3.6) * h_748e6a4585;
-        let h_cd90ed96a7 = T::c(0.3) * h_9eafc72b23;
-        let h_d0ef546bdb = T::c(-1.8) * h_fbb92299bd;
-        let h_c445164dbf = h_cd90ed96a7 + h_d0ef546bdb;
-        let h_deba1badbe = h_c445164dbf * ramp_support;
-        let h_994b2a21c5 = h_a4c388ad01 + h_deba1badbe;
-        let h_595bf267f1 = h_994b2a21c5 * ramp_support;
-        let h_ddb772c163 = h_9a447ab0bd * h_ab0808a7a7;
-        let h_10ad483a91 = h_1059ee367e + h_595bf267f1 + h_ddb772c163;
-        let h_1238e2ae87 = h_10ad483a91 * ramp_support;
-        let h_6e99a9df3b = T::c(0.5) * h_2700e14367;
-        let h_eda7669561 = h_1238e2ae87 + h_380bf61cb2 + h_6e99a9df3b;
-        let h_ee90368b2f = h_eda7669561 * ramp_support;
-        let h_fb7565259a = h_bf533c083c + h_e021f55cfa + h_ee90368b2f;
-        let h_77ec753404 = h_77c8e3be9f * h_fb7565259a;
-        let h_5f76dd1ebd = h_2318376db4 + h_77ec753404;
-        let h_f48d3b0cdb = h_5f76dd1ebd * h_8dbed87d34;
-        let h_c18348683c = h_a8d1dc2b87 + h_f48d3b0cdb;
-        let k_440ff6a34f = h_c18348683c;
-        let k_441ab92f9c = h_1fe9c8964e;
-        let k_442bfc4176 = h_d4a6dcbdd3;
-        let k_4439aaec7f = h_c30a8b41f8;
-        let k_44484dcb25 = h_1fe9c8964e;
-        let k_445c3770fc = rocket_mass;
-        let k_44a1c63e79 = h_4f6e71a2e4;
-        let k_44a4b0a4ad = rocket_mass;
-        let k_44c09990ca = h_1fe9c8964e;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_cbba484488 = -(h_5ec9703597);
-        let k_44e2a3c291 = h_cbba484488;
-        let k_44e2a4c291 = h_a78c525189;
-        let k_44e5a4f17c = h_6e328098a7;
-        let h_33604903c1 = T::c(1.3333333333333333) * h_919cbba54a;
-        let h_961fa1b4d6 = T::c(1.3333333333333333) * h_d4519023b0;
-        let h_a0d9eb32ee = T::c(4.666666666666667) * h_50af629c46;
-        let h_46c1cf82a1 = h_961fa1b4d6 + h_a0d9eb32ee;
-        let h_6e6e56d74c = h_46c1cf82a1 * ramp_support;
-        let h_37a5f3c709 = h_33604903c1 + h_6e6e56d74c;
-        let k_44f055d830 = h_37a5f3c709;
-        let h_e6544c118c = h_919cbba54a + h_c550b291d2;
-        let h_85e06c9e1b = h_a272403f70 * h_e6544c118c;
-        let k_44f056d830 = h_85e06c9e1b;
-        let h_7597d93aea = T::c(1.8) * h_79f1264f85;
-        let k_44f05bd830 = h_7597d93aea;
-        let h_c6ea97b419 = h_50af629c46 + h_d4519023b0;
-        let h_4f62b84d68 = T::c(-3.0) * h_c6ea97b419;
-        let k_44f05cd830 = h_4f62b84d68;
-        let k_452f69fe21 = h_0e81779363;
-        let k_455199191d = h_c57e2a933e;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_c00dc358fa = h_0497dad32e + h_0ab7e72840;
-        let h_55d2533aca = h_64a3138809 + h_c00dc358fa;
-        let h_9267316658 = -(h_55d2533aca);
-        let h_a6bb99ff81 = h_0aad632840 + h_9267316658;
-        let k_4568c5f441 = h_a6bb99ff81;
-        let h_e5f1097068 = T::c(0.16666666666666666) * h_89e613965b;
-        let k_4594afd960 = h_e5f1097068;
-        let h_c90520112e = T::c(4.0) * ramp_modulus;
-        let h_683c658255 = h_919cbba54a * h_c90520112e;
-        let h_273a18ecdb = T::c(-4.0) * ramp_modulus;
-        let h_8d1fa6ad8f = h_273a18ecdb * h_c550b291d2;
-        let h_d3c5909977 = h_683c658255 + h_8d1fa6ad8f;
-        let h_2a31bf1ed6 = h_d3c5909977 * ramp_support;
-        let h_92c50d8193 = h_273a18ecdb * h_d16e7331ff;
-        let h_074251f399 = h_2a31bf1ed6 + h_92c50d8193;
-        let k_459827537f = h_074251f399;
-        let k_459828537f = h_5b48806b80;
-        let h_737ce7ee56 = h_d7030e65ea * h_e6378fb974;
-        let h_bdc61f9fb9 = h_9b88daa217 * h_c90520112e;
-        let h_856824c353 = h_737ce7ee56 + h_bdc61f9fb9;
-        let k_459829537f = h_856824c353;
-        let k_45d527186d = h_35ac32db74;
-        let h_2e95891304 = T::c(-0.2) * h_748e6a4585;
-        let h_de972fc9c4 = T::c(0.1) * h_b5ea4a5a42;
-        let h_4c6e1b23a6 = h_2e95891304 + h_de972fc9c4;
-        let h_2c964cee0b = h_4c6e1b23a6 * ramp_support;
-        let h_e2991becb8 = h_86e28a2c80 * h_9a447ab0bd;
-        let h_917bee76af = h_2c964cee0b + h_e2991becb8;
-        let h_3d7be8df56 = h_917bee76af * ramp_support;
-        let h_b0a7ba4d06 = h_212d292ff2 * h_b9ca03f5c8;
-        let h_8c1258a544 = h_3d7be8df56 + h_b0a7ba4d06;
-        let h_3e05001fa7 = h_815b3cd6b2 * h_8c1258a544;
-        let h_c6da3efd2d = h_12eae4efce + h_4157a9d8e4;
-        let h_1d13c57118 = h_c6da3efd2d * ramp_support;
-        let h_2cdc18f385 = h_1d13c57118 + h_f070872a9f;
-        let h_734ddb5366 = h_2cdc18f385 + h_647ff02d98;
-        let h_49ce789b61 = h_734ddb5366 * h_9dcd04426b;
-        let h_339f4cec86 = T::c(-9.8) * h_e7dd261d51;
-        let h_ace50e7b6e = T::c(-0.16666666666666666) * h_9a447ab0bd;
-        let h_21350e3ec9 = h_339f4cec86 + h_ace50e7b6e;
-        let h_2e01eb60f1 = h_21350e3ec9 * ramp_mass_per_length;
-        let h_3a900f5ec8 = T::c(3.4) * h_d5e19c4acc;
-        let h_940d319fd7 = h_0009df5ed8 * h_e3403376eb;
-        let h_b9d2836123 = h_3a900f5ec8 + h_940d319fd7;
-        let h_c122f65a89 = h_b9d2836123 * ramp_length;
-        let h_f0e81ed9a5 = h_2e01eb60f1 + h_c122f65a89;
-        let h_852e71e3c0 = h_f0e81ed9a5 * ramp_length;
-        let h_6c5a9f496d = T::c(15.4) * h_e7dd261d51;
-        let h_f90b2bc0d9 = T::c(0.8) * h_9a447ab0bd;
-        let h_0253205bff = h_6c5a9f496d + h_f90b2bc0d9;
-        let h_3061b2b523 = h_0253205bff * ramp_support;
-        let h_b153127416 = h_3061b2b523 + h_e841daa369;
-        let h_14dd49128c = h_8f6c6d05fe + h_b153127416;
-        let h_977455dc3a = h_14dd49128c * ramp_mass_per_length;
-        let h_fafdde2b93 = h_852e71e3c0 + h_977455dc3a;
-        let h_69a624c300 = h_fafdde2b93 * ramp_length;
-        let h_704f243400 = h_49ce789b61 + h_69a624c300;
-        let h_b178b2cd2c = h_704f243400 * ramp_length;
-        let h_8d1b6ea2af = T::c(7.0) * h_e7dd261d51;
-        let h_e5d0d73e28 = T::c(1.3333333333333333) * h_9a447ab0bd;
-        let h_69068307f9 = h_8d1b6ea2af + h_e5d0d73e28;
-        let h_db7c4992ce = h_69068307f9 * ramp_support;
-        let h_c3d81bc3f8 = h_bcf6a672e5 + h_db7c4992ce;
-        let h_ccc56284eb = h_0473354a60 + h_c3d81bc3f8;
-        let h_76498b63a4 = h_77c8e3be9f * h_ccc56284eb;
-        let h_cf0948366e = h_5e2f11d8b8 + h_76498b63a4;
-        let h_e641913326 = h_cf0948366e * ramp_mass_per_length;
-        let h_f6bec3f85e = h_b178b2cd2c + h_e641913326;
-        let h_97aa72b826 = h_f6bec3f85e * ramp_length;
-        let h_155f31f1f0 = T::c(-1.4) * h_e7dd261d51;
-        let h_b1d3d93e47 = h_155f31f1f0 + h_5e47ce1340;
-        let h_7f6a7bb9d7 = h_b1d3d93e47 * ramp_support;
-        let h_0ef06d38a5 = h_4addcd3686 + h_7f6a7bb9d7;
-        let h_cb909f250c = h_0ef06d38a5 + h_db6a5cc04b;
-        let h_36788e3a03 = h_77c8e3be9f * h_cb909f250c;
-        let h_2ef5b0e18f = h_36788e3a03 + h_961da65bd6;
-        let h_caa3e6ed50 = h_2ef5b0e18f * h_9dcd04426b;
-        let h_4a4003bc93 = h_97aa72b826 + h_caa3e6ed50;
-        let h_4855469dd3 = h_4a4003bc93 * ramp_length;
-        let h_d283238f36 = h_3e05001fa7 + h_4855469dd3;
-        let k_45fa94be5f = h_d283238f36;
-        let h_8222ba7d94 = T::c(0.25) * h_de8d3fc6c2;
-        let h_df2dc6f9e2 = T::c(0.15) * h_d5d69e9d17;
-        let h_7fc42be8bb = h_8222ba7d94 + h_df2dc6f9e2;
-        let h_971b0d2377 = h_5175444006 * h_7fc42be8bb * ramp_mass_per_length;
-        let h_fc3b6d14b9 = h_0735d39b9b * ramp_mass_per_length;
-        let h_6e0521ac5f = T::c(-0.3) * h_fc3b6d14b9 * h_fdac39ae61;
-        let h_5f17062a80 = T::c(6.0) * h_d5d69e9d17;
-        let h_7640970878 = T::c(2.0) * h_de8d3fc6c2;
-        let h_aebf148ce2 = h_5f17062a80 + h_7640970878;
-        let h_494bef41d1 = h_aebf148ce2 * ramp_support;
-        let h_a406701bd0 = h_494bef41d1 + h_dfa08651e3;
-        let h_56a16dff9a = h_a406701bd0 * ramp_mass_per_length;
-        let h_235d4aa5ea = T::c(8.1) * h_e491f8b10c;
-        let h_31bf90e210 = T::c(0.6) * h_0009df5ed8;
-        let h_3710af1a7e = T::c(-3.45) * h_c5b03dc0fe;
-        let h_8b0b5ba62c = h_31bf90e210 + h_3710af1a7e;
-        let h_aa9cc5b962 = h_8b0b5ba62c * ramp_length;
-        let h_7d76566504 = h_235d4aa5ea + h_aa9cc5b962;
-        let h_5c1eee6ad7 = h_7d76566504 * ramp_length;
-        let h_aa0275146b = T::c(-0.75) * h_de8d3fc6c2;
-        let h_db64b05d03 = T::c(-9.75) * h_d5d69e9d17;
-        let h_c04a619066 = h_aa0275146b + h_db64b05d03;
-        let h_b2932aa6a0 = h_c04a619066 * ramp_mass_per_length;
-        let h_cc9fa3da2c = h_5c1eee6ad7 + h_b2932aa6a0;
-        let h_688b9ba1eb = h_cc9fa3da2c * ramp_length;
-        let h_5523652e15 = h_56a16dff9a + h_688b9ba1eb;
-        let h_3814be0d03 = h_5523652e15 * ramp_length;
-        let h_a38ddecfff = T::c(-1.35) * h_d5d69e9d17;
-        let h_b5ff517e1f = T::c(-1.5) * h_de8d3fc6c2;
-        let h_0761451ada = h_a38ddecfff + h_b5ff517e1f;
-        let h_2703c5f1b2 = h_0761451ada * ramp_support;
-        let h_f959f528ce = h_165638748c + h_2703c5f1b2;
-        let h_86a0a60587 = h_f959f528ce * ramp_support;
-        let h_2b89aedf59 = h_4b4b000796 + h_86a0a60587;
-        let h_de305a430b = h_2b89aedf59 * ramp_mass_per_length;
-        let h_0d927e94f5 = h_3814be0d03 + h_de305a430b;
-        let h_9a831d34bb = h_0d927e94f5 * ramp_length;
-        let h_0237f7610b = h_6e0521ac5f + h_9a831d34bb;
-        let h_9cc3a6096b = h_0237f7610b * ramp_length;
-        let h_ae8e109375 = h_971b0d2377 + h_9cc3a6096b;
-        let k_45fa96be5f = h_ae8e109375;
-        let k_45fa9abe5f = h_2b5c6e1cb5;
-        let h_9917b893f6 = T::c(-0.06666666666666667) * h_9ffefc4aa0;
-        let h_520e7d514b = h_9917b893f6 * h_9a447ab0bd;
-        let h_af1078d16d = T::c(-0.8571428571428571) * h_fbb92299bd;
-        let h_c112528baf = h_6191806dfb * h_748e6a4585;
-        let h_9da6b76782 = h_af1078d16d + h_c112528baf;
-        let h_992427dc17 = h_9da6b76782 * ramp_support;
-        let h_f5b00c39ad = h_992427dc17 + h_aca5e2f8cd;
-        let h_710df2cb59 = h_f5b00c39ad * ramp_support;
-        let h_7ab0774377 = h_710df2cb59 + h_c5d8ad2357;
-        let h_286ce2638b = h_520e7d514b + h_7ab0774377;
-        let h_0439ac01f2 = h_286ce2638b * ramp_support;
-        let h_0835664385 = T::c(-0.4) * h_9ffefc4aa0;
-        let h_cca15a1214 = h_0835664385 * h_b9ca03f5c8;
-        let h_82c6f1dc6e = h_0439ac01f2 + h_cca15a1214;
-        let h_82f4519a42 = h_815b3cd6b2 * h_82c6f1dc6e;
-        let h_033e7b50bf = T::c(-6.0) * h_c5d8ad2357;
-        let h_58495bc405 = T::c(10.285714285714286) * h_8b79748678;
-        let h_b0257c24ce = T::c(2.8) * h_748e6a4585;
-        let h_4341510316 = h_58495bc405 + h_b0257c24ce;
-        let h_f2f9584157 = h_4341510316 * ramp_support;
-        let h_59d2042b78 = h_033e7b50bf + h_f2f9584157;
-        let h_922dc3070b = h_59d2042b78 * ramp_support;
-        let h_162f6494cd = h_922dc3070b + h_9a447ab0bd;
-        let h_113f3c61f1 = h_162f6494cd * ramp_support;
-        let h_5e5b17b8ff = h_113f3c61f1 + h_7bef767816;
-        let h_71f3474311 = h_0473354a60 + h_5e5b17b8ff;
-        let h_37d174bd8c = h_71f3474311 * h_77c8e3be9f;
-        let h_de9101180f = h_37d174bd8c + h_ff15fe5f97;
-        let h_53f8f7fa10 = h_9dcd04426b * h_de9101180f;
-        let h_249f440234 = T::c(15.0) * h_c5d8ad2357;
-        let h_b0abe4d764 = T::c(-14.0) * h_748e6a4585;
-        let h_e5e9e210ef = T::c(-56.57142857142857) * h_8b79748678;
-        let h_aae19fd3f0 = h_b0abe4d764 + h_e5e9e210ef;
-        let h_9d699012d8 = h_aae19fd3f0 * ramp_support;
-        let h_5ba28c1064 = h_249f440234 + h_9d699012d8;
-        let h_11258ea9a5 = h_5ba28c1064 * ramp_support;
-        let h_e4898deb3a = h_11258ea9a5 + h_661fa87531;
-        let h_1a79ff8a46 = h_e4898deb3a * ramp_support;
-        let h_6f1338c3c4 = h_1a79ff8a46 + h_97ce4ed2cf;
-        let h_dc4b4918bd = h_6f1338c3c4 + h_bf8d2d9fc4;
-        let h_f18e98bb5f = h_77c8e3be9f * h_dc4b4918bd;
-        let h_01676d014a = h_6f72b0dcec + h_f18e98bb5f;
-        let h_1402508392 = h_01676d014a * ramp_mass_per_length;
-        let h_0a67bbeb4f = T::c(19.6) * h_748e6a4585;
-        let h_d86ae012c3 = T::c(678.8571428571429) * h_8b79748678;
-        let h_cc7e96229e = h_0a67bbeb4f + h_d86ae012c3;
-        let h_badd077340 = h_cc7e96229e * ramp_support;
-        let h_f4a1865e5a = h_033e7b50bf + h_badd077340;
-        let h_bf15016e43 = h_f4a1865e5a * ramp_support;
-        let h_53941567e8 = h_6cc9058c6e + h_bf15016e43;
-        let h_64997c3838 = h_53941567e8 * ramp_mass_per_length;
-        let h_8289c9f39b = T::c(-424.2857142857143) * h_5f016c0381;
-        let h_2635253128 = T::c(188.57142857142858) * h_4a3171791f;
-        let h_c23805cdee = T::c(-0.8571428571428571) * h_3c7f2c7d5f;
-        let h_d8287d576c = T::c(10.285714285714286) * h_a6b9c1e36f;
-        let h_bf05289f8c = h_c23805cdee + h_d8287d576c;
-        let h_64001d366c = h_bf05289f8c * ramp_length;
-        let h_8a011c8613 = T::c(-56.57142857142857) * h_ab55333b8a;
-        let h_414fae426a = h_64001d366c + h_8a011c8613;
-        let h_a60f3ba2de = h_414fae426a * ramp_length;
-        let h_6bbc3e349e = h_2635253128 + h_a60f3ba2de;
-        let h_f2aaec81ab = h_6bbc3e349e * ramp_length;
-        let h_bf560b803b = h_8289c9f39b + h_f2aaec81ab;
-        let h_996d09de53 = h_bf560b803b * ramp_length;
-        let h_0a1164eac8 = h_748e6a4585 + h_d86ae012c3;
-        let h_ebbb4a50f9 = h_0a1164eac8 * ramp_mass_per_length;
-        let h_4d1006570b = h_996d09de53 + h_ebbb4a50f9;
-        let h_17761bdc35 = h_4d1006570b * ramp_length;
-        let h_212bd4b1c1 = T::c(-792.0) * h_8b79748678;
-        let h_46dc26498c = T::c(-6.8) * h_748e6a4585;
-        let h_f11f3d0aa2 = h_212bd4b1c1 + h_46dc26498c;
-        let h_2efdb8b39d = h_f11f3d0aa2 * ramp_support;
-        let h_f3e65d560f = h_2efdb8b39d + h_c5d8ad2357;
-        let h_a31fa672da = h_f3e65d560f * ramp_mass_per_length;
-        let h_9eb49fce7b = h_17761bdc35 + h_a31fa672da;
-        let h_e8f8569b43 = h_9eb49fce7b * ramp_length;
-        let h_3d6a02e8e8 = h_64997c3838 + h_e8f8569b43;
-        let h_c3cb80c837 = h_3d6a02e8e8 * ramp_length;
-        let h_2cf8ed401a = T::c(-1.6) * h_b9ca03f5c8;
-        let h_3c66c8a686 = T::c(-424.2857142857143) * h_8b79748678;
-        let h_8f380341ea = T::c(-30.8) * h_748e6a4585;
-        let h_306149ad0c = h_3c66c8a686 + h_8f380341ea;
-        let h_09d9d215ae = h_306149ad0c * ramp_support;
-        let h_833292218d = h_09d9d215ae + h_249f440234;
-        let h_243ea0c98a = h_833292218d * ramp_support;
-        let h_11e09eee26 = h_243ea0c98a + h_d0c08c203f;
-        let h_b38a28a116 = h_11e09eee26 * ramp_support;
-        let h_ca7b1e04f5 = h_43e2bc8403 + h_b38a28a116;
-        let h_69c36c7610 = h_2cf8ed401a + h_ca7b1e04f5;
-        let h_fdef3b10ff = h_69c36c7610 * ramp_mass_per_length;
-        let h_4fdaf76b1f = h_c3cb80c837 + h_fdef3b10ff;
-        let h_0d23829f1b = h_4fdaf76b1f * ramp_length;
-        let h_03deed4977 = T::c(188.57142857142858) * h_8b79748678;
-        let h_aaaf4e1c79 = h_03deed4977 + h_ab9e4a83f5;
-        let h_bb1bcac038 = h_aaaf4e1c79 * ramp_support;
-        let h_f1f729314b = T::c(-20.0) * h_c5d8ad2357;
-        let h_dcc0def8a1 = h_bb1bcac038 + h_f1f729314b;
-        let h_3bf66c368e = h_dcc0def8a1 * ramp_support;
-        let h_9a62647b6d = h_3bf66c368e + h_5cbb941a59;
-        let h_47603fe203 = h_9a62647b6d * ramp_support;
-        let h_5b175b886a = h_47603fe203 + h_b20bcfdeae;
-        let h_7fb6fbc2f9 = h_5b175b886a + h_cee5ebf400;
-        let h_d6bd2f791d = h_7fb6fbc2f9 * h_9dcd04426b;
-        let h_06be512d92 = h_0d23829f1b + h_d6bd2f791d;
-        let h_e4104da70d = h_06be512d92 * ramp_length;
-        let h_6a037a7b54 = h_1402508392 + h_e4104da70d;
-        let h_6123e95bd6 = h_6a037a7b54 * ramp_length;
-        let h_847c2553cd = h_53f8f7fa10 + h_6123e95bd6;
-        let h_90f1d2592c = h_847c2553cd * ramp_length;
-        let h_196d8b545a = h_82f4519a42 + h_90f1d2592c;
-        let k_45fa9bbe5f = h_196d8b545a;
-        let k_4609025da6 = h_9f26065a38;
-        let k_4611f1527b = rocket_mass;
-        let k_4637c3ad6b = h_21e4471d26;
-        let h_1273c9e3fa = h_612ba13bbd * h_e3909e8c9a;
-        let h_e1d31c6df6 = T::c(0.3333333333333333) * h_5a58d6506a;
-        let h_6d061f9707 = h_e1d31c6df6 * h_f14d3853ae;
-        let h_6048a56f6e = T::c(-0.16666666666666666) * h_8848f41800;
-        let h_adcbc7b981 = h_6048a56f6e * h_c75c015ba4;
-        let h_edcf7b511c = h_6d061f9707 + h_adcbc7b981;
-        let h_5a6ef7ad4d = h_edcf7b511c * ramp_length;
-        let h_8929a1b6dc = h_1273c9e3fa + h_5a6ef7ad4d;
-        let k_46810f59c0 = h_8929a1b6dc;
-        let k_468429211c = rocket_mass;
-        let k_46863341fd = h_a1abf83cb1;
-        let k_46a021f0a5 = rocket_mass;
-        let k_46b43f7863 = h_7604bf03c3;
-        let k_46c6e3e99a = h_0e81779363;
-        let k_46d4a6f884 = h_fffaafe869;
-        let k_46e5c94bb9 = h_26e7137fe9;
-        let h_697f8ebbc1 = h_c538eca1d5 * h_f14d3853ae;
-        let h_06fed4288d = T::c(-0.25) * gravity;
-        let h_ff99dd9dc4 = h_06fed4288d * h_b4a3bca409;
-        let h_95955eaf43 = h_697f8ebbc1 + h_ff99dd9dc4;
-        let h_3add815f02 = h_95955eaf43 * ramp_length;
-        let h_dff8cc969e = gravity * h_8022c09fa5;
-        let h_e2955c9eb9 = h_3add815f02 + h_dff8cc969e;
-        let h_76848d0422 = h_e2955c9eb9 * ramp_length;
-        let h_da032846a4 = h_82ac9e4b76 * h_f14d3853ae;
-        let h_6837f5150d = h_76848d0422 + h_da032846a4;
-        let h_1668ae6a9b = h_6837f5150d * ramp_length;
-        let h_bd5be02b18 = h_06fed4288d * h_c738b73b74;
-        let h_2fd6832d45 = h_1668ae6a9b + h_bd5be02b18;
-        let k_46ec6ced32 = h_2fd6832d45;
-        let k_4749885c81 = h_6a0955a3b4;
-        let h_8793907c2c = girder_damping * h_7228565c2c;
-        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
-        let k_4762ea9c10 = h_8db51cdd4f;
-        let k_477784777e = h_c57e2a933e;
-        let h_a1d52728f7 = h_c0a22ca4b2 * h_cac1703964;
-        let k_477ec8959b = h_a1d52728f7;
-        let k_477ec9959b = h_f953e464f5;
-        let k_477eca959b = h_e3e7f92bef;
-        let k_478063e999 = h_35ac32db74;
-        let k_47cd7f3707 = h_0e81779363;
-        let k_47e33b7dac = h_0e81779363;
-        let k_47ea8c388e = h_eacbd9fbc7;
-        let k_484afa74d6 = h_7121490677;
-        let h_2bd48e67af = T::c(-2.0) * support_a;
-        let h_43ac229dfc = ground_damping * h_2bd48e67af;
-        let k_48d3283529 = h_43ac229dfc;
-        let k_48ebf39d87 = h_1fe9c8964e;
-        let k_490544372e = h_0e81779363;
-        let k_4913e86dad = h_4f6e71a2e4;
-        let h_4a75d69560 = T::c(-0.01904761904761905) * ramp_length;
-        let h_cd97d70196 = T::c(0.06666666666666667) + h_2b4f3c05d2;
-        let h_b876f6bdee = h_cd97d70196 * ramp_support;
-        let h_1d343e9532 = h_4a75d69560 + h_b876f6bdee;
-        let k_4934a50b2b = h_1d343e9532;
-        let h_071144dfce = h_75bc08d13f * h_ac5d83270e;
-        let h_c7b046d947 = h_6745a293f6 * h_f8cff2ec95;
-        let h_6879849a2e = h_071144dfce + h_c7b046d947;
-        let h_952cc974ab = h_6879849a2e * ramp_support;
-        let h_e4d5ef2f2e = h_b8cd847a6c * h_f8cff2ec95;
-        let h_0c23de3a3f = h_952cc974ab + h_e4d5ef2f2e;
-        let k_493dfe51d1 = h_0c23de3a3f;
-        let k_4960fe9dac = h_0e81779363;
-        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
-        let k_496fe928dc = h_1df1a38cfe;
-        let k_49a4b4e404 = pivot_z;
-        let k_49bcd67d70 = h_1fe9c8964e;
-        let k_49bf35fe87 = rocket_mass;
-        let k_49eb898936 = h_170ad558f0;
-        let k_4a14f2cbde = h_4f6e71a2e4;
-        let k_4a185fda1e = h_21e4471d26;
-        let k_4a33005fe7 = h_0e81779363;
-        let h_c7b8b1eb9e = h_77c8e3be9f * h_adf94cd3c4;
-        let h_7160484e5c = T::c(0.06666666666666667) * h_c7b8b1eb9e;
-        let h_b07a1c5315 = T::c(-0.01904761904761905) + h_7160484e5c;
-        let h_a28196e325 = h_b07a1c5315 * ramp_mass_per_length;
-        let k_4a46871f21 = h_a28196e325;
-        let k_4a5901f08f = pivot_x;
-        let k_4a8a767468 = h_35a805d968;
-        let h_5523ee55e2 = -(h_3708d58b00);
-        let h_cbdbec2f08 = h_5523ee55e2 + h_b9ca03f5c8;
-        let h_3ea051c6b6 = h_77c8e3be9f * h_cbdbec2f08;
-        let h_1ffa56dc4d = h_3ea051c6b6 + h_82e059cd1e;
-        let h_4acea7e211 = h_1ffa56dc4d * h_77c8e3be9f;
-        let h_6482a8661a = h_97cfd3d960 + h_f859b64c98;
-        let h_31c62807f4 = h_6482a8661a * h_77c8e3be9f;
-        let h_077dffc10e = T::c(0.3333333333333333) * h_b9ca03f5c8;
-        let h_e43cb2532e = T::c(-0.14285714285714285) * h_fe0fbf578a;
-        let h_3bd847f34c = h_4d447ee8fd + h_e43cb2532e;
-        let h_b2dbabb3b9 = h_3bd847f34c * ramp_length;
-        let h_2dc43effe9 = h_077dffc10e + h_b2dbabb3b9 + h_fe0c90e902;
-        let h_2e03d1f7cd = h_2dc43effe9 * ramp_length;
-        let h_962bafbbc9 = h_0a4fa62c0d + h_2cf8ed401a;
-        let h_6caa2e36b2 = h_962bafbbc9 * ramp_support;
-        let h_3da51b5824 = h_2e03d1f7cd + h_6caa2e36b2;
-        let h_a771cf75b1 = h_3da51b5824 * ramp_length;
-        let h_b1a4286fe4 = h_1c204a3193 + h_31c62807f4 + h_a771cf75b1;
-        let h_0266e13c10 = h_b1a4286fe4 * ramp_length;
-        let h_ee5e1b931a = T::c(-2.6666666666666665) * h_b9ca03f5c8;
-        let h_028b9c6e7a = h_168f965d7c + h_ee5e1b931a;
-        let h_3064074c7e = h_028b9c6e7a * h_77c8e3be9f;
-        let h_b01277f25e = h_3064074c7e + h_6f72b0dcec;
-        let h_6bc133c78b = h_b01277f25e * ramp_support;
-        let h_202daf2fe9 = h_0266e13c10 + h_6bc133c78b;
-        let h_5c4772b70f = h_202daf2fe9 * ramp_length;
-        let h_4083e68bfe = h_4acea7e211 + h_5c4772b70f;
-        let h_85142858ec = h_4083e68bfe * ramp_length;
-        let h_7f888f692c = h_9917b893f6 * h_b9ca03f5c8;
-        let h_a549856124 = T::c(0.14285714285714285) * h_4d447ee8fd;
-        let h_59ede78b48 = h_7f888f692c + h_a549856124;
-        let h_cc5c4edbc2 = h_59ede78b48 * h_fdac39ae61;
-        let h_ceedc09118 = h_85142858ec + h_cc5c4edbc2;
-        let k_4a8faf1bba = h_ceedc09118;
-        let k_4a98cb6325 = h_9f26065a38;
-        let k_4aaf6c9642 = h_4f6e71a2e4;
-        let k_4ab23e2514 = h_0e81779363;
-        let k_4abfcdfae6 = h_0e81779363;
-        let k_4ac09ea3a9 = h_0e81779363;
-        let k_4ad4c62325 = h_1fe9c8964e;
-        let k_4b019794ee = h_fcc68df7f1;
-        let k_4b26189766 = h_877b74ca0c;
-        let k_4b52294c8c = h_0c23de3a3f;
-        let k_4b64f82da2 = h_30681fcf3b;
-        let k_4b693bbd03 = rocket_mass;
-        let k_4ba9951d21 = h_45ad47cda4;
-        let k_4baecd011d = h_bcaa8d1793;
-        let h_1a8aecdaff = T::c(0.08333333333333333) * h_89e613965b;
-        let k_4bb8ad47dc = h_1a8aecdaff;
-        let k_4bc0a48893 = h_0e81779363;
-        let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
-        let k_4bc363dc85 = h_a4cc20df38;
-        let k_4bc56f7c79 = h_bcaa8d1793;
-        let k_4bd6c08d79 = h_1fee1cc90a;
-        let k_4bd6fbb4a3 = h_0e81779363;
-        let k_4bdc11af58 = rocket_mass;
-        let h_1a41d6acf6 = T::c(-0.16666666666666666) * h_89e613965b;
-        let k_4be800dc55 = h_1a41d6acf6;
-        let k_4c32be05b9 = h_6e328098a7;
-        let k_4c480dbcb3 = h_47cdd5f329;
-        let k_4c55fda490 = h_9f26065a38;
-        let k_4c6989718a = h_0e81779363;
-        let k_4c8206efa2 = h_0e81779363;
-        let h_d98d1a3d84 = h_64aa0f8809 * h_e9e4eeeca4;
-        let h_f605a2b8f4 = h_5d75f4917a + h_d98d1a3d84;
-        let h_650d7d6d65 = h_f605a2b8f4 * ramp_length;
-        let h_3b2b2efd0b = T::c(0.3333333333333333) * h_9205de02cf;
-        let h_e7dc22c1ff = h_4e48e7b739 * h_9826bfc815;
-        let h_2a1b8e9e82 = h_3b2b2efd0b + h_e7dc22c1ff;
-        let h_fc1e6ae614 = h_2a1b8e9e82 * ramp_mass_per_length;
-        let h_dd27c0f00b = h_650d7d6d65 + h_fc1e6ae614;
-        let h_69b538d45e = h_dd27c0f00b * ramp_length;
-        let h_4470a7d980 = h_9826bfc815 * pivot_z;
-        let h_c424062b60 = T::c(-0.5) * h_9205de02cf;
-        let h_f8a58b30d3 = h_4470a7d980 + h_c424062b60;
-        let h_8f315f3340 = h_9dcd04426b * h_f8a58b30d3;
-        let h_ebe13b9a05 = h_69b538d45e + h_8f315f3340;
-        let h_33f6d91621 = h_ebe13b9a05 * ramp_length;
-        let h_da44a60a0c = T::c(-0.25) * h_cfab577f6f;
-        let h_f2c481ae98 = h_33f6d91621 + h_da44a60a0c;
-        let k_4c90ef0e74 = h_f2c481ae98;
-        let k_4cc1ef302f = h_e440db9e8a;
-        let k_4cd779cddf = h_e440db9e8a;
-        let k_4ce57c16a1 = h_3e90b964c2;
-        let k_4d2c72cbab = h_0e81779363;
-        let k_4d373020ce = h_6e328098a7;
-        let k_4d39c7c488 = h_f510888a65;
-        let k_4d3e8d9b01 = h_0e81779363;
-        let k_4d4163ce39 = h_9da9b87bb3;
-        let k_4d46bb49b8 = h_ad06803794;
-        let k_4d497ffcc1 = h_967e269873;
-        let k_4d4982fcc1 = support_d;
-        let k_4d4ae58128 = h_c57e2a933e;
-        let k_4d61c11134 = rocket_mass;
-        let k_4d813f5f4d = h_0e81779363;
-        let h_718bbfbbab = h_cba07c2eee * h_f8cff2ec95;
-        let h_65c2860634 = h_6fe3062dde * h_9ffefc4aa0;
-        let h_6972b4b24b = h_6470360c92 * h_65c2860634;
-        let h_da5173f13d = T::c(8.0) * h_6972b4b24b;
-        let h_2fd37067fe = h_718bbfbbab + h_da5173f13d;
-        let k_4d8e31e612 = h_2fd37067fe;
-        let h_601cd7863c = T::c(-108.0) * h_0197f4453a;
-        let h_1dcd7dba3e = h_3adf186382 * h_3bd3b66b4b;
-        let h_59eee64179 = T::c(-18.0) * h_255bd4e41a;
-        let h_a1dfafb189 = h_1dcd7dba3e + h_59eee64179;
-        let h_68231fafe8 = h_a1dfafb189 * ramp_length;
-        let h_d4d445fee4 = h_4a5ace78fb * h_aa145bcaff;
-        let h_51554de4c4 = h_601cd7863c + h_68231fafe8 + h_d4d445fee4;
-        let h_9acf1b1d0f = h_51554de4c4 * ramp_length;
-        let h_453496a650 = h_9f6c92775c + h_a724a3c1dc;
-        let h_9ce7248f3c = h_453496a650 * h_f8cff2ec95;
-        let h_8ffd8d977c = T::c(-12.0) * h_2700e14367;
-        let h_d651041c2c = T::c(12.0) * h_9a447ab0bd;
-        let h_84f353fb10 = h_1fd11662c0 + h_8ffd8d977c + h_d651041c2c;
-        let h_345e4aa7fe = h_84f353fb10 * h_f8cff2ec95;
-        let h_8ab6c6de2e = h_20b31b1c61 * h_91b987a133;
-        let h_c704e2bf35 = h_6cc1fb9f2f * h_a80a60bb15;
-        let h_9c090cc856 = h_8ab6c6de2e + h_c704e2bf35;
-        let h_9ba3ae7b00 = h_9c090cc856 * ramp_support;
-        let h_9ba81cb45b = h_79aa5c17f6 * h_ca7438a34b;
-        let h_87261bb519 = h_9ba3ae7b00 + h_9ba81cb45b;
-        let h_f6444d422d = h_87261bb519 * ramp_support;
-        let h_974a1821f2 = h_345e4aa7fe + h_f6444d422d;
-        let h_abbe54a275 = h_974a1821f2 * ramp_support;
-        let h_84033c421f = h_9acf1b1d0f + h_9ce7248f3c + h_abbe54a275;
-        let k_4d8e32e612 = h_84033c421f;
-        let h_1f24e02e52 = h_5a58d6506a * h_6470360c92 * h_c1c5c3a5ac;
-        let h_4f285c04a8 = h_0360f2562c * h_f8cff2ec95;
-        let h_f07b888ea4 = h_1f24e02e52 + h_4f285c04a8;
-        let k_4d8e33e612 = h_f07b888ea4;
-        let k_4d9cbfb8df = rocket_mass;
-        let k_4dcaed4fc1 = h_47cdd5f329;
-        let k_4de704b7aa = h_36ddf5c620;
-        let k_4e0802f7cd = h_d4a6dcbdd3;
-        let k_4e2cd504cf = h_30681fcf3b;
-        let k_4e545fdd8e = h_f510888a65;
-        let h_ab9d293b29 = h_967e269873 + support_d;
-        let k_4e5d2de537 = h_ab9d293b29;
-        let k_4e7e237ddd = h_100f276522;
-        let k_4e828a0eea = h_35ac32db74;
-        let k_4e93b0def0 = h_0e81779363;
-        let k_4ea415d476 = h_f510888a65;
-        let h_231412cee9 = h_1d247a2d9f * h_c57cd3ecdd;
-        let h_3e0f5ba9d7 = h_812ea82cd7 * h_9eba07389c;
-        let h_bb5ce02d9d = h_231412cee9 + h_3e0f5ba9d7;
-        let h_f20bca6189 = h_bb5ce02d9d * ramp_length;
-        let k_4ee2bf4931 = h_f20bca6189;
-        let h_28355a01c2 = h_77836e3fec * h_f14d3853ae;
-        let h_be2fdf35a4 = gravity * h_8600bb2afe;
-        let h_a3b87ba198 = h_28355a01c2 + h_be2fdf35a4;
-        let h_5d791e3168 = h_a3b87ba198 * ramp_length;
-        let h_a5f8cae8a0 = h_778f7dfc8b * h_f14d3853ae;
-        let h_0775973f90 = h_5d791e3168 + h_a5f8cae8a0;
-        let k_4f0225139e = h_0775973f90;
-        let k_4f0b7176dd = h_eacbd9fbc7;
-        let k_4f13c3cd51 = h_0e81779363;
-        let k_4f16b0106e = rocket_mass;
-        let k_4f1f8b2d3a = support_d;
-        let k_4f1f8e2d3a = h_967e269873;
-        let k_4f37919e8a = h_6ed93613c2;
-        let k_4f49995708 = rocket_mass;
-        let k_4f6ca06adf = h_9f26065a38;
-        let k_4f6f5dbad0 = h_45ad47cda4;
-        let k_4f886c99bb = h_c57e2a933e;
-        let h_84c7b63e51 = T::c(0.3333333333333333) * h_d1892fc5c8;
-        let h_4d360d2c74 = h_84c7b63e51 + h_85753cec2d;
-        let h_0b6595ea70 = h_4d360d2c74 * ramp_length;
-        let k_4f9105feed = h_0b6595ea70;
-        let k_4f93aa8b8c = h_c57e2a933e;
-        let k_4fa1bfa08e = h_b2921765b7;
-        let k_4fa2a52961 = h_3b5e04de96;
-        let k_4fbdacc633 = h_e440db9e8a;
-        let k_4fc5f81526 = h_f510888a65;
-        let k_4fd0589f7d = h_c57e2a933e;
-        let k_4ff01ec871 = rocket_mass;
-        let k_4ffd282810 = h_1fe9c8964e;
-        let k_5016e89cae = rocket_mass;
-        let k_5046052a84 = h_c73cd9214e;
-        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
-        let k_50577989c3 = h_58b8d9c32e;
-        let k_505db2a7d1 = h_4f6e71a2e4;
-        let k_506339ecb8 = h_0e81779363;
-        let h_db7bc716a3 = pivot_z * ramp_length;
-        let h_6ac9949d51 = T::c(0.16666666666666666) * h_db7bc716a3;
-        let h_940f4603c4 = pivot_z * ramp_support;
-        let h_f038e4d4e6 = T::c(-0.3333333333333333) * h_940f4603c4;
-        let h_db75441c43 = h_6ac9949d51 + h_f038e4d4e6;
-        let k_5075bc0fa4 = h_db75441c43;
-        let k_50953112eb = h_f510888a65;
-        let k_50a048898c = h_6ed93613c2;
-        let k_50c03905fd = h_1fe9c8964e;
-        let k_50c4406edd = h_21e4471d26;
-        let k_50d3e527a5 = h_0e81779363;
-        let h_8925896125 = T::c(-2.0) * girder_arm;
-        let h_f885d47945 = girder_stiffness * h_8925896125;
-        let k_50e36b2de4 = h_f885d47945;
-        let k_510beda7b3 = rocket_mass;
-        let k_5111dd0747 = rocket_mass;
-        let h_2d0fa05071 = h_2c25253288 * h_8dbed87d34;
-        let h_08425b3777 = h_7a402b5b5c * h_cef521da8b;
-        let h_1723eefea0 = T::c(-1.8) * h_2818009615;
-        let h_252de15eaf = T::c(0.3) * h_8ecb03c9dd;
-        let h_fc5693399e = h_1723eefea0 + h_252de15eaf;
-        let h_a28b5fe03a = h_fc5693399e * ramp_length;
-        let h_cd0c52b0e4 = h_08425b3777 + h_a28b5fe03a;
-        let h_827135cc4e = h_cd0c52b0e4 * ramp_length;
-        let h_c1af84ace5 = h_2d0fa05071 + h_827135cc4e;
-        let h_624aea2304 = h_c1af84ace5 * ramp_length;
-        let h_d8cc0694f3 = h_2a0a2a2b75 * h_7a402b5b5c;
-        let h_35e7c7a881 = h_624aea2304 + h_d8cc0694f3;
-        let h_681725a676 = h_35e7c7a881 * ramp_length;
-        let h_fcb7d1e3cc = h_0b94b8836c * h_8dbed87d34;
-        let h_7d31c12ac1 = h_681725a676 + h_fcb7d1e3cc;
-        let h_8d7ef273ab = h_7d31c12ac1 * ramp_length;
-        let h_ba1cff6ca3 = h_5259e7fcd5 * h_7299cb5fa4;
-        let h_decc884d62 = h_8d7ef273ab + h_ba1cff6ca3;
-        let k_51219514f2 = h_decc884d62;
-        let k_514aa279c6 = h_0e81779363;
-        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_d9ee47b31a = gravity * h_d7dd39ce7f;
-        let h_b2aa8c6d60 = h_c0d7fc20c4 + h_d9ee47b31a;
-        let k_5183c758dd = h_b2aa8c6d60;
-        let h_c7a140baa9 = h_77872a87cf + h_a261b2e727;
-        let h_e317eac984 = chassis_mass + h_c7a140baa9;
-        let h_b56b93fb4c = h_15baeaf1c7 + h_e317eac984;
-        let h_c624d9f90f = gravity * h_b56b93fb4c;
-        let h_24a2330a3a = h_98215528fe + h_c624d9f90f;
-        let k_5183c858dd = h_24a2330a3a;
-        let k_5186b7ebb5 = h_8086f3e271;
-        let k_5195d895df = h_fc69cb6b99;
-        let k_51b13ec9ed = h_6ed93613c2;
-        let h_55dc08d122 = T::c(0.08333333333333333) * ramp_mass_per_length;
-        let k_522172a177 = h_55dc08d122;
-        let k_5224d9da5a = h_0e81779363;
-        let k_5229b6b3ed = h_1fe9c8964e;
-        let k_52332b4ea9 = h_1fe9c8964e;
-        let k_52795a376f = h_3430eca172;
-        let k_52795b376f = h_0582f4baec;
-        let k_528f4577cb = h_c57e2a933e;
-        let k_5298dc76bb = h_1fe9c8964e;
-        let h_b58b88c0eb = -(h_c57cd3ecdd);
-        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
-        let k_52a25929f8 = h_a6ae022208;
-        let k_52a8141fe7 = h_0e81779363;
-        let k_52b4ac85bf = h_0e81779363;
-        let k_53048928b5 = h_35a805d968;
-        let k_5327328cda = h_0e81779363;
-        let k_532ca8ebcf = rocket_mass;
-        let k_5399ecee70 = h_0e81779363;
-        let k_53cfebd969 = h_8cf89c6b89;
-        let k_53efa68c35 = h_6ed93613c2;
-        let k_53f1ceeaa7 = rocket_mass;
-        let k_540f0cdcb6 = h_1fe9c8964e;
-        let k_5417afe5ca = h_0e81779363;
-        let k_5447b03612 = h_47cdd5f329;
-        let k_546bf4f93f = h_1fe9c8964e;
-        let k_547991157d = h_1fe9c8964e;
-        let k_5488bc8abc = h_fc69cb6b99;
-        let k_5496aa322f = h_35a805d968;
-        let k_54b0ad65d6 = h_0e81779363;
-        let k_54e474405c = h_b3d61783fa;
-        let k_54f660ba2e = h_35ac32db74;
-        let h_12f053bf30 = T::c(-0.1) * h_de8d3fc6c2;
-        let h_35eb38a0f4 = h_12f053bf30 + h_83b2b242ff;
-        let h_ee71f7a7f3 = h_35eb38a0f4 * ramp_support;
-        let h_733b612bff = h_596049f277 + h_ee71f7a7f3;
-        let h_1fbacc3157 = h_733b612bff * h_7a402b5b5c;
-        let h_cd44071b0e = h_7a402b5b5c * h_d5d69e9d17;
-        let h_8f301970a5 = T::c(3.15) * h_cd44071b0e;
-        let h_0908c3d645 = h_8f301970a5 + h_e6abf6f2e6;
-        let h_244f45d0fa = h_0908c3d645 * ramp_length;
-        let h_93088195e8 = h_1fbacc3157 + h_244f45d0fa;
-        let h_00455d9281 = h_93088195e8 * ramp_length;
-        let h_1c5445e677 = h_23c00a2b54 + h_54124f950c;
-        let h_b56598d5e7 = T::c(0.16666666666666666) * h_1c5445e677;
-        let h_06decfabb5 = T::c(0.5) * h_88d4395d2b;
-        let h_fceb57ed3b = T::c(-0.15) * h_4d871a1d24;
-        let h_4ee9a756ab = h_367bef1100 + h_fceb57ed3b;
-        let h_3e44952e56 = h_4ee9a756ab * ramp_support;
-        let h_9da3e1c60c = h_06decfabb5 + h_3e44952e56 + h_9292456b13;
-        let h_c9c9aaff54 = h_9da3e1c60c * ramp_support;
-        let h_e035fff6e4 = T::c(-0.5) * h_20c3b130d2;
-        let h_3db4b595d8 = h_c9c9aaff54 + h_e035fff6e4;
-        let h_ec4e4dfaaf = h_3db4b595d8 * h_77c8e3be9f;
-        let h_ae9f22d7d9 = h_8222ba7d94 + h_b56598d5e7 + h_ec4e4dfaaf;
-        let h_4305b70600 = h_ae9f22d7d9 * ramp_support;
-        let h_f20754517e = h_4305b70600 + h_fb7d4ab819;
-        let h_ee798c5a90 = h_f20754517e * ramp_support;
-        let h_f9ce663d88 = h_c82f93a67e + h_ee798c5a90;
-        let h_8275ba0e7a = h_7a402b5b5c * h_f9ce663d88;
-        let h_cc640f376b = h_00455d9281 + h_8275ba0e7a;
-        let k_54fce9829c = h_cc640f376b;
-        let h_4469b5f0b1 = T::c(1.3333333333333333) * h_566d619056;
-        let h_80ddc3739e = T::c(-1.3333333333333333) * h_2318376db4;
-        let h_38e277906a = h_4469b5f0b1 + h_80ddc3739e;
-        let h_3a19b01dad = h_38e277906a * h_9dcd04426b;
-        let h_1eb153e631 = T::c(-3.3333333333333335) * h_566d619056;
-        let h_f1b5c0a7ac = h_1eb153e631 + h_2318376db4;
-        let h_2b76e13d87 = h_f1b5c0a7ac * ramp_mass_per_length;
-        let h_1058768c03 = h_1fee1cc90a * h_f73a476528;
-        let h_9aa1f6864f = T::c(-0.8) * h_1058768c03;
-        let h_950d4fe1e3 = h_6fe3062dde * h_9dcd04426b;
-        let h_ba3e5d13fe = T::c(2.8) * h_950d4fe1e3;
-        let h_edefba0c51 = h_9aa1f6864f + h_ba3e5d13fe;
-        let h_5be855a50b = h_edefba0c51 * ramp_length;
-        let h_fb06bd4818 = h_2b76e13d87 + h_5be855a50b;
-        let h_bc650909d1 = h_fb06bd4818 * ramp_length;
-        let h_2230e9f9fd = h_3a19b01dad + h_bc650909d1;
-        let h_f31337032c = h_2230e9f9fd * ramp_length;
-        let k_551002d3be = h_f31337032c;
-        let h_56280acec7 = T::c(0.2) * h_b5ea4a5a42;
-        let h_028bcdab20 = h_56280acec7 + h_8311452a02;
-        let h_5150abfa91 = h_028bcdab20 * ramp_support;
-        let h_f985763498 = h_5150abfa91 + h_ccb4a67c9b;
-        let h_fe12c5e15e = h_f985763498 * ramp_support;
-        let h_5ecc4cd2cd = h_54d1f19519 + h_fe12c5e15e;
-        let h_3066680ac9 = h_5ecc4cd2cd * h_815b3cd6b2;
-        let h_05dd3fb84f = h_7fdf7628f5 + h_a3211e8012;
-        let h_1f50e05354 = h_05dd3fb84f * ramp_support;
-        let h_34326a7877 = h_1f50e05354 + h_4f0e62352c + h_d91b3f595a;
-        let h_686534c687 = h_34326a7877 * h_77c8e3be9f;
-        let h_4a8f525f44 = h_686534c687 + h_bb665056db;
-        let h_06ef6da0ff = h_4a8f525f44 * ramp_mass_per_length;
-        let h_659c75623d = T::c(-28.0) * h_e7dd261d51;
-        let h_c073933bdf = h_659c75623d + h_9ffb4967b3;
-        let h_aa461d684e = h_c073933bdf * ramp_support;
-        let h_e077acd3c5 = h_93d7503a2b + h_aa461d684e + h_c88d1ba362;
-        let h_34802be60f = h_9dcd04426b * h_e077acd3c5;
-        let h_2d7d98dcd2 = T::c(30.8) * h_e7dd261d51;
-        let h_12eb39287f = h_2d7d98dcd2 + h_8ce7ca9128;
-        let h_1f09e1ee70 = h_12eb39287f * ramp_support;
-        let h_5c55834826 = h_1f09e1ee70 + h_2db320f79d + h_6a0557feaa;
-        let h_237457906c = h_5c55834826 * ramp_mass_per_length;
-        let h_d502febeb2 = T::c(6.8) * h_d5e19c4acc;
-        let h_e70a638abe = h_0009df5ed8 * h_2429103298;
-        let h_bf545e4258 = h_d502febeb2 + h_e70a638abe;
-        let h_090a15e56a = h_bf545e4258 * ramp_length;
-        let h_6ad5a2f4c2 = T::c(-19.6) * h_e7dd261d51;
-        let h_6d923cd8af = h_12da3c9d7a + h_6ad5a2f4c2;
-        let h_dad96f4f1a = h_6d923cd8af * ramp_mass_per_length;
-        let h_f794d5fe5a = h_090a15e56a + h_dad96f4f1a;
-        let h_a5c1476203 = h_f794d5fe5a * ramp_length;
-        let h_776e94641f = h_237457906c + h_a5c1476203;
-        let h_f56112e9b0 = h_776e94641f * ramp_length;
-        let h_1aa879f0be = h_34802be60f + h_f56112e9b0;
-        let h_24db91921f = h_1aa879f0be * ramp_length;
-        let h_8485996b03 = h_06ef6da0ff + h_24db91921f;
-        let h_2ba7599c99 = h_8485996b03 * ramp_length;
-        let h_c78dd30997 = T::c(-2.8) * h_e7dd261d51;
-        let h_601b332b26 = h_380bf61cb2 + h_c78dd30997;
-        let h_0f4de00709 = h_601b332b26 * ramp_support;
-        let h_71a20aacd0 = h_0f4de00709 + h_e021f55cfa + h_fa49ef6be1;
-        let h_0bc69c479e = h_71a20aacd0 * h_77c8e3be9f;
-        let h_11eb928040 = T::c(1.3333333333333333) * h_2318376db4;
-        let h_9079607197 = h_0bc69c479e + h_11eb928040;
-        let h_e1eaaced90 = h_9079607197 * h_9dcd04426b;
-        let h_5a49d008a2 = h_2ba7599c99 + h_e1eaaced90;
-        let h_e6bc851415 = h_5a49d008a2 * ramp_length;
-        let h_f1da18f9c8 = h_3066680ac9 + h_e6bc851415;
-        let k_551007d3be = h_f1da18f9c8;
-        let h_c0b3eafa77 = T::c(0.06666666666666667) * h_cc4d1631c9;
-        let h_fbd7ec380c = T::c(-0.2) * h_623ee67930;
-        let h_c33b284c1e = h_c0b3eafa77 + h_fbd7ec380c;
-        let h_280082399a = h_c33b284c1e * ramp_length;
-        let h_ddc2229be0 = T::c(0.16666666666666666) * h_106a37ce01;
-        let h_bd0486ceba = h_4b4b000796 + h_ddc2229be0;
-        let h_6434777369 = h_9dcd04426b * h_bd0486ceba;
-        let h_938fae4bc6 = h_280082399a + h_6434777369;
-        let k_551008d3be = h_938fae4bc6;
-        let k_5521b37c81 = h_1fe9c8964e;
-        let h_5969861719 = T::c(0.5) * ground_stiffness;
-        let k_553fd90650 = h_5969861719;
-        let k_553fde0650 = h_5969861719;
-        let k_554b521bc1 = h_453e6f4ea4;
-        let k_55818fb105 = h_0b6595ea70;
-        let k_55c5eedc1b = h_3be34044b1;
-        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
-        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
-        let k_55dc07728d = h_e48d826f7f;
-        let k_560daee499 = h_3430eca172;
-        let k_560dafe499 = h_0582f4baec;
-        let k_561f396abd = h_c57e2a933e;
-        let k_565a93163a = h_0e81779363;
-        let h_06cccdc4a3 = T::c(3.3333333333333335) * h_566d619056;
-        let h_59a72fcdf0 = h_06cccdc4a3 + h_e446ea7c26;
-        let h_8892a64c8b = h_59a72fcdf0 * ramp_mass_per_length;
-        let h_3453c0c52b = T::c(-2.8) * h_950d4fe1e3;
-        let h_9f9960ec05 = T::c(0.8) * h_1058768c03;
-        let h_90515bf633 = h_3453c0c52b + h_9f9960ec05;
-        let h_cf5d0c3564 = h_90515bf633 * ramp_length;
-        let h_228edeac53 = h_8892a64c8b + h_cf5d0c3564;
-        let h_5e5b8b1c81 = h_228edeac53 * ramp_length;
-        let h_106ba33f36 = T::c(-1.3333333333333333) * h_566d619056;
-        let h_59dbda6048 = h_106ba33f36 + h_a8579a599b;
-        let h_f4cb610be0 = h_59dbda6048 * h_9dcd04426b;
-        let h_a8f82b3a14 = h_5e5b8b1c81 + h_f4cb610be0;
-        let h_a7c139f9c5 = h_a8f82b3a14 * ramp_length;
-        let h_d358cc2631 = h_7a1343ed15 + h_a7c139f9c5;
-        let k_5667732957 = h_d358cc2631;
-        let k_5667792957 = h_ab1009a418;
-        let k_56677a2957 = h_37487660da;
-        let h_2115c0f050 = T::c(1.3333333333333333) * h_158423fc7e;
-        let k_566b0d13a0 = h_2115c0f050;
-        let h_cf182471cd = T::c(-2.0) * h_87d2343fff * h_8848f41800;
-        let k_566b0e13a0 = h_cf182471cd;
-        let k_56a4c4562a = h_1fe9c8964e;
-        let k_56a7679c41 = h_0e81779363;
-        let k_56a7ddc461 = h_1fe9c8964e;
-        let k_56ac3c52a6 = rocket_mass;
-        let k_56da3c9c18 = h_fea4fe8e81;
-        let k_56e3d5025c = h_21e4471d26;
-        let h_bda998cf2b = T::c(-2.0) * h_f2c03e2da9;
-        let h_c36216f42b = h_c550b291d2 * h_e48946fd32;
-        let h_6a95386db6 = h_bda998cf2b + h_c36216f42b;
-        let h_a1eae88bd6 = h_6a95386db6 * ramp_support;
-        let h_a7feeeadb0 = h_d16e7331ff * h_e48946fd32;
-        let h_12fce49221 = h_a1eae88bd6 + h_a7feeeadb0;
-        let k_56f351b1b1 = h_12fce49221;
-        let h_028af623dc = T::c(0.08333333333333333) * h_9dcd04426b;
-        let h_30a115b80d = T::c(-0.1) * h_1fee1cc90a;
-        let h_6180bff006 = h_028af623dc + h_30a115b80d;
-        let k_56fc70ab82 = h_6180bff006;
-        let h_7d6b665439 = T::c(-0.15) * h_28f72e2833 * h_fc3b6d14b9;
-        let h_8e92dfa530 = T::c(-6.0) * h_d5d69e9d17;
-        let h_2084a3b2d5 = h_738e961cd4 + h_8e92dfa530;
-        let h_6d31027cc2 = h_2084a3b2d5 * ramp_support;
-        let h_d26bd5182a = h_0030446d60 + h_6d31027cc2;
-        let h_d3457ac988 = h_d26bd5182a * ramp_mass_per_length;
-        let h_2d73b47c6b = T::c(3.45) * h_c5b03dc0fe;
-        let h_98d6313bf1 = T::c(-0.6) * h_0009df5ed8;
-        let h_6a9a126025 = h_2d73b47c6b + h_98d6313bf1;
-        let h_4f1473bd23 = h_6a9a126025 * ramp_length;
-        let h_96fdada7f1 = T::c(-8.1) * h_e491f8b10c;
-        let h_121f4679df = h_4f1473bd23 + h_96fdada7f1;
-        let h_97b611b064 = h_121f4679df * ramp_length;
-        let h_0af4c5653c = T::c(9.75) * h_d5d69e9d17;
-        let h_7aea5f0057 = h_0af4c5653c + h_de8d3fc6c2;
-        let h_f8ad3a6793 = h_7aea5f0057 * ramp_mass_per_length;
-        let h_02759b35eb = h_97b611b064 + h_f8ad3a6793;
-        let h_d866d31716 = h_02759b35eb * ramp_length;
-        let h_e73b911654 = h_d3457ac988 + h_d866d31716;
-        let h_1e983241e9 = h_e73b911654 * ramp_length;
-        let h_576054b52f = T::c(-0.75) * h_6a512a8187;
-        let h_d56edaa1b6 = T::c(1.35) * h_d5d69e9d17;
-        let h_fd626f3f84 = h_582aa44de5 + h_d56edaa1b6;
-        let h_3b56b7c0fc = h_fd626f3f84 * ramp_support;
-        let h_fc636af03a = h_3b56b7c0fc + h_82e059cd1e;
-        let h_e991bc4d6c = h_fc636af03a * ramp_support;
-        let h_7d9253fb7f = h_576054b52f + h_e991bc4d6c;
-        let h_be754c2ff7 = h_7d9253fb7f * ramp_mass_per_length;
-        let h_0404b5645c = h_1e983241e9 + h_be754c2ff7;
-        let h_77c11c4e4f = h_0404b5645c * ramp_length;
-        let h_48eb2d7770 = T::c(0.3) * h_d5d69e9d17;
-        let h_f126ccfd75 = h_48eb2d7770 + h_7e9e435952;
-        let h_2741e15677 = h_77c8e3be9f * h_f126ccfd75;
-        let h_1c6facf95e = h_2741e15677 + h_bfbc4d46c8;
-        let h_f4ce90d287 = h_1c6facf95e * h_9dcd04426b;
-        let h_401df26d62 = h_77c11c4e4f + h_f4ce90d287;
-        let h_c41b8c2993 = h_401df26d62 * ramp_length;
-        let h_625a5cd460 = h_7d6b665439 + h_c41b8c2993;
-        let k_56fc71ab82 = h_625a5cd460;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
-        let h_60bafea0a7 = -(h_84b80ae7c3);
-        let k_56fc74ab82 = h_60bafea0a7;
-        let h_741c1fcbe4 = -(h_89e613965b);
-        let k_56fc75ab82 = h_741c1fcbe4;
-        let h_887b70bc53 = T::c(-0.25) * h_cc4d1631c9;
-        let h_72fc5dfa4e = T::c(0.75) * h_6a512a8187;
-        let h_ace9de2ed3 = T::c(0.3333333333333333) * h_106a37ce01;
-        let h_f5dda221ab = h_72fc5dfa4e + h_ace9de2ed3;
-        let h_c022033485 = h_f5dda221ab * ramp_mass_per_length;
-        let h_a6bd3b21bc = h_887b70bc53 + h_c022033485;
-        let h_9f02044abd = h_a6bd3b21bc * ramp_length;
-        let h_af055fc3e1 = h_768825418a * h_9dcd04426b;
-        let h_05e4966cf3 = h_9f02044abd + h_af055fc3e1;
-        let h_55b216d0d5 = h_05e4966cf3 * ramp_length;
-        let k_56fc76ab82 = h_55b216d0d5;
-        let k_5702408fe1 = rocket_mass;
-        let k_571b4f93d3 = h_6e328098a7;
-        let k_5739960fb2 = h_9f26065a38;
-        let h_fea8d4907f = -(h_50ff316469);
-        let k_574c9580cb = h_fea8d4907f;
-        let k_577a6b40c6 = h_0e81779363;
-        let k_57d75dda87 = h_0e81779363;
-        let k_57dff443ee = h_0e81779363;
-        let k_57f2eddef9 = h_f953e464f5;
-        let k_57f2eedef9 = h_635373b00e;
-        let k_57f2efdef9 = h_fe9daff9b3;
-        let h_221d3ba0e2 = h_18772d4639 * h_f14d3853ae;
-        let h_c7b6f13a88 = T::c(-0.03333333333333333) * h_812ea82cd7;
-        let h_c3966dfb64 = gravity * h_c7b6f13a88;
-        let h_39f1f47a5f = h_221d3ba0e2 + h_c3966dfb64;
-        let k_57fbd1f1c4 = h_39f1f47a5f;
-        let k_580851470b = h_cd13376f0e;
-        let h_1ffc758d36 = h_8dbed87d34 * h_adee87b7be;
-        let h_41daa7c09e = T::c(11.25) * h_0dbdf5336a;
-        let h_d2ef4cf40c = T::c(0.75) * h_8ecb03c9dd;
-        let h_f508436aae = T::c(-4.5) * h_2818009615;
-        let h_ceae5081ff = h_d2ef4cf40c + h_f508436aae;
-        let h_587863e100 = h_ceae5081ff * ramp_length;
-        let h_68fcc96703 = h_41daa7c09e + h_587863e100;
-        let h_5ce1f3d381 = h_68fcc96703 * ramp_length;
-        let h_65d8b97f3f = h_7a402b5b5c * h_98e68d3ba4;
-        let h_689478c1b9 = h_5ce1f3d381 + h_65d8b97f3f;
-        let h_c813952dc1 = h_689478c1b9 * ramp_length;
-        let h_eeffa5ca7d = h_7a402b5b5c * h_a7adc6a859;
-        let h_fe22ca971e = h_c813952dc1 + h_eeffa5ca7d;
-        let h_455a68ea95 = h_fe22ca971e * ramp_length;
-        let h_687159522b = h_1cc5577c15 * h_7a402b5b5c;
-        let h_ba329d497a = h_455a68ea95 + h_687159522b;
-        let h_6d18edc911 = h_ba329d497a * ramp_length;
-        let h_1e26107b2b = h_1ffc758d36 + h_6d18edc911;
-        let k_581520c282 = h_1e26107b2b;
-        let k_5824a3f0e5 = h_1fe9c8964e;
-        let k_585bfac364 = h_f07b888ea4;
-        let h_488e5b48c6 = h_b49ac29908 * h_f8cff2ec95;
-        let h_2564bbdbf4 = h_bb539c151a * h_f8cff2ec95;
-        let h_1a0c3c2093 = h_87ca509959 * h_ca7438a34b;
-        let h_ad85a48273 = h_75bc08d13f * h_9124b23d97;
-        let h_8a035c152f = h_1a0c3c2093 + h_ad85a48273;
-        let h_5419889f2d = h_8a035c152f * ramp_support;
-        let h_63c5e367f6 = T::c(-108.0) * h_77b2f56a9a;
-        let h_7b201d2006 = h_5419889f2d + h_63c5e367f6;
-        let h_d1f9b398a3 = h_7b201d2006 * ramp_support;
-        let h_45211b3a0b = h_2564bbdbf4 + h_d1f9b398a3;
-        let h_53b1615e98 = h_45211b3a0b * ramp_support;
-        let h_2f145065a3 = h_0aafcb5a06 * h_20b31b1c61;
-        let h_c22e84ca6f = h_5ddcd9e367 * h_6cc1fb9f2f;
-        let h_d0d571e96a = h_2f145065a3 + h_c22e84ca6f;
-        let h_7dba458bf3 = h_d0d571e96a * ramp_length;
-        let h_6eb23de2c1 = h_488e5b48c6 + h_53b1615e98 + h_7dba458bf3;
-        let k_585bffc364 = h_6eb23de2c1;
-        let h_073e1d779b = T::c(-8.0) * h_d1890a9735;
-        let h_ffbecf7070 = h_073e1d779b + h_179d114b9d;
-        let k_585c00c364 = h_ffbecf7070;
-        let k_5884a28f8a = h_a78c525189;
-        let k_58bf854d3f = h_d4a6dcbdd3;
-        let k_58eae36bbd = h_0e81779363;
-        let k_5902cd1ab8 = h_c57e2a933e;
-        let k_5938b4d70c = h_e52a9e8041;
-        let k_593bb2190d = rocket_mass;
-        let k_59402abfd9 = h_1fe9c8964e;
-        let h_0798fc6663 = T::c(-0.5) * h_232df8fc4e;
-        let h_3870c89119 = T::c(2.0) * h_9826bfc815;
-        let h_9204b6740b = h_2429103298 + h_3870c89119;
-        let h_9bcf010ab7 = h_9204b6740b * h_9dcd04426b;
-        let h_53e3766aa4 = h_7e91b8e22f + h_bfbc4d46c8;
-        let h_541c5ed72d = h_53e3766aa4 * ramp_mass_per_length;
-        let h_3811b8ef4e = h_9dcd04426b * h_d9516e4770;
-        let h_e713516c7f = T::c(-0.5) * h_2e533ffd02;
-        let h_4526d6758e = h_3811b8ef4e + h_e713516c7f;
-        let h_b234991450 = h_4526d6758e * ramp_length;
-        let h_614d9288b1 = h_541c5ed72d + h_b234991450;
-        let h_d34cc76919 = h_614d9288b1 * ramp_length;
-        let h_e5c296a200 = h_9bcf010ab7 + h_d34cc76919;
-        let h_d7f4e27cfb = h_e5c296a200 * ramp_length;
-        let h_01f2eb0ce2 = h_0798fc6663 + h_d7f4e27cfb;
-        let k_5944ddfc30 = h_01f2eb0ce2;
-        let k_5947e29709 = h_21e4471d26;
-        let k_595d0b0707 = h_4d3d24efd5;
-        let k_596914b3ce = h_4f6e71a2e4;
-        let k_5993664321 = h_c30a8b41f8;
-        let k_59c5f1aebc = h_1fe9c8964e;
-        let k_59e46d6b6d = rocket_mass;
-        let h_3eade8f863 = h_3211f27028 * h_9f45ebffcc;
-        let h_f63848bffb = h_3eade8f863 + h_e6701b08e5;
-        let h_28feb6fd6f = h_f63848bffb * ramp_support;
-        let h_a21543504f = h_28feb6fd6f + h_900b332f2e;
-        let h_7017cada4d = h_7a402b5b5c * h_a21543504f;
-        let h_8fbfeb5af4 = T::c(0.03333333333333333) * h_1636385a15;
-        let h_dcffe27ba2 = h_7017cada4d + h_8fbfeb5af4;
-        let k_59eeda7737 = h_dcffe27ba2;
-        let k_59fda21251 = h_4f6e71a2e4;
-        let k_5a12e65e2e = h_21e4471d26;
-        let k_5a334280df = h_0e81779363;
-        let k_5a355819eb = h_a78c525189;
-        let k_5a449d7d1f = h_d4a6dcbdd3;
-        let k_5a4886d777 = rocket_mass;
-        let h_513145bb64 = -(h_77c7027acc);
-        let k_5a80e1380f = h_513145bb64;
-        let h_9bbe20fdc1 = -(h_757b781cd7);
-        let k_5a80e4380f = h_9bbe20fdc1;
-        let k_5a8a309796 = h_35ac32db74;
-        let k_5a936d0994 = h_fcc68df7f1;
-        let k_5a9b5f3856 = h_30681fcf3b;
-        let k_5ad74d0e44 = rocket_mass;
-        let k_5ae3ff70bc = h_0e81779363;
-        let k_5ae6e86557 = h_ac411aa86c;
-        let k_5afdbc74e2 = h_fc69cb6b99;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let k_5b05b96a2c = h_7b5538fcbf;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
-        let k_5b05ba6a2c = h_4d93eeefdb;
-        let k_5b6fdb91ca = h_9da9b87bb3;
-        let k_5b7494873e = rocket_mass;
-        let k_5b841c04a6 = h_21e4471d26;
-        let h_ace9efacb2 = h_106a37ce01 * pivot_z;
-        let h_c0d7266f94 = h_9205de02cf + h_ace9efacb2;
-        let h_f9bbc4ee6c = h_a27adfc509 * h_c0d7266f94;
-        let h_2ba05ad65c = h_825bef5ba2 + h_f9bbc4ee6c;
-        let h_be086d999f = h_2ba05ad65c * ramp_length;
-        let k_5b9a5e363e = h_be086d999f;
-        let k_5bbed2f691 = rocket_mass;
-        let k_5bf821b114 = h_0e81779363;
-        let k_5bfa555094 = h_0e81779363;
-        let h_3a49dc993d = gravity * h_e491354acd;
-        let h_b9538359df = h_ced501c353 * h_f14d3853ae;
-        let h_af1db6e60e = h_3a49dc993d + h_b9538359df;
-        let k_5bfe977bd4 = h_af1db6e60e;
-        let k_5c3ad8745b = h_9f26065a38;
-        let k_5c3ca735ca = h_0e81779363;
-        let k_5c4792aca9 = h_0e81779363;
-        let k_5c4f9339df = h_6e328098a7;
-        let k_5c50629770 = h_12fce49221;
-        let k_5c6bc200a7 = h_1fe9c8964e;
-        let k_5c6da36916 = h_0cddb80685;
-        let k_5c6da46916 = h_3fbca03b1d;
-        let k_5c6da56916 = h_49ef634b61;
-        let k_5c872cd9c9 = rocket_mass;
-        let k_5ca08abff2 = h_1fe9c8964e;
-        let k_5cabd365e9 = h_1632f4cb4d;
-        let k_5cd3e4b617 = h_ed4a788427;
-        let h_192ecaf778 = T::c(0.5) * chassis_mass;
-        let k_5cd3f6998c = h_192ecaf778;
-        let k_5ce06d9bb5 = rocket_mass;
-        let k_5cebbfd3cf = h_30681fcf3b;
-        let k_5d2fb88242 = h_1fe9c8964e;
-        let k_5d35e26df4 = h_f2c481ae98;
-        let h_fa7e32e61d = h_ed4a788427 * turret_x;
-        let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d5b169e55 = pivot_z;
-        let k_5d798c382a = rocket_mass;
-        let h_8829fcec1e = T::c(3.0) * h_da8628fa83;
-        let k_5d8690a0e5 = h_8829fcec1e;
-        let k_5dac4da837 = h_1fe9c8964e;
-        let k_5de0bda633 = h_d283238f36;
-        let k_5de0bea633 = h_ef7f5df88b;
-        let h_a79f344ea8 = T::c(0.25) * h_cc4d1631c9;
-        let h_ddbec7247b = h_e019385a86 * h_f29c47842f;
-        let h_1a9e51ff83 = h_a79f344ea8 + h_ddbec7247b;
-        let h_266a7dce9e = h_1a9e51ff83 * h_bb9fa26f7c;
-        let k_5de0c2a633 = h_266a7dce9e;
-        let h_fd8352fdf0 = T::c(0.6666666666666666) * h_566d619056;
-        let h_e7bb214764 = h_fd8352fdf0 + h_ff15fe5f97;
-        let h_df19e651f6 = h_9dcd04426b * h_e7bb214764;
-        let h_a57898cba4 = T::c(-1.6666666666666667) * h_566d619056;
-        let h_b02987b0e5 = h_6f72b0dcec + h_a57898cba4;
-        let h_bf69027e73 = h_b02987b0e5 * ramp_mass_per_length;
-        let h_0b480c4719 = T::c(1.4) * h_950d4fe1e3;
-        let h_63108b5d3c = T::c(-0.4) * h_1058768c03;
-        let h_6f72c5f78e = h_0b480c4719 + h_63108b5d3c;
-        let h_f888c16a03 = h_6f72c5f78e * ramp_length;
-        let h_a103710eb3 = h_bf69027e73 + h_f888c16a03;
-        let h_f41c7d51bb = h_a103710eb3 * ramp_length;
-        let h_edfc18a633 = h_df19e651f6 + h_f41c7d51bb;
-        let h_a684917eaf = h_edfc18a633 * ramp_length;
-        let k_5de0c4a633 = h_a684917eaf;
-        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
-        let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
-        let h_0dd8828e53 = h_9b39a27782 * ramp_length;
-        let h_b336977c2c = h_b04482ee9e * h_e1d31c6df6;
-        let h_40ae4c40a7 = h_0dd8828e53 + h_b336977c2c;
-        let h_d54133b562 = h_40ae4c40a7 * ramp_length;
-        let k_5debd67161 = h_d54133b562;
-        let k_5dee3b7a5d = h_da8628fa83;
-        let k_5e2078b98f = h_31beb41ca0;
-        let k_5e656c378b = h_d4a6dcbdd3;
-        let k_5e70b02b3a = h_0e81779363;
-        let h_1ef06a9b14 = T::c(-1.3333333333333333) * h_b20e5e5450;
-        let h_c7e4d4c15c = T::c(-2.3333333333333335) * h_b3208f0b47;
-        let h_6accab5305 = h_1ef06a9b14 + h_c7e4d4c15c;
-        let k_5ed2424fd4 = h_6accab5305;
-        let h_4382319f30 = T::c(2.0) * h_b20e5e5450;
-        let h_3c925fbf7a = h_4382319f30 + h_b3208f0b47;
-        let h_1cf6f9b4f0 = h_3c925fbf7a * ramp_support;
-        let k_5ed2434fd4 = h_1cf6f9b4f0;
-        let h_abc59ae27e = T::c(1.5) * h_ca393702e1;
-        let k_5ed2454fd4 = h_abc59ae27e;
-        let k_5ef280ec5c = h_21e4471d26;
-        let k_5f105f0e88 = h_1fe9c8964e;
-        let h_acbce7f6c4 = h_3c132b9cde * h_5fc9065dcc;
-        let h_3eddf0405c = h_acbce7f6c4 + h_b5d0738e92;
-        let h_2d6c3b8ac3 = h_3eddf0405c * ramp_support;
-        let h_c24c8a8e21 = T::c(6.0) * h_0aafcb5a06;
-        let h_4127662e63 = h_9124b23d97 + h_c24c8a8e21;
-        let h_5938f4f6f4 = h_4127662e63 * ramp_length;
-        let h_976fc4cfc3 = T::c(-6.0) * h_e61f478095;
-        let h_db44b42382 = T::c(18.0) * h_a93375e7aa;
-        let h_01cdf46799 = h_5938f4f6f4 + h_976fc4cfc3 + h_db44b42382;
-        let h_43f020b2ec = h_01cdf46799 * ramp_length;
-        let h_bc2910a652 = h_54124f950c * h_e48946fd32;
-        let h_772675c094 = h_2d6c3b8ac3 + h_43f020b2ec + h_bc2910a652;
-        let k_5f2274b1b5 = h_772675c094;
-        let k_5f2ec033f0 = rocket_mass;
-        let k_5f373a5cb0 = rocket_mass;
-        let k_5f376f53d1 = rocket_mass;
-        let k_5f382d36fa = h_100f276522;
-        let k_5f3bd96891 = h_35a805d968;
-        let k_5f44c1019f = rocket_mass;
-        let k_5f650b569e = rocket_mass;
-        let k_5f68f87ad4 = h_4f6e71a2e4;
-        let h_1621ac09d7 = T::c(-0.03333333333333333) * h_1636385a15;
-        let h_3cb931d43d = T::c(-0.3333333333333333) * h_50ff316469;
-        let h_c0ee0a8635 = h_1ca21aa35e + h_3cb931d43d;
-        let h_d66157ad00 = T::c(-0.16666666666666666) * h_3211f27028 * h_5a58d6506a;
-        let h_9ddfff1358 = h_c0ee0a8635 + h_d66157ad00;
-        let h_9925c4cef4 = h_9ddfff1358 * ramp_support;
-        let h_653fe70c01 = h_1c6304b33a + h_9925c4cef4;
-        let h_75b28dec39 = h_653fe70c01 * h_7a402b5b5c;
-        let h_04984fc182 = h_1621ac09d7 + h_75b28dec39;
-        let k_5f8570e9a6 = h_04984fc182;
-        let k_5f8efd8a90 = h_4f6e71a2e4;
-        let k_5f929d4062 = h_5a04a4d72c;
-        let k_5f955aeb1f = h_47e0b44f07;
-        let k_5fa0e9c534 = h_100f276522;
-        let k_5fdaf46d9c = rocket_mass;
-        let k_5fff2dc21c = h_c30a8b41f8;
-        let k_60090b80b5 = h_f510888a65;
-        let k_6042ed9fef = h_0e81779363;
-        let k_604cf55790 = h_f32cd54148;
-        let k_6067f06980 = h_1fe9c8964e;
-        let k_60b17fa53c = h_b38bf18f49;
-        let k_60d42db0e5 = h_4927dce37d;
-        let k_60e5ca7a14 = h_3ae210fbb3;
-        let k_6108fe425c = h_30681fcf3b;
-        let k_612608d959 = h_6180bff006;
-        let h_d2ec3016ee = T::c(-0.08333333333333333) * h_106a37ce01;
-        let h_7517b01512 = h_c04e335ff4 + h_d2ec3016ee;
-        let h_416a9072de = h_7517b01512 * h_9dcd04426b;
-        let h_467b812b32 = T::c(-0.03333333333333333) * h_cc4d1631c9;
-        let h_5b70c5257a = T::c(0.1) * h_106a37ce01;
-        let h_1e98237217 = h_5b70c5257a + h_e912ad3cf3;
-        let h_6ecf6bcddf = h_1e98237217 * ramp_mass_per_length;
-        let h_26b4f64651 = h_467b812b32 + h_6ecf6bcddf;
-        let h_9033570726 = h_26b4f64651 * ramp_length;
-        let h_8f776f6821 = h_416a9072de + h_9033570726;
-        let k_61260ad959 = h_8f776f6821;
-        let h_52e4a38f90 = T::c(0.03333333333333333) * h_c7b8b1eb9e;
-        let h_7f2345cce8 = T::c(-0.009523809523809525) + h_52e4a38f90;
-        let h_25b3c636af = h_7f2345cce8 * ramp_mass_per_length;
-        let k_61260cd959 = h_25b3c636af;
-        let h_8b03623633 = T::c(-0.02857142857142857) * h_4d871a1d24;
-        let h_738b4edf96 = h_8b03623633 + h_fc541ff682;
-        let h_855e3c5a5e = h_738b4edf96 * ramp_support;
-        let h_a3179e89bb = h_354bab68c4 + h_855e3c5a5e + h_c4594ac777;
-        let h_52a9ded029 = h_43138696bd * h_a3179e89bb;
-        let h_070aaf4363 = h_52a9ded029 + h_bd1aa6ba85;
-        let h_17a7978230 = h_070aaf4363 * ramp_support;
-        let h_12f6e32e98 = h_17a7978230 + h_1ca21aa35e;
-        let h_1081feb1cb = h_12f6e32e98 * ramp_support;
-        let h_7076516ed4 = h_1081feb1cb + h_d857fafc31;
-        let h_b27e66d279 = h_7076516ed4 * h_9dcd04426b;
-        let h_9cf6f10ceb = h_1c8a61e24c + h_253d521337;
-        let h_5814cd83b0 = h_9cf6f10ceb * ramp_support;
-        let h_2bd39e457e = h_5814cd83b0 + h_82f995ae99;
-        let h_e4861ae197 = h_2bd39e457e * ramp_support;
-        let h_9dd081763f = h_ae1d6f180c + h_e4861ae197;
-        let h_43265f967a = h_9dd081763f * ramp_mass_per_length;
-        let h_bf58dc9e52 = T::c(-0.4) * h_de8d3fc6c2;
-        let h_9545eebd39 = h_637e1367a1 + h_bf58dc9e52;
-        let h_8bed23d45c = h_9545eebd39 * ramp_support;
-        let h_4622dade52 = h_596049f277 + h_8bed23d45c;
-        let h_24499c67ba = h_4622dade52 * ramp_mass_per_length;
-        let h_1b41d5b54a = T::c(0.09523809523809523) * h_de8d3fc6c2;
-        let h_4a87b9465e = h_1b41d5b54a + h_88df82d38b;
-        let h_83b46f37d1 = h_4a87b9465e * ramp_mass_per_length;
-        let h_9743362850 = h_83b46f37d1 + h_8d7871bd71;
-        let h_804b97abd7 = h_9743362850 * ramp_length;
-        let h_1e0e62020f = h_24499c67ba + h_804b97abd7;
-        let h_c690bb97c8 = h_1e0e62020f * ramp_length;
-        let h_745264405e = h_43265f967a + h_c690bb97c8;
-        let h_cfe02b67a8 = h_745264405e * ramp_length;
-        let h_d2ffc50209 = h_b27e66d279 + h_cfe02b67a8;
-        let k_61260dd959 = h_d2ffc50209;
-        let k_61442237d6 = h_0e81779363;
-        let k_6146953c6b = h_1fe9c8964e;
-        let k_61767d7a8e = h_a7932e5189;
-        let k_617dd2621c = h_9da9b87bb3;
-        let k_61a63ffe87 = h_e043631d48;
-        let k_61b6bbeec2 = h_0e81779363;
-        let k_61d2568a55 = h_d450541f90;
-        let k_61d25c8a55 = h_4550277760;
-        let k_61d25d8a55 = h_a5bc3c5ede;
-        let k_61d38f1426 = h_f404264e04;
-        let k_61db447832 = h_b867240ada;
-        let k_61fd272f0a = pivot_z;
-        let k_62028b53d4 = h_40a481ae10;
-        let k_6216ac6cbb = h_0e81779363;
-        let k_6222e556cd = h_bcaa8d1793;
-        let k_624e55aa62 = h_3430eca172;
-        let k_624e56aa62 = h_0582f4baec;
-        let h_eae546725c = h_2bd48e67af * stabilizer_mass;
-        let k_625f8f21c0 = h_eae546725c;
-        let k_625f9021c0 = h_345c148df7;
-        let h_35bff44596 = h_29f88c6087 * h_5c20230225;
-        let h_b4141d8697 = h_88a4a5cad0 + h_c424062b60;
-        let h_3612f4ccdd = h_b4141d8697 * ramp_mass_per_length;
-        let h_34552efc7c = h_3612f4ccdd + h_3d1a34cb09;
-        let h_654957cad8 = h_34552efc7c * ramp_length;
-        let h_f29d280a3e = h_35bff44596 + h_654957cad8;
-        let k_62716a4367 = h_f29d280a3e;
-        let k_6289cf7ead = rocket_mass;
-        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
-        let k_62aba317d1 = h_c9fa04dd50;
-        let k_62aba417d1 = h_fbc7554c3c;
-        let k_62acd02b7a = rocket_mass;
-        let k_62ae6e63a3 = h_b38bf18f49;
-        let k_62d5db89aa = h_c57e2a933e;
-        let k_62d7335db5 = h_e440db9e8a;
-        let h_6afc182840 = gravity * h_a78c525189;
-        let k_62fa71db5f = h_6afc182840;
-        let k_62fb838068 = h_59c3e389f2;
-        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_05a50a2177 = chassis_mass + h_1fee1cc90a;
-        let h_2e8c7339cf = h_05a50a2177 + h_c7a140baa9;
-        let h_c7c6f7644d = -(h_2e8c7339cf);
-        let h_74a4141e19 = h_42d3ff96dd + h_c7c6f7644d;
-        let k_63007344cc = h_74a4141e19;
-        let k_631e5de06a = h_35a805d968;
-        let k_6321a5877a = h_14e6468faf;
-        let k_6359dcd9f7 = h_0b6595ea70;
-        let k_6392e76444 = rocket_mass;
-        let k_63a0f8a0a5 = h_5e1318094d;
-        let k_63a169ad25 = h_9da9b87bb3;
-        let k_63a6059774 = h_772675c094;
-        let k_63a903dd21 = rocket_mass;
-        let k_63ac459b54 = h_0e81779363;
-        let k_640ebbeea6 = h_f333e14148;
-        let k_640eccf023 = h_9f26065a38;
-        let k_642547e2fc = h_0e81779363;
-        let k_6428064f87 = h_4f6e71a2e4;
-        let k_64316a0cea = h_35ac32db74;
-        let k_6448e46294 = h_0e81779363;
-        let k_647fc1412d = h_fcc68df7f1;
-        let k_648a09f49c = h_1fe9c8964e;
-        let k_64bf1f8d5f = h_eacbd9fbc7;
-        let k_64d17e83b7 = h_1700afd587;
-        let k_64db83b73c = h_f510888a65;
-        let k_64e1ac487a = h_5e1318094d;
-        let k_6516e4e643 = h_9da9b87bb3;
-        let k_6517f9d77b = h_cd13376f0e;
-        let k_65560309d9 = h_0e81779363;
-        let k_655b6214b4 = rocket_mass;
-        let k_655bc33fd3 = rocket_mass;
-        let k_65723fe20c = h_1fe9c8964e;
-        let k_65840a01ef = h_35a805d968;
-        let k_65933520f9 = rocket_mass;
-        let k_65a0dd5a56 = h_a1abf83cb1;
-        let k_65a31a6ad7 = h_e13bded230;
-        let k_65aaffecdd = h_50ff316469;
-        let k_65cd7acdb0 = rocket_mass;
-        let k_65de8cc44d = h_698fb814a7;
-        let k_65ef75ff43 = h_9f26065a38;
-        let k_660275da9c = h_c57e2a933e;
-        let k_661ee933e6 = h_1fe9c8964e;
-        let k_662ef28104 = h_e13bded230;
-        let k_6668ffc8a6 = h_0e81779363;
-        let k_668181fe82 = h_e043631d48;
-        let k_669e547efb = h_1fe9c8964e;
-        let k_66a0a9c546 = h_a78c525189;
-        let k_66a2e4b84b = h_21e4471d26;
-        let k_66ad9d435d = h_35a805d968;
-        let k_670b80db8b = rocket_mass;
-        let k_67100fb6ea = rocket_mass;
-        let k_672b28d3ba = h_82af5e167b;
-        let k_677b508934 = rocket_mass;
-        let k_67aef7b4db = h_0e81779363;
-        let k_67c373c40b = h_8f233e06f7;
-        let k_67c6c013ff = h_c57e2a933e;
-        let k_67c864ff86 = h_0e81779363;
-        let h_268ede343a = h_9dcd04426b * h_cefca03375;
-        let h_0b2523879b = h_c4b5dbe0cf * ramp_mass_per_length;
-        let h_0932809e58 = h_2013507bca * h_9dcd04426b;
-        let h_a096fb0635 = h_db9a4c1f98 * ramp_mass_per_length;
-        let h_b561c7cabd = T::c(0.9) * h_c5b03dc0fe;
-        let h_dd861691b9 = T::c(-0.15) * h_0009df5ed8;
-        let h_6ca258d25a = h_b561c7cabd + h_dd861691b9;
-        let h_f2b1e964db = h_6ca258d25a * ramp_length;
-        let h_d6cd0b3d2a = h_a096fb0635 + h_f2b1e964db;
-        let h_654e6e724e = h_d6cd0b3d2a * ramp_length;
-        let h_fa2f413922 = h_0932809e58 + h_654e6e724e;
-        let h_b19ddc9bb4 = h_fa2f413922 * ramp_length;
-        let h_e943e9896e = h_0b2523879b + h_b19ddc9bb4;
-        let h_8ac1da626d = h_e943e9896e * ramp_length;
-        let h_c93d65c5a5 = h_268ede343a + h_8ac1da626d;
-        let h_cedbf1e737 = h_c93d65c5a5 * ramp_length;
-        let h_fd8e8eac03 = h_090e15aa3b * h_b04482ee9e;
-        let h_5283147ce1 = h_cedbf1e737 + h_fd8e8eac03;
-        let k_67cae13cda = h_5283147ce1;
-        let k_67da040f7d = h_1fe9c8964e;
-        let k_67e027abcc = rocket_mass;
-        let k_6875f629f4 = h_30681fcf3b;
-        let k_6878792100 = h_1fe9c8964e;
-        let k_688250043f = h_0e81779363;
-        let h_974084af25 = T::c(1.1666666666666667) * h_566d619056;
-        let h_9796e7fb0b = h_82e059cd1e + h_974084af25;
-        let h_7f48614fa0 = h_7a402b5b5c * h_9796e7fb0b;
-        let h_63531ca07d = T::c(0.3333333333333333) * h_253fb86a8e;
-        let h_ec376a7920 = h_950d4fe1e3 * h_ed4a788427;
-        let h_0a1a708cff = h_63531ca07d + h_ec376a7920;
-        let h_c6000d191b = h_0a1a708cff * ramp_length;
-        let h_a6fdecae2e = h_7f48614fa0 + h_c6000d191b;
-        let h_2e11bfecf9 = h_a6fdecae2e * ramp_length;
-        let h_8f1293267a = T::c(-0.5) * h_566d619056;
-        let h_8153e15db7 = h_165638748c + h_8f1293267a;
-        let h_5d982bef99 = h_8153e15db7 * h_8dbed87d34;
-        let h_ff3f4b99a9 = h_2e11bfecf9 + h_5d982bef99;
-        let k_688fb4ae0a = h_ff3f4b99a9;
-        let k_68b91417ff = h_9f26065a38;
-        let k_68c5530fcd = h_e159fb2b95;
-        let k_68c5560fcd = h_536bd48556;
-        let h_a28d2cf410 = T::c(7.65) * h_e7dd261d51;
-        let h_f04fac090b = h_392372968f + h_a28d2cf410;
-        let h_1d8b9a5e0a = h_f04fac090b * ramp_support;
-        let h_2d2661a3c7 = h_1d8b9a5e0a + h_4790cfb54b;
-        let h_c457aef4cb = h_0473354a60 + h_2d2661a3c7;
-        let h_6ea37adb21 = h_77c8e3be9f * h_c457aef4cb;
-        let h_c23770872b = h_6ea37adb21 + h_ff15fe5f97;
-        let h_9d2e0c587c = h_7a402b5b5c * h_c23770872b;
-        let h_905d3159da = T::c(20.25) * h_e7dd261d51;
-        let h_f8fa1cf7b1 = h_1f08744766 + h_905d3159da;
-        let h_48873aa648 = h_f8fa1cf7b1 * ramp_support;
-        let h_654cc0f258 = h_48873aa648 + h_7bef767816;
-        let h_57b60d74a9 = h_200deb8a93 + h_654cc0f258;
-        let h_8248e0405e = h_57b60d74a9 * h_7a402b5b5c;
-        let h_78650a47e2 = T::c(-0.9) * h_1fb65a6341;
-        let h_debfa52c1d = T::c(5.55) * h_5ae8ea5b35;
-        let h_e085edea6c = h_78650a47e2 + h_debfa52c1d;
-        let h_b2de39fca2 = h_e085edea6c * ramp_length;
-        let h_5f065b5245 = T::c(-14.4) * h_e7dd261d51;
-        let h_f1c7940695 = h_5f065b5245 + h_c8a1ae7c91;
-        let h_d15fc39fbf = h_7a402b5b5c * h_f1c7940695;
-        let h_60785cd039 = h_b2de39fca2 + h_d15fc39fbf;
-        let h_8720ee18f1 = h_60785cd039 * ramp_length;
-        let h_09b5cbbfa8 = h_8248e0405e + h_8720ee18f1;
-        let h_73ed126e15 = h_09b5cbbfa8 * ramp_length;
-        let h_bb3de81b58 = T::c(-16.5) * h_e7dd261d51;
-        let h_64dc5555fa = h_583b278f19 + h_bb3de81b58;
-        let h_b587e83612 = h_64dc5555fa * ramp_support;
-        let h_d47f971ede = h_8ff4a3add8 + h_b587e83612;
-        let h_ec98fd5a87 = h_503bd9b92a + h_d47f971ede;
-        let h_acc55e1233 = h_8dbed87d34 * h_ec98fd5a87;
-        let h_cadecd8059 = h_73ed126e15 + h_acc55e1233;
-        let h_e5e9f238dc = h_cadecd8059 * ramp_length;
-        let h_f8ec1cf541 = h_9d2e0c587c + h_e5e9f238dc;
-        let h_bab333e2a9 = h_f8ec1cf541 * ramp_length;
-        let h_4cd7b991b7 = T::c(0.15) * h_b5ea4a5a42;
-        let h_22d867be3f = h_4cd7b991b7 + h_e13300a073;
-        let h_fad20316cf = h_22d867be3f * ramp_support;
-        let h_5d9f7e2b1f = h_cb064a5f3f + h_fad20316cf;
-        let h_b067fa23e1 = h_5d9f7e2b1f * ramp_support;
-        let h_f5464e1f35 = h_5e47ce1340 + h_b067fa23e1;
-        let h_c944365bb9 = h_f5464e1f35 * ramp_support;
-        let h_aff7f346ed = h_b0c95435b2 + h_bf533c083c + h_c944365bb9;
-        let h_cedfd112f4 = h_77c8e3be9f * h_aff7f346ed;
-        let h_9c02d9b621 = h_961da65bd6 + h_cedfd112f4;
-        let h_ea8e2f7945 = h_8dbed87d34 * h_9c02d9b621;
-        let h_913193a0fe = h_bab333e2a9 + h_ea8e2f7945;
-        let k_68d0619562 = h_913193a0fe;
-        let k_68e9e089ca = h_ed4a788427;
-        let h_5cdff9a413 = h_3b80415ea0 + h_d857fafc31;
-        let h_2a34c9df1d = h_5cdff9a413 * h_9dcd04426b;
-        let h_5adf23e2c2 = T::c(-0.1) * h_106a37ce01;
-        let h_8fb857a892 = h_5adf23e2c2 + h_ae1d6f180c;
-        let h_02bb9ebc7d = h_8fb857a892 * ramp_mass_per_length;
-        let h_21dadb7232 = h_02bb9ebc7d + h_f07fc332d4;
-        let h_d3326081fb = h_21dadb7232 * ramp_length;
-        let h_31f253ec64 = h_2a34c9df1d + h_d3326081fb;
-        let k_68fffe0370 = h_31f253ec64;
-        let h_99d5cde47a = T::c(0.03333333333333333) * h_ca8ac9a245;
-        let h_86a5aad2b4 = h_2c964cee0b + h_99d5cde47a;
-        let h_3271714042 = h_77c8e3be9f * h_86a5aad2b4;
-        let h_80b206ac3c = h_3271714042 + h_7b7132dfb7;
-        let h_df95055aee = h_77c8e3be9f * h_80b206ac3c;
-        let h_d27dadcd31 = h_82e059cd1e + h_df95055aee;
-        let h_4011404d1f = h_b04482ee9e * h_d27dadcd31;
-        let h_43e384ed74 = T::c(-0.6) * h_2318376db4;
-        let h_e68a2fdafc = T::c(4.5) * h_b9ca03f5c8;
-        let h_47836dc607 = h_c3d81bc3f8 + h_e68a2fdafc;
-        let h_bf803bcb4a = h_47836dc607 * h_77c8e3be9f;
-        let h_995eb0ca76 = h_43e384ed74 + h_bf803bcb4a;
-        let h_a3b2401275 = h_995eb0ca76 * ramp_mass_per_length;
-        let h_777d674d84 = h_2cdc18f385 + h_bbdab45f3f;
-        let h_022af0d6ef = h_777d674d84 * h_9dcd04426b;
-        let h_81da53e499 = T::c(0.8333333333333334) * h_b9ca03f5c8;
-        let h_cc2a48163a = h_81da53e499 + h_b153127416;
-        let h_8d32f24a39 = h_cc2a48163a * ramp_mass_per_length;
-        let h_a77b8d796a = h_852e71e3c0 + h_8d32f24a39;
-        let h_9177bc1e4c = h_a77b8d796a * ramp_length;
-        let h_c527c78d4e = h_022af0d6ef + h_9177bc1e4c;
-        let h_b1a4857c64 = h_c527c78d4e * ramp_length;
-        let h_d3cd6a77f3 = h_a3b2401275 + h_b1a4857c64;
-        let h_57b084fd09 = h_d3cd6a77f3 * ramp_length;
-        let h_00e7c7cad7 = h_0ef06d38a5 + h_ee5e1b931a;
-        let h_1e9ce7a695 = h_00e7c7cad7 * h_77c8e3be9f;
-        let h_956cbe7adc = h_1e9ce7a695 + h_2318376db4;
-        let h_6c48f48f0e = h_956cbe7adc * h_9dcd04426b;
-        let h_e7d3b82b80 = h_57b084fd09 + h_6c48f48f0e;
-        let h_a3dcd75f51 = h_e7d3b82b80 * ramp_length;
-        let h_0a56af7913 = h_4011404d1f + h_a3dcd75f51;
-        let k_68ffff0370 = h_0a56af7913;
-        let h_6397e55ecf = T::c(0.6) * h_2318376db4;
-        let h_5d2112b62c = h_6397e55ecf + h_a57898cba4;
-        let h_413101d8aa = h_5d2112b62c * ramp_mass_per_length;
-        let h_1764ffab32 = h_413101d8aa + h_f888c16a03;
-        let h_aa774c838d = h_1764ffab32 * ramp_length;
-        let h_47264df944 = h_bb665056db + h_fd8352fdf0;
-        let h_c1e3547c1a = h_47264df944 * h_9dcd04426b;
-        let h_ad62d9eba7 = h_aa774c838d + h_c1e3547c1a;
-        let h_9b26c4546b = h_ad62d9eba7 * ramp_length;
-        let h_b6806f365a = h_9b26c4546b + h_b336977c2c;
-        let k_6900000370 = h_b6806f365a;
-        let k_69002f36e1 = h_4f6e71a2e4;
-        let k_6910525cea = h_a78c525189;
-        let k_692ba0ce46 = rocket_mass;
-        let k_692f78da70 = h_0e81779363;
-        let k_6997fdf9c6 = h_fc69cb6b99;
-        let k_699eb9280e = h_21e4471d26;
-        let k_69ab8917b6 = h_fc69cb6b99;
-        let k_69ac69f511 = h_79bf84153b;
-        let h_008391bbc6 = h_192050639c + h_b81306a745;
-        let h_2a8557dad7 = h_008391bbc6 * h_7a402b5b5c;
-        let k_69b6981328 = h_2a8557dad7;
-        let k_6a272ea8c9 = h_0e81779363;
-        let k_6a7e32629b = rocket_mass;
-        let k_6a96ff53d5 = h_21e4471d26;
-        let k_6ab423dceb = h_0e81779363;
-        let k_6ab585fc33 = h_4f6e71a2e4;
-        let k_6adc632f4e = h_35ac32db74;
-        let k_6ae71d4864 = h_0e81779363;
-        let k_6aff93dc84 = h_0e81779363;
-        let k_6b1d860206 = h_f510888a65;
-        let k_6b5319cdfc = h_1fe9c8964e;
-        let k_6ba29d0cb2 = h_2c4b74f4aa;
-        let k_6ba578bd70 = h_4f6e71a2e4;
-        let k_6ba99c3cee = h_1b40491d85;
-        let k_6bc39d48ad = h_a78c525189;
-        let k_6c150237ae = h_0d934d34cd;
-        let k_6c1714d0e6 = h_3e90b964c2;
-        let k_6c1df52d74 = h_1fe9c8964e;
-        let h_925eb86f92 = T::c(-2.0) * h_de8d3fc6c2;
-        let h_d9ef16ce20 = T::c(-1.5) * h_d5d69e9d17;
-        let h_925ba72969 = h_925eb86f92 + h_d9ef16ce20;
-        let h_2048d00959 = h_29f88c6087 * h_925ba72969;
-        let h_c8dc9ce3e1 = T::c(9.0) * h_d5d69e9d17;
-        let h_e29137d604 = h_c8dc9ce3e1 + h_ee8727b36b;
-        let h_8ebf4018a0 = h_e29137d604 * ramp_support;
-        let h_993b327987 = h_8ebf4018a0 + h_bb665056db;
-        let h_539e51b347 = h_993b327987 * ramp_support;
-        let h_07313bef81 = h_2429103298 + h_539e51b347;
-        let h_103681a593 = h_07313bef81 * ramp_mass_per_length;
-        let h_78d4d93fe2 = T::c(-1.5) * h_0009df5ed8;
-        let h_f33f59df13 = T::c(9.0) * h_c5b03dc0fe;
-        let h_eab855f359 = h_78d4d93fe2 + h_f33f59df13;
-        let h_4603f5810d = h_eab855f359 * ramp_length;
-        let h_8544367ac1 = T::c(-22.5) * h_e491f8b10c;
-        let h_be4e165eeb = h_4603f5810d + h_8544367ac1;
-        let h_b3d43df96a = h_be4e165eeb * ramp_length;
-        let h_2a007af590 = T::c(30.0) * h_d5d69e9d17;
-        let h_5d9a650364 = h_2a007af590 + h_7640970878;
-        let h_f8b8b2ba5e = h_5d9a650364 * ramp_mass_per_length;
-        let h_084ac9ffd4 = h_b3d43df96a + h_f8b8b2ba5e;
-        let h_748cc558ab = h_084ac9ffd4 * ramp_length;
-        let h_730f547a8d = T::c(-22.5) * h_d5d69e9d17;
-        let h_92ab50ce7c = h_730f547a8d + h_dfbbcef7ed;
-        let h_8341ccd031 = h_92ab50ce7c * ramp_support;
-        let h_b06a7dc86d = h_8341ccd031 + h_961da65bd6;
-        let h_e01bef582b = h_b06a7dc86d * ramp_mass_per_length;
-        let h_5f1a45695d = h_748cc558ab + h_e01bef582b;
-        let h_c2fe18ce3b = h_5f1a45695d * ramp_length;
-        let h_010ecb85dd = h_103681a593 + h_c2fe18ce3b;
-        let h_6550059bb8 = h_010ecb85dd * ramp_length;
-        let h_67e4e18498 = h_2048d00959 + h_6550059bb8;
-        let k_6c33cc031e = h_67e4e18498;
-        let k_6c3a3ae930 = h_1fe9c8964e;
-        let h_699de28cff = T::c(-0.5) * h_9826bfc815;
-        let h_4f2d463b02 = h_4b4b000796 + h_699de28cff;
-        let h_775627141b = h_4f2d463b02 * ramp_support;
-        let h_2eb5ef8383 = T::c(0.2) * h_b4a3bca409;
-        let h_f83527a08f = T::c(-0.75) * h_296b48841e;
-        let h_104a35ca0f = h_2eb5ef8383 + h_f83527a08f;
-        let h_56a65d842d = h_104a35ca0f * ramp_length;
-        let h_155a2c6761 = h_56a65d842d + h_5cb76bd632 + h_9826bfc815;
-        let h_7fb706ac4f = h_155a2c6761 * ramp_length;
-        let h_5a18f32bb9 = h_775627141b + h_7fb706ac4f;
-        let h_14a4c9d331 = h_5a18f32bb9 * h_bb9fa26f7c;
-        let h_8e5d7c84c2 = T::c(0.05) * h_a86135c5da * h_c538eca1d5;
-        let h_d08538588e = h_14a4c9d331 + h_8e5d7c84c2;
-        let k_6c814fb728 = h_d08538588e;
-        let k_6c8150b728 = h_b627b85760;
-        let h_bdb2261a79 = -(h_29732ea92d);
-        let k_6c8153b728 = h_bdb2261a79;
-        let h_9db5d8d162 = T::c(-0.3333333333333333) * h_bb9fa26f7c;
-        let h_bb2c4123c7 = h_9db5d8d162 + h_cbba484488;
-        let h_4331ee4a73 = h_bb2c4123c7 * ramp_length;
-        let k_6c8154b728 = h_4331ee4a73;
-        let k_6c8156b728 = h_6441c581fd;
-        let k_6c83aff199 = h_64a3138809;
-        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
-        let k_6c9b764687 = h_a8095d87f3;
-        let k_6ca363f31a = h_d4a6dcbdd3;
-        let k_6ca36ff18f = h_4f6e71a2e4;
-        let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
-        let k_6caee44132 = h_84a11e5f05;
-        let k_6cefc2e2cb = h_7e2b8bbce4;
-        let k_6d077bbffa = h_6a0955a3b4;
-        let k_6d37c3911f = h_c57e2a933e;
-        let k_6d3c1ae8b1 = h_a78c525189;
-        let k_6d410a042b = support_d;
-        let k_6d410f042b = h_967e269873;
-        let h_341811f7fa = T::c(0.3333333333333333) * h_a42b851733;
-        let h_a79b399ab2 = h_07c5426bce * h_e8ad164f10;
-        let h_3eb1bd9ad6 = h_341811f7fa + h_a79b399ab2;
-        let h_0b02788efe = h_3eb1bd9ad6 * ramp_length;
-        let k_6d608cfb59 = h_0b02788efe;
-        let k_6d92158c14 = h_0e81779363;
-        let k_6dacf967ee = h_35a805d968;
-        let k_6dc28f877e = h_30681fcf3b;
-        let k_6dd3d8ea30 = h_698fb814a7;
-        let k_6e12e97333 = h_fffaafe869;
-        let k_6e20c9869a = pivot_z;
-        let k_6e2de81307 = h_1fe9c8964e;
-        let k_6e3b2da709 = h_4f6e71a2e4;
-        let k_6e55723739 = h_30681fcf3b;
-        let k_6e63b7da21 = h_4f6e71a2e4;
-        let k_6e6828019d = h_c8a4e960af;
-        let k_6e6f7273ff = h_f333e14148;
-        let k_6e7aa479be = h_01f2eb0ce2;
-        let k_6e9060818a = pivot_z;
-        let k_6e93a3c0bf = h_0e81779363;
-        let k_6ed1f34199 = h_0e81779363;
-        let k_6ed44fe8eb = h_0e81779363;
-        let k_6ee2bf789c = h_0e81779363;
-        let k_6ee3ae054d = h_b867240ada;
-        let k_6ee492f50a = h_35a805d968;
-        let k_6f08e521f2 = h_4f6e71a2e4;
-        let h_1edeb8ef1b = T::c(0.16666666666666666) * h_29732ea92d;
-        let h_789cf0fda8 = T::c(-0.3333333333333333) * h_c67b108f67;
-        let h_107592def0 = h_1edeb8ef1b + h_789cf0fda8;
-        let k_6f15c492ae = h_107592def0;
-        let k_6f2ba9ccc5 = pivot_x;
-        let k_6f5a805677 = h_f32cd54148;
-        let k_6fc81ca01d = h_4f6e71a2e4;
-        let k_6fd08e6409 = h_2c4b74f4aa;
-        let k_6fd08f6409 = h_6aeb7cf092;
-        let k_6fe0e2cbc9 = h_698fb814a7;
-        let k_70269c0525 = h_54db499633;
-        let k_702a22bc6d = h_8f233e06f7;
-        let k_7037c287cc = rocket_mass;
-        let k_705129ac65 = h_fcc68df7f1;
-        let k_705f867bec = h_b0cc2117eb;
-        let h_aae936fefb = h_999890b5ab * h_db39e62e60;
-        let h_cef42fe885 = T::c(-4.0) * h_c550b291d2;
-        let h_340f5ec4a5 = h_999890b5ab * h_cef42fe885;
-        let h_ccf1986c6b = h_999890b5ab * h_b34b77f871;
-        let h_81c5f1f7ac = h_340f5ec4a5 + h_ccf1986c6b;
-        let h_d8b222ffee = h_81c5f1f7ac * ramp_support;
-        let h_cd553e000a = h_aae936fefb + h_d8b222ffee;
-        let k_705f8c7bec = h_cd553e000a;
-        let k_705f8d7bec = h_778c83946e;
-        let h_1e80412eb2 = h_73201eba62 * h_ca7438a34b;
-        let k_70630e9c88 = h_1e80412eb2;
-        let k_709ff636ba = pivot_x;
-        let k_70b9437a3e = h_9da9b87bb3;
-        let k_70c4c91480 = rocket_mass;
-        let k_70c6ce0a64 = rocket_mass;
-        let k_70c70d3776 = h_e13bded230;
-        let k_70cfcec719 = h_856824c353;
-        let k_70cfcfc719 = h_32422d73bb;
-        let h_4e566a4ce9 = h_656c08bec9 * h_73201eba62;
-        let k_70cfd4c719 = h_4e566a4ce9;
-        let k_70e613853d = h_e8489c5c12;
-        let h_0ce1273b41 = h_f5d6a699f0 * ramp_area_moment;
-        let h_3e612eb8f0 = h_3f3011b8c8 * ramp_area_moment;
-        let h_5a16ba4510 = h_59ab0d3085 * ramp_area_moment;
-        let h_1ddb467b0b = h_3e612eb8f0 + h_5a16ba4510;
-        let h_517b586387 = h_1ddb467b0b * ramp_support;
-        let h_c5d2b55157 = h_0ce1273b41 + h_517b586387;
-        let k_70e618853d = h_c5d2b55157;
-        let h_045057aaa8 = T::c(-4.0) * ramp_area_moment;
-        let h_12d8355db7 = h_045057aaa8 * h_c550b291d2;
-        let h_aa561e2b9d = h_919cbba54a * h_fde08425e2;
-        let h_01a2ee1185 = h_12d8355db7 + h_aa561e2b9d;
-        let h_5f6885d86f = h_01a2ee1185 * ramp_support;
-        let h_cf9c85948a = h_045057aaa8 * h_d16e7331ff;
-        let h_51ae1a67d9 = h_5f6885d86f + h_cf9c85948a;
-        let k_70e619853d = h_51ae1a67d9;
-        let h_2b9c5f76f0 = T::c(-0.009523809523809525) * h_65634dd655;
-        let h_8ba5a874c1 = T::c(0.03333333333333333) * h_20c3b130d2;
-        let h_76f18d9cfd = h_2b9c5f76f0 + h_8ba5a874c1;
-        let h_dd2632cd9c = h_76f18d9cfd * h_77c8e3be9f;
-        let h_f1b42ac0a9 = T::c(-0.16666666666666666) * h_de8d3fc6c2;
-        let h_cba2383654 = h_dd2632cd9c + h_f1b42ac0a9;
-        let h_dce536a4bf = h_77c8e3be9f * h_cba2383654;
-        let h_0fc40d16cd = h_1c6304b33a + h_dce536a4bf;
-        let h_04251a6e46 = h_0fc40d16cd * h_b04482ee9e;
-        let h_46854e3706 = T::c(0.13333333333333333) * h_740cae9db3;
-        let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
-        let h_4125cd509b = h_46854e3706 + h_69ced2eacd;
-        let h_5b28052845 = h_4125cd509b * ramp_length;
-        let h_ae2fa179c6 = T::c(-0.3) * h_9826bfc815;
-        let h_f8b81b06d8 = h_ae2fa179c6 + h_fc478df75a;
-        let h_f190e7b6e6 = h_f8b81b06d8 * ramp_mass_per_length;
-        let h_fb20b39aa7 = h_5b28052845 + h_f190e7b6e6;
-        let h_9f65ac2700 = h_fb20b39aa7 * ramp_length;
-        let h_859d38087a = T::c(0.3333333333333333) * h_9826bfc815;
-        let h_8eb8f7dd07 = h_859d38087a + h_c04e335ff4;
-        let h_ff9002a112 = h_8eb8f7dd07 * h_9dcd04426b;
-        let h_b0868e00a0 = h_9f65ac2700 + h_ff9002a112;
-        let h_de82d0afbe = h_b0868e00a0 * ramp_length;
-        let h_97b0ffe6f3 = h_04251a6e46 + h_de82d0afbe;
-        let k_70e65eedaa = h_97b0ffe6f3;
-        let h_78b5f92193 = T::c(-2.0) * h_c5b749f243;
-        let k_70f0f40fed = h_78b5f92193;
-        let h_f573616bc6 = T::c(-3.0) * h_0f12c123dc;
-        let k_70f0f50fed = h_f573616bc6;
-        let h_e7ccd786cf = T::c(1.8) * h_93cdbf615c;
-        let k_70f0f60fed = h_e7ccd786cf;
-        let k_70feb17777 = h_30681fcf3b;
-        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
-        let k_710bdd553b = h_3d7cf63044;
-        let h_607b696390 = girder_stiffness * h_9c57153ca8;
-        let k_715e29891b = h_607b696390;
-        let k_718eb67e41 = h_0e81779363;
-        let k_71bf6e231e = rocket_mass;
-        let k_71c45de9a4 = h_97b0ffe6f3;
-        let k_71cda24513 = h_1fe9c8964e;
-        let k_71d823114c = h_1fe9c8964e;
-        let k_7248152905 = h_cbed18fcf2;
-        let k_7260287d3b = h_9f26065a38;
-        let k_726c3dafea = h_e48d826f7f;
-        let k_726ea85237 = h_eeff3ee8e5;
-        let k_72a4639af0 = h_35a805d968;
-        let h_8ad71d2378 = T::c(0.25) * pivot_z;
-        let h_429e1fdb6b = h_8ad71d2378 * h_c738b73b74;
-        let h_c3d1ed868a = h_8ad71d2378 * h_b4a3bca409;
-        let h_f0b5a67380 = h_296b48841e * h_a7932e5189;
-        let h_3904f40215 = h_c3d1ed868a + h_f0b5a67380;
-        let h_75c4acd16d = h_3904f40215 * ramp_length;
-        let h_67db3d6e27 = h_15a7a1ae66 + h_75c4acd16d;
-        let h_658d38ed7e = h_67db3d6e27 * ramp_length;
-        let h_ed60484681 = h_212322b2e8 * ramp_support;
-        let h_8e884202fb = h_658d38ed7e + h_ed60484681;
-        let h_5a91031245 = h_8e884202fb * ramp_length;
-        let h_ddea20adfc = h_429e1fdb6b + h_5a91031245;
-        let k_72a4e1b6e7 = h_ddea20adfc;
-        let k_72a721ff05 = h_94df12a854;
-        let h_1621a82ae1 = h_64ac682d2a * h_ca7438a34b;
-        let h_a03668c057 = h_1621a82ae1 + h_5a9edeb3c2;
-        let h_6a7fcc5685 = h_a03668c057 * ramp_support;
-        let h_73560773dc = h_1573f5dcce * h_4a5ace78fb;
-        let h_99a6a46dd3 = h_09b9d4d5ff * h_68631b6fdb;
-        let h_ca32a9accc = h_6a7fcc5685 + h_73560773dc + h_99a6a46dd3;
-        let k_72d4a81f63 = h_ca32a9accc;
-        let h_31ddc52093 = T::c(0.009523809523809525) * h_1fee1cc90a;
-        let h_14df7624b6 = T::c(0.03333333333333333) * h_3211f27028;
-        let h_05cbbcd07c = T::c(-0.03333333333333333) + h_14df7624b6;
-        let h_b780a45eda = h_05cbbcd07c * h_9dcd04426b;
-        let h_82eda33f2a = h_31ddc52093 + h_b780a45eda;
-        let k_72d8e6b3f4 = h_82eda33f2a;
-        let k_72ec52e9e7 = h_0e81779363;
-        let k_72f0b59c36 = h_0e81779363;
-        let k_730d640013 = h_35a805d968;
-        let h_64aa105d1b = T::c(0.16666666666666666) * ramp_mass_per_length;
-        let k_731cf06195 = h_64aa105d1b;
-        let k_7374f52874 = h_0e81779363;
-        let k_7378362581 = h_17844ed0d1;
-        let k_73b29c1a46 = h_35ac32db74;
-        let k_73b7f92bd5 = h_eacbd9fbc7;
-        let k_73f08761f3 = h_1fe9c8964e;
-        let h_6e8a8dfeaa = h_1d21ee585f * h_a27adfc509;
-        let h_258905b690 = h_13d3beb592 + h_6e8a8dfeaa;
-        let h_1a4c73a861 = h_258905b690 * ramp_length;
-        let k_741ffa8a45 = h_1a4c73a861;
-        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
-        let k_745805888e = h_66bb09a098;
-        let k_7463a7dbbc = h_f510888a65;
-        let k_748434298a = h_811528de3b;
-        let k_74be24f3f9 = h_f510888a65;
-        let k_74d9406e2c = h_ce04c7e55e;
-        let k_74d9416e2c = h_5361d08556;
-        let k_74fde67e57 = h_c57e2a933e;
-        let k_74ff56cb8f = rocket_mass;
-        let k_75808391e9 = h_bf7f5de6f0;
-        let k_759fb65e6e = h_6e328098a7;
-        let k_75ae2d1b1a = h_f333e14148;
-        let k_75c907a71c = h_1fe9c8964e;
-        let k_75ceaccb3f = rocket_mass;
-        let k_75d5bfdfbf = h_8f233e06f7;
-        let k_75dba71b5a = h_35a805d968;
-        let k_7600feb914 = h_0b02788efe;
-        let k_7611f70bf4 = h_a7932e5189;
-        let k_761b2ca8dd = h_0b6595ea70;
-        let k_761f0d43b2 = h_9da9b87bb3;
-        let k_769c8d3e69 = h_0e81779363;
-        let k_76dcc0ba5a = h_b2921765b7;
-        let k_7717253d83 = h_1fe9c8964e;
-        let k_7722dfd4c0 = h_aa2330c43a;
-        let k_772ae85a57 = h_0e81779363;
-        let k_775d134138 = h_fcc68df7f1;
-        let k_7788858bdd = h_35a805d968;
-        let k_778fe532e9 = h_0e81779363;
-        let k_77eb65a8a6 = h_d9dadc4f8e;
-        let k_77f5e07890 = h_aff84f78ea;
-        let h_0388ee7e18 = h_b04482ee9e * h_e3909e8c9a;
-        let h_5fed8c15bd = h_9dcd04426b * h_e1d31c6df6;
-        let h_72c91a0413 = h_1fee1cc90a * h_6048a56f6e;
-        let h_d5935097ba = h_5fed8c15bd + h_72c91a0413;
-        let h_7a3b0c26b7 = h_d5935097ba * ramp_length;
-        let h_9ee1ff3705 = h_0388ee7e18 + h_7a3b0c26b7;
-        let k_77f7679b02 = h_9ee1ff3705;
-        let k_7837f3e8bf = h_0e81779363;
-        let h_8a4739eb18 = h_1c5445e677 * h_a4a24d249d;
-        let h_800920f941 = h_1ca21aa35e + h_8a4739eb18;
-        let h_3ee610d468 = h_800920f941 * ramp_support;
-        let h_02f82ed70b = h_3ee610d468 + h_fc478df75a;
-        let h_0bf3524831 = h_02f82ed70b * h_7a402b5b5c;
-        let h_a0c5cf45a2 = h_0bf3524831 + h_1621ac09d7;
-        let k_783ae62d7f = h_a0c5cf45a2;
-        let h_7a43cd342c = T::c(-0.01904761904761905) * h_1fee1cc90a;
-        let h_a630db60ea = h_9dcd04426b * h_cd97d70196;
-        let h_b6e746f5f5 = h_7a43cd342c + h_a630db60ea;
-        let k_786c50beee = h_b6e746f5f5;
-        let k_7873e55705 = h_c57e2a933e;
-        let k_788273cb9c = pivot_z;
-        let k_78c90a4e20 = h_3e90b964c2;
-        let k_78d92c65a4 = h_d08538588e;
-        let k_78d92e65a4 = h_e6052a43ee;
-        let k_78d93065a4 = h_5f56bfc7ba;
-        let k_78d93165a4 = h_ceedc09118;
-        let k_78e4287b53 = h_1fe9c8964e;
-        let k_78f88d30e9 = h_eacbd9fbc7;
-        let k_793546e377 = h_c57e2a933e;
-        let k_7942dfe173 = h_b867240ada;
-        let h_936623ed31 = h_77c8e3be9f * h_919cbba54a;
-        let k_794c729db1 = h_936623ed31;
-        let k_796870e5a7 = h_e13bded230;
-        let k_7968de83ab = rocket_mass;
-        let k_79954e5e92 = rocket_mass;
-        let k_79a2058e6f = h_4f6e71a2e4;
-        let k_79ac46ac88 = h_c57e2a933e;
-        let k_79ac8fede4 = h_e0d2a46915;
-        let k_79af5efc44 = h_d4a6dcbdd3;
-        let k_79bf19380d = h_1fe9c8964e;
-        let k_79c05f6343 = h_6116794c7e;
-        let k_79dd24fba2 = h_1b40491d85;
-        let k_79fac714e6 = h_7e2b8bbce4;
-        let h_1973cb9060 = h_612ba13bbd * h_f916e9a51d;
-        let h_222a813758 = h_599795c38f * h_f14d3853ae;
-        let h_5890d90df9 = T::c(0.3) * h_f9d6209c68;
-        let h_6bca46bd4f = T::c(-1.25) * h_9a6f248069;
-        let h_3a9a018928 = h_5890d90df9 + h_6bca46bd4f;
-        let h_7ca4cccfa8 = h_3a9a018928 * ramp_length;
-        let h_b3dbfd1a47 = gravity * h_8f4a35fbad;
-        let h_5cea77d582 = h_7ca4cccfa8 + h_b3dbfd1a47;
-        let h_5939ebca86 = h_5cea77d582 * ramp_length;
-        let h_e2fef93d53 = h_222a813758 + h_5939ebca86;
-        let h_997b75fb88 = h_e2fef93d53 * ramp_length;
-        let h_fc12d8a036 = h_1973cb9060 + h_997b75fb88;
-        let k_7a44bef380 = h_fc12d8a036;
-        let h_ffb1b86f48 = h_768825418a + h_f0ca4cade0;
-        let h_51f1aeed06 = h_ffb1b86f48 * ramp_mass_per_length;
-        let h_40cf83a062 = h_51f1aeed06 + h_fa0cc2d22e;
-        let h_46c52731b7 = h_40cf83a062 * ramp_length;
-        let h_44f501a7c6 = h_77c8e3be9f * h_def5632453;
-        let h_ef193e6b29 = h_44f501a7c6 + h_fb76c2cd77;
-        let h_a192584ae8 = h_9dcd04426b * h_ef193e6b29;
-        let h_fa11025cd5 = h_46c52731b7 + h_a192584ae8;
-        let k_7a8fd201c3 = h_fa11025cd5;
-        let k_7a9ebc37fa = h_47cdd5f329;
-        let h_d6b3a043b5 = h_9a447ab0bd * h_b81306a745;
-        let h_b28126d167 = h_d6b3a043b5 + h_fad20316cf;
-        let h_101955411c = h_b28126d167 * ramp_support;
-        let h_57ab551143 = T::c(0.25) * h_2700e14367;
-        let h_0e5ff4ade7 = h_101955411c + h_57ab551143 + h_5e47ce1340;
-        let h_33d2f2b5de = h_0e5ff4ade7 * ramp_support;
-        let h_1971c41490 = h_33d2f2b5de + h_bf533c083c + h_db6a5cc04b;
-        let h_b0f761073e = h_1971c41490 * h_77c8e3be9f;
-        let h_27c7eb6c71 = h_2318376db4 + h_b0f761073e;
-        let h_62ed560282 = h_27c7eb6c71 * h_8dbed87d34;
-        let h_b584752200 = h_d47f971ede + h_e021f55cfa;
-        let h_3cc2a62777 = h_8dbed87d34 * h_b584752200;
-        let h_8796d41cf8 = h_38d9eb6311 + h_654cc0f258;
-        let h_5471fe28ee = h_7a402b5b5c * h_8796d41cf8;
-        let h_a8d9934c4d = h_5471fe28ee + h_8720ee18f1;
-        let h_8b3e9bdc65 = h_a8d9934c4d * ramp_length;
-        let h_a51b8dedf4 = h_3cc2a62777 + h_8b3e9bdc65;
-        let h_c17f41171b = h_a51b8dedf4 * ramp_length;
-        let h_0e6d7addd4 = h_2d2661a3c7 + h_e68a2fdafc;
-        let h_440427fed6 = h_0e6d7addd4 * h_77c8e3be9f;
-        let h_ad8445ae4a = h_440427fed6 + h_ff15fe5f97;
-        let h_f76a0f357e = h_7a402b5b5c * h_ad8445ae4a;
-        let h_a0edbb3095 = h_c17f41171b + h_f76a0f357e;
-        let h_e88032f338 = h_a0edbb3095 * ramp_length;
-        let h_082a63b617 = h_62ed560282 + h_e88032f338;
-        let k_7aa6c5e9f6 = h_082a63b617;
-        let k_7aaf17349e = h_54db499633;
-        let k_7ad19b3750 = h_fc69cb6b99;
-        let k_7af5116df6 = h_1fe9c8964e;
-        let k_7b22dced88 = h_d54133b562;
-        let h_8ad0212378 = T::c(0.25) * pivot_x;
-        let h_2f3fee2d82 = h_8ad0212378 * h_c738b73b74;
-        let h_c7d25da829 = h_8ad0212378 * h_b4a3bca409;
-        let h_d853521036 = h_296b48841e * h_a78c525189;
-        let h_54421bdcc4 = h_c7d25da829 + h_d853521036;
-        let h_c256d4179f = h_54421bdcc4 * ramp_length;
-        let h_9cdab23f4e = h_c256d4179f + h_c574f01d1c;
-        let h_52693c86db = h_9cdab23f4e * ramp_length;
-        let h_eb8747d5a7 = h_de0adb3376 * ramp_support;
-        let h_2212476969 = h_52693c86db + h_eb8747d5a7;
-        let h_841690b642 = h_2212476969 * ramp_length;
-        let h_6538a6bf5b = h_2f3fee2d82 + h_841690b642;
-        let k_7b2fe9f459 = h_6538a6bf5b;
-        let k_7b33918559 = rocket_mass;
-        let k_7b387252a1 = h_55dc08d122;
-        let k_7b717f06b0 = h_4f6e71a2e4;
-        let k_7b95632626 = h_3a06a777b5;
-        let k_7b95682626 = h_aa62610c86;
-        let k_7ba09d6410 = rocket_mass;
-        let k_7bdb764aa3 = h_100f276522;
-        let k_7be4773610 = h_f510888a65;
-        let k_7be4bf5857 = h_e52a9e8041;
-        let k_7bfce908ee = h_7604bf03c3;
-        let k_7c3e93c09b = h_1fe9c8964e;
-        let k_7c5e4d447a = h_0e81779363;
-        let k_7c68d4e4b0 = h_6e328098a7;
-        let k_7c8a4dda9f = h_fc69cb6b99;
-        let k_7c8a96840b = h_c57e2a933e;
-        let k_7c9c35265a = h_9f26065a38;
-        let k_7cb1336567 = h_0e81779363;
-        let k_7ccdf5a79d = h_4f6e71a2e4;
-        let k_7d149b7520 = h_6e328098a7;
-        let k_7d28a0673b = h_fc69cb6b99;
-        let k_7d28a57c4a = rocket_mass;
-        let k_7d51887a5e = h_e14fd72b95;
-        let k_7d518d7a5e = h_5361d08556;
-        let k_7d77e2a5b2 = h_4f6e71a2e4;
-        let k_7dce4a6807 = h_95a0595759;
-        let h_7774bf5236 = h_8d8f28eba4 * h_b4a3bca409;
-        let h_dc3dd5d9f8 = h_296b48841e * h_45ad47cda4;
-        let h_bf21dd30d3 = h_7774bf5236 + h_dc3dd5d9f8;
-        let h_cb6bb5842f = h_bf21dd30d3 * ramp_length;
-        let h_58a6b313f2 = h_76826271f0 + h_cb6bb5842f;
-        let h_2df2ffc7aa = h_58a6b313f2 * ramp_length;
-        let h_5f9072b412 = h_1f25d133dc * ramp_support;
-        let h_d9f2cbfd44 = h_2df2ffc7aa + h_5f9072b412;
-        let h_5fdff8f571 = h_d9f2cbfd44 * ramp_length;
-        let h_b0d94ee063 = h_8d8f28eba4 * h_c738b73b74;
-        let h_0e545b38d6 = h_5fdff8f571 + h_b0d94ee063;
-        let k_7df90c42f5 = h_0e545b38d6;
-        let k_7dfcc0840c = h_c57e2a933e;
-        let k_7e048d249c = h_0e81779363;
-        let k_7e06aedd76 = h_1fe9c8964e;
-        let h_21fec26ceb = T::c(0.16666666666666666) * h_475b0c0bd9;
-        let k_7e33c8fdc5 = h_21fec26ceb;
-        let k_7e39f9b1a4 = rocket_mass;
-        let h_9611d79949 = -(h_7a402b5b5c);
-        let k_7e5d74e03c = h_9611d79949;
-        let k_7ea81ef5ad = h_21e4471d26;
-        let h_615397b381 = h_bb9fa26f7c * pivot_x;
-        let k_7ea83b89d7 = h_615397b381;
-        let k_7ebf9890ef = h_f510888a65;
-        let h_d364d1ef88 = h_1d21ee585f * h_d847e5de7d;
-        let h_67979268cd = h_5131f520b2 + h_d364d1ef88;
-        let h_6d137b40ff = h_67979268cd * ramp_length;
-        let k_7ec298cb46 = h_6d137b40ff;
-        let k_7ed0e61683 = h_c57e2a933e;
-        let k_7ed7d789bb = h_3e90b964c2;
-        let k_7ef3449c8f = h_129aea8981;
-        let k_7ef5edc303 = h_1fe9c8964e;
-        let k_7f02517671 = h_8f233e06f7;
-        let k_7f1a1a68ce = h_368baab6bd;
-        let k_7f28c3859a = h_35ac32db74;
-        let k_7f3f344fd7 = h_35ac32db74;
-        let k_7f4cbfc204 = h_0e81779363;
-        let h_bf96b41ca9 = h_253cee11ab * h_64aa0f8809;
-        let h_11fd6fe51e = T::c(-1.3333333333333333) * h_9205de02cf;
-        let h_3618b4adcc = h_106a37ce01 * h_a7932e5189;
-        let h_a6f60bad67 = h_11fd6fe51e + h_3618b4adcc;
-        let h_c2241adc29 = h_a6f60bad67 * ramp_mass_per_length;
-        let h_6c97df1b78 = h_bf96b41ca9 + h_c2241adc29;
-        let h_1c538976ed = h_6c97df1b78 * ramp_length;
-        let h_c00a6d8b38 = h_1c538976ed + h_c022b795ad;
-        let k_7f51f3b732 = h_c00a6d8b38;
-        let k_7f5a7ba6a5 = h_1fe9c8964e;
-        let k_7f61fa587c = h_f49a799b3d;
-        let k_7f61ff587c = h_0b5647693e;
-        let k_7f736f19c9 = h_e52a9e8041;
-        let h_8d5620659f = h_c3d426b16e * h_db39e62e60;
-        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
-        let h_6672fc17e9 = h_8d5620659f + h_de7834afa7;
-        let k_7f74223e67 = h_6672fc17e9;
-        let k_7f74233e67 = h_6aea5be255;
-        let h_351efbea5e = girder_damping * h_8925896125;
-        let k_7f8482e8ac = h_351efbea5e;
-        let k_7f8c2cd7b2 = h_8f233e06f7;
-        let k_7f90cbc6e1 = h_100f276522;
-        let k_7fbd6549d3 = h_8086f3e271;
-        let k_7fe2ee826a = rocket_mass;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
-        let k_80236739c1 = h_f490559b3d;
-        let k_80236a39c1 = h_0b606b693e;
-        let k_802587898f = h_21e4471d26;
-        let k_8028b27ea6 = h_35ac32db74;
-        let k_8042b4383d = h_1fe9c8964e;
-        let k_8055929936 = h_30681fcf3b;
-        let h_a4d9c14ff7 = h_3d5f675d24 + h_a96cf79c9e;
-        let h_f79f2ce21e = h_a4d9c14ff7 * ramp_mass_per_length;
-        let h_401210f94a = h_29c6d300cd + h_f79f2ce21e;
-        let h_7b948b9ee5 = h_401210f94a * ramp_length;
-        let h_fbaf8963cb = h_29f88c6087 * h_dff38b59a8;
-        let h_56334ba337 = h_7b948b9ee5 + h_fbaf8963cb;
-        let k_805fe56cce = h_56334ba337;
-        let k_8086ab65c5 = h_4f6e71a2e4;
-        let k_8088ca704a = h_35ac32db74;
-        let k_808b28d25e = h_7e2b8bbce4;
-        let k_80925e4a77 = h_0e81779363;
-        let k_80fcbfe50d = h_19ea466923;
-        let h_690484c760 = T::c(-0.5) * h_c738b73b74;
-        let h_783e1dad12 = T::c(-0.5) * h_b4a3bca409;
-        let h_ef6c9b0a1a = T::c(2.0) * h_296b48841e;
-        let h_5b3e22fa1d = h_783e1dad12 + h_ef6c9b0a1a;
-        let h_bda9e3352e = h_5b3e22fa1d * ramp_length;
-        let h_bf829cbd3f = h_53e3766aa4 + h_bda9e3352e;
-        let h_aa2ba163c9 = h_bf829cbd3f * ramp_length;
-        let h_eb7f0154fe = h_9204b6740b * ramp_support;
-        let h_4ec42dae2f = h_aa2ba163c9 + h_eb7f0154fe;
-        let h_b9240623ae = h_4ec42dae2f * ramp_length;
-        let h_a34e6a7263 = h_690484c760 + h_b9240623ae;
-        let k_817d246ba9 = h_a34e6a7263;
-        let k_81976e7a35 = rocket_mass;
-        let k_81b620aed3 = h_0e81779363;
-        let k_81bdd02c93 = h_1fe9c8964e;
-        let k_81ce4fa7b0 = h_15d1e0a303;
-        let k_824f591f0e = rocket_mass;
-        let k_82789fed8c = rocket_mass;
-        let k_827bc0093a = h_fcc68df7f1;
-        let k_8280fc152b = h_3e90b964c2;
-        let k_828f3d918b = h_0e81779363;
-        let k_8293af5d9c = rocket_mass;
-        let k_8298aa5eba = h_35a805d968;
-        let k_82b06243fb = h_1fe9c8964e;
-        let k_82bb97b01a = rocket_mass;
-        let k_82c296243e = h_1fe9c8964e;
-        let k_82d37054c2 = h_8f233e06f7;
-        let k_82d6de1904 = h_21e4471d26;
-        let k_82d76b6b28 = h_21e4471d26;
-        let k_82e80939a2 = h_bcaa8d1793;
-        let k_82eb5d46b0 = h_35ac32db74;
-        let k_831f9e3a4f = rocket_mass;
-        let k_833001e4b8 = h_0e81779363;
-        let k_833e7373ce = h_c57e2a933e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let k_83707ffca4 = h_21b536a3ca;
-        let h_36281abd82 = h_0b22b51638 * turret_mass;
-        let k_837080fca4 = h_36281abd82;
-        let k_83759876da = h_0e81779363;
-        let k_838bc06adb = h_a78c525189;
-        let k_839212a019 = h_fcc68df7f1;
-        let k_83aebaf72f = h_c8a4e960af;
-        let h_6f6f77d70e = h_1927cf0aae * h_1fee1cc90a;
-        let h_93c508130d = h_9dcd04426b * h_c67109a473;
-        let h_75406e8f08 = h_6f6f77d70e + h_93c508130d;
-        let k_83e8d07b3a = h_75406e8f08;
-        let k_841e94b5d9 = h_6d137b40ff;
-        let k_842aacf76a = h_1fe9c8964e;
-        let k_84330f73e5 = h_e440db9e8a;
-        let h_03a6075c73 = T::c(0.16666666666666666) * h_940f4603c4;
-        let h_23655ff8b0 = T::c(-0.08333333333333333) * h_db7bc716a3;
-        let h_7eb03af492 = h_03a6075c73 + h_23655ff8b0;
-        let k_845a82b317 = h_7eb03af492;
-        let k_845c10821f = h_f1da18f9c8;
-        let k_845c11821f = h_938fae4bc6;
-        let k_847f83b4a2 = rocket_mass;
-        let k_8482dfda8e = rocket_mass;
-        let k_84aaffe701 = h_abb1cc3518;
-        let k_84bfed6958 = h_1fe9c8964e;
-        let k_84c467ffd4 = rocket_mass;
-        let k_84e19c52e6 = h_1fe9c8964e;
-        let k_84ff3aefcc = h_e13bded230;
-        let k_8508dbf0c2 = h_f510888a65;
-        let k_853ed0dbaf = rocket_mass;
-        let k_8554395955 = rocket_mass;
-        let k_85655665f8 = h_0e81779363;
-        let k_8586231bb9 = h_0e81779363;
-        let k_85a77af39c = h_14e6468faf;
-        let k_85adea0059 = h_01f2eb0ce2;
-        let k_85b5bfcffe = h_0582f4baec;
-        let k_85b5c4cffe = h_736e381796;
-        let k_85b5c5cffe = h_97b0ffe6f3;
-        let k_85c3f62673 = h_c57e2a933e;
-        let h_c508068704 = T::c(-0.03333333333333333) * h_ca8ac9a245;
-        let h_b93019a3ab = h_6a54cc100b + h_c508068704;
-        let h_924efea251 = h_77c8e3be9f * h_b93019a3ab;
-        let h_2ce9eff31e = h_924efea251 + h_a3fd57e3d2;
-        let h_ba2a1aa427 = h_2ce9eff31e * h_77c8e3be9f;
-        let h_0a3c2c335c = h_165638748c + h_ba2a1aa427;
-        let h_328e5484bd = h_0a3c2c335c * h_b04482ee9e;
-        let h_d90b2a3220 = h_273508fa37 + h_ea5e497b53;
-        let h_074fd04b91 = h_77c8e3be9f * h_d90b2a3220;
-        let h_47343306db = h_074fd04b91 + h_bb665056db;
-        let h_1b36ef7365 = h_47343306db * h_9dcd04426b;
-        let h_5a6d4bb79a = T::c(-0.8333333333333334) * h_b9ca03f5c8;
-        let h_509af1e7f9 = h_4d9e37ed70 + h_5a6d4bb79a;
-        let h_bc1ca1d67e = h_509af1e7f9 * ramp_mass_per_length;
-        let h_08d04ae54c = h_3e0e92fff4 + h_bc1ca1d67e;
-        let h_3f12964a1c = h_08d04ae54c * ramp_length;
-        let h_f9388fbf60 = T::c(3.2) * h_b9ca03f5c8;
-        let h_613ea7e5db = h_7f12e74582 + h_f9388fbf60;
-        let h_acfcfbb7ae = h_613ea7e5db * h_9dcd04426b;
-        let h_54f9441197 = h_3f12964a1c + h_acfcfbb7ae;
-        let h_377afcf1d5 = h_54f9441197 * ramp_length;
-        let h_8ffc9afe13 = h_34b303f490 + h_bc17e8da07;
-        let h_219deb8606 = h_77c8e3be9f * h_8ffc9afe13;
-        let h_283c3395c7 = h_219deb8606 + h_6397e55ecf;
-        let h_59d7b2fa4a = h_283c3395c7 * ramp_mass_per_length;
-        let h_fe4b756647 = h_377afcf1d5 + h_59d7b2fa4a;
-        let h_473df1e16e = h_fe4b756647 * ramp_length;
-        let h_f7c18df3ad = h_1b36ef7365 + h_473df1e16e;
-        let h_d6069150fd = h_f7c18df3ad * ramp_length;
-        let h_a0485d1e86 = h_328e5484bd + h_d6069150fd;
-        let k_85ca2fbf7f = h_a0485d1e86;
-        let k_85ca31bf7f = h_625a5cd460;
-        let h_b835700c21 = h_582d9eb80b + h_bfc456dc4f;
-        let h_f29bc1f8f9 = h_77c8e3be9f * h_b835700c21;
-        let h_7a74a939c6 = h_2318376db4 + h_f29bc1f8f9;
-        let h_3ea5d27dd9 = h_7a74a939c6 * h_9dcd04426b;
-        let h_fe2a509599 = h_a7d64e0f67 + h_e2aa2dfdf0;
-        let h_2d083ca3cc = h_77c8e3be9f * h_fe2a509599;
-        let h_5d999dba3b = h_2d083ca3cc + h_43e384ed74;
-        let h_4c1c75526d = h_5d999dba3b * ramp_mass_per_length;
-        let h_f1d2161550 = T::c(1.6666666666666667) * h_b9ca03f5c8;
-        let h_ad497805b5 = h_932aeb4b57 + h_f1d2161550;
-        let h_e9e5619d18 = h_ad497805b5 * ramp_mass_per_length;
-        let h_583916ac39 = h_10d835cb33 + h_e9e5619d18;
-        let h_2b3cea2a59 = h_583916ac39 * ramp_length;
-        let h_a85a00c628 = T::c(-6.4) * h_b9ca03f5c8;
-        let h_3732d8035a = h_270e643cd3 + h_a85a00c628;
-        let h_32c83111f2 = h_3732d8035a * h_9dcd04426b;
-        let h_a885807791 = h_2b3cea2a59 + h_32c83111f2;
-        let h_bfcd1ec3ba = h_a885807791 * ramp_length;
-        let h_550ace4a57 = h_4c1c75526d + h_bfcd1ec3ba;
-        let h_f96893c7e0 = h_550ace4a57 * ramp_length;
-        let h_e565e0b2bc = h_3ea5d27dd9 + h_f96893c7e0;
-        let h_99536bc511 = h_e565e0b2bc * ramp_length;
-        let h_b2a475afd2 = T::c(0.06666666666666667) * h_ca8ac9a245;
-        let h_4af2081d0a = h_0e3fc89a2e + h_b2a475afd2;
-        let h_7ae8295b87 = h_4af2081d0a * h_77c8e3be9f;
-        let h_5d8214871d = h_7ae8295b87 + h_b9ca03f5c8;
-        let h_9ad7ac9dd4 = h_5d8214871d * h_77c8e3be9f;
-        let h_557f7a52ca = h_82e059cd1e + h_9ad7ac9dd4;
-        let h_e4d5509075 = h_557f7a52ca * h_b04482ee9e;
-        let h_8245b39a29 = h_99536bc511 + h_e4d5509075;
-        let k_85ca34bf7f = h_8245b39a29;
-        let k_85ca35bf7f = h_d2ffc50209;
-        let k_865b527f7f = h_1fe9c8964e;
-        let k_8661702a7f = h_0e81779363;
-        let k_8686bb2494 = h_4f6e71a2e4;
-        let k_86c405fcf6 = h_04984fc182;
-        let k_86e94d627f = h_e14b49c7c3;
-        let k_870574434a = h_0e81779363;
-        let k_872cc65bea = h_30681fcf3b;
-        let k_8731e5ab6e = h_0e81779363;
-        let k_873252be33 = h_0e81779363;
-        let k_8739666bac = h_4f6e71a2e4;
-        let k_875d632203 = h_368baab6bd;
-        let k_875d642203 = h_a610c0b195;
-        let k_8760396237 = rocket_mass;
-        let k_87ad0ee9ab = h_0b87267f0f;
-        let k_87ca50d737 = h_4f6e71a2e4;
-        let k_87dcdf3710 = h_1ac0778641;
-        let k_87e1409380 = pivot_z;
-        let k_87e9f77da9 = h_98215528fe;
-        let k_87f4285550 = h_cd13376f0e;
-        let k_87fa6fc948 = h_7e2b8bbce4;
-        let k_8802a907cf = h_1fe9c8964e;
-        let k_8811815488 = h_8f233e06f7;
-        let k_88129378c7 = h_1fe9c8964e;
-        let k_8816bd8222 = h_3be34044b1;
-        let k_88885da81a = h_3430eca172;
-        let k_888862a81a = h_97b0ffe6f3;
-        let k_888863a81a = h_82eda33f2a;
-        let k_888c6673f5 = rocket_mass;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
-        let k_888dc32991 = h_09db680b86;
-        let k_888f90afa3 = h_c57e2a933e;
-        let k_88bafb0ecf = h_82eda33f2a;
-        let k_88e67c5112 = h_a1abf83cb1;
-        let k_88faadd169 = h_1fe9c8964e;
-        let k_8904ab73fe = rocket_mass;
-        let k_8954e53031 = h_01f2eb0ce2;
-        let k_8980c69e7b = h_8f233e06f7;
-        let k_8990c5c4bc = rocket_mass;
-        let k_89a01cdc63 = h_0e81779363;
-        let k_89bc7d9c96 = h_ca32a9accc;
-        let k_89ef25d351 = h_086fcf0646;
-        let k_89f348bb98 = h_21e4471d26;
-        let k_89f93464f4 = h_4f6e71a2e4;
-        let k_8a0ec0f2de = h_f2c481ae98;
-        let k_8a16fcf8c6 = h_0e81779363;
-        let k_8a5f076dfc = h_0e81779363;
-        let k_8a6c637d7f = h_0e81779363;
-        let k_8a8c907560 = h_eacbd9fbc7;
-        let h_8a3ecab3a2 = h_d16e7331ff * h_f2835f14ef;
-        let k_8ac3621ba3 = h_8a3ecab3a2;
-        let k_8ad48da548 = h_bcaa8d1793;
-        let k_8af8367f96 = h_b2921765b7;
-        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
-        let k_8b0c54fb19 = h_8626064983;
-        let k_8b1aafea65 = h_bcaa8d1793;
-        let k_8b1e4a538e = h_ad1bae38c3;
-        let k_8b27276ba3 = h_c66ccfd1ff;
-        let k_8b272a6ba3 = h_c66ccfd1ff;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
-        let h_d6a7b00c58 = T::c(1.8) * h_d16e7331ff * h_da8628fa83;
-        let k_8b334c4892 = h_d6a7b00c58;
-        let h_1dcb528c8e = T::c(3.0) * h_d16e7331ff;
-        let h_5900392b4c = h_1dcb528c8e * h_296b48841e;
-        let h_f5590d30e7 = T::c(-1.5) * h_20c3b130d2;
-        let h_d0df0526f5 = h_5900392b4c + h_f5590d30e7;
-        let k_8b334d4892 = h_d0df0526f5;
-        let h_637af08da9 = -(h_20c3b130d2);
-        let h_d97c1d2105 = h_637af08da9 + h_65634dd655;
-        let h_d0d20f4434 = h_d97c1d2105 * ramp_support;
-        let k_8b33524892 = h_d0d20f4434;
-        let k_8b6802993f = h_21e4471d26;
-        let k_8b70eee9e8 = h_0e81779363;
-        let k_8b78cacb3f = h_a7932e5189;
-        let k_8b8218a244 = h_21e4471d26;
-        let k_8b84ca3749 = pivot_x;
-        let k_8bc3db86c4 = h_f8bde8d180;
-        let k_8bda9cc90d = rocket_mass;
-        let k_8c0661c9a1 = h_3ae210fbb3;
-        let k_8c2028f00f = h_ad06803794;
-        let k_8c34c88e4a = h_94df12a854;
-        let k_8c50c13c9e = h_0e81779363;
-        let k_8c67742f9d = rocket_mass;
-        let k_8c8f6f1cbb = h_0e81779363;
-        let k_8ca2faede9 = h_5e1318094d;
-        let k_8ca4d5c52c = h_fc69cb6b99;
-        let k_8cb093992c = h_aa2330c43a;
-        let h_9917ea5257 = h_5c09821722 * h_77c8e3be9f;
-        let h_09eb12a656 = h_45f39ed48a * ramp_support;
-        let h_cf34e33b2f = h_9247c0c720 * ramp_support;
-        let h_c2a5f3db72 = T::c(2.0) * h_4d447ee8fd;
-        let h_dd54ded275 = T::c(-0.2857142857142857) * h_fe0fbf578a;
-        let h_df93997d3b = h_c2a5f3db72 + h_dd54ded275;
-        let h_33b2a952cd = h_df93997d3b * ramp_length;
-        let h_3a0754a7e8 = h_33b2a952cd + h_4c5faea34b;
-        let h_fefa6db7ad = h_3a0754a7e8 * ramp_length;
-        let h_f46e6062c4 = h_cf34e33b2f + h_fefa6db7ad;
-        let h_b9bee67d8c = h_f46e6062c4 * ramp_length;
-        let h_97896e7e71 = h_b9bee67d8c + h_f2364194dd;
-        let h_2dea3f0d1b = h_97896e7e71 * ramp_length;
-        let h_b7526f3a25 = h_09eb12a656 + h_2dea3f0d1b;
-        let h_da51b6b020 = h_b7526f3a25 * ramp_length;
-        let h_3ccea3d8d2 = h_9917ea5257 + h_da51b6b020;
-        let h_0f283127a7 = h_3ccea3d8d2 * ramp_length;
-        let h_ac2fed7dbb = h_d50bd10c44 * h_fdac39ae61;
-        let h_3f2723330c = h_0f283127a7 + h_ac2fed7dbb;
-        let k_8cb094992c = h_3f2723330c;
-        let k_8cf8584ac3 = h_0e81779363;
-        let k_8cffe60660 = h_1fe9c8964e;
-        let k_8d0041e06a = h_14e6468faf;
-        let k_8d07713bc2 = h_30681fcf3b;
-        let k_8d16051c6e = h_267d93ce09;
-        let k_8d1671bd3a = h_0e81779363;
-        let k_8d16ea3060 = h_f32cd54148;
-        let k_8d1b17e257 = h_0e81779363;
-        let k_8d731d9637 = h_1fe9c8964e;
-        let h_6591262c80 = h_9dcd04426b * h_ced501c353;
-        let h_b1d4d32910 = h_1fee1cc90a * h_fc478df75a;
-        let h_0a88409ba2 = h_6591262c80 + h_b1d4d32910;
-        let k_8d86c8f7bc = h_0a88409ba2;
-        let k_8dc342a247 = h_8f776f6821;
-        let k_8dc343a247 = h_a0485d1e86;
-        let h_994614f054 = T::c(-0.6666666666666666) * h_566d619056;
-        let h_49cc5256cf = h_2318376db4 + h_994614f054;
-        let h_73762a47e0 = h_49cc5256cf * h_9dcd04426b;
-        let h_a088cd425c = T::c(1.6666666666666667) * h_566d619056;
-        let h_84f0b1c0c4 = h_43e384ed74 + h_a088cd425c;
-        let h_16b45b9e00 = h_84f0b1c0c4 * ramp_mass_per_length;
-        let h_32cbfd7b42 = T::c(0.4) * h_1058768c03;
-        let h_bf3178b54f = T::c(-1.4) * h_950d4fe1e3;
-        let h_164495f9fc = h_32cbfd7b42 + h_bf3178b54f;
-        let h_65cb7874ec = h_164495f9fc * ramp_length;
-        let h_2753fff5d6 = h_16b45b9e00 + h_65cb7874ec;
-        let h_cc0f381691 = h_2753fff5d6 * ramp_length;
-        let h_534f24b58d = h_73762a47e0 + h_cc0f381691;
-        let h_c391081a34 = h_534f24b58d * ramp_length;
-        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
-        let h_de84eeb2aa = T::c(-0.3333333333333333) * h_eaa9498167;
-        let h_5f25c34947 = h_c391081a34 + h_de84eeb2aa;
-        let k_8dc344a247 = h_5f25c34947;
-        let k_8dc346a247 = h_55b216d0d5;
-        let k_8dc68b5a9c = h_a7932e5189;
-        let k_8dd5a44439 = h_b9f4329758;
-        let k_8df1add1d8 = h_8f233e06f7;
-        let k_8df7c06d38 = h_bcaa8d1793;
-        let k_8e00fa01f1 = h_0e81779363;
-        let h_c3fdaace24 = h_bb9fa26f7c * h_d847e5de7d;
-        let k_8e0306e746 = h_c3fdaace24;
-        let h_3c53532c95 = h_6baa0b6a0d * h_f14d3853ae;
-        let h_e4ac2f4404 = gravity * h_950506c473;
-        let h_b8fab854f5 = h_3c53532c95 + h_e4ac2f4404;
-        let h_25a06e3e42 = h_b8fab854f5 * ramp_length;
-        let h_476dcab31d = h_a319e9788e * h_f14d3853ae;
-        let h_267680c59e = h_25a06e3e42 + h_476dcab31d;
-        let k_8e598eb227 = h_267680c59e;
-        let k_8e72cfc58c = h_0e81779363;
-        let k_8e8dfa3ee4 = h_01f2eb0ce2;
-        let k_8e903ecaa3 = h_35ac32db74;
-        let k_8e922d7189 = h_9df60e108d;
-        let k_8e99a867ff = h_143af65805;
-        let k_8ecf5cc22a = h_d54133b562;
-        let k_8ecf61c22a = h_0582f4baec;
-        let k_8ecf62c22a = h_3430eca172;
-        let k_8ef9f05313 = h_c57e2a933e;
-        let h_dab5a35bb7 = T::c(-0.08333333333333333) * h_89e613965b;
-        let k_8efb84abdb = h_dab5a35bb7;
-        let k_8efd7d312e = h_e13bded230;
-        let k_8f09513e65 = h_0e81779363;
-        let k_8f272e1c14 = h_8f233e06f7;
-        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
-        let k_8f5fbf74fd = h_55eebc20fd;
-        let k_8f77818767 = h_21fec26ceb;
-        let k_8f7da4bb14 = h_e440db9e8a;
-        let h_04b6124f1a = h_e37dda44a0 * ramp_mass_per_length;
-        let k_8f854b01f5 = h_04b6124f1a;
-        let h_484ad12b75 = h_15baeaf1c7 + h_2e8c7339cf;
-        let k_8f8d6f1dec = h_484ad12b75;
-        let k_8fac629698 = h_0b6595ea70;
-        let k_8fb8954f27 = h_0e81779363;
-        let h_4a2b5045ba = h_9dcd04426b * h_f657835dcb;
-        let h_bcaf82d988 = h_4a2b5045ba + h_5987eb1ecc;
-        let h_8a16cf6606 = h_bcaf82d988 * ramp_length;
-        let h_f68b3985a9 = h_3d700caeba * h_b04482ee9e;
-        let h_c28ffdc9b9 = h_8a16cf6606 + h_f68b3985a9;
-        let k_8fd497c83c = h_c28ffdc9b9;
-        let k_8ff68a6e1d = h_e440db9e8a;
-        let k_900f0f563e = h_c57e2a933e;
-        let k_90487839d5 = h_1fe9c8964e;
-        let k_906a8edfb3 = h_c57e2a933e;
-        let k_907f348656 = h_1fe9c8964e;
-        let k_90b225d096 = h_35a805d968;
-        let k_90f85703b1 = h_15d1e0a303;
-        let k_9101dcce3d = h_21e4471d26;
-        let k_9135964cbe = h_4f6e71a2e4;
-        let k_91662bae13 = h_15d1e0a303;
-        let k_9178336308 = h_8db51cdd4f;
-        let k_9183ae9014 = h_0e81779363;
-        let k_91a68c8062 = h_decc884d62;
-        let k_91bb5a3eb9 = pivot_x;
-        let k_91e645e5d9 = h_4f6e71a2e4;
-        let k_91f37dde32 = h_35ac32db74;
-        let k_91f3cf071e = h_1fe9c8964e;
-        let h_0c8ca8a54d = T::c(0.08333333333333333) * h_c75c015ba4;
-        let h_6032dc7e81 = T::c(-0.16666666666666666) * h_f14d3853ae;
-        let h_6349a39ef5 = h_0c8ca8a54d + h_6032dc7e81;
-        let k_921b3212fd = h_6349a39ef5;
-        let k_923a6f2ab6 = h_e3e7f92bef;
-        let k_923a752ab6 = h_1de4cac0c8;
-        let k_923a762ab6 = h_fe9daff9b3;
-        let k_928dec0cf9 = h_e13bded230;
-        let k_928f4ea967 = h_5679eb9698;
-        let k_92a3bd3a48 = h_c3fdaace24;
-        let k_92a7b0fbbc = h_35ac32db74;
-        let k_92abaff87e = h_4f6e71a2e4;
-        let k_92b50b08e8 = rocket_mass;
-        let k_92c8391ada = h_fc69cb6b99;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
-        let k_92e5cab0d5 = h_0173152e12;
-        let k_9318e31f73 = h_1fe9c8964e;
-        let k_9335487bdc = rocket_mass;
-        let k_9350bf0f58 = h_f404264e04;
-        let k_93544b169d = h_0e81779363;
-        let k_936c29d8b1 = h_0e81779363;
-        let h_6dbd081dea = T::c(0.1) * h_c57cd3ecdd;
-        let h_378ea5a29e = h_6dbd081dea + h_c7b6f13a88;
-        let h_6a05bbfb75 = h_378ea5a29e * ramp_length;
-        let h_9af32b3452 = T::c(-0.08333333333333333) * h_f2835f14ef;
-        let h_5a49f55c8a = h_6a05bbfb75 + h_9af32b3452;
-        let k_94024ed68a = h_5a49f55c8a;
-        let h_0d794116fc = h_0fc40d16cd * h_77c8e3be9f;
-        let h_5c670ec877 = T::c(-0.023809523809523808) * h_b4a3bca409;
-        let h_8a760e33c4 = T::c(0.13333333333333333) * h_296b48841e;
-        let h_ea6c6d41c2 = h_5c670ec877 + h_8a760e33c4;
-        let h_71824a9bc3 = h_ea6c6d41c2 * ramp_length;
-        let h_1c0fbba1b4 = h_71824a9bc3 + h_f8b81b06d8;
-        let h_313b306992 = h_1c0fbba1b4 * ramp_length;
-        let h_64028e689e = h_8eb8f7dd07 * ramp_support;
-        let h_7beead168b = h_313b306992 + h_64028e689e;
-        let h_ce971d7ecf = h_7beead168b * ramp_length;
-        let h_a2c3e24e82 = h_0d794116fc + h_ce971d7ecf;
-        let k_94024fd68a = h_a2c3e24e82;
-        let h_822ccc1550 = h_05cbbcd07c * ramp_support;
-        let h_d3fed60c99 = T::c(0.009523809523809525) * ramp_length;
-        let h_2a077744b6 = h_822ccc1550 + h_d3fed60c99;
-        let k_940250d68a = h_2a077744b6;
-        let k_940d705e3a = h_35a805d968;
-        let k_9470bca179 = h_196d8b545a;
-        let k_947d7b5a2b = h_21e4471d26;
-        let k_94e4b57a5e = h_0e81779363;
-        let k_94fd58bfc5 = h_30681fcf3b;
-        let k_951041da03 = h_4f6e71a2e4;
-        let k_9521fb7599 = h_31beb41ca0;
-        let k_95477d155b = h_6eb23de2c1;
-        let h_d7f3c25ddd = h_cba07c2eee + h_f804c9f4cf;
-        let h_7adf573b68 = h_d7f3c25ddd * h_f8cff2ec95;
-        let h_41d69d3fe8 = T::c(24.0) * h_2700e14367;
-        let h_e9e841667b = T::c(-24.0) * h_9a447ab0bd;
-        let h_0920fb898b = h_41d69d3fe8 + h_e9e841667b + h_f6e01a6fba;
-        let h_425b11ddb3 = h_0920fb898b * h_f8cff2ec95;
-        let h_17ef619456 = h_02d44334f9 * h_6905e09dfb;
-        let h_cae754b3ba = T::c(36.0) * h_a80a60bb15;
-        let h_68da94b88d = h_cae754b3ba * h_de87160fef;
-        let h_24448d8ff4 = h_17ef619456 + h_68da94b88d;
-        let h_46237f4495 = h_24448d8ff4 * ramp_support;
-        let h_dafe36ab56 = T::c(-144.0) * h_6a0a2221b0;
-        let h_53d964185a = h_46237f4495 + h_dafe36ab56;
-        let h_12a82168a0 = h_53d964185a * ramp_support;
-        let h_8f6443ec6b = T::c(36.0) * h_c5d8ad2357;
-        let h_9a98e3fec5 = T::c(12.0) * h_af01a08272;
-        let h_b372497b88 = h_8f6443ec6b + h_9a98e3fec5;
-        let h_38bba4b377 = h_b372497b88 * h_f8cff2ec95;
-        let h_556b332cd3 = h_12a82168a0 + h_38bba4b377;
-        let h_4e420c4edd = h_556b332cd3 * ramp_support;
-        let h_418436f0d6 = h_425b11ddb3 + h_4e420c4edd;
-        let h_b009e74232 = h_418436f0d6 * ramp_support;
-        let h_730d685a09 = T::c(576.0) * h_547b0616e9;
-        let h_dd6828df1b = T::c(216.0) * h_6a0a2221b0;
-        let h_c77aacb58a = h_730d685a09 + h_dd6828df1b;
-        let h_38c4633824 = h_c77aacb58a * ramp_support;
-        let h_8aaa3ed7ec = h_23929f8f5e * h_49ecda92be;
-        let h_ee9897b985 = h_38c4633824 + h_8aaa3ed7ec;
-        let h_321794d852 = h_ee9897b985 * ramp_support;
-        let h_99d319c445 = h_aa145bcaff * h_d5fbb590dd;
-        let h_3271cb2beb = T::c(-2016.0) * h_547b0616e9;
-        let h_00bd770417 = h_3271cb2beb + h_dafe36ab56;
-        let h_59176376ca = h_00bd770417 * ramp_support;
-        let h_74a523bb92 = T::c(4032.0) * h_547b0616e9;
-        let h_db40cb2665 = h_825090be24 * h_a80a60bb15;
-        let h_055141c536 = T::c(4032.0) * h_408f2cd8fc;
-        let h_7b88680e5c = h_23929f8f5e * h_df0390d36d;
-        let h_cf210a98de = T::c(576.0) * h_88bf3512a1;
-        let h_7df320e192 = h_7b88680e5c + h_cf210a98de;
-        let h_a2f65fd3fe = h_7df320e192 * ramp_length;
-        let h_dada6710c2 = T::c(-2016.0) * h_52b60ae528;
-        let h_ffe165ae03 = h_a2f65fd3fe + h_dada6710c2;
-        let h_b0d636f56b = h_ffe165ae03 * ramp_length;
-        let h_a81281bd59 = h_055141c536 + h_b0d636f56b;
-        let h_4c6b0f8141 = h_a81281bd59 * ramp_length;
-        let h_baac2a4ba8 = T::c(-5040.0) * h_f9927b1b57;
-        let h_5601057427 = h_4c6b0f8141 + h_baac2a4ba8;
-        let h_ecbecb9b3c = h_5601057427 * ramp_length;
-        let h_ffd14cc808 = h_74a523bb92 + h_db40cb2665 + h_ecbecb9b3c;
-        let h_598380c09d = h_ffd14cc808 * ramp_length;
-        let h_ba6e9a7c86 = T::c(36.0) * h_77b2f56a9a;
-        let h_0e9b627b58 = h_59176376ca + h_598380c09d + h_ba6e9a7c86;
-        let h_b6fc88da60 = h_0e9b627b58 * ramp_length;
-        let h_b8fdd48f2e = h_321794d852 + h_99d319c445 + h_b6fc88da60;
-        let h_b42f0f59bf = h_b8fdd48f2e * ramp_length;
-        let h_3f285c4714 = h_7adf573b68 + h_b009e74232 + h_b42f0f59bf;
-        let k_95477e155b = h_3f285c4714;
-        let k_95477f155b = h_84033c421f;
-        let k_954c227575 = h_c57e2a933e;
-        let k_955bde5399 = h_bcaa8d1793;
-        let k_95921099a6 = h_c57e2a933e;
-        let k_95a12325e2 = h_35a805d968;
-        let k_95c7d497b5 = h_21e4471d26;
-        let h_8c3d6361ea = h_9eb2fb389c * h_cc4d1631c9;
-        let h_da1032239c = h_106a37ce01 * h_1d1d5e2d9f;
-        let h_4832b07b67 = h_9dc9b0e4ad + h_da1032239c;
-        let h_ce7b846dc6 = h_4832b07b67 * ramp_mass_per_length;
-        let h_1e6458f846 = h_8c3d6361ea + h_ce7b846dc6;
-        let h_58d16e2cf8 = h_1e6458f846 * ramp_length;
-        let h_5c4b935863 = h_58d16e2cf8 + h_cf28152adf;
-        let k_960fae31ce = h_5c4b935863;
-        let k_961083e25c = h_f510888a65;
-        let k_96158d7951 = rocket_mass;
-        let k_9619b6c67e = rocket_mass;
-        let k_962eda9e62 = h_f32cd54148;
-        let k_963d6dfa58 = rocket_mass;
-        let k_9659f6859d = h_a78c525189;
-        let k_966a1a361a = rocket_mass;
-        let k_9676527d15 = h_0e81779363;
-        let k_967bef7f07 = h_9f26065a38;
-        let k_968967d51d = h_e52a9e8041;
-        let k_968ad2f28b = h_e440db9e8a;
-        let k_968ecb677c = h_30681fcf3b;
-        let k_96950862d5 = h_4427c75aa2;
-        let k_96a68e2110 = h_4f6e71a2e4;
-        let k_96c5174516 = h_1fe9c8964e;
-        let k_96c8eb6803 = h_d72848dc0f;
-        let k_96cbf56993 = h_0e81779363;
-        let h_1303655ff0 = T::c(1.3333333333333333) * h_de8d3fc6c2;
-        let h_0d7bb5bda2 = T::c(-0.4) * h_20c3b130d2;
-        let h_1388cb7db6 = T::c(0.8) * h_c5d8ad2357;
-        let h_5cf9c4df89 = T::c(0.45714285714285713) * h_ee6e4e29ac;
-        let h_4a9bc405d0 = T::c(0.05714285714285714) * h_1f8d79d752;
-        let h_6b7355094f = T::c(-0.3142857142857143) * h_d87fd95f04;
-        let h_41fa6561c7 = h_4a9bc405d0 + h_6b7355094f;
-        let h_75985cbda9 = h_41fa6561c7 * ramp_support;
-        let h_ea440ddb17 = h_5cf9c4df89 + h_75985cbda9;
-        let h_64994e8a1a = h_ea440ddb17 * ramp_support;
-        let h_6f21c49f27 = h_1388cb7db6 + h_64994e8a1a + h_687df6cd85;
-        let h_45438a5c7f = h_6f21c49f27 * ramp_support;
-        let h_acbb7e8e89 = h_0d7bb5bda2 + h_45438a5c7f;
-        let h_3b4a398d1d = h_77c8e3be9f * h_acbb7e8e89;
-        let h_e1ede3bf31 = h_1303655ff0 + h_3b4a398d1d;
-        let h_0dfefab30d = h_e1ede3bf31 * ramp_support;
-        let h_397da89286 = h_0dfefab30d + h_9a0b963eaa;
-        let h_62067ac8c4 = h_397da89286 * ramp_support;
-        let h_468db0c48e = h_62067ac8c4 + h_92190f905e;
-        let h_1a745cbc86 = h_468db0c48e * h_9dcd04426b;
-        let h_0ca9b697d9 = T::c(-0.06666666666666667) * h_2318376db4;
-        let h_49713ffe7a = T::c(6.8) * h_d5d69e9d17;
-        let h_9677827a82 = h_49713ffe7a + h_8f5ac1d81f;
-        let h_3ad1170030 = h_9677827a82 * ramp_support;
-        let h_6bb9f86504 = h_0ca9b697d9 + h_3ad1170030;
-        let h_58ea96a170 = h_6bb9f86504 * ramp_mass_per_length;
-        let h_c3740b6c24 = T::c(3.5428571428571427) * h_e491f8b10c;
-        let h_bb8ae6dc45 = T::c(-1.0857142857142856) * h_c5b03dc0fe;
-        let h_dc1011193c = h_a8e3bfdba4 + h_bb8ae6dc45;
-        let h_f20e500f08 = h_dc1011193c * ramp_length;
-        let h_4753c0ea6c = h_c3740b6c24 + h_f20e500f08;
-        let h_46ba19c796 = h_4753c0ea6c * ramp_length;
-        let h_35144eebdd = T::c(-6.4) * h_d5d69e9d17;
-        let h_5fdb5f193f = T::c(-0.26666666666666666) * h_de8d3fc6c2;
-        let h_a035f05a00 = h_35144eebdd + h_5fdb5f193f;
-        let h_4b83c270cd = h_a035f05a00 * ramp_mass_per_length;
-        let h_2fa9e3235e = h_46ba19c796 + h_4b83c270cd;
-        let h_a6ac084693 = h_2fa9e3235e * ramp_length;
-        let h_57d1537d36 = h_58ea96a170 + h_a6ac084693;
-        let h_0325236f2e = h_57d1537d36 * ramp_length;
-        let h_2e1e30e7c0 = T::c(-4.0) * h_d5d69e9d17;
-        let h_d89237243e = h_2e1e30e7c0 + h_925eb86f92;
-        let h_b47aad691a = h_d89237243e * ramp_support;
-        let h_c36263b2db = h_b47aad691a + h_de8316ba0b;
-        let h_d53cf3dff7 = h_c36263b2db * ramp_support;
-        let h_8562e004e0 = h_7cca8cfa1e + h_d53cf3dff7;
-        let h_33f2013c52 = h_8562e004e0 * ramp_mass_per_length;
-        let h_a2e809fbac = h_0325236f2e + h_33f2013c52;
-        let h_3cfd255330 = h_a2e809fbac * ramp_length;
-        let h_925efd1754 = h_1a745cbc86 + h_3cfd255330;
-        let k_96cf1cfeba = h_925efd1754;
-        let k_96f388e8bc = rocket_mass;
-        let k_97135b6a26 = h_1fe9c8964e;
-        let k_9714133332 = h_3e90b964c2;
-        let k_9757e6d817 = h_9f26065a38;
-        let k_97601b3022 = h_0e81779363;
-        let k_97b59775b5 = h_9f26065a38;
-        let k_97b78a83d5 = h_1fe9c8964e;
-        let k_97bc22c244 = h_e52a9e8041;
-        let k_97f8acaf6e = h_1fe9c8964e;
-        let k_98002dfb41 = h_0e81779363;
-        let k_9808560f21 = h_9f26065a38;
-        let k_981865d0af = h_0e81779363;
-        let k_982c00b9f9 = h_eacbd9fbc7;
-        let k_982e740df1 = h_4f6e71a2e4;
-        let k_98599c2d7e = pivot_z;
-        let h_428c8e85e1 = T::c(-2.0) * h_5d75f4917a;
-        let h_6815eff5ba = h_1d1d5e2d9f * h_2e533ffd02;
-        let h_65f5ff49a9 = h_428c8e85e1 + h_6815eff5ba;
-        let h_3341e7a7d0 = h_65f5ff49a9 * ramp_length;
-        let h_d160077d4f = T::c(3.0) * h_9826bfc815;
-        let h_17bac8cba5 = h_d160077d4f * pivot_z;
-        let h_a846f06b4c = h_17bac8cba5 + h_b5fecd8745;
-        let h_bf5c0f8fbe = h_a846f06b4c * ramp_mass_per_length;
-        let h_7a1c52fa1d = h_3341e7a7d0 + h_bf5c0f8fbe;
-        let h_a92d34bd21 = h_7a1c52fa1d * ramp_length;
-        let h_ccc17af0f6 = h_9826bfc815 * h_f32cd54148;
-        let h_251d947053 = h_9205de02cf + h_ccc17af0f6;
-        let h_df009c9eb0 = h_251d947053 * h_9dcd04426b;
-        let h_d53fe8a297 = h_a92d34bd21 + h_df009c9eb0;
-        let h_7a4f99a321 = h_d53fe8a297 * ramp_length;
-        let h_cc635eb889 = T::c(0.5) * h_cfab577f6f;
-        let h_f914513f41 = h_7a4f99a321 + h_cc635eb889;
-        let k_986fdf9086 = h_f914513f41;
-        let k_98c8a447e9 = h_1649f437bc;
-        let k_98fa223d1b = h_0e81779363;
+        let k_9ef670b76f = h_1d6099f066;
+        let k_9f63728639 = h_eaefcdfe01;
+        let k_9f8b0968d4 = rocket_mass;
+        let k_9fa71250a8 = h_b033778d69;
+        let k_a017e81c61 = h_5978a12f0a;
+        let k_a0de4ad0e3 = h_0e81779363;
+        let k_a134174229 = h_b21e27bd8d;
+        let k_a1cea3cd84 = h_bdf98313e2;
+        let k_a212def8bd = h_97a4b8e249;
+        let k_a212dff8bd = h_a300037a0f;
+        let k_a21810a9fc = rocket_mass;
+        let k_a2359fe62d = h_0e81779363;
+        let k_a26c1e41aa = h_30681fcf3b;
+        let k_a3615b1cec = h_3fbca03b1d;
+        let k_a410f4cd77 = rocket_mass;
+        let k_a54c2fa192 = h_8793907c2c;
+        let k_a55a52bd5f = h_0b02788efe;
+        let k_a6457b14de = h_14e6468faf;
+        let k_a667a3bc01 = rocket_mass;
+        let k_a6e5bc0256 = rocket_mass;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let k_a6fb4dc430 = h_e440db9e8a;
+        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
+        let k_a729aab06b = h_b07f281c51;
+        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
+        let k_a729adb06b = h_078c7409d9;
+        let k_a7a124a1b3 = h_97b0ffe6f3;
+        let k_a7ea1e8c74 = h_a82e457895;
+        let k_a81b20b0ea = h_0e81779363;
+        let k_a8baab15d8 = h_0d65d033a4;
+        let k_a8e4e88fbf = h_1fe9c8964e;
+        let k_a90a3b2457 = h_0e81779363;
+        let k_a92411c519 = rocket_mass;
+        let k_aa60778157 = h_35a805d968;
+        let k_aa759ab3cd = rocket_mass;
+        let k_aaa8d252c1 = h_a6ae022208;
+        let k_aab40c9c31 = rocket_mass;
+        let k_aac76134ae = h_967e269873;
+        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
+        let k_ab790062cf = h_03e6fa15c4;
+        let k_abcb06e416 = h_bcaa8d1793;
+        let k_acc4b8ed38 = h_fc69cb6b99;
         let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
         let h_03a88bc9a4 = T::c(-0.16666666666666666) * h_1636385a15;
         let h_2f564d24ca = T::c(0.3333333333333333) * h_7d04912891;
         let h_4070f5e0c9 = h_03a88bc9a4 + h_2f564d24ca;
         let h_b0e94a5ba1 = h_4070f5e0c9 * ramp_length;
         let h_75bf49695c = h_638ee5ef69 + h_b0e94a5ba1;
-        let k_990ef06524 = h_75bf49695c;
-        let k_9913799979 = h_698fb814a7;
-        let k_9916e36f1f = h_9da9b87bb3;
-        let k_9920369991 = h_1fe9c8964e;
-        let k_992163516f = h_0e81779363;
-        let k_99322de40e = h_0e81779363;
-        let k_995099bbb3 = h_f510888a65;
-        let k_995a9a0c91 = h_1fe9c8964e;
-        let k_9965549067 = h_0b6595ea70;
-        let k_99b06ad861 = rocket_mass;
-        let k_99e3ae6a4d = h_d4a6dcbdd3;
-        let k_99e4e9a1ec = h_1fe9c8964e;
-        let k_9a64ebc0c6 = h_ab9d293b29;
-        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
-        let h_53c4d87414 = -(h_3d9ded0c16);
-        let k_9a64ecc0c6 = h_53c4d87414;
-        let k_9a9ed4cb29 = h_0b6595ea70;
-        let k_9ab8520f23 = h_c57e2a933e;
-        let k_9abaafe66c = h_9f26065a38;
-        let k_9ac3af93af = h_eacbd9fbc7;
-        let k_9ad7293e30 = h_f510888a65;
-        let k_9ad8fa3c7c = h_e440db9e8a;
-        let k_9b083d19d2 = h_e440db9e8a;
-        let k_9b117a0543 = h_0e81779363;
-        let k_9b565521e5 = h_30681fcf3b;
-        let k_9b672dd757 = h_1fe9c8964e;
-        let k_9bc67fa17d = h_f8620730d9;
-        let k_9bd4818bc0 = h_bcaa8d1793;
-        let k_9be8ab0bd1 = h_f490559b3d;
-        let k_9be8b00bd1 = h_0b606b693e;
-        let k_9bff92d41c = h_e86751510a;
-        let k_9c08a841ae = h_a1d52728f7;
-        let k_9c09676d18 = rocket_mass;
-        let k_9c472fdb38 = h_fc69cb6b99;
-        let k_9c488434c3 = rocket_mass;
-        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
-        let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
-        let h_12fdef82b7 = h_2efb8da702 + h_88277bea77;
-        let h_1ef8cc6f38 = h_12fdef82b7 * ramp_length;
-        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
-        let h_258a62dbaf = h_1ef8cc6f38 + h_a2bda19fda;
-        let k_9c58f905ed = h_258a62dbaf;
-        let k_9c59fe39e1 = h_ddea20adfc;
-        let k_9c7da379b7 = h_467cfe4e85;
-        let h_dec20f54ec = h_59ab0d3085 * h_6fa570b832;
-        let h_e77e082a0c = h_3f3011b8c8 * h_6fa570b832;
-        let h_a7938978da = h_dec20f54ec + h_e77e082a0c;
-        let h_6164a40b34 = h_a7938978da * ramp_support;
-        let h_c64e9aa0d6 = h_6fa570b832 * h_f5d6a699f0;
-        let h_3868e5c00c = h_6164a40b34 + h_c64e9aa0d6;
-        let k_9c7da479b7 = h_3868e5c00c;
-        let h_b3f4238986 = h_6fa570b832 * h_db39e62e60;
-        let h_3cf3efbb45 = h_6fa570b832 * h_b34b77f871;
-        let h_f8809f3700 = h_6fa570b832 * h_cef42fe885;
-        let h_1df47236aa = h_3cf3efbb45 + h_f8809f3700;
-        let h_d948a98014 = h_1df47236aa * ramp_support;
-        let h_780f54ccc3 = h_b3f4238986 + h_d948a98014;
-        let k_9c7da579b7 = h_780f54ccc3;
-        let k_9ca62317d2 = h_f2c481ae98;
-        let k_9cac8777e5 = h_f510888a65;
-        let k_9cb78e4c62 = h_0e81779363;
-        let k_9d3b9e45f0 = ground_stiffness;
-        let k_9d500bbf2b = h_d450541f90;
-        let k_9d58266edb = h_0e81779363;
-        let k_9d5a1a9978 = rocket_mass;
-        let k_9d7c1f009f = h_0e81779363;
-        let k_9d9bfb1304 = h_eacbd9fbc7;
-        let k_9da1838e88 = h_59c3e389f2;
-        let k_9db818a3af = h_0e81779363;
-        let k_9dbf433887 = h_e440db9e8a;
-        let k_9dea713861 = h_1a3d66ffaa;
-        let k_9e1e889f8b = h_e13bded230;
-        let k_9e219ee5cc = h_a78c525189;
-        let k_9e219fe5cc = h_cbba484488;
-        let k_9e3c9e1046 = h_9f26065a38;
-        let k_9e760391cd = h_1632f4cb4d;
-        let k_9e893a68de = h_0e81779363;
-        let k_9eafb99d04 = h_1e80412eb2;
-        let k_9eafbe9d04 = h_ca32a9accc;
-        let k_9eafbf9d04 = h_129aea8981;
-        let k_9ece33d9ce = h_64aa105d1b;
-        let k_9ede5fd758 = rocket_mass;
-        let k_9ee27a840b = h_0e81779363;
-        let k_9ee4fb3a23 = h_b1f1b15839;
-        let k_9ee4fd3a23 = h_c5d2b55157;
-        let h_1d18657826 = h_4d447ee8fd * ramp_area_moment;
-        let h_b379a14ded = h_b9ca03f5c8 * h_c8f2554d78;
-        let h_e3e0392c7c = h_1d18657826 + h_b379a14ded;
-        let h_e66bc06f9f = h_db8671b91c * h_e3e0392c7c;
-        let h_e8f8fc3200 = h_f804c9f4cf * ramp_area_moment;
-        let h_cb77e5ab37 = h_e66bc06f9f + h_e8f8fc3200;
-        let h_52b1fecfc7 = h_cb77e5ab37 * ramp_support;
-        let h_96d661a050 = h_e8ffbf0656 * ramp_area_moment;
-        let h_ccc1a9af33 = h_52378a63cf * ramp_area_moment;
-        let h_cce1c98f6e = h_1cd31b54df * ramp_area_moment;
-        let h_761a877d57 = h_ccc1a9af33 + h_cce1c98f6e;
-        let h_e668f6d14b = h_761a877d57 * ramp_length;
-        let h_34335b5828 = h_2e430bff1a + h_96d661a050 + h_e668f6d14b;
-        let h_c325bf7253 = h_34335b5828 * ramp_length;
-        let h_e2282277a7 = h_c8f2554d78 * h_f6afd7ba48;
-        let h_8d448c6d36 = h_52b1fecfc7 + h_c325bf7253 + h_e2282277a7;
-        let k_9ee4fe3a23 = h_8d448c6d36;
-        let k_9ef670b76f = h_1d6099f066;
-        let k_9f0f7284b6 = h_fdb6966836;
-        let k_9f3951d941 = rocket_mass;
-        let k_9f63728639 = h_f2c481ae98;
-        let k_9f8b0968d4 = rocket_mass;
-        let k_9f9b3e5cf2 = h_c57e2a933e;
-        let k_9fa71250a8 = h_c30a8b41f8;
-        let k_9fad883c4e = h_45b443cda4;
-        let k_9fd16daf8a = h_0e81779363;
-        let k_9fe88ca696 = rocket_mass;
-        let h_1aab4958f1 = T::c(0.16666666666666666) * h_c67b108f67;
-        let h_49af06ddfc = T::c(-0.08333333333333333) * h_29732ea92d;
-        let h_bbeba5d9fc = h_1aab4958f1 + h_49af06ddfc;
-        let k_a003432774 = h_bbeba5d9fc;
-        let k_a00bf08e2d = rocket_mass;
-        let k_a017e81c61 = h_e13bded230;
-        let k_a04ddac08b = h_35a805d968;
-        let k_a05d7c2251 = h_4f6e71a2e4;
-        let k_a0de4ad0e3 = h_0e81779363;
-        let k_a10ad08d12 = h_c57e2a933e;
-        let k_a1126b2497 = h_1fe9c8964e;
-        let k_a12504dbf8 = h_0e81779363;
-        let k_a134174229 = h_b21e27bd8d;
-        let k_a145aaa8ee = h_0e81779363;
-        let k_a166c9d6e6 = h_c57e2a933e;
-        let k_a16ff8728d = h_1fe9c8964e;
-        let h_8f07773468 = h_8d889ceba4 * h_c57cd3ecdd;
-        let h_bceb93a449 = h_812ea82cd7 * h_c66a6da473;
-        let h_fb9e861a3b = h_8f07773468 + h_bceb93a449;
-        let h_19d58aa8d2 = h_fb9e861a3b * ramp_length;
-        let k_a1a5e5fee9 = h_19d58aa8d2;
-        let k_a1bcfcfdec = h_1fe9c8964e;
-        let k_a1cea3cd84 = h_e52a9e8041;
-        let k_a1d99795d5 = h_1fe9c8964e;
-        let k_a202a909b6 = h_0e81779363;
-        let k_a2041816d4 = h_9da9b87bb3;
-        let k_a212def8bd = h_6672fc17e9;
-        let k_a212dff8bd = h_6aea5be255;
-        let k_a21810a9fc = rocket_mass;
-        let k_a2359fe62d = h_0e81779363;
-        let k_a24bf3d10b = h_9da9b87bb3;
-        let k_a26c1e41aa = h_30681fcf3b;
-        let k_a29db22f01 = h_170ad558f0;
-        let k_a2b0b166cf = h_fdb6966836;
-        let k_a2b847bb21 = h_1649f437bc;
-        let k_a2cf364a9c = h_35ac32db74;
-        let h_426495e53f = T::c(99.0) * h_8b79748678;
-        let h_ff67af0d22 = T::c(33.0) * h_748e6a4585;
-        let h_a25c39d879 = h_426495e53f + h_ff67af0d22;
-        let h_bbb8ae6f54 = h_a25c39d879 * ramp_support;
-        let h_6af605c72d = h_586a491e02 + h_bbb8ae6f54;
-        let h_35c1ccdbc8 = h_6af605c72d * ramp_support;
-        let h_e68139b810 = T::c(4.0) * h_9a447ab0bd;
-        let h_55980605e0 = h_35c1ccdbc8 + h_e68139b810;
-        let h_85b56668a8 = h_55980605e0 * ramp_support;
-        let h_c39822a385 = T::c(7.5) * h_b9ca03f5c8;
-        let h_de71ffc7dc = h_374ee0e70d + h_85b56668a8 + h_c39822a385;
-        let h_2edac305c6 = h_8dbed87d34 * h_de71ffc7dc;
-        let h_c983972bb9 = T::c(-11.1) * h_748e6a4585;
-        let h_5cd2381c28 = h_226a7eb328 + h_c983972bb9;
-        let h_8c85548c2e = h_5cd2381c28 * ramp_support;
-        let h_b26344af25 = h_1059ee367e + h_8c85548c2e;
-        let h_c3bde36409 = h_7a402b5b5c * h_b26344af25;
-        let h_f622b2eeae = T::c(-594.0) * h_7e744bd1bc;
-        let h_71a4b7f10e = T::c(-1.8) * h_ed0eeda3f4;
-        let h_c2688a38af = T::c(19.8) * h_b461abe625;
-        let h_f742dd4786 = h_71a4b7f10e + h_c2688a38af;
-        let h_1ff59c2126 = h_f742dd4786 * ramp_length;
-        let h_4c6110a25c = T::c(-99.0) * h_c74ad13b4e;
-        let h_31dd424939 = h_1ff59c2126 + h_4c6110a25c;
-        let h_38b69151f1 = h_31dd424939 * ramp_length;
-        let h_58adaf0902 = T::c(297.0) * h_4414086b80;
-        let h_ace27f92bc = h_38b69151f1 + h_58adaf0902;
-        let h_fb802e8584 = h_ace27f92bc * ramp_length;
-        let h_85244955ae = h_f622b2eeae + h_fb802e8584;
-        let h_6310baf07c = h_85244955ae * ramp_length;
-        let h_f394544db8 = h_0e42201364 + h_c9d92680dd;
-        let h_645a92f633 = h_7a402b5b5c * h_f394544db8;
-        let h_1522e66b05 = h_6310baf07c + h_645a92f633;
-        let h_d0396516cc = h_1522e66b05 * ramp_length;
-        let h_0ceade3256 = h_c3bde36409 + h_d0396516cc;
-        let h_78a1b1b938 = h_0ceade3256 * ramp_length;
-        let h_d881e6f127 = T::c(594.0) * h_8b79748678;
-        let h_f29d448967 = T::c(28.8) * h_748e6a4585;
-        let h_a662155358 = h_d881e6f127 + h_f29d448967;
-        let h_1870e2476a = h_a662155358 * ramp_support;
-        let h_82b277a4c9 = h_1870e2476a + h_2d17a13be8;
-        let h_287abe5aff = h_82b277a4c9 * ramp_support;
-        let h_cfd4f23d2a = T::c(0.6) * h_9a447ab0bd;
-        let h_f53a288bbf = h_287abe5aff + h_cfd4f23d2a;
-        let h_97eface5db = h_7a402b5b5c * h_f53a288bbf;
-        let h_33ab97b9c9 = h_78a1b1b938 + h_97eface5db;
-        let h_6912a19634 = h_33ab97b9c9 * ramp_length;
-        let h_d112d54980 = T::c(-2.4) * h_b9ca03f5c8;
-        let h_db80aad8de = T::c(-40.5) * h_748e6a4585;
-        let h_eac91b5c3f = h_dacf9db24f + h_db80aad8de;
-        let h_c44fb220c6 = h_eac91b5c3f * ramp_support;
-        let h_3ef9989d62 = h_aab7cfdf5b + h_c44fb220c6;
-        let h_7b28b67e8e = h_3ef9989d62 * ramp_support;
-        let h_c04a34c7ca = T::c(-2.5) * h_9a447ab0bd;
-        let h_6edcf1ff76 = h_7b28b67e8e + h_c04a34c7ca;
-        let h_f7457799be = h_6edcf1ff76 * ramp_support;
-        let h_d0b95b0d27 = h_4addcd3686 + h_d112d54980 + h_f7457799be;
-        let h_b831931cbe = h_7a402b5b5c * h_d0b95b0d27;
-        let h_53f1a16117 = h_6912a19634 + h_b831931cbe;
-        let h_b1123693a7 = h_53f1a16117 * ramp_length;
-        let h_78255079f4 = h_2edac305c6 + h_b1123693a7;
-        let h_118eab920e = h_78255079f4 * ramp_length;
-        let h_09c9fad5e8 = T::c(-15.3) * h_748e6a4585;
-        let h_b7bf3804aa = T::c(-19.8) * h_8b79748678;
-        let h_aa523d2860 = h_09c9fad5e8 + h_b7bf3804aa;
-        let h_99d6404b55 = h_aa523d2860 * ramp_support;
-        let h_26d1b97adf = h_61d20bdc63 + h_99d6404b55;
-        let h_1e8473d898 = h_26d1b97adf * ramp_support;
-        let h_44fdad9e7a = h_1e8473d898 + h_9ffb4967b3;
-        let h_5715ab7143 = h_44fdad9e7a * ramp_support;
-        let h_36fd19fdbb = h_07c2e39513 + h_5715ab7143 + h_bf8d2d9fc4;
-        let h_833ccbd593 = h_36fd19fdbb * h_77c8e3be9f;
-        let h_0fede41f1c = h_833ccbd593 + h_961da65bd6;
-        let h_1835f937f9 = h_0fede41f1c * h_7a402b5b5c;
-        let h_f1462bd4cf = h_118eab920e + h_1835f937f9;
-        let h_963c79f8a2 = h_f1462bd4cf * ramp_length;
-        let h_cf39a98239 = T::c(-0.3) * h_9eafc72b23;
-        let h_f5e53e17be = T::c(1.8) * h_fbb92299bd;
-        let h_773b02688a = h_cf39a98239 + h_f5e53e17be;
-        let h_96b76110b7 = h_773b02688a * ramp_support;
-        let h_e623382e9b = T::c(3.6) * h_748e6a4585;
-        let h_198686d99d = h_96b76110b7 + h_e623382e9b;
-        let h_5e158340fc = h_198686d99d * ramp_support;
-        let h_8cec113242 = T::c(-0.1) * h_ca8ac9a245;
-        let h_ef060987ac = h_44a00fe653 + h_5e158340fc + h_8cec113242;
-        let h_1b881975c4 = h_ef060987ac * ramp_support;
-        let h_a6664cc699 = h_1b881975c4 + h_9a447ab0bd;
-        let h_43982e28ce = h_a6664cc699 * ramp_support;
-        let h_e8034f4a6f = h_050099f1b3 + h_43982e28ce + h_f859b64c98;
-        let h_df3bc68f52 = h_77c8e3be9f * h_e8034f4a6f;
-        let h_0ead7d22f1 = h_df3bc68f52 + h_ff15fe5f97;
-        let h_d7edf84c47 = h_0ead7d22f1 * h_8dbed87d34;
-        let h_e862c57d2b = h_963c79f8a2 + h_d7edf84c47;
-        let k_a2db053f7d = h_e862c57d2b;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
-        let h_9d1af5427a = -(h_d55097e327);
-        let k_a2f52f790a = h_9d1af5427a;
-        let k_a2f530790a = h_c6dfa486a3;
-        let k_a2fa4cf408 = h_30681fcf3b;
-        let k_a2fb8d8223 = h_1fe9c8964e;
-        let k_a309f2331c = h_a78c525189;
-        let h_f61a7d8f4e = gravity * h_a261b2e727;
-        let h_e43c4b2689 = h_98215528fe + h_f61a7d8f4e;
-        let h_504faa9a87 = -(h_e43c4b2689);
-        let k_a30ca48eda = h_504faa9a87;
-        let k_a31f1319fb = h_f510888a65;
-        let k_a3652b37a6 = h_1d6099f066;
-        let k_a3decc96cb = h_bcaa8d1793;
-        let k_a3e212a7b7 = h_0e81779363;
-        let k_a410f4cd77 = rocket_mass;
-        let k_a476e073a0 = h_7121490677;
-        let k_a47d1d0c38 = h_f58e9a6232;
-        let k_a4a1e3206e = h_267680c59e;
-        let k_a4b5e5727a = h_9da9b87bb3;
-        let k_a4bcca30d1 = h_b6e746f5f5;
-        let k_a4bccb30d1 = h_368baab6bd;
-        let k_a4c911503b = h_1fe9c8964e;
-        let h_31153a6b82 = h_8a3880b878 + h_d219cddac0;
-        let h_a79b81e0d5 = h_31153a6b82 * h_77c8e3be9f;
-        let h_fedfc1a789 = h_a79b81e0d5 + h_bb665056db;
-        let h_2611354f5d = h_9dcd04426b * h_fedfc1a789;
-        let h_22197815d2 = h_8671cc99a6 + h_c88d1ba362;
-        let h_fc687233aa = h_22197815d2 * h_77c8e3be9f;
-        let h_b6dfad0660 = h_e0be5dd994 + h_fc687233aa;
-        let h_226154dcca = h_b6dfad0660 * ramp_mass_per_length;
-        let h_8037fbf09d = T::c(0.2857142857142857) * h_0009df5ed8;
-        let h_ad6b7a63f3 = T::c(-2.0) * h_c5b03dc0fe;
-        let h_5e0c7cd99c = h_8037fbf09d + h_ad6b7a63f3;
-        let h_3a1b69b2e9 = h_5e0c7cd99c * ramp_length;
-        let h_fa7f9cf456 = T::c(-0.6666666666666666) * h_b9ca03f5c8;
-        let h_1a3c5e8248 = h_e61e23fc90 + h_fa7f9cf456;
-        let h_de98669799 = h_1a3c5e8248 * ramp_mass_per_length;
-        let h_92dc7bc507 = h_3a1b69b2e9 + h_de98669799;
-        let h_87482ccffe = h_92dc7bc507 * ramp_length;
-        let h_1cbb2e964e = h_a690f4e8e1 + h_f9388fbf60;
-        let h_e3fb15dd63 = h_1cbb2e964e * h_9dcd04426b;
-        let h_9e66762129 = h_87482ccffe + h_e3fb15dd63;
-        let h_644db2c92f = h_9e66762129 * ramp_length;
-        let h_263b346268 = h_226154dcca + h_644db2c92f;
-        let h_d7c967cbd9 = h_263b346268 * ramp_length;
-        let h_3d23945f1f = h_2611354f5d + h_d7c967cbd9;
-        let h_524f727b62 = h_3d23945f1f * ramp_length;
-        let h_be5df07bce = T::c(2.0) * h_3708d58b00;
-        let h_3e9a543278 = h_be5df07bce + h_db6a5cc04b;
-        let h_691b080708 = h_3e9a543278 * h_77c8e3be9f;
-        let h_e536205bbd = h_691b080708 + h_961da65bd6;
-        let h_68f19a795c = h_b04482ee9e * h_e536205bbd;
-        let h_65e0c7b5fc = h_524f727b62 + h_68f19a795c;
-        let h_a3dee94e39 = h_65e0c7b5fc * ramp_length;
-        let h_175d14d3d8 = T::c(-0.2857142857142857) * h_4d447ee8fd;
-        let h_b1caec6a9d = T::c(0.13333333333333333) * h_2700e14367;
-        let h_4788eccb80 = h_175d14d3d8 + h_b1caec6a9d;
-        let h_b68a38cabc = h_4788eccb80 * h_5c40cb00c0;
-        let h_c18e6c6c99 = h_a3dee94e39 + h_b68a38cabc;
-        let k_a4eb2bcb16 = h_c18e6c6c99;
-        let k_a4eb2ccb16 = h_267d93ce09;
-        let h_945091bf83 = T::c(0.3333333333333333) * h_5d5d7ebfca;
-        let h_bb1400bc89 = T::c(-1.6) * h_6b5f48e508;
-        let h_b9f3829abd = h_945091bf83 + h_bb1400bc89;
-        let h_67d6c94d4c = h_b9f3829abd * ramp_length;
-        let h_82afe1fceb = T::c(3.0) * h_4a7839c3bb;
-        let h_5d623f6444 = h_00d55f2179 + h_82afe1fceb;
-        let h_b8e14b3851 = h_5d623f6444 * ramp_mass_per_length;
-        let h_3aec9b2f60 = h_67d6c94d4c + h_b8e14b3851;
-        let h_5a18c6fd70 = h_3aec9b2f60 * ramp_length;
-        let h_f4535a2465 = T::c(-2.6666666666666665) * h_4a7839c3bb;
-        let h_d2a9747905 = h_2318376db4 + h_f4535a2465;
-        let h_8c0fe35c8b = h_9dcd04426b * h_d2a9747905;
-        let h_5452e8c569 = h_5a18c6fd70 + h_8c0fe35c8b;
-        let h_d02df268ff = h_5452e8c569 * ramp_length;
-        let h_2f57d59773 = h_4a7839c3bb + h_ff15fe5f97;
-        let h_d4d31a3640 = h_2f57d59773 * h_b04482ee9e;
-        let h_2ea55d9b62 = h_d02df268ff + h_d4d31a3640;
-        let h_b5d5538e7d = h_2ea55d9b62 * ramp_length;
-        let h_dc115f663f = T::c(-0.06666666666666667) * h_f5847bd3b6;
-        let h_7dcb8ae45a = h_b5d5538e7d + h_dc115f663f;
-        let k_a4eb32cb16 = h_7dcb8ae45a;
-        let k_a4ef6b4205 = h_0e81779363;
-        let k_a54c2fa192 = h_8793907c2c;
-        let k_a55a52bd5f = h_0b02788efe;
-        let h_3ecab79622 = T::c(-0.03333333333333333) * h_c7b8b1eb9e;
-        let h_a3c530164d = T::c(0.009523809523809525) + h_3ecab79622;
-        let h_a72cbb3dc1 = h_a3c530164d * ramp_mass_per_length;
-        let k_a57566d6b8 = h_a72cbb3dc1;
-        let h_f22b3fd4c8 = T::c(0.02857142857142857) * h_4d871a1d24;
-        let h_309fee5663 = h_7a6f7a5006 + h_f22b3fd4c8;
-        let h_08168ec1da = h_309fee5663 * ramp_support;
-        let h_38766cb193 = h_0458c92d54 + h_08168ec1da + h_1012f23ead;
-        let h_a3c48a9f41 = h_38766cb193 * h_43138696bd;
-        let h_29cfbe4b7e = h_8b494b7525 + h_a3c48a9f41;
-        let h_9a6ac58357 = h_29cfbe4b7e * ramp_support;
-        let h_95726bc784 = h_9a6ac58357 + h_fb7d4ab819;
-        let h_94ae36b29b = h_95726bc784 * ramp_support;
-        let h_6cf158875f = h_94ae36b29b + h_c04e335ff4;
-        let h_d067750b21 = h_6cf158875f * h_9dcd04426b;
-        let h_d0c7fa3af6 = T::c(0.4) * h_de8d3fc6c2;
-        let h_62d13c053a = h_760cef2195 + h_d0c7fa3af6;
-        let h_7eeb09afe5 = h_62d13c053a * ramp_support;
-        let h_7d472c7eab = h_7eeb09afe5 + h_7fa17f101d;
-        let h_87a95ab1f8 = h_7d472c7eab * ramp_mass_per_length;
-        let h_94096cbdc6 = T::c(-0.09523809523809523) * h_de8d3fc6c2;
-        let h_a2553e5f38 = h_8aa9038cd5 + h_94096cbdc6;
-        let h_387d251de9 = h_a2553e5f38 * ramp_mass_per_length;
-        let h_85e787647e = h_0f5c16ecb3 + h_387d251de9;
-        let h_cf9467d465 = h_85e787647e * ramp_length;
-        let h_2af607aa19 = h_87a95ab1f8 + h_cf9467d465;
-        let h_91769b06ba = h_2af607aa19 * ramp_length;
-        let h_70e9226775 = h_7e358aebeb + h_bdf8fcd556;
-        let h_bf458c3b69 = h_70e9226775 * ramp_support;
-        let h_b716dded51 = h_70d6089ce3 + h_bf458c3b69;
-        let h_361a3bcac3 = h_b716dded51 * ramp_support;
-        let h_7271ae28e2 = h_361a3bcac3 + h_e912ad3cf3;
-        let h_d52eaa38e6 = h_7271ae28e2 * ramp_mass_per_length;
-        let h_f0d609ede5 = h_91769b06ba + h_d52eaa38e6;
-        let h_ef22fe5633 = h_f0d609ede5 * ramp_length;
-        let h_15591456a7 = h_d067750b21 + h_ef22fe5633;
-        let k_a57567d6b8 = h_15591456a7;
-        let k_a5756cd6b8 = h_31f253ec64;
-        let k_a59551a9ec = h_31beb41ca0;
-        let k_a59a6a547a = h_0e81779363;
-        let k_a5cc029c43 = h_b867240ada;
-        let k_a5d40d350a = h_e52a9e8041;
-        let k_a5db176bd8 = h_0e81779363;
-        let k_a6261c0cd6 = h_55dc08d122;
-        let k_a62d7917f8 = h_1fe9c8964e;
-        let k_a6457b14de = h_14e6468faf;
-        let k_a651fc757f = h_0e81779363;
-        let k_a667a3bc01 = rocket_mass;
-        let k_a67fa6a0b6 = h_f58e9a6232;
-        let k_a69cc87a25 = h_21e4471d26;
-        let k_a6c0d2f617 = h_1fe9c8964e;
-        let k_a6c40483a8 = h_5e1318094d;
-        let k_a6e5bc0256 = rocket_mass;
-        let k_a6e6019efe = h_0e81779363;
-        let k_a6e9e3c42c = h_5969861719;
-        let k_a6e9e8c42c = h_5969861719;
-        let k_a6fb4dc430 = h_e440db9e8a;
-        let k_a710426d24 = h_1ac0778641;
-        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
-        let k_a729aab06b = h_b07f281c51;
-        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
-        let k_a729adb06b = h_078c7409d9;
-        let k_a72c9b3b2c = h_c57e2a933e;
-        let k_a73ef9898f = pivot_z;
-        let k_a788208f9c = h_1fe9c8964e;
-        let k_a7a124a1b3 = h_97b0ffe6f3;
-        let k_a7cfdd856e = h_35ac32db74;
-        let k_a7ea1e8c74 = h_a82e457895;
-        let k_a81b20b0ea = h_0e81779363;
-        let k_a81d697263 = h_35ac32db74;
-        let k_a84bbb0ef0 = h_1fe9c8964e;
-        let k_a858b9beed = h_0e81779363;
-        let k_a865efcd66 = h_e3e7f92bef;
-        let k_a865f0cd66 = h_f953e464f5;
-        let k_a865f5cd66 = h_a1d52728f7;
-        let k_a882e90d13 = h_8f233e06f7;
-        let k_a8baab15d8 = h_c57e2a933e;
-        let k_a8e4e88fbf = h_1fe9c8964e;
-        let k_a90a3b2457 = h_0e81779363;
-        let k_a92411c519 = rocket_mass;
-        let k_a93e304ed9 = h_f510888a65;
-        let k_a94d7533d9 = h_0e81779363;
-        let k_a959f209c4 = rocket_mass;
-        let k_a98bf5dab5 = h_15d1e0a303;
-        let k_a991ee2224 = h_1fe9c8964e;
-        let k_aa3f85393a = h_1fe9c8964e;
-        let h_3509653300 = h_7ab0774377 + h_bc5c65415e;
-        let h_aa2d0569ae = h_3509653300 * h_77c8e3be9f;
-        let h_3f3363c1fe = h_08df95c262 + h_aa2d0569ae;
-        let h_449458e74a = h_3f3363c1fe * h_77c8e3be9f;
-        let h_75ae393112 = h_165638748c + h_449458e74a;
-        let h_a3016aa450 = h_75ae393112 * h_b04482ee9e;
-        let h_dfbe76b38c = h_5e5b17b8ff + h_d219cddac0;
-        let h_f980a82b6c = h_77c8e3be9f * h_dfbe76b38c;
-        let h_dd4398fd8f = h_bb665056db + h_f980a82b6c;
-        let h_0b3fe3f0a1 = h_9dcd04426b * h_dd4398fd8f;
-        let h_c8d999fccc = h_462a2ed6ff + h_ca7b1e04f5;
-        let h_1576b3f4d0 = h_c8d999fccc * ramp_mass_per_length;
-        let h_2904fa1f4b = h_1576b3f4d0 + h_c3cb80c837;
-        let h_105d6795b8 = h_2904fa1f4b * ramp_length;
-        let h_d7b9d1042e = h_5b175b886a + h_7ce1bd58b2;
-        let h_87aa3e3ccc = h_9dcd04426b * h_d7b9d1042e;
-        let h_50372fe5ca = h_105d6795b8 + h_87aa3e3ccc;
-        let h_5c0ad6aabe = h_50372fe5ca * ramp_length;
-        let h_d29fc6b05c = h_6f1338c3c4 + h_cc16912fbe;
-        let h_af397a7c6d = h_77c8e3be9f * h_d29fc6b05c;
-        let h_7564affff7 = h_6397e55ecf + h_af397a7c6d;
-        let h_bdc940f50d = h_7564affff7 * ramp_mass_per_length;
-        let h_9b0197a55c = h_5c0ad6aabe + h_bdc940f50d;
-        let h_60e16eeb45 = h_9b0197a55c * ramp_length;
-        let h_d13115db83 = h_0b3fe3f0a1 + h_60e16eeb45;
-        let h_e76279a5c9 = h_d13115db83 * ramp_length;
-        let h_dfcc67b8fb = h_a3016aa450 + h_e76279a5c9;
-        let k_aa424611b7 = h_dfcc67b8fb;
-        let k_aa424711b7 = h_15591456a7;
-        let k_aa424911b7 = h_0a56af7913;
-        let k_aa5791fe65 = h_0e81779363;
-        let k_aa60778157 = h_35a805d968;
-        let k_aa6b42f245 = h_d4a6dcbdd3;
-        let k_aa759ab3cd = rocket_mass;
-        let k_aa766ff102 = h_a78c525189;
-        let k_aa780ad772 = h_40a481ae10;
-        let k_aa84804a46 = h_35ac32db74;
-        let k_aa935793f8 = h_5f5e3c58a1;
-        let k_aaa1d79f9a = h_1fe9c8964e;
-        let k_aaa8d252c1 = h_a6ae022208;
-        let k_aab40c9c31 = rocket_mass;
-        let k_ab14868754 = h_c66ccfd1ff;
-        let k_ab20e4ba2c = h_1a41d6acf6;
-        let k_ab430e6b6b = h_4f6e71a2e4;
-        let k_ab4976a7c4 = h_c8a4e960af;
-        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
-        let k_ab790062cf = h_03e6fa15c4;
-        let k_ab7970653b = h_d450541f90;
-        let k_ab7976653b = h_4550277760;
-        let k_ab7977653b = h_a5bc3c5ede;
-        let k_aba8daf191 = h_21e4471d26;
-        let k_abcb06e416 = h_bcaa8d1793;
-        let k_abf5a262e5 = rocket_mass;
-        let k_ac1d1c7130 = h_30681fcf3b;
-        let k_ac2f71ebed = h_925efd1754;
-        let h_434db92c4c = T::c(-12.0) * h_c5d8ad2357;
-        let h_9e91a1b50b = T::c(20.571428571428573) * h_8b79748678;
-        let h_eedc9f99ff = T::c(5.6) * h_748e6a4585;
-        let h_a589c31062 = h_9e91a1b50b + h_eedc9f99ff;
-        let h_974fd81a81 = h_a589c31062 * ramp_support;
-        let h_c1c5a7d3a6 = h_434db92c4c + h_974fd81a81;
-        let h_2517cb6f60 = h_c1c5a7d3a6 * ramp_support;
-        let h_eae0ca48e7 = h_2517cb6f60 + h_bc36b90741;
-        let h_25c8608fea = h_eae0ca48e7 * ramp_support;
-        let h_d57daee8c9 = h_25c8608fea + h_4f0e62352c + h_b397baf417;
-        let h_85188ed053 = h_77c8e3be9f * h_d57daee8c9;
-        let h_ee8e663541 = h_80ddc3739e + h_85188ed053;
-        let h_42bb7af69a = h_9dcd04426b * h_ee8e663541;
-        let h_a8f6de1b3d = T::c(-5.333333333333333) * h_9a447ab0bd;
-        let h_680ea02bfb = T::c(-113.14285714285714) * h_8b79748678;
-        let h_659b29980d = h_680ea02bfb + h_d18c341f05;
-        let h_85426d3ccd = h_659b29980d * ramp_support;
-        let h_c046bdb289 = T::c(30.0) * h_c5d8ad2357;
-        let h_3634445171 = h_85426d3ccd + h_c046bdb289;
-        let h_fcc792678a = h_3634445171 * ramp_support;
-        let h_ac98249dbc = h_a8f6de1b3d + h_fcc792678a;
-        let h_3c97fb1bbe = h_ac98249dbc * ramp_support;
-        let h_63c6736541 = T::c(-16.0) * h_b9ca03f5c8;
-        let h_2fefbab47b = h_0e7416857e + h_3c97fb1bbe + h_63c6736541;
-        let h_6aeac9fce0 = h_2fefbab47b * h_77c8e3be9f;
-        let h_2e0ac827c5 = h_2318376db4 + h_6aeac9fce0;
-        let h_0cc69723c7 = h_2e0ac827c5 * ramp_mass_per_length;
-        let h_5f4e3476b7 = T::c(6.0) * h_9a447ab0bd;
-        let h_b8b0a59672 = T::c(-40.0) * h_c5d8ad2357;
-        let h_94a4ed557a = T::c(377.14285714285717) * h_8b79748678;
-        let h_babd42c7fd = T::c(56.0) * h_748e6a4585;
-        let h_285f7430b6 = h_94a4ed557a + h_babd42c7fd;
-        let h_be125d03d7 = h_285f7430b6 * ramp_support;
-        let h_b100119dff = h_b8b0a59672 + h_be125d03d7;
-        let h_fb81cebaa8 = h_b100119dff * ramp_support;
-        let h_f2578ab93d = h_5f4e3476b7 + h_fb81cebaa8;
-        let h_f1ff237ef2 = h_f2578ab93d * ramp_support;
-        let h_168a16d182 = h_a724a3c1dc + h_c32ec95d26 + h_f1ff237ef2;
-        let h_0f72a04335 = h_168a16d182 * h_9dcd04426b;
-        let h_91dd30b5f5 = T::c(-848.5714285714286) * h_8b79748678;
-        let h_afdd0eaabe = T::c(-61.6) * h_748e6a4585;
-        let h_3bc4279f59 = h_91dd30b5f5 + h_afdd0eaabe;
-        let h_b2bd013743 = h_3bc4279f59 * ramp_support;
-        let h_256d31374b = h_b2bd013743 + h_c046bdb289;
-        let h_c2f3e56b69 = h_256d31374b * ramp_support;
-        let h_f449d73a30 = T::c(-3.2) * h_9a447ab0bd;
-        let h_8e646eb6bb = h_c2f3e56b69 + h_f449d73a30;
-        let h_57dc1a8b62 = h_8e646eb6bb * ramp_support;
-        let h_224881d4c4 = h_00e57d696b + h_57dc1a8b62 + h_bbdab45f3f;
-        let h_c8b0331c4a = h_224881d4c4 * ramp_mass_per_length;
-        let h_6ce29fb5f6 = T::c(0.6666666666666666) * h_9a447ab0bd;
-        let h_6e9f226def = T::c(1357.7142857142858) * h_8b79748678;
-        let h_8234d45da4 = T::c(39.2) * h_748e6a4585;
-        let h_4ddd6b43d8 = h_6e9f226def + h_8234d45da4;
-        let h_8035c751c4 = h_4ddd6b43d8 * ramp_support;
-        let h_f0035623b4 = h_434db92c4c + h_8035c751c4;
-        let h_88892ae87c = h_f0035623b4 * ramp_support;
-        let h_cfea6d7446 = h_6ce29fb5f6 + h_88892ae87c;
-        let h_15cd1affc3 = h_cfea6d7446 * ramp_mass_per_length;
-        let h_a9ac3673c4 = T::c(2.0) * h_748e6a4585;
-        let h_1f35ab9e4f = h_6e9f226def + h_a9ac3673c4;
-        let h_42582012cc = h_1f35ab9e4f * ramp_mass_per_length;
-        let h_4b71bf074a = T::c(-848.5714285714286) * h_5f016c0381;
-        let h_90afb964e6 = T::c(-1.7142857142857142) * h_3c7f2c7d5f;
-        let h_e544913c6e = T::c(20.571428571428573) * h_a6b9c1e36f;
-        let h_2973eb46d2 = h_90afb964e6 + h_e544913c6e;
-        let h_b685b9cd1d = h_2973eb46d2 * ramp_length;
-        let h_e9b3eaed98 = T::c(-113.14285714285714) * h_ab55333b8a;
-        let h_a3edca6c52 = h_b685b9cd1d + h_e9b3eaed98;
-        let h_43e4d18043 = h_a3edca6c52 * ramp_length;
-        let h_bfe4fbcb15 = T::c(377.14285714285717) * h_4a3171791f;
-        let h_b43e29c748 = h_43e4d18043 + h_bfe4fbcb15;
-        let h_a114c7bc1a = h_b43e29c748 * ramp_length;
-        let h_51ecfd5dd7 = h_4b71bf074a + h_a114c7bc1a;
-        let h_5792a34902 = h_51ecfd5dd7 * ramp_length;
-        let h_279f56bcf4 = h_42582012cc + h_5792a34902;
-        let h_5935001d62 = h_279f56bcf4 * ramp_length;
-        let h_b2d0a49f45 = T::c(2.0) * h_c5d8ad2357;
-        let h_e73aa944ce = T::c(-1584.0) * h_8b79748678;
-        let h_fc08baef93 = T::c(-13.6) * h_748e6a4585;
-        let h_f0009d2049 = h_e73aa944ce + h_fc08baef93;
-        let h_eabb08b57b = h_f0009d2049 * ramp_support;
-        let h_d1dcdd8f8b = h_b2d0a49f45 + h_eabb08b57b;
-        let h_be6aa17a1b = h_d1dcdd8f8b * ramp_mass_per_length;
-        let h_d9d0291956 = h_5935001d62 + h_be6aa17a1b;
-        let h_35bc5d35ab = h_d9d0291956 * ramp_length;
-        let h_c87b96b210 = h_15cd1affc3 + h_35bc5d35ab;
-        let h_eb6644f34e = h_c87b96b210 * ramp_length;
-        let h_6d30dfc947 = h_c8b0331c4a + h_eb6644f34e;
-        let h_5a1001dec3 = h_6d30dfc947 * ramp_length;
-        let h_c0d5976480 = h_0f72a04335 + h_5a1001dec3;
-        let h_5cfb335bf4 = h_c0d5976480 * ramp_length;
-        let h_bba7bd03a1 = h_0cc69723c7 + h_5cfb335bf4;
-        let h_cc24b2febe = h_bba7bd03a1 * ramp_length;
-        let h_c18f0997b6 = h_42bb7af69a + h_cc24b2febe;
-        let h_37369ab8c4 = h_c18f0997b6 * ramp_length;
-        let h_55b22edbb0 = T::c(-0.8) * h_2700e14367;
-        let h_264661e50a = h_9a447ab0bd * h_d20069419c;
-        let h_6de6a223d5 = T::c(0.8) * h_748e6a4585;
-        let h_130a19e4ba = h_0835664385 * h_748e6a4585;
-        let h_dbc95a6770 = T::c(-1.7142857142857142) * h_fbb92299bd;
-        let h_2543ee81c5 = h_130a19e4ba + h_dbc95a6770;
-        let h_94637e4329 = h_2543ee81c5 * ramp_support;
-        let h_95584712a0 = h_6de6a223d5 + h_94637e4329;
-        let h_fd6d16e0cf = h_95584712a0 * ramp_support;
-        let h_7d5defa549 = h_264661e50a + h_b2d0a49f45 + h_fd6d16e0cf;
-        let h_69bf3d6f3c = h_7d5defa549 * ramp_support;
-        let h_9aabf500d5 = h_55b22edbb0 + h_69bf3d6f3c;
-        let h_c0ee9bd81c = h_815b3cd6b2 * h_9aabf500d5;
-        let h_302c140aa3 = h_37369ab8c4 + h_c0ee9bd81c;
-        let k_ac2f72ebed = h_302c140aa3;
-        let k_ac36ff5adc = h_0e81779363;
-        let k_ac39e04314 = h_0e81779363;
-        let k_acc4b8ed38 = h_fc69cb6b99;
-        let k_acd9278585 = h_4f6e71a2e4;
-        let k_acfb850336 = h_0e81779363;
-        let h_fbf6a3fd7b = h_c0d7266f94 * h_d847e5de7d;
-        let h_4bfd8fa618 = h_8c3d6361ea + h_fbf6a3fd7b;
-        let h_330deec92b = h_4bfd8fa618 * ramp_length;
-        let k_ad17d30c7e = h_330deec92b;
-        let h_5a3ea7589c = h_d5d69e9d17 * h_f3adb0057a;
-        let h_6cdfaf299a = h_43833d4399 + h_5a3ea7589c;
-        let h_b2c86bdb4c = h_6cdfaf299a * h_77c8e3be9f;
-        let h_1aa9e462e1 = h_35138b26d8 + h_b2c86bdb4c;
-        let h_e6b3b0948a = h_1aa9e462e1 * h_9dcd04426b;
-        let h_8f1634fbe0 = T::c(1.3333333333333333) * h_920cba02cf;
-        let h_1f10690b7d = T::c(-9.0) * h_e2a489c8e2;
-        let h_baec978da2 = h_1f10690b7d + h_2c6aa2cff2;
-        let h_3d179115e9 = h_baec978da2 * ramp_support;
-        let h_1d02de1c2d = h_3d179115e9 + h_a0998f6e58;
-        let h_b31d432e6e = h_1d02de1c2d * ramp_support;
-        let h_987df1177d = h_8f1634fbe0 + h_b31d432e6e;
-        let h_c585864cf7 = h_987df1177d * ramp_mass_per_length;
-        let h_83efa44cc4 = T::c(-0.6666666666666666) * h_a0998f6e58;
-        let h_fd70fa0848 = T::c(22.5) * h_e2a489c8e2;
-        let h_7ebd187121 = h_32abf57ed6 + h_fd70fa0848;
-        let h_b3e58e6e17 = h_7ebd187121 * ramp_support;
-        let h_e7bac1738e = h_83efa44cc4 + h_b3e58e6e17;
-        let h_58dddcd5be = h_e7bac1738e * ramp_mass_per_length;
-        let h_befa06723e = T::c(-9.0) * h_59a12382cb;
-        let h_f0deda9dad = h_1bbc3466ca * h_ad3f57fbb2;
-        let h_7285ccc4bf = h_befa06723e + h_f0deda9dad;
-        let h_11399b63a6 = h_7285ccc4bf * ramp_length;
-        let h_e85390d393 = T::c(22.5) * h_45c6b7cadf;
-        let h_3ccff29849 = h_11399b63a6 + h_e85390d393;
-        let h_5ce064362f = h_3ccff29849 * ramp_length;
-        let h_c69a13750c = T::c(-30.0) * h_e2a489c8e2;
-        let h_8bab060db2 = h_a3e528995b + h_c69a13750c;
-        let h_c237275d63 = h_8bab060db2 * ramp_mass_per_length;
-        let h_90dcfae5de = h_5ce064362f + h_c237275d63;
-        let h_94bbdfe9bd = h_90dcfae5de * ramp_length;
-        let h_5feaad6cc1 = h_58dddcd5be + h_94bbdfe9bd;
-        let h_e5e0ea0001 = h_5feaad6cc1 * ramp_length;
-        let h_09cbfd81e2 = h_c585864cf7 + h_e5e0ea0001;
-        let h_fc716f0ef3 = h_09cbfd81e2 * ramp_length;
-        let h_7b3c92bcee = h_e6b3b0948a + h_fc716f0ef3;
-        let k_ad1fe9a62e = h_7b3c92bcee;
-        let k_ad2f047c1d = h_c3fdaace24;
-        let k_ad2f722e04 = h_0e81779363;
-        let k_ad429b9079 = h_f510888a65;
         let k_ad58bc26e6 = h_75bf49695c;
-        let k_ad6426c1a2 = h_4f6e71a2e4;
-        let k_ad80eddc1c = h_21e4471d26;
+        let k_ad80eddc1c = h_7aa874955a;
         let k_ad84c5084b = rocket_mass;
-        let k_ad8558dcf3 = h_170ad558f0;
-        let k_ada0cc9679 = h_f510888a65;
         let k_ada9c26f93 = h_fcc68df7f1;
-        let k_adab586488 = h_c57e2a933e;
         let k_adc7eaeda4 = h_82eda33f2a;
-        let k_adc8cf0794 = h_03495b2f75;
-        let k_adc8d00794 = h_741c1fcbe4;
-        let k_adfede41b8 = h_e3e7f92bef;
-        let k_ae00c508a5 = h_ed4a788427;
-        let k_ae4385c8df = h_21fec26ceb;
-        let k_ae6a82fd63 = h_9da9b87bb3;
-        let k_ae84804ede = h_c3fdaace24;
-        let k_aeb4f45d5d = h_a78c525189;
-        let k_aeca1de599 = h_c57e2a933e;
-        let k_aed43ece76 = rocket_mass;
-        let k_aed6c5946f = h_a78c525189;
-        let k_af05e8a3e6 = h_c57e2a933e;
-        let k_af068ead01 = h_a78c525189;
-        let k_af3e07f479 = h_ed4a788427;
-        let k_af4159f853 = h_21e4471d26;
-        let k_af56822859 = h_266a7dce9e;
-        let k_af56872859 = h_ae8e109375;
-        let k_af56882859 = h_acbc9f70b9;
-        let k_af6aca5771 = h_35a805d968;
-        let k_af81cad6bf = h_ad06803794;
-        let k_afcf81079b = h_6672fc17e9;
-        let k_afe3243d59 = h_1fe9c8964e;
+        let k_ae0f881cf2 = h_49ef634b61;
+        let k_aeca1de599 = h_0d65d033a4;
+        let k_afcf81079b = h_97a4b8e249;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
-        let k_aff469f90d = h_21e4471d26;
-        let k_b01f20f47b = h_f58e9a6232;
-        let k_b04be8a450 = h_fc69cb6b99;
-        let k_b05482b0e2 = h_fc69cb6b99;
-        let k_b05592f1bf = h_7b3c92bcee;
-        let k_b070ea2527 = h_a5bc3c5ede;
+        let k_aff469f90d = h_7aa874955a;
+        let h_03497a1218 = T::c(-3.0) * h_21e884bf55;
+        let h_e0be5dd994 = T::c(0.4) * h_2318376db4;
+        let h_9b91a4f07c = h_03497a1218 + h_e0be5dd994;
+        let h_b9456e6904 = h_9b91a4f07c * ramp_mass_per_length;
+        let h_af360f4c06 = T::c(-0.3333333333333333) * h_5d5d7ebfca;
+        let h_e5b1cfa45d = T::c(1.6) * h_6b5f48e508;
+        let h_76f746c52e = h_af360f4c06 + h_e5b1cfa45d;
+        let h_e24f05fd21 = h_76f746c52e * ramp_length;
+        let h_c1f6985b88 = h_b9456e6904 + h_e24f05fd21;
+        let h_02cb26a92c = h_c1f6985b88 * ramp_length;
+        let h_8f499f7c41 = T::c(2.6666666666666665) * h_21e884bf55;
+        let h_bb665056db = -(h_2318376db4);
+        let h_49745e0f0c = h_8f499f7c41 + h_bb665056db;
+        let h_05fe0b0310 = h_49745e0f0c * h_9dcd04426b;
+        let h_5ea550f022 = h_02cb26a92c + h_05fe0b0310;
+        let h_077d26025c = h_5ea550f022 * ramp_length;
+        let h_f9b8bf806e = h_2429103298 * h_9826bfc815;
+        let h_9e3ac1ed1e = h_961da65bd6 + h_f9b8bf806e;
+        let h_ea1442b5c9 = h_9e3ac1ed1e * h_b04482ee9e;
+        let h_ed2ddef43f = h_077d26025c + h_ea1442b5c9;
+        let h_0b072eb443 = h_ed2ddef43f * ramp_length;
+        let h_eddb02a84b = T::c(0.06666666666666667) * h_3ac40762e1;
+        let h_7f181e8df4 = h_0b072eb443 + h_eddb02a84b;
+        let k_b070ea2527 = h_7f181e8df4;
+        let h_9363e5f550 = h_176dff65b5 * h_9dcd04426b;
+        let h_e5fe8c7ad1 = h_1fee1cc90a * h_e912ad3cf3;
+        let h_a481ed07d9 = h_9363e5f550 + h_e5fe8c7ad1;
+        let h_be82a2f8d2 = h_a481ed07d9 * ramp_length;
+        let h_cbdb28a6fe = T::c(0.16666666666666666) * h_cda7c745bb;
+        let h_4550277760 = h_be82a2f8d2 + h_cbdb28a6fe;
         let k_b070eb2527 = h_4550277760;
-        let k_b12f454526 = h_1fe9c8964e;
-        let h_82612a923b = T::c(-6.0) * h_aa145bcaff;
-        let h_802d6a4fc9 = h_82612a923b * h_9ffefc4aa0;
-        let h_32b4bfeb4b = T::c(72.0) * h_a80a60bb15;
-        let h_cfcb25deb0 = T::c(-18.0) * h_91b987a133;
-        let h_09d93d635f = h_32b4bfeb4b + h_cfcb25deb0;
-        let h_b7fed96cc8 = h_09d93d635f * ramp_support;
-        let h_088dd208f2 = h_802d6a4fc9 + h_b7fed96cc8;
-        let h_42df7b5408 = h_088dd208f2 * ramp_support;
-        let h_fb1795964e = h_84f353fb10 * h_c0a22ca4b2;
-        let h_7f17c3fa08 = h_42df7b5408 + h_fb1795964e;
-        let h_15d535fd7e = h_7f17c3fa08 * ramp_support;
-        let h_59b6ba150e = h_6f76f4542e * h_e7dd261d51;
-        let h_4bf8890ce5 = T::c(-18.0) * h_9d415a6fcd;
-        let h_a1edae3c2e = h_3adf186382 * h_6a512a8187;
-        let h_a36dd85870 = h_4bf8890ce5 + h_a1edae3c2e;
-        let h_fd4e67d411 = h_a36dd85870 * ramp_length;
-        let h_8fb7d95aa4 = h_59b6ba150e + h_82612a923b + h_fd4e67d411;
-        let h_c4b51f73c9 = h_8fb7d95aa4 * ramp_length;
-        let h_d5381d5cc4 = h_453496a650 * h_c0a22ca4b2;
-        let h_7d23ca59c0 = h_15d535fd7e + h_c4b51f73c9 + h_d5381d5cc4;
-        let k_b14b717b67 = h_7d23ca59c0;
-        let k_b14b777b67 = h_7e507fd65b;
-        let h_8222dc7b9b = h_23929f8f5e * h_fbb92299bd;
-        let h_d78e618a0c = h_9ffefc4aa0 * h_cae754b3ba;
-        let h_3473d17916 = h_8222dc7b9b + h_d78e618a0c;
-        let h_58e356de13 = h_3473d17916 * ramp_support;
-        let h_75848a0100 = T::c(-144.0) * h_a80a60bb15;
-        let h_5f9180c961 = h_58e356de13 + h_75848a0100;
-        let h_0b5efff924 = h_5f9180c961 * ramp_support;
-        let h_945a537c49 = h_b372497b88 * h_c0a22ca4b2;
-        let h_c78103c942 = h_0b5efff924 + h_945a537c49;
-        let h_1315d088f8 = h_c78103c942 * ramp_support;
-        let h_b1fefdad33 = h_0920fb898b * h_c0a22ca4b2;
-        let h_a6f916927c = h_1315d088f8 + h_b1fefdad33;
-        let h_9902988ef9 = h_a6f916927c * ramp_support;
-        let h_c41d0ffde9 = h_c0a22ca4b2 * h_d7f3c25ddd;
-        let h_11db5cc97b = h_a1c0947835 * h_c0a22ca4b2;
-        let h_7af3a1090a = T::c(576.0) * h_d055495c27;
-        let h_fbaedd6381 = T::c(216.0) * h_a80a60bb15;
-        let h_6f8d81ce90 = h_7af3a1090a + h_fbaedd6381;
-        let h_53c08b558b = h_6f8d81ce90 * ramp_support;
-        let h_0cd28dc604 = h_11db5cc97b + h_53c08b558b;
-        let h_7bfe1797c6 = h_0cd28dc604 * ramp_support;
-        let h_af32670a97 = T::c(12.0) * h_aa145bcaff;
-        let h_5d6b743afb = h_8f6443ec6b * h_c0a22ca4b2;
-        let h_32f55b7c19 = T::c(-2016.0) * h_d055495c27;
-        let h_d7c8a5e38c = h_32f55b7c19 + h_75848a0100;
-        let h_6d879b8fff = h_d7c8a5e38c * ramp_support;
-        let h_422284fc70 = T::c(-2016.0) * h_534229167b;
-        let h_2f86e3ac3a = T::c(576.0) * h_5b5e8ff0bc;
-        let h_cc9b9d18fe = h_23929f8f5e * h_a91d24aed7;
-        let h_fc2e8453a5 = h_2f86e3ac3a + h_cc9b9d18fe;
-        let h_79bdd1210a = h_fc2e8453a5 * ramp_length;
-        let h_9b0fcb58b2 = h_422284fc70 + h_79bdd1210a;
-        let h_671f6173a0 = h_9b0fcb58b2 * ramp_length;
-        let h_7e941e57fe = T::c(4032.0) * h_f2caa15b8c;
-        let h_bca01ba205 = h_671f6173a0 + h_7e941e57fe;
-        let h_4e2c0d6e76 = h_bca01ba205 * ramp_length;
-        let h_a52593a48b = T::c(-5040.0) * h_02d44334f9;
-        let h_cda28db920 = h_4e2c0d6e76 + h_a52593a48b;
-        let h_786611c4c2 = h_cda28db920 * ramp_length;
-        let h_c981fdded0 = T::c(4032.0) * h_d055495c27;
-        let h_2239db4519 = h_786611c4c2 + h_c981fdded0 + h_cae754b3ba;
-        let h_b187d50de7 = h_2239db4519 * ramp_length;
-        let h_d31693ceff = h_5d6b743afb + h_6d879b8fff + h_b187d50de7;
-        let h_db3337b91b = h_d31693ceff * ramp_length;
-        let h_1472c9d2a2 = h_7bfe1797c6 + h_af32670a97 + h_db3337b91b;
-        let h_cc2ad9bc63 = h_1472c9d2a2 * ramp_length;
-        let h_341006808d = h_9902988ef9 + h_c41d0ffde9 + h_cc2ad9bc63;
-        let k_b14b787b67 = h_341006808d;
         let k_b15b82f186 = rocket_mass;
-        let k_b1769ca6b3 = h_8f233e06f7;
-        let k_b195472287 = h_0e81779363;
-        let k_b19d742f29 = h_0e81779363;
-        let k_b1d99acca9 = h_b867240ada;
-        let k_b1e5787113 = h_c57e2a933e;
+        let k_b1e5787113 = h_0d65d033a4;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_71797d61e8 = h_42f2602eec * riding_mass;
         let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
         let k_b1f52362d2 = h_4c6da1361f;
-        let k_b1fdbcb4eb = h_0e81779363;
+        let h_9ffc2d3592 = T::c(-0.16666666666666666) * h_cda7c745bb;
+        let h_03e8d9d525 = h_7cca8cfa1e * h_9dcd04426b;
+        let h_c9fcf9574c = h_1fee1cc90a * h_ae1d6f180c;
+        let h_7d4cd299b8 = h_03e8d9d525 + h_c9fcf9574c;
+        let h_d32d4aef89 = h_7d4cd299b8 * ramp_length;
+        let h_36fa82ec1d = h_9ffc2d3592 + h_d32d4aef89;
         let k_b202f6e11f = h_36fa82ec1d;
-        let k_b202f7e11f = h_7dcb8ae45a;
+        let h_0ca9fd0194 = T::c(-0.06666666666666667) * h_3ac40762e1;
+        let h_945091bf83 = T::c(0.3333333333333333) * h_5d5d7ebfca;
+        let h_bb1400bc89 = T::c(-1.6) * h_6b5f48e508;
+        let h_b9f3829abd = h_945091bf83 + h_bb1400bc89;
+        let h_67d6c94d4c = h_b9f3829abd * ramp_length;
+        let h_f39feb7bf9 = T::c(3.0) * h_21e884bf55;
+        let h_0b126a410e = h_00d55f2179 + h_f39feb7bf9;
+        let h_8315247e9c = h_0b126a410e * ramp_mass_per_length;
+        let h_297fa1394c = h_67d6c94d4c + h_8315247e9c;
+        let h_1f92edb888 = h_297fa1394c * ramp_length;
+        let h_ba9782b88f = T::c(-2.6666666666666665) * h_21e884bf55;
+        let h_0db73a92ee = h_2318376db4 + h_ba9782b88f;
+        let h_f0c7ff4e6e = h_0db73a92ee * h_9dcd04426b;
+        let h_be327b3f6b = h_1f92edb888 + h_f0c7ff4e6e;
+        let h_824c46bc52 = h_be327b3f6b * ramp_length;
+        let h_2f5997e8b5 = h_21e884bf55 + h_ff15fe5f97;
+        let h_ca5999fa1f = h_2f5997e8b5 * h_b04482ee9e;
+        let h_f22c7060f4 = h_824c46bc52 + h_ca5999fa1f;
+        let h_c8cdc74afc = h_f22c7060f4 * ramp_length;
+        let h_050c9b78a2 = h_0ca9fd0194 + h_c8cdc74afc;
+        let k_b202f7e11f = h_050c9b78a2;
         let k_b20b355eb7 = h_1fe9c8964e;
-        let k_b21551d3d8 = h_3b5e04de96;
-        let k_b21d0cc831 = h_100f276522;
         let k_b2287179f7 = h_1dcb528c8e;
-        let k_b244498ace = h_1fe9c8964e;
-        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
-        let h_7ff9701284 = T::c(-0.3333333333333333) * ramp_support;
-        let h_3b438dc170 = h_02a763fc32 + h_7ff9701284;
-        let k_b2490514ce = h_3b438dc170;
         let k_b25c199109 = h_30681fcf3b;
-        let k_b27be09434 = h_d4a6dcbdd3;
-        let k_b284f9b4f6 = h_cd13376f0e;
-        let h_e2d7f3e301 = T::c(0.3333333333333333) * h_87d2343fff;
-        let h_e0242d46fc = h_5b284eecd1 + h_e2d7f3e301;
-        let h_e342dca81f = h_7a402b5b5c * h_e0242d46fc;
-        let k_b286fcb97d = h_e342dca81f;
+        let k_b284f9b4f6 = h_53f12b81eb;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
+        let h_73a57a758b = h_0188fd8430 + h_831629bf48;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_ca355debad = carriage_mass * h_75da81431b;
         let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
         let h_8946e38527 = h_ca355debad + h_d74796b8a0;
-        let h_5520f4cacf = h_0188fd8430 + h_8946e38527;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_78a5f67d07 = h_2738090a83 + h_8ebce7ecc8;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_c06cf1f643 = chassis_pitch_inertia + h_130d0bbd52;
-        let h_dbd8b4dd1e = h_78a5f67d07 + h_c06cf1f643;
-        let h_4f0f701edb = h_5520f4cacf + h_dbd8b4dd1e;
-        let h_11a99df092 = T::c(0.5) * h_4f0f701edb;
+        let h_a3a76caf75 = h_2d0863fb02 + h_8946e38527;
+        let h_3e6a3f8df3 = h_73a57a758b + h_a3a76caf75;
+        let h_318b7ca5b3 = chassis_pitch_inertia + h_3e6a3f8df3;
+        let h_52385d94cc = T::c(0.5) * h_318b7ca5b3;
+        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
         let h_0570be72ad = h_5ec9703597 * h_d847e5de7d;
-        let h_b3013ce8bd = h_64aa105d1b * h_bb9fa26f7c;
-        let h_6fede59d2e = h_0570be72ad + h_b3013ce8bd;
-        let h_ef0c42e5cb = h_6fede59d2e * ramp_length;
-        let h_3430c8a8fb = h_11a99df092 + h_ef0c42e5cb;
-        let k_b2a0e46813 = h_3430c8a8fb;
-        let k_b2da3ae6e5 = h_82eb6effee;
-        let k_b2da3be6e5 = h_3b07f67e87;
-        let k_b2fc8eb1c2 = h_4f6e71a2e4;
-        let k_b2fed9c954 = h_e13bded230;
+        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
+        let h_3c1db10271 = h_0570be72ad + h_e6d9ed9b41;
+        let h_f9b3372307 = h_3c1db10271 * ramp_length;
+        let h_6b2197c08d = h_52385d94cc + h_f9b3372307;
+        let k_b2a0e46813 = h_6b2197c08d;
         let k_b3361e79c8 = h_1fe9c8964e;
-        let k_b33b317e2a = h_db75441c43;
-        let k_b33f61c544 = h_bdb2261a79;
-        let h_a1b561a869 = -(ramp_length);
-        let k_b33f62c544 = h_a1b561a869;
         let k_b344b0f64c = rocket_mass;
         let k_b350d18af7 = h_30681fcf3b;
-        let k_b3533419b2 = h_4f6e71a2e4;
-        let k_b3b522e768 = h_c00a6d8b38;
-        let k_b3bb02e25b = h_e043631d48;
-        let k_b3c33b4719 = h_0e81779363;
-        let k_b3ca1ad6ac = rocket_mass;
-        let k_b3ca523bfb = h_107592def0;
-        let k_b3d7dccc20 = h_2ffb7fe07c;
+        let k_b3bb02e25b = h_f88f50eeba;
         let k_b3dff248c8 = h_35a805d968;
-        let k_b4005776e8 = h_4f6e71a2e4;
-        let k_b44784086f = h_7121490677;
-        let k_b449bd4ec0 = h_b6e746f5f5;
-        let k_b47659a66e = h_c57e2a933e;
-        let k_b477aa98a0 = h_bcaa8d1793;
         let k_b48dfd027d = h_2115c0f050;
         let k_b48dfe027d = h_cf182471cd;
-        let k_b4a2e7294d = h_1fe9c8964e;
-        let k_b4eb5caedf = h_94df12a854;
         let k_b50a769d57 = h_47af4780a6;
-        let k_b5212707a8 = h_94df12a854;
-        let k_b54c0d39db = h_0e81779363;
-        let k_b54e058ee2 = h_35ac32db74;
-        let k_b5621741bc = h_f953e464f5;
-        let k_b56ca77443 = h_0e81779363;
-        let k_b57059a22e = h_15b4f98637;
-        let k_b5b057b729 = h_1fe9c8964e;
-        let k_b5c2411e2f = h_0e81779363;
         let k_b5d9077fa6 = h_0e81779363;
-        let k_b5de607c06 = h_e14fd72b95;
-        let k_b5de657c06 = h_5361d08556;
         let k_b5e64f0697 = h_3ae210fbb3;
-        let k_b60dc1c220 = h_1fe9c8964e;
-        let k_b61d7d3538 = h_0e81779363;
-        let k_b625d10437 = h_1fe9c8964e;
-        let k_b65477986b = h_4f6e71a2e4;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
-        let k_b6aae9dff2 = h_f510888a65;
-        let k_b6b86d9508 = h_0e81779363;
-        let k_b6d0dcbf00 = h_ca32a9accc;
-        let k_b6d0e1bf00 = h_0abfd0d5dc;
-        let k_b6d0e2bf00 = h_5a04a4d72c;
+        let k_b6d0dcbf00 = h_f58e123bb5;
+        let h_b827ac75ce = h_0aafcb5a06 * h_76cea81094;
+        let h_825090be24 = T::c(36.0) * ramp_damping;
+        let h_bf3bb80bd2 = h_5ddcd9e367 * h_825090be24;
+        let h_b9c7d56b16 = h_b827ac75ce + h_bf3bb80bd2;
+        let h_36e7a7e668 = h_b9c7d56b16 * ramp_length;
+        let h_ad5213f11b = T::c(-36.0) * ramp_damping;
+        let h_9e2322b6cf = h_a93375e7aa * h_ad5213f11b;
+        let h_106a6bfeba = h_36e7a7e668 + h_5a9edeb3c2 + h_9e2322b6cf;
+        let h_2df2b4e65a = h_106a6bfeba * ramp_length;
+        let h_7de5addaf4 = h_4195ca315e * ramp_support;
+        let h_41d26e20dc = T::c(12.0) * h_7de5addaf4;
+        let h_f609d9a8f1 = h_c51c6bb3e2 * ramp_damping;
+        let h_c3afe1f461 = h_41d26e20dc + h_f609d9a8f1;
+        let h_87bad02953 = h_c3afe1f461 * ramp_support;
+        let h_2194549639 = h_2df2b4e65a + h_87bad02953 + h_a909d3535f;
+        let k_b6d0e1bf00 = h_2194549639;
+        let k_b6d0e2bf00 = h_675e87a48b;
         let k_b6e7dadfec = rocket_mass;
-        let k_b6ebda451a = h_abb1cc3518;
-        let k_b6ec00af4a = h_9da9b87bb3;
-        let k_b6fe006277 = h_2d984ffc01;
-        let h_760ee30fac = T::c(0.1) * h_623ee67930;
-        let h_da6a6e9267 = h_467b812b32 + h_760ee30fac;
-        let h_742a014a79 = h_da6a6e9267 * ramp_length;
-        let h_8006136cd0 = h_49695acf71 + h_d2ec3016ee;
-        let h_b972450dab = h_8006136cd0 * h_9dcd04426b;
-        let h_10a6573d41 = h_742a014a79 + h_b972450dab;
-        let k_b6fe016277 = h_10a6573d41;
-        let h_29266bdd1e = h_961da65bd6 + h_994614f054;
-        let h_7b055633d1 = h_29266bdd1e * h_9dcd04426b;
-        let h_f3d84c7a10 = h_5e2f11d8b8 + h_a088cd425c;
-        let h_a904b15ab4 = h_f3d84c7a10 * ramp_mass_per_length;
-        let h_3b8f67391e = h_65cb7874ec + h_a904b15ab4;
-        let h_dc5e108820 = h_3b8f67391e * ramp_length;
-        let h_defff13dd1 = h_7b055633d1 + h_dc5e108820;
-        let h_9b1560b2f1 = h_defff13dd1 * ramp_length;
-        let k_b6fe076277 = h_9b1560b2f1;
-        let k_b70479e83a = h_f333e14148;
-        let k_b74e2c0a6a = h_0e81779363;
         let h_120c6c6466 = h_87d2343fff * h_ca02cedce3;
         let k_b7640b19ed = h_120c6c6466;
         let h_b13a808011 = T::c(-1.3333333333333333) * h_158423fc7e;
         let k_b7640c19ed = h_b13a808011;
         let k_b76498165a = h_35a805d968;
-        let k_b7740274c3 = h_f510888a65;
+        let k_b7740274c3 = h_36b281030b;
         let k_b77bd5c1ad = h_fc69cb6b99;
-        let k_b7aa0dedaa = h_736e381796;
+        let k_b7aa0dedaa = h_0737d081e1;
         let k_b7af367183 = h_d4a6dcbdd3;
-        let h_9926dff563 = T::c(0.3333333333333333) * h_9dcd04426b;
-        let h_bf0c86c9b6 = T::c(-0.16666666666666666) * h_1fee1cc90a;
-        let h_8c8b62e82f = h_9926dff563 + h_bf0c86c9b6;
-        let k_b7e4a75c1f = h_8c8b62e82f;
-        let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b80ab4ef05 = rocket_mass;
-        let k_b817419c1a = rocket_mass;
-        let k_b82f97846f = rocket_mass;
         let k_b84af4aba8 = rocket_mass;
-        let k_b84b0194c2 = h_6e328098a7;
-        let k_b858d6177d = h_9da9b87bb3;
         let k_b878527f91 = rocket_mass;
-        let k_b8a475a34e = h_e5f1097068;
-        let k_b911a908f2 = h_1e26107b2b;
-        let k_b92c5f2899 = h_35a805d968;
-        let k_b93afd5c2c = h_33752465ee;
-        let k_b96057a6ac = h_9f26065a38;
-        let k_b97d1353ff = rocket_mass;
+        let h_f7d76f185f = -(h_8793907c2c);
+        let k_b93afd5c2c = h_f7d76f185f;
         let k_b98af6a731 = h_143af65805;
-        let k_b98ba58ace = h_0e81779363;
         let k_b9a8fc355c = h_35a805d968;
-        let k_b9c9761e01 = rocket_mass;
-        let h_3986723bf0 = h_090e15aa3b * h_612ba13bbd;
-        let h_97e83b0ae9 = gravity * h_db9a4c1f98;
-        let h_aac7256c54 = T::c(0.9) * h_3cd08428e5;
-        let h_3598d25d7f = T::c(-0.15) * gravity;
-        let h_c04e9f30c5 = h_3598d25d7f * h_fe0fbf578a;
-        let h_a620071b3f = h_aac7256c54 + h_c04e9f30c5;
-        let h_ac9a2be543 = h_a620071b3f * ramp_length;
-        let h_ec8983046b = h_97e83b0ae9 + h_ac9a2be543;
-        let h_24445f6760 = h_ec8983046b * ramp_length;
-        let h_8db8549bcb = h_2013507bca * h_f14d3853ae;
-        let h_a7f24d3754 = h_24445f6760 + h_8db8549bcb;
-        let h_326cc29b98 = h_a7f24d3754 * ramp_length;
-        let h_929ff16fbe = gravity * h_c4b5dbe0cf;
-        let h_ca5a796cda = h_326cc29b98 + h_929ff16fbe;
-        let h_1161d84e6e = h_ca5a796cda * ramp_length;
-        let h_cfb49f3785 = h_cefca03375 * h_f14d3853ae;
-        let h_8646feb6d4 = h_1161d84e6e + h_cfb49f3785;
-        let h_6bc442d750 = h_8646feb6d4 * ramp_length;
-        let h_f75e61a7cf = h_3986723bf0 + h_6bc442d750;
-        let k_b9ce2af0b6 = h_f75e61a7cf;
-        let k_b9e6c50ce9 = h_f1da18f9c8;
-        let k_b9e6c60ce9 = h_938fae4bc6;
-        let k_b9ec85ca5e = h_f510888a65;
-        let h_5a69fe2782 = T::c(0.5) * h_2e8c7339cf;
-        let h_b4b865cd13 = h_5a69fe2782 + stabilizer_mass;
-        let k_b9f6876817 = h_b4b865cd13;
-        let k_ba1d8bbcc9 = h_a8f6b33d3f;
-        let h_442177e0f8 = h_9826bfc815 * h_f333e14148;
-        let h_7a33627e71 = h_442177e0f8 + h_920cba02cf;
-        let h_683de51f1d = h_7a33627e71 * h_9dcd04426b;
-        let h_2a6b4af630 = T::c(-2.0) * h_a901632d5a;
-        let h_791af3ece6 = h_1d247a2d9f * h_2e533ffd02;
-        let h_fb419422b1 = h_2a6b4af630 + h_791af3ece6;
-        let h_8992beb6d1 = h_fb419422b1 * ramp_length;
-        let h_17b42ccba5 = h_d160077d4f * pivot_x;
-        let h_b34cbee68a = h_17b42ccba5 + h_ca10e2d8ac;
-        let h_b57be6b9c1 = h_b34cbee68a * ramp_mass_per_length;
-        let h_953cf262a5 = h_8992beb6d1 + h_b57be6b9c1;
-        let h_ace1a70475 = h_953cf262a5 * ramp_length;
-        let h_434a4e440e = h_683de51f1d + h_ace1a70475;
-        let h_b89b8f499a = h_434a4e440e * ramp_length;
-        let h_eaef7b69e9 = T::c(0.5) * h_1bef3f33fb;
-        let h_040d86cfa7 = h_b89b8f499a + h_eaef7b69e9;
-        let k_ba56a25ebd = h_040d86cfa7;
-        let k_ba6099f212 = h_0e81779363;
+        let h_ad90130349 = T::c(0.5) * h_7551a30ae3;
+        let h_d898c79e08 = h_ad90130349 + stabilizer_mass;
+        let k_b9f6876817 = h_d898c79e08;
         let k_ba75ef5f76 = h_7e2b8bbce4;
-        let k_ba76185ddc = h_7677e853ad;
-        let k_ba862a7d80 = h_f2c481ae98;
+        let k_ba76185ddc = h_4263aca3ff;
+        let k_ba862a7d80 = h_eaefcdfe01;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
         let k_bac6caf386 = h_fcc68df7f1;
         let k_bade0fc1f7 = h_1fe9c8964e;
-        let k_baf9ecab50 = h_21e4471d26;
-        let k_bbadfcec44 = h_6363c60c6f;
         let k_bc03de2f6d = h_0e81779363;
-        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
-        let k_bc06b311ea = h_43428a18e2;
-        let h_2ff240bb59 = h_9205de02cf * h_d0537fdf06;
+        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
+        let k_bc06b311ea = h_e998cb6d91;
+        let h_8ada77bc55 = -(h_c022b795ad);
         let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
-        let h_46c35014ee = h_2ff240bb59 + h_d428cd58c4;
-        let h_261b857d2e = h_46c35014ee * ramp_length;
-        let k_bc0b12be1a = h_261b857d2e;
-        let k_bc1a008d48 = rocket_mass;
-        let k_bc258de0da = h_1fe9c8964e;
-        let k_bc29563ea3 = h_ad06803794;
-        let k_bc74fe2407 = h_babb3532a2;
-        let k_bc8252beea = h_1fe9c8964e;
-        let k_bcbcb8dbe1 = h_3d87ba99f0;
-        let k_bcf7bc5820 = h_a1abf83cb1;
-        let k_bcf9b8f7f0 = h_0e81779363;
-        let k_bcffe3ff65 = h_0e81779363;
-        let k_bd0a433ac7 = h_925efd1754;
-        let k_bd17017390 = h_c57e2a933e;
-        let k_bd270804e8 = stabilizer_mass;
-        let h_2be58a67af = T::c(-2.0) * support_d;
-        let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
-        let k_bd270904e8 = h_f01ee52936;
+        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
+        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
+        let k_bc0b12be1a = h_09a2b58092;
+        let k_bc29563ea3 = h_e675755f43;
+        let k_bd17017390 = h_0d65d033a4;
         let k_bd49000970 = h_75bf49695c;
-        let k_bd4df2e564 = h_4f6e71a2e4;
-        let k_bd50b31916 = h_fc12d8a036;
         let k_bd53f8bd2c = h_fcc68df7f1;
         let k_bd6299145d = h_0e81779363;
         let k_bd886bee2f = h_0e81779363;
         let k_bd96c09a05 = h_14e6468faf;
-        let k_bda7e391fd = h_1fe9c8964e;
         let k_bdd7c3dd30 = rocket_mass;
         let k_bdfd1a87fa = rocket_mass;
         let k_bdfe006fad = h_e440db9e8a;
-        let k_be29e08301 = rocket_mass;
-        let k_be423dce0a = h_0e545b38d6;
         let k_be521ee04f = h_e440db9e8a;
-        let k_be5f12df10 = h_3430eca172;
-        let k_be5f4cf5cf = h_9f26065a38;
+        let k_be5f4cf5cf = h_14bd3e67c9;
         let k_be7a5c679a = h_35ac32db74;
         let k_be95787697 = h_e440db9e8a;
         let k_bea5afea2a = h_35a805d968;
-        let k_beaabeea1a = rocket_mass;
-        let k_bec14eeb53 = h_21e4471d26;
-        let k_bed8831e1b = h_f510888a65;
-        let k_bee2c8908f = h_0e81779363;
-        let k_bf32bd6b4f = h_35a805d968;
-        let k_bf3ecbe881 = h_4d3d24efd5;
+        let h_07cf30bc8d = T::c(2.0) * h_4477a3d980;
+        let h_fe48a34013 = h_07cf30bc8d + h_9238a2d046;
+        let h_c86e6a706d = h_9dcd04426b * h_fe48a34013;
+        let h_38b91e9658 = T::c(-3.0) * h_4477a3d980;
+        let h_976a049b00 = T::c(0.6666666666666666) * h_920cba02cf;
+        let h_a9fcb4576f = h_38b91e9658 + h_976a049b00;
+        let h_3169f4ea1c = h_a9fcb4576f * ramp_mass_per_length;
+        let h_8d889ceba4 = T::c(-0.5) * pivot_x;
+        let h_addaf2ff34 = h_2e533ffd02 * h_8d889ceba4;
+        let h_b5bf89c8b3 = h_04ea829e61 * h_92078ec555;
+        let h_48a157302e = h_addaf2ff34 + h_b5bf89c8b3;
+        let h_bf597e3475 = h_48a157302e * ramp_length;
+        let h_e0ae6136b7 = h_3169f4ea1c + h_bf597e3475;
+        let h_fe5ddd7029 = h_e0ae6136b7 * ramp_length;
+        let h_8d4522dea7 = h_c86e6a706d + h_fe5ddd7029;
+        let h_b541aff56a = h_8d4522dea7 * ramp_length;
+        let h_ffc0da98fe = h_232df8fc4e * h_8d889ceba4;
+        let h_ed60394372 = h_b541aff56a + h_ffc0da98fe;
+        let k_bf3ecbe881 = h_ed60394372;
         let k_bf661a5b37 = h_64a3138809;
-        let k_bf6e2368cd = h_aa62610c86;
-        let k_bf6e2468cd = h_f490559b3d;
-        let h_225734decc = T::c(-2.0) * gravity;
-        let k_bf6f5e0e10 = h_225734decc;
-        let k_bfcc80a37c = h_1fee1cc90a;
-        let k_bfda18f5a1 = h_c57e2a933e;
-        let k_bffe88482a = h_0e81779363;
-        let k_c00c21955f = h_c6164e632f;
-        let k_c00c24955f = h_ce04c7e55e;
         let k_c00d7fa1d2 = h_30681fcf3b;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c051412505 = h_1fe9c8964e;
-        let k_c06dd1577b = h_fc69cb6b99;
-        let k_c081cb104f = h_9da9b87bb3;
         let k_c087e6ff48 = h_e440db9e8a;
-        let k_c0957c63aa = h_513145bb64;
-        let k_c0958163aa = h_9bbe20fdc1;
-        let k_c0a371a396 = h_8a20b1ab11;
-        let k_c0a95a4c88 = h_4f6e71a2e4;
-        let k_c0b84ceb4e = h_25b3c636af;
         let k_c0d12ba986 = h_1632f4cb4d;
-        let k_c0e0e914ce = h_c57e2a933e;
-        let k_c0e2d36f33 = h_9f26065a38;
-        let k_c113a520ef = h_c57e2a933e;
-        let k_c126e08d97 = h_0e81779363;
-        let k_c12bab06f7 = h_f510888a65;
-        let k_c135382d62 = h_f404264e04;
+        let k_c135382d62 = h_5b14a96150;
         let k_c154a4af3b = h_b38bf18f49;
-        let k_c161170bfe = h_9f26065a38;
         let k_c1632f933d = h_97b0ffe6f3;
         let k_c180c247f8 = h_3ae210fbb3;
-        let k_c19cd6e352 = h_1fe9c8964e;
         let k_c1a62c8041 = rocket_mass;
-        let k_c1ba39a735 = h_d72848dc0f;
-        let k_c1be1e3a4f = h_fc69cb6b99;
-        let k_c2006dca79 = h_35a805d968;
-        let k_c21836681c = h_f8731139e4;
-        let k_c22c2550c1 = h_0c23de3a3f;
-        let k_c2338725d1 = h_ad1bae38c3;
+        let k_c1ba39a735 = h_3d978dbfe5;
+        let k_c21836681c = h_bd0cf58eb2;
+        let k_c22c2550c1 = h_72dfe9ccda;
         let k_c255177e68 = h_eacbd9fbc7;
-        let k_c256f8434e = h_c57e2a933e;
-        let k_c25849ed45 = h_3e90b964c2;
-        let k_c25d2f0847 = h_0e81779363;
-        let k_c277855e76 = h_1fe9c8964e;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
         let k_c2980bc565 = h_fcc68df7f1;
-        let k_c2a50e8fae = h_f333e14148;
         let k_c2a9491ce2 = pivot_x;
         let k_c2d545eae4 = rocket_mass;
-        let k_c370dbe0eb = h_c57e2a933e;
         let k_c387419dc6 = rocket_mass;
-        let k_c38800d215 = rocket_mass;
-        let k_c39efed941 = h_1fe9c8964e;
-        let k_c3a6a11fd1 = h_0e81779363;
-        let k_c3cc2e173f = h_0e81779363;
-        let k_c40e9a1807 = h_0e81779363;
-        let k_c42230ca58 = h_1fe9c8964e;
-        let k_c42b4b880e = h_47cdd5f329;
-        let k_c431804016 = h_6afc182840;
-        let k_c43f863186 = h_ed4a788427;
-        let k_c457899c50 = h_1fe9c8964e;
         let k_c48cba35e5 = h_7e2b8bbce4;
-        let k_c4a5ac900a = h_1fe9c8964e;
-        let k_c4d9a7094a = h_0e81779363;
         let k_c4e21f1295 = h_30681fcf3b;
-        let k_c4f911e7ba = h_e13bded230;
         let k_c501dc902e = rocket_mass;
         let k_c51d14f6dd = rocket_mass;
-        let k_c532b9346b = h_1fe9c8964e;
-        let k_c576503962 = h_0e81779363;
-        let h_14049924e3 = T::c(-0.13333333333333333) * h_3211f27028;
-        let h_c732f68237 = T::c(0.06666666666666667) + h_14049924e3;
-        let h_d1daa7e21f = h_c732f68237 * ramp_mass_per_length;
-        let k_c59ea3cf16 = h_d1daa7e21f;
-        let h_3ee0362254 = T::c(0.5) * h_232df8fc4e;
-        let h_1cb5cddd6a = T::c(0.5) * h_2e533ffd02;
-        let h_1f51cc14c8 = h_9160ecaefc * h_9dcd04426b;
-        let h_9fd46a9325 = h_1cb5cddd6a + h_1f51cc14c8;
-        let h_22e68bf6c6 = h_9fd46a9325 * ramp_length;
-        let h_18b77396d9 = h_768825418a + h_d160077d4f;
-        let h_281641d92f = h_18b77396d9 * ramp_mass_per_length;
-        let h_0293a808b2 = h_22e68bf6c6 + h_281641d92f;
-        let h_945424b98f = h_0293a808b2 * ramp_length;
-        let h_b9585ac255 = T::c(-2.0) * h_9826bfc815;
-        let h_5b2a35a620 = h_6a512a8187 + h_b9585ac255;
-        let h_ae13aa260f = h_5b2a35a620 * h_9dcd04426b;
-        let h_4946cfd795 = h_945424b98f + h_ae13aa260f;
-        let h_cb6dfeca91 = h_4946cfd795 * ramp_length;
-        let h_9f99db9f69 = h_3ee0362254 + h_cb6dfeca91;
-        let k_c5a4c8ac92 = h_9f99db9f69;
-        let k_c5ff4d9ce5 = h_c73cd9214e;
-        let k_c6187fd2e0 = h_4f6e71a2e4;
         let k_c61a9af260 = h_0e81779363;
-        let k_c62221b735 = h_100f276522;
-        let k_c62911f242 = h_0e81779363;
-        let k_c63a606394 = h_bcaa8d1793;
-        let k_c65e243e6d = h_5f25c34947;
-        let k_c660deeb5c = h_a78c525189;
-        let k_c68071a1b1 = h_21e4471d26;
-        let k_c68d38ce00 = h_f8bde8d180;
-        let k_c69049e39d = h_c57e2a933e;
+        let k_c68d38ce00 = h_595c655c76;
+        let k_c69049e39d = h_0d65d033a4;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6b0ca882d = h_ac411aa86c;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c6d3e8fb59 = h_bcaa8d1793;
-        let k_c6d42b8457 = h_fc69cb6b99;
-        let k_c6f57cf6f8 = h_c57e2a933e;
-        let k_c6fda8ac97 = h_79bf84153b;
-        let k_c7023b3caa = h_fc69cb6b99;
-        let k_c7085b9f76 = h_f2c481ae98;
-        let k_c71ccc2d3c = h_4f6e71a2e4;
-        let h_fe368f24ff = T::c(0.16666666666666666) * ramp_support;
-        let h_61b50b9ce3 = h_a47e9bd3db + h_fe368f24ff;
-        let k_c7620c139f = h_61b50b9ce3;
-        let k_c7762f04f6 = h_82eb6effee;
-        let k_c7763004f6 = h_3b07f67e87;
-        let h_58611c7d66 = T::c(-0.6666666666666666) * h_569a879325;
-        let h_3420ab4b0a = T::c(-0.4) * h_6e8ee48e00;
-        let h_a74bce3e86 = h_106a37ce01 + h_3420ab4b0a;
-        let h_b56f88c804 = h_a74bce3e86 * ramp_length;
-        let h_10a0dfec02 = h_58611c7d66 + h_b56f88c804;
-        let h_290093d432 = h_10a0dfec02 * ramp_length;
-        let k_c7763604f6 = h_290093d432;
-        let k_c797c9840a = h_35ac32db74;
-        let k_c7e9a292ac = h_eacbd9fbc7;
-        let k_c7f953a423 = rocket_mass;
+        let k_c7085b9f76 = h_eaefcdfe01;
         let k_c7fa55b200 = rocket_mass;
-        let k_c83a573deb = h_c66ccfd1ff;
-        let k_c83a583deb = h_5361d08556;
-        let k_c851a1fd6c = h_0e81779363;
-        let k_c85270fbcd = h_1fe9c8964e;
         let k_c861257805 = rocket_mass;
-        let k_c86c8f2185 = h_1fe9c8964e;
-        let k_c87176d5b1 = h_6e328098a7;
-        let k_c8ca3b2126 = h_0e81779363;
-        let k_c8d8f6a644 = h_4f6e71a2e4;
-        let k_c93361dc82 = h_1fe9c8964e;
-        let k_c96edd14e0 = h_f8731139e4;
-        let k_c977c8052f = h_31beb41ca0;
-        let k_c981b1acdf = rocket_mass;
-        let k_c9a52b37b2 = rocket_mass;
-        let k_c9e3fe7d08 = h_1fe9c8964e;
-        let k_c9e4418fde = rocket_mass;
-        let h_bbf40cae90 = h_64bf71b435 * ramp_mass_per_length;
-        let k_ca1d341608 = h_bbf40cae90;
-        let k_ca4d613a4b = h_8f233e06f7;
+        let k_c864c5bdd1 = h_967e269873;
+        let k_c96edd14e0 = h_bd0cf58eb2;
         let k_ca4ef266d6 = rocket_mass;
-        let k_ca68ec3f3e = h_0582f4baec;
-        let k_ca8b00e2bd = h_e86751510a;
-        let k_ca8bd80fdc = h_ad1bae38c3;
-        let k_ca9a0feb54 = h_8245b39a29;
-        let k_ca9eab7ab9 = h_4f6e71a2e4;
         let k_caa0ee8aa4 = h_fc69cb6b99;
-        let k_caa6095e52 = h_9f26065a38;
         let k_cae03273a6 = h_bcaa8d1793;
         let k_cae0b27bb5 = rocket_mass;
-        let k_cb01564f9b = h_c57e2a933e;
-        let k_cb04da0ef9 = h_1fe9c8964e;
-        let k_cb2498d717 = h_30681fcf3b;
-        let k_cb30049605 = h_47cdd5f329;
-        let h_140dc6d877 = h_5f074da958 * h_f8cff2ec95;
-        let h_b6b7b39415 = T::c(-8.0) * h_6972b4b24b;
-        let h_a2693efcfe = h_140dc6d877 + h_b6b7b39415;
-        let k_cb34594d43 = h_a2693efcfe;
-        let h_a06d457cfd = h_4f5055f0bb * h_6470360c92;
-        let h_bc9c66cad8 = h_754d64935a * h_f8cff2ec95;
-        let h_ff6de39534 = h_a06d457cfd + h_bc9c66cad8;
-        let k_cb345f4d43 = h_ff6de39534;
-        let k_cb34604d43 = h_0ce308a58a;
-        let h_36f91a9f21 = T::c(-0.25) * pivot_z;
-        let h_77220a0cab = h_36f91a9f21 * h_c738b73b74;
-        let h_220d630545 = h_36f91a9f21 * h_b4a3bca409;
-        let h_b93778e2ab = h_296b48841e * pivot_z;
-        let h_8977ab1539 = h_220d630545 + h_b93778e2ab;
-        let h_48cf649c77 = h_8977ab1539 * ramp_length;
-        let h_479cbd5e0c = h_2a1b8e9e82 + h_48cf649c77;
-        let h_6b3f0f10b5 = h_479cbd5e0c * ramp_length;
-        let h_f9736b97fe = h_f8a58b30d3 * ramp_support;
-        let h_3e9c425318 = h_6b3f0f10b5 + h_f9736b97fe;
-        let h_e0ac9e1e3c = h_3e9c425318 * ramp_length;
-        let h_fc09ff5ad6 = h_77220a0cab + h_e0ac9e1e3c;
-        let k_cb40d305a8 = h_fc09ff5ad6;
-        let k_cb5e0206f7 = h_e14fd72b95;
-        let k_cb5e0306f7 = h_c66ccfd1ff;
+        let k_cb01564f9b = h_0d65d033a4;
         let k_cb6c2734e0 = h_e440db9e8a;
-        let k_cb733d7d20 = h_9f26065a38;
-        let k_cb77e50c3a = h_e52a9e8041;
-        let k_cb82dc8f0b = h_35ac32db74;
-        let k_cb914c31b3 = h_086fcf0646;
-        let h_46451d30ea = h_cc4d1631c9 * h_e662f41f8d;
-        let h_58f45d5cbd = h_c0d7266f94 * ramp_mass_per_length;
-        let h_4811c2d86a = h_46451d30ea + h_58f45d5cbd;
-        let h_1ff52fc226 = h_4811c2d86a * ramp_length;
-        let k_cbed83091f = h_1ff52fc226;
-        let k_cc07ce4e27 = h_1fe9c8964e;
-        let k_cc1efae432 = h_0e81779363;
-        let k_cc3c3f6582 = h_c47a460913;
-        let k_cc3c416582 = h_3868e5c00c;
-        let h_6c8c2fd6e3 = h_6fa570b832 * h_e8ffbf0656;
-        let h_a61d3663f9 = h_52378a63cf * h_6fa570b832;
-        let h_aff84080cc = h_1cd31b54df * h_6fa570b832;
-        let h_177c7676af = h_a61d3663f9 + h_aff84080cc;
-        let h_dc02398b03 = h_177c7676af * ramp_length;
-        let h_6764682e45 = h_6c8c2fd6e3 + h_aba2172c2f + h_dc02398b03;
-        let h_77095fda8a = h_6764682e45 * ramp_length;
-        let h_83132f8f04 = h_070fe96fbf * h_6fa570b832;
-        let h_dad34f2db3 = h_4d447ee8fd * h_6fa570b832;
-        let h_de06c34237 = h_2700e14367 * h_6fa570b832;
-        let h_e4f074ed53 = h_dad34f2db3 + h_de06c34237;
-        let h_01e672befe = h_db8671b91c * h_e4f074ed53;
-        let h_0f6827b60e = h_6fa570b832 * h_f804c9f4cf;
-        let h_69393672ec = h_01e672befe + h_0f6827b60e;
-        let h_c12bf4dfe8 = h_69393672ec * ramp_support;
-        let h_a60ca14c59 = h_77095fda8a + h_83132f8f04 + h_c12bf4dfe8;
-        let k_cc3c426582 = h_a60ca14c59;
-        let k_cc4adda2a1 = h_f669a2d964;
+        let k_cb77e50c3a = h_bdf98313e2;
         let k_cc4f31d2b6 = h_1fe9c8964e;
-        let k_cc5a7416c1 = h_1fe9c8964e;
-        let k_cc66a13181 = h_21e4471d26;
-        let k_cc79d7b14e = h_6ed93613c2;
-        let k_cc913fc53d = h_0e81779363;
         let k_cc91aca470 = h_1fe9c8964e;
-        let h_2bcae4ae02 = T::c(-0.08333333333333333) * ramp_mass_per_length;
-        let k_cca81ca725 = h_2bcae4ae02;
         let k_ccd3d96822 = h_fcc68df7f1;
-        let k_cd0d81a1ea = h_2fd6832d45;
         let k_cd411eb388 = rocket_mass;
-        let k_cd649e1d19 = h_0e81779363;
-        let k_cd67c672d8 = h_decc884d62;
-        let k_cd73cb1a9c = h_1fe9c8964e;
         let k_cd8f8fb91c = h_fcc68df7f1;
-        let k_cd9a9566d6 = h_0e81779363;
         let k_cd9cf6566a = rocket_mass;
         let k_cdabd7030d = h_813c2804ce;
-        let h_26adc50f77 = h_106a37ce01 * h_a78c525189;
-        let h_9882cfdb80 = T::c(-1.3333333333333333) * h_920cba02cf;
-        let h_584fead33c = h_26adc50f77 + h_9882cfdb80;
-        let h_09e28e9664 = h_584fead33c * ramp_mass_per_length;
-        let h_8ea0a0ce60 = h_253cee11ab * h_64a3138809;
-        let h_e39b1bae9d = h_09e28e9664 + h_8ea0a0ce60;
-        let h_f5b5411ff2 = h_e39b1bae9d * ramp_length;
-        let h_30fa884a29 = h_4c7759bbad + h_f5b5411ff2;
-        let k_cdc1970e08 = h_30fa884a29;
-        let k_cdd18f043c = h_0e81779363;
-        let k_cdf34a7588 = h_1ff52fc226;
         let k_cdfe328a29 = h_e440db9e8a;
-        let k_ce01f6ceae = h_0e81779363;
-        let k_ce14e2a217 = h_607b696390;
-        let k_ce2e030122 = h_21e4471d26;
+        let h_0c8c091ae7 = -(h_f0ab53e620);
+        let k_ce14e2a217 = h_0c8c091ae7;
         let k_ce3e22bf59 = rocket_mass;
-        let k_ce4a4f0086 = h_c57e2a933e;
         let k_ce72f9f334 = h_1fe9c8964e;
-        let k_ce9b10aa25 = h_c57e2a933e;
-        let k_ce9fe6f1a0 = rocket_mass;
-        let k_cec09c35b4 = h_45ad47cda4;
         let k_cedd477af5 = h_1fe9c8964e;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf0b631437 = h_e13bded230;
+        let k_cf0b631437 = h_5978a12f0a;
         let k_cf1a7206bc = h_0e81779363;
-        let k_cf20cf36a2 = h_0e81779363;
-        let k_cf2862ad59 = h_0e81779363;
-        let k_cf8026af30 = h_47cdd5f329;
         let k_cf8edf42e4 = rocket_mass;
-        let k_cfa2dd89f9 = stabilizer_mass;
-        let k_cff575443a = h_f510888a65;
-        let k_d0118225e2 = h_0e81779363;
-        let k_d028e088a7 = h_7eb03af492;
-        let k_d032ec59a5 = h_eacbd9fbc7;
-        let k_d079dca13f = h_bcaa8d1793;
+        let k_cff575443a = h_36b281030b;
         let k_d08498f10d = rocket_mass;
         let k_d0871863b2 = h_0e81779363;
-        let k_d0a5bb1623 = h_55dc08d122;
-        let k_d0b2493983 = h_9f99db9f69;
-        let k_d0c6da59bf = h_c57e2a933e;
-        let k_d113c125ed = h_2dc471b366;
         let k_d125818bb3 = h_30681fcf3b;
         let k_d15f87c881 = h_e440db9e8a;
-        let k_d163bf99ba = h_21e4471d26;
         let k_d177ea5734 = h_17844ed0d1;
-        let k_d1abd97bfd = h_1fe9c8964e;
-        let k_d1b39a560e = h_4f6e71a2e4;
-        let k_d1b5f461c7 = h_0e81779363;
-        let k_d1c27f0282 = h_1fe9c8964e;
-        let k_d22d0bf9ef = h_fdb6966836;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d23e885fda = rocket_mass;
-        let h_0d893d8f19 = T::c(20.0) * h_6470360c92 * h_79f1264f85;
-        let h_e6eb43b70f = h_3af67e0d24 * h_f8cff2ec95;
-        let h_b5c27c2c01 = h_0d893d8f19 + h_e6eb43b70f;
-        let h_084a84b8c2 = h_b5c27c2c01 * ramp_support;
-        let h_5d0fd4dc92 = T::c(12.0) * h_424a71d82a;
-        let h_d4376ccaf4 = h_084a84b8c2 + h_5d0fd4dc92;
-        let k_d23f001c01 = h_d4376ccaf4;
-        let k_d23f011c01 = h_f5f490c708;
-        let k_d23f061c01 = h_ff6de39534;
-        let k_d24480db43 = h_9da9b87bb3;
-        let k_d2683e73d0 = h_6a0955a3b4;
+        let k_d2683e73d0 = h_42fdd3beb0;
         let k_d276797b97 = h_35a805d968;
         let k_d2b46863a7 = h_5e1318094d;
         let k_d2cfab1501 = support_d;
-        let k_d2e79daee7 = h_5e1318094d;
-        let h_e3d4e5356c = T::c(-0.3333333333333333) * h_475b0c0bd9;
-        let k_d2f2278af8 = h_e3d4e5356c;
         let k_d3305b0113 = h_e440db9e8a;
-        let k_d34dd694c9 = h_6e328098a7;
-        let k_d357e34cbf = h_ad06803794;
-        let k_d359fadcbe = rocket_mass;
-        let k_d369aea374 = h_0e81779363;
-        let k_d38371205f = h_c6dfa486a3;
-        let k_d395e8e459 = h_a5bc3c5ede;
         let k_d397f4eb7c = h_4f6e71a2e4;
-        let k_d3a41863e0 = h_ab1009a418;
-        let k_d3a41963e0 = h_37487660da;
-        let k_d3b9785d47 = h_3621421f94;
-        let k_d3df16d6af = h_0e81779363;
-        let k_d3fe97142b = h_c57e2a933e;
-        let k_d4181c2198 = h_c57e2a933e;
-        let k_d41b6ad18f = h_e13bded230;
         let k_d41ca6e27e = h_bcaa8d1793;
-        let k_d424025e9b = h_ad06803794;
-        let h_04d13d584d = T::c(-1.25) * h_20c3b130d2;
-        let h_bfced14659 = T::c(-1.05) * h_d87fd95f04;
-        let h_c1258aeba4 = T::c(0.15) * h_1f8d79d752;
-        let h_4738d31719 = h_bfced14659 + h_c1258aeba4;
-        let h_339f81609c = h_4738d31719 * ramp_support;
-        let h_df9632f105 = T::c(3.15) * h_ee6e4e29ac;
-        let h_9449ac1ad0 = h_339f81609c + h_df9632f105;
-        let h_685feb55f4 = h_9449ac1ad0 * ramp_support;
-        let h_74eb5ee238 = T::c(-5.25) * h_c5d8ad2357;
-        let h_fc3b1e2341 = T::c(0.3) * h_88d4395d2b;
-        let h_884704f108 = h_685feb55f4 + h_74eb5ee238 + h_fc3b1e2341;
-        let h_ef8475cf5d = h_884704f108 * ramp_support;
-        let h_48812c1d4c = h_04d13d584d + h_ef8475cf5d;
-        let h_209bac855b = h_48812c1d4c * ramp_support;
-        let h_73d1b11b7c = T::c(2.0) * h_73feb7249f;
-        let h_745743435f = h_209bac855b + h_73d1b11b7c;
-        let h_609f280530 = h_745743435f * ramp_support;
-        let h_dace84ca7a = T::c(-0.16666666666666666) * h_54124f950c;
-        let h_9327cc41f9 = h_609f280530 + h_b5ff517e1f + h_dace84ca7a;
-        let h_61790890d8 = h_9327cc41f9 * ramp_support;
-        let h_274d00f6ac = h_61790890d8 + h_c0ee0a8635;
-        let h_320d5118f8 = h_274d00f6ac * ramp_support;
-        let h_2306f56155 = h_1c6304b33a + h_320d5118f8;
-        let h_8c3e0054cb = h_2306f56155 * h_7a402b5b5c;
-        let h_7f7a408b2a = T::c(-0.05) * h_de8d3fc6c2;
-        let h_fa7f1dff42 = T::c(-3.15) * h_d5d69e9d17;
-        let h_5ec9fd4258 = h_7f7a408b2a + h_fa7f1dff42;
-        let h_3df5936378 = h_5ec9fd4258 * h_7a402b5b5c;
-        let h_b9f1f9bb0e = h_9dcd04426b * h_c04e9f30c5;
-        let h_dab3dd5cf8 = T::c(1.05) * h_0dbdf5336a;
-        let h_0236c68c8a = h_b9f1f9bb0e + h_dab3dd5cf8;
-        let h_891b01c4d1 = h_0236c68c8a * ramp_length;
-        let h_5925c6eadb = h_3df5936378 + h_891b01c4d1;
-        let h_64d41ee334 = h_5925c6eadb * ramp_length;
-        let h_23a5b8368a = T::c(5.25) * h_d5d69e9d17;
-        let h_e31637a106 = h_23a5b8368a + h_3253e51cde;
-        let h_d7d79e6e88 = h_e31637a106 * ramp_support;
-        let h_6315d73839 = h_7fa17f101d + h_d7d79e6e88;
-        let h_ce893b36b3 = h_6315d73839 * h_7a402b5b5c;
-        let h_c3f42b9ff9 = h_64d41ee334 + h_ce893b36b3;
-        let h_b00698427d = h_c3f42b9ff9 * ramp_length;
-        let h_cf0ed20493 = h_8c3e0054cb + h_b00698427d;
-        let k_d476ee77a3 = h_cf0ed20493;
-        let k_d4a8e848be = h_ad06803794;
-        let k_d4ac2ac62e = h_e043631d48;
+        let k_d4a8e848be = h_e675755f43;
+        let k_d4ac2ac62e = h_f88f50eeba;
         let k_d4ba4f1c86 = h_e48d826f7f;
-        let k_d4d6b66705 = h_21a7b54c12;
         let k_d4d8ab42e0 = rocket_mass;
-        let k_d4d9ba9299 = h_1fe9c8964e;
-        let k_d4e8d5f242 = h_635373b00e;
-        let k_d4e8d6f242 = h_fe9daff9b3;
-        let k_d4e8d8f242 = h_f953e464f5;
-        let k_d4ffe706c0 = h_f32cd54148;
-        let k_d51643830d = h_1fe9c8964e;
-        let k_d51859db22 = h_0e81779363;
-        let k_d51c31d281 = h_9f26065a38;
-        let k_d5227afdb1 = h_0e81779363;
-        let k_d53285e119 = h_64aa0f8809;
-        let h_0301806ca1 = -(h_296b48841e);
-        let h_905f3f5723 = T::c(0.25) * h_b4a3bca409;
-        let h_a48fdaaee2 = h_0301806ca1 + h_905f3f5723;
-        let h_f51d68d26b = h_a48fdaaee2 * ramp_length;
-        let h_c2465bc185 = h_445caeecce + h_f51d68d26b;
-        let h_230c45c07d = h_c2465bc185 * ramp_length;
-        let h_acf948bdc4 = h_9f39f93aa0 * ramp_support;
-        let h_15bc195808 = h_230c45c07d + h_acf948bdc4;
-        let h_5a383e91b9 = h_15bc195808 * ramp_length;
-        let h_992014042b = h_5a383e91b9 + h_feca40403c;
-        let k_d552f38d08 = h_992014042b;
-        let k_d5655552d7 = h_f333e14148;
-        let k_d570195e72 = h_3e90b964c2;
-        let k_d57859f14e = h_1fe9c8964e;
-        let k_d586485c86 = h_0e81779363;
-        let h_504dc6a792 = T::c(-1.1666666666666667) * h_050099f1b3;
-        let h_5a7075feeb = T::c(-7.65) * h_748e6a4585;
-        let h_8727d0d286 = T::c(-9.9) * h_8b79748678;
-        let h_0ade621bce = h_5a7075feeb + h_8727d0d286;
-        let h_be71261505 = h_0ade621bce * ramp_support;
-        let h_5f9a13036a = h_5d246886ed + h_be71261505;
-        let h_1991314bf6 = h_5f9a13036a * ramp_support;
-        let h_64645cc75c = h_12eae4efce + h_1991314bf6;
-        let h_e2cc213f40 = h_64645cc75c * ramp_support;
-        let h_d0559ce811 = h_504dc6a792 + h_bc17e8da07 + h_e2cc213f40;
-        let h_5f6c3cea18 = h_77c8e3be9f * h_d0559ce811;
-        let h_b45b65b8aa = h_165638748c + h_5f6c3cea18;
-        let h_15c9a43a1f = h_7a402b5b5c * h_b45b65b8aa;
-        let h_825e597709 = T::c(49.5) * h_8b79748678;
-        let h_b2e9a41bfb = T::c(16.5) * h_748e6a4585;
-        let h_38c74f5642 = h_825e597709 + h_b2e9a41bfb;
-        let h_18b2602c8c = h_38c74f5642 * ramp_support;
-        let h_00670c3f41 = h_18b2602c8c + h_2d17a13be8;
-        let h_230404e8a5 = h_00670c3f41 * ramp_support;
-        let h_5b0b4c790f = h_230404e8a5 + h_bc36b90741;
-        let h_ec45182ecc = h_5b0b4c790f * ramp_support;
-        let h_eccb26f5c1 = h_0473354a60 + h_050099f1b3 + h_ec45182ecc;
-        let h_25d2184961 = h_8dbed87d34 * h_eccb26f5c1;
-        let h_b0ed71423d = T::c(-0.3333333333333333) * h_050099f1b3;
-        let h_4417a33c17 = T::c(-20.25) * h_748e6a4585;
-        let h_f99691d360 = T::c(-148.5) * h_8b79748678;
-        let h_18c742beb7 = h_4417a33c17 + h_f99691d360;
-        let h_a81d0b737a = h_18c742beb7 * ramp_support;
-        let h_12c000b48f = h_61d20bdc63 + h_a81d0b737a;
-        let h_e9c73170bd = h_12c000b48f * ramp_support;
-        let h_affeb7a89c = h_2826d0247c + h_e9c73170bd;
-        let h_b33561c2b0 = h_affeb7a89c * ramp_support;
-        let h_8b2ee91e2f = h_b0ed71423d + h_b33561c2b0 + h_f535c51bd6;
-        let h_09ef33013a = h_7a402b5b5c * h_8b2ee91e2f;
-        let h_6811d76c7b = T::c(14.4) * h_748e6a4585;
-        let h_982e1801ba = h_6811d76c7b + h_7e38b0797d;
-        let h_af0910b31c = h_982e1801ba * ramp_support;
-        let h_6b2056d2bc = h_2528fbd041 + h_af0910b31c;
-        let h_d5ef957fec = h_6b2056d2bc * ramp_support;
-        let h_bc9880a3e7 = h_d5ef957fec + h_da119038d1;
-        let h_56c9d15a08 = h_7a402b5b5c * h_bc9880a3e7;
-        let h_83d9945a12 = T::c(-5.55) * h_748e6a4585;
-        let h_1dafa2cb75 = h_83d9945a12 + h_c73411c4e8;
-        let h_f65bc1c967 = h_1dafa2cb75 * ramp_support;
-        let h_26a816d78a = h_9abaef432e + h_f65bc1c967;
-        let h_f93032fba0 = h_26a816d78a * h_7a402b5b5c;
-        let h_cf650ed9a5 = T::c(0.9) * h_748e6a4585;
-        let h_416a563288 = h_0403bcf1d6 + h_cf650ed9a5;
-        let h_5d17349316 = h_416a563288 * h_7a402b5b5c;
-        let h_addd2bce4a = T::c(-297.0) * h_7e744bd1bc;
-        let h_a0db16d080 = T::c(9.9) * h_b461abe625;
-        let h_e9b11ed2bd = T::c(-0.9) * h_ed0eeda3f4;
-        let h_1328bb63ae = h_a0db16d080 + h_e9b11ed2bd;
-        let h_7add586ffc = h_1328bb63ae * ramp_length;
-        let h_ad784fdbbb = T::c(-49.5) * h_c74ad13b4e;
-        let h_0da30ad729 = h_7add586ffc + h_ad784fdbbb;
-        let h_7fa3b8f410 = h_0da30ad729 * ramp_length;
-        let h_bec7bf5636 = T::c(148.5) * h_4414086b80;
-        let h_b2c051ab2a = h_7fa3b8f410 + h_bec7bf5636;
-        let h_d74d118b38 = h_b2c051ab2a * ramp_length;
-        let h_222b693e2b = h_addd2bce4a + h_d74d118b38;
-        let h_675abb3f3a = h_222b693e2b * ramp_length;
-        let h_f4a2874f8d = h_5d17349316 + h_675abb3f3a;
-        let h_fe1e9efb47 = h_f4a2874f8d * ramp_length;
-        let h_bcc44790f3 = h_f93032fba0 + h_fe1e9efb47;
-        let h_9233c9e3f3 = h_bcc44790f3 * ramp_length;
-        let h_c3fa2e22f8 = h_56c9d15a08 + h_9233c9e3f3;
-        let h_3b1051b174 = h_c3fa2e22f8 * ramp_length;
-        let h_de26ce48c4 = h_09ef33013a + h_3b1051b174;
-        let h_3ddb970171 = h_de26ce48c4 * ramp_length;
-        let h_23251a6ba9 = h_25d2184961 + h_3ddb970171;
-        let h_8d391da371 = h_23251a6ba9 * ramp_length;
-        let h_c11ac8009b = h_15c9a43a1f + h_8d391da371;
-        let h_d3edfc44c5 = h_c11ac8009b * ramp_length;
-        let h_2700ebe0c1 = T::c(0.9) * h_fbb92299bd;
-        let h_b113557a53 = T::c(-0.15) * h_9eafc72b23;
-        let h_50919a7192 = h_2700ebe0c1 + h_b113557a53;
-        let h_6bb849b75e = h_50919a7192 * ramp_support;
-        let h_5e83a7424b = h_6bb849b75e + h_c9d92680dd;
-        let h_a93653a453 = h_5e83a7424b * ramp_support;
-        let h_de70dbf898 = h_21f60f2429 + h_6b8dbb0e06 + h_a93653a453;
-        let h_d135853008 = h_de70dbf898 * ramp_support;
-        let h_3b5e5cc109 = h_802ce7aad7 + h_d135853008;
-        let h_13d76c69ea = h_3b5e5cc109 * ramp_support;
-        let h_31ba057a52 = T::c(0.5) * h_050099f1b3;
-        let h_61df9c9ef7 = h_13d76c69ea + h_1ccfb350a4 + h_31ba057a52;
-        let h_a0dfb1526d = h_61df9c9ef7 * h_77c8e3be9f;
-        let h_b1899e7877 = h_5e2f11d8b8 + h_a0dfb1526d;
-        let h_e67b64dc75 = h_8dbed87d34 * h_b1899e7877;
-        let h_1d38174318 = h_d3edfc44c5 + h_e67b64dc75;
-        let k_d5a7b45c0b = h_1d38174318;
-        let k_d5beebe398 = h_47cdd5f329;
         let k_d5d43ea0b7 = rocket_mass;
-        let k_d5ec1792b9 = h_0e81779363;
-        let k_d5f6a91a70 = h_913193a0fe;
-        let h_a8583a575d = T::c(-4.0) * h_f2c03e2da9;
-        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_bb2e2f5acd = h_1266cc0bdc * h_919cbba54a;
         let h_cdcfe6339e = h_943f5160f8 * h_c550b291d2;
-        let h_ac3ad7912f = h_a8583a575d + h_cdcfe6339e;
-        let h_897c5659c7 = h_ac3ad7912f * ramp_support;
-        let h_fb77723ad6 = h_897c5659c7 + h_a56d6eca29;
-        let k_d6149977ee = h_fb77723ad6;
-        let k_d61779733e = h_1fe9c8964e;
-        let k_d62dc54f67 = h_0e81779363;
-        let k_d63479605e = h_35a805d968;
-        let k_d646a9e256 = h_1fe9c8964e;
-        let k_d66340e752 = h_4550277760;
-        let k_d66342e752 = h_b6e746f5f5;
-        let k_d66343e752 = h_368baab6bd;
-        let k_d676156c0b = h_f32cd54148;
-        let k_d6c3e8bdf7 = h_040d86cfa7;
-        let k_d6c649c0ad = h_97b0ffe6f3;
-        let k_d6c96acf8b = h_1fe9c8964e;
-        let k_d6df9ac882 = h_abb1cc3518;
-        let h_9f9fb13c17 = ground_damping * h_2be58a67af;
-        let k_d6e79dcf08 = h_9f9fb13c17;
-        let k_d6fc3a750a = h_0e81779363;
-        let k_d71e211644 = h_1fe9c8964e;
-        let k_d740fc56c6 = h_5c4b935863;
-        let k_d74bbe3c68 = h_698fb814a7;
-        let k_d7873a22d9 = h_0e81779363;
-        let k_d7a2549abe = h_1fe9c8964e;
-        let k_d7a7154e48 = h_c66ccfd1ff;
+        let h_9297b81124 = h_bb2e2f5acd + h_cdcfe6339e;
+        let h_023d6c5734 = h_9297b81124 * ramp_support;
+        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
+        let h_24216a2ac8 = h_023d6c5734 + h_a56d6eca29;
+        let k_d6149977ee = h_24216a2ac8;
+        let h_d7bf001c5f = T::c(-2.0) * h_4477a3d980;
+        let h_a5e6fcfdca = h_920cba02cf + h_d7bf001c5f;
+        let h_b0971741c7 = h_9dcd04426b * h_a5e6fcfdca;
+        let h_02837f3f42 = T::c(-2.0) * h_92078ec555 * h_9dcd04426b;
+        let h_1d247a2d9f = T::c(0.5) * pivot_x;
+        let h_791af3ece6 = h_1d247a2d9f * h_2e533ffd02;
+        let h_5ec708e16a = h_02837f3f42 + h_791af3ece6;
+        let h_6f10400f64 = h_5ec708e16a * ramp_length;
+        let h_7ae7af2e74 = T::c(3.0) * h_4477a3d980;
+        let h_ca10e2d8ac = T::c(-0.6666666666666666) * h_920cba02cf;
+        let h_ca671e3c97 = h_7ae7af2e74 + h_ca10e2d8ac;
+        let h_f452038a17 = h_ca671e3c97 * ramp_mass_per_length;
+        let h_e7ee9b27de = h_6f10400f64 + h_f452038a17;
+        let h_e8ec24f5cf = h_e7ee9b27de * ramp_length;
+        let h_5ba526c8b7 = h_b0971741c7 + h_e8ec24f5cf;
+        let h_38d06c2b60 = h_5ba526c8b7 * ramp_length;
+        let h_c6cebe4a8b = h_1d247a2d9f * h_232df8fc4e;
+        let h_c421d16ec0 = h_38d06c2b60 + h_c6cebe4a8b;
+        let k_d6c3e8bdf7 = h_c421d16ec0;
         let k_d7d5b499fc = rocket_mass;
-        let k_d7df7353a9 = h_f490559b3d;
-        let k_d7df7653a9 = h_0b606b693e;
-        let k_d80843bf63 = h_c7c43a2396;
-        let k_d80844bf63 = h_c8005395f8;
-        let h_728b83b566 = h_6fe3062dde * h_c0a22ca4b2;
-        let h_f5297f0430 = h_3211f27028 * h_728b83b566;
-        let h_5de4305d10 = T::c(-8.0) * h_f5297f0430;
-        let h_c6b0f31815 = h_5f074da958 * h_c0a22ca4b2;
-        let h_61ff9bf53d = h_5de4305d10 + h_c6b0f31815;
-        let k_d80845bf63 = h_61ff9bf53d;
-        let k_d83c1062c1 = h_4f6e71a2e4;
-        let k_d852aad041 = h_0e81779363;
-        let k_d86324ef11 = h_4f6e71a2e4;
-        let k_d87856fa54 = h_b867240ada;
-        let k_d889eda412 = h_0e81779363;
-        let k_d8a6c8b803 = rocket_mass;
-        let k_d8ae781e0c = h_0e81779363;
-        let k_d8b05b021c = h_b9f4329758;
-        let k_d8bc652e6f = h_1fe9c8964e;
-        let k_d8cff00126 = h_0e81779363;
-        let h_217ba94bd1 = ground_stiffness * h_2bd48e67af;
-        let k_d8d1ddaf3c = h_217ba94bd1;
+        let k_d87856fa54 = h_80c4a8f204;
+        let k_d8b05b021c = h_267bcb28f8;
         let k_d8e69a1e15 = rocket_mass;
-        let k_d8e8c2bc47 = pivot_z;
-        let k_d8ec7a8499 = h_ed4a788427;
-        let k_d91bcf94ed = h_90c17ed154;
         let k_d92ee356d7 = h_b38bf18f49;
         let k_d9383e194c = rocket_mass;
-        let k_d977a7d022 = h_f510888a65;
-        let k_d99e768940 = h_100f276522;
-        let k_d9eb3327ea = h_4d3d24efd5;
-        let k_d9fd3466ca = pivot_z;
-        let k_da2196dc10 = h_6e328098a7;
-        let k_da3c2518dc = h_47af4780a6;
-        let k_da50028330 = h_040d86cfa7;
-        let k_da752a3381 = h_8495c15430;
-        let k_dab9208fce = h_4f6e71a2e4;
-        let k_dad294c190 = rocket_mass;
+        let k_d977a7d022 = h_36b281030b;
         let k_db2075f090 = h_56b66b8d62;
-        let k_db20bae850 = h_f8bde8d180;
-        let k_db7b3e3ba7 = h_12fcd2e6c4;
+        let k_db20bae850 = h_595c655c76;
         let h_780c4f3770 = T::c(36.0) * h_a93375e7aa;
         let h_3eee73a0d7 = T::c(12.0) * h_0aafcb5a06;
         let h_8778980f3e = T::c(-36.0) * h_5ddcd9e367;
@@ -12009,119 +3962,55 @@ impl<T: Real> Prepared<T> {
         let h_c45f958fac = h_dd2f200cb6 * ramp_length;
         let h_09545b8a00 = h_780c4f3770 + h_c45f958fac + h_ec33b64568;
         let h_a3bc8cf0d4 = h_09545b8a00 * ramp_length;
-        let h_98dff106ce = h_0ff00f4e4f * h_5fc9065dcc;
         let h_c299f3a1a4 = T::c(24.0) * h_e61f478095;
-        let h_2c23efc486 = h_98dff106ce + h_c299f3a1a4;
-        let h_bb83f371f4 = h_2c23efc486 * ramp_support;
-        let h_0f95ea2d40 = h_a3bc8cf0d4 + h_b3727ab3a5 + h_bb83f371f4;
-        let k_dc00b01819 = h_0f95ea2d40;
+        let h_ddb4c3a0f0 = T::c(-12.0) * h_3365e0f293;
+        let h_b3a0fd7d1f = h_c299f3a1a4 + h_ddb4c3a0f0;
+        let h_ed16a00e19 = h_b3a0fd7d1f * ramp_support;
+        let h_a76dbdbba4 = h_8f2e919d97 + h_a3bc8cf0d4 + h_ed16a00e19;
+        let k_dc00b01819 = h_a76dbdbba4;
         let k_dc298ede61 = h_1fe9c8964e;
-        let k_dc386dc513 = h_9f26065a38;
-        let k_dc3c867c4c = h_4f6e71a2e4;
-        let k_dc3d909de6 = h_0e81779363;
         let k_dc4ba714eb = h_143af65805;
-        let k_dc5cbad81f = h_3e90b964c2;
-        let h_d4a8cbfc3f = -(h_75da81431b);
-        let k_dc62cc4f94 = h_d4a8cbfc3f;
-        let k_dc62cd4f94 = h_c6dfa486a3;
-        let k_dc73d1a9ab = h_0e81779363;
-        let k_dc9f4c79f4 = h_9f26065a38;
-        let k_dca63d509d = h_1fe9c8964e;
-        let k_dcb1e688bf = h_0e81779363;
-        let k_dcffdf600a = rocket_mass;
-        let k_dd481bc6d2 = h_21e4471d26;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
-        let k_dd80ce1297 = h_3b5e04de96;
-        let k_dd8da236a0 = h_0e81779363;
-        let k_ddaddc8db4 = h_1fe9c8964e;
-        let k_ddd3939b73 = h_35ac32db74;
         let k_dddbb7918a = rocket_mass;
         let k_de1c302402 = h_30681fcf3b;
         let k_de676c85b0 = rocket_mass;
-        let k_de8977a227 = rocket_mass;
-        let k_de8d424445 = h_1fe9c8964e;
-        let k_de9bea2d7a = h_f58e9a6232;
         let k_dea2d03801 = h_1fe9c8964e;
-        let h_29f19de9c7 = h_c0a22ca4b2 * h_cba07c2eee;
-        let h_fdf7458f69 = T::c(8.0) * h_f5297f0430;
-        let h_ab04a792ce = h_29f19de9c7 + h_fdf7458f69;
-        let k_deb73568ea = h_ab04a792ce;
-        let k_deb73a68ea = h_7d23ca59c0;
-        let k_deb73b68ea = h_62925bb339;
-        let k_debb3d7c4b = h_1fe9c8964e;
         let k_ded7b97cae = rocket_mass;
-        let k_dedd4dd6f2 = h_6e328098a7;
-        let k_dee04eaf82 = h_1de4cac0c8;
         let k_df08b2a215 = rocket_mass;
-        let k_df0b4e56dc = h_30681fcf3b;
-        let h_3dc9982408 = gravity * h_ab9d293b29;
-        let k_df49d426b2 = h_3dc9982408;
         let k_df665f04f2 = h_0e81779363;
-        let k_df8081d610 = h_f8bde8d180;
         let k_dfa22d0317 = pivot_x;
-        let k_dfaa7a06f6 = h_8f233e06f7;
-        let k_dfe5ffe8f4 = h_0e81779363;
-        let k_dff97c2d37 = h_1fe9c8964e;
-        let k_e008fdf413 = h_d54133b562;
-        let k_e138d48de0 = h_4f6e71a2e4;
-        let k_e140668402 = h_fa7e32e61d;
-        let k_e1763dca8a = h_ed4a788427;
-        let k_e184d15313 = h_0e81779363;
+        let k_dfaa7a06f6 = h_9f6c29308b;
+        let k_e008fdf413 = h_cf0afe2af0;
         let k_e1bf62cdb8 = h_30681fcf3b;
         let k_e1d2c393a0 = h_0e81779363;
         let k_e1e18837db = h_0e81779363;
         let k_e20935f056 = rocket_mass;
         let k_e20978b5c0 = h_4f6e71a2e4;
-        let k_e21b1e6115 = h_e5f1097068;
-        let k_e2426eaa24 = h_f333e14148;
-        let k_e2608c774d = h_4927dce37d;
-        let k_e270bc49f9 = h_9f26065a38;
-        let k_e283b1b900 = h_f20bca6189;
         let k_e2922d2bf1 = rocket_mass;
-        let k_e29de2d0a8 = h_e13bded230;
-        let k_e2b688e85f = h_fc69cb6b99;
-        let k_e2c154a12d = h_0e81779363;
-        let k_e2c7ca14ee = h_d72848dc0f;
-        let k_e30e3699dd = h_9f26065a38;
-        let k_e32c75d357 = h_f32cd54148;
-        let k_e330be218f = h_30fa884a29;
-        let k_e33915b3b4 = h_fc69cb6b99;
-        let k_e339e0baa8 = h_0b606b693e;
-        let k_e339e1baa8 = h_3a06a777b5;
+        let k_e29de2d0a8 = h_5978a12f0a;
+        let k_e2c7ca14ee = h_3d978dbfe5;
         let k_e350f480e3 = h_14e6468faf;
-        let k_e35a0f59cc = h_0e81779363;
-        let k_e3697e3b80 = h_0e81779363;
-        let k_e3774ad9da = h_4f6e71a2e4;
-        let k_e38f303506 = h_fc69cb6b99;
-        let k_e3a458359e = h_1fe9c8964e;
         let k_e3abd5b0d7 = h_0173152e12;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
-        let k_e3f606f0e3 = h_c57e2a933e;
+        let k_e3f606f0e3 = h_0d65d033a4;
+        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
+        let h_c87ef0868e = h_c022b795ad + h_e38b5ca32d;
+        let h_a1abf83cb1 = h_c87ef0868e * ramp_length;
         let k_e40900c3e7 = h_a1abf83cb1;
         let k_e42e30d656 = h_1fe9c8964e;
         let k_e43f6f6e50 = h_fd0377f9a5;
-        let k_e44513955c = h_1fe9c8964e;
-        let k_e453840888 = h_0e81779363;
-        let k_e476be9011 = h_4f6e71a2e4;
-        let k_e478d5dc55 = h_39f1f47a5f;
         let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
         let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
         let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_0dbe15adab = h_4f0f701edb + h_8c461d9ab9;
-        let k_e4c7ca6ad2 = h_0dbe15adab;
-        let k_e4d58f17f2 = h_e86751510a;
+        let h_c9151e7636 = h_318b7ca5b3 + h_8c461d9ab9;
+        let k_e4c7ca6ad2 = h_c9151e7636;
         let k_e4d790cb34 = rocket_mass;
-        let k_e4d91fefb7 = h_35a805d968;
         let k_e4e2b0e837 = h_30681fcf3b;
-        let k_e5331959fc = h_0e81779363;
-        let k_e545703fc9 = h_21e4471d26;
-        let k_e56bb50367 = h_c57e2a933e;
-        let k_e58701af95 = h_c3fdaace24;
-        let k_e598cd0b3b = h_0e81779363;
-        let k_e5c8c2988d = h_e13bded230;
         let h_530cd9bdfb = -(h_c0d7fc20c4);
+        let h_c00dc358fa = h_0497dad32e + h_0ab7e72840;
         let h_0b51b899bb = -(h_c00dc358fa);
         let h_31aca6d27c = h_0aad632840 + h_0b51b899bb;
         let h_62c035e8b9 = gravity * h_31aca6d27c;
@@ -12129,433 +4018,135 @@ impl<T: Real> Prepared<T> {
         let k_e5eb0af87c = h_387a2d0fbb;
         let k_e62889e57c = h_aa3c533991;
         let k_e62e1a13f0 = h_97b0ffe6f3;
-        let k_e63a7756ee = h_c73cd9214e;
         let k_e63af9aad2 = h_0e81779363;
-        let h_ea254a394d = h_77c8e3be9f * h_894fbf088b;
-        let h_34aa7e9954 = h_c424062b60 + h_ea254a394d;
-        let h_1d4ed916aa = h_34aa7e9954 * h_9dcd04426b;
-        let h_de6a788a51 = h_412df29388 + h_9dc9b0e4ad;
-        let h_c00ad4d324 = h_de6a788a51 * ramp_mass_per_length;
-        let h_e3684a948e = h_c00ad4d324 + h_ceecbbfe33;
-        let h_a5787b5d34 = h_e3684a948e * ramp_length;
-        let h_f2e1277aa5 = h_1d4ed916aa + h_a5787b5d34;
-        let k_e67781c9a7 = h_f2e1277aa5;
-        let k_e68360a4e0 = h_c57e2a933e;
-        let k_e694befeb7 = h_0e81779363;
+        let k_e63c9d814c = pivot_x;
         let k_e6a185e140 = h_4f6e71a2e4;
-        let k_e6b46761ed = rocket_mass;
         let k_e6dbc866f6 = h_0b6595ea70;
         let k_e6de8be0db = h_75bf49695c;
-        let k_e6f2e9b10f = h_79bf84153b;
-        let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
-        let k_e752eb27da = h_0e81779363;
-        let k_e7974d8503 = h_6e328098a7;
-        let k_e7990d99f4 = h_35ac32db74;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let k_e7c79ae598 = h_fd7357afb9;
-        let h_3eff45b660 = h_1d1d5e2d9f * h_bb9fa26f7c;
-        let k_e7d62a6cf3 = h_3eff45b660;
+        let h_78436c50ee = h_9926dff563 * pivot_x;
+        let h_f91a60eadb = T::c(-0.16666666666666666) * h_64a3138809;
+        let h_689fe620e2 = h_78436c50ee + h_f91a60eadb;
+        let k_e7c79ae598 = h_689fe620e2;
         let k_e7e2484dc7 = h_87d2343fff;
-        let k_e7f40bd470 = rocket_mass;
-        let k_e7f76b944b = h_9f26065a38;
-        let k_e7fff92b13 = h_4f6e71a2e4;
-        let k_e80e5fa598 = h_7e2b8bbce4;
-        let k_e82f9a1e9f = h_3be34044b1;
         let k_e84df8f024 = rocket_mass;
-        let k_e86ec0b14f = h_0e81779363;
         let k_e87533c9ed = h_fcc68df7f1;
-        let k_e9090d1567 = h_21fec26ceb;
-        let k_e91bccc471 = h_a684917eaf;
-        let k_e95148a132 = h_f8bde8d180;
-        let k_e98e77af89 = h_fe9daff9b3;
-        let k_e9920a8902 = rocket_mass;
-        let k_e9ad14049a = h_c57e2a933e;
-        let k_e9c933af67 = h_f510888a65;
-        let k_e9e1dbee2d = h_21e4471d26;
-        let k_e9e5444b62 = h_0e81779363;
-        let k_ea1325cb7f = h_0e81779363;
-        let h_5cf5c45efc = gravity * h_e37dda44a0;
-        let k_ea172390fe = h_5cf5c45efc;
-        let k_ea2626b44b = rocket_mass;
+        let k_e95148a132 = h_595c655c76;
         let k_ea3be3144e = h_35a805d968;
+        let h_c3fdaace24 = h_bb9fa26f7c * h_d847e5de7d;
         let k_ea45958062 = h_c3fdaace24;
         let k_ea6551cb9d = rocket_mass;
-        let k_ea6d51546c = h_fc69cb6b99;
         let k_ea7379b339 = h_fcc68df7f1;
-        let k_ea80a59228 = h_0e81779363;
         let k_eaa116824c = h_e440db9e8a;
-        let k_eaa8786209 = h_ad06803794;
-        let k_eab03e89c5 = h_fed14a3e65;
-        let k_eab03f89c5 = h_f490559b3d;
-        let k_eab0b97970 = h_e52a9e8041;
-        let k_eaf0639f50 = rocket_mass;
-        let k_eaf179f60e = h_0e81779363;
-        let k_eb011706e7 = h_1fe9c8964e;
-        let k_eb5b894048 = h_eacbd9fbc7;
+        let k_eab0b97970 = h_bdf98313e2;
         let k_eb62bdae09 = h_faaca557b1;
-        let k_eb9bc41a2a = h_b867240ada;
-        let k_eba0208398 = h_31beb41ca0;
+        let k_eb9bc41a2a = h_80c4a8f204;
         let k_ebc20cb9eb = h_35a805d968;
-        let k_ebccf7ab5b = h_8c8b62e82f;
         let k_ebd5db744d = h_fcc68df7f1;
-        let h_11ef3dcc7a = T::c(0.5) * h_20c3b130d2;
-        let h_5492162592 = T::c(-0.5) * h_88d4395d2b;
-        let h_8710c65873 = T::c(0.15) * h_4d871a1d24;
-        let h_ff730814c0 = h_8710c65873 + h_9449ac1ad0;
-        let h_d4aa8a00d5 = h_ff730814c0 * ramp_support;
-        let h_7cd5a40c5e = h_5492162592 + h_74eb5ee238 + h_d4aa8a00d5;
-        let h_d79c715dbe = h_7cd5a40c5e * ramp_support;
-        let h_701d8dd1a2 = h_11ef3dcc7a + h_d79c715dbe;
-        let h_890b515d4a = h_701d8dd1a2 * h_77c8e3be9f;
-        let h_9e1c4aad59 = T::c(-0.16666666666666666) * h_1c5445e677;
-        let h_b9e5964e6b = T::c(-0.25) * h_de8d3fc6c2;
-        let h_e87f265ea5 = h_890b515d4a + h_9e1c4aad59 + h_b9e5964e6b;
-        let h_ffa1aaa7b0 = h_e87f265ea5 * ramp_support;
-        let h_aa6ff66a7a = h_1ca21aa35e + h_ffa1aaa7b0;
-        let h_c32ae5eac0 = h_aa6ff66a7a * ramp_support;
-        let h_f1d4ac848c = h_c32ae5eac0 + h_fc478df75a;
-        let h_2daf63a3fb = h_7a402b5b5c * h_f1d4ac848c;
-        let h_5cc9861d2c = T::c(0.1) * h_de8d3fc6c2;
-        let h_56c119b6ef = h_23a5b8368a + h_5cc9861d2c;
-        let h_adabdc0682 = h_56c119b6ef * ramp_support;
-        let h_78311b5e80 = h_7fa17f101d + h_adabdc0682;
-        let h_34ee1168e9 = h_78311b5e80 * h_7a402b5b5c;
-        let h_3dab5afeaa = T::c(-3.15) * h_cd44071b0e;
-        let h_a94b476d60 = h_3dab5afeaa + h_891b01c4d1;
-        let h_508b360a33 = h_a94b476d60 * ramp_length;
-        let h_c8658a99a5 = h_34ee1168e9 + h_508b360a33;
-        let h_3c04778382 = h_c8658a99a5 * ramp_length;
-        let h_69612f6c70 = h_2daf63a3fb + h_3c04778382;
-        let k_ebde6578b9 = h_69612f6c70;
         let k_ebe1acacfa = h_0e81779363;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
-        let k_ec3b809b60 = h_f510888a65;
-        let k_ec4f0a3eca = h_cd13376f0e;
-        let k_ec72075ab6 = h_d4a6dcbdd3;
-        let k_ec74b136a5 = h_f510888a65;
-        let k_ecc79a80f6 = rocket_mass;
+        let k_ec4f0a3eca = h_53f12b81eb;
         let k_ecd77f1e09 = h_35a805d968;
-        let k_ecf70cd415 = h_e52a9e8041;
-        let k_ecf9208f83 = h_c57e2a933e;
-        let k_ed0984a74e = h_f8731139e4;
-        let k_ed17c00778 = h_e86751510a;
-        let k_ed1a4f1006 = h_0e81779363;
-        let h_218001fbea = ground_stiffness * h_2be58a67af;
-        let k_ed3426c91d = h_218001fbea;
-        let k_ed4b9d49c9 = h_3430eca172;
-        let k_ed513805d4 = h_0e81779363;
-        let k_ed65c645eb = h_1fe9c8964e;
-        let k_ed7f2b37fb = h_0e81779363;
+        let k_ed0984a74e = h_bd0cf58eb2;
+        let k_ed4b9d49c9 = h_c9bdc84d9f;
         let k_ed858bf8ac = h_fc69cb6b99;
-        let k_ed88b83d99 = h_21a7b54c12;
-        let k_edc809c9ce = h_0e81779363;
-        let k_edea53e326 = h_4f6e71a2e4;
         let k_edff65351f = h_35a805d968;
         let k_ee16acb428 = h_e440db9e8a;
-        let h_7ad84db6fd = h_1c5445e677 * h_fe368f24ff;
-        let h_438ca02277 = h_7ad84db6fd + h_fb7d4ab819;
-        let h_bb7edd8d3d = h_438ca02277 * ramp_support;
-        let h_80c7571638 = h_bb7edd8d3d + h_c82f93a67e;
-        let h_939ad168f2 = h_7a402b5b5c * h_80c7571638;
-        let h_83564d0916 = h_8fbfeb5af4 + h_939ad168f2;
-        let k_ee3e0eaf51 = h_83564d0916;
         let k_ee5f802e8b = pivot_z;
-        let k_ee643a87ba = h_fd7357afb9;
         let h_bd871c6e28 = -(h_89ad03efee);
         let k_ee78d64fc8 = h_bd871c6e28;
         let k_ee78d74fc8 = h_d16e7331ff;
         let k_ee9cc9f8be = h_b38bf18f49;
-        let k_eea820a6d6 = h_1fe9c8964e;
         let k_eeb39407cd = h_0b02788efe;
-        let k_eee2dd496e = h_1fe9c8964e;
-        let k_eeed68a406 = h_ef0c42e5cb;
-        let k_ef067da700 = h_0e81779363;
-        let k_ef1fccea26 = h_0e81779363;
+        let k_eeed68a406 = h_f9b3372307;
         let k_ef3a37b3f5 = h_9b231eba27;
-        let k_ef3a8783ad = h_c57e2a933e;
-        let k_ef65bb978e = h_c57e2a933e;
+        let k_ef65bb978e = h_0d65d033a4;
         let k_ef839286a3 = h_faaca557b1;
         let k_ef839386a3 = h_e340285f14;
-        let k_ef839886a3 = h_7677e853ad;
+        let k_ef839886a3 = h_4263aca3ff;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let k_ef982351fe = h_1a8aecdaff;
         let k_efabf9df4b = rocket_mass;
-        let k_efc6c1d934 = h_9f26065a38;
-        let k_f02511b46a = h_abb1cc3518;
+        let k_efc6c1d934 = h_14bd3e67c9;
         let k_f05ee748f2 = h_bcaa8d1793;
-        let k_f095706db1 = h_0e81779363;
         let k_f0c4a7fead = h_e440db9e8a;
-        let k_f0cb11ec58 = h_040d86cfa7;
-        let k_f0d2b85be1 = h_ed4a788427;
-        let k_f0d6a4af8d = h_e3e7f92bef;
-        let k_f0e037c7b1 = pivot_z;
-        let k_f0ec9c1c57 = h_45b443cda4;
-        let k_f0f52c63e2 = h_c57e2a933e;
-        let k_f11fda3b15 = h_35ac32db74;
-        let k_f163d2ea91 = h_01f2eb0ce2;
-        let k_f1704be24d = h_35ac32db74;
-        let k_f18586c482 = h_9da9b87bb3;
-        let k_f185b27dab = rocket_mass;
         let k_f1ac886e17 = h_e440db9e8a;
-        let k_f1b5272bd4 = h_ed4a788427;
         let k_f1bf398ecd = h_1fe9c8964e;
-        let k_f1d2567628 = h_c57e2a933e;
         let k_f1ddaf6670 = h_e440db9e8a;
-        let k_f1e1a5ea62 = h_0e81779363;
-        let k_f1e4744bf1 = h_b2921765b7;
         let k_f212649628 = h_e440db9e8a;
-        let k_f2169f5471 = h_83564d0916;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f234a96ec0 = h_69612f6c70;
         let k_f236888382 = h_0e81779363;
-        let h_84bbf264e8 = T::c(0.5) * h_566d619056;
-        let h_f7fbd65d8c = h_5e2f11d8b8 + h_84bbf264e8;
-        let h_49e26510ef = h_8dbed87d34 * h_f7fbd65d8c;
-        let h_095c9132f5 = T::c(-1.1666666666666667) * h_566d619056;
-        let h_2d12466a47 = h_095c9132f5 + h_165638748c;
-        let h_343d8335b5 = h_2d12466a47 * h_7a402b5b5c;
-        let h_00105584d8 = T::c(-0.3333333333333333) * h_253fb86a8e;
-        let h_81587fd796 = h_00105584d8 + h_e9c25034a8;
-        let h_83eedbaa22 = h_81587fd796 * ramp_length;
-        let h_7e0e61150d = h_343d8335b5 + h_83eedbaa22;
-        let h_dbaec8b6fd = h_7e0e61150d * ramp_length;
-        let h_1976c17f69 = h_49e26510ef + h_dbaec8b6fd;
-        let k_f256e709e3 = h_1976c17f69;
-        let k_f29658d3ee = h_b6e746f5f5;
-        let k_f29659d3ee = h_368baab6bd;
-        let k_f2965ed3ee = h_4550277760;
-        let k_f2e145e6bf = h_1fe9c8964e;
         let k_f2e23b22a0 = h_0e81779363;
-        let k_f3238615f0 = h_0e81779363;
         let k_f34767f8d0 = rocket_mass;
-        let k_f349b63511 = h_f58e9a6232;
-        let k_f39f1d2b94 = h_f32cd54148;
-        let k_f3a75ed9ea = h_f70c341a19;
-        let k_f3aa530bae = h_01f2eb0ce2;
-        let k_f3b11d9553 = h_e52a9e8041;
+        let k_f3b11d9553 = h_bdf98313e2;
         let h_c141a87293 = T::c(0.5) * h_ca355debad;
         let k_f41070ea3a = h_c141a87293;
-        let k_f41b24660e = h_1fe9c8964e;
-        let k_f43fc76890 = rocket_mass;
-        let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
-        let k_f462dc8db5 = h_f510888a65;
         let k_f489a7fecd = h_5e1318094d;
-        let k_f48d5cbf71 = h_08cb02aaa4;
-        let k_f49f8e5bdb = h_1fe9c8964e;
-        let k_f4a58e3c73 = h_1fe9c8964e;
-        let k_f4dcd63e75 = rocket_mass;
-        let k_f5356f714f = h_1fe9c8964e;
         let k_f544644dba = h_30681fcf3b;
-        let k_f544b53840 = h_4f6e71a2e4;
-        let k_f561a0355e = h_0e81779363;
-        let k_f5aef497be = h_0e81779363;
-        let h_a83ed38461 = T::c(0.2) * h_6e8ee48e00;
-        let h_26b0aa71e8 = h_a83ed38461 + h_de5f452bde;
-        let h_2ecdea3a62 = h_26b0aa71e8 * ramp_length;
-        let h_503c3bd3d1 = T::c(0.3333333333333333) * h_569a879325;
-        let h_51576a9267 = h_2ecdea3a62 + h_503c3bd3d1;
-        let h_53b0f35e33 = h_51576a9267 * ramp_length;
-        let k_f5b4fc9703 = h_53b0f35e33;
-        let h_1865373b1d = T::c(-0.03333333333333333) * h_e8e91c3304;
-        let h_015f069659 = h_1f54c9076e * h_77c8e3be9f;
-        let h_3f3ba8073e = T::c(0.16666666666666666) * h_bbd4c7811c;
-        let h_ea43d154e8 = T::c(-0.8) * h_b57680dec2;
-        let h_d9e107e617 = h_3f3ba8073e + h_ea43d154e8;
-        let h_29a26cb909 = h_d9e107e617 * ramp_length;
-        let h_eb1fea08e7 = h_29a26cb909 + h_4df7c1c79b;
-        let h_da69b4c99b = h_eb1fea08e7 * ramp_length;
-        let h_f35f08a0b9 = h_bf2aa027fd * ramp_support;
-        let h_37da3146d7 = h_da69b4c99b + h_f35f08a0b9;
-        let h_6f50f39708 = h_37da3146d7 * ramp_length;
-        let h_104c662351 = h_015f069659 + h_6f50f39708;
-        let h_b4594fbcb0 = h_104c662351 * ramp_length;
-        let h_586b5bc827 = h_1865373b1d + h_b4594fbcb0;
-        let k_f5b5019703 = h_586b5bc827;
-        let k_f5b5029703 = h_5a49f55c8a;
-        let k_f5d03e1a01 = h_0e81779363;
-        let k_f5d3748e18 = rocket_mass;
-        let k_f5dbc1ca75 = h_f32cd54148;
-        let k_f5f82dd17b = h_c57e2a933e;
-        let k_f60bc46601 = h_0e81779363;
-        let k_f63abbf8c9 = h_1fe9c8964e;
-        let h_01e1cb05fc = T::c(0.1) * h_adf94cd3c4;
-        let h_511cf9edaa = T::c(-0.3333333333333333) * h_69f5aeaa97;
-        let h_04fbd4ec2d = h_01e1cb05fc + h_511cf9edaa;
-        let h_a3c32fc07d = h_04fbd4ec2d * h_8dbed87d34;
-        let k_f63f710f01 = h_a3c32fc07d;
-        let k_f65d1a7d03 = h_b2921765b7;
-        let k_f66ae28846 = h_f333e14148;
-        let k_f6756442d2 = h_f510888a65;
+        let h_aff9247653 = h_1fee1cc90a * h_abe58db3c9;
+        let h_fe48e55f0b = h_0df3c35c9d * pivot_z;
+        let h_e504eb8313 = h_aff9247653 + h_fe48e55f0b;
+        let k_f65d1a7d03 = h_e504eb8313;
+        let k_f6756442d2 = h_36b281030b;
         let k_f68889ed2a = h_35a805d968;
         let k_f68962b370 = h_7e2b8bbce4;
-        let k_f68ac15c0e = h_9f26065a38;
         let k_f691faa711 = h_35a805d968;
-        let k_f6acb112eb = h_1fe9c8964e;
-        let k_f6d10df2a4 = h_0e81779363;
-        let k_f704acaae4 = h_1fe9c8964e;
-        let k_f70a62dcd7 = h_1fe9c8964e;
         let h_41bcb8ae91 = -(h_8a3ecab3a2);
         let k_f70b304e93 = h_41bcb8ae91;
-        let k_f7216914a0 = h_1fe9c8964e;
-        let k_f72814c9b8 = h_0e81779363;
-        let k_f75484625a = pivot_z;
-        let k_f759ba06a1 = h_31beb41ca0;
-        let k_f75c08eecb = h_a78c525189;
-        let k_f76aff82d6 = h_0e81779363;
         let k_f784cfb1a4 = rocket_mass;
         let k_f78b433a46 = h_e440db9e8a;
         let k_f7c61e6674 = h_3b03d724de;
-        let k_f7e2f18274 = h_c57e2a933e;
-        let k_f7e7ad268b = h_94df12a854;
-        let h_500194d758 = h_43138696bd * h_7a402b5b5c * h_def5632453;
-        let h_69bda92e0a = h_7254b6a26b * h_7a402b5b5c;
-        let h_8fbaf38a76 = T::c(4.5) * h_2818009615;
-        let h_d8deca1fec = T::c(-0.75) * h_8ecb03c9dd;
-        let h_7e9b64687b = h_8fbaf38a76 + h_d8deca1fec;
-        let h_04801125ff = h_7e9b64687b * ramp_length;
-        let h_04b71c800c = T::c(-11.25) * h_0dbdf5336a;
-        let h_3148eb7606 = h_04801125ff + h_04b71c800c;
-        let h_44d89b9bcd = h_3148eb7606 * ramp_length;
-        let h_bd5494827f = h_7a402b5b5c * h_cb31f653db;
-        let h_5e7a86b077 = h_44d89b9bcd + h_bd5494827f;
-        let h_434c26a4d7 = h_5e7a86b077 * ramp_length;
-        let h_f0c3cc731c = h_54a80eae2a * h_7a402b5b5c;
-        let h_0d1660869b = h_434c26a4d7 + h_f0c3cc731c;
-        let h_83b6ac8ab9 = h_0d1660869b * ramp_length;
-        let h_b857caf073 = h_69bda92e0a + h_83b6ac8ab9;
-        let h_bc964cad54 = h_b857caf073 * ramp_length;
-        let h_b338f32381 = h_500194d758 + h_bc964cad54;
-        let k_f7e7c13d59 = h_b338f32381;
         let k_f7ff0ed6d4 = h_1fe9c8964e;
-        let k_f808521d7e = h_8f233e06f7;
-        let k_f85d5bd4c0 = h_15d1e0a303;
-        let k_f869bcee21 = h_0e81779363;
         let k_f8905fc6d4 = h_98215528fe;
         let k_f89060c6d4 = h_c0d7fc20c4;
-        let k_f8c39c25bf = h_0e81779363;
         let k_f8ca88d342 = h_1fe9c8964e;
-        let k_f8cb9ac963 = h_3e90b964c2;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f8d94df873 = rocket_mass;
-        let k_f8ee693ca6 = h_36fa82ec1d;
-        let k_f8ee6a3ca6 = h_7dcb8ae45a;
-        let h_05033a914f = T::c(0.6666666666666666) * h_eaa9498167;
-        let h_ec906919aa = h_5a58d6506a * h_d0537fdf06;
-        let h_f76e384096 = T::c(0.4) * h_cc4d1631c9;
-        let h_2de1e08b04 = h_ec906919aa + h_f76e384096;
-        let h_49e80e70c7 = h_2de1e08b04 * ramp_length;
-        let h_f51f7afca1 = h_05033a914f + h_49e80e70c7;
-        let h_2e7bd9708e = h_f51f7afca1 * ramp_length;
-        let k_f8ee6b3ca6 = h_2e7bd9708e;
-        let k_f928a51be3 = h_c57e2a933e;
-        let k_f929d4d602 = h_30681fcf3b;
+        let k_f928a51be3 = h_0d65d033a4;
         let k_f958f83b53 = h_bcaa8d1793;
-        let k_f96a108e72 = rocket_mass;
-        let k_f991a64ad5 = h_1fe9c8964e;
-        let k_f9973a8d4e = h_0e81779363;
-        let k_f99af24148 = h_dc1a7f77cf;
+        let h_1e3d79db12 = cm_height * h_3ee640e167;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_eb542594a3 = chassis_mass + h_77872a87cf + riding_mass;
-        let h_99a5f89709 = cm_height * h_eb542594a3;
         let h_fd8a48cdad = h_813c2804ce * rocket_mass;
-        let h_1fad70d203 = h_56bd678d62 + h_78aa5ab5a7 + h_7f4812e227 + h_99a5f89709
+        let h_075bc45bc8 = h_1e3d79db12 + h_56bd678d62 + h_78aa5ab5a7 + h_7f4812e227
             + h_a8f5659d33 + h_fd8a48cdad;
-        let h_140d7be831 = gravity * h_1fad70d203;
-        let h_c594b91004 = h_140d7be831 + h_fd74b42291;
-        let k_f9d9faa03c = h_c594b91004;
-        let k_fa2a64c523 = h_a5bc3c5ede;
+        let h_566ccc1092 = gravity * h_075bc45bc8;
+        let h_84e201d872 = h_566ccc1092 + h_fd74b42291;
+        let k_f9d9faa03c = h_84e201d872;
+        let k_fa2a64c523 = h_7f181e8df4;
         let k_fa2a65c523 = h_4550277760;
-        let k_fa2a67c523 = h_d450541f90;
-        let k_fa2f8fc506 = h_4f6e71a2e4;
-        let k_fa303b8394 = h_0e81779363;
+        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
+        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
+        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
+        let h_f5cdd051c3 = T::c(-0.6666666666666666) * h_eaa9498167;
+        let h_4b1b04ff05 = h_0246c1dfbe + h_f5cdd051c3;
+        let h_07b6028e45 = h_4b1b04ff05 * ramp_length;
+        let k_fa2a67c523 = h_07b6028e45;
         let k_fa3495b5e8 = h_0e81779363;
-        let k_fa35029678 = h_6349a39ef5;
-        let k_fa44d2e07c = h_c57e2a933e;
-        let k_fa44f6f9ed = h_1fe9c8964e;
-        let k_fa4e75179f = h_0e81779363;
         let k_fa71d956a7 = h_35a805d968;
-        let k_fa7256cd20 = h_0e81779363;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_fa8ee2d99c = h_0e81779363;
-        let k_faa54098a7 = h_8d8de21da5;
-        let k_fab6348500 = h_be086d999f;
         let k_fadacc146f = h_97b0ffe6f3;
-        let k_fae5890809 = h_0e81779363;
-        let k_fafbff2fa2 = h_f510888a65;
         let h_532e82a75c = h_943f5160f8 * h_cc670909f4;
         let k_fb03f3b7f6 = h_532e82a75c;
-        let k_fb09ff698a = h_1fe9c8964e;
         let k_fb15aba7bf = h_e340285f14;
-        let k_fb16693dab = h_0e81779363;
-        let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
-        let k_fb55b2975b = h_c57e2a933e;
-        let k_fb67742b36 = h_1fe9c8964e;
-        let k_fb6f01d798 = h_35a805d968;
-        let k_fbb2cf2783 = h_47cdd5f329;
-        let k_fbc055063c = rocket_mass;
-        let h_4a186ac4db = T::c(22.5) * h_d5d69e9d17;
-        let h_ba45c12f1a = h_4a186ac4db + h_ee8727b36b;
-        let h_730945451e = h_ba45c12f1a * ramp_support;
-        let h_300516a6db = h_730945451e + h_ff15fe5f97;
-        let h_2a2be8bbc3 = h_300516a6db * ramp_mass_per_length;
-        let h_249657ca96 = T::c(-30.0) * h_d5d69e9d17;
-        let h_e770de3429 = h_249657ca96 + h_925eb86f92;
-        let h_14d07be3be = h_e770de3429 * ramp_mass_per_length;
-        let h_1e924ade63 = T::c(1.5) * h_0009df5ed8;
-        let h_5aa62a5e24 = T::c(-9.0) * h_c5b03dc0fe;
-        let h_e2988e7dd3 = h_1e924ade63 + h_5aa62a5e24;
-        let h_149fd2e12c = h_e2988e7dd3 * ramp_length;
-        let h_297e06f268 = T::c(22.5) * h_e491f8b10c;
-        let h_30608c9982 = h_149fd2e12c + h_297e06f268;
-        let h_92676e1537 = h_30608c9982 * ramp_length;
-        let h_a9a55a45fc = h_14d07be3be + h_92676e1537;
-        let h_64cdc4788d = h_a9a55a45fc * ramp_length;
-        let h_8a19939420 = h_2a2be8bbc3 + h_64cdc4788d;
-        let h_1c5c9bde83 = h_8a19939420 * ramp_length;
-        let h_2edeaa6a8e = T::c(-9.0) * h_d5d69e9d17;
-        let h_c77612df81 = h_2edeaa6a8e + h_dfbbcef7ed;
-        let h_0a14ea8224 = h_c77612df81 * ramp_support;
-        let h_becffbf8d8 = h_0a14ea8224 + h_2318376db4;
-        let h_401e2ce5a0 = h_becffbf8d8 * ramp_support;
-        let h_cc81ce413d = T::c(1.3333333333333333) * h_6a512a8187;
-        let h_933fd4fb3b = h_401e2ce5a0 + h_cc81ce413d;
-        let h_2a3b1d3298 = h_933fd4fb3b * ramp_mass_per_length;
-        let h_a97442370a = h_1c5c9bde83 + h_2a3b1d3298;
-        let h_0da511f800 = h_a97442370a * ramp_length;
-        let h_9cb1cd313d = T::c(1.5) * h_d5d69e9d17;
-        let h_da504504ee = h_7640970878 + h_9cb1cd313d;
-        let h_d24ba63dea = h_77c8e3be9f * h_da504504ee;
-        let h_4a163b0015 = h_2429103298 + h_d24ba63dea;
-        let h_84cbd7cc5e = h_4a163b0015 * h_9dcd04426b;
-        let h_ce4eee871d = h_0da511f800 + h_84cbd7cc5e;
-        let k_fbcc1c0f32 = h_ce4eee871d;
-        let k_fbde053566 = h_35ac32db74;
-        let h_0ed59af397 = -(h_e317eac984);
-        let h_4d7d80c4c7 = h_0ed59af397 + h_42d3ff96dd;
-        let h_09ddd2859b = gravity * h_4d7d80c4c7;
-        let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
-        let h_67267f63f0 = h_09ddd2859b + h_5ee1b0c47d;
-        let k_fbef89d92a = h_67267f63f0;
-        let k_fc0962cd8e = h_6e328098a7;
-        let k_fc56f3c9e8 = h_c57e2a933e;
-        let k_fc7a5c9c21 = h_4f6e71a2e4;
-        let k_fc83e03a0e = h_1fe9c8964e;
-        let k_fcd58d6db5 = h_e3d4e5356c;
-        let k_fcdc284585 = h_9f26065a38;
+        let k_fb55b2975b = h_0d65d033a4;
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_54cdeba445 = -(h_4febda548a);
+        let h_605da63350 = h_42d3ff96dd + h_54cdeba445;
+        let h_5ad77bb755 = gravity * h_605da63350;
+        let h_d0b6788ab3 = -(h_98215528fe);
+        let h_e1632530dc = h_5ad77bb755 + h_d0b6788ab3;
+        let k_fbef89d92a = h_e1632530dc;
         let k_fce9a3caf5 = rocket_mass;
-        let k_fd0127f0d1 = rocket_mass;
-        let h_ca85bd2ebf = T::c(24.0) * h_b9ca03f5c8 * h_f8cff2ec95;
-        let h_ddc1ecf84e = h_0ff00f4e4f * h_4195ca315e;
-        let h_dab99fe79f = h_ca85bd2ebf + h_ddc1ecf84e;
-        let h_0c7878393c = h_dab99fe79f * ramp_support;
+        let h_17a994c40e = T::c(-12.0) * h_7de5addaf4;
+        let h_94bb40c448 = h_c299f3a1a4 * ramp_damping;
+        let h_54cae3f143 = h_17a994c40e + h_94bb40c448;
+        let h_197f0c0534 = h_54cae3f143 * ramp_support;
         let h_8806ac3522 = h_5ddcd9e367 * h_ad5213f11b;
         let h_c9507a7fa5 = h_0aafcb5a06 * h_d5fbb590dd;
         let h_579b2cea8d = h_8806ac3522 + h_c9507a7fa5;
@@ -12563,80 +4154,13 @@ impl<T: Real> Prepared<T> {
         let h_f13621b2e0 = h_825090be24 * h_a93375e7aa;
         let h_e950872146 = h_4c78eb4dbe + h_d855e58952 + h_f13621b2e0;
         let h_2c9406c40a = h_e950872146 * ramp_length;
-        let h_770cab3b1b = h_0c7878393c + h_2c9406c40a + h_99a6a46dd3;
-        let k_fd2d014617 = h_770cab3b1b;
-        let k_fd412c4015 = h_a610c0b195;
-        let k_fd412d4015 = h_368baab6bd;
-        let k_fd41334015 = h_a5bc3c5ede;
-        let k_fd5a1a1a4d = h_fc69cb6b99;
-        let k_fd84ac5df1 = h_086fcf0646;
+        let h_5bd7043d38 = h_197f0c0534 + h_2c9406c40a + h_cb441a3c1e;
+        let k_fd2d014617 = h_5bd7043d38;
         let k_fd97c65bf5 = h_4f6e71a2e4;
-        let k_fda2d8f8cf = h_0e81779363;
-        let k_fda46cc69c = h_1fe9c8964e;
-        let k_fda7bbf1cb = h_1fe9c8964e;
-        let k_fdb1f61933 = h_fc69cb6b99;
         let k_fdc53046ce = h_4f6e71a2e4;
-        let k_fddf88ba2f = h_c57e2a933e;
-        let k_fe194f47fb = h_a2c3e24e82;
-        let h_3e1f3d5e5e = h_629e868e2b * h_fdac39ae61;
-        let h_557e2514ef = h_14100cf6a8 * h_77c8e3be9f;
-        let h_bb95c64eda = -(h_4d447ee8fd);
-        let h_f44bc03825 = T::c(0.14285714285714285) * h_fe0fbf578a;
-        let h_c9fba52e0d = h_bb95c64eda + h_f44bc03825;
-        let h_b8a0183d24 = h_c9fba52e0d * ramp_length;
-        let h_ed38d1c01a = h_88312bbd3f + h_b8a0183d24;
-        let h_9432554be8 = h_ed38d1c01a * ramp_length;
-        let h_cfb4ae78b8 = h_e8521e5c22 * ramp_support;
-        let h_2a1891e711 = h_9432554be8 + h_cfb4ae78b8;
-        let h_bf179180ed = h_2a1891e711 * ramp_length;
-        let h_73ecee2013 = h_8cf8578bc3 + h_bf179180ed;
-        let h_0f98044169 = h_73ecee2013 * ramp_length;
-        let h_5558004314 = h_ef59e2c697 * ramp_support;
-        let h_f41e6c4a59 = h_0f98044169 + h_5558004314;
-        let h_fcfe843efd = h_f41e6c4a59 * ramp_length;
-        let h_f07dfb2e9e = h_557e2514ef + h_fcfe843efd;
-        let h_4b79eb193a = h_f07dfb2e9e * ramp_length;
-        let h_55791eb943 = h_3e1f3d5e5e + h_4b79eb193a;
-        let k_fe195047fb = h_55791eb943;
-        let k_fe195547fb = h_586b5bc827;
-        let k_fe28700303 = h_3ae210fbb3;
-        let h_8307e21b87 = T::c(2.3333333333333335) * h_566d619056;
-        let h_9204924847 = h_8307e21b87 + h_ff15fe5f97;
-        let h_93898abd85 = h_7a402b5b5c * h_9204924847;
-        let h_69becdbe9e = T::c(-2.0) * h_e9c25034a8;
-        let h_9b27acf59e = T::c(0.6666666666666666) * h_253fb86a8e;
-        let h_3c580191fb = h_69becdbe9e + h_9b27acf59e;
-        let h_f2542cb0cd = h_3c580191fb * ramp_length;
-        let h_535c9da2e9 = h_93898abd85 + h_f2542cb0cd;
-        let h_accf5d71c7 = h_535c9da2e9 * ramp_length;
-        let h_1697643a18 = -(h_566d619056);
-        let h_6306909073 = h_1697643a18 + h_2318376db4;
-        let h_eb10cd3b13 = h_6306909073 * h_8dbed87d34;
-        let h_5f6bea0e66 = h_accf5d71c7 + h_eb10cd3b13;
-        let k_fe52e33fb0 = h_5f6bea0e66;
-        let k_fe75595b7c = h_10a6573d41;
-        let k_fe755e5b7c = h_9c77d99c28;
-        let h_ed50d68c20 = T::c(-0.03333333333333333) + h_a650980c58;
-        let h_9b09f55ed5 = h_ed50d68c20 * ramp_mass_per_length;
-        let k_fe755f5b7c = h_9b09f55ed5;
-        let h_6c8075e19b = T::c(0.08333333333333333) * h_db7bc716a3;
-        let h_9444970175 = T::c(-0.16666666666666666) * h_940f4603c4;
-        let h_789d76238e = h_6c8075e19b + h_9444970175;
-        let k_feabd37a03 = h_789d76238e;
         let k_febab38ae7 = h_0e81779363;
-        let k_febcb43f18 = h_4550277760;
-        let k_febcb53f18 = h_a5bc3c5ede;
-        let k_fecb119054 = h_0e81779363;
-        let k_fed482dad9 = h_35a805d968;
         let k_fef00d7018 = rocket_mass;
-        let k_fefc3efd6d = pivot_z;
         let k_ff2909e3f6 = h_e1ac83d9e3;
-        let k_ff453e0c94 = h_2dc471b366;
-        let k_ff69c05de6 = h_1fe9c8964e;
-        let k_ff8c01ee2c = h_c57e2a933e;
-        let k_ff950adfe3 = h_ed4a788427;
-        let k_ffaca9ae51 = h_0e81779363;
-        let k_fff80ac497 = h_b338f32381;
         Prepared {
             gravity,
             chassis_mass,
@@ -12668,2150 +4192,685 @@ impl<T: Real> Prepared<T> {
             ramp_damping,
             riding_mass,
             h_0300b9da14,
-            h_0a189be19c,
-            h_1275f42c97,
-            h_148d09dd4f,
-            h_1a6513b114,
-            h_1ba35166b4,
-            h_1e65a7cd2b,
-            h_1efb143a19,
-            h_20732b7b07,
-            h_225022fd52,
-            h_2e9ea54304,
-            h_3145aba407,
-            h_3a2734efb3,
             h_4658648d10,
             h_53c0659e66,
-            h_551d849a01,
-            h_5d65a734d3,
-            h_65f521642f,
-            h_68577d4030,
-            h_732e67006f,
-            h_7375f6352b,
             h_8591743bc3,
             h_8b0881d439,
-            h_8e8d1857cf,
-            h_92995511c5,
-            h_93bb5f8564,
-            h_949e51c7c5,
             h_9b39c611b8,
-            h_9d4c779723,
-            h_9e38d16020,
-            h_9fbe2853db,
-            h_ab8b092968,
-            h_b72e07a4b0,
-            h_c13648dbac,
-            h_c3a35b0f40,
             h_ce9a7009d7,
-            h_cef01f3b7c,
             h_d6df187588,
-            h_d921ae034d,
-            h_ea06ac7f95,
             h_ea1fb527ac,
-            h_ee21e2f6dc,
-            h_f194157f5a,
-            k_00046a1806,
-            k_00138dbb97,
             k_00173aa410,
             k_001a32d357,
-            k_001bfcc451,
-            k_0026a42845,
             k_00478e1803,
-            k_00519d420e,
             k_006a11692f,
-            k_00768154d9,
-            k_009f17b12a,
-            k_00ae1df1d9,
-            k_00b3e7438c,
-            k_00f132f3ba,
-            k_0131274796,
-            k_0141ed7d74,
-            k_014371512a,
             k_014d36ef04,
-            k_0197be6fbb,
             k_01b0ceb9d6,
             k_01b3769bef,
-            k_01b780ed42,
-            k_01cab3b152,
-            k_01d584e21d,
-            k_01d6dc1cc0,
             k_01daf926d0,
-            k_01dda263ec,
-            k_0200af6105,
             k_0201bc30d3,
-            k_0249b2d8c2,
-            k_0249b3d8c2,
-            k_0249b5d8c2,
-            k_0249b7d8c2,
-            k_024e2beb5e,
-            k_0258fd78b9,
             k_025d60bd93,
-            k_0263b92e81,
-            k_0265fcda91,
             k_026ac83283,
             k_026cbc7612,
-            k_026db13a2c,
-            k_027ff798bc,
             k_028a8bd8a0,
-            k_029796025e,
             k_02caf4bfac,
-            k_02d4ad7410,
-            k_02e070710e,
-            k_02e075710e,
             k_03010329fe,
             k_03164d22fa,
-            k_0330bf5cc1,
-            k_034ddb64b2,
-            k_0350dca0d2,
-            k_03740450ce,
-            k_03740550ce,
-            k_0395389179,
-            k_039a36de9c,
-            k_03aff7b719,
-            k_03c84fac75,
             k_03cd25e58a,
             k_03e14ea735,
             k_03e153a735,
             k_03e85a826f,
             k_0408e2364e,
-            k_0413c5f0a2,
-            k_0422096a19,
-            k_043bff5076,
             k_04520cd688,
-            k_045e9572d8,
             k_0463fcf231,
-            k_046a533efb,
             k_046fb40702,
-            k_048712cbb0,
-            k_04a6f17120,
-            k_04bedb568e,
-            k_04cb4e0514,
             k_04db88089a,
             k_04f60f76bf,
-            k_0528dcc528,
-            k_055597ab02,
-            k_05634de51f,
-            k_058a6f5dd3,
-            k_0597f808ee,
             k_0599e1829e,
-            k_059c129695,
-            k_05affa5b53,
-            k_05b0d33cff,
-            k_05b47b26c1,
             k_05b4efa34a,
-            k_05d9e94f91,
             k_05f2150dfd,
-            k_0607320e6c,
             k_060ead1f6b,
-            k_06465ef420,
-            k_0657438ce9,
-            k_067a317406,
-            k_068a4faf9e,
-            k_069f9c4f71,
             k_06a339b8f7,
-            k_06aedbb2ab,
-            k_06ba80bf1f,
-            k_06bd8c1ffb,
             k_06c38d7605,
-            k_06e4a38a8b,
-            k_07014ced3e,
-            k_071ec94b82,
             k_073c9940a3,
-            k_07a05452a2,
-            k_07a05552a2,
-            k_07a05652a2,
-            k_07b03028b3,
             k_07bb5ce23e,
-            k_07c5a709e0,
-            k_07e7673a7c,
-            k_07ec0588ba,
-            k_07ed7561b8,
             k_081556eedb,
             k_081559eedb,
-            k_081ca9cc95,
-            k_082784af7a,
-            k_083236f49a,
-            k_086ac114e7,
-            k_086ac214e7,
-            k_086ac414e7,
-            k_086ac614e7,
-            k_08823d55c8,
-            k_088347a968,
-            k_089de2ac38,
-            k_089eeb3c56,
             k_08a740f0d2,
             k_08cd940edb,
             k_08cd970edb,
-            k_08f3b1243d,
-            k_091ee38f32,
-            k_092048bd95,
             k_0932dd4cc3,
-            k_095d80ee9b,
-            k_095d85ee9b,
-            k_0966fd6450,
-            k_0966fe6450,
-            k_097d53c0ec,
             k_09875e5ee4,
-            k_0989f38342,
             k_09a3036fa0,
             k_09fbdbfa54,
             k_09fbdcfa54,
-            k_0a2e84f31e,
-            k_0a36033322,
             k_0a592c8108,
             k_0a743eb88c,
             k_0a83fd915e,
-            k_0acf563111,
-            k_0ad65466bc,
-            k_0ad65566bc,
-            k_0ad65b66bc,
             k_0add263713,
-            k_0b03ffa1cc,
             k_0b135547e5,
-            k_0b24ac7dba,
-            k_0b4a2b98bb,
-            k_0b60f403fa,
             k_0b664cb5ca,
-            k_0b69e2ceef,
-            k_0b6e15ed99,
             k_0b721fd8a8,
             k_0bc77d145a,
-            k_0bf4d1dfd6,
             k_0c1768a99f,
-            k_0c1b7b29e6,
-            k_0c26e98f9a,
-            k_0c26ea8f9a,
-            k_0c26eb8f9a,
-            k_0c476d9f17,
-            k_0c716cae43,
             k_0cbd440269,
-            k_0cc76b9b5d,
-            k_0ccf5705f3,
-            k_0cd03d855c,
             k_0cdea79358,
             k_0cdeaa9358,
-            k_0d02ed1ef3,
-            k_0d03a87934,
-            k_0d18185925,
             k_0d5232f899,
-            k_0d9e7fe6d2,
-            k_0db3d30089,
-            k_0dc3157015,
-            k_0dd9d9bbda,
-            k_0df0afbf0d,
             k_0df5a0d53b,
-            k_0e0196e318,
-            k_0e114adce0,
-            k_0e3124d0cd,
             k_0eb6799831,
             k_0f111fe242,
-            k_0f2f44dc37,
-            k_0f6194bc6c,
             k_0f6a3c3c6a,
             k_0f6a413c6a,
             k_0f801711b1,
             k_0f83689d96,
-            k_0f883561b6,
             k_0fd2921279,
             k_0fd4641968,
             k_0fd4671968,
-            k_0ff8cfb95e,
-            k_0ffb159d5a,
-            k_10123d71d6,
             k_1061b7e908,
-            k_1067780808,
-            k_106e0464fd,
-            k_108308b645,
-            k_10be0e3ed7,
             k_10c3e3e4ce,
-            k_10d2fabb46,
-            k_10e6460111,
-            k_10eb03e53d,
             k_10f0915e61,
-            k_10f799584f,
-            k_10fdd63a7a,
             k_11175297e3,
             k_11175797e3,
-            k_1123eaf2b7,
-            k_11248de5f7,
-            k_1124d884a2,
             k_1133063885,
-            k_118313e598,
             k_11c481bc69,
             k_11c8dfe53e,
-            k_11da99d470,
             k_11e9382add,
-            k_11f0c4f9bd,
-            k_1208bdbab5,
             k_121776011a,
-            k_121d1862ff,
-            k_1221d396a1,
-            k_123e4cefa7,
             k_125ed53565,
             k_128aa2cace,
-            k_12a8beea0a,
-            k_12b6eb606c,
             k_12d7460700,
             k_12d7480700,
             k_12d7490700,
             k_12f4a4a41b,
             k_13056e5873,
-            k_131bfaa55e,
-            k_133170a96f,
-            k_133eb2c085,
-            k_13522c4101,
-            k_135928b3a2,
-            k_1359f2b5fb,
             k_137c953399,
             k_137c963399,
-            k_137ee914f0,
-            k_139b7cbc77,
-            k_139b7dbc77,
             k_13aee0cfba,
             k_13bc58a2d2,
-            k_13bf51907c,
-            k_13ca52cfc6,
-            k_13ee57a7c4,
-            k_13f04bf771,
-            k_1413006073,
-            k_141bdaae0f,
-            k_141be0ae0f,
-            k_141be1ae0f,
-            k_142f4f076c,
             k_143f9f3f86,
-            k_1456abc3dc,
-            k_149402c99e,
-            k_149966bcca,
-            k_14a83ed596,
-            k_14a9197163,
-            k_14adf69a51,
-            k_14c2ede2f8,
             k_14d3945852,
-            k_1503bcde57,
-            k_150cab7bde,
             k_15264fc4a9,
             k_152650c4a9,
             k_152656c4a9,
-            k_1545ab98d3,
-            k_155c5aa52c,
-            k_155cf9c2b5,
-            k_156ad89961,
             k_156e5de194,
-            k_15790d6ba5,
-            k_1583826d21,
-            k_15cf87ebe1,
-            k_161d4c6bc8,
             k_16257770e1,
             k_16257c70e1,
-            k_162b6a582a,
-            k_16362a0947,
-            k_163dd48aff,
-            k_1651644750,
             k_165cc86c5d,
-            k_1662d69518,
-            k_167be61a85,
-            k_1682b10a04,
             k_168532cabb,
-            k_16e6dfa0c9,
             k_1705f5863c,
-            k_174eaa7862,
-            k_176c57e6e3,
-            k_1815898938,
-            k_18158a8938,
-            k_1821bbe64f,
             k_1848e5990d,
             k_1881be8d09,
-            k_189dd1fe6b,
-            k_18ab46a798,
-            k_18df7bf1d2,
-            k_18df7cf1d2,
-            k_18e3352f28,
             k_190c705fdc,
             k_191fc8905c,
-            k_1974981a66,
-            k_1975ece2f7,
-            k_1975ede2f7,
-            k_1975eee2f7,
             k_19ad227f38,
             k_19e2f34dbb,
             k_19ec1b4775,
-            k_19f4e40ce2,
-            k_1a2ab01f86,
-            k_1a49ed3523,
             k_1a4a47a41f,
             k_1a57137124,
             k_1a6bc1197b,
-            k_1a81568622,
-            k_1a95f027f3,
             k_1aa2d3b250,
-            k_1ac092b00c,
             k_1af056866d,
-            k_1b11428842,
-            k_1b2c62d7a3,
             k_1b2fc87421,
             k_1b2fcd7421,
-            k_1b35f2c152,
-            k_1b5300ffd6,
             k_1b6954f26b,
-            k_1b77d3c03b,
-            k_1b7ad8a7de,
-            k_1b83b89a00,
-            k_1b98c8316e,
-            k_1ba04ccc6a,
             k_1ba676cef9,
-            k_1be13c8045,
-            k_1be2338f32,
-            k_1be577c05e,
             k_1bf6c900c3,
-            k_1c047117db,
-            k_1c32eaffad,
-            k_1c4046d2c4,
-            k_1c4170b354,
-            k_1c7c2c7e4b,
             k_1c9f112294,
-            k_1cb20d3393,
             k_1cd6122c58,
-            k_1d0010ed76,
-            k_1d2342bb6d,
             k_1d9296dc30,
-            k_1d94126f21,
-            k_1d9cca25f0,
             k_1da995942e,
             k_1dc447288e,
-            k_1df0a1d07e,
-            k_1df459afe8,
-            k_1e33acfc54,
-            k_1e70b09540,
             k_1e7a34baed,
-            k_1f09ed1206,
-            k_1f5cc71c0c,
-            k_1f758b21ac,
-            k_1f906b2b94,
             k_1f941fe7ed,
-            k_1fdd9aa469,
-            k_1fdd9ba469,
-            k_1fdd9da469,
-            k_1fe5ebac43,
             k_20166b1629,
-            k_201a4ef488,
             k_203b69e24c,
-            k_204a360eec,
             k_207be83140,
-            k_208cb94671,
-            k_208d9998a2,
             k_209694ef51,
-            k_20ab6e17c8,
-            k_20b11e9a57,
             k_20c4b7e1ef,
             k_20c4b9e1ef,
             k_20c4bae1ef,
             k_20e0fc7ec2,
             k_20e57e535d,
             k_20f9c132fa,
-            k_21010904ca,
-            k_2101e95847,
-            k_2101ec5847,
-            k_21021fe33c,
-            k_210317b837,
-            k_210534b3b9,
-            k_210eb63f0c,
-            k_211f39d0ea,
-            k_2122f7fe97,
-            k_21497cb83f,
-            k_214e6c1d63,
-            k_21599d2509,
-            k_217cd2014e,
             k_21989fa62a,
-            k_21ac3af742,
-            k_21bf6c4350,
-            k_21c2bdaf8b,
-            k_21d5e8fff6,
-            k_21e436151c,
-            k_21e437151c,
-            k_21e438151c,
             k_21ea066c4e,
-            k_22056a7b7f,
             k_220bd00eb6,
             k_221a263cba,
-            k_2230566db1,
-            k_223212403f,
-            k_22423e6478,
-            k_225aa0637c,
-            k_22935ffbe6,
             k_22ca6de105,
-            k_22cc107304,
             k_22f858ecbc,
             k_231af610a5,
-            k_2320a744a4,
             k_2321b94480,
-            k_23476a01ce,
-            k_236156640b,
-            k_236df3f6e2,
-            k_23b1e3cb89,
-            k_23ddc6cc94,
-            k_23fb647102,
-            k_240e212f54,
-            k_240e3c43b7,
             k_24352e9bfc,
-            k_243a509f81,
             k_244e63b195,
             k_2463e4dc11,
-            k_2476bfc7d1,
-            k_24830e6dfc,
             k_248f64c65d,
-            k_249fcf44d5,
-            k_24a806e79b,
-            k_24b9069714,
-            k_24f4be3652,
-            k_24fad3216b,
-            k_24fcf1a2ea,
-            k_24ff28798e,
             k_25020543cc,
-            k_250818e4da,
-            k_2515474013,
-            k_251add69f9,
-            k_2542b6a979,
-            k_258ff76029,
             k_25aeb18550,
             k_25aeb28550,
             k_25b1ff1f40,
-            k_25d099f883,
-            k_25e03bc0f1,
-            k_25ed17cc3b,
-            k_25ed18cc3b,
-            k_25f00f4a42,
-            k_26035bd29a,
-            k_263907c8af,
-            k_26491d9ac9,
             k_2661de65e0,
-            k_26a1eb4191,
             k_26a63e8323,
-            k_26b92d1ea5,
-            k_26bb71ee09,
             k_26dd7d0c31,
             k_26dd800c31,
-            k_27398d6fe3,
+            k_271701366f,
             k_2757c71889,
-            k_27a0a2f1c4,
-            k_27a207a768,
             k_27a3048018,
-            k_27afa59c71,
-            k_27b4b1c50a,
-            k_27c344d51c,
-            k_27d0941cac,
-            k_27f2c53d7d,
-            k_2809d02891,
             k_280af17eb8,
-            k_285598bfa0,
-            k_2857926bf0,
-            k_2857c33b60,
-            k_28883f6d7f,
-            k_289fe7f252,
             k_28b6901edf,
-            k_28ca603269,
             k_28ecc33d88,
-            k_290990e999,
             k_29807c8175,
-            k_298e5e1d89,
-            k_29a4eaa429,
-            k_29b6447812,
-            k_29d858cfcb,
             k_29f3329713,
-            k_29f8911d57,
-            k_2a0e50c8f2,
-            k_2a3dafa60d,
-            k_2a6a576d20,
             k_2a917415a4,
-            k_2aace1f58f,
-            k_2ab1e2ea95,
-            k_2abec511bb,
-            k_2ad1f9a9da,
-            k_2adad58a78,
-            k_2adf09b331,
-            k_2ae4c16391,
             k_2af31df35d,
             k_2b8af19c00,
-            k_2b907a6943,
-            k_2b9a8a005b,
-            k_2bce937c8c,
-            k_2c13cf9cb1,
-            k_2c3e09dd25,
-            k_2c81988852,
             k_2c9ee1100e,
-            k_2cb959a95c,
-            k_2cccdee03a,
-            k_2ccdfa6a78,
             k_2cce799636,
             k_2cce7c9636,
-            k_2ce63b5f21,
-            k_2cf5013fe1,
-            k_2cfa40b6a0,
-            k_2d7b7475b6,
-            k_2d8cd6c571,
             k_2d99092a3f,
             k_2da9eec0d6,
-            k_2dea4fc621,
             k_2def1c8923,
-            k_2dfdbeaf61,
-            k_2e03069857,
-            k_2e03c13bfe,
             k_2e1ca87e88,
-            k_2e336c693d,
-            k_2e4e8ec646,
-            k_2e5bc4a300,
             k_2e605c7e72,
             k_2e621ca3fb,
-            k_2e7ba5806a,
-            k_2e88e27965,
-            k_2ed2b1127b,
             k_2ed91a8c2e,
-            k_2eec65afb0,
-            k_2ef28ec7c7,
-            k_2f280a6086,
             k_2f34d36f69,
             k_2f34d46f69,
             k_2f34d56f69,
-            k_2f53519537,
             k_2f5d8c88fa,
-            k_2f680c0aba,
             k_2f93934ed3,
-            k_2fa2cc4c49,
-            k_2fac7e9c16,
-            k_2fcdc43b74,
-            k_2fd9505c74,
             k_30865bdc33,
-            k_308e9dc2b6,
             k_30a3b13fe4,
-            k_30bfd5bb57,
             k_30d7ae1628,
-            k_30d9bc18fc,
             k_30dedfde94,
             k_3103f13905,
-            k_315a308706,
-            k_315a358706,
-            k_315a368706,
-            k_316277ccee,
             k_316c901042,
-            k_31778998b7,
-            k_317aabca81,
-            k_31808eec74,
             k_31d6f66291,
-            k_31eb5f3068,
-            k_320ff5bd2f,
-            k_322fdb6ff4,
-            k_323ae9a429,
-            k_323cd04cec,
             k_324f2004c7,
             k_328873d9ea,
             k_32ae4b5251,
-            k_32eab7b1c9,
-            k_32ec025ff8,
-            k_32ff832450,
-            k_330fb180fb,
-            k_331a9724b8,
             k_33259c21d6,
-            k_3341ff912e,
-            k_335317a7fd,
-            k_33542f942a,
-            k_3356e0aafd,
+            k_333bfd77eb,
             k_33763013d6,
-            k_337b3c77bc,
-            k_338579245b,
-            k_338bfc7629,
-            k_33a606ca30,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
-            k_33e575d79f,
             k_33e586c05d,
-            k_33e8ac3e7f,
-            k_342fe2dfed,
-            k_3436c7266a,
-            k_3436daacc6,
-            k_345410d3dc,
+            k_33fc703f67,
             k_349ab16417,
             k_34a5f8cbaf,
             k_34abc5b861,
-            k_34e7c329db,
-            k_3561d0bd0f,
-            k_3561d5bd0f,
-            k_3561d6bd0f,
-            k_35665a88ed,
-            k_358fb47f55,
             k_3593d86e52,
-            k_35971212bd,
-            k_35a787b21e,
-            k_35b1cd6898,
-            k_35c3fdb95b,
-            k_35db7eb87c,
             k_36454988c1,
-            k_36536552cf,
-            k_36536652cf,
-            k_36536b52cf,
-            k_36609ce4dd,
-            k_366f1cbeae,
             k_3676623819,
             k_3676673819,
             k_3676683819,
-            k_367b2eaf66,
-            k_367dcfa83b,
-            k_36825befcc,
-            k_36825cefcc,
-            k_3688d53811,
-            k_36a8557cd8,
-            k_36ad8a5224,
-            k_36b413b4a6,
-            k_36c43a6749,
-            k_36cda8d064,
-            k_372fb6e20c,
-            k_374fe0b917,
             k_3755bf0b4b,
             k_3755c00b4b,
-            k_3784bb649d,
-            k_37d79fcc36,
-            k_37dd80258d,
-            k_37e5c1d372,
-            k_37e6896b11,
-            k_37e882f97c,
-            k_3805a54b34,
-            k_38121fda3f,
-            k_38247d0485,
             k_3838c8673e,
             k_3842eb3abf,
             k_3847a33c15,
-            k_387787d1ee,
-            k_38da1d1f43,
-            k_38edd9afb7,
-            k_39135e03af,
-            k_3943c98757,
-            k_394e40de7f,
-            k_395bf0b5cb,
-            k_395bf1b5cb,
-            k_395bf6b5cb,
-            k_396aefd0ba,
-            k_396af0d0ba,
-            k_396fb08904,
-            k_397d9cce37,
-            k_399bb5cfa6,
             k_39a1daa9c0,
             k_39c2dc789d,
-            k_39e435c025,
-            k_39fc34877b,
             k_3a207400d8,
             k_3a207900d8,
-            k_3a48d73fb6,
-            k_3a5085de2f,
             k_3a778f6d00,
-            k_3a8d7fbb18,
+            k_3a840a77ef,
             k_3a968516d6,
-            k_3a9a0dbf42,
-            k_3abd0283fd,
             k_3ac329ec0f,
             k_3acaf30267,
             k_3b4eea89b2,
-            k_3b58506788,
-            k_3b5ba7f90f,
-            k_3b5e525741,
-            k_3ba16440f1,
-            k_3bb06de67d,
-            k_3bb072e67d,
-            k_3bb073e67d,
-            k_3bfbc12419,
             k_3c2e64d13d,
-            k_3c3b1c26bb,
             k_3c55874bbb,
             k_3c56be8591,
-            k_3c67163297,
-            k_3c6bc25a82,
-            k_3c6bc45a82,
-            k_3c6bc55a82,
-            k_3c6d11f668,
-            k_3c8f3f434a,
-            k_3c936509bb,
-            k_3c9afb0d24,
             k_3ca3d7ece4,
-            k_3cc59311c5,
-            k_3d0b15d71b,
             k_3d21fb4ad7,
-            k_3d6ec7a680,
-            k_3da685cb19,
-            k_3dabeb7d02,
-            k_3def08c889,
             k_3dfdbef04c,
-            k_3e2bafcb7b,
             k_3e40f4e4d3,
-            k_3e45914825,
             k_3e4a3d2f16,
             k_3e4f98495b,
             k_3e5dc1e3a9,
-            k_3e5e5c011a,
-            k_3e6f67d30f,
-            k_3e6f69d30f,
-            k_3e6f6ad30f,
-            k_3e6f6bd30f,
-            k_3e80040398,
-            k_3e9526a284,
-            k_3eab7f127c,
-            k_3eed8f871c,
             k_3ef7e4be2d,
-            k_3f4152cd11,
             k_3f62725a23,
             k_3fa550258a,
-            k_3fac156c17,
             k_3fc68cda2c,
             k_3fd475cb2d,
-            k_3fe5bbad04,
             k_3feb833930,
             k_3ffbdbf94c,
             k_40339d82a2,
-            k_403d361f46,
-            k_404274da3a,
             k_405639035a,
-            k_40782057d7,
-            k_409629a5e8,
-            k_40c680791a,
             k_4105c96987,
             k_4105ca6987,
-            k_411519a67e,
-            k_4115c6cf8d,
-            k_411fe03567,
-            k_411fe13567,
             k_41275cc5db,
-            k_41554e4fb9,
-            k_415757308e,
-            k_416f82cdbf,
-            k_4171894a9f,
-            k_41872cfa58,
-            k_41b4b69b72,
-            k_421c9a74da,
-            k_423288c9b8,
             k_42a4ad89b5,
-            k_42b969de7f,
-            k_42cce940a8,
-            k_42da32782c,
             k_42e18926ea,
-            k_42fffe9eee,
-            k_4340df1e03,
             k_4341754577,
             k_435fa33984,
-            k_4367b89c14,
-            k_43756d73a6,
-            k_4385b09649,
             k_438f04148a,
-            k_43b842857e,
-            k_43d4d53c9b,
-            k_43ea60caff,
-            k_43f0758458,
-            k_440ff6a34f,
-            k_441ab92f9c,
-            k_442bfc4176,
             k_4439aaec7f,
-            k_44484dcb25,
             k_445c3770fc,
-            k_44a1c63e79,
             k_44a4b0a4ad,
-            k_44c09990ca,
-            k_44e2a3c291,
-            k_44e2a4c291,
-            k_44e5a4f17c,
             k_44f055d830,
             k_44f056d830,
             k_44f05bd830,
             k_44f05cd830,
-            k_452f69fe21,
-            k_455199191d,
-            k_4568c5f441,
-            k_4594afd960,
-            k_459827537f,
-            k_459828537f,
-            k_459829537f,
-            k_45d527186d,
-            k_45fa94be5f,
-            k_45fa96be5f,
-            k_45fa9abe5f,
-            k_45fa9bbe5f,
+            k_454d4377f6,
             k_4609025da6,
             k_4611f1527b,
-            k_4637c3ad6b,
-            k_46810f59c0,
             k_468429211c,
-            k_46863341fd,
-            k_46a021f0a5,
             k_46b43f7863,
             k_46c6e3e99a,
-            k_46d4a6f884,
-            k_46e5c94bb9,
-            k_46ec6ced32,
             k_4749885c81,
             k_4762ea9c10,
-            k_477784777e,
             k_477ec8959b,
             k_477ec9959b,
             k_477eca959b,
-            k_478063e999,
-            k_47cd7f3707,
-            k_47e33b7dac,
             k_47ea8c388e,
-            k_484afa74d6,
-            k_48d3283529,
             k_48ebf39d87,
-            k_490544372e,
             k_4913e86dad,
-            k_4934a50b2b,
             k_493dfe51d1,
-            k_4960fe9dac,
-            k_496fe928dc,
-            k_49a4b4e404,
-            k_49bcd67d70,
             k_49bf35fe87,
             k_49eb898936,
-            k_4a14f2cbde,
-            k_4a185fda1e,
-            k_4a33005fe7,
-            k_4a46871f21,
-            k_4a5901f08f,
             k_4a8a767468,
-            k_4a8faf1bba,
-            k_4a98cb6325,
-            k_4aaf6c9642,
-            k_4ab23e2514,
-            k_4abfcdfae6,
             k_4ac09ea3a9,
-            k_4ad4c62325,
             k_4b019794ee,
             k_4b26189766,
             k_4b52294c8c,
             k_4b64f82da2,
-            k_4b693bbd03,
-            k_4ba9951d21,
             k_4baecd011d,
-            k_4bb8ad47dc,
             k_4bc0a48893,
-            k_4bc363dc85,
             k_4bc56f7c79,
-            k_4bd6c08d79,
-            k_4bd6fbb4a3,
             k_4bdc11af58,
-            k_4be800dc55,
-            k_4c32be05b9,
-            k_4c480dbcb3,
-            k_4c55fda490,
-            k_4c6989718a,
-            k_4c8206efa2,
-            k_4c90ef0e74,
             k_4cc1ef302f,
             k_4cd779cddf,
-            k_4ce57c16a1,
-            k_4d2c72cbab,
-            k_4d373020ce,
-            k_4d39c7c488,
-            k_4d3e8d9b01,
-            k_4d4163ce39,
             k_4d46bb49b8,
-            k_4d497ffcc1,
-            k_4d4982fcc1,
-            k_4d4ae58128,
-            k_4d61c11134,
-            k_4d813f5f4d,
-            k_4d8e31e612,
-            k_4d8e32e612,
-            k_4d8e33e612,
             k_4d9cbfb8df,
-            k_4dcaed4fc1,
-            k_4de704b7aa,
-            k_4e0802f7cd,
             k_4e2cd504cf,
-            k_4e545fdd8e,
-            k_4e5d2de537,
-            k_4e7e237ddd,
-            k_4e828a0eea,
-            k_4e93b0def0,
-            k_4ea415d476,
-            k_4ee2bf4931,
-            k_4f0225139e,
-            k_4f0b7176dd,
-            k_4f13c3cd51,
-            k_4f16b0106e,
-            k_4f1f8b2d3a,
-            k_4f1f8e2d3a,
-            k_4f37919e8a,
             k_4f49995708,
-            k_4f6ca06adf,
-            k_4f6f5dbad0,
-            k_4f886c99bb,
             k_4f9105feed,
             k_4f93aa8b8c,
-            k_4fa1bfa08e,
-            k_4fa2a52961,
             k_4fbdacc633,
-            k_4fc5f81526,
-            k_4fd0589f7d,
             k_4ff01ec871,
             k_4ffd282810,
-            k_5016e89cae,
-            k_5046052a84,
-            k_50577989c3,
-            k_505db2a7d1,
-            k_506339ecb8,
-            k_5075bc0fa4,
             k_50953112eb,
             k_50a048898c,
-            k_50c03905fd,
-            k_50c4406edd,
-            k_50d3e527a5,
-            k_50e36b2de4,
-            k_510beda7b3,
-            k_5111dd0747,
             k_51219514f2,
-            k_514aa279c6,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
             k_5195d895df,
-            k_51b13ec9ed,
-            k_522172a177,
-            k_5224d9da5a,
-            k_5229b6b3ed,
-            k_52332b4ea9,
             k_52795a376f,
             k_52795b376f,
             k_528f4577cb,
-            k_5298dc76bb,
             k_52a25929f8,
             k_52a8141fe7,
-            k_52b4ac85bf,
-            k_53048928b5,
-            k_5327328cda,
-            k_532ca8ebcf,
             k_5399ecee70,
             k_53cfebd969,
-            k_53efa68c35,
-            k_53f1ceeaa7,
-            k_540f0cdcb6,
             k_5417afe5ca,
-            k_5447b03612,
             k_546bf4f93f,
-            k_547991157d,
-            k_5488bc8abc,
-            k_5496aa322f,
-            k_54b0ad65d6,
-            k_54e474405c,
-            k_54f660ba2e,
-            k_54fce9829c,
-            k_551002d3be,
-            k_551007d3be,
-            k_551008d3be,
-            k_5521b37c81,
             k_553fd90650,
             k_553fde0650,
-            k_554b521bc1,
             k_55818fb105,
-            k_55c5eedc1b,
-            k_55dc07728d,
             k_560daee499,
             k_560dafe499,
-            k_561f396abd,
-            k_565a93163a,
-            k_5667732957,
-            k_5667792957,
-            k_56677a2957,
             k_566b0d13a0,
             k_566b0e13a0,
             k_56a4c4562a,
-            k_56a7679c41,
-            k_56a7ddc461,
             k_56ac3c52a6,
             k_56da3c9c18,
-            k_56e3d5025c,
             k_56f351b1b1,
-            k_56fc70ab82,
-            k_56fc71ab82,
-            k_56fc74ab82,
-            k_56fc75ab82,
-            k_56fc76ab82,
-            k_5702408fe1,
-            k_571b4f93d3,
-            k_5739960fb2,
             k_574c9580cb,
-            k_577a6b40c6,
-            k_57d75dda87,
-            k_57dff443ee,
             k_57f2eddef9,
             k_57f2eedef9,
             k_57f2efdef9,
-            k_57fbd1f1c4,
             k_580851470b,
-            k_581520c282,
-            k_5824a3f0e5,
-            k_585bfac364,
-            k_585bffc364,
-            k_585c00c364,
-            k_5884a28f8a,
             k_58bf854d3f,
-            k_58eae36bbd,
-            k_5902cd1ab8,
-            k_5938b4d70c,
             k_593bb2190d,
-            k_59402abfd9,
-            k_5944ddfc30,
             k_5947e29709,
-            k_595d0b0707,
-            k_596914b3ce,
-            k_5993664321,
-            k_59c5f1aebc,
             k_59e46d6b6d,
-            k_59eeda7737,
-            k_59fda21251,
-            k_5a12e65e2e,
-            k_5a334280df,
-            k_5a355819eb,
             k_5a449d7d1f,
-            k_5a4886d777,
-            k_5a80e1380f,
-            k_5a80e4380f,
             k_5a8a309796,
             k_5a936d0994,
             k_5a9b5f3856,
             k_5ad74d0e44,
-            k_5ae3ff70bc,
             k_5ae6e86557,
             k_5afdbc74e2,
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5b6fdb91ca,
-            k_5b7494873e,
-            k_5b841c04a6,
-            k_5b9a5e363e,
             k_5bbed2f691,
-            k_5bf821b114,
-            k_5bfa555094,
-            k_5bfe977bd4,
-            k_5c3ad8745b,
-            k_5c3ca735ca,
-            k_5c4792aca9,
-            k_5c4f9339df,
             k_5c50629770,
             k_5c6bc200a7,
             k_5c6da36916,
             k_5c6da46916,
             k_5c6da56916,
             k_5c872cd9c9,
-            k_5ca08abff2,
-            k_5cabd365e9,
-            k_5cd3e4b617,
             k_5cd3f6998c,
-            k_5ce06d9bb5,
-            k_5cebbfd3cf,
-            k_5d2fb88242,
-            k_5d35e26df4,
-            k_5d38c995c2,
-            k_5d5b169e55,
-            k_5d798c382a,
             k_5d8690a0e5,
-            k_5dac4da837,
-            k_5de0bda633,
-            k_5de0bea633,
-            k_5de0c2a633,
-            k_5de0c4a633,
-            k_5debd67161,
             k_5dee3b7a5d,
-            k_5e2078b98f,
+            k_5e27398f0c,
             k_5e656c378b,
-            k_5e70b02b3a,
             k_5ed2424fd4,
             k_5ed2434fd4,
             k_5ed2454fd4,
             k_5ef280ec5c,
-            k_5f105f0e88,
             k_5f2274b1b5,
             k_5f2ec033f0,
-            k_5f373a5cb0,
-            k_5f376f53d1,
-            k_5f382d36fa,
-            k_5f3bd96891,
             k_5f44c1019f,
             k_5f650b569e,
-            k_5f68f87ad4,
-            k_5f8570e9a6,
-            k_5f8efd8a90,
-            k_5f929d4062,
             k_5f955aeb1f,
-            k_5fa0e9c534,
-            k_5fdaf46d9c,
             k_5fff2dc21c,
             k_60090b80b5,
-            k_6042ed9fef,
-            k_604cf55790,
-            k_6067f06980,
+            k_6028825eb1,
             k_60b17fa53c,
-            k_60d42db0e5,
             k_60e5ca7a14,
             k_6108fe425c,
-            k_612608d959,
-            k_61260ad959,
-            k_61260cd959,
-            k_61260dd959,
-            k_61442237d6,
-            k_6146953c6b,
             k_61767d7a8e,
             k_617dd2621c,
             k_61a63ffe87,
-            k_61b6bbeec2,
-            k_61d2568a55,
-            k_61d25c8a55,
-            k_61d25d8a55,
             k_61d38f1426,
-            k_61db447832,
-            k_61fd272f0a,
             k_62028b53d4,
-            k_6216ac6cbb,
             k_6222e556cd,
             k_624e55aa62,
             k_624e56aa62,
-            k_625f8f21c0,
-            k_625f9021c0,
-            k_62716a4367,
-            k_6289cf7ead,
-            k_62aba317d1,
-            k_62aba417d1,
             k_62acd02b7a,
             k_62ae6e63a3,
-            k_62d5db89aa,
             k_62d7335db5,
-            k_62fa71db5f,
-            k_62fb838068,
-            k_63007344cc,
             k_631e5de06a,
-            k_6321a5877a,
             k_6359dcd9f7,
-            k_6392e76444,
-            k_63a0f8a0a5,
-            k_63a169ad25,
             k_63a6059774,
             k_63a903dd21,
-            k_63ac459b54,
-            k_640ebbeea6,
-            k_640eccf023,
-            k_642547e2fc,
-            k_6428064f87,
-            k_64316a0cea,
-            k_6448e46294,
             k_647fc1412d,
             k_648a09f49c,
             k_64bf1f8d5f,
-            k_64d17e83b7,
-            k_64db83b73c,
-            k_64e1ac487a,
-            k_6516e4e643,
-            k_6517f9d77b,
-            k_65560309d9,
+            k_6540907dce,
             k_655b6214b4,
-            k_655bc33fd3,
-            k_65723fe20c,
-            k_65840a01ef,
-            k_65933520f9,
-            k_65a0dd5a56,
-            k_65a31a6ad7,
             k_65aaffecdd,
             k_65cd7acdb0,
             k_65de8cc44d,
-            k_65ef75ff43,
             k_660275da9c,
-            k_661ee933e6,
             k_662ef28104,
-            k_6668ffc8a6,
-            k_668181fe82,
-            k_669e547efb,
-            k_66a0a9c546,
-            k_66a2e4b84b,
             k_66ad9d435d,
-            k_670b80db8b,
-            k_67100fb6ea,
             k_672b28d3ba,
             k_677b508934,
-            k_67aef7b4db,
             k_67c373c40b,
-            k_67c6c013ff,
-            k_67c864ff86,
-            k_67cae13cda,
-            k_67da040f7d,
             k_67e027abcc,
-            k_6875f629f4,
-            k_6878792100,
-            k_688250043f,
-            k_688fb4ae0a,
-            k_68b91417ff,
             k_68c5530fcd,
             k_68c5560fcd,
-            k_68d0619562,
-            k_68e9e089ca,
-            k_68fffe0370,
-            k_68ffff0370,
-            k_6900000370,
             k_69002f36e1,
-            k_6910525cea,
-            k_692ba0ce46,
-            k_692f78da70,
             k_6997fdf9c6,
-            k_699eb9280e,
-            k_69ab8917b6,
             k_69ac69f511,
-            k_69b6981328,
-            k_6a272ea8c9,
-            k_6a7e32629b,
-            k_6a96ff53d5,
             k_6ab423dceb,
-            k_6ab585fc33,
-            k_6adc632f4e,
-            k_6ae71d4864,
-            k_6aff93dc84,
-            k_6b1d860206,
-            k_6b5319cdfc,
+            k_6ad68f5eb8,
             k_6ba29d0cb2,
-            k_6ba578bd70,
             k_6ba99c3cee,
-            k_6bc39d48ad,
-            k_6c150237ae,
-            k_6c1714d0e6,
-            k_6c1df52d74,
-            k_6c33cc031e,
-            k_6c3a3ae930,
-            k_6c814fb728,
-            k_6c8150b728,
-            k_6c8153b728,
-            k_6c8154b728,
-            k_6c8156b728,
-            k_6c83aff199,
             k_6c9b764687,
-            k_6ca363f31a,
-            k_6ca36ff18f,
             k_6caee44132,
             k_6cefc2e2cb,
-            k_6d077bbffa,
             k_6d37c3911f,
-            k_6d3c1ae8b1,
-            k_6d410a042b,
-            k_6d410f042b,
             k_6d608cfb59,
             k_6d92158c14,
             k_6dacf967ee,
             k_6dc28f877e,
             k_6dd3d8ea30,
-            k_6e12e97333,
             k_6e20c9869a,
-            k_6e2de81307,
             k_6e3b2da709,
             k_6e55723739,
             k_6e63b7da21,
             k_6e6828019d,
-            k_6e6f7273ff,
-            k_6e7aa479be,
-            k_6e9060818a,
-            k_6e93a3c0bf,
-            k_6ed1f34199,
             k_6ed44fe8eb,
-            k_6ee2bf789c,
             k_6ee3ae054d,
             k_6ee492f50a,
-            k_6f08e521f2,
-            k_6f15c492ae,
-            k_6f2ba9ccc5,
-            k_6f5a805677,
-            k_6fc81ca01d,
             k_6fd08e6409,
             k_6fd08f6409,
             k_6fe0e2cbc9,
             k_70269c0525,
-            k_702a22bc6d,
             k_7037c287cc,
             k_705129ac65,
-            k_705f867bec,
-            k_705f8c7bec,
-            k_705f8d7bec,
-            k_70630e9c88,
             k_709ff636ba,
-            k_70b9437a3e,
             k_70c4c91480,
-            k_70c6ce0a64,
-            k_70c70d3776,
-            k_70cfcec719,
-            k_70cfcfc719,
-            k_70cfd4c719,
-            k_70e613853d,
-            k_70e618853d,
-            k_70e619853d,
             k_70e65eedaa,
             k_70f0f40fed,
             k_70f0f50fed,
             k_70f0f60fed,
             k_70feb17777,
-            k_710bdd553b,
-            k_715e29891b,
-            k_718eb67e41,
             k_71bf6e231e,
-            k_71c45de9a4,
-            k_71cda24513,
             k_71d823114c,
-            k_7248152905,
-            k_7260287d3b,
             k_726c3dafea,
             k_726ea85237,
-            k_72a4639af0,
-            k_72a4e1b6e7,
-            k_72a721ff05,
-            k_72d4a81f63,
-            k_72d8e6b3f4,
-            k_72ec52e9e7,
-            k_72f0b59c36,
-            k_730d640013,
-            k_731cf06195,
-            k_7374f52874,
             k_7378362581,
-            k_73b29c1a46,
             k_73b7f92bd5,
-            k_73f08761f3,
-            k_741ffa8a45,
             k_745805888e,
-            k_7463a7dbbc,
             k_748434298a,
-            k_74be24f3f9,
-            k_74d9406e2c,
-            k_74d9416e2c,
-            k_74fde67e57,
-            k_74ff56cb8f,
-            k_75808391e9,
-            k_759fb65e6e,
-            k_75ae2d1b1a,
             k_75c907a71c,
-            k_75ceaccb3f,
-            k_75d5bfdfbf,
-            k_75dba71b5a,
-            k_7600feb914,
-            k_7611f70bf4,
-            k_761b2ca8dd,
             k_761f0d43b2,
-            k_769c8d3e69,
-            k_76dcc0ba5a,
             k_7717253d83,
-            k_7722dfd4c0,
             k_772ae85a57,
             k_775d134138,
-            k_7788858bdd,
-            k_778fe532e9,
-            k_77eb65a8a6,
-            k_77f5e07890,
-            k_77f7679b02,
-            k_7837f3e8bf,
-            k_783ae62d7f,
             k_786c50beee,
-            k_7873e55705,
-            k_788273cb9c,
-            k_78c90a4e20,
-            k_78d92c65a4,
-            k_78d92e65a4,
-            k_78d93065a4,
-            k_78d93165a4,
-            k_78e4287b53,
-            k_78f88d30e9,
-            k_793546e377,
             k_7942dfe173,
             k_794c729db1,
-            k_796870e5a7,
-            k_7968de83ab,
-            k_79954e5e92,
-            k_79a2058e6f,
-            k_79ac46ac88,
             k_79ac8fede4,
             k_79af5efc44,
-            k_79bf19380d,
-            k_79c05f6343,
-            k_79dd24fba2,
-            k_79fac714e6,
-            k_7a44bef380,
-            k_7a8fd201c3,
-            k_7a9ebc37fa,
-            k_7aa6c5e9f6,
-            k_7aaf17349e,
             k_7ad19b3750,
             k_7af5116df6,
             k_7b22dced88,
-            k_7b2fe9f459,
             k_7b33918559,
-            k_7b387252a1,
             k_7b717f06b0,
             k_7b95632626,
             k_7b95682626,
             k_7ba09d6410,
-            k_7bdb764aa3,
-            k_7be4773610,
             k_7be4bf5857,
             k_7bfce908ee,
             k_7c3e93c09b,
             k_7c5e4d447a,
-            k_7c68d4e4b0,
-            k_7c8a4dda9f,
-            k_7c8a96840b,
-            k_7c9c35265a,
-            k_7cb1336567,
-            k_7ccdf5a79d,
-            k_7d149b7520,
-            k_7d28a0673b,
-            k_7d28a57c4a,
-            k_7d51887a5e,
-            k_7d518d7a5e,
-            k_7d77e2a5b2,
-            k_7dce4a6807,
-            k_7df90c42f5,
             k_7dfcc0840c,
-            k_7e048d249c,
-            k_7e06aedd76,
-            k_7e33c8fdc5,
-            k_7e39f9b1a4,
-            k_7e5d74e03c,
-            k_7ea81ef5ad,
-            k_7ea83b89d7,
-            k_7ebf9890ef,
-            k_7ec298cb46,
             k_7ed0e61683,
-            k_7ed7d789bb,
-            k_7ef3449c8f,
-            k_7ef5edc303,
-            k_7f02517671,
-            k_7f1a1a68ce,
-            k_7f28c3859a,
             k_7f3f344fd7,
-            k_7f4cbfc204,
-            k_7f51f3b732,
-            k_7f5a7ba6a5,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f736f19c9,
             k_7f74223e67,
             k_7f74233e67,
-            k_7f8482e8ac,
             k_7f8c2cd7b2,
-            k_7f90cbc6e1,
             k_7fbd6549d3,
             k_7fe2ee826a,
-            k_80236739c1,
-            k_80236a39c1,
             k_802587898f,
-            k_8028b27ea6,
-            k_8042b4383d,
             k_8055929936,
-            k_805fe56cce,
-            k_8086ab65c5,
             k_8088ca704a,
-            k_808b28d25e,
-            k_80925e4a77,
-            k_80fcbfe50d,
-            k_817d246ba9,
             k_81976e7a35,
-            k_81b620aed3,
-            k_81bdd02c93,
-            k_81ce4fa7b0,
-            k_824f591f0e,
+            k_81ffff7ddf,
             k_82789fed8c,
             k_827bc0093a,
-            k_8280fc152b,
-            k_828f3d918b,
             k_8293af5d9c,
-            k_8298aa5eba,
-            k_82b06243fb,
             k_82bb97b01a,
-            k_82c296243e,
-            k_82d37054c2,
-            k_82d6de1904,
             k_82d76b6b28,
             k_82e80939a2,
-            k_82eb5d46b0,
-            k_831f9e3a4f,
-            k_833001e4b8,
-            k_833e7373ce,
             k_83707ffca4,
             k_837080fca4,
-            k_83759876da,
-            k_838bc06adb,
             k_839212a019,
             k_83aebaf72f,
             k_83e8d07b3a,
-            k_841e94b5d9,
-            k_842aacf76a,
-            k_84330f73e5,
-            k_845a82b317,
-            k_845c10821f,
-            k_845c11821f,
             k_847f83b4a2,
             k_8482dfda8e,
-            k_84aaffe701,
             k_84bfed6958,
-            k_84c467ffd4,
-            k_84e19c52e6,
             k_84ff3aefcc,
-            k_8508dbf0c2,
-            k_853ed0dbaf,
             k_8554395955,
-            k_85655665f8,
-            k_8586231bb9,
             k_85a77af39c,
-            k_85adea0059,
             k_85b5bfcffe,
             k_85b5c4cffe,
             k_85b5c5cffe,
             k_85c3f62673,
-            k_85ca2fbf7f,
-            k_85ca31bf7f,
-            k_85ca34bf7f,
-            k_85ca35bf7f,
-            k_865b527f7f,
-            k_8661702a7f,
-            k_8686bb2494,
-            k_86c405fcf6,
-            k_86e94d627f,
-            k_870574434a,
             k_872cc65bea,
-            k_8731e5ab6e,
-            k_873252be33,
-            k_8739666bac,
             k_875d632203,
             k_875d642203,
             k_8760396237,
-            k_87ad0ee9ab,
             k_87ca50d737,
-            k_87dcdf3710,
-            k_87e1409380,
-            k_87e9f77da9,
             k_87f4285550,
             k_87fa6fc948,
             k_8802a907cf,
-            k_8811815488,
-            k_88129378c7,
-            k_8816bd8222,
             k_88885da81a,
             k_888862a81a,
             k_888863a81a,
             k_888c6673f5,
-            k_888dc32991,
-            k_888f90afa3,
             k_88bafb0ecf,
-            k_88e67c5112,
-            k_88faadd169,
             k_8904ab73fe,
             k_8954e53031,
-            k_8980c69e7b,
             k_8990c5c4bc,
             k_89a01cdc63,
-            k_89bc7d9c96,
-            k_89ef25d351,
-            k_89f348bb98,
-            k_89f93464f4,
             k_8a0ec0f2de,
             k_8a16fcf8c6,
-            k_8a5f076dfc,
-            k_8a6c637d7f,
-            k_8a8c907560,
             k_8ac3621ba3,
             k_8ad48da548,
-            k_8af8367f96,
             k_8b0c54fb19,
             k_8b1aafea65,
-            k_8b1e4a538e,
-            k_8b27276ba3,
-            k_8b272a6ba3,
             k_8b29212920,
             k_8b334c4892,
             k_8b334d4892,
             k_8b33524892,
             k_8b6802993f,
-            k_8b70eee9e8,
-            k_8b78cacb3f,
             k_8b8218a244,
             k_8b84ca3749,
-            k_8bc3db86c4,
+            k_8ba39c7d52,
             k_8bda9cc90d,
-            k_8c0661c9a1,
             k_8c2028f00f,
-            k_8c34c88e4a,
-            k_8c50c13c9e,
-            k_8c67742f9d,
             k_8c8f6f1cbb,
             k_8ca2faede9,
             k_8ca4d5c52c,
-            k_8cb093992c,
-            k_8cb094992c,
-            k_8cf8584ac3,
-            k_8cffe60660,
-            k_8d0041e06a,
             k_8d07713bc2,
             k_8d16051c6e,
-            k_8d1671bd3a,
-            k_8d16ea3060,
-            k_8d1b17e257,
-            k_8d731d9637,
-            k_8d86c8f7bc,
-            k_8dc342a247,
-            k_8dc343a247,
-            k_8dc344a247,
-            k_8dc346a247,
-            k_8dc68b5a9c,
             k_8dd5a44439,
             k_8df1add1d8,
             k_8df7c06d38,
-            k_8e00fa01f1,
-            k_8e0306e746,
-            k_8e2e7765ad,
-            k_8e598eb227,
-            k_8e72cfc58c,
-            k_8e8dfa3ee4,
-            k_8e903ecaa3,
             k_8e922d7189,
             k_8e99a867ff,
             k_8ecf5cc22a,
             k_8ecf61c22a,
             k_8ecf62c22a,
-            k_8ef9f05313,
-            k_8efb84abdb,
             k_8efd7d312e,
-            k_8f09513e65,
             k_8f272e1c14,
-            k_8f5fbf74fd,
-            k_8f77818767,
             k_8f7da4bb14,
-            k_8f854b01f5,
             k_8f8d6f1dec,
             k_8fac629698,
-            k_8fb8954f27,
-            k_8fd497c83c,
             k_8ff68a6e1d,
-            k_900f0f563e,
-            k_90487839d5,
-            k_906a8edfb3,
-            k_907f348656,
-            k_90b225d096,
-            k_90f85703b1,
-            k_9101dcce3d,
-            k_9135964cbe,
-            k_91662bae13,
             k_9178336308,
             k_9183ae9014,
             k_91a68c8062,
-            k_91bb5a3eb9,
-            k_91e645e5d9,
-            k_91f37dde32,
-            k_91f3cf071e,
-            k_921b3212fd,
-            k_923a6f2ab6,
-            k_923a752ab6,
-            k_923a762ab6,
-            k_928dec0cf9,
-            k_928f4ea967,
-            k_92a3bd3a48,
-            k_92a7b0fbbc,
             k_92abaff87e,
-            k_92b50b08e8,
-            k_92c8391ada,
             k_92e5cab0d5,
             k_9318e31f73,
-            k_9335487bdc,
             k_9350bf0f58,
-            k_93544b169d,
-            k_936c29d8b1,
-            k_94024ed68a,
-            k_94024fd68a,
-            k_940250d68a,
-            k_940d705e3a,
-            k_9470bca179,
-            k_947d7b5a2b,
             k_94e4b57a5e,
-            k_94fd58bfc5,
-            k_951041da03,
-            k_9521fb7599,
-            k_95477d155b,
-            k_95477e155b,
-            k_95477f155b,
-            k_954c227575,
             k_955bde5399,
-            k_95921099a6,
             k_95a12325e2,
-            k_95c7d497b5,
-            k_960fae31ce,
-            k_961083e25c,
-            k_96158d7951,
+            k_960bbb7bd1,
             k_9619b6c67e,
-            k_962eda9e62,
             k_963d6dfa58,
-            k_9659f6859d,
             k_966a1a361a,
-            k_9676527d15,
             k_967bef7f07,
-            k_968967d51d,
             k_968ad2f28b,
-            k_968ecb677c,
-            k_96950862d5,
-            k_96a68e2110,
-            k_96c5174516,
             k_96c8eb6803,
             k_96cbf56993,
-            k_96cf1cfeba,
-            k_96f388e8bc,
-            k_97135b6a26,
-            k_9714133332,
-            k_9757e6d817,
-            k_97601b3022,
-            k_97b59775b5,
-            k_97b78a83d5,
-            k_97bc22c244,
-            k_97f8acaf6e,
-            k_98002dfb41,
-            k_9808560f21,
-            k_981865d0af,
             k_982c00b9f9,
-            k_982e740df1,
-            k_98599c2d7e,
             k_986fdf9086,
-            k_98c8a447e9,
-            k_98fa223d1b,
-            k_990ef06524,
             k_9913799979,
-            k_9916e36f1f,
-            k_9920369991,
-            k_992163516f,
-            k_99322de40e,
-            k_995099bbb3,
-            k_995a9a0c91,
             k_9965549067,
-            k_99b06ad861,
-            k_99e3ae6a4d,
-            k_99e4e9a1ec,
-            k_9a64ebc0c6,
-            k_9a64ecc0c6,
-            k_9a9ed4cb29,
             k_9ab8520f23,
-            k_9abaafe66c,
-            k_9ac3af93af,
-            k_9ad7293e30,
             k_9ad8fa3c7c,
             k_9b083d19d2,
-            k_9b117a0543,
             k_9b565521e5,
-            k_9b672dd757,
-            k_9bc67fa17d,
-            k_9bd4818bc0,
             k_9be8ab0bd1,
             k_9be8b00bd1,
-            k_9bff92d41c,
-            k_9c08a841ae,
-            k_9c09676d18,
-            k_9c472fdb38,
+            k_9c19b21ce8,
             k_9c488434c3,
             k_9c58f905ed,
-            k_9c59fe39e1,
-            k_9c7da379b7,
-            k_9c7da479b7,
-            k_9c7da579b7,
-            k_9ca62317d2,
-            k_9cac8777e5,
-            k_9cb78e4c62,
-            k_9d3b9e45f0,
-            k_9d500bbf2b,
-            k_9d58266edb,
-            k_9d5a1a9978,
-            k_9d7c1f009f,
             k_9d9bfb1304,
-            k_9da1838e88,
-            k_9db818a3af,
             k_9dbf433887,
             k_9dea713861,
-            k_9e1e889f8b,
-            k_9e219ee5cc,
-            k_9e219fe5cc,
-            k_9e3c9e1046,
             k_9e760391cd,
-            k_9e893a68de,
             k_9eafb99d04,
             k_9eafbe9d04,
             k_9eafbf9d04,
-            k_9ece33d9ce,
             k_9ede5fd758,
-            k_9ee27a840b,
-            k_9ee4fb3a23,
-            k_9ee4fd3a23,
-            k_9ee4fe3a23,
             k_9ef670b76f,
-            k_9f0f7284b6,
-            k_9f3951d941,
             k_9f63728639,
             k_9f8b0968d4,
-            k_9f9b3e5cf2,
             k_9fa71250a8,
-            k_9fad883c4e,
-            k_9fd16daf8a,
-            k_9fe88ca696,
-            k_a003432774,
-            k_a00bf08e2d,
             k_a017e81c61,
-            k_a04ddac08b,
-            k_a05d7c2251,
             k_a0de4ad0e3,
-            k_a10ad08d12,
-            k_a1126b2497,
-            k_a12504dbf8,
             k_a134174229,
-            k_a145aaa8ee,
-            k_a166c9d6e6,
-            k_a16ff8728d,
-            k_a1a5e5fee9,
-            k_a1bcfcfdec,
             k_a1cea3cd84,
-            k_a1d99795d5,
-            k_a202a909b6,
-            k_a2041816d4,
             k_a212def8bd,
             k_a212dff8bd,
             k_a21810a9fc,
             k_a2359fe62d,
-            k_a24bf3d10b,
             k_a26c1e41aa,
-            k_a29db22f01,
-            k_a2b0b166cf,
-            k_a2b847bb21,
-            k_a2cf364a9c,
-            k_a2db053f7d,
-            k_a2f52f790a,
-            k_a2f530790a,
-            k_a2fa4cf408,
-            k_a2fb8d8223,
-            k_a309f2331c,
-            k_a30ca48eda,
-            k_a31f1319fb,
-            k_a3652b37a6,
-            k_a3decc96cb,
-            k_a3e212a7b7,
+            k_a3615b1cec,
             k_a410f4cd77,
-            k_a476e073a0,
-            k_a47d1d0c38,
-            k_a4a1e3206e,
-            k_a4b5e5727a,
-            k_a4bcca30d1,
-            k_a4bccb30d1,
-            k_a4c911503b,
-            k_a4eb2bcb16,
-            k_a4eb2ccb16,
-            k_a4eb32cb16,
-            k_a4ef6b4205,
             k_a54c2fa192,
             k_a55a52bd5f,
-            k_a57566d6b8,
-            k_a57567d6b8,
-            k_a5756cd6b8,
-            k_a59551a9ec,
-            k_a59a6a547a,
-            k_a5cc029c43,
-            k_a5d40d350a,
-            k_a5db176bd8,
-            k_a6261c0cd6,
-            k_a62d7917f8,
             k_a6457b14de,
-            k_a651fc757f,
             k_a667a3bc01,
-            k_a67fa6a0b6,
-            k_a69cc87a25,
-            k_a6c0d2f617,
-            k_a6c40483a8,
             k_a6e5bc0256,
-            k_a6e6019efe,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
             k_a6fb4dc430,
-            k_a710426d24,
             k_a729aab06b,
             k_a729adb06b,
-            k_a72c9b3b2c,
-            k_a73ef9898f,
-            k_a788208f9c,
             k_a7a124a1b3,
-            k_a7cfdd856e,
             k_a7ea1e8c74,
             k_a81b20b0ea,
-            k_a81d697263,
-            k_a84bbb0ef0,
-            k_a858b9beed,
-            k_a865efcd66,
-            k_a865f0cd66,
-            k_a865f5cd66,
-            k_a882e90d13,
             k_a8baab15d8,
             k_a8e4e88fbf,
             k_a90a3b2457,
             k_a92411c519,
-            k_a93e304ed9,
-            k_a94d7533d9,
-            k_a959f209c4,
-            k_a98bf5dab5,
-            k_a991ee2224,
-            k_aa3f85393a,
-            k_aa424611b7,
-            k_aa424711b7,
-            k_aa424911b7,
-            k_aa5791fe65,
             k_aa60778157,
-            k_aa6b42f245,
             k_aa759ab3cd,
-            k_aa766ff102,
-            k_aa780ad772,
-            k_aa84804a46,
-            k_aa935793f8,
-            k_aaa1d79f9a,
             k_aaa8d252c1,
             k_aab40c9c31,
-            k_ab14868754,
-            k_ab20e4ba2c,
-            k_ab430e6b6b,
-            k_ab4976a7c4,
+            k_aac76134ae,
             k_ab790062cf,
-            k_ab7970653b,
-            k_ab7976653b,
-            k_ab7977653b,
-            k_aba8daf191,
             k_abcb06e416,
-            k_abf5a262e5,
-            k_ac1d1c7130,
-            k_ac2f71ebed,
-            k_ac2f72ebed,
-            k_ac36ff5adc,
-            k_ac39e04314,
             k_acc4b8ed38,
-            k_acd9278585,
-            k_acfb850336,
-            k_ad17d30c7e,
-            k_ad1fe9a62e,
-            k_ad2f047c1d,
-            k_ad2f722e04,
-            k_ad429b9079,
             k_ad58bc26e6,
-            k_ad6426c1a2,
             k_ad80eddc1c,
             k_ad84c5084b,
-            k_ad8558dcf3,
-            k_ada0cc9679,
             k_ada9c26f93,
-            k_adab586488,
             k_adc7eaeda4,
-            k_adc8cf0794,
-            k_adc8d00794,
-            k_adfede41b8,
-            k_ae00c508a5,
-            k_ae4385c8df,
-            k_ae6a82fd63,
-            k_ae84804ede,
-            k_aeb4f45d5d,
+            k_ae0f881cf2,
             k_aeca1de599,
-            k_aed43ece76,
-            k_aed6c5946f,
-            k_af05e8a3e6,
-            k_af068ead01,
-            k_af3e07f479,
-            k_af4159f853,
-            k_af56822859,
-            k_af56872859,
-            k_af56882859,
-            k_af6aca5771,
-            k_af81cad6bf,
             k_afcf81079b,
-            k_afe3243d59,
             k_afef5f4ab1,
             k_afef644ab1,
             k_aff469f90d,
-            k_b01f20f47b,
-            k_b04be8a450,
-            k_b05482b0e2,
-            k_b05592f1bf,
             k_b070ea2527,
             k_b070eb2527,
-            k_b12f454526,
-            k_b14b717b67,
-            k_b14b777b67,
-            k_b14b787b67,
             k_b15b82f186,
-            k_b1769ca6b3,
-            k_b195472287,
-            k_b19d742f29,
-            k_b1d99acca9,
             k_b1e5787113,
             k_b1f52362d2,
-            k_b1fdbcb4eb,
             k_b202f6e11f,
             k_b202f7e11f,
             k_b20b355eb7,
-            k_b21551d3d8,
-            k_b21d0cc831,
             k_b2287179f7,
-            k_b244498ace,
-            k_b2490514ce,
             k_b25c199109,
-            k_b27be09434,
             k_b284f9b4f6,
-            k_b286fcb97d,
             k_b2a0e46813,
-            k_b2da3ae6e5,
-            k_b2da3be6e5,
-            k_b2fc8eb1c2,
-            k_b2fed9c954,
             k_b3361e79c8,
-            k_b33b317e2a,
-            k_b33f61c544,
-            k_b33f62c544,
             k_b344b0f64c,
             k_b350d18af7,
-            k_b3533419b2,
-            k_b3b522e768,
             k_b3bb02e25b,
-            k_b3c33b4719,
-            k_b3ca1ad6ac,
-            k_b3ca523bfb,
-            k_b3d7dccc20,
             k_b3dff248c8,
-            k_b4005776e8,
-            k_b44784086f,
-            k_b449bd4ec0,
-            k_b47659a66e,
-            k_b477aa98a0,
             k_b48dfd027d,
             k_b48dfe027d,
-            k_b4a2e7294d,
-            k_b4eb5caedf,
             k_b50a769d57,
-            k_b5212707a8,
-            k_b54c0d39db,
-            k_b54e058ee2,
-            k_b5621741bc,
-            k_b56ca77443,
-            k_b57059a22e,
-            k_b5b057b729,
-            k_b5c2411e2f,
             k_b5d9077fa6,
-            k_b5de607c06,
-            k_b5de657c06,
             k_b5e64f0697,
-            k_b60dc1c220,
-            k_b61d7d3538,
-            k_b625d10437,
-            k_b65477986b,
             k_b659068b42,
             k_b6590b8b42,
-            k_b6aae9dff2,
-            k_b6b86d9508,
             k_b6d0dcbf00,
             k_b6d0e1bf00,
             k_b6d0e2bf00,
             k_b6e7dadfec,
-            k_b6ebda451a,
-            k_b6ec00af4a,
-            k_b6fe006277,
-            k_b6fe016277,
-            k_b6fe076277,
-            k_b70479e83a,
-            k_b74e2c0a6a,
             k_b7640b19ed,
             k_b7640c19ed,
             k_b76498165a,
@@ -14819,33 +4878,12 @@ impl<T: Real> Prepared<T> {
             k_b77bd5c1ad,
             k_b7aa0dedaa,
             k_b7af367183,
-            k_b7e4a75c1f,
-            k_b7f07e0795,
-            k_b80ab4ef05,
-            k_b817419c1a,
-            k_b82f97846f,
             k_b84af4aba8,
-            k_b84b0194c2,
-            k_b858d6177d,
             k_b878527f91,
-            k_b8a475a34e,
-            k_b911a908f2,
-            k_b92c5f2899,
             k_b93afd5c2c,
-            k_b96057a6ac,
-            k_b97d1353ff,
             k_b98af6a731,
-            k_b98ba58ace,
             k_b9a8fc355c,
-            k_b9c9761e01,
-            k_b9ce2af0b6,
-            k_b9e6c50ce9,
-            k_b9e6c60ce9,
-            k_b9ec85ca5e,
             k_b9f6876817,
-            k_ba1d8bbcc9,
-            k_ba56a25ebd,
-            k_ba6099f212,
             k_ba75ef5f76,
             k_ba76185ddc,
             k_ba862a7d80,
@@ -14853,450 +4891,142 @@ impl<T: Real> Prepared<T> {
             k_bab26b7272,
             k_bac6caf386,
             k_bade0fc1f7,
-            k_baf9ecab50,
-            k_bbadfcec44,
             k_bc03de2f6d,
             k_bc06b311ea,
             k_bc0b12be1a,
-            k_bc1a008d48,
-            k_bc258de0da,
             k_bc29563ea3,
-            k_bc74fe2407,
-            k_bc8252beea,
-            k_bcbcb8dbe1,
-            k_bcf7bc5820,
-            k_bcf9b8f7f0,
-            k_bcffe3ff65,
-            k_bd0a433ac7,
             k_bd17017390,
-            k_bd270804e8,
-            k_bd270904e8,
             k_bd49000970,
-            k_bd4df2e564,
-            k_bd50b31916,
             k_bd53f8bd2c,
             k_bd6299145d,
             k_bd886bee2f,
             k_bd96c09a05,
-            k_bda7e391fd,
             k_bdd7c3dd30,
             k_bdfd1a87fa,
             k_bdfe006fad,
-            k_be29e08301,
-            k_be423dce0a,
             k_be521ee04f,
-            k_be5f12df10,
             k_be5f4cf5cf,
             k_be7a5c679a,
             k_be95787697,
             k_bea5afea2a,
-            k_beaabeea1a,
-            k_bec14eeb53,
-            k_bed8831e1b,
-            k_bee2c8908f,
-            k_bf32bd6b4f,
             k_bf3ecbe881,
             k_bf661a5b37,
-            k_bf6e2368cd,
-            k_bf6e2468cd,
-            k_bf6f5e0e10,
-            k_bfcc80a37c,
-            k_bfda18f5a1,
-            k_bffe88482a,
-            k_c00c21955f,
-            k_c00c24955f,
             k_c00d7fa1d2,
             k_c037323efd,
             k_c037353efd,
             k_c051412505,
-            k_c06dd1577b,
-            k_c081cb104f,
             k_c087e6ff48,
-            k_c0957c63aa,
-            k_c0958163aa,
-            k_c0a371a396,
-            k_c0a95a4c88,
-            k_c0b84ceb4e,
             k_c0d12ba986,
-            k_c0e0e914ce,
-            k_c0e2d36f33,
-            k_c113a520ef,
-            k_c126e08d97,
-            k_c12bab06f7,
             k_c135382d62,
             k_c154a4af3b,
-            k_c161170bfe,
             k_c1632f933d,
             k_c180c247f8,
-            k_c19cd6e352,
             k_c1a62c8041,
             k_c1ba39a735,
-            k_c1be1e3a4f,
-            k_c2006dca79,
             k_c21836681c,
             k_c22c2550c1,
-            k_c2338725d1,
             k_c255177e68,
-            k_c256f8434e,
-            k_c25849ed45,
-            k_c25d2f0847,
-            k_c277855e76,
             k_c279245b1f,
             k_c28026a904,
             k_c2980bc565,
-            k_c2a50e8fae,
             k_c2a9491ce2,
             k_c2d545eae4,
-            k_c370dbe0eb,
             k_c387419dc6,
-            k_c38800d215,
-            k_c39efed941,
-            k_c3a6a11fd1,
-            k_c3cc2e173f,
-            k_c40e9a1807,
-            k_c42230ca58,
-            k_c42b4b880e,
-            k_c431804016,
-            k_c43f863186,
-            k_c457899c50,
             k_c48cba35e5,
-            k_c4a5ac900a,
-            k_c4d9a7094a,
             k_c4e21f1295,
-            k_c4f911e7ba,
             k_c501dc902e,
             k_c51d14f6dd,
-            k_c532b9346b,
-            k_c576503962,
-            k_c59ea3cf16,
-            k_c5a4c8ac92,
-            k_c5ff4d9ce5,
-            k_c6187fd2e0,
             k_c61a9af260,
-            k_c62221b735,
-            k_c62911f242,
-            k_c63a606394,
-            k_c65e243e6d,
-            k_c660deeb5c,
-            k_c68071a1b1,
             k_c68d38ce00,
             k_c69049e39d,
             k_c69f099633,
             k_c6b0ca882d,
             k_c6c25611f1,
             k_c6d3e8fb59,
-            k_c6d42b8457,
-            k_c6f57cf6f8,
-            k_c6fda8ac97,
-            k_c7023b3caa,
             k_c7085b9f76,
-            k_c71ccc2d3c,
-            k_c7620c139f,
-            k_c7762f04f6,
-            k_c7763004f6,
-            k_c7763604f6,
-            k_c797c9840a,
-            k_c7e9a292ac,
-            k_c7f953a423,
             k_c7fa55b200,
-            k_c83a573deb,
-            k_c83a583deb,
-            k_c851a1fd6c,
-            k_c85270fbcd,
             k_c861257805,
-            k_c86c8f2185,
-            k_c87176d5b1,
-            k_c8ca3b2126,
-            k_c8d8f6a644,
-            k_c93361dc82,
+            k_c864c5bdd1,
             k_c96edd14e0,
-            k_c977c8052f,
-            k_c981b1acdf,
-            k_c9a52b37b2,
-            k_c9e3fe7d08,
-            k_c9e4418fde,
-            k_ca1d341608,
-            k_ca4d613a4b,
             k_ca4ef266d6,
-            k_ca68ec3f3e,
-            k_ca8b00e2bd,
-            k_ca8bd80fdc,
-            k_ca9a0feb54,
-            k_ca9eab7ab9,
             k_caa0ee8aa4,
-            k_caa6095e52,
             k_cae03273a6,
             k_cae0b27bb5,
             k_cb01564f9b,
-            k_cb04da0ef9,
-            k_cb2498d717,
-            k_cb30049605,
-            k_cb34594d43,
-            k_cb345f4d43,
-            k_cb34604d43,
-            k_cb40d305a8,
-            k_cb5e0206f7,
-            k_cb5e0306f7,
             k_cb6c2734e0,
-            k_cb733d7d20,
             k_cb77e50c3a,
-            k_cb82dc8f0b,
-            k_cb914c31b3,
-            k_cbed83091f,
-            k_cc07ce4e27,
-            k_cc1efae432,
-            k_cc3c3f6582,
-            k_cc3c416582,
-            k_cc3c426582,
-            k_cc4adda2a1,
             k_cc4f31d2b6,
-            k_cc5a7416c1,
-            k_cc66a13181,
-            k_cc79d7b14e,
-            k_cc913fc53d,
             k_cc91aca470,
-            k_cca81ca725,
             k_ccd3d96822,
-            k_cd0d81a1ea,
             k_cd411eb388,
-            k_cd649e1d19,
-            k_cd67c672d8,
-            k_cd73cb1a9c,
             k_cd8f8fb91c,
-            k_cd9a9566d6,
             k_cd9cf6566a,
             k_cdabd7030d,
-            k_cdc1970e08,
-            k_cdd18f043c,
-            k_cdf34a7588,
             k_cdfe328a29,
-            k_ce01f6ceae,
             k_ce14e2a217,
-            k_ce2e030122,
             k_ce3e22bf59,
-            k_ce4a4f0086,
             k_ce72f9f334,
-            k_ce9b10aa25,
-            k_ce9fe6f1a0,
-            k_cec09c35b4,
             k_cedd477af5,
             k_cee3c361fb,
             k_cef7ffb517,
             k_cf0b631437,
             k_cf1a7206bc,
-            k_cf20cf36a2,
-            k_cf2862ad59,
-            k_cf8026af30,
             k_cf8edf42e4,
-            k_cfa2dd89f9,
             k_cff575443a,
-            k_d0118225e2,
-            k_d028e088a7,
-            k_d032ec59a5,
-            k_d079dca13f,
             k_d08498f10d,
             k_d0871863b2,
-            k_d0a5bb1623,
-            k_d0b2493983,
-            k_d0c6da59bf,
-            k_d113c125ed,
             k_d125818bb3,
             k_d15f87c881,
-            k_d163bf99ba,
             k_d177ea5734,
-            k_d1abd97bfd,
-            k_d1b39a560e,
-            k_d1b5f461c7,
-            k_d1c27f0282,
-            k_d22d0bf9ef,
             k_d22e313add,
             k_d23e885fda,
-            k_d23f001c01,
-            k_d23f011c01,
-            k_d23f061c01,
-            k_d24480db43,
             k_d2683e73d0,
             k_d276797b97,
             k_d2b46863a7,
             k_d2cfab1501,
-            k_d2e79daee7,
-            k_d2f2278af8,
             k_d3305b0113,
-            k_d34dd694c9,
-            k_d357e34cbf,
-            k_d359fadcbe,
-            k_d369aea374,
-            k_d38371205f,
-            k_d395e8e459,
             k_d397f4eb7c,
-            k_d3a41863e0,
-            k_d3a41963e0,
-            k_d3b9785d47,
-            k_d3df16d6af,
-            k_d3fe97142b,
-            k_d4181c2198,
-            k_d41b6ad18f,
             k_d41ca6e27e,
-            k_d424025e9b,
-            k_d476ee77a3,
             k_d4a8e848be,
             k_d4ac2ac62e,
             k_d4ba4f1c86,
-            k_d4d6b66705,
             k_d4d8ab42e0,
-            k_d4d9ba9299,
-            k_d4e8d5f242,
-            k_d4e8d6f242,
-            k_d4e8d8f242,
-            k_d4ffe706c0,
-            k_d51643830d,
-            k_d51859db22,
-            k_d51c31d281,
-            k_d5227afdb1,
-            k_d53285e119,
-            k_d552f38d08,
-            k_d5655552d7,
-            k_d570195e72,
-            k_d57859f14e,
-            k_d586485c86,
-            k_d5a7b45c0b,
-            k_d5beebe398,
             k_d5d43ea0b7,
-            k_d5ec1792b9,
-            k_d5f6a91a70,
             k_d6149977ee,
-            k_d61779733e,
-            k_d62dc54f67,
-            k_d63479605e,
-            k_d646a9e256,
-            k_d66340e752,
-            k_d66342e752,
-            k_d66343e752,
-            k_d676156c0b,
             k_d6c3e8bdf7,
-            k_d6c649c0ad,
-            k_d6c96acf8b,
-            k_d6df9ac882,
-            k_d6e79dcf08,
-            k_d6fc3a750a,
-            k_d71e211644,
-            k_d740fc56c6,
-            k_d74bbe3c68,
-            k_d7873a22d9,
-            k_d7a2549abe,
-            k_d7a7154e48,
             k_d7d5b499fc,
-            k_d7df7353a9,
-            k_d7df7653a9,
-            k_d80843bf63,
-            k_d80844bf63,
-            k_d80845bf63,
-            k_d83c1062c1,
-            k_d852aad041,
-            k_d86324ef11,
             k_d87856fa54,
-            k_d889eda412,
-            k_d8a6c8b803,
-            k_d8ae781e0c,
             k_d8b05b021c,
-            k_d8bc652e6f,
-            k_d8cff00126,
-            k_d8d1ddaf3c,
             k_d8e69a1e15,
-            k_d8e8c2bc47,
-            k_d8ec7a8499,
-            k_d91bcf94ed,
             k_d92ee356d7,
             k_d9383e194c,
             k_d977a7d022,
-            k_d99e768940,
-            k_d9eb3327ea,
-            k_d9fd3466ca,
-            k_da2196dc10,
-            k_da3c2518dc,
-            k_da50028330,
-            k_da752a3381,
-            k_dab9208fce,
-            k_dad294c190,
             k_db2075f090,
             k_db20bae850,
-            k_db7b3e3ba7,
             k_dc00b01819,
             k_dc298ede61,
-            k_dc386dc513,
-            k_dc3c867c4c,
-            k_dc3d909de6,
             k_dc4ba714eb,
-            k_dc5cbad81f,
-            k_dc62cc4f94,
-            k_dc62cd4f94,
-            k_dc73d1a9ab,
-            k_dc9f4c79f4,
-            k_dca63d509d,
-            k_dcb1e688bf,
-            k_dcffdf600a,
-            k_dd481bc6d2,
             k_dd61f9107f,
             k_dd61fc107f,
-            k_dd80ce1297,
-            k_dd8da236a0,
-            k_ddaddc8db4,
-            k_ddd3939b73,
             k_dddbb7918a,
             k_de1c302402,
             k_de676c85b0,
-            k_de8977a227,
-            k_de8d424445,
-            k_de9bea2d7a,
             k_dea2d03801,
-            k_deb73568ea,
-            k_deb73a68ea,
-            k_deb73b68ea,
-            k_debb3d7c4b,
             k_ded7b97cae,
-            k_dedd4dd6f2,
-            k_dee04eaf82,
             k_df08b2a215,
-            k_df0b4e56dc,
-            k_df49d426b2,
             k_df665f04f2,
-            k_df8081d610,
             k_dfa22d0317,
             k_dfaa7a06f6,
-            k_dfe5ffe8f4,
-            k_dff97c2d37,
             k_e008fdf413,
-            k_e138d48de0,
-            k_e140668402,
-            k_e1763dca8a,
-            k_e184d15313,
             k_e1bf62cdb8,
             k_e1d2c393a0,
             k_e1e18837db,
             k_e20935f056,
             k_e20978b5c0,
-            k_e21b1e6115,
-            k_e2426eaa24,
-            k_e2608c774d,
-            k_e270bc49f9,
-            k_e283b1b900,
             k_e2922d2bf1,
             k_e29de2d0a8,
-            k_e2b688e85f,
-            k_e2c154a12d,
             k_e2c7ca14ee,
-            k_e30e3699dd,
-            k_e32c75d357,
-            k_e330be218f,
-            k_e33915b3b4,
-            k_e339e0baa8,
-            k_e339e1baa8,
             k_e350f480e3,
-            k_e35a0f59cc,
-            k_e3697e3b80,
-            k_e3774ad9da,
-            k_e38f303506,
-            k_e3a458359e,
             k_e3abd5b0d7,
             k_e3d160843c,
             k_e3d163843c,
@@ -15304,321 +5034,109 @@ impl<T: Real> Prepared<T> {
             k_e40900c3e7,
             k_e42e30d656,
             k_e43f6f6e50,
-            k_e44513955c,
-            k_e453840888,
-            k_e476be9011,
-            k_e478d5dc55,
             k_e4c7ca6ad2,
-            k_e4d58f17f2,
             k_e4d790cb34,
-            k_e4d91fefb7,
             k_e4e2b0e837,
-            k_e5331959fc,
-            k_e545703fc9,
-            k_e56bb50367,
-            k_e58701af95,
-            k_e598cd0b3b,
-            k_e5c8c2988d,
             k_e5eb0af87c,
             k_e62889e57c,
             k_e62e1a13f0,
-            k_e63a7756ee,
             k_e63af9aad2,
-            k_e67781c9a7,
-            k_e68360a4e0,
-            k_e694befeb7,
+            k_e63c9d814c,
             k_e6a185e140,
-            k_e6b46761ed,
             k_e6dbc866f6,
             k_e6de8be0db,
-            k_e6f2e9b10f,
-            k_e73df69bca,
             k_e748e630f6,
-            k_e752eb27da,
-            k_e7974d8503,
-            k_e7990d99f4,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7c79ae598,
-            k_e7d62a6cf3,
             k_e7e2484dc7,
-            k_e7f40bd470,
-            k_e7f76b944b,
-            k_e7fff92b13,
-            k_e80e5fa598,
-            k_e82f9a1e9f,
             k_e84df8f024,
-            k_e86ec0b14f,
             k_e87533c9ed,
-            k_e9090d1567,
-            k_e91bccc471,
             k_e95148a132,
-            k_e98e77af89,
-            k_e9920a8902,
-            k_e9ad14049a,
-            k_e9c933af67,
-            k_e9e1dbee2d,
-            k_e9e5444b62,
-            k_ea1325cb7f,
-            k_ea172390fe,
-            k_ea2626b44b,
             k_ea3be3144e,
             k_ea45958062,
             k_ea6551cb9d,
-            k_ea6d51546c,
             k_ea7379b339,
-            k_ea80a59228,
             k_eaa116824c,
-            k_eaa8786209,
-            k_eab03e89c5,
-            k_eab03f89c5,
             k_eab0b97970,
-            k_eaf0639f50,
-            k_eaf179f60e,
-            k_eb011706e7,
-            k_eb5b894048,
             k_eb62bdae09,
             k_eb9bc41a2a,
-            k_eba0208398,
             k_ebc20cb9eb,
-            k_ebccf7ab5b,
             k_ebd5db744d,
-            k_ebde6578b9,
             k_ebe1acacfa,
             k_ec3b1cb028,
-            k_ec3b809b60,
             k_ec4f0a3eca,
-            k_ec72075ab6,
-            k_ec74b136a5,
-            k_ecc79a80f6,
             k_ecd77f1e09,
-            k_ecf70cd415,
-            k_ecf9208f83,
             k_ed0984a74e,
-            k_ed17c00778,
-            k_ed1a4f1006,
-            k_ed3426c91d,
             k_ed4b9d49c9,
-            k_ed513805d4,
-            k_ed65c645eb,
-            k_ed7f2b37fb,
             k_ed858bf8ac,
-            k_ed88b83d99,
-            k_edc809c9ce,
-            k_edea53e326,
             k_edff65351f,
             k_ee16acb428,
-            k_ee3e0eaf51,
             k_ee5f802e8b,
-            k_ee643a87ba,
             k_ee78d64fc8,
             k_ee78d74fc8,
             k_ee9cc9f8be,
-            k_eea820a6d6,
             k_eeb39407cd,
-            k_eee2dd496e,
             k_eeed68a406,
-            k_ef067da700,
-            k_ef1fccea26,
             k_ef3a37b3f5,
-            k_ef3a8783ad,
             k_ef65bb978e,
             k_ef839286a3,
             k_ef839386a3,
             k_ef839886a3,
             k_ef96fb666f,
-            k_ef982351fe,
             k_efabf9df4b,
             k_efc6c1d934,
-            k_f02511b46a,
             k_f05ee748f2,
-            k_f095706db1,
             k_f0c4a7fead,
-            k_f0cb11ec58,
-            k_f0d2b85be1,
-            k_f0d6a4af8d,
-            k_f0e037c7b1,
-            k_f0ec9c1c57,
-            k_f0f52c63e2,
-            k_f11fda3b15,
-            k_f163d2ea91,
-            k_f1704be24d,
-            k_f18586c482,
-            k_f185b27dab,
             k_f1ac886e17,
-            k_f1b5272bd4,
             k_f1bf398ecd,
-            k_f1d2567628,
             k_f1ddaf6670,
-            k_f1e1a5ea62,
-            k_f1e4744bf1,
             k_f212649628,
-            k_f2169f5471,
             k_f21c74fcf0,
-            k_f234a96ec0,
             k_f236888382,
-            k_f256e709e3,
-            k_f29658d3ee,
-            k_f29659d3ee,
-            k_f2965ed3ee,
-            k_f2e145e6bf,
             k_f2e23b22a0,
-            k_f3238615f0,
             k_f34767f8d0,
-            k_f349b63511,
-            k_f39f1d2b94,
-            k_f3a75ed9ea,
-            k_f3aa530bae,
             k_f3b11d9553,
             k_f41070ea3a,
-            k_f41b24660e,
-            k_f43fc76890,
-            k_f452d84cc4,
             k_f45f27a751,
-            k_f462dc8db5,
             k_f489a7fecd,
-            k_f48d5cbf71,
-            k_f49f8e5bdb,
-            k_f4a58e3c73,
-            k_f4dcd63e75,
-            k_f5356f714f,
             k_f544644dba,
-            k_f544b53840,
-            k_f561a0355e,
-            k_f5aef497be,
-            k_f5b4fc9703,
-            k_f5b5019703,
-            k_f5b5029703,
-            k_f5d03e1a01,
-            k_f5d3748e18,
-            k_f5dbc1ca75,
-            k_f5f82dd17b,
-            k_f60bc46601,
-            k_f63abbf8c9,
-            k_f63f710f01,
             k_f65d1a7d03,
-            k_f66ae28846,
             k_f6756442d2,
             k_f68889ed2a,
             k_f68962b370,
-            k_f68ac15c0e,
             k_f691faa711,
-            k_f6acb112eb,
-            k_f6d10df2a4,
-            k_f704acaae4,
-            k_f70a62dcd7,
             k_f70b304e93,
-            k_f7216914a0,
-            k_f72814c9b8,
-            k_f75484625a,
-            k_f759ba06a1,
-            k_f75c08eecb,
-            k_f76aff82d6,
             k_f784cfb1a4,
             k_f78b433a46,
             k_f7c61e6674,
-            k_f7e2f18274,
-            k_f7e7ad268b,
-            k_f7e7c13d59,
             k_f7ff0ed6d4,
-            k_f808521d7e,
-            k_f85d5bd4c0,
-            k_f869bcee21,
             k_f8905fc6d4,
             k_f89060c6d4,
-            k_f8c39c25bf,
             k_f8ca88d342,
-            k_f8cb9ac963,
             k_f8cf2ba40c,
-            k_f8d94df873,
-            k_f8ee693ca6,
-            k_f8ee6a3ca6,
-            k_f8ee6b3ca6,
             k_f928a51be3,
-            k_f929d4d602,
             k_f958f83b53,
-            k_f96a108e72,
-            k_f991a64ad5,
-            k_f9973a8d4e,
-            k_f99af24148,
             k_f9d9faa03c,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
-            k_fa2f8fc506,
-            k_fa303b8394,
             k_fa3495b5e8,
-            k_fa35029678,
-            k_fa44d2e07c,
-            k_fa44f6f9ed,
-            k_fa4e75179f,
             k_fa71d956a7,
-            k_fa7256cd20,
             k_fa8c33ea3d,
-            k_fa8ee2d99c,
-            k_faa54098a7,
-            k_fab6348500,
             k_fadacc146f,
-            k_fae5890809,
-            k_fafbff2fa2,
             k_fb03f3b7f6,
-            k_fb09ff698a,
             k_fb15aba7bf,
-            k_fb16693dab,
-            k_fb1e14e2db,
             k_fb42f8e13a,
             k_fb55b2975b,
-            k_fb67742b36,
-            k_fb6f01d798,
-            k_fbb2cf2783,
-            k_fbc055063c,
-            k_fbcc1c0f32,
-            k_fbde053566,
             k_fbef89d92a,
-            k_fc0962cd8e,
-            k_fc56f3c9e8,
-            k_fc7a5c9c21,
-            k_fc83e03a0e,
-            k_fcd58d6db5,
-            k_fcdc284585,
             k_fce9a3caf5,
-            k_fd0127f0d1,
             k_fd2d014617,
-            k_fd412c4015,
-            k_fd412d4015,
-            k_fd41334015,
-            k_fd5a1a1a4d,
-            k_fd84ac5df1,
             k_fd97c65bf5,
-            k_fda2d8f8cf,
-            k_fda46cc69c,
-            k_fda7bbf1cb,
-            k_fdb1f61933,
             k_fdc53046ce,
-            k_fddf88ba2f,
-            k_fe194f47fb,
-            k_fe195047fb,
-            k_fe195547fb,
-            k_fe28700303,
-            k_fe52e33fb0,
-            k_fe75595b7c,
-            k_fe755e5b7c,
-            k_fe755f5b7c,
-            k_feabd37a03,
             k_febab38ae7,
-            k_febcb43f18,
-            k_febcb53f18,
-            k_fecb119054,
-            k_fed482dad9,
             k_fef00d7018,
-            k_fefc3efd6d,
             k_ff2909e3f6,
-            k_ff453e0c94,
-            k_ff69c05de6,
-            k_ff8c01ee2c,
-            k_ff950adfe3,
-            k_ffaca9ae51,
-            k_fff80ac497,
         }
     }
 }
@@ -15653,7 +5171,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi4)
 ///- `26`: f[5] (equation of xi5)
 ///
-///Total ops: 1043 per call (1257 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
+///Total ops: 1043 per call (1231 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -16498,7 +6016,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 488 per call (867 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
+///Total ops: 488 per call (856 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -16935,7 +6453,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 568 per call (863 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
+///Total ops: 568 per call (853 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -17512,7 +7030,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dxi4dxi5
 ///- `20`: K[5][5] = d2V/dxi5dxi5
 ///
-///Total ops: 341 per call (620 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
+///Total ops: 341 per call (609 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -17857,7 +7375,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 10 per call (188 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
+///Total ops: 10 per call (187 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
 #[inline(always)]
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
@@ -18034,80 +7552,8 @@ pub fn outputs<T: Real>(
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
-///- `0`: dr[0]/dxi0
-///- `1`: dr[0]/dxi1
-///- `2`: dr[0]/dxi2
-///- `3`: dr[0]/dxi3
-///- `4`: dr[0]/dxi4
-///- `5`: dr[0]/dxi5
-///- `6`: dr[1]/dxi0
-///- `7`: dr[1]/dxi1
-///- `8`: dr[1]/dxi2
-///- `9`: dr[1]/dxi3
-///- `10`: dr[1]/dxi4
-///- `11`: dr[1]/dxi5
-///- `12`: dr[2]/dxi0
-///- `13`: dr[2]/dxi1
-///- `14`: dr[2]/dxi2
-///- `15`: dr[2]/dxi3
-///- `16`: dr[2]/dxi4
-///- `17`: dr[2]/dxi5
-///- `18`: dr[3]/dxi0
-///- `19`: dr[3]/dxi1
-///- `20`: dr[3]/dxi2
-///- `21`: dr[3]/dxi3
-///- `22`: dr[3]/dxi4
-///- `23`: dr[3]/dxi5
-///- `24`: dr[4]/dxi0
-///- `25`: dr[4]/dxi1
-///- `26`: dr[4]/dxi2
-///- `27`: dr[4]/dxi3
-///- `28`: dr[4]/dxi4
-///- `29`: dr[4]/dxi5
-///- `30`: dr[5]/dxi0
-///- `31`: dr[5]/dxi1
-///- `32`: dr[5]/dxi2
-///- `33`: dr[5]/dxi3
-///- `34`: dr[5]/dxi4
-///- `35`: dr[5]/dxi5
-///- `36`: dr[0]/ddxi0
-///- `37`: dr[0]/ddxi1
-///- `38`: dr[0]/ddxi2
-///- `39`: dr[0]/ddxi3
-///- `40`: dr[0]/ddxi4
-///- `41`: dr[0]/ddxi5
-///- `42`: dr[1]/ddxi0
-///- `43`: dr[1]/ddxi1
-///- `44`: dr[1]/ddxi2
-///- `45`: dr[1]/ddxi3
-///- `46`: dr[1]/ddxi4
-///- `47`: dr[1]/ddxi5
-///- `48`: dr[2]/ddxi0
-///- `49`: dr[2]/ddxi1
-///- `50`: dr[2]/ddxi2
-///- `51`: dr[2]/ddxi3
-///- `52`: dr[2]/ddxi4
-///- `53`: dr[2]/ddxi5
-///- `54`: dr[3]/ddxi0
-///- `55`: dr[3]/ddxi1
-///- `56`: dr[3]/ddxi2
-///- `57`: dr[3]/ddxi3
-///- `58`: dr[3]/ddxi4
-///- `59`: dr[3]/ddxi5
-///- `60`: dr[4]/ddxi0
-///- `61`: dr[4]/ddxi1
-///- `62`: dr[4]/ddxi2
-///- `63`: dr[4]/ddxi3
-///- `64`: dr[4]/ddxi4
-///- `65`: dr[4]/ddxi5
-///- `66`: dr[5]/ddxi0
-///- `67`: dr[5]/ddxi1
-///- `68`: dr[5]/ddxi2
-///- `69`: dr[5]/ddxi3
-///- `70`: dr[5]/ddxi4
-///- `71`: dr[5]/ddxi5
 ///
-///Total ops: 3030 per call (1392 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
 #[inline(always)]
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
@@ -18115,2445 +7561,14 @@ pub fn jacobians<T: Real>(
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 72] {
-    let xi1 = q[1];
-    let xi2 = q[2];
-    let xi3 = q[3];
-    let xi4 = q[4];
-    let xi5 = q[5];
-    let dxi1 = v[1];
-    let dxi2 = v[2];
-    let dxi3 = v[3];
-    let dxi4 = v[4];
-    let dxi5 = v[5];
-    let thrust = u[0];
-    let sliding = u[1];
-    let contact_a = u[2];
-    let contact_d = u[3];
-    let a0 = a[0];
-    let a1 = a[1];
-    let a2 = a[2];
-    let a3 = a[3];
-    let a4 = a[4];
-    let a5 = a[5];
-    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let xi2_past_support_step = (q[2] - pre.ramp_support).step();
-    let t_3248deff2f = contact_a * pre.k_02e070710e;
-    let t_c38d7ea9e8 = contact_d * pre.k_02e075710e;
-    let t_f4c368814a = t_3248deff2f + t_c38d7ea9e8;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_0c023f2c71 = a5 * pre.k_5f382d36fa;
-    let t_6857ec8645 = pre.k_532ca8ebcf * xi2;
-    let t_c5220a0f9c = pre.k_8e0306e746 + t_6857ec8645;
-    let t_14c964f6f0 = a1 * t_c5220a0f9c;
-    let t_3486f1ff58 = a3 * pre.k_201a4ef488;
-    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
-    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
-    let t_c9e5c82fce = t_e002a51ee7 * xi2;
-    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
-    let t_eac1dac931 = t_de331cf805 * xi5;
-    let t_8ccb121eed = a2 * pre.k_aaa1d79f9a * t_eac1dac931;
-    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
-    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
-    let t_3f66dd6c49 = t_302b942d8d * xi2;
-    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
-    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
-    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
-    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_e221affcd3 = a4 * t_2f5ada800b;
-    let t_8dd3e5e3d0 = pre.k_32ec025ff8 * t_e221affcd3;
-    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
-    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
-    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
-    let t_c5e49bd303 = t_28e37b45cc * xi4;
-    let t_9bd16975ad = a2 * pre.k_330fb180fb * t_c5e49bd303;
-    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
-    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
-    let t_80adcf841f = t_0966627d89 * xi2;
-    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
-    let t_76dd43490b = t_b3f0d3388e * xi2;
-    let t_bfae35a592 = a5 * t_76dd43490b;
-    let t_9eaf4916b3 = pre.k_2fd9505c74 * t_bfae35a592;
-    let t_c3b238545f = a4 * pre.k_21021fe33c;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_c7266483cc = pre.k_6e2de81307 * t_7062ff68c5;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_baaa521035 = t_72f1a8122e * xi3;
-    let t_d20e89896a = a2 * pre.k_50c03905fd * t_baaa521035;
-    let t_bc4365430d = t_0c023f2c71 + t_14c964f6f0 + t_3486f1ff58 + t_8ccb121eed
-        + t_8dd3e5e3d0 + t_9bd16975ad + t_9eaf4916b3 + t_c3b238545f + t_c7266483cc
-        + t_d20e89896a;
-    let t_612aff736c = t_609dea5a76 * t_bc4365430d;
-    let t_7cbc5ed4bd = a1 * pre.k_d032ec59a5;
-    let t_da3afa1fb4 = a1 * t_76dd43490b;
-    let t_acebc71066 = pre.k_b97d1353ff * t_da3afa1fb4;
-    let t_128aed77b9 = t_7cbc5ed4bd + t_acebc71066;
-    let t_0ad2e076b9 = t_128aed77b9 * xi5;
-    let t_9f33cc3697 = a1 * t_2f5ada800b;
-    let t_07b926a314 = pre.k_0197be6fbb * t_9f33cc3697;
-    let t_0833f0aa1a = a1 * pre.k_ecf70cd415;
-    let t_177d62385e = t_07b926a314 + t_0833f0aa1a;
-    let t_1996afb10d = t_177d62385e * xi4;
-    let t_43e73c588e = a1 * pre.k_ec72075ab6;
-    let t_004c700a47 = a1 * t_511e3bff32;
-    let t_b97374069d = pre.k_b9c9761e01 * t_004c700a47;
-    let t_597558282c = t_43e73c588e + t_b97374069d;
-    let t_77a29bcadd = t_597558282c * xi3;
-    let t_bb8ecad9e4 = a2 * pre.k_ea2626b44b;
-    let t_e84d305a1c = t_0ad2e076b9 + t_1996afb10d + t_77a29bcadd + t_bb8ecad9e4
-        - thrust;
-    let t_6d0200d3fd = t_8693a5ec29 * t_e84d305a1c;
-    let t_8c4697e20f = pre.k_6c1df52d74 * xi2;
-    let t_d6fad74fd3 = pre.k_ab4976a7c4 + t_8c4697e20f;
-    let t_be8b35d6bb = t_8693a5ec29 * t_d6fad74fd3;
-    let t_1fe0de8e7b = pre.k_b3ca1ad6ac * t_76dd43490b;
-    let t_81fc80d37d = pre.k_78f88d30e9 + t_1fe0de8e7b;
-    let t_33c2823223 = t_81fc80d37d * xi5;
-    let t_d323522644 = pre.k_9335487bdc * t_2f5ada800b;
-    let t_0e6958246a = pre.k_a5d40d350a + t_d323522644;
-    let t_4ed87e4822 = t_0e6958246a * xi4;
-    let t_2bd4dd4f80 = pre.k_67100fb6ea * t_511e3bff32;
-    let t_46114bcc67 = pre.k_6ca363f31a + t_2bd4dd4f80;
-    let t_6d4d15405a = t_46114bcc67 * xi3;
-    let t_ced68183be = t_33c2823223 + t_4ed87e4822 + t_6d4d15405a;
-    let t_ea9cf35a7b = t_609dea5a76 * t_ced68183be;
-    let t_41f5fd196b = t_be8b35d6bb + t_ea9cf35a7b;
-    let t_05d54dfc7f = dxi1 * t_41f5fd196b;
-    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_2f1c6c3bb7 = pre.k_d1b39a560e * t_d0d3e2ca51;
-    let t_7416558462 = dxi5 * pre.k_b7e4a75c1f;
-    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
-    let t_74173e0ef7 = pre.k_e3774ad9da * t_55b6e0efd5;
-    let t_9a44c5b782 = dxi4 * pre.k_d0b2493983;
-    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
-    let t_a3468c0971 = pre.k_59fda21251 * t_4a58e5b87f;
-    let t_c3f7296cec = dxi3 * pre.k_3c6d11f668;
-    let t_b1a5cf1f22 = t_2f1c6c3bb7 + t_7416558462 + t_74173e0ef7 + t_9a44c5b782
-        + t_a3468c0971 + t_c3f7296cec;
-    let t_68ac622a55 = t_8693a5ec29 * t_b1a5cf1f22;
-    let t_9261caf4b2 = t_05d54dfc7f + t_68ac622a55;
-    let t_754ee657b4 = dxi1 * t_9261caf4b2;
-    let t_eea3bf5fdf = contact_a * pre.k_d7df7353a9;
-    let t_f13d8d8461 = contact_d * pre.k_d7df7653a9;
-    let t_640423a5af = pre.k_8e922d7189 * xi2;
-    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
-    let t_a03af6f1a9 = t_57ff7ce83b * xi5;
-    let t_22744029fb = pre.k_6067f06980 * t_a03af6f1a9;
-    let t_269fcf6978 = pre.k_435fa33984 * xi3;
-    let t_2f4657fdb9 = pre.k_bda7e391fd * t_269fcf6978;
-    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
-    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
-    let t_2f8740a404 = t_7f7d139370 * xi4;
-    let t_701794e1d1 = pre.k_f6acb112eb * t_2f8740a404;
-    let t_587e406c40 = t_22744029fb + t_2f4657fdb9 + t_701794e1d1;
-    let t_8430533ef0 = dxi2 * t_587e406c40 * t_609dea5a76;
-    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
-    let t_1bf1853033 = pre.k_0ffb159d5a * t_106d3bf6b6;
-    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
-    let t_944281d414 = pre.k_8cf8584ac3 * t_28d52c0f84;
-    let t_9808b6c99c = dxi5 * t_de331cf805;
-    let t_c72f728a84 = pre.k_0422096a19 * t_9808b6c99c;
-    let t_6e109ba389 = t_1bf1853033 + t_944281d414 + t_c72f728a84;
-    let t_df8fcdc9d9 = t_609dea5a76 * t_6e109ba389;
-    let t_783fd455f3 = pre.k_596914b3ce * t_609dea5a76;
-    let t_37385dc2ed = pre.k_0607320e6c * t_baaa521035;
-    let t_7d41e77b44 = pre.k_982e740df1 * t_c5e49bd303;
-    let t_ca750c9966 = pre.k_edea53e326 * t_eac1dac931;
-    let t_dada83af4c = t_37385dc2ed + t_7d41e77b44 + t_ca750c9966;
-    let t_7b8687741a = t_8693a5ec29 * t_dada83af4c;
-    let t_dc35ef4c53 = t_783fd455f3 + t_7b8687741a;
-    let t_e970b945ff = dxi1 * t_dc35ef4c53;
-    let t_eff7bb3860 = t_8430533ef0 + t_df8fcdc9d9 + t_e970b945ff;
-    let t_f6854d15f4 = dxi2 * t_eff7bb3860;
-    let t_d7b9aae794 = t_612aff736c + t_6d0200d3fd + t_754ee657b4 + t_eea3bf5fdf
-        + t_f13d8d8461 + t_f6854d15f4;
-    let t_b553d00792 = dxi4 * t_7f7d139370;
-    let t_1e4f1f5c10 = pre.k_cd649e1d19 * t_b553d00792;
-    let t_9c23894b9b = dxi3 * pre.k_435fa33984;
-    let t_a5b64c4a66 = pre.k_8d1671bd3a * t_9c23894b9b;
-    let t_b1f1c0f17c = dxi5 * t_57ff7ce83b;
-    let t_de85fb8a80 = pre.k_f60bc46601 * t_b1f1c0f17c;
-    let t_e7723eb7de = t_1e4f1f5c10 + t_a5b64c4a66 + t_de85fb8a80;
-    let t_19d28866fa = t_8693a5ec29 * t_e7723eb7de;
-    let t_609e0adc6c = T::c(0.0) * xi3;
-    let t_81a2b2b3f5 = pre.k_082784af7a * t_609e0adc6c;
-    let t_fe3adc8991 = pre.k_8e2e7765ad * xi5;
-    let t_bf8b606eb4 = pre.k_1682b10a04 * t_fe3adc8991;
-    let t_b92d515957 = pre.k_da3c2518dc * xi2_past_support_step;
-    let t_cc29311f28 = t_b92d515957 * xi4;
-    let t_e82d2b0bbd = pre.k_c42230ca58 * t_cc29311f28;
-    let t_26b6484246 = t_81a2b2b3f5 + t_bf8b606eb4 + t_e82d2b0bbd;
-    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
-    let t_469337d3ca = t_26b6484246 * t_5013fb5b43;
-    let t_a5bfdff155 = pre.k_1503bcde57 * t_2f8740a404;
-    let t_a91147f3bc = pre.k_4abfcdfae6 * t_269fcf6978;
-    let t_f89001e700 = pre.k_6042ed9fef * t_a03af6f1a9;
-    let t_9f9891b6e6 = t_a5bfdff155 + t_a91147f3bc + t_f89001e700;
-    let t_c9655670e8 = dxi1 * t_609dea5a76;
-    let t_7e647bdd96 = t_9f9891b6e6 * t_c9655670e8;
-    let t_1ffba666ff = t_19d28866fa + t_469337d3ca + t_7e647bdd96;
-    let t_23b351183a = dxi2 * t_1ffba666ff;
-    let t_a4dc34044f = a1 * t_eac1dac931;
-    let t_2e1a8388f9 = pre.k_0413c5f0a2 * t_a4dc34044f;
-    let t_3c81f0413f = a1 * t_baaa521035;
-    let t_33fdda8ed2 = pre.k_ddaddc8db4 * t_3c81f0413f;
-    let t_0f4b00e629 = a1 * t_c5e49bd303;
-    let t_8d0219fc9d = pre.k_a1126b2497 * t_0f4b00e629;
-    let t_7a7cd3f6b6 = t_2e1a8388f9 + t_33fdda8ed2 + t_8d0219fc9d;
-    let t_2f939c3014 = t_609dea5a76 * t_7a7cd3f6b6;
-    let t_975a1b9a3a = a5 * t_de331cf805;
-    let t_057a32ee86 = pre.k_36a8557cd8 * t_975a1b9a3a;
-    let t_0b9fa15d1e = a2 * pre.k_b5b057b729 * t_a03af6f1a9;
-    let t_3d4db5c667 = a3 * t_72f1a8122e;
-    let t_903b71ebc5 = pre.k_f5356f714f * t_3d4db5c667;
-    let t_82e48f8ad9 = a4 * t_28e37b45cc;
-    let t_b70ffb3f04 = pre.k_73f08761f3 * t_82e48f8ad9;
-    let t_bc29ecbb90 = a2 * pre.k_6c3a3ae930 * t_2f8740a404;
-    let t_c91c29b53b = a1 * pre.k_4b693bbd03;
-    let t_cbbc087e34 = a2 * pre.k_97b78a83d5 * t_269fcf6978;
-    let t_6e1032fb3b = t_057a32ee86 + t_0b9fa15d1e + t_903b71ebc5 + t_b70ffb3f04
-        + t_bc29ecbb90 + t_c91c29b53b + t_cbbc087e34;
-    let t_38e63ed278 = t_6e1032fb3b * t_8693a5ec29;
-    let t_3b0394af2e = pre.k_fa7256cd20 * t_9808b6c99c;
-    let t_88be45d15d = pre.k_8e00fa01f1 * t_106d3bf6b6;
-    let t_8a5992f012 = pre.k_a59a6a547a * t_28d52c0f84;
-    let t_b69adbed20 = t_3b0394af2e + t_88be45d15d + t_8a5992f012;
-    let t_287ffbb30b = t_609dea5a76 * t_b69adbed20;
-    let t_495c3ed1cd = pre.k_04cb4e0514 * t_609dea5a76;
-    let t_0105d41846 = pre.k_6392e76444 * t_c5e49bd303;
-    let t_84f3d72180 = pre.k_5d798c382a * t_eac1dac931;
-    let t_9e777c7ed9 = pre.k_84c467ffd4 * t_baaa521035;
-    let t_17b94dd5c3 = t_0105d41846 + t_84f3d72180 + t_9e777c7ed9;
-    let t_f8bf32a27a = t_17b94dd5c3 * t_8693a5ec29;
-    let t_51b01929b5 = t_495c3ed1cd + t_f8bf32a27a;
-    let t_939275ded3 = dxi1 * t_51b01929b5;
-    let t_c87107f5fd = t_287ffbb30b + t_939275ded3;
-    let t_ecd8fd6289 = dxi1 * t_c87107f5fd;
-    let t_4331619472 = t_23b351183a + t_2f939c3014 + t_38e63ed278 + t_ecd8fd6289;
-    let t_38289e356e = pre.k_e35a0f59cc * t_72f1a8122e * t_c9655670e8;
-    let t_c6ce08a945 = pre.h_92995511c5 * t_5013fb5b43;
-    let t_8923a0ae0e = t_38289e356e + t_c6ce08a945;
-    let t_00d1bdf9df = dxi2 * t_8923a0ae0e;
-    let t_16a176ef0e = a2 * t_72f1a8122e;
-    let t_8ad2656b14 = pre.k_dff97c2d37 * t_16a176ef0e * t_8693a5ec29;
-    let t_2b20114a7b = a1 * pre.k_9521fb7599;
-    let t_5c1c31b7b0 = pre.k_52332b4ea9 * t_004c700a47;
-    let t_d9947248e6 = t_2b20114a7b + t_5c1c31b7b0;
-    let t_a91ba2e0cc = t_609dea5a76 * t_d9947248e6;
-    let t_443e66103d = pre.k_bc1a008d48 * t_511e3bff32;
-    let t_65be91a647 = pre.k_4e0802f7cd + t_443e66103d;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
-    let t_d29d655be2 = t_65be91a647 * t_8480f2e73e;
-    let t_331a709850 = t_00d1bdf9df + t_8ad2656b14 + t_a91ba2e0cc + t_d29d655be2;
-    let t_9ed8d4f1bc = a2 * t_28e37b45cc;
-    let t_62318c1863 = pre.k_afe3243d59 * t_8693a5ec29 * t_9ed8d4f1bc;
-    let t_3d066b02bf = pre.k_fb09ff698a * t_9f33cc3697;
-    let t_b2834fbbb8 = a1 * pre.k_07ed7561b8;
-    let t_ba0c11b9cd = t_3d066b02bf + t_b2834fbbb8;
-    let t_746f3edb5b = t_609dea5a76 * t_ba0c11b9cd;
-    let t_c82eaea62f = pre.k_f43fc76890 * t_2f5ada800b;
-    let t_2c253e7ec3 = pre.k_5938b4d70c + t_c82eaea62f;
-    let t_b56f719cc5 = t_2c253e7ec3 * t_8480f2e73e;
-    let t_d09190d0c4 = pre.k_f991a64ad5 * t_5013fb5b43 * t_7f7d139370;
-    let t_e33b880823 = pre.k_778fe532e9 * t_28e37b45cc * t_c9655670e8;
-    let t_b6ada582bc = t_d09190d0c4 + t_e33b880823;
-    let t_e3638b91fa = dxi2 * t_b6ada582bc;
-    let t_e6800bfa47 = t_62318c1863 + t_746f3edb5b + t_b56f719cc5 + t_e3638b91fa;
-    let t_0094993d2e = a2 * t_de331cf805;
-    let t_1df3ab0e86 = pre.k_5dac4da837 * t_0094993d2e * t_8693a5ec29;
-    let t_b41a04228f = pre.k_5b7494873e * t_76dd43490b;
-    let t_52e7bf264d = pre.k_4f0b7176dd + t_b41a04228f;
-    let t_6d5f54920e = t_52e7bf264d * t_8480f2e73e;
-    let t_971b2e766c = pre.k_c4d9a7094a * t_c9655670e8 * t_de331cf805;
-    let t_9b380f8076 = pre.k_a6c0d2f617 * t_5013fb5b43 * t_57ff7ce83b;
-    let t_f2f2787e2d = t_971b2e766c + t_9b380f8076;
-    let t_a7df629db9 = dxi2 * t_f2f2787e2d;
-    let t_22035d46aa = pre.k_88faadd169 * t_da3afa1fb4;
-    let t_6a93ef14df = a1 * pre.k_d99e768940;
-    let t_f1ac0136ec = t_22035d46aa + t_6a93ef14df;
-    let t_d34586c13d = t_609dea5a76 * t_f1ac0136ec;
-    let t_b0acb20107 = t_1df3ab0e86 + t_6d5f54920e + t_a7df629db9 + t_d34586c13d;
-    let t_2a93640174 = contact_a * pre.k_80236739c1;
-    let t_37b4dea5d1 = contact_d * pre.k_80236a39c1;
-    let t_01fb451391 = t_2a93640174 + t_37b4dea5d1;
-    let t_089fbc772e = pre.k_1c7c2c7e4b * t_da3afa1fb4;
-    let t_c1e3708139 = a1 * pre.k_76dcc0ba5a;
-    let t_cf71d42141 = pre.k_fbde053566 * t_0094993d2e;
-    let t_da84bdfc31 = pre.k_0d02ed1ef3 * xi5;
-    let t_8f751807da = t_089fbc772e + t_c1e3708139 + t_cf71d42141 + t_da84bdfc31;
-    let t_1bd725cf5e = t_8f751807da * xi5;
-    let t_34b8719a19 = a3 * pre.k_2aace1f58f;
-    let t_5a03c44da5 = a2 * pre.k_75dba71b5a;
-    let t_138fd22b73 = pre.k_e7990d99f4 * t_16a176ef0e;
-    let t_3e4a4dee8f = pre.k_7260287d3b * t_004c700a47;
-    let t_56b41b2608 = pre.k_990ef06524 * xi3;
-    let t_6ef80a6078 = a1 * pre.k_65a0dd5a56;
-    let t_8696d38eec = pre.k_20b11e9a57 * xi4;
-    let t_c4e1c9b360 = pre.k_64e1ac487a * xi5;
-    let t_e285d03c4f = t_138fd22b73 + t_3e4a4dee8f + t_56b41b2608 + t_6ef80a6078
-        + t_8696d38eec + t_c4e1c9b360;
-    let t_5fd06ed48a = t_e285d03c4f * xi3;
-    let t_2c75471911 = pre.k_5cabd365e9 * xi4;
-    let t_62d7dd8326 = a1 * pre.k_c5ff4d9ce5;
-    let t_873721c720 = pre.k_0cc76b9b5d * t_9f33cc3697;
-    let t_99990d21de = pre.k_131bfaa55e * t_9ed8d4f1bc;
-    let t_b6d63db4e1 = pre.k_338579245b * xi5;
-    let t_fa6eeef8bf = t_2c75471911 + t_62d7dd8326 + t_873721c720 + t_99990d21de
-        + t_b6d63db4e1;
-    let t_6aba248124 = t_fa6eeef8bf * xi4;
-    let t_6ca66019b3 = pre.k_8e903ecaa3 * t_7062ff68c5;
-    let t_6e6dabf3e9 = pre.k_342fe2dfed * t_e221affcd3;
-    let t_757dda6b56 = a4 * pre.k_14a9197163;
-    let t_779f377ea7 = pre.k_f11fda3b15 * t_bfae35a592;
-    let t_7d0974f8b0 = pre.k_87e1409380 * thrust;
-    let t_815f3a565f = a5 * pre.k_77eb65a8a6;
-    let t_abbbdae50d = pre.k_a3decc96cb * xi2;
-    let t_7c29b87d65 = pre.k_70b9437a3e * xi2;
-    let t_5642147b00 = pre.k_f99af24148 + t_7c29b87d65;
-    let t_d66a198838 = a1 * t_5642147b00;
-    let t_fabc2ee240 = pre.k_70c6ce0a64 * xi2;
-    let t_e5a963ab7c = pre.k_e58701af95 + t_fabc2ee240;
-    let t_d7e6009d00 = a0 * t_e5a963ab7c;
-    let t_adfaaefbea = pre.k_04a6f17120 + t_1bd725cf5e + t_34b8719a19 + t_5a03c44da5
-        + t_5fd06ed48a + t_6aba248124 + t_6ca66019b3 + t_6e6dabf3e9 + t_757dda6b56
-        + t_779f377ea7 + t_7d0974f8b0 + t_815f3a565f + t_abbbdae50d + t_d66a198838
-        + t_d7e6009d00;
-    let t_10832be804 = t_609dea5a76 * t_adfaaefbea;
-    let t_7499bb0519 = pre.k_6b1d860206 * t_28d52c0f84;
-    let t_8463935812 = pre.k_ada0cc9679 * t_9808b6c99c;
-    let t_bb2ca7c2a4 = pre.k_4ea415d476 * t_106d3bf6b6;
-    let t_529d6ffd04 = t_7499bb0519 + t_8463935812 + t_bb2ca7c2a4;
-    let t_0e1058101e = t_529d6ffd04 * t_609dea5a76;
-    let t_a2641ea9bc = pre.k_fed482dad9 * t_a03af6f1a9;
-    let t_b5183a75de = pre.k_8298aa5eba * t_269fcf6978;
-    let t_e202722831 = pre.k_53048928b5 * t_2f8740a404;
-    let t_71e1fc5f32 = t_a2641ea9bc + t_b5183a75de + t_e202722831;
-    let t_071ac39550 = t_71e1fc5f32 * t_8693a5ec29;
-    let t_135707404e = pre.k_ddd3939b73 * t_a03af6f1a9;
-    let t_5cf6f09df1 = pre.k_6adc632f4e * t_269fcf6978;
-    let t_8ea8209ff5 = pre.k_54f660ba2e * t_2f8740a404;
-    let t_a357afd0f9 = t_135707404e + t_5cf6f09df1 + t_8ea8209ff5;
-    let t_af9584fcd8 = t_609dea5a76 * t_a357afd0f9;
-    let t_f622606a0e = t_071ac39550 + t_af9584fcd8;
-    let t_16d6c7e6b0 = dxi2 * t_f622606a0e;
-    let t_546fd0d376 = pre.k_a2041816d4 * t_eac1dac931;
-    let t_907ad06a6f = pre.k_b858d6177d * t_c5e49bd303;
-    let t_aee77e775e = pre.k_63a169ad25 * t_baaa521035;
-    let t_07dc86c7d8 = pre.k_35a787b21e + t_546fd0d376 + t_907ad06a6f + t_aee77e775e;
-    let t_66bdca338e = t_07dc86c7d8 * t_8693a5ec29;
-    let t_40573aa7c6 = pre.k_9757e6d817 * t_c5e49bd303;
-    let t_7663dc1bd6 = pre.k_dc9f4c79f4 * t_eac1dac931;
-    let t_992fd98039 = pre.k_9e3c9e1046 * t_baaa521035;
-    let t_d0d653ea4e = pre.k_24830e6dfc + t_40573aa7c6 + t_7663dc1bd6 + t_992fd98039;
-    let t_c1e91219eb = t_609dea5a76 * t_d0d653ea4e;
-    let t_fd765b6b8b = t_66bdca338e + t_c1e91219eb;
-    let t_24ee080680 = dxi1 * t_fd765b6b8b;
-    let t_7808760ea3 = pre.k_1123eaf2b7 * t_28d52c0f84;
-    let t_9a2ca2e897 = pre.k_c161170bfe * t_106d3bf6b6;
-    let t_ea03250c00 = pre.k_97b59775b5 * t_9808b6c99c;
-    let t_2ad49b3a27 = t_7808760ea3 + t_9a2ca2e897 + t_ea03250c00;
-    let t_99d915d295 = t_2ad49b3a27 * t_8693a5ec29;
-    let t_f4c377cb61 = t_0e1058101e + t_16d6c7e6b0 + t_24ee080680 + t_99d915d295;
-    let t_14063546f4 = dxi2 * t_f4c377cb61;
-    let t_42ad0547c6 = contact_d * pre.k_095d85ee9b;
-    let t_bcc588d37f = contact_a * pre.k_095d80ee9b;
-    let t_2dcd835315 = dxi5 * pre.k_345410d3dc;
-    let t_4a30d03eeb = dxi4 * pre.k_5046052a84;
-    let t_5707a2bf0c = pre.k_f68ac15c0e * t_55b6e0efd5;
-    let t_738a2dce36 = pre.k_68b91417ff * t_d0d3e2ca51;
-    let t_884c6d9bd7 = dxi3 * pre.k_88e67c5112;
-    let t_c87481c848 = pre.k_2e5bc4a300 * t_4a58e5b87f;
-    let t_7097ce5d6c = t_2dcd835315 + t_4a30d03eeb + t_5707a2bf0c + t_738a2dce36
-        + t_884c6d9bd7 + t_c87481c848;
-    let t_633f52e214 = t_609dea5a76 * t_7097ce5d6c;
-    let t_06af5c5cc0 = dxi4 * pre.k_f0cb11ec58;
-    let t_640e46f523 = pre.k_c081cb104f * t_4a58e5b87f;
-    let t_b6281b9ea9 = pre.k_9916e36f1f * t_55b6e0efd5;
-    let t_bd1a43cf5f = dxi3 * pre.k_13f04bf771;
-    let t_c436969cc1 = dxi5 * pre.k_ee643a87ba;
-    let t_fa088d3645 = pre.k_d24480db43 * t_d0d3e2ca51;
-    let t_6489c3e76d = t_06af5c5cc0 + t_640e46f523 + t_b6281b9ea9 + t_bd1a43cf5f
-        + t_c436969cc1 + t_fa088d3645;
-    let t_75228e362a = t_6489c3e76d * t_8693a5ec29;
-    let t_fa0ed8fe83 = pre.k_c06dd1577b * t_76dd43490b;
-    let t_7d541c7d8b = pre.k_1974981a66 + t_fa0ed8fe83;
-    let t_580e80fa60 = t_7d541c7d8b * xi5;
-    let t_8ef9160ce1 = pre.k_4e828a0eea * xi2;
-    let t_c0654d9697 = pre.k_e33915b3b4 * t_511e3bff32;
-    let t_34bf6e838e = pre.k_2ab1e2ea95 + t_c0654d9697;
-    let t_f8e908c3a6 = t_34bf6e838e * xi3;
-    let t_e1eb88ba5d = pre.k_167be61a85 * t_2f5ada800b;
-    let t_c0739416d3 = pre.k_014371512a + t_e1eb88ba5d;
-    let t_fda646ecfd = t_c0739416d3 * xi4;
-    let t_d9dde8e9b3 = pre.k_55dc07728d + t_580e80fa60 + t_8ef9160ce1 + t_f8e908c3a6
-        + t_fda646ecfd;
-    let t_211f00d92e = t_8693a5ec29 * t_d9dde8e9b3;
-    let t_d63cba4123 = pre.k_df0b4e56dc * t_511e3bff32;
-    let t_f2f007e270 = pre.k_9a9ed4cb29 + t_d63cba4123;
-    let t_0e0683f00d = t_f2f007e270 * xi3;
-    let t_b8a708ab98 = pre.k_ac1d1c7130 * t_76dd43490b;
-    let t_73d789a3f8 = pre.k_399bb5cfa6 + t_b8a708ab98;
-    let t_1f6aa5912d = t_73d789a3f8 * xi5;
-    let t_3d6e8700ba = pre.k_a2fa4cf408 * t_2f5ada800b;
-    let t_257fb369e6 = pre.k_1df459afe8 + t_3d6e8700ba;
-    let t_adfbb028c2 = t_257fb369e6 * xi4;
-    let t_b56367fb5b = pre.k_e2b688e85f * xi2;
-    let t_83b632f46b = pre.k_79dd24fba2 + t_0e0683f00d + t_1f6aa5912d + t_adfbb028c2
-        + t_b56367fb5b;
-    let t_52867928a0 = t_609dea5a76 * t_83b632f46b;
-    let t_f88f2c581c = t_211f00d92e + t_52867928a0;
-    let t_86036259cd = dxi1 * t_f88f2c581c;
-    let t_5ec66b46fa = t_633f52e214 + t_75228e362a + t_86036259cd;
-    let t_c31cecc8e8 = dxi1 * t_5ec66b46fa;
-    let t_5d68438235 = pre.k_a04ddac08b * t_0094993d2e;
-    let t_0e4177c8c1 = pre.k_44f05bd830 * xi2;
-    let t_e5594a3455 = pre.k_44f05cd830 + t_0e4177c8c1;
-    let t_7044830556 = t_e5594a3455 * xi2;
-    let t_be3a18ec2f = pre.k_44f055d830 + t_7044830556;
-    let t_673d41f35f = t_be3a18ec2f * xi2;
-    let t_8337a55948 = pre.k_44f056d830 + t_673d41f35f;
-    let t_4bbcc30999 = t_8337a55948 * xi2;
-    let t_390ff8fc9d = pre.k_794c729db1 + t_4bbcc30999;
-    let t_646ed6c4c4 = t_390ff8fc9d * xi2;
-    let t_fca1bf8cca = sliding * xi5;
-    let t_c20faa2b88 = t_646ed6c4c4 * t_fca1bf8cca;
-    let t_8fe37bef7e = pre.k_79fac714e6 * t_c20faa2b88;
-    let t_a0c803f48a = a1 * pre.k_00519d420e;
-    let t_bd46632197 = a0 * pre.k_9ac3af93af;
-    let t_47d949b88c = a0 * pre.k_b80ab4ef05;
-    let t_d39d4df894 = a1 * pre.k_f18586c482;
-    let t_fa653b80ae = pre.k_d079dca13f + t_47d949b88c + t_d39d4df894;
-    let t_e5031438cb = t_76dd43490b * t_fa653b80ae;
-    let t_7fac69d7bb = pre.k_1b35f2c152 + t_5d68438235 + t_8fe37bef7e + t_a0c803f48a
-        + t_bd46632197 + t_e5031438cb;
-    let t_06d52c68e1 = t_7fac69d7bb * xi5;
-    let t_06f1468777 = a4 * pre.k_4c90ef0e74;
-    let t_48650600d9 = a1 * pre.k_07b03028b3;
-    let t_5aa80b5791 = pre.k_7788858bdd * t_16a176ef0e;
-    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
-    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
-    let t_c1949e0ed6 = t_158ebc961e * xi2;
-    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
-    let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_fca8cb8cca = sliding * xi3;
-    let t_afea73dfc8 = t_cfe9eea767 * t_fca8cb8cca;
-    let t_75827dd4dd = pre.k_e80e5fa598 * t_afea73dfc8;
-    let t_551df1a8e9 = a1 * pre.k_3fac156c17;
-    let t_5c5e97f9e1 = a0 * pre.k_dcffdf600a;
-    let t_a028aaecd0 = pre.k_c63a606394 + t_551df1a8e9 + t_5c5e97f9e1;
-    let t_868d891dfe = t_511e3bff32 * t_a028aaecd0;
-    let t_ceabe8fea2 = pre.k_5ed2454fd4 * xi2;
-    let t_17a5378dba = pre.k_5ed2424fd4 + t_ceabe8fea2;
-    let t_5e0cf775df = t_17a5378dba * xi2;
-    let t_502ac647da = pre.k_5ed2434fd4 + t_5e0cf775df;
-    let t_a5f34a48ce = t_502ac647da * xi2;
-    let t_6d7a32a78e = pre.k_f70b304e93 + t_a5f34a48ce;
-    let t_76bf7f78bc = t_6d7a32a78e * xi2;
-    let t_b82a7230ee = t_76bf7f78bc * t_fca1bf8cca;
-    let t_adafc40b6a = pre.k_217cd2014e * t_b82a7230ee;
-    let t_b6236786b0 = a0 * pre.k_99e3ae6a4d;
-    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
-    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
-    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
-    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
-    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
-    let t_3d74ecc5fc = t_61dd73a590 * xi2;
-    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
-    let t_fae6b50678 = t_6100624c85 * xi2;
-    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
-    let t_fc9e4b8cca = sliding * xi4;
-    let t_77d34939c0 = t_ca6962d9a3 * t_fc9e4b8cca;
-    let t_e6ec4308a3 = pre.k_26b92d1ea5 * t_77d34939c0;
-    let t_7328755c05 = pre.k_7600feb914 + t_48650600d9 + t_5aa80b5791 + t_75827dd4dd
-        + t_868d891dfe + t_adafc40b6a + t_b6236786b0 + t_e6ec4308a3;
-    let t_0f6a909b91 = t_7328755c05 * xi3;
-    let t_2436cec302 = a5 * pre.k_df8081d610;
-    let t_3ed44be185 = pre.k_3eab7f127c * t_bfae35a592;
-    let t_4cacdc7da9 = a3 * pre.k_21bf6c4350;
-    let t_6472cfcc66 = pre.k_af6aca5771 * t_e221affcd3;
-    let t_6aa87fc577 = pre.k_b92c5f2899 * t_7062ff68c5;
-    let t_92e25d9f2b = pre.k_9659f6859d * thrust;
-    let t_ddc15c15ac = pre.k_702a22bc6d * xi2;
-    let t_255bdf7322 = pre.k_e2608c774d + t_ddc15c15ac;
-    let t_96e68084fc = a1 * t_255bdf7322;
-    let t_be78f42e86 = a2 * pre.k_968ecb677c;
-    let t_29146d15d4 = pre.k_0a2e84f31e * t_9ed8d4f1bc;
-    let t_6c5dbec793 = a1 * pre.k_27398d6fe3;
-    let t_fe916efd74 = a0 * pre.k_13ca52cfc6;
-    let t_fa501effe2 = pre.k_b477aa98a0 + t_6c5dbec793 + t_fe916efd74;
-    let t_786159e7b5 = t_2f5ada800b * t_fa501effe2;
-    let t_94b5f7ce55 = a0 * pre.k_97bc22c244;
-    let t_9b635778b2 = a1 * pre.k_da50028330;
-    let t_b09caee74b = pre.k_8b334c4892 * xi2_past_support;
-    let t_fc0e218eac = pre.k_8b334d4892 + t_b09caee74b;
-    let t_238e49aa3e = t_fc0e218eac * xi2_past_support;
-    let t_f6b338b0c8 = pre.k_8b33524892 + t_238e49aa3e;
-    let t_049a557c4d = t_2057b5de49 * t_f6b338b0c8;
-    let t_c05e9a0be2 = pre.k_20c4b7e1ef * xi2;
-    let t_851aa198c7 = pre.k_20c4bae1ef + t_c05e9a0be2;
-    let t_3e1924dd8d = t_851aa198c7 * xi2;
-    let t_f51a32e0a4 = pre.k_20c4b9e1ef + t_3e1924dd8d;
-    let t_b14c0d1e9e = t_f51a32e0a4 * xi2;
-    let t_bd08ffac49 = pre.k_8ac3621ba3 + t_b14c0d1e9e;
-    let t_eca266f0a8 = t_bd08ffac49 * xi2;
-    let t_f35887d016 = t_049a557c4d + t_eca266f0a8;
-    let t_3871788a14 = t_f35887d016 * t_fca1bf8cca;
-    let t_9dd8649e3c = pre.k_84330f73e5 * t_3871788a14;
-    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
-    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
-    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
-    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
-    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
-    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
-    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
-    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
-    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
-    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
-    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
-    let t_a63097a1a8 = t_7243cdce67 * t_fc9e4b8cca;
-    let t_b89c38f51c = pre.k_808b28d25e * t_a63097a1a8;
-    let t_cda6efd921 = pre.k_1d9cca25f0 + t_29146d15d4 + t_786159e7b5 + t_94b5f7ce55
-        + t_9b635778b2 + t_9dd8649e3c + t_b89c38f51c;
-    let t_f72c3f3212 = t_cda6efd921 * xi4;
-    let t_647701de44 = t_06d52c68e1 + t_06f1468777 + t_0f6a909b91 + t_2436cec302
-        + t_3ed44be185 + t_4cacdc7da9 + t_6472cfcc66 + t_6aa87fc577 + t_92e25d9f2b
-        + t_96e68084fc + t_be78f42e86 + t_f72c3f3212;
-    let t_faf8c5339c = t_647701de44 * t_8693a5ec29;
-    let t_13e3c61aa3 = pre.k_715e29891b + t_10832be804 + t_14063546f4 + t_42ad0547c6
-        + t_bcc588d37f + t_c31cecc8e8 + t_faf8c5339c;
-    let t_19e57dd48f = pre.k_c9a52b37b2 * t_82e48f8ad9 * xi2;
-    let t_08f0637d96 = t_106d3bf6b6 * t_76dd43490b;
-    let t_0e3b906a1b = pre.k_8586231bb9 * t_08f0637d96;
-    let t_1e376263b4 = t_28d52c0f84 * t_76dd43490b;
-    let t_61372fc8e7 = pre.k_36cda8d064 * t_1e376263b4;
-    let t_260b6e038b = pre.k_acfb850336 * t_d0d3e2ca51;
-    let t_82fec59bf8 = pre.k_10123d71d6 * t_55b6e0efd5;
-    let t_b76f0c6953 = pre.k_cc913fc53d * t_4a58e5b87f;
-    let t_cd4a56138f = t_260b6e038b + t_82fec59bf8 + t_b76f0c6953;
-    let t_bf72344d90 = t_cd4a56138f * t_de331cf805;
-    let t_a1f99b691b = t_0e3b906a1b + t_61372fc8e7 + t_bf72344d90;
-    let t_089759dc60 = t_a1f99b691b * xi5;
-    let t_5ab12c99bd = t_2f5ada800b * t_9808b6c99c;
-    let t_1e5d59b20a = pre.k_4960fe9dac * t_5ab12c99bd;
-    let t_ea70b39d21 = t_106d3bf6b6 * t_2f5ada800b;
-    let t_630ad51522 = pre.k_1f906b2b94 * t_ea70b39d21;
-    let t_478f4362ba = pre.k_78c90a4e20 * t_4a58e5b87f;
-    let t_93fb9d99bb = pre.k_d6fc3a750a * t_d0d3e2ca51;
-    let t_a4c5234871 = pre.k_161d4c6bc8 * t_55b6e0efd5;
-    let t_8a79ccbccc = t_478f4362ba + t_93fb9d99bb + t_a4c5234871;
-    let t_9cb3dfcb82 = t_28e37b45cc * t_8a79ccbccc;
-    let t_9a5b2981d1 = t_1e5d59b20a + t_630ad51522 + t_9cb3dfcb82;
-    let t_89fb0816b5 = t_9a5b2981d1 * xi4;
-    let t_6d49bbf73d = pre.k_2ccdfa6a78 * t_4a58e5b87f;
-    let t_822289bc33 = pre.k_c25849ed45 * t_d0d3e2ca51;
-    let t_f72ffab72e = pre.k_2ce63b5f21 * t_55b6e0efd5;
-    let t_91a9a4e757 = t_6d49bbf73d + t_822289bc33 + t_f72ffab72e;
-    let t_120bf854ef = t_72f1a8122e * t_91a9a4e757;
-    let t_2ef8458676 = t_28d52c0f84 * t_511e3bff32;
-    let t_9e36d1937b = pre.k_7837f3e8bf * t_2ef8458676;
-    let t_4430fa62bf = t_511e3bff32 * t_9808b6c99c;
-    let t_c8cb1882e7 = pre.k_52b4ac85bf * t_4430fa62bf;
-    let t_2ae6fb5b9a = t_120bf854ef + t_9e36d1937b + t_c8cb1882e7;
-    let t_ba1e5706d7 = t_2ae6fb5b9a * xi3;
-    let t_22a47788cb = pre.k_240e3c43b7 * t_9808b6c99c;
-    let t_26d8a1f2fb = pre.k_640eccf023 * t_28d52c0f84;
-    let t_6ce9f642c2 = pre.k_3da685cb19 * t_106d3bf6b6;
-    let t_1735a50244 = t_22a47788cb + t_26d8a1f2fb + t_6ce9f642c2;
-    let t_c0e093e6be = t_1735a50244 * t_8693a5ec29;
-    let t_40183061ae = pre.k_d63479605e * t_eac1dac931;
-    let t_506ffff8c0 = pre.k_65840a01ef * t_baaa521035;
-    let t_a448229821 = pre.k_72a4639af0 * t_c5e49bd303;
-    let t_343748435a = pre.k_cb2498d717 + t_40183061ae + t_506ffff8c0 + t_a448229821;
-    let t_0914114d3a = t_343748435a * t_609dea5a76;
-    let t_58035fa220 = pre.k_3cc59311c5 * t_c5e49bd303;
-    let t_9e177c18bc = pre.k_6875f629f4 * t_baaa521035;
-    let t_dab57858fe = pre.k_5cebbfd3cf * t_eac1dac931;
-    let t_8d4fb12ae2 = pre.k_c1be1e3a4f + t_58035fa220 + t_9e177c18bc + t_dab57858fe;
-    let t_edaaaaeb8a = t_8693a5ec29 * t_8d4fb12ae2;
-    let t_c3751facc6 = t_0914114d3a + t_edaaaaeb8a;
-    let t_cf56f1d3c7 = dxi1 * t_c3751facc6;
-    let t_64f522c08b = pre.k_106e0464fd * t_9808b6c99c;
-    let t_6d181a2e52 = pre.k_ec3b809b60 * t_28d52c0f84;
-    let t_a4a73c89e8 = pre.k_e9c933af67 * t_106d3bf6b6;
-    let t_eb954c68ca = t_64f522c08b + t_6d181a2e52 + t_a4a73c89e8;
-    let t_f7d7edb26e = t_609dea5a76 * t_eb954c68ca;
-    let t_10acda9cef = t_089759dc60 + t_89fb0816b5 + t_ba1e5706d7 + t_c0e093e6be
-        + t_cf56f1d3c7 + t_f7d7edb26e;
-    let t_2670be0597 = dxi1 * t_10acda9cef;
-    let t_39da2e8c34 = pre.k_c9e4418fde * t_e221affcd3;
-    let t_44289a120f = pre.k_f96a108e72 * t_975a1b9a3a * xi2;
-    let t_5bf21adcb5 = pre.k_d359fadcbe * t_3d4db5c667 * xi2;
-    let t_918a3beac5 = a2 * t_7f7d139370;
-    let t_5f9d6608e3 = pre.k_d8a6c8b803 * t_918a3beac5 * xi2;
-    let t_c8802e183d = t_2f5ada800b * t_de331cf805;
-    let t_682aa24ce6 = a1 * pre.k_4d2c72cbab * t_c8802e183d;
-    let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
-    let t_d18c55bf46 = a1 * pre.k_0ff8cfb95e * t_5cedd1b435;
-    let t_9b67f70a97 = t_682aa24ce6 + t_d18c55bf46;
-    let t_a0ec6577d8 = t_9b67f70a97 * xi5;
-    let t_b5f0c0fae7 = pre.k_61b6bbeec2 * t_9f33cc3697 * t_c5e49bd303;
-    let t_cbe323cbc8 = t_28e37b45cc * thrust;
-    let t_c774478aa2 = t_5f9d6608e3 + t_a0ec6577d8 + t_b5f0c0fae7 + t_cbe323cbc8;
-    let t_84a51423b2 = t_c774478aa2 * xi4;
-    let t_06eab2d8cf = pre.k_35db7eb87c * t_82e48f8ad9;
-    let t_364de3b4c3 = a1 * t_de331cf805;
-    let t_4b4b71c042 = pre.k_e7f76b944b * t_364de3b4c3;
-    let t_9ada9bce1f = a2 * t_57ff7ce83b;
-    let t_fed21c208c = pre.k_8028b27ea6 * t_9ada9bce1f;
-    let t_2c3e4defe2 = t_4b4b71c042 + t_fed21c208c;
-    let t_2447edb54f = t_2c3e4defe2 * xi5;
-    let t_2bb4280113 = a1 * pre.k_a4b5e5727a;
-    let t_685c80afe2 = pre.k_162b6a582a * t_918a3beac5;
-    let t_105a065f1f = a1 * t_28e37b45cc;
-    let t_95911fe4bd = pre.k_2c3e09dd25 * t_105a065f1f;
-    let t_972a9b8017 = t_685c80afe2 + t_95911fe4bd;
-    let t_540c0e9c46 = t_972a9b8017 * xi4;
-    let t_5b1dfcd05c = a0 * pre.k_04bedb568e;
-    let t_5d9aa2966b = pre.k_1d2342bb6d * t_3d4db5c667;
-    let t_ce81babb29 = pre.k_91f37dde32 * t_975a1b9a3a;
-    let t_c370dd262c = a1 * t_72f1a8122e;
-    let t_0de6e40e11 = pre.k_33e8ac3e7f * t_c370dd262c;
-    let t_0b86b3c891 = a2 * pre.k_435fa33984;
-    let t_4f2794df8e = pre.k_a2cf364a9c * t_0b86b3c891;
-    let t_5221b4eae5 = t_0de6e40e11 + t_4f2794df8e;
-    let t_f8d3ad1643 = t_5221b4eae5 * xi3;
-    let t_54ba9a3625 = pre.k_9bd4818bc0 + t_06eab2d8cf + t_2447edb54f + t_2bb4280113
-        + t_540c0e9c46 + t_5b1dfcd05c + t_5d9aa2966b + t_ce81babb29 + t_f8d3ad1643;
-    let t_89e4090639 = t_54ba9a3625 * t_8693a5ec29;
-    let t_d308c8d9bd = a1 * xi2;
-    let t_9417338117 = pre.k_67c864ff86 * t_d308c8d9bd;
-    let t_0c4d65d4c5 = pre.k_6ab585fc33 * t_b553d00792 * xi2;
-    let t_43f16cbfa8 = pre.k_0597f808ee * t_b1f1c0f17c;
-    let t_5e1c89e376 = pre.k_bed8831e1b * t_9c23894b9b;
-    let t_f0bab3e970 = pre.k_1f758b21ac * t_b553d00792;
-    let t_9ead12d56c = t_43f16cbfa8 + t_5e1c89e376 + t_f0bab3e970;
-    let t_3b19de84a0 = t_8693a5ec29 * t_9ead12d56c;
-    let t_3dafc3b7c7 = pre.k_ab430e6b6b * t_106d3bf6b6;
-    let t_4f78fb876a = pre.k_6fc81ca01d * t_b1f1c0f17c * xi2;
-    let t_775ce1aa8a = pre.k_bd4df2e564 * t_9808b6c99c;
-    let t_2c7ca6b60a = pre.k_308e9dc2b6 * t_b1f1c0f17c;
-    let t_56db7f8463 = pre.k_8811815488 * t_b553d00792;
-    let t_fd76675fb3 = pre.k_8980c69e7b * t_9c23894b9b;
-    let t_154af3d0ba = t_2c7ca6b60a + t_56db7f8463 + t_fd76675fb3;
-    let t_b30fbd0400 = t_154af3d0ba * t_609dea5a76;
-    let t_b877456857 = pre.k_c0a95a4c88 * t_9c23894b9b * xi2;
-    let t_056a2fa638 = pre.k_5fdaf46d9c * t_57ff7ce83b;
-    let t_d9f8008a1f = pre.h_20732b7b07 * xi2;
-    let t_3ede914e71 = t_056a2fa638 + t_d9f8008a1f;
-    let t_3b09b9b8e4 = t_3ede914e71 * xi5;
-    let t_a954bf9ceb = pre.k_9c09676d18 * t_b92d515957 * xi2;
-    let t_bff309c37c = pre.k_6a7e32629b * t_7f7d139370;
-    let t_caf83cee55 = t_a954bf9ceb + t_bff309c37c;
-    let t_44f69c1400 = t_caf83cee55 * xi4;
-    let t_6286e4a074 = pre.k_82eb5d46b0 * t_cc29311f28;
-    let t_864e28c445 = pre.k_45d527186d * t_fe3adc8991;
-    let t_90d3f446af = pre.k_73b29c1a46 * t_609e0adc6c;
-    let t_e7717336d9 = t_6286e4a074 + t_864e28c445 + t_90d3f446af;
-    let t_8be7737c14 = t_8693a5ec29 * t_e7717336d9;
-    let t_126bb6c16b = pre.k_155c5aa52c * t_609e0adc6c;
-    let t_9eea74f2ae = pre.k_fd5a1a1a4d * t_fe3adc8991;
-    let t_c99e17b033 = pre.k_e38f303506 * t_cc29311f28;
-    let t_090eb08353 = t_126bb6c16b + t_9eea74f2ae + t_c99e17b033;
-    let t_d2efc81a44 = t_090eb08353 * t_609dea5a76;
-    let t_31685960e8 = pre.h_ee21e2f6dc * xi2;
-    let t_89c3ff6741 = pre.h_93bb5f8564 + t_31685960e8;
-    let t_f981a953b9 = t_89c3ff6741 * xi3;
-    let t_af420642f9 = t_3b09b9b8e4 + t_44f69c1400 + t_8be7737c14 + t_d2efc81a44
-        + t_f981a953b9;
-    let t_bd34e5ffc3 = dxi2 * t_af420642f9;
-    let t_caf7045f22 = pre.k_b4005776e8 * t_28d52c0f84;
-    let t_8a28fee277 = pre.k_3341ff912e * t_269fcf6978;
-    let t_ed2468e7dd = pre.k_ec74b136a5 * t_2f8740a404;
-    let t_ff38b3102e = pre.k_961083e25c * t_a03af6f1a9;
-    let t_237c1dab7a = t_8a28fee277 + t_ed2468e7dd + t_ff38b3102e;
-    let t_3243eecd85 = t_237c1dab7a * t_609dea5a76;
-    let t_bf0efd3aa5 = t_de331cf805 * t_de331cf805;
-    let t_2f76ed368e = pre.k_f76aff82d6 * t_bf0efd3aa5;
-    let t_3b52f1b1d0 = t_57ff7ce83b * t_76dd43490b;
-    let t_9ebbcc462b = pre.k_9d7c1f009f * t_3b52f1b1d0;
-    let t_3831178452 = t_2f76ed368e + t_9ebbcc462b;
-    let t_6fda49d7f2 = xi5 * xi5;
-    let t_5f2ea27340 = t_3831178452 * t_6fda49d7f2;
-    let t_4f44e4ba4a = pre.k_caa6095e52 * t_269fcf6978;
-    let t_76cf285fec = pre.k_e30e3699dd * t_2f8740a404;
-    let t_ffa27f41e2 = pre.k_0263b92e81 * t_a03af6f1a9;
-    let t_2fc5cc1d74 = t_4f44e4ba4a + t_76cf285fec + t_ffa27f41e2;
-    let t_745f187530 = t_2fc5cc1d74 * t_8693a5ec29;
-    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
-    let t_aaa8b77d76 = pre.k_8c50c13c9e * t_435c294df8;
-    let t_783bf16d7d = t_2f5ada800b * t_7f7d139370;
-    let t_ed8d7f27d9 = pre.k_5327328cda * t_783bf16d7d;
-    let t_0d1e5cc12f = t_aaa8b77d76 + t_ed8d7f27d9;
-    let t_25937a1ef6 = t_0d1e5cc12f * xi4;
-    let t_ae86584544 = t_2f5ada800b * t_57ff7ce83b;
-    let t_190cc37654 = pre.k_577a6b40c6 * t_ae86584544;
-    let t_fea1c8d5b2 = t_28e37b45cc * t_de331cf805;
-    let t_80be145d0e = pre.k_8280fc152b * t_fea1c8d5b2;
-    let t_6324e30b7a = t_76dd43490b * t_7f7d139370;
-    let t_d503f40b46 = pre.k_36ad8a5224 * t_6324e30b7a;
-    let t_aafaac336a = t_190cc37654 + t_80be145d0e + t_d503f40b46;
-    let t_a7c83fb924 = t_aafaac336a * xi5;
-    let t_cb576985c3 = t_25937a1ef6 + t_a7c83fb924;
-    let t_f31e632e37 = t_cb576985c3 * xi4;
-    let t_d7d6ac0fc8 = pre.k_435fa33984 * t_511e3bff32;
-    let t_4f9cdec1ca = pre.k_dcb1e688bf * t_d7d6ac0fc8;
-    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
-    let t_5b42811e1c = pre.k_e73df69bca * t_bc3db0bdc4;
-    let t_fdf1e1ded4 = t_4f9cdec1ca + t_5b42811e1c;
-    let t_6406197361 = t_fdf1e1ded4 * xi3;
-    let t_cdc10868f9 = t_511e3bff32 * t_7f7d139370;
-    let t_5c5ab2af86 = pre.k_9e893a68de * t_cdc10868f9;
-    let t_cadcc71fbe = t_28e37b45cc * t_72f1a8122e;
-    let t_bc6bf2758b = pre.k_9714133332 * t_cadcc71fbe;
-    let t_87a53a1ac7 = pre.k_435fa33984 * t_2f5ada800b;
-    let t_e872a9cd3c = pre.k_5c3ca735ca * t_87a53a1ac7;
-    let t_48320b29aa = t_5c5ab2af86 + t_bc6bf2758b + t_e872a9cd3c;
-    let t_883822f935 = t_48320b29aa * xi4;
-    let t_5b46efc602 = t_72f1a8122e * t_de331cf805;
-    let t_79f831141a = pre.k_4ce57c16a1 * t_5b46efc602;
-    let t_bf42857219 = t_511e3bff32 * t_57ff7ce83b;
-    let t_8329f15237 = pre.k_5bfa555094 * t_bf42857219;
-    let t_1aa6c0ca39 = pre.k_435fa33984 * t_76dd43490b;
-    let t_8b3cf907dd = pre.k_992163516f * t_1aa6c0ca39;
-    let t_0f6bfeb8ad = t_79f831141a + t_8329f15237 + t_8b3cf907dd;
-    let t_bad874ee87 = t_0f6bfeb8ad * xi5;
-    let t_80d5bf979f = t_6406197361 + t_883822f935 + t_bad874ee87;
-    let t_fe8f38c5a1 = t_80d5bf979f * xi3;
-    let t_474df89d7f = pre.k_6ee2bf789c + t_3243eecd85 + t_5f2ea27340 + t_745f187530
-        + t_f31e632e37 + t_fe8f38c5a1;
-    let t_f7b5042174 = dxi1 * t_474df89d7f;
-    let t_0579439e07 = t_0c4d65d4c5 + t_3b19de84a0 + t_3dafc3b7c7 + t_4f78fb876a
-        + t_775ce1aa8a + t_b30fbd0400 + t_b877456857 + t_bd34e5ffc3 + t_caf7045f22
-        + t_f7b5042174;
-    let t_aaf543354e = dxi2 * t_0579439e07;
-    let t_2b99500811 = t_de331cf805 * thrust;
-    let t_389c70bd75 = pre.k_c576503962 * t_da3afa1fb4 * t_eac1dac931;
-    let t_7480bd421c = pre.k_24f4be3652 * t_9ada9bce1f * xi2;
-    let t_c12400ac0a = t_2b99500811 + t_389c70bd75 + t_7480bd421c;
-    let t_c3a307b378 = t_c12400ac0a * xi5;
-    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
-    let t_242655f179 = a1 * pre.k_452f69fe21 * t_d3e215357f;
-    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
-    let t_56ac0d01a2 = a1 * pre.k_5bf821b114 * t_17be75db08;
-    let t_fbd02eedf5 = t_242655f179 + t_56ac0d01a2;
-    let t_2ba741e0ae = t_fbd02eedf5 * xi4;
-    let t_35a2a755d7 = pre.k_8e72cfc58c * t_004c700a47 * t_baaa521035;
-    let t_a6ae62550d = t_72f1a8122e * thrust;
-    let t_534cc2d1dd = t_72f1a8122e * t_76dd43490b;
-    let t_1322bc6475 = a1 * pre.k_dd8da236a0 * t_534cc2d1dd;
-    let t_b2c50dc993 = t_511e3bff32 * t_de331cf805;
-    let t_5a0d2165cb = a1 * pre.k_d889eda412 * t_b2c50dc993;
-    let t_563979b395 = t_1322bc6475 + t_5a0d2165cb;
-    let t_bc3a35a12b = t_563979b395 * xi5;
-    let t_dd601bea43 = pre.k_f8d94df873 * t_0b86b3c891 * xi2;
-    let t_c57576b3b6 = t_2ba741e0ae + t_35a2a755d7 + t_a6ae62550d + t_bc3a35a12b
-        + t_dd601bea43;
-    let t_dbb8b6954f = t_c57576b3b6 * xi3;
-    let t_dd403fdcfa = pre.k_e6b46761ed * t_bfae35a592;
-    let t_dfcf02ee79 = pre.k_06465ef420 * t_7062ff68c5;
-    let t_0611281b07 = pre.k_372fb6e20c * t_3d4db5c667;
-    let t_a4f14a6ac9 = pre.k_69ab8917b6 * t_9ada9bce1f;
-    let t_c001b9087f = t_bf0efd3aa5 * t_fca1bf8cca;
-    let t_b9081da830 = pre.k_9e1e889f8b * t_c001b9087f;
-    let t_1aceb5d4df = a0 * pre.k_2cfa40b6a0;
-    let t_54c7c10871 = a1 * pre.k_149966bcca;
-    let t_ca5e05aefd = pre.k_947d7b5a2b + t_1aceb5d4df + t_54c7c10871;
-    let t_cea8487d68 = t_ca5e05aefd * t_de331cf805;
-    let t_a514756f92 = t_a4f14a6ac9 + t_b9081da830 + t_cea8487d68;
-    let t_3b6297e7bc = t_a514756f92 * xi5;
-    let t_7b05aa3da8 = pre.k_b04be8a450 * t_975a1b9a3a;
-    let t_6063a21fdf = sliding * t_28e37b45cc;
-    let t_e760358f66 = t_6063a21fdf * t_eac1dac931;
-    let t_0761047ac3 = pre.k_249fcf44d5 * t_e760358f66;
-    let t_92596a7909 = pre.k_ea6d51546c * t_918a3beac5;
-    let t_68ce1564ce = a0 * pre.k_2e03069857;
-    let t_a4597156c3 = a1 * pre.k_189dd1fe6b;
-    let t_93206ae393 = pre.k_cc66a13181 + t_68ce1564ce + t_a4597156c3;
-    let t_e6398d6b20 = t_28e37b45cc * t_93206ae393;
-    let t_3e2c338366 = t_435c294df8 * t_fc9e4b8cca;
-    let t_fd7c05dd78 = pre.k_70c70d3776 * t_3e2c338366;
-    let t_8fb0dac63a = t_0761047ac3 + t_92596a7909 + t_e6398d6b20 + t_fd7c05dd78;
-    let t_a48e20f431 = t_8fb0dac63a * xi4;
-    let t_a7dfa1a70d = a1 * pre.k_5c3ad8745b;
-    let t_b07671b67a = a0 * pre.k_d7a2549abe;
-    let t_c94b75883d = a1 * pre.k_c12bab06f7;
-    let t_ae6a51f87d = pre.k_3b58506788 + t_b07671b67a + t_c94b75883d;
-    let t_5777fdee81 = t_72f1a8122e * t_ae6a51f87d;
-    let t_363891f9a3 = sliding * t_72f1a8122e;
-    let t_bd405154fc = t_363891f9a3 * t_eac1dac931;
-    let t_675ccc4fed = pre.k_211f39d0ea * t_bd405154fc;
-    let t_910b37871a = t_363891f9a3 * t_c5e49bd303;
-    let t_78796509b2 = pre.k_3436c7266a * t_910b37871a;
-    let t_836a819c24 = t_bc3db0bdc4 * t_fca8cb8cca;
-    let t_94811d9a73 = pre.k_928dec0cf9 * t_836a819c24;
-    let t_ff50f5f6fc = pre.k_3943c98757 * t_0b86b3c891;
-    let t_1013589791 = t_5777fdee81 + t_675ccc4fed + t_78796509b2 + t_94811d9a73
-        + t_ff50f5f6fc;
-    let t_c68d594600 = t_1013589791 * xi3;
-    let t_f57c944287 = pre.k_fdb1f61933 * t_82e48f8ad9;
-    let t_a34a47c0bb = t_0611281b07 + t_3b6297e7bc + t_7b05aa3da8 + t_a48e20f431
-        + t_a7dfa1a70d + t_c68d594600 + t_f57c944287;
-    let t_fc69b0e9a2 = t_609dea5a76 * t_a34a47c0bb;
-    let t_13f124a7d1 = t_19e57dd48f + t_2670be0597 + t_39da2e8c34 + t_44289a120f
-        + t_5bf21adcb5 + t_84a51423b2 + t_89e4090639 + t_9417338117 + t_aaf543354e
-        + t_c3a307b378 + t_dbb8b6954f + t_dd403fdcfa + t_dfcf02ee79 + t_fc69b0e9a2;
-    let t_0b0561c626 = a1 * pre.k_a476e073a0;
-    let t_0be5bf4aec = a0 * pre.k_f759ba06a1;
-    let t_298a586b5d = pre.k_d0c6da59bf * t_afea73dfc8;
-    let t_0474398cbd = a1 * pre.k_4e545fdd8e;
-    let t_052cac7c1b = a0 * pre.k_323cd04cec;
-    let t_b6dd3d95d6 = pre.k_95c7d497b5 + t_0474398cbd + t_052cac7c1b;
-    let t_36a73a5bfe = t_511e3bff32 * t_b6dd3d95d6;
-    let t_9b3ac92e78 = pre.k_ce9b10aa25 * t_b82a7230ee;
-    let t_dae7b0771e = pre.k_7d28a0673b * t_16a176ef0e;
-    let t_eddb157d7f = pre.k_d3fe97142b * t_77d34939c0;
-    let t_403edaf960 = pre.k_a29db22f01 + t_0b0561c626 + t_0be5bf4aec + t_298a586b5d
-        + t_36a73a5bfe + t_9b3ac92e78 + t_dae7b0771e + t_eddb157d7f;
-    let t_3fbd2a35a1 = t_403edaf960 * t_609dea5a76;
-    let t_030ae3cfaa = dxi5 * pre.k_ab7976653b;
-    let t_18c4f00f73 = dxi3 * pre.k_ab7970653b;
-    let t_c904931f00 = pre.k_5f3bd96891 * t_511e3bff32;
-    let t_7c3618ed5e = pre.k_8c0661c9a1 + t_c904931f00;
-    let t_26cb7a4c62 = t_609dea5a76 * t_7c3618ed5e;
-    let t_56e31108b0 = pre.k_94fd58bfc5 * t_511e3bff32;
-    let t_3a2394c07b = pre.k_761b2ca8dd + t_56e31108b0;
-    let t_f76af6263a = t_3a2394c07b * t_8693a5ec29;
-    let t_f5cefcc3bf = t_26cb7a4c62 + t_f76af6263a;
-    let t_4afc3317d4 = dxi1 * t_f5cefcc3bf;
-    let t_74badc536f = dxi4 * pre.k_ab7977653b;
-    let t_167b0b3b2f = pre.k_8a5f076dfc * t_4a58e5b87f;
-    let t_71767a4c7c = pre.k_2e7ba5806a * t_55b6e0efd5;
-    let t_747fc23e14 = pre.k_fecb119054 * t_d0d3e2ca51;
-    let t_772b91051f = t_167b0b3b2f + t_71767a4c7c + t_747fc23e14;
-    let t_b428266ce2 = t_511e3bff32 * t_772b91051f;
-    let t_d601228d4b = t_030ae3cfaa + t_18c4f00f73 + t_4afc3317d4 + t_74badc536f
-        + t_b428266ce2;
-    let t_67d54f3664 = dxi1 * t_d601228d4b;
-    let t_246b16bc2d = a1 * pre.k_46863341fd;
-    let t_32e807e7aa = pre.k_a6c40483a8 * xi5;
-    let t_348958cdb0 = pre.k_1ba04ccc6a * t_004c700a47;
-    let t_9ad55f3c11 = pre.k_7aaf17349e * xi3;
-    let t_af71f5a504 = pre.k_0d18185925 * t_16a176ef0e;
-    let t_fd8540e7a5 = pre.k_d357e34cbf * xi4;
-    let t_ce87e02a78 = t_246b16bc2d + t_32e807e7aa + t_348958cdb0 + t_9ad55f3c11
-        + t_af71f5a504 + t_fd8540e7a5;
-    let t_709bea855f = t_8693a5ec29 * t_ce87e02a78;
-    let t_ce9f08fb66 = t_511e3bff32 * t_da3afa1fb4;
-    let t_67a8907100 = pre.k_4e93b0def0 * t_ce9f08fb66;
-    let t_d7955b1112 = a1 * pre.k_396aefd0ba;
-    let t_d2015f6562 = t_67a8907100 + t_d7955b1112;
-    let t_8a7e9c007a = t_d2015f6562 * xi5;
-    let t_315b52152e = a2 * pre.k_7e06aedd76;
-    let t_c3c20c73e0 = t_315b52152e + thrust;
-    let t_a37d3c580a = t_511e3bff32 * t_c3c20c73e0;
-    let t_a9528882db = pre.k_de8977a227 * t_16a176ef0e * xi2;
-    let t_fdb1124366 = t_511e3bff32 * t_9f33cc3697;
-    let t_37a98218ec = pre.k_72ec52e9e7 * t_fdb1124366;
-    let t_434507d994 = a1 * pre.k_396af0d0ba;
-    let t_0530dba245 = t_37a98218ec + t_434507d994;
-    let t_c38322a86d = t_0530dba245 * xi4;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_84b5f7ac57 = a1 * pre.k_e9e5444b62 * t_eb103ff6da;
-    let t_bd396864a2 = a1 * pre.k_9d500bbf2b;
-    let t_7d3309c121 = t_84b5f7ac57 + t_bd396864a2;
-    let t_e2b60d977e = t_7d3309c121 * xi3;
-    let t_29e389af45 = pre.k_f5d03e1a01 * t_b2c50dc993;
-    let t_66505d5d2d = pre.k_5a334280df * t_534cc2d1dd;
-    let t_2e1a374db4 = t_29e389af45 + t_66505d5d2d;
-    let t_17e86a4f0e = t_2e1a374db4 * xi5;
-    let t_fe05570954 = t_609dea5a76 * t_72f1a8122e;
-    let t_573f2c0d54 = pre.k_9cac8777e5 * t_fe05570954;
-    let t_34b82af2fd = pre.k_565a93163a * t_d3e215357f;
-    let t_9b366614db = pre.k_f561a0355e * t_17be75db08;
-    let t_6dfddea319 = t_34b82af2fd + t_9b366614db;
-    let t_764f4a59c8 = t_6dfddea319 * xi4;
-    let t_d71904c623 = t_72f1a8122e * t_8693a5ec29;
-    let t_9d8ba92e3a = pre.k_9abaafe66c * t_d71904c623;
-    let t_82ade8f879 = t_511e3bff32 * t_baaa521035;
-    let t_b108eef31f = pre.k_7ed7d789bb * t_82ade8f879;
-    let t_7d051aeaed = t_17e86a4f0e + t_573f2c0d54 + t_764f4a59c8 + t_9d8ba92e3a
-        + t_b108eef31f;
-    let t_2d384b7553 = dxi1 * t_7d051aeaed;
-    let t_84ba924ae9 = pre.h_148d09dd4f * t_8693a5ec29;
-    let t_b28ff58e22 = pre.h_ea06ac7f95 * xi2;
-    let t_edd265a65b = pre.h_9fbe2853db * t_609dea5a76;
-    let t_24c55ac7f3 = t_84ba924ae9 + t_b28ff58e22 + t_edd265a65b;
-    let t_881540616a = dxi2 * t_24c55ac7f3;
-    let t_52833ad8de = t_2d384b7553 + t_881540616a;
-    let t_f2a8854f08 = dxi2 * t_52833ad8de;
-    let t_7b0a581980 = t_3fbd2a35a1 + t_67d54f3664 + t_709bea855f + t_8a7e9c007a
-        + t_a37d3c580a + t_a9528882db + t_c38322a86d + t_e2b60d977e + t_f2a8854f08;
-    let t_2409b995d1 = a1 * pre.k_18df7bf1d2;
-    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
-    let t_d839ad2760 = a1 * pre.k_a6e6019efe * t_57f7a72d21;
-    let t_9b87f063be = t_2409b995d1 + t_d839ad2760;
-    let t_21518b246e = t_9b87f063be * xi4;
-    let t_48e13b6893 = pre.k_5488bc8abc * t_609dea5a76 * t_7f7d139370;
-    let t_636bab34dc = pre.k_79954e5e92 * t_7f7d139370 * xi2;
-    let t_e80c820ed9 = pre.k_409629a5e8 * t_7f7d139370 * t_8693a5ec29;
-    let t_d6c63877d1 = t_48e13b6893 + t_636bab34dc + t_e80c820ed9;
-    let t_7b281c5903 = dxi2 * t_d6c63877d1;
-    let t_9816bdbe89 = pre.k_6ed1f34199 * t_c8802e183d;
-    let t_ab20a94d67 = pre.k_2ad1f9a9da * t_5cedd1b435;
-    let t_d4c961e339 = t_9816bdbe89 + t_ab20a94d67;
-    let t_342db9f2c8 = t_d4c961e339 * xi5;
-    let t_e9e65eb998 = t_2f5ada800b * t_c5e49bd303;
-    let t_9d5d5df13b = pre.k_069f9c4f71 * t_e9e65eb998;
-    let t_ce7257ee19 = t_28e37b45cc * t_8693a5ec29;
-    let t_aa8fbb9da7 = pre.k_10fdd63a7a * t_ce7257ee19;
-    let t_8009fb8556 = pre.k_e453840888 * t_d3e215357f;
-    let t_b646f54e59 = pre.k_4a33005fe7 * t_17be75db08;
-    let t_9751bbe74d = t_8009fb8556 + t_b646f54e59;
-    let t_c4bb588f31 = t_9751bbe74d * xi3;
-    let t_5e745ed0d8 = t_28e37b45cc * t_609dea5a76;
-    let t_fceb06cc0f = pre.k_a31f1319fb * t_5e745ed0d8;
-    let t_d7566660f0 = t_342db9f2c8 + t_9d5d5df13b + t_aa8fbb9da7 + t_c4bb588f31
-        + t_fceb06cc0f;
-    let t_eb43b11890 = dxi1 * t_d7566660f0;
-    let t_716132f860 = t_7b281c5903 + t_eb43b11890;
-    let t_27ba6b261b = dxi2 * t_716132f860;
-    let t_5b98e07708 = t_ca6962d9a3 * t_fca8cb8cca;
-    let t_3e6519d1b2 = pre.k_62d5db89aa * t_5b98e07708;
-    let t_2da958116a = a0 * pre.k_669e547efb;
-    let t_c5125ffaac = a1 * pre.k_26a1eb4191;
-    let t_5265a3f0b4 = pre.k_4a185fda1e + t_2da958116a + t_c5125ffaac;
-    let t_675f330135 = t_2f5ada800b * t_5265a3f0b4;
-    let t_67c04f20ff = pre.k_33a606ca30 * t_9ed8d4f1bc;
-    let t_6f94e09e27 = a0 * pre.k_067a317406;
-    let t_c7ed996f8f = pre.k_fa44d2e07c * t_a63097a1a8;
-    let t_d0a9a21070 = a1 * pre.k_595d0b0707;
-    let t_dee2bb9da0 = pre.k_e9ad14049a * t_3871788a14;
-    let t_fd29477bca = pre.k_668181fe82 + t_3e6519d1b2 + t_675f330135 + t_67c04f20ff
-        + t_6f94e09e27 + t_c7ed996f8f + t_d0a9a21070 + t_dee2bb9da0;
-    let t_3459b9c5b7 = t_609dea5a76 * t_fd29477bca;
-    let t_1a7407b620 = a1 * pre.k_d395e8e459;
-    let t_81b88b2d8f = pre.k_4c6989718a * t_fdb1124366;
-    let t_b6da7bc1dd = t_1a7407b620 + t_81b88b2d8f;
-    let t_4bc05da627 = t_b6da7bc1dd * xi3;
-    let t_5f0bcab414 = pre.k_65933520f9 * t_9ed8d4f1bc * xi2;
-    let t_0152857c43 = t_2f5ada800b * t_da3afa1fb4;
-    let t_8c1beca5ae = pre.k_a4ef6b4205 * t_0152857c43;
-    let t_e64ebf7080 = a1 * pre.k_18df7cf1d2;
-    let t_7f330085c2 = t_8c1beca5ae + t_e64ebf7080;
-    let t_985d49b957 = t_7f330085c2 * xi5;
-    let t_13b32aa0ae = dxi3 * pre.k_fd41334015;
-    let t_4303ef9f20 = pre.k_ef1fccea26 * t_55b6e0efd5;
-    let t_bcc27e217d = pre.k_ad2f722e04 * t_4a58e5b87f;
-    let t_d95ad07030 = t_4303ef9f20 + t_bcc27e217d;
-    let t_3e80f39061 = t_2f5ada800b * t_d95ad07030;
-    let t_98d98c6e93 = pre.k_42b969de7f * t_2f5ada800b;
-    let t_22841e4c49 = pre.k_d74bbe3c68 + t_98d98c6e93;
-    let t_ad3c299139 = t_22841e4c49 * t_8693a5ec29;
-    let t_c4358dd9d9 = pre.k_bf32bd6b4f * t_2f5ada800b;
-    let t_6b82adb074 = pre.k_5d35e26df4 + t_c4358dd9d9;
-    let t_f823db68fe = t_609dea5a76 * t_6b82adb074;
-    let t_99e5968f56 = t_ad3c299139 + t_f823db68fe;
-    let t_9efd62ea5c = dxi1 * t_99e5968f56;
-    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
-    let t_a0b0e13555 = pre.k_ed7f2b37fb * t_00a37e1090;
-    let t_bf483cb1e1 = dxi4 * pre.k_fd412c4015;
-    let t_c926697288 = dxi5 * pre.k_fd412d4015;
-    let t_c800b5ef4c = t_13b32aa0ae + t_3e80f39061 + t_9efd62ea5c + t_a0b0e13555
-        + t_bf483cb1e1 + t_c926697288;
-    let t_a551fa42a0 = dxi1 * t_c800b5ef4c;
-    let t_085d1bfb59 = pre.k_35665a88ed * xi5;
-    let t_1657e7bb5b = pre.k_32ff832450 * xi4;
-    let t_85f1dfd3f3 = a1 * pre.k_3abd0283fd;
-    let t_8c7180412c = pre.k_40782057d7 * t_9f33cc3697;
-    let t_9e5c199a99 = pre.k_137ee914f0 * t_9ed8d4f1bc;
-    let t_d9f67614bf = pre.k_af81cad6bf * xi3;
-    let t_f7aa7e8e2a = t_085d1bfb59 + t_1657e7bb5b + t_85f1dfd3f3 + t_8c7180412c
-        + t_9e5c199a99 + t_d9f67614bf;
-    let t_a7c85ffcd0 = t_8693a5ec29 * t_f7aa7e8e2a;
-    let t_076799c50d = a2 * pre.k_c39efed941;
-    let t_3882faae03 = t_076799c50d + thrust;
-    let t_ce029e4686 = t_2f5ada800b * t_3882faae03;
-    let t_cbda33e3f1 = t_21518b246e + t_27ba6b261b + t_3459b9c5b7 + t_4bc05da627
-        + t_5f0bcab414 + t_985d49b957 + t_a551fa42a0 + t_a7c85ffcd0 + t_ce029e4686;
-    let t_73736081d5 = a2 * pre.k_88129378c7;
-    let t_72c51ed6bc = t_73736081d5 + thrust;
-    let t_222769ec58 = t_72c51ed6bc * t_76dd43490b;
-    let t_01c9e2f9c2 = pre.k_0b69e2ceef * t_c20faa2b88;
-    let t_c1b338dfa3 = t_76bf7f78bc * t_fca8cb8cca;
-    let t_18c5a178cb = pre.k_14adf69a51 * t_c1b338dfa3;
-    let t_2f87edb27e = a1 * pre.k_e6f2e9b10f;
-    let t_8f1358ec67 = a1 * pre.k_31eb5f3068;
-    let t_9a3fd1bb04 = a0 * pre.k_06e4a38a8b;
-    let t_224e40cd6c = pre.k_29a4eaa429 + t_8f1358ec67 + t_9a3fd1bb04;
-    let t_8e586433c3 = t_224e40cd6c * t_76dd43490b;
-    let t_9580e7076a = a0 * pre.k_4e7e237ddd;
-    let t_e6926c04da = t_f35887d016 * t_fc9e4b8cca;
-    let t_b918b27b7c = pre.k_af05e8a3e6 * t_e6926c04da;
-    let t_e39907e7dd = pre.k_c7023b3caa * t_0094993d2e;
-    let t_9255552205 = pre.k_43f0758458 + t_01c9e2f9c2 + t_18c5a178cb + t_2f87edb27e
-        + t_8e586433c3 + t_9580e7076a + t_b918b27b7c + t_e39907e7dd;
-    let t_68c3a2ee50 = t_609dea5a76 * t_9255552205;
-    let t_0cafc58e28 = pre.k_ffaca9ae51 * t_0152857c43;
-    let t_4eb54061d5 = a1 * pre.k_a4bccb30d1;
-    let t_1744452ecd = t_0cafc58e28 + t_4eb54061d5;
-    let t_7115c71bc5 = t_1744452ecd * xi4;
-    let t_bd0d9ad60e = a1 * pre.k_3805a54b34;
-    let t_f9c491b274 = pre.k_43ea60caff * t_ce9f08fb66;
-    let t_64ed5a6d25 = t_bd0d9ad60e + t_f9c491b274;
-    let t_8eb3bc9f12 = t_64ed5a6d25 * xi3;
-    let t_eea0de50b3 = t_8693a5ec29 * t_de331cf805;
-    let t_2ca8f67f17 = pre.k_b96057a6ac * t_eea0de50b3;
-    let t_5745d926eb = t_609dea5a76 * t_de331cf805;
-    let t_3da2f9c52c = pre.k_1359f2b5fb * t_5745d926eb;
-    let t_309bd33135 = pre.k_9db818a3af * t_b2c50dc993;
-    let t_5245deb82b = pre.k_97601b3022 * t_534cc2d1dd;
-    let t_93ac162a61 = t_309bd33135 + t_5245deb82b;
-    let t_67e6afff06 = t_93ac162a61 * xi3;
-    let t_79d321437d = pre.k_1a81568622 * t_5cedd1b435;
-    let t_b70676b275 = pre.k_20ab6e17c8 * t_c8802e183d;
-    let t_4a9cc1b409 = t_79d321437d + t_b70676b275;
-    let t_8f2b8dcca8 = t_4a9cc1b409 * xi4;
-    let t_b4de71cf31 = t_76dd43490b * t_eac1dac931;
-    let t_c42dac4345 = pre.k_6c1714d0e6 * t_b4de71cf31;
-    let t_de16f4ffbf = t_2ca8f67f17 + t_3da2f9c52c + t_67e6afff06 + t_8f2b8dcca8
-        + t_c42dac4345;
-    let t_3b4260b685 = dxi1 * t_de16f4ffbf;
-    let t_9e1d899ef3 = pre.k_46a021f0a5 * t_57ff7ce83b * xi2;
-    let t_ad90beb539 = pre.k_cb82dc8f0b * t_57ff7ce83b * t_8693a5ec29;
-    let t_adecfc0ea3 = pre.k_9c472fdb38 * t_57ff7ce83b * t_609dea5a76;
-    let t_b20be3d8e8 = t_9e1d899ef3 + t_ad90beb539 + t_adecfc0ea3;
-    let t_dd4daf3ea6 = dxi2 * t_b20be3d8e8;
-    let t_a69a8e9764 = t_3b4260b685 + t_dd4daf3ea6;
-    let t_9e03c760dd = dxi2 * t_a69a8e9764;
-    let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
-    let t_44313290fc = pre.k_688250043f * t_721bccc7d4;
-    let t_4c39b79648 = dxi5 * pre.k_f29658d3ee;
-    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
-    let t_4ede251918 = pre.k_b74e2c0a6a * t_2d33324185;
-    let t_64e14a3dc9 = dxi4 * pre.k_f29659d3ee;
-    let t_439eea65bd = pre.k_f929d4d602 * t_76dd43490b;
-    let t_9fa4226d4d = pre.k_1208bdbab5 + t_439eea65bd;
-    let t_5bcd8c3260 = t_8693a5ec29 * t_9fa4226d4d;
-    let t_21802cfd81 = pre.k_e4d91fefb7 * t_76dd43490b;
-    let t_a9edd8a8dc = pre.k_322fdb6ff4 + t_21802cfd81;
-    let t_c5e588b87c = t_609dea5a76 * t_a9edd8a8dc;
-    let t_40b3d633ba = t_5bcd8c3260 + t_c5e588b87c;
-    let t_6f637be567 = dxi1 * t_40b3d633ba;
-    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
-    let t_6f997aadea = dxi5 * t_f8f1374240;
-    let t_a289b081fb = pre.k_fae5890809 * t_6f997aadea;
-    let t_ee7133080f = dxi3 * pre.k_f2965ed3ee;
-    let t_8cb7dbd776 = t_44313290fc + t_4c39b79648 + t_4ede251918 + t_64e14a3dc9
-        + t_6f637be567 + t_a289b081fb + t_ee7133080f;
-    let t_ba1f6ba084 = dxi1 * t_8cb7dbd776;
-    let t_c668c3647f = pre.k_1662d69518 * t_0094993d2e * xi2;
-    let t_0b90ae07d3 = pre.k_b1d99acca9 * xi4;
-    let t_2212937a1b = pre.k_a710426d24 * xi5;
-    let t_5791b49721 = pre.k_5739960fb2 * t_da3afa1fb4;
-    let t_8d2d40a45d = pre.k_a7cfdd856e * t_0094993d2e;
-    let t_b729e5f727 = pre.k_d2e79daee7 * xi3;
-    let t_e7817a89a2 = a1 * pre.k_4fa1bfa08e;
-    let t_b7f9c64949 = t_0b90ae07d3 + t_2212937a1b + t_5791b49721 + t_8d2d40a45d
-        + t_b729e5f727 + t_e7817a89a2;
-    let t_d2cea073c0 = t_8693a5ec29 * t_b7f9c64949;
-    let t_7ddd717f55 = a1 * pre.k_a4bcca30d1;
-    let t_a498100687 = a1 * pre.k_07ec0588ba * t_f8f1374240;
-    let t_671e7c0306 = t_7ddd717f55 + t_a498100687;
-    let t_f8c33156ff = t_671e7c0306 * xi5;
-    let t_7f08aa1dca = t_222769ec58 + t_68c3a2ee50 + t_7115c71bc5 + t_8eb3bc9f12
-        + t_9e03c760dd + t_ba1f6ba084 + t_c668c3647f + t_d2cea073c0 + t_f8c33156ff;
-    let t_3861d85198 = pre.k_79ac46ac88 * t_e760358f66;
-    let t_978eb3b944 = pre.k_0d9e7fe6d2 * t_3e2c338366;
-    let t_0fb90be5c8 = a1 * pre.k_7f28c3859a;
-    let t_ef4b7c2c51 = a0 * pre.k_208cb94671;
-    let t_fdbf6b12db = pre.k_dd481bc6d2 + t_0fb90be5c8 + t_ef4b7c2c51;
-    let t_f63d8e038a = t_28e37b45cc * t_fdbf6b12db;
-    let t_73f30428c7 = t_3861d85198 + t_978eb3b944 + t_f63d8e038a;
-    let t_2b1909557d = t_73f30428c7 * xi4;
-    let t_4c9bb793df = pre.k_c256f8434e * t_bd405154fc;
-    let t_7b2a2dfdef = pre.k_15790d6ba5 * t_910b37871a;
-    let t_b526489e6d = pre.k_c4f911e7ba * t_836a819c24;
-    let t_8e17b9bca7 = a0 * pre.k_05634de51f;
-    let t_fdca0c86dc = a1 * pre.k_0f6194bc6c;
-    let t_2631b3dae1 = pre.k_5a12e65e2e + t_8e17b9bca7 + t_fdca0c86dc;
-    let t_e0c850f9c5 = t_2631b3dae1 * t_72f1a8122e;
-    let t_e9ffe1b5d6 = t_4c9bb793df + t_7b2a2dfdef + t_b526489e6d + t_e0c850f9c5;
-    let t_3fb943e432 = t_e9ffe1b5d6 * xi3;
-    let t_2b355e9b5f = a1 * pre.k_009f17b12a;
-    let t_b47a510933 = a0 * pre.k_c85270fbcd;
-    let t_7bfe92cede = pre.k_56e3d5025c + t_2b355e9b5f + t_b47a510933;
-    let t_106ae427fc = t_7bfe92cede * t_de331cf805;
-    let t_8d1831d83c = pre.k_3e9526a284 * t_c001b9087f;
-    let t_6bc2754f6b = t_106ae427fc + t_8d1831d83c;
-    let t_60f672596e = t_6bc2754f6b * xi5;
-    let t_9611724469 = pre.k_081ca9cc95 * sliding;
-    let t_b44ee73e99 = a1 * pre.k_5496aa322f;
-    let t_849ae81551 = t_2b1909557d + t_3fb943e432 + t_60f672596e + t_9611724469
-        + t_b44ee73e99;
-    let t_6aedc02e75 = t_609dea5a76 * t_849ae81551;
-    let t_23f50df208 = pre.k_90b225d096 * t_a4dc34044f;
-    let t_354ec518ea = pre.k_fb6f01d798 * t_3c81f0413f;
-    let t_76adb5641e = a1 * pre.k_37e5c1d372;
-    let t_895bc8ca07 = a0 * pre.k_5016e89cae;
-    let t_e4f331eda5 = pre.k_730d640013 * t_0f4b00e629;
-    let t_f71caba3d7 = pre.k_39fc34877b + t_23f50df208 + t_354ec518ea + t_76adb5641e
-        + t_895bc8ca07 + t_e4f331eda5;
-    let t_dcd4b4e9f4 = t_8693a5ec29 * t_f71caba3d7;
-    let t_aa94cefe22 = t_6aedc02e75 + t_dcd4b4e9f4;
-    let t_1ea96361b4 = pre.h_5d65a734d3 * t_9808b6c99c;
-    let t_5f5da0ea68 = pre.h_c13648dbac * t_28d52c0f84;
-    let t_4a644d7958 = pre.k_9fd16daf8a * t_b553d00792;
-    let t_6898980300 = pre.k_d8cff00126 * t_b1f1c0f17c;
-    let t_bb596b6765 = pre.k_d570195e72 * t_9c23894b9b;
-    let t_b435a96798 = t_4a644d7958 + t_6898980300 + t_bb596b6765;
-    let t_89084ad235 = t_72f1a8122e * t_b435a96798;
-    let t_a62ccc9d26 = t_1ea96361b4 + t_5f5da0ea68 + t_89084ad235;
-    let t_1b03213dc5 = t_a62ccc9d26 * xi3;
-    let t_2f7e807e49 = pre.k_dc5cbad81f * t_b553d00792;
-    let t_abe2188de6 = pre.k_e184d15313 * t_b1f1c0f17c;
-    let t_e673fe4d10 = pre.k_833001e4b8 * t_9c23894b9b;
-    let t_bf153a961c = t_2f7e807e49 + t_abe2188de6 + t_e673fe4d10;
-    let t_1cc34ac29b = t_28e37b45cc * t_bf153a961c;
-    let t_3ae0cc7c68 = pre.k_ed513805d4 * t_106d3bf6b6 * t_7f7d139370;
-    let t_fc70f70bad = pre.k_a145aaa8ee * t_7f7d139370 * t_9808b6c99c;
-    let t_cb2d89e793 = t_1cc34ac29b + t_3ae0cc7c68 + t_fc70f70bad;
-    let t_6592ec7876 = t_cb2d89e793 * xi4;
-    let t_5296ee7cd8 = pre.k_4bd6fbb4a3 * t_106d3bf6b6 * t_57ff7ce83b;
-    let t_6070f2c5d4 = pre.k_ef067da700 * t_9c23894b9b;
-    let t_6b9300f6a9 = pre.k_f8cb9ac963 * t_b1f1c0f17c;
-    let t_c55f9d6fad = pre.k_72f0b59c36 * t_b553d00792;
-    let t_560f4b4df6 = t_6070f2c5d4 + t_6b9300f6a9 + t_c55f9d6fad;
-    let t_6e6cc4d775 = t_560f4b4df6 * t_de331cf805;
-    let t_99185e7e1a = pre.k_1cb20d3393 * t_28d52c0f84 * t_57ff7ce83b;
-    let t_46635f4259 = t_5296ee7cd8 + t_6e6cc4d775 + t_99185e7e1a;
-    let t_95cd3caabe = t_46635f4259 * xi5;
-    let t_e8a6805fb5 = t_7f7d139370 * t_7f7d139370;
-    let t_471cbc822f = pre.k_5298dc76bb * t_e8a6805fb5;
-    let t_e4aefab88d = pre.k_a2fb8d8223 * t_28e37b45cc * t_b92d515957;
-    let t_cb692b91a3 = t_471cbc822f + t_e4aefab88d;
-    let t_0a01b56c36 = t_cb692b91a3 * xi4;
-    let t_17d4c1dc56 = pre.k_8a6c637d7f * t_57ff7ce83b * t_7f7d139370;
-    let t_3e2f7ebb5e = pre.h_ab8b092968 * t_28e37b45cc;
-    let t_d830edd52d = pre.k_0131274796 * t_b92d515957 * t_de331cf805;
-    let t_5cd1aab361 = t_17d4c1dc56 + t_3e2f7ebb5e + t_d830edd52d;
-    let t_b76bf5fc0d = t_5cd1aab361 * xi5;
-    let t_fd9341fdc3 = t_0a01b56c36 + t_b76bf5fc0d;
-    let t_37ac92398c = t_fd9341fdc3 * xi4;
-    let t_4543913027 = t_57ff7ce83b * t_57ff7ce83b;
-    let t_12176d8b73 = pre.k_8042b4383d * t_4543913027;
-    let t_a9ca2d2f91 = pre.h_225022fd52 * t_de331cf805;
-    let t_495ac5f272 = t_12176d8b73 + t_a9ca2d2f91;
-    let t_be0c6e50c8 = t_495ac5f272 * t_6fda49d7f2;
-    let t_10f8e30152 = pre.h_3145aba407 * t_28e37b45cc;
-    let t_482b61020a = pre.k_865b527f7f * t_72f1a8122e * t_b92d515957;
-    let t_ef21338caa = pre.h_9e38d16020 * t_7f7d139370;
-    let t_f5a9dfd71c = t_10f8e30152 + t_482b61020a + t_ef21338caa;
-    let t_381740adc9 = t_f5a9dfd71c * xi4;
-    let t_30ea863366 = pre.h_1ba35166b4 * t_de331cf805;
-    let t_4e86b1a886 = pre.h_b72e07a4b0 * t_72f1a8122e;
-    let t_e3e0a801f5 = pre.h_68577d4030 * t_57ff7ce83b;
-    let t_4ca2c82cfa = t_30ea863366 + t_4e86b1a886 + t_e3e0a801f5;
-    let t_3c79efeee8 = t_4ca2c82cfa * xi5;
-    let t_8eeee68b9b = pre.h_0a189be19c * t_72f1a8122e;
-    let t_9ae6e897ce = pre.h_949e51c7c5 + t_8eeee68b9b;
-    let t_3cd56bd5bb = t_9ae6e897ce * xi3;
-    let t_14c4f04017 = t_381740adc9 + t_3c79efeee8 + t_3cd56bd5bb;
-    let t_c27d90b80d = t_14c4f04017 * xi3;
-    let t_710fb0022e = t_37ac92398c + t_be0c6e50c8 + t_c27d90b80d;
-    let t_e6e3513a13 = dxi2 * t_710fb0022e;
-    let t_cca3368381 = t_1b03213dc5 + t_6592ec7876 + t_95cd3caabe + t_e6e3513a13;
-    let t_2683801bb3 = dxi2 * t_cca3368381;
-    let t_3bcfaab176 = pre.k_936c29d8b1 * t_28d52c0f84;
-    let t_84789777df = pre.k_ca9eab7ab9 * t_fea1c8d5b2;
-    let t_928000ae2b = pre.k_5ce06d9bb5 * t_ae86584544;
-    let t_f9a6e90ce8 = pre.k_ecc79a80f6 * t_6324e30b7a;
-    let t_fe4ccc9ca5 = t_84789777df + t_928000ae2b + t_f9a6e90ce8;
-    let t_616178a55d = t_fe4ccc9ca5 * xi5;
-    let t_00379b530c = pre.k_0330bf5cc1 * t_435c294df8;
-    let t_2215fea77a = pre.k_7968de83ab * t_783bf16d7d;
-    let t_0faf3d55fb = t_00379b530c + t_2215fea77a;
-    let t_dbbc769d87 = t_0faf3d55fb * xi4;
-    let t_c2b6fb5ded = t_616178a55d + t_dbbc769d87;
-    let t_2732431ace = t_c2b6fb5ded * xi4;
-    let t_5623ec945e = pre.k_3e80040398 * t_bf42857219;
-    let t_b0b0174e70 = pre.k_3def08c889 * t_5b46efc602;
-    let t_ff19ddcfb4 = pre.k_9fe88ca696 * t_1aa6c0ca39;
-    let t_acc1e041e7 = t_5623ec945e + t_b0b0174e70 + t_ff19ddcfb4;
-    let t_18635439c1 = t_acc1e041e7 * xi5;
-    let t_86995ebbb6 = pre.k_7e39f9b1a4 * t_87a53a1ac7;
-    let t_e00b85ca45 = pre.k_d86324ef11 * t_cadcc71fbe;
-    let t_ebbce122bb = pre.k_670b80db8b * t_cdc10868f9;
-    let t_83b0c954d2 = t_86995ebbb6 + t_e00b85ca45 + t_ebbce122bb;
-    let t_67f822fce3 = t_83b0c954d2 * xi4;
-    let t_49f69ee668 = pre.k_e7f40bd470 * t_bc3db0bdc4;
-    let t_b11f066caf = pre.k_8c67742f9d * t_d7d6ac0fc8;
-    let t_f35db89688 = t_49f69ee668 + t_b11f066caf;
-    let t_f4f3755340 = t_f35db89688 * xi3;
-    let t_80357c9951 = t_18635439c1 + t_67f822fce3 + t_f4f3755340;
-    let t_8980ccc261 = t_80357c9951 * xi3;
-    let t_52d52d2c75 = pre.k_25e03bc0f1 * t_3b52f1b1d0;
-    let t_f7fb78da56 = pre.k_2320a744a4 * t_bf0efd3aa5;
-    let t_fb861db4d2 = t_52d52d2c75 + t_f7fb78da56;
-    let t_f229769aaa = t_6fda49d7f2 * t_fb861db4d2;
-    let t_41f4eb8aed = pre.k_5702408fe1 + t_2732431ace + t_8980ccc261 + t_f229769aaa;
-    let t_3f35c37dbe = dxi1 * t_41f4eb8aed;
-    let t_53c0c04352 = pre.k_54b0ad65d6 * t_106d3bf6b6;
-    let t_56a7b3b5e9 = pre.k_c851a1fd6c * t_9808b6c99c;
-    let t_f4faef5db5 = t_3bcfaab176 + t_3f35c37dbe + t_53c0c04352 + t_56a7b3b5e9;
-    let t_64e964a461 = dxi1 * t_f4faef5db5;
-    let t_066572e8be = pre.k_2adad58a78 * t_57ff7ce83b * t_bfae35a592;
-    let t_2f8a870518 = pre.k_1b7ad8a7de * t_9ada9bce1f * t_eac1dac931;
-    let t_50f3a30a54 = pre.k_f70a62dcd7 * t_57ff7ce83b * t_e221affcd3;
-    let t_6c9e55c66f = pre.k_23fb647102 * t_57ff7ce83b * t_7062ff68c5;
-    let t_b27bbeb050 = a5 * pre.k_cb04da0ef9 * t_bf0efd3aa5;
-    let t_b4db2712de = pre.k_0657438ce9 * t_57ff7ce83b * t_d308c8d9bd;
-    let t_d49bda66d8 = a3 * pre.k_0d03a87934 * t_5b46efc602;
-    let t_f9c4f9357c = a4 * pre.k_a991ee2224 * t_fea1c8d5b2;
-    let t_0053053b9b = t_066572e8be + t_2f8a870518 + t_50f3a30a54 + t_6c9e55c66f
-        + t_b27bbeb050 + t_b4db2712de + t_d49bda66d8 + t_f9c4f9357c;
-    let t_711aacdd21 = t_0053053b9b * xi5;
-    let t_07b0743967 = a1 * pre.k_c6d42b8457 * t_2f8740a404;
-    let t_1c0fe233b8 = a1 * pre.k_7c8a4dda9f * t_a03af6f1a9;
-    let t_7cbe2d07b9 = a1 * pre.k_026db13a2c * t_269fcf6978;
-    let t_7fb96d687f = t_07b0743967 + t_1c0fe233b8 + t_7cbe2d07b9;
-    let t_92bca21118 = t_609dea5a76 * t_7fb96d687f;
-    let t_1ea1f3bf33 = pre.h_7375f6352b * t_d308c8d9bd;
-    let t_3664b410a5 = pre.h_65f521642f * t_e221affcd3;
-    let t_028e3a04cf = pre.h_3a2734efb3 * t_0094993d2e;
-    let t_df4b479cbf = pre.k_26491d9ac9 * t_16a176ef0e * t_57ff7ce83b;
-    let t_36831b7b12 = t_028e3a04cf + t_df4b479cbf;
-    let t_385e7cde18 = t_36831b7b12 * xi5;
-    let t_7017b2e6bd = pre.h_8e8d1857cf * t_bfae35a592;
-    let t_99b235591b = pre.h_1efb143a19 * t_7062ff68c5;
-    let t_cef9462f64 = pre.k_6ae71d4864 * t_0b86b3c891 * t_baaa521035;
-    let t_610636a6e2 = pre.k_fc83e03a0e * t_975a1b9a3a;
-    let t_a728b43efb = pre.k_3a8d7fbb18 * t_82e48f8ad9;
-    let t_e0657705f8 = pre.k_d51643830d * t_3d4db5c667;
-    let t_15d3d254a6 = t_610636a6e2 + t_a728b43efb + t_e0657705f8;
-    let t_dd112c568e = t_15d3d254a6 * t_72f1a8122e;
-    let t_03e0c501d0 = pre.h_732e67006f * t_9ed8d4f1bc;
-    let t_f80c620f2d = pre.k_5ae3ff70bc * t_16a176ef0e * t_7f7d139370;
-    let t_1e0a3901cc = t_03e0c501d0 + t_f80c620f2d;
-    let t_e686607249 = t_1e0a3901cc * xi4;
-    let t_4897caa1bd = t_1ea1f3bf33 + t_3664b410a5 + t_385e7cde18 + t_7017b2e6bd
-        + t_99b235591b + t_cef9462f64 + t_dd112c568e + t_e686607249;
-    let t_f13e9e00c5 = t_4897caa1bd * xi3;
-    let t_eaf67880c2 = pre.k_435fa33984 * t_baaa521035;
-    let t_230b3214c1 = pre.k_477784777e * sliding * t_eaf67880c2;
-    let t_7c6cd4c30e = a1 * pre.h_2e9ea54304;
-    let t_15d74ff276 = pre.k_d4181c2198 * t_363891f9a3 * t_7f7d139370;
-    let t_a9540b7553 = pre.h_1e65a7cd2b * t_6063a21fdf;
-    let t_2698d3d292 = t_15d74ff276 + t_a9540b7553;
-    let t_7d0d877e20 = t_2698d3d292 * xi4;
-    let t_be7e7ae5c4 = a0 * pre.k_6878792100;
-    let t_30dac66a83 = pre.k_3356e0aafd + t_be7e7ae5c4;
-    let t_862348916d = pre.k_435fa33984 * t_30dac66a83;
-    let t_4305289cb5 = pre.k_a10ad08d12 * t_363891f9a3 * t_57ff7ce83b;
-    let t_c489628bae = sliding * t_de331cf805;
-    let t_bca98907f8 = pre.h_9d4c779723 * t_c489628bae;
-    let t_070948094f = t_4305289cb5 + t_bca98907f8;
-    let t_a775781f5a = t_070948094f * xi5;
-    let t_61f9ba82b7 = t_230b3214c1 + t_7c6cd4c30e + t_7d0d877e20 + t_862348916d
-        + t_a775781f5a;
-    let t_2a0151312c = t_61f9ba82b7 * xi3;
-    let t_2e632de8f5 = a1 * pre.k_f1704be24d * t_7f7d139370;
-    let t_7ccb59df7d = t_7f7d139370 * t_c5e49bd303;
-    let t_8294a35b25 = pre.k_4f886c99bb * sliding * t_7ccb59df7d;
-    let t_23e814264c = pre.k_c370dbe0eb * t_57ff7ce83b * t_6063a21fdf;
-    let t_cf72cfc678 = pre.k_c113a520ef * t_7f7d139370 * t_c489628bae;
-    let t_495c4dfd08 = t_23e814264c + t_cf72cfc678;
-    let t_a5745ba201 = t_495c4dfd08 * xi5;
-    let t_90a00052d3 = a0 * pre.k_7ef5edc303;
-    let t_e6cc22b62d = pre.k_9101dcce3d + t_90a00052d3;
-    let t_d2bb95a2a4 = t_7f7d139370 * t_e6cc22b62d;
-    let t_e659fdff34 = t_2e632de8f5 + t_8294a35b25 + t_a5745ba201 + t_d2bb95a2a4;
-    let t_ac319a9b9d = t_e659fdff34 * xi4;
-    let t_943cc93ff3 = a0 * pre.k_59402abfd9;
-    let t_12b6c78fa6 = pre.k_6a96ff53d5 + t_943cc93ff3;
-    let t_0f6a64148c = t_12b6c78fa6 * t_57ff7ce83b;
-    let t_76f31ef67a = t_57ff7ce83b * t_eac1dac931;
-    let t_c5a5dbb820 = pre.k_e68360a4e0 * sliding * t_76f31ef67a;
-    let t_e9cf1628d8 = a1 * pre.k_13ee57a7c4 * t_57ff7ce83b;
-    let t_0c1dd348b9 = t_0f6a64148c + t_c5a5dbb820 + t_e9cf1628d8;
-    let t_dc5953151e = t_0c1dd348b9 * xi5;
-    let t_5b3dd5ee94 = t_2a0151312c + t_ac319a9b9d + t_dc5953151e;
-    let t_f7901b87a1 = t_5b3dd5ee94 * t_8693a5ec29;
-    let t_02847838d7 = pre.k_d7873a22d9 * t_918a3beac5 * t_c5e49bd303;
-    let t_24187a025d = a3 * pre.k_d61779733e * t_cadcc71fbe;
-    let t_9d18028c8e = pre.k_a4c911503b * t_82e48f8ad9;
-    let t_c49a3063e2 = pre.k_d6c96acf8b * t_975a1b9a3a;
-    let t_26e7c04f31 = t_9d18028c8e + t_c49a3063e2;
-    let t_3b2153259c = t_26e7c04f31 * t_28e37b45cc;
-    let t_b6a5848e60 = pre.k_b19d742f29 * t_57ff7ce83b * t_9ed8d4f1bc;
-    let t_bdf88e021b = pre.k_5e70b02b3a * t_0094993d2e * t_7f7d139370;
-    let t_721ee6b358 = t_b6a5848e60 + t_bdf88e021b;
-    let t_3b925c9063 = t_721ee6b358 * xi5;
-    let t_48b6a261fc = pre.k_aed43ece76 * t_7f7d139370 * t_d308c8d9bd;
-    let t_82b18178a5 = pre.k_a1bcfcfdec * t_7062ff68c5 * t_7f7d139370;
-    let t_8de2c47f9a = pre.k_67da040f7d * t_7f7d139370 * t_e221affcd3;
-    let t_beef898307 = pre.k_f2e145e6bf * t_7f7d139370 * t_bfae35a592;
-    let t_dc4c5f8ddc = t_02847838d7 + t_24187a025d + t_3b2153259c + t_3b925c9063
-        + t_48b6a261fc + t_82b18178a5 + t_8de2c47f9a + t_beef898307;
-    let t_fbe285d622 = t_dc4c5f8ddc * xi4;
-    let t_5ad9821d50 = t_2683801bb3 + t_64e964a461 + t_711aacdd21 + t_92bca21118
-        + t_f13e9e00c5 + t_f7901b87a1 + t_fbe285d622;
-    let t_b95b8fb4de = t_609dea5a76 * t_c370dd262c;
-    let t_038eb96b40 = pre.k_38121fda3f * t_b95b8fb4de;
-    let t_3c35527493 = pre.k_a12504dbf8 * t_106d3bf6b6;
-    let t_504c790494 = pre.k_243a509f81 * t_9808b6c99c;
-    let t_cc413a6c72 = pre.k_21ac3af742 * t_28d52c0f84;
-    let t_0250277097 = t_3c35527493 + t_504c790494 + t_cc413a6c72;
-    let t_28f5bdc23d = t_0250277097 * t_72f1a8122e;
-    let t_89dd23f84c = t_72f1a8122e * t_7f7d139370;
-    let t_3d04e92b60 = pre.k_32eab7b1c9 * t_89dd23f84c;
-    let t_c0b8c88091 = pre.k_435fa33984 * t_28e37b45cc;
-    let t_8a658b0eb8 = pre.k_2230566db1 * t_c0b8c88091;
-    let t_40801d737f = t_3d04e92b60 + t_8a658b0eb8;
-    let t_1d8c6cae54 = t_40801d737f * xi4;
-    let t_31b7b8d786 = pre.k_cc1efae432 * t_eaf67880c2;
-    let t_cb1d5fe7ac = t_57ff7ce83b * t_72f1a8122e;
-    let t_b3e8f41d90 = pre.k_842aacf76a * t_cb1d5fe7ac;
-    let t_5c63c3c0af = pre.k_435fa33984 * t_de331cf805;
-    let t_d8c58037c6 = pre.k_f63abbf8c9 * t_5c63c3c0af;
-    let t_39bdfdb0a2 = t_b3e8f41d90 + t_d8c58037c6;
-    let t_6fc9a85837 = t_39bdfdb0a2 * xi5;
-    let t_f9b28c6520 = t_1d8c6cae54 + t_31b7b8d786 + t_6fc9a85837;
-    let t_b653d84795 = dxi2 * t_f9b28c6520;
-    let t_4cdbf20ca9 = t_28f5bdc23d + t_b653d84795;
-    let t_30b1cdd5d8 = dxi2 * t_4cdbf20ca9;
-    let t_4569953eef = t_bc3db0bdc4 * xi3;
-    let t_6500bb2ad5 = a2 * pre.k_ac36ff5adc * t_4569953eef;
-    let t_7e775f5a25 = pre.k_e752eb27da * t_16a176ef0e * t_c5e49bd303;
-    let t_9f876fc4c3 = pre.k_18e3352f28 * t_b2c50dc993;
-    let t_b0378e69f7 = pre.k_831f9e3a4f * t_534cc2d1dd;
-    let t_664480e997 = t_9f876fc4c3 + t_b0378e69f7;
-    let t_703b8f945d = t_664480e997 * xi5;
-    let t_c5bb7c1bef = pre.k_b3533419b2 * t_82ade8f879;
-    let t_1d26a56409 = pre.k_40c680791a * t_17be75db08;
-    let t_929ac7dd0e = pre.k_0ccf5705f3 * t_d3e215357f;
-    let t_bf0e4903de = t_1d26a56409 + t_929ac7dd0e;
-    let t_cb56efa782 = t_bf0e4903de * xi4;
-    let t_5af0c7b258 = t_703b8f945d + t_c5bb7c1bef + t_cb56efa782;
-    let t_83e1e2de21 = t_4169bae1ff * t_5af0c7b258;
-    let t_a870fb0428 = pre.k_b6b86d9508 * t_16a176ef0e * t_eac1dac931;
-    let t_69e93cce88 = pre.k_a72c9b3b2c * t_836a819c24;
-    let t_90c33f7ca4 = pre.k_4d4ae58128 * t_bd405154fc;
-    let t_2a893d2339 = a1 * pre.k_a81d697263;
-    let t_88427e4ef6 = a0 * pre.k_1545ab98d3;
-    let t_ecdf092f7e = pre.k_699eb9280e + t_2a893d2339 + t_88427e4ef6;
-    let t_93c3b05b1f = t_72f1a8122e * t_ecdf092f7e;
-    let t_c46acd5770 = pre.k_906a8edfb3 * t_910b37871a;
-    let t_25e5234738 = t_69e93cce88 + t_90c33f7ca4 + t_93c3b05b1f + t_c46acd5770;
-    let t_baec829eb1 = t_25e5234738 * t_8693a5ec29;
-    let t_154885204c = pre.k_a84bbb0ef0 * t_7062ff68c5;
-    let t_4e298777f5 = pre.k_99e4e9a1ec * t_bfae35a592;
-    let t_719ffa781d = pre.k_59c5f1aebc * t_e221affcd3;
-    let t_ee35ffcf99 = pre.k_fd0127f0d1 * t_d308c8d9bd;
-    let t_88896c69a2 = t_154885204c + t_4e298777f5 + t_719ffa781d + t_ee35ffcf99;
-    let t_d0f949b6bd = t_72f1a8122e * t_88896c69a2;
-    let t_ea6f97c0ae = pre.k_b4a2e7294d * t_004c700a47;
-    let t_93905f213d = t_038eb96b40 + t_30b1cdd5d8 + t_6500bb2ad5 + t_7e775f5a25
-        + t_83e1e2de21 + t_a870fb0428 + t_baec829eb1 + t_d0f949b6bd + t_ea6f97c0ae;
-    let t_720e5f7be3 = t_6063a21fdf * t_baaa521035;
-    let t_319d20ddb6 = pre.k_3c8f3f434a * t_720e5f7be3;
-    let t_3e1f184a7f = pre.k_29f8911d57 * t_3e2c338366;
-    let t_56dac65820 = pre.k_0b6e15ed99 * t_e760358f66;
-    let t_1eb2fc9f17 = a1 * pre.k_3b5e525741;
-    let t_ca9fe7ba6f = a0 * pre.k_c277855e76;
-    let t_9c776de38e = pre.k_ce2e030122 + t_1eb2fc9f17 + t_ca9fe7ba6f;
-    let t_eafd2a852c = t_28e37b45cc * t_9c776de38e;
-    let t_f0d34e6237 = t_319d20ddb6 + t_3e1f184a7f + t_56dac65820 + t_eafd2a852c;
-    let t_0b0bb736a2 = t_8693a5ec29 * t_f0d34e6237;
-    let t_2f1dd2f8b5 = pre.k_ed65c645eb * t_e221affcd3;
-    let t_8913514df4 = pre.k_24a806e79b * t_d308c8d9bd;
-    let t_8c6c9a02e0 = pre.k_c4a5ac900a * t_7062ff68c5;
-    let t_cf4525125b = pre.k_5521b37c81 * t_bfae35a592;
-    let t_3a5c2507d1 = t_2f1dd2f8b5 + t_8913514df4 + t_8c6c9a02e0 + t_cf4525125b;
-    let t_13b69294fc = t_28e37b45cc * t_3a5c2507d1;
-    let t_3543579e86 = pre.k_8661702a7f * t_9ed8d4f1bc * t_eac1dac931;
-    let t_610ee1957d = pre.k_423288c9b8 * t_9ed8d4f1bc * t_baaa521035;
-    let t_408e47e43a = pre.k_d4d9ba9299 * t_c0b8c88091;
-    let t_8e5c5ecf8f = pre.k_49bcd67d70 * t_89dd23f84c;
-    let t_7ab3c015b8 = t_408e47e43a + t_8e5c5ecf8f;
-    let t_163091abda = t_7ab3c015b8 * xi3;
-    let t_b8f6d0d6f7 = t_7f7d139370 * t_de331cf805;
-    let t_26e11bc238 = pre.k_debb3d7c4b * t_b8f6d0d6f7;
-    let t_f2de75f05d = t_28e37b45cc * t_57ff7ce83b;
-    let t_295a6d4e66 = pre.k_0b03ffa1cc * t_f2de75f05d;
-    let t_5af0bd1b95 = t_26e11bc238 + t_295a6d4e66;
-    let t_1811da4e91 = t_5af0bd1b95 * xi5;
-    let t_38359d7b5a = pre.k_d852aad041 * t_7ccb59df7d;
-    let t_e41540633a = t_163091abda + t_1811da4e91 + t_38359d7b5a;
-    let t_82c5f9833f = dxi2 * t_e41540633a;
-    let t_0e0aa5906d = t_106d3bf6b6 * t_28e37b45cc;
-    let t_b8cca43d0a = pre.k_6e93a3c0bf * t_0e0aa5906d;
-    let t_057493fe94 = pre.k_9cb78e4c62 * t_28d52c0f84;
-    let t_e4d61ef162 = pre.k_b5c2411e2f * t_9808b6c99c;
-    let t_330ab56354 = t_057493fe94 + t_e4d61ef162;
-    let t_efe1a30b2e = t_28e37b45cc * t_330ab56354;
-    let t_e3d556c7b6 = t_82c5f9833f + t_b8cca43d0a + t_efe1a30b2e;
-    let t_68307ab343 = dxi2 * t_e3d556c7b6;
-    let t_6c5a575cc2 = pre.k_13bf51907c * t_9f33cc3697;
-    let t_5048b85e54 = t_105a065f1f * t_609dea5a76;
-    let t_9a89bf9212 = pre.k_b05482b0e2 * t_5048b85e54;
-    let t_bc2d808fe3 = pre.k_dad294c190 * t_5cedd1b435;
-    let t_dced088b36 = pre.k_1df0a1d07e * t_c8802e183d;
-    let t_43974b8452 = t_bc2d808fe3 + t_dced088b36;
-    let t_24e56db6ea = t_43974b8452 * xi5;
-    let t_46505e64f0 = pre.k_c7f953a423 * t_d3e215357f;
-    let t_69e6f4d285 = pre.k_2abec511bb * t_17be75db08;
-    let t_a0073f0d4e = t_46505e64f0 + t_69e6f4d285;
-    let t_b1d0f2746e = t_a0073f0d4e * xi3;
-    let t_f1f56791bd = pre.k_6ca36ff18f * t_e9e65eb998;
-    let t_0c58ef091d = t_24e56db6ea + t_b1d0f2746e + t_f1f56791bd;
-    let t_e95525df70 = t_0c58ef091d * t_4169bae1ff;
-    let t_40d1f96670 = t_435c294df8 * xi4;
-    let t_fb25dda04a = a2 * pre.k_718eb67e41 * t_40d1f96670;
-    let t_ff1e204aa3 = t_0b0bb736a2 + t_13b69294fc + t_3543579e86 + t_610ee1957d
-        + t_68307ab343 + t_6c5a575cc2 + t_9a89bf9212 + t_e95525df70 + t_fb25dda04a;
-    let t_0bc695b0cc = pre.k_2d7b7475b6 * t_0094993d2e * t_c5e49bd303;
-    let t_3dc401ce11 = pre.k_b12f454526 * t_da3afa1fb4;
-    let t_457c748e55 = t_28d52c0f84 * t_de331cf805;
-    let t_23b7ebd74f = pre.k_b1fdbcb4eb * t_457c748e55;
-    let t_03e38dbacf = pre.k_99322de40e * t_76f31ef67a;
-    let t_281fdf153c = pre.k_c457899c50 * t_5c63c3c0af;
-    let t_8fa0546141 = pre.k_c86c8f2185 * t_cb1d5fe7ac;
-    let t_58bcee87c5 = t_281fdf153c + t_8fa0546141;
-    let t_bab446568c = t_58bcee87c5 * xi3;
-    let t_4bccc63b24 = pre.k_089eeb3c56 * t_f2de75f05d;
-    let t_ad6fe24a8b = pre.k_907f348656 * t_b8f6d0d6f7;
-    let t_0647373147 = t_4bccc63b24 + t_ad6fe24a8b;
-    let t_f54571bf83 = t_0647373147 * xi4;
-    let t_787f3a291d = t_03e38dbacf + t_bab446568c + t_f54571bf83;
-    let t_7368d45f9f = dxi2 * t_787f3a291d;
-    let t_45a1a5a2b1 = t_106d3bf6b6 * t_de331cf805;
-    let t_8f84652aaf = pre.k_1583826d21 * t_45a1a5a2b1;
-    let t_d4671208cd = dxi5 * t_bf0efd3aa5;
-    let t_ca84337f38 = pre.k_fda2d8f8cf * t_d4671208cd;
-    let t_51b8e6bf98 = t_23b7ebd74f + t_7368d45f9f + t_8f84652aaf + t_ca84337f38;
-    let t_44a30847d6 = dxi2 * t_51b8e6bf98;
-    let t_3dbd850d88 = a1 * pre.k_92a7b0fbbc;
-    let t_72801740a6 = a0 * pre.k_56a7ddc461;
-    let t_c9a1fb77c7 = pre.k_27f2c53d7d + t_3dbd850d88 + t_72801740a6;
-    let t_2b66afc62f = t_c9a1fb77c7 * t_de331cf805;
-    let t_1bd781acb6 = t_c489628bae * t_c5e49bd303;
-    let t_c968711491 = pre.k_2cccdee03a * t_1bd781acb6;
-    let t_5d376555e6 = t_baaa521035 * t_c489628bae;
-    let t_cddb5424d3 = pre.k_793546e377 * t_5d376555e6;
-    let t_f4a65fd115 = pre.k_a166c9d6e6 * t_c001b9087f;
-    let t_51ed4e0093 = t_2b66afc62f + t_c968711491 + t_cddb5424d3 + t_f4a65fd115;
-    let t_4d4ee2493d = t_51ed4e0093 * t_8693a5ec29;
-    let t_6cd45671c8 = t_364de3b4c3 * t_609dea5a76;
-    let t_571e12a0c2 = pre.k_1b2c62d7a3 * t_6cd45671c8;
-    let t_122430558f = pre.k_358fb47f55 * t_b4de71cf31;
-    let t_3047ae87c0 = pre.k_331a9724b8 * t_534cc2d1dd;
-    let t_54b6cf6c74 = pre.k_c38800d215 * t_b2c50dc993;
-    let t_a5c8ed7b48 = t_3047ae87c0 + t_54b6cf6c74;
-    let t_b4a2353802 = t_a5c8ed7b48 * xi3;
-    let t_2dafca1acc = pre.k_37e882f97c * t_5cedd1b435;
-    let t_5edaf75672 = pre.k_eaf0639f50 * t_c8802e183d;
-    let t_9d09bac277 = t_2dafca1acc + t_5edaf75672;
-    let t_c5c2257815 = t_9d09bac277 * xi4;
-    let t_db556f0d4d = t_122430558f + t_b4a2353802 + t_c5c2257815;
-    let t_619e22fdee = t_4169bae1ff * t_db556f0d4d;
-    let t_660daef696 = pre.k_b98ba58ace * t_0094993d2e * t_baaa521035;
-    let t_4aa11b1bc1 = pre.k_8cffe60660 * t_bfae35a592;
-    let t_77081e9838 = pre.k_394e40de7f * t_e221affcd3;
-    let t_7d4d922dee = pre.k_655bc33fd3 * t_d308c8d9bd;
-    let t_7f423c4d21 = pre.k_7f5a7ba6a5 * t_7062ff68c5;
-    let t_59c7e48438 = t_4aa11b1bc1 + t_77081e9838 + t_7d4d922dee + t_7f423c4d21;
-    let t_71a44eb7bb = t_59c7e48438 * t_de331cf805;
-    let t_146c3ff534 = t_bf0efd3aa5 * xi5;
-    let t_9d4342da72 = a2 * pre.k_b195472287 * t_146c3ff534;
-    let t_a977fba6ba = t_0bc695b0cc + t_3dc401ce11 + t_44a30847d6 + t_4d4ee2493d
-        + t_571e12a0c2 + t_619e22fdee + t_660daef696 + t_71a44eb7bb + t_9d4342da72;
-    let t_4eee0c77f3 = pre.k_043bff5076 * t_afea73dfc8;
-    let t_50787d0b85 = pre.k_00046a1806 * t_77d34939c0;
-    let t_a75482a5bc = a0 * pre.k_4385b09649;
-    let t_aa2a494401 = a1 * pre.k_7248152905;
-    let t_ad03bde92e = pre.k_833e7373ce * t_b82a7230ee;
-    let t_0a151148e7 = a0 * pre.k_f4a58e3c73;
-    let t_221f1956ee = a1 * pre.k_64316a0cea;
-    let t_9c1fb4ad90 = pre.k_5b841c04a6 + t_0a151148e7 + t_221f1956ee;
-    let t_ca0f4efc20 = t_511e3bff32 * t_9c1fb4ad90;
-    let t_b0ad247054 = pre.k_ad8558dcf3 + t_4eee0c77f3 + t_50787d0b85 + t_a75482a5bc
-        + t_aa2a494401 + t_ad03bde92e + t_ca0f4efc20;
-    let t_b117371b3e = t_609dea5a76 * t_b0ad247054;
-    let t_101f605cc3 = pre.k_d424025e9b * xi4;
-    let t_4bf834b110 = pre.k_30d9bc18fc * xi3;
-    let t_57676381e9 = pre.k_06bd8c1ffb * t_004c700a47;
-    let t_942acd20c0 = a1 * pre.k_fe28700303;
-    let t_ea5bd74040 = pre.k_63a0f8a0a5 * xi5;
-    let t_77c52fd00d = t_101f605cc3 + t_4bf834b110 + t_57676381e9 + t_942acd20c0
-        + t_ea5bd74040;
-    let t_da907d5d75 = t_77c52fd00d * t_8693a5ec29;
-    let t_47e3cab991 = t_b117371b3e + t_da907d5d75;
-    let t_16495ee4a2 = pre.k_1a49ed3523 * t_106d3bf6b6;
-    let t_2d5e2741a1 = pre.k_236156640b * t_9808b6c99c;
-    let t_f89e226ee7 = pre.k_c3a6a11fd1 * t_28d52c0f84;
-    let t_8e8c27646f = t_16495ee4a2 + t_2d5e2741a1 + t_f89e226ee7;
-    let t_09d0b1317e = t_72f1a8122e * t_8e8c27646f;
-    let t_6114e3a621 = pre.h_1275f42c97 * t_72f1a8122e;
-    let t_d227c9d1cc = pre.h_d921ae034d * t_511e3bff32;
-    let t_9b25da0d0d = t_6114e3a621 + t_d227c9d1cc;
-    let t_4b3abf7431 = t_9b25da0d0d * xi3;
-    let t_19422ec4a5 = pre.h_1a6513b114 * t_511e3bff32;
-    let t_f72e182662 = pre.k_f41b24660e * t_cb1d5fe7ac;
-    let t_d6174ebb43 = t_19422ec4a5 + t_f72e182662;
-    let t_9d60ba5cee = t_d6174ebb43 * xi5;
-    let t_1f29068dd0 = pre.k_28883f6d7f * t_89dd23f84c;
-    let t_8189b7c84f = pre.k_2eec65afb0 * t_511e3bff32 * t_b92d515957;
-    let t_f69c2ed0c8 = t_1f29068dd0 + t_8189b7c84f;
-    let t_d284fba19b = t_f69c2ed0c8 * xi4;
-    let t_aced9bca7e = t_4b3abf7431 + t_9d60ba5cee + t_d284fba19b;
-    let t_0ef8f0e77e = dxi2 * t_aced9bca7e;
-    let t_a9f734bc95 = dxi1 * pre.k_ad6426c1a2 * t_72f1a8122e;
-    let t_097cd3318e = pre.k_b54c0d39db * t_b553d00792;
-    let t_23ad914217 = pre.k_15cf87ebe1 * t_b1f1c0f17c;
-    let t_dee950f5db = pre.k_b61d7d3538 * t_9c23894b9b;
-    let t_bb02c522e0 = t_097cd3318e + t_23ad914217 + t_dee950f5db;
-    let t_cd34ff9e40 = t_511e3bff32 * t_bb02c522e0;
-    let t_8618f7b270 = t_09d0b1317e + t_0ef8f0e77e + t_a9f734bc95 + t_cd34ff9e40;
-    let t_1879210a8d = dxi2 * t_8618f7b270;
-    let t_aaa77f34dc = pre.k_fda7bbf1cb * t_bfae35a592;
-    let t_d9404bf28d = pre.k_bc8252beea * t_e221affcd3;
-    let t_e014adfafe = pre.k_f5d3748e18 * t_d308c8d9bd;
-    let t_e4a2f89b15 = pre.k_642547e2fc * t_7062ff68c5;
-    let t_ba09e749dc = t_aaa77f34dc + t_d9404bf28d + t_e014adfafe + t_e4a2f89b15;
-    let t_250200ee5a = t_72f1a8122e * t_ba09e749dc;
-    let t_27d0b59bd0 = pre.k_561f396abd * t_836a819c24;
-    let t_bac36beb77 = pre.k_67c6c013ff * t_bd405154fc;
-    let t_53043f0364 = a1 * pre.k_b54e058ee2;
-    let t_c1ff97c82e = a0 * pre.k_661ee933e6;
-    let t_e67d523627 = pre.k_4637c3ad6b + t_53043f0364 + t_c1ff97c82e;
-    let t_bf96da45a9 = t_72f1a8122e * t_e67d523627;
-    let t_f59097c335 = pre.k_f0f52c63e2 * t_910b37871a;
-    let t_f8583c110c = t_27d0b59bd0 + t_bac36beb77 + t_bf96da45a9 + t_f59097c335;
-    let t_30abd0a795 = t_8693a5ec29 * t_f8583c110c;
-    let t_a8359a261f = pre.k_547991157d * t_0b86b3c891 * t_511e3bff32;
-    let t_f2933b95c2 = a2 * pre.k_eea820a6d6 * t_bc3db0bdc4;
-    let t_3bb013f757 = t_a8359a261f + t_f2933b95c2;
-    let t_7aa82c88b9 = t_3bb013f757 * xi3;
-    let t_87efac1640 = pre.k_133eb2c085 * t_b95b8fb4de;
-    let t_893b218cd5 = a4 * pre.k_81bdd02c93 * t_17be75db08;
-    let t_07b9fc6d68 = pre.k_2b9a8a005b * t_511e3bff32 * t_9ada9bce1f;
-    let t_641cd3900e = t_0094993d2e * t_72f1a8122e;
-    let t_461f6c0e9e = pre.k_fa44f6f9ed * t_641cd3900e;
-    let t_f57b64f4cd = t_07b9fc6d68 + t_461f6c0e9e;
-    let t_915902cab1 = t_f57b64f4cd * xi5;
-    let t_55a30563b8 = t_72f1a8122e * t_9ed8d4f1bc;
-    let t_5ce1110cef = pre.k_5d2fb88242 * t_55a30563b8;
-    let t_cf437213df = pre.k_36609ce4dd * t_511e3bff32 * t_918a3beac5;
-    let t_d97d22daaa = t_5ce1110cef + t_cf437213df;
-    let t_b94c43b2fe = t_d97d22daaa * xi4;
-    let t_d39faed812 = pre.k_2fcdc43b74 * t_004c700a47;
-    let t_75190728f5 = pre.k_5f376f53d1 * t_d3e215357f;
-    let t_7f9274f213 = pre.k_089de2ac38 * t_17be75db08;
-    let t_01b180c8bf = t_75190728f5 + t_7f9274f213;
-    let t_2359bcb4fd = t_01b180c8bf * xi4;
-    let t_6d0efd9826 = pre.k_6428064f87 * t_82ade8f879;
-    let t_59b919afcc = pre.k_35c3fdb95b * t_b2c50dc993;
-    let t_7a1501186b = pre.k_9f3951d941 * t_534cc2d1dd;
-    let t_db73c3d54f = t_59b919afcc + t_7a1501186b;
-    let t_b3122e0a43 = t_db73c3d54f * xi5;
-    let t_8f68ef469a = t_2359bcb4fd + t_6d0efd9826 + t_b3122e0a43;
-    let t_daef2d802d = t_4169bae1ff * t_8f68ef469a;
-    let t_f3e1899d00 = a5 * pre.k_d646a9e256 * t_b2c50dc993;
-    let t_8ec2dbd403 = t_1879210a8d + t_250200ee5a + t_30abd0a795 + t_7aa82c88b9
-        + t_87efac1640 + t_893b218cd5 + t_915902cab1 + t_b94c43b2fe + t_d39faed812
-        + t_daef2d802d + t_f3e1899d00;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_6ad5d0a45b = pre.k_396fb08904 * t_cf5445d804 * t_d7d6ac0fc8;
-    let t_155a9713e6 = sliding * t_8693a5ec29;
-    let t_77754694c6 = pre.k_888f90afa3 * t_155a9713e6 * t_cfe9eea767;
-    let t_7de333e9de = pre.k_25f00f4a42 * t_eb103ff6da;
-    let t_b8fc8ec903 = pre.k_5debd67161 + t_7de333e9de;
-    let t_87990ddfdf = t_4169bae1ff * t_b8fc8ec903;
-    let t_8d5a82a151 = pre.k_411519a67e * t_609dea5a76;
-    let t_9aa7571c54 = pre.k_eee2dd496e * t_16a176ef0e * t_511e3bff32;
-    let t_42d38cfe98 = pre.k_9c08a841ae + t_6ad5d0a45b + t_77754694c6 + t_87990ddfdf
-        + t_8d5a82a151 + t_9aa7571c54;
-    let t_208724cdd9 = pre.k_cc07ce4e27 * t_cdc10868f9 * t_cf5445d804;
-    let t_42f32fda33 = pre.k_10be0e3ed7 * t_511e3bff32 * t_9ed8d4f1bc;
-    let t_4a38b30052 = pre.k_4171894a9f * t_609dea5a76;
-    let t_fddca1869b = t_155a9713e6 * t_ca6962d9a3;
-    let t_8d1d764d22 = pre.k_9f9b3e5cf2 * t_fddca1869b;
-    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
-    let t_d1debeca84 = pre.k_692ba0ce46 * t_01acb724ac;
-    let t_381086a7e5 = pre.k_ca68ec3f3e + t_d1debeca84;
-    let t_df91839ff9 = t_381086a7e5 * t_4169bae1ff;
-    let t_53244305a1 = pre.k_b5621741bc + t_208724cdd9 + t_42f32fda33 + t_4a38b30052
-        + t_8d1d764d22 + t_df91839ff9;
-    let t_06084717ad = pre.k_a16ff8728d * t_bf42857219 * t_cf5445d804;
-    let t_1c0e6be390 = pre.k_43b842857e * t_0094993d2e * t_511e3bff32;
-    let t_280deb4cc8 = pre.k_6321a5877a * t_609dea5a76;
-    let t_b6980a308b = t_511e3bff32 * t_76dd43490b;
-    let t_9302e2798c = pre.k_41b4b69b72 * t_b6980a308b;
-    let t_1083a6057d = pre.k_be5f12df10 + t_9302e2798c;
-    let t_c9ceca2bf2 = t_1083a6057d * t_4169bae1ff;
-    let t_307914ebb9 = t_155a9713e6 * t_76bf7f78bc;
-    let t_cbbe6c405b = pre.k_900f0f563e * t_307914ebb9;
-    let t_1b0bb04940 = pre.k_adfede41b8 + t_06084717ad + t_1c0e6be390 + t_280deb4cc8
-        + t_c9ceca2bf2 + t_cbbe6c405b;
-    let t_194e83feba = pre.k_a3652b37a6 * xi4;
-    let t_3c3f846fa8 = pre.k_a5cc029c43 * xi5;
-    let t_529056dbc8 = a1 * pre.k_9ca62317d2;
-    let t_a0e2d7f215 = pre.k_eaa8786209 * xi3;
-    let t_c941dfd013 = pre.k_c2006dca79 * t_9f33cc3697;
-    let t_e1f2d78764 = t_194e83feba + t_3c3f846fa8 + t_529056dbc8 + t_a0e2d7f215
-        + t_c941dfd013;
-    let t_7f91ec0f44 = t_8693a5ec29 * t_e1f2d78764;
-    let t_00b4696abe = pre.k_e56bb50367 * t_a63097a1a8;
-    let t_777da715dd = pre.k_f1d2567628 * t_3871788a14;
-    let t_4736694440 = a1 * pre.k_2122f7fe97;
-    let t_7897ab0926 = a0 * pre.k_00b3e7438c;
-    let t_9ed0c6bef6 = pre.k_4340df1e03 + t_4736694440 + t_7897ab0926;
-    let t_7b9955178a = t_2f5ada800b * t_9ed0c6bef6;
-    let t_8aeda82764 = a1 * pre.k_80fcbfe50d;
-    let t_bc54d8e118 = pre.k_c6f57cf6f8 * t_5b98e07708;
-    let t_f8293a3dbd = a0 * pre.k_b5212707a8;
-    let t_0200aa9306 = pre.k_092048bd95 + t_00b4696abe + t_777da715dd + t_7b9955178a
-        + t_8aeda82764 + t_bc54d8e118 + t_f8293a3dbd;
-    let t_aefb6b31e6 = t_0200aa9306 * t_609dea5a76;
-    let t_b51e9c2d7e = t_7f91ec0f44 + t_aefb6b31e6;
-    let t_80cfa653fc = pre.k_f7216914a0 * t_7062ff68c5;
-    let t_b4e3d00a0f = pre.k_d51859db22 * t_e221affcd3;
-    let t_b6c460141b = pre.k_abf5a262e5 * t_d308c8d9bd;
-    let t_c5448b03b2 = pre.k_65723fe20c * t_bfae35a592;
-    let t_8941d940c0 = t_80cfa653fc + t_b4e3d00a0f + t_b6c460141b + t_c5448b03b2;
-    let t_3bde810144 = t_28e37b45cc * t_8941d940c0;
-    let t_287ef81661 = pre.k_b7f07e0795 * t_e9e65eb998;
-    let t_8d29649706 = pre.k_4d61c11134 * t_c8802e183d;
-    let t_adf64c191b = pre.k_2fa2cc4c49 * t_5cedd1b435;
-    let t_0bc1a88a1b = t_8d29649706 + t_adf64c191b;
-    let t_2b3e2d61ee = t_0bc1a88a1b * xi5;
-    let t_8167a38bb9 = pre.k_6289cf7ead * t_d3e215357f;
-    let t_cce21787e6 = pre.k_7d28a57c4a * t_17be75db08;
-    let t_9a6300b17b = t_8167a38bb9 + t_cce21787e6;
-    let t_30a42d688d = t_9a6300b17b * xi3;
-    let t_26b0366116 = t_287ef81661 + t_2b3e2d61ee + t_30a42d688d;
-    let t_4e1432368e = t_26b0366116 * t_4169bae1ff;
-    let t_01bf5103bd = pre.k_dfe5ffe8f4 * t_b1f1c0f17c;
-    let t_def6b67ee5 = pre.k_3c3b1c26bb * t_9c23894b9b;
-    let t_ee03008231 = pre.k_6668ffc8a6 * t_b553d00792;
-    let t_d34ac0c472 = t_01bf5103bd + t_def6b67ee5 + t_ee03008231;
-    let t_0b121e885f = t_2f5ada800b * t_d34ac0c472;
-    let t_50642cb85f = dxi1 * pre.k_89f93464f4 * t_28e37b45cc;
-    let t_373b16061a = pre.k_10e6460111 * t_9808b6c99c;
-    let t_925e9dbc3a = pre.k_b3c33b4719 * t_28d52c0f84;
-    let t_b06fcd5291 = t_373b16061a + t_925e9dbc3a;
-    let t_8170945284 = t_28e37b45cc * t_b06fcd5291;
-    let t_defcc02689 = pre.k_cd9a9566d6 * t_0e0aa5906d;
-    let t_89b7dec562 = pre.k_82b06243fb * t_2f5ada800b * t_b92d515957;
-    let t_f648cb3d85 = pre.k_82c296243e * t_28e37b45cc * t_7f7d139370;
-    let t_3d1616f0ea = t_89b7dec562 + t_f648cb3d85;
-    let t_7e27714de6 = t_3d1616f0ea * xi4;
-    let t_95499a3263 = pre.k_d1c27f0282 * t_c0b8c88091;
-    let t_b5df3a419d = pre.h_f194157f5a * t_2f5ada800b;
-    let t_b9ebc1a68d = t_95499a3263 + t_b5df3a419d;
-    let t_81907e9d70 = t_b9ebc1a68d * xi3;
-    let t_255e3672a1 = pre.h_551d849a01 * t_2f5ada800b;
-    let t_4932bc8554 = pre.k_d1abd97bfd * t_f2de75f05d;
-    let t_278deac338 = t_255e3672a1 + t_4932bc8554;
-    let t_83363f5111 = t_278deac338 * xi5;
-    let t_6a5e11c03d = t_7e27714de6 + t_81907e9d70 + t_83363f5111;
-    let t_f58baba0f5 = dxi2 * t_6a5e11c03d;
-    let t_ac9c6fbdd6 = t_0b121e885f + t_50642cb85f + t_8170945284 + t_defcc02689
-        + t_f58baba0f5;
-    let t_4e7caaa918 = dxi2 * t_ac9c6fbdd6;
-    let t_6d563009e5 = pre.k_92c8391ada * t_5048b85e54;
-    let t_416dd8366a = t_0094993d2e * t_28e37b45cc;
-    let t_078b4f4d61 = pre.k_78e4287b53 * t_416dd8366a;
-    let t_8be4a7c509 = pre.k_05b0d33cff * t_2f5ada800b * t_9ada9bce1f;
-    let t_e064a37406 = t_078b4f4d61 + t_8be4a7c509;
-    let t_6ecac545a2 = t_e064a37406 * xi5;
-    let t_3b619efded = pre.k_a1d99795d5 * t_2f5ada800b * t_918a3beac5;
-    let t_7a225873f4 = a2 * pre.k_de8d424445 * t_435c294df8;
-    let t_af44502183 = t_3b619efded + t_7a225873f4;
-    let t_88ed40800f = t_af44502183 * xi4;
-    let t_8987ba7c39 = pre.k_2a3dafa60d * t_9f33cc3697;
-    let t_9b029a5658 = a5 * pre.k_dca63d509d * t_c8802e183d;
-    let t_33a0891631 = pre.k_7c8a96840b * t_720e5f7be3;
-    let t_376d2cc187 = pre.k_2e336c693d * t_3e2c338366;
-    let t_9dab045548 = a0 * pre.k_4ad4c62325;
-    let t_ff19fb62e5 = a1 * pre.k_aa84804a46;
-    let t_001274477f = pre.k_af4159f853 + t_9dab045548 + t_ff19fb62e5;
-    let t_7427461a89 = t_001274477f * t_28e37b45cc;
-    let t_f4397059e5 = pre.k_210317b837 * t_e760358f66;
-    let t_8c78dc4b42 = t_33a0891631 + t_376d2cc187 + t_7427461a89 + t_f4397059e5;
-    let t_a1c5906057 = t_8693a5ec29 * t_8c78dc4b42;
-    let t_f288b0dc1c = a3 * pre.k_d8bc652e6f * t_d3e215357f;
-    let t_95fffa5c12 = pre.k_fb67742b36 * t_0b86b3c891 * t_2f5ada800b;
-    let t_9a0edf1a84 = pre.k_35971212bd * t_55a30563b8;
-    let t_25408ea355 = t_95fffa5c12 + t_9a0edf1a84;
-    let t_f44d17a143 = t_25408ea355 * xi3;
-    let t_853f319f63 = t_3bde810144 + t_4e1432368e + t_4e7caaa918 + t_6d563009e5
-        + t_6ecac545a2 + t_88ed40800f + t_8987ba7c39 + t_9b029a5658 + t_a1c5906057
-        + t_f288b0dc1c + t_f44d17a143;
-    let t_7e44c471f1 = pre.k_f704acaae4 * t_87a53a1ac7 * t_cf5445d804;
-    let t_ac4a31d09a = pre.k_6517f9d77b * t_609dea5a76;
-    let t_be7c794044 = pre.k_96c5174516 * t_16a176ef0e * t_2f5ada800b;
-    let t_9e115dfd05 = pre.k_be29e08301 * t_01acb724ac;
-    let t_352468130a = pre.k_108308b645 + t_9e115dfd05;
-    let t_bf86eee1d8 = t_352468130a * t_4169bae1ff;
-    let t_e096597584 = pre.k_4fd0589f7d * t_fddca1869b;
-    let t_621772f077 = pre.k_2542b6a979 + t_7e44c471f1 + t_ac4a31d09a + t_be7c794044
-        + t_bf86eee1d8 + t_e096597584;
-    let t_c33f3b06ac = pre.k_fbc055063c * t_57f7a72d21;
-    let t_855343b5ac = pre.k_0a36033322 + t_c33f3b06ac;
-    let t_44c4b1fdd7 = t_4169bae1ff * t_855343b5ac;
-    let t_5079fa4e2e = pre.k_cd67c672d8 * t_609dea5a76;
-    let t_749403f801 = pre.k_6b5319cdfc * t_2f5ada800b * t_9ed8d4f1bc;
-    let t_8ca17a0a0f = pre.k_2ae4c16391 * t_155a9713e6 * t_7243cdce67;
-    let t_9b566e7a12 = pre.k_2e4e8ec646 * t_783bf16d7d * t_cf5445d804;
-    let t_a3f67e5cf0 = pre.k_088347a968 + t_44c4b1fdd7 + t_5079fa4e2e + t_749403f801
-        + t_8ca17a0a0f + t_9b566e7a12;
-    let t_23080dd49e = pre.k_6d077bbffa * t_609dea5a76;
-    let t_5cf4a88228 = pre.k_0b4a2b98bb * t_0094993d2e * t_2f5ada800b;
-    let t_6390992ba3 = t_155a9713e6 * t_f35887d016;
-    let t_ceb8434bfa = pre.k_fc56f3c9e8 * t_6390992ba3;
-    let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
-    let t_f116f5bfaf = pre.k_a00bf08e2d * t_cc46519fea;
-    let t_2cca607a05 = pre.k_71c45de9a4 + t_f116f5bfaf;
-    let t_eed43ef253 = t_2cca607a05 * t_4169bae1ff;
-    let t_fd5fef7718 = pre.k_9b672dd757 * t_ae86584544 * t_cf5445d804;
-    let t_72a6a6cc1f = pre.k_133170a96f + t_23080dd49e + t_5cf4a88228 + t_ceb8434bfa
-        + t_eed43ef253 + t_fd5fef7718;
-    let t_1b196c4451 = pre.k_ef3a8783ad * t_c1b338dfa3;
-    let t_20e4b09778 = a0 * pre.k_b21d0cc831;
-    let t_622755041f = pre.k_954c227575 * t_e6926c04da;
-    let t_06ac706cbb = a0 * pre.k_5824a3f0e5;
-    let t_e3111602dd = a1 * pre.k_478063e999;
-    let t_6252a048a1 = pre.k_baf9ecab50 + t_06ac706cbb + t_e3111602dd;
-    let t_8d82bd17a6 = t_6252a048a1 * t_76dd43490b;
-    let t_bc05f47d88 = pre.k_f7e2f18274 * t_c20faa2b88;
-    let t_d708bcf9f5 = a1 * pre.k_37e6896b11;
-    let t_7bc3366210 = pre.k_5993664321 + t_1b196c4451 + t_20e4b09778 + t_622755041f
-        + t_8d82bd17a6 + t_bc05f47d88 + t_d708bcf9f5;
-    let t_3b6c0a8489 = t_609dea5a76 * t_7bc3366210;
-    let t_9fbe590158 = pre.k_3d6ec7a680 * xi3;
-    let t_a4d2426114 = pre.k_61db447832 * xi4;
-    let t_c0fdc1d2f8 = pre.k_87dcdf3710 * xi5;
-    let t_d0ab447c00 = pre.k_940d705e3a * t_da3afa1fb4;
-    let t_d2cc92b63e = a1 * pre.k_8bc3db86c4;
-    let t_31c41d335b = t_9fbe590158 + t_a4d2426114 + t_c0fdc1d2f8 + t_d0ab447c00
-        + t_d2cc92b63e;
-    let t_b40035f8b3 = t_31c41d335b * t_8693a5ec29;
-    let t_a043ebd48b = t_3b6c0a8489 + t_b40035f8b3;
-    let t_0629fed603 = a4 * pre.k_cd73cb1a9c * t_5cedd1b435;
-    let t_0d4d7c9a04 = a3 * pre.k_79bf19380d * t_534cc2d1dd;
-    let t_4eeb776102 = pre.k_853ed0dbaf * t_5cedd1b435;
-    let t_e4e3d9e61c = pre.k_0b60f403fa * t_c8802e183d;
-    let t_ca577a5a2f = t_4eeb776102 + t_e4e3d9e61c;
-    let t_00cb8b4aa5 = t_ca577a5a2f * xi4;
-    let t_2bd33ffc05 = pre.k_b817419c1a * t_b2c50dc993;
-    let t_ee7630338c = pre.k_08f3b1243d * t_534cc2d1dd;
-    let t_aa3dd7d590 = t_2bd33ffc05 + t_ee7630338c;
-    let t_49831e2267 = t_aa3dd7d590 * xi3;
-    let t_7ba4d37a3a = pre.k_a05d7c2251 * t_b4de71cf31;
-    let t_782faf9113 = t_00cb8b4aa5 + t_49831e2267 + t_7ba4d37a3a;
-    let t_82c2685649 = t_4169bae1ff * t_782faf9113;
-    let t_86bd98a679 = pre.k_92b50b08e8 * t_da3afa1fb4;
-    let t_10fd556da6 = pre.k_bee2c8908f * t_d4671208cd;
-    let t_87cd7129b9 = pre.h_c3a35b0f40 * t_76dd43490b;
-    let t_8fc260be04 = pre.k_540f0cdcb6 * t_5c63c3c0af;
-    let t_a364b60fac = t_87cd7129b9 + t_8fc260be04;
-    let t_1ded399c80 = t_a364b60fac * xi3;
-    let t_03d7a3d3ce = pre.h_cef01f3b7c * t_76dd43490b;
-    let t_8f30b3b4d1 = t_57ff7ce83b * t_de331cf805;
-    let t_05c784128a = pre.k_5ca08abff2 * t_8f30b3b4d1;
-    let t_4c52f91530 = t_03d7a3d3ce + t_05c784128a;
-    let t_936382d650 = t_4c52f91530 * xi5;
-    let t_6eb7dd1314 = pre.k_2476bfc7d1 * t_76dd43490b * t_b92d515957;
-    let t_d606433af1 = pre.k_bc258de0da * t_b8f6d0d6f7;
-    let t_9baec2803d = t_6eb7dd1314 + t_d606433af1;
-    let t_ba2aa8e3db = t_9baec2803d * xi4;
-    let t_334ff2f42e = t_1ded399c80 + t_936382d650 + t_ba2aa8e3db;
-    let t_121dc451b2 = dxi2 * t_334ff2f42e;
-    let t_24d75863ee = pre.k_fa4e75179f * t_457c748e55;
-    let t_01ef1add3e = pre.k_0f2f44dc37 * t_9c23894b9b;
-    let t_2abeda2d33 = pre.k_47e33b7dac * t_b553d00792;
-    let t_4b0191c435 = pre.k_d1b5f461c7 * t_b1f1c0f17c;
-    let t_54463543ec = t_01ef1add3e + t_2abeda2d33 + t_4b0191c435;
-    let t_7b34c5cebe = t_54463543ec * t_76dd43490b;
-    let t_9dee2d626b = dxi1 * pre.k_acd9278585 * t_de331cf805;
-    let t_c637e5154a = pre.k_ed1a4f1006 * t_45a1a5a2b1;
-    let t_910d9b7fbf = t_10fd556da6 + t_121dc451b2 + t_24d75863ee + t_7b34c5cebe
-        + t_9dee2d626b + t_c637e5154a;
-    let t_8fc5350d99 = dxi2 * t_910d9b7fbf;
-    let t_99f42e56c5 = pre.k_404274da3a * t_641cd3900e;
-    let t_a014c26544 = pre.k_374fe0b917 * t_0b86b3c891 * t_76dd43490b;
-    let t_f44b9ebb06 = t_99f42e56c5 + t_a014c26544;
-    let t_aad758c891 = t_f44b9ebb06 * xi3;
-    let t_14e40bba79 = pre.k_42cce940a8 * t_bfae35a592;
-    let t_3ce0f98772 = pre.k_beaabeea1a * t_d308c8d9bd;
-    let t_9ce35bf098 = pre.k_29d858cfcb * t_e221affcd3;
-    let t_d358bdbde8 = pre.k_055597ab02 * t_7062ff68c5;
-    let t_b64f7bc560 = t_14e40bba79 + t_3ce0f98772 + t_9ce35bf098 + t_d358bdbde8;
-    let t_ac060269bb = t_b64f7bc560 * t_de331cf805;
-    let t_81bd156d20 = a1 * pre.k_c797c9840a;
-    let t_c21cea4eb8 = a0 * pre.k_995a9a0c91;
-    let t_78d676c006 = pre.k_08823d55c8 + t_81bd156d20 + t_c21cea4eb8;
-    let t_1d4d3ed7c7 = t_78d676c006 * t_de331cf805;
-    let t_39b43ef3d5 = pre.k_5902cd1ab8 * t_5d376555e6;
-    let t_9bbc78a94c = pre.k_ff8c01ee2c * t_c001b9087f;
-    let t_d23f0bde64 = pre.k_7873e55705 * t_1bd781acb6;
-    let t_003a433c96 = t_1d4d3ed7c7 + t_39b43ef3d5 + t_9bbc78a94c + t_d23f0bde64;
-    let t_c7935a04a5 = t_003a433c96 * t_8693a5ec29;
-    let t_cc78211a25 = pre.k_3784bb649d * t_6cd45671c8;
-    let t_99068bca93 = a2 * pre.k_298e5e1d89 * t_bf0efd3aa5;
-    let t_a72229feea = pre.k_44484dcb25 * t_76dd43490b * t_9ada9bce1f;
-    let t_29dcba1418 = t_99068bca93 + t_a72229feea;
-    let t_e346dc112f = t_29dcba1418 * xi5;
-    let t_620b3eac7a = pre.k_a62d7917f8 * t_76dd43490b * t_918a3beac5;
-    let t_e7aa92edcd = pre.k_eb011706e7 * t_416dd8366a;
-    let t_180ad2d99a = t_620b3eac7a + t_e7aa92edcd;
-    let t_e6f1c60234 = t_180ad2d99a * xi4;
-    let t_44575ac7f2 = t_0629fed603 + t_0d4d7c9a04 + t_82c2685649 + t_86bd98a679
-        + t_8fc5350d99 + t_aad758c891 + t_ac060269bb + t_c7935a04a5 + t_cc78211a25
-        + t_e346dc112f + t_e6f1c60234;
-    let t_96f123cf23 = pre.k_99b06ad861 * t_b6980a308b;
-    let t_89618c4aec = pre.k_38edd9afb7 + t_96f123cf23;
-    let t_6d21d07e8f = t_4169bae1ff * t_89618c4aec;
-    let t_6e063ab200 = pre.k_0c476d9f17 * t_1aa6c0ca39 * t_cf5445d804;
-    let t_7c37e0b507 = pre.k_adab586488 * t_307914ebb9;
-    let t_d781103437 = pre.k_e3a458359e * t_16a176ef0e * t_76dd43490b;
-    let t_e5a4176a69 = pre.k_8d0041e06a * t_609dea5a76;
-    let t_5cc2a82164 = pre.k_f0d6a4af8d + t_6d21d07e8f + t_6e063ab200 + t_7c37e0b507
-        + t_d781103437 + t_e5a4176a69;
-    let t_1b5174d941 = pre.k_0350dca0d2 * t_6324e30b7a * t_cf5445d804;
-    let t_780fd72c31 = pre.k_059c129695 * t_609dea5a76;
-    let t_8fc6e948c3 = pre.k_fda46cc69c * t_76dd43490b * t_9ed8d4f1bc;
-    let t_9c487b918d = pre.k_21d5e8fff6 * t_6390992ba3;
-    let t_00406e9eb1 = pre.k_3688d53811 * t_cc46519fea;
-    let t_f277a8ead5 = pre.k_d6c649c0ad + t_00406e9eb1;
-    let t_dbeab3be98 = t_4169bae1ff * t_f277a8ead5;
-    let t_59eddd6dbe = pre.k_e98e77af89 + t_1b5174d941 + t_780fd72c31 + t_8fc6e948c3
-        + t_9c487b918d + t_dbeab3be98;
-    let t_ddafc25256 = pre.k_2e03c13bfe * t_f8f1374240;
-    let t_2f62c0a868 = pre.k_72d8e6b3f4 + t_ddafc25256;
-    let t_455bb1db24 = t_2f62c0a868 * t_4169bae1ff;
-    let t_6ac349cd19 = pre.k_12a8beea0a * t_155a9713e6 * t_646ed6c4c4;
-    let t_e17a3e9b36 = pre.k_0dd9d9bbda * t_609dea5a76;
-    let t_ecea47e082 = pre.k_b60dc1c220 * t_3b52f1b1d0 * t_cf5445d804;
-    let t_ffe048d2d5 = pre.k_84e19c52e6 * t_0094993d2e * t_76dd43490b;
-    let t_b5e8d73b44 = pre.k_dee04eaf82 + t_455bb1db24 + t_6ac349cd19 + t_e17a3e9b36
-        + t_ecea47e082 + t_ffe048d2d5;
-    let t_4152e0da3c = contact_a * pre.k_8b272a6ba3;
-    let t_8cb007a2f2 = contact_d * pre.k_8b27276ba3;
-    let t_daf8d50d99 = t_4152e0da3c + t_8cb007a2f2;
-    let t_1002731a30 = pre.k_5f68f87ad4 * xi2;
-    let t_f4948f0d43 = pre.k_79c05f6343 + t_1002731a30;
-    let t_e71f902518 = t_609dea5a76 * t_f4948f0d43;
-    let t_742e494506 = pre.k_0c1b7b29e6 * t_76dd43490b;
-    let t_9573edf82e = pre.k_ebccf7ab5b + t_742e494506;
-    let t_2d32ca75f5 = t_9573edf82e * xi5;
-    let t_875dcacbec = pre.k_2dea4fc621 * t_511e3bff32;
-    let t_b28d9b4863 = pre.k_7dce4a6807 + t_875dcacbec;
-    let t_312ef3b06b = t_b28d9b4863 * xi3;
-    let t_b60f10d1f6 = pre.k_dab9208fce * t_2f5ada800b;
-    let t_983aec77fa = pre.k_c5a4c8ac92 + t_b60f10d1f6;
-    let t_422a257367 = t_983aec77fa * xi4;
-    let t_544fcfa12e = t_2d32ca75f5 + t_312ef3b06b + t_422a257367;
-    let t_ecccea9606 = t_544fcfa12e * t_8693a5ec29;
-    let t_91c8095d96 = t_e71f902518 + t_ecccea9606;
-    let t_01d88297ce = dxi1 * t_91c8095d96;
-    let t_2be8564c11 = contact_a * pre.k_7d518d7a5e;
-    let t_41fc646adb = contact_d * pre.k_7d51887a5e;
-    let t_5eb896abe7 = pre.k_1be2338f32 * t_8693a5ec29;
-    let t_423f51ccc1 = pre.k_7e048d249c * t_eac1dac931;
-    let t_43e59ba244 = pre.k_2bce937c8c * t_baaa521035;
-    let t_a82763e1f0 = pre.k_d3df16d6af * t_c5e49bd303;
-    let t_1bc6a04107 = t_423f51ccc1 + t_43e59ba244 + t_a82763e1f0;
-    let t_e5868de0f5 = t_1bc6a04107 * t_609dea5a76;
-    let t_70a1f8e54d = t_5eb896abe7 + t_e5868de0f5;
-    let t_55880eb08d = dxi2 * t_70a1f8e54d;
-    let t_06c3e52519 = dxi5 * pre.k_de9bea2d7a;
-    let t_21196bdf2c = dxi4 * pre.k_f163d2ea91;
-    let t_24b219bd8b = pre.k_4f13c3cd51 * t_55b6e0efd5;
-    let t_2c8bdc5253 = pre.k_1be13c8045 * t_4a58e5b87f;
-    let t_5f080da193 = dxi3 * pre.k_4f37919e8a;
-    let t_a5bc87b3bc = pre.k_ba6099f212 * t_d0d3e2ca51;
-    let t_78f5896a9a = t_06c3e52519 + t_21196bdf2c + t_24b219bd8b + t_2c8bdc5253
-        + t_5f080da193 + t_a5bc87b3bc;
-    let t_640e8987b9 = t_609dea5a76 * t_78f5896a9a;
-    let t_b1a1aff270 = t_01d88297ce + t_2be8564c11 + t_41fc646adb + t_55880eb08d
-        + t_640e8987b9;
-    let t_1e10fa69f9 = pre.k_d369aea374 * t_269fcf6978;
-    let t_841b7b35c8 = pre.k_30bfd5bb57 * t_a03af6f1a9;
-    let t_8ac6c275c2 = pre.k_a858b9beed * t_2f8740a404;
-    let t_0223ddffc4 = t_1e10fa69f9 + t_841b7b35c8 + t_8ac6c275c2;
-    let t_2336d6545a = t_0223ddffc4 * t_5013fb5b43;
-    let t_758f6539b0 = pre.k_870574434a * t_28d52c0f84;
-    let t_e6929ef1f6 = pre.k_210534b3b9 * t_9808b6c99c;
-    let t_f0119e4b8d = pre.k_c62911f242 * t_106d3bf6b6;
-    let t_c64f5930ff = t_758f6539b0 + t_e6929ef1f6 + t_f0119e4b8d;
-    let t_97492364f5 = t_8693a5ec29 * t_c64f5930ff;
-    let t_117622a016 = pre.k_d586485c86 * t_c5e49bd303;
-    let t_1225f6f1b6 = pre.k_93544b169d * t_baaa521035;
-    let t_ca31126b7d = pre.k_d8ae781e0c * t_eac1dac931;
-    let t_b9cf85001d = t_117622a016 + t_1225f6f1b6 + t_ca31126b7d;
-    let t_a7ecf75c18 = t_609dea5a76 * t_b9cf85001d;
-    let t_d141dcf303 = pre.k_79a2058e6f * t_8693a5ec29;
-    let t_13f1f17eb2 = t_a7ecf75c18 + t_d141dcf303;
-    let t_eb1633b959 = dxi1 * t_13f1f17eb2;
-    let t_6707e241ac = t_2336d6545a + t_97492364f5 + t_eb1633b959;
-    let t_981eff2cfb = pre.k_5c4792aca9 * t_5013fb5b43 * t_72f1a8122e;
-    let t_a74e04c064 = pre.k_56a7679c41 * t_511e3bff32;
-    let t_a86c7dfd2d = pre.k_53efa68c35 + t_a74e04c064;
-    let t_c1b300ac13 = t_a86c7dfd2d * t_c9655670e8;
-    let t_691c76e116 = t_981eff2cfb + t_c1b300ac13;
-    let t_443f1dfd08 = pre.k_d5ec1792b9 * t_28e37b45cc * t_5013fb5b43;
-    let t_5ae0f7ca1b = pre.k_1a95f027f3 * t_2f5ada800b;
-    let t_26a4099ddc = pre.k_5944ddfc30 + t_5ae0f7ca1b;
-    let t_6ec55b4ec4 = t_26a4099ddc * t_c9655670e8;
-    let t_eec2c45f6c = t_443f1dfd08 + t_6ec55b4ec4;
-    let t_3f100a893c = pre.k_f8c39c25bf * t_5013fb5b43 * t_de331cf805;
-    let t_ec4c52c2a1 = pre.k_769c8d3e69 * t_76dd43490b;
-    let t_f7aa5f45c8 = pre.k_a47d1d0c38 + t_ec4c52c2a1;
-    let t_7fd9a057c8 = t_c9655670e8 * t_f7aa5f45c8;
-    let t_09759f1e6a = t_3f100a893c + t_7fd9a057c8;
-    let t_487fc1c63c = contact_d * pre.k_b5de607c06;
-    let t_be5f520fd3 = contact_a * pre.k_b5de657c06;
-    let t_2209e440ac = t_487fc1c63c + t_be5f520fd3;
-    let t_0d5e5e6bde = pre.k_f9973a8d4e * t_721bccc7d4;
-    let t_1585d98564 = dxi5 * pre.k_b449bd4ec0;
-    let t_36c56362a6 = dxi4 * pre.k_7f1a1a68ce;
-    let t_38ad7c680f = pre.k_81b620aed3 * t_2d33324185;
-    let t_b6cd62b30f = pre.k_5224d9da5a * t_6f997aadea;
-    let t_e1d5c2fa2f = dxi3 * pre.k_febcb43f18;
-    let t_a1ec4b3a3f = t_0d5e5e6bde + t_1585d98564 + t_36c56362a6 + t_38ad7c680f
-        + t_b6cd62b30f + t_e1d5c2fa2f;
-    let t_07028a16f1 = t_a1ec4b3a3f * xi5;
-    let t_e0d42934c3 = pre.k_4ab23e2514 * t_d0d3e2ca51;
-    let t_ed0ad5c7c2 = pre.k_f6d10df2a4 * t_55b6e0efd5;
-    let t_eeaa12e7f6 = pre.k_d5227afdb1 * t_4a58e5b87f;
-    let t_0fb932407b = t_e0d42934c3 + t_ed0ad5c7c2 + t_eeaa12e7f6;
-    let t_421521797a = t_0fb932407b * t_511e3bff32;
-    let t_4644523b77 = dxi5 * pre.k_0c26e98f9a;
-    let t_ab2c8741ee = dxi4 * pre.k_0c26ea8f9a;
-    let t_fc766c128e = dxi3 * pre.k_0c26eb8f9a;
-    let t_52aff3159f = t_421521797a + t_4644523b77 + t_ab2c8741ee + t_fc766c128e;
-    let t_082c1ca8b4 = t_52aff3159f * xi3;
-    let t_2c65b6954e = dxi5 * pre.k_2fac7e9c16;
-    let t_31c6d11a7f = dxi3 * pre.k_07c5a709e0;
-    let t_37076bad45 = dxi4 * pre.k_e63a7756ee;
-    let t_664c538869 = pre.k_0989f38342 * t_4a58e5b87f;
-    let t_adbb6db2ab = pre.k_204a360eec * t_55b6e0efd5;
-    let t_b81bff9561 = pre.k_dc386dc513 * t_d0d3e2ca51;
-    let t_3b01e35f6d = t_2c65b6954e + t_31c6d11a7f + t_37076bad45 + t_664c538869
-        + t_adbb6db2ab + t_b81bff9561;
-    let t_79c75cf7c6 = t_3b01e35f6d * t_8693a5ec29;
-    let t_039f9e988a = dxi4 * pre.k_2e88e27965;
-    let t_2c21c0e00d = pre.k_fafbff2fa2 * t_55b6e0efd5;
-    let t_552abfb263 = dxi3 * pre.k_484afa74d6;
-    let t_8365a34a41 = pre.k_4d39c7c488 * t_d0d3e2ca51;
-    let t_872eca9b10 = pre.k_4fc5f81526 * t_4a58e5b87f;
-    let t_8bda2f656e = dxi5 * pre.k_c6fda8ac97;
-    let t_f7568a5428 = t_039f9e988a + t_2c21c0e00d + t_552abfb263 + t_8365a34a41
-        + t_872eca9b10 + t_8bda2f656e;
-    let t_7c59566d27 = t_609dea5a76 * t_f7568a5428;
-    let t_6ddd6f9467 = dxi4 * pre.k_0966fd6450;
-    let t_7e06d62ed3 = dxi5 * pre.k_0966fe6450;
-    let t_68f8cc3928 = pre.k_83759876da * t_4a58e5b87f;
-    let t_d1d71c0e8d = pre.k_6aff93dc84 * t_55b6e0efd5;
-    let t_3ddc6c3bda = t_68f8cc3928 + t_d1d71c0e8d;
-    let t_9b46e50c31 = t_2f5ada800b * t_3ddc6c3bda;
-    let t_a5cc44f486 = pre.k_4c8206efa2 * t_00a37e1090;
-    let t_c040e6618c = dxi3 * pre.k_febcb53f18;
-    let t_90666f7d1a = t_6ddd6f9467 + t_7e06d62ed3 + t_9b46e50c31 + t_a5cc44f486
-        + t_c040e6618c;
-    let t_7d965b5b42 = t_90666f7d1a * xi4;
-    let t_2dd960341a = pre.k_cf2862ad59 * t_e9e65eb998;
-    let t_08c013beb8 = pre.k_9ee27a840b * t_c8802e183d;
-    let t_6f0409ef4d = pre.k_091ee38f32 * t_5cedd1b435;
-    let t_04e7db921a = t_08c013beb8 + t_6f0409ef4d;
-    let t_7b63d14988 = t_04e7db921a * xi5;
-    let t_19a372a07f = t_2dd960341a + t_7b63d14988;
-    let t_3251d25da6 = t_19a372a07f * xi4;
-    let t_9e46080cfa = t_76dd43490b * t_de331cf805;
-    let t_fadbf22a8a = t_6fda49d7f2 * t_9e46080cfa;
-    let t_6ce5b7de07 = pre.k_981865d0af * t_fadbf22a8a;
-    let t_538965a607 = pre.k_9ad7293e30 * t_baaa521035;
-    let t_6f18b0a5d4 = pre.k_74be24f3f9 * t_eac1dac931;
-    let t_a262df46a0 = pre.k_8508dbf0c2 * t_c5e49bd303;
-    let t_01cbc2c00e = pre.k_cb733d7d20 + t_538965a607 + t_6f18b0a5d4 + t_a262df46a0;
-    let t_a5c72120e7 = t_01cbc2c00e * t_609dea5a76;
-    let t_0ad89708dd = pre.k_57d75dda87 * t_534cc2d1dd;
-    let t_f1f0f409df = pre.k_7f4cbfc204 * t_b2c50dc993;
-    let t_4e3b46cf39 = t_0ad89708dd + t_f1f0f409df;
-    let t_2e45d29250 = t_4e3b46cf39 * xi5;
-    let t_b3aa043fa2 = pre.k_f1e1a5ea62 * t_d3e215357f;
-    let t_f3b4cdc5c1 = pre.k_a94d7533d9 * t_17be75db08;
-    let t_10c43d2cc2 = t_b3aa043fa2 + t_f3b4cdc5c1;
-    let t_5c067374b2 = t_10c43d2cc2 * xi4;
-    let t_8b437c759d = pre.k_1c4046d2c4 * t_82ade8f879;
-    let t_d9af23acb8 = t_2e45d29250 + t_5c067374b2 + t_8b437c759d;
-    let t_a6d8145e21 = t_d9af23acb8 * xi3;
-    let t_da55d7950f = pre.k_50d3e527a5 * xi2;
-    let t_16cbbe125f = pre.k_fcdc284585 * t_c5e49bd303;
-    let t_760f4718e0 = pre.k_4f6ca06adf * t_baaa521035;
-    let t_f7cc47ad03 = pre.k_d51c31d281 * t_eac1dac931;
-    let t_30ce671a3a = pre.k_6516e4e643 + t_16cbbe125f + t_760f4718e0 + t_f7cc47ad03;
-    let t_ea1b6c699d = t_30ce671a3a * t_8693a5ec29;
-    let t_7ac0a364f2 = t_3251d25da6 + t_6ce5b7de07 + t_a5c72120e7 + t_a6d8145e21
-        + t_da55d7950f + t_ea1b6c699d;
-    let t_80a6bc9543 = dxi2 * t_7ac0a364f2;
-    let t_e25a2f29dc = pre.k_4d4163ce39 * t_76dd43490b;
-    let t_d0647968a4 = pre.k_2f680c0aba + t_e25a2f29dc;
-    let t_20839ff4db = t_d0647968a4 * xi5;
-    let t_34081fa236 = pre.k_b6ec00af4a * t_2f5ada800b;
-    let t_8fc8a8fd88 = pre.k_ba56a25ebd + t_34081fa236;
-    let t_48f618a37c = t_8fc8a8fd88 * xi4;
-    let t_e249d275d5 = pre.k_24b9069714 * t_511e3bff32;
-    let t_2ec34d0a7a = pre.k_aa780ad772 + t_e249d275d5;
-    let t_d0e6f1afa2 = t_2ec34d0a7a * xi3;
-    let t_e147990125 = pre.k_75d5bfdfbf * xi2;
-    let t_46b40c1b20 = pre.k_60d42db0e5 + t_20839ff4db + t_48f618a37c + t_d0e6f1afa2
-        + t_e147990125;
-    let t_2b345b224b = t_46b40c1b20 * t_8693a5ec29;
-    let t_786a7adb98 = pre.k_9808560f21 * t_511e3bff32;
-    let t_627ee2cca6 = pre.k_027ff798bc + t_786a7adb98;
-    let t_1f1e38128c = t_627ee2cca6 * xi3;
-    let t_a2183021ad = pre.k_36c43a6749 * t_76dd43490b;
-    let t_1fb4702464 = pre.k_8af8367f96 + t_a2183021ad;
-    let t_34150a262a = t_1fb4702464 * xi5;
-    let t_939d2ce429 = pre.k_a24bf3d10b * xi2;
-    let t_21eea36261 = pre.k_4a98cb6325 * t_2f5ada800b;
-    let t_9c21835b13 = pre.k_3eed8f871c + t_21eea36261;
-    let t_f16400aa26 = t_9c21835b13 * xi4;
-    let t_42f9d704cb = pre.k_3d0b15d71b + t_1f1e38128c + t_34150a262a + t_939d2ce429
-        + t_f16400aa26;
-    let t_8658782f87 = t_42f9d704cb * t_609dea5a76;
-    let t_df559ddd51 = t_2b345b224b + t_8658782f87;
-    let t_8bb03bfe2f = dxi1 * t_df559ddd51;
-    let t_8ca6b8b3a7 = contact_a * pre.k_c00c24955f;
-    let t_fa3c135058 = contact_d * pre.k_c00c21955f;
-    let t_2c28b4aba5 = pre.k_1c4170b354 + t_07028a16f1 + t_082c1ca8b4 + t_79c75cf7c6
-        + t_7c59566d27 + t_7d965b5b42 + t_80a6bc9543 + t_8bb03bfe2f + t_8ca6b8b3a7
-        + t_fa3c135058;
-    let t_5b0a64413a = pre.k_7be4773610 * t_28d52c0f84;
-    let t_96964a8534 = pre.k_7ebf9890ef * t_9808b6c99c;
-    let t_dc3dd3fcc0 = pre.k_208d9998a2 * t_106d3bf6b6;
-    let t_5033342b7d = t_5b0a64413a + t_96964a8534 + t_dc3dd3fcc0;
-    let t_3323746309 = t_5033342b7d * t_8693a5ec29;
-    let t_26ab05eecb = pre.k_a93e304ed9 * t_eac1dac931;
-    let t_763145ef16 = pre.k_f462dc8db5 * t_baaa521035;
-    let t_abdbec3791 = pre.k_ad429b9079 * t_c5e49bd303;
-    let t_4b86a40182 = pre.k_65ef75ff43 + t_26ab05eecb + t_763145ef16 + t_abdbec3791;
-    let t_1a62e62fb2 = t_4b86a40182 * t_609dea5a76;
-    let t_9405793686 = pre.k_c126e08d97 * t_82ade8f879;
-    let t_1b203362fb = pre.k_3c936509bb * t_b2c50dc993;
-    let t_beea3550dd = pre.k_ea1325cb7f * t_534cc2d1dd;
-    let t_38d64ff48c = t_1b203362fb + t_beea3550dd;
-    let t_94ca8b772a = t_38d64ff48c * xi5;
-    let t_1260c7877d = pre.k_11248de5f7 * t_d3e215357f;
-    let t_489b59e5c6 = pre.k_6216ac6cbb * t_17be75db08;
-    let t_36c4f8e3b4 = t_1260c7877d + t_489b59e5c6;
-    let t_a394dc6b46 = t_36c4f8e3b4 * xi4;
-    let t_91353d2873 = t_9405793686 + t_94ca8b772a + t_a394dc6b46;
-    let t_1ae4558be9 = t_91353d2873 * xi3;
-    let t_e2d1f35fc5 = pre.k_d62dc54f67 * t_c8802e183d;
-    let t_ed6f0299d2 = pre.k_98fa223d1b * t_5cedd1b435;
-    let t_59c900f26c = t_e2d1f35fc5 + t_ed6f0299d2;
-    let t_0599b5e4b5 = t_59c900f26c * xi5;
-    let t_fc5c8a2f30 = pre.k_8731e5ab6e * t_e9e65eb998;
-    let t_09d2b858cb = t_0599b5e4b5 + t_fc5c8a2f30;
-    let t_de74aff581 = t_09d2b858cb * xi4;
-    let t_e83573c568 = pre.k_0dc3157015 * xi2;
-    let t_eb77da81d6 = pre.k_eaf179f60e * t_fadbf22a8a;
-    let t_584c868942 = pre.k_c0e2d36f33 * t_c5e49bd303;
-    let t_74ad0d6b98 = pre.k_7c9c35265a * t_eac1dac931;
-    let t_f014e42af1 = pre.k_155cf9c2b5 * t_baaa521035;
-    let t_bef1c71d7c = pre.k_ae6a82fd63 + t_584c868942 + t_74ad0d6b98 + t_f014e42af1;
-    let t_fb5b352af8 = t_8693a5ec29 * t_bef1c71d7c;
-    let t_16059da807 = t_1a62e62fb2 + t_1ae4558be9 + t_de74aff581 + t_e83573c568
-        + t_eb77da81d6 + t_fb5b352af8;
-    let t_43c55fb256 = dxi1 * t_16059da807;
-    let t_893266a2c0 = pre.k_387787d1ee * t_9808b6c99c * xi2;
-    let t_04c9facb43 = pre.k_3a9a0dbf42 * t_106d3bf6b6;
-    let t_0d6b4da076 = pre.k_b1769ca6b3 * t_28d52c0f84;
-    let t_d6d76edc3e = pre.k_f808521d7e * t_9808b6c99c;
-    let t_b0d4fdfb10 = t_04c9facb43 + t_0d6b4da076 + t_d6d76edc3e;
-    let t_9c6e71629e = t_609dea5a76 * t_b0d4fdfb10;
-    let t_01c1fd1c16 = pre.k_fa2f8fc506 * t_269fcf6978 * xi2;
-    let t_2ccf162eb7 = pre.k_995099bbb3 * t_a03af6f1a9;
-    let t_7863fde0ce = pre.k_64db83b73c * t_269fcf6978;
-    let t_e26a227f6b = pre.k_2f53519537 * t_2f8740a404;
-    let t_20f3ed813b = t_2ccf162eb7 + t_7863fde0ce + t_e26a227f6b;
-    let t_2d29b093e7 = t_20f3ed813b * t_8693a5ec29;
-    let t_5409b6a4c2 = pre.k_f544b53840 * t_a03af6f1a9 * xi2;
-    let t_b68bee3b31 = pre.k_e476be9011 * t_2f8740a404 * xi2;
-    let t_4bba3036fa = pre.k_7f02517671 * t_269fcf6978;
-    let t_99c6a7c0f2 = pre.k_82d37054c2 * t_a03af6f1a9;
-    let t_d836202980 = pre.k_0395389179 * t_2f8740a404;
-    let t_21ed579350 = t_4bba3036fa + t_99c6a7c0f2 + t_d836202980;
-    let t_dfd2ad71b4 = t_21ed579350 * t_609dea5a76;
-    let t_039a59dde5 = t_01c1fd1c16 + t_2d29b093e7 + t_5409b6a4c2 + t_b68bee3b31
-        + t_dfd2ad71b4;
-    let t_a382144e1a = dxi2 * t_039a59dde5;
-    let t_d30e2cad87 = pre.k_22cc107304 * t_28d52c0f84 * xi2;
-    let t_f088d7a163 = pre.k_44a1c63e79 * t_106d3bf6b6 * xi2;
-    let t_c1a2838950 = t_3323746309 + t_43c55fb256 + t_893266a2c0 + t_9c6e71629e
-        + t_a382144e1a + t_d30e2cad87 + t_f088d7a163;
-    let t_a706dcc831 = pre.k_c8ca3b2126 * t_01acb724ac;
-    let t_c1ab2a90f4 = pre.k_61d25d8a55 + t_a706dcc831;
-    let t_2cfd194f16 = t_c1ab2a90f4 * xi4;
-    let t_f457b38728 = pre.k_4c55fda490 * t_511e3bff32;
-    let t_7d1fe5a672 = pre.k_bcf7bc5820 + t_f457b38728;
-    let t_836988f32c = t_7d1fe5a672 * t_8693a5ec29;
-    let t_64854248f5 = pre.k_bffe88482a * t_b6980a308b;
-    let t_28e18f560c = pre.k_61d25c8a55 + t_64854248f5;
-    let t_b03c710866 = t_28e18f560c * xi5;
-    let t_fccfeb85ae = pre.k_1b5300ffd6 * t_511e3bff32;
-    let t_b2d7573a76 = pre.k_b44784086f + t_fccfeb85ae;
-    let t_cedb0abc7b = t_609dea5a76 * t_b2d7573a76;
-    let t_5b77e3faa5 = pre.k_8b70eee9e8 * t_eb103ff6da;
-    let t_4dbfc81bfb = pre.k_61d2568a55 + t_5b77e3faa5;
-    let t_f84f6d1cdb = t_4dbfc81bfb * xi3;
-    let t_1b0093f5ab = t_2cfd194f16 + t_836988f32c + t_b03c710866 + t_cedb0abc7b
-        + t_f84f6d1cdb;
-    let t_09ea198dcd = dxi1 * t_1b0093f5ab;
-    let t_2363b5aafa = pre.k_27a0a2f1c4 * t_d71904c623;
-    let t_29087972ec = pre.k_10eb03e53d * t_72f1a8122e * xi2;
-    let t_4b929d1ee1 = pre.k_a882e90d13 * t_fe05570954;
-    let t_f17419f999 = t_2363b5aafa + t_29087972ec + t_4b929d1ee1;
-    let t_bea21f2e73 = dxi2 * t_f17419f999;
-    let t_1266c6af39 = t_09ea198dcd + t_bea21f2e73;
-    let t_7e8481764c = pre.k_a202a909b6 * t_57f7a72d21;
-    let t_aa39eaa197 = pre.k_3bb072e67d + t_7e8481764c;
-    let t_2b810118d3 = t_aa39eaa197 * xi4;
-    let t_15071b2ddb = pre.k_3bfbc12419 * t_01acb724ac;
-    let t_1752305dc1 = pre.k_3bb06de67d + t_15071b2ddb;
-    let t_3bf43b3039 = t_1752305dc1 * xi3;
-    let t_64923ab8eb = pre.k_7374f52874 * t_cc46519fea;
-    let t_321c0569f9 = pre.k_3bb073e67d + t_64923ab8eb;
-    let t_8a44240f33 = t_321c0569f9 * xi5;
-    let t_483c3a54dd = pre.k_03aff7b719 * t_2f5ada800b;
-    let t_bce27dc54d = pre.k_34e7c329db + t_483c3a54dd;
-    let t_8c3c079684 = t_8693a5ec29 * t_bce27dc54d;
-    let t_00e09e80cc = pre.k_3dabeb7d02 * t_2f5ada800b;
-    let t_0682391296 = pre.k_d9eb3327ea + t_00e09e80cc;
-    let t_cb3070c8da = t_0682391296 * t_609dea5a76;
-    let t_7a027c3f0c = t_2b810118d3 + t_3bf43b3039 + t_8a44240f33 + t_8c3c079684
-        + t_cb3070c8da;
-    let t_24f3d61ec3 = dxi1 * t_7a027c3f0c;
-    let t_216960d592 = pre.k_ca4d613a4b * t_5e745ed0d8;
-    let t_3f66c00e86 = pre.k_7463a7dbbc * t_ce7257ee19;
-    let t_7a003c975d = pre.k_91e645e5d9 * t_28e37b45cc * xi2;
-    let t_899ee1ea02 = t_216960d592 + t_3f66c00e86 + t_7a003c975d;
-    let t_2c39f3f82d = dxi2 * t_899ee1ea02;
-    let t_3793264e20 = t_24f3d61ec3 + t_2c39f3f82d;
-    let t_05d7da7f8f = pre.k_26bb71ee09 * t_5745d926eb;
-    let t_36ff6827a3 = pre.k_b6aae9dff2 * t_eea0de50b3;
-    let t_cf9f3c9d94 = pre.k_951041da03 * t_de331cf805 * xi2;
-    let t_72cfc9e29d = t_05d7da7f8f + t_36ff6827a3 + t_cf9f3c9d94;
-    let t_1843a297bd = dxi2 * t_72cfc9e29d;
-    let t_0ddcb3a057 = pre.k_35b1cd6898 * t_f8f1374240;
-    let t_2ca5116e8d = pre.k_d66342e752 + t_0ddcb3a057;
-    let t_026ddb3644 = t_2ca5116e8d * xi5;
-    let t_93dba742c2 = pre.k_01cab3b152 * t_b6980a308b;
-    let t_e0c78b75c2 = pre.k_d66340e752 + t_93dba742c2;
-    let t_1fdd0196d3 = t_e0c78b75c2 * xi3;
-    let t_a871bffd18 = pre.k_4d3e8d9b01 * t_cc46519fea;
-    let t_85676ddc1a = pre.k_d66343e752 + t_a871bffd18;
-    let t_cef88a04d5 = t_85676ddc1a * xi4;
-    let t_3f5a6ffedf = pre.k_b9ec85ca5e * t_76dd43490b;
-    let t_0738578946 = pre.k_27c344d51c + t_3f5a6ffedf;
-    let t_f16bfbdeb8 = t_0738578946 * t_609dea5a76;
-    let t_29a0541ce4 = pre.k_e270bc49f9 * t_76dd43490b;
-    let t_35cd9c3514 = pre.k_f1e4744bf1 + t_29a0541ce4;
-    let t_fe21c70147 = t_35cd9c3514 * t_8693a5ec29;
-    let t_5d4e42ea13 = t_026ddb3644 + t_1fdd0196d3 + t_cef88a04d5 + t_f16bfbdeb8
-        + t_fe21c70147;
-    let t_8a4741dac9 = dxi1 * t_5d4e42ea13;
-    let t_47ec12ad25 = t_1843a297bd + t_8a4741dac9;
-    let t_0267527a5b = pre.k_6a272ea8c9 * t_55b6e0efd5;
-    let t_0f9c98d063 = pre.k_4aaf6c9642 * t_fadbf22a8a;
-    let t_455c18a2a8 = pre.k_7ccdf5a79d * xi2;
-    let t_af5d91ecb7 = pre.k_0bf4d1dfd6 * t_534cc2d1dd;
-    let t_d846d625c3 = pre.k_06ba80bf1f * t_b2c50dc993;
-    let t_937fe110d1 = t_af5d91ecb7 + t_d846d625c3;
-    let t_39e8d9ebbf = t_937fe110d1 * xi5;
-    let t_90b8b40a6a = pre.k_0141ed7d74 * t_d3e215357f;
-    let t_9a4f72dbbd = pre.k_8086ab65c5 * t_17be75db08;
-    let t_8a8ccf259e = t_90b8b40a6a + t_9a4f72dbbd;
-    let t_a35535c62f = t_8a8ccf259e * xi4;
-    let t_afddf6aaa8 = pre.k_e138d48de0 * t_82ade8f879;
-    let t_cb1298fa76 = t_39e8d9ebbf + t_a35535c62f + t_afddf6aaa8;
-    let t_a5ada2fa7c = t_cb1298fa76 * xi3;
-    let t_0cfdf31247 = pre.k_9135964cbe * t_5cedd1b435;
-    let t_bb2f848f90 = pre.k_33542f942a * t_c8802e183d;
-    let t_d67fbb4216 = t_0cfdf31247 + t_bb2f848f90;
-    let t_a225a69648 = t_d67fbb4216 * xi5;
-    let t_c6ab051780 = pre.k_d83c1062c1 * t_e9e65eb998;
-    let t_f8012804ad = t_a225a69648 + t_c6ab051780;
-    let t_e54386217d = t_f8012804ad * xi4;
-    let t_e2c4ff3748 = t_0f9c98d063 + t_455c18a2a8 + t_a5ada2fa7c + t_e54386217d;
-    let t_8857033af7 = dxi1 * t_e2c4ff3748;
-    let t_cf423d5c6e = pre.k_00138dbb97 * t_4a58e5b87f;
-    let t_fddfb3e720 = pre.k_4d813f5f4d * t_d0d3e2ca51;
-    let t_43441eeeee = t_0267527a5b + t_8857033af7 + t_cf423d5c6e + t_fddfb3e720;
-    let t_1565c7fa41 = pre.k_98002dfb41 * t_9808b6c99c;
-    let t_8b0f132d5b = pre.k_8d1b17e257 * t_28d52c0f84;
-    let t_af7ea1f732 = t_1565c7fa41 + t_8b0f132d5b;
-    let t_3994926bb0 = t_28e37b45cc * t_af7ea1f732;
-    let t_e4c9eef5ea = pre.k_85655665f8 * t_0e0aa5906d;
-    let t_4183209fdf = t_3994926bb0 + t_e4c9eef5ea;
-    let t_2c05863104 = t_4183209fdf * xi4;
-    let t_210103513d = pre.k_f095706db1 * t_28d52c0f84;
-    let t_2f5d6c84b0 = pre.k_63ac459b54 * t_106d3bf6b6;
-    let t_e40305de2a = pre.k_f3238615f0 * t_9808b6c99c;
-    let t_86caa3c099 = t_210103513d + t_2f5d6c84b0 + t_e40305de2a;
-    let t_689e1c9470 = t_86caa3c099 * t_baaa521035;
-    let t_20e749ec52 = pre.k_f5aef497be * t_6fda49d7f2 * t_8f30b3b4d1;
-    let t_c82ae06754 = pre.k_514aa279c6 * t_c0b8c88091;
-    let t_dfa1cea7fe = pre.k_6448e46294 * t_89dd23f84c;
-    let t_20081b161d = t_c82ae06754 + t_dfa1cea7fe;
-    let t_12a4c57775 = t_20081b161d * xi4;
-    let t_33349466a2 = pre.k_2857926bf0 * t_eaf67880c2;
-    let t_39eb9fc272 = pre.k_65560309d9 * t_5c63c3c0af;
-    let t_9c6b8c680e = pre.k_27afa59c71 * t_cb1d5fe7ac;
-    let t_5b69a00069 = t_39eb9fc272 + t_9c6b8c680e;
-    let t_c5d18b4ff0 = t_5b69a00069 * xi5;
-    let t_114ddd2a71 = t_12a4c57775 + t_33349466a2 + t_c5d18b4ff0;
-    let t_a3915117af = t_114ddd2a71 * xi3;
-    let t_44461bf063 = pre.k_490544372e * t_7ccb59df7d;
-    let t_37a69679ab = pre.k_bcffe3ff65 * t_b8f6d0d6f7;
-    let t_534265a165 = pre.k_80925e4a77 * t_f2de75f05d;
-    let t_3243b7cfb6 = t_37a69679ab + t_534265a165;
-    let t_9e1307b28b = t_3243b7cfb6 * xi5;
-    let t_d5803c82f1 = t_44461bf063 + t_9e1307b28b;
-    let t_fe5a15cf6b = t_d5803c82f1 * xi4;
-    let t_6572063f38 = t_20e749ec52 + t_a3915117af + t_fe5a15cf6b;
-    let t_72be114191 = dxi2 * t_6572063f38;
-    let t_8182937006 = pre.k_e86ec0b14f * t_45a1a5a2b1;
-    let t_a770841d11 = pre.k_cf20cf36a2 * t_457c748e55;
-    let t_f147140170 = pre.k_fb16693dab * t_d4671208cd;
-    let t_3b5d8e66bd = t_8182937006 + t_a770841d11 + t_f147140170;
-    let t_7d6979ba55 = t_3b5d8e66bd * xi5;
-    let t_e55d3459a9 = t_2c05863104 + t_689e1c9470 + t_72be114191 + t_7d6979ba55;
-    let t_1d5268dee2 = pre.k_692f78da70 * t_72f1a8122e * t_eac1dac931;
-    let t_792ea196a3 = pre.k_8fb8954f27 * t_72f1a8122e * t_c5e49bd303;
-    let t_d2e676f2a3 = pre.k_9d58266edb * t_4569953eef;
-    let t_32ccfe821a = t_1d5268dee2 + t_792ea196a3 + t_d2e676f2a3;
-    let t_39618975c2 = dxi2 * t_32ccfe821a;
-    let t_2098bdff78 = dxi1 * t_511e3bff32;
-    let t_460776c95b = pre.k_23476a01ce * t_2098bdff78;
-    let t_96660eba0a = t_39618975c2 + t_460776c95b;
-    let t_8965de78af = dxi1 * t_2f5ada800b;
-    let t_3c9ed8c55a = pre.k_58eae36bbd * t_8965de78af;
-    let t_214631b9cd = pre.k_828f3d918b * t_28e37b45cc * t_baaa521035;
-    let t_42c1491822 = pre.k_e5331959fc * t_28e37b45cc * t_eac1dac931;
-    let t_dfb92389a2 = pre.k_873252be33 * t_40d1f96670;
-    let t_dc83886e8d = t_214631b9cd + t_42c1491822 + t_dfb92389a2;
-    let t_f230c4e330 = dxi2 * t_dc83886e8d;
-    let t_c8c5480d32 = t_3c9ed8c55a + t_f230c4e330;
-    let t_0eaa84957e = pre.k_d0118225e2 * t_baaa521035 * t_de331cf805;
-    let t_ba5698c3f8 = pre.k_a3e212a7b7 * t_c5e49bd303 * t_de331cf805;
-    let t_da0ae1d593 = pre.k_e3697e3b80 * t_146c3ff534;
-    let t_b4bc08365f = t_0eaa84957e + t_ba5698c3f8 + t_da0ae1d593;
-    let t_6daff1d972 = dxi2 * t_b4bc08365f;
-    let t_849b188e18 = dxi1 * t_76dd43490b;
-    let t_c06488691d = pre.k_1e33acfc54 * t_849b188e18;
-    let t_ff33840de5 = t_6daff1d972 + t_c06488691d;
-    let t_efa2c7476c = pre.k_e7fff92b13 * t_b6980a308b;
-    let t_0311e6744e = pre.k_f8ee693ca6 + t_efa2c7476c;
-    let t_33d20cbeab = t_0311e6744e * xi5;
-    let t_8db6b780d5 = pre.k_8739666bac * t_01acb724ac;
-    let t_53e2d40782 = pre.k_f8ee6a3ca6 + t_8db6b780d5;
-    let t_75fe9019fb = t_53e2d40782 * xi4;
-    let t_7e4ac28be6 = pre.k_0e0196e318 * t_eb103ff6da;
-    let t_65b6d23e77 = pre.k_f8ee6b3ca6 + t_7e4ac28be6;
-    let t_bca13c46cc = t_65b6d23e77 * xi3;
-    let t_142742c1c3 = t_33d20cbeab + t_75fe9019fb + t_bca13c46cc;
-    let t_858e19f7dd = dxi1 * t_142742c1c3;
-    let t_7dba43ba10 = dxi2 * t_511e3bff32;
-    let t_fe0558df80 = pre.k_c71ccc2d3c * t_7dba43ba10;
-    let t_d01371a0ec = t_858e19f7dd + t_fe0558df80;
-    let t_2a768b5049 = pre.k_123e4cefa7 * t_106d3bf6b6 * t_511e3bff32;
-    let t_4052f9d05f = pre.k_505db2a7d1 * t_2098bdff78;
-    let t_c0d6a4a023 = pre.k_e694befeb7 * t_2ef8458676;
-    let t_104872a3ac = pre.k_9b117a0543 * t_269fcf6978 * t_511e3bff32;
-    let t_1aed8a6bcf = pre.k_39e435c025 * t_2f8740a404 * t_511e3bff32;
-    let t_b8b6b5724b = pre.k_fa8ee2d99c * t_511e3bff32 * t_a03af6f1a9;
-    let t_acdf8a8213 = t_104872a3ac + t_1aed8a6bcf + t_b8b6b5724b;
-    let t_e4c7c9d80f = dxi2 * t_acdf8a8213;
-    let t_ea3458259b = pre.k_c40e9a1807 * t_4430fa62bf;
-    let t_28ccb4136f = t_2a768b5049 + t_4052f9d05f + t_c0d6a4a023 + t_e4c7c9d80f
-        + t_ea3458259b;
-    let t_f77a35ae17 = pre.k_ea80a59228 * t_72f1a8122e * t_7dba43ba10;
-    let t_bd36905af1 = pre.k_70630e9c88 + t_f77a35ae17;
-    let t_530a9624a1 = dxi2 * pre.k_058a6f5dd3 * t_17be75db08;
-    let t_1588e6a3cc = pre.k_89bc7d9c96 + t_530a9624a1;
-    let t_6ef16f8935 = dxi2 * pre.k_c3cc2e173f * t_b2c50dc993;
-    let t_b029e1d463 = pre.k_7ef3449c8f + t_6ef16f8935;
-    let t_feeb87ae50 = pre.k_337b3c77bc * t_cc46519fea;
-    let t_2ef7a8cd9b = pre.k_a4eb2ccb16 + t_feeb87ae50;
-    let t_00269f2611 = t_2ef7a8cd9b * xi5;
-    let t_d211495234 = pre.k_b2fc8eb1c2 * t_01acb724ac;
-    let t_7339dbe7a3 = pre.k_a4eb32cb16 + t_d211495234;
-    let t_af5dc7d933 = t_7339dbe7a3 * xi3;
-    let t_e22eeb8149 = pre.k_dc3c867c4c * t_57f7a72d21;
-    let t_3c9d19ae5f = pre.k_a4eb2bcb16 + t_e22eeb8149;
-    let t_c008ced9ef = t_3c9d19ae5f * xi4;
-    let t_930b687611 = t_00269f2611 + t_af5dc7d933 + t_c008ced9ef;
-    let t_221dd053a0 = dxi1 * t_930b687611;
-    let t_c02a9ebdfd = dxi2 * t_2f5ada800b;
-    let t_39ef5fd651 = pre.k_5f8efd8a90 * t_c02a9ebdfd;
-    let t_5b6415134c = t_221dd053a0 + t_39ef5fd651;
-    let t_748bd39baa = pre.k_1a2ab01f86 * t_5ab12c99bd;
-    let t_783426f95b = pre.k_1f5cc71c0c * t_ea70b39d21;
-    let t_98fb8c50ca = pre.k_03c84fac75 * t_28d52c0f84 * t_2f5ada800b;
-    let t_00dd4a1c7a = pre.k_ce01f6ceae * t_2f5ada800b * t_2f8740a404;
-    let t_aff0d94672 = pre.k_068a4faf9e * t_269fcf6978 * t_2f5ada800b;
-    let t_b577341274 = pre.k_506339ecb8 * t_2f5ada800b * t_a03af6f1a9;
-    let t_1354ff1f7b = t_00dd4a1c7a + t_aff0d94672 + t_b577341274;
-    let t_c892d56a01 = dxi2 * t_1354ff1f7b;
-    let t_f6e951d24f = pre.k_8686bb2494 * t_8965de78af;
-    let t_309128999c = t_748bd39baa + t_783426f95b + t_98fb8c50ca + t_c892d56a01
-        + t_f6e951d24f;
-    let t_b0c6a4ae81 = dxi2 * pre.k_335317a7fd * t_d3e215357f;
-    let t_df59d0b68a = pre.k_72d4a81f63 + t_b0c6a4ae81;
-    let t_ad887c20c2 = pre.k_0cd03d855c * t_28e37b45cc * t_c02a9ebdfd;
-    let t_48035964de = pre.k_38da1d1f43 + t_ad887c20c2;
-    let t_61b822fc8d = dxi2 * pre.k_b56ca77443 * t_c8802e183d;
-    let t_adae977277 = pre.k_403d361f46 + t_61b822fc8d;
-    let t_1110a6eb2c = pre.k_4a14f2cbde * t_b6980a308b;
-    let t_2b7a3ea11f = pre.k_3c6bc25a82 + t_1110a6eb2c;
-    let t_2e49da4080 = t_2b7a3ea11f * xi3;
-    let t_fa899d665f = pre.k_c8d8f6a644 * t_cc46519fea;
-    let t_1d1feb3bb0 = pre.k_3c6bc55a82 + t_fa899d665f;
-    let t_3d05268165 = t_1d1feb3bb0 * xi4;
-    let t_ae399bf3b0 = pre.k_fc7a5c9c21 * t_f8f1374240;
-    let t_313c685e16 = pre.k_3c6bc45a82 + t_ae399bf3b0;
-    let t_b1dac89e33 = t_313c685e16 * xi5;
-    let t_817cbdc985 = t_2e49da4080 + t_3d05268165 + t_b1dac89e33;
-    let t_9d8597fd36 = dxi1 * t_817cbdc985;
-    let t_f95a92a9c8 = dxi2 * pre.k_b65477986b * t_76dd43490b;
-    let t_dd9f2c740f = t_9d8597fd36 + t_f95a92a9c8;
-    let t_27a749c978 = pre.k_c6187fd2e0 * t_849b188e18;
-    let t_52ade696ec = pre.k_1067780808 * t_08f0637d96;
-    let t_663135cd3b = pre.k_47cd7f3707 * t_1e376263b4;
-    let t_20e457a5ff = pre.k_f869bcee21 * t_76dd43490b * t_a03af6f1a9;
-    let t_371ba8ddff = pre.k_024e2beb5e * t_2f8740a404 * t_76dd43490b;
-    let t_57af826b41 = pre.k_edc809c9ce * t_269fcf6978 * t_76dd43490b;
-    let t_8c35c85f8e = t_20e457a5ff + t_371ba8ddff + t_57af826b41;
-    let t_b0910aa89f = dxi2 * t_8c35c85f8e;
-    let t_b664c881d8 = pre.k_cdd18f043c * t_76dd43490b * t_9808b6c99c;
-    let t_fb51824707 = t_27a749c978 + t_52ade696ec + t_663135cd3b + t_b0910aa89f
-        + t_b664c881d8;
-    let t_6ebe0c897c = dxi2 * pre.k_367dcfa83b * t_534cc2d1dd;
-    let t_76af01ee72 = pre.k_223212403f + t_6ebe0c897c;
-    let t_be1eea7ad2 = dxi2 * pre.k_e598cd0b3b * t_5cedd1b435;
-    let t_a68e1ebe50 = pre.k_5f929d4062 + t_be1eea7ad2;
-    let t_efd48a892f = dxi2 * pre.k_57dff443ee * t_9e46080cfa;
-    let t_f54e7337ca = pre.k_54e474405c + t_efd48a892f;
-    [
-        t_f4c368814a,
-        t_d7b9aae794,
-        t_4331619472,
-        t_331a709850,
-        t_e6800bfa47,
-        t_b0acb20107,
-        t_01fb451391,
-        t_13e3c61aa3,
-        t_13f124a7d1,
-        t_7b0a581980,
-        t_cbda33e3f1,
-        t_7f08aa1dca,
-        T::c(0.0),
-        t_aa94cefe22,
-        t_5ad9821d50,
-        t_93905f213d,
-        t_ff1e204aa3,
-        t_a977fba6ba,
-        T::c(0.0),
-        t_47e3cab991,
-        t_8ec2dbd403,
-        t_42d38cfe98,
-        t_53244305a1,
-        t_1b0bb04940,
-        T::c(0.0),
-        t_b51e9c2d7e,
-        t_853f319f63,
-        t_621772f077,
-        t_a3f67e5cf0,
-        t_72a6a6cc1f,
-        T::c(0.0),
-        t_a043ebd48b,
-        t_44575ac7f2,
-        t_5cc2a82164,
-        t_59eddd6dbe,
-        t_b5e8d73b44,
-        t_daf8d50d99,
-        t_b1a1aff270,
-        t_6707e241ac,
-        t_691c76e116,
-        t_eec2c45f6c,
-        t_09759f1e6a,
-        t_2209e440ac,
-        t_2c28b4aba5,
-        t_c1a2838950,
-        t_1266c6af39,
-        t_3793264e20,
-        t_47ec12ad25,
-        T::c(0.0),
-        t_43441eeeee,
-        t_e55d3459a9,
-        t_96660eba0a,
-        t_c8c5480d32,
-        t_ff33840de5,
-        T::c(0.0),
-        t_d01371a0ec,
-        t_28ccb4136f,
-        t_bd36905af1,
-        t_1588e6a3cc,
-        t_b029e1d463,
-        T::c(0.0),
-        t_5b6415134c,
-        t_309128999c,
-        t_df59d0b68a,
-        t_48035964de,
-        t_adae977277,
-        T::c(0.0),
-        t_dd9f2c740f,
-        t_fb51824707,
-        t_76af01ee72,
-        t_a68e1ebe50,
-        t_f54e7337ca,
-    ]
+) -> [T; 0] {
+    []
 }
 ///dr/du (row-major: equation, input) of the residual r = f - M a.
 ///
 ///Outputs, by index:
-///- `0`: dr[0]/dthrust
-///- `1`: dr[0]/dsliding
-///- `2`: dr[0]/dcontact_a
-///- `3`: dr[0]/dcontact_d
-///- `4`: dr[1]/dthrust
-///- `5`: dr[1]/dsliding
-///- `6`: dr[1]/dcontact_a
-///- `7`: dr[1]/dcontact_d
-///- `8`: dr[2]/dthrust
-///- `9`: dr[2]/dsliding
-///- `10`: dr[2]/dcontact_a
-///- `11`: dr[2]/dcontact_d
-///- `12`: dr[3]/dthrust
-///- `13`: dr[3]/dsliding
-///- `14`: dr[3]/dcontact_a
-///- `15`: dr[3]/dcontact_d
-///- `16`: dr[4]/dthrust
-///- `17`: dr[4]/dsliding
-///- `18`: dr[4]/dcontact_a
-///- `19`: dr[4]/dcontact_d
-///- `20`: dr[5]/dthrust
-///- `21`: dr[5]/dsliding
-///- `22`: dr[5]/dcontact_a
-///- `23`: dr[5]/dcontact_d
 ///
-///Total ops: 194 per call (160 hoisted to `Prepared::new`; 373 in the expression trees before elimination).
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
 #[inline(always)]
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -20561,383 +7576,14 @@ pub fn input_jacobian<T: Real>(
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 24] {
-    let xi0 = q[0];
-    let xi1 = q[1];
-    let xi2 = q[2];
-    let xi3 = q[3];
-    let xi4 = q[4];
-    let xi5 = q[5];
-    let dxi0 = v[0];
-    let dxi1 = v[1];
-    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_16d03b34e1 = pre.k_eab03f89c5 * xi1;
-    let t_93fe69cec0 = pre.k_eab03e89c5 * xi0;
-    let t_a467dd0ce4 = dxi1 * pre.k_c83a583deb;
-    let t_e7a1036b65 = dxi0 * pre.k_c83a573deb;
-    let t_52ab4f916c = t_16d03b34e1 + t_93fe69cec0 + t_a467dd0ce4 + t_e7a1036b65;
-    let t_5f15e0e0bf = pre.k_18158a8938 * xi0;
-    let t_a0f64b3405 = dxi0 * pre.k_cb5e0306f7;
-    let t_b0ca642689 = pre.k_1815898938 * xi1;
-    let t_d9f64b5930 = dxi1 * pre.k_cb5e0206f7;
-    let t_1a0ffa4c88 = t_5f15e0e0bf + t_a0f64b3405 + t_b0ca642689 + t_d9f64b5930;
-    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
-    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
-    let t_80adcf841f = t_0966627d89 * xi2;
-    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
-    let t_76dd43490b = t_b3f0d3388e * xi2;
-    let t_674e3ac505 = t_76dd43490b * xi5;
-    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
-    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
-    let t_3f66dd6c49 = t_302b942d8d * xi2;
-    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
-    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
-    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
-    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_696a881b4e = t_2f5ada800b * xi4;
-    let t_86a0313663 = pre.k_6e9060818a * t_8693a5ec29;
-    let t_9140a70669 = pre.k_00f132f3ba * t_609dea5a76;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
-    let t_e286e51648 = t_674e3ac505 + t_696a881b4e + t_86a0313663 + t_9140a70669
-        + t_a10ed5bcf8;
-    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
-    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
-    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
-    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
-    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
-    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
-    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
-    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
-    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
-    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
-    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
-    let t_e23b54cda9 = t_7243cdce67 * xi4;
-    let t_5c3c545c6e = pre.k_65a31a6ad7 * t_e23b54cda9;
-    let t_b09caee74b = pre.k_8b334c4892 * xi2_past_support;
-    let t_fc0e218eac = pre.k_8b334d4892 + t_b09caee74b;
-    let t_238e49aa3e = t_fc0e218eac * xi2_past_support;
-    let t_f6b338b0c8 = pre.k_8b33524892 + t_238e49aa3e;
-    let t_049a557c4d = t_2057b5de49 * t_f6b338b0c8;
-    let t_c05e9a0be2 = pre.k_20c4b7e1ef * xi2;
-    let t_851aa198c7 = pre.k_20c4bae1ef + t_c05e9a0be2;
-    let t_3e1924dd8d = t_851aa198c7 * xi2;
-    let t_f51a32e0a4 = pre.k_20c4b9e1ef + t_3e1924dd8d;
-    let t_b14c0d1e9e = t_f51a32e0a4 * xi2;
-    let t_bd08ffac49 = pre.k_8ac3621ba3 + t_b14c0d1e9e;
-    let t_eca266f0a8 = t_bd08ffac49 * xi2;
-    let t_f35887d016 = t_049a557c4d + t_eca266f0a8;
-    let t_f391148c6d = t_f35887d016 * xi5;
-    let t_bb66a48d3f = pre.k_bfda18f5a1 * t_f391148c6d;
-    let t_bf1cf7854a = t_5c3c545c6e + t_bb66a48d3f;
-    let t_250ee91b6c = t_bf1cf7854a * xi4;
-    let t_0e4177c8c1 = pre.k_44f05bd830 * xi2;
-    let t_e5594a3455 = pre.k_44f05cd830 + t_0e4177c8c1;
-    let t_7044830556 = t_e5594a3455 * xi2;
-    let t_be3a18ec2f = pre.k_44f055d830 + t_7044830556;
-    let t_673d41f35f = t_be3a18ec2f * xi2;
-    let t_8337a55948 = pre.k_44f056d830 + t_673d41f35f;
-    let t_4bbcc30999 = t_8337a55948 * xi2;
-    let t_390ff8fc9d = pre.k_794c729db1 + t_4bbcc30999;
-    let t_646ed6c4c4 = t_390ff8fc9d * xi2;
-    let t_6fda49d7f2 = xi5 * xi5;
-    let t_4285936bff = pre.k_d41b6ad18f * t_646ed6c4c4 * t_6fda49d7f2;
-    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
-    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
-    let t_c1949e0ed6 = t_158ebc961e * xi2;
-    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
-    let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_1a8a03b414 = t_cfe9eea767 * xi3;
-    let t_6dceacd3f4 = pre.k_796870e5a7 * t_1a8a03b414;
-    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
-    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
-    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
-    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
-    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
-    let t_3d74ecc5fc = t_61dd73a590 * xi2;
-    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
-    let t_fae6b50678 = t_6100624c85 * xi2;
-    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
-    let t_79b4193e3a = t_ca6962d9a3 * xi4;
-    let t_982b35cbf6 = pre.k_ecf9208f83 * t_79b4193e3a;
-    let t_ceabe8fea2 = pre.k_5ed2454fd4 * xi2;
-    let t_17a5378dba = pre.k_5ed2424fd4 + t_ceabe8fea2;
-    let t_5e0cf775df = t_17a5378dba * xi2;
-    let t_502ac647da = pre.k_5ed2434fd4 + t_5e0cf775df;
-    let t_a5f34a48ce = t_502ac647da * xi2;
-    let t_6d7a32a78e = pre.k_f70b304e93 + t_a5f34a48ce;
-    let t_76bf7f78bc = t_6d7a32a78e * xi2;
-    let t_1d99136cd7 = t_76bf7f78bc * xi5;
-    let t_ac0d5e55ea = pre.k_95921099a6 * t_1d99136cd7;
-    let t_650ee7ade1 = t_6dceacd3f4 + t_982b35cbf6 + t_ac0d5e55ea;
-    let t_bd6271d36b = t_650ee7ade1 * xi3;
-    let t_e932c180b0 = t_250ee91b6c + t_4285936bff + t_bd6271d36b;
-    let t_6d6289d680 = t_609dea5a76 * t_e932c180b0;
-    let t_26f15d4fc3 = dxi0 * pre.k_74d9416e2c;
-    let t_35575e8040 = pre.k_bf6e2368cd * xi1;
-    let t_a4d3af058d = dxi1 * pre.k_74d9406e2c;
-    let t_e45a2dea29 = pre.k_bf6e2468cd * xi0;
-    let t_9e2994707c = t_26f15d4fc3 + t_35575e8040 + t_a4d3af058d + t_e45a2dea29;
-    let t_14980e58b4 = pre.k_e339e0baa8 * xi0;
-    let t_8ad883cc1a = dxi1 * pre.k_25ed18cc3b;
-    let t_bc5937e083 = pre.k_e339e1baa8 * xi1;
-    let t_c6de5a7cae = dxi0 * pre.k_25ed17cc3b;
-    let t_e2d61b2b7f = t_14980e58b4 + t_8ad883cc1a + t_bc5937e083 + t_c6de5a7cae;
-    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_876327a6f0 = pre.k_1413006073 * t_9d412dc3b2;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
-    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
-    let t_c9e5c82fce = t_e002a51ee7 * xi2;
-    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
-    let t_eac1dac931 = t_de331cf805 * xi5;
-    let t_03e30272e1 = pre.k_176c57e6e3 * t_72f1a8122e * t_eac1dac931;
-    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
-    let t_2f3e7e712b = pre.k_e5c8c2988d * t_bc3db0bdc4 * xi3;
-    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
-    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
-    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
-    let t_61d3cbf72f = pre.k_3e2bafcb7b * t_28e37b45cc * t_72f1a8122e * xi4;
-    let t_fffab09644 = t_03e30272e1 + t_2f3e7e712b + t_61d3cbf72f;
-    let t_a6969d0c5b = t_fffab09644 * xi3;
-    let t_bf0efd3aa5 = t_de331cf805 * t_de331cf805;
-    let t_a6f84d562f = pre.k_214e6c1d63 * t_6fda49d7f2 * t_bf0efd3aa5;
-    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
-    let t_00f8020a7f = pre.k_b2fed9c954 * t_435c294df8 * xi4;
-    let t_11a7a88d71 = pre.k_4367b89c14 * t_28e37b45cc * t_eac1dac931;
-    let t_2600972032 = t_00f8020a7f + t_11a7a88d71;
-    let t_f8a601215e = t_2600972032 * xi4;
-    let t_544bce6ddf = t_876327a6f0 + t_a6969d0c5b + t_a6f84d562f + t_f8a601215e;
-    let t_aa24328da8 = t_544bce6ddf * t_8693a5ec29;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_cb17e185f8 = pre.k_fddf88ba2f * t_8693a5ec29 * t_eaec3b5d05;
-    let t_15a6ef5f21 = t_aa24328da8 + t_cb17e185f8;
-    let t_45b3dd9da7 = pre.k_c0e0e914ce * t_79b4193e3a;
-    let t_4dbdd3abc4 = pre.k_74fde67e57 * t_1d99136cd7;
-    let t_db515eb295 = pre.k_455199191d * t_1a8a03b414;
-    let t_2b34eccea4 = t_45b3dd9da7 + t_4dbdd3abc4 + t_db515eb295;
-    let t_0404d9bfbc = t_2b34eccea4 * t_8693a5ec29;
-    let t_abdffb7369 = pre.k_8ef9f05313 * t_f391148c6d;
-    let t_d7bcdba594 = pre.k_f5f82dd17b * t_ca6962d9a3 * xi3;
-    let t_ecfb98074d = pre.k_ce4a4f0086 * t_e23b54cda9;
-    let t_583bf58e61 = t_abdffb7369 + t_d7bcdba594 + t_ecfb98074d;
-    let t_27712cd46a = t_583bf58e61 * t_8693a5ec29;
-    let t_35b0b0deeb = pre.k_00768154d9 * t_f35887d016 * xi4;
-    let t_721007c254 = pre.k_24fad3216b * t_76bf7f78bc * xi3;
-    let t_d9835d6211 = pre.k_b47659a66e * t_646ed6c4c4 * xi5;
-    let t_039d824756 = t_35b0b0deeb + t_721007c254 + t_d9835d6211;
-    let t_e05dd44f0b = t_039d824756 * t_8693a5ec29;
-    [
-        t_609dea5a76,
-        T::c(0.0),
-        t_52ab4f916c,
-        t_1a0ffa4c88,
-        t_e286e51648,
-        t_6d6289d680,
-        t_9e2994707c,
-        t_e2d61b2b7f,
-        T::c(1.0),
-        t_15a6ef5f21,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_0404d9bfbc,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_27712cd46a,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_e05dd44f0b,
-        T::c(0.0),
-        T::c(0.0),
-    ]
+) -> [T; 0] {
+    []
 }
 ///dr/dp (row-major: equation, parameter) of the residual r = f - M a.
 ///
 ///Outputs, by index:
-///- `0`: dr[0]/dgravity
-///- `1`: dr[0]/dchassis_mass
-///- `2`: dr[0]/dstabilizer_mass
-///- `3`: dr[0]/dturret_mass
-///- `4`: dr[0]/dcarriage_mass
-///- `5`: dr[0]/dramp_mass_per_length
-///- `6`: dr[0]/drocket_mass
-///- `7`: dr[0]/dground_stiffness
-///- `8`: dr[0]/dgirder_stiffness
-///- `9`: dr[0]/dgirder_arm
-///- `10`: dr[0]/dramp_modulus
-///- `11`: dr[0]/dramp_area_moment
-///- `12`: dr[0]/dfriction
-///- `13`: dr[0]/delevation_deg
-///- `14`: dr[0]/dpivot_x
-///- `15`: dr[0]/dpivot_z
-///- `16`: dr[0]/dturret_x
-///- `17`: dr[0]/dturret_z
-///- `18`: dr[0]/dcarriage_z
-///- `19`: dr[0]/dsupport_a
-///- `20`: dr[0]/dsupport_d
-///- `21`: dr[0]/dcm_height
-///- `22`: dr[0]/dramp_support
-///- `23`: dr[0]/dramp_length
-///- `24`: dr[0]/dchassis_pitch_inertia
-///- `25`: dr[0]/dground_damping
-///- `26`: dr[0]/dgirder_damping
-///- `27`: dr[0]/dramp_damping
-///- `28`: dr[0]/driding_mass
-///- `29`: dr[1]/dgravity
-///- `30`: dr[1]/dchassis_mass
-///- `31`: dr[1]/dstabilizer_mass
-///- `32`: dr[1]/dturret_mass
-///- `33`: dr[1]/dcarriage_mass
-///- `34`: dr[1]/dramp_mass_per_length
-///- `35`: dr[1]/drocket_mass
-///- `36`: dr[1]/dground_stiffness
-///- `37`: dr[1]/dgirder_stiffness
-///- `38`: dr[1]/dgirder_arm
-///- `39`: dr[1]/dramp_modulus
-///- `40`: dr[1]/dramp_area_moment
-///- `41`: dr[1]/dfriction
-///- `42`: dr[1]/delevation_deg
-///- `43`: dr[1]/dpivot_x
-///- `44`: dr[1]/dpivot_z
-///- `45`: dr[1]/dturret_x
-///- `46`: dr[1]/dturret_z
-///- `47`: dr[1]/dcarriage_z
-///- `48`: dr[1]/dsupport_a
-///- `49`: dr[1]/dsupport_d
-///- `50`: dr[1]/dcm_height
-///- `51`: dr[1]/dramp_support
-///- `52`: dr[1]/dramp_length
-///- `53`: dr[1]/dchassis_pitch_inertia
-///- `54`: dr[1]/dground_damping
-///- `55`: dr[1]/dgirder_damping
-///- `56`: dr[1]/dramp_damping
-///- `57`: dr[1]/driding_mass
-///- `58`: dr[2]/dgravity
-///- `59`: dr[2]/dchassis_mass
-///- `60`: dr[2]/dstabilizer_mass
-///- `61`: dr[2]/dturret_mass
-///- `62`: dr[2]/dcarriage_mass
-///- `63`: dr[2]/dramp_mass_per_length
-///- `64`: dr[2]/drocket_mass
-///- `65`: dr[2]/dground_stiffness
-///- `66`: dr[2]/dgirder_stiffness
-///- `67`: dr[2]/dgirder_arm
-///- `68`: dr[2]/dramp_modulus
-///- `69`: dr[2]/dramp_area_moment
-///- `70`: dr[2]/dfriction
-///- `71`: dr[2]/delevation_deg
-///- `72`: dr[2]/dpivot_x
-///- `73`: dr[2]/dpivot_z
-///- `74`: dr[2]/dturret_x
-///- `75`: dr[2]/dturret_z
-///- `76`: dr[2]/dcarriage_z
-///- `77`: dr[2]/dsupport_a
-///- `78`: dr[2]/dsupport_d
-///- `79`: dr[2]/dcm_height
-///- `80`: dr[2]/dramp_support
-///- `81`: dr[2]/dramp_length
-///- `82`: dr[2]/dchassis_pitch_inertia
-///- `83`: dr[2]/dground_damping
-///- `84`: dr[2]/dgirder_damping
-///- `85`: dr[2]/dramp_damping
-///- `86`: dr[2]/driding_mass
-///- `87`: dr[3]/dgravity
-///- `88`: dr[3]/dchassis_mass
-///- `89`: dr[3]/dstabilizer_mass
-///- `90`: dr[3]/dturret_mass
-///- `91`: dr[3]/dcarriage_mass
-///- `92`: dr[3]/dramp_mass_per_length
-///- `93`: dr[3]/drocket_mass
-///- `94`: dr[3]/dground_stiffness
-///- `95`: dr[3]/dgirder_stiffness
-///- `96`: dr[3]/dgirder_arm
-///- `97`: dr[3]/dramp_modulus
-///- `98`: dr[3]/dramp_area_moment
-///- `99`: dr[3]/dfriction
-///- `100`: dr[3]/delevation_deg
-///- `101`: dr[3]/dpivot_x
-///- `102`: dr[3]/dpivot_z
-///- `103`: dr[3]/dturret_x
-///- `104`: dr[3]/dturret_z
-///- `105`: dr[3]/dcarriage_z
-///- `106`: dr[3]/dsupport_a
-///- `107`: dr[3]/dsupport_d
-///- `108`: dr[3]/dcm_height
-///- `109`: dr[3]/dramp_support
-///- `110`: dr[3]/dramp_length
-///- `111`: dr[3]/dchassis_pitch_inertia
-///- `112`: dr[3]/dground_damping
-///- `113`: dr[3]/dgirder_damping
-///- `114`: dr[3]/dramp_damping
-///- `115`: dr[3]/driding_mass
-///- `116`: dr[4]/dgravity
-///- `117`: dr[4]/dchassis_mass
-///- `118`: dr[4]/dstabilizer_mass
-///- `119`: dr[4]/dturret_mass
-///- `120`: dr[4]/dcarriage_mass
-///- `121`: dr[4]/dramp_mass_per_length
-///- `122`: dr[4]/drocket_mass
-///- `123`: dr[4]/dground_stiffness
-///- `124`: dr[4]/dgirder_stiffness
-///- `125`: dr[4]/dgirder_arm
-///- `126`: dr[4]/dramp_modulus
-///- `127`: dr[4]/dramp_area_moment
-///- `128`: dr[4]/dfriction
-///- `129`: dr[4]/delevation_deg
-///- `130`: dr[4]/dpivot_x
-///- `131`: dr[4]/dpivot_z
-///- `132`: dr[4]/dturret_x
-///- `133`: dr[4]/dturret_z
-///- `134`: dr[4]/dcarriage_z
-///- `135`: dr[4]/dsupport_a
-///- `136`: dr[4]/dsupport_d
-///- `137`: dr[4]/dcm_height
-///- `138`: dr[4]/dramp_support
-///- `139`: dr[4]/dramp_length
-///- `140`: dr[4]/dchassis_pitch_inertia
-///- `141`: dr[4]/dground_damping
-///- `142`: dr[4]/dgirder_damping
-///- `143`: dr[4]/dramp_damping
-///- `144`: dr[4]/driding_mass
-///- `145`: dr[5]/dgravity
-///- `146`: dr[5]/dchassis_mass
-///- `147`: dr[5]/dstabilizer_mass
-///- `148`: dr[5]/dturret_mass
-///- `149`: dr[5]/dcarriage_mass
-///- `150`: dr[5]/dramp_mass_per_length
-///- `151`: dr[5]/drocket_mass
-///- `152`: dr[5]/dground_stiffness
-///- `153`: dr[5]/dgirder_stiffness
-///- `154`: dr[5]/dgirder_arm
-///- `155`: dr[5]/dramp_modulus
-///- `156`: dr[5]/dramp_area_moment
-///- `157`: dr[5]/dfriction
-///- `158`: dr[5]/delevation_deg
-///- `159`: dr[5]/dpivot_x
-///- `160`: dr[5]/dpivot_z
-///- `161`: dr[5]/dturret_x
-///- `162`: dr[5]/dturret_z
-///- `163`: dr[5]/dcarriage_z
-///- `164`: dr[5]/dsupport_a
-///- `165`: dr[5]/dsupport_d
-///- `166`: dr[5]/dcm_height
-///- `167`: dr[5]/dramp_support
-///- `168`: dr[5]/dramp_length
-///- `169`: dr[5]/dchassis_pitch_inertia
-///- `170`: dr[5]/dground_damping
-///- `171`: dr[5]/dgirder_damping
-///- `172`: dr[5]/dramp_damping
-///- `173`: dr[5]/driding_mass
 ///
-///Total ops: 2170 per call (5160 hoisted to `Prepared::new`; 95450 in the expression trees before elimination).
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -20945,1784 +7591,333 @@ pub fn parameter_jacobian<T: Real>(
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 174] {
-    let xi0 = q[0];
+) -> [T; 0] {
+    []
+}
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dxi0
+///- `1`: d(ground_compression_a)/dxi1
+///- `2`: d(ground_compression_a)/dxi2
+///- `3`: d(ground_compression_a)/dxi3
+///- `4`: d(ground_compression_a)/dxi4
+///- `5`: d(ground_compression_a)/dxi5
+///- `6`: d(ground_compression_a)/ddxi0
+///- `7`: d(ground_compression_a)/ddxi1
+///- `8`: d(ground_compression_a)/ddxi2
+///- `9`: d(ground_compression_a)/ddxi3
+///- `10`: d(ground_compression_a)/ddxi4
+///- `11`: d(ground_compression_a)/ddxi5
+///- `12`: d(ground_compression_d)/dxi0
+///- `13`: d(ground_compression_d)/dxi1
+///- `14`: d(ground_compression_d)/dxi2
+///- `15`: d(ground_compression_d)/dxi3
+///- `16`: d(ground_compression_d)/dxi4
+///- `17`: d(ground_compression_d)/dxi5
+///- `18`: d(ground_compression_d)/ddxi0
+///- `19`: d(ground_compression_d)/ddxi1
+///- `20`: d(ground_compression_d)/ddxi2
+///- `21`: d(ground_compression_d)/ddxi3
+///- `22`: d(ground_compression_d)/ddxi4
+///- `23`: d(ground_compression_d)/ddxi5
+///- `24`: d(tip_deflection)/dxi0
+///- `25`: d(tip_deflection)/dxi1
+///- `26`: d(tip_deflection)/dxi2
+///- `27`: d(tip_deflection)/dxi3
+///- `28`: d(tip_deflection)/dxi4
+///- `29`: d(tip_deflection)/dxi5
+///- `30`: d(tip_deflection)/ddxi0
+///- `31`: d(tip_deflection)/ddxi1
+///- `32`: d(tip_deflection)/ddxi2
+///- `33`: d(tip_deflection)/ddxi3
+///- `34`: d(tip_deflection)/ddxi4
+///- `35`: d(tip_deflection)/ddxi5
+///- `36`: d(tip_direction)/dxi0
+///- `37`: d(tip_direction)/dxi1
+///- `38`: d(tip_direction)/dxi2
+///- `39`: d(tip_direction)/dxi3
+///- `40`: d(tip_direction)/dxi4
+///- `41`: d(tip_direction)/dxi5
+///- `42`: d(tip_direction)/ddxi0
+///- `43`: d(tip_direction)/ddxi1
+///- `44`: d(tip_direction)/ddxi2
+///- `45`: d(tip_direction)/ddxi3
+///- `46`: d(tip_direction)/ddxi4
+///- `47`: d(tip_direction)/ddxi5
+///- `48`: d(rocket_x)/dxi0
+///- `49`: d(rocket_x)/dxi1
+///- `50`: d(rocket_x)/dxi2
+///- `51`: d(rocket_x)/dxi3
+///- `52`: d(rocket_x)/dxi4
+///- `53`: d(rocket_x)/dxi5
+///- `54`: d(rocket_x)/ddxi0
+///- `55`: d(rocket_x)/ddxi1
+///- `56`: d(rocket_x)/ddxi2
+///- `57`: d(rocket_x)/ddxi3
+///- `58`: d(rocket_x)/ddxi4
+///- `59`: d(rocket_x)/ddxi5
+///- `60`: d(rocket_z)/dxi0
+///- `61`: d(rocket_z)/dxi1
+///- `62`: d(rocket_z)/dxi2
+///- `63`: d(rocket_z)/dxi3
+///- `64`: d(rocket_z)/dxi4
+///- `65`: d(rocket_z)/dxi5
+///- `66`: d(rocket_z)/ddxi0
+///- `67`: d(rocket_z)/ddxi1
+///- `68`: d(rocket_z)/ddxi2
+///- `69`: d(rocket_z)/ddxi3
+///- `70`: d(rocket_z)/ddxi4
+///- `71`: d(rocket_z)/ddxi5
+///- `72`: d(d/dt ground_compression_a)/dxi0
+///- `73`: d(d/dt ground_compression_a)/dxi1
+///- `74`: d(d/dt ground_compression_a)/dxi2
+///- `75`: d(d/dt ground_compression_a)/dxi3
+///- `76`: d(d/dt ground_compression_a)/dxi4
+///- `77`: d(d/dt ground_compression_a)/dxi5
+///- `78`: d(d/dt ground_compression_a)/ddxi0
+///- `79`: d(d/dt ground_compression_a)/ddxi1
+///- `80`: d(d/dt ground_compression_a)/ddxi2
+///- `81`: d(d/dt ground_compression_a)/ddxi3
+///- `82`: d(d/dt ground_compression_a)/ddxi4
+///- `83`: d(d/dt ground_compression_a)/ddxi5
+///- `84`: d(d/dt ground_compression_d)/dxi0
+///- `85`: d(d/dt ground_compression_d)/dxi1
+///- `86`: d(d/dt ground_compression_d)/dxi2
+///- `87`: d(d/dt ground_compression_d)/dxi3
+///- `88`: d(d/dt ground_compression_d)/dxi4
+///- `89`: d(d/dt ground_compression_d)/dxi5
+///- `90`: d(d/dt ground_compression_d)/ddxi0
+///- `91`: d(d/dt ground_compression_d)/ddxi1
+///- `92`: d(d/dt ground_compression_d)/ddxi2
+///- `93`: d(d/dt ground_compression_d)/ddxi3
+///- `94`: d(d/dt ground_compression_d)/ddxi4
+///- `95`: d(d/dt ground_compression_d)/ddxi5
+///- `96`: d(d/dt tip_deflection)/dxi0
+///- `97`: d(d/dt tip_deflection)/dxi1
+///- `98`: d(d/dt tip_deflection)/dxi2
+///- `99`: d(d/dt tip_deflection)/dxi3
+///- `100`: d(d/dt tip_deflection)/dxi4
+///- `101`: d(d/dt tip_deflection)/dxi5
+///- `102`: d(d/dt tip_deflection)/ddxi0
+///- `103`: d(d/dt tip_deflection)/ddxi1
+///- `104`: d(d/dt tip_deflection)/ddxi2
+///- `105`: d(d/dt tip_deflection)/ddxi3
+///- `106`: d(d/dt tip_deflection)/ddxi4
+///- `107`: d(d/dt tip_deflection)/ddxi5
+///- `108`: d(d/dt tip_direction)/dxi0
+///- `109`: d(d/dt tip_direction)/dxi1
+///- `110`: d(d/dt tip_direction)/dxi2
+///- `111`: d(d/dt tip_direction)/dxi3
+///- `112`: d(d/dt tip_direction)/dxi4
+///- `113`: d(d/dt tip_direction)/dxi5
+///- `114`: d(d/dt tip_direction)/ddxi0
+///- `115`: d(d/dt tip_direction)/ddxi1
+///- `116`: d(d/dt tip_direction)/ddxi2
+///- `117`: d(d/dt tip_direction)/ddxi3
+///- `118`: d(d/dt tip_direction)/ddxi4
+///- `119`: d(d/dt tip_direction)/ddxi5
+///- `120`: d(d/dt rocket_x)/dxi0
+///- `121`: d(d/dt rocket_x)/dxi1
+///- `122`: d(d/dt rocket_x)/dxi2
+///- `123`: d(d/dt rocket_x)/dxi3
+///- `124`: d(d/dt rocket_x)/dxi4
+///- `125`: d(d/dt rocket_x)/dxi5
+///- `126`: d(d/dt rocket_x)/ddxi0
+///- `127`: d(d/dt rocket_x)/ddxi1
+///- `128`: d(d/dt rocket_x)/ddxi2
+///- `129`: d(d/dt rocket_x)/ddxi3
+///- `130`: d(d/dt rocket_x)/ddxi4
+///- `131`: d(d/dt rocket_x)/ddxi5
+///- `132`: d(d/dt rocket_z)/dxi0
+///- `133`: d(d/dt rocket_z)/dxi1
+///- `134`: d(d/dt rocket_z)/dxi2
+///- `135`: d(d/dt rocket_z)/dxi3
+///- `136`: d(d/dt rocket_z)/dxi4
+///- `137`: d(d/dt rocket_z)/dxi5
+///- `138`: d(d/dt rocket_z)/ddxi0
+///- `139`: d(d/dt rocket_z)/ddxi1
+///- `140`: d(d/dt rocket_z)/ddxi2
+///- `141`: d(d/dt rocket_z)/ddxi3
+///- `142`: d(d/dt rocket_z)/ddxi4
+///- `143`: d(d/dt rocket_z)/ddxi5
+///
+///Total ops: 123 per call (50 hoisted to `Prepared::new`; 889 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 144] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
     let xi4 = q[4];
     let xi5 = q[5];
-    let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi2 = v[2];
     let dxi3 = v[3];
     let dxi4 = v[4];
     let dxi5 = v[5];
-    let thrust = u[0];
-    let sliding = u[1];
-    let contact_a = u[2];
-    let contact_d = u[3];
-    let a0 = a[0];
-    let a1 = a[1];
-    let a2 = a[2];
-    let a3 = a[3];
-    let a4 = a[4];
-    let a5 = a[5];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let t_f41e431ebc = pre.k_2f280a6086 - a0;
-    let t_084e2d1baf = a1 * pre.k_4e5d2de537;
-    let t_422dce0d77 = a0 * T::c(-2.0);
-    let t_89a9f3e002 = pre.k_bf6f5e0e10 + t_084e2d1baf + t_422dce0d77;
-    let t_541d67b818 = a1 * pre.k_d38371205f;
-    let t_d376e2f350 = pre.k_f0d2b85be1 + t_541d67b818 - a0;
-    let t_96017a92d6 = a1 * pre.k_2809d02891;
-    let t_a5110c5a67 = pre.k_e1763dca8a + t_96017a92d6 - a0;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_081e501d0a = pre.k_174eaa7862 * xi3;
-    let t_7b876680bc = pre.k_c7620c139f * xi5;
-    let t_c5e9475177 = pre.k_d552f38d08 * xi4;
-    let t_7111b9db43 = t_081e501d0a + t_7b876680bc + t_c5e9475177;
-    let t_02bda5b20c = t_4169bae1ff * t_7111b9db43;
-    let t_1580640a61 = a1 * pre.k_dd80ce1297;
-    let t_7ae26d4ed4 = a5 * pre.k_8816bd8222;
-    let t_d16fd70894 = a4 * pre.k_8b1e4a538e;
-    let t_d36da99a77 = a3 * pre.k_26035bd29a;
-    let t_2e79689e0f = t_02bda5b20c + t_1580640a61 + t_7ae26d4ed4 + t_d16fd70894
-        + t_d36da99a77;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_1918c1fb13 = t_2e79689e0f * t_8693a5ec29;
-    let t_3cec7808da = a1 * pre.k_b33f61c544;
-    let t_414f024e4b = a0 * pre.k_b33f62c544;
-    let t_d30c3cd9bd = a1 * xi3;
-    let t_4c9c7b87c3 = pre.k_cb914c31b3 * t_d30c3cd9bd;
-    let t_4703060df8 = dxi3 * pre.k_3c67163297;
-    let t_61fde3ad7a = dxi5 * pre.k_b2490514ce;
-    let t_b4740c8b25 = dxi4 * pre.k_817d246ba9;
-    let t_b88d8a3953 = dxi1 * pre.k_4fa2a52961;
-    let t_d4a641eed7 = t_4703060df8 + t_61fde3ad7a + t_b4740c8b25 + t_b88d8a3953;
-    let t_7879b5ac9e = dxi1 * t_d4a641eed7;
-    let t_d30fa4d9bd = a1 * xi4;
-    let t_a2e27ae0a2 = pre.k_c2338725d1 * t_d30fa4d9bd;
-    let t_d312c8d9bd = a1 * xi5;
-    let t_c40ad0970b = pre.k_55c5eedc1b * t_d312c8d9bd;
-    let t_71454421f7 = t_4c9c7b87c3 + t_7879b5ac9e + t_a2e27ae0a2 + t_c40ad0970b;
-    let t_8e268551ee = t_609dea5a76 * t_71454421f7;
-    let t_5b01463d8b = pre.k_16362a0947 + t_1918c1fb13 + t_3cec7808da + t_414f024e4b
-        + t_8e268551ee;
-    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
-    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
-    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
-    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
-    let t_c5e49bd303 = t_28e37b45cc * xi4;
-    let t_0195b00e0e = dxi2 * t_c5e49bd303;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
-    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
-    let t_3f66dd6c49 = t_302b942d8d * xi2;
-    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
-    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
-    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_145254724e = t_609dea5a76 * xi2;
     let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
     let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
     let t_80adcf841f = t_0966627d89 * xi2;
     let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
     let t_76dd43490b = t_b3f0d3388e * xi2;
-    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
-    let t_e58061cb65 = t_4a58e5b87f + t_55b6e0efd5;
-    let t_8fe6121313 = t_d0d3e2ca51 + t_e58061cb65;
+    let t_674e3ac505 = t_76dd43490b * xi5;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_696a881b4e = t_2f5ada800b * xi4;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_5b6ce2fe10 = t_674e3ac505 + t_696a881b4e + t_a10ed5bcf8;
+    let t_8cf79f20b8 = t_5b6ce2fe10 * t_8693a5ec29;
+    let t_8698990309 = t_145254724e + t_8cf79f20b8;
+    let t_e3389388ed = pre.k_8ba39c7d52 - t_8698990309;
     let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
     let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
     let t_baaa521035 = t_72f1a8122e * xi3;
-    let t_b20963f024 = dxi2 * t_baaa521035;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_c5e49bd303 = t_28e37b45cc * xi4;
     let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
     let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
     let t_c9e5c82fce = t_e002a51ee7 * xi2;
     let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
     let t_eac1dac931 = t_de331cf805 * xi5;
-    let t_cab3bf2994 = dxi2 * t_eac1dac931;
-    let t_c1e5c9ff04 = t_0195b00e0e + t_8fe6121313 + t_b20963f024 + t_cab3bf2994;
-    let t_c271e9ca65 = T::c(-2.0) * t_c1e5c9ff04;
-    let t_fdd0c76e0f = dxi1 * xi2;
-    let t_feda941712 = t_c271e9ca65 + t_fdd0c76e0f;
-    let t_319cefc2af = dxi1 * t_feda941712;
-    let t_18852721ca = t_2f5ada800b * t_d30fa4d9bd;
-    let t_52a3e4e483 = t_76dd43490b * t_d312c8d9bd;
-    let t_e258c1e7de = t_511e3bff32 * t_d30c3cd9bd;
-    let t_66a9b053c1 = a2 + t_18852721ca + t_52a3e4e483 + t_e258c1e7de;
-    let t_5c39e3af2d = t_319cefc2af - t_66a9b053c1;
-    let t_12e90746a7 = t_5c39e3af2d * t_609dea5a76;
-    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
-    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
-    let t_9808b6c99c = dxi5 * t_de331cf805;
-    let t_8c01aa2ade = t_28d52c0f84 + t_9808b6c99c;
-    let t_483d9ecc59 = t_106d3bf6b6 + t_8c01aa2ade;
-    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
-    let t_4cf8df6158 = t_483d9ecc59 * t_c2b93ce6ff;
-    let t_23b17e48de = T::c(2.0) * dxi2;
-    let t_674e3ac505 = t_76dd43490b * xi5;
-    let t_696a881b4e = t_2f5ada800b * xi4;
-    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
-    let t_5b6ce2fe10 = t_674e3ac505 + t_696a881b4e + t_a10ed5bcf8;
+    let t_800174bf08 = t_baaa521035 + t_c5e49bd303 + t_eac1dac931;
+    let t_4e250f1b8f = t_609dea5a76 * t_800174bf08;
+    let t_83e8fbbd05 = t_4e250f1b8f - t_8693a5ec29;
+    let t_f4f6cdc134 = t_511e3bff32 * t_609dea5a76;
+    let t_7d77894fa4 = t_2f5ada800b * t_609dea5a76;
+    let t_25dd641ea0 = t_609dea5a76 * t_76dd43490b;
+    let t_7c93d7178a = t_5b6ce2fe10 * t_609dea5a76;
+    let t_f35fa7d120 = (-t_8693a5ec29) * xi2;
+    let t_3e4441240a = t_7c93d7178a + t_f35fa7d120;
+    let t_45ccbdd682 = pre.k_e63c9d814c + t_3e4441240a;
+    let t_96095c98ba = t_800174bf08 * t_8693a5ec29;
+    let t_3a25034b9a = t_609dea5a76 + t_96095c98ba;
+    let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
+    let t_acc6922e35 = t_2f5ada800b * t_8693a5ec29;
+    let t_53c63fb2ac = t_76dd43490b * t_8693a5ec29;
     let t_33fc45ebab = dxi1 * t_5b6ce2fe10;
-    let t_942f175d17 = t_23b17e48de + t_33fc45ebab;
-    let t_75173c09a4 = dxi1 * t_942f175d17;
-    let t_0094993d2e = a2 * t_de331cf805;
-    let t_640423a5af = pre.k_8e922d7189 * xi2;
-    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_c651c43914 = t_57ff7ce83b * t_cf5445d804;
-    let t_6ce3eb2f1a = t_0094993d2e + t_c651c43914;
-    let t_464a25b5fb = t_6ce3eb2f1a * xi5;
+    let t_08433134ae = dxi2 + t_33fc45ebab;
+    let t_d5511052d7 = -(t_08433134ae * t_609dea5a76);
+    let t_42ed905b78 = dxi2 * t_800174bf08;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_386a49b407 = t_42ed905b78 + t_d0d3e2ca51;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
+    let t_e58061cb65 = t_4a58e5b87f + t_55b6e0efd5;
+    let t_ac997ab744 = t_386a49b407 + t_e58061cb65;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_f78f0a6461 = t_fdd0c76e0f - t_ac997ab744;
+    let t_f536e828d7 = t_8693a5ec29 * t_f78f0a6461;
+    let t_00792d106e = t_d5511052d7 + t_f536e828d7;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_269fcf6978 = pre.k_435fa33984 * xi3;
     let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
     let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
-    let t_73e5b50fd6 = t_7f7d139370 * t_cf5445d804;
-    let t_9ed8d4f1bc = a2 * t_28e37b45cc;
-    let t_8baec1416f = t_73e5b50fd6 + t_9ed8d4f1bc;
-    let t_694bae0e4c = t_8baec1416f * xi4;
-    let t_16a176ef0e = a2 * t_72f1a8122e;
-    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
-    let t_c96945ab70 = t_16a176ef0e + t_5adf8a1a4c;
-    let t_c7c6239d6d = t_c96945ab70 * xi3;
-    let t_bfae35a592 = a5 * t_76dd43490b;
-    let t_e221affcd3 = a4 * t_2f5ada800b;
-    let t_3c15e6d0eb = t_bfae35a592 + t_e221affcd3;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_ccdb3777b8 = t_3c15e6d0eb + t_7062ff68c5;
-    let t_f66e084f5b = t_464a25b5fb + t_694bae0e4c + t_c7c6239d6d + t_ccdb3777b8;
-    let t_d308c8d9bd = a1 * xi2;
-    let t_f13e07c831 = t_4cf8df6158 + t_75173c09a4 + t_d308c8d9bd - t_f66e084f5b;
-    let t_5ef959aea4 = t_8693a5ec29 * t_f13e07c831;
-    let t_dc8620f102 = a1 * pre.k_f75c08eecb;
-    let t_4b68be2c9e = pre.k_21599d2509 + t_12e90746a7 + t_5ef959aea4 + t_dc8620f102
-        - a0;
-    let t_0a1e78e474 = contact_a * xi0;
-    let t_d3ba6d1fb7 = contact_d * xi0;
-    let t_16a2b22239 = t_0a1e78e474 + t_d3ba6d1fb7;
-    let t_223ba1ebf4 = contact_d * pre.k_4d4982fcc1;
-    let t_c0317f73e4 = contact_a * pre.k_4d497ffcc1;
-    let t_3253ff8d25 = t_223ba1ebf4 + t_c0317f73e4;
-    let t_1ce26b6877 = t_3253ff8d25 * xi1;
-    let t_8041e6aad8 = t_1ce26b6877 - t_16a2b22239;
-    let t_66eb86146f = a1 * pre.k_75808391e9;
-    let t_34da2adce9 = a1 * pre.k_366f1cbeae;
-    let t_0a219ce474 = contact_a * xi1;
-    let t_00cec125d7 = pre.k_3f4152cd11 * t_0a219ce474;
-    let t_8bed408ade = a1 * pre.k_2a6a576d20;
-    let t_303906a6a0 = contact_a * dxi1;
-    let t_cb97de27d1 = pre.k_ab14868754 * t_303906a6a0;
-    let t_1802ac4c9d = t_00cec125d7 + t_8bed408ade + t_cb97de27d1;
-    let t_e49283d356 = contact_d * dxi1;
-    let t_2055c8ca83 = pre.k_1d0010ed76 * t_e49283d356;
-    let t_d3b6c91fb7 = contact_d * xi1;
-    let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
-    let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
-    let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
-    let t_072cd9c6c8 = pre.k_19f4e40ce2 * t_d30c3cd9bd;
-    let t_366219c892 = pre.k_d113c125ed * t_d312c8d9bd;
-    let t_00258a5f72 = dxi4 * pre.k_6c33cc031e;
-    let t_55d5775d4f = dxi3 * pre.k_2ed2b1127b;
-    let t_d9c6930c26 = dxi5 * pre.k_2dfdbeaf61;
-    let t_890ae78bd6 = t_00258a5f72 + t_55d5775d4f + t_d9c6930c26;
-    let t_ae9f538f3e = dxi1 * t_890ae78bd6;
-    let t_b80bc7cbd6 = pre.k_98c8a447e9 * t_d30fa4d9bd;
-    let t_4ed065358c = t_072cd9c6c8 + t_366219c892 + t_ae9f538f3e + t_b80bc7cbd6;
-    let t_8824c449e9 = t_4ed065358c * t_609dea5a76;
-    let t_6245d06b85 = a4 * pre.k_0b24ac7dba;
-    let t_62e0f29979 = pre.k_731cf06195 * xi5;
-    let t_7c1b4ea362 = pre.k_039a36de9c * xi4;
-    let t_7df5a54bc7 = pre.k_1124d884a2 * xi3;
-    let t_b185749f0d = t_62e0f29979 + t_7c1b4ea362 + t_7df5a54bc7;
-    let t_6bb8c5bbb5 = t_4169bae1ff * t_b185749f0d;
-    let t_8ff3c36af3 = a5 * pre.k_ff453e0c94;
-    let t_ad563eb46d = a3 * pre.k_11f0c4f9bd;
-    let t_82bc48e31a = t_6245d06b85 + t_6bb8c5bbb5 + t_8ff3c36af3 + t_ad563eb46d;
-    let t_efd34b53b8 = t_82bc48e31a * t_8693a5ec29;
-    let t_1eb4896dd5 = t_8824c449e9 + t_efd34b53b8;
-    let t_53a3f37920 = a5 * pre.k_d0a5bb1623;
-    let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
-    let t_4899a2e8cd = pre.k_7a8fd201c3 * xi4;
-    let t_70703f280e = pre.k_cca81ca725 * xi5;
-    let t_c3c85ee27d = pre.k_29b6447812 * xi3;
-    let t_f16c2a551a = t_4899a2e8cd + t_70703f280e + t_c3c85ee27d;
-    let t_b1f60f1a78 = t_4169bae1ff * t_f16c2a551a;
-    let t_b27d9416aa = a4 * pre.k_62fb838068;
-    let t_fdcc9c7d40 = a3 * pre.k_3e45914825;
-    let t_c0caab0665 = t_53a3f37920 + t_a5a58c9d96 + t_b1f60f1a78 + t_b27d9416aa
-        + t_fdcc9c7d40;
-    let t_7072fd337a = t_8693a5ec29 * t_c0caab0665;
-    let t_ec33c79478 = a0 * pre.k_adc8cf0794;
-    let t_5eafc699eb = pre.k_9f0f7284b6 * t_d30c3cd9bd;
-    let t_760dcf67a3 = pre.k_285598bfa0 * t_d30fa4d9bd;
-    let t_b9e79e281d = pre.k_7b387252a1 * t_d312c8d9bd;
-    let t_1f9b9d5eb7 = dxi1 * pre.k_2cb959a95c;
-    let t_377895995c = dxi4 * pre.k_fbcc1c0f32;
-    let t_67b1a38ed5 = dxi3 * pre.k_1be577c05e;
-    let t_a0c212076e = dxi5 * pre.k_9ece33d9ce;
-    let t_63e9f26690 = t_1f9b9d5eb7 + t_377895995c + t_67b1a38ed5 + t_a0c212076e;
-    let t_f6261e8446 = dxi1 * t_63e9f26690;
-    let t_af8a265171 = t_5eafc699eb + t_760dcf67a3 + t_b9e79e281d + t_f6261e8446;
-    let t_ec918e4174 = t_609dea5a76 * t_af8a265171;
-    let t_f47234909c = a1 * pre.k_adc8d00794;
-    let t_cc8dbd562c = pre.k_7e5d74e03c + t_7072fd337a + t_ec33c79478 + t_ec918e4174
-        + t_f47234909c;
-    let t_3035f2a6a0 = contact_a * dxi0;
-    let t_e495e7d356 = contact_d * dxi0;
-    let t_07eecd2e9f = t_3035f2a6a0 + t_e495e7d356;
-    let t_69b012889a = contact_d * pre.k_4f1f8b2d3a;
-    let t_9465566bd4 = contact_a * pre.k_4f1f8e2d3a;
-    let t_7e0d7480da = t_69b012889a + t_9465566bd4;
-    let t_e534748891 = dxi1 * t_7e0d7480da;
-    let t_3ee0bb10cc = t_e534748891 - t_07eecd2e9f;
-    let t_63f6d8e803 = a1 * pre.k_838bc06adb;
-    let t_c169dd94ac = pre.k_af3e07f479 + t_63f6d8e803 - a0;
-    let t_c4226e0e41 = pre.k_8d86c8f7bc * xi5;
-    let t_e0360a3b32 = pre.k_163dd48aff * xi4;
-    let t_eae8ce9aaa = pre.k_77f7679b02 * xi3;
-    let t_db7ccf9a16 = t_c4226e0e41 + t_e0360a3b32 + t_eae8ce9aaa;
-    let t_1d9acb0bb4 = t_db7ccf9a16 * xi3;
-    let t_69b427c04c = pre.k_c981b1acdf * xi2;
-    let t_6fda49d7f2 = xi5 * xi5;
-    let t_9b8922b1cd = pre.k_ca1d341608 * t_6fda49d7f2;
-    let t_af00ce4313 = pre.k_67cae13cda * xi4;
-    let t_c7332a8ee6 = pre.k_27b4b1c50a * xi5;
-    let t_fd4ab8ada8 = t_af00ce4313 + t_c7332a8ee6;
-    let t_c48e6c9d30 = t_fd4ab8ada8 * xi4;
-    let t_4f070dd43f = pre.k_ae84804ede + t_1d9acb0bb4 + t_69b427c04c + t_9b8922b1cd
-        + t_c48e6c9d30;
-    let t_b29ee4444c = t_4f070dd43f * t_8693a5ec29;
-    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
-    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
-    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
-    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
-    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
-    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
-    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
-    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
-    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
-    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
-    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
-    let t_fc9e4b8cca = sliding * xi4;
-    let t_a63097a1a8 = t_7243cdce67 * t_fc9e4b8cca;
-    let t_339b8d6f8e = pre.k_b6ebda451a * t_a63097a1a8;
-    let t_544bc5e8a7 = pre.k_e44513955c * t_2f5ada800b;
-    let t_b09caee74b = pre.k_8b334c4892 * xi2_past_support;
-    let t_fc0e218eac = pre.k_8b334d4892 + t_b09caee74b;
-    let t_238e49aa3e = t_fc0e218eac * xi2_past_support;
-    let t_f6b338b0c8 = pre.k_8b33524892 + t_238e49aa3e;
-    let t_049a557c4d = t_2057b5de49 * t_f6b338b0c8;
-    let t_c05e9a0be2 = pre.k_20c4b7e1ef * xi2;
-    let t_851aa198c7 = pre.k_20c4bae1ef + t_c05e9a0be2;
-    let t_3e1924dd8d = t_851aa198c7 * xi2;
-    let t_f51a32e0a4 = pre.k_20c4b9e1ef + t_3e1924dd8d;
-    let t_b14c0d1e9e = t_f51a32e0a4 * xi2;
-    let t_bd08ffac49 = pre.k_8ac3621ba3 + t_b14c0d1e9e;
-    let t_eca266f0a8 = t_bd08ffac49 * xi2;
-    let t_f35887d016 = t_049a557c4d + t_eca266f0a8;
-    let t_fca1bf8cca = sliding * xi5;
-    let t_3871788a14 = t_f35887d016 * t_fca1bf8cca;
-    let t_a166aa388c = pre.k_cf8026af30 * t_3871788a14;
-    let t_ea3e1d0d6d = pre.k_f7e7ad268b + t_339b8d6f8e + t_544bc5e8a7 + t_a166aa388c;
-    let t_40090401e1 = t_ea3e1d0d6d * xi4;
-    let t_0aa4384be9 = pre.k_0e3124d0cd * t_76dd43490b;
-    let t_0e4177c8c1 = pre.k_44f05bd830 * xi2;
-    let t_e5594a3455 = pre.k_44f05cd830 + t_0e4177c8c1;
-    let t_7044830556 = t_e5594a3455 * xi2;
-    let t_be3a18ec2f = pre.k_44f055d830 + t_7044830556;
-    let t_673d41f35f = t_be3a18ec2f * xi2;
-    let t_8337a55948 = pre.k_44f056d830 + t_673d41f35f;
-    let t_4bbcc30999 = t_8337a55948 * xi2;
-    let t_390ff8fc9d = pre.k_794c729db1 + t_4bbcc30999;
-    let t_646ed6c4c4 = t_390ff8fc9d * xi2;
-    let t_c20faa2b88 = t_646ed6c4c4 * t_fca1bf8cca;
-    let t_2ad5234f46 = pre.k_d6df9ac882 * t_c20faa2b88;
-    let t_77977ac405 = pre.k_c62221b735 + t_0aa4384be9 + t_2ad5234f46;
-    let t_469f65ee00 = t_77977ac405 * xi5;
-    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
-    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
-    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
-    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
-    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
-    let t_3d74ecc5fc = t_61dd73a590 * xi2;
-    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
-    let t_fae6b50678 = t_6100624c85 * xi2;
-    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
-    let t_77d34939c0 = t_ca6962d9a3 * t_fc9e4b8cca;
-    let t_53f21fbcd8 = pre.k_2a0e50c8f2 * t_77d34939c0;
-    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
-    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
-    let t_c1949e0ed6 = t_158ebc961e * xi2;
-    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
-    let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_fca8cb8cca = sliding * xi3;
-    let t_afea73dfc8 = t_cfe9eea767 * t_fca8cb8cca;
-    let t_8ae8e17280 = pre.k_84aaffe701 * t_afea73dfc8;
-    let t_ceabe8fea2 = pre.k_5ed2454fd4 * xi2;
-    let t_17a5378dba = pre.k_5ed2424fd4 + t_ceabe8fea2;
-    let t_5e0cf775df = t_17a5378dba * xi2;
-    let t_502ac647da = pre.k_5ed2434fd4 + t_5e0cf775df;
-    let t_a5f34a48ce = t_502ac647da * xi2;
-    let t_6d7a32a78e = pre.k_f70b304e93 + t_a5f34a48ce;
-    let t_76bf7f78bc = t_6d7a32a78e * xi2;
-    let t_b82a7230ee = t_76bf7f78bc * t_fca1bf8cca;
-    let t_8f30cba5ca = pre.k_c42b4b880e * t_b82a7230ee;
-    let t_d31a548d58 = pre.k_d57859f14e * t_511e3bff32;
-    let t_55808b8abb = pre.k_5e2078b98f + t_53f21fbcd8 + t_8ae8e17280 + t_8f30cba5ca
-        + t_d31a548d58;
-    let t_a7aa4bd5e3 = t_55808b8abb * xi3;
-    let t_25aaf89a2e = t_40090401e1 + t_469f65ee00 + t_a7aa4bd5e3;
-    let t_f4aaf8c14a = t_25aaf89a2e * t_609dea5a76;
-    let t_8fb1d96507 = pre.k_4568c5f441 + t_b29ee4444c + t_f4aaf8c14a;
-    let t_61d88bc0c5 = a0 * pre.k_9a64ebc0c6;
-    let t_d2186dbac2 = a1 * pre.k_9a64ecc0c6;
-    let t_a1650c9262 = pre.k_df49d426b2 + t_61d88bc0c5 + t_d2186dbac2;
-    let t_479d3f19b5 = a1 * pre.k_a2f52f790a;
-    let t_bb73d6ddbd = a0 * pre.k_a2f530790a;
-    let t_0ae5d3feb0 = pre.k_5d38c995c2 + t_479d3f19b5 + t_bb73d6ddbd;
-    let t_5200c56833 = a1 * pre.k_dc62cc4f94;
-    let t_ab7ac3f5d6 = a0 * pre.k_dc62cd4f94;
-    let t_382dc63a5f = pre.k_e140668402 + t_5200c56833 + t_ab7ac3f5d6;
-    let t_2266a6be9f = a1 * pre.k_12b6eb606c;
-    let t_06336c97fc = a1 * pre.k_b3ca523bfb;
-    let t_55d42f113c = a0 * pre.k_39135e03af;
-    let t_16614640c3 = pre.k_921b3212fd + t_06336c97fc + t_55d42f113c;
-    let t_49a6564e23 = t_16614640c3 * xi5;
-    let t_0b96689b2a = a1 * pre.k_b3d7dccc20;
-    let t_0f1b6affb8 = a0 * pre.k_ca8bd80fdc;
-    let t_f5c5596738 = pre.k_46ec6ced32 + t_0b96689b2a + t_0f1b6affb8;
-    let t_991ac5086a = t_f5c5596738 * xi4;
-    let t_8761ea6796 = dxi3 * pre.k_0265fcda91;
-    let t_9be70b3da5 = dxi5 * pre.k_6f15c492ae;
-    let t_8671cc467d = pre.k_097d53c0ec * xi3;
-    let t_c1da540a75 = pre.k_cb40d305a8 * xi4;
-    let t_ca6a003669 = pre.k_feabd37a03 * xi5;
-    let t_f976e52265 = pre.k_048712cbb0 + t_8671cc467d + t_c1da540a75 + t_ca6a003669;
-    let t_9e5e7dc15a = dxi1 * t_f976e52265;
-    let t_eb10a30b7b = dxi4 * pre.k_1c32eaffad;
-    let t_27da0e83c8 = t_8761ea6796 + t_9be70b3da5 + t_9e5e7dc15a + t_eb10a30b7b;
-    let t_9feecaac3d = dxi1 * t_27da0e83c8;
-    let t_a1162a6076 = a3 * pre.k_bcbcb8dbe1;
-    let t_aabcf80374 = a5 * pre.k_d028e088a7;
-    let t_b4c7689eb0 = a4 * pre.k_9c59fe39e1;
-    let t_47bf01b46c = a0 * pre.k_89ef25d351;
-    let t_7484c8ee14 = a1 * pre.k_928f4ea967;
-    let t_be41a258f1 = pre.k_4de704b7aa + t_47bf01b46c + t_7484c8ee14;
-    let t_d5550ff840 = t_be41a258f1 * xi3;
-    let t_268f7bca6f = t_2266a6be9f + t_49a6564e23 + t_991ac5086a + t_9feecaac3d
-        + t_a1162a6076 + t_aabcf80374 + t_b4c7689eb0 + t_d5550ff840;
-    let t_0bf3048c64 = t_268f7bca6f * t_609dea5a76;
-    let t_12534a2831 = a5 * pre.k_6c8150b728;
-    let t_0326e1d206 = dxi5 * pre.k_5075bc0fa4;
-    let t_71ff841d32 = dxi3 * pre.k_01d6dc1cc0;
-    let t_cd691f29c3 = dxi4 * pre.k_be423dce0a;
-    let t_262d5ef6d4 = pre.k_a003432774 * xi5;
-    let t_a8a1d33be9 = pre.k_7b2fe9f459 * xi4;
-    let t_e0588737c0 = pre.k_a1a5e5fee9 * xi3;
-    let t_b23f56c221 = pre.k_e7d62a6cf3 + t_262d5ef6d4 + t_a8a1d33be9 + t_e0588737c0;
-    let t_e878ff1ce4 = dxi1 * t_b23f56c221;
-    let t_671f7fa27a = t_0326e1d206 + t_71ff841d32 + t_cd691f29c3 + t_e878ff1ce4;
-    let t_38d66f0a38 = dxi1 * t_671f7fa27a;
-    let t_5606b12a79 = a0 * pre.k_b21551d3d8;
-    let t_013d44be41 = a1 * pre.k_7df90c42f5;
-    let t_4f580f3991 = pre.k_b9ce2af0b6 * xi4;
-    let t_dff55cacc5 = pre.k_4f0225139e * xi5;
-    let t_832ba52428 = t_013d44be41 + t_4f580f3991 + t_dff55cacc5;
-    let t_82d5b8f9ed = t_832ba52428 * xi4;
-    let t_88a17436eb = a3 * pre.k_4ee2bf4931;
-    let t_986a5a1ab4 = a4 * pre.k_c0a371a396;
-    let t_a89485a75d = a1 * pre.k_7ea83b89d7;
-    let t_a8da80acd5 = a5 * pre.k_da752a3381;
-    let t_301991f1c2 = pre.k_3fe5bbad04 * xi5;
-    let t_3eda0b1c59 = a1 * pre.k_b33b317e2a;
-    let t_49046a893e = t_301991f1c2 + t_3eda0b1c59;
-    let t_b913e466b7 = t_49046a893e * xi5;
-    let t_73a50dae1d = a1 * pre.k_aa935793f8;
-    let t_81570ca8f3 = pre.k_5bfe977bd4 * xi5;
-    let t_966f149b77 = pre.k_2c13cf9cb1 * xi4;
-    let t_bd6888b347 = pre.k_46810f59c0 * xi3;
-    let t_c99f7a096e = t_73a50dae1d + t_81570ca8f3 + t_966f149b77 + t_bd6888b347;
-    let t_e45edac47c = t_c99f7a096e * xi3;
-    let t_41d14212ed = pre.k_33e575d79f + t_38d66f0a38 + t_5606b12a79 + t_82d5b8f9ed
-        + t_88a17436eb + t_986a5a1ab4 + t_a89485a75d + t_a8da80acd5 + t_b913e466b7
-        + t_e45edac47c;
-    let t_35becd353d = t_41d14212ed * t_8693a5ec29;
-    let t_7dbc59da8f = pre.k_03740450ce * t_d30fa4d9bd;
-    let t_8eac7076f8 = pre.k_03740550ce * t_d312c8d9bd;
-    let t_f535de8986 = pre.k_6c150237ae * t_d30c3cd9bd;
-    let t_0de71c5772 = t_7dbc59da8f + t_8eac7076f8 + t_f535de8986;
-    let t_38add4179e = t_0de71c5772 * xi3;
-    let t_a19e47f619 = dxi4 * pre.k_c7762f04f6;
-    let t_a6dc6ac766 = dxi5 * pre.k_c7763004f6;
-    let t_b913dfbdc7 = dxi3 * pre.k_c7763604f6;
-    let t_cf22e3abb2 = t_a19e47f619 + t_a6dc6ac766 + t_b913dfbdc7;
-    let t_0057fb2914 = t_cf22e3abb2 * xi3;
-    let t_0d1e3920e3 = dxi4 * pre.k_8cb094992c;
-    let t_355bc7b495 = dxi5 * pre.k_8cb093992c;
-    let t_d4548c2342 = dxi3 * pre.k_b2da3ae6e5;
-    let t_c839d6fffa = t_0d1e3920e3 + t_355bc7b495 + t_d4548c2342;
-    let t_2dd457e7f4 = t_c839d6fffa * xi4;
-    let t_71d479d36b = dxi3 * pre.k_b2da3be6e5;
-    let t_99ba94a15a = dxi4 * pre.k_320ff5bd2f;
-    let t_da5116d7d7 = dxi5 * pre.k_4934a50b2b;
-    let t_d9fa0ad313 = t_71d479d36b + t_99ba94a15a + t_da5116d7d7;
-    let t_9065f0c777 = t_d9fa0ad313 * xi5;
-    let t_d0efd87091 = t_0057fb2914 + t_2dd457e7f4 + t_9065f0c777;
-    let t_40355978cd = dxi1 * t_d0efd87091;
-    let t_77e1bb72a5 = a1 * pre.k_6c8154b728;
-    let t_941fdddf82 = a3 * pre.k_6c8156b728;
-    let t_602eef1e7a = a1 * t_6fda49d7f2;
-    let t_a590ae8be2 = pre.k_554b521bc1 * t_602eef1e7a;
-    let t_a93892c7a8 = a0 * pre.k_6c8153b728;
-    let t_0726103464 = pre.k_7722dfd4c0 * t_d312c8d9bd;
-    let t_95347b77e8 = pre.k_4a8faf1bba * t_d30fa4d9bd;
-    let t_4de576f6a2 = t_0726103464 + t_95347b77e8;
-    let t_be3f962172 = t_4de576f6a2 * xi4;
-    let t_fa680047e6 = a4 * pre.k_6c814fb728;
-    let t_b723c82cbe = pre.k_4bc363dc85 + t_0bf3048c64 + t_12534a2831 + t_35becd353d
-        + t_38add4179e + t_40355978cd + t_77e1bb72a5 + t_941fdddf82 + t_a590ae8be2
-        + t_a93892c7a8 + t_be3f962172 + t_fa680047e6;
-    let t_039b771f11 = a0 * pre.k_44e2a4c291;
-    let t_1179b71da5 = t_c651c43914 * xi2;
-    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
-    let t_8681596e5f = t_d312c8d9bd * t_f8f1374240;
-    let t_927cf85c78 = a2 * t_76dd43490b;
-    let t_bf375bbd0d = t_8681596e5f + t_927cf85c78;
-    let t_aaa6c0059a = t_0094993d2e * xi2;
-    let t_638db0c7b5 = t_1179b71da5 + t_aaa6c0059a - t_bf375bbd0d;
-    let t_0bd18aaf14 = t_638db0c7b5 * xi5;
-    let t_2361e131de = t_106d3bf6b6 * xi2;
-    let t_89a53c54fb = t_28d52c0f84 * xi2;
-    let t_e1447c1a29 = t_9808b6c99c * xi2;
-    let t_c1d26069f6 = t_2361e131de + t_89a53c54fb + t_e1447c1a29;
-    let t_0c97c7cbd2 = t_23b17e48de * t_c1d26069f6;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_c905217eae = pre.k_44e2a3c291 - t_8c4cff8eae;
-    let t_0ca05c1d7c = a1 * t_c905217eae;
-    let t_1f0435e22d = t_9ed8d4f1bc * xi2;
-    let t_655ef6de3a = t_73e5b50fd6 * xi2;
-    let t_3dccd60e16 = a2 * t_2f5ada800b;
-    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
-    let t_8f5a4a580a = t_57f7a72d21 * t_d30fa4d9bd;
-    let t_17c3ca37ec = t_3dccd60e16 + t_8f5a4a580a;
-    let t_b0a9437213 = T::c(-2.0) * t_2f5ada800b * t_52a3e4e483;
-    let t_2df57c678c = t_1f0435e22d + t_655ef6de3a + t_b0a9437213 - t_17c3ca37ec;
-    let t_14a47f8883 = t_2df57c678c * xi4;
-    let t_16ec8f6332 = dxi2 * xi2;
-    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
-    let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
-    let t_c8802e183d = t_2f5ada800b * t_de331cf805;
-    let t_142862c140 = t_5cedd1b435 + t_c8802e183d;
-    let t_16e26f6332 = dxi2 * xi5;
-    let t_737a984b7f = t_142862c140 * t_16e26f6332;
-    let t_a4f468e0d5 = t_0195b00e0e * t_2f5ada800b;
-    let t_b61a0aa3cf = t_2f5ada800b * t_e58061cb65;
-    let t_28fbeb4028 = t_00a37e1090 + t_737a984b7f + t_a4f468e0d5 + t_b61a0aa3cf;
-    let t_7b0facc8f9 = t_28fbeb4028 * xi4;
-    let t_534cc2d1dd = t_72f1a8122e * t_76dd43490b;
-    let t_b2c50dc993 = t_511e3bff32 * t_de331cf805;
-    let t_144526b9ef = t_534cc2d1dd + t_b2c50dc993;
-    let t_0cf3ef4b1f = t_144526b9ef * t_16e26f6332;
-    let t_730651c295 = t_511e3bff32 * t_b20963f024;
-    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
-    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
-    let t_896eb9bfe8 = t_17be75db08 + t_d3e215357f;
-    let t_ff7fc367bf = t_896eb9bfe8 * xi4;
-    let t_a3dd21fa9a = dxi2 * t_ff7fc367bf;
-    let t_bdf18fa271 = t_511e3bff32 * t_8fe6121313;
-    let t_698ad4fc7d = t_0cf3ef4b1f + t_730651c295 + t_a3dd21fa9a + t_bdf18fa271;
-    let t_8293c6204b = t_698ad4fc7d * xi3;
-    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
-    let t_3304d24113 = t_76dd43490b * t_cab3bf2994;
-    let t_6f997aadea = dxi5 * t_f8f1374240;
-    let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
-    let t_f33317584e = t_2d33324185 + t_3304d24113 + t_6f997aadea + t_721bccc7d4;
-    let t_89c8d739ca = t_f33317584e * xi5;
-    let t_d16013dfde = t_16ec8f6332 + t_7b0facc8f9 + t_8293c6204b + t_89c8d739ca;
-    let t_45599509e2 = T::c(-2.0) * dxi1 * t_d16013dfde;
-    let t_105a7002c4 = pre.k_5d5b169e55 * t_7062ff68c5;
-    let t_19d922925e = pre.k_f0e037c7b1 * t_16a176ef0e;
-    let t_2ab1c67073 = pre.k_b84b0194c2 * t_b82a7230ee;
-    let t_3d04d5d8e4 = pre.k_071ec94b82 * t_5adf8a1a4c;
-    let t_ff0f39f41b = pre.k_42fffe9eee - a0;
-    let t_931dabd77d = t_511e3bff32 * t_ff0f39f41b;
-    let t_004c700a47 = a1 * t_511e3bff32;
-    let t_a5e29d2ee7 = pre.k_d5655552d7 * t_004c700a47;
-    let t_dbb872e987 = pre.k_d34dd694c9 * t_77d34939c0;
-    let t_f3df9e6464 = pre.k_90f85703b1 * t_afea73dfc8;
-    let t_11774fbfd0 = t_19d922925e + t_2ab1c67073 + t_3d04d5d8e4 + t_931dabd77d
-        + t_a5e29d2ee7 + t_dbb872e987 + t_f3df9e6464;
-    let t_41a58f1804 = t_11774fbfd0 * xi3;
-    let t_4d2ebf6dbc = pre.k_42da32782c * t_e221affcd3;
-    let t_7c436d9b9b = pre.k_a73ef9898f * t_bfae35a592;
-    let t_18f0ab460a = pre.k_49a4b4e404 * t_9ed8d4f1bc;
-    let t_3e32cd3db3 = pre.k_16e6dfa0c9 * t_3871788a14;
-    let t_5f27e98b3e = pre.k_d8e8c2bc47 * t_73e5b50fd6;
-    let t_a8d4d4b6ea = pre.k_81ce4fa7b0 * t_a63097a1a8;
-    let t_41370cba58 = pre.k_68e9e089ca - a0;
-    let t_e986246cba = t_2f5ada800b * t_41370cba58;
-    let t_9f33cc3697 = a1 * t_2f5ada800b;
-    let t_ea2fe1d32a = pre.k_0026a42845 * t_9f33cc3697;
-    let t_4ac21809dd = t_18f0ab460a + t_3e32cd3db3 + t_5f27e98b3e + t_a8d4d4b6ea
-        + t_e986246cba + t_ea2fe1d32a;
-    let t_a4e8480898 = t_4ac21809dd * xi4;
-    let t_017907da6b = pre.k_c2a50e8fae * t_4a58e5b87f;
-    let t_2701b1d677 = pre.k_3c9afb0d24 * t_0195b00e0e;
-    let t_3561556723 = pre.k_f66ae28846 * t_55b6e0efd5;
-    let t_39ed3ad166 = pre.k_640ebbeea6 * t_b20963f024;
-    let t_8147f7184d = pre.k_7611f70bf4 * t_696a881b4e;
-    let t_866c6c787a = pre.k_8b78cacb3f * t_674e3ac505;
-    let t_a1566eb2f2 = pre.k_8dc68b5a9c * t_a10ed5bcf8;
-    let t_c9e339f030 = pre.k_4a5901f08f * xi2;
-    let t_c51f1b791b = t_8147f7184d + t_866c6c787a + t_a1566eb2f2 + t_c9e339f030;
-    let t_9b0f64336f = dxi1 * t_c51f1b791b;
-    let t_ad7581362e = pre.k_6e6f7273ff * t_cab3bf2994;
-    let t_d81065dd5c = pre.k_e2426eaa24 * t_d0d3e2ca51;
-    let t_dc6f78fa80 = dxi2 * pre.k_1821bbe64f;
-    let t_eef096d4ed = t_017907da6b + t_2701b1d677 + t_3561556723 + t_39ed3ad166
-        + t_9b0f64336f + t_ad7581362e + t_d81065dd5c + t_dc6f78fa80;
-    let t_a8c778aa50 = dxi1 * t_eef096d4ed;
-    let t_adbb4ecf2c = pre.k_604cf55790 * t_d308c8d9bd;
-    let t_f242881b33 = a2 * pre.k_6bc39d48ad;
-    let t_46bbe7e2bf = pre.k_4f6f5dbad0 * t_28d52c0f84;
-    let t_afc1487217 = pre.k_4ba9951d21 * t_106d3bf6b6;
-    let t_ef41c9efb4 = pre.k_cec09c35b4 * t_9808b6c99c;
-    let t_c967b2b4c5 = t_46bbe7e2bf + t_afc1487217 + t_ef41c9efb4;
-    let t_f6b55bec02 = dxi2 * t_c967b2b4c5;
-    let t_43dab499b1 = pre.k_ae00c508a5 - a0;
-    let t_2e3d8ca1f9 = t_43dab499b1 * t_76dd43490b;
-    let t_2f79035152 = pre.k_4115c6cf8d * t_0094993d2e;
-    let t_a341449fd5 = pre.k_61fd272f0a * t_c651c43914;
-    let t_da3afa1fb4 = a1 * t_76dd43490b;
-    let t_bded59dc27 = pre.k_3ba16440f1 * t_da3afa1fb4;
-    let t_d03e00eb80 = pre.k_415757308e * t_c20faa2b88;
-    let t_fab91c37ca = t_2e3d8ca1f9 + t_2f79035152 + t_a341449fd5 + t_bded59dc27
-        + t_d03e00eb80;
-    let t_fcb166e21d = t_fab91c37ca * xi5;
-    let t_6afc5a56f4 = t_105a7002c4 + t_41a58f1804 + t_4d2ebf6dbc + t_7c436d9b9b
-        + t_a4e8480898 + t_a8c778aa50 + t_adbb4ecf2c + t_f242881b33 + t_f6b55bec02
-        + t_fcb166e21d;
-    let t_8d35d22921 = t_609dea5a76 * t_6afc5a56f4;
-    let t_9374ba0f22 = t_bfae35a592 * xi2;
-    let t_071dea7e65 = pre.k_1b77d3c03b * xi2;
-    let t_3e766408ff = pre.k_9fad883c4e * t_d308c8d9bd;
-    let t_4161fa9f26 = pre.k_1ac092b00c * t_bfae35a592;
-    let t_31c0b482a6 = pre.k_5884a28f8a * t_16a176ef0e;
-    let t_642fa4ef84 = pre.k_8d16ea3060 * t_004c700a47;
-    let t_e57dc685fd = pre.k_5a355819eb * t_5adf8a1a4c;
-    let t_c450f69839 = t_31c0b482a6 + t_642fa4ef84 + t_e57dc685fd;
-    let t_4fb0a561df = t_c450f69839 * xi3;
-    let t_86353af520 = pre.k_323ae9a429 * t_da3afa1fb4;
-    let t_96c3484085 = pre.k_aeb4f45d5d * t_0094993d2e;
-    let t_dd967ebeeb = pre.k_6910525cea * t_c651c43914;
-    let t_0417041195 = t_86353af520 + t_96c3484085 + t_dd967ebeeb;
-    let t_807151e6fd = t_0417041195 * xi5;
-    let t_850e464688 = a2 * pre.k_41872cfa58;
-    let t_86ded20147 = pre.k_c660deeb5c * t_e221affcd3;
-    let t_894ba1d358 = a0 * xi2;
-    let t_29193f7ed2 = pre.k_f5dbc1ca75 * t_55b6e0efd5;
-    let t_533df07816 = pre.k_962eda9e62 * t_4a58e5b87f;
-    let t_5b7cd42540 = pre.k_f39f1d2b94 * t_0195b00e0e;
-    let t_732a52bce3 = pre.k_d4ffe706c0 * t_cab3bf2994;
-    let t_a61179705d = pre.k_e32c75d357 * t_b20963f024;
-    let t_030b6201d2 = pre.k_2cf5013fe1 * xi2;
-    let t_6e6113873f = pre.k_6f2ba9ccc5 * t_674e3ac505;
-    let t_8ecf03116b = pre.k_263907c8af * t_a10ed5bcf8;
-    let t_c4b0f4b65d = pre.k_91bb5a3eb9 * t_696a881b4e;
-    let t_620c9df313 = t_030b6201d2 + t_6e6113873f + t_8ecf03116b + t_c4b0f4b65d;
-    let t_ca68029e4c = dxi1 * t_620c9df313;
-    let t_eb4a17628f = dxi2 * pre.k_f0ec9c1c57;
-    let t_edfca28b81 = pre.k_d676156c0b * t_d0d3e2ca51;
-    let t_26c77640d4 = t_29193f7ed2 + t_533df07816 + t_5b7cd42540 + t_732a52bce3
-        + t_a61179705d + t_ca68029e4c + t_eb4a17628f + t_edfca28b81;
-    let t_9a4304491d = dxi1 * t_26c77640d4;
-    let t_41bf2a49e5 = pre.k_a309f2331c * t_73e5b50fd6;
-    let t_5f3bca55d0 = pre.k_3e5e5c011a * t_9ed8d4f1bc;
-    let t_84c0f6222b = pre.k_6f5a805677 * t_9f33cc3697;
-    let t_78098f4865 = t_41bf2a49e5 + t_5f3bca55d0 + t_84c0f6222b;
-    let t_a3a9d3d817 = t_78098f4865 * xi4;
-    let t_274e992ddc = pre.k_75ae2d1b1a * t_9808b6c99c;
-    let t_6e3ffbcd7d = pre.k_fb1e14e2db * t_106d3bf6b6;
-    let t_bad88da63a = pre.k_b70479e83a * t_28d52c0f84;
-    let t_30d6ce1a68 = t_274e992ddc + t_6e3ffbcd7d + t_bad88da63a;
-    let t_c5182005f8 = dxi2 * t_30d6ce1a68;
-    let t_dafc56bb0a = pre.k_150cab7bde * t_7062ff68c5;
-    let t_bc57b3425c = t_071dea7e65 + t_3e766408ff + t_4161fa9f26 + t_4fb0a561df
-        + t_807151e6fd + t_850e464688 + t_86ded20147 + t_894ba1d358 + t_9a4304491d
-        + t_a3a9d3d817 + t_c5182005f8 + t_dafc56bb0a;
-    let t_943a4f0e47 = t_8693a5ec29 * t_bc57b3425c;
-    let t_04010a8e31 = t_16a176ef0e * xi2;
-    let t_393a73b621 = t_5adf8a1a4c * xi2;
-    let t_6a00a9429c = a2 * t_511e3bff32;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_c0cbb24f2a = t_d30c3cd9bd * t_eb103ff6da;
-    let t_fa76c0a633 = t_6a00a9429c + t_c0cbb24f2a;
-    let t_79a4ee7bb3 = t_511e3bff32 * t_52a3e4e483;
-    let t_7f1e74f3ce = t_18852721ca * t_511e3bff32;
-    let t_9215f9a3a5 = t_79a4ee7bb3 + t_7f1e74f3ce;
-    let t_9ef012867c = T::c(-2.0) * t_9215f9a3a5;
-    let t_cbbe480b63 = t_04010a8e31 + t_393a73b621 + t_9ef012867c - t_fa76c0a633;
-    let t_9ed133716b = t_cbbe480b63 * xi3;
-    let t_bd5b5f7f2a = t_e221affcd3 * xi2;
-    let t_c50158417d = t_7062ff68c5 * xi2;
-    let t_0c5672140c = pre.k_62fa71db5f + t_039b771f11 + t_0bd18aaf14 + t_0c97c7cbd2
-        + t_0ca05c1d7c + t_14a47f8883 + t_45599509e2 + t_8d35d22921 + t_9374ba0f22
-        + t_943a4f0e47 + t_9ed133716b + t_bd5b5f7f2a + t_c50158417d;
-    let t_588a3a7d4b = contact_a * pre.k_c0957c63aa;
-    let t_7c4b310bc1 = contact_d * pre.k_c0958163aa;
-    let t_1d45ab4670 = t_588a3a7d4b + t_7c4b310bc1;
-    let t_1b4a6dcc15 = t_1d45ab4670 * xi1;
-    let t_705ed43e6b = pre.k_6d410f042b * t_0a1e78e474;
-    let t_f5706c7de8 = pre.k_6d410a042b * t_d3ba6d1fb7;
-    let t_87db63ae3c = t_1b4a6dcc15 + t_705ed43e6b + t_f5706c7de8;
-    let t_ed8468e543 = pre.k_f452d84cc4 * xi1;
-    let t_10cb88102a = dxi1 * pre.k_7f8482e8ac;
-    let t_1c407270e7 = pre.k_50e36b2de4 * xi1;
-    let t_91518b3bdb = t_10cb88102a + t_1c407270e7;
-    let t_b6eab755d1 = pre.k_22056a7b7f * t_a63097a1a8;
-    let t_ca66718ed8 = pre.k_66a2e4b84b * t_3871788a14;
-    let t_44caa0647f = t_b6eab755d1 + t_ca66718ed8;
-    let t_262acc2b88 = t_44caa0647f * xi4;
-    let t_28028a370f = pre.k_43756d73a6 * t_b82a7230ee;
-    let t_96718b4d67 = pre.k_01dda263ec * t_77d34939c0;
-    let t_c4a329dc65 = pre.k_ed17c00778 * t_afea73dfc8;
-    let t_eb6a7e538f = t_28028a370f + t_96718b4d67 + t_c4a329dc65;
-    let t_51e5f127df = t_eb6a7e538f * xi3;
-    let t_46ac54506a = sliding * t_6fda49d7f2;
-    let t_e143b9a53c = pre.k_2515474013 * t_46ac54506a * t_646ed6c4c4;
-    let t_ec4d50423a = t_262acc2b88 + t_51e5f127df + t_e143b9a53c;
-    let t_88f7198f4d = t_609dea5a76 * t_ec4d50423a;
-    let t_12f716205a = a0 * pre.k_139b7dbc77;
-    let t_aecef7d397 = pre.k_91f3cf071e * t_0094993d2e;
-    let t_c3ef768cbe = pre.k_a788208f9c * t_c651c43914;
-    let t_fccac877e9 = t_aecef7d397 + t_c3ef768cbe;
-    let t_170b6bf186 = t_fccac877e9 * xi5;
-    let t_1eebaf9295 = pre.k_05affa5b53 * t_bfae35a592;
-    let t_5fa9198208 = pre.k_5f373a5cb0 * t_511e3bff32;
-    let t_6e9b3f2757 = pre.k_b27be09434 + t_5fa9198208;
-    let t_0f02394fb7 = t_6e9b3f2757 * xi3;
-    let t_c448868f55 = pre.k_a959f209c4 * t_76dd43490b;
-    let t_f7899600ac = pre.k_8a8c907560 + t_c448868f55;
-    let t_60c4f26d53 = t_f7899600ac * xi5;
-    let t_ac52b46f36 = pre.k_4f16b0106e * t_2f5ada800b;
-    let t_70ca247934 = pre.k_01d584e21d + t_ac52b46f36;
-    let t_7e7966e592 = t_70ca247934 * xi4;
-    let t_a4850107db = t_0f02394fb7 + t_60c4f26d53 + t_7e7966e592;
-    let t_58e20c07f4 = dxi1 * t_a4850107db;
-    let t_e0c413395e = dxi2 * pre.k_6ba578bd70;
-    let t_1c39824dd0 = t_58e20c07f4 + t_e0c413395e;
-    let t_2a0fa00fb3 = dxi1 * t_1c39824dd0;
-    let t_8310db885e = pre.k_71cda24513 * t_9ed8d4f1bc;
-    let t_a9d05dbd20 = pre.k_b625d10437 * t_73e5b50fd6;
-    let t_096f4e43e8 = t_8310db885e + t_a9d05dbd20;
-    let t_2b79159108 = t_096f4e43e8 * xi4;
-    let t_521dd9e2cd = a4 * pre.k_8c34c88e4a;
-    let t_5966eb4996 = pre.k_c93361dc82 * t_7062ff68c5;
-    let t_a35883f1bc = pre.k_96a68e2110 * xi2;
-    let t_a26af34fe1 = pre.k_290990e999 + t_a35883f1bc;
-    let t_6cfc91b449 = a1 * t_a26af34fe1;
-    let t_7b5bfd85be = a3 * pre.k_338bfc7629;
-    let t_2142f32bb4 = pre.k_6146953c6b * t_16a176ef0e;
-    let t_2ad08492b9 = pre.k_d71e211644 * t_5adf8a1a4c;
-    let t_904e30edaa = t_2142f32bb4 + t_2ad08492b9;
-    let t_951399aa5b = t_904e30edaa * xi3;
-    let t_b3aa3a6dae = pre.k_c532b9346b * t_e221affcd3;
-    let t_45c4889589 = pre.k_c25d2f0847 * t_28d52c0f84;
-    let t_91cec460f6 = pre.k_a651fc757f * t_106d3bf6b6;
-    let t_e12c7d89c6 = pre.k_3436daacc6 * t_9808b6c99c;
-    let t_9bfc775814 = t_45c4889589 + t_91cec460f6 + t_e12c7d89c6;
-    let t_e5b0de31a1 = dxi2 * t_9bfc775814;
-    let t_fbb4358cb2 = a5 * pre.k_5fa0e9c534;
-    let t_62110d057a = t_170b6bf186 + t_1eebaf9295 + t_2a0fa00fb3 + t_2b79159108
-        + t_521dd9e2cd + t_5966eb4996 + t_6cfc91b449 + t_7b5bfd85be + t_951399aa5b
-        + t_b3aa3a6dae + t_e5b0de31a1 + t_fbb4358cb2;
-    let t_1796a3ddfe = t_62110d057a * t_8693a5ec29;
-    let t_0ee4aa69ea = a2 * pre.k_225aa0637c;
-    let t_3c4f956907 = pre.k_0258fd78b9 * t_2f5ada800b;
-    let t_7bd54bb2c3 = pre.k_8e8dfa3ee4 + t_3c4f956907;
-    let t_492e169987 = t_7bd54bb2c3 * t_d30fa4d9bd;
-    let t_1e2e8f91bc = dxi4 * pre.k_f3aa530bae;
-    let t_1ee41c90cd = pre.k_00ae1df1d9 * t_b20963f024;
-    let t_20be1b4964 = pre.k_23ddc6cc94 * t_cab3bf2994;
-    let t_24bd30282c = pre.k_9676527d15 * t_55b6e0efd5;
-    let t_7a8b294851 = dxi5 * pre.k_21497cb83f;
-    let t_50118842f8 = pre.k_b82f97846f * xi2;
-    let t_2cff5e56fc = pre.k_92a3bd3a48 + t_50118842f8;
-    let t_7c5c9f2826 = dxi1 * t_2cff5e56fc;
-    let t_8410cfc021 = pre.k_7cb1336567 * t_4a58e5b87f;
-    let t_857d6d5967 = dxi3 * pre.k_083236f49a;
-    let t_93ed531d50 = pre.k_dc3d909de6 * t_d0d3e2ca51;
-    let t_df69dbf4ba = pre.k_aa5791fe65 * t_0195b00e0e;
-    let t_4a9577fbab = t_1e2e8f91bc + t_1ee41c90cd + t_20be1b4964 + t_24bd30282c
-        + t_7a8b294851 + t_7c5c9f2826 + t_8410cfc021 + t_857d6d5967 + t_93ed531d50
-        + t_df69dbf4ba;
-    let t_553cdf469e = dxi1 * t_4a9577fbab;
-    let t_b1432dafb1 = pre.k_61442237d6 * t_511e3bff32;
-    let t_ce062efd43 = pre.k_cc79d7b14e + t_b1432dafb1;
-    let t_be4f8c8b92 = t_ce062efd43 * t_d30c3cd9bd;
-    let t_7d18211e63 = pre.k_ac39e04314 * t_76dd43490b;
-    let t_fc91637b50 = pre.k_f349b63511 + t_7d18211e63;
-    let t_f97bd0576e = t_d312c8d9bd * t_fc91637b50;
-    let t_369fe6f4e3 = t_0ee4aa69ea + t_492e169987 + t_553cdf469e + t_be4f8c8b92
-        + t_f97bd0576e + thrust;
-    let t_977260b647 = t_369fe6f4e3 * t_609dea5a76;
-    let t_c968dd1687 = a1 * pre.k_139b7cbc77;
-    let t_d36081ee52 = pre.k_a30ca48eda + t_12f716205a + t_1796a3ddfe + t_977260b647
-        + t_c968dd1687;
-    let t_3bb4eed16d = pre.k_258ff76029 * t_28d52c0f84;
-    let t_b50a74e592 = pre.k_7d77e2a5b2 * t_106d3bf6b6;
-    let t_bc53b22cfe = pre.k_6f08e521f2 * t_9808b6c99c;
-    let t_21198630e9 = t_3bb4eed16d + t_b50a74e592 + t_bc53b22cfe;
-    let t_50f9466a7e = dxi2 * t_21198630e9;
-    let t_540d52ef16 = pre.k_e9920a8902 * t_9ed8d4f1bc;
-    let t_8b2ef20da1 = pre.k_ce9fe6f1a0 * t_73e5b50fd6;
-    let t_0b8d94eca5 = t_540d52ef16 + t_8b2ef20da1;
-    let t_57428e0e3b = t_0b8d94eca5 * xi4;
-    let t_7b61d1d8e9 = pre.k_5a4886d777 * t_0094993d2e;
-    let t_98b12f218e = pre.k_74ff56cb8f * t_c651c43914;
-    let t_3d8fef7914 = t_7b61d1d8e9 + t_98b12f218e;
-    let t_6470c295cb = t_3d8fef7914 * xi5;
-    let t_c0aad1120a = pre.k_01b780ed42 * t_511e3bff32;
-    let t_001c62c8cc = pre.k_eba0208398 + t_c0aad1120a;
-    let t_04fb401c18 = t_001c62c8cc * xi3;
-    let t_858c4fd8af = pre.k_ff69c05de6 * t_76dd43490b;
-    let t_13ad6c862c = pre.k_7bdb764aa3 + t_858c4fd8af;
-    let t_a2722a5728 = t_13ad6c862c * xi5;
-    let t_a4cfceff8f = pre.k_07014ced3e * t_2f5ada800b;
-    let t_a0a63da798 = pre.k_27a207a768 + t_a4cfceff8f;
-    let t_c00ae0fce7 = t_a0a63da798 * xi4;
-    let t_565237f092 = t_04fb401c18 + t_a2722a5728 + t_c00ae0fce7;
-    let t_12c2c3c4e0 = dxi1 * t_565237f092;
-    let t_251e5579b4 = dxi2 * pre.k_bcf9b8f7f0;
-    let t_53f5c11691 = t_12c2c3c4e0 + t_251e5579b4;
-    let t_6bd1ba25ef = dxi1 * t_53f5c11691;
-    let t_853b27d66b = pre.k_1f09ed1206 * t_bfae35a592;
-    let t_94f8ee285d = pre.k_824f591f0e * t_7062ff68c5;
-    let t_950fe55a06 = a5 * pre.k_eb5b894048;
-    let t_0293f79279 = pre.k_75ceaccb3f * t_5adf8a1a4c;
-    let t_e858850d5c = pre.k_f185b27dab * t_16a176ef0e;
-    let t_0e089b5248 = t_0293f79279 + t_e858850d5c;
-    let t_b0856c773b = t_0e089b5248 * xi3;
-    let t_e068e4d5e7 = a4 * pre.k_2d8cd6c571;
-    let t_e30d29bb60 = a3 * pre.k_442bfc4176;
-    let t_a1855a95a3 = pre.k_316277ccee * xi2;
-    let t_d272e61c1a = pre.k_045e9572d8 + t_a1855a95a3;
-    let t_e401583d2f = a1 * t_d272e61c1a;
-    let t_fe4137e9e4 = pre.k_9d5a1a9978 * t_e221affcd3;
-    let t_099b7894b8 = t_50f9466a7e + t_57428e0e3b + t_6470c295cb + t_6bd1ba25ef
-        + t_853b27d66b + t_94f8ee285d + t_950fe55a06 + t_b0856c773b + t_e068e4d5e7
-        + t_e30d29bb60 + t_e401583d2f + t_fe4137e9e4;
-    let t_7216c3382a = t_099b7894b8 * t_609dea5a76;
-    let t_8e8e6f67a7 = a1 * pre.k_397d9cce37;
-    let t_0eb082b70d = a2 * pre.k_cc5a7416c1;
-    let t_3a09db26c1 = pre.k_fa303b8394 * t_511e3bff32;
-    let t_831bc4e632 = pre.k_51b13ec9ed + t_3a09db26c1;
-    let t_2e5cb38998 = t_831bc4e632 * t_d30c3cd9bd;
-    let t_b7abf840ed = pre.k_e2c154a12d * t_76dd43490b;
-    let t_462d9cc739 = pre.k_a67fa6a0b6 + t_b7abf840ed;
-    let t_7e2a3fe933 = t_462d9cc739 * t_d312c8d9bd;
-    let t_2ea5d7f72c = pre.k_f72814c9b8 * t_b20963f024;
-    let t_628e13405b = dxi5 * pre.k_b01f20f47b;
-    let t_93a64eac78 = dxi3 * pre.k_0acf563111;
-    let t_c4b342084e = pre.k_02d4ad7410 * xi2;
-    let t_4a21f47809 = pre.k_ad2f047c1d + t_c4b342084e;
-    let t_995ea941f0 = dxi1 * t_4a21f47809;
-    let t_9d70af2094 = pre.k_8f09513e65 * t_4a58e5b87f;
-    let t_9f4cd3cf4f = pre.k_07e7673a7c * t_0195b00e0e;
-    let t_bc179cc112 = pre.k_67aef7b4db * t_55b6e0efd5;
-    let t_e765975d76 = dxi4 * pre.k_85adea0059;
-    let t_ebc713a1b5 = pre.k_a5db176bd8 * t_cab3bf2994;
-    let t_fb539a231d = pre.k_0528dcc528 * t_d0d3e2ca51;
-    let t_378c04b822 = t_2ea5d7f72c + t_628e13405b + t_93a64eac78 + t_995ea941f0
-        + t_9d70af2094 + t_9f4cd3cf4f + t_bc179cc112 + t_e765975d76 + t_ebc713a1b5
-        + t_fb539a231d;
-    let t_842f6dcf7f = dxi1 * t_378c04b822;
-    let t_54f3931ea6 = pre.k_dc73d1a9ab * t_2f5ada800b;
-    let t_97bdbb166e = pre.k_6e7aa479be + t_54f3931ea6;
-    let t_bcc348c6aa = t_97bdbb166e * t_d30fa4d9bd;
-    let t_11ba2842b1 = t_0eb082b70d + t_2e5cb38998 + t_7e2a3fe933 + t_842f6dcf7f
-        + t_bcc348c6aa + thrust;
-    let t_8fbd4c8bd2 = t_11ba2842b1 * t_8693a5ec29;
-    let t_af35802bdb = t_7216c3382a + t_8e8e6f67a7 + t_8fbd4c8bd2;
-    let t_972f5c9402 = a1 * pre.k_62aba317d1;
-    let t_f763025d0b = a0 * pre.k_62aba417d1;
-    let t_884913ed0d = pre.k_50577989c3 + t_972f5c9402 + t_f763025d0b;
-    let t_a6f29bce2e = a1 * pre.k_888dc32991;
-    let t_f0637d7acc = a1 * pre.k_710bdd553b;
-    let t_08d5efa9af = pre.k_48d3283529 * t_303906a6a0;
-    let t_40c5e402d2 = pre.k_d8d1ddaf3c * t_0a219ce474;
-    let t_224da04201 = pre.k_28ca603269 * xi0;
-    let t_608396fb60 = dxi0 * pre.k_d7a7154e48;
-    let t_6078092cf6 = t_224da04201 + t_608396fb60;
-    let t_c52f5bc579 = contact_a * t_6078092cf6;
-    let t_c9226ecb63 = a1 * pre.k_625f8f21c0;
-    let t_e5e244efb5 = a0 * pre.k_625f9021c0;
-    let t_4291345787 = pre.k_210eb63f0c + t_08d5efa9af + t_40c5e402d2 + t_c52f5bc579
-        + t_c9226ecb63 + t_e5e244efb5;
-    let t_10cbf59005 = a0 * pre.k_bd270804e8;
-    let t_1fa17c16e3 = dxi0 * pre.k_36b413b4a6;
-    let t_fa76bf7127 = pre.k_9d3b9e45f0 * xi0;
-    let t_f5b7240e0e = t_1fa17c16e3 + t_fa76bf7127;
-    let t_2d1c82969c = contact_d * t_f5b7240e0e;
-    let t_58a1ae6fce = pre.k_d6e79dcf08 * t_e49283d356;
-    let t_a8162ab443 = pre.k_ed3426c91d * t_d3b6c91fb7;
-    let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
-    let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
-        + t_a8162ab443 + t_d49aa7fe71;
-    let t_04602e2b64 = a4 * pre.k_1fe5ebac43;
-    let t_36f69494bf = pre.k_f256e709e3 * xi3;
-    let t_db5bf3fca6 = a1 * pre.k_cbed83091f;
-    let t_f3bb335b24 = pre.k_7aa6c5e9f6 * xi4;
-    let t_f4cb2088e0 = pre.k_59eeda7737 * xi5;
-    let t_28eb88082f = t_36f69494bf + t_db5bf3fca6 + t_f3bb335b24 + t_f4cb2088e0;
-    let t_2476288b45 = t_28eb88082f * xi3;
-    let t_b363a84e71 = pre.k_69b6981328 * xi5;
-    let t_f0f614115e = a1 * pre.k_fcd58d6db5;
-    let t_54ac68b205 = t_b363a84e71 + t_f0f614115e;
-    let t_94fcf954ff = t_54ac68b205 * xi5;
-    let t_c66dcd7ebc = a5 * pre.k_4be800dc55;
-    let t_417a8ceef7 = dxi3 * pre.k_cdf34a7588;
-    let t_63473d2d8b = dxi5 * pre.k_d2f2278af8;
-    let t_45c1761140 = pre.k_805fe56cce * xi4;
-    let t_82af53b28b = pre.k_b8a475a34e * xi5;
-    let t_a0b9192018 = pre.k_741ffa8a45 * xi3;
-    let t_4b6d43367f = t_45c1761140 + t_82af53b28b + t_a0b9192018;
-    let t_cc0505f75f = dxi1 * t_4b6d43367f;
-    let t_d54100d0bf = dxi4 * pre.k_cc4adda2a1;
-    let t_a6f6693b7a = t_417a8ceef7 + t_63473d2d8b + t_cc0505f75f + t_d54100d0bf;
-    let t_f02c11c483 = dxi1 * t_a6f6693b7a;
-    let t_2b467fb69c = a1 * pre.k_1b83b89a00;
-    let t_9bf5f38d30 = pre.k_d476ee77a3 * xi5;
-    let t_e6fbac89a0 = pre.k_d5a7b45c0b * xi4;
-    let t_b552588726 = t_2b467fb69c + t_9bf5f38d30 + t_e6fbac89a0;
-    let t_f8872d2796 = t_b552588726 * xi4;
-    let t_f9d26a38ea = a3 * pre.k_7ec298cb46;
-    let t_2b40b36348 = t_04602e2b64 + t_2476288b45 + t_94fcf954ff + t_c66dcd7ebc
-        + t_f02c11c483 + t_f8872d2796 + t_f9d26a38ea;
-    let t_00ae7116f7 = t_2b40b36348 * t_8693a5ec29;
-    let t_05d1d64de9 = a5 * pre.k_af56882859;
-    let t_081b486d59 = pre.k_845c10821f * t_d30fa4d9bd;
-    let t_56e2f98302 = pre.k_e91bccc471 * t_d30c3cd9bd;
-    let t_a66663290e = pre.k_845c11821f * t_d312c8d9bd;
-    let t_4b561cd3d3 = t_081b486d59 + t_56e2f98302 + t_a66663290e;
-    let t_7093126a21 = t_4b561cd3d3 * xi3;
-    let t_5b8bffcd09 = dxi3 * pre.k_142f4f076c;
-    let t_03d1e2b476 = pre.k_ad17d30c7e * xi3;
-    let t_7efa8da4cc = pre.k_24fcf1a2ea * xi5;
-    let t_ebc4bc5a8b = pre.k_62716a4367 * xi4;
-    let t_c405a4413e = t_03d1e2b476 + t_7efa8da4cc + t_ebc4bc5a8b;
-    let t_65b7740f77 = dxi1 * t_c405a4413e;
-    let t_c3ab06b6bb = dxi4 * pre.k_f48d5cbf71;
-    let t_d464152f9e = dxi5 * pre.k_bc74fe2407;
-    let t_c8b314ce7f = t_5b8bffcd09 + t_65b7740f77 + t_c3ab06b6bb + t_d464152f9e;
-    let t_079c08a480 = dxi1 * t_c8b314ce7f;
-    let t_e12e55b2ae = a1 * pre.k_0f883561b6;
-    let t_f370d466cf = a0 * pre.k_416f82cdbf;
-    let t_5da8705cd3 = pre.k_87ad0ee9ab + t_e12e55b2ae + t_f370d466cf;
-    let t_15f68e9da2 = t_5da8705cd3 * xi5;
-    let t_59a438a125 = a1 * pre.k_b57059a22e;
-    let t_796e4edffe = a0 * pre.k_ed88b83d99;
-    let t_22591440c1 = pre.k_421c9a74da + t_59a438a125 + t_796e4edffe;
-    let t_4dbaf7421f = t_22591440c1 * xi3;
-    let t_69f1ed3474 = a4 * pre.k_24ff28798e;
-    let t_592a931531 = a1 * pre.k_0e114adce0;
-    let t_a0fe6ef768 = a0 * pre.k_149402c99e;
-    let t_d3b1b0e587 = pre.k_fff80ac497 + t_592a931531 + t_a0fe6ef768;
-    let t_916de5f2b4 = t_d3b1b0e587 * xi4;
-    let t_bfada24d24 = a3 * pre.k_fab6348500;
-    let t_d1752919e0 = a5 * pre.k_7e33c8fdc5;
-    let t_720991e88c = t_079c08a480 + t_15f68e9da2 + t_4dbaf7421f + t_69f1ed3474
-        + t_916de5f2b4 + t_bfada24d24 + t_d1752919e0;
-    let t_735d64ae9d = t_609dea5a76 * t_720991e88c;
-    let t_73b9570720 = pre.k_9bc67fa17d * t_602eef1e7a;
-    let t_77451dca45 = a3 * pre.k_af56822859;
-    let t_966083a34c = a4 * pre.k_af56872859;
-    let t_107c225c55 = dxi3 * pre.k_b9e6c60ce9;
-    let t_a85f140d40 = dxi5 * pre.k_c59ea3cf16;
-    let t_ba590fb191 = dxi4 * pre.k_bd0a433ac7;
-    let t_4e25aafb7c = t_107c225c55 + t_a85f140d40 + t_ba590fb191;
-    let t_44dc85dc30 = t_4e25aafb7c * xi5;
-    let t_22742a4ee5 = dxi5 * pre.k_ac2f71ebed;
-    let t_4e92b3fc64 = dxi3 * pre.k_b9e6c50ce9;
-    let t_caf98e4b25 = dxi4 * pre.k_ac2f72ebed;
-    let t_ae432c858e = t_22742a4ee5 + t_4e92b3fc64 + t_caf98e4b25;
-    let t_b6b83dbffd = t_ae432c858e * xi4;
-    let t_5a3a642c5e = dxi3 * pre.k_551002d3be;
-    let t_c0f96470c5 = dxi4 * pre.k_551007d3be;
-    let t_e1dc0d6c94 = dxi5 * pre.k_551008d3be;
-    let t_90827b855f = t_5a3a642c5e + t_c0f96470c5 + t_e1dc0d6c94;
-    let t_f1fcc6c279 = t_90827b855f * xi3;
-    let t_1c9041dda8 = t_44dc85dc30 + t_b6b83dbffd + t_f1fcc6c279;
-    let t_a721899855 = dxi1 * t_1c9041dda8;
-    let t_1e4d65df31 = pre.k_96cf1cfeba * t_d312c8d9bd;
-    let t_87280df04e = pre.k_9470bca179 * t_d30fa4d9bd;
-    let t_6a8a78c90e = t_1e4d65df31 + t_87280df04e;
-    let t_cf43a60e56 = t_6a8a78c90e * xi4;
-    let t_2b1d15ce9b = t_00ae7116f7 + t_05d1d64de9 + t_7093126a21 + t_735d64ae9d
-        + t_73b9570720 + t_77451dca45 + t_966083a34c + t_a721899855 + t_cf43a60e56;
-    let t_0216ca17df = a0 * pre.k_56fc75ab82;
-    let t_1335effd35 = a1 * pre.k_56fc74ab82;
-    let t_0568138ebe = pre.k_c65e243e6d * t_d30c3cd9bd;
-    let t_2625633d71 = pre.k_411fe03567 * t_d312c8d9bd;
-    let t_75fca59ea2 = pre.k_411fe13567 * t_d30fa4d9bd;
-    let t_304514ed6f = t_0568138ebe + t_2625633d71 + t_75fca59ea2;
-    let t_34407726a6 = t_304514ed6f * xi3;
-    let t_3a32fb112b = a1 * pre.k_ae4385c8df;
-    let t_63e99b93dd = pre.k_1d94126f21 * xi5;
-    let t_41334abcb3 = t_3a32fb112b + t_63e99b93dd;
-    let t_0ebcab9371 = t_41334abcb3 * xi5;
-    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
-    let t_47499b764a = pre.k_21c2bdaf8b * xi4;
-    let t_96e9660a9e = a1 * pre.k_64d17e83b7;
-    let t_dc7c968e81 = pre.k_54fce9829c * xi5;
-    let t_f0359230d2 = t_47499b764a + t_96e9660a9e + t_dc7c968e81;
-    let t_7f8b812dac = t_f0359230d2 * xi4;
-    let t_97d273644e = a5 * pre.k_4bb8ad47dc;
-    let t_10e8567d2a = dxi5 * pre.k_e9090d1567;
-    let t_19c3021012 = dxi4 * pre.k_2b907a6943;
-    let t_cd938bd15e = dxi3 * pre.k_b3b522e768;
-    let t_5a5b0b843e = pre.k_31808eec74 * xi3;
-    let t_77545f60c3 = pre.k_8efb84abdb * xi5;
-    let t_a434192c0d = pre.k_2ef28ec7c7 * xi4;
-    let t_dc01fa6664 = pre.k_d53285e119 + t_5a5b0b843e + t_77545f60c3 + t_a434192c0d;
-    let t_d6ec832ca0 = dxi1 * t_dc01fa6664;
-    let t_ff75d43305 = t_10e8567d2a + t_19c3021012 + t_cd938bd15e + t_d6ec832ca0;
-    let t_a22ce64903 = dxi1 * t_ff75d43305;
-    let t_09ffc48cf3 = pre.k_688fb4ae0a * xi3;
-    let t_6270ae48a5 = pre.k_783ae62d7f * xi5;
-    let t_cf96adbe4e = a1 * pre.k_7f51f3b732;
-    let t_ee0cdc6056 = pre.k_27d0941cac * xi4;
-    let t_cef7a18d40 = t_09ffc48cf3 + t_6270ae48a5 + t_cf96adbe4e + t_ee0cdc6056;
-    let t_b9581a7d3c = t_cef7a18d40 * xi3;
-    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
-    let t_de7dd19429 = a3 * pre.k_05b47b26c1;
-    let t_fce45b3bdc = a4 * pre.k_10d2fabb46;
-    let t_2cc349750e = pre.k_87e9f77da9 + t_0ebcab9371 + t_545fbfda20 + t_7f8b812dac
-        + t_97d273644e + t_a22ce64903 + t_b9581a7d3c + t_c7e3ac70c4 + t_de7dd19429
-        + t_fce45b3bdc;
-    let t_4a934f3747 = t_2cc349750e * t_8693a5ec29;
-    let t_a8439b5846 = pre.k_46d4a6f884 * t_d312c8d9bd;
-    let t_b6cda00358 = pre.k_ca9a0feb54 * t_d30fa4d9bd;
-    let t_18ddf12d03 = t_a8439b5846 + t_b6cda00358;
-    let t_5eee45f422 = t_18ddf12d03 * xi4;
-    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
-    let t_8701644315 = pre.k_c0b84ceb4e * t_602eef1e7a;
-    let t_c0f0a1d0d6 = a4 * pre.k_56fc71ab82;
-    let t_e801916db7 = a5 * pre.k_56fc70ab82;
-    let t_1aa8bca00a = dxi3 * pre.k_cdc1970e08;
-    let t_4209a6a7c6 = pre.k_240e212f54 * xi3;
-    let t_654d08f0ab = pre.k_e67781c9a7 * xi4;
-    let t_bd461f9bb4 = pre.k_21010904ca * xi5;
-    let t_81021cebf1 = pre.k_6c83aff199 + t_4209a6a7c6 + t_654d08f0ab + t_bd461f9bb4;
-    let t_69fc7392f7 = dxi1 * t_81021cebf1;
-    let t_996feced86 = dxi4 * pre.k_b05592f1bf;
-    let t_e275aa043f = dxi5 * pre.k_e21b1e6115;
-    let t_b0bf731f0d = t_1aa8bca00a + t_69fc7392f7 + t_996feced86 + t_e275aa043f;
-    let t_2a17c37449 = dxi1 * t_b0bf731f0d;
-    let t_609a4b6732 = a3 * pre.k_960fae31ce;
-    let t_8efea4b44b = a5 * pre.k_367b2eaf66;
-    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
-    let t_519386900a = a1 * pre.k_e330be218f;
-    let t_7838ef8c64 = a0 * pre.k_d22d0bf9ef;
-    let t_4282543bbb = pre.k_faa54098a7 + t_519386900a + t_7838ef8c64;
-    let t_c905401b5b = t_4282543bbb * xi3;
-    let t_2840f701ca = a0 * pre.k_9da1838e88;
-    let t_b3557eb1c6 = a1 * pre.k_ad1fe9a62e;
-    let t_107aac53f0 = pre.k_581520c282 + t_2840f701ca + t_b3557eb1c6;
-    let t_d0f3d6e686 = t_107aac53f0 * xi4;
-    let t_91f21632ef = a1 * pre.k_4594afd960;
-    let t_f6462eaa8d = a0 * pre.k_522172a177;
-    let t_e18deec280 = pre.k_77f5e07890 + t_91f21632ef + t_f6462eaa8d;
-    let t_d445ebb128 = t_e18deec280 * xi5;
-    let t_d8e9b7d342 = a4 * pre.k_db7b3e3ba7;
-    let t_0a6c739e0f = t_2a17c37449 + t_609a4b6732 + t_8efea4b44b + t_a823456b69
-        + t_c905401b5b + t_d0f3d6e686 + t_d445ebb128 + t_d8e9b7d342;
-    let t_f2b658f74e = t_0a6c739e0f * t_609dea5a76;
-    let t_370de02146 = dxi3 * pre.k_d3a41863e0;
-    let t_524c53bf8a = dxi4 * pre.k_6e12e97333;
-    let t_a4315b8c43 = dxi5 * pre.k_4a46871f21;
-    let t_f0d3dd6457 = t_370de02146 + t_524c53bf8a + t_a4315b8c43;
-    let t_3663a318ab = t_f0d3dd6457 * xi5;
-    let t_825be05c57 = dxi3 * pre.k_5667732957;
-    let t_b25c48f224 = dxi5 * pre.k_5667792957;
-    let t_ea5436d9cb = dxi4 * pre.k_56677a2957;
-    let t_1c9b1cb243 = t_825be05c57 + t_b25c48f224 + t_ea5436d9cb;
-    let t_4632df514f = t_1c9b1cb243 * xi3;
-    let t_30fe053c43 = dxi4 * pre.k_36825befcc;
-    let t_67f28c99a4 = dxi5 * pre.k_36825cefcc;
-    let t_9c06c8ebb9 = dxi3 * pre.k_d3a41963e0;
-    let t_25e5a19c00 = t_30fe053c43 + t_67f28c99a4 + t_9c06c8ebb9;
-    let t_eb23b3cfe7 = t_25e5a19c00 * xi4;
-    let t_22419f86c8 = t_3663a318ab + t_4632df514f + t_eb23b3cfe7;
-    let t_f85f90ada7 = dxi1 * t_22419f86c8;
-    let t_baf90da46d = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_34407726a6
-        + t_4a934f3747 + t_5eee45f422 + t_687b02fdc5 + t_8701644315 + t_c0f0a1d0d6
-        + t_e801916db7 + t_f2b658f74e + t_f85f90ada7;
-    let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
-    let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
-    let t_085e280676 = contact_a * pre.k_5a80e1380f;
-    let t_92ce80c34e = contact_d * pre.k_5a80e4380f;
-    let t_998ef01eb4 = t_085e280676 + t_92ce80c34e;
-    let t_b19787c568 = dxi1 * t_998ef01eb4;
-    let t_c99a97fdbb = t_22f801b6b1 + t_6afa4c05fa + t_b19787c568;
-    let t_31e0f873fa = dxi1 * pre.k_22423e6478;
-    let t_02635ad39f = a1 * pre.k_9e219fe5cc;
-    let t_4f8d054800 = a0 * pre.k_9e219ee5cc;
-    let t_7b35b5f372 = pre.k_c431804016 + t_02635ad39f + t_4f8d054800;
-    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
-    let t_3e2c338366 = t_435c294df8 * t_fc9e4b8cca;
-    let t_1592dcd023 = pre.k_0c716cae43 * t_3e2c338366;
-    let t_fea1c8d5b2 = t_28e37b45cc * t_de331cf805;
-    let t_0408465a2c = t_fca1bf8cca * t_fea1c8d5b2;
-    let t_282d88615d = pre.k_4c480dbcb3 * t_0408465a2c;
-    let t_7167f82c23 = pre.k_c19cd6e352 * t_28e37b45cc;
-    let t_dcca7392ff = t_1592dcd023 + t_282d88615d + t_7167f82c23;
-    let t_0d2ffc023b = t_dcca7392ff * xi4;
-    let t_8e7f51caa6 = pre.k_44c09990ca * t_de331cf805;
-    let t_bf0efd3aa5 = t_de331cf805 * t_de331cf805;
-    let t_c001b9087f = t_bf0efd3aa5 * t_fca1bf8cca;
-    let t_f2171fd61c = pre.k_1b11428842 * t_c001b9087f;
-    let t_8a457f0827 = t_8e7f51caa6 + t_f2171fd61c;
-    let t_5a976b7ed0 = t_8a457f0827 * xi5;
-    let t_5b46efc602 = t_72f1a8122e * t_de331cf805;
-    let t_3e125407a7 = t_5b46efc602 * t_fca1bf8cca;
-    let t_90f341753a = pre.k_156ad89961 * t_3e125407a7;
-    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
-    let t_836a819c24 = t_bc3db0bdc4 * t_fca8cb8cca;
-    let t_be80e44407 = pre.k_f02511b46a * t_836a819c24;
-    let t_cadcc71fbe = t_28e37b45cc * t_72f1a8122e;
-    let t_8e066d71f8 = t_cadcc71fbe * t_fc9e4b8cca;
-    let t_d0eb6ab807 = pre.k_cb30049605 * t_8e066d71f8;
-    let t_dd92511638 = pre.k_001bfcc451 * t_72f1a8122e;
-    let t_40b649c8cc = t_90f341753a + t_be80e44407 + t_d0eb6ab807 + t_dd92511638;
-    let t_6bbef0e825 = t_40b649c8cc * xi3;
-    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
-    let t_04d1eb6d18 = sliding * t_9d412dc3b2;
-    let t_ba1fb5716c = pre.k_31778998b7 * t_04d1eb6d18;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
-    let t_32eb67e36e = sliding * t_eaec3b5d05;
-    let t_f5fcf899e3 = pre.k_0df0afbf0d * t_32eb67e36e;
-    let t_7438c3bfdb = t_0d2ffc023b + t_5a976b7ed0 + t_6bbef0e825 + t_ba1fb5716c
-        + t_f5fcf899e3;
-    let t_02d01fe829 = t_7438c3bfdb * t_8693a5ec29;
-    let t_2bd2814403 = pre.k_8d731d9637 * t_609dea5a76;
-    let t_148d539eff = t_02d01fe829 + t_2bd2814403;
-    let t_c5eba7d303 = t_28e37b45cc * xi2;
-    let t_00fe1a1215 = t_c5eba7d303 - t_2f5ada800b;
-    let t_6bb84d6e2a = a1 * t_00fe1a1215;
-    let t_b8f6d0d6f7 = t_7f7d139370 * t_de331cf805;
-    let t_f2de75f05d = t_28e37b45cc * t_57ff7ce83b;
-    let t_0609f2d771 = t_b8f6d0d6f7 + t_f2de75f05d;
-    let t_27c3722cd6 = t_0609f2d771 * (-t_cf5445d804);
-    let t_ea57f17e47 = T::c(-2.0) * t_0094993d2e * t_28e37b45cc;
-    let t_528e83998c = t_27c3722cd6 + t_ea57f17e47;
-    let t_6f532d7430 = t_528e83998c * xi5;
-    let t_13263de023 = t_28e37b45cc * t_e221affcd3;
-    let t_1f7ab2e6f9 = t_28e37b45cc * t_bfae35a592;
-    let t_1d1bbb406a = t_28e37b45cc * t_73e5b50fd6;
-    let t_5605080eca = a2 * t_435c294df8;
-    let t_b1ec45a275 = t_1d1bbb406a + t_5605080eca;
-    let t_31463b02c7 = t_b1ec45a275 * xi4;
-    let t_faec2fb395 = t_28e37b45cc * t_7062ff68c5;
-    let t_3fc734dab3 = t_13263de023 + t_1f7ab2e6f9 + t_31463b02c7 + t_faec2fb395;
-    let t_0e0aa5906d = t_106d3bf6b6 * t_28e37b45cc;
-    let t_80d9e3905c = t_28e37b45cc * t_8c01aa2ade;
-    let t_4eec7c1818 = t_0e0aa5906d + t_80d9e3905c;
-    let t_d79c3d8d9c = t_4eec7c1818 * t_c2b93ce6ff;
-    let t_dcd28948bb = t_6bb84d6e2a + t_6f532d7430 + t_d79c3d8d9c - t_3fc734dab3;
-    let t_17efdc4745 = t_dcd28948bb * xi4;
-    let t_c2b3f38c3e = T::c(-2.0) * t_8fe6121313;
-    let t_e9e65eb998 = t_2f5ada800b * t_c5e49bd303;
-    let t_fa5d2b3976 = t_142862c140 * xi5;
-    let t_43a65f5998 = t_e9e65eb998 + t_fa5d2b3976;
-    let t_594101b3c3 = t_43a65f5998 * xi4;
-    let t_6bd64b3158 = t_144526b9ef * xi5;
-    let t_82ade8f879 = t_511e3bff32 * t_baaa521035;
-    let t_f594d8156c = t_6bd64b3158 + t_82ade8f879 + t_ff7fc367bf;
-    let t_baaf53a420 = t_f594d8156c * xi3;
-    let t_f6d8b3121d = t_6fda49d7f2 * t_76dd43490b * t_de331cf805;
-    let t_6734b23dcb = t_594101b3c3 + t_baaf53a420 + t_f6d8b3121d + xi2;
-    let t_ed513259fe = dxi1 * t_6734b23dcb;
-    let t_ae0224ff3f = t_c2b3f38c3e + t_ed513259fe;
-    let t_1eff8a0d11 = dxi1 * t_ae0224ff3f;
-    let t_166846ab4c = t_28e37b45cc * t_d30fa4d9bd;
-    let t_3fe0980eb1 = pre.k_fefc3efd6d * t_166846ab4c;
-    let t_6b59843b15 = a1 * pre.k_0200af6105;
-    let t_adb32ccb72 = t_d312c8d9bd * t_de331cf805;
-    let t_72347d639d = pre.k_788273cb9c * t_adb32ccb72;
-    let t_6ad50d3415 = t_72f1a8122e * t_d30c3cd9bd;
-    let t_7fa32babdf = pre.k_f75484625a * t_6ad50d3415;
-    let t_87154afd41 = pre.k_5cd3e4b617 + t_3fe0980eb1 + t_6b59843b15 + t_72347d639d
-        + t_7fa32babdf - a0;
-    let t_20519fba40 = t_609dea5a76 * t_87154afd41;
-    let t_15e2c01fc0 = t_72f1a8122e * t_bfae35a592;
-    let t_4c8ec3dd2b = t_72f1a8122e * t_e221affcd3;
-    let t_edec984dd2 = t_5adf8a1a4c * t_72f1a8122e;
-    let t_f9d77d2bb2 = a2 * t_bc3db0bdc4;
-    let t_50ecbdaf40 = t_edec984dd2 + t_f9d77d2bb2;
-    let t_4d4656ceed = t_50ecbdaf40 * xi3;
-    let t_f30775e546 = t_7062ff68c5 * t_72f1a8122e;
-    let t_145bd0cf68 = t_15e2c01fc0 + t_4c8ec3dd2b + t_4d4656ceed + t_f30775e546;
-    let t_baa6fe1035 = t_72f1a8122e * xi2;
-    let t_d43408edf3 = t_baa6fe1035 - t_511e3bff32;
-    let t_5554bb9b32 = a1 * t_d43408edf3;
-    let t_623ce9b389 = T::c(-2.0) * t_72f1a8122e;
-    let t_dd824a80c0 = t_0094993d2e * t_623ce9b389;
-    let t_5c63c3c0af = pre.k_435fa33984 * t_de331cf805;
-    let t_cb1d5fe7ac = t_57ff7ce83b * t_72f1a8122e;
-    let t_3b2d61faf6 = t_5c63c3c0af + t_cb1d5fe7ac;
-    let t_f164895679 = t_3b2d61faf6 * (-t_cf5445d804);
-    let t_a74cb74439 = t_dd824a80c0 + t_f164895679;
-    let t_7680286cfe = t_a74cb74439 * xi5;
-    let t_b9c01f3dbb = t_4cf8df6158 * t_72f1a8122e;
-    let t_89dd23f84c = t_72f1a8122e * t_7f7d139370;
-    let t_c0b8c88091 = pre.k_435fa33984 * t_28e37b45cc;
-    let t_7877962cfa = t_89dd23f84c + t_c0b8c88091;
-    let t_131d3eb0f9 = (-t_cf5445d804) * t_7877962cfa;
-    let t_5df6fad930 = t_623ce9b389 * t_9ed8d4f1bc;
-    let t_ebbb00b01d = t_131d3eb0f9 + t_5df6fad930;
-    let t_bb5c51eb1c = t_ebbb00b01d * xi4;
-    let t_0ed79cf46a = t_5554bb9b32 + t_7680286cfe + t_b9c01f3dbb + t_bb5c51eb1c
-        - t_145bd0cf68;
-    let t_2b50e7f008 = t_0ed79cf46a * xi3;
-    let t_eabe72c931 = t_de331cf805 * xi2;
-    let t_969a36e570 = t_eabe72c931 - t_76dd43490b;
-    let t_00d8c51d06 = a1 * t_969a36e570;
-    let t_35ffb56d7c = t_7062ff68c5 * t_de331cf805;
-    let t_73050f3aa7 = t_de331cf805 * t_e221affcd3;
-    let t_180fc003b8 = t_c651c43914 * t_de331cf805;
-    let t_7cc4c4e101 = a2 * t_bf0efd3aa5;
-    let t_b6e3b5d1a4 = t_180fc003b8 + t_7cc4c4e101;
-    let t_93b344a2b0 = t_b6e3b5d1a4 * xi5;
-    let t_d7d157a54e = t_bfae35a592 * t_de331cf805;
-    let t_d434c45c03 = t_35ffb56d7c + t_73050f3aa7 + t_93b344a2b0 + t_d7d157a54e;
-    let t_457c748e55 = t_28d52c0f84 * t_de331cf805;
-    let t_45a1a5a2b1 = t_106d3bf6b6 * t_de331cf805;
-    let t_d4671208cd = dxi5 * t_bf0efd3aa5;
-    let t_298c7f973e = t_457c748e55 + t_45a1a5a2b1 + t_d4671208cd;
-    let t_ba0f1f809b = t_298c7f973e * t_c2b93ce6ff;
-    let t_d832f307a9 = t_00d8c51d06 + t_ba0f1f809b - t_d434c45c03;
-    let t_78bcff69fd = t_d832f307a9 * xi5;
-    let t_027ecaab57 = pre.k_e7974d8503 * t_0408465a2c;
-    let t_165a08c38c = pre.k_a98bf5dab5 * t_3e2c338366;
-    let t_854832b93b = pre.k_10f799584f - a0;
-    let t_855c19d8ef = t_28e37b45cc * t_854832b93b;
-    let t_bb4f7bb890 = a1 * pre.k_66a0a9c546 * t_28e37b45cc;
-    let t_10c8450012 = t_027ecaab57 + t_165a08c38c + t_855c19d8ef + t_bb4f7bb890;
-    let t_026b20c800 = t_10c8450012 * xi4;
-    let t_39b2c87362 = pre.k_f85d5bd4c0 * t_836a819c24;
-    let t_3b15d46f67 = pre.k_759fb65e6e * t_8e066d71f8;
-    let t_4e95a88af7 = a1 * pre.k_aa766ff102 * t_72f1a8122e;
-    let t_b172c6fc60 = pre.k_dedd4dd6f2 * t_3e125407a7;
-    let t_48e9a8aeb4 = pre.k_ff950adfe3 - a0;
-    let t_ec48ab79fd = t_48e9a8aeb4 * t_72f1a8122e;
-    let t_b53f84dda3 = t_39b2c87362 + t_3b15d46f67 + t_4e95a88af7 + t_b172c6fc60
-        + t_ec48ab79fd;
-    let t_114dac6966 = t_b53f84dda3 * xi3;
-    let t_217bc8d539 = pre.k_3a5085de2f * t_04d1eb6d18;
-    let t_6dcf829c05 = a1 * pre.k_1651644750;
-    let t_5268aa2bb6 = a1 * pre.k_6d3c1ae8b1 * t_de331cf805;
-    let t_648a822528 = pre.k_91662bae13 * t_c001b9087f;
-    let t_f4fdad9b2d = pre.k_f1b5272bd4 - a0;
-    let t_b366a93ce1 = t_de331cf805 * t_f4fdad9b2d;
-    let t_aba32fc99e = t_5268aa2bb6 + t_648a822528 + t_b366a93ce1;
-    let t_84b5720b04 = t_aba32fc99e * xi5;
-    let t_a2ac623170 = pre.k_da2196dc10 * t_32eb67e36e;
-    let t_cf125b551b = t_026b20c800 + t_114dac6966 + t_217bc8d539 + t_6dcf829c05
-        + t_84b5720b04 + t_a2ac623170;
-    let t_fd071b8529 = t_8693a5ec29 * t_cf125b551b;
-    let t_1ab663927c = t_17efdc4745 + t_1eff8a0d11 + t_20519fba40 + t_2b50e7f008
-        + t_78bcff69fd + t_fd071b8529 - a2;
-    let t_243a7e02d2 = pre.k_e4d58f17f2 * t_46ac54506a * t_bf0efd3aa5;
-    let t_3a0de2f03b = pre.k_d163bf99ba * t_32eb67e36e;
-    let t_84a263576d = pre.k_ca8b00e2bd * t_836a819c24;
-    let t_86ae0a4386 = pre.k_034ddb64b2 * t_8e066d71f8;
-    let t_b4c6191d26 = pre.k_bec14eeb53 * t_3e125407a7;
-    let t_48df867d2c = t_84a263576d + t_86ae0a4386 + t_b4c6191d26;
-    let t_4456b6faa7 = t_48df867d2c * xi3;
-    let t_85ef266ba1 = pre.k_e545703fc9 * t_04d1eb6d18;
-    let t_4fb788a2eb = pre.k_3a48d73fb6 * t_0408465a2c;
-    let t_51c8f44cc0 = pre.k_9bff92d41c * t_3e2c338366;
-    let t_795647bf2e = t_4fb788a2eb + t_51c8f44cc0;
-    let t_950e8e8a30 = t_795647bf2e * xi4;
-    let t_34b93fa1d2 = t_243a7e02d2 + t_3a0de2f03b + t_4456b6faa7 + t_85ef266ba1
-        + t_950e8e8a30;
-    let t_cff0c44acd = t_34b93fa1d2 * t_8693a5ec29;
-    let t_34242a668f = a1 * t_609dea5a76;
-    let t_166b3753f1 = pre.k_aa3f85393a * t_34242a668f;
-    let t_790a2f2da9 = pre.k_90487839d5 * t_adb32ccb72;
-    let t_b38a9deb50 = pre.k_b244498ace * t_166846ab4c;
-    let t_beb15527c2 = pre.k_9920369991 * t_6ad50d3415;
-    let t_cc410cf502 = t_790a2f2da9 + t_b38a9deb50 + t_beb15527c2;
-    let t_47afb85741 = t_8693a5ec29 * t_cc410cf502;
-    let t_13ecce017c = t_166b3753f1 + t_47afb85741;
-    let t_1f97f937f2 = a1 * t_8693a5ec29;
-    let t_1a9cf4fef4 = pre.k_441ab92f9c * t_1f97f937f2;
-    let t_084fdc28f0 = pre.k_f4dcd63e75 * t_adb32ccb72;
-    let t_093cb626b7 = pre.k_53f1ceeaa7 * t_6ad50d3415;
-    let t_992220adb7 = pre.k_510beda7b3 * t_166846ab4c;
-    let t_799ad5400d = t_084fdc28f0 + t_093cb626b7 + t_992220adb7;
-    let t_db709dc94a = t_609dea5a76 * t_799ad5400d;
-    let t_feca89eab1 = t_1a9cf4fef4 + t_db709dc94a;
-    let t_03cccc1a9f = pre.k_13522c4101 * xi5;
-    let t_5558e5f310 = pre.k_ba1d8bbcc9 * xi4;
-    let t_c76e894f0f = pre.k_8fd497c83c * xi3;
-    let t_3e1102d18c = t_03cccc1a9f + t_5558e5f310 + t_c76e894f0f;
-    let t_8d5107dadb = t_3e1102d18c * t_609dea5a76;
-    let t_69ba03c070 = pre.k_d5beebe398 * t_b82a7230ee;
-    let t_8397a371eb = pre.k_97f8acaf6e * t_511e3bff32;
-    let t_a69b2cf01d = pre.k_4dcaed4fc1 * t_afea73dfc8;
-    let t_df6d5155b5 = pre.k_7a9ebc37fa * t_77d34939c0;
-    let t_bf584b71c0 = pre.k_c977c8052f + t_69ba03c070 + t_8397a371eb + t_a69b2cf01d
-        + t_df6d5155b5;
-    let t_baeb2e56a6 = t_8693a5ec29 * t_bf584b71c0;
-    let t_b18add46b8 = t_8d5107dadb + t_baeb2e56a6;
-    let t_7b506e8e6a = a0 * pre.k_fd84ac5df1;
-    let t_ea2f9915f9 = a1 * pre.k_e283b1b900;
-    let t_f1ba91dfa3 = pre.k_250818e4da + t_7b506e8e6a + t_ea2f9915f9;
-    let t_2107f6b45b = t_8693a5ec29 * t_f1ba91dfa3;
-    let t_439dfd7eb2 = pre.k_7a44bef380 * xi4;
-    let t_71b81b08de = pre.k_57fbd1f1c4 * xi5;
-    let t_b156eb2471 = a1 * pre.k_37dd80258d;
-    let t_b17affe2cd = pre.k_3b5ba7f90f * xi3;
-    let t_f421343414 = t_439dfd7eb2 + t_71b81b08de + t_b156eb2471 + t_b17affe2cd;
-    let t_766f3b5a19 = t_609dea5a76 * t_f421343414;
-    let t_c3820d139a = a1 * pre.k_086ac614e7;
-    let t_c9d08aeee5 = a4 * pre.k_086ac114e7;
-    let t_e445e38636 = a5 * pre.k_086ac214e7;
-    let t_6dde5eb40a = pre.k_f5b4fc9703 * xi3;
-    let t_998b8f7345 = pre.k_f5b5029703 * xi5;
-    let t_c6b88afac2 = pre.k_f5b5019703 * xi4;
-    let t_f8e26b0297 = t_6dde5eb40a + t_998b8f7345 + t_c6b88afac2;
-    let t_e573a3239c = t_4169bae1ff * t_f8e26b0297;
-    let t_f3618bce8d = a3 * pre.k_086ac414e7;
-    let t_ab10b8031c = t_2107f6b45b + t_766f3b5a19 + t_c3820d139a + t_c9d08aeee5
-        + t_e445e38636 + t_e573a3239c + t_f3618bce8d;
-    let t_1b145aa885 = t_511e3bff32 * t_ccdb3777b8;
-    let t_7a58890462 = t_511e3bff32 * t_c651c43914;
-    let t_cbfca325bf = t_0094993d2e * t_511e3bff32;
-    let t_5d96015274 = t_7a58890462 + t_cbfca325bf;
-    let t_42138af341 = t_5d96015274 * xi5;
-    let t_cb20890a48 = t_511e3bff32 * t_73e5b50fd6;
-    let t_ed58df5277 = t_511e3bff32 * t_9ed8d4f1bc;
-    let t_141f463de6 = t_cb20890a48 + t_ed58df5277;
-    let t_99f88e99af = t_141f463de6 * xi4;
-    let t_0b2f6f855f = t_511e3bff32 * t_5adf8a1a4c;
-    let t_e1fd2916d0 = t_16a176ef0e * t_511e3bff32;
-    let t_fe8e5ed95a = t_0b2f6f855f + t_e1fd2916d0;
-    let t_ba6f66dcbf = t_fe8e5ed95a * xi3;
-    let t_4dbd0367d5 = t_1b145aa885 + t_42138af341 + t_99f88e99af + t_ba6f66dcbf;
-    let t_187de2b4ab = t_23b17e48de * t_511e3bff32;
-    let t_688f4deb50 = t_eb103ff6da * xi3;
-    let t_b3383771d5 = t_511e3bff32 * t_674e3ac505;
-    let t_f10999603c = t_511e3bff32 * t_696a881b4e;
-    let t_6d0a7bef2b = t_688f4deb50 + t_b3383771d5 + t_f10999603c;
-    let t_8f21db6fcf = dxi1 * t_6d0a7bef2b;
-    let t_76cd9380b7 = t_187de2b4ab + t_8f21db6fcf;
-    let t_1dc49f6073 = dxi1 * t_76cd9380b7;
-    let t_3389008f9d = pre.k_571b4f93d3 * t_afea73dfc8;
-    let t_a302b6d798 = pre.k_af068ead01 * t_004c700a47;
-    let t_b03c3dab28 = pre.k_7d149b7520 * t_b82a7230ee;
-    let t_4c032ebcce = pre.k_c43f863186 - a0;
-    let t_bc03c5ba34 = t_4c032ebcce * t_511e3bff32;
-    let t_ff58531b1d = pre.k_44e5a4f17c * t_77d34939c0;
-    let t_068ebae3fb = t_3389008f9d + t_a302b6d798 + t_b03c3dab28 + t_bc03c5ba34
-        + t_ff58531b1d;
-    let t_2aa4d06932 = t_068ebae3fb * t_8693a5ec29;
-    let t_3c54c22d23 = t_004c700a47 * xi2;
-    let t_570c410376 = pre.k_d9fd3466ca * t_004c700a47 * t_609dea5a76;
-    let t_dc548acd18 = t_4cf8df6158 * t_511e3bff32;
-    let t_b491f63b62 = t_1dc49f6073 + t_2aa4d06932 + t_3c54c22d23 + t_570c410376
-        + t_dc548acd18 - t_4dbd0367d5;
-    let t_5e34912f34 = pre.k_1975ece2f7 * xi3;
-    let t_6e07d57f74 = dxi4 * pre.k_315a358706;
-    let t_7ca8428d81 = pre.k_1975ede2f7 * xi4;
-    let t_abadcdec89 = dxi3 * pre.k_315a308706;
-    let t_c4f22429cb = pre.k_1975eee2f7 * xi5;
-    let t_e18db38079 = dxi5 * pre.k_315a368706;
-    let t_79441ae7df = t_5e34912f34 + t_6e07d57f74 + t_7ca8428d81 + t_abadcdec89
-        + t_c4f22429cb + t_e18db38079;
-    let t_0aab278d22 = pre.k_70cfd4c719 * xi3;
-    let t_21deda868b = dxi5 * pre.k_395bf0b5cb;
-    let t_500f62542a = pre.k_70cfcfc719 * xi4;
-    let t_811dc17f1f = dxi4 * pre.k_395bf1b5cb;
-    let t_d185fe5b62 = pre.k_70cfcec719 * xi5;
-    let t_fd8b474400 = dxi3 * pre.k_395bf6b5cb;
-    let t_2b4cc25d0f = t_0aab278d22 + t_21deda868b + t_500f62542a + t_811dc17f1f
-        + t_d185fe5b62 + t_fd8b474400;
-    let t_a3d8fba01d = pre.k_89f348bb98 * t_b82a7230ee;
-    let t_b968d13de8 = pre.k_50c4406edd * t_afea73dfc8;
-    let t_b988398567 = pre.k_7ea81ef5ad * t_77d34939c0;
-    let t_7de08f6dd1 = t_a3d8fba01d + t_b968d13de8 + t_b988398567;
-    let t_991485af3e = t_7de08f6dd1 * t_8693a5ec29;
-    let t_650961e0bb = pre.k_97135b6a26 * t_511e3bff32;
-    let t_e0dfbede7e = pre.k_a59551a9ec + t_650961e0bb;
-    let t_2d0821984e = t_1f97f937f2 * t_e0dfbede7e;
-    let t_0b1e1a7e7a = pre.k_96158d7951 * t_511e3bff32;
-    let t_35ca6ed303 = pre.k_aa6b42f245 + t_0b1e1a7e7a;
-    let t_4622482153 = t_34242a668f * t_35ca6ed303;
-    let t_38fa1310a3 = a1 * pre.k_5b9a5e363e;
-    let t_8729a4ad79 = pre.k_1456abc3dc * xi4;
-    let t_93b2e07665 = pre.k_fe52e33fb0 * xi3;
-    let t_9df9e3480a = pre.k_5f8570e9a6 * xi5;
-    let t_e881ccd075 = t_38fa1310a3 + t_8729a4ad79 + t_93b2e07665 + t_9df9e3480a;
-    let t_082b7f82a2 = t_609dea5a76 * t_e881ccd075;
-    let t_101f52de3e = dxi4 * pre.k_4d8e32e612;
-    let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
-    let t_4843cb8cb9 = a1 * pre.k_5de0c2a633;
-    let t_7f0f4988fd = a5 * pre.k_5de0bea633;
-    let t_8a0d79c9d7 = a4 * pre.k_5de0bda633;
-    let t_a56c841ff4 = pre.k_deb73568ea * xi3;
-    let t_85516018a6 = pre.k_b6fe006277 * xi4;
-    let t_86b28a8367 = pre.k_b6fe076277 * xi3;
-    let t_faaf394a9f = pre.k_b6fe016277 * xi5;
-    let t_9215d0dec6 = t_85516018a6 + t_86b28a8367 + t_faaf394a9f;
-    let t_be34e01db0 = t_4169bae1ff * t_9215d0dec6;
-    let t_d361c69109 = dxi5 * pre.k_4d8e33e612;
-    let t_823dc12b39 = a0 * pre.k_d4d6b66705;
-    let t_af7190f9cb = a1 * pre.k_841e94b5d9;
-    let t_923b8195b1 = pre.k_d91bcf94ed + t_823dc12b39 + t_af7190f9cb;
-    let t_dbbfa5a26a = t_8693a5ec29 * t_923b8195b1;
-    let t_dfceb7dfc7 = pre.k_deb73a68ea * xi4;
-    let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
-    let t_f576c2f4c0 = pre.k_deb73b68ea * xi5;
-    let t_44226512c0 = t_082b7f82a2 + t_101f52de3e + t_381ab7d931 + t_4843cb8cb9
-        + t_7f0f4988fd + t_8a0d79c9d7 + t_a56c841ff4 + t_be34e01db0 + t_d361c69109
-        + t_dbbfa5a26a + t_dfceb7dfc7 + t_f05c2ba4c4 + t_f576c2f4c0;
-    let t_071ffcfb7d = a1 * pre.k_8dc346a247;
-    let t_06c6658623 = pre.k_ee3e0eaf51 * xi5;
-    let t_720e6a8553 = a1 * pre.k_d740fc56c6;
-    let t_7590acbfa9 = pre.k_68d0619562 * xi4;
-    let t_b92a39ad05 = pre.k_029796025e * xi3;
-    let t_623bc4ece7 = t_06c6658623 + t_720e6a8553 + t_7590acbfa9 + t_b92a39ad05;
-    let t_16b687716a = t_609dea5a76 * t_623bc4ece7;
-    let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
-    let t_2e0acf2c80 = pre.k_d80845bf63 * xi3;
-    let t_2e9384ee25 = dxi5 * pre.k_cb345f4d43;
-    let t_48b09417cb = dxi4 * pre.k_cb34604d43;
-    let t_520aa094ce = a4 * pre.k_8dc343a247;
-    let t_934555f898 = pre.k_6900000370 * xi3;
-    let t_d9a38c3f3f = pre.k_68ffff0370 * xi4;
-    let t_fd18bd5567 = pre.k_68fffe0370 * xi5;
-    let t_17db7f662c = t_934555f898 + t_d9a38c3f3f + t_fd18bd5567;
-    let t_6caa48e45f = t_17db7f662c * t_4169bae1ff;
-    let t_9716a443f5 = pre.k_d80843bf63 * xi5;
-    let t_9b4128aebb = a3 * pre.k_8dc344a247;
-    let t_7917a97907 = a1 * pre.k_46e5c94bb9;
-    let t_e9d148649f = a0 * pre.k_a2b0b166cf;
-    let t_4e9d8fe41e = pre.k_118313e598 + t_7917a97907 + t_e9d148649f;
-    let t_9debcf76a1 = t_4e9d8fe41e * t_8693a5ec29;
-    let t_b0fb570128 = a5 * pre.k_8dc342a247;
-    let t_daee1d5f6a = pre.k_d80844bf63 * xi4;
-    let t_603997513a = t_071ffcfb7d + t_16b687716a + t_2adfc7a5df + t_2e0acf2c80
-        + t_2e9384ee25 + t_48b09417cb + t_520aa094ce + t_6caa48e45f + t_9716a443f5
-        + t_9b4128aebb + t_9debcf76a1 + t_b0fb570128 + t_daee1d5f6a;
-    let t_2ea82898c3 = dxi5 * pre.k_a865efcd66;
-    let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
-    let t_8ae9f992ad = dxi4 * pre.k_a865f0cd66;
-    let t_259fa45388 = t_2ea82898c3 + t_73105771d5 + t_8ae9f992ad;
-    let t_29306d615c = pre.k_bbadfcec44 * xi5;
-    let t_7f1ce52deb = pre.k_22935ffbe6 * xi4;
-    let t_f432a052f0 = pre.k_1b98c8316e * xi3;
-    let t_c7f3082da9 = t_29306d615c + t_7f1ce52deb + t_f432a052f0;
-    let t_50a452cccc = t_609dea5a76 * t_c7f3082da9;
-    let t_19bd3629fb = pre.k_25d099f883 * t_3871788a14;
-    let t_84a9a010fd = pre.k_fbb2cf2783 * t_a63097a1a8;
-    let t_5b98e07708 = t_ca6962d9a3 * t_fca8cb8cca;
-    let t_8f3a159ee4 = pre.k_37d79fcc36 * t_5b98e07708;
-    let t_e62319dbcd = pre.k_5229b6b3ed * t_2f5ada800b;
-    let t_6fa1eececd = pre.k_72a721ff05 + t_19bd3629fb + t_84a9a010fd + t_8f3a159ee4
-        + t_e62319dbcd;
-    let t_a81021066d = t_6fa1eececd * t_8693a5ec29;
-    let t_398896fd20 = t_50a452cccc + t_a81021066d;
-    let t_3e9bedd2b6 = pre.k_fe195047fb * xi4;
-    let t_e82917de28 = pre.k_fe195547fb * xi3;
-    let t_f6621749bf = pre.k_fe194f47fb * xi5;
-    let t_7ed73d0a35 = t_3e9bedd2b6 + t_e82917de28 + t_f6621749bf;
-    let t_04031998ae = t_4169bae1ff * t_7ed73d0a35;
-    let t_06c96c35f6 = a4 * pre.k_78d93165a4;
-    let t_3f211345ef = pre.k_bd50b31916 * xi3;
-    let t_54b82cbd0f = pre.k_2c81988852 * xi4;
-    let t_58499fc62b = a1 * pre.k_72a4e1b6e7;
-    let t_5b31ee7dbb = pre.k_8e598eb227 * xi5;
-    let t_a8db95d027 = t_3f211345ef + t_54b82cbd0f + t_58499fc62b + t_5b31ee7dbb;
-    let t_138744e056 = t_609dea5a76 * t_a8db95d027;
-    let t_200a83107c = a1 * pre.k_18ab46a798;
-    let t_670539aefd = a0 * pre.k_43d4d53c9b;
-    let t_f500769437 = pre.k_cd0d81a1ea + t_200a83107c + t_670539aefd;
-    let t_2e4c342995 = t_8693a5ec29 * t_f500769437;
-    let t_435daa5696 = a1 * pre.k_78d92c65a4;
-    let t_8c2acaa2c8 = a5 * pre.k_78d93065a4;
-    let t_bdc3402271 = a3 * pre.k_78d92e65a4;
-    let t_fa6494c921 = t_04031998ae + t_06c96c35f6 + t_138744e056 + t_2e4c342995
-        + t_435daa5696 + t_8c2acaa2c8 + t_bdc3402271;
-    let t_039583c3a6 = pre.k_98599c2d7e * t_609dea5a76 * t_9f33cc3697;
-    let t_4c3ff6a943 = t_2f5ada800b * t_4cf8df6158;
-    let t_688f860d50 = t_9f33cc3697 * xi2;
-    let t_1976674176 = pre.k_4c32be05b9 * t_5b98e07708;
-    let t_1adc4a28b2 = pre.k_7c68d4e4b0 * t_3871788a14;
-    let t_1b8e32932b = pre.k_aed6c5946f * t_9f33cc3697;
-    let t_c88abab9c6 = pre.k_1221d396a1 - a0;
-    let t_834a31f931 = t_2f5ada800b * t_c88abab9c6;
-    let t_e1d194ec4b = pre.k_5c4f9339df * t_a63097a1a8;
-    let t_959a31867d = t_1976674176 + t_1adc4a28b2 + t_1b8e32932b + t_834a31f931
-        + t_e1d194ec4b;
-    let t_b31809006a = t_8693a5ec29 * t_959a31867d;
-    let t_72851f1f22 = t_23b17e48de * t_2f5ada800b;
-    let t_79827e1007 = t_2f5ada800b * t_a10ed5bcf8;
-    let t_79f96bfd48 = t_57f7a72d21 * xi4;
-    let t_8d540142c6 = t_2f5ada800b * t_674e3ac505;
-    let t_ff0a60f4a8 = t_79827e1007 + t_79f96bfd48 + t_8d540142c6;
-    let t_e3da97ad1d = dxi1 * t_ff0a60f4a8;
-    let t_8574e09ab5 = t_72851f1f22 + t_e3da97ad1d;
-    let t_c64aaad08e = dxi1 * t_8574e09ab5;
-    let t_53754b5e92 = t_2f5ada800b * t_9ed8d4f1bc;
-    let t_6caff80eb0 = t_2f5ada800b * t_73e5b50fd6;
-    let t_585563b096 = t_53754b5e92 + t_6caff80eb0;
-    let t_4ac3bf7f31 = t_585563b096 * xi4;
-    let t_6d34af3789 = t_2f5ada800b * t_5adf8a1a4c;
-    let t_975cbcdd0a = t_16a176ef0e * t_2f5ada800b;
-    let t_e5af6909c3 = t_6d34af3789 + t_975cbcdd0a;
-    let t_72383106f7 = t_e5af6909c3 * xi3;
-    let t_9c3548105a = t_2f5ada800b * t_3c15e6d0eb;
-    let t_9d7282f255 = t_2f5ada800b * t_7062ff68c5;
-    let t_055863e48d = t_0094993d2e * t_2f5ada800b;
-    let t_bef76be0a3 = t_2f5ada800b * t_c651c43914;
-    let t_7610fd7797 = t_055863e48d + t_bef76be0a3;
-    let t_d8da6f2532 = t_7610fd7797 * xi5;
-    let t_d160c272b8 = t_4ac3bf7f31 + t_72383106f7 + t_9c3548105a + t_9d7282f255
-        + t_d8da6f2532;
-    let t_d8438dcf03 = t_039583c3a6 + t_4c3ff6a943 + t_688f860d50 + t_b31809006a
-        + t_c64aaad08e - t_d160c272b8;
-    let t_318bb8b337 = pre.k_9ee4fd3a23 * xi5;
-    let t_728aa71e27 = dxi5 * pre.k_cc3c416582;
-    let t_8835f9c6fa = dxi3 * pre.k_cc3c3f6582;
-    let t_90490c7908 = dxi4 * pre.k_cc3c426582;
-    let t_bdfff6e2d0 = pre.k_9ee4fb3a23 * xi3;
-    let t_fc992b180d = pre.k_9ee4fe3a23 * xi4;
-    let t_63ff6b484a = t_318bb8b337 + t_728aa71e27 + t_8835f9c6fa + t_90490c7908
-        + t_bdfff6e2d0 + t_fc992b180d;
-    let t_38450e5aa7 = dxi3 * pre.k_3561d0bd0f;
-    let t_60df4d7ddc = pre.k_21e437151c * xi4;
-    let t_990c5d1b1a = dxi5 * pre.k_3561d6bd0f;
-    let t_d82b847317 = pre.k_21e438151c * xi5;
-    let t_d90846ca22 = pre.k_21e436151c * xi3;
-    let t_f686cd89d8 = dxi4 * pre.k_3561d5bd0f;
-    let t_a054877739 = t_38450e5aa7 + t_60df4d7ddc + t_990c5d1b1a + t_d82b847317
-        + t_d90846ca22 + t_f686cd89d8;
-    let t_59a974d417 = pre.k_82d6de1904 * t_a63097a1a8;
-    let t_abe9a8aa8d = pre.k_aba8daf191 * t_5b98e07708;
-    let t_e96d29720e = pre.k_a69cc87a25 * t_3871788a14;
-    let t_4839c19eb7 = t_59a974d417 + t_abe9a8aa8d + t_e96d29720e;
-    let t_4b250936a1 = t_4839c19eb7 * t_8693a5ec29;
-    let t_8d4f281532 = pre.k_5f105f0e88 * t_2f5ada800b;
-    let t_d0d696f14a = pre.k_b4eb5caedf + t_8d4f281532;
-    let t_ad14898782 = t_1f97f937f2 * t_d0d696f14a;
-    let t_d1230d2bc5 = pre.k_5111dd0747 * t_2f5ada800b;
-    let t_14deb2642b = pre.k_968967d51d + t_d1230d2bc5;
-    let t_cf93dc661d = t_14deb2642b * t_34242a668f;
-    let t_3ec42f0997 = pre.k_b14b787b67 * xi4;
-    let t_454f8d78f2 = pre.k_b14b717b67 * xi3;
-    let t_478a0f4336 = a1 * pre.k_45fa96be5f;
-    let t_4b096251f3 = dxi5 * pre.k_95477d155b;
-    let t_7407d4dacf = dxi3 * pre.k_95477f155b;
-    let t_7998395506 = dxi4 * pre.k_95477e155b;
-    let t_923856afd5 = a5 * pre.k_45fa9abe5f;
-    let t_a2ae0dff20 = a3 * pre.k_45fa94be5f;
-    let t_1b16b166bd = a1 * pre.k_f3a75ed9ea;
-    let t_78cf6141a9 = a0 * pre.k_a2b847bb21;
-    let t_5becc813f1 = pre.k_f7e7c13d59 + t_1b16b166bd + t_78cf6141a9;
-    let t_b3c3a827f3 = t_5becc813f1 * t_8693a5ec29;
-    let t_ba78f14acc = a4 * pre.k_45fa9bbe5f;
-    let t_08e6df7206 = pre.k_141be1ae0f * xi4;
-    let t_323c432565 = pre.k_141bdaae0f * xi3;
-    let t_afd549c426 = pre.k_141be0ae0f * xi5;
-    let t_da040abdfa = t_08e6df7206 + t_323c432565 + t_afd549c426;
-    let t_bb3b7d5575 = t_4169bae1ff * t_da040abdfa;
-    let t_c328c4eb66 = pre.k_b14b777b67 * xi5;
-    let t_3170d36a4b = pre.k_05d9e94f91 * xi5;
-    let t_3baa9089d1 = pre.k_06aedbb2ab * xi3;
-    let t_431a29544b = pre.k_440ff6a34f * xi4;
-    let t_e1a50a9e6d = a1 * pre.k_0db3d30089;
-    let t_e2720b309b = t_3170d36a4b + t_3baa9089d1 + t_431a29544b + t_e1a50a9e6d;
-    let t_e1fe4326f0 = t_609dea5a76 * t_e2720b309b;
-    let t_bd7ae5f8ce = t_3ec42f0997 + t_454f8d78f2 + t_478a0f4336 + t_4b096251f3
-        + t_7407d4dacf + t_7998395506 + t_923856afd5 + t_a2ae0dff20 + t_b3c3a827f3
-        + t_ba78f14acc + t_bb3b7d5575 + t_c328c4eb66 + t_e1fe4326f0;
-    let t_2da3d5dda6 = a3 * pre.k_85ca2fbf7f;
-    let t_86904c9813 = a1 * pre.k_1e70b09540;
-    let t_9f4efc7a6d = a0 * pre.k_1c047117db;
-    let t_e059cd0145 = pre.k_b911a908f2 + t_86904c9813 + t_9f4efc7a6d;
-    let t_44b419b99e = t_8693a5ec29 * t_e059cd0145;
-    let t_50690fd196 = pre.k_0ad65566bc * xi5;
-    let t_56a1ddf54c = pre.k_aa424911b7 * xi3;
-    let t_868cb2459d = pre.k_aa424711b7 * xi5;
-    let t_c5c0877a0a = pre.k_aa424611b7 * xi4;
-    let t_27eb7efc5a = t_56a1ddf54c + t_868cb2459d + t_c5c0877a0a;
-    let t_62700e5dcf = t_27eb7efc5a * t_4169bae1ff;
-    let t_7a0c6d047e = dxi3 * pre.k_1fdd9da469;
-    let t_80c666cbd3 = a4 * pre.k_85ca34bf7f;
-    let t_960bdefcbc = dxi4 * pre.k_1fdd9aa469;
-    let t_358d61000b = pre.k_d5f6a91a70 * xi3;
-    let t_471457af5c = a1 * pre.k_121d1862ff;
-    let t_9b39fce4db = pre.k_a2db053f7d * xi4;
-    let t_ac4eeeeb7d = pre.k_f234a96ec0 * xi5;
-    let t_a41bf59413 = t_358d61000b + t_471457af5c + t_9b39fce4db + t_ac4eeeeb7d;
-    let t_9c305cae87 = t_609dea5a76 * t_a41bf59413;
-    let t_ab1c8fcd77 = pre.k_0ad65466bc * xi4;
-    let t_b1d86e0bc5 = pre.k_0ad65b66bc * xi3;
-    let t_c631359ded = a1 * pre.k_85ca31bf7f;
-    let t_c66d8bf008 = a5 * pre.k_85ca35bf7f;
-    let t_ece4bbf397 = dxi5 * pre.k_1fdd9ba469;
-    let t_764c81968d = t_2da3d5dda6 + t_44b419b99e + t_50690fd196 + t_62700e5dcf
-        + t_7a0c6d047e + t_80c666cbd3 + t_960bdefcbc + t_9c305cae87 + t_ab1c8fcd77
-        + t_b1d86e0bc5 + t_c631359ded + t_c66d8bf008 + t_ece4bbf397;
-    let t_34eed918d9 = dxi5 * pre.k_d4e8d6f242;
-    let t_63654db038 = dxi3 * pre.k_d4e8d8f242;
-    let t_b4428daad5 = dxi4 * pre.k_d4e8d5f242;
-    let t_8eb6eb997a = t_34eed918d9 + t_63654db038 + t_b4428daad5;
-    let t_e6926c04da = t_f35887d016 * t_fc9e4b8cca;
-    let t_2012b17f3e = pre.k_251add69f9 * t_e6926c04da;
-    let t_4e969a7b6f = pre.k_5447b03612 * t_c20faa2b88;
-    let t_c1b338dfa3 = t_76bf7f78bc * t_fca8cb8cca;
-    let t_79f44cc8cf = pre.k_41554e4fb9 * t_c1b338dfa3;
-    let t_f177e667f3 = pre.k_c9e3fe7d08 * t_76dd43490b;
-    let t_0f139f4a5d = pre.k_236df3f6e2 + t_2012b17f3e + t_4e969a7b6f + t_79f44cc8cf
-        + t_f177e667f3;
-    let t_0ee2b556b7 = t_0f139f4a5d * t_8693a5ec29;
-    let t_1509bd5113 = pre.k_8f854b01f5 * xi5;
-    let t_8b56272ea5 = pre.k_289fe7f252 * xi4;
-    let t_af6b6f9a38 = pre.k_d3b9785d47 * xi3;
-    let t_2657ffe63c = t_1509bd5113 + t_8b56272ea5 + t_af6b6f9a38;
-    let t_70bb6879c9 = t_2657ffe63c * t_609dea5a76;
-    let t_74c3a7d030 = t_0ee2b556b7 + t_70bb6879c9;
-    let t_12e995371c = pre.k_94024fd68a * xi4;
-    let t_c34d7ac103 = pre.k_94024ed68a * xi3;
-    let t_eb2083f3f3 = pre.k_940250d68a * xi5;
-    let t_e7d1e33109 = t_12e995371c + t_c34d7ac103 + t_eb2083f3f3;
-    let t_25c029c320 = t_4169bae1ff * t_e7d1e33109;
-    let t_3dc2f7dc5d = a5 * pre.k_3e6f6bd30f;
-    let t_79a08e2e87 = pre.k_a4a1e3206e * xi4;
-    let t_a93f478242 = pre.k_ea172390fe * xi5;
-    let t_eb0a6df284 = a1 * pre.k_845a82b317;
-    let t_f3b10f4262 = pre.k_e478d5dc55 * xi3;
-    let t_b2fb17557d = t_79a08e2e87 + t_a93f478242 + t_eb0a6df284 + t_f3b10f4262;
-    let t_92b093f798 = t_609dea5a76 * t_b2fb17557d;
-    let t_97035c431c = a4 * pre.k_3e6f6ad30f;
-    let t_a2b105707e = a1 * pre.k_3e6f67d30f;
-    let t_2ddfc549bb = a1 * pre.k_135928b3a2;
-    let t_591f515d9e = a0 * pre.k_e82f9a1e9f;
-    let t_2fefa3244f = pre.k_fa35029678 + t_2ddfc549bb + t_591f515d9e;
-    let t_e4e8a455e4 = t_2fefa3244f * t_8693a5ec29;
-    let t_fde2151ceb = a3 * pre.k_3e6f69d30f;
-    let t_fa52fb7f41 = t_25c029c320 + t_3dc2f7dc5d + t_92b093f798 + t_97035c431c
-        + t_a2b105707e + t_e4e8a455e4 + t_fde2151ceb;
-    let t_073ee072df = t_76dd43490b * t_e221affcd3;
-    let t_0f3f9f9e7d = t_7062ff68c5 * t_76dd43490b;
-    let t_42d446a988 = t_0094993d2e * t_76dd43490b;
-    let t_b804bb02ae = t_76dd43490b * t_c651c43914;
-    let t_6010573441 = t_42d446a988 + t_b804bb02ae;
-    let t_6e65b0991c = t_6010573441 * xi5;
-    let t_cbb363e587 = t_5adf8a1a4c * t_76dd43490b;
-    let t_e12b8931a3 = t_16a176ef0e * t_76dd43490b;
-    let t_8d1fd04617 = t_cbb363e587 + t_e12b8931a3;
-    let t_9ac950a075 = t_8d1fd04617 * xi3;
-    let t_cd628276eb = a5 * t_f8f1374240;
-    let t_98aeb4c920 = t_76dd43490b * t_9ed8d4f1bc;
-    let t_db6a20c508 = t_73e5b50fd6 * t_76dd43490b;
-    let t_74d96a7c64 = t_98aeb4c920 + t_db6a20c508;
-    let t_e1dc1467f4 = t_74d96a7c64 * xi4;
-    let t_f4c700698b = t_073ee072df + t_0f3f9f9e7d + t_6e65b0991c + t_9ac950a075
-        + t_cd628276eb + t_e1dc1467f4;
-    let t_a52401d18e = pre.k_4d373020ce * t_e6926c04da;
-    let t_ccc98a64ce = pre.k_2857c33b60 * t_da3afa1fb4;
-    let t_e8f1939c7a = pre.k_d8ec7a8499 - a0;
-    let t_de14e9d36b = t_76dd43490b * t_e8f1939c7a;
-    let t_f14188a3de = pre.k_c87176d5b1 * t_c1b338dfa3;
-    let t_f1fc3d2d4e = pre.k_fc0962cd8e * t_c20faa2b88;
-    let t_2d9143bc8c = t_a52401d18e + t_ccc98a64ce + t_de14e9d36b + t_f14188a3de
-        + t_f1fc3d2d4e;
-    let t_3b2b1c9de3 = t_2d9143bc8c * t_8693a5ec29;
-    let t_432eaabee8 = t_4cf8df6158 * t_76dd43490b;
-    let t_794526f438 = pre.k_11da99d470 * t_609dea5a76 * t_da3afa1fb4;
-    let t_20722aa2e8 = t_696a881b4e * t_76dd43490b;
-    let t_c57dbfa786 = t_f8f1374240 * xi5;
-    let t_efd67a9b12 = t_76dd43490b * t_a10ed5bcf8;
-    let t_bb3f59f6d2 = t_20722aa2e8 + t_c57dbfa786 + t_efd67a9b12;
-    let t_55634a66cc = dxi1 * t_bb3f59f6d2;
-    let t_78b07f1f22 = t_23b17e48de * t_76dd43490b;
-    let t_c0be23bac9 = t_55634a66cc + t_78b07f1f22;
-    let t_89a648cbd9 = dxi1 * t_c0be23bac9;
-    let t_dc4365baab = t_da3afa1fb4 * xi2;
-    let t_c80e41231d = t_3b2b1c9de3 + t_432eaabee8 + t_794526f438 + t_89a648cbd9
-        + t_dc4365baab - t_f4c700698b;
-    let t_15f2995865 = dxi3 * pre.k_9c7da379b7;
-    let t_20a432254a = dxi4 * pre.k_9c7da479b7;
-    let t_699972649f = pre.k_70e619853d * xi5;
-    let t_87fa9218ec = pre.k_70e613853d * xi3;
-    let t_a49bfcd182 = dxi5 * pre.k_9c7da579b7;
-    let t_aa8881233a = pre.k_70e618853d * xi4;
-    let t_0b50a19a18 = t_15f2995865 + t_20a432254a + t_699972649f + t_87fa9218ec
-        + t_a49bfcd182 + t_aa8881233a;
-    let t_ae7e399ae0 = pre.k_459828537f * xi4;
-    let t_d26a516801 = dxi3 * pre.k_705f867bec;
-    let t_da651e32a7 = dxi4 * pre.k_705f8d7bec;
-    let t_e1953ff04d = pre.k_459827537f * xi5;
-    let t_f18f801df9 = dxi5 * pre.k_705f8c7bec;
-    let t_f40f348b8e = pre.k_459829537f * xi3;
-    let t_a60e6c4f6d = t_ae7e399ae0 + t_d26a516801 + t_da651e32a7 + t_e1953ff04d
-        + t_f18f801df9 + t_f40f348b8e;
-    let t_49e15367a4 = pre.k_e9e1dbee2d * t_e6926c04da;
-    let t_94d21662e7 = pre.k_14a83ed596 * t_c1b338dfa3;
-    let t_abb7495fb9 = pre.k_c68071a1b1 * t_c20faa2b88;
-    let t_a20abeeae9 = t_49e15367a4 + t_94d21662e7 + t_abb7495fb9;
-    let t_bf5091b997 = t_8693a5ec29 * t_a20abeeae9;
-    let t_3085377ddd = pre.k_f49f8e5bdb * t_76dd43490b;
-    let t_48330906e7 = pre.k_7f90cbc6e1 + t_3085377ddd;
-    let t_ebab510e42 = t_1f97f937f2 * t_48330906e7;
-    let t_bfea44aaad = pre.k_96f388e8bc * t_76dd43490b;
-    let t_94d2a801a8 = pre.k_c7e9a292ac + t_bfea44aaad;
-    let t_2f21d4004b = t_34242a668f * t_94d2a801a8;
-    let t_177953f523 = a4 * pre.k_0249b2d8c2;
-    let t_1ac3267a20 = a1 * pre.k_0249b7d8c2;
-    let t_238468ad05 = pre.k_07a05552a2 * xi4;
-    let t_04aa860443 = pre.k_96950862d5 * xi4;
-    let t_7f1321a3b2 = pre.k_86c405fcf6 * xi3;
-    let t_e25cdcd56f = a1 * pre.k_8f77818767;
-    let t_fa4ca678bb = pre.k_b286fcb97d * xi5;
-    let t_1e1e9b9749 = t_04aa860443 + t_7f1321a3b2 + t_e25cdcd56f + t_fa4ca678bb;
-    let t_343fe10da7 = t_1e1e9b9749 * t_609dea5a76;
-    let t_374f2062d1 = a3 * pre.k_0249b5d8c2;
-    let t_46a71bb709 = dxi4 * pre.k_585bffc364;
-    let t_4d907328e3 = dxi5 * pre.k_585c00c364;
-    let t_541dd6a2ea = a5 * pre.k_0249b3d8c2;
-    let t_8e8b69ad03 = dxi3 * pre.k_585bfac364;
-    let t_9b91ab5340 = pre.k_07a05452a2 * xi3;
-    let t_a60e38dc89 = pre.k_07a05652a2 * xi5;
-    let t_4f6b7d2709 = pre.k_fe75595b7c * xi3;
-    let t_ab5c986ae4 = pre.k_fe755e5b7c * xi4;
-    let t_d128ae1d14 = pre.k_fe755f5b7c * xi5;
-    let t_d9796b8140 = t_4f6b7d2709 + t_ab5c986ae4 + t_d128ae1d14;
-    let t_dcf0eb4aa2 = t_4169bae1ff * t_d9796b8140;
-    let t_7bce63ca31 = a0 * pre.k_317aabca81;
-    let t_d45071df6d = a1 * pre.k_ab20e4ba2c;
-    let t_e4d108bd77 = pre.k_23b1e3cb89 + t_7bce63ca31 + t_d45071df6d;
-    let t_e684ba670e = t_8693a5ec29 * t_e4d108bd77;
-    let t_6aadbc16ca = t_177953f523 + t_1ac3267a20 + t_238468ad05 + t_343fe10da7
-        + t_374f2062d1 + t_46a71bb709 + t_4d907328e3 + t_541dd6a2ea + t_8e8b69ad03
-        + t_9b91ab5340 + t_a60e38dc89 + t_dcf0eb4aa2 + t_e684ba670e;
-    let t_0196fac4e6 = pre.k_36536652cf * xi4;
-    let t_1ece09c3c6 = dxi5 * pre.k_d23f001c01;
-    let t_21379f267e = a1 * pre.k_ef982351fe;
-    let t_d19e2bc063 = a0 * pre.k_a6261c0cd6;
-    let t_4adb0cb20b = pre.k_38247d0485 + t_21379f267e + t_d19e2bc063;
-    let t_25c49ca6f2 = t_4adb0cb20b * t_8693a5ec29;
-    let t_350522a960 = dxi4 * pre.k_d23f011c01;
-    let t_521b4d5482 = a3 * pre.k_61260ad959;
-    let t_652218a203 = dxi3 * pre.k_d23f061c01;
-    let t_001dbd23ef = pre.k_a5756cd6b8 * xi3;
-    let t_d3977c0774 = pre.k_a57567d6b8 * xi4;
-    let t_dacfb2e803 = pre.k_a57566d6b8 * xi5;
-    let t_f0d5c1f944 = t_001dbd23ef + t_d3977c0774 + t_dacfb2e803;
-    let t_6735938560 = t_4169bae1ff * t_f0d5c1f944;
-    let t_804d1da4a8 = a4 * pre.k_61260dd959;
-    let t_90f91e8498 = pre.k_36536b52cf * xi3;
-    let t_1300fedc07 = pre.k_f2169f5471 * xi3;
-    let t_76a01f7039 = pre.k_f63f710f01 * xi5;
-    let t_7eeb6dd82c = pre.k_ebde6578b9 * xi4;
-    let t_f9e837cc0c = a1 * pre.k_86e94d627f;
-    let t_d3a713ebbf = t_1300fedc07 + t_76a01f7039 + t_7eeb6dd82c + t_f9e837cc0c;
-    let t_a3098d3f40 = t_609dea5a76 * t_d3a713ebbf;
-    let t_c03e88f958 = a1 * pre.k_612608d959;
-    let t_ce14406d33 = a5 * pre.k_61260cd959;
-    let t_d7f43b54ec = pre.k_36536552cf * xi5;
-    let t_7971582aa5 = t_0196fac4e6 + t_1ece09c3c6 + t_25c49ca6f2 + t_350522a960
-        + t_521b4d5482 + t_652218a203 + t_6735938560 + t_804d1da4a8 + t_90f91e8498
-        + t_a3098d3f40 + t_c03e88f958 + t_ce14406d33 + t_d7f43b54ec;
-    let t_6b86764d10 = dxi3 * pre.k_923a6f2ab6;
-    let t_8a3b24b28a = dxi5 * pre.k_923a752ab6;
-    let t_f9c1480d64 = dxi4 * pre.k_923a762ab6;
-    let t_8e88e54f97 = t_6b86764d10 + t_8a3b24b28a + t_f9c1480d64;
+    let t_2f8740a404 = t_7f7d139370 * xi4;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_a03af6f1a9 = t_57ff7ce83b * xi5;
+    let t_e2398e263f = t_269fcf6978 + t_2f8740a404 + t_a03af6f1a9;
+    let t_11d34a141a = dxi2 * t_e2398e263f;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_9808b6c99c = dxi5 * t_de331cf805;
+    let t_2c8d8a347f = t_106d3bf6b6 + t_11d34a141a + t_28d52c0f84 + t_9808b6c99c - dxi1;
+    let t_5e10f5df65 = t_2c8d8a347f * t_609dea5a76;
+    let t_81c59c7369 = dxi1 * (-t_8693a5ec29);
+    let t_9e669c9c34 = t_800174bf08 * t_81c59c7369;
+    let t_1f3cc47d18 = t_5e10f5df65 + t_9e669c9c34;
+    let t_0388fa4e2a = t_511e3bff32 * t_81c59c7369;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_bd37ee875c = t_72f1a8122e * t_e98a671ef6;
+    let t_1b64c77629 = t_0388fa4e2a + t_bd37ee875c;
+    let t_6638228a53 = t_2f5ada800b * t_81c59c7369;
+    let t_aca7cfcf27 = t_28e37b45cc * t_e98a671ef6;
+    let t_5be64f5348 = t_6638228a53 + t_aca7cfcf27;
+    let t_15af0b9f59 = t_76dd43490b * t_81c59c7369;
+    let t_1a94ba908b = t_de331cf805 * t_e98a671ef6;
+    let t_13ffd0a0f7 = t_15af0b9f59 + t_1a94ba908b;
+    let t_72d9ee39fd = pre.k_960bbb7bd1 - t_8698990309;
+    let t_2c05c492b1 = t_08433134ae * (-t_8693a5ec29);
+    let t_3f7b6c2d85 = (-dxi1) * xi2;
+    let t_59a1874097 = t_3f7b6c2d85 + t_ac997ab744;
+    let t_cc41502b24 = t_59a1874097 * t_609dea5a76;
+    let t_c08e7f88cb = t_2c05c492b1 + t_cc41502b24;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_88ca7a8cb6 = t_800174bf08 * t_c9655670e8;
+    let t_f7ea449d37 = t_2c8d8a347f * t_8693a5ec29;
+    let t_93a68c43b1 = t_88ca7a8cb6 + t_f7ea449d37;
+    let t_12872eb9f0 = t_511e3bff32 * t_c9655670e8;
+    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
+    let t_135e9d83bb = t_5013fb5b43 * t_72f1a8122e;
+    let t_108f68031d = t_12872eb9f0 + t_135e9d83bb;
+    let t_01aaa680ef = t_2f5ada800b * t_c9655670e8;
+    let t_be11de054e = t_28e37b45cc * t_5013fb5b43;
+    let t_a7faa44743 = t_01aaa680ef + t_be11de054e;
+    let t_362cef00fa = t_5013fb5b43 * t_de331cf805;
+    let t_854263516e = t_76dd43490b * t_c9655670e8;
+    let t_91628ba4bd = t_362cef00fa + t_854263516e;
+    let t_10a437cf01 = pre.k_5e27398f0c + t_3e4441240a;
     [
-        pre.k_63007344cc,
-        t_f41e431ebc,
-        t_89a9f3e002,
-        t_d376e2f350,
-        t_a5110c5a67,
-        t_5b01463d8b,
-        t_4b68be2c9e,
-        t_8041e6aad8,
+        T::c(-1.0),
+        pre.k_c864c5bdd1,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_66eb86146f,
         T::c(0.0),
-        t_34da2adce9,
         T::c(0.0),
         T::c(0.0),
-        t_1802ac4c9d,
-        t_3f340a3fdf,
         T::c(0.0),
-        t_1eb4896dd5,
-        t_cc8dbd562c,
+        T::c(-1.0),
+        pre.k_271701366f,
         T::c(0.0),
-        t_3ee0bb10cc,
         T::c(0.0),
         T::c(0.0),
-        t_c169dd94ac,
-        t_8fb1d96507,
         T::c(0.0),
-        t_a1650c9262,
-        t_0ae5d3feb0,
-        t_382dc63a5f,
-        t_b723c82cbe,
-        t_0c5672140c,
-        t_87db63ae3c,
-        t_ed8468e543,
-        t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
-        t_88f7198f4d,
         T::c(0.0),
-        t_d36081ee52,
-        t_af35802bdb,
-        t_884913ed0d,
-        t_a6f29bce2e,
-        t_f0637d7acc,
-        t_4291345787,
-        t_d8acc9cc0f,
         T::c(0.0),
-        t_2b1d15ce9b,
-        t_baf90da46d,
-        (-a1),
-        t_c99a97fdbb,
-        t_31e0f873fa,
         T::c(0.0),
-        t_7b35b5f372,
-        t_148d539eff,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        pre.k_6ad68f5eb8,
+        pre.k_6028825eb1,
         T::c(0.0),
-        t_1ab663927c,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_cff0c44acd,
         T::c(0.0),
-        t_13ecce017c,
-        t_feca89eab1,
         T::c(0.0),
+        T::c(-1.0),
         T::c(0.0),
+        pre.k_ae0f881cf2,
+        pre.k_a3615b1cec,
+        pre.k_9c19b21ce8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -22730,98 +7925,116 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
+        t_e3389388ed,
+        t_83e8fbbd05,
+        t_f4f6cdc134,
+        t_7d77894fa4,
+        t_25dd641ea0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_b18add46b8,
         T::c(0.0),
         T::c(0.0),
+        T::c(1.0),
+        t_45ccbdd682,
+        t_3a25034b9a,
+        t_a647d4ce8b,
+        t_acc6922e35,
+        t_53c63fb2ac,
         T::c(0.0),
         T::c(0.0),
-        t_ab10b8031c,
-        t_b491f63b62,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_79441ae7df,
-        t_2b4cc25d0f,
-        t_991485af3e,
         T::c(0.0),
-        t_2d0821984e,
-        t_4622482153,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_44226512c0,
-        t_603997513a,
+        T::c(-1.0),
+        pre.k_aac76134ae,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_259fa45388,
         T::c(0.0),
-        t_398896fd20,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_fa6494c921,
-        t_d8438dcf03,
         T::c(0.0),
         T::c(0.0),
+        T::c(-1.0),
+        pre.k_33fc703f67,
         T::c(0.0),
-        t_63ff6b484a,
-        t_a054877739,
-        t_4b250936a1,
         T::c(0.0),
-        t_ad14898782,
-        t_cf93dc661d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_bd7ae5f8ce,
-        t_764c81968d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_8eb6eb997a,
         T::c(0.0),
-        t_74c3a7d030,
         T::c(0.0),
+        pre.k_81ffff7ddf,
+        pre.k_6540907dce,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_fa52fb7f41,
-        t_c80e41231d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_0b50a19a18,
-        t_a60e6c4f6d,
-        t_bf5091b997,
         T::c(0.0),
-        t_ebab510e42,
-        t_2f21d4004b,
         T::c(0.0),
+        T::c(-1.0),
         T::c(0.0),
+        pre.k_333bfd77eb,
+        pre.k_3a840a77ef,
+        pre.k_454d4377f6,
         T::c(0.0),
+        t_00792d106e,
+        t_1f3cc47d18,
+        t_1b64c77629,
+        t_5be64f5348,
+        t_13ffd0a0f7,
         T::c(0.0),
+        t_72d9ee39fd,
+        t_83e8fbbd05,
+        t_f4f6cdc134,
+        t_7d77894fa4,
+        t_25dd641ea0,
         T::c(0.0),
-        T::c(0.0),
-        t_6aadbc16ca,
-        t_7971582aa5,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_8e88e54f97,
-        T::c(0.0),
+        t_c08e7f88cb,
+        t_93a68c43b1,
+        t_108f68031d,
+        t_a7faa44743,
+        t_91628ba4bd,
+        T::c(1.0),
+        t_10a437cf01,
+        t_3a25034b9a,
+        t_a647d4ce8b,
+        t_acc6922e35,
+        t_53c63fb2ac,
     ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
 }
 ///The derived defaults, in the order of the derived parameters.
 ///
@@ -23040,57 +8253,61 @@ impl crate::model::Model<6> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
-    #[inline(always)]
-    fn jacobians<T: Real>(
+    fn output_jacobian<T: Real>(
         pre: &Prepared<T>,
         q: &[T; N],
         v: &[T; N],
         u: &[T; MAX_INPUTS],
-        a: &[T; N],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn jacobians<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &[T; N],
     ) -> ([[T; N]; N], [[T; N]; N]) {
-        let o = jacobians(pre, q, v, inputs(u), a);
-        (
-            [
-                [o[0], o[1], o[2], o[3], o[4], o[5]],
-                [o[6], o[7], o[8], o[9], o[10], o[11]],
-                [o[12], o[13], o[14], o[15], o[16], o[17]],
-                [o[18], o[19], o[20], o[21], o[22], o[23]],
-                [o[24], o[25], o[26], o[27], o[28], o[29]],
-                [o[30], o[31], o[32], o[33], o[34], o[35]],
-            ],
-            [
-                [o[36], o[37], o[38], o[39], o[40], o[41]],
-                [o[42], o[43], o[44], o[45], o[46], o[47]],
-                [o[48], o[49], o[50], o[51], o[52], o[53]],
-                [o[54], o[55], o[56], o[57], o[58], o[59]],
-                [o[60], o[61], o[62], o[63], o[64], o[65]],
-                [o[66], o[67], o[68], o[69], o[70], o[71]],
-            ],
+        unreachable!(
+            "complete_3: no sensitivities are derived (INFO.sensitivities is false)"
         )
     }
-    #[inline(always)]
     fn input_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &[T; N],
+        _: &mut [T],
     ) {
-        let o = input_jacobian(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
+        unreachable!(
+            "complete_3: no sensitivities are derived (INFO.sensitivities is false)"
+        )
     }
-    #[inline(always)]
     fn parameter_jacobian<T: Real>(
-        pre: &Prepared<T>,
-        q: &[T; N],
-        v: &[T; N],
-        u: &[T; MAX_INPUTS],
-        a: &[T; N],
-        out: &mut [T],
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &[T; N],
+        _: &mut [T],
     ) {
-        let o = parameter_jacobian(pre, q, v, inputs(u), a);
-        out[..o.len()].copy_from_slice(&o);
+        unreachable!(
+            "complete_3: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn output_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_3: no sensitivities are derived (INFO.sensitivities is false)"
+        )
     }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
         const DERIVED: [usize; 1] = [24];

@@ -477,7 +477,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 190 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 198 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -580,6 +580,7 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
+    pub k_271701366f: T,
     pub k_280af17eb8: T,
     pub k_2a86b2f597: T,
     pub k_2cce799636: T,
@@ -587,9 +588,11 @@ pub struct Prepared<T> {
     pub k_2d5eb40432: T,
     pub k_2e1ca87e88: T,
     pub k_328873d9ea: T,
+    pub k_333bfd77eb: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
+    pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
@@ -631,6 +634,7 @@ pub struct Prepared<T> {
     pub k_672b28d3ba: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_6ad68f5eb8: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6e6828019d: T,
@@ -644,6 +648,7 @@ pub struct Prepared<T> {
     pub k_7b95682626: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
+    pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
@@ -665,8 +670,10 @@ pub struct Prepared<T> {
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_aaa8d252c1: T,
+    pub k_aac76134ae: T,
     pub k_ab790062cf: T,
     pub k_ad58bc26e6: T,
+    pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
@@ -689,6 +696,7 @@ pub struct Prepared<T> {
     pub k_c21836681c: T,
     pub k_c58d5f43e2: T,
     pub k_c6c25611f1: T,
+    pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_ce14e2a217: T,
     pub k_d2cfab1501: T,
@@ -948,6 +956,7 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_35b1156087;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
+        let k_271701366f = support_d;
         let k_280af17eb8 = h_0ab7e72840;
         let k_2a86b2f597 = h_3da93a5ec1;
         let k_2cce799636 = h_e14fd72b95;
@@ -962,12 +971,14 @@ impl<T: Real> Prepared<T> {
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
         let k_2e1ca87e88 = h_47a8feae56;
         let k_328873d9ea = h_e06828c376;
+        let k_333bfd77eb = h_adc827eb81;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
+        let k_33fc703f67 = support_d;
         let h_89e613965b = pivot_x * ramp_mass_per_length;
         let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
         let k_34a5f8cbaf = h_1311133cb4;
@@ -1054,6 +1065,7 @@ impl<T: Real> Prepared<T> {
         let k_672b28d3ba = h_5cb3138225;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
+        let k_6ad68f5eb8 = h_a6ae022208;
         let k_6ba99c3cee = h_e06828c376;
         let k_6d608cfb59 = h_820ce0f017;
         let k_6e6828019d = h_43bde59b47;
@@ -1072,6 +1084,7 @@ impl<T: Real> Prepared<T> {
         let k_7b95682626 = h_aa62610c86;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
+        let k_81ffff7ddf = h_a6ae022208;
         let h_3351bb74e2 = T::c(-4.0) * h_5681fa4794;
         let k_83347cd0ab = h_3351bb74e2;
         let h_21b536a3ca = gravity * turret_mass;
@@ -1115,6 +1128,7 @@ impl<T: Real> Prepared<T> {
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
         let k_aaa8d252c1 = h_a6ae022208;
+        let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let h_53e4dc80e1 = T::c(0.3333333333333333) * h_fa5a89b899;
@@ -1124,6 +1138,7 @@ impl<T: Real> Prepared<T> {
         let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
         let h_58f23d10f5 = h_4541a8cc8e + h_638ee5ef69;
         let k_ad58bc26e6 = h_58f23d10f5;
+        let k_ae0f881cf2 = h_adc827eb81;
         let h_11b6732ae5 = T::c(0.6666666666666666) * h_fa5a89b899;
         let h_a40fa12947 = T::c(-0.3333333333333333) * h_97aa5f92e8;
         let h_4f7ed9dd38 = h_11b6732ae5 + h_a40fa12947;
@@ -1133,36 +1148,34 @@ impl<T: Real> Prepared<T> {
         let k_af9bba298e = h_0a6e1d6b25;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_42f2602eec = pivot_x * pivot_x;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
-        let k_b1f52362d2 = h_4c6da1361f;
-        let h_a442f5e708 = chassis_pitch_inertia + h_0188fd8430;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_5b6983f33e = T::c(0.5) * h_5ec9703597;
+        let h_9be85a685e = h_5b6983f33e * riding_mass;
+        let k_b1f52362d2 = h_9be85a685e;
+        let h_9b657783e8 = h_5b6983f33e * ramp_mass_per_length;
+        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
+        let h_a1e9ae62b1 = h_9b657783e8 + h_e6d9ed9b41;
+        let h_0abe5677d1 = h_a1e9ae62b1 * ramp_length;
+        let h_45deab066b = h_5ec9703597 * riding_mass;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_dd98c53862 = turret_x * turret_x;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_76d286915f = h_45deab066b + h_ca355debad;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_9cab3ed8bc = h_8ebce7ecc8 + h_ca355debad;
-        let h_f46cfc69d9 = h_2d0863fb02 + h_9cab3ed8bc;
-        let h_dac462ca31 = h_a442f5e708 + h_f46cfc69d9;
-        let h_005b7e650f = T::c(0.5) * h_dac462ca31;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_4c5054d8b7 = T::c(0.5) * h_97a2065a8d;
-        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
-        let h_a003d94933 = h_4c5054d8b7 + h_e6d9ed9b41;
-        let h_f14aa7ebaa = h_a003d94933 * ramp_length;
-        let h_80c807b086 = h_005b7e650f + h_f14aa7ebaa;
-        let k_b2a0e46813 = h_80c807b086;
+        let h_78a5f67d07 = h_2738090a83 + h_8ebce7ecc8;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_c06cf1f643 = chassis_pitch_inertia + h_130d0bbd52;
+        let h_dbd8b4dd1e = h_78a5f67d07 + h_c06cf1f643;
+        let h_de121374f1 = h_76d286915f + h_dbd8b4dd1e;
+        let h_a21944ed06 = T::c(0.5) * h_de121374f1;
+        let h_2953915c04 = h_0abe5677d1 + h_a21944ed06;
+        let k_b2a0e46813 = h_2953915c04;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let k_b7af367183 = h_0921eaa6a1;
@@ -1191,6 +1204,7 @@ impl<T: Real> Prepared<T> {
         let k_c58d5f43e2 = h_13835efa2f;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
+        let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_15499ffa13;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
@@ -1206,10 +1220,11 @@ impl<T: Real> Prepared<T> {
         let h_8da830cac8 = h_bf46975a5d * ramp_length;
         let k_e40900c3e7 = h_8da830cac8;
         let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
         let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
         let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_d6039336c7 = h_8c461d9ab9 + h_dac462ca31;
-        let k_e4c7ca6ad2 = h_d6039336c7;
+        let h_b26e46740c = h_8c461d9ab9 + h_de121374f1;
+        let k_e4c7ca6ad2 = h_b26e46740c;
         let h_a41249c0ef = -(h_ab2273601d);
         let h_f592d775af = h_0aad632840 + h_a41249c0ef;
         let h_4e83ee04be = gravity * h_f592d775af;
@@ -1225,7 +1240,7 @@ impl<T: Real> Prepared<T> {
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_15499ffa13;
         let k_eeb39407cd = h_820ce0f017;
-        let k_eeed68a406 = h_f14aa7ebaa;
+        let k_eeed68a406 = h_0abe5677d1;
         let k_ef3a37b3f5 = h_b1279d4130;
         let k_ef839886a3 = h_ccc7c00c68;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
@@ -1334,6 +1349,7 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_26dd7d0c31,
             k_26dd800c31,
+            k_271701366f,
             k_280af17eb8,
             k_2a86b2f597,
             k_2cce799636,
@@ -1341,9 +1357,11 @@ impl<T: Real> Prepared<T> {
             k_2d5eb40432,
             k_2e1ca87e88,
             k_328873d9ea,
+            k_333bfd77eb,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
+            k_33fc703f67,
             k_34a5f8cbaf,
             k_36ddef2e2f,
             k_3755bf0b4b,
@@ -1385,6 +1403,7 @@ impl<T: Real> Prepared<T> {
             k_672b28d3ba,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_6ad68f5eb8,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6e6828019d,
@@ -1398,6 +1417,7 @@ impl<T: Real> Prepared<T> {
             k_7b95682626,
             k_7f61fa587c,
             k_7f61ff587c,
+            k_81ffff7ddf,
             k_83347cd0ab,
             k_83707ffca4,
             k_837080fca4,
@@ -1419,8 +1439,10 @@ impl<T: Real> Prepared<T> {
             k_a729aab06b,
             k_a729adb06b,
             k_aaa8d252c1,
+            k_aac76134ae,
             k_ab790062cf,
             k_ad58bc26e6,
+            k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
             k_afef644ab1,
@@ -1443,6 +1465,7 @@ impl<T: Real> Prepared<T> {
             k_c21836681c,
             k_c58d5f43e2,
             k_c6c25611f1,
+            k_c864c5bdd1,
             k_c96edd14e0,
             k_ce14e2a217,
             k_d2cfab1501,
@@ -1494,7 +1517,7 @@ impl<T: Real> Prepared<T> {
 ///- `7`: f[1] (equation of xi1)
 ///- `8`: f[2] (equation of xi3)
 ///
-///Total ops: 110 per call (203 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 110 per call (201 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -1610,7 +1633,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 89 per call (188 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
+///Total ops: 89 per call (186 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -1719,7 +1742,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 137 per call (185 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
+///Total ops: 137 per call (182 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -2069,6 +2092,131 @@ pub fn parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dxi0
+///- `1`: d(ground_compression_a)/dxi1
+///- `2`: d(ground_compression_a)/dxi3
+///- `3`: d(ground_compression_a)/ddxi0
+///- `4`: d(ground_compression_a)/ddxi1
+///- `5`: d(ground_compression_a)/ddxi3
+///- `6`: d(ground_compression_d)/dxi0
+///- `7`: d(ground_compression_d)/dxi1
+///- `8`: d(ground_compression_d)/dxi3
+///- `9`: d(ground_compression_d)/ddxi0
+///- `10`: d(ground_compression_d)/ddxi1
+///- `11`: d(ground_compression_d)/ddxi3
+///- `12`: d(tip_deflection)/dxi0
+///- `13`: d(tip_deflection)/dxi1
+///- `14`: d(tip_deflection)/dxi3
+///- `15`: d(tip_deflection)/ddxi0
+///- `16`: d(tip_deflection)/ddxi1
+///- `17`: d(tip_deflection)/ddxi3
+///- `18`: d(tip_direction)/dxi0
+///- `19`: d(tip_direction)/dxi1
+///- `20`: d(tip_direction)/dxi3
+///- `21`: d(tip_direction)/ddxi0
+///- `22`: d(tip_direction)/ddxi1
+///- `23`: d(tip_direction)/ddxi3
+///- `24`: d(d/dt ground_compression_a)/dxi0
+///- `25`: d(d/dt ground_compression_a)/dxi1
+///- `26`: d(d/dt ground_compression_a)/dxi3
+///- `27`: d(d/dt ground_compression_a)/ddxi0
+///- `28`: d(d/dt ground_compression_a)/ddxi1
+///- `29`: d(d/dt ground_compression_a)/ddxi3
+///- `30`: d(d/dt ground_compression_d)/dxi0
+///- `31`: d(d/dt ground_compression_d)/dxi1
+///- `32`: d(d/dt ground_compression_d)/dxi3
+///- `33`: d(d/dt ground_compression_d)/ddxi0
+///- `34`: d(d/dt ground_compression_d)/ddxi1
+///- `35`: d(d/dt ground_compression_d)/ddxi3
+///- `36`: d(d/dt tip_deflection)/dxi0
+///- `37`: d(d/dt tip_deflection)/dxi1
+///- `38`: d(d/dt tip_deflection)/dxi3
+///- `39`: d(d/dt tip_deflection)/ddxi0
+///- `40`: d(d/dt tip_deflection)/ddxi1
+///- `41`: d(d/dt tip_deflection)/ddxi3
+///- `42`: d(d/dt tip_direction)/dxi0
+///- `43`: d(d/dt tip_direction)/dxi1
+///- `44`: d(d/dt tip_direction)/dxi3
+///- `45`: d(d/dt tip_direction)/ddxi0
+///- `46`: d(d/dt tip_direction)/ddxi1
+///- `47`: d(d/dt tip_direction)/ddxi3
+///
+///Total ops: 0 per call (12 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 48] {
+    [
+        T::c(-1.0),
+        pre.k_c864c5bdd1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_271701366f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_6ad68f5eb8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_ae0f881cf2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_aac76134ae,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_33fc703f67,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_81ffff7ddf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_333bfd77eb,
+    ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -2258,6 +2406,16 @@ impl crate::model::Model<3> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn output_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn jacobians<T: Real>(
         _: &Prepared<T>,
         _: &[T; N],
@@ -2287,6 +2445,17 @@ impl crate::model::Model<3> for Equations {
         _: &[T; N],
         _: &[T; MAX_INPUTS],
         _: &[T; N],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn output_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
         _: &mut [T],
     ) {
         unreachable!(

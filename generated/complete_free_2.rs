@@ -482,7 +482,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 277 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 289 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -599,6 +599,7 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
+    pub k_271701366f: T,
     pub k_280af17eb8: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
@@ -609,9 +610,11 @@ pub struct Prepared<T> {
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
     pub k_328873d9ea: T,
+    pub k_333bfd77eb: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
+    pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
@@ -619,6 +622,7 @@ pub struct Prepared<T> {
     pub k_3847a33c15: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a840a77ef: T,
     pub k_3b4eea89b2: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
@@ -656,12 +660,14 @@ pub struct Prepared<T> {
     pub k_5e656c378b: T,
     pub k_5edd6c1434: T,
     pub k_5f2274b1b5: T,
+    pub k_6028825eb1: T,
     pub k_60e5ca7a14: T,
     pub k_61a63ffe87: T,
     pub k_62028b53d4: T,
     pub k_624e56aa62: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
+    pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
@@ -669,6 +675,7 @@ pub struct Prepared<T> {
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
+    pub k_6ad68f5eb8: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6dd3d8ea30: T,
@@ -693,6 +700,7 @@ pub struct Prepared<T> {
     pub k_7f736f19c9: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_833483d0ab: T,
     pub k_83707ffca4: T,
@@ -719,6 +727,7 @@ pub struct Prepared<T> {
     pub k_9dea713861: T,
     pub k_9e760391cd: T,
     pub k_a212dff8bd: T,
+    pub k_a3615b1cec: T,
     pub k_a54c2fa192: T,
     pub k_a5d7030855: T,
     pub k_a6e9e3c42c: T,
@@ -726,8 +735,10 @@ pub struct Prepared<T> {
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_aaa8d252c1: T,
+    pub k_aac76134ae: T,
     pub k_ab790062cf: T,
     pub k_ad58bc26e6: T,
+    pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
@@ -767,6 +778,7 @@ pub struct Prepared<T> {
     pub k_c5eded556f: T,
     pub k_c6c25611f1: T,
     pub k_c7085b9f76: T,
+    pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_cabe07458a: T,
     pub k_cb77e50c3a: T,
@@ -896,6 +908,14 @@ impl<T: Real> Prepared<T> {
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_4ec866dac6 = h_812ea82cd7 * h_f8cff2ec95;
         let h_19c14a17bd = h_47af4780a6 * h_4ec866dac6;
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_0659a50a41 = h_2318376db4 * h_656c08bec9;
+        let h_d75390fecb = T::c(-4.0) * h_0659a50a41;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_9faa9f1796 = h_71a17f4947 * ramp_support;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
@@ -905,8 +925,8 @@ impl<T: Real> Prepared<T> {
         let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
         let h_cd39ce98a8 = h_b9ca03f5c8 * ramp_modulus;
         let h_42e8aac1d2 = T::c(-12.0) * h_cd39ce98a8;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_1244ae933d = h_656c08bec9 * h_c57cd3ecdd;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -914,21 +934,14 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_e16b2eaa89 = h_656c08bec9 * h_6a0e839f8d;
-        let h_8dd9957c10 = T::c(6.0) * h_e16b2eaa89 * ramp_support;
-        let h_45cb3844de = h_42e8aac1d2 + h_8dd9957c10;
-        let h_3e40b2014e = h_45cb3844de * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_0659a50a41 = h_2318376db4 * h_656c08bec9;
-        let h_d75390fecb = T::c(-4.0) * h_0659a50a41;
-        let h_6e1da5665c = h_3e40b2014e + h_d75390fecb;
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_d05851dba2 = h_6e1da5665c * h_6fa570b832;
-        let h_f5f11d7db2 = h_19c14a17bd + h_d05851dba2;
-        let k_03aef29aff = h_f5f11d7db2;
+        let h_0f7d273500 = h_1244ae933d * h_c538eca1d5;
+        let h_c2630962df = T::c(6.0) * h_0f7d273500;
+        let h_b0324a3334 = h_42e8aac1d2 + h_c2630962df;
+        let h_f60254874f = h_b0324a3334 * ramp_support;
+        let h_adac11ac19 = h_d75390fecb + h_f60254874f;
+        let h_f440177b44 = h_6fa570b832 * h_adac11ac19;
+        let h_7e7af7baa0 = h_19c14a17bd + h_f440177b44;
+        let k_03aef29aff = h_7e7af7baa0;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0aad632840 = stabilizer_mass * support_d;
@@ -951,13 +964,13 @@ impl<T: Real> Prepared<T> {
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
         let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
         let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
         let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
-        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
-        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
-        let k_04f60f76bf = h_f9ff1ffdb0;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
+        let h_3393fa9bbe = h_a9929960ea + h_cf28152adf;
+        let h_9b231eba27 = h_3393fa9bbe * ramp_length;
+        let k_04f60f76bf = h_9b231eba27;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_7f662cd517 = T::c(-6.0) * h_cd39ce98a8;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
@@ -1145,14 +1158,13 @@ impl<T: Real> Prepared<T> {
         let h_116f1d8364 = h_185bcd15d6 * ramp_length;
         let h_bdf98313e2 = h_08ca3cfabf + h_116f1d8364;
         let k_13056e5873 = h_bdf98313e2;
-        let k_137c953399 = h_f5f11d7db2;
-        let h_8c493ae3c0 = h_6e1da5665c * ramp_area_moment;
+        let k_137c953399 = h_7e7af7baa0;
+        let h_994e635e86 = h_adac11ac19 * ramp_area_moment;
         let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
         let h_d43141fc6b = h_47af4780a6 * h_8d7cbb1766;
-        let h_7ecc3bb7d0 = h_8c493ae3c0 + h_d43141fc6b;
-        let k_13c71064d3 = h_7ecc3bb7d0;
+        let h_aa0fddb5c8 = h_994e635e86 + h_d43141fc6b;
+        let k_13c71064d3 = h_aa0fddb5c8;
         let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
         let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
         let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
         let h_0dd8828e53 = h_9b39a27782 * ramp_length;
@@ -1160,7 +1172,6 @@ impl<T: Real> Prepared<T> {
         let h_2c9f4e04dc = h_0dd8828e53 + h_73ee3defaf;
         let h_cf0afe2af0 = h_2c9f4e04dc * ramp_length;
         let k_148e07b072 = h_cf0afe2af0;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
         let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
         let k_15264fc4a9 = h_3fbca03b1d;
@@ -1169,6 +1180,7 @@ impl<T: Real> Prepared<T> {
         let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
         let k_152656c4a9 = h_49ef634b61;
         let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
+        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
         let h_4bbf235ac6 = h_6a0e839f8d * h_77c8e3be9f;
         let h_fc05345b89 = T::c(0.5) * h_4bbf235ac6;
         let h_72296fcda0 = h_82e059cd1e + h_fc05345b89;
@@ -1437,6 +1449,7 @@ impl<T: Real> Prepared<T> {
         let h_aacbb944ea = h_1c3549f929 * h_5259e7fcd5;
         let h_8fde02dab8 = h_a1de1ff03a + h_aacbb944ea;
         let k_21989fa62a = h_8fde02dab8;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
         let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
         let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
         let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
@@ -1451,6 +1464,7 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_1aba44d3f1;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
+        let k_271701366f = support_d;
         let k_280af17eb8 = h_0ab7e72840;
         let k_2a86b2f597 = h_ac411aa86c;
         let k_2a917415a4 = h_1c60df9494;
@@ -1486,12 +1500,14 @@ impl<T: Real> Prepared<T> {
         let h_1afbfe09c3 = h_4e45b143e6 + h_671299d5ed;
         let k_2e621ca3fb = h_1afbfe09c3;
         let k_328873d9ea = h_1b40491d85;
+        let k_333bfd77eb = h_49ef634b61;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
+        let k_33fc703f67 = support_d;
         let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
         let k_34a5f8cbaf = h_1311133cb4;
         let k_36ddef2e2f = h_d4a6dcbdd3;
@@ -1506,6 +1522,7 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let k_3a840a77ef = h_3fbca03b1d;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3c2e64d13d = h_d4a6dcbdd3;
@@ -1528,15 +1545,21 @@ impl<T: Real> Prepared<T> {
         let h_e4fbadb39c = T::c(-6.0) * h_da8628fa83;
         let h_ae04d1af5b = h_8d7cbb1766 * h_e4fbadb39c;
         let h_3d2975643f = T::c(4.0) * h_0659a50a41;
-        let h_15776f8704 = h_3c132b9cde * h_e16b2eaa89;
-        let h_32085f7945 = h_15776f8704 + h_2d15141fcf;
-        let h_55cae6f954 = h_32085f7945 * ramp_support;
-        let h_d33367ecd4 = h_3d2975643f + h_55cae6f954;
-        let h_eb13c74da1 = h_d33367ecd4 * ramp_area_moment;
-        let h_e3ff29e50b = h_ae04d1af5b + h_eb13c74da1;
-        let k_4ca08618d7 = h_e3ff29e50b;
+        let h_f0091b0194 = T::c(-6.0) * h_0f7d273500;
+        let h_2d94c27c33 = h_2d15141fcf + h_f0091b0194;
+        let h_3fbccff28f = h_2d94c27c33 * ramp_support;
+        let h_ae1d8479f3 = h_3d2975643f + h_3fbccff28f;
+        let h_bce8330f98 = h_ae1d8479f3 * ramp_area_moment;
+        let h_804e0ffb05 = h_ae04d1af5b + h_bce8330f98;
+        let k_4ca08618d7 = h_804e0ffb05;
         let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
         let k_4ca08718d7 = h_2412579e10;
+        let h_c808a52ca2 = h_ae55ca7013 * h_c57cd3ecdd;
+        let h_b754f771f4 = T::c(0.05) * h_c808a52ca2;
+        let h_bf1ea7c00f = h_a3fd57e3d2 + h_b754f771f4;
+        let h_d88b6fa93d = h_77c8e3be9f * h_bf1ea7c00f;
+        let h_db9e3472f4 = h_6f72b0dcec + h_d88b6fa93d;
+        let h_29b171c16c = h_5259e7fcd5 * h_db9e3472f4;
         let h_798784ba89 = h_80d87378f1 + h_ff15fe5f97;
         let h_3b2976d459 = h_798784ba89 * h_8dbed87d34;
         let h_de73025a0d = T::c(-2.0) * h_4bbf235ac6;
@@ -1552,15 +1575,8 @@ impl<T: Real> Prepared<T> {
         let h_f086ab168f = h_89d11aa4ff * ramp_length;
         let h_078ab52895 = h_3b2976d459 + h_f086ab168f;
         let h_93aa1d21f0 = h_078ab52895 * ramp_length;
-        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
-        let h_d2fe59b856 = h_3211f27028 * h_6a0e839f8d;
-        let h_77d8e5476a = T::c(0.05) * h_d2fe59b856;
-        let h_1cb34aaae1 = h_77d8e5476a + h_a3fd57e3d2;
-        let h_a164d4c91c = h_1cb34aaae1 * h_77c8e3be9f;
-        let h_27ebf86c74 = h_6f72b0dcec + h_a164d4c91c;
-        let h_a272f50af4 = h_27ebf86c74 * h_5259e7fcd5;
-        let h_058c8b5df8 = h_93aa1d21f0 + h_a272f50af4;
-        let k_4d46bb49b8 = h_058c8b5df8;
+        let h_09e55d3d9e = h_29b171c16c + h_93aa1d21f0;
+        let k_4d46bb49b8 = h_09e55d3d9e;
         let h_3b44bf06ad = h_4b4b000796 * h_64a3138809;
         let h_e29e5471fc = h_36da30f946 * h_e3403376eb;
         let h_f3303f1ec4 = h_3b44bf06ad + h_e29e5471fc;
@@ -1584,6 +1600,7 @@ impl<T: Real> Prepared<T> {
         let h_b4bc80ee48 = gravity * h_5014c7988d;
         let h_88f7cc3f28 = h_ac4c4c3215 + h_b4bc80ee48;
         let k_5183c858dd = h_88f7cc3f28;
+        let h_35e3170d02 = h_36d354f946 * h_9f39f93aa0;
         let h_bd3d1ad6bc = h_a5e9a65be3 * pivot_z;
         let h_f3c5a2489d = -(h_5d75f4917a);
         let h_2d63dfb00e = h_bd3d1ad6bc + h_f3c5a2489d;
@@ -1591,12 +1608,11 @@ impl<T: Real> Prepared<T> {
         let h_7b1cac7bca = h_445caeecce * h_475b0c0bd9;
         let h_bfccdeeb3b = h_53dc2335db + h_7b1cac7bca;
         let h_d4a77f9cac = h_bfccdeeb3b * ramp_length;
-        let h_f3d96ee57b = h_26ab6300a2 * pivot_z;
-        let h_1ad40996f3 = h_d4a77f9cac + h_f3d96ee57b;
-        let h_70fadeace7 = h_1ad40996f3 * ramp_length;
+        let h_a6ce4030cf = h_35e3170d02 + h_d4a77f9cac;
+        let h_477b00f87a = h_a6ce4030cf * ramp_length;
         let h_ca816cae99 = h_08ca3cfabf * pivot_z;
-        let h_74d6637986 = h_70fadeace7 + h_ca816cae99;
-        let k_5186b7ebb5 = h_74d6637986;
+        let h_61df4d92ab = h_477b00f87a + h_ca816cae99;
+        let k_5186b7ebb5 = h_61df4d92ab;
         let k_52795b376f = h_7dc535abc7;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
@@ -1609,11 +1625,11 @@ impl<T: Real> Prepared<T> {
         let k_560dafe499 = h_7dc535abc7;
         let k_56da3c9c18 = h_d92ec79f0b;
         let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_e88fb6b0bb = T::c(-0.05) * h_d2fe59b856;
-        let h_a783764471 = h_7b7132dfb7 + h_e88fb6b0bb;
-        let h_f4689ab9b7 = h_77c8e3be9f * h_a783764471;
-        let h_d7c6bee29d = h_5e2f11d8b8 + h_f4689ab9b7;
-        let h_c7b6f757e3 = h_5259e7fcd5 * h_d7c6bee29d;
+        let h_49326361a4 = T::c(-0.05) * h_c808a52ca2;
+        let h_03b38faa46 = h_49326361a4 + h_7b7132dfb7;
+        let h_fb5c8a0fd3 = h_03b38faa46 * h_77c8e3be9f;
+        let h_f916e9a51d = h_5e2f11d8b8 + h_fb5c8a0fd3;
+        let h_f102b87a1f = h_5259e7fcd5 * h_f916e9a51d;
         let h_2d20f1cbf0 = T::c(0.3) * h_e87c0bc73d;
         let h_51eba18172 = T::c(-1.25) * h_6223989564;
         let h_55736faa46 = h_2d20f1cbf0 + h_51eba18172;
@@ -1629,8 +1645,8 @@ impl<T: Real> Prepared<T> {
         let h_83f9479f1c = h_774c3e3be0 * h_8dbed87d34;
         let h_e5e72c7f33 = h_26cd5c27e7 + h_83f9479f1c;
         let h_f77d3dc629 = h_e5e72c7f33 * ramp_length;
-        let h_40d1384773 = h_c7b6f757e3 + h_f77d3dc629;
-        let k_580851470b = h_40d1384773;
+        let h_91d0c8e857 = h_f102b87a1f + h_f77d3dc629;
+        let k_580851470b = h_91d0c8e857;
         let k_58bf854d3f = h_d4a6dcbdd3;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
@@ -1641,7 +1657,7 @@ impl<T: Real> Prepared<T> {
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let k_5e656c378b = h_d4a6dcbdd3;
-        let k_5edd6c1434 = h_40d1384773;
+        let k_5edd6c1434 = h_91d0c8e857;
         let h_8e78be71c2 = h_e33490c4e1 * ramp_area_moment;
         let h_0d41138250 = h_9de411ce5a * ramp_area_moment;
         let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
@@ -1654,6 +1670,9 @@ impl<T: Real> Prepared<T> {
         let h_bd75d06ff1 = h_526c5e64cd * ramp_length;
         let h_ded2b46b70 = h_8e78be71c2 + h_bd75d06ff1;
         let k_5f2274b1b5 = h_ded2b46b70;
+        let h_24b1f7082b = -(h_812ea82cd7);
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
         let k_60e5ca7a14 = h_3ae210fbb3;
         let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
         let h_f101229f0f = T::c(-0.25) * h_7a402b5b5c;
@@ -1679,6 +1698,7 @@ impl<T: Real> Prepared<T> {
         let k_624e56aa62 = h_7dc535abc7;
         let k_6359dcd9f7 = h_e4ae3883c7;
         let k_63a6059774 = h_ded2b46b70;
+        let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_e4ae3883c7;
         let k_65de8cc44d = h_1c60df9494;
         let h_22e25e2689 = T::c(-0.1) * h_2700e14367;
@@ -1726,13 +1746,14 @@ impl<T: Real> Prepared<T> {
         let k_67cc5bc4e6 = h_bdf98313e2;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
+        let k_6ad68f5eb8 = h_a6ae022208;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6d608cfb59 = h_0b02788efe;
         let k_6dd3d8ea30 = h_1c60df9494;
         let k_6e6828019d = h_43bde59b47;
-        let k_6fd08f6409 = h_f5f11d7db2;
+        let k_6fd08f6409 = h_7e7af7baa0;
         let k_6fe0e2cbc9 = h_1c60df9494;
-        let k_7209ef9df8 = h_058c8b5df8;
+        let k_7209ef9df8 = h_09e55d3d9e;
         let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
         let k_726c3dafea = h_e48d826f7f;
@@ -1741,7 +1762,7 @@ impl<T: Real> Prepared<T> {
         let k_745805888e = h_66bb09a098;
         let k_79ac8fede4 = h_367da36714;
         let k_79af5efc44 = h_d4a6dcbdd3;
-        let k_7a69981450 = h_40d1384773;
+        let k_7a69981450 = h_91d0c8e857;
         let h_49e58b77e1 = T::c(12.0) * h_00e7632acf;
         let h_ac82d04c96 = T::c(-24.0) * h_cd39ce98a8;
         let h_0e1e9db2b4 = h_49e58b77e1 + h_ac82d04c96;
@@ -1759,10 +1780,10 @@ impl<T: Real> Prepared<T> {
         let h_cad163e1bb = h_89f3e80726 * ramp_length;
         let h_3756b06a3f = h_799103d82f + h_cad163e1bb;
         let k_7abc2f1c3b = h_3756b06a3f;
+        let h_66a1128b3f = h_6fa570b832 * h_ae1d8479f3;
         let h_99fef5b2ef = h_4ec866dac6 * h_e4fbadb39c;
-        let h_b79f9624fc = h_6fa570b832 * h_d33367ecd4;
-        let h_e52b83f67e = h_99fef5b2ef + h_b79f9624fc;
-        let k_7abc341c3b = h_e52b83f67e;
+        let h_faca137bc8 = h_66a1128b3f + h_99fef5b2ef;
+        let k_7abc341c3b = h_faca137bc8;
         let k_7b22dced88 = h_cf0afe2af0;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_7b95632626 = h_3a06a777b5;
@@ -1772,11 +1793,12 @@ impl<T: Real> Prepared<T> {
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_bdf98313e2;
-        let k_7f74233e67 = h_7ecc3bb7d0;
-        let k_7fbd6549d3 = h_74d6637986;
+        let k_7f74233e67 = h_aa0fddb5c8;
+        let k_7fbd6549d3 = h_61df4d92ab;
+        let k_81ffff7ddf = h_a6ae022208;
         let h_8eeb794f69 = T::c(-4.0) * h_18d84ec9b9;
         let k_83347cd0ab = h_8eeb794f69;
-        let k_833483d0ab = h_e52b83f67e;
+        let k_833483d0ab = h_faca137bc8;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_44101bc23a = h_21b536a3ca * turret_x;
@@ -1917,9 +1939,10 @@ impl<T: Real> Prepared<T> {
         let k_9c58f905ed = h_258a62dbaf;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e760391cd = h_761a4072a8;
-        let k_a212dff8bd = h_7ecc3bb7d0;
+        let k_a212dff8bd = h_aa0fddb5c8;
+        let k_a3615b1cec = h_3fbca03b1d;
         let k_a54c2fa192 = h_8793907c2c;
-        let k_a5d7030855 = h_40d1384773;
+        let k_a5d7030855 = h_91d0c8e857;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
@@ -1927,6 +1950,7 @@ impl<T: Real> Prepared<T> {
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
         let k_aaa8d252c1 = h_a6ae022208;
+        let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
@@ -1936,6 +1960,7 @@ impl<T: Real> Prepared<T> {
         let h_b0e94a5ba1 = h_4070f5e0c9 * ramp_length;
         let h_75bf49695c = h_638ee5ef69 + h_b0e94a5ba1;
         let k_ad58bc26e6 = h_75bf49695c;
+        let k_ae0f881cf2 = h_49ef634b61;
         let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
         let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
         let h_1a4faff6cb = h_6f466cfbf9 + h_859cab57a1;
@@ -2080,12 +2105,12 @@ impl<T: Real> Prepared<T> {
         let k_bab26b7272 = h_4a8fc04e40;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_8ada77bc55 = -(h_c022b795ad);
         let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
-        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
-        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
-        let k_bc0b12be1a = h_09a2b58092;
-        let k_bc29563ea3 = h_058c8b5df8;
+        let h_e475b2fd4b = h_2429103298 * h_36d354f946;
+        let h_f3b367fceb = h_d428cd58c4 + h_e475b2fd4b;
+        let h_78827d7268 = h_f3b367fceb * ramp_length;
+        let k_bc0b12be1a = h_78827d7268;
+        let k_bc29563ea3 = h_09e55d3d9e;
         let k_bd49000970 = h_75bf49695c;
         let h_5897ac916a = h_36da30f946 * h_9204b6740b;
         let h_82cf8e2384 = h_53e3766aa4 * h_89e613965b;
@@ -2119,7 +2144,7 @@ impl<T: Real> Prepared<T> {
         let h_e543da1e85 = h_470b3758dd * ramp_area_moment;
         let h_0044ed741f = h_574bea769e + h_e543da1e85;
         let k_c1f7d30697 = h_0044ed741f;
-        let k_c1f7d80697 = h_e3ff29e50b;
+        let k_c1f7d80697 = h_804e0ffb05;
         let k_c21836681c = h_bd0cf58eb2;
         let k_c58d5e43e2 = h_7dc535abc7;
         let k_c58d5f43e2 = h_cf0afe2af0;
@@ -2127,6 +2152,7 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_b941a58534;
+        let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_bd0cf58eb2;
         let h_1b90e624df = h_c6934b77be * ramp_area_moment;
         let h_3eee73a0d7 = T::c(12.0) * h_0aafcb5a06;
@@ -2142,7 +2168,7 @@ impl<T: Real> Prepared<T> {
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let k_d2cfab1501 = support_d;
-        let k_d4a8e848be = h_058c8b5df8;
+        let k_d4a8e848be = h_09e55d3d9e;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let h_1d247a2d9f = T::c(0.5) * pivot_x;
         let h_c6cebe4a8b = h_1d247a2d9f * h_232df8fc4e;
@@ -2164,7 +2190,7 @@ impl<T: Real> Prepared<T> {
         let k_db2075f090 = h_56b66b8d62;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
-        let k_e21cca2f87 = h_40d1384773;
+        let k_e21cca2f87 = h_91d0c8e857;
         let k_e2c7ca14ee = h_3d978dbfe5;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
@@ -2198,7 +2224,7 @@ impl<T: Real> Prepared<T> {
         let k_ed0984a74e = h_bd0cf58eb2;
         let k_eeb39407cd = h_0b02788efe;
         let k_eeed68a406 = h_f9b3372307;
-        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef3a37b3f5 = h_9b231eba27;
         let k_ef839386a3 = h_4ed0ce2dc7;
         let k_ef839886a3 = h_07938ec868;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
@@ -2325,6 +2351,7 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_26dd7d0c31,
             k_26dd800c31,
+            k_271701366f,
             k_280af17eb8,
             k_2a86b2f597,
             k_2a917415a4,
@@ -2335,9 +2362,11 @@ impl<T: Real> Prepared<T> {
             k_2e1ca87e88,
             k_2e621ca3fb,
             k_328873d9ea,
+            k_333bfd77eb,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
+            k_33fc703f67,
             k_34a5f8cbaf,
             k_36ddef2e2f,
             k_3755bf0b4b,
@@ -2345,6 +2374,7 @@ impl<T: Real> Prepared<T> {
             k_3847a33c15,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a840a77ef,
             k_3b4eea89b2,
             k_3c2e64d13d,
             k_3d21fb4ad7,
@@ -2382,12 +2412,14 @@ impl<T: Real> Prepared<T> {
             k_5e656c378b,
             k_5edd6c1434,
             k_5f2274b1b5,
+            k_6028825eb1,
             k_60e5ca7a14,
             k_61a63ffe87,
             k_62028b53d4,
             k_624e56aa62,
             k_6359dcd9f7,
             k_63a6059774,
+            k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
@@ -2395,6 +2427,7 @@ impl<T: Real> Prepared<T> {
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
+            k_6ad68f5eb8,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6dd3d8ea30,
@@ -2419,6 +2452,7 @@ impl<T: Real> Prepared<T> {
             k_7f736f19c9,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_81ffff7ddf,
             k_83347cd0ab,
             k_833483d0ab,
             k_83707ffca4,
@@ -2445,6 +2479,7 @@ impl<T: Real> Prepared<T> {
             k_9dea713861,
             k_9e760391cd,
             k_a212dff8bd,
+            k_a3615b1cec,
             k_a54c2fa192,
             k_a5d7030855,
             k_a6e9e3c42c,
@@ -2452,8 +2487,10 @@ impl<T: Real> Prepared<T> {
             k_a729aab06b,
             k_a729adb06b,
             k_aaa8d252c1,
+            k_aac76134ae,
             k_ab790062cf,
             k_ad58bc26e6,
+            k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
             k_afef644ab1,
@@ -2493,6 +2530,7 @@ impl<T: Real> Prepared<T> {
             k_c5eded556f,
             k_c6c25611f1,
             k_c7085b9f76,
+            k_c864c5bdd1,
             k_c96edd14e0,
             k_cabe07458a,
             k_cb77e50c3a,
@@ -2563,7 +2601,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi3)
 ///- `13`: f[3] (equation of xi4)
 ///
-///Total ops: 180 per call (805 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
+///Total ops: 180 per call (806 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -3129,7 +3167,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi3dxi4
 ///- `9`: K[3][3] = d2V/dxi4dxi4
 ///
-///Total ops: 46 per call (409 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
+///Total ops: 46 per call (410 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -3343,6 +3381,163 @@ pub fn parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dxi0
+///- `1`: d(ground_compression_a)/dxi1
+///- `2`: d(ground_compression_a)/dxi3
+///- `3`: d(ground_compression_a)/dxi4
+///- `4`: d(ground_compression_a)/ddxi0
+///- `5`: d(ground_compression_a)/ddxi1
+///- `6`: d(ground_compression_a)/ddxi3
+///- `7`: d(ground_compression_a)/ddxi4
+///- `8`: d(ground_compression_d)/dxi0
+///- `9`: d(ground_compression_d)/dxi1
+///- `10`: d(ground_compression_d)/dxi3
+///- `11`: d(ground_compression_d)/dxi4
+///- `12`: d(ground_compression_d)/ddxi0
+///- `13`: d(ground_compression_d)/ddxi1
+///- `14`: d(ground_compression_d)/ddxi3
+///- `15`: d(ground_compression_d)/ddxi4
+///- `16`: d(tip_deflection)/dxi0
+///- `17`: d(tip_deflection)/dxi1
+///- `18`: d(tip_deflection)/dxi3
+///- `19`: d(tip_deflection)/dxi4
+///- `20`: d(tip_deflection)/ddxi0
+///- `21`: d(tip_deflection)/ddxi1
+///- `22`: d(tip_deflection)/ddxi3
+///- `23`: d(tip_deflection)/ddxi4
+///- `24`: d(tip_direction)/dxi0
+///- `25`: d(tip_direction)/dxi1
+///- `26`: d(tip_direction)/dxi3
+///- `27`: d(tip_direction)/dxi4
+///- `28`: d(tip_direction)/ddxi0
+///- `29`: d(tip_direction)/ddxi1
+///- `30`: d(tip_direction)/ddxi3
+///- `31`: d(tip_direction)/ddxi4
+///- `32`: d(d/dt ground_compression_a)/dxi0
+///- `33`: d(d/dt ground_compression_a)/dxi1
+///- `34`: d(d/dt ground_compression_a)/dxi3
+///- `35`: d(d/dt ground_compression_a)/dxi4
+///- `36`: d(d/dt ground_compression_a)/ddxi0
+///- `37`: d(d/dt ground_compression_a)/ddxi1
+///- `38`: d(d/dt ground_compression_a)/ddxi3
+///- `39`: d(d/dt ground_compression_a)/ddxi4
+///- `40`: d(d/dt ground_compression_d)/dxi0
+///- `41`: d(d/dt ground_compression_d)/dxi1
+///- `42`: d(d/dt ground_compression_d)/dxi3
+///- `43`: d(d/dt ground_compression_d)/dxi4
+///- `44`: d(d/dt ground_compression_d)/ddxi0
+///- `45`: d(d/dt ground_compression_d)/ddxi1
+///- `46`: d(d/dt ground_compression_d)/ddxi3
+///- `47`: d(d/dt ground_compression_d)/ddxi4
+///- `48`: d(d/dt tip_deflection)/dxi0
+///- `49`: d(d/dt tip_deflection)/dxi1
+///- `50`: d(d/dt tip_deflection)/dxi3
+///- `51`: d(d/dt tip_deflection)/dxi4
+///- `52`: d(d/dt tip_deflection)/ddxi0
+///- `53`: d(d/dt tip_deflection)/ddxi1
+///- `54`: d(d/dt tip_deflection)/ddxi3
+///- `55`: d(d/dt tip_deflection)/ddxi4
+///- `56`: d(d/dt tip_direction)/dxi0
+///- `57`: d(d/dt tip_direction)/dxi1
+///- `58`: d(d/dt tip_direction)/dxi3
+///- `59`: d(d/dt tip_direction)/dxi4
+///- `60`: d(d/dt tip_direction)/ddxi0
+///- `61`: d(d/dt tip_direction)/ddxi1
+///- `62`: d(d/dt tip_direction)/ddxi3
+///- `63`: d(d/dt tip_direction)/ddxi4
+///
+///Total ops: 0 per call (17 hoisted to `Prepared::new`; 88 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 64] {
+    [
+        T::c(-1.0),
+        pre.k_c864c5bdd1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_271701366f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_6ad68f5eb8,
+        pre.k_6028825eb1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_ae0f881cf2,
+        pre.k_a3615b1cec,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_aac76134ae,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_33fc703f67,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_81ffff7ddf,
+        pre.k_6540907dce,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_333bfd77eb,
+        pre.k_3a840a77ef,
+    ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -3548,6 +3743,16 @@ impl crate::model::Model<4> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn output_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn jacobians<T: Real>(
         _: &Prepared<T>,
         _: &[T; N],
@@ -3577,6 +3782,17 @@ impl crate::model::Model<4> for Equations {
         _: &[T; N],
         _: &[T; MAX_INPUTS],
         _: &[T; N],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_2: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn output_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
         _: &mut [T],
     ) {
         unreachable!(

@@ -487,7 +487,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 393 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 407 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -624,6 +624,7 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
+    pub k_271701366f: T,
     pub k_280af17eb8: T,
     pub k_2817f065f3: T,
     pub k_2a86b2f597: T,
@@ -637,10 +638,12 @@ pub struct Prepared<T> {
     pub k_2e621ca3fb: T,
     pub k_316c901042: T,
     pub k_328873d9ea: T,
+    pub k_333bfd77eb: T,
     pub k_3385f2c4b6: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
+    pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
     pub k_35b36fbc0b: T,
     pub k_36ddef2e2f: T,
@@ -653,6 +656,7 @@ pub struct Prepared<T> {
     pub k_3a07797809: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a840a77ef: T,
     pub k_3a968516d6: T,
     pub k_3b4eea89b2: T,
     pub k_3c2e64d13d: T,
@@ -665,6 +669,7 @@ pub struct Prepared<T> {
     pub k_42a4ad89b5: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
+    pub k_454d4377f6: T,
     pub k_4762ea9c10: T,
     pub k_47ea8c388e: T,
     pub k_493dfe51d1: T,
@@ -709,6 +714,7 @@ pub struct Prepared<T> {
     pub k_5edd6c1434: T,
     pub k_5f2274b1b5: T,
     pub k_5f955aeb1f: T,
+    pub k_6028825eb1: T,
     pub k_60b17fa53c: T,
     pub k_60e5ca7a14: T,
     pub k_61a63ffe87: T,
@@ -720,6 +726,7 @@ pub struct Prepared<T> {
     pub k_63a6059774: T,
     pub k_63fd01cd5e: T,
     pub k_64bf1f8d5f: T,
+    pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
@@ -729,6 +736,7 @@ pub struct Prepared<T> {
     pub k_68c5560fcd: T,
     pub k_69ac69f511: T,
     pub k_6ad6239f71: T,
+    pub k_6ad68f5eb8: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
     pub k_6dd3d8ea30: T,
@@ -764,6 +772,7 @@ pub struct Prepared<T> {
     pub k_7f74223e67: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_833482d0ab: T,
     pub k_833483d0ab: T,
@@ -793,6 +802,7 @@ pub struct Prepared<T> {
     pub k_9997e824c7: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
+    pub k_9c19b21ce8: T,
     pub k_9c58f905ed: T,
     pub k_9d176a6d32: T,
     pub k_9d9bfb1304: T,
@@ -803,6 +813,7 @@ pub struct Prepared<T> {
     pub k_a01b3df69d: T,
     pub k_a212def8bd: T,
     pub k_a212dff8bd: T,
+    pub k_a3615b1cec: T,
     pub k_a54c2fa192: T,
     pub k_a5d7030855: T,
     pub k_a6e9e3c42c: T,
@@ -811,9 +822,11 @@ pub struct Prepared<T> {
     pub k_a729adb06b: T,
     pub k_a7a124a1b3: T,
     pub k_aaa8d252c1: T,
+    pub k_aac76134ae: T,
     pub k_ab790062cf: T,
     pub k_ad58bc26e6: T,
     pub k_adc7eaeda4: T,
+    pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
@@ -865,6 +878,7 @@ pub struct Prepared<T> {
     pub k_c5eded556f: T,
     pub k_c6c25611f1: T,
     pub k_c7085b9f76: T,
+    pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_cabe07458a: T,
     pub k_cb77e50c3a: T,
@@ -1088,13 +1102,13 @@ impl<T: Real> Prepared<T> {
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
         let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
         let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
         let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
-        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
-        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
-        let k_04f60f76bf = h_f9ff1ffdb0;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
+        let h_3393fa9bbe = h_a9929960ea + h_cf28152adf;
+        let h_9b231eba27 = h_3393fa9bbe * ramp_length;
+        let k_04f60f76bf = h_9b231eba27;
         let h_1927cf0aae = T::c(-0.16666666666666666) * pivot_z;
         let h_33c85ed430 = h_1927cf0aae * h_9dcd04426b;
         let h_eaf1098e75 = T::c(0.08333333333333333) * h_1fee1cc90a * pivot_z;
@@ -1368,7 +1382,6 @@ impl<T: Real> Prepared<T> {
         let h_4312ea1d7a = h_d43141fc6b + h_f6cd75636f;
         let k_13c71064d3 = h_4312ea1d7a;
         let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
         let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
         let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
         let h_0dd8828e53 = h_9b39a27782 * ramp_length;
@@ -1716,6 +1729,7 @@ impl<T: Real> Prepared<T> {
         let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
         let h_de9f7c4608 = h_540cce7569 + h_a1de1ff03a;
         let k_21989fa62a = h_de9f7c4608;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
         let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
         let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
         let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
@@ -1731,6 +1745,7 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_1aba44d3f1;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
+        let k_271701366f = support_d;
         let k_280af17eb8 = h_0ab7e72840;
         let h_2c0b972c22 = T::c(0.16666666666666666) * h_8dbed87d34;
         let h_9b7868a320 = T::c(-0.08333333333333333) * h_98215528fe;
@@ -1805,6 +1820,7 @@ impl<T: Real> Prepared<T> {
         let h_c7129fee3c = h_7a402b5b5c * h_ce02ba0b2d;
         let k_316c901042 = h_c7129fee3c;
         let k_328873d9ea = h_1b40491d85;
+        let k_333bfd77eb = h_49ef634b61;
         let k_3385f2c4b6 = h_f026784b83;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
@@ -1812,6 +1828,7 @@ impl<T: Real> Prepared<T> {
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
+        let k_33fc703f67 = support_d;
         let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
         let k_34a5f8cbaf = h_1311133cb4;
         let k_35b36fbc0b = h_c9bdc84d9f;
@@ -1839,6 +1856,7 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let k_3a840a77ef = h_3fbca03b1d;
         let h_470e48e77e = h_f8cff2ec95 * h_fb9789d347;
         let k_3a968516d6 = h_470e48e77e;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
@@ -1869,6 +1887,7 @@ impl<T: Real> Prepared<T> {
         let h_fd74b42291 = h_813c2804ce * h_98215528fe;
         let k_438f04148a = h_fd74b42291;
         let k_4439aaec7f = h_b033778d69;
+        let k_454d4377f6 = h_0cddb80685;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
@@ -2035,6 +2054,9 @@ impl<T: Real> Prepared<T> {
         let h_518ffd80bc = h_ab9cc9eb5d + h_ef6e7666da;
         let k_5f2274b1b5 = h_518ffd80bc;
         let k_5f955aeb1f = h_cd5e2f4643;
+        let h_24b1f7082b = -(h_812ea82cd7);
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
         let k_60b17fa53c = h_b38bf18f49;
         let k_60e5ca7a14 = h_3ae210fbb3;
         let h_f101229f0f = T::c(-0.25) * h_7a402b5b5c;
@@ -2063,6 +2085,7 @@ impl<T: Real> Prepared<T> {
         let k_63a6059774 = h_518ffd80bc;
         let k_63fd01cd5e = h_42fdd3beb0;
         let k_64bf1f8d5f = h_eacbd9fbc7;
+        let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_e4ae3883c7;
         let k_65de8cc44d = h_6993fb5a90;
         let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
@@ -2115,6 +2138,7 @@ impl<T: Real> Prepared<T> {
         let h_2a23f1a9ef = h_975868af1e + h_b64f1e9fa7;
         let k_69ac69f511 = h_2a23f1a9ef;
         let k_6ad6239f71 = h_faaca557b1;
+        let k_6ad68f5eb8 = h_a6ae022208;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6d608cfb59 = h_0b02788efe;
         let k_6dd3d8ea30 = h_6993fb5a90;
@@ -2203,6 +2227,7 @@ impl<T: Real> Prepared<T> {
         let k_7f74223e67 = h_fe82e672aa;
         let k_7f74233e67 = h_4312ea1d7a;
         let k_7fbd6549d3 = h_be2e2d7af2;
+        let k_81ffff7ddf = h_a6ae022208;
         let h_8eeb794f69 = T::c(-4.0) * h_18d84ec9b9;
         let k_83347cd0ab = h_8eeb794f69;
         let h_7f14929e2f = h_f8cff2ec95 * h_fd5c903a3f;
@@ -2375,6 +2400,7 @@ impl<T: Real> Prepared<T> {
         let k_9be8ab0bd1 = h_f490559b3d;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
+        let k_9c19b21ce8 = h_0cddb80685;
         let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
         let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
         let h_12fdef82b7 = h_2efb8da702 + h_88277bea77;
@@ -2391,6 +2417,7 @@ impl<T: Real> Prepared<T> {
         let k_a01b3df69d = h_6be513a817;
         let k_a212def8bd = h_fe82e672aa;
         let k_a212dff8bd = h_4312ea1d7a;
+        let k_a3615b1cec = h_3fbca03b1d;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a5d7030855 = h_53f12b81eb;
         let k_a6e9e3c42c = h_5969861719;
@@ -2401,6 +2428,7 @@ impl<T: Real> Prepared<T> {
         let k_a729adb06b = h_078c7409d9;
         let k_a7a124a1b3 = h_97b0ffe6f3;
         let k_aaa8d252c1 = h_a6ae022208;
+        let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
@@ -2411,6 +2439,7 @@ impl<T: Real> Prepared<T> {
         let h_75bf49695c = h_638ee5ef69 + h_b0e94a5ba1;
         let k_ad58bc26e6 = h_75bf49695c;
         let k_adc7eaeda4 = h_82eda33f2a;
+        let k_ae0f881cf2 = h_49ef634b61;
         let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
         let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
         let h_1a4faff6cb = h_6f466cfbf9 + h_859cab57a1;
@@ -2573,11 +2602,11 @@ impl<T: Real> Prepared<T> {
         let k_bab26b7272 = h_4a8fc04e40;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_8ada77bc55 = -(h_c022b795ad);
         let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
-        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
-        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
-        let k_bc0b12be1a = h_09a2b58092;
+        let h_e475b2fd4b = h_2429103298 * h_36d354f946;
+        let h_f3b367fceb = h_d428cd58c4 + h_e475b2fd4b;
+        let h_78827d7268 = h_f3b367fceb * ramp_length;
+        let k_bc0b12be1a = h_78827d7268;
         let k_bc29563ea3 = h_e675755f43;
         let k_bd49000970 = h_75bf49695c;
         let h_5897ac916a = h_36da30f946 * h_9204b6740b;
@@ -2627,6 +2656,7 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_6e364a872e;
+        let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_bd0cf58eb2;
         let h_caa2151af4 = h_2ae2ce9f96 * h_c0a22ca4b2;
         let h_3eee73a0d7 = T::c(12.0) * h_0aafcb5a06;
@@ -2722,7 +2752,7 @@ impl<T: Real> Prepared<T> {
         let k_ee9cc9f8be = h_b38bf18f49;
         let k_eeb39407cd = h_0b02788efe;
         let k_eeed68a406 = h_f9b3372307;
-        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef3a37b3f5 = h_9b231eba27;
         let k_ef839286a3 = h_faaca557b1;
         let k_ef839386a3 = h_e340285f14;
         let k_ef839886a3 = h_07938ec868;
@@ -2882,6 +2912,7 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_26dd7d0c31,
             k_26dd800c31,
+            k_271701366f,
             k_280af17eb8,
             k_2817f065f3,
             k_2a86b2f597,
@@ -2895,10 +2926,12 @@ impl<T: Real> Prepared<T> {
             k_2e621ca3fb,
             k_316c901042,
             k_328873d9ea,
+            k_333bfd77eb,
             k_3385f2c4b6,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
+            k_33fc703f67,
             k_34a5f8cbaf,
             k_35b36fbc0b,
             k_36ddef2e2f,
@@ -2911,6 +2944,7 @@ impl<T: Real> Prepared<T> {
             k_3a07797809,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a840a77ef,
             k_3a968516d6,
             k_3b4eea89b2,
             k_3c2e64d13d,
@@ -2923,6 +2957,7 @@ impl<T: Real> Prepared<T> {
             k_42a4ad89b5,
             k_438f04148a,
             k_4439aaec7f,
+            k_454d4377f6,
             k_4762ea9c10,
             k_47ea8c388e,
             k_493dfe51d1,
@@ -2967,6 +3002,7 @@ impl<T: Real> Prepared<T> {
             k_5edd6c1434,
             k_5f2274b1b5,
             k_5f955aeb1f,
+            k_6028825eb1,
             k_60b17fa53c,
             k_60e5ca7a14,
             k_61a63ffe87,
@@ -2978,6 +3014,7 @@ impl<T: Real> Prepared<T> {
             k_63a6059774,
             k_63fd01cd5e,
             k_64bf1f8d5f,
+            k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
@@ -2987,6 +3024,7 @@ impl<T: Real> Prepared<T> {
             k_68c5560fcd,
             k_69ac69f511,
             k_6ad6239f71,
+            k_6ad68f5eb8,
             k_6ba99c3cee,
             k_6d608cfb59,
             k_6dd3d8ea30,
@@ -3022,6 +3060,7 @@ impl<T: Real> Prepared<T> {
             k_7f74223e67,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_81ffff7ddf,
             k_83347cd0ab,
             k_833482d0ab,
             k_833483d0ab,
@@ -3051,6 +3090,7 @@ impl<T: Real> Prepared<T> {
             k_9997e824c7,
             k_9be8ab0bd1,
             k_9be8b00bd1,
+            k_9c19b21ce8,
             k_9c58f905ed,
             k_9d176a6d32,
             k_9d9bfb1304,
@@ -3061,6 +3101,7 @@ impl<T: Real> Prepared<T> {
             k_a01b3df69d,
             k_a212def8bd,
             k_a212dff8bd,
+            k_a3615b1cec,
             k_a54c2fa192,
             k_a5d7030855,
             k_a6e9e3c42c,
@@ -3069,9 +3110,11 @@ impl<T: Real> Prepared<T> {
             k_a729adb06b,
             k_a7a124a1b3,
             k_aaa8d252c1,
+            k_aac76134ae,
             k_ab790062cf,
             k_ad58bc26e6,
             k_adc7eaeda4,
+            k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
             k_afef644ab1,
@@ -3123,6 +3166,7 @@ impl<T: Real> Prepared<T> {
             k_c5eded556f,
             k_c6c25611f1,
             k_c7085b9f76,
+            k_c864c5bdd1,
             k_c96edd14e0,
             k_cabe07458a,
             k_cb77e50c3a,
@@ -4195,6 +4239,195 @@ pub fn parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dxi0
+///- `1`: d(ground_compression_a)/dxi1
+///- `2`: d(ground_compression_a)/dxi3
+///- `3`: d(ground_compression_a)/dxi4
+///- `4`: d(ground_compression_a)/dxi5
+///- `5`: d(ground_compression_a)/ddxi0
+///- `6`: d(ground_compression_a)/ddxi1
+///- `7`: d(ground_compression_a)/ddxi3
+///- `8`: d(ground_compression_a)/ddxi4
+///- `9`: d(ground_compression_a)/ddxi5
+///- `10`: d(ground_compression_d)/dxi0
+///- `11`: d(ground_compression_d)/dxi1
+///- `12`: d(ground_compression_d)/dxi3
+///- `13`: d(ground_compression_d)/dxi4
+///- `14`: d(ground_compression_d)/dxi5
+///- `15`: d(ground_compression_d)/ddxi0
+///- `16`: d(ground_compression_d)/ddxi1
+///- `17`: d(ground_compression_d)/ddxi3
+///- `18`: d(ground_compression_d)/ddxi4
+///- `19`: d(ground_compression_d)/ddxi5
+///- `20`: d(tip_deflection)/dxi0
+///- `21`: d(tip_deflection)/dxi1
+///- `22`: d(tip_deflection)/dxi3
+///- `23`: d(tip_deflection)/dxi4
+///- `24`: d(tip_deflection)/dxi5
+///- `25`: d(tip_deflection)/ddxi0
+///- `26`: d(tip_deflection)/ddxi1
+///- `27`: d(tip_deflection)/ddxi3
+///- `28`: d(tip_deflection)/ddxi4
+///- `29`: d(tip_deflection)/ddxi5
+///- `30`: d(tip_direction)/dxi0
+///- `31`: d(tip_direction)/dxi1
+///- `32`: d(tip_direction)/dxi3
+///- `33`: d(tip_direction)/dxi4
+///- `34`: d(tip_direction)/dxi5
+///- `35`: d(tip_direction)/ddxi0
+///- `36`: d(tip_direction)/ddxi1
+///- `37`: d(tip_direction)/ddxi3
+///- `38`: d(tip_direction)/ddxi4
+///- `39`: d(tip_direction)/ddxi5
+///- `40`: d(d/dt ground_compression_a)/dxi0
+///- `41`: d(d/dt ground_compression_a)/dxi1
+///- `42`: d(d/dt ground_compression_a)/dxi3
+///- `43`: d(d/dt ground_compression_a)/dxi4
+///- `44`: d(d/dt ground_compression_a)/dxi5
+///- `45`: d(d/dt ground_compression_a)/ddxi0
+///- `46`: d(d/dt ground_compression_a)/ddxi1
+///- `47`: d(d/dt ground_compression_a)/ddxi3
+///- `48`: d(d/dt ground_compression_a)/ddxi4
+///- `49`: d(d/dt ground_compression_a)/ddxi5
+///- `50`: d(d/dt ground_compression_d)/dxi0
+///- `51`: d(d/dt ground_compression_d)/dxi1
+///- `52`: d(d/dt ground_compression_d)/dxi3
+///- `53`: d(d/dt ground_compression_d)/dxi4
+///- `54`: d(d/dt ground_compression_d)/dxi5
+///- `55`: d(d/dt ground_compression_d)/ddxi0
+///- `56`: d(d/dt ground_compression_d)/ddxi1
+///- `57`: d(d/dt ground_compression_d)/ddxi3
+///- `58`: d(d/dt ground_compression_d)/ddxi4
+///- `59`: d(d/dt ground_compression_d)/ddxi5
+///- `60`: d(d/dt tip_deflection)/dxi0
+///- `61`: d(d/dt tip_deflection)/dxi1
+///- `62`: d(d/dt tip_deflection)/dxi3
+///- `63`: d(d/dt tip_deflection)/dxi4
+///- `64`: d(d/dt tip_deflection)/dxi5
+///- `65`: d(d/dt tip_deflection)/ddxi0
+///- `66`: d(d/dt tip_deflection)/ddxi1
+///- `67`: d(d/dt tip_deflection)/ddxi3
+///- `68`: d(d/dt tip_deflection)/ddxi4
+///- `69`: d(d/dt tip_deflection)/ddxi5
+///- `70`: d(d/dt tip_direction)/dxi0
+///- `71`: d(d/dt tip_direction)/dxi1
+///- `72`: d(d/dt tip_direction)/dxi3
+///- `73`: d(d/dt tip_direction)/dxi4
+///- `74`: d(d/dt tip_direction)/dxi5
+///- `75`: d(d/dt tip_direction)/ddxi0
+///- `76`: d(d/dt tip_direction)/ddxi1
+///- `77`: d(d/dt tip_direction)/ddxi3
+///- `78`: d(d/dt tip_direction)/ddxi4
+///- `79`: d(d/dt tip_direction)/ddxi5
+///
+///Total ops: 0 per call (21 hoisted to `Prepared::new`; 98 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 80] {
+    [
+        T::c(-1.0),
+        pre.k_c864c5bdd1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_271701366f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_6ad68f5eb8,
+        pre.k_6028825eb1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_ae0f881cf2,
+        pre.k_a3615b1cec,
+        pre.k_9c19b21ce8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_aac76134ae,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_33fc703f67,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_81ffff7ddf,
+        pre.k_6540907dce,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_333bfd77eb,
+        pre.k_3a840a77ef,
+        pre.k_454d4377f6,
+    ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -4404,6 +4637,16 @@ impl crate::model::Model<5> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn output_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn jacobians<T: Real>(
         _: &Prepared<T>,
         _: &[T; N],
@@ -4433,6 +4676,17 @@ impl crate::model::Model<5> for Equations {
         _: &[T; N],
         _: &[T; MAX_INPUTS],
         _: &[T; N],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_3: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn output_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
         _: &mut [T],
     ) {
         unreachable!(

@@ -497,7 +497,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_5.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 702 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 720 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -673,6 +673,7 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
+    pub k_271701366f: T,
     pub k_280af17eb8: T,
     pub k_2817f065f3: T,
     pub k_2837c38bd1: T,
@@ -703,10 +704,12 @@ pub struct Prepared<T> {
     pub k_3265f343ed: T,
     pub k_328873d9ea: T,
     pub k_329c88a56e: T,
+    pub k_333bfd77eb: T,
     pub k_3385f2c4b6: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
+    pub k_33fc703f67: T,
     pub k_34a5f8cbaf: T,
     pub k_34f87544f2: T,
     pub k_34f87644f2: T,
@@ -725,6 +728,7 @@ pub struct Prepared<T> {
     pub k_3a07797809: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a840a77ef: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
     pub k_3b4eea89b2: T,
@@ -757,6 +761,7 @@ pub struct Prepared<T> {
     pub k_4439aaec7f: T,
     pub k_446748a93e: T,
     pub k_44ef7fb1a6: T,
+    pub k_454d4377f6: T,
     pub k_4762ea9c10: T,
     pub k_47ea8c388e: T,
     pub k_493dfc51d1: T,
@@ -769,6 +774,7 @@ pub struct Prepared<T> {
     pub k_4b52294c8c: T,
     pub k_4bd22302f9: T,
     pub k_4c35cb9b5e: T,
+    pub k_4c957077f9: T,
     pub k_4ca08318d7: T,
     pub k_4ca08418d7: T,
     pub k_4ca08518d7: T,
@@ -796,6 +802,7 @@ pub struct Prepared<T> {
     pub k_52795b376f: T,
     pub k_52a25929f8: T,
     pub k_53cfebd969: T,
+    pub k_53dd9977fd: T,
     pub k_546c5f8baa: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
@@ -836,6 +843,7 @@ pub struct Prepared<T> {
     pub k_5f8ecbbe60: T,
     pub k_5f955aeb1f: T,
     pub k_5fc98cb69c: T,
+    pub k_6028825eb1: T,
     pub k_6034036009: T,
     pub k_60b17fa53c: T,
     pub k_60e5ca7a14: T,
@@ -861,6 +869,7 @@ pub struct Prepared<T> {
     pub k_644571e96b: T,
     pub k_6472e3e397: T,
     pub k_64bf1f8d5f: T,
+    pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
@@ -872,6 +881,7 @@ pub struct Prepared<T> {
     pub k_692fda2696: T,
     pub k_69ac69f511: T,
     pub k_6ad6239f71: T,
+    pub k_6ad68f5eb8: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba99c3cee: T,
     pub k_6d608cfb59: T,
@@ -943,6 +953,7 @@ pub struct Prepared<T> {
     pub k_7f74223e67: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_833480d0ab: T,
     pub k_833481d0ab: T,
@@ -964,6 +975,7 @@ pub struct Prepared<T> {
     pub k_88564a888e: T,
     pub k_88f555a696: T,
     pub k_8954e53031: T,
+    pub k_8a086c1cdd: T,
     pub k_8a0ec0f2de: T,
     pub k_8b0c54fb19: T,
     pub k_8b270c08f0: T,
@@ -982,6 +994,7 @@ pub struct Prepared<T> {
     pub k_906871ef2e: T,
     pub k_90b36d5eee: T,
     pub k_90b9b9a685: T,
+    pub k_916b851ce1: T,
     pub k_9178336308: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
@@ -998,6 +1011,7 @@ pub struct Prepared<T> {
     pub k_9a421d24bf: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
+    pub k_9c19b21ce8: T,
     pub k_9c388e3345: T,
     pub k_9c58f905ed: T,
     pub k_9d176a6d32: T,
@@ -1017,6 +1031,7 @@ pub struct Prepared<T> {
     pub k_a212dff8bd: T,
     pub k_a212e0f8bd: T,
     pub k_a212e1f8bd: T,
+    pub k_a3615b1cec: T,
     pub k_a54c2fa192: T,
     pub k_a5bd8cfee0: T,
     pub k_a5bd8dfee0: T,
@@ -1037,6 +1052,7 @@ pub struct Prepared<T> {
     pub k_a9b3481820: T,
     pub k_aaa446a6c6: T,
     pub k_aaa8d252c1: T,
+    pub k_aac76134ae: T,
     pub k_ab790062cf: T,
     pub k_ad58bc26e6: T,
     pub k_ada1397558: T,
@@ -1045,6 +1061,7 @@ pub struct Prepared<T> {
     pub k_ada13f7558: T,
     pub k_ada1407558: T,
     pub k_adc7eaeda4: T,
+    pub k_ae0f881cf2: T,
     pub k_af4e0f59bf: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
@@ -1129,6 +1146,7 @@ pub struct Prepared<T> {
     pub k_c7085b9f76: T,
     pub k_c82d272b65: T,
     pub k_c836fb3f44: T,
+    pub k_c864c5bdd1: T,
     pub k_c90248a739: T,
     pub k_c96edd14e0: T,
     pub k_cabe07458a: T,
@@ -1362,15 +1380,15 @@ impl<T: Real> Prepared<T> {
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_0be3470786 = h_b4a3bca409 * h_f8cff2ec95;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_3eb5a00133 = T::c(6.0) * h_6a512a8187;
-        let h_1eac35682e = h_0be3470786 * h_3eb5a00133;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_4ec866dac6 = h_812ea82cd7 * h_f8cff2ec95;
+        let h_19c14a17bd = h_47af4780a6 * h_4ec866dac6;
         let h_28154c7629 = h_a272403f70 * ramp_length;
         let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
         let h_2318376db4 = h_21e9c9c221.recip();
@@ -1399,8 +1417,8 @@ impl<T: Real> Prepared<T> {
         let h_73f2702b9f = h_9bea8455d0 * ramp_support;
         let h_95c41db51f = h_070fe96fbf + h_73f2702b9f;
         let h_318b9d1cb6 = h_95c41db51f * h_f8cff2ec95;
-        let h_450b39f902 = h_1eac35682e + h_318b9d1cb6;
-        let k_03aef29aff = h_450b39f902;
+        let h_bb38841f0b = h_19c14a17bd + h_318b9d1cb6;
+        let k_03aef29aff = h_bb38841f0b;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0aad632840 = stabilizer_mass * support_d;
@@ -1423,13 +1441,13 @@ impl<T: Real> Prepared<T> {
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
         let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
         let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
         let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
-        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
-        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
-        let k_04f60f76bf = h_f9ff1ffdb0;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
+        let h_3393fa9bbe = h_a9929960ea + h_cf28152adf;
+        let h_9b231eba27 = h_3393fa9bbe * ramp_length;
+        let k_04f60f76bf = h_9b231eba27;
         let h_1927cf0aae = T::c(-0.16666666666666666) * pivot_z;
         let h_33c85ed430 = h_1927cf0aae * h_9dcd04426b;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
@@ -1443,7 +1461,6 @@ impl<T: Real> Prepared<T> {
         let h_e03b7855f3 = T::c(-0.16666666666666666) * h_a82e457895;
         let h_18772d4639 = h_1c6304b33a + h_e03b7855f3;
         let h_c7cca110ea = h_18772d4639 * h_8dbed87d34;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
         let h_e0e45bf8e9 = T::c(-0.03333333333333333) * h_a42b851733;
         let h_14e6468faf = h_c7cca110ea + h_e0e45bf8e9;
@@ -1715,7 +1732,7 @@ impl<T: Real> Prepared<T> {
         let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
         let k_137c933399 = h_f43f9290eb;
         let k_137c943399 = h_09d9dfc622;
-        let k_137c953399 = h_450b39f902;
+        let k_137c953399 = h_bb38841f0b;
         let k_137c963399 = h_09d9dfc622;
         let h_1c83669216 = T::c(0.16666666666666666) * h_50ff316469;
         let h_3253e51cde = T::c(0.5) * h_de8d3fc6c2;
@@ -1736,6 +1753,7 @@ impl<T: Real> Prepared<T> {
         let h_900b332f2e = T::c(-0.08333333333333333) * h_6a512a8187;
         let h_a319e9788e = h_857fe83638 + h_900b332f2e;
         let h_6eac6f0775 = h_8dbed87d34 * h_a319e9788e;
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
         let h_daab0b4227 = h_8dbed87d34 * h_b4a3bca409;
         let h_0f696db3e5 = T::c(0.05) * h_daab0b4227;
         let h_331af97dd5 = T::c(-0.25) * h_9826bfc815;
@@ -1747,10 +1765,10 @@ impl<T: Real> Prepared<T> {
         let h_42fdd3beb0 = h_6eac6f0775 + h_953aa8f9f0;
         let k_13bc58a2d2 = h_42fdd3beb0;
         let h_18df08a825 = h_95c41db51f * h_c0a22ca4b2;
-        let h_3e2d0581e4 = h_b4a3bca409 * h_c0a22ca4b2;
-        let h_dd2e4bde73 = h_3e2d0581e4 * h_3eb5a00133;
-        let h_3c745230b2 = h_18df08a825 + h_dd2e4bde73;
-        let k_13c71064d3 = h_3c745230b2;
+        let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
+        let h_d43141fc6b = h_47af4780a6 * h_8d7cbb1766;
+        let h_b89725ab54 = h_18df08a825 + h_d43141fc6b;
+        let k_13c71064d3 = h_b89725ab54;
         let h_48045c1351 = h_919cbba54a * ramp_support;
         let h_19d6a562fd = T::c(-17.6) * h_48045c1351;
         let h_db08e51f1f = T::c(8.8) * h_d16e7331ff;
@@ -1758,7 +1776,6 @@ impl<T: Real> Prepared<T> {
         let h_02091c614e = h_6b68614323 * h_f8cff2ec95;
         let k_142cd528b6 = h_02091c614e;
         let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
         let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
         let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
         let h_0dd8828e53 = h_9b39a27782 * ramp_length;
@@ -2149,6 +2166,7 @@ impl<T: Real> Prepared<T> {
         let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
         let h_de9f7c4608 = h_540cce7569 + h_a1de1ff03a;
         let k_21989fa62a = h_de9f7c4608;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
         let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
         let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
         let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
@@ -2225,6 +2243,7 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_1aba44d3f1;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
+        let k_271701366f = support_d;
         let k_280af17eb8 = h_0ab7e72840;
         let h_2c0b972c22 = T::c(0.16666666666666666) * h_8dbed87d34;
         let h_9b7868a320 = T::c(-0.08333333333333333) * h_98215528fe;
@@ -2460,6 +2479,7 @@ impl<T: Real> Prepared<T> {
         let h_d9bccbb8f0 = h_8dbed87d34 * h_db01c32368;
         let h_39d5a05630 = h_4ebfea6cdd + h_d9bccbb8f0;
         let k_329c88a56e = h_39d5a05630;
+        let k_333bfd77eb = h_49ef634b61;
         let k_3385f2c4b6 = h_09d9dfc622;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
@@ -2467,6 +2487,7 @@ impl<T: Real> Prepared<T> {
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
+        let k_33fc703f67 = support_d;
         let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
         let k_34a5f8cbaf = h_1311133cb4;
         let h_65a9ab02b6 = h_960d6b67ad * h_f8cff2ec95;
@@ -2509,6 +2530,7 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let k_3a840a77ef = h_3fbca03b1d;
         let h_e3795560e4 = h_5891687649 * h_f8cff2ec95;
         let k_3a968516d6 = h_e3795560e4;
         let k_3ac37454b5 = h_0344ee251b;
@@ -2640,6 +2662,7 @@ impl<T: Real> Prepared<T> {
         let k_446748a93e = h_154794e030;
         let h_57029cca58 = h_c0a22ca4b2 * h_f298a8741b;
         let k_44ef7fb1a6 = h_57029cca58;
+        let k_454d4377f6 = h_a435c07e4d;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
@@ -2663,20 +2686,21 @@ impl<T: Real> Prepared<T> {
         let h_0fdcb17470 = T::c(-0.0031746031746031746) * h_1fee1cc90a;
         let h_179a0e4501 = h_0fdcb17470 + h_bf4ae554b8;
         let k_4c35cb9b5e = h_179a0e4501;
+        let k_4c957077f9 = h_a435c07e4d;
         let k_4ca08318d7 = h_f2e07d79a6;
         let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
         let k_4ca08418d7 = h_afcac5950b;
         let k_4ca08518d7 = h_f2e07d79a6;
-        let h_a71708ddc4 = T::c(-6.0) * h_6a512a8187;
-        let h_3e73cff646 = h_3e2d0581e4 * h_a71708ddc4;
+        let h_e4fbadb39c = T::c(-6.0) * h_da8628fa83;
+        let h_ae04d1af5b = h_8d7cbb1766 * h_e4fbadb39c;
         let h_db59305a9a = T::c(-6.0) * h_a10daae97e;
         let h_7610bf267f = h_a724a3c1dc + h_db59305a9a;
         let h_2ae6da40ec = h_7610bf267f * ramp_support;
         let h_d1eb4c5f4f = T::c(4.0) * h_54124f950c;
         let h_176671318d = h_2ae6da40ec + h_d1eb4c5f4f;
         let h_aea8efa670 = h_176671318d * h_c0a22ca4b2;
-        let h_b6a2fa3359 = h_3e73cff646 + h_aea8efa670;
-        let k_4ca08618d7 = h_b6a2fa3359;
+        let h_4690221b18 = h_ae04d1af5b + h_aea8efa670;
+        let k_4ca08618d7 = h_4690221b18;
         let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
         let k_4ca08718d7 = h_2412579e10;
         let h_008b6531c6 = h_98b6e4c957 + h_ff15fe5f97;
@@ -2686,21 +2710,21 @@ impl<T: Real> Prepared<T> {
         let h_6bce792843 = h_67243fba77 * h_7a402b5b5c;
         let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
         let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
-        let h_0db17a57a3 = h_6a512a8187 * h_fa13debbae;
-        let h_c492744318 = T::c(-0.3) * h_0db17a57a3;
-        let h_a45af79c77 = h_a53ae1ff3a + h_c492744318;
-        let h_7d995e2e7f = h_a45af79c77 * ramp_length;
-        let h_29e6dd707a = h_6bce792843 + h_7d995e2e7f;
-        let h_a0e765f819 = h_29e6dd707a * ramp_length;
-        let h_c0900ba276 = h_8584f97664 + h_a0e765f819;
-        let h_7bd146f483 = h_c0900ba276 * ramp_length;
+        let h_e87c0bc73d = h_a42b851733 * h_da8628fa83;
+        let h_e7643f76d7 = T::c(-0.3) * h_e87c0bc73d;
+        let h_10cc03f8c0 = h_a53ae1ff3a + h_e7643f76d7;
+        let h_a7c98a61a3 = h_10cc03f8c0 * ramp_length;
+        let h_8f2bf26cb7 = h_6bce792843 + h_a7c98a61a3;
+        let h_efbf074d9a = h_8f2bf26cb7 * ramp_length;
+        let h_9f3f0ae280 = h_8584f97664 + h_efbf074d9a;
+        let h_8aaf843021 = h_9f3f0ae280 * ramp_length;
         let h_fdab829071 = T::c(0.05) * h_a10daae97e;
         let h_cdaffd9754 = h_a3fd57e3d2 + h_fdab829071;
         let h_31c7909961 = h_77c8e3be9f * h_cdaffd9754;
         let h_02a3a660fb = h_31c7909961 + h_6f72b0dcec;
         let h_ee7c741cc2 = h_02a3a660fb * h_5259e7fcd5;
-        let h_7c566a70ea = h_7bd146f483 + h_ee7c741cc2;
-        let k_4d46bb49b8 = h_7c566a70ea;
+        let h_6abc99f068 = h_8aaf843021 + h_ee7c741cc2;
+        let k_4d46bb49b8 = h_6abc99f068;
         let h_e7a40beead = h_c0a22ca4b2 * h_dbeebc63c3;
         let k_4d5e9f9afa = h_e7a40beead;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
@@ -2781,6 +2805,7 @@ impl<T: Real> Prepared<T> {
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_52a25929f8 = h_a6ae022208;
         let k_53cfebd969 = h_8cf89c6b89;
+        let k_53dd9977fd = h_a435c07e4d;
         let k_546c5f8baa = h_97e604a594;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
@@ -2801,22 +2826,22 @@ impl<T: Real> Prepared<T> {
         let h_1240b35245 = h_9826bfc815 * h_e5dce690ee;
         let h_74837c6c85 = h_1240b35245 + h_82e059cd1e;
         let h_1ed1805e77 = h_74837c6c85 * h_7a402b5b5c;
+        let h_2d20f1cbf0 = T::c(0.3) * h_e87c0bc73d;
         let h_51eba18172 = T::c(-1.25) * h_6223989564;
-        let h_7331cdbea5 = T::c(0.3) * h_0db17a57a3;
-        let h_c9bd752c05 = h_51eba18172 + h_7331cdbea5;
-        let h_aaf1fc9b60 = h_c9bd752c05 * ramp_length;
-        let h_08246be6c0 = h_1ed1805e77 + h_aaf1fc9b60;
-        let h_8d8108e961 = h_08246be6c0 * ramp_length;
-        let h_fbf918476e = h_53bf618d66 + h_8d8108e961;
-        let h_9ce481e076 = h_fbf918476e * ramp_length;
+        let h_55736faa46 = h_2d20f1cbf0 + h_51eba18172;
+        let h_34a51cd651 = h_55736faa46 * ramp_length;
+        let h_488280c0d3 = h_1ed1805e77 + h_34a51cd651;
+        let h_8685a724f9 = h_488280c0d3 * ramp_length;
+        let h_78ad81847f = h_53bf618d66 + h_8685a724f9;
+        let h_20792e4b70 = h_78ad81847f * ramp_length;
         let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
         let h_8877dea659 = T::c(-0.05) * h_a10daae97e;
         let h_8c00b56729 = h_7b7132dfb7 + h_8877dea659;
         let h_f4aee3e86a = h_77c8e3be9f * h_8c00b56729;
         let h_307abaef14 = h_5e2f11d8b8 + h_f4aee3e86a;
         let h_fb9d0798c1 = h_307abaef14 * h_5259e7fcd5;
-        let h_995bfa4f4e = h_9ce481e076 + h_fb9d0798c1;
-        let k_580851470b = h_995bfa4f4e;
+        let h_956f49cf83 = h_20792e4b70 + h_fb9d0798c1;
+        let k_580851470b = h_956f49cf83;
         let h_be0ea790d5 = h_1fee1cc90a * h_5065669212;
         let k_583ab465ed = h_be0ea790d5;
         let k_5851e2b870 = h_3312c6de65;
@@ -2848,7 +2873,7 @@ impl<T: Real> Prepared<T> {
         let k_5e528ba0e1 = h_a5e9bc5790;
         let k_5e656c378b = h_d4a6dcbdd3;
         let k_5e6fb11a00 = h_36abd30ada;
-        let k_5edd6c1434 = h_995bfa4f4e;
+        let k_5edd6c1434 = h_956f49cf83;
         let h_0ce92ac550 = T::c(-0.05714285714285714) * h_9ffefc4aa0;
         let h_c8185e7f50 = T::c(0.03333333333333333) * h_87d2343fff;
         let h_cb0e9f6cb2 = h_0ce92ac550 + h_c8185e7f50;
@@ -2871,6 +2896,9 @@ impl<T: Real> Prepared<T> {
         let k_5f8ecbbe60 = h_d126934855;
         let k_5f955aeb1f = h_47e0b44f07;
         let k_5fc98cb69c = h_b842e299f9;
+        let h_24b1f7082b = -(h_812ea82cd7);
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
         let k_6034036009 = h_02091c614e;
         let k_60b17fa53c = h_b38bf18f49;
         let k_60e5ca7a14 = h_3ae210fbb3;
@@ -2931,6 +2959,7 @@ impl<T: Real> Prepared<T> {
         let h_c407f865c1 = h_567d334839 + h_6ce9316fac;
         let k_6472e3e397 = h_c407f865c1;
         let k_64bf1f8d5f = h_eacbd9fbc7;
+        let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_e4ae3883c7;
         let k_65de8cc44d = h_6993fb5a90;
         let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
@@ -2985,6 +3014,7 @@ impl<T: Real> Prepared<T> {
         let h_2a23f1a9ef = h_975868af1e + h_b64f1e9fa7;
         let k_69ac69f511 = h_2a23f1a9ef;
         let k_6ad6239f71 = h_faaca557b1;
+        let k_6ad68f5eb8 = h_a6ae022208;
         let k_6ba29d0cb2 = h_2ff2984a84;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6d608cfb59 = h_9c9b9c1218;
@@ -3044,13 +3074,13 @@ impl<T: Real> Prepared<T> {
         let k_6fd08c6409 = h_09d9dfc622;
         let k_6fd08d6409 = h_f43f9290eb;
         let k_6fd08e6409 = h_09d9dfc622;
-        let k_6fd08f6409 = h_450b39f902;
+        let k_6fd08f6409 = h_bb38841f0b;
         let k_6fe0e2cbc9 = h_6993fb5a90;
         let k_707c72d792 = h_f8db4b390a;
         let k_70e65bedaa = h_ce0c3f3b29;
         let k_70e65cedaa = h_3a73ba1af6;
         let k_70e65eedaa = h_97b0ffe6f3;
-        let k_7209ef9df8 = h_7c566a70ea;
+        let k_7209ef9df8 = h_6abc99f068;
         let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
         let k_726c3dafea = h_e48d826f7f;
@@ -3102,7 +3132,7 @@ impl<T: Real> Prepared<T> {
         let k_79ac8fede4 = h_367da36714;
         let k_79af5efc44 = h_d4a6dcbdd3;
         let k_79eb48883d = h_4098492cd5;
-        let k_7a69981450 = h_995bfa4f4e;
+        let k_7a69981450 = h_956f49cf83;
         let h_506efd4f65 = h_eb1f1b2607 * h_f8cff2ec95;
         let k_7abc2e1c3b = h_506efd4f65;
         let h_70141b43a5 = h_bd6a2566c8 * ramp_support;
@@ -3126,9 +3156,9 @@ impl<T: Real> Prepared<T> {
         let k_7abc301c3b = h_506efd4f65;
         let k_7abc311c3b = h_c8ad3c4ac8;
         let h_3f0503d6f1 = h_176671318d * h_f8cff2ec95;
-        let h_ac7529ec3f = h_0be3470786 * h_a71708ddc4;
-        let h_e1d15186d4 = h_3f0503d6f1 + h_ac7529ec3f;
-        let k_7abc341c3b = h_e1d15186d4;
+        let h_99fef5b2ef = h_4ec866dac6 * h_e4fbadb39c;
+        let h_dd5dc4f192 = h_3f0503d6f1 + h_99fef5b2ef;
+        let k_7abc341c3b = h_dd5dc4f192;
         let k_7b22dced88 = h_cf0afe2af0;
         let k_7b308a075e = h_97e604a594;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
@@ -3156,15 +3186,16 @@ impl<T: Real> Prepared<T> {
         let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
         let k_7f74213e67 = h_2dc450f8db;
         let k_7f74223e67 = h_e7a40beead;
-        let k_7f74233e67 = h_3c745230b2;
+        let k_7f74233e67 = h_b89725ab54;
         let k_7fbd6549d3 = h_8d56e91915;
+        let k_81ffff7ddf = h_a6ae022208;
         let h_8eeb794f69 = T::c(-4.0) * h_18d84ec9b9;
         let k_83347cd0ab = h_8eeb794f69;
         let h_2663a57c48 = h_53a2e16729 * h_f8cff2ec95;
         let k_833480d0ab = h_2663a57c48;
         let k_833481d0ab = h_4f7209f54d;
         let k_833482d0ab = h_2663a57c48;
-        let k_833483d0ab = h_e1d15186d4;
+        let k_833483d0ab = h_dd5dc4f192;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_44101bc23a = h_21b536a3ca * turret_x;
@@ -3244,6 +3275,7 @@ impl<T: Real> Prepared<T> {
         let h_4d78a855d6 = h_fe7d8ea3d3 * ramp_length;
         let h_bde08690ef = h_0798fc6663 + h_4d78a855d6;
         let k_8954e53031 = h_bde08690ef;
+        let k_8a086c1cdd = h_a435c07e4d;
         let k_8a0ec0f2de = h_6e364a872e;
         let h_4922d0817f = T::c(24.0) * h_b9ca03f5c8;
         let h_83aec12841 = T::c(-12.0) * h_70141b43a5;
@@ -3367,6 +3399,7 @@ impl<T: Real> Prepared<T> {
         let k_906871ef2e = h_948a6ad73d;
         let k_90b36d5eee = h_3ae210fbb3;
         let k_90b9b9a685 = h_eacbd9fbc7;
+        let k_916b851ce1 = h_a435c07e4d;
         let k_9178336308 = h_8db51cdd4f;
         let k_91fa786ebe = h_9e77c3aef0;
         let k_9250be7cb2 = h_c407f865c1;
@@ -3407,6 +3440,7 @@ impl<T: Real> Prepared<T> {
         let k_9be8ab0bd1 = h_f490559b3d;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
+        let k_9c19b21ce8 = h_a435c07e4d;
         let k_9c388e3345 = h_04ca0413c3;
         let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
         let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
@@ -3429,13 +3463,14 @@ impl<T: Real> Prepared<T> {
         let k_a176fa680a = h_c80efaf885;
         let k_a198bde693 = h_58662857fe;
         let k_a212def8bd = h_e7a40beead;
-        let k_a212dff8bd = h_3c745230b2;
+        let k_a212dff8bd = h_b89725ab54;
         let k_a212e0f8bd = h_e7a40beead;
         let k_a212e1f8bd = h_2dc450f8db;
+        let k_a3615b1cec = h_3fbca03b1d;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a5bd8cfee0 = h_a4c30001ef;
         let k_a5bd8dfee0 = h_a5e9bc5790;
-        let k_a5d7030855 = h_995bfa4f4e;
+        let k_a5d7030855 = h_956f49cf83;
         let k_a5e4dc1f3b = h_c407f865c1;
         let k_a67fbbeda0 = h_c9b0839239;
         let k_a6ba1d955e = h_d5ec698915;
@@ -3455,6 +3490,7 @@ impl<T: Real> Prepared<T> {
         let k_a9b3481820 = h_0c2195e5c8;
         let k_aaa446a6c6 = h_e79b9e4f87;
         let k_aaa8d252c1 = h_a6ae022208;
+        let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
@@ -3472,6 +3508,7 @@ impl<T: Real> Prepared<T> {
         let k_ada13f7558 = h_faab5ea7e8;
         let k_ada1407558 = h_506efd4f65;
         let k_adc7eaeda4 = h_82eda33f2a;
+        let k_ae0f881cf2 = h_49ef634b61;
         let k_af4e0f59bf = h_843ce7b402;
         let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
         let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
@@ -3675,12 +3712,12 @@ impl<T: Real> Prepared<T> {
         let k_bba57e0f36 = h_cffdfac98f;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_8ada77bc55 = -(h_c022b795ad);
         let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
-        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
-        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
-        let k_bc0b12be1a = h_09a2b58092;
-        let k_bc29563ea3 = h_7c566a70ea;
+        let h_e475b2fd4b = h_2429103298 * h_36d354f946;
+        let h_f3b367fceb = h_d428cd58c4 + h_e475b2fd4b;
+        let h_78827d7268 = h_f3b367fceb * ramp_length;
+        let k_bc0b12be1a = h_78827d7268;
+        let k_bc29563ea3 = h_6abc99f068;
         let k_bd49000970 = h_75bf49695c;
         let k_bd7c6b83ee = h_a4c30001ef;
         let k_bd7c6c83ee = h_a5e9bc5790;
@@ -3728,7 +3765,7 @@ impl<T: Real> Prepared<T> {
         let k_c1f7d30697 = h_27de5f193a;
         let k_c1f7d40697 = h_0197dd2d67;
         let k_c1f7d50697 = h_510b80a198;
-        let k_c1f7d80697 = h_b6a2fa3359;
+        let k_c1f7d80697 = h_4690221b18;
         let k_c21836681c = h_bd0cf58eb2;
         let k_c21d458fac = h_ed95520d8d;
         let k_c22c2250c1 = h_2ff2984a84;
@@ -3747,6 +3784,7 @@ impl<T: Real> Prepared<T> {
         let k_c7085b9f76 = h_6e364a872e;
         let k_c82d272b65 = h_a4c30001ef;
         let k_c836fb3f44 = h_4098492cd5;
+        let k_c864c5bdd1 = h_967e269873;
         let k_c90248a739 = h_c80efaf885;
         let k_c96edd14e0 = h_bd0cf58eb2;
         let h_caa2151af4 = h_2ae2ce9f96 * h_c0a22ca4b2;
@@ -3773,7 +3811,7 @@ impl<T: Real> Prepared<T> {
         let k_d2b46863a7 = h_5e1318094d;
         let k_d2cfab1501 = support_d;
         let k_d3be0ba73f = h_391cb9eff0;
-        let k_d4a8e848be = h_7c566a70ea;
+        let k_d4a8e848be = h_6abc99f068;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let h_1d247a2d9f = T::c(0.5) * pivot_x;
         let h_c6cebe4a8b = h_1d247a2d9f * h_232df8fc4e;
@@ -3812,7 +3850,7 @@ impl<T: Real> Prepared<T> {
         let k_de33f100e9 = h_f77879916e;
         let k_e20d30558a = h_948a6ad73d;
         let k_e20ee655a0 = h_9e77c3aef0;
-        let k_e21cca2f87 = h_995bfa4f4e;
+        let k_e21cca2f87 = h_956f49cf83;
         let k_e2c7ca14ee = h_d29c27858c;
         let k_e3652a825a = h_f8c63c4ac6;
         let k_e3d160843c = h_b07f281c51;
@@ -3881,7 +3919,7 @@ impl<T: Real> Prepared<T> {
         let k_ee9cc9f8be = h_b38bf18f49;
         let k_eeb39407cd = h_9c9b9c1218;
         let k_eeed68a406 = h_f9b3372307;
-        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef3a37b3f5 = h_9b231eba27;
         let k_ef839286a3 = h_faaca557b1;
         let k_ef839386a3 = h_e340285f14;
         let k_ef839486a3 = h_6f8cefc244;
@@ -4100,6 +4138,7 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_26dd7d0c31,
             k_26dd800c31,
+            k_271701366f,
             k_280af17eb8,
             k_2817f065f3,
             k_2837c38bd1,
@@ -4130,10 +4169,12 @@ impl<T: Real> Prepared<T> {
             k_3265f343ed,
             k_328873d9ea,
             k_329c88a56e,
+            k_333bfd77eb,
             k_3385f2c4b6,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
+            k_33fc703f67,
             k_34a5f8cbaf,
             k_34f87544f2,
             k_34f87644f2,
@@ -4152,6 +4193,7 @@ impl<T: Real> Prepared<T> {
             k_3a07797809,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a840a77ef,
             k_3a968516d6,
             k_3ac37454b5,
             k_3b4eea89b2,
@@ -4184,6 +4226,7 @@ impl<T: Real> Prepared<T> {
             k_4439aaec7f,
             k_446748a93e,
             k_44ef7fb1a6,
+            k_454d4377f6,
             k_4762ea9c10,
             k_47ea8c388e,
             k_493dfc51d1,
@@ -4196,6 +4239,7 @@ impl<T: Real> Prepared<T> {
             k_4b52294c8c,
             k_4bd22302f9,
             k_4c35cb9b5e,
+            k_4c957077f9,
             k_4ca08318d7,
             k_4ca08418d7,
             k_4ca08518d7,
@@ -4223,6 +4267,7 @@ impl<T: Real> Prepared<T> {
             k_52795b376f,
             k_52a25929f8,
             k_53cfebd969,
+            k_53dd9977fd,
             k_546c5f8baa,
             k_553fd90650,
             k_553fde0650,
@@ -4263,6 +4308,7 @@ impl<T: Real> Prepared<T> {
             k_5f8ecbbe60,
             k_5f955aeb1f,
             k_5fc98cb69c,
+            k_6028825eb1,
             k_6034036009,
             k_60b17fa53c,
             k_60e5ca7a14,
@@ -4288,6 +4334,7 @@ impl<T: Real> Prepared<T> {
             k_644571e96b,
             k_6472e3e397,
             k_64bf1f8d5f,
+            k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
@@ -4299,6 +4346,7 @@ impl<T: Real> Prepared<T> {
             k_692fda2696,
             k_69ac69f511,
             k_6ad6239f71,
+            k_6ad68f5eb8,
             k_6ba29d0cb2,
             k_6ba99c3cee,
             k_6d608cfb59,
@@ -4370,6 +4418,7 @@ impl<T: Real> Prepared<T> {
             k_7f74223e67,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_81ffff7ddf,
             k_83347cd0ab,
             k_833480d0ab,
             k_833481d0ab,
@@ -4391,6 +4440,7 @@ impl<T: Real> Prepared<T> {
             k_88564a888e,
             k_88f555a696,
             k_8954e53031,
+            k_8a086c1cdd,
             k_8a0ec0f2de,
             k_8b0c54fb19,
             k_8b270c08f0,
@@ -4409,6 +4459,7 @@ impl<T: Real> Prepared<T> {
             k_906871ef2e,
             k_90b36d5eee,
             k_90b9b9a685,
+            k_916b851ce1,
             k_9178336308,
             k_91fa786ebe,
             k_9250be7cb2,
@@ -4425,6 +4476,7 @@ impl<T: Real> Prepared<T> {
             k_9a421d24bf,
             k_9be8ab0bd1,
             k_9be8b00bd1,
+            k_9c19b21ce8,
             k_9c388e3345,
             k_9c58f905ed,
             k_9d176a6d32,
@@ -4444,6 +4496,7 @@ impl<T: Real> Prepared<T> {
             k_a212dff8bd,
             k_a212e0f8bd,
             k_a212e1f8bd,
+            k_a3615b1cec,
             k_a54c2fa192,
             k_a5bd8cfee0,
             k_a5bd8dfee0,
@@ -4464,6 +4517,7 @@ impl<T: Real> Prepared<T> {
             k_a9b3481820,
             k_aaa446a6c6,
             k_aaa8d252c1,
+            k_aac76134ae,
             k_ab790062cf,
             k_ad58bc26e6,
             k_ada1397558,
@@ -4472,6 +4526,7 @@ impl<T: Real> Prepared<T> {
             k_ada13f7558,
             k_ada1407558,
             k_adc7eaeda4,
+            k_ae0f881cf2,
             k_af4e0f59bf,
             k_af9bba298e,
             k_afef5f4ab1,
@@ -4556,6 +4611,7 @@ impl<T: Real> Prepared<T> {
             k_c7085b9f76,
             k_c82d272b65,
             k_c836fb3f44,
+            k_c864c5bdd1,
             k_c90248a739,
             k_c96edd14e0,
             k_cabe07458a,
@@ -6217,6 +6273,259 @@ pub fn parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dxi0
+///- `1`: d(ground_compression_a)/dxi1
+///- `2`: d(ground_compression_a)/dxi3
+///- `3`: d(ground_compression_a)/dxi4
+///- `4`: d(ground_compression_a)/dxi5
+///- `5`: d(ground_compression_a)/dxi6
+///- `6`: d(ground_compression_a)/dxi7
+///- `7`: d(ground_compression_a)/ddxi0
+///- `8`: d(ground_compression_a)/ddxi1
+///- `9`: d(ground_compression_a)/ddxi3
+///- `10`: d(ground_compression_a)/ddxi4
+///- `11`: d(ground_compression_a)/ddxi5
+///- `12`: d(ground_compression_a)/ddxi6
+///- `13`: d(ground_compression_a)/ddxi7
+///- `14`: d(ground_compression_d)/dxi0
+///- `15`: d(ground_compression_d)/dxi1
+///- `16`: d(ground_compression_d)/dxi3
+///- `17`: d(ground_compression_d)/dxi4
+///- `18`: d(ground_compression_d)/dxi5
+///- `19`: d(ground_compression_d)/dxi6
+///- `20`: d(ground_compression_d)/dxi7
+///- `21`: d(ground_compression_d)/ddxi0
+///- `22`: d(ground_compression_d)/ddxi1
+///- `23`: d(ground_compression_d)/ddxi3
+///- `24`: d(ground_compression_d)/ddxi4
+///- `25`: d(ground_compression_d)/ddxi5
+///- `26`: d(ground_compression_d)/ddxi6
+///- `27`: d(ground_compression_d)/ddxi7
+///- `28`: d(tip_deflection)/dxi0
+///- `29`: d(tip_deflection)/dxi1
+///- `30`: d(tip_deflection)/dxi3
+///- `31`: d(tip_deflection)/dxi4
+///- `32`: d(tip_deflection)/dxi5
+///- `33`: d(tip_deflection)/dxi6
+///- `34`: d(tip_deflection)/dxi7
+///- `35`: d(tip_deflection)/ddxi0
+///- `36`: d(tip_deflection)/ddxi1
+///- `37`: d(tip_deflection)/ddxi3
+///- `38`: d(tip_deflection)/ddxi4
+///- `39`: d(tip_deflection)/ddxi5
+///- `40`: d(tip_deflection)/ddxi6
+///- `41`: d(tip_deflection)/ddxi7
+///- `42`: d(tip_direction)/dxi0
+///- `43`: d(tip_direction)/dxi1
+///- `44`: d(tip_direction)/dxi3
+///- `45`: d(tip_direction)/dxi4
+///- `46`: d(tip_direction)/dxi5
+///- `47`: d(tip_direction)/dxi6
+///- `48`: d(tip_direction)/dxi7
+///- `49`: d(tip_direction)/ddxi0
+///- `50`: d(tip_direction)/ddxi1
+///- `51`: d(tip_direction)/ddxi3
+///- `52`: d(tip_direction)/ddxi4
+///- `53`: d(tip_direction)/ddxi5
+///- `54`: d(tip_direction)/ddxi6
+///- `55`: d(tip_direction)/ddxi7
+///- `56`: d(d/dt ground_compression_a)/dxi0
+///- `57`: d(d/dt ground_compression_a)/dxi1
+///- `58`: d(d/dt ground_compression_a)/dxi3
+///- `59`: d(d/dt ground_compression_a)/dxi4
+///- `60`: d(d/dt ground_compression_a)/dxi5
+///- `61`: d(d/dt ground_compression_a)/dxi6
+///- `62`: d(d/dt ground_compression_a)/dxi7
+///- `63`: d(d/dt ground_compression_a)/ddxi0
+///- `64`: d(d/dt ground_compression_a)/ddxi1
+///- `65`: d(d/dt ground_compression_a)/ddxi3
+///- `66`: d(d/dt ground_compression_a)/ddxi4
+///- `67`: d(d/dt ground_compression_a)/ddxi5
+///- `68`: d(d/dt ground_compression_a)/ddxi6
+///- `69`: d(d/dt ground_compression_a)/ddxi7
+///- `70`: d(d/dt ground_compression_d)/dxi0
+///- `71`: d(d/dt ground_compression_d)/dxi1
+///- `72`: d(d/dt ground_compression_d)/dxi3
+///- `73`: d(d/dt ground_compression_d)/dxi4
+///- `74`: d(d/dt ground_compression_d)/dxi5
+///- `75`: d(d/dt ground_compression_d)/dxi6
+///- `76`: d(d/dt ground_compression_d)/dxi7
+///- `77`: d(d/dt ground_compression_d)/ddxi0
+///- `78`: d(d/dt ground_compression_d)/ddxi1
+///- `79`: d(d/dt ground_compression_d)/ddxi3
+///- `80`: d(d/dt ground_compression_d)/ddxi4
+///- `81`: d(d/dt ground_compression_d)/ddxi5
+///- `82`: d(d/dt ground_compression_d)/ddxi6
+///- `83`: d(d/dt ground_compression_d)/ddxi7
+///- `84`: d(d/dt tip_deflection)/dxi0
+///- `85`: d(d/dt tip_deflection)/dxi1
+///- `86`: d(d/dt tip_deflection)/dxi3
+///- `87`: d(d/dt tip_deflection)/dxi4
+///- `88`: d(d/dt tip_deflection)/dxi5
+///- `89`: d(d/dt tip_deflection)/dxi6
+///- `90`: d(d/dt tip_deflection)/dxi7
+///- `91`: d(d/dt tip_deflection)/ddxi0
+///- `92`: d(d/dt tip_deflection)/ddxi1
+///- `93`: d(d/dt tip_deflection)/ddxi3
+///- `94`: d(d/dt tip_deflection)/ddxi4
+///- `95`: d(d/dt tip_deflection)/ddxi5
+///- `96`: d(d/dt tip_deflection)/ddxi6
+///- `97`: d(d/dt tip_deflection)/ddxi7
+///- `98`: d(d/dt tip_direction)/dxi0
+///- `99`: d(d/dt tip_direction)/dxi1
+///- `100`: d(d/dt tip_direction)/dxi3
+///- `101`: d(d/dt tip_direction)/dxi4
+///- `102`: d(d/dt tip_direction)/dxi5
+///- `103`: d(d/dt tip_direction)/dxi6
+///- `104`: d(d/dt tip_direction)/dxi7
+///- `105`: d(d/dt tip_direction)/ddxi0
+///- `106`: d(d/dt tip_direction)/ddxi1
+///- `107`: d(d/dt tip_direction)/ddxi3
+///- `108`: d(d/dt tip_direction)/ddxi4
+///- `109`: d(d/dt tip_direction)/ddxi5
+///- `110`: d(d/dt tip_direction)/ddxi6
+///- `111`: d(d/dt tip_direction)/ddxi7
+///
+///Total ops: 0 per call (22 hoisted to `Prepared::new`; 118 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 112] {
+    [
+        T::c(-1.0),
+        pre.k_c864c5bdd1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_271701366f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_6ad68f5eb8,
+        pre.k_6028825eb1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_ae0f881cf2,
+        pre.k_a3615b1cec,
+        pre.k_9c19b21ce8,
+        pre.k_916b851ce1,
+        pre.k_8a086c1cdd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_aac76134ae,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_33fc703f67,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_81ffff7ddf,
+        pre.k_6540907dce,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_333bfd77eb,
+        pre.k_3a840a77ef,
+        pre.k_454d4377f6,
+        pre.k_4c957077f9,
+        pre.k_53dd9977fd,
+    ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -6442,6 +6751,16 @@ impl crate::model::Model<7> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn output_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn jacobians<T: Real>(
         _: &Prepared<T>,
         _: &[T; N],
@@ -6471,6 +6790,17 @@ impl crate::model::Model<7> for Equations {
         _: &[T; N],
         _: &[T; MAX_INPUTS],
         _: &[T; N],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_5: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn output_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
         _: &mut [T],
     ) {
         unreachable!(

@@ -502,7 +502,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 905 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 925 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -699,6 +699,7 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
+    pub k_271701366f: T,
     pub k_27dda4f4f2: T,
     pub k_280af17eb8: T,
     pub k_281082a0ab: T,
@@ -736,10 +737,12 @@ pub struct Prepared<T> {
     pub k_3265f343ed: T,
     pub k_328873d9ea: T,
     pub k_329c88a56e: T,
+    pub k_333bfd77eb: T,
     pub k_3385f2c4b6: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
+    pub k_33fc703f67: T,
     pub k_3424e017c7: T,
     pub k_34a5f8cbaf: T,
     pub k_34f87544f2: T,
@@ -761,6 +764,7 @@ pub struct Prepared<T> {
     pub k_3a07797809: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
+    pub k_3a840a77ef: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
     pub k_3b4eea89b2: T,
@@ -807,6 +811,7 @@ pub struct Prepared<T> {
     pub k_44ef7fb1a6: T,
     pub k_4538ed1e92: T,
     pub k_454757800b: T,
+    pub k_454d4377f6: T,
     pub k_4762ea9c10: T,
     pub k_47ea8c388e: T,
     pub k_493df351d1: T,
@@ -822,6 +827,7 @@ pub struct Prepared<T> {
     pub k_4bd22302f9: T,
     pub k_4c35bd9b5e: T,
     pub k_4c35cb9b5e: T,
+    pub k_4c957077f9: T,
     pub k_4c97b15d07: T,
     pub k_4c9f5ce557: T,
     pub k_4ca08218d7: T,
@@ -864,6 +870,7 @@ pub struct Prepared<T> {
     pub k_53366efd4a: T,
     pub k_533675fd4a: T,
     pub k_53cfebd969: T,
+    pub k_53dd9977fd: T,
     pub k_541d226929: T,
     pub k_546c5f8baa: T,
     pub k_553fd90650: T,
@@ -905,6 +912,7 @@ pub struct Prepared<T> {
     pub k_5e528ba0e1: T,
     pub k_5e656c378b: T,
     pub k_5e6fb11a00: T,
+    pub k_5e8b467804: T,
     pub k_5edd6c1434: T,
     pub k_5eee3e453d: T,
     pub k_5f2274b1b5: T,
@@ -912,6 +920,7 @@ pub struct Prepared<T> {
     pub k_5f955aeb1f: T,
     pub k_5fc98cb69c: T,
     pub k_5fed8ab96f: T,
+    pub k_6028825eb1: T,
     pub k_6033f66009: T,
     pub k_6034036009: T,
     pub k_60b17fa53c: T,
@@ -943,6 +952,7 @@ pub struct Prepared<T> {
     pub k_6472e3e397: T,
     pub k_64bf1f8d5f: T,
     pub k_6505727b01: T,
+    pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
@@ -957,6 +967,7 @@ pub struct Prepared<T> {
     pub k_692fda2696: T,
     pub k_69ac69f511: T,
     pub k_6ad6239f71: T,
+    pub k_6ad68f5eb8: T,
     pub k_6ba29d0cb2: T,
     pub k_6ba99c3cee: T,
     pub k_6be54b776e: T,
@@ -1046,8 +1057,10 @@ pub struct Prepared<T> {
     pub k_7f9bd1d609: T,
     pub k_7fbd6549d3: T,
     pub k_815a55e0a3: T,
+    pub k_81ffff7ddf: T,
     pub k_825030b1c9: T,
     pub k_8278c69f43: T,
+    pub k_82c03f1cda: T,
     pub k_833477d0ab: T,
     pub k_83347cd0ab: T,
     pub k_833480d0ab: T,
@@ -1074,6 +1087,7 @@ pub struct Prepared<T> {
     pub k_88f555a696: T,
     pub k_8954e53031: T,
     pub k_8987cd57d0: T,
+    pub k_8a086c1cdd: T,
     pub k_8a0ec0f2de: T,
     pub k_8b0c54fb19: T,
     pub k_8b270c08f0: T,
@@ -1097,6 +1111,7 @@ pub struct Prepared<T> {
     pub k_90acce0a86: T,
     pub k_90b36d5eee: T,
     pub k_90b9b9a685: T,
+    pub k_916b851ce1: T,
     pub k_9178336308: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
@@ -1120,6 +1135,7 @@ pub struct Prepared<T> {
     pub k_9be57bfc41: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
+    pub k_9c19b21ce8: T,
     pub k_9c388e3345: T,
     pub k_9c38933345: T,
     pub k_9c3ac990cd: T,
@@ -1148,6 +1164,7 @@ pub struct Prepared<T> {
     pub k_a23c5b111e: T,
     pub k_a2ca411b8a: T,
     pub k_a344c5e1bc: T,
+    pub k_a3615b1cec: T,
     pub k_a4176692ba: T,
     pub k_a46a18613d: T,
     pub k_a4b7072dd9: T,
@@ -1184,6 +1201,7 @@ pub struct Prepared<T> {
     pub k_a9ffbb0902: T,
     pub k_aaa446a6c6: T,
     pub k_aaa8d252c1: T,
+    pub k_aac76134ae: T,
     pub k_ab790062cf: T,
     pub k_abfd88a4e1: T,
     pub k_ad58bc26e6: T,
@@ -1195,6 +1213,7 @@ pub struct Prepared<T> {
     pub k_ada1407558: T,
     pub k_adc7eaeda4: T,
     pub k_adf7c87603: T,
+    pub k_ae0f881cf2: T,
     pub k_af4e0f59bf: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
@@ -1303,6 +1322,7 @@ pub struct Prepared<T> {
     pub k_c7a4857291: T,
     pub k_c82d272b65: T,
     pub k_c836fb3f44: T,
+    pub k_c864c5bdd1: T,
     pub k_c90248a739: T,
     pub k_c96edd14e0: T,
     pub k_c98b6ae829: T,
@@ -1574,15 +1594,15 @@ impl<T: Real> Prepared<T> {
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_0be3470786 = h_b4a3bca409 * h_f8cff2ec95;
+        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_3eb5a00133 = T::c(6.0) * h_6a512a8187;
-        let h_1eac35682e = h_0be3470786 * h_3eb5a00133;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_4ec866dac6 = h_812ea82cd7 * h_f8cff2ec95;
+        let h_19c14a17bd = h_47af4780a6 * h_4ec866dac6;
         let h_28154c7629 = h_a272403f70 * ramp_length;
         let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
         let h_2318376db4 = h_21e9c9c221.recip();
@@ -1611,8 +1631,8 @@ impl<T: Real> Prepared<T> {
         let h_73f2702b9f = h_9bea8455d0 * ramp_support;
         let h_95c41db51f = h_070fe96fbf + h_73f2702b9f;
         let h_318b9d1cb6 = h_95c41db51f * h_f8cff2ec95;
-        let h_450b39f902 = h_1eac35682e + h_318b9d1cb6;
-        let k_03aef29aff = h_450b39f902;
+        let h_bb38841f0b = h_19c14a17bd + h_318b9d1cb6;
+        let k_03aef29aff = h_bb38841f0b;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0aad632840 = stabilizer_mass * support_d;
@@ -1635,13 +1655,13 @@ impl<T: Real> Prepared<T> {
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
         let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_5509334521 = T::c(-0.5) * h_c022b795ad;
         let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
         let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
-        let h_f6c5c21bd7 = h_5509334521 + h_a9929960ea;
-        let h_f9ff1ffdb0 = h_f6c5c21bd7 * ramp_length;
-        let k_04f60f76bf = h_f9ff1ffdb0;
+        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
+        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
+        let h_3393fa9bbe = h_a9929960ea + h_cf28152adf;
+        let h_9b231eba27 = h_3393fa9bbe * ramp_length;
+        let k_04f60f76bf = h_9b231eba27;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_919cbba54a = h_a862679693.recip();
         let h_48045c1351 = h_919cbba54a * ramp_support;
@@ -1670,7 +1690,6 @@ impl<T: Real> Prepared<T> {
         let h_e03b7855f3 = T::c(-0.16666666666666666) * h_a82e457895;
         let h_18772d4639 = h_1c6304b33a + h_e03b7855f3;
         let h_c7cca110ea = h_18772d4639 * h_8dbed87d34;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
         let h_e0e45bf8e9 = T::c(-0.03333333333333333) * h_a42b851733;
         let h_14e6468faf = h_c7cca110ea + h_e0e45bf8e9;
@@ -1877,6 +1896,7 @@ impl<T: Real> Prepared<T> {
         let h_7129c4634e = T::c(-0.016666666666666666) * h_98215528fe;
         let k_0febb2a049 = h_7129c4634e;
         let k_10180218d2 = h_cde47377ce;
+        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
         let h_fa13debbae = h_7a402b5b5c * h_b4a3bca409;
         let h_c76fee2682 = T::c(0.007142857142857143) * h_fa13debbae;
         let h_8e5ce436b5 = gravity * h_c538eca1d5;
@@ -2002,7 +2022,7 @@ impl<T: Real> Prepared<T> {
         let k_137c913399 = h_f43f9290eb;
         let k_137c933399 = h_f43f9290eb;
         let k_137c943399 = h_09d9dfc622;
-        let k_137c953399 = h_450b39f902;
+        let k_137c953399 = h_bb38841f0b;
         let k_137c963399 = h_09d9dfc622;
         let h_1c83669216 = T::c(0.16666666666666666) * h_50ff316469;
         let h_3253e51cde = T::c(0.5) * h_de8d3fc6c2;
@@ -2032,10 +2052,10 @@ impl<T: Real> Prepared<T> {
         let h_42fdd3beb0 = h_6eac6f0775 + h_953aa8f9f0;
         let k_13bc58a2d2 = h_42fdd3beb0;
         let h_18df08a825 = h_95c41db51f * h_c0a22ca4b2;
-        let h_3e2d0581e4 = h_b4a3bca409 * h_c0a22ca4b2;
-        let h_dd2e4bde73 = h_3e2d0581e4 * h_3eb5a00133;
-        let h_3c745230b2 = h_18df08a825 + h_dd2e4bde73;
-        let k_13c71064d3 = h_3c745230b2;
+        let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
+        let h_d43141fc6b = h_47af4780a6 * h_8d7cbb1766;
+        let h_b89725ab54 = h_18df08a825 + h_d43141fc6b;
+        let k_13c71064d3 = h_b89725ab54;
         let h_19d6a562fd = T::c(-17.6) * h_48045c1351;
         let h_db08e51f1f = T::c(8.8) * h_d16e7331ff;
         let h_6b68614323 = h_19d6a562fd + h_db08e51f1f;
@@ -2047,7 +2067,6 @@ impl<T: Real> Prepared<T> {
         let h_b0b13c7103 = h_1ec2fd17f1 * h_7a402b5b5c;
         let k_147325b886 = h_b0b13c7103;
         let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
         let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
         let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
         let h_0dd8828e53 = h_9b39a27782 * ramp_length;
@@ -2460,6 +2479,7 @@ impl<T: Real> Prepared<T> {
         let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
         let h_de9f7c4608 = h_540cce7569 + h_a1de1ff03a;
         let k_21989fa62a = h_de9f7c4608;
+        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
         let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
         let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
         let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
@@ -2544,6 +2564,7 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_1aba44d3f1;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
+        let k_271701366f = support_d;
         let h_737c11c490 = T::c(-38.17142857142857) * h_48045c1351;
         let h_c0194f6c0a = T::c(19.085714285714285) * h_d16e7331ff;
         let h_82828b345f = h_737c11c490 + h_c0194f6c0a;
@@ -2814,6 +2835,7 @@ impl<T: Real> Prepared<T> {
         let h_d9bccbb8f0 = h_8dbed87d34 * h_db01c32368;
         let h_39d5a05630 = h_4ebfea6cdd + h_d9bccbb8f0;
         let k_329c88a56e = h_39d5a05630;
+        let k_333bfd77eb = h_49ef634b61;
         let k_3385f2c4b6 = h_09d9dfc622;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
@@ -2821,6 +2843,7 @@ impl<T: Real> Prepared<T> {
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
+        let k_33fc703f67 = support_d;
         let h_938c986364 = T::c(-0.006349206349206349) * h_3211f27028;
         let h_eed006b7d7 = T::c(0.006349206349206349) + h_938c986364;
         let h_611b8766f3 = h_9dcd04426b * h_eed006b7d7;
@@ -2877,6 +2900,7 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
+        let k_3a840a77ef = h_3fbca03b1d;
         let h_e3795560e4 = h_5891687649 * h_f8cff2ec95;
         let k_3a968516d6 = h_e3795560e4;
         let k_3ac37454b5 = h_0344ee251b;
@@ -3074,6 +3098,7 @@ impl<T: Real> Prepared<T> {
         let k_4538ed1e92 = h_7f6c39b80a;
         let h_e78d1b22dc = T::c(0.007142857142857143) * h_1fee1cc90a;
         let k_454757800b = h_e78d1b22dc;
+        let k_454d4377f6 = h_a435c07e4d;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
@@ -3104,6 +3129,7 @@ impl<T: Real> Prepared<T> {
         let k_4c35bd9b5e = h_2df3cc9111;
         let h_179a0e4501 = h_0fdcb17470 + h_bf4ae554b8;
         let k_4c35cb9b5e = h_179a0e4501;
+        let k_4c957077f9 = h_a435c07e4d;
         let h_854393b8bf = T::c(0.014285714285714285) * h_64aa0f8809;
         let k_4c97b15d07 = h_854393b8bf;
         let k_4c9f5ce557 = h_b5a04525bc;
@@ -3112,16 +3138,16 @@ impl<T: Real> Prepared<T> {
         let k_4ca08318d7 = h_f2e07d79a6;
         let k_4ca08418d7 = h_afcac5950b;
         let k_4ca08518d7 = h_f2e07d79a6;
-        let h_a71708ddc4 = T::c(-6.0) * h_6a512a8187;
-        let h_3e73cff646 = h_3e2d0581e4 * h_a71708ddc4;
+        let h_e4fbadb39c = T::c(-6.0) * h_da8628fa83;
+        let h_ae04d1af5b = h_8d7cbb1766 * h_e4fbadb39c;
         let h_db59305a9a = T::c(-6.0) * h_a10daae97e;
         let h_7610bf267f = h_a724a3c1dc + h_db59305a9a;
         let h_2ae6da40ec = h_7610bf267f * ramp_support;
         let h_d1eb4c5f4f = T::c(4.0) * h_54124f950c;
         let h_176671318d = h_2ae6da40ec + h_d1eb4c5f4f;
         let h_aea8efa670 = h_176671318d * h_c0a22ca4b2;
-        let h_b6a2fa3359 = h_3e73cff646 + h_aea8efa670;
-        let k_4ca08618d7 = h_b6a2fa3359;
+        let h_4690221b18 = h_ae04d1af5b + h_aea8efa670;
+        let k_4ca08618d7 = h_4690221b18;
         let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
         let k_4ca08718d7 = h_2412579e10;
         let h_008b6531c6 = h_98b6e4c957 + h_ff15fe5f97;
@@ -3131,21 +3157,21 @@ impl<T: Real> Prepared<T> {
         let h_6bce792843 = h_67243fba77 * h_7a402b5b5c;
         let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
         let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
-        let h_0db17a57a3 = h_6a512a8187 * h_fa13debbae;
-        let h_c492744318 = T::c(-0.3) * h_0db17a57a3;
-        let h_a45af79c77 = h_a53ae1ff3a + h_c492744318;
-        let h_7d995e2e7f = h_a45af79c77 * ramp_length;
-        let h_29e6dd707a = h_6bce792843 + h_7d995e2e7f;
-        let h_a0e765f819 = h_29e6dd707a * ramp_length;
-        let h_c0900ba276 = h_8584f97664 + h_a0e765f819;
-        let h_7bd146f483 = h_c0900ba276 * ramp_length;
+        let h_e87c0bc73d = h_a42b851733 * h_da8628fa83;
+        let h_e7643f76d7 = T::c(-0.3) * h_e87c0bc73d;
+        let h_10cc03f8c0 = h_a53ae1ff3a + h_e7643f76d7;
+        let h_a7c98a61a3 = h_10cc03f8c0 * ramp_length;
+        let h_8f2bf26cb7 = h_6bce792843 + h_a7c98a61a3;
+        let h_efbf074d9a = h_8f2bf26cb7 * ramp_length;
+        let h_9f3f0ae280 = h_8584f97664 + h_efbf074d9a;
+        let h_8aaf843021 = h_9f3f0ae280 * ramp_length;
         let h_fdab829071 = T::c(0.05) * h_a10daae97e;
         let h_cdaffd9754 = h_a3fd57e3d2 + h_fdab829071;
         let h_31c7909961 = h_77c8e3be9f * h_cdaffd9754;
         let h_02a3a660fb = h_31c7909961 + h_6f72b0dcec;
         let h_ee7c741cc2 = h_02a3a660fb * h_5259e7fcd5;
-        let h_7c566a70ea = h_7bd146f483 + h_ee7c741cc2;
-        let k_4d46bb49b8 = h_7c566a70ea;
+        let h_6abc99f068 = h_8aaf843021 + h_ee7c741cc2;
+        let k_4d46bb49b8 = h_6abc99f068;
         let h_e7a40beead = h_c0a22ca4b2 * h_dbeebc63c3;
         let k_4d5e9f9afa = h_e7a40beead;
         let h_540a937a35 = T::c(0.050793650793650794) * h_9ffefc4aa0;
@@ -3265,6 +3291,7 @@ impl<T: Real> Prepared<T> {
         let h_f8127b10a5 = h_2646b2eb91 * h_f8cff2ec95;
         let k_533675fd4a = h_f8127b10a5;
         let k_53cfebd969 = h_8cf89c6b89;
+        let k_53dd9977fd = h_a435c07e4d;
         let k_541d226929 = h_e78d1b22dc;
         let k_546c5f8baa = h_97e604a594;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
@@ -3287,22 +3314,22 @@ impl<T: Real> Prepared<T> {
         let h_1240b35245 = h_9826bfc815 * h_e5dce690ee;
         let h_74837c6c85 = h_1240b35245 + h_82e059cd1e;
         let h_1ed1805e77 = h_74837c6c85 * h_7a402b5b5c;
+        let h_2d20f1cbf0 = T::c(0.3) * h_e87c0bc73d;
         let h_51eba18172 = T::c(-1.25) * h_6223989564;
-        let h_7331cdbea5 = T::c(0.3) * h_0db17a57a3;
-        let h_c9bd752c05 = h_51eba18172 + h_7331cdbea5;
-        let h_aaf1fc9b60 = h_c9bd752c05 * ramp_length;
-        let h_08246be6c0 = h_1ed1805e77 + h_aaf1fc9b60;
-        let h_8d8108e961 = h_08246be6c0 * ramp_length;
-        let h_fbf918476e = h_53bf618d66 + h_8d8108e961;
-        let h_9ce481e076 = h_fbf918476e * ramp_length;
+        let h_55736faa46 = h_2d20f1cbf0 + h_51eba18172;
+        let h_34a51cd651 = h_55736faa46 * ramp_length;
+        let h_488280c0d3 = h_1ed1805e77 + h_34a51cd651;
+        let h_8685a724f9 = h_488280c0d3 * ramp_length;
+        let h_78ad81847f = h_53bf618d66 + h_8685a724f9;
+        let h_20792e4b70 = h_78ad81847f * ramp_length;
         let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
         let h_8877dea659 = T::c(-0.05) * h_a10daae97e;
         let h_8c00b56729 = h_7b7132dfb7 + h_8877dea659;
         let h_f4aee3e86a = h_77c8e3be9f * h_8c00b56729;
         let h_307abaef14 = h_5e2f11d8b8 + h_f4aee3e86a;
         let h_fb9d0798c1 = h_307abaef14 * h_5259e7fcd5;
-        let h_995bfa4f4e = h_9ce481e076 + h_fb9d0798c1;
-        let k_580851470b = h_995bfa4f4e;
+        let h_956f49cf83 = h_20792e4b70 + h_fb9d0798c1;
+        let k_580851470b = h_956f49cf83;
         let h_be0ea790d5 = h_1fee1cc90a * h_5065669212;
         let k_583ab465ed = h_be0ea790d5;
         let k_5851e2b870 = h_3312c6de65;
@@ -3340,7 +3367,8 @@ impl<T: Real> Prepared<T> {
         let k_5e528ba0e1 = h_a5e9bc5790;
         let k_5e656c378b = h_d4a6dcbdd3;
         let k_5e6fb11a00 = h_36abd30ada;
-        let k_5edd6c1434 = h_995bfa4f4e;
+        let k_5e8b467804 = h_a435c07e4d;
+        let k_5edd6c1434 = h_956f49cf83;
         let h_0ce92ac550 = T::c(-0.05714285714285714) * h_9ffefc4aa0;
         let h_c8185e7f50 = T::c(0.03333333333333333) * h_87d2343fff;
         let h_cb0e9f6cb2 = h_0ce92ac550 + h_c8185e7f50;
@@ -3364,6 +3392,9 @@ impl<T: Real> Prepared<T> {
         let k_5f955aeb1f = h_47e0b44f07;
         let k_5fc98cb69c = h_b842e299f9;
         let k_5fed8ab96f = h_f43f9290eb;
+        let h_24b1f7082b = -(h_812ea82cd7);
+        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
+        let k_6028825eb1 = h_1dbcc7aeef;
         let k_6033f66009 = h_7f6c39b80a;
         let k_6034036009 = h_02091c614e;
         let k_60b17fa53c = h_b38bf18f49;
@@ -3426,6 +3457,7 @@ impl<T: Real> Prepared<T> {
         let k_6472e3e397 = h_c407f865c1;
         let k_64bf1f8d5f = h_eacbd9fbc7;
         let k_6505727b01 = h_e78d1b22dc;
+        let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_e4ae3883c7;
         let k_65de8cc44d = h_6993fb5a90;
         let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
@@ -3511,6 +3543,7 @@ impl<T: Real> Prepared<T> {
         let h_2a23f1a9ef = h_975868af1e + h_b64f1e9fa7;
         let k_69ac69f511 = h_2a23f1a9ef;
         let k_6ad6239f71 = h_faaca557b1;
+        let k_6ad68f5eb8 = h_a6ae022208;
         let k_6ba29d0cb2 = h_2ff2984a84;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6be54b776e = h_0f158afe3b;
@@ -3574,14 +3607,14 @@ impl<T: Real> Prepared<T> {
         let k_6fd08c6409 = h_09d9dfc622;
         let k_6fd08d6409 = h_f43f9290eb;
         let k_6fd08e6409 = h_09d9dfc622;
-        let k_6fd08f6409 = h_450b39f902;
+        let k_6fd08f6409 = h_bb38841f0b;
         let k_6fe0e2cbc9 = h_6993fb5a90;
         let k_707c72d792 = h_f8db4b390a;
         let k_70e659edaa = h_e0137e3883;
         let k_70e65bedaa = h_ce0c3f3b29;
         let k_70e65cedaa = h_3a73ba1af6;
         let k_70e65eedaa = h_97b0ffe6f3;
-        let k_7209ef9df8 = h_7c566a70ea;
+        let k_7209ef9df8 = h_6abc99f068;
         let k_725ce46926 = h_e48688fdfe;
         let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
@@ -3638,7 +3671,7 @@ impl<T: Real> Prepared<T> {
         let k_79ac8fede4 = h_367da36714;
         let k_79af5efc44 = h_d4a6dcbdd3;
         let k_79eb48883d = h_4098492cd5;
-        let k_7a69981450 = h_995bfa4f4e;
+        let k_7a69981450 = h_956f49cf83;
         let k_7abc2b1c3b = h_c8ad3c4ac8;
         let h_506efd4f65 = h_eb1f1b2607 * h_f8cff2ec95;
         let k_7abc2e1c3b = h_506efd4f65;
@@ -3663,9 +3696,9 @@ impl<T: Real> Prepared<T> {
         let k_7abc301c3b = h_506efd4f65;
         let k_7abc311c3b = h_c8ad3c4ac8;
         let h_3f0503d6f1 = h_176671318d * h_f8cff2ec95;
-        let h_ac7529ec3f = h_0be3470786 * h_a71708ddc4;
-        let h_e1d15186d4 = h_3f0503d6f1 + h_ac7529ec3f;
-        let k_7abc341c3b = h_e1d15186d4;
+        let h_99fef5b2ef = h_4ec866dac6 * h_e4fbadb39c;
+        let h_dd5dc4f192 = h_3f0503d6f1 + h_99fef5b2ef;
+        let k_7abc341c3b = h_dd5dc4f192;
         let h_4b18bae3b6 = T::c(-0.014285714285714285) * h_a42b851733;
         let h_69c2799a26 = T::c(0.03571428571428571) * h_3fd29b0266;
         let h_c956782c9b = h_4b18bae3b6 + h_69c2799a26;
@@ -3700,14 +3733,16 @@ impl<T: Real> Prepared<T> {
         let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
         let k_7f74213e67 = h_2dc450f8db;
         let k_7f74223e67 = h_e7a40beead;
-        let k_7f74233e67 = h_3c745230b2;
+        let k_7f74233e67 = h_b89725ab54;
         let k_7f742f3e67 = h_2dc450f8db;
         let k_7f9bd1d609 = h_3d7bffe549;
         let k_7fbd6549d3 = h_8d56e91915;
         let k_815a55e0a3 = h_0f158afe3b;
+        let k_81ffff7ddf = h_a6ae022208;
         let h_66f3e82c0e = h_8fb61d33fd * h_c0a22ca4b2;
         let k_825030b1c9 = h_66f3e82c0e;
         let k_8278c69f43 = h_886797d56e;
+        let k_82c03f1cda = h_a435c07e4d;
         let k_833477d0ab = h_4f7209f54d;
         let h_8eeb794f69 = T::c(-4.0) * h_18d84ec9b9;
         let k_83347cd0ab = h_8eeb794f69;
@@ -3715,7 +3750,7 @@ impl<T: Real> Prepared<T> {
         let k_833480d0ab = h_2663a57c48;
         let k_833481d0ab = h_4f7209f54d;
         let k_833482d0ab = h_2663a57c48;
-        let k_833483d0ab = h_e1d15186d4;
+        let k_833483d0ab = h_dd5dc4f192;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_44101bc23a = h_21b536a3ca * turret_x;
@@ -3805,6 +3840,7 @@ impl<T: Real> Prepared<T> {
         let h_bde08690ef = h_0798fc6663 + h_4d78a855d6;
         let k_8954e53031 = h_bde08690ef;
         let k_8987cd57d0 = h_c956782c9b;
+        let k_8a086c1cdd = h_a435c07e4d;
         let k_8a0ec0f2de = h_6e364a872e;
         let h_4922d0817f = T::c(24.0) * h_b9ca03f5c8;
         let h_83aec12841 = T::c(-12.0) * h_70141b43a5;
@@ -3969,6 +4005,7 @@ impl<T: Real> Prepared<T> {
         let k_90acce0a86 = h_d7025575e3;
         let k_90b36d5eee = h_3ae210fbb3;
         let k_90b9b9a685 = h_eacbd9fbc7;
+        let k_916b851ce1 = h_a435c07e4d;
         let k_9178336308 = h_8db51cdd4f;
         let k_91fa786ebe = h_9e77c3aef0;
         let k_9250be7cb2 = h_c407f865c1;
@@ -4022,6 +4059,7 @@ impl<T: Real> Prepared<T> {
         let k_9be8ab0bd1 = h_f490559b3d;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
+        let k_9c19b21ce8 = h_a435c07e4d;
         let k_9c388e3345 = h_04ca0413c3;
         let h_7965c5241d = h_09fa53eac8 * h_c0a22ca4b2;
         let k_9c38933345 = h_7965c5241d;
@@ -4050,7 +4088,7 @@ impl<T: Real> Prepared<T> {
         let k_a176fa680a = h_c80efaf885;
         let k_a198bde693 = h_58662857fe;
         let k_a212def8bd = h_e7a40beead;
-        let k_a212dff8bd = h_3c745230b2;
+        let k_a212dff8bd = h_b89725ab54;
         let k_a212e0f8bd = h_e7a40beead;
         let k_a212e1f8bd = h_2dc450f8db;
         let k_a212e3f8bd = h_2dc450f8db;
@@ -4058,6 +4096,7 @@ impl<T: Real> Prepared<T> {
         let k_a2ca411b8a = h_0f158afe3b;
         let h_c840383e03 = T::c(-0.014285714285714285) * h_1fee1cc90a;
         let k_a344c5e1bc = h_c840383e03;
+        let k_a3615b1cec = h_3fbca03b1d;
         let k_a4176692ba = h_81fcb11d8d;
         let k_a46a18613d = h_b0b13c7103;
         let k_a4b7072dd9 = h_3d7bffe549;
@@ -4065,7 +4104,7 @@ impl<T: Real> Prepared<T> {
         let k_a5bd7ffee0 = h_86e8a37c3d;
         let k_a5bd8cfee0 = h_a4c30001ef;
         let k_a5bd8dfee0 = h_a5e9bc5790;
-        let k_a5d7030855 = h_995bfa4f4e;
+        let k_a5d7030855 = h_956f49cf83;
         let k_a5e4dc1f3b = h_c407f865c1;
         let k_a67fbbeda0 = h_c9b0839239;
         let k_a6ba1d955e = h_d5ec698915;
@@ -4104,6 +4143,7 @@ impl<T: Real> Prepared<T> {
         let k_a9ffbb0902 = h_033520c8db;
         let k_aaa446a6c6 = h_e79b9e4f87;
         let k_aaa8d252c1 = h_a6ae022208;
+        let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_abfd88a4e1 = h_f397c19830;
@@ -4124,6 +4164,7 @@ impl<T: Real> Prepared<T> {
         let k_ada1407558 = h_506efd4f65;
         let k_adc7eaeda4 = h_82eda33f2a;
         let k_adf7c87603 = h_830380e3d1;
+        let k_ae0f881cf2 = h_49ef634b61;
         let k_af4e0f59bf = h_843ce7b402;
         let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
         let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
@@ -4344,12 +4385,12 @@ impl<T: Real> Prepared<T> {
         let k_bba57e0f36 = h_cffdfac98f;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_8ada77bc55 = -(h_c022b795ad);
         let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
-        let h_3b48d7aafd = h_8ada77bc55 + h_d428cd58c4;
-        let h_09a2b58092 = h_3b48d7aafd * ramp_length;
-        let k_bc0b12be1a = h_09a2b58092;
-        let k_bc29563ea3 = h_7c566a70ea;
+        let h_e475b2fd4b = h_2429103298 * h_36d354f946;
+        let h_f3b367fceb = h_d428cd58c4 + h_e475b2fd4b;
+        let h_78827d7268 = h_f3b367fceb * ramp_length;
+        let k_bc0b12be1a = h_78827d7268;
+        let k_bc29563ea3 = h_6abc99f068;
         let k_bccf883640 = h_2783b8a5f5;
         let k_bd49000970 = h_75bf49695c;
         let k_bd7c6b83ee = h_a4c30001ef;
@@ -4410,7 +4451,7 @@ impl<T: Real> Prepared<T> {
         let k_c1f7d30697 = h_27de5f193a;
         let k_c1f7d40697 = h_0197dd2d67;
         let k_c1f7d50697 = h_510b80a198;
-        let k_c1f7d80697 = h_b6a2fa3359;
+        let k_c1f7d80697 = h_4690221b18;
         let k_c21836681c = h_bd0cf58eb2;
         let k_c21d458fac = h_ed95520d8d;
         let k_c22c1850c1 = h_2ff2984a84;
@@ -4438,6 +4479,7 @@ impl<T: Real> Prepared<T> {
         let k_c7a4857291 = h_f397c19830;
         let k_c82d272b65 = h_a4c30001ef;
         let k_c836fb3f44 = h_4098492cd5;
+        let k_c864c5bdd1 = h_967e269873;
         let k_c90248a739 = h_c80efaf885;
         let k_c96edd14e0 = h_bd0cf58eb2;
         let k_c98b6ae829 = h_c956782c9b;
@@ -4475,7 +4517,7 @@ impl<T: Real> Prepared<T> {
         let k_d2b46863a7 = h_5e1318094d;
         let k_d2cfab1501 = support_d;
         let k_d3be0ba73f = h_391cb9eff0;
-        let k_d4a8e848be = h_7c566a70ea;
+        let k_d4a8e848be = h_6abc99f068;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let k_d4c83a1616 = h_e0137e3883;
         let k_d52fdbe3cc = h_31a018678d;
@@ -4523,7 +4565,7 @@ impl<T: Real> Prepared<T> {
         let k_e022d58ed2 = h_e48688fdfe;
         let k_e20d30558a = h_948a6ad73d;
         let k_e20ee655a0 = h_9e77c3aef0;
-        let k_e21cca2f87 = h_995bfa4f4e;
+        let k_e21cca2f87 = h_956f49cf83;
         let k_e2c7ca14ee = h_d29c27858c;
         let k_e3652a825a = h_f8c63c4ac6;
         let k_e3b440e22a = h_251af541af;
@@ -4599,7 +4641,7 @@ impl<T: Real> Prepared<T> {
         let k_ee9cc9f8be = h_b38bf18f49;
         let k_eeb39407cd = h_9c9b9c1218;
         let k_eeed68a406 = h_f9b3372307;
-        let k_ef3a37b3f5 = h_f9ff1ffdb0;
+        let k_ef3a37b3f5 = h_9b231eba27;
         let k_ef67a04751 = h_7630b711df;
         let k_ef838f86a3 = h_830380e3d1;
         let k_ef839286a3 = h_faaca557b1;
@@ -4849,6 +4891,7 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_26dd7d0c31,
             k_26dd800c31,
+            k_271701366f,
             k_27dda4f4f2,
             k_280af17eb8,
             k_281082a0ab,
@@ -4886,10 +4929,12 @@ impl<T: Real> Prepared<T> {
             k_3265f343ed,
             k_328873d9ea,
             k_329c88a56e,
+            k_333bfd77eb,
             k_3385f2c4b6,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
+            k_33fc703f67,
             k_3424e017c7,
             k_34a5f8cbaf,
             k_34f87544f2,
@@ -4911,6 +4956,7 @@ impl<T: Real> Prepared<T> {
             k_3a07797809,
             k_3a207400d8,
             k_3a207900d8,
+            k_3a840a77ef,
             k_3a968516d6,
             k_3ac37454b5,
             k_3b4eea89b2,
@@ -4957,6 +5003,7 @@ impl<T: Real> Prepared<T> {
             k_44ef7fb1a6,
             k_4538ed1e92,
             k_454757800b,
+            k_454d4377f6,
             k_4762ea9c10,
             k_47ea8c388e,
             k_493df351d1,
@@ -4972,6 +5019,7 @@ impl<T: Real> Prepared<T> {
             k_4bd22302f9,
             k_4c35bd9b5e,
             k_4c35cb9b5e,
+            k_4c957077f9,
             k_4c97b15d07,
             k_4c9f5ce557,
             k_4ca08218d7,
@@ -5014,6 +5062,7 @@ impl<T: Real> Prepared<T> {
             k_53366efd4a,
             k_533675fd4a,
             k_53cfebd969,
+            k_53dd9977fd,
             k_541d226929,
             k_546c5f8baa,
             k_553fd90650,
@@ -5055,6 +5104,7 @@ impl<T: Real> Prepared<T> {
             k_5e528ba0e1,
             k_5e656c378b,
             k_5e6fb11a00,
+            k_5e8b467804,
             k_5edd6c1434,
             k_5eee3e453d,
             k_5f2274b1b5,
@@ -5062,6 +5112,7 @@ impl<T: Real> Prepared<T> {
             k_5f955aeb1f,
             k_5fc98cb69c,
             k_5fed8ab96f,
+            k_6028825eb1,
             k_6033f66009,
             k_6034036009,
             k_60b17fa53c,
@@ -5093,6 +5144,7 @@ impl<T: Real> Prepared<T> {
             k_6472e3e397,
             k_64bf1f8d5f,
             k_6505727b01,
+            k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
@@ -5107,6 +5159,7 @@ impl<T: Real> Prepared<T> {
             k_692fda2696,
             k_69ac69f511,
             k_6ad6239f71,
+            k_6ad68f5eb8,
             k_6ba29d0cb2,
             k_6ba99c3cee,
             k_6be54b776e,
@@ -5196,8 +5249,10 @@ impl<T: Real> Prepared<T> {
             k_7f9bd1d609,
             k_7fbd6549d3,
             k_815a55e0a3,
+            k_81ffff7ddf,
             k_825030b1c9,
             k_8278c69f43,
+            k_82c03f1cda,
             k_833477d0ab,
             k_83347cd0ab,
             k_833480d0ab,
@@ -5224,6 +5279,7 @@ impl<T: Real> Prepared<T> {
             k_88f555a696,
             k_8954e53031,
             k_8987cd57d0,
+            k_8a086c1cdd,
             k_8a0ec0f2de,
             k_8b0c54fb19,
             k_8b270c08f0,
@@ -5247,6 +5303,7 @@ impl<T: Real> Prepared<T> {
             k_90acce0a86,
             k_90b36d5eee,
             k_90b9b9a685,
+            k_916b851ce1,
             k_9178336308,
             k_91fa786ebe,
             k_9250be7cb2,
@@ -5270,6 +5327,7 @@ impl<T: Real> Prepared<T> {
             k_9be57bfc41,
             k_9be8ab0bd1,
             k_9be8b00bd1,
+            k_9c19b21ce8,
             k_9c388e3345,
             k_9c38933345,
             k_9c3ac990cd,
@@ -5298,6 +5356,7 @@ impl<T: Real> Prepared<T> {
             k_a23c5b111e,
             k_a2ca411b8a,
             k_a344c5e1bc,
+            k_a3615b1cec,
             k_a4176692ba,
             k_a46a18613d,
             k_a4b7072dd9,
@@ -5334,6 +5393,7 @@ impl<T: Real> Prepared<T> {
             k_a9ffbb0902,
             k_aaa446a6c6,
             k_aaa8d252c1,
+            k_aac76134ae,
             k_ab790062cf,
             k_abfd88a4e1,
             k_ad58bc26e6,
@@ -5345,6 +5405,7 @@ impl<T: Real> Prepared<T> {
             k_ada1407558,
             k_adc7eaeda4,
             k_adf7c87603,
+            k_ae0f881cf2,
             k_af4e0f59bf,
             k_af9bba298e,
             k_afef5f4ab1,
@@ -5453,6 +5514,7 @@ impl<T: Real> Prepared<T> {
             k_c7a4857291,
             k_c82d272b65,
             k_c836fb3f44,
+            k_c864c5bdd1,
             k_c90248a739,
             k_c96edd14e0,
             k_c98b6ae829,
@@ -7475,6 +7537,291 @@ pub fn parameter_jacobian<T: Real>(
 ) -> [T; 0] {
     []
 }
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dxi0
+///- `1`: d(ground_compression_a)/dxi1
+///- `2`: d(ground_compression_a)/dxi3
+///- `3`: d(ground_compression_a)/dxi4
+///- `4`: d(ground_compression_a)/dxi5
+///- `5`: d(ground_compression_a)/dxi6
+///- `6`: d(ground_compression_a)/dxi7
+///- `7`: d(ground_compression_a)/dxi8
+///- `8`: d(ground_compression_a)/ddxi0
+///- `9`: d(ground_compression_a)/ddxi1
+///- `10`: d(ground_compression_a)/ddxi3
+///- `11`: d(ground_compression_a)/ddxi4
+///- `12`: d(ground_compression_a)/ddxi5
+///- `13`: d(ground_compression_a)/ddxi6
+///- `14`: d(ground_compression_a)/ddxi7
+///- `15`: d(ground_compression_a)/ddxi8
+///- `16`: d(ground_compression_d)/dxi0
+///- `17`: d(ground_compression_d)/dxi1
+///- `18`: d(ground_compression_d)/dxi3
+///- `19`: d(ground_compression_d)/dxi4
+///- `20`: d(ground_compression_d)/dxi5
+///- `21`: d(ground_compression_d)/dxi6
+///- `22`: d(ground_compression_d)/dxi7
+///- `23`: d(ground_compression_d)/dxi8
+///- `24`: d(ground_compression_d)/ddxi0
+///- `25`: d(ground_compression_d)/ddxi1
+///- `26`: d(ground_compression_d)/ddxi3
+///- `27`: d(ground_compression_d)/ddxi4
+///- `28`: d(ground_compression_d)/ddxi5
+///- `29`: d(ground_compression_d)/ddxi6
+///- `30`: d(ground_compression_d)/ddxi7
+///- `31`: d(ground_compression_d)/ddxi8
+///- `32`: d(tip_deflection)/dxi0
+///- `33`: d(tip_deflection)/dxi1
+///- `34`: d(tip_deflection)/dxi3
+///- `35`: d(tip_deflection)/dxi4
+///- `36`: d(tip_deflection)/dxi5
+///- `37`: d(tip_deflection)/dxi6
+///- `38`: d(tip_deflection)/dxi7
+///- `39`: d(tip_deflection)/dxi8
+///- `40`: d(tip_deflection)/ddxi0
+///- `41`: d(tip_deflection)/ddxi1
+///- `42`: d(tip_deflection)/ddxi3
+///- `43`: d(tip_deflection)/ddxi4
+///- `44`: d(tip_deflection)/ddxi5
+///- `45`: d(tip_deflection)/ddxi6
+///- `46`: d(tip_deflection)/ddxi7
+///- `47`: d(tip_deflection)/ddxi8
+///- `48`: d(tip_direction)/dxi0
+///- `49`: d(tip_direction)/dxi1
+///- `50`: d(tip_direction)/dxi3
+///- `51`: d(tip_direction)/dxi4
+///- `52`: d(tip_direction)/dxi5
+///- `53`: d(tip_direction)/dxi6
+///- `54`: d(tip_direction)/dxi7
+///- `55`: d(tip_direction)/dxi8
+///- `56`: d(tip_direction)/ddxi0
+///- `57`: d(tip_direction)/ddxi1
+///- `58`: d(tip_direction)/ddxi3
+///- `59`: d(tip_direction)/ddxi4
+///- `60`: d(tip_direction)/ddxi5
+///- `61`: d(tip_direction)/ddxi6
+///- `62`: d(tip_direction)/ddxi7
+///- `63`: d(tip_direction)/ddxi8
+///- `64`: d(d/dt ground_compression_a)/dxi0
+///- `65`: d(d/dt ground_compression_a)/dxi1
+///- `66`: d(d/dt ground_compression_a)/dxi3
+///- `67`: d(d/dt ground_compression_a)/dxi4
+///- `68`: d(d/dt ground_compression_a)/dxi5
+///- `69`: d(d/dt ground_compression_a)/dxi6
+///- `70`: d(d/dt ground_compression_a)/dxi7
+///- `71`: d(d/dt ground_compression_a)/dxi8
+///- `72`: d(d/dt ground_compression_a)/ddxi0
+///- `73`: d(d/dt ground_compression_a)/ddxi1
+///- `74`: d(d/dt ground_compression_a)/ddxi3
+///- `75`: d(d/dt ground_compression_a)/ddxi4
+///- `76`: d(d/dt ground_compression_a)/ddxi5
+///- `77`: d(d/dt ground_compression_a)/ddxi6
+///- `78`: d(d/dt ground_compression_a)/ddxi7
+///- `79`: d(d/dt ground_compression_a)/ddxi8
+///- `80`: d(d/dt ground_compression_d)/dxi0
+///- `81`: d(d/dt ground_compression_d)/dxi1
+///- `82`: d(d/dt ground_compression_d)/dxi3
+///- `83`: d(d/dt ground_compression_d)/dxi4
+///- `84`: d(d/dt ground_compression_d)/dxi5
+///- `85`: d(d/dt ground_compression_d)/dxi6
+///- `86`: d(d/dt ground_compression_d)/dxi7
+///- `87`: d(d/dt ground_compression_d)/dxi8
+///- `88`: d(d/dt ground_compression_d)/ddxi0
+///- `89`: d(d/dt ground_compression_d)/ddxi1
+///- `90`: d(d/dt ground_compression_d)/ddxi3
+///- `91`: d(d/dt ground_compression_d)/ddxi4
+///- `92`: d(d/dt ground_compression_d)/ddxi5
+///- `93`: d(d/dt ground_compression_d)/ddxi6
+///- `94`: d(d/dt ground_compression_d)/ddxi7
+///- `95`: d(d/dt ground_compression_d)/ddxi8
+///- `96`: d(d/dt tip_deflection)/dxi0
+///- `97`: d(d/dt tip_deflection)/dxi1
+///- `98`: d(d/dt tip_deflection)/dxi3
+///- `99`: d(d/dt tip_deflection)/dxi4
+///- `100`: d(d/dt tip_deflection)/dxi5
+///- `101`: d(d/dt tip_deflection)/dxi6
+///- `102`: d(d/dt tip_deflection)/dxi7
+///- `103`: d(d/dt tip_deflection)/dxi8
+///- `104`: d(d/dt tip_deflection)/ddxi0
+///- `105`: d(d/dt tip_deflection)/ddxi1
+///- `106`: d(d/dt tip_deflection)/ddxi3
+///- `107`: d(d/dt tip_deflection)/ddxi4
+///- `108`: d(d/dt tip_deflection)/ddxi5
+///- `109`: d(d/dt tip_deflection)/ddxi6
+///- `110`: d(d/dt tip_deflection)/ddxi7
+///- `111`: d(d/dt tip_deflection)/ddxi8
+///- `112`: d(d/dt tip_direction)/dxi0
+///- `113`: d(d/dt tip_direction)/dxi1
+///- `114`: d(d/dt tip_direction)/dxi3
+///- `115`: d(d/dt tip_direction)/dxi4
+///- `116`: d(d/dt tip_direction)/dxi5
+///- `117`: d(d/dt tip_direction)/dxi6
+///- `118`: d(d/dt tip_direction)/dxi7
+///- `119`: d(d/dt tip_direction)/dxi8
+///- `120`: d(d/dt tip_direction)/ddxi0
+///- `121`: d(d/dt tip_direction)/ddxi1
+///- `122`: d(d/dt tip_direction)/ddxi3
+///- `123`: d(d/dt tip_direction)/ddxi4
+///- `124`: d(d/dt tip_direction)/ddxi5
+///- `125`: d(d/dt tip_direction)/ddxi6
+///- `126`: d(d/dt tip_direction)/ddxi7
+///- `127`: d(d/dt tip_direction)/ddxi8
+///
+///Total ops: 0 per call (22 hoisted to `Prepared::new`; 128 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 128] {
+    [
+        T::c(-1.0),
+        pre.k_c864c5bdd1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_271701366f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_6ad68f5eb8,
+        pre.k_6028825eb1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_ae0f881cf2,
+        pre.k_a3615b1cec,
+        pre.k_9c19b21ce8,
+        pre.k_916b851ce1,
+        pre.k_8a086c1cdd,
+        pre.k_82c03f1cda,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_aac76134ae,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_33fc703f67,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_81ffff7ddf,
+        pre.k_6540907dce,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_333bfd77eb,
+        pre.k_3a840a77ef,
+        pre.k_454d4377f6,
+        pre.k_4c957077f9,
+        pre.k_53dd9977fd,
+        pre.k_5e8b467804,
+    ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///
+///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 0] {
+    []
+}
 ///The derived defaults, in the order of the derived parameters.
 ///
 ///Outputs, by index:
@@ -7705,6 +8052,16 @@ impl crate::model::Model<8> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn output_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     fn jacobians<T: Real>(
         _: &Prepared<T>,
         _: &[T; N],
@@ -7734,6 +8091,17 @@ impl crate::model::Model<8> for Equations {
         _: &[T; N],
         _: &[T; MAX_INPUTS],
         _: &[T; N],
+        _: &mut [T],
+    ) {
+        unreachable!(
+            "complete_free_6: no sensitivities are derived (INFO.sensitivities is false)"
+        )
+    }
+    fn output_parameter_jacobian<T: Real>(
+        _: &Prepared<T>,
+        _: &[T; N],
+        _: &[T; N],
+        _: &[T; MAX_INPUTS],
         _: &mut [T],
     ) {
         unreachable!(

@@ -123,7 +123,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("one_dof.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 20 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 28 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -138,21 +138,29 @@ pub struct Prepared<T> {
     pub ramp_length: T,
     pub k_05f57a7dcb: T,
     pub k_09fbddfa54: T,
+    pub k_0bcc912120: T,
+    pub k_0d365a4290: T,
     pub k_111d0601db: T,
     pub k_11c8e2e53e: T,
     pub k_1da992942e: T,
     pub k_21599d2509: T,
+    pub k_24e682b290: T,
     pub k_311f305dae: T,
     pub k_441ca38c72: T,
+    pub k_44ce2a8efe: T,
     pub k_5183c658dd: T,
     pub k_525321d786: T,
     pub k_61767e7a8e: T,
     pub k_63007344cc: T,
+    pub k_6e5046cc41: T,
     pub k_709ff536ba: T,
     pub k_775d134138: T,
     pub k_7787bcd631: T,
+    pub k_a0b9e87bd8: T,
+    pub k_a4fd0b7d60: T,
     pub k_c6c73488fb: T,
     pub k_ccd3d96822: T,
+    pub k_def4708148: T,
     pub k_e1647b9471: T,
     pub k_e64d8f856c: T,
     pub k_e6e121c9b9: T,
@@ -169,52 +177,70 @@ impl<T: Real> Prepared<T> {
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let h_7efd908110 = h_d4dff94e2b.sin();
-        let h_bcaa8d1793 = gravity * rocket_mass;
-        let h_f4282b838e = h_7efd908110 * h_bcaa8d1793;
-        let k_09fbddfa54 = h_f4282b838e;
+        let h_c5641352e8 = h_7efd908110 * rocket_mass;
+        let h_1fffbf81a4 = gravity * h_c5641352e8;
+        let k_09fbddfa54 = h_1fffbf81a4;
+        let h_1b303428f8 = h_5249c27cc6 * h_7efd908110;
+        let k_0bcc912120 = h_1b303428f8;
         let h_1694bc4c6a = h_d4dff94e2b.cos();
-        let h_0a4a559082 = T::c(3.141592653589793) * T::c(-0.005555555555555556)
-            * h_1694bc4c6a * h_bcaa8d1793;
-        let k_111d0601db = h_0a4a559082;
+        let h_1bb9c77d5b = h_1694bc4c6a * h_5249c27cc6;
+        let k_0d365a4290 = h_1bb9c77d5b;
+        let h_6fbc894845 = T::c(3.141592653589793) * T::c(-0.005555555555555556)
+            * gravity * h_1694bc4c6a * rocket_mass;
+        let k_111d0601db = h_6fbc894845;
         let h_89725b5852 = -(h_1694bc4c6a);
         let k_11c8e2e53e = h_89725b5852;
         let k_1da992942e = h_7efd908110;
-        let h_45ef0f4217 = -(h_7efd908110);
-        let h_a0e3f83f73 = gravity * h_45ef0f4217;
-        let k_21599d2509 = h_a0e3f83f73;
+        let h_853273c5fc = gravity * h_7efd908110;
+        let h_03ad54a5f1 = -(h_853273c5fc);
+        let k_21599d2509 = h_03ad54a5f1;
+        let k_24e682b290 = h_1b303428f8;
+        let h_1fe9c8964e = -(rocket_mass);
+        let h_ee12c7eebc = friction * gravity;
         let h_8d6de778f9 = h_1694bc4c6a * h_1694bc4c6a;
-        let h_4a124e4874 = friction * h_8d6de778f9;
+        let h_f7cefda585 = h_1694bc4c6a * h_8d6de778f9;
+        let h_37a7a6959b = h_ee12c7eebc * h_f7cefda585;
         let h_057c7def41 = h_7efd908110 * h_7efd908110;
-        let h_4d1e897fdf = friction * h_057c7def41;
-        let h_32e985c3d1 = h_4a124e4874 + h_4d1e897fdf;
-        let h_988cbb9974 = h_32e985c3d1 * h_89725b5852;
-        let h_f0c2b97129 = h_988cbb9974 * h_bcaa8d1793;
-        let k_311f305dae = h_f0c2b97129;
-        let h_635194efcc = h_988cbb9974 * rocket_mass;
-        let k_441ca38c72 = h_635194efcc;
-        let k_5183c658dd = h_f4282b838e;
-        let h_8bfc62fc9a = gravity * h_988cbb9974;
-        let k_525321d786 = h_8bfc62fc9a;
+        let h_4bb99a5768 = h_057c7def41 * h_1694bc4c6a;
+        let h_be53d0fd55 = h_4bb99a5768 * h_ee12c7eebc;
+        let h_25455d4c4f = h_37a7a6959b + h_be53d0fd55;
+        let h_a8adb77a05 = h_1fe9c8964e * h_25455d4c4f;
+        let k_311f305dae = h_a8adb77a05;
+        let h_4c6f2d5106 = friction * h_4bb99a5768;
+        let h_d86bb072f8 = friction * h_f7cefda585;
+        let h_dff37582f3 = h_4c6f2d5106 + h_d86bb072f8;
+        let h_97932e820c = h_1fe9c8964e * h_dff37582f3;
+        let k_441ca38c72 = h_97932e820c;
+        let k_44ce2a8efe = h_7efd908110;
+        let k_5183c658dd = h_1fffbf81a4;
+        let h_3c8bad39aa = -(h_25455d4c4f);
+        let k_525321d786 = h_3c8bad39aa;
         let k_61767e7a8e = h_89725b5852;
-        let h_69e0044d7d = h_45ef0f4217 * rocket_mass;
-        let k_63007344cc = h_69e0044d7d;
+        let h_1ccfb3c8db = h_1fe9c8964e * h_7efd908110;
+        let k_63007344cc = h_1ccfb3c8db;
+        let k_6e5046cc41 = h_1bb9c77d5b;
         let k_709ff536ba = h_7efd908110;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_775d134138 = h_fcc68df7f1;
-        let h_c5e179f3fe = h_057c7def41 + h_8d6de778f9;
-        let h_06b220386c = h_89725b5852 * h_bcaa8d1793 * h_c5e179f3fe;
-        let k_7787bcd631 = h_06b220386c;
-        let k_c6c73488fb = h_f0c2b97129;
+        let h_76a5b6ee36 = gravity * h_f7cefda585;
+        let h_fbf81d4fb6 = gravity * h_4bb99a5768;
+        let h_88364331cd = h_76a5b6ee36 + h_fbf81d4fb6;
+        let h_314d00c59a = h_1fe9c8964e * h_88364331cd;
+        let k_7787bcd631 = h_314d00c59a;
+        let k_a0b9e87bd8 = h_89725b5852;
+        let k_a4fd0b7d60 = h_89725b5852;
+        let k_c6c73488fb = h_a8adb77a05;
         let k_ccd3d96822 = h_fcc68df7f1;
-        let k_e1647b9471 = h_f0c2b97129;
-        let h_48139afd73 = h_4a124e4874 * h_7efd908110;
-        let h_0e078852ee = h_057c7def41 * h_7efd908110;
-        let h_be74e2e8f2 = friction * h_0e078852ee;
-        let h_f569ae1f19 = h_48139afd73 + h_be74e2e8f2;
-        let h_b164a85281 = h_5249c27cc6 * h_bcaa8d1793 * h_f569ae1f19;
-        let k_e64d8f856c = h_b164a85281;
-        let h_66ee136ea3 = h_45ef0f4217 * h_bcaa8d1793;
-        let k_e6e121c9b9 = h_66ee136ea3;
+        let k_def4708148 = h_7efd908110;
+        let k_e1647b9471 = h_a8adb77a05;
+        let h_67d423b977 = T::c(3.141592653589793) * h_ee12c7eebc;
+        let h_47b0d5782c = h_67d423b977 * h_8d6de778f9;
+        let h_b3539bf510 = h_057c7def41 * h_67d423b977;
+        let h_9605c332b6 = h_47b0d5782c + h_b3539bf510;
+        let h_fb821ccbcc = T::c(0.005555555555555556) * h_9605c332b6 * h_c5641352e8;
+        let k_e64d8f856c = h_fb821ccbcc;
+        let h_fbc53d3d3c = h_1fe9c8964e * h_853273c5fc;
+        let k_e6e121c9b9 = h_fbc53d3d3c;
         Prepared {
             gravity,
             rocket_mass,
@@ -223,21 +249,29 @@ impl<T: Real> Prepared<T> {
             ramp_length,
             k_05f57a7dcb,
             k_09fbddfa54,
+            k_0bcc912120,
+            k_0d365a4290,
             k_111d0601db,
             k_11c8e2e53e,
             k_1da992942e,
             k_21599d2509,
+            k_24e682b290,
             k_311f305dae,
             k_441ca38c72,
+            k_44ce2a8efe,
             k_5183c658dd,
             k_525321d786,
             k_61767e7a8e,
             k_63007344cc,
+            k_6e5046cc41,
             k_709ff536ba,
             k_775d134138,
             k_7787bcd631,
+            k_a0b9e87bd8,
+            k_a4fd0b7d60,
             k_c6c73488fb,
             k_ccd3d96822,
+            k_def4708148,
             k_e1647b9471,
             k_e64d8f856c,
             k_e6e121c9b9,
@@ -250,7 +284,7 @@ impl<T: Real> Prepared<T> {
 ///- `0`: M[0][0] (row xi2, column xi2)
 ///- `1`: f[0] (equation of xi2)
 ///
-///Total ops: 3 per call (15 hoisted to `Prepared::new`; 31 in the expression trees before elimination).
+///Total ops: 3 per call (16 hoisted to `Prepared::new`; 31 in the expression trees before elimination).
 #[inline(always)]
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
@@ -307,7 +341,7 @@ pub fn terms<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; NU]) ->
 ///Outputs, by index:
 ///- `0`: Q[0] (along xi2)
 ///
-///Total ops: 2 per call (13 hoisted to `Prepared::new`; 24 in the expression trees before elimination).
+///Total ops: 2 per call (14 hoisted to `Prepared::new`; 24 in the expression trees before elimination).
 #[inline(always)]
 pub fn forces<T: Real>(
     pre: &Prepared<T>,
@@ -398,7 +432,7 @@ pub fn jacobians<T: Real>(
 ///- `0`: dr[0]/dthrust
 ///- `1`: dr[0]/dsliding
 ///
-///Total ops: 0 per call (13 hoisted to `Prepared::new`; 21 in the expression trees before elimination).
+///Total ops: 0 per call (14 hoisted to `Prepared::new`; 21 in the expression trees before elimination).
 #[inline(always)]
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -418,7 +452,7 @@ pub fn input_jacobian<T: Real>(
 ///- `3`: dr[0]/delevation_deg
 ///- `4`: dr[0]/dramp_length
 ///
-///Total ops: 8 per call (29 hoisted to `Prepared::new`; 106 in the expression trees before elimination).
+///Total ops: 8 per call (36 hoisted to `Prepared::new`; 106 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -437,6 +471,98 @@ pub fn parameter_jacobian<T: Real>(
     let t_ae39fc0075 = pre.k_e64d8f856c * sliding;
     let t_f535f9e61a = pre.k_111d0601db + t_ae39fc0075;
     [t_909eba8f1d, t_2b022300d6, t_3df8374451, t_f535f9e61a, T::c(0.0)]
+}
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(rocket_x)/dxi2
+///- `1`: d(rocket_x)/ddxi2
+///- `2`: d(rocket_z)/dxi2
+///- `3`: d(rocket_z)/ddxi2
+///- `4`: d(d/dt rocket_x)/dxi2
+///- `5`: d(d/dt rocket_x)/ddxi2
+///- `6`: d(d/dt rocket_z)/dxi2
+///- `7`: d(d/dt rocket_z)/ddxi2
+///
+///Total ops: 0 per call (5 hoisted to `Prepared::new`; 14 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 8] {
+    [
+        pre.k_a4fd0b7d60,
+        T::c(0.0),
+        pre.k_def4708148,
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_a0b9e87bd8,
+        T::c(0.0),
+        pre.k_44ce2a8efe,
+    ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(rocket_x)/dgravity
+///- `1`: d(rocket_x)/drocket_mass
+///- `2`: d(rocket_x)/dfriction
+///- `3`: d(rocket_x)/delevation_deg
+///- `4`: d(rocket_x)/dramp_length
+///- `5`: d(rocket_z)/dgravity
+///- `6`: d(rocket_z)/drocket_mass
+///- `7`: d(rocket_z)/dfriction
+///- `8`: d(rocket_z)/delevation_deg
+///- `9`: d(rocket_z)/dramp_length
+///- `10`: d(d/dt rocket_x)/dgravity
+///- `11`: d(d/dt rocket_x)/drocket_mass
+///- `12`: d(d/dt rocket_x)/dfriction
+///- `13`: d(d/dt rocket_x)/delevation_deg
+///- `14`: d(d/dt rocket_x)/dramp_length
+///- `15`: d(d/dt rocket_z)/dgravity
+///- `16`: d(d/dt rocket_z)/drocket_mass
+///- `17`: d(d/dt rocket_z)/dfriction
+///- `18`: d(d/dt rocket_z)/delevation_deg
+///- `19`: d(d/dt rocket_z)/dramp_length
+///
+///Total ops: 4 per call (6 hoisted to `Prepared::new`; 24 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 20] {
+    let xi2 = q[0];
+    let dxi2 = v[0];
+    let t_07d8fb0e18 = pre.k_0bcc912120 * xi2;
+    let t_53dc2900ae = pre.k_0d365a4290 * xi2;
+    let t_f0711e5290 = dxi2 * pre.k_24e682b290;
+    let t_b7d25e4938 = dxi2 * pre.k_6e5046cc41;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_07d8fb0e18,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_53dc2900ae,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f0711e5290,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b7d25e4938,
+        T::c(0.0),
+    ]
 }
 ///The derived defaults, in the order of the derived parameters.
 ///
@@ -539,6 +665,16 @@ impl crate::model::Model<1> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn output_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     #[inline(always)]
     fn jacobians<T: Real>(
         pre: &Prepared<T>,
@@ -572,6 +708,16 @@ impl crate::model::Model<1> for Equations {
         out: &mut [T],
     ) {
         let o = parameter_jacobian(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn output_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {

@@ -464,7 +464,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("paper.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1528 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1772 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -523,6 +523,7 @@ pub struct Prepared<T> {
     pub k_00f132f3ba: T,
     pub k_01357fdc48: T,
     pub k_013712d27e: T,
+    pub k_013d960b9e: T,
     pub k_017f837665: T,
     pub k_018616d2d6: T,
     pub k_01b7320a24: T,
@@ -542,6 +543,7 @@ pub struct Prepared<T> {
     pub k_0329b3ba4b: T,
     pub k_0363a7f8f7: T,
     pub k_0374d57326: T,
+    pub k_038ef21b5d: T,
     pub k_03cd25e58a: T,
     pub k_03ea9bdd47: T,
     pub k_041f793dc1: T,
@@ -550,10 +552,13 @@ pub struct Prepared<T> {
     pub k_04aa46fcb2: T,
     pub k_04b63daa19: T,
     pub k_04bedb568e: T,
+    pub k_04c0072c97: T,
     pub k_04c434b39d: T,
     pub k_04cb4e0514: T,
     pub k_0511939789: T,
+    pub k_0515e99716: T,
     pub k_056f770040: T,
+    pub k_05702e936a: T,
     pub k_0572cd2d7c: T,
     pub k_05931fafab: T,
     pub k_05ecfd07e1: T,
@@ -565,8 +570,10 @@ pub struct Prepared<T> {
     pub k_06acdb43e6: T,
     pub k_06c38d7605: T,
     pub k_070eaa88dd: T,
+    pub k_072f79c203: T,
     pub k_073c9940a3: T,
     pub k_0767f040c1: T,
+    pub k_07746b9aca: T,
     pub k_0776d80225: T,
     pub k_0809e16639: T,
     pub k_081556eedb: T,
@@ -574,13 +581,16 @@ pub struct Prepared<T> {
     pub k_081ca9cc95: T,
     pub k_08571d6fec: T,
     pub k_086ac414e7: T,
+    pub k_088aec5db3: T,
     pub k_08b8637620: T,
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
+    pub k_08f185a030: T,
     pub k_08f56fd5d9: T,
     pub k_091bc56dab: T,
     pub k_095d80ee9b: T,
     pub k_095d85ee9b: T,
+    pub k_09b2710b54: T,
     pub k_09eb07ce1f: T,
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
@@ -589,6 +599,7 @@ pub struct Prepared<T> {
     pub k_0b01c1cdc1: T,
     pub k_0b13fd913f: T,
     pub k_0b311b9df4: T,
+    pub k_0b3d35e9bf: T,
     pub k_0b6566c01d: T,
     pub k_0b8425e1a4: T,
     pub k_0be2a7dd61: T,
@@ -602,14 +613,18 @@ pub struct Prepared<T> {
     pub k_0c9f34f252: T,
     pub k_0cb0fa596a: T,
     pub k_0cb46b2a72: T,
+    pub k_0cd7ffa5f5: T,
     pub k_0cdcb5be7e: T,
     pub k_0ce4bd98d8: T,
     pub k_0ceb4fbc0f: T,
+    pub k_0d22f29a9e: T,
     pub k_0d29bda6a9: T,
+    pub k_0d31436bb5: T,
     pub k_0d406c8081: T,
     pub k_0d4e407c53: T,
     pub k_0d5232f899: T,
     pub k_0d7ca13f0e: T,
+    pub k_0d8cd24ee5: T,
     pub k_0dbc9de5bf: T,
     pub k_0dc3157015: T,
     pub k_0dc5d9b788: T,
@@ -618,9 +633,12 @@ pub struct Prepared<T> {
     pub k_0e4dcd9ec1: T,
     pub k_0eaedb3bf4: T,
     pub k_0ed57f9881: T,
+    pub k_0ef5680f0e: T,
     pub k_0f16193717: T,
+    pub k_0f2258f9da: T,
     pub k_0f801711b1: T,
     pub k_0f93822c32: T,
+    pub k_0fb4a2527d: T,
     pub k_0ff84f286e: T,
     pub k_101f9c0803: T,
     pub k_10223adad1: T,
@@ -628,7 +646,10 @@ pub struct Prepared<T> {
     pub k_10d66b730b: T,
     pub k_10f0915e61: T,
     pub k_11642986a3: T,
+    pub k_116ec0026a: T,
+    pub k_11764983bc: T,
     pub k_118313e598: T,
+    pub k_11c110063e: T,
     pub k_11c8dfe53e: T,
     pub k_11d07018d4: T,
     pub k_11eb049cb9: T,
@@ -641,6 +662,7 @@ pub struct Prepared<T> {
     pub k_1320c5a998: T,
     pub k_133c0715c6: T,
     pub k_1367937697: T,
+    pub k_1379bf2afc: T,
     pub k_139b7cbc77: T,
     pub k_139b7dbc77: T,
     pub k_13a31f3beb: T,
@@ -650,10 +672,12 @@ pub struct Prepared<T> {
     pub k_1410ed599e: T,
     pub k_1413006073: T,
     pub k_1437adb573: T,
+    pub k_1453737f57: T,
     pub k_14feb79435: T,
     pub k_152656c4a9: T,
     pub k_15766d7e17: T,
     pub k_158cfa3321: T,
+    pub k_15ea57130f: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_1651644750: T,
@@ -662,6 +686,7 @@ pub struct Prepared<T> {
     pub k_16ae257d47: T,
     pub k_17245e4c13: T,
     pub k_173b5019b1: T,
+    pub k_180dae53b8: T,
     pub k_1815898938: T,
     pub k_18158a8938: T,
     pub k_1821bbe64f: T,
@@ -669,19 +694,25 @@ pub struct Prepared<T> {
     pub k_1873fec88e: T,
     pub k_187dce7e50: T,
     pub k_18865c26c1: T,
+    pub k_18b3016659: T,
     pub k_18cbe031ae: T,
     pub k_18cbe231ae: T,
     pub k_18d9b34e8f: T,
+    pub k_190b68df9b: T,
     pub k_1975ece2f7: T,
     pub k_1985294a30: T,
     pub k_1988b57799: T,
     pub k_19c1bbb681: T,
     pub k_19cb2e1bee: T,
     pub k_19de5a7bb2: T,
+    pub k_19e3a5b866: T,
     pub k_19ec1b4775: T,
+    pub k_19ece3fdb3: T,
+    pub k_1a487bd2b4: T,
     pub k_1a5b18f26d: T,
     pub k_1a87b82ce1: T,
     pub k_1a895a0da5: T,
+    pub k_1acdb31fe8: T,
     pub k_1b21118884: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
@@ -694,11 +725,13 @@ pub struct Prepared<T> {
     pub k_1bf6c900c3: T,
     pub k_1c101862f3: T,
     pub k_1c58e30915: T,
+    pub k_1c92327cd8: T,
     pub k_1c9f112294: T,
     pub k_1ca7100310: T,
     pub k_1cb0ef5f6c: T,
     pub k_1cfad19098: T,
     pub k_1cfd31ccc9: T,
+    pub k_1d06925f81: T,
     pub k_1d6147ad06: T,
     pub k_1d6d8a2834: T,
     pub k_1da995942e: T,
@@ -707,27 +740,38 @@ pub struct Prepared<T> {
     pub k_1e6043be8d: T,
     pub k_1e952afa42: T,
     pub k_1eae9893f5: T,
+    pub k_1f2c1fffb1: T,
+    pub k_1f3287000e: T,
     pub k_1f3e34f162: T,
     pub k_1f4079c927: T,
     pub k_1f683f7bae: T,
     pub k_1fc81d511e: T,
     pub k_202bd5cc1d: T,
+    pub k_204791d4e3: T,
     pub k_20521b5006: T,
     pub k_2094d14150: T,
     pub k_20b94f6a85: T,
+    pub k_20c9b05873: T,
     pub k_210eb63f0c: T,
+    pub k_21186def1d: T,
+    pub k_211c0b5a43: T,
     pub k_213e583594: T,
     pub k_21599d2509: T,
     pub k_22275c7875: T,
+    pub k_223cf8eb7a: T,
     pub k_223ee1ddf9: T,
+    pub k_224b5b7ebe: T,
     pub k_225aa0637c: T,
     pub k_2263db2cea: T,
     pub k_227054dc41: T,
+    pub k_2294cf5907: T,
     pub k_22a698147f: T,
     pub k_22c4307e09: T,
     pub k_22f4771cc2: T,
     pub k_22fd526e1f: T,
+    pub k_2350d2fea2: T,
     pub k_23678623fe: T,
+    pub k_2381e9b372: T,
     pub k_23b6cd8c0b: T,
     pub k_23d5f9ab6c: T,
     pub k_244e63b195: T,
@@ -744,6 +788,7 @@ pub struct Prepared<T> {
     pub k_2683a39f93: T,
     pub k_26b1df5527: T,
     pub k_270f122ae3: T,
+    pub k_271701366f: T,
     pub k_271c98a8f1: T,
     pub k_2734f54e12: T,
     pub k_2743ecd7ab: T,
@@ -757,13 +802,16 @@ pub struct Prepared<T> {
     pub k_285019d019: T,
     pub k_28628c9add: T,
     pub k_2867511c3d: T,
+    pub k_289ca733d0: T,
     pub k_289f0afcd7: T,
     pub k_28a4b0c671: T,
     pub k_28ca603269: T,
     pub k_28f42fa311: T,
     pub k_28fb5c95eb: T,
+    pub k_293b0a6e39: T,
     pub k_298f0e6946: T,
     pub k_29f3329713: T,
+    pub k_2a0dbdb68f: T,
     pub k_2a13834dc6: T,
     pub k_2a530f2bc1: T,
     pub k_2a6a576d20: T,
@@ -773,10 +821,13 @@ pub struct Prepared<T> {
     pub k_2b4df59d70: T,
     pub k_2ba6ab4270: T,
     pub k_2c49aa6c3c: T,
+    pub k_2c65eb76a9: T,
     pub k_2c783f7ef9: T,
     pub k_2ca81965a9: T,
+    pub k_2cb9cd8aa1: T,
     pub k_2ccb95f0ec: T,
     pub k_2cf5013fe1: T,
+    pub k_2cfa58ba6d: T,
     pub k_2d024efab9: T,
     pub k_2d061f8568: T,
     pub k_2d424b9b9a: T,
@@ -799,20 +850,32 @@ pub struct Prepared<T> {
     pub k_2fc01ee29a: T,
     pub k_2fc1a80b1e: T,
     pub k_2fdbc31d44: T,
+    pub k_2fe552739f: T,
     pub k_30322088f1: T,
     pub k_308498206e: T,
     pub k_30d9bc18fc: T,
     pub k_3116124500: T,
     pub k_316277ccee: T,
     pub k_31778998b7: T,
+    pub k_31dcc76c2e: T,
     pub k_324e1e970e: T,
     pub k_32ab4a2213: T,
     pub k_32b605eaf4: T,
+    pub k_330380ea62: T,
+    pub k_330ec61efb: T,
+    pub k_333bfd77eb: T,
+    pub k_33bfb86c05: T,
     pub k_33c535b19d: T,
     pub k_33dd34380f: T,
+    pub k_33fc703f67: T,
+    pub k_343112a2fc: T,
+    pub k_34724ec4a9: T,
     pub k_347f8902d5: T,
+    pub k_348b9293e7: T,
     pub k_349ab16417: T,
+    pub k_349cc0d241: T,
     pub k_34ac536b91: T,
+    pub k_34fd1298d4: T,
     pub k_3508c55eb6: T,
     pub k_350ce11819: T,
     pub k_35a787b21e: T,
@@ -835,16 +898,22 @@ pub struct Prepared<T> {
     pub k_384f96fdc1: T,
     pub k_3864018fbe: T,
     pub k_38d2e7236f: T,
+    pub k_38deaa009c: T,
+    pub k_3918451684: T,
+    pub k_394f1d6336: T,
     pub k_39556a28d3: T,
     pub k_397d9cce37: T,
     pub k_398d76a9a9: T,
+    pub k_39902c379b: T,
     pub k_3991865b5e: T,
+    pub k_39cf522a29: T,
     pub k_39fc34877b: T,
     pub k_3a18cf642f: T,
     pub k_3a23db7e4d: T,
     pub k_3a3b2e5f34: T,
     pub k_3a5085de2f: T,
     pub k_3a5919d098: T,
+    pub k_3a6f9987f3: T,
     pub k_3a9ea3a5e0: T,
     pub k_3ae8987a4c: T,
     pub k_3b078b8460: T,
@@ -852,25 +921,33 @@ pub struct Prepared<T> {
     pub k_3b4eea89b2: T,
     pub k_3b5ba7f90f: T,
     pub k_3c074edad2: T,
+    pub k_3c52c0c440: T,
     pub k_3c9a2409bd: T,
     pub k_3ca3d7ece4: T,
     pub k_3ceec1b1ec: T,
+    pub k_3de1cf55e6: T,
     pub k_3e0e694cb5: T,
     pub k_3e10642d59: T,
     pub k_3e10662d59: T,
     pub k_3e57a80894: T,
     pub k_3ebd2811ef: T,
     pub k_3f4152cd11: T,
+    pub k_3f580064e6: T,
     pub k_3f9a3968e9: T,
     pub k_3fa550258a: T,
     pub k_3fa952a714: T,
+    pub k_3fb9774a4f: T,
     pub k_3fcde2dd94: T,
     pub k_3ffbdbf94c: T,
+    pub k_3ffc632151: T,
+    pub k_40507d1059: T,
     pub k_40940d9e86: T,
     pub k_40ad7a97d1: T,
+    pub k_40f6b473bc: T,
     pub k_4104aa2599: T,
     pub k_410e8d2ee6: T,
     pub k_411519a67e: T,
+    pub k_4124748a41: T,
     pub k_416b45d53f: T,
     pub k_41872cfa58: T,
     pub k_418c748b37: T,
@@ -889,10 +966,15 @@ pub struct Prepared<T> {
     pub k_433642ee7c: T,
     pub k_43404019e9: T,
     pub k_4374bc8193: T,
+    pub k_43d3c3b8a7: T,
+    pub k_43fa4fe948: T,
     pub k_4416683793: T,
     pub k_441ab92f9c: T,
+    pub k_44706d8ee1: T,
     pub k_44a4b0a4ad: T,
     pub k_44b3d18bd5: T,
+    pub k_44b5bed219: T,
+    pub k_44d12334cc: T,
     pub k_44e2a3c291: T,
     pub k_44e2a4c291: T,
     pub k_451a769449: T,
@@ -901,8 +983,11 @@ pub struct Prepared<T> {
     pub k_45769adbf7: T,
     pub k_45919a3b4b: T,
     pub k_4609025da6: T,
+    pub k_4614ce3bf8: T,
     pub k_465f26b82f: T,
     pub k_46810f59c0: T,
+    pub k_46b5d91443: T,
+    pub k_46da5e665c: T,
     pub k_46db80fd60: T,
     pub k_46e34c4612: T,
     pub k_4710705c74: T,
@@ -912,14 +997,20 @@ pub struct Prepared<T> {
     pub k_477ec8959b: T,
     pub k_47af04ae18: T,
     pub k_47b1176f4d: T,
+    pub k_47b28dbfa5: T,
     pub k_47b73ad734: T,
     pub k_482379946c: T,
+    pub k_482e464ba4: T,
     pub k_487f8fef75: T,
+    pub k_48c850351d: T,
+    pub k_48e680def2: T,
+    pub k_4920df6108: T,
     pub k_4988746e12: T,
     pub k_49c45b0bec: T,
     pub k_49eb898936: T,
     pub k_49f9909c38: T,
     pub k_4a1265d860: T,
+    pub k_4a370d785e: T,
     pub k_4a49d439bb: T,
     pub k_4a4bb11661: T,
     pub k_4a56058846: T,
@@ -944,12 +1035,15 @@ pub struct Prepared<T> {
     pub k_4d689ba52c: T,
     pub k_4d6f34c1c6: T,
     pub k_4d99fe74f8: T,
+    pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
     pub k_4e5d2de537: T,
     pub k_4e66ab98be: T,
     pub k_4e828a0eea: T,
     pub k_4ef6a31e21: T,
     pub k_4f16c2ac0a: T,
+    pub k_4f33d90e88: T,
+    pub k_4f6e32f583: T,
     pub k_5016e89cae: T,
     pub k_5021b5e07b: T,
     pub k_502817b80a: T,
@@ -967,15 +1061,18 @@ pub struct Prepared<T> {
     pub k_51522a421f: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
+    pub k_51871d63f5: T,
     pub k_5195d895df: T,
     pub k_519ee5e0a1: T,
     pub k_51a0b0ee18: T,
+    pub k_51b1a6a9f1: T,
     pub k_51e58b9fe9: T,
     pub k_524231c855: T,
     pub k_52540950b7: T,
     pub k_5262386acc: T,
     pub k_5290b15640: T,
     pub k_52a25929f8: T,
+    pub k_52aa43ce14: T,
     pub k_52dbe123f7: T,
     pub k_52e48d78f5: T,
     pub k_53238b67a9: T,
@@ -985,11 +1082,13 @@ pub struct Prepared<T> {
     pub k_53c5105dca: T,
     pub k_53c87e231c: T,
     pub k_5427bf358e: T,
+    pub k_548c054504: T,
     pub k_5496aa322f: T,
     pub k_54a523d539: T,
     pub k_54f26035ef: T,
     pub k_54f29eeda9: T,
     pub k_54f50a20e2: T,
+    pub k_54f8388e70: T,
     pub k_54fef2ecb0: T,
     pub k_55219798e3: T,
     pub k_553f36f0a8: T,
@@ -1010,11 +1109,13 @@ pub struct Prepared<T> {
     pub k_56f6c7d516: T,
     pub k_5702408fe1: T,
     pub k_5739593b70: T,
+    pub k_57504a3de8: T,
     pub k_5763927fa8: T,
     pub k_579ca6c13f: T,
     pub k_57a23317d5: T,
     pub k_57af239cb8: T,
     pub k_57ca260893: T,
+    pub k_5837aee5d7: T,
     pub k_5877490baa: T,
     pub k_587afc4feb: T,
     pub k_588187c8d2: T,
@@ -1026,7 +1127,9 @@ pub struct Prepared<T> {
     pub k_596914b3ce: T,
     pub k_59a5753b30: T,
     pub k_59cb8749d4: T,
+    pub k_5a1e5410cc: T,
     pub k_5a22e80aa9: T,
+    pub k_5a552d53a1: T,
     pub k_5a5be9385e: T,
     pub k_5a8a309796: T,
     pub k_5a9b5f3856: T,
@@ -1042,6 +1145,7 @@ pub struct Prepared<T> {
     pub k_5b818a76e3: T,
     pub k_5ba67b4326: T,
     pub k_5be78d5f01: T,
+    pub k_5c09d5cff8: T,
     pub k_5c3ad8745b: T,
     pub k_5c49938511: T,
     pub k_5c6bc200a7: T,
@@ -1060,11 +1164,13 @@ pub struct Prepared<T> {
     pub k_5dd5a60005: T,
     pub k_5de0c4a633: T,
     pub k_5e2078b98f: T,
+    pub k_5e27398f0c: T,
     pub k_5e2a8c5fa8: T,
     pub k_5e92585005: T,
     pub k_5eb92a95f3: T,
     pub k_5ebfc44d43: T,
     pub k_5ef280ec5c: T,
+    pub k_5ef55aba90: T,
     pub k_5f06eaf570: T,
     pub k_5f3866902b: T,
     pub k_5f44156035: T,
@@ -1077,9 +1183,11 @@ pub struct Prepared<T> {
     pub k_603f4fb1e0: T,
     pub k_604cf55790: T,
     pub k_6067f67933: T,
+    pub k_6073ec6053: T,
     pub k_610d9766e6: T,
     pub k_613016dd14: T,
     pub k_61549d45e0: T,
+    pub k_61592dde23: T,
     pub k_61767d7a8e: T,
     pub k_617afbafec: T,
     pub k_6214a06887: T,
@@ -1093,6 +1201,7 @@ pub struct Prepared<T> {
     pub k_62aba417d1: T,
     pub k_62fa71db5f: T,
     pub k_63007344cc: T,
+    pub k_632f5e9a07: T,
     pub k_6355e2e17f: T,
     pub k_638fcc263e: T,
     pub k_63904988c2: T,
@@ -1106,9 +1215,11 @@ pub struct Prepared<T> {
     pub k_64974183ec: T,
     pub k_649b1589b7: T,
     pub k_649ebeb032: T,
+    pub k_65055474e0: T,
     pub k_6505a2a8d4: T,
     pub k_650a097971: T,
     pub k_6516e4e643: T,
+    pub k_653ccd170e: T,
     pub k_65639c812e: T,
     pub k_658207ae90: T,
     pub k_65dc805186: T,
@@ -1118,7 +1229,9 @@ pub struct Prepared<T> {
     pub k_6641382892: T,
     pub k_6682e71a96: T,
     pub k_66ab7016c3: T,
+    pub k_66bb19df86: T,
     pub k_66f00dd5a4: T,
+    pub k_67178cba70: T,
     pub k_672b28d3ba: T,
     pub k_67588eb3b0: T,
     pub k_675d8a6c52: T,
@@ -1130,19 +1243,23 @@ pub struct Prepared<T> {
     pub k_683556a29b: T,
     pub k_688fb4ae0a: T,
     pub k_6899d68cd6: T,
+    pub k_68d38d9788: T,
     pub k_6911a42049: T,
     pub k_6913e45362: T,
     pub k_6938f1d24c: T,
+    pub k_693b610d78: T,
     pub k_697dbb21f0: T,
     pub k_69e555b24f: T,
     pub k_6ab423dceb: T,
     pub k_6ab7d1a551: T,
+    pub k_6ad68f5eb8: T,
     pub k_6b03a39f99: T,
     pub k_6b1cfb41de: T,
     pub k_6b488f41ad: T,
     pub k_6b62b3595a: T,
     pub k_6ba578bd70: T,
     pub k_6bb2e07bd5: T,
+    pub k_6bbf96ec7a: T,
     pub k_6bc39d48ad: T,
     pub k_6bdaf84e33: T,
     pub k_6be17b30d8: T,
@@ -1160,6 +1277,7 @@ pub struct Prepared<T> {
     pub k_6d3f89560a: T,
     pub k_6d410a042b: T,
     pub k_6d410f042b: T,
+    pub k_6d6e10acac: T,
     pub k_6d8b481619: T,
     pub k_6d916cfe23: T,
     pub k_6debcda076: T,
@@ -1171,6 +1289,7 @@ pub struct Prepared<T> {
     pub k_6e4ecfc61b: T,
     pub k_6e5057374d: T,
     pub k_6e698ae492: T,
+    pub k_6e75dc7092: T,
     pub k_6e879f167b: T,
     pub k_6e904fc954: T,
     pub k_6e9060818a: T,
@@ -1188,6 +1307,7 @@ pub struct Prepared<T> {
     pub k_70269c0525: T,
     pub k_7029d4e2a2: T,
     pub k_702a22bc6d: T,
+    pub k_703e99b7e4: T,
     pub k_704a68e5ea: T,
     pub k_70711cdf75: T,
     pub k_70775861f2: T,
@@ -1206,13 +1326,16 @@ pub struct Prepared<T> {
     pub k_71551f6295: T,
     pub k_71587cbc9e: T,
     pub k_715e29891b: T,
+    pub k_717ebeb240: T,
     pub k_71bfb5d3f2: T,
     pub k_71d1e784b8: T,
     pub k_726ea85237: T,
     pub k_72d19dd776: T,
+    pub k_72d679650e: T,
     pub k_72e2f26bbf: T,
     pub k_73268c0b61: T,
     pub k_73375553b7: T,
+    pub k_73a5369d4a: T,
     pub k_73d453e6c5: T,
     pub k_73da3144e3: T,
     pub k_73da3344e3: T,
@@ -1220,13 +1343,18 @@ pub struct Prepared<T> {
     pub k_743041e43b: T,
     pub k_7449a51522: T,
     pub k_749a79481f: T,
+    pub k_749f33435f: T,
+    pub k_74afbce485: T,
     pub k_74c4095411: T,
     pub k_74ff6a9b38: T,
     pub k_751ad25078: T,
     pub k_7546171336: T,
     pub k_756a78f227: T,
+    pub k_756f116e99: T,
     pub k_75808391e9: T,
+    pub k_75a717a6c4: T,
     pub k_75c31a733f: T,
+    pub k_75d28bd0bf: T,
     pub k_75d5bfdfbf: T,
     pub k_75dba71b5a: T,
     pub k_75e8a7d8e1: T,
@@ -1237,21 +1365,27 @@ pub struct Prepared<T> {
     pub k_77059f10c1: T,
     pub k_775cf60a3b: T,
     pub k_775d134138: T,
+    pub k_777934f8d0: T,
+    pub k_77ba34f3e8: T,
     pub k_77c79ea4d1: T,
     pub k_77f7679b02: T,
     pub k_78a4bcbb60: T,
     pub k_78b93b821f: T,
     pub k_78d7d2e458: T,
+    pub k_792c31e8cc: T,
+    pub k_79857130cd: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
     pub k_79af456ecb: T,
     pub k_79e18fd35e: T,
+    pub k_79e3d43501: T,
     pub k_7a3ca3dfc4: T,
     pub k_7a43830460: T,
     pub k_7a9ed093e7: T,
     pub k_7aaf17349e: T,
     pub k_7b05721c0a: T,
     pub k_7b1f2fa101: T,
+    pub k_7b3a20ba4c: T,
     pub k_7b445ea62e: T,
     pub k_7b904ed91b: T,
     pub k_7b95632626: T,
@@ -1264,12 +1398,15 @@ pub struct Prepared<T> {
     pub k_7ca9e08ac9: T,
     pub k_7ccdf5a79d: T,
     pub k_7ce4917751: T,
+    pub k_7d07bfdfcb: T,
     pub k_7d5c5c78df: T,
     pub k_7d6467f524: T,
+    pub k_7d924c647d: T,
     pub k_7dfcc0840c: T,
     pub k_7e078bd045: T,
     pub k_7e283c5f21: T,
     pub k_7e348fb72f: T,
+    pub k_7e981f00e8: T,
     pub k_7f3f344fd7: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
@@ -1281,14 +1418,19 @@ pub struct Prepared<T> {
     pub k_80236a39c1: T,
     pub k_802e72c835: T,
     pub k_804ecc00c7: T,
+    pub k_8061b2703b: T,
     pub k_80fc0cd2f6: T,
     pub k_810ee39709: T,
     pub k_81119547ff: T,
+    pub k_8119cedc90: T,
     pub k_8123b5db91: T,
     pub k_81403ef146: T,
     pub k_81b6fe258d: T,
     pub k_81c02d2022: T,
     pub k_81ca590b29: T,
+    pub k_81ffff7ddf: T,
+    pub k_82007e3ca6: T,
+    pub k_824bf5371e: T,
     pub k_82789fed8c: T,
     pub k_828569c760: T,
     pub k_82c20b6609: T,
@@ -1298,6 +1440,7 @@ pub struct Prepared<T> {
     pub k_8351e2b549: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
+    pub k_83daa03d04: T,
     pub k_83f8d10961: T,
     pub k_84d08a1f93: T,
     pub k_84de5f7f09: T,
@@ -1309,11 +1452,16 @@ pub struct Prepared<T> {
     pub k_858ebef131: T,
     pub k_859601eb4e: T,
     pub k_859be2ec0d: T,
+    pub k_85b2981354: T,
     pub k_85bfdcbe44: T,
+    pub k_85d81d1fea: T,
     pub k_861e44ba1c: T,
     pub k_8630392bcb: T,
+    pub k_8664bffd11: T,
     pub k_86a89a5fe6: T,
     pub k_86c7a12f64: T,
+    pub k_86d7a02c01: T,
+    pub k_86eebb02f3: T,
     pub k_86f1998914: T,
     pub k_8757e41200: T,
     pub k_878fe484a4: T,
@@ -1321,6 +1469,7 @@ pub struct Prepared<T> {
     pub k_87e1409380: T,
     pub k_87fd04ee24: T,
     pub k_881d3966a0: T,
+    pub k_88292fdce6: T,
     pub k_888dc32991: T,
     pub k_88a3aa0353: T,
     pub k_89074d614a: T,
@@ -1335,7 +1484,9 @@ pub struct Prepared<T> {
     pub k_8a6e3d9d67: T,
     pub k_8a8f44a270: T,
     pub k_8ae9e016d2: T,
+    pub k_8b04ba219d: T,
     pub k_8b19b9288c: T,
+    pub k_8b1f80f3f5: T,
     pub k_8b222fb465: T,
     pub k_8b29212920: T,
     pub k_8b2ac0c64f: T,
@@ -1345,6 +1496,7 @@ pub struct Prepared<T> {
     pub k_8b7b6aac75: T,
     pub k_8b84ca3749: T,
     pub k_8b974f141b: T,
+    pub k_8ba39c7d52: T,
     pub k_8bab928dde: T,
     pub k_8bb4128d01: T,
     pub k_8bb74908b5: T,
@@ -1357,6 +1509,7 @@ pub struct Prepared<T> {
     pub k_8ccb0394bb: T,
     pub k_8cede5ed35: T,
     pub k_8d00711013: T,
+    pub k_8d557c2fd0: T,
     pub k_8d7278ebf1: T,
     pub k_8d731d9637: T,
     pub k_8dc344a247: T,
@@ -1364,10 +1517,12 @@ pub struct Prepared<T> {
     pub k_8e39935616: T,
     pub k_8ed98d58d1: T,
     pub k_8f3c6e0ed0: T,
+    pub k_8f4ea1dac8: T,
     pub k_8f6795804b: T,
     pub k_8f7a73ef6c: T,
     pub k_8f8d6f1dec: T,
     pub k_8f9745ce0f: T,
+    pub k_8fafb5a3ca: T,
     pub k_8fd497c83c: T,
     pub k_9005fb0a14: T,
     pub k_903fc018dc: T,
@@ -1383,18 +1538,23 @@ pub struct Prepared<T> {
     pub k_92477fd39b: T,
     pub k_92a603031a: T,
     pub k_92d27aed7e: T,
+    pub k_92dce4d295: T,
     pub k_93139ef60f: T,
+    pub k_93f75c9c3c: T,
     pub k_9419da2cad: T,
     pub k_942bb63d7a: T,
     pub k_9433f83233: T,
+    pub k_948bcc3c69: T,
     pub k_94ab041843: T,
     pub k_953fbc2cf3: T,
     pub k_95634c961e: T,
     pub k_957f9fc14a: T,
+    pub k_95822d4321: T,
     pub k_9593d014f2: T,
     pub k_95a37fc026: T,
     pub k_95e576871b: T,
     pub k_95ecbd7d47: T,
+    pub k_960bbb7bd1: T,
     pub k_962ea58bbc: T,
     pub k_964c9ee2fc: T,
     pub k_964d5b5373: T,
@@ -1406,6 +1566,7 @@ pub struct Prepared<T> {
     pub k_96ea36692c: T,
     pub k_9705f33886: T,
     pub k_979f787d58: T,
+    pub k_97b6bf7afc: T,
     pub k_97f721080f: T,
     pub k_97fc831bdd: T,
     pub k_9818687afc: T,
@@ -1421,6 +1582,7 @@ pub struct Prepared<T> {
     pub k_98d989c0e2: T,
     pub k_98fed7a3eb: T,
     pub k_990ef06524: T,
+    pub k_992495146f: T,
     pub k_99437c20d6: T,
     pub k_995954d18d: T,
     pub k_996b321087: T,
@@ -1428,6 +1590,7 @@ pub struct Prepared<T> {
     pub k_9987a80586: T,
     pub k_99990b5a87: T,
     pub k_99990d5a87: T,
+    pub k_99a4e4c2bc: T,
     pub k_99cadc2840: T,
     pub k_99ec97d258: T,
     pub k_9a4d9048a0: T,
@@ -1437,6 +1600,7 @@ pub struct Prepared<T> {
     pub k_9aa4ac296b: T,
     pub k_9aa4ae296b: T,
     pub k_9ab8520f23: T,
+    pub k_9ac974f1fd: T,
     pub k_9ace4c129f: T,
     pub k_9aec6d32f6: T,
     pub k_9b711ab3c1: T,
@@ -1453,6 +1617,7 @@ pub struct Prepared<T> {
     pub k_9c58f905ed: T,
     pub k_9c76be3c00: T,
     pub k_9ca30c087c: T,
+    pub k_9cc6f3eb50: T,
     pub k_9cd3dd4eb5: T,
     pub k_9ce8fc3a89: T,
     pub k_9cf0653151: T,
@@ -1463,6 +1628,7 @@ pub struct Prepared<T> {
     pub k_9db8909fcb: T,
     pub k_9dd4516fff: T,
     pub k_9dea713861: T,
+    pub k_9e052319da: T,
     pub k_9e11fcb009: T,
     pub k_9e1d5b9617: T,
     pub k_9e21af5903: T,
@@ -1476,6 +1642,7 @@ pub struct Prepared<T> {
     pub k_9f3cb70a27: T,
     pub k_9f47abc751: T,
     pub k_9f859a9d34: T,
+    pub k_9f89b52b93: T,
     pub k_9f952f1ea5: T,
     pub k_9fad883c4e: T,
     pub k_a00a0118fd: T,
@@ -1499,6 +1666,7 @@ pub struct Prepared<T> {
     pub k_a2f52f790a: T,
     pub k_a2f530790a: T,
     pub k_a30ca48eda: T,
+    pub k_a3168b5925: T,
     pub k_a333d7a41a: T,
     pub k_a3863b2950: T,
     pub k_a3973cb55f: T,
@@ -1527,11 +1695,14 @@ pub struct Prepared<T> {
     pub k_a721869912: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
+    pub k_a72eb7e280: T,
     pub k_a744aac96a: T,
     pub k_a74f8da00c: T,
     pub k_a75efa5cad: T,
+    pub k_a78100c063: T,
     pub k_a7c82f739e: T,
     pub k_a80575a754: T,
+    pub k_a84bad789b: T,
     pub k_a873340bdf: T,
     pub k_a8943501d5: T,
     pub k_a8ada6b0d8: T,
@@ -1544,13 +1715,16 @@ pub struct Prepared<T> {
     pub k_a9e1a8d848: T,
     pub k_aa0a9b93c9: T,
     pub k_aa3f85393a: T,
+    pub k_aa66f63a2f: T,
     pub k_aaa8d252c1: T,
+    pub k_aac76134ae: T,
     pub k_aae2d6b054: T,
     pub k_aafd1586f2: T,
     pub k_ab0b7ce714: T,
     pub k_abbd6e3830: T,
     pub k_abd3129d44: T,
     pub k_abea0571be: T,
+    pub k_ac239892cc: T,
     pub k_ac916c491a: T,
     pub k_acc4b8ed38: T,
     pub k_ace5303fb8: T,
@@ -1564,6 +1738,8 @@ pub struct Prepared<T> {
     pub k_ad8ef27374: T,
     pub k_ada9c26f93: T,
     pub k_adb6f72965: T,
+    pub k_ae0f881cf2: T,
+    pub k_ae66e9f0d1: T,
     pub k_ae6a82fd63: T,
     pub k_ae85771e5c: T,
     pub k_aec4cf2af6: T,
@@ -1594,8 +1770,10 @@ pub struct Prepared<T> {
     pub k_b2e7f52bb4: T,
     pub k_b2ef5fade5: T,
     pub k_b309ba7922: T,
+    pub k_b31b79b0f2: T,
     pub k_b33ab9892d: T,
     pub k_b3839f3313: T,
+    pub k_b3939803c5: T,
     pub k_b3cae74719: T,
     pub k_b3cba52fa8: T,
     pub k_b3ce18034c: T,
@@ -1608,6 +1786,7 @@ pub struct Prepared<T> {
     pub k_b5aded71d3: T,
     pub k_b5baa37b93: T,
     pub k_b5e26e4b4e: T,
+    pub k_b5f9776518: T,
     pub k_b6018118e2: T,
     pub k_b650525ad5: T,
     pub k_b659068b42: T,
@@ -1617,21 +1796,30 @@ pub struct Prepared<T> {
     pub k_b696df116d: T,
     pub k_b6a476c0e1: T,
     pub k_b6b6462ce1: T,
+    pub k_b6f8935a04: T,
     pub k_b715e98d70: T,
+    pub k_b78e246c54: T,
+    pub k_b78f3e0f5f: T,
     pub k_b7b34a65ca: T,
     pub k_b82f97846f: T,
     pub k_b86fcd1b85: T,
     pub k_b8771838a4: T,
     pub k_b8a2c31b04: T,
+    pub k_b8a46f3458: T,
+    pub k_b8b103827e: T,
     pub k_b904e7353e: T,
     pub k_b922ae2bea: T,
+    pub k_b93e6df464: T,
     pub k_b9a1838d01: T,
+    pub k_b9da967970: T,
     pub k_b9f6876817: T,
     pub k_ba2b367b01: T,
     pub k_ba819e143d: T,
     pub k_baa6827e83: T,
     pub k_bac2e540df: T,
     pub k_baf4a1699f: T,
+    pub k_bb499d309c: T,
+    pub k_bb86d09a16: T,
     pub k_bb99e7c4be: T,
     pub k_bc033655d8: T,
     pub k_bc06b311ea: T,
@@ -1648,7 +1836,10 @@ pub struct Prepared<T> {
     pub k_bda112fc3b: T,
     pub k_bdba4fde0d: T,
     pub k_bdd0c799d9: T,
+    pub k_bdd509cf08: T,
     pub k_be0e3964c4: T,
+    pub k_be3bf107be: T,
+    pub k_be6961cdc1: T,
     pub k_bec9be8ff2: T,
     pub k_beca85d967: T,
     pub k_becea5c984: T,
@@ -1664,6 +1855,7 @@ pub struct Prepared<T> {
     pub k_bf887e5576: T,
     pub k_bf96c186c7: T,
     pub k_bf9f74fa1d: T,
+    pub k_bfae3052d9: T,
     pub k_bfdd0057eb: T,
     pub k_bfe710bc87: T,
     pub k_bfe7d9b98b: T,
@@ -1677,6 +1869,7 @@ pub struct Prepared<T> {
     pub k_c0958163aa: T,
     pub k_c09c13d2f9: T,
     pub k_c0c6294a3b: T,
+    pub k_c0dc0a7af8: T,
     pub k_c0f7b819ae: T,
     pub k_c122933a2a: T,
     pub k_c130b6fd2d: T,
@@ -1684,6 +1877,7 @@ pub struct Prepared<T> {
     pub k_c197995734: T,
     pub k_c1be1e3a4f: T,
     pub k_c21836681c: T,
+    pub k_c24c7e89ef: T,
     pub k_c2a9491ce2: T,
     pub k_c2ad3bb627: T,
     pub k_c30d96166f: T,
@@ -1710,6 +1904,7 @@ pub struct Prepared<T> {
     pub k_c7b8a03f1c: T,
     pub k_c7e548ee26: T,
     pub k_c839033159: T,
+    pub k_c864c5bdd1: T,
     pub k_c86c5e94e4: T,
     pub k_c8c75b929b: T,
     pub k_c8e055d6c3: T,
@@ -1719,6 +1914,7 @@ pub struct Prepared<T> {
     pub k_c92a4ba45c: T,
     pub k_c92dd8950d: T,
     pub k_c94799ad38: T,
+    pub k_c956b57f5f: T,
     pub k_c977c8052f: T,
     pub k_c981b1acdf: T,
     pub k_c9f451044a: T,
@@ -1729,8 +1925,10 @@ pub struct Prepared<T> {
     pub k_cb9b4496ad: T,
     pub k_cbcdbbdbb5: T,
     pub k_cbe134c271: T,
+    pub k_cbe9883063: T,
     pub k_cbf2d4d4b0: T,
     pub k_cc093b4c23: T,
+    pub k_cc15ee85b6: T,
     pub k_cc1c3af362: T,
     pub k_cc5a7416c1: T,
     pub k_cc6b2f2a40: T,
@@ -1742,6 +1940,7 @@ pub struct Prepared<T> {
     pub k_ccf1bcf26a: T,
     pub k_cd1a253356: T,
     pub k_cd4fcb98d1: T,
+    pub k_cd90c39e2a: T,
     pub k_cdabd7030d: T,
     pub k_cddafacb85: T,
     pub k_cdf0796049: T,
@@ -1750,13 +1949,16 @@ pub struct Prepared<T> {
     pub k_cee3c361fb: T,
     pub k_cf28f59bf6: T,
     pub k_cf5ce8824f: T,
+    pub k_cf83b54be7: T,
     pub k_cfa2dd89f9: T,
+    pub k_cfb6379493: T,
     pub k_cfd03aa9f9: T,
     pub k_d02fbefa6a: T,
     pub k_d060d11d1b: T,
     pub k_d08fde8d66: T,
     pub k_d09bc99521: T,
     pub k_d0a54f25ea: T,
+    pub k_d0bc5bca54: T,
     pub k_d0e18bd309: T,
     pub k_d0ff7c2d43: T,
     pub k_d163bf99ba: T,
@@ -1769,6 +1971,7 @@ pub struct Prepared<T> {
     pub k_d208c2285c: T,
     pub k_d20d2649fa: T,
     pub k_d22e8b421e: T,
+    pub k_d26d899153: T,
     pub k_d26fec50c7: T,
     pub k_d27ffe897c: T,
     pub k_d2cfab1501: T,
@@ -1780,18 +1983,22 @@ pub struct Prepared<T> {
     pub k_d37ec8e049: T,
     pub k_d38371205f: T,
     pub k_d388bfedf5: T,
+    pub k_d3e853c81b: T,
     pub k_d3fd621ad5: T,
     pub k_d42edbab12: T,
     pub k_d441080b5d: T,
+    pub k_d47215e185: T,
     pub k_d4cd05e68b: T,
     pub k_d4e9d0d5ba: T,
     pub k_d5439108b3: T,
     pub k_d579f5abd4: T,
     pub k_d58e539953: T,
     pub k_d594d0f521: T,
+    pub k_d5ae7d5351: T,
     pub k_d610ea13f6: T,
     pub k_d61bf0a419: T,
     pub k_d679fb499b: T,
+    pub k_d6b80586d1: T,
     pub k_d6babc0865: T,
     pub k_d6cd0f5195: T,
     pub k_d6d75c777e: T,
@@ -1800,12 +2007,15 @@ pub struct Prepared<T> {
     pub k_d6f6116646: T,
     pub k_d7aee0bfb2: T,
     pub k_d7cfafd176: T,
+    pub k_d7d4b86fd6: T,
     pub k_d7df7353a9: T,
     pub k_d7df7653a9: T,
     pub k_d7fdb97abd: T,
     pub k_d80845bf63: T,
     pub k_d821540df5: T,
     pub k_d8321e47fb: T,
+    pub k_d8360b1b79: T,
+    pub k_d868aff87f: T,
     pub k_d897efa7d7: T,
     pub k_d8d1ddaf3c: T,
     pub k_d8e1181116: T,
@@ -1813,9 +2023,11 @@ pub struct Prepared<T> {
     pub k_d916f1b26c: T,
     pub k_d91bcf94ed: T,
     pub k_d91c055de6: T,
+    pub k_d95365bdd6: T,
     pub k_d96943e13d: T,
     pub k_d977a7d022: T,
     pub k_d9881b7c82: T,
+    pub k_d9986da87e: T,
     pub k_d99be8af0d: T,
     pub k_d9b541a5e7: T,
     pub k_d9cbefbb11: T,
@@ -1823,6 +2035,7 @@ pub struct Prepared<T> {
     pub k_da2264d9f3: T,
     pub k_da40cb7ed8: T,
     pub k_da5fdf36eb: T,
+    pub k_dac61c73ce: T,
     pub k_db2075f090: T,
     pub k_db7bd9c87a: T,
     pub k_dbb1d2ec96: T,
@@ -1832,19 +2045,26 @@ pub struct Prepared<T> {
     pub k_dc5ca4e892: T,
     pub k_dc62cc4f94: T,
     pub k_dc62cd4f94: T,
+    pub k_dc6352eff4: T,
     pub k_dc8f9ac65b: T,
     pub k_dc9e21ad06: T,
+    pub k_dca7874570: T,
     pub k_dcad219a33: T,
     pub k_dcd885b2cc: T,
     pub k_dce35659e7: T,
+    pub k_dce8b82128: T,
     pub k_dcf30f1f3f: T,
+    pub k_dd28394627: T,
     pub k_dd41010899: T,
     pub k_dd6935b102: T,
     pub k_dd80085506: T,
     pub k_de287a2da9: T,
     pub k_de287b2da9: T,
     pub k_de6dc5f07f: T,
+    pub k_dea334e33e: T,
+    pub k_deb1e90583: T,
     pub k_deb73568ea: T,
+    pub k_dec4c7a86d: T,
     pub k_df00469345: T,
     pub k_df04ddfc17: T,
     pub k_df33aee215: T,
@@ -1866,16 +2086,19 @@ pub struct Prepared<T> {
     pub k_e1bf62cdb8: T,
     pub k_e1c42cc68b: T,
     pub k_e245a5f39c: T,
+    pub k_e2906ace47: T,
     pub k_e2b3ebd192: T,
     pub k_e2b688e85f: T,
     pub k_e30b491bf9: T,
     pub k_e30b800850: T,
     pub k_e339e0baa8: T,
     pub k_e339e1baa8: T,
+    pub k_e390c9e664: T,
     pub k_e3b25b00cd: T,
     pub k_e3d160843c: T,
     pub k_e3d163843c: T,
     pub k_e3ec7d3052: T,
+    pub k_e3eed316fa: T,
     pub k_e4c7ca6ad2: T,
     pub k_e4c94ebb4b: T,
     pub k_e4d107f69f: T,
@@ -1884,13 +2107,16 @@ pub struct Prepared<T> {
     pub k_e545703fc9: T,
     pub k_e569ae6098: T,
     pub k_e56fa9a832: T,
+    pub k_e5a2f0beb9: T,
     pub k_e5ac9ee2c2: T,
     pub k_e5b6f3d004: T,
     pub k_e5eb0af87c: T,
     pub k_e5f2d1dc06: T,
     pub k_e5f978e7fe: T,
+    pub k_e5feaeeaca: T,
     pub k_e6318cdd23: T,
     pub k_e639e5f962: T,
+    pub k_e63c9d814c: T,
     pub k_e6512698e3: T,
     pub k_e6de8be0db: T,
     pub k_e748e630f6: T,
@@ -1913,6 +2139,7 @@ pub struct Prepared<T> {
     pub k_e96a82db37: T,
     pub k_e96dc43e5e: T,
     pub k_e9a7b265ed: T,
+    pub k_e9eac14670: T,
     pub k_e9ee60aac2: T,
     pub k_ea2626b44b: T,
     pub k_ea32e1e4be: T,
@@ -1924,6 +2151,7 @@ pub struct Prepared<T> {
     pub k_eab03f89c5: T,
     pub k_eac0a45ebe: T,
     pub k_eacd1c3d63: T,
+    pub k_ead522616b: T,
     pub k_eadc92f916: T,
     pub k_eb267aa945: T,
     pub k_eb4308d7f8: T,
@@ -1931,6 +2159,8 @@ pub struct Prepared<T> {
     pub k_eba127038e: T,
     pub k_ebbe50a748: T,
     pub k_ec1f0fcb94: T,
+    pub k_ec300344db: T,
+    pub k_ec39b26403: T,
     pub k_ec3b1cb028: T,
     pub k_ec57a4f33a: T,
     pub k_ecbdc7b6e4: T,
@@ -1939,6 +2169,7 @@ pub struct Prepared<T> {
     pub k_ece7255e59: T,
     pub k_ed0b0acfbb: T,
     pub k_ed3426c91d: T,
+    pub k_ed3f584eb4: T,
     pub k_eda7437210: T,
     pub k_edb0b3ed38: T,
     pub k_edcb669eb0: T,
@@ -1955,6 +2186,8 @@ pub struct Prepared<T> {
     pub k_ef96fb666f: T,
     pub k_efa2179afd: T,
     pub k_f01a36cbc1: T,
+    pub k_f01f5390f8: T,
+    pub k_f025c14170: T,
     pub k_f02a966a14: T,
     pub k_f03dab91cc: T,
     pub k_f0bee3de3a: T,
@@ -1962,6 +2195,7 @@ pub struct Prepared<T> {
     pub k_f0ec9c1c57: T,
     pub k_f13360288e: T,
     pub k_f165a60a86: T,
+    pub k_f16d5d0eb5: T,
     pub k_f17eb435c7: T,
     pub k_f21c74fcf0: T,
     pub k_f231403246: T,
@@ -1969,6 +2203,7 @@ pub struct Prepared<T> {
     pub k_f24dc91bbd: T,
     pub k_f256e709e3: T,
     pub k_f282239c78: T,
+    pub k_f293165d70: T,
     pub k_f2a089085f: T,
     pub k_f2db654d27: T,
     pub k_f2db674d27: T,
@@ -1980,24 +2215,30 @@ pub struct Prepared<T> {
     pub k_f3e4fdd06e: T,
     pub k_f3fdd01bad: T,
     pub k_f41070ea3a: T,
+    pub k_f430c1a178: T,
     pub k_f432adbce5: T,
     pub k_f436c67dbf: T,
     pub k_f452d84cc4: T,
     pub k_f45f27a751: T,
+    pub k_f48c188f34: T,
     pub k_f498e2a229: T,
     pub k_f4c56890ab: T,
     pub k_f51080af73: T,
     pub k_f522284fd5: T,
     pub k_f540d43c6b: T,
+    pub k_f5730520eb: T,
     pub k_f5d6505247: T,
     pub k_f62689ee55: T,
     pub k_f6268eee55: T,
     pub k_f6268fee55: T,
+    pub k_f70e3de31a: T,
     pub k_f75c08eecb: T,
+    pub k_f75fb921cf: T,
     pub k_f76304e467: T,
     pub k_f784cfb1a4: T,
     pub k_f7aeb1761d: T,
     pub k_f7c61e6674: T,
+    pub k_f86afeed7e: T,
     pub k_f88c00d833: T,
     pub k_f8d5ef8a2f: T,
     pub k_f92ba4686b: T,
@@ -2020,6 +2261,7 @@ pub struct Prepared<T> {
     pub k_fbbb33e5cd: T,
     pub k_fbef89d92a: T,
     pub k_fbf8295193: T,
+    pub k_fc04df5a0e: T,
     pub k_fc3c915370: T,
     pub k_fc3e4f9449: T,
     pub k_fc4626924c: T,
@@ -2028,8 +2270,10 @@ pub struct Prepared<T> {
     pub k_fcb7f5754f: T,
     pub k_fcb9820b76: T,
     pub k_fcc6c6df93: T,
+    pub k_fd0da5a626: T,
     pub k_fd479e3893: T,
     pub k_fd546d821d: T,
+    pub k_fda0a393e7: T,
     pub k_fdc52e4e6e: T,
     pub k_fdc53046ce: T,
     pub k_fddf88ba2f: T,
@@ -2097,6 +2341,9 @@ impl<T: Real> Prepared<T> {
         let h_eaf8259476 = h_0cff2d90ec * h_50ff316469;
         let h_4cf4058622 = h_eaf8259476 * pivot_z;
         let k_013712d27e = h_4cf4058622;
+        let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
+        let h_ce86239625 = h_680523816a * h_bcaa8d1793;
+        let k_013d960b9e = h_ce86239625;
         let k_017f837665 = h_bcc8492336;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_ca53d53ba2 = h_45ad47cda4 * h_eaf8259476;
@@ -2235,15 +2482,17 @@ impl<T: Real> Prepared<T> {
         let k_0363a7f8f7 = h_ecd93affec;
         let h_d61f59302f = T::c(2.0) * h_eaf8259476;
         let k_0374d57326 = h_d61f59302f;
+        let k_038ef21b5d = h_c21db32db3;
         let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_77872a87cf = carriage_mass + turret_mass;
-        let h_ca1388b654 = h_77872a87cf * turret_x;
-        let h_2b5edd82ea = h_0ab7e72840 + h_ca1388b654;
-        let h_9aecffc294 = h_2b5edd82ea + h_30681fcf3b;
+        let h_9478c5c5e0 = h_0ab7e72840 + h_30681fcf3b;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_a3a976812d = h_9478c5c5e0 + h_e0a3ef142e;
         let h_345c148df7 = -(stabilizer_mass);
         let h_e0d2a46915 = h_345c148df7 * support_d;
-        let h_18d34d4a7c = h_9aecffc294 + h_e0d2a46915;
-        let k_03cd25e58a = h_18d34d4a7c;
+        let h_f1b73d8119 = h_a3a976812d + h_e0d2a46915;
+        let k_03cd25e58a = h_f1b73d8119;
         let h_9a7f2a1aca = h_0cff2d90ec * h_158423fc7e;
         let h_2ed083a11a = T::c(6.0) * h_9a7f2a1aca;
         let k_03ea9bdd47 = h_2ed083a11a;
@@ -2262,6 +2511,7 @@ impl<T: Real> Prepared<T> {
         let h_a9ab9bc816 = T::c(4.0) * h_83f6a78d42;
         let k_04b63daa19 = h_a9ab9bc816;
         let k_04bedb568e = rocket_mass;
+        let k_04c0072c97 = h_50ff316469;
         let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let h_056a8c2f00 = h_158423fc7e * h_3e90b964c2;
         let k_04c434b39d = h_056a8c2f00;
@@ -2270,8 +2520,16 @@ impl<T: Real> Prepared<T> {
         let h_a09ea164a6 = T::c(2.0) * ramp_support;
         let h_41465c8c5b = h_3ad1436933 * h_a09ea164a6;
         let k_0511939789 = h_41465c8c5b;
+        let h_ea54b09f53 = T::c(3.141592653589793) * friction;
+        let h_3716b8fce3 = h_77c8e3be9f * h_ea54b09f53;
+        let h_92c9451595 = h_3716b8fce3 * h_5550888ce0;
+        let h_77cceeff63 = T::c(-0.002777777777777778) * h_92c9451595;
+        let k_0515e99716 = h_77cceeff63;
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let k_056f770040 = h_b425e71853;
+        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
+        let h_918ba5ef33 = h_5249c27cc6 * h_eaf8259476;
+        let k_05702e936a = h_918ba5ef33;
         let h_868d09f645 = T::c(2.0) * h_c1ac26a8d0;
         let h_8c46304bf3 = T::c(-4.0) * h_19422548fd;
         let h_cd383b2be0 = T::c(4.0) * h_026a2f59c6;
@@ -2283,22 +2541,20 @@ impl<T: Real> Prepared<T> {
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let h_982f5a8f51 = h_158423fc7e * h_fcc68df7f1;
         let k_05931fafab = h_982f5a8f51;
-        let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
         let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
         let h_1c5445e677 = h_23c00a2b54 + h_54124f950c;
-        let h_f4406a919f = h_1c5445e677 * rocket_mass;
-        let h_b572db907b = h_45b443cda4 * h_f4406a919f;
-        let k_05ecfd07e1 = h_b572db907b;
+        let h_81a90559ed = T::c(2.0) * h_1c5445e677;
+        let h_9a8b8071ce = h_30681fcf3b * h_81a90559ed;
+        let k_05ecfd07e1 = h_9a8b8071ce;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
         let k_05f2150dfd = h_fc69cb6b99;
         let h_72380b1841 = T::c(-4.0) * h_1ca81c5b93;
         let h_2d4a0163a8 = h_69e9b6ae42 + h_72380b1841;
         let h_01433342f9 = h_0cff2d90ec * h_2d4a0163a8;
         let k_06007c626d = h_01433342f9;
-        let h_9a8cad1647 = friction * h_1c5445e677;
-        let h_14e4842c5a = h_9a8cad1647 * h_bcaa8d1793;
-        let k_0628257e9f = h_14e4842c5a;
+        let h_4a8ebd07f3 = h_1c5445e677 * h_e440db9e8a;
+        let k_0628257e9f = h_4a8ebd07f3;
         let h_5da5c38542 = h_50ff316469 * h_bcaa8d1793;
         let h_78de2f9b46 = h_5da5c38542 * ramp_support;
         let h_7bb78a14b8 = T::c(-1.25) * h_78de2f9b46;
@@ -2307,9 +2563,11 @@ impl<T: Real> Prepared<T> {
         let h_94b55e0a6c = friction * h_5550888ce0;
         let h_73eb268400 = T::c(0.6666666666666666) * h_94b55e0a6c;
         let k_06acdb43e6 = h_73eb268400;
-        let k_06c38d7605 = h_ea1fb527ac;
+        let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
+        let k_06c38d7605 = h_d4dff94e2b;
         let h_17ba763d4e = h_1c6a2b69bb * h_e440db9e8a;
         let k_070eaa88dd = h_17ba763d4e;
+        let k_072f79c203 = h_b425e71853;
         let k_073c9940a3 = h_bcaa8d1793;
         let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
         let h_139461169d = T::c(-2.0) * ramp_length;
@@ -2323,6 +2581,9 @@ impl<T: Real> Prepared<T> {
         let h_1b32a7be8f = h_3006705727 + h_3aca476933;
         let h_f424b36513 = h_1b32a7be8f * rocket_mass;
         let k_0767f040c1 = h_f424b36513;
+        let h_8b261c8fda = h_429aee7767 + h_50ff316469;
+        let h_ccf3ff8924 = -(h_8b261c8fda);
+        let k_07746b9aca = h_ccf3ff8924;
         let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
         let h_3bf5e1a978 = h_0e81779363 * h_fd0377f9a5;
         let k_0776d80225 = h_3bf5e1a978;
@@ -2347,11 +2608,13 @@ impl<T: Real> Prepared<T> {
         let h_4e07bbdd5e = h_1983b2794f + h_b6f917b328;
         let h_ef623fd73e = h_4e07bbdd5e * ramp_length;
         let k_086ac414e7 = h_ef623fd73e;
+        let k_088aec5db3 = h_b425e71853;
         let k_08b8637620 = h_3bf5e1a978;
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
+        let k_08f185a030 = h_5249c27cc6;
         let h_9b7470c96f = h_50ff316469 * rocket_mass;
         let h_af78657f5a = T::c(8.0) * h_9b7470c96f;
         let k_08f56fd5d9 = h_af78657f5a;
@@ -2362,13 +2625,13 @@ impl<T: Real> Prepared<T> {
         let k_095d80ee9b = h_aa62610c86;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_095d85ee9b = h_3a06a777b5;
+        let k_09b2710b54 = h_5249c27cc6;
         let k_09eb07ce1f = h_d61f59302f;
         let k_09fbdbfa54 = h_bcaa8d1793;
         let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
         let k_09fbdcfa54 = h_80f4b1769f;
-        let h_74d509f73e = T::c(-4.0) * h_50ff316469;
-        let h_159ac5c71e = h_30681fcf3b * h_74d509f73e;
-        let k_0a4f0ae711 = h_159ac5c71e;
+        let h_8fd048cb3f = T::c(-4.0) * h_bcc8492336;
+        let k_0a4f0ae711 = h_8fd048cb3f;
         let k_0a743eb88c = support_d;
         let k_0b01c1cdc1 = h_83f6a78d42;
         let h_b72df08c1d = h_50ff316469 * h_fc69cb6b99;
@@ -2376,6 +2639,8 @@ impl<T: Real> Prepared<T> {
         let k_0b13fd913f = h_9cef4bb687;
         let h_b9f6f318de = T::c(12.0) * h_9a7f2a1aca;
         let k_0b311b9df4 = h_b9f6f318de;
+        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
+        let k_0b3d35e9bf = h_0173152e12;
         let h_fea8d4907f = -(h_50ff316469);
         let k_0b6566c01d = h_fea8d4907f;
         let h_37055fe80e = T::c(-2.0) * friction;
@@ -2398,8 +2663,9 @@ impl<T: Real> Prepared<T> {
         let k_0c106d2d6b = h_c39e9ee05a;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_50130d72b9 = T::c(1.0) + h_c57cd3ecdd;
-        let h_bb52e3ce40 = T::c(0.5) * h_50130d72b9;
-        let h_5089775553 = h_b9546f6a5f * h_bb52e3ce40;
+        let h_4635621bb3 = h_50130d72b9 * ramp_mass_per_length;
+        let h_c69ad37236 = h_4635621bb3 * h_f14d3853ae;
+        let h_454dda2a04 = T::c(0.5) * h_c69ad37236;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
         let h_0d68cd1ea3 = T::c(-0.08333333333333333) * h_a42b851733;
@@ -2408,11 +2674,10 @@ impl<T: Real> Prepared<T> {
         let h_8426a795f4 = T::c(-0.375) * h_59cb8d124d;
         let h_eff9edcd9c = h_0d68cd1ea3 + h_8426a795f4;
         let h_c31602e8cd = h_eff9edcd9c * ramp_length;
-        let h_76041d9488 = h_5089775553 + h_c31602e8cd;
-        let k_0c1768a99f = h_76041d9488;
+        let h_b119af8eb3 = h_454dda2a04 + h_c31602e8cd;
+        let k_0c1768a99f = h_b119af8eb3;
         let k_0c279b14b9 = h_67e6bc3a97;
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
-        let h_8b261c8fda = h_429aee7767 + h_50ff316469;
         let h_675448e150 = h_4f6e71a2e4 * h_8b261c8fda;
         let k_0c4111800c = h_675448e150;
         let k_0c6fee1fb9 = h_eaf8259476;
@@ -2423,11 +2688,17 @@ impl<T: Real> Prepared<T> {
         let k_0cb0fa596a = h_05d64175ff;
         let h_46250bcef0 = T::c(2.0) * h_bcc8492336;
         let k_0cb46b2a72 = h_46250bcef0;
+        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
+        let k_0cd7ffa5f5 = h_e1ac83d9e3;
         let h_f1b2fd99ff = h_50ff316469 * h_f333e14148;
         let k_0cdcb5be7e = h_f1b2fd99ff;
         let k_0ce4bd98d8 = h_d61f59302f;
         let k_0ceb4fbc0f = h_55d465cb1d;
+        let h_69953569ab = h_1c5445e677 * h_3d4163b9a1;
+        let k_0d22f29a9e = h_69953569ab;
         let k_0d29bda6a9 = h_eaf8259476;
+        let h_b3b24ff9a0 = h_1c5445e677 * ramp_support;
+        let k_0d31436bb5 = h_b3b24ff9a0;
         let h_f451fad0f5 = T::c(-1.3333333333333333) * h_5550888ce0;
         let k_0d406c8081 = h_f451fad0f5;
         let h_7afc519e99 = T::c(4.0) * h_bcc8492336;
@@ -2435,7 +2706,11 @@ impl<T: Real> Prepared<T> {
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let k_0d7ca13f0e = h_f1b2fd99ff;
-        let h_81a90559ed = T::c(2.0) * h_1c5445e677;
+        let h_ad72cd9084 = T::c(3.141592653589793) * rocket_mass;
+        let h_124c95dbff = h_50ff316469 * h_ad72cd9084;
+        let h_fc86640d7d = h_124c95dbff * pivot_x;
+        let h_4673a43d1b = T::c(-0.022222222222222223) * h_fc86640d7d;
+        let k_0d8cd24ee5 = h_4673a43d1b;
         let h_a33da83ac7 = h_0cff2d90ec * h_81a90559ed;
         let k_0dbc9de5bf = h_a33da83ac7;
         let k_0dc3157015 = h_0e81779363;
@@ -2448,13 +2723,19 @@ impl<T: Real> Prepared<T> {
         let k_0e1dee6e19 = h_1397b186ba;
         let h_b5d1722200 = T::c(-2.0) * h_158423fc7e;
         let k_0e4dcd9ec1 = h_b5d1722200;
-        let k_0eaedb3bf4 = h_159ac5c71e;
+        let k_0eaedb3bf4 = h_8fd048cb3f;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_345afcba9b = h_45b443cda4 * h_eaf8259476;
         let k_0ed57f9881 = h_345afcba9b;
+        let h_e6e25ae99e = T::c(0.011111111111111112) * pivot_z;
+        let h_6c1cb0307d = h_124c95dbff * h_e6e25ae99e;
+        let k_0ef5680f0e = h_6c1cb0307d;
         let h_5c7c5684d4 = T::c(2.0) * h_1ca81c5b93;
         let h_0931c78485 = h_5c7c5684d4 + h_e32eb7c74d;
         let h_fd05bda47b = h_0931c78485 * h_a57b1d3a1a;
         let k_0f16193717 = h_fd05bda47b;
+        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
+        let k_0f2258f9da = h_cc670909f4;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_375a0068eb = T::c(2.0) * h_19422548fd;
@@ -2462,6 +2743,7 @@ impl<T: Real> Prepared<T> {
         let h_1c989b0a32 = h_375a0068eb + h_a15acb7ee3;
         let h_66f9ba4de0 = h_1c989b0a32 * h_a57b1d3a1a;
         let k_0f93822c32 = h_66f9ba4de0;
+        let k_0fb4a2527d = h_b425e71853;
         let h_5eab504d64 = h_1c6a2b69bb * h_bcaa8d1793;
         let k_0ff84f286e = h_5eab504d64;
         let h_41202989af = T::c(-2.0) * h_b72df08c1d;
@@ -2474,6 +2756,10 @@ impl<T: Real> Prepared<T> {
         let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
         let k_10f0915e61 = h_9f6c29308b;
         let k_11642986a3 = h_19ea417e49;
+        let h_146c4eb279 = T::c(3.141592653589793) * h_5550888ce0;
+        let h_8b28221411 = T::c(-0.007407407407407408) * h_146c4eb279;
+        let k_116ec0026a = h_8b28221411;
+        let k_11764983bc = h_fea8d4907f;
         let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_bbc95514b2 = gravity * h_8848f41800;
         let h_97aa5f92e8 = h_1fee1cc90a * h_bbc95514b2;
@@ -2490,6 +2776,8 @@ impl<T: Real> Prepared<T> {
         let h_93c8447080 = h_322d2bf53c * h_b9546f6a5f;
         let h_aecfed7dbb = h_3d51244652 + h_93c8447080;
         let k_118313e598 = h_aecfed7dbb;
+        let h_dcc11e922a = h_50ff316469 * h_680523816a;
+        let k_11c110063e = h_dcc11e922a;
         let h_a7932e5189 = -(pivot_z);
         let k_11c8dfe53e = h_a7932e5189;
         let h_ceedb3b6aa = T::c(2.0) * h_158423fc7e;
@@ -2506,24 +2794,26 @@ impl<T: Real> Prepared<T> {
         let h_f3d873a1d4 = T::c(4.0) * rocket_mass;
         let h_c605ef2a97 = h_158423fc7e * h_f3d873a1d4;
         let k_12c1486ee2 = h_c605ef2a97;
-        let h_9228b79641 = h_0e81779363 * h_3aca476933;
-        let k_12e729f3c0 = h_9228b79641;
+        let h_183f00a911 = T::c(-2.0) * h_bcc8492336;
+        let k_12e729f3c0 = h_183f00a911;
         let h_88a83837d4 = T::c(-1.3333333333333333) * h_05d64175ff;
         let k_12ebf8f833 = h_88a83837d4;
         let h_812e0e3e07 = T::c(2.0) * h_5550888ce0;
         let k_1320c5a998 = h_812e0e3e07;
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
         let k_133c0715c6 = h_cc670909f4;
         let h_1d4e35b182 = h_1c5445e677 * pivot_z;
         let h_85c3c78ec7 = h_0cff2d90ec * h_1d4e35b182;
         let k_1367937697 = h_85c3c78ec7;
-        let h_6bec8323d7 = h_0e81779363 * pivot_x;
-        let k_139b7cbc77 = h_6bec8323d7;
+        let h_93dc37c948 = T::c(0.022222222222222223) * h_124c95dbff;
+        let h_1d111a0c5d = h_93dc37c948 * pivot_z;
+        let k_1379bf2afc = h_1d111a0c5d;
+        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
+        let k_139b7cbc77 = h_36b281030b;
         let h_1fe9c8964e = -(rocket_mass);
         let k_139b7dbc77 = h_1fe9c8964e;
         let h_a80d2eb0ea = h_50ff316469 * h_a09ea164a6;
         let k_13a31f3beb = h_a80d2eb0ea;
-        let k_13b339f6b1 = h_b572db907b;
+        let k_13b339f6b1 = h_9a8b8071ce;
         let h_8aba3ea3e7 = h_5550888ce0 * h_a272403f70;
         let k_13bafe239f = h_8aba3ea3e7;
         let k_13d094f512 = h_19ea417e49;
@@ -2531,6 +2821,7 @@ impl<T: Real> Prepared<T> {
         let k_1410ed599e = h_441376e14d;
         let k_1413006073 = h_44799504ba;
         let k_1437adb573 = h_3bf5e1a978;
+        let k_1453737f57 = h_5249c27cc6;
         let h_d8b78b9841 = h_3ad1436933 * h_a272403f70;
         let k_14feb79435 = h_d8b78b9841;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
@@ -2538,6 +2829,10 @@ impl<T: Real> Prepared<T> {
         let k_152656c4a9 = h_dfefcad078;
         let k_15766d7e17 = h_675448e150;
         let k_158cfa3321 = h_bcc8492336;
+        let h_56db925dd6 = T::c(3.141592653589793) * ramp_support;
+        let h_206006f383 = h_50ff316469 * h_56db925dd6;
+        let h_37d2a837ce = T::c(-0.005555555555555556) * h_206006f383;
+        let k_15ea57130f = h_37d2a837ce;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let k_1651644750 = h_a7932e5189;
@@ -2548,6 +2843,10 @@ impl<T: Real> Prepared<T> {
         let k_17245e4c13 = h_c39e9ee05a;
         let h_46e1ef0004 = h_1fe9c8964e * h_fd0377f9a5;
         let k_173b5019b1 = h_46e1ef0004;
+        let h_06176c3fc3 = h_5550888ce0 * h_77c8e3be9f;
+        let h_63888e0620 = T::c(3.141592653589793) * T::c(-0.002777777777777778);
+        let h_28ff45f1e4 = h_06176c3fc3 * h_63888e0620;
+        let k_180dae53b8 = h_28ff45f1e4;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_1815898938 = h_0b606b693e;
         let k_18158a8938 = h_fed14a3e65;
@@ -2565,13 +2864,17 @@ impl<T: Real> Prepared<T> {
         let h_7e8525e925 = T::c(1.25) * h_50ff316469 * h_f14d3853ae;
         let k_187dce7e50 = h_7e8525e925;
         let k_18865c26c1 = h_4cf4058622;
+        let h_8c4b9b2122 = T::c(2.0) * h_cc670909f4;
+        let k_18b3016659 = h_8c4b9b2122;
         let k_18cbe031ae = h_5f72a75ca0;
         let k_18cbe231ae = h_9970badd0e;
         let h_ead249ae91 = h_4f6e71a2e4 * h_50ff316469;
         let k_18d9b34e8f = h_ead249ae91;
+        let k_190b68df9b = h_918ba5ef33;
         let h_2759aeaf32 = T::c(-4.0) * h_cc670909f4;
         let h_2adafb8475 = h_2759aeaf32 * ramp_area_moment;
         let k_1975ece2f7 = h_2adafb8475;
+        let h_f4406a919f = h_1c5445e677 * rocket_mass;
         let h_8613cbbb7f = T::c(2.0) * h_f4406a919f;
         let k_1985294a30 = h_8613cbbb7f;
         let k_1988b57799 = h_f451fad0f5;
@@ -2581,37 +2884,41 @@ impl<T: Real> Prepared<T> {
         let k_19cb2e1bee = h_7cad836284;
         let h_2f27bade35 = h_50ff316469 * h_f3d873a1d4;
         let k_19de5a7bb2 = h_2f27bade35;
+        let k_19e3a5b866 = h_6c1cb0307d;
         let k_19ec1b4775 = h_bcaa8d1793;
-        let h_39d69992d5 = -(h_9ffefc4aa0);
-        let h_03f268c0cf = h_39d69992d5 * h_d524f2d528;
-        let h_5e614a8893 = h_03f268c0cf * pivot_x;
-        let k_1a5b18f26d = h_5e614a8893;
+        let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
+        let k_19ece3fdb3 = h_a103bf06df;
+        let k_1a487bd2b4 = h_6c1cb0307d;
+        let h_d357f2ee5e = -(h_4cf0c8e30e);
+        let k_1a5b18f26d = h_d357f2ee5e;
         let h_900a85d6eb = T::c(-2.0) * h_eaf8259476;
         let k_1a87b82ce1 = h_900a85d6eb;
         let h_6d65c65f54 = h_44799504ba * h_cc670909f4;
         let k_1a895a0da5 = h_6d65c65f54;
+        let k_1acdb31fe8 = h_c21db32db3;
         let k_1b21118884 = h_9970badd0e;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
         let k_1b77d3c03b = gravity;
-        let h_91c5dee746 = T::c(-0.5) * h_77c8e3be9f;
-        let h_bde081e3b1 = h_91c5dee746 * h_94b55e0a6c;
-        let k_1b7b6fe6de = h_bde081e3b1;
+        let h_c3a3ab7bb5 = h_5550888ce0 * h_9bafe113a0;
+        let h_2d77c66734 = T::c(-0.5) * h_c3a3ab7bb5;
+        let k_1b7b6fe6de = h_2d77c66734;
         let k_1b8a8dec26 = h_d61f59302f;
         let h_ee12c7eebc = friction * gravity;
         let h_3fa7c1e54f = h_b425e71853 * h_ee12c7eebc;
         let k_1ba8256692 = h_3fa7c1e54f;
         let k_1be09fda5f = h_50ff316469;
         let k_1be2338f32 = h_4f6e71a2e4;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
         let h_2d3dc9e00e = h_1b32a7be8f * h_4f6e71a2e4;
         let k_1c101862f3 = h_2d3dc9e00e;
         let h_f8899adb34 = T::c(8.0) * h_9a7f2a1aca;
         let k_1c58e30915 = h_f8899adb34;
+        let h_74616ad0fa = h_5249c27cc6 * pivot_x;
+        let k_1c92327cd8 = h_74616ad0fa;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
         let k_1ca7100310 = h_50ff316469;
@@ -2619,11 +2926,13 @@ impl<T: Real> Prepared<T> {
         let k_1cfad19098 = h_1a9dca8bc4;
         let h_bcc8044384 = h_ee12c7eebc * h_fea8d4907f;
         let k_1cfd31ccc9 = h_bcc8044384;
-        let k_1d6147ad06 = h_9228b79641;
+        let k_1d06925f81 = h_a27fe9562d;
+        let k_1d6147ad06 = h_183f00a911;
         let k_1d6d8a2834 = h_3bf5e1a978;
         let k_1da995942e = pivot_x;
         let h_6aee910bb3 = T::c(2.0) * h_9a7f2a1aca;
         let k_1e30d71eea = h_6aee910bb3;
+        let h_39d69992d5 = -(h_9ffefc4aa0);
         let h_d253fbd6a4 = h_018f909414 * h_39d69992d5;
         let h_6d22c2f7d5 = h_19422548fd + h_d253fbd6a4;
         let h_737fe8b0ef = h_6d22c2f7d5 * ramp_support;
@@ -2638,6 +2947,11 @@ impl<T: Real> Prepared<T> {
         let h_2a65b5c857 = h_39b4becf74 + h_8c46304bf3;
         let h_8cea3b58c8 = h_2a65b5c857 * rocket_mass;
         let k_1eae9893f5 = h_8cea3b58c8;
+        let h_11ff8c4537 = h_56db925dd6 * h_5da5c38542;
+        let h_d131bb30b1 = T::c(0.006944444444444444) * h_11ff8c4537;
+        let k_1f2c1fffb1 = h_d131bb30b1;
+        let h_4f953ddb2b = h_50ff316469 * h_5249c27cc6;
+        let k_1f3287000e = h_4f953ddb2b;
         let k_1f3e34f162 = h_d61f59302f;
         let k_1f4079c927 = h_50ff316469;
         let h_0f30fc4b8a = T::c(-16.0) * h_026a2f59c6;
@@ -2649,30 +2963,45 @@ impl<T: Real> Prepared<T> {
         let k_1fc81d511e = h_93754b7d36;
         let h_7ce26fc73f = T::c(1.25) * h_5da5c38542;
         let k_202bd5cc1d = h_7ce26fc73f;
-        let k_20521b5006 = h_159ac5c71e;
+        let h_06eb41cb9e = T::c(3.141592653589793) * h_5da5c38542;
+        let h_267531e401 = T::c(-0.006944444444444444) * h_06eb41cb9e;
+        let k_204791d4e3 = h_267531e401;
+        let k_20521b5006 = h_8fd048cb3f;
         let k_2094d14150 = h_ead249ae91;
         let h_cfb933c616 = T::c(0.6666666666666666) * h_5550888ce0;
         let k_20b94f6a85 = h_cfb933c616;
+        let h_102ab52074 = h_680523816a * h_eaf8259476;
+        let k_20c9b05873 = h_102ab52074;
         let h_ed4a788427 = -(gravity);
         let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
         let k_210eb63f0c = h_965ef3fdd8;
+        let k_21186def1d = h_c21db32db3;
+        let h_b68f513f2c = h_5550888ce0 * h_ea54b09f53;
+        let h_faf088bdc4 = T::c(0.007407407407407408) * h_b68f513f2c;
+        let k_211c0b5a43 = h_faf088bdc4;
         let h_0b15cdd8e5 = T::c(-16.0) * h_05d64175ff;
         let k_213e583594 = h_0b15cdd8e5;
         let k_21599d2509 = h_ed4a788427;
         let k_22275c7875 = h_93754b7d36;
+        let k_223cf8eb7a = h_e1ac83d9e3;
         let h_612ba13bbd = gravity * h_77c8e3be9f;
         let h_9bcff3da55 = h_158423fc7e * h_612ba13bbd;
         let h_166ee1c5f9 = T::c(0.5) * h_9bcff3da55;
         let k_223ee1ddf9 = h_166ee1c5f9;
+        let k_224b5b7ebe = h_c21db32db3;
         let k_225aa0637c = h_1fe9c8964e;
         let k_2263db2cea = h_4cf4058622;
         let h_23a6866dc9 = T::c(-2.0) * h_9970badd0e;
         let k_227054dc41 = h_23a6866dc9;
-        let k_22a698147f = h_bde081e3b1;
+        let k_2294cf5907 = h_ccf3ff8924;
+        let k_22a698147f = h_2d77c66734;
         let k_22c4307e09 = h_441376e14d;
-        let k_22f4771cc2 = h_159ac5c71e;
+        let k_22f4771cc2 = h_8fd048cb3f;
         let k_22fd526e1f = h_41202989af;
+        let h_b811c7e2a3 = T::c(0.005555555555555556) * h_124c95dbff;
+        let k_2350d2fea2 = h_b811c7e2a3;
         let k_23678623fe = h_5f9a0f3b0e;
+        let k_2381e9b372 = h_c21db32db3;
         let k_23b6cd8c0b = h_f8899adb34;
         let k_23d5f9ab6c = h_ca53d53ba2;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
@@ -2687,6 +3016,7 @@ impl<T: Real> Prepared<T> {
         let h_2d6967d0c8 = T::c(-0.08333333333333333) * gravity * h_812ea82cd7;
         let h_51db457da3 = h_050861d3ed + h_2d6967d0c8;
         let h_3f9858ed95 = h_51db457da3 * ramp_length;
+        let h_bb52e3ce40 = T::c(0.5) * h_50130d72b9;
         let h_b249803f3b = h_bb52e3ce40 * h_f14d3853ae;
         let h_001985932c = h_3f9858ed95 + h_b249803f3b;
         let k_250818e4da = h_001985932c;
@@ -2703,8 +3033,8 @@ impl<T: Real> Prepared<T> {
         let h_a9fecc2051 = T::c(-0.6666666666666666) * h_ea4e87fba4;
         let k_2683a39f93 = h_a9fecc2051;
         let k_26b1df5527 = h_eaf8259476;
-        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
         let k_270f122ae3 = h_e1ac83d9e3;
+        let k_271701366f = support_d;
         let h_2a37935f40 = h_1c5445e677 * h_1fe9c8964e;
         let k_271c98a8f1 = h_2a37935f40;
         let h_ca66b8c3f3 = T::c(-4.0) * h_4cf0c8e30e;
@@ -2726,19 +3056,22 @@ impl<T: Real> Prepared<T> {
         let k_28628c9add = h_c21db32db3;
         let h_13071b66a9 = h_a09ea164a6 * h_ea4e87fba4;
         let k_2867511c3d = h_13071b66a9;
+        let k_289ca733d0 = h_b3b24ff9a0;
         let k_289f0afcd7 = h_4cf0c8e30e;
         let k_28a4b0c671 = h_c39e9ee05a;
         let k_28ca603269 = h_fed14a3e65;
         let k_28f42fa311 = h_19ea417e49;
         let k_28fb5c95eb = h_46e1ef0004;
+        let k_293b0a6e39 = h_4f953ddb2b;
         let k_298f0e6946 = h_540112d6d4;
         let k_29f3329713 = h_30681fcf3b;
+        let h_104736fd96 = T::c(0.005555555555555556) * pivot_z;
+        let h_b3da7de90b = h_104736fd96 * h_ad72cd9084;
+        let k_2a0dbdb68f = h_b3da7de90b;
         let h_4e1477f24d = h_2a65b5c857 * h_a57b1d3a1a;
         let k_2a13834dc6 = h_4e1477f24d;
-        let h_c3a3ab7bb5 = h_5550888ce0 * h_9bafe113a0;
         let k_2a530f2bc1 = h_c3a3ab7bb5;
         let k_2a6a576d20 = h_345c148df7;
-        let h_06176c3fc3 = h_5550888ce0 * h_77c8e3be9f;
         let h_75a4271bc3 = T::c(0.5) * h_06176c3fc3;
         let k_2aa8330c42 = h_75a4271bc3;
         let k_2ac04474b4 = h_46250bcef0;
@@ -2746,11 +3079,17 @@ impl<T: Real> Prepared<T> {
         let k_2b4df59d70 = h_056a8c2f00;
         let k_2ba6ab4270 = h_a9347daf04;
         let k_2c49aa6c3c = h_55d465cb1d;
+        let h_48e89502ca = h_4cf4058622 * h_5249c27cc6;
+        let k_2c65eb76a9 = h_48e89502ca;
         let k_2c783f7ef9 = h_345afcba9b;
         let k_2ca81965a9 = h_540112d6d4;
+        let h_29f84d5c66 = h_5249c27cc6 * h_e440db9e8a;
+        let k_2cb9cd8aa1 = h_29f84d5c66;
         let h_7e68cadae7 = h_6b77521e63 * rocket_mass;
         let k_2ccb95f0ec = h_7e68cadae7;
         let k_2cf5013fe1 = pivot_z;
+        let h_6bb6768db4 = h_104736fd96 * h_124c95dbff;
+        let k_2cfa58ba6d = h_6bb6768db4;
         let h_f1d666fb91 = h_8b261c8fda * h_fc69cb6b99;
         let h_c1d5c12be9 = T::c(2.0) * h_f1d666fb91;
         let k_2d024efab9 = h_c1d5c12be9;
@@ -2763,7 +3102,7 @@ impl<T: Real> Prepared<T> {
         let k_2d77a6dc1b = h_1397b186ba;
         let k_2d8e2180be = h_c605ef2a97;
         let k_2db3b741c4 = h_cfb933c616;
-        let k_2e1a00d20d = h_bde081e3b1;
+        let k_2e1a00d20d = h_2d77c66734;
         let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
@@ -2786,6 +3125,7 @@ impl<T: Real> Prepared<T> {
         let k_2f1e3bb362 = h_75a4271bc3;
         let k_2f280a6086 = h_ed4a788427;
         let k_2f2f4db2f3 = h_fea8d4907f;
+        let h_91c5dee746 = T::c(-0.5) * h_77c8e3be9f;
         let h_52d35d0fca = h_5550888ce0 * h_91c5dee746;
         let k_2f56ecf5ef = h_52d35d0fca;
         let h_6edc083c69 = T::c(-4.0) * h_158423fc7e;
@@ -2793,6 +3133,7 @@ impl<T: Real> Prepared<T> {
         let h_36ae3d47d6 = h_50ff316469 * h_f32cd54148;
         let k_2fc1a80b1e = h_36ae3d47d6;
         let k_2fdbc31d44 = h_d61f59302f;
+        let k_2fe552739f = h_fea8d4907f;
         let h_ec51114d9e = h_158423fc7e * ramp_support;
         let h_b4b09f4155 = T::c(6.0) * h_ec51114d9e;
         let k_30322088f1 = h_b4b09f4155;
@@ -2813,19 +3154,34 @@ impl<T: Real> Prepared<T> {
         let k_3116124500 = h_a576742fb4;
         let k_316277ccee = h_0e81779363;
         let k_31778998b7 = h_c1d6640ec3;
+        let k_31dcc76c2e = h_cc670909f4;
         let k_324e1e970e = h_ead249ae91;
         let h_63ea875b4b = h_3ad1436933 * ramp_support;
         let k_32ab4a2213 = h_63ea875b4b;
         let h_a442f4294d = h_8b261c8fda * rocket_mass;
         let k_32b605eaf4 = h_a442f4294d;
+        let h_46800fe926 = -(h_cc670909f4);
+        let k_330380ea62 = h_46800fe926;
+        let k_330ec61efb = h_ccf3ff8924;
+        let k_333bfd77eb = h_dfefcad078;
+        let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
+        let h_38caa8eb65 = h_0cf30d6157 * h_eaf8259476;
+        let h_6b0dcdeff3 = T::c(0.011111111111111112) * h_38caa8eb65;
+        let k_33bfb86c05 = h_6b0dcdeff3;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33dd34380f = h_1fa966163a;
+        let k_33fc703f67 = support_d;
+        let k_343112a2fc = h_fea8d4907f;
+        let k_34724ec4a9 = h_102ab52074;
         let k_347f8902d5 = h_c39e9ee05a;
+        let k_348b9293e7 = h_680523816a;
         let k_349ab16417 = h_fc69cb6b99;
+        let k_349cc0d241 = h_1d111a0c5d;
         let k_34ac536b91 = h_4cecf98622;
+        let k_34fd1298d4 = h_c21db32db3;
         let h_ab6d3f46e2 = T::c(-2.0) * h_5550888ce0;
         let k_3508c55eb6 = h_ab6d3f46e2;
         let k_350ce11819 = h_41202989af;
@@ -2836,6 +3192,7 @@ impl<T: Real> Prepared<T> {
         let k_35ded7ebb7 = h_ae4f6fd847;
         let h_3718245b2e = h_1fe9c8964e * h_8b261c8fda;
         let k_365f6a6fbf = h_3718245b2e;
+        let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
         let h_e75c7bbe47 = T::c(2.5) * h_1c5445e677 * h_bcaa8d1793;
@@ -2860,13 +3217,20 @@ impl<T: Real> Prepared<T> {
         let k_384f96fdc1 = h_4d5117d961;
         let k_3864018fbe = h_41202989af;
         let k_38d2e7236f = h_25f317680f;
+        let k_38deaa009c = h_c21db32db3;
+        let h_ae52980232 = h_102ab52074 * pivot_x;
+        let k_3918451684 = h_ae52980232;
+        let h_7836ecc515 = h_5249c27cc6 * h_c3a3ab7bb5;
+        let k_394f1d6336 = h_7836ecc515;
         let h_39e0d39291 = h_a78c525189 * h_fd22c13d01;
         let k_39556a28d3 = h_39e0d39291;
         let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
         let k_397d9cce37 = h_14bd3e67c9;
         let k_398d76a9a9 = h_3c4c718d7f;
+        let k_39902c379b = h_0173152e12;
         let h_e8ed1d723c = h_9a6a4484cd * rocket_mass;
         let k_3991865b5e = h_e8ed1d723c;
+        let k_39cf522a29 = h_102ab52074;
         let k_39fc34877b = h_bcaa8d1793;
         let k_3a18cf642f = h_eaf8259476;
         let h_7c3c896e6b = T::c(0.6666666666666666) * gravity * h_158423fc7e;
@@ -2876,6 +3240,8 @@ impl<T: Real> Prepared<T> {
         let k_3a5085de2f = h_cc9863f4d9;
         let h_f03af173ae = h_0931c78485 * rocket_mass;
         let k_3a5919d098 = h_f03af173ae;
+        let h_3b89042094 = T::c(0.011111111111111112) * h_fc86640d7d;
+        let k_3a6f9987f3 = h_3b89042094;
         let k_3a9ea3a5e0 = h_900a85d6eb;
         let k_3ae8987a4c = h_19ea417e49;
         let h_4653e2354a = h_a7932e5189 * h_eaf8259476;
@@ -2894,11 +3260,14 @@ impl<T: Real> Prepared<T> {
         let h_ba6c2a9972 = h_96e6fd6302 + h_df15e2477f;
         let k_3b5ba7f90f = h_ba6c2a9972;
         let k_3c074edad2 = h_b00ad15d0f;
+        let h_d867e4094b = h_4f953ddb2b * h_e440db9e8a;
+        let k_3c52c0c440 = h_d867e4094b;
         let h_1fa9e7c0b5 = h_11e022e735 * h_158423fc7e;
         let h_de6bde2d12 = h_1fa9e7c0b5 * h_6caf145e88;
         let k_3c9a2409bd = h_de6bde2d12;
         let k_3ca3d7ece4 = h_bcaa8d1793;
         let k_3ceec1b1ec = h_67e6bc3a97;
+        let k_3de1cf55e6 = h_e1ac83d9e3;
         let h_93a2b58703 = T::c(-2.5) * h_5da5c38542;
         let k_3e0e694cb5 = h_93a2b58703;
         let k_3e10642d59 = h_fd05bda47b;
@@ -2906,14 +3275,21 @@ impl<T: Real> Prepared<T> {
         let k_3e57a80894 = h_fea8d4907f;
         let k_3ebd2811ef = h_7bb78a14b8;
         let k_3f4152cd11 = h_fed14a3e65;
+        let h_c92d70d9b6 = T::c(0.011111111111111112) * h_b68f513f2c;
+        let k_3f580064e6 = h_c92d70d9b6;
         let k_3f9a3968e9 = h_4cf4058622;
-        let k_3fa550258a = h_76041d9488;
+        let k_3fa550258a = h_b119af8eb3;
         let k_3fa952a714 = h_5da5c38542;
+        let k_3fb9774a4f = h_ccf3ff8924;
         let h_596ee6282e = T::c(-1.25) * h_5da5c38542;
         let k_3fcde2dd94 = h_596ee6282e;
         let k_3ffbdbf94c = rocket_mass;
+        let k_3ffc632151 = h_8b261c8fda;
+        let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
+        let k_40507d1059 = h_68e780515a;
         let k_40940d9e86 = h_ead249ae91;
-        let k_40ad7a97d1 = h_9228b79641;
+        let k_40ad7a97d1 = h_183f00a911;
+        let k_40f6b473bc = h_c21db32db3;
         let k_4104aa2599 = h_4cecf98622;
         let k_410e8d2ee6 = h_4653e2354a;
         let h_0014a2d317 = T::c(0.6666666666666666) * h_0e42a47029;
@@ -2923,6 +3299,7 @@ impl<T: Real> Prepared<T> {
         let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
         let h_e8fac06f93 = h_73e754adf2 + h_ea6e4a4cea;
         let k_411519a67e = h_e8fac06f93;
+        let k_4124748a41 = h_e1ac83d9e3;
         let h_83fc961e04 = -(h_158423fc7e);
         let h_1fe7ea7f34 = h_83fc961e04 * h_f14d3853ae;
         let k_416b45d53f = h_1fe7ea7f34;
@@ -2937,7 +3314,7 @@ impl<T: Real> Prepared<T> {
         let k_41d7b8afce = h_0a6251aa68;
         let h_825d203239 = T::c(1.25) * h_eaf8259476;
         let k_41e453e325 = h_825d203239;
-        let k_42010c19b2 = h_b572db907b;
+        let k_42010c19b2 = h_9a8b8071ce;
         let h_e019385a86 = h_106a37ce01 + h_6a512a8187;
         let h_8abd4a163e = T::c(-0.375) * h_7a402b5b5c * h_e019385a86;
         let h_d98c83ab5e = T::c(-0.08333333333333333) * h_97aa5f92e8;
@@ -2962,6 +3339,8 @@ impl<T: Real> Prepared<T> {
         let h_3d8815a1b8 = h_a78c525189 * h_ee12c7eebc;
         let k_43404019e9 = h_3d8815a1b8;
         let k_4374bc8193 = h_9b7470c96f;
+        let k_43d3c3b8a7 = h_c21db32db3;
+        let k_43fa4fe948 = h_dcc11e922a;
         let h_ccd3ff8264 = T::c(0.16666666666666666) * h_97aa5f92e8;
         let h_eb49cdcf31 = T::c(-0.3333333333333333) * h_0e42a47029;
         let h_da71c70112 = h_ccd3ff8264 + h_eb49cdcf31;
@@ -2970,9 +3349,15 @@ impl<T: Real> Prepared<T> {
         let h_d976b2699b = h_79ae2db0a6 + h_a2bda19fda;
         let k_4416683793 = h_d976b2699b;
         let k_441ab92f9c = h_1fe9c8964e;
+        let h_56a407c879 = T::c(3.141592653589793) * T::c(-0.011111111111111112);
+        let h_9468e96b64 = h_50ff316469 * h_56a407c879;
+        let k_44706d8ee1 = h_9468e96b64;
         let k_44a4b0a4ad = rocket_mass;
         let h_0cf36bf1b6 = T::c(1.3333333333333333) * h_94b55e0a6c;
         let k_44b3d18bd5 = h_0cf36bf1b6;
+        let h_8775f88671 = T::c(-0.003703703703703704) * h_146c4eb279;
+        let k_44b5bed219 = h_8775f88671;
+        let k_44d12334cc = h_ae52980232;
         let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
@@ -2982,9 +3367,9 @@ impl<T: Real> Prepared<T> {
         let k_451a769449 = h_19ea417e49;
         let k_4527c334a4 = h_7ce26fc73f;
         let h_0aad632840 = stabilizer_mass * support_d;
-        let h_abeb80b69a = -(h_9aecffc294);
-        let h_988e03e4d9 = h_0aad632840 + h_abeb80b69a;
-        let k_4568c5f441 = h_988e03e4d9;
+        let h_4ec3608b7a = -(h_a3a976812d);
+        let h_fa6b9ba19e = h_0aad632840 + h_4ec3608b7a;
+        let k_4568c5f441 = h_fa6b9ba19e;
         let h_c64f742e45 = T::c(-4.0) * h_f4406a919f;
         let k_45769adbf7 = h_c64f742e45;
         let h_a32c7f28f6 = T::c(8.0) * h_6fe3062dde;
@@ -2994,6 +3379,9 @@ impl<T: Real> Prepared<T> {
         let h_e2216de3ef = h_71cf6afb80 * rocket_mass;
         let k_45919a3b4b = h_e2216de3ef;
         let k_4609025da6 = h_14bd3e67c9;
+        let h_e52de0dffb = h_680523816a * pivot_z;
+        let h_3c70e420e5 = h_e52de0dffb * h_eaf8259476;
+        let k_4614ce3bf8 = h_3c70e420e5;
         let k_465f26b82f = h_bcc8044384;
         let h_3c9218a600 = T::c(0.25) * h_5a58d6506a * h_612ba13bbd;
         let h_7b25860d69 = T::c(0.16666666666666666) * h_1e8e045a41;
@@ -3003,6 +3391,18 @@ impl<T: Real> Prepared<T> {
         let h_dc5e446f80 = h_64d98a67b8 * ramp_length;
         let h_713e054991 = h_3c9218a600 + h_dc5e446f80;
         let k_46810f59c0 = h_713e054991;
+        let h_9ceb1c7bd7 = T::c(0.011111111111111112) * h_5550888ce0 * h_56db925dd6;
+        let k_46b5d91443 = h_9ceb1c7bd7;
+        let h_09b31a3927 = T::c(3.141592653589793) * T::c(-0.001388888888888889)
+            * h_fd98d52f0c;
+        let h_084f8f2b6c = T::c(3.141592653589793) * h_97aa5f92e8;
+        let h_d8d482be92 = T::c(-0.000925925925925926) * h_084f8f2b6c;
+        let h_359ad18803 = T::c(3.141592653589793) * h_0e42a47029;
+        let h_da9c42fffe = T::c(0.001851851851851852) * h_359ad18803;
+        let h_cf1c4f60ab = h_d8d482be92 + h_da9c42fffe;
+        let h_b35a1f0385 = h_cf1c4f60ab * ramp_length;
+        let h_0ce0e9574f = h_09b31a3927 + h_b35a1f0385;
+        let k_46da5e665c = h_0ce0e9574f;
         let h_6e0ec89d68 = h_ee12c7eebc * pivot_z;
         let k_46db80fd60 = h_6e0ec89d68;
         let k_46e34c4612 = h_06176c3fc3;
@@ -3015,12 +3415,19 @@ impl<T: Real> Prepared<T> {
         let h_6226eafe6a = h_50ff316469 * h_a78c525189;
         let k_47af04ae18 = h_6226eafe6a;
         let k_47b1176f4d = h_ead249ae91;
+        let k_47b28dbfa5 = h_93dc37c948;
         let k_47b73ad734 = h_46250bcef0;
         let k_482379946c = h_d61f59302f;
+        let h_9e3ad27a32 = h_a103bf06df * pivot_z;
+        let k_482e464ba4 = h_9e3ad27a32;
         let k_487f8fef75 = h_ca53d53ba2;
+        let k_48c850351d = h_a27fe9562d;
+        let h_9fe524fec8 = h_56a407c879 * h_eaf8259476;
+        let k_48e680def2 = h_9fe524fec8;
+        let k_4920df6108 = h_9e3ad27a32;
         let k_4988746e12 = h_005df187a1;
         let k_49c45b0bec = h_90b833db02;
-        let k_49eb898936 = h_76041d9488;
+        let k_49eb898936 = h_b119af8eb3;
         let h_4745e80606 = h_77c8e3be9f * h_a63f819afa;
         let h_61969f9968 = T::c(0.16666666666666666) * h_4745e80606;
         let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
@@ -3033,6 +3440,8 @@ impl<T: Real> Prepared<T> {
         let h_49a7110022 = h_c5fe84be9c * ramp_length;
         let k_49f9909c38 = h_49a7110022;
         let k_4a1265d860 = h_8613cbbb7f;
+        let k_4a370d785e = h_37d2a837ce;
+        let h_03f268c0cf = h_39d69992d5 * h_d524f2d528;
         let k_4a49d439bb = h_03f268c0cf;
         let k_4a4bb11661 = h_9970badd0e;
         let k_4a56058846 = h_eaf8259476;
@@ -3045,7 +3454,6 @@ impl<T: Real> Prepared<T> {
         let k_4b37d8364c = h_e440db9e8a;
         let k_4b693bbd03 = rocket_mass;
         let k_4bf5dc2460 = h_ca53d53ba2;
-        let h_b3b24ff9a0 = h_1c5445e677 * ramp_support;
         let h_196294d4d8 = h_2bdc0bf85a * h_b3b24ff9a0;
         let k_4c0cf20a8c = h_196294d4d8;
         let k_4c7293039a = h_a27fe9562d;
@@ -3059,24 +3467,28 @@ impl<T: Real> Prepared<T> {
         let k_4d689ba52c = h_2d3dc9e00e;
         let k_4d6f34c1c6 = h_952bca9cfd;
         let k_4d99fe74f8 = h_b9f6f318de;
+        let k_4de39f6dfb = h_b3da7de90b;
         let k_4de704b7aa = h_001985932c;
         let h_ab9d293b29 = h_967e269873 + support_d;
         let k_4e5d2de537 = h_ab9d293b29;
         let h_de4203beac = h_1fa9e7c0b5 * h_91c5dee746;
         let k_4e66ab98be = h_de4203beac;
-        let h_eb4cdfb13a = h_1fe9c8964e * pivot_x;
-        let k_4e828a0eea = h_eb4cdfb13a;
-        let k_4ef6a31e21 = h_159ac5c71e;
+        let h_761aaae765 = -(h_30681fcf3b);
+        let k_4e828a0eea = h_761aaae765;
+        let k_4ef6a31e21 = h_8fd048cb3f;
         let k_4f16c2ac0a = h_44799504ba;
+        let h_091f95e31d = T::c(-0.011111111111111112) * h_56db925dd6 * h_94b55e0a6c;
+        let k_4f33d90e88 = h_091f95e31d;
+        let k_4f6e32f583 = h_e1ac83d9e3;
         let k_5016e89cae = rocket_mass;
-        let h_479ff499ff = h_b425e71853 * pivot_x;
-        let k_5021b5e07b = h_479ff499ff;
+        let h_284d867b8d = h_3aca476933 * ramp_support;
+        let k_5021b5e07b = h_284d867b8d;
         let k_502817b80a = h_93754b7d36;
         let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
         let k_50577989c3 = h_58b8d9c32e;
         let h_0b11dfcc6e = T::c(4.0) * h_9a7f2a1aca;
         let k_5075b97d05 = h_0b11dfcc6e;
-        let k_50779e984c = h_159ac5c71e;
+        let k_50779e984c = h_8fd048cb3f;
         let h_2ef94981f7 = h_131c4913aa + h_868d09f645;
         let h_b630d36b8d = h_0cff2d90ec * h_2ef94981f7;
         let k_50803955b4 = h_b630d36b8d;
@@ -3090,51 +3502,56 @@ impl<T: Real> Prepared<T> {
         let h_b315af0ba4 = h_0931c78485 * h_86760de487;
         let k_512a5f8911 = h_b315af0ba4;
         let k_513800fcbc = h_c39e9ee05a;
-        let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
-        let h_4a3cc0e158 = h_8b261c8fda * h_eb53bbb13a;
-        let k_51522a421f = h_4a3cc0e158;
-        let h_f1f13d8d27 = h_2b5edd82ea + h_e0d2a46915;
-        let h_ac156f6a98 = gravity * h_f1f13d8d27;
-        let h_b888dfb47c = h_80f4b1769f + h_ac156f6a98;
-        let k_5183c758dd = h_b888dfb47c;
+        let h_54ea2bfd9b = h_ccf3ff8924 * h_fc69cb6b99;
+        let k_51522a421f = h_54ea2bfd9b;
+        let h_1414a8df08 = gravity * h_f1b73d8119;
+        let k_5183c758dd = h_1414a8df08;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_b4bc80ee48 = gravity * h_5014c7988d;
-        let h_b21b7fc9b5 = h_b4bc80ee48 + h_bcaa8d1793;
-        let k_5183c858dd = h_b21b7fc9b5;
+        let h_56e8013a07 = chassis_mass + rocket_mass;
+        let h_d195be1430 = h_56e8013a07 + h_77872a87cf;
+        let h_50c6f1105e = h_15baeaf1c7 + h_d195be1430;
+        let h_2ded6f1947 = gravity * h_50c6f1105e;
+        let k_5183c858dd = h_2ded6f1947;
+        let k_51871d63f5 = h_c21db32db3;
         let k_5195d895df = h_fc69cb6b99;
         let k_519ee5e0a1 = h_f424b36513;
         let k_51a0b0ee18 = h_f1b2fd99ff;
+        let h_9c0aa16ea0 = T::c(-0.005555555555555556) * pivot_x;
+        let h_632277bf25 = h_124c95dbff * h_9c0aa16ea0;
+        let k_51b1a6a9f1 = h_632277bf25;
         let k_51e58b9fe9 = h_06176c3fc3;
         let k_524231c855 = h_a80d2eb0ea;
-        let h_f85c4a6001 = h_14e4842c5a * h_3d4163b9a1;
-        let k_52540950b7 = h_f85c4a6001;
+        let h_964efbff0e = h_2127c3e197 * h_bcaa8d1793;
+        let h_023aa927ce = h_964efbff0e * h_a27fe9562d;
+        let k_52540950b7 = h_023aa927ce;
         let k_5262386acc = h_cb146f67ee;
         let k_5290b15640 = h_056a8c2f00;
         let h_b58b88c0eb = -(h_c57cd3ecdd);
         let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
         let k_52a25929f8 = h_a6ae022208;
+        let k_52aa43ce14 = h_a1ed477516;
         let k_52dbe123f7 = h_4cf4058622;
         let h_82dd147bac = h_1f5e1243c3 * rocket_mass;
         let k_52e48d78f5 = h_82dd147bac;
         let k_53238b67a9 = h_3bf5e1a978;
         let k_532ca8ebcf = rocket_mass;
-        let h_53c72dddac = h_3d4163b9a1 * h_94b55e0a6c;
-        let k_5363fffc6d = h_53c72dddac;
+        let h_af6d9f04d4 = -(h_83f6a78d42);
+        let k_5363fffc6d = h_af6d9f04d4;
         let k_538b2426c8 = h_0b11dfcc6e;
         let k_53c5105dca = h_f4406a919f;
         let k_53c87e231c = h_3bf5e1a978;
         let k_5427bf358e = h_4cecf98622;
-        let k_5496aa322f = h_eb53bbb13a;
-        let k_54a523d539 = h_bde081e3b1;
+        let k_548c054504 = h_5249c27cc6;
+        let h_e7c0b8a717 = -(h_fc69cb6b99);
+        let k_5496aa322f = h_e7c0b8a717;
+        let k_54a523d539 = h_2d77c66734;
         let k_54f26035ef = h_52d35d0fca;
         let k_54f29eeda9 = h_3bf5e1a978;
         let k_54f50a20e2 = h_754b59e8f9;
+        let k_54f8388e70 = h_918ba5ef33;
         let k_54fef2ecb0 = h_2d3dc9e00e;
         let h_1093d67a32 = T::c(2.0) * h_3c4c718d7f;
         let k_55219798e3 = h_1093d67a32;
-        let h_964efbff0e = h_2127c3e197 * h_bcaa8d1793;
         let h_08e79b602d = h_2d4a0163a8 * h_964efbff0e;
         let k_553f36f0a8 = h_08e79b602d;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
@@ -3152,20 +3569,22 @@ impl<T: Real> Prepared<T> {
         let h_1c84473fd8 = h_0cff2d90ec * h_2a65b5c857;
         let k_568dd921d2 = h_1c84473fd8;
         let k_56ac7bc82f = h_3718245b2e;
-        let h_2f7f5d04af = h_1fe9c8964e * h_3ad1436933;
-        let k_56bf5aac8b = h_2f7f5d04af;
+        let h_d678dfe1a0 = h_fc69cb6b99 * h_fea8d4907f;
+        let k_56bf5aac8b = h_d678dfe1a0;
         let k_56f6c7d516 = h_f1b2fd99ff;
         let k_5702408fe1 = rocket_mass;
-        let h_3732592b11 = h_1d4e35b182 * h_1fe9c8964e;
-        let k_5739593b70 = h_3732592b11;
+        let h_452b027278 = h_a27fe9562d * h_fc69cb6b99;
+        let k_5739593b70 = h_452b027278;
+        let k_57504a3de8 = h_8c4b9b2122;
         let k_5763927fa8 = h_d61f59302f;
         let h_890fd4fc25 = T::c(3.0) * h_9b7470c96f;
         let k_579ca6c13f = h_890fd4fc25;
-        let k_57a23317d5 = h_159ac5c71e;
+        let k_57a23317d5 = h_8fd048cb3f;
         let h_b13a808011 = T::c(-1.3333333333333333) * h_158423fc7e;
         let h_ab65b4e0d3 = gravity * h_b13a808011;
         let k_57af239cb8 = h_ab65b4e0d3;
         let k_57ca260893 = h_d61f59302f;
+        let k_5837aee5d7 = h_3b89042094;
         let k_5877490baa = h_52d35d0fca;
         let k_587afc4feb = h_900a85d6eb;
         let k_588187c8d2 = h_698379627f;
@@ -3180,14 +3599,17 @@ impl<T: Real> Prepared<T> {
         let k_594260b36c = h_bfd0b4d7c9;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_59a5753b30 = h_a33da83ac7;
-        let k_59cb8749d4 = h_53c72dddac;
+        let k_59cb8749d4 = h_af6d9f04d4;
+        let h_9c111d6ea0 = T::c(-0.005555555555555556) * pivot_z;
+        let h_27526af6d0 = h_9c111d6ea0 * h_ad72cd9084;
+        let k_5a1e5410cc = h_27526af6d0;
         let k_5a22e80aa9 = h_9cef4bb687;
+        let k_5a552d53a1 = h_ccf3ff8924;
         let k_5a5be9385e = h_c21db32db3;
-        let k_5a8a309796 = h_eb4cdfb13a;
+        let k_5a8a309796 = h_761aaae765;
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5ae6e86557 = h_e8fac06f93;
         let k_5ae73b6ef2 = h_7589c1394d;
-        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
@@ -3203,9 +3625,9 @@ impl<T: Real> Prepared<T> {
         let h_717b46ffc6 = T::c(-1.25) * h_9b7470c96f;
         let k_5b764de009 = h_717b46ffc6;
         let k_5b818a76e3 = h_fd22c13d01;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
         let k_5ba67b4326 = h_0173152e12;
         let k_5be78d5f01 = h_d61f59302f;
+        let k_5c09d5cff8 = h_d867e4094b;
         let k_5c3ad8745b = h_14bd3e67c9;
         let k_5c49938511 = h_c21db32db3;
         let k_5c6bc200a7 = h_1fe9c8964e;
@@ -3255,13 +3677,16 @@ impl<T: Real> Prepared<T> {
         let h_c252b6f3be = h_9dcd04426b * h_bb52e3ce40;
         let h_b360720db3 = h_7a1f3016c9 + h_c252b6f3be;
         let k_5e2078b98f = h_b360720db3;
-        let k_5e2a8c5fa8 = h_9228b79641;
+        let k_5e27398f0c = pivot_x;
+        let k_5e2a8c5fa8 = h_183f00a911;
         let k_5e92585005 = h_ca53d53ba2;
         let k_5eb92a95f3 = h_c39e9ee05a;
         let k_5ebfc44d43 = h_4a2383319e;
         let h_7aa874955a = -(h_bcaa8d1793);
         let k_5ef280ec5c = h_7aa874955a;
-        let k_5f06eaf570 = h_9228b79641;
+        let h_65c3f1d479 = h_4cf4058622 * h_56a407c879;
+        let k_5ef55aba90 = h_65c3f1d479;
+        let k_5f06eaf570 = h_183f00a911;
         let k_5f3866902b = h_2ed083a11a;
         let k_5f44156035 = h_0b11dfcc6e;
         let k_5f4c3063c9 = h_2d3dc9e00e;
@@ -3269,22 +3694,24 @@ impl<T: Real> Prepared<T> {
         let k_5f68f87ad4 = h_4f6e71a2e4;
         let h_2c04a13e9d = h_06176c3fc3 * h_24424289f6;
         let k_5f9281656c = h_2c04a13e9d;
-        let k_6019365588 = h_4a3cc0e158;
+        let k_6019365588 = h_54ea2bfd9b;
         let h_a832bcb640 = h_5550888ce0 * ramp_support;
         let k_603cb18cc2 = h_a832bcb640;
         let k_603f4fb1e0 = h_9cef4bb687;
         let k_604cf55790 = h_f32cd54148;
         let k_6067f67933 = h_596ee6282e;
+        let k_6073ec6053 = h_e1ac83d9e3;
         let h_9a3cb5db21 = T::c(-8.0) * h_1ca81c5b93;
         let h_37956cf3e4 = h_9a3cb5db21 + h_c796bcc62e;
         let h_9ab0c60709 = h_0cff2d90ec * h_37956cf3e4;
         let k_610d9766e6 = h_9ab0c60709;
         let k_613016dd14 = h_698379627f;
         let k_61549d45e0 = h_9b7470c96f;
+        let k_61592dde23 = h_b425e71853;
         let k_61767d7a8e = h_a7932e5189;
         let k_617afbafec = h_698379627f;
-        let h_0254705028 = h_1d54c1b182 * h_1fe9c8964e;
-        let k_6214a06887 = h_0254705028;
+        let h_0e954e2044 = h_30681fcf3b * h_a27fe9562d;
+        let k_6214a06887 = h_0e954e2044;
         let h_8beadce0a3 = h_a78c525189 * h_bcaa8d1793;
         let k_622e841184 = h_8beadce0a3;
         let k_624a7b0550 = h_b8ca92e141;
@@ -3295,16 +3722,16 @@ impl<T: Real> Prepared<T> {
         let k_625f9021c0 = h_345c148df7;
         let h_c0d1961ac4 = h_37055fe80e * h_5da5c38542;
         let k_626445e654 = h_c0d1961ac4;
-        let h_ea2e28c85b = T::c(-2.0) * h_ca1388b654;
-        let k_62aba317d1 = h_ea2e28c85b;
+        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
+        let k_62aba317d1 = h_c9fa04dd50;
         let k_62aba417d1 = h_fbc7554c3c;
         let h_5674751183 = h_ed4a788427 * pivot_x;
         let k_62fa71db5f = h_5674751183;
-        let h_f340b20428 = chassis_mass + h_77872a87cf;
-        let h_c2fe4c6785 = h_f340b20428 + rocket_mass;
-        let h_bfab64f0df = -(h_c2fe4c6785);
-        let h_a03c8cede9 = h_42d3ff96dd + h_bfab64f0df;
-        let k_63007344cc = h_a03c8cede9;
+        let h_71b92d64bf = -(h_d195be1430);
+        let h_74ee297cf5 = h_42d3ff96dd + h_71b92d64bf;
+        let k_63007344cc = h_74ee297cf5;
+        let h_d7f96de9b1 = T::c(0.005555555555555556) * h_206006f383;
+        let k_632f5e9a07 = h_d7f96de9b1;
         let h_253982a8f0 = T::c(-3.0) * h_9a7f2a1aca;
         let k_6355e2e17f = h_253982a8f0;
         let k_638fcc263e = h_8aba3ea3e7;
@@ -3321,11 +3748,14 @@ impl<T: Real> Prepared<T> {
         let k_643f4b1554 = h_9cd548b21d;
         let k_647fc1412d = h_fcc68df7f1;
         let k_64974183ec = h_1bb1e51964;
-        let k_649b1589b7 = h_159ac5c71e;
+        let k_649b1589b7 = h_8fd048cb3f;
         let k_649ebeb032 = h_a7a21aee2c;
+        let h_d34d01f06d = h_06176c3fc3 * h_680523816a;
+        let k_65055474e0 = h_d34d01f06d;
         let k_6505a2a8d4 = h_eaf8259476;
         let k_650a097971 = h_41202989af;
         let k_6516e4e643 = h_2d778736f7;
+        let k_653ccd170e = h_b3b24ff9a0;
         let k_65639c812e = h_6aee910bb3;
         let h_dde27f2adc = h_158423fc7e * h_4f6e71a2e4;
         let k_658207ae90 = h_dde27f2adc;
@@ -3338,14 +3768,16 @@ impl<T: Real> Prepared<T> {
         let k_6682e71a96 = h_c6cf517b3c;
         let h_9f5fa2b444 = h_e440db9e8a * h_f32cd54148;
         let k_66ab7016c3 = h_9f5fa2b444;
+        let k_66bb19df86 = h_65c3f1d479;
         let k_66f00dd5a4 = h_c21db32db3;
-        let k_672b28d3ba = h_18d34d4a7c;
+        let k_67178cba70 = h_50ff316469;
+        let k_672b28d3ba = h_f1b73d8119;
         let k_67588eb3b0 = h_0b11dfcc6e;
         let k_675d8a6c52 = h_41202989af;
         let k_67c85f5e09 = h_2c04a13e9d;
         let k_67c864ff86 = h_0e81779363;
         let k_67c866ff86 = h_900a85d6eb;
-        let k_67e19a99bd = h_9228b79641;
+        let k_67e19a99bd = h_183f00a911;
         let k_681275d93a = h_ca66b8c3f3;
         let k_683556a29b = h_a7a21aee2c;
         let h_095c9132f5 = T::c(-1.1666666666666667) * h_566d619056;
@@ -3364,21 +3796,28 @@ impl<T: Real> Prepared<T> {
         let h_b6c483cae5 = h_6097f91a5c + h_691b561955;
         let k_688fb4ae0a = h_b6c483cae5;
         let k_6899d68cd6 = h_9b7470c96f;
+        let h_1d17960c5d = h_93dc37c948 * pivot_x;
+        let k_68d38d9788 = h_1d17960c5d;
         let k_6911a42049 = h_c39e9ee05a;
         let k_6913e45362 = h_ca53d53ba2;
-        let h_0f2d90338d = h_1c5445e677 * h_fc69cb6b99;
-        let h_67e8d60867 = T::c(4.0) * h_0f2d90338d;
-        let k_6938f1d24c = h_67e8d60867;
+        let h_1bdbbf923a = T::c(4.0) * h_1c5445e677;
+        let h_e1817248dd = h_1bdbbf923a * h_fc69cb6b99;
+        let k_6938f1d24c = h_e1817248dd;
+        let h_a583878efe = T::c(0.011111111111111112) * h_124c95dbff;
+        let k_693b610d78 = h_a583878efe;
         let k_697dbb21f0 = h_1fa966163a;
         let k_69e555b24f = h_ead249ae91;
         let k_6ab423dceb = h_0e81779363;
         let k_6ab7d1a551 = h_46e1ef0004;
+        let k_6ad68f5eb8 = h_a6ae022208;
         let k_6b03a39f99 = h_9b7470c96f;
         let k_6b1cfb41de = h_c39e9ee05a;
         let k_6b488f41ad = h_34f3e761a3;
         let k_6b62b3595a = h_a7a21aee2c;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6bb2e07bd5 = h_d61f59302f;
+        let h_23f1989e02 = T::c(-0.022222222222222223) * h_124c95dbff;
+        let k_6bbf96ec7a = h_23f1989e02;
         let k_6bc39d48ad = h_a78c525189;
         let k_6bdaf84e33 = h_2f27bade35;
         let k_6be17b30d8 = h_05d64175ff;
@@ -3389,17 +3828,22 @@ impl<T: Real> Prepared<T> {
         let k_6c3f73a83b = h_8aba3ea3e7;
         let k_6c9010bdd9 = h_ead249ae91;
         let k_6c910bddcc = h_1fa966163a;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
-        let k_6c9b764687 = h_a8095d87f3;
-        let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
-        let k_6caee44132 = h_84a11e5f05;
+        let h_9eb82967e2 = cm_height * rocket_mass;
+        let h_f5b5715b72 = h_9eb82967e2 + h_fc69cb6b99;
+        let h_5da5a22898 = gravity * h_f5b5715b72;
+        let k_6c9b764687 = h_5da5a22898;
+        let h_bd1342a1ad = h_5971121d5f * rocket_mass;
+        let h_e5a0276ce8 = h_42f2602eec * rocket_mass;
+        let h_d1a8616304 = h_bd1342a1ad + h_e5a0276ce8;
+        let h_890f4e8c21 = T::c(0.5) * h_d1a8616304;
+        let k_6caee44132 = h_890f4e8c21;
         let k_6cc3825798 = h_a9347daf04;
         let h_67cf5ac17c = h_50ff316469 * h_a7932e5189;
         let k_6d153f7817 = h_67cf5ac17c;
         let k_6d3f89560a = h_a9347daf04;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
+        let k_6d6e10acac = h_6b0dcdeff3;
         let h_bbdc1d9b93 = h_6edc083c69 * h_a57b1d3a1a;
         let k_6d8b481619 = h_bbdc1d9b93;
         let k_6d916cfe23 = h_01433342f9;
@@ -3413,11 +3857,12 @@ impl<T: Real> Prepared<T> {
         let k_6e4ecfc61b = h_ca53d53ba2;
         let k_6e5057374d = h_4d5117d961;
         let k_6e698ae492 = h_c1d5c12be9;
+        let k_6e75dc7092 = h_4f953ddb2b;
         let k_6e879f167b = h_bcc8492336;
         let k_6e904fc954 = h_4cf4058622;
         let k_6e9060818a = pivot_z;
         let k_6ee2bf789c = h_0e81779363;
-        let k_6ee7eeefd5 = h_f85c4a6001;
+        let k_6ee7eeefd5 = h_023aa927ce;
         let k_6eeb6b3617 = h_a7a21aee2c;
         let k_6f3cb3b741 = h_19ea417e49;
         let k_6f4e622c6b = h_3bf5e1a978;
@@ -3427,11 +3872,13 @@ impl<T: Real> Prepared<T> {
         let h_c0336efde0 = h_81a90559ed * h_fc69cb6b99;
         let k_6faa67d3a9 = h_c0336efde0;
         let k_6fdb1eeb87 = h_345afcba9b;
-        let k_6fdceb1dfe = h_9228b79641;
+        let k_6fdceb1dfe = h_183f00a911;
         let k_700d1edcf2 = h_b425e71853;
         let k_70269c0525 = h_9f00e8e08c;
         let k_7029d4e2a2 = h_9cef4bb687;
         let k_702a22bc6d = h_9f6c29308b;
+        let h_cf48d756e8 = h_37d2a837ce * h_e440db9e8a;
+        let k_703e99b7e4 = h_cf48d756e8;
         let h_a6471dc3f7 = T::c(-2.5) * h_9b7470c96f;
         let k_704a68e5ea = h_a6471dc3f7;
         let k_70711cdf75 = h_0b11dfcc6e;
@@ -3446,8 +3893,8 @@ impl<T: Real> Prepared<T> {
         let k_71089e8def = h_93754b7d36;
         let h_cd28d3d479 = T::c(3.0) * h_ec51114d9e;
         let k_7109c86d54 = h_cd28d3d479;
-        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
-        let k_710bdd553b = h_3d7cf63044;
+        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
+        let k_710bdd553b = h_f3c8361ba7;
         let k_7126768ee1 = h_1397b186ba;
         let k_714add08ff = h_056a8c2f00;
         let k_7150204f5b = h_d61f59302f;
@@ -3456,16 +3903,21 @@ impl<T: Real> Prepared<T> {
         let k_71587cbc9e = h_19ea417e49;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_715e29891b = h_0c8c091ae7;
-        let h_f03b9909e8 = h_f4406a919f * pivot_x;
-        let k_71bfb5d3f2 = h_f03b9909e8;
+        let k_717ebeb240 = h_b3b24ff9a0;
+        let h_63b9e7bc90 = h_1c5445e677 * h_30681fcf3b;
+        let k_71bfb5d3f2 = h_63b9e7bc90;
         let k_71d1e784b8 = h_982f5a8f51;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_72d19dd776 = h_b8ca92e141;
+        let h_2f32c8700e = T::c(-0.011111111111111112) * h_38caa8eb65;
+        let k_72d679650e = h_2f32c8700e;
         let h_24250a00fe = T::c(-2.5) * h_bcaa8d1793 * h_cc670909f4;
         let k_72e2f26bbf = h_24250a00fe;
+        let h_0f2d90338d = h_1c5445e677 * h_fc69cb6b99;
         let h_142f4fd051 = T::c(-4.0) * h_0f2d90338d;
         let k_73268c0b61 = h_142f4fd051;
         let k_73375553b7 = h_93754b7d36;
+        let k_73a5369d4a = h_c21db32db3;
         let k_73d453e6c5 = h_d61f59302f;
         let k_73da3144e3 = h_50ff316469;
         let h_b77da8a9bc = h_158423fc7e * h_a09ea164a6;
@@ -3478,30 +3930,38 @@ impl<T: Real> Prepared<T> {
         let h_e9968ce2cf = T::c(-4.0) * h_94b55e0a6c;
         let k_7449a51522 = h_e9968ce2cf;
         let k_749a79481f = h_345afcba9b;
+        let k_749f33435f = h_b425e71853;
+        let h_92ead37c2c = h_5550888ce0 * h_56a407c879;
+        let k_74afbce485 = h_92ead37c2c;
         let k_74c4095411 = h_dde27f2adc;
         let k_74ff6a9b38 = h_c21db32db3;
-        let k_751ad25078 = h_b572db907b;
+        let k_751ad25078 = h_9a8b8071ce;
         let k_7546171336 = h_9cef4bb687;
         let k_756a78f227 = h_2f27bade35;
+        let k_756f116e99 = h_6c1cb0307d;
         let k_75808391e9 = h_1fe9c8964e;
+        let k_75a717a6c4 = h_3c70e420e5;
         let h_bae5e8a700 = T::c(-0.6666666666666666) * h_1fa9e7c0b5;
         let k_75c31a733f = h_bae5e8a700;
+        let k_75d28bd0bf = h_c21db32db3;
         let k_75d5bfdfbf = h_9f6c29308b;
-        let k_75dba71b5a = h_eb53bbb13a;
+        let k_75dba71b5a = h_e7c0b8a717;
         let k_75e8a7d8e1 = h_424e60868f;
-        let h_a441bc709d = T::c(-0.5) * h_50130d72b9 * h_b9546f6a5f;
+        let h_cee7a4ce58 = T::c(-0.5) * h_c69ad37236;
         let h_19ed028812 = T::c(0.375) * h_59cb8d124d;
         let h_2e38aff5de = T::c(0.08333333333333333) * h_a42b851733;
         let h_53edb7a522 = h_19ed028812 + h_2e38aff5de;
         let h_ec42632cd8 = h_53edb7a522 * ramp_length;
-        let h_0fd5770c57 = h_a441bc709d + h_ec42632cd8;
-        let k_7600feb914 = h_0fd5770c57;
+        let h_df0eb630a9 = h_cee7a4ce58 + h_ec42632cd8;
+        let k_7600feb914 = h_df0eb630a9;
         let k_762636a249 = h_ead249ae91;
         let k_762e82bd92 = h_46250bcef0;
         let k_76ad78859e = h_b3b24ff9a0;
-        let k_77059f10c1 = h_2f7f5d04af;
+        let k_77059f10c1 = h_d678dfe1a0;
         let k_775cf60a3b = h_52d35d0fca;
         let k_775d134138 = h_fcc68df7f1;
+        let k_777934f8d0 = h_e1ac83d9e3;
+        let k_77ba34f3e8 = h_37d2a837ce;
         let k_77c79ea4d1 = h_93754b7d36;
         let h_170743712c = T::c(0.25) * h_4745e80606;
         let h_72fad62434 = h_9dcd04426b * h_a6a2a3eb78;
@@ -3511,15 +3971,21 @@ impl<T: Real> Prepared<T> {
         let h_0e082c7aaf = h_170743712c + h_e410c35fb4;
         let k_77f7679b02 = h_0e082c7aaf;
         let k_78a4bcbb60 = h_754b59e8f9;
+        let h_74d509f73e = T::c(-4.0) * h_50ff316469;
         let k_78b93b821f = h_74d509f73e;
         let h_2c1a59e611 = T::c(0.25) * h_5da5c38542;
         let k_78d7d2e458 = h_2c1a59e611;
+        let h_91e3ee4cc8 = T::c(0.011111111111111112) * T::c(3.141592653589793);
+        let h_24e45023a5 = h_91e3ee4cc8 * h_eaf8259476;
+        let k_792c31e8cc = h_24e45023a5;
+        let k_79857130cd = h_cc670909f4;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_e0d2a46915;
         let k_79af456ecb = h_056a8c2f00;
         let k_79e18fd35e = h_4a2383319e;
+        let k_79e3d43501 = h_4f953ddb2b;
         let k_7a3ca3dfc4 = h_6edc083c69;
-        let k_7a43830460 = h_4a3cc0e158;
+        let k_7a43830460 = h_54ea2bfd9b;
         let h_14e139d590 = T::c(-8.0) * h_6fe3062dde;
         let h_63c93de580 = h_14e139d590 * h_87d2343fff;
         let h_98f68db10d = T::c(8.0) * h_1ca81c5b93;
@@ -3529,6 +3995,7 @@ impl<T: Real> Prepared<T> {
         let k_7aaf17349e = h_9f00e8e08c;
         let k_7b05721c0a = h_3bf5e1a978;
         let k_7b1f2fa101 = h_90b833db02;
+        let k_7b3a20ba4c = h_ccf3ff8924;
         let k_7b445ea62e = h_f424b36513;
         let k_7b904ed91b = h_825d203239;
         let k_7b95632626 = h_3a06a777b5;
@@ -3543,8 +4010,13 @@ impl<T: Real> Prepared<T> {
         let k_7ca9e08ac9 = h_4e57612d67;
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7ce4917751 = h_9fe860d46c;
+        let h_bf42b846d7 = T::c(0.005555555555555556) * h_ad72cd9084;
+        let k_7d07bfdfcb = h_bf42b846d7;
         let k_7d5c5c78df = h_ead249ae91;
-        let k_7d6467f524 = h_2f7f5d04af;
+        let k_7d6467f524 = h_d678dfe1a0;
+        let h_b900dae88a = T::c(0.005555555555555556) * h_56db925dd6;
+        let h_85576890d9 = h_5550888ce0 * h_b900dae88a;
+        let k_7d924c647d = h_85576890d9;
         let k_7dfcc0840c = h_44799504ba;
         let h_1e2ff21cf9 = T::c(6.0) * h_c1ac26a8d0;
         let h_20eb4b5cdd = T::c(12.0) * h_026a2f59c6;
@@ -3556,7 +4028,8 @@ impl<T: Real> Prepared<T> {
         let k_7e078bd045 = h_c23565c7fd;
         let k_7e283c5f21 = h_19ea417e49;
         let k_7e348fb72f = h_0173152e12;
-        let k_7f3f344fd7 = h_eb4cdfb13a;
+        let k_7e981f00e8 = h_50ff316469;
+        let k_7f3f344fd7 = h_761aaae765;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7fc7982c12 = h_de327b421c;
@@ -3568,15 +4041,20 @@ impl<T: Real> Prepared<T> {
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802e72c835 = h_36ae3d47d6;
-        let k_804ecc00c7 = h_b572db907b;
+        let k_804ecc00c7 = h_9a8b8071ce;
+        let k_8061b2703b = h_c21db32db3;
         let k_80fc0cd2f6 = h_c0336efde0;
         let k_810ee39709 = h_a9ab9bc816;
         let k_81119547ff = h_345afcba9b;
+        let k_8119cedc90 = h_68e780515a;
         let k_8123b5db91 = h_3fa7c1e54f;
-        let k_81403ef146 = h_9228b79641;
+        let k_81403ef146 = h_183f00a911;
         let k_81b6fe258d = h_50ff316469;
         let k_81c02d2022 = h_9b7470c96f;
         let k_81ca590b29 = h_a9347daf04;
+        let k_81ffff7ddf = h_a6ae022208;
+        let k_82007e3ca6 = h_a27fe9562d;
+        let k_824bf5371e = h_091f95e31d;
         let k_82789fed8c = rocket_mass;
         let k_828569c760 = h_540112d6d4;
         let k_82c20b6609 = h_345afcba9b;
@@ -3591,26 +4069,37 @@ impl<T: Real> Prepared<T> {
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
+        let h_12b50a1d31 = T::c(-0.006944444444444444) * h_11ff8c4537;
+        let k_83daa03d04 = h_12b50a1d31;
         let h_ec400c577e = T::c(-0.5) * h_540112d6d4;
         let k_83f8d10961 = h_ec400c577e;
         let k_84d08a1f93 = h_fea8d4907f;
-        let h_e11716b39a = h_e440db9e8a * pivot_x;
-        let k_84de5f7f09 = h_e11716b39a;
+        let h_87b5010288 = friction * pivot_x;
+        let h_fe518310ef = h_87b5010288 * h_bcaa8d1793;
+        let k_84de5f7f09 = h_fe518310ef;
         let k_851eddf78a = h_50ff316469;
         let h_d4ee8d9039 = T::c(4.0) * h_5550888ce0;
         let k_8523abbd46 = h_d4ee8d9039;
-        let k_853c099607 = h_0fd5770c57;
+        let k_853c099607 = h_df0eb630a9;
         let k_853d5b4aec = h_044f432065;
         let k_857cc27552 = h_c6cf517b3c;
         let k_858ebef131 = h_b8ca92e141;
         let k_859601eb4e = h_46e1ef0004;
         let k_859be2ec0d = h_4a2383319e;
+        let k_85b2981354 = h_65c3f1d479;
         let k_85bfdcbe44 = h_19ea417e49;
-        let k_861e44ba1c = h_2f7f5d04af;
+        let h_32b5c2d3c0 = T::c(-0.011111111111111112) * h_124c95dbff;
+        let k_85d81d1fea = h_32b5c2d3c0;
+        let k_861e44ba1c = h_d678dfe1a0;
         let k_8630392bcb = h_ecd93affec;
+        let k_8664bffd11 = h_cc670909f4;
         let h_7426647354 = T::c(4.0) * h_50ff316469;
         let k_86a89a5fe6 = h_7426647354;
         let k_86c7a12f64 = h_de327b421c;
+        let k_86d7a02c01 = h_68e780515a;
+        let h_9cfde17f9d = T::c(-2.0) * h_2318376db4;
+        let h_bf919cec9c = h_9cfde17f9d + h_b3b24ff9a0;
+        let k_86eebb02f3 = h_bf919cec9c;
         let k_86f1998914 = h_bbdc1d9b93;
         let h_5a03bde0f2 = T::c(2.0) * friction;
         let h_af76b66052 = h_5a03bde0f2 * h_9a7f2a1aca;
@@ -3621,6 +4110,7 @@ impl<T: Real> Prepared<T> {
         let k_87e1409380 = pivot_z;
         let k_87fd04ee24 = h_66f9ba4de0;
         let k_881d3966a0 = h_9b7470c96f;
+        let k_88292fdce6 = h_e1ac83d9e3;
         let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
         let k_888dc32991 = h_8bd9ef57a1;
         let k_88a3aa0353 = h_0b11dfcc6e;
@@ -3637,7 +4127,10 @@ impl<T: Real> Prepared<T> {
         let k_8a6e3d9d67 = h_93754b7d36;
         let k_8a8f44a270 = h_5f9a0f3b0e;
         let k_8ae9e016d2 = h_4a2383319e;
+        let h_166f0e4126 = h_94b55e0a6c * h_b900dae88a;
+        let k_8b04ba219d = h_166f0e4126;
         let k_8b19b9288c = h_67e6bc3a97;
+        let k_8b1f80f3f5 = h_a27fe9562d;
         let k_8b222fb465 = h_7d11c75ab2;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
@@ -3653,6 +4146,7 @@ impl<T: Real> Prepared<T> {
         let h_4c1fdecf87 = h_3e7e5c086f + h_c4f2aa67c8;
         let h_06a83bf14a = h_4c1fdecf87 * h_bcaa8d1793;
         let k_8b974f141b = h_06a83bf14a;
+        let k_8ba39c7d52 = h_a7932e5189;
         let k_8bab928dde = h_c1d6640ec3;
         let k_8bb4128d01 = h_5f9a0f3b0e;
         let k_8bb74908b5 = h_e1ac83d9e3;
@@ -3666,6 +4160,7 @@ impl<T: Real> Prepared<T> {
         let k_8ccb0394bb = h_698379627f;
         let k_8cede5ed35 = h_eaf8259476;
         let k_8d00711013 = h_9ab0c60709;
+        let k_8d557c2fd0 = h_c21db32db3;
         let k_8d7278ebf1 = h_39e0d39291;
         let k_8d731d9637 = h_1fe9c8964e;
         let h_95bffc9c4a = T::c(-0.3333333333333333) * h_4745e80606;
@@ -3690,11 +4185,12 @@ impl<T: Real> Prepared<T> {
         let k_8e39935616 = h_0173152e12;
         let k_8ed98d58d1 = h_4d5117d961;
         let k_8f3c6e0ed0 = h_78de2f9b46;
+        let k_8f4ea1dac8 = h_bf919cec9c;
         let k_8f6795804b = h_ead249ae91;
         let k_8f7a73ef6c = h_34f3e761a3;
-        let h_4e4f550928 = h_5014c7988d + rocket_mass;
-        let k_8f8d6f1dec = h_4e4f550928;
+        let k_8f8d6f1dec = h_50c6f1105e;
         let k_8f9745ce0f = h_345afcba9b;
+        let k_8fafb5a3ca = h_29f84d5c66;
         let h_182f570cd0 = h_8ab78f240d * h_9dcd04426b;
         let h_2620ba63e2 = T::c(-0.3333333333333333) * h_cc4d1631c9;
         let h_a7cf51931b = h_182f570cd0 + h_2620ba63e2;
@@ -3706,12 +4202,12 @@ impl<T: Real> Prepared<T> {
         let k_9005fb0a14 = h_f17e4aa5a2;
         let k_903fc018dc = h_93754b7d36;
         let k_90465740d6 = h_b5d1722200;
-        let k_905fbe56fc = h_3732592b11;
+        let k_905fbe56fc = h_452b027278;
         let k_90f91682c6 = h_754b59e8f9;
-        let h_538734e2e8 = h_4f6e71a2e4 * h_fd0377f9a5;
-        let k_91d09d5786 = h_538734e2e8;
-        let h_c85fce71c3 = h_bfd0b4d7c9 * pivot_x;
-        let k_91dd8ef60b = h_c85fce71c3;
+        let h_92660dd4c8 = h_a57b1d3a1a * h_ceedb3b6aa;
+        let k_91d09d5786 = h_92660dd4c8;
+        let h_4c2ecb0c16 = h_1bdbbf923a * h_30681fcf3b;
+        let k_91dd8ef60b = h_4c2ecb0c16;
         let k_91f3603fb2 = h_b630d36b8d;
         let k_92217bf46f = h_c39e9ee05a;
         let k_92283814c3 = h_ca53d53ba2;
@@ -3721,19 +4217,37 @@ impl<T: Real> Prepared<T> {
         let h_b6ba8b1561 = T::c(2.0) * h_85c3c78ec7;
         let k_92a603031a = h_b6ba8b1561;
         let k_92d27aed7e = h_f4406a919f;
+        let k_92dce4d295 = h_3c70e420e5;
         let k_93139ef60f = h_eaf8259476;
+        let k_93f75c9c3c = h_c21db32db3;
         let k_9419da2cad = h_7e8525e925;
         let k_942bb63d7a = h_cb146f67ee;
         let k_9433f83233 = h_85c3c78ec7;
+        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
+        let h_68c29453c2 = h_a34c409534 * h_f14d3853ae;
+        let h_5449083f9b = h_50130d72b9 * h_68c29453c2;
+        let h_14e8acc78f = T::c(-0.002777777777777778) * h_5449083f9b;
+        let h_7775ec53aa = T::c(3.141592653589793) * h_6a512a8187;
+        let h_3385f891fd = h_7775ec53aa * h_b9546f6a5f;
+        let h_bac11f97d0 = T::c(0.0020833333333333333) * h_3385f891fd;
+        let h_4d994a2a09 = h_7775ec53aa * h_7a402b5b5c;
+        let h_95918b3ab5 = h_4d994a2a09 * ramp_length;
+        let h_cde8e10ec0 = T::c(0.000462962962962963) * h_95918b3ab5;
+        let h_a6f79e52c6 = h_bac11f97d0 + h_cde8e10ec0;
+        let h_be51016c0f = h_a6f79e52c6 * ramp_length;
+        let h_3e7900bfb6 = h_14e8acc78f + h_be51016c0f;
+        let k_948bcc3c69 = h_3e7900bfb6;
         let k_94ab041843 = h_8cea3b58c8;
         let k_953fbc2cf3 = h_7bb78a14b8;
         let k_95634c961e = h_3ad1436933;
         let h_a0d9f95385 = h_50ff316469 * h_a272403f70;
         let k_957f9fc14a = h_a0d9f95385;
+        let k_95822d4321 = h_e1ac83d9e3;
         let k_9593d014f2 = h_19ea417e49;
         let k_95a37fc026 = h_5f9a0f3b0e;
         let k_95e576871b = h_4d5117d961;
-        let k_95ecbd7d47 = h_479ff499ff;
+        let k_95ecbd7d47 = h_284d867b8d;
+        let k_960bbb7bd1 = h_a7932e5189;
         let k_962ea58bbc = h_5f0cd95f3d;
         let h_fcb24c0dc1 = T::c(-4.0) * h_3ad1436933;
         let k_964c9ee2fc = h_fcb24c0dc1;
@@ -3751,6 +4265,9 @@ impl<T: Real> Prepared<T> {
         let h_3e43adc912 = T::c(8.0) * h_ec51114d9e;
         let k_9705f33886 = h_3e43adc912;
         let k_979f787d58 = h_93754b7d36;
+        let h_b68af51c82 = T::c(-0.011111111111111112) * pivot_x;
+        let h_be5c70629c = h_ad72cd9084 * h_b68af51c82;
+        let k_97b6bf7afc = h_be5c70629c;
         let h_86d21bd369 = h_158423fc7e * h_46faab9065;
         let k_97f721080f = h_86d21bd369;
         let k_97fc831bdd = h_825d203239;
@@ -3767,17 +4284,21 @@ impl<T: Real> Prepared<T> {
         let k_98d989c0e2 = h_ab6d3f46e2;
         let k_98fed7a3eb = h_005df187a1;
         let k_990ef06524 = h_d976b2699b;
+        let h_f3d3e6fb9d = T::c(0.002777777777777778) * h_92c9451595;
+        let k_992495146f = h_f3d3e6fb9d;
         let k_99437c20d6 = h_158423fc7e;
         let h_a934cdf45a = h_4cfe35f0f0 * h_e440db9e8a;
         let k_995954d18d = h_a934cdf45a;
         let h_990d467e00 = h_a1ed477516 * h_fc69cb6b99;
         let k_996b321087 = h_990d467e00;
-        let k_996d7499b0 = h_4a3cc0e158;
+        let k_996d7499b0 = h_54ea2bfd9b;
         let k_9987a80586 = h_3bf5e1a978;
         let k_99990b5a87 = h_cd28d3d479;
         let k_99990d5a87 = h_50ff316469;
-        let k_99cadc2840 = h_479ff499ff;
-        let k_99ec97d258 = h_159ac5c71e;
+        let h_1b85863221 = h_124c95dbff * h_b68af51c82;
+        let k_99a4e4c2bc = h_1b85863221;
+        let k_99cadc2840 = h_284d867b8d;
+        let k_99ec97d258 = h_8fd048cb3f;
         let k_9a4d9048a0 = h_01433342f9;
         let k_9a64ebc0c6 = h_ab9d293b29;
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
@@ -3787,6 +4308,7 @@ impl<T: Real> Prepared<T> {
         let k_9aa4ac296b = h_3718245b2e;
         let k_9aa4ae296b = h_e67dad122f;
         let k_9ab8520f23 = h_44799504ba;
+        let k_9ac974f1fd = h_d7f96de9b1;
         let k_9ace4c129f = h_c39e9ee05a;
         let h_2b19dc17a2 = friction * h_9a7f2a1aca;
         let k_9aec6d32f6 = h_2b19dc17a2;
@@ -3811,6 +4333,7 @@ impl<T: Real> Prepared<T> {
         let h_556ea31412 = T::c(2.0) * h_9970badd0e;
         let k_9c76be3c00 = h_556ea31412;
         let k_9ca30c087c = h_de4203beac;
+        let k_9cc6f3eb50 = h_c21db32db3;
         let h_0a09ee32f5 = h_158423fc7e * h_a272403f70;
         let k_9cd3dd4eb5 = h_0a09ee32f5;
         let h_e4eccca770 = h_8b261c8fda * h_e440db9e8a;
@@ -3824,23 +4347,25 @@ impl<T: Real> Prepared<T> {
         let k_9db8909fcb = h_d61f59302f;
         let h_1bad099c27 = T::c(-2.0) * h_3c4c718d7f;
         let k_9dd4516fff = h_1bad099c27;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
         let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e052319da = h_b811c7e2a3;
         let k_9e11fcb009 = h_a442f4294d;
         let k_9e1d5b9617 = h_596ee6282e;
         let k_9e21af5903 = h_93754b7d36;
         let k_9e309349ef = h_50ff316469;
         let k_9e5987047b = h_13071b66a9;
-        let k_9e74d30fb6 = h_538734e2e8;
+        let k_9e74d30fb6 = h_92660dd4c8;
         let k_9eac6acced = h_0173152e12;
         let k_9ec4e24004 = h_4e1477f24d;
         let k_9f1484e4fc = h_7cad836284;
         let k_9f24140770 = h_93754b7d36;
-        let h_371c541752 = h_1fe9c8964e * h_3aca476933;
-        let k_9f3cb70a27 = h_371c541752;
+        let h_2734c248eb = h_30681fcf3b * h_fea8d4907f;
+        let k_9f3cb70a27 = h_2734c248eb;
         let h_528135adc7 = T::c(-12.0) * h_05d64175ff;
         let k_9f47abc751 = h_528135adc7;
         let k_9f859a9d34 = h_5bb84011e8;
+        let h_b6da1b15cf = T::c(-0.005555555555555556) * h_124c95dbff;
+        let k_9f89b52b93 = h_b6da1b15cf;
         let k_9f952f1ea5 = h_540112d6d4;
         let k_9fad883c4e = h_45b443cda4;
         let h_69b98559de = h_a7932e5189 * h_ee12c7eebc;
@@ -3849,7 +4374,7 @@ impl<T: Real> Prepared<T> {
         let k_a063c4720f = h_5f0591239e;
         let k_a0d4f6b835 = h_dde27f2adc;
         let k_a0f9d7a777 = h_b8ca92e141;
-        let k_a1023df05a = h_14e4842c5a;
+        let k_a1023df05a = h_4a8ebd07f3;
         let h_225734decc = T::c(-2.0) * gravity;
         let h_13d4bc0806 = h_158423fc7e * h_225734decc;
         let k_a13bc410f7 = h_13d4bc0806;
@@ -3861,7 +4386,7 @@ impl<T: Real> Prepared<T> {
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
         let k_a2916e6875 = h_f7d4c2f367;
-        let k_a29db22f01 = h_76041d9488;
+        let k_a29db22f01 = h_b119af8eb3;
         let k_a2c4646638 = h_82dd147bac;
         let k_a2d34a5f2e = h_540112d6d4;
         let k_a2e4f5c225 = h_1093d67a32;
@@ -3872,6 +4397,7 @@ impl<T: Real> Prepared<T> {
         let k_a2f52f790a = h_9d1af5427a;
         let k_a2f530790a = h_c6dfa486a3;
         let k_a30ca48eda = h_7aa874955a;
+        let k_a3168b5925 = h_a1ed477516;
         let k_a333d7a41a = h_c8dd28b4b5;
         let k_a3863b2950 = h_8613cbbb7f;
         let k_a3973cb55f = h_556ea31412;
@@ -3890,7 +4416,7 @@ impl<T: Real> Prepared<T> {
         let h_18923b1906 = T::c(1.25) * h_bcaa8d1793;
         let h_3e5b94a610 = h_18923b1906 * h_8b261c8fda;
         let k_a53fe315ee = h_3e5b94a610;
-        let k_a55a52bd5f = h_0fd5770c57;
+        let k_a55a52bd5f = h_df0eb630a9;
         let k_a58ef0295a = h_990d467e00;
         let k_a5a236d6ca = h_44799504ba;
         let k_a5b445ee33 = h_52d35d0fca;
@@ -3902,22 +4428,25 @@ impl<T: Real> Prepared<T> {
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
         let k_a70e8336c8 = h_1a9dca8bc4;
-        let k_a721869912 = h_bde081e3b1;
+        let k_a721869912 = h_2d77c66734;
         let h_abb678d456 = T::c(0.5) * h_d20622289d;
         let k_a729aab06b = h_abb678d456;
         let h_6e848068f9 = T::c(0.5) * h_5c4b5c867f;
         let k_a729adb06b = h_6e848068f9;
+        let k_a72eb7e280 = h_cf48d756e8;
         let k_a744aac96a = h_540112d6d4;
-        let k_a74f8da00c = h_9228b79641;
+        let k_a74f8da00c = h_183f00a911;
         let k_a75efa5cad = h_a442f4294d;
+        let k_a78100c063 = h_cc670909f4;
         let k_a7c82f739e = h_e1ac83d9e3;
         let k_a80575a754 = h_2ed083a11a;
+        let k_a84bad789b = h_a583878efe;
         let k_a873340bdf = h_f1d666fb91;
         let k_a8943501d5 = h_9b7470c96f;
         let k_a8ada6b0d8 = h_c39e9ee05a;
         let k_a8b04078f2 = h_23a6866dc9;
         let k_a901066a4c = h_03f268c0cf;
-        let k_a93c2ef151 = h_5e614a8893;
+        let k_a93c2ef151 = h_d357f2ee5e;
         let k_a97a1d3b53 = h_83fc961e04;
         let k_a9d2614851 = h_8cea3b58c8;
         let h_5eedb13876 = T::c(-2.0) * h_ea4e87fba4;
@@ -3925,7 +4454,9 @@ impl<T: Real> Prepared<T> {
         let k_a9e1a8d848 = h_eaf8259476;
         let k_aa0a9b93c9 = h_c21db32db3;
         let k_aa3f85393a = h_1fe9c8964e;
+        let k_aa66f63a2f = h_9ceb1c7bd7;
         let k_aaa8d252c1 = h_a6ae022208;
+        let k_aac76134ae = h_967e269873;
         let h_c590959678 = h_18923b1906 * h_1c5445e677;
         let k_aae2d6b054 = h_c590959678;
         let k_aafd1586f2 = h_05d64175ff;
@@ -3933,8 +4464,8 @@ impl<T: Real> Prepared<T> {
         let h_2ba4d91d63 = h_0e81779363 * h_8b261c8fda;
         let k_abbd6e3830 = h_2ba4d91d63;
         let k_abd3129d44 = h_5f0591239e;
-        let h_ccf3ff8924 = -(h_8b261c8fda);
         let k_abea0571be = h_ccf3ff8924;
+        let k_ac239892cc = h_a583878efe;
         let h_77b98bcf4a = h_4c1fdecf87 * h_e440db9e8a;
         let k_ac916c491a = h_77b98bcf4a;
         let k_acc4b8ed38 = h_fc69cb6b99;
@@ -3945,10 +4476,12 @@ impl<T: Real> Prepared<T> {
         let k_ad52739ee7 = h_dde27f2adc;
         let k_ad699f47ac = h_ab6d3f46e2;
         let k_ad80eddc1c = h_7aa874955a;
-        let k_ad8558dcf3 = h_76041d9488;
+        let k_ad8558dcf3 = h_b119af8eb3;
         let k_ad8ef27374 = h_6edc083c69;
         let k_ada9c26f93 = h_fcc68df7f1;
         let k_adb6f72965 = h_e2216de3ef;
+        let k_ae0f881cf2 = h_dfefcad078;
+        let k_ae66e9f0d1 = h_3b89042094;
         let k_ae6a82fd63 = h_2d778736f7;
         let k_ae85771e5c = h_900a85d6eb;
         let k_aec4cf2af6 = h_a7a21aee2c;
@@ -3977,21 +4510,25 @@ impl<T: Real> Prepared<T> {
         let k_b28a0f3319 = h_4653e2354a;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
+        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_5824a0fae8 = h_130d0bbd52 + h_2738090a83 + h_653e6e7365 + h_8ada4f61f5
-            + h_c46e96cf7f + h_d74796b8a0 + ramp_rotary_inertia;
-        let h_7dea499595 = T::c(0.5) * h_5824a0fae8;
-        let k_b2a0e46813 = h_7dea499595;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_eea126494d = h_130d0bbd52 + h_2738090a83 + h_831629bf48 + h_ca355debad
+            + h_d1a8616304 + ramp_rotary_inertia;
+        let h_a0c5a8b51c = T::c(0.5) * h_eea126494d;
+        let k_b2a0e46813 = h_a0c5a8b51c;
         let k_b2aac63787 = h_9b7470c96f;
         let k_b2e7f52bb4 = h_1bb1e51964;
         let k_b2ef5fade5 = h_d61f59302f;
         let k_b309ba7922 = h_1fa966163a;
+        let k_b31b79b0f2 = h_a27fe9562d;
         let k_b33ab9892d = h_441376e14d;
         let k_b3839f3313 = h_19ea417e49;
+        let h_f0118d4527 = h_9c0aa16ea0 * h_ad72cd9084;
+        let k_b3939803c5 = h_f0118d4527;
         let h_2b0a5e801e = h_0931c78485 * h_e86a5d60d3;
         let k_b3cae74719 = h_2b0a5e801e;
         let k_b3cba52fa8 = h_900a85d6eb;
@@ -4005,8 +4542,9 @@ impl<T: Real> Prepared<T> {
         let k_b5aded71d3 = h_1fa966163a;
         let k_b5baa37b93 = h_b425e71853;
         let k_b5e26e4b4e = h_a9347daf04;
+        let k_b5f9776518 = h_68e780515a;
         let k_b6018118e2 = h_441376e14d;
-        let k_b650525ad5 = h_2f7f5d04af;
+        let k_b650525ad5 = h_d678dfe1a0;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let k_b674fa2d97 = h_ead249ae91;
@@ -4014,29 +4552,37 @@ impl<T: Real> Prepared<T> {
         let k_b696df116d = h_379e973181;
         let k_b6a476c0e1 = h_73eb268400;
         let k_b6b6462ce1 = h_3ad1436933;
+        let k_b6f8935a04 = h_b3b24ff9a0;
         let k_b715e98d70 = h_754b59e8f9;
+        let k_b78e246c54 = h_3c70e420e5;
+        let k_b78f3e0f5f = h_50ff316469;
         let k_b7b34a65ca = h_2c04a13e9d;
         let k_b82f97846f = rocket_mass;
         let k_b86fcd1b85 = h_7bb78a14b8;
         let h_eec5e88872 = T::c(2.5) * h_5da5c38542;
         let k_b8771838a4 = h_eec5e88872;
         let k_b8a2c31b04 = h_3bf5e1a978;
+        let k_b8a46f3458 = h_b425e71853;
+        let k_b8b103827e = h_50ff316469;
         let k_b904e7353e = h_f451fad0f5;
         let k_b922ae2bea = h_8613cbbb7f;
-        let k_b9a1838d01 = h_479ff499ff;
-        let h_49ed7eade1 = T::c(0.5) * h_c2fe4c6785;
-        let h_0f52c566bf = h_49ed7eade1 + stabilizer_mass;
-        let k_b9f6876817 = h_0f52c566bf;
+        let k_b93e6df464 = h_e1ac83d9e3;
+        let k_b9a1838d01 = h_284d867b8d;
+        let h_26ede02146 = h_bcaa8d1793 * h_e6e25ae99e * h_ea54b09f53;
+        let k_b9da967970 = h_26ede02146;
+        let h_929154a1dc = T::c(0.5) * h_d195be1430;
+        let h_0d42bc4478 = h_929154a1dc + stabilizer_mass;
+        let k_b9f6876817 = h_0d42bc4478;
         let h_40be2abc36 = h_6caf145e88 * h_ea4e87fba4;
         let k_ba2b367b01 = h_40be2abc36;
         let k_ba819e143d = h_5eab504d64;
         let k_baa6827e83 = h_4653e2354a;
         let k_bac2e540df = h_ead249ae91;
         let k_baf4a1699f = h_b8ca92e141;
+        let k_bb499d309c = h_fea8d4907f;
+        let k_bb86d09a16 = h_50ff316469;
         let k_bb99e7c4be = h_379e973181;
         let k_bc033655d8 = h_af76b66052;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
         let k_bc06b311ea = h_e998cb6d91;
         let k_bc83585cd5 = h_2c04a13e9d;
@@ -4058,7 +4604,11 @@ impl<T: Real> Prepared<T> {
         let h_385ecdd4e3 = T::c(-0.6666666666666666) * h_94b55e0a6c;
         let k_bdba4fde0d = h_385ecdd4e3;
         let k_bdd0c799d9 = h_44799504ba;
+        let k_bdd509cf08 = h_5249c27cc6;
         let k_be0e3964c4 = h_e67dad122f;
+        let k_be3bf107be = h_e52de0dffb;
+        let h_82b71ac328 = h_74616ad0fa * h_eaf8259476;
+        let k_be6961cdc1 = h_82b71ac328;
         let k_bec9be8ff2 = h_93a2b58703;
         let k_beca85d967 = h_c6cf517b3c;
         let h_76d1b5ecba = T::c(8.0) * h_026a2f59c6;
@@ -4082,6 +4632,8 @@ impl<T: Real> Prepared<T> {
         let k_bf96c186c7 = h_75a4271bc3;
         let h_ed4230c987 = T::c(0.6666666666666666) * h_05d64175ff;
         let k_bf9f74fa1d = h_ed4230c987;
+        let h_c1fb0e7ba3 = h_124c95dbff * h_9c111d6ea0;
+        let k_bfae3052d9 = h_c1fb0e7ba3;
         let k_bfdd0057eb = h_39e0d39291;
         let k_bfe710bc87 = h_93754b7d36;
         let k_bfe7d9b98b = h_754b59e8f9;
@@ -4090,22 +4642,24 @@ impl<T: Real> Prepared<T> {
         let k_c00d7fa1d2 = h_30681fcf3b;
         let k_c02b992ad2 = h_de327b421c;
         let k_c030113653 = h_c590959678;
-        let k_c08a727705 = h_538734e2e8;
+        let k_c08a727705 = h_92660dd4c8;
         let h_513145bb64 = -(h_77c7027acc);
         let k_c0957c63aa = h_513145bb64;
         let h_9bbe20fdc1 = -(h_757b781cd7);
         let k_c0958163aa = h_9bbe20fdc1;
         let k_c09c13d2f9 = h_253982a8f0;
         let k_c0c6294a3b = h_8e93894dd7;
+        let k_c0dc0a7af8 = h_6b0dcdeff3;
         let k_c0f7b819ae = h_596ee6282e;
         let k_c122933a2a = h_c39e9ee05a;
         let k_c130b6fd2d = h_ca53d53ba2;
-        let k_c157257ba1 = h_9228b79641;
+        let k_c157257ba1 = h_183f00a911;
         let k_c197995734 = h_93a2b58703;
         let k_c1be1e3a4f = h_fc69cb6b99;
         let k_c21836681c = h_49a7110022;
+        let k_c24c7e89ef = h_ce86239625;
         let k_c2a9491ce2 = pivot_x;
-        let k_c2ad3bb627 = h_159ac5c71e;
+        let k_c2ad3bb627 = h_8fd048cb3f;
         let k_c30d96166f = h_e9968ce2cf;
         let k_c333de4ca4 = h_d61f59302f;
         let k_c33bf75098 = h_8613cbbb7f;
@@ -4115,7 +4669,7 @@ impl<T: Real> Prepared<T> {
         let h_54f0dfd3a8 = T::c(0.5) * ramp_rotary_inertia;
         let k_c42f4d2f60 = h_54f0dfd3a8;
         let k_c46c9230f8 = h_540112d6d4;
-        let k_c4724de78c = h_371c541752;
+        let k_c4724de78c = h_2734c248eb;
         let k_c4f17aa050 = h_dde27f2adc;
         let k_c4f9586fb4 = h_2a37935f40;
         let k_c597f45318 = h_93a2b58703;
@@ -4133,6 +4687,7 @@ impl<T: Real> Prepared<T> {
         let k_c7b8a03f1c = h_eec5e88872;
         let k_c7e548ee26 = h_9b7470c96f;
         let k_c839033159 = h_ecd93affec;
+        let k_c864c5bdd1 = h_967e269873;
         let k_c86c5e94e4 = h_1fa966163a;
         let k_c8c75b929b = h_f7d4c2f367;
         let k_c8e055d6c3 = h_345afcba9b;
@@ -4146,6 +4701,7 @@ impl<T: Real> Prepared<T> {
         let h_8d3adc5ea2 = h_b06d0771bb + h_cd4f6a3a17;
         let h_63044fe08c = h_0cff2d90ec * h_8d3adc5ea2;
         let k_c94799ad38 = h_63044fe08c;
+        let k_c956b57f5f = h_b425e71853;
         let k_c977c8052f = h_b360720db3;
         let k_c981b1acdf = rocket_mass;
         let k_c9f451044a = h_0cf36bf1b6;
@@ -4156,8 +4712,10 @@ impl<T: Real> Prepared<T> {
         let k_cb9b4496ad = h_eaf8259476;
         let k_cbcdbbdbb5 = h_5bb84011e8;
         let k_cbe134c271 = h_e1ac83d9e3;
+        let k_cbe9883063 = h_1c5445e677;
         let k_cbf2d4d4b0 = h_7d11c75ab2;
         let k_cc093b4c23 = h_e9968ce2cf;
+        let k_cc15ee85b6 = h_b3b24ff9a0;
         let k_cc1c3af362 = h_25f317680f;
         let k_cc5a7416c1 = h_1fe9c8964e;
         let k_cc6b2f2a40 = h_fd0377f9a5;
@@ -4166,10 +4724,12 @@ impl<T: Real> Prepared<T> {
         let k_ccb8e47740 = h_25f317680f;
         let k_ccd3d96822 = h_fcc68df7f1;
         let k_ccde28fc03 = h_0b11dfcc6e;
-        let k_cce612c41f = h_2f7f5d04af;
+        let k_cce612c41f = h_d678dfe1a0;
         let k_ccf1bcf26a = h_698379627f;
         let k_cd1a253356 = h_93754b7d36;
         let k_cd4fcb98d1 = h_a80d2eb0ea;
+        let k_cd90c39e2a = h_fea8d4907f;
+        let h_813c2804ce = cm_height + pivot_z;
         let k_cdabd7030d = h_813c2804ce;
         let k_cddafacb85 = h_4cf4058622;
         let k_cdf0796049 = h_9cef4bb687;
@@ -4178,8 +4738,16 @@ impl<T: Real> Prepared<T> {
         let k_cec22c9b76 = h_0ca4fa3d43;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cf28f59bf6 = h_5b6a906137;
-        let k_cf5ce8824f = h_9228b79641;
+        let k_cf5ce8824f = h_183f00a911;
+        let k_cf83b54be7 = h_6c1cb0307d;
         let k_cfa2dd89f9 = stabilizer_mass;
+        let h_62c0d42052 = h_63888e0620 * h_fd98d52f0c;
+        let h_7ff2c6e0df = T::c(0.003703703703703704) * h_359ad18803;
+        let h_8f71de86e7 = T::c(-0.001851851851851852) * h_084f8f2b6c;
+        let h_0357430a59 = h_7ff2c6e0df + h_8f71de86e7;
+        let h_c40518a7d8 = h_0357430a59 * ramp_length;
+        let h_d13bd1eba7 = h_62c0d42052 + h_c40518a7d8;
+        let k_cfb6379493 = h_d13bd1eba7;
         let k_cfd03aa9f9 = h_eaf8259476;
         let k_d02fbefa6a = h_cfb933c616;
         let k_d060d11d1b = h_44799504ba;
@@ -4187,6 +4755,7 @@ impl<T: Real> Prepared<T> {
         let k_d09bc99521 = h_1397b186ba;
         let h_4d29850c4a = h_ceedb3b6aa * h_f14d3853ae;
         let k_d0a54f25ea = h_4d29850c4a;
+        let k_d0bc5bca54 = h_b425e71853;
         let k_d0e18bd309 = h_196294d4d8;
         let k_d0ff7c2d43 = h_eaf8259476;
         let k_d163bf99ba = h_7aa874955a;
@@ -4200,6 +4769,13 @@ impl<T: Real> Prepared<T> {
         let k_d208c2285c = h_698379627f;
         let k_d20d2649fa = h_90b833db02;
         let k_d22e8b421e = h_b77da8a9bc;
+        let h_0951549996 = T::c(-0.000462962962962963) * h_95918b3ab5;
+        let h_a31c86e113 = T::c(-0.0020833333333333333) * h_3385f891fd;
+        let h_f2f0c14c8f = h_0951549996 + h_a31c86e113;
+        let h_c40c0dd4c4 = h_f2f0c14c8f * ramp_length;
+        let h_db8176b772 = T::c(0.002777777777777778) * h_5449083f9b;
+        let h_976882eab4 = h_c40c0dd4c4 + h_db8176b772;
+        let k_d26d899153 = h_976882eab4;
         let k_d26fec50c7 = h_a442f4294d;
         let k_d27ffe897c = h_b5d1722200;
         let k_d2cfab1501 = support_d;
@@ -4213,9 +4789,13 @@ impl<T: Real> Prepared<T> {
         let k_d38371205f = h_c6dfa486a3;
         let h_6c626b35f1 = h_3aca476933 * h_3d4163b9a1;
         let k_d388bfedf5 = h_6c626b35f1;
+        let k_d3e853c81b = h_37d2a837ce;
         let k_d3fd621ad5 = h_b77da8a9bc;
         let k_d42edbab12 = h_09357e1253;
         let k_d441080b5d = h_fd05bda47b;
+        let h_104dd2fd96 = T::c(0.005555555555555556) * pivot_x;
+        let h_0c36fab543 = h_104dd2fd96 * h_124c95dbff;
+        let k_d47215e185 = h_0c36fab543;
         let k_d4cd05e68b = h_698379627f;
         let k_d4e9d0d5ba = h_7ce26fc73f;
         let k_d5439108b3 = h_63044fe08c;
@@ -4223,9 +4803,13 @@ impl<T: Real> Prepared<T> {
         let k_d579f5abd4 = h_0fdc1c6221;
         let k_d58e539953 = h_5f9a0f3b0e;
         let k_d594d0f521 = h_a80d2eb0ea;
+        let h_2a2d7c7410 = T::c(-0.003703703703703704) * h_b68f513f2c;
+        let k_d5ae7d5351 = h_2a2d7c7410;
         let k_d610ea13f6 = h_1fa966163a;
         let k_d61bf0a419 = h_eaf8259476;
         let k_d679fb499b = h_55d465cb1d;
+        let h_5c735060f5 = T::c(0.013888888888888888) * h_06eb41cb9e;
+        let k_d6b80586d1 = h_5c735060f5;
         let h_f9214550ad = T::c(-0.5) * h_9bcff3da55;
         let k_d6babc0865 = h_f9214550ad;
         let k_d6cd0f5195 = h_900a85d6eb;
@@ -4236,37 +4820,47 @@ impl<T: Real> Prepared<T> {
         let h_e938e1633e = h_1b32a7be8f * h_1fe9c8964e;
         let k_d7aee0bfb2 = h_e938e1633e;
         let k_d7cfafd176 = h_2c04a13e9d;
+        let k_d7d4b86fd6 = h_ae52980232;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
         let k_d7fdb97abd = h_2ba4d91d63;
+        let h_a12c97fc10 = h_3211f27028 * ramp_modulus;
+        let h_9e93efde0f = h_14e139d590 * h_a12c97fc10;
         let h_189f0cc876 = T::c(8.0) * h_018f909414;
-        let h_cae82f71de = h_14e139d590 * h_3211f27028;
-        let h_b325275d17 = h_189f0cc876 + h_cae82f71de + h_d3552b702b;
-        let h_d12d2c72f5 = h_b325275d17 * h_c0a22ca4b2;
-        let k_d80845bf63 = h_d12d2c72f5;
-        let k_d821540df5 = h_53c72dddac;
+        let h_accdc2c5ba = h_189f0cc876 + h_d3552b702b;
+        let h_a6e9ea6c25 = h_accdc2c5ba * ramp_modulus;
+        let h_af0b4e320f = h_9e93efde0f + h_a6e9ea6c25;
+        let h_2621500ee3 = h_af0b4e320f * ramp_area_moment;
+        let k_d80845bf63 = h_2621500ee3;
+        let k_d821540df5 = h_af6d9f04d4;
         let k_d8321e47fb = h_a7a21aee2c;
+        let k_d8360b1b79 = h_ae52980232;
+        let k_d868aff87f = h_d7f96de9b1;
         let k_d897efa7d7 = h_7cad836284;
         let h_eb2ee46a1b = T::c(-2.0) * h_0b5647693e;
         let k_d8d1ddaf3c = h_eb2ee46a1b;
-        let k_d8e1181116 = h_9228b79641;
-        let k_d90c0149f2 = h_9228b79641;
+        let k_d8e1181116 = h_183f00a911;
+        let k_d90c0149f2 = h_183f00a911;
         let k_d916f1b26c = h_3a0d89721b;
         let k_d91bcf94ed = h_b832050000;
         let k_d91c055de6 = h_441376e14d;
+        let h_be5f7d8fb0 = h_50ff316469 * h_91e3ee4cc8;
+        let k_d95365bdd6 = h_be5f7d8fb0;
         let h_33a2ab1bf2 = friction * h_eaf8259476;
         let k_d96943e13d = h_33a2ab1bf2;
-        let k_d977a7d022 = h_6bec8323d7;
+        let k_d977a7d022 = h_36b281030b;
         let k_d9881b7c82 = h_a7a21aee2c;
+        let h_3f18e339c3 = h_87b5010288 * h_ce86239625;
+        let k_d9986da87e = h_3f18e339c3;
         let k_d99be8af0d = h_83fc961e04;
-        let k_d9b541a5e7 = h_9228b79641;
+        let k_d9b541a5e7 = h_183f00a911;
         let k_d9cbefbb11 = h_345afcba9b;
         let k_da2196dc10 = h_cc9863f4d9;
         let k_da2264d9f3 = h_b9f6f318de;
         let k_da40cb7ed8 = h_46250bcef0;
         let h_f93c52f581 = h_1c989b0a32 * rocket_mass;
         let k_da5fdf36eb = h_f93c52f581;
-        let h_56b66b8d62 = turret_mass * turret_x;
+        let k_dac61c73ce = h_102ab52074;
         let k_db2075f090 = h_56b66b8d62;
         let h_6e73ca8550 = h_7b5ba6b277 * h_86760de487;
         let k_db7bd9c87a = h_6e73ca8550;
@@ -4276,16 +4870,19 @@ impl<T: Real> Prepared<T> {
         let h_324c479944 = h_2a65b5c857 * h_e440db9e8a;
         let k_dc4f74b821 = h_324c479944;
         let k_dc5ca4e892 = h_e4eccca770;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
+        let k_dc6352eff4 = h_fea8d4907f;
         let k_dc8f9ac65b = h_a442f4294d;
         let k_dc9e21ad06 = h_4653e2354a;
+        let k_dca7874570 = h_37d2a837ce;
         let k_dcad219a33 = h_3bf5e1a978;
         let k_dcd885b2cc = h_7cad836284;
         let k_dce35659e7 = h_86d21bd369;
+        let k_dce8b82128 = h_b6da1b15cf;
         let k_dcf30f1f3f = h_2c04a13e9d;
+        let k_dd28394627 = h_c21db32db3;
         let k_dd41010899 = h_85c3c78ec7;
         let k_dd6935b102 = h_46250bcef0;
         let k_dd80085506 = h_cc9863f4d9;
@@ -4293,11 +4890,16 @@ impl<T: Real> Prepared<T> {
         let k_de287b2da9 = h_eaf8259476;
         let h_c5fa4e5c02 = h_7b5ba6b277 * h_964efbff0e;
         let k_de6dc5f07f = h_c5fa4e5c02;
-        let h_0fa311d47b = T::c(-8.0) * h_018f909414;
-        let h_a0431c239e = h_3211f27028 * h_a32c7f28f6;
-        let h_1e7f0739f2 = h_0fa311d47b + h_a0431c239e;
-        let h_9bf11c0d1a = h_1e7f0739f2 * h_c0a22ca4b2;
-        let k_deb73568ea = h_9bf11c0d1a;
+        let k_dea334e33e = h_f0118d4527;
+        let h_a8579a599b = T::c(2.0) * h_2318376db4;
+        let h_42a3eea789 = h_a8579a599b + h_ccf3ff8924;
+        let k_deb1e90583 = h_42a3eea789;
+        let h_9396b44729 = h_a12c97fc10 * h_a32c7f28f6;
+        let h_c38c994dc5 = T::c(-8.0) * h_018f909414 * ramp_modulus;
+        let h_21e58c6a1c = h_9396b44729 + h_c38c994dc5;
+        let h_bcb4cf54b7 = h_21e58c6a1c * ramp_area_moment;
+        let k_deb73568ea = h_bcb4cf54b7;
+        let k_dec4c7a86d = h_29f84d5c66;
         let k_df00469345 = h_e8ed1d723c;
         let k_df04ddfc17 = h_ecfeaa9c01;
         let h_2d89bf57d0 = T::c(1.3333333333333333) * h_026a2f59c6;
@@ -4325,7 +4927,7 @@ impl<T: Real> Prepared<T> {
         let k_e03f18bdfc = h_9a95f47ace;
         let k_e042b521ae = h_754b59e8f9;
         let k_e0f09dceb3 = h_717b46ffc6;
-        let k_e12107b272 = h_c85fce71c3;
+        let k_e12107b272 = h_4c2ecb0c16;
         let k_e140668402 = h_fa7e32e61d;
         let k_e1763dca8a = h_ed4a788427;
         let k_e18119ceb1 = h_8cea3b58c8;
@@ -4333,6 +4935,7 @@ impl<T: Real> Prepared<T> {
         let k_e1bf62cdb8 = h_30681fcf3b;
         let k_e1c42cc68b = h_f4406a919f;
         let k_e245a5f39c = h_2f27bade35;
+        let k_e2906ace47 = h_be5c70629c;
         let k_e2b3ebd192 = h_c21db32db3;
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e30b491bf9 = h_93a2b58703;
@@ -4340,11 +4943,14 @@ impl<T: Real> Prepared<T> {
         let k_e30b800850 = h_5484a1cc7e;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
+        let h_2ff592fd5f = h_5249c27cc6 * h_fe518310ef;
+        let k_e390c9e664 = h_2ff592fd5f;
         let k_e3b25b00cd = h_9a95f47ace;
         let k_e3d160843c = h_abb678d456;
         let k_e3d163843c = h_6e848068f9;
         let k_e3ec7d3052 = h_056a8c2f00;
-        let k_e4c7ca6ad2 = h_5824a0fae8;
+        let k_e3eed316fa = h_5249c27cc6;
+        let k_e4c7ca6ad2 = h_eea126494d;
         let k_e4c94ebb4b = h_9b7470c96f;
         let k_e4d107f69f = h_4d5117d961;
         let k_e4e5e81431 = h_b8ca92e141;
@@ -4352,17 +4958,18 @@ impl<T: Real> Prepared<T> {
         let k_e545703fc9 = h_7aa874955a;
         let k_e569ae6098 = h_f8f11d3355;
         let k_e56fa9a832 = h_8e93894dd7;
+        let k_e5a2f0beb9 = h_e1ac83d9e3;
         let k_e5ac9ee2c2 = h_379e973181;
         let k_e5b6f3d004 = h_127b156fd8;
-        let h_a058be7aed = -(h_2b5edd82ea);
-        let h_a94cd875bd = h_0aad632840 + h_a058be7aed;
-        let h_43a4ecb563 = gravity * h_a94cd875bd;
-        let h_37b8bc655b = h_43a4ecb563 + h_8beadce0a3;
-        let k_e5eb0af87c = h_37b8bc655b;
+        let h_7ab6fa944f = gravity * h_fa6b9ba19e;
+        let k_e5eb0af87c = h_7ab6fa944f;
         let k_e5f2d1dc06 = h_23a6866dc9;
         let k_e5f978e7fe = h_345afcba9b;
+        let h_32e5123275 = h_104dd2fd96 * h_ad72cd9084;
+        let k_e5feaeeaca = h_32e5123275;
         let k_e6318cdd23 = h_2f27bade35;
         let k_e639e5f962 = h_9fe860d46c;
+        let k_e63c9d814c = pivot_x;
         let k_e6512698e3 = h_fd05bda47b;
         let k_e6de8be0db = h_d976b2699b;
         let k_e748e630f6 = h_1fe9c8964e;
@@ -4387,6 +4994,7 @@ impl<T: Real> Prepared<T> {
         let h_80fbbd769f = h_bcaa8d1793 * pivot_z;
         let k_e96dc43e5e = h_80fbbd769f;
         let k_e9a7b265ed = h_2f27bade35;
+        let k_e9eac14670 = h_28ff45f1e4;
         let k_e9ee60aac2 = h_1bad099c27;
         let k_ea2626b44b = rocket_mass;
         let k_ea32e1e4be = h_4e57612d67;
@@ -4398,6 +5006,8 @@ impl<T: Real> Prepared<T> {
         let k_eab03f89c5 = h_f490559b3d;
         let k_eac0a45ebe = h_e67dad122f;
         let k_eacd1c3d63 = h_8aba3ea3e7;
+        let h_8e309e68db = h_680523816a * h_e440db9e8a;
+        let k_ead522616b = h_8e309e68db;
         let k_eadc92f916 = h_6edc083c69;
         let k_eb267aa945 = h_c39e9ee05a;
         let k_eb4308d7f8 = h_34f3e761a3;
@@ -4405,26 +5015,30 @@ impl<T: Real> Prepared<T> {
         let k_eba127038e = h_3bf5e1a978;
         let k_ebbe50a748 = h_c39e9ee05a;
         let k_ec1f0fcb94 = h_f8899adb34;
-        let h_f2339c9cdb = cm_height * h_8f21f83c47;
-        let k_ec3b1cb028 = h_f2339c9cdb;
+        let k_ec300344db = h_24e45023a5;
+        let k_ec39b26403 = h_b6da1b15cf;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
         let k_ec57a4f33a = h_39e0d39291;
         let h_890b7ebfd9 = h_21092b5408 * h_964efbff0e;
         let k_ecbdc7b6e4 = h_890b7ebfd9;
         let k_ecc1ab44e5 = h_1fa966163a;
         let k_ecdcb3104f = h_3e5b94a610;
         let k_ece7255e59 = h_4a356643be;
-        let h_cf764a7601 = h_ed4a788427 * h_fd0377f9a5;
-        let k_ed0b0acfbb = h_cf764a7601;
+        let h_5edab910c0 = h_612ba13bbd * h_83fc961e04;
+        let k_ed0b0acfbb = h_5edab910c0;
         let h_45c74def41 = T::c(-2.0) * h_0b606b693e;
         let k_ed3426c91d = h_45c74def41;
+        let k_ed3f584eb4 = h_b3b24ff9a0;
         let k_eda7437210 = h_23a6866dc9;
         let k_edb0b3ed38 = h_08e79b602d;
         let k_edcb669eb0 = h_4cf4058622;
         let k_ee4468edee = h_19ea417e49;
         let k_ee5f802e8b = pivot_z;
         let k_ee9552a6ff = h_4f524d5f4b;
-        let k_ee9d630894 = h_f03b9909e8;
-        let k_eeb39407cd = h_0fd5770c57;
+        let k_ee9d630894 = h_63b9e7bc90;
+        let k_eeb39407cd = h_df0eb630a9;
         let k_eecb5e70a6 = h_b8ca92e141;
         let k_ef0be79151 = h_19ea417e49;
         let k_ef1f730513 = h_a576742fb4;
@@ -4434,6 +5048,8 @@ impl<T: Real> Prepared<T> {
         let k_ef96fb666f = h_a834422dc1;
         let k_efa2179afd = h_03f268c0cf;
         let k_f01a36cbc1 = h_ecd93affec;
+        let k_f01f5390f8 = h_65c3f1d479;
+        let k_f025c14170 = h_42a3eea789;
         let k_f02a966a14 = h_b9f6f318de;
         let k_f03dab91cc = h_19ea417e49;
         let h_39dc285618 = h_11e022e735 * pivot_z;
@@ -4441,7 +5057,8 @@ impl<T: Real> Prepared<T> {
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0ec9c1c57 = h_45b443cda4;
         let k_f13360288e = h_d4ee8d9039;
-        let k_f165a60a86 = h_9228b79641;
+        let k_f165a60a86 = h_183f00a911;
+        let k_f16d5d0eb5 = h_ccf3ff8924;
         let k_f17eb435c7 = h_41465c8c5b;
         let k_f21c74fcf0 = h_967e269873;
         let h_217b4665ee = T::c(1.3333333333333333) * h_1ca81c5b93;
@@ -4466,6 +5083,7 @@ impl<T: Real> Prepared<T> {
         let h_f3b4f2077a = h_3ab6ada63f + h_7d85398c83;
         let k_f256e709e3 = h_f3b4f2077a;
         let k_f282239c78 = h_50ff316469;
+        let k_f293165d70 = h_50ff316469;
         let k_f2a089085f = h_3bf5e1a978;
         let k_f2db654d27 = h_8e93894dd7;
         let k_f2db674d27 = h_c21db32db3;
@@ -4473,18 +5091,18 @@ impl<T: Real> Prepared<T> {
         let k_f31cc62518 = h_61acfee444;
         let k_f33ed495dd = h_5f0591239e;
         let k_f38aff52f4 = h_06176c3fc3;
-        let k_f398b60651 = h_159ac5c71e;
+        let k_f398b60651 = h_8fd048cb3f;
         let k_f3e4fdd06e = h_a9347daf04;
         let k_f3fdd01bad = h_ead249ae91;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
-        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
-        let k_f41070ea3a = h_5ca9f02105;
+        let h_c141a87293 = T::c(0.5) * h_ca355debad;
+        let k_f41070ea3a = h_c141a87293;
+        let k_f430c1a178 = h_50ff316469;
         let k_f432adbce5 = h_2f27bade35;
-        let k_f436c67dbf = h_159ac5c71e;
+        let k_f436c67dbf = h_8fd048cb3f;
         let h_9c57153ca8 = -(h_7228565c2c);
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
+        let k_f48c188f34 = h_12b50a1d31;
         let h_3ec948faca = h_4240fedbe2 + h_83bdc7e10c;
         let h_bf6bffef2a = h_3ec948faca * rocket_mass;
         let k_f498e2a229 = h_bf6bffef2a;
@@ -4492,29 +5110,33 @@ impl<T: Real> Prepared<T> {
         let k_f51080af73 = h_698379627f;
         let k_f522284fd5 = h_75a4271bc3;
         let k_f540d43c6b = h_890b7ebfd9;
+        let k_f5730520eb = h_6bb6768db4;
         let k_f5d6505247 = h_4cf4058622;
         let k_f62689ee55 = h_05d64175ff;
         let k_f6268eee55 = h_379e973181;
         let k_f6268fee55 = h_540112d6d4;
+        let k_f70e3de31a = h_5249c27cc6;
         let k_f75c08eecb = h_a78c525189;
+        let k_f75fb921cf = h_c21db32db3;
         let k_f76304e467 = h_253982a8f0;
         let k_f784cfb1a4 = rocket_mass;
-        let k_f7aeb1761d = h_2f7f5d04af;
+        let k_f7aeb1761d = h_d678dfe1a0;
         let k_f7c61e6674 = h_3b03d724de;
+        let h_76db9d6a7f = T::c(0.006944444444444444) * h_06eb41cb9e;
+        let k_f86afeed7e = h_76db9d6a7f;
         let k_f88c00d833 = h_f5919d3320;
         let k_f8d5ef8a2f = h_f4406a919f;
         let k_f92ba4686b = h_4d29850c4a;
         let k_f9b7feb03a = h_4e1477f24d;
         let k_f9c5f00009 = h_3aca476933;
-        let h_1f3b511ea5 = carriage_mass + chassis_mass;
-        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_c1652061af = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a8f5659d33;
-        let h_f3785bf74f = gravity * h_c1652061af;
-        let h_9b8d28f2cb = h_a8095d87f3 + h_f3785bf74f;
-        let k_f9d9faa03c = h_9b8d28f2cb;
-        let k_fa251d9597 = h_538734e2e8;
+        let h_24746e29c4 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_f5b5715b72;
+        let h_9fb40af3d1 = gravity * h_24746e29c4;
+        let k_f9d9faa03c = h_9fb40af3d1;
+        let k_fa251d9597 = h_92660dd4c8;
         let k_fa2e552ae6 = h_a9347daf04;
         let k_fa7ef6d995 = h_253982a8f0;
         let h_131c27094f = T::c(0.5) * carriage_mass;
@@ -4530,12 +5152,10 @@ impl<T: Real> Prepared<T> {
         let k_fb84dd09cd = h_e11df2b39a;
         let k_fbb3d2a243 = h_9b7470c96f;
         let k_fbbb33e5cd = h_c3a3ab7bb5;
-        let h_56bb0ae0cf = -(h_f340b20428);
-        let h_8d4bea9a62 = h_42d3ff96dd + h_56bb0ae0cf;
-        let h_5836fca38a = gravity * h_8d4bea9a62;
-        let h_a677969e0b = h_5836fca38a + h_7aa874955a;
-        let k_fbef89d92a = h_a677969e0b;
+        let h_5a6a541d38 = gravity * h_74ee297cf5;
+        let k_fbef89d92a = h_5a6a541d38;
         let k_fbf8295193 = h_19ea417e49;
+        let k_fc04df5a0e = h_0c36fab543;
         let k_fc3c915370 = h_5f9a0f3b0e;
         let h_0d075197a8 = T::c(-4.0) * h_3c4c718d7f;
         let k_fc3e4f9449 = h_0d075197a8;
@@ -4547,12 +5167,14 @@ impl<T: Real> Prepared<T> {
         let h_d29d65d1a7 = h_27b7ec5f93 * rocket_mass;
         let k_fc4626924c = h_d29d65d1a7;
         let k_fc605fe0f6 = h_7d18d35ab2;
-        let k_fcb1caf873 = h_159ac5c71e;
+        let k_fcb1caf873 = h_8fd048cb3f;
         let k_fcb7f5754f = h_4cf4058622;
         let k_fcb9820b76 = h_ead249ae91;
         let k_fcc6c6df93 = h_0173152e12;
+        let k_fd0da5a626 = h_e1ac83d9e3;
         let k_fd479e3893 = h_c23565c7fd;
         let k_fd546d821d = h_ca53d53ba2;
+        let k_fda0a393e7 = h_1b85863221;
         let k_fdc52e4e6e = h_900a85d6eb;
         let k_fdc53046ce = h_4f6e71a2e4;
         let k_fddf88ba2f = h_44799504ba;
@@ -4613,6 +5235,7 @@ impl<T: Real> Prepared<T> {
             k_00f132f3ba,
             k_01357fdc48,
             k_013712d27e,
+            k_013d960b9e,
             k_017f837665,
             k_018616d2d6,
             k_01b7320a24,
@@ -4632,6 +5255,7 @@ impl<T: Real> Prepared<T> {
             k_0329b3ba4b,
             k_0363a7f8f7,
             k_0374d57326,
+            k_038ef21b5d,
             k_03cd25e58a,
             k_03ea9bdd47,
             k_041f793dc1,
@@ -4640,10 +5264,13 @@ impl<T: Real> Prepared<T> {
             k_04aa46fcb2,
             k_04b63daa19,
             k_04bedb568e,
+            k_04c0072c97,
             k_04c434b39d,
             k_04cb4e0514,
             k_0511939789,
+            k_0515e99716,
             k_056f770040,
+            k_05702e936a,
             k_0572cd2d7c,
             k_05931fafab,
             k_05ecfd07e1,
@@ -4655,8 +5282,10 @@ impl<T: Real> Prepared<T> {
             k_06acdb43e6,
             k_06c38d7605,
             k_070eaa88dd,
+            k_072f79c203,
             k_073c9940a3,
             k_0767f040c1,
+            k_07746b9aca,
             k_0776d80225,
             k_0809e16639,
             k_081556eedb,
@@ -4664,13 +5293,16 @@ impl<T: Real> Prepared<T> {
             k_081ca9cc95,
             k_08571d6fec,
             k_086ac414e7,
+            k_088aec5db3,
             k_08b8637620,
             k_08cd940edb,
             k_08cd970edb,
+            k_08f185a030,
             k_08f56fd5d9,
             k_091bc56dab,
             k_095d80ee9b,
             k_095d85ee9b,
+            k_09b2710b54,
             k_09eb07ce1f,
             k_09fbdbfa54,
             k_09fbdcfa54,
@@ -4679,6 +5311,7 @@ impl<T: Real> Prepared<T> {
             k_0b01c1cdc1,
             k_0b13fd913f,
             k_0b311b9df4,
+            k_0b3d35e9bf,
             k_0b6566c01d,
             k_0b8425e1a4,
             k_0be2a7dd61,
@@ -4692,14 +5325,18 @@ impl<T: Real> Prepared<T> {
             k_0c9f34f252,
             k_0cb0fa596a,
             k_0cb46b2a72,
+            k_0cd7ffa5f5,
             k_0cdcb5be7e,
             k_0ce4bd98d8,
             k_0ceb4fbc0f,
+            k_0d22f29a9e,
             k_0d29bda6a9,
+            k_0d31436bb5,
             k_0d406c8081,
             k_0d4e407c53,
             k_0d5232f899,
             k_0d7ca13f0e,
+            k_0d8cd24ee5,
             k_0dbc9de5bf,
             k_0dc3157015,
             k_0dc5d9b788,
@@ -4708,9 +5345,12 @@ impl<T: Real> Prepared<T> {
             k_0e4dcd9ec1,
             k_0eaedb3bf4,
             k_0ed57f9881,
+            k_0ef5680f0e,
             k_0f16193717,
+            k_0f2258f9da,
             k_0f801711b1,
             k_0f93822c32,
+            k_0fb4a2527d,
             k_0ff84f286e,
             k_101f9c0803,
             k_10223adad1,
@@ -4718,7 +5358,10 @@ impl<T: Real> Prepared<T> {
             k_10d66b730b,
             k_10f0915e61,
             k_11642986a3,
+            k_116ec0026a,
+            k_11764983bc,
             k_118313e598,
+            k_11c110063e,
             k_11c8dfe53e,
             k_11d07018d4,
             k_11eb049cb9,
@@ -4731,6 +5374,7 @@ impl<T: Real> Prepared<T> {
             k_1320c5a998,
             k_133c0715c6,
             k_1367937697,
+            k_1379bf2afc,
             k_139b7cbc77,
             k_139b7dbc77,
             k_13a31f3beb,
@@ -4740,10 +5384,12 @@ impl<T: Real> Prepared<T> {
             k_1410ed599e,
             k_1413006073,
             k_1437adb573,
+            k_1453737f57,
             k_14feb79435,
             k_152656c4a9,
             k_15766d7e17,
             k_158cfa3321,
+            k_15ea57130f,
             k_16257770e1,
             k_16257c70e1,
             k_1651644750,
@@ -4752,6 +5398,7 @@ impl<T: Real> Prepared<T> {
             k_16ae257d47,
             k_17245e4c13,
             k_173b5019b1,
+            k_180dae53b8,
             k_1815898938,
             k_18158a8938,
             k_1821bbe64f,
@@ -4759,19 +5406,25 @@ impl<T: Real> Prepared<T> {
             k_1873fec88e,
             k_187dce7e50,
             k_18865c26c1,
+            k_18b3016659,
             k_18cbe031ae,
             k_18cbe231ae,
             k_18d9b34e8f,
+            k_190b68df9b,
             k_1975ece2f7,
             k_1985294a30,
             k_1988b57799,
             k_19c1bbb681,
             k_19cb2e1bee,
             k_19de5a7bb2,
+            k_19e3a5b866,
             k_19ec1b4775,
+            k_19ece3fdb3,
+            k_1a487bd2b4,
             k_1a5b18f26d,
             k_1a87b82ce1,
             k_1a895a0da5,
+            k_1acdb31fe8,
             k_1b21118884,
             k_1b2fc87421,
             k_1b2fcd7421,
@@ -4784,11 +5437,13 @@ impl<T: Real> Prepared<T> {
             k_1bf6c900c3,
             k_1c101862f3,
             k_1c58e30915,
+            k_1c92327cd8,
             k_1c9f112294,
             k_1ca7100310,
             k_1cb0ef5f6c,
             k_1cfad19098,
             k_1cfd31ccc9,
+            k_1d06925f81,
             k_1d6147ad06,
             k_1d6d8a2834,
             k_1da995942e,
@@ -4797,27 +5452,38 @@ impl<T: Real> Prepared<T> {
             k_1e6043be8d,
             k_1e952afa42,
             k_1eae9893f5,
+            k_1f2c1fffb1,
+            k_1f3287000e,
             k_1f3e34f162,
             k_1f4079c927,
             k_1f683f7bae,
             k_1fc81d511e,
             k_202bd5cc1d,
+            k_204791d4e3,
             k_20521b5006,
             k_2094d14150,
             k_20b94f6a85,
+            k_20c9b05873,
             k_210eb63f0c,
+            k_21186def1d,
+            k_211c0b5a43,
             k_213e583594,
             k_21599d2509,
             k_22275c7875,
+            k_223cf8eb7a,
             k_223ee1ddf9,
+            k_224b5b7ebe,
             k_225aa0637c,
             k_2263db2cea,
             k_227054dc41,
+            k_2294cf5907,
             k_22a698147f,
             k_22c4307e09,
             k_22f4771cc2,
             k_22fd526e1f,
+            k_2350d2fea2,
             k_23678623fe,
+            k_2381e9b372,
             k_23b6cd8c0b,
             k_23d5f9ab6c,
             k_244e63b195,
@@ -4834,6 +5500,7 @@ impl<T: Real> Prepared<T> {
             k_2683a39f93,
             k_26b1df5527,
             k_270f122ae3,
+            k_271701366f,
             k_271c98a8f1,
             k_2734f54e12,
             k_2743ecd7ab,
@@ -4847,13 +5514,16 @@ impl<T: Real> Prepared<T> {
             k_285019d019,
             k_28628c9add,
             k_2867511c3d,
+            k_289ca733d0,
             k_289f0afcd7,
             k_28a4b0c671,
             k_28ca603269,
             k_28f42fa311,
             k_28fb5c95eb,
+            k_293b0a6e39,
             k_298f0e6946,
             k_29f3329713,
+            k_2a0dbdb68f,
             k_2a13834dc6,
             k_2a530f2bc1,
             k_2a6a576d20,
@@ -4863,10 +5533,13 @@ impl<T: Real> Prepared<T> {
             k_2b4df59d70,
             k_2ba6ab4270,
             k_2c49aa6c3c,
+            k_2c65eb76a9,
             k_2c783f7ef9,
             k_2ca81965a9,
+            k_2cb9cd8aa1,
             k_2ccb95f0ec,
             k_2cf5013fe1,
+            k_2cfa58ba6d,
             k_2d024efab9,
             k_2d061f8568,
             k_2d424b9b9a,
@@ -4889,20 +5562,32 @@ impl<T: Real> Prepared<T> {
             k_2fc01ee29a,
             k_2fc1a80b1e,
             k_2fdbc31d44,
+            k_2fe552739f,
             k_30322088f1,
             k_308498206e,
             k_30d9bc18fc,
             k_3116124500,
             k_316277ccee,
             k_31778998b7,
+            k_31dcc76c2e,
             k_324e1e970e,
             k_32ab4a2213,
             k_32b605eaf4,
+            k_330380ea62,
+            k_330ec61efb,
+            k_333bfd77eb,
+            k_33bfb86c05,
             k_33c535b19d,
             k_33dd34380f,
+            k_33fc703f67,
+            k_343112a2fc,
+            k_34724ec4a9,
             k_347f8902d5,
+            k_348b9293e7,
             k_349ab16417,
+            k_349cc0d241,
             k_34ac536b91,
+            k_34fd1298d4,
             k_3508c55eb6,
             k_350ce11819,
             k_35a787b21e,
@@ -4925,16 +5610,22 @@ impl<T: Real> Prepared<T> {
             k_384f96fdc1,
             k_3864018fbe,
             k_38d2e7236f,
+            k_38deaa009c,
+            k_3918451684,
+            k_394f1d6336,
             k_39556a28d3,
             k_397d9cce37,
             k_398d76a9a9,
+            k_39902c379b,
             k_3991865b5e,
+            k_39cf522a29,
             k_39fc34877b,
             k_3a18cf642f,
             k_3a23db7e4d,
             k_3a3b2e5f34,
             k_3a5085de2f,
             k_3a5919d098,
+            k_3a6f9987f3,
             k_3a9ea3a5e0,
             k_3ae8987a4c,
             k_3b078b8460,
@@ -4942,25 +5633,33 @@ impl<T: Real> Prepared<T> {
             k_3b4eea89b2,
             k_3b5ba7f90f,
             k_3c074edad2,
+            k_3c52c0c440,
             k_3c9a2409bd,
             k_3ca3d7ece4,
             k_3ceec1b1ec,
+            k_3de1cf55e6,
             k_3e0e694cb5,
             k_3e10642d59,
             k_3e10662d59,
             k_3e57a80894,
             k_3ebd2811ef,
             k_3f4152cd11,
+            k_3f580064e6,
             k_3f9a3968e9,
             k_3fa550258a,
             k_3fa952a714,
+            k_3fb9774a4f,
             k_3fcde2dd94,
             k_3ffbdbf94c,
+            k_3ffc632151,
+            k_40507d1059,
             k_40940d9e86,
             k_40ad7a97d1,
+            k_40f6b473bc,
             k_4104aa2599,
             k_410e8d2ee6,
             k_411519a67e,
+            k_4124748a41,
             k_416b45d53f,
             k_41872cfa58,
             k_418c748b37,
@@ -4979,10 +5678,15 @@ impl<T: Real> Prepared<T> {
             k_433642ee7c,
             k_43404019e9,
             k_4374bc8193,
+            k_43d3c3b8a7,
+            k_43fa4fe948,
             k_4416683793,
             k_441ab92f9c,
+            k_44706d8ee1,
             k_44a4b0a4ad,
             k_44b3d18bd5,
+            k_44b5bed219,
+            k_44d12334cc,
             k_44e2a3c291,
             k_44e2a4c291,
             k_451a769449,
@@ -4991,8 +5695,11 @@ impl<T: Real> Prepared<T> {
             k_45769adbf7,
             k_45919a3b4b,
             k_4609025da6,
+            k_4614ce3bf8,
             k_465f26b82f,
             k_46810f59c0,
+            k_46b5d91443,
+            k_46da5e665c,
             k_46db80fd60,
             k_46e34c4612,
             k_4710705c74,
@@ -5002,14 +5709,20 @@ impl<T: Real> Prepared<T> {
             k_477ec8959b,
             k_47af04ae18,
             k_47b1176f4d,
+            k_47b28dbfa5,
             k_47b73ad734,
             k_482379946c,
+            k_482e464ba4,
             k_487f8fef75,
+            k_48c850351d,
+            k_48e680def2,
+            k_4920df6108,
             k_4988746e12,
             k_49c45b0bec,
             k_49eb898936,
             k_49f9909c38,
             k_4a1265d860,
+            k_4a370d785e,
             k_4a49d439bb,
             k_4a4bb11661,
             k_4a56058846,
@@ -5034,12 +5747,15 @@ impl<T: Real> Prepared<T> {
             k_4d689ba52c,
             k_4d6f34c1c6,
             k_4d99fe74f8,
+            k_4de39f6dfb,
             k_4de704b7aa,
             k_4e5d2de537,
             k_4e66ab98be,
             k_4e828a0eea,
             k_4ef6a31e21,
             k_4f16c2ac0a,
+            k_4f33d90e88,
+            k_4f6e32f583,
             k_5016e89cae,
             k_5021b5e07b,
             k_502817b80a,
@@ -5057,15 +5773,18 @@ impl<T: Real> Prepared<T> {
             k_51522a421f,
             k_5183c758dd,
             k_5183c858dd,
+            k_51871d63f5,
             k_5195d895df,
             k_519ee5e0a1,
             k_51a0b0ee18,
+            k_51b1a6a9f1,
             k_51e58b9fe9,
             k_524231c855,
             k_52540950b7,
             k_5262386acc,
             k_5290b15640,
             k_52a25929f8,
+            k_52aa43ce14,
             k_52dbe123f7,
             k_52e48d78f5,
             k_53238b67a9,
@@ -5075,11 +5794,13 @@ impl<T: Real> Prepared<T> {
             k_53c5105dca,
             k_53c87e231c,
             k_5427bf358e,
+            k_548c054504,
             k_5496aa322f,
             k_54a523d539,
             k_54f26035ef,
             k_54f29eeda9,
             k_54f50a20e2,
+            k_54f8388e70,
             k_54fef2ecb0,
             k_55219798e3,
             k_553f36f0a8,
@@ -5100,11 +5821,13 @@ impl<T: Real> Prepared<T> {
             k_56f6c7d516,
             k_5702408fe1,
             k_5739593b70,
+            k_57504a3de8,
             k_5763927fa8,
             k_579ca6c13f,
             k_57a23317d5,
             k_57af239cb8,
             k_57ca260893,
+            k_5837aee5d7,
             k_5877490baa,
             k_587afc4feb,
             k_588187c8d2,
@@ -5116,7 +5839,9 @@ impl<T: Real> Prepared<T> {
             k_596914b3ce,
             k_59a5753b30,
             k_59cb8749d4,
+            k_5a1e5410cc,
             k_5a22e80aa9,
+            k_5a552d53a1,
             k_5a5be9385e,
             k_5a8a309796,
             k_5a9b5f3856,
@@ -5132,6 +5857,7 @@ impl<T: Real> Prepared<T> {
             k_5b818a76e3,
             k_5ba67b4326,
             k_5be78d5f01,
+            k_5c09d5cff8,
             k_5c3ad8745b,
             k_5c49938511,
             k_5c6bc200a7,
@@ -5150,11 +5876,13 @@ impl<T: Real> Prepared<T> {
             k_5dd5a60005,
             k_5de0c4a633,
             k_5e2078b98f,
+            k_5e27398f0c,
             k_5e2a8c5fa8,
             k_5e92585005,
             k_5eb92a95f3,
             k_5ebfc44d43,
             k_5ef280ec5c,
+            k_5ef55aba90,
             k_5f06eaf570,
             k_5f3866902b,
             k_5f44156035,
@@ -5167,9 +5895,11 @@ impl<T: Real> Prepared<T> {
             k_603f4fb1e0,
             k_604cf55790,
             k_6067f67933,
+            k_6073ec6053,
             k_610d9766e6,
             k_613016dd14,
             k_61549d45e0,
+            k_61592dde23,
             k_61767d7a8e,
             k_617afbafec,
             k_6214a06887,
@@ -5183,6 +5913,7 @@ impl<T: Real> Prepared<T> {
             k_62aba417d1,
             k_62fa71db5f,
             k_63007344cc,
+            k_632f5e9a07,
             k_6355e2e17f,
             k_638fcc263e,
             k_63904988c2,
@@ -5196,9 +5927,11 @@ impl<T: Real> Prepared<T> {
             k_64974183ec,
             k_649b1589b7,
             k_649ebeb032,
+            k_65055474e0,
             k_6505a2a8d4,
             k_650a097971,
             k_6516e4e643,
+            k_653ccd170e,
             k_65639c812e,
             k_658207ae90,
             k_65dc805186,
@@ -5208,7 +5941,9 @@ impl<T: Real> Prepared<T> {
             k_6641382892,
             k_6682e71a96,
             k_66ab7016c3,
+            k_66bb19df86,
             k_66f00dd5a4,
+            k_67178cba70,
             k_672b28d3ba,
             k_67588eb3b0,
             k_675d8a6c52,
@@ -5220,19 +5955,23 @@ impl<T: Real> Prepared<T> {
             k_683556a29b,
             k_688fb4ae0a,
             k_6899d68cd6,
+            k_68d38d9788,
             k_6911a42049,
             k_6913e45362,
             k_6938f1d24c,
+            k_693b610d78,
             k_697dbb21f0,
             k_69e555b24f,
             k_6ab423dceb,
             k_6ab7d1a551,
+            k_6ad68f5eb8,
             k_6b03a39f99,
             k_6b1cfb41de,
             k_6b488f41ad,
             k_6b62b3595a,
             k_6ba578bd70,
             k_6bb2e07bd5,
+            k_6bbf96ec7a,
             k_6bc39d48ad,
             k_6bdaf84e33,
             k_6be17b30d8,
@@ -5250,6 +5989,7 @@ impl<T: Real> Prepared<T> {
             k_6d3f89560a,
             k_6d410a042b,
             k_6d410f042b,
+            k_6d6e10acac,
             k_6d8b481619,
             k_6d916cfe23,
             k_6debcda076,
@@ -5261,6 +6001,7 @@ impl<T: Real> Prepared<T> {
             k_6e4ecfc61b,
             k_6e5057374d,
             k_6e698ae492,
+            k_6e75dc7092,
             k_6e879f167b,
             k_6e904fc954,
             k_6e9060818a,
@@ -5278,6 +6019,7 @@ impl<T: Real> Prepared<T> {
             k_70269c0525,
             k_7029d4e2a2,
             k_702a22bc6d,
+            k_703e99b7e4,
             k_704a68e5ea,
             k_70711cdf75,
             k_70775861f2,
@@ -5296,13 +6038,16 @@ impl<T: Real> Prepared<T> {
             k_71551f6295,
             k_71587cbc9e,
             k_715e29891b,
+            k_717ebeb240,
             k_71bfb5d3f2,
             k_71d1e784b8,
             k_726ea85237,
             k_72d19dd776,
+            k_72d679650e,
             k_72e2f26bbf,
             k_73268c0b61,
             k_73375553b7,
+            k_73a5369d4a,
             k_73d453e6c5,
             k_73da3144e3,
             k_73da3344e3,
@@ -5310,13 +6055,18 @@ impl<T: Real> Prepared<T> {
             k_743041e43b,
             k_7449a51522,
             k_749a79481f,
+            k_749f33435f,
+            k_74afbce485,
             k_74c4095411,
             k_74ff6a9b38,
             k_751ad25078,
             k_7546171336,
             k_756a78f227,
+            k_756f116e99,
             k_75808391e9,
+            k_75a717a6c4,
             k_75c31a733f,
+            k_75d28bd0bf,
             k_75d5bfdfbf,
             k_75dba71b5a,
             k_75e8a7d8e1,
@@ -5327,21 +6077,27 @@ impl<T: Real> Prepared<T> {
             k_77059f10c1,
             k_775cf60a3b,
             k_775d134138,
+            k_777934f8d0,
+            k_77ba34f3e8,
             k_77c79ea4d1,
             k_77f7679b02,
             k_78a4bcbb60,
             k_78b93b821f,
             k_78d7d2e458,
+            k_792c31e8cc,
+            k_79857130cd,
             k_79a2058e6f,
             k_79ac8fede4,
             k_79af456ecb,
             k_79e18fd35e,
+            k_79e3d43501,
             k_7a3ca3dfc4,
             k_7a43830460,
             k_7a9ed093e7,
             k_7aaf17349e,
             k_7b05721c0a,
             k_7b1f2fa101,
+            k_7b3a20ba4c,
             k_7b445ea62e,
             k_7b904ed91b,
             k_7b95632626,
@@ -5354,12 +6110,15 @@ impl<T: Real> Prepared<T> {
             k_7ca9e08ac9,
             k_7ccdf5a79d,
             k_7ce4917751,
+            k_7d07bfdfcb,
             k_7d5c5c78df,
             k_7d6467f524,
+            k_7d924c647d,
             k_7dfcc0840c,
             k_7e078bd045,
             k_7e283c5f21,
             k_7e348fb72f,
+            k_7e981f00e8,
             k_7f3f344fd7,
             k_7f61fa587c,
             k_7f61ff587c,
@@ -5371,14 +6130,19 @@ impl<T: Real> Prepared<T> {
             k_80236a39c1,
             k_802e72c835,
             k_804ecc00c7,
+            k_8061b2703b,
             k_80fc0cd2f6,
             k_810ee39709,
             k_81119547ff,
+            k_8119cedc90,
             k_8123b5db91,
             k_81403ef146,
             k_81b6fe258d,
             k_81c02d2022,
             k_81ca590b29,
+            k_81ffff7ddf,
+            k_82007e3ca6,
+            k_824bf5371e,
             k_82789fed8c,
             k_828569c760,
             k_82c20b6609,
@@ -5388,6 +6152,7 @@ impl<T: Real> Prepared<T> {
             k_8351e2b549,
             k_83707ffca4,
             k_837080fca4,
+            k_83daa03d04,
             k_83f8d10961,
             k_84d08a1f93,
             k_84de5f7f09,
@@ -5399,11 +6164,16 @@ impl<T: Real> Prepared<T> {
             k_858ebef131,
             k_859601eb4e,
             k_859be2ec0d,
+            k_85b2981354,
             k_85bfdcbe44,
+            k_85d81d1fea,
             k_861e44ba1c,
             k_8630392bcb,
+            k_8664bffd11,
             k_86a89a5fe6,
             k_86c7a12f64,
+            k_86d7a02c01,
+            k_86eebb02f3,
             k_86f1998914,
             k_8757e41200,
             k_878fe484a4,
@@ -5411,6 +6181,7 @@ impl<T: Real> Prepared<T> {
             k_87e1409380,
             k_87fd04ee24,
             k_881d3966a0,
+            k_88292fdce6,
             k_888dc32991,
             k_88a3aa0353,
             k_89074d614a,
@@ -5425,7 +6196,9 @@ impl<T: Real> Prepared<T> {
             k_8a6e3d9d67,
             k_8a8f44a270,
             k_8ae9e016d2,
+            k_8b04ba219d,
             k_8b19b9288c,
+            k_8b1f80f3f5,
             k_8b222fb465,
             k_8b29212920,
             k_8b2ac0c64f,
@@ -5435,6 +6208,7 @@ impl<T: Real> Prepared<T> {
             k_8b7b6aac75,
             k_8b84ca3749,
             k_8b974f141b,
+            k_8ba39c7d52,
             k_8bab928dde,
             k_8bb4128d01,
             k_8bb74908b5,
@@ -5447,6 +6221,7 @@ impl<T: Real> Prepared<T> {
             k_8ccb0394bb,
             k_8cede5ed35,
             k_8d00711013,
+            k_8d557c2fd0,
             k_8d7278ebf1,
             k_8d731d9637,
             k_8dc344a247,
@@ -5454,10 +6229,12 @@ impl<T: Real> Prepared<T> {
             k_8e39935616,
             k_8ed98d58d1,
             k_8f3c6e0ed0,
+            k_8f4ea1dac8,
             k_8f6795804b,
             k_8f7a73ef6c,
             k_8f8d6f1dec,
             k_8f9745ce0f,
+            k_8fafb5a3ca,
             k_8fd497c83c,
             k_9005fb0a14,
             k_903fc018dc,
@@ -5473,18 +6250,23 @@ impl<T: Real> Prepared<T> {
             k_92477fd39b,
             k_92a603031a,
             k_92d27aed7e,
+            k_92dce4d295,
             k_93139ef60f,
+            k_93f75c9c3c,
             k_9419da2cad,
             k_942bb63d7a,
             k_9433f83233,
+            k_948bcc3c69,
             k_94ab041843,
             k_953fbc2cf3,
             k_95634c961e,
             k_957f9fc14a,
+            k_95822d4321,
             k_9593d014f2,
             k_95a37fc026,
             k_95e576871b,
             k_95ecbd7d47,
+            k_960bbb7bd1,
             k_962ea58bbc,
             k_964c9ee2fc,
             k_964d5b5373,
@@ -5496,6 +6278,7 @@ impl<T: Real> Prepared<T> {
             k_96ea36692c,
             k_9705f33886,
             k_979f787d58,
+            k_97b6bf7afc,
             k_97f721080f,
             k_97fc831bdd,
             k_9818687afc,
@@ -5511,6 +6294,7 @@ impl<T: Real> Prepared<T> {
             k_98d989c0e2,
             k_98fed7a3eb,
             k_990ef06524,
+            k_992495146f,
             k_99437c20d6,
             k_995954d18d,
             k_996b321087,
@@ -5518,6 +6302,7 @@ impl<T: Real> Prepared<T> {
             k_9987a80586,
             k_99990b5a87,
             k_99990d5a87,
+            k_99a4e4c2bc,
             k_99cadc2840,
             k_99ec97d258,
             k_9a4d9048a0,
@@ -5527,6 +6312,7 @@ impl<T: Real> Prepared<T> {
             k_9aa4ac296b,
             k_9aa4ae296b,
             k_9ab8520f23,
+            k_9ac974f1fd,
             k_9ace4c129f,
             k_9aec6d32f6,
             k_9b711ab3c1,
@@ -5543,6 +6329,7 @@ impl<T: Real> Prepared<T> {
             k_9c58f905ed,
             k_9c76be3c00,
             k_9ca30c087c,
+            k_9cc6f3eb50,
             k_9cd3dd4eb5,
             k_9ce8fc3a89,
             k_9cf0653151,
@@ -5553,6 +6340,7 @@ impl<T: Real> Prepared<T> {
             k_9db8909fcb,
             k_9dd4516fff,
             k_9dea713861,
+            k_9e052319da,
             k_9e11fcb009,
             k_9e1d5b9617,
             k_9e21af5903,
@@ -5566,6 +6354,7 @@ impl<T: Real> Prepared<T> {
             k_9f3cb70a27,
             k_9f47abc751,
             k_9f859a9d34,
+            k_9f89b52b93,
             k_9f952f1ea5,
             k_9fad883c4e,
             k_a00a0118fd,
@@ -5589,6 +6378,7 @@ impl<T: Real> Prepared<T> {
             k_a2f52f790a,
             k_a2f530790a,
             k_a30ca48eda,
+            k_a3168b5925,
             k_a333d7a41a,
             k_a3863b2950,
             k_a3973cb55f,
@@ -5617,11 +6407,14 @@ impl<T: Real> Prepared<T> {
             k_a721869912,
             k_a729aab06b,
             k_a729adb06b,
+            k_a72eb7e280,
             k_a744aac96a,
             k_a74f8da00c,
             k_a75efa5cad,
+            k_a78100c063,
             k_a7c82f739e,
             k_a80575a754,
+            k_a84bad789b,
             k_a873340bdf,
             k_a8943501d5,
             k_a8ada6b0d8,
@@ -5634,13 +6427,16 @@ impl<T: Real> Prepared<T> {
             k_a9e1a8d848,
             k_aa0a9b93c9,
             k_aa3f85393a,
+            k_aa66f63a2f,
             k_aaa8d252c1,
+            k_aac76134ae,
             k_aae2d6b054,
             k_aafd1586f2,
             k_ab0b7ce714,
             k_abbd6e3830,
             k_abd3129d44,
             k_abea0571be,
+            k_ac239892cc,
             k_ac916c491a,
             k_acc4b8ed38,
             k_ace5303fb8,
@@ -5654,6 +6450,8 @@ impl<T: Real> Prepared<T> {
             k_ad8ef27374,
             k_ada9c26f93,
             k_adb6f72965,
+            k_ae0f881cf2,
+            k_ae66e9f0d1,
             k_ae6a82fd63,
             k_ae85771e5c,
             k_aec4cf2af6,
@@ -5684,8 +6482,10 @@ impl<T: Real> Prepared<T> {
             k_b2e7f52bb4,
             k_b2ef5fade5,
             k_b309ba7922,
+            k_b31b79b0f2,
             k_b33ab9892d,
             k_b3839f3313,
+            k_b3939803c5,
             k_b3cae74719,
             k_b3cba52fa8,
             k_b3ce18034c,
@@ -5698,6 +6498,7 @@ impl<T: Real> Prepared<T> {
             k_b5aded71d3,
             k_b5baa37b93,
             k_b5e26e4b4e,
+            k_b5f9776518,
             k_b6018118e2,
             k_b650525ad5,
             k_b659068b42,
@@ -5707,21 +6508,30 @@ impl<T: Real> Prepared<T> {
             k_b696df116d,
             k_b6a476c0e1,
             k_b6b6462ce1,
+            k_b6f8935a04,
             k_b715e98d70,
+            k_b78e246c54,
+            k_b78f3e0f5f,
             k_b7b34a65ca,
             k_b82f97846f,
             k_b86fcd1b85,
             k_b8771838a4,
             k_b8a2c31b04,
+            k_b8a46f3458,
+            k_b8b103827e,
             k_b904e7353e,
             k_b922ae2bea,
+            k_b93e6df464,
             k_b9a1838d01,
+            k_b9da967970,
             k_b9f6876817,
             k_ba2b367b01,
             k_ba819e143d,
             k_baa6827e83,
             k_bac2e540df,
             k_baf4a1699f,
+            k_bb499d309c,
+            k_bb86d09a16,
             k_bb99e7c4be,
             k_bc033655d8,
             k_bc06b311ea,
@@ -5738,7 +6548,10 @@ impl<T: Real> Prepared<T> {
             k_bda112fc3b,
             k_bdba4fde0d,
             k_bdd0c799d9,
+            k_bdd509cf08,
             k_be0e3964c4,
+            k_be3bf107be,
+            k_be6961cdc1,
             k_bec9be8ff2,
             k_beca85d967,
             k_becea5c984,
@@ -5754,6 +6567,7 @@ impl<T: Real> Prepared<T> {
             k_bf887e5576,
             k_bf96c186c7,
             k_bf9f74fa1d,
+            k_bfae3052d9,
             k_bfdd0057eb,
             k_bfe710bc87,
             k_bfe7d9b98b,
@@ -5767,6 +6581,7 @@ impl<T: Real> Prepared<T> {
             k_c0958163aa,
             k_c09c13d2f9,
             k_c0c6294a3b,
+            k_c0dc0a7af8,
             k_c0f7b819ae,
             k_c122933a2a,
             k_c130b6fd2d,
@@ -5774,6 +6589,7 @@ impl<T: Real> Prepared<T> {
             k_c197995734,
             k_c1be1e3a4f,
             k_c21836681c,
+            k_c24c7e89ef,
             k_c2a9491ce2,
             k_c2ad3bb627,
             k_c30d96166f,
@@ -5800,6 +6616,7 @@ impl<T: Real> Prepared<T> {
             k_c7b8a03f1c,
             k_c7e548ee26,
             k_c839033159,
+            k_c864c5bdd1,
             k_c86c5e94e4,
             k_c8c75b929b,
             k_c8e055d6c3,
@@ -5809,6 +6626,7 @@ impl<T: Real> Prepared<T> {
             k_c92a4ba45c,
             k_c92dd8950d,
             k_c94799ad38,
+            k_c956b57f5f,
             k_c977c8052f,
             k_c981b1acdf,
             k_c9f451044a,
@@ -5819,8 +6637,10 @@ impl<T: Real> Prepared<T> {
             k_cb9b4496ad,
             k_cbcdbbdbb5,
             k_cbe134c271,
+            k_cbe9883063,
             k_cbf2d4d4b0,
             k_cc093b4c23,
+            k_cc15ee85b6,
             k_cc1c3af362,
             k_cc5a7416c1,
             k_cc6b2f2a40,
@@ -5832,6 +6652,7 @@ impl<T: Real> Prepared<T> {
             k_ccf1bcf26a,
             k_cd1a253356,
             k_cd4fcb98d1,
+            k_cd90c39e2a,
             k_cdabd7030d,
             k_cddafacb85,
             k_cdf0796049,
@@ -5840,13 +6661,16 @@ impl<T: Real> Prepared<T> {
             k_cee3c361fb,
             k_cf28f59bf6,
             k_cf5ce8824f,
+            k_cf83b54be7,
             k_cfa2dd89f9,
+            k_cfb6379493,
             k_cfd03aa9f9,
             k_d02fbefa6a,
             k_d060d11d1b,
             k_d08fde8d66,
             k_d09bc99521,
             k_d0a54f25ea,
+            k_d0bc5bca54,
             k_d0e18bd309,
             k_d0ff7c2d43,
             k_d163bf99ba,
@@ -5859,6 +6683,7 @@ impl<T: Real> Prepared<T> {
             k_d208c2285c,
             k_d20d2649fa,
             k_d22e8b421e,
+            k_d26d899153,
             k_d26fec50c7,
             k_d27ffe897c,
             k_d2cfab1501,
@@ -5870,18 +6695,22 @@ impl<T: Real> Prepared<T> {
             k_d37ec8e049,
             k_d38371205f,
             k_d388bfedf5,
+            k_d3e853c81b,
             k_d3fd621ad5,
             k_d42edbab12,
             k_d441080b5d,
+            k_d47215e185,
             k_d4cd05e68b,
             k_d4e9d0d5ba,
             k_d5439108b3,
             k_d579f5abd4,
             k_d58e539953,
             k_d594d0f521,
+            k_d5ae7d5351,
             k_d610ea13f6,
             k_d61bf0a419,
             k_d679fb499b,
+            k_d6b80586d1,
             k_d6babc0865,
             k_d6cd0f5195,
             k_d6d75c777e,
@@ -5890,12 +6719,15 @@ impl<T: Real> Prepared<T> {
             k_d6f6116646,
             k_d7aee0bfb2,
             k_d7cfafd176,
+            k_d7d4b86fd6,
             k_d7df7353a9,
             k_d7df7653a9,
             k_d7fdb97abd,
             k_d80845bf63,
             k_d821540df5,
             k_d8321e47fb,
+            k_d8360b1b79,
+            k_d868aff87f,
             k_d897efa7d7,
             k_d8d1ddaf3c,
             k_d8e1181116,
@@ -5903,9 +6735,11 @@ impl<T: Real> Prepared<T> {
             k_d916f1b26c,
             k_d91bcf94ed,
             k_d91c055de6,
+            k_d95365bdd6,
             k_d96943e13d,
             k_d977a7d022,
             k_d9881b7c82,
+            k_d9986da87e,
             k_d99be8af0d,
             k_d9b541a5e7,
             k_d9cbefbb11,
@@ -5913,6 +6747,7 @@ impl<T: Real> Prepared<T> {
             k_da2264d9f3,
             k_da40cb7ed8,
             k_da5fdf36eb,
+            k_dac61c73ce,
             k_db2075f090,
             k_db7bd9c87a,
             k_dbb1d2ec96,
@@ -5922,19 +6757,26 @@ impl<T: Real> Prepared<T> {
             k_dc5ca4e892,
             k_dc62cc4f94,
             k_dc62cd4f94,
+            k_dc6352eff4,
             k_dc8f9ac65b,
             k_dc9e21ad06,
+            k_dca7874570,
             k_dcad219a33,
             k_dcd885b2cc,
             k_dce35659e7,
+            k_dce8b82128,
             k_dcf30f1f3f,
+            k_dd28394627,
             k_dd41010899,
             k_dd6935b102,
             k_dd80085506,
             k_de287a2da9,
             k_de287b2da9,
             k_de6dc5f07f,
+            k_dea334e33e,
+            k_deb1e90583,
             k_deb73568ea,
+            k_dec4c7a86d,
             k_df00469345,
             k_df04ddfc17,
             k_df33aee215,
@@ -5956,16 +6798,19 @@ impl<T: Real> Prepared<T> {
             k_e1bf62cdb8,
             k_e1c42cc68b,
             k_e245a5f39c,
+            k_e2906ace47,
             k_e2b3ebd192,
             k_e2b688e85f,
             k_e30b491bf9,
             k_e30b800850,
             k_e339e0baa8,
             k_e339e1baa8,
+            k_e390c9e664,
             k_e3b25b00cd,
             k_e3d160843c,
             k_e3d163843c,
             k_e3ec7d3052,
+            k_e3eed316fa,
             k_e4c7ca6ad2,
             k_e4c94ebb4b,
             k_e4d107f69f,
@@ -5974,13 +6819,16 @@ impl<T: Real> Prepared<T> {
             k_e545703fc9,
             k_e569ae6098,
             k_e56fa9a832,
+            k_e5a2f0beb9,
             k_e5ac9ee2c2,
             k_e5b6f3d004,
             k_e5eb0af87c,
             k_e5f2d1dc06,
             k_e5f978e7fe,
+            k_e5feaeeaca,
             k_e6318cdd23,
             k_e639e5f962,
+            k_e63c9d814c,
             k_e6512698e3,
             k_e6de8be0db,
             k_e748e630f6,
@@ -6003,6 +6851,7 @@ impl<T: Real> Prepared<T> {
             k_e96a82db37,
             k_e96dc43e5e,
             k_e9a7b265ed,
+            k_e9eac14670,
             k_e9ee60aac2,
             k_ea2626b44b,
             k_ea32e1e4be,
@@ -6014,6 +6863,7 @@ impl<T: Real> Prepared<T> {
             k_eab03f89c5,
             k_eac0a45ebe,
             k_eacd1c3d63,
+            k_ead522616b,
             k_eadc92f916,
             k_eb267aa945,
             k_eb4308d7f8,
@@ -6021,6 +6871,8 @@ impl<T: Real> Prepared<T> {
             k_eba127038e,
             k_ebbe50a748,
             k_ec1f0fcb94,
+            k_ec300344db,
+            k_ec39b26403,
             k_ec3b1cb028,
             k_ec57a4f33a,
             k_ecbdc7b6e4,
@@ -6029,6 +6881,7 @@ impl<T: Real> Prepared<T> {
             k_ece7255e59,
             k_ed0b0acfbb,
             k_ed3426c91d,
+            k_ed3f584eb4,
             k_eda7437210,
             k_edb0b3ed38,
             k_edcb669eb0,
@@ -6045,6 +6898,8 @@ impl<T: Real> Prepared<T> {
             k_ef96fb666f,
             k_efa2179afd,
             k_f01a36cbc1,
+            k_f01f5390f8,
+            k_f025c14170,
             k_f02a966a14,
             k_f03dab91cc,
             k_f0bee3de3a,
@@ -6052,6 +6907,7 @@ impl<T: Real> Prepared<T> {
             k_f0ec9c1c57,
             k_f13360288e,
             k_f165a60a86,
+            k_f16d5d0eb5,
             k_f17eb435c7,
             k_f21c74fcf0,
             k_f231403246,
@@ -6059,6 +6915,7 @@ impl<T: Real> Prepared<T> {
             k_f24dc91bbd,
             k_f256e709e3,
             k_f282239c78,
+            k_f293165d70,
             k_f2a089085f,
             k_f2db654d27,
             k_f2db674d27,
@@ -6070,24 +6927,30 @@ impl<T: Real> Prepared<T> {
             k_f3e4fdd06e,
             k_f3fdd01bad,
             k_f41070ea3a,
+            k_f430c1a178,
             k_f432adbce5,
             k_f436c67dbf,
             k_f452d84cc4,
             k_f45f27a751,
+            k_f48c188f34,
             k_f498e2a229,
             k_f4c56890ab,
             k_f51080af73,
             k_f522284fd5,
             k_f540d43c6b,
+            k_f5730520eb,
             k_f5d6505247,
             k_f62689ee55,
             k_f6268eee55,
             k_f6268fee55,
+            k_f70e3de31a,
             k_f75c08eecb,
+            k_f75fb921cf,
             k_f76304e467,
             k_f784cfb1a4,
             k_f7aeb1761d,
             k_f7c61e6674,
+            k_f86afeed7e,
             k_f88c00d833,
             k_f8d5ef8a2f,
             k_f92ba4686b,
@@ -6110,6 +6973,7 @@ impl<T: Real> Prepared<T> {
             k_fbbb33e5cd,
             k_fbef89d92a,
             k_fbf8295193,
+            k_fc04df5a0e,
             k_fc3c915370,
             k_fc3e4f9449,
             k_fc4626924c,
@@ -6118,8 +6982,10 @@ impl<T: Real> Prepared<T> {
             k_fcb7f5754f,
             k_fcb9820b76,
             k_fcc6c6df93,
+            k_fd0da5a626,
             k_fd479e3893,
             k_fd546d821d,
+            k_fda0a393e7,
             k_fdc52e4e6e,
             k_fdc53046ce,
             k_fddf88ba2f,
@@ -6518,7 +7384,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 166 per call (179 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
+///Total ops: 166 per call (180 hoisted to `Prepared::new`; 1223 in the expression trees before elimination).
 #[inline(always)]
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
@@ -6704,7 +7570,7 @@ pub fn energies<T: Real>(
 ///- `16`: Ep7,2 [paper (14)-(16)]: ramp axial force
 ///- `17`: Ep7,3 [paper (17)-(19)]: ramp transversal force (regime 0 <= xi2 <= l9)
 ///
-///Total ops: 220 per call (175 hoisted to `Prepared::new`; 1247 in the expression trees before elimination).
+///Total ops: 220 per call (178 hoisted to `Prepared::new`; 1247 in the expression trees before elimination).
 #[inline(always)]
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
@@ -7007,7 +7873,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi2dxi3
 ///- `9`: K[3][3] = d2V/dxi3dxi3
 ///
-///Total ops: 135 per call (122 hoisted to `Prepared::new`; 1268 in the expression trees before elimination).
+///Total ops: 135 per call (121 hoisted to `Prepared::new`; 1268 in the expression trees before elimination).
 #[inline(always)]
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
@@ -7200,7 +8066,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 85 per call (20 hoisted to `Prepared::new`; 386 in the expression trees before elimination).
+///Total ops: 85 per call (22 hoisted to `Prepared::new`; 386 in the expression trees before elimination).
 #[inline(always)]
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
@@ -7336,7 +8202,7 @@ pub fn outputs<T: Real>(
 ///- `30`: dr[3]/ddxi2
 ///- `31`: dr[3]/ddxi3
 ///
-///Total ops: 1012 per call (218 hoisted to `Prepared::new`; 7745 in the expression trees before elimination).
+///Total ops: 1012 per call (216 hoisted to `Prepared::new`; 7745 in the expression trees before elimination).
 #[inline(always)]
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
@@ -8466,7 +9332,7 @@ pub fn input_jacobian<T: Real>(
 ///- `98`: dr[3]/dramp_length
 ///- `99`: dr[3]/dramp_rotary_inertia
 ///
-///Total ops: 1360 per call (751 hoisted to `Prepared::new`; 17792 in the expression trees before elimination).
+///Total ops: 1594 per call (893 hoisted to `Prepared::new`; 20162 in the expression trees before elimination).
 #[inline(always)]
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
@@ -8538,29 +9404,74 @@ pub fn parameter_jacobian<T: Real>(
     let t_b8f876e2ed = t_8693a5ec29 * t_da800759d9;
     let t_7a4175e388 = t_05ae73a260 + t_b8f876e2ed;
     let t_9108d7ff22 = t_7a4175e388 * xi3;
+    let t_dc8620f102 = a1 * pre.k_f75c08eecb;
+    let t_00217bff11 = a3 * xi2;
+    let t_a634d2acb4 = pre.k_2f2f4db2f3 * xi2;
+    let t_85197bb466 = pre.k_b5baa37b93 + t_a634d2acb4;
+    let t_45e4f0cbc7 = t_00217bff11 * t_85197bb466;
     let t_f1885921ce = pre.k_78b93b821f * xi2;
     let t_8dd2fa4652 = pre.k_d594d0f521 + t_f1885921ce;
     let t_cf50e1d804 = dxi2 * dxi3;
     let t_6f21dbe435 = t_8dd2fa4652 * t_cf50e1d804;
     let t_d373e921d3 = T::c(2.0) * t_415fbae1ff;
-    let t_df7a103b6a = a3 * pre.k_b5baa37b93;
-    let t_00217bff11 = a3 * xi2;
-    let t_e64e4603ac = pre.k_2f2f4db2f3 * t_00217bff11;
-    let t_93765b1db4 = t_df7a103b6a + t_e64e4603ac;
-    let t_f0c7510196 = t_93765b1db4 * xi2;
-    let t_c01d359b2c = t_6f21dbe435 + t_d308c8d9bd + t_d373e921d3 + t_f0c7510196;
-    let t_9bdcaac780 = t_8693a5ec29 * t_c01d359b2c;
-    let t_dc8620f102 = a1 * pre.k_f75c08eecb;
-    let t_3c11f191a1 = pre.k_21599d2509 + t_59d3677595 + t_5acba9d545 + t_9108d7ff22
-        + t_9bdcaac780 + t_dc8620f102 - a0;
+    let t_72f10dc625 = t_45e4f0cbc7 + t_6f21dbe435 + t_d308c8d9bd + t_d373e921d3;
+    let t_fe5b53ca9a = t_72f10dc625 * t_8693a5ec29;
+    let t_8a32f0d99c = pre.k_21599d2509 + t_59d3677595 + t_5acba9d545 + t_9108d7ff22
+        + t_dc8620f102 + t_fe5b53ca9a - a0;
+    let t_0a1e78e474 = contact_a * xi0;
+    let t_d3ba6d1fb7 = contact_d * xi0;
+    let t_16a2b22239 = t_0a1e78e474 + t_d3ba6d1fb7;
     let t_223ba1ebf4 = contact_d * pre.k_4d4982fcc1;
     let t_c0317f73e4 = contact_a * pre.k_4d497ffcc1;
     let t_3253ff8d25 = t_223ba1ebf4 + t_c0317f73e4;
     let t_1ce26b6877 = t_3253ff8d25 * xi1;
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_aaf965c9df = -(t_65b57353c6 * xi0);
-    let t_ea77c2ee05 = t_1ce26b6877 + t_aaf965c9df;
+    let t_8041e6aad8 = t_1ce26b6877 - t_16a2b22239;
     let t_eef5e9bbd7 = pre.k_a443ffa01a * t_dcf96c8399;
+    let t_5a6957203b = pre.k_6bbf96ec7a * xi2;
+    let t_6b98f9d368 = pre.k_ec300344db + t_5a6957203b;
+    let t_684abcc0cf = t_415fbae1ff * t_6b98f9d368;
+    let t_429814fce9 = pre.k_9f89b52b93 * xi2;
+    let t_b283395579 = pre.k_05702e936a + t_429814fce9;
+    let t_7d4b0dd095 = t_b283395579 * t_d308c8d9bd;
+    let t_a6f3743d99 = t_684abcc0cf + t_7d4b0dd095;
+    let t_befb66bd30 = t_8693a5ec29 * t_a6f3743d99;
+    let t_c564e3ba1a = pre.k_ac239892cc * t_6ba42f9bc5;
+    let t_e40630567e = a2 * pre.k_20c9b05873;
+    let t_172e10971d = pre.k_ec39b26403 * xi2;
+    let t_9a455798db = pre.k_54f8388e70 + t_172e10971d;
+    let t_eda1e92b33 = t_32db2d2aae * t_9a455798db;
+    let t_f38d1e01d1 = pre.k_a84bad789b * t_cf5445d804;
+    let t_0ca77a6194 = t_c564e3ba1a + t_e40630567e + t_eda1e92b33 + t_f38d1e01d1;
+    let t_fb05c19a5f = t_0ca77a6194 * t_609dea5a76;
+    let t_4bcbbd89ac = t_befb66bd30 + t_fb05c19a5f;
+    let t_01de287638 = t_4bcbbd89ac * xi3;
+    let t_050ccefb00 = pre.k_09b2710b54 * thrust;
+    let t_068f8c4a56 = pre.k_85d81d1fea * xi2;
+    let t_5f33adee71 = pre.k_792c31e8cc + t_068f8c4a56;
+    let t_7c3f2c7e15 = t_2f509cf99d * t_5f33adee71;
+    let t_a38c5c2165 = pre.k_7d07bfdfcb * t_fdd0c76e0f;
+    let t_1c1da652e6 = t_7c3f2c7e15 + t_a38c5c2165;
+    let t_9dc27423f2 = dxi1 * t_1c1da652e6;
+    let t_ac8c1e746c = a2 * pre.k_b5f9776518;
+    let t_26b7ea4fa3 = t_050ccefb00 + t_9dc27423f2 + t_ac8c1e746c;
+    let t_359ef5d4c3 = t_26b7ea4fa3 * t_8693a5ec29;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_8622c259f9 = pre.k_8fafb5a3ca * t_eaec3b5d05;
+    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_a7614be81b = pre.k_ead522616b * t_9d412dc3b2;
+    let t_dbae9735cc = t_8622c259f9 + t_a7614be81b;
+    let t_93f9e15c9e = sliding * t_dbae9735cc;
+    let t_03c37e941d = pre.k_86d7a02c01 * t_d308c8d9bd;
+    let t_3295508348 = pre.k_9e052319da * xi2;
+    let t_7423949482 = pre.k_dac61c73ce + t_3295508348;
+    let t_59cf83fc8e = t_00217bff11 * t_7423949482;
+    let t_6c0990f02c = pre.k_47b28dbfa5 * xi2;
+    let t_4f71cbc6ea = pre.k_48e680def2 + t_6c0990f02c;
+    let t_690c4d6a07 = t_4f71cbc6ea * t_cf50e1d804;
+    let t_e18e9dea4d = pre.k_19ece3fdb3 * t_415fbae1ff;
+    let t_e68bec8872 = t_03c37e941d + t_59cf83fc8e + t_690c4d6a07 + t_e18e9dea4d;
+    let t_b5cfcb31fb = t_609dea5a76 * t_e68bec8872;
+    let t_15cb51b878 = t_01de287638 + t_359ef5d4c3 + t_93f9e15c9e + t_b5cfcb31fb;
     let t_66eb86146f = a1 * pre.k_75808391e9;
     let t_34da2adce9 = a1 * pre.k_366f1cbeae;
     let t_0a219ce474 = contact_a * xi1;
@@ -8589,21 +9500,20 @@ pub fn parameter_jacobian<T: Real>(
     let t_8023b7ffc7 = t_77e77218ea * t_8693a5ec29;
     let t_d6ba49db6c = t_47133e777e + t_8023b7ffc7;
     let t_304d3ebf78 = t_d6ba49db6c * xi3;
-    let t_00ee167c5a = pre.k_a901066a4c * t_00217bff11;
-    let t_8e26035729 = a3 * pre.k_9e11fcb009;
-    let t_fc0c1fd350 = t_00ee167c5a + t_8e26035729;
-    let t_4dfc95ba90 = t_fc0c1fd350 * xi2;
+    let t_7c6763e6ed = pre.k_a901066a4c * xi2;
+    let t_078eb62468 = pre.k_9e11fcb009 + t_7c6763e6ed;
+    let t_30fee5c7b7 = t_00217bff11 * t_078eb62468;
     let t_acb9636f46 = pre.k_e569ae6098 * xi2;
     let t_0df4bfbac7 = pre.k_1e952afa42 + t_acb9636f46;
     let t_5cae42b08e = t_0df4bfbac7 * t_cf50e1d804;
-    let t_0778c4ceac = t_4dfc95ba90 + t_5cae42b08e;
-    let t_bcdebb354f = t_0778c4ceac * t_8693a5ec29;
+    let t_10147c7099 = t_30fee5c7b7 + t_5cae42b08e;
+    let t_7fbb71bc34 = t_10147c7099 * t_8693a5ec29;
     let t_33bcb140e0 = dxi3 * t_609dea5a76;
     let t_0544b428f1 = t_33bcb140e0 * t_fdd0c76e0f;
     let t_96044a981e = pre.k_4a9a52ece6 * xi2;
     let t_202d134b77 = pre.k_0c4111800c + t_96044a981e;
     let t_c397846aa8 = t_0544b428f1 * t_202d134b77;
-    let t_2b643ed0a0 = t_304d3ebf78 + t_bcdebb354f + t_c397846aa8;
+    let t_0754f97a06 = t_304d3ebf78 + t_7fbb71bc34 + t_c397846aa8;
     let t_6d3dac33d8 = pre.k_f8d5ef8a2f * xi2;
     let t_95cf457686 = pre.k_ace5303fb8 + t_6d3dac33d8;
     let t_1a4b7156de = t_95cf457686 * t_d308c8d9bd;
@@ -8622,19 +9532,18 @@ pub fn parameter_jacobian<T: Real>(
     let t_b2009b7424 = t_3df40c33ee * t_8693a5ec29;
     let t_461d4aa6c2 = t_9421c2188f + t_b2009b7424;
     let t_1e43ff95c6 = t_461d4aa6c2 * xi3;
-    let t_22ff8c1f97 = a3 * pre.k_beca85d967;
-    let t_44f98cb363 = pre.k_e1c42cc68b * t_00217bff11;
-    let t_d651e50637 = t_22ff8c1f97 + t_44f98cb363;
-    let t_783bca9079 = t_d651e50637 * xi2;
+    let t_5a654779f0 = pre.k_e1c42cc68b * xi2;
+    let t_a544be1573 = pre.k_beca85d967 + t_5a654779f0;
+    let t_78e34db943 = t_00217bff11 * t_a544be1573;
     let t_453f96ec77 = pre.k_98d94803c5 * xi2;
     let t_e3a144133a = pre.k_0809e16639 + t_453f96ec77;
     let t_7d00a9ee3d = t_cf50e1d804 * t_e3a144133a;
-    let t_0718abad4b = t_783bca9079 + t_7d00a9ee3d;
-    let t_add424566f = t_0718abad4b * t_8693a5ec29;
+    let t_b82fda3e1a = t_78e34db943 + t_7d00a9ee3d;
+    let t_c40a4aaa9d = t_8693a5ec29 * t_b82fda3e1a;
     let t_4a3507414a = pre.k_4a1265d860 * xi2;
     let t_ce4275b36a = pre.k_8b19b9288c + t_4a3507414a;
     let t_e0bb3b2dae = t_0544b428f1 * t_ce4275b36a;
-    let t_c4781c9b99 = t_1e43ff95c6 + t_add424566f + t_e0bb3b2dae;
+    let t_e64a372936 = t_1e43ff95c6 + t_c40a4aaa9d + t_e0bb3b2dae;
     let t_99b46e71ca = t_8693a5ec29 * xi2;
     let t_6287ff4ff8 = pre.k_c981b1acdf * t_99b46e71ca;
     let t_a6919b2127 = pre.k_e0f09dceb3 * xi2;
@@ -8661,7 +9570,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_f34b4cd82e = t_a055a6f5c2 * xi3;
     let t_bf94203fd8 = t_609dea5a76 * t_8693a5ec29;
     let t_155804782d = pre.k_128eeb0c8c * t_bf94203fd8;
-    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
     let t_c23a70bd72 = pre.k_f0bee3de3a * t_eaec3b5d05;
     let t_99b81271ca = t_8693a5ec29 * xi3;
     let t_ef27212096 = pre.k_ee9552a6ff * xi2;
@@ -8670,7 +9578,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_360677c93b = t_06a5e861ea * t_a20e7c38e6;
     let t_d0ff55da63 = pre.k_6e2f88422e * xi2;
     let t_8bbe9c77a4 = pre.k_d96943e13d + t_d0ff55da63;
-    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
     let t_a1dc597419 = t_9d412dc3b2 * xi2;
     let t_d5ac7c4b45 = t_8bbe9c77a4 * t_a1dc597419;
     let t_fd10fba81c = t_360677c93b + t_d5ac7c4b45;
@@ -8695,15 +9602,20 @@ pub fn parameter_jacobian<T: Real>(
     let t_8c4cff8eae = xi2 * xi2;
     let t_c905217eae = pre.k_44e2a3c291 - t_8c4cff8eae;
     let t_0ca05c1d7c = a1 * t_c905217eae;
+    let t_48d562c025 = t_cf50e1d804 * xi2;
+    let t_633a047b72 = pre.k_86a89a5fe6 * xi2;
+    let t_78f98c936e = pre.k_957f9fc14a + t_633a047b72;
+    let t_513b7594c9 = t_48d562c025 * t_78f98c936e;
     let t_9c0c87f46f = pre.k_853d5b4aec * xi2;
     let t_6313060475 = pre.k_e88883a2e9 + t_9c0c87f46f;
     let t_30c569dd57 = t_6313060475 * t_cf50e1d804;
-    let t_8d672c74b9 = a3 * pre.k_99cadc2840;
-    let t_cb801fa92e = pre.k_47af04ae18 * t_00217bff11;
-    let t_66635f7261 = a0 + pre.k_1b77d3c03b + t_8d672c74b9 + t_cb801fa92e;
-    let t_324813b905 = t_66635f7261 * xi2;
     let t_3e766408ff = pre.k_9fad883c4e * t_d308c8d9bd;
+    let t_66c96b57a4 = a0 + pre.k_1b77d3c03b;
+    let t_671f887520 = t_66c96b57a4 * xi2;
     let t_850e464688 = a2 * pre.k_41872cfa58;
+    let t_c54f574cb8 = pre.k_47af04ae18 * xi2;
+    let t_fb98e3cb33 = pre.k_99cadc2840 + t_c54f574cb8;
+    let t_9c044fbc08 = t_00217bff11 * t_fb98e3cb33;
     let t_618aed3a8b = pre.k_2fc1a80b1e * xi2;
     let t_cf0f477d11 = pre.k_5b3a4bd90e + t_618aed3a8b;
     let t_228c58e957 = t_2f509cf99d * t_cf0f477d11;
@@ -8711,16 +9623,15 @@ pub fn parameter_jacobian<T: Real>(
     let t_eb4a17628f = dxi2 * pre.k_f0ec9c1c57;
     let t_2bf3daf554 = t_228c58e957 + t_886fe9217f + t_eb4a17628f;
     let t_a2c1e09652 = dxi1 * t_2bf3daf554;
-    let t_bd23a2d790 = t_30c569dd57 + t_324813b905 + t_3e766408ff + t_850e464688
-        + t_a2c1e09652;
-    let t_1588327618 = t_8693a5ec29 * t_bd23a2d790;
-    let t_48d562c025 = t_cf50e1d804 * xi2;
-    let t_633a047b72 = pre.k_86a89a5fe6 * xi2;
-    let t_78f98c936e = pre.k_957f9fc14a + t_633a047b72;
-    let t_513b7594c9 = t_48d562c025 * t_78f98c936e;
+    let t_286b9ee532 = t_30c569dd57 + t_3e766408ff + t_671f887520 + t_850e464688
+        + t_9c044fbc08 + t_a2c1e09652;
+    let t_6438c83be5 = t_286b9ee532 * t_8693a5ec29;
     let t_44f334029a = pre.k_e30b800850 * xi2;
     let t_1e6ed22dd5 = pre.k_14feb79435 + t_44f334029a;
     let t_2fa795fa5b = t_1e6ed22dd5 * t_cf50e1d804;
+    let t_6fdaf08f54 = pre.k_b6b6462ce1 * xi2;
+    let t_50b505a799 = pre.k_2d77a6dc1b + t_6fdaf08f54;
+    let t_44c064f290 = t_00217bff11 * t_50b505a799;
     let t_38566b24d8 = pre.k_56f6c7d516 * xi2;
     let t_c27e5f52f9 = pre.k_433642ee7c + t_38566b24d8;
     let t_49de488181 = t_2f509cf99d * t_c27e5f52f9;
@@ -8729,14 +9640,14 @@ pub fn parameter_jacobian<T: Real>(
     let t_09aef76349 = t_49de488181 + t_5b466da7a3 + t_dc6f78fa80;
     let t_a0653134fa = dxi1 * t_09aef76349;
     let t_adbb4ecf2c = pre.k_604cf55790 * t_d308c8d9bd;
-    let t_43b3af3d60 = pre.k_b6b6462ce1 * t_00217bff11;
-    let t_7b6b1d1a6a = a3 * pre.k_2d77a6dc1b;
-    let t_74ac04552f = t_43b3af3d60 + t_7b6b1d1a6a;
-    let t_e4e08eee61 = t_74ac04552f * xi2;
     let t_f242881b33 = a2 * pre.k_6bc39d48ad;
-    let t_2452b0028a = t_2fa795fa5b + t_a0653134fa + t_adbb4ecf2c + t_e4e08eee61
+    let t_b949ca1467 = t_2fa795fa5b + t_44c064f290 + t_a0653134fa + t_adbb4ecf2c
         + t_f242881b33;
-    let t_9ae5c4b67a = t_2452b0028a * t_609dea5a76;
+    let t_643923aeb3 = t_609dea5a76 * t_b949ca1467;
+    let t_324abf4737 = a3 * t_8c4cff8eae;
+    let t_4d7f11fc10 = pre.k_1f4079c927 * xi2;
+    let t_87fadd1ffc = pre.k_e2b3ebd192 + t_4d7f11fc10;
+    let t_71a50bd7f6 = t_324abf4737 * t_87fadd1ffc;
     let t_3582fe6074 = dxi2 * t_fdd0c76e0f;
     let t_cc6edda823 = T::c(-2.0) * t_3582fe6074;
     let t_1d75673d9a = pre.k_46db80fd60 * t_eaec3b5d05;
@@ -8751,10 +9662,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_faa27b4f8a = pre.k_43404019e9 * t_bf94203fd8;
     let t_0bab0bf23e = pre.k_a00a0118fd + t_1d75673d9a + t_d9e9471eea + t_faa27b4f8a;
     let t_e414b7404d = sliding * t_0bab0bf23e;
-    let t_5bf6d84049 = pre.k_1f4079c927 * t_00217bff11;
-    let t_f24d525141 = a3 * pre.k_e2b3ebd192;
-    let t_557ffbef9f = t_5bf6d84049 + t_f24d525141;
-    let t_ed71fa3ccd = t_557ffbef9f * t_8c4cff8eae;
     let t_3ed52c5f9e = pre.k_802e72c835 * xi2;
     let t_30fc0c1f42 = pre.k_0511939789 + t_3ed52c5f9e;
     let t_20157de6bf = t_30fc0c1f42 * t_d308c8d9bd;
@@ -8831,18 +9738,16 @@ pub fn parameter_jacobian<T: Real>(
     let t_bd5b1fa765 = t_0ab76d48fd + t_91b77fbe55 + t_944345a9dc + t_b79f62a4bb
         + t_bda7d49f73 + t_bf5623ab81;
     let t_f0318ef2a9 = t_bd5b1fa765 * xi3;
-    let t_ecd380f7da = pre.k_62fa71db5f + t_039b771f11 + t_0ca05c1d7c + t_1588327618
-        + t_513b7594c9 + t_9ae5c4b67a + t_cc6edda823 + t_e414b7404d + t_ed71fa3ccd
+    let t_0159b122fb = pre.k_62fa71db5f + t_039b771f11 + t_0ca05c1d7c + t_513b7594c9
+        + t_6438c83be5 + t_643923aeb3 + t_71a50bd7f6 + t_cc6edda823 + t_e414b7404d
         + t_f0318ef2a9;
     let t_588a3a7d4b = contact_a * pre.k_c0957c63aa;
     let t_7c4b310bc1 = contact_d * pre.k_c0958163aa;
     let t_1d45ab4670 = t_588a3a7d4b + t_7c4b310bc1;
     let t_1b4a6dcc15 = t_1d45ab4670 * xi1;
-    let t_3b0e18da86 = contact_d * pre.k_6d410a042b;
-    let t_c1821b99a7 = contact_a * pre.k_6d410f042b;
-    let t_63882d0a95 = t_3b0e18da86 + t_c1821b99a7;
-    let t_85d6899bee = t_63882d0a95 * xi0;
-    let t_f7eae34a3d = t_1b4a6dcc15 + t_85d6899bee;
+    let t_705ed43e6b = pre.k_6d410f042b * t_0a1e78e474;
+    let t_f5706c7de8 = pre.k_6d410a042b * t_d3ba6d1fb7;
+    let t_87db63ae3c = t_1b4a6dcc15 + t_705ed43e6b + t_f5706c7de8;
     let t_ed8468e543 = pre.k_f452d84cc4 * xi1;
     let t_1c407270e7 = pre.k_50e36b2de4 * xi1;
     let t_cb82c04809 = pre.k_e3b25b00cd * xi2;
@@ -8864,6 +9769,120 @@ pub fn parameter_jacobian<T: Real>(
     let t_f3340962e1 = xi3 * xi3;
     let t_beeb0ade25 = t_145254724e * t_34105d478b * t_f3340962e1;
     let t_64bee9aa72 = t_aae532cad2 + t_beeb0ade25;
+    let t_1cca19e816 = pre.k_1a487bd2b4 * t_cf5445d804;
+    let t_1626b87e2c = a0 * pre.k_190b68df9b;
+    let t_ce3b5b4f9c = a2 * pre.k_756f116e99;
+    let t_e6914af514 = a0 * pre.k_dce8b82128;
+    let t_ddee1f6854 = pre.k_204791d4e3 + t_e6914af514;
+    let t_e2aab3e584 = t_ddee1f6854 * xi2;
+    let t_bc710e1fd1 = pre.k_1f2c1fffb1 + t_1626b87e2c + t_ce3b5b4f9c + t_e2aab3e584;
+    let t_3eafcf5967 = t_bc710e1fd1 * xi2;
+    let t_740a35002c = a2 * pre.k_92dce4d295;
+    let t_8b8d1e56a5 = pre.k_fda0a393e7 * xi2;
+    let t_57d2988549 = pre.k_33bfb86c05 + t_8b8d1e56a5;
+    let t_ce13a304b5 = t_57d2988549 * t_d308c8d9bd;
+    let t_f5927ddddf = pre.k_bfae3052d9 * xi2;
+    let t_a550961f08 = pre.k_2c65eb76a9 + t_f5927ddddf;
+    let t_484141f014 = t_a550961f08 * t_fdd0c76e0f;
+    let t_dcbcfef31e = pre.k_0d8cd24ee5 * xi2;
+    let t_791b59b742 = pre.k_c0dc0a7af8 + t_dcbcfef31e;
+    let t_bd29812d08 = dxi2 * t_791b59b742;
+    let t_39968a045e = t_484141f014 + t_bd29812d08;
+    let t_e6909a73f3 = dxi1 * t_39968a045e;
+    let t_aad2a253cf = pre.k_d26d899153 + t_1cca19e816 + t_3eafcf5967 + t_740a35002c
+        + t_ce13a304b5 + t_e6909a73f3;
+    let t_3487d7ca43 = t_8693a5ec29 * t_aad2a253cf;
+    let t_e2e1ab9cd5 = pre.k_51b1a6a9f1 * xi2;
+    let t_c003208df5 = pre.k_be6961cdc1 + t_e2e1ab9cd5;
+    let t_100523d958 = t_c003208df5 * t_fdd0c76e0f;
+    let t_30df0afa46 = pre.k_349cc0d241 * xi2;
+    let t_5d3e945352 = pre.k_85b2981354 + t_30df0afa46;
+    let t_4ceb021e8e = dxi2 * t_5d3e945352;
+    let t_d5c4be9a03 = t_100523d958 + t_4ceb021e8e;
+    let t_1a2bd7064c = dxi1 * t_d5c4be9a03;
+    let t_4f3a8cea33 = pre.k_3a6f9987f3 * t_cf5445d804;
+    let t_5db384e3f4 = pre.k_ae66e9f0d1 * t_6ba42f9bc5;
+    let t_57288a79ef = pre.k_0ef5680f0e * xi2;
+    let t_1561b952e4 = pre.k_f01f5390f8 + t_57288a79ef;
+    let t_78bfc89043 = t_1561b952e4 * t_d308c8d9bd;
+    let t_7a0cc2f75b = a2 * pre.k_3918451684;
+    let t_5eafaea699 = t_1a2bd7064c + t_4f3a8cea33 + t_5db384e3f4 + t_78bfc89043
+        + t_7a0cc2f75b;
+    let t_628aa89c54 = t_5eafaea699 * t_609dea5a76;
+    let t_1636056926 = pre.k_d5ae7d5351 * xi2;
+    let t_0780bd7186 = pre.k_8b04ba219d + t_1636056926;
+    let t_12d3bc7275 = t_0780bd7186 * xi2;
+    let t_2b6d976db9 = pre.k_0515e99716 + t_12d3bc7275;
+    let t_8312947919 = t_2b6d976db9 * t_99b46e71ca;
+    let t_24f9c4ab2e = pre.k_44b5bed219 * xi2;
+    let t_a44f21f8a8 = pre.k_7d924c647d + t_24f9c4ab2e;
+    let t_966167abd9 = t_a44f21f8a8 * xi2;
+    let t_ea18f3981b = pre.k_e9eac14670 + t_966167abd9;
+    let t_e5c95b0669 = t_ea18f3981b * xi2;
+    let t_e9f11693de = pre.k_46da5e665c + t_e5c95b0669;
+    let t_d8d3449afe = t_609dea5a76 * t_e9f11693de;
+    let t_d18d1ee2c0 = t_8312947919 + t_d8d3449afe;
+    let t_88a451d87b = t_d18d1ee2c0 * xi3;
+    let t_9037e3bce9 = t_3487d7ca43 + t_628aa89c54 + t_88a451d87b;
+    let t_14f00bf33d = t_9037e3bce9 * xi3;
+    let t_58c4e877d8 = t_609dea5a76 * t_eaec3b5d05;
+    let t_fd84ac89c8 = pre.k_3c52c0c440 * xi2;
+    let t_5f007f799d = pre.k_a72eb7e280 + t_fd84ac89c8;
+    let t_57473eaaa0 = t_58c4e877d8 * t_5f007f799d * xi2;
+    let t_7ecd585df0 = pre.k_5c09d5cff8 * xi2;
+    let t_aa5f146497 = pre.k_703e99b7e4 + t_7ecd585df0;
+    let t_f01a345b2a = t_145254724e * t_9d412dc3b2 * t_aa5f146497;
+    let t_33dbc1f959 = t_57473eaaa0 + t_f01a345b2a;
+    let t_3c681cd01a = t_33dbc1f959 * xi3;
+    let t_cd9d1831e6 = pre.k_e390c9e664 * t_eaec3b5d05;
+    let t_61aa5089cd = pre.k_d9986da87e * t_8693a5ec29;
+    let t_80b3d14577 = pre.k_b9da967970 * t_609dea5a76;
+    let t_9bbaeb5347 = t_61aa5089cd + t_80b3d14577;
+    let t_e88686d2ff = t_8693a5ec29 * t_9bbaeb5347;
+    let t_0725c2ddd4 = t_3c681cd01a + t_cd9d1831e6 + t_e88686d2ff;
+    let t_3c31bb42db = sliding * t_0725c2ddd4;
+    let t_0ec797de8e = pre.k_1c92327cd8 * thrust;
+    let t_a732e55549 = pre.k_e5feaeeaca * t_fdd0c76e0f;
+    let t_0cd8827dd6 = pre.k_99a4e4c2bc * xi2;
+    let t_f4ddb943ba = pre.k_6d6e10acac + t_0cd8827dd6;
+    let t_ae93eddb0a = t_2f509cf99d * t_f4ddb943ba;
+    let t_c9689afa01 = dxi2 * pre.k_482e464ba4;
+    let t_286a721bd4 = t_a732e55549 + t_ae93eddb0a + t_c9689afa01;
+    let t_2bba7626dc = dxi1 * t_286a721bd4;
+    let t_5f3f20bf97 = pre.k_2cfa58ba6d * xi2;
+    let t_36701ed3db = pre.k_4614ce3bf8 + t_5f3f20bf97;
+    let t_8d75dcc6a4 = t_00217bff11 * t_36701ed3db;
+    let t_b3e161fe21 = pre.k_4920df6108 * t_d308c8d9bd;
+    let t_59fd903819 = pre.k_1379bf2afc * xi2;
+    let t_efa2efdf92 = pre.k_66bb19df86 + t_59fd903819;
+    let t_d5e869ea3d = t_cf50e1d804 * t_efa2efdf92;
+    let t_f69c9c7e07 = a2 * pre.k_b3939803c5;
+    let t_8b9c761fdd = t_0ec797de8e + t_2bba7626dc + t_8d75dcc6a4 + t_b3e161fe21
+        + t_d5e869ea3d + t_f69c9c7e07;
+    let t_45f13f6b8a = t_8693a5ec29 * t_8b9c761fdd;
+    let t_64be92e8e6 = pre.k_68d38d9788 * xi2;
+    let t_a93f3d4359 = pre.k_72d679650e + t_64be92e8e6;
+    let t_1886643a95 = t_a93f3d4359 * t_cf50e1d804;
+    let t_1cebbfb1db = pre.k_e2906ace47 * t_d308c8d9bd;
+    let t_2d3a4ff172 = a2 * pre.k_4de39f6dfb;
+    let t_7ad2d28e60 = pre.k_fc04df5a0e * xi2;
+    let t_059ccb21ad = pre.k_d8360b1b79 + t_7ad2d28e60;
+    let t_8cfe697d90 = t_00217bff11 * t_059ccb21ad;
+    let t_180359d939 = dxi2 * pre.k_97b6bf7afc;
+    let t_2cb5882e3a = pre.k_5a1e5410cc * t_fdd0c76e0f;
+    let t_6c1abebfdd = pre.k_cf83b54be7 * xi2;
+    let t_00f408299e = pre.k_5ef55aba90 + t_6c1abebfdd;
+    let t_6a3e297b48 = t_00f408299e * t_2f509cf99d;
+    let t_53c677a12d = t_180359d939 + t_2cb5882e3a + t_6a3e297b48;
+    let t_a4ad95c71d = dxi1 * t_53c677a12d;
+    let t_e6d4a0f436 = pre.k_be3bf107be * thrust;
+    let t_652960a919 = a0 * pre.k_40507d1059;
+    let t_696f5f95eb = pre.k_013d960b9e + t_652960a919;
+    let t_f5d603f95b = t_696f5f95eb * xi2;
+    let t_15490c251d = t_1886643a95 + t_1cebbfb1db + t_2d3a4ff172 + t_8cfe697d90
+        + t_a4ad95c71d + t_e6d4a0f436 + t_f5d603f95b;
+    let t_ed82e4738c = t_15490c251d * t_609dea5a76;
+    let t_1c4f532a6e = t_14f00bf33d + t_3c31bb42db + t_45f13f6b8a + t_ed82e4738c;
     let t_12f716205a = a0 * pre.k_139b7dbc77;
     let t_0ee4aa69ea = a2 * pre.k_225aa0637c;
     let t_328e9b358a = pre.k_b82f97846f * t_fdd0c76e0f;
@@ -8892,21 +9911,20 @@ pub fn parameter_jacobian<T: Real>(
     let t_e28e048d5f = t_609dea5a76 * t_aabd656845;
     let t_dc8a6c9e8f = t_c140fa43b0 + t_e28e048d5f;
     let t_7f88e7d6ca = t_dc8a6c9e8f * xi3;
-    let t_2758abed4e = a3 * pre.k_d61bf0a419;
-    let t_c7e30848a0 = pre.k_aec4cf2af6 * t_00217bff11;
-    let t_21a32cf3ab = t_2758abed4e + t_c7e30848a0;
-    let t_740026e6f6 = t_21a32cf3ab * xi2;
+    let t_f1905b1c17 = pre.k_aec4cf2af6 * xi2;
+    let t_38a3fa9149 = pre.k_d61bf0a419 + t_f1905b1c17;
+    let t_34b45dc53b = t_00217bff11 * t_38a3fa9149;
     let t_645d4af3b3 = pre.k_a8ada6b0d8 * xi2;
     let t_aa5273cdfb = pre.k_b176117aaa + t_645d4af3b3;
     let t_89843409b5 = t_aa5273cdfb * t_cf50e1d804;
     let t_8b7d49a619 = pre.k_6ba578bd70 * t_415fbae1ff;
     let t_bea40ad647 = pre.k_96a68e2110 * t_d308c8d9bd;
-    let t_5a572fca61 = t_740026e6f6 + t_89843409b5 + t_8b7d49a619 + t_bea40ad647;
-    let t_b8a1a33607 = t_5a572fca61 * t_8693a5ec29;
+    let t_59de234af3 = t_34b45dc53b + t_89843409b5 + t_8b7d49a619 + t_bea40ad647;
+    let t_82a8f76071 = t_59de234af3 * t_8693a5ec29;
     let t_b8b407a3c0 = pre.k_fde4ca4846 * t_dcf96c8399;
     let t_c968dd1687 = a1 * pre.k_139b7cbc77;
-    let t_3f448b2b39 = pre.k_a30ca48eda + t_12f716205a + t_78a1c17442 + t_7f88e7d6ca
-        + t_b8a1a33607 + t_b8b407a3c0 + t_c968dd1687;
+    let t_3140dca069 = pre.k_a30ca48eda + t_12f716205a + t_78a1c17442 + t_7f88e7d6ca
+        + t_82a8f76071 + t_b8b407a3c0 + t_c968dd1687;
     let t_0eb082b70d = a2 * pre.k_cc5a7416c1;
     let t_eb893a1afa = pre.k_0c9f34f252 * xi2;
     let t_d3515303b2 = pre.k_0ce4bd98d8 + t_eb893a1afa;
@@ -8916,17 +9934,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_b2b3b78e2f = dxi1 * t_f53d8b56c1;
     let t_7fcd1dae54 = t_0eb082b70d + t_b2b3b78e2f + thrust;
     let t_00b6d72764 = t_7fcd1dae54 * t_8693a5ec29;
-    let t_5aba90b255 = pre.k_bcf9b8f7f0 * t_415fbae1ff;
-    let t_564bb2ecb2 = a3 * pre.k_9e21af5903;
-    let t_8524e6c7c7 = pre.k_50ba4098b0 * t_00217bff11;
-    let t_8299d4cd8d = t_564bb2ecb2 + t_8524e6c7c7;
-    let t_c80f49cafe = t_8299d4cd8d * xi2;
-    let t_d4e5203fb1 = pre.k_316277ccee * t_d308c8d9bd;
-    let t_b5fdd9a850 = pre.k_e6318cdd23 * xi2;
-    let t_812ace630e = pre.k_b518ee9099 + t_b5fdd9a850;
-    let t_e410dbc3db = t_812ace630e * t_cf50e1d804;
-    let t_41acb0eef8 = t_5aba90b255 + t_c80f49cafe + t_d4e5203fb1 + t_e410dbc3db;
-    let t_12eddae8ba = t_41acb0eef8 * t_609dea5a76;
     let t_a028c718d7 = pre.k_4b37d8364c * t_eaec3b5d05;
     let t_c14efee484 = pre.k_a5a236d6ca + t_a028c718d7;
     let t_5211c6e36f = sliding * t_c14efee484;
@@ -8949,41 +9956,64 @@ pub fn parameter_jacobian<T: Real>(
     let t_8bdd278612 = t_609dea5a76 * t_6d65e7d431;
     let t_b7e47c0698 = t_70c2daac2c + t_8bdd278612;
     let t_97a4447e1d = t_b7e47c0698 * xi3;
-    let t_8ebd6cce45 = t_00b6d72764 + t_12eddae8ba + t_5211c6e36f + t_8e8e6f67a7
-        + t_97a4447e1d;
+    let t_ec84e97052 = pre.k_50ba4098b0 * xi2;
+    let t_025d323488 = pre.k_9e21af5903 + t_ec84e97052;
+    let t_37751dcc47 = t_00217bff11 * t_025d323488;
+    let t_5aba90b255 = pre.k_bcf9b8f7f0 * t_415fbae1ff;
+    let t_d4e5203fb1 = pre.k_316277ccee * t_d308c8d9bd;
+    let t_b5fdd9a850 = pre.k_e6318cdd23 * xi2;
+    let t_812ace630e = pre.k_b518ee9099 + t_b5fdd9a850;
+    let t_e410dbc3db = t_812ace630e * t_cf50e1d804;
+    let t_03b70b8f1b = t_37751dcc47 + t_5aba90b255 + t_d4e5203fb1 + t_e410dbc3db;
+    let t_fe520c2016 = t_03b70b8f1b * t_609dea5a76;
+    let t_cb21731830 = t_00b6d72764 + t_5211c6e36f + t_8e8e6f67a7 + t_97a4447e1d
+        + t_fe520c2016;
     let t_972f5c9402 = a1 * pre.k_62aba317d1;
     let t_f763025d0b = a0 * pre.k_62aba417d1;
     let t_884913ed0d = pre.k_50577989c3 + t_972f5c9402 + t_f763025d0b;
     let t_a6f29bce2e = a1 * pre.k_888dc32991;
     let t_f0637d7acc = a1 * pre.k_710bdd553b;
     let t_40c5e402d2 = pre.k_d8d1ddaf3c * t_0a219ce474;
+    let t_9a97a83f47 = pre.k_28ca603269 * t_0a1e78e474;
     let t_c9226ecb63 = a1 * pre.k_625f8f21c0;
-    let t_d9166f8270 = contact_a * pre.k_28ca603269 * xi0;
     let t_e5e244efb5 = a0 * pre.k_625f9021c0;
-    let t_af05e02dac = pre.k_210eb63f0c + t_40c5e402d2 + t_c9226ecb63 + t_d9166f8270
+    let t_97b8160275 = pre.k_210eb63f0c + t_40c5e402d2 + t_9a97a83f47 + t_c9226ecb63
         + t_e5e244efb5;
     let t_10cbf59005 = a0 * pre.k_bd270804e8;
-    let t_4045f18ee0 = contact_d * pre.k_9d3b9e45f0 * xi0;
+    let t_77dc7afe06 = pre.k_9d3b9e45f0 * t_d3ba6d1fb7;
     let t_a8162ab443 = pre.k_ed3426c91d * t_d3b6c91fb7;
     let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
-    let t_e5cdfb35e4 = pre.k_046a533efb + t_10cbf59005 + t_4045f18ee0 + t_a8162ab443
+    let t_086d48217b = pre.k_046a533efb + t_10cbf59005 + t_77dc7afe06 + t_a8162ab443
         + t_d49aa7fe71;
     let t_130f07e1c7 = pre.k_9231bec79f * xi2;
     let t_14bfacead9 = pre.k_d7fdb97abd + t_130f07e1c7;
     let t_032334738a = t_14bfacead9 * t_48d562c025;
+    let t_96dfe14d2c = pre.k_d1e0cc1510 * xi2;
+    let t_bb0729acd7 = pre.k_7a43830460 + t_96dfe14d2c;
+    let t_33d9b07443 = t_00217bff11 * t_bb0729acd7;
+    let t_e70bdc702f = pre.k_c78d691766 * xi2;
+    let t_e0dcfb0e9b = pre.k_a43ccc0e30 + t_e70bdc702f;
+    let t_ebcf96ae6c = t_cf50e1d804 * t_e0dcfb0e9b;
+    let t_05fd59584c = dxi3 * t_fdd0c76e0f;
+    let t_7f3e8f2ed2 = pre.k_7fe5d64697 * xi2;
+    let t_5ab5b949db = pre.k_4d689ba52c + t_7f3e8f2ed2;
+    let t_f17995d1fa = t_05fd59584c * t_5ab5b949db;
+    let t_0eca075fb7 = t_33d9b07443 + t_ebcf96ae6c + t_f17995d1fa;
+    let t_0fbf797f83 = t_0eca075fb7 * t_609dea5a76;
     let t_a05c93f122 = pre.k_681275d93a * xi2;
     let t_596047c387 = pre.k_1c101862f3 + t_a05c93f122;
     let t_8edae51ac0 = t_596047c387 * t_cf50e1d804;
-    let t_4197114f0f = pre.k_a93c2ef151 * t_00217bff11;
-    let t_b5ebe9d342 = a3 * pre.k_519ee5e0a1;
-    let t_bf0a4f01ea = t_4197114f0f + t_b5ebe9d342;
-    let t_90639767be = t_bf0a4f01ea * xi2;
-    let t_05fd59584c = dxi3 * t_fdd0c76e0f;
     let t_a0bd5c5364 = pre.k_9dd4516fff * xi2;
     let t_cee893aa45 = pre.k_6e698ae492 + t_a0bd5c5364;
     let t_92cf32a5d3 = t_05fd59584c * t_cee893aa45;
-    let t_613243bdbd = t_8edae51ac0 + t_90639767be + t_92cf32a5d3;
-    let t_76d7882c05 = t_613243bdbd * t_8693a5ec29;
+    let t_d2cfc3f4e1 = pre.k_a93c2ef151 * xi2;
+    let t_0781e010b7 = pre.k_519ee5e0a1 + t_d2cfc3f4e1;
+    let t_9307051dee = t_00217bff11 * t_0781e010b7;
+    let t_d2a2bcb004 = t_8edae51ac0 + t_92cf32a5d3 + t_9307051dee;
+    let t_2973e91cff = t_8693a5ec29 * t_d2a2bcb004;
+    let t_e9acba74e0 = pre.k_42cb4dd1d2 * xi2;
+    let t_1e51b523d9 = pre.k_56ac7bc82f + t_e9acba74e0;
+    let t_6376f5c800 = t_1e51b523d9 * t_324abf4737;
     let t_ce335c6b2a = pre.k_1a895a0da5 * xi2;
     let t_f6084f0526 = pre.k_9ce8fc3a89 + t_ce335c6b2a;
     let t_8ab91a1c66 = t_a1dc597419 * t_f6084f0526;
@@ -8993,18 +10023,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_088b1bf2a2 = t_8ab91a1c66 + t_f0e625b1cf;
     let t_f6e561eb68 = t_155a9713e6 * xi3;
     let t_83351874ce = t_088b1bf2a2 * t_f6e561eb68;
-    let t_6a978fc985 = pre.k_d1e0cc1510 * t_00217bff11;
-    let t_91ff89f205 = a3 * pre.k_7a43830460;
-    let t_07d599946f = t_6a978fc985 + t_91ff89f205;
-    let t_5a602c0f32 = t_07d599946f * xi2;
-    let t_e70bdc702f = pre.k_c78d691766 * xi2;
-    let t_e0dcfb0e9b = pre.k_a43ccc0e30 + t_e70bdc702f;
-    let t_ebcf96ae6c = t_cf50e1d804 * t_e0dcfb0e9b;
-    let t_7f3e8f2ed2 = pre.k_7fe5d64697 * xi2;
-    let t_5ab5b949db = pre.k_4d689ba52c + t_7f3e8f2ed2;
-    let t_f17995d1fa = t_05fd59584c * t_5ab5b949db;
-    let t_3e298fe885 = t_5a602c0f32 + t_ebcf96ae6c + t_f17995d1fa;
-    let t_902d270e57 = t_3e298fe885 * t_609dea5a76;
     let t_2e86e7a506 = pre.k_9c76be3c00 * t_8f57f52af0;
     let t_9db6d6c96e = pre.k_abea0571be * thrust;
     let t_607eadd7d8 = pre.k_133c0715c6 * thrust;
@@ -9085,40 +10103,11 @@ pub fn parameter_jacobian<T: Real>(
     let t_c7ef82025c = t_2e86e7a506 + t_324b6fb9f1 + t_468362ba31 + t_55fc473ab3
         + t_826afa25bd + t_c6c4560005;
     let t_d30cd15177 = t_c7ef82025c * xi3;
-    let t_832462ee9b = a3 * pre.k_56ac7bc82f;
-    let t_d113eadbcc = pre.k_42cb4dd1d2 * t_00217bff11;
-    let t_f1bc6a7bce = t_832462ee9b + t_d113eadbcc;
-    let t_d85c222c4a = t_8c4cff8eae * t_f1bc6a7bce;
-    let t_0154c31430 = t_032334738a + t_76d7882c05 + t_83351874ce + t_902d270e57
-        + t_d30cd15177 + t_d85c222c4a;
-    let t_a3eb41dbf0 = pre.k_905fbe56fc * t_00217bff11;
-    let t_b27f7e4910 = a3 * pre.k_9433f83233;
-    let t_8c61c8b306 = t_a3eb41dbf0 + t_b27f7e4910;
-    let t_78a2239140 = t_8c61c8b306 * xi2;
-    let t_ca1a9d2755 = pre.k_73268c0b61 * xi2;
-    let t_7d3ccd8b39 = pre.k_92a603031a + t_ca1a9d2755;
-    let t_797cae37de = t_7d3ccd8b39 * t_cf50e1d804;
-    let t_d5fb6d6b63 = pre.k_13b339f6b1 * xi2;
-    let t_af81b66154 = pre.k_d679fb499b + t_d5fb6d6b63;
-    let t_c087470648 = t_05fd59584c * t_af81b66154;
-    let t_cf7c9da582 = t_78a2239140 + t_797cae37de + t_c087470648;
-    let t_4909912ad3 = t_609dea5a76 * t_cf7c9da582;
-    let t_1811bdce22 = pre.k_e12107b272 * xi2;
-    let t_21b54bfb69 = pre.k_2c49aa6c3c + t_1811bdce22;
-    let t_400199fef5 = t_21b54bfb69 * t_cf50e1d804;
-    let t_c669de7012 = pre.k_80fc0cd2f6 * xi2;
-    let t_02d77d9105 = pre.k_9cf0653151 + t_c669de7012;
-    let t_937f63b391 = t_02d77d9105 * t_05fd59584c;
-    let t_a91f43f60e = a3 * pre.k_8d7278ebf1;
-    let t_dbfbd61a71 = pre.k_71bfb5d3f2 * t_00217bff11;
-    let t_b939ea1ee6 = t_a91f43f60e + t_dbfbd61a71;
-    let t_dca2003a44 = t_b939ea1ee6 * xi2;
-    let t_06455bb5ce = t_400199fef5 + t_937f63b391 + t_dca2003a44;
-    let t_50d825f421 = t_06455bb5ce * t_8693a5ec29;
-    let t_55110619ef = a3 * pre.k_5b818a76e3;
-    let t_a35f50ca5a = pre.k_c4f9586fb4 * t_00217bff11;
-    let t_b5c1409d84 = t_55110619ef + t_a35f50ca5a;
-    let t_6b0ab05fbd = t_8c4cff8eae * t_b5c1409d84;
+    let t_816c47735d = t_032334738a + t_0fbf797f83 + t_2973e91cff + t_6376f5c800
+        + t_83351874ce + t_d30cd15177;
+    let t_99bd022964 = pre.k_c4f9586fb4 * xi2;
+    let t_a7e1ad1294 = pre.k_5b818a76e3 + t_99bd022964;
+    let t_74b85f59d8 = t_324abf4737 * t_a7e1ad1294;
     let t_a39d5c119b = pre.k_45769adbf7 * xi2;
     let t_aec00b62a9 = pre.k_59a5753b30 + t_a39d5c119b;
     let t_78e34c80a4 = t_48d562c025 * t_aec00b62a9;
@@ -9210,8 +10199,30 @@ pub fn parameter_jacobian<T: Real>(
     let t_c7ed1996e6 = t_147e808cec + t_1a58384676 + t_2b092241ae + t_6e6adcb56c
         + t_9c6f9e7f8e + t_bf03465da0;
     let t_b70d0c6a66 = t_c7ed1996e6 * xi3;
-    let t_401775f12c = t_4909912ad3 + t_50d825f421 + t_6b0ab05fbd + t_78e34c80a4
-        + t_a015666076 + t_b70d0c6a66;
+    let t_1811bdce22 = pre.k_e12107b272 * xi2;
+    let t_21b54bfb69 = pre.k_2c49aa6c3c + t_1811bdce22;
+    let t_400199fef5 = t_21b54bfb69 * t_cf50e1d804;
+    let t_c669de7012 = pre.k_80fc0cd2f6 * xi2;
+    let t_02d77d9105 = pre.k_9cf0653151 + t_c669de7012;
+    let t_937f63b391 = t_02d77d9105 * t_05fd59584c;
+    let t_d41a6fb972 = pre.k_71bfb5d3f2 * xi2;
+    let t_717905005f = pre.k_8d7278ebf1 + t_d41a6fb972;
+    let t_e47ad05693 = t_00217bff11 * t_717905005f;
+    let t_ad5d36d00b = t_400199fef5 + t_937f63b391 + t_e47ad05693;
+    let t_c4439a8a97 = t_8693a5ec29 * t_ad5d36d00b;
+    let t_ca1a9d2755 = pre.k_73268c0b61 * xi2;
+    let t_7d3ccd8b39 = pre.k_92a603031a + t_ca1a9d2755;
+    let t_797cae37de = t_7d3ccd8b39 * t_cf50e1d804;
+    let t_054bda0730 = pre.k_905fbe56fc * xi2;
+    let t_3a986046aa = pre.k_9433f83233 + t_054bda0730;
+    let t_a1881a204b = t_00217bff11 * t_3a986046aa;
+    let t_d5fb6d6b63 = pre.k_13b339f6b1 * xi2;
+    let t_af81b66154 = pre.k_d679fb499b + t_d5fb6d6b63;
+    let t_c087470648 = t_05fd59584c * t_af81b66154;
+    let t_fefda68b99 = t_797cae37de + t_a1881a204b + t_c087470648;
+    let t_d5cb907bee = t_609dea5a76 * t_fefda68b99;
+    let t_2cdc03cb8e = t_74b85f59d8 + t_78e34c80a4 + t_a015666076 + t_b70d0c6a66
+        + t_c4439a8a97 + t_d5cb907bee;
     let t_2bd2814403 = pre.k_8d731d9637 * t_609dea5a76;
     let t_bad1723b2e = pre.k_9005fb0a14 * xi2;
     let t_ad97c5f86f = pre.k_8757e41200 + t_bad1723b2e;
@@ -9238,17 +10249,11 @@ pub fn parameter_jacobian<T: Real>(
     let t_6b59843b15 = a1 * pre.k_0200af6105;
     let t_6d20eaee94 = pre.k_5cd3e4b617 + t_6b59843b15 - a0;
     let t_1bad402685 = t_609dea5a76 * t_6d20eaee94;
-    let t_30bb5097bf = pre.k_da2196dc10 * t_eaec3b5d05;
-    let t_81e68332af = pre.k_3a5085de2f * t_9d412dc3b2;
-    let t_d0d3b7429a = t_30bb5097bf + t_81e68332af;
-    let t_3e2536ba79 = t_155a9713e6 * t_d0d3b7429a;
-    let t_dcee2972e5 = pre.k_fcc6c6df93 * xi2;
-    let t_e9e753ef20 = pre.k_524231c855 + t_dcee2972e5;
-    let t_e8bf86b67e = t_2f509cf99d * t_e9e753ef20;
-    let t_d6120e86c3 = t_e8bf86b67e + t_fdd0c76e0f;
-    let t_5ed7326aa0 = dxi1 * t_d6120e86c3;
-    let t_1f97f937f2 = a1 * t_8693a5ec29;
-    let t_608a50318a = pre.k_1651644750 * t_1f97f937f2;
+    let t_aa1d184a70 = pre.k_d27ffe897c * xi2;
+    let t_e55adce85b = pre.k_99990b5a87 + t_aa1d184a70;
+    let t_17ebb50e60 = t_e55adce85b * xi2;
+    let t_04ba6bd445 = pre.k_c0c6294a3b + t_17ebb50e60;
+    let t_22324248a3 = t_00217bff11 * t_04ba6bd445;
     let t_543468b0b7 = pre.k_0450042da6 * xi2;
     let t_5477dc7f1b = pre.k_9705f33886 + t_543468b0b7;
     let t_df2940ae19 = t_5477dc7f1b * xi2;
@@ -9293,19 +10298,23 @@ pub fn parameter_jacobian<T: Real>(
     let t_dcb16633f5 = pre.k_c9269cab93 * xi2;
     let t_9b48fdc602 = pre.k_d09bc99521 + t_dcb16633f5;
     let t_c6ef47c69a = t_34242a668f * t_9b48fdc602;
-    let t_8ef0c0280e = a3 * pre.k_c0c6294a3b;
-    let t_686da9ee4a = a3 * pre.k_99990b5a87;
-    let t_e425da8d69 = pre.k_d27ffe897c * t_00217bff11;
-    let t_7fd1b8f812 = t_686da9ee4a + t_e425da8d69;
-    let t_e3ae8f0028 = t_7fd1b8f812 * xi2;
-    let t_7b3097e50c = t_8ef0c0280e + t_e3ae8f0028;
-    let t_c8859b0743 = t_7b3097e50c * xi2;
     let t_d6fef9e8e4 = pre.k_99990d5a87 * t_73041aa4f4;
-    let t_e495b6a4b7 = t_3b094fd590 + t_a7a3692d23 + t_ab40e3c7b0 + t_c6ef47c69a
-        + t_c8859b0743 + t_d6fef9e8e4;
-    let t_85b574bd92 = t_e495b6a4b7 * xi3;
-    let t_21289b75c4 = t_1bad402685 + t_3e2536ba79 + t_5ed7326aa0 + t_608a50318a
-        + t_85b574bd92 - a2;
+    let t_93246be701 = t_22324248a3 + t_3b094fd590 + t_a7a3692d23 + t_ab40e3c7b0
+        + t_c6ef47c69a + t_d6fef9e8e4;
+    let t_356d21a818 = t_93246be701 * xi3;
+    let t_30bb5097bf = pre.k_da2196dc10 * t_eaec3b5d05;
+    let t_81e68332af = pre.k_3a5085de2f * t_9d412dc3b2;
+    let t_d0d3b7429a = t_30bb5097bf + t_81e68332af;
+    let t_3e2536ba79 = t_155a9713e6 * t_d0d3b7429a;
+    let t_dcee2972e5 = pre.k_fcc6c6df93 * xi2;
+    let t_e9e753ef20 = pre.k_524231c855 + t_dcee2972e5;
+    let t_e8bf86b67e = t_2f509cf99d * t_e9e753ef20;
+    let t_d6120e86c3 = t_e8bf86b67e + t_fdd0c76e0f;
+    let t_5ed7326aa0 = dxi1 * t_d6120e86c3;
+    let t_1f97f937f2 = a1 * t_8693a5ec29;
+    let t_608a50318a = pre.k_1651644750 * t_1f97f937f2;
+    let t_3089017663 = t_1bad402685 + t_356d21a818 + t_3e2536ba79 + t_5ed7326aa0
+        + t_608a50318a - a2;
     let t_404671e03f = pre.k_d163bf99ba * t_eaec3b5d05;
     let t_d393d2d3ee = pre.k_e545703fc9 * t_9d412dc3b2;
     let t_611ee30294 = t_404671e03f + t_d393d2d3ee;
@@ -9316,6 +10325,42 @@ pub fn parameter_jacobian<T: Real>(
     let t_490a87d3a3 = pre.k_775cf60a3b + t_f7cd14f2db;
     let t_af43672cdb = t_490a87d3a3 * t_8693a5ec29 * t_f3340962e1;
     let t_661549a8fb = t_46f808ad7d + t_af43672cdb;
+    let t_adc93391fc = pre.k_2cb9cd8aa1 * t_58c4e877d8;
+    let t_ed020acff2 = pre.k_dec4c7a86d * t_609dea5a76 * t_9d412dc3b2;
+    let t_7c1b880407 = t_adc93391fc + t_ed020acff2;
+    let t_7d175d2976 = sliding * t_7c1b880407;
+    let t_33f00cca81 = a1 * pre.k_dea334e33e;
+    let t_db539df2df = a0 * pre.k_8119cedc90;
+    let t_0b2f1fa6fb = pre.k_c24c7e89ef + t_33f00cca81 + t_db539df2df;
+    let t_a35156e6fc = t_0b2f1fa6fb * t_8693a5ec29;
+    let t_edd4739340 = pre.k_2a0dbdb68f * t_34242a668f;
+    let t_84272ed171 = a0 * pre.k_693b610d78;
+    let t_1b6b2a81e2 = pre.k_d6b80586d1 + t_84272ed171;
+    let t_2cf631ab9e = t_1b6b2a81e2 * xi2;
+    let t_612bba8f5d = a0 * pre.k_39cf522a29;
+    let t_f57de1e5e9 = pre.k_5837aee5d7 * xi2;
+    let t_4ca892674f = pre.k_44d12334cc + t_f57de1e5e9;
+    let t_8d88168038 = a1 * t_4ca892674f;
+    let t_c4be2bd61d = pre.k_f48c188f34 + t_2cf631ab9e + t_612bba8f5d + t_8d88168038;
+    let t_99a0f4e6d4 = t_609dea5a76 * t_c4be2bd61d;
+    let t_fae23da556 = pre.k_3f580064e6 * xi2;
+    let t_824435b4b5 = pre.k_824bf5371e + t_fae23da556;
+    let t_3165c8090a = t_824435b4b5 * xi2;
+    let t_f93557e748 = pre.k_992495146f + t_3165c8090a;
+    let t_010e28e5d4 = t_609dea5a76 * t_f93557e748;
+    let t_2f77aaa5c8 = pre.k_74afbce485 * xi2;
+    let t_3f2f9a82bb = pre.k_aa66f63a2f + t_2f77aaa5c8;
+    let t_42946b213b = t_3f2f9a82bb * xi2;
+    let t_98303c8ded = pre.k_180dae53b8 + t_42946b213b;
+    let t_298f46468e = t_8693a5ec29 * t_98303c8ded;
+    let t_e722be342b = t_010e28e5d4 + t_298f46468e;
+    let t_b7173308c4 = t_e722be342b * xi3;
+    let t_010a12c4d1 = pre.k_19e3a5b866 * xi2;
+    let t_372291063e = pre.k_b78e246c54 + t_010a12c4d1;
+    let t_fc6e57e20c = t_1f97f937f2 * t_372291063e;
+    let t_853ede38a8 = t_99a0f4e6d4 + t_b7173308c4 + t_fc6e57e20c;
+    let t_f17b5b29d4 = t_853ede38a8 * xi3;
+    let t_0fb457a16f = t_7d175d2976 + t_a35156e6fc + t_edd4739340 + t_f17b5b29d4;
     let t_166b3753f1 = pre.k_aa3f85393a * t_34242a668f;
     let t_f6971d3ff0 = pre.k_13d094f512 * xi2;
     let t_1427350984 = pre.k_106be28676 + t_f6971d3ff0;
@@ -9331,16 +10376,14 @@ pub fn parameter_jacobian<T: Real>(
     let t_78a8f9fe1d = t_3c8630d5c8 * xi2;
     let t_cf3e36428d = pre.k_0363a7f8f7 + t_78a8f9fe1d;
     let t_00eb2ff7cc = t_cf3e36428d * t_cf50e1d804;
+    let t_d8e0d931cf = pre.k_7089951e77 * xi2;
+    let t_83d3d6556f = pre.k_01f91ae8df + t_d8e0d931cf;
+    let t_fcf2a3ca6d = t_83d3d6556f * xi2;
+    let t_61141e601b = pre.k_eac0a45ebe + t_fcf2a3ca6d;
+    let t_0223472038 = t_00217bff11 * t_61141e601b;
     let t_8f8c5d26e0 = pre.k_55219798e3 * xi2;
     let t_51756f6d67 = pre.k_6019365588 + t_8f8c5d26e0;
     let t_1cb09117a9 = t_34242a668f * t_51756f6d67;
-    let t_98f24d9194 = pre.k_7089951e77 * t_00217bff11;
-    let t_ebb41a9ff2 = a3 * pre.k_01f91ae8df;
-    let t_71d40737f9 = t_98f24d9194 + t_ebb41a9ff2;
-    let t_0668a39940 = t_71d40737f9 * xi2;
-    let t_f6dfd6acd1 = a3 * pre.k_eac0a45ebe;
-    let t_aa379a0cc9 = t_0668a39940 + t_f6dfd6acd1;
-    let t_9d6fa216a2 = t_aa379a0cc9 * xi2;
     let t_ac8f8d3363 = pre.k_01f91ce8df * t_73041aa4f4;
     let t_031f85de0e = pre.k_fb382914e8 * t_6ba42f9bc5;
     let t_96e0043629 = a2 * pre.k_becea5c984;
@@ -9377,13 +10420,13 @@ pub fn parameter_jacobian<T: Real>(
     let t_5c3298593c = t_76bf2f0c47 * xi2;
     let t_0486a077e7 = pre.k_a53fe315ee + t_29a6e2bad0 + t_42e2a0c875 + t_5c3298593c;
     let t_f9574c637a = t_0486a077e7 * t_8693a5ec29;
-    let t_8872915231 = t_00eb2ff7cc + t_1cb09117a9 + t_9d6fa216a2 + t_ac8f8d3363
+    let t_ff5839440f = t_00eb2ff7cc + t_0223472038 + t_1cb09117a9 + t_ac8f8d3363
         + t_d4f4c8c271 + t_f9574c637a;
-    let t_6fda4fa0ef = t_8872915231 * xi3;
+    let t_0b07eccba8 = t_ff5839440f * xi3;
     let t_0a507d0ff3 = pre.k_e5f2d1dc06 * xi2;
     let t_f4ad1bcb5a = pre.k_c70cef6a04 + t_0a507d0ff3;
     let t_c879d0ca76 = t_05fd59584c * t_f4ad1bcb5a;
-    let t_ea3a70c6f0 = t_6fda4fa0ef + t_c879d0ca76;
+    let t_208473bc02 = t_0b07eccba8 + t_c879d0ca76;
     let t_6a57673743 = pre.k_1985294a30 * xi2;
     let t_842c94cf37 = pre.k_0c279b14b9 + t_6a57673743;
     let t_00094ed3e4 = t_05fd59584c * t_842c94cf37;
@@ -9417,18 +10460,16 @@ pub fn parameter_jacobian<T: Real>(
     let t_18cbf2021f = pre.k_1367937697 + t_4cedffb683;
     let t_4db16628d7 = t_18cbf2021f * t_34242a668f;
     let t_7e2ed65b5a = pre.k_5b124e3302 * t_73041aa4f4;
-    let t_0d753dff0f = a3 * pre.k_c6575eb9e6;
-    let t_49e3264589 = pre.k_1eae9893f5 * t_00217bff11;
-    let t_c6a893acfd = a3 * pre.k_5b124c3302;
-    let t_9ce02b62f7 = t_49e3264589 + t_c6a893acfd;
-    let t_3e77065d51 = t_9ce02b62f7 * xi2;
-    let t_af6cced44a = t_0d753dff0f + t_3e77065d51;
-    let t_d33de297e2 = t_af6cced44a * xi2;
     let t_e4b7f48131 = pre.k_5da4981999 * xi2;
     let t_79bfc430eb = pre.k_743041e43b + t_e4b7f48131;
     let t_25cba7c88f = t_79bfc430eb * xi2;
     let t_c88205828f = pre.k_f9b7feb03a + t_25cba7c88f;
     let t_db3ccbf511 = t_c88205828f * t_cf50e1d804;
+    let t_739131e9ac = pre.k_1eae9893f5 * xi2;
+    let t_35469e2983 = pre.k_5b124c3302 + t_739131e9ac;
+    let t_8975fd5dbd = t_35469e2983 * xi2;
+    let t_bc3fdc2db9 = pre.k_c6575eb9e6 + t_8975fd5dbd;
+    let t_ef07df504a = t_00217bff11 * t_bc3fdc2db9;
     let t_89c656c1ea = a0 * pre.k_b922ae2bea;
     let t_f56500413f = pre.k_3676f9875a + t_89c656c1ea;
     let t_46a0a2b533 = t_f56500413f * xi2;
@@ -9438,10 +10479,10 @@ pub fn parameter_jacobian<T: Real>(
     let t_8857fc08c8 = a0 * pre.k_091bc56dab;
     let t_ae9a8cd9d4 = pre.k_92477fd39b + t_46a0a2b533 + t_4b7220d4bb + t_8857fc08c8;
     let t_f33df42116 = t_8693a5ec29 * t_ae9a8cd9d4;
-    let t_9398945af1 = t_3baf2c207d + t_4db16628d7 + t_7e2ed65b5a + t_d33de297e2
-        + t_db3ccbf511 + t_f33df42116;
-    let t_95e0c503e0 = t_9398945af1 * xi3;
-    let t_b78fdf95b5 = t_00094ed3e4 + t_95e0c503e0;
+    let t_0652ca42d1 = t_3baf2c207d + t_4db16628d7 + t_7e2ed65b5a + t_db3ccbf511
+        + t_ef07df504a + t_f33df42116;
+    let t_a719746454 = t_0652ca42d1 * xi3;
+    let t_cfdf58a35d = t_00094ed3e4 + t_a719746454;
     let t_b830085fdb = pre.k_5b764de009 * xi2;
     let t_baea796892 = pre.k_41e453e325 + t_b830085fdb;
     let t_e0f5e6d6a8 = t_baea796892 * xi2;
@@ -9471,6 +10512,11 @@ pub fn parameter_jacobian<T: Real>(
     let t_1cca386546 = t_0dbe81c652 * xi2;
     let t_ab02421896 = pre.k_c5deeafe85 + t_1cca386546;
     let t_1eb69be949 = t_48d562c025 * t_ab02421896;
+    let t_9c3dea2e40 = pre.k_a97a1d3b53 * xi2;
+    let t_89d0dc15b8 = pre.k_73da3344e3 + t_9c3dea2e40;
+    let t_e4be781d86 = t_89d0dc15b8 * xi2;
+    let t_8fe5bbed4c = pre.k_f2db654d27 + t_e4be781d86;
+    let t_3151949ed1 = t_324abf4737 * t_8fe5bbed4c;
     let t_38a10e9c6f = a0 * pre.k_84d08a1f93;
     let t_fb9fda2034 = pre.k_3116124500 + t_38a10e9c6f;
     let t_7909144a71 = t_fb9fda2034 * xi2;
@@ -9521,25 +10567,48 @@ pub fn parameter_jacobian<T: Real>(
     let t_4b8051d8ad = pre.k_c92dd8950d * xi2;
     let t_cde7565f84 = pre.k_bda112fc3b + t_4b8051d8ad;
     let t_e3c9eba949 = t_3582fe6074 * t_cde7565f84;
-    let t_20b505dfaf = a3 * pre.k_73da3344e3;
-    let t_f16584af4a = pre.k_a97a1d3b53 * t_00217bff11;
-    let t_b6f2c32189 = t_20b505dfaf + t_f16584af4a;
-    let t_554f7a8588 = t_b6f2c32189 * xi2;
-    let t_fc6c40c039 = a3 * pre.k_f2db654d27;
-    let t_7470e598c4 = t_554f7a8588 + t_fc6c40c039;
-    let t_f858a4cdce = t_7470e598c4 * t_8c4cff8eae;
-    let t_d5a1dde125 = t_1eb69be949 + t_33081e3451 + t_8f47d2cc80 + t_a72e58f65c
-        + t_bfe1a8cef9 + t_e3c9eba949 + t_f858a4cdce;
+    let t_4ccfb31f6d = t_1eb69be949 + t_3151949ed1 + t_33081e3451 + t_8f47d2cc80
+        + t_a72e58f65c + t_bfe1a8cef9 + t_e3c9eba949;
     let t_5e34912f34 = pre.k_1975ece2f7 * xi3;
     let t_0aab278d22 = pre.k_70cfd4c719 * xi3;
     let t_5f2cb4fac3 = pre.k_b904e7353e * xi2;
     let t_ebb5cddd55 = pre.k_2f1c855437 + t_5f2cb4fac3;
     let t_da2826417f = t_ebb5cddd55 * xi2;
     let t_9bb8981255 = pre.k_c02b992ad2 + t_da2826417f;
-    let t_d0301dc3a5 = t_99b81271ca * t_9bb8981255 * xi2;
+    let t_46ecdb95e2 = t_99b46e71ca * t_9bb8981255 * xi3;
+    let t_40a661712c = t_8693a5ec29 * t_d308c8d9bd;
+    let t_821cfd84fc = pre.k_f5730520eb * xi2;
+    let t_5a11f55aba = pre.k_75a717a6c4 + t_821cfd84fc;
+    let t_9e02c2b6ed = t_40a661712c * t_5a11f55aba;
+    let t_9d5cb06e2a = pre.k_d47215e185 * xi2;
+    let t_33cc92a6ef = pre.k_d7d4b86fd6 + t_9d5cb06e2a;
+    let t_0746b0674f = t_33cc92a6ef * t_d308c8d9bd;
+    let t_31d3447c5a = a0 * pre.k_34724ec4a9;
+    let t_1df383b188 = a0 * pre.k_2350d2fea2;
+    let t_cf09cfdbfb = pre.k_f86afeed7e + t_1df383b188;
+    let t_f84b7a0603 = t_cf09cfdbfb * xi2;
+    let t_4ce428c130 = pre.k_83daa03d04 + t_31d3447c5a + t_f84b7a0603;
+    let t_74c18d8838 = t_4ce428c130 * xi2;
+    let t_b3a41f4b0c = pre.k_948bcc3c69 + t_0746b0674f + t_74c18d8838;
+    let t_a6a44be825 = t_609dea5a76 * t_b3a41f4b0c;
+    let t_8dddb59b89 = pre.k_211c0b5a43 * xi2;
+    let t_1a2bdb3df2 = pre.k_4f33d90e88 + t_8dddb59b89;
+    let t_ce658aaf90 = t_1a2bdb3df2 * xi2;
+    let t_7625db7c89 = pre.k_394f1d6336 + t_ce658aaf90;
+    let t_601668ebc3 = t_145254724e * t_7625db7c89;
+    let t_6707c316ed = pre.k_116ec0026a * xi2;
+    let t_5db23d99a3 = pre.k_46b5d91443 + t_6707c316ed;
+    let t_795c09c8e0 = t_5db23d99a3 * xi2;
+    let t_b77dc6e323 = pre.k_65055474e0 + t_795c09c8e0;
+    let t_7f2b5099f3 = t_b77dc6e323 * xi2;
+    let t_7ad8c81268 = pre.k_cfb6379493 + t_7f2b5099f3;
+    let t_b36649fb97 = t_7ad8c81268 * t_8693a5ec29;
+    let t_e30895f299 = t_601668ebc3 + t_b36649fb97;
+    let t_db029e5ab8 = t_e30895f299 * xi3;
+    let t_9b23df3309 = t_9e02c2b6ed + t_a6a44be825 + t_db029e5ab8;
     let t_85295c8710 = pre.k_fad723d1df * xi2;
     let t_384dd04c7d = pre.k_93139ef60f + t_85295c8710;
-    let t_febc6d3a16 = t_384dd04c7d * t_8693a5ec29 * t_d308c8d9bd;
+    let t_c6b7b294c0 = t_384dd04c7d * t_40a661712c;
     let t_f531372f3a = pre.k_e4c94ebb4b * xi2;
     let t_1cd48f5597 = pre.k_b00bf1957f + t_f531372f3a;
     let t_7d38024525 = t_1cd48f5597 * t_a39f6228b5;
@@ -9581,6 +10650,13 @@ pub fn parameter_jacobian<T: Real>(
     let t_a2d2980f9d = t_185ba24043 * xi2;
     let t_93170bca05 = pre.k_f01a36cbc1 + t_a2d2980f9d;
     let t_315fef2970 = t_48d562c025 * t_93170bca05;
+    let t_8bd0bb43d2 = pre.k_3991865b5e * xi2;
+    let t_845e017740 = pre.k_18cbe031ae + t_8bd0bb43d2;
+    let t_4f59f094bf = t_845e017740 * xi2;
+    let t_f551f6bd08 = pre.k_9aa4ae296b + t_4f59f094bf;
+    let t_b20d61e3f7 = t_8c4cff8eae * t_f551f6bd08;
+    let t_3d2038af5a = pre.k_5de0c4a633 + t_b20d61e3f7;
+    let t_45360b52fa = a3 * t_3d2038af5a;
     let t_abb036c56c = pre.k_398d76a9a9 * xi2;
     let t_c7ef145a6e = pre.k_996d7499b0 + t_abb036c56c;
     let t_47c27a1c02 = t_a39f6228b5 * t_c7ef145a6e;
@@ -9598,30 +10674,21 @@ pub fn parameter_jacobian<T: Real>(
     let t_8a2a7bb9a5 = t_a573365616 * t_d308c8d9bd;
     let t_afcb0632ad = pre.k_d91bcf94ed + t_75ca10e190 + t_8a2a7bb9a5;
     let t_7ef3de46d5 = t_8693a5ec29 * t_afcb0632ad;
-    let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
-    let t_43e4564dd2 = pre.k_3991865b5e * t_00217bff11;
-    let t_b470d416be = a3 * pre.k_18cbe031ae;
-    let t_9c720240e5 = t_43e4564dd2 + t_b470d416be;
-    let t_9ab024a853 = t_9c720240e5 * xi2;
-    let t_d3c88f52d2 = a3 * pre.k_9aa4ae296b;
-    let t_20d800e099 = t_9ab024a853 + t_d3c88f52d2;
-    let t_fbf7782bc3 = t_20d800e099 * t_8c4cff8eae;
-    let t_992641d42b = t_06d1f94e6f + t_171c384586 + t_315fef2970 + t_47c27a1c02
-        + t_4d862dae7d + t_7ef3de46d5 + t_f05c2ba4c4 + t_fbf7782bc3;
+    let t_71ddfcbd86 = t_06d1f94e6f + t_171c384586 + t_315fef2970 + t_45360b52fa
+        + t_47c27a1c02 + t_4d862dae7d + t_7ef3de46d5;
     let t_a831a7c1e4 = pre.k_bfe8b02515 * xi2;
     let t_5726fc38ab = pre.k_3e10662d59 + t_a831a7c1e4;
     let t_1a4597fee2 = t_5726fc38ab * t_73041aa4f4;
     let t_07b0183586 = pre.k_5739593b70 * xi2;
     let t_3d74a93fe4 = pre.k_dd41010899 + t_07b0183586;
     let t_73564bcff5 = t_3d74a93fe4 * t_a39f6228b5;
-    let t_45167b2aa8 = a3 * pre.k_bfe8b22515;
-    let t_9ef44ea41a = pre.k_4af53c60ac * t_00217bff11;
-    let t_564dc87790 = t_45167b2aa8 + t_9ef44ea41a;
-    let t_2075d3d7a4 = t_564dc87790 * xi2;
-    let t_708673fd44 = a3 * pre.k_3e10642d59;
-    let t_ae211270f8 = t_2075d3d7a4 + t_708673fd44;
-    let t_89dfe0c64f = t_8c4cff8eae * t_ae211270f8;
-    let t_9b4128aebb = a3 * pre.k_8dc344a247;
+    let t_4ee8122423 = pre.k_4af53c60ac * xi2;
+    let t_1428302051 = pre.k_bfe8b22515 + t_4ee8122423;
+    let t_dc461b4d21 = t_1428302051 * xi2;
+    let t_f9d41c133a = pre.k_3e10642d59 + t_dc461b4d21;
+    let t_ede5582946 = t_8c4cff8eae * t_f9d41c133a;
+    let t_a1d2589217 = pre.k_8dc344a247 + t_ede5582946;
+    let t_9ce25f9a4f = a3 * t_a1d2589217;
     let t_18494b40d2 = a2 * pre.k_75e8a7d8e1;
     let t_1ee9b6f833 = pre.k_a9d2614851 * t_6ba42f9bc5;
     let t_19cca66a2f = t_18494b40d2 + t_1ee9b6f833;
@@ -9671,8 +10738,8 @@ pub fn parameter_jacobian<T: Real>(
     let t_783a18ee76 = t_d308c8d9bd * t_f71cb5bf14;
     let t_bb7088432d = pre.k_118313e598 + t_34304fa71a + t_783a18ee76;
     let t_eac193a7b4 = t_8693a5ec29 * t_bb7088432d;
-    let t_ab95d8a81c = t_1a4597fee2 + t_73564bcff5 + t_89dfe0c64f + t_9b4128aebb
-        + t_a78ddf5300 + t_d43ef3b04e + t_d55b8c0b7d + t_eac193a7b4;
+    let t_0ea7a9d4d7 = t_1a4597fee2 + t_73564bcff5 + t_9ce25f9a4f + t_a78ddf5300
+        + t_d43ef3b04e + t_d55b8c0b7d + t_eac193a7b4;
     [
         t_44c08a53c3,
         t_f41e431ebc,
@@ -9680,14 +10747,14 @@ pub fn parameter_jacobian<T: Real>(
         t_d376e2f350,
         t_a5110c5a67,
         T::c(0.0),
-        t_3c11f191a1,
-        t_ea77c2ee05,
+        t_8a32f0d99c,
+        t_8041e6aad8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         t_eef5e9bbd7,
-        T::c(0.0),
+        t_15cb51b878,
         t_66eb86146f,
         T::c(0.0),
         t_34da2adce9,
@@ -9696,8 +10763,8 @@ pub fn parameter_jacobian<T: Real>(
         t_8b8cfd9bd6,
         t_58e8adb135,
         T::c(0.0),
-        t_2b643ed0a0,
-        t_c4781c9b99,
+        t_0754f97a06,
+        t_e64a372936,
         T::c(0.0),
         t_2973b4fb5f,
         T::c(0.0),
@@ -9705,24 +10772,24 @@ pub fn parameter_jacobian<T: Real>(
         t_0ae5d3feb0,
         t_382dc63a5f,
         t_fe79cb40c8,
-        t_ecd380f7da,
-        t_f7eae34a3d,
+        t_0159b122fb,
+        t_87db63ae3c,
         t_ed8468e543,
         t_1c407270e7,
         T::c(0.0),
         T::c(0.0),
         t_64bee9aa72,
-        T::c(0.0),
-        t_3f448b2b39,
-        t_8ebd6cce45,
+        t_1c4f532a6e,
+        t_3140dca069,
+        t_cb21731830,
         t_884913ed0d,
         t_a6f29bce2e,
         t_f0637d7acc,
-        t_af05e02dac,
-        t_e5cdfb35e4,
+        t_97b8160275,
+        t_086d48217b,
         T::c(0.0),
-        t_0154c31430,
-        t_401775f12c,
+        t_816c47735d,
+        t_2cdc03cb8e,
         (-a1),
         t_d08e946a0a,
         T::c(0.0),
@@ -9730,14 +10797,14 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_21289b75c4,
+        t_3089017663,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         t_661549a8fb,
-        T::c(0.0),
+        t_0fb457a16f,
         t_544fc54d2e,
         t_25baca3b88,
         T::c(0.0),
@@ -9746,8 +10813,8 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_ea3a70c6f0,
-        t_b78fdf95b5,
+        t_208473bc02,
+        t_cfdf58a35d,
         T::c(0.0),
         t_5da02d59b2,
         T::c(0.0),
@@ -9755,15 +10822,15 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_678e515232,
-        t_d5a1dde125,
+        t_4ccfb31f6d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         t_5e34912f34,
         t_0aab278d22,
-        t_d0301dc3a5,
-        T::c(0.0),
-        t_febc6d3a16,
+        t_46ecdb95e2,
+        t_9b23df3309,
+        t_c6b7b294c0,
         t_7d38024525,
         T::c(0.0),
         T::c(0.0),
@@ -9771,8 +10838,1097 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_992641d42b,
-        t_ab95d8a81c,
+        t_71ddfcbd86,
+        t_0ea7a9d4d7,
+        T::c(0.0),
+    ]
+}
+///d(output)/dq then d(output)/ddq, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dxi0
+///- `1`: d(ground_compression_a)/dxi1
+///- `2`: d(ground_compression_a)/dxi2
+///- `3`: d(ground_compression_a)/dxi3
+///- `4`: d(ground_compression_a)/ddxi0
+///- `5`: d(ground_compression_a)/ddxi1
+///- `6`: d(ground_compression_a)/ddxi2
+///- `7`: d(ground_compression_a)/ddxi3
+///- `8`: d(ground_compression_d)/dxi0
+///- `9`: d(ground_compression_d)/dxi1
+///- `10`: d(ground_compression_d)/dxi2
+///- `11`: d(ground_compression_d)/dxi3
+///- `12`: d(ground_compression_d)/ddxi0
+///- `13`: d(ground_compression_d)/ddxi1
+///- `14`: d(ground_compression_d)/ddxi2
+///- `15`: d(ground_compression_d)/ddxi3
+///- `16`: d(tip_deflection)/dxi0
+///- `17`: d(tip_deflection)/dxi1
+///- `18`: d(tip_deflection)/dxi2
+///- `19`: d(tip_deflection)/dxi3
+///- `20`: d(tip_deflection)/ddxi0
+///- `21`: d(tip_deflection)/ddxi1
+///- `22`: d(tip_deflection)/ddxi2
+///- `23`: d(tip_deflection)/ddxi3
+///- `24`: d(tip_direction)/dxi0
+///- `25`: d(tip_direction)/dxi1
+///- `26`: d(tip_direction)/dxi2
+///- `27`: d(tip_direction)/dxi3
+///- `28`: d(tip_direction)/ddxi0
+///- `29`: d(tip_direction)/ddxi1
+///- `30`: d(tip_direction)/ddxi2
+///- `31`: d(tip_direction)/ddxi3
+///- `32`: d(rocket_x)/dxi0
+///- `33`: d(rocket_x)/dxi1
+///- `34`: d(rocket_x)/dxi2
+///- `35`: d(rocket_x)/dxi3
+///- `36`: d(rocket_x)/ddxi0
+///- `37`: d(rocket_x)/ddxi1
+///- `38`: d(rocket_x)/ddxi2
+///- `39`: d(rocket_x)/ddxi3
+///- `40`: d(rocket_z)/dxi0
+///- `41`: d(rocket_z)/dxi1
+///- `42`: d(rocket_z)/dxi2
+///- `43`: d(rocket_z)/dxi3
+///- `44`: d(rocket_z)/ddxi0
+///- `45`: d(rocket_z)/ddxi1
+///- `46`: d(rocket_z)/ddxi2
+///- `47`: d(rocket_z)/ddxi3
+///- `48`: d(d/dt ground_compression_a)/dxi0
+///- `49`: d(d/dt ground_compression_a)/dxi1
+///- `50`: d(d/dt ground_compression_a)/dxi2
+///- `51`: d(d/dt ground_compression_a)/dxi3
+///- `52`: d(d/dt ground_compression_a)/ddxi0
+///- `53`: d(d/dt ground_compression_a)/ddxi1
+///- `54`: d(d/dt ground_compression_a)/ddxi2
+///- `55`: d(d/dt ground_compression_a)/ddxi3
+///- `56`: d(d/dt ground_compression_d)/dxi0
+///- `57`: d(d/dt ground_compression_d)/dxi1
+///- `58`: d(d/dt ground_compression_d)/dxi2
+///- `59`: d(d/dt ground_compression_d)/dxi3
+///- `60`: d(d/dt ground_compression_d)/ddxi0
+///- `61`: d(d/dt ground_compression_d)/ddxi1
+///- `62`: d(d/dt ground_compression_d)/ddxi2
+///- `63`: d(d/dt ground_compression_d)/ddxi3
+///- `64`: d(d/dt tip_deflection)/dxi0
+///- `65`: d(d/dt tip_deflection)/dxi1
+///- `66`: d(d/dt tip_deflection)/dxi2
+///- `67`: d(d/dt tip_deflection)/dxi3
+///- `68`: d(d/dt tip_deflection)/ddxi0
+///- `69`: d(d/dt tip_deflection)/ddxi1
+///- `70`: d(d/dt tip_deflection)/ddxi2
+///- `71`: d(d/dt tip_deflection)/ddxi3
+///- `72`: d(d/dt tip_direction)/dxi0
+///- `73`: d(d/dt tip_direction)/dxi1
+///- `74`: d(d/dt tip_direction)/dxi2
+///- `75`: d(d/dt tip_direction)/dxi3
+///- `76`: d(d/dt tip_direction)/ddxi0
+///- `77`: d(d/dt tip_direction)/ddxi1
+///- `78`: d(d/dt tip_direction)/ddxi2
+///- `79`: d(d/dt tip_direction)/ddxi3
+///- `80`: d(d/dt rocket_x)/dxi0
+///- `81`: d(d/dt rocket_x)/dxi1
+///- `82`: d(d/dt rocket_x)/dxi2
+///- `83`: d(d/dt rocket_x)/dxi3
+///- `84`: d(d/dt rocket_x)/ddxi0
+///- `85`: d(d/dt rocket_x)/ddxi1
+///- `86`: d(d/dt rocket_x)/ddxi2
+///- `87`: d(d/dt rocket_x)/ddxi3
+///- `88`: d(d/dt rocket_z)/dxi0
+///- `89`: d(d/dt rocket_z)/dxi1
+///- `90`: d(d/dt rocket_z)/dxi2
+///- `91`: d(d/dt rocket_z)/dxi3
+///- `92`: d(d/dt rocket_z)/ddxi0
+///- `93`: d(d/dt rocket_z)/ddxi1
+///- `94`: d(d/dt rocket_z)/ddxi2
+///- `95`: d(d/dt rocket_z)/ddxi3
+///
+///Total ops: 150 per call (20 hoisted to `Prepared::new`; 967 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 96] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_ac05387f7c = t_99b81271ca * xi2;
+    let t_60a3aafdfe = pre.k_cd90c39e2a * t_ac05387f7c;
+    let t_dc8566d5e2 = pre.k_c956b57f5f * t_99b81271ca;
+    let t_0acd6dfc96 = t_60a3aafdfe + t_dc8566d5e2 - t_609dea5a76;
+    let t_0daa245bbd = t_0acd6dfc96 * xi2;
+    let t_882a393575 = pre.k_8ba39c7d52 + t_0daa245bbd;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_18beadacdb = pre.k_2381e9b372 * t_144ef0724e;
+    let t_f76aeb12b8 = t_144ef0724e * xi2;
+    let t_f220baf399 = pre.k_fd0da5a626 * t_f76aeb12b8;
+    let t_01119c9312 = t_18beadacdb + t_f220baf399 - t_8693a5ec29;
+    let t_145254724e = t_609dea5a76 * xi2;
+    let t_6720116dc8 = pre.k_b8b103827e * t_145254724e;
+    let t_91e500de58 = pre.k_dd28394627 * t_609dea5a76;
+    let t_279b2528c6 = t_6720116dc8 + t_91e500de58;
+    let t_f6fd5f2e01 = t_279b2528c6 * xi2;
+    let t_0551174bd0 = pre.k_75d28bd0bf * t_144ef0724e;
+    let t_d3d51f9ea7 = pre.k_f293165d70 * t_f76aeb12b8;
+    let t_63190e2223 = t_0551174bd0 + t_d3d51f9ea7 - t_8693a5ec29;
+    let t_75714c57b2 = t_63190e2223 * xi2;
+    let t_b68ecd7425 = pre.k_e63c9d814c + t_75714c57b2;
+    let t_2921b6a613 = pre.k_038ef21b5d * t_99b81271ca;
+    let t_6a203c967f = pre.k_e5a2f0beb9 * t_ac05387f7c;
+    let t_ed39424bd6 = t_2921b6a613 + t_609dea5a76 + t_6a203c967f;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_118947f57a = pre.k_f430c1a178 * t_99b46e71ca;
+    let t_3d5c46fd6f = pre.k_f75fb921cf * t_8693a5ec29;
+    let t_735a39b0dc = t_118947f57a + t_3d5c46fd6f;
+    let t_f2e07827c2 = t_735a39b0dc * xi2;
+    let t_b638bebb5d = dxi1 * t_144ef0724e;
+    let t_248a7061ca = pre.k_b8a46f3458 * t_b638bebb5d;
+    let t_16e96b6332 = dxi2 * xi3;
+    let t_230907c2f7 = pre.k_39902c379b * t_16e96b6332;
+    let t_ff1d92e637 = dxi3 * pre.k_072f79c203;
+    let t_c0db94dd99 = dxi1 + t_230907c2f7 + t_ff1d92e637;
+    let t_a584d1b43c = t_8693a5ec29 * t_c0db94dd99;
+    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
+    let t_33256bddf6 = pre.k_2fe552739f * t_5e388e43d5;
+    let t_8dac50f72b = pre.k_11764983bc * t_b638bebb5d;
+    let t_f11c19738b = t_33256bddf6 + t_8dac50f72b;
+    let t_f03602f25c = t_f11c19738b * xi2;
+    let t_bca9adf51e = t_248a7061ca + t_a584d1b43c + t_f03602f25c;
+    let t_5e2654be6d = t_bca9adf51e * xi2;
+    let t_6b5466c3a1 = dxi2 * pre.k_749f33435f * t_99b81271ca;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_4a07384a9f = t_5e2654be6d + t_6b5466c3a1 - t_e98a671ef6;
+    let t_ab602cd52f = dxi3 * pre.k_8d557c2fd0;
+    let t_b04552bb58 = pre.k_777934f8d0 * t_16e96b6332;
+    let t_50721e58e3 = t_ab602cd52f + t_b04552bb58 - dxi1;
+    let t_8edb1ff40d = t_50721e58e3 * t_609dea5a76;
+    let t_33bcb140e0 = dxi3 * t_609dea5a76;
+    let t_10b23df80e = pre.k_3de1cf55e6 * t_33bcb140e0;
+    let t_269f3cb4f7 = dxi1 * t_99b81271ca;
+    let t_375c32a9cc = pre.k_0b3d35e9bf * t_269f3cb4f7;
+    let t_45a2682814 = t_10b23df80e + t_375c32a9cc;
+    let t_9109ebb507 = t_45a2682814 * xi2;
+    let t_fbf97d8138 = pre.k_0fb4a2527d * t_269f3cb4f7;
+    let t_2c1cdec6cc = t_8edb1ff40d + t_9109ebb507 + t_fbf97d8138;
+    let t_41bd663a21 = pre.k_4f6e32f583 * t_e98a671ef6;
+    let t_75e049761c = dxi1 * pre.k_088aec5db3 * t_8693a5ec29;
+    let t_7c4a90ae86 = dxi1 * pre.k_dc6352eff4 * t_99b46e71ca;
+    let t_6859fb07da = t_41bd663a21 + t_75e049761c + t_7c4a90ae86;
+    let t_7a1e85a694 = t_6859fb07da * xi2;
+    let t_c72cfeb0b0 = pre.k_1acdb31fe8 * t_e98a671ef6;
+    let t_53de1ae810 = t_7a1e85a694 + t_c72cfeb0b0;
+    let t_4b70b0e282 = pre.k_d0bc5bca54 * t_99b81271ca;
+    let t_cd06415a7a = pre.k_343112a2fc * t_ac05387f7c;
+    let t_ce4afdc3a2 = t_4b70b0e282 + t_cd06415a7a - t_609dea5a76;
+    let t_6d6edb63e8 = t_ce4afdc3a2 * xi2;
+    let t_7e98decb51 = pre.k_960bbb7bd1 + t_6d6edb63e8;
+    let t_32d43c30fa = pre.k_223cf8eb7a * t_f76aeb12b8;
+    let t_6f4a51f200 = pre.k_38deaa009c * t_144ef0724e;
+    let t_cee3237440 = t_32d43c30fa + t_6f4a51f200 - t_8693a5ec29;
+    let t_5e342b76f1 = pre.k_34fd1298d4 * t_609dea5a76;
+    let t_ff755021cd = pre.k_67178cba70 * t_145254724e;
+    let t_9124bb8e86 = t_5e342b76f1 + t_ff755021cd;
+    let t_da9bb0ebbf = t_9124bb8e86 * xi2;
+    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
+    let t_9d943d7f84 = dxi2 * pre.k_43d3c3b8a7 * t_144ef0724e;
+    let t_0ab7e8f908 = pre.k_04c0072c97 * t_33bcb140e0;
+    let t_e136544d30 = pre.k_bb499d309c * t_269f3cb4f7;
+    let t_4b6652e93b = t_0ab7e8f908 + t_e136544d30;
+    let t_4ab01d7680 = t_4b6652e93b * xi2;
+    let t_5f77e0ac89 = pre.k_b93e6df464 * t_16e96b6332;
+    let t_dad4bbcd1a = dxi3 * pre.k_21186def1d;
+    let t_53b6b29a86 = t_5f77e0ac89 + t_dad4bbcd1a - dxi1;
+    let t_a124616e9b = t_53b6b29a86 * t_609dea5a76;
+    let t_cf3e2b534e = pre.k_61592dde23 * t_269f3cb4f7;
+    let t_b27520effd = t_4ab01d7680 + t_a124616e9b + t_cf3e2b534e;
+    let t_cc1ef19656 = t_b27520effd * xi2;
+    let t_26115ebd1b = t_9d943d7f84 + t_cc1ef19656 - t_5013fb5b43;
+    let t_1a9311c5c4 = pre.k_40f6b473bc * t_b638bebb5d;
+    let t_55f9c680e4 = pre.k_6073ec6053 * t_b638bebb5d;
+    let t_9ceb216811 = pre.k_88292fdce6 * t_5e388e43d5;
+    let t_0ba411864e = t_55f9c680e4 + t_9ceb216811;
+    let t_ca68691b7c = t_0ba411864e * xi2;
+    let t_42582095da = dxi3 * pre.k_9cc6f3eb50;
+    let t_96b865d99e = pre.k_0cd7ffa5f5 * t_16e96b6332;
+    let t_ef849d95b7 = t_42582095da + t_96b865d99e - dxi1;
+    let t_f6e4117d03 = t_8693a5ec29 * t_ef849d95b7;
+    let t_9859a17d45 = t_1a9311c5c4 + t_ca68691b7c + t_f6e4117d03;
+    let t_1258764496 = pre.k_93f75c9c3c * t_5013fb5b43;
+    let t_6750719b7f = dxi1 * pre.k_8061b2703b * t_609dea5a76;
+    let t_8fee8f7c10 = dxi1 * pre.k_7e981f00e8 * t_145254724e;
+    let t_d32d5aaeeb = pre.k_95822d4321 * t_5013fb5b43;
+    let t_f7da877d35 = t_6750719b7f + t_8fee8f7c10 + t_d32d5aaeeb;
+    let t_6142c29957 = t_f7da877d35 * xi2;
+    let t_4a0bbc3973 = t_1258764496 + t_6142c29957;
+    let t_2fc26b3ed6 = pre.k_b78f3e0f5f * t_f76aeb12b8;
+    let t_69cc583b6c = pre.k_224b5b7ebe * t_144ef0724e;
+    let t_9fcc2b906e = t_2fc26b3ed6 + t_69cc583b6c - t_8693a5ec29;
+    let t_974ce8d289 = t_9fcc2b906e * xi2;
+    let t_e2eb8cfb85 = pre.k_5e27398f0c + t_974ce8d289;
+    let t_71e8716b23 = pre.k_73a5369d4a * t_99b81271ca;
+    let t_9cd3c99991 = pre.k_4124748a41 * t_ac05387f7c;
+    let t_30c3d2ed92 = t_609dea5a76 + t_71e8716b23 + t_9cd3c99991;
+    let t_06309fa56c = pre.k_51871d63f5 * t_8693a5ec29;
+    let t_50c87e37e0 = pre.k_bb86d09a16 * t_99b46e71ca;
+    let t_a74f3abcc0 = t_06309fa56c + t_50c87e37e0;
+    let t_b6295b6fc9 = t_a74f3abcc0 * xi2;
+    [
+        T::c(-1.0),
+        pre.k_c864c5bdd1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_271701366f,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_6ad68f5eb8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        T::c(0.0),
+        pre.k_ae0f881cf2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_882a393575,
+        t_01119c9312,
+        t_f6fd5f2e01,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(1.0),
+        t_b68ecd7425,
+        t_ed39424bd6,
+        t_f2e07827c2,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_aac76134ae,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        pre.k_33fc703f67,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_81ffff7ddf,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(-1.0),
+        T::c(0.0),
+        pre.k_333bfd77eb,
+        T::c(0.0),
+        t_4a07384a9f,
+        t_2c1cdec6cc,
+        t_53de1ae810,
+        T::c(0.0),
+        t_7e98decb51,
+        t_cee3237440,
+        t_da9bb0ebbf,
+        T::c(0.0),
+        t_26115ebd1b,
+        t_9859a17d45,
+        t_4a0bbc3973,
+        T::c(1.0),
+        t_e2eb8cfb85,
+        t_30c3d2ed92,
+        t_b6295b6fc9,
+    ]
+}
+///d(output)/dp, a row per output then per output rate.
+///
+///Outputs, by index:
+///- `0`: d(ground_compression_a)/dgravity
+///- `1`: d(ground_compression_a)/dchassis_mass
+///- `2`: d(ground_compression_a)/dstabilizer_mass
+///- `3`: d(ground_compression_a)/dturret_mass
+///- `4`: d(ground_compression_a)/dcarriage_mass
+///- `5`: d(ground_compression_a)/dramp_mass_per_length
+///- `6`: d(ground_compression_a)/drocket_mass
+///- `7`: d(ground_compression_a)/dground_stiffness
+///- `8`: d(ground_compression_a)/dgirder_stiffness
+///- `9`: d(ground_compression_a)/dgirder_arm
+///- `10`: d(ground_compression_a)/dramp_modulus
+///- `11`: d(ground_compression_a)/dramp_area_moment
+///- `12`: d(ground_compression_a)/dfriction
+///- `13`: d(ground_compression_a)/delevation_deg
+///- `14`: d(ground_compression_a)/dpivot_x
+///- `15`: d(ground_compression_a)/dpivot_z
+///- `16`: d(ground_compression_a)/dturret_x
+///- `17`: d(ground_compression_a)/dturret_z
+///- `18`: d(ground_compression_a)/dcarriage_z
+///- `19`: d(ground_compression_a)/dsupport_a
+///- `20`: d(ground_compression_a)/dsupport_d
+///- `21`: d(ground_compression_a)/dcm_height
+///- `22`: d(ground_compression_a)/dramp_support
+///- `23`: d(ground_compression_a)/dramp_length
+///- `24`: d(ground_compression_a)/dramp_rotary_inertia
+///- `25`: d(ground_compression_d)/dgravity
+///- `26`: d(ground_compression_d)/dchassis_mass
+///- `27`: d(ground_compression_d)/dstabilizer_mass
+///- `28`: d(ground_compression_d)/dturret_mass
+///- `29`: d(ground_compression_d)/dcarriage_mass
+///- `30`: d(ground_compression_d)/dramp_mass_per_length
+///- `31`: d(ground_compression_d)/drocket_mass
+///- `32`: d(ground_compression_d)/dground_stiffness
+///- `33`: d(ground_compression_d)/dgirder_stiffness
+///- `34`: d(ground_compression_d)/dgirder_arm
+///- `35`: d(ground_compression_d)/dramp_modulus
+///- `36`: d(ground_compression_d)/dramp_area_moment
+///- `37`: d(ground_compression_d)/dfriction
+///- `38`: d(ground_compression_d)/delevation_deg
+///- `39`: d(ground_compression_d)/dpivot_x
+///- `40`: d(ground_compression_d)/dpivot_z
+///- `41`: d(ground_compression_d)/dturret_x
+///- `42`: d(ground_compression_d)/dturret_z
+///- `43`: d(ground_compression_d)/dcarriage_z
+///- `44`: d(ground_compression_d)/dsupport_a
+///- `45`: d(ground_compression_d)/dsupport_d
+///- `46`: d(ground_compression_d)/dcm_height
+///- `47`: d(ground_compression_d)/dramp_support
+///- `48`: d(ground_compression_d)/dramp_length
+///- `49`: d(ground_compression_d)/dramp_rotary_inertia
+///- `50`: d(tip_deflection)/dgravity
+///- `51`: d(tip_deflection)/dchassis_mass
+///- `52`: d(tip_deflection)/dstabilizer_mass
+///- `53`: d(tip_deflection)/dturret_mass
+///- `54`: d(tip_deflection)/dcarriage_mass
+///- `55`: d(tip_deflection)/dramp_mass_per_length
+///- `56`: d(tip_deflection)/drocket_mass
+///- `57`: d(tip_deflection)/dground_stiffness
+///- `58`: d(tip_deflection)/dgirder_stiffness
+///- `59`: d(tip_deflection)/dgirder_arm
+///- `60`: d(tip_deflection)/dramp_modulus
+///- `61`: d(tip_deflection)/dramp_area_moment
+///- `62`: d(tip_deflection)/dfriction
+///- `63`: d(tip_deflection)/delevation_deg
+///- `64`: d(tip_deflection)/dpivot_x
+///- `65`: d(tip_deflection)/dpivot_z
+///- `66`: d(tip_deflection)/dturret_x
+///- `67`: d(tip_deflection)/dturret_z
+///- `68`: d(tip_deflection)/dcarriage_z
+///- `69`: d(tip_deflection)/dsupport_a
+///- `70`: d(tip_deflection)/dsupport_d
+///- `71`: d(tip_deflection)/dcm_height
+///- `72`: d(tip_deflection)/dramp_support
+///- `73`: d(tip_deflection)/dramp_length
+///- `74`: d(tip_deflection)/dramp_rotary_inertia
+///- `75`: d(tip_direction)/dgravity
+///- `76`: d(tip_direction)/dchassis_mass
+///- `77`: d(tip_direction)/dstabilizer_mass
+///- `78`: d(tip_direction)/dturret_mass
+///- `79`: d(tip_direction)/dcarriage_mass
+///- `80`: d(tip_direction)/dramp_mass_per_length
+///- `81`: d(tip_direction)/drocket_mass
+///- `82`: d(tip_direction)/dground_stiffness
+///- `83`: d(tip_direction)/dgirder_stiffness
+///- `84`: d(tip_direction)/dgirder_arm
+///- `85`: d(tip_direction)/dramp_modulus
+///- `86`: d(tip_direction)/dramp_area_moment
+///- `87`: d(tip_direction)/dfriction
+///- `88`: d(tip_direction)/delevation_deg
+///- `89`: d(tip_direction)/dpivot_x
+///- `90`: d(tip_direction)/dpivot_z
+///- `91`: d(tip_direction)/dturret_x
+///- `92`: d(tip_direction)/dturret_z
+///- `93`: d(tip_direction)/dcarriage_z
+///- `94`: d(tip_direction)/dsupport_a
+///- `95`: d(tip_direction)/dsupport_d
+///- `96`: d(tip_direction)/dcm_height
+///- `97`: d(tip_direction)/dramp_support
+///- `98`: d(tip_direction)/dramp_length
+///- `99`: d(tip_direction)/dramp_rotary_inertia
+///- `100`: d(rocket_x)/dgravity
+///- `101`: d(rocket_x)/dchassis_mass
+///- `102`: d(rocket_x)/dstabilizer_mass
+///- `103`: d(rocket_x)/dturret_mass
+///- `104`: d(rocket_x)/dcarriage_mass
+///- `105`: d(rocket_x)/dramp_mass_per_length
+///- `106`: d(rocket_x)/drocket_mass
+///- `107`: d(rocket_x)/dground_stiffness
+///- `108`: d(rocket_x)/dgirder_stiffness
+///- `109`: d(rocket_x)/dgirder_arm
+///- `110`: d(rocket_x)/dramp_modulus
+///- `111`: d(rocket_x)/dramp_area_moment
+///- `112`: d(rocket_x)/dfriction
+///- `113`: d(rocket_x)/delevation_deg
+///- `114`: d(rocket_x)/dpivot_x
+///- `115`: d(rocket_x)/dpivot_z
+///- `116`: d(rocket_x)/dturret_x
+///- `117`: d(rocket_x)/dturret_z
+///- `118`: d(rocket_x)/dcarriage_z
+///- `119`: d(rocket_x)/dsupport_a
+///- `120`: d(rocket_x)/dsupport_d
+///- `121`: d(rocket_x)/dcm_height
+///- `122`: d(rocket_x)/dramp_support
+///- `123`: d(rocket_x)/dramp_length
+///- `124`: d(rocket_x)/dramp_rotary_inertia
+///- `125`: d(rocket_z)/dgravity
+///- `126`: d(rocket_z)/dchassis_mass
+///- `127`: d(rocket_z)/dstabilizer_mass
+///- `128`: d(rocket_z)/dturret_mass
+///- `129`: d(rocket_z)/dcarriage_mass
+///- `130`: d(rocket_z)/dramp_mass_per_length
+///- `131`: d(rocket_z)/drocket_mass
+///- `132`: d(rocket_z)/dground_stiffness
+///- `133`: d(rocket_z)/dgirder_stiffness
+///- `134`: d(rocket_z)/dgirder_arm
+///- `135`: d(rocket_z)/dramp_modulus
+///- `136`: d(rocket_z)/dramp_area_moment
+///- `137`: d(rocket_z)/dfriction
+///- `138`: d(rocket_z)/delevation_deg
+///- `139`: d(rocket_z)/dpivot_x
+///- `140`: d(rocket_z)/dpivot_z
+///- `141`: d(rocket_z)/dturret_x
+///- `142`: d(rocket_z)/dturret_z
+///- `143`: d(rocket_z)/dcarriage_z
+///- `144`: d(rocket_z)/dsupport_a
+///- `145`: d(rocket_z)/dsupport_d
+///- `146`: d(rocket_z)/dcm_height
+///- `147`: d(rocket_z)/dramp_support
+///- `148`: d(rocket_z)/dramp_length
+///- `149`: d(rocket_z)/dramp_rotary_inertia
+///- `150`: d(d/dt ground_compression_a)/dgravity
+///- `151`: d(d/dt ground_compression_a)/dchassis_mass
+///- `152`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `153`: d(d/dt ground_compression_a)/dturret_mass
+///- `154`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `155`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `156`: d(d/dt ground_compression_a)/drocket_mass
+///- `157`: d(d/dt ground_compression_a)/dground_stiffness
+///- `158`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `159`: d(d/dt ground_compression_a)/dgirder_arm
+///- `160`: d(d/dt ground_compression_a)/dramp_modulus
+///- `161`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `162`: d(d/dt ground_compression_a)/dfriction
+///- `163`: d(d/dt ground_compression_a)/delevation_deg
+///- `164`: d(d/dt ground_compression_a)/dpivot_x
+///- `165`: d(d/dt ground_compression_a)/dpivot_z
+///- `166`: d(d/dt ground_compression_a)/dturret_x
+///- `167`: d(d/dt ground_compression_a)/dturret_z
+///- `168`: d(d/dt ground_compression_a)/dcarriage_z
+///- `169`: d(d/dt ground_compression_a)/dsupport_a
+///- `170`: d(d/dt ground_compression_a)/dsupport_d
+///- `171`: d(d/dt ground_compression_a)/dcm_height
+///- `172`: d(d/dt ground_compression_a)/dramp_support
+///- `173`: d(d/dt ground_compression_a)/dramp_length
+///- `174`: d(d/dt ground_compression_a)/dramp_rotary_inertia
+///- `175`: d(d/dt ground_compression_d)/dgravity
+///- `176`: d(d/dt ground_compression_d)/dchassis_mass
+///- `177`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `178`: d(d/dt ground_compression_d)/dturret_mass
+///- `179`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `180`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `181`: d(d/dt ground_compression_d)/drocket_mass
+///- `182`: d(d/dt ground_compression_d)/dground_stiffness
+///- `183`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `184`: d(d/dt ground_compression_d)/dgirder_arm
+///- `185`: d(d/dt ground_compression_d)/dramp_modulus
+///- `186`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `187`: d(d/dt ground_compression_d)/dfriction
+///- `188`: d(d/dt ground_compression_d)/delevation_deg
+///- `189`: d(d/dt ground_compression_d)/dpivot_x
+///- `190`: d(d/dt ground_compression_d)/dpivot_z
+///- `191`: d(d/dt ground_compression_d)/dturret_x
+///- `192`: d(d/dt ground_compression_d)/dturret_z
+///- `193`: d(d/dt ground_compression_d)/dcarriage_z
+///- `194`: d(d/dt ground_compression_d)/dsupport_a
+///- `195`: d(d/dt ground_compression_d)/dsupport_d
+///- `196`: d(d/dt ground_compression_d)/dcm_height
+///- `197`: d(d/dt ground_compression_d)/dramp_support
+///- `198`: d(d/dt ground_compression_d)/dramp_length
+///- `199`: d(d/dt ground_compression_d)/dramp_rotary_inertia
+///- `200`: d(d/dt tip_deflection)/dgravity
+///- `201`: d(d/dt tip_deflection)/dchassis_mass
+///- `202`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `203`: d(d/dt tip_deflection)/dturret_mass
+///- `204`: d(d/dt tip_deflection)/dcarriage_mass
+///- `205`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `206`: d(d/dt tip_deflection)/drocket_mass
+///- `207`: d(d/dt tip_deflection)/dground_stiffness
+///- `208`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `209`: d(d/dt tip_deflection)/dgirder_arm
+///- `210`: d(d/dt tip_deflection)/dramp_modulus
+///- `211`: d(d/dt tip_deflection)/dramp_area_moment
+///- `212`: d(d/dt tip_deflection)/dfriction
+///- `213`: d(d/dt tip_deflection)/delevation_deg
+///- `214`: d(d/dt tip_deflection)/dpivot_x
+///- `215`: d(d/dt tip_deflection)/dpivot_z
+///- `216`: d(d/dt tip_deflection)/dturret_x
+///- `217`: d(d/dt tip_deflection)/dturret_z
+///- `218`: d(d/dt tip_deflection)/dcarriage_z
+///- `219`: d(d/dt tip_deflection)/dsupport_a
+///- `220`: d(d/dt tip_deflection)/dsupport_d
+///- `221`: d(d/dt tip_deflection)/dcm_height
+///- `222`: d(d/dt tip_deflection)/dramp_support
+///- `223`: d(d/dt tip_deflection)/dramp_length
+///- `224`: d(d/dt tip_deflection)/dramp_rotary_inertia
+///- `225`: d(d/dt tip_direction)/dgravity
+///- `226`: d(d/dt tip_direction)/dchassis_mass
+///- `227`: d(d/dt tip_direction)/dstabilizer_mass
+///- `228`: d(d/dt tip_direction)/dturret_mass
+///- `229`: d(d/dt tip_direction)/dcarriage_mass
+///- `230`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `231`: d(d/dt tip_direction)/drocket_mass
+///- `232`: d(d/dt tip_direction)/dground_stiffness
+///- `233`: d(d/dt tip_direction)/dgirder_stiffness
+///- `234`: d(d/dt tip_direction)/dgirder_arm
+///- `235`: d(d/dt tip_direction)/dramp_modulus
+///- `236`: d(d/dt tip_direction)/dramp_area_moment
+///- `237`: d(d/dt tip_direction)/dfriction
+///- `238`: d(d/dt tip_direction)/delevation_deg
+///- `239`: d(d/dt tip_direction)/dpivot_x
+///- `240`: d(d/dt tip_direction)/dpivot_z
+///- `241`: d(d/dt tip_direction)/dturret_x
+///- `242`: d(d/dt tip_direction)/dturret_z
+///- `243`: d(d/dt tip_direction)/dcarriage_z
+///- `244`: d(d/dt tip_direction)/dsupport_a
+///- `245`: d(d/dt tip_direction)/dsupport_d
+///- `246`: d(d/dt tip_direction)/dcm_height
+///- `247`: d(d/dt tip_direction)/dramp_support
+///- `248`: d(d/dt tip_direction)/dramp_length
+///- `249`: d(d/dt tip_direction)/dramp_rotary_inertia
+///- `250`: d(d/dt rocket_x)/dgravity
+///- `251`: d(d/dt rocket_x)/dchassis_mass
+///- `252`: d(d/dt rocket_x)/dstabilizer_mass
+///- `253`: d(d/dt rocket_x)/dturret_mass
+///- `254`: d(d/dt rocket_x)/dcarriage_mass
+///- `255`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `256`: d(d/dt rocket_x)/drocket_mass
+///- `257`: d(d/dt rocket_x)/dground_stiffness
+///- `258`: d(d/dt rocket_x)/dgirder_stiffness
+///- `259`: d(d/dt rocket_x)/dgirder_arm
+///- `260`: d(d/dt rocket_x)/dramp_modulus
+///- `261`: d(d/dt rocket_x)/dramp_area_moment
+///- `262`: d(d/dt rocket_x)/dfriction
+///- `263`: d(d/dt rocket_x)/delevation_deg
+///- `264`: d(d/dt rocket_x)/dpivot_x
+///- `265`: d(d/dt rocket_x)/dpivot_z
+///- `266`: d(d/dt rocket_x)/dturret_x
+///- `267`: d(d/dt rocket_x)/dturret_z
+///- `268`: d(d/dt rocket_x)/dcarriage_z
+///- `269`: d(d/dt rocket_x)/dsupport_a
+///- `270`: d(d/dt rocket_x)/dsupport_d
+///- `271`: d(d/dt rocket_x)/dcm_height
+///- `272`: d(d/dt rocket_x)/dramp_support
+///- `273`: d(d/dt rocket_x)/dramp_length
+///- `274`: d(d/dt rocket_x)/dramp_rotary_inertia
+///- `275`: d(d/dt rocket_z)/dgravity
+///- `276`: d(d/dt rocket_z)/dchassis_mass
+///- `277`: d(d/dt rocket_z)/dstabilizer_mass
+///- `278`: d(d/dt rocket_z)/dturret_mass
+///- `279`: d(d/dt rocket_z)/dcarriage_mass
+///- `280`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `281`: d(d/dt rocket_z)/drocket_mass
+///- `282`: d(d/dt rocket_z)/dground_stiffness
+///- `283`: d(d/dt rocket_z)/dgirder_stiffness
+///- `284`: d(d/dt rocket_z)/dgirder_arm
+///- `285`: d(d/dt rocket_z)/dramp_modulus
+///- `286`: d(d/dt rocket_z)/dramp_area_moment
+///- `287`: d(d/dt rocket_z)/dfriction
+///- `288`: d(d/dt rocket_z)/delevation_deg
+///- `289`: d(d/dt rocket_z)/dpivot_x
+///- `290`: d(d/dt rocket_z)/dpivot_z
+///- `291`: d(d/dt rocket_z)/dturret_x
+///- `292`: d(d/dt rocket_z)/dturret_z
+///- `293`: d(d/dt rocket_z)/dcarriage_z
+///- `294`: d(d/dt rocket_z)/dsupport_a
+///- `295`: d(d/dt rocket_z)/dsupport_d
+///- `296`: d(d/dt rocket_z)/dcm_height
+///- `297`: d(d/dt rocket_z)/dramp_support
+///- `298`: d(d/dt rocket_z)/dramp_length
+///- `299`: d(d/dt rocket_z)/dramp_rotary_inertia
+///
+///Total ops: 143 per call (54 hoisted to `Prepared::new`; 1330 in the expression trees before elimination).
+#[inline(always)]
+pub fn output_parameter_jacobian<T: Real>(
+    pre: &Prepared<T>,
+    q: &[T; N],
+    v: &[T; N],
+    u: &[T; NU],
+) -> [T; 300] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let t_8b30bdd4be = pre.k_f025c14170 * xi3;
+    let t_6de41fb9ee = pre.k_86eebb02f3 * xi3;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_01090d3825 = pre.k_d3e853c81b * t_99b81271ca;
+    let t_ac05387f7c = t_99b81271ca * xi2;
+    let t_08c0c1b1c7 = pre.k_79e3d43501 * t_ac05387f7c;
+    let t_feb80f7fb7 = pre.k_548c054504 * t_609dea5a76;
+    let t_2c7de25858 = t_01090d3825 + t_08c0c1b1c7 + t_feb80f7fb7;
+    let t_a6c675d3db = t_2c7de25858 * xi2;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_b8400c1210 = pre.k_f16d5d0eb5 * t_144ef0724e;
+    let t_f76aeb12b8 = t_144ef0724e * xi2;
+    let t_f116ce4122 = pre.k_79857130cd * t_f76aeb12b8;
+    let t_8b02aa4e1b = t_b8400c1210 + t_f116ce4122;
+    let t_6c115518f2 = t_8b02aa4e1b * xi2;
+    let t_63eb0c3f10 = pre.k_0d31436bb5 * t_144ef0724e;
+    let t_e796747dbc = pre.k_1d06925f81 * t_f76aeb12b8;
+    let t_cd970d8e86 = t_63eb0c3f10 + t_e796747dbc;
+    let t_47612483c8 = t_cd970d8e86 * xi2;
+    let t_25e4eac834 = pre.k_bdd509cf08 * t_8693a5ec29;
+    let t_51fa4c404c = pre.k_43fa4fe948 * t_f76aeb12b8;
+    let t_c645706e4a = pre.k_d868aff87f * t_144ef0724e;
+    let t_f413a13977 = t_25e4eac834 + t_51fa4c404c + t_c645706e4a;
+    let t_f87fb3c377 = t_f413a13977 * xi2;
+    let t_8a9bd352db = pre.k_2294cf5907 * t_99b81271ca;
+    let t_d8bf2ba0b9 = pre.k_0f2258f9da * t_ac05387f7c;
+    let t_9e4ec4c109 = t_8a9bd352db + t_d8bf2ba0b9;
+    let t_49731970a0 = t_9e4ec4c109 * xi2;
+    let t_e69b9b48e7 = pre.k_8b1f80f3f5 * t_ac05387f7c;
+    let t_ec88525265 = pre.k_cc15ee85b6 * t_99b81271ca;
+    let t_c0226135b5 = t_e69b9b48e7 + t_ec88525265;
+    let t_e546de7dfb = t_c0226135b5 * xi2;
+    let t_1768fcdfe7 = dxi3 * pre.k_deb1e90583;
+    let t_45f852961d = dxi3 * pre.k_8f4ea1dac8;
+    let t_40e2ffce9d = dxi3 * pre.k_77ba34f3e8;
+    let t_faae73b330 = dxi1 * pre.k_348b9293e7;
+    let t_4f572bf7b2 = t_40e2ffce9d + t_faae73b330;
+    let t_1ba1fbc381 = t_4f572bf7b2 * t_8693a5ec29;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_861dd195b2 = pre.k_dca7874570 * t_c9655670e8;
+    let t_5013fb5b43 = dxi2 * t_8693a5ec29;
+    let t_8af187b4ae = pre.k_d95365bdd6 * t_5013fb5b43;
+    let t_c1c5708a34 = t_861dd195b2 + t_8af187b4ae;
+    let t_a48a68f92e = t_c1c5708a34 * xi3;
+    let t_b638bebb5d = dxi1 * t_144ef0724e;
+    let t_b9d8660f30 = pre.k_6e75dc7092 * t_b638bebb5d;
+    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
+    let t_ea20bed28e = pre.k_1f3287000e * t_5e388e43d5;
+    let t_df354bdff8 = t_b9d8660f30 + t_ea20bed28e;
+    let t_aa1e826f70 = t_df354bdff8 * xi2;
+    let t_1e73946534 = t_1ba1fbc381 + t_a48a68f92e + t_aa1e826f70;
+    let t_05489a3c50 = t_1e73946534 * xi2;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_e10f3e3b40 = pre.k_1453737f57 * t_e98a671ef6;
+    let t_dd04cd3a9b = dxi2 * t_99b81271ca;
+    let t_e961335adc = pre.k_4a370d785e * t_dd04cd3a9b;
+    let t_42adbdedf9 = t_05489a3c50 + t_e10f3e3b40 + t_e961335adc;
+    let t_52f207be94 = dxi2 * t_144ef0724e;
+    let t_2efeb6e9fa = pre.k_5a552d53a1 * t_52f207be94;
+    let t_33bcb140e0 = dxi3 * t_609dea5a76;
+    let t_26117f9de1 = pre.k_8664bffd11 * t_33bcb140e0;
+    let t_269f3cb4f7 = dxi1 * t_99b81271ca;
+    let t_714eb49ace = pre.k_330380ea62 * t_269f3cb4f7;
+    let t_c6e5076d8e = t_26117f9de1 + t_714eb49ace;
+    let t_4276b5024a = t_c6e5076d8e * xi2;
+    let t_8b4d8a916e = pre.k_3fb9774a4f * t_33bcb140e0;
+    let t_4b512aa5b6 = pre.k_57504a3de8 * t_e98a671ef6;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_ad931960f7 = pre.k_3ffc632151 * t_43fda7884d;
+    let t_676edfdb87 = t_4b512aa5b6 + t_ad931960f7;
+    let t_ad7db66a6a = t_676edfdb87 * xi3;
+    let t_1ef5c77a59 = t_4276b5024a + t_8b4d8a916e + t_ad7db66a6a;
+    let t_fb36469a3d = t_1ef5c77a59 * xi2;
+    let t_fffa61f8b2 = t_2efeb6e9fa + t_fb36469a3d;
+    let t_205eb1dbf3 = pre.k_ed3f584eb4 * t_52f207be94;
+    let t_43a5eededa = pre.k_717ebeb240 * t_33bcb140e0;
+    let t_43e5f8db44 = pre.k_cbe9883063 * t_269f3cb4f7;
+    let t_6aa36f16b9 = pre.k_48c850351d * t_33bcb140e0;
+    let t_f26e7bf470 = t_43e5f8db44 + t_6aa36f16b9;
+    let t_badbc86434 = t_f26e7bf470 * xi2;
+    let t_7503eaf70d = pre.k_0d22f29a9e * t_43fda7884d;
+    let t_cef877b7bc = pre.k_a3168b5925 * t_e98a671ef6;
+    let t_9eacafeb0e = t_7503eaf70d + t_cef877b7bc;
+    let t_f4d0fdf99f = t_9eacafeb0e * xi3;
+    let t_0957671f75 = t_43a5eededa + t_badbc86434 + t_f4d0fdf99f;
+    let t_549a422923 = t_0957671f75 * xi2;
+    let t_20e7ead9bb = t_205eb1dbf3 + t_549a422923;
+    let t_6334d2d462 = pre.k_e3eed316fa * t_5013fb5b43;
+    let t_78eddd1892 = pre.k_293b0a6e39 * t_269f3cb4f7;
+    let t_ec9e32bed8 = pre.k_11c110063e * t_33bcb140e0;
+    let t_d29b8775f7 = t_78eddd1892 + t_ec9e32bed8;
+    let t_3081b626c9 = t_d29b8775f7 * xi2;
+    let t_0cb74f67e4 = pre.k_44706d8ee1 * t_e98a671ef6;
+    let t_c24a796e19 = pre.k_15ea57130f * t_43fda7884d;
+    let t_0d6e532225 = t_0cb74f67e4 + t_c24a796e19;
+    let t_3f1e84f121 = t_0d6e532225 * xi3;
+    let t_25442adf77 = dxi3 * pre.k_632f5e9a07;
+    let t_76b2133bd4 = dxi1 * pre.k_f70e3de31a;
+    let t_1c0b472749 = t_25442adf77 + t_76b2133bd4;
+    let t_c33f81decd = t_1c0b472749 * t_609dea5a76;
+    let t_9d1221eac6 = t_3081b626c9 + t_3f1e84f121 + t_c33f81decd;
+    let t_ac9fe52b31 = t_9d1221eac6 * xi2;
+    let t_fd351e6c0f = pre.k_9ac974f1fd * t_52f207be94;
+    let t_0561f61e82 = t_6334d2d462 + t_ac9fe52b31 + t_fd351e6c0f;
+    let t_386b9e1f5e = pre.k_330ec61efb * t_dd04cd3a9b;
+    let t_09f5294ebb = pre.k_7b3a20ba4c * t_5e388e43d5;
+    let t_40eaae96a3 = pre.k_a78100c063 * t_b638bebb5d;
+    let t_a71bcd6a96 = pre.k_31dcc76c2e * t_5e388e43d5;
+    let t_66fbb95a3b = t_40eaae96a3 + t_a71bcd6a96;
+    let t_1db1127361 = t_66fbb95a3b * xi2;
+    let t_12088661f3 = pre.k_18b3016659 * t_5013fb5b43;
+    let t_6492f8cef1 = pre.k_07746b9aca * t_c9655670e8;
+    let t_ab21fa9562 = t_12088661f3 + t_6492f8cef1;
+    let t_6e73d99b5e = t_ab21fa9562 * xi3;
+    let t_b231290ee0 = t_09f5294ebb + t_1db1127361 + t_6e73d99b5e;
+    let t_9d8beb82b6 = t_b231290ee0 * xi2;
+    let t_b74efe8cc1 = t_386b9e1f5e + t_9d8beb82b6;
+    let t_19fb0e7ec1 = pre.k_52aa43ce14 * t_5013fb5b43;
+    let t_b6df103a0e = pre.k_289ca733d0 * t_c9655670e8;
+    let t_dc6e5aaf71 = t_19fb0e7ec1 + t_b6df103a0e;
+    let t_30d20b3c59 = t_dc6e5aaf71 * xi3;
+    let t_2397b91435 = pre.k_b31b79b0f2 * t_b638bebb5d;
+    let t_2bfa2dd141 = pre.k_82007e3ca6 * t_5e388e43d5;
+    let t_0a4e940686 = t_2397b91435 + t_2bfa2dd141;
+    let t_3f59b858c3 = t_0a4e940686 * xi2;
+    let t_c32c46870c = pre.k_653ccd170e * t_5e388e43d5;
+    let t_129f687aa2 = t_30d20b3c59 + t_3f59b858c3 + t_c32c46870c;
+    let t_e6d8c9bee4 = t_129f687aa2 * xi2;
+    let t_f40df0d5b9 = pre.k_b6f8935a04 * t_dd04cd3a9b;
+    let t_7af4edd189 = t_e6d8c9bee4 + t_f40df0d5b9;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        (-xi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        xi1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_08f185a030,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_8b30bdd4be,
+        t_6de41fb9ee,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a6c675d3db,
+        T::c(1.0),
+        (-xi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6c115518f2,
+        t_47612483c8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f87fb3c377,
+        xi1,
+        T::c(1.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(1.0),
+        t_49731970a0,
+        t_e546de7dfb,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        (-dxi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        dxi1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_1768fcdfe7,
+        t_45f852961d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_42adbdedf9,
+        T::c(0.0),
+        (-dxi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_fffa61f8b2,
+        t_20e7ead9bb,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_0561f61e82,
+        dxi1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_b74efe8cc1,
+        t_7af4edd189,
         T::c(0.0),
     ]
 }
@@ -9964,6 +12120,16 @@ impl crate::model::Model<4> for Equations {
         let o = outputs(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    fn output_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
+    }
     #[inline(always)]
     fn jacobians<T: Real>(
         pre: &Prepared<T>,
@@ -10010,6 +12176,16 @@ impl crate::model::Model<4> for Equations {
         out: &mut [T],
     ) {
         let o = parameter_jacobian(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
+    }
+    fn output_parameter_jacobian<T: Real>(
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    ) {
+        let o = output_parameter_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {

@@ -13,6 +13,13 @@
 
 // Units are written in brackets, [m], [N/m]: they are not links.
 #![allow(rustdoc::broken_intra_doc_links)]
+// Index loops read like the formulas they implement (M_ij, K_ij, a Butcher tableau's a_ij);
+// the state types of generic models are spelled out where they are used.
+#![allow(
+    clippy::needless_range_loop,
+    clippy::type_complexity,
+    clippy::too_many_arguments
+)]
 
 pub mod case;
 pub mod error;

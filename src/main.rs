@@ -14,7 +14,12 @@ use cli::commands::*;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let json = matches!(&cli.command, Command::Simulate(a) if a.json);
+    let json = match &cli.command {
+        Command::Simulate(a) => a.json,
+        Command::Modes(a) => a.json,
+        Command::Sensitivity(a) => a.json,
+        _ => false,
+    };
     let result = match cli.command {
         Command::Simulate(a) => simulate_command(a),
         Command::Eval(a) => eval_command(a),
@@ -22,6 +27,8 @@ fn main() -> ExitCode {
         Command::Sweep(a) => sweep_command(a),
         Command::Report(a) => report_command(a),
         Command::DiffModels(a) => diff_command(a),
+        Command::Modes(a) => modes_command(a),
+        Command::Sensitivity(a) => sensitivity_command(a),
         Command::Models => models_command(),
     };
     match result {

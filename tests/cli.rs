@@ -843,3 +843,118 @@ fn diff_models_names_the_changed_terms() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+#[test]
+fn modes_report_frequencies_shapes_and_a_state_space_form() {
+    let o = launcher(&["modes", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["coordinates"], serde_json::json!(["xi0", "xi1", "xi3"]));
+    let f: Vec<f64> = serde_json::from_value(v["frequencies_hz"].clone()).unwrap();
+    assert!(f.windows(2).all(|w| w[0] < w[1]), "ascending: {f:?}");
+    assert_eq!(v["modes"].as_array().unwrap().len(), 3);
+    assert!(
+        v["damping_ratios"][0].is_null(),
+        "the paper model has no damping"
+    );
+
+    let dir = temp_dir("modes");
+    let o = launcher(&[
+        "modes",
+        "--model",
+        "complete",
+        "--set",
+        "ground_damping=2000",
+        "--travel-scan",
+        "4",
+        "--out",
+        p(&dir),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "modes.json",
+        "state_space.json",
+        "A.csv",
+        "B.csv",
+        "C.csv",
+        "D.csv",
+        "travel_scan.csv",
+        "travel-scan.png",
+        "travel-scan.svg",
+        "launcher.toml",
+    ] {
+        assert!(dir.join(f).exists(), "{f} written");
+    }
+    let modes: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("modes.json")).unwrap()).unwrap();
+    assert!(modes["damping_ratios"][0].as_f64().unwrap() > 0.0);
+    assert_eq!(modes["travel_scan"].as_array().unwrap().len(), 4);
+    let a = std::fs::read_to_string(dir.join("A.csv")).unwrap();
+    assert_eq!(a.lines().count(), 1 + 6, "a header and 2 × 3 state rows");
+    let c = std::fs::read_to_string(dir.join("C.csv")).unwrap();
+    assert!(c.contains("ground_compression_a") && c.contains("tip_deflection"));
+
+    refused(
+        &["modes", "--at-travel", "9"],
+        "--at-travel",
+        "off the ramp",
+    );
+    refused(
+        &["modes", "--travel-scan", "1"],
+        "--travel-scan",
+        "at least 2",
+    );
+    refused(
+        &["modes", "--model", "complete_free", "--at-travel", "1"],
+        "--at-travel",
+        "no rocket travel",
+    );
+}
+
+#[test]
+fn sensitivity_ranks_the_keys_and_writes_tables_and_tornado_charts() {
+    let o = launcher(&["sensitivity", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    let keys: Vec<String> = serde_json::from_value(v["parameters"].clone()).unwrap();
+    let outcomes: Vec<String> = serde_json::from_value(v["outcomes"].clone()).unwrap();
+    assert!(keys.contains(&"ramp_rotary_inertia".to_string()));
+    assert!(keys.contains(&"thrust_scale".to_string()));
+    assert!(outcomes.contains(&"min_ground_compression_a_m".to_string()));
+    let rows = v["derivatives"].as_array().unwrap();
+    assert_eq!(rows.len(), outcomes.len());
+    assert!(rows
+        .iter()
+        .all(|r| r.as_array().unwrap().len() == keys.len()));
+    // A heavier rocket leaves later: the sign of an obvious derivative.
+    let exit = outcomes.iter().position(|o| o == "exit_time_s").unwrap();
+    let mass = keys.iter().position(|k| k == "rocket_mass").unwrap();
+    assert!(v["derivatives"][exit][mass].as_f64().unwrap() > 0.0);
+
+    let o = launcher(&["sensitivity", "--top", "2"]);
+    let text = stdout(&o);
+    assert!(
+        text.contains("exit_time_s") && text.contains("rocket_mass"),
+        "{text}"
+    );
+
+    let dir = temp_dir("sensitivity");
+    let o = launcher(&["sensitivity", "--model", "complete", "--out", p(&dir)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "sensitivity.json",
+        "derivatives.csv",
+        "elasticities.csv",
+        "sensitivity.txt",
+        "tornado-exit_time_s.png",
+        "tornado-exit_time_s.svg",
+        "launcher.toml",
+    ] {
+        assert!(dir.join(f).exists(), "{f} written");
+    }
+    refused(
+        &["sensitivity", "--model", "complete_free"],
+        "--model",
+        "no derived Jacobians",
+    );
+}

@@ -1,5 +1,6 @@
 //! Physics checks of the generated equations and the integrator, each against something that
 //! does not share their derivation: conservation laws, closed forms, convergence orders.
+#![allow(clippy::needless_range_loop)]
 
 use launcher::launch::rest::rest_inputs;
 use launcher::model::dynamic::{equations, Equations};

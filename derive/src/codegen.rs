@@ -62,6 +62,24 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
     jacobians.extend(full(&d.residual_v, &|i, j| {
         format!("dr[{i}]/dd{}", keys[j])
     }));
+    let observed: Vec<String> = d
+        .outputs
+        .iter()
+        .map(|o| o.term.label.clone())
+        .chain(d.outputs.iter().map(|o| format!("d/dt {}", o.term.label)))
+        .collect();
+    let mut output_jacobian = vec![];
+    for (r, (dq, dv)) in d.output_q.iter().zip(&d.output_v).enumerate() {
+        for (j, e) in dq.iter().enumerate() {
+            output_jacobian.push((format!("d({})/d{}", observed[r], keys[j]), e.clone()));
+        }
+        for (j, e) in dv.iter().enumerate() {
+            output_jacobian.push((format!("d({})/dd{}", observed[r], keys[j]), e.clone()));
+        }
+    }
+    let output_parameter_jacobian = full(&d.output_p, &|r, k| {
+        format!("d({})/d{}", observed[r], params[k])
+    });
     let defaults: Vec<(String, Atom)> = d
         .defaults
         .iter()
@@ -162,6 +180,18 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
             "dr/dp (row-major: equation, parameter) of the residual r = f - M a.",
             Arguments::StateAndAccelerations,
             sensitive(full(&d.residual_p, &|i, k| format!("dr[{i}]/d{}", params[k]))),
+        ),
+        f(
+            "output_jacobian",
+            "d(output)/dq then d(output)/ddq, a row per output then per output rate.",
+            Arguments::State,
+            output_jacobian,
+        ),
+        f(
+            "output_parameter_jacobian",
+            "d(output)/dp, a row per output then per output rate.",
+            Arguments::State,
+            sensitive(output_parameter_jacobian),
         ),
         f(
             "derived_defaults",
@@ -368,6 +398,11 @@ pub fn module(
                 let o = parameter_jacobian(pre, q, v, inputs(u), a);
                 out[..o.len()].copy_from_slice(&o);
             }
+
+            fn output_parameter_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = output_parameter_jacobian(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
+            }
         }
     } else {
         let why = format!(
@@ -382,6 +417,9 @@ pub fn module(
                 unreachable!(#why)
             }
             fn parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &[T; N], _: &mut [T]) {
+                unreachable!(#why)
+            }
+            fn output_parameter_jacobian<T: Real>(_: &Prepared<T>, _: &[T; N], _: &[T; N], _: &[T; MAX_INPUTS], _: &mut [T]) {
                 unreachable!(#why)
             }
         }
@@ -455,6 +493,11 @@ pub fn module(
             #[inline(always)]
             fn outputs<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
                 let o = outputs(pre, q, v, inputs(u));
+                out[..o.len()].copy_from_slice(&o);
+            }
+
+            fn output_jacobian<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; MAX_INPUTS], out: &mut [T]) {
+                let o = output_jacobian(pre, q, v, inputs(u));
                 out[..o.len()].copy_from_slice(&o);
             }
 

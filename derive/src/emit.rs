@@ -282,9 +282,7 @@ impl Graph {
                     let base = leaf(self, b, &temp, &out)?;
                     let exponent = leaf(self, e, &temp, &out)?;
                     match self.nodes[exponent] {
-                        Node::Constant(x) if x == 0.5 => {
-                            (*o, self.intern(Node::Op(Op::Sqrt, vec![base]))?)
-                        }
+                        Node::Constant(0.5) => (*o, self.intern(Node::Op(Op::Sqrt, vec![base]))?),
                         _ => {
                             return Err(format!(
                                 "{name}: only square roots are supported ({instr})"
@@ -694,19 +692,46 @@ impl Coefficients {
 }
 
 /// ∂e/∂p for every parameter p, through the coefficients: for e = Σ κ_k(p) m_k(state),
-/// ∂e/∂p = Σ ∂κ_k/∂p m_k, so only the small parameter expressions are differentiated.
-pub fn parameter_derivatives(model: &Model, e: &Atom) -> Result<Vec<Atom>, String> {
+/// ∂e/∂p = Σ ∂κ_k/∂p m_k + κ_k ∂m_k/∂p, so only the small parameter expressions and the
+/// monomials are differentiated; a monomial moves with p where it holds p (inside a state
+/// function) and through its auxiliaries and plus variables (`motions`, from
+/// `Model::parameter_motions`).
+pub fn parameter_derivatives(
+    model: &Model,
+    motions: &[crate::model::Motion],
+    e: &Atom,
+) -> Result<Vec<Atom>, String> {
     let coefficients = Coefficients::new(model);
     let terms = coefficients.terms(model, e)?;
-    Ok(model
-        .parameters
+    motions
         .iter()
-        .map(|p| {
-            terms.iter().fold(Atom::num(0), |acc, (m, c)| {
-                acc + c.derivative(p.symbol).expand() * m
+        .map(|motion| {
+            let mut acc = Atom::num(0);
+            let mut implicit = false;
+            for (m, c) in &terms {
+                acc += c.derivative(motion.parameter).expand() * m;
+                // A state function can hold the parameter itself (sin(ξ1 − α), α the
+                // elevation): its explicit dependence.
+                if m.contains_symbol(motion.parameter) {
+                    acc += c * m.derivative(motion.parameter);
+                    implicit = true;
+                }
+                if motion.auxiliaries.is_empty() && motion.plus.is_empty() {
+                    continue;
+                }
+                let moved = model.implicit_parameter_partial(m, motion)?;
+                if moved != Atom::num(0) {
+                    acc += c * moved;
+                    implicit = true;
+                }
+            }
+            Ok(if implicit {
+                model.simplify_steps(&acc)
+            } else {
+                acc
             })
         })
-        .collect())
+        .collect()
 }
 
 /// A model's functions emitted over one graph: their code and the hoisted values they read.

@@ -84,6 +84,12 @@ pub struct Derived {
     /// ∂r_i/∂p_k for every parameter (shorthands expanded), through the coefficients of the
     /// state monomials (`emit::parameter_derivatives`).
     pub residual_p: Vec<Vec<Atom>>,
+    /// ∂o/∂q of the outputs then of their rates (rows).
+    pub output_q: Vec<Vec<Atom>>,
+    /// ∂o/∂q̇ of the outputs then of their rates.
+    pub output_v: Vec<Vec<Atom>>,
+    /// ∂o/∂p_k of the outputs then of their rates (shorthands expanded).
+    pub output_p: Vec<Vec<Atom>>,
     /// The derived defaults: (parameter index, expression, ∂/∂p_k for every parameter).
     pub defaults: Vec<(usize, Atom, Vec<Atom>)>,
     /// Claims of coincidence, decided.
@@ -193,7 +199,7 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         })
         .collect::<Vec<_>>();
     lap("outputs expanded");
-    let output_rates = outputs
+    let output_rates: Vec<Atom> = outputs
         .iter()
         .map(|o| {
             let r = simplify(&model.rate(&o.expanded));
@@ -222,12 +228,43 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
     let residual_u = grid(rows, model.inputs.len(), |i, k| {
         simplify(&residual[i].derivative(model.inputs[k].symbol))
     });
+    let motions = model.parameter_motions()?;
     let residual_p = residual
         .iter()
         .take(rows)
-        .map(|r| crate::emit::parameter_derivatives(model, r))
+        .map(|r| crate::emit::parameter_derivatives(model, &motions, r))
         .collect::<Result<Vec<_>, _>>()?;
     lap("dr/dp");
+    // The outputs' Jacobians, for outcomes read at events and extremes.
+    // The outputs' Jacobians in the state, for every model (the state-space form of a
+    // linearisation reads them); in the parameters, for outcomes read at events and extremes.
+    let observed: Vec<&Atom> = outputs
+        .iter()
+        .map(|o| &o.expanded)
+        .chain(output_rates.iter())
+        .collect();
+    let output_q = observed
+        .iter()
+        .map(|o| {
+            (0..n)
+                .map(|j| Ok(simplify(&partial(o, j)?)))
+                .collect::<Result<Vec<_>, String>>()
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let output_v = observed
+        .iter()
+        .map(|o| {
+            (0..n)
+                .map(|j| simplify(&o.derivative(coords[j].v)))
+                .collect()
+        })
+        .collect();
+    let output_p = observed
+        .iter()
+        .filter(|_| model.sensitivities)
+        .map(|o| crate::emit::parameter_derivatives(model, &motions, o))
+        .collect::<Result<Vec<_>, _>>()?;
+    lap("do/dq, do/ddq, do/dp");
     let defaults = model
         .parameters
         .iter()
@@ -306,6 +343,9 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         residual_v,
         residual_u,
         residual_p,
+        output_q,
+        output_v,
+        output_p,
         defaults,
         coincidences,
     })

@@ -4,6 +4,9 @@
 //! Everything here runs symbolica; nothing here is a dependency of the runtime. symbolica
 //! allows one thread per user at a time: [`with_symbolica`] serialises this crate's own use.
 
+// Index loops read like the formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
 pub mod codegen;
 pub mod emit;
 pub mod integrate;

@@ -312,6 +312,36 @@ pub fn derivatives_listing(model: &Model, d: &Derived, header: &str) -> String {
         "dr/dp (shorthands expanded)",
         p.iter().map(|(n, e)| (n.clone(), e)).collect(),
     );
+    let observed: Vec<String> = d
+        .outputs
+        .iter()
+        .map(|o| o.term.label.clone())
+        .chain(d.outputs.iter().map(|o| format!("d/dt {}", o.term.label)))
+        .collect();
+    let by_output = |m: &[Vec<Atom>], by: &dyn Fn(usize) -> String| -> Vec<(String, Atom)> {
+        let mut v = vec![];
+        for (r, row) in m.iter().enumerate() {
+            for (j, e) in row.iter().enumerate() {
+                v.push((format!("d({})/d{}", observed[r], by(j)), e.clone()));
+            }
+        }
+        v
+    };
+    let oq = by_output(&d.output_q, &|j| keys[j].to_string());
+    section(
+        "d(output)/dq",
+        oq.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
+    let ov = by_output(&d.output_v, &|j| format!("d{}", keys[j]));
+    section(
+        "d(output)/ddq",
+        ov.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
+    let op = by_output(&d.output_p, &|j| model.parameters[j].key.clone());
+    section(
+        "d(output)/dp (shorthands expanded)",
+        op.iter().map(|(n, e)| (n.clone(), e)).collect(),
+    );
     let mut defaults = vec![];
     for (i, e, row) in &d.defaults {
         defaults.push((

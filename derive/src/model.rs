@@ -138,6 +138,17 @@ pub struct Auxiliary {
     pub description: String,
 }
 
+/// How the symbols standing for functions of the parameters move with one parameter
+/// (`Model::parameter_motions`).
+pub struct Motion {
+    /// The parameter.
+    pub parameter: Symbol,
+    /// Each auxiliary that moves, with its derivative.
+    pub auxiliaries: Vec<(Symbol, Atom)>,
+    /// Each plus variable whose offset moves: u, its step h, and ∂u/∂p.
+    pub plus: Vec<(Symbol, Symbol, Atom)>,
+}
+
 /// One labelled term of an energy, of a dissipation function or of an output.
 #[derive(Clone)]
 pub struct Term {
@@ -434,6 +445,93 @@ impl Model {
         } else {
             out
         })
+    }
+
+    /// How the symbols that stand for functions of the parameters too move with each
+    /// parameter: for every parameter (in order), each auxiliary whose definition moves
+    /// with it (∂def/∂p, through the auxiliaries it holds as well; shorthands expanded) and
+    /// each plus variable u = (q − offset)₊ whose offset does (∂u/∂p = −h ∂offset/∂p).
+    /// Computed once per model, so that differentiating many monomials reads a table.
+    pub fn parameter_motions(&self) -> Result<Vec<Motion>, String> {
+        self.parameters
+            .iter()
+            .map(|p| {
+                let mut plus = vec![];
+                for v in &self.plus_variables {
+                    let offset =
+                        crate::emit::expand_shorthands(self, &v.offset).derivative(p.symbol);
+                    if offset != Atom::num(0) {
+                        plus.push((
+                            v.symbol,
+                            v.step,
+                            Atom::var(v.step) * (Atom::num(0) - offset),
+                        ));
+                    }
+                }
+                let mut moving: Vec<(Symbol, Atom)> = vec![];
+                for (i, a) in self.auxiliaries.iter().enumerate() {
+                    let definition = crate::emit::expand_shorthands(self, &a.definition);
+                    if let Some(later) = self.auxiliaries[i..]
+                        .iter()
+                        .find(|b| definition.contains_symbol(b.symbol))
+                    {
+                        return Err(format!(
+                            "auxiliary {} is defined through {}, declared at or after it",
+                            a.symbol.get_stripped_name(),
+                            later.symbol.get_stripped_name()
+                        ));
+                    }
+                    let mut moved = definition.derivative(p.symbol);
+                    for (b, db) in &moving {
+                        if definition.contains_symbol(*b) {
+                            moved += definition.derivative(*b) * db;
+                        }
+                    }
+                    for (u, _, du) in &plus {
+                        if definition.contains_symbol(*u) {
+                            moved += definition.derivative(*u) * du;
+                        }
+                    }
+                    let moved = self.simplify_steps(&moved);
+                    if moved != Atom::num(0) {
+                        moving.push((a.symbol, moved));
+                    }
+                }
+                Ok(Motion {
+                    parameter: p.symbol,
+                    auxiliaries: moving,
+                    plus,
+                })
+            })
+            .collect()
+    }
+
+    /// How a monomial of the state (u^k h^j in each plus variable, simplified) moves with
+    /// a parameter through the symbols of `motion`; the explicit dependence on the
+    /// parameter is not included, and the result is not simplified.
+    pub fn implicit_parameter_partial(&self, e: &Atom, motion: &Motion) -> Result<Atom, String> {
+        let mut out = Atom::num(0);
+        for (a, moved) in &motion.auxiliaries {
+            if e.contains_symbol(*a) {
+                out += e.derivative(*a) * moved;
+            }
+        }
+        for (u, step, moved) in &motion.plus {
+            if !e.contains_symbol(*u) && !e.contains_symbol(*step) {
+                continue;
+            }
+            // A monomial is u^k h^j (simplified): with k = 0 it is the step itself.
+            if e.contains_symbol(*step) && !e.contains_symbol(*u) {
+                return Err(format!(
+                    "an expression holding the step {} is differentiated by {}: its derivative would be a Dirac pulse",
+                    step.get_stripped_name(),
+                    motion.parameter.get_stripped_name()
+                ));
+            }
+            out += e.derivative(*u) * moved;
+        }
+        // Left unsimplified: the caller simplifies the sum once.
+        Ok(out)
     }
 
     /// Apply u^k h = u^k (k ≥ 1) and h^j = h for every plus variable u and its step h, and

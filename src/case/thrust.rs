@@ -131,6 +131,33 @@ impl Thrust {
         }
     }
 
+    /// dF_p/ds at s = √t (zero where the fit is clamped; a table's slope is that of its
+    /// segment, the left one at a point of the table).
+    pub fn slope_in_sqrt_time(&self, s: f64) -> f64 {
+        match self {
+            Thrust::Fit {
+                coefficients: c, ..
+            } => {
+                let t = s * s;
+                let f = c[0] + s * (c[4] + s * (c[1] + s * c[2])) + c[3] * t * t * t;
+                if f < 0.0 {
+                    0.0
+                } else {
+                    c[4] + s * (2.0 * c[1] + s * 3.0 * c[2]) + 6.0 * c[3] * t * t * s
+                }
+            }
+            Thrust::Table(points) => {
+                let t = s * s;
+                let i = points.partition_point(|p| p.0 < t);
+                if i == 0 || i >= points.len() {
+                    return 0.0;
+                }
+                let (a, b) = (points[i - 1], points[i]);
+                (b.1 - a.1) / (b.0 - a.0) * 2.0 * s
+            }
+        }
+    }
+
     /// F_p at time t, never negative.
     pub fn at(&self, t: f64) -> f64 {
         self.at_sqrt_time(t.max(0.0).sqrt())

@@ -34,6 +34,10 @@ pub enum Command {
     Report(ReportArgs),
     /// Which derived terms (T, V, M_ij, f_i, Q_i) differ between two models.
     DiffModels(DiffArgs),
+    /// Natural frequencies, mode shapes and the state-space form about the static state.
+    Modes(ModesArgs),
+    /// The exact derivative of every launch outcome with respect to every key, ranked.
+    Sensitivity(SensitivityArgs),
     /// List the generated models.
     Models,
 }
@@ -265,4 +269,47 @@ pub struct DiffArgs {
     pub expressions: bool,
     #[command(flatten)]
     pub case: CaseArgs,
+}
+
+/// `sensitivity`.
+#[derive(Args)]
+pub struct SensitivityArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// Print the sensitivities as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write `sensitivity.json`, `derivatives.csv`, `elasticities.csv`, `sensitivity.txt`,
+    /// `launcher.toml` and a tornado chart per outcome into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// How many keys the summary names per outcome.
+    #[arg(long, default_value_t = 3)]
+    pub top: usize,
+}
+
+/// `modes`.
+#[derive(Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Hold the rocket at this travel along the ramp [m] (default 0, at the pivot).
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    pub at_travel: Option<f64>,
+    /// Also the frequencies with the rocket held at N positions from 0 to the ramp length.
+    #[arg(long, value_name = "N")]
+    pub travel_scan: Option<usize>,
+    /// Print the modes (and the scan) as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write `modes.json`, `state_space.json`, `A.csv`…`D.csv`, `modes.txt`, `launcher.toml`
+    /// (and `travel_scan.csv` with its figure) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }

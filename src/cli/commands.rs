@@ -471,6 +471,88 @@ pub fn diff_command(a: DiffArgs) -> Result<ExitCode, Error> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// `modes`.
+pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
+    use launcher::output::modes::{modes_text, scan_csv, scan_figure, write_state_space};
+    use launcher::studies::modes::{linearise, travel_scan};
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    let dir = match &a.out {
+        Some(p) => Some(OutputDir::create(p)?),
+        None => None,
+    };
+    let lin = linearise(&case, model, a.at_travel)?;
+    let scan = match a.travel_scan {
+        Some(n) => Some(travel_scan(&case, model, n)?),
+        None => None,
+    };
+    let mut json = serde_json::to_value(&lin.modes).expect("modes serialise");
+    if let Some(scan) = &scan {
+        json["travel_scan"] = serde_json::json!(scan
+            .iter()
+            .map(|(x, f)| serde_json::json!({ "xi2_m": x, "frequencies_hz": f }))
+            .collect::<Vec<_>>());
+    }
+    let json = serde_json::to_string_pretty(&json).expect("serialises");
+    if let Some(dir) = &dir {
+        write_case(dir, &case, &a.case, model)?;
+        dir.write("modes.json", json.as_bytes())?;
+        let ss = serde_json::to_string_pretty(&lin.state_space).expect("serialises");
+        dir.write("state_space.json", ss.as_bytes())?;
+        write_state_space(dir, &lin.state_space)?;
+        dir.write("modes.txt", modes_text(&lin, model).as_bytes())?;
+        if let Some(scan) = &scan {
+            dir.write("travel_scan.csv", scan_csv(scan).as_bytes())?;
+            scan_figure(dir, model.name, scan)?;
+        }
+    }
+    if a.json {
+        print(&format!("{json}\n"))?;
+    } else {
+        print(&modes_text(&lin, model))?;
+        if let Some(scan) = &scan {
+            print("\nFrequencies [Hz] with the rocket held along the ramp:\n")?;
+            print(&scan_csv(scan))?;
+        }
+        if let Some(dir) = &dir {
+            print(&format!("wrote {}\n", dir.path().display()))?;
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `sensitivity`.
+pub fn sensitivity_command(a: SensitivityArgs) -> Result<ExitCode, Error> {
+    use launcher::output::sensitivity::{csv, json, text, tornado_charts};
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    let settings = a.solver.settings(None);
+    let dir = match &a.out {
+        Some(p) => Some(OutputDir::create(p)?),
+        None => None,
+    };
+    let s = launcher::launch::sensitivities(&case, model, &settings)?;
+    if let Some(dir) = &dir {
+        write_case(dir, &case, &a.case, model)?;
+        dir.write("sensitivity.json", json(&s).as_bytes())?;
+        dir.write("derivatives.csv", csv(&s, false).as_bytes())?;
+        dir.write("elasticities.csv", csv(&s, true).as_bytes())?;
+        dir.write("sensitivity.txt", text(&s, a.top).as_bytes())?;
+        tornado_charts(dir, &s)?;
+    }
+    if a.json {
+        print(&format!("{}\n", json(&s)))?;
+    } else {
+        print(&text(&s, a.top))?;
+        if let Some(dir) = &dir {
+            print(&format!("wrote {}\n", dir.path().display()))?;
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 /// `models`.
 pub fn models_command() -> Result<ExitCode, Error> {
     let mut o =

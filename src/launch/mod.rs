@@ -1,9 +1,14 @@
 //! One launch: hold, release, slide and exit, with the stability verdicts.
 
+mod context;
+mod extremes;
 pub mod rest;
 pub mod roles;
 mod run;
+pub mod sensitivity;
+mod series;
 pub mod summary;
+mod trace;
 
 pub use summary::{Column, ContactChange, Extremes, Launch, LiftOff, Series, Summary};
 
@@ -145,7 +150,33 @@ pub fn simulate(
     impl Visitor for Run<'_> {
         type Output = Result<Launch, Error>;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            run::simulate::<N, M>(self.case, self.settings)
+            run::simulate::<N, M>(self.case, self.settings, None)
+        }
+    }
+    registry::visit(
+        model.name,
+        Run {
+            case: &model_case,
+            settings,
+        },
+    )?
+}
+
+/// The sensitivities of a launch's outcomes to every parameter key (see [`sensitivity`]).
+pub fn sensitivities(
+    case: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+) -> Result<sensitivity::Sensitivities, Error> {
+    let model_case = case.for_model(model)?;
+    struct Run<'a> {
+        case: &'a crate::case::ModelCase,
+        settings: &'a Settings,
+    }
+    impl Visitor for Run<'_> {
+        type Output = Result<sensitivity::Sensitivities, Error>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            sensitivity::sensitivities::<N, M>(self.case, self.settings)
         }
     }
     registry::visit(

@@ -21,9 +21,21 @@ pub fn static_state<const N: usize, M: Model<N>>(
     pre: &M::Prepared<f64>,
     travel: Option<usize>,
 ) -> Result<[f64; N], String> {
+    static_state_at::<N, M>(pre, travel.map(|t| (t, 0.0)))
+}
+
+/// The static coordinates with the rocket held at a travel (index, value) along the ramp.
+pub fn static_state_at<const N: usize, M: Model<N>>(
+    pre: &M::Prepared<f64>,
+    held_at: Option<(usize, f64)>,
+) -> Result<[f64; N], String> {
     let u = rest_inputs(M::INFO);
+    let travel = held_at.map(|h| h.0);
     let free: Vec<usize> = (0..N).filter(|&i| Some(i) != travel).collect();
     let mut q = [0.0; N];
+    if let Some((t, x)) = held_at {
+        q[t] = x;
+    }
     let rest = [0.0; N];
     let mut last_step = f64::INFINITY;
     for _ in 0..100 {

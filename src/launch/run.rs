@@ -7,356 +7,33 @@
 //! infinite at t = 0; in s they are polynomials and the equations are smooth, so the start
 //! costs a handful of steps instead of thousands (dy/ds = 2s · dy/dt).
 
-use std::cell::Cell;
-
+use super::context::{Context, Event, Outputs, State};
+use super::extremes::{scan, Place, Watch};
 use super::rest::{blame, implausibility, implausible_error, rest_inputs, static_state};
 use super::roles::Roles;
-use super::summary::{Column, ContactChange, Extremes, Launch, LiftOff, Series, Summary};
-use super::{AfterLiftOff, ContactModel, Settings};
-use crate::case::{ModelCase, Thrust};
+use super::series::{columns, record};
+use super::summary::{ContactChange, Extremes, Launch, LiftOff, Series, Summary};
+use super::trace::{Item, Trace};
+use super::{AfterLiftOff, Settings};
+use crate::case::ModelCase;
 use crate::error::{Error, Failure};
-use crate::model::{Model, MAX_INPUTS};
-use crate::numerics::events::{locate, Direction};
+use crate::model::Model;
+use crate::numerics::events::locate;
 use crate::numerics::integrator::{exact_step, Counters, Dopri5, Options, Step};
-use crate::numerics::linalg::solve_spd;
 use crate::numerics::vector::Phase;
 
-/// Where the rocket is held or slides, and which supports touch the ground.
-#[derive(Clone, Debug, PartialEq)]
-struct Mode {
-    /// Held at the pivot (before release, or after sliding back).
-    held: bool,
-    /// Held after sliding back (released again by its free acceleration, not the thrust).
-    held_again: bool,
-    /// Each support: touching the ground.
-    contact: Vec<bool>,
-}
-
-/// The events that change the mode or end the launch.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Event {
-    /// The thrust overcomes weight and friction: F_p ≥ G5 (sin β + μ cos β).
-    Release,
-    /// After sliding back, the rocket's free acceleration turns positive.
-    Rerelease,
-    /// The rocket slides back to the pivot.
-    SlideBack,
-    /// The rocket leaves the ramp: ξ2 = l10.
-    Exit,
-    /// A support's compression reaches zero (first lift-off, bilateral springs).
-    LiftOff(usize),
-    /// A support leaves the ground (unilateral).
-    Leave(usize),
-    /// A support lands (unilateral).
-    Land(usize),
-}
-
-/// The per-launch context: prepared equations and what the events need.
-struct Context<'a, const N: usize, M: Model<N>> {
-    pre: M::Prepared<f64>,
-    roles: &'a Roles,
-    thrust: &'a Thrust,
-    thrust_scale: f64,
-    rocket_weight: f64,
-    friction: f64,
-    elevation: f64,
-    pitch: Option<usize>,
-    ramp_length: f64,
-    /// Set to the time at which M was found not positive definite.
-    singular: Cell<Option<f64>>,
-}
-
-type State<const N: usize> = Phase<N>;
-
-/// The most outputs a launcher model has.
-const MAX_OUTPUTS: usize = 16;
-
-/// Outputs then their rates.
-type Outputs = [f64; 2 * MAX_OUTPUTS];
-
-impl<const N: usize, M: Model<N>> Context<'_, N, M> {
-    /// The input slots at time t = s² in a mode.
-    #[inline]
-    fn inputs(&self, s: f64, mode: &Mode) -> [f64; MAX_INPUTS] {
-        let mut u = rest_inputs(M::INFO);
-        u[self.roles.thrust] = self.thrust_scale * self.thrust.at_sqrt_time(s);
-        if let Some(k) = self.roles.sliding {
-            u[k] = if mode.held { 0.0 } else { 1.0 };
-        }
-        for (support, &on) in self.roles.supports.iter().zip(&mode.contact) {
-            if let Some(k) = support.input {
-                u[k] = if on { 1.0 } else { 0.0 };
-            }
-        }
-        u
-    }
-
-    /// q̈ in a mode (the travel's row replaced by ξ̈2 = 0 while held).
-    #[inline]
-    fn accelerations(&self, s: f64, y: &State<N>, mode: &Mode) -> Option<[f64; N]> {
-        let u = self.inputs(s, mode);
-        let (mut m, mut f) = M::dynamics(&self.pre, &y.q, &y.v, &u);
-        if mode.held {
-            let t = self.roles.travel;
-            for j in 0..N {
-                m[t][j] = 0.0;
-                m[j][t] = 0.0;
-            }
-            m[t][t] = 1.0;
-            f[t] = 0.0;
-        }
-        solve_spd(&m, &f)
-    }
-
-    /// dy/ds in a mode.
-    #[inline]
-    fn rate(&self, s: f64, y: &State<N>, mode: &Mode) -> State<N> {
-        let k = 2.0 * s;
-        match self.accelerations(s, y, mode) {
-            Some(a) => Phase {
-                q: std::array::from_fn(|i| y.v[i] * k),
-                v: std::array::from_fn(|i| a[i] * k),
-            },
-            None => {
-                if self.singular.get().is_none() {
-                    self.singular.set(Some(s * s));
-                }
-                Phase {
-                    q: [f64::NAN; N],
-                    v: [f64::NAN; N],
-                }
-            }
-        }
-    }
-
-    /// The outputs and their rates at a state (the first 2 × INFO.outputs.len() slots).
-    #[inline]
-    fn outputs(&self, s: f64, y: &State<N>, mode: &Mode) -> Outputs {
-        let mut out = [0.0; 2 * MAX_OUTPUTS];
-        M::outputs(&self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut out);
-        out
-    }
-
-    /// F_p − G5(sin β + μ cos β): positive once the thrust can move the rocket.
-    fn release_margin(&self, s: f64, y: &State<N>) -> f64 {
-        let beta = self.elevation - self.pitch.map_or(0.0, |i| y.q[i]);
-        self.thrust_scale * self.thrust.at_sqrt_time(s)
-            - self.rocket_weight * (beta.sin() + self.friction * beta.cos())
-    }
-
-    /// The events that can happen in a mode, with the direction that triggers each.
-    fn events(&self, mode: &Mode, contact: ContactModel, lifted: bool) -> Vec<(Event, Direction)> {
-        let mut out = vec![];
-        if mode.held {
-            let e = if mode.held_again {
-                Event::Rerelease
-            } else {
-                Event::Release
-            };
-            out.push((e, Direction::Rising));
-        } else {
-            out.push((Event::Exit, Direction::Rising));
-            out.push((Event::SlideBack, Direction::Falling));
-        }
-        for (k, &on) in mode.contact.iter().enumerate() {
-            match (contact, on) {
-                (ContactModel::Bilateral, _) if !lifted => {
-                    out.push((Event::LiftOff(k), Direction::Falling))
-                }
-                (ContactModel::Unilateral, true) => out.push((Event::Leave(k), Direction::Falling)),
-                (ContactModel::Unilateral, false) => out.push((Event::Land(k), Direction::Rising)),
-                _ => {}
-            }
-        }
-        out
-    }
-
-    /// The event function, zero at the event.
-    fn g(&self, event: Event, s: f64, y: &State<N>, mode: &Mode) -> f64 {
-        self.g_with(event, s, y, mode, None)
-    }
-
-    /// The event function, with the state's outputs when they are at hand.
-    fn g_with(
-        &self,
-        event: Event,
-        s: f64,
-        y: &State<N>,
-        mode: &Mode,
-        outputs: Option<&Outputs>,
-    ) -> f64 {
-        let travel = self.roles.travel;
-        match event {
-            Event::Release => self.release_margin(s, y),
-            Event::Rerelease => {
-                let sliding = Mode {
-                    held: false,
-                    held_again: false,
-                    ..mode.clone()
-                };
-                self.accelerations(s, y, &sliding)
-                    .map_or(f64::NAN, |a| a[travel])
-            }
-            Event::SlideBack => y.q[travel],
-            Event::Exit => y.q[travel] - self.ramp_length,
-            Event::LiftOff(k) | Event::Leave(k) | Event::Land(k) => {
-                let i = self.roles.supports[k].output;
-                match outputs {
-                    Some(o) => o[i],
-                    None => self.outputs(s, y, mode)[i],
-                }
-            }
-        }
-    }
-}
-
-/// Running extremes of a stretch of the launch.
-#[derive(Clone, Debug, Default)]
-struct Watch {
-    min_support: Vec<Option<(f64, f64)>>,
-    max_tip: Option<(f64, f64)>,
-}
-
-impl Watch {
-    fn new(supports: usize) -> Watch {
-        Watch {
-            min_support: vec![None; supports],
-            max_tip: None,
-        }
-    }
-    fn offer_support(&mut self, k: usize, value: f64, t: f64) {
-        if self.min_support[k].is_none_or(|(v, _)| value < v) {
-            self.min_support[k] = Some((value, t));
-        }
-    }
-    fn offer_tip(&mut self, value: f64, t: f64) {
-        let a = value.abs();
-        if self.max_tip.is_none_or(|(v, _)| a > v) {
-            self.max_tip = Some((a, t));
-        }
-    }
-    fn extremes(&self, roles: &Roles) -> Extremes {
-        let find = |name: &str| {
-            roles
-                .supports
-                .iter()
-                .position(|s| s.name == name)
-                .and_then(|k| self.min_support[k])
-        };
-        let (a, d) = (find("A"), find("D"));
-        Extremes {
-            min_ground_compression_a_m: a.map(|x| x.0),
-            min_ground_compression_a_time_s: a.map(|x| x.1),
-            min_ground_compression_d_m: d.map(|x| x.0),
-            min_ground_compression_d_time_s: d.map(|x| x.1),
-            max_abs_tip_deflection_m: self.max_tip.map(|x| x.0),
-            max_abs_tip_deflection_time_s: self.max_tip.map(|x| x.1),
-        }
-    }
-}
-
-/// The columns of a model's time series.
-fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
-    let info = M::INFO;
-    let mut c = vec![Column {
-        key: "t_s".into(),
-        description: "time [s]".into(),
-    }];
-    let unit_key = |u: &str| u.replace('/', "_").replace('^', "");
-    for x in info.coordinates {
-        c.push(Column {
-            key: format!("{}_{}", x.key, unit_key(x.unit)),
-            description: format!("{} [{}]", x.description, x.unit),
-        });
-    }
-    for x in info.coordinates {
-        c.push(Column {
-            key: format!("d{}_{}_s", x.key, unit_key(x.unit)),
-            description: format!("rate of {} [{}/s]", x.description, x.unit),
-        });
-    }
-    for o in info.outputs {
-        c.push(Column {
-            key: format!("{}_{}", o.key, unit_key(o.unit)),
-            description: format!("{} [{}]", o.description, o.unit),
-        });
-    }
-    for o in info.outputs {
-        c.push(Column {
-            key: format!("{}_rate_{}_s", o.key, unit_key(o.unit)),
-            description: format!("rate of {} [{}/s]", o.description, o.unit),
-        });
-    }
-    c.push(Column {
-        key: "thrust_n".into(),
-        description: "thrust [N]".into(),
-    });
-    for (key, description) in [
-        ("energy_j", "T + V [J]"),
-        ("input_power_w", "power of the point forces Q·dq/dt [W]"),
-        ("dissipated_power_w", "power the dashpots dissipate, 2D [W]"),
-    ] {
-        c.push(Column {
-            key: key.into(),
-            description: description.into(),
-        });
-    }
-    if roles.tip.is_some() {
-        c.push(Column {
-            key: "sag_m".into(),
-            description: "sag of the ramp tip, -eta(l10) [m]".into(),
-        });
-    }
-    c.push(Column {
-        key: "sliding".into(),
-        description: "1 while the rocket slides, 0 while held".into(),
-    });
-    for s in &roles.supports {
-        c.push(Column {
-            key: format!("contact_{}", s.name.to_lowercase()),
-            description: format!("1 while support {} touches the ground", s.name),
-        });
-    }
-    c.push(Column {
-        key: "in_model".into(),
-        description: "1 while the results are inside the model (0 after a bilateral lift-off)"
-            .into(),
-    });
-    c
-}
-
-/// Simulate one launch of model `M`.
+/// Simulate one launch of model `M`; with a trace, record what its sensitivities need.
 pub fn simulate<const N: usize, M: Model<N>>(
     case: &ModelCase,
     settings: &Settings,
+    mut trace: Option<&mut Trace<N>>,
 ) -> Result<Launch, Error> {
     settings.check()?;
     let info = M::INFO;
     let roles = Roles::of(info)?;
     let r = &case.resolved;
     let key = |k: &str| r.get(k);
-    let rocket_mass = key("rocket_mass").unwrap_or(f64::NAN);
-    let ctx: Context<N, M> = Context {
-        pre: M::prepare::<f64>(&r.parameters),
-        roles: &roles,
-        thrust: &case.thrust,
-        thrust_scale: r.thrust_scale,
-        rocket_weight: rocket_mass * key("gravity").unwrap_or(f64::NAN),
-        friction: key("friction").unwrap_or(0.0),
-        elevation: key("elevation_deg").unwrap_or(f64::NAN).to_radians(),
-        pitch: info.coordinate("xi1"),
-        ramp_length: key("ramp_length").unwrap_or(f64::NAN),
-        singular: Cell::new(None),
-    };
-    if !ctx.ramp_length.is_finite() || !ctx.rocket_weight.is_finite() {
-        return Err(Error::usage(
-            "--model",
-            format!(
-                "model {} cannot simulate a launch: it lacks rocket_mass, gravity or ramp_length",
-                info.name
-            ),
-        ));
-    }
+    let ctx: Context<N, M> = Context::new(case, &roles)?;
 
     // The resting state, and whether the model can describe it.
     let travel = roles.travel;
@@ -365,11 +42,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
         keys: vec![],
     })?;
     let mut y = Phase { q: q0, v: [0.0; N] };
-    let mut mode = Mode {
-        held: true,
-        held_again: false,
-        contact: vec![true; roles.supports.len()],
-    };
+    let mut mode = ctx.initial_mode();
     let rest_outputs = ctx.outputs(0.0, &y, &mode);
     let compressions: Vec<(String, f64)> = roles
         .supports
@@ -452,10 +125,10 @@ pub fn simulate<const N: usize, M: Model<N>>(
     let mut inside = Watch::new(roles.supports.len());
     let mut outside = Watch::new(roles.supports.len());
     for (k, (_, d)) in compressions.iter().enumerate() {
-        inside.offer_support(k, *d, 0.0);
+        inside.offer_support(k, *d, 0.0, Place::Rest);
     }
     if let Some(i) = roles.tip {
-        inside.offer_tip(rest_outputs[i], 0.0);
+        inside.offer_tip(rest_outputs[i], 0.0, Place::Rest);
     }
     let mut series = Series {
         columns: if settings.output_step.is_some() {
@@ -484,28 +157,12 @@ pub fn simulate<const N: usize, M: Model<N>>(
         summary.release_time_s = Some(0.0);
     }
 
-    let record = |series: &mut Series, t: f64, y: &State<N>, mode: &Mode, in_model: bool| {
-        let s = t.sqrt();
-        let out = ctx.outputs(s, y, mode);
-        let mut row = Vec::with_capacity(series.columns.len());
-        row.push(t);
-        row.extend_from_slice(&y.q);
-        row.extend_from_slice(&y.v);
-        row.extend_from_slice(&out[..2 * M::INFO.outputs.len()]);
-        row.push(ctx.thrust_scale * ctx.thrust.at(t));
-        let u = ctx.inputs(s, mode);
-        let [kinetic, potential, dissipation] = M::energies(&ctx.pre, &y.q, &y.v, &u);
-        let forces = M::forces(&ctx.pre, &y.q, &y.v, &u);
-        let power: f64 = forces.iter().zip(&y.v).map(|(f, v)| f * v).sum();
-        row.extend([kinetic + potential, power, 2.0 * dissipation]);
-        if let Some(i) = roles.tip {
-            row.push(-out[i]);
-        }
-        row.push(if mode.held { 0.0 } else { 1.0 });
-        row.extend(mode.contact.iter().map(|&c| if c { 1.0 } else { 0.0 }));
-        row.push(if in_model { 1.0 } else { 0.0 });
-        series.rows.push(row);
-    };
+    if let Some(trace) = trace.as_deref_mut() {
+        trace.rest = Some(q0);
+        trace.initial = Some(mode.clone());
+    }
+    // The index the next trace item gets (counted with or without a trace).
+    let mut item = 0usize;
 
     let ended: Result<(), Error> = 'segments: loop {
         let start_mode = mode.clone();
@@ -517,7 +174,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 Ok(i) => i,
                 Err(e) => {
                     break 'segments Err(integration_error(
-                        &ctx,
+                        ctx,
                         e.failure,
                         s * s,
                         None,
@@ -564,7 +221,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 while (next_output as f64 * dt).sqrt() <= s_end {
                     let t = next_output as f64 * dt;
                     let in_model = lifted.is_none_or(|l| t <= l);
-                    record(&mut series, t, &step.at(t.sqrt()), &mode, in_model);
+                    record(&ctx, &mut series, t, &step.at(t.sqrt()), &mode, in_model);
                     next_output += 1;
                 }
             }
@@ -578,6 +235,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
             scan::<N, M>(
                 &ctx,
                 &step,
+                item,
                 s_end,
                 &mode,
                 (&o0, o_end),
@@ -586,6 +244,10 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 event_tol,
             );
             let Some((located, event)) = first else {
+                if let Some(trace) = trace.as_deref_mut() {
+                    trace.items.push(Item::Step(step));
+                }
+                item += 1;
                 if step.x1 >= s_max {
                     counters += integrator.counters;
                     let reason = if summary.release_time_s.is_none() {
@@ -608,9 +270,11 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 continue;
             };
             // Land exactly on the event with one more Runge–Kutta step from the step's start.
-            let (s_event, y_event) = land(&mut integrator, &step, located, &|x, y: &State<N>| {
-                ctx.g(event, x, y, &mode)
-            });
+            let (s_event, y_event, stages) =
+                land(&mut integrator, &step, located, &|x, y: &State<N>| {
+                    ctx.g(event, x, y, &mode)
+                });
+            let released = summary.release_time_s.is_some();
             counters += integrator.counters;
             let t_event = s_event * s_event;
             let out = ctx.outputs(s_event, &y_event, &mode);
@@ -630,7 +294,19 @@ pub fn simulate<const N: usize, M: Model<N>>(
                     if settings.output_step.is_some()
                         && series.rows.last().is_none_or(|r| r[0] < t_event)
                     {
-                        record(&mut series, t_event, &y_event, &mode, lifted.is_none());
+                        record(
+                            &ctx,
+                            &mut series,
+                            t_event,
+                            &y_event,
+                            &mode,
+                            lifted.is_none(),
+                        );
+                    }
+                    if let Some(trace) = trace.as_deref_mut() {
+                        trace.items.push(event_item(
+                            &step, s_event, stages, y_event, event, &mode, true, false,
+                        ));
                     }
                     break 'segments Ok(());
                 }
@@ -639,11 +315,21 @@ pub fn simulate<const N: usize, M: Model<N>>(
                         time_s: t_event,
                         support: roles.supports[k].name.clone(),
                     });
-                    inside.offer_support(k, 0.0f64.min(out[roles.supports[k].output]), t_event);
+                    inside.offer_support(
+                        k,
+                        0.0f64.min(out[roles.supports[k].output]),
+                        t_event,
+                        Place::End { item },
+                    );
                     if settings.after_lift_off == AfterLiftOff::Stop {
                         summary.ended_by = "lift-off".into();
                         if settings.output_step.is_some() {
-                            record(&mut series, t_event, &y_event, &mode, true);
+                            record(&ctx, &mut series, t_event, &y_event, &mode, true);
+                        }
+                        if let Some(trace) = trace.as_deref_mut() {
+                            trace.items.push(event_item(
+                                &step, s_event, stages, y_event, event, &mode, true, false,
+                            ));
                         }
                         break 'segments Ok(());
                     }
@@ -698,6 +384,13 @@ pub fn simulate<const N: usize, M: Model<N>>(
                     mode.held_again = true;
                 }
             }
+            if let Some(trace) = trace.as_deref_mut() {
+                let releases = !released && summary.release_time_s.is_some();
+                trace.items.push(event_item(
+                    &step, s_event, stages, y_event, event, &mode, false, releases,
+                ));
+            }
+            item += 1;
             y = y_event;
             if mode.held {
                 y.q[travel] = 0.0;
@@ -709,6 +402,9 @@ pub fn simulate<const N: usize, M: Model<N>>(
     };
     summary.counters = counters;
     let in_model = inside.extremes(&roles);
+    if let Some(trace) = trace {
+        trace.extremes = inside.clone();
+    }
     summary.extremes = in_model;
     if lifted.is_some() {
         summary.outside_model = Some(outside.extremes(&roles));
@@ -785,15 +481,16 @@ fn land<const N: usize, F: FnMut(f64, &Phase<N>) -> Phase<N>>(
     step: &Step<Phase<N>>,
     located: f64,
     g: &dyn Fn(f64, &Phase<N>) -> f64,
-) -> (f64, Phase<N>) {
+) -> (f64, Phase<N>, [Phase<N>; 6]) {
     let mut x = located;
-    let mut y = step.at(x);
     let h = step.x1 - step.x0;
+    let mut landed = (step.x0, step.y0, step.k);
     for _ in 0..3 {
         if x <= step.x0 {
-            return (step.x0, step.y0);
+            return (step.x0, step.y0, step.k);
         }
-        y = exact_step(integrator.rhs(), step.x0, &step.y0, &step.f0, x - step.x0).0;
+        let (y, k) = exact_step(integrator.rhs(), step.x0, &step.y0, &step.f0, x - step.x0);
+        landed = (x, y, k);
         integrator.counters.evaluations += 5;
         let value = g(x, &y);
         let d = 1e-6 * h;
@@ -808,57 +505,31 @@ fn land<const N: usize, F: FnMut(f64, &Phase<N>) -> Phase<N>>(
         }
         x = next;
     }
-    (x, y)
+    landed
 }
 
-/// Extremes of the supports' compressions and of the tip deflection, and the tip's sign
-/// changes, over [x0, s_end] of a step: a minimum is where the rate turns positive, located
-/// on the dense output like any event.
+/// The trace item of an event reached from a step's start.
 #[allow(clippy::too_many_arguments)]
-fn scan<const N: usize, M: Model<N>>(
-    ctx: &Context<N, M>,
+fn event_item<const N: usize>(
     step: &Step<Phase<N>>,
-    s_end: f64,
-    mode: &Mode,
-    (o0, o_end): (&Outputs, Option<&Outputs>),
-    watch: &mut Watch,
-    sign_changes: &mut Vec<f64>,
-    tol: f64,
-) {
-    let n_out = M::INFO.outputs.len();
-    let out = |x: f64, y: &Phase<N>| ctx.outputs(x, y, mode);
-    let y_end = step.at(s_end);
-    let o1 = match o_end {
-        Some(o) => *o,
-        None => out(s_end, &y_end),
-    };
-    let t_of = |x: f64| x * x;
-    for (k, support) in ctx.roles.supports.iter().enumerate() {
-        let i = support.output;
-        watch.offer_support(k, o1[i], t_of(s_end));
-        let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
-        if r0 < 0.0 && r1 >= 0.0 {
-            let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
-            watch.offer_support(k, out(x, &step.at(x))[i], t_of(x));
-        }
-    }
-    if let Some(i) = ctx.roles.tip {
-        let (a0, a1) = (o0[i], o1[i]);
-        if (a0 < 0.0) != (a1 < 0.0) && a0 != 0.0 {
-            sign_changes.push(t_of(locate(
-                step,
-                |x, y| out(x, y)[i],
-                a0,
-                (s_end, a1),
-                tol,
-            )));
-        }
-        watch.offer_tip(a1, t_of(s_end));
-        let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
-        if Direction::Either.crosses(r0, r1) && r0 != 0.0 {
-            let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
-            watch.offer_tip(out(x, &step.at(x))[i], t_of(x));
-        }
+    s_event: f64,
+    k: [Phase<N>; 6],
+    y: Phase<N>,
+    event: Event,
+    after: &super::context::Mode,
+    ends: bool,
+    releases: bool,
+) -> Item<N> {
+    Item::Event {
+        x0: step.x0,
+        h: s_event - step.x0,
+        y0: step.y0,
+        k,
+        y,
+        event,
+        after: after.clone(),
+        ends,
+        releases,
     }
 }
 

@@ -41,6 +41,10 @@ pub trait Equations: Send + Sync {
         u: &[f64],
         a: &[f64],
     ) -> Option<Vec<Vec<f64>>>;
+    /// ∂o/∂q then ∂o/∂q̇ (2N columns), a row per output then per output rate.
+    fn output_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>>;
+    /// ∂o/∂p, a row per output then per output rate (None without sensitivities).
+    fn output_parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Option<Vec<Vec<f64>>>;
 }
 
 struct Erased<const N: usize, M: Model<N>> {
@@ -124,6 +128,20 @@ impl<const N: usize, M: Model<N>> Equations for Erased<N, M> {
             let np = M::INFO.parameters.len();
             let mut out = vec![0.0; N * np];
             M::parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
+            split(&out, np)
+        })
+    }
+    fn output_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<Vec<f64>> {
+        let rows = 2 * M::INFO.outputs.len();
+        let mut out = vec![0.0; rows * 2 * N];
+        M::output_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
+        split(&out, 2 * N)
+    }
+    fn output_parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64]) -> Option<Vec<Vec<f64>>> {
+        M::INFO.sensitivities.then(|| {
+            let (rows, np) = (2 * M::INFO.outputs.len(), M::INFO.parameters.len());
+            let mut out = vec![0.0; rows * np];
+            M::output_parameter_jacobian(&self.pre, &arr(q), &arr(v), &slots(u), &mut out);
             split(&out, np)
         })
     }

@@ -253,6 +253,22 @@ pub trait Model<const N: usize>: Copy + Send + Sync + 'static + std::default::De
         a: &[T; N],
         out: &mut [T],
     );
+    /// ∂o/∂q then ∂o/∂q̇ (2N columns), a row per output then per output rate.
+    fn output_jacobian<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    );
+    /// ∂o/∂p (`INFO.parameters.len()` columns), a row per output then per output rate.
+    fn output_parameter_jacobian<T: Real>(
+        pre: &Self::Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
+    );
     /// Fill in the derived defaults of the parameters not `given`.
     fn derived_defaults(p: &mut [f64], given: &[bool]);
     /// ∂(derived default)/∂(parameter), a row per derived parameter.

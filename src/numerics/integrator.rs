@@ -354,3 +354,71 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dopri5<Y, F> {
         }
     }
 }
+
+/// Work space of [`tangent_step`], reused from step to step.
+#[derive(Clone, Debug)]
+pub struct TangentWork<Y> {
+    dy: Vec<Y>,
+    dk: [Vec<Y>; 6],
+}
+
+impl<Y> std::default::Default for TangentWork<Y> {
+    fn default() -> Self {
+        TangentWork {
+            dy: vec![],
+            dk: std::array::from_fn(|_| vec![]),
+        }
+    }
+}
+
+/// Internal differentiation of one Dormand–Prince step: the derivative of its end with
+/// respect to parameters, the step size held, from the derivative at its start. It is the
+/// same Runge–Kutta formula applied to the variational equation dS/dx = ∂f/∂y·S + ∂f/∂p along
+/// the step's own stages, so it carries the step's own order and error.
+///
+/// `columns` holds dy/dp at x0 on entry and at x0 + h on return; `k` are the step's stage
+/// derivatives; `stage(x, y, dy, dk)` sets each column of dk to ∂f/∂y(x, y)·dy + ∂f/∂p(x, y).
+pub fn tangent_step<Y: Vector>(
+    x0: f64,
+    h: f64,
+    y0: &Y,
+    k: &[Y; 6],
+    columns: &mut [Y],
+    work: &mut TangentWork<Y>,
+    mut stage: impl FnMut(f64, &Y, &[Y], &mut [Y]),
+) {
+    let n = columns.len();
+    work.dy.resize(n, Y::zero());
+    for d in &mut work.dk {
+        d.resize(n, Y::zero());
+    }
+    for i in 0..6 {
+        let a = &COEFFICIENTS[i];
+        let mut y = *y0;
+        for j in 0..i {
+            if a[j] != 0.0 {
+                y = y + k[j] * (h * a[j]);
+            }
+        }
+        for c in 0..n {
+            let mut d = columns[c];
+            for j in 0..i {
+                if a[j] != 0.0 {
+                    d = d + work.dk[j][c] * (h * a[j]);
+                }
+            }
+            work.dy[c] = d;
+        }
+        stage(x0 + NODES[i] * h, &y, &work.dy, &mut work.dk[i]);
+    }
+    let b = &COEFFICIENTS[6];
+    for (c, column) in columns.iter_mut().enumerate() {
+        let mut d = *column;
+        for j in 0..6 {
+            if b[j] != 0.0 {
+                d = d + work.dk[j][c] * (h * b[j]);
+            }
+        }
+        *column = d;
+    }
+}

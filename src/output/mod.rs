@@ -2,8 +2,10 @@
 
 pub mod figures;
 pub mod files;
+pub mod modes;
 pub mod plots;
 pub mod quantities;
 pub mod report;
+pub mod sensitivity;
 pub mod tables;
 pub mod text;

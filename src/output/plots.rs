@@ -303,3 +303,84 @@ pub fn save(stem: &Path, chart: &Chart) -> Result<[String; 2], Error> {
     };
     Ok([name(&svg), name(&png)])
 }
+
+/// A horizontal bar chart (a tornado chart when the bars are sorted by size): one labelled
+/// bar per row, top first, positive and negative in two colours.
+pub struct Bars {
+    /// Title.
+    pub title: String,
+    /// The value axis label with unit.
+    pub x_label: String,
+    /// The bars, top first: label and value.
+    pub bars: Vec<(String, f64)>,
+}
+
+fn draw_bars<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Bars) -> Result<(), String> {
+    let err = |e: &dyn std::fmt::Debug| format!("{e:?}");
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let n = chart.bars.len().max(1) as i32;
+    let (x0, x1) = range(chart.bars.iter().map(|b| b.1), true);
+    let labels: Vec<String> = chart.bars.iter().map(|b| b.0.clone()).collect();
+    let mut ctx = ChartBuilder::on(&root)
+        .caption(&chart.title, ("sans-serif", 18))
+        .margin(14)
+        .x_label_area_size(48)
+        .y_label_area_size(230)
+        .build_cartesian_2d(x0..x1, (0..n).into_segmented())
+        .map_err(|e| err(&e))?;
+    // Row 0 at the top: the segment of row i is n − 1 − i.
+    let label = |v: &SegmentValue<i32>| match v {
+        SegmentValue::CenterOf(i) | SegmentValue::Exact(i) => labels
+            .get((n - 1 - i) as usize)
+            .cloned()
+            .unwrap_or_default(),
+        SegmentValue::Last => String::new(),
+    };
+    ctx.configure_mesh()
+        .disable_y_mesh()
+        .x_desc(&chart.x_label)
+        .y_labels(n as usize)
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .x_label_formatter(&tick)
+        .y_label_formatter(&label)
+        .draw()
+        .map_err(|e| err(&e))?;
+    let (up, down) = (RGBColor(0, 90, 181), RGBColor(220, 50, 32));
+    ctx.draw_series(chart.bars.iter().enumerate().map(|(i, (_, v))| {
+        let row = n - 1 - i as i32;
+        let colour = if *v >= 0.0 { up } else { down };
+        let mut bar = Rectangle::new(
+            [
+                (0.0, SegmentValue::Exact(row)),
+                (*v, SegmentValue::Exact(row + 1)),
+            ],
+            colour.filled(),
+        );
+        bar.set_margin(4, 4, 0, 0);
+        bar
+    }))
+    .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))
+}
+
+/// Draw a bar chart to `STEM.svg` and `STEM.png`; returns the two file names.
+pub fn save_bars(stem: &Path, chart: &Bars) -> Result<[String; 2], Error> {
+    register_font();
+    let size = (1000, 120 + 34 * chart.bars.len().max(1) as u32);
+    let svg = stem.with_extension("svg");
+    let png = stem.with_extension("png");
+    let fail = |path: &Path, reason: String| Error::File {
+        path: path.display().to_string(),
+        reason: format!("drawing failed: {reason}"),
+    };
+    draw_bars(SVGBackend::new(&svg, size).into_drawing_area(), chart).map_err(|e| fail(&svg, e))?;
+    draw_bars(BitMapBackend::new(&png, size).into_drawing_area(), chart)
+        .map_err(|e| fail(&png, e))?;
+    let name = |p: &Path| {
+        p.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    Ok([name(&svg), name(&png)])
+}

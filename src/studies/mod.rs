@@ -2,5 +2,6 @@
 
 pub mod beam;
 pub mod diff;
+pub mod modes;
 pub mod paper;
 pub mod sweep;

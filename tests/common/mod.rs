@@ -5,7 +5,7 @@
 //! integrals are done by Gauss–Legendre quadrature on each smooth piece, velocities come from
 //! differentiating positions along q + τq̇ with dual numbers, and M and f from nested dual
 //! (hyper-dual) numbers. Only the parameter values are shared.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::needless_range_loop)]
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 

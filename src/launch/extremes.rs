@@ -1,0 +1,146 @@
+//! The running extremes of a launch: the smallest ground compression of each support and the
+//! largest tip deflection, each with where it was reached (for its sensitivity), found
+//! between step ends where a rate changes sign, located on the dense output like an event.
+
+use super::context::{Context, Mode, Outputs};
+use super::roles::Roles;
+use super::summary::Extremes;
+use crate::model::Model;
+use crate::numerics::events::{locate, Direction};
+use crate::numerics::integrator::Step;
+use crate::numerics::vector::Phase;
+
+/// Where on the launch's trace an extreme was reached.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Place {
+    /// At rest, before ignition.
+    Rest,
+    /// At position s inside trace item `item` (a rate's zero: the extreme's time moves
+    /// with the parameters, its value only through the state).
+    Inside { item: usize, s: f64 },
+    /// At the end of trace item `item` (a whole step's end, or an event's position).
+    End { item: usize },
+}
+
+/// An extreme: its value, the time, and where.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reached {
+    /// The value.
+    pub value: f64,
+    /// The time [s].
+    pub t: f64,
+    /// Where.
+    pub place: Place,
+}
+
+/// Running extremes of a stretch of the launch.
+#[derive(Clone, Debug, Default)]
+pub struct Watch {
+    /// Each support's smallest compression.
+    pub min_support: Vec<Option<Reached>>,
+    /// The largest |tip deflection| (its value signed).
+    pub max_tip: Option<Reached>,
+}
+
+impl Watch {
+    /// Nothing seen yet, for a model with this many supports.
+    pub fn new(supports: usize) -> Watch {
+        Watch {
+            min_support: vec![None; supports],
+            max_tip: None,
+        }
+    }
+    /// A support's compression, at time t.
+    pub fn offer_support(&mut self, k: usize, value: f64, t: f64, place: Place) {
+        if self.min_support[k].is_none_or(|r| value < r.value) {
+            self.min_support[k] = Some(Reached { value, t, place });
+        }
+    }
+    /// The tip deflection (signed), at time t.
+    pub fn offer_tip(&mut self, value: f64, t: f64, place: Place) {
+        if self.max_tip.is_none_or(|r| value.abs() > r.value.abs()) {
+            self.max_tip = Some(Reached { value, t, place });
+        }
+    }
+    /// The extremes for the summary.
+    pub fn extremes(&self, roles: &Roles) -> Extremes {
+        let find = |name: &str| {
+            roles
+                .supports
+                .iter()
+                .position(|s| s.name == name)
+                .and_then(|k| self.min_support[k])
+        };
+        let (a, d) = (find("A"), find("D"));
+        Extremes {
+            min_ground_compression_a_m: a.map(|x| x.value),
+            min_ground_compression_a_time_s: a.map(|x| x.t),
+            min_ground_compression_d_m: d.map(|x| x.value),
+            min_ground_compression_d_time_s: d.map(|x| x.t),
+            max_abs_tip_deflection_m: self.max_tip.map(|x| x.value.abs()),
+            max_abs_tip_deflection_time_s: self.max_tip.map(|x| x.t),
+        }
+    }
+}
+
+/// Extremes of the supports' compressions and of the tip deflection, and the tip's sign
+/// changes, over [x0, s_end] of a step: a minimum is where the rate turns positive, located
+/// on the dense output like any event.
+/// `item` is the index the step will have on the trace.
+#[allow(clippy::too_many_arguments)]
+pub fn scan<const N: usize, M: Model<N>>(
+    ctx: &Context<N, M>,
+    step: &Step<Phase<N>>,
+    item: usize,
+    s_end: f64,
+    mode: &Mode,
+    (o0, o_end): (&Outputs, Option<&Outputs>),
+    watch: &mut Watch,
+    sign_changes: &mut Vec<f64>,
+    tol: f64,
+) {
+    let n_out = M::INFO.outputs.len();
+    let out = |x: f64, y: &Phase<N>| ctx.outputs(x, y, mode);
+    let y_end = step.at(s_end);
+    let o1 = match o_end {
+        Some(o) => *o,
+        None => out(s_end, &y_end),
+    };
+    let t_of = |x: f64| x * x;
+    for (k, support) in ctx.roles.supports.iter().enumerate() {
+        let i = support.output;
+        watch.offer_support(k, o1[i], t_of(s_end), Place::End { item });
+        let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
+        if r0 < 0.0 && r1 >= 0.0 {
+            let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
+            watch.offer_support(
+                k,
+                out(x, &step.at(x))[i],
+                t_of(x),
+                Place::Inside { item, s: x },
+            );
+        }
+    }
+    if let Some(i) = ctx.roles.tip {
+        let (a0, a1) = (o0[i], o1[i]);
+        if (a0 < 0.0) != (a1 < 0.0) && a0 != 0.0 {
+            sign_changes.push(t_of(locate(
+                step,
+                |x, y| out(x, y)[i],
+                a0,
+                (s_end, a1),
+                tol,
+            )));
+        }
+        watch.offer_tip(a1, t_of(s_end), Place::End { item });
+        let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
+        if Direction::Either.crosses(r0, r1) && r0 != 0.0 {
+            let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
+            watch.offer_tip(
+                out(x, &step.at(x))[i],
+                t_of(x),
+                Place::Inside { item, s: x },
+            );
+        }
+    }
+}

@@ -1,0 +1,786 @@
+//! Exact sensitivities of a launch's outcomes to every parameter key, in one pass.
+//!
+//! The launch runs once with a trace (`trace.rs`); the trace is then replayed with the
+//! variational equations of M q̈ = f, differentiating each accepted Runge–Kutta step
+//! internally (`numerics::integrator::tangent_step`) with the derived Jacobians of the
+//! residual r = f − M q̈:
+//!
+//!   M ∂q̈/∂p = ∂r/∂q · ∂q/∂p + ∂r/∂q̇ · ∂q̇/∂p + ∂r/∂p + ∂r/∂u · ∂u/∂p.
+//!
+//! - The resting state moves with the parameters: K ∂q0/∂p = ∂f/∂p on the free coordinates.
+//! - An event at s_e, where g(s, y, p) = 0, moves by ds_e/dp = −(∇g·S + ∂g/∂p)/(∇g·F + ∂g/∂s)
+//!   (implicit differentiation; S = ∂y/∂p, F = dy/ds), and a change of mode there makes S
+//!   jump: S⁺ = R(S⁻ + F⁻ ds_e/dp) − F⁺ ds_e/dp (R the reset of the travel when the rocket is
+//!   held again, F⁻ and F⁺ the rates before and after).
+//! - An outcome read at an event is differentiated with the event's motion; an extreme at a
+//!   rate's zero inside a step by the envelope theorem (its value moves through the state
+//!   only), its time by implicit differentiation of that zero.
+//! - Derivatives are total, as the user sets a key: a derived default (such as
+//!   `ramp_rotary_inertia`) follows the keys it derives from, through `default_jacobian`.
+//!
+//! The result is the derivative of the same discrete solution, so it agrees with central
+//! differences of whole launches to the integration error.
+
+use super::context::{Context, Event, Mode, State};
+use super::extremes::{Place, Reached};
+use super::rest::rest_inputs;
+use super::roles::Roles;
+use super::run;
+use super::trace::{Item, Trace};
+use super::Settings;
+use crate::case::ModelCase;
+use crate::error::{Error, Failure};
+use crate::model::{Default, Model};
+use crate::numerics::integrator::{exact_step, tangent_step, TangentWork};
+use crate::numerics::linalg::{cholesky, cholesky_solve, solve_spd};
+use crate::numerics::vector::{Phase, Vector};
+
+/// The outcomes whose derivatives are reported, by summary key, with what they are.
+pub const OUTCOMES: &[(&str, &str)] = &[
+    ("release_time_s", "time of release [s]"),
+    ("exit_time_s", "time the rocket leaves the ramp [s]"),
+    (
+        "exit_speed_m_s",
+        "rocket speed along the ramp at exit [m/s]",
+    ),
+    (
+        "tip_deflection_at_exit_m",
+        "ramp-tip deflection at exit [m]",
+    ),
+    (
+        "tip_velocity_at_exit_m_s",
+        "ramp-tip velocity at exit [m/s]",
+    ),
+    (
+        "min_ground_compression_a_m",
+        "smallest ground compression under support A [m]",
+    ),
+    (
+        "min_ground_compression_d_m",
+        "smallest ground compression under support D [m]",
+    ),
+    (
+        "max_abs_tip_deflection_m",
+        "largest |ramp-tip deflection| [m]",
+    ),
+    (
+        "min_ground_compression_a_time_s",
+        "time of the smallest compression under A [s]",
+    ),
+    (
+        "min_ground_compression_d_time_s",
+        "time of the smallest compression under D [s]",
+    ),
+    (
+        "max_abs_tip_deflection_time_s",
+        "time of the largest |tip deflection| [s]",
+    ),
+];
+
+/// One outcome: its value and its derivative with respect to every key.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Outcome {
+    /// Its summary key.
+    pub key: String,
+    /// Its value.
+    pub value: f64,
+    /// d(outcome)/d(key), in the order of [`Sensitivities::parameters`].
+    pub derivatives: Vec<f64>,
+    /// (p/y)·dy/dp, none where y or p is zero.
+    pub elasticities: Vec<Option<f64>>,
+    /// Where it is read, and how it is differentiated.
+    pub at: String,
+}
+
+/// The sensitivities of one launch.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Sensitivities {
+    /// The model.
+    pub model: String,
+    /// The keys, in column order: the model's parameters, then `thrust_scale`.
+    pub parameters: Vec<String>,
+    /// Their values.
+    pub values: Vec<f64>,
+    /// The outcomes the launch has.
+    pub outcomes: Vec<Outcome>,
+    /// Right-hand-side evaluations of the launch.
+    pub launch_evaluations: usize,
+    /// Jacobian evaluations of the replay.
+    pub jacobian_evaluations: usize,
+}
+
+impl Sensitivities {
+    /// An outcome by key.
+    pub fn outcome(&self, key: &str) -> Option<&Outcome> {
+        self.outcomes.iter().find(|o| o.key == key)
+    }
+    /// The derivative of an outcome with respect to a key.
+    pub fn derivative(&self, outcome: &str, key: &str) -> Option<f64> {
+        let k = self.parameters.iter().position(|p| p == key)?;
+        Some(self.outcome(outcome)?.derivatives[k])
+    }
+}
+
+/// What the extra terms of a tangent column are.
+#[derive(Clone, Copy, PartialEq)]
+enum Source {
+    /// Column c < P: parameter c; column P: the thrust scale.
+    Parameters,
+    /// ∂/∂s of the inputs (the thrust's slope).
+    Time,
+    /// None: a direction of the state only.
+    State,
+}
+
+/// The replay: the context and the Jacobians' work space.
+struct Replay<'a, const N: usize, M: Model<N>> {
+    ctx: &'a Context<'a, N, M>,
+    /// Model parameters (the thrust scale is column P).
+    np: usize,
+    jp: Vec<f64>,
+    ju: Vec<f64>,
+    oj: Vec<f64>,
+    op: Vec<f64>,
+    /// ∂q̈ of each column, reused by every stage.
+    da: Vec<[f64; N]>,
+    jacobians: usize,
+    singular: bool,
+}
+
+impl<'a, const N: usize, M: Model<N>> Replay<'a, N, M> {
+    fn new(ctx: &'a Context<'a, N, M>) -> Self {
+        let info = M::INFO;
+        let np = info.parameters.len();
+        let no = 2 * info.outputs.len();
+        Replay {
+            ctx,
+            np,
+            jp: vec![0.0; N * np],
+            ju: vec![0.0; N * info.inputs.len()],
+            oj: vec![0.0; no * 2 * N],
+            op: vec![0.0; no * np],
+            da: vec![],
+            jacobians: 0,
+            singular: false,
+        }
+    }
+
+    /// ∂q̈ along each column: the state direction dy plus the column's source.
+    fn accelerations(
+        &mut self,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        dy: &[State<N>],
+        source: Source,
+        out: &mut [[f64; N]],
+    ) {
+        let ctx = self.ctx;
+        let (m, f) = ctx.system(s, y, mode);
+        let Some(l) = cholesky(&m) else {
+            self.singular = true;
+            out.iter_mut().for_each(|o| *o = [f64::NAN; N]);
+            return;
+        };
+        let a = cholesky_solve(&l, &f);
+        let u = ctx.inputs(s, mode);
+        let (jq, jv) = M::jacobians(&ctx.pre, &y.q, &y.v, &u, &a);
+        self.jacobians += 1;
+        let nu = M::INFO.inputs.len();
+        if source == Source::Parameters {
+            M::parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.jp);
+        }
+        if source != Source::State {
+            M::input_jacobian(&ctx.pre, &y.q, &y.v, &u, &a, &mut self.ju);
+        }
+        let thrust = ctx.roles.thrust;
+        // ∂u_thrust along the extra direction.
+        let du = match source {
+            Source::Parameters => ctx.thrust.at_sqrt_time(s),
+            Source::Time => ctx.thrust_scale * ctx.thrust.slope_in_sqrt_time(s),
+            Source::State => 0.0,
+        };
+        let travel = ctx.roles.travel;
+        for (c, (d, o)) in dy.iter().zip(out.iter_mut()).enumerate() {
+            let mut rhs = [0.0; N];
+            for i in 0..N {
+                let mut r = 0.0;
+                for j in 0..N {
+                    r += jq[i][j] * d.q[j] + jv[i][j] * d.v[j];
+                }
+                r += match source {
+                    Source::Parameters if c < self.np => self.jp[i * self.np + c],
+                    Source::Parameters | Source::Time => self.ju[i * nu + thrust] * du,
+                    Source::State => 0.0,
+                };
+                rhs[i] = r;
+            }
+            if mode.held {
+                rhs[travel] = 0.0;
+            }
+            *o = cholesky_solve(&l, &rhs);
+        }
+    }
+
+    /// dk = ∂F/∂y·dy + ∂F/∂p for the rate F = 2s (q̇, q̈), column by column.
+    fn stage(&mut self, s: f64, y: &State<N>, mode: &Mode, dy: &[State<N>], dk: &mut [State<N>]) {
+        let mut da = std::mem::take(&mut self.da);
+        da.resize(dy.len(), [0.0; N]);
+        self.accelerations(s, y, mode, dy, Source::Parameters, &mut da);
+        let k = 2.0 * s;
+        for ((d, a), out) in dy.iter().zip(&da).zip(dk.iter_mut()) {
+            *out = Phase {
+                q: std::array::from_fn(|i| d.v[i] * k),
+                v: std::array::from_fn(|i| a[i] * k),
+            };
+        }
+        self.da = da;
+    }
+
+    /// Output `row` (an output, or an output's rate) along each column.
+    fn output(
+        &mut self,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        row: usize,
+        dy: &[State<N>],
+        with_parameters: bool,
+    ) -> Vec<f64> {
+        let ctx = self.ctx;
+        let u = ctx.inputs(s, mode);
+        M::output_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.oj);
+        if with_parameters {
+            M::output_parameter_jacobian(&ctx.pre, &y.q, &y.v, &u, &mut self.op);
+        }
+        let g = &self.oj[row * 2 * N..(row + 1) * 2 * N];
+        dy.iter()
+            .enumerate()
+            .map(|(c, d)| {
+                let mut r = 0.0;
+                for j in 0..N {
+                    r += g[j] * d.q[j] + g[N + j] * d.v[j];
+                }
+                if with_parameters && c < self.np {
+                    r += self.op[row * self.np + c];
+                }
+                r
+            })
+            .collect()
+    }
+
+    /// ∂q0/∂p at rest: K ∂q0/∂p = ∂f/∂p on every coordinate but the travel.
+    fn rest(&mut self, q0: &[f64; N]) -> Vec<State<N>> {
+        let ctx = self.ctx;
+        let u = rest_inputs(M::INFO);
+        let v = [0.0; N];
+        let travel = ctx.roles.travel;
+        let mut k = M::stiffness(&ctx.pre, q0, &v, &u);
+        for j in 0..N {
+            k[travel][j] = 0.0;
+            k[j][travel] = 0.0;
+        }
+        k[travel][travel] = 1.0;
+        M::parameter_jacobian(&ctx.pre, q0, &v, &u, &[0.0; N], &mut self.jp);
+        self.jacobians += 1;
+        let mut columns = vec![<State<N> as Vector>::zero(); self.np + 1];
+        for (c, column) in columns.iter_mut().enumerate().take(self.np) {
+            let mut rhs: [f64; N] = std::array::from_fn(|i| self.jp[i * self.np + c]);
+            rhs[travel] = 0.0;
+            column.q = solve_spd(&k, &rhs).unwrap_or([f64::NAN; N]);
+        }
+        columns
+    }
+
+    /// ds_e/dp of an event at (s, y) reached in a mode with rate F.
+    fn event_motion(
+        &mut self,
+        case: &ModelCase,
+        event: Event,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        columns: &[State<N>],
+        rate: &State<N>,
+    ) -> Vec<f64> {
+        let ctx = self.ctx;
+        let info = M::INFO;
+        let travel = ctx.roles.travel;
+        let (numerators, denominator): (Vec<f64>, f64) = match event {
+            Event::Exit | Event::SlideBack => {
+                let length = info.parameter("ramp_length");
+                let n = columns
+                    .iter()
+                    .enumerate()
+                    .map(|(c, d)| {
+                        let exit = event == Event::Exit && Some(c) == length;
+                        d.q[travel] - if exit { 1.0 } else { 0.0 }
+                    })
+                    .collect();
+                (n, rate.q[travel])
+            }
+            Event::Release => {
+                // g = F_p − m g (sin β + μ cos β), β = elevation − ξ1.
+                let r = &case.resolved;
+                let (mass, gravity) = (
+                    r.get("rocket_mass").unwrap_or(0.0),
+                    r.get("gravity").unwrap_or(0.0),
+                );
+                let beta = ctx.elevation - ctx.pitch.map_or(0.0, |i| y.q[i]);
+                let (sin, cos) = beta.sin_cos();
+                let mu = ctx.friction;
+                let weight = ctx.rocket_weight;
+                let along = sin + mu * cos;
+                // ∂g/∂ξ1 = W (cos β − μ sin β).
+                let tilt = weight * (cos - mu * sin);
+                let mut partial = vec![0.0; self.np + 1];
+                let mut set = |key: &str, value: f64| {
+                    if let Some(k) = info.parameter(key) {
+                        partial[k] = value;
+                    }
+                };
+                set("rocket_mass", -gravity * along);
+                set("gravity", -mass * along);
+                set("friction", -weight * cos);
+                set("elevation_deg", -tilt * std::f64::consts::PI / 180.0);
+                partial[self.np] = ctx.thrust.at_sqrt_time(s);
+                let pitch = |d: &State<N>| ctx.pitch.map_or(0.0, |i| tilt * d.q[i]);
+                let n = columns
+                    .iter()
+                    .zip(&partial)
+                    .map(|(d, p)| pitch(d) + p)
+                    .collect();
+                let slope = ctx.thrust_scale * ctx.thrust.slope_in_sqrt_time(s);
+                (n, pitch(rate) + slope)
+            }
+            Event::Rerelease => {
+                // g = the rocket's free acceleration along the ramp.
+                let sliding = Mode {
+                    held: false,
+                    held_again: false,
+                    ..mode.clone()
+                };
+                let mut da = vec![[0.0; N]; columns.len()];
+                self.accelerations(s, y, &sliding, columns, Source::Parameters, &mut da);
+                let mut dt = [[0.0; N]];
+                self.accelerations(s, y, &sliding, &[*rate], Source::Time, &mut dt);
+                (da.iter().map(|a| a[travel]).collect(), dt[0][travel])
+            }
+            Event::LiftOff(k) | Event::Leave(k) | Event::Land(k) => {
+                let row = ctx.roles.supports[k].output;
+                let n = self.output(s, y, mode, row, columns, true);
+                let d = self.output(s, y, mode, row, &[*rate], false)[0];
+                (n, d)
+            }
+        };
+        numerators.iter().map(|n| -n / denominator).collect()
+    }
+}
+
+/// An extreme to differentiate: which outcome, which output row, its sign, where.
+struct Request {
+    value_outcome: &'static str,
+    time_outcome: &'static str,
+    row: usize,
+    sign: f64,
+    reached: Reached,
+}
+
+/// The sensitivities of a launch of model `M`.
+pub fn sensitivities<const N: usize, M: Model<N>>(
+    case: &ModelCase,
+    settings: &Settings,
+) -> Result<Sensitivities, Error> {
+    let info = M::INFO;
+    if !info.sensitivities {
+        return Err(Error::usage(
+            "--model",
+            format!(
+                "--model: model {} has no derived Jacobians for sensitivities; these have: {}",
+                info.name,
+                crate::model::registry::models()
+                    .iter()
+                    .filter(|m| m.sensitivities)
+                    .map(|m| m.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        ));
+    }
+    let mut trace = Trace::<N>::default();
+    let launch = run::simulate::<N, M>(case, settings, Some(&mut trace))?;
+    let summary = &launch.summary;
+    let roles = Roles::of(info)?;
+    let ctx = Context::<N, M>::new(case, &roles)?;
+    let mut replay = Replay::new(&ctx);
+    let np = replay.np;
+    let n_out = info.outputs.len();
+    let travel = roles.travel;
+
+    // Raw derivatives, with respect to the model's parameters then the thrust scale.
+    let mut raw: Vec<(&'static str, Vec<f64>, String)> = vec![];
+    let q0 = trace
+        .rest
+        .expect("a traced launch records its resting state");
+    let mut mode = trace.initial.clone().expect("and its initial mode");
+    let mut columns = replay.rest(&q0);
+    if summary.release_time_s == Some(0.0) {
+        raw.push((
+            "release_time_s",
+            vec![0.0; np + 1],
+            "at ignition: the thrust overcomes weight and friction at once".into(),
+        ));
+    }
+
+    // The extremes inside the model, and where they were reached.
+    let mut requests = vec![];
+    for (name, value, time) in [
+        (
+            "A",
+            "min_ground_compression_a_m",
+            "min_ground_compression_a_time_s",
+        ),
+        (
+            "D",
+            "min_ground_compression_d_m",
+            "min_ground_compression_d_time_s",
+        ),
+    ] {
+        let found = roles.supports.iter().position(|s| s.name == name);
+        if let Some(k) = found {
+            if let Some(reached) = trace.extremes.min_support[k] {
+                requests.push(Request {
+                    value_outcome: value,
+                    time_outcome: time,
+                    row: roles.supports[k].output,
+                    sign: 1.0,
+                    reached,
+                });
+            }
+        }
+    }
+    if let (Some(i), Some(reached)) = (roles.tip, trace.extremes.max_tip) {
+        requests.push(Request {
+            value_outcome: "max_abs_tip_deflection_m",
+            time_outcome: "max_abs_tip_deflection_time_s",
+            row: i,
+            sign: if reached.value < 0.0 { -1.0 } else { 1.0 },
+            reached,
+        });
+    }
+    let y_rest = Phase { q: q0, v: [0.0; N] };
+    for r in requests.iter().filter(|r| r.reached.place == Place::Rest) {
+        let d = replay.output(0.0, &y_rest, &mode, r.row, &columns, true);
+        raw.push((
+            r.value_outcome,
+            d.iter().map(|x| x * r.sign).collect(),
+            "at rest".into(),
+        ));
+        raw.push((r.time_outcome, vec![0.0; np + 1], "at rest".into()));
+    }
+
+    let mut work = TangentWork::default();
+    // An extreme inside a stretch that starts at (x0, y0): step to it exactly.
+    let inside = |replay: &mut Replay<N, M>,
+                  raw: &mut Vec<(&'static str, Vec<f64>, String)>,
+                  work: &mut TangentWork<State<N>>,
+                  mode: &Mode,
+                  (x0, y0, f0): (f64, &State<N>, &State<N>),
+                  columns: &[State<N>],
+                  r: &Request,
+                  s: f64| {
+        let mut rate = |x: f64, y: &State<N>| ctx.rate(x, y, mode);
+        let (y, k) = exact_step(&mut rate, x0, y0, f0, s - x0);
+        let mut at = columns.to_vec();
+        tangent_step(x0, s - x0, y0, &k, &mut at, work, |x, y, dy, dk| {
+            replay.stage(x, y, mode, dy, dk)
+        });
+        let value = replay.output(s, &y, mode, r.row, &at, true);
+        // The time of the rate's zero, by implicit differentiation.
+        let rate_row = n_out + r.row;
+        let n = replay.output(s, &y, mode, rate_row, &at, true);
+        let f = ctx.rate(s, &y, mode);
+        let d = replay.output(s, &y, mode, rate_row, &[f], false)[0];
+        let t = s * s;
+        let how = format!("rate zero at t = {t:.6} s (envelope theorem)");
+        raw.push((
+            r.value_outcome,
+            value.iter().map(|x| x * r.sign).collect(),
+            how.clone(),
+        ));
+        raw.push((
+            r.time_outcome,
+            n.iter().map(|n| -2.0 * s * n / d).collect(),
+            how,
+        ));
+    };
+
+    for (index, item) in trace.items.iter().enumerate() {
+        let here = |r: &&Request| match r.reached.place {
+            Place::Inside { item, .. } | Place::End { item } => item == index,
+            Place::Rest => false,
+        };
+        let local: Vec<&Request> = requests.iter().filter(here).collect();
+        match item {
+            Item::Step(step) => {
+                for r in &local {
+                    if let Place::Inside { s, .. } = r.reached.place {
+                        inside(
+                            &mut replay,
+                            &mut raw,
+                            &mut work,
+                            &mode,
+                            (step.x0, &step.y0, &step.f0),
+                            &columns,
+                            r,
+                            s,
+                        );
+                    }
+                }
+                let h = step.x1 - step.x0;
+                tangent_step(
+                    step.x0,
+                    h,
+                    &step.y0,
+                    &step.k,
+                    &mut columns,
+                    &mut work,
+                    |x, y, dy, dk| replay.stage(x, y, &mode, dy, dk),
+                );
+                for r in local
+                    .iter()
+                    .filter(|r| matches!(r.reached.place, Place::End { .. }))
+                {
+                    // A step's end that is an extreme: the rate is zero there to the
+                    // integration error, as inside.
+                    let value = replay.output(step.x1, &step.y1, &mode, r.row, &columns, true);
+                    raw.push((
+                        r.value_outcome,
+                        value.iter().map(|x| x * r.sign).collect(),
+                        format!("step end at t = {:.6} s", step.x1 * step.x1),
+                    ));
+                    raw.push((
+                        r.time_outcome,
+                        vec![0.0; np + 1],
+                        "at a step's end (time not differentiated)".into(),
+                    ));
+                }
+            }
+            Item::Event {
+                x0,
+                h,
+                y0,
+                k,
+                y,
+                event,
+                after,
+                ends,
+                releases,
+            } => {
+                for r in &local {
+                    if let Place::Inside { s, .. } = r.reached.place {
+                        inside(
+                            &mut replay,
+                            &mut raw,
+                            &mut work,
+                            &mode,
+                            (*x0, y0, &k[0]),
+                            &columns,
+                            r,
+                            s,
+                        );
+                    }
+                }
+                tangent_step(*x0, *h, y0, k, &mut columns, &mut work, |x, y, dy, dk| {
+                    replay.stage(x, y, &mode, dy, dk)
+                });
+                let s = x0 + h;
+                let before = ctx.rate(s, y, &mode);
+                let ds = replay.event_motion(case, *event, s, y, &mode, &columns, &before);
+                // y(s_e(p); p): the state at the event, moving with it.
+                let total: Vec<State<N>> = columns
+                    .iter()
+                    .zip(&ds)
+                    .map(|(c, d)| *c + before * *d)
+                    .collect();
+                let dt: Vec<f64> = ds.iter().map(|d| 2.0 * s * d).collect();
+                let t = s * s;
+                let name = event_name(*event, &roles);
+                if *releases {
+                    raw.push((
+                        "release_time_s",
+                        dt.clone(),
+                        format!("{name} at t = {t:.6} s"),
+                    ));
+                }
+                if *event == Event::Exit {
+                    let how = format!("exit at t = {t:.6} s");
+                    raw.push(("exit_time_s", dt.clone(), how.clone()));
+                    raw.push((
+                        "exit_speed_m_s",
+                        total.iter().map(|c| c.v[travel]).collect(),
+                        how.clone(),
+                    ));
+                    if let Some(i) = roles.tip {
+                        let d = replay.output(s, y, &mode, i, &total, true);
+                        raw.push(("tip_deflection_at_exit_m", d, how.clone()));
+                        let d = replay.output(s, y, &mode, n_out + i, &total, true);
+                        raw.push(("tip_velocity_at_exit_m_s", d, how.clone()));
+                    }
+                }
+                for r in local
+                    .iter()
+                    .filter(|r| matches!(r.reached.place, Place::End { .. }))
+                {
+                    let value = replay.output(s, y, &mode, r.row, &total, true);
+                    let how = format!("{name} at t = {t:.6} s");
+                    raw.push((
+                        r.value_outcome,
+                        value.iter().map(|x| x * r.sign).collect(),
+                        how.clone(),
+                    ));
+                    raw.push((r.time_outcome, dt.clone(), how));
+                }
+                if *ends {
+                    break;
+                }
+                // The jump of the sensitivities where the mode changes.
+                let mut y_after = *y;
+                if after.held {
+                    y_after.q[travel] = 0.0;
+                    y_after.v[travel] = 0.0;
+                }
+                let after_rate = ctx.rate(s, &y_after, after);
+                for (column, (moving, d)) in columns.iter_mut().zip(total.iter().zip(&ds)) {
+                    let mut next = *moving - after_rate * *d;
+                    if after.held {
+                        next.q[travel] = 0.0;
+                        next.v[travel] = 0.0;
+                    }
+                    *column = next;
+                }
+                mode = after.clone();
+            }
+        }
+    }
+    if replay.singular || ctx.singular.get().is_some() {
+        return Err(Error::Integration {
+            failure: Failure::SingularMassMatrix,
+            time: f64::NAN,
+            step: None,
+            reason: "the mass matrix is not positive definite along the launch".into(),
+        });
+    }
+
+    // Chain to the keys as the user sets them: a derived default follows its keys.
+    let chain = chain_matrix::<N, M>(&case.resolved.parameters, &case.resolved.given);
+    let mut keys: Vec<String> = info.parameters.iter().map(|p| p.key.to_string()).collect();
+    keys.push("thrust_scale".into());
+    let mut values = case.resolved.parameters.clone();
+    values.push(case.resolved.thrust_scale);
+    let mut outcomes = vec![];
+    for (key, _) in OUTCOMES {
+        let Some((_, d, at)) = raw.iter().find(|r| r.0 == *key) else {
+            continue;
+        };
+        let Some(value) = summary_value(summary, key) else {
+            continue;
+        };
+        let derivatives: Vec<f64> = (0..=np)
+            .map(|k| (0..=np).map(|c| d[c] * chain[c][k]).sum())
+            .collect();
+        if derivatives.iter().any(|d| !d.is_finite()) {
+            return Err(Error::Integration {
+                failure: Failure::NonFinite,
+                time: f64::NAN,
+                step: None,
+                reason: format!("the derivatives of {key} are not finite ({at})"),
+            });
+        }
+        let elasticities = derivatives
+            .iter()
+            .zip(&values)
+            .map(|(d, p)| (value != 0.0 && *p != 0.0).then(|| d * p / value))
+            .collect();
+        outcomes.push(Outcome {
+            key: key.to_string(),
+            value,
+            derivatives,
+            elasticities,
+            at: at.clone(),
+        });
+    }
+    Ok(Sensitivities {
+        model: info.name.to_string(),
+        parameters: keys,
+        values,
+        outcomes,
+        launch_evaluations: summary.counters.evaluations,
+        jacobian_evaluations: replay.jacobians,
+    })
+}
+
+/// d(model parameter or thrust scale)/d(key): the identity, plus, for each derived
+/// parameter the user did not set, the derivatives of its default (chains followed).
+fn chain_matrix<const N: usize, M: Model<N>>(p: &[f64], given: &[bool]) -> Vec<Vec<f64>> {
+    let info = M::INFO;
+    let np = info.parameters.len();
+    let derived: Vec<usize> = (0..np)
+        .filter(|&i| matches!(info.parameters[i].default, Default::Derived(_)))
+        .collect();
+    let mut jacobian = vec![0.0; derived.len() * np];
+    M::default_jacobian(p, &mut jacobian);
+    let mut chain: Vec<Vec<f64>> = (0..=np)
+        .map(|i| (0..=np).map(|k| if i == k { 1.0 } else { 0.0 }).collect())
+        .collect();
+    // T = I + D T, D nilpotent (a derived default depends on others, never on itself).
+    for _ in 0..derived.len() {
+        let mut next = chain.clone();
+        for (row, &i) in derived.iter().enumerate() {
+            if given[i] {
+                continue;
+            }
+            for k in 0..=np {
+                let through: f64 = (0..np)
+                    .filter(|&j| j != i)
+                    .map(|j| jacobian[row * np + j] * chain[j][k])
+                    .sum();
+                next[i][k] = if k == i { 1.0 } else { 0.0 } + through;
+            }
+        }
+        chain = next;
+    }
+    chain
+}
+
+/// An outcome's value in a summary.
+fn summary_value(s: &super::Summary, key: &str) -> Option<f64> {
+    let e = &s.extremes;
+    match key {
+        "release_time_s" => s.release_time_s,
+        "exit_time_s" => s.exit_time_s,
+        "exit_speed_m_s" => s.exit_speed_m_s,
+        "tip_deflection_at_exit_m" => s.tip_deflection_at_exit_m,
+        "tip_velocity_at_exit_m_s" => s.tip_velocity_at_exit_m_s,
+        "min_ground_compression_a_m" => e.min_ground_compression_a_m,
+        "min_ground_compression_d_m" => e.min_ground_compression_d_m,
+        "max_abs_tip_deflection_m" => e.max_abs_tip_deflection_m,
+        "min_ground_compression_a_time_s" => e.min_ground_compression_a_time_s,
+        "min_ground_compression_d_time_s" => e.min_ground_compression_d_time_s,
+        "max_abs_tip_deflection_time_s" => e.max_abs_tip_deflection_time_s,
+        _ => None,
+    }
+}
+
+/// An event in words.
+fn event_name(event: Event, roles: &Roles) -> String {
+    match event {
+        Event::Release => "release".into(),
+        Event::Rerelease => "release after the launcher stops pressing the rocket back".into(),
+        Event::SlideBack => "slide back".into(),
+        Event::Exit => "exit".into(),
+        Event::LiftOff(k) => format!("lift-off of {}", roles.supports[k].name),
+        Event::Leave(k) => format!("{} leaving the ground", roles.supports[k].name),
+        Event::Land(k) => format!("{} landing", roles.supports[k].name),
+    }
+}

@@ -1,0 +1,108 @@
+//! A launch's time series: its columns, named from the model's coordinates and outputs, and
+//! one row of them at a state.
+
+use super::context::{Context, Mode, State};
+use super::roles::Roles;
+use super::summary::{Column, Series};
+use crate::model::Model;
+
+/// The columns of a model's time series.
+pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
+    let info = M::INFO;
+    let mut c = vec![Column {
+        key: "t_s".into(),
+        description: "time [s]".into(),
+    }];
+    let unit_key = |u: &str| u.replace('/', "_").replace('^', "");
+    for x in info.coordinates {
+        c.push(Column {
+            key: format!("{}_{}", x.key, unit_key(x.unit)),
+            description: format!("{} [{}]", x.description, x.unit),
+        });
+    }
+    for x in info.coordinates {
+        c.push(Column {
+            key: format!("d{}_{}_s", x.key, unit_key(x.unit)),
+            description: format!("rate of {} [{}/s]", x.description, x.unit),
+        });
+    }
+    for o in info.outputs {
+        c.push(Column {
+            key: format!("{}_{}", o.key, unit_key(o.unit)),
+            description: format!("{} [{}]", o.description, o.unit),
+        });
+    }
+    for o in info.outputs {
+        c.push(Column {
+            key: format!("{}_rate_{}_s", o.key, unit_key(o.unit)),
+            description: format!("rate of {} [{}/s]", o.description, o.unit),
+        });
+    }
+    c.push(Column {
+        key: "thrust_n".into(),
+        description: "thrust [N]".into(),
+    });
+    for (key, description) in [
+        ("energy_j", "T + V [J]"),
+        ("input_power_w", "power of the point forces Q·dq/dt [W]"),
+        ("dissipated_power_w", "power the dashpots dissipate, 2D [W]"),
+    ] {
+        c.push(Column {
+            key: key.into(),
+            description: description.into(),
+        });
+    }
+    if roles.tip.is_some() {
+        c.push(Column {
+            key: "sag_m".into(),
+            description: "sag of the ramp tip, -eta(l10) [m]".into(),
+        });
+    }
+    c.push(Column {
+        key: "sliding".into(),
+        description: "1 while the rocket slides, 0 while held".into(),
+    });
+    for s in &roles.supports {
+        c.push(Column {
+            key: format!("contact_{}", s.name.to_lowercase()),
+            description: format!("1 while support {} touches the ground", s.name),
+        });
+    }
+    c.push(Column {
+        key: "in_model".into(),
+        description: "1 while the results are inside the model (0 after a bilateral lift-off)"
+            .into(),
+    });
+    c
+}
+
+/// Append the row of time t (state y in a mode) to a series.
+pub fn record<const N: usize, M: Model<N>>(
+    ctx: &Context<N, M>,
+    series: &mut Series,
+    t: f64,
+    y: &State<N>,
+    mode: &Mode,
+    in_model: bool,
+) {
+    let s = t.sqrt();
+    let out = ctx.outputs(s, y, mode);
+    let mut row = Vec::with_capacity(series.columns.len());
+    row.push(t);
+    row.extend_from_slice(&y.q);
+    row.extend_from_slice(&y.v);
+    row.extend_from_slice(&out[..2 * M::INFO.outputs.len()]);
+    row.push(ctx.thrust_scale * ctx.thrust.at(t));
+    let u = ctx.inputs(s, mode);
+    let [kinetic, potential, dissipation] = M::energies(&ctx.pre, &y.q, &y.v, &u);
+    let forces = M::forces(&ctx.pre, &y.q, &y.v, &u);
+    let power: f64 = forces.iter().zip(&y.v).map(|(f, v)| f * v).sum();
+    row.extend([kinetic + potential, power, 2.0 * dissipation]);
+    if let Some(i) = ctx.roles.tip {
+        row.push(-out[i]);
+    }
+    row.push(if mode.held { 0.0 } else { 1.0 });
+    row.extend(mode.contact.iter().map(|&c| if c { 1.0 } else { 0.0 }));
+    row.push(if in_model { 1.0 } else { 0.0 });
+    series.rows.push(row);
+}

@@ -1,0 +1,105 @@
+//! A linearisation as tools and people read it: the modes in words, the state-space
+//! matrices as CSV with named rows and columns, and the frequencies along the travel as a
+//! table and a figure.
+
+use super::files::OutputDir;
+use super::plots::{save, Chart, Curve};
+use super::tables::csv_line;
+use crate::error::Error;
+use crate::model::ModelInfo;
+use crate::studies::modes::{Linearisation, StateSpace};
+
+/// The modes in words: a line per mode with its frequency, damping ratio and dominant
+/// coordinate.
+pub fn modes_text(lin: &Linearisation, model: &ModelInfo) -> String {
+    let m = &lin.modes;
+    let mut o = match m.at_travel_m {
+        Some(x) => format!(
+            "Natural modes of the {} model, rocket held at xi2 = {x} m:\n",
+            m.model
+        ),
+        None => format!("Natural modes of the {} model:\n", m.model),
+    };
+    o.push_str(" mode   frequency [Hz]   damping ratio   dominant coordinate\n");
+    for (i, f) in m.frequencies_hz.iter().enumerate() {
+        let zeta = m.damping_ratios[i].map_or("-".to_string(), |z| format!("{z:.4e}"));
+        let key = &m.dominant[i];
+        let what = model
+            .coordinate(key)
+            .map_or("", |c| model.coordinates[c].description);
+        o.push_str(&format!(
+            " {:>4}   {:>14.6}   {:>13}   {key} ({what})\n",
+            i + 1,
+            f,
+            zeta
+        ));
+    }
+    o
+}
+
+/// A matrix as CSV: a header naming the columns, each row led by its name.
+fn matrix_csv(rows: &[String], columns: &[String], values: &[Vec<f64>]) -> String {
+    let mut header = vec![String::new()];
+    header.extend(columns.iter().cloned());
+    let mut out = csv_line(&header);
+    for (name, row) in rows.iter().zip(values) {
+        let mut line = vec![name.clone()];
+        line.extend(row.iter().map(|v| format!("{v:e}")));
+        out.push_str(&csv_line(&line));
+    }
+    out
+}
+
+/// Write `A.csv`, `B.csv`, `C.csv` and `D.csv`; returns the files.
+pub fn write_state_space(dir: &OutputDir, s: &StateSpace) -> Result<Vec<String>, Error> {
+    let derivative: Vec<String> = s.states.iter().map(|x| format!("d/dt {x}")).collect();
+    for (name, rows, columns, values) in [
+        ("A.csv", &derivative, &s.states, &s.a),
+        ("B.csv", &derivative, &s.inputs, &s.b),
+        ("C.csv", &s.outputs, &s.states, &s.c),
+        ("D.csv", &s.outputs, &s.inputs, &s.d),
+    ] {
+        dir.write(name, matrix_csv(rows, columns, values).as_bytes())?;
+    }
+    Ok(["A.csv", "B.csv", "C.csv", "D.csv"]
+        .map(String::from)
+        .to_vec())
+}
+
+/// The frequencies along the travel as CSV: travel, then one column per mode.
+pub fn scan_csv(scan: &[(f64, Vec<f64>)]) -> String {
+    let modes = scan.first().map_or(0, |s| s.1.len());
+    let mut header = vec!["xi2_m".to_string()];
+    header.extend((1..=modes).map(|i| format!("f{i}_hz")));
+    let mut out = csv_line(&header);
+    for (x, f) in scan {
+        let mut row = vec![format!("{x:e}")];
+        row.extend(f.iter().map(|v| format!("{v:e}")));
+        out.push_str(&csv_line(&row));
+    }
+    out
+}
+
+/// The frequencies along the travel, one curve per mode (`travel-scan.svg`, `.png`).
+pub fn scan_figure(dir: &OutputDir, model: &str, scan: &[(f64, Vec<f64>)]) -> Result<(), Error> {
+    let modes = scan.first().map_or(0, |s| s.1.len());
+    let curves = (0..modes)
+        .map(|j| Curve {
+            label: format!("mode {}", j + 1),
+            points: scan.iter().map(|(x, f)| (*x, f[j])).collect(),
+            shade: None,
+        })
+        .collect();
+    let mut chart = Chart::new(
+        &format!("{model}: natural frequencies with the rocket held along the ramp"),
+        "rocket travel xi2 [m]",
+        "frequency [Hz]",
+        curves,
+    );
+    chart.include_zero = true;
+    for f in ["travel-scan.svg", "travel-scan.png"] {
+        dir.claim(f)?;
+    }
+    save(&dir.path().join("travel-scan"), &chart)?;
+    Ok(())
+}

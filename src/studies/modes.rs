@@ -1,0 +1,366 @@
+//! Small motions about a static state: the launcher linearised with the rocket held at a
+//! point of its travel (the travel is then no coordinate of the linear system).
+//!
+//!   M δq̈ + C δq̇ + K δq = B_u δu,   M, K = ∂²V/∂q², C = ∂²D/∂q̇² at the static state,
+//!
+//! all from the derived functions. Natural frequencies and mass-normalised shapes solve
+//! K φ = ω² M φ (Cholesky of M, then a symmetric eigenproblem); damping ratios come from
+//! the eigenvalues of the first-order system, which is also exported as a state-space form
+//! (A, B, C, D) with the thrust as input and the support compressions and the ramp-tip
+//! deflection as outputs, for control tools.
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+use crate::case::{Case, ModelCase};
+use crate::error::Error;
+use crate::launch::rest::{rest_inputs, static_state_at};
+use crate::model::{registry, Model, ModelInfo, Visitor};
+
+/// The natural modes at one static state.
+#[derive(Clone, Debug, Serialize)]
+pub struct Modes {
+    /// The model.
+    pub model: String,
+    /// Where the rocket is held along the ramp [m], for a model with a rocket.
+    pub at_travel_m: Option<f64>,
+    /// The static state: every coordinate of the model, by key with its unit.
+    pub static_state: Vec<(String, f64)>,
+    /// The coordinates of the linear system (the model's, less the travel).
+    pub coordinates: Vec<String>,
+    /// Natural frequencies [Hz], ascending.
+    pub frequencies_hz: Vec<f64>,
+    /// Damping ratio of each mode from the first-order system; null without damping.
+    pub damping_ratios: Vec<Option<f64>>,
+    /// Each mode's shape over `coordinates`, mass-normalised (φᵀ M φ = 1), its dominant
+    /// entry positive.
+    pub modes: Vec<Vec<f64>>,
+    /// Each mode's dominant coordinate: the largest share M_ii φ_i² of its kinetic energy.
+    pub dominant: Vec<String>,
+}
+
+/// The linear system in state-space form: ẋ = A x + B u, y = C x + D u, about the static
+/// state (x = (δq, δq̇) over the linear system's coordinates, y the outputs' changes).
+#[derive(Clone, Debug, Serialize)]
+pub struct StateSpace {
+    /// The states: each coordinate, then each rate (`d` + key).
+    pub states: Vec<String>,
+    /// The inputs (`thrust_n`, where the model has a thrust).
+    pub inputs: Vec<String>,
+    /// The outputs, by the model's output keys.
+    pub outputs: Vec<String>,
+    /// The outputs' values at the static state (y is their change from these).
+    pub output_values: Vec<f64>,
+    /// Row-major matrices.
+    pub a: Vec<Vec<f64>>,
+    /// Input matrix.
+    pub b: Vec<Vec<f64>>,
+    /// Output matrix.
+    pub c: Vec<Vec<f64>>,
+    /// Feedthrough matrix.
+    pub d: Vec<Vec<f64>>,
+}
+
+/// A linearisation: the modes and the state-space form.
+#[derive(Clone, Debug, Serialize)]
+pub struct Linearisation {
+    /// The natural modes.
+    pub modes: Modes,
+    /// The state-space form.
+    pub state_space: StateSpace,
+}
+
+/// The outputs the state-space form observes: the support compressions and the tip.
+fn observed(info: &ModelInfo) -> Vec<usize> {
+    info.outputs
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| o.key.starts_with("ground_compression_") || o.key == "tip_deflection")
+        .map(|(i, _)| i)
+        .collect()
+}
+
+/// Check a travel against the model and the ramp: (travel index, value) or none.
+fn held_at(
+    info: &ModelInfo,
+    mc: &ModelCase,
+    at_travel: Option<f64>,
+) -> Result<Option<(usize, f64)>, Error> {
+    let travel = info.coordinate("xi2");
+    match (travel, at_travel) {
+        (None, Some(_)) => Err(Error::usage(
+            "--at-travel",
+            format!(
+                "--at-travel: model {} has no rocket travel (xi2) to hold",
+                info.name
+            ),
+        )),
+        (None, None) => Ok(None),
+        (Some(t), x) => {
+            let x = x.unwrap_or(0.0);
+            let length = mc.resolved.get("ramp_length").unwrap_or(f64::INFINITY);
+            if !x.is_finite() || !(0.0..=length).contains(&x) {
+                return Err(Error::usage(
+                    "--at-travel",
+                    format!("--at-travel: {x} m is off the ramp [0, ramp_length = {length} m]"),
+                ));
+            }
+            Ok(Some((t, x)))
+        }
+    }
+}
+
+/// Linearise model `M` about its static state with the rocket held at `at_travel`.
+pub fn linearise_model<const N: usize, M: Model<N>>(
+    mc: &ModelCase,
+    at_travel: Option<f64>,
+) -> Result<Linearisation, Error> {
+    let info = M::INFO;
+    let held = held_at(info, mc, at_travel)?;
+    let pre = M::prepare::<f64>(&mc.resolved.parameters);
+    let q = static_state_at::<N, M>(&pre, held).map_err(|reason| Error::Implausible {
+        reason,
+        keys: vec![],
+    })?;
+    let u = rest_inputs(info);
+    let v = [0.0; N];
+    let (mass, _) = M::dynamics(&pre, &q, &v, &u);
+    let stiffness = M::stiffness(&pre, &q, &v, &u);
+    let damping = M::damping(&pre, &q, &v, &u);
+    let keep: Vec<usize> = (0..N).filter(|&i| Some(i) != held.map(|h| h.0)).collect();
+    let n = keep.len();
+    let sub = |m: &[[f64; N]; N]| DMatrix::from_fn(n, n, |i, j| m[keep[i]][keep[j]]);
+    let (m, k, c) = (sub(&mass), sub(&stiffness), sub(&damping));
+    let k = (&k + k.transpose()) * 0.5;
+    let not_definite = || Error::Implausible {
+        reason: "the mass matrix at the static state is not positive definite".into(),
+        keys: vec![],
+    };
+    let l = m.clone().cholesky().ok_or_else(not_definite)?.unpack();
+    let l_inv = l.clone().try_inverse().ok_or_else(not_definite)?;
+    let reduced = &l_inv * &k * l_inv.transpose();
+    let reduced = (&reduced + reduced.transpose()) * 0.5;
+    let eigen = reduced.symmetric_eigen();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+    let names: Vec<String> = keep
+        .iter()
+        .map(|&i| info.coordinates[i].key.to_string())
+        .collect();
+    let mut frequencies = vec![];
+    let mut shapes = vec![];
+    let mut dominant = vec![];
+    for &j in &order {
+        let omega2 = eigen.eigenvalues[j];
+        if omega2 <= 0.0 {
+            return Err(Error::Implausible {
+                reason: format!(
+                    "the static state is not stable: a mode has ω² = {omega2:.4e} 1/s² ≤ 0"
+                ),
+                keys: vec![],
+            });
+        }
+        frequencies.push(omega2.sqrt() / (2.0 * std::f64::consts::PI));
+        let mut phi: DVector<f64> = l_inv.transpose() * eigen.eigenvectors.column(j);
+        let share = |i: usize| m[(i, i)] * phi[i] * phi[i];
+        let top = (0..n)
+            .max_by(|&a, &b| share(a).total_cmp(&share(b)))
+            .unwrap_or(0);
+        if phi[top] < 0.0 {
+            phi = -phi;
+        }
+        dominant.push(names[top].clone());
+        shapes.push(phi.iter().copied().collect::<Vec<f64>>());
+    }
+
+    // The first-order system x = (δq, δq̇): ẋ = A x + B u.
+    let m_inv = l_inv.transpose() * &l_inv;
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+    }
+    a.view_mut((n, 0), (n, n)).copy_from(&(-&m_inv * &k));
+    a.view_mut((n, n), (n, n)).copy_from(&(-&m_inv * &c));
+    let damped = c.iter().any(|x| *x != 0.0);
+    let damping_ratios = if damped {
+        damping_ratios(&a, &frequencies)
+    } else {
+        vec![None; n]
+    };
+    let thrust = info.input("thrust");
+    let mut b = DMatrix::zeros(2 * n, usize::from(thrust.is_some()));
+    if let Some(t) = thrust {
+        // ∂r/∂u = ∂f/∂u: the thrust's generalised forces. A model without derived input
+        // Jacobians: the difference at unit thrust, exact as forces are linear in it.
+        let force: Vec<f64> = if info.sensitivities {
+            let mut du = vec![0.0; N * info.inputs.len()];
+            M::input_jacobian(&pre, &q, &v, &u, &[0.0; N], &mut du);
+            (0..N).map(|i| du[i * info.inputs.len() + t]).collect()
+        } else {
+            let mut pushed = u;
+            pushed[t] += 1.0;
+            let (_, f0) = M::dynamics(&pre, &q, &v, &u);
+            let (_, f1) = M::dynamics(&pre, &q, &v, &pushed);
+            (0..N).map(|i| f1[i] - f0[i]).collect()
+        };
+        let force = DVector::from_fn(n, |i, _| force[keep[i]]);
+        b.view_mut((n, 0), (n, 1)).copy_from(&(&m_inv * force));
+    }
+    let rows = observed(info);
+    let n_out = info.outputs.len();
+    let mut jac = vec![0.0; 2 * n_out * 2 * N];
+    M::output_jacobian(&pre, &q, &v, &u, &mut jac);
+    let cols = 2 * N;
+    let c_out: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|&r| {
+            let by_q = keep.iter().map(|&j| jac[r * cols + j]);
+            let by_v = keep.iter().map(|&j| jac[r * cols + N + j]);
+            by_q.chain(by_v).collect()
+        })
+        .collect();
+    let mut at_rest = vec![0.0; 2 * n_out];
+    M::outputs(&pre, &q, &v, &u, &mut at_rest);
+    // The outputs are functions of the state: the feedthrough of the thrust is their
+    // difference at unit thrust (zero for the launcher models, stated rather than assumed).
+    let d_out: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|&r| {
+            thrust
+                .map(|t| {
+                    let mut pushed = u;
+                    pushed[t] += 1.0;
+                    let mut o = vec![0.0; 2 * n_out];
+                    M::outputs(&pre, &q, &v, &pushed, &mut o);
+                    o[r] - at_rest[r]
+                })
+                .into_iter()
+                .collect()
+        })
+        .collect();
+    let rows_of = |x: &DMatrix<f64>| -> Vec<Vec<f64>> {
+        (0..x.nrows())
+            .map(|i| x.row(i).iter().copied().collect())
+            .collect()
+    };
+    let state_space = StateSpace {
+        states: names
+            .iter()
+            .cloned()
+            .chain(names.iter().map(|k| format!("d{k}")))
+            .collect(),
+        inputs: thrust.map(|_| "thrust_n".to_string()).into_iter().collect(),
+        outputs: rows
+            .iter()
+            .map(|&r| info.outputs[r].key.to_string())
+            .collect(),
+        output_values: rows.iter().map(|&r| at_rest[r]).collect(),
+        a: rows_of(&a),
+        b: rows_of(&b),
+        c: c_out,
+        d: d_out,
+    };
+    let modes = Modes {
+        model: info.name.to_string(),
+        at_travel_m: held.map(|h| h.1),
+        static_state: info
+            .coordinates
+            .iter()
+            .zip(&q)
+            .map(|(c, x)| (format!("{}_{}", c.key, c.unit), *x))
+            .collect(),
+        coordinates: names,
+        frequencies_hz: frequencies,
+        damping_ratios,
+        modes: shapes,
+        dominant,
+    };
+    Ok(Linearisation { modes, state_space })
+}
+
+/// The damping ratio of each undamped mode (by its frequency), from the eigenvalues λ of
+/// the first-order system: ζ = −Re λ / |λ| for the complex pair whose |λ| is nearest 2πf.
+/// An overdamped mode (no complex pair left) gets none.
+fn damping_ratios(a: &DMatrix<f64>, frequencies: &[f64]) -> Vec<Option<f64>> {
+    let mut pairs: Vec<(f64, f64)> = a
+        .complex_eigenvalues()
+        .iter()
+        .filter(|l| l.im > 0.0)
+        .map(|l| (l.norm(), -l.re / l.norm()))
+        .collect();
+    frequencies
+        .iter()
+        .map(|f| {
+            let omega = 2.0 * std::f64::consts::PI * f;
+            let best = (0..pairs.len()).min_by(|&x, &y| {
+                (pairs[x].0 - omega)
+                    .abs()
+                    .total_cmp(&(pairs[y].0 - omega).abs())
+            })?;
+            Some(pairs.swap_remove(best).1)
+        })
+        .collect()
+}
+
+/// Linearise a case's launcher with a model, the rocket held at `at_travel` (default 0).
+pub fn linearise(
+    case: &Case,
+    model: &'static ModelInfo,
+    at_travel: Option<f64>,
+) -> Result<Linearisation, Error> {
+    let mc = case.for_model(model)?;
+    struct Run<'a> {
+        mc: &'a ModelCase,
+        at: Option<f64>,
+    }
+    impl Visitor for Run<'_> {
+        type Output = Result<Linearisation, Error>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            linearise_model::<N, M>(self.mc, self.at)
+        }
+    }
+    registry::visit(
+        model.name,
+        Run {
+            mc: &mc,
+            at: at_travel,
+        },
+    )?
+}
+
+/// The natural frequencies with the rocket frozen at `points` positions evenly along the
+/// ramp (0 to its length): (travel [m], frequencies [Hz]) per position.
+pub fn travel_scan(
+    case: &Case,
+    model: &'static ModelInfo,
+    points: usize,
+) -> Result<Vec<(f64, Vec<f64>)>, Error> {
+    if points < 2 {
+        return Err(Error::usage(
+            "--travel-scan",
+            format!("--travel-scan: {points} positions; give at least 2 (both ends of the ramp)"),
+        ));
+    }
+    if model.coordinate("xi2").is_none() {
+        return Err(Error::usage(
+            "--travel-scan",
+            format!("--travel-scan: model {} has no rocket travel", model.name),
+        ));
+    }
+    let length = case
+        .for_model(model)?
+        .resolved
+        .get("ramp_length")
+        .ok_or_else(|| {
+            Error::usage(
+                "--travel-scan",
+                format!("--travel-scan: model {} has no ramp_length", model.name),
+            )
+        })?;
+    (0..points)
+        .map(|i| {
+            let x = length * i as f64 / (points - 1) as f64;
+            Ok((x, linearise(case, model, Some(x))?.modes.frequencies_hz))
+        })
+        .collect()
+}
