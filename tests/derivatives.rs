@@ -470,7 +470,10 @@ fn sensitivities_match_central_differences_of_launches() {
     ] {
         damped = damped.with(key, value).unwrap();
     }
-    for (name, case, tol) in [("paper", Case::reference(), 1e-5), ("complete", damped, 1e-5)] {
+    for (name, case, tol) in [
+        ("paper", Case::reference(), 1e-5),
+        ("complete", damped, 1e-5),
+    ] {
         let worst = worst_disagreement(name, &case);
         assert!(worst < tol, "{name}: worst {worst:e}");
     }

@@ -80,23 +80,27 @@ pub fn scan_csv(scan: &[(f64, Vec<f64>)]) -> String {
     out
 }
 
-/// The frequencies along the travel, one curve per mode (`travel-scan.svg`, `.png`).
+/// The frequencies along the travel, one curve per mode, each relative to its value with the
+/// rocket at the pivot so that modes from 6 Hz to 450 Hz share one axis; the legend gives that
+/// value (`travel-scan.svg`, `.png`; the CSV has the frequencies themselves).
 pub fn scan_figure(dir: &OutputDir, model: &str, scan: &[(f64, Vec<f64>)]) -> Result<(), Error> {
     let modes = scan.first().map_or(0, |s| s.1.len());
     let curves = (0..modes)
-        .map(|j| Curve {
-            label: format!("mode {}", j + 1),
-            points: scan.iter().map(|(x, f)| (*x, f[j])).collect(),
-            shade: None,
+        .map(|j| {
+            let at_pivot = scan[0].1[j];
+            Curve {
+                label: format!("mode {} ({at_pivot:.2} Hz at 0)", j + 1),
+                points: scan.iter().map(|(x, f)| (*x, f[j] / at_pivot)).collect(),
+                shade: None,
+            }
         })
         .collect();
-    let mut chart = Chart::new(
+    let chart = Chart::new(
         &format!("{model}: natural frequencies with the rocket held along the ramp"),
         "rocket travel xi2 [m]",
-        "frequency [Hz]",
+        "frequency / frequency with the rocket at the pivot [-]",
         curves,
     );
-    chart.include_zero = true;
     for f in ["travel-scan.svg", "travel-scan.png"] {
         dir.claim(f)?;
     }
