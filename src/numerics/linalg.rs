@@ -72,11 +72,29 @@ pub fn subvector<const N: usize>(v: &[f64; N], keep: &[usize]) -> DVector<f64> {
 /// The eigenvalues λ of K x = λ M x for symmetric K and symmetric positive definite M,
 /// ascending, or `None` when M is not positive definite.
 pub fn generalized_eigenvalues(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Option<Vec<f64>> {
+    Some(
+        generalized_eigen(k, m)?
+            .into_iter()
+            .map(|(l, _)| l)
+            .collect(),
+    )
+}
+
+/// The eigenpairs (λ, x) of K x = λ M x for symmetric K and symmetric positive definite M,
+/// ascending in λ, each x mass-normalised (xᵀ M x = 1): with M = L Lᵀ, the symmetric
+/// problem L⁻¹ K L⁻ᵀ y = λ y and x = L⁻ᵀ y. `None` when M is not positive definite.
+pub fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Option<Vec<(f64, DVector<f64>)>> {
     let l = m.clone().cholesky()?.unpack();
     let l_inv = l.try_inverse()?;
     let a = &l_inv * k * l_inv.transpose();
     let a = (&a + a.transpose()) * 0.5;
-    let mut values: Vec<f64> = a.symmetric_eigenvalues().iter().copied().collect();
-    values.sort_by(f64::total_cmp);
-    Some(values)
+    let eigen = a.symmetric_eigen();
+    let mut pairs: Vec<(f64, DVector<f64>)> = (0..eigen.eigenvalues.len())
+        .map(|j| {
+            let x = l_inv.transpose() * eigen.eigenvectors.column(j);
+            (eigen.eigenvalues[j], x)
+        })
+        .collect();
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Some(pairs)
 }

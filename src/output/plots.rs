@@ -286,16 +286,25 @@ fn draw_side<DB: DrawingBackend>(
 
 /// Draw a chart to `STEM.svg` and `STEM.png`; returns the two file names.
 pub fn save(stem: &Path, chart: &Chart) -> Result<[String; 2], Error> {
+    save_with(stem, (1100, 620), |a| draw(a, chart), |a| draw(a, chart))
+}
+
+/// Draw one picture with both backends into `STEM.svg` and `STEM.png`.
+fn save_with(
+    stem: &Path,
+    size: (u32, u32),
+    svg_draw: impl FnOnce(DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+    png_draw: impl FnOnce(DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+) -> Result<[String; 2], Error> {
     register_font();
-    let size = (1100, 620);
     let svg = stem.with_extension("svg");
     let png = stem.with_extension("png");
     let fail = |path: &Path, reason: String| Error::File {
         path: path.display().to_string(),
         reason: format!("drawing failed: {reason}"),
     };
-    draw(SVGBackend::new(&svg, size).into_drawing_area(), chart).map_err(|e| fail(&svg, e))?;
-    draw(BitMapBackend::new(&png, size).into_drawing_area(), chart).map_err(|e| fail(&png, e))?;
+    svg_draw(SVGBackend::new(&svg, size).into_drawing_area()).map_err(|e| fail(&svg, e))?;
+    png_draw(BitMapBackend::new(&png, size).into_drawing_area()).map_err(|e| fail(&png, e))?;
     let name = |p: &Path| {
         p.file_name()
             .map(|n| n.to_string_lossy().into_owned())
@@ -366,21 +375,6 @@ fn draw_bars<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, chart: &Bars) -> 
 
 /// Draw a bar chart to `STEM.svg` and `STEM.png`; returns the two file names.
 pub fn save_bars(stem: &Path, chart: &Bars) -> Result<[String; 2], Error> {
-    register_font();
     let size = (1000, 120 + 34 * chart.bars.len().max(1) as u32);
-    let svg = stem.with_extension("svg");
-    let png = stem.with_extension("png");
-    let fail = |path: &Path, reason: String| Error::File {
-        path: path.display().to_string(),
-        reason: format!("drawing failed: {reason}"),
-    };
-    draw_bars(SVGBackend::new(&svg, size).into_drawing_area(), chart).map_err(|e| fail(&svg, e))?;
-    draw_bars(BitMapBackend::new(&png, size).into_drawing_area(), chart)
-        .map_err(|e| fail(&png, e))?;
-    let name = |p: &Path| {
-        p.file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    };
-    Ok([name(&svg), name(&png)])
+    save_with(stem, size, |a| draw_bars(a, chart), |a| draw_bars(a, chart))
 }

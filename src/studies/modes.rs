@@ -16,6 +16,7 @@ use crate::case::{Case, ModelCase};
 use crate::error::Error;
 use crate::launch::rest::{rest_inputs, static_state_at};
 use crate::model::{registry, Model, ModelInfo, Visitor};
+use crate::numerics::linalg::generalized_eigen;
 
 /// The natural modes at one static state.
 #[derive(Clone, Debug, Serialize)]
@@ -136,13 +137,7 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
         reason: "the mass matrix at the static state is not positive definite".into(),
         keys: vec![],
     };
-    let l = m.clone().cholesky().ok_or_else(not_definite)?.unpack();
-    let l_inv = l.clone().try_inverse().ok_or_else(not_definite)?;
-    let reduced = &l_inv * &k * l_inv.transpose();
-    let reduced = (&reduced + reduced.transpose()) * 0.5;
-    let eigen = reduced.symmetric_eigen();
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+    let pairs = generalized_eigen(&k, &m).ok_or_else(not_definite)?;
     let names: Vec<String> = keep
         .iter()
         .map(|&i| info.coordinates[i].key.to_string())
@@ -150,8 +145,7 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
     let mut frequencies = vec![];
     let mut shapes = vec![];
     let mut dominant = vec![];
-    for &j in &order {
-        let omega2 = eigen.eigenvalues[j];
+    for (omega2, mut phi) in pairs {
         if omega2 <= 0.0 {
             return Err(Error::Implausible {
                 reason: format!(
@@ -161,7 +155,6 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
             });
         }
         frequencies.push(omega2.sqrt() / (2.0 * std::f64::consts::PI));
-        let mut phi: DVector<f64> = l_inv.transpose() * eigen.eigenvectors.column(j);
         let share = |i: usize| m[(i, i)] * phi[i] * phi[i];
         let top = (0..n)
             .max_by(|&a, &b| share(a).total_cmp(&share(b)))
@@ -174,7 +167,7 @@ pub fn linearise_model<const N: usize, M: Model<N>>(
     }
 
     // The first-order system x = (δq, δq̇): ẋ = A x + B u.
-    let m_inv = l_inv.transpose() * &l_inv;
+    let m_inv = m.clone().cholesky().ok_or_else(not_definite)?.inverse();
     let mut a = DMatrix::zeros(2 * n, 2 * n);
     for i in 0..n {
         a[(i, n + i)] = 1.0;
@@ -309,23 +302,30 @@ pub fn linearise(
     at_travel: Option<f64>,
 ) -> Result<Linearisation, Error> {
     let mc = case.for_model(model)?;
+    let mut out = linearise_at(&mc, model, &[at_travel])?;
+    Ok(out.remove(0))
+}
+
+/// Linearisations of a resolved case at each of several travels, in one dispatch.
+fn linearise_at(
+    mc: &ModelCase,
+    model: &'static ModelInfo,
+    travels: &[Option<f64>],
+) -> Result<Vec<Linearisation>, Error> {
     struct Run<'a> {
         mc: &'a ModelCase,
-        at: Option<f64>,
+        travels: &'a [Option<f64>],
     }
     impl Visitor for Run<'_> {
-        type Output = Result<Linearisation, Error>;
+        type Output = Result<Vec<Linearisation>, Error>;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            linearise_model::<N, M>(self.mc, self.at)
+            self.travels
+                .iter()
+                .map(|&at| linearise_model::<N, M>(self.mc, at))
+                .collect()
         }
     }
-    registry::visit(
-        model.name,
-        Run {
-            mc: &mc,
-            at: at_travel,
-        },
-    )?
+    registry::visit(model.name, Run { mc, travels })?
 }
 
 /// The natural frequencies with the rocket frozen at `points` positions evenly along the
@@ -347,20 +347,21 @@ pub fn travel_scan(
             format!("--travel-scan: model {} has no rocket travel", model.name),
         ));
     }
-    let length = case
-        .for_model(model)?
-        .resolved
-        .get("ramp_length")
-        .ok_or_else(|| {
-            Error::usage(
-                "--travel-scan",
-                format!("--travel-scan: model {} has no ramp_length", model.name),
-            )
-        })?;
-    (0..points)
-        .map(|i| {
-            let x = length * i as f64 / (points - 1) as f64;
-            Ok((x, linearise(case, model, Some(x))?.modes.frequencies_hz))
-        })
-        .collect()
+    let mc = case.for_model(model)?;
+    let length = mc.resolved.get("ramp_length").ok_or_else(|| {
+        Error::usage(
+            "--travel-scan",
+            format!("--travel-scan: model {} has no ramp_length", model.name),
+        )
+    })?;
+    let travels: Vec<f64> = (0..points)
+        .map(|i| length * i as f64 / (points - 1) as f64)
+        .collect();
+    let at: Vec<Option<f64>> = travels.iter().map(|&x| Some(x)).collect();
+    let lins = linearise_at(&mc, model, &at)?;
+    Ok(travels
+        .into_iter()
+        .zip(lins)
+        .map(|(x, l)| (x, l.modes.frequencies_hz))
+        .collect())
 }
