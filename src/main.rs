@@ -18,6 +18,8 @@ fn main() -> ExitCode {
         Command::Simulate(a) => a.json,
         Command::Modes(a) => a.json,
         Command::Sensitivity(a) => a.json,
+        Command::Montecarlo(a) => a.json,
+        Command::Limit(a) => a.json,
         _ => false,
     };
     let result = match cli.command {
@@ -29,6 +31,8 @@ fn main() -> ExitCode {
         Command::DiffModels(a) => diff_command(a),
         Command::Modes(a) => modes_command(a),
         Command::Sensitivity(a) => sensitivity_command(a),
+        Command::Montecarlo(a) => cli::uncertainty::montecarlo_command(a),
+        Command::Limit(a) => cli::uncertainty::limit_command(a),
         Command::Models => models_command(),
     };
     match result {

@@ -958,3 +958,300 @@ fn sensitivity_ranks_the_keys_and_writes_tables_and_tornado_charts() {
         "no derived Jacobians",
     );
 }
+
+fn montecarlo_args(dir: &Path, n: &str) -> Vec<String> {
+    [
+        "montecarlo",
+        "--dist",
+        "rocket_mass=lognormal(274,0.5)",
+        "--dist",
+        "thrust_scale=normal(1,0.05)",
+        "--n",
+        n,
+        "--seed",
+        "5",
+        "--out",
+        p(dir),
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+fn rows(dir: &Path) -> usize {
+    std::fs::read_to_string(dir.join("cases.csv"))
+        .map(|t| t.matches('\n').count().saturating_sub(1))
+        .unwrap_or(0)
+}
+
+#[test]
+fn montecarlo_writes_cases_probabilities_quantiles_and_figures() {
+    let dir = temp_dir("mc");
+    let mut args = montecarlo_args(&dir, "400");
+    args.push("--json".into());
+    let o = launcher(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = json(&o);
+    assert_eq!(s["n"], 400);
+    assert_eq!(s["seed"], 5);
+    for event in [
+        "lift_off",
+        "tip_exceeds_allowable",
+        "unstable",
+        "any_verdict_fails",
+    ] {
+        let e = &s["probabilities"][event];
+        let (est, lo, hi) = (
+            e["estimate"].as_f64().unwrap(),
+            e["ci95"][0].as_f64().unwrap(),
+            e["ci95"][1].as_f64().unwrap(),
+        );
+        assert!(lo <= est && est <= hi, "{event}: {e}");
+        assert_eq!(
+            (est * 400.0).round() as u64,
+            e["failures"].as_u64().unwrap()
+        );
+    }
+    // The reference ramp's tip always moves down at exit: the range verdict fails every time.
+    assert_eq!(s["probabilities"]["any_verdict_fails"]["failures"], 400);
+    let q = &s["quantiles"]["exit_time_s"];
+    let qs: Vec<f64> = ["p01", "p05", "p50", "p95", "p99"]
+        .iter()
+        .map(|k| q[k].as_f64().unwrap())
+        .collect();
+    assert!(qs.windows(2).all(|w| w[0] <= w[1]), "{q}");
+    assert!((0.15..0.3).contains(&qs[2]), "{q}");
+    // One row per case, in order, and the summary beside it.
+    assert_eq!(rows(&dir), 400);
+    let text = std::fs::read_to_string(dir.join("cases.csv")).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(header.starts_with("case,rocket_mass,thrust_scale,release_time_s"));
+    assert!(header.ends_with("lift_off,tip_exceeds_allowable,unstable,any_verdict_fails,error"));
+    for f in [
+        "summary.json",
+        "summary.txt",
+        "run.json",
+        "launcher.toml",
+        "convergence-tip_exceeds_allowable.png",
+        "histogram-exit_time_s.svg",
+    ] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+}
+
+#[test]
+fn a_killed_montecarlo_run_resumes_to_the_same_result() {
+    let n = "6000";
+    let whole = temp_dir("mc-whole");
+    let o = launcher(
+        &montecarlo_args(&whole, n)
+            .iter()
+            .map(String::as_str)
+            .collect::<Vec<_>>(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    // SIGKILL at several moments, each time resuming the run.
+    let killed = temp_dir("mc-killed");
+    let mut seen = vec![];
+    for (i, ms) in [40u64, 120, 10, 200, 90, 160].iter().enumerate() {
+        let mut args = montecarlo_args(&killed, n);
+        if i > 0 {
+            args.push("--resume".into());
+        }
+        let mut child = Command::new(env!("CARGO_BIN_EXE_launcher"))
+            .args(&args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(*ms));
+        let _ = child.kill();
+        let _ = child.wait();
+        seen.push(rows(&killed));
+    }
+    // A kill in the middle of a write leaves a torn last line; the resume cuts it off.
+    let csv = killed.join("cases.csv");
+    let mut text = std::fs::read_to_string(&csv).unwrap();
+    let complete = rows(&killed);
+    if complete < 6000 {
+        text.push_str(&format!("{complete},2.9e2,1.0"));
+        std::fs::write(&csv, text).unwrap();
+    }
+    let mut args = montecarlo_args(&killed, n);
+    args.push("--resume".into());
+    let o = launcher(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        seen.iter().any(|&r| r > 0 && r < 6000),
+        "no kill landed mid-run: rows after each kill {seen:?}"
+    );
+    for f in ["cases.csv", "summary.json", "summary.txt"] {
+        assert_eq!(
+            std::fs::read(whole.join(f)).unwrap(),
+            std::fs::read(killed.join(f)).unwrap(),
+            "{f} differs after kills at rows {seen:?}"
+        );
+    }
+    // A resume with other options is refused, naming what differs; so is a smaller --n.
+    let mut other = montecarlo_args(&killed, n);
+    other[8] = "6".into();
+    other.push("--resume".into());
+    refused(
+        &other.iter().map(String::as_str).collect::<Vec<_>>(),
+        "--resume",
+        "differs in seed",
+    );
+    let mut fewer = montecarlo_args(&killed, "100");
+    fewer.push("--resume".into());
+    refused(
+        &fewer.iter().map(String::as_str).collect::<Vec<_>>(),
+        "--n 100",
+        "fewer than the 6000 cases",
+    );
+}
+
+#[test]
+fn montecarlo_and_limit_refuse_bad_input_by_name() {
+    let dir = temp_dir("mc-bad");
+    let out = p(&dir);
+    let cases: &[(&[&str], &str, &str)] = &[
+        (
+            &[
+                "montecarlo",
+                "--dist",
+                "rocket_mass=normal(274)",
+                "--out",
+                out,
+            ],
+            "rocket_mass",
+            "takes 2 numbers",
+        ),
+        (
+            &[
+                "montecarlo",
+                "--dist",
+                "rocket_mas=normal(274,1)",
+                "--out",
+                out,
+            ],
+            "rocket_mas",
+            "unknown key",
+        ),
+        (&["montecarlo", "--out", out], "--dist", "at least one"),
+        (
+            &[
+                "montecarlo",
+                "--dist",
+                "rocket_mass=normal(274,1)",
+                "--n",
+                "0",
+                "--out",
+                out,
+            ],
+            "--n",
+            "must lie in",
+        ),
+        (
+            &[
+                "montecarlo",
+                "--dist",
+                "ramp_modulus=normal(2e11,1e10)",
+                "--model",
+                "one-dof",
+                "--out",
+                out,
+            ],
+            "ramp_modulus",
+            "does not use this key",
+        ),
+        (
+            &[
+                "montecarlo",
+                "--dist",
+                "rocket_mass=lognormal(274,0.1)",
+                "--importance",
+                "stable",
+                "--out",
+                out,
+            ],
+            "--importance",
+            "no failure of `stable` within 12 standard deviations",
+        ),
+        (
+            &[
+                "montecarlo",
+                "--dist",
+                "rocket_mass=lognormal(274,0.1)",
+                "--importance",
+                "tip_rising_at_exit",
+                "--out",
+                out,
+            ],
+            "--importance",
+            "already fails at the median case",
+        ),
+        (
+            &[
+                "limit",
+                "--vary",
+                "ramp_length=9:4",
+                "--criterion",
+                "stable",
+            ],
+            "--vary",
+            "LO < HI",
+        ),
+        (
+            &[
+                "limit",
+                "--vary",
+                "ramp_length=4:9",
+                "--criterion",
+                "steady",
+            ],
+            "--criterion steady",
+            "unknown criterion",
+        ),
+    ];
+    for (args, key, reason) in cases {
+        refused(args, key, reason);
+    }
+    let file = temp_file("dists.toml", "[distributions]\nrocket_mass = 274\n");
+    refused(
+        &["montecarlo", "--distributions", p(&file), "--out", out],
+        "rocket_mass",
+        "a distribution is a string",
+    );
+}
+
+#[test]
+fn limit_finds_where_a_verdict_flips_and_draws_its_margin() {
+    let dir = temp_dir("limit");
+    let o = launcher(&[
+        "limit",
+        "--vary",
+        "ramp_length=4:12",
+        "--criterion",
+        "ramp_within_allowable",
+        "--grid",
+        "9",
+        "--json",
+        "--out",
+        p(&dir),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let l = json(&o);
+    assert_eq!(l["key"], "ramp_length");
+    assert_eq!(l["criterion"], "ramp_within_allowable");
+    let x = l["value"].as_f64().unwrap();
+    assert!((8.0..9.0).contains(&x), "{l}");
+    assert!(l["margin_at_lo"].as_f64().unwrap() > 0.0);
+    assert!(l["margin_at_hi"].as_f64().unwrap() < 0.0);
+    assert_eq!(l["flips"][0]["fails"], "above");
+    // At the limit the tip sits at the allowable 6 mm.
+    let o = launcher(&["simulate", "--json", "--set", &format!("ramp_length={x}")]);
+    let tip = json(&o)["max_abs_tip_deflection_m"].as_f64().unwrap();
+    assert!((tip - 0.006).abs() < 1e-9, "{tip}");
+    for f in ["limit.json", "margin.csv", "margin.png", "margin.svg"] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+}

@@ -38,6 +38,10 @@ pub enum Command {
     Modes(ModesArgs),
     /// The exact derivative of every launch outcome with respect to every key, ranked.
     Sensitivity(SensitivityArgs),
+    /// Sample uncertain keys: the probabilities of lift-off and of the tip beyond the allowable.
+    Montecarlo(MonteCarloArgs),
+    /// The value of one key at which a verdict flips.
+    Limit(LimitArgs),
     /// List the generated models.
     Models,
 }
@@ -312,4 +316,81 @@ pub struct ModesArgs {
     /// (and `travel_scan.csv` with its figure) into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+/// `montecarlo`.
+#[derive(Args)]
+pub struct MonteCarloArgs {
+    /// An uncertain key: `KEY=normal(mean,sd)`, `lognormal(median,sigma)`, `uniform(lo,hi)` or
+    /// `truncnormal(mean,sd,lo,hi)` (repeatable).
+    #[arg(long = "dist", value_name = "KEY=DISTRIBUTION")]
+    pub dist: Vec<String>,
+    /// A TOML file with a `[distributions]` table (`key = "lognormal(2e7, 0.5)"`) and an
+    /// optional `[correlations]` table (`"key1,key2" = 0.3`).
+    #[arg(long, value_name = "FILE")]
+    pub distributions: Option<PathBuf>,
+    /// Correlate the normal scores of two uncertain keys (Gaussian copula): `KEY1,KEY2=RHO`.
+    #[arg(
+        long = "correlate",
+        value_name = "KEY1,KEY2=RHO",
+        allow_hyphen_values = true
+    )]
+    pub correlate: Vec<String>,
+    /// How many cases.
+    #[arg(long, default_value_t = 1000)]
+    pub n: u64,
+    /// The random seed: case i of seed S is the same draw on any machine and thread count.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Estimate the small probability of this criterion's failure by importance sampling
+    /// around its design point: stable, ramp_within_allowable or tip_rising_at_exit.
+    #[arg(long, value_name = "CRITERION")]
+    pub importance: Option<String>,
+    /// Folder for `cases.csv` (one row per case as the run goes), `summary.json`,
+    /// `summary.txt`, `run.json`, `launcher.toml`, histograms and the convergence plot.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Go on with the run in DIR (after a kill, or with a larger --n); the result is the same
+    /// as an uninterrupted run's.
+    #[arg(long)]
+    pub resume: bool,
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+}
+
+/// `limit`.
+#[derive(Args)]
+pub struct LimitArgs {
+    /// The key and its range: `KEY=LO:HI`.
+    #[arg(long, value_name = "KEY=LO:HI", allow_hyphen_values = true)]
+    pub vary: String,
+    /// The verdict: stable, ramp_within_allowable or tip_rising_at_exit.
+    #[arg(long)]
+    pub criterion: String,
+    /// Grid points over the range before each flip is refined (every flip between two grid
+    /// points that differ is found).
+    #[arg(long, default_value_t = 21)]
+    pub grid: usize,
+    /// Space the grid evenly in the logarithm (for a range over decades, e.g. ground stiffness).
+    #[arg(long)]
+    pub log: bool,
+    /// Print the result as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write `limit.json`, `margin.csv`, `launcher.toml` and the margin figure into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
 }

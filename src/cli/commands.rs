@@ -21,7 +21,7 @@ use launcher::studies::sweep::{Sweep, Vary};
 use launcher::Case;
 
 /// Print the note on keys the model does not use, if any.
-fn note_unused(case: &Case, model: &'static launcher::model::ModelInfo) {
+pub(super) fn note_unused(case: &Case, model: &'static launcher::model::ModelInfo) {
     if let Ok(mc) = case.for_model(model) {
         if let Some(note) = unused_note(&mc.resolved) {
             eprintln!("{note}");
@@ -30,7 +30,7 @@ fn note_unused(case: &Case, model: &'static launcher::model::ModelInfo) {
 }
 
 /// The launcher file of a case for a model, with a note naming the thrust table if one is used.
-fn launcher_file(
+pub(super) fn launcher_file(
     case: &Case,
     a: &CaseArgs,
     model: &'static launcher::model::ModelInfo,
@@ -47,7 +47,7 @@ fn launcher_file(
 }
 
 /// Write what describes a case into an output folder: `launcher.toml` and the thrust table.
-fn write_case(
+pub(super) fn write_case(
     dir: &OutputDir,
     case: &Case,
     a: &CaseArgs,

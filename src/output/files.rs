@@ -45,6 +45,17 @@ impl OutputDir {
         })
     }
 
+    /// Open a folder to go on with an earlier run's files (a resume): nothing is removed.
+    pub fn resume(path: &Path) -> Result<OutputDir, Error> {
+        if path.exists() && !path.is_dir() {
+            return Err(file_error(path, "--out names a file, not a folder"));
+        }
+        std::fs::create_dir_all(path).map_err(|e| file_error(path, e))?;
+        Ok(OutputDir {
+            path: path.to_path_buf(),
+        })
+    }
+
     /// The folder.
     pub fn path(&self) -> &Path {
         &self.path
@@ -53,6 +64,10 @@ impl OutputDir {
     /// Record a file as this run's (before it is written, so a killed run's files are known).
     pub fn claim(&self, name: &str) -> Result<PathBuf, Error> {
         let manifest = self.path.join(MANIFEST);
+        let listed = std::fs::read_to_string(&manifest).unwrap_or_default();
+        if listed.lines().any(|l| l == name) {
+            return Ok(self.path.join(name));
+        }
         let mut f = std::fs::OpenOptions::new()
             .create(true)
             .append(true)

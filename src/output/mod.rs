@@ -3,6 +3,7 @@
 pub mod figures;
 pub mod files;
 pub mod modes;
+pub mod montecarlo;
 pub mod plots;
 pub mod quantities;
 pub mod report;

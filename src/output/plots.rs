@@ -378,3 +378,79 @@ pub fn save_bars(stem: &Path, chart: &Bars) -> Result<[String; 2], Error> {
     let size = (1000, 120 + 34 * chart.bars.len().max(1) as u32);
     save_with(stem, size, |a| draw_bars(a, chart), |a| draw_bars(a, chart))
 }
+
+/// A histogram: bins (from, to, count), with vertical marks (quantiles, limits).
+pub struct Histogram {
+    /// Title.
+    pub title: String,
+    /// The value axis label with unit.
+    pub x_label: String,
+    /// The bins, in increasing value.
+    pub bins: Vec<(f64, f64, u64)>,
+    /// Vertical marks.
+    pub marks: Vec<Mark>,
+}
+
+fn draw_histogram<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    chart: &Histogram,
+) -> Result<(), String> {
+    let err = |e: &dyn std::fmt::Debug| format!("{e:?}");
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let xs = chart
+        .bins
+        .iter()
+        .flat_map(|b| [b.0, b.1])
+        .chain(chart.marks.iter().map(|m| m.at));
+    let (x0, x1) = range(xs, false);
+    let top = chart.bins.iter().map(|b| b.2).max().unwrap_or(1).max(1) as f64 * 1.1;
+    let mut ctx = ChartBuilder::on(&root)
+        .caption(&chart.title, ("sans-serif", 18))
+        .margin(14)
+        .x_label_area_size(48)
+        .y_label_area_size(84)
+        .build_cartesian_2d(x0..x1, 0.0..top)
+        .map_err(|e| err(&e))?;
+    ctx.configure_mesh()
+        .x_desc(&chart.x_label)
+        .y_desc("cases")
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .draw()
+        .map_err(|e| err(&e))?;
+    ctx.draw_series(chart.bins.iter().map(|(a, b, c)| {
+        Rectangle::new(
+            [(*a, 0.0), (*b, *c as f64)],
+            RGBColor(0, 90, 181).mix(0.7).filled(),
+        )
+    }))
+    .map_err(|e| err(&e))?;
+    for m in &chart.marks {
+        ctx.draw_series(DashedLineSeries::new(
+            vec![(m.at, 0.0), (m.at, top)],
+            4,
+            4,
+            RGBColor(200, 0, 0).stroke_width(1),
+        ))
+        .map_err(|e| err(&e))?;
+        ctx.draw_series(std::iter::once(Text::new(
+            m.label.clone(),
+            (m.at, top * 0.97),
+            ("sans-serif", 12).into_font().color(&RGBColor(200, 0, 0)),
+        )))
+        .map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))
+}
+
+/// Draw a histogram to `STEM.svg` and `STEM.png`; returns the two file names.
+pub fn save_histogram(stem: &Path, chart: &Histogram) -> Result<[String; 2], Error> {
+    save_with(
+        stem,
+        (1000, 560),
+        |a| draw_histogram(a, chart),
+        |a| draw_histogram(a, chart),
+    )
+}

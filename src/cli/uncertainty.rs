@@ -1,0 +1,488 @@
+//! `montecarlo` and `limit`: read the inputs, run the study, write its files.
+//!
+//! A Monte Carlo run is described by `run.json` (everything that decides its rows, and the
+//! design point of importance sampling); `--resume` goes on only with the same description,
+//! appending to `cases.csv` after its last complete row. The summary is always computed from
+//! `cases.csv` as written, so a resumed run ends with the same summary as an uninterrupted one.
+
+use std::io::{IsTerminal, Write as _};
+use std::process::ExitCode;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde_json::{json, Value};
+
+use super::args::{LimitArgs, MonteCarloArgs};
+use super::commands::{launcher_file, note_unused, write_case};
+use launcher::case::keys::{describe, CASE_KEYS};
+use launcher::error::Error;
+use launcher::model::ModelInfo;
+use launcher::output::files::{print, read_text, OutputDir};
+use launcher::output::montecarlo::{
+    convergence, estimate_text, histograms, probabilities, quantiles, Layout,
+};
+use launcher::output::plots::{save, Chart, Curve, Mark};
+use launcher::studies::criteria::{criterion, criterion_names, Criterion, EVENTS};
+use launcher::studies::distributions::{self, Correlation, Sampler, Uncertain};
+use launcher::studies::limit::{parse_range, LimitSearch};
+use launcher::studies::montecarlo::{design_point, DesignPoint, MonteCarlo, Tally, MAX_CASES};
+
+/// Cases launched between two appends to `cases.csv` (what a kill can lose).
+const BLOCK: u64 = 256;
+
+fn find_criterion(name: &str, option: &str) -> Result<&'static Criterion, Error> {
+    criterion(name).ok_or_else(|| {
+        Error::usage(
+            option,
+            format!(
+                "{option} {name}: unknown criterion; known: {}",
+                criterion_names().join(", ")
+            ),
+        )
+    })
+}
+
+/// Refuse an uncertain key the model does not use: sampling it would change nothing.
+fn check_key_used(key: &str, model: &ModelInfo) -> Result<(), Error> {
+    if model.parameter(key).is_some() || CASE_KEYS.iter().any(|k| k.key == key) {
+        Ok(())
+    } else {
+        Err(Error::Parameter {
+            key: key.to_string(),
+            reason: format!("the {} model does not use this key", model.name),
+        })
+    }
+}
+
+fn progress(total: u64, done: u64) -> ProgressBar {
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} cases, {per_sec}, eta {eta}  {msg}")
+            .expect("a valid template"),
+    );
+    bar.set_position(done);
+    bar
+}
+
+/// `montecarlo`.
+pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    let (mut keys, mut correlations) = (vec![], vec![]);
+    if let Some(p) = &a.distributions {
+        let (k, c) = distributions::from_toml(&read_text(p)?, &p.display().to_string())?;
+        keys.extend(k);
+        correlations.extend(c);
+    }
+    for d in &a.dist {
+        keys.push(Uncertain::parse(d)?);
+    }
+    for c in &a.correlate {
+        correlations.push(Correlation::parse(c)?);
+    }
+    for k in &keys {
+        check_key_used(&k.key, model)?;
+    }
+    let sampler = Sampler::new(keys, correlations, a.seed)?;
+    if a.n == 0 || a.n > MAX_CASES {
+        return Err(Error::usage(
+            "--n",
+            format!("--n must lie in [1, {MAX_CASES}] (got {})", a.n),
+        ));
+    }
+    let settings = a.solver.settings(None);
+    settings.check()?;
+    case.for_model(model)?;
+    let importance = a
+        .importance
+        .as_deref()
+        .map(|c| find_criterion(c, "--importance"))
+        .transpose()?;
+    let thrust_table = match &a.case.thrust_table {
+        Some(p) => Some(read_text(p)?),
+        None => None,
+    };
+    // Everything that decides the rows; --n may grow on a resume.
+    let description = json!({
+        "tool": env!("CARGO_PKG_VERSION"),
+        "model": model.name,
+        "distributions": sampler.keys.iter()
+            .map(|k| json!({ "key": k.key, "distribution": k.distribution.text() }))
+            .collect::<Vec<_>>(),
+        "correlations": sampler.correlations.iter()
+            .map(|c| json!({ "keys": [c.first, c.second], "rho": c.rho }))
+            .collect::<Vec<_>>(),
+        "seed": a.seed,
+        "importance": importance.map(|c| c.key),
+        "settings": format!("{settings:?}"),
+        "launcher": launcher_file(&case, &a.case, model)?,
+        "thrust_table": thrust_table,
+    });
+    let plain = MonteCarlo {
+        base: &case,
+        model,
+        settings: &settings,
+        sampler: &sampler,
+        shift: None,
+    };
+    let run_file = a.out.join("run.json");
+    let resuming = a.resume && run_file.exists();
+    if a.resume && !resuming {
+        eprintln!(
+            "note: no earlier run in {}: starting afresh",
+            a.out.display()
+        );
+    }
+    let (dir, design) = if resuming {
+        let dir = OutputDir::resume(&a.out)?;
+        let stored: Value =
+            serde_json::from_str(&read_text(&run_file)?).map_err(|e| Error::File {
+                path: run_file.display().to_string(),
+                reason: e.to_string(),
+            })?;
+        if stored["description"] != description {
+            let differs = description
+                .as_object()
+                .into_iter()
+                .flatten()
+                .filter(|(k, v)| &stored["description"][k.as_str()] != *v)
+                .map(|(k, _)| k.as_str())
+                .collect::<Vec<_>>()
+                .join(", ");
+            return Err(Error::usage(
+                "--resume",
+                format!(
+                    "--resume: the run in {} differs in {differs}; give the same options, or start afresh without --resume",
+                    a.out.display()
+                ),
+            ));
+        }
+        let design: Option<DesignPoint> = serde_json::from_value(stored["design_point"].clone())
+            .map_err(|e| Error::File {
+                path: run_file.display().to_string(),
+                reason: format!("design_point: {e}"),
+            })?;
+        (dir, design)
+    } else {
+        let dir = OutputDir::create(&a.out)?;
+        write_case(&dir, &case, &a.case, model)?;
+        let design = match importance {
+            Some(c) => {
+                eprintln!("searching the design point of `{}` ...", c.key);
+                Some(design_point(&plain, c)?)
+            }
+            None => None,
+        };
+        let run = json!({ "description": description, "design_point": design });
+        dir.write(
+            "run.json",
+            serde_json::to_string_pretty(&run)
+                .expect("serialises")
+                .as_bytes(),
+        )?;
+        (dir, design)
+    };
+    let layout = Layout {
+        keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
+        weighted: design.is_some(),
+    };
+    let run = MonteCarlo {
+        shift: design.as_ref().map(|d| d.scores.as_slice()),
+        ..plain
+    };
+
+    // cases.csv: cut a torn last line off an earlier run's, or start it with the header.
+    let path = dir.claim("cases.csv")?;
+    let file_error = |e: std::io::Error| Error::File {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    };
+    let mut live = Tally::new(layout.weighted, 0, u64::MAX);
+    let done = if resuming && path.exists() {
+        let text = read_text(&path)?;
+        let (rows, length) = layout.complete_rows(&text, &path.display().to_string())?;
+        if rows > a.n {
+            return Err(Error::usage(
+                "--n",
+                format!(
+                    "--n {} is fewer than the {rows} cases already in {}",
+                    a.n,
+                    path.display()
+                ),
+            ));
+        }
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open(&path)
+            .and_then(|f| f.set_len(length as u64))
+            .map_err(file_error)?;
+        live = layout.tally(&text[..length], u64::MAX)?;
+        rows
+    } else {
+        std::fs::write(&path, launcher::output::tables::csv_line(&layout.header()))
+            .map_err(file_error)?;
+        0
+    };
+    let mut file = std::fs::OpenOptions::new()
+        .append(true)
+        .open(&path)
+        .map_err(file_error)?;
+    let bar = progress(a.n, done);
+    let start = std::time::Instant::now();
+    run.run(done..a.n, BLOCK, |block| {
+        let mut text = String::new();
+        for d in &block {
+            text.push_str(&layout.row(d));
+            let events: Option<Vec<bool>> = d
+                .result
+                .as_ref()
+                .ok()
+                .map(|l| EVENTS.iter().map(|e| (e.happened)(&l.summary)).collect());
+            live.add(d.weight, events.as_deref(), &[]);
+        }
+        // One write per block: a kill leaves whole blocks and at most one torn line.
+        file.write_all(text.as_bytes()).map_err(file_error)?;
+        bar.inc(block.len() as u64);
+        let any = &live.estimates()[EVENTS.len() - 1];
+        bar.set_message(format!(
+            "P(any verdict fails) ≈ {:.2e} [{:.2e}, {:.2e}]",
+            any.estimate, any.ci95[0], any.ci95[1]
+        ));
+        Ok(())
+    })?;
+    file.sync_all().map_err(file_error)?;
+    bar.finish_and_clear();
+    let elapsed = start.elapsed().as_secs_f64();
+
+    // The summary, from cases.csv as written.
+    let text = read_text(&path)?;
+    let tally = layout.tally(&text, (a.n / 200).max(1))?;
+    let mut summary = json!({
+        "n": a.n,
+        "seed": a.seed,
+        "model": model.name,
+        "method": if design.is_some() { "importance" } else { "plain" },
+        "completed": tally.cases,
+        "errors": tally.errors,
+        "distributions": sampler.keys.iter()
+            .map(|k| (k.key.clone(), json!(k.distribution.text())))
+            .collect::<serde_json::Map<_, _>>(),
+        "correlations": description["correlations"].clone(),
+        "probabilities": probabilities(&tally),
+        "events": EVENTS.iter()
+            .map(|e| (e.key.to_string(), json!(e.description)))
+            .collect::<serde_json::Map<_, _>>(),
+    });
+    if let Some(d) = &design {
+        summary["design_point"] = json!(d);
+    } else {
+        summary["quantiles"] = json!(quantiles(&layout, &tally));
+    }
+    let summary_json = serde_json::to_string_pretty(&summary).expect("serialises");
+    let text_summary = montecarlo_text(&summary, &layout, &tally, design.as_ref());
+    dir.write("summary.json", summary_json.as_bytes())?;
+    dir.write("summary.txt", text_summary.as_bytes())?;
+    if design.is_none() {
+        histograms(&dir, &layout, &tally)?;
+    }
+    convergence(&dir, &tally)?;
+    let launched = a.n - done;
+    let speed = format!(
+        "{launched} launches in {elapsed:.2} s ({:.0} per second){}",
+        launched as f64 / elapsed.max(1e-9),
+        if done > 0 {
+            format!(", after {done} from the earlier run")
+        } else {
+            String::new()
+        }
+    );
+    if a.json {
+        print(&format!("{summary_json}\n"))?;
+        eprintln!("{speed}");
+    } else {
+        print(&text_summary)?;
+        print(&format!("{speed}; wrote {}\n", dir.path().display()))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The text summary of a Monte Carlo run.
+fn montecarlo_text(
+    summary: &Value,
+    layout: &Layout,
+    tally: &Tally,
+    design: Option<&DesignPoint>,
+) -> String {
+    let mut o = format!(
+        "Monte Carlo: {} cases of the {} model, seed {}, {} sampling ({} launches failed)\n",
+        tally.cases,
+        summary["model"].as_str().unwrap_or_default(),
+        summary["seed"],
+        summary["method"].as_str().unwrap_or_default(),
+        tally.errors
+    );
+    for (key, d) in summary["distributions"].as_object().into_iter().flatten() {
+        o.push_str(&format!("  {key} ~ {}\n", d.as_str().unwrap_or_default()));
+    }
+    if let Some(d) = design {
+        o.push_str(&format!(
+            "design point of `{}`: beta = {:.4} ({}), found in {} launches\n",
+            d.criterion,
+            d.beta,
+            layout
+                .keys
+                .iter()
+                .zip(&d.values)
+                .map(|(k, v)| format!("{k} = {}", launcher::case::values::number(*v)))
+                .collect::<Vec<_>>()
+                .join(", "),
+            d.launches
+        ));
+    }
+    o.push_str("\nprobabilities:\n");
+    for (e, est) in EVENTS.iter().zip(tally.estimates()) {
+        o.push_str(&format!("  {:<22} {}\n", e.key, estimate_text(&est)));
+    }
+    if design.is_none() {
+        let q = quantiles(layout, tally);
+        o.push_str(&format!(
+            "\n{:<34} {:>13} {:>13} {:>13} {:>13} {:>13}\n",
+            "quantiles", "p01", "p05", "p50", "p95", "p99"
+        ));
+        for (key, qs) in &q {
+            o.push_str(&format!("  {key:<32}"));
+            for name in ["p01", "p05", "p50", "p95", "p99"] {
+                o.push_str(&format!(" {:>13.6e}", qs[name]));
+            }
+            o.push('\n');
+        }
+    }
+    o
+}
+
+/// `limit`.
+pub fn limit_command(a: LimitArgs) -> Result<ExitCode, Error> {
+    let (key, range) = parse_range(&a.vary)?;
+    let criterion = find_criterion(&a.criterion, "--criterion")?;
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    check_key_used(&key, model)?;
+    let settings = a.solver.settings(None);
+    let dir = match &a.out {
+        Some(p) => Some(OutputDir::create(p)?),
+        None => None,
+    };
+    let search = LimitSearch {
+        base: &case,
+        model,
+        settings: &settings,
+        key: &key,
+        range,
+        criterion,
+        grid: a.grid,
+        log: a.log,
+    };
+    let limit = search.run(1e-9)?;
+    let unit = describe(&key).map_or("", |d| d.unit);
+    let json = serde_json::to_string_pretty(&limit).expect("serialises");
+    let mut text = format!(
+        "{key} in [{}, {}] {unit}, criterion `{}` (margin: {} [{}])\n",
+        range.0, range.1, criterion.key, criterion.margin_label, criterion.unit
+    );
+    let margin = |m: Option<f64>| m.map_or("(launch failed)".into(), |m| format!("{m:.6e}"));
+    text.push_str(&format!(
+        "margin at {key} = {}: {}; at {}: {}\n",
+        range.0,
+        margin(limit.margin_at_lo),
+        range.1,
+        margin(limit.margin_at_hi)
+    ));
+    if limit.flips.is_empty() {
+        text.push_str(&format!(
+            "no flip of `{}` in the range: it {} throughout\n",
+            criterion.key,
+            if limit.grid.iter().find_map(|g| g.1).unwrap_or(0.0) >= 0.0 {
+                "passes"
+            } else {
+                "fails"
+            }
+        ));
+    }
+    for f in &limit.flips {
+        text.push_str(&format!(
+            "flip at {key} = {:.9e} {unit}: `{}` fails {} it (margin there {:.2e} {}, {} launches to refine)\n",
+            f.value, criterion.key, f.fails, f.margin, criterion.unit, f.launches
+        ));
+    }
+    let failed = limit.grid.iter().filter(|g| g.2.is_some()).count();
+    if failed > 0 {
+        let first = limit.grid.iter().find(|g| g.2.is_some()).expect("counted");
+        text.push_str(&format!(
+            "{failed} of {} grid points could not be launched (first at {key} = {}: {})\n",
+            limit.grid.len(),
+            first.0,
+            first.2.as_deref().unwrap_or_default()
+        ));
+    }
+    if let Some(dir) = &dir {
+        write_case(dir, &case, &a.case, model)?;
+        dir.write("limit.json", json.as_bytes())?;
+        let mut csv = format!("{key},margin_{},error\n", criterion.key);
+        for (x, m, e) in &limit.grid {
+            csv.push_str(&launcher::output::tables::csv_line(&[
+                x.to_string(),
+                m.map(|m| m.to_string()).unwrap_or_default(),
+                e.clone().unwrap_or_default(),
+            ]));
+        }
+        dir.write("margin.csv", csv.as_bytes())?;
+        let mut points: Vec<(f64, f64)> = limit
+            .grid
+            .iter()
+            .filter_map(|(x, m, _)| m.map(|m| (*x, m)))
+            .chain(limit.flips.iter().map(|f| (f.value, f.margin)))
+            .collect();
+        points.sort_by(|p, q| p.0.total_cmp(&q.0));
+        let mut chart = Chart::new(
+            &format!("margin of `{}` against {key}", criterion.key),
+            &format!("{key} [{unit}]"),
+            &format!("{} [{}]", criterion.margin_label, criterion.unit),
+            vec![Curve {
+                label: "margin".into(),
+                points,
+                shade: None,
+            }],
+        );
+        chart.include_zero = true;
+        chart.limits.push(Mark {
+            at: 0.0,
+            label: "verdict flips".into(),
+        });
+        chart.events = limit
+            .flips
+            .iter()
+            .map(|f| Mark {
+                at: f.value,
+                label: format!("{:.5}", f.value),
+            })
+            .collect();
+        for f in ["margin.svg", "margin.png"] {
+            dir.claim(f)?;
+        }
+        save(&dir.path().join("margin"), &chart)?;
+    }
+    if a.json {
+        print(&format!("{json}\n"))?;
+    } else {
+        print(&text)?;
+        if let Some(dir) = &dir {
+            print(&format!("wrote {}\n", dir.path().display()))?;
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

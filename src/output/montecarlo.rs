@@ -1,0 +1,302 @@
+//! The files of a Monte Carlo run: `cases.csv`, one row per case appended as the run goes
+//! (read back to resume and to summarise, so that a resumed run ends with the same summary as
+//! an uninterrupted one), `summary.json`, the text summary, histograms and the convergence
+//! plot.
+//!
+//! CSV rather than Parquet: the rows are appended a block at a time and a killed run leaves at
+//! most one torn line at the end, which a resume cuts off; every tool reads it, and the
+//! numbers are written in shortest round-trip form, so nothing is lost in the text.
+
+use std::collections::BTreeMap;
+
+use super::files::OutputDir;
+use super::plots::{save, save_histogram, Chart, Curve, Histogram, Mark};
+use super::quantities::{cell, SUMMARY, VERDICTS};
+use super::tables::csv_line;
+use crate::error::Error;
+use crate::studies::criteria::{CRITERIA, EVENTS};
+use crate::studies::montecarlo::{Drawn, Estimate, Tally, QUANTILES};
+
+/// The columns of `cases.csv`.
+pub struct Layout {
+    /// The uncertain keys.
+    pub keys: Vec<String>,
+    /// Whether the cases carry importance weights.
+    pub weighted: bool,
+}
+
+fn margin_column(key: &str) -> String {
+    format!("margin_{key}")
+}
+
+impl Layout {
+    /// The header.
+    pub fn header(&self) -> Vec<String> {
+        let mut h = vec!["case".to_string()];
+        if self.weighted {
+            h.push("weight".into());
+        }
+        h.extend(self.keys.iter().cloned());
+        h.extend(SUMMARY.iter().map(|q| q.key.to_string()));
+        h.extend(VERDICTS.iter().map(|v| v.key.to_string()));
+        h.extend(CRITERIA.iter().map(|c| margin_column(c.key)));
+        h.extend(EVENTS.iter().map(|e| e.key.to_string()));
+        h.push("error".into());
+        h
+    }
+
+    /// The outcomes whose quantiles are reported: the summary's numbers and the margins.
+    pub fn outcomes(&self) -> Vec<String> {
+        SUMMARY
+            .iter()
+            .map(|q| q.key.to_string())
+            .chain(CRITERIA.iter().map(|c| margin_column(c.key)))
+            .collect()
+    }
+
+    /// The CSV line of a case.
+    pub fn row(&self, d: &Drawn) -> String {
+        let mut row = vec![d.index.to_string()];
+        if self.weighted {
+            row.push(cell(Some(d.weight)));
+        }
+        row.extend(d.values.iter().map(|v| cell(Some(*v))));
+        let blank = SUMMARY.len() + VERDICTS.len() + CRITERIA.len() + EVENTS.len();
+        match &d.result {
+            Ok(l) => {
+                let s = &l.summary;
+                row.extend(SUMMARY.iter().map(|q| cell((q.read)(s))));
+                row.extend(VERDICTS.iter().map(|v| match (v.read)(s) {
+                    Some(b) => b.to_string(),
+                    None => String::new(),
+                }));
+                row.extend(CRITERIA.iter().map(|c| cell((c.margin)(s, d.allowable))));
+                row.extend(EVENTS.iter().map(|e| (e.happened)(s).to_string()));
+                row.push(String::new());
+            }
+            Err(e) => {
+                row.extend(std::iter::repeat_n(String::new(), blank));
+                // One line per case, always: a resume counts lines.
+                row.push(e.to_string().replace(['\n', '\r'], " "));
+            }
+        }
+        csv_line(&row)
+    }
+
+    /// Check the text of an earlier run's `cases.csv`: its header, and its rows numbered
+    /// 0, 1, 2, … Returns how many complete rows it holds and the length in bytes they take
+    /// (a torn last line, from a killed run, is left out).
+    pub fn complete_rows(&self, text: &str, path: &str) -> Result<(u64, usize), Error> {
+        let damaged = |reason: String| Error::File {
+            path: path.to_string(),
+            reason,
+        };
+        let header = csv_line(&self.header());
+        if !text.starts_with(&header) {
+            return Err(damaged(
+                "its columns are not those of this run: resume with the same --dist, --importance and model".into(),
+            ));
+        }
+        let mut end = header.len();
+        let mut rows = 0u64;
+        let width = self.header().len();
+        for line in text[end..].split_inclusive('\n') {
+            if !line.ends_with('\n') {
+                break; // torn by a kill
+            }
+            let fields = line.trim_end_matches(['\n', '\r']).split(',').count();
+            let index = line.split(',').next().and_then(|f| f.parse::<u64>().ok());
+            // An error message may hold commas (quoted): count fields with the CSV reader.
+            let fields = if fields == width {
+                fields
+            } else {
+                csv::ReaderBuilder::new()
+                    .has_headers(false)
+                    .from_reader(line.as_bytes())
+                    .records()
+                    .next()
+                    .and_then(|r| r.ok())
+                    .map_or(0, |r| r.len())
+            };
+            if index != Some(rows) || fields != width {
+                return Err(damaged(format!(
+                    "row {} is not case {rows} of this run; start afresh without --resume",
+                    rows + 1
+                )));
+            }
+            rows += 1;
+            end += line.len();
+        }
+        Ok((rows, end))
+    }
+
+    /// Tally a complete `cases.csv`.
+    pub fn tally(&self, text: &str, every: u64) -> Result<Tally, Error> {
+        let bad = |e: csv::Error| Error::File {
+            path: "cases.csv".into(),
+            reason: e.to_string(),
+        };
+        let mut reader = csv::Reader::from_reader(text.as_bytes());
+        let header: Vec<String> = reader
+            .headers()
+            .map_err(bad)?
+            .iter()
+            .map(String::from)
+            .collect();
+        let at = |k: &str| header.iter().position(|h| h == k);
+        let weight = at("weight");
+        let error = at("error").unwrap_or(header.len() - 1);
+        let events: Vec<usize> = EVENTS.iter().filter_map(|e| at(e.key)).collect();
+        let outcomes: Vec<usize> = self.outcomes().iter().filter_map(|k| at(k)).collect();
+        let mut tally = Tally::new(self.weighted, outcomes.len(), every);
+        for record in reader.records() {
+            let r = record.map_err(bad)?;
+            let w = weight
+                .and_then(|i| r.get(i)?.parse::<f64>().ok())
+                .unwrap_or(1.0);
+            let values: Vec<Option<f64>> = outcomes
+                .iter()
+                .map(|&i| r.get(i).and_then(|v| v.parse().ok()))
+                .collect();
+            if r.get(error).is_some_and(|e| !e.is_empty()) {
+                tally.add(w, None, &values);
+            } else {
+                let flags: Vec<bool> = events.iter().map(|&i| r.get(i) == Some("true")).collect();
+                tally.add(w, Some(&flags), &values);
+            }
+        }
+        Ok(tally)
+    }
+}
+
+/// The quantiles of each outcome with values: {outcome: {p01, …}}.
+pub fn quantiles(layout: &Layout, tally: &Tally) -> BTreeMap<String, BTreeMap<String, f64>> {
+    let mut out = BTreeMap::new();
+    for (key, values) in layout.outcomes().iter().zip(&tally.outcomes) {
+        if values.is_empty() {
+            continue;
+        }
+        let mut sorted = values.clone();
+        sorted.sort_by(f64::total_cmp);
+        let q = QUANTILES
+            .iter()
+            .map(|(name, p)| {
+                (
+                    name.to_string(),
+                    crate::studies::montecarlo::quantile(&sorted, *p),
+                )
+            })
+            .collect();
+        out.insert(key.clone(), q);
+    }
+    out
+}
+
+/// The probabilities: {event: {estimate, ci95, failures}}.
+pub fn probabilities(tally: &Tally) -> BTreeMap<String, Estimate> {
+    EVENTS
+        .iter()
+        .zip(tally.estimates())
+        .map(|(e, est)| (e.key.to_string(), est))
+        .collect()
+}
+
+/// A probability for people: `2.1e-3 [1.8e-3, 2.5e-3] (42 of 20000)`.
+pub fn estimate_text(e: &Estimate) -> String {
+    format!(
+        "{:.3e}  95 % [{:.3e}, {:.3e}]  ({} failing cases)",
+        e.estimate, e.ci95[0], e.ci95[1], e.failures
+    )
+}
+
+/// Histograms of the outcomes with values, with the 5 %, 50 % and 95 % quantiles marked
+/// (unweighted runs only: a weighted sample's histogram is not the outcome's distribution).
+pub fn histograms(dir: &OutputDir, layout: &Layout, tally: &Tally) -> Result<(), Error> {
+    let q = quantiles(layout, tally);
+    for (key, values) in layout.outcomes().iter().zip(&tally.outcomes) {
+        let Some(qs) = q.get(key) else { continue };
+        let (lo, hi) = values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(*v), b.max(*v))
+            });
+        let bins = 40usize;
+        let width = if hi > lo {
+            (hi - lo) / bins as f64
+        } else {
+            1.0
+        };
+        let mut counts = vec![0u64; bins];
+        for v in values {
+            let i = (((v - lo) / width) as usize).min(bins - 1);
+            counts[i] += 1;
+        }
+        let chart = Histogram {
+            title: format!("{key}: {} cases", values.len()),
+            x_label: key.clone(),
+            bins: counts
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (lo + width * i as f64, lo + width * (i + 1) as f64, *c))
+                .collect(),
+            marks: ["p05", "p50", "p95"]
+                .iter()
+                .map(|n| Mark {
+                    at: qs[*n],
+                    label: n.to_string(),
+                })
+                .collect(),
+        };
+        let stem = format!("histogram-{key}");
+        for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+            dir.claim(&f)?;
+        }
+        save_histogram(&dir.path().join(stem), &chart)?;
+    }
+    Ok(())
+}
+
+/// The running estimate of each event's probability with its 95 % interval, against the
+/// cases: one chart per event (`convergence-EVENT`), each on its own scale.
+pub fn convergence(dir: &OutputDir, tally: &Tally) -> Result<(), Error> {
+    for (i, e) in EVENTS.iter().enumerate() {
+        let at = |f: &dyn Fn(&Estimate) -> f64| -> Vec<(f64, f64)> {
+            tally
+                .running
+                .iter()
+                .map(|r| (r.cases as f64, f(&r.estimates[i])))
+                .filter(|p| p.1.is_finite())
+                .collect()
+        };
+        let curves = vec![
+            Curve {
+                label: "estimate".into(),
+                points: at(&|x| x.estimate),
+                shade: None,
+            },
+            Curve {
+                label: "95 % upper bound".into(),
+                points: at(&|x| x.ci95[1]),
+                shade: None,
+            },
+            Curve {
+                label: "95 % lower bound".into(),
+                points: at(&|x| x.ci95[0]),
+                shade: None,
+            },
+        ];
+        let mut chart = Chart::new(
+            &format!("P({}): running estimate", e.key),
+            "cases",
+            "probability",
+            curves,
+        );
+        chart.include_zero = true;
+        let stem = format!("convergence-{}", e.key);
+        for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+            dir.claim(&f)?;
+        }
+        save(&dir.path().join(stem), &chart)?;
+    }
+    Ok(())
+}
