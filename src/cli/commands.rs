@@ -473,7 +473,9 @@ pub fn diff_command(a: DiffArgs) -> Result<ExitCode, Error> {
 
 /// `modes`.
 pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
-    use launcher::output::modes::{modes_text, scan_csv, scan_figure, write_state_space};
+    use launcher::output::modes::{
+        modes_json, modes_text, scan_csv, scan_figure, write_state_space,
+    };
     use launcher::studies::modes::{linearise, travel_scan};
     let case = a.case.load()?;
     let model = a.model.info()?;
@@ -487,14 +489,7 @@ pub fn modes_command(a: ModesArgs) -> Result<ExitCode, Error> {
         Some(n) => Some(travel_scan(&case, model, n)?),
         None => None,
     };
-    let mut json = serde_json::to_value(&lin.modes).expect("modes serialise");
-    if let Some(scan) = &scan {
-        json["travel_scan"] = serde_json::json!(scan
-            .iter()
-            .map(|(x, f)| serde_json::json!({ "xi2_m": x, "frequencies_hz": f }))
-            .collect::<Vec<_>>());
-    }
-    let json = serde_json::to_string_pretty(&json).expect("serialises");
+    let json = modes_json(&lin, scan.as_deref());
     if let Some(dir) = &dir {
         write_case(dir, &case, &a.case, model)?;
         dir.write("modes.json", json.as_bytes())?;

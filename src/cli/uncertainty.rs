@@ -17,9 +17,7 @@ use launcher::case::keys::{describe, CASE_KEYS};
 use launcher::error::Error;
 use launcher::model::ModelInfo;
 use launcher::output::files::{print, read_text, OutputDir};
-use launcher::output::montecarlo::{
-    convergence, estimate_text, histograms, probabilities, quantiles, Layout,
-};
+use launcher::output::montecarlo::{convergence, histograms, summary, summary_text, Layout};
 use launcher::output::plots::{save, Chart, Curve, Mark};
 use launcher::studies::criteria::{criterion, criterion_names, Criterion, EVENTS};
 use launcher::studies::distributions::{self, Correlation, Sampler, Uncertain};
@@ -261,29 +259,9 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
     // The summary, from cases.csv as written.
     let text = read_text(&path)?;
     let tally = layout.tally(&text, (a.n / 200).max(1))?;
-    let mut summary = json!({
-        "n": a.n,
-        "seed": a.seed,
-        "model": model.name,
-        "method": if design.is_some() { "importance" } else { "plain" },
-        "completed": tally.cases,
-        "errors": tally.errors,
-        "distributions": sampler.keys.iter()
-            .map(|k| (k.key.clone(), json!(k.distribution.text())))
-            .collect::<serde_json::Map<_, _>>(),
-        "correlations": description["correlations"].clone(),
-        "probabilities": probabilities(&tally),
-        "events": EVENTS.iter()
-            .map(|e| (e.key.to_string(), json!(e.description)))
-            .collect::<serde_json::Map<_, _>>(),
-    });
-    if let Some(d) = &design {
-        summary["design_point"] = json!(d);
-    } else {
-        summary["quantiles"] = json!(quantiles(&layout, &tally));
-    }
+    let summary = summary(a.n, model.name, &sampler, design.as_ref(), &layout, &tally);
     let summary_json = serde_json::to_string_pretty(&summary).expect("serialises");
-    let text_summary = montecarlo_text(&summary, &layout, &tally, design.as_ref());
+    let text_summary = summary_text(&summary, &layout, &tally, design.as_ref());
     dir.write("summary.json", summary_json.as_bytes())?;
     dir.write("summary.txt", text_summary.as_bytes())?;
     if design.is_none() {
@@ -308,60 +286,6 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         print(&format!("{speed}; wrote {}\n", dir.path().display()))?;
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// The text summary of a Monte Carlo run.
-fn montecarlo_text(
-    summary: &Value,
-    layout: &Layout,
-    tally: &Tally,
-    design: Option<&DesignPoint>,
-) -> String {
-    let mut o = format!(
-        "Monte Carlo: {} cases of the {} model, seed {}, {} sampling ({} launches failed)\n",
-        tally.cases,
-        summary["model"].as_str().unwrap_or_default(),
-        summary["seed"],
-        summary["method"].as_str().unwrap_or_default(),
-        tally.errors
-    );
-    for (key, d) in summary["distributions"].as_object().into_iter().flatten() {
-        o.push_str(&format!("  {key} ~ {}\n", d.as_str().unwrap_or_default()));
-    }
-    if let Some(d) = design {
-        o.push_str(&format!(
-            "design point of `{}`: beta = {:.4} ({}), found in {} launches\n",
-            d.criterion,
-            d.beta,
-            layout
-                .keys
-                .iter()
-                .zip(&d.values)
-                .map(|(k, v)| format!("{k} = {}", launcher::case::values::number(*v)))
-                .collect::<Vec<_>>()
-                .join(", "),
-            d.launches
-        ));
-    }
-    o.push_str("\nprobabilities:\n");
-    for (e, est) in EVENTS.iter().zip(tally.estimates()) {
-        o.push_str(&format!("  {:<22} {}\n", e.key, estimate_text(&est)));
-    }
-    if design.is_none() {
-        let q = quantiles(layout, tally);
-        o.push_str(&format!(
-            "\n{:<34} {:>13} {:>13} {:>13} {:>13} {:>13}\n",
-            "quantiles", "p01", "p05", "p50", "p95", "p99"
-        ));
-        for (key, qs) in &q {
-            o.push_str(&format!("  {key:<32}"));
-            for name in ["p01", "p05", "p50", "p95", "p99"] {
-                o.push_str(&format!(" {:>13.6e}", qs[name]));
-            }
-            o.push('\n');
-        }
-    }
-    o
 }
 
 /// `limit`.

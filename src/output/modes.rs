@@ -9,6 +9,19 @@ use crate::error::Error;
 use crate::model::ModelInfo;
 use crate::studies::modes::{Linearisation, StateSpace};
 
+/// The modes as JSON ({`coordinates`, `frequencies_hz`, `damping_ratios`, `modes`,
+/// `dominant`, `static_state`, `at_travel_m`}), with the travel scan if one was made.
+pub fn modes_json(lin: &Linearisation, scan: Option<&[(f64, Vec<f64>)]>) -> String {
+    let mut json = serde_json::to_value(&lin.modes).expect("modes serialise");
+    if let Some(scan) = scan {
+        json["travel_scan"] = serde_json::json!(scan
+            .iter()
+            .map(|(x, f)| serde_json::json!({ "xi2_m": x, "frequencies_hz": f }))
+            .collect::<Vec<_>>());
+    }
+    serde_json::to_string_pretty(&json).expect("serialises")
+}
+
 /// The modes in words: a line per mode with its frequency, damping ratio and dominant
 /// coordinate.
 pub fn modes_text(lin: &Linearisation, model: &ModelInfo) -> String {

@@ -9,13 +9,16 @@
 
 use std::collections::BTreeMap;
 
+use serde_json::{json, Value};
+
 use super::files::OutputDir;
 use super::plots::{save, save_histogram, Chart, Curve, Histogram, Mark};
 use super::quantities::{cell, SUMMARY, VERDICTS};
 use super::tables::csv_line;
 use crate::error::Error;
 use crate::studies::criteria::{CRITERIA, EVENTS};
-use crate::studies::montecarlo::{Drawn, Estimate, Tally, QUANTILES};
+use crate::studies::distributions::Sampler;
+use crate::studies::montecarlo::{DesignPoint, Drawn, Estimate, Tally, QUANTILES};
 
 /// The columns of `cases.csv`.
 pub struct Layout {
@@ -299,4 +302,95 @@ pub fn convergence(dir: &OutputDir, tally: &Tally) -> Result<(), Error> {
         save(&dir.path().join(stem), &chart)?;
     }
     Ok(())
+}
+
+/// The summary of a run: {`n`, `seed`, `model`, `method`, `completed`, `errors`,
+/// `distributions`, `correlations`, `probabilities`, `events`, and `quantiles` (plain
+/// sampling) or `design_point` (importance sampling)}.
+pub fn summary(
+    n: u64,
+    model: &str,
+    sampler: &Sampler,
+    design: Option<&DesignPoint>,
+    layout: &Layout,
+    tally: &Tally,
+) -> Value {
+    let mut summary = json!({
+        "n": n,
+        "seed": sampler.seed,
+        "model": model,
+        "method": if design.is_some() { "importance" } else { "plain" },
+        "completed": tally.cases,
+        "errors": tally.errors,
+        "distributions": sampler.keys.iter()
+            .map(|k| (k.key.clone(), json!(k.distribution.text())))
+            .collect::<serde_json::Map<_, _>>(),
+        "correlations": sampler.correlations.iter()
+            .map(|c| json!({ "keys": [c.first, c.second], "rho": c.rho }))
+            .collect::<Vec<_>>(),
+        "probabilities": probabilities(tally),
+        "events": EVENTS.iter()
+            .map(|e| (e.key.to_string(), json!(e.description)))
+            .collect::<serde_json::Map<_, _>>(),
+    });
+    if let Some(d) = design {
+        summary["design_point"] = json!(d);
+    } else {
+        summary["quantiles"] = json!(quantiles(layout, tally));
+    }
+    summary
+}
+
+/// The text summary of a Monte Carlo run.
+pub fn summary_text(
+    summary: &Value,
+    layout: &Layout,
+    tally: &Tally,
+    design: Option<&DesignPoint>,
+) -> String {
+    let mut o = format!(
+        "Monte Carlo: {} cases of the {} model, seed {}, {} sampling ({} launches failed)\n",
+        tally.cases,
+        summary["model"].as_str().unwrap_or_default(),
+        summary["seed"],
+        summary["method"].as_str().unwrap_or_default(),
+        tally.errors
+    );
+    for (key, d) in summary["distributions"].as_object().into_iter().flatten() {
+        o.push_str(&format!("  {key} ~ {}\n", d.as_str().unwrap_or_default()));
+    }
+    if let Some(d) = design {
+        o.push_str(&format!(
+            "design point of `{}`: beta = {:.4} ({}), found in {} launches\n",
+            d.criterion,
+            d.beta,
+            layout
+                .keys
+                .iter()
+                .zip(&d.values)
+                .map(|(k, v)| format!("{k} = {}", crate::case::values::number(*v)))
+                .collect::<Vec<_>>()
+                .join(", "),
+            d.launches
+        ));
+    }
+    o.push_str("\nprobabilities:\n");
+    for (e, est) in EVENTS.iter().zip(tally.estimates()) {
+        o.push_str(&format!("  {:<22} {}\n", e.key, estimate_text(&est)));
+    }
+    if design.is_none() {
+        let q = quantiles(layout, tally);
+        o.push_str(&format!(
+            "\n{:<34} {:>13} {:>13} {:>13} {:>13} {:>13}\n",
+            "quantiles", "p01", "p05", "p50", "p95", "p99"
+        ));
+        for (key, qs) in &q {
+            o.push_str(&format!("  {key:<32}"));
+            for name in ["p01", "p05", "p50", "p95", "p99"] {
+                o.push_str(&format!(" {:>13.6e}", qs[name]));
+            }
+            o.push('\n');
+        }
+    }
+    o
 }

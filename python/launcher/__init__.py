@@ -1,0 +1,275 @@
+"""Dynamic stability of rocket launchers, from symbolically derived equations of motion.
+
+The numbers come from the same Rust library as the ``launcher`` command line, so a result
+here and the CLI's result for the same case are the same numbers. Every function takes the
+launcher's keys as keyword arguments (``rocket_mass=450``, ``ground_stiffness=1e7``; see
+:func:`params`), a model (``"paper"``, ``"complete"``, ``"one-dof"``, see :func:`models`)
+and the solver's settings; bad input raises :class:`ValueError` with the CLI's message.
+
+>>> import launcher
+>>> launch = launcher.simulate(rocket_mass=300)
+>>> launch.summary["exit_time_s"]          # the CLI's JSON keys
+>>> launch.series.plot(x="t_s", y="xi3_m")  # the CLI's CSV columns
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+
+import numpy as np
+import pandas as pd
+
+from . import _native
+
+__version__ = _native.__version__
+
+__all__ = [
+    "Launch",
+    "MonteCarloResult",
+    "limit",
+    "models",
+    "modes",
+    "montecarlo",
+    "parameters",
+    "params",
+    "sensitivity",
+    "simulate",
+    "sweep",
+]
+
+ThrustTable = Union[str, "os.PathLike[str]", pd.DataFrame, np.ndarray, Sequence[Sequence[float]], None]
+Cases = Union[pd.DataFrame, Iterable[Mapping[str, float]]]
+
+
+def _thrust_csv(table: ThrustTable) -> Optional[str]:
+    """A thrust table as the CSV text the library reads: a path, or (t [s], F [N]) rows."""
+    if table is None:
+        return None
+    if isinstance(table, (str, os.PathLike)):
+        try:
+            with open(table, encoding="utf-8") as f:
+                return f.read()
+        except OSError as e:
+            raise ValueError(f"thrust_table: {e}") from None
+    rows = np.asarray(table.to_numpy() if isinstance(table, pd.DataFrame) else table, dtype=float)
+    if rows.ndim != 2 or rows.shape[1] != 2:
+        raise ValueError(f"thrust_table: expected rows of (t [s], F [N]), got shape {rows.shape}")
+    return "t_s,thrust_n\n" + "".join(f"{t!r},{f!r}\n" for t, f in rows.tolist())
+
+
+def _options(
+    model: str = "paper",
+    *,
+    ramp_modes: Optional[int] = None,
+    thrust_table: ThrustTable = None,
+    rtol: Optional[float] = None,
+    atol: Optional[float] = None,
+    t_max: Optional[float] = None,
+    contact: Optional[str] = None,
+    after_lift_off: Optional[str] = None,
+    allow_implausible: bool = False,
+    **params: float,
+) -> dict:
+    values = []
+    for key, value in params.items():
+        try:
+            values.append((key, float(value)))
+        except (TypeError, ValueError):
+            raise ValueError(f"parameter `{key}`: {value!r} is not a number") from None
+    return {
+        "model": str(model),
+        "ramp_modes": ramp_modes,
+        "params": values,
+        "thrust_csv": _thrust_csv(thrust_table),
+        "rtol": rtol,
+        "atol": atol,
+        "t_max": t_max,
+        "contact": contact,
+        "after_lift_off": after_lift_off,
+        "allow_implausible": bool(allow_implausible),
+    }
+
+
+def _table(text: str) -> pd.DataFrame:
+    """A table of the library's CSV: verdicts as nullable booleans, an empty error as ''."""
+    frame = pd.read_csv(io.StringIO(text), keep_default_na=False, na_values=[""])
+    flags = ("stable", "ramp_within_allowable", "tip_rising_at_exit", "lift_off",
+             "tip_exceeds_allowable", "unstable", "any_verdict_fails")
+    # Numbers as float64 whatever a chunk holds (a column of whole numbers reads as int).
+    for column in frame.columns:
+        if column not in flags and column not in ("case", "error"):
+            frame[column] = frame[column].astype(float)
+    for column in flags:
+        if column in frame:
+            frame[column] = frame[column].map({True: True, False: False, "true": True,
+                                               "false": False}).astype("boolean")
+    if "error" in frame:
+        errors = frame["error"].astype(object)
+        frame["error"] = errors.where(errors.notna(), "").astype(str)
+    return frame
+
+
+@dataclass
+class Launch:
+    """One launch: ``summary`` (the CLI's JSON summary as a dict) and ``series`` (the
+    CLI's ``series.csv`` as a DataFrame, one row per output step)."""
+
+    summary: dict
+    series: pd.DataFrame
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return (f"Launch(model={s['model']!r}, exit_time_s={s['exit_time_s']}, "
+                f"stable={s['stable']}, ramp_within_allowable={s['ramp_within_allowable']}, "
+                f"series={len(self.series)} rows)")
+
+
+def simulate(
+    model: str = "paper",
+    *,
+    thrust_table: ThrustTable = None,
+    rtol: Optional[float] = None,
+    atol: Optional[float] = None,
+    output_step: Optional[float] = 1e-4,
+    **params: Any,
+) -> Launch:
+    """Simulate one launch and judge its stability.
+
+    ``thrust_table``: a CSV file of t [s], F [N] or an array of such rows (replaces the
+    paper's fit). ``output_step``: the series' time step [s] (None: no series). Other
+    keywords: ``ramp_modes``, ``t_max``, ``contact`` ("bilateral" or "unilateral"),
+    ``after_lift_off`` ("continue" or "stop"), ``allow_implausible``, and any key of
+    :func:`params`.
+    """
+    options = _options(model, thrust_table=thrust_table, rtol=rtol, atol=atol, **params)
+    summary, columns, rows = _native.simulate_case(options, output_step)
+    return Launch(json.loads(summary), pd.DataFrame(rows, columns=columns))
+
+
+def _cases_frame(cases: Cases) -> pd.DataFrame:
+    frame = cases if isinstance(cases, pd.DataFrame) else pd.DataFrame(list(cases))
+    for column in frame.columns:
+        if not pd.api.types.is_numeric_dtype(frame[column]):
+            raise ValueError(f"parameter `{column}`: the cases' values must be numbers")
+    return frame
+
+
+def _sweep_chunk(options: dict, columns: list, values: list, first_index: int) -> pd.DataFrame:
+    """Launch one chunk of cases (a Dask task calls this on a worker)."""
+    return _table(_native.sweep_cases(options, columns, values, first_index))
+
+
+def sweep(cases: Cases, model: str = "paper", **options: Any) -> pd.DataFrame:
+    """Launch every case, in parallel in Rust with the GIL released.
+
+    ``cases``: a DataFrame or a list of dicts, one case per row, columns named by keys (a
+    missing value keeps the base value). ``options``: as for :func:`simulate` (keys given
+    here set the base case). Returns the CLI's ``summary.csv`` as a DataFrame: ``case``,
+    the case's columns, every summary quantity and verdict, and ``error`` ('' when the
+    launch ran).
+    """
+    frame = _cases_frame(cases)
+    opts = _options(model, **options)
+    values = frame.to_numpy(dtype=float).tolist()
+    return _sweep_chunk(opts, [str(c) for c in frame.columns], values, 0)
+
+
+def models() -> pd.DataFrame:
+    """The generated models: name, family, variant, coordinates, title."""
+    return pd.DataFrame(json.loads(_native.models()))
+
+
+def parameters(model: str = "paper", **options: Any) -> pd.DataFrame:
+    """Every key of a model: key, value (for the case given), unit, description, and whether
+    it is derived from other keys."""
+    return pd.DataFrame(json.loads(_native.parameters(_options(model, **options))))
+
+
+def params(model: str = "paper", **options: Any) -> dict:
+    """The values of every key of a model, ``{key: value}``, for the case given."""
+    return {row["key"]: row["value"] for row in json.loads(_native.parameters(_options(model, **options)))}
+
+
+def modes(
+    model: str = "paper",
+    *,
+    at_travel: Optional[float] = None,
+    travel_scan: Optional[int] = None,
+    **options: Any,
+) -> dict:
+    """Natural frequencies, mode shapes and damping ratios about the static state with the
+    rocket held at ``at_travel`` [m] (the CLI's ``modes --json``)."""
+    return json.loads(_native.modes(_options(model, **options), at_travel, travel_scan))
+
+
+def sensitivity(model: str = "paper", **options: Any) -> dict:
+    """The exact derivative of every outcome with respect to every key (the CLI's
+    ``sensitivity --json``: ``parameters``, ``outcomes``, ``derivatives``, ``elasticities``)."""
+    return json.loads(_native.sensitivity(_options(model, **options)))
+
+
+def limit(
+    key: str,
+    lo: float,
+    hi: float,
+    criterion: str,
+    *,
+    grid: int = 21,
+    log: bool = False,
+    model: str = "paper",
+    **options: Any,
+) -> dict:
+    """The value of ``key`` in [lo, hi] where ``criterion`` ("stable",
+    "ramp_within_allowable", "tip_rising_at_exit") flips (the CLI's ``limit --json``)."""
+    return json.loads(_native.limit(_options(model, **options), key, float(lo), float(hi),
+                                    criterion, int(grid), bool(log)))
+
+
+@dataclass
+class MonteCarloResult:
+    """A Monte Carlo run: ``summary`` (the CLI's ``summary.json``) and ``cases`` (its
+    ``cases.csv``)."""
+
+    summary: dict
+    cases: pd.DataFrame
+
+
+def _uncertainty(distributions: Mapping[str, str], correlations: Any) -> tuple:
+    dists = [(str(k), str(v)) for k, v in dict(distributions).items()]
+    if correlations is None:
+        pairs = []
+    elif isinstance(correlations, Mapping):
+        pairs = [(str(a), str(b), float(r)) for (a, b), r in correlations.items()]
+    else:
+        pairs = [(str(a), str(b), float(r)) for a, b, r in correlations]
+    return dists, pairs
+
+
+def montecarlo(
+    distributions: Mapping[str, str],
+    n: int = 1000,
+    *,
+    seed: int = 1,
+    correlations: Any = None,
+    importance: Optional[str] = None,
+    model: str = "paper",
+    **options: Any,
+) -> MonteCarloResult:
+    """Sample uncertain keys: ``distributions`` maps keys to ``"normal(mean,sd)"``,
+    ``"lognormal(median,sigma)"``, ``"uniform(lo,hi)"`` or ``"truncnormal(mean,sd,lo,hi)"``;
+    ``correlations`` maps ``(key1, key2)`` to rho (Gaussian copula); ``importance`` names a
+    criterion whose small failure probability is estimated by importance sampling. Case i of
+    seed S is the CLI's case i of seed S."""
+    if int(n) < 1:
+        raise ValueError(f"n must be at least 1 (got {n})")
+    opts = _options(model, **options)
+    dists, pairs = _uncertainty(distributions, correlations)
+    design = (_native.montecarlo_design(opts, dists, pairs, int(seed), importance)
+              if importance else None)
+    text = _native.montecarlo_cases(opts, dists, pairs, int(seed), design, 0, int(n))
+    summary = _native.montecarlo_summary(opts, dists, pairs, int(seed), design, text, int(n))
+    return MonteCarloResult(json.loads(summary), _table(text))

@@ -1,0 +1,442 @@
+//! `launcher._native`: the library's commands for Python. Every function takes the case as
+//! an options dict (model, parameters, thrust table, solver settings), releases the GIL while
+//! it launches, and returns what the command line prints: JSON text, CSV text or arrays, so
+//! that a Python result and a CLI result of the same case hold the same numbers. The
+//! `launcher` package wraps these in numpy and pandas.
+
+// The Python signatures are flat keyword lists, as Python callers write them.
+#![allow(clippy::too_many_arguments)]
+
+use numpy::PyArray2;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use rayon::prelude::*;
+
+use launcher::case::keys::{describe, model_keys};
+use launcher::error::Error;
+use launcher::launch::{AfterLiftOff, ContactModel, Settings};
+use launcher::model::{registry, Default, ModelInfo};
+use launcher::output::montecarlo::{summary, Layout};
+use launcher::output::tables::{csv_line, summary_header, summary_row};
+use launcher::studies::criteria::{criterion, criterion_names};
+use launcher::studies::distributions::{Correlation, Sampler, Uncertain};
+use launcher::studies::montecarlo::{design_point, DesignPoint, MonteCarlo};
+use launcher::{simulate, Case};
+
+/// A library error as Python's ValueError, with the command line's message.
+fn value_error(e: Error) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// What every call takes: the model, the case and the solver.
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+struct Options {
+    model: String,
+    ramp_modes: Option<usize>,
+    params: Vec<(String, f64)>,
+    thrust_csv: Option<String>,
+    rtol: Option<f64>,
+    atol: Option<f64>,
+    t_max: Option<f64>,
+    contact: Option<String>,
+    after_lift_off: Option<String>,
+    allow_implausible: bool,
+}
+
+/// The resolved inputs of a call.
+struct Inputs {
+    case: Case,
+    model: &'static ModelInfo,
+    settings: Settings,
+}
+
+impl Options {
+    fn inputs(&self, output_step: Option<f64>) -> Result<Inputs, Error> {
+        let model = registry::resolve(&self.model, self.ramp_modes)?;
+        let mut case = Case::from_texts(None, &[], self.thrust_csv.as_deref())?;
+        for (k, v) in &self.params {
+            case = case.with(k, *v)?;
+        }
+        let mut settings = Settings {
+            output_step,
+            allow_implausible: self.allow_implausible,
+            ..Settings::default()
+        };
+        if let Some(r) = self.rtol {
+            settings.rtol = r;
+        }
+        if let Some(a) = self.atol {
+            settings.atol = a;
+        }
+        if let Some(t) = self.t_max {
+            settings.t_max = t;
+        }
+        settings.contact = match self.contact.as_deref() {
+            None | Some("bilateral") => ContactModel::Bilateral,
+            Some("unilateral") => ContactModel::Unilateral,
+            Some(other) => {
+                return Err(Error::usage(
+                    "contact",
+                    format!("contact = {other:?}: expected \"bilateral\" or \"unilateral\""),
+                ))
+            }
+        };
+        settings.after_lift_off = match self.after_lift_off.as_deref() {
+            None | Some("continue") => AfterLiftOff::Continue,
+            Some("stop") => AfterLiftOff::Stop,
+            Some(other) => {
+                return Err(Error::usage(
+                    "after_lift_off",
+                    format!("after_lift_off = {other:?}: expected \"stop\" or \"continue\""),
+                ))
+            }
+        };
+        settings.check()?;
+        case.for_model(model)?;
+        Ok(Inputs {
+            case,
+            model,
+            settings,
+        })
+    }
+}
+
+/// One launch: (the summary as JSON, the series' column keys, the series as rows).
+#[pyfunction]
+#[pyo3(signature = (options, output_step))]
+fn simulate_case<'py>(
+    py: Python<'py>,
+    options: Options,
+    output_step: Option<f64>,
+) -> PyResult<(String, Vec<String>, Bound<'py, PyArray2<f64>>)> {
+    let inputs = options.inputs(output_step).map_err(value_error)?;
+    let launch = py
+        .detach(|| simulate(&inputs.case, inputs.model, &inputs.settings))
+        .map_err(value_error)?;
+    let summary = serde_json::to_string(&launch.summary).expect("a summary serialises");
+    let columns = launch
+        .series
+        .columns
+        .iter()
+        .map(|c| c.key.clone())
+        .collect();
+    let rows = if launch.series.rows.is_empty() {
+        PyArray2::zeros(py, [0, launch.series.columns.len()], false)
+    } else {
+        PyArray2::from_vec2(py, &launch.series.rows).expect("rows of equal length")
+    };
+    Ok((summary, columns, rows))
+}
+
+/// Launch many cases in parallel: `columns` names the keys, each row of `values` one case
+/// (NaN: the base value). Returns the sweep's CSV table, case indices from `first_index`.
+#[pyfunction]
+#[pyo3(signature = (options, columns, values, first_index))]
+fn sweep_cases(
+    py: Python<'_>,
+    options: Options,
+    columns: Vec<String>,
+    values: Vec<Vec<f64>>,
+    first_index: u64,
+) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    for k in &columns {
+        if describe(k).is_none() {
+            return Err(value_error(Error::Parameter {
+                key: k.clone(),
+                reason: "unknown key (a column of the cases)".into(),
+            }));
+        }
+    }
+    let text = py.detach(|| {
+        let rows: Vec<String> = values
+            .par_iter()
+            .enumerate()
+            .map(|(i, row)| {
+                let result = columns
+                    .iter()
+                    .zip(row)
+                    .filter(|(_, v)| !v.is_nan())
+                    .try_fold(inputs.case.clone(), |c, (k, v)| c.with(k, *v))
+                    .and_then(|c| simulate(&c, inputs.model, &inputs.settings));
+                csv_line(&summary_row(
+                    first_index as usize + i,
+                    row,
+                    result.as_ref().map(|l| &l.summary),
+                ))
+            })
+            .collect();
+        let mut text = csv_line(&summary_header(&columns));
+        for r in rows {
+            text.push_str(&r);
+        }
+        text
+    });
+    Ok(text)
+}
+
+/// Every key of a model with its value for the case, unit, meaning and whether it is derived.
+#[pyfunction]
+#[pyo3(signature = (options,))]
+fn parameters(options: Options) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    let mc = inputs.case.for_model(inputs.model).map_err(value_error)?;
+    let rows: Vec<serde_json::Value> = model_keys(inputs.model)
+        .iter()
+        .map(|p| {
+            serde_json::json!({
+                "key": p.key,
+                "value": mc.resolved.get(p.key),
+                "unit": p.unit,
+                "description": p.description,
+                "derived": matches!(p.default, Default::Derived(_)) && inputs.case.values.get(p.key).is_none(),
+            })
+        })
+        .collect();
+    Ok(serde_json::to_string(&rows).expect("serialises"))
+}
+
+/// The natural modes as the `modes --json` command prints them.
+#[pyfunction]
+#[pyo3(signature = (options, at_travel, travel_scan))]
+fn modes(
+    py: Python<'_>,
+    options: Options,
+    at_travel: Option<f64>,
+    travel_scan: Option<usize>,
+) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    py.detach(|| {
+        let lin = launcher::studies::modes::linearise(&inputs.case, inputs.model, at_travel)?;
+        let scan = travel_scan
+            .map(|n| launcher::studies::modes::travel_scan(&inputs.case, inputs.model, n))
+            .transpose()?;
+        Ok(launcher::output::modes::modes_json(&lin, scan.as_deref()))
+    })
+    .map_err(value_error)
+}
+
+/// The sensitivities as the `sensitivity --json` command prints them.
+#[pyfunction]
+#[pyo3(signature = (options,))]
+fn sensitivity(py: Python<'_>, options: Options) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    py.detach(|| launcher::launch::sensitivities(&inputs.case, inputs.model, &inputs.settings))
+        .map(|s| launcher::output::sensitivity::json(&s))
+        .map_err(value_error)
+}
+
+/// Where a verdict flips, as the `limit --json` command prints it.
+#[pyfunction]
+#[pyo3(signature = (options, key, lo, hi, criterion_name, grid, log))]
+fn limit(
+    py: Python<'_>,
+    options: Options,
+    key: String,
+    lo: f64,
+    hi: f64,
+    criterion_name: String,
+    grid: usize,
+    log: bool,
+) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    let (key, range) =
+        launcher::studies::limit::parse_range(&format!("{key}={lo}:{hi}")).map_err(value_error)?;
+    let criterion = find_criterion(&criterion_name)?;
+    py.detach(|| {
+        launcher::studies::limit::LimitSearch {
+            base: &inputs.case,
+            model: inputs.model,
+            settings: &inputs.settings,
+            key: &key,
+            range,
+            criterion,
+            grid,
+            log,
+        }
+        .run(1e-9)
+    })
+    .map(|l| serde_json::to_string(&l).expect("serialises"))
+    .map_err(value_error)
+}
+
+fn find_criterion(name: &str) -> PyResult<&'static launcher::studies::criteria::Criterion> {
+    criterion(name).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "criterion {name:?}: unknown; known: {}",
+            criterion_names().join(", ")
+        ))
+    })
+}
+
+fn sampler(
+    distributions: &[(String, String)],
+    correlations: &[(String, String, f64)],
+    seed: u64,
+    model: &ModelInfo,
+) -> PyResult<Sampler> {
+    let keys = distributions
+        .iter()
+        .map(|(k, d)| {
+            let u = Uncertain::new(k, d)?;
+            if model.parameter(k).is_none()
+                && !launcher::case::keys::CASE_KEYS.iter().any(|c| c.key == k)
+            {
+                return Err(Error::Parameter {
+                    key: k.clone(),
+                    reason: format!("the {} model does not use this key", model.name),
+                });
+            }
+            Ok(u)
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(value_error)?;
+    let correlations = correlations
+        .iter()
+        .map(|(a, b, rho)| Correlation::parse(&format!("{a},{b}={rho}")))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(value_error)?;
+    Sampler::new(keys, correlations, seed).map_err(value_error)
+}
+
+/// The design point of a criterion for importance sampling, as JSON.
+#[pyfunction]
+#[pyo3(signature = (options, distributions, correlations, seed, criterion_name))]
+fn montecarlo_design(
+    py: Python<'_>,
+    options: Options,
+    distributions: Vec<(String, String)>,
+    correlations: Vec<(String, String, f64)>,
+    seed: u64,
+    criterion_name: String,
+) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    let sampler = sampler(&distributions, &correlations, seed, inputs.model)?;
+    let criterion = find_criterion(&criterion_name)?;
+    let run = MonteCarlo {
+        base: &inputs.case,
+        model: inputs.model,
+        settings: &inputs.settings,
+        sampler: &sampler,
+        shift: None,
+    };
+    py.detach(|| design_point(&run, criterion))
+        .map(|d| serde_json::to_string(&d).expect("serialises"))
+        .map_err(value_error)
+}
+
+fn design(json: Option<&str>) -> PyResult<Option<DesignPoint>> {
+    json.map(|j| {
+        serde_json::from_str(j)
+            .map_err(|e| PyValueError::new_err(format!("design point: not valid JSON ({e})")))
+    })
+    .transpose()
+}
+
+/// Cases `start..end` of a Monte Carlo run: the header and rows of `cases.csv`.
+#[pyfunction]
+#[pyo3(signature = (options, distributions, correlations, seed, design_json, start, end))]
+fn montecarlo_cases(
+    py: Python<'_>,
+    options: Options,
+    distributions: Vec<(String, String)>,
+    correlations: Vec<(String, String, f64)>,
+    seed: u64,
+    design_json: Option<String>,
+    start: u64,
+    end: u64,
+) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    let sampler = sampler(&distributions, &correlations, seed, inputs.model)?;
+    let design = design(design_json.as_deref())?;
+    let layout = Layout {
+        keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
+        weighted: design.is_some(),
+    };
+    let run = MonteCarlo {
+        base: &inputs.case,
+        model: inputs.model,
+        settings: &inputs.settings,
+        sampler: &sampler,
+        shift: design.as_ref().map(|d| d.scores.as_slice()),
+    };
+    let text = py.detach(|| {
+        let mut text = csv_line(&layout.header());
+        run.run(start..end.max(start), 1024, |block| {
+            for d in &block {
+                text.push_str(&layout.row(d));
+            }
+            Ok(())
+        })
+        .map(|_| text)
+    });
+    text.map_err(value_error)
+}
+
+/// The summary of a Monte Carlo run from its complete `cases.csv` text, as JSON.
+#[pyfunction]
+#[pyo3(signature = (options, distributions, correlations, seed, design_json, cases_csv, n))]
+fn montecarlo_summary(
+    options: Options,
+    distributions: Vec<(String, String)>,
+    correlations: Vec<(String, String, f64)>,
+    seed: u64,
+    design_json: Option<String>,
+    cases_csv: String,
+    n: u64,
+) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    let sampler = sampler(&distributions, &correlations, seed, inputs.model)?;
+    let design = design(design_json.as_deref())?;
+    let layout = Layout {
+        keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
+        weighted: design.is_some(),
+    };
+    let tally = layout
+        .tally(&cases_csv, (n / 200).max(1))
+        .map_err(value_error)?;
+    let s = summary(
+        n,
+        inputs.model.name,
+        &sampler,
+        design.as_ref(),
+        &layout,
+        &tally,
+    );
+    Ok(serde_json::to_string(&s).expect("serialises"))
+}
+
+/// The generated models: name, family, variant, coordinates, title.
+#[pyfunction]
+fn models() -> String {
+    let rows: Vec<serde_json::Value> = registry::models()
+        .iter()
+        .map(|m| {
+            serde_json::json!({
+                "name": m.name,
+                "family": m.family,
+                "variant": m.variant,
+                "coordinates": m.coordinates.iter().map(|c| c.key).collect::<Vec<_>>(),
+                "title": m.title,
+            })
+        })
+        .collect();
+    serde_json::to_string(&rows).expect("serialises")
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(simulate_case, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(parameters, m)?)?;
+    m.add_function(wrap_pyfunction!(modes, m)?)?;
+    m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(limit, m)?)?;
+    m.add_function(wrap_pyfunction!(montecarlo_design, m)?)?;
+    m.add_function(wrap_pyfunction!(montecarlo_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(montecarlo_summary, m)?)?;
+    m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

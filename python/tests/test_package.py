@@ -1,0 +1,115 @@
+"""The package against the CLI on the same cases (identical numbers), and bad input."""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import launcher
+
+
+def test_simulate_gives_the_cli_summary_and_series(cli, tmp_path):
+    launch = launcher.simulate(rocket_mass=300, friction=0.04)
+    out = cli("simulate", "--set", "rocket_mass=300", "--set", "friction=0.04",
+              "--out", tmp_path, "--json")
+    assert launch.summary == json.loads(out.stdout)
+    series = pd.read_csv(tmp_path / "series.csv")
+    assert list(launch.series.columns) == list(series.columns)
+    # The CSV holds each number in shortest round-trip form: equal, not close.
+    assert np.array_equal(launch.series.to_numpy(), series.to_numpy())
+    # A heavier rocket than the reference's 274 kg leaves later.
+    assert launch.summary["exit_time_s"] > launcher.simulate(output_step=None).summary["exit_time_s"]
+
+
+def test_a_thrust_table_as_rows_equals_the_cli_with_the_file(cli, tmp_path):
+    rows = [(0.0, 0.0), (0.01, 30000.0), (0.3, 30000.0), (0.31, 0.0)]
+    path = tmp_path / "thrust.csv"
+    path.write_text("t,F\n" + "".join(f"{t!r},{f!r}\n" for t, f in rows))
+    from_rows = launcher.simulate(thrust_table=np.array(rows), output_step=None)
+    from_file = launcher.simulate(thrust_table=str(path), output_step=None)
+    out = json.loads(cli("simulate", "--thrust-table", path, "--json").stdout)
+    assert from_rows.summary == from_file.summary == out
+    assert from_rows.series.empty
+
+
+def test_sweep_equals_the_cli_sweep_in_case_order(cli, tmp_path):
+    masses, frictions = [250.0, 400.0, 650.0], [0.02, 0.08]
+    cases = [{"rocket_mass": m, "friction": f} for m in masses for f in frictions]
+    table = launcher.sweep(cases)
+    cli("sweep", "--vary", "rocket_mass=250,400,650", "--vary", "friction=0.02,0.08",
+        "--out", tmp_path)
+    expected = launcher._table((tmp_path / "summary.csv").read_text())
+    pd.testing.assert_frame_equal(table, expected)
+    assert list(table["case"]) == list(range(6))
+    assert (table["error"] == "").all()
+    # A DataFrame of cases gives the same table.
+    pd.testing.assert_frame_equal(launcher.sweep(pd.DataFrame(cases)), table)
+
+
+def test_a_failed_case_carries_its_error_and_the_others_run():
+    table = launcher.sweep([{"rocket_mass": 300}, {"rocket_mass": -5}, {"rocket_mass": 500}])
+    assert table["error"][0] == "" and table["error"][2] == ""
+    assert "rocket_mass" in table["error"][1] and "positive" in table["error"][1]
+    assert table["exit_time_s"].isna().tolist() == [False, True, False]
+
+
+def test_modes_sensitivity_limit_and_montecarlo_equal_the_cli(cli, tmp_path):
+    assert launcher.modes(at_travel=3.0) == json.loads(
+        cli("modes", "--at-travel", "3", "--json").stdout)
+    assert launcher.sensitivity(model="one-dof") == json.loads(
+        cli("sensitivity", "--model", "one-dof", "--json").stdout)
+    lim = launcher.limit("ramp_length", 4, 12, "ramp_within_allowable", grid=9)
+    assert lim == json.loads(cli("limit", "--vary", "ramp_length=4:12", "--criterion",
+                                 "ramp_within_allowable", "--grid", "9", "--json").stdout)
+    assert 8.4 < lim["value"] < 8.6
+    dists = {"rocket_mass": "lognormal(274,0.5)", "thrust_scale": "normal(1,0.05)"}
+    run = launcher.montecarlo(dists, 300, seed=4)
+    cli("montecarlo", "--dist", "rocket_mass=lognormal(274,0.5)", "--dist",
+        "thrust_scale=normal(1,0.05)", "--n", "300", "--seed", "4", "--out", tmp_path)
+    assert run.summary == json.loads((tmp_path / "summary.json").read_text())
+    pd.testing.assert_frame_equal(run.cases, launcher._table((tmp_path / "cases.csv").read_text()))
+
+
+def test_params_models_and_parameters():
+    p = launcher.params()
+    assert p["rocket_mass"] == 274.0 and p["ramp_length"] == 6.3
+    assert launcher.params(rocket_mass=500)["rocket_mass"] == 500.0
+    table = launcher.parameters("complete")
+    assert {"key", "value", "unit", "description", "derived"} <= set(table.columns)
+    assert table.set_index("key").loc["chassis_pitch_inertia", "derived"]
+    assert not launcher.parameters("complete", chassis_pitch_inertia=3e4).set_index("key").loc[
+        "chassis_pitch_inertia", "derived"]
+    assert "paper" in set(launcher.models()["name"])
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: launcher.simulate(rocket_mas=3), "parameter `rocket_mas`: unknown key"),
+        (lambda: launcher.simulate(rocket_mass=-1), "parameter `rocket_mass`: must be positive"),
+        (lambda: launcher.simulate(rocket_mass="heavy"), "parameter `rocket_mass`: 'heavy' is not a number"),
+        (lambda: launcher.simulate(rtol=1e-20), "--rtol must lie in"),
+        (lambda: launcher.simulate(contact="sticky"), "contact = \"sticky\""),
+        (lambda: launcher.simulate(model="nope"), "nope"),
+        (lambda: launcher.simulate(thrust_table=[[0, 1, 2]]), "thrust_table: expected rows"),
+        (lambda: launcher.simulate(thrust_table="/no/such/file.csv"), "thrust_table"),
+        (lambda: launcher.sweep([{"rocket_mas": 3}]), "parameter `rocket_mas`"),
+        (lambda: launcher.sweep([{"rocket_mass": "x"}]), "must be numbers"),
+        (lambda: launcher.limit("ramp_length", 9, 4, "stable"), "LO < HI"),
+        (lambda: launcher.limit("ramp_length", 4, 9, "steady"), "unknown"),
+        (lambda: launcher.montecarlo({"rocket_mass": "normal(1)"}), "takes 2 numbers"),
+        (lambda: launcher.montecarlo({"rocket_mass": "normal(274,1)"}, 0), "n must be at least 1"),
+    ],
+)
+def test_bad_input_raises_value_error_with_the_cli_message(call, message):
+    with pytest.raises(ValueError) as e:
+        call()
+    assert message in str(e.value)
+
+
+def test_the_cli_message_is_the_same(cli):
+    out = cli("simulate", "--set", "rocket_mass=-1", check=False)
+    with pytest.raises(ValueError) as e:
+        launcher.simulate(rocket_mass=-1)
+    assert out.returncode == 1 and str(e.value) in out.stderr
