@@ -20,6 +20,7 @@ fn main() -> ExitCode {
         Command::Sensitivity(a) => a.json,
         Command::Montecarlo(a) => a.json,
         Command::Limit(a) => a.json,
+        Command::Salvo(a) => a.json,
         _ => false,
     };
     let result = match cli.command {
@@ -33,6 +34,7 @@ fn main() -> ExitCode {
         Command::Sensitivity(a) => sensitivity_command(a),
         Command::Montecarlo(a) => cli::uncertainty::montecarlo_command(a),
         Command::Limit(a) => cli::uncertainty::limit_command(a),
+        Command::Salvo(a) => cli::salvo::salvo_command(a),
         Command::Models => models_command(),
     };
     match result {

@@ -1255,3 +1255,146 @@ fn limit_finds_where_a_verdict_flips_and_draws_its_margin() {
         assert!(dir.join(f).exists(), "{f} missing");
     }
 }
+
+#[test]
+fn salvo_reports_every_rocket_and_the_whole_salvo() {
+    let dir = temp_dir("salvo");
+    let damped = ["--set", "ramp_damping=1e-4", "--set", "ground_damping=2e4"];
+    let mut args = vec!["salvo", "--rockets", "3", "--interval", "0.5", "--json"];
+    args.extend(damped);
+    args.extend(["--out", p(&dir), "--plot"]);
+    let o = launcher(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = json(&o);
+    let rockets = s["rockets"].as_array().unwrap();
+    assert_eq!(rockets.len(), 3);
+    for (k, r) in rockets.iter().enumerate() {
+        for key in [
+            "release_time_s",
+            "exit_time_s",
+            "exit_speed_m_s",
+            "tip_deflection_at_exit_m",
+            "tip_velocity_at_exit_m_s",
+            "ramp_angle_at_exit_rad",
+            "ramp_rate_at_exit_rad_s",
+            "min_ground_compression_a_m",
+            "min_ground_compression_d_m",
+        ] {
+            assert!(r[key].is_number(), "rocket {k}: {key} in {r}");
+        }
+        let exit = r["exit_time_s"].as_f64().unwrap();
+        assert!(
+            (0.5 * k as f64 + 0.19..0.5 * k as f64 + 0.21).contains(&exit),
+            "{r}"
+        );
+        // The unfired rockets ride at the pivot.
+        assert_eq!(r["riding_mass_kg"], 274.0 * (2 - k) as f64);
+    }
+    for key in [
+        "stable",
+        "min_ground_compression_a_m",
+        "min_ground_compression_d_m",
+        "max_abs_tip_deflection_m",
+    ] {
+        assert!(!s[key].is_null(), "{key}");
+    }
+    assert_eq!(s["stable"], true);
+    // The series covers the whole salvo, ending one interval after the last exit.
+    let series = std::fs::read_to_string(dir.join("series.csv")).unwrap();
+    let last: f64 = series
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((last - (rockets[2]["exit_time_s"].as_f64().unwrap() + 0.5)).abs() < 2e-4);
+    for f in [
+        "salvo.json",
+        "salvo.txt",
+        "salvo-tip.png",
+        "salvo-ground.svg",
+        "launcher.toml",
+    ] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+    // The interval scan names intervals to avoid and the natural periods.
+    let mut scan = vec![
+        "salvo",
+        "--rockets",
+        "3",
+        "--interval-scan",
+        "0.3:0.8:26",
+        "--json",
+    ];
+    scan.extend(damped);
+    let o = launcher(&scan);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j = json(&o);
+    assert_eq!(j["scan"].as_array().unwrap().len(), 26);
+    assert_eq!(j["natural_periods_s"].as_array().unwrap().len(), 3);
+    let t1 = j["natural_periods_s"][0].as_f64().unwrap();
+    assert!((0.1..0.2).contains(&t1), "{j}");
+    assert!(
+        !j["intervals_to_avoid_s"].as_array().unwrap().is_empty(),
+        "{j}"
+    );
+}
+
+#[test]
+fn bad_salvos_are_refused_by_option() {
+    let cases: &[(&[&str], &str, &str)] = &[
+        (
+            &["salvo", "--rockets", "3"],
+            "--interval",
+            "give the firing times",
+        ),
+        (
+            &["salvo", "--rockets", "2", "--interval", "0.05"],
+            "--interval",
+            "before rocket 1 leaves the ramp",
+        ),
+        (
+            &["salvo", "--rockets", "3", "--schedule", "0,1"],
+            "--schedule",
+            "2 values for 3 rockets",
+        ),
+        (
+            &[
+                "salvo",
+                "--rockets",
+                "2",
+                "--interval",
+                "1",
+                "--rocket-masses",
+                "274,x",
+            ],
+            "--rocket-masses",
+            "not a finite number",
+        ),
+        (
+            &[
+                "salvo",
+                "--rockets",
+                "2",
+                "--interval",
+                "1",
+                "--model",
+                "paper",
+            ],
+            "paper",
+            "launcher-only twin",
+        ),
+        (
+            &["salvo", "--rockets", "2", "--interval-scan", "0.5:0.3:10"],
+            "--interval-scan",
+            "0 < A < B",
+        ),
+        (&["salvo", "--rockets", "0"], "--rockets", "at least 1"),
+    ];
+    for (args, key, reason) in cases {
+        refused(args, key, reason);
+    }
+}

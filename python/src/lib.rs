@@ -334,6 +334,24 @@ fn design(json: Option<&str>) -> PyResult<Option<DesignPoint>> {
     .transpose()
 }
 
+/// The inputs of a Monte Carlo call: the case, the sampler, the design point, the columns.
+fn plan(
+    options: &Options,
+    distributions: &[(String, String)],
+    correlations: &[(String, String, f64)],
+    seed: u64,
+    design_json: Option<&str>,
+) -> PyResult<(Inputs, Sampler, Option<DesignPoint>, Layout)> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    let sampler = sampler(distributions, correlations, seed, inputs.model)?;
+    let design = design(design_json)?;
+    let layout = Layout {
+        keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
+        weighted: design.is_some(),
+    };
+    Ok((inputs, sampler, design, layout))
+}
+
 /// Cases `start..end` of a Monte Carlo run: the header and rows of `cases.csv`.
 #[pyfunction]
 #[pyo3(signature = (options, distributions, correlations, seed, design_json, start, end))]
@@ -347,13 +365,13 @@ fn montecarlo_cases(
     start: u64,
     end: u64,
 ) -> PyResult<String> {
-    let inputs = options.inputs(None).map_err(value_error)?;
-    let sampler = sampler(&distributions, &correlations, seed, inputs.model)?;
-    let design = design(design_json.as_deref())?;
-    let layout = Layout {
-        keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
-        weighted: design.is_some(),
-    };
+    let (inputs, sampler, design, layout) = plan(
+        &options,
+        &distributions,
+        &correlations,
+        seed,
+        design_json.as_deref(),
+    )?;
     let run = MonteCarlo {
         base: &inputs.case,
         model: inputs.model,
@@ -386,13 +404,13 @@ fn montecarlo_summary(
     cases_csv: String,
     n: u64,
 ) -> PyResult<String> {
-    let inputs = options.inputs(None).map_err(value_error)?;
-    let sampler = sampler(&distributions, &correlations, seed, inputs.model)?;
-    let design = design(design_json.as_deref())?;
-    let layout = Layout {
-        keys: sampler.keys.iter().map(|k| k.key.clone()).collect(),
-        weighted: design.is_some(),
-    };
+    let (inputs, sampler, design, layout) = plan(
+        &options,
+        &distributions,
+        &correlations,
+        seed,
+        design_json.as_deref(),
+    )?;
     let tally = layout
         .tally(&cases_csv, (n / 200).max(1))
         .map_err(value_error)?;

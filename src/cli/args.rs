@@ -42,6 +42,8 @@ pub enum Command {
     Montecarlo(MonteCarloArgs),
     /// The value of one key at which a verdict flips.
     Limit(LimitArgs),
+    /// Fire several rockets one after another; the launcher between them carries on moving.
+    Salvo(SalvoArgs),
     /// List the generated models.
     Models,
 }
@@ -393,4 +395,59 @@ pub struct LimitArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub solver: SolverArgs,
+}
+
+/// `salvo`.
+#[derive(Args)]
+pub struct SalvoArgs {
+    /// How many rockets.
+    #[arg(long, default_value_t = 4)]
+    pub rockets: usize,
+    /// The time between two ignitions [s].
+    #[arg(
+        long,
+        value_name = "T",
+        conflicts_with = "schedule",
+        allow_hyphen_values = true
+    )]
+    pub interval: Option<f64>,
+    /// The ignition times [s], one per rocket: `t1,t2,...` (instead of --interval).
+    #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
+    pub schedule: Option<String>,
+    /// Each rocket's mass [kg]: `m1,m2,...` (default: rocket_mass for all).
+    #[arg(long, value_name = "M1,M2,...")]
+    pub rocket_masses: Option<String>,
+    /// Each rocket's thrust factor: `s1,s2,...` (default: thrust_scale for all).
+    #[arg(long, value_name = "S1,S2,...")]
+    pub thrust_scales: Option<String>,
+    /// Follow the launcher until this time after the first ignition [s] (at least to the
+    /// last exit; default: the last exit plus one interval, or 1 s).
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    pub end: Option<f64>,
+    /// Instead of one salvo: the worst exit disturbance against the interval, `A:B:N`.
+    #[arg(long, value_name = "A:B:N")]
+    pub interval_scan: Option<String>,
+    /// The model (a launch model with a launcher-only twin: complete).
+    #[arg(long, default_value = "complete")]
+    pub model: String,
+    /// Ramp shape functions of the complete model, 1 to 6.
+    #[arg(long, value_name = "N")]
+    pub ramp_modes: Option<usize>,
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// Print the result as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write `salvo.json`, `salvo.txt`, `series.csv`, `launcher.toml` (or the scan's
+    /// `interval_scan.csv` and figure) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// With --out, draw the salvo's time histories with each exit marked.
+    #[arg(long, requires = "out")]
+    pub plot: bool,
+    /// Time step of the written series [s].
+    #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true)]
+    pub output_step: f64,
 }

@@ -1,5 +1,6 @@
 //! One launch: hold, release, slide and exit, with the stability verdicts.
 
+pub mod coast;
 mod context;
 mod extremes;
 pub mod rest;
@@ -150,7 +151,7 @@ pub fn simulate(
     impl Visitor for Run<'_> {
         type Output = Result<Launch, Error>;
         fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            run::simulate::<N, M>(self.case, self.settings, None)
+            run::simulate::<N, M>(self.case, self.settings, None, None)
         }
     }
     registry::visit(
@@ -186,4 +187,166 @@ pub fn sensitivities(
             settings,
         },
     )?
+}
+
+/// The state of a model as a phase: q then q̇, `2N` numbers.
+fn phase<const N: usize>(state: &[f64]) -> crate::numerics::vector::Phase<N> {
+    crate::numerics::vector::Phase {
+        q: std::array::from_fn(|i| state[i]),
+        v: std::array::from_fn(|i| state[N + i]),
+    }
+}
+
+fn check_state(model: &ModelInfo, state: &[f64]) -> Result<(), Error> {
+    let n = 2 * model.coordinates.len();
+    if state.len() != n || state.iter().any(|v| !v.is_finite()) {
+        return Err(Error::usage(
+            "state",
+            format!(
+                "a state of the {} model is {n} finite numbers (q then q-dot), got {}",
+                model.name,
+                state.len()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Simulate one launch of a case, the launcher starting in the motion `start` (q then q̇ in
+/// the model's order; the rocket held at the pivot) instead of at rest: a salvo's next rocket.
+pub fn simulate_from(
+    case: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    start: Option<&[f64]>,
+) -> Result<Launch, Error> {
+    if let Some(s) = start {
+        check_state(model, s)?;
+    }
+    let model_case = case.for_model(model)?;
+    struct Run<'a> {
+        case: &'a crate::case::ModelCase,
+        settings: &'a Settings,
+        start: Option<&'a [f64]>,
+    }
+    impl Visitor for Run<'_> {
+        type Output = Result<Launch, Error>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            let start = self.start.map(phase::<N>);
+            run::simulate::<N, M>(self.case, self.settings, None, start.as_ref())
+        }
+    }
+    registry::visit(
+        model.name,
+        Run {
+            case: &model_case,
+            settings,
+            start,
+        },
+    )?
+}
+
+/// The launcher without a rocket (a model without `xi2`) from `start` at `t0` to `t1`.
+pub fn coast_from(
+    case: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    start: &[f64],
+    span: (f64, f64),
+) -> Result<coast::Coast, Error> {
+    check_state(model, start)?;
+    let model_case = case.for_model(model)?;
+    struct Run<'a> {
+        parameters: &'a [f64],
+        settings: &'a Settings,
+        start: &'a [f64],
+        span: (f64, f64),
+    }
+    impl Visitor for Run<'_> {
+        type Output = Result<coast::Coast, Error>;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            coast::coast::<N, M>(
+                self.parameters,
+                self.start,
+                self.span,
+                self.settings.rtol,
+                self.settings.atol,
+                self.settings.output_step,
+            )
+        }
+    }
+    registry::visit(
+        model.name,
+        Run {
+            parameters: &model_case.resolved.parameters,
+            settings,
+            start,
+            span,
+        },
+    )?
+}
+
+/// What a model gives at one state: T, V, D and each output with its rate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation {
+    /// Kinetic energy T [J].
+    pub kinetic: f64,
+    /// Potential energy V [J].
+    pub potential: f64,
+    /// The dissipation function D [W].
+    pub dissipation: f64,
+    /// Each output: key, value, rate.
+    pub outputs: Vec<(String, f64, f64)>,
+}
+
+impl Evaluation {
+    /// An output's value and rate, by key.
+    pub fn output(&self, key: &str) -> Option<(f64, f64)> {
+        self.outputs.iter().find(|o| o.0 == key).map(|o| (o.1, o.2))
+    }
+}
+
+/// A model at a state (the rocket sliding if the model has one, the supports on the ground):
+/// for energy balances across the phases of a salvo.
+pub fn evaluate_at(
+    case: &Case,
+    model: &'static ModelInfo,
+    state: &[f64],
+) -> Result<Evaluation, Error> {
+    check_state(model, state)?;
+    let model_case = case.for_model(model)?;
+    struct Run<'a> {
+        parameters: &'a [f64],
+        state: &'a [f64],
+    }
+    impl Visitor for Run<'_> {
+        type Output = Evaluation;
+        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
+            let pre = M::prepare::<f64>(self.parameters);
+            let y = phase::<N>(self.state);
+            let u = rest::rest_inputs(M::INFO);
+            let [kinetic, potential, dissipation] = M::energies(&pre, &y.q, &y.v, &u);
+            let n = M::INFO.outputs.len();
+            let mut out = vec![0.0; 2 * n];
+            M::outputs(&pre, &y.q, &y.v, &u, &mut out);
+            Evaluation {
+                kinetic,
+                potential,
+                dissipation,
+                outputs: M::INFO
+                    .outputs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, o)| (o.key.to_string(), out[i], out[n + i]))
+                    .collect(),
+            }
+        }
+    }
+    registry::visit(
+        model.name,
+        Run {
+            parameters: &model_case.resolved.parameters,
+            state,
+        },
+    )
 }

@@ -22,11 +22,14 @@ use crate::numerics::events::locate;
 use crate::numerics::integrator::{exact_step, Counters, Dopri5, Options, Step};
 use crate::numerics::vector::Phase;
 
-/// Simulate one launch of model `M`; with a trace, record what its sensitivities need.
+/// Simulate one launch of model `M`; with a trace, record what its sensitivities need. The
+/// launcher starts at rest, or (in a salvo) in the motion `start` that the previous rocket
+/// left it in, with this rocket held at the pivot.
 pub fn simulate<const N: usize, M: Model<N>>(
     case: &ModelCase,
     settings: &Settings,
     mut trace: Option<&mut Trace<N>>,
+    start: Option<&Phase<N>>,
 ) -> Result<Launch, Error> {
     settings.check()?;
     let info = M::INFO;
@@ -44,6 +47,12 @@ pub fn simulate<const N: usize, M: Model<N>>(
     let mut y = Phase { q: q0, v: [0.0; N] };
     let mut mode = ctx.initial_mode();
     let rest_outputs = ctx.outputs(0.0, &y, &mode);
+    if let Some(start) = start {
+        y = *start;
+        y.q[travel] = 0.0;
+        y.v[travel] = 0.0;
+    }
+    let start_outputs = ctx.outputs(0.0, &y, &mode);
     let compressions: Vec<(String, f64)> = roles
         .supports
         .iter()
@@ -124,11 +133,11 @@ pub fn simulate<const N: usize, M: Model<N>>(
     let n_out = info.outputs.len();
     let mut inside = Watch::new(roles.supports.len());
     let mut outside = Watch::new(roles.supports.len());
-    for (k, (_, d)) in compressions.iter().enumerate() {
-        inside.offer_support(k, *d, 0.0, Place::Rest);
+    for (k, support) in roles.supports.iter().enumerate() {
+        inside.offer_support(k, start_outputs[support.output], 0.0, Place::Rest);
     }
     if let Some(i) = roles.tip {
-        inside.offer_tip(rest_outputs[i], 0.0, Place::Rest);
+        inside.offer_tip(start_outputs[i], 0.0, Place::Rest);
     }
     let mut series = Series {
         columns: if settings.output_step.is_some() {
@@ -264,6 +273,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                         partial: Box::new(Launch {
                             summary: summary.clone(),
                             series: std::mem::take(&mut series),
+                            final_state: y.q.iter().chain(&y.v).copied().collect(),
                         }),
                     });
                 }
@@ -308,6 +318,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                             &step, s_event, stages, y_event, event, &mode, true, false,
                         ));
                     }
+                    y = y_event;
                     break 'segments Ok(());
                 }
                 Event::LiftOff(k) => {
@@ -331,6 +342,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                                 &step, s_event, stages, y_event, event, &mode, true, false,
                             ));
                         }
+                        y = y_event;
                         break 'segments Ok(());
                     }
                     lifted = Some(t_event);
@@ -427,7 +439,11 @@ pub fn simulate<const N: usize, M: Model<N>>(
     match ended {
         Ok(()) => {
             check_finite(&summary)?;
-            Ok(Launch { summary, series })
+            Ok(Launch {
+                summary,
+                series,
+                final_state: y.q.iter().chain(&y.v).copied().collect(),
+            })
         }
         Err(Error::NoExit { reason, partial }) => {
             let mut partial = *partial;

@@ -408,7 +408,7 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
         ));
     }
     let mut trace = Trace::<N>::default();
-    let launch = run::simulate::<N, M>(case, settings, Some(&mut trace))?;
+    let launch = run::simulate::<N, M>(case, settings, Some(&mut trace), None)?;
     let summary = &launch.summary;
     let roles = Roles::of(info)?;
     let ctx = Context::<N, M>::new(case, &roles)?;

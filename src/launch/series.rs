@@ -4,11 +4,11 @@
 use super::context::{Context, Mode, State};
 use super::roles::Roles;
 use super::summary::{Column, Series};
-use crate::model::Model;
+use crate::model::{Model, ModelInfo};
 
-/// The columns of a model's time series.
-pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
-    let info = M::INFO;
+/// The columns every series of a model starts with: time, coordinates, rates, outputs and
+/// their rates.
+pub fn state_columns(info: &ModelInfo) -> Vec<Column> {
     let mut c = vec![Column {
         key: "t_s".into(),
         description: "time [s]".into(),
@@ -38,6 +38,12 @@ pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
             description: format!("rate of {} [{}/s]", o.description, o.unit),
         });
     }
+    c
+}
+
+/// The columns of a model's time series.
+pub fn columns<const N: usize, M: Model<N>>(roles: &Roles) -> Vec<Column> {
+    let mut c = state_columns(M::INFO);
     c.push(Column {
         key: "thrust_n".into(),
         description: "thrust [N]".into(),

@@ -160,4 +160,7 @@ pub struct Launch {
     pub summary: Summary,
     /// The time series, if one was asked for.
     pub series: Series,
+    /// The state where the launch ended (at the exit): the coordinates, then their rates, in
+    /// the model's order; what the launcher carries into the time after the rocket left.
+    pub final_state: Vec<f64>,
 }

@@ -9,4 +9,5 @@ pub mod limit;
 pub mod modes;
 pub mod montecarlo;
 pub mod paper;
+pub mod salvo;
 pub mod sweep;

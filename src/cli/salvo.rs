@@ -1,0 +1,412 @@
+//! `salvo`: read the rockets and their firing times, run the salvo (or a scan of the firing
+//! interval), write its files.
+
+use std::process::ExitCode;
+
+use super::args::SalvoArgs;
+use super::commands::{note_unused, write_case};
+use launcher::error::Error;
+use launcher::model::registry;
+use launcher::output::files::{print, OutputDir};
+use launcher::output::plots::{save, Chart, Curve, Mark};
+use launcher::output::tables::{csv_line, series_csv};
+use launcher::studies::modes::linearise;
+use launcher::studies::salvo::{
+    free_twin, interval_scan, intervals_to_avoid, quiet_intervals, salvo, End, Rocket, Salvo,
+    ScanPoint,
+};
+
+/// A list of numbers given to `option`, one per rocket.
+fn per_rocket(text: &str, option: &str, k: usize) -> Result<Vec<f64>, Error> {
+    let values = text
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    Error::usage(
+                        option,
+                        format!("{option}: `{}` is not a finite number", v.trim()),
+                    )
+                })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    if values.len() != k {
+        return Err(Error::usage(
+            option,
+            format!(
+                "{option} gives {} values for {k} rockets (--rockets {k})",
+                values.len()
+            ),
+        ));
+    }
+    Ok(values)
+}
+
+/// `salvo`.
+pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let model = registry::resolve(&a.model, a.ramp_modes)?;
+    note_unused(&case, model);
+    if a.rockets == 0 {
+        return Err(Error::usage("--rockets", "--rockets must be at least 1"));
+    }
+    let k = a.rockets;
+    let mc = case.for_model(model)?;
+    let mass = mc.resolved.get("rocket_mass").unwrap_or(f64::NAN);
+    let masses = match &a.rocket_masses {
+        Some(t) => per_rocket(t, "--rocket-masses", k)?,
+        None => vec![mass; k],
+    };
+    let scales = match &a.thrust_scales {
+        Some(t) => per_rocket(t, "--thrust-scales", k)?,
+        None => vec![mc.resolved.thrust_scale; k],
+    };
+    let settings = a.solver.settings(Some(a.output_step));
+    let rockets_at = |times: &[f64]| -> Vec<Rocket> {
+        (0..k)
+            .map(|i| Rocket {
+                mass: masses[i],
+                thrust_scale: scales[i],
+                ignition: times[i],
+            })
+            .collect()
+    };
+    let dir = match &a.out {
+        Some(p) => Some(OutputDir::create(p)?),
+        None => None,
+    };
+    if let Some(scan) = &a.interval_scan {
+        let intervals = parse_scan(scan)?;
+        let rockets = rockets_at(&vec![0.0; k]);
+        let points = interval_scan(&case, model, &settings, &rockets, &intervals)?;
+        // The natural periods of the launcher between the first two rockets.
+        let free = free_twin(model)?;
+        let riding: f64 = masses[1..].iter().sum();
+        let lin = linearise(&case.with("riding_mass", riding)?, free, None)?;
+        let periods: Vec<f64> = lin.modes.frequencies_hz.iter().map(|f| 1.0 / f).collect();
+        let text = scan_text(&points, &periods);
+        if let Some(dir) = &dir {
+            write_case(dir, &case, &a.case, model)?;
+            dir.write("interval_scan.csv", scan_csv(&points).as_bytes())?;
+            scan_figure(dir, &points, &periods)?;
+        }
+        if a.json {
+            let json = serde_json::json!({
+                "scan": points,
+                "natural_periods_s": periods,
+                "intervals_to_avoid_s": intervals_to_avoid(&points),
+                "quiet_intervals_s": quiet_intervals(&points),
+                "best_interval_s": best(&points),
+            });
+            print(&format!(
+                "{}\n",
+                serde_json::to_string_pretty(&json).expect("serialises")
+            ))?;
+        } else {
+            print(&text)?;
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    let times = match (&a.schedule, a.interval) {
+        (Some(s), _) => per_rocket(s, "--schedule", k)?,
+        (None, Some(dt)) => {
+            if dt.is_nan() || dt <= 0.0 {
+                return Err(Error::usage(
+                    "--interval",
+                    format!("--interval must be a positive time in seconds (got {dt})"),
+                ));
+            }
+            (0..k).map(|i| i as f64 * dt).collect()
+        }
+        (None, None) if k == 1 => vec![0.0],
+        (None, None) => {
+            return Err(Error::usage(
+                "--interval",
+                "give the firing times: --interval T or --schedule t1,t2,...",
+            ))
+        }
+    };
+    let spacing = if k > 1 {
+        (times[k - 1] - times[0]) / (k - 1) as f64
+    } else {
+        1.0
+    };
+    let rockets = rockets_at(&times);
+    // By default, one more interval (or a second) after the last exit.
+    let end = match a.end {
+        Some(t) if t.is_finite() => End::At(t),
+        Some(t) => {
+            return Err(Error::usage(
+                "--end",
+                format!("--end must be a finite time in seconds (got {t})"),
+            ))
+        }
+        None => End::After(spacing),
+    };
+    let s = salvo(&case, model, &settings, &rockets, end)?;
+    let json = serde_json::to_string_pretty(&s).expect("serialises");
+    let text = salvo_text(&s);
+    if let Some(dir) = &dir {
+        write_case(dir, &case, &a.case, model)?;
+        dir.write("salvo.json", json.as_bytes())?;
+        dir.write("salvo.txt", text.as_bytes())?;
+        dir.write("series.csv", series_csv(&s.series)?.as_bytes())?;
+        if a.plot {
+            salvo_figures(dir, &s)?;
+        }
+    }
+    if a.json {
+        print(&format!("{json}\n"))?;
+    } else {
+        print(&text)?;
+        if let Some(dir) = &dir {
+            print(&format!("wrote {}\n", dir.path().display()))?;
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn parse_scan(text: &str) -> Result<Vec<f64>, Error> {
+    let bad = |r: &str| Error::usage("--interval-scan", format!("--interval-scan {text}: {r}"));
+    let parts: Vec<&str> = text.split(':').collect();
+    if parts.len() != 3 {
+        return Err(bad("expected A:B:N"));
+    }
+    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+    let (Some(lo), Some(hi)) = (number(parts[0]), number(parts[1])) else {
+        return Err(bad("A and B must be finite times in seconds"));
+    };
+    let n: usize = parts[2]
+        .trim()
+        .parse()
+        .ok()
+        .filter(|&n| (2..=100_000).contains(&n))
+        .ok_or_else(|| bad("N must be a count from 2 to 100000"))?;
+    if !(lo > 0.0 && hi > lo) {
+        return Err(bad("needs 0 < A < B"));
+    }
+    Ok((0..n)
+        .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+        .collect())
+}
+
+fn best(points: &[ScanPoint]) -> Option<f64> {
+    points
+        .iter()
+        .min_by(|p, q| p.worst_ramp_rate_rad_s.total_cmp(&q.worst_ramp_rate_rad_s))
+        .map(|p| p.interval_s)
+}
+
+fn scan_csv(points: &[ScanPoint]) -> String {
+    let mut o = String::from("interval_s,worst_ramp_rate_rad_s,worst_tip_velocity_m_s,stable\n");
+    for p in points {
+        o.push_str(&csv_line(&[
+            p.interval_s.to_string(),
+            p.worst_ramp_rate_rad_s.to_string(),
+            p.worst_tip_velocity_m_s.to_string(),
+            p.stable.to_string(),
+        ]));
+    }
+    o
+}
+
+fn scan_text(points: &[ScanPoint], periods: &[f64]) -> String {
+    let mut o = String::from(
+        "interval [s]   worst |ramp rate| at exit [rad/s]   worst |tip velocity| at exit [m/s]   stable\n",
+    );
+    for p in points {
+        o.push_str(&format!(
+            "{:>12.5}   {:>33.6e}   {:>34.6e}   {}\n",
+            p.interval_s, p.worst_ramp_rate_rad_s, p.worst_tip_velocity_m_s, p.stable
+        ));
+    }
+    o.push_str(&format!(
+        "natural periods of the launcher between rockets [s]: {}\n",
+        periods
+            .iter()
+            .map(|t| format!("{t:.5}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    let avoid = intervals_to_avoid(points);
+    o.push_str(&format!(
+        "intervals to avoid (peaks of the worst ramp rate 50 % above the first rocket's own) [s]: {}\n",
+        if avoid.is_empty() {
+            "none in the range".to_string()
+        } else {
+            avoid
+                .iter()
+                .map(|t| format!("{t:.5}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    ));
+    let quiet = quiet_intervals(points);
+    o.push_str(&format!(
+        "quiet intervals (worst within 1 % of the first rocket's own) [s]: {}\n",
+        quiet
+            .iter()
+            .map(|(a, b)| if a == b {
+                format!("{a:.5}")
+            } else {
+                format!("{a:.5}-{b:.5}")
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    if let Some(b) = best(points) {
+        o.push_str(&format!("best interval in the range: {b:.5} s\n"));
+    }
+    o
+}
+
+fn scan_figure(dir: &OutputDir, points: &[ScanPoint], periods: &[f64]) -> Result<(), Error> {
+    let (lo, hi) = (
+        points.first().map_or(0.0, |p| p.interval_s),
+        points.last().map_or(1.0, |p| p.interval_s),
+    );
+    let mut chart = Chart::new(
+        "worst exit disturbance of the salvo against the firing interval",
+        "firing interval [s]",
+        "worst |ramp rate| at exit [rad/s]",
+        vec![Curve {
+            label: "worst |ramp rate|".into(),
+            points: points
+                .iter()
+                .map(|p| (p.interval_s, p.worst_ramp_rate_rad_s))
+                .collect(),
+            shade: None,
+        }],
+    );
+    chart.include_zero = true;
+    // Multiples of the two lowest natural periods inside the range.
+    for (i, t) in periods.iter().take(2).enumerate() {
+        let first = (lo / t).ceil().max(1.0) as usize;
+        for m in first..first + 6 {
+            let at = m as f64 * t;
+            if at > hi || chart.events.len() >= 10 {
+                break;
+            }
+            chart.events.push(Mark {
+                at,
+                label: format!("{m}·T{}", i + 1),
+            });
+        }
+    }
+    for f in ["interval-scan.svg", "interval-scan.png"] {
+        dir.claim(f)?;
+    }
+    save(&dir.path().join("interval-scan"), &chart)?;
+    Ok(())
+}
+
+fn salvo_text(s: &Salvo) -> String {
+    let n = |x: Option<f64>, scale: f64| x.map_or("-".to_string(), |v| format!("{:.6}", v * scale));
+    let mut o = format!(
+        "Salvo of {} rockets, {} model (between rockets: {})\n",
+        s.rockets.len(),
+        s.model,
+        s.free_model
+    );
+    o.push_str(" rocket  ignition [s]  exit [s]    exit speed [m/s]  tip at exit [mm]  tip velocity [m/s]  ramp rate [rad/s]  min ΔA [mm]  min ΔD [mm]\n");
+    for (i, r) in s.rockets.iter().enumerate() {
+        o.push_str(&format!(
+            " {:>6}  {:>12.4}  {:>9}  {:>16}  {:>16}  {:>18}  {:>17}  {:>11}  {:>11}\n",
+            i + 1,
+            r.ignition_time_s,
+            n(r.exit_time_s, 1.0),
+            n(r.exit_speed_m_s, 1.0),
+            n(r.tip_deflection_at_exit_m, 1e3),
+            n(r.tip_velocity_at_exit_m_s, 1.0),
+            n(r.ramp_rate_at_exit_rad_s, 1.0),
+            n(r.min_ground_compression_a_m, 1e3),
+            n(r.min_ground_compression_d_m, 1e3),
+        ));
+    }
+    o.push_str(&format!(
+        "over the salvo (to {:.3} s): min ΔA {} mm, min ΔD {} mm, max |tip| {} mm\n",
+        s.end_time_s,
+        n(s.min_ground_compression_a_m, 1e3),
+        n(s.min_ground_compression_d_m, 1e3),
+        n(s.max_abs_tip_deflection_m, 1e3)
+    ));
+    o.push_str(&format!(
+        "launcher stability: {}{}\nramp within the allowable: {}\n",
+        if s.stable { "stable" } else { "UNSTABLE" },
+        s.lift_off
+            .as_ref()
+            .map(|l| format!(" (support {} lifts off at {:.6} s)", l.support, l.time_s))
+            .unwrap_or_default(),
+        s.ramp_within_allowable
+            .map_or("-".into(), |b| if b { "yes" } else { "NO" }.to_string())
+    ));
+    o
+}
+
+/// The salvo's tip deflection and ground compressions with each exit marked.
+fn salvo_figures(dir: &OutputDir, s: &Salvo) -> Result<(), Error> {
+    let exits: Vec<Mark> = s
+        .rockets
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| {
+            r.exit_time_s.map(|t| Mark {
+                at: t,
+                label: format!("exit {}", i + 1),
+            })
+        })
+        .collect();
+    let line = |key: &str, label: &str, scale: f64| -> Option<Curve> {
+        Some(Curve {
+            label: label.into(),
+            points: s
+                .series
+                .pairs(key)?
+                .into_iter()
+                .map(|(t, v)| (t, v * scale))
+                .collect(),
+            shade: None,
+        })
+    };
+    let figures = [
+        (
+            "tip",
+            "ramp-tip deflection over the salvo",
+            "η(l10) [mm]",
+            vec![line("tip_deflection_m", "tip deflection", 1e3)],
+        ),
+        (
+            "ground",
+            "ground compression under the supports over the salvo",
+            "Δ [mm]",
+            vec![
+                line("ground_compression_a_m", "support A", 1e3),
+                line("ground_compression_d_m", "support D", 1e3),
+            ],
+        ),
+    ];
+    for (name, title, y, curves) in figures {
+        let curves: Vec<Curve> = curves.into_iter().flatten().collect();
+        if curves.is_empty() {
+            continue;
+        }
+        let mut chart = Chart::new(title, "time t [s]", y, curves);
+        chart.events = exits
+            .iter()
+            .map(|m| Mark {
+                at: m.at,
+                label: m.label.clone(),
+            })
+            .collect();
+        chart.include_zero = name == "ground";
+        let stem = format!("salvo-{name}");
+        for f in [format!("{stem}.svg"), format!("{stem}.png")] {
+            dir.claim(&f)?;
+        }
+        save(&dir.path().join(stem), &chart)?;
+    }
+    Ok(())
+}

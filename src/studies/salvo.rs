@@ -1,0 +1,479 @@
+//! Salvos: rockets fired one after another from one launcher. Each rocket's launch starts in
+//! the motion the previous one left the launcher in; between rockets the launcher goes on
+//! vibrating as the model without a sliding rocket (the launch model's `…_free` twin, derived
+//! from the same energies), its state carried over by coordinate name.
+//!
+//! The unfired rockets ride as one mass at the pivot P (the model's `riding_mass`), where
+//! the next rocket starts: a rocket moving from "riding" to "held at ξ2 = 0" moves no mass,
+//! so the state carries over unchanged at each ignition. (Their real places on a multi-rail
+//! ramp would add a little pitch inertia; at the pivot they change the launcher's mass and
+//! weight as the salvo empties the ramp, which is what moves its frequencies.)
+
+use rayon::prelude::*;
+
+use crate::case::Case;
+use crate::error::Error;
+use crate::launch::coast::Coast;
+use crate::launch::summary::Column;
+use crate::launch::{coast_from, simulate_from, ContactModel, Launch, LiftOff, Series, Settings};
+use crate::model::{registry, ModelInfo};
+
+/// One rocket of a salvo.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rocket {
+    /// Its mass [kg].
+    pub mass: f64,
+    /// The factor on its thrust history.
+    pub thrust_scale: f64,
+    /// Its ignition time [s] from the first ignition.
+    pub ignition: f64,
+}
+
+/// What one rocket of a salvo did (times from the first ignition).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct RocketResult {
+    /// Its ignition time [s].
+    pub ignition_time_s: f64,
+    /// Its mass [kg].
+    pub rocket_mass_kg: f64,
+    /// The unfired rockets riding at the pivot during its launch [kg].
+    pub riding_mass_kg: f64,
+    /// When it started to slide [s].
+    pub release_time_s: Option<f64>,
+    /// When it left the ramp [s].
+    pub exit_time_s: Option<f64>,
+    /// Its speed at exit [m/s].
+    pub exit_speed_m_s: Option<f64>,
+    /// η(l10) at its exit [m].
+    pub tip_deflection_at_exit_m: Option<f64>,
+    /// dη(l10)/dt at its exit [m/s].
+    pub tip_velocity_at_exit_m_s: Option<f64>,
+    /// The direction of the ramp's tip at its exit, β + η′(l10) [rad].
+    pub ramp_angle_at_exit_rad: Option<f64>,
+    /// Its rate at exit [rad/s].
+    pub ramp_rate_at_exit_rad_s: Option<f64>,
+    /// The smallest Δ_A during its launch [m].
+    pub min_ground_compression_a_m: Option<f64>,
+    /// The smallest Δ_D during its launch [m].
+    pub min_ground_compression_d_m: Option<f64>,
+    /// The largest |η(l10)| during its launch [m].
+    pub max_abs_tip_deflection_m: Option<f64>,
+    /// The launch's verdicts.
+    pub stable: Option<bool>,
+    /// |η(l10)| within the allowable during its launch.
+    pub ramp_within_allowable: Option<bool>,
+    /// The tip rising at its exit.
+    pub tip_rising_at_exit: Option<bool>,
+}
+
+/// A whole salvo.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Salvo {
+    /// The launch model (the free phases use its `…_free` twin).
+    pub model: String,
+    /// The model between rockets.
+    pub free_model: String,
+    /// Each rocket, in firing order.
+    pub rockets: Vec<RocketResult>,
+    /// Both supports on the ground throughout the salvo.
+    pub stable: bool,
+    /// The smallest Δ_A over the salvo [m].
+    pub min_ground_compression_a_m: Option<f64>,
+    /// The smallest Δ_D over the salvo [m].
+    pub min_ground_compression_d_m: Option<f64>,
+    /// The largest |η(l10)| over the salvo [m].
+    pub max_abs_tip_deflection_m: Option<f64>,
+    /// |η(l10)| within the allowable throughout.
+    pub ramp_within_allowable: Option<bool>,
+    /// The first lift-off, if any.
+    pub lift_off: Option<LiftOff>,
+    /// The end of the simulated time [s].
+    pub end_time_s: f64,
+    /// The time series of the whole salvo, if one was asked for.
+    #[serde(skip)]
+    pub series: Series,
+}
+
+/// The model a launch model's launcher uses between rockets: its family's `…_free` twin.
+pub fn free_twin(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {
+    let family = format!("{}_free", model.family);
+    registry::models()
+        .iter()
+        .find(|m| m.family == family && m.variant == model.variant)
+        .copied()
+        .ok_or_else(|| {
+            Error::usage(
+                "--model",
+                format!(
+                    "a salvo needs a model with a launcher-only twin ({family}); {} has none: use --model complete (any --ramp-modes)",
+                    model.name
+                ),
+            )
+        })
+}
+
+/// Carry a state from one model to another by coordinate name; coordinates the source lacks
+/// (the rocket's travel) start at zero.
+pub fn carry(from: &ModelInfo, state: &[f64], to: &ModelInfo) -> Vec<f64> {
+    let (n_from, n_to) = (from.coordinates.len(), to.coordinates.len());
+    let mut out = vec![0.0; 2 * n_to];
+    for (j, c) in to.coordinates.iter().enumerate() {
+        if let Some(i) = from.coordinate(c.key) {
+            out[j] = state[i];
+            out[n_to + j] = state[n_from + i];
+        }
+    }
+    out
+}
+
+fn min(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, None) | (None, x) => x,
+    }
+}
+
+fn max(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.max(y)),
+        (x, None) | (None, x) => x,
+    }
+}
+
+/// The columns of a salvo's series: time, the rocket on the ramp, then the free model's.
+fn salvo_columns(free: &[Column]) -> Vec<Column> {
+    let mut c = vec![
+        free[0].clone(),
+        Column {
+            key: "rocket_on_ramp".into(),
+            description: "the rocket on the ramp (1, 2, ...; 0 between rockets)".into(),
+        },
+    ];
+    c.extend(free[1..].iter().cloned());
+    c
+}
+
+/// Append a launch's rows (times from its ignition at `t0`) in the salvo's columns.
+fn append_launch(series: &mut Series, launch: &Launch, t0: f64, rocket: usize) {
+    let index: Vec<Option<usize>> = series
+        .columns
+        .iter()
+        .map(|c| launch.series.column(&c.key))
+        .collect();
+    let last = series.rows.last().map_or(f64::NEG_INFINITY, |r| r[0]);
+    // The ignition's row is the coast's last one already.
+    for row in launch.series.rows.iter().filter(|r| t0 + r[0] > last) {
+        let mut out = Vec::with_capacity(series.columns.len());
+        for (k, i) in index.iter().enumerate() {
+            out.push(match (k, i) {
+                (0, _) => t0 + row[0],
+                (1, _) => rocket as f64,
+                (_, Some(i)) => row[*i],
+                (_, None) => f64::NAN,
+            });
+        }
+        series.rows.push(out);
+    }
+}
+
+fn append_coast(series: &mut Series, coast: &Coast) {
+    for row in &coast.series.rows {
+        let mut out = Vec::with_capacity(row.len() + 1);
+        out.push(row[0]);
+        out.push(0.0);
+        out.extend_from_slice(&row[1..]);
+        series.rows.push(out);
+    }
+}
+
+/// How long to follow the launcher after the last rocket.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum End {
+    /// Until this time after the first ignition [s] (at least to the last exit).
+    At(f64),
+    /// For this long after the last exit [s].
+    After(f64),
+}
+
+/// Fire `rockets` (in order of ignition) from the launcher of `base`, and follow the launcher
+/// to `end`.
+pub fn salvo(
+    base: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    rockets: &[Rocket],
+    end: End,
+) -> Result<Salvo, Error> {
+    if rockets.is_empty() {
+        return Err(Error::usage("--rockets", "--rockets must be at least 1"));
+    }
+    if settings.contact == ContactModel::Unilateral {
+        return Err(Error::usage(
+            "--contact",
+            "a salvo keeps the supports on bilateral springs between rockets: --contact unilateral is not available for salvos",
+        ));
+    }
+    if base.values.get("riding_mass").is_some() {
+        return Err(Error::Parameter {
+            key: "riding_mass".into(),
+            reason: "a salvo sets it from the unfired rockets; give their masses with --rocket-masses instead".into(),
+        });
+    }
+    for (k, r) in rockets.iter().enumerate() {
+        if !(r.ignition.is_finite() && r.ignition >= 0.0) {
+            return Err(Error::usage(
+                "--schedule",
+                format!(
+                    "--schedule: rocket {}: ignition time {} s is not a time ≥ 0",
+                    k + 1,
+                    r.ignition
+                ),
+            ));
+        }
+        if k > 0 && r.ignition <= rockets[k - 1].ignition {
+            return Err(Error::usage(
+                "--schedule",
+                format!(
+                    "--schedule: rocket {} fires at {} s, not after rocket {} at {} s: give increasing times",
+                    k + 1,
+                    r.ignition,
+                    k,
+                    rockets[k - 1].ignition
+                ),
+            ));
+        }
+    }
+    let free = free_twin(model)?;
+    let first = rockets[0].ignition;
+    let mut series = Series {
+        columns: vec![],
+        rows: vec![],
+    };
+    let mut results = vec![];
+    let mut state: Option<Vec<f64>> = None;
+    let mut t = first;
+    let (mut min_a, mut min_d, mut max_tip) = (None, None, None);
+    let mut lift_off: Option<LiftOff> = None;
+    for (k, r) in rockets.iter().enumerate() {
+        let riding: f64 = rockets[k + 1..].iter().map(|o| o.mass).sum();
+        let case = base
+            .with("rocket_mass", r.mass)?
+            .with("thrust_scale", r.thrust_scale)?
+            .with("riding_mass", riding)?;
+        let t0 = r.ignition - first;
+        // The launcher between the previous rocket's exit and this ignition.
+        if let Some(s) = &state {
+            if t0 < t {
+                return Err(Error::usage(
+                    "--interval",
+                    format!(
+                        "--interval: rocket {} would fire at {t0} s, before rocket {k} leaves the ramp at {t:.6} s: lengthen the interval",
+                        k + 1
+                    ),
+                ));
+            }
+            let coast_case = base.with("riding_mass", riding + r.mass)?;
+            let c = coast_from(&coast_case, free, settings, s, (t, t0))?;
+            absorb(&mut min_a, &mut min_d, &mut max_tip, &mut lift_off, &c);
+            if settings.output_step.is_some() {
+                append_coast(&mut series, &c);
+            }
+            state = Some(carry(free, &c.final_state, model));
+        }
+        let launch = simulate_from(&case, model, settings, state.as_deref())?;
+        let s = &launch.summary;
+        if settings.output_step.is_some() {
+            if series.columns.is_empty() {
+                series.columns = salvo_columns(&crate::launch::coast::columns_of(free));
+            }
+            append_launch(&mut series, &launch, t0, k + 1);
+        }
+        let e = &s.extremes;
+        min_a = min(min_a, e.min_ground_compression_a_m);
+        min_d = min(min_d, e.min_ground_compression_d_m);
+        max_tip = max(max_tip, e.max_abs_tip_deflection_m);
+        if let Some(o) = &s.outside_model {
+            min_a = min(min_a, o.min_ground_compression_a_m);
+            min_d = min(min_d, o.min_ground_compression_d_m);
+            max_tip = max(max_tip, o.max_abs_tip_deflection_m);
+        }
+        if lift_off.is_none() {
+            lift_off = s.lift_off.as_ref().map(|l| LiftOff {
+                time_s: t0 + l.time_s,
+                support: l.support.clone(),
+            });
+        }
+        let shift = |x: Option<f64>| x.map(|x| t0 + x);
+        results.push(RocketResult {
+            ignition_time_s: t0,
+            rocket_mass_kg: r.mass,
+            riding_mass_kg: riding,
+            release_time_s: shift(s.release_time_s),
+            exit_time_s: shift(s.exit_time_s),
+            exit_speed_m_s: s.exit_speed_m_s,
+            tip_deflection_at_exit_m: s.tip_deflection_at_exit_m,
+            tip_velocity_at_exit_m_s: s.tip_velocity_at_exit_m_s,
+            ramp_angle_at_exit_rad: s.ramp_angle_at_exit_rad,
+            ramp_rate_at_exit_rad_s: s.ramp_rate_at_exit_rad_s,
+            min_ground_compression_a_m: e.min_ground_compression_a_m,
+            min_ground_compression_d_m: e.min_ground_compression_d_m,
+            max_abs_tip_deflection_m: e.max_abs_tip_deflection_m,
+            stable: s.stable,
+            ramp_within_allowable: s.ramp_within_allowable,
+            tip_rising_at_exit: s.tip_rising_at_exit,
+        });
+        t = t0 + s.exit_time_s.unwrap_or(0.0);
+        state = Some(carry(model, &launch.final_state, free));
+    }
+    // The launcher after the last rocket, to the end.
+    let end = match end {
+        End::At(at) => at.max(t),
+        End::After(dt) => t + dt.max(0.0),
+    };
+    if let Some(s) = &state {
+        let c = coast_from(base, free, settings, s, (t, end))?;
+        absorb(&mut min_a, &mut min_d, &mut max_tip, &mut lift_off, &c);
+        if settings.output_step.is_some() {
+            append_coast(&mut series, &c);
+        }
+    }
+    let allowable = base.for_model(model)?.resolved.allowable_tip_deflection;
+    let stable = lift_off.is_none()
+        && [min_a, min_d].iter().flatten().all(|&d| d >= 0.0)
+        && results.iter().all(|r| r.stable != Some(false));
+    Ok(Salvo {
+        model: model.name.to_string(),
+        free_model: free.name.to_string(),
+        rockets: results,
+        stable,
+        min_ground_compression_a_m: min_a,
+        min_ground_compression_d_m: min_d,
+        max_abs_tip_deflection_m: max_tip,
+        ramp_within_allowable: max_tip.map(|m| m <= allowable),
+        lift_off,
+        end_time_s: end,
+        series,
+    })
+}
+
+fn absorb(
+    min_a: &mut Option<f64>,
+    min_d: &mut Option<f64>,
+    max_tip: &mut Option<f64>,
+    lift_off: &mut Option<LiftOff>,
+    c: &Coast,
+) {
+    *min_a = min(*min_a, c.extremes.min_ground_compression_a_m);
+    *min_d = min(*min_d, c.extremes.min_ground_compression_d_m);
+    *max_tip = max(*max_tip, c.extremes.max_abs_tip_deflection_m);
+    if lift_off.is_none() {
+        lift_off.clone_from(&c.lift_off);
+    }
+}
+
+/// The worst exit disturbance of a salvo: the largest |ramp rate| and |tip velocity| at any
+/// rocket's exit.
+pub fn worst_exit(s: &Salvo) -> (f64, f64) {
+    let worst = |f: fn(&RocketResult) -> Option<f64>| {
+        s.rockets
+            .iter()
+            .filter_map(f)
+            .map(f64::abs)
+            .fold(0.0, f64::max)
+    };
+    (
+        worst(|r| r.ramp_rate_at_exit_rad_s),
+        worst(|r| r.tip_velocity_at_exit_m_s),
+    )
+}
+
+/// One point of an interval scan.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ScanPoint {
+    /// The firing interval [s].
+    pub interval_s: f64,
+    /// The largest |ramp rate| at any exit [rad/s].
+    pub worst_ramp_rate_rad_s: f64,
+    /// The largest |tip velocity| at any exit [m/s].
+    pub worst_tip_velocity_m_s: f64,
+    /// Whether the salvo stayed on its supports.
+    pub stable: bool,
+}
+
+/// Salvos of `rockets` at each interval (in parallel), the rockets' masses and thrusts as
+/// given, every interval from the first ignition.
+pub fn interval_scan(
+    base: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    rockets: &[Rocket],
+    intervals: &[f64],
+) -> Result<Vec<ScanPoint>, Error> {
+    let settings = Settings {
+        output_step: None,
+        ..settings.clone()
+    };
+    intervals
+        .par_iter()
+        .map(|&dt| {
+            let fired: Vec<Rocket> = rockets
+                .iter()
+                .enumerate()
+                .map(|(k, r)| Rocket {
+                    ignition: k as f64 * dt,
+                    ..*r
+                })
+                .collect();
+            let s = salvo(base, model, &settings, &fired, End::After(0.0))?;
+            let (rate, tip) = worst_exit(&s);
+            Ok(ScanPoint {
+                interval_s: dt,
+                worst_ramp_rate_rad_s: rate,
+                worst_tip_velocity_m_s: tip,
+                stable: s.stable,
+            })
+        })
+        .collect()
+}
+
+/// The intervals to avoid: the scan's interior local maxima of the worst ramp rate more
+/// than half as large again as the scan's floor (the smallest worst disturbance, which a
+/// launch from rest sets: the first rocket's own).
+pub fn intervals_to_avoid(scan: &[ScanPoint]) -> Vec<f64> {
+    let floor = scan
+        .iter()
+        .map(|p| p.worst_ramp_rate_rad_s)
+        .fold(f64::INFINITY, f64::min);
+    (1..scan.len().saturating_sub(1))
+        .filter(|&i| {
+            let r = scan[i].worst_ramp_rate_rad_s;
+            scan[i - 1].worst_ramp_rate_rad_s < r
+                && scan[i + 1].worst_ramp_rate_rad_s <= r
+                && r > 1.5 * floor
+        })
+        .map(|i| scan[i].interval_s)
+        .collect()
+}
+
+/// The quiet stretches of a scan: runs of intervals whose worst ramp rate is within 1 % of
+/// the floor, as (first, last) interval.
+pub fn quiet_intervals(scan: &[ScanPoint]) -> Vec<(f64, f64)> {
+    let floor = scan
+        .iter()
+        .map(|p| p.worst_ramp_rate_rad_s)
+        .fold(f64::INFINITY, f64::min);
+    let mut runs: Vec<(f64, f64)> = vec![];
+    let mut open = false;
+    for p in scan {
+        if p.worst_ramp_rate_rad_s <= 1.01 * floor {
+            match runs.last_mut() {
+                Some(r) if open => r.1 = p.interval_s,
+                _ => runs.push((p.interval_s, p.interval_s)),
+            }
+            open = true;
+        } else {
+            open = false;
+        }
+    }
+    runs
+}

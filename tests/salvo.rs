@@ -1,0 +1,250 @@
+//! Salvos against what they must reduce to: one rocket is `simulate`; the launcher between
+//! rockets decays at the damping ratios the linearisation reports; the energy carries across
+//! a departure with the rocket taking its own; and after a long, damped interval every rocket
+//! sees the launch from rest.
+
+use launcher::launch::{evaluate_at, simulate, simulate_from, Settings};
+use launcher::model::registry;
+use launcher::studies::modes::linearise;
+use launcher::studies::salvo::{carry, free_twin, salvo, End, Rocket};
+use launcher::Case;
+
+/// The reference launcher with every dashpot on.
+fn damped() -> Case {
+    let mut case = Case::reference();
+    for (k, v) in [
+        ("ramp_damping", 1e-4),
+        ("ground_damping", 2e4),
+        ("girder_damping", 1e4),
+    ] {
+        case = case.with(k, v).unwrap();
+    }
+    case
+}
+
+fn rockets(n: usize, interval: f64) -> Vec<Rocket> {
+    (0..n)
+        .map(|k| Rocket {
+            mass: 274.0,
+            thrust_scale: 1.0,
+            ignition: k as f64 * interval,
+        })
+        .collect()
+}
+
+#[test]
+fn a_salvo_of_one_rocket_is_a_launch() {
+    let model = registry::resolve("complete", None).unwrap();
+    let settings = Settings::default();
+    let s = salvo(
+        &damped(),
+        model,
+        &settings,
+        &rockets(1, 0.0),
+        End::After(0.3),
+    )
+    .unwrap();
+    let l = simulate(&damped(), model, &settings).unwrap().summary;
+    let r = &s.rockets[0];
+    let rel = |a: Option<f64>, b: Option<f64>| ((a.unwrap() - b.unwrap()) / b.unwrap()).abs();
+    eprintln!(
+        "one rocket: exit time {:e}, tip velocity {:e} relative",
+        rel(r.exit_time_s, l.exit_time_s),
+        rel(r.tip_velocity_at_exit_m_s, l.tip_velocity_at_exit_m_s)
+    );
+    assert!(rel(r.exit_time_s, l.exit_time_s) < 1e-9, "{r:?}");
+    assert!(rel(r.exit_speed_m_s, l.exit_speed_m_s) < 1e-9);
+    assert!(rel(r.tip_velocity_at_exit_m_s, l.tip_velocity_at_exit_m_s) < 1e-9);
+    assert!(rel(r.ramp_rate_at_exit_rad_s, l.ramp_rate_at_exit_rad_s) < 1e-9);
+    assert_eq!(r.riding_mass_kg, 0.0);
+    assert!(s.stable && s.end_time_s >= l.exit_time_s.unwrap() + 0.3 - 1e-12);
+}
+
+#[test]
+fn the_free_launcher_decays_at_the_damping_ratio_of_its_modes() {
+    let model = registry::resolve("complete", None).unwrap();
+    let free = free_twin(model).unwrap();
+    let case = damped();
+    let lin = linearise(&case, free, None).unwrap();
+    let m = &lin.modes;
+    let n = m.coordinates.len();
+    // Start displaced along the first mode, small enough to stay linear.
+    let q0: Vec<f64> = m.static_state.iter().map(|(_, v)| *v).collect();
+    assert_eq!(q0.len(), n);
+    let shape = &m.modes[0];
+    let scale = 1e-6 / shape.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let mut start = vec![0.0; 2 * n];
+    for i in 0..n {
+        start[i] = q0[i] + scale * shape[i];
+    }
+    let settings = Settings {
+        rtol: 1e-11,
+        atol: 1e-16,
+        output_step: Some(1e-4),
+        ..Settings::default()
+    };
+    let c = launcher::launch::coast_from(&case, free, &settings, &start, (0.0, 1.5)).unwrap();
+    // The coordinate that carries the mode most, relative to rest; its successive maxima.
+    let i = (0..n)
+        .max_by(|&a, &b| shape[a].abs().total_cmp(&shape[b].abs()))
+        .unwrap();
+    let x: Vec<(f64, f64)> = c
+        .series
+        .rows
+        .iter()
+        .map(|r| (r[0], (r[1 + i] - q0[i]) * shape[i].signum()))
+        .collect();
+    let peaks: Vec<(f64, f64)> = x
+        .windows(3)
+        .filter(|w| w[1].1 > w[0].1 && w[1].1 >= w[2].1 && w[1].1 > 0.0)
+        .map(|w| w[1])
+        .collect();
+    assert!(peaks.len() >= 8, "{} peaks", peaks.len());
+    let cycles = (peaks.len() - 1) as f64;
+    let delta = (peaks[0].1 / peaks[peaks.len() - 1].1).ln() / cycles;
+    let zeta = delta / (4.0 * std::f64::consts::PI.powi(2) + delta * delta).sqrt();
+    let expected = m.damping_ratios[0].unwrap();
+    eprintln!(
+        "decrement over {cycles} cycles: zeta {zeta:.6} against {expected:.6} ({:+.2e})",
+        zeta / expected - 1.0
+    );
+    assert!(
+        (zeta / expected - 1.0).abs() < 0.03,
+        "logarithmic decrement gives zeta {zeta}, modes {expected}"
+    );
+    let period = (peaks[peaks.len() - 1].0 - peaks[0].0) / cycles;
+    let damped_frequency = m.frequencies_hz[0] * (1.0 - expected * expected).sqrt();
+    assert!(
+        (1.0 / period / damped_frequency - 1.0).abs() < 2e-3,
+        "period {period} against {damped_frequency} Hz"
+    );
+}
+
+#[test]
+fn energy_carries_across_a_departure_and_the_rocket_leaves_with_its_own() {
+    let model = registry::resolve("complete", None).unwrap();
+    let free = free_twin(model).unwrap();
+    // Rocket 1 leaves with two more riding at the pivot.
+    let case = damped()
+        .with("riding_mass", 548.0)
+        .unwrap()
+        .with("rocket_mass", 274.0)
+        .unwrap();
+    let launch = simulate_from(&case, model, &Settings::default(), None).unwrap();
+    let at_exit = &launch.final_state;
+    let launch_end = evaluate_at(&case, model, at_exit).unwrap();
+    let (t, v) = (launch_end.kinetic, launch_end.potential);
+    let carried = carry(model, at_exit, free);
+    let free_start = evaluate_at(&case, free, &carried).unwrap();
+    let (t_free, v_free) = (free_start.kinetic, free_start.potential);
+    // The rocket's own: ½ m |ṙ|² + m g z at the ramp's tip.
+    let (x, z) = (
+        launch_end.output("rocket_x").unwrap(),
+        launch_end.output("rocket_z").unwrap(),
+    );
+    let kinetic = 0.5 * 274.0 * (x.1 * x.1 + z.1 * z.1);
+    let potential = 274.0 * 9.81 * z.0;
+    eprintln!(
+        "departure: kinetic {:e}, potential {:e} relative",
+        ((t - kinetic) - t_free).abs() / t,
+        ((v - potential) - v_free).abs() / v.abs()
+    );
+    assert!(
+        ((t - kinetic) - t_free).abs() < 1e-9 * t,
+        "kinetic: launch {t} - rocket {kinetic} against free {t_free}"
+    );
+    assert!(
+        ((v - potential) - v_free).abs() < 1e-9 * v.abs().max(potential.abs()),
+        "potential: launch {v} - rocket {potential} against free {v_free}"
+    );
+}
+
+#[test]
+fn after_a_long_damped_interval_every_rocket_sees_the_launch_from_rest() {
+    let model = registry::resolve("complete", None).unwrap();
+    let settings = Settings::default();
+    let s = salvo(
+        &damped(),
+        model,
+        &settings,
+        &rockets(3, 30.0),
+        End::After(0.0),
+    )
+    .unwrap();
+    for (k, r) in s.rockets.iter().enumerate() {
+        // From rest with the rockets still to fire riding at the pivot.
+        let riding = 274.0 * (2 - k) as f64;
+        let alone = simulate(
+            &damped().with("riding_mass", riding).unwrap(),
+            model,
+            &settings,
+        )
+        .unwrap()
+        .summary;
+        let exit = r.exit_time_s.unwrap() - r.ignition_time_s;
+        assert!(
+            (exit / alone.exit_time_s.unwrap() - 1.0).abs() < 1e-8,
+            "rocket {}: {exit} against {:?}",
+            k + 1,
+            alone.exit_time_s
+        );
+        let (a, b) = (
+            r.tip_velocity_at_exit_m_s.unwrap(),
+            alone.tip_velocity_at_exit_m_s.unwrap(),
+        );
+        eprintln!(
+            "rocket {}: exit time {:e}, tip velocity {:e} relative",
+            k + 1,
+            exit / alone.exit_time_s.unwrap() - 1.0,
+            a / b - 1.0
+        );
+        assert!(
+            (a / b - 1.0).abs() < 1e-6,
+            "rocket {}: {a} against {b}",
+            k + 1
+        );
+        assert_eq!(r.riding_mass_kg, riding);
+    }
+}
+
+#[test]
+fn bad_salvos_are_refused_by_name() {
+    let model = registry::resolve("complete", None).unwrap();
+    let paper = registry::resolve("paper", None).unwrap();
+    let settings = Settings::default();
+    let case = damped();
+    let err =
+        |r: Result<launcher::studies::salvo::Salvo, launcher::Error>| r.unwrap_err().to_string();
+    let e = err(salvo(
+        &case,
+        paper,
+        &settings,
+        &rockets(2, 1.0),
+        End::After(0.0),
+    ));
+    assert!(e.contains("launcher-only twin"), "{e}");
+    let e = err(salvo(
+        &case,
+        model,
+        &settings,
+        &rockets(2, 0.1),
+        End::After(0.0),
+    ));
+    assert!(e.contains("before rocket 1 leaves the ramp"), "{e}");
+    let mut back = rockets(2, 1.0);
+    back[1].ignition = 0.0;
+    let e = err(salvo(&case, model, &settings, &back, End::After(0.0)));
+    assert!(e.contains("give increasing times"), "{e}");
+    let riding = case.with("riding_mass", 100.0).unwrap();
+    let e = err(salvo(
+        &riding,
+        model,
+        &settings,
+        &rockets(2, 1.0),
+        End::After(0.0),
+    ));
+    assert!(
+        e.contains("riding_mass") && e.contains("--rocket-masses"),
+        "{e}"
+    );
+}
