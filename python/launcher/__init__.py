@@ -36,6 +36,8 @@ __all__ = [
     "montecarlo",
     "parameters",
     "params",
+    "salvo",
+    "Salvo",
     "sensitivity",
     "simulate",
     "sweep",
@@ -273,3 +275,53 @@ def montecarlo(
     text = _native.montecarlo_cases(opts, dists, pairs, int(seed), design, 0, int(n))
     summary = _native.montecarlo_summary(opts, dists, pairs, int(seed), design, text, int(n))
     return MonteCarloResult(json.loads(summary), _table(text))
+
+
+@dataclass
+class Salvo:
+    """A salvo: ``summary`` (the CLI's ``salvo --json``: ``rockets``, ``stable``, the extremes)
+    and ``series`` (the whole salvo; ``rocket_on_ramp`` is 1, 2, ... during a launch, 0
+    between rockets)."""
+
+    summary: dict
+    series: pd.DataFrame
+
+
+def salvo(
+    rockets: int = 4,
+    interval: Optional[float] = None,
+    *,
+    schedule: Optional[Sequence[float]] = None,
+    rocket_masses: Optional[Sequence[float]] = None,
+    thrust_scales: Optional[Sequence[float]] = None,
+    end: Optional[float] = None,
+    model: str = "complete",
+    output_step: Optional[float] = 1e-4,
+    **options: Any,
+) -> Salvo:
+    """Fire ``rockets`` rockets every ``interval`` seconds (or at the times of ``schedule``);
+    each launch starts in the motion the previous one left the launcher in. Followed to ``end``
+    (default: one interval after the last exit). As the CLI's ``salvo``."""
+    k = int(rockets)
+    if k < 1:
+        raise ValueError(f"--rockets must be at least 1 (got {rockets})")
+    if schedule is None:
+        if interval is None and k > 1:
+            raise ValueError("give the firing times: interval=T or schedule=[t1, t2, ...]")
+        times = [i * float(interval or 0.0) for i in range(k)]
+    else:
+        times = [float(t) for t in schedule]
+    base = params(model, **{key: v for key, v in options.items() if key not in _SOLVER})
+    masses = [float(m) for m in rocket_masses] if rocket_masses is not None else [base["rocket_mass"]] * k
+    scales = [float(s) for s in thrust_scales] if thrust_scales is not None else [base["thrust_scale"]] * k
+    for name, values in (("schedule", times), ("rocket_masses", masses), ("thrust_scales", scales)):
+        if len(values) != k:
+            raise ValueError(f"--{name.replace('_', '-')} gives {len(values)} values for {k} rockets")
+    spacing = (times[-1] - times[0]) / (k - 1) if k > 1 else 1.0
+    summary, columns, rows = _native.salvo(_options(model, **options), list(zip(masses, scales, times)),
+                                           end, spacing, output_step)
+    return Salvo(json.loads(summary), pd.DataFrame(rows, columns=columns))
+
+
+_SOLVER = {"ramp_modes", "thrust_table", "rtol", "atol", "t_max", "contact", "after_lift_off",
+           "allow_implausible"}

@@ -425,6 +425,42 @@ fn montecarlo_summary(
     Ok(serde_json::to_string(&s).expect("serialises"))
 }
 
+/// A salvo: rockets (mass, thrust factor, ignition time) fired one after another; returns
+/// (the CLI's `salvo --json`, the series' column keys, the series as rows).
+#[pyfunction]
+#[pyo3(signature = (options, rockets, end_at, after_last, output_step))]
+fn salvo<'py>(
+    py: Python<'py>,
+    options: Options,
+    rockets: Vec<(f64, f64, f64)>,
+    end_at: Option<f64>,
+    after_last: f64,
+    output_step: Option<f64>,
+) -> PyResult<(String, Vec<String>, Bound<'py, PyArray2<f64>>)> {
+    use launcher::studies::salvo::{salvo, End, Rocket};
+    let inputs = options.inputs(output_step).map_err(value_error)?;
+    let rockets: Vec<Rocket> = rockets
+        .iter()
+        .map(|&(mass, thrust_scale, ignition)| Rocket {
+            mass,
+            thrust_scale,
+            ignition,
+        })
+        .collect();
+    let end = end_at.map_or(End::After(after_last), End::At);
+    let s = py
+        .detach(|| salvo(&inputs.case, inputs.model, &inputs.settings, &rockets, end))
+        .map_err(value_error)?;
+    let json = serde_json::to_string(&s).expect("serialises");
+    let columns = s.series.columns.iter().map(|c| c.key.clone()).collect();
+    let rows = if s.series.rows.is_empty() {
+        PyArray2::zeros(py, [0, s.series.columns.len()], false)
+    } else {
+        PyArray2::from_vec2(py, &s.series.rows).expect("rows of equal length")
+    };
+    Ok((json, columns, rows))
+}
+
 /// The generated models: name, family, variant, coordinates, title.
 #[pyfunction]
 fn models() -> String {
@@ -455,6 +491,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(montecarlo_cases, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_summary, m)?)?;
     m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add_function(wrap_pyfunction!(salvo, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -113,3 +113,19 @@ def test_the_cli_message_is_the_same(cli):
     with pytest.raises(ValueError) as e:
         launcher.simulate(rocket_mass=-1)
     assert out.returncode == 1 and str(e.value) in out.stderr
+
+
+def test_salvo_equals_the_cli_salvo(cli, tmp_path):
+    damping = {"ramp_damping": 1e-4, "ground_damping": 2e4}
+    s = launcher.salvo(3, 0.5, **damping)
+    out = cli("salvo", "--rockets", "3", "--interval", "0.5", "--set", "ramp_damping=1e-4",
+              "--set", "ground_damping=2e4", "--json", "--out", tmp_path)
+    assert s.summary == json.loads(out.stdout)
+    series = pd.read_csv(tmp_path / "series.csv")
+    assert list(s.series.columns) == list(series.columns)
+    assert np.array_equal(s.series.to_numpy(), series.to_numpy())
+    assert set(s.series["rocket_on_ramp"]) == {0.0, 1.0, 2.0, 3.0}
+    with pytest.raises(ValueError, match="launcher-only twin"):
+        launcher.salvo(2, 1.0, model="paper")
+    with pytest.raises(ValueError, match="before rocket 1 leaves the ramp"):
+        launcher.salvo(2, 0.05)
