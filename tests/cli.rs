@@ -1049,10 +1049,15 @@ fn a_killed_montecarlo_run_resumes_to_the_same_result() {
             .collect::<Vec<_>>(),
     );
     assert!(o.status.success(), "{}", stderr(&o));
-    // SIGKILL at several moments, each time resuming the run.
+    // SIGKILL at several moments, each time resuming the run; on a slow machine the later
+    // kills wait longer, until at least one has landed mid-run.
     let killed = temp_dir("mc-killed");
     let mut seen = vec![];
-    for (i, ms) in [40u64, 120, 10, 200, 90, 160].iter().enumerate() {
+    let delays = [40u64, 120, 10, 200, 90, 160, 300, 500, 800, 1200, 1800];
+    for (i, ms) in delays.iter().enumerate() {
+        if i >= 6 && seen.iter().any(|&r| r > 0 && r < 6000) {
+            break;
+        }
         let mut args = montecarlo_args(&killed, n);
         if i > 0 {
             args.push("--resume".into());
