@@ -12,6 +12,7 @@ computed again, and the result is identical to the local one, in the same order.
 
 from __future__ import annotations
 
+import json
 import uuid
 from typing import Any, Mapping, Optional
 
@@ -84,5 +85,4 @@ def montecarlo(client: Any, distributions: Mapping[str, str], n: int = 1000, *,
     ]
     text = _join(client.gather(futures))
     summary = _native.montecarlo_summary(opts, dists, pairs, int(seed), design, text, int(n))
-    import json
     return MonteCarloResult(json.loads(summary), _table(text))

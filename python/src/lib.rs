@@ -102,6 +102,20 @@ impl Options {
     }
 }
 
+/// A series as its column keys and a 2-D array of its rows.
+fn series_array<'py>(
+    py: Python<'py>,
+    series: &launcher::launch::Series,
+) -> (Vec<String>, Bound<'py, PyArray2<f64>>) {
+    let columns = series.columns.iter().map(|c| c.key.clone()).collect();
+    let rows = if series.rows.is_empty() {
+        PyArray2::zeros(py, [0, series.columns.len()], false)
+    } else {
+        PyArray2::from_vec2(py, &series.rows).expect("rows of equal length")
+    };
+    (columns, rows)
+}
+
 /// One launch: (the summary as JSON, the series' column keys, the series as rows).
 #[pyfunction]
 #[pyo3(signature = (options, output_step))]
@@ -115,17 +129,7 @@ fn simulate_case<'py>(
         .detach(|| simulate(&inputs.case, inputs.model, &inputs.settings))
         .map_err(value_error)?;
     let summary = serde_json::to_string(&launch.summary).expect("a summary serialises");
-    let columns = launch
-        .series
-        .columns
-        .iter()
-        .map(|c| c.key.clone())
-        .collect();
-    let rows = if launch.series.rows.is_empty() {
-        PyArray2::zeros(py, [0, launch.series.columns.len()], false)
-    } else {
-        PyArray2::from_vec2(py, &launch.series.rows).expect("rows of equal length")
-    };
+    let (columns, rows) = series_array(py, &launch.series);
     Ok((summary, columns, rows))
 }
 
@@ -280,21 +284,14 @@ fn sampler(
         .iter()
         .map(|(k, d)| {
             let u = Uncertain::new(k, d)?;
-            if model.parameter(k).is_none()
-                && !launcher::case::keys::CASE_KEYS.iter().any(|c| c.key == k)
-            {
-                return Err(Error::Parameter {
-                    key: k.clone(),
-                    reason: format!("the {} model does not use this key", model.name),
-                });
-            }
+            launcher::case::keys::check_used(k, model)?;
             Ok(u)
         })
         .collect::<Result<Vec<_>, _>>()
         .map_err(value_error)?;
     let correlations = correlations
         .iter()
-        .map(|(a, b, rho)| Correlation::parse(&format!("{a},{b}={rho}")))
+        .map(|(a, b, rho)| Correlation::new(a, b, *rho))
         .collect::<Result<Vec<_>, _>>()
         .map_err(value_error)?;
     Sampler::new(keys, correlations, seed).map_err(value_error)
@@ -452,12 +449,7 @@ fn salvo<'py>(
         .detach(|| salvo(&inputs.case, inputs.model, &inputs.settings, &rockets, end))
         .map_err(value_error)?;
     let json = serde_json::to_string(&s).expect("serialises");
-    let columns = s.series.columns.iter().map(|c| c.key.clone()).collect();
-    let rows = if s.series.rows.is_empty() {
-        PyArray2::zeros(py, [0, s.series.columns.len()], false)
-    } else {
-        PyArray2::from_vec2(py, &s.series.rows).expect("rows of equal length")
-    };
+    let (columns, rows) = series_array(py, &s.series);
     Ok((json, columns, rows))
 }
 

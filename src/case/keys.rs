@@ -2,6 +2,7 @@
 //! lists) and the keys of a launch case that are not model parameters. One table each,
 //! looked up by name.
 
+use crate::error::Error;
 use crate::model::registry::models;
 use crate::model::{Bound, Default, ModelInfo, ParameterInfo};
 
@@ -75,4 +76,16 @@ pub fn models_with(key: &str) -> Vec<&'static str> {
         .filter(|m| m.parameter(key).is_some())
         .map(|m| m.name)
         .collect()
+}
+
+/// Refuse a key the model does not use (a study that varies it would change nothing).
+pub fn check_used(key: &str, model: &ModelInfo) -> Result<(), Error> {
+    if model.parameter(key).is_some() || CASE_KEYS.iter().any(|k| k.key == key) {
+        Ok(())
+    } else {
+        Err(Error::Parameter {
+            key: key.to_string(),
+            reason: format!("the {} model does not use this key", model.name),
+        })
+    }
 }

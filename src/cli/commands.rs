@@ -29,6 +29,18 @@ pub(super) fn note_unused(case: &Case, model: &'static launcher::model::ModelInf
     }
 }
 
+/// A progress bar on standard error when it is a terminal (hidden otherwise, so that logs
+/// and pipes stay clean).
+pub(super) fn progress_bar(total: u64, template: &str) -> ProgressBar {
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(ProgressStyle::with_template(template).expect("a valid template"));
+    bar
+}
+
 /// The launcher file of a case for a model, with a note naming the thrust table if one is used.
 pub(super) fn launcher_file(
     case: &Case,
@@ -312,15 +324,7 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     summary
         .write_all(csv_line(&summary_header(&keys)).as_bytes())
         .map_err(fail)?;
-    let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} launches, {per_sec}, eta {eta}")
-            .expect("a valid template"),
-    );
+    let bar = progress_bar(total, "{bar:40} {pos}/{len} launches, {per_sec}, eta {eta}");
     let every = (total as usize).div_ceil(MAX_CURVES).max(1) as u64;
     let mut curves: Vec<(u64, f64, Launch)> = vec![];
     let mut failed = 0u64;

@@ -5,17 +5,15 @@
 //! appending to `cases.csv` after its last complete row. The summary is always computed from
 //! `cases.csv` as written, so a resumed run ends with the same summary as an uninterrupted one.
 
-use std::io::{IsTerminal, Write as _};
+use std::io::Write as _;
 use std::process::ExitCode;
 
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{json, Value};
 
 use super::args::{LimitArgs, MonteCarloArgs};
-use super::commands::{launcher_file, note_unused, write_case};
-use launcher::case::keys::{describe, CASE_KEYS};
+use super::commands::{launcher_file, note_unused, progress_bar, write_case};
+use launcher::case::keys::{check_used, describe};
 use launcher::error::Error;
-use launcher::model::ModelInfo;
 use launcher::output::files::{print, read_text, OutputDir};
 use launcher::output::montecarlo::{convergence, histograms, summary, summary_text, Layout};
 use launcher::output::plots::{save, Chart, Curve, Mark};
@@ -39,32 +37,6 @@ fn find_criterion(name: &str, option: &str) -> Result<&'static Criterion, Error>
     })
 }
 
-/// Refuse an uncertain key the model does not use: sampling it would change nothing.
-fn check_key_used(key: &str, model: &ModelInfo) -> Result<(), Error> {
-    if model.parameter(key).is_some() || CASE_KEYS.iter().any(|k| k.key == key) {
-        Ok(())
-    } else {
-        Err(Error::Parameter {
-            key: key.to_string(),
-            reason: format!("the {} model does not use this key", model.name),
-        })
-    }
-}
-
-fn progress(total: u64, done: u64) -> ProgressBar {
-    let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} cases, {per_sec}, eta {eta}  {msg}")
-            .expect("a valid template"),
-    );
-    bar.set_position(done);
-    bar
-}
-
 /// `montecarlo`.
 pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
@@ -83,7 +55,7 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         correlations.push(Correlation::parse(c)?);
     }
     for k in &keys {
-        check_key_used(&k.key, model)?;
+        check_used(&k.key, model)?;
     }
     let sampler = Sampler::new(keys, correlations, a.seed)?;
     if a.n == 0 || a.n > MAX_CASES {
@@ -229,7 +201,11 @@ pub fn montecarlo_command(a: MonteCarloArgs) -> Result<ExitCode, Error> {
         .append(true)
         .open(&path)
         .map_err(file_error)?;
-    let bar = progress(a.n, done);
+    let bar = progress_bar(
+        a.n,
+        "{bar:30} {pos}/{len} cases, {per_sec}, eta {eta}  {msg}",
+    );
+    bar.set_position(done);
     let start = std::time::Instant::now();
     run.run(done..a.n, BLOCK, |block| {
         let mut text = String::new();
@@ -295,7 +271,7 @@ pub fn limit_command(a: LimitArgs) -> Result<ExitCode, Error> {
     let case = a.case.load()?;
     let model = a.model.info()?;
     note_unused(&case, model);
-    check_key_used(&key, model)?;
+    check_used(&key, model)?;
     let settings = a.solver.settings(None);
     let dir = match &a.out {
         Some(p) => Some(OutputDir::create(p)?),

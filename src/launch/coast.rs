@@ -8,7 +8,7 @@ use super::rest::rest_inputs;
 use super::series::state_columns;
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
-use crate::model::{Model, ModelInfo, MAX_INPUTS};
+use crate::model::{Model, ModelInfo};
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::{Counters, Dopri5, Options, Step};
 use crate::numerics::linalg::solve_spd;
@@ -117,8 +117,9 @@ pub fn coast<const N: usize, M: Model<N>>(
             }
         }
     };
-    let o0 = outputs(&y);
-    offer(&mut lows, &mut high, t0, &o0);
+    // The outputs at the current step's start: the last step's end.
+    let mut oa = outputs(&y);
+    offer(&mut lows, &mut high, t0, &oa);
     let mut counters = Counters::default();
     let mut next = output_step.map(|dt| (t0 / dt).floor() as i64 + 1);
     if t1 > t0 {
@@ -140,11 +141,10 @@ pub fn coast<const N: usize, M: Model<N>>(
             let step: Step<Phase<N>> = integrator
                 .step(t1)
                 .map_err(|e| fail(e.failure, integrator.x(), e.to_string()))?;
-            let (oa, ob) = (outputs(&step.y0), outputs(&step.y1));
+            let ob = outputs(&step.y1);
             // Extremes where a rate changes sign inside the step, located on the dense output.
             for (k, (name, i)) in supports.iter().enumerate() {
-                let rate_of =
-                    |_: f64, y: &Phase<N>| outputs_at::<N, M>(&pre, &u, y, n_out)[n_out + i];
+                let rate_of = |_: f64, y: &Phase<N>| outputs(y)[n_out + i];
                 if Direction::Rising.crosses(oa[n_out + i], ob[n_out + i]) {
                     let x = locate(
                         &step,
@@ -159,7 +159,7 @@ pub fn coast<const N: usize, M: Model<N>>(
                     }
                 }
                 if lift_off.is_none() && Direction::Falling.crosses(oa[*i], ob[*i]) {
-                    let g = |_: f64, y: &Phase<N>| outputs_at::<N, M>(&pre, &u, y, n_out)[*i];
+                    let g = |_: f64, y: &Phase<N>| outputs(y)[*i];
                     let x = locate(&step, g, oa[*i], (step.x1, ob[*i]), 1e-15);
                     lift_off = Some(LiftOff {
                         time_s: x,
@@ -168,8 +168,7 @@ pub fn coast<const N: usize, M: Model<N>>(
                 }
             }
             if let Some(i) = tip {
-                let rate_of =
-                    |_: f64, y: &Phase<N>| outputs_at::<N, M>(&pre, &u, y, n_out)[n_out + i];
+                let rate_of = |_: f64, y: &Phase<N>| outputs(y)[n_out + i];
                 if oa[n_out + i] * ob[n_out + i] < 0.0 {
                     let x = locate(
                         &step,
@@ -193,6 +192,7 @@ pub fn coast<const N: usize, M: Model<N>>(
                 }
             }
             y = step.y1;
+            oa = ob;
             if step.x1 >= t1 {
                 break;
             }
@@ -220,15 +220,4 @@ pub fn coast<const N: usize, M: Model<N>>(
         final_state: y.q.iter().chain(&y.v).copied().collect(),
         counters,
     })
-}
-
-fn outputs_at<const N: usize, M: Model<N>>(
-    pre: &M::Prepared<f64>,
-    u: &[f64; MAX_INPUTS],
-    y: &Phase<N>,
-    n_out: usize,
-) -> Vec<f64> {
-    let mut out = vec![0.0; 2 * n_out];
-    M::outputs(pre, &y.q, &y.v, u, &mut out);
-    out
 }

@@ -137,30 +137,13 @@ impl Settings {
     }
 }
 
-/// Simulate one launch of a case with a model.
+/// Simulate one launch of a case with a model, from rest.
 pub fn simulate(
     case: &Case,
     model: &'static ModelInfo,
     settings: &Settings,
 ) -> Result<Launch, Error> {
-    let model_case = case.for_model(model)?;
-    struct Run<'a> {
-        case: &'a crate::case::ModelCase,
-        settings: &'a Settings,
-    }
-    impl Visitor for Run<'_> {
-        type Output = Result<Launch, Error>;
-        fn visit<const N: usize, M: Model<N>>(self) -> Self::Output {
-            run::simulate::<N, M>(self.case, self.settings, None, None)
-        }
-    }
-    registry::visit(
-        model.name,
-        Run {
-            case: &model_case,
-            settings,
-        },
-    )?
+    simulate_from(case, model, settings, None)
 }
 
 /// The sensitivities of a launch's outcomes to every parameter key (see [`sensitivity`]).

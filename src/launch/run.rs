@@ -47,12 +47,15 @@ pub fn simulate<const N: usize, M: Model<N>>(
     let mut y = Phase { q: q0, v: [0.0; N] };
     let mut mode = ctx.initial_mode();
     let rest_outputs = ctx.outputs(0.0, &y, &mode);
-    if let Some(start) = start {
-        y = *start;
-        y.q[travel] = 0.0;
-        y.v[travel] = 0.0;
-    }
-    let start_outputs = ctx.outputs(0.0, &y, &mode);
+    let start_outputs = match start {
+        Some(start) => {
+            y = *start;
+            y.q[travel] = 0.0;
+            y.v[travel] = 0.0;
+            ctx.outputs(0.0, &y, &mode)
+        }
+        None => rest_outputs,
+    };
     let compressions: Vec<(String, f64)> = roles
         .supports
         .iter()

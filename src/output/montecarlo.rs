@@ -94,41 +94,33 @@ impl Layout {
             path: path.to_string(),
             reason,
         };
-        let header = csv_line(&self.header());
+        let columns = self.header();
+        let header = csv_line(&columns);
         if !text.starts_with(&header) {
             return Err(damaged(
                 "its columns are not those of this run: resume with the same --dist, --importance and model".into(),
             ));
         }
-        let mut end = header.len();
+        // Rows never hold a newline, so the complete ones end at the last; what follows it
+        // was torn by a kill.
+        let end = text.rfind('\n').map_or(0, |i| i + 1).max(header.len());
+        let width = columns.len();
         let mut rows = 0u64;
-        let width = self.header().len();
-        for line in text[end..].split_inclusive('\n') {
-            if !line.ends_with('\n') {
-                break; // torn by a kill
-            }
-            let fields = line.trim_end_matches(['\n', '\r']).split(',').count();
-            let index = line.split(',').next().and_then(|f| f.parse::<u64>().ok());
-            // An error message may hold commas (quoted): count fields with the CSV reader.
-            let fields = if fields == width {
-                fields
-            } else {
-                csv::ReaderBuilder::new()
-                    .has_headers(false)
-                    .from_reader(line.as_bytes())
-                    .records()
-                    .next()
-                    .and_then(|r| r.ok())
-                    .map_or(0, |r| r.len())
-            };
-            if index != Some(rows) || fields != width {
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .flexible(true)
+            .from_reader(&text.as_bytes()[header.len()..end]);
+        for record in reader.records() {
+            let ok = record.ok().is_some_and(|r| {
+                r.len() == width && r.get(0).and_then(|f| f.parse::<u64>().ok()) == Some(rows)
+            });
+            if !ok {
                 return Err(damaged(format!(
                     "row {} is not case {rows} of this run; start afresh without --resume",
                     rows + 1
                 )));
             }
             rows += 1;
-            end += line.len();
         }
         Ok((rows, end))
     }

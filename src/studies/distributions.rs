@@ -285,9 +285,19 @@ impl Correlation {
         let rho: f64 = rho
             .trim()
             .parse()
-            .ok()
-            .filter(|r: &f64| r.abs() < 1.0)
-            .ok_or_else(|| bad("RHO must be a number strictly between -1 and 1"))?;
+            .map_err(|_| bad("RHO must be a number strictly between -1 and 1"))?;
+        Correlation::new(first, second, rho)
+            .map_err(|_| bad("RHO must be a number strictly between -1 and 1"))
+    }
+
+    /// A correlation of two keys' normal scores, refused unless strictly between −1 and 1.
+    pub fn new(first: &str, second: &str, rho: f64) -> Result<Correlation, Error> {
+        if rho.is_nan() || rho.abs() >= 1.0 {
+            return Err(Error::usage(
+                "--correlate",
+                format!("--correlate {first},{second}={rho}: RHO must be a number strictly between -1 and 1"),
+            ));
+        }
         Ok(Correlation {
             first: first.trim().to_string(),
             second: second.trim().to_string(),
@@ -447,7 +457,13 @@ pub fn from_toml(text: &str, file: &str) -> Result<(Vec<Uncertain>, Vec<Correlat
                         .ok_or_else(|| {
                             toml_error(None, format!("correlation \"{pair}\" must be a number"))
                         })?;
-                    correlations.push(Correlation::parse(&format!("{pair}={rho}"))?);
+                    let (first, second) = pair.split_once(',').ok_or_else(|| {
+                        toml_error(
+                            None,
+                            format!("correlation \"{pair}\": expected \"key1,key2\""),
+                        )
+                    })?;
+                    correlations.push(Correlation::new(first, second, rho)?);
                 }
             }
             other => {

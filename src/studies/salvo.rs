@@ -15,7 +15,9 @@ use crate::case::Case;
 use crate::error::Error;
 use crate::launch::coast::Coast;
 use crate::launch::summary::Column;
-use crate::launch::{coast_from, simulate_from, ContactModel, Launch, LiftOff, Series, Settings};
+use crate::launch::{
+    coast_from, simulate_from, ContactModel, Extremes, Launch, LiftOff, Series, Settings,
+};
 use crate::model::{registry, ModelInfo};
 
 /// One rocket of a salvo.
@@ -252,8 +254,7 @@ pub fn salvo(
     let mut results = vec![];
     let mut state: Option<Vec<f64>> = None;
     let mut t = first;
-    let (mut min_a, mut min_d, mut max_tip) = (None, None, None);
-    let mut lift_off: Option<LiftOff> = None;
+    let mut whole = Whole::default();
     for (k, r) in rockets.iter().enumerate() {
         let riding: f64 = rockets[k + 1..].iter().map(|o| o.mass).sum();
         let case = base
@@ -274,7 +275,7 @@ pub fn salvo(
             }
             let coast_case = base.with("riding_mass", riding + r.mass)?;
             let c = coast_from(&coast_case, free, settings, s, (t, t0))?;
-            absorb(&mut min_a, &mut min_d, &mut max_tip, &mut lift_off, &c);
+            whole.add(&c.extremes, c.lift_off.clone());
             if settings.output_step.is_some() {
                 append_coast(&mut series, &c);
             }
@@ -289,19 +290,13 @@ pub fn salvo(
             append_launch(&mut series, &launch, t0, k + 1);
         }
         let e = &s.extremes;
-        min_a = min(min_a, e.min_ground_compression_a_m);
-        min_d = min(min_d, e.min_ground_compression_d_m);
-        max_tip = max(max_tip, e.max_abs_tip_deflection_m);
+        let lifted = s.lift_off.as_ref().map(|l| LiftOff {
+            time_s: t0 + l.time_s,
+            support: l.support.clone(),
+        });
+        whole.add(e, lifted);
         if let Some(o) = &s.outside_model {
-            min_a = min(min_a, o.min_ground_compression_a_m);
-            min_d = min(min_d, o.min_ground_compression_d_m);
-            max_tip = max(max_tip, o.max_abs_tip_deflection_m);
-        }
-        if lift_off.is_none() {
-            lift_off = s.lift_off.as_ref().map(|l| LiftOff {
-                time_s: t0 + l.time_s,
-                support: l.support.clone(),
-            });
+            whole.add(o, None);
         }
         let shift = |x: Option<f64>| x.map(|x| t0 + x);
         results.push(RocketResult {
@@ -332,11 +327,17 @@ pub fn salvo(
     };
     if let Some(s) = &state {
         let c = coast_from(base, free, settings, s, (t, end))?;
-        absorb(&mut min_a, &mut min_d, &mut max_tip, &mut lift_off, &c);
+        whole.add(&c.extremes, c.lift_off.clone());
         if settings.output_step.is_some() {
             append_coast(&mut series, &c);
         }
     }
+    let Whole {
+        min_a,
+        min_d,
+        max_tip,
+        lift_off,
+    } = whole;
     let allowable = base.for_model(model)?.resolved.allowable_tip_deflection;
     let stable = lift_off.is_none()
         && [min_a, min_d].iter().flatten().all(|&d| d >= 0.0)
@@ -356,18 +357,24 @@ pub fn salvo(
     })
 }
 
-fn absorb(
-    min_a: &mut Option<f64>,
-    min_d: &mut Option<f64>,
-    max_tip: &mut Option<f64>,
-    lift_off: &mut Option<LiftOff>,
-    c: &Coast,
-) {
-    *min_a = min(*min_a, c.extremes.min_ground_compression_a_m);
-    *min_d = min(*min_d, c.extremes.min_ground_compression_d_m);
-    *max_tip = max(*max_tip, c.extremes.max_abs_tip_deflection_m);
-    if lift_off.is_none() {
-        lift_off.clone_from(&c.lift_off);
+/// The extremes over the whole salvo, launches and the stretches between them.
+#[derive(Default)]
+struct Whole {
+    min_a: Option<f64>,
+    min_d: Option<f64>,
+    max_tip: Option<f64>,
+    lift_off: Option<LiftOff>,
+}
+
+impl Whole {
+    /// Take in a stretch's extremes and its first lift-off, if any (the earliest is kept).
+    fn add(&mut self, e: &Extremes, lift_off: Option<LiftOff>) {
+        self.min_a = min(self.min_a, e.min_ground_compression_a_m);
+        self.min_d = min(self.min_d, e.min_ground_compression_d_m);
+        self.max_tip = max(self.max_tip, e.max_abs_tip_deflection_m);
+        if self.lift_off.is_none() {
+            self.lift_off = lift_off;
+        }
     }
 }
 
