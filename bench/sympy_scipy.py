@@ -27,11 +27,16 @@ def thrust(t):
     return max(c[0] + c[1] * t + c[2] * t ** 1.5 + c[3] * t ** 3 + c[4] * math.sqrt(t), 0.0)
 
 
-def derive(p):
+def equations(p, free=()):
+    """M and f of M q'' = f as sympy expressions in q, q', the thrust Fp, the sliding switch
+    and the parameters named in `free` (the rest substituted): (args, M, f)."""
     q = sp.symbols("xi0:4")
     v = sp.symbols("dxi0:4")
     lam, fp, sliding = sp.symbols("lam Fp s")
-    n = {k: sp.nsimplify(val) if k not in ("alpha",) else val for k, val in p.items()}
+    n = {k: sp.Symbol(k) if k in free else sp.nsimplify(val) if k not in ("alpha",) else val
+         for k, val in p.items()}
+    if "m5" in free:
+        n["Jr"] = sp.nsimplify(p["Jr"])
     x0, x1, x2, x3 = q
 
     def body(dx, dz):
@@ -74,11 +79,16 @@ def derive(p):
     Q = [axial * e.dot(S.diff(qi)) for qi in q]
     M = sp.Matrix(4, 4, lambda i, j: sp.diff(T, v[i], v[j]))
     f = [Q[i] + sp.diff(T, q[i]) - sp.diff(V, q[i]) - sum(sp.diff(T, v[i], q[k]) * v[k] for k in range(4)) for i in range(4)]
-    args = list(q) + list(v) + [fp, sliding]
+    args = list(q) + list(v) + [fp, sliding] + [n[k] for k in free]
+    return args, M, f
+
+
+def derive(p):
+    args, M, f = equations(p)
     return sp.lambdify(args, M, "numpy", cse=True), sp.lambdify(args, f, "numpy", cse=True)
 
 
-def launch(Mf, ff, p):
+def launch(Mf, ff, p, method="RK45", rtol=1e-9, atol=1e-11):
     G5 = p["m5"] * p["g"]
     rest = lambda z: np.array(ff(z[0], z[1], 0.0, z[2], 0, 0, 0, 0, 0.0, 0.0))[[0, 1, 3]]
     z = fsolve(rest, [-0.005, 0.0, 0.0], xtol=1e-14)
@@ -105,7 +115,7 @@ def launch(Mf, ff, p):
         return y[2] - p["l10"]
     leave.terminal, leave.direction = True, 1
 
-    opts = dict(method="RK45", rtol=1e-9, atol=1e-11)
+    opts = dict(method=method, rtol=rtol, atol=atol)
     held = solve_ivp(rhs, (0.0, 5.0), y0, events=release, args=(0.0,), **opts)
     t_rel = held.t_events[0][0]
     slide = solve_ivp(rhs, (t_rel, 5.0), held.y_events[0][0], events=leave, args=(1.0,), **opts)

@@ -50,7 +50,7 @@ fn main() {
                 &u,
             ));
         });
-        per_call("dynamics + Cholesky solve for q''", 2_000_000, |i| {
+        per_call("dynamics + LDLᵀ solve for q''", 2_000_000, |i| {
             let x = i as f64 * 1e-7;
             let q = [-0.005 + x * 1e-3, 0.0002, 3.0 + x, -0.0004];
             let (m, f) = paper::Equations::dynamics(

@@ -1403,3 +1403,29 @@ fn bad_salvos_are_refused_by_option() {
         refused(args, key, reason);
     }
 }
+
+/// Both methods give the same launch: the exit time and the tip at exit agree far inside what
+/// either tolerance promises, with DOPRI5 taking more evaluations; an unknown method is
+/// refused by name.
+#[test]
+fn both_methods_agree_and_an_unknown_one_is_refused() {
+    let default = json(&launcher(&["simulate", "--json"]));
+    let dop853 = json(&launcher(&["simulate", "--json", "--method", "dop853"]));
+    let dopri5 = json(&launcher(&["simulate", "--json", "--method", "dopri5"]));
+    assert_eq!(default, dop853);
+    let number = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+    let exit = number(&dop853, "exit_time_s");
+    assert!((exit - 0.200836176976).abs() < 1e-11, "{exit}");
+    assert!((exit - number(&dopri5, "exit_time_s")).abs() < 1e-12);
+    let tip = number(&dop853, "tip_velocity_at_exit_m_s");
+    assert!((tip - number(&dopri5, "tip_velocity_at_exit_m_s")).abs() < 1e-8 * tip.abs());
+    let evaluations = |v: &serde_json::Value| v["counters"]["evaluations"].as_u64().unwrap();
+    assert!(evaluations(&dopri5) > evaluations(&dop853));
+    let o = launcher(&["simulate", "--method", "rk4"]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("--method") && stderr(&o).contains("one of dopri5, dop853"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -5,7 +5,8 @@
 use launcher::launch::rest::rest_inputs;
 use launcher::model::dynamic::{equations, Equations};
 use launcher::model::registry;
-use launcher::numerics::integrator::{Dopri5, Options};
+use launcher::numerics::dopri5::Dopri5;
+use launcher::numerics::integrator::Options;
 use launcher::numerics::linalg::solve_spd;
 use launcher::{simulate, Case, Settings, Thrust};
 use nalgebra::SVector;

@@ -3,7 +3,8 @@
 
 use launcher::error::{Error, Failure};
 use launcher::model::registry;
-use launcher::numerics::integrator::{Dopri5, Options};
+use launcher::numerics::dopri5::Dopri5;
+use launcher::numerics::integrator::Options;
 use launcher::{simulate, AfterLiftOff, Case, ContactModel, Settings};
 use nalgebra::SVector;
 use proptest::prelude::*;

@@ -68,6 +68,7 @@ def _options(
     *,
     ramp_modes: Optional[int] = None,
     thrust_table: ThrustTable = None,
+    method: Optional[str] = None,
     rtol: Optional[float] = None,
     atol: Optional[float] = None,
     t_max: Optional[float] = None,
@@ -87,6 +88,7 @@ def _options(
         "ramp_modes": ramp_modes,
         "params": values,
         "thrust_csv": _thrust_csv(thrust_table),
+        "method": method,
         "rtol": rtol,
         "atol": atol,
         "t_max": t_max,
@@ -323,5 +325,5 @@ def salvo(
     return Salvo(json.loads(summary), pd.DataFrame(rows, columns=columns))
 
 
-_SOLVER = {"ramp_modes", "thrust_table", "rtol", "atol", "t_max", "contact", "after_lift_off",
+_SOLVER = {"ramp_modes", "thrust_table", "method", "rtol", "atol", "t_max", "contact", "after_lift_off",
            "allow_implausible"}

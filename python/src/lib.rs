@@ -36,6 +36,7 @@ struct Options {
     ramp_modes: Option<usize>,
     params: Vec<(String, f64)>,
     thrust_csv: Option<String>,
+    method: Option<String>,
     rtol: Option<f64>,
     atol: Option<f64>,
     t_max: Option<f64>,
@@ -63,6 +64,11 @@ impl Options {
             allow_implausible: self.allow_implausible,
             ..Settings::default()
         };
+        if let Some(m) = &self.method {
+            settings.method = m
+                .parse()
+                .map_err(|reason| Error::usage("method", format!("method: {reason}")))?;
+        }
         if let Some(r) = self.rtol {
             settings.rtol = r;
         }

@@ -91,6 +91,7 @@ def test_params_models_and_parameters():
         (lambda: launcher.simulate(rocket_mass="heavy"), "parameter `rocket_mass`: 'heavy' is not a number"),
         (lambda: launcher.simulate(rtol=1e-20), "--rtol must lie in"),
         (lambda: launcher.simulate(contact="sticky"), "contact = \"sticky\""),
+        (lambda: launcher.simulate(method="rk4"), "method: unknown method \"rk4\""),
         (lambda: launcher.simulate(model="nope"), "nope"),
         (lambda: launcher.simulate(thrust_table=[[0, 1, 2]]), "thrust_table: expected rows"),
         (lambda: launcher.simulate(thrust_table="/no/such/file.csv"), "thrust_table"),

@@ -7,6 +7,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use launcher::error::Error;
 use launcher::launch::{AfterLiftOff, ContactModel, Settings};
 use launcher::model::{registry, ModelInfo};
+use launcher::numerics::integrator::Method;
 use launcher::output::files::read_text;
 use launcher::Case;
 
@@ -127,6 +128,9 @@ pub enum ContactArg {
 /// How to integrate.
 #[derive(Args, Clone)]
 pub struct SolverArgs {
+    /// Runge–Kutta method: dop853 (eighth order, the default) or dopri5 (fifth order).
+    #[arg(long, default_value = "dop853", value_parser = |s: &str| s.parse::<Method>())]
+    pub method: Method,
     /// Relative tolerance (at least 1e-14).
     #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
     pub rtol: f64,
@@ -154,6 +158,7 @@ impl SolverArgs {
     /// The library's settings.
     pub fn settings(&self, output_step: Option<f64>) -> Settings {
         Settings {
+            method: self.method,
             rtol: self.rtol,
             atol: self.atol,
             output_step,

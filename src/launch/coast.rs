@@ -9,8 +9,9 @@ use super::series::state_columns;
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
 use crate::model::{Model, ModelInfo};
+use crate::numerics::dopri5::Dopri5;
 use crate::numerics::events::{locate, Direction};
-use crate::numerics::integrator::{Counters, Dopri5, Options, Step};
+use crate::numerics::integrator::{Counters, Options, Step};
 use crate::numerics::linalg::solve_spd;
 use crate::numerics::vector::Phase;
 

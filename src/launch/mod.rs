@@ -16,6 +16,7 @@ pub use summary::{Column, ContactChange, Extremes, Launch, LiftOff, Series, Summ
 use crate::case::Case;
 use crate::error::Error;
 use crate::model::{registry, Model, ModelInfo, Visitor};
+use crate::numerics::integrator::Method;
 
 /// What to do once a support lifts off, with bilateral ground springs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -49,6 +50,8 @@ pub const MAX_SAMPLES: f64 = 1e7;
 /// How to simulate.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Settings {
+    /// The Runge–Kutta method.
+    pub method: Method,
     /// Relative tolerance of the integrator.
     pub rtol: f64,
     /// Absolute tolerance of the integrator.
@@ -72,6 +75,7 @@ pub struct Settings {
 impl std::default::Default for Settings {
     fn default() -> Self {
         Settings {
+            method: Method::default(),
             rtol: 1e-9,
             atol: 1e-11,
             output_step: None,

@@ -19,7 +19,7 @@ use crate::case::ModelCase;
 use crate::error::{Error, Failure};
 use crate::model::Model;
 use crate::numerics::events::locate;
-use crate::numerics::integrator::{exact_step, Counters, Dopri5, Options, Step};
+use crate::numerics::integrator::{Counters, Integrator, Method, Options, Step};
 use crate::numerics::vector::Phase;
 
 /// Simulate one launch of model `M`; with a trace, record what its sensitivities need. The
@@ -161,6 +161,13 @@ pub fn simulate<const N: usize, M: Model<N>>(
         max_steps: settings.max_steps,
     };
     let event_tol = 1e-15;
+    // The sensitivities differentiate DOPRI5's steps (`tangent_step`), so a traced launch
+    // integrates with it whatever the settings say.
+    let method = if trace.is_some() {
+        Method::Dopri5
+    } else {
+        settings.method
+    };
     let mut counters = Counters::default();
     let mut s = 0.0;
     // A thrust that already overcomes weight and friction at ignition releases at once.
@@ -182,7 +189,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
             let ctx = &ctx;
             let m = start_mode.clone();
             let f = move |s: f64, y: &State<N>| ctx.rate(s, y, &m);
-            match Dopri5::new(f, s, y, s_max, options) {
+            match Integrator::new(method, f, s, y, s_max, options) {
                 Ok(i) => i,
                 Err(e) => {
                     break 'segments Err(integration_error(
@@ -201,7 +208,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
             let step = match integrator.step(s_max) {
                 Ok(step) => step,
                 Err(e) => {
-                    counters += integrator.counters;
+                    counters += integrator.counters();
                     let t = integrator.x().powi(2);
                     let h = Some(integrator.h().abs() * 2.0 * integrator.x());
                     break 'segments Err(integration_error(&ctx, e.failure, t, h, e.to_string()));
@@ -261,7 +268,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 }
                 item += 1;
                 if step.x1 >= s_max {
-                    counters += integrator.counters;
+                    counters += integrator.counters();
                     let reason = if summary.release_time_s.is_none() {
                         "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released".to_string()
                     } else {
@@ -288,7 +295,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                     ctx.g(event, x, y, &mode)
                 });
             let released = summary.release_time_s.is_some();
-            counters += integrator.counters;
+            counters += integrator.counters();
             let t_event = s_event * s_event;
             let out = ctx.outputs(s_event, &y_event, &mode);
             match event {
@@ -495,22 +502,23 @@ fn integration_error<const N: usize, M: Model<N>>(
 /// The event's position and state to full accuracy: from the step's start, one exact
 /// Runge–Kutta step to the located position, then Newton on g with its slope from the dense
 /// output (a few steps more, once per event; the interpolant alone is an order less accurate).
+/// With DOPRI5, also the landing step's stages (for the sensitivities).
 fn land<const N: usize, F: FnMut(f64, &Phase<N>) -> Phase<N>>(
-    integrator: &mut Dopri5<Phase<N>, F>,
+    integrator: &mut Integrator<Phase<N>, F>,
     step: &Step<Phase<N>>,
     located: f64,
     g: &dyn Fn(f64, &Phase<N>) -> f64,
-) -> (f64, Phase<N>, [Phase<N>; 6]) {
+) -> (f64, Phase<N>, Option<[Phase<N>; 6]>) {
     let mut x = located;
     let h = step.x1 - step.x0;
-    let mut landed = (step.x0, step.y0, step.k);
+    let at_start = (step.x0, step.y0, step.dopri5_stages().copied());
+    let mut landed = at_start;
     for _ in 0..3 {
         if x <= step.x0 {
-            return (step.x0, step.y0, step.k);
+            return at_start;
         }
-        let (y, k) = exact_step(integrator.rhs(), step.x0, &step.y0, &step.f0, x - step.x0);
+        let (y, k) = integrator.exact_step(step, x - step.x0);
         landed = (x, y, k);
-        integrator.counters.evaluations += 5;
         let value = g(x, &y);
         let d = 1e-6 * h;
         let slope = (g(x + d, &step.at(x + d)) - g(x - d, &step.at(x - d))) / (2.0 * d);
@@ -518,6 +526,14 @@ fn land<const N: usize, F: FnMut(f64, &Phase<N>) -> Phase<N>>(
             break;
         }
         let dx = value / slope;
+        // Without stages to keep (DOP853), a correction this small is one Euler step from
+        // the exact state, its error (dx/h)² ≤ 1e-16 of the state's scale, instead of
+        // another full step.
+        if landed.2.is_none() && dx.abs() <= 1e-8 * h.abs() && x - dx > step.x0 {
+            let f = integrator.rate(x, &y);
+            landed = (x - dx, y - f * dx, None);
+            break;
+        }
         let next = (x - dx).clamp(step.x0, step.x1);
         if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs() {
             break;
@@ -532,7 +548,7 @@ fn land<const N: usize, F: FnMut(f64, &Phase<N>) -> Phase<N>>(
 fn event_item<const N: usize>(
     step: &Step<Phase<N>>,
     s_event: f64,
-    k: [Phase<N>; 6],
+    k: Option<[Phase<N>; 6]>,
     y: Phase<N>,
     event: Event,
     after: &super::context::Mode,
@@ -543,7 +559,8 @@ fn event_item<const N: usize>(
         x0: step.x0,
         h: s_event - step.x0,
         y0: step.y0,
-        k,
+        // The trace is recorded with DOPRI5 only (see `simulate`).
+        k: k.expect("a traced launch integrates with DOPRI5"),
         y,
         event,
         after: after.clone(),

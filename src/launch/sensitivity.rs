@@ -2,7 +2,7 @@
 //!
 //! The launch runs once with a trace (`trace.rs`); the trace is then replayed with the
 //! variational equations of M q̈ = f, differentiating each accepted Runge–Kutta step
-//! internally (`numerics::integrator::tangent_step`) with the derived Jacobians of the
+//! internally (`numerics::dopri5::tangent_step`) with the derived Jacobians of the
 //! residual r = f − M q̈:
 //!
 //!   M ∂q̈/∂p = ∂r/∂q · ∂q/∂p + ∂r/∂q̇ · ∂q̇/∂p + ∂r/∂p + ∂r/∂u · ∂u/∂p.
@@ -31,7 +31,7 @@ use super::Settings;
 use crate::case::ModelCase;
 use crate::error::{Error, Failure};
 use crate::model::{Default, Model};
-use crate::numerics::integrator::{exact_step, tangent_step, TangentWork};
+use crate::numerics::dopri5::{exact_step, tangent_step, TangentWork};
 use crate::numerics::linalg::{cholesky, cholesky_solve, solve_spd};
 use crate::numerics::vector::{Phase, Vector};
 
@@ -542,7 +542,8 @@ pub fn sensitivities<const N: usize, M: Model<N>>(
                     step.x0,
                     h,
                     &step.y0,
-                    &step.k,
+                    step.dopri5_stages()
+                        .expect("a traced launch integrates with DOPRI5"),
                     &mut columns,
                     &mut work,
                     |x, y, dy, dk| replay.stage(x, y, &mode, dy, dk),

@@ -1,8 +1,11 @@
-//! Dormand–Prince 5(4) with PI step control and Hairer's continuous extension, on any
-//! fixed-size state (no allocation per step), and event location on the dense output.
+//! What every explicit Runge–Kutta method here shares: tolerances, an accepted step with its
+//! dense output, counters, the error norm and the starting step, and [`Integrator`], which
+//! runs the method chosen by name ([`Method`]) behind one interface.
 //!
-//! Follows Hairer, Nørsett & Wanner, *Solving ODEs I*, and their DOPRI5 code.
+//! Follows Hairer, Nørsett & Wanner, *Solving ODEs I*, and their DOPRI5 and DOP853 codes.
 
+use super::dop853::Dop853;
+use super::dopri5::{self, Dopri5};
 use super::vector::Vector;
 use crate::error::Failure;
 
@@ -27,6 +30,43 @@ impl std::default::Default for Options {
             max_step: f64::INFINITY,
             max_steps: 200_000,
         }
+    }
+}
+
+/// The Runge–Kutta method of an integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Dormand–Prince 5(4), 7 stages (6 new per step), fourth-order dense output.
+    Dopri5,
+    /// Dormand–Prince 8(5,3), 12 stages per step and 3 more for its seventh-order dense
+    /// output: fewer, longer steps at tight tolerances.
+    #[default]
+    Dop853,
+}
+
+impl Method {
+    /// Every method, by its name.
+    pub const ALL: [(&'static str, Method); 2] =
+        [("dopri5", Method::Dopri5), ("dop853", Method::Dop853)];
+
+    /// The method's name.
+    pub fn name(self) -> &'static str {
+        Method::ALL.iter().find(|(_, m)| *m == self).unwrap().0
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Method::ALL
+            .iter()
+            .find(|(name, _)| name.eq_ignore_ascii_case(s))
+            .map(|(_, m)| *m)
+            .ok_or_else(|| {
+                let names: Vec<_> = Method::ALL.iter().map(|(n, _)| *n).collect();
+                format!("unknown method {s:?}: one of {}", names.join(", "))
+            })
     }
 }
 
@@ -57,6 +97,17 @@ impl std::fmt::Display for StepError {
     }
 }
 
+/// The continuous extension of a step: y(x0 + θh) = y0 + θ(r0 + (1−θ)(r1 + θ(r2 + (1−θ)(r3 …))))
+/// in both methods, with 4 terms (DOPRI5) or 7 (DOP853).
+#[derive(Clone, Copy, Debug)]
+pub enum Dense<Y: Vector> {
+    /// DOPRI5's, with its stage derivatives k1 … k6 (y1 = y0 + h Σ b_i k_i), which the
+    /// sensitivities differentiate.
+    Dopri5 { k: [Y; 6], r: [Y; 4] },
+    /// DOP853's.
+    Dop853 { r: [Y; 7] },
+}
+
 /// One accepted step with its dense output.
 #[derive(Clone, Copy, Debug)]
 pub struct Step<Y: Vector> {
@@ -70,60 +121,41 @@ pub struct Step<Y: Vector> {
     pub y1: Y,
     /// The derivative at the start.
     pub f0: Y,
-    /// The stage derivatives k1 … k6 (y1 = y0 + h Σ b_i k_i), for sensitivities.
-    pub k: [Y; 6],
-    r: [Y; 4],
+    /// The continuous extension.
+    pub dense: Dense<Y>,
 }
 
 impl<Y: Vector> Step<Y> {
-    /// The state at x inside the step (fourth-order continuous extension).
+    /// The state at x inside the step.
     #[inline]
     pub fn at(&self, x: f64) -> Y {
+        if x == self.x1 {
+            return self.y1;
+        }
         let h = self.x1 - self.x0;
         let theta = if h == 0.0 { 1.0 } else { (x - self.x0) / h };
-        let theta1 = 1.0 - theta;
-        self.y0
-            + (self.r[0] + (self.r[1] + (self.r[2] + self.r[3] * theta1) * theta) * theta1) * theta
+        let r: &[Y] = match &self.dense {
+            Dense::Dopri5 { r, .. } => r,
+            Dense::Dop853 { r } => r,
+        };
+        // Horner from the innermost term out, the factor alternating θ, 1 − θ.
+        let n = r.len();
+        let mut acc = r[n - 1];
+        for i in (0..n - 1).rev() {
+            let factor = if (i + 1) % 2 == 1 { 1.0 - theta } else { theta };
+            acc = r[i] + acc * factor;
+        }
+        self.y0 + acc * theta
+    }
+
+    /// The stage derivatives of a DOPRI5 step.
+    pub fn dopri5_stages(&self) -> Option<&[Y; 6]> {
+        match &self.dense {
+            Dense::Dopri5 { k, .. } => Some(k),
+            Dense::Dop853 { .. } => None,
+        }
     }
 }
-
-// Dormand–Prince coefficients.
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-const A71: f64 = 35.0 / 384.0;
-const A73: f64 = 500.0 / 1113.0;
-const A74: f64 = 125.0 / 192.0;
-const A75: f64 = -2187.0 / 6784.0;
-const A76: f64 = 11.0 / 84.0;
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
-const D1: f64 = -12715105075.0 / 11282082432.0;
-const D3: f64 = 87487479700.0 / 32700410799.0;
-const D4: f64 = -10690763975.0 / 1880347072.0;
-const D5: f64 = 701980252875.0 / 199316789632.0;
-const D6: f64 = -1453857185.0 / 822651844.0;
-const D7: f64 = 69997945.0 / 29380423.0;
 
 /// Counters of an integration.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
@@ -144,281 +176,170 @@ impl std::ops::AddAssign for Counters {
     }
 }
 
-/// The Dormand–Prince tableau: the nodes c_i and the rows a_ij of the six stages, the last
-/// row being the weights b_j of the fifth-order solution.
-pub const NODES: [f64; 6] = [0.0, C2, C3, C4, C5, 1.0];
-/// See [`NODES`]: row i holds a_ij for j < i; row 6 the weights b.
-pub const COEFFICIENTS: [[f64; 6]; 7] = [
-    [0.0; 6],
-    [A21, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [A31, A32, 0.0, 0.0, 0.0, 0.0],
-    [A41, A42, A43, 0.0, 0.0, 0.0],
-    [A51, A52, A53, A54, 0.0, 0.0],
-    [A61, A62, A63, A64, A65, 0.0],
-    [A71, 0.0, A73, A74, A75, A76],
-];
+/// The root-mean-square of v scaled by atol + rtol·max(|a_i|, |b_i|), Hairer's error norm.
+#[inline]
+pub fn scaled_rms<Y: Vector>(opts: &Options, v: &Y, a: &Y, b: &Y) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..Y::DIM {
+        let scale = opts.atol + opts.rtol * a.get(i).abs().max(b.get(i).abs());
+        let r = v.get(i) / scale;
+        sum += r * r;
+    }
+    (sum / Y::DIM as f64).sqrt()
+}
 
-/// The state at x0 + h of one Dormand–Prince step from (x0, y0) with f0 = f(x0, y0), without
-/// error control: the fifth-order solution, used to land exactly on an event; with its stage
-/// derivatives.
-pub fn exact_step<Y: Vector>(
+/// Hairer's starting step for a method of order `order`, from (x, y) with y' = k1; counts
+/// its one evaluation.
+pub fn initial_step<Y: Vector>(
+    f: &mut impl FnMut(f64, &Y) -> Y,
+    (x, y, k1): (f64, &Y, &Y),
+    x_end: f64,
+    opts: &Options,
+    order: i32,
+    counters: &mut Counters,
+) -> f64 {
+    let span = (x_end - x).abs().max(f64::MIN_POSITIVE);
+    let d0 = scaled_rms(opts, y, y, y);
+    let d1 = scaled_rms(opts, k1, y, y);
+    let mut h = if d0 < 1e-10 || d1 < 1e-10 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
+    h = h.min(opts.max_step).min(span);
+    let k2 = f(x + h, &(*y + *k1 * h));
+    counters.evaluations += 1;
+    let d2 = scaled_rms(opts, &(k2 - *k1), y, y) / h;
+    let dm = d1.max(d2);
+    let h1 = if dm <= 1e-15 {
+        (h * 1e-3).max(1e-6)
+    } else {
+        (0.01 / dm).powf(1.0 / order as f64)
+    };
+    (100.0 * h).min(h1).min(opts.max_step).min(span)
+}
+
+/// f(x0, y0), refused when not finite.
+pub fn first_derivative<Y: Vector>(
     f: &mut impl FnMut(f64, &Y) -> Y,
     x0: f64,
     y0: &Y,
-    f0: &Y,
-    h: f64,
-) -> (Y, [Y; 6]) {
-    let (y, k1) = (*y0, *f0);
-    let k2 = f(x0 + C2 * h, &(y + k1 * (h * A21)));
-    let k3 = f(x0 + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
-    let k4 = f(x0 + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
-    let k5 = f(
-        x0 + C5 * h,
-        &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
-    );
-    let k6 = f(
-        x0 + h,
-        &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
-    );
-    let y1 = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
-    (y1, [k1, k2, k3, k4, k5, k6])
-}
-
-/// A Dormand–Prince integrator of y' = f(x, y).
-pub struct Dopri5<Y: Vector, F: FnMut(f64, &Y) -> Y> {
-    f: F,
-    x: f64,
-    y: Y,
-    k1: Y,
-    h: f64,
-    fac_old: f64,
-    opts: Options,
-    /// Work done so far.
-    pub counters: Counters,
-}
-
-impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dopri5<Y, F> {
-    /// Start at (x0, y0); `x_end` only sets the direction and scale of the first step.
-    pub fn new(mut f: F, x0: f64, y0: Y, x_end: f64, opts: Options) -> Result<Self, StepError> {
-        let k1 = f(x0, &y0);
-        if !k1.is_finite() {
-            return Err(StepError {
-                failure: Failure::NonFinite,
-                x: x0,
-                h: 0.0,
-            });
-        }
-        let mut s = Dopri5 {
-            f,
+) -> Result<Y, StepError> {
+    let k1 = f(x0, y0);
+    if !k1.is_finite() {
+        return Err(StepError {
+            failure: Failure::NonFinite,
             x: x0,
-            y: y0,
-            k1,
             h: 0.0,
-            fac_old: 1e-4,
-            opts,
-            counters: Counters {
-                evaluations: 1,
-                ..Counters::default()
-            },
-        };
-        s.h = s.initial_step(x_end);
-        Ok(s)
+        });
+    }
+    Ok(k1)
+}
+
+/// The size of the next trial step from x, with `h` proposed, and whether it is the last:
+/// at most `max_step`, stretched to `x_end` rather than leave a sliver of a step behind;
+/// refused past the step limit or below what floating point resolves.
+pub fn trial_step(
+    x: f64,
+    h: f64,
+    x_end: f64,
+    opts: &Options,
+    counters: &Counters,
+) -> Result<(f64, bool), StepError> {
+    let fail = |failure, h| Err(StepError { failure, x, h });
+    if counters.accepted + counters.rejected >= opts.max_steps {
+        return fail(Failure::TooManySteps, h);
+    }
+    let mut h = h.min(opts.max_step);
+    let last = x_end - (x + h) <= 100.0 * f64::EPSILON * x_end.abs().max(1.0);
+    if last {
+        h = x_end - x;
+    }
+    if h.abs() <= 10.0 * f64::EPSILON * x.abs().max(1e-300) {
+        return fail(Failure::StepSizeUnderflow, h);
+    }
+    Ok((h, last))
+}
+
+/// The method chosen at run time, behind one interface.
+pub enum Integrator<Y: Vector, F: FnMut(f64, &Y) -> Y> {
+    Dopri5(Dopri5<Y, F>),
+    Dop853(Dop853<Y, F>),
+}
+
+impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Integrator<Y, F> {
+    /// Start at (x0, y0); `x_end` only sets the direction and scale of the first step.
+    pub fn new(
+        method: Method,
+        f: F,
+        x0: f64,
+        y0: Y,
+        x_end: f64,
+        opts: Options,
+    ) -> Result<Self, StepError> {
+        Ok(match method {
+            Method::Dopri5 => Integrator::Dopri5(Dopri5::new(f, x0, y0, x_end, opts)?),
+            Method::Dop853 => Integrator::Dop853(Dop853::new(f, x0, y0, x_end, opts)?),
+        })
+    }
+
+    /// Take one accepted step, not beyond `x_end`.
+    #[inline]
+    pub fn step(&mut self, x_end: f64) -> Result<Step<Y>, StepError> {
+        match self {
+            Integrator::Dopri5(i) => i.step(x_end),
+            Integrator::Dop853(i) => i.step(x_end),
+        }
     }
 
     /// The current position.
     pub fn x(&self) -> f64 {
-        self.x
+        match self {
+            Integrator::Dopri5(i) => i.x(),
+            Integrator::Dop853(i) => i.x(),
+        }
     }
 
     /// The step size it will try next.
     pub fn h(&self) -> f64 {
-        self.h
-    }
-
-    /// The right-hand side, for exact steps to events.
-    pub fn rhs(&mut self) -> &mut F {
-        &mut self.f
-    }
-
-    #[inline]
-    fn norm(&self, v: &Y, a: &Y, b: &Y) -> f64 {
-        let mut sum = 0.0;
-        for i in 0..Y::DIM {
-            let scale = self.opts.atol + self.opts.rtol * a.get(i).abs().max(b.get(i).abs());
-            let r = v.get(i) / scale;
-            sum += r * r;
-        }
-        (sum / Y::DIM as f64).sqrt()
-    }
-
-    /// Hairer's starting step heuristic.
-    fn initial_step(&mut self, x_end: f64) -> f64 {
-        let span = (x_end - self.x).abs().max(f64::MIN_POSITIVE);
-        let d0 = self.norm(&self.y, &self.y, &self.y);
-        let d1 = self.norm(&self.k1, &self.y, &self.y);
-        let mut h = if d0 < 1e-10 || d1 < 1e-10 {
-            1e-6
-        } else {
-            0.01 * d0 / d1
-        };
-        h = h.min(self.opts.max_step).min(span);
-        let y1 = self.y + self.k1 * h;
-        let k2 = (self.f)(self.x + h, &y1);
-        self.counters.evaluations += 1;
-        let d2 = self.norm(&(k2 - self.k1), &self.y, &self.y) / h;
-        let dm = d1.max(d2);
-        let h1 = if dm <= 1e-15 {
-            (h * 1e-3).max(1e-6)
-        } else {
-            (0.01 / dm).powf(0.2)
-        };
-        (100.0 * h).min(h1).min(self.opts.max_step).min(span)
-    }
-
-    /// Take one accepted step, not beyond `x_end`.
-    pub fn step(&mut self, x_end: f64) -> Result<Step<Y>, StepError> {
-        const SAFE: f64 = 0.9;
-        const BETA: f64 = 0.04;
-        const EXPO1: f64 = 0.2 - BETA * 0.75;
-        loop {
-            let fail = |failure, x, h| StepError { failure, x, h };
-            if self.counters.accepted + self.counters.rejected >= self.opts.max_steps {
-                return Err(fail(Failure::TooManySteps, self.x, self.h));
-            }
-            let mut h = self.h.min(self.opts.max_step);
-            // Stretch to the end rather than leave a sliver of a step behind.
-            let last = x_end - (self.x + h) <= 100.0 * f64::EPSILON * x_end.abs().max(1.0);
-            if last {
-                h = x_end - self.x;
-            }
-            if h.abs() <= 10.0 * f64::EPSILON * self.x.abs().max(1e-300) {
-                return Err(fail(Failure::StepSizeUnderflow, self.x, h));
-            }
-            let (x, y, k1) = (self.x, self.y, self.k1);
-            let f = &mut self.f;
-            let k2 = f(x + C2 * h, &(y + k1 * (h * A21)));
-            let k3 = f(x + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
-            let k4 = f(x + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
-            let k5 = f(
-                x + C5 * h,
-                &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
-            );
-            let y6 = y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h;
-            let x_new = if last { x_end } else { x + h };
-            let k6 = f(x_new, &y6);
-            let y_new = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
-            let k7 = f(x_new, &y_new);
-            self.counters.evaluations += 6;
-            let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
-            let err = self.norm(&err_vec, &y, &y_new);
-            if !err.is_finite() || !y_new.is_finite() {
-                // Non-finite trial: retry smaller; give up only when the step cannot shrink.
-                self.counters.rejected += 1;
-                self.h = h * 0.1;
-                if self.h.abs() <= 10.0 * f64::EPSILON * x.abs().max(1e-300) {
-                    return Err(fail(Failure::NonFinite, x, h));
-                }
-                continue;
-            }
-            let fac11 = err.powf(EXPO1);
-            let fac = (fac11 / self.fac_old.powf(BETA) / SAFE).clamp(0.1, 5.0);
-            let h_new = h / fac;
-            if err <= 1.0 {
-                self.fac_old = err.max(1e-4);
-                self.counters.accepted += 1;
-                let ydiff = y_new - y;
-                let bspl = k1 * h - ydiff;
-                let r = [
-                    ydiff,
-                    bspl,
-                    ydiff - k7 * h - bspl,
-                    (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
-                ];
-                let step = Step {
-                    x0: x,
-                    x1: x_new,
-                    y0: y,
-                    y1: y_new,
-                    f0: k1,
-                    k: [k1, k2, k3, k4, k5, k6],
-                    r,
-                };
-                self.x = x_new;
-                self.y = y_new;
-                self.k1 = k7;
-                self.h = h_new;
-                return Ok(step);
-            }
-            self.counters.rejected += 1;
-            self.h = h / (fac11 / SAFE).min(10.0);
+        match self {
+            Integrator::Dopri5(i) => i.h(),
+            Integrator::Dop853(i) => i.h(),
         }
     }
-}
 
-/// Work space of [`tangent_step`], reused from step to step.
-#[derive(Clone, Debug)]
-pub struct TangentWork<Y> {
-    dy: Vec<Y>,
-    dk: [Vec<Y>; 6],
-}
-
-impl<Y> std::default::Default for TangentWork<Y> {
-    fn default() -> Self {
-        TangentWork {
-            dy: vec![],
-            dk: std::array::from_fn(|_| vec![]),
+    /// Work done so far.
+    pub fn counters(&self) -> Counters {
+        match self {
+            Integrator::Dopri5(i) => i.counters,
+            Integrator::Dop853(i) => i.counters,
         }
     }
-}
 
-/// Internal differentiation of one Dormand–Prince step: the derivative of its end with
-/// respect to parameters, the step size held, from the derivative at its start. It is the
-/// same Runge–Kutta formula applied to the variational equation dS/dx = ∂f/∂y·S + ∂f/∂p along
-/// the step's own stages, so it carries the step's own order and error.
-///
-/// `columns` holds dy/dp at x0 on entry and at x0 + h on return; `k` are the step's stage
-/// derivatives; `stage(x, y, dy, dk)` sets each column of dk to ∂f/∂y(x, y)·dy + ∂f/∂p(x, y).
-pub fn tangent_step<Y: Vector>(
-    x0: f64,
-    h: f64,
-    y0: &Y,
-    k: &[Y; 6],
-    columns: &mut [Y],
-    work: &mut TangentWork<Y>,
-    mut stage: impl FnMut(f64, &Y, &[Y], &mut [Y]),
-) {
-    let n = columns.len();
-    work.dy.resize(n, Y::zero());
-    for d in &mut work.dk {
-        d.resize(n, Y::zero());
+    /// f(x, y), counted.
+    pub fn rate(&mut self, x: f64, y: &Y) -> Y {
+        match self {
+            Integrator::Dopri5(i) => {
+                i.counters.evaluations += 1;
+                (i.rhs())(x, y)
+            }
+            Integrator::Dop853(i) => {
+                i.counters.evaluations += 1;
+                (i.rhs())(x, y)
+            }
+        }
     }
-    for i in 0..6 {
-        let a = &COEFFICIENTS[i];
-        let mut y = *y0;
-        for j in 0..i {
-            if a[j] != 0.0 {
-                y = y + k[j] * (h * a[j]);
+
+    /// The state at `step.x0 + h` by one step of the method from the start of `step`, without
+    /// error control (to land exactly on an event), with DOPRI5's stages for the sensitivities.
+    pub fn exact_step(&mut self, step: &Step<Y>, h: f64) -> (Y, Option<[Y; 6]>) {
+        match self {
+            Integrator::Dopri5(i) => {
+                i.counters.evaluations += 5;
+                let (y, k) = dopri5::exact_step(i.rhs(), step.x0, &step.y0, &step.f0, h);
+                (y, Some(k))
             }
+            Integrator::Dop853(i) => (i.exact_step(step.x0, &step.y0, &step.f0, h), None),
         }
-        for c in 0..n {
-            let mut d = columns[c];
-            for j in 0..i {
-                if a[j] != 0.0 {
-                    d = d + work.dk[j][c] * (h * a[j]);
-                }
-            }
-            work.dy[c] = d;
-        }
-        stage(x0 + NODES[i] * h, &y, &work.dy, &mut work.dk[i]);
-    }
-    let b = &COEFFICIENTS[6];
-    for (c, column) in columns.iter_mut().enumerate() {
-        let mut d = *column;
-        for j in 0..6 {
-            if b[j] != 0.0 {
-                d = d + work.dk[j][c] * (h * b[j]);
-            }
-        }
-        *column = d;
     }
 }

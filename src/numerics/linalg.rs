@@ -53,10 +53,50 @@ pub fn cholesky_solve<const N: usize>(l: &[[f64; N]; N], b: &[f64; N]) -> [f64; 
     x
 }
 
-/// x with M x = b for a symmetric positive definite M, or `None` when it is not.
+/// x with M x = b for a symmetric positive definite M, or `None` when it is not: the
+/// LDLᵀ factorisation (no square roots, one reciprocal per pivot), the right-hand side's
+/// forward substitution done alongside. This runs once per right-hand-side evaluation.
 #[inline(always)]
+#[allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 pub fn solve_spd<const N: usize>(m: &[[f64; N]; N], b: &[f64; N]) -> Option<[f64; N]> {
-    cholesky(m).map(|l| cholesky_solve(&l, b))
+    // l[i][j] (j < i) is the unit lower factor, d_of the pivots d_j; y = L⁻¹ b.
+    let mut l = [[0.0f64; N]; N];
+    let mut d_of = [0.0f64; N];
+    let mut inv_d = [0.0f64; N];
+    let mut y = *b;
+    for j in 0..N {
+        // w[k] = l[j][k] d_k, reused for the column below.
+        let mut d = m[j][j];
+        let mut w = [0.0f64; N];
+        for k in 0..j {
+            w[k] = l[j][k] * d_of[k];
+            d -= l[j][k] * w[k];
+        }
+        if !(d > 0.0) {
+            return None;
+        }
+        d_of[j] = d;
+        inv_d[j] = 1.0 / d;
+        for i in j + 1..N {
+            let mut s = m[i][j];
+            for k in 0..j {
+                s -= l[i][k] * w[k];
+            }
+            l[i][j] = s * inv_d[j];
+        }
+        for k in 0..j {
+            y[j] -= l[j][k] * y[k];
+        }
+    }
+    let mut x = [0.0f64; N];
+    for i in (0..N).rev() {
+        let mut s = y[i] * inv_d[i];
+        for k in i + 1..N {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s;
+    }
+    Some(x)
 }
 
 /// The rows and columns `keep` of a square matrix.
