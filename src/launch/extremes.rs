@@ -83,6 +83,38 @@ impl Watch {
     }
 }
 
+/// A support's compression has a minimum inside: its rate turns positive.
+fn minimum_inside(r0: f64, r1: f64) -> bool {
+    r0 < 0.0 && r1 >= 0.0
+}
+
+/// The tip deflection changes sign inside.
+fn sign_change_inside(a0: f64, a1: f64) -> bool {
+    (a0 < 0.0) != (a1 < 0.0) && a0 != 0.0
+}
+
+/// The tip deflection has an extreme inside: its rate changes sign.
+fn extreme_inside(r0: f64, r1: f64) -> bool {
+    Direction::Either.crosses(r0, r1) && r0 != 0.0
+}
+
+/// Whether [`scan`] will look inside a step whose ends have outputs `o0` and `o1` (and so
+/// needs its continuous extension).
+pub fn interior<const N: usize, M: Model<N>>(
+    ctx: &Context<N, M>,
+    (o0, o1): (&Outputs, &Outputs),
+) -> bool {
+    let n_out = M::INFO.outputs.len();
+    let supports = ctx.roles.supports.iter().any(|support| {
+        let i = n_out + support.output;
+        minimum_inside(o0[i], o1[i])
+    });
+    let tip = ctx.roles.tip.is_some_and(|i| {
+        sign_change_inside(o0[i], o1[i]) || extreme_inside(o0[n_out + i], o1[n_out + i])
+    });
+    supports || tip
+}
+
 /// Extremes of the supports' compressions and of the tip deflection, and the tip's sign
 /// changes, over [x0, s_end] of a step: a minimum is where the rate turns positive, located
 /// on the dense output like any event.
@@ -111,7 +143,7 @@ pub fn scan<const N: usize, M: Model<N>>(
         let i = support.output;
         watch.offer_support(k, o1[i], t_of(s_end), Place::End { item });
         let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
-        if r0 < 0.0 && r1 >= 0.0 {
+        if minimum_inside(r0, r1) {
             let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
             watch.offer_support(
                 k,
@@ -123,7 +155,7 @@ pub fn scan<const N: usize, M: Model<N>>(
     }
     if let Some(i) = ctx.roles.tip {
         let (a0, a1) = (o0[i], o1[i]);
-        if (a0 < 0.0) != (a1 < 0.0) && a0 != 0.0 {
+        if sign_change_inside(a0, a1) {
             sign_changes.push(t_of(locate(
                 step,
                 |x, y| out(x, y)[i],
@@ -134,7 +166,7 @@ pub fn scan<const N: usize, M: Model<N>>(
         }
         watch.offer_tip(a1, t_of(s_end), Place::End { item });
         let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
-        if Direction::Either.crosses(r0, r1) && r0 != 0.0 {
+        if extreme_inside(r0, r1) {
             let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
             watch.offer_tip(
                 out(x, &step.at(x))[i],

@@ -8,7 +8,7 @@
 //! costs a handful of steps instead of thousands (dy/ds = 2s · dy/dt).
 
 use super::context::{Context, Event, Outputs, State};
-use super::extremes::{scan, Place, Watch};
+use super::extremes::{interior, scan, Place, Watch};
 use super::rest::{blame, implausibility, implausible_error, rest_inputs, static_state};
 use super::roles::Roles;
 use super::series::{columns, record};
@@ -205,7 +205,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
         let events = ctx.events(&mode, settings.contact, lifted.is_some());
         let mut ends: Option<(f64, Outputs)> = None;
         loop {
-            let step = match integrator.step(s_max) {
+            let mut step = match integrator.step(s_max) {
                 Ok(step) => step,
                 Err(e) => {
                     counters += integrator.counters();
@@ -228,6 +228,7 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 let g0 = ctx.g_with(event, step.x0, &step.y0, &mode, Some(&o0));
                 let g1 = ctx.g_with(event, step.x1, &step.y1, &mode, Some(&o1));
                 if direction.crosses(g0, g1) {
+                    integrator.densify(&mut step);
                     let at = locate(&step, g, g0, (step.x1, g1), event_tol);
                     if first.is_none_or(|(x, _)| at < x) {
                         first = Some((at, event));
@@ -235,6 +236,14 @@ pub fn simulate<const N: usize, M: Model<N>>(
                 }
             }
             let s_end = first.map_or(step.x1, |e| e.0);
+            // The continuous extension (three more evaluations with DOP853) only where
+            // something inside the step is sampled or located.
+            let sampled = settings
+                .output_step
+                .is_some_and(|dt| (next_output as f64 * dt).sqrt() <= s_end);
+            if sampled || interior(&ctx, (&o0, &o1)) {
+                integrator.densify(&mut step);
+            }
             // Samples of the series up to the end of this part of the step.
             if let Some(dt) = settings.output_step {
                 while (next_output as f64 * dt).sqrt() <= s_end {

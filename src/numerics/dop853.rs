@@ -459,6 +459,21 @@ fn stages<Y: Vector>(
     *y + combination(k, &COEFFICIENTS[12], 12) * h
 }
 
+/// Hairer's DOP853 error: the fifth-order estimate, scaled down where the third-order one
+/// shows the fifth is pessimistic, err = |h| E5² / √(n (E5² + 0.01 E3²)).
+fn error<Y: Vector>(opts: &Options, k: &[Y; 16], y: &Y, y_new: &Y, h: f64) -> f64 {
+    let e5 = combination(k, &FIFTH_ORDER_ERROR, 12);
+    let e3 = combination(k, &COEFFICIENTS[12], 12) - combination(k, &THIRD_ORDER, 12);
+    let (mut s5, mut s3) = (0.0, 0.0);
+    for i in 0..Y::DIM {
+        let scale = opts.atol + opts.rtol * y.get(i).abs().max(y_new.get(i).abs());
+        s5 += (e5.get(i) / scale).powi(2);
+        s3 += (e3.get(i) / scale).powi(2);
+    }
+    let deno = if s5 + 0.01 * s3 > 0.0 { s5 + 0.01 * s3 } else { 1.0 };
+    h.abs() * s5 * (1.0 / (Y::DIM as f64 * deno)).sqrt()
+}
+
 /// A DOP853 integrator of y' = f(x, y).
 pub struct Dop853<Y: Vector, F: FnMut(f64, &Y) -> Y> {
     f: F,
@@ -468,6 +483,11 @@ pub struct Dop853<Y: Vector, F: FnMut(f64, &Y) -> Y> {
     h: f64,
     rejected_last: bool,
     fac_old: f64,
+    /// The stages of the current trial, then of the last accepted step (whose continuous
+    /// extension [`Dop853::densify`] completes on demand).
+    k: [Y; 16],
+    /// Where the last accepted step began.
+    last_x0: f64,
     opts: Options,
     /// Work done so far.
     pub counters: Counters,
@@ -490,6 +510,8 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
             h,
             rejected_last: false,
             fac_old: 1e-4,
+            k: [Y::zero(); 16],
+            last_x0: f64::NAN,
             opts,
             counters,
         })
@@ -519,26 +541,41 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
         stages(&mut self.f, x0, y0, h, &mut k, x0 + h)
     }
 
-    /// Hairer's DOP853 error: the fifth-order estimate, scaled down where the third-order one
-    /// shows the fifth is pessimistic, err = |h| E5² / √(n (E5² + 0.01 E3²)).
-    fn error(&self, k: &[Y; 16], y: &Y, y_new: &Y, h: f64) -> f64 {
-        let e5 = combination(k, &FIFTH_ORDER_ERROR, 12);
-        let e3 = combination(k, &COEFFICIENTS[12], 12) - combination(k, &THIRD_ORDER, 12);
-        let (mut s5, mut s3) = (0.0, 0.0);
-        for i in 0..Y::DIM {
-            let scale = self.opts.atol + self.opts.rtol * y.get(i).abs().max(y_new.get(i).abs());
-            s5 += (e5.get(i) / scale).powi(2);
-            s3 += (e3.get(i) / scale).powi(2);
+    /// Complete the continuous extension of the step just taken (three more stages): only
+    /// the steps in which something is located or sampled need it.
+    ///
+    /// # Panics
+    /// If `step` is not the last one taken.
+    pub fn densify(&mut self, step: &mut Step<Y>) {
+        if !matches!(step.dense, Dense::Pending) {
+            return;
         }
-        let deno = if s5 + 0.01 * s3 > 0.0 {
-            s5 + 0.01 * s3
-        } else {
-            1.0
+        assert!(
+            step.x1 == self.x && step.x0 == self.last_x0,
+            "densify: not the last step taken"
+        );
+        let (x, y, h, k) = (step.x0, step.y0, step.x1 - step.x0, &mut self.k);
+        for i in 13..16 {
+            k[i] = (self.f)(x + NODES[i] * h, &(y + combination(k, &COEFFICIENTS[i], i) * h));
+        }
+        self.counters.evaluations += 3;
+        let ydiff = step.y1 - y;
+        let bspl = k[0] * h - ydiff;
+        step.dense = Dense::Dop853 {
+            r: [
+                ydiff,
+                bspl,
+                ydiff - k[12] * h - bspl,
+                combination(k, &DENSE[0], 16) * h,
+                combination(k, &DENSE[1], 16) * h,
+                combination(k, &DENSE[2], 16) * h,
+                combination(k, &DENSE[3], 16) * h,
+            ],
         };
-        h.abs() * s5 * (1.0 / (Y::DIM as f64 * deno)).sqrt()
     }
 
-    /// Take one accepted step, not beyond `x_end`.
+    /// Take one accepted step, not beyond `x_end`; its continuous extension is left to
+    /// [`Dop853::densify`].
     pub fn step(&mut self, x_end: f64) -> Result<Step<Y>, StepError> {
         const SAFE: f64 = 0.9;
         // Hairer's DOP853 limits: steps shrink at most to 1/3 and grow at most sixfold.
@@ -553,11 +590,11 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
             let (h, last) = trial_step(self.x, self.h, x_end, &self.opts, &self.counters)?;
             let (x, y) = (self.x, self.y);
             let x_new = if last { x_end } else { x + h };
-            let mut k = [Y::zero(); 16];
+            let k = &mut self.k;
             k[0] = self.k1;
-            let y_new = stages(&mut self.f, x, &y, h, &mut k, x_new);
+            let y_new = stages(&mut self.f, x, &y, h, k, x_new);
             self.counters.evaluations += 11;
-            let err = self.error(&k, &y, &y_new, h);
+            let err = error(&self.opts, &self.k, &y, &y_new, h);
             if !err.is_finite() || !y_new.is_finite() {
                 // Non-finite trial: retry smaller; give up only when the step cannot shrink.
                 self.counters.rejected += 1;
@@ -582,38 +619,21 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
             }
             self.rejected_last = false;
             self.counters.accepted += 1;
-            // The new state's derivative (the next step's first stage), then the three
-            // stages of the continuous extension.
-            k[12] = (self.f)(x_new, &y_new);
-            for i in 13..16 {
-                k[i] = (self.f)(
-                    x + NODES[i] * h,
-                    &(y + combination(&k, &COEFFICIENTS[i], i) * h),
-                );
-            }
-            self.counters.evaluations += 4;
-            let ydiff = y_new - y;
-            let bspl = k[0] * h - ydiff;
-            let r = [
-                ydiff,
-                bspl,
-                ydiff - k[12] * h - bspl,
-                combination(&k, &DENSE[0], 16) * h,
-                combination(&k, &DENSE[1], 16) * h,
-                combination(&k, &DENSE[2], 16) * h,
-                combination(&k, &DENSE[3], 16) * h,
-            ];
+            // The new state's derivative: the next step's first stage.
+            self.k[12] = (self.f)(x_new, &y_new);
+            self.counters.evaluations += 1;
             let step = Step {
                 x0: x,
                 x1: x_new,
                 y0: y,
                 y1: y_new,
-                f0: k[0],
-                dense: Dense::Dop853 { r },
+                f0: self.k[0],
+                dense: Dense::Pending,
             };
+            self.last_x0 = x;
             self.x = x_new;
             self.y = y_new;
-            self.k1 = k[12];
+            self.k1 = self.k[12];
             self.h = h_new;
             return Ok(step);
         }
@@ -712,9 +732,11 @@ mod tests {
             };
             let (x0, y0) = (0.4, Y::new(exact(0.4)));
             let mut ode = Dop853::new(rhs, x0, y0, x0 + h, opts).unwrap();
-            let step = ode.step(x0 + h).unwrap();
+            let mut step = ode.step(x0 + h).unwrap();
+            assert!(matches!(step.dense, Dense::Pending));
+            ode.densify(&mut step);
             assert_eq!(step.x1, x0 + h);
-            assert!((step.at(x0)[0] - y0[0]).abs() < 1e-15);
+            assert!((step.at(x0 + 1e-3 * h)[0] - exact(x0 + 1e-3 * h)).abs() < 1e-12);
             [0.3, 0.7]
                 .iter()
                 .map(|theta| {

@@ -106,6 +106,8 @@ pub enum Dense<Y: Vector> {
     Dopri5 { k: [Y; 6], r: [Y; 4] },
     /// DOP853's.
     Dop853 { r: [Y; 7] },
+    /// DOP853's, not computed yet: [`Integrator::densify`] completes it.
+    Pending,
 }
 
 /// One accepted step with its dense output.
@@ -132,11 +134,15 @@ impl<Y: Vector> Step<Y> {
         if x == self.x1 {
             return self.y1;
         }
+        if x == self.x0 {
+            return self.y0;
+        }
         let h = self.x1 - self.x0;
         let theta = if h == 0.0 { 1.0 } else { (x - self.x0) / h };
         let r: &[Y] = match &self.dense {
             Dense::Dopri5 { r, .. } => r,
             Dense::Dop853 { r } => r,
+            Dense::Pending => panic!("the step's continuous extension was not computed"),
         };
         // Horner from the innermost term out, the factor alternating θ, 1 − θ.
         let n = r.len();
@@ -152,7 +158,7 @@ impl<Y: Vector> Step<Y> {
     pub fn dopri5_stages(&self) -> Option<&[Y; 6]> {
         match &self.dense {
             Dense::Dopri5 { k, .. } => Some(k),
-            Dense::Dop853 { .. } => None,
+            Dense::Dop853 { .. } | Dense::Pending => None,
         }
     }
 }
@@ -313,6 +319,13 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Integrator<Y, F> {
         match self {
             Integrator::Dopri5(i) => i.counters,
             Integrator::Dop853(i) => i.counters,
+        }
+    }
+
+    /// Complete the continuous extension of the step just taken, if it lacks one.
+    pub fn densify(&mut self, step: &mut Step<Y>) {
+        if let Integrator::Dop853(i) = self {
+            i.densify(step);
         }
     }
 
