@@ -55,6 +55,10 @@ pub struct Context<'a, const N: usize, M: Model<N>> {
     pub elevation: f64,
     pub pitch: Option<usize>,
     pub ramp_length: f64,
+    /// The case's parameters, in the model's order.
+    pub parameters: &'a [f64],
+    /// The inputs at rest (each input's default), the base of every evaluation's.
+    rest: [f64; MAX_INPUTS],
     /// Set to the time at which M was found not positive definite.
     pub singular: Cell<Option<f64>>,
 }
@@ -84,6 +88,8 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
             elevation: key("elevation_deg").unwrap_or(f64::NAN).to_radians(),
             pitch: info.coordinate("xi1"),
             ramp_length: key("ramp_length").unwrap_or(f64::NAN),
+            parameters: &r.parameters,
+            rest: rest_inputs(info),
             singular: Cell::new(None),
         };
         if !ctx.ramp_length.is_finite() || !ctx.rocket_weight.is_finite() {
@@ -109,7 +115,7 @@ impl<'a, const N: usize, M: Model<N>> Context<'a, N, M> {
     /// The input slots at time t = s² in a mode.
     #[inline]
     pub fn inputs(&self, s: f64, mode: &Mode) -> [f64; MAX_INPUTS] {
-        let mut u = rest_inputs(M::INFO);
+        let mut u = self.rest;
         u[self.roles.thrust] = self.thrust_scale * self.thrust.at_sqrt_time(s);
         if let Some(k) = self.roles.sliding {
             u[k] = if mode.held { 0.0 } else { 1.0 };

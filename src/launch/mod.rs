@@ -1,5 +1,6 @@
 //! One launch: hold, release, slide and exit, with the stability verdicts.
 
+pub mod batch;
 pub mod coast;
 mod context;
 mod extremes;
@@ -11,6 +12,7 @@ mod series;
 pub mod summary;
 mod trace;
 
+pub use context::{Context, Mode};
 pub use summary::{Column, ContactChange, Extremes, Launch, LiftOff, Series, Summary};
 
 use crate::case::Case;

@@ -19,8 +19,9 @@ use crate::case::ModelCase;
 use crate::error::{Error, Failure};
 use crate::model::Model;
 use crate::numerics::events::locate;
-use crate::numerics::integrator::{Counters, Integrator, Method, Options, Step};
+use crate::numerics::integrator::{Counters, Integrator, Method, Options, Step, StepError};
 use crate::numerics::vector::Phase;
+use crate::numerics::vector::Vector;
 
 /// Simulate one launch of model `M`; with a trace, record what its sensitivities need. The
 /// launcher starts at rest, or (in a salvo) in the motion `start` that the previous rocket
@@ -28,452 +29,624 @@ use crate::numerics::vector::Phase;
 pub fn simulate<const N: usize, M: Model<N>>(
     case: &ModelCase,
     settings: &Settings,
-    mut trace: Option<&mut Trace<N>>,
+    trace: Option<&mut Trace<N>>,
     start: Option<&Phase<N>>,
 ) -> Result<Launch, Error> {
     settings.check()?;
-    let info = M::INFO;
-    let roles = Roles::of(info)?;
-    let r = &case.resolved;
-    let key = |k: &str| r.get(k);
+    let roles = Roles::of(M::INFO)?;
     let ctx: Context<N, M> = Context::new(case, &roles)?;
+    let mut run = Run::start(case, settings, &ctx, trace, start)?;
+    let ended = run.integrate();
+    run.finish(ended)
+}
 
-    // The resting state, and whether the model can describe it.
-    let travel = roles.travel;
-    let q0 = static_state::<N, M>(&ctx.pre, Some(travel)).map_err(|reason| Error::Implausible {
-        reason,
-        keys: vec![],
-    })?;
-    let mut y = Phase { q: q0, v: [0.0; N] };
-    let mut mode = ctx.initial_mode();
-    let rest_outputs = ctx.outputs(0.0, &y, &mode);
-    let start_outputs = match start {
-        Some(start) => {
-            y = *start;
-            y.q[travel] = 0.0;
-            y.v[travel] = 0.0;
-            ctx.outputs(0.0, &y, &mode)
-        }
-        None => rest_outputs,
-    };
-    let compressions: Vec<(String, f64)> = roles
-        .supports
-        .iter()
-        .map(|s| (s.name.clone(), rest_outputs[s.output]))
-        .collect();
-    let mut warnings = vec![];
-    if let Some(reason) = implausibility::<N, M>(&r.parameters, &q0, &compressions) {
-        if settings.allow_implausible {
-            warnings.push(reason);
-        } else {
-            // Blame the parameters that move the offending quantity most.
-            let mut limits = [0.0; N];
-            M::small_motion(&r.parameters, &mut limits);
-            let worst = (0..N)
-                .filter(|&i| limits[i] > 0.0)
-                .max_by(|&a, &b| (q0[a].abs() / limits[a]).total_cmp(&(q0[b].abs() / limits[b])));
-            let support = roles
-                .supports
-                .iter()
-                .zip(&compressions)
-                .find(|(_, c)| c.1 < 0.0)
-                .map(|(s, _)| s.output);
-            let blamed = match (support, worst) {
-                (Some(output), _) => blame::<N, M>(&r.parameters, Some(travel), &|pre, q| {
-                    let mut out = vec![0.0; 2 * M::INFO.outputs.len()];
-                    M::outputs(pre, q, &[0.0; N], &rest_inputs(M::INFO), &mut out);
-                    out[output]
-                }),
-                (None, Some(i)) => blame::<N, M>(&r.parameters, Some(travel), &|_, q| q[i]),
-                _ => vec![],
-            };
-            return Err(implausible_error(reason, &blamed));
-        }
-    }
-    let mut static_state = std::collections::BTreeMap::new();
-    for (i, c) in info.coordinates.iter().enumerate() {
-        if i != travel {
-            static_state.insert(format!("{}_{}", c.key, c.unit), q0[i]);
-        }
-    }
-    for (o, v) in info.outputs.iter().zip(&rest_outputs) {
-        if !o.key.starts_with("rocket_") {
-            static_state.insert(format!("{}_{}", o.key, o.unit), *v);
-        }
-    }
+/// What a launch does after a step.
+pub enum Next {
+    /// Take the next step.
+    Step,
+    /// The mode changed: start a new integration from [`Run::segment`].
+    Restart,
+    /// The launch ended (or failed).
+    Done(Result<(), Error>),
+}
 
-    let mut summary = Summary {
-        model: info.name.to_string(),
-        thrust: if r.thrust_scale == 1.0 {
-            case.thrust.describe()
-        } else {
-            format!("{} x {}", case.thrust.describe(), r.thrust_scale)
-        },
-        rocket_mass_kg: key("rocket_mass"),
-        release_time_s: None,
-        exit_time_s: None,
-        exit_speed_m_s: None,
-        tip_deflection_at_exit_m: None,
-        tip_velocity_at_exit_m_s: None,
-        ramp_angle_at_exit_rad: None,
-        ramp_rate_at_exit_rad_s: None,
-        extremes: Extremes::default(),
-        stable: None,
-        ramp_within_allowable: None,
-        tip_rising_at_exit: None,
-        static_state,
-        lift_off: None,
-        outside_model_after_s: None,
-        outside_model: None,
-        contact_changes: vec![],
-        ended_by: "exit".into(),
-        tip_deflection_sign_changes_s: vec![],
-        thrust_clamped_from_s: None,
-        thrust_beyond_range_after_s: None,
-        warnings,
-        counters: Counters::default(),
-    };
-    let n_out = info.outputs.len();
-    let mut inside = Watch::new(roles.supports.len());
-    let mut outside = Watch::new(roles.supports.len());
-    for (k, support) in roles.supports.iter().enumerate() {
-        inside.offer_support(k, start_outputs[support.output], 0.0, Place::Rest);
-    }
-    if let Some(i) = roles.tip {
-        inside.offer_tip(start_outputs[i], 0.0, Place::Rest);
-    }
-    let mut series = Series {
-        columns: if settings.output_step.is_some() {
-            columns::<N, M>(&roles)
-        } else {
-            vec![]
-        },
-        rows: vec![],
-    };
-    let mut next_output = 0usize;
-    let mut lifted: Option<f64> = None;
+/// What a launch asks of its integrator besides the steps: a step's continuous extension,
+/// exact steps to an event, single evaluations, and the work done.
+pub trait StepOps<Y: Vector> {
+    /// Complete the continuous extension of the step just taken.
+    fn densify(&mut self, step: &mut Step<Y>);
+    /// The state at `step.x0 + h` by one step of the method from the step's start, with
+    /// DOPRI5's stages.
+    fn exact_step(&mut self, step: &Step<Y>, h: f64) -> (Y, Option<[Y; 6]>);
+    /// f(x, y).
+    fn rate(&mut self, x: f64, y: &Y) -> Y;
+    /// The work done since the segment began.
+    fn counters(&self) -> Counters;
+}
 
-    let s_max = settings.t_max.sqrt();
-    let options = Options {
-        rtol: settings.rtol,
-        atol: settings.atol,
-        max_step: 0.02,
-        max_steps: settings.max_steps,
-    };
-    let event_tol = 1e-15;
-    // The sensitivities differentiate DOPRI5's steps (`tangent_step`), so a traced launch
-    // integrates with it whatever the settings say.
-    let method = if trace.is_some() {
-        Method::Dopri5
-    } else {
-        settings.method
-    };
-    let mut counters = Counters::default();
-    let mut s = 0.0;
-    // A thrust that already overcomes weight and friction at ignition releases at once.
-    if ctx.release_margin(0.0, &y) >= 0.0 {
-        mode.held = false;
-        summary.release_time_s = Some(0.0);
+impl<Y: Vector, F: FnMut(f64, &Y) -> Y> StepOps<Y> for Integrator<Y, F> {
+    fn densify(&mut self, step: &mut Step<Y>) {
+        Integrator::densify(self, step)
     }
-
-    if let Some(trace) = trace.as_deref_mut() {
-        trace.rest = Some(q0);
-        trace.initial = Some(mode.clone());
+    fn exact_step(&mut self, step: &Step<Y>, h: f64) -> (Y, Option<[Y; 6]>) {
+        Integrator::exact_step(self, step, h)
     }
-    // The index the next trace item gets (counted with or without a trace).
-    let mut item = 0usize;
+    fn rate(&mut self, x: f64, y: &Y) -> Y {
+        Integrator::rate(self, x, y)
+    }
+    fn counters(&self) -> Counters {
+        Integrator::counters(self)
+    }
+}
 
-    let ended: Result<(), Error> = 'segments: loop {
-        let start_mode = mode.clone();
-        let mut integrator = {
-            let ctx = &ctx;
-            let m = start_mode.clone();
-            let f = move |s: f64, y: &State<N>| ctx.rate(s, y, &m);
-            match Integrator::new(method, f, s, y, s_max, options) {
-                Ok(i) => i,
-                Err(e) => {
-                    break 'segments Err(integration_error(
-                        ctx,
-                        e.failure,
-                        s * s,
-                        None,
-                        e.to_string(),
-                    ))
-                }
+/// One launch in progress: everything its steps update, so that an integrator of one launch
+/// or of several in lanes can drive it step by step.
+pub struct Run<'c, 't, const N: usize, M: Model<N>> {
+    case: &'c ModelCase,
+    settings: &'c Settings,
+    ctx: &'c Context<'c, N, M>,
+    trace: Option<&'t mut Trace<N>>,
+    summary: Summary,
+    series: Series,
+    inside: Watch,
+    outside: Watch,
+    mode: super::context::Mode,
+    lifted: Option<f64>,
+    /// The index the next trace item gets (counted with or without a trace).
+    item: usize,
+    next_output: usize,
+    counters: Counters,
+    /// Where the current segment starts (s, state).
+    s: f64,
+    y: Phase<N>,
+    /// The events of the current segment's mode, and the outputs at the last step's end.
+    events: Vec<(Event, super::super::numerics::events::Direction)>,
+    ends: Option<(f64, Outputs)>,
+    /// The integration's method, options and end.
+    pub method: Method,
+    pub options: Options,
+    pub s_max: f64,
+}
+
+const EVENT_TOL: f64 = 1e-15;
+
+impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
+    /// The launch set up at its start: the resting state (refused if outside the model), the
+    /// summary and watches empty, held at the pivot (or released at once).
+    pub fn start(
+        case: &'c ModelCase,
+        settings: &'c Settings,
+        ctx: &'c Context<'c, N, M>,
+        mut trace: Option<&'t mut Trace<N>>,
+        start: Option<&Phase<N>>,
+    ) -> Result<Self, Error> {
+        let info = M::INFO;
+        let roles = ctx.roles;
+        let r = &case.resolved;
+        let key = |k: &str| r.get(k);
+        // The resting state, and whether the model can describe it.
+        let travel = roles.travel;
+        let q0 =
+            static_state::<N, M>(&ctx.pre, Some(travel)).map_err(|reason| Error::Implausible {
+                reason,
+                keys: vec![],
+            })?;
+        let mut y = Phase { q: q0, v: [0.0; N] };
+        let mut mode = ctx.initial_mode();
+        let rest_outputs = ctx.outputs(0.0, &y, &mode);
+        let start_outputs = match start {
+            Some(start) => {
+                y = *start;
+                y.q[travel] = 0.0;
+                y.v[travel] = 0.0;
+                ctx.outputs(0.0, &y, &mode)
             }
+            None => rest_outputs,
         };
-        let events = ctx.events(&mode, settings.contact, lifted.is_some());
-        let mut ends: Option<(f64, Outputs)> = None;
-        loop {
-            let mut step = match integrator.step(s_max) {
-                Ok(step) => step,
-                Err(e) => {
-                    counters += integrator.counters();
-                    let t = integrator.x().powi(2);
-                    let h = Some(integrator.h().abs() * 2.0 * integrator.x());
-                    break 'segments Err(integration_error(&ctx, e.failure, t, h, e.to_string()));
-                }
-            };
-            // The outputs at the step's ends, once: the start's are the last step's end.
-            let o0 = match ends.take() {
-                Some((x, o)) if x == step.x0 => o,
-                _ => ctx.outputs(step.x0, &step.y0, &mode),
-            };
-            let o1 = ctx.outputs(step.x1, &step.y1, &mode);
-            ends = Some((step.x1, o1));
-            // The first event of the step that changes the mode or ends the launch.
-            let mut first: Option<(f64, Event)> = None;
-            for &(event, direction) in &events {
-                let g = |x: f64, y: &State<N>| ctx.g(event, x, y, &mode);
-                let g0 = ctx.g_with(event, step.x0, &step.y0, &mode, Some(&o0));
-                let g1 = ctx.g_with(event, step.x1, &step.y1, &mode, Some(&o1));
-                if direction.crosses(g0, g1) {
-                    integrator.densify(&mut step);
-                    let at = locate(&step, g, g0, (step.x1, g1), event_tol);
-                    if first.is_none_or(|(x, _)| at < x) {
-                        first = Some((at, event));
-                    }
-                }
-            }
-            let s_end = first.map_or(step.x1, |e| e.0);
-            // The continuous extension (three more evaluations with DOP853) only where
-            // something inside the step is sampled or located.
-            let sampled = settings
-                .output_step
-                .is_some_and(|dt| (next_output as f64 * dt).sqrt() <= s_end);
-            if sampled || interior(&ctx, (&o0, &o1)) {
-                integrator.densify(&mut step);
-            }
-            // Samples of the series up to the end of this part of the step.
-            if let Some(dt) = settings.output_step {
-                while (next_output as f64 * dt).sqrt() <= s_end {
-                    let t = next_output as f64 * dt;
-                    let in_model = lifted.is_none_or(|l| t <= l);
-                    record(&ctx, &mut series, t, &step.at(t.sqrt()), &mode, in_model);
-                    next_output += 1;
-                }
-            }
-            // Extremes and sign changes (observers, not events).
-            let watch = if lifted.is_some() {
-                &mut outside
+        let compressions: Vec<(String, f64)> = roles
+            .supports
+            .iter()
+            .map(|s| (s.name.clone(), rest_outputs[s.output]))
+            .collect();
+        let mut warnings = vec![];
+        if let Some(reason) = implausibility::<N, M>(&r.parameters, &q0, &compressions) {
+            if settings.allow_implausible {
+                warnings.push(reason);
             } else {
-                &mut inside
-            };
-            let o_end = if first.is_none() { Some(&o1) } else { None };
-            scan::<N, M>(
-                &ctx,
-                &step,
-                item,
-                s_end,
-                &mode,
-                (&o0, o_end),
-                watch,
-                &mut summary.tip_deflection_sign_changes_s,
-                event_tol,
-            );
-            let Some((located, event)) = first else {
-                if let Some(trace) = trace.as_deref_mut() {
-                    trace.items.push(Item::Step(step));
-                }
-                item += 1;
-                if step.x1 >= s_max {
-                    counters += integrator.counters();
-                    let reason = if summary.release_time_s.is_none() {
-                        "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released".to_string()
-                    } else {
-                        format!(
-                            "the rocket has not left the ramp by t_max = {} s",
-                            settings.t_max
-                        )
-                    };
-                    y = step.y1;
-                    break 'segments Err(Error::NoExit {
-                        reason: stall_reason(&reason, settings.t_max, &y, travel),
-                        partial: Box::new(Launch {
-                            summary: summary.clone(),
-                            series: std::mem::take(&mut series),
-                            final_state: y.q.iter().chain(&y.v).copied().collect(),
-                        }),
-                    });
-                }
-                continue;
-            };
-            // Land exactly on the event with one more Runge–Kutta step from the step's start.
-            let (s_event, y_event, stages) =
-                land(&mut integrator, &step, located, &|x, y: &State<N>| {
-                    ctx.g(event, x, y, &mode)
+                // Blame the parameters that move the offending quantity most.
+                let mut limits = [0.0; N];
+                M::small_motion(&r.parameters, &mut limits);
+                let worst = (0..N).filter(|&i| limits[i] > 0.0).max_by(|&a, &b| {
+                    (q0[a].abs() / limits[a]).total_cmp(&(q0[b].abs() / limits[b]))
                 });
-            let released = summary.release_time_s.is_some();
-            counters += integrator.counters();
-            let t_event = s_event * s_event;
-            let out = ctx.outputs(s_event, &y_event, &mode);
-            match event {
-                Event::Exit => {
-                    summary.exit_time_s = Some(t_event);
-                    summary.exit_speed_m_s = Some(y_event.v[travel]);
-                    if let Some(i) = roles.tip {
-                        summary.tip_deflection_at_exit_m = Some(out[i]);
-                        summary.tip_velocity_at_exit_m_s = Some(out[n_out + i]);
-                        summary.tip_rising_at_exit = Some(out[n_out + i] >= 0.0);
+                let support = roles
+                    .supports
+                    .iter()
+                    .zip(&compressions)
+                    .find(|(_, c)| c.1 < 0.0)
+                    .map(|(s, _)| s.output);
+                let blamed = match (support, worst) {
+                    (Some(output), _) => blame::<N, M>(&r.parameters, Some(travel), &|pre, q| {
+                        let mut out = vec![0.0; 2 * M::INFO.outputs.len()];
+                        M::outputs(pre, q, &[0.0; N], &rest_inputs(M::INFO), &mut out);
+                        out[output]
+                    }),
+                    (None, Some(i)) => blame::<N, M>(&r.parameters, Some(travel), &|_, q| q[i]),
+                    _ => vec![],
+                };
+                return Err(implausible_error(reason, &blamed));
+            }
+        }
+        let mut static_state = std::collections::BTreeMap::new();
+        for (i, c) in info.coordinates.iter().enumerate() {
+            if i != travel {
+                static_state.insert(format!("{}_{}", c.key, c.unit), q0[i]);
+            }
+        }
+        for (o, v) in info.outputs.iter().zip(&rest_outputs) {
+            if !o.key.starts_with("rocket_") {
+                static_state.insert(format!("{}_{}", o.key, o.unit), *v);
+            }
+        }
+
+        let mut summary = Summary {
+            model: info.name.to_string(),
+            thrust: if r.thrust_scale == 1.0 {
+                case.thrust.describe()
+            } else {
+                format!("{} x {}", case.thrust.describe(), r.thrust_scale)
+            },
+            rocket_mass_kg: key("rocket_mass"),
+            release_time_s: None,
+            exit_time_s: None,
+            exit_speed_m_s: None,
+            tip_deflection_at_exit_m: None,
+            tip_velocity_at_exit_m_s: None,
+            ramp_angle_at_exit_rad: None,
+            ramp_rate_at_exit_rad_s: None,
+            extremes: Extremes::default(),
+            stable: None,
+            ramp_within_allowable: None,
+            tip_rising_at_exit: None,
+            static_state,
+            lift_off: None,
+            outside_model_after_s: None,
+            outside_model: None,
+            contact_changes: vec![],
+            ended_by: "exit".into(),
+            tip_deflection_sign_changes_s: vec![],
+            thrust_clamped_from_s: None,
+            thrust_beyond_range_after_s: None,
+            warnings,
+            counters: Counters::default(),
+        };
+        let mut inside = Watch::new(roles.supports.len());
+        let outside = Watch::new(roles.supports.len());
+        for (k, support) in roles.supports.iter().enumerate() {
+            inside.offer_support(k, start_outputs[support.output], 0.0, Place::Rest);
+        }
+        if let Some(i) = roles.tip {
+            inside.offer_tip(start_outputs[i], 0.0, Place::Rest);
+        }
+        let series = Series {
+            columns: if settings.output_step.is_some() {
+                columns::<N, M>(roles)
+            } else {
+                vec![]
+            },
+            rows: vec![],
+        };
+        let next_output = 0usize;
+        let lifted: Option<f64> = None;
+
+        let s_max = settings.t_max.sqrt();
+        let options = Options {
+            rtol: settings.rtol,
+            atol: settings.atol,
+            max_step: 0.02,
+            max_steps: settings.max_steps,
+        };
+        // The sensitivities differentiate DOPRI5's steps (`tangent_step`), so a traced launch
+        // integrates with it whatever the settings say.
+        let method = if trace.is_some() {
+            Method::Dopri5
+        } else {
+            settings.method
+        };
+        let counters = Counters::default();
+        let s = 0.0;
+        // A thrust that already overcomes weight and friction at ignition releases at once.
+        if ctx.release_margin(0.0, &y) >= 0.0 {
+            mode.held = false;
+            summary.release_time_s = Some(0.0);
+        }
+
+        if let Some(trace) = trace.as_deref_mut() {
+            trace.rest = Some(q0);
+            trace.initial = Some(mode.clone());
+        }
+        // The index the next trace item gets (counted with or without a trace).
+        let item = 0usize;
+
+        let events = ctx.events(&mode, settings.contact, lifted.is_some());
+        Ok(Run {
+            case,
+            settings,
+            ctx,
+            trace,
+            summary,
+            series,
+            inside,
+            outside,
+            mode,
+            lifted,
+            item,
+            next_output,
+            counters,
+            s,
+            y,
+            events,
+            ends: None,
+            method,
+            options,
+            s_max,
+        })
+    }
+
+    /// Where the next segment starts: s, the state and the mode (whose rate it integrates);
+    /// resets what the segment's steps share.
+    pub fn segment(&mut self) -> (f64, Phase<N>, super::context::Mode) {
+        self.events = self
+            .ctx
+            .events(&self.mode, self.settings.contact, self.lifted.is_some());
+        self.ends = None;
+        (self.s, self.y, self.mode.clone())
+    }
+
+    /// An integration error: the integrator failed at s = `x` with step `h` (if it got so far).
+    pub fn failed(&mut self, e: StepError, h: Option<f64>, counters: Counters) -> Error {
+        self.counters += counters;
+        integration_error(
+            self.ctx,
+            e.failure,
+            e.x * e.x,
+            h.map(|h| h.abs() * 2.0 * e.x),
+            e.to_string(),
+        )
+    }
+
+    /// Integrate the launch to its end, one segment (mode) at a time.
+    fn integrate(&mut self) -> Result<(), Error> {
+        loop {
+            let (s, y, mode) = self.segment();
+            let ctx = self.ctx;
+            let f = move |s: f64, y: &State<N>| ctx.rate(s, y, &mode);
+            let mut integrator = Integrator::new(self.method, f, s, y, self.s_max, self.options)
+                .map_err(|e| integration_error(ctx, e.failure, s * s, None, e.to_string()))?;
+            loop {
+                let mut step = match integrator.step(self.s_max) {
+                    Ok(step) => step,
+                    Err(e) => {
+                        let e = StepError {
+                            x: integrator.x(),
+                            ..e
+                        };
+                        return Err(self.failed(e, Some(integrator.h()), integrator.counters()));
                     }
-                    if let Some(i) = roles.tip_direction {
-                        summary.ramp_angle_at_exit_rad = Some(out[i]);
-                        summary.ramp_rate_at_exit_rad_s = Some(out[n_out + i]);
-                    }
-                    if settings.output_step.is_some()
-                        && series.rows.last().is_none_or(|r| r[0] < t_event)
-                    {
+                };
+                match self.on_step(&mut step, &mut integrator) {
+                    Next::Step => {}
+                    Next::Restart => break,
+                    Next::Done(ended) => return ended,
+                }
+            }
+        }
+    }
+
+    /// Take in one accepted step: outputs, events, samples, extremes; land on the first event
+    /// and change the mode, or end the launch.
+    pub fn on_step(&mut self, step: &mut Step<Phase<N>>, ops: &mut impl StepOps<Phase<N>>) -> Next {
+        let roles = self.ctx.roles;
+        let travel = roles.travel;
+        let n_out = M::INFO.outputs.len();
+        // The outputs at the step's ends, once: the start's are the last step's end.
+        let o0 = match self.ends.take() {
+            Some((x, o)) if x == step.x0 => o,
+            _ => self.ctx.outputs(step.x0, &step.y0, &self.mode),
+        };
+        let o1 = self.ctx.outputs(step.x1, &step.y1, &self.mode);
+        self.ends = Some((step.x1, o1));
+        // The first event of the step that changes the mode or ends the launch.
+        let mut first: Option<(f64, Event)> = None;
+        for &(event, direction) in &self.events {
+            let g = |x: f64, y: &State<N>| self.ctx.g(event, x, y, &self.mode);
+            let g0 = self
+                .ctx
+                .g_with(event, step.x0, &step.y0, &self.mode, Some(&o0));
+            let g1 = self
+                .ctx
+                .g_with(event, step.x1, &step.y1, &self.mode, Some(&o1));
+            if direction.crosses(g0, g1) {
+                ops.densify(step);
+                let at = locate(step, g, g0, (step.x1, g1), EVENT_TOL);
+                if first.is_none_or(|(x, _)| at < x) {
+                    first = Some((at, event));
+                }
+            }
+        }
+        let s_end = first.map_or(step.x1, |e| e.0);
+        // The continuous extension (three more evaluations with DOP853) only where
+        // something inside the step is sampled or located.
+        let sampled = self
+            .settings
+            .output_step
+            .is_some_and(|dt| (self.next_output as f64 * dt).sqrt() <= s_end);
+        if sampled || interior(self.ctx, (&o0, &o1)) {
+            ops.densify(step);
+        }
+        // Samples of the series up to the end of this part of the step.
+        if let Some(dt) = self.settings.output_step {
+            while (self.next_output as f64 * dt).sqrt() <= s_end {
+                let t = self.next_output as f64 * dt;
+                let in_model = self.lifted.is_none_or(|l| t <= l);
+                record(
+                    self.ctx,
+                    &mut self.series,
+                    t,
+                    &step.at(t.sqrt()),
+                    &self.mode,
+                    in_model,
+                );
+                self.next_output += 1;
+            }
+        }
+        // Extremes and sign changes (observers, not events).
+        let watch = if self.lifted.is_some() {
+            &mut self.outside
+        } else {
+            &mut self.inside
+        };
+        let o_end = if first.is_none() { Some(&o1) } else { None };
+        scan::<N, M>(
+            self.ctx,
+            step,
+            self.item,
+            s_end,
+            &self.mode,
+            (&o0, o_end),
+            watch,
+            &mut self.summary.tip_deflection_sign_changes_s,
+            EVENT_TOL,
+        );
+        let Some((located, event)) = first else {
+            if let Some(trace) = self.trace.as_deref_mut() {
+                trace.items.push(Item::Step(*step));
+            }
+            self.item += 1;
+            if step.x1 >= self.s_max {
+                self.counters += ops.counters();
+                let reason = if self.summary.release_time_s.is_none() {
+                    "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released"
+                        .to_string()
+                } else {
+                    format!(
+                        "the rocket has not left the ramp by t_max = {} s",
+                        self.settings.t_max
+                    )
+                };
+                self.y = step.y1;
+                return Next::Done(Err(Error::NoExit {
+                    reason: stall_reason(&reason, self.settings.t_max, &self.y, travel),
+                    partial: Box::new(Launch {
+                        summary: self.summary.clone(),
+                        series: std::mem::take(&mut self.series),
+                        final_state: self.y.q.iter().chain(&self.y.v).copied().collect(),
+                    }),
+                }));
+            }
+            return Next::Step;
+        };
+        // Land exactly on the event with one more Runge–Kutta step from the step's start.
+        let (s_event, y_event, stages) = land(ops, step, located, &|x, y: &State<N>| {
+            self.ctx.g(event, x, y, &self.mode)
+        });
+        let released = self.summary.release_time_s.is_some();
+        self.counters += ops.counters();
+        let t_event = s_event * s_event;
+        let out = self.ctx.outputs(s_event, &y_event, &self.mode);
+        match event {
+            Event::Exit => {
+                self.summary.exit_time_s = Some(t_event);
+                self.summary.exit_speed_m_s = Some(y_event.v[travel]);
+                if let Some(i) = roles.tip {
+                    self.summary.tip_deflection_at_exit_m = Some(out[i]);
+                    self.summary.tip_velocity_at_exit_m_s = Some(out[n_out + i]);
+                    self.summary.tip_rising_at_exit = Some(out[n_out + i] >= 0.0);
+                }
+                if let Some(i) = roles.tip_direction {
+                    self.summary.ramp_angle_at_exit_rad = Some(out[i]);
+                    self.summary.ramp_rate_at_exit_rad_s = Some(out[n_out + i]);
+                }
+                if self.settings.output_step.is_some()
+                    && self.series.rows.last().is_none_or(|r| r[0] < t_event)
+                {
+                    record(
+                        self.ctx,
+                        &mut self.series,
+                        t_event,
+                        &y_event,
+                        &self.mode,
+                        self.lifted.is_none(),
+                    );
+                }
+                if let Some(trace) = self.trace.as_deref_mut() {
+                    trace.items.push(event_item(
+                        step, s_event, stages, y_event, event, &self.mode, true, false,
+                    ));
+                }
+                self.y = y_event;
+                return Next::Done(Ok(()));
+            }
+            Event::LiftOff(k) => {
+                self.summary.lift_off = Some(LiftOff {
+                    time_s: t_event,
+                    support: roles.supports[k].name.clone(),
+                });
+                self.inside.offer_support(
+                    k,
+                    0.0f64.min(out[roles.supports[k].output]),
+                    t_event,
+                    Place::End { item: self.item },
+                );
+                if self.settings.after_lift_off == AfterLiftOff::Stop {
+                    self.summary.ended_by = "lift-off".into();
+                    if self.settings.output_step.is_some() {
                         record(
-                            &ctx,
-                            &mut series,
+                            self.ctx,
+                            &mut self.series,
                             t_event,
                             &y_event,
-                            &mode,
-                            lifted.is_none(),
+                            &self.mode,
+                            true,
                         );
                     }
-                    if let Some(trace) = trace.as_deref_mut() {
+                    if let Some(trace) = self.trace.as_deref_mut() {
                         trace.items.push(event_item(
-                            &step, s_event, stages, y_event, event, &mode, true, false,
+                            step, s_event, stages, y_event, event, &self.mode, true, false,
                         ));
                     }
-                    y = y_event;
-                    break 'segments Ok(());
+                    self.y = y_event;
+                    return Next::Done(Ok(()));
                 }
-                Event::LiftOff(k) => {
-                    summary.lift_off = Some(LiftOff {
+                self.lifted = Some(t_event);
+                self.summary.outside_model_after_s = Some(t_event);
+            }
+            Event::Leave(k) | Event::Land(k) => {
+                let on = matches!(event, Event::Land(_));
+                self.mode.contact[k] = on;
+                if !on && self.summary.lift_off.is_none() {
+                    self.summary.lift_off = Some(LiftOff {
                         time_s: t_event,
                         support: roles.supports[k].name.clone(),
                     });
-                    inside.offer_support(
-                        k,
-                        0.0f64.min(out[roles.supports[k].output]),
-                        t_event,
-                        Place::End { item },
-                    );
-                    if settings.after_lift_off == AfterLiftOff::Stop {
-                        summary.ended_by = "lift-off".into();
-                        if settings.output_step.is_some() {
-                            record(&ctx, &mut series, t_event, &y_event, &mode, true);
-                        }
-                        if let Some(trace) = trace.as_deref_mut() {
-                            trace.items.push(event_item(
-                                &step, s_event, stages, y_event, event, &mode, true, false,
-                            ));
-                        }
-                        y = y_event;
-                        break 'segments Ok(());
-                    }
-                    lifted = Some(t_event);
-                    summary.outside_model_after_s = Some(t_event);
                 }
-                Event::Leave(k) | Event::Land(k) => {
-                    let on = matches!(event, Event::Land(_));
-                    mode.contact[k] = on;
-                    if !on && summary.lift_off.is_none() {
-                        summary.lift_off = Some(LiftOff {
-                            time_s: t_event,
-                            support: roles.supports[k].name.clone(),
-                        });
-                    }
-                    summary.contact_changes.push(ContactChange {
-                        time_s: t_event,
-                        support: roles.supports[k].name.clone(),
-                        in_contact: on,
-                    });
-                    if summary.contact_changes.len() > settings.max_contact_changes {
-                        break 'segments Err(Error::Integration {
+                self.summary.contact_changes.push(ContactChange {
+                    time_s: t_event,
+                    support: roles.supports[k].name.clone(),
+                    in_contact: on,
+                });
+                if self.summary.contact_changes.len() > self.settings.max_contact_changes {
+                    return Next::Done(Err(Error::Integration {
                             failure: Failure::TooManyContactChanges,
                             time: t_event,
                             step: None,
                             reason: format!(
                                 "the supports changed contact more than {} times (chattering); raise --max-contact-changes or add ground_damping",
-                                settings.max_contact_changes
+                                self.settings.max_contact_changes
                             ),
-                        });
+                        }));
+                }
+            }
+            Event::Release | Event::Rerelease => {
+                // The thrust may overcome weight and friction while the launcher's own
+                // motion still presses the rocket back (its free acceleration negative):
+                // then it stays held until that turns, decided here, not by whether a
+                // dip of 1e-15 m behind the pivot is resolved by the tolerance.
+                let pressed_back = event == Event::Release
+                    && self.ctx.g(Event::Rerelease, s_event, &y_event, &self.mode) < 0.0;
+                if pressed_back {
+                    self.mode.held_again = true;
+                } else {
+                    self.mode.held = false;
+                    self.mode.held_again = false;
+                    if self.summary.release_time_s.is_none() {
+                        self.summary.release_time_s = Some(t_event);
                     }
                 }
-                Event::Release | Event::Rerelease => {
-                    // The thrust may overcome weight and friction while the launcher's own
-                    // motion still presses the rocket back (its free acceleration negative):
-                    // then it stays held until that turns, decided here, not by whether a
-                    // dip of 1e-15 m behind the pivot is resolved by the tolerance.
-                    let pressed_back = event == Event::Release
-                        && ctx.g(Event::Rerelease, s_event, &y_event, &mode) < 0.0;
-                    if pressed_back {
-                        mode.held_again = true;
-                    } else {
-                        mode.held = false;
-                        mode.held_again = false;
-                        if summary.release_time_s.is_none() {
-                            summary.release_time_s = Some(t_event);
-                        }
-                    }
-                }
-                Event::SlideBack => {
-                    mode.held = true;
-                    mode.held_again = true;
-                }
             }
-            if let Some(trace) = trace.as_deref_mut() {
-                let releases = !released && summary.release_time_s.is_some();
-                trace.items.push(event_item(
-                    &step, s_event, stages, y_event, event, &mode, false, releases,
-                ));
+            Event::SlideBack => {
+                self.mode.held = true;
+                self.mode.held_again = true;
             }
-            item += 1;
-            y = y_event;
-            if mode.held {
-                y.q[travel] = 0.0;
-                y.v[travel] = 0.0;
-            }
-            s = s_event;
-            continue 'segments;
         }
-    };
-    summary.counters = counters;
-    let in_model = inside.extremes(&roles);
-    if let Some(trace) = trace {
-        trace.extremes = inside.clone();
-    }
-    summary.extremes = in_model;
-    if lifted.is_some() {
-        summary.outside_model = Some(outside.extremes(&roles));
-    }
-    let t_end = summary
-        .exit_time_s
-        .or(summary.lift_off.as_ref().map(|l| l.time_s));
-    if let Some(t_end) = t_end {
-        summary.thrust_clamped_from_s = case.thrust.clamped_from(t_end);
-        let valid = case.thrust.valid_until();
-        if t_end > valid {
-            summary.thrust_beyond_range_after_s = Some(valid);
-            summary.warnings.push(format!(
-                "the launch lasts {t_end:.3} s, past the {valid} s the thrust history describes ({}): the thrust after it is extrapolated",
-                case.thrust.describe()
+        if let Some(trace) = self.trace.as_deref_mut() {
+            let releases = !released && self.summary.release_time_s.is_some();
+            trace.items.push(event_item(
+                step, s_event, stages, y_event, event, &self.mode, false, releases,
             ));
         }
+        self.item += 1;
+        self.y = y_event;
+        if self.mode.held {
+            self.y.q[travel] = 0.0;
+            self.y.v[travel] = 0.0;
+        }
+        self.s = s_event;
+        Next::Restart
     }
-    verdicts(&mut summary, &roles, r.allowable_tip_deflection);
-    match ended {
-        Ok(()) => {
-            check_finite(&summary)?;
-            Ok(Launch {
-                summary,
-                series,
-                final_state: y.q.iter().chain(&y.v).copied().collect(),
-            })
+
+    /// The launch's result once it has ended (`ended`) or failed: extremes, verdicts and the
+    /// thrust's range, the partial launch of a rocket that never left.
+    pub fn finish(self, ended: Result<(), Error>) -> Result<Launch, Error> {
+        let Run {
+            case,
+            ctx,
+            trace,
+            mut summary,
+            series,
+            inside,
+            outside,
+            lifted,
+            counters,
+            y,
+            ..
+        } = self;
+        let roles = ctx.roles;
+        let r = &case.resolved;
+        summary.counters = counters;
+        let in_model = inside.extremes(roles);
+        if let Some(trace) = trace {
+            trace.extremes = inside.clone();
         }
-        Err(Error::NoExit { reason, partial }) => {
-            let mut partial = *partial;
-            partial.summary = summary;
-            partial.summary.ended_by = "no exit".into();
-            Err(Error::NoExit {
-                reason,
-                partial: Box::new(partial),
-            })
+        summary.extremes = in_model;
+        if lifted.is_some() {
+            summary.outside_model = Some(outside.extremes(roles));
         }
-        Err(e) => Err(e),
+        let t_end = summary
+            .exit_time_s
+            .or(summary.lift_off.as_ref().map(|l| l.time_s));
+        if let Some(t_end) = t_end {
+            summary.thrust_clamped_from_s = case.thrust.clamped_from(t_end);
+            let valid = case.thrust.valid_until();
+            if t_end > valid {
+                summary.thrust_beyond_range_after_s = Some(valid);
+                summary.warnings.push(format!(
+                    "the launch lasts {t_end:.3} s, past the {valid} s the thrust history describes ({}): the thrust after it is extrapolated",
+                    case.thrust.describe()
+                ));
+            }
+        }
+        verdicts(&mut summary, roles, r.allowable_tip_deflection);
+        match ended {
+            Ok(()) => {
+                check_finite(&summary)?;
+                Ok(Launch {
+                    summary,
+                    series,
+                    final_state: y.q.iter().chain(&y.v).copied().collect(),
+                })
+            }
+            Err(Error::NoExit { reason, partial }) => {
+                let mut partial = *partial;
+                partial.summary = summary;
+                partial.summary.ended_by = "no exit".into();
+                Err(Error::NoExit {
+                    reason,
+                    partial: Box::new(partial),
+                })
+            }
+            Err(e) => Err(e),
+        }
     }
 }
 
@@ -512,8 +685,8 @@ fn integration_error<const N: usize, M: Model<N>>(
 /// Runge–Kutta step to the located position, then Newton on g with its slope from the dense
 /// output (a few steps more, once per event; the interpolant alone is an order less accurate).
 /// With DOPRI5, also the landing step's stages (for the sensitivities).
-fn land<const N: usize, F: FnMut(f64, &Phase<N>) -> Phase<N>>(
-    integrator: &mut Integrator<Phase<N>, F>,
+fn land<const N: usize>(
+    integrator: &mut impl StepOps<Phase<N>>,
     step: &Step<Phase<N>>,
     located: f64,
     g: &dyn Fn(f64, &Phase<N>) -> f64,

@@ -459,6 +459,69 @@ fn stages<Y: Vector>(
     *y + combination(k, &COEFFICIENTS[12], 12) * h
 }
 
+/// Hairer's step control, from a trial's error `err` (≤ 1 accepts) with size h: whether it
+/// is accepted and the next size; `fac_old` and `rejected_last` carry from step to step.
+/// Steps shrink at most to 1/3 and grow at most sixfold; a PI term (Hairer's beta = 0.04)
+/// steadies them: on the reference launch at rtol 1e-9, 5 rejected steps instead of 13.
+pub fn control(err: f64, h: f64, fac_old: &mut f64, rejected_last: &mut bool) -> (bool, f64) {
+    const SAFE: f64 = 0.9;
+    const BETA: f64 = 0.04;
+    const EXPO: f64 = 1.0 / 8.0 - BETA * 0.2;
+    const SHRINK: f64 = 1.0 / 0.333;
+    const GROW: f64 = 1.0 / 6.0;
+    let fac11 = err.powf(EXPO);
+    if err > 1.0 {
+        *rejected_last = true;
+        return (false, h / (fac11 / SAFE).min(SHRINK));
+    }
+    let mut h_new = h / (fac11 / fac_old.powf(BETA) / SAFE).clamp(GROW, SHRINK);
+    *fac_old = err.max(1e-4);
+    if *rejected_last {
+        h_new = h_new.min(h);
+    }
+    *rejected_last = false;
+    (true, h_new)
+}
+
+/// The eighth-order state at x0 + h from (x0, y0) with f0 = f(x0, y0): one step without
+/// error control.
+pub fn exact_step<Y: Vector>(
+    f: &mut impl FnMut(f64, &Y) -> Y,
+    x0: f64,
+    y0: &Y,
+    f0: &Y,
+    h: f64,
+) -> Y {
+    let mut k = [Y::zero(); 16];
+    k[0] = *f0;
+    stages(f, x0, y0, h, &mut k, x0 + h)
+}
+
+/// The continuous extension of `step` from its stages k_1 … k_13 (k_13 = f at the step's
+/// end): the three more stages, written into k_14 … k_16.
+pub fn densify<Y: Vector>(f: &mut impl FnMut(f64, &Y) -> Y, step: &mut Step<Y>, k: &mut [Y; 16]) {
+    let (x, y, h) = (step.x0, step.y0, step.x1 - step.x0);
+    for i in 13..16 {
+        k[i] = f(
+            x + NODES[i] * h,
+            &(y + combination(k, &COEFFICIENTS[i], i) * h),
+        );
+    }
+    let ydiff = step.y1 - y;
+    let bspl = k[0] * h - ydiff;
+    step.dense = Dense::Dop853 {
+        r: [
+            ydiff,
+            bspl,
+            ydiff - k[12] * h - bspl,
+            combination(k, &DENSE[0], 16) * h,
+            combination(k, &DENSE[1], 16) * h,
+            combination(k, &DENSE[2], 16) * h,
+            combination(k, &DENSE[3], 16) * h,
+        ],
+    };
+}
+
 /// Hairer's DOP853 error: the fifth-order estimate, scaled down where the third-order one
 /// shows the fifth is pessimistic, err = |h| E5² / √(n (E5² + 0.01 E3²)).
 fn error<Y: Vector>(opts: &Options, k: &[Y; 16], y: &Y, y_new: &Y, h: f64) -> f64 {
@@ -470,7 +533,11 @@ fn error<Y: Vector>(opts: &Options, k: &[Y; 16], y: &Y, y_new: &Y, h: f64) -> f6
         s5 += (e5.get(i) / scale).powi(2);
         s3 += (e3.get(i) / scale).powi(2);
     }
-    let deno = if s5 + 0.01 * s3 > 0.0 { s5 + 0.01 * s3 } else { 1.0 };
+    let deno = if s5 + 0.01 * s3 > 0.0 {
+        s5 + 0.01 * s3
+    } else {
+        1.0
+    };
     h.abs() * s5 * (1.0 / (Y::DIM as f64 * deno)).sqrt()
 }
 
@@ -535,10 +602,8 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
     /// The eighth-order state at x0 + h from (x0, y0) with f0 = f(x0, y0), without error
     /// control (to land exactly on an event).
     pub fn exact_step(&mut self, x0: f64, y0: &Y, f0: &Y, h: f64) -> Y {
-        let mut k = [Y::zero(); 16];
-        k[0] = *f0;
         self.counters.evaluations += 11;
-        stages(&mut self.f, x0, y0, h, &mut k, x0 + h)
+        exact_step(&mut self.f, x0, y0, f0, h)
     }
 
     /// Complete the continuous extension of the step just taken (three more stages): only
@@ -554,37 +619,13 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
             step.x1 == self.x && step.x0 == self.last_x0,
             "densify: not the last step taken"
         );
-        let (x, y, h, k) = (step.x0, step.y0, step.x1 - step.x0, &mut self.k);
-        for i in 13..16 {
-            k[i] = (self.f)(x + NODES[i] * h, &(y + combination(k, &COEFFICIENTS[i], i) * h));
-        }
         self.counters.evaluations += 3;
-        let ydiff = step.y1 - y;
-        let bspl = k[0] * h - ydiff;
-        step.dense = Dense::Dop853 {
-            r: [
-                ydiff,
-                bspl,
-                ydiff - k[12] * h - bspl,
-                combination(k, &DENSE[0], 16) * h,
-                combination(k, &DENSE[1], 16) * h,
-                combination(k, &DENSE[2], 16) * h,
-                combination(k, &DENSE[3], 16) * h,
-            ],
-        };
+        densify(&mut self.f, step, &mut self.k);
     }
 
     /// Take one accepted step, not beyond `x_end`; its continuous extension is left to
     /// [`Dop853::densify`].
     pub fn step(&mut self, x_end: f64) -> Result<Step<Y>, StepError> {
-        const SAFE: f64 = 0.9;
-        // Hairer's DOP853 limits: steps shrink at most to 1/3 and grow at most sixfold.
-        // A PI controller (Hairer's beta): with beta = 0.04 the reference launch at rtol 1e-9
-        // has 5 rejected steps instead of 13 for the same accepted ones.
-        const BETA: f64 = 0.04;
-        const EXPO: f64 = 1.0 / 8.0 - BETA * 0.2;
-        const SHRINK: f64 = 1.0 / 0.333;
-        const GROW: f64 = 1.0 / 6.0;
         loop {
             let fail = |failure, x, h| StepError { failure, x, h };
             let (h, last) = trial_step(self.x, self.h, x_end, &self.opts, &self.counters)?;
@@ -605,19 +646,12 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
                 }
                 continue;
             }
-            let fac11 = err.powf(EXPO);
-            if err > 1.0 {
+            let (accepted, h_new) = control(err, h, &mut self.fac_old, &mut self.rejected_last);
+            if !accepted {
                 self.counters.rejected += 1;
-                self.rejected_last = true;
-                self.h = h / (fac11 / SAFE).min(SHRINK);
+                self.h = h_new;
                 continue;
             }
-            let mut h_new = h / (fac11 / self.fac_old.powf(BETA) / SAFE).clamp(GROW, SHRINK);
-            self.fac_old = err.max(1e-4);
-            if self.rejected_last {
-                h_new = h_new.min(h);
-            }
-            self.rejected_last = false;
             self.counters.accepted += 1;
             // The new state's derivative: the next step's first stage.
             self.k[12] = (self.f)(x_new, &y_new);
