@@ -93,19 +93,25 @@ def main():
         for name, rows in ladders.items():
             for rtol, seconds, error in rows:
                 print(f"{name:26} {rtol:7.0e} {seconds * 1e6:10.1f} {error:14.2e}")
+        PEER = "compiled peer (C DOP853)"
+        launcher_rows = [r for k, rows in ladders.items() if k.startswith("launcher") for r in rows]
+
+        def launcher_at(goal):
+            """The tool's cheapest setting, of either method, meeting `goal`."""
+            return cheapest(launcher_rows, goal)
+
         print(f"\nat equal accuracy (the cheapest tolerance meeting the goal on every launch):")
         print(f"{'goal [s]':>9} {'launcher [us]':>14} {'peer [us]':>10} {'peer / launcher':>16}")
         for goal in GOALS:
-            mine = min((cheapest(ladders[k], goal) for k in ladders if k.startswith("launcher")
-                        if cheapest(ladders[k], goal)), key=lambda r: r[1], default=None)
-            theirs = cheapest(ladders["compiled peer (C DOP853)"], goal)
+            mine, theirs = launcher_at(goal), cheapest(ladders[PEER], goal)
             if mine and theirs:
                 print(f"{goal:9.0e} {mine[1] * 1e6:14.1f} {theirs[1] * 1e6:10.1f} "
                       f"{theirs[1] / mine[1]:16.2f}")
             else:
                 print(f"{goal:9.0e}  not reached by {'launcher' if not mine else 'the peer'}")
-        print(f"RESULT peer_ratio_at_1e-11 "
-              f"{cheapest(ladders['compiled peer (C DOP853)'], 1e-11)[1] / min(cheapest(ladders[k], 1e-11)[1] for k in ladders if k.startswith('launcher')):.3f}")
+        mine, theirs = launcher_at(1e-11), cheapest(ladders[PEER], 1e-11)
+        if mine and theirs:
+            print(f"RESULT peer_ratio_at_1e-11 {theirs[1] / mine[1]:.3f}")
 
         # sympy + scipy: the reference launch (its M and f hold the reference rocket mass).
         sys.path.insert(0, os.path.join(ROOT, "bench"))
@@ -116,8 +122,7 @@ def main():
             exit_time = ss.launch(Mf, ff, ss.REF, method="DOP853", rtol=1e-12, atol=1e-14)[1]
         scipy_seconds = (time.perf_counter() - start) / runs
         scipy_error = abs(exit_time - reference[0])
-        mine = min((cheapest(ladders[k], scipy_error) for k in ladders if k.startswith("launcher")),
-                   key=lambda r: r[1])
+        mine = launcher_at(scipy_error)
         print(f"\nsympy + scipy (solve_ivp DOP853, rtol 1e-12, the reference launch): "
               f"{scipy_seconds * 1e3:.1f} ms per launch, error {scipy_error:.2e} s (its release "
               "ignores the launcher pressing the rocket back: docs/performance.md)")

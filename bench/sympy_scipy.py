@@ -35,8 +35,6 @@ def equations(p, free=()):
     lam, fp, sliding = sp.symbols("lam Fp s")
     n = {k: sp.Symbol(k) if k in free else sp.nsimplify(val) if k not in ("alpha",) else val
          for k, val in p.items()}
-    if "m5" in free:
-        n["Jr"] = sp.nsimplify(p["Jr"])
     x0, x1, x2, x3 = q
 
     def body(dx, dz):

@@ -7,7 +7,7 @@
 //! infinite at t = 0; in s they are polynomials and the equations are smooth, so the start
 //! costs a handful of steps instead of thousands (dy/ds = 2s · dy/dt).
 
-use super::context::{Context, Event, Outputs, State};
+use super::context::{Context, Event, Mode, Outputs, State};
 use super::extremes::{interior, scan, Place, Watch};
 use super::rest::{blame, implausibility, implausible_error, rest_inputs, static_state};
 use super::roles::Roles;
@@ -18,10 +18,9 @@ use super::{AfterLiftOff, Settings};
 use crate::case::ModelCase;
 use crate::error::{Error, Failure};
 use crate::model::Model;
-use crate::numerics::events::locate;
+use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::{Counters, Integrator, Method, Options, Step, StepError};
-use crate::numerics::vector::Phase;
-use crate::numerics::vector::Vector;
+use crate::numerics::vector::{Phase, Vector};
 
 /// Simulate one launch of model `M`; with a trace, record what its sensitivities need. The
 /// launcher starts at rest, or (in a salvo) in the motion `start` that the previous rocket
@@ -90,7 +89,7 @@ pub struct Run<'c, 't, const N: usize, M: Model<N>> {
     series: Series,
     inside: Watch,
     outside: Watch,
-    mode: super::context::Mode,
+    mode: Mode,
     lifted: Option<f64>,
     /// The index the next trace item gets (counted with or without a trace).
     item: usize,
@@ -100,7 +99,7 @@ pub struct Run<'c, 't, const N: usize, M: Model<N>> {
     s: f64,
     y: Phase<N>,
     /// The events of the current segment's mode, and the outputs at the last step's end.
-    events: Vec<(Event, super::super::numerics::events::Direction)>,
+    events: Vec<(Event, Direction)>,
     ends: Option<(f64, Outputs)>,
     /// The integration's method, options and end.
     pub method: Method,
@@ -295,7 +294,7 @@ impl<'c, 't, const N: usize, M: Model<N>> Run<'c, 't, N, M> {
 
     /// Where the next segment starts: s, the state and the mode (whose rate it integrates);
     /// resets what the segment's steps share.
-    pub fn segment(&mut self) -> (f64, Phase<N>, super::context::Mode) {
+    pub fn segment(&mut self) -> (f64, Phase<N>, Mode) {
         self.events = self
             .ctx
             .events(&self.mode, self.settings.contact, self.lifted.is_some());
@@ -733,7 +732,7 @@ fn event_item<const N: usize>(
     k: Option<[Phase<N>; 6]>,
     y: Phase<N>,
     event: Event,
-    after: &super::context::Mode,
+    after: &Mode,
     ends: bool,
     releases: bool,
 ) -> Item<N> {

@@ -4,11 +4,10 @@
 //! Follows Hairer, Nørsett & Wanner, *Solving ODEs I*, and their DOPRI5 code.
 
 use super::integrator::{
-    first_derivative, initial_step, scaled_rms, trial_step, Counters, Dense, Options, Step,
-    StepError,
+    after_non_finite, first_derivative, initial_step, scaled_rms, trial_step, Counters, Dense,
+    Options, Step, StepError,
 };
 use super::vector::Vector;
-use crate::error::Failure;
 
 // Dormand–Prince coefficients.
 const C2: f64 = 1.0 / 5.0;
@@ -150,7 +149,6 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dopri5<Y, F> {
         const BETA: f64 = 0.04;
         const EXPO1: f64 = 0.2 - BETA * 0.75;
         loop {
-            let fail = |failure, x, h| StepError { failure, x, h };
             let (h, last) = trial_step(self.x, self.h, x_end, &self.opts, &self.counters)?;
             let (x, y, k1) = (self.x, self.y, self.k1);
             let f = &mut self.f;
@@ -173,9 +171,7 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dopri5<Y, F> {
                 // Non-finite trial: retry smaller; give up only when the step cannot shrink.
                 self.counters.rejected += 1;
                 self.h = h * 0.1;
-                if self.h.abs() <= 10.0 * f64::EPSILON * x.abs().max(1e-300) {
-                    return Err(fail(Failure::NonFinite, x, h));
-                }
+                after_non_finite(x, h, self.h)?;
                 continue;
             }
             let fac11 = err.powf(EXPO1);

@@ -261,10 +261,29 @@ pub fn trial_step(
     if last {
         h = x_end - x;
     }
-    if h.abs() <= 10.0 * f64::EPSILON * x.abs().max(1e-300) {
+    if !resolvable(x, h) {
         return fail(Failure::StepSizeUnderflow, h);
     }
     Ok((h, last))
+}
+
+/// Whether a step h from x is more than floating point's resolution there.
+fn resolvable(x: f64, h: f64) -> bool {
+    h.abs() > 10.0 * f64::EPSILON * x.abs().max(1e-300)
+}
+
+/// After a trial from x of size `tried` that went non-finite, the next is a tenth of it
+/// (`shrunk`); refused once that can no longer be resolved.
+pub fn after_non_finite(x: f64, tried: f64, shrunk: f64) -> Result<(), StepError> {
+    if resolvable(x, shrunk) {
+        Ok(())
+    } else {
+        Err(StepError {
+            failure: Failure::NonFinite,
+            x,
+            h: tried,
+        })
+    }
 }
 
 /// The method chosen at run time, behind one interface.
