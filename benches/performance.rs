@@ -4,19 +4,16 @@
 //!     cargo bench --bench performance            # all
 //!     cargo bench --bench performance -- launch  # one reference launch only (for bench/compare.sh)
 //!     cargo bench --bench performance -- sensitivity  # its cost against one launch, per model
-//!     cargo bench --bench performance -- lanes  # the right-hand side in SIMD lanes, per width
 
 use std::hint::black_box;
 use std::time::Instant;
 
-use launcher::launch::batch::{Batch, PhaseLanes};
 use launcher::launch::rest::rest_inputs;
 use launcher::launch::roles::Roles;
 use launcher::launch::sensitivities;
 use launcher::launch::{Context, Mode};
 use launcher::model::generated::paper;
 use launcher::model::{registry, Model};
-use launcher::numerics::lanes::{dispatch, widest, LaneKernel, Lanes, Width};
 use launcher::numerics::linalg::solve_spd;
 use launcher::numerics::vector::Phase;
 use launcher::studies::sweep::{Sweep, Vary};
@@ -67,29 +64,6 @@ fn main() {
             );
             black_box(solve_spd(&m, &f));
         });
-    }
-    if wants("lanes") {
-        // dy/ds of 8 launches (different rocket masses, sliding), one lane each: the time per
-        // launch-evaluation of the batch against the single launch's rate.
-        println!("widest vectors on this machine: {:?}", widest());
-        let scalar = dispatch(Rates { lanes: false }, Width::Sse2);
-        println!(
-            "{:44} {:>12.1} ns",
-            "rate of one launch (scalar)",
-            scalar * 1e9
-        );
-        for width in [Width::Sse2, Width::Avx2, Width::Avx512] {
-            if width.lanes() > widest().lanes() {
-                continue;
-            }
-            let each = dispatch(Rates { lanes: true }, width);
-            println!(
-                "{:44} {:>12.1} ns  ({:.2}x the scalar)",
-                format!("rate in {} lanes ({width:?}), per launch", width.lanes()),
-                each * 1e9,
-                scalar / each
-            );
-        }
     }
     if wants("launch") {
         let settings = Settings::default();
@@ -160,58 +134,5 @@ fn main() {
             "sweep of 10,000 launches",
             rayon::current_num_threads()
         );
-    }
-}
-
-/// Time per launch-evaluation of dy/ds: in lanes (the batch), or one launch at a time.
-struct Rates {
-    lanes: bool,
-}
-
-impl LaneKernel for Rates {
-    type Output = f64;
-    #[inline(always)]
-    fn run<const L: usize>(self) -> f64 {
-        let info = registry::info("paper").unwrap();
-        let roles = Roles::of(info).unwrap();
-        let cases: Vec<_> = (0..L)
-            .map(|i| {
-                Case::reference()
-                    .with("rocket_mass", 274.0 + 40.0 * i as f64)
-                    .unwrap()
-                    .for_model(info)
-                    .unwrap()
-            })
-            .collect();
-        let contexts: Vec<Context<4, paper::Equations>> = cases
-            .iter()
-            .map(|c| Context::new(c, &roles).unwrap())
-            .collect();
-        let batch: Batch<4, paper::Equations, L> =
-            Batch::new(std::array::from_fn(|i| &contexts[i]));
-        let mut mode: Mode = batch.initial_mode();
-        mode.held = false;
-        let state = |i: usize, x: f64| Phase {
-            q: [-0.005 + x * 1e-3, 0.0002, 3.0 + x + i as f64 * 0.1, -0.0004],
-            v: [0.0, 0.0, 40.0, 0.01],
-        };
-        let n = 400_000 / L;
-        let start = Instant::now();
-        for k in 0..n {
-            let x = k as f64 * 1e-7;
-            let s = Lanes::<L>::from_fn(|i| 0.3 + x + 1e-3 * i as f64);
-            if self.lanes {
-                let y = PhaseLanes {
-                    q: std::array::from_fn(|j| Lanes::from_fn(|i| state(i, x).q[j])),
-                    v: std::array::from_fn(|j| Lanes::from_fn(|i| state(i, x).v[j])),
-                };
-                black_box(batch.rate(black_box(s), black_box(&y), [&mode; L]));
-            } else {
-                for i in 0..L {
-                    black_box(batch.rate_of_lane(i, s.0[i], black_box(&state(i, x)), &mode));
-                }
-            }
-        }
-        start.elapsed().as_secs_f64() / (n * L) as f64
     }
 }

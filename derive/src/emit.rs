@@ -1067,9 +1067,11 @@ fn render_function(
                 [#(#results),*]
             }
         },
+        // Not `#[inline(always)]`: each function is compiled once per scalar type, not once
+        // per call site, which halves the runtime's build; a call costs nothing next to a body
+        // of hundreds of operations (measured: the same launches per second).
         Arguments::State => quote! {
             #(#doc)*
-            #[inline(always)]
             pub fn #name<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; NU]) -> [T; #n_out] {
                 #(#prologue)*
                 #(#body)*
@@ -1078,7 +1080,6 @@ fn render_function(
         },
         Arguments::StateAndAccelerations => quote! {
             #(#doc)*
-            #[inline(always)]
             pub fn #name<T: Real>(pre: &Prepared<T>, q: &[T; N], v: &[T; N], u: &[T; NU], a: &[T; N]) -> [T; #n_out] {
                 #(#prologue)*
                 #(#body)*

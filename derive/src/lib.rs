@@ -15,12 +15,13 @@ pub mod listing;
 pub mod model;
 pub mod models;
 pub mod stamp;
+pub mod stats;
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// The command that regenerates `generated/`.
-pub const REGENERATE: &str = "cargo run -p launcher-derive -- write";
+pub const REGENERATE: &str = "cargo run --release -p launcher-derive -- write";
 
 /// The files generated for one model, by file name, with the derivation's diagnostics.
 pub struct Generated {
@@ -52,10 +53,26 @@ pub fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
+/// The files `generate` writes for a model, by name: code, listing, LaTeX, derivatives.
+pub fn model_file_names(name: &str) -> [String; 4] {
+    [
+        format!("{name}.rs"),
+        format!("{name}.txt"),
+        format!("{name}.tex"),
+        format!("{name}.derivatives.txt"),
+    ]
+}
+
 /// Derive, emit and list one model.
-pub fn generate(statement: models::Statement) -> Result<Generated, String> {
+pub fn generate(entry: &models::Entry) -> Result<Generated, String> {
     let start = std::time::Instant::now();
-    let model = statement()?;
+    let model = (entry.statement)()?;
+    if model.name != entry.name || model.source_file != entry.source {
+        return Err(format!(
+            "the entry {} ({}) states the model {} ({}): fix derive/src/models/mod.rs",
+            entry.name, entry.source, model.name, model.source_file
+        ));
+    }
     let derived = lagrange::derive(&model).map_err(|e| format!("{}: {e}", model.name))?;
     for c in &derived.coincidences {
         if !c.coincides() {
@@ -83,13 +100,14 @@ pub fn generate(statement: models::Statement) -> Result<Generated, String> {
     let derivatives = listing::derivatives_listing(&model, &derived, &header);
     let code = codegen::module(&model, &emitted, &prepared, REGENERATE)?;
     let name = model.name.clone();
+    let [rs, txt, tex, der] = model_file_names(&name);
     Ok(Generated {
         coordinates: model.coordinates.len(),
         files: vec![
-            (format!("{name}.rs"), code),
-            (format!("{name}.txt"), listing.clone()),
-            (format!("{name}.tex"), latex),
-            (format!("{name}.derivatives.txt"), derivatives),
+            (rs, code),
+            (txt, listing.clone()),
+            (tex, latex),
+            (der, derivatives),
         ],
         instructions: listing::instructions(&emitted),
         listing,
@@ -108,16 +126,19 @@ pub fn generate(statement: models::Statement) -> Result<Generated, String> {
     })
 }
 
-/// Every generated file: each model's, the registry `mod.rs` and the `STAMP` of the sources.
+/// What a derivation run produced: the models it derived, and the registry `mod.rs` and
+/// `STAMP` for every model (derived now or kept from an earlier run).
 pub struct Output {
-    /// Each model's files and diagnostics.
+    /// Each derived model's files and diagnostics.
     pub models: Vec<Generated>,
-    /// (file name, content) of the registry and the stamp.
+    /// (file name, content) of the registry and the stamps.
     pub shared: Vec<(String, String)>,
+    /// Every file a model produces, derived now or kept.
+    pub produced: Vec<String>,
 }
 
 impl Output {
-    /// Every (file name, content) pair.
+    /// Every (file name, content) pair of this run.
     pub fn files(&self) -> impl Iterator<Item = &(String, String)> {
         self.models
             .iter()
@@ -126,22 +147,85 @@ impl Output {
     }
 }
 
-/// Generate every model with the current sources' stamp.
-pub fn generate_all() -> Result<Output, String> {
-    let models = models::all()
-        .into_iter()
-        .map(generate)
-        .collect::<Result<Vec<_>, _>>()?;
-    let names: Vec<(String, usize)> = models
+/// Which models to derive.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Selection {
+    /// Every model (the freshness test, `-- check`, `-- write --all`).
+    All,
+    /// The models whose stamp or files do not match `generated/` (`-- write`).
+    Stale,
+    /// These models, whatever their stamps (`-- write complete_4`): the others keep their
+    /// recorded stamps, so a model left stale stays marked stale.
+    Named(Vec<String>),
+}
+
+/// Derive the selected models, and the registry and stamps of all of them.
+pub fn generate_models(selection: Selection) -> Result<Output, String> {
+    let root = workspace_root();
+    let recorded = stamp::recorded(&root);
+    let entries = models::all();
+    if let Selection::Named(names) = &selection {
+        if let Some(unknown) = names.iter().find(|n| !entries.iter().any(|e| &e.name == *n)) {
+            let known: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
+            return Err(format!(
+                "unknown model {unknown}; the models are {}",
+                known.join(", ")
+            ));
+        }
+    }
+    let mut models = vec![];
+    let mut stamps = vec![];
+    let mut produced = vec![];
+    for entry in &entries {
+        let now = stamp::model_stamp(&root, entry.source);
+        let on_disk = model_file_names(&entry.name)
+            .iter()
+            .all(|f| root.join("generated").join(f).is_file());
+        let record = recorded
+            .iter()
+            .find(|r| r.name == entry.name && r.source == entry.source)
+            .filter(|_| on_disk);
+        let derive = match (&selection, record) {
+            (_, None) | (Selection::All, _) => true,
+            (Selection::Stale, Some(r)) => r.stamp != now,
+            (Selection::Named(names), Some(_)) => names.contains(&entry.name),
+        };
+        let stamp = match record {
+            Some(r) if !derive => r.clone(),
+            _ => {
+                let g = generate(entry)?;
+                let coordinates = g.coordinates;
+                models.push(g);
+                stamp::Recorded {
+                    name: entry.name.clone(),
+                    coordinates,
+                    source: entry.source.to_string(),
+                    stamp: now,
+                }
+            }
+        };
+        produced.extend(model_file_names(&entry.name));
+        stamps.push(stamp);
+    }
+    let names: Vec<(String, usize)> = stamps
         .iter()
-        .map(|g| (g.name.clone(), g.coordinates))
+        .map(|r| (r.name.clone(), r.coordinates))
         .collect();
-    let stamp = stamp::stamp(&workspace_root());
     let shared = vec![
         ("mod.rs".to_string(), codegen::registry(&names, REGENERATE)?),
-        (stamp::STAMP_FILE.to_string(), format!("{stamp}\n")),
+        (stamp::STAMP_FILE.to_string(), stamp::stamp_file(&stamps)),
     ];
-    Ok(Output { models, shared })
+    produced.extend(shared.iter().map(|(f, _)| f.clone()));
+    Ok(Output {
+        models,
+        shared,
+        produced,
+    })
+}
+
+/// Derive every model with the current sources' stamps.
+pub fn generate_all() -> Result<Output, String> {
+    generate_models(Selection::All)
 }
 
 static SYMBOLICA: Mutex<()> = Mutex::new(());

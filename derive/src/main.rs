@@ -1,106 +1,128 @@
 //! `launcher-derive`: regenerate `generated/` from the model files, or check it is fresh.
 //!
-//!   cargo run -p launcher-derive -- write   # derive every model and write generated/
-//!   cargo run -p launcher-derive -- check   # derive and compare byte for byte; exit 1 if stale
-//!   cargo run -p launcher-derive -- stats   # derivation time and size per model
+//!   cargo run --release -p launcher-derive -- write          # re-derive the models whose sources changed
+//!   cargo run --release -p launcher-derive -- write --all    # re-derive every model
+//!   cargo run --release -p launcher-derive -- write complete_4  # only it (others stay as stamped)
+//!   cargo run --release -p launcher-derive -- check          # derive every model, compare byte for byte
+//!   cargo run --release -p launcher-derive -- stats [MODEL…] # times, sizes and costs per model
 
-use std::collections::BTreeSet;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use launcher_derive::{generate_all, with_symbolica, workspace_root, REGENERATE};
+use clap::{Parser, Subcommand};
+use launcher_derive::{
+    generate_models, stats, with_symbolica, workspace_root, Output, Selection, REGENERATE,
+};
+
+/// Derive the launcher models' equations with symbolica and write them to generated/.
+#[derive(Parser)]
+#[command(name = "launcher-derive")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Re-derive the models whose sources changed (the default), the named ones, or all.
+    Write {
+        /// Re-derive every model.
+        #[arg(long, conflicts_with = "models")]
+        all: bool,
+        /// Re-derive only these models; the others keep their recorded stamps.
+        models: Vec<String>,
+    },
+    /// Derive every model and compare with generated/ byte for byte (exit 1 if stale).
+    Check,
+    /// Derivation, emission and compile time, lines and operations per call, per model.
+    Stats {
+        /// Skip compiling each model's generated code.
+        #[arg(long)]
+        no_compile: bool,
+        /// Only these models.
+        models: Vec<String>,
+    },
+}
 
 fn main() -> ExitCode {
-    let mode = std::env::args().nth(1).unwrap_or_else(|| "write".into());
-    if !matches!(mode.as_str(), "write" | "check" | "stats") {
-        eprintln!("usage: launcher-derive [write|check|stats]");
-        return ExitCode::from(2);
-    }
+    let cli = Cli::parse();
+    let command = cli.command.unwrap_or(Command::Write {
+        all: false,
+        models: vec![],
+    });
+    let (selection, write) = match command {
+        Command::Stats { no_compile, models } => return stats::run(&models, !no_compile),
+        Command::Check => (Selection::All, false),
+        Command::Write { all: true, .. } => (Selection::All, true),
+        Command::Write { models, .. } if models.is_empty() => (Selection::Stale, true),
+        Command::Write { models, .. } => (Selection::Named(models), true),
+    };
     let start = Instant::now();
-    let generated = match with_symbolica(generate_all) {
-        Ok(g) => g,
+    match with_symbolica(|| generate_models(selection)) {
+        Ok(output) => sync(&output, write, start.elapsed().as_secs_f64()),
         Err(e) => {
             eprintln!("error: derivation failed: {e}");
-            return ExitCode::FAILURE;
+            ExitCode::FAILURE
         }
-    };
-    let elapsed = start.elapsed();
+    }
+}
+
+/// Write (or, checking, compare) every file of the run, and remove the files no model
+/// produces any more.
+fn sync(output: &Output, write: bool, seconds: f64) -> ExitCode {
     let dir = workspace_root().join("generated");
     let mut stale = vec![];
-    let produced: BTreeSet<&str> = generated.files().map(|(f, _)| f.as_str()).collect();
-    for (file, content) in generated.files() {
+    for (file, content) in output.files() {
         let path = dir.join(file);
         let current = std::fs::read_to_string(&path).unwrap_or_default();
         if current == *content {
             continue;
         }
-        match mode.as_str() {
-            "write" => {
-                if let Err(e) =
-                    std::fs::create_dir_all(&dir).and_then(|_| std::fs::write(&path, content))
-                {
-                    eprintln!("error: cannot write {}: {e}", path.display());
-                    return ExitCode::FAILURE;
-                }
-                println!("wrote generated/{file}");
+        if write {
+            if let Err(e) =
+                std::fs::create_dir_all(&dir).and_then(|_| std::fs::write(&path, content))
+            {
+                eprintln!("error: cannot write {}: {e}", path.display());
+                return ExitCode::FAILURE;
             }
-            _ => stale.push(format!("generated/{file}")),
+            println!("wrote generated/{file}");
+        } else {
+            stale.push(format!("generated/{file}"));
         }
     }
-    // Files no model produces any more.
     for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
         let name = entry.file_name().to_string_lossy().into_owned();
-        if !produced.contains(name.as_str()) {
-            match mode.as_str() {
-                "write" => {
-                    let _ = std::fs::remove_file(entry.path());
-                    println!("removed generated/{name}");
-                }
-                _ => stale.push(format!("generated/{name} (no model produces it)")),
+        if !output.produced.contains(&name) {
+            if write {
+                let _ = std::fs::remove_file(entry.path());
+                println!("removed generated/{name}");
+            } else {
+                stale.push(format!("generated/{name} (no model produces it)"));
             }
         }
     }
-    if mode == "stats" {
-        for g in &generated.models {
-            let code = &g.files[0].1;
-            println!(
-                "model {:18} {} coordinates: derived in {:.2} s, emitted and listed in {:.2} s; generated code {} lines",
-                g.name,
-                g.coordinates,
-                g.derive_seconds,
-                g.emit_seconds,
-                code.lines().count()
-            );
-            for (f, c) in &g.costs {
-                println!(
-                    "  {f:20} tree ops {:7}  after CSE {:6}  per call {:6}  per launch {:5}",
-                    c.tree_ops, c.optimised_ops, c.per_call_ops, c.per_launch_ops
-                );
-            }
-            for (label, same) in &g.coincidences {
-                let verdict = if *same { "coincide" } else { "differ" };
-                println!("  {label}: regimes {verdict}");
-            }
-        }
+    let derived: Vec<&str> = output.models.iter().map(|g| g.name.as_str()).collect();
+    if write {
         println!(
-            "derivation, emission and listing of all models: {:.2} s",
-            elapsed.as_secs_f64()
+            "derived {} model(s) in {seconds:.2} s{}{}",
+            derived.len(),
+            if derived.is_empty() { "" } else { ": " },
+            derived.join(", ")
         );
+        return ExitCode::SUCCESS;
     }
-    if mode == "check" && !stale.is_empty() {
+    if stale.is_empty() {
+        println!(
+            "generated/ is fresh ({} models derived and compared, {seconds:.2} s)",
+            derived.len()
+        );
+        ExitCode::SUCCESS
+    } else {
         eprintln!("error: generated/ is stale:");
         for s in &stale {
             eprintln!("  {s}");
         }
         eprintln!("run `{REGENERATE}` and commit the result");
-        return ExitCode::FAILURE;
+        ExitCode::FAILURE
     }
-    if mode == "check" {
-        println!(
-            "generated/ is fresh ({} models, {:.2} s)",
-            generated.models.len(),
-            elapsed.as_secs_f64()
-        );
-    }
-    ExitCode::SUCCESS
 }

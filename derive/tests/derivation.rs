@@ -31,10 +31,9 @@ fn generated_folder_is_fresh() {
             stale.push(file.clone());
         }
     }
-    let produced: Vec<&str> = output.files().map(|(f, _)| f.as_str()).collect();
     for entry in std::fs::read_dir(&dir).unwrap().flatten() {
         let name = entry.file_name().to_string_lossy().into_owned();
-        if !produced.contains(&name.as_str()) {
+        if !output.produced.contains(&name) {
             stale.push(format!("{name} (no model produces it)"));
         }
     }

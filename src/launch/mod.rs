@@ -1,6 +1,5 @@
 //! One launch: hold, release, slide and exit, with the stability verdicts.
 
-pub mod batch;
 pub mod coast;
 mod context;
 mod extremes;

@@ -1,11 +1,11 @@
-//! The scalar type the generated equations are written in: `f64`, or several launches at once
-//! in SIMD lanes (`numerics::lanes`). Only what the emitted code and the integrator use.
+//! The scalar type the generated equations are written in. Only what the emitted code and
+//! the integrator use; generic so that another scalar (dual numbers, SIMD lanes) can be
+//! added without touching the generated files. Uses only `std`: `launcher-derive -- stats`
+//! compiles a generated file against it alone.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-use crate::numerics::lanes::Lanes;
-
-/// A real number, or a vector of them evaluated lane by lane.
+/// A real number.
 pub trait Real:
     Copy
     + std::fmt::Debug
@@ -90,54 +90,5 @@ impl Real for f64 {
         } else {
             0.0
         }
-    }
-}
-
-/// Lanes evaluate the generated equations for several launches at once; sin and cos are the
-/// lanes' own, the rarer functions lane by lane.
-impl<const L: usize> Real for Lanes<L> {
-    #[inline(always)]
-    fn c(x: f64) -> Self {
-        Lanes::splat(x)
-    }
-    #[inline(always)]
-    fn sin(self) -> Self {
-        self.sin_cos().0
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        self.sin_cos().1
-    }
-    #[inline(always)]
-    fn sin_cos(self) -> (Self, Self) {
-        Lanes::sin_cos(self)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        self.map(f64::sqrt)
-    }
-    #[inline(always)]
-    fn exp(self) -> Self {
-        self.map(f64::exp)
-    }
-    #[inline(always)]
-    fn ln(self) -> Self {
-        self.map(f64::ln)
-    }
-    #[inline(always)]
-    fn recip(self) -> Self {
-        self.map(|x| 1.0 / x)
-    }
-    #[inline(always)]
-    fn powi(self, n: i32) -> Self {
-        self.map(|x| x.powi(n))
-    }
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        self.zip(other, f64::max)
-    }
-    #[inline(always)]
-    fn step(self) -> Self {
-        self.map(|x| if x > 0.0 { 1.0 } else { 0.0 })
     }
 }

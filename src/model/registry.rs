@@ -10,6 +10,25 @@ pub fn models() -> &'static [&'static ModelInfo] {
     generated::MODELS
 }
 
+/// The models whose model file changed after they were generated (set by `build.rs`, which
+/// also warns): they compile, but are refused, so that no result comes from equations that no
+/// longer match their source.
+const STALE: &str = env!("LAUNCHER_STALE_MODELS");
+
+/// A model, unless it is stale.
+fn fresh(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {
+    if STALE.split(',').any(|s| s == model.name) {
+        return Err(Error::usage(
+            "--model",
+            format!(
+                "--model {}: generated/{}.rs is stale (its sources, {} or the derivation engine, changed since it was generated); regenerate it with `cargo run --release -p launcher-derive -- write` (or `-- write {}`)",
+                model.name, model.name, model.source, model.name
+            ),
+        ));
+    }
+    Ok(model)
+}
+
 /// The description of a model by name.
 pub fn info(name: &str) -> Result<&'static ModelInfo, Error> {
     models()
@@ -17,6 +36,7 @@ pub fn info(name: &str) -> Result<&'static ModelInfo, Error> {
         .find(|m| m.name == name)
         .copied()
         .ok_or_else(|| unknown(name))
+        .and_then(fresh)
 }
 
 /// The name of the model of a family with a given variant: `("complete", 4)` → `complete_4`.
@@ -45,6 +65,7 @@ pub fn resolve(family: &str, variant: Option<usize>) -> Result<&'static ModelInf
                 ),
             )
         })
+        .and_then(fresh)
 }
 
 /// Run a visitor with the model called `name`.

@@ -4,8 +4,6 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::lanes::Lanes;
-
 /// The Cholesky factor L (lower) of a symmetric positive definite matrix, or `None`.
 #[inline(always)]
 #[allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
@@ -139,53 +137,4 @@ pub fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Option<Vec<(f64,
         .collect();
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     Some(pairs)
-}
-
-/// [`solve_spd`] for L systems at once, one per lane; a lane whose matrix is not positive
-/// definite comes back NaN.
-#[inline(always)]
-#[allow(clippy::needless_range_loop)]
-pub fn solve_spd_lanes<const N: usize, const L: usize>(
-    m: &[[Lanes<L>; N]; N],
-    b: &[Lanes<L>; N],
-) -> [Lanes<L>; N] {
-    let zero = Lanes::splat(0.0);
-    let mut l = [[zero; N]; N];
-    let mut d_of = [zero; N];
-    let mut inv_d = [zero; N];
-    let mut y = *b;
-    let mut definite = [true; L];
-    for j in 0..N {
-        let mut d = m[j][j];
-        let mut w = [zero; N];
-        for k in 0..j {
-            w[k] = l[j][k] * d_of[k];
-            d = d - l[j][k] * w[k];
-        }
-        for (ok, &x) in definite.iter_mut().zip(&d.0) {
-            *ok &= x > 0.0;
-        }
-        d_of[j] = d;
-        inv_d[j] = Lanes::splat(1.0) / d;
-        for i in j + 1..N {
-            let mut s = m[i][j];
-            for k in 0..j {
-                s = s - l[i][k] * w[k];
-            }
-            l[i][j] = s * inv_d[j];
-        }
-        for k in 0..j {
-            y[j] = y[j] - l[j][k] * y[k];
-        }
-    }
-    let mut x = [zero; N];
-    for i in (0..N).rev() {
-        let mut s = y[i] * inv_d[i];
-        for k in i + 1..N {
-            s = s - l[k][i] * x[k];
-        }
-        x[i] = s;
-    }
-    let nan = Lanes::from_fn(|i| if definite[i] { 0.0 } else { f64::NAN });
-    x.map(|v| v + nan)
 }

@@ -5,7 +5,6 @@ pub mod dop853;
 pub mod dopri5;
 pub mod events;
 pub mod integrator;
-pub mod lanes;
 pub mod linalg;
 pub mod roots;
 pub mod vector;

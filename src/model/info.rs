@@ -1,0 +1,147 @@
+//! What a model is, for people and for the runtime: its coordinates, parameters with units,
+//! defaults and ranges, inputs, outputs and stated terms. Every generated model has one
+//! `ModelInfo` static. Uses only `std` (see `real.rs`).
+
+/// A bound of a parameter's admissible range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bound {
+    /// No bound.
+    None,
+    /// The value must be beyond this number, which is excluded.
+    Exclusive(f64),
+    /// The value may reach this number.
+    Inclusive(f64),
+    /// The value must be below another parameter's value.
+    Key(&'static str),
+}
+
+/// Where a parameter's value comes from when the user gives none.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Default {
+    /// The reference design's value.
+    Value(f64),
+    /// Derived from other parameters; the formula, for people.
+    Derived(&'static str),
+}
+
+/// A generalised coordinate.
+#[derive(Debug)]
+pub struct CoordinateInfo {
+    /// Its key (`xi0`).
+    pub key: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// Its unit.
+    pub unit: &'static str,
+}
+
+/// A parameter of a model.
+#[derive(Debug)]
+pub struct ParameterInfo {
+    /// The key users set.
+    pub key: &'static str,
+    /// Its symbol in the derived equations.
+    pub symbol: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// Its unit (`-` for none).
+    pub unit: &'static str,
+    /// Its reference value or derivation.
+    pub default: Default,
+    /// Whether the reference value is an assumption (the source gives none).
+    pub assumed: bool,
+    /// Lower bound.
+    pub min: Bound,
+    /// Upper bound.
+    pub max: Bound,
+}
+
+/// A time-varying input of a model.
+#[derive(Debug)]
+pub struct InputInfo {
+    /// Its key (`thrust`).
+    pub key: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// Its value when the runtime does not set it.
+    pub default: f64,
+}
+
+/// A named output of the state.
+#[derive(Debug)]
+pub struct OutputInfo {
+    /// Its key (`ground_compression_a`).
+    pub key: &'static str,
+    /// What it is.
+    pub description: &'static str,
+    /// Its unit.
+    pub unit: &'static str,
+}
+
+/// A stated term of an energy or of the dissipation function.
+#[derive(Debug)]
+pub struct TermInfo {
+    /// `kinetic`, `potential` or `dissipation`.
+    pub kind: &'static str,
+    /// Its label (`Ep1`).
+    pub label: &'static str,
+    /// Where it comes from (`paper (6)`).
+    pub source: &'static str,
+    /// What it is.
+    pub description: &'static str,
+}
+
+/// What a model is.
+#[derive(Debug)]
+pub struct ModelInfo {
+    /// Its name (`complete_4`).
+    pub name: &'static str,
+    /// Its family (`complete`).
+    pub family: &'static str,
+    /// Its variant within the family (the number of ramp shape functions).
+    pub variant: usize,
+    /// One line for people.
+    pub title: &'static str,
+    /// The model file it was derived from.
+    pub source: &'static str,
+    /// Its coordinates, in order.
+    pub coordinates: &'static [CoordinateInfo],
+    /// Its parameters, in the order `Model::prepare` takes them.
+    pub parameters: &'static [ParameterInfo],
+    /// Its inputs, in the order of the input slots.
+    pub inputs: &'static [InputInfo],
+    /// Its outputs, in order; `Model::outputs` gives them, then their rates.
+    pub outputs: &'static [OutputInfo],
+    /// Its stated energy and dissipation terms, in the order of `Model::terms`.
+    pub terms: &'static [TermInfo],
+    /// Whether the Jacobians for sensitivities were derived.
+    pub sensitivities: bool,
+    /// The plain-text listing of every derived term.
+    pub listing: &'static str,
+}
+
+/// Models are equal when they are the same model.
+impl PartialEq for ModelInfo {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
+impl ModelInfo {
+    /// The index of a coordinate by key.
+    pub fn coordinate(&self, key: &str) -> Option<usize> {
+        self.coordinates.iter().position(|c| c.key == key)
+    }
+    /// The index of a parameter by key.
+    pub fn parameter(&self, key: &str) -> Option<usize> {
+        self.parameters.iter().position(|p| p.key == key)
+    }
+    /// The index of an input by key.
+    pub fn input(&self, key: &str) -> Option<usize> {
+        self.inputs.iter().position(|u| u.key == key)
+    }
+    /// The index of an output by key.
+    pub fn output(&self, key: &str) -> Option<usize> {
+        self.outputs.iter().position(|o| o.key == key)
+    }
+}
