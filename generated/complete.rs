@@ -534,7 +534,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1381 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1245 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -595,37 +595,36 @@ pub struct Prepared<T> {
     pub ramp_damping: T,
     ///A parameter.
     pub riding_mass: T,
-    pub h_05fb2f932f: T,
-    pub h_1efb143a19: T,
     pub h_35eee45934: T,
-    pub h_64d28ceb2f: T,
-    pub h_64f74f5a3f: T,
-    pub h_7375f6352b: T,
+    pub h_74c9be40cc: T,
     pub h_8122e35132: T,
     pub h_949e51c7c5: T,
+    pub h_a2ebe9b05c: T,
+    pub h_a724b6059b: T,
     pub h_ea1fb527ac: T,
     pub h_fdf7bbe19c: T,
     pub k_000dd5caf5: T,
     pub k_00173aa410: T,
     pub k_001bfcc451: T,
     pub k_00ae1df1d9: T,
-    pub k_00c14c2fbe: T,
     pub k_00f132f3ba: T,
     pub k_013d960b9e: T,
+    pub k_014a4e1fc7: T,
     pub k_014d36ef04: T,
-    pub k_01abb01fe4: T,
     pub k_01b780ed42: T,
     pub k_01d6dc1cc0: T,
-    pub k_01f91ce8df: T,
     pub k_0200af6105: T,
     pub k_0265fcda91: T,
     pub k_027ff798bc: T,
     pub k_028a8bd8a0: T,
     pub k_029796025e: T,
-    pub k_02af8bc958: T,
+    pub k_02b6a0abc5: T,
+    pub k_02c61a240f: T,
     pub k_02d4ad7410: T,
     pub k_02e070710e: T,
     pub k_02e075710e: T,
+    pub k_0334791b3d: T,
+    pub k_0371ba7764: T,
     pub k_03cd25e58a: T,
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
@@ -635,27 +634,22 @@ pub struct Prepared<T> {
     pub k_046fb40702: T,
     pub k_048712cbb0: T,
     pub k_04a6f17120: T,
+    pub k_04b0b7c286: T,
     pub k_04bedb568e: T,
     pub k_04cb4e0514: T,
     pub k_04f60f76bf: T,
     pub k_0528dcc528: T,
-    pub k_05634de51f: T,
     pub k_05b47b26c1: T,
-    pub k_05ecfd07e1: T,
     pub k_05f2150dfd: T,
     pub k_0607320e6c: T,
     pub k_060ead1f6b: T,
-    pub k_06465ef420: T,
-    pub k_06bd8c1ffb: T,
     pub k_06c38d7605: T,
-    pub k_06ee3b5e53: T,
+    pub k_070b5fa684: T,
     pub k_071ec94b82: T,
     pub k_073c9940a3: T,
-    pub k_0767f040c1: T,
-    pub k_07746b9aca: T,
+    pub k_0764e04abb: T,
     pub k_07b03028b3: T,
     pub k_07c5a709e0: T,
-    pub k_0809e16639: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
     pub k_081ca9cc95: T,
@@ -668,8 +662,6 @@ pub struct Prepared<T> {
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
     pub k_08f185a030: T,
-    pub k_091bc56dab: T,
-    pub k_094a86cc29: T,
     pub k_095d80ee9b: T,
     pub k_095d85ee9b: T,
     pub k_097d53c0ec: T,
@@ -679,42 +671,35 @@ pub struct Prepared<T> {
     pub k_09fbdcfa54: T,
     pub k_09fde0b9b7: T,
     pub k_0a592c8108: T,
+    pub k_0a5be5937a: T,
     pub k_0a743eb88c: T,
     pub k_0acf563111: T,
-    pub k_0b2d643730: T,
-    pub k_0b401b50c5: T,
+    pub k_0b59f6af95: T,
     pub k_0ba4498729: T,
-    pub k_0c100e2b75: T,
     pub k_0c1768a99f: T,
+    pub k_0c258457c0: T,
     pub k_0c26eb8f9a: T,
-    pub k_0c279b14b9: T,
     pub k_0c2cd937be: T,
-    pub k_0c4111800c: T,
-    pub k_0c935fe534: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
-    pub k_0ceb4fbc0f: T,
-    pub k_0cf84bf482: T,
     pub k_0d073149cd: T,
-    pub k_0d18185925: T,
-    pub k_0d22f29a9e: T,
-    pub k_0d31436bb5: T,
     pub k_0d5232f899: T,
-    pub k_0dbc9de5bf: T,
+    pub k_0d62f03501: T,
     pub k_0dc3157015: T,
     pub k_0df0afbf0d: T,
     pub k_0df5a0d53b: T,
     pub k_0e0196e318: T,
-    pub k_0e5fe398ae: T,
     pub k_0eb6799831: T,
+    pub k_0ec8d59847: T,
     pub k_0f1ec55fc3: T,
-    pub k_0f2258f9da: T,
-    pub k_0f6194bc6c: T,
     pub k_0f801711b1: T,
+    pub k_0fc4ac8521: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
+    pub k_0fe2f9fe82: T,
+    pub k_0ff7f05493: T,
     pub k_0ffb159d5a: T,
-    pub k_106ac4e119: T,
+    pub k_10bb944029: T,
     pub k_10eb03e53d: T,
     pub k_10f0915e61: T,
     pub k_11175297e3: T,
@@ -722,90 +707,81 @@ pub struct Prepared<T> {
     pub k_1124d884a2: T,
     pub k_1133063885: T,
     pub k_118313e598: T,
+    pub k_119bc7c4e3: T,
     pub k_11c8dfe53e: T,
-    pub k_11eb049cb9: T,
     pub k_11f0c4f9bd: T,
     pub k_11f670867b: T,
+    pub k_1217365f8e: T,
+    pub k_123a4e28c6: T,
     pub k_123e4cefa7: T,
+    pub k_1260fca0b3: T,
     pub k_12b6eb606c: T,
     pub k_12d7460700: T,
-    pub k_133c0715c6: T,
-    pub k_133eb2c085: T,
-    pub k_1367937697: T,
-    pub k_138afb3654: T,
-    pub k_13922a7e4e: T,
     pub k_139b7cbc77: T,
     pub k_139b7dbc77: T,
-    pub k_13b339f6b1: T,
     pub k_13f04bf771: T,
     pub k_1413006073: T,
-    pub k_1426c421bd: T,
     pub k_142f4f076c: T,
     pub k_1453737f57: T,
+    pub k_14ba9ed122: T,
+    pub k_14c00edfc6: T,
     pub k_14c2ede2f8: T,
-    pub k_14ebf29b2f: T,
-    pub k_150cab7bde: T,
     pub k_152656c4a9: T,
-    pub k_1545ab98d3: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
-    pub k_15766d7e17: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
     pub k_1651644750: T,
     pub k_165cc86c5d: T,
     pub k_168532cabb: T,
+    pub k_17124f2f18: T,
     pub k_174eaa7862: T,
     pub k_176eb4eba2: T,
     pub k_1815898938: T,
     pub k_18158a8938: T,
     pub k_1821bbe64f: T,
+    pub k_183cda642b: T,
     pub k_1848e5990d: T,
-    pub k_1863a65db6: T,
-    pub k_18ad8784af: T,
-    pub k_18b3016659: T,
-    pub k_18cbe231ae: T,
-    pub k_194eaf1f64: T,
+    pub k_18c1570563: T,
     pub k_1975ece2f7: T,
-    pub k_1985294a30: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19f4e40ce2: T,
+    pub k_1a19dc0084: T,
     pub k_1a49ed3523: T,
-    pub k_1a5b18f26d: T,
+    pub k_1a7e25d6e5: T,
     pub k_1aa2d3b250: T,
-    pub k_1b21118884: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1b5300ffd6: T,
     pub k_1b539f3ccb: T,
     pub k_1b6954f26b: T,
     pub k_1b77d3c03b: T,
-    pub k_1ba04ccc6a: T,
+    pub k_1b9f444978: T,
     pub k_1be2338f32: T,
     pub k_1be577c05e: T,
-    pub k_1bebca7a95: T,
     pub k_1bf6c900c3: T,
-    pub k_1c101862f3: T,
+    pub k_1c27dc12a5: T,
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
     pub k_1c92327cd8: T,
     pub k_1c9f112294: T,
-    pub k_1cfad19098: T,
     pub k_1d0010ed76: T,
-    pub k_1d06925f81: T,
-    pub k_1d2342bb6d: T,
+    pub k_1d8483f946: T,
     pub k_1d9296dc30: T,
     pub k_1da995942e: T,
     pub k_1e2fe1d0b6: T,
-    pub k_1e952afa42: T,
+    pub k_1e36a14036: T,
     pub k_1ef4c630d1: T,
+    pub k_1f0ee98f34: T,
+    pub k_1f596b4fcd: T,
     pub k_20166b1629: T,
     pub k_201a4ef488: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
     pub k_208d9998a2: T,
+    pub k_20c0beb545: T,
     pub k_20e0fc7ec2: T,
     pub k_20e57e535d: T,
     pub k_2101e95847: T,
@@ -813,21 +789,22 @@ pub struct Prepared<T> {
     pub k_210eb63f0c: T,
     pub k_21394f819f: T,
     pub k_21599d2509: T,
+    pub k_216904da69: T,
     pub k_21bf6c4350: T,
     pub k_21ea066c4e: T,
     pub k_22423e6478: T,
     pub k_225aa0637c: T,
-    pub k_227054dc41: T,
-    pub k_2294cf5907: T,
     pub k_22ca6de105: T,
     pub k_23476a01ce: T,
+    pub k_2390c21c74: T,
+    pub k_23a47b5aaf: T,
     pub k_240e212f54: T,
     pub k_244e63b195: T,
-    pub k_248285449f: T,
     pub k_24830e6dfc: T,
     pub k_248f64c65d: T,
     pub k_24b9069714: T,
     pub k_250818e4da: T,
+    pub k_25632fe52f: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25ed17cc3b: T,
@@ -835,22 +812,17 @@ pub struct Prepared<T> {
     pub k_25f00f4a42: T,
     pub k_26035bd29a: T,
     pub k_263907c8af: T,
-    pub k_26c68eb965: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
-    pub k_271c98a8f1: T,
-    pub k_2734f54e12: T,
-    pub k_274b7ed17b: T,
     pub k_27a0a2f1c4: T,
-    pub k_27e839070d: T,
     pub k_2809d02891: T,
     pub k_280af17eb8: T,
-    pub k_289ca733d0: T,
-    pub k_289f0afcd7: T,
     pub k_28ca603269: T,
     pub k_28ecc33d88: T,
     pub k_290990e999: T,
+    pub k_294e6363a5: T,
+    pub k_2963e4f124: T,
     pub k_29b6447812: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
@@ -858,39 +830,31 @@ pub struct Prepared<T> {
     pub k_2aace1f58f: T,
     pub k_2ab1e2ea95: T,
     pub k_2adf09b331: T,
-    pub k_2af38c308f: T,
+    pub k_2b615467cf: T,
     pub k_2bce937c8c: T,
-    pub k_2c49aa6c3c: T,
     pub k_2cb959a95c: T,
     pub k_2cb9cd8aa1: T,
     pub k_2ccdb88cfe: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2cf5013fe1: T,
-    pub k_2cfcfd395a: T,
-    pub k_2d024efab9: T,
     pub k_2d4e48a5fb: T,
     pub k_2dea4fc621: T,
     pub k_2e1ca87e88: T,
     pub k_2ed2b1127b: T,
     pub k_2ed91a8c2e: T,
     pub k_2f280a6086: T,
-    pub k_2f7b90aad1: T,
     pub k_2f93934ed3: T,
-    pub k_2fcdc43b74: T,
+    pub k_3042464f80: T,
     pub k_30d9bc18fc: T,
     pub k_315a308706: T,
     pub k_316277ccee: T,
     pub k_31778998b7: T,
     pub k_31808eec74: T,
-    pub k_31dcc76c2e: T,
-    pub k_323cd04cec: T,
     pub k_324f2004c7: T,
-    pub k_3268209571: T,
+    pub k_32701ad5c4: T,
+    pub k_3273eeedf4: T,
     pub k_328873d9ea: T,
-    pub k_32b605eaf4: T,
-    pub k_330380ea62: T,
-    pub k_330ec61efb: T,
     pub k_33259c21d6: T,
     pub k_333bfd77eb: T,
     pub k_3341ff912e: T,
@@ -902,30 +866,28 @@ pub struct Prepared<T> {
     pub k_33c535b19d: T,
     pub k_33e575d79f: T,
     pub k_33e586c05d: T,
-    pub k_33e8ac3e7f: T,
     pub k_33fc703f67: T,
+    pub k_341af84493: T,
     pub k_348b9293e7: T,
     pub k_349ab16417: T,
     pub k_34a5f8cbaf: T,
+    pub k_34c75cdfd6: T,
     pub k_35a787b21e: T,
-    pub k_365f6a6fbf: T,
+    pub k_36530a99fc: T,
     pub k_366f1cbeae: T,
-    pub k_3676f9875a: T,
     pub k_36b413b4a6: T,
-    pub k_372fb6e20c: T,
+    pub k_3700a64555: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
+    pub k_375673ee1f: T,
+    pub k_37c308d35f: T,
     pub k_37dd80258d: T,
     pub k_37e5c1d372: T,
-    pub k_38121fda3f: T,
     pub k_3847a33c15: T,
-    pub k_3943c98757: T,
-    pub k_39556a28d3: T,
     pub k_395bf6b5cb: T,
     pub k_396fb08904: T,
     pub k_397d9cce37: T,
     pub k_3982d2f238: T,
-    pub k_398d76a9a9: T,
     pub k_39fc34877b: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
@@ -936,186 +898,171 @@ pub struct Prepared<T> {
     pub k_3b4eea89b2: T,
     pub k_3b58506788: T,
     pub k_3b5ba7f90f: T,
+    pub k_3b71230985: T,
+    pub k_3c0bc60c4a: T,
     pub k_3c2e64d13d: T,
     pub k_3c55874bbb: T,
+    pub k_3c5e5b2fb1: T,
     pub k_3c67163297: T,
     pub k_3c6d11f668: T,
     pub k_3ca3d7ece4: T,
-    pub k_3ceec1b1ec: T,
     pub k_3d0b15d71b: T,
+    pub k_3d1a72ab55: T,
     pub k_3d21fb4ad7: T,
     pub k_3da685cb19: T,
-    pub k_3e10662d59: T,
-    pub k_3e29b21251: T,
     pub k_3e45914825: T,
+    pub k_3ebb9b56fa: T,
     pub k_3f4152cd11: T,
     pub k_3fa550258a: T,
-    pub k_3fac156c17: T,
-    pub k_3fb9774a4f: T,
     pub k_3fc68cda2c: T,
+    pub k_3fc7549631: T,
     pub k_3fc923d655: T,
+    pub k_3fdd470a88: T,
     pub k_3feb833930: T,
     pub k_3ffbdbf94c: T,
-    pub k_3ffc632151: T,
     pub k_40507d1059: T,
     pub k_411519a67e: T,
     pub k_41872cfa58: T,
-    pub k_42010c19b2: T,
-    pub k_420c367460: T,
-    pub k_420de1395d: T,
+    pub k_420a789b31: T,
     pub k_421c9a74da: T,
     pub k_42a4ad89b5: T,
     pub k_42a6eb8b78: T,
-    pub k_42cb4dd1d2: T,
     pub k_42e18926ea: T,
     pub k_42fffe9eee: T,
     pub k_435fa33984: T,
     pub k_4385b09649: T,
     pub k_438f04148a: T,
+    pub k_4411fc2e9d: T,
     pub k_441ab92f9c: T,
     pub k_442bfc4176: T,
     pub k_44a1c63e79: T,
     pub k_44a4b0a4ad: T,
-    pub k_44a4b1b035: T,
     pub k_44e2a3c291: T,
     pub k_44e2a4c291: T,
     pub k_455199191d: T,
     pub k_4568c5f441: T,
-    pub k_45769adbf7: T,
+    pub k_45ab245809: T,
+    pub k_45eaf43762: T,
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
     pub k_4637c3ad6b: T,
+    pub k_46393eabee: T,
     pub k_46810f59c0: T,
     pub k_468429211c: T,
     pub k_46863341fd: T,
-    pub k_46a681a144: T,
+    pub k_46d0231654: T,
     pub k_46da5e665c: T,
     pub k_46e5c94bb9: T,
-    pub k_4724ffc89a: T,
     pub k_4762ea9c10: T,
     pub k_477ec8959b: T,
     pub k_47a2756a64: T,
     pub k_482e464ba4: T,
     pub k_484afa74d6: T,
     pub k_485a4fccb4: T,
-    pub k_48c850351d: T,
     pub k_48d3283529: T,
-    pub k_490226e520: T,
     pub k_4920df6108: T,
     pub k_496fe928dc: T,
     pub k_49bf35fe87: T,
+    pub k_49e31824a5: T,
     pub k_49eb898936: T,
-    pub k_4a1265d860: T,
-    pub k_4a49d439bb: T,
-    pub k_4a4bb11661: T,
+    pub k_49f4a4f6b6: T,
     pub k_4a5901f08f: T,
     pub k_4a8a767468: T,
-    pub k_4a9a52ece6: T,
     pub k_4ab23e2514: T,
     pub k_4abfcdfae6: T,
     pub k_4ac09ea3a9: T,
     pub k_4b26189766: T,
-    pub k_4b3c1050cf: T,
     pub k_4b64f82da2: T,
     pub k_4b693bbd03: T,
     pub k_4ba9951d21: T,
     pub k_4bc363dc85: T,
     pub k_4bd6c08d79: T,
-    pub k_4c0cf20a8c: T,
+    pub k_4c464fec0a: T,
     pub k_4c55fda490: T,
-    pub k_4c7293039a: T,
     pub k_4d39c7c488: T,
+    pub k_4d47643868: T,
     pub k_4d497ffcc1: T,
     pub k_4d4982fcc1: T,
-    pub k_4d689ba52c: T,
     pub k_4d813f5f4d: T,
     pub k_4d8e31e612: T,
+    pub k_4d97d6cd59: T,
     pub k_4dcaed4fc1: T,
     pub k_4de39f6dfb: T,
     pub k_4de704b7aa: T,
     pub k_4e0802f7cd: T,
+    pub k_4e10a6b380: T,
     pub k_4e2cd504cf: T,
-    pub k_4e545fdd8e: T,
     pub k_4e5d2de537: T,
     pub k_4e828a0eea: T,
     pub k_4ea415d476: T,
+    pub k_4ecd62a7b4: T,
     pub k_4ee2bf4931: T,
+    pub k_4ee3a65f19: T,
     pub k_4f1f8b2d3a: T,
     pub k_4f1f8e2d3a: T,
     pub k_4f37919e8a: T,
-    pub k_4f569ac451: T,
     pub k_4f6ca06adf: T,
     pub k_4f9105feed: T,
     pub k_4fa2a52961: T,
+    pub k_4fa845a6b4: T,
     pub k_4fc1ab325d: T,
     pub k_5016e89cae: T,
+    pub k_50447b1f1b: T,
     pub k_50577989c3: T,
     pub k_505db2a7d1: T,
-    pub k_5064d98256: T,
     pub k_507ba9f226: T,
-    pub k_50812c3012: T,
     pub k_50953112eb: T,
     pub k_50a048898c: T,
-    pub k_50c03905fd: T,
-    pub k_50c0edec9c: T,
     pub k_50c4406edd: T,
     pub k_50d3e527a5: T,
-    pub k_50e28765e2: T,
     pub k_50e36b2de4: T,
     pub k_51059c8b6a: T,
-    pub k_51522a421f: T,
+    pub k_512f03ca7c: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5195d895df: T,
-    pub k_519ee5e0a1: T,
     pub k_51b13ec9ed: T,
-    pub k_5222c645dc: T,
-    pub k_52332b4ea9: T,
-    pub k_52a25929f8: T,
-    pub k_52aa43ce14: T,
+    pub k_51ce0931c4: T,
+    pub k_51deb77c3b: T,
     pub k_532ca8ebcf: T,
-    pub k_53c5105dca: T,
+    pub k_5330672101: T,
     pub k_53cfebd969: T,
     pub k_53efa68c35: T,
-    pub k_53f1ceeaa7: T,
-    pub k_547991157d: T,
+    pub k_543a5709f6: T,
+    pub k_544096987a: T,
     pub k_548c054504: T,
     pub k_5496aa322f: T,
     pub k_54b0ad65d6: T,
-    pub k_54fef2ecb0: T,
+    pub k_54f2d0651d: T,
     pub k_551002d3be: T,
-    pub k_55219798e3: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
-    pub k_55665cba2f: T,
     pub k_55818fb105: T,
-    pub k_55c46a9255: T,
+    pub k_55b1f1be52: T,
     pub k_55dc07728d: T,
-    pub k_55f2c0d455: T,
     pub k_561f396abd: T,
     pub k_5667732957: T,
     pub k_56a4c4562a: T,
     pub k_56a7679c41: T,
-    pub k_56ac7bc82f: T,
     pub k_56da3c9c18: T,
     pub k_56fc74ab82: T,
     pub k_56fc75ab82: T,
     pub k_56fc76ab82: T,
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
-    pub k_5739593b70: T,
-    pub k_57504a3de8: T,
-    pub k_5884a28f8a: T,
+    pub k_5735f342f9: T,
+    pub k_579e22fcdc: T,
+    pub k_57c56a38a2: T,
+    pub k_58491316af: T,
     pub k_58bf854d3f: T,
-    pub k_594260b36c: T,
+    pub k_5926f55465: T,
     pub k_5947e29709: T,
+    pub k_595f39f865: T,
     pub k_596914b3ce: T,
-    pub k_59a5753b30: T,
     pub k_5a12e65e2e: T,
     pub k_5a1e5410cc: T,
     pub k_5a355819eb: T,
     pub k_5a449d7d1f: T,
-    pub k_5a552d53a1: T,
     pub k_5a80e1380f: T,
     pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
@@ -1125,13 +1072,11 @@ pub struct Prepared<T> {
     pub k_5ae6e86557: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
-    pub k_5b124e3302: T,
-    pub k_5b2b7c01ca: T,
-    pub k_5b6d525101: T,
+    pub k_5b0cdd82f3: T,
     pub k_5b6fdb91ca: T,
-    pub k_5b818a76e3: T,
     pub k_5b841c04a6: T,
     pub k_5b9a5e363e: T,
+    pub k_5be02cf540: T,
     pub k_5c3ad8745b: T,
     pub k_5c4792aca9: T,
     pub k_5c6bc200a7: T,
@@ -1139,7 +1084,6 @@ pub struct Prepared<T> {
     pub k_5cd3e4b617: T,
     pub k_5cd3f6998c: T,
     pub k_5d38c995c2: T,
-    pub k_5d5b169e55: T,
     pub k_5d716373a6: T,
     pub k_5dcaf13574: T,
     pub k_5de0c2a633: T,
@@ -1147,26 +1091,22 @@ pub struct Prepared<T> {
     pub k_5debd67161: T,
     pub k_5e2078b98f: T,
     pub k_5e27398f0c: T,
+    pub k_5e4eec0a66: T,
     pub k_5e656c378b: T,
     pub k_5ef280ec5c: T,
     pub k_5f373a5cb0: T,
     pub k_5f3bd96891: T,
-    pub k_5f4c3063c9: T,
+    pub k_5f5a889a86: T,
     pub k_5f68f87ad4: T,
-    pub k_6019365588: T,
-    pub k_602cff8a5c: T,
+    pub k_5fed8347fd: T,
     pub k_604cf55790: T,
+    pub k_6079034c78: T,
     pub k_60d42db0e5: T,
-    pub k_60dc2ef0e8: T,
     pub k_60e5ca7a14: T,
-    pub k_6101436daa: T,
-    pub k_61442237d6: T,
-    pub k_6146953c6b: T,
     pub k_61767d7a8e: T,
     pub k_61d2568a55: T,
     pub k_62028b53d4: T,
     pub k_62092a7191: T,
-    pub k_6214a06887: T,
     pub k_6222e556cd: T,
     pub k_625f8f21c0: T,
     pub k_625f9021c0: T,
@@ -1174,50 +1114,49 @@ pub struct Prepared<T> {
     pub k_62aba417d1: T,
     pub k_62fa71db5f: T,
     pub k_63007344cc: T,
-    pub k_634767a432: T,
+    pub k_6355159a8c: T,
     pub k_6359dcd9f7: T,
-    pub k_63904988c2: T,
     pub k_63a169ad25: T,
     pub k_63ac459b54: T,
     pub k_640ebbeea6: T,
-    pub k_642547e2fc: T,
     pub k_6428064f87: T,
-    pub k_64316a0cea: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
+    pub k_648bc8cf2c: T,
     pub k_64b181511c: T,
     pub k_64db83b73c: T,
+    pub k_650c1e7e6d: T,
     pub k_6516e4e643: T,
-    pub k_653ccd170e: T,
     pub k_655b6214b4: T,
     pub k_65840a01ef: T,
     pub k_65a0dd5a56: T,
     pub k_65aaffecdd: T,
+    pub k_65bae96618: T,
     pub k_65ef75ff43: T,
-    pub k_661ee933e6: T,
-    pub k_6682e71a96: T,
-    pub k_66dc843ec3: T,
     pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
+    pub k_6733ea8ba6: T,
+    pub k_679065762a: T,
+    pub k_6795ad9df9: T,
     pub k_67c373c40b: T,
     pub k_67c864ff86: T,
-    pub k_681275d93a: T,
     pub k_6875f629f4: T,
-    pub k_6878792100: T,
     pub k_688fb4ae0a: T,
     pub k_68b91417ff: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
     pub k_6900000370: T,
+    pub k_69084496f0: T,
     pub k_690a8531f9: T,
-    pub k_690c78b2d7: T,
-    pub k_6938f1d24c: T,
+    pub k_69865e739b: T,
     pub k_699eb9280e: T,
-    pub k_6a4e079fde: T,
+    pub k_69c3d7dab4: T,
+    pub k_6a325ff932: T,
     pub k_6ab423dceb: T,
     pub k_6ad68f5eb8: T,
     pub k_6adc632f4e: T,
-    pub k_6ae71d4864: T,
+    pub k_6aeef0126d: T,
+    pub k_6ba11d5a3c: T,
     pub k_6ba578bd70: T,
     pub k_6ba99c3cee: T,
     pub k_6bc39d48ad: T,
@@ -1233,46 +1172,44 @@ pub struct Prepared<T> {
     pub k_6d410a042b: T,
     pub k_6d410f042b: T,
     pub k_6d608cfb59: T,
-    pub k_6e08f70ed0: T,
+    pub k_6df68b5eb4: T,
+    pub k_6e053c874c: T,
     pub k_6e20c9869a: T,
-    pub k_6e2de81307: T,
     pub k_6e3b2da709: T,
     pub k_6e6828019d: T,
-    pub k_6e698ae492: T,
     pub k_6e9060818a: T,
     pub k_6ec4627d78: T,
     pub k_6ee2bf789c: T,
+    pub k_6f13454894: T,
     pub k_6f37169f8c: T,
-    pub k_6f666718a3: T,
-    pub k_6faa67d3a9: T,
+    pub k_6fa8ffa98e: T,
     pub k_70269c0525: T,
     pub k_702a22bc6d: T,
     pub k_70630e9c88: T,
-    pub k_7089d39087: T,
     pub k_709ff636ba: T,
     pub k_70b9437a3e: T,
     pub k_70c6ce0a64: T,
     pub k_70cfd4c719: T,
     pub k_710bdd553b: T,
-    pub k_715e1f4d7b: T,
     pub k_715e29891b: T,
-    pub k_717ebeb240: T,
-    pub k_71bfb5d3f2: T,
+    pub k_715f672e7e: T,
     pub k_71d823114c: T,
     pub k_7248152905: T,
-    pub k_7260287d3b: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
-    pub k_72e2f26bbf: T,
-    pub k_73268c0b61: T,
+    pub k_728035264e: T,
+    pub k_72bfce801d: T,
+    pub k_72cef182ed: T,
+    pub k_732e11a0ec: T,
+    pub k_735481e73e: T,
     pub k_73b29c1a46: T,
+    pub k_73fd8765b8: T,
     pub k_741ffa8a45: T,
+    pub k_744e9bff4e: T,
     pub k_745805888e: T,
     pub k_748434298a: T,
     pub k_74d9406e2c: T,
     pub k_74d9416e2c: T,
-    pub k_751ad25078: T,
-    pub k_756edc052f: T,
     pub k_75808391e9: T,
     pub k_75ceaccb3f: T,
     pub k_75d5bfdfbf: T,
@@ -1281,43 +1218,43 @@ pub struct Prepared<T> {
     pub k_7603ab86ab: T,
     pub k_761b2ca8dd: T,
     pub k_7653d36ab4: T,
-    pub k_76ad78859e: T,
     pub k_775d134138: T,
-    pub k_7788858bdd: T,
+    pub k_777493ba3b: T,
     pub k_77f7679b02: T,
-    pub k_7833bbbf2c: T,
+    pub k_783e3818f8: T,
+    pub k_78cc22e555: T,
     pub k_796870e5a7: T,
-    pub k_79857130cd: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_79c05f6343: T,
     pub k_79dd24fba2: T,
-    pub k_7a43830460: T,
     pub k_7a4fd1a7a4: T,
+    pub k_7a8234bc50: T,
     pub k_7aaf17349e: T,
     pub k_7b22dced88: T,
     pub k_7b33918559: T,
-    pub k_7b3a20ba4c: T,
-    pub k_7b445ea62e: T,
     pub k_7b95632626: T,
     pub k_7b95682626: T,
     pub k_7bacfed138: T,
-    pub k_7c51448dca: T,
+    pub k_7bbc54274b: T,
+    pub k_7bc00746e4: T,
     pub k_7c5e4d447a: T,
     pub k_7ccdf5a79d: T,
+    pub k_7ce58f6050: T,
     pub k_7d07bfdfcb: T,
-    pub k_7d28a0673b: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
-    pub k_7d6d36095f: T,
+    pub k_7d72795417: T,
+    pub k_7d75ca5424: T,
     pub k_7d77e2a5b2: T,
+    pub k_7da943d889: T,
+    pub k_7dabd499a8: T,
     pub k_7dce4a6807: T,
     pub k_7dfcc0840c: T,
-    pub k_7e06aedd76: T,
+    pub k_7e1655206c: T,
     pub k_7e5d74e03c: T,
     pub k_7ea83b89d7: T,
-    pub k_7ead14d274: T,
     pub k_7ec298cb46: T,
     pub k_7ed7d789bb: T,
     pub k_7f02517671: T,
@@ -1327,24 +1264,21 @@ pub struct Prepared<T> {
     pub k_7f61ff587c: T,
     pub k_7f8482e8ac: T,
     pub k_7f8c2cd7b2: T,
-    pub k_7fe5d64697: T,
+    pub k_7fb6244dea: T,
     pub k_80236739c1: T,
     pub k_80236a39c1: T,
     pub k_802b29b762: T,
-    pub k_804ecc00c7: T,
     pub k_8088ca704a: T,
-    pub k_80d12a6132: T,
-    pub k_80fc0cd2f6: T,
-    pub k_81099e711b: T,
+    pub k_80bc3f40d3: T,
+    pub k_80e1548e51: T,
+    pub k_80f6abd740: T,
     pub k_8119cedc90: T,
+    pub k_81d8e4e534: T,
     pub k_81ffff7ddf: T,
-    pub k_82007e3ca6: T,
-    pub k_824f591f0e: T,
     pub k_82789fed8c: T,
     pub k_8298aa5eba: T,
-    pub k_82d5e4439b: T,
     pub k_82e80939a2: T,
-    pub k_832ecf434c: T,
+    pub k_82ffbb9617: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_838bc06adb: T,
@@ -1353,30 +1287,26 @@ pub struct Prepared<T> {
     pub k_84aaffe701: T,
     pub k_84c467ffd4: T,
     pub k_84ff3aefcc: T,
-    pub k_857cc27552: T,
-    pub k_85b0eb5965: T,
     pub k_85c3f62673: T,
-    pub k_8664bffd11: T,
     pub k_86d7a02c01: T,
     pub k_86eebb02f3: T,
-    pub k_86f5a2442d: T,
+    pub k_87228606a6: T,
     pub k_872cc65bea: T,
     pub k_8760396237: T,
     pub k_87e1409380: T,
     pub k_87e9f77da9: T,
     pub k_87fa6fc948: T,
+    pub k_8862a20838: T,
     pub k_888c6673f5: T,
     pub k_888dc32991: T,
     pub k_888f90afa3: T,
     pub k_88a9f0a3e0: T,
     pub k_88e67c5112: T,
-    pub k_8945b0d9f7: T,
+    pub k_893b29d0ba: T,
     pub k_8980c69e7b: T,
     pub k_89ef25d351: T,
     pub k_8ad48da548: T,
     pub k_8b0c54fb19: T,
-    pub k_8b19b9288c: T,
-    pub k_8b1f80f3f5: T,
     pub k_8b27276ba3: T,
     pub k_8b272a6ba3: T,
     pub k_8b29212920: T,
@@ -1385,180 +1315,142 @@ pub struct Prepared<T> {
     pub k_8b84ca3749: T,
     pub k_8ba39c7d52: T,
     pub k_8c0661c9a1: T,
-    pub k_8c2e78a684: T,
     pub k_8c8f6f1cbb: T,
     pub k_8ca4d5c52c: T,
     pub k_8d07713bc2: T,
     pub k_8d1671bd3a: T,
-    pub k_8d16ea3060: T,
-    pub k_8d7278ebf1: T,
     pub k_8d731d9637: T,
     pub k_8dc344a247: T,
     pub k_8dc346a247: T,
     pub k_8dc68b5a9c: T,
     pub k_8df7c06d38: T,
-    pub k_8df8e9fb8f: T,
     pub k_8e00fa01f1: T,
     pub k_8e0306e746: T,
-    pub k_8e72cfc58c: T,
-    pub k_8e903ecaa3: T,
     pub k_8ecf5cc22a: T,
+    pub k_8f34df3157: T,
     pub k_8f4ea1dac8: T,
     pub k_8f5fbf74fd: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_8fd497c83c: T,
-    pub k_905fbe56fc: T,
+    pub k_9087c47036: T,
     pub k_90f85703b1: T,
     pub k_9178336308: T,
-    pub k_91dd8ef60b: T,
-    pub k_9231bec79f: T,
-    pub k_92477fd39b: T,
+    pub k_919bd6bd5d: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92a3bd3a48: T,
-    pub k_92a603031a: T,
-    pub k_92d27aed7e: T,
+    pub k_934e43ed29: T,
     pub k_93544b169d: T,
-    pub k_9433f83233: T,
+    pub k_9385deea94: T,
+    pub k_944b8e1c8e: T,
     pub k_948bcc3c69: T,
     pub k_94fd58bfc5: T,
     pub k_9521fb7599: T,
-    pub k_95516a5adb: T,
+    pub k_956b2fce2c: T,
+    pub k_95a811e614: T,
     pub k_95c7d497b5: T,
+    pub k_95f19b9157: T,
     pub k_960bbb7bd1: T,
     pub k_960fae31ce: T,
-    pub k_96158d7951: T,
+    pub k_96436c3188: T,
     pub k_9659f6859d: T,
     pub k_968ecb677c: T,
     pub k_96a68e2110: T,
-    pub k_97135b6a26: T,
     pub k_97b6bf7afc: T,
-    pub k_97b78a83d5: T,
-    pub k_97f187debb: T,
+    pub k_97d9b2c0bd: T,
     pub k_97f8acaf6e: T,
     pub k_9808560f21: T,
-    pub k_981151937c: T,
-    pub k_98d94803c5: T,
+    pub k_98ae95fd7e: T,
+    pub k_98dcb0c3d6: T,
     pub k_990ef06524: T,
-    pub k_9920369991: T,
-    pub k_9960baa32b: T,
+    pub k_991bdc86dd: T,
+    pub k_991f207f7a: T,
     pub k_9965549067: T,
-    pub k_996b321087: T,
-    pub k_996d7499b0: T,
     pub k_999f43be20: T,
+    pub k_99dff20efa: T,
     pub k_99e3ae6a4d: T,
+    pub k_99ef2ed39d: T,
     pub k_9a64ebc0c6: T,
     pub k_9a64ecc0c6: T,
     pub k_9a9ed4cb29: T,
-    pub k_9aa4ac296b: T,
     pub k_9ab8520f23: T,
     pub k_9abaafe66c: T,
     pub k_9ad7293e30: T,
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
-    pub k_9b9edb7f95: T,
+    pub k_9b855da093: T,
     pub k_9bd4818bc0: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
+    pub k_9c06b17432: T,
     pub k_9c08a841ae: T,
+    pub k_9c1ffaa0e1: T,
+    pub k_9c446dbcd8: T,
     pub k_9c488434c3: T,
     pub k_9c58f905ed: T,
-    pub k_9c7556c1e2: T,
-    pub k_9c76be3c00: T,
+    pub k_9c96366a29: T,
     pub k_9cac8777e5: T,
-    pub k_9cf0653151: T,
     pub k_9d3b9e45f0: T,
     pub k_9d500bbf2b: T,
     pub k_9d58266edb: T,
-    pub k_9dd4516fff: T,
     pub k_9dea713861: T,
-    pub k_9df07e59bd: T,
-    pub k_9e11fcb009: T,
     pub k_9e219ee5cc: T,
     pub k_9e219fe5cc: T,
     pub k_9e3c9e1046: T,
-    pub k_9e8b8968b0: T,
     pub k_9eafb99d04: T,
+    pub k_9efe8eea3f: T,
     pub k_9f0f7284b6: T,
     pub k_9fad883c4e: T,
-    pub k_9fcdd9c06c: T,
+    pub k_a059391c09: T,
     pub k_a12504dbf8: T,
-    pub k_a17d122e3e: T,
+    pub k_a15d31c1d8: T,
     pub k_a1a5e5fee9: T,
-    pub k_a1bccd78f7: T,
     pub k_a2359fe62d: T,
     pub k_a24bf3d10b: T,
     pub k_a26c1e41aa: T,
     pub k_a29db22f01: T,
     pub k_a2b0b166cf: T,
-    pub k_a2cf364a9c: T,
-    pub k_a2e4f5c225: T,
     pub k_a2f52f790a: T,
     pub k_a2f530790a: T,
     pub k_a30ca48eda: T,
-    pub k_a3168b5925: T,
-    pub k_a35e0de6f2: T,
-    pub k_a3863b2950: T,
-    pub k_a3973cb55f: T,
+    pub k_a344ea744d: T,
     pub k_a3a34a006f: T,
     pub k_a3decc96cb: T,
-    pub k_a43ccc0e30: T,
     pub k_a476e073a0: T,
     pub k_a4b5e5727a: T,
-    pub k_a4ff2c285e: T,
-    pub k_a53fe315ee: T,
     pub k_a544fc8b6a: T,
     pub k_a54c2fa192: T,
     pub k_a55a52bd5f: T,
-    pub k_a58ef0295a: T,
     pub k_a59551a9ec: T,
-    pub k_a5c4f9537c: T,
     pub k_a651fc757f: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
-    pub k_a70e8336c8: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_a72c9b3b2c: T,
-    pub k_a75efa5cad: T,
-    pub k_a78100c063: T,
+    pub k_a75c481c62: T,
     pub k_a81b20b0ea: T,
-    pub k_a81d697263: T,
-    pub k_a84bbb0ef0: T,
     pub k_a865f5cd66: T,
-    pub k_a873340bdf: T,
-    pub k_a87f23e1ae: T,
     pub k_a882e90d13: T,
-    pub k_a8b04078f2: T,
-    pub k_a8f2d13074: T,
-    pub k_a901066a4c: T,
     pub k_a90a3b2457: T,
-    pub k_a93c2ef151: T,
     pub k_a9cb45574e: T,
+    pub k_a9ea892cc9: T,
     pub k_aa3f85393a: T,
     pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
-    pub k_aa766ff102: T,
     pub k_aa780ad772: T,
     pub k_aa935793f8: T,
-    pub k_aaa8d252c1: T,
+    pub k_aac43bd94f: T,
     pub k_aac76134ae: T,
-    pub k_aae2d6b054: T,
     pub k_ab14868754: T,
-    pub k_ab1b93cc37: T,
     pub k_ab430e6b6b: T,
     pub k_ab4976a7c4: T,
-    pub k_ab58f0b965: T,
     pub k_ab60cfeb1f: T,
     pub k_ab790062cf: T,
     pub k_ab7970653b: T,
-    pub k_abbd6e3830: T,
-    pub k_abea0571be: T,
-    pub k_ac36ff5adc: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
-    pub k_ace5303fb8: T,
     pub k_ad17d30c7e: T,
     pub k_ad2f047c1d: T,
     pub k_ad58bc26e6: T,
@@ -1569,42 +1461,41 @@ pub struct Prepared<T> {
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
     pub k_ae0f881cf2: T,
+    pub k_ae4a09c340: T,
     pub k_ae6a82fd63: T,
     pub k_ae84804ede: T,
+    pub k_aeb716359b: T,
     pub k_aeca1de599: T,
     pub k_aeda0001a8: T,
-    pub k_af068ead01: T,
+    pub k_af314f9152: T,
     pub k_af3e07f479: T,
     pub k_af56822859: T,
-    pub k_afa024c936: T,
-    pub k_afdbd442ea: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
-    pub k_b073d63234: T,
-    pub k_b092bb32d1: T,
+    pub k_b035ce70bd: T,
+    pub k_b0a3d612cb: T,
+    pub k_b14340b226: T,
     pub k_b15b82f186: T,
     pub k_b1f52362d2: T,
     pub k_b21551d3d8: T,
-    pub k_b23b9f5ca8: T,
     pub k_b25c199109: T,
     pub k_b27be09434: T,
     pub k_b2a0e46813: T,
-    pub k_b31b79b0f2: T,
+    pub k_b3018ebd1e: T,
     pub k_b33f61c544: T,
     pub k_b33f62c544: T,
     pub k_b350d18af7: T,
     pub k_b3533419b2: T,
-    pub k_b35438bde4: T,
     pub k_b3939803c5: T,
+    pub k_b394c30367: T,
     pub k_b3b522e768: T,
     pub k_b3dff248c8: T,
     pub k_b44784086f: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
-    pub k_b4a2e7294d: T,
-    pub k_b4c89ac2bf: T,
-    pub k_b54e058ee2: T,
+    pub k_b5031b94b5: T,
     pub k_b57059a22e: T,
+    pub k_b58274e53c: T,
     pub k_b5de607c06: T,
     pub k_b5de657c06: T,
     pub k_b5e64f0697: T,
@@ -1613,60 +1504,59 @@ pub struct Prepared<T> {
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b6e7dadfec: T,
-    pub k_b6f8935a04: T,
     pub k_b6fe076277: T,
     pub k_b76498165a: T,
     pub k_b7740274c3: T,
     pub k_b7af367183: T,
-    pub k_b82a982c78: T,
     pub k_b82f97846f: T,
-    pub k_b922ae2bea: T,
-    pub k_b922c5a634: T,
-    pub k_b92c5f2899: T,
+    pub k_b8b135a592: T,
+    pub k_b9201926cc: T,
     pub k_b93afd5c2c: T,
     pub k_b94b4a7120: T,
     pub k_b9a8fc355c: T,
-    pub k_b9c9761e01: T,
     pub k_b9f6876817: T,
+    pub k_ba0979ae78: T,
+    pub k_ba234264db: T,
     pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
     pub k_ba76185ddc: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bac6caf386: T,
-    pub k_baf9b26a59: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc1a008d48: T,
+    pub k_bc461886ba: T,
+    pub k_bc461986ba: T,
+    pub k_bc977770f4: T,
+    pub k_bc999acd42: T,
     pub k_bcbcb8dbe1: T,
     pub k_bcf7bc5820: T,
     pub k_bcf9b8f7f0: T,
+    pub k_bd0efbcf93: T,
     pub k_bd270804e8: T,
     pub k_bd270904e8: T,
     pub k_bd49000970: T,
     pub k_bd53f8bd2c: T,
-    pub k_bd951453ab: T,
+    pub k_bd8d333784: T,
     pub k_bda7e391fd: T,
     pub k_bdd509cf08: T,
     pub k_be3bf107be: T,
+    pub k_bea01259cc: T,
     pub k_bea5afea2a: T,
-    pub k_beca85d967: T,
+    pub k_beb9af18ed: T,
     pub k_bed8831e1b: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
     pub k_bf6e2368cd: T,
     pub k_bf6e2468cd: T,
     pub k_bf6f5e0e10: T,
-    pub k_bf746421f7: T,
-    pub k_bf887e5576: T,
     pub k_bfcc80a37c: T,
-    pub k_bfdd0057eb: T,
-    pub k_bfe8b02515: T,
+    pub k_bfccfa65a9: T,
     pub k_c00c21955f: T,
     pub k_c00c24955f: T,
     pub k_c00d7fa1d2: T,
     pub k_c014cf64cd: T,
-    pub k_c030113653: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
     pub k_c087e6ff48: T,
@@ -1674,10 +1564,10 @@ pub struct Prepared<T> {
     pub k_c0958163aa: T,
     pub k_c0a95a4c88: T,
     pub k_c126e08d97: T,
-    pub k_c12bab06f7: T,
     pub k_c161170bfe: T,
     pub k_c180c247f8: T,
     pub k_c1be1e3a4f: T,
+    pub k_c1c3c18969: T,
     pub k_c21836681c: T,
     pub k_c24c7e89ef: T,
     pub k_c25849ed45: T,
@@ -1686,15 +1576,12 @@ pub struct Prepared<T> {
     pub k_c2a9491ce2: T,
     pub k_c2bc89e0aa: T,
     pub k_c2d545eae4: T,
-    pub k_c33bf75098: T,
+    pub k_c2ea205e73: T,
     pub k_c387419dc6: T,
     pub k_c431804016: T,
     pub k_c43f863186: T,
-    pub k_c46d836640: T,
     pub k_c4f911e7ba: T,
-    pub k_c4f9586fb4: T,
     pub k_c51d14f6dd: T,
-    pub k_c57eb709ab: T,
     pub k_c62911f242: T,
     pub k_c63a606394: T,
     pub k_c65e243e6d: T,
@@ -1703,23 +1590,23 @@ pub struct Prepared<T> {
     pub k_c6a2992f63: T,
     pub k_c6b0ca882d: T,
     pub k_c6c25611f1: T,
-    pub k_c70cef6a04: T,
     pub k_c71ccc2d3c: T,
+    pub k_c72a901a35: T,
+    pub k_c72f67dd97: T,
     pub k_c7763604f6: T,
-    pub k_c78d691766: T,
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
+    pub k_c83e02c913: T,
     pub k_c864c5bdd1: T,
-    pub k_c8ecda6b58: T,
-    pub k_c92a4ba45c: T,
-    pub k_c93361dc82: T,
+    pub k_c8fdae96ab: T,
     pub k_c96edd14e0: T,
     pub k_c977c8052f: T,
+    pub k_c9818de63b: T,
     pub k_c981b1acdf: T,
-    pub k_ca1de9a485: T,
     pub k_ca4ef266d6: T,
     pub k_ca8b00e2bd: T,
     pub k_caa6095e52: T,
+    pub k_cae9707f31: T,
     pub k_cb2498d717: T,
     pub k_cb34594d43: T,
     pub k_cb5e0206f7: T,
@@ -1727,108 +1614,95 @@ pub struct Prepared<T> {
     pub k_cb733d7d20: T,
     pub k_cb914c31b3: T,
     pub k_cb949734d6: T,
-    pub k_cbe9883063: T,
     pub k_cbed83091f: T,
-    pub k_cc15ee85b6: T,
     pub k_cc1efae432: T,
     pub k_cc5a7416c1: T,
+    pub k_cc6275ea65: T,
     pub k_cc79d7b14e: T,
     pub k_ccd3d96822: T,
+    pub k_ccdc161cf5: T,
+    pub k_cd32288ce2: T,
     pub k_cd8f8fb91c: T,
     pub k_cdabd7030d: T,
     pub k_cdc1970e08: T,
+    pub k_cdc582cd45: T,
     pub k_cdf34a7588: T,
     pub k_ce14e2a217: T,
     pub k_ce3e22bf59: T,
-    pub k_ce41dfee7a: T,
+    pub k_ce5c222995: T,
+    pub k_ced685bf52: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
     pub k_cf8edf42e4: T,
     pub k_cfa2dd89f9: T,
     pub k_cfb6379493: T,
-    pub k_d09d7148fe: T,
     pub k_d0c6da59bf: T,
-    pub k_d0e18bd309: T,
+    pub k_d0ee29b348: T,
+    pub k_d0f50feb5d: T,
     pub k_d163bf99ba: T,
     pub k_d1b39a560e: T,
-    pub k_d1e0cc1510: T,
+    pub k_d1ed0a2b6a: T,
     pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
     pub k_d24480db43: T,
     pub k_d26d899153: T,
-    pub k_d26fec50c7: T,
     pub k_d276797b97: T,
+    pub k_d288527815: T,
+    pub k_d2cbba1fe4: T,
     pub k_d2cfab1501: T,
-    pub k_d3345984c6: T,
-    pub k_d359fadcbe: T,
     pub k_d369aea374: T,
     pub k_d38371205f: T,
-    pub k_d456af957b: T,
     pub k_d4ba4f1c86: T,
     pub k_d4d6b66705: T,
-    pub k_d51643830d: T,
     pub k_d53285e119: T,
-    pub k_d5655552d7: T,
     pub k_d570195e72: T,
     pub k_d57859f14e: T,
     pub k_d676156c0b: T,
-    pub k_d679fb499b: T,
-    pub k_d68c4dc4d2: T,
     pub k_d6e79dcf08: T,
     pub k_d71e211644: T,
     pub k_d740fc56c6: T,
-    pub k_d7a2549abe: T,
     pub k_d7a7154e48: T,
-    pub k_d7aee0bfb2: T,
+    pub k_d7aa649f92: T,
+    pub k_d7aa659f92: T,
     pub k_d7df7353a9: T,
     pub k_d7df7653a9: T,
-    pub k_d7fdb97abd: T,
     pub k_d80845bf63: T,
+    pub k_d89a560e09: T,
     pub k_d8d1ddaf3c: T,
     pub k_d8f0e42824: T,
-    pub k_d916f1b26c: T,
     pub k_d91bcf94ed: T,
     pub k_d95febe5ad: T,
     pub k_d977a7d022: T,
-    pub k_d9fd3466ca: T,
+    pub k_d9e0d272e9: T,
     pub k_da2196dc10: T,
+    pub k_dae44599b9: T,
     pub k_db2075f090: T,
-    pub k_db8da67c9b: T,
-    pub k_dc1ba686b0: T,
     pub k_dc298ede61: T,
+    pub k_dc385568ff: T,
     pub k_dc386dc513: T,
     pub k_dc3d909de6: T,
     pub k_dc62cc4f94: T,
     pub k_dc62cd4f94: T,
-    pub k_dc8f9ac65b: T,
     pub k_dcb1e688bf: T,
-    pub k_dcffdf600a: T,
     pub k_dd33d4fa3d: T,
-    pub k_dd41010899: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_dd80ce1297: T,
-    pub k_ddaddc8db4: T,
-    pub k_de8977a227: T,
     pub k_dea334e33e: T,
     pub k_deb1e90583: T,
     pub k_deb73568ea: T,
     pub k_dec4c7a86d: T,
-    pub k_defa6a0c5b: T,
     pub k_df0b4e56dc: T,
     pub k_df49d426b2: T,
     pub k_dfa22d0317: T,
-    pub k_dfe06c5dce: T,
-    pub k_dff97c2d37: T,
     pub k_e0079c992d: T,
     pub k_e008fdf413: T,
-    pub k_e12107b272: T,
     pub k_e138d48de0: T,
     pub k_e140668402: T,
     pub k_e166a2fc2b: T,
     pub k_e1763dca8a: T,
+    pub k_e1b4115480: T,
     pub k_e1bf62cdb8: T,
-    pub k_e1c42cc68b: T,
     pub k_e20935f056: T,
     pub k_e2426eaa24: T,
     pub k_e2608c774d: T,
@@ -1836,6 +1710,7 @@ pub struct Prepared<T> {
     pub k_e2906ace47: T,
     pub k_e29de2d0a8: T,
     pub k_e2b688e85f: T,
+    pub k_e2df9f5156: T,
     pub k_e303dce52c: T,
     pub k_e32c75d357: T,
     pub k_e330be218f: T,
@@ -1846,93 +1721,81 @@ pub struct Prepared<T> {
     pub k_e3d160843c: T,
     pub k_e3d163843c: T,
     pub k_e3eed316fa: T,
+    pub k_e408dc9d59: T,
     pub k_e40900c3e7: T,
     pub k_e43f6f6e50: T,
+    pub k_e446bed51d: T,
+    pub k_e45bf1d8ab: T,
+    pub k_e4603299e2: T,
     pub k_e4c7ca6ad2: T,
+    pub k_e4d556fcf9: T,
     pub k_e4e2b0e837: T,
+    pub k_e4f0648dc7: T,
+    pub k_e508d8a242: T,
     pub k_e545703fc9: T,
-    pub k_e569ae6098: T,
-    pub k_e56b2178ec: T,
     pub k_e58701af95: T,
     pub k_e5c8c2988d: T,
     pub k_e5eb0af87c: T,
-    pub k_e5f2d1dc06: T,
     pub k_e5feaeeaca: T,
     pub k_e62889e57c: T,
     pub k_e63c9d814c: T,
+    pub k_e660b975aa: T,
     pub k_e6dbc866f6: T,
     pub k_e6de8be0db: T,
     pub k_e73df69bca: T,
     pub k_e748e630f6: T,
-    pub k_e7990d99f4: T,
-    pub k_e7ac724962: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
     pub k_e7d62a6cf3: T,
     pub k_e7f40bd470: T,
     pub k_e80e5fa598: T,
     pub k_e91bccc471: T,
+    pub k_e9c22e5aff: T,
     pub k_e9c933af67: T,
-    pub k_e9e5444b62: T,
-    pub k_e9ee60aac2: T,
+    pub k_e9e77ca19f: T,
     pub k_ea2626b44b: T,
     pub k_ea45958062: T,
     pub k_ea80a59228: T,
     pub k_eab03e89c5: T,
     pub k_eab03f89c5: T,
     pub k_eba0208398: T,
-    pub k_ebfe8ac155: T,
     pub k_ec3b1cb028: T,
-    pub k_ec57a4f33a: T,
     pub k_ec72075ab6: T,
-    pub k_ecdcb3104f: T,
     pub k_ed0984a74e: T,
     pub k_ed17c00778: T,
     pub k_ed3426c91d: T,
-    pub k_ed3f584eb4: T,
+    pub k_ed6712da94: T,
     pub k_ed858bf8ac: T,
     pub k_ed88b83d99: T,
-    pub k_eda7437210: T,
     pub k_edc9a314b2: T,
-    pub k_ee111ef7eb: T,
     pub k_ee5f802e8b: T,
-    pub k_ee9d630894: T,
-    pub k_eea820a6d6: T,
     pub k_eeb39407cd: T,
-    pub k_eee2dd496e: T,
     pub k_eeed68a406: T,
-    pub k_eeffac8cf1: T,
     pub k_ef3a37b3f5: T,
     pub k_ef839886a3: T,
+    pub k_ef84e6b680: T,
     pub k_ef96fb666f: T,
-    pub k_efa2179afd: T,
+    pub k_f012f97c48: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
     pub k_f0d2b85be1: T,
-    pub k_f0e037c7b1: T,
     pub k_f0ec9c1c57: T,
-    pub k_f16d5d0eb5: T,
-    pub k_f185b27dab: T,
+    pub k_f1334615f7: T,
     pub k_f1bf398ecd: T,
     pub k_f1ddaf6670: T,
     pub k_f21c74fcf0: T,
     pub k_f22dcca0a3: T,
     pub k_f256e709e3: T,
+    pub k_f32fac1cbe: T,
     pub k_f41070ea3a: T,
     pub k_f452d84cc4: T,
     pub k_f45f27a751: T,
     pub k_f462dc8db5: T,
     pub k_f4789d183d: T,
-    pub k_f4a58e3c73: T,
-    pub k_f506558658: T,
-    pub k_f5356f714f: T,
+    pub k_f52e0ab92d: T,
     pub k_f5b4fc9703: T,
-    pub k_f5d3748e18: T,
-    pub k_f646230583: T,
-    pub k_f6d66dcf64: T,
     pub k_f70e3de31a: T,
     pub k_f72814c9b8: T,
-    pub k_f75484625a: T,
     pub k_f759ba06a1: T,
     pub k_f75c08eecb: T,
     pub k_f784cfb1a4: T,
@@ -1942,40 +1805,41 @@ pub struct Prepared<T> {
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8cf2ba40c: T,
-    pub k_f8d5ef8a2f: T,
-    pub k_f8d94df873: T,
     pub k_f8ee6b3ca6: T,
-    pub k_f940dd9108: T,
+    pub k_f95b2a3a96: T,
     pub k_f99af24148: T,
+    pub k_f9d7c0f3e0: T,
     pub k_f9d9faa03c: T,
+    pub k_f9f086f221: T,
     pub k_fa2a67c523: T,
     pub k_fa2f8fc506: T,
-    pub k_fa303b8394: T,
+    pub k_fa5a40e4c3: T,
+    pub k_fa64295840: T,
     pub k_fa8c33ea3d: T,
     pub k_faa54098a7: T,
     pub k_fab6348500: T,
+    pub k_fad4ca977b: T,
     pub k_fb03f3b7f6: T,
     pub k_fb1e14e2db: T,
     pub k_fb42f8e13a: T,
-    pub k_fb6f01d798: T,
+    pub k_fb51c6c610: T,
     pub k_fbef89d92a: T,
-    pub k_fc3e4f9449: T,
-    pub k_fc48daa2fe: T,
+    pub k_fc01e1d6d4: T,
     pub k_fce9a3caf5: T,
-    pub k_fd0127f0d1: T,
     pub k_fd84ac5df1: T,
     pub k_fd97c65bf5: T,
     pub k_fdc53046ce: T,
     pub k_fddf88ba2f: T,
     pub k_fe28700303: T,
+    pub k_fe4d9b69f3: T,
     pub k_fe52e33fb0: T,
-    pub k_fe63595de6: T,
     pub k_fecb119054: T,
-    pub k_ff166ff813: T,
     pub k_ff2909e3f6: T,
     pub k_ff950adfe3: T,
     pub k_ff9e007648: T,
     pub k_ffc2a30240: T,
+    pub k_ffddcea2f1: T,
+    pub k_fffb1deb41: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -2013,597 +1877,452 @@ impl<T: Real> Prepared<T> {
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
-        let k_435fa33984 = h_e1ac83d9e3;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
-        let h_1c5445e677 = h_23c00a2b54 + h_54124f950c;
-        let h_f4406a919f = h_1c5445e677 * rocket_mass;
-        let h_a73bb161f2 = h_3d4163b9a1 * h_f4406a919f;
-        let k_fd0d599a07 = h_a73bb161f2;
-        let h_05fb2f932f = k_435fa33984 * k_fd0d599a07;
-        let h_1fe9c8964e = -(rocket_mass);
-        let k_77f043dc03 = h_1fe9c8964e;
-        let h_1efb143a19 = k_435fa33984 * k_77f043dc03;
-        let h_24424289f6 = -(friction);
+        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
+        let h_6d10f20001 = h_6a512a8187 * h_cbbe44997f;
+        let k_435fa33984 = h_6d10f20001;
         let h_bcaa8d1793 = gravity * rocket_mass;
-        let h_44799504ba = h_24424289f6 * h_bcaa8d1793;
-        let k_477784777e = h_44799504ba;
+        let h_e440db9e8a = friction * h_bcaa8d1793;
+        let h_0d65d033a4 = -(h_e440db9e8a);
+        let k_477784777e = h_0d65d033a4;
         let h_35eee45934 = k_435fa33984 * k_477784777e;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_106a37ce01 = h_5a58d6506a * ramp_support;
-        let h_5670ff0a2b = h_106a37ce01 * h_9ffefc4aa0;
-        let h_9d109c0188 = h_50ff316469 + h_5670ff0a2b;
-        let h_0f3ea33ad1 = h_9d109c0188 * rocket_mass;
-        let k_21561170ba = h_0f3ea33ad1;
-        let h_64d28ceb2f = k_21561170ba * k_435fa33984;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
-        let k_026db13a2c = h_fc69cb6b99;
-        let h_64f74f5a3f = k_026db13a2c * k_435fa33984;
-        let k_d6c137c919 = rocket_mass;
-        let h_7375f6352b = k_435fa33984 * k_d6c137c919;
+        let k_7f312b4642 = h_fc69cb6b99;
+        let h_74c9be40cc = k_435fa33984 * k_7f312b4642;
         let k_8c67742f9d = rocket_mass;
         let h_8122e35132 = k_435fa33984 * k_8c67742f9d;
         let h_5570603bad = k_435fa33984 * k_435fa33984;
+        let h_1fe9c8964e = -(rocket_mass);
         let k_369383d67f = h_1fe9c8964e;
         let h_949e51c7c5 = h_5570603bad * k_369383d67f;
+        let k_903e1fdd9f = rocket_mass;
+        let h_a2ebe9b05c = k_435fa33984 * k_903e1fdd9f;
+        let k_a0a3083e9d = h_1fe9c8964e;
+        let h_a724b6059b = k_435fa33984 * k_a0a3083e9d;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_2857926bf0 = h_0e81779363;
         let h_fdf7bbe19c = k_2857926bf0 * k_435fa33984;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_7775ec53aa = T::c(3.141592653589793) * h_6a512a8187;
-        let h_4672e5c9cc = h_1fee1cc90a * h_7775ec53aa;
-        let h_7ada67f343 = T::c(0.001851851851851852) * h_4672e5c9cc;
-        let h_01e0b067d4 = h_7ada67f343 * pivot_z;
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_f380db3b39 = T::c(0.000925925925925926) * h_b2fb01256c;
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_f920a4a1a0 = h_7775ec53aa * h_9dcd04426b;
-        let h_e8350fd614 = T::c(-0.002777777777777778) * h_f920a4a1a0;
-        let h_6b3600d455 = h_e8350fd614 * pivot_z;
-        let h_fb393a2ce6 = h_01e0b067d4 + h_6b3600d455;
-        let h_6c1a6581dd = h_fb393a2ce6 * ramp_length;
-        let k_000dd5caf5 = h_6c1a6581dd;
-        let h_a63f819afa = h_5a58d6506a * ramp_mass_per_length;
-        let h_4745e80606 = h_77c8e3be9f * h_a63f819afa;
-        let h_61969f9968 = T::c(0.16666666666666666) * h_4745e80606;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
-        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
-        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
-        let h_836c65164c = h_fcda51dd62 * ramp_length;
-        let h_8ef73e2c10 = h_61969f9968 + h_836c65164c;
-        let h_15499ffa13 = h_8ef73e2c10 * ramp_length;
-        let k_00173aa410 = h_15499ffa13;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
+        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_47acca35f9 = h_0cec116157 * h_3bf62ad014;
+        let h_f7fd6ec115 = h_38d0db9cbd + h_47acca35f9;
+        let h_1a3162ccbf = h_f380db3b39 * h_f7fd6ec115;
+        let k_000dd5caf5 = h_1a3162ccbf;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
+        let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
+        let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
+        let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
+        let h_ab36316764 = h_a69a30e1a3 * ramp_length;
+        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
+        let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
+        let h_a4c113b7e6 = h_17e0a4b661.recip();
+        let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
+        let h_4dd8f1a942 = h_782daa6ceb * h_da1cccaed5;
+        let h_1b203681d0 = T::c(0.016666666666666666) * h_4dd8f1a942;
+        let k_00173aa410 = h_1b203681d0;
         let k_001bfcc451 = h_1fe9c8964e;
         let k_00ae1df1d9 = h_0e81779363;
-        let h_70bbbc3121 = T::c(8.0) * h_f4406a919f;
-        let k_00c14c2fbe = h_70bbbc3121;
         let k_00f132f3ba = pivot_x;
-        let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
-        let h_ce86239625 = h_680523816a * h_bcaa8d1793;
-        let k_013d960b9e = h_ce86239625;
-        let h_e440db9e8a = friction * h_bcaa8d1793;
+        let h_ad72cd9084 = T::c(3.141592653589793) * rocket_mass;
+        let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
+        let h_c02b9b7745 = gravity * h_68e780515a;
+        let k_013d960b9e = h_c02b9b7745;
+        let h_30681fcf3b = pivot_x * rocket_mass;
+        let h_761aaae765 = -(h_30681fcf3b);
+        let k_014a4e1fc7 = h_761aaae765;
         let h_5978a12f0a = T::c(-0.5) * h_e440db9e8a;
         let k_014d36ef04 = h_5978a12f0a;
-        let h_30681fcf3b = pivot_x * rocket_mass;
-        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
-        let h_e1c5c121c5 = h_30681fcf3b * h_5249c27cc6;
-        let k_01abb01fe4 = h_e1c5c121c5;
         let k_01b780ed42 = h_1fe9c8964e;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_14a38f9d2d = h_c57cd3ecdd * pivot_z;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_0542463902 = T::c(-0.6666666666666666) * h_812ea82cd7;
-        let h_69347d47ef = h_0542463902 * pivot_z;
-        let h_7548fead16 = h_14a38f9d2d + h_69347d47ef;
-        let h_f614c117b6 = h_7548fead16 * ramp_length;
-        let k_01d6dc1cc0 = h_f614c117b6;
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_46d5c14dd8 = h_cc670909f4 * rocket_mass;
-        let k_01f91ce8df = h_46d5c14dd8;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_586c8d0d60 = h_139461169d * pivot_z;
+        let h_93ec445ea7 = T::c(3.0) * ramp_support;
+        let h_96d2be6318 = h_93ec445ea7 * pivot_z;
+        let h_0f9f6e7f34 = h_586c8d0d60 + h_96d2be6318;
+        let h_178f1a196c = T::c(-0.3333333333333333) * h_b2fb01256c;
+        let h_d0e8e281b8 = h_0f9f6e7f34 * h_178f1a196c;
+        let k_01d6dc1cc0 = h_d0e8e281b8;
         let h_a78c525189 = -(pivot_x);
         let k_0200af6105 = h_a78c525189;
-        let h_14aa9b9d2d = h_c57cd3ecdd * pivot_x;
-        let h_692d7147ef = h_0542463902 * pivot_x;
-        let h_48cf8332ea = h_14aa9b9d2d + h_692d7147ef;
-        let h_345bcd4a0f = h_48cf8332ea * ramp_length;
-        let k_0265fcda91 = h_345bcd4a0f;
-        let h_72cfa54648 = T::c(-0.6666666666666666) * h_1fee1cc90a;
-        let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_4580c40af7 = h_72cfa54648 * h_9205de02cf;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_37e4b5e882 = h_4580c40af7 + h_c022b795ad;
-        let h_d90faa74d8 = h_37e4b5e882 * ramp_length;
-        let k_027ff798bc = h_d90faa74d8;
+        let h_5865910d60 = h_139461169d * pivot_x;
+        let h_96cc426318 = h_93ec445ea7 * pivot_x;
+        let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
+        let h_18acbfeee6 = h_178f1a196c * h_4e1aaf22ac;
+        let k_0265fcda91 = h_18acbfeee6;
+        let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
+        let h_4befd674b8 = h_38c0cf84d2 + h_55eebc20fd;
+        let h_48de10cdb7 = h_178f1a196c * h_4befd674b8;
+        let k_027ff798bc = h_48de10cdb7;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_80da4a5b07 = T::c(-4.0) * h_dcc9016816;
-        let h_d011143204 = T::c(-4.0) * ramp_length;
-        let h_538bb06b8c = h_d011143204 + ramp_support;
-        let h_69536b1aa7 = h_538bb06b8c * ramp_support;
-        let h_697d0bd67a = T::c(6.0) * h_bb9fa26f7c;
-        let h_7105dc2507 = h_69536b1aa7 + h_697d0bd67a;
-        let h_d9e5ff2a54 = h_7105dc2507 * ramp_support;
-        let h_ecdd84df09 = h_80da4a5b07 + h_d9e5ff2a54;
-        let h_21b097203a = h_ecdd84df09 * ramp_support;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_e222eb197f = h_21b097203a + h_a862679693;
-        let h_6fe3062dde = h_e222eb197f.recip();
-        let h_950d4fe1e3 = h_6fe3062dde * h_9dcd04426b;
-        let h_bfdfbec076 = T::c(2.0) * gravity;
-        let h_c0487e1b84 = h_950d4fe1e3 * h_bfdfbec076;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_331dda0d7b = T::c(-4.0) * ramp_support;
-        let h_dd1967bdce = h_331dda0d7b + ramp_length;
-        let h_7dc71f099e = h_dd1967bdce * ramp_length;
-        let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
-        let h_adbbfed1d1 = h_7dc71f099e + h_a46c279bd9;
-        let h_9b5d8bb453 = h_adbbfed1d1 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_ecff3163a3 = T::c(-4.0) * h_43138696bd;
-        let h_ca3f35ccda = h_9b5d8bb453 + h_ecff3163a3;
-        let h_6ebbc2e7ba = h_ca3f35ccda * ramp_length;
-        let h_589473e8c1 = h_5175444006 + h_6ebbc2e7ba;
-        let h_f73a476528 = h_589473e8c1.recip();
-        let h_315fd9e0a7 = gravity * h_f73a476528;
-        let h_ea3901af7a = h_315fd9e0a7 * h_72cfa54648;
-        let h_66a4ab1d91 = h_c0487e1b84 + h_ea3901af7a;
-        let h_2ded3ae1f3 = h_66a4ab1d91 * ramp_length;
-        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
-        let h_566d619056 = h_6fe3062dde * h_77c8e3be9f;
-        let h_dadc6a4154 = T::c(-2.3333333333333335) * h_566d619056;
-        let h_01787542af = h_961da65bd6 + h_dadc6a4154;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_2ebd96af47 = h_16bb0c2146 * h_77c8e3be9f;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_906818d579 = h_01787542af * h_7a402b5b5c;
-        let h_e928a2c8c7 = h_2ded3ae1f3 + h_906818d579;
-        let h_1b901fbac1 = h_e928a2c8c7 * ramp_length;
-        let h_8dbed87d34 = gravity * h_9dcd04426b;
-        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
-        let h_a96d953b06 = h_566d619056 + h_ff15fe5f97;
-        let h_f373dad5f5 = h_8dbed87d34 * h_a96d953b06;
-        let h_377da4a94e = h_1b901fbac1 + h_f373dad5f5;
-        let k_029796025e = h_377da4a94e;
-        let h_1b769a7f72 = h_cc670909f4 * h_fc69cb6b99;
-        let h_d0f711637d = -(h_1b769a7f72);
-        let k_02af8bc958 = h_d0f711637d;
+        let h_c657824129 = h_2ebd96af47 * h_7a402b5b5c;
+        let h_bbf761e5ae = T::c(0.3333333333333333) * h_c657824129;
+        let k_029796025e = h_bbf761e5ae;
+        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
+        let k_02b6a0abc5 = h_36b281030b;
+        let k_02c61a240f = rocket_mass;
         let k_02d4ad7410 = rocket_mass;
         let h_fed14a3e65 = -(ground_stiffness);
         let k_02e070710e = h_fed14a3e65;
         let k_02e075710e = h_fed14a3e65;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
+        let h_7aa874955a = -(h_bcaa8d1793);
+        let k_0334791b3d = h_7aa874955a;
+        let k_0371ba7764 = h_1fe9c8964e;
         let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_345c148df7 = -(stabilizer_mass);
-        let h_e0d2a46915 = h_345c148df7 * support_d;
-        let h_9afa133015 = h_0ab7e72840 + h_e0d2a46915;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_ca1388b654 = h_77872a87cf * turret_x;
         let h_ea5cbe66c0 = h_8cf89c6b89 + h_ca1388b654;
-        let h_e08c11fe4c = h_9afa133015 + h_ea5cbe66c0;
-        let h_5a41fe0741 = h_cdd4a034f8 + h_e08c11fe4c;
-        let k_03cd25e58a = h_5a41fe0741;
+        let h_58f74e0e2c = h_114e6d5141 + h_ea5cbe66c0;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_cdd4a034f8 = h_30681fcf3b + h_64a3138809;
+        let h_02fd34d3b9 = h_58f74e0e2c + h_cdd4a034f8;
+        let k_03cd25e58a = h_02fd34d3b9;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
         let h_e159fb2b95 = ground_damping * support_a;
         let k_03e153a735 = h_e159fb2b95;
-        let k_043bff5076 = h_44799504ba;
+        let k_043bff5076 = h_0d65d033a4;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
         let h_a4d1a10909 = -(h_6116794c7e);
         let k_045e9572d8 = h_a4d1a10909;
         let h_ad42af8da6 = gravity * stabilizer_mass;
         let k_046a533efb = h_ad42af8da6;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
-        let k_046fb40702 = h_1b40491d85;
-        let h_1d91b07dec = h_3b5e04de96 * pivot_x;
-        let k_048712cbb0 = h_1d91b07dec;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
-        let k_04a6f17120 = h_aa3c533991;
+        let h_07988d776a = h_6116794c7e * pivot_z;
+        let h_49694d9b9c = T::c(0.5) * h_07988d776a;
+        let k_046fb40702 = h_49694d9b9c;
+        let h_615397b381 = h_bb9fa26f7c * pivot_x;
+        let h_1232347d75 = T::c(0.5) * h_615397b381;
+        let k_048712cbb0 = h_1232347d75;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let h_2301d60e2f = gravity * h_5043f15532;
+        let k_04a6f17120 = h_2301d60e2f;
+        let k_04b0b7c286 = h_1fe9c8964e;
         let k_04bedb568e = rocket_mass;
         let k_04cb4e0514 = rocket_mass;
-        let h_323526d01c = T::c(0.3333333333333333) * h_1fee1cc90a;
-        let h_9f25bab50d = h_323526d01c * h_9205de02cf;
-        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
-        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
-        let h_dc5186530e = h_9f25bab50d + h_cf28152adf;
-        let h_c87338bf4c = h_dc5186530e * ramp_length;
-        let k_04f60f76bf = h_c87338bf4c;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_abbe452a97 = h_37c75d0421 * h_4befd674b8;
+        let k_04f60f76bf = h_abbe452a97;
         let k_0528dcc528 = h_0e81779363;
-        let k_05634de51f = h_1fe9c8964e;
-        let h_920cba02cf = h_6a512a8187 * pivot_x;
-        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
-        let h_3c5999f268 = T::c(0.5) * h_4c7759bbad;
-        let h_263e4dadc7 = h_8848f41800 * pivot_x;
-        let h_d1fcfa4312 = h_263e4dadc7 * h_323526d01c;
-        let h_768825418a = T::c(-0.6666666666666666) * h_6a512a8187;
-        let h_de5f452bde = T::c(-0.5) * h_106a37ce01;
-        let h_0672bf97c8 = h_768825418a + h_de5f452bde;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_e4e0674c9c = h_0672bf97c8 * h_89e613965b;
-        let h_5a570a7a1c = h_d1fcfa4312 + h_e4e0674c9c;
-        let h_6f7d65b0e4 = h_5a570a7a1c * ramp_length;
-        let h_eac9c108c1 = h_3c5999f268 + h_6f7d65b0e4;
-        let k_05b47b26c1 = h_eac9c108c1;
+        let h_00d6abf96c = T::c(-0.16666666666666666) * h_a4c113b7e6;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
-        let h_b572db907b = h_45b443cda4 * h_f4406a919f;
-        let k_05ecfd07e1 = h_b572db907b;
+        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_fadb135daf = h_a00776857f * pivot_x;
+        let h_948b808f83 = h_1df1a38cfe + h_fadb135daf;
+        let h_05de17c832 = h_948b808f83 * ramp_length;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_89e613965b = pivot_x * ramp_mass_per_length;
+        let h_ffa158d72f = h_49de9da116 * h_89e613965b;
+        let h_5caebc85fb = h_05de17c832 + h_ffa158d72f;
+        let h_86485119de = h_00d6abf96c * h_5caebc85fb;
+        let k_05b47b26c1 = h_86485119de;
         let k_05f2150dfd = h_fc69cb6b99;
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_0607320e6c = h_4f6e71a2e4;
         let k_060ead1f6b = rocket_mass;
-        let k_06465ef420 = rocket_mass;
-        let h_e7c0b8a717 = -(h_fc69cb6b99);
-        let k_06bd8c1ffb = h_e7c0b8a717;
+        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
-        let h_bfd0b4d7c9 = T::c(4.0) * h_f4406a919f;
-        let k_06ee3b5e53 = h_bfd0b4d7c9;
+        let h_e7c0b8a717 = -(h_fc69cb6b99);
+        let k_070b5fa684 = h_e7c0b8a717;
         let k_071ec94b82 = pivot_z;
         let k_073c9940a3 = h_bcaa8d1793;
-        let h_e51a1950ca = h_30681fcf3b * h_9d109c0188;
-        let k_0767f040c1 = h_e51a1950ca;
-        let h_91f31068eb = -(h_9d109c0188);
-        let k_07746b9aca = h_91f31068eb;
-        let h_7bbe050070 = -(h_4c7759bbad);
-        let h_a2672d08a5 = T::c(0.6666666666666666) * h_1fee1cc90a;
-        let h_9ccd6d2b0e = h_920cba02cf * h_a2672d08a5;
-        let h_de0e0a6aa2 = h_7bbe050070 + h_9ccd6d2b0e;
-        let h_d7f530b1f0 = h_de0e0a6aa2 * ramp_length;
-        let k_07b03028b3 = h_d7f530b1f0;
-        let k_07c5a709e0 = h_d90faa74d8;
-        let h_dafea70788 = h_a272403f70 * h_f4406a919f;
-        let k_0809e16639 = h_dafea70788;
+        let k_0764e04abb = rocket_mass;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
+        let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
+        let h_2a5d7c201b = h_10f37c7326 + h_38b9f384d2;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_38915d8dc2 = h_2a5d7c201b * h_e816f7b1e2;
+        let k_07b03028b3 = h_38915d8dc2;
+        let k_07c5a709e0 = h_48de10cdb7;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
-        let k_081ca9cc95 = h_44799504ba;
+        let k_081ca9cc95 = h_0d65d033a4;
         let k_0822e36eb2 = h_5249c27cc6;
         let k_082784af7a = h_1fe9c8964e;
-        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
-        let h_55f4db825f = h_1fee1cc90a * h_768825418a;
-        let h_f6c0ee8227 = h_0886cfb077 + h_55f4db825f;
-        let h_6ed93613c2 = h_f6c0ee8227 * ramp_length;
-        let k_083236f49a = h_6ed93613c2;
-        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
-        let h_21d80edd92 = T::c(-0.2) * h_6e8ee48e00;
-        let h_806eabf549 = T::c(0.5) * h_106a37ce01;
-        let h_d24ec33444 = h_21d80edd92 + h_806eabf549;
-        let h_89d59e27b4 = h_d24ec33444 * ramp_length;
-        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
-        let h_b6f917b328 = T::c(-0.3333333333333333) * h_569a879325;
-        let h_436eb34a84 = h_89d59e27b4 + h_b6f917b328;
-        let h_0d934d34cd = h_436eb34a84 * ramp_length;
-        let k_086ac414e7 = h_0d934d34cd;
-        let h_1156027d18 = T::c(-0.3333333333333333) * h_c57cd3ecdd;
-        let h_913930f328 = T::c(0.25) * h_812ea82cd7;
-        let h_6a27794a5d = h_1156027d18 + h_913930f328;
-        let h_6441c581fd = h_6a27794a5d * h_bb9fa26f7c;
-        let k_086ac614e7 = h_6441c581fd;
-        let h_b58b88c0eb = -(h_c57cd3ecdd);
-        let h_2774337ed5 = h_9ffefc4aa0 * h_b58b88c0eb;
-        let k_08a740f0d2 = h_2774337ed5;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_9525088a27 = h_178f1a196c * h_41c798b6b4;
+        let k_083236f49a = h_9525088a27;
+        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
+        let h_6e33a779b9 = T::c(6.0) * ramp_length;
+        let h_fa34e6e334 = T::c(-15.0) * ramp_support;
+        let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
+        let h_afd655d066 = h_1b1dc2265c * ramp_length;
+        let h_6b6d5c5e2a = h_697ee96594 + h_afd655d066;
+        let h_bf9b8d6531 = h_6b6d5c5e2a * h_da1cccaed5;
+        let h_6c27192ff3 = T::c(-0.03333333333333333) * h_bf9b8d6531;
+        let k_086ac414e7 = h_6c27192ff3;
+        let h_1e48256564 = h_17e1e99b4e * h_bb9fa26f7c;
+        let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
+        let h_a8ce57a91a = h_46faab9065 + h_f4a43e6de7;
+        let h_c67e329c07 = T::c(0.08333333333333333) * h_1e48256564 * h_a8ce57a91a;
+        let k_086ac614e7 = h_c67e329c07;
+        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_e8a528315a = h_41dd8d5c20 * ramp_support;
+        let k_08a740f0d2 = h_e8a528315a;
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_08f185a030 = h_5249c27cc6;
-        let k_091bc56dab = h_a73bb161f2;
-        let k_094a86cc29 = h_46d5c14dd8;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_095d80ee9b = h_aa62610c86;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_095d85ee9b = h_3a06a777b5;
-        let h_2a3340e359 = T::c(0.5) * h_c57cd3ecdd;
-        let h_9baf40a32a = h_2a3340e359 * pivot_z;
-        let h_f40ceb413e = T::c(-0.3333333333333333) * h_812ea82cd7;
-        let h_e632f49cbb = h_f40ceb413e * pivot_z;
-        let h_f44d8dac35 = h_9baf40a32a + h_e632f49cbb;
-        let h_54eb1160d8 = h_f44d8dac35 * ramp_length;
-        let k_097d53c0ec = h_54eb1160d8;
-        let h_7aa874955a = -(h_bcaa8d1793);
+        let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
+        let h_e54bb34ce6 = h_0f9f6e7f34 * h_f194c95f93;
+        let k_097d53c0ec = h_e54bb34ce6;
         let k_09a3036fa0 = h_7aa874955a;
         let k_09b2710b54 = h_5249c27cc6;
         let k_09fbdbfa54 = h_bcaa8d1793;
         let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
         let k_09fbdcfa54 = h_80f4b1769f;
-        let h_f0c7e7fbb7 = h_5249c27cc6 * h_bcaa8d1793;
-        let k_09fde0b9b7 = h_f0c7e7fbb7;
+        let h_bf42b846d7 = T::c(0.005555555555555556) * h_ad72cd9084;
+        let h_63b5eb2c37 = gravity * h_bf42b846d7;
+        let k_09fde0b9b7 = h_63b5eb2c37;
         let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
         let k_0a592c8108 = h_14bd3e67c9;
+        let h_82818e4610 = h_bf42b846d7 * pivot_x;
+        let k_0a5be5937a = h_82818e4610;
         let k_0a743eb88c = support_d;
-        let k_0acf563111 = h_6ed93613c2;
-        let h_db1aaa05e5 = h_1fe9c8964e * h_9d109c0188;
-        let k_0b2d643730 = h_db1aaa05e5;
-        let h_e5c3b5aa11 = h_4f6e71a2e4 * h_9d109c0188;
-        let k_0b401b50c5 = h_e5c3b5aa11;
-        let h_ad72cd9084 = T::c(3.141592653589793) * rocket_mass;
-        let h_bf42b846d7 = T::c(0.005555555555555556) * h_ad72cd9084;
+        let k_0acf563111 = h_9525088a27;
+        let k_0b59f6af95 = h_0e81779363;
         let k_0ba4498729 = h_bf42b846d7;
-        let h_2c09b119c4 = T::c(-2.0) * h_f4406a919f;
-        let h_c67b108f67 = pivot_x * ramp_support;
-        let h_c45b67d2c6 = h_2c09b119c4 * h_c67b108f67;
-        let k_0c100e2b75 = h_c45b67d2c6;
-        let h_e8ad164f10 = gravity * h_6a512a8187;
-        let h_835779dd93 = T::c(0.5) * h_9dcd04426b * h_e8ad164f10;
-        let h_401f615901 = T::c(-0.3333333333333333) * h_1fee1cc90a;
-        let h_c8a9c87b1e = h_401f615901 * h_e8ad164f10;
-        let h_7add58200d = h_835779dd93 + h_c8a9c87b1e;
-        let h_55a96c928a = h_7add58200d * ramp_length;
-        let k_0c1768a99f = h_55a96c928a;
-        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
-        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
-        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
-        let h_dc74f56687 = T::c(-0.6666666666666666) * h_4745e80606;
-        let h_ee53793eae = h_0246c1dfbe + h_dc74f56687;
-        let h_a7234feeec = h_ee53793eae * ramp_length;
-        let k_0c26eb8f9a = h_a7234feeec;
-        let k_0c279b14b9 = h_dafea70788;
-        let h_ca5ead0b7c = h_30681fcf3b * h_680523816a;
-        let k_0c2cd937be = h_ca5ead0b7c;
-        let k_0c4111800c = h_e5c3b5aa11;
-        let k_0c935fe534 = h_f4406a919f;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
+        let h_eb699e3f39 = h_95db367490 + h_c12ed620de;
+        let h_f8356d6be8 = h_eb699e3f39 * h_f194c95f93;
+        let k_0c1768a99f = h_f8356d6be8;
+        let k_0c258457c0 = pivot_z;
+        let h_700148e033 = T::c(-0.06666666666666667) * h_4dd8f1a942;
+        let k_0c26eb8f9a = h_700148e033;
+        let h_6d697374a3 = h_68e780515a * pivot_x;
+        let k_0c2cd937be = h_6d697374a3;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
-        let k_0ceb4fbc0f = h_c45b67d2c6;
-        let h_cf148cfa2d = T::c(-2.0) * h_cc670909f4;
-        let h_110c33e346 = h_cf148cfa2d * h_e440db9e8a;
-        let k_0cf84bf482 = h_110c33e346;
         let k_0d073149cd = h_fc69cb6b99;
-        let h_761aaae765 = -(h_30681fcf3b);
-        let k_0d18185925 = h_761aaae765;
-        let h_b3b24ff9a0 = h_1c5445e677 * ramp_support;
-        let h_c65dd5ac42 = -(h_b3b24ff9a0);
-        let k_0d22f29a9e = h_c65dd5ac42;
-        let k_0d31436bb5 = h_b3b24ff9a0;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let h_8613cbbb7f = T::c(2.0) * h_f4406a919f;
-        let h_67a12590b9 = h_8613cbbb7f * ramp_support;
-        let k_0dbc9de5bf = h_67a12590b9;
+        let k_0d62f03501 = h_14bd3e67c9;
         let k_0dc3157015 = h_0e81779363;
         let h_11e022e735 = friction * rocket_mass;
         let h_c1d6640ec3 = -(h_11e022e735);
         let k_0df0afbf0d = h_c1d6640ec3;
         let k_0df5a0d53b = h_e7c0b8a717;
         let k_0e0196e318 = h_4f6e71a2e4;
-        let h_bb44e50df5 = h_0e81779363 * h_cc670909f4;
-        let k_0e5fe398ae = h_bb44e50df5;
-        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
-        let k_0eb6799831 = h_4927dce37d;
-        let h_909519fddd = h_680523816a * h_fc69cb6b99;
-        let k_0f1ec55fc3 = h_909519fddd;
-        let k_0f2258f9da = h_cc670909f4;
-        let k_0f6194bc6c = h_761aaae765;
+        let k_0eb6799831 = h_07988d776a;
+        let k_0ec8d59847 = h_1fe9c8964e;
+        let h_6d6fef74a3 = h_68e780515a * pivot_z;
+        let k_0f1ec55fc3 = h_6d6fef74a3;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
+        let k_0fc4ac8521 = rocket_mass;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
+        let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
+        let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
+        let k_0fe2f9fe82 = h_5bd34ec29d;
+        let h_827b024610 = h_bf42b846d7 * pivot_z;
+        let k_0ff7f05493 = h_827b024610;
         let k_0ffb159d5a = h_0e81779363;
-        let h_91e3ee4cc8 = T::c(0.011111111111111112) * T::c(3.141592653589793);
-        let h_aead07ba1d = h_91e3ee4cc8 * h_fc69cb6b99;
-        let k_106ac4e119 = h_aead07ba1d;
+        let k_10bb944029 = h_14bd3e67c9;
         let k_10eb03e53d = h_4f6e71a2e4;
         let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
         let k_10f0915e61 = h_9f6c29308b;
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let h_e019385a86 = h_106a37ce01 + h_6a512a8187;
-        let h_623ee67930 = h_e019385a86 * ramp_mass_per_length;
-        let h_048e823b9f = T::c(-0.5) * h_623ee67930;
-        let h_9f08fec68f = T::c(0.3333333333333333) * h_cc4d1631c9;
-        let h_f2cb3ac666 = h_048e823b9f + h_9f08fec68f;
-        let h_5a91bcd02c = h_f2cb3ac666 * ramp_length;
-        let k_1124d884a2 = h_5a91bcd02c;
+        let h_102da10547 = h_00d6abf96c * h_6116794c7e;
+        let k_1124d884a2 = h_102da10547;
         let k_1133063885 = h_0e81779363;
-        let h_bbc95514b2 = gravity * h_8848f41800;
-        let h_5e4be6b92b = h_323526d01c * h_bbc95514b2;
-        let h_cc7f0fc258 = h_0672bf97c8 * h_7a402b5b5c;
-        let h_d2d5cba918 = h_5e4be6b92b + h_cc7f0fc258;
-        let h_12bd26f018 = h_d2d5cba918 * ramp_length;
-        let h_b89b547cbb = h_12bd26f018 + h_835779dd93;
-        let k_118313e598 = h_b89b547cbb;
+        let h_331dda0d7b = T::c(-4.0) * ramp_support;
+        let h_106d37cb58 = h_331dda0d7b * h_7a402b5b5c;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
+        let h_b527d5b01d = h_106d37cb58 + h_3e74a6246f;
+        let h_e51b7f64ed = h_b527d5b01d * ramp_length;
+        let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
+        let h_5868c035ed = h_e51b7f64ed + h_e740014ceb;
+        let h_122088ad34 = h_00d6abf96c * h_5868c035ed;
+        let k_118313e598 = h_122088ad34;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_2faa928368 = T::c(2.0) * h_c2258727ec;
+        let k_119bc7c4e3 = h_2faa928368;
         let h_a7932e5189 = -(pivot_z);
         let k_11c8dfe53e = h_a7932e5189;
-        let h_9ec9690cb3 = h_30681fcf3b * h_cc670909f4;
-        let h_8a50025bb7 = T::c(-2.0) * h_9ec9690cb3;
-        let k_11eb049cb9 = h_8a50025bb7;
-        let h_2620ba63e2 = T::c(-0.3333333333333333) * h_cc4d1631c9;
-        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
-        let h_eb9ffbed09 = h_d847e5de7d * h_e019385a86;
-        let h_52c9948bd0 = h_2620ba63e2 + h_eb9ffbed09;
-        let h_21a7b54c12 = h_52c9948bd0 * ramp_length;
-        let k_11f0c4f9bd = h_21a7b54c12;
+        let h_22be2febf0 = T::c(0.16666666666666666) * h_a4c113b7e6;
+        let h_149cd765e5 = h_22be2febf0 * h_6116794c7e;
+        let k_11f0c4f9bd = h_149cd765e5;
         let k_11f670867b = h_1fe9c8964e;
+        let k_1217365f8e = h_0e81779363;
+        let k_123a4e28c6 = h_1fe9c8964e;
         let k_123e4cefa7 = h_0e81779363;
-        let h_7234d0f9e8 = h_a7932e5189 * h_bb9fa26f7c;
-        let k_12b6eb606c = h_7234d0f9e8;
-        let h_2499174120 = T::c(-0.25) * h_1fee1cc90a * h_6a512a8187;
-        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
-        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
-        let h_7548df23e7 = h_2499174120 + h_4f0bc5713a;
-        let h_07938ec868 = h_7548df23e7 * h_bb9fa26f7c;
-        let k_12d7460700 = h_07938ec868;
-        let k_133c0715c6 = h_cc670909f4;
-        let k_133eb2c085 = h_fc69cb6b99;
-        let h_940f4603c4 = pivot_z * ramp_support;
-        let h_a76f462ef2 = h_940f4603c4 * h_f4406a919f;
-        let k_1367937697 = h_a76f462ef2;
-        let k_138afb3654 = h_2c09b119c4;
-        let k_13922a7e4e = h_761aaae765;
+        let k_1260fca0b3 = h_827b024610;
+        let h_615a93b381 = h_bb9fa26f7c * pivot_z;
+        let h_efa71149ca = -(h_615a93b381);
+        let k_12b6eb606c = h_efa71149ca;
+        let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
+        let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
+        let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
+        let h_f9853fca37 = T::c(-0.08333333333333333) * h_0790dfbda5 * h_1e48256564;
+        let k_12d7460700 = h_f9853fca37;
         let h_ab1b26070f = h_8cf89c6b89 + h_cdd4a034f8;
         let h_e4ecaac46a = T::c(-2.0) * h_ab1b26070f;
         let k_139b7cbc77 = h_e4ecaac46a;
-        let h_245f147e9a = h_1fee1cc90a + rocket_mass;
-        let h_6f4ee9cd6b = h_245f147e9a + riding_mass;
-        let h_39ca0342b0 = -(h_6f4ee9cd6b);
-        let k_139b7dbc77 = h_39ca0342b0;
-        let k_13b339f6b1 = h_b572db907b;
-        let k_13f04bf771 = h_d7f530b1f0;
-        let k_1413006073 = h_44799504ba;
-        let k_1426c421bd = h_bb44e50df5;
-        let h_388090ef6b = h_89e613965b * h_e019385a86;
-        let h_726913e103 = h_263e4dadc7 * h_72cfa54648;
-        let h_1d3f641e23 = h_388090ef6b + h_726913e103;
-        let h_d7278c75ba = h_1d3f641e23 * ramp_length;
-        let k_142f4f076c = h_d7278c75ba;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let h_e41728780e = h_69ca79d154 + rocket_mass;
+        let h_80b6c37a07 = -(h_e41728780e);
+        let k_139b7dbc77 = h_80b6c37a07;
+        let k_13f04bf771 = h_38915d8dc2;
+        let k_1413006073 = h_0d65d033a4;
+        let h_079fa9776a = h_6116794c7e * pivot_x;
+        let h_25dd36e71e = T::c(0.3333333333333333) * h_a4c113b7e6;
+        let h_331fca0a92 = h_079fa9776a * h_25dd36e71e;
+        let k_142f4f076c = h_331fca0a92;
         let k_1453737f57 = h_5249c27cc6;
+        let k_14ba9ed122 = h_761aaae765;
+        let k_14c00edfc6 = rocket_mass;
         let h_c1355095a0 = h_7a402b5b5c * h_a78c525189;
         let k_14c2ede2f8 = h_c1355095a0;
-        let k_14ebf29b2f = h_bf42b846d7;
-        let k_150cab7bde = h_a78c525189;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_adc827eb81 = h_2774337ed5 + h_e5dce690ee;
-        let k_152656c4a9 = h_adc827eb81;
-        let k_1545ab98d3 = h_1fe9c8964e;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
+        let k_152656c4a9 = h_002ca46d64;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
-        let k_15766d7e17 = h_e5c3b5aa11;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
-        let h_c75c015ba4 = gravity * ramp_length;
-        let h_3ca89a9c3a = -(h_c75c015ba4);
-        let k_16362a0947 = h_3ca89a9c3a;
+        let h_ed4a788427 = -(gravity);
+        let h_485af2e952 = h_ed4a788427 * ramp_length;
+        let k_16362a0947 = h_485af2e952;
         let k_1651644750 = h_a7932e5189;
         let k_165cc86c5d = rocket_mass;
         let k_168532cabb = rocket_mass;
-        let h_6ed2895a6f = T::c(0.3333333333333333) * h_812ea82cd7;
-        let h_eb1a2ce22f = T::c(-0.5) * h_c57cd3ecdd;
-        let h_90f2c36f01 = h_6ed2895a6f + h_eb1a2ce22f;
-        let h_01cfc21eb8 = h_90f2c36f01 * ramp_length;
-        let k_174eaa7862 = h_01cfc21eb8;
-        let h_29f84d5c66 = h_5249c27cc6 * h_e440db9e8a;
-        let k_176eb4eba2 = h_29f84d5c66;
+        let k_17124f2f18 = h_761aaae765;
+        let h_01fd901f6e = h_139461169d + h_93ec445ea7;
+        let h_7864504653 = h_01fd901f6e * h_37c75d0421;
+        let k_174eaa7862 = h_7864504653;
+        let h_ee12c7eebc = friction * gravity;
+        let h_f9b2bf4a2a = h_bf42b846d7 * h_ee12c7eebc;
+        let k_176eb4eba2 = h_f9b2bf4a2a;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_1815898938 = h_0b606b693e;
         let k_18158a8938 = h_fed14a3e65;
-        let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let k_1821bbe64f = h_f32cd54148;
+        let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_7aa874955a;
-        let h_b8d270cff5 = T::c(-2.0) * h_a76f462ef2;
-        let k_1863a65db6 = h_b8d270cff5;
-        let k_18ad8784af = h_a73bb161f2;
-        let h_8c4b9b2122 = T::c(2.0) * h_cc670909f4;
-        let k_18b3016659 = h_8c4b9b2122;
-        let k_18cbe231ae = h_46d5c14dd8;
-        let h_a011336a2f = h_f4406a919f * ramp_support;
-        let k_194eaf1f64 = h_a011336a2f;
-        let h_2759aeaf32 = T::c(-4.0) * h_cc670909f4;
-        let h_2adafb8475 = h_2759aeaf32 * ramp_area_moment;
-        let k_1975ece2f7 = h_2adafb8475;
-        let k_1985294a30 = h_8613cbbb7f;
+        let k_18c1570563 = rocket_mass;
+        let h_045057aaa8 = T::c(-4.0) * ramp_area_moment;
+        let h_6926bdac70 = h_045057aaa8 * h_c2258727ec;
+        let k_1975ece2f7 = h_6926bdac70;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
-        let k_19f4e40ce2 = h_21a7b54c12;
+        let k_19f4e40ce2 = h_149cd765e5;
+        let k_1a19dc0084 = h_1fe9c8964e;
         let k_1a49ed3523 = h_0e81779363;
-        let h_677b428f47 = -(h_9ec9690cb3);
-        let k_1a5b18f26d = h_677b428f47;
+        let k_1a7e25d6e5 = h_1fe9c8964e;
         let k_1aa2d3b250 = h_1fe9c8964e;
-        let k_1b21118884 = h_46d5c14dd8;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
         let k_1b5300ffd6 = h_36b281030b;
-        let h_56a407c879 = T::c(3.141592653589793) * T::c(-0.011111111111111112);
-        let h_00af2a13a6 = h_30681fcf3b * h_56a407c879;
-        let k_1b539f3ccb = h_00af2a13a6;
+        let h_a5af523766 = h_ad72cd9084 * pivot_x;
+        let h_01c87a494a = T::c(-0.011111111111111112) * h_a5af523766;
+        let k_1b539f3ccb = h_01c87a494a;
         let k_1b6954f26b = h_36b281030b;
         let k_1b77d3c03b = gravity;
-        let k_1ba04ccc6a = h_14bd3e67c9;
+        let k_1b9f444978 = rocket_mass;
         let k_1be2338f32 = h_4f6e71a2e4;
-        let h_084353577a = T::c(0.6666666666666666) * h_cc4d1631c9;
-        let h_048d808641 = T::c(-1.3333333333333333) * h_6a512a8187;
-        let h_c1907fe62b = -(h_106a37ce01);
-        let h_3784fa82c0 = h_048d808641 + h_c1907fe62b;
-        let h_660a0ddeed = h_3784fa82c0 * ramp_mass_per_length;
-        let h_8df0cb6db5 = h_084353577a + h_660a0ddeed;
-        let h_a9f74bf0a4 = h_8df0cb6db5 * ramp_length;
-        let h_a1fef5a778 = h_0886cfb077 + h_a9f74bf0a4;
-        let k_1be577c05e = h_a1fef5a778;
-        let h_acc8cfc0cc = h_0e81779363 * h_9d109c0188;
-        let k_1bebca7a95 = h_acc8cfc0cc;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_3371ff2c64 = h_a00776857f + h_faf6b1db63;
+        let h_e7ab46a361 = h_3371ff2c64 * ramp_length;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_fe2b6f1864 = h_77c8e3be9f * h_b7aeb05498;
+        let h_4d2ab8ae1e = h_e7ab46a361 + h_fe2b6f1864;
+        let h_ea9e0ac2ac = h_4d2ab8ae1e * h_a4c113b7e6;
+        let h_a4310bd253 = T::c(-0.3333333333333333) * h_ea9e0ac2ac;
+        let k_1be577c05e = h_a4310bd253;
         let h_7b5538fcbf = carriage_mass * gravity;
         let h_c9d142b208 = carriage_z + cm_height;
         let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let k_1bf6c900c3 = h_c02e5d6dad;
-        let h_b568301553 = T::c(2.0) * h_9d109c0188;
-        let h_182b17c001 = h_30681fcf3b * h_b568301553;
-        let k_1c101862f3 = h_182b17c001;
+        let k_1c27dc12a5 = h_1fe9c8964e;
         let k_1c4046d2c4 = h_0e81779363;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_9c57153ca8 = -(h_7228565c2c);
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let k_1c4170b354 = h_33752465ee;
-        let h_74616ad0fa = h_5249c27cc6 * pivot_x;
-        let k_1c92327cd8 = h_74616ad0fa;
+        let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
+        let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
+        let k_1c92327cd8 = h_77aa65beb1;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
-        let k_1cfad19098 = h_8a50025bb7;
         let k_1d0010ed76 = ground_damping;
-        let h_a27fe9562d = -(h_1c5445e677);
-        let k_1d06925f81 = h_a27fe9562d;
-        let k_1d2342bb6d = h_761aaae765;
-        let h_882a5eb4a9 = h_72cfa54648 * h_920cba02cf;
-        let h_e4949ca3fa = h_4c7759bbad + h_882a5eb4a9;
-        let h_e5049012da = h_e4949ca3fa * ramp_length;
-        let k_1d9296dc30 = h_e5049012da;
+        let k_1d8483f946 = h_1fe9c8964e;
+        let h_95cebf10d5 = h_178f1a196c * h_2a5d7c201b;
+        let k_1d9296dc30 = h_95cebf10d5;
         let k_1da995942e = pivot_x;
-        let h_aec329c1c6 = T::c(-0.003703703703703704) * h_4672e5c9cc;
-        let h_2ec726c0a9 = h_aec329c1c6 * pivot_x;
-        let h_67cd38084d = T::c(0.005555555555555556) * h_f920a4a1a0;
-        let h_8083ead3a6 = h_67cd38084d * pivot_x;
-        let h_fa71bf9105 = h_2ec726c0a9 + h_8083ead3a6;
-        let h_d3e59abbd8 = h_fa71bf9105 * ramp_length;
-        let k_1e2fe1d0b6 = h_d3e59abbd8;
-        let k_1e952afa42 = h_e5c3b5aa11;
-        let k_1ef4c630d1 = h_00af2a13a6;
-        let k_20166b1629 = h_aa3c533991;
-        let h_2e8fc30bb5 = T::c(0.5) * h_0886cfb077;
-        let h_a6b8061084 = h_401f615901 * h_6a512a8187;
-        let h_f23d7d0065 = h_2e8fc30bb5 + h_a6b8061084;
-        let h_516d554b76 = h_f23d7d0065 * ramp_length;
-        let k_201a4ef488 = h_516d554b76;
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
-        let h_68700570cd = h_6fa570b832 * h_cc670909f4;
-        let h_439860ad78 = h_68700570cd * ramp_modulus;
-        let h_67e0708749 = T::c(2.0) * h_439860ad78;
-        let k_203b69e24c = h_67e0708749;
-        let h_3bdc4465b2 = h_07c5426bce * h_6a512a8187;
-        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
-        let h_35f945ae9a = h_3bdc4465b2 + h_bb3fadde30;
-        let h_3241eb057b = h_35f945ae9a * ramp_length;
-        let k_207be83140 = h_3241eb057b;
+        let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
+        let h_06477cfd9d = h_0cf30d6157 * h_3bf62ad014;
+        let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
+        let h_f05fbbf7fd = h_06477cfd9d + h_190f8fd468;
+        let h_3b8338b74e = h_9a80fa65e5 * h_f05fbbf7fd;
+        let k_1e2fe1d0b6 = h_3b8338b74e;
+        let k_1e36a14036 = h_68e780515a;
+        let k_1ef4c630d1 = h_01c87a494a;
+        let k_1f0ee98f34 = h_1fe9c8964e;
+        let k_1f596b4fcd = h_7aa874955a;
+        let k_20166b1629 = h_2301d60e2f;
+        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
+        let k_201a4ef488 = h_fa5a6f9328;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
+        let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
+        let h_7a2c43c0b8 = h_e4e1dfedef * ramp_damping;
+        let k_203b69e24c = h_7a2c43c0b8;
+        let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
+        let k_207be83140 = h_07915b0ca8;
         let k_208d9998a2 = h_36b281030b;
+        let k_20c0beb545 = h_0e81779363;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
@@ -2613,46 +2332,44 @@ impl<T: Real> Prepared<T> {
         let k_20e57e535d = h_fcc68df7f1;
         let k_2101e95847 = support_d;
         let k_2101ec5847 = h_967e269873;
-        let h_ed4a788427 = -(gravity);
         let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
         let k_210eb63f0c = h_965ef3fdd8;
-        let h_d06b71b6db = h_7ada67f343 + h_e8350fd614;
-        let h_b09d7e2c1f = h_d06b71b6db * ramp_length;
-        let k_21394f819f = h_b09d7e2c1f;
+        let h_a887317cc4 = T::c(3.141592653589793) * h_3bf62ad014;
+        let h_ed361a640c = T::c(3.141592653589793) * h_0beb55cc6b;
+        let h_f57905530d = h_a887317cc4 + h_ed361a640c;
+        let h_7c57e923e4 = h_f380db3b39 * h_f57905530d;
+        let k_21394f819f = h_7c57e923e4;
         let k_21599d2509 = h_ed4a788427;
-        let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
-        let h_a9485b340a = h_401f615901 * h_9205de02cf;
-        let h_ba3cb3e3ed = h_253a9ae764 + h_a9485b340a;
-        let h_0c1b6eafdb = h_ba3cb3e3ed * ramp_length;
-        let k_21bf6c4350 = h_0c1b6eafdb;
-        let k_21ea066c4e = h_0c1b6eafdb;
+        let k_216904da69 = h_0e81779363;
+        let h_07539831b3 = h_4befd674b8 * h_f194c95f93;
+        let k_21bf6c4350 = h_07539831b3;
+        let k_21ea066c4e = h_07539831b3;
         let k_22423e6478 = h_9c57153ca8;
         let k_225aa0637c = h_1fe9c8964e;
-        let k_227054dc41 = h_bb44e50df5;
-        let k_2294cf5907 = h_91f31068eb;
         let k_22ca6de105 = h_30681fcf3b;
         let k_23476a01ce = h_0e81779363;
-        let h_31a8db2bd3 = h_0672bf97c8 * h_475b0c0bd9;
-        let h_2637c1adc7 = h_8848f41800 * pivot_z;
-        let h_77e3bd9555 = h_2637c1adc7 * h_323526d01c;
-        let h_248f85356e = h_31a8db2bd3 + h_77e3bd9555;
-        let h_4d1d46c81a = h_248f85356e * ramp_length;
-        let h_69b14f85ac = h_253a9ae764 + h_4d1d46c81a;
-        let k_240e212f54 = h_69b14f85ac;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_70000027aa = h_8c4b9b2122 * h_c0a22ca4b2;
-        let k_244e63b195 = h_70000027aa;
-        let k_248285449f = h_8613cbbb7f;
+        let k_2390c21c74 = h_1fe9c8964e;
+        let k_23a47b5aaf = rocket_mass;
+        let h_45ad47cda4 = T::c(2.0) * pivot_z;
+        let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
+        let h_fad4075daf = h_a00776857f * pivot_z;
+        let h_e708cc18ac = h_99358b28ec + h_fad4075daf;
+        let h_37c8758172 = h_e708cc18ac * ramp_length;
+        let h_a20fc814e9 = h_fe2b6f1864 * pivot_z;
+        let h_e1bfeef53c = h_37c8758172 + h_a20fc814e9;
+        let h_1ff985e4dd = h_00d6abf96c * h_e1bfeef53c;
+        let k_240e212f54 = h_1ff985e4dd;
+        let k_244e63b195 = h_e4e1dfedef;
         let k_24830e6dfc = h_2d778736f7;
-        let k_248f64c65d = h_aa3c533991;
+        let k_248f64c65d = h_2301d60e2f;
         let k_24b9069714 = h_2d778736f7;
-        let h_d89c2208f3 = T::c(0.5) * gravity;
-        let h_1041eaaa22 = h_c57cd3ecdd * h_d89c2208f3;
-        let h_f4fcc84670 = T::c(-0.3333333333333333) * gravity;
-        let h_1cfea87c5b = h_812ea82cd7 * h_f4fcc84670;
-        let h_c31a237d70 = h_1041eaaa22 + h_1cfea87c5b;
-        let h_b2ba4986fb = h_c31a237d70 * ramp_length;
-        let k_250818e4da = h_b2ba4986fb;
+        let h_476a126b13 = gravity * h_139461169d;
+        let h_d461cd8f85 = gravity * h_93ec445ea7;
+        let h_c79e865b3a = h_476a126b13 + h_d461cd8f85;
+        let h_320757b3ce = h_c79e865b3a * h_f194c95f93;
+        let k_250818e4da = h_320757b3ce;
+        let h_1f4dd85d9e = -(h_a4c113b7e6);
+        let k_25632fe52f = h_1f4dd85d9e;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
         let h_ea62f82ea0 = gravity * pivot_x;
@@ -2661,159 +2378,115 @@ impl<T: Real> Prepared<T> {
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
-        let h_b36caa58c3 = h_2a3340e359 + h_f40ceb413e;
-        let h_086fcf0646 = h_b36caa58c3 * ramp_length;
-        let k_26035bd29a = h_086fcf0646;
+        let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
+        let k_26035bd29a = h_c51b06fcd5;
         let k_263907c8af = pivot_x;
-        let k_26c68eb965 = h_a73bb161f2;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let h_a768ff056c = -(h_f4406a919f);
-        let k_271c98a8f1 = h_a768ff056c;
-        let h_5ad21e356c = h_2759aeaf32 * h_30681fcf3b;
-        let k_2734f54e12 = h_5ad21e356c;
-        let h_46800fe926 = -(h_cc670909f4);
-        let h_ffa110c420 = h_46800fe926 * h_bcaa8d1793;
-        let k_274b7ed17b = h_ffa110c420;
         let k_27a0a2f1c4 = h_36b281030b;
-        let k_27e839070d = h_e51a1950ca;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
         let k_280af17eb8 = h_0ab7e72840;
-        let k_289ca733d0 = h_b3b24ff9a0;
-        let k_289f0afcd7 = h_9ec9690cb3;
         let k_28ca603269 = h_fed14a3e65;
         let k_28ecc33d88 = h_fcc68df7f1;
         let k_290990e999 = h_6116794c7e;
-        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
-        let h_6a56e3e754 = h_806eabf549 + h_bfbc4d46c8;
-        let h_2d9d54411f = h_6a56e3e754 * ramp_mass_per_length;
-        let h_c13c21f9d5 = h_2620ba63e2 + h_2d9d54411f;
-        let h_ca27ef0442 = h_c13c21f9d5 * ramp_length;
-        let h_ca6ed1e597 = h_3bdc4465b2 + h_ca27ef0442;
-        let k_29b6447812 = h_ca6ed1e597;
+        let k_294e6363a5 = h_fc69cb6b99;
+        let k_2963e4f124 = h_0e81779363;
+        let h_5b33205e20 = h_22be2febf0 * h_4d2ab8ae1e;
+        let k_29b6447812 = h_5b33205e20;
         let k_29f3329713 = h_30681fcf3b;
-        let h_957150e347 = h_5249c27cc6 * h_fc69cb6b99;
-        let k_2a0dbdb68f = h_957150e347;
+        let k_2a0dbdb68f = h_827b024610;
+        let h_345c148df7 = -(stabilizer_mass);
         let k_2a6a576d20 = h_345c148df7;
-        let h_5b35db75db = h_401f615901 * h_920cba02cf;
-        let h_99390ee443 = h_3c5999f268 + h_5b35db75db;
-        let h_a28d2f20f4 = h_99390ee443 * ramp_length;
-        let k_2aace1f58f = h_a28d2f20f4;
-        let k_2ab1e2ea95 = h_c87338bf4c;
+        let h_d8c73dde41 = h_2a5d7c201b * h_f194c95f93;
+        let k_2aace1f58f = h_d8c73dde41;
+        let k_2ab1e2ea95 = h_abbe452a97;
         let k_2adf09b331 = ground_stiffness;
-        let k_2af38c308f = h_bb44e50df5;
+        let k_2b615467cf = h_1fe9c8964e;
         let k_2bce937c8c = h_0e81779363;
-        let k_2c49aa6c3c = h_c45b67d2c6;
         let k_2cb959a95c = h_1fee1cc90a;
-        let k_2cb9cd8aa1 = h_29f84d5c66;
+        let k_2cb9cd8aa1 = h_f9b2bf4a2a;
         let k_2ccdb88cfe = rocket_mass;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2cf5013fe1 = pivot_z;
-        let k_2cfcfd395a = h_bfd0b4d7c9;
-        let h_d33aae1fb0 = h_b568301553 * h_fc69cb6b99;
-        let k_2d024efab9 = h_d33aae1fb0;
-        let k_2d4e48a5fb = h_aead07ba1d;
+        let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
+        let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
+        let k_2d4e48a5fb = h_f9c32c44b4;
         let k_2dea4fc621 = h_4f6e71a2e4;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
         let k_2e1ca87e88 = h_f067f671f1;
-        let h_8a76dd397f = T::c(-0.6666666666666666) * h_cc4d1631c9;
-        let h_effe008421 = h_623ee67930 + h_8a76dd397f;
-        let h_554ba65f76 = h_effe008421 * ramp_length;
-        let k_2ed2b1127b = h_554ba65f76;
+        let h_62b84c1d4d = h_25dd36e71e * h_6116794c7e;
+        let k_2ed2b1127b = h_62b84c1d4d;
         let k_2ed91a8c2e = h_fc69cb6b99;
         let k_2f280a6086 = h_ed4a788427;
-        let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
-        let k_2f7b90aad1 = h_68e780515a;
         let k_2f93934ed3 = h_fc69cb6b99;
-        let k_2fcdc43b74 = rocket_mass;
-        let h_c5025466c0 = gravity * h_5a58d6506a;
-        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
-        let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
-        let h_db28912b17 = h_401f615901 * h_bbc95514b2;
-        let h_6e150a5447 = h_859cab57a1 + h_db28912b17;
-        let h_0ac525e068 = h_6e150a5447 * ramp_length;
-        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
-        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
-        let h_cc71a0df10 = h_0ac525e068 + h_ea6e4a4cea;
-        let k_30d9bc18fc = h_cc71a0df10;
-        let h_18e0db040f = h_2759aeaf32 * h_6fa570b832;
-        let k_315a308706 = h_18e0db040f;
+        let k_3042464f80 = h_14bd3e67c9;
+        let k_30d9bc18fc = h_122088ad34;
+        let h_d671d07669 = h_c2258727ec * ramp_damping;
+        let h_e89a2122ba = h_045057aaa8 * h_d671d07669;
+        let k_315a308706 = h_e89a2122ba;
         let k_316277ccee = h_0e81779363;
         let k_31778998b7 = h_c1d6640ec3;
-        let h_5d888bc937 = h_6a56e3e754 * h_89e613965b;
-        let h_9302e030c2 = h_263e4dadc7 * h_401f615901;
-        let h_2a7926f53c = h_5d888bc937 + h_9302e030c2;
-        let h_2b235988b7 = h_2a7926f53c * ramp_length;
-        let h_85753cec2d = h_07c5426bce * h_920cba02cf;
-        let h_0c4089218c = h_2b235988b7 + h_85753cec2d;
-        let k_31808eec74 = h_0c4089218c;
-        let k_31dcc76c2e = h_cc670909f4;
-        let k_323cd04cec = h_1fe9c8964e;
+        let h_d632ecebbf = h_22be2febf0 * h_5caebc85fb;
+        let k_31808eec74 = h_d632ecebbf;
         let k_324f2004c7 = h_1fe9c8964e;
-        let k_3268209571 = h_dafea70788;
-        let k_328873d9ea = h_1b40491d85;
-        let k_32b605eaf4 = h_0f3ea33ad1;
-        let k_330380ea62 = h_46800fe926;
-        let k_330ec61efb = h_91f31068eb;
+        let k_32701ad5c4 = h_fc69cb6b99;
+        let k_3273eeedf4 = h_1fe9c8964e;
+        let k_328873d9ea = h_49694d9b9c;
         let k_33259c21d6 = h_14bd3e67c9;
-        let k_333bfd77eb = h_adc827eb81;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
+        let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
         let k_3356e0aafd = h_7aa874955a;
         let k_33763013d6 = h_0e81779363;
-        let k_338bfc7629 = h_516d554b76;
+        let k_338bfc7629 = h_fa5a6f9328;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let h_502089d2c6 = gravity * h_3b5e04de96;
         let k_33e575d79f = h_502089d2c6;
         let k_33e586c05d = h_7aa874955a;
-        let k_33e8ac3e7f = h_14bd3e67c9;
         let k_33fc703f67 = support_d;
+        let k_341af84493 = h_fc69cb6b99;
+        let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
         let k_348b9293e7 = h_680523816a;
         let k_349ab16417 = h_fc69cb6b99;
-        let h_dc1a7f77cf = h_89e613965b * h_bb9fa26f7c;
-        let h_5e9d234845 = -(h_dc1a7f77cf);
-        let k_34a5f8cbaf = h_5e9d234845;
+        let h_06ce18c71f = h_6116794c7e * h_a78c525189;
+        let k_34a5f8cbaf = h_06ce18c71f;
+        let k_34c75cdfd6 = h_2d778736f7;
         let k_35a787b21e = h_9f6c29308b;
-        let k_365f6a6fbf = h_db1aaa05e5;
+        let k_36530a99fc = rocket_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
-        let h_81a90559ed = T::c(2.0) * h_1c5445e677;
-        let h_525fd7b5a4 = h_81a90559ed * h_bcaa8d1793;
-        let k_3676f9875a = h_525fd7b5a4;
         let k_36b413b4a6 = ground_damping;
-        let k_372fb6e20c = h_fc69cb6b99;
-        let h_dd6cacfd3d = gravity * h_9afa133015;
-        let k_3755bf0b4b = h_dd6cacfd3d;
+        let k_3700a64555 = h_0e81779363;
+        let h_efef0c6928 = gravity * h_114e6d5141;
+        let k_3755bf0b4b = h_efef0c6928;
         let k_3755c00b4b = h_2d9b982833;
-        let h_014b307a00 = h_eb1a2ce22f * pivot_z;
-        let h_8dd76bd7b1 = h_6ed2895a6f * pivot_z;
-        let h_e0575f3265 = h_014b307a00 + h_8dd76bd7b1;
-        let h_58ad7cac62 = h_e0575f3265 * ramp_length;
-        let k_37dd80258d = h_58ad7cac62;
+        let k_375673ee1f = h_bf42b846d7;
+        let k_37c308d35f = h_7aa874955a;
+        let h_ca4231b082 = h_0f9f6e7f34 * h_37c75d0421;
+        let k_37dd80258d = h_ca4231b082;
         let k_37e5c1d372 = h_30681fcf3b;
-        let k_38121fda3f = h_fc69cb6b99;
         let k_3847a33c15 = h_f0ab53e620;
-        let k_3943c98757 = h_fc69cb6b99;
-        let h_99d8907366 = h_a73bb161f2 * pivot_x;
-        let k_39556a28d3 = h_99d8907366;
         let h_273a18ecdb = T::c(-4.0) * ramp_modulus;
-        let h_4577eb7291 = h_273a18ecdb * h_cc670909f4;
-        let h_4051beef92 = h_4577eb7291 * ramp_damping;
-        let k_395bf6b5cb = h_4051beef92;
+        let h_fb59460e9b = h_273a18ecdb * h_d671d07669;
+        let k_395bf6b5cb = h_fb59460e9b;
         let k_396fb08904 = h_1fe9c8964e;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
         let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
         let k_397d9cce37 = h_1ce1912159;
-        let k_3982d2f238 = h_aead07ba1d;
-        let k_398d76a9a9 = h_1b769a7f72;
+        let k_3982d2f238 = h_f9c32c44b4;
         let k_39fc34877b = h_bcaa8d1793;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
         let h_04c4da379c = ground_damping * h_fb73a00bc1;
@@ -2821,388 +2494,288 @@ impl<T: Real> Prepared<T> {
         let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
         let h_c383476dc5 = ground_damping * h_0bfa205de8;
         let k_3a207900d8 = h_c383476dc5;
-        let h_ee12c7eebc = friction * gravity;
-        let h_cc9863f4d9 = -(h_ee12c7eebc);
-        let k_3a5085de2f = h_cc9863f4d9;
-        let k_3a85fcf407 = h_aead07ba1d;
+        let h_6e328098a7 = friction * h_ed4a788427;
+        let k_3a5085de2f = h_6e328098a7;
+        let k_3a85fcf407 = h_f9c32c44b4;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let k_3aebc0a07f = h_5249c27cc6;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b58506788 = h_7aa874955a;
         let h_f14d3853ae = gravity * ramp_support;
-        let h_f657835dcb = T::c(-0.6666666666666666) * h_5a58d6506a;
-        let h_0e04d5f476 = h_f14d3853ae * h_f657835dcb;
-        let h_b3beeda609 = T::c(0.3333333333333333) * gravity;
-        let h_321a636690 = h_6e8ee48e00 * h_b3beeda609;
-        let h_65bd5f5ae0 = h_0e04d5f476 + h_321a636690;
-        let h_07e53f1b47 = h_65bd5f5ae0 * ramp_length;
-        let h_d19420d069 = h_569a879325 * h_d89c2208f3;
-        let h_a5d287bd76 = h_07e53f1b47 + h_d19420d069;
-        let k_3b5ba7f90f = h_a5d287bd76;
-        let k_3c2e64d13d = h_3241eb057b;
+        let h_b29373f2bb = T::c(-4.0) * h_f14d3853ae;
+        let h_dfdd2484cc = gravity * h_6de98724e1;
+        let h_1207418c0e = h_b29373f2bb + h_dfdd2484cc;
+        let h_7bd4dafb89 = h_1207418c0e * ramp_length;
+        let h_da25e11ca6 = gravity * h_49de9da116;
+        let h_f3f1a0162a = h_7bd4dafb89 + h_da25e11ca6;
+        let h_4397018125 = h_22be2febf0 * h_f3f1a0162a;
+        let k_3b5ba7f90f = h_4397018125;
+        let k_3b71230985 = h_827b024610;
+        let k_3c0bc60c4a = h_fc69cb6b99;
+        let k_3c2e64d13d = h_07915b0ca8;
         let k_3c55874bbb = rocket_mass;
-        let h_9423262bd2 = h_0542463902 + h_c57cd3ecdd;
-        let h_241c31a2b9 = h_9423262bd2 * ramp_length;
-        let k_3c67163297 = h_241c31a2b9;
-        let h_0b92ecd7fa = h_1fee1cc90a * h_bfbc4d46c8;
-        let h_df5cb62a06 = -(h_0886cfb077);
-        let h_04cc05781a = h_0b92ecd7fa + h_df5cb62a06;
-        let h_2f37369d76 = h_04cc05781a * ramp_length;
-        let k_3c6d11f668 = h_2f37369d76;
+        let k_3c5e5b2fb1 = h_4f6e71a2e4;
+        let h_41a4f0591f = h_01fd901f6e * h_178f1a196c;
+        let k_3c67163297 = h_41a4f0591f;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_3c6d11f668 = h_f8304ce48d;
         let k_3ca3d7ece4 = h_bcaa8d1793;
-        let k_3ceec1b1ec = h_dafea70788;
-        let k_3d0b15d71b = h_dc1a7f77cf;
+        let k_3d0b15d71b = h_079fa9776a;
+        let k_3d1a72ab55 = h_1fe9c8964e;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
         let k_3da685cb19 = h_14bd3e67c9;
-        let k_3e10662d59 = h_a011336a2f;
-        let k_3e29b21251 = h_bb44e50df5;
-        let h_1112222630 = h_0672bf97c8 * ramp_mass_per_length;
-        let h_3b8f4133a8 = h_1112222630 + h_9f08fec68f;
-        let h_4168e71323 = h_3b8f4133a8 * ramp_length;
-        let h_f5f31f8339 = h_2e8fc30bb5 + h_4168e71323;
-        let k_3e45914825 = h_f5f31f8339;
+        let h_5cddc9aadd = h_00d6abf96c * h_4d2ab8ae1e;
+        let k_3e45914825 = h_5cddc9aadd;
+        let k_3ebb9b56fa = rocket_mass;
         let k_3f4152cd11 = h_fed14a3e65;
-        let k_3fa550258a = h_55a96c928a;
-        let k_3fac156c17 = h_2d778736f7;
-        let k_3fb9774a4f = h_91f31068eb;
+        let k_3fa550258a = h_f8356d6be8;
         let k_3fc68cda2c = h_e440db9e8a;
+        let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
-        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
-        let k_3feb833930 = h_4fac948ad1;
+        let k_3fdd470a88 = h_4f6e71a2e4;
+        let h_ed8e1d393f = T::c(0.5) * h_079fa9776a;
+        let k_3feb833930 = h_ed8e1d393f;
         let k_3ffbdbf94c = rocket_mass;
-        let k_3ffc632151 = h_9d109c0188;
         let k_40507d1059 = h_68e780515a;
-        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
-        let h_488e6c0f24 = h_5e4be6b92b + h_7903b7316d;
-        let h_6bc870d794 = h_488e6c0f24 * ramp_length;
-        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
-        let h_b21339d89f = h_6bc870d794 + h_df8828cab9;
-        let k_411519a67e = h_b21339d89f;
+        let h_76544d33c9 = h_22be2febf0 * h_5868c035ed;
+        let k_411519a67e = h_76544d33c9;
         let k_41872cfa58 = h_a7932e5189;
-        let k_42010c19b2 = h_b572db907b;
-        let k_420c367460 = h_bb44e50df5;
-        let h_131bb0ce7d = h_6fe3062dde * ramp_support;
-        let h_1a7fa198a0 = h_131bb0ce7d * h_adf94cd3c4;
-        let h_31c14a0c27 = T::c(-2.0) * h_1a7fa198a0;
-        let h_249c12d0cb = h_a46c279bd9 * h_bb9fa26f7c;
-        let h_15f1b6f77b = h_dcc9016816 * ramp_support;
-        let h_42bba4ea6d = h_43138696bd * ramp_length;
-        let h_199e761799 = h_15f1b6f77b + h_42bba4ea6d;
-        let h_25f4049133 = T::c(-4.0) * h_199e761799;
-        let h_715b048b50 = h_249c12d0cb + h_25f4049133 + h_5175444006 + h_a862679693;
-        let h_050099f1b3 = h_715b048b50.recip();
-        let h_d6359e83d7 = h_050099f1b3 * h_9ffefc4aa0;
-        let h_6f4795115e = T::c(2.0) * h_d6359e83d7;
-        let h_2aef3013d2 = h_31c14a0c27 + h_6f4795115e;
-        let h_6ff37ddc1d = h_2aef3013d2 * ramp_support;
-        let h_c1ac26a8d0 = h_2318376db4 * h_adf94cd3c4;
-        let h_2b2bbd6a87 = h_6ff37ddc1d + h_c1ac26a8d0;
-        let h_0e9dd1e1b7 = h_2b2bbd6a87 * h_e440db9e8a;
-        let k_420de1395d = h_0e9dd1e1b7;
-        let h_f08eb72bc7 = T::c(0.5) * h_e019385a86;
-        let h_424ad17bc0 = h_7a402b5b5c * h_f08eb72bc7;
-        let h_30d3bdfcac = h_424ad17bc0 + h_db28912b17;
-        let h_02e5cda1b7 = h_30d3bdfcac * ramp_length;
-        let k_421c9a74da = h_02e5cda1b7;
+        let k_420a789b31 = h_1fe9c8964e;
+        let h_8fea680598 = gravity * h_149cd765e5;
+        let k_421c9a74da = h_8fea680598;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42a6eb8b78 = h_bcaa8d1793;
-        let k_42cb4dd1d2 = h_46d5c14dd8;
         let k_42e18926ea = h_fcc68df7f1;
         let k_42fffe9eee = h_ed4a788427;
-        let k_4385b09649 = h_516d554b76;
+        let k_4385b09649 = h_fa5a6f9328;
         let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
+        let k_4411fc2e9d = h_68e780515a;
         let k_441ab92f9c = h_1fe9c8964e;
-        let k_442bfc4176 = h_3241eb057b;
+        let k_442bfc4176 = h_07915b0ca8;
         let k_44a1c63e79 = h_4f6e71a2e4;
         let k_44a4b0a4ad = rocket_mass;
-        let h_ce521649c0 = h_9d109c0188 * h_e440db9e8a;
-        let k_44a4b1b035 = h_ce521649c0;
         let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_cbba484488 = -(h_5ec9703597);
         let k_44e2a3c291 = h_cbba484488;
         let k_44e2a4c291 = h_a78c525189;
-        let k_455199191d = h_44799504ba;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_ca894b69da = h_0ab7e72840 + h_ea5cbe66c0;
-        let h_251b689fbe = h_ca894b69da + h_cdd4a034f8;
-        let h_a4c2a62cd3 = -(h_251b689fbe);
-        let h_24d53a69cb = h_0aad632840 + h_a4c2a62cd3;
-        let k_4568c5f441 = h_24d53a69cb;
-        let h_c64f742e45 = T::c(-4.0) * h_f4406a919f;
-        let k_45769adbf7 = h_c64f742e45;
+        let k_455199191d = h_0d65d033a4;
+        let h_c01c79368a = -(h_02fd34d3b9);
+        let k_4568c5f441 = h_c01c79368a;
+        let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
+        let h_6ae3174ffe = -(h_941a97c971);
+        let h_e50bf6c17f = h_139461169d * ramp_support;
+        let h_ccb440cb18 = h_77c8e3be9f + h_e50bf6c17f;
+        let h_8485c6d702 = h_6ae3174ffe * h_ccb440cb18;
+        let k_45ab245809 = h_8485c6d702;
+        let k_45eaf43762 = pivot_z;
         let k_4609025da6 = h_14bd3e67c9;
         let k_4611f1527b = rocket_mass;
         let k_4637c3ad6b = h_7aa874955a;
-        let h_4e58e35e44 = T::c(-0.16666666666666666) * gravity * h_6e8ee48e00;
-        let h_e1d31c6df6 = T::c(0.3333333333333333) * h_5a58d6506a;
-        let h_6d061f9707 = h_e1d31c6df6 * h_f14d3853ae;
-        let h_4174ad2fda = h_4e58e35e44 + h_6d061f9707;
-        let h_048ca3a6bb = h_4174ad2fda * ramp_length;
-        let h_fb0f021e87 = T::c(-0.25) * gravity * h_569a879325;
-        let h_941e3a902e = h_048ca3a6bb + h_fb0f021e87;
-        let k_46810f59c0 = h_941e3a902e;
+        let k_46393eabee = h_36b281030b;
+        let h_9f4085c9c1 = T::c(-0.08333333333333333) * h_a4c113b7e6;
+        let h_3b88f7e595 = h_9f4085c9c1 * h_f3f1a0162a;
+        let k_46810f59c0 = h_3b88f7e595;
         let k_468429211c = rocket_mass;
-        let k_46863341fd = h_d90faa74d8;
-        let k_46a681a144 = h_8613cbbb7f;
-        let h_95acdb5c5a = T::c(3.141592653589793) * h_7d04912891;
-        let h_d3b1193c40 = T::c(-0.001851851851851852) * h_95acdb5c5a;
+        let k_46863341fd = h_48de10cdb7;
+        let k_46d0231654 = h_1fe9c8964e;
         let h_988058fb41 = T::c(3.141592653589793) * gravity;
-        let h_01fbb276dd = h_988058fb41 * h_cc4d1631c9;
-        let h_efca6d6782 = T::c(0.000925925925925926) * h_01fbb276dd;
-        let h_02f5f631fd = h_d3b1193c40 + h_efca6d6782;
-        let h_3cb08f3dc5 = h_02f5f631fd * ramp_length;
-        let h_74cbd2aa20 = T::c(0.001388888888888889) * T::c(3.141592653589793)
-            * h_fd98d52f0c;
-        let h_13115748c6 = h_3cb08f3dc5 + h_74cbd2aa20;
-        let k_46da5e665c = h_13115748c6;
-        let k_46e5c94bb9 = h_eac9c108c1;
-        let k_4724ffc89a = h_0f3ea33ad1;
+        let h_223e3dffe5 = h_988058fb41 * h_faf6b1db63;
+        let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
+        let h_d4cd4a0c97 = h_331dda0d7b * h_f5407d007e;
+        let h_de35e31e26 = h_223e3dffe5 + h_d4cd4a0c97;
+        let h_0a7cc0c4cb = h_de35e31e26 * ramp_length;
+        let h_935830ed2d = h_49de9da116 * h_f5407d007e;
+        let h_0a1b424573 = h_0a7cc0c4cb + h_935830ed2d;
+        let h_3a3329e95e = h_0a1b424573 * h_a4c113b7e6;
+        let h_6f4168326a = T::c(0.000462962962962963) * h_3a3329e95e;
+        let k_46da5e665c = h_6f4168326a;
+        let k_46e5c94bb9 = h_86485119de;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let h_3b5988008a = h_2759aeaf32 * h_c0a22ca4b2;
-        let k_477ec8959b = h_3b5988008a;
+        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
+        let k_477ec8959b = h_d292020d06;
         let k_47a2756a64 = h_680523816a;
-        let h_54fa95d324 = h_56a407c879 * h_fc69cb6b99;
-        let k_482e464ba4 = h_54fa95d324;
-        let k_484afa74d6 = h_e5049012da;
-        let h_6c8c64e185 = T::c(0.002777777777777778) * h_f920a4a1a0;
-        let h_48f49527a4 = h_6c8c64e185 * pivot_x;
-        let h_bdd23e838f = T::c(-0.001851851851851852) * h_4672e5c9cc;
-        let h_6eda8482c9 = h_bdd23e838f * pivot_x;
-        let h_32cbd52a46 = h_48f49527a4 + h_6eda8482c9;
-        let h_f62685ce50 = h_32cbd52a46 * ramp_length;
-        let k_485a4fccb4 = h_f62685ce50;
-        let k_48c850351d = h_a27fe9562d;
+        let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
+        let k_482e464ba4 = h_97db7ce060;
+        let k_484afa74d6 = h_95cebf10d5;
+        let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
+        let h_2bdfd2c093 = h_9cf355f44e * h_f05fbbf7fd;
+        let k_485a4fccb4 = h_2bdfd2c093;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_43ac229dfc = ground_damping * h_2bd48e67af;
         let k_48d3283529 = h_43ac229dfc;
-        let h_4ccc38a181 = h_331dda0d7b * h_f4406a919f;
-        let k_490226e520 = h_4ccc38a181;
-        let k_4920df6108 = h_54fa95d324;
-        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
+        let k_4920df6108 = h_97db7ce060;
         let k_496fe928dc = h_1df1a38cfe;
         let k_49bf35fe87 = rocket_mass;
-        let k_49eb898936 = h_55a96c928a;
-        let k_4a1265d860 = h_8613cbbb7f;
-        let h_5a26bfa61f = h_1fe9c8964e * h_cc670909f4;
-        let k_4a49d439bb = h_5a26bfa61f;
-        let k_4a4bb11661 = h_46d5c14dd8;
+        let k_49e31824a5 = h_bf42b846d7;
+        let k_49eb898936 = h_f8356d6be8;
+        let k_49f4a4f6b6 = h_fc69cb6b99;
         let k_4a5901f08f = pivot_x;
         let k_4a8a767468 = h_e7c0b8a717;
-        let k_4a9a52ece6 = h_bb44e50df5;
         let k_4ab23e2514 = h_0e81779363;
         let k_4abfcdfae6 = h_0e81779363;
         let k_4ac09ea3a9 = h_0e81779363;
-        let k_4b26189766 = h_70000027aa;
-        let k_4b3c1050cf = h_db1aaa05e5;
+        let k_4b26189766 = h_e4e1dfedef;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
-        let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let k_4ba9951d21 = h_45ad47cda4;
-        let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
-        let k_4bc363dc85 = h_a4cc20df38;
+        let h_cddd5a844d = h_485af2e952 * pivot_x;
+        let k_4bc363dc85 = h_cddd5a844d;
         let k_4bd6c08d79 = h_1fee1cc90a;
-        let h_912ba138a0 = h_7aa874955a * h_b3b24ff9a0;
-        let k_4c0cf20a8c = h_912ba138a0;
+        let k_4c464fec0a = h_761aaae765;
         let k_4c55fda490 = h_14bd3e67c9;
-        let k_4c7293039a = h_a27fe9562d;
         let k_4d39c7c488 = h_36b281030b;
+        let k_4d47643868 = h_761aaae765;
         let k_4d497ffcc1 = h_967e269873;
         let k_4d4982fcc1 = support_d;
-        let k_4d689ba52c = h_182b17c001;
         let k_4d813f5f4d = h_0e81779363;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_2caf6f2167 = h_131bb0ce7d * h_c8f2554d78;
-        let h_abba920980 = T::c(8.0) * h_2caf6f2167;
-        let h_8b22e8374c = h_abba920980 * ramp_damping;
-        let h_cba07c2eee = T::c(-8.0) * h_050099f1b3;
-        let h_a799fdb868 = h_6fa570b832 * h_cba07c2eee;
-        let h_b38d5bd48c = h_8b22e8374c + h_a799fdb868;
-        let h_795195fec7 = h_b38d5bd48c * ramp_modulus;
-        let k_4d8e31e612 = h_795195fec7;
+        let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
+        let h_5b5b6c174c = h_45dd09e73e.recip();
+        let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
+        let h_878515651a = h_a87a92ea5d * h_c0a22ca4b2;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_2f576aa74f = h_878515651a * h_de87160fef;
+        let k_4d8e31e612 = h_2f576aa74f;
+        let k_4d97d6cd59 = h_761aaae765;
         let k_4dcaed4fc1 = h_c1d6640ec3;
-        let k_4de39f6dfb = h_957150e347;
-        let k_4de704b7aa = h_b2ba4986fb;
-        let k_4e0802f7cd = h_3241eb057b;
+        let k_4de39f6dfb = h_827b024610;
+        let k_4de704b7aa = h_320757b3ce;
+        let k_4e0802f7cd = h_07915b0ca8;
+        let k_4e10a6b380 = h_8485c6d702;
         let k_4e2cd504cf = h_30681fcf3b;
-        let k_4e545fdd8e = h_36b281030b;
-        let h_ab9d293b29 = h_967e269873 + support_d;
-        let k_4e5d2de537 = h_ab9d293b29;
+        let h_203ff57a59 = h_966d7a9873 + support_a;
+        let h_d3683a395c = -(h_203ff57a59);
+        let k_4e5d2de537 = h_d3683a395c;
         let k_4e828a0eea = h_761aaae765;
         let k_4ea415d476 = h_36b281030b;
-        let h_9ba844a32a = h_2a3340e359 * pivot_x;
-        let h_e639d09cbb = h_f40ceb413e * pivot_x;
-        let h_e0dffcbfbc = h_9ba844a32a + h_e639d09cbb;
-        let h_d778574dc1 = h_e0dffcbfbc * ramp_length;
-        let k_4ee2bf4931 = h_d778574dc1;
+        let k_4ecd62a7b4 = h_0e81779363;
+        let h_4690ff638e = h_4e1aaf22ac * h_f194c95f93;
+        let k_4ee2bf4931 = h_4690ff638e;
+        let k_4ee3a65f19 = h_1fe9c8964e;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
-        let k_4f37919e8a = h_6ed93613c2;
-        let k_4f569ac451 = h_2c09b119c4;
+        let k_4f37919e8a = h_9525088a27;
         let k_4f6ca06adf = h_14bd3e67c9;
-        let h_465d8c5b4e = h_323526d01c * h_920cba02cf;
-        let h_7eb703adda = h_465d8c5b4e + h_85753cec2d;
-        let h_bd865abe56 = h_7eb703adda * ramp_length;
-        let k_4f9105feed = h_bd865abe56;
+        let h_6a509fe0a2 = h_2a5d7c201b * h_37c75d0421;
+        let k_4f9105feed = h_6a509fe0a2;
         let k_4fa2a52961 = h_3b5e04de96;
-        let h_01d9d467d4 = h_7ada67f343 * pivot_x;
-        let h_6b3c9cd455 = h_e8350fd614 * pivot_x;
-        let h_50188eb728 = h_01d9d467d4 + h_6b3c9cd455;
-        let h_f02dace476 = h_50188eb728 * ramp_length;
-        let k_4fc1ab325d = h_f02dace476;
+        let k_4fa845a6b4 = h_1fe9c8964e;
+        let h_7878ce3508 = h_f05fbbf7fd * h_f380db3b39;
+        let k_4fc1ab325d = h_7878ce3508;
         let k_5016e89cae = rocket_mass;
+        let k_50447b1f1b = rocket_mass;
         let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
         let k_50577989c3 = h_58b8d9c32e;
         let k_505db2a7d1 = h_4f6e71a2e4;
-        let k_5064d98256 = h_e1c5c121c5;
-        let h_3caa6ac50d = T::c(0.003703703703703704) * h_4672e5c9cc * pivot_z;
-        let h_d891f2bf01 = T::c(-0.005555555555555556) * h_f920a4a1a0 * pivot_z;
-        let h_fbc52da75e = h_3caa6ac50d + h_d891f2bf01;
-        let h_4223670105 = h_fbc52da75e * ramp_length;
-        let k_507ba9f226 = h_4223670105;
-        let k_50812c3012 = h_bb44e50df5;
+        let h_c62ee47af7 = T::c(0.001851851851851852) * h_b2fb01256c * h_f7fd6ec115;
+        let k_507ba9f226 = h_c62ee47af7;
         let k_50953112eb = h_36b281030b;
-        let k_50a048898c = h_6ed93613c2;
-        let k_50c03905fd = h_1fe9c8964e;
-        let k_50c0edec9c = h_a011336a2f;
+        let k_50a048898c = h_9525088a27;
         let k_50c4406edd = h_7aa874955a;
         let k_50d3e527a5 = h_0e81779363;
-        let h_9c52d2050b = h_4f6e71a2e4 * h_cc670909f4;
-        let k_50e28765e2 = h_9c52d2050b;
         let h_8925896125 = T::c(-2.0) * girder_arm;
         let h_f885d47945 = girder_stiffness * h_8925896125;
         let k_50e36b2de4 = h_f885d47945;
-        let k_51059c8b6a = h_e1c5c121c5;
-        let h_92204681df = h_91f31068eb * h_fc69cb6b99;
-        let k_51522a421f = h_92204681df;
-        let h_b08016894e = gravity * h_e08c11fe4c;
+        let k_51059c8b6a = h_82818e4610;
+        let k_512f03ca7c = h_1fe9c8964e;
         let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
-        let h_d38856f56c = h_80f4b1769f + h_8bf1641a10;
-        let h_2c9ad2b44b = h_b08016894e + h_d38856f56c;
-        let k_5183c758dd = h_2c9ad2b44b;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_9eb954c0ca = chassis_mass + riding_mass;
-        let h_187c163f43 = h_77872a87cf + h_9eb954c0ca;
-        let h_2a1328d3cf = h_15baeaf1c7 + h_187c163f43;
-        let h_8f8617b90a = gravity * h_2a1328d3cf;
+        let h_cc6fa2e73c = gravity * h_58f74e0e2c;
+        let h_4a2c720e93 = h_80f4b1769f + h_8bf1641a10 + h_cc6fa2e73c;
+        let k_5183c758dd = h_4a2c720e93;
         let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
-        let h_f97ce3b105 = h_8f8617b90a + h_9ce77a9969;
-        let k_5183c858dd = h_f97ce3b105;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
+        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
+        let h_556fc126fb = h_5014c7988d + riding_mass;
+        let h_b9b9bf9313 = gravity * h_556fc126fb;
+        let h_2cbc6cbeb4 = h_9ce77a9969 + h_b9b9bf9313;
+        let k_5183c858dd = h_2cbc6cbeb4;
         let k_5195d895df = h_fc69cb6b99;
-        let k_519ee5e0a1 = h_e51a1950ca;
-        let k_51b13ec9ed = h_6ed93613c2;
-        let h_9e9c6b6f52 = T::c(4.0) * h_0f3ea33ad1;
-        let k_5222c645dc = h_9e9c6b6f52;
-        let k_52332b4ea9 = h_1fe9c8964e;
-        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
-        let k_52a25929f8 = h_a6ae022208;
-        let h_a1ed477516 = T::c(-2.0) * h_1c5445e677;
-        let k_52aa43ce14 = h_a1ed477516;
+        let k_51b13ec9ed = h_9525088a27;
+        let k_51ce0931c4 = h_1fe9c8964e;
+        let k_51deb77c3b = h_0e81779363;
         let k_532ca8ebcf = rocket_mass;
-        let k_53c5105dca = h_f4406a919f;
+        let k_5330672101 = h_bf42b846d7;
         let k_53cfebd969 = h_8cf89c6b89;
-        let k_53efa68c35 = h_6ed93613c2;
-        let k_53f1ceeaa7 = rocket_mass;
-        let k_547991157d = h_1fe9c8964e;
+        let k_53efa68c35 = h_9525088a27;
+        let k_543a5709f6 = h_1fe9c8964e;
+        let k_544096987a = h_1fe9c8964e;
         let k_548c054504 = h_5249c27cc6;
         let k_5496aa322f = h_e7c0b8a717;
         let k_54b0ad65d6 = h_0e81779363;
-        let k_54fef2ecb0 = h_182b17c001;
-        let h_4469b5f0b1 = T::c(1.3333333333333333) * h_566d619056;
-        let h_80ddc3739e = T::c(-1.3333333333333333) * h_2318376db4;
-        let h_38e277906a = h_4469b5f0b1 + h_80ddc3739e;
-        let h_3a19b01dad = h_38e277906a * h_9dcd04426b;
-        let h_1eb153e631 = T::c(-3.3333333333333335) * h_566d619056;
-        let h_f1b5c0a7ac = h_1eb153e631 + h_2318376db4;
-        let h_2b76e13d87 = h_f1b5c0a7ac * ramp_mass_per_length;
-        let h_1058768c03 = h_1fee1cc90a * h_f73a476528;
-        let h_9aa1f6864f = T::c(-0.8) * h_1058768c03;
-        let h_ba3e5d13fe = T::c(2.8) * h_950d4fe1e3;
-        let h_edefba0c51 = h_9aa1f6864f + h_ba3e5d13fe;
-        let h_5be855a50b = h_edefba0c51 * ramp_length;
-        let h_fb06bd4818 = h_2b76e13d87 + h_5be855a50b;
-        let h_bc650909d1 = h_fb06bd4818 * ramp_length;
-        let h_2230e9f9fd = h_3a19b01dad + h_bc650909d1;
-        let h_f31337032c = h_2230e9f9fd * ramp_length;
-        let k_551002d3be = h_f31337032c;
-        let h_22d9ebb688 = T::c(2.0) * h_1b769a7f72;
-        let k_55219798e3 = h_22d9ebb688;
+        let k_54f2d0651d = h_0e81779363;
+        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
+        let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
+        let h_b860279f08 = h_16bb0c2146 * h_f477800bd7;
+        let h_4ac1a67322 = h_b860279f08 * h_bb9fa26f7c;
+        let h_2a484183a0 = T::c(0.06666666666666667) * h_4ac1a67322;
+        let k_551002d3be = h_2a484183a0;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55665cba2f = h_b8d270cff5;
-        let k_55818fb105 = h_bd865abe56;
-        let k_55c46a9255 = h_00af2a13a6;
-        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
-        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
-        let k_55dc07728d = h_e48d826f7f;
-        let h_136ca9c458 = h_81a90559ed * h_e440db9e8a;
-        let k_55f2c0d455 = h_136ca9c458;
-        let k_561f396abd = h_44799504ba;
-        let h_06cccdc4a3 = T::c(3.3333333333333335) * h_566d619056;
-        let h_e446ea7c26 = T::c(-1.2) * h_2318376db4;
-        let h_59a72fcdf0 = h_06cccdc4a3 + h_e446ea7c26;
-        let h_8892a64c8b = h_59a72fcdf0 * ramp_mass_per_length;
-        let h_3453c0c52b = T::c(-2.8) * h_950d4fe1e3;
-        let h_9f9960ec05 = T::c(0.8) * h_1058768c03;
-        let h_90515bf633 = h_3453c0c52b + h_9f9960ec05;
-        let h_cf5d0c3564 = h_90515bf633 * ramp_length;
-        let h_228edeac53 = h_8892a64c8b + h_cf5d0c3564;
-        let h_5e5b8b1c81 = h_228edeac53 * ramp_length;
-        let h_106ba33f36 = T::c(-1.3333333333333333) * h_566d619056;
-        let h_a8579a599b = T::c(2.0) * h_2318376db4;
-        let h_59dbda6048 = h_106ba33f36 + h_a8579a599b;
-        let h_f4cb610be0 = h_59dbda6048 * h_9dcd04426b;
-        let h_a8f82b3a14 = h_5e5b8b1c81 + h_f4cb610be0;
-        let h_a7c139f9c5 = h_a8f82b3a14 * ramp_length;
-        let h_0696a02ee2 = h_a7c139f9c5 + h_dc74f56687;
-        let k_5667732957 = h_0696a02ee2;
+        let k_55818fb105 = h_6a509fe0a2;
+        let k_55b1f1be52 = h_4f6e71a2e4;
+        let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
+        let k_55dc07728d = h_a3a3ed8668;
+        let k_561f396abd = h_0d65d033a4;
+        let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
+        let h_b45a5b056e = h_215294c4c8 + h_2342d09f3c;
+        let h_0a2037aee7 = h_b45a5b056e * ramp_length;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_b97a5fb118 = h_0a2037aee7 + h_494744d5a6;
+        let h_1fc84f2b8c = h_b97a5fb118 * ramp_length;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_d72a05efe1 = T::c(5.0) * h_43138696bd * ramp_mass_per_length;
+        let h_5538f481f3 = h_1fc84f2b8c + h_d72a05efe1;
+        let h_ce5a79d32c = h_16bb0c2146 * h_5538f481f3;
+        let h_6b6c7b45f4 = T::c(-0.13333333333333333) * h_ce5a79d32c;
+        let k_5667732957 = h_6b6c7b45f4;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a7679c41 = h_0e81779363;
-        let k_56ac7bc82f = h_db1aaa05e5;
-        let k_56da3c9c18 = h_67e0708749;
+        let k_56da3c9c18 = h_7a2c43c0b8;
         let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
         let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
         let h_60bafea0a7 = -(h_84b80ae7c3);
         let k_56fc74ab82 = h_60bafea0a7;
         let h_741c1fcbe4 = -(h_89e613965b);
         let k_56fc75ab82 = h_741c1fcbe4;
-        let h_887b70bc53 = T::c(-0.25) * h_cc4d1631c9;
-        let h_72fc5dfa4e = T::c(0.75) * h_6a512a8187;
-        let h_ace9de2ed3 = T::c(0.3333333333333333) * h_106a37ce01;
-        let h_f5dda221ab = h_72fc5dfa4e + h_ace9de2ed3;
-        let h_c022033485 = h_f5dda221ab * ramp_mass_per_length;
-        let h_a6bd3b21bc = h_887b70bc53 + h_c022033485;
-        let h_9f02044abd = h_a6bd3b21bc * ramp_length;
-        let h_af055fc3e1 = h_768825418a * h_9dcd04426b;
-        let h_05e4966cf3 = h_9f02044abd + h_af055fc3e1;
-        let h_55b216d0d5 = h_05e4966cf3 * ramp_length;
-        let k_56fc76ab82 = h_55b216d0d5;
+        let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
+        let h_776136fbc7 = h_13fd4e017b + h_9b8fcf6c6a;
+        let h_a2e5f3b451 = h_776136fbc7 * ramp_length;
+        let h_fdd158631a = T::c(8.0) * h_b04482ee9e;
+        let h_13b757e613 = h_a2e5f3b451 + h_fdd158631a;
+        let h_2ff981f549 = T::c(0.08333333333333333) * h_13b757e613 * h_da1cccaed5;
+        let k_56fc76ab82 = h_2ff981f549;
         let k_5702408fe1 = rocket_mass;
-        let k_571b4f93d3 = h_cc9863f4d9;
-        let h_766ffd30eb = h_a7932e5189 * h_f4406a919f;
-        let k_5739593b70 = h_766ffd30eb;
-        let k_57504a3de8 = h_8c4b9b2122;
-        let k_5884a28f8a = h_a78c525189;
-        let k_58bf854d3f = h_3241eb057b;
-        let k_594260b36c = h_bfd0b4d7c9;
+        let k_571b4f93d3 = h_6e328098a7;
+        let k_5735f342f9 = rocket_mass;
+        let k_579e22fcdc = rocket_mass;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_f8cda963ac = h_8848f41800 * h_cbbe44997f;
+        let k_57c56a38a2 = h_f8cda963ac;
+        let k_58491316af = h_1fe9c8964e;
+        let k_58bf854d3f = h_07915b0ca8;
+        let k_5926f55465 = h_fc69cb6b99;
         let k_5947e29709 = h_7aa874955a;
+        let k_595f39f865 = h_1fe9c8964e;
         let k_596914b3ce = h_4f6e71a2e4;
-        let k_59a5753b30 = h_67a12590b9;
         let k_5a12e65e2e = h_7aa874955a;
-        let k_5a1e5410cc = h_909519fddd;
+        let k_5a1e5410cc = h_6d6fef74a3;
         let k_5a355819eb = h_a78c525189;
-        let k_5a449d7d1f = h_3241eb057b;
-        let k_5a552d53a1 = h_91f31068eb;
+        let k_5a449d7d1f = h_07915b0ca8;
         let h_513145bb64 = -(h_77c7027acc);
         let k_5a80e1380f = h_513145bb64;
         let h_9bbe20fdc1 = -(h_757b781cd7);
@@ -3210,107 +2783,59 @@ impl<T: Real> Prepared<T> {
         let k_5a8a309796 = h_761aaae765;
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5aaf9be3ef = h_1fe9c8964e;
-        let k_5ac37c3d00 = h_b09d7e2c1f;
-        let k_5ae6e86557 = h_b21339d89f;
+        let k_5ac37c3d00 = h_7c57e923e4;
+        let k_5ae6e86557 = h_76544d33c9;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_0b22b51638 = gravity * turret_x;
         let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
-        let k_5b124e3302 = h_a768ff056c;
-        let k_5b2b7c01ca = h_e1c5c121c5;
-        let k_5b6d525101 = h_2c09b119c4;
+        let k_5b0cdd82f3 = h_827b024610;
         let k_5b6fdb91ca = h_2d778736f7;
-        let k_5b818a76e3 = h_a011336a2f;
         let k_5b841c04a6 = h_7aa874955a;
-        let h_01fa250994 = T::c(-0.5) * h_e019385a86;
-        let h_21cd65b245 = h_01fa250994 * h_475b0c0bd9;
-        let h_2c1b52d323 = h_21cd65b245 + h_77e3bd9555;
-        let h_f38de19e71 = h_2c1b52d323 * ramp_length;
-        let k_5b9a5e363e = h_f38de19e71;
+        let h_e09904d166 = h_00d6abf96c * h_07988d776a;
+        let k_5b9a5e363e = h_e09904d166;
+        let k_5be02cf540 = rocket_mass;
         let k_5c3ad8745b = h_14bd3e67c9;
         let k_5c4792aca9 = h_0e81779363;
         let k_5c6bc200a7 = h_1fe9c8964e;
-        let k_5c6da56916 = h_adc827eb81;
+        let k_5c6da56916 = h_002ca46d64;
         let k_5cd3e4b617 = h_ed4a788427;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d5b169e55 = pivot_z;
-        let h_63888e0620 = T::c(3.141592653589793) * T::c(-0.002777777777777778);
-        let h_9195fee42d = h_63888e0620 * h_e440db9e8a;
-        let k_5d716373a6 = h_9195fee42d;
-        let h_39da8f2f79 = h_6c8c64e185 + h_bdd23e838f;
-        let h_676604f91c = h_39da8f2f79 * ramp_length;
-        let k_5dcaf13574 = h_676604f91c;
-        let h_459b9267df = T::c(-0.3333333333333333) * h_623ee67930;
-        let h_a79f344ea8 = T::c(0.25) * h_cc4d1631c9;
-        let h_18cf2e9af2 = h_459b9267df + h_a79f344ea8;
-        let h_b400d9964f = h_18cf2e9af2 * h_bb9fa26f7c;
-        let k_5de0c2a633 = h_b400d9964f;
-        let h_fd8352fdf0 = T::c(0.6666666666666666) * h_566d619056;
-        let h_e7bb214764 = h_fd8352fdf0 + h_ff15fe5f97;
-        let h_df19e651f6 = h_9dcd04426b * h_e7bb214764;
-        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
-        let h_a57898cba4 = T::c(-1.6666666666666667) * h_566d619056;
-        let h_b02987b0e5 = h_6f72b0dcec + h_a57898cba4;
-        let h_bf69027e73 = h_b02987b0e5 * ramp_mass_per_length;
-        let h_0b480c4719 = T::c(1.4) * h_950d4fe1e3;
-        let h_63108b5d3c = T::c(-0.4) * h_1058768c03;
-        let h_6f72c5f78e = h_0b480c4719 + h_63108b5d3c;
-        let h_f888c16a03 = h_6f72c5f78e * ramp_length;
-        let h_a103710eb3 = h_bf69027e73 + h_f888c16a03;
-        let h_f41c7d51bb = h_a103710eb3 * ramp_length;
-        let h_edfc18a633 = h_df19e651f6 + h_f41c7d51bb;
-        let h_a684917eaf = h_edfc18a633 * ramp_length;
-        let k_5de0c4a633 = h_a684917eaf;
-        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
-        let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
-        let h_0dd8828e53 = h_9b39a27782 * ramp_length;
-        let h_95c7683228 = T::c(0.3333333333333333) * h_4745e80606;
-        let h_debe26de14 = h_0dd8828e53 + h_95c7683228;
-        let h_af15d384ad = h_debe26de14 * ramp_length;
-        let k_5debd67161 = h_af15d384ad;
-        let k_5e2078b98f = h_516d554b76;
+        let h_2af9a8ddbd = h_ad72cd9084 * h_ee12c7eebc;
+        let h_16c5dcc0aa = T::c(-0.002777777777777778) * h_2af9a8ddbd;
+        let k_5d716373a6 = h_16c5dcc0aa;
+        let h_c7ed5ae061 = h_9cf355f44e * h_f57905530d;
+        let k_5dcaf13574 = h_c7ed5ae061;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_0c6287b0c1 = h_9f4085c9c1 * h_dcc9016816 * ramp_mass_per_length;
+        let k_5de0c2a633 = h_0c6287b0c1;
+        let h_e0b5535004 = T::c(0.03333333333333333) * h_4ac1a67322;
+        let k_5de0c4a633 = h_e0b5535004;
+        let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
+        let k_5debd67161 = h_a31b5c3f1c;
+        let k_5e2078b98f = h_fa5a6f9328;
         let k_5e27398f0c = pivot_x;
-        let k_5e656c378b = h_3241eb057b;
+        let k_5e4eec0a66 = h_0e81779363;
+        let k_5e656c378b = h_07915b0ca8;
         let k_5ef280ec5c = h_7aa874955a;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f3bd96891 = h_e7c0b8a717;
-        let k_5f4c3063c9 = h_182b17c001;
+        let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f68f87ad4 = h_4f6e71a2e4;
-        let k_6019365588 = h_92204681df;
-        let h_0e446b97ac = T::c(-1.3333333333333333) * h_1a7fa198a0;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_8af88f07e6 = h_2318376db4 * h_d16e7331ff;
-        let h_dac2f3a17f = h_8af88f07e6 + h_d6359e83d7;
-        let h_0ed00a7018 = T::c(1.3333333333333333) * h_dac2f3a17f;
-        let h_55a090dc8a = h_0e446b97ac + h_0ed00a7018;
-        let h_3b2c8507db = h_55a090dc8a * h_e440db9e8a;
-        let k_602cff8a5c = h_3b2c8507db;
+        let k_5fed8347fd = h_0e81779363;
         let k_604cf55790 = h_f32cd54148;
-        let k_60d42db0e5 = h_4927dce37d;
-        let h_9bafe113a0 = friction * h_77c8e3be9f;
-        let h_3fb08f99f7 = h_9bafe113a0 * h_bcaa8d1793;
-        let h_d3edaa64d5 = -(h_1a7fa198a0);
-        let h_fa7abc73ea = h_d3edaa64d5 + h_dac2f3a17f;
-        let h_83bee5dea9 = h_3fb08f99f7 * h_fa7abc73ea;
-        let k_60dc2ef0e8 = h_83bee5dea9;
-        let k_60e5ca7a14 = h_0c1b6eafdb;
-        let k_6101436daa = h_0f3ea33ad1;
-        let k_61442237d6 = h_0e81779363;
-        let k_6146953c6b = h_1fe9c8964e;
+        let k_6079034c78 = h_761aaae765;
+        let k_60d42db0e5 = h_07988d776a;
+        let k_60e5ca7a14 = h_07539831b3;
         let k_61767d7a8e = h_a7932e5189;
-        let k_61d2568a55 = h_a7234feeec;
-        let k_62028b53d4 = h_d7f530b1f0;
-        let h_615397b381 = h_bb9fa26f7c * pivot_x;
-        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
-        let h_ae146feff6 = h_615397b381 * h_a34c409534;
-        let h_414031f658 = T::c(-0.005555555555555556) * h_ae146feff6;
-        let k_62092a7191 = h_414031f658;
-        let h_cb9105104f = h_a78c525189 * h_f4406a919f;
-        let k_6214a06887 = h_cb9105104f;
+        let k_61d2568a55 = h_700148e033;
+        let k_62028b53d4 = h_38915d8dc2;
+        let h_a0148fda52 = h_0cf30d6157 * h_6116794c7e;
+        let h_9f02174d0c = T::c(-0.005555555555555556) * h_a0148fda52;
+        let k_62092a7191 = h_9f02174d0c;
         let k_6222e556cd = h_bcaa8d1793;
         let h_eae546725c = h_2bd48e67af * stabilizer_mass;
         let k_625f8f21c0 = h_eae546725c;
@@ -3320,307 +2845,248 @@ impl<T: Real> Prepared<T> {
         let k_62aba417d1 = h_fbc7554c3c;
         let h_5674751183 = h_ed4a788427 * pivot_x;
         let k_62fa71db5f = h_5674751183;
-        let h_de2660368f = h_187c163f43 + h_245f147e9a;
-        let h_3c0b645105 = -(h_de2660368f);
         let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_aa39b7a4b8 = h_3c0b645105 + h_42d3ff96dd;
-        let k_63007344cc = h_aa39b7a4b8;
-        let k_634767a432 = h_957150e347;
-        let k_6359dcd9f7 = h_bd865abe56;
-        let k_63904988c2 = h_a73bb161f2;
+        let h_1dcbdce02b = chassis_mass + h_77872a87cf + h_e41728780e;
+        let h_6735c3c890 = -(h_1dcbdce02b);
+        let h_ccd5d68ec4 = h_42d3ff96dd + h_6735c3c890;
+        let k_63007344cc = h_ccd5d68ec4;
+        let k_6355159a8c = h_fc69cb6b99;
+        let k_6359dcd9f7 = h_6a509fe0a2;
         let k_63a169ad25 = h_2d778736f7;
         let k_63ac459b54 = h_0e81779363;
-        let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_640ebbeea6 = h_f333e14148;
-        let k_642547e2fc = h_0e81779363;
         let k_6428064f87 = h_4f6e71a2e4;
-        let k_64316a0cea = h_761aaae765;
         let k_647fc1412d = h_fcc68df7f1;
         let k_648a09f49c = h_1fe9c8964e;
+        let k_648bc8cf2c = h_fc69cb6b99;
         let k_64b181511c = h_5249c27cc6;
         let k_64db83b73c = h_36b281030b;
+        let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
-        let k_653ccd170e = h_b3b24ff9a0;
         let k_655b6214b4 = rocket_mass;
         let k_65840a01ef = h_e7c0b8a717;
-        let k_65a0dd5a56 = h_d90faa74d8;
+        let k_65a0dd5a56 = h_48de10cdb7;
         let k_65aaffecdd = h_50ff316469;
+        let k_65bae96618 = h_1fe9c8964e;
         let k_65ef75ff43 = h_14bd3e67c9;
-        let k_661ee933e6 = h_1fe9c8964e;
-        let k_6682e71a96 = h_a73bb161f2;
-        let k_66dc843ec3 = h_dafea70788;
         let k_67100fb6ea = rocket_mass;
-        let k_672b28d3ba = h_5a41fe0741;
+        let k_672b28d3ba = h_02fd34d3b9;
+        let h_bbc8d1d173 = h_16bb0c2146 * h_9ffefc4aa0 * h_a272403f70;
+        let k_6733ea8ba6 = h_bbc8d1d173;
+        let k_679065762a = h_e7c0b8a717;
+        let k_6795ad9df9 = h_0e81779363;
         let k_67c373c40b = h_9f6c29308b;
         let k_67c864ff86 = h_0e81779363;
-        let k_681275d93a = h_5ad21e356c;
         let k_6875f629f4 = h_30681fcf3b;
-        let k_6878792100 = h_1fe9c8964e;
-        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
-        let h_8f1293267a = T::c(-0.5) * h_566d619056;
-        let h_8153e15db7 = h_165638748c + h_8f1293267a;
-        let h_5d982bef99 = h_8153e15db7 * h_8dbed87d34;
-        let h_7f9f20a3fb = h_1058768c03 * h_b3beeda609;
-        let h_ec376a7920 = h_950d4fe1e3 * h_ed4a788427;
-        let h_73a5f78280 = h_7f9f20a3fb + h_ec376a7920;
-        let h_00aa1676a9 = h_73a5f78280 * ramp_length;
-        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
-        let h_974084af25 = T::c(1.1666666666666667) * h_566d619056;
-        let h_9796e7fb0b = h_82e059cd1e + h_974084af25;
-        let h_7f48614fa0 = h_7a402b5b5c * h_9796e7fb0b;
-        let h_7371cf2ea8 = h_00aa1676a9 + h_7f48614fa0;
-        let h_c88c99d1f4 = h_7371cf2ea8 * ramp_length;
-        let h_d162771c29 = h_5d982bef99 + h_c88c99d1f4;
-        let k_688fb4ae0a = h_d162771c29;
+        let h_56ee95ffaa = T::c(-0.16666666666666666) * h_c657824129;
+        let k_688fb4ae0a = h_56ee95ffaa;
         let k_68b91417ff = h_14bd3e67c9;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_6397e55ecf = T::c(0.6) * h_2318376db4;
-        let h_5d2112b62c = h_6397e55ecf + h_a57898cba4;
-        let h_413101d8aa = h_5d2112b62c * ramp_mass_per_length;
-        let h_1764ffab32 = h_413101d8aa + h_f888c16a03;
-        let h_aa774c838d = h_1764ffab32 * ramp_length;
-        let h_bb665056db = -(h_2318376db4);
-        let h_47264df944 = h_bb665056db + h_fd8352fdf0;
-        let h_c1e3547c1a = h_47264df944 * h_9dcd04426b;
-        let h_ad62d9eba7 = h_aa774c838d + h_c1e3547c1a;
-        let h_9b26c4546b = h_ad62d9eba7 * ramp_length;
-        let h_46f6d1a4c6 = h_95c7683228 + h_9b26c4546b;
-        let k_6900000370 = h_46f6d1a4c6;
+        let h_6b3c032769 = T::c(0.06666666666666667) * h_ce5a79d32c;
+        let k_6900000370 = h_6b3c032769;
+        let k_69084496f0 = h_1fe9c8964e;
         let k_690a8531f9 = h_a103bf06df;
-        let h_16e5120f34 = T::c(-2.6666666666666665) * h_1a7fa198a0;
-        let h_4229d3464f = T::c(2.6666666666666665) * h_dac2f3a17f;
-        let h_4431eccae1 = h_16e5120f34 + h_4229d3464f;
-        let h_981567642f = h_4431eccae1 * h_e440db9e8a;
-        let k_690c78b2d7 = h_981567642f;
-        let h_f0429509e8 = h_f4406a919f * pivot_z;
-        let h_8ad81a5582 = T::c(4.0) * h_f0429509e8;
-        let k_6938f1d24c = h_8ad81a5582;
+        let k_69865e739b = h_761aaae765;
         let k_699eb9280e = h_7aa874955a;
-        let k_6a4e079fde = h_bb44e50df5;
+        let k_69c3d7dab4 = h_82818e4610;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_46a97a4668 = h_bb9fa26f7c + h_ccb440cb18;
+        let h_8446ce24de = h_46a97a4668.recip();
+        let h_6aa64b5f4a = h_8446ce24de * h_9ffefc4aa0;
+        let h_dcab1e5d67 = h_23c00a2b54 + h_6aa64b5f4a;
+        let h_e86060a0da = T::c(-2.0) * h_dcab1e5d67;
+        let k_6a325ff932 = h_e86060a0da;
         let k_6ab423dceb = h_0e81779363;
-        let k_6ad68f5eb8 = h_a6ae022208;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
+        let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
+        let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6adc632f4e = h_761aaae765;
-        let k_6ae71d4864 = h_0e81779363;
+        let k_6aeef0126d = h_7aa874955a;
+        let k_6ba11d5a3c = h_1fe9c8964e;
         let k_6ba578bd70 = h_4f6e71a2e4;
-        let k_6ba99c3cee = h_1b40491d85;
+        let k_6ba99c3cee = h_49694d9b9c;
         let k_6bc39d48ad = h_a78c525189;
-        let k_6c150237ae = h_0d934d34cd;
+        let k_6c150237ae = h_6c27192ff3;
         let k_6c1df52d74 = h_1fe9c8964e;
         let h_19e77c46ad = h_a78c525189 * ramp_length;
         let k_6c8153b728 = h_19e77c46ad;
-        let h_9db5d8d162 = T::c(-0.3333333333333333) * h_bb9fa26f7c;
-        let h_bb2c4123c7 = h_9db5d8d162 + h_cbba484488;
-        let h_4331ee4a73 = h_bb2c4123c7 * ramp_length;
-        let k_6c8154b728 = h_4331ee4a73;
-        let k_6c8156b728 = h_6441c581fd;
+        let h_4cda444675 = T::c(3.0) * h_5ec9703597;
+        let h_8dcca8de99 = h_4cda444675 + h_bb9fa26f7c;
+        let h_0f1650c70a = T::c(-0.3333333333333333) * h_8dcca8de99 * ramp_length;
+        let k_6c8154b728 = h_0f1650c70a;
+        let k_6c8156b728 = h_c67e329c07;
         let k_6c83aff199 = h_64a3138809;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
-        let k_6ca363f31a = h_3241eb057b;
+        let k_6ca363f31a = h_07915b0ca8;
         let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
         let k_6caee44132 = h_84a11e5f05;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
-        let h_70548e8227 = h_323526d01c * h_e8ad164f10;
-        let h_a79b399ab2 = h_07c5426bce * h_e8ad164f10;
-        let h_9c2c62ac9b = h_70548e8227 + h_a79b399ab2;
-        let h_476bd724c0 = h_9c2c62ac9b * ramp_length;
-        let k_6d608cfb59 = h_476bd724c0;
-        let k_6e08f70ed0 = h_2c09b119c4;
+        let h_b61587713f = h_37c75d0421 * h_eb699e3f39;
+        let k_6d608cfb59 = h_b61587713f;
+        let k_6df68b5eb4 = rocket_mass;
+        let k_6e053c874c = h_0d65d033a4;
         let k_6e20c9869a = pivot_z;
-        let k_6e2de81307 = h_1fe9c8964e;
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
-        let k_6e698ae492 = h_d33aae1fb0;
         let k_6e9060818a = pivot_z;
-        let k_6ec4627d78 = h_f02dace476;
+        let k_6ec4627d78 = h_7878ce3508;
         let k_6ee2bf789c = h_0e81779363;
-        let k_6f37169f8c = h_ce86239625;
-        let k_6f666718a3 = h_0f3ea33ad1;
-        let h_e97c5e7134 = h_45ad47cda4 * h_f4406a919f;
-        let k_6faa67d3a9 = h_e97c5e7134;
-        let k_70269c0525 = h_cc71a0df10;
+        let k_6f13454894 = h_e7c0b8a717;
+        let k_6f37169f8c = h_c02b9b7745;
+        let k_6fa8ffa98e = h_9f6c29308b;
+        let k_70269c0525 = h_122088ad34;
         let k_702a22bc6d = h_9f6c29308b;
-        let h_f815d85054 = h_273a18ecdb * h_68700570cd;
-        let k_70630e9c88 = h_f815d85054;
-        let h_28b00cac10 = T::c(-8.0) * h_46d5c14dd8;
-        let k_7089d39087 = h_28b00cac10;
+        let h_4909537e38 = h_d292020d06 * ramp_damping;
+        let k_70630e9c88 = h_4909537e38;
         let k_709ff636ba = pivot_x;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c6ce0a64 = rocket_mass;
-        let k_70cfd4c719 = h_4577eb7291;
+        let h_3ef694a06a = h_273a18ecdb * h_c2258727ec;
+        let k_70cfd4c719 = h_3ef694a06a;
         let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
         let k_710bdd553b = h_f3c8361ba7;
-        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
-        let h_1a9ed7bedc = h_3e90b964c2 * h_cc670909f4;
-        let k_715e1f4d7b = h_1a9ed7bedc;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
-        let k_717ebeb240 = h_b3b24ff9a0;
-        let h_f03b9909e8 = h_f4406a919f * pivot_x;
-        let k_71bfb5d3f2 = h_f03b9909e8;
+        let k_715f672e7e = h_36b281030b;
         let k_71d823114c = h_1fe9c8964e;
-        let k_7248152905 = h_a28d2f20f4;
-        let k_7260287d3b = h_14bd3e67c9;
-        let k_726c3dafea = h_e48d826f7f;
+        let k_7248152905 = h_d8c73dde41;
+        let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
-        let h_f49f5aaeeb = h_bcaa8d1793 * h_cf148cfa2d;
-        let k_72e2f26bbf = h_f49f5aaeeb;
-        let h_9a1108363e = T::c(-4.0) * h_f0429509e8;
-        let k_73268c0b61 = h_9a1108363e;
+        let k_728035264e = h_f333e14148;
+        let k_72bfce801d = h_1fe9c8964e;
+        let k_72cef182ed = h_761aaae765;
+        let k_732e11a0ec = h_1fe9c8964e;
+        let k_735481e73e = h_1fe9c8964e;
         let k_73b29c1a46 = h_761aaae765;
-        let h_23a6e1b543 = h_01fa250994 * h_89e613965b;
-        let h_614a699871 = h_23a6e1b543 + h_d1fcfa4312;
-        let h_7f6aed3668 = h_614a699871 * ramp_length;
-        let k_741ffa8a45 = h_7f6aed3668;
-        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
-        let k_745805888e = h_66bb09a098;
-        let k_748434298a = h_2774337ed5;
+        let k_73fd8765b8 = rocket_mass;
+        let h_ee58176f7c = h_00d6abf96c * h_079fa9776a;
+        let k_741ffa8a45 = h_ee58176f7c;
+        let k_744e9bff4e = h_1fe9c8964e;
+        let h_d7b8f0a90f = gravity * h_43bde59b47;
+        let k_745805888e = h_d7b8f0a90f;
+        let k_748434298a = h_e8a528315a;
         let k_74d9406e2c = h_ce04c7e55e;
         let k_74d9416e2c = h_5361d08556;
-        let k_751ad25078 = h_b572db907b;
-        let k_756edc052f = h_e5c3b5aa11;
-        let k_75808391e9 = h_39ca0342b0;
+        let k_75808391e9 = h_80b6c37a07;
         let k_75ceaccb3f = rocket_mass;
         let k_75d5bfdfbf = h_9f6c29308b;
         let k_75dba71b5a = h_e7c0b8a717;
-        let k_7600feb914 = h_476bd724c0;
-        let h_48fb3127a4 = h_6c8c64e185 * pivot_z;
-        let h_6ed37882c9 = h_bdd23e838f * pivot_z;
-        let h_bd2b25b4e4 = h_48fb3127a4 + h_6ed37882c9;
-        let h_71974ae4e7 = h_bd2b25b4e4 * ramp_length;
-        let k_7603ab86ab = h_71974ae4e7;
-        let k_761b2ca8dd = h_bd865abe56;
-        let k_7653d36ab4 = h_957150e347;
-        let k_76ad78859e = h_b3b24ff9a0;
+        let k_7600feb914 = h_b61587713f;
+        let h_966cd49fa8 = h_9cf355f44e * h_f7fd6ec115;
+        let k_7603ab86ab = h_966cd49fa8;
+        let k_761b2ca8dd = h_6a509fe0a2;
+        let k_7653d36ab4 = h_827b024610;
         let k_775d134138 = h_fcc68df7f1;
-        let k_7788858bdd = h_e7c0b8a717;
-        let h_12bab4d661 = T::c(-0.25) * h_4745e80606;
-        let h_5fed8c15bd = h_9dcd04426b * h_e1d31c6df6;
-        let h_c3ba6bbfe8 = T::c(-0.16666666666666666) * h_cc4d1631c9;
-        let h_0d0e48c6cc = h_5fed8c15bd + h_c3ba6bbfe8;
-        let h_70d06f0561 = h_0d0e48c6cc * ramp_length;
-        let h_1233353f15 = h_12bab4d661 + h_70d06f0561;
-        let k_77f7679b02 = h_1233353f15;
-        let k_7833bbbf2c = h_dafea70788;
+        let k_777493ba3b = h_0e81779363;
+        let h_3125f8b96b = T::c(-0.08333333333333333) * h_ea9e0ac2ac;
+        let k_77f7679b02 = h_3125f8b96b;
+        let k_783e3818f8 = h_36b281030b;
+        let k_78cc22e555 = h_1fe9c8964e;
         let k_796870e5a7 = h_5978a12f0a;
-        let k_79857130cd = h_cc670909f4;
         let k_79a2058e6f = h_4f6e71a2e4;
-        let k_79ac8fede4 = h_e0d2a46915;
-        let k_79af5efc44 = h_3241eb057b;
+        let k_79ac8fede4 = h_8f469a9529;
+        let k_79af5efc44 = h_07915b0ca8;
         let k_79c05f6343 = h_6116794c7e;
-        let k_79dd24fba2 = h_1b40491d85;
-        let k_7a43830460 = h_92204681df;
+        let k_79dd24fba2 = h_49694d9b9c;
         let k_7a4fd1a7a4 = rocket_mass;
-        let k_7aaf17349e = h_cc71a0df10;
-        let k_7b22dced88 = h_af15d384ad;
+        let k_7a8234bc50 = h_1fe9c8964e;
+        let k_7aaf17349e = h_122088ad34;
+        let k_7b22dced88 = h_a31b5c3f1c;
         let k_7b33918559 = rocket_mass;
-        let k_7b3a20ba4c = h_91f31068eb;
-        let k_7b445ea62e = h_e51a1950ca;
         let k_7b95632626 = h_3a06a777b5;
         let k_7b95682626 = h_aa62610c86;
         let k_7bacfed138 = h_1fe9c8964e;
-        let k_7c51448dca = h_67a12590b9;
+        let k_7bbc54274b = rocket_mass;
+        let k_7bc00746e4 = h_01c87a494a;
         let k_7c5e4d447a = h_0e81779363;
         let k_7ccdf5a79d = h_4f6e71a2e4;
+        let k_7ce58f6050 = rocket_mass;
         let k_7d07bfdfcb = h_bf42b846d7;
-        let k_7d28a0673b = h_fc69cb6b99;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
-        let k_7d6d36095f = h_5a26bfa61f;
+        let k_7d72795417 = pivot_z;
+        let k_7d75ca5424 = h_761aaae765;
         let k_7d77e2a5b2 = h_4f6e71a2e4;
-        let k_7dce4a6807 = h_2f37369d76;
-        let k_7dfcc0840c = h_44799504ba;
-        let k_7e06aedd76 = h_1fe9c8964e;
+        let k_7da943d889 = h_30681fcf3b;
+        let k_7dabd499a8 = h_761aaae765;
+        let k_7dce4a6807 = h_f8304ce48d;
+        let k_7dfcc0840c = h_0d65d033a4;
+        let k_7e1655206c = h_0e81779363;
         let h_9611d79949 = -(h_7a402b5b5c);
         let k_7e5d74e03c = h_9611d79949;
         let k_7ea83b89d7 = h_615397b381;
-        let k_7ead14d274 = h_bb44e50df5;
-        let h_685c0ea4df = h_89e613965b * h_f08eb72bc7;
-        let h_838bedfb4c = h_685c0ea4df + h_9302e030c2;
-        let h_7bba393edd = h_838bedfb4c * ramp_length;
-        let k_7ec298cb46 = h_7bba393edd;
+        let h_ecca7eefb6 = h_079fa9776a * h_22be2febf0;
+        let k_7ec298cb46 = h_ecca7eefb6;
+        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let k_7ed7d789bb = h_3e90b964c2;
         let k_7f02517671 = h_9f6c29308b;
         let k_7f3f344fd7 = h_761aaae765;
-        let h_32db411305 = h_2637c1adc7 * h_a2672d08a5;
-        let h_89ad1a3536 = h_3784fa82c0 * h_475b0c0bd9;
-        let h_e420871cfa = h_32db411305 + h_89ad1a3536;
-        let h_e6518ab8e6 = h_e420871cfa * ramp_length;
-        let h_3d613ced38 = h_c022b795ad + h_e6518ab8e6;
-        let k_7f51f3b732 = h_3d613ced38;
+        let h_05217b6b53 = T::c(-0.3333333333333333) * h_a4c113b7e6;
+        let h_44ebc89c58 = h_05217b6b53 * h_e1bfeef53c;
+        let k_7f51f3b732 = h_44ebc89c58;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let h_351efbea5e = girder_damping * h_8925896125;
         let k_7f8482e8ac = h_351efbea5e;
         let k_7f8c2cd7b2 = h_9f6c29308b;
-        let k_7fe5d64697 = h_8a50025bb7;
+        let k_7fb6244dea = h_761aaae765;
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
-        let k_802b29b762 = h_676604f91c;
-        let k_804ecc00c7 = h_b572db907b;
+        let k_802b29b762 = h_c7ed5ae061;
         let k_8088ca704a = h_761aaae765;
-        let k_80d12a6132 = h_1a9ed7bedc;
-        let k_80fc0cd2f6 = h_e97c5e7134;
-        let k_81099e711b = h_8613cbbb7f;
+        let k_80bc3f40d3 = rocket_mass;
+        let k_80e1548e51 = h_5978a12f0a;
+        let k_80f6abd740 = rocket_mass;
         let k_8119cedc90 = h_68e780515a;
-        let k_81ffff7ddf = h_a6ae022208;
-        let k_82007e3ca6 = h_a27fe9562d;
-        let k_824f591f0e = rocket_mass;
+        let k_81d8e4e534 = rocket_mass;
+        let k_81ffff7ddf = h_2baffa2e06;
         let k_82789fed8c = rocket_mass;
         let k_8298aa5eba = h_e7c0b8a717;
-        let k_82d5e4439b = h_1a9ed7bedc;
         let k_82e80939a2 = h_bcaa8d1793;
-        let k_832ecf434c = h_dafea70788;
+        let k_82ffbb9617 = h_e7c0b8a717;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
         let k_838bc06adb = h_a78c525189;
         let k_83aebaf72f = h_43bde59b47;
-        let k_841e94b5d9 = h_7bba393edd;
+        let k_841e94b5d9 = h_ecca7eefb6;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_84aaffe701 = h_abb1cc3518;
         let k_84c467ffd4 = rocket_mass;
         let k_84ff3aefcc = h_5978a12f0a;
-        let k_857cc27552 = h_a73bb161f2;
-        let h_868d09f645 = T::c(2.0) * h_c1ac26a8d0;
-        let h_a5a9d305ce = T::c(4.0) * h_d6359e83d7;
-        let h_e0ed01b99a = T::c(-4.0) * h_1a7fa198a0;
-        let h_df9d34a55e = h_a5a9d305ce + h_e0ed01b99a;
-        let h_891a7821a9 = h_df9d34a55e * ramp_support;
-        let h_54e10885c2 = h_868d09f645 + h_891a7821a9;
-        let h_44dbe3ec1e = h_54e10885c2 * h_e440db9e8a;
-        let k_85b0eb5965 = h_44dbe3ec1e;
-        let k_85c3f62673 = h_44799504ba;
-        let k_8664bffd11 = h_cc670909f4;
+        let k_85c3f62673 = h_0d65d033a4;
         let k_86d7a02c01 = h_68e780515a;
-        let h_9cfde17f9d = T::c(-2.0) * h_2318376db4;
-        let h_bf919cec9c = h_9cfde17f9d + h_b3b24ff9a0;
-        let k_86eebb02f3 = h_bf919cec9c;
-        let k_86f5a2442d = h_0f3ea33ad1;
+        let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
+        let h_7e94665ff0 = h_1963fd2293 * ramp_length;
+        let h_f32b8aa75c = h_77c8e3be9f + h_7e94665ff0;
+        let h_315f810e81 = h_6ae3174ffe * h_f32b8aa75c;
+        let k_86eebb02f3 = h_315f810e81;
+        let k_87228606a6 = h_c2258727ec;
         let k_872cc65bea = h_30681fcf3b;
         let k_8760396237 = rocket_mass;
         let k_87e1409380 = pivot_z;
         let k_87e9f77da9 = h_2d68f0464a;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_87fa6fc948 = h_7e2b8bbce4;
+        let k_8862a20838 = h_761aaae765;
         let k_888c6673f5 = rocket_mass;
         let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
         let k_888dc32991 = h_8bd9ef57a1;
-        let k_888f90afa3 = h_44799504ba;
+        let k_888f90afa3 = h_0d65d033a4;
         let k_88a9f0a3e0 = rocket_mass;
-        let k_88e67c5112 = h_d90faa74d8;
-        let k_8945b0d9f7 = h_0f3ea33ad1;
+        let k_88e67c5112 = h_48de10cdb7;
+        let k_893b29d0ba = h_1fe9c8964e;
         let k_8980c69e7b = h_9f6c29308b;
-        let k_89ef25d351 = h_086fcf0646;
+        let k_89ef25d351 = h_c51b06fcd5;
         let k_8ad48da548 = h_bcaa8d1793;
-        let h_9e98582558 = T::c(4.0) * h_439860ad78;
-        let k_8b0c54fb19 = h_9e98582558;
-        let k_8b19b9288c = h_dafea70788;
-        let k_8b1f80f3f5 = h_a27fe9562d;
+        let h_57fce834e1 = T::c(4.0) * h_8848f41800 * h_c0a22ca4b2 * h_de87160fef;
+        let k_8b0c54fb19 = h_57fce834e1;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
         let h_d483bddb69 = cm_height + turret_z;
@@ -3630,191 +3096,123 @@ impl<T: Real> Prepared<T> {
         let k_8b70eee9e8 = h_0e81779363;
         let k_8b84ca3749 = pivot_x;
         let k_8ba39c7d52 = h_a7932e5189;
-        let k_8c0661c9a1 = h_0c1b6eafdb;
-        let k_8c2e78a684 = h_957150e347;
+        let k_8c0661c9a1 = h_07539831b3;
         let k_8c8f6f1cbb = h_0e81779363;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d1671bd3a = h_0e81779363;
-        let k_8d16ea3060 = h_f32cd54148;
-        let k_8d7278ebf1 = h_99d8907366;
         let k_8d731d9637 = h_1fe9c8964e;
-        let h_95bffc9c4a = T::c(-0.3333333333333333) * h_4745e80606;
-        let h_994614f054 = T::c(-0.6666666666666666) * h_566d619056;
-        let h_49cc5256cf = h_2318376db4 + h_994614f054;
-        let h_73762a47e0 = h_49cc5256cf * h_9dcd04426b;
-        let h_43e384ed74 = T::c(-0.6) * h_2318376db4;
-        let h_a088cd425c = T::c(1.6666666666666667) * h_566d619056;
-        let h_84f0b1c0c4 = h_43e384ed74 + h_a088cd425c;
-        let h_16b45b9e00 = h_84f0b1c0c4 * ramp_mass_per_length;
-        let h_32cbfd7b42 = T::c(0.4) * h_1058768c03;
-        let h_bf3178b54f = T::c(-1.4) * h_950d4fe1e3;
-        let h_164495f9fc = h_32cbfd7b42 + h_bf3178b54f;
-        let h_65cb7874ec = h_164495f9fc * ramp_length;
-        let h_2753fff5d6 = h_16b45b9e00 + h_65cb7874ec;
-        let h_cc0f381691 = h_2753fff5d6 * ramp_length;
-        let h_534f24b58d = h_73762a47e0 + h_cc0f381691;
-        let h_c391081a34 = h_534f24b58d * ramp_length;
-        let h_9ad290ac0e = h_95bffc9c4a + h_c391081a34;
-        let k_8dc344a247 = h_9ad290ac0e;
-        let k_8dc346a247 = h_55b216d0d5;
+        let h_54b6f9a155 = T::c(-0.06666666666666667) * h_ce5a79d32c;
+        let k_8dc344a247 = h_54b6f9a155;
+        let k_8dc346a247 = h_2ff981f549;
         let k_8dc68b5a9c = h_a7932e5189;
         let k_8df7c06d38 = h_bcaa8d1793;
-        let h_1f58ab1833 = T::c(2.0) * h_1a7fa198a0;
-        let h_8faf2cb3a1 = T::c(-2.0) * h_d6359e83d7;
-        let h_06474eb992 = h_1f58ab1833 + h_8faf2cb3a1;
-        let h_6f485c5761 = h_06474eb992 * ramp_support;
-        let h_83bdc7e10c = T::c(-2.0) * h_c1ac26a8d0;
-        let h_7e1c03c629 = h_6f485c5761 + h_83bdc7e10c;
-        let h_2127c3e197 = friction * ramp_support;
-        let h_964efbff0e = h_2127c3e197 * h_bcaa8d1793;
-        let h_2ef43923d9 = h_7e1c03c629 * h_964efbff0e;
-        let k_8df8e9fb8f = h_2ef43923d9;
         let k_8e00fa01f1 = h_0e81779363;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_8e0306e746 = h_5043f15532;
-        let k_8e72cfc58c = h_0e81779363;
-        let k_8e903ecaa3 = h_761aaae765;
-        let k_8ecf5cc22a = h_af15d384ad;
-        let k_8f4ea1dac8 = h_bf919cec9c;
-        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
+        let k_8ecf5cc22a = h_a31b5c3f1c;
+        let k_8f34df3157 = h_fc69cb6b99;
+        let k_8f4ea1dac8 = h_315f810e81;
         let k_8f5fbf74fd = h_55eebc20fd;
-        let h_76d43fd458 = h_15baeaf1c7 + h_de2660368f;
-        let k_8f8d6f1dec = h_76d43fd458;
-        let k_8fac629698 = h_bd865abe56;
-        let h_2b52052c84 = T::c(0.5) * h_4745e80606;
-        let h_4a2b5045ba = h_9dcd04426b * h_f657835dcb;
-        let h_dbd38827e9 = h_4a2b5045ba + h_9f08fec68f;
-        let h_5deb22c734 = h_dbd38827e9 * ramp_length;
-        let h_51496e950a = h_2b52052c84 + h_5deb22c734;
-        let k_8fd497c83c = h_51496e950a;
-        let k_905fbe56fc = h_766ffd30eb;
+        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
+        let k_8f8d6f1dec = h_442a4a8258;
+        let k_8fac629698 = h_6a509fe0a2;
+        let k_8fd497c83c = h_5b33205e20;
+        let k_9087c47036 = h_fc69cb6b99;
         let h_ec0a077e3d = T::c(-0.5) * h_ee12c7eebc;
         let k_90f85703b1 = h_ec0a077e3d;
         let k_9178336308 = h_8db51cdd4f;
-        let h_c85fce71c3 = h_bfd0b4d7c9 * pivot_x;
-        let k_91dd8ef60b = h_c85fce71c3;
-        let h_d1855f77e5 = T::c(4.0) * h_cc670909f4;
-        let h_672aca64f4 = h_d1855f77e5 * rocket_mass;
-        let k_9231bec79f = h_672aca64f4;
-        let k_92477fd39b = h_912ba138a0;
+        let k_919bd6bd5d = h_e7c0b8a717;
         let k_928dec0cf9 = h_5978a12f0a;
-        let k_928f4ea967 = h_345bcd4a0f;
+        let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
-        let h_0aae644f83 = T::c(2.0) * h_a76f462ef2;
-        let k_92a603031a = h_0aae644f83;
-        let k_92d27aed7e = h_f4406a919f;
+        let k_934e43ed29 = rocket_mass;
         let k_93544b169d = h_0e81779363;
-        let k_9433f83233 = h_a76f462ef2;
-        let h_579916d4b1 = gravity * h_e8350fd614;
-        let h_cb9f3d0bf2 = gravity * h_7ada67f343;
-        let h_862fb6df43 = h_579916d4b1 + h_cb9f3d0bf2;
-        let h_3efbf45991 = h_862fb6df43 * ramp_length;
-        let k_948bcc3c69 = h_3efbf45991;
+        let k_9385deea94 = h_0e81779363;
+        let k_944b8e1c8e = h_1fe9c8964e;
+        let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
+        let h_c94401e3f6 = h_3bf62ad014 * h_988058fb41;
+        let h_260156174b = h_040febac6a + h_c94401e3f6;
+        let h_af9aebecaf = h_260156174b * h_f380db3b39;
+        let k_948bcc3c69 = h_af9aebecaf;
         let k_94fd58bfc5 = h_30681fcf3b;
-        let k_9521fb7599 = h_516d554b76;
-        let k_95516a5adb = h_e5c3b5aa11;
+        let k_9521fb7599 = h_fa5a6f9328;
+        let k_956b2fce2c = h_14bd3e67c9;
+        let k_95a811e614 = h_82818e4610;
         let k_95c7d497b5 = h_7aa874955a;
+        let k_95f19b9157 = h_1fe9c8964e;
         let k_960bbb7bd1 = h_a7932e5189;
-        let h_e84869ad45 = h_475b0c0bd9 * h_6a56e3e754;
-        let h_fb09a1b1e6 = h_2637c1adc7 * h_401f615901;
-        let h_9255cba0e7 = h_e84869ad45 + h_fb09a1b1e6;
-        let h_c906ca554e = h_9255cba0e7 * ramp_length;
-        let h_6cd8a17e24 = h_c906ca554e + h_cf28152adf;
-        let k_960fae31ce = h_6cd8a17e24;
-        let k_96158d7951 = rocket_mass;
+        let h_7e27e4f907 = h_22be2febf0 * h_e1bfeef53c;
+        let k_960fae31ce = h_7e27e4f907;
+        let k_96436c3188 = h_1fe9c8964e;
         let k_9659f6859d = h_a78c525189;
         let k_968ecb677c = h_30681fcf3b;
         let k_96a68e2110 = h_4f6e71a2e4;
-        let k_97135b6a26 = h_1fe9c8964e;
-        let k_97b6bf7afc = h_00af2a13a6;
-        let k_97b78a83d5 = h_1fe9c8964e;
-        let h_dcdc5c25fd = h_44799504ba * h_b3b24ff9a0;
-        let k_97f187debb = h_dcdc5c25fd;
+        let k_97b6bf7afc = h_01c87a494a;
+        let k_97d9b2c0bd = h_fc69cb6b99;
         let k_97f8acaf6e = h_1fe9c8964e;
         let k_9808560f21 = h_14bd3e67c9;
-        let k_981151937c = h_e5c3b5aa11;
-        let k_98d94803c5 = h_bfd0b4d7c9;
-        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
-        let h_2f564d24ca = T::c(0.3333333333333333) * h_7d04912891;
-        let h_97aa5f92e8 = h_1fee1cc90a * h_bbc95514b2;
-        let h_a01bf31dfc = T::c(-0.16666666666666666) * h_97aa5f92e8;
-        let h_f697018446 = h_2f564d24ca + h_a01bf31dfc;
-        let h_ed22995e75 = h_f697018446 * ramp_length;
-        let h_90dbafa6dc = h_638ee5ef69 + h_ed22995e75;
-        let k_990ef06524 = h_90dbafa6dc;
-        let k_9920369991 = h_1fe9c8964e;
-        let k_9960baa32b = h_f4406a919f;
-        let k_9965549067 = h_bd865abe56;
-        let h_3b7b48937e = h_f32cd54148 * h_f4406a919f;
-        let k_996b321087 = h_3b7b48937e;
-        let k_996d7499b0 = h_92204681df;
+        let k_98ae95fd7e = h_36b281030b;
+        let k_98dcb0c3d6 = h_4f6e71a2e4;
+        let h_16bfd5d775 = h_5868c035ed * h_a4c113b7e6;
+        let h_29df389ef4 = T::c(-0.08333333333333333) * h_16bfd5d775;
+        let k_990ef06524 = h_29df389ef4;
+        let k_991bdc86dd = h_a78c525189;
+        let k_991f207f7a = h_36b281030b;
+        let k_9965549067 = h_6a509fe0a2;
         let k_999f43be20 = h_761aaae765;
-        let k_99e3ae6a4d = h_3241eb057b;
-        let k_9a64ebc0c6 = h_ab9d293b29;
+        let k_99dff20efa = h_1fe9c8964e;
+        let k_99e3ae6a4d = h_07915b0ca8;
+        let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
+        let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_e283b5818b = h_16bb0c2146 * h_d16e7331ff;
+        let h_8cf99279da = T::c(-2.0) * h_33c701d0f8 * h_e283b5818b;
+        let k_99ef2ed39d = h_8cf99279da;
+        let k_9a64ebc0c6 = h_d3683a395c;
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_53c4d87414 = -(h_3d9ded0c16);
         let k_9a64ecc0c6 = h_53c4d87414;
-        let k_9a9ed4cb29 = h_bd865abe56;
-        let k_9aa4ac296b = h_db1aaa05e5;
-        let k_9ab8520f23 = h_44799504ba;
+        let k_9a9ed4cb29 = h_6a509fe0a2;
+        let k_9ab8520f23 = h_0d65d033a4;
         let k_9abaafe66c = h_14bd3e67c9;
         let k_9ad7293e30 = h_36b281030b;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
-        let k_9b9edb7f95 = h_8a50025bb7;
+        let k_9b855da093 = h_3e90b964c2;
         let k_9bd4818bc0 = h_bcaa8d1793;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
-        let k_9c08a841ae = h_3b5988008a;
+        let k_9c06b17432 = h_1fe9c8964e;
+        let k_9c08a841ae = h_d292020d06;
+        let k_9c1ffaa0e1 = h_14bd3e67c9;
+        let k_9c446dbcd8 = h_761aaae765;
         let k_9c488434c3 = rocket_mass;
-        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
-        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
-        let h_ccd3ff8264 = T::c(0.16666666666666666) * h_97aa5f92e8;
-        let h_443fedca3d = h_2efb8da702 + h_ccd3ff8264;
-        let h_ee314066cb = h_443fedca3d * ramp_length;
-        let h_b943502b75 = h_a2bda19fda + h_ee314066cb;
-        let k_9c58f905ed = h_b943502b75;
-        let k_9c7556c1e2 = h_8613cbbb7f;
-        let k_9c76be3c00 = h_9c52d2050b;
+        let h_3fe9cc5d38 = T::c(0.08333333333333333) * h_16bfd5d775;
+        let k_9c58f905ed = h_3fe9cc5d38;
+        let k_9c96366a29 = h_fc69cb6b99;
         let k_9cac8777e5 = h_36b281030b;
-        let k_9cf0653151 = h_b8d270cff5;
         let k_9d3b9e45f0 = ground_stiffness;
-        let k_9d500bbf2b = h_a7234feeec;
+        let k_9d500bbf2b = h_700148e033;
         let k_9d58266edb = h_0e81779363;
-        let h_6518e9d443 = T::c(-2.0) * h_1b769a7f72;
-        let k_9dd4516fff = h_6518e9d443;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let k_9dea713861 = h_1a3d66ffaa;
-        let k_9df07e59bd = h_957150e347;
-        let k_9e11fcb009 = h_0f3ea33ad1;
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
         let k_9e3c9e1046 = h_14bd3e67c9;
-        let h_1e94d8e5bd = T::c(-2.6666666666666665) * h_d6359e83d7;
-        let h_b7175a5435 = T::c(2.6666666666666665) * h_1a7fa198a0;
-        let h_467fcfec38 = h_1e94d8e5bd + h_b7175a5435;
-        let h_1bdb53f6cc = h_467fcfec38 * h_e440db9e8a;
-        let k_9e8b8968b0 = h_1bdb53f6cc;
-        let k_9eafb99d04 = h_f815d85054;
-        let k_9f0f7284b6 = h_f5f31f8339;
+        let k_9eafb99d04 = h_4909537e38;
+        let k_9efe8eea3f = h_9f6c29308b;
+        let k_9f0f7284b6 = h_5cddc9aadd;
         let k_9fad883c4e = h_45b443cda4;
-        let k_9fcdd9c06c = h_a73bb161f2;
+        let k_a059391c09 = h_14bd3e67c9;
         let k_a12504dbf8 = h_0e81779363;
-        let k_a17d122e3e = h_a768ff056c;
-        let h_0144947a00 = h_eb1a2ce22f * pivot_x;
-        let h_8dd04fd7b1 = h_6ed2895a6f * pivot_x;
-        let h_0d2e775e10 = h_0144947a00 + h_8dd04fd7b1;
-        let h_fcce8e184b = h_0d2e775e10 * ramp_length;
-        let k_a1a5e5fee9 = h_fcce8e184b;
-        let k_a1bccd78f7 = h_3b7b48937e;
+        let k_a15d31c1d8 = h_0e81779363;
+        let h_63863decd9 = h_37c75d0421 * h_4e1aaf22ac;
+        let k_a1a5e5fee9 = h_63863decd9;
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
-        let k_a29db22f01 = h_55a96c928a;
-        let k_a2b0b166cf = h_f5f31f8339;
-        let k_a2cf364a9c = h_761aaae765;
-        let k_a2e4f5c225 = h_22d9ebb688;
+        let k_a29db22f01 = h_f8356d6be8;
+        let k_a2b0b166cf = h_5cddc9aadd;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
@@ -3824,115 +3222,75 @@ impl<T: Real> Prepared<T> {
         let h_dc0b45988e = h_5e862e711c + h_9ce77a9969;
         let h_b12962dd62 = -(h_dc0b45988e);
         let k_a30ca48eda = h_b12962dd62;
-        let k_a3168b5925 = h_a1ed477516;
-        let k_a35e0de6f2 = h_5a26bfa61f;
-        let k_a3863b2950 = h_8613cbbb7f;
-        let k_a3973cb55f = h_9c52d2050b;
-        let k_a3a34a006f = h_4223670105;
+        let k_a344ea744d = h_36b281030b;
+        let k_a3a34a006f = h_c62ee47af7;
         let k_a3decc96cb = h_bcaa8d1793;
-        let h_b515fc798f = h_14bd3e67c9 * h_9d109c0188;
-        let k_a43ccc0e30 = h_b515fc798f;
-        let k_a476e073a0 = h_e5049012da;
+        let k_a476e073a0 = h_95cebf10d5;
         let k_a4b5e5727a = h_2d778736f7;
-        let h_8f966cd769 = T::c(2.0) * h_dac2f3a17f;
-        let h_6331dc56cf = h_31c14a0c27 + h_8f966cd769;
-        let h_7f3bebf154 = h_3fb08f99f7 * h_6331dc56cf;
-        let k_a4ff2c285e = h_7f3bebf154;
-        let h_68fa5e28dc = h_9d109c0188 * h_bcaa8d1793;
-        let k_a53fe315ee = h_68fa5e28dc;
         let k_a544fc8b6a = h_680523816a;
         let k_a54c2fa192 = h_8793907c2c;
-        let k_a55a52bd5f = h_476bd724c0;
-        let k_a58ef0295a = h_3b7b48937e;
-        let k_a59551a9ec = h_516d554b76;
-        let k_a5c4f9537c = h_e5c3b5aa11;
+        let k_a55a52bd5f = h_b61587713f;
+        let k_a59551a9ec = h_fa5a6f9328;
         let k_a651fc757f = h_0e81779363;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
-        let k_a70e8336c8 = h_8a50025bb7;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
-        let k_a72c9b3b2c = h_44799504ba;
-        let k_a75efa5cad = h_0f3ea33ad1;
-        let k_a78100c063 = h_cc670909f4;
+        let k_a72c9b3b2c = h_0d65d033a4;
+        let k_a75c481c62 = h_1fe9c8964e;
         let k_a81b20b0ea = h_0e81779363;
-        let k_a81d697263 = h_761aaae765;
-        let k_a84bbb0ef0 = h_1fe9c8964e;
-        let k_a865f5cd66 = h_3b5988008a;
-        let h_fdac30190d = h_9d109c0188 * h_fc69cb6b99;
-        let k_a873340bdf = h_fdac30190d;
-        let k_a87f23e1ae = h_0f3ea33ad1;
+        let k_a865f5cd66 = h_d292020d06;
         let k_a882e90d13 = h_9f6c29308b;
-        let k_a8b04078f2 = h_bb44e50df5;
-        let h_c772030bca = T::c(-2.0) * h_dac2f3a17f;
-        let h_22a354caa1 = h_1f58ab1833 + h_c772030bca;
-        let h_b90e2b38bb = h_22a354caa1 * h_964efbff0e;
-        let k_a8f2d13074 = h_b90e2b38bb;
-        let k_a901066a4c = h_5a26bfa61f;
         let k_a90a3b2457 = h_0e81779363;
-        let k_a93c2ef151 = h_677b428f47;
-        let h_1ee2e84fc4 = h_63888e0620 * h_7a402b5b5c * h_bb9fa26f7c;
-        let k_a9cb45574e = h_1ee2e84fc4;
+        let h_5831cbe380 = T::c(-0.002777777777777778) * h_6116794c7e;
+        let h_3bc1b596f4 = h_5831cbe380 * h_988058fb41;
+        let k_a9cb45574e = h_3bc1b596f4;
+        let k_a9ea892cc9 = h_761aaae765;
         let k_aa3f85393a = h_1fe9c8964e;
-        let k_aa6b42f245 = h_3241eb057b;
+        let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
-        let k_aa766ff102 = h_a78c525189;
-        let k_aa780ad772 = h_d7f530b1f0;
-        let k_aa935793f8 = h_f614c117b6;
-        let k_aaa8d252c1 = h_a6ae022208;
+        let k_aa780ad772 = h_38915d8dc2;
+        let k_aa935793f8 = h_d0e8e281b8;
+        let k_aac43bd94f = h_1fe9c8964e;
         let k_aac76134ae = h_967e269873;
-        let h_6f33273763 = h_1c5445e677 * h_bcaa8d1793;
-        let k_aae2d6b054 = h_6f33273763;
         let k_ab14868754 = h_c66ccfd1ff;
-        let k_ab1b93cc37 = h_1a9ed7bedc;
         let k_ab430e6b6b = h_4f6e71a2e4;
         let k_ab4976a7c4 = h_43bde59b47;
-        let k_ab58f0b965 = h_bfd0b4d7c9;
         let h_6fb8dd32bf = T::c(0.011111111111111112) * h_ad72cd9084;
         let k_ab60cfeb1f = h_6fb8dd32bf;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let k_ab7970653b = h_a7234feeec;
-        let k_abbd6e3830 = h_acc8cfc0cc;
-        let k_abea0571be = h_91f31068eb;
-        let k_ac36ff5adc = h_0e81779363;
+        let k_ab7970653b = h_700148e033;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
-        let k_ace5303fb8 = h_a73bb161f2;
-        let h_24b375427d = h_475b0c0bd9 * h_f08eb72bc7;
-        let h_02351728d9 = h_24b375427d + h_fb09a1b1e6;
-        let h_66fd3aba97 = h_02351728d9 * ramp_length;
-        let k_ad17d30c7e = h_66fd3aba97;
+        let h_2b7c360f8f = h_07988d776a * h_22be2febf0;
+        let k_ad17d30c7e = h_2b7c360f8f;
         let k_ad2f047c1d = h_5043f15532;
-        let k_ad58bc26e6 = h_90dbafa6dc;
+        let k_ad58bc26e6 = h_29df389ef4;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad80eddc1c = h_7aa874955a;
-        let k_ad8558dcf3 = h_55a96c928a;
+        let k_ad8558dcf3 = h_f8356d6be8;
         let k_ada9c26f93 = h_fcc68df7f1;
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
-        let k_ae0f881cf2 = h_adc827eb81;
+        let k_ae0f881cf2 = h_dfefcad078;
+        let k_ae4a09c340 = h_4f6e71a2e4;
         let k_ae6a82fd63 = h_2d778736f7;
         let k_ae84804ede = h_5043f15532;
-        let k_aeca1de599 = h_44799504ba;
+        let k_aeb716359b = rocket_mass;
+        let k_aeca1de599 = h_0d65d033a4;
         let k_aeda0001a8 = h_5249c27cc6;
-        let k_af068ead01 = h_a78c525189;
+        let k_af314f9152 = rocket_mass;
         let k_af3e07f479 = h_ed4a788427;
-        let k_af56822859 = h_b400d9964f;
-        let k_afa024c936 = h_d33aae1fb0;
-        let h_076d8ec020 = T::c(4.0) * h_1a7fa198a0;
-        let h_141a7b3759 = T::c(-4.0) * h_dac2f3a17f;
-        let h_96424c4c08 = h_076d8ec020 + h_141a7b3759;
-        let h_16948db302 = h_96424c4c08 * h_964efbff0e;
-        let k_afdbd442ea = h_16948db302;
+        let k_af56822859 = h_0c6287b0c1;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
-        let k_b073d63234 = h_a011336a2f;
-        let h_3b7664422e = h_3d4163b9a1 * h_f0429509e8;
-        let k_b092bb32d1 = h_3b7664422e;
+        let k_b035ce70bd = h_761aaae765;
+        let k_b0a3d612cb = h_0e81779363;
+        let k_b14340b226 = h_0d65d033a4;
         let k_b15b82f186 = rocket_mass;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_71797d61e8 = h_42f2602eec * riding_mass;
@@ -3940,138 +3298,116 @@ impl<T: Real> Prepared<T> {
         let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
         let k_b1f52362d2 = h_4c6da1361f;
         let k_b21551d3d8 = h_3b5e04de96;
-        let k_b23b9f5ca8 = h_bfd0b4d7c9;
         let k_b25c199109 = h_30681fcf3b;
-        let k_b27be09434 = h_3241eb057b;
+        let k_b27be09434 = h_07915b0ca8;
+        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
+        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
+        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
         let h_653e6e7365 = h_f97ec30195 * turret_mass;
+        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
         let h_55c67ee7a7 = carriage_z * carriage_z;
         let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
-        let h_b39454bc5e = h_653e6e7365 + h_c46e96cf7f;
-        let h_5cfc05914a = h_2d0863fb02 + h_b39454bc5e;
-        let h_8ada4f61f5 = h_77872a87cf * h_dd98c53862;
         let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_af570d28e2 = h_8ada4f61f5 + h_d74796b8a0;
-        let h_885ca02ab4 = h_0188fd8430 + h_af570d28e2;
-        let h_bb89b8710f = h_5cfc05914a + h_885ca02ab4;
-        let h_bc53d2fae7 = chassis_pitch_inertia + h_bb89b8710f;
-        let h_2e003e292c = T::c(0.5) * h_bc53d2fae7;
-        let h_0570be72ad = h_5ec9703597 * h_d847e5de7d;
-        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
-        let h_3c1db10271 = h_0570be72ad + h_e6d9ed9b41;
-        let h_f9b3372307 = h_3c1db10271 * ramp_length;
-        let h_0b9ed20ccb = h_2e003e292c + h_f9b3372307;
-        let k_b2a0e46813 = h_0b9ed20ccb;
-        let k_b31b79b0f2 = h_a27fe9562d;
+        let h_5441570628 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_653e6e7365 + h_8ada4f61f5 + h_c46e96cf7f + h_d74796b8a0;
+        let h_b538b7e0f5 = T::c(3.0) * h_5441570628;
+        let h_be9c4a0391 = h_34c9c8f306 + h_b538b7e0f5;
+        let h_8c7bb38451 = T::c(0.16666666666666666) * h_be9c4a0391;
+        let k_b2a0e46813 = h_8c7bb38451;
+        let k_b3018ebd1e = h_3e90b964c2;
         let k_b33f61c544 = h_19e77c46ad;
-        let h_a1b561a869 = -(ramp_length);
         let k_b33f62c544 = h_a1b561a869;
         let k_b350d18af7 = h_30681fcf3b;
         let k_b3533419b2 = h_4f6e71a2e4;
-        let k_b35438bde4 = h_8613cbbb7f;
-        let k_b3939803c5 = h_ca5ead0b7c;
-        let k_b3b522e768 = h_3d613ced38;
+        let k_b3939803c5 = h_6d697374a3;
+        let k_b394c30367 = h_0d65d033a4;
+        let k_b3b522e768 = h_44ebc89c58;
         let k_b3dff248c8 = h_e7c0b8a717;
-        let k_b44784086f = h_e5049012da;
-        let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
-        let h_2115c0f050 = T::c(1.3333333333333333) * h_158423fc7e;
-        let k_b48dfd027d = h_2115c0f050;
-        let h_0a09ee32f5 = h_158423fc7e * h_a272403f70;
-        let k_b48dfe027d = h_0a09ee32f5;
-        let k_b4a2e7294d = h_1fe9c8964e;
-        let k_b4c89ac2bf = h_e5c3b5aa11;
-        let k_b54e058ee2 = h_761aaae765;
-        let k_b57059a22e = h_d7278c75ba;
+        let k_b44784086f = h_95cebf10d5;
+        let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
+        let k_b48dfd027d = h_b6b2d69505;
+        let h_4f8333164d = h_941a97c971 * h_a272403f70;
+        let k_b48dfe027d = h_4f8333164d;
+        let k_b5031b94b5 = h_761aaae765;
+        let k_b57059a22e = h_331fca0a92;
+        let k_b58274e53c = h_3e90b964c2;
         let k_b5de607c06 = h_e14fd72b95;
         let k_b5de657c06 = h_5361d08556;
-        let k_b5e64f0697 = h_0c1b6eafdb;
+        let k_b5e64f0697 = h_07539831b3;
         let k_b5f9776518 = h_68e780515a;
         let k_b61d7d3538 = h_0e81779363;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let k_b6e7dadfec = rocket_mass;
-        let k_b6f8935a04 = h_b3b24ff9a0;
-        let h_29266bdd1e = h_961da65bd6 + h_994614f054;
-        let h_7b055633d1 = h_29266bdd1e * h_9dcd04426b;
-        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_f3d84c7a10 = h_5e2f11d8b8 + h_a088cd425c;
-        let h_a904b15ab4 = h_f3d84c7a10 * ramp_mass_per_length;
-        let h_3b8f67391e = h_65cb7874ec + h_a904b15ab4;
-        let h_dc5e108820 = h_3b8f67391e * ramp_length;
-        let h_defff13dd1 = h_7b055633d1 + h_dc5e108820;
-        let h_9b1560b2f1 = h_defff13dd1 * ramp_length;
-        let k_b6fe076277 = h_9b1560b2f1;
+        let h_ac9096ccbb = T::c(-0.03333333333333333) * h_4ac1a67322;
+        let k_b6fe076277 = h_ac9096ccbb;
         let k_b76498165a = h_e7c0b8a717;
         let k_b7740274c3 = h_36b281030b;
-        let k_b7af367183 = h_3241eb057b;
-        let k_b82a982c78 = h_5a26bfa61f;
+        let k_b7af367183 = h_07915b0ca8;
         let k_b82f97846f = rocket_mass;
-        let k_b922ae2bea = h_8613cbbb7f;
-        let k_b922c5a634 = h_dafea70788;
-        let k_b92c5f2899 = h_e7c0b8a717;
+        let k_b8b135a592 = h_1fe9c8964e;
+        let k_b9201926cc = h_0e81779363;
         let k_b93afd5c2c = h_33752465ee;
-        let h_f393ca7bb2 = h_67cd38084d + h_aec329c1c6;
-        let h_bbb4086982 = h_f393ca7bb2 * ramp_length;
-        let k_b94b4a7120 = h_bbb4086982;
+        let h_bad35299de = h_9a80fa65e5 * h_f57905530d;
+        let k_b94b4a7120 = h_bad35299de;
         let k_b9a8fc355c = h_e7c0b8a717;
-        let k_b9c9761e01 = rocket_mass;
-        let h_cb3c28d244 = T::c(0.5) * h_de2660368f;
-        let h_8df4c168fd = h_cb3c28d244 + stabilizer_mass;
-        let k_b9f6876817 = h_8df4c168fd;
+        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
+        let k_b9f6876817 = h_6d0a480813;
+        let k_ba0979ae78 = h_0e81779363;
+        let k_ba234264db = h_1fe9c8964e;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
-        let k_ba76185ddc = h_07938ec868;
+        let k_ba76185ddc = h_f9853fca37;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
         let k_bac6caf386 = h_fcc68df7f1;
-        let k_baf9b26a59 = h_bf42b846d7;
         let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
         let k_bc06b311ea = h_e998cb6d91;
-        let h_041c263005 = h_9205de02cf * h_a2672d08a5;
-        let h_8ada77bc55 = -(h_c022b795ad);
-        let h_845ed192ab = h_041c263005 + h_8ada77bc55;
-        let h_eb665d56f6 = h_845ed192ab * ramp_length;
-        let k_bc0b12be1a = h_eb665d56f6;
+        let h_fc9eec446f = h_4befd674b8 * h_e816f7b1e2;
+        let k_bc0b12be1a = h_fc9eec446f;
         let k_bc1a008d48 = rocket_mass;
-        let k_bcbcb8dbe1 = h_58ad7cac62;
-        let k_bcf7bc5820 = h_d90faa74d8;
+        let h_8dd5fe9310 = T::c(4.0) * h_ccb440cb18 * h_e283b5818b;
+        let k_bc461886ba = h_8dd5fe9310;
+        let h_4edf1a2272 = T::c(-2.6666666666666665) * h_02e55d5bc1 * h_e283b5818b;
+        let k_bc461986ba = h_4edf1a2272;
+        let k_bc977770f4 = rocket_mass;
+        let k_bc999acd42 = h_1f4dd85d9e;
+        let k_bcbcb8dbe1 = h_ca4231b082;
+        let k_bcf7bc5820 = h_48de10cdb7;
         let k_bcf9b8f7f0 = h_0e81779363;
+        let k_bd0efbcf93 = h_36b281030b;
         let k_bd270804e8 = stabilizer_mass;
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
         let k_bd270904e8 = h_f01ee52936;
-        let k_bd49000970 = h_90dbafa6dc;
+        let k_bd49000970 = h_29df389ef4;
         let k_bd53f8bd2c = h_fcc68df7f1;
-        let k_bd951453ab = h_a73bb161f2;
+        let k_bd8d333784 = h_1fe9c8964e;
         let k_bda7e391fd = h_1fe9c8964e;
         let k_bdd509cf08 = h_5249c27cc6;
-        let h_e52de0dffb = h_680523816a * pivot_z;
-        let k_be3bf107be = h_e52de0dffb;
+        let h_54692445dc = T::c(-0.005555555555555556) * h_0cec116157;
+        let k_be3bf107be = h_54692445dc;
+        let k_bea01259cc = h_1fe9c8964e;
         let k_bea5afea2a = h_e7c0b8a717;
-        let k_beca85d967 = h_a73bb161f2;
+        let k_beb9af18ed = h_1fe9c8964e;
         let k_bed8831e1b = h_36b281030b;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
-        let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
-        let k_bf746421f7 = h_9c52d2050b;
-        let k_bf887e5576 = h_f0429509e8;
         let k_bfcc80a37c = h_1fee1cc90a;
-        let k_bfdd0057eb = h_99d8907366;
-        let k_bfe8b02515 = h_a768ff056c;
+        let k_bfccfa65a9 = h_0e81779363;
         let k_c00c21955f = h_c6164e632f;
         let k_c00c24955f = h_ce04c7e55e;
         let k_c00d7fa1d2 = h_30681fcf3b;
-        let k_c014cf64cd = h_f0c7e7fbb7;
-        let k_c030113653 = h_6f33273763;
+        let k_c014cf64cd = h_63b5eb2c37;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c087e6ff48 = h_e440db9e8a;
@@ -4079,240 +3415,190 @@ impl<T: Real> Prepared<T> {
         let k_c0958163aa = h_9bbe20fdc1;
         let k_c0a95a4c88 = h_4f6e71a2e4;
         let k_c126e08d97 = h_0e81779363;
-        let k_c12bab06f7 = h_36b281030b;
         let k_c161170bfe = h_14bd3e67c9;
-        let k_c180c247f8 = h_0c1b6eafdb;
+        let k_c180c247f8 = h_07539831b3;
         let k_c1be1e3a4f = h_fc69cb6b99;
-        let k_c21836681c = h_15499ffa13;
-        let k_c24c7e89ef = h_ce86239625;
+        let k_c1c3c18969 = h_1fe9c8964e;
+        let k_c21836681c = h_1b203681d0;
+        let k_c24c7e89ef = h_c02b9b7745;
         let k_c25849ed45 = h_3e90b964c2;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
         let k_c2a9491ce2 = pivot_x;
         let k_c2bc89e0aa = h_fc69cb6b99;
         let k_c2d545eae4 = rocket_mass;
-        let k_c33bf75098 = h_8613cbbb7f;
+        let k_c2ea205e73 = h_3e90b964c2;
         let k_c387419dc6 = rocket_mass;
         let k_c431804016 = h_5674751183;
         let k_c43f863186 = h_ed4a788427;
-        let h_e3f1fa01bd = -(h_c1ac26a8d0);
-        let h_c1a14f7d12 = -(h_d6359e83d7);
-        let h_1737facd7b = h_1a7fa198a0 + h_c1a14f7d12;
-        let h_ea827909ce = h_1737facd7b * ramp_support;
-        let h_95cb7cad3b = h_e3f1fa01bd + h_ea827909ce;
-        let h_b986dfd351 = h_95cb7cad3b * h_964efbff0e;
-        let k_c46d836640 = h_b986dfd351;
         let k_c4f911e7ba = h_5978a12f0a;
-        let k_c4f9586fb4 = h_a768ff056c;
         let k_c51d14f6dd = rocket_mass;
-        let k_c57eb709ab = h_e5c3b5aa11;
         let k_c62911f242 = h_0e81779363;
         let k_c63a606394 = h_bcaa8d1793;
-        let k_c65e243e6d = h_9ad290ac0e;
+        let k_c65e243e6d = h_54b6f9a155;
         let k_c682c7e7d8 = h_e440db9e8a;
-        let k_c69049e39d = h_44799504ba;
+        let k_c69049e39d = h_0d65d033a4;
         let k_c6a2992f63 = h_68e780515a;
-        let k_c6b0ca882d = h_b21339d89f;
+        let k_c6b0ca882d = h_76544d33c9;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c70cef6a04 = h_e5c3b5aa11;
         let k_c71ccc2d3c = h_4f6e71a2e4;
-        let h_58611c7d66 = T::c(-0.6666666666666666) * h_569a879325;
-        let h_3420ab4b0a = T::c(-0.4) * h_6e8ee48e00;
-        let h_a74bce3e86 = h_106a37ce01 + h_3420ab4b0a;
-        let h_b56f88c804 = h_a74bce3e86 * ramp_length;
-        let h_10a0dfec02 = h_58611c7d66 + h_b56f88c804;
-        let h_290093d432 = h_10a0dfec02 * ramp_length;
-        let k_c7763604f6 = h_290093d432;
-        let h_78bcd0eb0f = T::c(4.0) * h_1b769a7f72;
-        let k_c78d691766 = h_78bcd0eb0f;
+        let k_c72a901a35 = h_f9c32c44b4;
+        let k_c72f67dd97 = h_0e81779363;
+        let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
+        let k_c7763604f6 = h_322d903dd9;
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
+        let k_c83e02c913 = h_1fe9c8964e;
         let k_c864c5bdd1 = h_967e269873;
-        let k_c8ecda6b58 = h_ffa110c420;
-        let k_c92a4ba45c = h_68fa5e28dc;
-        let k_c93361dc82 = h_1fe9c8964e;
-        let k_c96edd14e0 = h_15499ffa13;
-        let k_c977c8052f = h_516d554b76;
+        let k_c8fdae96ab = h_fc69cb6b99;
+        let k_c96edd14e0 = h_1b203681d0;
+        let k_c977c8052f = h_fa5a6f9328;
+        let k_c9818de63b = h_1fe9c8964e;
         let k_c981b1acdf = rocket_mass;
-        let k_ca1de9a485 = h_a76f462ef2;
         let k_ca4ef266d6 = rocket_mass;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_ca8b00e2bd = h_e86751510a;
         let k_caa6095e52 = h_14bd3e67c9;
+        let k_cae9707f31 = h_e7c0b8a717;
         let k_cb2498d717 = h_30681fcf3b;
-        let h_9f6c92775c = T::c(8.0) * h_050099f1b3;
-        let h_d3552b702b = T::c(4.0) * h_c1ac26a8d0;
-        let h_204cad4bb2 = h_9f6c92775c + h_d3552b702b;
-        let h_3b033c8cab = h_204cad4bb2 * h_6fa570b832;
-        let h_3b25e94cde = T::c(-8.0) * h_2caf6f2167;
-        let h_e7c45d1d58 = h_3b25e94cde * ramp_damping;
-        let h_08a084def5 = h_3b033c8cab + h_e7c45d1d58;
-        let h_7c24923100 = h_08a084def5 * ramp_modulus;
-        let k_cb34594d43 = h_7c24923100;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
+        let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_f0a09bd675 = h_522de4af53 * h_f8cff2ec95;
+        let h_a336bbc88d = h_8cce935f8e + h_f0a09bd675;
+        let h_be8f6bdbae = h_5b5b6c174c * h_adf94cd3c4;
+        let h_f5a50bb395 = T::c(4.0) * h_be8f6bdbae;
+        let h_328d04c8fd = h_a336bbc88d * h_f5a50bb395;
+        let k_cb34594d43 = h_328d04c8fd;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
         let k_cb733d7d20 = h_14bd3e67c9;
-        let k_cb914c31b3 = h_086fcf0646;
-        let h_615a93b381 = h_bb9fa26f7c * pivot_z;
-        let h_6e70773044 = h_615a93b381 * h_a34c409534;
-        let h_384b3bbf1a = T::c(-0.005555555555555556) * h_6e70773044;
-        let k_cb949734d6 = h_384b3bbf1a;
-        let k_cbe9883063 = h_1c5445e677;
-        let h_4596c279c8 = h_475b0c0bd9 * h_e019385a86;
-        let h_f35e7d0833 = h_2637c1adc7 * h_72cfa54648;
-        let h_4422cc472d = h_4596c279c8 + h_f35e7d0833;
-        let h_3b02b99c8b = h_4422cc472d * ramp_length;
-        let k_cbed83091f = h_3b02b99c8b;
-        let k_cc15ee85b6 = h_b3b24ff9a0;
+        let k_cb914c31b3 = h_c51b06fcd5;
+        let h_6e26e459c7 = h_54692445dc * h_6116794c7e;
+        let k_cb949734d6 = h_6e26e459c7;
+        let h_d6c42fc410 = h_07988d776a * h_25dd36e71e;
+        let k_cbed83091f = h_d6c42fc410;
         let k_cc1efae432 = h_0e81779363;
         let k_cc5a7416c1 = h_1fe9c8964e;
-        let k_cc79d7b14e = h_6ed93613c2;
+        let k_cc6275ea65 = h_fc69cb6b99;
+        let k_cc79d7b14e = h_9525088a27;
         let k_ccd3d96822 = h_fcc68df7f1;
+        let k_ccdc161cf5 = h_30681fcf3b;
+        let k_cd32288ce2 = h_a78c525189;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cdabd7030d = h_813c2804ce;
-        let h_1e00988a70 = h_3784fa82c0 * h_89e613965b;
-        let h_cda63f9f27 = h_263e4dadc7 * h_a2672d08a5;
-        let h_b74ba4906b = h_1e00988a70 + h_cda63f9f27;
-        let h_800fad4ec0 = h_b74ba4906b * ramp_length;
-        let h_c5163169da = h_4c7759bbad + h_800fad4ec0;
-        let k_cdc1970e08 = h_c5163169da;
-        let k_cdf34a7588 = h_3b02b99c8b;
+        let h_f4b84ff039 = h_05217b6b53 * h_5caebc85fb;
+        let k_cdc1970e08 = h_f4b84ff039;
+        let k_cdc582cd45 = h_761aaae765;
+        let k_cdf34a7588 = h_d6c42fc410;
         let k_ce14e2a217 = h_607b696390;
         let k_ce3e22bf59 = rocket_mass;
-        let k_ce41dfee7a = h_dafea70788;
+        let k_ce5c222995 = h_7aa874955a;
+        let k_ced685bf52 = rocket_mass;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
         let k_cf8edf42e4 = rocket_mass;
         let k_cfa2dd89f9 = stabilizer_mass;
-        let h_ab9db2f303 = T::c(-0.003703703703703704) * h_95acdb5c5a;
-        let h_c13f9864f6 = T::c(0.001851851851851852) * h_01fbb276dd;
-        let h_c06ed88ab2 = h_ab9db2f303 + h_c13f9864f6;
-        let h_092dc7edf1 = h_c06ed88ab2 * ramp_length;
-        let h_d478631f46 = T::c(0.002777777777777778) * T::c(3.141592653589793);
-        let h_e7f56aa4b2 = h_d478631f46 * h_fd98d52f0c;
-        let h_39e2344798 = h_092dc7edf1 + h_e7f56aa4b2;
-        let k_cfb6379493 = h_39e2344798;
-        let k_d09d7148fe = h_8613cbbb7f;
-        let k_d0c6da59bf = h_44799504ba;
-        let k_d0e18bd309 = h_912ba138a0;
+        let h_884585b5e5 = T::c(0.000925925925925926) * h_3a3329e95e;
+        let k_cfb6379493 = h_884585b5e5;
+        let k_d0c6da59bf = h_0d65d033a4;
+        let k_d0ee29b348 = rocket_mass;
+        let k_d0f50feb5d = h_1fe9c8964e;
         let k_d163bf99ba = h_7aa874955a;
         let k_d1b39a560e = h_4f6e71a2e4;
-        let k_d1e0cc1510 = h_1b769a7f72;
-        let k_d22d0bf9ef = h_f5f31f8339;
+        let k_d1ed0a2b6a = h_1fe9c8964e;
+        let k_d22d0bf9ef = h_5cddc9aadd;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
-        let h_af4b770244 = gravity * h_6c8c64e185;
-        let h_d096fb32a2 = gravity * h_bdd23e838f;
-        let h_6ceebb672a = h_af4b770244 + h_d096fb32a2;
-        let h_f8a0f2b851 = h_6ceebb672a * ramp_length;
-        let k_d26d899153 = h_f8a0f2b851;
-        let k_d26fec50c7 = h_0f3ea33ad1;
+        let h_0772c48a25 = h_260156174b * h_9cf355f44e;
+        let k_d26d899153 = h_0772c48a25;
         let k_d276797b97 = h_e7c0b8a717;
+        let k_d288527815 = h_761aaae765;
+        let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
-        let k_d3345984c6 = h_e1c5c121c5;
-        let k_d359fadcbe = rocket_mass;
         let k_d369aea374 = h_0e81779363;
         let k_d38371205f = h_c6dfa486a3;
-        let k_d456af957b = h_8613cbbb7f;
-        let k_d4ba4f1c86 = h_e48d826f7f;
-        let k_d4d6b66705 = h_21a7b54c12;
-        let k_d51643830d = h_1fe9c8964e;
+        let k_d4ba4f1c86 = h_a3a3ed8668;
+        let k_d4d6b66705 = h_149cd765e5;
         let k_d53285e119 = h_64aa0f8809;
-        let k_d5655552d7 = h_f333e14148;
         let k_d570195e72 = h_3e90b964c2;
         let k_d57859f14e = h_1fe9c8964e;
         let k_d676156c0b = h_f32cd54148;
-        let k_d679fb499b = h_c45b67d2c6;
-        let k_d68c4dc4d2 = h_bf42b846d7;
         let h_9f9fb13c17 = ground_damping * h_2be58a67af;
         let k_d6e79dcf08 = h_9f9fb13c17;
         let k_d71e211644 = h_1fe9c8964e;
-        let k_d740fc56c6 = h_6cd8a17e24;
-        let k_d7a2549abe = h_1fe9c8964e;
+        let k_d740fc56c6 = h_7e27e4f907;
         let k_d7a7154e48 = h_c66ccfd1ff;
-        let h_3d75756fb4 = h_30681fcf3b * h_91f31068eb;
-        let k_d7aee0bfb2 = h_3d75756fb4;
+        let h_be24ddf8f3 = ramp_length + ramp_support;
+        let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
+        let h_6d994b0b52 = T::c(2.0) * h_be24ddf8f3 * h_e7de4569a5;
+        let k_d7aa649f92 = h_6d994b0b52;
+        let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
+        let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
-        let k_d7fdb97abd = h_acc8cfc0cc;
-        let h_4d723d4891 = h_204cad4bb2 * ramp_area_moment;
-        let h_b5a415ab54 = h_3b25e94cde + h_4d723d4891;
-        let h_8764b185b9 = h_b5a415ab54 * ramp_modulus;
-        let k_d80845bf63 = h_8764b185b9;
+        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
+        let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
+        let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
+        let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
+        let k_d80845bf63 = h_16cf3db1da;
+        let k_d89a560e09 = h_1fe9c8964e;
         let h_217ba94bd1 = ground_stiffness * h_2bd48e67af;
         let k_d8d1ddaf3c = h_217ba94bd1;
-        let h_4f2edcd52e = h_a34c409534 * h_bb9fa26f7c;
-        let h_3c7b4b0aae = T::c(-0.002777777777777778) * h_4f2edcd52e;
-        let k_d8f0e42824 = h_3c7b4b0aae;
-        let h_b64ef85d51 = h_c67b108f67 * h_f4406a919f;
-        let k_d916f1b26c = h_b64ef85d51;
-        let k_d91bcf94ed = h_02e5cda1b7;
-        let k_d95febe5ad = h_6c1a6581dd;
+        let h_acc2a6b569 = T::c(3.141592653589793) * h_5831cbe380;
+        let k_d8f0e42824 = h_acc2a6b569;
+        let k_d91bcf94ed = h_8fea680598;
+        let k_d95febe5ad = h_1a3162ccbf;
         let k_d977a7d022 = h_36b281030b;
-        let k_d9fd3466ca = pivot_z;
-        let k_da2196dc10 = h_cc9863f4d9;
+        let k_d9e0d272e9 = h_1fe9c8964e;
+        let k_da2196dc10 = h_6e328098a7;
+        let k_dae44599b9 = h_1fe9c8964e;
         let h_56b66b8d62 = turret_mass * turret_x;
         let k_db2075f090 = h_56b66b8d62;
-        let h_b3b033b977 = T::c(1.3333333333333333) * h_1a7fa198a0;
-        let h_d2f64a615e = T::c(-1.3333333333333333) * h_d6359e83d7;
-        let h_64ae645049 = h_b3b033b977 + h_d2f64a615e;
-        let h_352aaa70ca = h_64ae645049 * h_e440db9e8a;
-        let k_db8da67c9b = h_352aaa70ca;
-        let k_dc1ba686b0 = h_a768ff056c;
         let k_dc298ede61 = h_1fe9c8964e;
+        let k_dc385568ff = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3d909de6 = h_0e81779363;
         let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
-        let k_dc8f9ac65b = h_0f3ea33ad1;
         let k_dcb1e688bf = h_0e81779363;
-        let k_dcffdf600a = rocket_mass;
-        let h_14905b01f1 = h_d478631f46 * h_e440db9e8a;
-        let k_dd33d4fa3d = h_14905b01f1;
-        let k_dd41010899 = h_a76f462ef2;
+        let h_5896c781ef = T::c(0.002777777777777778) * h_2af9a8ddbd;
+        let k_dd33d4fa3d = h_5896c781ef;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_dd80ce1297 = h_3b5e04de96;
-        let k_ddaddc8db4 = h_1fe9c8964e;
-        let k_de8977a227 = rocket_mass;
-        let k_dea334e33e = h_ca5ead0b7c;
-        let h_7a4d1e1e23 = h_91f31068eb + h_a8579a599b;
-        let k_deb1e90583 = h_7a4d1e1e23;
-        let h_5e33a20000 = h_cba07c2eee * ramp_area_moment;
-        let h_3de8de7257 = h_5e33a20000 + h_abba920980;
-        let h_9bf3aa4404 = h_3de8de7257 * ramp_modulus;
-        let k_deb73568ea = h_9bf3aa4404;
-        let k_dec4c7a86d = h_29f84d5c66;
-        let k_defa6a0c5b = h_f4406a919f;
+        let k_dea334e33e = h_6d697374a3;
+        let k_deb1e90583 = h_a4c113b7e6;
+        let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
+        let k_deb73568ea = h_09400ef8d1;
+        let k_dec4c7a86d = h_f9b2bf4a2a;
         let k_df0b4e56dc = h_30681fcf3b;
-        let h_3dc9982408 = gravity * h_ab9d293b29;
-        let k_df49d426b2 = h_3dc9982408;
+        let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
+        let k_df49d426b2 = h_bc874d6a2f;
         let k_dfa22d0317 = pivot_x;
-        let k_dfe06c5dce = h_a73bb161f2;
-        let k_dff97c2d37 = h_1fe9c8964e;
-        let k_e0079c992d = h_3c7b4b0aae;
-        let k_e008fdf413 = h_af15d384ad;
-        let k_e12107b272 = h_c85fce71c3;
+        let k_e0079c992d = h_acc2a6b569;
+        let k_e008fdf413 = h_a31b5c3f1c;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e140668402 = h_fa7e32e61d;
-        let h_7060f13f66 = T::c(0.002777777777777778) * h_ae146feff6;
-        let k_e166a2fc2b = h_7060f13f66;
+        let h_e9ebf668bc = T::c(0.002777777777777778) * h_a0148fda52;
+        let k_e166a2fc2b = h_e9ebf668bc;
         let k_e1763dca8a = h_ed4a788427;
+        let k_e1b4115480 = h_f32cd54148;
         let k_e1bf62cdb8 = h_30681fcf3b;
-        let k_e1c42cc68b = h_f4406a919f;
         let k_e20935f056 = rocket_mass;
         let k_e2426eaa24 = h_f333e14148;
-        let k_e2608c774d = h_4927dce37d;
-        let k_e283b1b900 = h_d778574dc1;
-        let k_e2906ace47 = h_00af2a13a6;
+        let k_e2608c774d = h_07988d776a;
+        let k_e283b1b900 = h_4690ff638e;
+        let k_e2906ace47 = h_01c87a494a;
         let k_e29de2d0a8 = h_5978a12f0a;
         let k_e2b688e85f = h_fc69cb6b99;
-        let k_e303dce52c = h_d3e59abbd8;
+        let k_e2df9f5156 = h_761aaae765;
+        let k_e303dce52c = h_3b8338b74e;
         let k_e32c75d357 = h_f32cd54148;
-        let k_e330be218f = h_c5163169da;
+        let k_e330be218f = h_f4b84ff039;
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
@@ -4320,106 +3606,85 @@ impl<T: Real> Prepared<T> {
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
         let k_e3eed316fa = h_5249c27cc6;
-        let k_e40900c3e7 = h_d90faa74d8;
-        let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
-        let k_e43f6f6e50 = h_fd0377f9a5;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_3be7e090bb = h_8c461d9ab9 + h_bc53d2fae7;
-        let k_e4c7ca6ad2 = h_3be7e090bb;
+        let k_e408dc9d59 = h_0e81779363;
+        let k_e40900c3e7 = h_48de10cdb7;
+        let h_911339e16e = h_77c8e3be9f * h_941a97c971;
+        let k_e43f6f6e50 = h_911339e16e;
+        let k_e446bed51d = h_0e81779363;
+        let k_e45bf1d8ab = rocket_mass;
+        let h_0b6572ab5d = -(h_7a47dcd8bb);
+        let k_e4603299e2 = h_0b6572ab5d;
+        let h_d00db693dc = T::c(0.3333333333333333) * h_be9c4a0391;
+        let k_e4c7ca6ad2 = h_d00db693dc;
+        let k_e4d556fcf9 = h_82818e4610;
         let k_e4e2b0e837 = h_30681fcf3b;
+        let k_e4f0648dc7 = h_a78c525189;
+        let k_e508d8a242 = h_fc69cb6b99;
         let k_e545703fc9 = h_7aa874955a;
-        let k_e569ae6098 = h_1a9ed7bedc;
-        let k_e56b2178ec = h_1a9ed7bedc;
         let k_e58701af95 = h_5043f15532;
         let k_e5c8c2988d = h_5978a12f0a;
-        let h_bb59833401 = -(h_d38856f56c);
-        let h_93110d6c7c = -(h_ca894b69da);
-        let h_25882ee18f = h_0aad632840 + h_93110d6c7c;
-        let h_d28116da29 = gravity * h_25882ee18f;
-        let h_38a1dab629 = h_bb59833401 + h_d28116da29;
-        let k_e5eb0af87c = h_38a1dab629;
-        let k_e5f2d1dc06 = h_bb44e50df5;
-        let k_e5feaeeaca = h_e1c5c121c5;
-        let k_e62889e57c = h_aa3c533991;
+        let h_d003a2208e = -(h_4a2c720e93);
+        let k_e5eb0af87c = h_d003a2208e;
+        let k_e5feaeeaca = h_82818e4610;
+        let k_e62889e57c = h_2301d60e2f;
         let k_e63c9d814c = pivot_x;
-        let k_e6dbc866f6 = h_bd865abe56;
-        let k_e6de8be0db = h_90dbafa6dc;
+        let k_e660b975aa = h_5978a12f0a;
+        let k_e6dbc866f6 = h_6a509fe0a2;
+        let k_e6de8be0db = h_29df389ef4;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
-        let k_e7990d99f4 = h_761aaae765;
-        let k_e7ac724962 = h_5a26bfa61f;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let h_1d8ad47dec = h_3b5e04de96 * pivot_z;
-        let k_e7d62a6cf3 = h_1d8ad47dec;
+        let h_dd647669c2 = T::c(0.5) * h_615a93b381;
+        let k_e7d62a6cf3 = h_dd647669c2;
         let k_e7f40bd470 = rocket_mass;
         let k_e80e5fa598 = h_7e2b8bbce4;
-        let k_e91bccc471 = h_a684917eaf;
+        let k_e91bccc471 = h_e0b5535004;
+        let k_e9c22e5aff = h_14bd3e67c9;
         let k_e9c933af67 = h_36b281030b;
-        let k_e9e5444b62 = h_0e81779363;
-        let k_e9ee60aac2 = h_6518e9d443;
+        let k_e9e77ca19f = h_1fe9c8964e;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
         let k_ea80a59228 = h_0e81779363;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
-        let k_eba0208398 = h_516d554b76;
-        let k_ebfe8ac155 = h_68e780515a;
-        let h_f2339c9cdb = cm_height * h_8f21f83c47;
-        let k_ec3b1cb028 = h_f2339c9cdb;
-        let k_ec57a4f33a = h_99d8907366;
-        let k_ec72075ab6 = h_3241eb057b;
-        let k_ecdcb3104f = h_68fa5e28dc;
-        let k_ed0984a74e = h_15499ffa13;
+        let k_eba0208398 = h_fa5a6f9328;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
+        let k_ec72075ab6 = h_07915b0ca8;
+        let k_ed0984a74e = h_1b203681d0;
         let k_ed17c00778 = h_e86751510a;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
-        let k_ed3f584eb4 = h_b3b24ff9a0;
+        let k_ed6712da94 = h_1fe9c8964e;
         let k_ed858bf8ac = h_fc69cb6b99;
-        let k_ed88b83d99 = h_21a7b54c12;
-        let k_eda7437210 = h_bb44e50df5;
+        let k_ed88b83d99 = h_149cd765e5;
         let k_edc9a314b2 = h_1fe9c8964e;
-        let k_ee111ef7eb = h_bb44e50df5;
         let k_ee5f802e8b = pivot_z;
-        let k_ee9d630894 = h_f03b9909e8;
-        let k_eea820a6d6 = h_1fe9c8964e;
-        let k_eeb39407cd = h_476bd724c0;
-        let k_eee2dd496e = h_1fe9c8964e;
-        let k_eeed68a406 = h_f9b3372307;
-        let k_eeffac8cf1 = h_8613cbbb7f;
-        let k_ef3a37b3f5 = h_c87338bf4c;
-        let k_ef839886a3 = h_07938ec868;
+        let k_eeb39407cd = h_b61587713f;
+        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
+        let k_eeed68a406 = h_0f1dc08e02;
+        let k_ef3a37b3f5 = h_abbe452a97;
+        let k_ef839886a3 = h_f9853fca37;
+        let k_ef84e6b680 = h_0e81779363;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let k_efa2179afd = h_5a26bfa61f;
+        let k_f012f97c48 = h_1fe9c8964e;
         let k_f02511b46a = h_abb1cc3518;
-        let k_f025c14170 = h_7a4d1e1e23;
+        let k_f025c14170 = h_a4c113b7e6;
         let k_f0d2b85be1 = h_ed4a788427;
-        let k_f0e037c7b1 = pivot_z;
         let k_f0ec9c1c57 = h_45b443cda4;
-        let k_f16d5d0eb5 = h_91f31068eb;
-        let k_f185b27dab = rocket_mass;
+        let k_f1334615f7 = pivot_z;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f22dcca0a3 = h_676604f91c;
-        let h_84bbf264e8 = T::c(0.5) * h_566d619056;
-        let h_f7fbd65d8c = h_5e2f11d8b8 + h_84bbf264e8;
-        let h_49e26510ef = h_8dbed87d34 * h_f7fbd65d8c;
-        let h_095c9132f5 = T::c(-1.1666666666666667) * h_566d619056;
-        let h_2d12466a47 = h_095c9132f5 + h_165638748c;
-        let h_343d8335b5 = h_2d12466a47 * h_7a402b5b5c;
-        let h_babf4050ea = h_1058768c03 * h_f4fcc84670;
-        let h_7ede17d9d3 = gravity * h_6fe3062dde;
-        let h_e9c25034a8 = h_7ede17d9d3 * h_9dcd04426b;
-        let h_82bee8aec6 = h_babf4050ea + h_e9c25034a8;
-        let h_3f6b590364 = h_82bee8aec6 * ramp_length;
-        let h_c619820016 = h_343d8335b5 + h_3f6b590364;
-        let h_f4da7d71a8 = h_c619820016 * ramp_length;
-        let h_99174a4a4c = h_49e26510ef + h_f4da7d71a8;
-        let k_f256e709e3 = h_99174a4a4c;
+        let k_f22dcca0a3 = h_c7ed5ae061;
+        let h_a14225111a = h_16bb0c2146 * h_f14d3853ae;
+        let h_2e6fd97cfd = h_1fee1cc90a * h_a14225111a;
+        let h_de9c4edda0 = T::c(0.16666666666666666) * h_2e6fd97cfd;
+        let k_f256e709e3 = h_de9c4edda0;
+        let k_f32fac1cbe = h_36b281030b;
         let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
@@ -4427,25 +3692,14 @@ impl<T: Real> Prepared<T> {
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
         let k_f462dc8db5 = h_36b281030b;
-        let h_b875096021 = T::c(-0.002777777777777778) * h_6e70773044;
-        let k_f4789d183d = h_b875096021;
-        let k_f4a58e3c73 = h_1fe9c8964e;
-        let k_f506558658 = h_8613cbbb7f;
-        let k_f5356f714f = h_1fe9c8964e;
-        let h_a83ed38461 = T::c(0.2) * h_6e8ee48e00;
-        let h_26b0aa71e8 = h_a83ed38461 + h_de5f452bde;
-        let h_2ecdea3a62 = h_26b0aa71e8 * ramp_length;
-        let h_503c3bd3d1 = T::c(0.3333333333333333) * h_569a879325;
-        let h_51576a9267 = h_2ecdea3a62 + h_503c3bd3d1;
-        let h_53b0f35e33 = h_51576a9267 * ramp_length;
-        let k_f5b4fc9703 = h_53b0f35e33;
-        let k_f5d3748e18 = rocket_mass;
-        let k_f646230583 = h_dafea70788;
-        let k_f6d66dcf64 = h_4ccc38a181;
+        let h_6f544dba58 = h_0cec116157 * h_5831cbe380;
+        let k_f4789d183d = h_6f544dba58;
+        let k_f52e0ab92d = h_0e81779363;
+        let h_2b3e18ea8a = T::c(0.03333333333333333) * h_bf9b8d6531;
+        let k_f5b4fc9703 = h_2b3e18ea8a;
         let k_f70e3de31a = h_5249c27cc6;
         let k_f72814c9b8 = h_0e81779363;
-        let k_f75484625a = pivot_z;
-        let k_f759ba06a1 = h_516d554b76;
+        let k_f759ba06a1 = h_fa5a6f9328;
         let k_f75c08eecb = h_a78c525189;
         let k_f784cfb1a4 = rocket_mass;
         let k_f7c61e6674 = h_3b03d724de;
@@ -4455,78 +3709,56 @@ impl<T: Real> Prepared<T> {
         let k_f89060c6d4 = h_8bf1641a10;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f8d5ef8a2f = h_f4406a919f;
-        let k_f8d94df873 = rocket_mass;
-        let h_d1c3f785b5 = T::c(0.6666666666666666) * h_4745e80606;
-        let h_c37da79095 = -(h_6fc0cd2daa);
-        let h_f76e384096 = T::c(0.4) * h_cc4d1631c9;
-        let h_8703206f67 = h_c37da79095 + h_f76e384096;
-        let h_fa657c2188 = h_8703206f67 * ramp_length;
-        let h_47ca1363be = h_d1c3f785b5 + h_fa657c2188;
-        let h_2072fd419b = h_47ca1363be * ramp_length;
-        let k_f8ee6b3ca6 = h_2072fd419b;
-        let k_f940dd9108 = h_957150e347;
-        let k_f99af24148 = h_dc1a7f77cf;
+        let h_e68e7be7d3 = T::c(0.06666666666666667) * h_4dd8f1a942;
+        let k_f8ee6b3ca6 = h_e68e7be7d3;
+        let k_f95b2a3a96 = h_14bd3e67c9;
+        let k_f99af24148 = h_079fa9776a;
+        let k_f9d7c0f3e0 = h_0e81779363;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_a725f3779d = cm_height * h_9eb954c0ca;
-        let h_2bedb35456 = h_1b11a9599e + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
-            + h_a725f3779d;
-        let h_fd28780ea7 = gravity * h_2bedb35456;
-        let h_7845dfd42e = h_986b306633 + h_a8095d87f3 + h_fd28780ea7;
-        let k_f9d9faa03c = h_7845dfd42e;
-        let k_fa2a67c523 = h_a7234feeec;
+        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_3311ad1c93 = gravity * h_31928e0e60;
+        let h_5515aa9781 = h_3311ad1c93 + h_986b306633 + h_a8095d87f3;
+        let k_f9d9faa03c = h_5515aa9781;
+        let k_f9f086f221 = h_0d65d033a4;
+        let k_fa2a67c523 = h_700148e033;
         let k_fa2f8fc506 = h_4f6e71a2e4;
-        let k_fa303b8394 = h_0e81779363;
+        let k_fa5a40e4c3 = h_0e81779363;
+        let k_fa64295840 = h_4f6e71a2e4;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_faa54098a7 = h_b89b547cbb;
-        let k_fab6348500 = h_f38de19e71;
-        let h_45807fcd45 = h_c0a22ca4b2 * h_d1855f77e5;
-        let k_fb03f3b7f6 = h_45807fcd45;
+        let k_faa54098a7 = h_122088ad34;
+        let k_fab6348500 = h_e09904d166;
+        let k_fad4ca977b = h_1fe9c8964e;
+        let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
+        let k_fb03f3b7f6 = h_0dd1abc304;
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
-        let k_fb6f01d798 = h_e7c0b8a717;
-        let h_227d1999db = -(h_187c163f43);
-        let h_368afd1893 = h_227d1999db + h_42d3ff96dd;
-        let h_c377a46b79 = gravity * h_368afd1893;
-        let h_cd79a32e21 = -(h_9ce77a9969);
-        let h_58f5211b8f = h_c377a46b79 + h_cd79a32e21;
-        let k_fbef89d92a = h_58f5211b8f;
-        let h_cbcdc61d9d = T::c(-4.0) * h_1b769a7f72;
-        let k_fc3e4f9449 = h_cbcdc61d9d;
-        let k_fc48daa2fe = h_bf42b846d7;
+        let k_fb51c6c610 = h_7aa874955a;
+        let h_765cdb4bcc = -(h_2cbc6cbeb4);
+        let k_fbef89d92a = h_765cdb4bcc;
+        let k_fc01e1d6d4 = h_0e81779363;
         let k_fce9a3caf5 = rocket_mass;
-        let k_fd0127f0d1 = rocket_mass;
-        let k_fd84ac5df1 = h_086fcf0646;
+        let k_fd84ac5df1 = h_c51b06fcd5;
         let k_fd97c65bf5 = h_4f6e71a2e4;
         let k_fdc53046ce = h_4f6e71a2e4;
-        let k_fddf88ba2f = h_44799504ba;
-        let k_fe28700303 = h_0c1b6eafdb;
-        let h_69becdbe9e = T::c(-2.0) * h_e9c25034a8;
-        let h_e9659af658 = h_315fd9e0a7 * h_a2672d08a5;
-        let h_ea9b0bb305 = h_69becdbe9e + h_e9659af658;
-        let h_3b14cb9fd7 = h_ea9b0bb305 * ramp_length;
-        let h_8307e21b87 = T::c(2.3333333333333335) * h_566d619056;
-        let h_9204924847 = h_8307e21b87 + h_ff15fe5f97;
-        let h_93898abd85 = h_7a402b5b5c * h_9204924847;
-        let h_fb0cd41b58 = h_3b14cb9fd7 + h_93898abd85;
-        let h_7259618017 = h_fb0cd41b58 * ramp_length;
-        let h_1697643a18 = -(h_566d619056);
-        let h_6306909073 = h_1697643a18 + h_2318376db4;
-        let h_eb10cd3b13 = h_6306909073 * h_8dbed87d34;
-        let h_eb1f0a0398 = h_7259618017 + h_eb10cd3b13;
-        let k_fe52e33fb0 = h_eb1f0a0398;
-        let k_fe63595de6 = h_9e9c6b6f52;
+        let k_fddf88ba2f = h_0d65d033a4;
+        let k_fe28700303 = h_07539831b3;
+        let k_fe4d9b69f3 = h_36b281030b;
+        let h_6171d31be9 = T::c(-0.3333333333333333) * h_2e6fd97cfd;
+        let k_fe52e33fb0 = h_6171d31be9;
         let k_fecb119054 = h_0e81779363;
-        let k_ff166ff813 = h_22d9ebb688;
-        let k_ff2909e3f6 = h_e1ac83d9e3;
+        let k_ff2909e3f6 = h_6d10f20001;
         let k_ff950adfe3 = h_ed4a788427;
-        let h_5abc96b7d5 = T::c(0.002777777777777778) * h_4f2edcd52e;
-        let k_ff9e007648 = h_5abc96b7d5;
-        let h_95d607e603 = h_30681fcf3b * h_91e3ee4cc8;
-        let k_ffc2a30240 = h_95d607e603;
+        let h_df230ed387 = T::c(0.002777777777777778) * T::c(3.141592653589793)
+            * h_6116794c7e;
+        let k_ff9e007648 = h_df230ed387;
+        let h_ded2308648 = T::c(0.011111111111111112) * h_a5af523766;
+        let k_ffc2a30240 = h_ded2308648;
+        let k_ffddcea2f1 = rocket_mass;
+        let k_fffb1deb41 = h_a78c525189;
         Prepared {
             gravity,
             chassis_mass,
@@ -4557,37 +3789,36 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
-            h_05fb2f932f,
-            h_1efb143a19,
             h_35eee45934,
-            h_64d28ceb2f,
-            h_64f74f5a3f,
-            h_7375f6352b,
+            h_74c9be40cc,
             h_8122e35132,
             h_949e51c7c5,
+            h_a2ebe9b05c,
+            h_a724b6059b,
             h_ea1fb527ac,
             h_fdf7bbe19c,
             k_000dd5caf5,
             k_00173aa410,
             k_001bfcc451,
             k_00ae1df1d9,
-            k_00c14c2fbe,
             k_00f132f3ba,
             k_013d960b9e,
+            k_014a4e1fc7,
             k_014d36ef04,
-            k_01abb01fe4,
             k_01b780ed42,
             k_01d6dc1cc0,
-            k_01f91ce8df,
             k_0200af6105,
             k_0265fcda91,
             k_027ff798bc,
             k_028a8bd8a0,
             k_029796025e,
-            k_02af8bc958,
+            k_02b6a0abc5,
+            k_02c61a240f,
             k_02d4ad7410,
             k_02e070710e,
             k_02e075710e,
+            k_0334791b3d,
+            k_0371ba7764,
             k_03cd25e58a,
             k_03e14ea735,
             k_03e153a735,
@@ -4597,27 +3828,22 @@ impl<T: Real> Prepared<T> {
             k_046fb40702,
             k_048712cbb0,
             k_04a6f17120,
+            k_04b0b7c286,
             k_04bedb568e,
             k_04cb4e0514,
             k_04f60f76bf,
             k_0528dcc528,
-            k_05634de51f,
             k_05b47b26c1,
-            k_05ecfd07e1,
             k_05f2150dfd,
             k_0607320e6c,
             k_060ead1f6b,
-            k_06465ef420,
-            k_06bd8c1ffb,
             k_06c38d7605,
-            k_06ee3b5e53,
+            k_070b5fa684,
             k_071ec94b82,
             k_073c9940a3,
-            k_0767f040c1,
-            k_07746b9aca,
+            k_0764e04abb,
             k_07b03028b3,
             k_07c5a709e0,
-            k_0809e16639,
             k_081556eedb,
             k_081559eedb,
             k_081ca9cc95,
@@ -4630,8 +3856,6 @@ impl<T: Real> Prepared<T> {
             k_08cd940edb,
             k_08cd970edb,
             k_08f185a030,
-            k_091bc56dab,
-            k_094a86cc29,
             k_095d80ee9b,
             k_095d85ee9b,
             k_097d53c0ec,
@@ -4641,42 +3865,35 @@ impl<T: Real> Prepared<T> {
             k_09fbdcfa54,
             k_09fde0b9b7,
             k_0a592c8108,
+            k_0a5be5937a,
             k_0a743eb88c,
             k_0acf563111,
-            k_0b2d643730,
-            k_0b401b50c5,
+            k_0b59f6af95,
             k_0ba4498729,
-            k_0c100e2b75,
             k_0c1768a99f,
+            k_0c258457c0,
             k_0c26eb8f9a,
-            k_0c279b14b9,
             k_0c2cd937be,
-            k_0c4111800c,
-            k_0c935fe534,
             k_0cdea79358,
             k_0cdeaa9358,
-            k_0ceb4fbc0f,
-            k_0cf84bf482,
             k_0d073149cd,
-            k_0d18185925,
-            k_0d22f29a9e,
-            k_0d31436bb5,
             k_0d5232f899,
-            k_0dbc9de5bf,
+            k_0d62f03501,
             k_0dc3157015,
             k_0df0afbf0d,
             k_0df5a0d53b,
             k_0e0196e318,
-            k_0e5fe398ae,
             k_0eb6799831,
+            k_0ec8d59847,
             k_0f1ec55fc3,
-            k_0f2258f9da,
-            k_0f6194bc6c,
             k_0f801711b1,
+            k_0fc4ac8521,
             k_0fd4641968,
             k_0fd4671968,
+            k_0fe2f9fe82,
+            k_0ff7f05493,
             k_0ffb159d5a,
-            k_106ac4e119,
+            k_10bb944029,
             k_10eb03e53d,
             k_10f0915e61,
             k_11175297e3,
@@ -4684,90 +3901,81 @@ impl<T: Real> Prepared<T> {
             k_1124d884a2,
             k_1133063885,
             k_118313e598,
+            k_119bc7c4e3,
             k_11c8dfe53e,
-            k_11eb049cb9,
             k_11f0c4f9bd,
             k_11f670867b,
+            k_1217365f8e,
+            k_123a4e28c6,
             k_123e4cefa7,
+            k_1260fca0b3,
             k_12b6eb606c,
             k_12d7460700,
-            k_133c0715c6,
-            k_133eb2c085,
-            k_1367937697,
-            k_138afb3654,
-            k_13922a7e4e,
             k_139b7cbc77,
             k_139b7dbc77,
-            k_13b339f6b1,
             k_13f04bf771,
             k_1413006073,
-            k_1426c421bd,
             k_142f4f076c,
             k_1453737f57,
+            k_14ba9ed122,
+            k_14c00edfc6,
             k_14c2ede2f8,
-            k_14ebf29b2f,
-            k_150cab7bde,
             k_152656c4a9,
-            k_1545ab98d3,
             k_155c5aa52c,
             k_155cf9c2b5,
-            k_15766d7e17,
             k_16257770e1,
             k_16257c70e1,
             k_16362a0947,
             k_1651644750,
             k_165cc86c5d,
             k_168532cabb,
+            k_17124f2f18,
             k_174eaa7862,
             k_176eb4eba2,
             k_1815898938,
             k_18158a8938,
             k_1821bbe64f,
+            k_183cda642b,
             k_1848e5990d,
-            k_1863a65db6,
-            k_18ad8784af,
-            k_18b3016659,
-            k_18cbe231ae,
-            k_194eaf1f64,
+            k_18c1570563,
             k_1975ece2f7,
-            k_1985294a30,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19f4e40ce2,
+            k_1a19dc0084,
             k_1a49ed3523,
-            k_1a5b18f26d,
+            k_1a7e25d6e5,
             k_1aa2d3b250,
-            k_1b21118884,
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1b5300ffd6,
             k_1b539f3ccb,
             k_1b6954f26b,
             k_1b77d3c03b,
-            k_1ba04ccc6a,
+            k_1b9f444978,
             k_1be2338f32,
             k_1be577c05e,
-            k_1bebca7a95,
             k_1bf6c900c3,
-            k_1c101862f3,
+            k_1c27dc12a5,
             k_1c4046d2c4,
             k_1c4170b354,
             k_1c92327cd8,
             k_1c9f112294,
-            k_1cfad19098,
             k_1d0010ed76,
-            k_1d06925f81,
-            k_1d2342bb6d,
+            k_1d8483f946,
             k_1d9296dc30,
             k_1da995942e,
             k_1e2fe1d0b6,
-            k_1e952afa42,
+            k_1e36a14036,
             k_1ef4c630d1,
+            k_1f0ee98f34,
+            k_1f596b4fcd,
             k_20166b1629,
             k_201a4ef488,
             k_203b69e24c,
             k_207be83140,
             k_208d9998a2,
+            k_20c0beb545,
             k_20e0fc7ec2,
             k_20e57e535d,
             k_2101e95847,
@@ -4775,21 +3983,22 @@ impl<T: Real> Prepared<T> {
             k_210eb63f0c,
             k_21394f819f,
             k_21599d2509,
+            k_216904da69,
             k_21bf6c4350,
             k_21ea066c4e,
             k_22423e6478,
             k_225aa0637c,
-            k_227054dc41,
-            k_2294cf5907,
             k_22ca6de105,
             k_23476a01ce,
+            k_2390c21c74,
+            k_23a47b5aaf,
             k_240e212f54,
             k_244e63b195,
-            k_248285449f,
             k_24830e6dfc,
             k_248f64c65d,
             k_24b9069714,
             k_250818e4da,
+            k_25632fe52f,
             k_25aeb18550,
             k_25aeb28550,
             k_25ed17cc3b,
@@ -4797,22 +4006,17 @@ impl<T: Real> Prepared<T> {
             k_25f00f4a42,
             k_26035bd29a,
             k_263907c8af,
-            k_26c68eb965,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
-            k_271c98a8f1,
-            k_2734f54e12,
-            k_274b7ed17b,
             k_27a0a2f1c4,
-            k_27e839070d,
             k_2809d02891,
             k_280af17eb8,
-            k_289ca733d0,
-            k_289f0afcd7,
             k_28ca603269,
             k_28ecc33d88,
             k_290990e999,
+            k_294e6363a5,
+            k_2963e4f124,
             k_29b6447812,
             k_29f3329713,
             k_2a0dbdb68f,
@@ -4820,39 +4024,31 @@ impl<T: Real> Prepared<T> {
             k_2aace1f58f,
             k_2ab1e2ea95,
             k_2adf09b331,
-            k_2af38c308f,
+            k_2b615467cf,
             k_2bce937c8c,
-            k_2c49aa6c3c,
             k_2cb959a95c,
             k_2cb9cd8aa1,
             k_2ccdb88cfe,
             k_2cce799636,
             k_2cce7c9636,
             k_2cf5013fe1,
-            k_2cfcfd395a,
-            k_2d024efab9,
             k_2d4e48a5fb,
             k_2dea4fc621,
             k_2e1ca87e88,
             k_2ed2b1127b,
             k_2ed91a8c2e,
             k_2f280a6086,
-            k_2f7b90aad1,
             k_2f93934ed3,
-            k_2fcdc43b74,
+            k_3042464f80,
             k_30d9bc18fc,
             k_315a308706,
             k_316277ccee,
             k_31778998b7,
             k_31808eec74,
-            k_31dcc76c2e,
-            k_323cd04cec,
             k_324f2004c7,
-            k_3268209571,
+            k_32701ad5c4,
+            k_3273eeedf4,
             k_328873d9ea,
-            k_32b605eaf4,
-            k_330380ea62,
-            k_330ec61efb,
             k_33259c21d6,
             k_333bfd77eb,
             k_3341ff912e,
@@ -4864,30 +4060,28 @@ impl<T: Real> Prepared<T> {
             k_33c535b19d,
             k_33e575d79f,
             k_33e586c05d,
-            k_33e8ac3e7f,
             k_33fc703f67,
+            k_341af84493,
             k_348b9293e7,
             k_349ab16417,
             k_34a5f8cbaf,
+            k_34c75cdfd6,
             k_35a787b21e,
-            k_365f6a6fbf,
+            k_36530a99fc,
             k_366f1cbeae,
-            k_3676f9875a,
             k_36b413b4a6,
-            k_372fb6e20c,
+            k_3700a64555,
             k_3755bf0b4b,
             k_3755c00b4b,
+            k_375673ee1f,
+            k_37c308d35f,
             k_37dd80258d,
             k_37e5c1d372,
-            k_38121fda3f,
             k_3847a33c15,
-            k_3943c98757,
-            k_39556a28d3,
             k_395bf6b5cb,
             k_396fb08904,
             k_397d9cce37,
             k_3982d2f238,
-            k_398d76a9a9,
             k_39fc34877b,
             k_3a207400d8,
             k_3a207900d8,
@@ -4898,186 +4092,171 @@ impl<T: Real> Prepared<T> {
             k_3b4eea89b2,
             k_3b58506788,
             k_3b5ba7f90f,
+            k_3b71230985,
+            k_3c0bc60c4a,
             k_3c2e64d13d,
             k_3c55874bbb,
+            k_3c5e5b2fb1,
             k_3c67163297,
             k_3c6d11f668,
             k_3ca3d7ece4,
-            k_3ceec1b1ec,
             k_3d0b15d71b,
+            k_3d1a72ab55,
             k_3d21fb4ad7,
             k_3da685cb19,
-            k_3e10662d59,
-            k_3e29b21251,
             k_3e45914825,
+            k_3ebb9b56fa,
             k_3f4152cd11,
             k_3fa550258a,
-            k_3fac156c17,
-            k_3fb9774a4f,
             k_3fc68cda2c,
+            k_3fc7549631,
             k_3fc923d655,
+            k_3fdd470a88,
             k_3feb833930,
             k_3ffbdbf94c,
-            k_3ffc632151,
             k_40507d1059,
             k_411519a67e,
             k_41872cfa58,
-            k_42010c19b2,
-            k_420c367460,
-            k_420de1395d,
+            k_420a789b31,
             k_421c9a74da,
             k_42a4ad89b5,
             k_42a6eb8b78,
-            k_42cb4dd1d2,
             k_42e18926ea,
             k_42fffe9eee,
             k_435fa33984,
             k_4385b09649,
             k_438f04148a,
+            k_4411fc2e9d,
             k_441ab92f9c,
             k_442bfc4176,
             k_44a1c63e79,
             k_44a4b0a4ad,
-            k_44a4b1b035,
             k_44e2a3c291,
             k_44e2a4c291,
             k_455199191d,
             k_4568c5f441,
-            k_45769adbf7,
+            k_45ab245809,
+            k_45eaf43762,
             k_4609025da6,
             k_4611f1527b,
             k_4637c3ad6b,
+            k_46393eabee,
             k_46810f59c0,
             k_468429211c,
             k_46863341fd,
-            k_46a681a144,
+            k_46d0231654,
             k_46da5e665c,
             k_46e5c94bb9,
-            k_4724ffc89a,
             k_4762ea9c10,
             k_477ec8959b,
             k_47a2756a64,
             k_482e464ba4,
             k_484afa74d6,
             k_485a4fccb4,
-            k_48c850351d,
             k_48d3283529,
-            k_490226e520,
             k_4920df6108,
             k_496fe928dc,
             k_49bf35fe87,
+            k_49e31824a5,
             k_49eb898936,
-            k_4a1265d860,
-            k_4a49d439bb,
-            k_4a4bb11661,
+            k_49f4a4f6b6,
             k_4a5901f08f,
             k_4a8a767468,
-            k_4a9a52ece6,
             k_4ab23e2514,
             k_4abfcdfae6,
             k_4ac09ea3a9,
             k_4b26189766,
-            k_4b3c1050cf,
             k_4b64f82da2,
             k_4b693bbd03,
             k_4ba9951d21,
             k_4bc363dc85,
             k_4bd6c08d79,
-            k_4c0cf20a8c,
+            k_4c464fec0a,
             k_4c55fda490,
-            k_4c7293039a,
             k_4d39c7c488,
+            k_4d47643868,
             k_4d497ffcc1,
             k_4d4982fcc1,
-            k_4d689ba52c,
             k_4d813f5f4d,
             k_4d8e31e612,
+            k_4d97d6cd59,
             k_4dcaed4fc1,
             k_4de39f6dfb,
             k_4de704b7aa,
             k_4e0802f7cd,
+            k_4e10a6b380,
             k_4e2cd504cf,
-            k_4e545fdd8e,
             k_4e5d2de537,
             k_4e828a0eea,
             k_4ea415d476,
+            k_4ecd62a7b4,
             k_4ee2bf4931,
+            k_4ee3a65f19,
             k_4f1f8b2d3a,
             k_4f1f8e2d3a,
             k_4f37919e8a,
-            k_4f569ac451,
             k_4f6ca06adf,
             k_4f9105feed,
             k_4fa2a52961,
+            k_4fa845a6b4,
             k_4fc1ab325d,
             k_5016e89cae,
+            k_50447b1f1b,
             k_50577989c3,
             k_505db2a7d1,
-            k_5064d98256,
             k_507ba9f226,
-            k_50812c3012,
             k_50953112eb,
             k_50a048898c,
-            k_50c03905fd,
-            k_50c0edec9c,
             k_50c4406edd,
             k_50d3e527a5,
-            k_50e28765e2,
             k_50e36b2de4,
             k_51059c8b6a,
-            k_51522a421f,
+            k_512f03ca7c,
             k_5183c758dd,
             k_5183c858dd,
             k_5195d895df,
-            k_519ee5e0a1,
             k_51b13ec9ed,
-            k_5222c645dc,
-            k_52332b4ea9,
-            k_52a25929f8,
-            k_52aa43ce14,
+            k_51ce0931c4,
+            k_51deb77c3b,
             k_532ca8ebcf,
-            k_53c5105dca,
+            k_5330672101,
             k_53cfebd969,
             k_53efa68c35,
-            k_53f1ceeaa7,
-            k_547991157d,
+            k_543a5709f6,
+            k_544096987a,
             k_548c054504,
             k_5496aa322f,
             k_54b0ad65d6,
-            k_54fef2ecb0,
+            k_54f2d0651d,
             k_551002d3be,
-            k_55219798e3,
             k_553fd90650,
             k_553fde0650,
-            k_55665cba2f,
             k_55818fb105,
-            k_55c46a9255,
+            k_55b1f1be52,
             k_55dc07728d,
-            k_55f2c0d455,
             k_561f396abd,
             k_5667732957,
             k_56a4c4562a,
             k_56a7679c41,
-            k_56ac7bc82f,
             k_56da3c9c18,
             k_56fc74ab82,
             k_56fc75ab82,
             k_56fc76ab82,
             k_5702408fe1,
             k_571b4f93d3,
-            k_5739593b70,
-            k_57504a3de8,
-            k_5884a28f8a,
+            k_5735f342f9,
+            k_579e22fcdc,
+            k_57c56a38a2,
+            k_58491316af,
             k_58bf854d3f,
-            k_594260b36c,
+            k_5926f55465,
             k_5947e29709,
+            k_595f39f865,
             k_596914b3ce,
-            k_59a5753b30,
             k_5a12e65e2e,
             k_5a1e5410cc,
             k_5a355819eb,
             k_5a449d7d1f,
-            k_5a552d53a1,
             k_5a80e1380f,
             k_5a80e4380f,
             k_5a8a309796,
@@ -5087,13 +4266,11 @@ impl<T: Real> Prepared<T> {
             k_5ae6e86557,
             k_5b05b96a2c,
             k_5b05ba6a2c,
-            k_5b124e3302,
-            k_5b2b7c01ca,
-            k_5b6d525101,
+            k_5b0cdd82f3,
             k_5b6fdb91ca,
-            k_5b818a76e3,
             k_5b841c04a6,
             k_5b9a5e363e,
+            k_5be02cf540,
             k_5c3ad8745b,
             k_5c4792aca9,
             k_5c6bc200a7,
@@ -5101,7 +4278,6 @@ impl<T: Real> Prepared<T> {
             k_5cd3e4b617,
             k_5cd3f6998c,
             k_5d38c995c2,
-            k_5d5b169e55,
             k_5d716373a6,
             k_5dcaf13574,
             k_5de0c2a633,
@@ -5109,26 +4285,22 @@ impl<T: Real> Prepared<T> {
             k_5debd67161,
             k_5e2078b98f,
             k_5e27398f0c,
+            k_5e4eec0a66,
             k_5e656c378b,
             k_5ef280ec5c,
             k_5f373a5cb0,
             k_5f3bd96891,
-            k_5f4c3063c9,
+            k_5f5a889a86,
             k_5f68f87ad4,
-            k_6019365588,
-            k_602cff8a5c,
+            k_5fed8347fd,
             k_604cf55790,
+            k_6079034c78,
             k_60d42db0e5,
-            k_60dc2ef0e8,
             k_60e5ca7a14,
-            k_6101436daa,
-            k_61442237d6,
-            k_6146953c6b,
             k_61767d7a8e,
             k_61d2568a55,
             k_62028b53d4,
             k_62092a7191,
-            k_6214a06887,
             k_6222e556cd,
             k_625f8f21c0,
             k_625f9021c0,
@@ -5136,50 +4308,49 @@ impl<T: Real> Prepared<T> {
             k_62aba417d1,
             k_62fa71db5f,
             k_63007344cc,
-            k_634767a432,
+            k_6355159a8c,
             k_6359dcd9f7,
-            k_63904988c2,
             k_63a169ad25,
             k_63ac459b54,
             k_640ebbeea6,
-            k_642547e2fc,
             k_6428064f87,
-            k_64316a0cea,
             k_647fc1412d,
             k_648a09f49c,
+            k_648bc8cf2c,
             k_64b181511c,
             k_64db83b73c,
+            k_650c1e7e6d,
             k_6516e4e643,
-            k_653ccd170e,
             k_655b6214b4,
             k_65840a01ef,
             k_65a0dd5a56,
             k_65aaffecdd,
+            k_65bae96618,
             k_65ef75ff43,
-            k_661ee933e6,
-            k_6682e71a96,
-            k_66dc843ec3,
             k_67100fb6ea,
             k_672b28d3ba,
+            k_6733ea8ba6,
+            k_679065762a,
+            k_6795ad9df9,
             k_67c373c40b,
             k_67c864ff86,
-            k_681275d93a,
             k_6875f629f4,
-            k_6878792100,
             k_688fb4ae0a,
             k_68b91417ff,
             k_68c5530fcd,
             k_68c5560fcd,
             k_6900000370,
+            k_69084496f0,
             k_690a8531f9,
-            k_690c78b2d7,
-            k_6938f1d24c,
+            k_69865e739b,
             k_699eb9280e,
-            k_6a4e079fde,
+            k_69c3d7dab4,
+            k_6a325ff932,
             k_6ab423dceb,
             k_6ad68f5eb8,
             k_6adc632f4e,
-            k_6ae71d4864,
+            k_6aeef0126d,
+            k_6ba11d5a3c,
             k_6ba578bd70,
             k_6ba99c3cee,
             k_6bc39d48ad,
@@ -5195,46 +4366,44 @@ impl<T: Real> Prepared<T> {
             k_6d410a042b,
             k_6d410f042b,
             k_6d608cfb59,
-            k_6e08f70ed0,
+            k_6df68b5eb4,
+            k_6e053c874c,
             k_6e20c9869a,
-            k_6e2de81307,
             k_6e3b2da709,
             k_6e6828019d,
-            k_6e698ae492,
             k_6e9060818a,
             k_6ec4627d78,
             k_6ee2bf789c,
+            k_6f13454894,
             k_6f37169f8c,
-            k_6f666718a3,
-            k_6faa67d3a9,
+            k_6fa8ffa98e,
             k_70269c0525,
             k_702a22bc6d,
             k_70630e9c88,
-            k_7089d39087,
             k_709ff636ba,
             k_70b9437a3e,
             k_70c6ce0a64,
             k_70cfd4c719,
             k_710bdd553b,
-            k_715e1f4d7b,
             k_715e29891b,
-            k_717ebeb240,
-            k_71bfb5d3f2,
+            k_715f672e7e,
             k_71d823114c,
             k_7248152905,
-            k_7260287d3b,
             k_726c3dafea,
             k_726ea85237,
-            k_72e2f26bbf,
-            k_73268c0b61,
+            k_728035264e,
+            k_72bfce801d,
+            k_72cef182ed,
+            k_732e11a0ec,
+            k_735481e73e,
             k_73b29c1a46,
+            k_73fd8765b8,
             k_741ffa8a45,
+            k_744e9bff4e,
             k_745805888e,
             k_748434298a,
             k_74d9406e2c,
             k_74d9416e2c,
-            k_751ad25078,
-            k_756edc052f,
             k_75808391e9,
             k_75ceaccb3f,
             k_75d5bfdfbf,
@@ -5243,43 +4412,43 @@ impl<T: Real> Prepared<T> {
             k_7603ab86ab,
             k_761b2ca8dd,
             k_7653d36ab4,
-            k_76ad78859e,
             k_775d134138,
-            k_7788858bdd,
+            k_777493ba3b,
             k_77f7679b02,
-            k_7833bbbf2c,
+            k_783e3818f8,
+            k_78cc22e555,
             k_796870e5a7,
-            k_79857130cd,
             k_79a2058e6f,
             k_79ac8fede4,
             k_79af5efc44,
             k_79c05f6343,
             k_79dd24fba2,
-            k_7a43830460,
             k_7a4fd1a7a4,
+            k_7a8234bc50,
             k_7aaf17349e,
             k_7b22dced88,
             k_7b33918559,
-            k_7b3a20ba4c,
-            k_7b445ea62e,
             k_7b95632626,
             k_7b95682626,
             k_7bacfed138,
-            k_7c51448dca,
+            k_7bbc54274b,
+            k_7bc00746e4,
             k_7c5e4d447a,
             k_7ccdf5a79d,
+            k_7ce58f6050,
             k_7d07bfdfcb,
-            k_7d28a0673b,
             k_7d51887a5e,
             k_7d518d7a5e,
-            k_7d6d36095f,
+            k_7d72795417,
+            k_7d75ca5424,
             k_7d77e2a5b2,
+            k_7da943d889,
+            k_7dabd499a8,
             k_7dce4a6807,
             k_7dfcc0840c,
-            k_7e06aedd76,
+            k_7e1655206c,
             k_7e5d74e03c,
             k_7ea83b89d7,
-            k_7ead14d274,
             k_7ec298cb46,
             k_7ed7d789bb,
             k_7f02517671,
@@ -5289,24 +4458,21 @@ impl<T: Real> Prepared<T> {
             k_7f61ff587c,
             k_7f8482e8ac,
             k_7f8c2cd7b2,
-            k_7fe5d64697,
+            k_7fb6244dea,
             k_80236739c1,
             k_80236a39c1,
             k_802b29b762,
-            k_804ecc00c7,
             k_8088ca704a,
-            k_80d12a6132,
-            k_80fc0cd2f6,
-            k_81099e711b,
+            k_80bc3f40d3,
+            k_80e1548e51,
+            k_80f6abd740,
             k_8119cedc90,
+            k_81d8e4e534,
             k_81ffff7ddf,
-            k_82007e3ca6,
-            k_824f591f0e,
             k_82789fed8c,
             k_8298aa5eba,
-            k_82d5e4439b,
             k_82e80939a2,
-            k_832ecf434c,
+            k_82ffbb9617,
             k_83707ffca4,
             k_837080fca4,
             k_838bc06adb,
@@ -5315,30 +4481,26 @@ impl<T: Real> Prepared<T> {
             k_84aaffe701,
             k_84c467ffd4,
             k_84ff3aefcc,
-            k_857cc27552,
-            k_85b0eb5965,
             k_85c3f62673,
-            k_8664bffd11,
             k_86d7a02c01,
             k_86eebb02f3,
-            k_86f5a2442d,
+            k_87228606a6,
             k_872cc65bea,
             k_8760396237,
             k_87e1409380,
             k_87e9f77da9,
             k_87fa6fc948,
+            k_8862a20838,
             k_888c6673f5,
             k_888dc32991,
             k_888f90afa3,
             k_88a9f0a3e0,
             k_88e67c5112,
-            k_8945b0d9f7,
+            k_893b29d0ba,
             k_8980c69e7b,
             k_89ef25d351,
             k_8ad48da548,
             k_8b0c54fb19,
-            k_8b19b9288c,
-            k_8b1f80f3f5,
             k_8b27276ba3,
             k_8b272a6ba3,
             k_8b29212920,
@@ -5347,180 +4509,142 @@ impl<T: Real> Prepared<T> {
             k_8b84ca3749,
             k_8ba39c7d52,
             k_8c0661c9a1,
-            k_8c2e78a684,
             k_8c8f6f1cbb,
             k_8ca4d5c52c,
             k_8d07713bc2,
             k_8d1671bd3a,
-            k_8d16ea3060,
-            k_8d7278ebf1,
             k_8d731d9637,
             k_8dc344a247,
             k_8dc346a247,
             k_8dc68b5a9c,
             k_8df7c06d38,
-            k_8df8e9fb8f,
             k_8e00fa01f1,
             k_8e0306e746,
-            k_8e72cfc58c,
-            k_8e903ecaa3,
             k_8ecf5cc22a,
+            k_8f34df3157,
             k_8f4ea1dac8,
             k_8f5fbf74fd,
             k_8f8d6f1dec,
             k_8fac629698,
             k_8fd497c83c,
-            k_905fbe56fc,
+            k_9087c47036,
             k_90f85703b1,
             k_9178336308,
-            k_91dd8ef60b,
-            k_9231bec79f,
-            k_92477fd39b,
+            k_919bd6bd5d,
             k_928dec0cf9,
             k_928f4ea967,
             k_92a3bd3a48,
-            k_92a603031a,
-            k_92d27aed7e,
+            k_934e43ed29,
             k_93544b169d,
-            k_9433f83233,
+            k_9385deea94,
+            k_944b8e1c8e,
             k_948bcc3c69,
             k_94fd58bfc5,
             k_9521fb7599,
-            k_95516a5adb,
+            k_956b2fce2c,
+            k_95a811e614,
             k_95c7d497b5,
+            k_95f19b9157,
             k_960bbb7bd1,
             k_960fae31ce,
-            k_96158d7951,
+            k_96436c3188,
             k_9659f6859d,
             k_968ecb677c,
             k_96a68e2110,
-            k_97135b6a26,
             k_97b6bf7afc,
-            k_97b78a83d5,
-            k_97f187debb,
+            k_97d9b2c0bd,
             k_97f8acaf6e,
             k_9808560f21,
-            k_981151937c,
-            k_98d94803c5,
+            k_98ae95fd7e,
+            k_98dcb0c3d6,
             k_990ef06524,
-            k_9920369991,
-            k_9960baa32b,
+            k_991bdc86dd,
+            k_991f207f7a,
             k_9965549067,
-            k_996b321087,
-            k_996d7499b0,
             k_999f43be20,
+            k_99dff20efa,
             k_99e3ae6a4d,
+            k_99ef2ed39d,
             k_9a64ebc0c6,
             k_9a64ecc0c6,
             k_9a9ed4cb29,
-            k_9aa4ac296b,
             k_9ab8520f23,
             k_9abaafe66c,
             k_9ad7293e30,
             k_9b0cee8cd1,
             k_9b117a0543,
-            k_9b9edb7f95,
+            k_9b855da093,
             k_9bd4818bc0,
             k_9be8ab0bd1,
             k_9be8b00bd1,
+            k_9c06b17432,
             k_9c08a841ae,
+            k_9c1ffaa0e1,
+            k_9c446dbcd8,
             k_9c488434c3,
             k_9c58f905ed,
-            k_9c7556c1e2,
-            k_9c76be3c00,
+            k_9c96366a29,
             k_9cac8777e5,
-            k_9cf0653151,
             k_9d3b9e45f0,
             k_9d500bbf2b,
             k_9d58266edb,
-            k_9dd4516fff,
             k_9dea713861,
-            k_9df07e59bd,
-            k_9e11fcb009,
             k_9e219ee5cc,
             k_9e219fe5cc,
             k_9e3c9e1046,
-            k_9e8b8968b0,
             k_9eafb99d04,
+            k_9efe8eea3f,
             k_9f0f7284b6,
             k_9fad883c4e,
-            k_9fcdd9c06c,
+            k_a059391c09,
             k_a12504dbf8,
-            k_a17d122e3e,
+            k_a15d31c1d8,
             k_a1a5e5fee9,
-            k_a1bccd78f7,
             k_a2359fe62d,
             k_a24bf3d10b,
             k_a26c1e41aa,
             k_a29db22f01,
             k_a2b0b166cf,
-            k_a2cf364a9c,
-            k_a2e4f5c225,
             k_a2f52f790a,
             k_a2f530790a,
             k_a30ca48eda,
-            k_a3168b5925,
-            k_a35e0de6f2,
-            k_a3863b2950,
-            k_a3973cb55f,
+            k_a344ea744d,
             k_a3a34a006f,
             k_a3decc96cb,
-            k_a43ccc0e30,
             k_a476e073a0,
             k_a4b5e5727a,
-            k_a4ff2c285e,
-            k_a53fe315ee,
             k_a544fc8b6a,
             k_a54c2fa192,
             k_a55a52bd5f,
-            k_a58ef0295a,
             k_a59551a9ec,
-            k_a5c4f9537c,
             k_a651fc757f,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
-            k_a70e8336c8,
             k_a729aab06b,
             k_a729adb06b,
             k_a72c9b3b2c,
-            k_a75efa5cad,
-            k_a78100c063,
+            k_a75c481c62,
             k_a81b20b0ea,
-            k_a81d697263,
-            k_a84bbb0ef0,
             k_a865f5cd66,
-            k_a873340bdf,
-            k_a87f23e1ae,
             k_a882e90d13,
-            k_a8b04078f2,
-            k_a8f2d13074,
-            k_a901066a4c,
             k_a90a3b2457,
-            k_a93c2ef151,
             k_a9cb45574e,
+            k_a9ea892cc9,
             k_aa3f85393a,
             k_aa6b42f245,
             k_aa759ab3cd,
-            k_aa766ff102,
             k_aa780ad772,
             k_aa935793f8,
-            k_aaa8d252c1,
+            k_aac43bd94f,
             k_aac76134ae,
-            k_aae2d6b054,
             k_ab14868754,
-            k_ab1b93cc37,
             k_ab430e6b6b,
             k_ab4976a7c4,
-            k_ab58f0b965,
             k_ab60cfeb1f,
             k_ab790062cf,
             k_ab7970653b,
-            k_abbd6e3830,
-            k_abea0571be,
-            k_ac36ff5adc,
             k_aca010a2fc,
             k_acc4b8ed38,
-            k_ace5303fb8,
             k_ad17d30c7e,
             k_ad2f047c1d,
             k_ad58bc26e6,
@@ -5531,42 +4655,41 @@ impl<T: Real> Prepared<T> {
             k_adc8cf0794,
             k_adc8d00794,
             k_ae0f881cf2,
+            k_ae4a09c340,
             k_ae6a82fd63,
             k_ae84804ede,
+            k_aeb716359b,
             k_aeca1de599,
             k_aeda0001a8,
-            k_af068ead01,
+            k_af314f9152,
             k_af3e07f479,
             k_af56822859,
-            k_afa024c936,
-            k_afdbd442ea,
             k_afef5f4ab1,
             k_afef644ab1,
-            k_b073d63234,
-            k_b092bb32d1,
+            k_b035ce70bd,
+            k_b0a3d612cb,
+            k_b14340b226,
             k_b15b82f186,
             k_b1f52362d2,
             k_b21551d3d8,
-            k_b23b9f5ca8,
             k_b25c199109,
             k_b27be09434,
             k_b2a0e46813,
-            k_b31b79b0f2,
+            k_b3018ebd1e,
             k_b33f61c544,
             k_b33f62c544,
             k_b350d18af7,
             k_b3533419b2,
-            k_b35438bde4,
             k_b3939803c5,
+            k_b394c30367,
             k_b3b522e768,
             k_b3dff248c8,
             k_b44784086f,
             k_b48dfd027d,
             k_b48dfe027d,
-            k_b4a2e7294d,
-            k_b4c89ac2bf,
-            k_b54e058ee2,
+            k_b5031b94b5,
             k_b57059a22e,
+            k_b58274e53c,
             k_b5de607c06,
             k_b5de657c06,
             k_b5e64f0697,
@@ -5575,60 +4698,59 @@ impl<T: Real> Prepared<T> {
             k_b659068b42,
             k_b6590b8b42,
             k_b6e7dadfec,
-            k_b6f8935a04,
             k_b6fe076277,
             k_b76498165a,
             k_b7740274c3,
             k_b7af367183,
-            k_b82a982c78,
             k_b82f97846f,
-            k_b922ae2bea,
-            k_b922c5a634,
-            k_b92c5f2899,
+            k_b8b135a592,
+            k_b9201926cc,
             k_b93afd5c2c,
             k_b94b4a7120,
             k_b9a8fc355c,
-            k_b9c9761e01,
             k_b9f6876817,
+            k_ba0979ae78,
+            k_ba234264db,
             k_ba6099f212,
             k_ba75ef5f76,
             k_ba76185ddc,
             k_bab2667272,
             k_bab26b7272,
             k_bac6caf386,
-            k_baf9b26a59,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc1a008d48,
+            k_bc461886ba,
+            k_bc461986ba,
+            k_bc977770f4,
+            k_bc999acd42,
             k_bcbcb8dbe1,
             k_bcf7bc5820,
             k_bcf9b8f7f0,
+            k_bd0efbcf93,
             k_bd270804e8,
             k_bd270904e8,
             k_bd49000970,
             k_bd53f8bd2c,
-            k_bd951453ab,
+            k_bd8d333784,
             k_bda7e391fd,
             k_bdd509cf08,
             k_be3bf107be,
+            k_bea01259cc,
             k_bea5afea2a,
-            k_beca85d967,
+            k_beb9af18ed,
             k_bed8831e1b,
             k_bf5f7d9282,
             k_bf661a5b37,
             k_bf6e2368cd,
             k_bf6e2468cd,
             k_bf6f5e0e10,
-            k_bf746421f7,
-            k_bf887e5576,
             k_bfcc80a37c,
-            k_bfdd0057eb,
-            k_bfe8b02515,
+            k_bfccfa65a9,
             k_c00c21955f,
             k_c00c24955f,
             k_c00d7fa1d2,
             k_c014cf64cd,
-            k_c030113653,
             k_c037323efd,
             k_c037353efd,
             k_c087e6ff48,
@@ -5636,10 +4758,10 @@ impl<T: Real> Prepared<T> {
             k_c0958163aa,
             k_c0a95a4c88,
             k_c126e08d97,
-            k_c12bab06f7,
             k_c161170bfe,
             k_c180c247f8,
             k_c1be1e3a4f,
+            k_c1c3c18969,
             k_c21836681c,
             k_c24c7e89ef,
             k_c25849ed45,
@@ -5648,15 +4770,12 @@ impl<T: Real> Prepared<T> {
             k_c2a9491ce2,
             k_c2bc89e0aa,
             k_c2d545eae4,
-            k_c33bf75098,
+            k_c2ea205e73,
             k_c387419dc6,
             k_c431804016,
             k_c43f863186,
-            k_c46d836640,
             k_c4f911e7ba,
-            k_c4f9586fb4,
             k_c51d14f6dd,
-            k_c57eb709ab,
             k_c62911f242,
             k_c63a606394,
             k_c65e243e6d,
@@ -5665,23 +4784,23 @@ impl<T: Real> Prepared<T> {
             k_c6a2992f63,
             k_c6b0ca882d,
             k_c6c25611f1,
-            k_c70cef6a04,
             k_c71ccc2d3c,
+            k_c72a901a35,
+            k_c72f67dd97,
             k_c7763604f6,
-            k_c78d691766,
             k_c83a573deb,
             k_c83a583deb,
+            k_c83e02c913,
             k_c864c5bdd1,
-            k_c8ecda6b58,
-            k_c92a4ba45c,
-            k_c93361dc82,
+            k_c8fdae96ab,
             k_c96edd14e0,
             k_c977c8052f,
+            k_c9818de63b,
             k_c981b1acdf,
-            k_ca1de9a485,
             k_ca4ef266d6,
             k_ca8b00e2bd,
             k_caa6095e52,
+            k_cae9707f31,
             k_cb2498d717,
             k_cb34594d43,
             k_cb5e0206f7,
@@ -5689,108 +4808,95 @@ impl<T: Real> Prepared<T> {
             k_cb733d7d20,
             k_cb914c31b3,
             k_cb949734d6,
-            k_cbe9883063,
             k_cbed83091f,
-            k_cc15ee85b6,
             k_cc1efae432,
             k_cc5a7416c1,
+            k_cc6275ea65,
             k_cc79d7b14e,
             k_ccd3d96822,
+            k_ccdc161cf5,
+            k_cd32288ce2,
             k_cd8f8fb91c,
             k_cdabd7030d,
             k_cdc1970e08,
+            k_cdc582cd45,
             k_cdf34a7588,
             k_ce14e2a217,
             k_ce3e22bf59,
-            k_ce41dfee7a,
+            k_ce5c222995,
+            k_ced685bf52,
             k_cee3c361fb,
             k_cef7ffb517,
             k_cf8edf42e4,
             k_cfa2dd89f9,
             k_cfb6379493,
-            k_d09d7148fe,
             k_d0c6da59bf,
-            k_d0e18bd309,
+            k_d0ee29b348,
+            k_d0f50feb5d,
             k_d163bf99ba,
             k_d1b39a560e,
-            k_d1e0cc1510,
+            k_d1ed0a2b6a,
             k_d22d0bf9ef,
             k_d22e313add,
             k_d24480db43,
             k_d26d899153,
-            k_d26fec50c7,
             k_d276797b97,
+            k_d288527815,
+            k_d2cbba1fe4,
             k_d2cfab1501,
-            k_d3345984c6,
-            k_d359fadcbe,
             k_d369aea374,
             k_d38371205f,
-            k_d456af957b,
             k_d4ba4f1c86,
             k_d4d6b66705,
-            k_d51643830d,
             k_d53285e119,
-            k_d5655552d7,
             k_d570195e72,
             k_d57859f14e,
             k_d676156c0b,
-            k_d679fb499b,
-            k_d68c4dc4d2,
             k_d6e79dcf08,
             k_d71e211644,
             k_d740fc56c6,
-            k_d7a2549abe,
             k_d7a7154e48,
-            k_d7aee0bfb2,
+            k_d7aa649f92,
+            k_d7aa659f92,
             k_d7df7353a9,
             k_d7df7653a9,
-            k_d7fdb97abd,
             k_d80845bf63,
+            k_d89a560e09,
             k_d8d1ddaf3c,
             k_d8f0e42824,
-            k_d916f1b26c,
             k_d91bcf94ed,
             k_d95febe5ad,
             k_d977a7d022,
-            k_d9fd3466ca,
+            k_d9e0d272e9,
             k_da2196dc10,
+            k_dae44599b9,
             k_db2075f090,
-            k_db8da67c9b,
-            k_dc1ba686b0,
             k_dc298ede61,
+            k_dc385568ff,
             k_dc386dc513,
             k_dc3d909de6,
             k_dc62cc4f94,
             k_dc62cd4f94,
-            k_dc8f9ac65b,
             k_dcb1e688bf,
-            k_dcffdf600a,
             k_dd33d4fa3d,
-            k_dd41010899,
             k_dd61f9107f,
             k_dd61fc107f,
             k_dd80ce1297,
-            k_ddaddc8db4,
-            k_de8977a227,
             k_dea334e33e,
             k_deb1e90583,
             k_deb73568ea,
             k_dec4c7a86d,
-            k_defa6a0c5b,
             k_df0b4e56dc,
             k_df49d426b2,
             k_dfa22d0317,
-            k_dfe06c5dce,
-            k_dff97c2d37,
             k_e0079c992d,
             k_e008fdf413,
-            k_e12107b272,
             k_e138d48de0,
             k_e140668402,
             k_e166a2fc2b,
             k_e1763dca8a,
+            k_e1b4115480,
             k_e1bf62cdb8,
-            k_e1c42cc68b,
             k_e20935f056,
             k_e2426eaa24,
             k_e2608c774d,
@@ -5798,6 +4904,7 @@ impl<T: Real> Prepared<T> {
             k_e2906ace47,
             k_e29de2d0a8,
             k_e2b688e85f,
+            k_e2df9f5156,
             k_e303dce52c,
             k_e32c75d357,
             k_e330be218f,
@@ -5808,93 +4915,81 @@ impl<T: Real> Prepared<T> {
             k_e3d160843c,
             k_e3d163843c,
             k_e3eed316fa,
+            k_e408dc9d59,
             k_e40900c3e7,
             k_e43f6f6e50,
+            k_e446bed51d,
+            k_e45bf1d8ab,
+            k_e4603299e2,
             k_e4c7ca6ad2,
+            k_e4d556fcf9,
             k_e4e2b0e837,
+            k_e4f0648dc7,
+            k_e508d8a242,
             k_e545703fc9,
-            k_e569ae6098,
-            k_e56b2178ec,
             k_e58701af95,
             k_e5c8c2988d,
             k_e5eb0af87c,
-            k_e5f2d1dc06,
             k_e5feaeeaca,
             k_e62889e57c,
             k_e63c9d814c,
+            k_e660b975aa,
             k_e6dbc866f6,
             k_e6de8be0db,
             k_e73df69bca,
             k_e748e630f6,
-            k_e7990d99f4,
-            k_e7ac724962,
             k_e7b6c2620d,
             k_e7b6c5620d,
             k_e7d62a6cf3,
             k_e7f40bd470,
             k_e80e5fa598,
             k_e91bccc471,
+            k_e9c22e5aff,
             k_e9c933af67,
-            k_e9e5444b62,
-            k_e9ee60aac2,
+            k_e9e77ca19f,
             k_ea2626b44b,
             k_ea45958062,
             k_ea80a59228,
             k_eab03e89c5,
             k_eab03f89c5,
             k_eba0208398,
-            k_ebfe8ac155,
             k_ec3b1cb028,
-            k_ec57a4f33a,
             k_ec72075ab6,
-            k_ecdcb3104f,
             k_ed0984a74e,
             k_ed17c00778,
             k_ed3426c91d,
-            k_ed3f584eb4,
+            k_ed6712da94,
             k_ed858bf8ac,
             k_ed88b83d99,
-            k_eda7437210,
             k_edc9a314b2,
-            k_ee111ef7eb,
             k_ee5f802e8b,
-            k_ee9d630894,
-            k_eea820a6d6,
             k_eeb39407cd,
-            k_eee2dd496e,
             k_eeed68a406,
-            k_eeffac8cf1,
             k_ef3a37b3f5,
             k_ef839886a3,
+            k_ef84e6b680,
             k_ef96fb666f,
-            k_efa2179afd,
+            k_f012f97c48,
             k_f02511b46a,
             k_f025c14170,
             k_f0d2b85be1,
-            k_f0e037c7b1,
             k_f0ec9c1c57,
-            k_f16d5d0eb5,
-            k_f185b27dab,
+            k_f1334615f7,
             k_f1bf398ecd,
             k_f1ddaf6670,
             k_f21c74fcf0,
             k_f22dcca0a3,
             k_f256e709e3,
+            k_f32fac1cbe,
             k_f41070ea3a,
             k_f452d84cc4,
             k_f45f27a751,
             k_f462dc8db5,
             k_f4789d183d,
-            k_f4a58e3c73,
-            k_f506558658,
-            k_f5356f714f,
+            k_f52e0ab92d,
             k_f5b4fc9703,
-            k_f5d3748e18,
-            k_f646230583,
-            k_f6d66dcf64,
             k_f70e3de31a,
             k_f72814c9b8,
-            k_f75484625a,
             k_f759ba06a1,
             k_f75c08eecb,
             k_f784cfb1a4,
@@ -5904,40 +4999,41 @@ impl<T: Real> Prepared<T> {
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8cf2ba40c,
-            k_f8d5ef8a2f,
-            k_f8d94df873,
             k_f8ee6b3ca6,
-            k_f940dd9108,
+            k_f95b2a3a96,
             k_f99af24148,
+            k_f9d7c0f3e0,
             k_f9d9faa03c,
+            k_f9f086f221,
             k_fa2a67c523,
             k_fa2f8fc506,
-            k_fa303b8394,
+            k_fa5a40e4c3,
+            k_fa64295840,
             k_fa8c33ea3d,
             k_faa54098a7,
             k_fab6348500,
+            k_fad4ca977b,
             k_fb03f3b7f6,
             k_fb1e14e2db,
             k_fb42f8e13a,
-            k_fb6f01d798,
+            k_fb51c6c610,
             k_fbef89d92a,
-            k_fc3e4f9449,
-            k_fc48daa2fe,
+            k_fc01e1d6d4,
             k_fce9a3caf5,
-            k_fd0127f0d1,
             k_fd84ac5df1,
             k_fd97c65bf5,
             k_fdc53046ce,
             k_fddf88ba2f,
             k_fe28700303,
+            k_fe4d9b69f3,
             k_fe52e33fb0,
-            k_fe63595de6,
             k_fecb119054,
-            k_ff166ff813,
             k_ff2909e3f6,
             k_ff950adfe3,
             k_ff9e007648,
             k_ffc2a30240,
+            k_ffddcea2f1,
+            k_fffb1deb41,
         }
     }
 }
@@ -5959,7 +5055,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 316 per call (235 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
+///Total ops: 316 per call (197 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6240,7 +5336,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 174 per call (210 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
+///Total ops: 174 per call (202 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6417,7 +5513,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 242 per call (203 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 242 per call (193 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6664,7 +5760,7 @@ pub fn terms<T: Real>(
 ///- `2`: Q[2] (along xi2)
 ///- `3`: Q[3] (along xi3)
 ///
-///Total ops: 23 per call (13 hoisted to `Prepared::new`; 54 in the expression trees before elimination).
+///Total ops: 23 per call (15 hoisted to `Prepared::new`; 54 in the expression trees before elimination).
 pub fn forces<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6708,7 +5804,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi2dxi3
 ///- `9`: K[3][3] = d2V/dxi3dxi3
 ///
-///Total ops: 75 per call (88 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
+///Total ops: 75 per call (75 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6854,7 +5950,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 56 per call (20 hoisted to `Prepared::new`; 201 in the expression trees before elimination).
+///Total ops: 54 per call (22 hoisted to `Prepared::new`; 201 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6873,7 +5969,6 @@ pub fn outputs<T: Real>(
     let t_44e6a57713 = t_1bd6c1cc6e - xi0;
     let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
     let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
-    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
     let t_14203ccaeb = pre.k_152656c4a9 * xi3;
     let t_88578480f3 = pre.k_06c38d7605 + t_14203ccaeb - xi1;
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
@@ -6897,7 +5992,6 @@ pub fn outputs<T: Real>(
     let t_347bc1c425 = t_c091fc4382 - dxi0;
     let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
     let t_c2c063f1ed = t_18c0a6279b - dxi0;
-    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
     let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
     let t_8441aa1077 = t_8ae7be057f - dxi1;
     let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
@@ -6920,13 +6014,13 @@ pub fn outputs<T: Real>(
     [
         t_44e6a57713,
         t_6ff3d09e8b,
-        t_b02eb4b50c,
+        xi3,
         t_88578480f3,
         t_9408e2b70b,
         t_456dac7eab,
         t_347bc1c425,
         t_c2c063f1ed,
-        t_7f65a6a36d,
+        dxi3,
         t_8441aa1077,
         t_3f67e867e9,
         t_d254133ea4,
@@ -6968,7 +6062,7 @@ pub fn outputs<T: Real>(
 ///- `30`: dr[3]/ddxi2
 ///- `31`: dr[3]/ddxi3
 ///
-///Total ops: 758 per call (207 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
+///Total ops: 758 per call (147 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6993,27 +6087,9 @@ pub fn jacobians<T: Real>(
     let t_3248deff2f = contact_a * pre.k_02e070710e;
     let t_c38d7ea9e8 = contact_d * pre.k_02e075710e;
     let t_f4c368814a = t_3248deff2f + t_c38d7ea9e8;
-    let t_6857ec8645 = pre.k_532ca8ebcf * xi2;
-    let t_c5220a0f9c = pre.k_8e0306e746 + t_6857ec8645;
-    let t_14c964f6f0 = a1 * t_c5220a0f9c;
-    let t_3486f1ff58 = a3 * pre.k_201a4ef488;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_5ebd4d23ee = pre.k_596914b3ce * t_415fbae1ff;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_0737af42d9 = dxi2 * t_72f1a8122e;
-    let t_cad026af1e = dxi3 * t_0737af42d9;
-    let t_ac14f9569c = pre.k_0ffb159d5a * t_cad026af1e;
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_c7266483cc = pre.k_6e2de81307 * t_7062ff68c5;
-    let t_0aad46e96b = t_14c964f6f0 + t_3486f1ff58 + t_5ebd4d23ee + t_ac14f9569c
-        + t_c7266483cc;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_690b6bd96c = t_0aad46e96b * t_609dea5a76;
     let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
     let t_2f1c6c3bb7 = pre.k_d1b39a560e * t_d0d3e2ca51;
     let t_8c4697e20f = pre.k_6c1df52d74 * xi2;
@@ -7024,101 +6100,99 @@ pub fn jacobians<T: Real>(
     let t_94cefa7d39 = dxi1 * t_61b67ef235;
     let t_bb8ecad9e4 = a2 * pre.k_ea2626b44b;
     let t_0e0e502f81 = t_94cefa7d39 + t_bb8ecad9e4 - thrust;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_87b5320675 = t_0e0e502f81 * t_8693a5ec29;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
     let t_849b300f74 = dxi1 * t_0737af42d9;
     let t_3c032bd265 = pre.k_0607320e6c * t_849b300f74;
     let t_43e73c588e = a1 * pre.k_ec72075ab6;
     let t_004c700a47 = a1 * t_511e3bff32;
-    let t_b97374069d = pre.k_b9c9761e01 * t_004c700a47;
-    let t_af2651661c = t_3c032bd265 + t_43e73c588e + t_b97374069d;
-    let t_9d58063936 = t_8693a5ec29 * t_af2651661c;
+    let t_615ddd017a = pre.k_650c1e7e6d * t_004c700a47;
+    let t_779d0cf7d5 = t_3c032bd265 + t_43e73c588e + t_615ddd017a;
+    let t_5539691c97 = t_779d0cf7d5 * t_8693a5ec29;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_ba09264dd2 = pre.k_9c06b17432 * t_16a176ef0e;
     let t_4169bae1ff = dxi1 * dxi1;
     let t_2bd4dd4f80 = pre.k_67100fb6ea * t_511e3bff32;
     let t_46114bcc67 = pre.k_6ca363f31a + t_2bd4dd4f80;
     let t_bfbf6459ad = t_4169bae1ff * t_46114bcc67;
-    let t_16a176ef0e = a2 * t_72f1a8122e;
-    let t_ed8233f0a3 = pre.k_50c03905fd * t_16a176ef0e;
     let t_cf5445d804 = dxi2 * dxi2;
     let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
     let t_f9b9560029 = pre.k_bda7e391fd * t_5adf8a1a4c;
-    let t_48064ab792 = t_bfbf6459ad + t_ed8233f0a3 + t_f9b9560029;
-    let t_b2b50b2ee4 = t_48064ab792 * t_609dea5a76;
-    let t_4cc4fe9127 = t_9d58063936 + t_b2b50b2ee4;
-    let t_a9f95d62fb = t_4cc4fe9127 * xi3;
+    let t_132a7983ec = t_ba09264dd2 + t_bfbf6459ad + t_f9b9560029;
+    let t_e749444058 = t_132a7983ec * t_609dea5a76;
+    let t_a4eca3f1b4 = t_5539691c97 + t_e749444058;
+    let t_b645eb39a8 = t_a4eca3f1b4 * xi3;
+    let t_6857ec8645 = pre.k_532ca8ebcf * xi2;
+    let t_c5220a0f9c = pre.k_8e0306e746 + t_6857ec8645;
+    let t_14c964f6f0 = a1 * t_c5220a0f9c;
+    let t_3486f1ff58 = a3 * pre.k_201a4ef488;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_5ebd4d23ee = pre.k_596914b3ce * t_415fbae1ff;
+    let t_cad026af1e = dxi3 * t_0737af42d9;
+    let t_ac14f9569c = pre.k_0ffb159d5a * t_cad026af1e;
+    let t_7062ff68c5 = a3 * t_511e3bff32;
+    let t_db3e4840b7 = pre.k_1f0ee98f34 * t_7062ff68c5;
+    let t_59cf02d3bb = t_14c964f6f0 + t_3486f1ff58 + t_5ebd4d23ee + t_ac14f9569c
+        + t_db3e4840b7;
+    let t_d2d8308c67 = t_59cf02d3bb * t_609dea5a76;
     let t_eea3bf5fdf = contact_a * pre.k_d7df7353a9;
     let t_f13d8d8461 = contact_d * pre.k_d7df7653a9;
-    let t_8596402f5a = t_690b6bd96c + t_87b5320675 + t_a9f95d62fb + t_eea3bf5fdf
+    let t_67c6b97b16 = t_87b5320675 + t_b645eb39a8 + t_d2d8308c67 + t_eea3bf5fdf
         + t_f13d8d8461;
-    let t_2a2985a47d = dxi2 * pre.k_435fa33984;
-    let t_f296aa902d = dxi3 * t_2a2985a47d;
-    let t_5b1b990162 = pre.k_8d1671bd3a * t_f296aa902d;
-    let t_3d4db5c667 = a3 * t_72f1a8122e;
-    let t_903b71ebc5 = pre.k_f5356f714f * t_3d4db5c667;
-    let t_c91c29b53b = a1 * pre.k_4b693bbd03;
-    let t_219adb8de4 = t_5b1b990162 + t_903b71ebc5 + t_c91c29b53b;
-    let t_7f30342e36 = t_219adb8de4 * t_8693a5ec29;
-    let t_5bad48ffe0 = a1 * pre.k_ddaddc8db4 * t_72f1a8122e;
-    let t_f4fadb2e58 = dxi1 * t_2a2985a47d;
-    let t_7d3c5cd40c = pre.k_4abfcdfae6 * t_f4fadb2e58;
-    let t_2bf4483e72 = t_5bad48ffe0 + t_7d3c5cd40c;
-    let t_e098e7387e = t_2bf4483e72 * t_609dea5a76;
     let t_6ac2b693c7 = T::c(0.0) * t_cf5445d804;
     let t_2c828cb6c6 = pre.k_082784af7a * t_6ac2b693c7;
     let t_0b86b3c891 = a2 * pre.k_435fa33984;
-    let t_93b61c42ff = pre.k_97b78a83d5 * t_0b86b3c891;
+    let t_56c990ae19 = pre.k_ba234264db * t_0b86b3c891;
     let t_65dd5edf05 = t_4169bae1ff * t_72f1a8122e;
     let t_aa5718ba82 = pre.k_84c467ffd4 * t_65dd5edf05;
-    let t_0f2ab7ad23 = t_2c828cb6c6 + t_93b61c42ff + t_aa5718ba82;
-    let t_f05e01978f = t_0f2ab7ad23 * t_8693a5ec29;
-    let t_0fa2ee8a38 = t_e098e7387e + t_f05e01978f;
-    let t_999d989f24 = t_0fa2ee8a38 * xi3;
+    let t_c8dcc60eb8 = t_2c828cb6c6 + t_56c990ae19 + t_aa5718ba82;
+    let t_4e6363ca25 = t_8693a5ec29 * t_c8dcc60eb8;
+    let t_2a2985a47d = dxi2 * pre.k_435fa33984;
+    let t_f4fadb2e58 = dxi1 * t_2a2985a47d;
+    let t_7d3c5cd40c = pre.k_4abfcdfae6 * t_f4fadb2e58;
+    let t_e486f2155a = a1 * pre.k_544096987a * t_72f1a8122e;
+    let t_50e3927461 = t_7d3c5cd40c + t_e486f2155a;
+    let t_7316125fcd = t_50e3927461 * t_609dea5a76;
+    let t_82f2782f45 = t_4e6363ca25 + t_7316125fcd;
+    let t_1cde18c62e = t_82f2782f45 * xi3;
+    let t_f296aa902d = dxi3 * t_2a2985a47d;
+    let t_5b1b990162 = pre.k_8d1671bd3a * t_f296aa902d;
+    let t_c91c29b53b = a1 * pre.k_4b693bbd03;
+    let t_3d4db5c667 = a3 * t_72f1a8122e;
+    let t_fe9f220d35 = pre.k_123a4e28c6 * t_3d4db5c667;
+    let t_2b3a78109b = t_5b1b990162 + t_c91c29b53b + t_fe9f220d35;
+    let t_827083e158 = t_2b3a78109b * t_8693a5ec29;
     let t_0e6be70d6c = pre.k_04cb4e0514 * t_4169bae1ff;
     let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
     let t_b8e1301aff = dxi1 * t_106d3bf6b6;
     let t_ba7669e099 = pre.k_8e00fa01f1 * t_b8e1301aff;
     let t_739a81785c = t_0e6be70d6c + t_ba7669e099;
     let t_e8001659e5 = t_609dea5a76 * t_739a81785c;
-    let t_2ee32d3884 = t_7f30342e36 + t_999d989f24 + t_e8001659e5;
-    let t_7b11d45c4b = pre.k_dff97c2d37 * t_16a176ef0e;
+    let t_4a38092154 = t_1cde18c62e + t_827083e158 + t_e8001659e5;
+    let t_2b20114a7b = a1 * pre.k_9521fb7599;
+    let t_483fcdfcc9 = pre.k_e35a0f59cc * t_849b300f74;
+    let t_dc35888f0d = pre.k_beb9af18ed * t_004c700a47;
+    let t_c5a1c4ac12 = t_2b20114a7b + t_483fcdfcc9 + t_dc35888f0d;
+    let t_19f40a2666 = t_609dea5a76 * t_c5a1c4ac12;
+    let t_536a8f229a = pre.k_f012f97c48 * t_16a176ef0e;
     let t_9e418715da = pre.k_edc9a314b2 * t_5adf8a1a4c;
     let t_443e66103d = pre.k_bc1a008d48 * t_511e3bff32;
     let t_65be91a647 = pre.k_4e0802f7cd + t_443e66103d;
     let t_a43fb6bbf4 = t_4169bae1ff * t_65be91a647;
-    let t_f6e77021db = t_7b11d45c4b + t_9e418715da + t_a43fb6bbf4;
-    let t_4d3b708ce5 = t_8693a5ec29 * t_f6e77021db;
-    let t_2b20114a7b = a1 * pre.k_9521fb7599;
-    let t_483fcdfcc9 = pre.k_e35a0f59cc * t_849b300f74;
-    let t_5c1c31b7b0 = pre.k_52332b4ea9 * t_004c700a47;
-    let t_6d1fd2c477 = t_2b20114a7b + t_483fcdfcc9 + t_5c1c31b7b0;
-    let t_f52558a3c1 = t_609dea5a76 * t_6d1fd2c477;
-    let t_1beacac4a9 = t_4d3b708ce5 + t_f52558a3c1;
+    let t_7f65971029 = t_536a8f229a + t_9e418715da + t_a43fb6bbf4;
+    let t_2f333828fb = t_7f65971029 * t_8693a5ec29;
+    let t_75fba4525d = t_19f40a2666 + t_2f333828fb;
     let t_2a93640174 = contact_a * pre.k_80236739c1;
     let t_37b4dea5d1 = contact_d * pre.k_80236a39c1;
     let t_01fb451391 = t_2a93640174 + t_37b4dea5d1;
-    let t_4cacdc7da9 = a3 * pre.k_21bf6c4350;
-    let t_5e3fe176e0 = pre.k_c161170bfe * t_cad026af1e;
-    let t_6aa87fc577 = pre.k_b92c5f2899 * t_7062ff68c5;
-    let t_7c5e75512e = dxi2 * pre.k_35a787b21e;
-    let t_bd1a43cf5f = dxi3 * pre.k_13f04bf771;
-    let t_8ef9160ce1 = pre.k_4e828a0eea * xi2;
-    let t_68c73d3d1f = pre.k_55dc07728d + t_8ef9160ce1;
-    let t_ee61e9978a = dxi1 * t_68c73d3d1f;
-    let t_fa088d3645 = pre.k_d24480db43 * t_d0d3e2ca51;
-    let t_a631b88cb6 = t_7c5e75512e + t_bd1a43cf5f + t_ee61e9978a + t_fa088d3645;
-    let t_7795d051de = dxi1 * t_a631b88cb6;
-    let t_92e25d9f2b = pre.k_9659f6859d * thrust;
-    let t_ddc15c15ac = pre.k_702a22bc6d * xi2;
-    let t_255bdf7322 = pre.k_e2608c774d + t_ddc15c15ac;
-    let t_96e68084fc = a1 * t_255bdf7322;
-    let t_be78f42e86 = a2 * pre.k_968ecb677c;
-    let t_9aeae8935e = t_4cacdc7da9 + t_5e3fe176e0 + t_6aa87fc577 + t_7795d051de
-        + t_92e25d9f2b + t_96e68084fc + t_be78f42e86;
-    let t_043c92230b = t_8693a5ec29 * t_9aeae8935e;
-    let t_42ad0547c6 = contact_d * pre.k_095d85ee9b;
     let t_34b8719a19 = a3 * pre.k_2aace1f58f;
     let t_5a03c44da5 = a2 * pre.k_75dba71b5a;
-    let t_6ca66019b3 = pre.k_8e903ecaa3 * t_7062ff68c5;
     let t_7d0974f8b0 = pre.k_87e1409380 * thrust;
+    let t_8cac02fa83 = pre.k_4d47643868 * t_7062ff68c5;
     let t_6f793cbf25 = dxi2 * pre.k_24830e6dfc;
     let t_738a2dce36 = pre.k_68b91417ff * t_d0d3e2ca51;
     let t_884c6d9bd7 = dxi3 * pre.k_88e67c5112;
@@ -7135,11 +6209,28 @@ pub fn jacobians<T: Real>(
     let t_e5a963ab7c = pre.k_e58701af95 + t_fabc2ee240;
     let t_d7e6009d00 = a0 * t_e5a963ab7c;
     let t_e71db5f03d = pre.k_4ea415d476 * t_cad026af1e;
-    let t_e7782d2e92 = pre.k_04a6f17120 + t_34b8719a19 + t_5a03c44da5 + t_6ca66019b3
-        + t_7d0974f8b0 + t_97f63be4c1 + t_abbbdae50d + t_d66a198838 + t_d7e6009d00
+    let t_362e1ff198 = pre.k_04a6f17120 + t_34b8719a19 + t_5a03c44da5 + t_7d0974f8b0
+        + t_8cac02fa83 + t_97f63be4c1 + t_abbbdae50d + t_d66a198838 + t_d7e6009d00
         + t_e71db5f03d;
-    let t_a169e45cc8 = t_609dea5a76 * t_e7782d2e92;
-    let t_bcc588d37f = contact_a * pre.k_095d80ee9b;
+    let t_37fd4a7a43 = t_362e1ff198 * t_609dea5a76;
+    let t_42ad0547c6 = contact_d * pre.k_095d85ee9b;
+    let t_02b1ca17bc = pre.k_8298aa5eba * t_5adf8a1a4c;
+    let t_14393f85b5 = a0 * pre.k_ffddcea2f1;
+    let t_996d159a85 = a1 * pre.k_34c75cdfd6;
+    let t_8bf6d83615 = pre.k_c63a606394 + t_14393f85b5 + t_996d159a85;
+    let t_2df4cabe75 = t_511e3bff32 * t_8bf6d83615;
+    let t_48650600d9 = a1 * pre.k_07b03028b3;
+    let t_c0654d9697 = pre.k_e33915b3b4 * t_511e3bff32;
+    let t_34bf6e838e = pre.k_2ab1e2ea95 + t_c0654d9697;
+    let t_9a321115b2 = t_34bf6e838e * t_4169bae1ff;
+    let t_b6236786b0 = a0 * pre.k_99e3ae6a4d;
+    let t_54a13880a6 = a2 * pre.k_cae9707f31;
+    let t_900813f2f5 = pre.k_63a169ad25 * t_415fbae1ff;
+    let t_ef7c0b7c62 = t_54a13880a6 + t_900813f2f5;
+    let t_dfbd72551c = t_72f1a8122e * t_ef7c0b7c62;
+    let t_817c427fac = pre.k_7600feb914 + t_02b1ca17bc + t_2df4cabe75 + t_48650600d9
+        + t_9a321115b2 + t_b6236786b0 + t_dfbd72551c;
+    let t_3b724eb5a9 = t_817c427fac * t_8693a5ec29;
     let t_155a9713e6 = sliding * t_8693a5ec29;
     let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
     let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
@@ -7151,291 +6242,294 @@ pub fn jacobians<T: Real>(
     let t_90db869d8f = pre.k_990ef06524 * t_609dea5a76;
     let t_5483ad795e = t_3fb888535e + t_90db869d8f;
     let t_7bafc1a49a = t_5483ad795e * xi3;
-    let t_3e4a4dee8f = pre.k_7260287d3b * t_004c700a47;
+    let t_2c73746ba0 = pre.k_9e3c9e1046 * t_415fbae1ff;
+    let t_a0a350136d = a2 * pre.k_cdc582cd45;
+    let t_667416f115 = t_2c73746ba0 + t_a0a350136d;
+    let t_21ac80d9df = t_667416f115 * t_72f1a8122e;
     let t_623e252d59 = pre.k_6adc632f4e * t_5adf8a1a4c;
     let t_d63cba4123 = pre.k_df0b4e56dc * t_511e3bff32;
     let t_f2f007e270 = pre.k_9a9ed4cb29 + t_d63cba4123;
     let t_6de066dbf9 = t_4169bae1ff * t_f2f007e270;
     let t_6ef80a6078 = a1 * pre.k_65a0dd5a56;
-    let t_2c73746ba0 = pre.k_9e3c9e1046 * t_415fbae1ff;
-    let t_9085fe5e83 = a2 * pre.k_e7990d99f4;
-    let t_3a1c8388cc = t_2c73746ba0 + t_9085fe5e83;
-    let t_aa4677415d = t_3a1c8388cc * t_72f1a8122e;
-    let t_3b5e7e1515 = t_3e4a4dee8f + t_623e252d59 + t_6de066dbf9 + t_6ef80a6078
-        + t_aa4677415d;
-    let t_bdc41160bd = t_3b5e7e1515 * t_609dea5a76;
-    let t_02b1ca17bc = pre.k_8298aa5eba * t_5adf8a1a4c;
-    let t_431cad8131 = a2 * pre.k_7788858bdd;
-    let t_900813f2f5 = pre.k_63a169ad25 * t_415fbae1ff;
-    let t_6e5f4385a2 = t_431cad8131 + t_900813f2f5;
-    let t_06ee0c6cbe = t_6e5f4385a2 * t_72f1a8122e;
-    let t_48650600d9 = a1 * pre.k_07b03028b3;
-    let t_551df1a8e9 = a1 * pre.k_3fac156c17;
-    let t_5c5e97f9e1 = a0 * pre.k_dcffdf600a;
-    let t_a028aaecd0 = pre.k_c63a606394 + t_551df1a8e9 + t_5c5e97f9e1;
-    let t_868d891dfe = t_511e3bff32 * t_a028aaecd0;
-    let t_c0654d9697 = pre.k_e33915b3b4 * t_511e3bff32;
-    let t_34bf6e838e = pre.k_2ab1e2ea95 + t_c0654d9697;
-    let t_9a321115b2 = t_34bf6e838e * t_4169bae1ff;
-    let t_b6236786b0 = a0 * pre.k_99e3ae6a4d;
-    let t_16aa27f792 = pre.k_7600feb914 + t_02b1ca17bc + t_06ee0c6cbe + t_48650600d9
-        + t_868d891dfe + t_9a321115b2 + t_b6236786b0;
-    let t_dc09e6e138 = t_16aa27f792 * t_8693a5ec29;
-    let t_4a53695d19 = t_7bafc1a49a + t_bdc41160bd + t_dc09e6e138;
-    let t_bd3daa83ac = t_4a53695d19 * xi3;
-    let t_57b246b909 = pre.k_715e29891b + t_043c92230b + t_42ad0547c6 + t_a169e45cc8
-        + t_bcc588d37f + t_bd3daa83ac;
+    let t_fa3f2a2383 = pre.k_956b2fce2c * t_004c700a47;
+    let t_fef2b43b0b = t_21ac80d9df + t_623e252d59 + t_6de066dbf9 + t_6ef80a6078
+        + t_fa3f2a2383;
+    let t_a03b40db05 = t_609dea5a76 * t_fef2b43b0b;
+    let t_eb676631b6 = t_3b724eb5a9 + t_7bafc1a49a + t_a03b40db05;
+    let t_b9fa182296 = t_eb676631b6 * xi3;
+    let t_bcc588d37f = contact_a * pre.k_095d80ee9b;
+    let t_4cacdc7da9 = a3 * pre.k_21bf6c4350;
+    let t_5e3fe176e0 = pre.k_c161170bfe * t_cad026af1e;
+    let t_757bb7b77c = pre.k_070b5fa684 * t_7062ff68c5;
+    let t_7c5e75512e = dxi2 * pre.k_35a787b21e;
+    let t_bd1a43cf5f = dxi3 * pre.k_13f04bf771;
+    let t_8ef9160ce1 = pre.k_4e828a0eea * xi2;
+    let t_68c73d3d1f = pre.k_55dc07728d + t_8ef9160ce1;
+    let t_ee61e9978a = dxi1 * t_68c73d3d1f;
+    let t_fa088d3645 = pre.k_d24480db43 * t_d0d3e2ca51;
+    let t_a631b88cb6 = t_7c5e75512e + t_bd1a43cf5f + t_ee61e9978a + t_fa088d3645;
+    let t_7795d051de = dxi1 * t_a631b88cb6;
+    let t_92e25d9f2b = pre.k_9659f6859d * thrust;
+    let t_ddc15c15ac = pre.k_702a22bc6d * xi2;
+    let t_255bdf7322 = pre.k_e2608c774d + t_ddc15c15ac;
+    let t_96e68084fc = a1 * t_255bdf7322;
+    let t_be78f42e86 = a2 * pre.k_968ecb677c;
+    let t_faf49a818f = t_4cacdc7da9 + t_5e3fe176e0 + t_757bb7b77c + t_7795d051de
+        + t_92e25d9f2b + t_96e68084fc + t_be78f42e86;
+    let t_e84002c52a = t_8693a5ec29 * t_faf49a818f;
+    let t_b0a9cb2b2f = pre.k_715e29891b + t_37fd4a7a43 + t_42ad0547c6 + t_b9fa182296
+        + t_bcc588d37f + t_e84002c52a;
     let t_09cf9580e3 = pre.k_c0a95a4c88 * t_f296aa902d * xi2;
-    let t_22c5e6dc36 = pre.k_c1be1e3a4f * t_4169bae1ff;
-    let t_2bb4280113 = a1 * pre.k_a4b5e5727a;
-    let t_5b1dfcd05c = a0 * pre.k_04bedb568e;
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_221b39b640 = pre.k_3da685cb19 * t_4162dee1ff;
-    let t_747b037ce5 = a3 * pre.k_1d2342bb6d;
-    let t_83630b7b88 = t_221b39b640 + t_747b037ce5;
-    let t_612c2be67a = t_72f1a8122e * t_83630b7b88;
-    let t_74586b9d8a = pre.k_bed8831e1b * t_f296aa902d;
-    let t_bf37dd7294 = pre.k_9bd4818bc0 + t_22c5e6dc36 + t_2bb4280113 + t_5b1dfcd05c
-        + t_612c2be67a + t_74586b9d8a;
-    let t_26953487fd = t_8693a5ec29 * t_bf37dd7294;
-    let t_44f6405df3 = pre.k_6875f629f4 * t_4169bae1ff;
-    let t_aca9dce56b = a1 * pre.k_33e8ac3e7f;
-    let t_d98feda71d = t_44f6405df3 + t_aca9dce56b;
-    let t_18aa37ac25 = t_72f1a8122e * t_d98feda71d;
-    let t_4f2794df8e = pre.k_a2cf364a9c * t_0b86b3c891;
-    let t_9b20086cde = pre.k_73b29c1a46 * t_6ac2b693c7;
-    let t_d81a2e0807 = pre.k_caa6095e52 * t_f4fadb2e58;
-    let t_b55f82818e = t_18aa37ac25 + t_4f2794df8e + t_9b20086cde + t_d81a2e0807;
-    let t_61ef4fdd2b = t_8693a5ec29 * t_b55f82818e;
-    let t_4d0ab797d8 = pre.k_7a4fd1a7a4 * t_cf5445d804;
-    let t_c69ac403a9 = a2 * pre.k_f8d94df873 * xi2;
-    let t_a4ebf68054 = t_4d0ab797d8 + t_c69ac403a9;
-    let t_7d14d8755b = pre.k_435fa33984 * t_a4ebf68054;
-    let t_2bc9aebe41 = pre.k_8e72cfc58c * t_004c700a47;
+    let t_75931f2c5b = pre.k_6795ad9df9 * t_004c700a47;
     let t_e38ae6e291 = pre.k_e73df69bca * t_849b300f74;
-    let t_07bddf572a = t_2bc9aebe41 + t_e38ae6e291;
-    let t_189eb65bef = t_07bddf572a * t_72f1a8122e;
+    let t_08f2c07772 = t_75931f2c5b + t_e38ae6e291;
+    let t_9b4a8e2e1a = t_08f2c07772 * t_72f1a8122e;
     let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
     let t_cf3b36a227 = sliding * t_bc3db0bdc4;
     let t_1d40a3b41b = t_609dea5a76 * t_cf3b36a227;
     let t_b054cd3549 = pre.k_928dec0cf9 * t_1d40a3b41b;
     let t_2098bdff78 = dxi1 * t_511e3bff32;
     let t_daf30d45d5 = pre.k_dcb1e688bf * t_2098bdff78 * t_2a2985a47d;
-    let t_4e42b7ee91 = t_189eb65bef + t_b054cd3549 + t_daf30d45d5;
-    let t_a678c501bf = t_4e42b7ee91 * xi3;
-    let t_ee8985bb3e = pre.k_2ccdb88cfe * t_6ac2b693c7 * xi2;
+    let t_6a98998ef2 = t_9b4a8e2e1a + t_b054cd3549 + t_daf30d45d5;
+    let t_63adee4e51 = t_6a98998ef2 * xi3;
+    let t_0dcdcc9222 = a1 * pre.k_991f207f7a;
+    let t_11cfff5ed8 = a0 * pre.k_d9e0d272e9;
     let t_6ec7f71d38 = pre.k_65840a01ef * t_4169bae1ff;
-    let t_b07671b67a = a0 * pre.k_d7a2549abe;
-    let t_c94b75883d = a1 * pre.k_c12bab06f7;
-    let t_0ff8a65e06 = pre.k_3b58506788 + t_6ec7f71d38 + t_b07671b67a + t_c94b75883d;
-    let t_39e200a815 = t_0ff8a65e06 * t_72f1a8122e;
+    let t_b266afe514 = pre.k_3b58506788 + t_0dcdcc9222 + t_11cfff5ed8 + t_6ec7f71d38;
+    let t_5d929cdde2 = t_72f1a8122e * t_b266afe514;
+    let t_7a88e19d2b = pre.k_c8fdae96ab * t_0b86b3c891;
     let t_9d2e9ea8af = pre.k_3341ff912e * t_f4fadb2e58;
     let t_babf35e824 = pre.k_155c5aa52c * t_6ac2b693c7;
-    let t_ff50f5f6fc = pre.k_3943c98757 * t_0b86b3c891;
-    let t_0874b4aebf = t_39e200a815 + t_9d2e9ea8af + t_babf35e824 + t_ff50f5f6fc;
-    let t_f67f76c598 = t_0874b4aebf * t_609dea5a76;
+    let t_0803ef6226 = t_5d929cdde2 + t_7a88e19d2b + t_9d2e9ea8af + t_babf35e824;
+    let t_a116d66132 = t_0803ef6226 * t_609dea5a76;
+    let t_44f6405df3 = pre.k_6875f629f4 * t_4169bae1ff;
+    let t_7013d15d96 = a1 * pre.k_183cda642b;
+    let t_a6419c4973 = t_44f6405df3 + t_7013d15d96;
+    let t_53e89a0b68 = t_72f1a8122e * t_a6419c4973;
+    let t_702a652852 = pre.k_14ba9ed122 * t_0b86b3c891;
+    let t_9b20086cde = pre.k_73b29c1a46 * t_6ac2b693c7;
+    let t_d81a2e0807 = pre.k_caa6095e52 * t_f4fadb2e58;
+    let t_523a9a641e = t_53e89a0b68 + t_702a652852 + t_9b20086cde + t_d81a2e0807;
+    let t_e3a4bd2138 = t_523a9a641e * t_8693a5ec29;
+    let t_ee8985bb3e = pre.k_2ccdb88cfe * t_6ac2b693c7 * xi2;
+    let t_3d86be8c40 = a2 * pre.k_73fd8765b8 * xi2;
+    let t_4d0ab797d8 = pre.k_7a4fd1a7a4 * t_cf5445d804;
+    let t_51ed51786e = t_3d86be8c40 + t_4d0ab797d8;
+    let t_f65d375edb = pre.k_435fa33984 * t_51ed51786e;
     let t_d59b9d9318 = dxi1 * pre.k_c25849ed45 * t_d0d3e2ca51;
     let t_6ded2ddac3 = t_d59b9d9318 + thrust;
     let t_f9ead5f238 = t_6ded2ddac3 * t_72f1a8122e;
-    let t_a51208e580 = t_61ef4fdd2b + t_7d14d8755b + t_a678c501bf + t_ee8985bb3e
-        + t_f67f76c598 + t_f9ead5f238;
-    let t_2f8d8a5b4f = t_a51208e580 * xi3;
+    let t_5efd6622e3 = t_63adee4e51 + t_a116d66132 + t_e3a4bd2138 + t_ee8985bb3e
+        + t_f65d375edb + t_f9ead5f238;
+    let t_178f0a2806 = t_5efd6622e3 * xi3;
+    let t_22c5e6dc36 = pre.k_c1be1e3a4f * t_4169bae1ff;
+    let t_2bb4280113 = a1 * pre.k_a4b5e5727a;
+    let t_5b1dfcd05c = a0 * pre.k_04bedb568e;
+    let t_74586b9d8a = pre.k_bed8831e1b * t_f296aa902d;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_221b39b640 = pre.k_3da685cb19 * t_4162dee1ff;
+    let t_7895eb6733 = a3 * pre.k_9c446dbcd8;
+    let t_cdd1067544 = t_221b39b640 + t_7895eb6733;
+    let t_f4dc6ba8f5 = t_72f1a8122e * t_cdd1067544;
+    let t_106e08d1d8 = pre.k_9bd4818bc0 + t_22c5e6dc36 + t_2bb4280113 + t_5b1dfcd05c
+        + t_74586b9d8a + t_f4dc6ba8f5;
+    let t_17c089cb40 = t_106e08d1d8 * t_8693a5ec29;
+    let t_54813d6725 = pre.k_8980c69e7b * t_f296aa902d;
+    let t_a7dfa1a70d = a1 * pre.k_5c3ad8745b;
+    let t_59d87ffd65 = pre.k_e9c933af67 * t_4162dee1ff;
+    let t_7e4410d319 = a3 * pre.k_9c96366a29;
+    let t_a03bd9f1fb = t_59d87ffd65 + t_7e4410d319;
+    let t_b84b85c0f2 = t_72f1a8122e * t_a03bd9f1fb;
+    let t_fcaeb1a21d = pre.k_cb2498d717 * t_4169bae1ff;
+    let t_34d4296dbf = t_54813d6725 + t_a7dfa1a70d + t_b84b85c0f2 + t_fcaeb1a21d;
+    let t_2a1ef3766a = t_34d4296dbf * t_609dea5a76;
     let t_5466c4f1c6 = pre.k_6ee2bf789c * t_415fbae1ff;
-    let t_5beda96880 = dxi2 * dxi3 * pre.k_ab430e6b6b;
-    let t_7c9d617bb8 = a3 * pre.k_d359fadcbe * xi2;
-    let t_a7a2870eed = t_5beda96880 + t_7c9d617bb8;
-    let t_88f1b3cb7f = t_72f1a8122e * t_a7a2870eed;
     let t_d308c8d9bd = a1 * xi2;
     let t_9417338117 = pre.k_67c864ff86 * t_d308c8d9bd;
-    let t_54813d6725 = pre.k_8980c69e7b * t_f296aa902d;
-    let t_59d87ffd65 = pre.k_e9c933af67 * t_4162dee1ff;
-    let t_5adb42861b = a3 * pre.k_372fb6e20c;
-    let t_de5b403c54 = t_59d87ffd65 + t_5adb42861b;
-    let t_89508f4aff = t_72f1a8122e * t_de5b403c54;
-    let t_a7dfa1a70d = a1 * pre.k_5c3ad8745b;
-    let t_fcaeb1a21d = pre.k_cb2498d717 * t_4169bae1ff;
-    let t_5401fd1892 = t_54813d6725 + t_89508f4aff + t_a7dfa1a70d + t_fcaeb1a21d;
-    let t_a4a3e4fbd6 = t_5401fd1892 * t_609dea5a76;
-    let t_dfcf02ee79 = pre.k_06465ef420 * t_7062ff68c5;
-    let t_6482b38e54 = t_09cf9580e3 + t_26953487fd + t_2f8d8a5b4f + t_5466c4f1c6
-        + t_88f1b3cb7f + t_9417338117 + t_a4a3e4fbd6 + t_dfcf02ee79;
+    let t_1a24451c41 = a3 * pre.k_50447b1f1b * xi2;
+    let t_5beda96880 = dxi2 * dxi3 * pre.k_ab430e6b6b;
+    let t_a1b8b79453 = t_1a24451c41 + t_5beda96880;
+    let t_f7d9651b46 = t_72f1a8122e * t_a1b8b79453;
+    let t_fa51a6036a = pre.k_aeb716359b * t_7062ff68c5;
+    let t_3519904ac3 = t_09cf9580e3 + t_178f0a2806 + t_17c089cb40 + t_2a1ef3766a
+        + t_5466c4f1c6 + t_9417338117 + t_f7d9651b46 + t_fa51a6036a;
     let t_1eec23e52a = pre.k_88a9f0a3e0 * t_5adf8a1a4c * xi2;
-    let t_246b16bc2d = a1 * pre.k_46863341fd;
-    let t_348958cdb0 = pre.k_1ba04ccc6a * t_004c700a47;
-    let t_5a07d9f941 = pre.k_999f43be20 * t_5adf8a1a4c;
-    let t_1ba9363bab = a2 * pre.k_0d18185925;
-    let t_86a3f7c4d2 = pre.k_9abaafe66c * t_415fbae1ff;
-    let t_b1ab61746d = t_1ba9363bab + t_86a3f7c4d2;
-    let t_7a05e2318f = t_72f1a8122e * t_b1ab61746d;
-    let t_56e31108b0 = pre.k_94fd58bfc5 * t_511e3bff32;
-    let t_3a2394c07b = pre.k_761b2ca8dd + t_56e31108b0;
-    let t_9ead78110d = t_3a2394c07b * t_4169bae1ff;
-    let t_8ff8d873d7 = t_246b16bc2d + t_348958cdb0 + t_5a07d9f941 + t_7a05e2318f
-        + t_9ead78110d;
-    let t_2bad9cefc4 = t_8693a5ec29 * t_8ff8d873d7;
-    let t_db3dd289ea = sliding * t_609dea5a76;
-    let t_605a82d2e4 = t_cfe9eea767 * t_db3dd289ea;
-    let t_61b4978739 = pre.k_d0c6da59bf * t_605a82d2e4;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_84b5f7ac57 = a1 * pre.k_e9e5444b62 * t_eb103ff6da;
-    let t_a53a65c82b = pre.k_7ed7d789bb * t_0737af42d9 * t_2098bdff78;
-    let t_bd396864a2 = a1 * pre.k_9d500bbf2b;
-    let t_dac114cfdb = pre.k_7aaf17349e * t_8693a5ec29;
-    let t_78558239fa = t_61b4978739 + t_84b5f7ac57 + t_a53a65c82b + t_bd396864a2
-        + t_dac114cfdb;
-    let t_4fd51adf10 = t_78558239fa * xi3;
-    let t_315b52152e = a2 * pre.k_7e06aedd76;
-    let t_c3c20c73e0 = t_315b52152e + thrust;
-    let t_a37d3c580a = t_511e3bff32 * t_c3c20c73e0;
-    let t_a9528882db = pre.k_de8977a227 * t_16a176ef0e * xi2;
+    let t_1f41cd5be2 = pre.k_7ce58f6050 * t_16a176ef0e * xi2;
+    let t_0b0561c626 = a1 * pre.k_a476e073a0;
+    let t_0be5bf4aec = a0 * pre.k_f759ba06a1;
+    let t_211b2c07f5 = pre.k_c2bc89e0aa * t_5adf8a1a4c;
+    let t_a91f671125 = a0 * pre.k_7a8234bc50;
+    let t_d17db0e854 = a1 * pre.k_715f672e7e;
+    let t_8f507f0f68 = pre.k_95c7d497b5 + t_a91f671125 + t_d17db0e854;
+    let t_5619027555 = t_511e3bff32 * t_8f507f0f68;
+    let t_29b86fd542 = pre.k_9cac8777e5 * t_415fbae1ff;
+    let t_3edbb30fba = a2 * pre.k_6355159a8c;
+    let t_c323fa77b5 = t_29b86fd542 + t_3edbb30fba;
+    let t_8900b50910 = t_72f1a8122e * t_c323fa77b5;
+    let t_c904931f00 = pre.k_5f3bd96891 * t_511e3bff32;
+    let t_7c3618ed5e = pre.k_8c0661c9a1 + t_c904931f00;
+    let t_9a21d9c950 = t_4169bae1ff * t_7c3618ed5e;
+    let t_47ced4c4da = pre.k_a29db22f01 + t_0b0561c626 + t_0be5bf4aec + t_211b2c07f5
+        + t_5619027555 + t_8900b50910 + t_9a21d9c950;
+    let t_bbeabf0845 = t_47ced4c4da * t_609dea5a76;
     let t_18c4f00f73 = dxi3 * pre.k_ab7970653b;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
     let t_e331288dee = dxi3 * t_eb103ff6da;
     let t_76ba6656ed = pre.k_fecb119054 * t_e331288dee;
     let t_4a0095ba86 = t_18c4f00f73 + t_76ba6656ed;
     let t_bd08b0622a = dxi1 * t_4a0095ba86;
-    let t_0b0561c626 = a1 * pre.k_a476e073a0;
-    let t_0be5bf4aec = a0 * pre.k_f759ba06a1;
-    let t_211b2c07f5 = pre.k_c2bc89e0aa * t_5adf8a1a4c;
-    let t_0474398cbd = a1 * pre.k_4e545fdd8e;
-    let t_052cac7c1b = a0 * pre.k_323cd04cec;
-    let t_b6dd3d95d6 = pre.k_95c7d497b5 + t_0474398cbd + t_052cac7c1b;
-    let t_36a73a5bfe = t_511e3bff32 * t_b6dd3d95d6;
-    let t_c904931f00 = pre.k_5f3bd96891 * t_511e3bff32;
-    let t_7c3618ed5e = pre.k_8c0661c9a1 + t_c904931f00;
-    let t_9a21d9c950 = t_4169bae1ff * t_7c3618ed5e;
-    let t_29b86fd542 = pre.k_9cac8777e5 * t_415fbae1ff;
-    let t_2fefd818ee = a2 * pre.k_7d28a0673b;
-    let t_d849882f9f = t_29b86fd542 + t_2fefd818ee;
-    let t_d393c7364e = t_72f1a8122e * t_d849882f9f;
-    let t_d7b7271a12 = pre.k_a29db22f01 + t_0b0561c626 + t_0be5bf4aec + t_211b2c07f5
-        + t_36a73a5bfe + t_9a21d9c950 + t_d393c7364e;
-    let t_cbf4022a64 = t_609dea5a76 * t_d7b7271a12;
-    let t_951286cef7 = t_1eec23e52a + t_2bad9cefc4 + t_4fd51adf10 + t_a37d3c580a
-        + t_a9528882db + t_bd08b0622a + t_cbf4022a64;
+    let t_1e9f4f54b0 = a2 * pre.k_c83e02c913;
+    let t_03e1ad3d98 = t_1e9f4f54b0 + thrust;
+    let t_d8cb2d8379 = t_03e1ad3d98 * t_511e3bff32;
+    let t_4b1d027b7d = a1 * pre.k_b0a3d612cb * t_eb103ff6da;
+    let t_db3dd289ea = sliding * t_609dea5a76;
+    let t_605a82d2e4 = t_cfe9eea767 * t_db3dd289ea;
+    let t_61b4978739 = pre.k_d0c6da59bf * t_605a82d2e4;
+    let t_a53a65c82b = pre.k_7ed7d789bb * t_0737af42d9 * t_2098bdff78;
+    let t_bd396864a2 = a1 * pre.k_9d500bbf2b;
+    let t_dac114cfdb = pre.k_7aaf17349e * t_8693a5ec29;
+    let t_766ce2a0c5 = t_4b1d027b7d + t_61b4978739 + t_a53a65c82b + t_bd396864a2
+        + t_dac114cfdb;
+    let t_e18efb5bae = t_766ce2a0c5 * xi3;
+    let t_246b16bc2d = a1 * pre.k_46863341fd;
+    let t_86a3f7c4d2 = pre.k_9abaafe66c * t_415fbae1ff;
+    let t_91c0b99425 = a2 * pre.k_6079034c78;
+    let t_769087870d = t_86a3f7c4d2 + t_91c0b99425;
+    let t_32b3ab9eb5 = t_72f1a8122e * t_769087870d;
+    let t_5a07d9f941 = pre.k_999f43be20 * t_5adf8a1a4c;
+    let t_8f32f81c48 = pre.k_10bb944029 * t_004c700a47;
+    let t_56e31108b0 = pre.k_94fd58bfc5 * t_511e3bff32;
+    let t_3a2394c07b = pre.k_761b2ca8dd + t_56e31108b0;
+    let t_9ead78110d = t_3a2394c07b * t_4169bae1ff;
+    let t_ec4a19cff1 = t_246b16bc2d + t_32b3ab9eb5 + t_5a07d9f941 + t_8f32f81c48
+        + t_9ead78110d;
+    let t_f3df25dcb4 = t_8693a5ec29 * t_ec4a19cff1;
+    let t_caddd44b6b = t_1eec23e52a + t_1f41cd5be2 + t_bbeabf0845 + t_bd08b0622a
+        + t_d8cb2d8379 + t_e18efb5bae + t_f3df25dcb4;
     let t_76adb5641e = a1 * pre.k_37e5c1d372;
     let t_895bc8ca07 = a0 * pre.k_5016e89cae;
     let t_14c5074b14 = pre.k_39fc34877b + t_76adb5641e + t_895bc8ca07;
     let t_46e4f4e1f8 = t_14c5074b14 * t_8693a5ec29;
-    let t_a479b73049 = pre.k_c4f911e7ba * t_1d40a3b41b * xi3;
-    let t_8e17b9bca7 = a0 * pre.k_05634de51f;
-    let t_fdca0c86dc = a1 * pre.k_0f6194bc6c;
-    let t_2631b3dae1 = pre.k_5a12e65e2e + t_8e17b9bca7 + t_fdca0c86dc;
-    let t_fe05570954 = t_609dea5a76 * t_72f1a8122e;
-    let t_bfad481f8a = t_2631b3dae1 * t_fe05570954;
     let t_d71904c623 = t_72f1a8122e * t_8693a5ec29;
-    let t_d81a0ad063 = a1 * pre.k_fb6f01d798 * t_d71904c623;
-    let t_cc00288ad9 = t_a479b73049 + t_bfad481f8a + t_d81a0ad063;
-    let t_abcbe5599b = t_cc00288ad9 * xi3;
+    let t_4cd72481a8 = a1 * pre.k_6f13454894 * t_d71904c623;
+    let t_a479b73049 = pre.k_c4f911e7ba * t_1d40a3b41b * xi3;
+    let t_4303cf05b8 = a1 * pre.k_b5031b94b5;
+    let t_fb9231810a = a0 * pre.k_d0f50feb5d;
+    let t_003f6c5ee4 = pre.k_5a12e65e2e + t_4303cf05b8 + t_fb9231810a;
+    let t_fe05570954 = t_609dea5a76 * t_72f1a8122e;
+    let t_c698da8a81 = t_003f6c5ee4 * t_fe05570954;
+    let t_35e30d5881 = t_4cd72481a8 + t_a479b73049 + t_c698da8a81;
+    let t_653d7aa861 = t_35e30d5881 * xi3;
     let t_9611724469 = pre.k_081ca9cc95 * sliding;
     let t_b44ee73e99 = a1 * pre.k_5496aa322f;
     let t_e1e8f581a4 = t_9611724469 + t_b44ee73e99;
     let t_ac722978fe = t_609dea5a76 * t_e1e8f581a4;
-    let t_698adef795 = t_46e4f4e1f8 + t_abcbe5599b + t_ac722978fe;
-    let t_1b136fa758 = pre.k_54b0ad65d6 * t_b8e1301aff;
-    let t_1ce7e7beaa = pre.k_5702408fe1 * t_4169bae1ff;
-    let t_1ea1f3bf33 = pre.h_7375f6352b * t_d308c8d9bd;
-    let t_a0073c846a = pre.k_d570195e72 * t_f296aa902d;
-    let t_e0657705f8 = pre.k_d51643830d * t_3d4db5c667;
-    let t_732d8f644b = t_a0073c846a + t_e0657705f8;
-    let t_2e048f2f42 = t_72f1a8122e * t_732d8f644b;
-    let t_573a8bf860 = a1 * pre.k_13922a7e4e;
-    let t_be7e7ae5c4 = a0 * pre.k_6878792100;
-    let t_38cbd6e40e = pre.k_3356e0aafd + t_573a8bf860 + t_be7e7ae5c4;
-    let t_38fac504cc = pre.k_435fa33984 * t_38cbd6e40e * t_8693a5ec29;
+    let t_847dc0f1c5 = t_46e4f4e1f8 + t_653d7aa861 + t_ac722978fe;
+    let t_041f9abaf9 = a1 * pre.h_74c9be40cc * t_609dea5a76;
     let t_1b40aff3a7 = pre.h_949e51c7c5 * t_cf5445d804;
     let t_72e809fd34 = t_4169bae1ff * t_511e3bff32;
     let t_1edef3fe30 = pre.h_8122e35132 * t_72e809fd34;
-    let t_b8522f9d83 = pre.h_35eee45934 * sliding * t_d71904c623;
     let t_354549ef76 = pre.k_e7f40bd470 * t_65dd5edf05;
-    let t_4df2deab29 = pre.k_6ae71d4864 * t_0b86b3c891;
+    let t_805312a9a3 = pre.k_a15d31c1d8 * t_0b86b3c891;
     let t_af8c45fc34 = pre.k_5aaf9be3ef * t_6ac2b693c7;
-    let t_9677425bf1 = t_354549ef76 + t_4df2deab29 + t_af8c45fc34;
-    let t_c610b0295e = t_72f1a8122e * t_9677425bf1;
-    let t_d292aa1d1a = t_1b40aff3a7 + t_1edef3fe30 + t_b8522f9d83 + t_c610b0295e;
-    let t_640eb41137 = t_d292aa1d1a * xi3;
-    let t_7b0c65313e = a1 * pre.h_64f74f5a3f * t_609dea5a76;
-    let t_99b235591b = pre.h_1efb143a19 * t_7062ff68c5;
-    let t_f050e6c344 = t_1ea1f3bf33 + t_2e048f2f42 + t_38fac504cc + t_640eb41137
-        + t_7b0c65313e + t_99b235591b;
-    let t_94e98d7036 = t_f050e6c344 * xi3;
-    let t_4b76205fd2 = t_1b136fa758 + t_1ce7e7beaa + t_94e98d7036;
-    let t_2a893d2339 = a1 * pre.k_a81d697263;
-    let t_88427e4ef6 = a0 * pre.k_1545ab98d3;
-    let t_ecdf092f7e = pre.k_699eb9280e + t_2a893d2339 + t_88427e4ef6;
-    let t_3f3572dedb = t_d71904c623 * t_ecdf092f7e;
-    let t_35cd820ef2 = pre.k_ac36ff5adc * t_16a176ef0e;
-    let t_3ef6906806 = pre.k_cc1efae432 * t_5adf8a1a4c;
-    let t_e1f6a40bd2 = pre.k_b3533419b2 * t_72e809fd34;
-    let t_26473d1614 = t_35cd820ef2 + t_3ef6906806 + t_e1f6a40bd2;
-    let t_1fa8402f3c = t_26473d1614 * t_72f1a8122e;
+    let t_be296cac7f = t_354549ef76 + t_805312a9a3 + t_af8c45fc34;
+    let t_2dfa3eada5 = t_72f1a8122e * t_be296cac7f;
+    let t_b8522f9d83 = pre.h_35eee45934 * sliding * t_d71904c623;
+    let t_50ff03d2f3 = t_1b40aff3a7 + t_1edef3fe30 + t_2dfa3eada5 + t_b8522f9d83;
+    let t_0509d62531 = t_50ff03d2f3 * xi3;
+    let t_698c1e5c7d = a0 * pre.k_bd8d333784;
+    let t_fe3fb70882 = a1 * pre.k_72cef182ed;
+    let t_ee8511a7a3 = pre.k_3356e0aafd + t_698c1e5c7d + t_fe3fb70882;
+    let t_0665a8c13d = pre.k_435fa33984 * t_8693a5ec29 * t_ee8511a7a3;
+    let t_a0073c846a = pre.k_d570195e72 * t_f296aa902d;
+    let t_f2b7f5346e = pre.k_893b29d0ba * t_3d4db5c667;
+    let t_2402b90ab4 = t_a0073c846a + t_f2b7f5346e;
+    let t_171371a6f8 = t_2402b90ab4 * t_72f1a8122e;
+    let t_9c4238d636 = pre.h_a2ebe9b05c * t_d308c8d9bd;
+    let t_df22a50a7c = pre.h_a724b6059b * t_7062ff68c5;
+    let t_6bed6e6ada = t_041f9abaf9 + t_0509d62531 + t_0665a8c13d + t_171371a6f8
+        + t_9c4238d636 + t_df22a50a7c;
+    let t_11f9679f3e = t_6bed6e6ada * xi3;
+    let t_1b136fa758 = pre.k_54b0ad65d6 * t_b8e1301aff;
+    let t_1ce7e7beaa = pre.k_5702408fe1 * t_4169bae1ff;
+    let t_8392a50432 = t_11f9679f3e + t_1b136fa758 + t_1ce7e7beaa;
+    let t_79c49a3d1f = a1 * t_fe05570954;
+    let t_0a2b9234be = pre.k_648bc8cf2c * t_79c49a3d1f;
+    let t_0f39bad03e = pre.k_5f5a889a86 * t_004c700a47;
+    let t_6249e33e9b = a0 * pre.k_ed6712da94;
+    let t_c6586d7505 = a1 * pre.k_d288527815;
+    let t_cf007c2715 = pre.k_699eb9280e + t_6249e33e9b + t_c6586d7505;
+    let t_0f797cfcce = t_cf007c2715 * t_d71904c623;
+    let t_0c20fd9f4f = pre.k_23a47b5aaf * t_d308c8d9bd;
+    let t_474133fdb1 = pre.k_a12504dbf8 * t_cad026af1e;
+    let t_a674d1b7be = pre.k_0371ba7764 * t_7062ff68c5;
+    let t_ff62228a3a = t_0c20fd9f4f + t_474133fdb1 + t_a674d1b7be;
+    let t_2099462e90 = t_72f1a8122e * t_ff62228a3a;
     let t_947faa58ac = t_155a9713e6 * t_bc3db0bdc4;
     let t_4292a2b9fd = pre.k_a72c9b3b2c * t_947faa58ac;
-    let t_150e37afbe = t_1fa8402f3c + t_4292a2b9fd;
-    let t_5d01be3395 = t_150e37afbe * xi3;
-    let t_79c49a3d1f = a1 * t_fe05570954;
-    let t_630279c2db = pre.k_38121fda3f * t_79c49a3d1f;
-    let t_154885204c = pre.k_a84bbb0ef0 * t_7062ff68c5;
-    let t_474133fdb1 = pre.k_a12504dbf8 * t_cad026af1e;
-    let t_ee35ffcf99 = pre.k_fd0127f0d1 * t_d308c8d9bd;
-    let t_e2c6d9408e = t_154885204c + t_474133fdb1 + t_ee35ffcf99;
-    let t_bc2c4f62b3 = t_72f1a8122e * t_e2c6d9408e;
-    let t_ea6f97c0ae = pre.k_b4a2e7294d * t_004c700a47;
-    let t_c73bdb3412 = t_3f3572dedb + t_5d01be3395 + t_630279c2db + t_bc2c4f62b3
-        + t_ea6f97c0ae;
+    let t_3ef6906806 = pre.k_cc1efae432 * t_5adf8a1a4c;
+    let t_44bb8a18b3 = pre.k_e408dc9d59 * t_16a176ef0e;
+    let t_e1f6a40bd2 = pre.k_b3533419b2 * t_72e809fd34;
+    let t_7907e6e10d = t_3ef6906806 + t_44bb8a18b3 + t_e1f6a40bd2;
+    let t_89e918a280 = t_72f1a8122e * t_7907e6e10d;
+    let t_f24f3aa542 = t_4292a2b9fd + t_89e918a280;
+    let t_757fb18ce7 = t_f24f3aa542 * xi3;
+    let t_e242781fff = t_0a2b9234be + t_0f39bad03e + t_0f797cfcce + t_2099462e90
+        + t_757fb18ce7;
     let t_1c1917f7d2 = pre.k_043bff5076 * t_605a82d2e4;
     let t_4272737b4a = pre.k_30d9bc18fc * t_8693a5ec29;
     let t_d3800b1e75 = t_1c1917f7d2 + t_4272737b4a;
     let t_248a640a7e = t_d3800b1e75 * xi3;
+    let t_530225257e = a0 * pre.k_78cc22e555;
+    let t_72d593dfb2 = a1 * pre.k_014a4e1fc7;
+    let t_d7710b1203 = pre.k_5b841c04a6 + t_530225257e + t_72d593dfb2;
+    let t_41f4c4e5f1 = t_511e3bff32 * t_d7710b1203;
     let t_a75482a5bc = a0 * pre.k_4385b09649;
     let t_aa2a494401 = a1 * pre.k_7248152905;
-    let t_0a151148e7 = a0 * pre.k_f4a58e3c73;
-    let t_221f1956ee = a1 * pre.k_64316a0cea;
-    let t_9c1fb4ad90 = pre.k_5b841c04a6 + t_0a151148e7 + t_221f1956ee;
-    let t_ca0f4efc20 = t_511e3bff32 * t_9c1fb4ad90;
-    let t_6a2de36610 = pre.k_ad8558dcf3 + t_a75482a5bc + t_aa2a494401 + t_ca0f4efc20;
-    let t_5739633d44 = t_609dea5a76 * t_6a2de36610;
-    let t_57676381e9 = pre.k_06bd8c1ffb * t_004c700a47;
+    let t_26682a2ac6 = pre.k_ad8558dcf3 + t_41f4c4e5f1 + t_a75482a5bc + t_aa2a494401;
+    let t_49a76c4a64 = t_26682a2ac6 * t_609dea5a76;
     let t_942acd20c0 = a1 * pre.k_fe28700303;
-    let t_26a0a70572 = t_57676381e9 + t_942acd20c0;
-    let t_f6f20af0d8 = t_26a0a70572 * t_8693a5ec29;
-    let t_f60b833c3b = t_248a640a7e + t_5739633d44 + t_f6f20af0d8;
+    let t_f7be516ebd = pre.k_679065762a * t_004c700a47;
+    let t_32fddc3459 = t_942acd20c0 + t_f7be516ebd;
+    let t_bd8b259720 = t_32fddc3459 * t_8693a5ec29;
+    let t_5cc7a71ddd = t_248a640a7e + t_49a76c4a64 + t_bd8b259720;
     let t_0e27d1fea6 = pre.k_ad6426c1a2 * t_415fbae1ff;
     let t_2a72b9743c = pre.k_1a49ed3523 * t_cad026af1e;
-    let t_e014adfafe = pre.k_f5d3748e18 * t_d308c8d9bd;
-    let t_e4a2f89b15 = pre.k_642547e2fc * t_7062ff68c5;
-    let t_0eb6c6e436 = t_0e27d1fea6 + t_2a72b9743c + t_e014adfafe + t_e4a2f89b15;
-    let t_2322adab15 = t_0eb6c6e436 * t_72f1a8122e;
-    let t_4f7dbc1ba2 = pre.k_133eb2c085 * t_79c49a3d1f;
+    let t_8d98b9689d = pre.k_d2cbba1fe4 * t_7062ff68c5;
+    let t_ed132c10c7 = pre.k_5be02cf540 * t_d308c8d9bd;
+    let t_5c1f9b03be = t_0e27d1fea6 + t_2a72b9743c + t_8d98b9689d + t_ed132c10c7;
+    let t_077ba49485 = t_5c1f9b03be * t_72f1a8122e;
+    let t_1913408181 = pre.k_e508d8a242 * t_79c49a3d1f;
     let t_118ab2da9f = pre.k_6428064f87 * t_72e809fd34;
-    let t_660d4ec497 = pre.k_eea820a6d6 * t_16a176ef0e;
+    let t_ac073eecc8 = pre.k_a75c481c62 * t_16a176ef0e;
     let t_d23f983612 = pre.k_7bacfed138 * t_5adf8a1a4c;
-    let t_f370294ac7 = t_118ab2da9f + t_660d4ec497 + t_d23f983612;
-    let t_273c705cfd = t_72f1a8122e * t_f370294ac7;
+    let t_d38d8f48f9 = t_118ab2da9f + t_ac073eecc8 + t_d23f983612;
+    let t_0b88f400d3 = t_72f1a8122e * t_d38d8f48f9;
     let t_ba4805aadc = pre.k_561f396abd * t_947faa58ac;
-    let t_13d47cd2bb = pre.k_547991157d * t_0b86b3c891;
     let t_4aef88f8d9 = pre.k_11f670867b * t_6ac2b693c7;
-    let t_79c9ea3835 = t_13d47cd2bb + t_4aef88f8d9;
-    let t_e4cbf1b474 = t_511e3bff32 * t_79c9ea3835;
-    let t_eba8b1f86b = t_273c705cfd + t_ba4805aadc + t_e4cbf1b474;
-    let t_c3ce0af0be = t_eba8b1f86b * xi3;
-    let t_306f1defd8 = a1 * pre.k_2fcdc43b74;
+    let t_4e5b581001 = pre.k_b8b135a592 * t_0b86b3c891;
+    let t_f72109b94e = t_4aef88f8d9 + t_4e5b581001;
+    let t_f9b1300d55 = t_511e3bff32 * t_f72109b94e;
+    let t_8d54f5e356 = t_0b88f400d3 + t_ba4805aadc + t_f9b1300d55;
+    let t_5417779886 = t_8d54f5e356 * xi3;
+    let t_c0577c7df3 = a1 * pre.k_02c61a240f;
     let t_d2b726eba9 = pre.k_b61d7d3538 * t_f296aa902d;
-    let t_6395b3c5b1 = t_306f1defd8 + t_d2b726eba9;
-    let t_e94286d116 = t_511e3bff32 * t_6395b3c5b1;
-    let t_53043f0364 = a1 * pre.k_b54e058ee2;
-    let t_c1ff97c82e = a0 * pre.k_661ee933e6;
-    let t_e67d523627 = pre.k_4637c3ad6b + t_53043f0364 + t_c1ff97c82e;
-    let t_f7759cd276 = t_d71904c623 * t_e67d523627;
-    let t_2c0d3f3650 = t_2322adab15 + t_4f7dbc1ba2 + t_c3ce0af0be + t_e94286d116
-        + t_f7759cd276;
+    let t_fe8beda723 = t_c0577c7df3 + t_d2b726eba9;
+    let t_ccf2da4e0f = t_511e3bff32 * t_fe8beda723;
+    let t_7eb5c19eab = a1 * pre.k_17124f2f18;
+    let t_b92d72c15c = a0 * pre.k_1a19dc0084;
+    let t_0178d19b63 = pre.k_4637c3ad6b + t_7eb5c19eab + t_b92d72c15c;
+    let t_f14df61758 = t_0178d19b63 * t_d71904c623;
+    let t_3656de6878 = t_077ba49485 + t_1913408181 + t_5417779886 + t_ccf2da4e0f
+        + t_f14df61758;
+    let t_1e05e3e4af = pre.k_6ba11d5a3c * t_16a176ef0e * t_511e3bff32;
     let t_7de333e9de = pre.k_25f00f4a42 * t_eb103ff6da;
     let t_b8fc8ec903 = pre.k_5debd67161 + t_7de333e9de;
     let t_87990ddfdf = t_4169bae1ff * t_b8fc8ec903;
     let t_8d5a82a151 = pre.k_411519a67e * t_609dea5a76;
-    let t_9aa7571c54 = pre.k_eee2dd496e * t_16a176ef0e * t_511e3bff32;
     let t_d9ec4041ab = pre.k_888f90afa3 * t_d42e6cafe6;
     let t_fdee00dcf1 = pre.k_396fb08904 * t_511e3bff32 * t_5adf8a1a4c;
-    let t_e28e324090 = pre.k_9c08a841ae + t_87990ddfdf + t_8d5a82a151 + t_9aa7571c54
+    let t_1bedd1c88b = pre.k_9c08a841ae + t_1e05e3e4af + t_87990ddfdf + t_8d5a82a151
         + t_d9ec4041ab + t_fdee00dcf1;
     let t_4152e0da3c = contact_a * pre.k_8b272a6ba3;
     let t_8cb007a2f2 = contact_d * pre.k_8b27276ba3;
@@ -7584,21 +6678,21 @@ pub fn jacobians<T: Real>(
     let t_da0f08febd = pre.k_70630e9c88 + t_714a40b002;
     [
         t_f4c368814a,
-        t_8596402f5a,
-        t_2ee32d3884,
-        t_1beacac4a9,
+        t_67c6b97b16,
+        t_4a38092154,
+        t_75fba4525d,
         t_01fb451391,
-        t_57b246b909,
-        t_6482b38e54,
-        t_951286cef7,
+        t_b0a9cb2b2f,
+        t_3519904ac3,
+        t_caddd44b6b,
         T::c(0.0),
-        t_698adef795,
-        t_4b76205fd2,
-        t_c73bdb3412,
+        t_847dc0f1c5,
+        t_8392a50432,
+        t_e242781fff,
         T::c(0.0),
-        t_f60b833c3b,
-        t_2c0d3f3650,
-        t_e28e324090,
+        t_5cc7a71ddd,
+        t_3656de6878,
+        t_1bedd1c88b,
         t_daf8d50d99,
         t_a7fae10232,
         t_7526065189,
@@ -7637,7 +6731,7 @@ pub fn jacobians<T: Real>(
 ///- `14`: dr[3]/dcontact_a
 ///- `15`: dr[3]/dcontact_d
 ///
-///Total ops: 63 per call (40 hoisted to `Prepared::new`; 140 in the expression trees before elimination).
+///Total ops: 63 per call (43 hoisted to `Prepared::new`; 140 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7837,7 +6931,7 @@ pub fn input_jacobian<T: Real>(
 ///- `114`: dr[3]/dramp_damping
 ///- `115`: dr[3]/driding_mass
 ///
-///Total ops: 1529 per call (886 hoisted to `Prepared::new`; 17435 in the expression trees before elimination).
+///Total ops: 1310 per call (472 hoisted to `Prepared::new`; 9592 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7893,28 +6987,15 @@ pub fn parameter_jacobian<T: Real>(
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_d308c8d9bd = a1 * xi2;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_d373e921d3 = T::c(2.0) * t_415fbae1ff;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_26ea14c629 = T::c(-2.0) * t_d0d3e2ca51;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_36b4bdb8d9 = t_26ea14c629 + t_fdd0c76e0f;
+    let t_14e7cb93a1 = dxi1 * t_36b4bdb8d9;
+    let t_aeada9b940 = t_14e7cb93a1 - a2;
+    let t_9bc1ad55e7 = t_609dea5a76 * t_aeada9b940;
     let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
     let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_623ce9b389 = T::c(-2.0) * t_72f1a8122e;
-    let t_cf50e1d804 = dxi2 * dxi3;
-    let t_d5b7c79d5b = t_623ce9b389 * t_cf50e1d804;
-    let t_33f9bbdd30 = t_d308c8d9bd + t_d373e921d3 + t_d5b7c79d5b - t_7062ff68c5;
-    let t_31bd9994c5 = t_33f9bbdd30 * t_8693a5ec29;
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_25781d9b00 = t_4162dee1ff * t_511e3bff32;
-    let t_9b437906b4 = T::c(-2.0) * t_25781d9b00;
-    let t_5794bd2969 = t_9b437906b4 - a2;
-    let t_3d4b5f7548 = t_5794bd2969 * t_609dea5a76;
-    let t_004c700a47 = a1 * t_511e3bff32;
-    let t_0737af42d9 = dxi2 * t_72f1a8122e;
-    let t_849b300f74 = dxi1 * t_0737af42d9;
-    let t_591869590c = T::c(-2.0) * t_849b300f74;
-    let t_2fc546bd93 = t_591869590c - t_004c700a47;
-    let t_2b0ba23749 = t_2fc546bd93 * t_609dea5a76;
     let t_16a176ef0e = a2 * t_72f1a8122e;
     let t_cf5445d804 = dxi2 * dxi2;
     let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
@@ -7922,59 +7003,72 @@ pub fn parameter_jacobian<T: Real>(
     let t_72e809fd34 = t_4169bae1ff * t_511e3bff32;
     let t_ee90d7ea94 = t_72e809fd34 - t_c96945ab70;
     let t_2f18cb9661 = t_8693a5ec29 * t_ee90d7ea94;
-    let t_0bc565ddba = t_2b0ba23749 + t_2f18cb9661;
-    let t_d365bb5e6c = t_0bc565ddba * xi3;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_849b300f74 = dxi1 * t_0737af42d9;
+    let t_591869590c = T::c(-2.0) * t_849b300f74;
+    let t_e4d3c34be3 = a1 * (-t_511e3bff32);
+    let t_c8da0b6b5b = t_591869590c + t_e4d3c34be3;
+    let t_bb12613307 = t_609dea5a76 * t_c8da0b6b5b;
+    let t_a023188703 = t_2f18cb9661 + t_bb12613307;
+    let t_a236f01c02 = t_a023188703 * xi3;
+    let t_cf50e1d804 = dxi2 * dxi3;
+    let t_8a4f2bb149 = t_72f1a8122e * t_cf50e1d804;
+    let t_1fd75a95c2 = T::c(-2.0) * t_8a4f2bb149;
+    let t_7062ff68c5 = a3 * t_511e3bff32;
+    let t_2f3800f898 = t_1fd75a95c2 - t_7062ff68c5;
+    let t_d308c8d9bd = a1 * xi2;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_d373e921d3 = T::c(2.0) * t_415fbae1ff;
+    let t_3c8c7e4fdf = t_2f3800f898 + t_d308c8d9bd + t_d373e921d3;
+    let t_d57a6e52c3 = t_3c8c7e4fdf * t_8693a5ec29;
     let t_dc8620f102 = a1 * pre.k_f75c08eecb;
-    let t_145254724e = t_609dea5a76 * xi2;
-    let t_e08399b821 = t_145254724e * t_4169bae1ff;
-    let t_9046622ff7 = pre.k_21599d2509 + t_31bd9994c5 + t_3d4b5f7548 + t_d365bb5e6c
-        + t_dc8620f102 + t_e08399b821 - a0;
+    let t_358a15ab02 = pre.k_21599d2509 + t_9bc1ad55e7 + t_a236f01c02 + t_d57a6e52c3
+        + t_dc8620f102 - a0;
+    let t_0a1e78e474 = contact_a * xi0;
+    let t_d3ba6d1fb7 = contact_d * xi0;
+    let t_16a2b22239 = t_0a1e78e474 + t_d3ba6d1fb7;
     let t_223ba1ebf4 = contact_d * pre.k_4d4982fcc1;
     let t_c0317f73e4 = contact_a * pre.k_4d497ffcc1;
     let t_3253ff8d25 = t_223ba1ebf4 + t_c0317f73e4;
     let t_1ce26b6877 = t_3253ff8d25 * xi1;
-    let t_65b57353c6 = contact_a + contact_d;
-    let t_aaf965c9df = -(t_65b57353c6 * xi0);
-    let t_ea77c2ee05 = t_1ce26b6877 + t_aaf965c9df;
+    let t_8041e6aad8 = t_1ce26b6877 - t_16a2b22239;
+    let t_c139bfbaa7 = pre.k_86d7a02c01 * xi2;
+    let t_acc99b8fc6 = pre.k_d8f0e42824 + t_c139bfbaa7;
+    let t_06d286178b = a1 * t_acc99b8fc6;
+    let t_10eb4e7deb = pre.k_ab60cfeb1f * t_8a4f2bb149;
+    let t_8d842448d8 = a3 * pre.k_21394f819f;
+    let t_ad5a0efa76 = pre.k_5330672101 * t_7062ff68c5;
+    let t_e18e9dea4d = pre.k_19ece3fdb3 * t_415fbae1ff;
+    let t_ee4614dda4 = t_06d286178b + t_10eb4e7deb + t_8d842448d8 + t_ad5a0efa76
+        + t_e18e9dea4d;
+    let t_4cbac5311b = t_609dea5a76 * t_ee4614dda4;
+    let t_050ccefb00 = pre.k_09b2710b54 * thrust;
+    let t_8e5a94fa5e = pre.k_690a8531f9 * t_d0d3e2ca51;
+    let t_e658d0c1f5 = dxi3 * pre.k_b94b4a7120;
+    let t_7792e0c4b0 = pre.k_7d07bfdfcb * xi2;
+    let t_af863c0e3c = pre.k_ff9e007648 + t_7792e0c4b0;
+    let t_f2977e938a = dxi1 * t_af863c0e3c;
+    let t_454ecafa7f = t_8e5a94fa5e + t_e658d0c1f5 + t_f2977e938a;
+    let t_2459a4f885 = dxi1 * t_454ecafa7f;
+    let t_ac8c1e746c = a2 * pre.k_b5f9776518;
+    let t_85a323c63a = t_050ccefb00 + t_2459a4f885 + t_ac8c1e746c;
+    let t_71d10aadeb = t_85a323c63a * t_8693a5ec29;
     let t_7121d60de9 = pre.k_0ba4498729 * t_5adf8a1a4c;
-    let t_9fec76d8bf = pre.k_baf9b26a59 * t_16a176ef0e;
+    let t_94e895c851 = pre.k_375673ee1f * t_16a176ef0e;
     let t_51c74fb5f0 = pre.k_c6a2992f63 * t_511e3bff32;
     let t_284e3da4ab = pre.k_5dcaf13574 + t_51c74fb5f0;
     let t_ce29662bda = t_284e3da4ab * t_4169bae1ff;
-    let t_de54fe0d44 = t_7121d60de9 + t_9fec76d8bf + t_ce29662bda;
-    let t_469df8b11c = t_609dea5a76 * t_de54fe0d44;
+    let t_6708bbe16f = t_7121d60de9 + t_94e895c851 + t_ce29662bda;
+    let t_4c30511adf = t_609dea5a76 * t_6708bbe16f;
     let t_6266846a8a = pre.k_9b0cee8cd1 * t_849b300f74;
-    let t_63c6e71856 = pre.k_ebfe8ac155 * t_511e3bff32;
-    let t_f204d32d39 = pre.k_802b29b762 + t_63c6e71856;
-    let t_a296678737 = a1 * t_f204d32d39;
-    let t_e51869001f = t_6266846a8a + t_a296678737;
-    let t_f3f1fb627d = t_8693a5ec29 * t_e51869001f;
-    let t_0a28db1df8 = t_469df8b11c + t_f3f1fb627d;
-    let t_21af268331 = t_0a28db1df8 * xi3;
-    let t_8a4f2bb149 = t_72f1a8122e * t_cf50e1d804;
-    let t_10eb4e7deb = pre.k_ab60cfeb1f * t_8a4f2bb149;
-    let t_3b908cadea = a1 * pre.k_d8f0e42824;
-    let t_8d842448d8 = a3 * pre.k_21394f819f;
-    let t_92ba982624 = pre.k_d68c4dc4d2 * t_7062ff68c5;
-    let t_e18e9dea4d = pre.k_19ece3fdb3 * t_415fbae1ff;
-    let t_52977548b9 = t_10eb4e7deb + t_3b908cadea + t_8d842448d8 + t_92ba982624
-        + t_e18e9dea4d;
-    let t_510401ed9d = t_52977548b9 * t_609dea5a76;
-    let t_050ccefb00 = pre.k_09b2710b54 * thrust;
-    let t_32db2d2aae = t_4169bae1ff * xi2;
-    let t_0db679dbe1 = pre.k_7d07bfdfcb * t_32db2d2aae;
-    let t_56c9f178b2 = dxi1 * pre.k_ff9e007648;
-    let t_c98324e9ab = pre.k_690a8531f9 * t_511e3bff32;
-    let t_14918e0a06 = pre.k_b94b4a7120 + t_c98324e9ab;
-    let t_f44e32cd62 = dxi3 * t_14918e0a06;
-    let t_fd6a859c14 = t_56c9f178b2 + t_f44e32cd62;
-    let t_6b7c52363d = dxi1 * t_fd6a859c14;
-    let t_ac8c1e746c = a2 * pre.k_b5f9776518;
-    let t_f9d52bcc33 = t_050ccefb00 + t_0db679dbe1 + t_6b7c52363d + t_ac8c1e746c;
-    let t_74c3fefedb = t_8693a5ec29 * t_f9d52bcc33;
-    let t_411c31b93d = t_34242a668f * xi2;
-    let t_a7d2145842 = pre.k_86d7a02c01 * t_411c31b93d;
-    let t_a78fc5bb42 = t_21af268331 + t_510401ed9d + t_74c3fefedb + t_a7d2145842;
+    let t_06a468e944 = pre.k_4411fc2e9d * t_511e3bff32;
+    let t_e59f1cad13 = pre.k_802b29b762 + t_06a468e944;
+    let t_87d9420209 = a1 * t_e59f1cad13;
+    let t_a747db4c96 = t_6266846a8a + t_87d9420209;
+    let t_80a06449ad = t_8693a5ec29 * t_a747db4c96;
+    let t_dc74cdeb31 = t_4c30511adf + t_80a06449ad;
+    let t_d8aea4b50c = t_dc74cdeb31 * xi3;
+    let t_29a1c7d1f4 = t_4cbac5311b + t_71d10aadeb + t_d8aea4b50c;
     let t_66eb86146f = a1 * pre.k_75808391e9;
     let t_34da2adce9 = a1 * pre.k_366f1cbeae;
     let t_0a219ce474 = contact_a * xi1;
@@ -7989,92 +7083,79 @@ pub fn parameter_jacobian<T: Real>(
     let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
     let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
     let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
-    let t_0389df7d31 = pre.k_1e952afa42 * t_cf50e1d804;
-    let t_00217bff11 = a3 * xi2;
-    let t_00ee167c5a = pre.k_a901066a4c * t_00217bff11;
-    let t_8e26035729 = a3 * pre.k_9e11fcb009;
-    let t_a6de31016e = pre.k_e569ae6098 * t_cf50e1d804;
-    let t_37f89d5216 = t_00ee167c5a + t_8e26035729 + t_a6de31016e;
-    let t_7d0f00346c = t_37f89d5216 * xi2;
-    let t_ad563eb46d = a3 * pre.k_11f0c4f9bd;
-    let t_2415777f7f = t_0389df7d31 + t_7d0f00346c + t_ad563eb46d;
-    let t_0a1958395f = t_2415777f7f * t_8693a5ec29;
-    let t_1ed0b77ca8 = t_145254724e * t_4162dee1ff;
-    let t_b2b9283f09 = pre.k_4a9a52ece6 * t_1ed0b77ca8;
-    let t_c927499e56 = t_4162dee1ff * t_609dea5a76;
-    let t_d5466004a2 = pre.k_0c4111800c * t_c927499e56;
-    let t_cb982fb135 = t_b2b9283f09 + t_d5466004a2;
-    let t_7065f5b686 = t_cb982fb135 * xi2;
-    let t_632e0419b4 = pre.k_15766d7e17 * t_415fbae1ff;
-    let t_c316bde865 = a1 * pre.k_19f4e40ce2;
-    let t_a816020960 = t_632e0419b4 + t_c316bde865;
-    let t_45088ec2c2 = t_609dea5a76 * t_a816020960;
-    let t_4665207891 = pre.k_82d5e4439b * t_415fbae1ff;
-    let t_ab7ad09042 = a1 * pre.k_dc8f9ac65b;
-    let t_51927a8fc3 = t_4665207891 + t_ab7ad09042;
-    let t_438fa31d8d = t_51927a8fc3 * t_609dea5a76;
-    let t_5285d6ed1c = pre.k_4a49d439bb * t_411c31b93d;
-    let t_6c1badfff8 = t_438fa31d8d + t_5285d6ed1c;
-    let t_d197e8aa99 = t_6c1badfff8 * xi2;
-    let t_286a6b005e = pre.k_227054dc41 * t_cf5445d804;
-    let t_158901eccf = pre.k_4a4bb11661 * t_32db2d2aae;
-    let t_20378a0b75 = a2 * pre.k_eda7437210;
-    let t_f960990ba0 = pre.k_365f6a6fbf * t_4169bae1ff;
-    let t_de15c68c7e = t_158901eccf + t_20378a0b75 + t_f960990ba0;
-    let t_7a9d7f2552 = t_de15c68c7e * xi2;
-    let t_c739ca72ff = pre.k_1124d884a2 * t_4169bae1ff;
-    let t_e03c786dc0 = a2 * pre.k_4724ffc89a;
-    let t_abf7c316be = t_286a6b005e + t_7a9d7f2552 + t_c739ca72ff + t_e03c786dc0;
-    let t_e88d8527e3 = t_8693a5ec29 * t_abf7c316be;
-    let t_1c6c499d91 = t_45088ec2c2 + t_d197e8aa99 + t_e88d8527e3;
-    let t_a6ecc3f171 = t_1c6c499d91 * xi3;
-    let t_e70aab63d5 = pre.k_2ed2b1127b * t_c927499e56;
-    let t_de23aa0bb4 = t_0a1958395f + t_7065f5b686 + t_a6ecc3f171 + t_e70aab63d5;
-    let t_46a4154fa4 = pre.k_0809e16639 * t_cf50e1d804;
+    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
+    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
+    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
+    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
+    let t_0a33dafe5b = a2 * t_6587b5dba6;
+    let t_7f8fd0f5f2 = pre.k_3273eeedf4 * t_0a33dafe5b;
+    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
+    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
+    let t_1413dd1c3c = t_ebc33845b2 * xi2;
+    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
+    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
+    let t_c1119879c1 = t_4169bae1ff * t_bc751ab322;
+    let t_d1fa5778a5 = t_3dd354bcd3 + t_7f8fd0f5f2 + t_c1119879c1;
+    let t_c2950ada37 = t_8693a5ec29 * t_d1fa5778a5;
+    let t_e22595f7cc = pre.k_69084496f0 * t_1413dd1c3c;
+    let t_6093c0bf8e = pre.k_19f4e40ce2 + t_e22595f7cc;
+    let t_0e34bf8d29 = a1 * t_6093c0bf8e;
+    let t_986e6522cf = pre.k_2963e4f124 * t_415fbae1ff * t_6587b5dba6;
+    let t_ca1540356c = t_0e34bf8d29 + t_986e6522cf;
+    let t_d29334431e = t_609dea5a76 * t_ca1540356c;
+    let t_b150b1660c = t_c2950ada37 + t_d29334431e;
+    let t_83e95b2417 = t_b150b1660c * xi3;
+    let t_0a07534bbf = pre.k_51ce0931c4 * t_1413dd1c3c;
+    let t_0d620821f5 = pre.k_11f0c4f9bd + t_0a07534bbf;
+    let t_073686633c = a3 * t_0d620821f5;
+    let t_c7e5191735 = t_6587b5dba6 * t_cf50e1d804;
+    let t_5469d1ffdd = pre.k_bfccfa65a9 * t_c7e5191735;
+    let t_330c3b1b66 = t_073686633c + t_5469d1ffdd;
+    let t_93e4b1862b = t_330c3b1b66 * t_8693a5ec29;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_dc7d3e78fa = pre.k_f52e0ab92d * t_1413dd1c3c;
+    let t_582914a39f = pre.k_2ed2b1127b + t_dc7d3e78fa;
+    let t_a2c2b04f03 = t_4162dee1ff * t_582914a39f * t_609dea5a76;
+    let t_1db96e9722 = t_83e95b2417 + t_93e4b1862b + t_a2c2b04f03;
+    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
+    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
+    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_851a5044c6 = pre.k_732e11a0ec * t_f3658f3d18;
+    let t_3956fec2e3 = pre.k_3e45914825 + t_851a5044c6;
+    let t_67087049cc = a3 * t_3956fec2e3;
     let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
-    let t_22ff8c1f97 = a3 * pre.k_beca85d967;
-    let t_44f98cb363 = pre.k_e1c42cc68b * t_00217bff11;
-    let t_9672cf3cb7 = pre.k_98d94803c5 * t_cf50e1d804;
-    let t_0aa873260d = t_22ff8c1f97 + t_44f98cb363 + t_9672cf3cb7;
-    let t_e8cdff2ef4 = t_0aa873260d * xi2;
-    let t_fdcc9c7d40 = a3 * pre.k_3e45914825;
-    let t_6af63d92f4 = t_46a4154fa4 + t_a5a58c9d96 + t_e8cdff2ef4 + t_fdcc9c7d40;
-    let t_399f4040a3 = t_6af63d92f4 * t_8693a5ec29;
-    let t_0f1c7ed156 = pre.k_4a1265d860 * t_1ed0b77ca8;
-    let t_b7561040e5 = pre.k_8b19b9288c * t_c927499e56;
-    let t_aca53a3b0f = t_0f1c7ed156 + t_b7561040e5;
-    let t_4b5dbe0623 = t_aca53a3b0f * xi2;
+    let t_2f537e9270 = t_67087049cc + t_a5a58c9d96;
+    let t_5667d5be05 = t_2f537e9270 * t_8693a5ec29;
+    let t_1de9ae31ae = t_8693a5ec29 * t_cf50e1d804;
+    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
+    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
+    let t_660afbfb3b = pre.k_fa5a40e4c3 * t_1de9ae31ae * t_a35ae4f56e;
+    let t_eed676ef52 = pre.k_1b9f444978 * t_f3658f3d18;
+    let t_eb2761bb14 = pre.k_29b6447812 + t_eed676ef52;
+    let t_1b65c014ed = t_4169bae1ff * t_eb2761bb14;
+    let t_541fef862d = pre.k_6a325ff932 * t_cf5445d804;
+    let t_bc48183fb5 = pre.k_aac43bd94f * t_541fef862d;
+    let t_de1740783d = t_1b65c014ed + t_bc48183fb5;
+    let t_74495b3245 = t_8693a5ec29 * t_de1740783d;
+    let t_b344505c30 = pre.k_4fa845a6b4 * t_f3658f3d18;
+    let t_063e9b93b4 = pre.k_9f0f7284b6 + t_b344505c30;
+    let t_c8a559a369 = t_063e9b93b4 * t_34242a668f;
+    let t_843d4fc9e1 = a2 * pre.k_e9e77ca19f * t_8693a5ec29;
+    let t_cd77b84378 = pre.k_0b59f6af95 * t_415fbae1ff * t_609dea5a76;
+    let t_4767943ffd = t_843d4fc9e1 + t_cd77b84378;
+    let t_eff94bafca = t_4767943ffd * t_a35ae4f56e;
+    let t_6d2c79f53e = t_74495b3245 + t_c8a559a369 + t_eff94bafca;
+    let t_8812b2f0a6 = t_6d2c79f53e * xi3;
     let t_1f9b9d5eb7 = dxi1 * pre.k_2cb959a95c;
-    let t_67b1a38ed5 = dxi3 * pre.k_1be577c05e;
-    let t_1517685a39 = t_1f9b9d5eb7 + t_67b1a38ed5;
-    let t_5e94f2aa2d = t_1517685a39 * t_c9655670e8;
-    let t_ba839ae6d1 = a1 * pre.k_9f0f7284b6;
-    let t_e3c1bdfaef = pre.k_3ceec1b1ec * t_415fbae1ff;
-    let t_53890743e4 = t_ba839ae6d1 + t_e3c1bdfaef;
-    let t_6cab1422aa = t_53890743e4 * t_609dea5a76;
-    let t_751b56113b = pre.k_f8d5ef8a2f * t_411c31b93d;
-    let t_0b5dbccd96 = pre.k_594260b36c * t_415fbae1ff;
-    let t_af9ba56150 = a1 * pre.k_ace5303fb8;
-    let t_4685ed53c7 = t_0b5dbccd96 + t_af9ba56150;
-    let t_ce76ef1653 = t_4685ed53c7 * t_609dea5a76;
-    let t_d30da82ea4 = t_751b56113b + t_ce76ef1653;
-    let t_82853d1da8 = t_d30da82ea4 * xi2;
-    let t_14c9ce1674 = a2 * pre.k_857cc27552;
-    let t_255db6f828 = pre.k_a3863b2950 * t_cf5445d804;
-    let t_3b57ba7863 = a2 * pre.k_c33bf75098;
-    let t_5a9b6ab415 = pre.k_b073d63234 * t_4169bae1ff;
-    let t_b82ed9ff32 = pre.k_a17d122e3e * t_32db2d2aae;
-    let t_3eb6327e05 = t_3b57ba7863 + t_5a9b6ab415 + t_b82ed9ff32;
-    let t_8192356625 = t_3eb6327e05 * xi2;
-    let t_b4bc99f825 = pre.k_29b6447812 * t_4169bae1ff;
-    let t_e8049cb039 = t_14c9ce1674 + t_255db6f828 + t_8192356625 + t_b4bc99f825;
-    let t_92f56e459b = t_8693a5ec29 * t_e8049cb039;
-    let t_8d4abf0473 = t_6cab1422aa + t_82853d1da8 + t_92f56e459b;
-    let t_df60f66cef = t_8d4abf0473 * xi3;
+    let t_0ef60926cf = pre.k_51deb77c3b * t_f3658f3d18;
+    let t_f5c19903c5 = pre.k_1be577c05e + t_0ef60926cf;
+    let t_98c6ba2c90 = dxi3 * t_f5c19903c5;
+    let t_87d0b66e38 = t_1f9b9d5eb7 + t_98c6ba2c90;
+    let t_ddad9fca24 = t_87d0b66e38 * t_c9655670e8;
     let t_ec33c79478 = a0 * pre.k_adc8cf0794;
     let t_f47234909c = a1 * pre.k_adc8d00794;
-    let t_aa6d8788eb = pre.k_7e5d74e03c + t_399f4040a3 + t_4b5dbe0623 + t_5e94f2aa2d
-        + t_df60f66cef + t_ec33c79478 + t_f47234909c;
+    let t_76b0cebec2 = pre.k_7e5d74e03c + t_5667d5be05 + t_660afbfb3b + t_8812b2f0a6
+        + t_ddad9fca24 + t_ec33c79478 + t_f47234909c;
     let t_3035f2a6a0 = contact_a * dxi0;
     let t_e495e7d356 = contact_d * dxi0;
     let t_07eecd2e9f = t_3035f2a6a0 + t_e495e7d356;
@@ -8154,248 +7235,249 @@ pub fn parameter_jacobian<T: Real>(
     let t_ab4a7b6549 = pre.k_4bc363dc85 + t_1a5e29388e + t_31ccfb30dc + t_77e1bb72a5
         + t_8064e5acc3 + t_941fdddf82 + t_a93892c7a8;
     let t_039b771f11 = a0 * pre.k_44e2a4c291;
-    let t_037925aedf = T::c(-2.0) * t_415fbae1ff;
-    let t_0d1a8376d3 = a1 * pre.k_604cf55790;
-    let t_ecb81d58cd = pre.k_4a5901f08f * t_4169bae1ff;
-    let t_f7b0fbff90 = t_0d1a8376d3 + t_ecb81d58cd;
-    let t_591d645f14 = t_609dea5a76 * t_f7b0fbff90;
-    let t_94ac8915e9 = T::c(2.0) * t_8a4f2bb149;
-    let t_212efd3cc7 = t_037925aedf + t_591d645f14 + t_7062ff68c5 + t_94ac8915e9
-        - t_d308c8d9bd;
-    let t_90a7d6e08a = t_212efd3cc7 * xi2;
-    let t_eb4a17628f = dxi2 * pre.k_f0ec9c1c57;
-    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_edfca28b81 = pre.k_d676156c0b * t_d0d3e2ca51;
-    let t_9992723d65 = t_eb4a17628f + t_edfca28b81;
-    let t_71391a5b2d = dxi1 * t_9992723d65;
-    let t_850e464688 = a2 * pre.k_41872cfa58;
-    let t_99bcaab3ae = pre.k_fb1e14e2db * t_8a4f2bb149;
-    let t_dafc56bb0a = pre.k_150cab7bde * t_7062ff68c5;
-    let t_9e2155811a = pre.k_2cf5013fe1 * t_4169bae1ff;
-    let t_f41b63620f = a1 * pre.k_9fad883c4e;
-    let t_f0307bf741 = a0 + pre.k_1b77d3c03b + t_9e2155811a + t_f41b63620f;
-    let t_e4c67ea9aa = t_f0307bf741 * xi2;
-    let t_366dad3a5c = t_71391a5b2d + t_850e464688 + t_99bcaab3ae + t_dafc56bb0a
-        + t_e4c67ea9aa;
-    let t_a4dd611ed6 = t_366dad3a5c * t_8693a5ec29;
-    let t_105a7002c4 = pre.k_5d5b169e55 * t_7062ff68c5;
-    let t_b0f5dd8052 = pre.k_4ba9951d21 * t_8a4f2bb149;
-    let t_d81065dd5c = pre.k_e2426eaa24 * t_d0d3e2ca51;
-    let t_dc6f78fa80 = dxi2 * pre.k_1821bbe64f;
-    let t_6405eba845 = t_d81065dd5c + t_dc6f78fa80;
-    let t_daf4fd2069 = dxi1 * t_6405eba845;
-    let t_f242881b33 = a2 * pre.k_6bc39d48ad;
-    let t_e3e24e0293 = t_105a7002c4 + t_b0f5dd8052 + t_daf4fd2069 + t_f242881b33;
-    let t_c3b97c47be = t_609dea5a76 * t_e3e24e0293;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_c905217eae = pre.k_44e2a3c291 - t_8c4cff8eae;
+    let t_0ca05c1d7c = a1 * t_c905217eae;
+    let t_459bdee126 = T::c(-2.0) * t_415fbae1ff * xi2;
+    let t_04010a8e31 = t_16a176ef0e * xi2;
     let t_5153de3450 = pre.k_e32c75d357 * t_0737af42d9;
     let t_2098bdff78 = dxi1 * t_511e3bff32;
     let t_6520e1831b = pre.k_263907c8af * t_2098bdff78;
     let t_6545d03c7e = t_5153de3450 + t_6520e1831b;
     let t_2fdfc43df1 = dxi1 * t_6545d03c7e;
-    let t_31c0b482a6 = pre.k_5884a28f8a * t_16a176ef0e;
-    let t_642fa4ef84 = pre.k_8d16ea3060 * t_004c700a47;
+    let t_4f3c79bea7 = pre.k_fffb1deb41 * t_16a176ef0e;
+    let t_004c700a47 = a1 * t_511e3bff32;
+    let t_6f98fe9ed9 = pre.k_e1b4115480 * t_004c700a47;
     let t_e57dc685fd = pre.k_5a355819eb * t_5adf8a1a4c;
-    let t_249a7e97ff = t_2fdfc43df1 + t_31c0b482a6 + t_642fa4ef84 + t_e57dc685fd;
-    let t_1acceb8c99 = t_249a7e97ff * t_8693a5ec29;
-    let t_6a00a9429c = a2 * t_511e3bff32;
+    let t_86656c90ac = t_2fdfc43df1 + t_4f3c79bea7 + t_6f98fe9ed9 + t_e57dc685fd;
+    let t_27c40d0196 = t_86656c90ac * t_8693a5ec29;
+    let t_393a73b621 = t_5adf8a1a4c * xi2;
     let t_1c43812506 = T::c(-2.0) * t_0737af42d9 * t_2098bdff78;
     let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
     let t_2dce9ad655 = (-a1) * t_eb103ff6da;
     let t_d252200b37 = pre.k_90f85703b1 * t_605a82d2e4;
     let t_87747035d2 = t_1c43812506 + t_2dce9ad655 + t_d252200b37;
     let t_433e91d6e0 = t_87747035d2 * xi3;
-    let t_c7c9879d6d = t_c96945ab70 * xi2;
-    let t_d67c62892b = T::c(-2.0) * t_4162dee1ff * t_eb103ff6da;
+    let t_02ffa4b68a = pre.k_45eaf43762 * t_16a176ef0e;
     let t_91e0c0db25 = pre.k_8dc68b5a9c * t_2098bdff78;
     let t_a1f85b0a9f = pre.k_640ebbeea6 * t_0737af42d9;
     let t_3ae37c245f = t_91e0c0db25 + t_a1f85b0a9f;
     let t_0ec7629b22 = dxi1 * t_3ae37c245f;
-    let t_19d922925e = pre.k_f0e037c7b1 * t_16a176ef0e;
     let t_3d04d5d8e4 = pre.k_071ec94b82 * t_5adf8a1a4c;
     let t_ff0f39f41b = pre.k_42fffe9eee - a0;
     let t_931dabd77d = t_511e3bff32 * t_ff0f39f41b;
-    let t_a5e29d2ee7 = pre.k_d5655552d7 * t_004c700a47;
-    let t_a441712e75 = t_0ec7629b22 + t_19d922925e + t_3d04d5d8e4 + t_931dabd77d
-        + t_a5e29d2ee7;
-    let t_dc50a6f71c = t_609dea5a76 * t_a441712e75;
-    let t_957312ef3f = t_1acceb8c99 + t_433e91d6e0 + t_c7c9879d6d + t_d67c62892b
-        + t_dc50a6f71c - t_6a00a9429c;
-    let t_e117f08222 = t_957312ef3f * xi3;
-    let t_e9f1271d5b = a1 * pre.k_44e2a3c291;
-    let t_d75f7fb912 = pre.k_62fa71db5f + t_039b771f11 + t_90a7d6e08a + t_a4dd611ed6
-        + t_c3b97c47be + t_e117f08222 + t_e9f1271d5b;
+    let t_e014a0c402 = pre.k_728035264e * t_004c700a47;
+    let t_4e63ad527e = t_02ffa4b68a + t_0ec7629b22 + t_3d04d5d8e4 + t_931dabd77d
+        + t_e014a0c402;
+    let t_b88fd0becc = t_4e63ad527e * t_609dea5a76;
+    let t_d51975baba = a2 * (-t_511e3bff32);
+    let t_d67c62892b = T::c(-2.0) * t_4162dee1ff * t_eb103ff6da;
+    let t_a53b2d6cae = t_04010a8e31 + t_27c40d0196 + t_393a73b621 + t_433e91d6e0
+        + t_b88fd0becc + t_d51975baba + t_d67c62892b;
+    let t_8b6d7cd3af = t_a53b2d6cae * xi3;
+    let t_5b466da7a3 = pre.k_4a5901f08f * t_fdd0c76e0f;
+    let t_d81065dd5c = pre.k_e2426eaa24 * t_d0d3e2ca51;
+    let t_dc6f78fa80 = dxi2 * pre.k_1821bbe64f;
+    let t_727ca085b8 = t_5b466da7a3 + t_d81065dd5c + t_dc6f78fa80;
+    let t_00263d3912 = dxi1 * t_727ca085b8;
+    let t_adbb4ecf2c = pre.k_604cf55790 * t_d308c8d9bd;
+    let t_b0f5dd8052 = pre.k_4ba9951d21 * t_8a4f2bb149;
+    let t_ee7858ff9a = pre.k_0c258457c0 * t_7062ff68c5;
+    let t_f242881b33 = a2 * pre.k_6bc39d48ad;
+    let t_2a88687bd3 = t_00263d3912 + t_adbb4ecf2c + t_b0f5dd8052 + t_ee7858ff9a
+        + t_f242881b33;
+    let t_a308d34981 = t_2a88687bd3 * t_609dea5a76;
+    let t_c50158417d = t_7062ff68c5 * xi2;
+    let t_071dea7e65 = pre.k_1b77d3c03b * xi2;
+    let t_3e766408ff = pre.k_9fad883c4e * t_d308c8d9bd;
+    let t_886fe9217f = pre.k_2cf5013fe1 * t_fdd0c76e0f;
+    let t_eb4a17628f = dxi2 * pre.k_f0ec9c1c57;
+    let t_edfca28b81 = pre.k_d676156c0b * t_d0d3e2ca51;
+    let t_d12020ae7e = t_886fe9217f + t_eb4a17628f + t_edfca28b81;
+    let t_5069a06f7c = dxi1 * t_d12020ae7e;
+    let t_850e464688 = a2 * pre.k_41872cfa58;
+    let t_894ba1d358 = a0 * xi2;
+    let t_99bcaab3ae = pre.k_fb1e14e2db * t_8a4f2bb149;
+    let t_f12c04a89e = pre.k_e4f0648dc7 * t_7062ff68c5;
+    let t_c3bffc2dd6 = t_071dea7e65 + t_3e766408ff + t_5069a06f7c + t_850e464688
+        + t_894ba1d358 + t_99bcaab3ae + t_f12c04a89e;
+    let t_e12f7b63ba = t_8693a5ec29 * t_c3bffc2dd6;
+    let t_baa6fe1035 = t_72f1a8122e * xi2;
+    let t_e455d8de17 = T::c(2.0) * t_baa6fe1035 * t_cf50e1d804;
+    let t_e3c1fadd7b = pre.k_62fa71db5f + t_039b771f11 + t_0ca05c1d7c + t_459bdee126
+        + t_8b6d7cd3af + t_a308d34981 + t_c50158417d + t_e12f7b63ba + t_e455d8de17;
     let t_588a3a7d4b = contact_a * pre.k_c0957c63aa;
     let t_7c4b310bc1 = contact_d * pre.k_c0958163aa;
     let t_1d45ab4670 = t_588a3a7d4b + t_7c4b310bc1;
     let t_1b4a6dcc15 = t_1d45ab4670 * xi1;
-    let t_3b0e18da86 = contact_d * pre.k_6d410a042b;
-    let t_c1821b99a7 = contact_a * pre.k_6d410f042b;
-    let t_63882d0a95 = t_3b0e18da86 + t_c1821b99a7;
-    let t_85d6899bee = t_63882d0a95 * xi0;
-    let t_f7eae34a3d = t_1b4a6dcc15 + t_85d6899bee;
+    let t_705ed43e6b = pre.k_6d410f042b * t_0a1e78e474;
+    let t_f5706c7de8 = pre.k_6d410a042b * t_d3ba6d1fb7;
+    let t_87db63ae3c = t_1b4a6dcc15 + t_705ed43e6b + t_f5706c7de8;
     let t_ed8468e543 = pre.k_f452d84cc4 * xi1;
     let t_10cb88102a = dxi1 * pre.k_7f8482e8ac;
     let t_1c407270e7 = pre.k_50e36b2de4 * xi1;
     let t_91518b3bdb = t_10cb88102a + t_1c407270e7;
     let t_f3340962e1 = xi3 * xi3;
     let t_219f0f759d = pre.k_ed17c00778 * t_605a82d2e4 * t_f3340962e1;
-    let t_0649986615 = a3 * pre.k_6ec4627d78;
-    let t_2d3a4ff172 = a2 * pre.k_4de39f6dfb;
-    let t_a80e907aaf = a0 * pre.k_e0079c992d;
-    let t_b1a61931d1 = pre.k_ffc2a30240 * t_8a4f2bb149;
-    let t_bcd59b41cd = a1 * pre.k_62092a7191;
-    let t_180359d939 = dxi2 * pre.k_97b6bf7afc;
-    let t_dcbd064210 = pre.k_3a85fcf407 * t_511e3bff32;
-    let t_4ad20d40ca = pre.k_a3a34a006f + t_dcbd064210;
-    let t_a8ca1bf72a = dxi3 * t_4ad20d40ca;
-    let t_ef74b64813 = dxi1 * pre.k_f4789d183d;
-    let t_b8d64a9dcd = t_180359d939 + t_a8ca1bf72a + t_ef74b64813;
-    let t_d95da4a8ca = dxi1 * t_b8d64a9dcd;
-    let t_e6d4a0f436 = pre.k_be3bf107be * thrust;
-    let t_e8bb34e5c5 = pre.k_d3345984c6 * t_7062ff68c5;
-    let t_df80a8fe9a = pre.k_a9cb45574e + t_0649986615 + t_2d3a4ff172 + t_a80e907aaf
-        + t_b1a61931d1 + t_bcd59b41cd + t_d95da4a8ca + t_e6d4a0f436 + t_e8bb34e5c5;
-    let t_5ae7269a00 = t_609dea5a76 * t_df80a8fe9a;
+    let t_051a927135 = pre.k_5b0cdd82f3 * t_7062ff68c5;
     let t_0b56c548b4 = a3 * pre.k_000dd5caf5;
     let t_0ec797de8e = pre.k_1c92327cd8 * thrust;
-    let t_6eb3bed490 = dxi1 * pre.k_e166a2fc2b;
-    let t_2f3b400a58 = pre.k_1b539f3ccb * t_511e3bff32;
-    let t_b8da1c4f8d = pre.k_e303dce52c + t_2f3b400a58;
-    let t_7682f17742 = dxi3 * t_b8da1c4f8d;
-    let t_c9689afa01 = dxi2 * pre.k_482e464ba4;
-    let t_329968431f = t_6eb3bed490 + t_7682f17742 + t_c9689afa01;
-    let t_318f27e9c6 = dxi1 * t_329968431f;
     let t_5b3a76b3cf = pre.k_2d4e48a5fb * t_8a4f2bb149;
-    let t_6535f6dd31 = a1 * pre.k_cb949734d6;
-    let t_4a3d22a79f = a1 * pre.k_4920df6108;
-    let t_ec29946e02 = pre.k_e5feaeeaca * t_4169bae1ff;
-    let t_ee00ba8ee9 = t_4a3d22a79f + t_ec29946e02;
-    let t_75d8f972a5 = t_ee00ba8ee9 * xi2;
-    let t_7e9180c125 = pre.k_634767a432 * t_7062ff68c5;
+    let t_05012aa074 = pre.k_1b539f3ccb * t_d0d3e2ca51;
+    let t_333d5d3468 = dxi3 * pre.k_e303dce52c;
+    let t_f15c05c7e2 = pre.k_e5feaeeaca * xi2;
+    let t_3a5d65655c = pre.k_e166a2fc2b + t_f15c05c7e2;
+    let t_90a541b107 = dxi1 * t_3a5d65655c;
+    let t_c9689afa01 = dxi2 * pre.k_482e464ba4;
+    let t_049facd704 = t_05012aa074 + t_333d5d3468 + t_90a541b107 + t_c9689afa01;
+    let t_862dcbd429 = dxi1 * t_049facd704;
+    let t_72e6e9018b = pre.k_4920df6108 * xi2;
+    let t_8f45b219e3 = pre.k_cb949734d6 + t_72e6e9018b;
+    let t_c184954c9c = a1 * t_8f45b219e3;
     let t_f69c9c7e07 = a2 * pre.k_b3939803c5;
-    let t_38c13a139c = t_0b56c548b4 + t_0ec797de8e + t_318f27e9c6 + t_5b3a76b3cf
-        + t_6535f6dd31 + t_75d8f972a5 + t_7e9180c125 + t_f69c9c7e07;
-    let t_5dd99dc3db = t_38c13a139c * t_8693a5ec29;
-    let t_652960a919 = a0 * pre.k_40507d1059;
-    let t_b48147d91c = a1 * pre.k_e2906ace47;
-    let t_fca857ba6e = pre.k_5a1e5410cc * t_4169bae1ff;
-    let t_de80e7425b = pre.k_013d960b9e + t_652960a919 + t_b48147d91c + t_fca857ba6e;
-    let t_63310cc8df = t_145254724e * t_de80e7425b;
-    let t_18d7b986c8 = a0 * pre.k_f22dcca0a3;
-    let t_3db4ed1406 = a0 * pre.k_2f7b90aad1;
-    let t_5def672b48 = pre.k_6f37169f8c + t_3db4ed1406;
-    let t_49191e7dc0 = t_511e3bff32 * t_5def672b48;
-    let t_5402735928 = pre.k_7653d36ab4 * t_5adf8a1a4c;
-    let t_6594ddcd4e = pre.k_55c46a9255 * t_511e3bff32;
-    let t_2fa147f0d2 = pre.k_1e2fe1d0b6 + t_6594ddcd4e;
-    let t_58a17086b4 = a1 * t_2fa147f0d2;
-    let t_af50fcce4f = pre.k_1ef4c630d1 * t_0737af42d9;
-    let t_a4d1e89663 = pre.k_0f1ec55fc3 * t_511e3bff32;
-    let t_eb8872f82d = pre.k_7603ab86ab + t_a4d1e89663;
-    let t_f4ac3ce681 = dxi1 * t_eb8872f82d;
-    let t_ead1faae9b = t_af50fcce4f + t_f4ac3ce681;
-    let t_6afadddfb7 = dxi1 * t_ead1faae9b;
-    let t_e7cd9f7d8a = pre.k_9df07e59bd * t_16a176ef0e;
-    let t_0e9d1e0f52 = pre.k_d26d899153 + t_18d7b986c8 + t_49191e7dc0 + t_5402735928
-        + t_58a17086b4 + t_6afadddfb7 + t_e7cd9f7d8a;
-    let t_00f87f2f99 = t_0e9d1e0f52 * t_8693a5ec29;
+    let t_58d4eec07e = t_051a927135 + t_0b56c548b4 + t_0ec797de8e + t_5b3a76b3cf
+        + t_862dcbd429 + t_c184954c9c + t_f69c9c7e07;
+    let t_47a0e563fb = t_58d4eec07e * t_8693a5ec29;
     let t_16ba0dd528 = pre.k_46da5e665c * t_609dea5a76;
     let t_155a9713e6 = sliding * t_8693a5ec29;
     let t_d42e6cafe6 = t_155a9713e6 * t_cfe9eea767;
     let t_1783fe6c4b = pre.k_5d716373a6 * t_d42e6cafe6;
     let t_e120a92a3a = t_16ba0dd528 + t_1783fe6c4b;
     let t_1ac78341a4 = t_e120a92a3a * xi3;
-    let t_ce23c593f5 = pre.k_106ac4e119 * t_511e3bff32;
-    let t_046021fc50 = pre.k_507ba9f226 + t_ce23c593f5;
-    let t_55d8d16d05 = a1 * t_046021fc50;
+    let t_0a6ce7dd1b = pre.k_0a5be5937a * t_16a176ef0e;
     let t_725105ac7a = pre.k_51059c8b6a * t_5adf8a1a4c;
-    let t_87fc848fd9 = pre.k_5064d98256 * t_16a176ef0e;
     let t_2e0ef83dce = pre.k_3982d2f238 * t_0737af42d9;
     let t_67d3d9c384 = pre.k_0c2cd937be * t_511e3bff32;
     let t_128e74c35d = pre.k_485a4fccb4 + t_67d3d9c384;
     let t_ce03df8440 = dxi1 * t_128e74c35d;
     let t_26c198d336 = t_2e0ef83dce + t_ce03df8440;
     let t_9ca4fa40ad = dxi1 * t_26c198d336;
-    let t_91a32042aa = t_55d8d16d05 + t_725105ac7a + t_87fc848fd9 + t_9ca4fa40ad;
-    let t_431dcb39c4 = t_609dea5a76 * t_91a32042aa;
-    let t_b33c883ec3 = t_00f87f2f99 + t_1ac78341a4 + t_431dcb39c4;
-    let t_8edf617401 = t_b33c883ec3 * xi3;
-    let t_3fcf1a97f3 = t_5ae7269a00 + t_5dd99dc3db + t_63310cc8df + t_8edf617401;
+    let t_7c64aa9b52 = pre.k_c72a901a35 * t_511e3bff32;
+    let t_eeafcb861f = pre.k_507ba9f226 + t_7c64aa9b52;
+    let t_b2a3b2ce0c = a1 * t_eeafcb861f;
+    let t_c59fe906f5 = t_0a6ce7dd1b + t_725105ac7a + t_9ca4fa40ad + t_b2a3b2ce0c;
+    let t_d6555cf4c9 = t_609dea5a76 * t_c59fe906f5;
+    let t_18d7b986c8 = a0 * pre.k_f22dcca0a3;
+    let t_5402735928 = pre.k_7653d36ab4 * t_5adf8a1a4c;
+    let t_62837d97e4 = pre.k_0ff7f05493 * t_16a176ef0e;
+    let t_af50fcce4f = pre.k_1ef4c630d1 * t_0737af42d9;
+    let t_a4d1e89663 = pre.k_0f1ec55fc3 * t_511e3bff32;
+    let t_eb8872f82d = pre.k_7603ab86ab + t_a4d1e89663;
+    let t_f4ac3ce681 = dxi1 * t_eb8872f82d;
+    let t_ead1faae9b = t_af50fcce4f + t_f4ac3ce681;
+    let t_6afadddfb7 = dxi1 * t_ead1faae9b;
+    let t_c13c32a090 = pre.k_7bc00746e4 * t_511e3bff32;
+    let t_9b42196d1a = pre.k_1e2fe1d0b6 + t_c13c32a090;
+    let t_a175ff14a4 = a1 * t_9b42196d1a;
+    let t_4089ad1fa4 = a0 * pre.k_1e36a14036;
+    let t_c4abbe29e6 = pre.k_6f37169f8c + t_4089ad1fa4;
+    let t_bd6bc96b25 = t_511e3bff32 * t_c4abbe29e6;
+    let t_07d21bbf34 = pre.k_d26d899153 + t_18d7b986c8 + t_5402735928 + t_62837d97e4
+        + t_6afadddfb7 + t_a175ff14a4 + t_bd6bc96b25;
+    let t_f071cfa121 = t_07d21bbf34 * t_8693a5ec29;
+    let t_57b40044c1 = t_1ac78341a4 + t_d6555cf4c9 + t_f071cfa121;
+    let t_ba7ea0faad = t_57b40044c1 * xi3;
+    let t_ee2cacdf13 = pre.k_e2906ace47 * xi2;
+    let t_50aa26d253 = pre.k_62092a7191 + t_ee2cacdf13;
+    let t_00293eaf92 = a1 * t_50aa26d253;
+    let t_bfe6c3276d = pre.k_40507d1059 * xi2;
+    let t_5c4d6d52e1 = pre.k_e0079c992d + t_bfe6c3276d;
+    let t_05ffe0f6eb = a0 * t_5c4d6d52e1;
+    let t_0649986615 = a3 * pre.k_6ec4627d78;
+    let t_2d3a4ff172 = a2 * pre.k_4de39f6dfb;
+    let t_180359d939 = dxi2 * pre.k_97b6bf7afc;
+    let t_d926fb7ddc = pre.k_5a1e5410cc * xi2;
+    let t_c983c0fa13 = pre.k_f4789d183d + t_d926fb7ddc;
+    let t_8532da291f = dxi1 * t_c983c0fa13;
+    let t_95e881fd06 = dxi3 * pre.k_a3a34a006f;
+    let t_f5f87275ed = pre.k_3a85fcf407 * t_d0d3e2ca51;
+    let t_0059d705a4 = t_180359d939 + t_8532da291f + t_95e881fd06 + t_f5f87275ed;
+    let t_3f6c054f44 = dxi1 * t_0059d705a4;
+    let t_974ccafd14 = pre.k_95a811e614 * t_7062ff68c5;
+    let t_b1a61931d1 = pre.k_ffc2a30240 * t_8a4f2bb149;
+    let t_e6d4a0f436 = pre.k_be3bf107be * thrust;
+    let t_e97bb968d2 = pre.k_013d960b9e * xi2;
+    let t_87380a4619 = pre.k_a9cb45574e + t_00293eaf92 + t_05ffe0f6eb + t_0649986615
+        + t_2d3a4ff172 + t_3f6c054f44 + t_974ccafd14 + t_b1a61931d1 + t_e6d4a0f436
+        + t_e97bb968d2;
+    let t_ff682f19ff = t_609dea5a76 * t_87380a4619;
+    let t_e8d75e6691 = t_47a0e563fb + t_ba7ea0faad + t_ff682f19ff;
     let t_12f716205a = a0 * pre.k_139b7dbc77;
-    let t_0ee4aa69ea = a2 * pre.k_225aa0637c;
-    let t_33b58a17df = dxi1 * pre.k_92a3bd3a48;
-    let t_ac9596887d = pre.k_dc3d909de6 * t_511e3bff32;
-    let t_d2222fd567 = pre.k_083236f49a + t_ac9596887d;
-    let t_cd9bc54f2f = dxi3 * t_d2222fd567;
-    let t_2923ce50bd = t_33b58a17df + t_cd9bc54f2f;
-    let t_91c8d7377e = dxi1 * t_2923ce50bd;
-    let t_4406dffe7a = t_0ee4aa69ea + t_91c8d7377e + thrust;
-    let t_24b4d1ce27 = t_4406dffe7a * t_609dea5a76;
-    let t_31e23fed47 = pre.k_b82f97846f * t_e08399b821;
-    let t_0e322fbed7 = pre.k_00ae1df1d9 * t_849b300f74;
-    let t_b1432dafb1 = pre.k_61442237d6 * t_511e3bff32;
-    let t_ce062efd43 = pre.k_cc79d7b14e + t_b1432dafb1;
-    let t_f40fe718c5 = a1 * t_ce062efd43;
-    let t_4a8526e7cf = t_0e322fbed7 + t_f40fe718c5;
-    let t_0cc1369112 = t_4a8526e7cf * t_609dea5a76;
-    let t_2142f32bb4 = pre.k_6146953c6b * t_16a176ef0e;
-    let t_2ad08492b9 = pre.k_d71e211644 * t_5adf8a1a4c;
-    let t_5fa9198208 = pre.k_5f373a5cb0 * t_511e3bff32;
-    let t_6e9b3f2757 = pre.k_b27be09434 + t_5fa9198208;
-    let t_a4d5e80b11 = t_4169bae1ff * t_6e9b3f2757;
-    let t_cc0cc1a9cc = t_2142f32bb4 + t_2ad08492b9 + t_a4d5e80b11;
-    let t_abfe3ad2af = t_8693a5ec29 * t_cc0cc1a9cc;
-    let t_f23181fe75 = t_0cc1369112 + t_abfe3ad2af;
-    let t_3f0a5d9d6c = t_f23181fe75 * xi3;
-    let t_c968dd1687 = a1 * pre.k_139b7cbc77;
-    let t_5966eb4996 = pre.k_c93361dc82 * t_7062ff68c5;
+    let t_387623a09f = pre.k_95f19b9157 * t_7062ff68c5;
+    let t_a35883f1bc = pre.k_96a68e2110 * xi2;
+    let t_a26af34fe1 = pre.k_290990e999 + t_a35883f1bc;
+    let t_6cfc91b449 = a1 * t_a26af34fe1;
     let t_78a6667279 = pre.k_a651fc757f * t_8a4f2bb149;
     let t_7b5bfd85be = a3 * pre.k_338bfc7629;
     let t_8b7d49a619 = pre.k_6ba578bd70 * t_415fbae1ff;
-    let t_bea40ad647 = pre.k_96a68e2110 * t_d308c8d9bd;
-    let t_d1b2aa7d48 = a1 * pre.k_290990e999;
-    let t_15a366ff36 = t_5966eb4996 + t_78a6667279 + t_7b5bfd85be + t_8b7d49a619
-        + t_bea40ad647 + t_d1b2aa7d48;
-    let t_e43576d8f9 = t_15a366ff36 * t_8693a5ec29;
-    let t_b164a700e3 = pre.k_a30ca48eda + t_12f716205a + t_24b4d1ce27 + t_31e23fed47
-        + t_3f0a5d9d6c + t_c968dd1687 + t_e43576d8f9;
-    let t_0eb082b70d = a2 * pre.k_cc5a7416c1;
-    let t_0557c699ad = dxi1 * pre.k_ad2f047c1d;
-    let t_fa295ee766 = pre.k_0528dcc528 * t_511e3bff32;
-    let t_f3fdb15bff = pre.k_0acf563111 + t_fa295ee766;
-    let t_bb14919bcf = dxi3 * t_f3fdb15bff;
-    let t_a67f63ef65 = t_0557c699ad + t_bb14919bcf;
-    let t_751d6f361c = dxi1 * t_a67f63ef65;
-    let t_8f3e2d7a29 = pre.k_02d4ad7410 * t_32db2d2aae;
-    let t_dd6adb218a = t_0eb082b70d + t_751d6f361c + t_8f3e2d7a29 + thrust;
-    let t_399bc05823 = t_8693a5ec29 * t_dd6adb218a;
-    let t_2182a73e0a = pre.k_7d77e2a5b2 * t_8a4f2bb149;
-    let t_5aba90b255 = pre.k_bcf9b8f7f0 * t_415fbae1ff;
-    let t_94f8ee285d = pre.k_824f591f0e * t_7062ff68c5;
-    let t_c81ae17f59 = a1 * pre.k_045e9572d8;
-    let t_e30d29bb60 = a3 * pre.k_442bfc4176;
-    let t_4d71182837 = t_2182a73e0a + t_5aba90b255 + t_94f8ee285d + t_c81ae17f59
-        + t_e30d29bb60;
-    let t_7553359fe5 = t_4d71182837 * t_609dea5a76;
-    let t_8e8e6f67a7 = a1 * pre.k_397d9cce37;
-    let t_a195eb9162 = pre.k_316277ccee * t_411c31b93d;
-    let t_3a09db26c1 = pre.k_fa303b8394 * t_511e3bff32;
-    let t_831bc4e632 = pre.k_51b13ec9ed + t_3a09db26c1;
-    let t_4668b0d671 = a1 * t_831bc4e632;
+    let t_c6688adbd2 = t_387623a09f + t_6cfc91b449 + t_78a6667279 + t_7b5bfd85be
+        + t_8b7d49a619;
+    let t_81e7ca3bd0 = t_8693a5ec29 * t_c6688adbd2;
+    let t_0ee4aa69ea = a2 * pre.k_225aa0637c;
+    let t_50118842f8 = pre.k_b82f97846f * xi2;
+    let t_2cff5e56fc = pre.k_92a3bd3a48 + t_50118842f8;
+    let t_7c5c9f2826 = dxi1 * t_2cff5e56fc;
+    let t_857d6d5967 = dxi3 * pre.k_083236f49a;
+    let t_93ed531d50 = pre.k_dc3d909de6 * t_d0d3e2ca51;
+    let t_eba96d3caf = t_7c5c9f2826 + t_857d6d5967 + t_93ed531d50;
+    let t_aa4ea062a4 = dxi1 * t_eba96d3caf;
+    let t_4407e19b7f = t_0ee4aa69ea + t_aa4ea062a4 + thrust;
+    let t_ae48218baa = t_4407e19b7f * t_609dea5a76;
+    let t_c968dd1687 = a1 * pre.k_139b7cbc77;
+    let t_0e322fbed7 = pre.k_00ae1df1d9 * t_849b300f74;
+    let t_057034aeb1 = pre.k_ef84e6b680 * t_511e3bff32;
+    let t_90db99e159 = pre.k_cc79d7b14e + t_057034aeb1;
+    let t_d469fdd382 = a1 * t_90db99e159;
+    let t_b8cf75f704 = t_0e322fbed7 + t_d469fdd382;
+    let t_574206c63b = t_609dea5a76 * t_b8cf75f704;
+    let t_2ad08492b9 = pre.k_d71e211644 * t_5adf8a1a4c;
+    let t_89d275b73b = pre.k_1c27dc12a5 * t_16a176ef0e;
+    let t_5fa9198208 = pre.k_5f373a5cb0 * t_511e3bff32;
+    let t_6e9b3f2757 = pre.k_b27be09434 + t_5fa9198208;
+    let t_a4d5e80b11 = t_4169bae1ff * t_6e9b3f2757;
+    let t_cb0f19e408 = t_2ad08492b9 + t_89d275b73b + t_a4d5e80b11;
+    let t_a5b145e38e = t_8693a5ec29 * t_cb0f19e408;
+    let t_3f59a80ddb = t_574206c63b + t_a5b145e38e;
+    let t_e64f47b531 = t_3f59a80ddb * xi3;
+    let t_d5802391a0 = pre.k_a30ca48eda + t_12f716205a + t_81e7ca3bd0 + t_ae48218baa
+        + t_c968dd1687 + t_e64f47b531;
+    let t_d59d5221fb = pre.k_4ecd62a7b4 * t_511e3bff32;
+    let t_f56b46e51a = pre.k_51b13ec9ed + t_d59d5221fb;
+    let t_5724313971 = a1 * t_f56b46e51a;
     let t_e73c98073f = pre.k_f72814c9b8 * t_849b300f74;
-    let t_3fa5dec492 = t_4668b0d671 + t_e73c98073f;
-    let t_5b14d16142 = t_3fa5dec492 * t_8693a5ec29;
+    let t_56abfb7ee5 = t_5724313971 + t_e73c98073f;
+    let t_7709436548 = t_56abfb7ee5 * t_8693a5ec29;
     let t_0293f79279 = pre.k_75ceaccb3f * t_5adf8a1a4c;
+    let t_1c1450ba57 = pre.k_934e43ed29 * t_16a176ef0e;
     let t_c0aad1120a = pre.k_01b780ed42 * t_511e3bff32;
     let t_001c62c8cc = pre.k_eba0208398 + t_c0aad1120a;
     let t_303300d9e5 = t_001c62c8cc * t_4169bae1ff;
-    let t_e858850d5c = pre.k_f185b27dab * t_16a176ef0e;
-    let t_1e461b7726 = t_0293f79279 + t_303300d9e5 + t_e858850d5c;
-    let t_ab35e4fff1 = t_1e461b7726 * t_609dea5a76;
-    let t_61558bcafb = t_5b14d16142 + t_ab35e4fff1;
-    let t_b3e6c872dc = t_61558bcafb * xi3;
-    let t_a5fd777b6d = t_399bc05823 + t_7553359fe5 + t_8e8e6f67a7 + t_a195eb9162
-        + t_b3e6c872dc;
+    let t_b1487e324f = t_0293f79279 + t_1c1450ba57 + t_303300d9e5;
+    let t_9bb4ef0ed5 = t_609dea5a76 * t_b1487e324f;
+    let t_e20058071b = t_7709436548 + t_9bb4ef0ed5;
+    let t_1715716114 = t_e20058071b * xi3;
+    let t_0eb082b70d = a2 * pre.k_cc5a7416c1;
+    let t_93a64eac78 = dxi3 * pre.k_0acf563111;
+    let t_c4b342084e = pre.k_02d4ad7410 * xi2;
+    let t_4a21f47809 = pre.k_ad2f047c1d + t_c4b342084e;
+    let t_995ea941f0 = dxi1 * t_4a21f47809;
+    let t_fb539a231d = pre.k_0528dcc528 * t_d0d3e2ca51;
+    let t_0e864c9014 = t_93a64eac78 + t_995ea941f0 + t_fb539a231d;
+    let t_a0759a555a = dxi1 * t_0e864c9014;
+    let t_a88545fbe1 = t_0eb082b70d + t_a0759a555a + thrust;
+    let t_328bbe8896 = t_8693a5ec29 * t_a88545fbe1;
+    let t_8e8e6f67a7 = a1 * pre.k_397d9cce37;
+    let t_2182a73e0a = pre.k_7d77e2a5b2 * t_8a4f2bb149;
+    let t_558bf5233b = pre.k_e45bf1d8ab * t_7062ff68c5;
+    let t_5aba90b255 = pre.k_bcf9b8f7f0 * t_415fbae1ff;
+    let t_e30d29bb60 = a3 * pre.k_442bfc4176;
+    let t_a1855a95a3 = pre.k_316277ccee * xi2;
+    let t_d272e61c1a = pre.k_045e9572d8 + t_a1855a95a3;
+    let t_e401583d2f = a1 * t_d272e61c1a;
+    let t_b6d4ec82ff = t_2182a73e0a + t_558bf5233b + t_5aba90b255 + t_e30d29bb60
+        + t_e401583d2f;
+    let t_a33a88c21e = t_609dea5a76 * t_b6d4ec82ff;
+    let t_d8e83c9485 = t_1715716114 + t_328bbe8896 + t_8e8e6f67a7 + t_a33a88c21e;
     let t_972f5c9402 = a1 * pre.k_62aba317d1;
     let t_f763025d0b = a0 * pre.k_62aba417d1;
     let t_884913ed0d = pre.k_50577989c3 + t_972f5c9402 + t_f763025d0b;
@@ -8403,276 +7485,212 @@ pub fn parameter_jacobian<T: Real>(
     let t_f0637d7acc = a1 * pre.k_710bdd553b;
     let t_08d5efa9af = pre.k_48d3283529 * t_303906a6a0;
     let t_40c5e402d2 = pre.k_d8d1ddaf3c * t_0a219ce474;
+    let t_224da04201 = pre.k_28ca603269 * xi0;
+    let t_608396fb60 = dxi0 * pre.k_d7a7154e48;
+    let t_6078092cf6 = t_224da04201 + t_608396fb60;
+    let t_c52f5bc579 = contact_a * t_6078092cf6;
     let t_c9226ecb63 = a1 * pre.k_625f8f21c0;
-    let t_d9166f8270 = contact_a * pre.k_28ca603269 * xi0;
     let t_e5e244efb5 = a0 * pre.k_625f9021c0;
-    let t_efb17a9c24 = pre.k_d7a7154e48 * t_3035f2a6a0;
-    let t_964da484cc = pre.k_210eb63f0c + t_08d5efa9af + t_40c5e402d2 + t_c9226ecb63
-        + t_d9166f8270 + t_e5e244efb5 + t_efb17a9c24;
+    let t_4291345787 = pre.k_210eb63f0c + t_08d5efa9af + t_40c5e402d2 + t_c52f5bc579
+        + t_c9226ecb63 + t_e5e244efb5;
     let t_10cbf59005 = a0 * pre.k_bd270804e8;
-    let t_4045f18ee0 = contact_d * pre.k_9d3b9e45f0 * xi0;
+    let t_1fa17c16e3 = dxi0 * pre.k_36b413b4a6;
+    let t_fa76bf7127 = pre.k_9d3b9e45f0 * xi0;
+    let t_f5b7240e0e = t_1fa17c16e3 + t_fa76bf7127;
+    let t_2d1c82969c = contact_d * t_f5b7240e0e;
     let t_58a1ae6fce = pre.k_d6e79dcf08 * t_e49283d356;
-    let t_5d6cbd07ec = pre.k_36b413b4a6 * t_e495e7d356;
     let t_a8162ab443 = pre.k_ed3426c91d * t_d3b6c91fb7;
     let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
-    let t_69b8805244 = pre.k_046a533efb + t_10cbf59005 + t_4045f18ee0 + t_58a1ae6fce
-        + t_5d6cbd07ec + t_a8162ab443 + t_d49aa7fe71;
-    let t_13752382f7 = pre.k_d7fdb97abd * t_cf50e1d804;
-    let t_4aa05c803c = pre.k_c78d691766 * t_cf50e1d804;
-    let t_91ff89f205 = a3 * pre.k_7a43830460;
-    let t_a50f90b002 = pre.k_4d689ba52c * t_4162dee1ff;
-    let t_acc2e954b6 = t_4aa05c803c + t_91ff89f205 + t_a50f90b002;
-    let t_1f47ece88d = t_609dea5a76 * t_acc2e954b6;
-    let t_3465134904 = pre.k_9231bec79f * t_cf50e1d804;
-    let t_50d673426d = pre.k_7fe5d64697 * t_4162dee1ff;
-    let t_be85923180 = a3 * pre.k_d1e0cc1510;
-    let t_20e2e125cf = t_50d673426d + t_be85923180;
-    let t_7362071eaa = t_20e2e125cf * t_609dea5a76;
-    let t_832462ee9b = a3 * pre.k_56ac7bc82f;
-    let t_d113eadbcc = pre.k_42cb4dd1d2 * t_00217bff11;
-    let t_db1e6fd41b = t_3465134904 + t_7362071eaa + t_832462ee9b + t_d113eadbcc;
-    let t_c155086dcb = t_db1e6fd41b * xi2;
-    let t_c4a3ab6a5e = t_13752382f7 + t_1f47ece88d + t_c155086dcb;
-    let t_3b007dd6d0 = t_c4a3ab6a5e * xi2;
-    let t_639eab6098 = pre.k_a43ccc0e30 * t_cf50e1d804;
-    let t_645b86ba4f = pre.k_142f4f076c * t_4162dee1ff;
-    let t_bfada24d24 = a3 * pre.k_fab6348500;
-    let t_f44182358f = t_639eab6098 + t_645b86ba4f + t_bfada24d24;
-    let t_5143aaa447 = t_609dea5a76 * t_f44182358f;
-    let t_77451dca45 = a3 * pre.k_af56822859;
-    let t_49a3728a36 = pre.k_cdf34a7588 * t_4162dee1ff;
-    let t_894a1cac53 = pre.k_1c101862f3 * t_cf50e1d804;
-    let t_35e825faa1 = pre.k_6e698ae492 * t_4162dee1ff;
-    let t_6542c47d0b = pre.k_681275d93a * t_cf50e1d804;
-    let t_b5ebe9d342 = a3 * pre.k_519ee5e0a1;
-    let t_c8761670ef = a3 * pre.k_a93c2ef151;
-    let t_efe691c3d4 = pre.k_9dd4516fff * t_4162dee1ff;
-    let t_c9600b421a = t_c8761670ef + t_efe691c3d4;
-    let t_e84b89f4f6 = t_c9600b421a * xi2;
-    let t_659761d0c9 = t_35e825faa1 + t_6542c47d0b + t_b5ebe9d342 + t_e84b89f4f6;
-    let t_dcc0f719ac = t_659761d0c9 * xi2;
-    let t_f9d26a38ea = a3 * pre.k_7ec298cb46;
-    let t_40a75cdab1 = t_49a3728a36 + t_894a1cac53 + t_dcc0f719ac + t_f9d26a38ea;
-    let t_f86f65ec91 = t_40a75cdab1 * t_8693a5ec29;
-    let t_0e45d6786c = pre.k_fe63595de6 * t_25781d9b00;
-    let t_744e8f85c5 = a2 * pre.k_a2e4f5c225;
-    let t_a4c6320e7c = a1 * pre.k_54fef2ecb0;
-    let t_ca41c62b05 = a0 * pre.k_32b605eaf4;
-    let t_1bcabf1e5d = dxi1 * pre.k_a873340bdf;
-    let t_672433445d = dxi2 * pre.k_2734f54e12;
-    let t_be4592c80b = t_1bcabf1e5d + t_672433445d;
-    let t_d2d300f7da = dxi1 * t_be4592c80b;
-    let t_8e0ef2746a = pre.k_ecdcb3104f + t_744e8f85c5 + t_a4c6320e7c + t_ca41c62b05
-        + t_d2d300f7da;
-    let t_36bbf4fc0f = t_609dea5a76 * t_8e0ef2746a;
-    let t_7cd4ec73c4 = pre.k_9c76be3c00 * t_cf5445d804;
-    let t_9db6d6c96e = pre.k_abea0571be * thrust;
-    let t_46d42e804b = a0 * pre.k_efa2179afd;
-    let t_4c6176afef = a1 * pre.k_11eb049cb9;
-    let t_f3cb00ff29 = pre.k_02af8bc958 * t_4169bae1ff;
-    let t_c119479b68 = pre.k_c8ecda6b58 + t_46d42e804b + t_4c6176afef + t_f3cb00ff29;
-    let t_49a5c3230e = t_609dea5a76 * t_c119479b68;
-    let t_607eadd7d8 = pre.k_133c0715c6 * thrust;
-    let t_c96e0db101 = a2 * pre.k_1b21118884;
-    let t_c99af556d8 = pre.k_e56b2178ec * t_25781d9b00;
-    let t_6319e7c073 = t_49a5c3230e + t_607eadd7d8 + t_c96e0db101 + t_c99af556d8;
-    let t_ddd73b6dc2 = t_6319e7c073 * xi2;
-    let t_92aac30a1a = t_0e45d6786c + t_36bbf4fc0f + t_7cd4ec73c4 + t_9db6d6c96e
-        + t_ddd73b6dc2;
-    let t_3691dd8cef = t_92aac30a1a * xi2;
-    let t_78efa2e570 = pre.k_551002d3be * t_4162dee1ff;
-    let t_03041675e2 = dxi1 * pre.k_741ffa8a45;
-    let t_f1aae01332 = dxi2 * pre.k_afa024c936;
-    let t_1d9b8d025f = t_03041675e2 + t_f1aae01332;
-    let t_b9d5bae50c = dxi1 * t_1d9b8d025f;
-    let t_d6d57e37f3 = pre.k_a70e8336c8 * t_cf5445d804;
-    let t_db5bf3fca6 = a1 * pre.k_cbed83091f;
-    let t_e16b10df56 = a2 * pre.k_27e839070d;
-    let t_0f720f4311 = a2 * pre.k_1cfad19098;
-    let t_c08d02418c = dxi2 * pre.k_fc3e4f9449;
-    let t_cf32a2f673 = dxi1 * pre.k_d7aee0bfb2;
-    let t_4954acf2a2 = t_c08d02418c + t_cf32a2f673;
-    let t_2df4cc4c43 = dxi1 * t_4954acf2a2;
-    let t_0f348af42b = a1 * pre.k_e9ee60aac2;
-    let t_d0ad0aae98 = pre.k_289f0afcd7 * t_4169bae1ff;
-    let t_3340266cfc = t_0f348af42b + t_d0ad0aae98;
-    let t_ba03bd5c16 = t_3340266cfc * xi2;
-    let t_e49cae8fa8 = a1 * pre.k_2d024efab9;
-    let t_50c403e13b = t_0f720f4311 + t_2df4cc4c43 + t_ba03bd5c16 + t_e49cae8fa8;
-    let t_f3049deac0 = t_50c403e13b * xi2;
-    let t_6e3f942523 = t_b9d5bae50c + t_d6d57e37f3 + t_db5bf3fca6 + t_e16b10df56
-        + t_f3049deac0;
-    let t_ab1dbcc37a = t_6e3f942523 * t_8693a5ec29;
-    let t_2e1629abe4 = t_415fbae1ff * t_511e3bff32;
-    let t_2d1e221bde = pre.k_95516a5adb * t_2e1629abe4;
-    let t_36f4bb090a = a1 * pre.k_e91bccc471;
+    let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
+        + t_a8162ab443 + t_d49aa7fe71;
+    let t_94c3b3663c = pre.k_9efe8eea3f * t_c7e5191735;
+    let t_91b25619ed = pre.k_02b6a0abc5 * t_1413dd1c3c;
+    let t_9f36402795 = pre.k_142f4f076c + t_91b25619ed;
+    let t_aad5ea6af4 = t_4162dee1ff * t_9f36402795;
+    let t_a8637af595 = pre.k_49f4a4f6b6 * t_1413dd1c3c;
+    let t_fefb790fe3 = pre.k_fab6348500 + t_a8637af595;
+    let t_bd81f04dd4 = a3 * t_fefb790fe3;
+    let t_a9702289c4 = t_94c3b3663c + t_aad5ea6af4 + t_bd81f04dd4;
+    let t_14622fcba8 = t_609dea5a76 * t_a9702289c4;
+    let t_1396f2b444 = pre.k_bc977770f4 * t_9316f87f1b * xi2;
+    let t_3246d50a15 = pre.k_4d97d6cd59 * t_9316f87f1b;
+    let t_d3dddbe190 = pre.k_a059391c09 * t_1413dd1c3c;
+    let t_38e9eb38b5 = pre.k_cbed83091f + t_d3dddbe190;
+    let t_4ec8d142cd = a1 * t_38e9eb38b5;
+    let t_5968a6b8ed = pre.k_69865e739b * t_0a33dafe5b;
+    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
+    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
+    let t_8d84a354bf = dxi1 * t_38c4824100;
+    let t_0732d4be05 = dxi2 * t_6587b5dba6;
+    let t_93101e33f0 = pre.k_0d62f03501 * t_0732d4be05;
+    let t_467557b90a = t_8d84a354bf + t_93101e33f0;
+    let t_e9b21451ca = dxi1 * t_467557b90a;
+    let t_977f044933 = t_3246d50a15 + t_4ec8d142cd + t_5968a6b8ed + t_e9b21451ca;
+    let t_201dbcc9af = t_8693a5ec29 * t_977f044933;
+    let t_3c11f1c19a = pre.k_783e3818f8 * t_1413dd1c3c;
+    let t_e0c8eff526 = pre.k_b57059a22e + t_3c11f1c19a;
+    let t_02ef85be65 = a1 * t_e0c8eff526;
+    let t_22ca603848 = pre.k_294e6363a5 * t_9316f87f1b;
+    let t_94197d9b1b = pre.k_1a7e25d6e5 * t_1413dd1c3c;
+    let t_3f768e4cd1 = pre.k_ed88b83d99 + t_94197d9b1b;
+    let t_53ead0e9b5 = a0 * t_3f768e4cd1;
+    let t_6e4c5667be = pre.k_bd0efbcf93 * t_0732d4be05;
+    let t_db03bbc98d = pre.k_82ffbb9617 * t_1413dd1c3c;
+    let t_287040e7d2 = pre.k_ad17d30c7e + t_db03bbc98d;
+    let t_f245505f4d = dxi1 * t_287040e7d2;
+    let t_76c96b167d = t_6e4c5667be + t_f245505f4d;
+    let t_68451fe4ca = dxi1 * t_76c96b167d;
+    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
+    let t_a724628991 = pre.k_341af84493 * t_0a33dafe5b;
+    let t_a3339dc035 = pre.k_421c9a74da + t_02ef85be65 + t_22ca603848 + t_53ead0e9b5
+        + t_68451fe4ca + t_96cf577923 + t_a724628991;
+    let t_44ab0beff5 = t_609dea5a76 * t_a3339dc035;
+    let t_8e2838dca9 = t_1413dd1c3c * thrust;
+    let t_89ff104027 = pre.k_9385deea94 * t_0737af42d9 * t_1413dd1c3c;
+    let t_e202c3db17 = pre.k_5e4eec0a66 * t_0732d4be05 * t_511e3bff32;
+    let t_b336934e45 = t_89ff104027 + t_e202c3db17;
+    let t_30673105ab = dxi1 * t_b336934e45;
+    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
+    let t_e81026aead = pre.k_216904da69 * t_ae7be5982e;
+    let t_812f83d3a5 = pre.k_e91bccc471 + t_e81026aead;
+    let t_aa350ec056 = a1 * t_812f83d3a5;
     let t_ae072af87e = pre.k_f256e709e3 * t_8693a5ec29;
-    let t_1f37db02c1 = pre.k_c46d836640 * t_db3dd289ea;
-    let t_4b0dd4b824 = pre.k_420de1395d * t_db3dd289ea;
-    let t_61863f8a06 = pre.k_7ead14d274 * t_004c700a47;
-    let t_73bf7753cf = pre.k_1426c421bd * t_849b300f74;
-    let t_c7d20c6a2f = t_db3dd289ea * xi2;
-    let t_eb4191ebbb = pre.k_db8da67c9b * t_c7d20c6a2f;
-    let t_9b67646d6f = t_4b0dd4b824 + t_61863f8a06 + t_73bf7753cf + t_eb4191ebbb;
-    let t_60851dd856 = t_9b67646d6f * xi2;
-    let t_6bfa5c67c9 = pre.k_b4c89ac2bf * t_72f1a8122e;
-    let t_b532bb3eeb = pre.k_80d12a6132 * t_511e3bff32;
-    let t_4ed7f8bc35 = t_6bfa5c67c9 + t_b532bb3eeb;
-    let t_8261fc5ef5 = t_415fbae1ff * t_4ed7f8bc35;
-    let t_bfcbf3b46d = pre.k_0b401b50c5 * t_004c700a47;
-    let t_76b84bfbe7 = t_1f37db02c1 + t_60851dd856 + t_8261fc5ef5 + t_bfcbf3b46d;
-    let t_ff50f1acf0 = t_76b84bfbe7 * xi2;
-    let t_7d47cb0f8e = t_2d1e221bde + t_36f4bb090a + t_ae072af87e + t_ff50f1acf0;
-    let t_c249ed55be = t_7d47cb0f8e * xi3;
-    let t_09f4c49578 = dxi2 * pre.k_5f4c3063c9;
-    let t_cbc53895d4 = dxi1 * pre.k_ad17d30c7e;
-    let t_5b05f6ed11 = t_09f4c49578 + t_cbc53895d4;
-    let t_430ef1cf5e = dxi1 * t_5b05f6ed11;
-    let t_46e4fee928 = pre.k_ff166ff813 * t_cf5445d804;
-    let t_59a438a125 = a1 * pre.k_b57059a22e;
-    let t_6f0ca31114 = a2 * pre.k_51522a421f;
-    let t_796e4edffe = a0 * pre.k_ed88b83d99;
-    let t_329484dee5 = pre.k_421c9a74da + t_430ef1cf5e + t_46e4fee928 + t_59a438a125
-        + t_6f0ca31114 + t_796e4edffe;
-    let t_e0949f75dd = t_329484dee5 * t_609dea5a76;
-    let t_f295ba29c0 = t_3691dd8cef + t_78efa2e570 + t_ab1dbcc37a + t_c249ed55be
-        + t_e0949f75dd;
-    let t_fa4399c4ca = t_f295ba29c0 * xi3;
-    let t_1686bf911c = t_3b007dd6d0 + t_5143aaa447 + t_77451dca45 + t_f86f65ec91
-        + t_fa4399c4ca;
+    let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
+    let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
+    let t_3405e76005 = t_725bb33ddf * xi2;
+    let t_98b56a2f4b = pre.k_6733ea8ba6 + t_3405e76005;
+    let t_6f90de2d99 = t_98b56a2f4b * xi2;
+    let t_c6d1070a2d = pre.k_80e1548e51 * t_6f90de2d99 * t_db3dd289ea;
+    let t_a73a2dba6b = t_30673105ab + t_aa350ec056 + t_ae072af87e + t_c6d1070a2d;
+    let t_a3d2ff8d72 = t_a73a2dba6b * xi3;
+    let t_5a3a642c5e = dxi3 * pre.k_551002d3be;
+    let t_cf827dbfb4 = pre.k_c2ea205e73 * t_1413dd1c3c * t_d0d3e2ca51;
+    let t_9f63e6e7bb = t_5a3a642c5e + t_cf827dbfb4;
+    let t_b0432f5815 = dxi1 * t_9f63e6e7bb;
+    let t_d580de6ce2 = t_6587b5dba6 * xi2;
+    let t_8bc6369c96 = pre.k_80f6abd740 * t_d580de6ce2;
+    let t_d2b90b1285 = pre.k_99dff20efa * t_1413dd1c3c;
+    let t_4e27ed5803 = t_8bc6369c96 + t_d2b90b1285;
+    let t_e6fc907f78 = a2 * t_4e27ed5803;
+    let t_247d50d068 = t_1396f2b444 + t_201dbcc9af + t_44ab0beff5 + t_8e2838dca9
+        + t_a3d2ff8d72 + t_b0432f5815 + t_e6fc907f78;
+    let t_825d999a89 = t_247d50d068 * xi3;
+    let t_299d86b0d4 = pre.k_98ae95fd7e * t_c7e5191735;
+    let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
+    let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
+    let t_54051b97c0 = t_4162dee1ff * t_e8f695a85d;
+    let t_c5ffd8f78f = pre.k_7fb6244dea * t_1413dd1c3c;
+    let t_efc78c2e16 = pre.k_7ec298cb46 + t_c5ffd8f78f;
+    let t_9f54ab7501 = a3 * t_efc78c2e16;
+    let t_b5a2745769 = t_299d86b0d4 + t_54051b97c0 + t_9f54ab7501;
+    let t_846edf8bc1 = t_8693a5ec29 * t_b5a2745769;
+    let t_cca6529c58 = t_1413dd1c3c * xi2;
+    let t_00607c3c18 = pre.k_7bbc54274b * t_cca6529c58;
+    let t_35698935cd = pre.k_af56822859 + t_00607c3c18;
+    let t_e35f96ce29 = a3 * t_35698935cd;
+    let t_e6aafe1a6f = pre.k_98dcb0c3d6 * t_cf50e1d804 * t_d580de6ce2;
+    let t_1607fa7162 = t_14622fcba8 + t_825d999a89 + t_846edf8bc1 + t_e35f96ce29
+        + t_e6aafe1a6f;
     let t_0216ca17df = a0 * pre.k_56fc75ab82;
     let t_1335effd35 = a1 * pre.k_56fc74ab82;
-    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
-    let t_2bb56bcdb7 = pre.k_2c49aa6c3c * t_cf50e1d804;
-    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
-    let t_8e60a098a9 = pre.k_9cf0653151 * t_4162dee1ff;
-    let t_a91f43f60e = a3 * pre.k_8d7278ebf1;
-    let t_acf6547602 = pre.k_e12107b272 * t_cf50e1d804;
-    let t_b0ae281936 = a3 * pre.k_71bfb5d3f2;
-    let t_cb7626276b = pre.k_80fc0cd2f6 * t_4162dee1ff;
-    let t_2c38bdf2ab = t_b0ae281936 + t_cb7626276b;
-    let t_e3ef37061a = t_2c38bdf2ab * xi2;
-    let t_76ecf282c0 = t_8e60a098a9 + t_a91f43f60e + t_acf6547602 + t_e3ef37061a;
-    let t_661c93fe8a = t_76ecf282c0 * xi2;
-    let t_6ea1479358 = dxi1 * pre.k_d53285e119;
-    let t_cd938bd15e = dxi3 * pre.k_b3b522e768;
-    let t_96b21c2707 = t_6ea1479358 + t_cd938bd15e;
-    let t_a9aaf19044 = dxi1 * t_96b21c2707;
-    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
-    let t_de7dd19429 = a3 * pre.k_05b47b26c1;
-    let t_4918b776c1 = pre.k_87e9f77da9 + t_2bb56bcdb7 + t_545fbfda20 + t_661c93fe8a
-        + t_a9aaf19044 + t_c7e3ac70c4 + t_de7dd19429;
-    let t_6c8e4613f1 = t_4918b776c1 * t_8693a5ec29;
-    let t_0067a168dc = pre.k_59a5753b30 * t_cf50e1d804;
-    let t_7237f9ac01 = pre.k_73268c0b61 * t_cf50e1d804;
-    let t_740ac0d30c = pre.k_d679fb499b * t_4162dee1ff;
-    let t_b27f7e4910 = a3 * pre.k_9433f83233;
-    let t_f18885be43 = t_7237f9ac01 + t_740ac0d30c + t_b27f7e4910;
-    let t_345e690668 = t_609dea5a76 * t_f18885be43;
-    let t_5494cd6f7c = pre.k_13b339f6b1 * t_4162dee1ff;
-    let t_ea1922a9dc = a3 * pre.k_905fbe56fc;
-    let t_282a2a9721 = t_5494cd6f7c + t_ea1922a9dc;
-    let t_307bb8c00e = t_282a2a9721 * t_609dea5a76;
-    let t_434f26a60f = pre.k_45769adbf7 * t_cf50e1d804;
-    let t_55110619ef = a3 * pre.k_5b818a76e3;
-    let t_a35f50ca5a = pre.k_c4f9586fb4 * t_00217bff11;
-    let t_06ae157544 = t_307bb8c00e + t_434f26a60f + t_55110619ef + t_a35f50ca5a;
-    let t_9287238d82 = t_06ae157544 * xi2;
-    let t_c3962499d2 = t_0067a168dc + t_345e690668 + t_9287238d82;
-    let t_7f3628b468 = t_c3962499d2 * xi2;
-    let t_1aa8bca00a = dxi3 * pre.k_cdc1970e08;
-    let t_fdee7e447e = dxi1 * pre.k_6c83aff199;
-    let t_c67828565b = t_1aa8bca00a + t_fdee7e447e;
-    let t_3e129a930f = dxi1 * t_c67828565b;
-    let t_609a4b6732 = a3 * pre.k_960fae31ce;
-    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
-    let t_e88853d4d7 = pre.k_92a603031a * t_cf50e1d804;
-    let t_8e703b159b = t_3e129a930f + t_609a4b6732 + t_a823456b69 + t_e88853d4d7;
-    let t_8c93f8a66e = t_609dea5a76 * t_8e703b159b;
-    let t_2ef37f11d5 = a2 * pre.k_ca1de9a485;
-    let t_4c3ba797c0 = pre.k_996b321087 * t_cf5445d804;
-    let t_519386900a = a1 * pre.k_e330be218f;
-    let t_7838ef8c64 = a0 * pre.k_d22d0bf9ef;
-    let t_1e9197a01c = dxi1 * pre.k_240e212f54;
-    let t_b068a4ecfa = dxi2 * pre.k_0ceb4fbc0f;
-    let t_0d93ecd35f = t_1e9197a01c + t_b068a4ecfa;
-    let t_9b994e2143 = dxi1 * t_0d93ecd35f;
-    let t_41b4958785 = pre.k_faa54098a7 + t_2ef37f11d5 + t_4c3ba797c0 + t_519386900a
-        + t_7838ef8c64 + t_9b994e2143;
-    let t_1050031ae3 = t_41b4958785 * t_609dea5a76;
-    let t_4d33800588 = dxi2 * pre.k_55665cba2f;
-    let t_da84f87df5 = dxi1 * pre.k_31808eec74;
-    let t_964d765d8d = t_4d33800588 + t_da84f87df5;
-    let t_5ca5f9818b = dxi1 * t_964d765d8d;
-    let t_4c1ce5b8ee = a1 * pre.k_1863a65db6;
-    let t_6dbb4e81c6 = a2 * pre.k_05ecfd07e1;
-    let t_2755aa9843 = pre.k_6214a06887 * t_4169bae1ff;
-    let t_88bcfd2bf1 = a1 * pre.k_6faa67d3a9;
-    let t_3a1c273545 = t_2755aa9843 + t_88bcfd2bf1;
-    let t_850fe288b2 = t_3a1c273545 * xi2;
-    let t_1818f411a6 = dxi2 * pre.k_6938f1d24c;
-    let t_b011b4e48c = dxi1 * pre.k_d916f1b26c;
-    let t_2cb003024b = t_1818f411a6 + t_b011b4e48c;
-    let t_f3815b75ae = dxi1 * t_2cb003024b;
-    let t_1f359c7272 = t_4c1ce5b8ee + t_6dbb4e81c6 + t_850fe288b2 + t_f3815b75ae;
-    let t_81f76f9383 = t_1f359c7272 * xi2;
-    let t_897e95b05b = pre.k_804ecc00c7 * t_cf5445d804;
-    let t_921ce7eb0a = a2 * pre.k_39556a28d3;
-    let t_cf96adbe4e = a1 * pre.k_7f51f3b732;
-    let t_2a3673e061 = t_5ca5f9818b + t_81f76f9383 + t_897e95b05b + t_921ce7eb0a
-        + t_cf96adbe4e;
-    let t_211ca98b5e = t_2a3673e061 * t_8693a5ec29;
+    let t_781106e459 = a2 * pre.k_579e22fcdc * xi2;
+    let t_a20ae00d28 = a2 * pre.k_7dabd499a8;
+    let t_d1f36dff22 = pre.k_e9c22e5aff * t_415fbae1ff;
+    let t_4479ddee30 = t_a20ae00d28 + t_d1f36dff22;
+    let t_97cdb84205 = t_4479ddee30 * t_8693a5ec29;
+    let t_3b30dc16a8 = a2 * pre.k_97d9b2c0bd;
+    let t_5678543a48 = pre.k_a344ea744d * t_415fbae1ff;
+    let t_375c3a7cda = t_3b30dc16a8 + t_5678543a48;
+    let t_ddf9d24c18 = t_375c3a7cda * t_609dea5a76;
+    let t_1215ff3f9c = t_781106e459 + t_97cdb84205 + t_ddf9d24c18;
+    let t_2226a3ba41 = t_1215ff3f9c * t_a35ae4f56e;
+    let t_288deb25a4 = pre.k_37c308d35f * t_f3658f3d18;
+    let t_3dd3514782 = pre.k_919bd6bd5d * t_f3658f3d18;
+    let t_c8f59fea1c = pre.k_240e212f54 + t_3dd3514782;
+    let t_2bd9fd1293 = t_4169bae1ff * t_c8f59fea1c;
+    let t_b8cc6029e3 = pre.k_46393eabee * t_f3658f3d18;
+    let t_8c95a14d6b = pre.k_e330be218f + t_b8cc6029e3;
+    let t_8676be51e4 = a1 * t_8c95a14d6b;
+    let t_faea3ff6f2 = pre.k_4ee3a65f19 * t_f3658f3d18;
+    let t_30da5ac09c = pre.k_d22d0bf9ef + t_faea3ff6f2;
+    let t_cf92fb4619 = a0 * t_30da5ac09c;
+    let t_cf9dd5509e = pre.k_32701ad5c4 * t_541fef862d;
+    let t_c5d134f280 = pre.k_faa54098a7 + t_288deb25a4 + t_2bd9fd1293 + t_8676be51e4
+        + t_cf92fb4619 + t_cf9dd5509e;
+    let t_40d38dd47a = t_609dea5a76 * t_c5d134f280;
+    let t_825be05c57 = dxi3 * pre.k_5667732957;
+    let t_c594728f5b = pre.k_b58274e53c * t_d0d3e2ca51 * t_f3658f3d18;
+    let t_a690140bc4 = t_825be05c57 + t_c594728f5b;
+    let t_9b83c0d3bb = dxi1 * t_a690140bc4;
     let t_2a0f45c2a0 = pre.k_688fb4ae0a * t_8693a5ec29;
-    let t_51a2fb7072 = pre.k_ce41dfee7a * t_2e1629abe4;
-    let t_8efeb88f43 = a1 * pre.k_c65e243e6d;
-    let t_66fcc20613 = pre.k_60dc2ef0e8 * t_db3dd289ea;
-    let t_8c0f2c0637 = pre.k_7833bbbf2c * t_004c700a47;
-    let t_246e584048 = pre.k_2cfcfd395a * t_511e3bff32;
-    let t_388a3b3384 = pre.k_66dc843ec3 * t_72f1a8122e;
-    let t_1d812a70eb = t_246e584048 + t_388a3b3384;
-    let t_b6a9e5a344 = t_1d812a70eb * t_415fbae1ff;
-    let t_017144b9c4 = pre.k_a8f2d13074 * t_db3dd289ea;
-    let t_435339f0df = pre.k_602cff8a5c * t_c7d20c6a2f;
-    let t_8c35fc2ead = pre.k_d09d7148fe * t_849b300f74;
-    let t_ccbcb849e8 = pre.k_d456af957b * t_004c700a47;
-    let t_89dd3afe66 = t_017144b9c4 + t_435339f0df + t_8c35fc2ead + t_ccbcb849e8;
-    let t_ff05d36edc = t_89dd3afe66 * xi2;
-    let t_1881889104 = t_66fcc20613 + t_8c0f2c0637 + t_b6a9e5a344 + t_ff05d36edc;
-    let t_e5995b3cd7 = t_1881889104 * xi2;
-    let t_93a61eeaae = t_2a0f45c2a0 + t_51a2fb7072 + t_8efeb88f43 + t_e5995b3cd7;
-    let t_3b6d5a7723 = t_93a61eeaae * xi3;
-    let t_46a0daa260 = dxi1 * pre.k_b092bb32d1;
-    let t_a8fbba937c = dxi2 * pre.k_91dd8ef60b;
-    let t_40933a8755 = t_46a0daa260 + t_a8fbba937c;
-    let t_8ef778f267 = dxi1 * t_40933a8755;
-    let t_8fa06cfe4e = a1 * pre.k_0c100e2b75;
-    let t_d0f200569f = a0 * pre.k_6682e71a96;
-    let t_efc16f654b = a2 * pre.k_a58ef0295a;
-    let t_ecf3f5ea2e = pre.k_d0e18bd309 + t_8ef778f267 + t_8fa06cfe4e + t_d0f200569f
-        + t_efc16f654b;
-    let t_0cebc3cf52 = t_609dea5a76 * t_ecf3f5ea2e;
-    let t_336f3015b3 = a2 * pre.k_271c98a8f1;
-    let t_5b5b4fe20c = pre.k_06ee3b5e53 * t_25781d9b00;
-    let t_d40dc9348a = pre.k_4c7293039a * thrust;
-    let t_217369e5cd = pre.k_bf887e5576 * t_4169bae1ff;
-    let t_6632cdd06c = a1 * pre.k_42010c19b2;
-    let t_f9d150d9c8 = a0 * pre.k_53c5105dca;
-    let t_ce4aac25b2 = pre.k_aae2d6b054 + t_217369e5cd + t_6632cdd06c + t_f9d150d9c8;
-    let t_eeb42ed20c = t_609dea5a76 * t_ce4aac25b2;
-    let t_0afa380b71 = t_336f3015b3 + t_5b5b4fe20c + t_d40dc9348a + t_eeb42ed20c;
-    let t_67f943216b = t_0afa380b71 * xi2;
-    let t_8a0d67f4bd = pre.k_76ad78859e * thrust;
-    let t_8ddc1aab78 = pre.k_6e08f70ed0 * t_cf5445d804;
-    let t_f3400a7d03 = pre.k_f6d66dcf64 * t_25781d9b00;
-    let t_67ea6ae99b = t_0cebc3cf52 + t_67f943216b + t_8a0d67f4bd + t_8ddc1aab78
-        + t_f3400a7d03;
-    let t_9e3d8ad96a = t_67ea6ae99b * xi2;
-    let t_b61d879831 = pre.k_5667732957 * t_4162dee1ff;
-    let t_99af6398f0 = t_1050031ae3 + t_211ca98b5e + t_3b6d5a7723 + t_9e3d8ad96a
-        + t_b61d879831;
-    let t_9e2c762e18 = t_99af6398f0 * xi3;
-    let t_7ec0773035 = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_687b02fdc5
-        + t_6c8e4613f1 + t_7f3628b468 + t_8c93f8a66e + t_9e2c762e18;
+    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
+    let t_507bdaa848 = pre.k_b9201926cc * t_a6994ca40e;
+    let t_6b9206e12f = pre.k_c65e243e6d + t_507bdaa848;
+    let t_588de4e019 = a1 * t_6b9206e12f;
+    let t_b9a395f1e3 = pre.k_bc461986ba * xi2;
+    let t_832d7673c9 = pre.k_bc461886ba + t_b9a395f1e3;
+    let t_5e5e870351 = t_832d7673c9 * xi2;
+    let t_320984b72a = pre.k_99ef2ed39d + t_5e5e870351;
+    let t_ca035cf483 = t_320984b72a * xi2;
+    let t_6f6798eca6 = pre.k_e660b975aa * t_ca035cf483 * t_db3dd289ea;
+    let t_bafc2e9351 = t_511e3bff32 * t_a35ae4f56e;
+    let t_812000913e = pre.k_1217365f8e * t_415fbae1ff * t_bafc2e9351;
+    let t_c143569cdf = pre.k_7e1655206c * t_849b300f74 * t_f3658f3d18;
+    let t_2a21d76597 = t_2a0f45c2a0 + t_588de4e019 + t_6f6798eca6 + t_812000913e
+        + t_c143569cdf;
+    let t_bc8991e6ec = t_2a21d76597 * xi3;
+    let t_41eaf84c49 = pre.k_f95b2a3a96 * t_f3658f3d18;
+    let t_829062b107 = pre.k_7f51f3b732 + t_41eaf84c49;
+    let t_20d9cb693b = a1 * t_829062b107;
+    let t_76af89f0b1 = pre.k_4c464fec0a * t_541fef862d;
+    let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
+    let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
+    let t_cd3c5029db = t_4169bae1ff * t_e992398cb2;
+    let t_bd1b13ff6d = t_20d9cb693b + t_76af89f0b1 + t_cd3c5029db;
+    let t_c0800d6ba9 = t_8693a5ec29 * t_bd1b13ff6d;
+    let t_d0871a7679 = a2 * pre.k_1d8483f946 * t_f3658f3d18;
+    let t_de2a2ef851 = pre.k_6df68b5eb4 * t_541fef862d * xi2;
+    let t_de77f77c18 = t_f3658f3d18 * thrust;
+    let t_b288dd1ee3 = t_2226a3ba41 + t_40d38dd47a + t_9b83c0d3bb + t_bc8991e6ec
+        + t_c0800d6ba9 + t_d0871a7679 + t_de2a2ef851 + t_de77f77c18;
+    let t_38cc7ff539 = t_b288dd1ee3 * xi3;
+    let t_73bb4e3a3a = pre.k_f32fac1cbe * t_1de9ae31ae;
+    let t_b22f2613b5 = pre.k_6fa8ffa98e * t_609dea5a76 * t_cf50e1d804;
+    let t_b2b2eb9dfd = pre.k_ae4a09c340 * t_cf50e1d804 * xi2;
+    let t_ba779b9d98 = t_73bb4e3a3a + t_b22f2613b5 + t_b2b2eb9dfd;
+    let t_51d02785e5 = t_a35ae4f56e * t_ba779b9d98;
+    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
+    let t_71bd35df5b = pre.k_8862a20838 * t_f3658f3d18;
+    let t_e950e8bc1b = pre.k_05b47b26c1 + t_71bd35df5b;
+    let t_849bb34692 = a3 * t_e950e8bc1b;
+    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
+    let t_6ea1479358 = dxi1 * pre.k_d53285e119;
+    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
+    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
+    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
+    let t_a0104540cd = t_6ea1479358 + t_e4cdc5c482;
+    let t_f1d9ef6d34 = dxi1 * t_a0104540cd;
+    let t_9779a21efd = pre.k_87e9f77da9 + t_545fbfda20 + t_849bb34692 + t_c7e3ac70c4
+        + t_f1d9ef6d34;
+    let t_bca4ee3d4f = t_8693a5ec29 * t_9779a21efd;
+    let t_69153e721b = pre.k_fe4d9b69f3 * t_f3658f3d18;
+    let t_f4ec7e60a8 = pre.k_cdc1970e08 + t_69153e721b;
+    let t_dff01c74d3 = dxi3 * t_f4ec7e60a8;
+    let t_fdee7e447e = dxi1 * pre.k_6c83aff199;
+    let t_cae1811268 = t_dff01c74d3 + t_fdee7e447e;
+    let t_3e4c0de342 = dxi1 * t_cae1811268;
+    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
+    let t_71a16fa753 = pre.k_5926f55465 * t_f3658f3d18;
+    let t_c24b2cd2cb = pre.k_960fae31ce + t_71a16fa753;
+    let t_bb6ae0b252 = a3 * t_c24b2cd2cb;
+    let t_ce24f78f99 = t_3e4c0de342 + t_a823456b69 + t_bb6ae0b252;
+    let t_f096740a72 = t_609dea5a76 * t_ce24f78f99;
+    let t_ab82335b28 = t_f3658f3d18 * xi2;
+    let t_bf6a33a510 = pre.k_5735f342f9 * t_ab82335b28;
+    let t_65dd98244e = pre.k_56fc76ab82 + t_bf6a33a510;
+    let t_fbe8aad4d7 = a3 * t_65dd98244e;
+    let t_427ab25b15 = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_38cc7ff539
+        + t_51d02785e5 + t_bca4ee3d4f + t_f096740a72 + t_fbe8aad4d7;
     let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
     let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
     let t_085e280676 = contact_a * pre.k_5a80e1380f;
@@ -8703,12 +7721,6 @@ pub fn parameter_jacobian<T: Real>(
     let t_6b59843b15 = a1 * pre.k_0200af6105;
     let t_6d20eaee94 = pre.k_5cd3e4b617 + t_6b59843b15 - a0;
     let t_1bad402685 = t_609dea5a76 * t_6d20eaee94;
-    let t_c370dd262c = a1 * t_72f1a8122e;
-    let t_380a64d99e = pre.k_aa766ff102 * t_c370dd262c;
-    let t_48e9a8aeb4 = pre.k_ff950adfe3 - a0;
-    let t_ec48ab79fd = t_48e9a8aeb4 * t_72f1a8122e;
-    let t_34504e2345 = t_380a64d99e + t_ec48ab79fd;
-    let t_15c5bcc6e1 = t_34504e2345 * t_8693a5ec29;
     let t_947faa58ac = t_155a9713e6 * t_bc3db0bdc4;
     let t_0f27d1c7fd = pre.k_f85d5bd4c0 * t_947faa58ac;
     let t_a5fa208e63 = t_72e809fd34 * t_72f1a8122e;
@@ -8717,22 +7729,27 @@ pub fn parameter_jacobian<T: Real>(
     let t_50ecbdaf40 = t_edec984dd2 + t_f9d77d2bb2;
     let t_6ce292b8f9 = t_0f27d1c7fd + t_a5fa208e63 - t_50ecbdaf40;
     let t_3dfe27dd59 = t_6ce292b8f9 * xi3;
-    let t_3febd23dba = t_72f1a8122e * t_d308c8d9bd;
     let t_4b508bb624 = T::c(-2.0) * t_bc3db0bdc4 * t_cf50e1d804;
+    let t_d43408edf3 = t_baa6fe1035 - t_511e3bff32;
+    let t_5554bb9b32 = a1 * t_d43408edf3;
+    let t_c370dd262c = a1 * t_72f1a8122e;
+    let t_d1ad324ecf = pre.k_cd32288ce2 * t_c370dd262c;
+    let t_48e9a8aeb4 = pre.k_ff950adfe3 - a0;
+    let t_ec48ab79fd = t_48e9a8aeb4 * t_72f1a8122e;
+    let t_780d960df8 = t_d1ad324ecf + t_ec48ab79fd;
+    let t_6fb0eac29a = t_780d960df8 * t_8693a5ec29;
+    let t_83dfccfc9f = (-t_7062ff68c5) * t_72f1a8122e;
     let t_517e59471d = t_34242a668f * t_72f1a8122e;
-    let t_73dec534a5 = pre.k_f75484625a * t_517e59471d;
-    let t_f30775e546 = t_7062ff68c5 * t_72f1a8122e;
-    let t_916bfd7ab8 = t_004c700a47 + t_f30775e546;
-    let t_53d9cb8abf = t_15c5bcc6e1 + t_3dfe27dd59 + t_3febd23dba + t_4b508bb624
-        + t_73dec534a5 - t_916bfd7ab8;
-    let t_6d2b5125f6 = t_53d9cb8abf * xi3;
+    let t_d2f92d4b55 = pre.k_f1334615f7 * t_517e59471d;
+    let t_579381ede4 = t_3dfe27dd59 + t_4b508bb624 + t_5554bb9b32 + t_6fb0eac29a
+        + t_83dfccfc9f + t_d2f92d4b55;
+    let t_370ccc96ff = t_579381ede4 * xi3;
     let t_217bc8d539 = pre.k_3a5085de2f * t_04d1eb6d18;
     let t_6dcf829c05 = a1 * pre.k_1651644750;
     let t_a2ac623170 = pre.k_da2196dc10 * t_32eb67e36e;
     let t_64ccb165e0 = t_217bc8d539 + t_6dcf829c05 + t_a2ac623170;
     let t_f53c7b7949 = t_64ccb165e0 * t_8693a5ec29;
-    let t_d9ce0d621b = t_1bad402685 + t_32db2d2aae + t_5794bd2969 + t_6d2b5125f6
-        + t_f53c7b7949;
+    let t_f5c66e5968 = t_1bad402685 + t_370ccc96ff + t_aeada9b940 + t_f53c7b7949;
     let t_cff50a14f1 = pre.k_ca8b00e2bd * t_947faa58ac * t_f3340962e1;
     let t_3a0de2f03b = pre.k_d163bf99ba * t_32eb67e36e;
     let t_85ef266ba1 = pre.k_e545703fc9 * t_04d1eb6d18;
@@ -8744,137 +7761,91 @@ pub fn parameter_jacobian<T: Real>(
     let t_04d48fb312 = t_24110ba57f + t_6867a8317c;
     let t_249774ad2b = t_04d48fb312 * t_609dea5a76;
     let t_0e2b853f92 = pre.k_dd33d4fa3d * t_4569953eef * t_db3dd289ea;
+    let t_40e99223d1 = a0 * pre.k_3fc7549631;
+    let t_4e6e350438 = pre.k_c014cf64cd + t_40e99223d1;
+    let t_9fa314b4e5 = t_4e6e350438 * t_72f1a8122e;
+    let t_a6428d35f4 = pre.k_e4d556fcf9 * t_c370dd262c;
+    let t_56593c3b0a = t_9fa314b4e5 + t_a6428d35f4;
+    let t_4d4fc660fd = t_56593c3b0a * t_609dea5a76;
     let t_2336944941 = t_8693a5ec29 * t_c370dd262c;
-    let t_338e91f023 = pre.k_8c2e78a684 * t_2336944941;
-    let t_b51058e7a2 = pre.k_5b2b7c01ca * t_c370dd262c;
-    let t_e251e9d410 = a0 * pre.k_14ebf29b2f;
-    let t_795463edd0 = pre.k_c014cf64cd + t_e251e9d410;
-    let t_c5e3c1985a = t_72f1a8122e * t_795463edd0;
-    let t_568f1bd9a8 = t_b51058e7a2 + t_c5e3c1985a;
-    let t_f03e369ebf = t_568f1bd9a8 * t_609dea5a76;
-    let t_c46df8af97 = t_0e2b853f92 + t_338e91f023 + t_f03e369ebf;
-    let t_458f3ab968 = t_c46df8af97 * xi3;
+    let t_7ee4e1b7c3 = pre.k_1260fca0b3 * t_2336944941;
+    let t_fd202d3903 = t_0e2b853f92 + t_4d4fc660fd + t_7ee4e1b7c3;
+    let t_d8f06e1c37 = t_fd202d3903 * xi3;
     let t_33f00cca81 = a1 * pre.k_dea334e33e;
+    let t_9ba4b97e45 = pre.k_dec4c7a86d * t_155a9713e6 * t_609dea5a76;
     let t_db539df2df = a0 * pre.k_8119cedc90;
-    let t_e2436b67bc = pre.k_dec4c7a86d * t_8693a5ec29 * t_db3dd289ea;
-    let t_507433bf35 = pre.k_c24c7e89ef + t_33f00cca81 + t_db539df2df + t_e2436b67bc;
-    let t_ee825baac4 = t_507433bf35 * t_8693a5ec29;
-    let t_07508fd747 = t_249774ad2b + t_458f3ab968 + t_ee825baac4;
+    let t_f4f2602efe = pre.k_c24c7e89ef + t_33f00cca81 + t_9ba4b97e45 + t_db539df2df;
+    let t_f5ee1850d9 = t_8693a5ec29 * t_f4f2602efe;
+    let t_3f8e984c26 = t_249774ad2b + t_d8f06e1c37 + t_f5ee1850d9;
     let t_166b3753f1 = pre.k_aa3f85393a * t_34242a668f;
-    let t_30e55a7845 = pre.k_9920369991 * t_2336944941 * xi3;
-    let t_d721f59817 = t_166b3753f1 + t_30e55a7845;
+    let t_eb5287cea0 = pre.k_420a789b31 * t_2336944941 * xi3;
+    let t_e8fd5fbc46 = t_166b3753f1 + t_eb5287cea0;
     let t_1f97f937f2 = a1 * t_8693a5ec29;
     let t_1a9cf4fef4 = pre.k_441ab92f9c * t_1f97f937f2;
-    let t_6b36573fb7 = pre.k_53f1ceeaa7 * t_517e59471d * xi3;
-    let t_99695a84d0 = t_1a9cf4fef4 + t_6b36573fb7;
-    let t_3244f47f9a = pre.k_6f666718a3 * t_7062ff68c5;
-    let t_0d9ca74721 = pre.k_ee111ef7eb * t_72f1a8122e;
-    let t_0aae1c44b2 = pre.h_64d28ceb2f + t_0d9ca74721;
-    let t_120401e25b = t_0aae1c44b2 * t_cf5445d804;
-    let t_49cfa694b5 = pre.k_c57eb709ab * t_16a176ef0e;
-    let t_5ebd4ffc26 = pre.k_4b3c1050cf * t_72e809fd34;
-    let t_509a5bef76 = t_32db2d2aae * t_72f1a8122e;
-    let t_121277e081 = pre.k_094a86cc29 * t_509a5bef76;
-    let t_6b92425730 = pre.k_bf746421f7 * t_511e3bff32;
-    let t_6c4b792438 = pre.k_0b2d643730 * t_72f1a8122e;
-    let t_5342c7733a = t_6b92425730 + t_6c4b792438;
-    let t_2ae75328f7 = t_4169bae1ff * t_5342c7733a;
-    let t_c3588c253a = pre.k_2af38c308f * t_5adf8a1a4c;
-    let t_c751b24e33 = pre.k_ab1b93cc37 * t_16a176ef0e;
-    let t_549d357e88 = t_121277e081 + t_2ae75328f7 + t_c3588c253a + t_c751b24e33;
-    let t_6816ef437f = t_549d357e88 * xi2;
-    let t_fca5278cca = sliding * xi2;
-    let t_f3768a0336 = t_72f1a8122e * t_fca5278cca;
-    let t_74022ea3b0 = pre.k_0cf84bf482 * t_f3768a0336;
-    let t_363891f9a3 = sliding * t_72f1a8122e;
-    let t_c82676f4d2 = pre.k_44a4b1b035 * t_363891f9a3;
-    let t_54cd7aeab8 = t_74022ea3b0 + t_c82676f4d2;
-    let t_af8d5883bb = t_54cd7aeab8 * t_8693a5ec29;
-    let t_22d42b535c = t_120401e25b + t_49cfa694b5 + t_5ebd4ffc26 + t_6816ef437f
-        + t_af8d5883bb;
-    let t_327739d9cd = t_22d42b535c * xi3;
-    let t_5ea90606bd = pre.k_5222c645dc * t_8a4f2bb149;
-    let t_608383a449 = pre.k_6019365588 * t_34242a668f;
-    let t_06f785fcc9 = pre.k_3e29b21251 * t_7062ff68c5;
-    let t_364445c5e3 = pre.k_7089d39087 * t_8a4f2bb149;
-    let t_3d4db5c667 = a3 * t_72f1a8122e;
-    let t_4224c7f1f5 = pre.k_6101436daa * t_3d4db5c667;
-    let t_519b06977f = a1 * pre.k_01f91ce8df;
-    let t_8a0d90631b = pre.k_b82a982c78 * t_3d4db5c667;
-    let t_189db20f20 = t_519b06977f + t_8a0d90631b;
-    let t_8e00fdb53e = t_189db20f20 * xi2;
-    let t_9dde6aab1f = pre.k_55219798e3 * t_34242a668f;
-    let t_ff4863e226 = t_06f785fcc9 + t_364445c5e3 + t_4224c7f1f5 + t_8e00fdb53e
-        + t_9dde6aab1f;
-    let t_81a774ddf6 = t_ff4863e226 * xi2;
-    let t_3dc63e99b1 = a0 * pre.k_a8b04078f2;
-    let t_48dfa9154f = a1 * pre.k_9b9edb7f95;
-    let t_0d8fa7b15c = pre.k_72e2f26bbf + t_3dc63e99b1 + t_48dfa9154f;
-    let t_2fb62e9948 = t_0d8fa7b15c * xi2;
-    let t_42e2a0c875 = a0 * pre.k_d26fec50c7;
-    let t_c1c5a18225 = a1 * pre.k_7b445ea62e;
-    let t_c76b8dcbcf = pre.k_a53fe315ee + t_2fb62e9948 + t_42e2a0c875 + t_c1c5a18225;
-    let t_ce0623122f = t_8693a5ec29 * t_c76b8dcbcf;
-    let t_e0361d1e21 = t_3244f47f9a + t_327739d9cd + t_5ea90606bd + t_608383a449
-        + t_81a774ddf6 + t_ce0623122f;
-    let t_0936b29926 = t_e0361d1e21 * xi3;
-    let t_371a96c51e = pre.k_c70cef6a04 * t_4162dee1ff;
-    let t_fe3400e87a = t_4162dee1ff * xi2;
-    let t_5b299ed955 = pre.k_e5f2d1dc06 * t_fe3400e87a;
-    let t_7c6c55d13a = t_371a96c51e + t_5b299ed955;
-    let t_357a4d21b2 = t_7c6c55d13a * xi2;
-    let t_c1cd1cfff5 = t_0936b29926 + t_357a4d21b2;
-    let t_26ceaf304d = pre.k_55f2c0d455 * t_f3768a0336;
-    let t_8babc05d70 = pre.k_97f187debb * t_363891f9a3;
-    let t_372b6ceec7 = t_26ceaf304d + t_8babc05d70;
-    let t_04726937a2 = t_372b6ceec7 * t_8693a5ec29;
-    let t_2c3430517d = pre.k_50c0edec9c * t_72e809fd34;
-    let t_1157a68bc7 = pre.k_dc1ba686b0 * t_509a5bef76;
-    let t_9801993718 = pre.k_b23b9f5ca8 * t_16a176ef0e;
-    let t_2c8f730bce = pre.k_194eaf1f64 * t_72f1a8122e;
-    let t_e8ca9d6b02 = pre.k_4f569ac451 * t_511e3bff32;
-    let t_72d1b8b1de = t_2c8f730bce + t_e8ca9d6b02;
-    let t_bb6e1a8c37 = t_4169bae1ff * t_72d1b8b1de;
-    let t_f819144d3b = pre.k_46a681a144 * t_5adf8a1a4c;
-    let t_30304899ac = t_1157a68bc7 + t_9801993718 + t_bb6e1a8c37 + t_f819144d3b;
-    let t_d16693d1e5 = t_30304899ac * xi2;
-    let t_de090d7bbe = pre.k_3268209571 * t_16a176ef0e;
-    let t_d4d53b44fa = pre.k_f506558658 * t_72f1a8122e;
-    let t_58944c834b = pre.h_05fb2f932f + t_d4d53b44fa;
-    let t_e8a82129f0 = t_58944c834b * t_cf5445d804;
-    let t_ae33f72cd9 = t_04726937a2 + t_2c3430517d + t_d16693d1e5 + t_de090d7bbe
-        + t_e8a82129f0;
-    let t_01e741ab3a = t_ae33f72cd9 * xi3;
-    let t_23e1ef2e4c = pre.k_eeffac8cf1 * t_7062ff68c5;
-    let t_6c43fcbc52 = pre.k_a1bccd78f7 * t_34242a668f;
-    let t_7cc793b567 = pre.k_dfe06c5dce * t_3d4db5c667;
-    let t_8a5d1ad6b9 = pre.k_00c14c2fbe * t_8a4f2bb149;
-    let t_01162b618b = a1 * pre.k_5b124e3302;
-    let t_ee13146701 = pre.k_9960baa32b * t_3d4db5c667;
-    let t_0f6f2edc7f = t_01162b618b + t_ee13146701;
-    let t_c6dbca855e = t_0f6f2edc7f * xi2;
-    let t_8d83264656 = t_23e1ef2e4c + t_6c43fcbc52 + t_7cc793b567 + t_8a5d1ad6b9
-        + t_c6dbca855e;
-    let t_13b272276d = t_8d83264656 * xi2;
-    let t_3c424353c4 = pre.k_18ad8784af * t_7062ff68c5;
-    let t_9c0b0172c4 = pre.k_490226e520 * t_8a4f2bb149;
-    let t_c2b7b2a91b = pre.k_1367937697 * t_34242a668f;
-    let t_8857fc08c8 = a0 * pre.k_091bc56dab;
-    let t_b19ee2e473 = a1 * pre.k_ec57a4f33a;
-    let t_89c656c1ea = a0 * pre.k_b922ae2bea;
-    let t_9af3bc8632 = a1 * pre.k_751ad25078;
-    let t_d63843eb04 = pre.k_3676f9875a + t_89c656c1ea + t_9af3bc8632;
-    let t_e1a6e70443 = t_d63843eb04 * xi2;
-    let t_56ae43ee08 = pre.k_92477fd39b + t_8857fc08c8 + t_b19ee2e473 + t_e1a6e70443;
-    let t_c5d5701b5f = t_56ae43ee08 * t_8693a5ec29;
-    let t_22231e2348 = t_01e741ab3a + t_13b272276d + t_3c424353c4 + t_9c0b0172c4
-        + t_c2b7b2a91b + t_c5d5701b5f;
-    let t_51d83af325 = t_22231e2348 * xi3;
-    let t_8880b709bb = pre.k_1985294a30 * t_fe3400e87a;
-    let t_b1802b9ffa = pre.k_0c279b14b9 * t_4162dee1ff;
-    let t_49a63ddd5a = t_8880b709bb + t_b1802b9ffa;
-    let t_579e7d82d0 = t_49a63ddd5a * xi2;
-    let t_4decaa0a7f = t_51d83af325 + t_579e7d82d0;
+    let t_81b113fb01 = pre.k_3ebb9b56fa * t_517e59471d * xi3;
+    let t_b9f8f6253a = t_1a9cf4fef4 + t_81b113fb01;
+    let t_1ec66fd438 = pre.k_fc01e1d6d4 * t_1413dd1c3c * t_4162dee1ff;
+    let t_0d6caf27e6 = pre.k_b3018ebd1e * t_c7e5191735;
+    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
+    let t_5b235973a7 = pre.k_735481e73e * t_4ca9ca04d3;
+    let t_4ee6781c43 = t_0d6caf27e6 + t_5b235973a7;
+    let t_48eace1429 = t_4ee6781c43 * t_72f1a8122e;
+    let t_622734a0ce = pre.k_0334791b3d * t_6587b5dba6;
+    let t_8034fe5a87 = a0 * pre.k_d1ed0a2b6a * t_6587b5dba6;
+    let t_8a0d96754a = a1 * pre.k_b035ce70bd * t_6587b5dba6;
+    let t_8743432479 = t_622734a0ce + t_8034fe5a87 + t_8a0d96754a;
+    let t_59957834cb = t_8693a5ec29 * t_8743432479;
+    let t_3a756c3ca2 = pre.k_18c1570563 * t_d580de6ce2;
+    let t_f04690cffb = pre.k_0ec8d59847 * t_1413dd1c3c;
+    let t_044e2c4e59 = t_3a756c3ca2 + t_f04690cffb;
+    let t_7adcbc4b73 = a1 * t_044e2c4e59;
+    let t_0dcdaf5e35 = pre.k_d89a560e09 * t_5adf8a1a4c * t_6587b5dba6;
+    let t_232602b186 = pre.k_72bfce801d * t_72f1a8122e * t_9316f87f1b;
+    let t_2a53983ed3 = t_155a9713e6 * t_72f1a8122e;
+    let t_95021eadac = pre.k_f9f086f221 * t_2a53983ed3 * t_6587b5dba6;
+    let t_abc397e802 = t_1413dd1c3c * t_72f1a8122e;
+    let t_047cfb877e = pre.k_36530a99fc * t_abc397e802;
+    let t_20a86c386e = pre.k_0764e04abb * t_511e3bff32 * t_6587b5dba6;
+    let t_a84342844a = t_047cfb877e + t_20a86c386e;
+    let t_ae0bae74f8 = t_4169bae1ff * t_a84342844a;
+    let t_bc56e0c527 = pre.k_f9d7c0f3e0 * t_16a176ef0e * t_6587b5dba6;
+    let t_2c2091f1b4 = t_0dcdaf5e35 + t_232602b186 + t_95021eadac + t_ae0bae74f8
+        + t_bc56e0c527;
+    let t_988b48ede6 = t_2c2091f1b4 * xi3;
+    let t_b6dc332503 = pre.k_46d0231654 * t_6587b5dba6 * t_7062ff68c5;
+    let t_d73cb1aa65 = pre.k_8f34df3157 * t_34242a668f * t_6587b5dba6;
+    let t_2c7792bccc = t_48eace1429 + t_59957834cb + t_7adcbc4b73 + t_988b48ede6
+        + t_b6dc332503 + t_d73cb1aa65;
+    let t_d3d43970a7 = t_2c7792bccc * xi3;
+    let t_73e5a99efb = t_1ec66fd438 + t_d3d43970a7;
+    let t_87859383eb = t_72f1a8122e * t_f3658f3d18;
+    let t_0a1cdc4618 = a3 * pre.k_c9818de63b * t_87859383eb;
+    let t_32e2d9f193 = a1 * pre.k_c1c3c18969 * t_f3658f3d18;
+    let t_49fa4b311f = pre.k_512f03ca7c * t_5adf8a1a4c;
+    let t_9750316d29 = pre.k_3700a64555 * t_16a176ef0e;
+    let t_e34aaf4c06 = pre.k_81d8e4e534 * t_72e809fd34;
+    let t_f6d312b6ce = pre.k_b394c30367 * t_2a53983ed3;
+    let t_02ada0f8bf = t_49fa4b311f + t_9750316d29 + t_e34aaf4c06 + t_f6d312b6ce;
+    let t_4fcd671913 = t_02ada0f8bf * t_a35ae4f56e;
+    let t_cc673545bd = pre.k_d0ee29b348 * t_4169bae1ff * t_87859383eb;
+    let t_e1ab72449f = pre.k_bea01259cc * t_541fef862d * t_72f1a8122e;
+    let t_02524f58c7 = t_4fcd671913 + t_cc673545bd + t_e1ab72449f;
+    let t_4660b27f39 = t_02524f58c7 * xi3;
+    let t_3d5efaa4ac = pre.k_9b855da093 * t_8a4f2bb149;
+    let t_6b39dd7770 = pre.k_cc6275ea65 * t_34242a668f;
+    let t_977347294b = pre.k_80bc3f40d3 * t_d308c8d9bd;
+    let t_015b46a59a = a0 * pre.k_dc385568ff;
+    let t_dc67b3c4c2 = a1 * pre.k_e2df9f5156;
+    let t_61ffabf6e5 = pre.k_fb51c6c610 + t_015b46a59a + t_dc67b3c4c2;
+    let t_b5ca365546 = t_61ffabf6e5 * t_8693a5ec29;
+    let t_ef7a74fcb4 = pre.k_dae44599b9 * t_7062ff68c5;
+    let t_3c5bec6049 = t_3d5efaa4ac + t_6b39dd7770 + t_977347294b + t_b5ca365546
+        + t_ef7a74fcb4;
+    let t_9be71527bc = t_3c5bec6049 * t_a35ae4f56e;
+    let t_64fba45945 = t_0a1cdc4618 + t_32e2d9f193 + t_4660b27f39 + t_9be71527bc;
+    let t_35bced935b = t_64fba45945 * xi3;
+    let t_ac2629f8e7 = pre.k_54f2d0651d * t_4162dee1ff * t_f3658f3d18;
+    let t_cfd637a82c = t_35bced935b + t_ac2629f8e7;
     let t_8397a371eb = pre.k_97f8acaf6e * t_511e3bff32;
     let t_a31c4d67c6 = pre.k_c977c8052f + t_8397a371eb;
     let t_5a142a301f = t_8693a5ec29 * t_a31c4d67c6;
@@ -8896,26 +7867,22 @@ pub fn parameter_jacobian<T: Real>(
     let t_f3618bce8d = a3 * pre.k_086ac414e7;
     let t_6d70160993 = t_2107f6b45b + t_5d7e64a0f3 + t_6709444abc + t_c3820d139a
         + t_f3618bce8d;
-    let t_8a330c5553 = t_511e3bff32 * t_cf50e1d804;
-    let t_07efce1a6f = t_623ce9b389 * t_8a330c5553;
     let t_3c54c22d23 = t_004c700a47 * xi2;
-    let t_7f80b219c8 = pre.k_d9fd3466ca * t_34242a668f * t_511e3bff32;
-    let t_a5d1a83a74 = T::c(2.0) * t_2e1629abe4;
-    let t_a302b6d798 = pre.k_af068ead01 * t_004c700a47;
-    let t_4c032ebcce = pre.k_c43f863186 - a0;
-    let t_bc03c5ba34 = t_4c032ebcce * t_511e3bff32;
-    let t_06091bdefb = t_a302b6d798 + t_bc03c5ba34;
-    let t_c9b25eac51 = t_06091bdefb * t_8693a5ec29;
-    let t_0b2f6f855f = t_511e3bff32 * t_5adf8a1a4c;
-    let t_e1fd2916d0 = t_16a176ef0e * t_511e3bff32;
-    let t_fe8e5ed95a = t_0b2f6f855f + t_e1fd2916d0;
     let t_13d57b0804 = t_4169bae1ff * t_eb103ff6da;
     let t_5be9168273 = pre.k_571b4f93d3 * t_d42e6cafe6;
-    let t_66453d725e = t_13d57b0804 + t_5be9168273 - t_fe8e5ed95a;
-    let t_e130318926 = t_66453d725e * xi3;
-    let t_ecbedd5be5 = -(a3 * t_eb103ff6da);
-    let t_47630e3437 = t_07efce1a6f + t_3c54c22d23 + t_7f80b219c8 + t_a5d1a83a74
-        + t_c9b25eac51 + t_e130318926 + t_ecbedd5be5;
+    let t_c5e9b30654 = (-t_511e3bff32) * t_c96945ab70;
+    let t_e6e774df67 = t_13d57b0804 + t_5be9168273 + t_c5e9b30654;
+    let t_53a39df4d4 = t_e6e774df67 * xi3;
+    let t_54d189f0a9 = pre.k_991bdc86dd * t_004c700a47;
+    let t_4c032ebcce = pre.k_c43f863186 - a0;
+    let t_bc03c5ba34 = t_4c032ebcce * t_511e3bff32;
+    let t_07b9f56fed = t_54d189f0a9 + t_bc03c5ba34;
+    let t_54612f2f61 = t_07b9f56fed * t_8693a5ec29;
+    let t_7799be2ea6 = t_511e3bff32 * t_d373e921d3;
+    let t_878ac5eee0 = t_2f3800f898 * t_511e3bff32;
+    let t_e5c6bede36 = pre.k_7d72795417 * t_34242a668f * t_511e3bff32;
+    let t_263f343ea6 = t_3c54c22d23 + t_53a39df4d4 + t_54612f2f61 + t_7799be2ea6
+        + t_878ac5eee0 + t_e5c6bede36;
     let t_5e34912f34 = pre.k_1975ece2f7 * xi3;
     let t_abadcdec89 = dxi3 * pre.k_315a308706;
     let t_85c564e438 = t_5e34912f34 + t_abadcdec89;
@@ -8923,160 +7890,104 @@ pub fn parameter_jacobian<T: Real>(
     let t_fd8b474400 = dxi3 * pre.k_395bf6b5cb;
     let t_db085145a0 = t_0aab278d22 + t_fd8b474400;
     let t_1bb4e457f2 = pre.k_50c4406edd * t_d42e6cafe6 * xi3;
-    let t_2450691c67 = a0 * pre.k_5ac37c3d00;
-    let t_d35b0a4b09 = a0 * pre.k_fc48daa2fe;
-    let t_a90b34a17e = pre.k_09fde0b9b7 + t_d35b0a4b09;
-    let t_47d46633cf = t_511e3bff32 * t_a90b34a17e;
-    let t_9b5a47fbfd = pre.k_01abb01fe4 * t_511e3bff32;
-    let t_d3cf5f81f0 = pre.k_4fc1ab325d + t_9b5a47fbfd;
-    let t_88f2bc9d52 = a1 * t_d3cf5f81f0;
-    let t_d5dc1c37ca = pre.k_948bcc3c69 + t_2450691c67 + t_47d46633cf + t_88f2bc9d52;
-    let t_706686817d = t_609dea5a76 * t_d5dc1c37ca;
+    let t_747e9c5352 = pre.k_3b71230985 * t_511e3bff32;
+    let t_66420ad2c6 = pre.k_d95febe5ad + t_747e9c5352;
+    let t_8f26750370 = t_1f97f937f2 * t_66420ad2c6;
     let t_7146a8ea28 = pre.k_176eb4eba2 * t_605a82d2e4;
     let t_ddf81f570d = pre.k_cfb6379493 * t_8693a5ec29;
     let t_50cd3a055b = t_7146a8ea28 + t_ddf81f570d;
     let t_98dbe37406 = t_50cd3a055b * xi3;
-    let t_190c169490 = pre.k_f940dd9108 * t_511e3bff32;
-    let t_8931e5aa30 = pre.k_d95febe5ad + t_190c169490;
-    let t_f315fbec5d = t_1f97f937f2 * t_8931e5aa30;
-    let t_ab4678d4e0 = t_706686817d + t_98dbe37406 + t_f315fbec5d;
-    let t_650961e0bb = pre.k_97135b6a26 * t_511e3bff32;
-    let t_e0dfbede7e = pre.k_a59551a9ec + t_650961e0bb;
-    let t_2d0821984e = t_1f97f937f2 * t_e0dfbede7e;
-    let t_0b1e1a7e7a = pre.k_96158d7951 * t_511e3bff32;
-    let t_35ca6ed303 = pre.k_aa6b42f245 + t_0b1e1a7e7a;
-    let t_4622482153 = t_34242a668f * t_35ca6ed303;
-    let t_01e3ddadd1 = pre.k_a5c4f9537c * t_8a330c5553;
+    let t_2450691c67 = a0 * pre.k_5ac37c3d00;
+    let t_2d87d0fa3d = pre.k_69c3d7dab4 * t_511e3bff32;
+    let t_89722a1bcd = pre.k_4fc1ab325d + t_2d87d0fa3d;
+    let t_47ba80ad0f = a1 * t_89722a1bcd;
+    let t_0958fb6b72 = a0 * pre.k_49e31824a5;
+    let t_0ec124132d = pre.k_09fde0b9b7 + t_0958fb6b72;
+    let t_930ac7e766 = t_0ec124132d * t_511e3bff32;
+    let t_cf306afd48 = pre.k_948bcc3c69 + t_2450691c67 + t_47ba80ad0f + t_930ac7e766;
+    let t_f92bff2407 = t_609dea5a76 * t_cf306afd48;
+    let t_83f7b59226 = t_8f26750370 + t_98dbe37406 + t_f92bff2407;
+    let t_a720c0e696 = pre.k_543a5709f6 * t_511e3bff32;
+    let t_78ced79947 = pre.k_a59551a9ec + t_a720c0e696;
+    let t_b58d7a33bb = t_1f97f937f2 * t_78ced79947;
+    let t_d1d8808b3f = pre.k_0fc4ac8521 * t_511e3bff32;
+    let t_4b20bc2f42 = pre.k_aa6b42f245 + t_d1d8808b3f;
+    let t_964a61ad81 = t_34242a668f * t_4b20bc2f42;
+    let t_308c0f3d6e = pre.k_fa64295840 * t_1413dd1c3c * t_415fbae1ff;
     let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
-    let t_4843cb8cb9 = a1 * pre.k_5de0c2a633;
-    let t_823dc12b39 = a0 * pre.k_d4d6b66705;
-    let t_081f6bbd42 = a1 * pre.k_0767f040c1;
-    let t_1f7158b11d = a1 * pre.k_1a5b18f26d;
-    let t_2da5c238d5 = a0 * pre.k_e7ac724962;
-    let t_45c8592908 = pre.k_274b7ed17b + t_1f7158b11d + t_2da5c238d5;
-    let t_40b6840c5e = t_45c8592908 * xi2;
-    let t_5dc788ad4e = a0 * pre.k_a75efa5cad;
-    let t_e40745eaa1 = pre.k_c92a4ba45c + t_081f6bbd42 + t_40b6840c5e + t_5dc788ad4e;
-    let t_9d3a763cd6 = t_e40745eaa1 * xi2;
-    let t_af7190f9cb = a1 * pre.k_841e94b5d9;
-    let t_8b411b336f = pre.k_d91bcf94ed + t_823dc12b39 + t_9d3a763cd6 + t_af7190f9cb;
-    let t_7772f707a8 = t_8693a5ec29 * t_8b411b336f;
+    let t_244901f8f6 = pre.k_65bae96618 * t_0a33dafe5b;
+    let t_9dd45b110b = pre.k_fad4ca977b * t_9316f87f1b;
+    let t_f98170441a = t_244901f8f6 + t_9dd45b110b;
+    let t_11a8ffafe3 = t_511e3bff32 * t_f98170441a;
+    let t_a7ddc9da8b = pre.k_55b1f1be52 * t_ae7be5982e;
+    let t_13f1d853eb = pre.k_b6fe076277 + t_a7ddc9da8b;
+    let t_1233544bef = t_13f1d853eb * t_4169bae1ff;
+    let t_a692ebc94d = pre.k_3d1a72ab55 * t_1413dd1c3c * t_5adf8a1a4c;
+    let t_ada1c6096d = pre.k_6e053c874c * t_155a9713e6 * t_6f90de2d99;
     let t_ae75119610 = pre.k_fe52e33fb0 * t_609dea5a76;
-    let t_25d6d642bc = pre.k_8945b0d9f7 * t_5adf8a1a4c;
-    let t_51291aba43 = pre.k_86f5a2442d * t_16a176ef0e;
-    let t_5c5c7b1234 = pre.k_0e5fe398ae * t_6a00a9429c;
-    let t_112528fda8 = pre.k_50e28765e2 * t_72e809fd34;
-    let t_858be29246 = pre.k_7d6d36095f * t_16a176ef0e;
-    let t_8ad257c8d5 = pre.k_a35e0de6f2 * t_5adf8a1a4c;
-    let t_0a8f60d527 = t_112528fda8 + t_858be29246 + t_8ad257c8d5;
-    let t_689be3da46 = t_0a8f60d527 * xi2;
-    let t_93001757e1 = pre.k_1bebca7a95 * t_72e809fd34;
-    let t_c31272c95a = t_25d6d642bc + t_51291aba43 + t_5c5c7b1234 + t_689be3da46
-        + t_93001757e1;
-    let t_d11664c1ff = t_c31272c95a * xi2;
-    let t_e6b72a93a6 = pre.k_b6fe076277 * t_4169bae1ff;
-    let t_f30bb4541d = pre.k_a87f23e1ae * t_6a00a9429c;
-    let t_6a3607b96b = t_511e3bff32 * t_cf5445d804;
-    let t_f62f7af928 = pre.k_6a4e079fde * t_6a3607b96b;
-    let t_172c409d73 = pre.k_8df8e9fb8f * sliding;
-    let t_97f5dda2e1 = pre.k_9e8b8968b0 * t_fca5278cca;
-    let t_a8d6d28479 = pre.k_85b0eb5965 * sliding;
-    let t_b6eeef6548 = t_97f5dda2e1 + t_a8d6d28479;
-    let t_d5f0976218 = t_b6eeef6548 * xi2;
-    let t_19da67a4ab = t_172c409d73 + t_d5f0976218;
-    let t_99b46e71ca = t_8693a5ec29 * xi2;
-    let t_fb7c288f8d = t_19da67a4ab * t_99b46e71ca;
-    let t_35ef220403 = pre.k_deb73568ea + t_ae75119610 + t_d11664c1ff + t_e6b72a93a6
-        + t_f30bb4541d + t_f62f7af928 + t_fb7c288f8d;
-    let t_c417bd9501 = t_35ef220403 * xi3;
-    let t_0aadb86d99 = pre.k_398d76a9a9 * t_34242a668f;
-    let t_3438ce38db = pre.k_a3973cb55f * t_415fbae1ff;
-    let t_718ef97069 = a1 * pre.k_9aa4ac296b;
-    let t_71a9bf5558 = pre.k_18cbe231ae * t_d308c8d9bd;
-    let t_7bf4dac5ec = pre.k_420c367460 * t_8a4f2bb149;
-    let t_e8e7abd710 = pre.k_50812c3012 * t_7062ff68c5;
-    let t_c0d103dcf7 = t_0aadb86d99 + t_3438ce38db + t_718ef97069 + t_71a9bf5558
-        + t_7bf4dac5ec + t_e8e7abd710;
-    let t_157d77bc94 = t_c0d103dcf7 * xi2;
-    let t_639a7c983c = pre.k_996d7499b0 * t_34242a668f;
-    let t_701f4bc798 = pre.k_abbd6e3830 * t_415fbae1ff;
-    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
-    let t_ac3af28703 = pre.k_756edc052f * t_106d3bf6b6;
-    let t_afd79f3e55 = pre.k_715e1f4d7b * t_d0d3e2ca51;
-    let t_0eaa81a803 = t_ac3af28703 + t_afd79f3e55;
-    let t_9970e41dc6 = dxi2 * t_0eaa81a803;
-    let t_db2271bd0a = pre.k_981151937c * t_7062ff68c5;
-    let t_5acbce568c = t_157d77bc94 + t_639a7c983c + t_701f4bc798 + t_9970e41dc6
-        + t_db2271bd0a;
-    let t_d5c3f9fa8d = t_5acbce568c * xi2;
+    let t_c13851462b = pre.k_04b0b7c286 * t_1413dd1c3c * t_16a176ef0e;
+    let t_7dfc5af622 = pre.k_deb73568ea + t_11a8ffafe3 + t_1233544bef + t_a692ebc94d
+        + t_ada1c6096d + t_ae75119610 + t_c13851462b;
+    let t_4fe5db77e3 = t_7dfc5af622 * xi3;
+    let t_811a823092 = pre.k_ced685bf52 * t_cca6529c58;
+    let t_0a55b71999 = pre.k_5de0c2a633 + t_811a823092;
+    let t_819fc9f951 = a1 * t_0a55b71999;
+    let t_a3d7c6531e = pre.k_5fed8347fd * t_abc397e802 * t_cf50e1d804;
+    let t_d8db68bf3f = pre.k_9087c47036 * t_1413dd1c3c;
+    let t_54d2e00af9 = pre.k_5b9a5e363e + t_d8db68bf3f;
+    let t_bc6d986298 = t_34242a668f * t_54d2e00af9;
+    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
+    let t_4501bf5e23 = pre.k_96436c3188 * t_1413dd1c3c;
+    let t_3b56e65e84 = pre.k_d4d6b66705 + t_4501bf5e23;
+    let t_3e9050305e = a0 * t_3b56e65e84;
+    let t_5238cad417 = pre.k_7d75ca5424 * t_1413dd1c3c;
+    let t_0f4a126dd6 = pre.k_841e94b5d9 + t_5238cad417;
+    let t_e53b9936fd = a1 * t_0f4a126dd6;
+    let t_0b40138b74 = pre.k_d91bcf94ed + t_06c56f7e4f + t_3e9050305e + t_e53b9936fd;
+    let t_cff8188010 = t_0b40138b74 * t_8693a5ec29;
+    let t_8205557735 = pre.k_e446bed51d * t_c7e5191735;
+    let t_dfea872a7e = pre.k_c72f67dd97 * t_4ca9ca04d3;
+    let t_a31c3b7309 = t_8205557735 + t_dfea872a7e;
+    let t_e79425d003 = t_511e3bff32 * t_a31c3b7309;
     let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
-    let t_f5883762cd = pre.k_5b9a5e363e * t_34242a668f;
-    let t_2b12c1c448 = t_01e3ddadd1 + t_381ab7d931 + t_4843cb8cb9 + t_7772f707a8
-        + t_c417bd9501 + t_d5c3f9fa8d + t_f05c2ba4c4 + t_f5883762cd;
-    let t_071ffcfb7d = a1 * pre.k_8dc346a247;
+    let t_bb0d9d3b33 = t_308c0f3d6e + t_381ab7d931 + t_4fe5db77e3 + t_819fc9f951
+        + t_a3d7c6531e + t_bc6d986298 + t_cff8188010 + t_e79425d003 + t_f05c2ba4c4;
+    let t_0494ded3a6 = pre.k_ba0979ae78 * t_87859383eb * t_cf50e1d804;
+    let t_1d35eaae0b = pre.k_3c5e5b2fb1 * t_415fbae1ff * t_f3658f3d18;
+    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
+    let t_65bde040e2 = pre.k_2390c21c74 * t_f3658f3d18;
+    let t_ebced45194 = pre.k_a2b0b166cf + t_65bde040e2;
+    let t_b0965e681e = a0 * t_ebced45194;
+    let t_62df46bd13 = pre.k_a9ea892cc9 * t_f3658f3d18;
+    let t_3996ee6437 = pre.k_46e5c94bb9 + t_62df46bd13;
+    let t_dafad7244a = a1 * t_3996ee6437;
+    let t_cc0bcacece = pre.k_118313e598 + t_7e1c8eeccc + t_b0965e681e + t_dafad7244a;
+    let t_23a8fca5bf = t_8693a5ec29 * t_cc0bcacece;
     let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
-    let t_31e3e026d8 = a1 * pre.k_bfdd0057eb;
-    let t_69cca03b74 = a0 * pre.k_63904988c2;
-    let t_26aa42ad80 = a0 * pre.k_92d27aed7e;
-    let t_678a25d7f3 = a1 * pre.k_ee9d630894;
-    let t_505e3197d2 = pre.k_c030113653 + t_26aa42ad80 + t_678a25d7f3;
-    let t_754ad97134 = t_505e3197d2 * xi2;
-    let t_af6218792a = pre.k_4c0cf20a8c + t_31e3e026d8 + t_69cca03b74 + t_754ad97134;
-    let t_193302f57e = t_af6218792a * xi2;
-    let t_7917a97907 = a1 * pre.k_46e5c94bb9;
-    let t_e9d148649f = a0 * pre.k_a2b0b166cf;
-    let t_b5104a8dbe = pre.k_118313e598 + t_193302f57e + t_7917a97907 + t_e9d148649f;
-    let t_5cae58ff86 = t_8693a5ec29 * t_b5104a8dbe;
-    let t_5f92d18d2b = pre.k_0dbc9de5bf * t_415fbae1ff;
-    let t_0b533790ac = a1 * pre.k_3e10662d59;
-    let t_8f60b45dc5 = pre.k_81099e711b * t_7062ff68c5;
-    let t_d250ac96ba = pre.k_9c7556c1e2 * t_8a4f2bb149;
-    let t_d896c72d31 = pre.k_5739593b70 * t_34242a668f;
-    let t_f1ff30fd61 = pre.k_5b6d525101 * t_415fbae1ff;
-    let t_fdd25e38ff = pre.k_bfe8b02515 * t_d308c8d9bd;
-    let t_10e0e67ad3 = t_0b533790ac + t_8f60b45dc5 + t_d250ac96ba + t_d896c72d31
-        + t_f1ff30fd61 + t_fdd25e38ff;
-    let t_644172e9d2 = t_10e0e67ad3 * xi2;
-    let t_9d347de875 = pre.k_ab58f0b965 * t_d0d3e2ca51;
-    let t_eb98473636 = pre.k_832ecf434c * t_106d3bf6b6;
-    let t_d69a72cbb8 = t_9d347de875 + t_eb98473636;
-    let t_86034b55f6 = dxi2 * t_d69a72cbb8;
-    let t_b1fe4bb3e4 = pre.k_dd41010899 * t_34242a668f;
-    let t_dfbf4764eb = pre.k_f646230583 * t_7062ff68c5;
-    let t_34bc98907c = t_5f92d18d2b + t_644172e9d2 + t_86034b55f6 + t_b1fe4bb3e4
-        + t_dfbf4764eb;
-    let t_76ad2edbd8 = t_34bc98907c * xi2;
-    let t_9b4128aebb = a3 * pre.k_8dc344a247;
-    let t_14df5691db = pre.k_7c51448dca * t_72e809fd34;
-    let t_51910b5586 = pre.k_b35438bde4 * t_6a00a9429c;
-    let t_9fe47c264a = pre.k_bd951453ab * t_16a176ef0e;
-    let t_a278312535 = pre.k_9fcdd9c06c * t_5adf8a1a4c;
-    let t_04718ad57f = pre.k_defa6a0c5b * t_5adf8a1a4c;
-    let t_697a42b03d = pre.k_0c935fe534 * t_16a176ef0e;
-    let t_a48c258d2e = pre.k_138afb3654 * t_72e809fd34;
-    let t_2751a098ed = t_04718ad57f + t_697a42b03d + t_a48c258d2e;
-    let t_eb71588fb4 = t_2751a098ed * xi2;
-    let t_425cfc3556 = t_14df5691db + t_51910b5586 + t_9fe47c264a + t_a278312535
-        + t_eb71588fb4;
-    let t_66e26dab58 = t_425cfc3556 * xi2;
-    let t_734091b015 = pre.k_248285449f * t_6a3607b96b;
-    let t_afe5188c99 = pre.k_6900000370 * t_4169bae1ff;
-    let t_06db545cb3 = pre.k_afdbd442ea * sliding;
-    let t_6de0c8511c = pre.k_690c78b2d7 * t_fca5278cca;
-    let t_50b0ce22c4 = t_06db545cb3 + t_6de0c8511c;
-    let t_06ad6254d7 = t_50b0ce22c4 * xi2;
-    let t_25faa30c6f = pre.k_a4ff2c285e * sliding;
-    let t_23807e82c0 = t_06ad6254d7 + t_25faa30c6f;
-    let t_ba0a9732bc = t_23807e82c0 * t_99b46e71ca;
+    let t_3efbcc9fb3 = pre.k_3c0bc60c4a * t_f3658f3d18;
+    let t_644a65ac70 = pre.k_d740fc56c6 + t_3efbcc9fb3;
+    let t_39362706ab = t_34242a668f * t_644a65ac70;
+    let t_54d5b07d8b = pre.k_20c0beb545 * t_7062ff68c5 * t_f3658f3d18;
+    let t_0bc0e2a2ba = pre.k_b14340b226 * t_155a9713e6 * t_ca035cf483;
+    let t_69bace2606 = pre.k_58491316af * t_16a176ef0e * t_f3658f3d18;
+    let t_b40ee3ec4b = pre.k_3fdd470a88 * t_a6994ca40e;
+    let t_b70f455edf = pre.k_6900000370 + t_b40ee3ec4b;
+    let t_a6497ef3de = t_4169bae1ff * t_b70f455edf;
+    let t_ce0b701435 = pre.k_744e9bff4e * t_5adf8a1a4c * t_f3658f3d18;
     let t_d988abd209 = pre.k_029796025e * t_609dea5a76;
-    let t_f761ea1727 = pre.k_26c68eb965 * t_6a00a9429c;
-    let t_e42c525f00 = pre.k_d80845bf63 + t_66e26dab58 + t_734091b015 + t_afe5188c99
-        + t_ba0a9732bc + t_d988abd209 + t_f761ea1727;
-    let t_b085cd8e48 = t_e42c525f00 * xi3;
-    let t_e3b8681f26 = pre.k_b922c5a634 * t_8a330c5553;
-    let t_f986b4b2a7 = pre.k_d740fc56c6 * t_34242a668f;
-    let t_340077ae27 = t_071ffcfb7d + t_2adfc7a5df + t_5cae58ff86 + t_76ad2edbd8
-        + t_9b4128aebb + t_b085cd8e48 + t_e3b8681f26 + t_f986b4b2a7;
+    let t_ea28e9657e = a2 * pre.k_595f39f865 * t_bafc2e9351;
+    let t_ed0c5b6513 = pre.k_2b615467cf * t_511e3bff32 * t_541fef862d;
+    let t_973b5f7564 = pre.k_d80845bf63 + t_0bc0e2a2ba + t_69bace2606 + t_a6497ef3de
+        + t_ce0b701435 + t_d988abd209 + t_ea28e9657e + t_ed0c5b6513;
+    let t_5e721eab8f = t_973b5f7564 * xi3;
+    let t_9b4128aebb = a3 * pre.k_8dc344a247;
+    let t_044fe26fe3 = pre.k_af314f9152 * t_ab82335b28;
+    let t_132bcdaa61 = pre.k_8dc346a247 + t_044fe26fe3;
+    let t_9b60ca6d13 = a1 * t_132bcdaa61;
+    let t_f776c0d2d8 = pre.k_777493ba3b * t_bafc2e9351 * t_cf50e1d804;
+    let t_3957261f9a = t_0494ded3a6 + t_1d35eaae0b + t_23a8fca5bf + t_2adfc7a5df
+        + t_39362706ab + t_54d5b07d8b + t_5e721eab8f + t_9b4128aebb + t_9b60ca6d13
+        + t_f776c0d2d8;
     let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
     [
         pre.k_63007344cc,
@@ -9085,14 +7996,14 @@ pub fn parameter_jacobian<T: Real>(
         t_d376e2f350,
         t_a5110c5a67,
         t_678bf4a25b,
-        t_9046622ff7,
-        t_ea77c2ee05,
+        t_358a15ab02,
+        t_8041e6aad8,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_a78fc5bb42,
+        t_29a1c7d1f4,
         t_66eb86146f,
         T::c(0.0),
         t_34da2adce9,
@@ -9101,8 +8012,8 @@ pub fn parameter_jacobian<T: Real>(
         t_1802ac4c9d,
         t_3f340a3fdf,
         T::c(0.0),
-        t_de23aa0bb4,
-        t_aa6d8788eb,
+        t_1db96e9722,
+        t_76b0cebec2,
         T::c(0.0),
         t_3ee0bb10cc,
         T::c(0.0),
@@ -9114,24 +8025,24 @@ pub fn parameter_jacobian<T: Real>(
         t_0ae5d3feb0,
         t_382dc63a5f,
         t_ab4a7b6549,
-        t_d75f7fb912,
-        t_f7eae34a3d,
+        t_e3c1fadd7b,
+        t_87db63ae3c,
         t_ed8468e543,
         t_91518b3bdb,
         T::c(0.0),
         T::c(0.0),
         t_219f0f759d,
-        t_3fcf1a97f3,
-        t_b164a700e3,
-        t_a5fd777b6d,
+        t_e8d75e6691,
+        t_d5802391a0,
+        t_d8e83c9485,
         t_884913ed0d,
         t_a6f29bce2e,
         t_f0637d7acc,
-        t_964da484cc,
-        t_69b8805244,
+        t_4291345787,
+        t_d8acc9cc0f,
         T::c(0.0),
-        t_1686bf911c,
-        t_7ec0773035,
+        t_1607fa7162,
+        t_427ab25b15,
         (-a1),
         t_c99a97fdbb,
         t_31e0f873fa,
@@ -9143,24 +8054,24 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_d9ce0d621b,
+        t_f5c66e5968,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         t_a958482c4c,
-        t_07508fd747,
-        t_d721f59817,
-        t_99695a84d0,
+        t_3f8e984c26,
+        t_e8fd5fbc46,
+        t_b9f8f6253a,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_c1cd1cfff5,
-        t_4decaa0a7f,
+        t_73e5a99efb,
+        t_cfd637a82c,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -9172,24 +8083,24 @@ pub fn parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_6d70160993,
-        t_47630e3437,
+        t_263f343ea6,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         t_85c564e438,
         t_db085145a0,
         t_1bb4e457f2,
-        t_ab4678d4e0,
-        t_2d0821984e,
-        t_4622482153,
+        t_83f7b59226,
+        t_b58d7a33bb,
+        t_964a61ad81,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_2b12c1c448,
-        t_340077ae27,
+        t_bb0d9d3b33,
+        t_3957261f9a,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -9297,7 +8208,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `94`: d(d/dt rocket_z)/ddxi2
 ///- `95`: d(d/dt rocket_z)/ddxi3
 ///
-///Total ops: 61 per call (17 hoisted to `Prepared::new`; 377 in the expression trees before elimination).
+///Total ops: 61 per call (22 hoisted to `Prepared::new`; 377 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9817,7 +8728,7 @@ pub fn output_jacobian<T: Real>(
 ///- `346`: d(d/dt rocket_z)/dramp_damping
 ///- `347`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 133 per call (48 hoisted to `Prepared::new`; 1344 in the expression trees before elimination).
+///Total ops: 96 per call (43 hoisted to `Prepared::new`; 381 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9834,122 +8745,87 @@ pub fn output_parameter_jacobian<T: Real>(
     let t_6de41fb9ee = pre.k_86eebb02f3 * xi3;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_145254724e = t_609dea5a76 * xi2;
-    let t_18c8610a5b = pre.k_548c054504 * t_145254724e;
+    let t_31b25a6245 = pre.k_548c054504 * t_609dea5a76 * xi2;
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_f4c6de86f4 = pre.k_0822e36eb2 * t_511e3bff32 * t_8693a5ec29 * xi3;
-    let t_ebb5fafa6e = t_18c8610a5b + t_f4c6de86f4;
-    let t_09cf1b843b = t_145254724e * xi3;
-    let t_4a9a717cdc = pre.k_79857130cd * xi2;
-    let t_2d35cb1fed = pre.k_f16d5d0eb5 + t_4a9a717cdc;
-    let t_49cf7c8375 = t_09cf1b843b * t_2d35cb1fed;
-    let t_ef1626cd7c = pre.k_1d06925f81 * xi2;
-    let t_5e3883cf0a = pre.k_0d31436bb5 + t_ef1626cd7c;
-    let t_f8b5e60bd6 = t_09cf1b843b * t_5e3883cf0a;
-    let t_99b46e71ca = t_8693a5ec29 * xi2;
-    let t_1d24eaa58c = pre.k_bdd509cf08 * t_99b46e71ca;
-    let t_f4f6cdc134 = t_511e3bff32 * t_609dea5a76;
-    let t_d81eb6679d = pre.k_a544fc8b6a * t_f4f6cdc134 * xi3;
-    let t_024065b70e = t_1d24eaa58c + t_d81eb6679d;
-    let t_849081761b = pre.k_2294cf5907 * t_8693a5ec29;
-    let t_d73fc7583f = pre.k_0f2258f9da * t_99b46e71ca;
-    let t_49858f322c = t_849081761b + t_d73fc7583f;
-    let t_8c49eb8eae = xi2 * xi3;
-    let t_91ba7a424b = t_49858f322c * t_8c49eb8eae;
-    let t_68e9be3ac2 = pre.k_8b1f80f3f5 * t_99b46e71ca;
-    let t_b2d82dcc0f = pre.k_cc15ee85b6 * t_8693a5ec29;
-    let t_7803b59242 = t_68e9be3ac2 + t_b2d82dcc0f;
-    let t_e4e94cc6a0 = t_7803b59242 * t_8c49eb8eae;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_571e031784 = pre.k_0822e36eb2 * t_511e3bff32 * t_99b81271ca;
+    let t_2aaacaf0d8 = t_31b25a6245 + t_571e031784;
+    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
+    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
+    let t_1413dd1c3c = t_ebc33845b2 * xi2;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_ca27fec8d5 = t_1413dd1c3c * t_144ef0724e;
+    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
+    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
+    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_917bf531a0 = t_144ef0724e * t_f3658f3d18;
+    let t_69d5cb369c = pre.k_bdd509cf08 * t_8693a5ec29 * xi2;
+    let t_f7edc241af = pre.k_a544fc8b6a * t_144ef0724e * t_511e3bff32;
+    let t_e1fc019f5f = t_69d5cb369c + t_f7edc241af;
+    let t_90afe76bd5 = t_1413dd1c3c * t_99b81271ca;
+    let t_f3fa108b41 = t_99b81271ca * t_f3658f3d18;
     let t_1768fcdfe7 = dxi3 * pre.k_deb1e90583;
     let t_45f852961d = dxi3 * pre.k_8f4ea1dac8;
-    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
-    let t_5fe0de6d3f = pre.k_64b181511c * t_511e3bff32 * t_5e388e43d5;
-    let t_d616c9eb9d = dxi1 * t_99b46e71ca;
-    let t_807bdd213e = pre.k_348b9293e7 * t_d616c9eb9d;
-    let t_e98a671ef6 = dxi2 * t_609dea5a76;
-    let t_e10f3e3b40 = pre.k_1453737f57 * t_e98a671ef6;
-    let t_930d067fd7 = dxi1 * pre.k_aeda0001a8 * t_f4f6cdc134;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_86f6f1752d = pre.k_348b9293e7 * t_fdd0c76e0f;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_da44da484b = pre.k_64b181511c * t_d0d3e2ca51;
+    let t_3d2b609f26 = t_86f6f1752d + t_da44da484b;
+    let t_4954faedbf = t_3d2b609f26 * t_8693a5ec29;
+    let t_2098bdff78 = dxi1 * t_511e3bff32;
+    let t_dcf75d5373 = pre.k_aeda0001a8 * t_2098bdff78 * t_609dea5a76;
     let t_5013fb5b43 = dxi2 * t_8693a5ec29;
     let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
     let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
     let t_e142cf7fe5 = pre.k_bf5f7d9282 * t_5013fb5b43 * t_72f1a8122e;
-    let t_93647ec2f7 = t_930d067fd7 + t_e142cf7fe5;
-    let t_f7dbf41e19 = t_93647ec2f7 * xi3;
-    let t_69bfb2da37 = t_5fe0de6d3f + t_807bdd213e + t_e10f3e3b40 + t_f7dbf41e19;
-    let t_1b8bd46926 = dxi3 * pre.k_3fb9774a4f;
-    let t_2f509cf99d = dxi3 * xi2;
-    let t_f3f99d89ee = pre.k_8664bffd11 * t_2f509cf99d;
-    let t_32faf90f20 = t_1b8bd46926 + t_f3f99d89ee;
-    let t_14c8f0f8f2 = t_145254724e * t_32faf90f20;
-    let t_43fda7884d = dxi1 * t_8693a5ec29;
-    let t_ad931960f7 = pre.k_3ffc632151 * t_43fda7884d;
-    let t_ff39a0ba11 = pre.k_330380ea62 * t_d616c9eb9d;
-    let t_06a6ba39f6 = t_ad931960f7 + t_ff39a0ba11;
-    let t_65b0608f6b = t_06a6ba39f6 * xi2;
-    let t_fb7ca12cca = pre.k_57504a3de8 * xi2;
-    let t_cf7fdb0276 = pre.k_5a552d53a1 + t_fb7ca12cca;
-    let t_9851fd572c = t_cf7fdb0276 * t_e98a671ef6;
-    let t_26e8fd5b2e = t_65b0608f6b + t_9851fd572c;
-    let t_43475a60bd = t_26e8fd5b2e * xi3;
-    let t_2926a1c735 = t_14c8f0f8f2 + t_43475a60bd;
-    let t_49d9b65d13 = dxi3 * pre.k_717ebeb240;
-    let t_d884ddfbd6 = pre.k_48c850351d * t_2f509cf99d;
-    let t_f22f31866a = t_49d9b65d13 + t_d884ddfbd6;
-    let t_da4471752f = t_145254724e * t_f22f31866a;
-    let t_7503eaf70d = pre.k_0d22f29a9e * t_43fda7884d;
-    let t_820fec5f44 = pre.k_cbe9883063 * t_d616c9eb9d;
-    let t_1e5997f301 = t_7503eaf70d + t_820fec5f44;
-    let t_8297482945 = t_1e5997f301 * xi2;
-    let t_4f9647af46 = pre.k_a3168b5925 * xi2;
-    let t_e8d854c354 = pre.k_ed3f584eb4 + t_4f9647af46;
-    let t_beb38534c9 = t_e8d854c354 * t_e98a671ef6;
-    let t_8d57bda2c5 = t_8297482945 + t_beb38534c9;
-    let t_f520cc940c = t_8d57bda2c5 * xi3;
-    let t_df2b082975 = t_da4471752f + t_f520cc940c;
-    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_9b11e0e5a9 = t_dcf75d5373 + t_e142cf7fe5;
+    let t_73c685b107 = t_9b11e0e5a9 * xi3;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_e10f3e3b40 = pre.k_1453737f57 * t_e98a671ef6;
+    let t_acf853c5c3 = t_4954faedbf + t_73c685b107 + t_e10f3e3b40;
+    let t_2dcb080e1b = t_1413dd1c3c * t_609dea5a76;
+    let t_4a52cf112a = dxi3 * t_2dcb080e1b;
+    let t_c44ddf9a4f = t_1413dd1c3c * t_8693a5ec29;
+    let t_d34556765f = (-dxi1) * t_c44ddf9a4f;
+    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
+    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
+    let t_f54c65b951 = t_6587b5dba6 * t_e98a671ef6;
+    let t_18dfaa2b4b = t_d34556765f + t_f54c65b951;
+    let t_97baa3fca8 = t_18dfaa2b4b * xi3;
+    let t_df7fba915b = t_4a52cf112a + t_97baa3fca8;
+    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
+    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
+    let t_8decedbadb = dxi2 * t_a35ae4f56e;
+    let t_06f4166a29 = t_144ef0724e * t_8decedbadb;
+    let t_33bcb140e0 = dxi3 * t_609dea5a76;
+    let t_99df4c3e61 = (-dxi1) * t_99b81271ca;
+    let t_b85f1d1f6f = t_33bcb140e0 + t_99df4c3e61;
+    let t_a9b9720ec1 = t_b85f1d1f6f * t_f3658f3d18;
+    let t_cd9c8f07e7 = t_06f4166a29 + t_a9b9720ec1;
+    let t_21dc1ba65c = pre.k_47a2756a64 * t_d0d3e2ca51;
     let t_580ab8589b = pre.k_f70e3de31a * t_fdd0c76e0f;
-    let t_6aab38062f = dxi3 * pre.k_47a2756a64 * t_511e3bff32;
-    let t_5900449b7f = t_580ab8589b + t_6aab38062f;
-    let t_62a95ecd92 = t_5900449b7f * t_609dea5a76;
-    let t_6334d2d462 = pre.k_e3eed316fa * t_5013fb5b43;
-    let t_830ea69862 = pre.k_3aebc0a07f * t_43fda7884d * t_511e3bff32;
+    let t_ecf8379db0 = t_21dc1ba65c + t_580ab8589b;
+    let t_4bad3d6896 = t_609dea5a76 * t_ecf8379db0;
     let t_a5b24c7404 = pre.k_3fc923d655 * t_72f1a8122e * t_e98a671ef6;
-    let t_ea8125632b = t_830ea69862 + t_a5b24c7404;
-    let t_da807185b1 = t_ea8125632b * xi3;
-    let t_2810d4a788 = t_62a95ecd92 + t_6334d2d462 + t_da807185b1;
-    let t_11c428b9b2 = dxi3 * t_99b46e71ca;
-    let t_0995fb61ed = pre.k_31dcc76c2e * t_11c428b9b2;
-    let t_09f5294ebb = pre.k_7b3a20ba4c * t_5e388e43d5;
-    let t_b1cb011d78 = t_0995fb61ed + t_09f5294ebb;
-    let t_211f73aae2 = t_b1cb011d78 * xi2;
-    let t_54aa91fd4c = pre.k_18b3016659 * t_99b46e71ca;
-    let t_dc6db28d98 = pre.k_330ec61efb * t_8693a5ec29;
-    let t_337c909675 = t_54aa91fd4c + t_dc6db28d98;
-    let t_0e7016286a = dxi2 * t_337c909675;
-    let t_2ad09bc8e4 = pre.k_a78100c063 * t_fdd0c76e0f;
-    let t_577890e52a = dxi1 * pre.k_07746b9aca;
-    let t_1592cca5a5 = t_2ad09bc8e4 + t_577890e52a;
-    let t_4e92fd76c0 = t_145254724e * t_1592cca5a5;
-    let t_87fe3b1cf9 = t_0e7016286a + t_4e92fd76c0;
-    let t_49be623ad5 = t_87fe3b1cf9 * xi3;
-    let t_f58ae37400 = t_211f73aae2 + t_49be623ad5;
-    let t_c32c46870c = pre.k_653ccd170e * t_5e388e43d5;
-    let t_e834b41943 = pre.k_82007e3ca6 * t_11c428b9b2;
-    let t_ae7847ca95 = t_c32c46870c + t_e834b41943;
-    let t_017911a34b = t_ae7847ca95 * xi2;
-    let t_362e2a0093 = pre.k_b31b79b0f2 * t_fdd0c76e0f;
-    let t_cc8c9c91c5 = dxi1 * pre.k_289ca733d0;
-    let t_7fbbab23fa = t_362e2a0093 + t_cc8c9c91c5;
-    let t_832262da65 = t_145254724e * t_7fbbab23fa;
-    let t_1f407ddd37 = pre.k_52aa43ce14 * t_99b46e71ca;
-    let t_5d5ed0d767 = pre.k_b6f8935a04 * t_8693a5ec29;
-    let t_2d8c46e651 = t_1f407ddd37 + t_5d5ed0d767;
-    let t_9a60018cb6 = dxi2 * t_2d8c46e651;
-    let t_5e620ee7a1 = t_832262da65 + t_9a60018cb6;
-    let t_e64de61a60 = t_5e620ee7a1 * xi3;
-    let t_3d1315dc1d = t_017911a34b + t_e64de61a60;
+    let t_f5c46c5dff = pre.k_3aebc0a07f * t_2098bdff78 * t_8693a5ec29;
+    let t_b62626ec10 = t_a5b24c7404 + t_f5c46c5dff;
+    let t_6029364444 = t_b62626ec10 * xi3;
+    let t_6334d2d462 = pre.k_e3eed316fa * t_5013fb5b43;
+    let t_97ac9ea7a5 = t_4bad3d6896 + t_6029364444 + t_6334d2d462;
+    let t_2c8961ad16 = dxi1 * t_2dcb080e1b;
+    let t_3f7b5f3067 = t_5013fb5b43 * t_6587b5dba6;
+    let t_889c393d23 = t_2c8961ad16 + t_3f7b5f3067;
+    let t_79d275aa92 = t_889c393d23 * xi3;
+    let t_b2aa38ce7d = dxi3 * t_c44ddf9a4f;
+    let t_7730281273 = t_79d275aa92 + t_b2aa38ce7d;
+    let t_050cd4087c = t_8decedbadb * t_99b81271ca;
+    let t_5e388e43d5 = dxi3 * t_8693a5ec29;
+    let t_b638bebb5d = dxi1 * t_144ef0724e;
+    let t_bbb17fdece = t_5e388e43d5 + t_b638bebb5d;
+    let t_cb5df45208 = t_bbb17fdece * t_f3658f3d18;
+    let t_cccfd93508 = t_050cd4087c + t_cb5df45208;
     [
         T::c(0.0),
         T::c(0.0),
@@ -10080,7 +8956,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_ebb5fafa6e,
+        t_2aaacaf0d8,
         T::c(1.0),
         (-xi1),
         T::c(0.0),
@@ -10089,8 +8965,8 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_49cf7c8375,
-        t_f8b5e60bd6,
+        t_ca27fec8d5,
+        t_917bf531a0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -10109,7 +8985,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_024065b70e,
+        t_e1fc019f5f,
         xi1,
         T::c(1.0),
         T::c(0.0),
@@ -10118,8 +8994,8 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(1.0),
-        t_91ba7a424b,
-        t_e4e94cc6a0,
+        t_90afe76bd5,
+        t_f3fa108b41,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -10254,7 +9130,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_69bfb2da37,
+        t_acf853c5c3,
         T::c(0.0),
         (-dxi1),
         T::c(0.0),
@@ -10263,8 +9139,8 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_2926a1c735,
-        t_df2b082975,
+        t_df7fba915b,
+        t_cd9c8f07e7,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -10283,7 +9159,7 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_2810d4a788,
+        t_97ac9ea7a5,
         dxi1,
         T::c(0.0),
         T::c(0.0),
@@ -10292,8 +9168,8 @@ pub fn output_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_f58ae37400,
-        t_3d1315dc1d,
+        t_7730281273,
+        t_cccfd93508,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

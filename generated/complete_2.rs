@@ -536,10 +536,10 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2",
         },
     ],
-    sensitivities: false,
+    sensitivities: true,
     listing: include_str!("complete_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 616 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2454 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -600,453 +600,1785 @@ pub struct Prepared<T> {
     pub ramp_damping: T,
     ///A parameter.
     pub riding_mass: T,
+    pub h_01f6ef0f22: T,
+    pub h_0a189be19c: T,
+    pub h_0ddc44d2fd: T,
+    pub h_0f0f88ee2f: T,
+    pub h_1275f42c97: T,
+    pub h_2ee8a1fd89: T,
+    pub h_3369046376: T,
+    pub h_35e0007cb8: T,
+    pub h_35eee45934: T,
+    pub h_3de501d167: T,
+    pub h_4180c80eed: T,
     pub h_4658648d10: T,
-    pub h_53c0659e66: T,
-    pub h_8591743bc3: T,
+    pub h_5b3cc9a21c: T,
+    pub h_5d794f8f3e: T,
+    pub h_609791f9bb: T,
+    pub h_60a03c53f9: T,
+    pub h_65f521642f: T,
+    pub h_7d41df5a06: T,
     pub h_8b0881d439: T,
+    pub h_93bb5f8564: T,
+    pub h_949e51c7c5: T,
+    pub h_9b31dcb631: T,
+    pub h_9e6372a7e8: T,
+    pub h_9e6a3dfc18: T,
+    pub h_a2ebe9b05c: T,
+    pub h_a4ce078f53: T,
+    pub h_a724b6059b: T,
+    pub h_affcc40b0e: T,
+    pub h_d8ef036283: T,
+    pub h_d921ae034d: T,
+    pub h_de8dd9a707: T,
+    pub h_def91b8431: T,
+    pub h_e913e56c6b: T,
     pub h_ea1fb527ac: T,
+    pub h_ed7760808b: T,
+    pub h_ee21e2f6dc: T,
+    pub h_f194157f5a: T,
+    pub h_fc49a76425: T,
+    pub h_fcc87be8ac: T,
+    pub h_fdf7bbe19c: T,
+    pub k_000dd5caf5: T,
+    pub k_00136c2002: T,
+    pub k_00138dbb97: T,
     pub k_00173aa410: T,
-    pub k_001a32d357: T,
+    pub k_001bfcc451: T,
     pub k_00478e1803: T,
+    pub k_00ae1df1d9: T,
+    pub k_00c3399db2: T,
+    pub k_00f132f3ba: T,
+    pub k_013d960b9e: T,
+    pub k_014371512a: T,
+    pub k_014a4e1fc7: T,
     pub k_014d36ef04: T,
+    pub k_018cd78560: T,
+    pub k_01ae104cf2: T,
     pub k_01b0ceb9d6: T,
+    pub k_01b780ed42: T,
+    pub k_01d584e21d: T,
+    pub k_01d6dc1cc0: T,
+    pub k_0200af6105: T,
+    pub k_02465a862a: T,
+    pub k_0265fcda91: T,
     pub k_026ac83283: T,
+    pub k_027ff798bc: T,
     pub k_028a8bd8a0: T,
+    pub k_029796025e: T,
+    pub k_02a650e3f0: T,
+    pub k_02b6a0abc5: T,
+    pub k_02c61a240f: T,
+    pub k_02d4ad7410: T,
+    pub k_02e070710e: T,
+    pub k_02e075710e: T,
+    pub k_02e9d1006d: T,
     pub k_03010329fe: T,
     pub k_03164d22fa: T,
+    pub k_0330bf5cc1: T,
+    pub k_0334791b3d: T,
+    pub k_0371ba7764: T,
+    pub k_0395389179: T,
+    pub k_039a36de9c: T,
+    pub k_03aff7b719: T,
+    pub k_03c1092c73: T,
+    pub k_03c84fac75: T,
     pub k_03cd25e58a: T,
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_0408e2364e: T,
-    pub k_04520cd688: T,
+    pub k_0428a6bc6d: T,
+    pub k_042c8cd5cb: T,
+    pub k_043bff5076: T,
+    pub k_045e9572d8: T,
     pub k_0463fcf231: T,
+    pub k_046a533efb: T,
     pub k_046fb40702: T,
+    pub k_048712cbb0: T,
+    pub k_04a6f17120: T,
+    pub k_04af3252f2: T,
+    pub k_04b0b7c286: T,
+    pub k_04bedb568e: T,
+    pub k_04cb4e0514: T,
     pub k_04db88089a: T,
+    pub k_04ec60aa25: T,
     pub k_04f60f76bf: T,
+    pub k_050509afc8: T,
+    pub k_0528dcc528: T,
+    pub k_0541770d8a: T,
+    pub k_057262a9c0: T,
+    pub k_05834a33af: T,
+    pub k_058a6f5dd3: T,
     pub k_0599e1829e: T,
+    pub k_05b47b26c1: T,
     pub k_05f2150dfd: T,
+    pub k_0607320e6c: T,
     pub k_060ead1f6b: T,
+    pub k_063ecac384: T,
+    pub k_067a317406: T,
+    pub k_068a4faf9e: T,
+    pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
+    pub k_06aedbb2ab: T,
     pub k_06c38d7605: T,
+    pub k_07014ced3e: T,
+    pub k_070b5fa684: T,
+    pub k_071ec94b82: T,
     pub k_073c9940a3: T,
+    pub k_07430d622b: T,
+    pub k_076322f28e: T,
+    pub k_0764e04abb: T,
+    pub k_07b03028b3: T,
     pub k_07bb5ce23e: T,
+    pub k_07c5a709e0: T,
+    pub k_07e7673a7c: T,
+    pub k_07ed7561b8: T,
+    pub k_07fe6dc695: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
+    pub k_081ca9cc95: T,
+    pub k_0822e36eb2: T,
+    pub k_082784af7a: T,
+    pub k_083236f49a: T,
+    pub k_086ac114e7: T,
+    pub k_086ac414e7: T,
+    pub k_086ac614e7: T,
+    pub k_088347a968: T,
     pub k_08a740f0d2: T,
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
+    pub k_08f185a030: T,
+    pub k_090f6ee3e8: T,
+    pub k_092048bd95: T,
+    pub k_09234c6c3a: T,
+    pub k_095b4970cd: T,
+    pub k_095d80ee9b: T,
+    pub k_095d85ee9b: T,
+    pub k_0966fd6450: T,
+    pub k_097d53c0ec: T,
+    pub k_0989f38342: T,
     pub k_09a3036fa0: T,
+    pub k_09b2710b54: T,
+    pub k_09d761f959: T,
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
+    pub k_09fde0b9b7: T,
+    pub k_09fea8b56d: T,
+    pub k_0a18008f52: T,
+    pub k_0a36033322: T,
+    pub k_0a56bd32b9: T,
     pub k_0a592c8108: T,
+    pub k_0a5be5937a: T,
     pub k_0a743eb88c: T,
-    pub k_0b664cb5ca: T,
+    pub k_0aa760376e: T,
+    pub k_0acf563111: T,
+    pub k_0ad65466bc: T,
+    pub k_0ad65b66bc: T,
+    pub k_0b12778584: T,
+    pub k_0b24ac7dba: T,
+    pub k_0b293ea0c6: T,
+    pub k_0b59f6af95: T,
+    pub k_0b9bda0c4c: T,
+    pub k_0ba4498729: T,
     pub k_0bc77d145a: T,
     pub k_0c1768a99f: T,
+    pub k_0c258457c0: T,
+    pub k_0c26ea8f9a: T,
+    pub k_0c26eb8f9a: T,
+    pub k_0c2cd937be: T,
+    pub k_0c3d0259b3: T,
+    pub k_0c3d0359b3: T,
+    pub k_0c3d0459b3: T,
+    pub k_0cb0ac5000: T,
+    pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
+    pub k_0cd03d855c: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
     pub k_0d073149cd: T,
     pub k_0d5232f899: T,
+    pub k_0d62f03501: T,
+    pub k_0da862b44f: T,
+    pub k_0db3d30089: T,
+    pub k_0dc3157015: T,
+    pub k_0df0afbf0d: T,
     pub k_0df5a0d53b: T,
+    pub k_0e0196e318: T,
+    pub k_0e12852ebf: T,
+    pub k_0e5baa7387: T,
     pub k_0eb6799831: T,
+    pub k_0ec8d59847: T,
+    pub k_0f08144c4a: T,
+    pub k_0f1ec55fc3: T,
     pub k_0f6a3c3c6a: T,
     pub k_0f6a413c6a: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
+    pub k_0fa7cfc20f: T,
+    pub k_0fc4ac8521: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
+    pub k_0fdc8e5768: T,
+    pub k_0fe2f9fe82: T,
+    pub k_0ff7f05493: T,
+    pub k_0ffb159d5a: T,
     pub k_1061b7e908: T,
+    pub k_108308b645: T,
+    pub k_10bb944029: T,
+    pub k_10d2fabb46: T,
+    pub k_10eb03e53d: T,
     pub k_10f0915e61: T,
+    pub k_10f799584f: T,
+    pub k_10fdd63a7a: T,
+    pub k_110e3dd3c1: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
+    pub k_111f8b2cba: T,
+    pub k_1123eaf2b7: T,
+    pub k_1124d884a2: T,
+    pub k_1125f1fde6: T,
+    pub k_112e0c6949: T,
     pub k_1133063885: T,
+    pub k_118313e598: T,
+    pub k_119bc7c4e3: T,
     pub k_11c8dfe53e: T,
+    pub k_11e2e6bb05: T,
+    pub k_11f0c4f9bd: T,
+    pub k_1217365f8e: T,
     pub k_121776011a: T,
+    pub k_121d1862ff: T,
+    pub k_1221d396a1: T,
+    pub k_123a4e28c6: T,
+    pub k_123e4cefa7: T,
+    pub k_1260fca0b3: T,
+    pub k_12b407fbe0: T,
+    pub k_12b6eb606c: T,
     pub k_12d7460700: T,
     pub k_12d7490700: T,
     pub k_13056e5873: T,
+    pub k_136b398ee7: T,
     pub k_137c953399: T,
+    pub k_139b7cbc77: T,
+    pub k_139b7dbc77: T,
     pub k_13aee0cfba: T,
-    pub k_14d3945852: T,
+    pub k_13c6d893bd: T,
+    pub k_13f04bf771: T,
+    pub k_1413006073: T,
+    pub k_141bdaae0f: T,
+    pub k_141be1ae0f: T,
+    pub k_142f4f076c: T,
+    pub k_1453737f57: T,
+    pub k_1456abc3dc: T,
+    pub k_14a9197163: T,
+    pub k_14ba9ed122: T,
+    pub k_14c00edfc6: T,
+    pub k_14c2ede2f8: T,
+    pub k_14e738874e: T,
+    pub k_1503bcde57: T,
     pub k_15264fc4a9: T,
     pub k_152656c4a9: T,
+    pub k_153eabf1c2: T,
+    pub k_155c5aa52c: T,
+    pub k_155cf9c2b5: T,
     pub k_156e5de194: T,
+    pub k_1590ba15fe: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
+    pub k_16362a0947: T,
+    pub k_163dd48aff: T,
+    pub k_1651644750: T,
     pub k_165cc86c5d: T,
+    pub k_167be61a85: T,
     pub k_168532cabb: T,
+    pub k_16cebe4670: T,
+    pub k_16e1282e29: T,
+    pub k_17124f2f18: T,
+    pub k_174eaa7862: T,
+    pub k_1762eaaaaa: T,
+    pub k_176c69719a: T,
+    pub k_176eb4eba2: T,
+    pub k_1815898938: T,
+    pub k_18158a8938: T,
+    pub k_1821bbe64f: T,
+    pub k_183cda642b: T,
     pub k_1848e5990d: T,
+    pub k_187608de3d: T,
     pub k_1881be8d09: T,
+    pub k_18ab46a798: T,
+    pub k_18c1570563: T,
+    pub k_18dfd96427: T,
     pub k_190c705fdc: T,
+    pub k_1975ece2f7: T,
+    pub k_1975ede2f7: T,
     pub k_19ec1b4775: T,
+    pub k_19ece3fdb3: T,
+    pub k_19f4e40ce2: T,
+    pub k_1a0b423731: T,
+    pub k_1a19dc0084: T,
+    pub k_1a38c96dda: T,
+    pub k_1a49ed3523: T,
     pub k_1a4a47a41f: T,
+    pub k_1a4b76a96b: T,
+    pub k_1a6162effa: T,
     pub k_1a6bc1197b: T,
+    pub k_1a7e25d6e5: T,
+    pub k_1a92bb7e81: T,
+    pub k_1a95f027f3: T,
     pub k_1aa2d3b250: T,
-    pub k_1af056866d: T,
+    pub k_1b25e16160: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b5300ffd6: T,
+    pub k_1b539f3ccb: T,
     pub k_1b6954f26b: T,
+    pub k_1b6bcf6f54: T,
+    pub k_1b77d3c03b: T,
+    pub k_1b98c8316e: T,
+    pub k_1b9f444978: T,
     pub k_1ba676cef9: T,
+    pub k_1be13c8045: T,
+    pub k_1be2338f32: T,
+    pub k_1be577c05e: T,
     pub k_1bf6c900c3: T,
+    pub k_1c047117db: T,
+    pub k_1c0a7fd5e9: T,
+    pub k_1c236563ba: T,
+    pub k_1c27dc12a5: T,
+    pub k_1c32eaffad: T,
+    pub k_1c4046d2c4: T,
+    pub k_1c4170b354: T,
+    pub k_1c5102aa7d: T,
+    pub k_1c92327cd8: T,
     pub k_1c9f112294: T,
-    pub k_1cd6122c58: T,
+    pub k_1cba38dd21: T,
+    pub k_1d0010ed76: T,
+    pub k_1d5994c7a0: T,
+    pub k_1d8483f946: T,
     pub k_1d9296dc30: T,
+    pub k_1d9cca25f0: T,
     pub k_1da995942e: T,
+    pub k_1df459afe8: T,
+    pub k_1e2ca07e11: T,
+    pub k_1e2fe1d0b6: T,
+    pub k_1e36a14036: T,
+    pub k_1e70b09540: T,
+    pub k_1eb478e84d: T,
+    pub k_1ee6a44710: T,
+    pub k_1ef4c630d1: T,
+    pub k_1f0ee98f34: T,
+    pub k_1f3efaba4a: T,
+    pub k_1f596b4fcd: T,
+    pub k_1f5cc71c0c: T,
+    pub k_1f758b21ac: T,
+    pub k_1fdd9aa469: T,
+    pub k_1fdd9da469: T,
+    pub k_1fe5ebac43: T,
     pub k_20166b1629: T,
+    pub k_201a4ef488: T,
     pub k_203b69e24c: T,
     pub k_207be83140: T,
+    pub k_208d9998a2: T,
     pub k_209694ef51: T,
+    pub k_20b11e9a57: T,
+    pub k_20c0beb545: T,
     pub k_20e0fc7ec2: T,
     pub k_20e57e535d: T,
+    pub k_20f4b0fa35: T,
     pub k_20f9c132fa: T,
+    pub k_2101e95847: T,
+    pub k_2101ec5847: T,
+    pub k_21021fe33c: T,
+    pub k_210eb63f0c: T,
+    pub k_21394f819f: T,
+    pub k_21599d2509: T,
+    pub k_216904da69: T,
     pub k_21989fa62a: T,
+    pub k_21b0203a2b: T,
+    pub k_21bf6c4350: T,
+    pub k_21c2bdaf8b: T,
+    pub k_21e2a01ad8: T,
+    pub k_21e436151c: T,
+    pub k_21e437151c: T,
     pub k_21ea066c4e: T,
+    pub k_220145937b: T,
+    pub k_22098bbf9a: T,
     pub k_220bd00eb6: T,
+    pub k_22423e6478: T,
+    pub k_225aa0637c: T,
+    pub k_22935ffbe6: T,
     pub k_22ca6de105: T,
+    pub k_22cc107304: T,
     pub k_22f858ecbc: T,
-    pub k_231af610a5: T,
+    pub k_23476a01ce: T,
+    pub k_2390c21c74: T,
+    pub k_23a47b5aaf: T,
+    pub k_240e212f54: T,
+    pub k_244b75dfed: T,
     pub k_244e63b195: T,
+    pub k_24830e6dfc: T,
     pub k_248f64c65d: T,
+    pub k_249b8e671f: T,
+    pub k_24b9069714: T,
+    pub k_24ff28798e: T,
     pub k_25020543cc: T,
+    pub k_250818e4da: T,
+    pub k_253df32616: T,
+    pub k_2542b6a979: T,
+    pub k_25632fe52f: T,
+    pub k_258ff76029: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25b1ff1f40: T,
-    pub k_2661de65e0: T,
+    pub k_25c01a23ae: T,
+    pub k_25e1722a28: T,
+    pub k_25ed17cc3b: T,
+    pub k_25ed18cc3b: T,
+    pub k_25f00f4a42: T,
+    pub k_26008cda10: T,
+    pub k_26035bd29a: T,
+    pub k_263907c8af: T,
+    pub k_267c625571: T,
+    pub k_267de82732: T,
+    pub k_267de92732: T,
+    pub k_26a59c0061: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
+    pub k_2704c67c20: T,
     pub k_271701366f: T,
+    pub k_2722b244a3: T,
+    pub k_2766ef319f: T,
+    pub k_27a0a2f1c4: T,
+    pub k_27a207a768: T,
+    pub k_27d0941cac: T,
+    pub k_27f3c2dcd7: T,
+    pub k_2809d02891: T,
     pub k_280af17eb8: T,
+    pub k_282a5c8aab: T,
+    pub k_28414f30d1: T,
+    pub k_28415030d1: T,
+    pub k_28ca603269: T,
+    pub k_28d36c8c0d: T,
     pub k_28ecc33d88: T,
+    pub k_290990e999: T,
+    pub k_294e6363a5: T,
+    pub k_2963e4f124: T,
+    pub k_29644f966c: T,
+    pub k_29b6447812: T,
     pub k_29f3329713: T,
+    pub k_2a0dbdb68f: T,
+    pub k_2a54901bc7: T,
+    pub k_2a58355157: T,
+    pub k_2a593de77b: T,
+    pub k_2a6a576d20: T,
     pub k_2a917415a4: T,
+    pub k_2aace1f58f: T,
+    pub k_2ab1e2ea95: T,
+    pub k_2abec511bb: T,
+    pub k_2adf09b331: T,
+    pub k_2ae4c16391: T,
     pub k_2af31df35d: T,
+    pub k_2b087e202e: T,
+    pub k_2b21902757: T,
+    pub k_2b2a65491b: T,
     pub k_2b8af19c00: T,
+    pub k_2b907a6943: T,
+    pub k_2bce937c8c: T,
+    pub k_2be595a86d: T,
+    pub k_2bebb59f16: T,
+    pub k_2c13cf9cb1: T,
+    pub k_2c81988852: T,
+    pub k_2cb959a95c: T,
+    pub k_2cb9cd8aa1: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
+    pub k_2cf5013fe1: T,
+    pub k_2d05b3c5c6: T,
+    pub k_2d39e83db4: T,
+    pub k_2d4797f6bb: T,
+    pub k_2d4e48a5fb: T,
+    pub k_2d8cd6c571: T,
+    pub k_2dea4fc621: T,
     pub k_2e1ca87e88: T,
+    pub k_2e36769400: T,
+    pub k_2e4e8ec646: T,
+    pub k_2e5bc4a300: T,
     pub k_2e621ca3fb: T,
+    pub k_2e88e27965: T,
+    pub k_2ed2b1127b: T,
     pub k_2ed91a8c2e: T,
+    pub k_2ee870ca91: T,
+    pub k_2ef28ec7c7: T,
+    pub k_2f01e83c4d: T,
+    pub k_2f280a6086: T,
+    pub k_2f53519537: T,
     pub k_2f5d8c88fa: T,
+    pub k_2f724773fe: T,
     pub k_2f93934ed3: T,
+    pub k_2fc86fc87a: T,
+    pub k_3042464f80: T,
+    pub k_30567898ce: T,
+    pub k_305bb10919: T,
     pub k_30865bdc33: T,
-    pub k_30a3b13fe4: T,
+    pub k_30d9bc18fc: T,
+    pub k_31554978b8: T,
+    pub k_315a308706: T,
+    pub k_315a358706: T,
+    pub k_316277ccee: T,
+    pub k_31778998b7: T,
+    pub k_31808eec74: T,
+    pub k_31a12b8250: T,
+    pub k_31fd275254: T,
     pub k_324f2004c7: T,
+    pub k_32701ad5c4: T,
+    pub k_3273eeedf4: T,
     pub k_328873d9ea: T,
+    pub k_32ec025ff8: T,
+    pub k_32ff832450: T,
     pub k_33259c21d6: T,
+    pub k_33320f74e0: T,
     pub k_333bfd77eb: T,
+    pub k_3341ff912e: T,
+    pub k_335317a7fd: T,
+    pub k_3356e0aafd: T,
+    pub k_335dc18945: T,
     pub k_33763013d6: T,
+    pub k_338136a1d8: T,
+    pub k_338bfc7629: T,
     pub k_33b8b455b7: T,
     pub k_33b8b755b7: T,
     pub k_33c535b19d: T,
+    pub k_33e575d79f: T,
     pub k_33e586c05d: T,
     pub k_33fc703f67: T,
+    pub k_341af84493: T,
+    pub k_342fe2dfed: T,
+    pub k_348b9293e7: T,
     pub k_349ab16417: T,
     pub k_34a5f8cbaf: T,
+    pub k_34c11ee3e2: T,
+    pub k_34c59f96a1: T,
+    pub k_34c75cdfd6: T,
+    pub k_34e7c329db: T,
+    pub k_353604766c: T,
+    pub k_3561d0bd0f: T,
+    pub k_3561d5bd0f: T,
+    pub k_35a787b21e: T,
+    pub k_35db7eb87c: T,
     pub k_36454988c1: T,
+    pub k_364855bf4e: T,
+    pub k_36530a99fc: T,
+    pub k_366f1cbeae: T,
+    pub k_36825befcc: T,
+    pub k_36b413b4a6: T,
+    pub k_3700a64555: T,
+    pub k_3735c4e2cd: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
+    pub k_375673ee1f: T,
+    pub k_37814609ee: T,
+    pub k_37c308d35f: T,
+    pub k_37d79fcc36: T,
+    pub k_37dd80258d: T,
+    pub k_37e5c1d372: T,
+    pub k_37f7890b32: T,
+    pub k_3817bf7ea4: T,
     pub k_3838c8673e: T,
     pub k_3847a33c15: T,
+    pub k_38da1d1f43: T,
+    pub k_391f6a2c08: T,
+    pub k_3927b7b5da: T,
+    pub k_395bf1b5cb: T,
+    pub k_395bf6b5cb: T,
+    pub k_396fb08904: T,
+    pub k_397d9cce37: T,
+    pub k_3982d2f238: T,
+    pub k_399a461973: T,
     pub k_39c2dc789d: T,
+    pub k_39fc34877b: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
-    pub k_3a778f6d00: T,
+    pub k_3a5085de2f: T,
+    pub k_3a50f593c0: T,
+    pub k_3a7213fa5e: T,
     pub k_3a840a77ef: T,
+    pub k_3a85fcf407: T,
+    pub k_3a8d7fbb18: T,
     pub k_3a968516d6: T,
+    pub k_3a9a0dbf42: T,
+    pub k_3abd0283fd: T,
     pub k_3ac329ec0f: T,
+    pub k_3aebc0a07f: T,
     pub k_3b4eea89b2: T,
+    pub k_3b58506788: T,
+    pub k_3b5ba7f90f: T,
+    pub k_3b71230985: T,
+    pub k_3bb06de67d: T,
+    pub k_3bb072e67d: T,
+    pub k_3bfbc12419: T,
+    pub k_3c0bc60c4a: T,
     pub k_3c2e64d13d: T,
+    pub k_3c3b1c26bb: T,
     pub k_3c55874bbb: T,
-    pub k_3c56be8591: T,
+    pub k_3c5e5b2fb1: T,
+    pub k_3c659976ae: T,
+    pub k_3c67163297: T,
+    pub k_3c6d11f668: T,
+    pub k_3c8f3f434a: T,
+    pub k_3c9afb0d24: T,
     pub k_3ca3d7ece4: T,
+    pub k_3cc59311c5: T,
+    pub k_3d0b15d71b: T,
     pub k_3d21fb4ad7: T,
+    pub k_3d82a786bc: T,
+    pub k_3da685cb19: T,
+    pub k_3dabeb7d02: T,
+    pub k_3de2242057: T,
+    pub k_3de2252057: T,
+    pub k_3de2262057: T,
+    pub k_3de2272057: T,
     pub k_3dfdbef04c: T,
+    pub k_3e45914825: T,
+    pub k_3e4f0fc967: T,
     pub k_3e5dc1e3a9: T,
+    pub k_3ebb9b56fa: T,
+    pub k_3eed8f871c: T,
+    pub k_3efa4d43b0: T,
+    pub k_3f04b8b4f5: T,
+    pub k_3f4152cd11: T,
     pub k_3fa550258a: T,
     pub k_3fc68cda2c: T,
+    pub k_3fc7549631: T,
+    pub k_3fc923d655: T,
     pub k_3fd475cb2d: T,
+    pub k_3fdd470a88: T,
     pub k_3feb833930: T,
     pub k_3ffbdbf94c: T,
+    pub k_40507d1059: T,
+    pub k_409629a5e8: T,
+    pub k_40b9b0d3a1: T,
+    pub k_40fcb65553: T,
     pub k_4105ca6987: T,
+    pub k_411519a67e: T,
     pub k_41275cc5db: T,
+    pub k_415df3f155: T,
+    pub k_41629608af: T,
+    pub k_4171894a9f: T,
+    pub k_41872cfa58: T,
+    pub k_4196e88ddf: T,
+    pub k_4196e98ddf: T,
+    pub k_41ad4cac2b: T,
+    pub k_41d32b95b6: T,
+    pub k_41f553c8b9: T,
+    pub k_420a789b31: T,
+    pub k_421af73b33: T,
+    pub k_421c9a74da: T,
+    pub k_4243d2b60c: T,
     pub k_42a4ad89b5: T,
+    pub k_42b969de7f: T,
+    pub k_42da32782c: T,
+    pub k_42db836492: T,
     pub k_42e18926ea: T,
+    pub k_42fffe9eee: T,
+    pub k_4340df1e03: T,
     pub k_435fa33984: T,
+    pub k_4385b09649: T,
     pub k_438f04148a: T,
+    pub k_43d4d53c9b: T,
+    pub k_440ff6a34f: T,
+    pub k_4411fc2e9d: T,
+    pub k_441ab92f9c: T,
+    pub k_442bfc4176: T,
+    pub k_4449d63c79: T,
+    pub k_44a1c63e79: T,
     pub k_44a4b0a4ad: T,
+    pub k_44e2a3c291: T,
+    pub k_44e2a4c291: T,
+    pub k_454ba65471: T,
+    pub k_455199191d: T,
+    pub k_4568c5f441: T,
+    pub k_456b6690c7: T,
+    pub k_45ab245809: T,
+    pub k_45c458ed2f: T,
+    pub k_45eaf43762: T,
+    pub k_45fa94be5f: T,
+    pub k_45fa96be5f: T,
+    pub k_45fa9bbe5f: T,
     pub k_4609025da6: T,
     pub k_4611f1527b: T,
+    pub k_4637c3ad6b: T,
+    pub k_46393eabee: T,
+    pub k_46555bde1a: T,
+    pub k_46792cad53: T,
+    pub k_46810f59c0: T,
     pub k_468429211c: T,
+    pub k_46863341fd: T,
+    pub k_46d0231654: T,
+    pub k_46da5e665c: T,
+    pub k_46e5c94bb9: T,
+    pub k_46ec6ced32: T,
     pub k_4762ea9c10: T,
+    pub k_477bcbdb2e: T,
     pub k_477ec8959b: T,
     pub k_477ec9959b: T,
+    pub k_4786d7a738: T,
+    pub k_47a2756a64: T,
+    pub k_47c2c5f907: T,
+    pub k_47cae5edfd: T,
+    pub k_47ccc1a20a: T,
+    pub k_482e464ba4: T,
+    pub k_484afa74d6: T,
+    pub k_485a4fccb4: T,
+    pub k_489450d390: T,
+    pub k_48d3283529: T,
+    pub k_490544372e: T,
     pub k_4913e86dad: T,
+    pub k_4920df6108: T,
+    pub k_496088045e: T,
+    pub k_4960d39006: T,
+    pub k_496fe928dc: T,
+    pub k_49bad45884: T,
+    pub k_49bcd67d70: T,
     pub k_49bf35fe87: T,
+    pub k_49de528eb0: T,
+    pub k_49e31824a5: T,
     pub k_49eb898936: T,
+    pub k_49f4a4f6b6: T,
+    pub k_4a185fda1e: T,
+    pub k_4a33005fe7: T,
+    pub k_4a5901f08f: T,
+    pub k_4a724cc60e: T,
     pub k_4a8a767468: T,
+    pub k_4a98cb6325: T,
+    pub k_4ab23e2514: T,
+    pub k_4abfcdfae6: T,
     pub k_4ac09ea3a9: T,
+    pub k_4b1370c1d2: T,
+    pub k_4b1377c1d2: T,
     pub k_4b26189766: T,
     pub k_4b64f82da2: T,
-    pub k_4bc0a48893: T,
-    pub k_4bdc11af58: T,
-    pub k_4cc1ef302f: T,
+    pub k_4b693bbd03: T,
+    pub k_4ba9951d21: T,
+    pub k_4bc363dc85: T,
+    pub k_4bd6c08d79: T,
+    pub k_4c32be05b9: T,
+    pub k_4c464fec0a: T,
+    pub k_4c55fda490: T,
+    pub k_4c90ef0e74: T,
+    pub k_4cf5f2a450: T,
+    pub k_4cf9bc58cf: T,
+    pub k_4d39c7c488: T,
+    pub k_4d3cb5b70a: T,
     pub k_4d46bb49b8: T,
+    pub k_4d47643868: T,
+    pub k_4d497ffcc1: T,
+    pub k_4d4982fcc1: T,
+    pub k_4d689e068e: T,
+    pub k_4d813f5f4d: T,
+    pub k_4d8e31e612: T,
+    pub k_4d8e32e612: T,
+    pub k_4d97d6cd59: T,
+    pub k_4dcaed4fc1: T,
+    pub k_4de39f6dfb: T,
+    pub k_4de704b7aa: T,
+    pub k_4e0802f7cd: T,
+    pub k_4e10a6b380: T,
     pub k_4e2cd504cf: T,
+    pub k_4e5d2de537: T,
+    pub k_4e828a0eea: T,
+    pub k_4ea415d476: T,
+    pub k_4eb9d3de06: T,
+    pub k_4ecd62a7b4: T,
+    pub k_4ee2bf4931: T,
+    pub k_4ee3a65f19: T,
+    pub k_4ee5c6bf08: T,
+    pub k_4f06c1a792: T,
+    pub k_4f16b0106e: T,
+    pub k_4f1f8b2d3a: T,
+    pub k_4f1f8e2d3a: T,
+    pub k_4f37919e8a: T,
+    pub k_4f6ca06adf: T,
+    pub k_4f6f5dbad0: T,
     pub k_4f9105feed: T,
+    pub k_4fa2a52961: T,
+    pub k_4fa845a6b4: T,
+    pub k_4fc1ab325d: T,
+    pub k_4fc5f81526: T,
+    pub k_4fd0589f7d: T,
     pub k_4ff01ec871: T,
+    pub k_4ff3b0cec7: T,
+    pub k_501077c315: T,
+    pub k_5016e89cae: T,
+    pub k_5020ced537: T,
+    pub k_50447b1f1b: T,
+    pub k_5046052a84: T,
+    pub k_505110ae66: T,
+    pub k_50577989c3: T,
+    pub k_505a318f15: T,
+    pub k_505a85066c: T,
+    pub k_505db2a7d1: T,
+    pub k_507ba9f226: T,
     pub k_50953112eb: T,
     pub k_50a048898c: T,
+    pub k_50b15711e6: T,
+    pub k_50c4406edd: T,
+    pub k_50d3e527a5: T,
+    pub k_50e36b2de4: T,
+    pub k_50e390151c: T,
+    pub k_51059c8b6a: T,
+    pub k_511e4cceaa: T,
     pub k_51219514f2: T,
+    pub k_516a4d2252: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
     pub k_5195d895df: T,
+    pub k_51ac1960c7: T,
+    pub k_51b13ec9ed: T,
+    pub k_51ce0931c4: T,
+    pub k_51dd838e1a: T,
+    pub k_51deb77c3b: T,
+    pub k_5229b6b3ed: T,
     pub k_52795b376f: T,
-    pub k_528f4577cb: T,
-    pub k_52a25929f8: T,
-    pub k_52a8141fe7: T,
-    pub k_5399ecee70: T,
+    pub k_5298dc76bb: T,
+    pub k_53048928b5: T,
+    pub k_5327328cda: T,
+    pub k_532ca8ebcf: T,
+    pub k_5330672101: T,
+    pub k_5340ab7ac3: T,
+    pub k_53b47fd103: T,
     pub k_53cfebd969: T,
+    pub k_53ea2baed4: T,
+    pub k_53efa68c35: T,
+    pub k_540d67539c: T,
+    pub k_5411026777: T,
+    pub k_541587beb7: T,
+    pub k_543a5709f6: T,
+    pub k_544096987a: T,
+    pub k_5442991c4f: T,
+    pub k_54429a1c4f: T,
+    pub k_545ddab668: T,
+    pub k_5488bc8abc: T,
+    pub k_548c054504: T,
+    pub k_5496aa322f: T,
+    pub k_54b0ad65d6: T,
+    pub k_54c24b8ce3: T,
+    pub k_54f2d0651d: T,
+    pub k_54f660ba2e: T,
+    pub k_551002d3be: T,
+    pub k_551007d3be: T,
+    pub k_5524423938: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
+    pub k_558da3b62f: T,
+    pub k_55b1f1be52: T,
+    pub k_55d3286d6e: T,
+    pub k_55dc07728d: T,
+    pub k_5607ab6121: T,
     pub k_560dafe499: T,
+    pub k_561f396abd: T,
+    pub k_5667732957: T,
+    pub k_56677a2957: T,
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
+    pub k_5672f05a11: T,
     pub k_56a4c4562a: T,
+    pub k_56a7679c41: T,
     pub k_56ac3c52a6: T,
     pub k_56da3c9c18: T,
+    pub k_56ecdbedbc: T,
+    pub k_56f6d4384d: T,
+    pub k_56fc71ab82: T,
+    pub k_56fc74ab82: T,
+    pub k_56fc75ab82: T,
+    pub k_56fc76ab82: T,
+    pub k_5702408fe1: T,
+    pub k_571b4f93d3: T,
+    pub k_5735f342f9: T,
     pub k_574c9580cb: T,
+    pub k_579e22fcdc: T,
+    pub k_57c546ffbe: T,
+    pub k_57c56a38a2: T,
+    pub k_57cbf2769e: T,
     pub k_57f2eddef9: T,
     pub k_57f2eedef9: T,
     pub k_580851470b: T,
+    pub k_581520c282: T,
+    pub k_58491316af: T,
+    pub k_5890920658: T,
+    pub k_58a81d85e2: T,
     pub k_58bf854d3f: T,
+    pub k_58eae36bbd: T,
+    pub k_5926f55465: T,
+    pub k_5938b4d70c: T,
+    pub k_5944ddfc30: T,
     pub k_5947e29709: T,
+    pub k_595d0b0707: T,
+    pub k_595f39f865: T,
+    pub k_596914b3ce: T,
+    pub k_599d2d3858: T,
+    pub k_59c5f1aebc: T,
+    pub k_59cc640dd0: T,
+    pub k_59e8e68344: T,
+    pub k_59fda21251: T,
+    pub k_5a12e65e2e: T,
+    pub k_5a19ad198b: T,
+    pub k_5a1e5410cc: T,
+    pub k_5a28f315e9: T,
+    pub k_5a355819eb: T,
     pub k_5a449d7d1f: T,
+    pub k_5a80e1380f: T,
+    pub k_5a80e4380f: T,
     pub k_5a8a309796: T,
     pub k_5a9b5f3856: T,
+    pub k_5a9c457388: T,
+    pub k_5ac37c3d00: T,
     pub k_5ae6e86557: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
+    pub k_5b0cdd82f3: T,
+    pub k_5b18a19699: T,
+    pub k_5b2850e138: T,
     pub k_5b6fdb91ca: T,
+    pub k_5b841c04a6: T,
+    pub k_5b9a5e363e: T,
+    pub k_5bd351b7ae: T,
+    pub k_5be02cf540: T,
+    pub k_5be0e50aa6: T,
+    pub k_5c101be8c2: T,
+    pub k_5c37527d04: T,
+    pub k_5c3ad8745b: T,
+    pub k_5c4792aca9: T,
     pub k_5c6bc200a7: T,
     pub k_5c6da46916: T,
     pub k_5c6da56916: T,
+    pub k_5cabd365e9: T,
+    pub k_5cbf98e277: T,
+    pub k_5cc7c0dc49: T,
+    pub k_5cd2f422a0: T,
+    pub k_5cd3e4b617: T,
     pub k_5cd3f6998c: T,
+    pub k_5d35e26df4: T,
+    pub k_5d38c995c2: T,
+    pub k_5d61629a6f: T,
+    pub k_5d716373a6: T,
     pub k_5d8690a0e5: T,
+    pub k_5dcaf13574: T,
+    pub k_5de0bda633: T,
+    pub k_5de0c2a633: T,
+    pub k_5de0c4a633: T,
+    pub k_5debd67161: T,
     pub k_5dee3b7a5d: T,
+    pub k_5e197795b5: T,
+    pub k_5e2078b98f: T,
     pub k_5e27398f0c: T,
+    pub k_5e2d8e477a: T,
+    pub k_5e4eec0a66: T,
     pub k_5e656c378b: T,
     pub k_5ef280ec5c: T,
     pub k_5f2274b1b5: T,
+    pub k_5f373a5cb0: T,
+    pub k_5f3bd96891: T,
+    pub k_5f5a889a86: T,
+    pub k_5f5e8ebaa1: T,
     pub k_5f650b569e: T,
+    pub k_5f68f87ad4: T,
+    pub k_5f8bcf3eb5: T,
+    pub k_5f8efd8a90: T,
+    pub k_5fed8347fd: T,
     pub k_60090b80b5: T,
     pub k_6028825eb1: T,
+    pub k_604cf55790: T,
+    pub k_6079034c78: T,
+    pub k_609dc78ae4: T,
+    pub k_60a2cec9eb: T,
+    pub k_60d42db0e5: T,
     pub k_60e5ca7a14: T,
+    pub k_60e5e211ae: T,
+    pub k_6129e058ff: T,
     pub k_61767d7a8e: T,
     pub k_61a63ffe87: T,
+    pub k_61d2568a55: T,
+    pub k_61d25d8a55: T,
     pub k_62028b53d4: T,
+    pub k_62092a7191: T,
+    pub k_62175b0e93: T,
     pub k_6222e556cd: T,
+    pub k_62408605fd: T,
     pub k_624e56aa62: T,
-    pub k_62acd02b7a: T,
+    pub k_625f8f21c0: T,
+    pub k_625f9021c0: T,
+    pub k_62716a4367: T,
+    pub k_6289cf7ead: T,
+    pub k_628c68eee9: T,
+    pub k_62aba317d1: T,
+    pub k_62aba417d1: T,
+    pub k_62c12cfdfb: T,
+    pub k_62d5db89aa: T,
+    pub k_62fa71db5f: T,
+    pub k_62fb838068: T,
+    pub k_63007344cc: T,
+    pub k_6355159a8c: T,
     pub k_6359dcd9f7: T,
+    pub k_6392e76444: T,
+    pub k_63a169ad25: T,
     pub k_63a6059774: T,
     pub k_63a903dd21: T,
+    pub k_63ac459b54: T,
+    pub k_640ebbeea6: T,
+    pub k_640eccf023: T,
+    pub k_6428064f87: T,
+    pub k_6465d9e517: T,
+    pub k_6477632314: T,
+    pub k_647f1c3361: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
+    pub k_648a57f7f6: T,
+    pub k_648bc8cf2c: T,
+    pub k_64b181511c: T,
+    pub k_64c05ae2bb: T,
+    pub k_64db83b73c: T,
+    pub k_64e4cdd727: T,
+    pub k_650c1e7e6d: T,
+    pub k_6516e4e643: T,
+    pub k_6517f9d77b: T,
+    pub k_652fb87bd5: T,
     pub k_6540907dce: T,
+    pub k_6552b1ade0: T,
     pub k_655b6214b4: T,
+    pub k_65840a01ef: T,
+    pub k_65a0dd5a56: T,
+    pub k_65a2dbd5de: T,
+    pub k_65a31a6ad7: T,
     pub k_65aaffecdd: T,
+    pub k_65bae96618: T,
     pub k_65de8cc44d: T,
-    pub k_662ef28104: T,
+    pub k_65ef75ff43: T,
+    pub k_6644adfb50: T,
+    pub k_6668ffc8a6: T,
+    pub k_668181fe82: T,
+    pub k_66f76f9d98: T,
+    pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
+    pub k_6733ea8ba6: T,
+    pub k_675f477a7b: T,
+    pub k_678d0954a5: T,
+    pub k_679065762a: T,
+    pub k_6795ad9df9: T,
+    pub k_6797aecfe5: T,
     pub k_67c373c40b: T,
+    pub k_67c864ff86: T,
+    pub k_67cae13cda: T,
+    pub k_67da040f7d: T,
+    pub k_67f377f4ac: T,
+    pub k_6875f629f4: T,
+    pub k_688fb4ae0a: T,
+    pub k_68b91417ff: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
-    pub k_69002f36e1: T,
+    pub k_68d0619562: T,
+    pub k_68e9e089ca: T,
+    pub k_68ffff0370: T,
+    pub k_6900000370: T,
+    pub k_69084496f0: T,
+    pub k_690a8531f9: T,
+    pub k_6924510c99: T,
+    pub k_692ba0ce46: T,
+    pub k_69865e739b: T,
+    pub k_699eb9280e: T,
+    pub k_69c3d7dab4: T,
+    pub k_6a325ff932: T,
+    pub k_6a71aacf42: T,
+    pub k_6a7e32629b: T,
+    pub k_6a9ee3329b: T,
     pub k_6ab423dceb: T,
+    pub k_6ab585fc33: T,
+    pub k_6ac6eca75b: T,
     pub k_6ad68f5eb8: T,
+    pub k_6adc632f4e: T,
+    pub k_6aeef0126d: T,
+    pub k_6b1d860206: T,
+    pub k_6b20bb0152: T,
+    pub k_6b7e57c305: T,
+    pub k_6ba11d5a3c: T,
+    pub k_6ba578bd70: T,
     pub k_6ba99c3cee: T,
+    pub k_6bc39d48ad: T,
+    pub k_6c150237ae: T,
+    pub k_6c1df52d74: T,
+    pub k_6c33cc031e: T,
+    pub k_6c77e94c7f: T,
+    pub k_6c814fb728: T,
+    pub k_6c8153b728: T,
+    pub k_6c8154b728: T,
+    pub k_6c8156b728: T,
+    pub k_6c83aff199: T,
     pub k_6c9b764687: T,
+    pub k_6c9c9b6db6: T,
+    pub k_6ca363f31a: T,
+    pub k_6ca36ff18f: T,
     pub k_6caee44132: T,
+    pub k_6d410a042b: T,
+    pub k_6d410f042b: T,
     pub k_6d608cfb59: T,
+    pub k_6d7e0fee99: T,
     pub k_6dd3d8ea30: T,
+    pub k_6e053c874c: T,
     pub k_6e20c9869a: T,
+    pub k_6e2b64f99b: T,
     pub k_6e3b2da709: T,
     pub k_6e55723739: T,
     pub k_6e63b7da21: T,
     pub k_6e6828019d: T,
+    pub k_6e8ae4a0c0: T,
+    pub k_6e8c151b16: T,
+    pub k_6e9060818a: T,
+    pub k_6e93a3c0bf: T,
+    pub k_6ec4627d78: T,
     pub k_6ed44fe8eb: T,
+    pub k_6ee2bf789c: T,
     pub k_6ee492f50a: T,
+    pub k_6eea2d76ad: T,
+    pub k_6f13454894: T,
+    pub k_6f280b5413: T,
+    pub k_6f37169f8c: T,
+    pub k_6f5f60d382: T,
+    pub k_6f8beb77ed: T,
+    pub k_6fa8ffa98e: T,
     pub k_6fd08f6409: T,
     pub k_6fe0e2cbc9: T,
     pub k_70269c0525: T,
+    pub k_702a22bc6d: T,
     pub k_7037c287cc: T,
     pub k_705129ac65: T,
+    pub k_70630e9c88: T,
     pub k_709ff636ba: T,
+    pub k_70b9437a3e: T,
+    pub k_70c6ce0a64: T,
+    pub k_70cfcfc719: T,
+    pub k_70cfd4c719: T,
     pub k_70f0f40fed: T,
     pub k_70f0f50fed: T,
     pub k_70f0f60fed: T,
     pub k_70feb17777: T,
+    pub k_710bdd553b: T,
+    pub k_713ca937c2: T,
+    pub k_715e29891b: T,
+    pub k_715f672e7e: T,
     pub k_71d823114c: T,
+    pub k_7217da1f72: T,
+    pub k_721e0cdbcc: T,
+    pub k_7221fc88f3: T,
+    pub k_7248152905: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
+    pub k_728035264e: T,
+    pub k_72a4639af0: T,
+    pub k_72a4e1b6e7: T,
+    pub k_72a721ff05: T,
+    pub k_72bdbeecaf: T,
+    pub k_72cef182ed: T,
+    pub k_72d4a81f63: T,
+    pub k_732e11a0ec: T,
+    pub k_735481e73e: T,
+    pub k_73b29c1a46: T,
+    pub k_73f08761f3: T,
+    pub k_73fd8765b8: T,
+    pub k_741ffa8a45: T,
     pub k_745805888e: T,
+    pub k_7463a7dbbc: T,
     pub k_748434298a: T,
+    pub k_74a5cfdcd4: T,
+    pub k_74d9406e2c: T,
+    pub k_74d9416e2c: T,
+    pub k_74e44dbb7a: T,
+    pub k_7508d3d5eb: T,
+    pub k_75808391e9: T,
+    pub k_75ceaccb3f: T,
+    pub k_75d5bfdfbf: T,
+    pub k_75dba71b5a: T,
+    pub k_75f56c67b6: T,
+    pub k_7600feb914: T,
+    pub k_7603ab86ab: T,
+    pub k_7611f70bf4: T,
+    pub k_761b2ca8dd: T,
     pub k_761f0d43b2: T,
+    pub k_76322cf6ef: T,
+    pub k_7653d36ab4: T,
+    pub k_76f4118959: T,
+    pub k_76fa958393: T,
     pub k_7717253d83: T,
     pub k_772ae85a57: T,
     pub k_775d134138: T,
+    pub k_777493ba3b: T,
+    pub k_778fe532e9: T,
+    pub k_77d20f8ce2: T,
+    pub k_77f2e9b05d: T,
+    pub k_77f7679b02: T,
+    pub k_783e3818f8: T,
+    pub k_78ad321986: T,
+    pub k_78c90a4e20: T,
+    pub k_78cc22e555: T,
+    pub k_78d92c65a4: T,
+    pub k_78d92e65a4: T,
+    pub k_78d93165a4: T,
+    pub k_79478fc3a0: T,
+    pub k_794da9b6b7: T,
+    pub k_796870e5a7: T,
+    pub k_7968de83ab: T,
+    pub k_797809a2c7: T,
+    pub k_79954e5e92: T,
+    pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
+    pub k_79ae375512: T,
     pub k_79af5efc44: T,
+    pub k_79c05f6343: T,
+    pub k_79c87d766f: T,
+    pub k_79dd24fba2: T,
+    pub k_7a44bef380: T,
+    pub k_7a8234bc50: T,
+    pub k_7a8fd201c3: T,
+    pub k_7aa6c5e9f6: T,
+    pub k_7aaf17349e: T,
     pub k_7ad19b3750: T,
     pub k_7af5116df6: T,
     pub k_7b22dced88: T,
+    pub k_7b2fe9f459: T,
     pub k_7b33918559: T,
-    pub k_7b717f06b0: T,
+    pub k_7b49ec6f09: T,
     pub k_7b95632626: T,
     pub k_7b95682626: T,
+    pub k_7bbc54274b: T,
+    pub k_7bc00746e4: T,
+    pub k_7be4773610: T,
     pub k_7be4bf5857: T,
+    pub k_7c08c75eec: T,
     pub k_7c5e4d447a: T,
+    pub k_7c8a96840b: T,
+    pub k_7cb1336567: T,
+    pub k_7ccdf5a79d: T,
+    pub k_7ce58f6050: T,
+    pub k_7d07bfdfcb: T,
+    pub k_7d28a57c4a: T,
+    pub k_7d51887a5e: T,
+    pub k_7d518d7a5e: T,
+    pub k_7d72795417: T,
+    pub k_7d75ca5424: T,
+    pub k_7d77e2a5b2: T,
+    pub k_7da943d889: T,
+    pub k_7dabd499a8: T,
+    pub k_7dce4a6807: T,
     pub k_7dfcc0840c: T,
-    pub k_7ed0e61683: T,
+    pub k_7e1655206c: T,
+    pub k_7e20810712: T,
+    pub k_7e5d74e03c: T,
+    pub k_7e8e424097: T,
+    pub k_7ea83b89d7: T,
+    pub k_7ec298cb46: T,
+    pub k_7ed7d789bb: T,
+    pub k_7f02517671: T,
+    pub k_7f312b4642: T,
     pub k_7f3f344fd7: T,
+    pub k_7f51f3b732: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f736f19c9: T,
     pub k_7f74233e67: T,
+    pub k_7f8482e8ac: T,
     pub k_7f8c2cd7b2: T,
+    pub k_7f9593a441: T,
+    pub k_7fb6244dea: T,
     pub k_7fbd6549d3: T,
     pub k_7fe2ee826a: T,
+    pub k_80236739c1: T,
+    pub k_80236a39c1: T,
     pub k_802587898f: T,
+    pub k_802b29b762: T,
+    pub k_805fe56cce: T,
     pub k_8088ca704a: T,
+    pub k_808b91aab2: T,
+    pub k_80b4e729a2: T,
+    pub k_80bc3f40d3: T,
+    pub k_80e1548e51: T,
+    pub k_80e395f7fd: T,
+    pub k_80f6abd740: T,
+    pub k_80fcbfe50d: T,
+    pub k_811658a924: T,
+    pub k_8119cedc90: T,
+    pub k_817d246ba9: T,
+    pub k_81bdd02c93: T,
+    pub k_81d8e4e534: T,
+    pub k_81f534afe3: T,
     pub k_81ffff7ddf: T,
     pub k_82789fed8c: T,
     pub k_827bc0093a: T,
+    pub k_828f3d918b: T,
     pub k_8293af5d9c: T,
+    pub k_8298aa5eba: T,
+    pub k_82a05949cb: T,
+    pub k_82b06243fb: T,
+    pub k_82c296243e: T,
     pub k_82d76b6b28: T,
     pub k_82e80939a2: T,
+    pub k_82eb5d46b0: T,
+    pub k_82ffbb9617: T,
+    pub k_832f592b8f: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
+    pub k_83759876da: T,
+    pub k_838bc06adb: T,
+    pub k_83919bb631: T,
+    pub k_83abaa62d2: T,
     pub k_83aebaf72f: T,
+    pub k_83e3a34f10: T,
+    pub k_83fad3fea5: T,
+    pub k_8407c2edfe: T,
+    pub k_841e94b5d9: T,
+    pub k_84aaffe701: T,
     pub k_84bfed6958: T,
+    pub k_84c467ffd4: T,
     pub k_84ff3aefcc: T,
-    pub k_8554395955: T,
+    pub k_8508dbf0c2: T,
+    pub k_8533460d38: T,
+    pub k_853b28dde0: T,
+    pub k_857522c2a9: T,
+    pub k_859b1f28f9: T,
+    pub k_85adea0059: T,
+    pub k_85adee8ded: T,
     pub k_85b5bfcffe: T,
     pub k_85b5c4cffe: T,
     pub k_85c3f62673: T,
+    pub k_85c4f4ae36: T,
+    pub k_85ca2fbf7f: T,
+    pub k_85ca31bf7f: T,
+    pub k_85ca34bf7f: T,
+    pub k_861e84e9b8: T,
+    pub k_86525b2420: T,
+    pub k_8686bb2494: T,
+    pub k_86d7a02c01: T,
+    pub k_86eeb402f3: T,
+    pub k_86eebb02f3: T,
+    pub k_86f485369a: T,
+    pub k_870574434a: T,
+    pub k_87228606a6: T,
     pub k_872cc65bea: T,
+    pub k_8731e5ab6e: T,
+    pub k_873252be33: T,
     pub k_875d642203: T,
     pub k_8760396237: T,
+    pub k_878129b2ae: T,
+    pub k_87cc339c65: T,
+    pub k_87e1409380: T,
+    pub k_87e9f77da9: T,
     pub k_87f4285550: T,
     pub k_87fa6fc948: T,
+    pub k_8811815488: T,
+    pub k_8862a20838: T,
     pub k_888c6673f5: T,
+    pub k_888dc32991: T,
+    pub k_888f90afa3: T,
+    pub k_88a9f0a3e0: T,
+    pub k_88d3e3da30: T,
+    pub k_88e67c5112: T,
+    pub k_891f82bdba: T,
+    pub k_893b29d0ba: T,
+    pub k_89530e7ebc: T,
     pub k_8954e53031: T,
+    pub k_8980c69e7b: T,
     pub k_89a01cdc63: T,
+    pub k_89bc7d9c96: T,
+    pub k_89ef25d351: T,
+    pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
+    pub k_8a4db29350: T,
+    pub k_8a98266eaf: T,
     pub k_8ad48da548: T,
+    pub k_8aff880474: T,
     pub k_8b0c54fb19: T,
+    pub k_8b1e4a538e: T,
+    pub k_8b27276ba3: T,
+    pub k_8b272a6ba3: T,
     pub k_8b29212920: T,
     pub k_8b6802993f: T,
+    pub k_8b70eee9e8: T,
     pub k_8b84ca3749: T,
     pub k_8ba39c7d52: T,
+    pub k_8c02ec74ae: T,
+    pub k_8c05de0e1a: T,
+    pub k_8c0661c9a1: T,
     pub k_8c2028f00f: T,
+    pub k_8c34c88e4a: T,
+    pub k_8c50c13c9e: T,
+    pub k_8c67742f9d: T,
     pub k_8c8f6f1cbb: T,
     pub k_8ca4d5c52c: T,
+    pub k_8cb094992c: T,
+    pub k_8cba84dc11: T,
+    pub k_8cd81fdc15: T,
+    pub k_8cf8584ac3: T,
     pub k_8d07713bc2: T,
+    pub k_8d080f6cb7: T,
+    pub k_8d1671bd3a: T,
+    pub k_8d1b17e257: T,
+    pub k_8d731d9637: T,
+    pub k_8dc343a247: T,
+    pub k_8dc344a247: T,
+    pub k_8dc346a247: T,
+    pub k_8dc68b5a9c: T,
     pub k_8dd5a44439: T,
     pub k_8df1add1d8: T,
     pub k_8df7c06d38: T,
+    pub k_8e00fa01f1: T,
+    pub k_8e0306e746: T,
+    pub k_8ea2adf587: T,
     pub k_8ecf5cc22a: T,
     pub k_8ecf61c22a: T,
+    pub k_8ed5a64fc0: T,
+    pub k_8eda361751: T,
+    pub k_8f09513e65: T,
+    pub k_8f34df3157: T,
+    pub k_8f4ea1dac8: T,
+    pub k_8f4ea4dac8: T,
+    pub k_8f5fbf74fd: T,
+    pub k_8f80e97aad: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
-    pub k_8ff68a6e1d: T,
+    pub k_8fd497c83c: T,
+    pub k_9087c47036: T,
+    pub k_90f85703b1: T,
+    pub k_9101dcce3d: T,
+    pub k_915e2ae0ef: T,
     pub k_9178336308: T,
+    pub k_919bd6bd5d: T,
     pub k_91a68c8062: T,
+    pub k_91bb5a3eb9: T,
+    pub k_91e645e5d9: T,
+    pub k_928dec0cf9: T,
+    pub k_928f4ea967: T,
+    pub k_92a3bd3a48: T,
     pub k_92e5cab0d5: T,
-    pub k_94e4b57a5e: T,
+    pub k_9335487bdc: T,
+    pub k_934e43ed29: T,
+    pub k_93544b169d: T,
+    pub k_936c29d8b1: T,
+    pub k_9385deea94: T,
+    pub k_939c2e43a7: T,
+    pub k_943a7b7377: T,
+    pub k_9449b81249: T,
+    pub k_944b8e1c8e: T,
+    pub k_948bcc3c69: T,
+    pub k_94b13b2ef1: T,
+    pub k_94fd58bfc5: T,
+    pub k_9521fb7599: T,
+    pub k_95477e155b: T,
+    pub k_95477f155b: T,
     pub k_955bde5399: T,
+    pub k_955dac3d52: T,
+    pub k_956b2fce2c: T,
+    pub k_959c31460a: T,
+    pub k_95a811e614: T,
+    pub k_95c7d497b5: T,
+    pub k_95f19b9157: T,
+    pub k_95f44aef93: T,
     pub k_960bbb7bd1: T,
-    pub k_9619b6c67e: T,
-    pub k_963d6dfa58: T,
+    pub k_960d81924f: T,
+    pub k_960fae31ce: T,
+    pub k_962eda9e62: T,
+    pub k_96436c3188: T,
+    pub k_965699230b: T,
+    pub k_9659f6859d: T,
     pub k_966a1a361a: T,
+    pub k_968967d51d: T,
+    pub k_968ecb677c: T,
+    pub k_96a68e2110: T,
+    pub k_96b2aed6ad: T,
     pub k_96c8eb6803: T,
     pub k_96cbf56993: T,
+    pub k_9751aed636: T,
+    pub k_9757e6d817: T,
+    pub k_97b6bf7afc: T,
+    pub k_97b778b31d: T,
+    pub k_97d9b2c0bd: T,
+    pub k_97f8acaf6e: T,
+    pub k_98049da6d1: T,
+    pub k_9808560f21: T,
+    pub k_982e740df1: T,
     pub k_986fdf9086: T,
+    pub k_98ae95fd7e: T,
+    pub k_98dcb0c3d6: T,
+    pub k_990ef06524: T,
     pub k_9913799979: T,
+    pub k_991bdc86dd: T,
+    pub k_991f207f7a: T,
     pub k_9965549067: T,
+    pub k_999f43be20: T,
+    pub k_99dff20efa: T,
+    pub k_99e3ae6a4d: T,
+    pub k_99ef2ed39d: T,
+    pub k_9a64ebc0c6: T,
+    pub k_9a64ecc0c6: T,
+    pub k_9a9ed4cb29: T,
+    pub k_9aa0b9ea96: T,
+    pub k_9ab67b1678: T,
     pub k_9ab8520f23: T,
-    pub k_9ad8fa3c7c: T,
+    pub k_9abaafe66c: T,
+    pub k_9ad7293e30: T,
+    pub k_9b0cee8cd1: T,
+    pub k_9b117a0543: T,
+    pub k_9b855da093: T,
+    pub k_9bd4818bc0: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
+    pub k_9c06b17432: T,
+    pub k_9c08a841ae: T,
+    pub k_9c09676d18: T,
+    pub k_9c1ffaa0e1: T,
+    pub k_9c446dbcd8: T,
     pub k_9c488434c3: T,
     pub k_9c58f905ed: T,
+    pub k_9c59fe39e1: T,
+    pub k_9c96366a29: T,
+    pub k_9ca62317d2: T,
+    pub k_9cac8777e5: T,
+    pub k_9cb78e4c62: T,
+    pub k_9d0d029147: T,
+    pub k_9d3b9e45f0: T,
+    pub k_9d500bbf2b: T,
+    pub k_9d58266edb: T,
+    pub k_9d5a1a9978: T,
+    pub k_9db4b0ebc5: T,
     pub k_9dbf433887: T,
+    pub k_9dd8d79f57: T,
     pub k_9dea713861: T,
+    pub k_9e219ee5cc: T,
+    pub k_9e219fe5cc: T,
+    pub k_9e3c9e1046: T,
     pub k_9e760391cd: T,
     pub k_9eafb99d04: T,
     pub k_9eafbe9d04: T,
     pub k_9ede5fd758: T,
+    pub k_9ee4fb3a23: T,
+    pub k_9ee4fe3a23: T,
     pub k_9ef670b76f: T,
+    pub k_9ef8d0f3d6: T,
+    pub k_9efe8eea3f: T,
+    pub k_9f0f7284b6: T,
+    pub k_9f34b92b01: T,
+    pub k_9f4c7e5be1: T,
     pub k_9f63728639: T,
-    pub k_a017e81c61: T,
+    pub k_9f9b3e5cf2: T,
+    pub k_9fad883c4e: T,
+    pub k_a059391c09: T,
+    pub k_a0940bbd81: T,
+    pub k_a0d7c7325e: T,
+    pub k_a12504dbf8: T,
+    pub k_a1a5d0597f: T,
+    pub k_a1a5e5fee9: T,
     pub k_a1cea3cd84: T,
+    pub k_a202a909b6: T,
     pub k_a212dff8bd: T,
-    pub k_a21810a9fc: T,
     pub k_a2359fe62d: T,
+    pub k_a24bf3d10b: T,
     pub k_a26c1e41aa: T,
+    pub k_a28f383c37: T,
+    pub k_a29db22f01: T,
+    pub k_a2b0b166cf: T,
+    pub k_a2b847bb21: T,
+    pub k_a2db053f7d: T,
+    pub k_a2f52f790a: T,
+    pub k_a2f530790a: T,
+    pub k_a2fa4cf408: T,
+    pub k_a2fb8d8223: T,
+    pub k_a309f2331c: T,
+    pub k_a30ca48eda: T,
+    pub k_a31f1319fb: T,
+    pub k_a344ea744d: T,
     pub k_a3615b1cec: T,
+    pub k_a3652b37a6: T,
+    pub k_a36f8056d8: T,
+    pub k_a3a34a006f: T,
+    pub k_a3bd8a6a3f: T,
+    pub k_a3decc96cb: T,
+    pub k_a3f51f8265: T,
+    pub k_a3ff2d8f89: T,
+    pub k_a40beeab74: T,
+    pub k_a476e073a0: T,
+    pub k_a4b5e5727a: T,
+    pub k_a4c911503b: T,
+    pub k_a4eb2bcb16: T,
+    pub k_a4eb32cb16: T,
+    pub k_a500a3b0bf: T,
+    pub k_a544fc8b6a: T,
     pub k_a54c2fa192: T,
+    pub k_a54f3bba28: T,
     pub k_a55a52bd5f: T,
+    pub k_a57efde10c: T,
+    pub k_a5938d97f0: T,
+    pub k_a59551a9ec: T,
+    pub k_a59a6a547a: T,
+    pub k_a5d40d350a: T,
+    pub k_a63e287564: T,
+    pub k_a651fc757f: T,
+    pub k_a65dd8ca86: T,
     pub k_a667a3bc01: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
+    pub k_a72c9b3b2c: T,
+    pub k_a75c481c62: T,
+    pub k_a7b6946697: T,
     pub k_a7ea1e8c74: T,
+    pub k_a7f0c15840: T,
+    pub k_a80953e13f: T,
+    pub k_a819444067: T,
     pub k_a81b20b0ea: T,
+    pub k_a858b9beed: T,
+    pub k_a865f0cd66: T,
+    pub k_a865f5cd66: T,
+    pub k_a882e90d13: T,
+    pub k_a883159944: T,
     pub k_a8e4e88fbf: T,
     pub k_a90a3b2457: T,
+    pub k_a9957defa4: T,
+    pub k_a9ad5181a8: T,
+    pub k_a9cb45574e: T,
+    pub k_a9ea892cc9: T,
+    pub k_aa0dd07922: T,
+    pub k_aa3f85393a: T,
+    pub k_aa424611b7: T,
+    pub k_aa424911b7: T,
+    pub k_aa5791fe65: T,
     pub k_aa60778157: T,
+    pub k_aa6afb13ee: T,
+    pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
-    pub k_aaa8d252c1: T,
+    pub k_aa780ad772: T,
+    pub k_aa935793f8: T,
+    pub k_aac43bd94f: T,
     pub k_aac76134ae: T,
+    pub k_ab14868754: T,
+    pub k_ab294a0c35: T,
+    pub k_ab430e6b6b: T,
+    pub k_ab4976a7c4: T,
+    pub k_ab60cfeb1f: T,
     pub k_ab790062cf: T,
+    pub k_ab7970653b: T,
+    pub k_ab7977653b: T,
+    pub k_aba31e26d0: T,
+    pub k_aba8daf191: T,
     pub k_abcb06e416: T,
+    pub k_abcf464843: T,
+    pub k_abe51055e5: T,
+    pub k_ac0a451158: T,
+    pub k_ac1e7cb866: T,
+    pub k_ac1e7db866: T,
+    pub k_ac2f72ebed: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
+    pub k_acc842125c: T,
+    pub k_ad17d30c7e: T,
+    pub k_ad2f047c1d: T,
+    pub k_ad2f722e04: T,
+    pub k_ad429b9079: T,
     pub k_ad58bc26e6: T,
+    pub k_ad6426c1a2: T,
     pub k_ad80eddc1c: T,
-    pub k_ad84c5084b: T,
+    pub k_ad8558dcf3: T,
     pub k_ada9c26f93: T,
+    pub k_adb7d457ce: T,
+    pub k_adc8cf0794: T,
+    pub k_adc8d00794: T,
     pub k_ae0f881cf2: T,
+    pub k_ae13c8e49f: T,
+    pub k_ae4a09c340: T,
+    pub k_ae6a82fd63: T,
+    pub k_ae84804ede: T,
+    pub k_aeb716359b: T,
     pub k_aeca1de599: T,
+    pub k_aeda0001a8: T,
+    pub k_af0fabf35a: T,
+    pub k_af314f9152: T,
+    pub k_af3e07f479: T,
+    pub k_af4159f853: T,
+    pub k_af56822859: T,
+    pub k_af56872859: T,
+    pub k_af62244adf: T,
+    pub k_af6aca5771: T,
+    pub k_af81cad6bf: T,
+    pub k_afb337c838: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
     pub k_aff469f90d: T,
+    pub k_b035ce70bd: T,
+    pub k_b05592f1bf: T,
     pub k_b070ea2527: T,
+    pub k_b08b8d95c8: T,
+    pub k_b0a3d612cb: T,
+    pub k_b0a6a2b435: T,
+    pub k_b0c0c37cc4: T,
+    pub k_b118d79969: T,
+    pub k_b14340b226: T,
+    pub k_b14b717b67: T,
+    pub k_b14b787b67: T,
     pub k_b15b82f186: T,
-    pub k_b1e5787113: T,
+    pub k_b1769ca6b3: T,
+    pub k_b1a4f32f63: T,
+    pub k_b1cd4638a8: T,
+    pub k_b1d0cc41bb: T,
     pub k_b1f52362d2: T,
     pub k_b202f7e11f: T,
+    pub k_b21551d3d8: T,
     pub k_b25c199109: T,
+    pub k_b27be09434: T,
     pub k_b284f9b4f6: T,
     pub k_b2a0e46813: T,
+    pub k_b2da3ae6e5: T,
+    pub k_b2ecc0542e: T,
+    pub k_b2fc8eb1c2: T,
+    pub k_b2fed9c954: T,
+    pub k_b3018ebd1e: T,
+    pub k_b33f61c544: T,
+    pub k_b33f62c544: T,
     pub k_b344b0f64c: T,
     pub k_b350d18af7: T,
+    pub k_b3533419b2: T,
+    pub k_b3939803c5: T,
+    pub k_b394c30367: T,
+    pub k_b3b522e768: T,
     pub k_b3bb02e25b: T,
+    pub k_b3c33b4719: T,
     pub k_b3dff248c8: T,
+    pub k_b4005776e8: T,
+    pub k_b44784086f: T,
+    pub k_b477aa98a0: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
+    pub k_b4eb5caedf: T,
+    pub k_b4f37a817e: T,
+    pub k_b5031b94b5: T,
     pub k_b50a769d57: T,
+    pub k_b5212707a8: T,
+    pub k_b5621741bc: T,
+    pub k_b57059a22e: T,
+    pub k_b5789f5119: T,
+    pub k_b58274e53c: T,
+    pub k_b5de607c06: T,
+    pub k_b5de657c06: T,
     pub k_b5e64f0697: T,
+    pub k_b5f9776518: T,
+    pub k_b61d7d3538: T,
+    pub k_b625d10437: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b6d0dcbf00: T,
     pub k_b6d0e1bf00: T,
     pub k_b6e7dadfec: T,
+    pub k_b6ec00af4a: T,
+    pub k_b6fe006277: T,
+    pub k_b6fe076277: T,
+    pub k_b70479e83a: T,
+    pub k_b741a52463: T,
     pub k_b7640b19ed: T,
     pub k_b7640c19ed: T,
     pub k_b76498165a: T,
@@ -1054,168 +2386,674 @@ pub struct Prepared<T> {
     pub k_b77bd5c1ad: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
+    pub k_b7c8a45fb1: T,
+    pub k_b7f07e0795: T,
+    pub k_b82f97846f: T,
     pub k_b84af4aba8: T,
+    pub k_b84c4c09d1: T,
+    pub k_b857e3ab1b: T,
+    pub k_b858d6177d: T,
     pub k_b878527f91: T,
+    pub k_b8b135a592: T,
+    pub k_b911a908f2: T,
+    pub k_b9201926cc: T,
     pub k_b93afd5c2c: T,
+    pub k_b94b4a7120: T,
     pub k_b9a8fc355c: T,
+    pub k_b9c39c1b47: T,
+    pub k_b9ce2af0b6: T,
+    pub k_b9d8adaac8: T,
+    pub k_b9e6c50ce9: T,
     pub k_b9f6876817: T,
+    pub k_ba0979ae78: T,
+    pub k_ba1d8bbcc9: T,
+    pub k_ba234264db: T,
+    pub k_ba56a25ebd: T,
+    pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
     pub k_ba76185ddc: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bac6caf386: T,
-    pub k_bade0fc1f7: T,
+    pub k_bbd1a1bfcc: T,
+    pub k_bbdc2dd756: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
+    pub k_bc1a008d48: T,
     pub k_bc29563ea3: T,
+    pub k_bc461886ba: T,
+    pub k_bc461986ba: T,
+    pub k_bc8252beea: T,
+    pub k_bc999acd42: T,
+    pub k_bcbcb8dbe1: T,
+    pub k_bcf7bc5820: T,
+    pub k_bcf9b8f7f0: T,
+    pub k_bd0efbcf93: T,
+    pub k_bd12b4ef44: T,
+    pub k_bd166a81f9: T,
     pub k_bd17017390: T,
+    pub k_bd270804e8: T,
+    pub k_bd270904e8: T,
+    pub k_bd3fec9447: T,
     pub k_bd49000970: T,
+    pub k_bd50b31916: T,
     pub k_bd53f8bd2c: T,
+    pub k_bd7695a100: T,
+    pub k_bd8d333784: T,
+    pub k_bda7e391fd: T,
+    pub k_bdbade3259: T,
+    pub k_bdd509cf08: T,
+    pub k_bddd151388: T,
     pub k_bdfd1a87fa: T,
-    pub k_bdfe006fad: T,
+    pub k_be29e08301: T,
+    pub k_be2e799bfc: T,
+    pub k_be33c227a8: T,
+    pub k_be3bf107be: T,
+    pub k_be423dce0a: T,
     pub k_be5f4cf5cf: T,
+    pub k_be6e527083: T,
+    pub k_be88c0a73c: T,
     pub k_bea5afea2a: T,
+    pub k_beb1f3b439: T,
+    pub k_beb9af18ed: T,
+    pub k_bed8831e1b: T,
+    pub k_bf32bd6b4f: T,
     pub k_bf3ecbe881: T,
+    pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
+    pub k_bf6e2368cd: T,
+    pub k_bf6e2468cd: T,
+    pub k_bf6f5e0e10: T,
+    pub k_bfcc80a37c: T,
+    pub k_bfccfa65a9: T,
+    pub k_c00c21955f: T,
+    pub k_c00c24955f: T,
     pub k_c00d7fa1d2: T,
+    pub k_c014cf64cd: T,
+    pub k_c021472688: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
+    pub k_c081cb104f: T,
     pub k_c087e6ff48: T,
+    pub k_c0957c63aa: T,
+    pub k_c0958163aa: T,
+    pub k_c0a371a396: T,
+    pub k_c0a95a4c88: T,
     pub k_c0d12ba986: T,
+    pub k_c0e0e914ce: T,
+    pub k_c0e2d36f33: T,
+    pub k_c126a21d62: T,
+    pub k_c126e08d97: T,
+    pub k_c140fcf2a3: T,
+    pub k_c161170bfe: T,
     pub k_c180c247f8: T,
-    pub k_c1a62c8041: T,
+    pub k_c19cd6e352: T,
     pub k_c1ba39a735: T,
+    pub k_c1be1e3a4f: T,
+    pub k_c1c3c18969: T,
+    pub k_c1d139ebd1: T,
+    pub k_c1d3a97da1: T,
+    pub k_c1e1cf37fd: T,
+    pub k_c1e1d137fd: T,
+    pub k_c1e1d237fd: T,
     pub k_c21836681c: T,
+    pub k_c2274b5017: T,
+    pub k_c24c7e89ef: T,
+    pub k_c25849ed45: T,
+    pub k_c25d2f0847: T,
     pub k_c279245b1f: T,
     pub k_c28026a904: T,
+    pub k_c282a963e5: T,
     pub k_c2980bc565: T,
+    pub k_c2a50e8fae: T,
     pub k_c2a9491ce2: T,
+    pub k_c2bc89e0aa: T,
     pub k_c2d545eae4: T,
+    pub k_c2ea205e73: T,
+    pub k_c331f84920: T,
     pub k_c387419dc6: T,
-    pub k_c48cba35e5: T,
+    pub k_c42230ca58: T,
+    pub k_c427c54f13: T,
+    pub k_c431804016: T,
+    pub k_c43b670236: T,
+    pub k_c43f863186: T,
+    pub k_c44367a91b: T,
+    pub k_c44fe5b8d4: T,
+    pub k_c45d23974b: T,
+    pub k_c47c2b563a: T,
     pub k_c4e21f1295: T,
-    pub k_c501dc902e: T,
+    pub k_c4f911e7ba: T,
     pub k_c51d14f6dd: T,
+    pub k_c532b9346b: T,
+    pub k_c548c2e50c: T,
+    pub k_c56806b750: T,
+    pub k_c5a4c8ac92: T,
+    pub k_c62911f242: T,
+    pub k_c63a606394: T,
+    pub k_c65e243e6d: T,
+    pub k_c660deeb5c: T,
     pub k_c69049e39d: T,
     pub k_c69f099633: T,
+    pub k_c6a2992f63: T,
     pub k_c6b0ca882d: T,
     pub k_c6c25611f1: T,
     pub k_c6d3e8fb59: T,
+    pub k_c6df4f8f74: T,
+    pub k_c6ec790657: T,
+    pub k_c6f57cf6f8: T,
     pub k_c7085b9f76: T,
+    pub k_c71ccc2d3c: T,
+    pub k_c72a901a35: T,
+    pub k_c72f67dd97: T,
+    pub k_c732a9e46b: T,
+    pub k_c7762f04f6: T,
+    pub k_c7763604f6: T,
+    pub k_c790f5df64: T,
+    pub k_c7da0162eb: T,
+    pub k_c7f953a423: T,
+    pub k_c82c5f8e51: T,
+    pub k_c83a573deb: T,
+    pub k_c83a583deb: T,
+    pub k_c83e02c913: T,
     pub k_c861257805: T,
     pub k_c864c5bdd1: T,
+    pub k_c8fdae96ab: T,
     pub k_c96edd14e0: T,
+    pub k_c977c8052f: T,
+    pub k_c9818de63b: T,
+    pub k_c981b1acdf: T,
+    pub k_c9a52b37b2: T,
+    pub k_c9e4418fde: T,
+    pub k_c9e7d2f2f3: T,
+    pub k_ca23e955af: T,
+    pub k_ca4d613a4b: T,
     pub k_ca4ef266d6: T,
+    pub k_ca68ec3f3e: T,
+    pub k_ca8b00e2bd: T,
+    pub k_caa6095e52: T,
+    pub k_cae9707f31: T,
+    pub k_cb2498d717: T,
+    pub k_cb3456fa37: T,
+    pub k_cb34594d43: T,
+    pub k_cb34604d43: T,
+    pub k_cb3bf594ea: T,
+    pub k_cb40d305a8: T,
+    pub k_cb486d6210: T,
+    pub k_cb5e0206f7: T,
+    pub k_cb5e0306f7: T,
+    pub k_cb733d7d20: T,
     pub k_cb77e50c3a: T,
+    pub k_cb914c31b3: T,
+    pub k_cb949734d6: T,
+    pub k_cbed83091f: T,
+    pub k_cc07ce4e27: T,
+    pub k_cc1cfa5aee: T,
+    pub k_cc1efae432: T,
+    pub k_cc3c3f6582: T,
+    pub k_cc3c426582: T,
+    pub k_cc4adda2a1: T,
     pub k_cc4f31d2b6: T,
+    pub k_cc5a7416c1: T,
+    pub k_cc6275ea65: T,
+    pub k_cc66a13181: T,
+    pub k_cc79d7b14e: T,
+    pub k_ccd223ca26: T,
     pub k_ccd3d96822: T,
+    pub k_ccdc161cf5: T,
+    pub k_cce0b22ed8: T,
+    pub k_cd00ac04dc: T,
+    pub k_cd0d81a1ea: T,
+    pub k_cd32288ce2: T,
+    pub k_cd5d4d8c7a: T,
+    pub k_cd649e1d19: T,
+    pub k_cd67c672d8: T,
+    pub k_cd8817be5e: T,
     pub k_cd8f8fb91c: T,
+    pub k_cd9a9566d6: T,
     pub k_cdabd7030d: T,
-    pub k_cdfe328a29: T,
+    pub k_cdc1970e08: T,
+    pub k_cdc582cd45: T,
+    pub k_cdf34a7588: T,
+    pub k_ce01f6ceae: T,
     pub k_ce14e2a217: T,
+    pub k_ce2e030122: T,
     pub k_ce3e22bf59: T,
+    pub k_ce4a4f0086: T,
+    pub k_ce5c222995: T,
+    pub k_ce9fe6f1a0: T,
+    pub k_ced685bf52: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
     pub k_cf1a7206bc: T,
+    pub k_cf2862ad59: T,
+    pub k_cf4feac765: T,
     pub k_cf8edf42e4: T,
+    pub k_cfa2dd89f9: T,
+    pub k_cfb6379493: T,
+    pub k_cfd9b09b92: T,
     pub k_cff575443a: T,
+    pub k_d04683336b: T,
+    pub k_d0b2493983: T,
+    pub k_d0c6da59bf: T,
+    pub k_d0d5c99410: T,
+    pub k_d0e9f92459: T,
+    pub k_d0ee29b348: T,
+    pub k_d0f50feb5d: T,
+    pub k_d101954a8a: T,
+    pub k_d163bf99ba: T,
+    pub k_d1b39a560e: T,
+    pub k_d1c27f0282: T,
+    pub k_d1e155618f: T,
+    pub k_d1ed0a2b6a: T,
+    pub k_d2179397a1: T,
+    pub k_d22d0bf9ef: T,
     pub k_d22e313add: T,
+    pub k_d24480db43: T,
+    pub k_d26d899153: T,
     pub k_d276797b97: T,
+    pub k_d2864a8dc0: T,
+    pub k_d288527815: T,
+    pub k_d2933c1fe1: T,
+    pub k_d2cbba1fe4: T,
     pub k_d2cfab1501: T,
+    pub k_d2db3fe0f2: T,
+    pub k_d357e34cbf: T,
+    pub k_d369aea374: T,
+    pub k_d38371205f: T,
+    pub k_d395e8e459: T,
+    pub k_d3a41963e0: T,
+    pub k_d3b2561438: T,
+    pub k_d3d89a316a: T,
+    pub k_d3df16d6af: T,
     pub k_d41ca6e27e: T,
+    pub k_d424025e9b: T,
     pub k_d4a8e848be: T,
     pub k_d4ac2ac62e: T,
     pub k_d4ba4f1c86: T,
+    pub k_d4d6b66705: T,
     pub k_d4d8ab42e0: T,
+    pub k_d4d9ba9299: T,
+    pub k_d4e8d5f242: T,
+    pub k_d4e8d8f242: T,
+    pub k_d50e03bc66: T,
+    pub k_d51859db22: T,
+    pub k_d53285e119: T,
+    pub k_d552f38d08: T,
+    pub k_d570195e72: T,
+    pub k_d57859f14e: T,
+    pub k_d586485c86: T,
+    pub k_d5a7b45c0b: T,
+    pub k_d5ec1792b9: T,
+    pub k_d5f6a91a70: T,
+    pub k_d6177b1277: T,
+    pub k_d6300533bd: T,
+    pub k_d676156c0b: T,
+    pub k_d6a7853a78: T,
     pub k_d6c3e8bdf7: T,
+    pub k_d6e79dcf08: T,
+    pub k_d71e211644: T,
+    pub k_d740fc56c6: T,
+    pub k_d74bbe3c68: T,
+    pub k_d7a19167bf: T,
+    pub k_d7a7154e48: T,
+    pub k_d7aa649f92: T,
+    pub k_d7aa659f92: T,
+    pub k_d7df7353a9: T,
+    pub k_d7df7653a9: T,
+    pub k_d80844bf63: T,
+    pub k_d80845bf63: T,
+    pub k_d83c1062c1: T,
+    pub k_d8424b6c48: T,
+    pub k_d852aad041: T,
+    pub k_d8afea4bf0: T,
     pub k_d8b05b021c: T,
+    pub k_d8d1ddaf3c: T,
+    pub k_d8e8c2bc47: T,
+    pub k_d8f0e42824: T,
+    pub k_d91bcf94ed: T,
     pub k_d9383e194c: T,
+    pub k_d95febe5ad: T,
+    pub k_d97170112b: T,
     pub k_d977a7d022: T,
+    pub k_d9e0d272e9: T,
+    pub k_d9eb3327ea: T,
+    pub k_da2196dc10: T,
+    pub k_da3c2518dc: T,
+    pub k_da44beeaa2: T,
+    pub k_dab9208fce: T,
+    pub k_dae44599b9: T,
+    pub k_daf9189521: T,
     pub k_db2075f090: T,
+    pub k_db364cc026: T,
+    pub k_db7b3e3ba7: T,
+    pub k_db7f6af870: T,
+    pub k_db899e5bcf: T,
     pub k_dc00b01819: T,
     pub k_dc298ede61: T,
+    pub k_dc385568ff: T,
+    pub k_dc386dc513: T,
+    pub k_dc3c867c4c: T,
+    pub k_dc3d909de6: T,
+    pub k_dc5cbad81f: T,
+    pub k_dc62cc4f94: T,
+    pub k_dc62cd4f94: T,
+    pub k_dcb1e688bf: T,
+    pub k_dcc976a6de: T,
+    pub k_dccc83ccbd: T,
+    pub k_dce5944898: T,
+    pub k_dd27d4a3e5: T,
+    pub k_dd33d4fa3d: T,
+    pub k_dd481bc6d2: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
+    pub k_dd80ce1297: T,
+    pub k_dd9c545c97: T,
+    pub k_dd9d8b9d20: T,
+    pub k_ddaf6b314a: T,
+    pub k_dea334e33e: T,
+    pub k_deb1e60583: T,
+    pub k_deb1e90583: T,
+    pub k_deb73568ea: T,
+    pub k_deb73a68ea: T,
+    pub k_dec4c7a86d: T,
     pub k_ded7b97cae: T,
-    pub k_df665f04f2: T,
+    pub k_df0b4e56dc: T,
+    pub k_df49d426b2: T,
+    pub k_df65dd6e54: T,
     pub k_dfa22d0317: T,
     pub k_dfaa7a06f6: T,
+    pub k_dfb2632624: T,
+    pub k_dfd12881d9: T,
+    pub k_dff1810f53: T,
+    pub k_e0079c992d: T,
     pub k_e008fdf413: T,
+    pub k_e0bf581901: T,
+    pub k_e0dd15f323: T,
+    pub k_e1125e5175: T,
+    pub k_e138d48de0: T,
+    pub k_e140668402: T,
+    pub k_e166a2fc2b: T,
+    pub k_e1763dca8a: T,
+    pub k_e1b4115480: T,
+    pub k_e1bdb48d79: T,
     pub k_e1bf62cdb8: T,
-    pub k_e1e18837db: T,
     pub k_e20935f056: T,
+    pub k_e2426eaa24: T,
+    pub k_e24fb06071: T,
+    pub k_e2608c774d: T,
+    pub k_e283b1b900: T,
+    pub k_e2906ace47: T,
     pub k_e29de2d0a8: T,
+    pub k_e2a0ee456a: T,
+    pub k_e2b688e85f: T,
     pub k_e2c7ca14ee: T,
+    pub k_e2df9f5156: T,
+    pub k_e303dce52c: T,
+    pub k_e30e3699dd: T,
+    pub k_e31b57363f: T,
+    pub k_e32c75d357: T,
+    pub k_e330be218f: T,
+    pub k_e33915b3b4: T,
+    pub k_e339e0baa8: T,
+    pub k_e339e1baa8: T,
+    pub k_e35a0f59cc: T,
+    pub k_e379a5974d: T,
+    pub k_e386beea4d: T,
+    pub k_e38b61a01e: T,
+    pub k_e38f303506: T,
     pub k_e3abd5b0d7: T,
     pub k_e3d160843c: T,
     pub k_e3d163843c: T,
+    pub k_e3d4560fb4: T,
+    pub k_e3eed316fa: T,
+    pub k_e408dc9d59: T,
     pub k_e40900c3e7: T,
     pub k_e42e30d656: T,
     pub k_e43f6f6e50: T,
+    pub k_e44513955c: T,
+    pub k_e446bed51d: T,
+    pub k_e453840888: T,
+    pub k_e45bf1d8ab: T,
+    pub k_e4603299e2: T,
+    pub k_e476be9011: T,
+    pub k_e4a0171872: T,
     pub k_e4c7ca6ad2: T,
-    pub k_e4d790cb34: T,
+    pub k_e4d556fcf9: T,
     pub k_e4e2b0e837: T,
+    pub k_e4f0648dc7: T,
+    pub k_e508d8a242: T,
+    pub k_e545703fc9: T,
+    pub k_e58701af95: T,
+    pub k_e5bee10670: T,
+    pub k_e5c8c2988d: T,
+    pub k_e5dccff5ab: T,
     pub k_e5eb0af87c: T,
+    pub k_e5feaeeaca: T,
     pub k_e62889e57c: T,
+    pub k_e63a7756ee: T,
     pub k_e63c9d814c: T,
+    pub k_e660b975aa: T,
+    pub k_e67781c9a7: T,
+    pub k_e6905b98f7: T,
+    pub k_e6d097d319: T,
     pub k_e6dbc866f6: T,
     pub k_e6de8be0db: T,
+    pub k_e6fdc902ee: T,
+    pub k_e73df69bca: T,
     pub k_e748e630f6: T,
+    pub k_e7a66c54e1: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
+    pub k_e7d62a6cf3: T,
+    pub k_e7dfc40726: T,
+    pub k_e7f40bd470: T,
+    pub k_e80e5fa598: T,
+    pub k_e884b2daf9: T,
+    pub k_e8adafc70a: T,
+    pub k_e91bccc471: T,
+    pub k_e94f56549f: T,
+    pub k_e97ab564ec: T,
+    pub k_e9bbf633d0: T,
+    pub k_e9c22e5aff: T,
+    pub k_e9c933af67: T,
+    pub k_e9e77ca19f: T,
+    pub k_ea2626b44b: T,
     pub k_ea45958062: T,
-    pub k_ea6551cb9d: T,
     pub k_ea7379b339: T,
+    pub k_ea80a59228: T,
+    pub k_eaa8786209: T,
+    pub k_eab03e89c5: T,
+    pub k_eab03f89c5: T,
     pub k_eab0b97970: T,
+    pub k_eacfc2738a: T,
+    pub k_eb9305c829: T,
+    pub k_eba0208398: T,
     pub k_ebc20cb9eb: T,
     pub k_ebd5db744d: T,
     pub k_ebe1acacfa: T,
+    pub k_ec1705d039: T,
+    pub k_ec1be793cd: T,
     pub k_ec3b1cb028: T,
+    pub k_ec3b809b60: T,
     pub k_ec4f0a3eca: T,
+    pub k_ec72075ab6: T,
+    pub k_ec74b136a5: T,
+    pub k_ec8601cdfa: T,
+    pub k_ecbcc6884d: T,
     pub k_ecd77f1e09: T,
+    pub k_ecf9208f83: T,
     pub k_ed0984a74e: T,
+    pub k_ed17c00778: T,
+    pub k_ed3426c91d: T,
+    pub k_ed65c645eb: T,
+    pub k_ed6712da94: T,
+    pub k_ed7f2b37fb: T,
     pub k_ed858bf8ac: T,
+    pub k_ed88b83d99: T,
+    pub k_ed932b081a: T,
+    pub k_edc9a314b2: T,
     pub k_edff65351f: T,
+    pub k_ee1c099e89: T,
     pub k_ee5f802e8b: T,
+    pub k_ee621a7f93: T,
+    pub k_eeaabe681d: T,
     pub k_eeb39407cd: T,
+    pub k_eebf6a37e6: T,
     pub k_eeed68a406: T,
+    pub k_ef0ef0cad8: T,
     pub k_ef3a37b3f5: T,
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
+    pub k_ef84e6b680: T,
+    pub k_ef90237ced: T,
     pub k_ef96fb666f: T,
+    pub k_efa004798a: T,
+    pub k_f012f97c48: T,
+    pub k_f02511b46a: T,
+    pub k_f025c14170: T,
+    pub k_f025c84170: T,
+    pub k_f03d900466: T,
     pub k_f05ee748f2: T,
-    pub k_f0c4a7fead: T,
-    pub k_f1ac886e17: T,
+    pub k_f06c0e2337: T,
+    pub k_f0c1eba77f: T,
+    pub k_f0cb11ec58: T,
+    pub k_f0d2b85be1: T,
+    pub k_f0d8299a92: T,
+    pub k_f0ec9c1c57: T,
+    pub k_f1334615f7: T,
+    pub k_f163d2ea91: T,
     pub k_f1bf398ecd: T,
+    pub k_f1cd1bdf1e: T,
     pub k_f1ddaf6670: T,
+    pub k_f1e7febc43: T,
+    pub k_f21b7cc79c: T,
     pub k_f21c74fcf0: T,
+    pub k_f22dcca0a3: T,
+    pub k_f24572edfa: T,
+    pub k_f256e709e3: T,
+    pub k_f29ef41453: T,
+    pub k_f2accf0b2a: T,
+    pub k_f2d5fb9113: T,
+    pub k_f2ded64376: T,
+    pub k_f32fac1cbe: T,
+    pub k_f3490587d4: T,
+    pub k_f39f1d2b94: T,
+    pub k_f3a75ed9ea: T,
+    pub k_f3aa530bae: T,
     pub k_f3b11d9553: T,
     pub k_f41070ea3a: T,
+    pub k_f43fc76890: T,
+    pub k_f452d84cc4: T,
     pub k_f45f27a751: T,
+    pub k_f462dc8db5: T,
+    pub k_f4789d183d: T,
+    pub k_f481f16c4c: T,
+    pub k_f48d5cbf71: T,
+    pub k_f4d9b47510: T,
+    pub k_f51b9fc17d: T,
+    pub k_f52e0ab92d: T,
+    pub k_f5501562dc: T,
+    pub k_f5b4fc9703: T,
+    pub k_f5b5019703: T,
+    pub k_f5beb7a170: T,
+    pub k_f5f82dd17b: T,
+    pub k_f615dd67d4: T,
+    pub k_f691c09c70: T,
+    pub k_f69c05683b: T,
+    pub k_f6acb112eb: T,
+    pub k_f6fadc8113: T,
+    pub k_f704acaae4: T,
+    pub k_f70e3de31a: T,
+    pub k_f71871217d: T,
+    pub k_f72814c9b8: T,
+    pub k_f759ba06a1: T,
+    pub k_f75c08eecb: T,
+    pub k_f76d65527f: T,
+    pub k_f775dfb9f5: T,
     pub k_f784cfb1a4: T,
     pub k_f7c61e6674: T,
+    pub k_f7e0626ca5: T,
+    pub k_f7e7ad268b: T,
+    pub k_f7e7c13d59: T,
     pub k_f7ff0ed6d4: T,
+    pub k_f80ecbd993: T,
+    pub k_f83fd658f4: T,
+    pub k_f85d5bd4c0: T,
     pub k_f8905fc6d4: T,
     pub k_f89060c6d4: T,
     pub k_f8ca88d342: T,
     pub k_f8cf2ba40c: T,
-    pub k_f928a51be3: T,
+    pub k_f8ee6a3ca6: T,
+    pub k_f8ee6b3ca6: T,
+    pub k_f9445c85c9: T,
+    pub k_f95b2a3a96: T,
+    pub k_f9755d8bf9: T,
+    pub k_f9907e9651: T,
+    pub k_f991329d4c: T,
+    pub k_f991a64ad5: T,
+    pub k_f994c7e8ab: T,
+    pub k_f99af24148: T,
+    pub k_f9d7c0f3e0: T,
     pub k_f9d9faa03c: T,
+    pub k_f9f086f221: T,
     pub k_fa2a64c523: T,
     pub k_fa2a67c523: T,
+    pub k_fa2f8fc506: T,
+    pub k_fa5a40e4c3: T,
+    pub k_fa64295840: T,
+    pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
     pub k_fa8c33ea3d: T,
+    pub k_fa9cfebb16: T,
+    pub k_faa54098a7: T,
+    pub k_fab6348500: T,
     pub k_fb03f3b7f6: T,
     pub k_fb15aba7bf: T,
+    pub k_fb1e14e2db: T,
     pub k_fb42f8e13a: T,
+    pub k_fb51c6c610: T,
+    pub k_fb91d3a513: T,
+    pub k_fb92e67597: T,
+    pub k_fbb6390319: T,
+    pub k_fbc055063c: T,
+    pub k_fbc8c1a092: T,
+    pub k_fbcc1c0f32: T,
     pub k_fbef89d92a: T,
+    pub k_fc01e1d6d4: T,
+    pub k_fc6773776b: T,
+    pub k_fc6ad19de7: T,
+    pub k_fc75089655: T,
+    pub k_fcdc284585: T,
     pub k_fce9a3caf5: T,
     pub k_fd2d014617: T,
+    pub k_fd412c4015: T,
+    pub k_fd41334015: T,
+    pub k_fd84ac5df1: T,
     pub k_fd97c65bf5: T,
+    pub k_fdb1f61933: T,
     pub k_fdc53046ce: T,
+    pub k_fdcbffc915: T,
+    pub k_fddf88ba2f: T,
+    pub k_fe04a8f195: T,
+    pub k_fe195047fb: T,
+    pub k_fe195547fb: T,
+    pub k_fe2835b6d6: T,
+    pub k_fe28700303: T,
+    pub k_fe4d9b69f3: T,
+    pub k_fe52e33fb0: T,
+    pub k_fe7d219df6: T,
+    pub k_febcb53f18: T,
+    pub k_fecb119054: T,
     pub k_fef00d7018: T,
     pub k_ff2909e3f6: T,
+    pub k_ff30221d12: T,
+    pub k_ff950adfe3: T,
+    pub k_ff9e007648: T,
+    pub k_ffc2a30240: T,
+    pub k_ffddcea2f1: T,
+    pub k_fff80ac497: T,
+    pub k_fffb1deb41: T,
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.
@@ -1249,188 +3087,3684 @@ impl<T: Real> Prepared<T> {
         let girder_damping = p[26];
         let ramp_damping = p[27];
         let riding_mass = p[28];
+        let h_1fe9c8964e = -(rocket_mass);
+        let k_5f7e8bc761 = h_1fe9c8964e;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_bb9fa26f7c = ramp_length * ramp_length;
+        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_e50bf6c17f = h_139461169d * ramp_support;
+        let h_ccb440cb18 = h_77c8e3be9f + h_e50bf6c17f;
+        let h_46a97a4668 = h_bb9fa26f7c + h_ccb440cb18;
+        let h_8446ce24de = h_46a97a4668.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_e1ac83d9e3 = T::c(2.0) * h_50ff316469;
-        let k_435fa33984 = h_e1ac83d9e3;
+        let h_6aa64b5f4a = h_8446ce24de * h_9ffefc4aa0;
+        let h_dcab1e5d67 = h_23c00a2b54 + h_6aa64b5f4a;
+        let h_e86060a0da = T::c(-2.0) * h_dcab1e5d67;
+        let k_6a325ff932 = h_e86060a0da;
+        let h_01f6ef0f22 = k_5f7e8bc761 * k_6a325ff932;
+        let k_5aaf9be3ef = h_1fe9c8964e;
+        let h_0a189be19c = T::c(0.0) * k_5aaf9be3ef;
+        let k_dbfe47e711 = h_1fe9c8964e;
+        let h_0ddc44d2fd = k_6a325ff932 * k_dbfe47e711;
+        let h_cbbe44997f = T::c(2.0) * h_9ffefc4aa0;
+        let h_6d10f20001 = h_6a512a8187 * h_cbbe44997f;
+        let k_435fa33984 = h_6d10f20001;
+        let k_affbb91de4 = h_1fe9c8964e;
+        let h_0f0f88ee2f = k_435fa33984 * k_affbb91de4;
+        let k_7bacfed138 = h_1fe9c8964e;
+        let h_1275f42c97 = k_435fa33984 * k_7bacfed138;
+        let k_9a91ee0000 = h_1fe9c8964e;
+        let h_2ee8a1fd89 = k_435fa33984 * k_9a91ee0000;
+        let k_512f03ca7c = h_1fe9c8964e;
+        let h_3369046376 = k_435fa33984 * k_512f03ca7c;
+        let k_591ac7f52e = h_1fe9c8964e;
+        let h_35e0007cb8 = k_435fa33984 * k_591ac7f52e;
+        let h_11e022e735 = friction * rocket_mass;
+        let h_ed4a788427 = -(gravity);
+        let h_c57e2a933e = h_11e022e735 * h_ed4a788427;
+        let k_477784777e = h_c57e2a933e;
+        let h_35eee45934 = k_435fa33984 * k_477784777e;
+        let k_d89a560e09 = h_1fe9c8964e;
+        let h_3de501d167 = k_435fa33984 * k_d89a560e09;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_f8cda963ac = h_8848f41800 * h_cbbe44997f;
+        let k_57c56a38a2 = h_f8cda963ac;
+        let k_643b3a7a77 = h_1fe9c8964e;
+        let h_4180c80eed = k_57c56a38a2 * k_643b3a7a77;
         let h_bcaa8d1793 = gravity * rocket_mass;
         let h_e440db9e8a = friction * h_bcaa8d1793;
         let k_c682c7e7d8 = h_e440db9e8a;
         let h_4658648d10 = k_435fa33984 * k_c682c7e7d8;
-        let k_0bb92f4456 = h_e440db9e8a;
-        let h_53c0659e66 = k_0bb92f4456 * k_435fa33984;
-        let h_1fe9c8964e = -(rocket_mass);
-        let k_03018a760d = h_1fe9c8964e;
-        let h_8591743bc3 = k_03018a760d * k_435fa33984;
+        let k_bc977770f4 = rocket_mass;
+        let h_5b3cc9a21c = k_57c56a38a2 * k_bc977770f4;
+        let k_72bfce801d = h_1fe9c8964e;
+        let h_5d794f8f3e = k_57c56a38a2 * k_72bfce801d;
+        let k_2b615467cf = h_1fe9c8964e;
+        let h_609791f9bb = k_2b615467cf * k_6a325ff932;
+        let k_6f62bae0a0 = h_1fe9c8964e;
+        let h_60a03c53f9 = k_435fa33984 * k_6f62bae0a0;
+        let k_6cfaae05c1 = h_1fe9c8964e;
+        let h_65f521642f = k_435fa33984 * k_6cfaae05c1;
+        let k_6f941c6f4c = h_1fe9c8964e;
+        let h_7d41df5a06 = k_435fa33984 * k_6f941c6f4c;
         let k_42a6eb8b78 = h_bcaa8d1793;
         let h_8b0881d439 = k_42a6eb8b78 * k_435fa33984;
+        let k_7a4fd1a7a4 = rocket_mass;
+        let h_93bb5f8564 = k_435fa33984 * k_7a4fd1a7a4;
+        let h_5570603bad = k_435fa33984 * k_435fa33984;
+        let k_369383d67f = h_1fe9c8964e;
+        let h_949e51c7c5 = h_5570603bad * k_369383d67f;
+        let k_bea01259cc = h_1fe9c8964e;
+        let h_9b31dcb631 = k_6a325ff932 * k_bea01259cc;
+        let h_0e81779363 = T::c(-2.0) * rocket_mass;
+        let k_a15d31c1d8 = h_0e81779363;
+        let h_9e6372a7e8 = k_435fa33984 * k_a15d31c1d8;
+        let k_fad4ca977b = h_1fe9c8964e;
+        let h_9e6a3dfc18 = k_57c56a38a2 * k_fad4ca977b;
+        let k_903e1fdd9f = rocket_mass;
+        let h_a2ebe9b05c = k_435fa33984 * k_903e1fdd9f;
+        let k_07ab11085a = h_1fe9c8964e;
+        let h_a4ce078f53 = T::c(0.0) * k_07ab11085a;
+        let k_a0a3083e9d = h_1fe9c8964e;
+        let h_a724b6059b = k_435fa33984 * k_a0a3083e9d;
+        let k_6df68b5eb4 = rocket_mass;
+        let h_affcc40b0e = k_6a325ff932 * k_6df68b5eb4;
+        let k_0755a01802 = h_0e81779363;
+        let h_d8ef036283 = k_0755a01802 * k_435fa33984;
+        let k_11f670867b = h_1fe9c8964e;
+        let h_d921ae034d = T::c(0.0) * k_11f670867b;
+        let k_a22e611e39 = h_0e81779363;
+        let h_de8dd9a707 = k_435fa33984 * k_a22e611e39;
+        let k_744e9bff4e = h_1fe9c8964e;
+        let h_def91b8431 = k_435fa33984 * k_744e9bff4e;
+        let k_87d502f47c = h_0e81779363;
+        let h_e913e56c6b = k_435fa33984 * k_87d502f47c;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let k_80913a648b = h_e440db9e8a;
+        let h_ed7760808b = k_435fa33984 * k_80913a648b;
+        let k_2ccdb88cfe = rocket_mass;
+        let h_ee21e2f6dc = T::c(0.0) * k_2ccdb88cfe;
+        let k_7b01e92d50 = h_1fe9c8964e;
+        let h_f194157f5a = T::c(0.0) * k_7b01e92d50;
+        let k_2d1d91fbcc = h_1fe9c8964e;
+        let h_fc49a76425 = k_2d1d91fbcc * k_57c56a38a2;
+        let k_3d1a72ab55 = h_1fe9c8964e;
+        let h_fcc87be8ac = k_3d1a72ab55 * k_435fa33984;
+        let k_2857926bf0 = h_0e81779363;
+        let h_fdf7bbe19c = k_2857926bf0 * k_435fa33984;
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
-        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
-        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
-        let h_836c65164c = h_fcda51dd62 * ramp_length;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
+        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
+        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
+        let h_a8e782c236 = h_139461169d * h_a34c409534;
+        let h_d79d086cbf = h_a8e782c236 * pivot_z;
+        let h_2889046f33 = h_38d0db9cbd + h_d79d086cbf;
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_f380db3b39 = T::c(0.000925925925925926) * h_b2fb01256c;
+        let h_307831ea1f = h_2889046f33 * h_f380db3b39;
+        let k_000dd5caf5 = h_307831ea1f;
+        let k_00136c2002 = h_0e81779363;
+        let k_00138dbb97 = h_0e81779363;
         let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_eaa9498167 = h_5a58d6506a * h_b04482ee9e;
-        let h_dc56d7a0d4 = T::c(0.16666666666666666) * h_eaa9498167;
-        let h_0ee170c36b = h_836c65164c + h_dc56d7a0d4;
-        let h_bd0cf58eb2 = h_0ee170c36b * ramp_length;
-        let k_00173aa410 = h_bd0cf58eb2;
-        let h_0d65d033a4 = -(h_e440db9e8a);
-        let k_001a32d357 = h_0d65d033a4;
+        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
+        let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
+        let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
+        let h_ab36316764 = h_a69a30e1a3 * ramp_length;
+        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
+        let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
+        let h_a4c113b7e6 = h_17e0a4b661.recip();
+        let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
+        let h_4dd8f1a942 = h_782daa6ceb * h_da1cccaed5;
+        let h_1b203681d0 = T::c(0.016666666666666666) * h_4dd8f1a942;
+        let k_00173aa410 = h_1b203681d0;
+        let k_001bfcc451 = h_1fe9c8964e;
         let k_00478e1803 = h_1fe9c8964e;
+        let k_00ae1df1d9 = h_0e81779363;
+        let h_21e4471d26 = h_ed4a788427 * rocket_mass;
+        let k_00c3399db2 = h_21e4471d26;
+        let k_00f132f3ba = pivot_x;
+        let h_ad72cd9084 = T::c(3.141592653589793) * rocket_mass;
+        let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
+        let h_c02b9b7745 = gravity * h_68e780515a;
+        let k_013d960b9e = h_c02b9b7745;
+        let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
+        let h_128f8d949c = T::c(3.0) * pivot_z;
+        let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
+        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
+        let h_a7932e5189 = -(pivot_z);
+        let h_e61137f962 = h_6116794c7e * h_a7932e5189;
+        let h_a84415d2f9 = h_cb787df1b4 + h_e61137f962;
+        let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
+        let k_014371512a = h_9b5e1a4152;
+        let h_a78c525189 = -(pivot_x);
+        let h_35ac32db74 = h_a78c525189 * rocket_mass;
+        let k_014a4e1fc7 = h_35ac32db74;
         let h_5978a12f0a = T::c(-0.5) * h_e440db9e8a;
         let k_014d36ef04 = h_5978a12f0a;
+        let h_fc69cb6b99 = pivot_z * rocket_mass;
+        let h_e7c0b8a717 = -(h_fc69cb6b99);
+        let k_018cd78560 = h_e7c0b8a717;
+        let k_01ae104cf2 = h_fc69cb6b99;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_01b0ceb9d6 = h_fcc68df7f1;
+        let k_01b780ed42 = h_1fe9c8964e;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
+        let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
+        let k_01d584e21d = h_7b40b2fdf4;
+        let h_586c8d0d60 = h_139461169d * pivot_z;
+        let h_93ec445ea7 = T::c(3.0) * ramp_support;
+        let h_96d2be6318 = h_93ec445ea7 * pivot_z;
+        let h_0f9f6e7f34 = h_586c8d0d60 + h_96d2be6318;
+        let h_178f1a196c = T::c(-0.3333333333333333) * h_b2fb01256c;
+        let h_d0e8e281b8 = h_0f9f6e7f34 * h_178f1a196c;
+        let k_01d6dc1cc0 = h_d0e8e281b8;
+        let k_0200af6105 = h_a78c525189;
+        let k_02465a862a = h_0e81779363;
+        let h_5865910d60 = h_139461169d * pivot_x;
+        let h_96cc426318 = h_93ec445ea7 * pivot_x;
+        let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
+        let h_18acbfeee6 = h_178f1a196c * h_4e1aaf22ac;
+        let k_0265fcda91 = h_18acbfeee6;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
+        let k_026ac83283 = h_cac313a8bc;
+        let h_f32cd54148 = T::c(-2.0) * pivot_z;
+        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
+        let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
+        let h_ee4c9c1646 = h_55eebc20fd + h_9aacbe9dbb;
+        let h_32bbf3d76a = h_178f1a196c * h_ee4c9c1646;
+        let k_027ff798bc = h_32bbf3d76a;
+        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
+        let k_028a8bd8a0 = h_27a43a9d22;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_2ebd96af47 = h_16bb0c2146 * h_77c8e3be9f;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_c657824129 = h_2ebd96af47 * h_7a402b5b5c;
+        let h_bbf761e5ae = T::c(0.3333333333333333) * h_c657824129;
+        let k_029796025e = h_bbf761e5ae;
+        let h_bf42b846d7 = T::c(0.005555555555555556) * h_ad72cd9084;
+        let h_ee12c7eebc = friction * gravity;
+        let h_f9b2bf4a2a = h_bf42b846d7 * h_ee12c7eebc;
+        let k_02a650e3f0 = h_f9b2bf4a2a;
+        let h_30681fcf3b = pivot_x * rocket_mass;
+        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
+        let k_02b6a0abc5 = h_36b281030b;
+        let k_02c61a240f = rocket_mass;
+        let k_02d4ad7410 = rocket_mass;
+        let h_fed14a3e65 = -(ground_stiffness);
+        let k_02e070710e = h_fed14a3e65;
+        let k_02e075710e = h_fed14a3e65;
+        let k_02e9d1006d = h_bf42b846d7;
+        let k_03010329fe = h_30681fcf3b;
+        let k_03164d22fa = h_30681fcf3b;
+        let k_0330bf5cc1 = rocket_mass;
+        let k_0334791b3d = h_21e4471d26;
+        let k_0371ba7764 = h_1fe9c8964e;
+        let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
+        let k_0395389179 = h_9f6c29308b;
+        let h_9f4085c9c1 = T::c(-0.08333333333333333) * h_a4c113b7e6;
+        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
+        let h_f186228abb = h_1fee1cc90a + h_2ad4afc362;
+        let h_520655b169 = h_f186228abb * ramp_length;
+        let h_d861999d06 = h_432148da56 + h_520655b169;
+        let h_bed4702311 = h_9f4085c9c1 * h_d861999d06;
+        let k_039a36de9c = h_bed4702311;
+        let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
+        let k_03aff7b719 = h_14bd3e67c9;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_96151031af = T::c(-2.0) * h_29f88c6087;
+        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let h_f0f557d06a = h_18557eceeb + h_deedda7570;
+        let h_5df63aa54d = h_f0f557d06a * ramp_length;
+        let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
+        let h_388b8be048 = h_5df63aa54d + h_a4f6163f93;
+        let h_dbd8b267f1 = h_388b8be048 * ramp_length;
+        let h_7657c26bfa = h_96151031af + h_dbd8b267f1;
+        let h_11238983c1 = h_7657c26bfa * ramp_length;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_94a098d08c = T::c(2.0) * h_651ec603d0;
+        let h_f830adc5bc = h_11238983c1 + h_94a098d08c;
+        let h_df39e3fd11 = h_3133b7405f * h_f830adc5bc;
+        let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
+        let k_03c1092c73 = h_01921624db;
+        let k_03c84fac75 = h_0e81779363;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
+        let h_64a3138809 = h_1fee1cc90a * pivot_x;
+        let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
+        let h_1a3d66ffaa = carriage_mass * turret_x;
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
+        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
+        let k_03cd25e58a = h_8690316cae;
+        let h_c66ccfd1ff = -(ground_damping);
+        let h_536bd48556 = h_c66ccfd1ff * support_d;
+        let k_03e14ea735 = h_536bd48556;
+        let h_e159fb2b95 = ground_damping * support_a;
+        let k_03e153a735 = h_e159fb2b95;
+        let k_0408e2364e = h_35ac32db74;
+        let k_0428a6bc6d = h_1fe9c8964e;
+        let k_042c8cd5cb = h_1fe9c8964e;
+        let k_043bff5076 = h_c57e2a933e;
+        let k_045e9572d8 = h_a4d1a10909;
+        let k_0463fcf231 = h_1fe9c8964e;
+        let h_ad42af8da6 = gravity * stabilizer_mass;
+        let k_046a533efb = h_ad42af8da6;
+        let h_07988d776a = h_6116794c7e * pivot_z;
+        let h_49694d9b9c = T::c(0.5) * h_07988d776a;
+        let k_046fb40702 = h_49694d9b9c;
+        let h_615397b381 = h_bb9fa26f7c * pivot_x;
+        let h_1232347d75 = T::c(0.5) * h_615397b381;
+        let k_048712cbb0 = h_1232347d75;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_04a6f17120 = h_aa3c533991;
+        let k_04af3252f2 = h_1fe9c8964e;
+        let k_04b0b7c286 = h_1fe9c8964e;
+        let k_04bedb568e = rocket_mass;
+        let k_04cb4e0514 = rocket_mass;
+        let k_04db88089a = h_30681fcf3b;
+        let k_04ec60aa25 = h_0e81779363;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_d2cf5937f4 = h_37c75d0421 * h_ee4c9c1646;
+        let k_04f60f76bf = h_d2cf5937f4;
+        let k_050509afc8 = h_0e81779363;
+        let k_0528dcc528 = h_0e81779363;
+        let k_0541770d8a = h_1fe9c8964e;
+        let k_057262a9c0 = h_7b40b2fdf4;
+        let k_05834a33af = h_0e81779363;
+        let k_058a6f5dd3 = h_0e81779363;
+        let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
+        let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
+        let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
+        let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
+        let h_65b918bc58 = h_6de98724e1 * h_7a402b5b5c;
+        let h_d276f502f9 = h_3d4163b9a1 * h_7a402b5b5c;
+        let h_449fe0041f = h_65b918bc58 + h_d276f502f9;
+        let h_bfdc0abb2d = h_449fe0041f * ramp_length;
+        let h_a0e21f3e67 = h_919ece0dd9 + h_bfdc0abb2d;
+        let h_9a9e4da022 = h_a0e21f3e67 * ramp_length;
+        let h_5e74aa1949 = h_401103964c + h_9a9e4da022;
+        let h_9b2d60f1ed = T::c(-0.016666666666666666) * h_c1578ba6c4;
+        let h_652e9ea77f = h_5e74aa1949 * h_9b2d60f1ed;
+        let k_0599e1829e = h_652e9ea77f;
+        let h_00d6abf96c = T::c(-0.16666666666666666) * h_a4c113b7e6;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_fadb135daf = h_a00776857f * pivot_x;
+        let h_948b808f83 = h_1df1a38cfe + h_fadb135daf;
+        let h_05de17c832 = h_948b808f83 * ramp_length;
+        let h_129669949c = T::c(3.0) * pivot_x;
+        let h_d0a5de9b47 = h_129669949c * h_b04482ee9e;
+        let h_d4a00af49a = h_05de17c832 + h_d0a5de9b47;
+        let h_9c5d099a67 = h_00d6abf96c * h_d4a00af49a;
+        let k_05b47b26c1 = h_9c5d099a67;
+        let k_05f2150dfd = h_fc69cb6b99;
+        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
+        let k_0607320e6c = h_4f6e71a2e4;
+        let k_060ead1f6b = rocket_mass;
+        let k_063ecac384 = h_4f6e71a2e4;
+        let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
+        let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
+        let k_067a317406 = h_aa8d9a0527;
+        let k_068a4faf9e = h_0e81779363;
+        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
+        let k_069f9c4f71 = h_3e90b964c2;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
+        let h_112be32ca4 = h_5176e75a43 * ramp_length;
+        let h_704a8061f0 = T::c(-8.0) * h_b04482ee9e;
+        let h_4ae2d6dc56 = h_112be32ca4 + h_704a8061f0;
+        let h_d75470341c = h_4ae2d6dc56 * ramp_length;
+        let h_65646c56dc = h_96151031af + h_d75470341c;
+        let h_2ae0486255 = h_65646c56dc * ramp_length;
+        let h_c4e2ae665b = T::c(14.0) * h_651ec603d0;
+        let h_3e85734f2d = h_2ae0486255 + h_c4e2ae665b;
+        let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
+        let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
+        let k_06a339b8f7 = h_51d0331a2c;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_69fffc29a2 = T::c(-9.0) * h_5259e7fcd5;
+        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
+        let h_1259ebabd6 = h_7a402b5b5c * h_f4a43e6de7;
+        let h_af693278f2 = h_7a402b5b5c * ramp_support;
+        let h_491d20531d = T::c(-11.0) * h_af693278f2;
+        let h_d32057369c = h_1259ebabd6 + h_491d20531d;
+        let h_806e522a79 = h_d32057369c * ramp_length;
+        let h_4421b3f696 = h_69fffc29a2 + h_806e522a79;
+        let h_951fa099dd = h_4421b3f696 * ramp_length;
+        let h_baadce3333 = h_401103964c + h_951fa099dd;
+        let h_844f0b4991 = h_3133b7405f * h_baadce3333;
+        let h_4f78e992d4 = T::c(-0.016666666666666666) * h_844f0b4991;
+        let k_06aedbb2ab = h_4f78e992d4;
+        let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
+        let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
+        let k_06c38d7605 = h_d4dff94e2b;
+        let k_07014ced3e = h_1fe9c8964e;
+        let k_070b5fa684 = h_e7c0b8a717;
+        let k_071ec94b82 = pivot_z;
+        let k_073c9940a3 = h_bcaa8d1793;
+        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
+        let k_07430d622b = h_7e2b8bbce4;
+        let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
+        let k_076322f28e = h_680523816a;
+        let k_0764e04abb = rocket_mass;
+        let h_f333e14148 = T::c(-2.0) * pivot_x;
+        let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
+        let h_dfa985b171 = h_129669949c * h_9dcd04426b;
+        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_75373af58b = h_5cdbed7605 * h_e816f7b1e2;
+        let k_07b03028b3 = h_75373af58b;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_0398dacfca = h_a09ea164a6 * h_f8cff2ec95;
+        let h_20a30c9fd3 = ramp_damping * ramp_length;
+        let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
+        let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
+        let h_fdee96c543 = T::c(-2.0) * h_3133b7405f * h_61a8278de5;
+        let k_07bb5ce23e = h_fdee96c543;
+        let k_07c5a709e0 = h_32bbf3d76a;
+        let k_07e7673a7c = h_0e81779363;
+        let k_07ed7561b8 = h_aa8d9a0527;
+        let k_07fe6dc695 = h_c57e2a933e;
+        let h_757b781cd7 = support_d * support_d;
+        let h_d20622289d = ground_stiffness * h_757b781cd7;
+        let k_081556eedb = h_d20622289d;
+        let h_77c7027acc = support_a * support_a;
+        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
+        let k_081559eedb = h_5c4b5c867f;
+        let k_081ca9cc95 = h_c57e2a933e;
+        let k_0822e36eb2 = h_5249c27cc6;
+        let k_082784af7a = h_1fe9c8964e;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_9525088a27 = h_178f1a196c * h_41c798b6b4;
+        let k_083236f49a = h_9525088a27;
+        let h_84d50b02fd = T::c(-2.0) * h_77c8e3be9f;
+        let h_f69a86e495 = h_af65d6e2f2 * ramp_length;
+        let h_b593b26161 = h_84d50b02fd + h_f69a86e495;
+        let h_200349e06b = h_b593b26161 * ramp_length;
+        let h_81b7d2c1f5 = T::c(2.0) * h_43138696bd;
+        let h_9c52074097 = h_200349e06b + h_81b7d2c1f5;
+        let h_8ccf245157 = h_9c52074097 * ramp_length;
+        let h_25698bb85c = h_5175444006 + h_8ccf245157;
+        let h_fbaffa06c3 = T::c(0.03333333333333333) * h_c1578ba6c4;
+        let h_4cb51923b9 = h_25698bb85c * h_fbaffa06c3;
+        let k_086ac114e7 = h_4cb51923b9;
+        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
+        let h_6e33a779b9 = T::c(6.0) * ramp_length;
+        let h_fa34e6e334 = T::c(-15.0) * ramp_support;
+        let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
+        let h_afd655d066 = h_1b1dc2265c * ramp_length;
+        let h_6b6d5c5e2a = h_697ee96594 + h_afd655d066;
+        let h_bf9b8d6531 = h_6b6d5c5e2a * h_da1cccaed5;
+        let h_6c27192ff3 = T::c(-0.03333333333333333) * h_bf9b8d6531;
+        let k_086ac414e7 = h_6c27192ff3;
+        let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_a8ce57a91a = h_46faab9065 + h_f4a43e6de7;
+        let h_71adf42749 = h_a8ce57a91a * h_bb9fa26f7c * h_fd98ba20ee;
+        let k_086ac614e7 = h_71adf42749;
+        let h_9924183727 = T::c(4.0) * h_3133b7405f;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
+        let k_088347a968 = h_dbd4cb59a8;
+        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
+        let h_8d66c81180 = h_17e1e99b4e * h_3211f27028;
+        let k_08a740f0d2 = h_8d66c81180;
+        let h_f49a799b3d = h_fed14a3e65 * support_d;
+        let k_08cd940edb = h_f49a799b3d;
+        let h_0b5647693e = ground_stiffness * support_a;
+        let k_08cd970edb = h_0b5647693e;
+        let k_08f185a030 = h_5249c27cc6;
+        let k_090f6ee3e8 = h_e440db9e8a;
+        let h_66fb5c79bb = -(h_bb9fa26f7c);
+        let h_bbf23e6754 = h_66fb5c79bb * h_7a402b5b5c;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
+        let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
+        let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
+        let k_092048bd95 = h_c53a5efe87;
+        let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
+        let h_d6f93ad734 = h_ce7dc3e231 * pivot_z;
+        let h_f90ba8dac0 = h_0cec116157 * h_a4d1a10909;
+        let h_5b91cedd28 = h_d6f93ad734 + h_f90ba8dac0;
+        let h_ee4152ec61 = T::c(0.000462962962962963) * h_17e1e99b4e;
+        let h_f08ec1ecd4 = h_5b91cedd28 * h_ee4152ec61;
+        let k_09234c6c3a = h_f08ec1ecd4;
+        let k_095b4970cd = h_0e81779363;
+        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
+        let k_095d80ee9b = h_aa62610c86;
+        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
+        let k_095d85ee9b = h_3a06a777b5;
+        let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
+        let k_0966fd6450 = h_5b5573dfce;
+        let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
+        let h_e54bb34ce6 = h_0f9f6e7f34 * h_f194c95f93;
+        let k_097d53c0ec = h_e54bb34ce6;
+        let k_0989f38342 = h_14bd3e67c9;
+        let k_09a3036fa0 = h_21e4471d26;
+        let k_09b2710b54 = h_5249c27cc6;
+        let k_09d761f959 = rocket_mass;
+        let k_09fbdbfa54 = h_bcaa8d1793;
+        let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
+        let k_09fbdcfa54 = h_80f4b1769f;
+        let h_63b5eb2c37 = gravity * h_bf42b846d7;
+        let k_09fde0b9b7 = h_63b5eb2c37;
+        let k_09fea8b56d = h_1fe9c8964e;
+        let k_0a18008f52 = h_1fe9c8964e;
+        let k_0a36033322 = h_51d0331a2c;
+        let k_0a56bd32b9 = rocket_mass;
+        let k_0a592c8108 = h_14bd3e67c9;
+        let h_82818e4610 = h_bf42b846d7 * pivot_x;
+        let k_0a5be5937a = h_82818e4610;
+        let k_0a743eb88c = support_d;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
+        let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
+        let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
+        let h_4d7ffe83cc = h_5804fcc1a5 + h_d0a5de9b47;
+        let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
+        let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
+        let k_0aa760376e = h_0f18f7e555;
+        let k_0acf563111 = h_9525088a27;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
+        let h_57ad489c7a = T::c(2.0) * h_edcf68b115;
+        let h_493788f951 = T::c(-8.0) * h_c0a22ca4b2 * ramp_support;
+        let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
+        let h_32f13b11dd = h_493788f951 + h_81a992e89a;
+        let h_c35a5e608a = h_32f13b11dd * ramp_length;
+        let h_6da32f6abb = h_57ad489c7a + h_c35a5e608a;
+        let h_4e2ddbc141 = h_17e0a4b661 * h_17e0a4b661;
+        let h_8d11b9362b = h_4e2ddbc141.recip();
+        let h_6d027c7fbb = T::c(-4.0) * h_8d11b9362b;
+        let h_c51166ccb2 = h_6d027c7fbb * h_adf94cd3c4;
+        let h_cbfa2939e0 = h_6da32f6abb * h_c51166ccb2;
+        let k_0ad65466bc = h_cbfa2939e0;
+        let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
+        let h_5b5b6c174c = h_45dd09e73e.recip();
+        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
+        let h_17784e0712 = h_5b5b6c174c * h_aaa856d68a;
+        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_522de4af53 = T::c(3.0) * ramp_length;
+        let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
+        let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
+        let h_db6d2f8c2c = h_17784e0712 * h_dff45be8e1;
+        let k_0ad65b66bc = h_db6d2f8c2c;
+        let h_e5a7365e37 = T::c(3.141592653589793) * h_a4d1a10909;
+        let h_739c3b14c0 = h_ce7dc3e231 + h_e5a7365e37;
+        let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
+        let h_a9dd4bfa4f = h_739c3b14c0 * h_83be625b67;
+        let k_0b12778584 = h_a9dd4bfa4f;
+        let h_c51d3c1730 = T::c(0.08333333333333333) * h_a4c113b7e6;
+        let h_c18055ba6b = h_c51d3c1730 * h_d861999d06;
+        let k_0b24ac7dba = h_c18055ba6b;
+        let k_0b293ea0c6 = h_1fe9c8964e;
+        let k_0b59f6af95 = h_0e81779363;
+        let k_0b9bda0c4c = h_21e4471d26;
+        let k_0ba4498729 = h_bf42b846d7;
+        let k_0bc77d145a = h_30681fcf3b;
+        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
+        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
+        let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
+        let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
+        let k_0c1768a99f = h_c0f962fffc;
+        let k_0c258457c0 = pivot_z;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
+        let h_d0537fdf06 = -(h_9dcd04426b);
+        let h_d9d0f4e031 = h_1fee1cc90a + h_d0537fdf06;
+        let h_f6fe0abcfe = h_d9d0f4e031 * ramp_length;
+        let h_8192e5ebfa = h_953122bde5 + h_f6fe0abcfe;
+        let h_d15bc39435 = h_8192e5ebfa * ramp_length;
+        let h_47be91c93e = h_6f2c03338c + h_d15bc39435;
+        let h_b267d1b159 = h_47be91c93e * ramp_length;
+        let h_867a4d325d = h_651ec603d0 + h_b267d1b159;
+        let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
+        let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
+        let k_0c26ea8f9a = h_2986915827;
+        let h_700148e033 = T::c(-0.06666666666666667) * h_4dd8f1a942;
+        let k_0c26eb8f9a = h_700148e033;
+        let h_6d697374a3 = h_68e780515a * pivot_x;
+        let k_0c2cd937be = h_6d697374a3;
+        let h_6196ea330e = T::c(-3.0) * h_8d11b9362b;
+        let h_fb87c0943d = h_3211f27028 * h_6196ea330e;
+        let k_0c3d0259b3 = h_fb87c0943d;
+        let h_39d69992d5 = -(h_9ffefc4aa0);
+        let h_a12d378b12 = h_4e2ddbc141 * h_b65a71107e;
+        let h_ac02f939ff = h_a12d378b12.recip();
+        let h_3318d686ec = T::c(-5.0) * ramp_length;
+        let h_d1a385cb0f = T::c(9.0) * ramp_support;
+        let h_ae909a2a41 = h_3318d686ec + h_d1a385cb0f;
+        let h_46e4ddaa31 = h_ac02f939ff * h_ae909a2a41;
+        let h_12c4afb89f = h_39d69992d5 * h_46e4ddaa31;
+        let k_0c3d0359b3 = h_12c4afb89f;
+        let h_4771ed1b8c = T::c(-6.0) * h_9ffefc4aa0 * h_ac02f939ff;
+        let k_0c3d0459b3 = h_4771ed1b8c;
+        let k_0cb0ac5000 = h_c57e2a933e;
+        let k_0cb1d67f5f = h_1fe9c8964e;
+        let k_0cbd440269 = h_36b281030b;
+        let k_0cd03d855c = h_0e81779363;
+        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
+        let k_0cdea79358 = h_ce04c7e55e;
+        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
+        let k_0cdeaa9358 = h_c6164e632f;
+        let k_0d073149cd = h_fc69cb6b99;
+        let h_8f21f83c47 = chassis_mass * gravity;
+        let k_0d5232f899 = h_8f21f83c47;
+        let k_0d62f03501 = h_14bd3e67c9;
+        let k_0da862b44f = h_0e81779363;
+        let h_07a7068e23 = h_2ad4afc362 * pivot_z;
+        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
+        let h_8f4fcfbf32 = h_07a7068e23 + h_64aa0f8809;
+        let h_f424cca31b = h_8f4fcfbf32 * ramp_length;
+        let h_88cb22ac09 = h_cb787df1b4 + h_f424cca31b;
+        let h_29463ef57e = h_88cb22ac09 * h_9f4085c9c1;
+        let k_0db3d30089 = h_29463ef57e;
+        let k_0dc3157015 = h_0e81779363;
+        let h_c1d6640ec3 = -(h_11e022e735);
+        let k_0df0afbf0d = h_c1d6640ec3;
+        let k_0df5a0d53b = h_e7c0b8a717;
+        let k_0e0196e318 = h_4f6e71a2e4;
+        let k_0e12852ebf = rocket_mass;
+        let k_0e5baa7387 = h_4f6e71a2e4;
+        let k_0eb6799831 = h_07988d776a;
+        let k_0ec8d59847 = h_1fe9c8964e;
+        let k_0f08144c4a = rocket_mass;
+        let h_6d6fef74a3 = h_68e780515a * pivot_z;
+        let k_0f1ec55fc3 = h_6d6fef74a3;
+        let h_f61daaaa98 = h_1b305fcb6e * h_1b305fcb6e;
+        let h_b840d85952 = h_f61daaaa98.recip();
+        let h_b1739f8b8e = h_9ffefc4aa0 * h_b840d85952;
+        let h_b19aece55b = T::c(1.5) * h_b1739f8b8e;
+        let k_0f6a3c3c6a = h_b19aece55b;
+        let h_9aced1a6b0 = h_3211f27028 * h_8d11b9362b;
+        let k_0f6a413c6a = h_9aced1a6b0;
+        let h_967e269873 = -(support_a);
+        let k_0f801711b1 = h_967e269873;
+        let h_06ce18c71f = h_6116794c7e * h_a78c525189;
+        let h_31df8b4f21 = h_06ce18c71f + h_d0a5de9b47;
+        let h_1fa89cd628 = h_31df8b4f21 * h_85f032b2d2;
+        let k_0f83689d96 = h_1fa89cd628;
+        let k_0fa7cfc20f = rocket_mass;
+        let k_0fc4ac8521 = rocket_mass;
+        let h_5361d08556 = h_c66ccfd1ff * support_a;
+        let k_0fd4641968 = h_5361d08556;
+        let h_e14fd72b95 = ground_damping * support_d;
+        let k_0fd4671968 = h_e14fd72b95;
+        let k_0fdc8e5768 = h_0e81779363;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
+        let h_6d69309f8e = h_87ba1a3b3e * h_adf94cd3c4 * h_e7cfdfc78c;
+        let k_0fe2f9fe82 = h_6d69309f8e;
+        let h_827b024610 = h_bf42b846d7 * pivot_z;
+        let k_0ff7f05493 = h_827b024610;
+        let k_0ffb159d5a = h_0e81779363;
+        let k_1061b7e908 = h_bcaa8d1793;
+        let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
+        let k_108308b645 = h_17b0f35230;
+        let k_10bb944029 = h_14bd3e67c9;
+        let h_160e238d22 = T::c(0.08333333333333333) * h_10abb4c9a9;
+        let h_f01ea38d07 = h_160e238d22 * h_4d7ffe83cc;
+        let k_10d2fabb46 = h_f01ea38d07;
+        let k_10eb03e53d = h_4f6e71a2e4;
+        let k_10f0915e61 = h_9f6c29308b;
+        let k_10f799584f = h_ed4a788427;
+        let k_10fdd63a7a = h_14bd3e67c9;
+        let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
+        let h_044b63e788 = h_a84415d2f9 * h_b3859a9f25;
+        let k_110e3dd3c1 = h_044b63e788;
+        let h_5700fd6973 = T::c(0.5) * ground_damping;
+        let k_11175297e3 = h_5700fd6973;
+        let k_11175797e3 = h_5700fd6973;
+        let k_111f8b2cba = rocket_mass;
+        let k_1123eaf2b7 = h_14bd3e67c9;
+        let h_102da10547 = h_00d6abf96c * h_6116794c7e;
+        let k_1124d884a2 = h_102da10547;
+        let k_1125f1fde6 = h_0e81779363;
+        let k_112e0c6949 = h_1fe9c8964e;
+        let k_1133063885 = h_0e81779363;
+        let h_ab42decada = T::c(-4.0) * h_af693278f2;
+        let h_a3ead632b8 = h_65b918bc58 + h_ab42decada;
+        let h_bd8a9891a5 = h_a3ead632b8 * ramp_length;
+        let h_49ff8a82f2 = h_bd8a9891a5 + h_e740014ceb;
+        let h_0337a62245 = h_00d6abf96c * h_49ff8a82f2;
+        let k_118313e598 = h_0337a62245;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_2faa928368 = T::c(2.0) * h_c2258727ec;
+        let k_119bc7c4e3 = h_2faa928368;
+        let k_11c8dfe53e = h_a7932e5189;
+        let k_11e2e6bb05 = h_1fe9c8964e;
+        let h_22be2febf0 = T::c(0.16666666666666666) * h_a4c113b7e6;
+        let h_149cd765e5 = h_22be2febf0 * h_6116794c7e;
+        let k_11f0c4f9bd = h_149cd765e5;
+        let k_1217365f8e = h_0e81779363;
+        let k_121776011a = h_e7c0b8a717;
+        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
+        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
+        let h_ce10146329 = h_119153e2dd * ramp_length;
+        let h_719bac2055 = h_cb787df1b4 + h_ce10146329;
+        let h_0d27090bd8 = h_10abb4c9a9 * h_719bac2055;
+        let h_c7d3d2ba7f = T::c(-0.08333333333333333) * h_0d27090bd8;
+        let k_121d1862ff = h_c7d3d2ba7f;
+        let k_1221d396a1 = h_ed4a788427;
+        let k_123a4e28c6 = h_1fe9c8964e;
+        let k_123e4cefa7 = h_0e81779363;
+        let k_1260fca0b3 = h_827b024610;
+        let k_12b407fbe0 = h_0e81779363;
+        let h_311e3dfd9c = h_66fb5c79bb * pivot_z;
+        let k_12b6eb606c = h_311e3dfd9c;
+        let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
+        let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
+        let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
+        let h_163daefc3b = h_0790dfbda5 * h_85f032b2d2 * h_bb9fa26f7c;
+        let k_12d7460700 = h_163daefc3b;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
+        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
+        let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
+        let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
+        let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
+        let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
+        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
+        let h_ddeff436aa = T::c(0.016666666666666666) * h_109c279592 * h_17e1e99b4e;
+        let k_12d7490700 = h_ddeff436aa;
+        let k_13056e5873 = h_7b40b2fdf4;
+        let k_136b398ee7 = h_0e81779363;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
+        let k_137c953399 = h_6f434fb280;
+        let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
+        let k_139b7cbc77 = h_bd74cc9561;
+        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
+        let h_e41728780e = h_69ca79d154 + rocket_mass;
+        let h_80b6c37a07 = -(h_e41728780e);
+        let k_139b7dbc77 = h_80b6c37a07;
+        let k_13aee0cfba = rocket_mass;
+        let h_9e24b3ee2b = h_49de9da116 * pivot_z;
+        let h_b015d93afc = h_311e3dfd9c + h_9e24b3ee2b;
+        let h_6c33d35b11 = h_b015d93afc * h_b3859a9f25;
+        let k_13c6d893bd = h_6c33d35b11;
+        let k_13f04bf771 = h_75373af58b;
+        let k_1413006073 = h_c57e2a933e;
+        let h_4801e47d3d = T::c(-0.03333333333333333) * h_df39e3fd11;
+        let k_141bdaae0f = h_4801e47d3d;
+        let h_b4913964e1 = T::c(-58.0) * h_29f88c6087;
+        let h_476e66a089 = T::c(-5.0) * h_1fee1cc90a;
+        let h_7326cc990a = T::c(15.0) * h_9dcd04426b;
+        let h_d0edf540e1 = h_476e66a089 + h_7326cc990a;
+        let h_d9cf6593a1 = h_d0edf540e1 * ramp_length;
+        let h_2ed97e8b97 = h_0fb846f7ab + h_d9cf6593a1;
+        let h_f1781d2392 = h_2ed97e8b97 * ramp_length;
+        let h_3828969b72 = h_b4913964e1 + h_f1781d2392;
+        let h_36aa5a7deb = h_3828969b72 * ramp_length;
+        let h_945eada304 = T::c(28.0) * h_651ec603d0;
+        let h_1e08af8347 = h_36aa5a7deb + h_945eada304;
+        let h_e86efbc726 = h_1e08af8347 * h_3133b7405f;
+        let h_b9ae0b6c36 = T::c(0.004761904761904762) * h_e86efbc726;
+        let k_141be1ae0f = h_b9ae0b6c36;
+        let h_079fa9776a = h_6116794c7e * pivot_x;
+        let h_25dd36e71e = T::c(0.3333333333333333) * h_a4c113b7e6;
+        let h_331fca0a92 = h_079fa9776a * h_25dd36e71e;
+        let k_142f4f076c = h_331fca0a92;
+        let k_1453737f57 = h_5249c27cc6;
+        let k_1456abc3dc = h_4f78e992d4;
+        let h_dbe5653882 = h_31df8b4f21 * h_fd98ba20ee;
+        let k_14a9197163 = h_dbe5653882;
+        let k_14ba9ed122 = h_35ac32db74;
+        let k_14c00edfc6 = rocket_mass;
+        let h_c1355095a0 = h_7a402b5b5c * h_a78c525189;
+        let k_14c2ede2f8 = h_c1355095a0;
+        let k_14e738874e = pivot_z;
+        let k_1503bcde57 = h_0e81779363;
+        let h_be24ddf8f3 = ramp_length + ramp_support;
+        let h_c5b03b100c = h_17e1e99b4e * h_39d69992d5 * h_be24ddf8f3;
+        let k_15264fc4a9 = h_c5b03b100c;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
+        let k_152656c4a9 = h_5edc8c90e6;
+        let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
+        let h_4bdb57beb5 = h_0cf30d6157 * h_a4d1a10909;
+        let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
+        let h_ba512ba294 = h_4bdb57beb5 + h_d6f21ed734;
+        let h_17bf7b8bb3 = h_ba512ba294 * h_ee4152ec61;
+        let k_153eabf1c2 = h_17bf7b8bb3;
+        let k_155c5aa52c = h_fc69cb6b99;
+        let k_155cf9c2b5 = h_14bd3e67c9;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_c37c77bfb5 = h_98215528fe + h_af693278f2;
+        let h_81dba4909b = h_bb9fa26f7c * h_c37c77bfb5;
+        let h_457aa56d0c = h_401103964c + h_81dba4909b;
+        let h_ebec85abef = h_457aa56d0c * h_9b2d60f1ed;
+        let k_156e5de194 = h_ebec85abef;
+        let k_1590ba15fe = h_0e81779363;
+        let k_16257770e1 = h_fed14a3e65;
+        let k_16257c70e1 = h_fed14a3e65;
+        let h_485af2e952 = h_ed4a788427 * ramp_length;
+        let k_16362a0947 = h_485af2e952;
+        let h_af06ddaa11 = T::c(0.016666666666666666) * h_c1578ba6c4;
+        let h_150e277088 = h_d0537fdf06 + h_faf6b1db63;
+        let h_17ae517f8e = h_150e277088 * ramp_length;
+        let h_4c796b874d = h_0fb846f7ab + h_17ae517f8e;
+        let h_0b6101eb2c = h_4c796b874d * ramp_length;
+        let h_d9ef7c7f6b = h_03c74f7c48 + h_0b6101eb2c;
+        let h_f2593d8f88 = h_af06ddaa11 * h_d9ef7c7f6b;
+        let k_163dd48aff = h_f2593d8f88;
+        let k_1651644750 = h_a7932e5189;
+        let k_165cc86c5d = rocket_mass;
+        let k_167be61a85 = h_fc69cb6b99;
+        let k_168532cabb = rocket_mass;
+        let k_16cebe4670 = h_c57e2a933e;
+        let k_16e1282e29 = h_1fe9c8964e;
+        let k_17124f2f18 = h_35ac32db74;
+        let h_01fd901f6e = h_139461169d + h_93ec445ea7;
+        let h_7864504653 = h_01fd901f6e * h_37c75d0421;
+        let k_174eaa7862 = h_7864504653;
+        let k_1762eaaaaa = h_fc69cb6b99;
+        let k_176c69719a = h_1fe9c8964e;
+        let k_176eb4eba2 = h_f9b2bf4a2a;
+        let h_0b606b693e = ground_stiffness * support_d;
+        let k_1815898938 = h_0b606b693e;
+        let k_18158a8938 = h_fed14a3e65;
+        let k_1821bbe64f = h_f32cd54148;
+        let k_183cda642b = h_14bd3e67c9;
+        let k_1848e5990d = h_21e4471d26;
+        let k_187608de3d = h_5249c27cc6;
+        let k_1881be8d09 = rocket_mass;
+        let h_0849bd5beb = -(h_615397b381);
+        let h_9e2b8fee2b = h_49de9da116 * pivot_x;
+        let h_84b385be61 = h_0849bd5beb + h_9e2b8fee2b;
+        let h_593714ee45 = h_84b385be61 * h_fd98ba20ee;
+        let k_18ab46a798 = h_593714ee45;
+        let k_18c1570563 = rocket_mass;
+        let k_18dfd96427 = h_1fe9c8964e;
+        let k_190c705fdc = h_0e81779363;
+        let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
+        let k_1975ece2f7 = h_e82a107114;
+        let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
+        let k_1975ede2f7 = h_d4f37f5c2b;
+        let k_19ec1b4775 = h_bcaa8d1793;
+        let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
+        let k_19ece3fdb3 = h_a103bf06df;
+        let k_19f4e40ce2 = h_149cd765e5;
+        let k_1a0b423731 = h_0e81779363;
+        let k_1a19dc0084 = h_1fe9c8964e;
+        let k_1a38c96dda = h_1fe9c8964e;
+        let k_1a49ed3523 = h_0e81779363;
+        let h_d1359c9968 = T::c(0.002380952380952381) * h_8e029e45ee;
+        let k_1a4a47a41f = h_d1359c9968;
+        let k_1a4b76a96b = h_1fe9c8964e;
+        let k_1a6162effa = h_680523816a;
+        let k_1a6bc1197b = h_30681fcf3b;
+        let k_1a7e25d6e5 = h_1fe9c8964e;
+        let k_1a92bb7e81 = h_1fe9c8964e;
+        let k_1a95f027f3 = h_0e81779363;
+        let k_1aa2d3b250 = h_1fe9c8964e;
+        let k_1b25e16160 = h_0e81779363;
+        let k_1b2fc87421 = h_f49a799b3d;
+        let k_1b2fcd7421 = h_0b5647693e;
+        let k_1b5300ffd6 = h_36b281030b;
+        let h_a5af523766 = h_ad72cd9084 * pivot_x;
+        let h_01c87a494a = T::c(-0.011111111111111112) * h_a5af523766;
+        let k_1b539f3ccb = h_01c87a494a;
+        let k_1b6954f26b = h_36b281030b;
+        let k_1b6bcf6f54 = h_0e81779363;
+        let k_1b77d3c03b = gravity;
+        let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
+        let k_1b98c8316e = h_14c090ac45;
+        let k_1b9f444978 = rocket_mass;
+        let k_1ba676cef9 = rocket_mass;
+        let k_1be13c8045 = h_0e81779363;
+        let k_1be2338f32 = h_4f6e71a2e4;
+        let h_05217b6b53 = T::c(-0.3333333333333333) * h_a4c113b7e6;
+        let h_3371ff2c64 = h_a00776857f + h_faf6b1db63;
+        let h_e7ab46a361 = h_3371ff2c64 * ramp_length;
+        let h_5f9339fb0f = h_432148da56 + h_e7ab46a361;
+        let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
+        let k_1be577c05e = h_31a50c0c20;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_add84b682f = h_432148da56 + h_7e3b695fcd;
+        let h_5912a2e5e6 = h_160e238d22 * h_add84b682f;
+        let k_1c047117db = h_5912a2e5e6;
+        let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
+        let k_1c0a7fd5e9 = h_684ccccb80;
+        let k_1c236563ba = h_1fe9c8964e;
+        let k_1c27dc12a5 = h_1fe9c8964e;
+        let k_1c32eaffad = h_684ccccb80;
+        let k_1c4046d2c4 = h_0e81779363;
+        let h_7228565c2c = girder_arm * girder_arm;
+        let h_9c57153ca8 = -(h_7228565c2c);
+        let h_33752465ee = girder_damping * h_9c57153ca8;
+        let k_1c4170b354 = h_33752465ee;
+        let k_1c5102aa7d = h_9f6c29308b;
+        let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
+        let k_1c92327cd8 = h_77aa65beb1;
+        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
+        let k_1c9f112294 = h_2d778736f7;
+        let k_1cba38dd21 = h_1fe9c8964e;
+        let k_1d0010ed76 = ground_damping;
+        let k_1d5994c7a0 = h_1fe9c8964e;
+        let k_1d8483f946 = h_1fe9c8964e;
+        let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
+        let k_1d9296dc30 = h_32fb570c91;
+        let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
+        let k_1d9cca25f0 = h_92255d1201;
+        let k_1da995942e = pivot_x;
+        let k_1df459afe8 = h_1fa89cd628;
+        let k_1e2ca07e11 = h_c57e2a933e;
+        let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
+        let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
+        let h_d7a3946cbf = h_a8e782c236 * pivot_x;
+        let h_e6d4910e75 = h_190f8fd468 + h_d7a3946cbf;
+        let h_0bce4a7056 = h_9a80fa65e5 * h_e6d4910e75;
+        let k_1e2fe1d0b6 = h_0bce4a7056;
+        let k_1e36a14036 = h_68e780515a;
+        let k_1e70b09540 = h_f01ea38d07;
+        let k_1eb478e84d = h_827b024610;
+        let k_1ee6a44710 = h_0e81779363;
+        let k_1ef4c630d1 = h_01c87a494a;
+        let k_1f0ee98f34 = h_1fe9c8964e;
+        let k_1f3efaba4a = h_0e81779363;
+        let k_1f596b4fcd = h_21e4471d26;
+        let k_1f5cc71c0c = h_0e81779363;
+        let k_1f758b21ac = h_36b281030b;
+        let h_68e6079ac1 = h_4474594de3 * h_edcf68b115;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
+        let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
+        let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
+        let h_c2d54adbad = h_c995046c58 * ramp_length;
+        let h_fcc54977ce = h_68e6079ac1 + h_c2d54adbad;
+        let h_eececac930 = h_c51166ccb2 * h_fcc54977ce;
+        let k_1fdd9aa469 = h_eececac930;
+        let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
+        let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
+        let h_a6859c06a5 = h_4f436f5481 + h_8cce935f8e;
+        let h_91347ccc5d = h_17784e0712 * h_a6859c06a5;
+        let k_1fdd9da469 = h_91347ccc5d;
+        let h_07ada28e23 = h_2ad4afc362 * pivot_x;
+        let h_0ba8876b83 = h_07ada28e23 + h_64a3138809;
+        let h_b073b14da0 = h_0ba8876b83 * ramp_length;
+        let h_0fe214cc14 = h_b073b14da0 + h_d0a5de9b47;
+        let h_32559509a8 = h_0fe214cc14 * h_c51d3c1730;
+        let k_1fe5ebac43 = h_32559509a8;
+        let k_20166b1629 = h_aa3c533991;
+        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
+        let k_201a4ef488 = h_fa5a6f9328;
+        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
+        let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
+        let k_203b69e24c = h_075c81b6e7;
+        let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
+        let k_207be83140 = h_07915b0ca8;
+        let k_208d9998a2 = h_36b281030b;
+        let k_209694ef51 = h_17b0f35230;
+        let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
+        let k_20b11e9a57 = h_aa2ab089c3;
+        let k_20c0beb545 = h_0e81779363;
+        let h_78aa5ab5a7 = pivot_z * riding_mass;
+        let h_cd3c155089 = cm_height * riding_mass;
+        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
+        let h_334b2f8871 = gravity * h_a1b083d044;
+        let k_20e0fc7ec2 = h_334b2f8871;
+        let k_20e57e535d = h_fcc68df7f1;
+        let k_20f4b0fa35 = h_1fe9c8964e;
+        let k_20f9c132fa = h_fc69cb6b99;
+        let k_2101e95847 = support_d;
+        let k_2101ec5847 = h_967e269873;
+        let k_21021fe33c = h_aa8d9a0527;
+        let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
+        let k_210eb63f0c = h_965ef3fdd8;
+        let h_ebc5612be1 = T::c(3.0) * T::c(3.141592653589793);
+        let h_4c3de76e17 = h_9dcd04426b * h_ebc5612be1;
+        let h_40533c8afc = h_4c3de76e17 + h_a8e782c236;
+        let h_34d80ee1b5 = h_40533c8afc * h_f380db3b39;
+        let k_21394f819f = h_34d80ee1b5;
+        let k_21599d2509 = h_ed4a788427;
+        let k_216904da69 = h_0e81779363;
+        let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
+        let h_504ee078ce = T::c(0.016666666666666666) * h_95a2a4291a;
+        let k_21989fa62a = h_504ee078ce;
+        let k_21b0203a2b = rocket_mass;
+        let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
+        let k_21bf6c4350 = h_e12c88439f;
+        let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
+        let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
+        let h_6caf145e88 = -(h_77c8e3be9f);
+        let h_82eb73cf89 = h_6caf145e88 * h_7a402b5b5c;
+        let h_de84839806 = h_af693278f2 * h_f4a43e6de7;
+        let h_ce6d356b4a = h_82eb73cf89 + h_de84839806;
+        let h_7329a49f1a = h_ce6d356b4a * ramp_length;
+        let h_ea05eefd3a = h_3b264f63c1 + h_7329a49f1a;
+        let h_154bd1dec1 = h_ea05eefd3a * ramp_length;
+        let h_58bbeb3755 = T::c(3.0) * h_5175444006 * h_7a402b5b5c;
+        let h_bb9aacadea = h_154bd1dec1 + h_58bbeb3755;
+        let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
+        let h_d073bc77ec = h_bb9aacadea * h_e7de4569a5;
+        let h_bca413e0ea = T::c(0.016666666666666666) * h_d073bc77ec;
+        let k_21c2bdaf8b = h_bca413e0ea;
+        let k_21e2a01ad8 = h_82818e4610;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
+        let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
+        let k_21e436151c = h_056388997e;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
+        let h_8ea43dce80 = h_a09ea164a6 * ramp_modulus;
+        let h_86fde17064 = h_21ec125b0d + h_8ea43dce80;
+        let h_4812270f19 = h_86fde17064 * h_9924183727;
+        let k_21e437151c = h_4812270f19;
+        let k_21ea066c4e = h_e12c88439f;
+        let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
+        let h_56db925dd6 = T::c(3.141592653589793) * ramp_support;
+        let h_4caf691911 = h_56db925dd6 * h_7a402b5b5c;
+        let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
+        let h_a88abd1d83 = h_f5407d007e * ramp_length;
+        let h_756ef18e66 = h_4caf691911 + h_a88abd1d83;
+        let h_c63d840658 = h_756ef18e66 * h_bb9fa26f7c;
+        let h_a7c3286ecc = h_03ab05a43e + h_c63d840658;
+        let h_cc0e1fd845 = h_a7c3286ecc * h_c1578ba6c4;
+        let h_4b5c13303a = T::c(0.00018518518518518518) * h_cc0e1fd845;
+        let k_220145937b = h_4b5c13303a;
+        let k_22098bbf9a = h_6d697374a3;
+        let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
+        let h_911339e16e = h_77c8e3be9f * h_941a97c971;
+        let k_220bd00eb6 = h_911339e16e;
+        let k_22423e6478 = h_9c57153ca8;
+        let k_225aa0637c = h_1fe9c8964e;
+        let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
+        let h_6097083fa8 = h_5d0158f431 * h_bb9fa26f7c;
+        let h_8abf8dfe97 = h_03c74f7c48 + h_6097083fa8;
+        let h_bf28069bf5 = h_8abf8dfe97 * h_fbaffa06c3;
+        let k_22935ffbe6 = h_bf28069bf5;
+        let k_22ca6de105 = h_30681fcf3b;
+        let k_22cc107304 = h_4f6e71a2e4;
+        let k_22f858ecbc = h_92255d1201;
+        let k_23476a01ce = h_0e81779363;
+        let k_2390c21c74 = h_1fe9c8964e;
+        let k_23a47b5aaf = rocket_mass;
+        let h_45ad47cda4 = T::c(2.0) * pivot_z;
+        let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
+        let h_fad4075daf = h_a00776857f * pivot_z;
+        let h_e708cc18ac = h_99358b28ec + h_fad4075daf;
+        let h_37c8758172 = h_e708cc18ac * ramp_length;
+        let h_cdf122d455 = h_37c8758172 + h_cb787df1b4;
+        let h_6c246b0ae5 = h_00d6abf96c * h_cdf122d455;
+        let k_240e212f54 = h_6c246b0ae5;
+        let k_244b75dfed = rocket_mass;
+        let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
+        let k_244e63b195 = h_e4e1dfedef;
+        let k_24830e6dfc = h_2d778736f7;
+        let k_248f64c65d = h_aa3c533991;
+        let k_249b8e671f = h_01c87a494a;
+        let k_24b9069714 = h_2d778736f7;
+        let k_24ff28798e = h_29463ef57e;
+        let k_25020543cc = h_21e4471d26;
+        let h_f14d3853ae = gravity * ramp_support;
+        let h_bb557b8246 = T::c(3.0) * h_f14d3853ae;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_e8b495f2bf = T::c(-2.0) * h_c75c015ba4;
+        let h_e189096277 = h_bb557b8246 + h_e8b495f2bf;
+        let h_25453806ba = h_e189096277 * h_f194c95f93;
+        let k_250818e4da = h_25453806ba;
+        let h_0c9c2fbe2b = h_739c3b14c0 * h_ee4152ec61;
+        let k_253df32616 = h_0c9c2fbe2b;
+        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
+        let k_2542b6a979 = h_f73e90d628;
+        let h_1f4dd85d9e = -(h_a4c113b7e6);
+        let k_25632fe52f = h_1f4dd85d9e;
+        let k_258ff76029 = h_4f6e71a2e4;
+        let h_5e862e711c = gravity * riding_mass;
+        let k_25aeb18550 = h_5e862e711c;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
+        let k_25b1ff1f40 = h_0e81779363;
+        let k_25c01a23ae = h_fc69cb6b99;
+        let k_25e1722a28 = h_fc69cb6b99;
+        let k_25ed17cc3b = h_e14fd72b95;
+        let k_25ed18cc3b = h_c6164e632f;
+        let k_25f00f4a42 = rocket_mass;
+        let k_26008cda10 = h_0e81779363;
+        let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
+        let k_26035bd29a = h_c51b06fcd5;
+        let k_263907c8af = pivot_x;
+        let k_267c625571 = h_36b281030b;
+        let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
+        let k_267de82732 = h_c7bede5489;
+        let h_5c4073249c = h_be24ddf8f3 * h_e7de4569a5;
+        let h_ed112b3f7b = T::c(-2.0) * h_5c4073249c;
+        let k_267de92732 = h_ed112b3f7b;
+        let k_26a59c0061 = h_0e81779363;
+        let k_26dd7d0c31 = h_536bd48556;
+        let k_26dd800c31 = h_e159fb2b95;
+        let k_2704c67c20 = h_1fe9c8964e;
+        let k_271701366f = support_d;
+        let k_2722b244a3 = h_0e81779363;
+        let k_2766ef319f = h_827b024610;
+        let k_27a0a2f1c4 = h_36b281030b;
+        let k_27a207a768 = h_aa8d9a0527;
+        let h_a5b7fcef49 = T::c(-11.0) * h_5259e7fcd5;
+        let h_432ff993c2 = h_a5b7fcef49 + h_de84839806;
+        let h_c01e71bc47 = h_432ff993c2 * ramp_length;
+        let h_56d4f620e7 = h_3b264f63c1 + h_c01e71bc47;
+        let h_7e5e6dc7ec = h_56d4f620e7 * ramp_length;
+        let h_d817277871 = h_58bbeb3755 + h_7e5e6dc7ec;
+        let h_c5a7ae2100 = h_d817277871 * h_e7de4569a5;
+        let h_ad1dc5649f = T::c(-0.016666666666666666) * h_c5a7ae2100;
+        let k_27d0941cac = h_ad1dc5649f;
+        let k_27f3c2dcd7 = h_5978a12f0a;
+        let h_c6dfa486a3 = -(turret_x);
+        let k_2809d02891 = h_c6dfa486a3;
+        let k_280af17eb8 = h_0ab7e72840;
+        let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
+        let k_282a5c8aab = h_6cfe49d3e3;
+        let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
+        let k_28414f30d1 = h_c68b0623ff;
+        let h_f207451ffe = T::c(3.0) * h_16bb0c2146;
+        let k_28415030d1 = h_f207451ffe;
+        let k_28ca603269 = h_fed14a3e65;
+        let k_28d36c8c0d = h_5978a12f0a;
+        let k_28ecc33d88 = h_fcc68df7f1;
+        let k_290990e999 = h_6116794c7e;
+        let k_294e6363a5 = h_fc69cb6b99;
+        let k_2963e4f124 = h_0e81779363;
+        let k_29644f966c = h_0e81779363;
+        let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
+        let k_29b6447812 = h_577813e658;
+        let k_29f3329713 = h_30681fcf3b;
+        let k_2a0dbdb68f = h_827b024610;
+        let k_2a54901bc7 = pivot_z;
+        let k_2a58355157 = h_5978a12f0a;
+        let k_2a593de77b = h_0e81779363;
+        let h_345c148df7 = -(stabilizer_mass);
+        let k_2a6a576d20 = h_345c148df7;
+        let k_2a917415a4 = h_1fa89cd628;
+        let h_e5012bf9de = h_5cdbed7605 * h_f194c95f93;
+        let k_2aace1f58f = h_e5012bf9de;
+        let k_2ab1e2ea95 = h_d2cf5937f4;
+        let k_2abec511bb = rocket_mass;
+        let k_2adf09b331 = ground_stiffness;
+        let k_2ae4c16391 = h_c57e2a933e;
+        let h_ad01d08cae = -(h_8d66c81180);
+        let k_2af31df35d = h_ad01d08cae;
+        let k_2b087e202e = h_63b5eb2c37;
+        let k_2b21902757 = h_fc69cb6b99;
+        let k_2b2a65491b = h_0e81779363;
+        let k_2b8af19c00 = h_fdee96c543;
+        let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
+        let k_2b907a6943 = h_747557162b;
+        let k_2bce937c8c = h_0e81779363;
+        let h_2af9a8ddbd = h_ad72cd9084 * h_ee12c7eebc;
+        let h_16c5dcc0aa = T::c(-0.002777777777777778) * h_2af9a8ddbd;
+        let k_2be595a86d = h_16c5dcc0aa;
+        let k_2bebb59f16 = h_0e81779363;
+        let h_0efcf7f69f = gravity * h_8efe8e27ce;
+        let h_529d61e61f = gravity * h_a46c279bd9;
+        let h_04abeaae1e = h_ed4a788427 * ramp_support;
+        let h_3b77b1de26 = T::c(2.0) * h_c75c015ba4;
+        let h_5814849856 = h_04abeaae1e + h_3b77b1de26;
+        let h_d2fa248188 = h_5814849856 * ramp_length;
+        let h_3e33e55449 = h_529d61e61f + h_d2fa248188;
+        let h_160caabb16 = h_3e33e55449 * ramp_length;
+        let h_4a97abdb62 = h_0efcf7f69f + h_160caabb16;
+        let h_a959e1e890 = h_4a97abdb62 * h_af06ddaa11;
+        let k_2c13cf9cb1 = h_a959e1e890;
+        let h_2f517dd657 = h_c75c015ba4 + h_f14d3853ae;
+        let h_d09d456f75 = h_2f517dd657 * h_bb9fa26f7c;
+        let h_02a25c8028 = h_0efcf7f69f + h_d09d456f75;
+        let h_5c7ab13470 = h_02a25c8028 * h_fbaffa06c3;
+        let k_2c81988852 = h_5c7ab13470;
+        let k_2cb959a95c = h_1fee1cc90a;
+        let k_2cb9cd8aa1 = h_f9b2bf4a2a;
+        let k_2cce799636 = h_e14fd72b95;
+        let k_2cce7c9636 = h_5361d08556;
+        let k_2cf5013fe1 = pivot_z;
+        let k_2d05b3c5c6 = h_1fe9c8964e;
+        let k_2d39e83db4 = h_1fe9c8964e;
+        let k_2d4797f6bb = h_1fe9c8964e;
+        let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
+        let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
+        let k_2d4e48a5fb = h_f9c32c44b4;
+        let k_2d8cd6c571 = h_7b40b2fdf4;
+        let k_2dea4fc621 = h_4f6e71a2e4;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
+        let h_f067f671f1 = cm_height * h_2d9b982833;
+        let k_2e1ca87e88 = h_f067f671f1;
+        let k_2e36769400 = h_5912a2e5e6;
+        let k_2e4e8ec646 = h_1fe9c8964e;
+        let k_2e5bc4a300 = h_14bd3e67c9;
+        let k_2e621ca3fb = h_044b63e788;
+        let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
+        let k_2e88e27965 = h_954820f756;
+        let h_62b84c1d4d = h_25dd36e71e * h_6116794c7e;
+        let k_2ed2b1127b = h_62b84c1d4d;
+        let k_2ed91a8c2e = h_fc69cb6b99;
+        let k_2ee870ca91 = h_1fe9c8964e;
+        let h_e2153043f3 = T::c(-0.08333333333333333) * h_40eafb9ad7;
+        let k_2ef28ec7c7 = h_e2153043f3;
+        let h_ded2308648 = T::c(0.011111111111111112) * h_a5af523766;
+        let k_2f01e83c4d = h_ded2308648;
+        let k_2f280a6086 = h_ed4a788427;
+        let k_2f53519537 = h_36b281030b;
+        let k_2f5d8c88fa = h_e440db9e8a;
+        let h_a2f6b12253 = T::c(0.00009259259259259259) * h_cc0e1fd845;
+        let k_2f724773fe = h_a2f6b12253;
+        let k_2f93934ed3 = h_fc69cb6b99;
+        let k_2fc86fc87a = h_1fe9c8964e;
+        let k_3042464f80 = h_14bd3e67c9;
+        let k_30567898ce = h_1fe9c8964e;
+        let k_305bb10919 = h_14bd3e67c9;
+        let k_30865bdc33 = h_14bd3e67c9;
+        let k_30d9bc18fc = h_0337a62245;
+        let k_31554978b8 = h_0e81779363;
+        let h_2194cd03a3 = T::c(-4.0) * h_c2258727ec;
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
+        let h_b9fdeea63a = h_2194cd03a3 * h_6fa570b832;
+        let k_315a308706 = h_b9fdeea63a;
+        let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
+        let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
+        let k_315a358706 = h_6be5516bf1;
+        let k_316277ccee = h_0e81779363;
+        let k_31778998b7 = h_c1d6640ec3;
+        let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
+        let k_31808eec74 = h_5fff6fb697;
+        let k_31a12b8250 = h_e440db9e8a;
+        let k_31fd275254 = h_21e4471d26;
+        let k_324f2004c7 = h_1fe9c8964e;
+        let k_32701ad5c4 = h_fc69cb6b99;
+        let k_3273eeedf4 = h_1fe9c8964e;
+        let k_328873d9ea = h_49694d9b9c;
+        let k_32ec025ff8 = h_1fe9c8964e;
+        let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
+        let k_32ff832450 = h_60480b58e3;
+        let k_33259c21d6 = h_14bd3e67c9;
+        let k_33320f74e0 = h_0e81779363;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_0735ab71db = h_3211f27028 * h_6a512a8187;
+        let h_f608c9f72c = -(h_0735ab71db);
+        let h_5ce262391a = h_e5dce690ee + h_f608c9f72c;
+        let k_333bfd77eb = h_5ce262391a;
+        let k_3341ff912e = h_36b281030b;
+        let k_335317a7fd = h_0e81779363;
+        let k_3356e0aafd = h_21e4471d26;
+        let k_335dc18945 = h_0e81779363;
+        let k_33763013d6 = h_0e81779363;
+        let k_338136a1d8 = h_7e2b8bbce4;
+        let k_338bfc7629 = h_fa5a6f9328;
+        let k_33b8b455b7 = h_c66ccfd1ff;
+        let k_33b8b755b7 = h_c66ccfd1ff;
+        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
+        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
+        let k_33c535b19d = h_eeff3ee8e5;
+        let h_502089d2c6 = gravity * h_3b5e04de96;
+        let k_33e575d79f = h_502089d2c6;
+        let k_33e586c05d = h_21e4471d26;
+        let k_33fc703f67 = support_d;
+        let k_341af84493 = h_fc69cb6b99;
+        let k_342fe2dfed = h_35ac32db74;
+        let k_348b9293e7 = h_680523816a;
+        let k_349ab16417 = h_fc69cb6b99;
+        let k_34a5f8cbaf = h_06ce18c71f;
+        let k_34c11ee3e2 = h_1fe9c8964e;
+        let k_34c59f96a1 = h_36b281030b;
+        let k_34c75cdfd6 = h_2d778736f7;
+        let k_34e7c329db = h_044b63e788;
+        let k_353604766c = h_1fe9c8964e;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
+        let k_3561d0bd0f = h_1add7561b6;
+        let h_757c847244 = h_999890b5ab * h_a09ea164a6;
+        let h_a53af1bfef = h_999890b5ab * ramp_length;
+        let h_c9bab4d1f9 = h_757c847244 + h_a53af1bfef;
+        let h_5fcf1ff9c5 = h_9924183727 * h_c9bab4d1f9;
+        let k_3561d5bd0f = h_5fcf1ff9c5;
+        let k_35a787b21e = h_9f6c29308b;
+        let k_35db7eb87c = h_35ac32db74;
+        let k_36454988c1 = h_1fe9c8964e;
+        let k_364855bf4e = h_21e4471d26;
+        let k_36530a99fc = rocket_mass;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_fbc7554c3c = -(h_77872a87cf);
+        let k_366f1cbeae = h_fbc7554c3c;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_7ca6f0fdd2 = h_1fee1cc90a + h_5b80f0e186;
+        let h_412a4b24c8 = h_7ca6f0fdd2 * ramp_length;
+        let h_13d495b529 = h_412a4b24c8 + h_432148da56;
+        let h_3d48c27817 = h_13d495b529 * ramp_length;
+        let h_5207aca9c9 = T::c(6.0) * h_29f88c6087;
+        let h_d2729a034f = h_3d48c27817 + h_5207aca9c9;
+        let h_7e6cbec162 = h_d2729a034f * ramp_length;
+        let h_a63371473d = T::c(-21.0) * h_651ec603d0;
+        let h_e73003dd78 = h_7e6cbec162 + h_a63371473d;
+        let h_fb8f87c177 = h_e73003dd78 * ramp_length;
+        let h_9200c12af3 = h_0c76a4e99f + h_fb8f87c177;
+        let h_195c0c4fcc = h_9200c12af3 * h_e7de4569a5;
+        let h_0ad1d91ecf = T::c(0.01904761904761905) * h_195c0c4fcc;
+        let k_36825befcc = h_0ad1d91ecf;
+        let k_36b413b4a6 = ground_damping;
+        let k_3700a64555 = h_0e81779363;
+        let k_3735c4e2cd = rocket_mass;
+        let h_efef0c6928 = gravity * h_114e6d5141;
+        let k_3755bf0b4b = h_efef0c6928;
+        let k_3755c00b4b = h_2d9b982833;
+        let k_375673ee1f = h_bf42b846d7;
+        let k_37814609ee = h_c57e2a933e;
+        let k_37c308d35f = h_21e4471d26;
+        let k_37d79fcc36 = h_c1d6640ec3;
+        let h_ca4231b082 = h_0f9f6e7f34 * h_37c75d0421;
+        let k_37dd80258d = h_ca4231b082;
+        let k_37e5c1d372 = h_30681fcf3b;
+        let k_37f7890b32 = h_35ac32db74;
+        let k_3817bf7ea4 = h_0e81779363;
+        let k_3838c8673e = h_0e81779363;
+        let k_3847a33c15 = h_f0ab53e620;
+        let h_95336ca7c9 = h_61a8278de5 * h_9924183727;
+        let k_38da1d1f43 = h_95336ca7c9;
+        let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
+        let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_e283b5818b = h_16bb0c2146 * h_d16e7331ff;
+        let h_1861b4d00f = h_33c701d0f8 * h_e283b5818b;
+        let h_1d0a1e363a = T::c(2.0) * h_1861b4d00f;
+        let k_391f6a2c08 = h_1d0a1e363a;
+        let k_3927b7b5da = h_1fe9c8964e;
+        let k_395bf1b5cb = h_1add7561b6;
+        let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
+        let k_395bf6b5cb = h_0da0f1fac7;
+        let k_396fb08904 = h_1fe9c8964e;
+        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
+        let h_1ce1912159 = T::c(-2.0) * h_e8c025052e;
+        let k_397d9cce37 = h_1ce1912159;
+        let k_3982d2f238 = h_f9c32c44b4;
+        let k_399a461973 = h_35ac32db74;
+        let k_39c2dc789d = rocket_mass;
+        let k_39fc34877b = h_bcaa8d1793;
+        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
+        let h_04c4da379c = ground_damping * h_fb73a00bc1;
+        let k_3a207400d8 = h_04c4da379c;
+        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
+        let h_c383476dc5 = ground_damping * h_0bfa205de8;
+        let k_3a207900d8 = h_c383476dc5;
+        let h_6e328098a7 = friction * h_ed4a788427;
+        let k_3a5085de2f = h_6e328098a7;
+        let k_3a50f593c0 = h_0e81779363;
+        let k_3a7213fa5e = h_0e81779363;
+        let h_d25ade78a2 = h_0735ab71db + h_6a512a8187;
+        let k_3a840a77ef = h_d25ade78a2;
+        let k_3a85fcf407 = h_f9c32c44b4;
+        let k_3a8d7fbb18 = h_1fe9c8964e;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
+        let h_c5e9027b04 = h_38de96e8ff.recip();
+        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
+        let h_67bba4a815 = T::c(-12.0) * h_42362561ea;
+        let h_3eb5a00133 = T::c(6.0) * h_6a512a8187;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_ae55ca7013 = h_9ffefc4aa0 * h_c538eca1d5;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_c808a52ca2 = h_ae55ca7013 * h_c57cd3ecdd;
-        let h_47459a4ea4 = h_c0a22ca4b2 * h_c808a52ca2;
-        let h_02873449ab = T::c(6.0) * h_47459a4ea4;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_9faa9f1796 = h_71a17f4947 * ramp_support;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_70401606d2 = h_9923dbf3f1 + h_9faa9f1796 + h_c2ef46d381 + h_dcc9016816;
-        let h_de8d3fc6c2 = h_70401606d2.recip();
-        let h_b9ca03f5c8 = h_6a512a8187 * h_de8d3fc6c2;
-        let h_e61f478095 = h_b9ca03f5c8 * h_c0a22ca4b2;
-        let h_ec33b64568 = T::c(-12.0) * h_e61f478095;
-        let h_9348189e66 = h_02873449ab + h_ec33b64568;
-        let h_33fc82fe72 = h_9348189e66 * ramp_support;
-        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_54124f950c = h_2318376db4 * h_9ffefc4aa0;
-        let h_75cb6f57b9 = h_1266cc0bdc * h_54124f950c;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_728044e104 = h_3211f27028 * h_3eb5a00133 * h_c538eca1d5;
+        let h_bf613de402 = h_67bba4a815 + h_728044e104;
+        let h_3e77144b58 = h_bf613de402 * ramp_support;
+        let h_12e32dc9ae = T::c(-4.0) * h_9ffefc4aa0;
+        let h_b8c7de4afe = h_12e32dc9ae * h_8446ce24de;
+        let h_12f7486789 = h_3e77144b58 + h_b8c7de4afe;
+        let h_1f7a6fc270 = h_12f7486789 * h_f8cff2ec95;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
         let h_620db3d190 = h_000ae8d525 * ramp_length;
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
+        let h_e10aca4892 = h_3eb5a00133 * h_5a70fe5dde * h_da8628fa83;
+        let h_b1e80f2efa = h_1f7a6fc270 + h_e10aca4892;
+        let k_3a968516d6 = h_b1e80f2efa;
+        let k_3a9a0dbf42 = h_9f6c29308b;
+        let k_3abd0283fd = h_044b63e788;
+        let k_3ac329ec0f = h_e440db9e8a;
+        let k_3aebc0a07f = h_5249c27cc6;
+        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
+        let k_3b4eea89b2 = h_3b03d724de;
+        let k_3b58506788 = h_21e4471d26;
+        let h_b29373f2bb = T::c(-4.0) * h_f14d3853ae;
+        let h_518fbfeaee = h_3b77b1de26 + h_b29373f2bb;
+        let h_0c24a6c4ef = h_518fbfeaee * ramp_length;
+        let h_da25e11ca6 = gravity * h_49de9da116;
+        let h_41fe870490 = h_0c24a6c4ef + h_da25e11ca6;
+        let h_28e009586b = h_22be2febf0 * h_41fe870490;
+        let k_3b5ba7f90f = h_28e009586b;
+        let k_3b71230985 = h_827b024610;
+        let k_3bb06de67d = h_2986915827;
+        let k_3bb072e67d = h_5b5573dfce;
+        let k_3bfbc12419 = h_0e81779363;
+        let k_3c0bc60c4a = h_fc69cb6b99;
+        let k_3c2e64d13d = h_07915b0ca8;
+        let k_3c3b1c26bb = h_0e81779363;
+        let k_3c55874bbb = rocket_mass;
+        let k_3c5e5b2fb1 = h_4f6e71a2e4;
+        let k_3c659976ae = h_c57e2a933e;
+        let h_41a4f0591f = h_01fd901f6e * h_178f1a196c;
+        let k_3c67163297 = h_41a4f0591f;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_3c6d11f668 = h_f8304ce48d;
+        let k_3c8f3f434a = h_c57e2a933e;
+        let k_3c9afb0d24 = h_f333e14148;
+        let k_3ca3d7ece4 = h_bcaa8d1793;
+        let k_3cc59311c5 = h_30681fcf3b;
+        let k_3d0b15d71b = h_079fa9776a;
+        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
+        let k_3d21fb4ad7 = h_43bde59b47;
+        let k_3d82a786bc = rocket_mass;
+        let k_3da685cb19 = h_14bd3e67c9;
+        let k_3dabeb7d02 = h_36b281030b;
+        let h_47cd09d429 = h_0c189f0464 * h_4e2ddbc141;
+        let h_3f10d1ee41 = h_47cd09d429.recip();
+        let h_7934b53230 = T::c(-10.8) * h_3f10d1ee41;
+        let k_3de2242057 = h_7934b53230;
+        let h_46ae35f307 = h_17e0a4b661 * h_4e2ddbc141;
+        let h_84377910ac = h_46ae35f307.recip();
+        let h_dc5a710559 = T::c(-7.0) * ramp_length;
+        let h_a969118405 = h_46faab9065 + h_dc5a710559;
+        let h_692d1cd653 = T::c(3.0) * h_84377910ac * h_9ffefc4aa0 * h_a969118405;
+        let k_3de2252057 = h_692d1cd653;
+        let h_e33a1966eb = h_46e4ddaa31 * h_cbbe44997f;
+        let k_3de2262057 = h_e33a1966eb;
+        let h_3a2bfdfcc2 = T::c(6.0) * h_9aced1a6b0;
+        let k_3de2272057 = h_3a2bfdfcc2;
+        let h_fc5dcd29ab = h_6caf145e88 * h_941a97c971;
+        let k_3dfdbef04c = h_fc5dcd29ab;
+        let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
+        let k_3e45914825 = h_dd81eee3a6;
+        let k_3e4f0fc967 = h_0e81779363;
+        let k_3e5dc1e3a9 = h_30681fcf3b;
+        let k_3ebb9b56fa = rocket_mass;
+        let k_3eed8f871c = h_044b63e788;
+        let k_3efa4d43b0 = h_1fe9c8964e;
+        let k_3f04b8b4f5 = rocket_mass;
+        let k_3f4152cd11 = h_fed14a3e65;
+        let k_3fa550258a = h_c0f962fffc;
+        let k_3fc68cda2c = h_e440db9e8a;
+        let k_3fc7549631 = h_bf42b846d7;
+        let k_3fc923d655 = h_680523816a;
+        let k_3fd475cb2d = rocket_mass;
+        let k_3fdd470a88 = h_4f6e71a2e4;
+        let h_ed8e1d393f = T::c(0.5) * h_079fa9776a;
+        let k_3feb833930 = h_ed8e1d393f;
+        let k_3ffbdbf94c = rocket_mass;
+        let k_40507d1059 = h_68e780515a;
+        let k_409629a5e8 = h_35ac32db74;
+        let h_ebf8fa9cc7 = h_83be625b67 * h_ba512ba294;
+        let k_40b9b0d3a1 = h_ebf8fa9cc7;
+        let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
+        let k_40fcb65553 = h_0d574c00b7;
+        let k_4105ca6987 = h_17b0f35230;
+        let h_56efcfdcad = h_22be2febf0 * h_49ff8a82f2;
+        let k_411519a67e = h_56efcfdcad;
+        let k_41275cc5db = rocket_mass;
+        let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
+        let k_415df3f155 = h_abb1cc3518;
+        let k_41629608af = h_e3a5ff66aa;
+        let k_4171894a9f = h_652e9ea77f;
+        let k_41872cfa58 = h_a7932e5189;
+        let h_368bf4a349 = h_02e55d5bc1 * h_e283b5818b;
+        let h_46953f097e = T::c(2.6666666666666665) * h_368bf4a349;
+        let k_4196e88ddf = h_46953f097e;
+        let h_5982066dff = h_ccb440cb18 * h_e283b5818b;
+        let h_4ef4bba49e = T::c(-4.0) * h_5982066dff;
+        let k_4196e98ddf = h_4ef4bba49e;
+        let k_41ad4cac2b = h_1fe9c8964e;
+        let k_41d32b95b6 = h_c57e2a933e;
+        let k_41f553c8b9 = h_1fe9c8964e;
+        let k_420a789b31 = h_1fe9c8964e;
+        let k_421af73b33 = rocket_mass;
+        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
+        let h_b791d59587 = h_22be2febf0 * h_fb99ddbe5c;
+        let k_421c9a74da = h_b791d59587;
+        let k_4243d2b60c = h_e7c0b8a717;
+        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
+        let k_42a4ad89b5 = h_9396c3d265;
+        let k_42b969de7f = h_30681fcf3b;
+        let k_42da32782c = pivot_z;
+        let k_42db836492 = h_0e81779363;
+        let k_42e18926ea = h_fcc68df7f1;
+        let k_42fffe9eee = h_ed4a788427;
+        let k_4340df1e03 = h_21e4471d26;
+        let k_4385b09649 = h_fa5a6f9328;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
+        let k_438f04148a = h_fd74b42291;
+        let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
+        let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
+        let k_43d4d53c9b = h_143c4df0b0;
+        let h_23b31f9d1e = h_1259ebabd6 + h_d276f502f9;
+        let h_46c6f76c60 = h_23b31f9d1e * ramp_length;
+        let h_50405c74ed = h_46c6f76c60 + h_69fffc29a2;
+        let h_b293a3de77 = h_50405c74ed * ramp_length;
+        let h_dfe7e54dd7 = h_401103964c + h_b293a3de77;
+        let h_8b0d47c3ed = h_3133b7405f * h_dfe7e54dd7;
+        let h_3be561fe72 = T::c(0.03333333333333333) * h_8b0d47c3ed;
+        let k_440ff6a34f = h_3be561fe72;
+        let k_4411fc2e9d = h_68e780515a;
+        let k_441ab92f9c = h_1fe9c8964e;
+        let k_442bfc4176 = h_07915b0ca8;
+        let k_4449d63c79 = h_0e81779363;
+        let k_44a1c63e79 = h_4f6e71a2e4;
+        let k_44a4b0a4ad = rocket_mass;
+        let h_42f2602eec = pivot_x * pivot_x;
+        let h_5971121d5f = pivot_z * pivot_z;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_cbba484488 = -(h_5ec9703597);
+        let k_44e2a3c291 = h_cbba484488;
+        let k_44e2a4c291 = h_a78c525189;
+        let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
+        let h_e73ffe88d5 = h_739c3b14c0 * h_9fbc8db05c;
+        let k_454ba65471 = h_e73ffe88d5;
+        let k_455199191d = h_c57e2a933e;
+        let h_29922afeb7 = -(h_8690316cae);
+        let k_4568c5f441 = h_29922afeb7;
+        let k_456b6690c7 = h_f9b2bf4a2a;
+        let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
+        let h_99e761ecbf = -(h_14e85f0851);
+        let k_45ab245809 = h_99e761ecbf;
+        let k_45c458ed2f = h_0e81779363;
+        let k_45eaf43762 = pivot_z;
+        let h_4cb865d2eb = T::c(0.03333333333333333) * h_df39e3fd11;
+        let k_45fa94be5f = h_4cb865d2eb;
+        let h_9dd13e57af = T::c(-0.016666666666666666) * h_a4c113b7e6;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_d93c8256dc = h_605848eb64 + h_91d541c323;
+        let h_de20137132 = h_d93c8256dc * ramp_length;
+        let h_fe896960bb = T::c(-3.0) * h_b04482ee9e;
+        let h_babc4414e9 = h_de20137132 + h_fe896960bb;
+        let h_b1478c1e5a = h_babc4414e9 * ramp_length;
+        let h_d5beafe2cf = h_5207aca9c9 + h_b1478c1e5a;
+        let h_e26d0e5851 = h_9dd13e57af * h_d5beafe2cf;
+        let k_45fa96be5f = h_e26d0e5851;
+        let h_82fae38e37 = T::c(-0.004761904761904762) * h_e86efbc726;
+        let k_45fa9bbe5f = h_82fae38e37;
+        let k_4609025da6 = h_14bd3e67c9;
+        let k_4611f1527b = rocket_mass;
+        let k_4637c3ad6b = h_21e4471d26;
+        let k_46393eabee = h_36b281030b;
+        let k_46555bde1a = h_1fe9c8964e;
+        let k_46792cad53 = h_bf42b846d7;
+        let h_550f02f600 = h_41fe870490 * h_9f4085c9c1;
+        let k_46810f59c0 = h_550f02f600;
+        let k_468429211c = rocket_mass;
+        let k_46863341fd = h_32bbf3d76a;
+        let k_46d0231654 = h_1fe9c8964e;
+        let h_935830ed2d = h_49de9da116 * h_f5407d007e;
+        let h_1f806be38d = T::c(-4.0) * h_4caf691911;
+        let h_ee43d82250 = h_6de98724e1 * h_f5407d007e;
+        let h_4f6470db36 = h_1f806be38d + h_ee43d82250;
+        let h_ab50124f0c = h_4f6470db36 * ramp_length;
+        let h_4f6a859b04 = h_935830ed2d + h_ab50124f0c;
+        let h_6672049017 = h_4f6a859b04 * h_a4c113b7e6;
+        let h_8ba4d02686 = T::c(0.000462962962962963) * h_6672049017;
+        let k_46da5e665c = h_8ba4d02686;
+        let k_46e5c94bb9 = h_9c5d099a67;
+        let h_3eb93a0465 = h_bb9fa26f7c * h_ed4a788427;
+        let h_0d773cbb50 = h_3eb93a0465 + h_da25e11ca6;
+        let h_fa64986bbc = h_0d773cbb50 * h_fd98ba20ee;
+        let k_46ec6ced32 = h_fa64986bbc;
+        let h_8793907c2c = girder_damping * h_7228565c2c;
+        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
+        let k_4762ea9c10 = h_8db51cdd4f;
+        let k_477bcbdb2e = h_e7c0b8a717;
+        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
+        let k_477ec8959b = h_d292020d06;
+        let k_477ec9959b = h_f73e90d628;
+        let k_4786d7a738 = h_1fe9c8964e;
+        let k_47a2756a64 = h_680523816a;
+        let k_47c2c5f907 = h_14bd3e67c9;
+        let h_466f6fb41d = T::c(-2.0) * h_1861b4d00f;
+        let k_47cae5edfd = h_466f6fb41d;
+        let k_47ccc1a20a = h_0e81779363;
+        let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
+        let k_482e464ba4 = h_97db7ce060;
+        let k_484afa74d6 = h_32fb570c91;
+        let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
+        let h_8313704ad7 = h_9cf355f44e * h_e6d4910e75;
+        let k_485a4fccb4 = h_8313704ad7;
+        let k_489450d390 = h_1fe9c8964e;
+        let h_2bd48e67af = T::c(-2.0) * support_a;
+        let h_43ac229dfc = ground_damping * h_2bd48e67af;
+        let k_48d3283529 = h_43ac229dfc;
+        let k_490544372e = h_0e81779363;
+        let k_4913e86dad = h_4f6e71a2e4;
+        let k_4920df6108 = h_97db7ce060;
+        let k_496088045e = h_1fe9c8964e;
+        let k_4960d39006 = h_1fe9c8964e;
+        let k_496fe928dc = h_1df1a38cfe;
+        let k_49bad45884 = h_1fe9c8964e;
+        let k_49bcd67d70 = h_1fe9c8964e;
+        let k_49bf35fe87 = rocket_mass;
+        let k_49de528eb0 = rocket_mass;
+        let k_49e31824a5 = h_bf42b846d7;
+        let k_49eb898936 = h_c0f962fffc;
+        let k_49f4a4f6b6 = h_fc69cb6b99;
+        let k_4a185fda1e = h_21e4471d26;
+        let k_4a33005fe7 = h_0e81779363;
+        let k_4a5901f08f = pivot_x;
+        let k_4a724cc60e = rocket_mass;
+        let k_4a8a767468 = h_e7c0b8a717;
+        let k_4a98cb6325 = h_14bd3e67c9;
+        let k_4ab23e2514 = h_0e81779363;
+        let k_4abfcdfae6 = h_0e81779363;
+        let k_4ac09ea3a9 = h_0e81779363;
+        let h_7ab509d32b = h_ac02f939ff * h_adf94cd3c4;
+        let h_c51a92e559 = h_3318d686ec + ramp_support;
+        let h_ef528c0b5c = h_7ab509d32b * h_c51a92e559;
+        let h_2562095032 = T::c(-1.5) * h_ef528c0b5c;
+        let k_4b1370c1d2 = h_2562095032;
+        let h_4dc067a5bd = h_3318d686ec * ramp_support;
+        let h_a0d06fdb3a = h_4dc067a5bd + h_77c8e3be9f;
+        let h_9bd55e8ae2 = -(h_7ab509d32b * h_a0d06fdb3a);
+        let k_4b1377c1d2 = h_9bd55e8ae2;
+        let k_4b26189766 = h_e4e1dfedef;
+        let k_4b64f82da2 = h_30681fcf3b;
+        let k_4b693bbd03 = rocket_mass;
+        let k_4ba9951d21 = h_45ad47cda4;
+        let h_29732ea92d = pivot_x * ramp_length;
+        let h_e4cc4e0d0a = h_29732ea92d * h_ed4a788427;
+        let k_4bc363dc85 = h_e4cc4e0d0a;
+        let k_4bd6c08d79 = h_1fee1cc90a;
+        let k_4c32be05b9 = h_6e328098a7;
+        let k_4c464fec0a = h_35ac32db74;
+        let k_4c55fda490 = h_14bd3e67c9;
+        let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
+        let k_4c90ef0e74 = h_5cf094452b;
+        let k_4cf5f2a450 = h_0e81779363;
+        let k_4cf9bc58cf = rocket_mass;
+        let k_4d39c7c488 = h_36b281030b;
+        let k_4d3cb5b70a = h_c57e2a933e;
+        let k_4d46bb49b8 = h_aa2ab089c3;
+        let k_4d47643868 = h_35ac32db74;
+        let k_4d497ffcc1 = h_967e269873;
+        let k_4d4982fcc1 = support_d;
+        let k_4d689e068e = h_1fe9c8964e;
+        let k_4d813f5f4d = h_0e81779363;
+        let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
+        let h_878515651a = h_a87a92ea5d * h_c0a22ca4b2;
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_2f576aa74f = h_878515651a * h_de87160fef;
+        let k_4d8e31e612 = h_2f576aa74f;
+        let h_3079831a13 = h_12e32dc9ae * h_5b5b6c174c;
+        let h_e58a187c9e = h_3079831a13 * h_f8cff2ec95;
+        let k_4d8e32e612 = h_e58a187c9e;
+        let k_4d97d6cd59 = h_35ac32db74;
+        let k_4dcaed4fc1 = h_c1d6640ec3;
+        let k_4de39f6dfb = h_827b024610;
+        let k_4de704b7aa = h_25453806ba;
+        let k_4e0802f7cd = h_07915b0ca8;
+        let k_4e10a6b380 = h_99e761ecbf;
+        let k_4e2cd504cf = h_30681fcf3b;
+        let h_203ff57a59 = h_966d7a9873 + support_a;
+        let h_d3683a395c = -(h_203ff57a59);
+        let k_4e5d2de537 = h_d3683a395c;
+        let k_4e828a0eea = h_35ac32db74;
+        let k_4ea415d476 = h_36b281030b;
+        let k_4eb9d3de06 = rocket_mass;
+        let k_4ecd62a7b4 = h_0e81779363;
+        let h_4690ff638e = h_4e1aaf22ac * h_f194c95f93;
+        let k_4ee2bf4931 = h_4690ff638e;
+        let k_4ee3a65f19 = h_1fe9c8964e;
+        let k_4ee5c6bf08 = h_f9b2bf4a2a;
+        let k_4f06c1a792 = h_1fe9c8964e;
+        let k_4f16b0106e = rocket_mass;
+        let k_4f1f8b2d3a = support_d;
+        let k_4f1f8e2d3a = h_967e269873;
+        let k_4f37919e8a = h_9525088a27;
+        let k_4f6ca06adf = h_14bd3e67c9;
+        let k_4f6f5dbad0 = h_45ad47cda4;
+        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
+        let k_4f9105feed = h_efe7cf7d7a;
+        let k_4fa2a52961 = h_3b5e04de96;
+        let k_4fa845a6b4 = h_1fe9c8964e;
+        let h_d4ae6b4f7b = h_e6d4910e75 * h_f380db3b39;
+        let k_4fc1ab325d = h_d4ae6b4f7b;
+        let k_4fc5f81526 = h_36b281030b;
+        let k_4fd0589f7d = h_c57e2a933e;
+        let k_4ff01ec871 = rocket_mass;
+        let k_4ff3b0cec7 = h_1fe9c8964e;
+        let k_501077c315 = rocket_mass;
+        let k_5016e89cae = rocket_mass;
+        let k_5020ced537 = h_4f6e71a2e4;
+        let k_50447b1f1b = rocket_mass;
+        let k_5046052a84 = h_044b63e788;
+        let k_505110ae66 = h_1fe9c8964e;
+        let h_21b536a3ca = gravity * turret_mass;
+        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
+        let h_84a6fb7450 = -(h_058ed069f4);
+        let k_50577989c3 = h_84a6fb7450;
+        let k_505a318f15 = h_e440db9e8a;
+        let k_505a85066c = h_1fe9c8964e;
+        let k_505db2a7d1 = h_4f6e71a2e4;
+        let h_10c6cf4f18 = T::c(0.001851851851851852) * h_2889046f33 * h_b2fb01256c;
+        let k_507ba9f226 = h_10c6cf4f18;
+        let k_50953112eb = h_36b281030b;
+        let k_50a048898c = h_9525088a27;
+        let k_50b15711e6 = h_c57e2a933e;
+        let k_50c4406edd = h_21e4471d26;
+        let k_50d3e527a5 = h_0e81779363;
+        let h_8925896125 = T::c(-2.0) * girder_arm;
+        let h_f885d47945 = girder_stiffness * h_8925896125;
+        let k_50e36b2de4 = h_f885d47945;
+        let k_50e390151c = h_1fe9c8964e;
+        let k_51059c8b6a = h_82818e4610;
+        let k_511e4cceaa = h_827b024610;
+        let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
+        let k_51219514f2 = h_16acf1b3d3;
+        let k_516a4d2252 = h_0e81779363;
+        let h_1f96eb0c6f = h_114e6d5141 + h_1a3d66ffaa + h_8cf89c6b89;
+        let h_2c6f298247 = gravity * h_1f96eb0c6f;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_36281abd82 = h_0b22b51638 * turret_mass;
+        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
+        let h_c10479e92b = h_2c6f298247 + h_36281abd82 + h_80f4b1769f + h_c0d7fc20c4;
+        let k_5183c758dd = h_c10479e92b;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
+        let h_8b6788f7fd = carriage_mass + h_50f153c6d9 + riding_mass;
+        let h_8fd3ac1490 = gravity * h_8b6788f7fd;
+        let h_994cd6d45d = h_98215528fe + h_bcaa8d1793;
+        let h_8529b2e58a = h_21b536a3ca + h_8fd3ac1490 + h_994cd6d45d;
+        let k_5183c858dd = h_8529b2e58a;
+        let k_5186b7ebb5 = h_9b5e1a4152;
+        let k_5195d895df = h_fc69cb6b99;
+        let k_51ac1960c7 = h_fc69cb6b99;
+        let k_51b13ec9ed = h_9525088a27;
+        let k_51ce0931c4 = h_1fe9c8964e;
+        let k_51dd838e1a = h_63b5eb2c37;
+        let k_51deb77c3b = h_0e81779363;
+        let k_5229b6b3ed = h_1fe9c8964e;
+        let k_52795b376f = h_17b0f35230;
+        let k_5298dc76bb = h_1fe9c8964e;
+        let k_53048928b5 = h_e7c0b8a717;
+        let k_5327328cda = h_0e81779363;
+        let k_532ca8ebcf = rocket_mass;
+        let k_5330672101 = h_bf42b846d7;
+        let k_5340ab7ac3 = rocket_mass;
+        let k_53b47fd103 = h_f333e14148;
+        let k_53cfebd969 = h_8cf89c6b89;
+        let k_53ea2baed4 = h_c57e2a933e;
+        let k_53efa68c35 = h_9525088a27;
+        let k_540d67539c = h_4f6e71a2e4;
+        let k_5411026777 = h_4f6e71a2e4;
+        let k_541587beb7 = rocket_mass;
+        let k_543a5709f6 = h_1fe9c8964e;
+        let k_544096987a = h_1fe9c8964e;
+        let h_e6b55cd420 = T::c(4.0) * h_5982066dff;
+        let k_5442991c4f = h_e6b55cd420;
+        let h_831e96cef2 = T::c(-2.6666666666666665) * h_368bf4a349;
+        let k_54429a1c4f = h_831e96cef2;
+        let k_545ddab668 = h_1fe9c8964e;
+        let k_5488bc8abc = h_fc69cb6b99;
+        let k_548c054504 = h_5249c27cc6;
+        let k_5496aa322f = h_e7c0b8a717;
+        let k_54b0ad65d6 = h_0e81779363;
+        let k_54c24b8ce3 = h_680523816a;
+        let k_54f2d0651d = h_0e81779363;
+        let k_54f660ba2e = h_35ac32db74;
+        let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
+        let h_b860279f08 = h_16bb0c2146 * h_f477800bd7;
+        let h_4ac1a67322 = h_b860279f08 * h_bb9fa26f7c;
+        let h_2a484183a0 = T::c(0.06666666666666667) * h_4ac1a67322;
+        let k_551002d3be = h_2a484183a0;
+        let k_551007d3be = h_01921624db;
+        let k_5524423938 = h_c57e2a933e;
+        let h_5969861719 = T::c(0.5) * ground_stiffness;
+        let k_553fd90650 = h_5969861719;
+        let k_553fde0650 = h_5969861719;
+        let k_55818fb105 = h_efe7cf7d7a;
+        let k_558da3b62f = h_0e81779363;
+        let k_55b1f1be52 = h_4f6e71a2e4;
+        let k_55d3286d6e = h_1fe9c8964e;
+        let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
+        let k_55dc07728d = h_a3a3ed8668;
+        let k_5607ab6121 = h_0e81779363;
+        let k_560dafe499 = h_17b0f35230;
+        let k_561f396abd = h_c57e2a933e;
+        let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
+        let h_b45a5b056e = h_215294c4c8 + h_2342d09f3c;
+        let h_0a2037aee7 = h_b45a5b056e * ramp_length;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_b97a5fb118 = h_0a2037aee7 + h_494744d5a6;
+        let h_1fc84f2b8c = h_b97a5fb118 * ramp_length;
+        let h_c87bf3383d = T::c(5.0) * h_29f88c6087;
+        let h_3b7e3798a2 = h_1fc84f2b8c + h_c87bf3383d;
+        let h_b51f3e5139 = h_16bb0c2146 * h_3b7e3798a2;
+        let h_7dcc625170 = T::c(-0.13333333333333333) * h_b51f3e5139;
+        let k_5667732957 = h_7dcc625170;
+        let h_0f572f7246 = T::c(-3.0) * h_651ec603d0;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_6a12f6a125 = h_412a4b24c8 + h_52bf06a60f;
+        let h_106577033b = h_6a12f6a125 * ramp_length;
+        let h_70d5e967d4 = h_106577033b + h_96151031af;
+        let h_ff2aadbd92 = h_70d5e967d4 * ramp_length;
+        let h_0cbd0091a7 = h_0f572f7246 + h_ff2aadbd92;
+        let h_ebe3172c41 = h_0cbd0091a7 * ramp_length;
+        let h_2ef6e4b00f = h_815b3cd6b2 + h_ebe3172c41;
+        let h_b103bcb37b = h_2ef6e4b00f * h_e7de4569a5;
+        let h_532f78df3b = T::c(-0.06666666666666667) * h_b103bcb37b;
+        let k_56677a2957 = h_532f78df3b;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
+        let k_566b0d13a0 = h_b6b2d69505;
+        let h_4f8333164d = h_941a97c971 * h_a272403f70;
+        let k_566b0e13a0 = h_4f8333164d;
+        let h_06628812b7 = h_a46c279bd9 * h_f5407d007e;
+        let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
+        let h_a1c9fb33e7 = h_ee43d82250 + h_fadd90c5f1;
+        let h_c6f7380969 = h_a1c9fb33e7 * ramp_length;
+        let h_2b8e5a76f3 = h_06628812b7 + h_c6f7380969;
+        let h_ce61c25fee = h_2b8e5a76f3 * ramp_length;
+        let h_934b3327a5 = h_03ab05a43e + h_ce61c25fee;
+        let h_1df83cc514 = T::c(-0.00009259259259259259) * h_934b3327a5 * h_c1578ba6c4;
+        let k_5672f05a11 = h_1df83cc514;
+        let k_56a4c4562a = h_1fe9c8964e;
+        let k_56a7679c41 = h_0e81779363;
+        let k_56ac3c52a6 = rocket_mass;
+        let k_56da3c9c18 = h_075c81b6e7;
+        let k_56ecdbedbc = h_0e81779363;
+        let k_56f6d4384d = h_fc69cb6b99;
+        let h_01f207383c = T::c(9.0) * h_29f88c6087;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_5e2ffb3bbc = h_861f706225 + h_9b8fcf6c6a;
+        let h_1bf384226f = h_5e2ffb3bbc * ramp_length;
+        let h_43fa21c326 = h_1bf384226f + h_953122bde5;
+        let h_b60351fa92 = h_43fa21c326 * ramp_length;
+        let h_6beb0f0451 = h_01f207383c + h_b60351fa92;
+        let h_69f2ff407f = h_6beb0f0451 * h_9dd13e57af;
+        let k_56fc71ab82 = h_69f2ff407f;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
+        let h_60bafea0a7 = -(h_84b80ae7c3);
+        let k_56fc74ab82 = h_60bafea0a7;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_96ff7f495a = h_03495b2f75 * pivot_x;
+        let k_56fc75ab82 = h_96ff7f495a;
+        let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
+        let h_776136fbc7 = h_13fd4e017b + h_9b8fcf6c6a;
+        let h_a2e5f3b451 = h_776136fbc7 * ramp_length;
+        let h_fdd158631a = T::c(8.0) * h_b04482ee9e;
+        let h_13b757e613 = h_a2e5f3b451 + h_fdd158631a;
+        let h_2ff981f549 = T::c(0.08333333333333333) * h_13b757e613 * h_da1cccaed5;
+        let k_56fc76ab82 = h_2ff981f549;
+        let k_5702408fe1 = rocket_mass;
+        let k_571b4f93d3 = h_6e328098a7;
+        let k_5735f342f9 = rocket_mass;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_574c9580cb = h_fea8d4907f;
+        let k_579e22fcdc = rocket_mass;
+        let k_57c546ffbe = h_30681fcf3b;
+        let k_57cbf2769e = h_0e81779363;
+        let k_57f2eddef9 = h_f73e90d628;
+        let k_57f2eedef9 = h_dbd4cb59a8;
+        let k_580851470b = h_652e9ea77f;
+        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
+        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
+        let h_138d029816 = h_ef2b4cc405 * ramp_length;
+        let h_e67c716774 = h_138d029816 + h_e740014ceb;
+        let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
+        let k_581520c282 = h_7a5d5da37c;
+        let k_58491316af = h_1fe9c8964e;
+        let k_5890920658 = h_c57e2a933e;
+        let k_58a81d85e2 = h_0e81779363;
+        let k_58bf854d3f = h_07915b0ca8;
+        let k_58eae36bbd = h_0e81779363;
+        let k_5926f55465 = h_fc69cb6b99;
+        let k_5938b4d70c = h_7b40b2fdf4;
+        let k_5944ddfc30 = h_0d574c00b7;
+        let k_5947e29709 = h_21e4471d26;
+        let k_595d0b0707 = h_954820f756;
+        let k_595f39f865 = h_1fe9c8964e;
+        let k_596914b3ce = h_4f6e71a2e4;
+        let k_599d2d3858 = h_0e81779363;
+        let k_59c5f1aebc = h_1fe9c8964e;
+        let h_763baa1278 = h_0fe214cc14 * h_22be2febf0;
+        let k_59cc640dd0 = h_763baa1278;
+        let k_59e8e68344 = h_82818e4610;
+        let k_59fda21251 = h_4f6e71a2e4;
+        let k_5a12e65e2e = h_21e4471d26;
+        let k_5a19ad198b = h_0e81779363;
+        let k_5a1e5410cc = h_6d6fef74a3;
+        let k_5a28f315e9 = h_6196ea330e;
+        let k_5a355819eb = h_a78c525189;
+        let k_5a449d7d1f = h_07915b0ca8;
+        let h_513145bb64 = -(h_77c7027acc);
+        let k_5a80e1380f = h_513145bb64;
+        let h_9bbe20fdc1 = -(h_757b781cd7);
+        let k_5a80e4380f = h_9bbe20fdc1;
+        let k_5a8a309796 = h_35ac32db74;
+        let k_5a9b5f3856 = h_30681fcf3b;
+        let k_5a9c457388 = h_fc69cb6b99;
+        let k_5ac37c3d00 = h_34d80ee1b5;
+        let k_5ae6e86557 = h_56efcfdcad;
+        let k_5b05b96a2c = h_7b5538fcbf;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
+        let k_5b05ba6a2c = h_4d93eeefdb;
+        let k_5b0cdd82f3 = h_827b024610;
+        let k_5b18a19699 = h_35ac32db74;
+        let k_5b2850e138 = h_e440db9e8a;
+        let k_5b6fdb91ca = h_2d778736f7;
+        let k_5b841c04a6 = h_21e4471d26;
+        let h_e09904d166 = h_00d6abf96c * h_07988d776a;
+        let k_5b9a5e363e = h_e09904d166;
+        let k_5bd351b7ae = h_1fe9c8964e;
+        let k_5be02cf540 = rocket_mass;
+        let k_5be0e50aa6 = h_5912a2e5e6;
+        let k_5c101be8c2 = h_21e4471d26;
+        let k_5c37527d04 = h_0e81779363;
+        let k_5c3ad8745b = h_14bd3e67c9;
+        let k_5c4792aca9 = h_0e81779363;
+        let k_5c6bc200a7 = h_1fe9c8964e;
+        let k_5c6da46916 = h_c5b03b100c;
+        let k_5c6da56916 = h_5edc8c90e6;
+        let k_5cabd365e9 = h_ebec85abef;
+        let k_5cbf98e277 = h_c57e2a933e;
+        let k_5cc7c0dc49 = h_4f6e71a2e4;
+        let k_5cd2f422a0 = h_3e90b964c2;
+        let k_5cd3e4b617 = h_ed4a788427;
+        let h_192ecaf778 = T::c(0.5) * chassis_mass;
+        let k_5cd3f6998c = h_192ecaf778;
+        let k_5d35e26df4 = h_5cf094452b;
+        let h_fa7e32e61d = h_ed4a788427 * turret_x;
+        let k_5d38c995c2 = h_fa7e32e61d;
+        let k_5d61629a6f = h_5249c27cc6;
+        let k_5d716373a6 = h_16c5dcc0aa;
+        let h_445dcf85c3 = T::c(-3.0) * h_16bb0c2146;
+        let k_5d8690a0e5 = h_445dcf85c3;
+        let h_30e1cc8f5e = h_40533c8afc * h_9cf355f44e;
+        let k_5dcaf13574 = h_30e1cc8f5e;
+        let k_5de0bda633 = h_4cb865d2eb;
+        let h_0c6287b0c1 = h_9f4085c9c1 * h_dcc9016816 * ramp_mass_per_length;
+        let k_5de0c2a633 = h_0c6287b0c1;
+        let h_e0b5535004 = T::c(0.03333333333333333) * h_4ac1a67322;
+        let k_5de0c4a633 = h_e0b5535004;
+        let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
+        let k_5debd67161 = h_a31b5c3f1c;
+        let h_7d8b9a1c44 = -(h_16bb0c2146);
+        let k_5dee3b7a5d = h_7d8b9a1c44;
+        let k_5e197795b5 = h_1fe9c8964e;
+        let k_5e2078b98f = h_fa5a6f9328;
+        let k_5e27398f0c = pivot_x;
+        let k_5e2d8e477a = h_1fe9c8964e;
+        let k_5e4eec0a66 = h_0e81779363;
+        let k_5e656c378b = h_07915b0ca8;
+        let k_5ef280ec5c = h_21e4471d26;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
+        let k_5f373a5cb0 = rocket_mass;
+        let k_5f3bd96891 = h_e7c0b8a717;
+        let k_5f5a889a86 = h_1fe9c8964e;
+        let k_5f5e8ebaa1 = h_1fe9c8964e;
+        let k_5f650b569e = rocket_mass;
+        let k_5f68f87ad4 = h_4f6e71a2e4;
+        let k_5f8bcf3eb5 = h_827b024610;
+        let k_5f8efd8a90 = h_4f6e71a2e4;
+        let k_5fed8347fd = h_0e81779363;
+        let k_60090b80b5 = h_36b281030b;
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
+        let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
+        let k_6028825eb1 = h_91dc6af96d;
+        let k_604cf55790 = h_f32cd54148;
+        let k_6079034c78 = h_35ac32db74;
+        let k_609dc78ae4 = h_1fe9c8964e;
+        let k_60a2cec9eb = rocket_mass;
+        let k_60d42db0e5 = h_07988d776a;
+        let k_60e5ca7a14 = h_e12c88439f;
+        let k_60e5e211ae = h_0e81779363;
+        let k_6129e058ff = h_1fe9c8964e;
+        let k_61767d7a8e = h_a7932e5189;
+        let k_61a63ffe87 = h_c53a5efe87;
+        let k_61d2568a55 = h_700148e033;
+        let k_61d25d8a55 = h_2986915827;
+        let k_62028b53d4 = h_75373af58b;
+        let h_a0148fda52 = h_0cf30d6157 * h_6116794c7e;
+        let h_9f02174d0c = T::c(-0.005555555555555556) * h_a0148fda52;
+        let k_62092a7191 = h_9f02174d0c;
+        let k_62175b0e93 = h_0e81779363;
+        let k_6222e556cd = h_bcaa8d1793;
+        let k_62408605fd = h_0c9c2fbe2b;
+        let k_624e56aa62 = h_17b0f35230;
+        let h_eae546725c = h_2bd48e67af * stabilizer_mass;
+        let k_625f8f21c0 = h_eae546725c;
+        let k_625f9021c0 = h_345c148df7;
+        let h_adf01fc1de = h_88cb22ac09 * h_c51d3c1730;
+        let k_62716a4367 = h_adf01fc1de;
+        let k_6289cf7ead = rocket_mass;
+        let k_628c68eee9 = h_35ac32db74;
+        let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
+        let k_62aba317d1 = h_c9fa04dd50;
+        let k_62aba417d1 = h_fbc7554c3c;
+        let k_62c12cfdfb = h_4f6e71a2e4;
+        let k_62d5db89aa = h_c57e2a933e;
+        let h_5674751183 = h_ed4a788427 * pivot_x;
+        let k_62fa71db5f = h_5674751183;
+        let k_62fb838068 = h_5912a2e5e6;
+        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
+        let h_55a308d4c4 = h_77872a87cf + h_e41728780e;
+        let h_1629119734 = chassis_mass + h_55a308d4c4;
+        let h_6081f17cd9 = -(h_1629119734);
+        let h_a95cd6e93d = h_42d3ff96dd + h_6081f17cd9;
+        let k_63007344cc = h_a95cd6e93d;
+        let k_6355159a8c = h_fc69cb6b99;
+        let k_6359dcd9f7 = h_efe7cf7d7a;
+        let k_6392e76444 = rocket_mass;
+        let k_63a169ad25 = h_2d778736f7;
+        let k_63a6059774 = h_7f0df53eb4;
+        let k_63a903dd21 = rocket_mass;
+        let k_63ac459b54 = h_0e81779363;
+        let k_640ebbeea6 = h_f333e14148;
+        let k_640eccf023 = h_14bd3e67c9;
+        let k_6428064f87 = h_4f6e71a2e4;
+        let h_b94cc87b38 = -(h_c2258727ec);
+        let k_6465d9e517 = h_b94cc87b38;
+        let k_6477632314 = h_0e81779363;
+        let k_647f1c3361 = h_fc69cb6b99;
+        let k_647fc1412d = h_fcc68df7f1;
+        let k_648a09f49c = h_1fe9c8964e;
+        let k_648a57f7f6 = h_0c9c2fbe2b;
+        let k_648bc8cf2c = h_fc69cb6b99;
+        let k_64b181511c = h_5249c27cc6;
+        let k_64c05ae2bb = h_e440db9e8a;
+        let k_64db83b73c = h_36b281030b;
+        let k_64e4cdd727 = h_0e81779363;
+        let k_650c1e7e6d = rocket_mass;
+        let k_6516e4e643 = h_2d778736f7;
+        let k_6517f9d77b = h_652e9ea77f;
+        let h_5896c781ef = T::c(0.002777777777777778) * h_2af9a8ddbd;
+        let k_652fb87bd5 = h_5896c781ef;
+        let k_6540907dce = h_91dc6af96d;
+        let k_6552b1ade0 = h_c57e2a933e;
+        let k_655b6214b4 = rocket_mass;
+        let k_65840a01ef = h_e7c0b8a717;
+        let k_65a0dd5a56 = h_32bbf3d76a;
+        let k_65a2dbd5de = rocket_mass;
+        let k_65a31a6ad7 = h_5978a12f0a;
+        let k_65aaffecdd = h_50ff316469;
+        let k_65bae96618 = h_1fe9c8964e;
+        let k_65de8cc44d = h_1fa89cd628;
+        let k_65ef75ff43 = h_14bd3e67c9;
+        let k_6644adfb50 = h_4f6e71a2e4;
+        let k_6668ffc8a6 = h_0e81779363;
+        let k_668181fe82 = h_c53a5efe87;
+        let k_66f76f9d98 = h_21e4471d26;
+        let k_67100fb6ea = rocket_mass;
+        let k_672b28d3ba = h_8690316cae;
+        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
+        let k_6733ea8ba6 = h_2a28717d63;
+        let k_675f477a7b = h_0e81779363;
+        let k_678d0954a5 = rocket_mass;
+        let k_679065762a = h_e7c0b8a717;
+        let k_6795ad9df9 = h_0e81779363;
+        let k_6797aecfe5 = h_4f6e71a2e4;
+        let k_67c373c40b = h_9f6c29308b;
+        let k_67c864ff86 = h_0e81779363;
+        let h_86a280f72c = h_8abf8dfe97 * h_9b2d60f1ed;
+        let k_67cae13cda = h_86a280f72c;
+        let k_67da040f7d = h_1fe9c8964e;
+        let k_67f377f4ac = h_fc69cb6b99;
+        let k_6875f629f4 = h_30681fcf3b;
+        let h_56ee95ffaa = T::c(-0.16666666666666666) * h_c657824129;
+        let k_688fb4ae0a = h_56ee95ffaa;
+        let k_68b91417ff = h_14bd3e67c9;
+        let k_68c5530fcd = h_e159fb2b95;
+        let k_68c5560fcd = h_536bd48556;
+        let h_e602e8b4b2 = T::c(0.016666666666666666) * h_c5a7ae2100;
+        let k_68d0619562 = h_e602e8b4b2;
+        let k_68e9e089ca = h_ed4a788427;
+        let h_e5267c3834 = T::c(0.03333333333333333) * h_b103bcb37b;
+        let k_68ffff0370 = h_e5267c3834;
+        let h_c99d762f86 = T::c(0.06666666666666667) * h_b51f3e5139;
+        let k_6900000370 = h_c99d762f86;
+        let k_69084496f0 = h_1fe9c8964e;
+        let k_690a8531f9 = h_a103bf06df;
+        let k_6924510c99 = h_c57e2a933e;
+        let k_692ba0ce46 = rocket_mass;
+        let k_69865e739b = h_35ac32db74;
+        let k_699eb9280e = h_21e4471d26;
+        let k_69c3d7dab4 = h_82818e4610;
+        let k_6a71aacf42 = h_3e90b964c2;
+        let k_6a7e32629b = rocket_mass;
+        let h_26db606b36 = h_66fb5c79bb * h_f5407d007e;
+        let h_b097c98b2a = h_26db606b36 + h_935830ed2d;
+        let h_22ca0cf235 = h_9fbc8db05c * h_b097c98b2a;
+        let k_6a9ee3329b = h_22ca0cf235;
+        let k_6ab423dceb = h_0e81779363;
+        let k_6ab585fc33 = h_4f6e71a2e4;
+        let k_6ac6eca75b = h_c57e2a933e;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_8d7cbb1766 = h_812ea82cd7 * h_c0a22ca4b2;
-        let h_d43141fc6b = h_47af4780a6 * h_8d7cbb1766;
-        let h_0c4552b46b = h_33fc82fe72 + h_75cb6f57b9 + h_d43141fc6b;
-        let k_026ac83283 = h_0c4552b46b;
-        let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
-        let k_028a8bd8a0 = h_27a43a9d22;
-        let h_30681fcf3b = pivot_x * rocket_mass;
-        let k_03010329fe = h_30681fcf3b;
-        let k_03164d22fa = h_30681fcf3b;
-        let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
-        let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
-        let h_1a3d66ffaa = carriage_mass * turret_x;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_0497dad32e = h_269203f3d2 + h_e0a3ef142e;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
-        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
-        let h_6eaf64b99c = h_0497dad32e + h_df4771bc26;
-        let h_0cbc8acf37 = h_64a3138809 + h_6eaf64b99c;
-        let k_03cd25e58a = h_0cbc8acf37;
-        let h_c66ccfd1ff = -(ground_damping);
-        let h_536bd48556 = h_c66ccfd1ff * support_d;
-        let k_03e14ea735 = h_536bd48556;
-        let h_e159fb2b95 = ground_damping * support_a;
-        let k_03e153a735 = h_e159fb2b95;
-        let h_a78c525189 = -(pivot_x);
-        let h_35ac32db74 = h_a78c525189 * rocket_mass;
-        let k_0408e2364e = h_35ac32db74;
-        let k_04520cd688 = h_1fe9c8964e;
-        let k_0463fcf231 = h_1fe9c8964e;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
-        let k_046fb40702 = h_1b40491d85;
-        let k_04db88089a = h_30681fcf3b;
-        let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
-        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
-        let h_07c5426bce = T::c(-0.5) * h_9dcd04426b;
-        let h_cf28152adf = h_07c5426bce * h_9205de02cf;
-        let h_3393fa9bbe = h_a9929960ea + h_cf28152adf;
-        let h_9b231eba27 = h_3393fa9bbe * ramp_length;
-        let k_04f60f76bf = h_9b231eba27;
-        let h_9826bfc815 = h_77c8e3be9f * h_c538eca1d5;
-        let h_21e884bf55 = h_6a512a8187 * h_9826bfc815;
-        let h_127be00d28 = T::c(-1.5) * h_21e884bf55;
-        let h_961da65bd6 = T::c(0.6666666666666666) * h_2318376db4;
-        let h_1be4e63825 = h_127be00d28 + h_961da65bd6;
-        let h_8dbed87d34 = gravity * h_9dcd04426b;
-        let h_53bf618d66 = h_1be4e63825 * h_8dbed87d34;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_1240b35245 = h_9826bfc815 * h_e5dce690ee;
-        let h_82e059cd1e = T::c(-0.3333333333333333) * h_2318376db4;
-        let h_74837c6c85 = h_1240b35245 + h_82e059cd1e;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_1ed1805e77 = h_74837c6c85 * h_7a402b5b5c;
-        let h_a42b851733 = h_7a402b5b5c * h_812ea82cd7;
-        let h_e87c0bc73d = h_a42b851733 * h_da8628fa83;
-        let h_2d20f1cbf0 = T::c(0.3) * h_e87c0bc73d;
-        let h_6a0e839f8d = h_6a512a8187 * h_c538eca1d5;
-        let h_6223989564 = h_6a0e839f8d * h_8dbed87d34;
-        let h_51eba18172 = T::c(-1.25) * h_6223989564;
-        let h_55736faa46 = h_2d20f1cbf0 + h_51eba18172;
-        let h_34a51cd651 = h_55736faa46 * ramp_length;
-        let h_488280c0d3 = h_1ed1805e77 + h_34a51cd651;
-        let h_8685a724f9 = h_488280c0d3 * ramp_length;
-        let h_78ad81847f = h_53bf618d66 + h_8685a724f9;
-        let h_20792e4b70 = h_78ad81847f * ramp_length;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_5e2f11d8b8 = T::c(-0.5) * h_2318376db4;
-        let h_49326361a4 = T::c(-0.05) * h_c808a52ca2;
-        let h_7b7132dfb7 = T::c(0.5) * h_b9ca03f5c8;
-        let h_03b38faa46 = h_49326361a4 + h_7b7132dfb7;
-        let h_fb5c8a0fd3 = h_03b38faa46 * h_77c8e3be9f;
-        let h_f916e9a51d = h_5e2f11d8b8 + h_fb5c8a0fd3;
-        let h_f102b87a1f = h_5259e7fcd5 * h_f916e9a51d;
-        let h_53f12b81eb = h_20792e4b70 + h_f102b87a1f;
-        let k_0599e1829e = h_53f12b81eb;
-        let h_fc69cb6b99 = pivot_z * rocket_mass;
-        let k_05f2150dfd = h_fc69cb6b99;
-        let k_060ead1f6b = rocket_mass;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
-        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
+        let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
+        let k_6ad68f5eb8 = h_2baffa2e06;
+        let k_6adc632f4e = h_35ac32db74;
+        let k_6aeef0126d = h_21e4471d26;
+        let k_6b1d860206 = h_36b281030b;
+        let k_6b20bb0152 = h_0e81779363;
+        let k_6b7e57c305 = h_6e328098a7;
+        let k_6ba11d5a3c = h_1fe9c8964e;
+        let k_6ba578bd70 = h_4f6e71a2e4;
+        let k_6ba99c3cee = h_49694d9b9c;
+        let k_6bc39d48ad = h_a78c525189;
+        let k_6c150237ae = h_6c27192ff3;
+        let k_6c1df52d74 = h_1fe9c8964e;
+        let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
+        let k_6c33cc031e = h_9660b1c42b;
+        let k_6c77e94c7f = h_6cfe49d3e3;
+        let h_ad07422319 = h_3d4163b9a1 + h_f4a43e6de7;
+        let h_b4e8286536 = h_ad07422319 * ramp_length;
+        let h_3d78ee97d3 = h_a46c279bd9 + h_b4e8286536;
+        let h_9d9eef6c95 = h_3d78ee97d3 * ramp_length;
+        let h_1115b0f8bd = h_8efe8e27ce + h_9d9eef6c95;
+        let h_6ff3228ec8 = T::c(-0.016666666666666666) * h_1115b0f8bd * h_17e1e99b4e;
+        let k_6c814fb728 = h_6ff3228ec8;
+        let h_19e77c46ad = h_a78c525189 * ramp_length;
+        let k_6c8153b728 = h_19e77c46ad;
+        let h_4cda444675 = T::c(3.0) * h_5ec9703597;
+        let h_8dcca8de99 = h_4cda444675 + h_bb9fa26f7c;
+        let h_b13fe5c8ea = T::c(-0.3333333333333333) * ramp_length;
+        let h_fd01447184 = h_8dcca8de99 * h_b13fe5c8ea;
+        let k_6c8154b728 = h_fd01447184;
+        let k_6c8156b728 = h_71adf42749;
+        let k_6c83aff199 = h_64a3138809;
+        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
+        let k_6c9b764687 = h_a8095d87f3;
+        let h_5ea9a53d8b = h_68e780515a * h_ee12c7eebc;
+        let k_6c9c9b6db6 = h_5ea9a53d8b;
+        let k_6ca363f31a = h_07915b0ca8;
+        let k_6ca36ff18f = h_4f6e71a2e4;
+        let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
+        let k_6caee44132 = h_84a11e5f05;
+        let k_6d410a042b = support_d;
+        let k_6d410f042b = h_967e269873;
+        let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
+        let k_6d608cfb59 = h_d70c16d9fd;
+        let k_6d7e0fee99 = h_c57e2a933e;
+        let k_6dd3d8ea30 = h_1fa89cd628;
+        let k_6e053c874c = h_c57e2a933e;
+        let k_6e20c9869a = pivot_z;
+        let k_6e2b64f99b = h_14bd3e67c9;
+        let k_6e3b2da709 = h_4f6e71a2e4;
+        let k_6e55723739 = h_30681fcf3b;
+        let k_6e63b7da21 = h_4f6e71a2e4;
+        let k_6e6828019d = h_43bde59b47;
+        let k_6e8ae4a0c0 = h_1fe9c8964e;
+        let k_6e8c151b16 = h_3e90b964c2;
+        let k_6e9060818a = pivot_z;
+        let k_6e93a3c0bf = h_0e81779363;
+        let k_6ec4627d78 = h_d4ae6b4f7b;
+        let k_6ed44fe8eb = h_0e81779363;
+        let k_6ee2bf789c = h_0e81779363;
+        let k_6ee492f50a = h_e7c0b8a717;
+        let k_6eea2d76ad = h_1fe9c8964e;
+        let k_6f13454894 = h_e7c0b8a717;
+        let k_6f280b5413 = h_1fe9c8964e;
+        let k_6f37169f8c = h_c02b9b7745;
+        let k_6f5f60d382 = h_4f6e71a2e4;
+        let k_6f8beb77ed = h_0e81779363;
+        let k_6fa8ffa98e = h_9f6c29308b;
+        let k_6fd08f6409 = h_6f434fb280;
+        let k_6fe0e2cbc9 = h_1fa89cd628;
+        let k_70269c0525 = h_0337a62245;
+        let k_702a22bc6d = h_9f6c29308b;
+        let k_7037c287cc = rocket_mass;
+        let k_705129ac65 = h_fcc68df7f1;
+        let h_27764bab11 = h_2194cd03a3 * h_f8cff2ec95;
+        let k_70630e9c88 = h_27764bab11;
+        let k_709ff636ba = pivot_x;
+        let k_70b9437a3e = h_2d778736f7;
+        let k_70c6ce0a64 = rocket_mass;
+        let k_70cfcfc719 = h_056388997e;
+        let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
+        let k_70cfd4c719 = h_3e2429f370;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
+        let k_70f0f40fed = h_f20a55a57c;
+        let h_5f64975815 = T::c(-3.0) * h_b1739f8b8e;
+        let k_70f0f50fed = h_5f64975815;
+        let h_5718c5faee = T::c(1.8) * h_84377910ac;
+        let k_70f0f60fed = h_5718c5faee;
+        let k_70feb17777 = h_30681fcf3b;
+        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
+        let k_710bdd553b = h_f3c8361ba7;
+        let k_713ca937c2 = h_0e81779363;
+        let h_607b696390 = girder_stiffness * h_9c57153ca8;
+        let k_715e29891b = h_607b696390;
+        let k_715f672e7e = h_36b281030b;
+        let k_71d823114c = h_1fe9c8964e;
+        let k_7217da1f72 = rocket_mass;
+        let k_721e0cdbcc = h_0e81779363;
+        let k_7221fc88f3 = h_35ac32db74;
+        let k_7248152905 = h_e5012bf9de;
+        let k_726c3dafea = h_a3a3ed8668;
+        let k_726ea85237 = h_eeff3ee8e5;
+        let k_728035264e = h_f333e14148;
+        let k_72a4639af0 = h_e7c0b8a717;
+        let h_b28e3eec93 = h_85f032b2d2 * h_b015d93afc;
+        let k_72a4e1b6e7 = h_b28e3eec93;
+        let k_72a721ff05 = h_aa8d9a0527;
+        let k_72bdbeecaf = h_5b5573dfce;
+        let k_72cef182ed = h_35ac32db74;
+        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
+        let k_72d4a81f63 = h_20e3966df1;
+        let k_732e11a0ec = h_1fe9c8964e;
+        let k_735481e73e = h_1fe9c8964e;
+        let k_73b29c1a46 = h_35ac32db74;
+        let k_73f08761f3 = h_1fe9c8964e;
+        let k_73fd8765b8 = rocket_mass;
+        let h_ee58176f7c = h_00d6abf96c * h_079fa9776a;
+        let k_741ffa8a45 = h_ee58176f7c;
+        let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
+        let k_745805888e = h_d2f4a37bc3;
+        let k_7463a7dbbc = h_36b281030b;
+        let k_748434298a = h_8d66c81180;
+        let k_74a5cfdcd4 = h_0e81779363;
+        let k_74d9406e2c = h_ce04c7e55e;
+        let k_74d9416e2c = h_5361d08556;
+        let k_74e44dbb7a = h_c1d6640ec3;
+        let k_7508d3d5eb = h_3e90b964c2;
+        let k_75808391e9 = h_80b6c37a07;
+        let k_75ceaccb3f = rocket_mass;
+        let k_75d5bfdfbf = h_9f6c29308b;
+        let k_75dba71b5a = h_e7c0b8a717;
+        let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
+        let h_8e401a94dd = h_31df8b4f21 * h_7d927b1364;
+        let k_75f56c67b6 = h_8e401a94dd;
+        let k_7600feb914 = h_d70c16d9fd;
+        let h_e8b40abb71 = h_2889046f33 * h_9cf355f44e;
+        let k_7603ab86ab = h_e8b40abb71;
+        let k_7611f70bf4 = h_a7932e5189;
+        let k_761b2ca8dd = h_efe7cf7d7a;
+        let k_761f0d43b2 = h_2d778736f7;
+        let k_76322cf6ef = h_0e81779363;
+        let k_7653d36ab4 = h_827b024610;
+        let k_76f4118959 = h_0e81779363;
+        let k_76fa958393 = h_747557162b;
+        let k_7717253d83 = h_1fe9c8964e;
+        let k_772ae85a57 = h_0e81779363;
+        let k_775d134138 = h_fcc68df7f1;
+        let k_777493ba3b = h_0e81779363;
+        let k_778fe532e9 = h_0e81779363;
+        let k_77d20f8ce2 = rocket_mass;
+        let k_77f2e9b05d = rocket_mass;
+        let h_327358b16f = h_5f9339fb0f * h_9f4085c9c1;
+        let k_77f7679b02 = h_327358b16f;
+        let k_783e3818f8 = h_36b281030b;
+        let k_78ad321986 = h_c1d6640ec3;
+        let k_78c90a4e20 = h_3e90b964c2;
+        let k_78cc22e555 = h_1fe9c8964e;
+        let k_78d92c65a4 = h_6ff3228ec8;
+        let k_78d92e65a4 = h_4cb51923b9;
+        let h_833f9d9eb7 = T::c(-2.0) * h_43138696bd;
+        let h_1deaf19c21 = T::c(-8.0) * h_77c8e3be9f;
+        let h_959a615a30 = h_6de98724e1 + ramp_support;
+        let h_7e50dee963 = h_959a615a30 * ramp_length;
+        let h_ef7d575461 = h_1deaf19c21 + h_7e50dee963;
+        let h_a650b749fa = h_ef7d575461 * ramp_length;
+        let h_651280d1ca = h_833f9d9eb7 + h_a650b749fa;
+        let h_24cbfe2c19 = h_651280d1ca * ramp_length;
+        let h_2eba9f3c39 = T::c(14.0) * h_5175444006;
+        let h_701650fcbe = h_24cbfe2c19 + h_2eba9f3c39;
+        let h_7a2d8bcca2 = h_701650fcbe * h_c1578ba6c4;
+        let h_be97b72d33 = T::c(-0.004761904761904762) * h_7a2d8bcca2;
+        let k_78d93165a4 = h_be97b72d33;
+        let k_79478fc3a0 = h_c57e2a933e;
+        let k_794da9b6b7 = h_c57e2a933e;
+        let k_796870e5a7 = h_5978a12f0a;
+        let k_7968de83ab = rocket_mass;
+        let k_797809a2c7 = h_1fe9c8964e;
+        let k_79954e5e92 = rocket_mass;
+        let k_79a2058e6f = h_4f6e71a2e4;
+        let k_79ac8fede4 = h_8f469a9529;
+        let k_79ae375512 = rocket_mass;
+        let k_79af5efc44 = h_07915b0ca8;
+        let k_79c05f6343 = h_6116794c7e;
+        let k_79c87d766f = h_0e81779363;
+        let k_79dd24fba2 = h_49694d9b9c;
+        let h_264fbe2826 = h_4a97abdb62 * h_9b2d60f1ed;
+        let k_7a44bef380 = h_264fbe2826;
+        let k_7a8234bc50 = h_1fe9c8964e;
+        let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
+        let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
+        let k_7a8fd201c3 = h_93d4eead5c;
+        let h_8c6f0b3fd9 = T::c(0.016666666666666666) * h_844f0b4991;
+        let k_7aa6c5e9f6 = h_8c6f0b3fd9;
+        let k_7aaf17349e = h_0337a62245;
+        let k_7ad19b3750 = h_fc69cb6b99;
+        let k_7af5116df6 = h_1fe9c8964e;
+        let k_7b22dced88 = h_a31b5c3f1c;
+        let h_24d54b1a11 = h_84b385be61 * h_85f032b2d2;
+        let k_7b2fe9f459 = h_24d54b1a11;
+        let k_7b33918559 = rocket_mass;
+        let k_7b49ec6f09 = h_0e81779363;
+        let k_7b95632626 = h_3a06a777b5;
+        let k_7b95682626 = h_aa62610c86;
+        let k_7bbc54274b = rocket_mass;
+        let k_7bc00746e4 = h_01c87a494a;
+        let k_7be4773610 = h_36b281030b;
+        let k_7be4bf5857 = h_7b40b2fdf4;
+        let k_7c08c75eec = h_0e81779363;
+        let k_7c5e4d447a = h_0e81779363;
+        let k_7c8a96840b = h_c57e2a933e;
+        let k_7cb1336567 = h_0e81779363;
+        let k_7ccdf5a79d = h_4f6e71a2e4;
+        let k_7ce58f6050 = rocket_mass;
+        let k_7d07bfdfcb = h_bf42b846d7;
+        let k_7d28a57c4a = rocket_mass;
+        let k_7d51887a5e = h_e14fd72b95;
+        let k_7d518d7a5e = h_5361d08556;
+        let k_7d72795417 = pivot_z;
+        let k_7d75ca5424 = h_35ac32db74;
+        let k_7d77e2a5b2 = h_4f6e71a2e4;
+        let k_7da943d889 = h_30681fcf3b;
+        let k_7dabd499a8 = h_35ac32db74;
+        let k_7dce4a6807 = h_f8304ce48d;
+        let k_7dfcc0840c = h_c57e2a933e;
+        let k_7e1655206c = h_0e81779363;
+        let k_7e20810712 = h_0e81779363;
+        let h_9611d79949 = -(h_7a402b5b5c);
+        let k_7e5d74e03c = h_9611d79949;
+        let k_7e8e424097 = h_0e81779363;
+        let k_7ea83b89d7 = h_615397b381;
+        let h_ecca7eefb6 = h_079fa9776a * h_22be2febf0;
+        let k_7ec298cb46 = h_ecca7eefb6;
+        let k_7ed7d789bb = h_3e90b964c2;
+        let k_7f02517671 = h_9f6c29308b;
+        let k_7f312b4642 = h_fc69cb6b99;
+        let k_7f3f344fd7 = h_35ac32db74;
+        let h_a062509cc6 = h_05217b6b53 * h_cdf122d455;
+        let k_7f51f3b732 = h_a062509cc6;
+        let k_7f61fa587c = h_f49a799b3d;
+        let k_7f61ff587c = h_0b5647693e;
+        let k_7f736f19c9 = h_7b40b2fdf4;
+        let k_7f74233e67 = h_cac313a8bc;
+        let h_351efbea5e = girder_damping * h_8925896125;
+        let k_7f8482e8ac = h_351efbea5e;
+        let k_7f8c2cd7b2 = h_9f6c29308b;
+        let k_7f9593a441 = rocket_mass;
+        let k_7fb6244dea = h_35ac32db74;
+        let k_7fbd6549d3 = h_9b5e1a4152;
+        let k_7fe2ee826a = rocket_mass;
+        let h_f490559b3d = h_fed14a3e65 * support_a;
+        let k_80236739c1 = h_f490559b3d;
+        let k_80236a39c1 = h_0b606b693e;
+        let k_802587898f = h_21e4471d26;
+        let k_802b29b762 = h_30e1cc8f5e;
+        let h_def27903ac = h_0fe214cc14 * h_9f4085c9c1;
+        let k_805fe56cce = h_def27903ac;
+        let k_8088ca704a = h_35ac32db74;
+        let k_808b91aab2 = h_0e81779363;
+        let h_6fb8dd32bf = T::c(0.011111111111111112) * h_ad72cd9084;
+        let k_80b4e729a2 = h_6fb8dd32bf;
+        let k_80bc3f40d3 = rocket_mass;
+        let k_80e1548e51 = h_5978a12f0a;
+        let k_80e395f7fd = h_36b281030b;
+        let k_80f6abd740 = rocket_mass;
+        let k_80fcbfe50d = h_dbe5653882;
+        let k_811658a924 = h_0e81779363;
+        let k_8119cedc90 = h_68e780515a;
+        let h_0022e1cc36 = h_56ee54571e * h_b3859a9f25;
+        let k_817d246ba9 = h_0022e1cc36;
+        let k_81bdd02c93 = h_1fe9c8964e;
+        let k_81d8e4e534 = rocket_mass;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
+        let k_81f534afe3 = h_d222732a69;
+        let k_81ffff7ddf = h_2baffa2e06;
+        let k_82789fed8c = rocket_mass;
+        let k_827bc0093a = h_fcc68df7f1;
+        let k_828f3d918b = h_0e81779363;
+        let k_8293af5d9c = rocket_mass;
+        let k_8298aa5eba = h_e7c0b8a717;
+        let k_82a05949cb = h_1fe9c8964e;
+        let k_82b06243fb = h_1fe9c8964e;
+        let k_82c296243e = h_1fe9c8964e;
+        let k_82d76b6b28 = h_21e4471d26;
+        let k_82e80939a2 = h_bcaa8d1793;
+        let k_82eb5d46b0 = h_35ac32db74;
+        let k_82ffbb9617 = h_e7c0b8a717;
+        let k_832f592b8f = h_c57e2a933e;
+        let k_83707ffca4 = h_21b536a3ca;
+        let k_837080fca4 = h_36281abd82;
+        let k_83759876da = h_0e81779363;
+        let k_838bc06adb = h_a78c525189;
+        let k_83919bb631 = h_5978a12f0a;
+        let k_83abaa62d2 = h_1fe9c8964e;
+        let k_83aebaf72f = h_43bde59b47;
+        let k_83e3a34f10 = h_0e81779363;
+        let k_83fad3fea5 = h_1fe9c8964e;
+        let k_8407c2edfe = rocket_mass;
+        let k_841e94b5d9 = h_ecca7eefb6;
+        let k_84aaffe701 = h_abb1cc3518;
+        let k_84bfed6958 = h_1fe9c8964e;
+        let k_84c467ffd4 = rocket_mass;
+        let k_84ff3aefcc = h_5978a12f0a;
+        let k_8508dbf0c2 = h_36b281030b;
+        let k_8533460d38 = h_c57e2a933e;
+        let k_853b28dde0 = h_0e81779363;
+        let k_857522c2a9 = h_ebf8fa9cc7;
+        let k_859b1f28f9 = h_0e81779363;
+        let k_85adea0059 = h_0d574c00b7;
+        let k_85adee8ded = rocket_mass;
+        let k_85b5bfcffe = h_17b0f35230;
+        let k_85b5c4cffe = h_51d0331a2c;
+        let k_85c3f62673 = h_c57e2a933e;
+        let k_85c4f4ae36 = h_f9c32c44b4;
+        let h_b35f94da2a = T::c(-0.03333333333333333) * h_b103bcb37b;
+        let k_85ca2fbf7f = h_b35f94da2a;
+        let k_85ca31bf7f = h_69f2ff407f;
+        let h_319d69cd7a = T::c(0.009523809523809525) * h_195c0c4fcc;
+        let k_85ca34bf7f = h_319d69cd7a;
+        let k_861e84e9b8 = h_1fe9c8964e;
+        let k_86525b2420 = h_21e4471d26;
+        let k_8686bb2494 = h_4f6e71a2e4;
+        let k_86d7a02c01 = h_68e780515a;
+        let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
+        let h_914cc2a54d = h_c2d5be42cf * ramp_length;
+        let h_e3550b476f = h_77c8e3be9f + h_914cc2a54d;
+        let h_be2fe573ce = h_941a97c971 * h_e3550b476f;
+        let k_86eeb402f3 = h_be2fe573ce;
+        let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
+        let h_7e94665ff0 = h_1963fd2293 * ramp_length;
+        let h_f32b8aa75c = h_77c8e3be9f + h_7e94665ff0;
+        let h_12f98735a8 = -(h_941a97c971 * h_f32b8aa75c);
+        let k_86eebb02f3 = h_12f98735a8;
+        let k_86f485369a = h_c57e2a933e;
+        let k_870574434a = h_0e81779363;
+        let k_87228606a6 = h_c2258727ec;
+        let k_872cc65bea = h_30681fcf3b;
+        let k_8731e5ab6e = h_0e81779363;
+        let k_873252be33 = h_0e81779363;
+        let k_875d642203 = h_5b5573dfce;
+        let k_8760396237 = rocket_mass;
+        let k_878129b2ae = h_0e81779363;
+        let k_87cc339c65 = h_14bd3e67c9;
+        let k_87e1409380 = pivot_z;
+        let k_87e9f77da9 = h_98215528fe;
+        let k_87f4285550 = h_652e9ea77f;
+        let k_87fa6fc948 = h_7e2b8bbce4;
+        let k_8811815488 = h_9f6c29308b;
+        let k_8862a20838 = h_35ac32db74;
+        let k_888c6673f5 = rocket_mass;
+        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
+        let k_888dc32991 = h_8bd9ef57a1;
+        let k_888f90afa3 = h_c57e2a933e;
+        let k_88a9f0a3e0 = rocket_mass;
+        let k_88d3e3da30 = rocket_mass;
+        let k_88e67c5112 = h_32bbf3d76a;
+        let k_891f82bdba = h_1fe9c8964e;
+        let k_893b29d0ba = h_1fe9c8964e;
+        let k_89530e7ebc = h_0e81779363;
+        let k_8954e53031 = h_0d574c00b7;
+        let k_8980c69e7b = h_9f6c29308b;
+        let k_89a01cdc63 = h_0e81779363;
+        let k_89bc7d9c96 = h_20e3966df1;
+        let k_89ef25d351 = h_c51b06fcd5;
+        let k_89f93464f4 = h_4f6e71a2e4;
+        let k_8a0ec0f2de = h_5cf094452b;
+        let k_8a4db29350 = h_7e2b8bbce4;
+        let k_8a98266eaf = h_35ac32db74;
+        let k_8ad48da548 = h_bcaa8d1793;
+        let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
+        let k_8aff880474 = h_e4e400074a;
+        let h_57fce834e1 = T::c(4.0) * h_8848f41800 * h_c0a22ca4b2 * h_de87160fef;
+        let k_8b0c54fb19 = h_57fce834e1;
+        let k_8b1e4a538e = h_143c4df0b0;
+        let k_8b27276ba3 = h_c66ccfd1ff;
+        let k_8b272a6ba3 = h_c66ccfd1ff;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let k_8b6802993f = h_21e4471d26;
+        let k_8b70eee9e8 = h_0e81779363;
+        let k_8b84ca3749 = pivot_x;
+        let k_8ba39c7d52 = h_a7932e5189;
+        let k_8c02ec74ae = h_7e2b8bbce4;
+        let k_8c05de0e1a = rocket_mass;
+        let k_8c0661c9a1 = h_e12c88439f;
+        let k_8c2028f00f = h_aa2ab089c3;
+        let k_8c34c88e4a = h_aa8d9a0527;
+        let k_8c50c13c9e = h_0e81779363;
+        let k_8c67742f9d = rocket_mass;
+        let k_8c8f6f1cbb = h_0e81779363;
+        let k_8ca4d5c52c = h_fc69cb6b99;
+        let h_863e4fe176 = T::c(-0.009523809523809525) * h_7a2d8bcca2;
+        let k_8cb094992c = h_863e4fe176;
+        let k_8cba84dc11 = h_a78c525189;
+        let k_8cd81fdc15 = h_01c87a494a;
+        let k_8cf8584ac3 = h_0e81779363;
+        let k_8d07713bc2 = h_30681fcf3b;
+        let k_8d080f6cb7 = h_c02b9b7745;
+        let k_8d1671bd3a = h_0e81779363;
+        let k_8d1b17e257 = h_0e81779363;
+        let k_8d731d9637 = h_1fe9c8964e;
+        let k_8dc343a247 = h_b35f94da2a;
+        let h_5c69c7e289 = T::c(-0.06666666666666667) * h_b51f3e5139;
+        let k_8dc344a247 = h_5c69c7e289;
+        let k_8dc346a247 = h_2ff981f549;
+        let k_8dc68b5a9c = h_a7932e5189;
+        let k_8dd5a44439 = h_92255d1201;
+        let k_8df1add1d8 = h_9f6c29308b;
+        let k_8df7c06d38 = h_bcaa8d1793;
+        let k_8e00fa01f1 = h_0e81779363;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let k_8e0306e746 = h_5043f15532;
+        let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
+        let k_8ea2adf587 = h_e86751510a;
+        let k_8ecf5cc22a = h_a31b5c3f1c;
+        let k_8ecf61c22a = h_17b0f35230;
+        let k_8ed5a64fc0 = rocket_mass;
+        let h_b6ee467c61 = h_5b91cedd28 * h_9fbc8db05c;
+        let k_8eda361751 = h_b6ee467c61;
+        let k_8f09513e65 = h_0e81779363;
+        let k_8f34df3157 = h_fc69cb6b99;
+        let k_8f4ea1dac8 = h_12f98735a8;
+        let k_8f4ea4dac8 = h_be2fe573ce;
+        let k_8f5fbf74fd = h_55eebc20fd;
+        let k_8f80e97aad = h_e7c0b8a717;
+        let h_e895f703d6 = h_50f153c6d9 + h_55a308d4c4;
+        let k_8f8d6f1dec = h_e895f703d6;
+        let k_8fac629698 = h_efe7cf7d7a;
+        let k_8fd497c83c = h_577813e658;
+        let k_9087c47036 = h_fc69cb6b99;
+        let h_ec0a077e3d = T::c(-0.5) * h_ee12c7eebc;
+        let k_90f85703b1 = h_ec0a077e3d;
+        let k_9101dcce3d = h_21e4471d26;
+        let k_915e2ae0ef = rocket_mass;
+        let k_9178336308 = h_8db51cdd4f;
+        let k_919bd6bd5d = h_e7c0b8a717;
+        let k_91a68c8062 = h_16acf1b3d3;
+        let k_91bb5a3eb9 = pivot_x;
+        let k_91e645e5d9 = h_4f6e71a2e4;
+        let k_928dec0cf9 = h_5978a12f0a;
+        let k_928f4ea967 = h_18acbfeee6;
+        let k_92a3bd3a48 = h_5043f15532;
+        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
+        let k_92e5cab0d5 = h_970a600c21;
+        let k_9335487bdc = rocket_mass;
+        let k_934e43ed29 = rocket_mass;
+        let k_93544b169d = h_0e81779363;
+        let k_936c29d8b1 = h_0e81779363;
+        let k_9385deea94 = h_0e81779363;
+        let k_939c2e43a7 = h_0e81779363;
+        let k_943a7b7377 = h_36b281030b;
+        let k_9449b81249 = h_143c4df0b0;
+        let k_944b8e1c8e = h_1fe9c8964e;
+        let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
+        let h_ebb633b711 = h_139461169d * h_f5407d007e;
+        let h_c033ca698f = h_040febac6a + h_ebb633b711;
+        let h_bf2cc6db10 = h_c033ca698f * h_f380db3b39;
+        let k_948bcc3c69 = h_bf2cc6db10;
+        let k_94b13b2ef1 = h_0e81779363;
+        let k_94fd58bfc5 = h_30681fcf3b;
+        let k_9521fb7599 = h_fa5a6f9328;
+        let h_51047234fc = T::c(4.0) * h_6470360c92;
+        let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
+        let h_260338cd1d = h_51047234fc + h_f78880a7df;
+        let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
+        let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
+        let k_95477e155b = h_edce6fcf46;
+        let k_95477f155b = h_e58a187c9e;
+        let k_955bde5399 = h_bcaa8d1793;
+        let k_955dac3d52 = h_5249c27cc6;
+        let k_956b2fce2c = h_14bd3e67c9;
+        let k_959c31460a = h_1fe9c8964e;
+        let k_95a811e614 = h_82818e4610;
+        let k_95c7d497b5 = h_21e4471d26;
+        let k_95f19b9157 = h_1fe9c8964e;
+        let k_95f44aef93 = h_68e780515a;
+        let k_960bbb7bd1 = h_a7932e5189;
+        let k_960d81924f = rocket_mass;
+        let h_0b5c65a49b = h_22be2febf0 * h_cdf122d455;
+        let k_960fae31ce = h_0b5c65a49b;
+        let k_962eda9e62 = h_f32cd54148;
+        let k_96436c3188 = h_1fe9c8964e;
+        let k_965699230b = h_0e81779363;
+        let k_9659f6859d = h_a78c525189;
+        let k_966a1a361a = rocket_mass;
+        let k_968967d51d = h_7b40b2fdf4;
+        let k_968ecb677c = h_30681fcf3b;
+        let k_96a68e2110 = h_4f6e71a2e4;
+        let k_96b2aed6ad = h_c57e2a933e;
+        let k_96c8eb6803 = h_d1359c9968;
+        let k_96cbf56993 = h_0e81779363;
+        let k_9751aed636 = h_1fe9c8964e;
+        let k_9757e6d817 = h_14bd3e67c9;
+        let k_97b6bf7afc = h_01c87a494a;
+        let k_97b778b31d = h_1fe9c8964e;
+        let k_97d9b2c0bd = h_fc69cb6b99;
+        let k_97f8acaf6e = h_1fe9c8964e;
+        let k_98049da6d1 = rocket_mass;
+        let k_9808560f21 = h_14bd3e67c9;
+        let k_982e740df1 = h_4f6e71a2e4;
+        let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
+        let k_986fdf9086 = h_0fc17016f9;
+        let k_98ae95fd7e = h_36b281030b;
+        let k_98dcb0c3d6 = h_4f6e71a2e4;
+        let h_c115fc9d29 = h_49ff8a82f2 * h_9f4085c9c1;
+        let k_990ef06524 = h_c115fc9d29;
+        let k_9913799979 = h_1fa89cd628;
+        let k_991bdc86dd = h_a78c525189;
+        let k_991f207f7a = h_36b281030b;
+        let k_9965549067 = h_efe7cf7d7a;
+        let k_999f43be20 = h_35ac32db74;
+        let k_99dff20efa = h_1fe9c8964e;
+        let k_99e3ae6a4d = h_07915b0ca8;
+        let k_99ef2ed39d = h_466f6fb41d;
+        let k_9a64ebc0c6 = h_d3683a395c;
+        let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
+        let h_53c4d87414 = -(h_3d9ded0c16);
+        let k_9a64ecc0c6 = h_53c4d87414;
+        let k_9a9ed4cb29 = h_efe7cf7d7a;
+        let k_9aa0b9ea96 = h_9f6c29308b;
+        let k_9ab67b1678 = h_e440db9e8a;
+        let k_9ab8520f23 = h_c57e2a933e;
+        let k_9abaafe66c = h_14bd3e67c9;
+        let k_9ad7293e30 = h_36b281030b;
+        let k_9b0cee8cd1 = h_a103bf06df;
+        let k_9b117a0543 = h_0e81779363;
+        let k_9b855da093 = h_3e90b964c2;
+        let k_9bd4818bc0 = h_bcaa8d1793;
+        let k_9be8ab0bd1 = h_f490559b3d;
+        let k_9be8b00bd1 = h_0b606b693e;
+        let k_9c06b17432 = h_1fe9c8964e;
+        let k_9c08a841ae = h_d292020d06;
+        let k_9c09676d18 = rocket_mass;
+        let k_9c1ffaa0e1 = h_14bd3e67c9;
+        let k_9c446dbcd8 = h_35ac32db74;
+        let k_9c488434c3 = rocket_mass;
+        let h_3eda8effb1 = h_49ff8a82f2 * h_c51d3c1730;
+        let k_9c58f905ed = h_3eda8effb1;
+        let k_9c59fe39e1 = h_b28e3eec93;
+        let k_9c96366a29 = h_fc69cb6b99;
+        let k_9ca62317d2 = h_5cf094452b;
+        let k_9cac8777e5 = h_36b281030b;
+        let k_9cb78e4c62 = h_0e81779363;
+        let k_9d0d029147 = h_82fae38e37;
+        let k_9d3b9e45f0 = ground_stiffness;
+        let k_9d500bbf2b = h_700148e033;
+        let k_9d58266edb = h_0e81779363;
+        let k_9d5a1a9978 = rocket_mass;
+        let k_9db4b0ebc5 = h_0e81779363;
+        let k_9dbf433887 = h_e440db9e8a;
+        let k_9dd8d79f57 = rocket_mass;
+        let k_9dea713861 = h_1a3d66ffaa;
+        let k_9e219ee5cc = h_a78c525189;
+        let k_9e219fe5cc = h_cbba484488;
+        let k_9e3c9e1046 = h_14bd3e67c9;
+        let k_9e760391cd = h_ebec85abef;
+        let k_9eafb99d04 = h_27764bab11;
+        let k_9eafbe9d04 = h_20e3966df1;
+        let k_9ede5fd758 = rocket_mass;
+        let k_9ee4fb3a23 = h_d4f37f5c2b;
+        let h_86571934ae = h_a09ea164a6 * ramp_area_moment;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
+        let h_48f5525a77 = h_86571934ae + h_9fd0b682e0;
+        let h_f58820e2db = h_48f5525a77 * h_9924183727;
+        let k_9ee4fe3a23 = h_f58820e2db;
+        let k_9ef670b76f = h_60480b58e3;
+        let k_9ef8d0f3d6 = h_1fe9c8964e;
+        let k_9efe8eea3f = h_9f6c29308b;
+        let k_9f0f7284b6 = h_dd81eee3a6;
+        let k_9f34b92b01 = h_1fe9c8964e;
+        let k_9f4c7e5be1 = h_0e81779363;
+        let k_9f63728639 = h_5cf094452b;
+        let k_9f9b3e5cf2 = h_c57e2a933e;
+        let k_9fad883c4e = h_45b443cda4;
+        let k_a059391c09 = h_14bd3e67c9;
+        let k_a0940bbd81 = h_fc69cb6b99;
+        let k_a0d7c7325e = h_35ac32db74;
+        let k_a12504dbf8 = h_0e81779363;
+        let k_a1a5d0597f = rocket_mass;
+        let h_63863decd9 = h_37c75d0421 * h_4e1aaf22ac;
+        let k_a1a5e5fee9 = h_63863decd9;
+        let k_a1cea3cd84 = h_7b40b2fdf4;
+        let k_a202a909b6 = h_0e81779363;
+        let k_a212dff8bd = h_cac313a8bc;
+        let k_a2359fe62d = h_0e81779363;
+        let k_a24bf3d10b = h_2d778736f7;
+        let k_a26c1e41aa = h_30681fcf3b;
+        let k_a28f383c37 = h_5978a12f0a;
+        let k_a29db22f01 = h_c0f962fffc;
+        let k_a2b0b166cf = h_dd81eee3a6;
+        let k_a2b847bb21 = h_c18055ba6b;
+        let h_7cf8415399 = T::c(-0.03333333333333333) * h_d073bc77ec;
+        let k_a2db053f7d = h_7cf8415399;
+        let h_dd98c53862 = turret_x * turret_x;
+        let h_f97ec30195 = turret_z * turret_z;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_9d1af5427a = -(h_d55097e327);
+        let k_a2f52f790a = h_9d1af5427a;
+        let k_a2f530790a = h_c6dfa486a3;
+        let k_a2fa4cf408 = h_30681fcf3b;
+        let k_a2fb8d8223 = h_1fe9c8964e;
+        let k_a309f2331c = h_a78c525189;
+        let h_301c50edc3 = h_5e862e711c + h_994cd6d45d;
+        let h_2acdba3aa5 = -(h_301c50edc3);
+        let k_a30ca48eda = h_2acdba3aa5;
+        let k_a31f1319fb = h_36b281030b;
+        let k_a344ea744d = h_36b281030b;
+        let k_a3615b1cec = h_d25ade78a2;
+        let k_a3652b37a6 = h_60480b58e3;
+        let k_a36f8056d8 = h_3e90b964c2;
+        let k_a3a34a006f = h_10c6cf4f18;
+        let k_a3bd8a6a3f = h_36b281030b;
+        let k_a3decc96cb = h_bcaa8d1793;
+        let k_a3f51f8265 = h_5249c27cc6;
+        let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
+        let h_6a29700c39 = T::c(0.06666666666666667) * h_69fa9a5914;
+        let k_a3ff2d8f89 = h_6a29700c39;
+        let k_a40beeab74 = h_1fe9c8964e;
+        let k_a476e073a0 = h_32fb570c91;
+        let k_a4b5e5727a = h_2d778736f7;
+        let k_a4c911503b = h_1fe9c8964e;
+        let h_4672e4b423 = T::c(0.009523809523809525) * h_8e029e45ee;
+        let k_a4eb2bcb16 = h_4672e4b423;
+        let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
+        let k_a4eb32cb16 = h_d1e26f7af6;
+        let k_a500a3b0bf = h_1fe9c8964e;
+        let k_a544fc8b6a = h_680523816a;
+        let k_a54c2fa192 = h_8793907c2c;
+        let k_a54f3bba28 = h_ec0a077e3d;
+        let k_a55a52bd5f = h_d70c16d9fd;
+        let k_a57efde10c = h_1df83cc514;
+        let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
+        let k_a5938d97f0 = h_860b05e4a5;
+        let k_a59551a9ec = h_fa5a6f9328;
+        let k_a59a6a547a = h_0e81779363;
+        let k_a5d40d350a = h_7b40b2fdf4;
+        let k_a63e287564 = h_0e81779363;
+        let k_a651fc757f = h_0e81779363;
+        let k_a65dd8ca86 = h_5978a12f0a;
+        let k_a667a3bc01 = rocket_mass;
+        let k_a6e9e3c42c = h_5969861719;
+        let k_a6e9e8c42c = h_5969861719;
+        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
+        let k_a729aab06b = h_b07f281c51;
+        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
+        let k_a729adb06b = h_078c7409d9;
+        let k_a72c9b3b2c = h_c57e2a933e;
+        let k_a75c481c62 = h_1fe9c8964e;
+        let k_a7b6946697 = h_0e81779363;
+        let k_a7ea1e8c74 = h_ad01d08cae;
+        let k_a7f0c15840 = h_36b281030b;
+        let k_a80953e13f = h_e440db9e8a;
+        let k_a819444067 = h_35ac32db74;
+        let k_a81b20b0ea = h_0e81779363;
+        let k_a858b9beed = h_0e81779363;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
+        let k_a865f0cd66 = h_a5d0dc9a0a;
+        let k_a865f5cd66 = h_d292020d06;
+        let k_a882e90d13 = h_9f6c29308b;
+        let k_a883159944 = h_c57e2a933e;
+        let k_a8e4e88fbf = h_1fe9c8964e;
+        let k_a90a3b2457 = h_0e81779363;
+        let k_a9957defa4 = h_0d574c00b7;
+        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
+        let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
+        let k_a9ad5181a8 = h_010d0f7df8;
+        let h_63888e0620 = T::c(3.141592653589793) * T::c(-0.002777777777777778);
+        let h_b69dc81239 = h_63888e0620 * h_fb99ddbe5c;
+        let k_a9cb45574e = h_b69dc81239;
+        let k_a9ea892cc9 = h_35ac32db74;
+        let k_aa0dd07922 = h_1fe9c8964e;
+        let k_aa3f85393a = h_1fe9c8964e;
+        let h_865ab0b9fd = T::c(-0.009523809523809525) * h_195c0c4fcc;
+        let k_aa424611b7 = h_865ab0b9fd;
+        let k_aa424911b7 = h_e5267c3834;
+        let k_aa5791fe65 = h_0e81779363;
+        let k_aa60778157 = h_e7c0b8a717;
+        let k_aa6afb13ee = h_f9c32c44b4;
+        let k_aa6b42f245 = h_07915b0ca8;
+        let k_aa759ab3cd = rocket_mass;
+        let k_aa780ad772 = h_75373af58b;
+        let k_aa935793f8 = h_d0e8e281b8;
+        let k_aac43bd94f = h_1fe9c8964e;
+        let k_aac76134ae = h_967e269873;
+        let k_ab14868754 = h_c66ccfd1ff;
+        let k_ab294a0c35 = rocket_mass;
+        let k_ab430e6b6b = h_4f6e71a2e4;
+        let k_ab4976a7c4 = h_43bde59b47;
+        let k_ab60cfeb1f = h_6fb8dd32bf;
+        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
+        let k_ab790062cf = h_03e6fa15c4;
+        let k_ab7970653b = h_700148e033;
+        let k_ab7977653b = h_2986915827;
+        let k_aba31e26d0 = h_30681fcf3b;
+        let k_aba8daf191 = h_21e4471d26;
+        let k_abcb06e416 = h_bcaa8d1793;
+        let k_abcf464843 = h_0e81779363;
+        let k_abe51055e5 = h_0e81779363;
+        let k_ac0a451158 = rocket_mass;
+        let h_bae278a028 = T::c(2.0) * h_5c4073249c;
+        let k_ac1e7cb866 = h_bae278a028;
+        let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
+        let k_ac1e7db866 = h_6c9d228ea6;
+        let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
+        let k_ac2f72ebed = h_c5b53f9080;
+        let k_aca010a2fc = rocket_mass;
+        let k_acc4b8ed38 = h_fc69cb6b99;
+        let k_acc842125c = h_f9c32c44b4;
+        let h_2b7c360f8f = h_07988d776a * h_22be2febf0;
+        let k_ad17d30c7e = h_2b7c360f8f;
+        let k_ad2f047c1d = h_5043f15532;
+        let k_ad2f722e04 = h_0e81779363;
+        let k_ad429b9079 = h_36b281030b;
+        let k_ad58bc26e6 = h_c115fc9d29;
+        let k_ad6426c1a2 = h_4f6e71a2e4;
+        let k_ad80eddc1c = h_21e4471d26;
+        let k_ad8558dcf3 = h_c0f962fffc;
+        let k_ada9c26f93 = h_fcc68df7f1;
+        let h_0d2363c37d = T::c(9.0) * h_8d11b9362b;
+        let k_adb7d457ce = h_0d2363c37d;
+        let k_adc8cf0794 = h_03495b2f75;
+        let k_adc8d00794 = h_96ff7f495a;
+        let k_ae0f881cf2 = h_5ce262391a;
+        let k_ae13c8e49f = h_c57e2a933e;
+        let k_ae4a09c340 = h_4f6e71a2e4;
+        let k_ae6a82fd63 = h_2d778736f7;
+        let k_ae84804ede = h_5043f15532;
+        let k_aeb716359b = rocket_mass;
+        let k_aeca1de599 = h_c57e2a933e;
+        let k_aeda0001a8 = h_5249c27cc6;
+        let k_af0fabf35a = h_82818e4610;
+        let k_af314f9152 = rocket_mass;
+        let k_af3e07f479 = h_ed4a788427;
+        let k_af4159f853 = h_21e4471d26;
+        let k_af56822859 = h_0c6287b0c1;
+        let k_af56872859 = h_e26d0e5851;
+        let k_af62244adf = h_0e81779363;
+        let k_af6aca5771 = h_e7c0b8a717;
+        let k_af81cad6bf = h_aa2ab089c3;
+        let k_afb337c838 = h_a103bf06df;
+        let k_afef5f4ab1 = ground_stiffness;
+        let k_afef644ab1 = ground_stiffness;
+        let k_aff469f90d = h_21e4471d26;
+        let k_b035ce70bd = h_35ac32db74;
+        let k_b05592f1bf = h_0f18f7e555;
+        let k_b070ea2527 = h_2986915827;
+        let k_b08b8d95c8 = h_abb1cc3518;
+        let k_b0a3d612cb = h_0e81779363;
+        let h_6aebe60de3 = T::c(-0.000925925925925926) * h_17e1e99b4e * h_5b91cedd28;
+        let k_b0a6a2b435 = h_6aebe60de3;
+        let k_b0c0c37cc4 = h_c57e2a933e;
+        let k_b118d79969 = h_68e780515a;
+        let k_b14340b226 = h_c57e2a933e;
+        let h_2371b6781a = h_3079831a13 * h_c0a22ca4b2;
+        let k_b14b717b67 = h_2371b6781a;
+        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
+        let h_7bf554bcae = h_8d5876792d + h_a6b5d2e3ee;
+        let h_7061f5dfd1 = h_7bf554bcae * h_f21435e29b;
+        let k_b14b787b67 = h_7061f5dfd1;
+        let k_b15b82f186 = rocket_mass;
+        let k_b1769ca6b3 = h_9f6c29308b;
+        let k_b1a4f32f63 = h_1fe9c8964e;
+        let k_b1cd4638a8 = h_fc69cb6b99;
+        let k_b1d0cc41bb = rocket_mass;
+        let h_0797f68aef = h_5971121d5f * riding_mass;
+        let h_71797d61e8 = h_42f2602eec * riding_mass;
+        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
+        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
+        let k_b1f52362d2 = h_4c6da1361f;
+        let k_b202f7e11f = h_d1e26f7af6;
+        let k_b21551d3d8 = h_3b5e04de96;
+        let k_b25c199109 = h_30681fcf3b;
+        let k_b27be09434 = h_07915b0ca8;
+        let k_b284f9b4f6 = h_652e9ea77f;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
+        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
+        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
+        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
+        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
+        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
+        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
+        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
+        let k_b2a0e46813 = h_b13fc5f0e1;
+        let k_b2da3ae6e5 = h_6a29700c39;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
+        let k_b2ecc0542e = h_43eb4fd574;
+        let k_b2fc8eb1c2 = h_4f6e71a2e4;
+        let k_b2fed9c954 = h_5978a12f0a;
+        let k_b3018ebd1e = h_3e90b964c2;
+        let k_b33f61c544 = h_19e77c46ad;
+        let k_b33f62c544 = h_a1b561a869;
+        let k_b344b0f64c = rocket_mass;
+        let k_b350d18af7 = h_30681fcf3b;
+        let k_b3533419b2 = h_4f6e71a2e4;
+        let k_b3939803c5 = h_6d697374a3;
+        let k_b394c30367 = h_c57e2a933e;
+        let k_b3b522e768 = h_a062509cc6;
+        let k_b3bb02e25b = h_c53a5efe87;
+        let k_b3c33b4719 = h_0e81779363;
+        let k_b3dff248c8 = h_e7c0b8a717;
+        let k_b4005776e8 = h_4f6e71a2e4;
+        let k_b44784086f = h_32fb570c91;
+        let k_b477aa98a0 = h_bcaa8d1793;
+        let k_b48dfd027d = h_b6b2d69505;
+        let k_b48dfe027d = h_4f8333164d;
+        let k_b4eb5caedf = h_aa8d9a0527;
+        let k_b4f37a817e = h_35ac32db74;
+        let k_b5031b94b5 = h_35ac32db74;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
+        let k_b50a769d57 = h_638d85818b;
+        let k_b5212707a8 = h_aa8d9a0527;
+        let k_b5621741bc = h_f73e90d628;
+        let k_b57059a22e = h_331fca0a92;
+        let k_b5789f5119 = h_7a47dcd8bb;
+        let k_b58274e53c = h_3e90b964c2;
+        let k_b5de607c06 = h_e14fd72b95;
+        let k_b5de657c06 = h_5361d08556;
+        let k_b5e64f0697 = h_e12c88439f;
+        let k_b5f9776518 = h_68e780515a;
+        let k_b61d7d3538 = h_0e81779363;
+        let k_b625d10437 = h_1fe9c8964e;
+        let k_b659068b42 = h_0b606b693e;
+        let k_b6590b8b42 = h_f490559b3d;
+        let k_b6d0dcbf00 = h_20e3966df1;
+        let k_b6d0e1bf00 = h_95336ca7c9;
+        let k_b6e7dadfec = rocket_mass;
+        let k_b6ec00af4a = h_2d778736f7;
+        let k_b6fe006277 = h_4801e47d3d;
+        let h_ac9096ccbb = T::c(-0.03333333333333333) * h_4ac1a67322;
+        let k_b6fe076277 = h_ac9096ccbb;
+        let k_b70479e83a = h_f333e14148;
+        let k_b741a52463 = h_c57e2a933e;
+        let h_6006ac4f0e = h_941a97c971 * h_a09ea164a6;
+        let k_b7640b19ed = h_6006ac4f0e;
+        let h_badd8a701d = T::c(-1.3333333333333333) * h_eda61e6660;
+        let k_b7640c19ed = h_badd8a701d;
+        let k_b76498165a = h_e7c0b8a717;
+        let k_b7740274c3 = h_36b281030b;
+        let k_b77bd5c1ad = h_fc69cb6b99;
+        let k_b7aa0dedaa = h_51d0331a2c;
+        let k_b7af367183 = h_07915b0ca8;
+        let k_b7c8a45fb1 = h_35ac32db74;
+        let k_b7f07e0795 = h_4f6e71a2e4;
+        let k_b82f97846f = rocket_mass;
+        let k_b84af4aba8 = rocket_mass;
+        let k_b84c4c09d1 = h_14bd3e67c9;
+        let k_b857e3ab1b = h_1fe9c8964e;
+        let k_b858d6177d = h_2d778736f7;
+        let k_b878527f91 = rocket_mass;
+        let k_b8b135a592 = h_1fe9c8964e;
+        let k_b911a908f2 = h_7a5d5da37c;
+        let k_b9201926cc = h_0e81779363;
+        let k_b93afd5c2c = h_33752465ee;
+        let h_a1ea1c02bb = h_40533c8afc * h_9a80fa65e5;
+        let k_b94b4a7120 = h_a1ea1c02bb;
+        let k_b9a8fc355c = h_e7c0b8a717;
+        let k_b9c39c1b47 = h_c1d6640ec3;
+        let h_3d1b438b3d = h_02a25c8028 * h_9b2d60f1ed;
+        let k_b9ce2af0b6 = h_3d1b438b3d;
+        let k_b9d8adaac8 = rocket_mass;
+        let k_b9e6c50ce9 = h_01921624db;
+        let h_a769601d82 = T::c(0.5) * h_e895f703d6;
+        let k_b9f6876817 = h_a769601d82;
+        let k_ba0979ae78 = h_0e81779363;
+        let k_ba1d8bbcc9 = h_14c090ac45;
+        let k_ba234264db = h_1fe9c8964e;
+        let k_ba56a25ebd = h_8e401a94dd;
+        let k_ba6099f212 = h_0e81779363;
+        let k_ba75ef5f76 = h_7e2b8bbce4;
+        let k_ba76185ddc = h_163daefc3b;
+        let k_ba862a7d80 = h_5cf094452b;
+        let h_b1dd140057 = ground_damping * h_757b781cd7;
+        let k_bab2667272 = h_b1dd140057;
+        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
+        let k_bab26b7272 = h_4a8fc04e40;
+        let k_bac6caf386 = h_fcc68df7f1;
+        let k_bbd1a1bfcc = rocket_mass;
+        let k_bbdc2dd756 = h_1fe9c8964e;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
+        let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
+        let k_bc0b12be1a = h_05766642f1;
+        let k_bc1a008d48 = rocket_mass;
+        let k_bc29563ea3 = h_aa2ab089c3;
+        let k_bc461886ba = h_e6b55cd420;
+        let k_bc461986ba = h_831e96cef2;
+        let k_bc8252beea = h_1fe9c8964e;
+        let k_bc999acd42 = h_1f4dd85d9e;
+        let k_bcbcb8dbe1 = h_ca4231b082;
+        let k_bcf7bc5820 = h_32bbf3d76a;
+        let k_bcf9b8f7f0 = h_0e81779363;
+        let k_bd0efbcf93 = h_36b281030b;
+        let k_bd12b4ef44 = h_1fe9c8964e;
+        let k_bd166a81f9 = h_4f6e71a2e4;
+        let k_bd17017390 = h_c57e2a933e;
+        let k_bd270804e8 = stabilizer_mass;
+        let h_2be58a67af = T::c(-2.0) * support_d;
+        let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
+        let k_bd270904e8 = h_f01ee52936;
+        let k_bd3fec9447 = h_f32cd54148;
+        let k_bd49000970 = h_c115fc9d29;
+        let k_bd50b31916 = h_264fbe2826;
+        let k_bd53f8bd2c = h_fcc68df7f1;
+        let k_bd7695a100 = rocket_mass;
+        let k_bd8d333784 = h_1fe9c8964e;
+        let k_bda7e391fd = h_1fe9c8964e;
+        let k_bdbade3259 = h_7b40b2fdf4;
+        let k_bdd509cf08 = h_5249c27cc6;
+        let k_bddd151388 = h_0e81779363;
+        let k_bdfd1a87fa = rocket_mass;
+        let k_be29e08301 = rocket_mass;
+        let k_be2e799bfc = rocket_mass;
+        let k_be33c227a8 = h_0e81779363;
+        let h_54692445dc = T::c(-0.005555555555555556) * h_0cec116157;
+        let k_be3bf107be = h_54692445dc;
+        let k_be423dce0a = h_6c33d35b11;
+        let k_be5f4cf5cf = h_14bd3e67c9;
+        let k_be6e527083 = h_1fe9c8964e;
+        let k_be88c0a73c = h_532f78df3b;
+        let k_bea5afea2a = h_e7c0b8a717;
+        let k_beb1f3b439 = h_0e81779363;
+        let k_beb9af18ed = h_1fe9c8964e;
+        let k_bed8831e1b = h_36b281030b;
+        let k_bf32bd6b4f = h_e7c0b8a717;
+        let k_bf3ecbe881 = h_954820f756;
+        let k_bf5f7d9282 = h_5249c27cc6;
+        let k_bf661a5b37 = h_64a3138809;
+        let k_bf6e2368cd = h_aa62610c86;
+        let k_bf6e2468cd = h_f490559b3d;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let k_bf6f5e0e10 = h_225734decc;
+        let k_bfcc80a37c = h_1fee1cc90a;
+        let k_bfccfa65a9 = h_0e81779363;
+        let k_c00c21955f = h_c6164e632f;
+        let k_c00c24955f = h_ce04c7e55e;
+        let k_c00d7fa1d2 = h_30681fcf3b;
+        let k_c014cf64cd = h_63b5eb2c37;
+        let k_c021472688 = h_0e81779363;
+        let k_c037323efd = h_5700fd6973;
+        let k_c037353efd = h_5700fd6973;
+        let k_c081cb104f = h_2d778736f7;
+        let k_c087e6ff48 = h_e440db9e8a;
+        let k_c0957c63aa = h_513145bb64;
+        let k_c0958163aa = h_9bbe20fdc1;
+        let k_c0a371a396 = h_593714ee45;
+        let k_c0a95a4c88 = h_4f6e71a2e4;
+        let k_c0d12ba986 = h_ebec85abef;
+        let k_c0e0e914ce = h_c57e2a933e;
+        let k_c0e2d36f33 = h_14bd3e67c9;
+        let k_c126a21d62 = h_0e81779363;
+        let k_c126e08d97 = h_0e81779363;
+        let k_c140fcf2a3 = h_a78c525189;
+        let k_c161170bfe = h_14bd3e67c9;
+        let k_c180c247f8 = h_e12c88439f;
+        let k_c19cd6e352 = h_1fe9c8964e;
+        let k_c1ba39a735 = h_d1359c9968;
+        let k_c1be1e3a4f = h_fc69cb6b99;
+        let k_c1c3c18969 = h_1fe9c8964e;
+        let k_c1d139ebd1 = h_0e81779363;
+        let k_c1d3a97da1 = h_0e81779363;
+        let h_462a11b696 = h_a0d06fdb3a * h_aaa856d68a * h_ac02f939ff;
+        let k_c1e1cf37fd = h_462a11b696;
+        let h_0095e32c81 = T::c(10.8) * h_3f10d1ee41;
+        let k_c1e1d137fd = h_0095e32c81;
+        let h_54e635adb8 = T::c(3.0) * h_ef528c0b5c;
+        let k_c1e1d237fd = h_54e635adb8;
+        let k_c21836681c = h_1b203681d0;
+        let k_c2274b5017 = rocket_mass;
+        let k_c24c7e89ef = h_c02b9b7745;
+        let k_c25849ed45 = h_3e90b964c2;
+        let k_c25d2f0847 = h_0e81779363;
+        let k_c279245b1f = h_1fe9c8964e;
+        let k_c28026a904 = rocket_mass;
+        let k_c282a963e5 = h_1df83cc514;
+        let k_c2980bc565 = h_fcc68df7f1;
+        let k_c2a50e8fae = h_f333e14148;
+        let k_c2a9491ce2 = pivot_x;
+        let k_c2bc89e0aa = h_fc69cb6b99;
+        let k_c2d545eae4 = rocket_mass;
+        let k_c2ea205e73 = h_3e90b964c2;
+        let k_c331f84920 = h_1fe9c8964e;
+        let k_c387419dc6 = rocket_mass;
+        let k_c42230ca58 = h_1fe9c8964e;
+        let k_c427c54f13 = h_f9c32c44b4;
+        let k_c431804016 = h_5674751183;
+        let k_c43b670236 = h_6d6fef74a3;
+        let k_c43f863186 = h_ed4a788427;
+        let h_9ade019487 = h_22be2febf0 * h_88cb22ac09;
+        let k_c44367a91b = h_9ade019487;
+        let k_c44fe5b8d4 = h_c57e2a933e;
+        let k_c45d23974b = h_35ac32db74;
+        let k_c47c2b563a = h_c18055ba6b;
+        let k_c4e21f1295 = h_30681fcf3b;
+        let k_c4f911e7ba = h_5978a12f0a;
+        let k_c51d14f6dd = rocket_mass;
+        let k_c532b9346b = h_1fe9c8964e;
+        let k_c548c2e50c = h_14bd3e67c9;
+        let k_c56806b750 = h_1fe9c8964e;
+        let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
+        let k_c5a4c8ac92 = h_4d4e096633;
+        let k_c62911f242 = h_0e81779363;
+        let k_c63a606394 = h_bcaa8d1793;
+        let k_c65e243e6d = h_5c69c7e289;
+        let k_c660deeb5c = h_a78c525189;
+        let k_c69049e39d = h_c57e2a933e;
+        let k_c69f099633 = h_e440db9e8a;
+        let k_c6a2992f63 = h_68e780515a;
+        let k_c6b0ca882d = h_56efcfdcad;
+        let h_096458e145 = T::c(0.5) * turret_mass;
+        let k_c6c25611f1 = h_096458e145;
+        let k_c6d3e8fb59 = h_bcaa8d1793;
+        let k_c6df4f8f74 = h_36b281030b;
+        let k_c6ec790657 = h_21e4471d26;
+        let k_c6f57cf6f8 = h_c57e2a933e;
+        let k_c7085b9f76 = h_5cf094452b;
+        let k_c71ccc2d3c = h_4f6e71a2e4;
+        let k_c72a901a35 = h_f9c32c44b4;
+        let k_c72f67dd97 = h_0e81779363;
+        let k_c732a9e46b = rocket_mass;
+        let k_c7762f04f6 = h_6a29700c39;
+        let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
+        let k_c7763604f6 = h_322d903dd9;
+        let k_c790f5df64 = pivot_z;
+        let k_c7da0162eb = rocket_mass;
+        let k_c7f953a423 = rocket_mass;
+        let k_c82c5f8e51 = h_36b281030b;
+        let k_c83a573deb = h_c66ccfd1ff;
+        let k_c83a583deb = h_5361d08556;
+        let k_c83e02c913 = h_1fe9c8964e;
+        let k_c861257805 = rocket_mass;
+        let k_c864c5bdd1 = h_967e269873;
+        let k_c8fdae96ab = h_fc69cb6b99;
+        let k_c96edd14e0 = h_1b203681d0;
+        let k_c977c8052f = h_fa5a6f9328;
+        let k_c9818de63b = h_1fe9c8964e;
+        let k_c981b1acdf = rocket_mass;
+        let k_c9a52b37b2 = rocket_mass;
+        let k_c9e4418fde = rocket_mass;
+        let k_c9e7d2f2f3 = h_4f6e71a2e4;
+        let k_ca23e955af = h_e440db9e8a;
+        let k_ca4d613a4b = h_9f6c29308b;
+        let k_ca4ef266d6 = rocket_mass;
+        let k_ca68ec3f3e = h_17b0f35230;
+        let k_ca8b00e2bd = h_e86751510a;
+        let k_caa6095e52 = h_14bd3e67c9;
+        let k_cae9707f31 = h_e7c0b8a717;
+        let k_cb2498d717 = h_30681fcf3b;
+        let k_cb3456fa37 = h_0e81779363;
+        let h_be8f6bdbae = h_5b5b6c174c * h_adf94cd3c4;
+        let h_f5a50bb395 = T::c(4.0) * h_be8f6bdbae;
+        let h_d6d1956f90 = h_a6859c06a5 * h_f5a50bb395;
+        let k_cb34594d43 = h_d6d1956f90;
+        let k_cb34604d43 = h_91347ccc5d;
+        let k_cb3bf594ea = h_143c4df0b0;
+        let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
+        let k_cb40d305a8 = h_7b0b127f90;
+        let k_cb486d6210 = h_f9b2bf4a2a;
+        let k_cb5e0206f7 = h_e14fd72b95;
+        let k_cb5e0306f7 = h_c66ccfd1ff;
+        let k_cb733d7d20 = h_14bd3e67c9;
+        let k_cb77e50c3a = h_7b40b2fdf4;
+        let k_cb914c31b3 = h_c51b06fcd5;
+        let h_adfd508357 = h_0cec116157 * h_6116794c7e;
+        let h_3d0ee852bb = T::c(-0.005555555555555556) * h_adfd508357;
+        let k_cb949734d6 = h_3d0ee852bb;
+        let h_d6c42fc410 = h_07988d776a * h_25dd36e71e;
+        let k_cbed83091f = h_d6c42fc410;
+        let k_cc07ce4e27 = h_1fe9c8964e;
+        let k_cc1cfa5aee = h_1fe9c8964e;
+        let k_cc1efae432 = h_0e81779363;
+        let k_cc3c3f6582 = h_6be5516bf1;
+        let h_6c61c495a9 = h_6fa570b832 * ramp_length;
+        let h_8aca47b026 = h_6fa570b832 * h_a09ea164a6;
+        let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
+        let h_be0546098b = h_9924183727 * h_db81e49321;
+        let k_cc3c426582 = h_be0546098b;
+        let k_cc4adda2a1 = h_9ade019487;
+        let k_cc4f31d2b6 = h_1fe9c8964e;
+        let k_cc5a7416c1 = h_1fe9c8964e;
+        let k_cc6275ea65 = h_fc69cb6b99;
+        let k_cc66a13181 = h_21e4471d26;
+        let k_cc79d7b14e = h_9525088a27;
+        let k_ccd223ca26 = h_1fe9c8964e;
+        let k_ccd3d96822 = h_fcc68df7f1;
+        let k_ccdc161cf5 = h_30681fcf3b;
+        let k_cce0b22ed8 = h_a78c525189;
+        let k_cd00ac04dc = h_0e81779363;
+        let k_cd0d81a1ea = h_fa64986bbc;
+        let k_cd32288ce2 = h_a78c525189;
+        let k_cd5d4d8c7a = h_1fe9c8964e;
+        let k_cd649e1d19 = h_0e81779363;
+        let k_cd67c672d8 = h_16acf1b3d3;
+        let k_cd8817be5e = h_1fe9c8964e;
+        let k_cd8f8fb91c = h_fcc68df7f1;
+        let k_cd9a9566d6 = h_0e81779363;
+        let k_cdabd7030d = h_813c2804ce;
+        let h_db4f3997c5 = h_05217b6b53 * h_d4a00af49a;
+        let k_cdc1970e08 = h_db4f3997c5;
+        let k_cdc582cd45 = h_35ac32db74;
+        let k_cdf34a7588 = h_d6c42fc410;
+        let k_ce01f6ceae = h_0e81779363;
+        let k_ce14e2a217 = h_607b696390;
+        let k_ce2e030122 = h_21e4471d26;
+        let k_ce3e22bf59 = rocket_mass;
+        let k_ce4a4f0086 = h_c57e2a933e;
+        let k_ce5c222995 = h_21e4471d26;
+        let k_ce9fe6f1a0 = rocket_mass;
+        let k_ced685bf52 = rocket_mass;
+        let k_cee3c361fb = h_1fe9c8964e;
+        let k_cef7ffb517 = h_bcaa8d1793;
+        let k_cf1a7206bc = h_0e81779363;
+        let k_cf2862ad59 = h_0e81779363;
+        let k_cf4feac765 = h_ec0a077e3d;
+        let k_cf8edf42e4 = rocket_mass;
+        let k_cfa2dd89f9 = stabilizer_mass;
+        let h_aa3a5d50dd = T::c(0.000925925925925926) * h_6672049017;
+        let k_cfb6379493 = h_aa3a5d50dd;
+        let k_cfd9b09b92 = h_35ac32db74;
+        let k_cff575443a = h_36b281030b;
+        let k_d04683336b = h_14e85f0851;
+        let k_d0b2493983 = h_4d4e096633;
+        let k_d0c6da59bf = h_c57e2a933e;
+        let k_d0d5c99410 = h_1fe9c8964e;
+        let k_d0e9f92459 = h_e86751510a;
+        let k_d0ee29b348 = rocket_mass;
+        let k_d0f50feb5d = h_1fe9c8964e;
+        let k_d101954a8a = h_a4c113b7e6;
+        let k_d163bf99ba = h_21e4471d26;
+        let k_d1b39a560e = h_4f6e71a2e4;
+        let k_d1c27f0282 = h_1fe9c8964e;
+        let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
+        let k_d1e155618f = h_6604856532;
+        let k_d1ed0a2b6a = h_1fe9c8964e;
+        let k_d2179397a1 = h_35ac32db74;
+        let k_d22d0bf9ef = h_dd81eee3a6;
+        let k_d22e313add = h_7e2b8bbce4;
+        let k_d24480db43 = h_2d778736f7;
+        let h_a78d88f47d = h_9cf355f44e * h_c033ca698f;
+        let k_d26d899153 = h_a78d88f47d;
+        let k_d276797b97 = h_e7c0b8a717;
+        let k_d2864a8dc0 = h_0e81779363;
+        let k_d288527815 = h_35ac32db74;
+        let k_d2933c1fe1 = h_36b281030b;
+        let k_d2cbba1fe4 = h_0e81779363;
+        let k_d2cfab1501 = support_d;
+        let k_d2db3fe0f2 = h_1fe9c8964e;
+        let k_d357e34cbf = h_aa2ab089c3;
+        let k_d369aea374 = h_0e81779363;
+        let k_d38371205f = h_c6dfa486a3;
+        let k_d395e8e459 = h_2986915827;
+        let k_d3a41963e0 = h_532f78df3b;
+        let k_d3b2561438 = h_1fe9c8964e;
+        let k_d3d89a316a = h_1fe9c8964e;
+        let k_d3df16d6af = h_0e81779363;
+        let k_d41ca6e27e = h_bcaa8d1793;
+        let k_d424025e9b = h_aa2ab089c3;
+        let k_d4a8e848be = h_aa2ab089c3;
+        let k_d4ac2ac62e = h_c53a5efe87;
+        let k_d4ba4f1c86 = h_a3a3ed8668;
+        let k_d4d6b66705 = h_149cd765e5;
+        let k_d4d8ab42e0 = rocket_mass;
+        let k_d4d9ba9299 = h_1fe9c8964e;
+        let k_d4e8d5f242 = h_dbd4cb59a8;
+        let k_d4e8d8f242 = h_a5d0dc9a0a;
+        let k_d50e03bc66 = rocket_mass;
+        let k_d51859db22 = h_0e81779363;
+        let k_d53285e119 = h_64aa0f8809;
+        let h_9372c77e38 = h_56ee54571e * h_85f032b2d2;
+        let k_d552f38d08 = h_9372c77e38;
+        let k_d570195e72 = h_3e90b964c2;
+        let k_d57859f14e = h_1fe9c8964e;
+        let k_d586485c86 = h_0e81779363;
+        let h_d9ca658bc4 = T::c(-0.016666666666666666) * h_8b0d47c3ed;
+        let k_d5a7b45c0b = h_d9ca658bc4;
+        let k_d5ec1792b9 = h_0e81779363;
+        let k_d5f6a91a70 = h_e602e8b4b2;
+        let k_d6177b1277 = h_1fe9c8964e;
+        let k_d6300533bd = h_0e81779363;
+        let k_d676156c0b = h_f32cd54148;
+        let k_d6a7853a78 = h_82818e4610;
+        let k_d6c3e8bdf7 = h_8e401a94dd;
+        let h_9f9fb13c17 = ground_damping * h_2be58a67af;
+        let k_d6e79dcf08 = h_9f9fb13c17;
+        let k_d71e211644 = h_1fe9c8964e;
+        let k_d740fc56c6 = h_0b5c65a49b;
+        let k_d74bbe3c68 = h_1fa89cd628;
+        let k_d7a19167bf = h_0e81779363;
+        let k_d7a7154e48 = h_c66ccfd1ff;
+        let k_d7aa649f92 = h_bae278a028;
+        let k_d7aa659f92 = h_6c9d228ea6;
+        let k_d7df7353a9 = h_f490559b3d;
+        let k_d7df7653a9 = h_0b606b693e;
+        let k_d80844bf63 = h_db6d2f8c2c;
+        let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
+        let k_d80845bf63 = h_16cf3db1da;
+        let k_d83c1062c1 = h_4f6e71a2e4;
+        let k_d8424b6c48 = h_c57e2a933e;
+        let k_d852aad041 = h_0e81779363;
+        let k_d8afea4bf0 = rocket_mass;
+        let k_d8b05b021c = h_92255d1201;
+        let h_217ba94bd1 = ground_stiffness * h_2bd48e67af;
+        let k_d8d1ddaf3c = h_217ba94bd1;
+        let k_d8e8c2bc47 = pivot_z;
+        let h_4388d3421e = h_6116794c7e * h_63888e0620;
+        let k_d8f0e42824 = h_4388d3421e;
+        let k_d91bcf94ed = h_b791d59587;
+        let k_d9383e194c = rocket_mass;
+        let k_d95febe5ad = h_307831ea1f;
+        let k_d97170112b = h_1fe9c8964e;
+        let k_d977a7d022 = h_36b281030b;
+        let k_d9e0d272e9 = h_1fe9c8964e;
+        let k_d9eb3327ea = h_954820f756;
+        let k_da2196dc10 = h_6e328098a7;
+        let k_da3c2518dc = h_638d85818b;
+        let h_9f2672b87a = h_9fbc8db05c * h_ba512ba294;
+        let k_da44beeaa2 = h_9f2672b87a;
+        let k_dab9208fce = h_4f6e71a2e4;
+        let k_dae44599b9 = h_1fe9c8964e;
+        let k_daf9189521 = h_fc69cb6b99;
+        let k_db2075f090 = h_56b66b8d62;
+        let k_db364cc026 = h_1fe9c8964e;
+        let k_db7b3e3ba7 = h_c7d3d2ba7f;
+        let k_db7f6af870 = h_82818e4610;
+        let k_db899e5bcf = h_0e81779363;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_dc00b01819 = h_202eddb9b7;
+        let k_dc298ede61 = h_1fe9c8964e;
+        let k_dc385568ff = h_1fe9c8964e;
+        let k_dc386dc513 = h_14bd3e67c9;
+        let k_dc3c867c4c = h_4f6e71a2e4;
+        let k_dc3d909de6 = h_0e81779363;
+        let k_dc5cbad81f = h_3e90b964c2;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_d4a8cbfc3f = -(h_75da81431b);
+        let k_dc62cc4f94 = h_d4a8cbfc3f;
+        let k_dc62cd4f94 = h_c6dfa486a3;
+        let k_dcb1e688bf = h_0e81779363;
+        let k_dcc976a6de = h_1fe9c8964e;
+        let k_dccc83ccbd = h_1fe9c8964e;
+        let k_dce5944898 = h_35ac32db74;
+        let k_dd27d4a3e5 = h_21e4471d26;
+        let k_dd33d4fa3d = h_5896c781ef;
+        let k_dd481bc6d2 = h_21e4471d26;
+        let k_dd61f9107f = ground_damping;
+        let k_dd61fc107f = ground_damping;
+        let k_dd80ce1297 = h_3b5e04de96;
+        let k_dd9c545c97 = h_1fe9c8964e;
+        let k_dd9d8b9d20 = h_319d69cd7a;
+        let k_ddaf6b314a = h_e7c0b8a717;
+        let k_dea334e33e = h_6d697374a3;
+        let h_6edc89f021 = T::c(2.0) * h_a4c113b7e6;
+        let k_deb1e60583 = h_6edc89f021;
+        let k_deb1e90583 = h_a4c113b7e6;
+        let h_09400ef8d1 = h_878515651a * h_9ffefc4aa0;
+        let k_deb73568ea = h_09400ef8d1;
+        let k_deb73a68ea = h_2371b6781a;
+        let k_dec4c7a86d = h_f9b2bf4a2a;
+        let k_ded7b97cae = rocket_mass;
+        let k_df0b4e56dc = h_30681fcf3b;
+        let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
+        let k_df49d426b2 = h_bc874d6a2f;
+        let k_df65dd6e54 = h_68e780515a;
+        let k_dfa22d0317 = pivot_x;
+        let k_dfaa7a06f6 = h_9f6c29308b;
+        let k_dfb2632624 = h_bf42b846d7;
+        let k_dfd12881d9 = h_01c87a494a;
+        let k_dff1810f53 = h_c18055ba6b;
+        let k_e0079c992d = h_4388d3421e;
+        let k_e008fdf413 = h_a31b5c3f1c;
+        let k_e0bf581901 = h_6e328098a7;
+        let k_e0dd15f323 = h_c57e2a933e;
+        let k_e1125e5175 = h_1fe9c8964e;
+        let k_e138d48de0 = h_4f6e71a2e4;
+        let k_e140668402 = h_fa7e32e61d;
+        let h_e9ebf668bc = T::c(0.002777777777777778) * h_a0148fda52;
+        let k_e166a2fc2b = h_e9ebf668bc;
+        let k_e1763dca8a = h_ed4a788427;
+        let k_e1b4115480 = h_f32cd54148;
+        let k_e1bdb48d79 = rocket_mass;
+        let k_e1bf62cdb8 = h_30681fcf3b;
+        let k_e20935f056 = rocket_mass;
+        let k_e2426eaa24 = h_f333e14148;
+        let k_e24fb06071 = h_2d778736f7;
+        let k_e2608c774d = h_07988d776a;
+        let k_e283b1b900 = h_4690ff638e;
+        let k_e2906ace47 = h_01c87a494a;
+        let k_e29de2d0a8 = h_5978a12f0a;
+        let k_e2a0ee456a = h_1fe9c8964e;
+        let k_e2b688e85f = h_fc69cb6b99;
+        let k_e2c7ca14ee = h_d1359c9968;
+        let k_e2df9f5156 = h_35ac32db74;
+        let k_e303dce52c = h_0bce4a7056;
+        let k_e30e3699dd = h_14bd3e67c9;
+        let k_e31b57363f = h_bf42b846d7;
+        let k_e32c75d357 = h_f32cd54148;
+        let k_e330be218f = h_db4f3997c5;
+        let k_e33915b3b4 = h_fc69cb6b99;
+        let k_e339e0baa8 = h_0b606b693e;
+        let k_e339e1baa8 = h_3a06a777b5;
+        let k_e35a0f59cc = h_0e81779363;
+        let k_e379a5974d = rocket_mass;
+        let k_e386beea4d = h_fc69cb6b99;
+        let k_e38b61a01e = h_e440db9e8a;
+        let k_e38f303506 = h_fc69cb6b99;
+        let k_e3abd5b0d7 = h_970a600c21;
+        let k_e3d160843c = h_b07f281c51;
+        let k_e3d163843c = h_078c7409d9;
+        let k_e3d4560fb4 = h_0e81779363;
+        let k_e3eed316fa = h_5249c27cc6;
+        let k_e408dc9d59 = h_0e81779363;
+        let k_e40900c3e7 = h_32bbf3d76a;
+        let k_e42e30d656 = h_1fe9c8964e;
+        let k_e43f6f6e50 = h_911339e16e;
+        let k_e44513955c = h_1fe9c8964e;
+        let k_e446bed51d = h_0e81779363;
+        let k_e453840888 = h_0e81779363;
+        let k_e45bf1d8ab = rocket_mass;
+        let h_0b6572ab5d = -(h_7a47dcd8bb);
+        let k_e4603299e2 = h_0b6572ab5d;
+        let k_e476be9011 = h_4f6e71a2e4;
+        let k_e4a0171872 = h_36b281030b;
+        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
+        let k_e4c7ca6ad2 = h_127c8a6524;
+        let k_e4d556fcf9 = h_82818e4610;
+        let k_e4e2b0e837 = h_30681fcf3b;
+        let k_e4f0648dc7 = h_a78c525189;
+        let k_e508d8a242 = h_fc69cb6b99;
+        let k_e545703fc9 = h_21e4471d26;
+        let k_e58701af95 = h_5043f15532;
+        let k_e5bee10670 = h_0e81779363;
+        let k_e5c8c2988d = h_5978a12f0a;
+        let k_e5dccff5ab = h_e3a5ff66aa;
+        let h_011b71d2a2 = -(h_c10479e92b);
+        let k_e5eb0af87c = h_011b71d2a2;
+        let k_e5feaeeaca = h_82818e4610;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e63a7756ee = h_044b63e788;
+        let k_e63c9d814c = pivot_x;
+        let k_e660b975aa = h_5978a12f0a;
+        let h_0dc425f324 = h_160e238d22 * h_719bac2055;
+        let k_e67781c9a7 = h_0dc425f324;
+        let k_e6905b98f7 = h_35ac32db74;
+        let k_e6d097d319 = h_e440db9e8a;
+        let k_e6dbc866f6 = h_efe7cf7d7a;
+        let k_e6de8be0db = h_c115fc9d29;
+        let k_e6fdc902ee = h_b6ee467c61;
+        let k_e73df69bca = h_0e81779363;
+        let k_e748e630f6 = h_1fe9c8964e;
+        let k_e7a66c54e1 = h_0e81779363;
+        let k_e7b6c2620d = h_c383476dc5;
+        let k_e7b6c5620d = h_04c4da379c;
+        let h_1d8ad47dec = h_3b5e04de96 * pivot_z;
+        let k_e7d62a6cf3 = h_1d8ad47dec;
+        let k_e7dfc40726 = h_1fe9c8964e;
+        let k_e7f40bd470 = rocket_mass;
+        let k_e80e5fa598 = h_7e2b8bbce4;
+        let k_e884b2daf9 = h_e73ffe88d5;
+        let k_e8adafc70a = h_c57e2a933e;
+        let k_e91bccc471 = h_e0b5535004;
+        let k_e94f56549f = rocket_mass;
+        let k_e97ab564ec = h_1fe9c8964e;
+        let k_e9bbf633d0 = rocket_mass;
+        let k_e9c22e5aff = h_14bd3e67c9;
+        let k_e9c933af67 = h_36b281030b;
+        let k_e9e77ca19f = h_1fe9c8964e;
+        let k_ea2626b44b = rocket_mass;
+        let k_ea45958062 = h_5043f15532;
+        let k_ea7379b339 = h_fcc68df7f1;
+        let k_ea80a59228 = h_0e81779363;
+        let k_eaa8786209 = h_aa2ab089c3;
+        let k_eab03e89c5 = h_fed14a3e65;
+        let k_eab03f89c5 = h_f490559b3d;
+        let k_eab0b97970 = h_7b40b2fdf4;
+        let k_eacfc2738a = h_a103bf06df;
+        let k_eb9305c829 = rocket_mass;
+        let k_eba0208398 = h_fa5a6f9328;
+        let k_ebc20cb9eb = h_e7c0b8a717;
+        let k_ebd5db744d = h_fcc68df7f1;
+        let k_ebe1acacfa = h_0e81779363;
+        let k_ec1705d039 = h_9f2672b87a;
+        let k_ec1be793cd = h_1fe9c8964e;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
+        let k_ec3b809b60 = h_36b281030b;
+        let k_ec4f0a3eca = h_652e9ea77f;
+        let k_ec72075ab6 = h_07915b0ca8;
+        let k_ec74b136a5 = h_36b281030b;
+        let k_ec8601cdfa = rocket_mass;
+        let k_ecbcc6884d = h_1fe9c8964e;
+        let k_ecd77f1e09 = h_e7c0b8a717;
+        let k_ecf9208f83 = h_c57e2a933e;
+        let k_ed0984a74e = h_1b203681d0;
+        let k_ed17c00778 = h_e86751510a;
+        let h_218001fbea = ground_stiffness * h_2be58a67af;
+        let k_ed3426c91d = h_218001fbea;
+        let k_ed65c645eb = h_1fe9c8964e;
+        let k_ed6712da94 = h_1fe9c8964e;
+        let k_ed7f2b37fb = h_0e81779363;
+        let k_ed858bf8ac = h_fc69cb6b99;
+        let k_ed88b83d99 = h_149cd765e5;
+        let k_ed932b081a = h_0e81779363;
+        let k_edc9a314b2 = h_1fe9c8964e;
+        let k_edff65351f = h_e7c0b8a717;
+        let k_ee1c099e89 = h_14bd3e67c9;
+        let k_ee5f802e8b = pivot_z;
+        let k_ee621a7f93 = h_0e81779363;
+        let k_eeaabe681d = h_35ac32db74;
+        let k_eeb39407cd = h_d70c16d9fd;
+        let k_eebf6a37e6 = h_c57e2a933e;
+        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
+        let h_98a38ccdff = h_02a763fc32 * h_09a3d12339;
+        let k_eeed68a406 = h_98a38ccdff;
+        let k_ef0ef0cad8 = h_0e81779363;
+        let k_ef3a37b3f5 = h_d2cf5937f4;
+        let k_ef839386a3 = h_ddeff436aa;
+        let k_ef839886a3 = h_163daefc3b;
+        let k_ef84e6b680 = h_0e81779363;
+        let k_ef90237ced = h_0e81779363;
+        let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
+        let k_ef96fb666f = h_b4404bac15;
+        let k_efa004798a = h_be97b72d33;
+        let k_f012f97c48 = h_1fe9c8964e;
+        let k_f02511b46a = h_abb1cc3518;
+        let k_f025c14170 = h_a4c113b7e6;
+        let k_f025c84170 = h_6edc89f021;
+        let k_f03d900466 = h_1fe9c8964e;
+        let k_f05ee748f2 = h_bcaa8d1793;
+        let k_f06c0e2337 = h_0e81779363;
+        let k_f0c1eba77f = h_1fe9c8964e;
+        let k_f0cb11ec58 = h_8e401a94dd;
+        let k_f0d2b85be1 = h_ed4a788427;
+        let k_f0d8299a92 = h_bf42b846d7;
+        let k_f0ec9c1c57 = h_45b443cda4;
+        let k_f1334615f7 = pivot_z;
+        let k_f163d2ea91 = h_0d574c00b7;
+        let k_f1bf398ecd = h_1fe9c8964e;
+        let k_f1cd1bdf1e = h_14bd3e67c9;
+        let k_f1ddaf6670 = h_e440db9e8a;
+        let k_f1e7febc43 = rocket_mass;
+        let k_f21b7cc79c = h_0e81779363;
+        let k_f21c74fcf0 = h_967e269873;
+        let k_f22dcca0a3 = h_30e1cc8f5e;
+        let k_f24572edfa = h_0e81779363;
+        let h_08dd137ca8 = h_16bb0c2146 * ramp_support;
+        let h_a8745ea50f = h_08dd137ca8 * h_7a402b5b5c;
+        let h_8a66f3595c = h_02a763fc32 * h_a8745ea50f;
+        let k_f256e709e3 = h_8a66f3595c;
+        let k_f29ef41453 = rocket_mass;
+        let k_f2accf0b2a = h_14e85f0851;
+        let k_f2d5fb9113 = rocket_mass;
+        let k_f2ded64376 = h_5978a12f0a;
+        let k_f32fac1cbe = h_36b281030b;
+        let k_f3490587d4 = h_21e4471d26;
+        let k_f39f1d2b94 = h_f32cd54148;
+        let k_f3a75ed9ea = h_32559509a8;
+        let k_f3aa530bae = h_0d574c00b7;
+        let k_f3b11d9553 = h_7b40b2fdf4;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f43fc76890 = rocket_mass;
+        let k_f452d84cc4 = h_9c57153ca8;
+        let k_f45f27a751 = h_fcc68df7f1;
+        let k_f462dc8db5 = h_36b281030b;
+        let h_d95f3a8051 = T::c(-0.002777777777777778) * h_adfd508357;
+        let k_f4789d183d = h_d95f3a8051;
+        let k_f481f16c4c = h_0e81779363;
+        let k_f48d5cbf71 = h_763baa1278;
+        let k_f4d9b47510 = rocket_mass;
+        let k_f51b9fc17d = rocket_mass;
+        let k_f52e0ab92d = h_0e81779363;
+        let k_f5501562dc = h_1fe9c8964e;
+        let h_2b3e18ea8a = T::c(0.03333333333333333) * h_bf9b8d6531;
+        let k_f5b4fc9703 = h_2b3e18ea8a;
+        let h_9c4d745103 = T::c(-0.03333333333333333) * h_69fa9a5914;
+        let k_f5b5019703 = h_9c4d745103;
+        let k_f5beb7a170 = h_0e81779363;
+        let k_f5f82dd17b = h_c57e2a933e;
+        let k_f615dd67d4 = h_010d0f7df8;
+        let k_f691c09c70 = h_c1d6640ec3;
+        let k_f69c05683b = h_2a28717d63;
+        let k_f6acb112eb = h_1fe9c8964e;
+        let k_f6fadc8113 = h_0e81779363;
+        let k_f704acaae4 = h_1fe9c8964e;
+        let k_f70e3de31a = h_5249c27cc6;
+        let k_f71871217d = h_1fe9c8964e;
+        let k_f72814c9b8 = h_0e81779363;
+        let k_f759ba06a1 = h_fa5a6f9328;
+        let k_f75c08eecb = h_a78c525189;
+        let k_f76d65527f = h_35ac32db74;
+        let k_f775dfb9f5 = h_0e81779363;
+        let k_f784cfb1a4 = rocket_mass;
+        let k_f7c61e6674 = h_3b03d724de;
+        let k_f7e0626ca5 = rocket_mass;
+        let k_f7e7ad268b = h_aa8d9a0527;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
+        let h_e99ace636a = h_3c132b9cde * h_7a402b5b5c;
+        let h_a8f3cf91ee = h_98215528fe + h_e99ace636a;
+        let h_dfd6a95e9a = h_a8f3cf91ee * ramp_length;
+        let h_9abb6f6987 = h_dfd6a95e9a + h_e740014ceb;
+        let h_b1fe0a3ebe = h_9abb6f6987 * h_c51d3c1730;
+        let k_f7e7c13d59 = h_b1fe0a3ebe;
+        let k_f7ff0ed6d4 = h_1fe9c8964e;
+        let k_f80ecbd993 = h_0e81779363;
+        let k_f83fd658f4 = h_0e81779363;
+        let k_f85d5bd4c0 = h_ec0a077e3d;
+        let k_f8905fc6d4 = h_98215528fe;
+        let k_f89060c6d4 = h_c0d7fc20c4;
+        let k_f8ca88d342 = h_1fe9c8964e;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let k_f8cf2ba40c = h_9b8f73249c;
+        let k_f8ee6a3ca6 = h_d1e26f7af6;
+        let h_e68e7be7d3 = T::c(0.06666666666666667) * h_4dd8f1a942;
+        let k_f8ee6b3ca6 = h_e68e7be7d3;
+        let k_f9445c85c9 = h_6e328098a7;
+        let k_f95b2a3a96 = h_14bd3e67c9;
+        let k_f9755d8bf9 = h_5249c27cc6;
+        let k_f9907e9651 = rocket_mass;
+        let k_f991329d4c = h_1fe9c8964e;
+        let k_f991a64ad5 = h_1fe9c8964e;
+        let k_f994c7e8ab = h_6aebe60de3;
+        let k_f99af24148 = h_079fa9776a;
+        let k_f9d7c0f3e0 = h_0e81779363;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
+        let h_5e13ec45bf = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_a1b083d044;
+        let h_afa1215597 = gravity * h_5e13ec45bf;
+        let h_83ce197fc7 = h_77d7539ee5 + h_a8095d87f3 + h_afa1215597 + h_fd74b42291;
+        let k_f9d9faa03c = h_83ce197fc7;
+        let k_f9f086f221 = h_c57e2a933e;
+        let k_fa2a64c523 = h_2986915827;
+        let k_fa2a67c523 = h_700148e033;
+        let k_fa2f8fc506 = h_4f6e71a2e4;
+        let k_fa5a40e4c3 = h_0e81779363;
+        let k_fa64295840 = h_4f6e71a2e4;
+        let k_fa6d4c7a5e = h_a4c113b7e6;
+        let k_fa71d956a7 = h_e7c0b8a717;
+        let h_131c27094f = T::c(0.5) * carriage_mass;
+        let k_fa8c33ea3d = h_131c27094f;
+        let k_fa9cfebb16 = rocket_mass;
+        let k_faa54098a7 = h_0337a62245;
+        let k_fab6348500 = h_e09904d166;
+        let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
+        let k_fb03f3b7f6 = h_0dd1abc304;
+        let k_fb15aba7bf = h_ddeff436aa;
+        let k_fb1e14e2db = h_f333e14148;
+        let k_fb42f8e13a = h_30681fcf3b;
+        let k_fb51c6c610 = h_21e4471d26;
+        let k_fb91d3a513 = h_1fe9c8964e;
+        let k_fb92e67597 = h_0e81779363;
+        let k_fbb6390319 = h_6e328098a7;
+        let k_fbc055063c = rocket_mass;
+        let k_fbc8c1a092 = h_0e81779363;
+        let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
+        let k_fbcc1c0f32 = h_cb8ea66141;
+        let h_b585046062 = -(h_8529b2e58a);
+        let k_fbef89d92a = h_b585046062;
+        let k_fc01e1d6d4 = h_0e81779363;
+        let k_fc6773776b = h_0e81779363;
+        let k_fc6ad19de7 = h_c57e2a933e;
+        let k_fc75089655 = h_827b024610;
+        let k_fcdc284585 = h_14bd3e67c9;
+        let k_fce9a3caf5 = rocket_mass;
         let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
@@ -1451,32 +6785,12 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
-        let h_6e20625762 = T::c(-0.14285714285714285) * h_4d447ee8fd;
-        let h_2700e14367 = h_9ffefc4aa0 * h_b9ca03f5c8;
-        let h_82eb008c50 = T::c(0.06666666666666667) * h_2700e14367;
-        let h_f61657b3de = h_6e20625762 + h_82eb008c50;
-        let h_4018a1e955 = h_5c40cb00c0 * h_f61657b3de;
-        let h_165638748c = T::c(0.3333333333333333) * h_2318376db4;
-        let h_08df95c262 = -(h_b9ca03f5c8);
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_919140f325 = h_08df95c262 + h_3708d58b00;
-        let h_1b4be30283 = h_77c8e3be9f * h_919140f325;
-        let h_14100cf6a8 = h_165638748c + h_1b4be30283;
-        let h_3ea2353dde = h_14100cf6a8 * h_b04482ee9e;
-        let h_2db320f79d = T::c(1.6) * h_b9ca03f5c8;
-        let h_97cfd3d960 = T::c(-5.0) * h_3708d58b00;
-        let h_e8521e5c22 = h_2db320f79d + h_97cfd3d960;
-        let h_233d93e421 = h_9dcd04426b * h_e8521e5c22;
-        let h_02ba29b0d8 = T::c(-0.3333333333333333) * h_b9ca03f5c8;
-        let h_168f965d7c = T::c(3.0) * h_3708d58b00;
-        let h_88312bbd3f = h_02ba29b0d8 + h_168f965d7c;
-        let h_4708be2328 = h_88312bbd3f * ramp_mass_per_length;
-        let h_d0537fdf06 = -(h_9dcd04426b);
-        let h_1b7dfb5829 = h_0735d39b9b * h_d0537fdf06;
+        let h_f00813c98d = T::c(36.0) * h_0735d39b9b * h_77c8e3be9f;
+        let h_57b9b45cd6 = h_67bba4a815 + h_f00813c98d;
+        let h_3ed82aa963 = h_57b9b45cd6 * h_f8cff2ec95;
+        let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -1486,1608 +6800,60 @@ impl<T: Real> Prepared<T> {
         let h_a1c1556de7 = h_0081aa224b * ramp_length;
         let h_5df7a9ea60 = h_8ddcbc886b + h_a1c1556de7;
         let h_46b067f4a1 = h_5df7a9ea60 * ramp_length;
-        let h_a86135c5da = h_5175444006 * ramp_support;
         let h_d0d4e347a2 = T::c(-6.0) * h_a86135c5da;
         let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
         let h_9157c19ba9 = h_61787c1a6a * ramp_length;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
-        let h_0009df5ed8 = h_1fee1cc90a * h_93cdbf615c;
-        let h_a8e3bfdba4 = T::c(0.14285714285714285) * h_0009df5ed8;
-        let h_8aa08ccd43 = h_1b7dfb5829 + h_a8e3bfdba4;
-        let h_84ab468fe7 = h_8aa08ccd43 * ramp_length;
-        let h_fa55118aa7 = h_4708be2328 + h_84ab468fe7;
-        let h_e1987a5a35 = h_fa55118aa7 * ramp_length;
-        let h_c267bb66c4 = h_233d93e421 + h_e1987a5a35;
-        let h_1346104aca = h_c267bb66c4 * ramp_length;
-        let h_0a4fa62c0d = T::c(5.0) * h_3708d58b00;
-        let h_647ff02d98 = T::c(-3.0) * h_b9ca03f5c8;
-        let h_b6b1ab774c = h_0a4fa62c0d + h_647ff02d98;
-        let h_bf0e48f426 = h_77c8e3be9f * h_b6b1ab774c;
-        let h_de8316ba0b = T::c(0.2) * h_2318376db4;
-        let h_8cf8578bc3 = h_bf0e48f426 + h_de8316ba0b;
-        let h_3d7f9e2db8 = h_8cf8578bc3 * ramp_mass_per_length;
-        let h_00dd45aa5d = h_1346104aca + h_3d7f9e2db8;
-        let h_6ff85644fa = h_00dd45aa5d * ramp_length;
-        let h_273508fa37 = T::c(2.6666666666666665) * h_b9ca03f5c8;
-        let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
-        let h_36f140b9ae = h_273508fa37 + h_fe0c90e902;
-        let h_64d2a62ffb = h_36f140b9ae * h_77c8e3be9f;
-        let h_ef59e2c697 = h_5e2f11d8b8 + h_64d2a62ffb;
-        let h_aeaa87f815 = h_9dcd04426b * h_ef59e2c697;
-        let h_8d72c6e4aa = h_6ff85644fa + h_aeaa87f815;
-        let h_8f975be2be = h_8d72c6e4aa * ramp_length;
-        let h_eabf9c7583 = h_3ea2353dde + h_8f975be2be;
-        let h_e3dd61655f = h_eabf9c7583 * ramp_length;
-        let h_0737d081e1 = h_4018a1e955 + h_e3dd61655f;
-        let k_06a339b8f7 = h_0737d081e1;
-        let k_06c38d7605 = h_ea1fb527ac;
-        let k_073c9940a3 = h_bcaa8d1793;
-        let h_a93375e7aa = h_3708d58b00 * h_c0a22ca4b2;
-        let h_db44b42382 = T::c(18.0) * h_a93375e7aa;
-        let h_136aa9c624 = h_db44b42382 * ramp_damping;
-        let h_fe0fbf578a = h_93cdbf615c * ramp_length;
-        let h_0aafcb5a06 = h_c0a22ca4b2 * h_fe0fbf578a;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
-        let h_2262af8f95 = h_0aafcb5a06 * h_5b63aa2483;
-        let h_5ddcd9e367 = h_4d447ee8fd * h_c0a22ca4b2;
-        let h_9124b23d97 = T::c(-18.0) * h_5ddcd9e367;
-        let h_8a7a88dcb6 = h_9124b23d97 * ramp_damping;
-        let h_757ec79385 = h_2262af8f95 + h_8a7a88dcb6;
-        let h_698100ad94 = h_757ec79385 * ramp_length;
-        let h_4a5ace78fb = T::c(-6.0) * ramp_damping;
-        let h_b6f6039d0d = h_4a5ace78fb * h_e61f478095;
-        let h_c3025b7d94 = h_136aa9c624 + h_698100ad94 + h_b6f6039d0d;
-        let h_98267111de = h_c3025b7d94 * ramp_length;
-        let h_d5fbb590dd = T::c(12.0) * ramp_damping;
-        let h_5a9edeb3c2 = h_d5fbb590dd * h_e61f478095;
-        let h_b1077b3bd3 = h_5ddcd9e367 * ramp_damping;
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_e01b7abde2 = h_de87160fef * h_e61f478095;
-        let h_7b26bc06ab = h_b1077b3bd3 + h_e01b7abde2;
-        let h_97338735a9 = h_3c132b9cde * h_7b26bc06ab;
-        let h_ef73968f6f = h_5a9edeb3c2 + h_97338735a9;
-        let h_9b4148bf8c = h_ef73968f6f * ramp_support;
-        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
-        let h_a48a8aa7c3 = h_2318376db4 * h_ca7438a34b;
-        let h_b6480f9948 = T::c(2.0) * h_a48a8aa7c3;
-        let h_f72aea4b64 = h_98267111de + h_9b4148bf8c + h_b6480f9948;
-        let k_07bb5ce23e = h_f72aea4b64;
-        let h_757b781cd7 = support_d * support_d;
-        let h_d20622289d = ground_stiffness * h_757b781cd7;
-        let k_081556eedb = h_d20622289d;
-        let h_77c7027acc = support_a * support_a;
-        let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
-        let k_081559eedb = h_5c4b5c867f;
-        let h_a82e457895 = h_9ffefc4aa0 * h_c57cd3ecdd;
-        let h_811528de3b = -(h_a82e457895);
-        let k_08a740f0d2 = h_811528de3b;
-        let h_fed14a3e65 = -(ground_stiffness);
-        let h_f49a799b3d = h_fed14a3e65 * support_d;
-        let k_08cd940edb = h_f49a799b3d;
-        let h_0b5647693e = ground_stiffness * support_a;
-        let k_08cd970edb = h_0b5647693e;
-        let h_7aa874955a = -(h_bcaa8d1793);
-        let k_09a3036fa0 = h_7aa874955a;
-        let k_09fbdbfa54 = h_bcaa8d1793;
-        let h_80f4b1769f = h_bcaa8d1793 * pivot_x;
-        let k_09fbdcfa54 = h_80f4b1769f;
-        let h_14bd3e67c9 = T::c(-2.0) * h_fc69cb6b99;
-        let k_0a592c8108 = h_14bd3e67c9;
-        let k_0a743eb88c = support_d;
-        let k_0b664cb5ca = h_e440db9e8a;
-        let k_0bc77d145a = h_30681fcf3b;
-        let h_e8ad164f10 = gravity * h_6a512a8187;
-        let h_835779dd93 = T::c(0.5) * h_9dcd04426b * h_e8ad164f10;
-        let h_c8a445264c = T::c(-0.3333333333333333) * h_a42b851733;
-        let h_392b3214b8 = h_835779dd93 + h_c8a445264c;
-        let h_170ad558f0 = h_392b3214b8 * ramp_length;
-        let k_0c1768a99f = h_170ad558f0;
-        let h_36b281030b = T::c(-2.0) * h_30681fcf3b;
-        let k_0cbd440269 = h_36b281030b;
-        let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
-        let k_0cdea79358 = h_ce04c7e55e;
-        let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
-        let k_0cdeaa9358 = h_c6164e632f;
-        let k_0d073149cd = h_fc69cb6b99;
-        let h_8f21f83c47 = chassis_mass * gravity;
-        let k_0d5232f899 = h_8f21f83c47;
-        let h_a7932e5189 = -(pivot_z);
-        let h_35a805d968 = h_a7932e5189 * rocket_mass;
-        let k_0df5a0d53b = h_35a805d968;
-        let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
-        let k_0eb6799831 = h_4927dce37d;
-        let h_0f12c123dc = h_50ff316469 * h_da8628fa83;
-        let h_e827ceabe6 = T::c(1.5) * h_0f12c123dc;
-        let k_0f6a3c3c6a = h_e827ceabe6;
-        let h_4e97a0083d = h_9ffefc4aa0 * h_da8628fa83;
-        let h_c5b749f243 = h_4e97a0083d * h_c57cd3ecdd;
-        let k_0f6a413c6a = h_c5b749f243;
-        let h_967e269873 = -(support_a);
-        let k_0f801711b1 = h_967e269873;
-        let h_92078ec555 = h_c538eca1d5 * pivot_x;
-        let h_a357098d25 = h_92078ec555 * h_d0537fdf06;
-        let h_702dba6992 = T::c(0.25) * h_da8628fa83;
-        let h_a5e9a65be3 = h_1fee1cc90a * h_702dba6992;
-        let h_bd43b6d6bc = h_a5e9a65be3 * pivot_x;
-        let h_a4ff56e177 = h_a357098d25 + h_bd43b6d6bc;
-        let h_85be33d1bb = h_a4ff56e177 * ramp_length;
-        let h_4477a3d980 = h_9826bfc815 * pivot_x;
-        let h_a52917920b = T::c(1.5) * h_4477a3d980;
-        let h_920cba02cf = h_6a512a8187 * pivot_x;
-        let h_bf16c15510 = T::c(-0.3333333333333333) * h_920cba02cf;
-        let h_33ce0107d5 = h_a52917920b + h_bf16c15510;
-        let h_e22da46355 = h_33ce0107d5 * ramp_mass_per_length;
-        let h_f778c9052e = h_85be33d1bb + h_e22da46355;
-        let h_9109ee9a05 = h_f778c9052e * ramp_length;
-        let h_3d5f675d24 = T::c(0.5) * h_920cba02cf;
-        let h_d1cfbea595 = h_9826bfc815 * h_a78c525189;
-        let h_de0adb3376 = h_3d5f675d24 + h_d1cfbea595;
-        let h_ad980145cf = h_9dcd04426b * h_de0adb3376;
-        let h_2d50060a68 = h_9109ee9a05 + h_ad980145cf;
-        let h_3b51f0a993 = h_2d50060a68 * ramp_length;
-        let h_674b29f070 = h_c538eca1d5 * ramp_mass_per_length;
-        let h_d3e88a4bc3 = T::c(0.25) * h_5175444006;
-        let h_08ca3cfabf = h_674b29f070 * h_d3e88a4bc3;
-        let h_ca8868ae99 = h_08ca3cfabf * pivot_x;
-        let h_ec50cff7e7 = h_3b51f0a993 + h_ca8868ae99;
-        let k_0f83689d96 = h_ec50cff7e7;
-        let h_5361d08556 = h_c66ccfd1ff * support_a;
-        let k_0fd4641968 = h_5361d08556;
-        let h_e14fd72b95 = ground_damping * support_d;
-        let k_0fd4671968 = h_e14fd72b95;
-        let k_1061b7e908 = h_bcaa8d1793;
-        let h_9f6c29308b = T::c(2.0) * h_fc69cb6b99;
-        let k_10f0915e61 = h_9f6c29308b;
-        let h_5700fd6973 = T::c(0.5) * ground_damping;
-        let k_11175297e3 = h_5700fd6973;
-        let k_11175797e3 = h_5700fd6973;
-        let h_0e81779363 = T::c(-2.0) * rocket_mass;
-        let k_1133063885 = h_0e81779363;
-        let k_11c8dfe53e = h_a7932e5189;
-        let k_121776011a = h_35a805d968;
-        let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
-        let h_1b1b8822fd = T::c(-0.25) * h_62f7252f1e;
-        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
-        let h_4f0bc5713a = h_4b4b000796 * h_9dcd04426b;
-        let h_a912674305 = h_1b1b8822fd + h_4f0bc5713a;
-        let h_4263aca3ff = h_a912674305 * h_bb9fa26f7c;
-        let k_12d7460700 = h_4263aca3ff;
-        let h_6ef3d65bc0 = T::c(-0.05) * h_674b29f070 * h_a86135c5da;
-        let h_44b51957ca = T::c(0.25) * h_6a512a8187;
-        let h_ae97bbb593 = -(h_9826bfc815);
-        let h_00969fc357 = h_44b51957ca + h_ae97bbb593;
-        let h_040aff83cf = h_00969fc357 * ramp_mass_per_length;
-        let h_567e8b6332 = T::c(0.75) * h_9dcd04426b * h_c538eca1d5;
-        let h_2e533ffd02 = h_1fee1cc90a * h_da8628fa83;
-        let h_d5d9820ac0 = T::c(-0.2) * h_2e533ffd02;
-        let h_88dc48eee7 = h_567e8b6332 + h_d5d9820ac0;
-        let h_896dfc991f = h_88dc48eee7 * ramp_length;
-        let h_3911f221ba = h_040aff83cf + h_896dfc991f;
-        let h_26b00fad3a = h_3911f221ba * ramp_length;
-        let h_30776ceff0 = T::c(0.5) * h_9826bfc815;
-        let h_92190f905e = T::c(-0.3333333333333333) * h_6a512a8187;
-        let h_2630b78c7b = h_30776ceff0 + h_92190f905e;
-        let h_d6004b7cb6 = h_2630b78c7b * h_9dcd04426b;
-        let h_d229c9023d = h_26b00fad3a + h_d6004b7cb6;
-        let h_a535ba1020 = h_bb9fa26f7c * h_d229c9023d;
-        let h_4ed0ce2dc7 = h_6ef3d65bc0 + h_a535ba1020;
-        let k_12d7490700 = h_4ed0ce2dc7;
-        let h_fb76c2cd77 = T::c(0.5) * h_6a512a8187;
-        let h_9f39f93aa0 = h_ae97bbb593 + h_fb76c2cd77;
-        let h_26ab6300a2 = h_9dcd04426b * h_9f39f93aa0;
-        let h_1fdd18c145 = T::c(1.5) * h_9826bfc815;
-        let h_445caeecce = h_1fdd18c145 + h_92190f905e;
-        let h_5e40b61c94 = h_445caeecce * ramp_mass_per_length;
-        let h_5e8313e819 = -(h_c538eca1d5);
-        let h_5d61d81519 = h_5e8313e819 * h_9dcd04426b;
-        let h_1679814196 = h_5d61d81519 + h_a5e9a65be3;
-        let h_73e07a01c1 = h_1679814196 * ramp_length;
-        let h_56e4387ccb = h_5e40b61c94 + h_73e07a01c1;
-        let h_e377767976 = h_56e4387ccb * ramp_length;
-        let h_185bcd15d6 = h_26ab6300a2 + h_e377767976;
-        let h_116f1d8364 = h_185bcd15d6 * ramp_length;
-        let h_bdf98313e2 = h_08ca3cfabf + h_116f1d8364;
-        let k_13056e5873 = h_bdf98313e2;
-        let h_0a612ff5ec = h_47459a4ea4 * h_5b63aa2483;
-        let h_76cea81094 = T::c(-12.0) * ramp_damping;
-        let h_d855e58952 = h_76cea81094 * h_e61f478095;
-        let h_58e8b57575 = h_0a612ff5ec + h_d855e58952;
-        let h_13ccce3d93 = h_58e8b57575 * ramp_support;
-        let h_9da11b7de1 = h_d43141fc6b * ramp_damping;
-        let h_a909d3535f = T::c(-4.0) * h_a48a8aa7c3;
-        let h_bb31c988d5 = h_13ccce3d93 + h_9da11b7de1 + h_a909d3535f;
-        let k_137c953399 = h_bb31c988d5;
-        let k_13aee0cfba = rocket_mass;
-        let k_14d3945852 = rocket_mass;
-        let h_3fbca03b1d = h_6a512a8187 + h_a82e457895;
-        let k_15264fc4a9 = h_3fbca03b1d;
-        let h_49ef634b61 = h_811528de3b + h_e5dce690ee;
-        let k_152656c4a9 = h_49ef634b61;
-        let h_1ccfb350a4 = T::c(2.0) * h_b9ca03f5c8;
-        let h_4840474863 = T::c(-2.25) * h_3708d58b00;
-        let h_ac4866aece = h_1ccfb350a4 + h_4840474863;
-        let h_5b83f7f419 = h_77c8e3be9f * h_ac4866aece;
-        let h_9a0b963eaa = T::c(-0.16666666666666666) * h_2318376db4;
-        let h_c4b5dbe0cf = h_5b83f7f419 + h_9a0b963eaa;
-        let h_59fd2cafe7 = h_7a402b5b5c * h_c4b5dbe0cf;
-        let h_3afdd68b4c = gravity * h_0735d39b9b;
-        let h_2818009615 = h_3afdd68b4c * h_9dcd04426b;
-        let h_2349c06499 = T::c(0.9) * h_2818009615;
-        let h_8ecb03c9dd = h_7a402b5b5c * h_fe0fbf578a;
-        let h_eb27bd274a = T::c(-0.15) * h_8ecb03c9dd;
-        let h_056d6eee0a = h_2349c06499 + h_eb27bd274a;
-        let h_d99c4f35c9 = h_056d6eee0a * ramp_length;
-        let h_078ba250b3 = T::c(0.3) * h_b9ca03f5c8;
-        let h_db9a4c1f98 = h_078ba250b3 + h_4840474863;
-        let h_dbfcc820a0 = h_7a402b5b5c * h_db9a4c1f98;
-        let h_821e23c1fe = h_d99c4f35c9 + h_dbfcc820a0;
-        let h_ed5fe329b4 = h_821e23c1fe * ramp_length;
-        let h_f535c51bd6 = T::c(-1.25) * h_b9ca03f5c8;
-        let h_2013507bca = h_168f965d7c + h_f535c51bd6;
-        let h_f773736e5e = h_2013507bca * h_8dbed87d34;
-        let h_462d03f03f = h_ed5fe329b4 + h_f773736e5e;
-        let h_7f8ba00341 = h_462d03f03f * ramp_length;
-        let h_f470dbe733 = h_59fd2cafe7 + h_7f8ba00341;
-        let h_32d48eb90c = h_f470dbe733 * ramp_length;
-        let h_b0c95435b2 = T::c(-1.5) * h_b9ca03f5c8;
-        let h_b9c2ccc767 = T::c(0.9) * h_3708d58b00;
-        let h_6716403586 = h_b0c95435b2 + h_b9c2ccc767;
-        let h_da62f02b40 = h_6716403586 * h_77c8e3be9f;
-        let h_cefca03375 = h_165638748c + h_da62f02b40;
-        let h_d9b9cd6b67 = h_8dbed87d34 * h_cefca03375;
-        let h_18e4d7aac7 = h_32d48eb90c + h_d9b9cd6b67;
-        let h_61682c4552 = h_18e4d7aac7 * ramp_length;
-        let h_aaa148f051 = T::c(-0.05) * h_2700e14367;
-        let h_c60f1fef72 = T::c(-0.15) * h_4d447ee8fd;
-        let h_eb140da8fc = h_aaa148f051 + h_c60f1fef72;
-        let h_9d1225d2e3 = h_eb140da8fc * ramp_support;
-        let h_b8273e7cf1 = h_7b7132dfb7 + h_9d1225d2e3;
-        let h_c7198f8166 = h_77c8e3be9f * h_b8273e7cf1;
-        let h_dfa08651e3 = T::c(-0.25) * h_2318376db4;
-        let h_b76a8779d7 = h_c7198f8166 + h_dfa08651e3;
-        let h_771705f36a = h_5259e7fcd5 * h_b76a8779d7;
-        let h_761a4072a8 = h_61682c4552 + h_771705f36a;
-        let k_156e5de194 = h_761a4072a8;
-        let k_16257770e1 = h_fed14a3e65;
-        let k_16257c70e1 = h_fed14a3e65;
-        let k_165cc86c5d = rocket_mass;
-        let k_168532cabb = rocket_mass;
-        let k_1848e5990d = h_7aa874955a;
-        let k_1881be8d09 = rocket_mass;
-        let k_190c705fdc = h_0e81779363;
-        let k_19ec1b4775 = h_bcaa8d1793;
-        let h_8f6c6d05fe = T::c(0.8) * h_b9ca03f5c8;
-        let h_add70e6324 = T::c(-2.5) * h_3708d58b00;
-        let h_945e58a9fa = h_8f6c6d05fe + h_add70e6324;
-        let h_3ce7df405c = h_945e58a9fa * h_9dcd04426b;
-        let h_9f456b84c2 = T::c(-0.16666666666666666) * h_b9ca03f5c8;
-        let h_ef234cea9f = T::c(1.5) * h_3708d58b00;
-        let h_14598f1148 = h_9f456b84c2 + h_ef234cea9f;
-        let h_7262320411 = h_14598f1148 * ramp_mass_per_length;
-        let h_72cf513257 = h_0735d39b9b * h_07c5426bce;
-        let h_fd1fa389a8 = T::c(0.07142857142857142) * h_0009df5ed8;
-        let h_8b8a61d177 = h_72cf513257 + h_fd1fa389a8;
-        let h_7f1eb62d64 = h_8b8a61d177 * ramp_length;
-        let h_806de27a1f = h_7262320411 + h_7f1eb62d64;
-        let h_791d05e452 = h_806de27a1f * ramp_length;
-        let h_45baec6ef4 = h_3ce7df405c + h_791d05e452;
-        let h_72054feaf9 = h_45baec6ef4 * ramp_length;
-        let h_7f25d0101f = T::c(2.5) * h_3708d58b00;
-        let h_96740a8bd5 = h_7f25d0101f + h_b0c95435b2;
-        let h_17315e2c01 = h_77c8e3be9f * h_96740a8bd5;
-        let h_70d6089ce3 = T::c(0.1) * h_2318376db4;
-        let h_8f8c06da5f = h_17315e2c01 + h_70d6089ce3;
-        let h_933ecf6032 = h_8f8c06da5f * ramp_mass_per_length;
-        let h_2752e44b6b = h_72054feaf9 + h_933ecf6032;
-        let h_2b17465fd1 = h_2752e44b6b * ramp_length;
-        let h_0fecb81414 = T::c(-1.5) * h_3708d58b00;
-        let h_e8328eaab6 = T::c(1.3333333333333333) * h_b9ca03f5c8;
-        let h_ccc1c0a78e = h_0fecb81414 + h_e8328eaab6;
-        let h_cb9712a8d6 = h_77c8e3be9f * h_ccc1c0a78e;
-        let h_07af6de2c6 = h_cb9712a8d6 + h_dfa08651e3;
-        let h_b7c5657bf6 = h_07af6de2c6 * h_9dcd04426b;
-        let h_1fca9145c8 = h_2b17465fd1 + h_b7c5657bf6;
-        let h_5e8edac649 = h_1fca9145c8 * ramp_length;
-        let h_32b35048d8 = T::c(0.5) * h_3708d58b00;
-        let h_a3fd57e3d2 = T::c(-0.5) * h_b9ca03f5c8;
-        let h_fd445aee34 = h_32b35048d8 + h_a3fd57e3d2;
-        let h_9644f3b144 = h_77c8e3be9f * h_fd445aee34;
-        let h_e11ffe34b8 = T::c(0.16666666666666666) * h_2318376db4;
-        let h_fcae3ff590 = h_9644f3b144 + h_e11ffe34b8;
-        let h_e070a38f9a = h_b04482ee9e * h_fcae3ff590;
-        let h_d6b3288bab = h_5e8edac649 + h_e070a38f9a;
-        let h_f64c1868b8 = h_d6b3288bab * ramp_length;
-        let h_9805ca55d3 = T::c(-0.07142857142857142) * h_4d447ee8fd;
-        let h_e7d9e7abb6 = T::c(0.03333333333333333) * h_2700e14367;
-        let h_fd9b9f47ce = h_9805ca55d3 + h_e7d9e7abb6;
-        let h_ff976d271f = h_5c40cb00c0 * h_fd9b9f47ce;
-        let h_3d978dbfe5 = h_f64c1868b8 + h_ff976d271f;
-        let k_1a4a47a41f = h_3d978dbfe5;
-        let k_1a6bc1197b = h_30681fcf3b;
-        let k_1aa2d3b250 = h_1fe9c8964e;
-        let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
-        let k_1af056866d = h_7e2b8bbce4;
-        let k_1b2fc87421 = h_f49a799b3d;
-        let k_1b2fcd7421 = h_0b5647693e;
-        let k_1b6954f26b = h_36b281030b;
-        let k_1ba676cef9 = rocket_mass;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
-        let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
-        let k_1c9f112294 = h_2d778736f7;
-        let k_1cd6122c58 = h_0e81779363;
-        let h_4c7759bbad = h_920cba02cf * h_9dcd04426b;
-        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
-        let h_6ac842612e = T::c(-0.6666666666666666) * h_d1892fc5c8;
-        let h_0b56712505 = h_4c7759bbad + h_6ac842612e;
-        let h_7121490677 = h_0b56712505 * ramp_length;
-        let k_1d9296dc30 = h_7121490677;
-        let k_1da995942e = pivot_x;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
-        let k_20166b1629 = h_aa3c533991;
-        let h_bca8fb2efa = h_8848f41800 * h_ca7438a34b;
-        let h_ce68b84f0e = T::c(2.0) * h_bca8fb2efa;
-        let k_203b69e24c = h_ce68b84f0e;
-        let h_e3403376eb = T::c(-0.5) * h_6a512a8187;
-        let h_2240601de9 = h_9dcd04426b * h_e3403376eb;
-        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
-        let h_bfa9c97da4 = h_2240601de9 + h_bb3fadde30;
-        let h_d4a6dcbdd3 = h_bfa9c97da4 * ramp_length;
-        let k_207be83140 = h_d4a6dcbdd3;
-        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
-        let h_81e9f75701 = h_5fee21deb1 * h_ae55ca7013;
-        let h_3ac40762e1 = h_81e9f75701 * h_fdac39ae61;
-        let h_9d50af0b84 = T::c(-0.03333333333333333) * h_3ac40762e1;
-        let h_6b5f48e508 = h_6a0e839f8d * h_9dcd04426b;
-        let h_027fa76ff2 = T::c(-0.8) * h_6b5f48e508;
-        let h_7d725c022f = h_6a512a8187 * h_da8628fa83;
-        let h_5d5d7ebfca = h_1fee1cc90a * h_7d725c022f;
-        let h_1c36c370b9 = T::c(0.16666666666666666) * h_5d5d7ebfca;
-        let h_2dc68b0088 = h_027fa76ff2 + h_1c36c370b9;
-        let h_0377ce0d65 = h_2dc68b0088 * ramp_length;
-        let h_1c204a3193 = T::c(-0.2) * h_2318376db4;
-        let h_98b6e4c957 = T::c(1.5) * h_21e884bf55;
-        let h_25220132e6 = h_1c204a3193 + h_98b6e4c957;
-        let h_2eeed67658 = h_25220132e6 * ramp_mass_per_length;
-        let h_9bb3a84a52 = h_0377ce0d65 + h_2eeed67658;
-        let h_a32eed308c = h_9bb3a84a52 * ramp_length;
-        let h_6f72b0dcec = T::c(0.5) * h_2318376db4;
-        let h_c207b222bf = T::c(-1.3333333333333333) * h_21e884bf55;
-        let h_a73a78bd72 = h_6f72b0dcec + h_c207b222bf;
-        let h_cb9c3fd7d2 = h_9dcd04426b * h_a73a78bd72;
-        let h_10f39b601a = h_a32eed308c + h_cb9c3fd7d2;
-        let h_4130a4a1c3 = h_10f39b601a * ramp_length;
-        let h_b32d1c579e = h_9826bfc815 * h_fb76c2cd77;
-        let h_25c9ee502e = h_82e059cd1e + h_b32d1c579e;
-        let h_970b3bb70a = h_25c9ee502e * h_b04482ee9e;
-        let h_108758b67d = h_4130a4a1c3 + h_970b3bb70a;
-        let h_ddaf66de4f = h_108758b67d * ramp_length;
-        let h_e70cad1b06 = h_9d50af0b84 + h_ddaf66de4f;
-        let k_209694ef51 = h_e70cad1b06;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
-        let h_334b2f8871 = gravity * h_a1b083d044;
-        let k_20e0fc7ec2 = h_334b2f8871;
-        let k_20e57e535d = h_fcc68df7f1;
-        let k_20f9c132fa = h_fc69cb6b99;
-        let h_39e9b3f66d = T::c(1.5) * h_b9ca03f5c8;
-        let h_ea907c53a7 = T::c(-0.9) * h_3708d58b00;
-        let h_096af5d6f3 = h_39e9b3f66d + h_ea907c53a7;
-        let h_3ba15eaa3b = h_096af5d6f3 * h_77c8e3be9f;
-        let h_b291eee021 = h_3ba15eaa3b + h_82e059cd1e;
-        let h_53ed5853a5 = h_8dbed87d34 * h_b291eee021;
-        let h_38d9eb6311 = T::c(1.25) * h_b9ca03f5c8;
-        let h_13ed1196ef = h_38d9eb6311 + h_fe0c90e902;
-        let h_6429e6c272 = h_13ed1196ef * h_8dbed87d34;
-        let h_3e057a2f4b = T::c(2.25) * h_3708d58b00;
-        let h_64dedb0667 = T::c(-0.3) * h_b9ca03f5c8;
-        let h_150746d427 = h_3e057a2f4b + h_64dedb0667;
-        let h_5a4e2b2a53 = h_150746d427 * h_7a402b5b5c;
-        let h_2446a6de07 = T::c(-0.9) * h_2818009615;
-        let h_9b285e2f24 = T::c(0.15) * h_8ecb03c9dd;
-        let h_18b6dce369 = h_2446a6de07 + h_9b285e2f24;
-        let h_b03c08461e = h_18b6dce369 * ramp_length;
-        let h_c9942e41a5 = h_5a4e2b2a53 + h_b03c08461e;
-        let h_e3810d403b = h_c9942e41a5 * ramp_length;
-        let h_b62a408e31 = h_6429e6c272 + h_e3810d403b;
-        let h_21f7438a14 = h_b62a408e31 * ramp_length;
-        let h_db6a5cc04b = T::c(-2.0) * h_b9ca03f5c8;
-        let h_759e5358ec = h_3e057a2f4b + h_db6a5cc04b;
-        let h_b8f6e40560 = h_759e5358ec * h_77c8e3be9f;
-        let h_884ae9da4d = h_b8f6e40560 + h_e11ffe34b8;
-        let h_ccb3d31f8d = h_7a402b5b5c * h_884ae9da4d;
-        let h_6a2eb5dc3b = h_21f7438a14 + h_ccb3d31f8d;
-        let h_e532631896 = h_6a2eb5dc3b * ramp_length;
-        let h_3b61f2c6bf = h_53ed5853a5 + h_e532631896;
-        let h_a1de1ff03a = h_3b61f2c6bf * ramp_length;
-        let h_0030446d60 = T::c(0.25) * h_2318376db4;
-        let h_190a64267b = T::c(0.05) * h_2700e14367;
-        let h_f8bba50f09 = T::c(0.15) * h_4d447ee8fd;
-        let h_9244892b45 = h_190a64267b + h_f8bba50f09;
-        let h_247fc8192a = h_9244892b45 * ramp_support;
-        let h_cfb6612886 = h_247fc8192a + h_a3fd57e3d2;
-        let h_1d1d92dd2f = h_77c8e3be9f * h_cfb6612886;
-        let h_1c3549f929 = h_0030446d60 + h_1d1d92dd2f;
-        let h_aacbb944ea = h_1c3549f929 * h_5259e7fcd5;
-        let h_8fde02dab8 = h_a1de1ff03a + h_aacbb944ea;
-        let k_21989fa62a = h_8fde02dab8;
-        let h_c022b795ad = h_9205de02cf * h_9dcd04426b;
-        let h_253a9ae764 = T::c(0.5) * h_c022b795ad;
-        let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
-        let h_f6057817ae = h_253a9ae764 + h_3a4126125f;
-        let h_3ae210fbb3 = h_f6057817ae * ramp_length;
-        let k_21ea066c4e = h_3ae210fbb3;
-        let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_158423fc7e = h_8848f41800 * h_adf94cd3c4;
-        let h_fd0377f9a5 = h_158423fc7e * h_77c8e3be9f;
-        let k_220bd00eb6 = h_fd0377f9a5;
-        let k_22ca6de105 = h_30681fcf3b;
-        let h_69be1ea715 = T::c(0.25) * h_7a402b5b5c;
-        let h_b4a3bca409 = h_da8628fa83 * ramp_length;
-        let h_1411648b09 = h_69be1ea715 * h_b4a3bca409;
-        let h_9c82b1bc4f = h_5e8313e819 * h_8dbed87d34;
-        let h_2fc5193c54 = h_1411648b09 + h_9c82b1bc4f;
-        let h_41f3095b72 = h_2fc5193c54 * ramp_length;
-        let h_acb2882e0e = h_445caeecce * h_7a402b5b5c;
-        let h_d629997c92 = h_41f3095b72 + h_acb2882e0e;
-        let h_a670b0e74f = h_d629997c92 * ramp_length;
-        let h_e3bb4fa61a = h_8dbed87d34 * h_9f39f93aa0;
-        let h_e24d16d7ac = h_a670b0e74f + h_e3bb4fa61a;
-        let h_4f8bc9b4c5 = h_e24d16d7ac * ramp_length;
-        let h_c738b73b74 = h_5175444006 * h_c538eca1d5;
-        let h_f781aba221 = h_69be1ea715 * h_c738b73b74;
-        let h_267bcb28f8 = h_4f8bc9b4c5 + h_f781aba221;
-        let k_22f858ecbc = h_267bcb28f8;
-        let k_231af610a5 = h_7e2b8bbce4;
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_877b74ca0c = h_cc670909f4 * h_e48946fd32;
-        let k_244e63b195 = h_877b74ca0c;
-        let k_248f64c65d = h_aa3c533991;
-        let k_25020543cc = h_7aa874955a;
-        let h_5e862e711c = gravity * riding_mass;
-        let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
-        let k_25b1ff1f40 = h_0e81779363;
-        let k_2661de65e0 = h_e440db9e8a;
-        let k_26dd7d0c31 = h_536bd48556;
-        let k_26dd800c31 = h_e159fb2b95;
-        let k_271701366f = support_d;
-        let k_280af17eb8 = h_0ab7e72840;
-        let k_28ecc33d88 = h_fcc68df7f1;
-        let k_29f3329713 = h_30681fcf3b;
-        let k_2a917415a4 = h_ec50cff7e7;
-        let k_2af31df35d = h_a82e457895;
-        let k_2b8af19c00 = h_f72aea4b64;
-        let k_2cce799636 = h_e14fd72b95;
-        let k_2cce7c9636 = h_5361d08556;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_28e5f36f38 = cm_height * gravity;
-        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
-        let k_2e1ca87e88 = h_47a8feae56;
-        let h_1e579a008c = -(h_9205de02cf);
-        let h_4470a7d980 = h_9826bfc815 * pivot_z;
-        let h_c750802489 = T::c(2.0) * h_4470a7d980;
-        let h_e15702924c = h_1e579a008c + h_c750802489;
-        let h_01c21c37e9 = h_9dcd04426b * h_e15702924c;
-        let h_9dc9b0e4ad = T::c(0.6666666666666666) * h_9205de02cf;
-        let h_d9a1631f52 = T::c(-3.0) * h_4470a7d980;
-        let h_01807b338f = h_9dc9b0e4ad + h_d9a1631f52;
-        let h_53fcd675cd = h_01807b338f * ramp_mass_per_length;
-        let h_ff36aa0ef4 = h_da8628fa83 * pivot_z;
-        let h_f557d35eca = h_1fee1cc90a * h_ff36aa0ef4;
-        let h_28d3671bb8 = T::c(-0.5) * h_f557d35eca;
-        let h_920e6ac555 = h_c538eca1d5 * pivot_z;
-        let h_5d75f4917a = h_920e6ac555 * h_9dcd04426b;
-        let h_d0171db448 = T::c(2.0) * h_5d75f4917a;
-        let h_291ec4e375 = h_28d3671bb8 + h_d0171db448;
-        let h_d6e306de79 = h_291ec4e375 * ramp_length;
-        let h_cb2f3cab50 = h_53fcd675cd + h_d6e306de79;
-        let h_3c91a57783 = h_cb2f3cab50 * ramp_length;
-        let h_803c15a46d = h_01c21c37e9 + h_3c91a57783;
-        let h_1806840879 = h_803c15a46d * ramp_length;
-        let h_c2cef54e88 = h_5175444006 * pivot_z;
-        let h_ef1f1ce7cc = h_674b29f070 * h_c2cef54e88;
-        let h_4e45b143e6 = T::c(-0.5) * h_ef1f1ce7cc;
-        let h_b0b38ca619 = h_1806840879 + h_4e45b143e6;
-        let k_2e621ca3fb = h_b0b38ca619;
-        let k_2ed91a8c2e = h_fc69cb6b99;
-        let k_2f5d8c88fa = h_e440db9e8a;
-        let k_2f93934ed3 = h_fc69cb6b99;
-        let k_30865bdc33 = h_14bd3e67c9;
-        let k_30a3b13fe4 = rocket_mass;
-        let k_324f2004c7 = h_1fe9c8964e;
-        let k_328873d9ea = h_1b40491d85;
-        let k_33259c21d6 = h_14bd3e67c9;
-        let k_333bfd77eb = h_49ef634b61;
-        let k_33763013d6 = h_0e81779363;
-        let k_33b8b455b7 = h_c66ccfd1ff;
-        let k_33b8b755b7 = h_c66ccfd1ff;
-        let h_7228565c2c = girder_arm * girder_arm;
-        let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
-        let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
-        let k_33c535b19d = h_eeff3ee8e5;
-        let k_33e586c05d = h_7aa874955a;
-        let k_33fc703f67 = support_d;
-        let k_349ab16417 = h_fc69cb6b99;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
-        let k_34a5f8cbaf = h_1311133cb4;
-        let k_36454988c1 = h_1fe9c8964e;
-        let h_85babebe71 = gravity * h_df4771bc26;
-        let k_3755bf0b4b = h_85babebe71;
-        let h_3f1ac196f4 = gravity * h_15baeaf1c7;
-        let k_3755c00b4b = h_3f1ac196f4;
-        let k_3838c8673e = h_0e81779363;
-        let k_3847a33c15 = h_f0ab53e620;
-        let k_39c2dc789d = rocket_mass;
-        let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
-        let h_04c4da379c = ground_damping * h_fb73a00bc1;
-        let k_3a207400d8 = h_04c4da379c;
-        let h_0bfa205de8 = T::c(0.5) * h_757b781cd7;
-        let h_c383476dc5 = ground_damping * h_0bfa205de8;
-        let k_3a207900d8 = h_c383476dc5;
-        let k_3a778f6d00 = h_5978a12f0a;
-        let k_3a840a77ef = h_3fbca03b1d;
-        let k_3a968516d6 = h_bb31c988d5;
-        let k_3ac329ec0f = h_e440db9e8a;
-        let h_3b03d724de = T::c(0.5) * stabilizer_mass;
-        let k_3b4eea89b2 = h_3b03d724de;
-        let k_3c2e64d13d = h_d4a6dcbdd3;
-        let k_3c55874bbb = rocket_mass;
-        let k_3c56be8591 = rocket_mass;
-        let k_3ca3d7ece4 = h_bcaa8d1793;
-        let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
-        let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
-        let k_3d21fb4ad7 = h_43bde59b47;
-        let h_802cde3f36 = -(h_fd0377f9a5);
-        let k_3dfdbef04c = h_802cde3f36;
-        let k_3e5dc1e3a9 = h_30681fcf3b;
-        let k_3fa550258a = h_170ad558f0;
-        let k_3fc68cda2c = h_e440db9e8a;
-        let k_3fd475cb2d = rocket_mass;
-        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
-        let k_3feb833930 = h_4fac948ad1;
-        let k_3ffbdbf94c = rocket_mass;
-        let k_4105ca6987 = h_e70cad1b06;
-        let k_41275cc5db = rocket_mass;
-        let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
-        let k_42a4ad89b5 = h_9396c3d265;
-        let k_42e18926ea = h_fcc68df7f1;
-        let h_813c2804ce = cm_height + pivot_z;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let k_438f04148a = h_fd74b42291;
-        let k_44a4b0a4ad = rocket_mass;
-        let k_4609025da6 = h_14bd3e67c9;
-        let k_4611f1527b = rocket_mass;
-        let k_468429211c = rocket_mass;
-        let h_8793907c2c = girder_damping * h_7228565c2c;
-        let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
-        let k_4762ea9c10 = h_8db51cdd4f;
-        let h_2f73de3fa9 = h_1266cc0bdc * h_cc670909f4;
-        let k_477ec8959b = h_2f73de3fa9;
-        let h_301ab47675 = T::c(-6.0) * h_47459a4ea4;
-        let h_b5d0738e92 = T::c(12.0) * h_e61f478095;
-        let h_cf4768e032 = h_301ab47675 + h_b5d0738e92;
-        let h_50e6d741c8 = h_cf4768e032 * ramp_support;
-        let h_1573f5dcce = h_8d7cbb1766 * h_da8628fa83;
-        let h_8bd9a204e3 = T::c(-6.0) * h_1573f5dcce;
-        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
-        let h_8f2e919d97 = h_54124f950c * h_943f5160f8;
-        let h_08f6e81452 = h_50e6d741c8 + h_8bd9a204e3 + h_8f2e919d97;
-        let k_477ec9959b = h_08f6e81452;
-        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
-        let k_4913e86dad = h_4f6e71a2e4;
-        let k_49bf35fe87 = rocket_mass;
-        let k_49eb898936 = h_170ad558f0;
-        let k_4a8a767468 = h_35a805d968;
-        let k_4ac09ea3a9 = h_0e81779363;
-        let k_4b26189766 = h_877b74ca0c;
-        let k_4b64f82da2 = h_30681fcf3b;
-        let k_4bc0a48893 = h_0e81779363;
-        let k_4bdc11af58 = rocket_mass;
-        let k_4cc1ef302f = h_e440db9e8a;
-        let h_b754f771f4 = T::c(0.05) * h_c808a52ca2;
-        let h_bf1ea7c00f = h_a3fd57e3d2 + h_b754f771f4;
-        let h_d88b6fa93d = h_77c8e3be9f * h_bf1ea7c00f;
-        let h_db9e3472f4 = h_6f72b0dcec + h_d88b6fa93d;
-        let h_29b171c16c = h_5259e7fcd5 * h_db9e3472f4;
-        let h_ff15fe5f97 = T::c(-0.6666666666666666) * h_2318376db4;
-        let h_008b6531c6 = h_98b6e4c957 + h_ff15fe5f97;
-        let h_8584f97664 = h_008b6531c6 * h_8dbed87d34;
-        let h_d1cab45a0a = T::c(-2.0) * h_21e884bf55;
-        let h_67243fba77 = h_165638748c + h_d1cab45a0a;
-        let h_6bce792843 = h_67243fba77 * h_7a402b5b5c;
-        let h_a53ae1ff3a = T::c(1.25) * h_6223989564;
-        let h_e7643f76d7 = T::c(-0.3) * h_e87c0bc73d;
-        let h_10cc03f8c0 = h_a53ae1ff3a + h_e7643f76d7;
-        let h_a7c98a61a3 = h_10cc03f8c0 * ramp_length;
-        let h_8f2bf26cb7 = h_6bce792843 + h_a7c98a61a3;
-        let h_efbf074d9a = h_8f2bf26cb7 * ramp_length;
-        let h_9f3f0ae280 = h_8584f97664 + h_efbf074d9a;
-        let h_8aaf843021 = h_9f3f0ae280 * ramp_length;
-        let h_dbf2d2977f = h_29b171c16c + h_8aaf843021;
-        let k_4d46bb49b8 = h_dbf2d2977f;
-        let k_4e2cd504cf = h_30681fcf3b;
-        let h_84c7b63e51 = T::c(0.3333333333333333) * h_d1892fc5c8;
-        let h_85753cec2d = h_07c5426bce * h_920cba02cf;
-        let h_4d360d2c74 = h_84c7b63e51 + h_85753cec2d;
-        let h_0b6595ea70 = h_4d360d2c74 * ramp_length;
-        let k_4f9105feed = h_0b6595ea70;
-        let k_4ff01ec871 = rocket_mass;
-        let k_50953112eb = h_36b281030b;
-        let h_0886cfb077 = h_6a512a8187 * h_9dcd04426b;
-        let h_15df016a64 = T::c(-0.6666666666666666) * h_62f7252f1e;
-        let h_13b6e4824b = h_0886cfb077 + h_15df016a64;
-        let h_f8363f9181 = h_13b6e4824b * ramp_length;
-        let k_50a048898c = h_f8363f9181;
-        let h_4bd45cd131 = T::c(2.5) * h_b9ca03f5c8;
-        let h_8a3880b878 = T::c(-6.0) * h_3708d58b00;
-        let h_2c25253288 = h_4bd45cd131 + h_8a3880b878;
-        let h_2d0fa05071 = h_2c25253288 * h_8dbed87d34;
-        let h_436659adec = T::c(-0.6) * h_b9ca03f5c8;
-        let h_75cf0c7ae2 = T::c(4.5) * h_3708d58b00;
-        let h_cef521da8b = h_436659adec + h_75cf0c7ae2;
-        let h_08425b3777 = h_7a402b5b5c * h_cef521da8b;
-        let h_1723eefea0 = T::c(-1.8) * h_2818009615;
-        let h_252de15eaf = T::c(0.3) * h_8ecb03c9dd;
-        let h_fc5693399e = h_1723eefea0 + h_252de15eaf;
-        let h_a28b5fe03a = h_fc5693399e * ramp_length;
-        let h_cd0c52b0e4 = h_08425b3777 + h_a28b5fe03a;
-        let h_827135cc4e = h_cd0c52b0e4 * ramp_length;
-        let h_c1af84ace5 = h_2d0fa05071 + h_827135cc4e;
-        let h_624aea2304 = h_c1af84ace5 * ramp_length;
-        let h_e021f55cfa = T::c(-4.0) * h_b9ca03f5c8;
-        let h_99f2a0f8a1 = h_75cf0c7ae2 + h_e021f55cfa;
-        let h_9440655d0f = h_77c8e3be9f * h_99f2a0f8a1;
-        let h_2a0a2a2b75 = h_165638748c + h_9440655d0f;
-        let h_d8cc0694f3 = h_2a0a2a2b75 * h_7a402b5b5c;
-        let h_35e7c7a881 = h_624aea2304 + h_d8cc0694f3;
-        let h_681725a676 = h_35e7c7a881 * ramp_length;
-        let h_b258565569 = T::c(-1.8) * h_3708d58b00;
-        let h_f859b64c98 = T::c(3.0) * h_b9ca03f5c8;
-        let h_720aae78e2 = h_b258565569 + h_f859b64c98;
-        let h_307126cddc = h_720aae78e2 * h_77c8e3be9f;
-        let h_0b94b8836c = h_307126cddc + h_ff15fe5f97;
-        let h_fcb7d1e3cc = h_0b94b8836c * h_8dbed87d34;
-        let h_7d31c12ac1 = h_681725a676 + h_fcb7d1e3cc;
-        let h_8d7ef273ab = h_7d31c12ac1 * ramp_length;
-        let h_377cd50f7e = T::c(0.3) * h_4d447ee8fd;
-        let h_98723b6962 = T::c(0.1) * h_2700e14367;
-        let h_ca7d23a5a4 = h_377cd50f7e + h_98723b6962;
-        let h_305dc2e0ce = h_ca7d23a5a4 * ramp_support;
-        let h_8fea597837 = h_08df95c262 + h_305dc2e0ce;
-        let h_4902a8731a = h_77c8e3be9f * h_8fea597837;
-        let h_48dbd02c9e = h_4902a8731a + h_6f72b0dcec;
-        let h_90d4140b7c = h_48dbd02c9e * h_5259e7fcd5;
-        let h_9fb437841b = h_8d7ef273ab + h_90d4140b7c;
-        let k_51219514f2 = h_9fb437841b;
-        let h_73538682fe = gravity * h_6eaf64b99c;
-        let h_29732ea92d = pivot_x * ramp_length;
-        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_49a531bb73 = h_73538682fe + h_c0d7fc20c4;
-        let k_5183c758dd = h_49a531bb73;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_9da521caa3 = carriage_mass + riding_mass;
-        let h_3ee640e167 = h_45f6bfaaf1 + h_9da521caa3;
-        let h_4febda548a = h_3ee640e167 + rocket_mass;
-        let h_9661a589a5 = h_15baeaf1c7 + h_4febda548a;
-        let h_af7933cb19 = gravity * h_9661a589a5;
-        let h_0a9a6a9fa6 = h_98215528fe + h_af7933cb19;
-        let k_5183c858dd = h_0a9a6a9fa6;
-        let h_a42bfc4682 = T::c(1.5) * h_4470a7d980;
-        let h_dc8eee3a77 = T::c(-0.3333333333333333) * h_9205de02cf;
-        let h_79dc0a6c08 = h_a42bfc4682 + h_dc8eee3a77;
-        let h_5a29b166d1 = h_79dc0a6c08 * ramp_mass_per_length;
-        let h_4c1b93fcc0 = h_920e6ac555 * h_d0537fdf06;
-        let h_bd3d1ad6bc = h_a5e9a65be3 * pivot_z;
-        let h_5b56ec7a2f = h_4c1b93fcc0 + h_bd3d1ad6bc;
-        let h_716be51834 = h_5b56ec7a2f * ramp_length;
-        let h_2eab640b90 = h_5a29b166d1 + h_716be51834;
-        let h_078c2c213d = h_2eab640b90 * ramp_length;
-        let h_b9261d7f7d = h_9826bfc815 * h_a7932e5189;
-        let h_c296f0dc9b = T::c(0.5) * h_9205de02cf;
-        let h_212322b2e8 = h_b9261d7f7d + h_c296f0dc9b;
-        let h_6f51e759e7 = h_212322b2e8 * h_9dcd04426b;
-        let h_6a70853bcf = h_078c2c213d + h_6f51e759e7;
-        let h_6be26ded5c = h_6a70853bcf * ramp_length;
-        let h_ca816cae99 = h_08ca3cfabf * pivot_z;
-        let h_0b1789f050 = h_6be26ded5c + h_ca816cae99;
-        let k_5186b7ebb5 = h_0b1789f050;
-        let k_5195d895df = h_fc69cb6b99;
-        let k_52795b376f = h_e70cad1b06;
-        let k_528f4577cb = h_0d65d033a4;
-        let h_b58b88c0eb = -(h_c57cd3ecdd);
-        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
-        let k_52a25929f8 = h_a6ae022208;
-        let k_52a8141fe7 = h_0e81779363;
-        let k_5399ecee70 = h_0e81779363;
-        let k_53cfebd969 = h_8cf89c6b89;
-        let h_5969861719 = T::c(0.5) * ground_stiffness;
-        let k_553fd90650 = h_5969861719;
-        let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_0b6595ea70;
-        let k_560dafe499 = h_e70cad1b06;
-        let h_2115c0f050 = T::c(1.3333333333333333) * h_158423fc7e;
-        let k_566b0d13a0 = h_2115c0f050;
-        let h_0a09ee32f5 = h_158423fc7e * h_a272403f70;
-        let k_566b0e13a0 = h_0a09ee32f5;
-        let k_56a4c4562a = h_1fe9c8964e;
-        let k_56ac3c52a6 = rocket_mass;
-        let k_56da3c9c18 = h_ce68b84f0e;
-        let h_fea8d4907f = -(h_50ff316469);
-        let k_574c9580cb = h_fea8d4907f;
-        let k_57f2eddef9 = h_08f6e81452;
-        let h_f3e16aa28d = h_9ffefc4aa0 * h_e61f478095;
-        let h_5fc9065dcc = h_5ddcd9e367 + h_f3e16aa28d;
-        let h_3365e0f293 = h_5fc9065dcc * ramp_support;
-        let h_ac982f028d = T::c(12.0) * h_3365e0f293;
-        let h_c51c6bb3e2 = T::c(-24.0) * h_e61f478095;
-        let h_1b1122bc57 = h_ac982f028d + h_c51c6bb3e2;
-        let h_5d2fb88c6e = h_1b1122bc57 * ramp_support;
-        let h_17e358fbb8 = T::c(-36.0) * h_a93375e7aa;
-        let h_b6cc29b1a4 = T::c(-12.0) * h_0aafcb5a06;
-        let h_e05fd469ad = T::c(36.0) * h_5ddcd9e367;
-        let h_4c358a679f = h_b6cc29b1a4 + h_e05fd469ad;
-        let h_ad21d35a2e = h_4c358a679f * ramp_length;
-        let h_5c14cf884a = h_17e358fbb8 + h_ad21d35a2e + h_b5d0738e92;
-        let h_eef0b2ed30 = h_5c14cf884a * ramp_length;
-        let h_f5486fc695 = h_5d2fb88c6e + h_75cb6f57b9 + h_eef0b2ed30;
-        let k_57f2eedef9 = h_f5486fc695;
-        let k_580851470b = h_53f12b81eb;
-        let k_58bf854d3f = h_d4a6dcbdd3;
-        let k_5947e29709 = h_7aa874955a;
-        let k_5a449d7d1f = h_d4a6dcbdd3;
-        let k_5a8a309796 = h_35ac32db74;
-        let k_5a9b5f3856 = h_30681fcf3b;
-        let h_c5025466c0 = gravity * h_5a58d6506a;
-        let h_7d04912891 = h_9dcd04426b * h_c5025466c0;
-        let h_7903b7316d = T::c(-0.6666666666666666) * h_7d04912891;
-        let h_6e8ee48e00 = h_8848f41800 * ramp_length;
-        let h_1636385a15 = h_6e8ee48e00 * h_7a402b5b5c;
-        let h_ce4e0bbb5c = T::c(0.3333333333333333) * h_1636385a15;
-        let h_05ff10f411 = h_7903b7316d + h_ce4e0bbb5c;
-        let h_cd1efb7857 = h_05ff10f411 * ramp_length;
-        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
-        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
-        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
-        let h_ac411aa86c = h_cd1efb7857 + h_df8828cab9;
-        let k_5ae6e86557 = h_ac411aa86c;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let k_5b05b96a2c = h_7b5538fcbf;
-        let h_091703fc98 = gravity * h_1a3d66ffaa;
-        let k_5b05ba6a2c = h_091703fc98;
-        let k_5b6fdb91ca = h_2d778736f7;
-        let k_5c6bc200a7 = h_1fe9c8964e;
-        let k_5c6da46916 = h_3fbca03b1d;
-        let k_5c6da56916 = h_49ef634b61;
-        let h_192ecaf778 = T::c(0.5) * chassis_mass;
-        let k_5cd3f6998c = h_192ecaf778;
-        let h_8829fcec1e = T::c(3.0) * h_da8628fa83;
-        let k_5d8690a0e5 = h_8829fcec1e;
-        let k_5dee3b7a5d = h_da8628fa83;
-        let k_5e27398f0c = pivot_x;
-        let k_5e656c378b = h_d4a6dcbdd3;
-        let k_5ef280ec5c = h_7aa874955a;
-        let h_acbce7f6c4 = h_3c132b9cde * h_5fc9065dcc;
-        let h_3eddf0405c = h_acbce7f6c4 + h_b5d0738e92;
-        let h_2d6c3b8ac3 = h_3eddf0405c * ramp_support;
-        let h_c24c8a8e21 = T::c(6.0) * h_0aafcb5a06;
-        let h_4127662e63 = h_9124b23d97 + h_c24c8a8e21;
-        let h_5938f4f6f4 = h_4127662e63 * ramp_length;
-        let h_976fc4cfc3 = T::c(-6.0) * h_e61f478095;
-        let h_01cdf46799 = h_5938f4f6f4 + h_976fc4cfc3 + h_db44b42382;
-        let h_43f020b2ec = h_01cdf46799 * ramp_length;
-        let h_bc2910a652 = h_54124f950c * h_e48946fd32;
-        let h_772675c094 = h_2d6c3b8ac3 + h_43f020b2ec + h_bc2910a652;
-        let k_5f2274b1b5 = h_772675c094;
-        let k_5f650b569e = rocket_mass;
-        let k_60090b80b5 = h_36b281030b;
-        let h_24b1f7082b = -(h_812ea82cd7);
-        let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
-        let k_6028825eb1 = h_1dbcc7aeef;
-        let k_60e5ca7a14 = h_3ae210fbb3;
-        let k_61767d7a8e = h_a7932e5189;
-        let h_f101229f0f = T::c(-0.25) * h_7a402b5b5c;
-        let h_69eadd455e = h_c738b73b74 * h_f101229f0f;
-        let h_00b50a5bf0 = T::c(-1.5) * h_9826bfc815;
-        let h_8022c09fa5 = h_00b50a5bf0 + h_4b4b000796;
-        let h_9874a0d245 = h_7a402b5b5c * h_8022c09fa5;
-        let h_629a307b44 = h_b4a3bca409 * h_f101229f0f;
-        let h_8395c86250 = h_8dbed87d34 * h_c538eca1d5;
-        let h_27e6dede97 = h_629a307b44 + h_8395c86250;
-        let h_d3025b0b07 = h_27e6dede97 * ramp_length;
-        let h_56afa98439 = h_9874a0d245 + h_d3025b0b07;
-        let h_740e18584a = h_56afa98439 * ramp_length;
-        let h_82ac9e4b76 = h_9826bfc815 + h_e3403376eb;
-        let h_bd56b31807 = h_82ac9e4b76 * h_8dbed87d34;
-        let h_c8aaddbddc = h_740e18584a + h_bd56b31807;
-        let h_9d07083f01 = h_c8aaddbddc * ramp_length;
-        let h_f88f50eeba = h_69eadd455e + h_9d07083f01;
-        let k_61a63ffe87 = h_f88f50eeba;
-        let h_a22fcdb5b6 = h_920cba02cf * h_d0537fdf06;
-        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
-        let h_b713f06bb6 = h_a22fcdb5b6 + h_f65318dc4e;
-        let h_40a481ae10 = h_b713f06bb6 * ramp_length;
-        let k_62028b53d4 = h_40a481ae10;
-        let k_6222e556cd = h_bcaa8d1793;
-        let k_624e56aa62 = h_e70cad1b06;
-        let k_62acd02b7a = rocket_mass;
-        let k_6359dcd9f7 = h_0b6595ea70;
-        let k_63a6059774 = h_772675c094;
-        let k_63a903dd21 = rocket_mass;
-        let k_647fc1412d = h_fcc68df7f1;
-        let k_648a09f49c = h_1fe9c8964e;
-        let k_6540907dce = h_1dbcc7aeef;
-        let k_655b6214b4 = rocket_mass;
-        let k_65aaffecdd = h_50ff316469;
-        let k_65de8cc44d = h_ec50cff7e7;
-        let k_662ef28104 = h_5978a12f0a;
-        let k_672b28d3ba = h_0cbc8acf37;
-        let k_67c373c40b = h_9f6c29308b;
-        let k_68c5530fcd = h_e159fb2b95;
-        let k_68c5560fcd = h_536bd48556;
-        let k_69002f36e1 = h_4f6e71a2e4;
-        let k_6ab423dceb = h_0e81779363;
-        let k_6ad68f5eb8 = h_a6ae022208;
-        let k_6ba99c3cee = h_1b40491d85;
-        let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
-        let k_6c9b764687 = h_a8095d87f3;
-        let h_42f2602eec = pivot_x * pivot_x;
-        let h_5971121d5f = pivot_z * pivot_z;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
-        let k_6caee44132 = h_84a11e5f05;
-        let h_341811f7fa = T::c(0.3333333333333333) * h_a42b851733;
-        let h_a79b399ab2 = h_07c5426bce * h_e8ad164f10;
-        let h_3eb1bd9ad6 = h_341811f7fa + h_a79b399ab2;
-        let h_0b02788efe = h_3eb1bd9ad6 * ramp_length;
-        let k_6d608cfb59 = h_0b02788efe;
-        let k_6dd3d8ea30 = h_ec50cff7e7;
-        let k_6e20c9869a = pivot_z;
-        let k_6e3b2da709 = h_4f6e71a2e4;
-        let k_6e55723739 = h_30681fcf3b;
-        let k_6e63b7da21 = h_4f6e71a2e4;
-        let k_6e6828019d = h_43bde59b47;
-        let k_6ed44fe8eb = h_0e81779363;
-        let k_6ee492f50a = h_35a805d968;
-        let k_6fd08f6409 = h_bb31c988d5;
-        let k_6fe0e2cbc9 = h_ec50cff7e7;
-        let h_6f466cfbf9 = T::c(-0.3333333333333333) * h_1636385a15;
-        let h_859cab57a1 = T::c(0.6666666666666666) * h_7d04912891;
-        let h_1a4faff6cb = h_6f466cfbf9 + h_859cab57a1;
-        let h_aea509ad3e = h_1a4faff6cb * ramp_length;
-        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
-        let h_54db499633 = h_aea509ad3e + h_ea6e4a4cea;
-        let k_70269c0525 = h_54db499633;
-        let k_7037c287cc = rocket_mass;
-        let k_705129ac65 = h_fcc68df7f1;
-        let k_709ff636ba = pivot_x;
-        let h_78b5f92193 = T::c(-2.0) * h_c5b749f243;
-        let k_70f0f40fed = h_78b5f92193;
-        let h_f573616bc6 = T::c(-3.0) * h_0f12c123dc;
-        let k_70f0f50fed = h_f573616bc6;
-        let h_e7ccd786cf = T::c(1.8) * h_93cdbf615c;
-        let k_70f0f60fed = h_e7ccd786cf;
-        let k_70feb17777 = h_30681fcf3b;
-        let k_71d823114c = h_1fe9c8964e;
-        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
-        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
-        let k_726c3dafea = h_e48d826f7f;
-        let k_726ea85237 = h_eeff3ee8e5;
-        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
-        let k_745805888e = h_66bb09a098;
-        let k_748434298a = h_811528de3b;
-        let k_761f0d43b2 = h_2d778736f7;
-        let k_7717253d83 = h_1fe9c8964e;
-        let k_772ae85a57 = h_0e81779363;
-        let k_775d134138 = h_fcc68df7f1;
-        let k_79ac8fede4 = h_367da36714;
-        let k_79af5efc44 = h_d4a6dcbdd3;
-        let k_7ad19b3750 = h_fc69cb6b99;
-        let k_7af5116df6 = h_1fe9c8964e;
-        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_c435cc1dc2 = h_07c5426bce * h_5a58d6506a;
-        let h_9b39a27782 = h_12b1cbf7d7 + h_c435cc1dc2;
-        let h_0dd8828e53 = h_9b39a27782 * ramp_length;
-        let h_73ee3defaf = T::c(0.3333333333333333) * h_eaa9498167;
-        let h_2c9f4e04dc = h_0dd8828e53 + h_73ee3defaf;
-        let h_cf0afe2af0 = h_2c9f4e04dc * ramp_length;
-        let k_7b22dced88 = h_cf0afe2af0;
-        let k_7b33918559 = rocket_mass;
-        let k_7b717f06b0 = h_4f6e71a2e4;
-        let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
-        let k_7b95632626 = h_3a06a777b5;
-        let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
-        let k_7b95682626 = h_aa62610c86;
-        let k_7be4bf5857 = h_bdf98313e2;
-        let k_7c5e4d447a = h_0e81779363;
-        let k_7dfcc0840c = h_0d65d033a4;
-        let k_7ed0e61683 = h_0d65d033a4;
-        let k_7f3f344fd7 = h_35ac32db74;
-        let k_7f61fa587c = h_f49a799b3d;
-        let k_7f61ff587c = h_0b5647693e;
-        let k_7f736f19c9 = h_bdf98313e2;
-        let k_7f74233e67 = h_0c4552b46b;
-        let k_7f8c2cd7b2 = h_9f6c29308b;
-        let k_7fbd6549d3 = h_0b1789f050;
-        let k_7fe2ee826a = rocket_mass;
-        let k_802587898f = h_7aa874955a;
-        let k_8088ca704a = h_35ac32db74;
-        let k_81ffff7ddf = h_a6ae022208;
-        let k_82789fed8c = rocket_mass;
-        let k_827bc0093a = h_fcc68df7f1;
-        let k_8293af5d9c = rocket_mass;
-        let k_82d76b6b28 = h_7aa874955a;
-        let k_82e80939a2 = h_bcaa8d1793;
-        let h_21b536a3ca = gravity * turret_mass;
-        let k_83707ffca4 = h_21b536a3ca;
-        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
-        let k_837080fca4 = h_a9c3dae3c1;
-        let k_83aebaf72f = h_43bde59b47;
-        let k_84bfed6958 = h_1fe9c8964e;
-        let k_84ff3aefcc = h_5978a12f0a;
-        let k_8554395955 = rocket_mass;
-        let k_85b5bfcffe = h_e70cad1b06;
-        let k_85b5c4cffe = h_0737d081e1;
-        let k_85c3f62673 = h_0d65d033a4;
-        let k_872cc65bea = h_30681fcf3b;
-        let h_8c432d0e29 = T::c(-2.0) * h_3708d58b00;
-        let h_575bb0f13c = h_1ccfb350a4 + h_8c432d0e29;
-        let h_8af1bd95c0 = h_575bb0f13c * h_77c8e3be9f;
-        let h_5c09821722 = h_8af1bd95c0 + h_ff15fe5f97;
-        let h_0cf7a4437c = h_5c09821722 * h_b04482ee9e;
-        let h_baf0fa88d4 = T::c(0.6666666666666666) * h_b9ca03f5c8;
-        let h_4c5faea34b = h_8a3880b878 + h_baf0fa88d4;
-        let h_6f91f47590 = h_4c5faea34b * ramp_mass_per_length;
-        let h_3b7b607ad0 = T::c(-0.2857142857142857) * h_0009df5ed8;
-        let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
-        let h_3ce886dfcd = h_04ea829e61 * h_0735d39b9b;
-        let h_01171b7e41 = h_3b7b607ad0 + h_3ce886dfcd;
-        let h_cacdb7ee4e = h_01171b7e41 * ramp_length;
-        let h_0778f85c23 = h_6f91f47590 + h_cacdb7ee4e;
-        let h_362ec9f272 = h_0778f85c23 * ramp_length;
-        let h_8671cc99a6 = T::c(10.0) * h_3708d58b00;
-        let h_bbdab45f3f = T::c(-3.2) * h_b9ca03f5c8;
-        let h_9247c0c720 = h_8671cc99a6 + h_bbdab45f3f;
-        let h_5f84de386e = h_9247c0c720 * h_9dcd04426b;
-        let h_c3fa3aec02 = h_362ec9f272 + h_5f84de386e;
-        let h_2c03e86f3e = h_c3fa3aec02 * ramp_length;
-        let h_00d55f2179 = T::c(-0.4) * h_2318376db4;
-        let h_a690f4e8e1 = T::c(-10.0) * h_3708d58b00;
-        let h_cee5ebf400 = T::c(6.0) * h_b9ca03f5c8;
-        let h_e12cbcf935 = h_a690f4e8e1 + h_cee5ebf400;
-        let h_dfb4ea4cb1 = h_77c8e3be9f * h_e12cbcf935;
-        let h_f2364194dd = h_00d55f2179 + h_dfb4ea4cb1;
-        let h_c5c7e8bbc5 = h_f2364194dd * ramp_mass_per_length;
-        let h_99cb1037ad = h_2c03e86f3e + h_c5c7e8bbc5;
-        let h_1d441a0398 = h_99cb1037ad * ramp_length;
-        let h_bfc456dc4f = T::c(-5.333333333333333) * h_b9ca03f5c8;
-        let h_e61e23fc90 = T::c(6.0) * h_3708d58b00;
-        let h_3ee5b0a529 = h_bfc456dc4f + h_e61e23fc90;
-        let h_9c42cc0352 = h_3ee5b0a529 * h_77c8e3be9f;
-        let h_45f39ed48a = h_2318376db4 + h_9c42cc0352;
-        let h_63efa2fea8 = h_45f39ed48a * h_9dcd04426b;
-        let h_2f94a945d2 = h_1d441a0398 + h_63efa2fea8;
-        let h_f30b6c98bd = h_2f94a945d2 * ramp_length;
-        let h_b71ead8984 = h_0cf7a4437c + h_f30b6c98bd;
-        let h_11597e4b1c = h_b71ead8984 * ramp_length;
-        let h_8855873e11 = T::c(0.2857142857142857) * h_4d447ee8fd;
-        let h_b9373cf0e6 = T::c(-0.13333333333333333) * h_2700e14367;
-        let h_bb8c0fce9e = h_8855873e11 + h_b9373cf0e6;
-        let h_29079482c1 = h_5c40cb00c0 * h_bb8c0fce9e;
-        let h_5bf5cee32d = h_11597e4b1c + h_29079482c1;
-        let k_875d642203 = h_5bf5cee32d;
-        let k_8760396237 = rocket_mass;
-        let k_87f4285550 = h_53f12b81eb;
-        let k_87fa6fc948 = h_7e2b8bbce4;
-        let k_888c6673f5 = rocket_mass;
-        let h_232df8fc4e = h_5175444006 * h_674b29f070;
-        let h_0798fc6663 = T::c(-0.5) * h_232df8fc4e;
-        let h_2429103298 = -(h_6a512a8187);
-        let h_3870c89119 = T::c(2.0) * h_9826bfc815;
-        let h_9204b6740b = h_2429103298 + h_3870c89119;
-        let h_9bcf010ab7 = h_9204b6740b * h_9dcd04426b;
-        let h_7e91b8e22f = T::c(-3.0) * h_9826bfc815;
-        let h_bfbc4d46c8 = T::c(0.6666666666666666) * h_6a512a8187;
-        let h_53e3766aa4 = h_7e91b8e22f + h_bfbc4d46c8;
-        let h_541c5ed72d = h_53e3766aa4 * ramp_mass_per_length;
-        let h_7cb7e5438b = h_04ea829e61 * h_c538eca1d5;
-        let h_e713516c7f = T::c(-0.5) * h_2e533ffd02;
-        let h_abdb6e1905 = h_7cb7e5438b + h_e713516c7f;
-        let h_950b64bdad = h_abdb6e1905 * ramp_length;
-        let h_501521a981 = h_541c5ed72d + h_950b64bdad;
-        let h_e6317aa30f = h_501521a981 * ramp_length;
-        let h_a8ae618448 = h_9bcf010ab7 + h_e6317aa30f;
-        let h_8046aefaf4 = h_a8ae618448 * ramp_length;
-        let h_4329210e2c = h_0798fc6663 + h_8046aefaf4;
-        let k_8954e53031 = h_4329210e2c;
-        let k_89a01cdc63 = h_0e81779363;
-        let h_470573181c = T::c(-0.25) * h_ef1f1ce7cc;
-        let h_b8a29dfdbe = T::c(-0.25) * h_f557d35eca;
-        let h_8fc7d9b3b7 = h_5d75f4917a + h_b8a29dfdbe;
-        let h_846f77d35c = h_8fc7d9b3b7 * ramp_length;
-        let h_3b2b2efd0b = T::c(0.3333333333333333) * h_9205de02cf;
-        let h_c57fec1f22 = T::c(-1.5) * h_4470a7d980;
-        let h_ddd1d638f1 = h_3b2b2efd0b + h_c57fec1f22;
-        let h_a572c1613d = h_ddd1d638f1 * ramp_mass_per_length;
-        let h_0e6e2595b5 = h_846f77d35c + h_a572c1613d;
-        let h_5aa440ac9c = h_0e6e2595b5 * ramp_length;
-        let h_c424062b60 = T::c(-0.5) * h_9205de02cf;
-        let h_f8a58b30d3 = h_4470a7d980 + h_c424062b60;
-        let h_8f315f3340 = h_9dcd04426b * h_f8a58b30d3;
-        let h_9acf8afaa1 = h_5aa440ac9c + h_8f315f3340;
-        let h_aa6d70f6e2 = h_9acf8afaa1 * ramp_length;
-        let h_eaefcdfe01 = h_470573181c + h_aa6d70f6e2;
-        let k_8a0ec0f2de = h_eaefcdfe01;
-        let k_8ad48da548 = h_bcaa8d1793;
-        let h_31c137515f = T::c(4.0) * h_bca8fb2efa;
-        let k_8b0c54fb19 = h_31c137515f;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
-        let k_8b6802993f = h_7aa874955a;
-        let k_8b84ca3749 = pivot_x;
-        let k_8ba39c7d52 = h_a7932e5189;
-        let k_8c2028f00f = h_dbf2d2977f;
-        let k_8c8f6f1cbb = h_0e81779363;
-        let k_8ca4d5c52c = h_fc69cb6b99;
-        let k_8d07713bc2 = h_30681fcf3b;
-        let k_8dd5a44439 = h_267bcb28f8;
-        let k_8df1add1d8 = h_9f6c29308b;
-        let k_8df7c06d38 = h_bcaa8d1793;
-        let k_8ecf5cc22a = h_cf0afe2af0;
-        let k_8ecf61c22a = h_e70cad1b06;
-        let h_245f147e9a = h_1fee1cc90a + rocket_mass;
-        let h_7551a30ae3 = h_245f147e9a + h_3ee640e167;
-        let h_1ede72f701 = h_15baeaf1c7 + h_7551a30ae3;
-        let k_8f8d6f1dec = h_1ede72f701;
-        let k_8fac629698 = h_0b6595ea70;
-        let k_8ff68a6e1d = h_e440db9e8a;
-        let k_9178336308 = h_8db51cdd4f;
-        let k_91a68c8062 = h_9fb437841b;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
-        let k_92e5cab0d5 = h_0173152e12;
-        let k_94e4b57a5e = h_0e81779363;
-        let k_955bde5399 = h_bcaa8d1793;
-        let k_960bbb7bd1 = h_a7932e5189;
-        let k_9619b6c67e = rocket_mass;
-        let k_963d6dfa58 = rocket_mass;
-        let k_966a1a361a = rocket_mass;
-        let k_96c8eb6803 = h_3d978dbfe5;
-        let k_96cbf56993 = h_0e81779363;
-        let h_1d1d5e2d9f = T::c(0.5) * pivot_z;
-        let h_c15a657930 = h_1d1d5e2d9f * h_232df8fc4e;
-        let h_25e84d7f30 = T::c(3.0) * h_4470a7d980;
-        let h_b5fecd8745 = T::c(-0.6666666666666666) * h_9205de02cf;
-        let h_476c16f7fb = h_25e84d7f30 + h_b5fecd8745;
-        let h_19b7a3c51f = h_476c16f7fb * ramp_mass_per_length;
-        let h_428c8e85e1 = T::c(-2.0) * h_5d75f4917a;
-        let h_6815eff5ba = h_1d1d5e2d9f * h_2e533ffd02;
-        let h_65f5ff49a9 = h_428c8e85e1 + h_6815eff5ba;
-        let h_3341e7a7d0 = h_65f5ff49a9 * ramp_length;
-        let h_44b30defc7 = h_19b7a3c51f + h_3341e7a7d0;
-        let h_491a7bedbc = h_44b30defc7 * ramp_length;
-        let h_3dbe6039ea = T::c(-2.0) * h_4470a7d980;
-        let h_9d345f6474 = h_3dbe6039ea + h_9205de02cf;
-        let h_6154aabe56 = h_9d345f6474 * h_9dcd04426b;
-        let h_f0b0719fcf = h_491a7bedbc + h_6154aabe56;
-        let h_f044778e79 = h_f0b0719fcf * ramp_length;
-        let h_e5d54f20ca = h_c15a657930 + h_f044778e79;
-        let k_986fdf9086 = h_e5d54f20ca;
-        let k_9913799979 = h_ec50cff7e7;
-        let k_9965549067 = h_0b6595ea70;
-        let k_9ab8520f23 = h_0d65d033a4;
-        let k_9ad8fa3c7c = h_e440db9e8a;
-        let h_f490559b3d = h_fed14a3e65 * support_a;
-        let k_9be8ab0bd1 = h_f490559b3d;
-        let h_0b606b693e = ground_stiffness * support_d;
-        let k_9be8b00bd1 = h_0b606b693e;
-        let k_9c488434c3 = rocket_mass;
-        let h_2efb8da702 = T::c(-0.3333333333333333) * h_7d04912891;
-        let h_88277bea77 = T::c(0.16666666666666666) * h_1636385a15;
-        let h_12fdef82b7 = h_2efb8da702 + h_88277bea77;
-        let h_1ef8cc6f38 = h_12fdef82b7 * ramp_length;
-        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
-        let h_258a62dbaf = h_1ef8cc6f38 + h_a2bda19fda;
-        let k_9c58f905ed = h_258a62dbaf;
-        let k_9dbf433887 = h_e440db9e8a;
-        let k_9dea713861 = h_1a3d66ffaa;
-        let k_9e760391cd = h_761a4072a8;
-        let h_bca0639893 = T::c(-4.0) * h_bca8fb2efa;
-        let k_9eafb99d04 = h_bca0639893;
-        let h_b81a6d6ab6 = h_47459a4ea4 * h_4a5ace78fb;
-        let h_5e70c71129 = h_5a9edeb3c2 + h_b81a6d6ab6;
-        let h_3f305aea46 = h_5e70c71129 * ramp_support;
-        let h_73560773dc = h_1573f5dcce * h_4a5ace78fb;
-        let h_cb441a3c1e = T::c(4.0) * h_a48a8aa7c3;
-        let h_4f2f1209ff = h_3f305aea46 + h_73560773dc + h_cb441a3c1e;
-        let k_9eafbe9d04 = h_4f2f1209ff;
-        let k_9ede5fd758 = rocket_mass;
-        let h_22e25e2689 = T::c(-0.1) * h_2700e14367;
-        let h_a237d0d9f4 = T::c(-0.3) * h_4d447ee8fd;
-        let h_ec2327d1c9 = h_22e25e2689 + h_a237d0d9f4;
-        let h_96406c36ce = h_ec2327d1c9 * ramp_support;
-        let h_40ccabb4c8 = h_96406c36ce + h_b9ca03f5c8;
-        let h_431dec6845 = h_40ccabb4c8 * h_77c8e3be9f;
-        let h_69f8e9d64b = h_431dec6845 + h_5e2f11d8b8;
-        let h_c3f189c090 = h_5259e7fcd5 * h_69f8e9d64b;
-        let h_ed44e29ab7 = T::c(1.8) * h_3708d58b00;
-        let h_da1b836c34 = h_647ff02d98 + h_ed44e29ab7;
-        let h_583b89f25b = h_77c8e3be9f * h_da1b836c34;
-        let h_fa6ddf0456 = h_583b89f25b + h_961da65bd6;
-        let h_5cfc890656 = h_8dbed87d34 * h_fa6ddf0456;
-        let h_0473354a60 = T::c(4.0) * h_b9ca03f5c8;
-        let h_144e679fca = T::c(-4.5) * h_3708d58b00;
-        let h_7631ed8fe0 = h_0473354a60 + h_144e679fca;
-        let h_ae5308c77f = h_7631ed8fe0 * h_77c8e3be9f;
-        let h_bfb8ec5091 = h_82e059cd1e + h_ae5308c77f;
-        let h_512125e313 = h_7a402b5b5c * h_bfb8ec5091;
-        let h_8b56630992 = T::c(-2.5) * h_b9ca03f5c8;
-        let h_a504fc1c25 = h_8b56630992 + h_e61e23fc90;
-        let h_62b922e28a = h_8dbed87d34 * h_a504fc1c25;
-        let h_28ff963238 = T::c(1.8) * h_2818009615;
-        let h_40f262c39a = T::c(-0.3) * h_8ecb03c9dd;
-        let h_d3dbfe38fd = h_28ff963238 + h_40f262c39a;
-        let h_77d06dd809 = h_d3dbfe38fd * ramp_length;
-        let h_f9b091ef19 = T::c(0.6) * h_b9ca03f5c8;
-        let h_bbafe2d192 = h_144e679fca + h_f9b091ef19;
-        let h_aa708e5c71 = h_7a402b5b5c * h_bbafe2d192;
-        let h_0809d98341 = h_77d06dd809 + h_aa708e5c71;
-        let h_ae0eb45e42 = h_0809d98341 * ramp_length;
-        let h_2c1019fc99 = h_62b922e28a + h_ae0eb45e42;
-        let h_84924372fc = h_2c1019fc99 * ramp_length;
-        let h_b0e0e2d1e6 = h_512125e313 + h_84924372fc;
-        let h_ac08a9f362 = h_b0e0e2d1e6 * ramp_length;
-        let h_ff4c12ea50 = h_5cfc890656 + h_ac08a9f362;
-        let h_df27da0a1e = h_ff4c12ea50 * ramp_length;
-        let h_08ce6be76b = h_c3f189c090 + h_df27da0a1e;
-        let k_9ef670b76f = h_08ce6be76b;
-        let k_9f63728639 = h_eaefcdfe01;
-        let k_a017e81c61 = h_5978a12f0a;
-        let k_a1cea3cd84 = h_bdf98313e2;
-        let k_a212dff8bd = h_0c4552b46b;
-        let k_a21810a9fc = rocket_mass;
-        let k_a2359fe62d = h_0e81779363;
-        let k_a26c1e41aa = h_30681fcf3b;
-        let k_a3615b1cec = h_3fbca03b1d;
-        let k_a54c2fa192 = h_8793907c2c;
-        let k_a55a52bd5f = h_0b02788efe;
-        let k_a667a3bc01 = rocket_mass;
-        let k_a6e9e3c42c = h_5969861719;
-        let k_a6e9e8c42c = h_5969861719;
-        let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
-        let k_a729aab06b = h_b07f281c51;
-        let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
-        let k_a729adb06b = h_078c7409d9;
-        let k_a7ea1e8c74 = h_a82e457895;
-        let k_a81b20b0ea = h_0e81779363;
-        let k_a8e4e88fbf = h_1fe9c8964e;
-        let k_a90a3b2457 = h_0e81779363;
-        let k_aa60778157 = h_35a805d968;
-        let k_aa759ab3cd = rocket_mass;
-        let k_aaa8d252c1 = h_a6ae022208;
-        let k_aac76134ae = h_967e269873;
-        let h_03e6fa15c4 = T::c(0.5) * riding_mass;
-        let k_ab790062cf = h_03e6fa15c4;
-        let k_abcb06e416 = h_bcaa8d1793;
-        let k_aca010a2fc = rocket_mass;
-        let k_acc4b8ed38 = h_fc69cb6b99;
-        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
-        let h_03a88bc9a4 = T::c(-0.16666666666666666) * h_1636385a15;
-        let h_2f564d24ca = T::c(0.3333333333333333) * h_7d04912891;
-        let h_4070f5e0c9 = h_03a88bc9a4 + h_2f564d24ca;
-        let h_b0e94a5ba1 = h_4070f5e0c9 * ramp_length;
-        let h_75bf49695c = h_638ee5ef69 + h_b0e94a5ba1;
-        let k_ad58bc26e6 = h_75bf49695c;
-        let k_ad80eddc1c = h_7aa874955a;
-        let k_ad84c5084b = rocket_mass;
-        let k_ada9c26f93 = h_fcc68df7f1;
-        let k_ae0f881cf2 = h_49ef634b61;
-        let k_aeca1de599 = h_0d65d033a4;
-        let k_afef5f4ab1 = ground_stiffness;
-        let k_afef644ab1 = ground_stiffness;
-        let k_aff469f90d = h_7aa874955a;
-        let h_03497a1218 = T::c(-3.0) * h_21e884bf55;
-        let h_e0be5dd994 = T::c(0.4) * h_2318376db4;
-        let h_9b91a4f07c = h_03497a1218 + h_e0be5dd994;
-        let h_b9456e6904 = h_9b91a4f07c * ramp_mass_per_length;
-        let h_af360f4c06 = T::c(-0.3333333333333333) * h_5d5d7ebfca;
-        let h_e5b1cfa45d = T::c(1.6) * h_6b5f48e508;
-        let h_76f746c52e = h_af360f4c06 + h_e5b1cfa45d;
-        let h_e24f05fd21 = h_76f746c52e * ramp_length;
-        let h_c1f6985b88 = h_b9456e6904 + h_e24f05fd21;
-        let h_02cb26a92c = h_c1f6985b88 * ramp_length;
-        let h_8f499f7c41 = T::c(2.6666666666666665) * h_21e884bf55;
-        let h_bb665056db = -(h_2318376db4);
-        let h_49745e0f0c = h_8f499f7c41 + h_bb665056db;
-        let h_05fe0b0310 = h_49745e0f0c * h_9dcd04426b;
-        let h_5ea550f022 = h_02cb26a92c + h_05fe0b0310;
-        let h_077d26025c = h_5ea550f022 * ramp_length;
-        let h_f9b8bf806e = h_2429103298 * h_9826bfc815;
-        let h_9e3ac1ed1e = h_961da65bd6 + h_f9b8bf806e;
-        let h_ea1442b5c9 = h_9e3ac1ed1e * h_b04482ee9e;
-        let h_ed2ddef43f = h_077d26025c + h_ea1442b5c9;
-        let h_0b072eb443 = h_ed2ddef43f * ramp_length;
-        let h_eddb02a84b = T::c(0.06666666666666667) * h_3ac40762e1;
-        let h_7f181e8df4 = h_0b072eb443 + h_eddb02a84b;
-        let k_b070ea2527 = h_7f181e8df4;
-        let k_b15b82f186 = rocket_mass;
-        let k_b1e5787113 = h_0d65d033a4;
-        let h_0797f68aef = h_5971121d5f * riding_mass;
-        let h_71797d61e8 = h_42f2602eec * riding_mass;
-        let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
-        let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
-        let k_b1f52362d2 = h_4c6da1361f;
-        let h_0ca9fd0194 = T::c(-0.06666666666666667) * h_3ac40762e1;
-        let h_945091bf83 = T::c(0.3333333333333333) * h_5d5d7ebfca;
-        let h_bb1400bc89 = T::c(-1.6) * h_6b5f48e508;
-        let h_b9f3829abd = h_945091bf83 + h_bb1400bc89;
-        let h_67d6c94d4c = h_b9f3829abd * ramp_length;
-        let h_f39feb7bf9 = T::c(3.0) * h_21e884bf55;
-        let h_0b126a410e = h_00d55f2179 + h_f39feb7bf9;
-        let h_8315247e9c = h_0b126a410e * ramp_mass_per_length;
-        let h_297fa1394c = h_67d6c94d4c + h_8315247e9c;
-        let h_1f92edb888 = h_297fa1394c * ramp_length;
-        let h_ba9782b88f = T::c(-2.6666666666666665) * h_21e884bf55;
-        let h_0db73a92ee = h_2318376db4 + h_ba9782b88f;
-        let h_f0c7ff4e6e = h_0db73a92ee * h_9dcd04426b;
-        let h_be327b3f6b = h_1f92edb888 + h_f0c7ff4e6e;
-        let h_824c46bc52 = h_be327b3f6b * ramp_length;
-        let h_2f5997e8b5 = h_21e884bf55 + h_ff15fe5f97;
-        let h_ca5999fa1f = h_2f5997e8b5 * h_b04482ee9e;
-        let h_f22c7060f4 = h_824c46bc52 + h_ca5999fa1f;
-        let h_c8cdc74afc = h_f22c7060f4 * ramp_length;
-        let h_050c9b78a2 = h_0ca9fd0194 + h_c8cdc74afc;
-        let k_b202f7e11f = h_050c9b78a2;
-        let k_b25c199109 = h_30681fcf3b;
-        let k_b284f9b4f6 = h_53f12b81eb;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_f97ec30195 = turret_z * turret_z;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_73a57a758b = h_0188fd8430 + h_831629bf48;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_2d0863fb02 = h_130d0bbd52 + h_2738090a83;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_8946e38527 = h_ca355debad + h_d74796b8a0;
-        let h_a3a76caf75 = h_2d0863fb02 + h_8946e38527;
-        let h_3e6a3f8df3 = h_73a57a758b + h_a3a76caf75;
-        let h_318b7ca5b3 = chassis_pitch_inertia + h_3e6a3f8df3;
-        let h_52385d94cc = T::c(0.5) * h_318b7ca5b3;
-        let h_d847e5de7d = T::c(0.5) * ramp_mass_per_length;
-        let h_0570be72ad = h_5ec9703597 * h_d847e5de7d;
-        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
-        let h_3c1db10271 = h_0570be72ad + h_e6d9ed9b41;
-        let h_f9b3372307 = h_3c1db10271 * ramp_length;
-        let h_6b2197c08d = h_52385d94cc + h_f9b3372307;
-        let k_b2a0e46813 = h_6b2197c08d;
-        let k_b344b0f64c = rocket_mass;
-        let k_b350d18af7 = h_30681fcf3b;
-        let k_b3bb02e25b = h_f88f50eeba;
-        let k_b3dff248c8 = h_35a805d968;
-        let k_b48dfd027d = h_2115c0f050;
-        let k_b48dfe027d = h_0a09ee32f5;
-        let k_b50a769d57 = h_47af4780a6;
-        let k_b5e64f0697 = h_3ae210fbb3;
-        let k_b659068b42 = h_0b606b693e;
-        let k_b6590b8b42 = h_f490559b3d;
-        let k_b6d0dcbf00 = h_4f2f1209ff;
-        let h_d7c636d66b = h_7b26bc06ab * ramp_support;
-        let h_660e630911 = T::c(12.0) * h_d7c636d66b;
-        let h_f609d9a8f1 = h_c51c6bb3e2 * ramp_damping;
-        let h_615f01e320 = h_660e630911 + h_f609d9a8f1;
-        let h_0044cd9b6c = h_615f01e320 * ramp_support;
-        let h_b827ac75ce = h_0aafcb5a06 * h_76cea81094;
-        let h_825090be24 = T::c(36.0) * ramp_damping;
-        let h_bf3bb80bd2 = h_5ddcd9e367 * h_825090be24;
-        let h_b9c7d56b16 = h_b827ac75ce + h_bf3bb80bd2;
-        let h_36e7a7e668 = h_b9c7d56b16 * ramp_length;
-        let h_ad5213f11b = T::c(-36.0) * ramp_damping;
-        let h_9e2322b6cf = h_a93375e7aa * h_ad5213f11b;
-        let h_106a6bfeba = h_36e7a7e668 + h_5a9edeb3c2 + h_9e2322b6cf;
-        let h_2df2b4e65a = h_106a6bfeba * ramp_length;
-        let h_d7426dabcc = h_0044cd9b6c + h_2df2b4e65a + h_a909d3535f;
-        let k_b6d0e1bf00 = h_d7426dabcc;
-        let k_b6e7dadfec = rocket_mass;
-        let h_0a26d6c82f = T::c(2.0) * h_158423fc7e * ramp_support;
-        let k_b7640b19ed = h_0a26d6c82f;
-        let h_b13a808011 = T::c(-1.3333333333333333) * h_158423fc7e;
-        let k_b7640c19ed = h_b13a808011;
-        let k_b76498165a = h_35a805d968;
-        let k_b7740274c3 = h_36b281030b;
-        let k_b77bd5c1ad = h_fc69cb6b99;
-        let k_b7aa0dedaa = h_0737d081e1;
-        let k_b7af367183 = h_d4a6dcbdd3;
-        let k_b84af4aba8 = rocket_mass;
-        let k_b878527f91 = rocket_mass;
-        let h_f7d76f185f = -(h_8793907c2c);
-        let k_b93afd5c2c = h_f7d76f185f;
-        let k_b9a8fc355c = h_35a805d968;
-        let h_ad90130349 = T::c(0.5) * h_7551a30ae3;
-        let h_d898c79e08 = h_ad90130349 + stabilizer_mass;
-        let k_b9f6876817 = h_d898c79e08;
-        let k_ba75ef5f76 = h_7e2b8bbce4;
-        let k_ba76185ddc = h_4263aca3ff;
-        let k_ba862a7d80 = h_eaefcdfe01;
-        let h_b1dd140057 = ground_damping * h_757b781cd7;
-        let k_bab2667272 = h_b1dd140057;
-        let h_4a8fc04e40 = ground_damping * h_77c7027acc;
-        let k_bab26b7272 = h_4a8fc04e40;
-        let k_bac6caf386 = h_fcc68df7f1;
-        let k_bade0fc1f7 = h_1fe9c8964e;
-        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
-        let k_bc06b311ea = h_e998cb6d91;
-        let h_2ff240bb59 = h_9205de02cf * h_d0537fdf06;
-        let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
-        let h_46c35014ee = h_2ff240bb59 + h_d428cd58c4;
-        let h_261b857d2e = h_46c35014ee * ramp_length;
-        let k_bc0b12be1a = h_261b857d2e;
-        let k_bc29563ea3 = h_dbf2d2977f;
-        let k_bd17017390 = h_0d65d033a4;
-        let k_bd49000970 = h_75bf49695c;
-        let k_bd53f8bd2c = h_fcc68df7f1;
-        let k_bdfd1a87fa = rocket_mass;
-        let k_bdfe006fad = h_e440db9e8a;
-        let k_be5f4cf5cf = h_14bd3e67c9;
-        let k_bea5afea2a = h_35a805d968;
-        let h_07cf30bc8d = T::c(2.0) * h_4477a3d980;
-        let h_35138b26d8 = -(h_920cba02cf);
-        let h_777cbbfea4 = h_07cf30bc8d + h_35138b26d8;
-        let h_db7c7d7af2 = h_777cbbfea4 * h_9dcd04426b;
-        let h_38b91e9658 = T::c(-3.0) * h_4477a3d980;
-        let h_976a049b00 = T::c(0.6666666666666666) * h_920cba02cf;
-        let h_a9fcb4576f = h_38b91e9658 + h_976a049b00;
-        let h_3169f4ea1c = h_a9fcb4576f * ramp_mass_per_length;
-        let h_8d889ceba4 = T::c(-0.5) * pivot_x;
-        let h_addaf2ff34 = h_2e533ffd02 * h_8d889ceba4;
-        let h_b5bf89c8b3 = h_04ea829e61 * h_92078ec555;
-        let h_48a157302e = h_addaf2ff34 + h_b5bf89c8b3;
-        let h_bf597e3475 = h_48a157302e * ramp_length;
-        let h_e0ae6136b7 = h_3169f4ea1c + h_bf597e3475;
-        let h_fe5ddd7029 = h_e0ae6136b7 * ramp_length;
-        let h_cb801e1009 = h_db7c7d7af2 + h_fe5ddd7029;
-        let h_8519351603 = h_cb801e1009 * ramp_length;
-        let h_ffc0da98fe = h_232df8fc4e * h_8d889ceba4;
-        let h_786380ee3d = h_8519351603 + h_ffc0da98fe;
-        let k_bf3ecbe881 = h_786380ee3d;
-        let k_bf661a5b37 = h_64a3138809;
-        let k_c00d7fa1d2 = h_30681fcf3b;
-        let k_c037323efd = h_5700fd6973;
-        let k_c037353efd = h_5700fd6973;
-        let k_c087e6ff48 = h_e440db9e8a;
-        let k_c0d12ba986 = h_761a4072a8;
-        let k_c180c247f8 = h_3ae210fbb3;
-        let k_c1a62c8041 = rocket_mass;
-        let k_c1ba39a735 = h_3d978dbfe5;
-        let k_c21836681c = h_bd0cf58eb2;
-        let k_c279245b1f = h_1fe9c8964e;
-        let k_c28026a904 = rocket_mass;
-        let k_c2980bc565 = h_fcc68df7f1;
-        let k_c2a9491ce2 = pivot_x;
-        let k_c2d545eae4 = rocket_mass;
-        let k_c387419dc6 = rocket_mass;
-        let k_c48cba35e5 = h_7e2b8bbce4;
-        let k_c4e21f1295 = h_30681fcf3b;
-        let k_c501dc902e = rocket_mass;
-        let k_c51d14f6dd = rocket_mass;
-        let k_c69049e39d = h_0d65d033a4;
-        let k_c69f099633 = h_e440db9e8a;
-        let k_c6b0ca882d = h_ac411aa86c;
-        let h_096458e145 = T::c(0.5) * turret_mass;
-        let k_c6c25611f1 = h_096458e145;
-        let k_c6d3e8fb59 = h_bcaa8d1793;
-        let k_c7085b9f76 = h_eaefcdfe01;
-        let k_c861257805 = rocket_mass;
-        let k_c864c5bdd1 = h_967e269873;
-        let k_c96edd14e0 = h_bd0cf58eb2;
-        let k_ca4ef266d6 = rocket_mass;
-        let k_cb77e50c3a = h_bdf98313e2;
-        let k_cc4f31d2b6 = h_1fe9c8964e;
-        let k_ccd3d96822 = h_fcc68df7f1;
-        let k_cd8f8fb91c = h_fcc68df7f1;
-        let k_cdabd7030d = h_813c2804ce;
-        let k_cdfe328a29 = h_e440db9e8a;
-        let h_0c8c091ae7 = -(h_f0ab53e620);
-        let k_ce14e2a217 = h_0c8c091ae7;
-        let k_ce3e22bf59 = rocket_mass;
-        let k_cee3c361fb = h_1fe9c8964e;
-        let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf1a7206bc = h_0e81779363;
-        let k_cf8edf42e4 = rocket_mass;
-        let k_cff575443a = h_36b281030b;
-        let k_d22e313add = h_7e2b8bbce4;
-        let k_d276797b97 = h_35a805d968;
-        let k_d2cfab1501 = support_d;
-        let k_d41ca6e27e = h_bcaa8d1793;
-        let k_d4a8e848be = h_dbf2d2977f;
-        let k_d4ac2ac62e = h_f88f50eeba;
-        let k_d4ba4f1c86 = h_e48d826f7f;
-        let k_d4d8ab42e0 = rocket_mass;
-        let h_d7bf001c5f = T::c(-2.0) * h_4477a3d980;
-        let h_a5e6fcfdca = h_920cba02cf + h_d7bf001c5f;
-        let h_b0971741c7 = h_9dcd04426b * h_a5e6fcfdca;
-        let h_02837f3f42 = T::c(-2.0) * h_92078ec555 * h_9dcd04426b;
-        let h_1d247a2d9f = T::c(0.5) * pivot_x;
-        let h_791af3ece6 = h_1d247a2d9f * h_2e533ffd02;
-        let h_5ec708e16a = h_02837f3f42 + h_791af3ece6;
-        let h_6f10400f64 = h_5ec708e16a * ramp_length;
-        let h_7ae7af2e74 = T::c(3.0) * h_4477a3d980;
-        let h_ca10e2d8ac = T::c(-0.6666666666666666) * h_920cba02cf;
-        let h_ca671e3c97 = h_7ae7af2e74 + h_ca10e2d8ac;
-        let h_f452038a17 = h_ca671e3c97 * ramp_mass_per_length;
-        let h_e7ee9b27de = h_6f10400f64 + h_f452038a17;
-        let h_e8ec24f5cf = h_e7ee9b27de * ramp_length;
-        let h_5ba526c8b7 = h_b0971741c7 + h_e8ec24f5cf;
-        let h_38d06c2b60 = h_5ba526c8b7 * ramp_length;
-        let h_c6cebe4a8b = h_1d247a2d9f * h_232df8fc4e;
-        let h_c421d16ec0 = h_38d06c2b60 + h_c6cebe4a8b;
-        let k_d6c3e8bdf7 = h_c421d16ec0;
-        let k_d8b05b021c = h_267bcb28f8;
-        let k_d9383e194c = rocket_mass;
-        let k_d977a7d022 = h_36b281030b;
-        let k_db2075f090 = h_56b66b8d62;
-        let h_780c4f3770 = T::c(36.0) * h_a93375e7aa;
-        let h_3eee73a0d7 = T::c(12.0) * h_0aafcb5a06;
-        let h_8778980f3e = T::c(-36.0) * h_5ddcd9e367;
-        let h_dd2f200cb6 = h_3eee73a0d7 + h_8778980f3e;
-        let h_c45f958fac = h_dd2f200cb6 * ramp_length;
-        let h_09545b8a00 = h_780c4f3770 + h_c45f958fac + h_ec33b64568;
-        let h_a3bc8cf0d4 = h_09545b8a00 * ramp_length;
-        let h_c299f3a1a4 = T::c(24.0) * h_e61f478095;
-        let h_ddb4c3a0f0 = T::c(-12.0) * h_3365e0f293;
-        let h_b3a0fd7d1f = h_c299f3a1a4 + h_ddb4c3a0f0;
-        let h_ed16a00e19 = h_b3a0fd7d1f * ramp_support;
-        let h_a76dbdbba4 = h_8f2e919d97 + h_a3bc8cf0d4 + h_ed16a00e19;
-        let k_dc00b01819 = h_a76dbdbba4;
-        let k_dc298ede61 = h_1fe9c8964e;
-        let k_dd61f9107f = ground_damping;
-        let k_dd61fc107f = ground_damping;
-        let k_ded7b97cae = rocket_mass;
-        let k_df665f04f2 = h_0e81779363;
-        let k_dfa22d0317 = pivot_x;
-        let k_dfaa7a06f6 = h_9f6c29308b;
-        let k_e008fdf413 = h_cf0afe2af0;
-        let k_e1bf62cdb8 = h_30681fcf3b;
-        let k_e1e18837db = h_0e81779363;
-        let k_e20935f056 = rocket_mass;
-        let k_e29de2d0a8 = h_5978a12f0a;
-        let k_e2c7ca14ee = h_3d978dbfe5;
-        let k_e3abd5b0d7 = h_0173152e12;
-        let k_e3d160843c = h_b07f281c51;
-        let k_e3d163843c = h_078c7409d9;
-        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
-        let h_c87ef0868e = h_c022b795ad + h_e38b5ca32d;
-        let h_a1abf83cb1 = h_c87ef0868e * ramp_length;
-        let k_e40900c3e7 = h_a1abf83cb1;
-        let k_e42e30d656 = h_1fe9c8964e;
-        let k_e43f6f6e50 = h_fd0377f9a5;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_c9151e7636 = h_318b7ca5b3 + h_8c461d9ab9;
-        let k_e4c7ca6ad2 = h_c9151e7636;
-        let k_e4d790cb34 = rocket_mass;
-        let k_e4e2b0e837 = h_30681fcf3b;
-        let h_530cd9bdfb = -(h_c0d7fc20c4);
-        let h_c00dc358fa = h_0497dad32e + h_0ab7e72840;
-        let h_0b51b899bb = -(h_c00dc358fa);
-        let h_31aca6d27c = h_0aad632840 + h_0b51b899bb;
-        let h_62c035e8b9 = gravity * h_31aca6d27c;
-        let h_387a2d0fbb = h_530cd9bdfb + h_62c035e8b9;
-        let k_e5eb0af87c = h_387a2d0fbb;
-        let k_e62889e57c = h_aa3c533991;
-        let k_e63c9d814c = pivot_x;
-        let k_e6dbc866f6 = h_0b6595ea70;
-        let k_e6de8be0db = h_75bf49695c;
-        let k_e748e630f6 = h_1fe9c8964e;
-        let k_e7b6c2620d = h_c383476dc5;
-        let k_e7b6c5620d = h_04c4da379c;
-        let h_c3fdaace24 = h_bb9fa26f7c * h_d847e5de7d;
-        let k_ea45958062 = h_c3fdaace24;
-        let k_ea6551cb9d = rocket_mass;
-        let k_ea7379b339 = h_fcc68df7f1;
-        let k_eab0b97970 = h_bdf98313e2;
-        let k_ebc20cb9eb = h_35a805d968;
-        let k_ebd5db744d = h_fcc68df7f1;
-        let k_ebe1acacfa = h_0e81779363;
-        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
-        let k_ec3b1cb028 = h_c9de7fa8bb;
-        let k_ec4f0a3eca = h_53f12b81eb;
-        let k_ecd77f1e09 = h_35a805d968;
-        let k_ed0984a74e = h_bd0cf58eb2;
-        let k_ed858bf8ac = h_fc69cb6b99;
-        let k_edff65351f = h_35a805d968;
-        let k_ee5f802e8b = pivot_z;
-        let k_eeb39407cd = h_0b02788efe;
-        let k_eeed68a406 = h_f9b3372307;
-        let k_ef3a37b3f5 = h_9b231eba27;
-        let k_ef839386a3 = h_4ed0ce2dc7;
-        let k_ef839886a3 = h_4263aca3ff;
-        let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
-        let k_ef96fb666f = h_b4404bac15;
-        let k_f05ee748f2 = h_bcaa8d1793;
-        let k_f0c4a7fead = h_e440db9e8a;
-        let k_f1ac886e17 = h_e440db9e8a;
-        let k_f1bf398ecd = h_1fe9c8964e;
-        let k_f1ddaf6670 = h_e440db9e8a;
-        let k_f21c74fcf0 = h_967e269873;
-        let k_f3b11d9553 = h_bdf98313e2;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
-        let k_f45f27a751 = h_fcc68df7f1;
-        let k_f784cfb1a4 = rocket_mass;
-        let k_f7c61e6674 = h_3b03d724de;
-        let k_f7ff0ed6d4 = h_1fe9c8964e;
-        let k_f8905fc6d4 = h_98215528fe;
-        let k_f89060c6d4 = h_c0d7fc20c4;
-        let k_f8ca88d342 = h_1fe9c8964e;
-        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
-        let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f928a51be3 = h_0d65d033a4;
-        let h_1e3d79db12 = cm_height * h_3ee640e167;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_fd8a48cdad = h_813c2804ce * rocket_mass;
-        let h_075bc45bc8 = h_1e3d79db12 + h_56bd678d62 + h_78aa5ab5a7 + h_7f4812e227
-            + h_a8f5659d33 + h_fd8a48cdad;
-        let h_566ccc1092 = gravity * h_075bc45bc8;
-        let h_84e201d872 = h_566ccc1092 + h_fd74b42291;
-        let k_f9d9faa03c = h_84e201d872;
-        let k_fa2a64c523 = h_7f181e8df4;
-        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
-        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
-        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
-        let h_f5cdd051c3 = T::c(-0.6666666666666666) * h_eaa9498167;
-        let h_4b1b04ff05 = h_0246c1dfbe + h_f5cdd051c3;
-        let h_07b6028e45 = h_4b1b04ff05 * ramp_length;
-        let k_fa2a67c523 = h_07b6028e45;
-        let k_fa71d956a7 = h_35a805d968;
-        let h_131c27094f = T::c(0.5) * carriage_mass;
-        let k_fa8c33ea3d = h_131c27094f;
-        let h_532e82a75c = h_943f5160f8 * h_cc670909f4;
-        let k_fb03f3b7f6 = h_532e82a75c;
-        let k_fb15aba7bf = h_4ed0ce2dc7;
-        let k_fb42f8e13a = h_30681fcf3b;
-        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_54cdeba445 = -(h_4febda548a);
-        let h_605da63350 = h_42d3ff96dd + h_54cdeba445;
-        let h_5ad77bb755 = gravity * h_605da63350;
-        let h_d0b6788ab3 = -(h_98215528fe);
-        let h_e1632530dc = h_5ad77bb755 + h_d0b6788ab3;
-        let k_fbef89d92a = h_e1632530dc;
-        let k_fce9a3caf5 = rocket_mass;
-        let h_8806ac3522 = h_5ddcd9e367 * h_ad5213f11b;
-        let h_c9507a7fa5 = h_0aafcb5a06 * h_d5fbb590dd;
-        let h_579b2cea8d = h_8806ac3522 + h_c9507a7fa5;
-        let h_4c78eb4dbe = h_579b2cea8d * ramp_length;
-        let h_f13621b2e0 = h_825090be24 * h_a93375e7aa;
-        let h_e950872146 = h_4c78eb4dbe + h_d855e58952 + h_f13621b2e0;
-        let h_2c9406c40a = h_e950872146 * ramp_length;
-        let h_94bb40c448 = h_c299f3a1a4 * ramp_damping;
-        let h_d3f3361bf4 = T::c(-12.0) * h_d7c636d66b;
-        let h_a8acb21a8c = h_94bb40c448 + h_d3f3361bf4;
-        let h_31bdecba3f = h_a8acb21a8c * ramp_support;
-        let h_488df5a51e = h_2c9406c40a + h_31bdecba3f + h_cb441a3c1e;
-        let k_fd2d014617 = h_488df5a51e;
+        let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
+        let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
+        let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
+        let h_7f8e54a92d = h_3ed82aa963 + h_b8d388ec50;
+        let h_be8783ffec = h_7f8e54a92d * ramp_length;
+        let h_a0ee69735c = T::c(4.0) * h_6aa64b5f4a;
+        let h_4d447ee8fd = h_0735d39b9b * ramp_support;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_0f77864f21 = h_4d447ee8fd + h_5c4f044d50;
+        let h_72940702b5 = T::c(-12.0) * h_0f77864f21 * ramp_support;
+        let h_976271dd41 = T::c(24.0) * h_42362561ea;
+        let h_5281a066ab = h_72940702b5 + h_976271dd41;
+        let h_f80ff86074 = h_5281a066ab * ramp_support;
+        let h_1b2d3ca7e3 = h_a0ee69735c + h_f80ff86074;
+        let h_cfc49ab674 = h_1b2d3ca7e3 * h_f8cff2ec95;
+        let h_6ab41bc449 = h_be8783ffec + h_cfc49ab674;
+        let k_fd2d014617 = h_6ab41bc449;
+        let k_fd412c4015 = h_5b5573dfce;
+        let k_fd41334015 = h_2986915827;
+        let k_fd84ac5df1 = h_c51b06fcd5;
         let k_fd97c65bf5 = h_4f6e71a2e4;
+        let k_fdb1f61933 = h_fc69cb6b99;
         let k_fdc53046ce = h_4f6e71a2e4;
+        let k_fdcbffc915 = h_1fe9c8964e;
+        let k_fddf88ba2f = h_c57e2a933e;
+        let k_fe04a8f195 = h_fc69cb6b99;
+        let h_c895c9472a = T::c(0.004761904761904762) * h_7a2d8bcca2;
+        let k_fe195047fb = h_c895c9472a;
+        let k_fe195547fb = h_9c4d745103;
+        let k_fe2835b6d6 = h_2986915827;
+        let k_fe28700303 = h_e12c88439f;
+        let k_fe4d9b69f3 = h_36b281030b;
+        let h_583f2b36bb = h_a8745ea50f * h_b13fe5c8ea;
+        let k_fe52e33fb0 = h_583f2b36bb;
+        let k_fe7d219df6 = h_14bd3e67c9;
+        let k_febcb53f18 = h_2986915827;
+        let k_fecb119054 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let k_ff2909e3f6 = h_e1ac83d9e3;
+        let k_ff2909e3f6 = h_6d10f20001;
+        let k_ff30221d12 = h_35ac32db74;
+        let k_ff950adfe3 = h_ed4a788427;
+        let h_df230ed387 = T::c(0.002777777777777778) * T::c(3.141592653589793)
+            * h_6116794c7e;
+        let k_ff9e007648 = h_df230ed387;
+        let k_ffc2a30240 = h_ded2308648;
+        let k_ffddcea2f1 = rocket_mass;
+        let k_fff80ac497 = h_b1fe0a3ebe;
+        let k_fffb1deb41 = h_a78c525189;
         Prepared {
             gravity,
             chassis_mass,
@@ -3118,453 +6884,1785 @@ impl<T: Real> Prepared<T> {
             girder_damping,
             ramp_damping,
             riding_mass,
+            h_01f6ef0f22,
+            h_0a189be19c,
+            h_0ddc44d2fd,
+            h_0f0f88ee2f,
+            h_1275f42c97,
+            h_2ee8a1fd89,
+            h_3369046376,
+            h_35e0007cb8,
+            h_35eee45934,
+            h_3de501d167,
+            h_4180c80eed,
             h_4658648d10,
-            h_53c0659e66,
-            h_8591743bc3,
+            h_5b3cc9a21c,
+            h_5d794f8f3e,
+            h_609791f9bb,
+            h_60a03c53f9,
+            h_65f521642f,
+            h_7d41df5a06,
             h_8b0881d439,
+            h_93bb5f8564,
+            h_949e51c7c5,
+            h_9b31dcb631,
+            h_9e6372a7e8,
+            h_9e6a3dfc18,
+            h_a2ebe9b05c,
+            h_a4ce078f53,
+            h_a724b6059b,
+            h_affcc40b0e,
+            h_d8ef036283,
+            h_d921ae034d,
+            h_de8dd9a707,
+            h_def91b8431,
+            h_e913e56c6b,
             h_ea1fb527ac,
+            h_ed7760808b,
+            h_ee21e2f6dc,
+            h_f194157f5a,
+            h_fc49a76425,
+            h_fcc87be8ac,
+            h_fdf7bbe19c,
+            k_000dd5caf5,
+            k_00136c2002,
+            k_00138dbb97,
             k_00173aa410,
-            k_001a32d357,
+            k_001bfcc451,
             k_00478e1803,
+            k_00ae1df1d9,
+            k_00c3399db2,
+            k_00f132f3ba,
+            k_013d960b9e,
+            k_014371512a,
+            k_014a4e1fc7,
             k_014d36ef04,
+            k_018cd78560,
+            k_01ae104cf2,
             k_01b0ceb9d6,
+            k_01b780ed42,
+            k_01d584e21d,
+            k_01d6dc1cc0,
+            k_0200af6105,
+            k_02465a862a,
+            k_0265fcda91,
             k_026ac83283,
+            k_027ff798bc,
             k_028a8bd8a0,
+            k_029796025e,
+            k_02a650e3f0,
+            k_02b6a0abc5,
+            k_02c61a240f,
+            k_02d4ad7410,
+            k_02e070710e,
+            k_02e075710e,
+            k_02e9d1006d,
             k_03010329fe,
             k_03164d22fa,
+            k_0330bf5cc1,
+            k_0334791b3d,
+            k_0371ba7764,
+            k_0395389179,
+            k_039a36de9c,
+            k_03aff7b719,
+            k_03c1092c73,
+            k_03c84fac75,
             k_03cd25e58a,
             k_03e14ea735,
             k_03e153a735,
             k_0408e2364e,
-            k_04520cd688,
+            k_0428a6bc6d,
+            k_042c8cd5cb,
+            k_043bff5076,
+            k_045e9572d8,
             k_0463fcf231,
+            k_046a533efb,
             k_046fb40702,
+            k_048712cbb0,
+            k_04a6f17120,
+            k_04af3252f2,
+            k_04b0b7c286,
+            k_04bedb568e,
+            k_04cb4e0514,
             k_04db88089a,
+            k_04ec60aa25,
             k_04f60f76bf,
+            k_050509afc8,
+            k_0528dcc528,
+            k_0541770d8a,
+            k_057262a9c0,
+            k_05834a33af,
+            k_058a6f5dd3,
             k_0599e1829e,
+            k_05b47b26c1,
             k_05f2150dfd,
+            k_0607320e6c,
             k_060ead1f6b,
+            k_063ecac384,
+            k_067a317406,
+            k_068a4faf9e,
+            k_069f9c4f71,
             k_06a339b8f7,
+            k_06aedbb2ab,
             k_06c38d7605,
+            k_07014ced3e,
+            k_070b5fa684,
+            k_071ec94b82,
             k_073c9940a3,
+            k_07430d622b,
+            k_076322f28e,
+            k_0764e04abb,
+            k_07b03028b3,
             k_07bb5ce23e,
+            k_07c5a709e0,
+            k_07e7673a7c,
+            k_07ed7561b8,
+            k_07fe6dc695,
             k_081556eedb,
             k_081559eedb,
+            k_081ca9cc95,
+            k_0822e36eb2,
+            k_082784af7a,
+            k_083236f49a,
+            k_086ac114e7,
+            k_086ac414e7,
+            k_086ac614e7,
+            k_088347a968,
             k_08a740f0d2,
             k_08cd940edb,
             k_08cd970edb,
+            k_08f185a030,
+            k_090f6ee3e8,
+            k_092048bd95,
+            k_09234c6c3a,
+            k_095b4970cd,
+            k_095d80ee9b,
+            k_095d85ee9b,
+            k_0966fd6450,
+            k_097d53c0ec,
+            k_0989f38342,
             k_09a3036fa0,
+            k_09b2710b54,
+            k_09d761f959,
             k_09fbdbfa54,
             k_09fbdcfa54,
+            k_09fde0b9b7,
+            k_09fea8b56d,
+            k_0a18008f52,
+            k_0a36033322,
+            k_0a56bd32b9,
             k_0a592c8108,
+            k_0a5be5937a,
             k_0a743eb88c,
-            k_0b664cb5ca,
+            k_0aa760376e,
+            k_0acf563111,
+            k_0ad65466bc,
+            k_0ad65b66bc,
+            k_0b12778584,
+            k_0b24ac7dba,
+            k_0b293ea0c6,
+            k_0b59f6af95,
+            k_0b9bda0c4c,
+            k_0ba4498729,
             k_0bc77d145a,
             k_0c1768a99f,
+            k_0c258457c0,
+            k_0c26ea8f9a,
+            k_0c26eb8f9a,
+            k_0c2cd937be,
+            k_0c3d0259b3,
+            k_0c3d0359b3,
+            k_0c3d0459b3,
+            k_0cb0ac5000,
+            k_0cb1d67f5f,
             k_0cbd440269,
+            k_0cd03d855c,
             k_0cdea79358,
             k_0cdeaa9358,
             k_0d073149cd,
             k_0d5232f899,
+            k_0d62f03501,
+            k_0da862b44f,
+            k_0db3d30089,
+            k_0dc3157015,
+            k_0df0afbf0d,
             k_0df5a0d53b,
+            k_0e0196e318,
+            k_0e12852ebf,
+            k_0e5baa7387,
             k_0eb6799831,
+            k_0ec8d59847,
+            k_0f08144c4a,
+            k_0f1ec55fc3,
             k_0f6a3c3c6a,
             k_0f6a413c6a,
             k_0f801711b1,
             k_0f83689d96,
+            k_0fa7cfc20f,
+            k_0fc4ac8521,
             k_0fd4641968,
             k_0fd4671968,
+            k_0fdc8e5768,
+            k_0fe2f9fe82,
+            k_0ff7f05493,
+            k_0ffb159d5a,
             k_1061b7e908,
+            k_108308b645,
+            k_10bb944029,
+            k_10d2fabb46,
+            k_10eb03e53d,
             k_10f0915e61,
+            k_10f799584f,
+            k_10fdd63a7a,
+            k_110e3dd3c1,
             k_11175297e3,
             k_11175797e3,
+            k_111f8b2cba,
+            k_1123eaf2b7,
+            k_1124d884a2,
+            k_1125f1fde6,
+            k_112e0c6949,
             k_1133063885,
+            k_118313e598,
+            k_119bc7c4e3,
             k_11c8dfe53e,
+            k_11e2e6bb05,
+            k_11f0c4f9bd,
+            k_1217365f8e,
             k_121776011a,
+            k_121d1862ff,
+            k_1221d396a1,
+            k_123a4e28c6,
+            k_123e4cefa7,
+            k_1260fca0b3,
+            k_12b407fbe0,
+            k_12b6eb606c,
             k_12d7460700,
             k_12d7490700,
             k_13056e5873,
+            k_136b398ee7,
             k_137c953399,
+            k_139b7cbc77,
+            k_139b7dbc77,
             k_13aee0cfba,
-            k_14d3945852,
+            k_13c6d893bd,
+            k_13f04bf771,
+            k_1413006073,
+            k_141bdaae0f,
+            k_141be1ae0f,
+            k_142f4f076c,
+            k_1453737f57,
+            k_1456abc3dc,
+            k_14a9197163,
+            k_14ba9ed122,
+            k_14c00edfc6,
+            k_14c2ede2f8,
+            k_14e738874e,
+            k_1503bcde57,
             k_15264fc4a9,
             k_152656c4a9,
+            k_153eabf1c2,
+            k_155c5aa52c,
+            k_155cf9c2b5,
             k_156e5de194,
+            k_1590ba15fe,
             k_16257770e1,
             k_16257c70e1,
+            k_16362a0947,
+            k_163dd48aff,
+            k_1651644750,
             k_165cc86c5d,
+            k_167be61a85,
             k_168532cabb,
+            k_16cebe4670,
+            k_16e1282e29,
+            k_17124f2f18,
+            k_174eaa7862,
+            k_1762eaaaaa,
+            k_176c69719a,
+            k_176eb4eba2,
+            k_1815898938,
+            k_18158a8938,
+            k_1821bbe64f,
+            k_183cda642b,
             k_1848e5990d,
+            k_187608de3d,
             k_1881be8d09,
+            k_18ab46a798,
+            k_18c1570563,
+            k_18dfd96427,
             k_190c705fdc,
+            k_1975ece2f7,
+            k_1975ede2f7,
             k_19ec1b4775,
+            k_19ece3fdb3,
+            k_19f4e40ce2,
+            k_1a0b423731,
+            k_1a19dc0084,
+            k_1a38c96dda,
+            k_1a49ed3523,
             k_1a4a47a41f,
+            k_1a4b76a96b,
+            k_1a6162effa,
             k_1a6bc1197b,
+            k_1a7e25d6e5,
+            k_1a92bb7e81,
+            k_1a95f027f3,
             k_1aa2d3b250,
-            k_1af056866d,
+            k_1b25e16160,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b5300ffd6,
+            k_1b539f3ccb,
             k_1b6954f26b,
+            k_1b6bcf6f54,
+            k_1b77d3c03b,
+            k_1b98c8316e,
+            k_1b9f444978,
             k_1ba676cef9,
+            k_1be13c8045,
+            k_1be2338f32,
+            k_1be577c05e,
             k_1bf6c900c3,
+            k_1c047117db,
+            k_1c0a7fd5e9,
+            k_1c236563ba,
+            k_1c27dc12a5,
+            k_1c32eaffad,
+            k_1c4046d2c4,
+            k_1c4170b354,
+            k_1c5102aa7d,
+            k_1c92327cd8,
             k_1c9f112294,
-            k_1cd6122c58,
+            k_1cba38dd21,
+            k_1d0010ed76,
+            k_1d5994c7a0,
+            k_1d8483f946,
             k_1d9296dc30,
+            k_1d9cca25f0,
             k_1da995942e,
+            k_1df459afe8,
+            k_1e2ca07e11,
+            k_1e2fe1d0b6,
+            k_1e36a14036,
+            k_1e70b09540,
+            k_1eb478e84d,
+            k_1ee6a44710,
+            k_1ef4c630d1,
+            k_1f0ee98f34,
+            k_1f3efaba4a,
+            k_1f596b4fcd,
+            k_1f5cc71c0c,
+            k_1f758b21ac,
+            k_1fdd9aa469,
+            k_1fdd9da469,
+            k_1fe5ebac43,
             k_20166b1629,
+            k_201a4ef488,
             k_203b69e24c,
             k_207be83140,
+            k_208d9998a2,
             k_209694ef51,
+            k_20b11e9a57,
+            k_20c0beb545,
             k_20e0fc7ec2,
             k_20e57e535d,
+            k_20f4b0fa35,
             k_20f9c132fa,
+            k_2101e95847,
+            k_2101ec5847,
+            k_21021fe33c,
+            k_210eb63f0c,
+            k_21394f819f,
+            k_21599d2509,
+            k_216904da69,
             k_21989fa62a,
+            k_21b0203a2b,
+            k_21bf6c4350,
+            k_21c2bdaf8b,
+            k_21e2a01ad8,
+            k_21e436151c,
+            k_21e437151c,
             k_21ea066c4e,
+            k_220145937b,
+            k_22098bbf9a,
             k_220bd00eb6,
+            k_22423e6478,
+            k_225aa0637c,
+            k_22935ffbe6,
             k_22ca6de105,
+            k_22cc107304,
             k_22f858ecbc,
-            k_231af610a5,
+            k_23476a01ce,
+            k_2390c21c74,
+            k_23a47b5aaf,
+            k_240e212f54,
+            k_244b75dfed,
             k_244e63b195,
+            k_24830e6dfc,
             k_248f64c65d,
+            k_249b8e671f,
+            k_24b9069714,
+            k_24ff28798e,
             k_25020543cc,
+            k_250818e4da,
+            k_253df32616,
+            k_2542b6a979,
+            k_25632fe52f,
+            k_258ff76029,
             k_25aeb18550,
             k_25aeb28550,
             k_25b1ff1f40,
-            k_2661de65e0,
+            k_25c01a23ae,
+            k_25e1722a28,
+            k_25ed17cc3b,
+            k_25ed18cc3b,
+            k_25f00f4a42,
+            k_26008cda10,
+            k_26035bd29a,
+            k_263907c8af,
+            k_267c625571,
+            k_267de82732,
+            k_267de92732,
+            k_26a59c0061,
             k_26dd7d0c31,
             k_26dd800c31,
+            k_2704c67c20,
             k_271701366f,
+            k_2722b244a3,
+            k_2766ef319f,
+            k_27a0a2f1c4,
+            k_27a207a768,
+            k_27d0941cac,
+            k_27f3c2dcd7,
+            k_2809d02891,
             k_280af17eb8,
+            k_282a5c8aab,
+            k_28414f30d1,
+            k_28415030d1,
+            k_28ca603269,
+            k_28d36c8c0d,
             k_28ecc33d88,
+            k_290990e999,
+            k_294e6363a5,
+            k_2963e4f124,
+            k_29644f966c,
+            k_29b6447812,
             k_29f3329713,
+            k_2a0dbdb68f,
+            k_2a54901bc7,
+            k_2a58355157,
+            k_2a593de77b,
+            k_2a6a576d20,
             k_2a917415a4,
+            k_2aace1f58f,
+            k_2ab1e2ea95,
+            k_2abec511bb,
+            k_2adf09b331,
+            k_2ae4c16391,
             k_2af31df35d,
+            k_2b087e202e,
+            k_2b21902757,
+            k_2b2a65491b,
             k_2b8af19c00,
+            k_2b907a6943,
+            k_2bce937c8c,
+            k_2be595a86d,
+            k_2bebb59f16,
+            k_2c13cf9cb1,
+            k_2c81988852,
+            k_2cb959a95c,
+            k_2cb9cd8aa1,
             k_2cce799636,
             k_2cce7c9636,
+            k_2cf5013fe1,
+            k_2d05b3c5c6,
+            k_2d39e83db4,
+            k_2d4797f6bb,
+            k_2d4e48a5fb,
+            k_2d8cd6c571,
+            k_2dea4fc621,
             k_2e1ca87e88,
+            k_2e36769400,
+            k_2e4e8ec646,
+            k_2e5bc4a300,
             k_2e621ca3fb,
+            k_2e88e27965,
+            k_2ed2b1127b,
             k_2ed91a8c2e,
+            k_2ee870ca91,
+            k_2ef28ec7c7,
+            k_2f01e83c4d,
+            k_2f280a6086,
+            k_2f53519537,
             k_2f5d8c88fa,
+            k_2f724773fe,
             k_2f93934ed3,
+            k_2fc86fc87a,
+            k_3042464f80,
+            k_30567898ce,
+            k_305bb10919,
             k_30865bdc33,
-            k_30a3b13fe4,
+            k_30d9bc18fc,
+            k_31554978b8,
+            k_315a308706,
+            k_315a358706,
+            k_316277ccee,
+            k_31778998b7,
+            k_31808eec74,
+            k_31a12b8250,
+            k_31fd275254,
             k_324f2004c7,
+            k_32701ad5c4,
+            k_3273eeedf4,
             k_328873d9ea,
+            k_32ec025ff8,
+            k_32ff832450,
             k_33259c21d6,
+            k_33320f74e0,
             k_333bfd77eb,
+            k_3341ff912e,
+            k_335317a7fd,
+            k_3356e0aafd,
+            k_335dc18945,
             k_33763013d6,
+            k_338136a1d8,
+            k_338bfc7629,
             k_33b8b455b7,
             k_33b8b755b7,
             k_33c535b19d,
+            k_33e575d79f,
             k_33e586c05d,
             k_33fc703f67,
+            k_341af84493,
+            k_342fe2dfed,
+            k_348b9293e7,
             k_349ab16417,
             k_34a5f8cbaf,
+            k_34c11ee3e2,
+            k_34c59f96a1,
+            k_34c75cdfd6,
+            k_34e7c329db,
+            k_353604766c,
+            k_3561d0bd0f,
+            k_3561d5bd0f,
+            k_35a787b21e,
+            k_35db7eb87c,
             k_36454988c1,
+            k_364855bf4e,
+            k_36530a99fc,
+            k_366f1cbeae,
+            k_36825befcc,
+            k_36b413b4a6,
+            k_3700a64555,
+            k_3735c4e2cd,
             k_3755bf0b4b,
             k_3755c00b4b,
+            k_375673ee1f,
+            k_37814609ee,
+            k_37c308d35f,
+            k_37d79fcc36,
+            k_37dd80258d,
+            k_37e5c1d372,
+            k_37f7890b32,
+            k_3817bf7ea4,
             k_3838c8673e,
             k_3847a33c15,
+            k_38da1d1f43,
+            k_391f6a2c08,
+            k_3927b7b5da,
+            k_395bf1b5cb,
+            k_395bf6b5cb,
+            k_396fb08904,
+            k_397d9cce37,
+            k_3982d2f238,
+            k_399a461973,
             k_39c2dc789d,
+            k_39fc34877b,
             k_3a207400d8,
             k_3a207900d8,
-            k_3a778f6d00,
+            k_3a5085de2f,
+            k_3a50f593c0,
+            k_3a7213fa5e,
             k_3a840a77ef,
+            k_3a85fcf407,
+            k_3a8d7fbb18,
             k_3a968516d6,
+            k_3a9a0dbf42,
+            k_3abd0283fd,
             k_3ac329ec0f,
+            k_3aebc0a07f,
             k_3b4eea89b2,
+            k_3b58506788,
+            k_3b5ba7f90f,
+            k_3b71230985,
+            k_3bb06de67d,
+            k_3bb072e67d,
+            k_3bfbc12419,
+            k_3c0bc60c4a,
             k_3c2e64d13d,
+            k_3c3b1c26bb,
             k_3c55874bbb,
-            k_3c56be8591,
+            k_3c5e5b2fb1,
+            k_3c659976ae,
+            k_3c67163297,
+            k_3c6d11f668,
+            k_3c8f3f434a,
+            k_3c9afb0d24,
             k_3ca3d7ece4,
+            k_3cc59311c5,
+            k_3d0b15d71b,
             k_3d21fb4ad7,
+            k_3d82a786bc,
+            k_3da685cb19,
+            k_3dabeb7d02,
+            k_3de2242057,
+            k_3de2252057,
+            k_3de2262057,
+            k_3de2272057,
             k_3dfdbef04c,
+            k_3e45914825,
+            k_3e4f0fc967,
             k_3e5dc1e3a9,
+            k_3ebb9b56fa,
+            k_3eed8f871c,
+            k_3efa4d43b0,
+            k_3f04b8b4f5,
+            k_3f4152cd11,
             k_3fa550258a,
             k_3fc68cda2c,
+            k_3fc7549631,
+            k_3fc923d655,
             k_3fd475cb2d,
+            k_3fdd470a88,
             k_3feb833930,
             k_3ffbdbf94c,
+            k_40507d1059,
+            k_409629a5e8,
+            k_40b9b0d3a1,
+            k_40fcb65553,
             k_4105ca6987,
+            k_411519a67e,
             k_41275cc5db,
+            k_415df3f155,
+            k_41629608af,
+            k_4171894a9f,
+            k_41872cfa58,
+            k_4196e88ddf,
+            k_4196e98ddf,
+            k_41ad4cac2b,
+            k_41d32b95b6,
+            k_41f553c8b9,
+            k_420a789b31,
+            k_421af73b33,
+            k_421c9a74da,
+            k_4243d2b60c,
             k_42a4ad89b5,
+            k_42b969de7f,
+            k_42da32782c,
+            k_42db836492,
             k_42e18926ea,
+            k_42fffe9eee,
+            k_4340df1e03,
             k_435fa33984,
+            k_4385b09649,
             k_438f04148a,
+            k_43d4d53c9b,
+            k_440ff6a34f,
+            k_4411fc2e9d,
+            k_441ab92f9c,
+            k_442bfc4176,
+            k_4449d63c79,
+            k_44a1c63e79,
             k_44a4b0a4ad,
+            k_44e2a3c291,
+            k_44e2a4c291,
+            k_454ba65471,
+            k_455199191d,
+            k_4568c5f441,
+            k_456b6690c7,
+            k_45ab245809,
+            k_45c458ed2f,
+            k_45eaf43762,
+            k_45fa94be5f,
+            k_45fa96be5f,
+            k_45fa9bbe5f,
             k_4609025da6,
             k_4611f1527b,
+            k_4637c3ad6b,
+            k_46393eabee,
+            k_46555bde1a,
+            k_46792cad53,
+            k_46810f59c0,
             k_468429211c,
+            k_46863341fd,
+            k_46d0231654,
+            k_46da5e665c,
+            k_46e5c94bb9,
+            k_46ec6ced32,
             k_4762ea9c10,
+            k_477bcbdb2e,
             k_477ec8959b,
             k_477ec9959b,
+            k_4786d7a738,
+            k_47a2756a64,
+            k_47c2c5f907,
+            k_47cae5edfd,
+            k_47ccc1a20a,
+            k_482e464ba4,
+            k_484afa74d6,
+            k_485a4fccb4,
+            k_489450d390,
+            k_48d3283529,
+            k_490544372e,
             k_4913e86dad,
+            k_4920df6108,
+            k_496088045e,
+            k_4960d39006,
+            k_496fe928dc,
+            k_49bad45884,
+            k_49bcd67d70,
             k_49bf35fe87,
+            k_49de528eb0,
+            k_49e31824a5,
             k_49eb898936,
+            k_49f4a4f6b6,
+            k_4a185fda1e,
+            k_4a33005fe7,
+            k_4a5901f08f,
+            k_4a724cc60e,
             k_4a8a767468,
+            k_4a98cb6325,
+            k_4ab23e2514,
+            k_4abfcdfae6,
             k_4ac09ea3a9,
+            k_4b1370c1d2,
+            k_4b1377c1d2,
             k_4b26189766,
             k_4b64f82da2,
-            k_4bc0a48893,
-            k_4bdc11af58,
-            k_4cc1ef302f,
+            k_4b693bbd03,
+            k_4ba9951d21,
+            k_4bc363dc85,
+            k_4bd6c08d79,
+            k_4c32be05b9,
+            k_4c464fec0a,
+            k_4c55fda490,
+            k_4c90ef0e74,
+            k_4cf5f2a450,
+            k_4cf9bc58cf,
+            k_4d39c7c488,
+            k_4d3cb5b70a,
             k_4d46bb49b8,
+            k_4d47643868,
+            k_4d497ffcc1,
+            k_4d4982fcc1,
+            k_4d689e068e,
+            k_4d813f5f4d,
+            k_4d8e31e612,
+            k_4d8e32e612,
+            k_4d97d6cd59,
+            k_4dcaed4fc1,
+            k_4de39f6dfb,
+            k_4de704b7aa,
+            k_4e0802f7cd,
+            k_4e10a6b380,
             k_4e2cd504cf,
+            k_4e5d2de537,
+            k_4e828a0eea,
+            k_4ea415d476,
+            k_4eb9d3de06,
+            k_4ecd62a7b4,
+            k_4ee2bf4931,
+            k_4ee3a65f19,
+            k_4ee5c6bf08,
+            k_4f06c1a792,
+            k_4f16b0106e,
+            k_4f1f8b2d3a,
+            k_4f1f8e2d3a,
+            k_4f37919e8a,
+            k_4f6ca06adf,
+            k_4f6f5dbad0,
             k_4f9105feed,
+            k_4fa2a52961,
+            k_4fa845a6b4,
+            k_4fc1ab325d,
+            k_4fc5f81526,
+            k_4fd0589f7d,
             k_4ff01ec871,
+            k_4ff3b0cec7,
+            k_501077c315,
+            k_5016e89cae,
+            k_5020ced537,
+            k_50447b1f1b,
+            k_5046052a84,
+            k_505110ae66,
+            k_50577989c3,
+            k_505a318f15,
+            k_505a85066c,
+            k_505db2a7d1,
+            k_507ba9f226,
             k_50953112eb,
             k_50a048898c,
+            k_50b15711e6,
+            k_50c4406edd,
+            k_50d3e527a5,
+            k_50e36b2de4,
+            k_50e390151c,
+            k_51059c8b6a,
+            k_511e4cceaa,
             k_51219514f2,
+            k_516a4d2252,
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
             k_5195d895df,
+            k_51ac1960c7,
+            k_51b13ec9ed,
+            k_51ce0931c4,
+            k_51dd838e1a,
+            k_51deb77c3b,
+            k_5229b6b3ed,
             k_52795b376f,
-            k_528f4577cb,
-            k_52a25929f8,
-            k_52a8141fe7,
-            k_5399ecee70,
+            k_5298dc76bb,
+            k_53048928b5,
+            k_5327328cda,
+            k_532ca8ebcf,
+            k_5330672101,
+            k_5340ab7ac3,
+            k_53b47fd103,
             k_53cfebd969,
+            k_53ea2baed4,
+            k_53efa68c35,
+            k_540d67539c,
+            k_5411026777,
+            k_541587beb7,
+            k_543a5709f6,
+            k_544096987a,
+            k_5442991c4f,
+            k_54429a1c4f,
+            k_545ddab668,
+            k_5488bc8abc,
+            k_548c054504,
+            k_5496aa322f,
+            k_54b0ad65d6,
+            k_54c24b8ce3,
+            k_54f2d0651d,
+            k_54f660ba2e,
+            k_551002d3be,
+            k_551007d3be,
+            k_5524423938,
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
+            k_558da3b62f,
+            k_55b1f1be52,
+            k_55d3286d6e,
+            k_55dc07728d,
+            k_5607ab6121,
             k_560dafe499,
+            k_561f396abd,
+            k_5667732957,
+            k_56677a2957,
             k_566b0d13a0,
             k_566b0e13a0,
+            k_5672f05a11,
             k_56a4c4562a,
+            k_56a7679c41,
             k_56ac3c52a6,
             k_56da3c9c18,
+            k_56ecdbedbc,
+            k_56f6d4384d,
+            k_56fc71ab82,
+            k_56fc74ab82,
+            k_56fc75ab82,
+            k_56fc76ab82,
+            k_5702408fe1,
+            k_571b4f93d3,
+            k_5735f342f9,
             k_574c9580cb,
+            k_579e22fcdc,
+            k_57c546ffbe,
+            k_57c56a38a2,
+            k_57cbf2769e,
             k_57f2eddef9,
             k_57f2eedef9,
             k_580851470b,
+            k_581520c282,
+            k_58491316af,
+            k_5890920658,
+            k_58a81d85e2,
             k_58bf854d3f,
+            k_58eae36bbd,
+            k_5926f55465,
+            k_5938b4d70c,
+            k_5944ddfc30,
             k_5947e29709,
+            k_595d0b0707,
+            k_595f39f865,
+            k_596914b3ce,
+            k_599d2d3858,
+            k_59c5f1aebc,
+            k_59cc640dd0,
+            k_59e8e68344,
+            k_59fda21251,
+            k_5a12e65e2e,
+            k_5a19ad198b,
+            k_5a1e5410cc,
+            k_5a28f315e9,
+            k_5a355819eb,
             k_5a449d7d1f,
+            k_5a80e1380f,
+            k_5a80e4380f,
             k_5a8a309796,
             k_5a9b5f3856,
+            k_5a9c457388,
+            k_5ac37c3d00,
             k_5ae6e86557,
             k_5b05b96a2c,
             k_5b05ba6a2c,
+            k_5b0cdd82f3,
+            k_5b18a19699,
+            k_5b2850e138,
             k_5b6fdb91ca,
+            k_5b841c04a6,
+            k_5b9a5e363e,
+            k_5bd351b7ae,
+            k_5be02cf540,
+            k_5be0e50aa6,
+            k_5c101be8c2,
+            k_5c37527d04,
+            k_5c3ad8745b,
+            k_5c4792aca9,
             k_5c6bc200a7,
             k_5c6da46916,
             k_5c6da56916,
+            k_5cabd365e9,
+            k_5cbf98e277,
+            k_5cc7c0dc49,
+            k_5cd2f422a0,
+            k_5cd3e4b617,
             k_5cd3f6998c,
+            k_5d35e26df4,
+            k_5d38c995c2,
+            k_5d61629a6f,
+            k_5d716373a6,
             k_5d8690a0e5,
+            k_5dcaf13574,
+            k_5de0bda633,
+            k_5de0c2a633,
+            k_5de0c4a633,
+            k_5debd67161,
             k_5dee3b7a5d,
+            k_5e197795b5,
+            k_5e2078b98f,
             k_5e27398f0c,
+            k_5e2d8e477a,
+            k_5e4eec0a66,
             k_5e656c378b,
             k_5ef280ec5c,
             k_5f2274b1b5,
+            k_5f373a5cb0,
+            k_5f3bd96891,
+            k_5f5a889a86,
+            k_5f5e8ebaa1,
             k_5f650b569e,
+            k_5f68f87ad4,
+            k_5f8bcf3eb5,
+            k_5f8efd8a90,
+            k_5fed8347fd,
             k_60090b80b5,
             k_6028825eb1,
+            k_604cf55790,
+            k_6079034c78,
+            k_609dc78ae4,
+            k_60a2cec9eb,
+            k_60d42db0e5,
             k_60e5ca7a14,
+            k_60e5e211ae,
+            k_6129e058ff,
             k_61767d7a8e,
             k_61a63ffe87,
+            k_61d2568a55,
+            k_61d25d8a55,
             k_62028b53d4,
+            k_62092a7191,
+            k_62175b0e93,
             k_6222e556cd,
+            k_62408605fd,
             k_624e56aa62,
-            k_62acd02b7a,
+            k_625f8f21c0,
+            k_625f9021c0,
+            k_62716a4367,
+            k_6289cf7ead,
+            k_628c68eee9,
+            k_62aba317d1,
+            k_62aba417d1,
+            k_62c12cfdfb,
+            k_62d5db89aa,
+            k_62fa71db5f,
+            k_62fb838068,
+            k_63007344cc,
+            k_6355159a8c,
             k_6359dcd9f7,
+            k_6392e76444,
+            k_63a169ad25,
             k_63a6059774,
             k_63a903dd21,
+            k_63ac459b54,
+            k_640ebbeea6,
+            k_640eccf023,
+            k_6428064f87,
+            k_6465d9e517,
+            k_6477632314,
+            k_647f1c3361,
             k_647fc1412d,
             k_648a09f49c,
+            k_648a57f7f6,
+            k_648bc8cf2c,
+            k_64b181511c,
+            k_64c05ae2bb,
+            k_64db83b73c,
+            k_64e4cdd727,
+            k_650c1e7e6d,
+            k_6516e4e643,
+            k_6517f9d77b,
+            k_652fb87bd5,
             k_6540907dce,
+            k_6552b1ade0,
             k_655b6214b4,
+            k_65840a01ef,
+            k_65a0dd5a56,
+            k_65a2dbd5de,
+            k_65a31a6ad7,
             k_65aaffecdd,
+            k_65bae96618,
             k_65de8cc44d,
-            k_662ef28104,
+            k_65ef75ff43,
+            k_6644adfb50,
+            k_6668ffc8a6,
+            k_668181fe82,
+            k_66f76f9d98,
+            k_67100fb6ea,
             k_672b28d3ba,
+            k_6733ea8ba6,
+            k_675f477a7b,
+            k_678d0954a5,
+            k_679065762a,
+            k_6795ad9df9,
+            k_6797aecfe5,
             k_67c373c40b,
+            k_67c864ff86,
+            k_67cae13cda,
+            k_67da040f7d,
+            k_67f377f4ac,
+            k_6875f629f4,
+            k_688fb4ae0a,
+            k_68b91417ff,
             k_68c5530fcd,
             k_68c5560fcd,
-            k_69002f36e1,
+            k_68d0619562,
+            k_68e9e089ca,
+            k_68ffff0370,
+            k_6900000370,
+            k_69084496f0,
+            k_690a8531f9,
+            k_6924510c99,
+            k_692ba0ce46,
+            k_69865e739b,
+            k_699eb9280e,
+            k_69c3d7dab4,
+            k_6a325ff932,
+            k_6a71aacf42,
+            k_6a7e32629b,
+            k_6a9ee3329b,
             k_6ab423dceb,
+            k_6ab585fc33,
+            k_6ac6eca75b,
             k_6ad68f5eb8,
+            k_6adc632f4e,
+            k_6aeef0126d,
+            k_6b1d860206,
+            k_6b20bb0152,
+            k_6b7e57c305,
+            k_6ba11d5a3c,
+            k_6ba578bd70,
             k_6ba99c3cee,
+            k_6bc39d48ad,
+            k_6c150237ae,
+            k_6c1df52d74,
+            k_6c33cc031e,
+            k_6c77e94c7f,
+            k_6c814fb728,
+            k_6c8153b728,
+            k_6c8154b728,
+            k_6c8156b728,
+            k_6c83aff199,
             k_6c9b764687,
+            k_6c9c9b6db6,
+            k_6ca363f31a,
+            k_6ca36ff18f,
             k_6caee44132,
+            k_6d410a042b,
+            k_6d410f042b,
             k_6d608cfb59,
+            k_6d7e0fee99,
             k_6dd3d8ea30,
+            k_6e053c874c,
             k_6e20c9869a,
+            k_6e2b64f99b,
             k_6e3b2da709,
             k_6e55723739,
             k_6e63b7da21,
             k_6e6828019d,
+            k_6e8ae4a0c0,
+            k_6e8c151b16,
+            k_6e9060818a,
+            k_6e93a3c0bf,
+            k_6ec4627d78,
             k_6ed44fe8eb,
+            k_6ee2bf789c,
             k_6ee492f50a,
+            k_6eea2d76ad,
+            k_6f13454894,
+            k_6f280b5413,
+            k_6f37169f8c,
+            k_6f5f60d382,
+            k_6f8beb77ed,
+            k_6fa8ffa98e,
             k_6fd08f6409,
             k_6fe0e2cbc9,
             k_70269c0525,
+            k_702a22bc6d,
             k_7037c287cc,
             k_705129ac65,
+            k_70630e9c88,
             k_709ff636ba,
+            k_70b9437a3e,
+            k_70c6ce0a64,
+            k_70cfcfc719,
+            k_70cfd4c719,
             k_70f0f40fed,
             k_70f0f50fed,
             k_70f0f60fed,
             k_70feb17777,
+            k_710bdd553b,
+            k_713ca937c2,
+            k_715e29891b,
+            k_715f672e7e,
             k_71d823114c,
+            k_7217da1f72,
+            k_721e0cdbcc,
+            k_7221fc88f3,
+            k_7248152905,
             k_726c3dafea,
             k_726ea85237,
+            k_728035264e,
+            k_72a4639af0,
+            k_72a4e1b6e7,
+            k_72a721ff05,
+            k_72bdbeecaf,
+            k_72cef182ed,
+            k_72d4a81f63,
+            k_732e11a0ec,
+            k_735481e73e,
+            k_73b29c1a46,
+            k_73f08761f3,
+            k_73fd8765b8,
+            k_741ffa8a45,
             k_745805888e,
+            k_7463a7dbbc,
             k_748434298a,
+            k_74a5cfdcd4,
+            k_74d9406e2c,
+            k_74d9416e2c,
+            k_74e44dbb7a,
+            k_7508d3d5eb,
+            k_75808391e9,
+            k_75ceaccb3f,
+            k_75d5bfdfbf,
+            k_75dba71b5a,
+            k_75f56c67b6,
+            k_7600feb914,
+            k_7603ab86ab,
+            k_7611f70bf4,
+            k_761b2ca8dd,
             k_761f0d43b2,
+            k_76322cf6ef,
+            k_7653d36ab4,
+            k_76f4118959,
+            k_76fa958393,
             k_7717253d83,
             k_772ae85a57,
             k_775d134138,
+            k_777493ba3b,
+            k_778fe532e9,
+            k_77d20f8ce2,
+            k_77f2e9b05d,
+            k_77f7679b02,
+            k_783e3818f8,
+            k_78ad321986,
+            k_78c90a4e20,
+            k_78cc22e555,
+            k_78d92c65a4,
+            k_78d92e65a4,
+            k_78d93165a4,
+            k_79478fc3a0,
+            k_794da9b6b7,
+            k_796870e5a7,
+            k_7968de83ab,
+            k_797809a2c7,
+            k_79954e5e92,
+            k_79a2058e6f,
             k_79ac8fede4,
+            k_79ae375512,
             k_79af5efc44,
+            k_79c05f6343,
+            k_79c87d766f,
+            k_79dd24fba2,
+            k_7a44bef380,
+            k_7a8234bc50,
+            k_7a8fd201c3,
+            k_7aa6c5e9f6,
+            k_7aaf17349e,
             k_7ad19b3750,
             k_7af5116df6,
             k_7b22dced88,
+            k_7b2fe9f459,
             k_7b33918559,
-            k_7b717f06b0,
+            k_7b49ec6f09,
             k_7b95632626,
             k_7b95682626,
+            k_7bbc54274b,
+            k_7bc00746e4,
+            k_7be4773610,
             k_7be4bf5857,
+            k_7c08c75eec,
             k_7c5e4d447a,
+            k_7c8a96840b,
+            k_7cb1336567,
+            k_7ccdf5a79d,
+            k_7ce58f6050,
+            k_7d07bfdfcb,
+            k_7d28a57c4a,
+            k_7d51887a5e,
+            k_7d518d7a5e,
+            k_7d72795417,
+            k_7d75ca5424,
+            k_7d77e2a5b2,
+            k_7da943d889,
+            k_7dabd499a8,
+            k_7dce4a6807,
             k_7dfcc0840c,
-            k_7ed0e61683,
+            k_7e1655206c,
+            k_7e20810712,
+            k_7e5d74e03c,
+            k_7e8e424097,
+            k_7ea83b89d7,
+            k_7ec298cb46,
+            k_7ed7d789bb,
+            k_7f02517671,
+            k_7f312b4642,
             k_7f3f344fd7,
+            k_7f51f3b732,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f736f19c9,
             k_7f74233e67,
+            k_7f8482e8ac,
             k_7f8c2cd7b2,
+            k_7f9593a441,
+            k_7fb6244dea,
             k_7fbd6549d3,
             k_7fe2ee826a,
+            k_80236739c1,
+            k_80236a39c1,
             k_802587898f,
+            k_802b29b762,
+            k_805fe56cce,
             k_8088ca704a,
+            k_808b91aab2,
+            k_80b4e729a2,
+            k_80bc3f40d3,
+            k_80e1548e51,
+            k_80e395f7fd,
+            k_80f6abd740,
+            k_80fcbfe50d,
+            k_811658a924,
+            k_8119cedc90,
+            k_817d246ba9,
+            k_81bdd02c93,
+            k_81d8e4e534,
+            k_81f534afe3,
             k_81ffff7ddf,
             k_82789fed8c,
             k_827bc0093a,
+            k_828f3d918b,
             k_8293af5d9c,
+            k_8298aa5eba,
+            k_82a05949cb,
+            k_82b06243fb,
+            k_82c296243e,
             k_82d76b6b28,
             k_82e80939a2,
+            k_82eb5d46b0,
+            k_82ffbb9617,
+            k_832f592b8f,
             k_83707ffca4,
             k_837080fca4,
+            k_83759876da,
+            k_838bc06adb,
+            k_83919bb631,
+            k_83abaa62d2,
             k_83aebaf72f,
+            k_83e3a34f10,
+            k_83fad3fea5,
+            k_8407c2edfe,
+            k_841e94b5d9,
+            k_84aaffe701,
             k_84bfed6958,
+            k_84c467ffd4,
             k_84ff3aefcc,
-            k_8554395955,
+            k_8508dbf0c2,
+            k_8533460d38,
+            k_853b28dde0,
+            k_857522c2a9,
+            k_859b1f28f9,
+            k_85adea0059,
+            k_85adee8ded,
             k_85b5bfcffe,
             k_85b5c4cffe,
             k_85c3f62673,
+            k_85c4f4ae36,
+            k_85ca2fbf7f,
+            k_85ca31bf7f,
+            k_85ca34bf7f,
+            k_861e84e9b8,
+            k_86525b2420,
+            k_8686bb2494,
+            k_86d7a02c01,
+            k_86eeb402f3,
+            k_86eebb02f3,
+            k_86f485369a,
+            k_870574434a,
+            k_87228606a6,
             k_872cc65bea,
+            k_8731e5ab6e,
+            k_873252be33,
             k_875d642203,
             k_8760396237,
+            k_878129b2ae,
+            k_87cc339c65,
+            k_87e1409380,
+            k_87e9f77da9,
             k_87f4285550,
             k_87fa6fc948,
+            k_8811815488,
+            k_8862a20838,
             k_888c6673f5,
+            k_888dc32991,
+            k_888f90afa3,
+            k_88a9f0a3e0,
+            k_88d3e3da30,
+            k_88e67c5112,
+            k_891f82bdba,
+            k_893b29d0ba,
+            k_89530e7ebc,
             k_8954e53031,
+            k_8980c69e7b,
             k_89a01cdc63,
+            k_89bc7d9c96,
+            k_89ef25d351,
+            k_89f93464f4,
             k_8a0ec0f2de,
+            k_8a4db29350,
+            k_8a98266eaf,
             k_8ad48da548,
+            k_8aff880474,
             k_8b0c54fb19,
+            k_8b1e4a538e,
+            k_8b27276ba3,
+            k_8b272a6ba3,
             k_8b29212920,
             k_8b6802993f,
+            k_8b70eee9e8,
             k_8b84ca3749,
             k_8ba39c7d52,
+            k_8c02ec74ae,
+            k_8c05de0e1a,
+            k_8c0661c9a1,
             k_8c2028f00f,
+            k_8c34c88e4a,
+            k_8c50c13c9e,
+            k_8c67742f9d,
             k_8c8f6f1cbb,
             k_8ca4d5c52c,
+            k_8cb094992c,
+            k_8cba84dc11,
+            k_8cd81fdc15,
+            k_8cf8584ac3,
             k_8d07713bc2,
+            k_8d080f6cb7,
+            k_8d1671bd3a,
+            k_8d1b17e257,
+            k_8d731d9637,
+            k_8dc343a247,
+            k_8dc344a247,
+            k_8dc346a247,
+            k_8dc68b5a9c,
             k_8dd5a44439,
             k_8df1add1d8,
             k_8df7c06d38,
+            k_8e00fa01f1,
+            k_8e0306e746,
+            k_8ea2adf587,
             k_8ecf5cc22a,
             k_8ecf61c22a,
+            k_8ed5a64fc0,
+            k_8eda361751,
+            k_8f09513e65,
+            k_8f34df3157,
+            k_8f4ea1dac8,
+            k_8f4ea4dac8,
+            k_8f5fbf74fd,
+            k_8f80e97aad,
             k_8f8d6f1dec,
             k_8fac629698,
-            k_8ff68a6e1d,
+            k_8fd497c83c,
+            k_9087c47036,
+            k_90f85703b1,
+            k_9101dcce3d,
+            k_915e2ae0ef,
             k_9178336308,
+            k_919bd6bd5d,
             k_91a68c8062,
+            k_91bb5a3eb9,
+            k_91e645e5d9,
+            k_928dec0cf9,
+            k_928f4ea967,
+            k_92a3bd3a48,
             k_92e5cab0d5,
-            k_94e4b57a5e,
+            k_9335487bdc,
+            k_934e43ed29,
+            k_93544b169d,
+            k_936c29d8b1,
+            k_9385deea94,
+            k_939c2e43a7,
+            k_943a7b7377,
+            k_9449b81249,
+            k_944b8e1c8e,
+            k_948bcc3c69,
+            k_94b13b2ef1,
+            k_94fd58bfc5,
+            k_9521fb7599,
+            k_95477e155b,
+            k_95477f155b,
             k_955bde5399,
+            k_955dac3d52,
+            k_956b2fce2c,
+            k_959c31460a,
+            k_95a811e614,
+            k_95c7d497b5,
+            k_95f19b9157,
+            k_95f44aef93,
             k_960bbb7bd1,
-            k_9619b6c67e,
-            k_963d6dfa58,
+            k_960d81924f,
+            k_960fae31ce,
+            k_962eda9e62,
+            k_96436c3188,
+            k_965699230b,
+            k_9659f6859d,
             k_966a1a361a,
+            k_968967d51d,
+            k_968ecb677c,
+            k_96a68e2110,
+            k_96b2aed6ad,
             k_96c8eb6803,
             k_96cbf56993,
+            k_9751aed636,
+            k_9757e6d817,
+            k_97b6bf7afc,
+            k_97b778b31d,
+            k_97d9b2c0bd,
+            k_97f8acaf6e,
+            k_98049da6d1,
+            k_9808560f21,
+            k_982e740df1,
             k_986fdf9086,
+            k_98ae95fd7e,
+            k_98dcb0c3d6,
+            k_990ef06524,
             k_9913799979,
+            k_991bdc86dd,
+            k_991f207f7a,
             k_9965549067,
+            k_999f43be20,
+            k_99dff20efa,
+            k_99e3ae6a4d,
+            k_99ef2ed39d,
+            k_9a64ebc0c6,
+            k_9a64ecc0c6,
+            k_9a9ed4cb29,
+            k_9aa0b9ea96,
+            k_9ab67b1678,
             k_9ab8520f23,
-            k_9ad8fa3c7c,
+            k_9abaafe66c,
+            k_9ad7293e30,
+            k_9b0cee8cd1,
+            k_9b117a0543,
+            k_9b855da093,
+            k_9bd4818bc0,
             k_9be8ab0bd1,
             k_9be8b00bd1,
+            k_9c06b17432,
+            k_9c08a841ae,
+            k_9c09676d18,
+            k_9c1ffaa0e1,
+            k_9c446dbcd8,
             k_9c488434c3,
             k_9c58f905ed,
+            k_9c59fe39e1,
+            k_9c96366a29,
+            k_9ca62317d2,
+            k_9cac8777e5,
+            k_9cb78e4c62,
+            k_9d0d029147,
+            k_9d3b9e45f0,
+            k_9d500bbf2b,
+            k_9d58266edb,
+            k_9d5a1a9978,
+            k_9db4b0ebc5,
             k_9dbf433887,
+            k_9dd8d79f57,
             k_9dea713861,
+            k_9e219ee5cc,
+            k_9e219fe5cc,
+            k_9e3c9e1046,
             k_9e760391cd,
             k_9eafb99d04,
             k_9eafbe9d04,
             k_9ede5fd758,
+            k_9ee4fb3a23,
+            k_9ee4fe3a23,
             k_9ef670b76f,
+            k_9ef8d0f3d6,
+            k_9efe8eea3f,
+            k_9f0f7284b6,
+            k_9f34b92b01,
+            k_9f4c7e5be1,
             k_9f63728639,
-            k_a017e81c61,
+            k_9f9b3e5cf2,
+            k_9fad883c4e,
+            k_a059391c09,
+            k_a0940bbd81,
+            k_a0d7c7325e,
+            k_a12504dbf8,
+            k_a1a5d0597f,
+            k_a1a5e5fee9,
             k_a1cea3cd84,
+            k_a202a909b6,
             k_a212dff8bd,
-            k_a21810a9fc,
             k_a2359fe62d,
+            k_a24bf3d10b,
             k_a26c1e41aa,
+            k_a28f383c37,
+            k_a29db22f01,
+            k_a2b0b166cf,
+            k_a2b847bb21,
+            k_a2db053f7d,
+            k_a2f52f790a,
+            k_a2f530790a,
+            k_a2fa4cf408,
+            k_a2fb8d8223,
+            k_a309f2331c,
+            k_a30ca48eda,
+            k_a31f1319fb,
+            k_a344ea744d,
             k_a3615b1cec,
+            k_a3652b37a6,
+            k_a36f8056d8,
+            k_a3a34a006f,
+            k_a3bd8a6a3f,
+            k_a3decc96cb,
+            k_a3f51f8265,
+            k_a3ff2d8f89,
+            k_a40beeab74,
+            k_a476e073a0,
+            k_a4b5e5727a,
+            k_a4c911503b,
+            k_a4eb2bcb16,
+            k_a4eb32cb16,
+            k_a500a3b0bf,
+            k_a544fc8b6a,
             k_a54c2fa192,
+            k_a54f3bba28,
             k_a55a52bd5f,
+            k_a57efde10c,
+            k_a5938d97f0,
+            k_a59551a9ec,
+            k_a59a6a547a,
+            k_a5d40d350a,
+            k_a63e287564,
+            k_a651fc757f,
+            k_a65dd8ca86,
             k_a667a3bc01,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
             k_a729aab06b,
             k_a729adb06b,
+            k_a72c9b3b2c,
+            k_a75c481c62,
+            k_a7b6946697,
             k_a7ea1e8c74,
+            k_a7f0c15840,
+            k_a80953e13f,
+            k_a819444067,
             k_a81b20b0ea,
+            k_a858b9beed,
+            k_a865f0cd66,
+            k_a865f5cd66,
+            k_a882e90d13,
+            k_a883159944,
             k_a8e4e88fbf,
             k_a90a3b2457,
+            k_a9957defa4,
+            k_a9ad5181a8,
+            k_a9cb45574e,
+            k_a9ea892cc9,
+            k_aa0dd07922,
+            k_aa3f85393a,
+            k_aa424611b7,
+            k_aa424911b7,
+            k_aa5791fe65,
             k_aa60778157,
+            k_aa6afb13ee,
+            k_aa6b42f245,
             k_aa759ab3cd,
-            k_aaa8d252c1,
+            k_aa780ad772,
+            k_aa935793f8,
+            k_aac43bd94f,
             k_aac76134ae,
+            k_ab14868754,
+            k_ab294a0c35,
+            k_ab430e6b6b,
+            k_ab4976a7c4,
+            k_ab60cfeb1f,
             k_ab790062cf,
+            k_ab7970653b,
+            k_ab7977653b,
+            k_aba31e26d0,
+            k_aba8daf191,
             k_abcb06e416,
+            k_abcf464843,
+            k_abe51055e5,
+            k_ac0a451158,
+            k_ac1e7cb866,
+            k_ac1e7db866,
+            k_ac2f72ebed,
             k_aca010a2fc,
             k_acc4b8ed38,
+            k_acc842125c,
+            k_ad17d30c7e,
+            k_ad2f047c1d,
+            k_ad2f722e04,
+            k_ad429b9079,
             k_ad58bc26e6,
+            k_ad6426c1a2,
             k_ad80eddc1c,
-            k_ad84c5084b,
+            k_ad8558dcf3,
             k_ada9c26f93,
+            k_adb7d457ce,
+            k_adc8cf0794,
+            k_adc8d00794,
             k_ae0f881cf2,
+            k_ae13c8e49f,
+            k_ae4a09c340,
+            k_ae6a82fd63,
+            k_ae84804ede,
+            k_aeb716359b,
             k_aeca1de599,
+            k_aeda0001a8,
+            k_af0fabf35a,
+            k_af314f9152,
+            k_af3e07f479,
+            k_af4159f853,
+            k_af56822859,
+            k_af56872859,
+            k_af62244adf,
+            k_af6aca5771,
+            k_af81cad6bf,
+            k_afb337c838,
             k_afef5f4ab1,
             k_afef644ab1,
             k_aff469f90d,
+            k_b035ce70bd,
+            k_b05592f1bf,
             k_b070ea2527,
+            k_b08b8d95c8,
+            k_b0a3d612cb,
+            k_b0a6a2b435,
+            k_b0c0c37cc4,
+            k_b118d79969,
+            k_b14340b226,
+            k_b14b717b67,
+            k_b14b787b67,
             k_b15b82f186,
-            k_b1e5787113,
+            k_b1769ca6b3,
+            k_b1a4f32f63,
+            k_b1cd4638a8,
+            k_b1d0cc41bb,
             k_b1f52362d2,
             k_b202f7e11f,
+            k_b21551d3d8,
             k_b25c199109,
+            k_b27be09434,
             k_b284f9b4f6,
             k_b2a0e46813,
+            k_b2da3ae6e5,
+            k_b2ecc0542e,
+            k_b2fc8eb1c2,
+            k_b2fed9c954,
+            k_b3018ebd1e,
+            k_b33f61c544,
+            k_b33f62c544,
             k_b344b0f64c,
             k_b350d18af7,
+            k_b3533419b2,
+            k_b3939803c5,
+            k_b394c30367,
+            k_b3b522e768,
             k_b3bb02e25b,
+            k_b3c33b4719,
             k_b3dff248c8,
+            k_b4005776e8,
+            k_b44784086f,
+            k_b477aa98a0,
             k_b48dfd027d,
             k_b48dfe027d,
+            k_b4eb5caedf,
+            k_b4f37a817e,
+            k_b5031b94b5,
             k_b50a769d57,
+            k_b5212707a8,
+            k_b5621741bc,
+            k_b57059a22e,
+            k_b5789f5119,
+            k_b58274e53c,
+            k_b5de607c06,
+            k_b5de657c06,
             k_b5e64f0697,
+            k_b5f9776518,
+            k_b61d7d3538,
+            k_b625d10437,
             k_b659068b42,
             k_b6590b8b42,
             k_b6d0dcbf00,
             k_b6d0e1bf00,
             k_b6e7dadfec,
+            k_b6ec00af4a,
+            k_b6fe006277,
+            k_b6fe076277,
+            k_b70479e83a,
+            k_b741a52463,
             k_b7640b19ed,
             k_b7640c19ed,
             k_b76498165a,
@@ -3572,168 +8670,674 @@ impl<T: Real> Prepared<T> {
             k_b77bd5c1ad,
             k_b7aa0dedaa,
             k_b7af367183,
+            k_b7c8a45fb1,
+            k_b7f07e0795,
+            k_b82f97846f,
             k_b84af4aba8,
+            k_b84c4c09d1,
+            k_b857e3ab1b,
+            k_b858d6177d,
             k_b878527f91,
+            k_b8b135a592,
+            k_b911a908f2,
+            k_b9201926cc,
             k_b93afd5c2c,
+            k_b94b4a7120,
             k_b9a8fc355c,
+            k_b9c39c1b47,
+            k_b9ce2af0b6,
+            k_b9d8adaac8,
+            k_b9e6c50ce9,
             k_b9f6876817,
+            k_ba0979ae78,
+            k_ba1d8bbcc9,
+            k_ba234264db,
+            k_ba56a25ebd,
+            k_ba6099f212,
             k_ba75ef5f76,
             k_ba76185ddc,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
             k_bac6caf386,
-            k_bade0fc1f7,
+            k_bbd1a1bfcc,
+            k_bbdc2dd756,
             k_bc06b311ea,
             k_bc0b12be1a,
+            k_bc1a008d48,
             k_bc29563ea3,
+            k_bc461886ba,
+            k_bc461986ba,
+            k_bc8252beea,
+            k_bc999acd42,
+            k_bcbcb8dbe1,
+            k_bcf7bc5820,
+            k_bcf9b8f7f0,
+            k_bd0efbcf93,
+            k_bd12b4ef44,
+            k_bd166a81f9,
             k_bd17017390,
+            k_bd270804e8,
+            k_bd270904e8,
+            k_bd3fec9447,
             k_bd49000970,
+            k_bd50b31916,
             k_bd53f8bd2c,
+            k_bd7695a100,
+            k_bd8d333784,
+            k_bda7e391fd,
+            k_bdbade3259,
+            k_bdd509cf08,
+            k_bddd151388,
             k_bdfd1a87fa,
-            k_bdfe006fad,
+            k_be29e08301,
+            k_be2e799bfc,
+            k_be33c227a8,
+            k_be3bf107be,
+            k_be423dce0a,
             k_be5f4cf5cf,
+            k_be6e527083,
+            k_be88c0a73c,
             k_bea5afea2a,
+            k_beb1f3b439,
+            k_beb9af18ed,
+            k_bed8831e1b,
+            k_bf32bd6b4f,
             k_bf3ecbe881,
+            k_bf5f7d9282,
             k_bf661a5b37,
+            k_bf6e2368cd,
+            k_bf6e2468cd,
+            k_bf6f5e0e10,
+            k_bfcc80a37c,
+            k_bfccfa65a9,
+            k_c00c21955f,
+            k_c00c24955f,
             k_c00d7fa1d2,
+            k_c014cf64cd,
+            k_c021472688,
             k_c037323efd,
             k_c037353efd,
+            k_c081cb104f,
             k_c087e6ff48,
+            k_c0957c63aa,
+            k_c0958163aa,
+            k_c0a371a396,
+            k_c0a95a4c88,
             k_c0d12ba986,
+            k_c0e0e914ce,
+            k_c0e2d36f33,
+            k_c126a21d62,
+            k_c126e08d97,
+            k_c140fcf2a3,
+            k_c161170bfe,
             k_c180c247f8,
-            k_c1a62c8041,
+            k_c19cd6e352,
             k_c1ba39a735,
+            k_c1be1e3a4f,
+            k_c1c3c18969,
+            k_c1d139ebd1,
+            k_c1d3a97da1,
+            k_c1e1cf37fd,
+            k_c1e1d137fd,
+            k_c1e1d237fd,
             k_c21836681c,
+            k_c2274b5017,
+            k_c24c7e89ef,
+            k_c25849ed45,
+            k_c25d2f0847,
             k_c279245b1f,
             k_c28026a904,
+            k_c282a963e5,
             k_c2980bc565,
+            k_c2a50e8fae,
             k_c2a9491ce2,
+            k_c2bc89e0aa,
             k_c2d545eae4,
+            k_c2ea205e73,
+            k_c331f84920,
             k_c387419dc6,
-            k_c48cba35e5,
+            k_c42230ca58,
+            k_c427c54f13,
+            k_c431804016,
+            k_c43b670236,
+            k_c43f863186,
+            k_c44367a91b,
+            k_c44fe5b8d4,
+            k_c45d23974b,
+            k_c47c2b563a,
             k_c4e21f1295,
-            k_c501dc902e,
+            k_c4f911e7ba,
             k_c51d14f6dd,
+            k_c532b9346b,
+            k_c548c2e50c,
+            k_c56806b750,
+            k_c5a4c8ac92,
+            k_c62911f242,
+            k_c63a606394,
+            k_c65e243e6d,
+            k_c660deeb5c,
             k_c69049e39d,
             k_c69f099633,
+            k_c6a2992f63,
             k_c6b0ca882d,
             k_c6c25611f1,
             k_c6d3e8fb59,
+            k_c6df4f8f74,
+            k_c6ec790657,
+            k_c6f57cf6f8,
             k_c7085b9f76,
+            k_c71ccc2d3c,
+            k_c72a901a35,
+            k_c72f67dd97,
+            k_c732a9e46b,
+            k_c7762f04f6,
+            k_c7763604f6,
+            k_c790f5df64,
+            k_c7da0162eb,
+            k_c7f953a423,
+            k_c82c5f8e51,
+            k_c83a573deb,
+            k_c83a583deb,
+            k_c83e02c913,
             k_c861257805,
             k_c864c5bdd1,
+            k_c8fdae96ab,
             k_c96edd14e0,
+            k_c977c8052f,
+            k_c9818de63b,
+            k_c981b1acdf,
+            k_c9a52b37b2,
+            k_c9e4418fde,
+            k_c9e7d2f2f3,
+            k_ca23e955af,
+            k_ca4d613a4b,
             k_ca4ef266d6,
+            k_ca68ec3f3e,
+            k_ca8b00e2bd,
+            k_caa6095e52,
+            k_cae9707f31,
+            k_cb2498d717,
+            k_cb3456fa37,
+            k_cb34594d43,
+            k_cb34604d43,
+            k_cb3bf594ea,
+            k_cb40d305a8,
+            k_cb486d6210,
+            k_cb5e0206f7,
+            k_cb5e0306f7,
+            k_cb733d7d20,
             k_cb77e50c3a,
+            k_cb914c31b3,
+            k_cb949734d6,
+            k_cbed83091f,
+            k_cc07ce4e27,
+            k_cc1cfa5aee,
+            k_cc1efae432,
+            k_cc3c3f6582,
+            k_cc3c426582,
+            k_cc4adda2a1,
             k_cc4f31d2b6,
+            k_cc5a7416c1,
+            k_cc6275ea65,
+            k_cc66a13181,
+            k_cc79d7b14e,
+            k_ccd223ca26,
             k_ccd3d96822,
+            k_ccdc161cf5,
+            k_cce0b22ed8,
+            k_cd00ac04dc,
+            k_cd0d81a1ea,
+            k_cd32288ce2,
+            k_cd5d4d8c7a,
+            k_cd649e1d19,
+            k_cd67c672d8,
+            k_cd8817be5e,
             k_cd8f8fb91c,
+            k_cd9a9566d6,
             k_cdabd7030d,
-            k_cdfe328a29,
+            k_cdc1970e08,
+            k_cdc582cd45,
+            k_cdf34a7588,
+            k_ce01f6ceae,
             k_ce14e2a217,
+            k_ce2e030122,
             k_ce3e22bf59,
+            k_ce4a4f0086,
+            k_ce5c222995,
+            k_ce9fe6f1a0,
+            k_ced685bf52,
             k_cee3c361fb,
             k_cef7ffb517,
             k_cf1a7206bc,
+            k_cf2862ad59,
+            k_cf4feac765,
             k_cf8edf42e4,
+            k_cfa2dd89f9,
+            k_cfb6379493,
+            k_cfd9b09b92,
             k_cff575443a,
+            k_d04683336b,
+            k_d0b2493983,
+            k_d0c6da59bf,
+            k_d0d5c99410,
+            k_d0e9f92459,
+            k_d0ee29b348,
+            k_d0f50feb5d,
+            k_d101954a8a,
+            k_d163bf99ba,
+            k_d1b39a560e,
+            k_d1c27f0282,
+            k_d1e155618f,
+            k_d1ed0a2b6a,
+            k_d2179397a1,
+            k_d22d0bf9ef,
             k_d22e313add,
+            k_d24480db43,
+            k_d26d899153,
             k_d276797b97,
+            k_d2864a8dc0,
+            k_d288527815,
+            k_d2933c1fe1,
+            k_d2cbba1fe4,
             k_d2cfab1501,
+            k_d2db3fe0f2,
+            k_d357e34cbf,
+            k_d369aea374,
+            k_d38371205f,
+            k_d395e8e459,
+            k_d3a41963e0,
+            k_d3b2561438,
+            k_d3d89a316a,
+            k_d3df16d6af,
             k_d41ca6e27e,
+            k_d424025e9b,
             k_d4a8e848be,
             k_d4ac2ac62e,
             k_d4ba4f1c86,
+            k_d4d6b66705,
             k_d4d8ab42e0,
+            k_d4d9ba9299,
+            k_d4e8d5f242,
+            k_d4e8d8f242,
+            k_d50e03bc66,
+            k_d51859db22,
+            k_d53285e119,
+            k_d552f38d08,
+            k_d570195e72,
+            k_d57859f14e,
+            k_d586485c86,
+            k_d5a7b45c0b,
+            k_d5ec1792b9,
+            k_d5f6a91a70,
+            k_d6177b1277,
+            k_d6300533bd,
+            k_d676156c0b,
+            k_d6a7853a78,
             k_d6c3e8bdf7,
+            k_d6e79dcf08,
+            k_d71e211644,
+            k_d740fc56c6,
+            k_d74bbe3c68,
+            k_d7a19167bf,
+            k_d7a7154e48,
+            k_d7aa649f92,
+            k_d7aa659f92,
+            k_d7df7353a9,
+            k_d7df7653a9,
+            k_d80844bf63,
+            k_d80845bf63,
+            k_d83c1062c1,
+            k_d8424b6c48,
+            k_d852aad041,
+            k_d8afea4bf0,
             k_d8b05b021c,
+            k_d8d1ddaf3c,
+            k_d8e8c2bc47,
+            k_d8f0e42824,
+            k_d91bcf94ed,
             k_d9383e194c,
+            k_d95febe5ad,
+            k_d97170112b,
             k_d977a7d022,
+            k_d9e0d272e9,
+            k_d9eb3327ea,
+            k_da2196dc10,
+            k_da3c2518dc,
+            k_da44beeaa2,
+            k_dab9208fce,
+            k_dae44599b9,
+            k_daf9189521,
             k_db2075f090,
+            k_db364cc026,
+            k_db7b3e3ba7,
+            k_db7f6af870,
+            k_db899e5bcf,
             k_dc00b01819,
             k_dc298ede61,
+            k_dc385568ff,
+            k_dc386dc513,
+            k_dc3c867c4c,
+            k_dc3d909de6,
+            k_dc5cbad81f,
+            k_dc62cc4f94,
+            k_dc62cd4f94,
+            k_dcb1e688bf,
+            k_dcc976a6de,
+            k_dccc83ccbd,
+            k_dce5944898,
+            k_dd27d4a3e5,
+            k_dd33d4fa3d,
+            k_dd481bc6d2,
             k_dd61f9107f,
             k_dd61fc107f,
+            k_dd80ce1297,
+            k_dd9c545c97,
+            k_dd9d8b9d20,
+            k_ddaf6b314a,
+            k_dea334e33e,
+            k_deb1e60583,
+            k_deb1e90583,
+            k_deb73568ea,
+            k_deb73a68ea,
+            k_dec4c7a86d,
             k_ded7b97cae,
-            k_df665f04f2,
+            k_df0b4e56dc,
+            k_df49d426b2,
+            k_df65dd6e54,
             k_dfa22d0317,
             k_dfaa7a06f6,
+            k_dfb2632624,
+            k_dfd12881d9,
+            k_dff1810f53,
+            k_e0079c992d,
             k_e008fdf413,
+            k_e0bf581901,
+            k_e0dd15f323,
+            k_e1125e5175,
+            k_e138d48de0,
+            k_e140668402,
+            k_e166a2fc2b,
+            k_e1763dca8a,
+            k_e1b4115480,
+            k_e1bdb48d79,
             k_e1bf62cdb8,
-            k_e1e18837db,
             k_e20935f056,
+            k_e2426eaa24,
+            k_e24fb06071,
+            k_e2608c774d,
+            k_e283b1b900,
+            k_e2906ace47,
             k_e29de2d0a8,
+            k_e2a0ee456a,
+            k_e2b688e85f,
             k_e2c7ca14ee,
+            k_e2df9f5156,
+            k_e303dce52c,
+            k_e30e3699dd,
+            k_e31b57363f,
+            k_e32c75d357,
+            k_e330be218f,
+            k_e33915b3b4,
+            k_e339e0baa8,
+            k_e339e1baa8,
+            k_e35a0f59cc,
+            k_e379a5974d,
+            k_e386beea4d,
+            k_e38b61a01e,
+            k_e38f303506,
             k_e3abd5b0d7,
             k_e3d160843c,
             k_e3d163843c,
+            k_e3d4560fb4,
+            k_e3eed316fa,
+            k_e408dc9d59,
             k_e40900c3e7,
             k_e42e30d656,
             k_e43f6f6e50,
+            k_e44513955c,
+            k_e446bed51d,
+            k_e453840888,
+            k_e45bf1d8ab,
+            k_e4603299e2,
+            k_e476be9011,
+            k_e4a0171872,
             k_e4c7ca6ad2,
-            k_e4d790cb34,
+            k_e4d556fcf9,
             k_e4e2b0e837,
+            k_e4f0648dc7,
+            k_e508d8a242,
+            k_e545703fc9,
+            k_e58701af95,
+            k_e5bee10670,
+            k_e5c8c2988d,
+            k_e5dccff5ab,
             k_e5eb0af87c,
+            k_e5feaeeaca,
             k_e62889e57c,
+            k_e63a7756ee,
             k_e63c9d814c,
+            k_e660b975aa,
+            k_e67781c9a7,
+            k_e6905b98f7,
+            k_e6d097d319,
             k_e6dbc866f6,
             k_e6de8be0db,
+            k_e6fdc902ee,
+            k_e73df69bca,
             k_e748e630f6,
+            k_e7a66c54e1,
             k_e7b6c2620d,
             k_e7b6c5620d,
+            k_e7d62a6cf3,
+            k_e7dfc40726,
+            k_e7f40bd470,
+            k_e80e5fa598,
+            k_e884b2daf9,
+            k_e8adafc70a,
+            k_e91bccc471,
+            k_e94f56549f,
+            k_e97ab564ec,
+            k_e9bbf633d0,
+            k_e9c22e5aff,
+            k_e9c933af67,
+            k_e9e77ca19f,
+            k_ea2626b44b,
             k_ea45958062,
-            k_ea6551cb9d,
             k_ea7379b339,
+            k_ea80a59228,
+            k_eaa8786209,
+            k_eab03e89c5,
+            k_eab03f89c5,
             k_eab0b97970,
+            k_eacfc2738a,
+            k_eb9305c829,
+            k_eba0208398,
             k_ebc20cb9eb,
             k_ebd5db744d,
             k_ebe1acacfa,
+            k_ec1705d039,
+            k_ec1be793cd,
             k_ec3b1cb028,
+            k_ec3b809b60,
             k_ec4f0a3eca,
+            k_ec72075ab6,
+            k_ec74b136a5,
+            k_ec8601cdfa,
+            k_ecbcc6884d,
             k_ecd77f1e09,
+            k_ecf9208f83,
             k_ed0984a74e,
+            k_ed17c00778,
+            k_ed3426c91d,
+            k_ed65c645eb,
+            k_ed6712da94,
+            k_ed7f2b37fb,
             k_ed858bf8ac,
+            k_ed88b83d99,
+            k_ed932b081a,
+            k_edc9a314b2,
             k_edff65351f,
+            k_ee1c099e89,
             k_ee5f802e8b,
+            k_ee621a7f93,
+            k_eeaabe681d,
             k_eeb39407cd,
+            k_eebf6a37e6,
             k_eeed68a406,
+            k_ef0ef0cad8,
             k_ef3a37b3f5,
             k_ef839386a3,
             k_ef839886a3,
+            k_ef84e6b680,
+            k_ef90237ced,
             k_ef96fb666f,
+            k_efa004798a,
+            k_f012f97c48,
+            k_f02511b46a,
+            k_f025c14170,
+            k_f025c84170,
+            k_f03d900466,
             k_f05ee748f2,
-            k_f0c4a7fead,
-            k_f1ac886e17,
+            k_f06c0e2337,
+            k_f0c1eba77f,
+            k_f0cb11ec58,
+            k_f0d2b85be1,
+            k_f0d8299a92,
+            k_f0ec9c1c57,
+            k_f1334615f7,
+            k_f163d2ea91,
             k_f1bf398ecd,
+            k_f1cd1bdf1e,
             k_f1ddaf6670,
+            k_f1e7febc43,
+            k_f21b7cc79c,
             k_f21c74fcf0,
+            k_f22dcca0a3,
+            k_f24572edfa,
+            k_f256e709e3,
+            k_f29ef41453,
+            k_f2accf0b2a,
+            k_f2d5fb9113,
+            k_f2ded64376,
+            k_f32fac1cbe,
+            k_f3490587d4,
+            k_f39f1d2b94,
+            k_f3a75ed9ea,
+            k_f3aa530bae,
             k_f3b11d9553,
             k_f41070ea3a,
+            k_f43fc76890,
+            k_f452d84cc4,
             k_f45f27a751,
+            k_f462dc8db5,
+            k_f4789d183d,
+            k_f481f16c4c,
+            k_f48d5cbf71,
+            k_f4d9b47510,
+            k_f51b9fc17d,
+            k_f52e0ab92d,
+            k_f5501562dc,
+            k_f5b4fc9703,
+            k_f5b5019703,
+            k_f5beb7a170,
+            k_f5f82dd17b,
+            k_f615dd67d4,
+            k_f691c09c70,
+            k_f69c05683b,
+            k_f6acb112eb,
+            k_f6fadc8113,
+            k_f704acaae4,
+            k_f70e3de31a,
+            k_f71871217d,
+            k_f72814c9b8,
+            k_f759ba06a1,
+            k_f75c08eecb,
+            k_f76d65527f,
+            k_f775dfb9f5,
             k_f784cfb1a4,
             k_f7c61e6674,
+            k_f7e0626ca5,
+            k_f7e7ad268b,
+            k_f7e7c13d59,
             k_f7ff0ed6d4,
+            k_f80ecbd993,
+            k_f83fd658f4,
+            k_f85d5bd4c0,
             k_f8905fc6d4,
             k_f89060c6d4,
             k_f8ca88d342,
             k_f8cf2ba40c,
-            k_f928a51be3,
+            k_f8ee6a3ca6,
+            k_f8ee6b3ca6,
+            k_f9445c85c9,
+            k_f95b2a3a96,
+            k_f9755d8bf9,
+            k_f9907e9651,
+            k_f991329d4c,
+            k_f991a64ad5,
+            k_f994c7e8ab,
+            k_f99af24148,
+            k_f9d7c0f3e0,
             k_f9d9faa03c,
+            k_f9f086f221,
             k_fa2a64c523,
             k_fa2a67c523,
+            k_fa2f8fc506,
+            k_fa5a40e4c3,
+            k_fa64295840,
+            k_fa6d4c7a5e,
             k_fa71d956a7,
             k_fa8c33ea3d,
+            k_fa9cfebb16,
+            k_faa54098a7,
+            k_fab6348500,
             k_fb03f3b7f6,
             k_fb15aba7bf,
+            k_fb1e14e2db,
             k_fb42f8e13a,
+            k_fb51c6c610,
+            k_fb91d3a513,
+            k_fb92e67597,
+            k_fbb6390319,
+            k_fbc055063c,
+            k_fbc8c1a092,
+            k_fbcc1c0f32,
             k_fbef89d92a,
+            k_fc01e1d6d4,
+            k_fc6773776b,
+            k_fc6ad19de7,
+            k_fc75089655,
+            k_fcdc284585,
             k_fce9a3caf5,
             k_fd2d014617,
+            k_fd412c4015,
+            k_fd41334015,
+            k_fd84ac5df1,
             k_fd97c65bf5,
+            k_fdb1f61933,
             k_fdc53046ce,
+            k_fdcbffc915,
+            k_fddf88ba2f,
+            k_fe04a8f195,
+            k_fe195047fb,
+            k_fe195547fb,
+            k_fe2835b6d6,
+            k_fe28700303,
+            k_fe4d9b69f3,
+            k_fe52e33fb0,
+            k_fe7d219df6,
+            k_febcb53f18,
+            k_fecb119054,
             k_fef00d7018,
             k_ff2909e3f6,
+            k_ff30221d12,
+            k_ff950adfe3,
+            k_ff9e007648,
+            k_ffc2a30240,
+            k_ffddcea2f1,
+            k_fff80ac497,
+            k_fffb1deb41,
         }
     }
 }
@@ -3761,7 +9365,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi3)
 ///- `19`: f[4] (equation of xi4)
 ///
-///Total ops: 633 per call (896 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
+///Total ops: 633 per call (344 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3846,20 +9450,20 @@ pub fn dynamics<T: Real>(
     let t_07ea8446b9 = pre.k_aa759ab3cd * t_eb103ff6da;
     let t_ee0afaab79 = pre.k_7b22dced88 + t_07ea8446b9;
     let t_0264baf01b = t_ee0afaab79 * xi3;
-    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
-    let t_d34402f8ae = pre.k_7b717f06b0 * t_01acb724ac;
-    let t_e92ebfd644 = pre.k_b202f7e11f + t_d34402f8ae;
-    let t_648a2bd986 = t_e92ebfd644 * xi4;
     let t_ecfee4be9c = pre.k_5b6fdb91ca * t_511e3bff32;
     let t_5c96ea20b9 = pre.k_62028b53d4 + t_ecfee4be9c;
     let t_82d9ba0cfc = t_5c96ea20b9 * t_609dea5a76;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_b3a14d6beb = pre.k_c9e7d2f2f3 * t_01acb724ac;
+    let t_8e8256bf0f = pre.k_b202f7e11f + t_b3a14d6beb;
+    let t_8f6b9a61b9 = t_8e8256bf0f * xi4;
     let t_f83e83702f = pre.k_67c373c40b * t_511e3bff32;
     let t_b22ff6d210 = pre.k_bc0b12be1a + t_f83e83702f;
     let t_b17bb5e167 = t_8693a5ec29 * t_b22ff6d210;
-    let t_88c5820b1c = t_0264baf01b + t_648a2bd986 + t_82d9ba0cfc + t_b17bb5e167;
-    let t_ec96f3f9b1 = t_88c5820b1c * xi3;
-    let t_a4e5967650 = pre.k_e4c7ca6ad2 + t_2959866427 + t_7e6db7c206 + t_97f1f01b4c
-        + t_d29f1f05b4 + t_ec96f3f9b1;
+    let t_8f1085f933 = t_0264baf01b + t_82d9ba0cfc + t_8f6b9a61b9 + t_b17bb5e167;
+    let t_ed02a050ae = t_8f1085f933 * xi3;
+    let t_830817bd6b = pre.k_e4c7ca6ad2 + t_2959866427 + t_7e6db7c206 + t_97f1f01b4c
+        + t_d29f1f05b4 + t_ed02a050ae;
     let t_df81bf2a87 = pre.k_c00d7fa1d2 * t_609dea5a76;
     let t_0eb4d9165c = pre.k_0df5a0d53b * t_609dea5a76 * t_72f1a8122e;
     let t_d71904c623 = t_72f1a8122e * t_8693a5ec29;
@@ -3896,16 +9500,16 @@ pub fn dynamics<T: Real>(
     let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
     let t_c3aef83d3d = xi4 * xi4;
     let t_0527e5daca = pre.k_3fd475cb2d * t_435c294df8 * t_c3aef83d3d;
+    let t_332fd0e94c = pre.k_6797aecfe5 * t_72f1a8122e * t_c5e49bd303;
     let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
     let t_479d8af7a5 = pre.k_b6e7dadfec * t_bc3db0bdc4 * xi3;
-    let t_8e690a6586 = pre.k_69002f36e1 * t_72f1a8122e * t_c5e49bd303;
-    let t_5c94c40ee0 = t_479d8af7a5 + t_8e690a6586;
-    let t_106b93fb50 = t_5c94c40ee0 * xi3;
-    let t_166381fef0 = pre.k_c387419dc6 + t_0527e5daca + t_106b93fb50;
-    let t_6dfe0e364d = pre.k_30a3b13fe4 * t_511e3bff32 * t_c5e49bd303;
+    let t_cda1ca2475 = t_332fd0e94c + t_479d8af7a5;
+    let t_efddf8153a = t_cda1ca2475 * xi3;
+    let t_29bcede43c = pre.k_c387419dc6 + t_0527e5daca + t_efddf8153a;
+    let t_9368fefaef = pre.k_915e2ae0ef * t_511e3bff32 * t_c5e49bd303;
     let t_82ade8f879 = t_511e3bff32 * t_baaa521035;
     let t_cc37994218 = pre.k_060ead1f6b * t_82ade8f879;
-    let t_ade2f59703 = t_6dfe0e364d + t_cc37994218;
+    let t_be55f9360c = t_9368fefaef + t_cc37994218;
     let t_bcad9ec245 = pre.k_7fe2ee826a * t_2f5ada800b * t_c5e49bd303;
     let t_d86ab05da7 = pre.k_ded7b97cae * t_2f5ada800b * t_baaa521035;
     let t_0f19ebec9b = t_bcad9ec245 + t_d86ab05da7;
@@ -3986,14 +9590,79 @@ pub fn dynamics<T: Real>(
     let t_b0f93c3d48 = pre.k_9be8b00bd1 * xi0;
     let t_cba78762da = t_5041e20bb4 + t_b0f93c3d48;
     let t_37866f5b27 = contact_d * t_cba78762da;
+    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
+    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
+    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
+    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
+    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
+    let t_3d74ecc5fc = t_61dd73a590 * xi2;
+    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
+    let t_fae6b50678 = t_6100624c85 * xi2;
+    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
+    let t_db3dd289ea = sliding * t_609dea5a76;
+    let t_28c2b68cce = pre.k_50b15711e6 * t_ca6962d9a3 * t_db3dd289ea;
+    let t_976f7becd3 = pre.k_bc29563ea3 * t_8693a5ec29;
+    let t_597d06c218 = t_28c2b68cce + t_976f7becd3;
+    let t_1f6550c2a0 = t_597d06c218 * xi4;
+    let t_4646f25465 = pre.k_aca010a2fc * t_5adf8a1a4c * xi2;
+    let t_637ee83368 = pre.k_8088ca704a * t_5adf8a1a4c * t_8693a5ec29;
+    let t_075dc3eae6 = pre.k_e6de8be0db * t_8693a5ec29;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_7c2287edeb = pre.k_014d36ef04 * t_cfe9eea767 * t_db3dd289ea;
+    let t_43fe843fd3 = t_075dc3eae6 + t_7c2287edeb;
+    let t_b911732953 = t_43fe843fd3 * xi3;
+    let t_9bacab2269 = pre.k_1848e5990d * t_511e3bff32;
+    let t_da90a6306c = pre.k_0d073149cd * t_5adf8a1a4c;
+    let t_f8340fe84e = pre.k_49eb898936 + t_9bacab2269 + t_da90a6306c;
+    let t_e359ff289b = t_609dea5a76 * t_f8340fe84e;
+    let t_f15017cccb = t_511e3bff32 * thrust;
+    let t_b142d141d9 = t_1f6550c2a0 + t_4646f25465 + t_637ee83368 + t_b911732953
+        + t_e359ff289b + t_f15017cccb;
+    let t_798c691177 = t_b142d141d9 * xi3;
     let t_21ef24914c = pre.k_6e63b7da21 * t_28d52c0f84 * xi2;
     let t_b3c5924fa0 = pre.k_fd97c65bf5 * t_106d3bf6b6 * xi2;
     let t_8d8a096273 = t_21ef24914c + t_b3c5924fa0;
     let t_a1bf93ab6b = dxi2 * t_8d8a096273;
+    let t_027ddd7a2c = pre.k_56ac3c52a6 * t_73e5b50fd6 * xi2;
+    let t_648ce25ddc = pre.k_b77bd5c1ad * t_73e5b50fd6;
+    let t_f801efee20 = pre.k_802587898f * t_2f5ada800b;
+    let t_32dad87e95 = pre.k_b3bb02e25b + t_648ce25ddc + t_f801efee20;
+    let t_17f0157f7e = t_32dad87e95 * t_609dea5a76;
+    let t_45378ab524 = pre.k_0408e2364e * t_73e5b50fd6 * t_8693a5ec29;
+    let t_9705bfdc67 = t_2f5ada800b * thrust;
+    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
+    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
+    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
+    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
+    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
+    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
+    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
+    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
+    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
+    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
+    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
+    let t_9c00968aba = pre.k_a28f383c37 * t_7243cdce67 * t_db3dd289ea;
+    let t_fa26141dff = pre.k_156e5de194 * t_8693a5ec29;
+    let t_f486677dd5 = t_9c00968aba + t_fa26141dff;
+    let t_a48a25f5c0 = t_f486677dd5 * xi4;
+    let t_135b81b8e9 = t_027ddd7a2c + t_17f0157f7e + t_45378ab524 + t_9705bfdc67
+        + t_a48a25f5c0;
+    let t_b3729ea391 = t_135b81b8e9 * xi4;
     let t_e26ff6fe4d = contact_a * pre.k_7b95682626;
     let t_fdc5ee14ac = contact_d * pre.k_7b95632626;
     let t_74004d212a = pre.k_ce14e2a217 + t_e26ff6fe4d + t_fdc5ee14ac;
     let t_cb30022ac6 = t_74004d212a * xi1;
+    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
+    let t_156a50390f = pre.k_7f8c2cd7b2 * t_106d3bf6b6;
+    let t_6ed682f9da = pre.k_8df1add1d8 * t_28d52c0f84;
+    let t_e1081d538e = t_156a50390f + t_6ed682f9da;
+    let t_300d7ebc7a = dxi2 * t_e1081d538e;
+    let t_c4bc7b3efb = t_01c344a45b + t_300d7ebc7a;
+    let t_e3bdf7aafe = t_609dea5a76 * t_c4bc7b3efb;
     let t_40d8679fa8 = dxi3 * pre.k_e40900c3e7;
     let t_823024018c = pre.k_33259c21d6 * t_d0d3e2ca51;
     let t_c9e3359e53 = dxi2 * pre.k_1c9f112294;
@@ -4035,140 +9704,82 @@ pub fn dynamics<T: Real>(
     let t_124fd785c3 = t_138d91187e + t_13a5a2953e + t_654d985ec6 + t_71d61a7a8c
         + t_a0543a1dac;
     let t_52095a9866 = t_124fd785c3 * t_609dea5a76;
-    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
-    let t_b5a686e893 = pre.k_52a8141fe7 * t_4a58e5b87f;
-    let t_eb04219324 = pre.k_8c8f6f1cbb * t_d0d3e2ca51;
-    let t_1f5878ff67 = t_b5a686e893 + t_eb04219324;
-    let t_52030462b5 = t_1f5878ff67 * t_511e3bff32;
-    let t_59f172addd = dxi4 * pre.k_fa2a64c523;
-    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
-    let t_148e1a5b86 = pre.k_94e4b57a5e * t_d3e215357f;
-    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
-    let t_65b01d33d4 = pre.k_e1e18837db * t_17be75db08;
-    let t_bd0496fab8 = t_148e1a5b86 + t_65b01d33d4;
-    let t_70e9f271d0 = dxi2 * t_bd0496fab8 * xi4;
-    let t_7230bc90c1 = dxi2 * pre.k_0a592c8108 * t_d71904c623;
-    let t_8753429202 = pre.k_50953112eb * t_72f1a8122e * t_e98a671ef6;
-    let t_7dba43ba10 = dxi2 * t_511e3bff32;
-    let t_b9d5af950b = pre.k_1133063885 * t_7dba43ba10 * t_baaa521035;
-    let t_9a7f5300ce = t_2a44be4522 + t_52030462b5 + t_59f172addd + t_70e9f271d0
-        + t_7230bc90c1 + t_8753429202 + t_b9d5af950b;
-    let t_6c73dcf13b = t_9a7f5300ce * xi3;
     let t_40bc826e67 = dxi4 * pre.k_ebe1acacfa * t_57f7a72d21;
     let t_4dd207620e = dxi3 * pre.k_b070ea2527;
-    let t_7f45a5a15f = pre.k_4bc0a48893 * t_2f5ada800b * t_d0d3e2ca51;
+    let t_a6752090db = pre.k_62175b0e93 * t_2f5ada800b * t_d0d3e2ca51;
     let t_b9e40f2f91 = pre.k_60090b80b5 * t_28e37b45cc * t_e98a671ef6;
     let t_d2b6659c9e = dxi4 * pre.k_875d642203;
     let t_c02a9ebdfd = dxi2 * t_2f5ada800b;
     let t_fa11f5aac1 = pre.k_cf1a7206bc * t_c02a9ebdfd * t_c5e49bd303;
     let t_fd17373854 = dxi2 * pre.k_be5f4cf5cf * t_ce7257ee19;
-    let t_dd6ec39b04 = t_40bc826e67 + t_4dd207620e + t_7f45a5a15f + t_b9e40f2f91
+    let t_8aa5cb67ac = t_40bc826e67 + t_4dd207620e + t_a6752090db + t_b9e40f2f91
         + t_d2b6659c9e + t_fa11f5aac1 + t_fd17373854;
-    let t_a00e428633 = t_dd6ec39b04 * xi4;
+    let t_7474944b67 = t_8aa5cb67ac * xi4;
     let t_ded38db083 = contact_a * pre.k_0cdea79358;
     let t_e7557cf051 = contact_d * pre.k_0cdeaa9358;
-    let t_dd96c680f2 = pre.k_b93afd5c2c + t_065a624f79 + t_1b0f7d0191 + t_2a2a98f5cc
-        + t_52095a9866 + t_6c73dcf13b + t_a00e428633 + t_ded38db083 + t_e7557cf051;
-    let t_d4ac5052d9 = dxi1 * t_dd96c680f2;
-    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
-    let t_156a50390f = pre.k_7f8c2cd7b2 * t_106d3bf6b6;
-    let t_6ed682f9da = pre.k_8df1add1d8 * t_28d52c0f84;
-    let t_e1081d538e = t_156a50390f + t_6ed682f9da;
-    let t_300d7ebc7a = dxi2 * t_e1081d538e;
-    let t_c4bc7b3efb = t_01c344a45b + t_300d7ebc7a;
-    let t_e3bdf7aafe = t_609dea5a76 * t_c4bc7b3efb;
+    let t_2a44be4522 = dxi3 * pre.k_fa2a67c523;
+    let t_59f172addd = dxi4 * pre.k_fa2a64c523;
+    let t_7230bc90c1 = dxi2 * pre.k_0a592c8108 * t_d71904c623;
+    let t_8d18aa308d = pre.k_0da862b44f * t_4a58e5b87f;
+    let t_eb04219324 = pre.k_8c8f6f1cbb * t_d0d3e2ca51;
+    let t_5f92157a6e = t_8d18aa308d + t_eb04219324;
+    let t_7d57ba1c53 = t_511e3bff32 * t_5f92157a6e;
+    let t_8753429202 = pre.k_50953112eb * t_72f1a8122e * t_e98a671ef6;
+    let t_7dba43ba10 = dxi2 * t_511e3bff32;
+    let t_b9d5af950b = pre.k_1133063885 * t_7dba43ba10 * t_baaa521035;
+    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
+    let t_b15afddc0c = pre.k_4449d63c79 * t_d3e215357f;
+    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
+    let t_f2f9ce5454 = pre.k_599d2d3858 * t_17be75db08;
+    let t_05f9ecfd23 = t_b15afddc0c + t_f2f9ce5454;
+    let t_d510fd6426 = dxi2 * t_05f9ecfd23 * xi4;
+    let t_a47e737515 = t_2a44be4522 + t_59f172addd + t_7230bc90c1 + t_7d57ba1c53
+        + t_8753429202 + t_b9d5af950b + t_d510fd6426;
+    let t_f495bdcca2 = t_a47e737515 * xi3;
+    let t_a18e326a8b = pre.k_b93afd5c2c + t_065a624f79 + t_1b0f7d0191 + t_2a2a98f5cc
+        + t_52095a9866 + t_7474944b67 + t_ded38db083 + t_e7557cf051 + t_f495bdcca2;
+    let t_f23caf7342 = dxi1 * t_a18e326a8b;
     let t_a7a51c28c2 = pre.k_9be8ab0bd1 * xi0;
     let t_fe6c5a0e5c = dxi0 * pre.k_2cce7c9636;
     let t_9ce63e637d = t_a7a51c28c2 + t_fe6c5a0e5c;
     let t_f6ea01d2ad = contact_a * t_9ce63e637d;
-    let t_027ddd7a2c = pre.k_56ac3c52a6 * t_73e5b50fd6 * xi2;
-    let t_648ce25ddc = pre.k_b77bd5c1ad * t_73e5b50fd6;
-    let t_f801efee20 = pre.k_802587898f * t_2f5ada800b;
-    let t_32dad87e95 = pre.k_b3bb02e25b + t_648ce25ddc + t_f801efee20;
-    let t_17f0157f7e = t_32dad87e95 * t_609dea5a76;
-    let t_45378ab524 = pre.k_0408e2364e * t_73e5b50fd6 * t_8693a5ec29;
-    let t_9705bfdc67 = t_2f5ada800b * thrust;
-    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
-    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
-    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
-    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
-    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
-    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
-    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
-    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
-    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
-    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
-    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
-    let t_db3dd289ea = sliding * t_609dea5a76;
-    let t_532aff774a = pre.k_3a778f6d00 * t_7243cdce67 * t_db3dd289ea;
-    let t_fa26141dff = pre.k_156e5de194 * t_8693a5ec29;
-    let t_4f5560c548 = t_532aff774a + t_fa26141dff;
-    let t_acea35e993 = t_4f5560c548 * xi4;
-    let t_f95581e420 = t_027ddd7a2c + t_17f0157f7e + t_45378ab524 + t_9705bfdc67
-        + t_acea35e993;
-    let t_f7bec826a0 = t_f95581e420 * xi4;
-    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
-    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
-    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
-    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
-    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
-    let t_3d74ecc5fc = t_61dd73a590 * xi2;
-    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
-    let t_fae6b50678 = t_6100624c85 * xi2;
-    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
-    let t_4e6d421619 = pre.k_7ed0e61683 * t_ca6962d9a3 * t_db3dd289ea;
-    let t_976f7becd3 = pre.k_bc29563ea3 * t_8693a5ec29;
-    let t_4dd1c647db = t_4e6d421619 + t_976f7becd3;
-    let t_3dc32be20f = t_4dd1c647db * xi4;
-    let t_4646f25465 = pre.k_aca010a2fc * t_5adf8a1a4c * xi2;
-    let t_637ee83368 = pre.k_8088ca704a * t_5adf8a1a4c * t_8693a5ec29;
-    let t_075dc3eae6 = pre.k_e6de8be0db * t_8693a5ec29;
-    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
-    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
-    let t_c1949e0ed6 = t_158ebc961e * xi2;
-    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
-    let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_7c2287edeb = pre.k_014d36ef04 * t_cfe9eea767 * t_db3dd289ea;
-    let t_43fe843fd3 = t_075dc3eae6 + t_7c2287edeb;
-    let t_b911732953 = t_43fe843fd3 * xi3;
-    let t_9bacab2269 = pre.k_1848e5990d * t_511e3bff32;
-    let t_da90a6306c = pre.k_0d073149cd * t_5adf8a1a4c;
-    let t_f8340fe84e = pre.k_49eb898936 + t_9bacab2269 + t_da90a6306c;
-    let t_e359ff289b = t_609dea5a76 * t_f8340fe84e;
-    let t_f15017cccb = t_511e3bff32 * thrust;
-    let t_90e4c1f77f = t_3dc32be20f + t_4646f25465 + t_637ee83368 + t_b911732953
-        + t_e359ff289b + t_f15017cccb;
-    let t_ffc270c012 = t_90e4c1f77f * xi3;
-    let t_b022e5b60b = pre.k_e5eb0af87c + t_2474bbcf48 + t_37866f5b27 + t_a1bf93ab6b
-        + t_cb30022ac6 + t_d4ac5052d9 + t_e3bdf7aafe + t_f6ea01d2ad + t_f7bec826a0
-        + t_ffc270c012;
-    let t_73d1207952 = pre.k_36454988c1 * t_28e37b45cc * t_73e5b50fd6;
-    let t_155a9713e6 = sliding * t_8693a5ec29;
-    let t_fc373619b7 = pre.k_a017e81c61 * t_155a9713e6 * t_435c294df8;
-    let t_d4f3509050 = t_73d1207952 + t_fc373619b7;
-    let t_7bafe7d91e = t_d4f3509050 * xi4;
-    let t_77287fb31d = dxi4 * pre.k_96cbf56993 * t_435c294df8;
-    let t_8104d173dd = pre.k_df665f04f2 * t_106d3bf6b6 * t_28e37b45cc;
-    let t_9dfc743800 = t_77287fb31d + t_8104d173dd;
-    let t_ba261c2b8e = dxi2 * t_9dfc743800;
-    let t_dc45aab6cf = pre.k_aff469f90d * t_ce7257ee19;
-    let t_656847da4d = t_7bafe7d91e + t_ba261c2b8e + t_dc45aab6cf;
-    let t_026144a6e1 = t_656847da4d * xi4;
+    let t_5441feda21 = pre.k_e5eb0af87c + t_2474bbcf48 + t_37866f5b27 + t_798c691177
+        + t_a1bf93ab6b + t_b3729ea391 + t_cb30022ac6 + t_e3bdf7aafe + t_f23caf7342
+        + t_f6ea01d2ad;
     let t_1472d464a7 = pre.k_a81b20b0ea * t_d0d3e2ca51;
     let t_2498daf63e = pre.k_190c705fdc * t_4a58e5b87f;
     let t_46a6f8ad8b = pre.k_5f650b569e * t_28e37b45cc * t_2f5ada800b * t_c3aef83d3d;
     let t_5a07c9ab32 = pre.k_4611f1527b * t_82ade8f879;
-    let t_31ef182017 = pre.k_8554395955 * t_d3e215357f;
-    let t_f4f7571599 = pre.k_a21810a9fc * t_17be75db08;
-    let t_2cd75b020f = t_31ef182017 + t_f4f7571599;
-    let t_a4c25fb5c6 = t_2cd75b020f * xi4;
-    let t_027fd4ec0a = t_5a07c9ab32 + t_a4c25fb5c6;
-    let t_88f0b99138 = t_027fd4ec0a * xi3;
+    let t_2e6a05a38e = pre.k_e1bdb48d79 * t_17be75db08;
+    let t_48313c6dd6 = pre.k_3735c4e2cd * t_d3e215357f;
+    let t_b0ae5a9d19 = t_2e6a05a38e + t_48313c6dd6;
+    let t_ce5983270d = t_b0ae5a9d19 * xi4;
+    let t_495227e899 = t_5a07c9ab32 + t_ce5983270d;
+    let t_88ef6dbadc = t_495227e899 * xi3;
     let t_f3fd80f564 = pre.k_168532cabb * xi2;
-    let t_9014fd1439 = t_46a6f8ad8b + t_88f0b99138 + t_f3fd80f564;
-    let t_f337b3398c = dxi1 * t_9014fd1439;
-    let t_20a83c29cf = t_1472d464a7 + t_2498daf63e + t_f337b3398c;
-    let t_1bfb0382a5 = dxi1 * t_20a83c29cf;
+    let t_d739137be2 = t_46a6f8ad8b + t_88ef6dbadc + t_f3fd80f564;
+    let t_e6890e1a7c = dxi1 * t_d739137be2;
+    let t_ab56fdfcf4 = t_1472d464a7 + t_2498daf63e + t_e6890e1a7c;
+    let t_26fa1a5d4f = dxi1 * t_ab56fdfcf4;
+    let t_155a9713e6 = sliding * t_8693a5ec29;
+    let t_51c2f666bf = pre.k_5890920658 * t_155a9713e6 * t_28e37b45cc * t_72f1a8122e;
+    let t_235996929b = pre.k_fb91d3a513 * t_72f1a8122e * t_7f7d139370;
+    let t_e1e4938ec2 = pre.h_60a03c53f9 * t_28e37b45cc;
+    let t_6985dc77b0 = t_235996929b + t_e1e4938ec2;
+    let t_7b39a4c6b5 = t_6985dc77b0 * t_cf5445d804;
+    let t_a4fd01c119 = t_51c2f666bf + t_7b39a4c6b5;
+    let t_198a72be28 = t_a4fd01c119 * xi4;
+    let t_40b341ecc3 = pre.k_648a09f49c * t_5adf8a1a4c * t_72f1a8122e;
+    let t_ee529e55de = pre.k_84ff3aefcc * t_155a9713e6 * t_bc3db0bdc4;
+    let t_46d15d089b = t_40b341ecc3 + t_ee529e55de;
+    let t_8561961b90 = t_46d15d089b * xi3;
+    let t_b83fd0a2b7 = pre.k_5947e29709 * t_d71904c623;
+    let t_94a3845d75 = pre.k_1125f1fde6 * t_28d52c0f84 * t_72f1a8122e;
+    let t_beb57ee26f = dxi3 * pre.k_4ac09ea3a9 * t_bc3db0bdc4;
+    let t_84a47cbe55 = t_94a3845d75 + t_beb57ee26f;
+    let t_c8a1c7617e = dxi2 * t_84a47cbe55;
+    let t_86b412688a = t_198a72be28 + t_8561961b90 + t_b83fd0a2b7 + t_c8a1c7617e;
+    let t_2db11dba19 = t_86b412688a * xi3;
     let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
     let t_92f8b00090 = pre.k_c69049e39d * sliding * t_9d412dc3b2;
     let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
@@ -4176,42 +9787,24 @@ pub fn dynamics<T: Real>(
     let t_115595257d = t_92f8b00090 + t_97d56ecf30;
     let t_beddf06422 = t_115595257d * t_8693a5ec29;
     let t_bff59c9314 = pre.k_8b6802993f * t_609dea5a76;
-    let t_8372c52c69 = pre.k_528f4577cb * t_155a9713e6 * t_28e37b45cc * t_72f1a8122e;
-    let t_a6e744f3ad = pre.k_bade0fc1f7 * t_72f1a8122e * t_7f7d139370;
-    let t_e03af1f2e4 = pre.h_8591743bc3 * t_28e37b45cc;
-    let t_de949648e6 = t_a6e744f3ad + t_e03af1f2e4;
-    let t_fb364c7b65 = t_cf5445d804 * t_de949648e6;
-    let t_f401cb4ee5 = t_8372c52c69 + t_fb364c7b65;
-    let t_0df8218059 = t_f401cb4ee5 * xi4;
-    let t_40b341ecc3 = pre.k_648a09f49c * t_5adf8a1a4c * t_72f1a8122e;
-    let t_ee529e55de = pre.k_84ff3aefcc * t_155a9713e6 * t_bc3db0bdc4;
-    let t_46d15d089b = t_40b341ecc3 + t_ee529e55de;
-    let t_8561961b90 = t_46d15d089b * xi3;
-    let t_b83fd0a2b7 = pre.k_5947e29709 * t_d71904c623;
-    let t_beb57ee26f = dxi3 * pre.k_4ac09ea3a9 * t_bc3db0bdc4;
-    let t_f96ea0f60a = pre.k_1cd6122c58 * t_28d52c0f84 * t_72f1a8122e;
-    let t_b8f9247dc9 = t_beb57ee26f + t_f96ea0f60a;
-    let t_f35c81cfb9 = dxi2 * t_b8f9247dc9;
-    let t_ff9a330e9b = t_0df8218059 + t_8561961b90 + t_b83fd0a2b7 + t_f35c81cfb9;
-    let t_c9ccdd1120 = t_ff9a330e9b * xi3;
-    let t_3533652ec6 = t_026144a6e1 + t_1bfb0382a5 + t_beddf06422 + t_bff59c9314
-        + t_c9ccdd1120 + thrust;
-    let t_14e269b9fa = pre.k_6e3b2da709 * t_7dba43ba10;
-    let t_231b8d4031 = pre.k_7b33918559 * t_eb103ff6da;
-    let t_f07a3d9e61 = pre.k_8ecf5cc22a + t_231b8d4031;
-    let t_a555be77a1 = t_f07a3d9e61 * xi3;
-    let t_d9228e5a2b = pre.k_e4d790cb34 * t_01acb724ac;
-    let t_a7af916331 = pre.k_8ecf61c22a + t_d9228e5a2b;
-    let t_c8605185e2 = t_a7af916331 * xi4;
-    let t_400efa7648 = t_a555be77a1 + t_c8605185e2;
-    let t_7b0a8638ad = dxi1 * t_400efa7648;
-    let t_6f4fcf5ba5 = t_14e269b9fa + t_7b0a8638ad;
-    let t_22d833d733 = dxi1 * t_6f4fcf5ba5;
-    let t_784581643a = dxi4 * pre.k_9eafbe9d04;
-    let t_4c403f10c8 = pre.k_5399ecee70 * t_28d52c0f84;
+    let t_2e18c05569 = pre.k_a65dd8ca86 * t_155a9713e6 * t_435c294df8;
+    let t_73d1207952 = pre.k_36454988c1 * t_28e37b45cc * t_73e5b50fd6;
+    let t_4624610a2d = t_2e18c05569 + t_73d1207952;
+    let t_05185b0503 = t_4624610a2d * xi4;
+    let t_194c1ab8af = pre.k_26a59c0061 * t_106d3bf6b6 * t_28e37b45cc;
+    let t_77287fb31d = dxi4 * pre.k_96cbf56993 * t_435c294df8;
+    let t_ecb7325c50 = t_194c1ab8af + t_77287fb31d;
+    let t_cbc2e47741 = dxi2 * t_ecb7325c50;
+    let t_dc45aab6cf = pre.k_aff469f90d * t_ce7257ee19;
+    let t_88596a8760 = t_05185b0503 + t_cbc2e47741 + t_dc45aab6cf;
+    let t_c5827e58c5 = t_88596a8760 * xi4;
+    let t_724565fa28 = t_26fa1a5d4f + t_2db11dba19 + t_beddf06422 + t_bff59c9314
+        + t_c5827e58c5 + thrust;
+    let t_a4146b38a0 = pre.k_beb1f3b439 * t_28d52c0f84;
     let t_c753341ce3 = pre.k_a90a3b2457 * t_106d3bf6b6;
-    let t_24f25500cb = t_4c403f10c8 + t_c753341ce3;
-    let t_7ddb5ba166 = t_24f25500cb * t_7dba43ba10;
+    let t_4030b6454a = t_a4146b38a0 + t_c753341ce3;
+    let t_08628b4a98 = t_4030b6454a * t_7dba43ba10;
+    let t_784581643a = dxi4 * pre.k_9eafbe9d04;
     let t_1e70309d94 = pre.k_09a3036fa0 * t_511e3bff32;
     let t_4f42f54b0e = pre.k_3fa550258a + t_1e70309d94;
     let t_960e999a4d = t_4f42f54b0e * t_8693a5ec29;
@@ -4221,14 +9814,25 @@ pub fn dynamics<T: Real>(
     let t_1eb57495c7 = pre.k_477ec8959b + t_5586502fd8 + t_aa1dac03c9 + t_e2a061724c;
     let t_a10194c5e7 = t_1eb57495c7 * xi3;
     let t_b32d09d71c = dxi3 * pre.k_9eafb99d04;
+    let t_1bf92dadc4 = pre.k_b1a4f32f63 * t_511e3bff32 * t_73e5b50fd6;
     let t_fddca1869b = t_155a9713e6 * t_ca6962d9a3;
-    let t_84e8d753c9 = pre.k_001a32d357 * t_fddca1869b;
-    let t_8b8a4725d2 = pre.k_04520cd688 * t_511e3bff32 * t_73e5b50fd6;
+    let t_69e388c31a = pre.k_6552b1ade0 * t_fddca1869b;
     let t_cc13ca2a6e = pre.k_0599e1829e * t_609dea5a76;
-    let t_82a42abad2 = pre.k_477ec9959b + t_84e8d753c9 + t_8b8a4725d2 + t_cc13ca2a6e;
-    let t_c57d785206 = t_82a42abad2 * xi4;
-    let t_cae550fe03 = t_22d833d733 + t_784581643a + t_7ddb5ba166 + t_960e999a4d
-        + t_a10194c5e7 + t_b32d09d71c + t_c57d785206;
+    let t_1ac1515165 = pre.k_477ec9959b + t_1bf92dadc4 + t_69e388c31a + t_cc13ca2a6e;
+    let t_bb7a8a86af = t_1ac1515165 * xi4;
+    let t_14e269b9fa = pre.k_6e3b2da709 * t_7dba43ba10;
+    let t_e76d6eae4f = pre.k_ec8601cdfa * t_01acb724ac;
+    let t_cf2ad2d4ed = pre.k_8ecf61c22a + t_e76d6eae4f;
+    let t_2075452d17 = t_cf2ad2d4ed * xi4;
+    let t_231b8d4031 = pre.k_7b33918559 * t_eb103ff6da;
+    let t_f07a3d9e61 = pre.k_8ecf5cc22a + t_231b8d4031;
+    let t_a555be77a1 = t_f07a3d9e61 * xi3;
+    let t_a9222aa188 = t_2075452d17 + t_a555be77a1;
+    let t_49e3b82120 = dxi1 * t_a9222aa188;
+    let t_031cc1cc12 = t_14e269b9fa + t_49e3b82120;
+    let t_e84499201f = dxi1 * t_031cc1cc12;
+    let t_95f8dbd575 = t_08628b4a98 + t_784581643a + t_960e999a4d + t_a10194c5e7
+        + t_b32d09d71c + t_bb7a8a86af + t_e84499201f;
     let t_09a82374ad = dxi4 * pre.k_b6d0e1bf00;
     let t_7ba6e9545f = pre.k_772ae85a57 * t_28d52c0f84;
     let t_b30ca707a7 = pre.k_6ed44fe8eb * t_106d3bf6b6;
@@ -4250,38 +9854,38 @@ pub fn dynamics<T: Real>(
     let t_7b7f3a12af = dxi1 * t_76e8f74462;
     let t_5813252b17 = t_4b6b78ab07 + t_7b7f3a12af;
     let t_79b93416af = dxi1 * t_5813252b17;
+    let t_34c9bf0624 = pre.k_91a68c8062 * t_609dea5a76;
+    let t_658787da7d = pre.k_8533460d38 * t_155a9713e6 * t_7243cdce67;
+    let t_e68d4a92a2 = pre.k_f8ca88d342 * t_2f5ada800b * t_73e5b50fd6;
+    let t_f84ecf1faa = pre.k_57f2eedef9 + t_34c9bf0624 + t_658787da7d + t_e68d4a92a2;
+    let t_8142c38025 = t_f84ecf1faa * xi4;
     let t_039e44be6f = pre.k_82d76b6b28 * t_2f5ada800b;
     let t_573fa4c030 = pre.k_d4ac2ac62e + t_039e44be6f;
     let t_8fdc4a83d5 = t_573fa4c030 * t_8693a5ec29;
-    let t_34c9bf0624 = pre.k_91a68c8062 * t_609dea5a76;
-    let t_e68d4a92a2 = pre.k_f8ca88d342 * t_2f5ada800b * t_73e5b50fd6;
-    let t_f03434ec5b = pre.k_f928a51be3 * t_155a9713e6 * t_7243cdce67;
-    let t_92032e258d = pre.k_57f2eedef9 + t_34c9bf0624 + t_e68d4a92a2 + t_f03434ec5b;
-    let t_b2099e34cb = t_92032e258d * xi4;
     let t_b250012a29 = dxi3 * pre.k_b6d0dcbf00;
-    let t_1ca9427303 = t_09a82374ad + t_3dd49229f7 + t_68ae9731ee + t_79b93416af
-        + t_8fdc4a83d5 + t_b2099e34cb + t_b250012a29;
+    let t_4d444fe9a2 = t_09a82374ad + t_3dd49229f7 + t_68ae9731ee + t_79b93416af
+        + t_8142c38025 + t_8fdc4a83d5 + t_b250012a29;
     [
         pre.k_8f8d6f1dec,
         t_007e82775d,
         t_b6c294e1f5,
         t_d024de69e0,
         t_ac23e26a7d,
-        t_a4e5967650,
+        t_830817bd6b,
         t_571119f6f5,
         t_d560932f8d,
         t_0e153fb529,
-        t_166381fef0,
-        t_ade2f59703,
+        t_29bcede43c,
+        t_be55f9360c,
         t_0f19ebec9b,
         t_5be8c23592,
         t_68c18eb497,
         t_31ebfdb18d,
         t_9830cdfc41,
-        t_b022e5b60b,
-        t_3533652ec6,
-        t_cae550fe03,
-        t_1ca9427303,
+        t_5441feda21,
+        t_724565fa28,
+        t_95f8dbd575,
+        t_4d444fe9a2,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -4291,7 +9895,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 312 per call (641 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
+///Total ops: 312 per call (334 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4312,6 +9916,12 @@ pub fn energies<T: Real>(
     let contact_a = u[2];
     let contact_d = u[3];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let t_54a3481566 = dxi0 * pre.k_03cd25e58a;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_198c51ff35 = pre.k_e748e630f6 * xi2;
+    let t_2b7953afc3 = pre.k_6e6828019d + t_198c51ff35;
+    let t_523b9c0033 = dxi0 * t_2b7953afc3;
     let t_812e2cfb5f = pre.k_574c9580cb * xi2;
     let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
     let t_3f66dd6c49 = t_302b942d8d * xi2;
@@ -4319,73 +9929,12 @@ pub fn energies<T: Real>(
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
     let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
-    let t_1c8877f6fa = pre.k_ea6551cb9d * t_01acb724ac;
-    let t_d8739cb3ba = pre.k_560dafe499 + t_1c8877f6fa;
-    let t_047b1a165e = dxi4 * t_d8739cb3ba;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_45839c5d9a = pre.k_cd8f8fb91c * t_eb103ff6da;
-    let t_07b71d1a1b = pre.k_c21836681c + t_45839c5d9a;
-    let t_52bcb5dcf3 = dxi3 * t_07b71d1a1b;
-    let t_33b9b2e05c = t_047b1a165e + t_52bcb5dcf3;
-    let t_6dd5f61645 = dxi3 * t_33b9b2e05c;
-    let t_333cea1e57 = pre.k_1ba676cef9 * t_2f5ada800b;
-    let t_0e22cd3b47 = pre.k_7be4bf5857 + t_333cea1e57;
-    let t_3a26bf3d84 = dxi4 * t_0e22cd3b47;
-    let t_ef383f0eda = pre.k_ce3e22bf59 * t_511e3bff32;
-    let t_5e84057751 = pre.k_58bf854d3f + t_ef383f0eda;
-    let t_bd133ee9d2 = dxi3 * t_5e84057751;
-    let t_6fdb52ff8c = t_3a26bf3d84 + t_bd133ee9d2;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_857ce765da = dxi0 * t_6fdb52ff8c * t_8693a5ec29;
-    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
-    let t_3a6a62fbbb = pre.k_705129ac65 * t_57f7a72d21;
-    let t_3f9eb826a5 = pre.k_c1ba39a735 + t_3a6a62fbbb;
-    let t_3ff3341778 = t_3f9eb826a5 * xi4;
-    let t_28cad92796 = pre.k_3e5dc1e3a9 * t_2f5ada800b;
-    let t_b9f1cc31f1 = pre.k_6dd3d8ea30 + t_28cad92796;
-    let t_d4f354f550 = t_609dea5a76 * t_b9f1cc31f1;
-    let t_8b8fe30144 = t_3ff3341778 + t_d4f354f550;
-    let t_0846c7119c = t_8b8fe30144 * xi4;
-    let t_28f0211a1f = pre.k_4bdc11af58 * t_01acb724ac;
-    let t_1f8eeffd6f = pre.k_4105ca6987 + t_28f0211a1f;
-    let t_311f9b10da = t_1f8eeffd6f * xi4;
-    let t_09c9db0c94 = pre.k_42e18926ea * t_eb103ff6da;
-    let t_4414b0510b = pre.k_ed0984a74e + t_09c9db0c94;
-    let t_4dec27de39 = t_4414b0510b * xi3;
-    let t_bba19a1ac7 = pre.k_8d07713bc2 * t_511e3bff32;
-    let t_c61cecb8d3 = pre.k_6359dcd9f7 + t_bba19a1ac7;
-    let t_9764d8acd9 = t_609dea5a76 * t_c61cecb8d3;
-    let t_3bf1338377 = t_311f9b10da + t_4dec27de39 + t_9764d8acd9;
-    let t_4b904b33fe = t_3bf1338377 * xi3;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_64965d4154 = pre.k_f45f27a751 * t_8c4cff8eae;
-    let t_ee479ea708 = pre.k_5195d895df * xi2;
-    let t_126f6dee1f = pre.k_328873d9ea + t_ee479ea708;
-    let t_886078f1bb = t_126f6dee1f * t_609dea5a76;
-    let t_fbbf4bdef8 = pre.k_2f93934ed3 * t_511e3bff32;
-    let t_b1c6dab950 = pre.k_ef3a37b3f5 + t_fbbf4bdef8;
-    let t_60b0370a8b = t_b1c6dab950 * xi3;
-    let t_b1763438fd = pre.k_20f9c132fa * t_2f5ada800b;
-    let t_52ad510563 = pre.k_5186b7ebb5 + t_b1763438fd;
-    let t_cc9f4f641f = t_52ad510563 * xi4;
-    let t_f72baf1a20 = pre.k_7f3f344fd7 * xi2;
-    let t_d742be5c98 = pre.k_d4ba4f1c86 + t_60b0370a8b + t_cc9f4f641f + t_f72baf1a20;
-    let t_b50a44eec4 = t_8693a5ec29 * t_d742be5c98;
-    let t_6a9b20a328 = pre.k_b2a0e46813 + t_0846c7119c + t_4b904b33fe + t_64965d4154
-        + t_886078f1bb + t_b50a44eec4;
-    let t_206e876c4b = dxi1 * t_6a9b20a328;
-    let t_54a3481566 = dxi0 * pre.k_03cd25e58a;
-    let t_198c51ff35 = pre.k_e748e630f6 * xi2;
-    let t_2b7953afc3 = pre.k_6e6828019d + t_198c51ff35;
-    let t_523b9c0033 = dxi0 * t_2b7953afc3;
     let t_61fbbb040a = pre.k_70feb17777 * t_2f5ada800b;
     let t_a849952232 = pre.k_6fe0e2cbc9 + t_61fbbb040a;
     let t_7d6067c516 = dxi4 * t_a849952232;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
     let t_d863955c4a = pre.k_4b64f82da2 * t_511e3bff32;
     let t_dc71626f34 = pre.k_4f9105feed + t_d863955c4a;
     let t_e0e7a5e332 = dxi3 * t_dc71626f34;
@@ -4412,41 +9961,96 @@ pub fn energies<T: Real>(
     let t_2f6d4cffea = pre.k_84bfed6958 * t_2f5ada800b * xi2;
     let t_103ce0dd28 = pre.k_ef839386a3 + t_2f6d4cffea;
     let t_add5211a84 = dxi4 * t_103ce0dd28;
-    let t_e6d8d161f1 = t_206e876c4b + t_54a3481566 + t_5d515e0473 + t_6575b71ae3
-        + t_856fee39f9 + t_8aeb5bf15d + t_a85534356c + t_add5211a84;
-    let t_8fe6988aa9 = dxi1 * t_e6d8d161f1;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_3a6a62fbbb = pre.k_705129ac65 * t_57f7a72d21;
+    let t_3f9eb826a5 = pre.k_c1ba39a735 + t_3a6a62fbbb;
+    let t_3ff3341778 = t_3f9eb826a5 * xi4;
+    let t_28cad92796 = pre.k_3e5dc1e3a9 * t_2f5ada800b;
+    let t_b9f1cc31f1 = pre.k_6dd3d8ea30 + t_28cad92796;
+    let t_d4f354f550 = t_609dea5a76 * t_b9f1cc31f1;
+    let t_8b8fe30144 = t_3ff3341778 + t_d4f354f550;
+    let t_0846c7119c = t_8b8fe30144 * xi4;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_64965d4154 = pre.k_f45f27a751 * t_8c4cff8eae;
+    let t_ee479ea708 = pre.k_5195d895df * xi2;
+    let t_126f6dee1f = pre.k_328873d9ea + t_ee479ea708;
+    let t_886078f1bb = t_126f6dee1f * t_609dea5a76;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_09c9db0c94 = pre.k_42e18926ea * t_eb103ff6da;
+    let t_4414b0510b = pre.k_ed0984a74e + t_09c9db0c94;
+    let t_4dec27de39 = t_4414b0510b * xi3;
+    let t_bba19a1ac7 = pre.k_8d07713bc2 * t_511e3bff32;
+    let t_c61cecb8d3 = pre.k_6359dcd9f7 + t_bba19a1ac7;
+    let t_9764d8acd9 = t_609dea5a76 * t_c61cecb8d3;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_d94f5e4491 = pre.k_244b75dfed * t_01acb724ac;
+    let t_ac668e2c6e = pre.k_4105ca6987 + t_d94f5e4491;
+    let t_fe220366c4 = t_ac668e2c6e * xi4;
+    let t_231f499e1f = t_4dec27de39 + t_9764d8acd9 + t_fe220366c4;
+    let t_a1b6fb8a22 = t_231f499e1f * xi3;
+    let t_fbbf4bdef8 = pre.k_2f93934ed3 * t_511e3bff32;
+    let t_b1c6dab950 = pre.k_ef3a37b3f5 + t_fbbf4bdef8;
+    let t_60b0370a8b = t_b1c6dab950 * xi3;
+    let t_b1763438fd = pre.k_20f9c132fa * t_2f5ada800b;
+    let t_52ad510563 = pre.k_5186b7ebb5 + t_b1763438fd;
+    let t_cc9f4f641f = t_52ad510563 * xi4;
+    let t_f72baf1a20 = pre.k_7f3f344fd7 * xi2;
+    let t_d742be5c98 = pre.k_d4ba4f1c86 + t_60b0370a8b + t_cc9f4f641f + t_f72baf1a20;
+    let t_b50a44eec4 = t_8693a5ec29 * t_d742be5c98;
+    let t_250e99028f = pre.k_b2a0e46813 + t_0846c7119c + t_64965d4154 + t_886078f1bb
+        + t_a1b6fb8a22 + t_b50a44eec4;
+    let t_c70cb598d9 = dxi1 * t_250e99028f;
+    let t_625b948e0e = t_54a3481566 + t_5d515e0473 + t_6575b71ae3 + t_856fee39f9
+        + t_8aeb5bf15d + t_a85534356c + t_add5211a84 + t_c70cb598d9;
+    let t_4c6b695cd1 = dxi1 * t_625b948e0e;
+    let t_93a2df5d58 = pre.k_ac0a451158 * t_01acb724ac;
+    let t_7dddade6c1 = pre.k_560dafe499 + t_93a2df5d58;
+    let t_1ed09535cf = dxi4 * t_7dddade6c1;
+    let t_45839c5d9a = pre.k_cd8f8fb91c * t_eb103ff6da;
+    let t_07b71d1a1b = pre.k_c21836681c + t_45839c5d9a;
+    let t_52bcb5dcf3 = dxi3 * t_07b71d1a1b;
+    let t_68ef032556 = t_1ed09535cf + t_52bcb5dcf3;
+    let t_5ef3a3b89b = dxi3 * t_68ef032556;
+    let t_333cea1e57 = pre.k_1ba676cef9 * t_2f5ada800b;
+    let t_0e22cd3b47 = pre.k_7be4bf5857 + t_333cea1e57;
+    let t_3a26bf3d84 = dxi4 * t_0e22cd3b47;
+    let t_ef383f0eda = pre.k_ce3e22bf59 * t_511e3bff32;
+    let t_5e84057751 = pre.k_58bf854d3f + t_ef383f0eda;
+    let t_bd133ee9d2 = dxi3 * t_5e84057751;
+    let t_6fdb52ff8c = t_3a26bf3d84 + t_bd133ee9d2;
+    let t_857ce765da = dxi0 * t_6fdb52ff8c * t_8693a5ec29;
     let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
     let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
     let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
     let t_c5e49bd303 = t_28e37b45cc * xi4;
-    let t_73deff407b = pre.k_c1a62c8041 * t_72f1a8122e * t_c5e49bd303;
-    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
-    let t_f513a9314c = pre.k_28ecc33d88 * t_bc3db0bdc4 * xi3;
-    let t_112b52ca16 = t_73deff407b + t_f513a9314c;
-    let t_5b3e3c57c5 = t_112b52ca16 * xi3;
-    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_fcef72cf25 = pre.k_c2980bc565 * t_435c294df8 * t_c3aef83d3d;
-    let t_698a9a9598 = pre.k_ccd3d96822 + t_5b3e3c57c5 + t_fcef72cf25;
-    let t_1cc3b4a3dc = dxi2 * t_698a9a9598;
     let t_372a7860b1 = dxi0 * pre.k_39c2dc789d * t_c5e49bd303;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
     let t_baaa521035 = t_72f1a8122e * xi3;
     let t_a5cdbbc48c = dxi0 * pre.k_165cc86c5d * t_baaa521035;
     let t_4f1185560b = t_372a7860b1 + t_a5cdbbc48c;
     let t_1f3688b3c6 = t_4f1185560b * t_8693a5ec29;
+    let t_5888ed9971 = pre.k_88d3e3da30 * t_72f1a8122e * t_c5e49bd303;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_f513a9314c = pre.k_28ecc33d88 * t_bc3db0bdc4 * xi3;
+    let t_d04ab67e96 = t_5888ed9971 + t_f513a9314c;
+    let t_7c5d34b852 = t_d04ab67e96 * xi3;
+    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_fcef72cf25 = pre.k_c2980bc565 * t_435c294df8 * t_c3aef83d3d;
+    let t_835cf87965 = pre.k_ccd3d96822 + t_7c5d34b852 + t_fcef72cf25;
+    let t_394a8107b6 = dxi2 * t_835cf87965;
     let t_825727a556 = pre.k_9c488434c3 * t_434902af75;
     let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_10f5c6b816 = pre.k_963d6dfa58 * t_28e37b45cc * t_d0d3e2ca51;
-    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
-    let t_60fa00a099 = pre.k_7037c287cc * t_28e37b45cc * t_4a58e5b87f;
-    let t_aa26d27345 = t_10f5c6b816 + t_60fa00a099;
-    let t_b283061e22 = t_aa26d27345 * xi4;
-    let t_379ba6529c = pre.k_9619b6c67e * t_4a58e5b87f * t_72f1a8122e;
     let t_42b8df0035 = pre.k_fce9a3caf5 * t_72f1a8122e * t_d0d3e2ca51;
-    let t_3681ae5fce = t_379ba6529c + t_42b8df0035;
-    let t_e9cca180ea = t_3681ae5fce * xi3;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_d2bc7a83ea = pre.k_3d82a786bc * t_4a58e5b87f * t_72f1a8122e;
+    let t_d1b114cfc9 = t_42b8df0035 + t_d2bc7a83ea;
+    let t_ae6425a56e = t_d1b114cfc9 * xi3;
+    let t_60fa00a099 = pre.k_7037c287cc * t_28e37b45cc * t_4a58e5b87f;
+    let t_c62cfc7f98 = pre.k_65a2dbd5de * t_28e37b45cc * t_d0d3e2ca51;
+    let t_08ab59745e = t_60fa00a099 + t_c62cfc7f98;
+    let t_af169a3a2c = t_08ab59745e * xi4;
     let t_2c3c4ffee6 = pre.k_edff65351f * t_28e37b45cc * t_609dea5a76;
     let t_5baa2d3d4d = pre.k_41275cc5db * t_2f5ada800b;
     let t_ae947ef2e1 = pre.k_0463fcf231 * t_28e37b45cc * xi2;
@@ -4464,57 +10068,20 @@ pub fn energies<T: Real>(
     let t_deabe02bed = pre.k_a26c1e41aa * t_609dea5a76;
     let t_90670d91d3 = t_184f570207 + t_813ce56896 + t_a505a8e939 + t_deabe02bed;
     let t_f3782a639f = dxi1 * t_90670d91d3;
-    let t_977a4a8213 = t_1cc3b4a3dc + t_1f3688b3c6 + t_825727a556 + t_b283061e22
-        + t_e9cca180ea + t_f3782a639f;
-    let t_c2601b2af9 = dxi2 * t_977a4a8213;
+    let t_5860900ae0 = t_1f3688b3c6 + t_394a8107b6 + t_825727a556 + t_ae6425a56e
+        + t_af169a3a2c + t_f3782a639f;
+    let t_be61fb521e = dxi2 * t_5860900ae0;
     let t_36c5d6d8c5 = dxi4 * dxi4;
     let t_f447e10428 = pre.k_01b0ceb9d6 * t_57f7a72d21;
     let t_8781da7522 = pre.k_96c8eb6803 + t_f447e10428;
     let t_d05c3cd600 = t_36c5d6d8c5 * t_8781da7522;
     let t_53b55f61c0 = dxi0 * dxi0;
     let t_ea4d64b623 = pre.k_b9f6876817 * t_53b55f61c0;
-    let t_12cd8c07f0 = t_6dd5f61645 + t_857ce765da + t_8fe6988aa9 + t_c2601b2af9
+    let t_323df4d8a0 = t_4c6b695cd1 + t_5ef3a3b89b + t_857ce765da + t_be61fb521e
         + t_d05c3cd600 + t_ea4d64b623;
     let t_fd536cfafd = pre.k_3ca3d7ece4 * xi2;
     let t_4b8972f37c = pre.k_e62889e57c + t_fd536cfafd;
     let t_1474fbf94d = t_4b8972f37c * t_609dea5a76;
-    let t_760471bf0d = pre.k_1061b7e908 * t_2f5ada800b;
-    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
-    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
-    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
-    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
-    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
-    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
-    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
-    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
-    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
-    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
-    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
-    let t_fc9e4b8cca = sliding * xi4;
-    let t_7c1dcd854e = pre.k_1af056866d * t_7243cdce67 * t_fc9e4b8cca;
-    let t_d1c69d2e9b = pre.k_8dd5a44439 + t_760471bf0d + t_7c1dcd854e;
-    let t_754d806e01 = t_d1c69d2e9b * xi4;
-    let t_01ce3a7992 = pre.k_8ad48da548 * t_511e3bff32;
-    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
-    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
-    let t_c1949e0ed6 = t_158ebc961e * xi2;
-    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
-    let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_2c311a6f19 = pre.k_87fa6fc948 * sliding * t_cfe9eea767 * xi3;
-    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
-    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
-    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
-    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
-    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
-    let t_3d74ecc5fc = t_61dd73a590 * xi2;
-    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
-    let t_fae6b50678 = t_6100624c85 * xi2;
-    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
-    let t_71794a9d40 = pre.k_cdfe328a29 * t_ca6962d9a3 * t_fc9e4b8cca;
-    let t_118c2b90d6 = pre.k_eeb39407cd + t_01ce3a7992 + t_2c311a6f19 + t_71794a9d40;
-    let t_d56fd7e68e = t_118c2b90d6 * xi3;
-    let t_efc33130c5 = t_754d806e01 + t_d56fd7e68e;
-    let t_3e6d97230c = t_8693a5ec29 * t_efc33130c5;
     let t_6675a9deb9 = contact_a * pre.k_a729adb06b;
     let t_ebc42b68dd = contact_d * pre.k_a729aab06b;
     let t_3c1e497bff = pre.k_33c535b19d + t_6675a9deb9 + t_ebc42b68dd;
@@ -4536,14 +10103,51 @@ pub fn energies<T: Real>(
     let t_0d9c4e832a = pre.k_9e760391cd * t_609dea5a76;
     let t_e8b1c95e44 = pre.k_5f2274b1b5 + t_0d9c4e832a;
     let t_d31b12ff46 = t_c3aef83d3d * t_e8b1c95e44;
+    let t_760471bf0d = pre.k_1061b7e908 * t_2f5ada800b;
+    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
+    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
+    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
+    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
+    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
+    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
+    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
+    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
+    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
+    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
+    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
+    let t_fc9e4b8cca = sliding * xi4;
+    let t_fc59c3ec08 = pre.k_8c02ec74ae * t_7243cdce67 * t_fc9e4b8cca;
+    let t_cbca88653a = pre.k_8dd5a44439 + t_760471bf0d + t_fc59c3ec08;
+    let t_5fc548c24f = t_cbca88653a * xi4;
+    let t_01ce3a7992 = pre.k_8ad48da548 * t_511e3bff32;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_2c311a6f19 = pre.k_87fa6fc948 * sliding * t_cfe9eea767 * xi3;
+    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
+    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
+    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
+    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
+    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
+    let t_3d74ecc5fc = t_61dd73a590 * xi2;
+    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
+    let t_fae6b50678 = t_6100624c85 * xi2;
+    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
+    let t_3ac89f56b9 = pre.k_9ab67b1678 * t_ca6962d9a3 * t_fc9e4b8cca;
+    let t_630c302381 = pre.k_eeb39407cd + t_01ce3a7992 + t_2c311a6f19 + t_3ac89f56b9;
+    let t_bbd2fa92ef = t_630c302381 * xi3;
+    let t_18ce40c355 = t_5fc548c24f + t_bbd2fa92ef;
+    let t_f80c3ee48c = t_18ce40c355 * t_8693a5ec29;
     let t_a91bd27545 = contact_d * pre.k_553fd90650;
     let t_fefb179f24 = contact_a * pre.k_553fde0650;
     let t_f0f4662807 = t_a91bd27545 + t_fefb179f24;
     let t_f654461505 = t_f0f4662807 * xi0;
     let t_dff0e1410d = pre.k_5183c858dd + t_f654461505;
     let t_fb74548ca8 = t_dff0e1410d * xi0;
-    let t_c03d90d543 = pre.k_f9d9faa03c + t_1474fbf94d + t_3e6d97230c + t_9b1711257d
-        + t_b568483f43 + t_d31b12ff46 + t_fb74548ca8;
+    let t_3a162be1a7 = pre.k_f9d9faa03c + t_1474fbf94d + t_9b1711257d + t_b568483f43
+        + t_d31b12ff46 + t_f80c3ee48c + t_fb74548ca8;
     let t_0ddee1fcae = dxi3 * pre.k_56da3c9c18;
     let t_fc701704cd = dxi4 * pre.k_6fd08f6409;
     let t_6214b758d4 = t_0ddee1fcae + t_fc701704cd;
@@ -4564,7 +10168,7 @@ pub fn energies<T: Real>(
     let t_79c1f9473f = t_06e0012cff + t_56bfcdc1d8;
     let t_e93fcadbf4 = dxi1 * t_79c1f9473f;
     let t_9f0d003ecd = t_b12d209a10 + t_bc4669b76b + t_d7be600285 + t_e93fcadbf4;
-    [t_12cd8c07f0, t_c03d90d543, t_9f0d003ecd]
+    [t_323df4d8a0, t_3a162be1a7, t_9f0d003ecd]
 }
 ///Each term of T, V and D as stated, in the order of `INFO.terms`.
 ///
@@ -4593,7 +10197,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 396 per call (638 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
+///Total ops: 396 per call (314 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4654,7 +10258,7 @@ pub fn terms<T: Real>(
     let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
     let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
     let t_c5e49bd303 = t_28e37b45cc * xi4;
-    let t_4d549b0862 = pre.k_c501dc902e * t_72f1a8122e * t_c5e49bd303 * t_cf5445d804;
+    let t_bf35a8355e = pre.k_b1d0cc41bb * t_72f1a8122e * t_c5e49bd303 * t_cf5445d804;
     let t_812e2cfb5f = pre.k_574c9580cb * xi2;
     let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
     let t_3f66dd6c49 = t_302b942d8d * xi2;
@@ -4662,16 +10266,31 @@ pub fn terms<T: Real>(
     let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
     let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
     let t_4a58e5b87f = dxi4 * t_2f5ada800b;
-    let t_70db9fefbc = pre.k_62acd02b7a * t_4a58e5b87f * t_72f1a8122e;
+    let t_3248345f57 = pre.k_4eb9d3de06 * t_4a58e5b87f * t_72f1a8122e;
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
     let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
     let t_ca44018a22 = pre.k_3c55874bbb * t_72f1a8122e * t_d0d3e2ca51;
-    let t_6c0c546b57 = t_70db9fefbc + t_ca44018a22;
-    let t_5e56bb6c48 = dxi2 * t_6c0c546b57;
-    let t_3e47d656c8 = t_29008554bc + t_4d549b0862 + t_5e56bb6c48;
-    let t_3b4f874f97 = t_3e47d656c8 * xi3;
+    let t_109fea6952 = t_3248345f57 + t_ca44018a22;
+    let t_ccc35a4559 = dxi2 * t_109fea6952;
+    let t_b371e5ba6c = t_29008554bc + t_bf35a8355e + t_ccc35a4559;
+    let t_4995b61249 = t_b371e5ba6c * xi3;
+    let t_16e96b6332 = dxi2 * xi3;
+    let t_a8813316e7 = t_16e96b6332 * t_72f1a8122e;
+    let t_15831aae08 = pre.k_49bf35fe87 * t_a8813316e7;
+    let t_0195b00e0e = dxi2 * t_c5e49bd303;
+    let t_2bcf07e083 = pre.k_fef00d7018 * t_0195b00e0e;
+    let t_30b6e05b1d = pre.k_c861257805 * t_4a58e5b87f;
+    let t_eef9a969ae = pre.k_c28026a904 * t_d0d3e2ca51;
+    let t_bbda643cf1 = t_15831aae08 + t_2bcf07e083 + t_30b6e05b1d + t_eef9a969ae;
+    let t_0aad4b80b4 = t_8693a5ec29 * t_bbda643cf1;
+    let t_48566aa58e = dxi0 * pre.k_647fc1412d;
+    let t_69c59dadcb = t_0aad4b80b4 + t_48566aa58e;
+    let t_5a68fa0d14 = dxi0 * t_69c59dadcb;
+    let t_36c5d6d8c5 = dxi4 * dxi4;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_8682b3a84f = pre.k_827bc0093a * t_36c5d6d8c5 * t_57f7a72d21;
     let t_310710313b = pre.k_cc4f31d2b6 * t_28e37b45cc * xi2;
     let t_e32d0caa87 = pre.k_b344b0f64c * t_2f5ada800b;
     let t_3fa1c38937 = t_310710313b + t_e32d0caa87;
@@ -4679,38 +10298,10 @@ pub fn terms<T: Real>(
     let t_a08d7a0837 = pre.k_5c6bc200a7 * t_8693a5ec29 * xi2;
     let t_1691427319 = pre.k_e1bf62cdb8 + t_a08d7a0837;
     let t_0ece09090f = dxi0 * t_1691427319;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_21e814f23b = pre.k_ada9c26f93 * t_8c4cff8eae;
-    let t_1cd87a9619 = pre.k_5a8a309796 * xi2;
-    let t_696a881b4e = t_2f5ada800b * xi4;
-    let t_6123121c92 = pre.k_7ad19b3750 * t_696a881b4e;
-    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
-    let t_fe45515218 = pre.k_ed858bf8ac * t_a10ed5bcf8;
-    let t_82f54a8a5e = t_1cd87a9619 + t_6123121c92 + t_fe45515218;
-    let t_377ef00b1e = t_82f54a8a5e * t_8693a5ec29;
-    let t_a5a7680826 = pre.k_349ab16417 * xi2;
-    let t_cbdd429e28 = pre.k_b25c199109 * t_a10ed5bcf8;
-    let t_cd19a8133a = pre.k_03010329fe * t_696a881b4e;
-    let t_ccb9a3928a = t_a5a7680826 + t_cbdd429e28 + t_cd19a8133a;
-    let t_53f6e86dc7 = t_609dea5a76 * t_ccb9a3928a;
-    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_79f13db7d1 = pre.k_ea7379b339 * t_57f7a72d21 * t_c3aef83d3d;
-    let t_6c9223db8a = pre.k_14d3945852 * t_511e3bff32 * t_696a881b4e;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_f8caa25cd5 = pre.k_bac6caf386 * t_eb103ff6da * xi3;
-    let t_1862c906b0 = t_6c9223db8a + t_f8caa25cd5;
-    let t_94bbd22e79 = t_1862c906b0 * xi3;
-    let t_02d4eb57df = pre.k_6caee44132 + t_21e814f23b + t_377ef00b1e + t_53f6e86dc7
-        + t_79f13db7d1 + t_94bbd22e79;
-    let t_3e72efc17b = dxi1 * t_02d4eb57df;
     let t_03aba071a0 = dxi2 * pre.k_05f2150dfd;
     let t_83ccf0ea77 = pre.k_03164d22fa * t_4a58e5b87f;
     let t_a4e439a866 = pre.k_4e2cd504cf * t_d0d3e2ca51;
-    let t_16e96b6332 = dxi2 * xi3;
-    let t_a8813316e7 = t_16e96b6332 * t_72f1a8122e;
     let t_ac91f6c864 = pre.k_b350d18af7 * t_a8813316e7;
-    let t_0195b00e0e = dxi2 * t_c5e49bd303;
     let t_ba64477f76 = pre.k_04db88089a * t_0195b00e0e;
     let t_c7c4fc29b1 = t_03aba071a0 + t_83ccf0ea77 + t_a4e439a866 + t_ac91f6c864
         + t_ba64477f76;
@@ -4721,7 +10312,9 @@ pub fn terms<T: Real>(
     let t_840b988a04 = pre.k_b3dff248c8 * t_a8813316e7;
     let t_c37a48dc33 = dxi2 * pre.k_29f3329713;
     let t_ea6c252292 = pre.k_fa71d956a7 * t_4a58e5b87f;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
     let t_4bb05f1e26 = pre.k_468429211c * t_a10ed5bcf8;
+    let t_696a881b4e = t_2f5ada800b * xi4;
     let t_f487ec250f = pre.k_1881be8d09 * t_696a881b4e;
     let t_335194f4f6 = t_4bb05f1e26 + t_f487ec250f;
     let t_f11ee25bb8 = dxi0 * t_335194f4f6;
@@ -4732,35 +10325,46 @@ pub fn terms<T: Real>(
     let t_91e6666235 = pre.k_1aa2d3b250 * t_72f1a8122e * xi2;
     let t_e518df78dd = t_2182dc86ac + t_91e6666235;
     let t_b118b6b765 = t_16e96b6332 * t_e518df78dd;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_21e814f23b = pre.k_ada9c26f93 * t_8c4cff8eae;
+    let t_1cd87a9619 = pre.k_5a8a309796 * xi2;
+    let t_6123121c92 = pre.k_7ad19b3750 * t_696a881b4e;
+    let t_fe45515218 = pre.k_ed858bf8ac * t_a10ed5bcf8;
+    let t_82f54a8a5e = t_1cd87a9619 + t_6123121c92 + t_fe45515218;
+    let t_377ef00b1e = t_82f54a8a5e * t_8693a5ec29;
+    let t_a5a7680826 = pre.k_349ab16417 * xi2;
+    let t_cbdd429e28 = pre.k_b25c199109 * t_a10ed5bcf8;
+    let t_cd19a8133a = pre.k_03010329fe * t_696a881b4e;
+    let t_ccb9a3928a = t_a5a7680826 + t_cbdd429e28 + t_cd19a8133a;
+    let t_53f6e86dc7 = t_609dea5a76 * t_ccb9a3928a;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_79f13db7d1 = pre.k_ea7379b339 * t_57f7a72d21 * t_c3aef83d3d;
+    let t_b807d09f69 = pre.k_8c05de0e1a * t_511e3bff32 * t_696a881b4e;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_f8caa25cd5 = pre.k_bac6caf386 * t_eb103ff6da * xi3;
+    let t_2d454d2703 = t_b807d09f69 + t_f8caa25cd5;
+    let t_dfb73ab2f5 = t_2d454d2703 * xi3;
+    let t_4457e7b45a = pre.k_6caee44132 + t_21e814f23b + t_377ef00b1e + t_53f6e86dc7
+        + t_79f13db7d1 + t_dfb73ab2f5;
+    let t_b3f4300de9 = dxi1 * t_4457e7b45a;
     let t_e9f1c1f16f = pre.k_56a4c4562a * t_d0d3e2ca51 * xi2;
-    let t_8c9ff5fa0b = t_0e8baa6700 + t_0ece09090f + t_3e72efc17b + t_4419b3c103
-        + t_4aafa70a60 + t_a64fea31f4 + t_b118b6b765 + t_e9f1c1f16f;
-    let t_55845448cd = dxi1 * t_8c9ff5fa0b;
-    let t_15831aae08 = pre.k_49bf35fe87 * t_a8813316e7;
-    let t_2bcf07e083 = pre.k_fef00d7018 * t_0195b00e0e;
-    let t_30b6e05b1d = pre.k_c861257805 * t_4a58e5b87f;
-    let t_eef9a969ae = pre.k_c28026a904 * t_d0d3e2ca51;
-    let t_bbda643cf1 = t_15831aae08 + t_2bcf07e083 + t_30b6e05b1d + t_eef9a969ae;
-    let t_0aad4b80b4 = t_8693a5ec29 * t_bbda643cf1;
-    let t_48566aa58e = dxi0 * pre.k_647fc1412d;
-    let t_69c59dadcb = t_0aad4b80b4 + t_48566aa58e;
-    let t_5a68fa0d14 = dxi0 * t_69c59dadcb;
+    let t_cae6b4412f = t_0e8baa6700 + t_0ece09090f + t_4419b3c103 + t_4aafa70a60
+        + t_a64fea31f4 + t_b118b6b765 + t_b3f4300de9 + t_e9f1c1f16f;
+    let t_9a35ff5b97 = dxi1 * t_cae6b4412f;
+    let t_a8aa74e584 = pre.k_60a2cec9eb * t_28e37b45cc * t_d0d3e2ca51;
     let t_b5b9b4f573 = pre.k_d9383e194c * t_28e37b45cc * t_4a58e5b87f;
-    let t_ce07dfd1ea = pre.k_3c56be8591 * t_28e37b45cc * t_d0d3e2ca51;
-    let t_9425b998f5 = t_b5b9b4f573 + t_ce07dfd1ea;
-    let t_6601a4e11b = dxi2 * t_9425b998f5;
+    let t_2c568fcdb8 = t_a8aa74e584 + t_b5b9b4f573;
+    let t_912abc6657 = dxi2 * t_2c568fcdb8;
     let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
     let t_f21eb17a05 = pre.k_ebd5db744d * t_435c294df8 * t_cf5445d804 * xi4;
-    let t_e0ffbfa133 = t_6601a4e11b + t_f21eb17a05;
-    let t_780d84c39a = t_e0ffbfa133 * xi4;
-    let t_36c5d6d8c5 = dxi4 * dxi4;
-    let t_8682b3a84f = pre.k_827bc0093a * t_36c5d6d8c5 * t_57f7a72d21;
+    let t_579eb5857a = t_912abc6657 + t_f21eb17a05;
+    let t_da51548b92 = t_579eb5857a * xi4;
+    let t_2ee0e8bd94 = pre.k_77d20f8ce2 * t_4a58e5b87f * t_511e3bff32;
     let t_5d452f2fb1 = dxi3 * pre.k_bd53f8bd2c * t_eb103ff6da;
-    let t_b59472faf0 = pre.k_ad84c5084b * t_4a58e5b87f * t_511e3bff32;
-    let t_4cba1cb99d = t_5d452f2fb1 + t_b59472faf0;
-    let t_94bd5e65fa = dxi3 * t_4cba1cb99d;
-    let t_3764eed393 = t_074c290f08 + t_11cdca94ac + t_3b4f874f97 + t_55845448cd
-        + t_5a68fa0d14 + t_780d84c39a + t_8682b3a84f + t_94bd5e65fa;
+    let t_d88e2d0a7f = t_2ee0e8bd94 + t_5d452f2fb1;
+    let t_ecb81271bc = dxi3 * t_d88e2d0a7f;
+    let t_d4c4fdcf84 = t_074c290f08 + t_11cdca94ac + t_4995b61249 + t_5a68fa0d14
+        + t_8682b3a84f + t_9a35ff5b97 + t_da51548b92 + t_ecb81271bc;
     let t_4169bae1ff = dxi1 * dxi1;
     let t_614dd41846 = pre.k_028a8bd8a0 * t_4169bae1ff;
     let t_9351ae5cfd = dxi3 * pre.k_207be83140;
@@ -4889,7 +10493,7 @@ pub fn terms<T: Real>(
     let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
     let t_2d7e49f969 = t_5d0d02fd14 * xi2;
     let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
-    let t_e1df3f2f77 = pre.k_231af610a5 * sliding * t_7243cdce67 * t_c3aef83d3d;
+    let t_1738326275 = pre.k_8a4db29350 * sliding * t_7243cdce67 * t_c3aef83d3d;
     let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
     let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
     let t_c1949e0ed6 = t_158ebc961e * xi2;
@@ -4905,12 +10509,12 @@ pub fn terms<T: Real>(
     let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
     let t_fae6b50678 = t_6100624c85 * xi2;
     let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
-    let t_3292b86a0d = pre.k_f0c4a7fead * sliding * t_ca6962d9a3 * xi4;
-    let t_216a76638f = t_0ae463a21c + t_3292b86a0d;
-    let t_f5305882e4 = t_216a76638f * xi3;
-    let t_1658585ab6 = t_e1df3f2f77 + t_f5305882e4;
-    let t_541cac4d4b = t_1658585ab6 * t_8693a5ec29;
-    let t_7426e850ed = t_26ca5a6a6d + t_541cac4d4b;
+    let t_785b3ec858 = pre.k_64c05ae2bb * sliding * t_ca6962d9a3 * xi4;
+    let t_7993e9110a = t_0ae463a21c + t_785b3ec858;
+    let t_426d2638fa = t_7993e9110a * xi3;
+    let t_10ae277457 = t_1738326275 + t_426d2638fa;
+    let t_5860aa7373 = t_10ae277457 * t_8693a5ec29;
+    let t_f8cbbffa8e = t_26ca5a6a6d + t_5860aa7373;
     let t_1351e66587 = pre.k_25aeb28550 * xi1;
     let t_63f3ac975b = pre.k_25aeb18550 * xi0;
     let t_03464f48f2 = pre.k_20e0fc7ec2 + t_1351e66587 + t_63f3ac975b;
@@ -4942,7 +10546,7 @@ pub fn terms<T: Real>(
         t_f12a9cdefe,
         t_2d68914bf9,
         t_739b2457af,
-        t_3764eed393,
+        t_d4c4fdcf84,
         t_614dd41846,
         t_04162294ff,
         t_91877d16ab,
@@ -4955,7 +10559,7 @@ pub fn terms<T: Real>(
         t_b72e7e8235,
         t_8a72952c35,
         t_4f2adb8613,
-        t_7426e850ed,
+        t_f8cbbffa8e,
         t_03464f48f2,
         t_7b6848c7bd,
         t_9b3aff9fee,
@@ -4971,7 +10575,7 @@ pub fn terms<T: Real>(
 ///- `3`: Q[3] (along xi3)
 ///- `4`: Q[4] (along xi4)
 ///
-///Total ops: 32 per call (25 hoisted to `Prepared::new`; 57 in the expression trees before elimination).
+///Total ops: 32 per call (21 hoisted to `Prepared::new`; 57 in the expression trees before elimination).
 pub fn forces<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5030,7 +10634,7 @@ pub fn forces<T: Real>(
 ///- `13`: K[3][4] = d2V/dxi3dxi4
 ///- `14`: K[4][4] = d2V/dxi4dxi4
 ///
-///Total ops: 190 per call (438 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
+///Total ops: 190 per call (145 hoisted to `Prepared::new`; 3874 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5051,27 +10655,30 @@ pub fn stiffness<T: Real>(
     let t_981cb2aa47 = contact_a * pre.k_08cd970edb;
     let t_d1f596a76c = contact_d * pre.k_08cd940edb;
     let t_faffb62b75 = t_981cb2aa47 + t_d1f596a76c;
-    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
-    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_1713834f47 = pre.k_5ef280ec5c * xi2;
-    let t_03113e0bf1 = pre.k_9c58f905ed * xi3;
-    let t_77c2493f63 = pre.k_580851470b * xi4;
-    let t_eeecda7770 = t_03113e0bf1 + t_77c2493f63;
-    let t_56e47ca650 = t_eeecda7770 * xi3;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_edde7f3d02 = pre.k_21989fa62a * t_c3aef83d3d;
-    let t_decd174566 = pre.k_745805888e + t_1713834f47 + t_56e47ca650 + t_edde7f3d02;
-    let t_ae264aa0d2 = t_609dea5a76 * t_decd174566;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_10f4048281 = pre.k_33e586c05d * t_511e3bff32;
-    let t_ecb1ded6ab = pre.k_0c1768a99f + t_10f4048281;
-    let t_02f520e60c = t_ecb1ded6ab * xi3;
     let t_9af291c0e9 = xi2_past_support * xi2_past_support;
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
+    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
+    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
+    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
+    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
+    let t_3d74ecc5fc = t_61dd73a590 * xi2;
+    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
+    let t_fae6b50678 = t_6100624c85 * xi2;
+    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
+    let t_79b4193e3a = t_ca6962d9a3 * xi4;
+    let t_5f390a1404 = pre.k_5cbf98e277 * t_79b4193e3a;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_1a8a03b414 = t_cfe9eea767 * xi3;
+    let t_62cdc425f7 = pre.k_e29de2d0a8 * t_1a8a03b414;
+    let t_0a3977e63b = t_5f390a1404 + t_62cdc425f7;
+    let t_34dfb6be8a = t_0a3977e63b * xi3;
     let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
     let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
     let t_da42223301 = t_3f2270cfdb * xi2_past_support;
@@ -5083,29 +10690,16 @@ pub fn stiffness<T: Real>(
     let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
     let t_2d7e49f969 = t_5d0d02fd14 * xi2;
     let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
-    let t_5123b3c72b = pre.k_662ef28104 * t_7243cdce67 * t_c3aef83d3d;
-    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
-    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
-    let t_c1949e0ed6 = t_158ebc961e * xi2;
-    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
-    let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_1a8a03b414 = t_cfe9eea767 * xi3;
-    let t_62cdc425f7 = pre.k_e29de2d0a8 * t_1a8a03b414;
-    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
-    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
-    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
-    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
-    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
-    let t_3d74ecc5fc = t_61dd73a590 * xi2;
-    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
-    let t_fae6b50678 = t_6100624c85 * xi2;
-    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
-    let t_79b4193e3a = t_ca6962d9a3 * xi4;
-    let t_e48a61d2a7 = pre.k_b1e5787113 * t_79b4193e3a;
-    let t_4bde46bd18 = t_62cdc425f7 + t_e48a61d2a7;
-    let t_d63355ac9c = t_4bde46bd18 * xi3;
-    let t_3f0bb4ac11 = t_5123b3c72b + t_d63355ac9c;
-    let t_7149c2cce2 = sliding * t_3f0bb4ac11;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_7809ffdbfd = pre.k_f2ded64376 * t_7243cdce67 * t_c3aef83d3d;
+    let t_7fcfab0533 = t_34dfb6be8a + t_7809ffdbfd;
+    let t_007d24b923 = sliding * t_7fcfab0533;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_10f4048281 = pre.k_33e586c05d * t_511e3bff32;
+    let t_ecb1ded6ab = pre.k_0c1768a99f + t_10f4048281;
+    let t_02f520e60c = t_ecb1ded6ab * xi3;
     let t_812e2cfb5f = pre.k_574c9580cb * xi2;
     let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
     let t_3f66dd6c49 = t_302b942d8d * xi2;
@@ -5114,10 +10708,20 @@ pub fn stiffness<T: Real>(
     let t_99d48ba010 = pre.k_25020543cc * t_2f5ada800b;
     let t_e084f9e2fa = pre.k_61a63ffe87 + t_99d48ba010;
     let t_764e4a9452 = t_e084f9e2fa * xi4;
-    let t_e24b35c33b = t_02f520e60c + t_7149c2cce2 + t_764e4a9452;
-    let t_d70518e4cc = t_8693a5ec29 * t_e24b35c33b;
-    let t_8e54787b70 = pre.k_3847a33c15 + t_214ef61eb6 + t_a4d3a9f356 + t_ae264aa0d2
-        + t_d70518e4cc;
+    let t_90399addba = t_007d24b923 + t_02f520e60c + t_764e4a9452;
+    let t_193fd29a46 = t_8693a5ec29 * t_90399addba;
+    let t_214ef61eb6 = contact_d * pre.k_081556eedb;
+    let t_a4d3a9f356 = contact_a * pre.k_081559eedb;
+    let t_1713834f47 = pre.k_5ef280ec5c * xi2;
+    let t_03113e0bf1 = pre.k_9c58f905ed * xi3;
+    let t_77c2493f63 = pre.k_580851470b * xi4;
+    let t_eeecda7770 = t_03113e0bf1 + t_77c2493f63;
+    let t_56e47ca650 = t_eeecda7770 * xi3;
+    let t_edde7f3d02 = pre.k_21989fa62a * t_c3aef83d3d;
+    let t_decd174566 = pre.k_745805888e + t_1713834f47 + t_56e47ca650 + t_edde7f3d02;
+    let t_ae264aa0d2 = t_609dea5a76 * t_decd174566;
+    let t_d88e6da7b2 = pre.k_3847a33c15 + t_193fd29a46 + t_214ef61eb6 + t_a4d3a9f356
+        + t_ae264aa0d2;
     let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
     let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
     let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
@@ -5129,74 +10733,74 @@ pub fn stiffness<T: Real>(
     let t_c78a0b1736 = t_32120b7496 + t_d6fdb67f45;
     let t_0830f925e1 = t_609dea5a76 * t_c78a0b1736;
     let t_62b15b1d5a = pre.k_ad80eddc1c * t_8693a5ec29;
-    let t_db3dd289ea = sliding * t_609dea5a76;
-    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
-    let t_7a41b4b2a4 = pre.k_c48cba35e5 * t_435c294df8 * t_c3aef83d3d;
     let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
     let t_4569953eef = t_bc3db0bdc4 * xi3;
     let t_0f3a7a6315 = pre.k_d22e313add * t_4569953eef;
     let t_cadcc71fbe = t_28e37b45cc * t_72f1a8122e;
     let t_1ad996e788 = t_cadcc71fbe * xi4;
-    let t_541ea9257b = pre.k_f1ac886e17 * t_1ad996e788;
-    let t_804456ca9b = t_0f3a7a6315 + t_541ea9257b;
-    let t_f735484e8c = t_804456ca9b * xi3;
-    let t_fe164465d8 = t_7a41b4b2a4 + t_f735484e8c;
-    let t_cc9f8c46d4 = t_db3dd289ea * t_fe164465d8;
-    let t_8249ac5c42 = t_0830f925e1 + t_62b15b1d5a + t_cc9f8c46d4;
-    let t_ca40e2e3af = pre.k_f1ddaf6670 * t_1a8a03b414;
-    let t_dd67d327ba = pre.k_4cc1ef302f * t_79b4193e3a;
-    let t_5ba0f31e05 = t_ca40e2e3af + t_dd67d327ba;
-    let t_14a5403dd8 = t_5ba0f31e05 * t_db3dd289ea;
+    let t_2d3b4266be = pre.k_a80953e13f * t_1ad996e788;
+    let t_8cf6de86a9 = t_0f3a7a6315 + t_2d3b4266be;
+    let t_42e199cb22 = t_8cf6de86a9 * xi3;
+    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
+    let t_8b3d2d2c95 = pre.k_338136a1d8 * t_435c294df8 * t_c3aef83d3d;
+    let t_36cacdfc84 = t_42e199cb22 + t_8b3d2d2c95;
+    let t_db3dd289ea = sliding * t_609dea5a76;
+    let t_adc2232135 = t_36cacdfc84 * t_db3dd289ea;
+    let t_67b63ae479 = t_0830f925e1 + t_62b15b1d5a + t_adc2232135;
     let t_41308b0390 = pre.k_5ae6e86557 * xi3;
     let t_c292f27dc2 = pre.k_b284f9b4f6 * xi4;
     let t_7b5c359cfb = t_41308b0390 + t_c292f27dc2;
     let t_606b4d9ac4 = t_7b5c359cfb * t_8693a5ec29;
+    let t_8854d76c6b = pre.k_090f6ee3e8 * t_79b4193e3a;
+    let t_ca40e2e3af = pre.k_f1ddaf6670 * t_1a8a03b414;
+    let t_8a893b0ede = t_8854d76c6b + t_ca40e2e3af;
+    let t_6674803bb0 = t_8a893b0ede * t_db3dd289ea;
     let t_bbb37ec09f = pre.k_6222e556cd * t_511e3bff32;
     let t_3ae02ecf86 = pre.k_a55a52bd5f + t_bbb37ec09f;
     let t_bffc357d2f = t_3ae02ecf86 * t_609dea5a76;
-    let t_b34707992f = t_14a5403dd8 + t_606b4d9ac4 + t_bffc357d2f;
+    let t_db91a14109 = t_606b4d9ac4 + t_6674803bb0 + t_bffc357d2f;
     let t_395403c4e0 = pre.k_87f4285550 * xi3;
     let t_f8a6ac601b = pre.k_51219514f2 * xi4;
     let t_9cbef3bf90 = t_395403c4e0 + t_f8a6ac601b;
     let t_43a4694c1a = t_8693a5ec29 * t_9cbef3bf90;
-    let t_7f7721fd2e = pre.k_8ff68a6e1d * t_7243cdce67 * xi4;
     let t_a8f5c1ef7e = pre.k_c69f099633 * t_ca6962d9a3 * xi3;
-    let t_634316f0ad = t_7f7721fd2e + t_a8f5c1ef7e;
-    let t_b4aef3e12e = t_634316f0ad * t_db3dd289ea;
+    let t_d1c0fd2395 = pre.k_e38b61a01e * t_7243cdce67 * xi4;
+    let t_00c723851f = t_a8f5c1ef7e + t_d1c0fd2395;
+    let t_7c7a1a9170 = t_00c723851f * t_db3dd289ea;
     let t_fa3d972ae5 = pre.k_c6d3e8fb59 * t_2f5ada800b;
     let t_bc977773ac = pre.k_22f858ecbc + t_fa3d972ae5;
     let t_eb600e4360 = t_609dea5a76 * t_bc977773ac;
-    let t_b9cab2212d = t_43a4694c1a + t_b4aef3e12e + t_eb600e4360;
+    let t_db1c28cf82 = t_43a4694c1a + t_7c7a1a9170 + t_eb600e4360;
     let t_8c357f643f = pre.h_8b0881d439 * xi3;
+    let t_91def204ae = pre.h_4658648d10 * t_baaa521035;
     let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
     let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_c6d21e8aed = pre.k_5b2850e138 * t_72f1a8122e * t_7f7d139370;
+    let t_ea69737e4d = pre.h_ed7760808b * t_28e37b45cc;
+    let t_4846f6a65f = t_c6d21e8aed + t_ea69737e4d;
+    let t_f9bce1f9d2 = t_4846f6a65f * xi4;
+    let t_9509a7e844 = t_91def204ae + t_f9bce1f9d2;
+    let t_2a3e5f7758 = t_9509a7e844 * xi3;
+    let t_dfce868540 = pre.k_ca23e955af * t_28e37b45cc * t_7f7d139370 * t_c3aef83d3d;
+    let t_95e9ef9dfd = t_2a3e5f7758 + t_dfce868540;
+    let t_8dab0a5581 = sliding * t_95e9ef9dfd;
     let t_a207a3ce17 = pre.k_abcb06e416 * t_7f7d139370 * xi4;
-    let t_4df9f8b098 = pre.k_2661de65e0 * t_72f1a8122e * t_7f7d139370;
-    let t_fc8895c1bb = pre.h_53c0659e66 * t_28e37b45cc;
-    let t_99a731e659 = t_4df9f8b098 + t_fc8895c1bb;
-    let t_23710a832a = t_99a731e659 * xi4;
-    let t_91def204ae = pre.h_4658648d10 * t_baaa521035;
-    let t_850ebf665c = t_23710a832a + t_91def204ae;
-    let t_a5c6e07bf9 = t_850ebf665c * xi3;
-    let t_d9475dadbd = pre.k_0b664cb5ca * t_28e37b45cc * t_7f7d139370 * t_c3aef83d3d;
-    let t_4a27f1f793 = t_a5c6e07bf9 + t_d9475dadbd;
-    let t_eabfa5e618 = sliding * t_4a27f1f793;
-    let t_3c41484bf6 = t_8c357f643f + t_a207a3ce17 + t_eabfa5e618;
-    let t_a31a47af0d = t_3c41484bf6 * t_8693a5ec29;
+    let t_e9d672f8d1 = t_8c357f643f + t_8dab0a5581 + t_a207a3ce17;
+    let t_0d6a29029a = t_8693a5ec29 * t_e9d672f8d1;
     let t_1ddffb2385 = pre.k_cef7ffb517 * t_72f1a8122e;
     let t_17b93c5cef = pre.k_c087e6ff48 * t_4569953eef;
-    let t_d0877fd795 = pre.k_9ad8fa3c7c * t_1ad996e788;
-    let t_567f06b91c = t_17b93c5cef + t_d0877fd795;
-    let t_690d7d5eff = sliding * t_567f06b91c;
-    let t_04d4cba72e = t_1ddffb2385 + t_690d7d5eff;
-    let t_666e021851 = t_04d4cba72e * t_8693a5ec29;
+    let t_748937510e = pre.k_31a12b8250 * t_1ad996e788;
+    let t_d94cc3301f = t_17b93c5cef + t_748937510e;
+    let t_c48036f38d = sliding * t_d94cc3301f;
+    let t_70e2ce06c8 = t_1ddffb2385 + t_c48036f38d;
+    let t_0b1afa50cf = t_70e2ce06c8 * t_8693a5ec29;
     let t_09dea2baa8 = pre.k_f05ee748f2 * t_28e37b45cc;
-    let t_9184e1f15f = pre.k_bdfe006fad * t_435c294df8 * xi4;
+    let t_0e7b61eedc = pre.k_e6d097d319 * t_435c294df8 * xi4;
     let t_c6eaec18f3 = pre.k_9dbf433887 * t_cadcc71fbe * xi3;
-    let t_b986d39e47 = t_9184e1f15f + t_c6eaec18f3;
-    let t_2e8eed88a8 = sliding * t_b986d39e47;
-    let t_430eefb51e = t_09dea2baa8 + t_2e8eed88a8;
-    let t_1158d60e3d = t_430eefb51e * t_8693a5ec29;
+    let t_1b8d37ef62 = t_0e7b61eedc + t_c6eaec18f3;
+    let t_c7fb53ed22 = sliding * t_1b8d37ef62;
+    let t_499a79b7bf = t_09dea2baa8 + t_c7fb53ed22;
+    let t_b57525ca63 = t_499a79b7bf * t_8693a5ec29;
     let t_155a9713e6 = sliding * t_8693a5ec29;
     let t_25927b2801 = pre.k_3fc68cda2c * t_155a9713e6 * t_cfe9eea767;
     let t_33bef722cf = pre.k_70269c0525 * t_609dea5a76;
@@ -5213,13 +10817,13 @@ pub fn stiffness<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_8e54787b70,
-        t_8249ac5c42,
-        t_b34707992f,
-        t_b9cab2212d,
-        t_a31a47af0d,
-        t_666e021851,
-        t_1158d60e3d,
+        t_d88e6da7b2,
+        t_67b63ae479,
+        t_db91a14109,
+        t_db1c28cf82,
+        t_0d6a29029a,
+        t_0b1afa50cf,
+        t_b57525ca63,
         t_1cbd4028eb,
         t_73ecea7498,
         t_b822c1dabd,
@@ -5244,7 +10848,7 @@ pub fn stiffness<T: Real>(
 ///- `13`: C[3][4]
 ///- `14`: C[4][4]
 ///
-///Total ops: 10 per call (144 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 10 per call (141 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5296,7 +10900,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 76 per call (34 hoisted to `Prepared::new`; 324 in the expression trees before elimination).
+///Total ops: 74 per call (36 hoisted to `Prepared::new`; 324 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5318,7 +10922,6 @@ pub fn outputs<T: Real>(
     let t_44e6a57713 = t_1bd6c1cc6e - xi0;
     let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
     let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
-    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
     let t_14203ccaeb = pre.k_152656c4a9 * xi3;
     let t_91a908d791 = pre.k_15264fc4a9 * xi4;
     let t_23c82c411f = pre.k_06c38d7605 + t_14203ccaeb + t_91a908d791 - xi1;
@@ -5351,7 +10954,6 @@ pub fn outputs<T: Real>(
     let t_347bc1c425 = t_c091fc4382 - dxi0;
     let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
     let t_c2c063f1ed = t_18c0a6279b - dxi0;
-    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
     let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
     let t_f0e10ea393 = dxi4 * pre.k_5c6da46916;
     let t_ddf982750d = t_8ae7be057f + t_f0e10ea393 - dxi1;
@@ -5378,13 +10980,13 @@ pub fn outputs<T: Real>(
     [
         t_44e6a57713,
         t_6ff3d09e8b,
-        t_b02eb4b50c,
+        xi3,
         t_23c82c411f,
         t_bfe706b71f,
         t_05a1d6fb0f,
         t_347bc1c425,
         t_c2c063f1ed,
-        t_7f65a6a36d,
+        dxi3,
         t_ddf982750d,
         t_b5d741147e,
         t_b092528f1f,
@@ -5393,44 +10995,4180 @@ pub fn outputs<T: Real>(
 ///dr/dq then dr/ddq (row-major) of the residual r = f - M a.
 ///
 ///Outputs, by index:
+///- `0`: dr[0]/dxi0
+///- `1`: dr[0]/dxi1
+///- `2`: dr[0]/dxi2
+///- `3`: dr[0]/dxi3
+///- `4`: dr[0]/dxi4
+///- `5`: dr[1]/dxi0
+///- `6`: dr[1]/dxi1
+///- `7`: dr[1]/dxi2
+///- `8`: dr[1]/dxi3
+///- `9`: dr[1]/dxi4
+///- `10`: dr[2]/dxi0
+///- `11`: dr[2]/dxi1
+///- `12`: dr[2]/dxi2
+///- `13`: dr[2]/dxi3
+///- `14`: dr[2]/dxi4
+///- `15`: dr[3]/dxi0
+///- `16`: dr[3]/dxi1
+///- `17`: dr[3]/dxi2
+///- `18`: dr[3]/dxi3
+///- `19`: dr[3]/dxi4
+///- `20`: dr[4]/dxi0
+///- `21`: dr[4]/dxi1
+///- `22`: dr[4]/dxi2
+///- `23`: dr[4]/dxi3
+///- `24`: dr[4]/dxi4
+///- `25`: dr[0]/ddxi0
+///- `26`: dr[0]/ddxi1
+///- `27`: dr[0]/ddxi2
+///- `28`: dr[0]/ddxi3
+///- `29`: dr[0]/ddxi4
+///- `30`: dr[1]/ddxi0
+///- `31`: dr[1]/ddxi1
+///- `32`: dr[1]/ddxi2
+///- `33`: dr[1]/ddxi3
+///- `34`: dr[1]/ddxi4
+///- `35`: dr[2]/ddxi0
+///- `36`: dr[2]/ddxi1
+///- `37`: dr[2]/ddxi2
+///- `38`: dr[2]/ddxi3
+///- `39`: dr[2]/ddxi4
+///- `40`: dr[3]/ddxi0
+///- `41`: dr[3]/ddxi1
+///- `42`: dr[3]/ddxi2
+///- `43`: dr[3]/ddxi3
+///- `44`: dr[3]/ddxi4
+///- `45`: dr[4]/ddxi0
+///- `46`: dr[4]/ddxi1
+///- `47`: dr[4]/ddxi2
+///- `48`: dr[4]/ddxi3
+///- `49`: dr[4]/ddxi4
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 1708 per call (292 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 0] {
-    []
+) -> [T; 50] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let thrust = u[0];
+    let sliding = u[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let xi2_past_support_step = (q[2] - pre.ramp_support).step();
+    let t_3248deff2f = contact_a * pre.k_02e070710e;
+    let t_c38d7ea9e8 = contact_d * pre.k_02e075710e;
+    let t_f4c368814a = t_3248deff2f + t_c38d7ea9e8;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_6857ec8645 = pre.k_532ca8ebcf * xi2;
+    let t_c5220a0f9c = pre.k_8e0306e746 + t_6857ec8645;
+    let t_14c964f6f0 = a1 * t_c5220a0f9c;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_9ed8d4f1bc = a2 * t_28e37b45cc;
+    let t_30714c90bc = pre.k_5e197795b5 * t_9ed8d4f1bc;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_73e5b50fd6 = t_7f7d139370 * t_cf5445d804;
+    let t_c1cf148e64 = pre.k_f6acb112eb * t_73e5b50fd6;
+    let t_f961697f89 = t_30714c90bc + t_c1cf148e64;
+    let t_28b7888346 = t_f961697f89 * xi4;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_ba09264dd2 = pre.k_9c06b17432 * t_16a176ef0e;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_f9b9560029 = pre.k_bda7e391fd * t_5adf8a1a4c;
+    let t_86ff49fde0 = t_ba09264dd2 + t_f9b9560029;
+    let t_2a5a1ef57e = t_86ff49fde0 * xi3;
+    let t_3486f1ff58 = a3 * pre.k_201a4ef488;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_e221affcd3 = a4 * t_2f5ada800b;
+    let t_8dd3e5e3d0 = pre.k_32ec025ff8 * t_e221affcd3;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_1bf1853033 = pre.k_0ffb159d5a * t_106d3bf6b6;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_944281d414 = pre.k_8cf8584ac3 * t_28d52c0f84;
+    let t_a32fa71264 = t_1bf1853033 + t_944281d414;
+    let t_97ee395aaf = dxi2 * t_a32fa71264;
+    let t_c3b238545f = a4 * pre.k_21021fe33c;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_7062ff68c5 = a3 * t_511e3bff32;
+    let t_db3e4840b7 = pre.k_1f0ee98f34 * t_7062ff68c5;
+    let t_9f61d3bf96 = t_14c964f6f0 + t_28b7888346 + t_2a5a1ef57e + t_3486f1ff58
+        + t_8dd3e5e3d0 + t_97ee395aaf + t_c3b238545f + t_db3e4840b7;
+    let t_42bfaad794 = t_609dea5a76 * t_9f61d3bf96;
+    let t_2b7680f92c = a1 * pre.k_bdbade3259;
+    let t_9f33cc3697 = a1 * t_2f5ada800b;
+    let t_76d8398b5b = pre.k_f51b9fc17d * t_9f33cc3697;
+    let t_4158b7c6cd = t_2b7680f92c + t_76d8398b5b;
+    let t_3a182e19e1 = t_4158b7c6cd * xi4;
+    let t_43e73c588e = a1 * pre.k_ec72075ab6;
+    let t_004c700a47 = a1 * t_511e3bff32;
+    let t_615ddd017a = pre.k_650c1e7e6d * t_004c700a47;
+    let t_8ec1753a2d = t_43e73c588e + t_615ddd017a;
+    let t_99abbe0d39 = t_8ec1753a2d * xi3;
+    let t_bb8ecad9e4 = a2 * pre.k_ea2626b44b;
+    let t_b3bdb5fa80 = t_3a182e19e1 + t_99abbe0d39 + t_bb8ecad9e4 - thrust;
+    let t_916d161544 = t_8693a5ec29 * t_b3bdb5fa80;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_2f1c6c3bb7 = pre.k_d1b39a560e * t_d0d3e2ca51;
+    let t_c5e49bd303 = t_28e37b45cc * xi4;
+    let t_0195b00e0e = dxi2 * t_c5e49bd303;
+    let t_70890230ff = pre.k_982e740df1 * t_0195b00e0e;
+    let t_9a44c5b782 = dxi4 * pre.k_d0b2493983;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_a3468c0971 = pre.k_59fda21251 * t_4a58e5b87f;
+    let t_c3f7296cec = dxi3 * pre.k_3c6d11f668;
+    let t_baaa521035 = t_72f1a8122e * xi3;
+    let t_b20963f024 = dxi2 * t_baaa521035;
+    let t_c4b69b2333 = pre.k_0607320e6c * t_b20963f024;
+    let t_40707f5873 = t_2f1c6c3bb7 + t_70890230ff + t_9a44c5b782 + t_a3468c0971
+        + t_c3f7296cec + t_c4b69b2333;
+    let t_41a15e9394 = t_40707f5873 * t_8693a5ec29;
+    let t_9bfa988c82 = dxi2 * pre.k_596914b3ce * t_609dea5a76;
+    let t_d323522644 = pre.k_9335487bdc * t_2f5ada800b;
+    let t_0e6958246a = pre.k_a5d40d350a + t_d323522644;
+    let t_4ed87e4822 = t_0e6958246a * xi4;
+    let t_2bd4dd4f80 = pre.k_67100fb6ea * t_511e3bff32;
+    let t_46114bcc67 = pre.k_6ca363f31a + t_2bd4dd4f80;
+    let t_6d4d15405a = t_46114bcc67 * xi3;
+    let t_e6c11a0eb7 = t_4ed87e4822 + t_6d4d15405a;
+    let t_80335b62b9 = t_609dea5a76 * t_e6c11a0eb7;
+    let t_8c4697e20f = pre.k_6c1df52d74 * xi2;
+    let t_d6fad74fd3 = pre.k_ab4976a7c4 + t_8c4697e20f;
+    let t_be8b35d6bb = t_8693a5ec29 * t_d6fad74fd3;
+    let t_ee6947b89d = t_80335b62b9 + t_be8b35d6bb;
+    let t_c3fd60d238 = dxi1 * t_ee6947b89d;
+    let t_9787193c56 = t_41a15e9394 + t_9bfa988c82 + t_c3fd60d238;
+    let t_b2eabc90cd = dxi1 * t_9787193c56;
+    let t_eea3bf5fdf = contact_a * pre.k_d7df7353a9;
+    let t_f13d8d8461 = contact_d * pre.k_d7df7653a9;
+    let t_f75e041f62 = t_42bfaad794 + t_916d161544 + t_b2eabc90cd + t_eea3bf5fdf
+        + t_f13d8d8461;
+    let t_495c3ed1cd = pre.k_04cb4e0514 * t_609dea5a76;
+    let t_0105d41846 = pre.k_6392e76444 * t_c5e49bd303;
+    let t_9e777c7ed9 = pre.k_84c467ffd4 * t_baaa521035;
+    let t_ef18ec6c56 = t_0105d41846 + t_9e777c7ed9;
+    let t_74ae162d65 = t_8693a5ec29 * t_ef18ec6c56;
+    let t_4919395e22 = t_495c3ed1cd + t_74ae162d65;
+    let t_7ef337c82a = dxi1 * t_4919395e22;
+    let t_16e6036332 = dxi2 * xi4;
+    let t_d399ca8181 = t_16e6036332 * t_7f7d139370;
+    let t_31dd97bc60 = pre.k_1503bcde57 * t_d399ca8181;
+    let t_88be45d15d = pre.k_8e00fa01f1 * t_106d3bf6b6;
+    let t_8a5992f012 = pre.k_a59a6a547a * t_28d52c0f84;
+    let t_16e96b6332 = dxi2 * xi3;
+    let t_95154e3b0e = pre.k_435fa33984 * t_16e96b6332;
+    let t_8b077c33bb = pre.k_4abfcdfae6 * t_95154e3b0e;
+    let t_dab1acce8d = t_31dd97bc60 + t_88be45d15d + t_8a5992f012 + t_8b077c33bb;
+    let t_cb944ee05c = t_609dea5a76 * t_dab1acce8d;
+    let t_8dd2434672 = t_7ef337c82a + t_cb944ee05c;
+    let t_0e2acf4df3 = dxi1 * t_8dd2434672;
+    let t_918a3beac5 = a2 * t_7f7d139370;
+    let t_a202bd476e = pre.k_97b778b31d * t_918a3beac5;
+    let t_b92d515957 = pre.k_da3c2518dc * xi2_past_support_step;
+    let t_313af37b26 = t_b92d515957 * t_cf5445d804;
+    let t_e0888ff8a4 = pre.k_c42230ca58 * t_313af37b26;
+    let t_7a19c43185 = t_a202bd476e + t_e0888ff8a4;
+    let t_22d5640d3d = t_7a19c43185 * xi4;
+    let t_6ac2b693c7 = T::c(0.0) * t_cf5445d804;
+    let t_2c828cb6c6 = pre.k_082784af7a * t_6ac2b693c7;
+    let t_0b86b3c891 = a2 * pre.k_435fa33984;
+    let t_56c990ae19 = pre.k_ba234264db * t_0b86b3c891;
+    let t_a1a74f01dd = t_2c828cb6c6 + t_56c990ae19;
+    let t_5d93f85d16 = t_a1a74f01dd * xi3;
+    let t_b553d00792 = dxi4 * t_7f7d139370;
+    let t_1e4f1f5c10 = pre.k_cd649e1d19 * t_b553d00792;
+    let t_9c23894b9b = dxi3 * pre.k_435fa33984;
+    let t_a5b64c4a66 = pre.k_8d1671bd3a * t_9c23894b9b;
+    let t_f78974a945 = t_1e4f1f5c10 + t_a5b64c4a66;
+    let t_69a6e2957b = dxi2 * t_f78974a945;
+    let t_82e48f8ad9 = a4 * t_28e37b45cc;
+    let t_b70ffb3f04 = pre.k_73f08761f3 * t_82e48f8ad9;
+    let t_c91c29b53b = a1 * pre.k_4b693bbd03;
+    let t_3d4db5c667 = a3 * t_72f1a8122e;
+    let t_fe9f220d35 = pre.k_123a4e28c6 * t_3d4db5c667;
+    let t_f8c56e7e85 = t_22d5640d3d + t_5d93f85d16 + t_69a6e2957b + t_b70ffb3f04
+        + t_c91c29b53b + t_fe9f220d35;
+    let t_4885299a5f = t_8693a5ec29 * t_f8c56e7e85;
+    let t_3c81f0413f = a1 * t_baaa521035;
+    let t_58fd976020 = pre.k_544096987a * t_3c81f0413f;
+    let t_0f4b00e629 = a1 * t_c5e49bd303;
+    let t_e369c6d8b3 = pre.k_1a38c96dda * t_0f4b00e629;
+    let t_c3cd1a5dba = t_58fd976020 + t_e369c6d8b3;
+    let t_5aea3dd42e = t_609dea5a76 * t_c3cd1a5dba;
+    let t_dc2e14abac = t_0e2acf4df3 + t_4885299a5f + t_5aea3dd42e;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_443e66103d = pre.k_bc1a008d48 * t_511e3bff32;
+    let t_65be91a647 = pre.k_4e0802f7cd + t_443e66103d;
+    let t_5f03f3c57a = t_43fda7884d * t_65be91a647;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_dfe4595565 = t_0737af42d9 * t_609dea5a76;
+    let t_acbb28f260 = pre.k_e35a0f59cc * t_dfe4595565;
+    let t_b9cb657e6f = t_5f03f3c57a + t_acbb28f260;
+    let t_aa2d05e279 = dxi1 * t_b9cb657e6f;
+    let t_2b20114a7b = a1 * pre.k_9521fb7599;
+    let t_dc35888f0d = pre.k_beb9af18ed * t_004c700a47;
+    let t_9f85d5afb3 = t_2b20114a7b + t_dc35888f0d;
+    let t_bd59468a2f = t_609dea5a76 * t_9f85d5afb3;
+    let t_536a8f229a = pre.k_f012f97c48 * t_16a176ef0e;
+    let t_9e418715da = pre.k_edc9a314b2 * t_5adf8a1a4c;
+    let t_89c5124432 = t_536a8f229a + t_9e418715da;
+    let t_d0dff1b100 = t_8693a5ec29 * t_89c5124432;
+    let t_560041c8a7 = t_aa2d05e279 + t_bd59468a2f + t_d0dff1b100;
+    let t_c82eaea62f = pre.k_f43fc76890 * t_2f5ada800b;
+    let t_2c253e7ec3 = pre.k_5938b4d70c + t_c82eaea62f;
+    let t_65ef65776e = t_2c253e7ec3 * t_43fda7884d;
+    let t_91451cf4af = dxi2 * t_28e37b45cc;
+    let t_414fd2ed29 = t_609dea5a76 * t_91451cf4af;
+    let t_a3f60ccae4 = pre.k_778fe532e9 * t_414fd2ed29;
+    let t_9cf794d67e = t_65ef65776e + t_a3f60ccae4;
+    let t_5ba0a51974 = dxi1 * t_9cf794d67e;
+    let t_4eb2a71943 = pre.k_f991a64ad5 * t_73e5b50fd6;
+    let t_8734696a94 = pre.k_d97170112b * t_9ed8d4f1bc;
+    let t_151d1742d3 = t_4eb2a71943 + t_8734696a94;
+    let t_c02a8b9201 = t_151d1742d3 * t_8693a5ec29;
+    let t_542c39f6c5 = pre.k_112e0c6949 * t_9f33cc3697;
+    let t_b2834fbbb8 = a1 * pre.k_07ed7561b8;
+    let t_20443ee805 = t_542c39f6c5 + t_b2834fbbb8;
+    let t_f268c14a82 = t_20443ee805 * t_609dea5a76;
+    let t_00035eb414 = t_5ba0a51974 + t_c02a8b9201 + t_f268c14a82;
+    let t_2a93640174 = contact_a * pre.k_80236739c1;
+    let t_37b4dea5d1 = contact_d * pre.k_80236a39c1;
+    let t_01fb451391 = t_2a93640174 + t_37b4dea5d1;
+    let t_42ad0547c6 = contact_d * pre.k_095d85ee9b;
+    let t_2c75471911 = pre.k_5cabd365e9 * xi4;
+    let t_4ebbddac1f = a1 * pre.k_110e3dd3c1;
+    let t_5f106d9ecf = pre.k_54f660ba2e * t_73e5b50fd6;
+    let t_70da899ff9 = pre.k_ee1c099e89 * t_9f33cc3697;
+    let t_ced110972f = pre.k_e6905b98f7 * t_9ed8d4f1bc;
+    let t_0e528a95da = t_2c75471911 + t_4ebbddac1f + t_5f106d9ecf + t_70da899ff9
+        + t_ced110972f;
+    let t_1e33b3846a = t_0e528a95da * xi4;
+    let t_34b8719a19 = a3 * pre.k_2aace1f58f;
+    let t_5a03c44da5 = a2 * pre.k_75dba71b5a;
+    let t_6e6dabf3e9 = pre.k_342fe2dfed * t_e221affcd3;
+    let t_757dda6b56 = a4 * pre.k_14a9197163;
+    let t_56b41b2608 = pre.k_990ef06524 * xi3;
+    let t_623e252d59 = pre.k_6adc632f4e * t_5adf8a1a4c;
+    let t_6ef80a6078 = a1 * pre.k_65a0dd5a56;
+    let t_8696d38eec = pre.k_20b11e9a57 * xi4;
+    let t_b579462cc6 = pre.k_cdc582cd45 * t_16a176ef0e;
+    let t_fa3f2a2383 = pre.k_956b2fce2c * t_004c700a47;
+    let t_138e0a92f0 = t_56b41b2608 + t_623e252d59 + t_6ef80a6078 + t_8696d38eec
+        + t_b579462cc6 + t_fa3f2a2383;
+    let t_7b2477a1fd = t_138e0a92f0 * xi3;
+    let t_7d0974f8b0 = pre.k_87e1409380 * thrust;
+    let t_8cac02fa83 = pre.k_4d47643868 * t_7062ff68c5;
+    let t_7499bb0519 = pre.k_6b1d860206 * t_28d52c0f84;
+    let t_bb2ca7c2a4 = pre.k_4ea415d476 * t_106d3bf6b6;
+    let t_dca07e5aeb = t_7499bb0519 + t_bb2ca7c2a4;
+    let t_a22a70d259 = dxi2 * t_dca07e5aeb;
+    let t_abbbdae50d = pre.k_a3decc96cb * xi2;
+    let t_7c29b87d65 = pre.k_70b9437a3e * xi2;
+    let t_5642147b00 = pre.k_f99af24148 + t_7c29b87d65;
+    let t_d66a198838 = a1 * t_5642147b00;
+    let t_fabc2ee240 = pre.k_70c6ce0a64 * xi2;
+    let t_e5a963ab7c = pre.k_e58701af95 + t_fabc2ee240;
+    let t_d7e6009d00 = a0 * t_e5a963ab7c;
+    let t_15b5824a97 = pre.k_04a6f17120 + t_1e33b3846a + t_34b8719a19 + t_5a03c44da5
+        + t_6e6dabf3e9 + t_757dda6b56 + t_7b2477a1fd + t_7d0974f8b0 + t_8cac02fa83
+        + t_a22a70d259 + t_abbbdae50d + t_d66a198838 + t_d7e6009d00;
+    let t_497fcc25da = t_15b5824a97 * t_609dea5a76;
+    let t_06f1468777 = a4 * pre.k_4c90ef0e74;
+    let t_7808760ea3 = pre.k_1123eaf2b7 * t_28d52c0f84;
+    let t_9a2ca2e897 = pre.k_c161170bfe * t_106d3bf6b6;
+    let t_4dc98c2f0e = t_7808760ea3 + t_9a2ca2e897;
+    let t_28b6922f09 = dxi2 * t_4dc98c2f0e;
+    let t_4cacdc7da9 = a3 * pre.k_21bf6c4350;
+    let t_6472cfcc66 = pre.k_af6aca5771 * t_e221affcd3;
+    let t_757bb7b77c = pre.k_070b5fa684 * t_7062ff68c5;
+    let t_92e25d9f2b = pre.k_9659f6859d * thrust;
+    let t_ddc15c15ac = pre.k_702a22bc6d * xi2;
+    let t_255bdf7322 = pre.k_e2608c774d + t_ddc15c15ac;
+    let t_96e68084fc = a1 * t_255bdf7322;
+    let t_140dce9c44 = a0 * pre.k_057262a9c0;
+    let t_27ab8cffe4 = pre.k_477bcbdb2e * t_9ed8d4f1bc;
+    let t_b30fa8b8dc = a1 * pre.k_75f56c67b6;
+    let t_c301a3deda = pre.k_53048928b5 * t_73e5b50fd6;
+    let t_10dc387718 = a0 * pre.k_f29ef41453;
+    let t_11d119e5d3 = a1 * pre.k_e24fb06071;
+    let t_63c2362ce0 = pre.k_b477aa98a0 + t_10dc387718 + t_11d119e5d3;
+    let t_e44cb60bae = t_2f5ada800b * t_63c2362ce0;
+    let t_a2a4955d90 = pre.k_1d9cca25f0 + t_140dce9c44 + t_27ab8cffe4 + t_b30fa8b8dc
+        + t_c301a3deda + t_e44cb60bae;
+    let t_ab2af4109a = t_a2a4955d90 * xi4;
+    let t_02b1ca17bc = pre.k_8298aa5eba * t_5adf8a1a4c;
+    let t_14393f85b5 = a0 * pre.k_ffddcea2f1;
+    let t_996d159a85 = a1 * pre.k_34c75cdfd6;
+    let t_8bf6d83615 = pre.k_c63a606394 + t_14393f85b5 + t_996d159a85;
+    let t_2df4cabe75 = t_511e3bff32 * t_8bf6d83615;
+    let t_2ecac64a69 = pre.k_cae9707f31 * t_16a176ef0e;
+    let t_48650600d9 = a1 * pre.k_07b03028b3;
+    let t_b6236786b0 = a0 * pre.k_99e3ae6a4d;
+    let t_eb67d3ee50 = pre.k_7600feb914 + t_02b1ca17bc + t_2df4cabe75 + t_2ecac64a69
+        + t_48650600d9 + t_b6236786b0;
+    let t_bc738a7836 = t_eb67d3ee50 * xi3;
+    let t_be78f42e86 = a2 * pre.k_968ecb677c;
+    let t_f789ff03a6 = t_06f1468777 + t_28b6922f09 + t_4cacdc7da9 + t_6472cfcc66
+        + t_757bb7b77c + t_92e25d9f2b + t_96e68084fc + t_ab2af4109a + t_bc738a7836
+        + t_be78f42e86;
+    let t_4a1f410942 = t_8693a5ec29 * t_f789ff03a6;
+    let t_155a9713e6 = sliding * t_8693a5ec29;
+    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
+    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
+    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
+    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
+    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
+    let t_3d74ecc5fc = t_61dd73a590 * xi2;
+    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
+    let t_fae6b50678 = t_6100624c85 * xi2;
+    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
+    let t_79b4193e3a = t_ca6962d9a3 * xi4;
+    let t_1c71cffcc6 = pre.k_505a318f15 * t_79b4193e3a;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_1a8a03b414 = t_cfe9eea767 * xi3;
+    let t_f54bdd5784 = pre.k_e80e5fa598 * t_1a8a03b414;
+    let t_0128f67c2a = t_1c71cffcc6 + t_f54bdd5784;
+    let t_5c9bee4c98 = t_0128f67c2a * xi3;
+    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
+    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
+    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
+    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
+    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
+    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
+    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
+    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
+    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
+    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
+    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_bb6deb0ea2 = pre.k_07430d622b * t_7243cdce67 * t_c3aef83d3d;
+    let t_d42ae2c287 = t_5c9bee4c98 + t_bb6deb0ea2;
+    let t_a53137ea9e = t_155a9713e6 * t_d42ae2c287;
+    let t_bcc588d37f = contact_a * pre.k_095d80ee9b;
+    let t_06af5c5cc0 = dxi4 * pre.k_f0cb11ec58;
+    let t_4eb30e1760 = pre.k_63a169ad25 * t_b20963f024;
+    let t_640e46f523 = pre.k_c081cb104f * t_4a58e5b87f;
+    let t_7c5e75512e = dxi2 * pre.k_35a787b21e;
+    let t_bd1a43cf5f = dxi3 * pre.k_13f04bf771;
+    let t_e0870ecb67 = pre.k_b858d6177d * t_0195b00e0e;
+    let t_fa088d3645 = pre.k_d24480db43 * t_d0d3e2ca51;
+    let t_c7684b16bc = t_06af5c5cc0 + t_4eb30e1760 + t_640e46f523 + t_7c5e75512e
+        + t_bd1a43cf5f + t_e0870ecb67 + t_fa088d3645;
+    let t_16376d6c23 = t_8693a5ec29 * t_c7684b16bc;
+    let t_d63cba4123 = pre.k_df0b4e56dc * t_511e3bff32;
+    let t_f2f007e270 = pre.k_9a9ed4cb29 + t_d63cba4123;
+    let t_0e0683f00d = t_f2f007e270 * xi3;
+    let t_3d6e8700ba = pre.k_a2fa4cf408 * t_2f5ada800b;
+    let t_257fb369e6 = pre.k_1df459afe8 + t_3d6e8700ba;
+    let t_adfbb028c2 = t_257fb369e6 * xi4;
+    let t_b56367fb5b = pre.k_e2b688e85f * xi2;
+    let t_5a4fb82b4a = pre.k_79dd24fba2 + t_0e0683f00d + t_adfbb028c2 + t_b56367fb5b;
+    let t_6c743af583 = t_5a4fb82b4a * t_609dea5a76;
+    let t_8ef9160ce1 = pre.k_4e828a0eea * xi2;
+    let t_c0654d9697 = pre.k_e33915b3b4 * t_511e3bff32;
+    let t_34bf6e838e = pre.k_2ab1e2ea95 + t_c0654d9697;
+    let t_f8e908c3a6 = t_34bf6e838e * xi3;
+    let t_e1eb88ba5d = pre.k_167be61a85 * t_2f5ada800b;
+    let t_c0739416d3 = pre.k_014371512a + t_e1eb88ba5d;
+    let t_fda646ecfd = t_c0739416d3 * xi4;
+    let t_290639651d = pre.k_55dc07728d + t_8ef9160ce1 + t_f8e908c3a6 + t_fda646ecfd;
+    let t_9837bb9541 = t_290639651d * t_8693a5ec29;
+    let t_5d78239848 = t_6c743af583 + t_9837bb9541;
+    let t_189b8a5d6e = dxi1 * t_5d78239848;
+    let t_4a30d03eeb = dxi4 * pre.k_5046052a84;
+    let t_6f793cbf25 = dxi2 * pre.k_24830e6dfc;
+    let t_738a2dce36 = pre.k_68b91417ff * t_d0d3e2ca51;
+    let t_76324e46bb = pre.k_9e3c9e1046 * t_b20963f024;
+    let t_884c6d9bd7 = dxi3 * pre.k_88e67c5112;
+    let t_aeab360b06 = pre.k_9757e6d817 * t_0195b00e0e;
+    let t_c87481c848 = pre.k_2e5bc4a300 * t_4a58e5b87f;
+    let t_50cb0d9aec = t_4a30d03eeb + t_6f793cbf25 + t_738a2dce36 + t_76324e46bb
+        + t_884c6d9bd7 + t_aeab360b06 + t_c87481c848;
+    let t_782583c1e8 = t_50cb0d9aec * t_609dea5a76;
+    let t_7801dd465e = t_16376d6c23 + t_189b8a5d6e + t_782583c1e8;
+    let t_fbc4276bb2 = dxi1 * t_7801dd465e;
+    let t_dc48424bb0 = pre.k_715e29891b + t_42ad0547c6 + t_497fcc25da + t_4a1f410942
+        + t_a53137ea9e + t_bcc588d37f + t_fbc4276bb2;
+    let t_0c4d65d4c5 = pre.k_6ab585fc33 * t_b553d00792 * xi2;
+    let t_3dafc3b7c7 = pre.k_ab430e6b6b * t_106d3bf6b6;
+    let t_b877456857 = pre.k_c0a95a4c88 * t_9c23894b9b * xi2;
+    let t_caf7045f22 = pre.k_b4005776e8 * t_28d52c0f84;
+    let t_c4974a938c = t_0c4d65d4c5 + t_3dafc3b7c7 + t_b877456857 + t_caf7045f22;
+    let t_07dda5768f = dxi2 * t_c4974a938c;
+    let t_12ba42ef30 = pre.k_50447b1f1b * t_3d4db5c667 * xi2;
+    let t_19e57dd48f = pre.k_c9a52b37b2 * t_82e48f8ad9 * xi2;
+    let t_06eab2d8cf = pre.k_35db7eb87c * t_82e48f8ad9;
+    let t_c370dd262c = a1 * t_72f1a8122e;
+    let t_6b86e5a258 = pre.k_183cda642b * t_c370dd262c;
+    let t_702a652852 = pre.k_14ba9ed122 * t_0b86b3c891;
+    let t_9b20086cde = pre.k_73b29c1a46 * t_6ac2b693c7;
+    let t_2e25a208d8 = t_6b86e5a258 + t_702a652852 + t_9b20086cde;
+    let t_0b00cf4190 = t_2e25a208d8 * xi3;
+    let t_2bb4280113 = a1 * pre.k_a4b5e5727a;
+    let t_5e1c89e376 = pre.k_bed8831e1b * t_9c23894b9b;
+    let t_f0bab3e970 = pre.k_1f758b21ac * t_b553d00792;
+    let t_182f88248e = t_5e1c89e376 + t_f0bab3e970;
+    let t_2da8593435 = dxi2 * t_182f88248e;
+    let t_54bab5fd00 = pre.k_9c446dbcd8 * t_3d4db5c667;
+    let t_5b1dfcd05c = a0 * pre.k_04bedb568e;
+    let t_105a065f1f = a1 * t_28e37b45cc;
+    let t_3599914957 = pre.k_87cc339c65 * t_105a065f1f;
+    let t_7eb6ab3639 = pre.k_82eb5d46b0 * t_313af37b26;
+    let t_9ff1bb7631 = pre.k_ff30221d12 * t_918a3beac5;
+    let t_7c63c1c67d = t_3599914957 + t_7eb6ab3639 + t_9ff1bb7631;
+    let t_b0cd8a9c22 = t_7c63c1c67d * xi4;
+    let t_ef64096148 = pre.k_9bd4818bc0 + t_06eab2d8cf + t_0b00cf4190 + t_2bb4280113
+        + t_2da8593435 + t_54bab5fd00 + t_5b1dfcd05c + t_b0cd8a9c22;
+    let t_1a10835bfa = t_8693a5ec29 * t_ef64096148;
+    let t_96fc139da3 = t_72f1a8122e * t_c5e49bd303;
+    let t_d19a18c12c = pre.k_96b2aed6ad * t_96fc139da3;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_4569953eef = t_bc3db0bdc4 * xi3;
+    let t_e0de77c67d = pre.k_928dec0cf9 * t_4569953eef;
+    let t_3423c69a73 = t_d19a18c12c + t_e0de77c67d;
+    let t_11042be556 = t_3423c69a73 * xi3;
+    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
+    let t_565cb5cabd = t_435c294df8 * t_c3aef83d3d;
+    let t_447ec7377f = pre.k_28d36c8c0d * t_565cb5cabd;
+    let t_60fcfd11cb = t_11042be556 + t_447ec7377f;
+    let t_db3dd289ea = sliding * t_609dea5a76;
+    let t_2b6b190efd = t_60fcfd11cb * t_db3dd289ea;
+    let t_39da2e8c34 = pre.k_c9e4418fde * t_e221affcd3;
+    let t_03b48678de = pre.k_e386beea4d * t_918a3beac5;
+    let t_583d540750 = a0 * pre.k_1d5994c7a0;
+    let t_c0d34cc87c = a1 * pre.k_267c625571;
+    let t_d3c0556769 = pre.k_cc66a13181 + t_583d540750 + t_c0d34cc87c;
+    let t_1277ec8526 = t_28e37b45cc * t_d3c0556769;
+    let t_a0023cd204 = pre.k_e38f303506 * t_313af37b26;
+    let t_a1e9b8bb6c = t_03b48678de + t_1277ec8526 + t_a0023cd204;
+    let t_09ffc88791 = t_a1e9b8bb6c * xi4;
+    let t_7a88e19d2b = pre.k_c8fdae96ab * t_0b86b3c891;
+    let t_babf35e824 = pre.k_155c5aa52c * t_6ac2b693c7;
+    let t_0dcdcc9222 = a1 * pre.k_991f207f7a;
+    let t_11cfff5ed8 = a0 * pre.k_d9e0d272e9;
+    let t_2d3db3def6 = pre.k_3b58506788 + t_0dcdcc9222 + t_11cfff5ed8;
+    let t_cf6bf33bd3 = t_2d3db3def6 * t_72f1a8122e;
+    let t_9667791272 = t_7a88e19d2b + t_babf35e824 + t_cf6bf33bd3;
+    let t_90f9a84729 = t_9667791272 * xi3;
+    let t_a7dfa1a70d = a1 * pre.k_5c3ad8745b;
+    let t_c43dc260c3 = pre.k_9c96366a29 * t_3d4db5c667;
+    let t_f57c944287 = pre.k_fdb1f61933 * t_82e48f8ad9;
+    let t_56db7f8463 = pre.k_8811815488 * t_b553d00792;
+    let t_fd76675fb3 = pre.k_8980c69e7b * t_9c23894b9b;
+    let t_fbbad86f30 = t_56db7f8463 + t_fd76675fb3;
+    let t_fb85e29729 = dxi2 * t_fbbad86f30;
+    let t_9fa03fc9e8 = t_09ffc88791 + t_90f9a84729 + t_a7dfa1a70d + t_c43dc260c3
+        + t_f57c944287 + t_fb85e29729;
+    let t_5909184ec5 = t_609dea5a76 * t_9fa03fc9e8;
+    let t_d308c8d9bd = a1 * xi2;
+    let t_9417338117 = pre.k_67c864ff86 * t_d308c8d9bd;
+    let t_ea70b39d21 = t_106d3bf6b6 * t_2f5ada800b;
+    let t_0c7e7297cf = pre.k_33320f74e0 * t_ea70b39d21;
+    let t_aaa8b77d76 = pre.k_8c50c13c9e * t_435c294df8;
+    let t_783bf16d7d = t_2f5ada800b * t_7f7d139370;
+    let t_ed8d7f27d9 = pre.k_5327328cda * t_783bf16d7d;
+    let t_0d1e5cc12f = t_aaa8b77d76 + t_ed8d7f27d9;
+    let t_898f6b6ff0 = t_0d1e5cc12f * t_16e6036332;
+    let t_478f4362ba = pre.k_78c90a4e20 * t_4a58e5b87f;
+    let t_643b097d2a = pre.k_abcf464843 * t_d0d3e2ca51;
+    let t_006a096771 = t_478f4362ba + t_643b097d2a;
+    let t_c519ca23f6 = t_006a096771 * t_28e37b45cc;
+    let t_202a1eaddf = t_0c7e7297cf + t_898f6b6ff0 + t_c519ca23f6;
+    let t_2c4af6ab6b = t_202a1eaddf * xi4;
+    let t_58035fa220 = pre.k_3cc59311c5 * t_c5e49bd303;
+    let t_9e177c18bc = pre.k_6875f629f4 * t_baaa521035;
+    let t_76817854f7 = pre.k_c1be1e3a4f + t_58035fa220 + t_9e177c18bc;
+    let t_af89f016fa = t_76817854f7 * t_8693a5ec29;
+    let t_506ffff8c0 = pre.k_65840a01ef * t_baaa521035;
+    let t_a448229821 = pre.k_72a4639af0 * t_c5e49bd303;
+    let t_a187173705 = pre.k_cb2498d717 + t_506ffff8c0 + t_a448229821;
+    let t_d664b54743 = t_609dea5a76 * t_a187173705;
+    let t_4427067beb = t_af89f016fa + t_d664b54743;
+    let t_44c39fc899 = dxi1 * t_4427067beb;
+    let t_183d53cb65 = pre.k_3341ff912e * t_95154e3b0e;
+    let t_1ab9823223 = pre.k_ec74b136a5 * t_d399ca8181;
+    let t_6d181a2e52 = pre.k_ec3b809b60 * t_28d52c0f84;
+    let t_a4a73c89e8 = pre.k_e9c933af67 * t_106d3bf6b6;
+    let t_364e928a76 = t_183d53cb65 + t_1ab9823223 + t_6d181a2e52 + t_a4a73c89e8;
+    let t_8921b1e7a3 = t_364e928a76 * t_609dea5a76;
+    let t_26d8a1f2fb = pre.k_640eccf023 * t_28d52c0f84;
+    let t_6ce9f642c2 = pre.k_3da685cb19 * t_106d3bf6b6;
+    let t_9d01ab8471 = pre.k_e30e3699dd * t_d399ca8181;
+    let t_9fd6170a31 = pre.k_caa6095e52 * t_95154e3b0e;
+    let t_07ba94a4f2 = t_26d8a1f2fb + t_6ce9f642c2 + t_9d01ab8471 + t_9fd6170a31;
+    let t_db8e52ba6d = t_07ba94a4f2 * t_8693a5ec29;
+    let t_e045190e7e = dxi2 * pre.k_6ee2bf789c;
+    let t_cadcc71fbe = t_28e37b45cc * t_72f1a8122e;
+    let t_28cb2d24fd = pre.k_5cd2f422a0 * t_cadcc71fbe;
+    let t_cdc10868f9 = t_511e3bff32 * t_7f7d139370;
+    let t_37ecaa3b6e = pre.k_76f4118959 * t_cdc10868f9;
+    let t_87a53a1ac7 = pre.k_435fa33984 * t_2f5ada800b;
+    let t_5a404eb7b9 = pre.k_6b20bb0152 * t_87a53a1ac7;
+    let t_f61eeb4314 = t_28cb2d24fd + t_37ecaa3b6e + t_5a404eb7b9;
+    let t_0a3cc2e827 = t_16e6036332 * t_f61eeb4314;
+    let t_d7d6ac0fc8 = pre.k_435fa33984 * t_511e3bff32;
+    let t_4f9cdec1ca = pre.k_dcb1e688bf * t_d7d6ac0fc8;
+    let t_5b42811e1c = pre.k_e73df69bca * t_bc3db0bdc4;
+    let t_fdf1e1ded4 = t_4f9cdec1ca + t_5b42811e1c;
+    let t_530455d5e1 = t_16e96b6332 * t_fdf1e1ded4;
+    let t_2ef8458676 = t_28d52c0f84 * t_511e3bff32;
+    let t_686683dc26 = pre.k_3e4f0fc967 * t_2ef8458676;
+    let t_4692e9987d = pre.k_db899e5bcf * t_4a58e5b87f;
+    let t_822289bc33 = pre.k_c25849ed45 * t_d0d3e2ca51;
+    let t_f54250a585 = t_4692e9987d + t_822289bc33;
+    let t_e6ac64b59c = t_72f1a8122e * t_f54250a585;
+    let t_96deebaee0 = t_0a3cc2e827 + t_530455d5e1 + t_686683dc26 + t_e6ac64b59c;
+    let t_f1268c8e84 = t_96deebaee0 * xi3;
+    let t_be91f1886a = t_2c4af6ab6b + t_44c39fc899 + t_8921b1e7a3 + t_db8e52ba6d
+        + t_e045190e7e + t_f1268c8e84;
+    let t_a639eafde0 = dxi1 * t_be91f1886a;
+    let t_3db33a98d5 = pre.k_6795ad9df9 * t_004c700a47 * t_baaa521035;
+    let t_31685960e8 = pre.h_ee21e2f6dc * xi2;
+    let t_89c3ff6741 = pre.h_93bb5f8564 + t_31685960e8;
+    let t_56d01e5f5d = t_89c3ff6741 * t_cf5445d804;
+    let t_6f052793ec = pre.k_73fd8765b8 * t_0b86b3c891 * xi2;
+    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
+    let t_1200b8238b = a1 * pre.k_f5beb7a170 * t_17be75db08;
+    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
+    let t_43f87bc71c = a1 * pre.k_859b1f28f9 * t_d3e215357f;
+    let t_ff63c4c412 = t_1200b8238b + t_43f87bc71c;
+    let t_7cfc192a81 = t_ff63c4c412 * xi4;
+    let t_a6ae62550d = t_72f1a8122e * thrust;
+    let t_0dab2df9ea = t_3db33a98d5 + t_56d01e5f5d + t_6f052793ec + t_7cfc192a81
+        + t_a6ae62550d;
+    let t_c37fbc37a4 = t_0dab2df9ea * xi3;
+    let t_fa51a6036a = pre.k_aeb716359b * t_7062ff68c5;
+    let t_a954bf9ceb = pre.k_9c09676d18 * t_b92d515957 * xi2;
+    let t_bff309c37c = pre.k_6a7e32629b * t_7f7d139370;
+    let t_caf83cee55 = t_a954bf9ceb + t_bff309c37c;
+    let t_0fecfcfaae = t_caf83cee55 * t_cf5445d804;
+    let t_3fca007b9b = pre.k_5a19ad198b * t_9f33cc3697 * t_c5e49bd303;
+    let t_6bc5ca785d = pre.k_c732a9e46b * t_918a3beac5 * xi2;
+    let t_cbe323cbc8 = t_28e37b45cc * thrust;
+    let t_bd2dddd83f = t_0fecfcfaae + t_3fca007b9b + t_6bc5ca785d + t_cbe323cbc8;
+    let t_fbccf9d75a = t_bd2dddd83f * xi4;
+    let t_4b4daad00e = t_07dda5768f + t_12ba42ef30 + t_19e57dd48f + t_1a10835bfa
+        + t_2b6b190efd + t_39da2e8c34 + t_5909184ec5 + t_9417338117 + t_a639eafde0
+        + t_c37fbc37a4 + t_fa51a6036a + t_fbccf9d75a;
+    let t_6aaa3066dc = pre.k_d0c6da59bf * t_1a8a03b414;
+    let t_e64486859f = pre.k_4d3cb5b70a * t_79b4193e3a;
+    let t_9aa29e783a = t_6aaa3066dc + t_e64486859f;
+    let t_05adf1504a = t_9aa29e783a * t_db3dd289ea;
+    let t_1eec23e52a = pre.k_88a9f0a3e0 * t_5adf8a1a4c * xi2;
+    let t_1f41cd5be2 = pre.k_7ce58f6050 * t_16a176ef0e * xi2;
+    let t_18c4f00f73 = dxi3 * pre.k_ab7970653b;
+    let t_6562bfa75e = pre.k_1ee6a44710 * t_4a58e5b87f;
+    let t_747fc23e14 = pre.k_fecb119054 * t_d0d3e2ca51;
+    let t_92f949938b = t_6562bfa75e + t_747fc23e14;
+    let t_1a1c499238 = t_511e3bff32 * t_92f949938b;
+    let t_7dba43ba10 = dxi2 * t_511e3bff32;
+    let t_42ec08cd69 = t_7dba43ba10 * t_baaa521035;
+    let t_3ee3d6c5f5 = pre.k_7ed7d789bb * t_42ec08cd69;
+    let t_4054702f21 = pre.k_9cac8777e5 * t_dfe4595565;
+    let t_c904931f00 = pre.k_5f3bd96891 * t_511e3bff32;
+    let t_7c3618ed5e = pre.k_8c0661c9a1 + t_c904931f00;
+    let t_26cb7a4c62 = t_609dea5a76 * t_7c3618ed5e;
+    let t_56e31108b0 = pre.k_94fd58bfc5 * t_511e3bff32;
+    let t_3a2394c07b = pre.k_761b2ca8dd + t_56e31108b0;
+    let t_f76af6263a = t_3a2394c07b * t_8693a5ec29;
+    let t_f5cefcc3bf = t_26cb7a4c62 + t_f76af6263a;
+    let t_4afc3317d4 = dxi1 * t_f5cefcc3bf;
+    let t_74badc536f = dxi4 * pre.k_ab7977653b;
+    let t_a7ada9ac0b = pre.k_7c08c75eec * t_d3e215357f;
+    let t_e1f64de1e8 = pre.k_64e4cdd727 * t_17be75db08;
+    let t_b187e22d09 = t_a7ada9ac0b + t_e1f64de1e8;
+    let t_ef6c34ab01 = t_16e6036332 * t_b187e22d09;
+    let t_d3d305e131 = t_0737af42d9 * t_8693a5ec29;
+    let t_ffe118c908 = pre.k_9abaafe66c * t_d3d305e131;
+    let t_114adf4c36 = t_18c4f00f73 + t_1a1c499238 + t_3ee3d6c5f5 + t_4054702f21
+        + t_4afc3317d4 + t_74badc536f + t_ef6c34ab01 + t_ffe118c908;
+    let t_9cfad2dbc2 = dxi1 * t_114adf4c36;
+    let t_fdb1124366 = t_511e3bff32 * t_9f33cc3697;
+    let t_b0472f7fc9 = pre.k_2b2a65491b * t_fdb1124366;
+    let t_c069964483 = a1 * pre.k_fe2835b6d6;
+    let t_4d8a0dfb51 = t_b0472f7fc9 + t_c069964483;
+    let t_afe0f62348 = t_4d8a0dfb51 * xi4;
+    let t_0b0561c626 = a1 * pre.k_a476e073a0;
+    let t_0be5bf4aec = a0 * pre.k_f759ba06a1;
+    let t_211b2c07f5 = pre.k_c2bc89e0aa * t_5adf8a1a4c;
+    let t_a91f671125 = a0 * pre.k_7a8234bc50;
+    let t_d17db0e854 = a1 * pre.k_715f672e7e;
+    let t_8f507f0f68 = pre.k_95c7d497b5 + t_a91f671125 + t_d17db0e854;
+    let t_5619027555 = t_511e3bff32 * t_8f507f0f68;
+    let t_8f01957a36 = pre.k_6355159a8c * t_16a176ef0e;
+    let t_cd2620cd31 = pre.k_a29db22f01 + t_0b0561c626 + t_0be5bf4aec + t_211b2c07f5
+        + t_5619027555 + t_8f01957a36;
+    let t_bc06fb93fb = t_609dea5a76 * t_cd2620cd31;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_4b1d027b7d = a1 * pre.k_b0a3d612cb * t_eb103ff6da;
+    let t_bd396864a2 = a1 * pre.k_9d500bbf2b;
+    let t_e15903d20e = t_4b1d027b7d + t_bd396864a2;
+    let t_c68d3653d9 = t_e15903d20e * xi3;
+    let t_246b16bc2d = a1 * pre.k_46863341fd;
+    let t_5a07d9f941 = pre.k_999f43be20 * t_5adf8a1a4c;
+    let t_8f32f81c48 = pre.k_10bb944029 * t_004c700a47;
+    let t_9ad55f3c11 = pre.k_7aaf17349e * xi3;
+    let t_a48ce7567d = pre.k_6079034c78 * t_16a176ef0e;
+    let t_fd8540e7a5 = pre.k_d357e34cbf * xi4;
+    let t_6ff2d17487 = t_246b16bc2d + t_5a07d9f941 + t_8f32f81c48 + t_9ad55f3c11
+        + t_a48ce7567d + t_fd8540e7a5;
+    let t_cfb80b5667 = t_6ff2d17487 * t_8693a5ec29;
+    let t_1e9f4f54b0 = a2 * pre.k_c83e02c913;
+    let t_03e1ad3d98 = t_1e9f4f54b0 + thrust;
+    let t_d8cb2d8379 = t_03e1ad3d98 * t_511e3bff32;
+    let t_3c9bec2f92 = t_05adf1504a + t_1eec23e52a + t_1f41cd5be2 + t_9cfad2dbc2
+        + t_afe0f62348 + t_bc06fb93fb + t_c68d3653d9 + t_cfb80b5667 + t_d8cb2d8379;
+    let t_e23b54cda9 = t_7243cdce67 * xi4;
+    let t_c3c085ab00 = pre.k_16cebe4670 * t_e23b54cda9;
+    let t_799c113e3a = t_ca6962d9a3 * xi3;
+    let t_e12c34d70b = pre.k_62d5db89aa * t_799c113e3a;
+    let t_d4950ec8ee = t_c3c085ab00 + t_e12c34d70b;
+    let t_212a9f1896 = t_d4950ec8ee * t_db3dd289ea;
+    let t_5b9a3bb1f8 = a2 * pre.k_f0c1eba77f;
+    let t_ff521c9427 = t_5b9a3bb1f8 + thrust;
+    let t_47f32ed646 = t_2f5ada800b * t_ff521c9427;
+    let t_5189860f71 = pre.k_0a56bd32b9 * t_9ed8d4f1bc * xi2;
+    let t_1a7407b620 = a1 * pre.k_d395e8e459;
+    let t_1d4b05c4c0 = pre.k_4cf5f2a450 * t_fdb1124366;
+    let t_82f8e87665 = t_1a7407b620 + t_1d4b05c4c0;
+    let t_7ae360d29d = t_82f8e87665 * xi3;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_34e42fa528 = a1 * pre.k_5607ab6121 * t_57f7a72d21;
+    let t_6fb60247d5 = a1 * pre.k_72bdbeecaf;
+    let t_a0e4b3a2af = t_34e42fa528 + t_6fb60247d5;
+    let t_891c7825d2 = t_a0e4b3a2af * xi4;
+    let t_13b32aa0ae = dxi3 * pre.k_fd41334015;
+    let t_acce5e24da = t_8693a5ec29 * t_91451cf4af;
+    let t_5d0e8c3866 = pre.k_10fdd63a7a * t_acce5e24da;
+    let t_7dbd4ff8b0 = pre.k_a31f1319fb * t_414fd2ed29;
+    let t_8009fb8556 = pre.k_e453840888 * t_d3e215357f;
+    let t_b646f54e59 = pre.k_4a33005fe7 * t_17be75db08;
+    let t_9751bbe74d = t_8009fb8556 + t_b646f54e59;
+    let t_81ab71c737 = t_16e96b6332 * t_9751bbe74d;
+    let t_c02a9ebdfd = dxi2 * t_2f5ada800b;
+    let t_9616ded79f = t_c02a9ebdfd * t_c5e49bd303;
+    let t_9db2e3becb = pre.k_069f9c4f71 * t_9616ded79f;
+    let t_98d98c6e93 = pre.k_42b969de7f * t_2f5ada800b;
+    let t_22841e4c49 = pre.k_d74bbe3c68 + t_98d98c6e93;
+    let t_ad3c299139 = t_22841e4c49 * t_8693a5ec29;
+    let t_c4358dd9d9 = pre.k_bf32bd6b4f * t_2f5ada800b;
+    let t_6b82adb074 = pre.k_5d35e26df4 + t_c4358dd9d9;
+    let t_f823db68fe = t_609dea5a76 * t_6b82adb074;
+    let t_99e5968f56 = t_ad3c299139 + t_f823db68fe;
+    let t_9efd62ea5c = dxi1 * t_99e5968f56;
+    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
+    let t_a0b0e13555 = pre.k_ed7f2b37fb * t_00a37e1090;
+    let t_bf483cb1e1 = dxi4 * pre.k_fd412c4015;
+    let t_dc26e2155d = dxi4 * t_57f7a72d21;
+    let t_df84d80be2 = pre.k_ad2f722e04 * t_dc26e2155d;
+    let t_cb3e70cf59 = t_13b32aa0ae + t_5d0e8c3866 + t_7dbd4ff8b0 + t_81ab71c737
+        + t_9db2e3becb + t_9efd62ea5c + t_a0b0e13555 + t_bf483cb1e1 + t_df84d80be2;
+    let t_932975ef34 = dxi1 * t_cb3e70cf59;
+    let t_6f94e09e27 = a0 * pre.k_067a317406;
+    let t_28388e0339 = a1 * pre.k_80e395f7fd;
+    let t_80aee3e30b = a0 * pre.k_82a05949cb;
+    let t_d7b41ee06e = pre.k_4a185fda1e + t_28388e0339 + t_80aee3e30b;
+    let t_b6e459707a = t_2f5ada800b * t_d7b41ee06e;
+    let t_cbdfe640cf = pre.k_56f6d4384d * t_9ed8d4f1bc;
+    let t_d0a9a21070 = a1 * pre.k_595d0b0707;
+    let t_fe7f69c46d = pre.k_5488bc8abc * t_73e5b50fd6;
+    let t_72e37c1a50 = pre.k_668181fe82 + t_6f94e09e27 + t_b6e459707a + t_cbdfe640cf
+        + t_d0a9a21070 + t_fe7f69c46d;
+    let t_a39c5a0bec = t_609dea5a76 * t_72e37c1a50;
+    let t_1657e7bb5b = pre.k_32ff832450 * xi4;
+    let t_483bef0a0d = pre.k_7221fc88f3 * t_9ed8d4f1bc;
+    let t_61158c61b9 = pre.k_409629a5e8 * t_73e5b50fd6;
+    let t_67ffa19eb0 = pre.k_47c2c5f907 * t_9f33cc3697;
+    let t_85f1dfd3f3 = a1 * pre.k_3abd0283fd;
+    let t_d9f67614bf = pre.k_af81cad6bf * xi3;
+    let t_120e9ede71 = t_1657e7bb5b + t_483bef0a0d + t_61158c61b9 + t_67ffa19eb0
+        + t_85f1dfd3f3 + t_d9f67614bf;
+    let t_cc85b1542d = t_120e9ede71 * t_8693a5ec29;
+    let t_d57e7bd4a6 = pre.k_79954e5e92 * t_73e5b50fd6 * xi2;
+    let t_9ded2ef6c5 = t_212a9f1896 + t_47f32ed646 + t_5189860f71 + t_7ae360d29d
+        + t_891c7825d2 + t_932975ef34 + t_a39c5a0bec + t_cc85b1542d + t_d57e7bd4a6;
+    let t_2de7250322 = pre.k_6f13454894 * t_3c81f0413f;
+    let t_76adb5641e = a1 * pre.k_37e5c1d372;
+    let t_895bc8ca07 = a0 * pre.k_5016e89cae;
+    let t_f84001adfc = pre.k_8f80e97aad * t_0f4b00e629;
+    let t_9eeea9afc3 = pre.k_39fc34877b + t_2de7250322 + t_76adb5641e + t_895bc8ca07
+        + t_f84001adfc;
+    let t_5a00dbae80 = t_8693a5ec29 * t_9eeea9afc3;
+    let t_c6b57a4469 = pre.k_a883159944 * t_96fc139da3;
+    let t_cad2890b40 = pre.k_c4f911e7ba * t_4569953eef;
+    let t_d94ce80fa5 = t_c6b57a4469 + t_cad2890b40;
+    let t_1b08d4bd4c = t_d94ce80fa5 * xi3;
+    let t_fcc6db3fb9 = pre.k_2a58355157 * t_565cb5cabd;
+    let t_e70643f13a = pre.k_081ca9cc95 + t_1b08d4bd4c + t_fcc6db3fb9;
+    let t_759d95eda6 = t_db3dd289ea * t_e70643f13a;
+    let t_d7de131f22 = a1 * pre.k_628c68eee9;
+    let t_dcc67af8cb = a0 * pre.k_3927b7b5da;
+    let t_9bb0e4cdfa = pre.k_dd481bc6d2 + t_d7de131f22 + t_dcc67af8cb;
+    let t_a9a77d615c = t_9bb0e4cdfa * t_c5e49bd303;
+    let t_b44ee73e99 = a1 * pre.k_5496aa322f;
+    let t_4303cf05b8 = a1 * pre.k_b5031b94b5;
+    let t_fb9231810a = a0 * pre.k_d0f50feb5d;
+    let t_003f6c5ee4 = pre.k_5a12e65e2e + t_4303cf05b8 + t_fb9231810a;
+    let t_c6a65e31f6 = t_003f6c5ee4 * t_baaa521035;
+    let t_784551b950 = t_a9a77d615c + t_b44ee73e99 + t_c6a65e31f6;
+    let t_c16f98445f = t_609dea5a76 * t_784551b950;
+    let t_a57837ee0b = t_5a00dbae80 + t_759d95eda6 + t_c16f98445f;
+    let t_3664b410a5 = pre.h_65f521642f * t_e221affcd3;
+    let t_a728b43efb = pre.k_3a8d7fbb18 * t_82e48f8ad9;
+    let t_f2b7f5346e = pre.k_893b29d0ba * t_3d4db5c667;
+    let t_6cee76c356 = t_a728b43efb + t_f2b7f5346e;
+    let t_3e2cdf4601 = t_6cee76c356 * t_72f1a8122e;
+    let t_a848523eaf = pre.k_811658a924 * t_b553d00792;
+    let t_bb596b6765 = pre.k_d570195e72 * t_9c23894b9b;
+    let t_76fe58d8da = t_a848523eaf + t_bb596b6765;
+    let t_a9dea6300c = t_72f1a8122e * t_76fe58d8da;
+    let t_b28f6c6af5 = pre.h_e913e56c6b * t_28d52c0f84;
+    let t_bc9a4fab29 = t_a9dea6300c + t_b28f6c6af5;
+    let t_5645323a06 = dxi2 * t_bc9a4fab29;
+    let t_8eeee68b9b = pre.h_0a189be19c * t_72f1a8122e;
+    let t_9ae6e897ce = pre.h_949e51c7c5 + t_8eeee68b9b;
+    let t_21db6c52b6 = t_9ae6e897ce * t_cf5445d804;
+    let t_59b71087df = pre.h_9e6372a7e8 * t_16a176ef0e;
+    let t_b1096826c5 = t_21db6c52b6 + t_59b71087df;
+    let t_59419f753c = t_b1096826c5 * xi3;
+    let t_9c4238d636 = pre.h_a2ebe9b05c * t_d308c8d9bd;
+    let t_ab101c4ffd = pre.k_853b28dde0 * t_16a176ef0e * t_7f7d139370;
+    let t_263953a902 = pre.k_0a18008f52 * t_72f1a8122e * t_b92d515957;
+    let t_640a74091b = pre.h_de8dd9a707 * t_7f7d139370;
+    let t_9344366e71 = pre.h_a4ce078f53 * t_28e37b45cc;
+    let t_af077d6aae = t_263953a902 + t_640a74091b + t_9344366e71;
+    let t_cdb71a5737 = t_af077d6aae * t_cf5445d804;
+    let t_cf9bb54857 = pre.h_d8ef036283 * t_9ed8d4f1bc;
+    let t_f50d5dbfcd = t_ab101c4ffd + t_cdb71a5737 + t_cf9bb54857;
+    let t_b76acfbe50 = t_f50d5dbfcd * xi4;
+    let t_df22a50a7c = pre.h_a724b6059b * t_7062ff68c5;
+    let t_f895ac681c = t_3664b410a5 + t_3e2cdf4601 + t_5645323a06 + t_59419f753c
+        + t_9c4238d636 + t_b76acfbe50 + t_df22a50a7c;
+    let t_159bc2fe57 = t_f895ac681c * xi3;
+    let t_3bcfaab176 = pre.k_936c29d8b1 * t_28d52c0f84;
+    let t_53c0c04352 = pre.k_54b0ad65d6 * t_106d3bf6b6;
+    let t_00379b530c = pre.k_0330bf5cc1 * t_435c294df8;
+    let t_2215fea77a = pre.k_7968de83ab * t_783bf16d7d;
+    let t_0faf3d55fb = t_00379b530c + t_2215fea77a;
+    let t_af31eccf8d = t_0faf3d55fb * t_c3aef83d3d;
+    let t_518729f5bc = pre.k_4cf9bc58cf * t_cdc10868f9;
+    let t_5739cb66ab = pre.k_6644adfb50 * t_cadcc71fbe;
+    let t_ccacc99b28 = pre.k_bd7695a100 * t_87a53a1ac7;
+    let t_ab3e9bfae3 = t_518729f5bc + t_5739cb66ab + t_ccacc99b28;
+    let t_8822faecb1 = t_ab3e9bfae3 * xi4;
+    let t_49f69ee668 = pre.k_e7f40bd470 * t_bc3db0bdc4;
+    let t_b11f066caf = pre.k_8c67742f9d * t_d7d6ac0fc8;
+    let t_f35db89688 = t_49f69ee668 + t_b11f066caf;
+    let t_f4f3755340 = t_f35db89688 * xi3;
+    let t_34750a9889 = t_8822faecb1 + t_f4f3755340;
+    let t_f1969c39ab = t_34750a9889 * xi3;
+    let t_ea4f221b7f = pre.k_5702408fe1 + t_af31eccf8d + t_f1969c39ab;
+    let t_7a5f16fc87 = dxi1 * t_ea4f221b7f;
+    let t_a7e69494ad = t_3bcfaab176 + t_53c0c04352 + t_7a5f16fc87;
+    let t_209519cfc4 = dxi1 * t_a7e69494ad;
+    let t_2f8740a404 = t_7f7d139370 * xi4;
+    let t_bc7853375f = a1 * pre.k_fe04a8f195 * t_2f8740a404;
+    let t_269fcf6978 = pre.k_435fa33984 * xi3;
+    let t_c10d6bec76 = a1 * pre.k_7f312b4642 * t_269fcf6978;
+    let t_d33eed2ecb = t_bc7853375f + t_c10d6bec76;
+    let t_5841dfc7db = t_609dea5a76 * t_d33eed2ecb;
+    let t_b26e31b9a9 = a1 * pre.k_b7c8a45fb1;
+    let t_d773ccadcd = a0 * pre.k_545ddab668;
+    let t_5d58cc38b5 = pre.k_9101dcce3d + t_b26e31b9a9 + t_d773ccadcd;
+    let t_3c70926536 = t_2f8740a404 * t_5d58cc38b5;
+    let t_698c1e5c7d = a0 * pre.k_bd8d333784;
+    let t_fe3fb70882 = a1 * pre.k_72cef182ed;
+    let t_ee8511a7a3 = pre.k_3356e0aafd + t_698c1e5c7d + t_fe3fb70882;
+    let t_3ee0c2bd74 = t_269fcf6978 * t_ee8511a7a3;
+    let t_8f6c7c48bf = t_3c70926536 + t_3ee0c2bd74;
+    let t_79cd280379 = t_8693a5ec29 * t_8f6c7c48bf;
+    let t_11d98715a5 = pre.h_35eee45934 * t_baaa521035;
+    let t_c0b8c88091 = pre.k_435fa33984 * t_28e37b45cc;
+    let t_6f0c6fa799 = pre.k_832f592b8f * t_c0b8c88091;
+    let t_89dd23f84c = t_72f1a8122e * t_7f7d139370;
+    let t_b032f513bb = pre.k_ae13c8e49f * t_89dd23f84c;
+    let t_a92a6f2786 = t_6f0c6fa799 + t_b032f513bb;
+    let t_8cadd50ac1 = t_a92a6f2786 * xi4;
+    let t_e37531e347 = t_11d98715a5 + t_8cadd50ac1;
+    let t_9c3c580563 = t_e37531e347 * xi3;
+    let t_709b4a3a3e = t_28e37b45cc * t_7f7d139370;
+    let t_a488083bb4 = pre.k_fc6ad19de7 * t_709b4a3a3e * t_c3aef83d3d;
+    let t_f1622ccb48 = t_9c3c580563 + t_a488083bb4;
+    let t_814545b2eb = t_155a9713e6 * t_f1622ccb48;
+    let t_2f7e807e49 = pre.k_dc5cbad81f * t_b553d00792;
+    let t_a22b88638a = pre.k_bddd151388 * t_9c23894b9b;
+    let t_e18b2fb166 = t_2f7e807e49 + t_a22b88638a;
+    let t_27dd7dcdb4 = t_28e37b45cc * t_e18b2fb166;
+    let t_bbdc12f50a = pre.k_45c458ed2f * t_106d3bf6b6 * t_7f7d139370;
+    let t_12c14e8aba = t_27dd7dcdb4 + t_bbdc12f50a;
+    let t_125000bf94 = dxi2 * t_12c14e8aba;
+    let t_20f622f704 = pre.k_7217da1f72 * t_7f7d139370 * t_d308c8d9bd;
+    let t_66992c1630 = a4 * pre.k_a4c911503b * t_435c294df8;
+    let t_8de2c47f9a = pre.k_67da040f7d * t_7f7d139370 * t_e221affcd3;
+    let t_93863fc97f = a3 * pre.k_41f553c8b9 * t_cadcc71fbe;
+    let t_9719ca944f = pre.k_aa0dd07922 * t_7062ff68c5 * t_7f7d139370;
+    let t_5f870e46f4 = pre.k_6477632314 * t_7f7d139370 * t_9ed8d4f1bc;
+    let t_e8a6805fb5 = t_7f7d139370 * t_7f7d139370;
+    let t_471cbc822f = pre.k_5298dc76bb * t_e8a6805fb5;
+    let t_e4aefab88d = pre.k_a2fb8d8223 * t_28e37b45cc * t_b92d515957;
+    let t_cb692b91a3 = t_471cbc822f + t_e4aefab88d;
+    let t_8d41a6ccf3 = t_cb692b91a3 * t_cf5445d804;
+    let t_7591f09639 = t_5f870e46f4 + t_8d41a6ccf3;
+    let t_f75ff16c17 = t_7591f09639 * xi4;
+    let t_51b8ed6ec2 = t_125000bf94 + t_20f622f704 + t_66992c1630 + t_8de2c47f9a
+        + t_93863fc97f + t_9719ca944f + t_f75ff16c17;
+    let t_8e92a54a92 = t_51b8ed6ec2 * xi4;
+    let t_d37b631d85 = t_159bc2fe57 + t_209519cfc4 + t_5841dfc7db + t_79cd280379
+        + t_814545b2eb + t_8e92a54a92;
+    let t_b95b8fb4de = t_609dea5a76 * t_c370dd262c;
+    let t_0a5921b6f7 = pre.k_648bc8cf2c * t_b95b8fb4de;
+    let t_0f39bad03e = pre.k_5f5a889a86 * t_004c700a47;
+    let t_6249e33e9b = a0 * pre.k_ed6712da94;
+    let t_c6586d7505 = a1 * pre.k_d288527815;
+    let t_cf007c2715 = pre.k_699eb9280e + t_6249e33e9b + t_c6586d7505;
+    let t_d71904c623 = t_72f1a8122e * t_8693a5ec29;
+    let t_0f797cfcce = t_cf007c2715 * t_d71904c623;
+    let t_f9d77d2bb2 = a2 * t_bc3db0bdc4;
+    let t_428d244c55 = pre.k_e408dc9d59 * t_f9d77d2bb2;
+    let t_54c0ff16a6 = pre.k_cc1efae432 * t_5adf8a1a4c * t_72f1a8122e;
+    let t_1e1cc22d8f = t_428d244c55 + t_54c0ff16a6;
+    let t_73a948167a = t_1e1cc22d8f * xi3;
+    let t_82165f9540 = pre.k_a72c9b3b2c * t_4569953eef;
+    let t_e5fd7875f6 = pre.k_53ea2baed4 * t_96fc139da3;
+    let t_f3f75d0ec2 = t_82165f9540 + t_e5fd7875f6;
+    let t_7fbdf0df8d = t_155a9713e6 * t_f3f75d0ec2;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_4d12816202 = pre.k_e9bbf633d0 * t_17be75db08;
+    let t_a34f750411 = pre.k_541587beb7 * t_d3e215357f;
+    let t_2f74cc9e62 = t_4d12816202 + t_a34f750411;
+    let t_52fba2e642 = t_2f74cc9e62 * xi4;
+    let t_82ade8f879 = t_511e3bff32 * t_baaa521035;
+    let t_c5bb7c1bef = pre.k_b3533419b2 * t_82ade8f879;
+    let t_ff7b0910ab = t_52fba2e642 + t_c5bb7c1bef;
+    let t_bccc8d55e7 = t_4169bae1ff * t_ff7b0910ab;
+    let t_0c20fd9f4f = pre.k_23a47b5aaf * t_d308c8d9bd;
+    let t_719ffa781d = pre.k_59c5f1aebc * t_e221affcd3;
+    let t_a674d1b7be = pre.k_0371ba7764 * t_7062ff68c5;
+    let t_97b560f412 = t_0c20fd9f4f + t_719ffa781d + t_a674d1b7be;
+    let t_d9d34af8bf = t_72f1a8122e * t_97b560f412;
+    let t_0660c42cf7 = pre.k_3a7213fa5e * t_28d52c0f84;
+    let t_3c35527493 = pre.k_a12504dbf8 * t_106d3bf6b6;
+    let t_6e6e900a01 = t_0660c42cf7 + t_3c35527493;
+    let t_f4aff5a874 = t_0737af42d9 * t_6e6e900a01;
+    let t_855d650c5f = a2 * t_cadcc71fbe;
+    let t_98449106f2 = pre.k_c021472688 * t_855d650c5f;
+    let t_1c8e6ba1e2 = pre.k_6129e058ff * t_c0b8c88091;
+    let t_e9d7c90267 = pre.k_04af3252f2 * t_89dd23f84c;
+    let t_ac8166e8fc = t_1c8e6ba1e2 + t_e9d7c90267;
+    let t_d5d21f5121 = t_ac8166e8fc * t_cf5445d804;
+    let t_6917a4c65b = t_98449106f2 + t_d5d21f5121;
+    let t_f8acfe4ed7 = t_6917a4c65b * xi4;
+    let t_4659b7534a = t_0a5921b6f7 + t_0f39bad03e + t_0f797cfcce + t_73a948167a
+        + t_7fbdf0df8d + t_bccc8d55e7 + t_d9d34af8bf + t_f4aff5a874 + t_f8acfe4ed7;
+    let t_46505e64f0 = pre.k_c7f953a423 * t_d3e215357f;
+    let t_69e6f4d285 = pre.k_2abec511bb * t_17be75db08;
+    let t_a0073f0d4e = t_46505e64f0 + t_69e6f4d285;
+    let t_b1d0f2746e = t_a0073f0d4e * xi3;
+    let t_e9e65eb998 = t_2f5ada800b * t_c5e49bd303;
+    let t_f1f56791bd = pre.k_6ca36ff18f * t_e9e65eb998;
+    let t_8662aae479 = t_b1d0f2746e + t_f1f56791bd;
+    let t_3d21564b36 = t_4169bae1ff * t_8662aae479;
+    let t_f4a28a5c29 = dxi4 * t_435c294df8;
+    let t_9dcbfdd806 = pre.k_9cb78e4c62 * t_f4a28a5c29;
+    let t_0e0aa5906d = t_106d3bf6b6 * t_28e37b45cc;
+    let t_b8cca43d0a = pre.k_6e93a3c0bf * t_0e0aa5906d;
+    let t_94e963af4a = t_9dcbfdd806 + t_b8cca43d0a;
+    let t_462ca232cb = dxi2 * t_94e963af4a;
+    let t_11fae6f4f1 = pre.k_f24572edfa * t_855d650c5f;
+    let t_408e47e43a = pre.k_d4d9ba9299 * t_c0b8c88091;
+    let t_8e5c5ecf8f = pre.k_49bcd67d70 * t_89dd23f84c;
+    let t_7ab3c015b8 = t_408e47e43a + t_8e5c5ecf8f;
+    let t_eb083ce9da = t_7ab3c015b8 * t_cf5445d804;
+    let t_cec108b7c2 = t_11fae6f4f1 + t_eb083ce9da;
+    let t_875b9b04c9 = t_cec108b7c2 * xi3;
+    let t_a2b4abdc3f = pre.k_d2db3fe0f2 * t_9f33cc3697;
+    let t_2f1dd2f8b5 = pre.k_ed65c645eb * t_e221affcd3;
+    let t_ac4934a6f5 = pre.k_0cb1d67f5f * t_7062ff68c5;
+    let t_f02a690b73 = pre.k_960d81924f * t_d308c8d9bd;
+    let t_cd31df182e = t_2f1dd2f8b5 + t_ac4934a6f5 + t_f02a690b73;
+    let t_a2c3a20b74 = t_28e37b45cc * t_cd31df182e;
+    let t_b8b2301c4e = t_28e37b45cc * t_baaa521035;
+    let t_08d6f50d3a = pre.k_3c8f3f434a * t_b8b2301c4e;
+    let t_40d1f96670 = t_435c294df8 * xi4;
+    let t_b988d02530 = pre.k_c44fe5b8d4 * t_40d1f96670;
+    let t_604a8860c8 = t_08d6f50d3a + t_b988d02530;
+    let t_be39d6ba97 = t_155a9713e6 * t_604a8860c8;
+    let t_1b7f042ada = a0 * pre.k_4d689e068e;
+    let t_4bb110ff39 = a1 * pre.k_dce5944898;
+    let t_2c682a25c8 = pre.k_ce2e030122 + t_1b7f042ada + t_4bb110ff39;
+    let t_ce7257ee19 = t_28e37b45cc * t_8693a5ec29;
+    let t_bf6f5664ac = t_2c682a25c8 * t_ce7257ee19;
+    let t_5048b85e54 = t_105a065f1f * t_609dea5a76;
+    let t_dab83346d3 = pre.k_25e1722a28 * t_5048b85e54;
+    let t_5605080eca = a2 * t_435c294df8;
+    let t_401d894362 = pre.k_7b49ec6f09 * t_5605080eca;
+    let t_7626e71d4c = pre.k_d852aad041 * t_28e37b45cc * t_73e5b50fd6;
+    let t_8bbc7d93f4 = t_401d894362 + t_7626e71d4c;
+    let t_dd5ca83f71 = t_8bbc7d93f4 * xi4;
+    let t_a16ba5922d = t_3d21564b36 + t_462ca232cb + t_875b9b04c9 + t_a2b4abdc3f
+        + t_a2c3a20b74 + t_be39d6ba97 + t_bf6f5664ac + t_dab83346d3 + t_dd5ca83f71;
+    let t_530225257e = a0 * pre.k_78cc22e555;
+    let t_72d593dfb2 = a1 * pre.k_014a4e1fc7;
+    let t_d7710b1203 = pre.k_5b841c04a6 + t_530225257e + t_72d593dfb2;
+    let t_41f4c4e5f1 = t_511e3bff32 * t_d7710b1203;
+    let t_a75482a5bc = a0 * pre.k_4385b09649;
+    let t_aa2a494401 = a1 * pre.k_7248152905;
+    let t_26682a2ac6 = pre.k_ad8558dcf3 + t_41f4c4e5f1 + t_a75482a5bc + t_aa2a494401;
+    let t_49a76c4a64 = t_26682a2ac6 * t_609dea5a76;
+    let t_101f605cc3 = pre.k_d424025e9b * xi4;
+    let t_4bf834b110 = pre.k_30d9bc18fc * xi3;
+    let t_942acd20c0 = a1 * pre.k_fe28700303;
+    let t_f7be516ebd = pre.k_679065762a * t_004c700a47;
+    let t_8c6eadc80e = t_101f605cc3 + t_4bf834b110 + t_942acd20c0 + t_f7be516ebd;
+    let t_e16b18a583 = t_8693a5ec29 * t_8c6eadc80e;
+    let t_07b2e9b011 = pre.k_043bff5076 * t_1a8a03b414;
+    let t_b18cd39636 = pre.k_eebf6a37e6 * t_79b4193e3a;
+    let t_df05e89167 = t_07b2e9b011 + t_b18cd39636;
+    let t_eedde9aece = t_db3dd289ea * t_df05e89167;
+    let t_78c338e488 = t_49a76c4a64 + t_e16b18a583 + t_eedde9aece;
+    let t_16495ee4a2 = pre.k_1a49ed3523 * t_106d3bf6b6;
+    let t_3d6bcf96ce = pre.k_3a50f593c0 * t_28d52c0f84;
+    let t_29a765c529 = t_16495ee4a2 + t_3d6bcf96ce;
+    let t_3d9effd82e = t_29a765c529 * t_72f1a8122e;
+    let t_97ee1296ad = pre.k_fc6773776b * t_b553d00792;
+    let t_dee950f5db = pre.k_b61d7d3538 * t_9c23894b9b;
+    let t_fa1f1c7bc6 = t_97ee1296ad + t_dee950f5db;
+    let t_640a254dbe = t_511e3bff32 * t_fa1f1c7bc6;
+    let t_0e3e11084d = t_3d9effd82e + t_640a254dbe;
+    let t_1ab0d83368 = dxi2 * t_0e3e11084d;
+    let t_17667aea50 = pre.k_a75c481c62 * t_f9d77d2bb2;
+    let t_4a2877eacb = pre.k_b8b135a592 * t_0b86b3c891 * t_511e3bff32;
+    let t_6114e3a621 = pre.h_1275f42c97 * t_72f1a8122e;
+    let t_d227c9d1cc = pre.h_d921ae034d * t_511e3bff32;
+    let t_9b25da0d0d = t_6114e3a621 + t_d227c9d1cc;
+    let t_f34e80919c = t_9b25da0d0d * t_cf5445d804;
+    let t_4022ba6e7b = t_17667aea50 + t_4a2877eacb + t_f34e80919c;
+    let t_3ec4c3062e = t_4022ba6e7b * xi3;
+    let t_78048f6abc = pre.k_02c61a240f * t_004c700a47;
+    let t_893b218cd5 = a4 * pre.k_81bdd02c93 * t_17be75db08;
+    let t_8d98b9689d = pre.k_d2cbba1fe4 * t_7062ff68c5;
+    let t_d9404bf28d = pre.k_bc8252beea * t_e221affcd3;
+    let t_ed132c10c7 = pre.k_5be02cf540 * t_d308c8d9bd;
+    let t_dbde81e681 = t_8d98b9689d + t_d9404bf28d + t_ed132c10c7;
+    let t_9a2336cfec = t_72f1a8122e * t_dbde81e681;
+    let t_6d0efd9826 = pre.k_6428064f87 * t_82ade8f879;
+    let t_03a1460a29 = pre.k_85adee8ded * t_17be75db08;
+    let t_8f8161fc2c = pre.k_be2e799bfc * t_d3e215357f;
+    let t_e962ace55d = t_03a1460a29 + t_8f8161fc2c;
+    let t_7501d5bfcb = t_e962ace55d * xi4;
+    let t_f1116f3b16 = t_6d0efd9826 + t_7501d5bfcb;
+    let t_d059ae9a8e = dxi1 * t_f1116f3b16;
+    let t_fb8e366cb9 = pre.k_ad6426c1a2 * t_0737af42d9;
+    let t_fa9919ffbe = t_d059ae9a8e + t_fb8e366cb9;
+    let t_b716559c2a = dxi1 * t_fa9919ffbe;
+    let t_b3966ca6a6 = pre.k_1e2ca07e11 * t_96fc139da3;
+    let t_f657f43f9d = pre.k_561f396abd * t_4569953eef;
+    let t_a1688c042b = t_b3966ca6a6 + t_f657f43f9d;
+    let t_d7cbc9df90 = t_155a9713e6 * t_a1688c042b;
+    let t_7eb5c19eab = a1 * pre.k_17124f2f18;
+    let t_b92d72c15c = a0 * pre.k_1a19dc0084;
+    let t_0178d19b63 = pre.k_4637c3ad6b + t_7eb5c19eab + t_b92d72c15c;
+    let t_f14df61758 = t_0178d19b63 * t_d71904c623;
+    let t_f4555f8296 = pre.k_e508d8a242 * t_b95b8fb4de;
+    let t_0831049000 = pre.k_83fad3fea5 * t_511e3bff32 * t_b92d515957;
+    let t_c34c926fa1 = pre.k_891f82bdba * t_89dd23f84c;
+    let t_1581f0f91e = t_0831049000 + t_c34c926fa1;
+    let t_adc2db7e76 = t_1581f0f91e * t_cf5445d804;
+    let t_b8a1917efa = pre.k_2ee870ca91 * t_511e3bff32 * t_918a3beac5;
+    let t_f6e3ed0b45 = pre.k_4960d39006 * t_855d650c5f;
+    let t_9bd04ee878 = t_adc2db7e76 + t_b8a1917efa + t_f6e3ed0b45;
+    let t_fce8f81338 = t_9bd04ee878 * xi4;
+    let t_4a33b70d88 = t_1ab0d83368 + t_3ec4c3062e + t_78048f6abc + t_893b218cd5
+        + t_9a2336cfec + t_b716559c2a + t_d7cbc9df90 + t_f14df61758 + t_f4555f8296
+        + t_fce8f81338;
+    let t_1e05e3e4af = pre.k_6ba11d5a3c * t_16a176ef0e * t_511e3bff32;
+    let t_77754694c6 = pre.k_888f90afa3 * t_155a9713e6 * t_cfe9eea767;
+    let t_7de333e9de = pre.k_25f00f4a42 * t_eb103ff6da;
+    let t_b8fc8ec903 = pre.k_5debd67161 + t_7de333e9de;
+    let t_87990ddfdf = t_4169bae1ff * t_b8fc8ec903;
+    let t_8d5a82a151 = pre.k_411519a67e * t_609dea5a76;
+    let t_fdee00dcf1 = pre.k_396fb08904 * t_511e3bff32 * t_5adf8a1a4c;
+    let t_65b112ef63 = pre.k_9c08a841ae + t_1e05e3e4af + t_77754694c6 + t_87990ddfdf
+        + t_8d5a82a151 + t_fdee00dcf1;
+    let t_0fc7424a0c = pre.k_cc07ce4e27 * t_511e3bff32 * t_73e5b50fd6;
+    let t_4a38b30052 = pre.k_4171894a9f * t_609dea5a76;
+    let t_fddca1869b = t_155a9713e6 * t_ca6962d9a3;
+    let t_8d1d764d22 = pre.k_9f9b3e5cf2 * t_fddca1869b;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_d1debeca84 = pre.k_692ba0ce46 * t_01acb724ac;
+    let t_381086a7e5 = pre.k_ca68ec3f3e + t_d1debeca84;
+    let t_df91839ff9 = t_381086a7e5 * t_4169bae1ff;
+    let t_ecc10cb658 = a2 * pre.k_11e2e6bb05 * t_17be75db08;
+    let t_092ae89839 = pre.k_b5621741bc + t_0fc7424a0c + t_4a38b30052 + t_8d1d764d22
+        + t_df91839ff9 + t_ecc10cb658;
+    let t_194e83feba = pre.k_a3652b37a6 * xi4;
+    let t_529056dbc8 = a1 * pre.k_9ca62317d2;
+    let t_a0e2d7f215 = pre.k_eaa8786209 * xi3;
+    let t_ebe6048379 = pre.k_4243d2b60c * t_9f33cc3697;
+    let t_1e00064db8 = t_194e83feba + t_529056dbc8 + t_a0e2d7f215 + t_ebe6048379;
+    let t_55db3d61e4 = t_1e00064db8 * t_8693a5ec29;
+    let t_592679dfd4 = pre.k_37814609ee * t_e23b54cda9;
+    let t_60aa91103f = pre.k_c6f57cf6f8 * t_799c113e3a;
+    let t_9ea578cf0f = t_592679dfd4 + t_60aa91103f;
+    let t_abb00fe368 = t_9ea578cf0f * t_db3dd289ea;
+    let t_8aeda82764 = a1 * pre.k_80fcbfe50d;
+    let t_e09d8ff5aa = a1 * pre.k_37f7890b32;
+    let t_f190acd8ad = a0 * pre.k_0428a6bc6d;
+    let t_4ec840669d = pre.k_4340df1e03 + t_e09d8ff5aa + t_f190acd8ad;
+    let t_c44b0affb7 = t_2f5ada800b * t_4ec840669d;
+    let t_f8293a3dbd = a0 * pre.k_b5212707a8;
+    let t_13641e50ca = pre.k_092048bd95 + t_8aeda82764 + t_c44b0affb7 + t_f8293a3dbd;
+    let t_d8197398d1 = t_13641e50ca * t_609dea5a76;
+    let t_8996870d8a = t_55db3d61e4 + t_abb00fe368 + t_d8197398d1;
+    let t_def6b67ee5 = pre.k_3c3b1c26bb * t_9c23894b9b;
+    let t_ee03008231 = pre.k_6668ffc8a6 * t_b553d00792;
+    let t_4f6e30a63e = t_def6b67ee5 + t_ee03008231;
+    let t_32f7428895 = t_2f5ada800b * t_4f6e30a63e;
+    let t_511cf36e71 = pre.k_b3c33b4719 * t_f4a28a5c29;
+    let t_defcc02689 = pre.k_cd9a9566d6 * t_0e0aa5906d;
+    let t_889404454a = t_32f7428895 + t_511cf36e71 + t_defcc02689;
+    let t_01315dd01f = dxi2 * t_889404454a;
+    let t_34c53ab882 = pre.k_c7da0162eb * t_9f33cc3697;
+    let t_8f430e3cc9 = pre.k_49bad45884 * t_5605080eca;
+    let t_a90cf2f6c2 = pre.k_042c8cd5cb * t_2f5ada800b * t_918a3beac5;
+    let t_89b7dec562 = pre.k_82b06243fb * t_2f5ada800b * t_b92d515957;
+    let t_8e6defd03c = pre.k_82c296243e * t_709b4a3a3e;
+    let t_bee4013641 = t_89b7dec562 + t_8e6defd03c;
+    let t_d5ca831983 = t_bee4013641 * t_cf5445d804;
+    let t_1097ad1971 = t_8f430e3cc9 + t_a90cf2f6c2 + t_d5ca831983;
+    let t_8106e1be75 = t_1097ad1971 * xi4;
+    let t_910d89c31e = a3 * pre.k_b857e3ab1b * t_d3e215357f;
+    let t_287ef81661 = pre.k_b7f07e0795 * t_e9e65eb998;
+    let t_8167a38bb9 = pre.k_6289cf7ead * t_d3e215357f;
+    let t_cce21787e6 = pre.k_7d28a57c4a * t_17be75db08;
+    let t_9a6300b17b = t_8167a38bb9 + t_cce21787e6;
+    let t_30a42d688d = t_9a6300b17b * xi3;
+    let t_7053481de5 = t_287ef81661 + t_30a42d688d;
+    let t_37a41b048e = dxi1 * t_7053481de5;
+    let t_7694a6970a = pre.k_89f93464f4 * t_91451cf4af;
+    let t_c869101ad0 = t_37a41b048e + t_7694a6970a;
+    let t_952b655460 = dxi1 * t_c869101ad0;
+    let t_94e09e966a = pre.k_7c8a96840b * t_b8b2301c4e;
+    let t_f54f51be8b = pre.k_0cb0ac5000 * t_40d1f96670;
+    let t_40fc19c209 = t_94e09e966a + t_f54f51be8b;
+    let t_97a5c5506d = t_155a9713e6 * t_40fc19c209;
+    let t_95499a3263 = pre.k_d1c27f0282 * t_c0b8c88091;
+    let t_b5df3a419d = pre.h_f194157f5a * t_2f5ada800b;
+    let t_b9ebc1a68d = t_95499a3263 + t_b5df3a419d;
+    let t_50e5e52ce9 = t_b9ebc1a68d * t_cf5445d804;
+    let t_c07700b4c6 = pre.k_d6177b1277 * t_0b86b3c891 * t_2f5ada800b;
+    let t_f26eec3440 = pre.k_cc1cfa5aee * t_855d650c5f;
+    let t_40d19b3a5b = t_50e5e52ce9 + t_c07700b4c6 + t_f26eec3440;
+    let t_b6575ac369 = t_40d19b3a5b * xi3;
+    let t_b76a4834d9 = pre.k_5a9c457388 * t_5048b85e54;
+    let t_046fd36cb3 = pre.k_50e390151c * t_7062ff68c5;
+    let t_b4e3d00a0f = pre.k_d51859db22 * t_e221affcd3;
+    let t_c938cd400c = pre.k_9dd8d79f57 * t_d308c8d9bd;
+    let t_df26c0c8ea = t_046fd36cb3 + t_b4e3d00a0f + t_c938cd400c;
+    let t_c80a5599d4 = t_28e37b45cc * t_df26c0c8ea;
+    let t_42c20aa265 = a1 * pre.k_d2179397a1;
+    let t_f7bd297c68 = a0 * pre.k_496088045e;
+    let t_535b23b01d = pre.k_af4159f853 + t_42c20aa265 + t_f7bd297c68;
+    let t_d9370c1a76 = t_535b23b01d * t_ce7257ee19;
+    let t_132ce26552 = t_01315dd01f + t_34c53ab882 + t_8106e1be75 + t_910d89c31e
+        + t_952b655460 + t_97a5c5506d + t_b6575ac369 + t_b76a4834d9 + t_c80a5599d4
+        + t_d9370c1a76;
+    let t_6364029904 = a2 * pre.k_c56806b750 * t_d3e215357f;
+    let t_ac4a31d09a = pre.k_6517f9d77b * t_609dea5a76;
+    let t_9e115dfd05 = pre.k_be29e08301 * t_01acb724ac;
+    let t_352468130a = pre.k_108308b645 + t_9e115dfd05;
+    let t_bf86eee1d8 = t_352468130a * t_4169bae1ff;
+    let t_e096597584 = pre.k_4fd0589f7d * t_fddca1869b;
+    let t_fe98b7c3df = pre.k_f704acaae4 * t_2f5ada800b * t_5adf8a1a4c;
+    let t_62b81554e1 = pre.k_2542b6a979 + t_6364029904 + t_ac4a31d09a + t_bf86eee1d8
+        + t_e096597584 + t_fe98b7c3df;
+    let t_25cca2d822 = pre.k_5e2d8e477a * t_2f5ada800b * t_9ed8d4f1bc;
+    let t_429242fe4b = pre.k_2e4e8ec646 * t_2f5ada800b * t_73e5b50fd6;
+    let t_c33f3b06ac = pre.k_fbc055063c * t_57f7a72d21;
+    let t_855343b5ac = pre.k_0a36033322 + t_c33f3b06ac;
+    let t_44c4b1fdd7 = t_4169bae1ff * t_855343b5ac;
+    let t_5079fa4e2e = pre.k_cd67c672d8 * t_609dea5a76;
+    let t_8ca17a0a0f = pre.k_2ae4c16391 * t_155a9713e6 * t_7243cdce67;
+    let t_1b91e03e72 = pre.k_088347a968 + t_25cca2d822 + t_429242fe4b + t_44c4b1fdd7
+        + t_5079fa4e2e + t_8ca17a0a0f;
+    let t_4152e0da3c = contact_a * pre.k_8b272a6ba3;
+    let t_8cb007a2f2 = contact_d * pre.k_8b27276ba3;
+    let t_daf8d50d99 = t_4152e0da3c + t_8cb007a2f2;
+    let t_2be8564c11 = contact_a * pre.k_7d518d7a5e;
+    let t_875dcacbec = pre.k_2dea4fc621 * t_511e3bff32;
+    let t_b28d9b4863 = pre.k_7dce4a6807 + t_875dcacbec;
+    let t_312ef3b06b = t_b28d9b4863 * xi3;
+    let t_b60f10d1f6 = pre.k_dab9208fce * t_2f5ada800b;
+    let t_983aec77fa = pre.k_c5a4c8ac92 + t_b60f10d1f6;
+    let t_422a257367 = t_983aec77fa * xi4;
+    let t_7c96d4e5c1 = t_312ef3b06b + t_422a257367;
+    let t_aa2cb0104a = t_7c96d4e5c1 * t_8693a5ec29;
+    let t_1002731a30 = pre.k_5f68f87ad4 * xi2;
+    let t_f4948f0d43 = pre.k_79c05f6343 + t_1002731a30;
+    let t_e71f902518 = t_609dea5a76 * t_f4948f0d43;
+    let t_13ad61684e = t_aa2cb0104a + t_e71f902518;
+    let t_3945b1b271 = dxi1 * t_13ad61684e;
+    let t_41fc646adb = contact_d * pre.k_7d51887a5e;
+    let t_21196bdf2c = dxi4 * pre.k_f163d2ea91;
+    let t_2c8bdc5253 = pre.k_1be13c8045 * t_4a58e5b87f;
+    let t_3a9d9c0d13 = pre.k_2bce937c8c * t_b20963f024;
+    let t_5f080da193 = dxi3 * pre.k_4f37919e8a;
+    let t_a5010e6e36 = pre.k_d3df16d6af * t_0195b00e0e;
+    let t_a5bc87b3bc = pre.k_ba6099f212 * t_d0d3e2ca51;
+    let t_cf9e40cd6b = t_21196bdf2c + t_2c8bdc5253 + t_3a9d9c0d13 + t_5f080da193
+        + t_a5010e6e36 + t_a5bc87b3bc;
+    let t_93ce4708d0 = t_609dea5a76 * t_cf9e40cd6b;
+    let t_aaa4f8bd14 = dxi2 * pre.k_1be2338f32 * t_8693a5ec29;
+    let t_722a95d919 = t_2be8564c11 + t_3945b1b271 + t_41fc646adb + t_93ce4708d0
+        + t_aaa4f8bd14;
+    let t_758f6539b0 = pre.k_870574434a * t_28d52c0f84;
+    let t_e7357d59a0 = pre.k_d369aea374 * t_95154e3b0e;
+    let t_f0119e4b8d = pre.k_c62911f242 * t_106d3bf6b6;
+    let t_f70a6327aa = pre.k_a858b9beed * t_d399ca8181;
+    let t_926275ef35 = t_758f6539b0 + t_e7357d59a0 + t_f0119e4b8d + t_f70a6327aa;
+    let t_1007a5f257 = t_8693a5ec29 * t_926275ef35;
+    let t_117622a016 = pre.k_d586485c86 * t_c5e49bd303;
+    let t_1225f6f1b6 = pre.k_93544b169d * t_baaa521035;
+    let t_1f2cd97e15 = t_117622a016 + t_1225f6f1b6;
+    let t_0bf9761df4 = t_1f2cd97e15 * t_609dea5a76;
+    let t_d141dcf303 = pre.k_79a2058e6f * t_8693a5ec29;
+    let t_d1aef18195 = t_0bf9761df4 + t_d141dcf303;
+    let t_43c9affe72 = dxi1 * t_d1aef18195;
+    let t_954faff53c = t_1007a5f257 + t_43c9affe72;
+    let t_a74e04c064 = pre.k_56a7679c41 * t_511e3bff32;
+    let t_a86c7dfd2d = pre.k_53efa68c35 + t_a74e04c064;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_c1b300ac13 = t_a86c7dfd2d * t_c9655670e8;
+    let t_fabd4b4c4c = pre.k_5c4792aca9 * t_d3d305e131;
+    let t_64a91ef93d = t_c1b300ac13 + t_fabd4b4c4c;
+    let t_5ae0f7ca1b = pre.k_1a95f027f3 * t_2f5ada800b;
+    let t_26a4099ddc = pre.k_5944ddfc30 + t_5ae0f7ca1b;
+    let t_6ec55b4ec4 = t_26a4099ddc * t_c9655670e8;
+    let t_97e5b5a0b4 = pre.k_d5ec1792b9 * t_acce5e24da;
+    let t_68a109c177 = t_6ec55b4ec4 + t_97e5b5a0b4;
+    let t_487fc1c63c = contact_d * pre.k_b5de607c06;
+    let t_be5f520fd3 = contact_a * pre.k_b5de657c06;
+    let t_2209e440ac = t_487fc1c63c + t_be5f520fd3;
+    let t_039f9e988a = dxi4 * pre.k_2e88e27965;
+    let t_1c4ff8a54c = dxi2 * pre.k_cb733d7d20;
+    let t_552abfb263 = dxi3 * pre.k_484afa74d6;
+    let t_7759d80a41 = pre.k_8508dbf0c2 * t_0195b00e0e;
+    let t_8365a34a41 = pre.k_4d39c7c488 * t_d0d3e2ca51;
+    let t_872eca9b10 = pre.k_4fc5f81526 * t_4a58e5b87f;
+    let t_bba505e128 = pre.k_9ad7293e30 * t_b20963f024;
+    let t_1e2c94dff1 = t_039f9e988a + t_1c4ff8a54c + t_552abfb263 + t_7759d80a41
+        + t_8365a34a41 + t_872eca9b10 + t_bba505e128;
+    let t_11084857d3 = t_1e2c94dff1 * t_609dea5a76;
+    let t_31c6d11a7f = dxi3 * pre.k_07c5a709e0;
+    let t_359e3eb76e = pre.k_fcdc284585 * t_0195b00e0e;
+    let t_37076bad45 = dxi4 * pre.k_e63a7756ee;
+    let t_664c538869 = pre.k_0989f38342 * t_4a58e5b87f;
+    let t_903b39bf7e = dxi2 * pre.k_6516e4e643;
+    let t_b81bff9561 = pre.k_dc386dc513 * t_d0d3e2ca51;
+    let t_bf57ed9629 = pre.k_4f6ca06adf * t_b20963f024;
+    let t_b2ba9a2b34 = t_31c6d11a7f + t_359e3eb76e + t_37076bad45 + t_664c538869
+        + t_903b39bf7e + t_b81bff9561 + t_bf57ed9629;
+    let t_1137aa2e42 = t_8693a5ec29 * t_b2ba9a2b34;
+    let t_5431cc3c5b = pre.k_83759876da * t_dc26e2155d;
+    let t_6ddd6f9467 = dxi4 * pre.k_0966fd6450;
+    let t_b1300b97a5 = pre.k_cb3456fa37 * t_00a37e1090;
+    let t_b145826173 = pre.k_cf2862ad59 * t_9616ded79f;
+    let t_c040e6618c = dxi3 * pre.k_febcb53f18;
+    let t_9eb0735e7a = t_5431cc3c5b + t_6ddd6f9467 + t_b1300b97a5 + t_b145826173
+        + t_c040e6618c;
+    let t_15f4872a55 = t_9eb0735e7a * xi4;
+    let t_786a7adb98 = pre.k_9808560f21 * t_511e3bff32;
+    let t_627ee2cca6 = pre.k_027ff798bc + t_786a7adb98;
+    let t_1f1e38128c = t_627ee2cca6 * xi3;
+    let t_939d2ce429 = pre.k_a24bf3d10b * xi2;
+    let t_21eea36261 = pre.k_4a98cb6325 * t_2f5ada800b;
+    let t_9c21835b13 = pre.k_3eed8f871c + t_21eea36261;
+    let t_f16400aa26 = t_9c21835b13 * xi4;
+    let t_2f07a053bf = pre.k_3d0b15d71b + t_1f1e38128c + t_939d2ce429 + t_f16400aa26;
+    let t_8526a5e53b = t_2f07a053bf * t_609dea5a76;
+    let t_34081fa236 = pre.k_b6ec00af4a * t_2f5ada800b;
+    let t_8fc8a8fd88 = pre.k_ba56a25ebd + t_34081fa236;
+    let t_48f618a37c = t_8fc8a8fd88 * xi4;
+    let t_e249d275d5 = pre.k_24b9069714 * t_511e3bff32;
+    let t_2ec34d0a7a = pre.k_aa780ad772 + t_e249d275d5;
+    let t_d0e6f1afa2 = t_2ec34d0a7a * xi3;
+    let t_e147990125 = pre.k_75d5bfdfbf * xi2;
+    let t_937de9e2b3 = pre.k_60d42db0e5 + t_48f618a37c + t_d0e6f1afa2 + t_e147990125;
+    let t_c06fce5f29 = t_8693a5ec29 * t_937de9e2b3;
+    let t_7ab848b978 = t_8526a5e53b + t_c06fce5f29;
+    let t_6356478c6d = dxi1 * t_7ab848b978;
+    let t_8ca6b8b3a7 = contact_a * pre.k_c00c24955f;
+    let t_97c6ae9238 = dxi2 * pre.k_50d3e527a5 * xi2;
+    let t_652d20cd20 = pre.k_1c4046d2c4 * t_42ec08cd69;
+    let t_66df2ad216 = pre.k_d2864a8dc0 * t_4a58e5b87f;
+    let t_e0d42934c3 = pre.k_4ab23e2514 * t_d0d3e2ca51;
+    let t_a2e3729618 = t_66df2ad216 + t_e0d42934c3;
+    let t_70049ecd90 = t_511e3bff32 * t_a2e3729618;
+    let t_ab2c8741ee = dxi4 * pre.k_0c26ea8f9a;
+    let t_a39bcf9e62 = pre.k_05834a33af * t_d3e215357f;
+    let t_bab2380a85 = pre.k_7e20810712 * t_17be75db08;
+    let t_6ec7af35cb = t_a39bcf9e62 + t_bab2380a85;
+    let t_b36e1517bf = t_16e6036332 * t_6ec7af35cb;
+    let t_fc766c128e = dxi3 * pre.k_0c26eb8f9a;
+    let t_012fbf8830 = t_652d20cd20 + t_70049ecd90 + t_ab2c8741ee + t_b36e1517bf
+        + t_fc766c128e;
+    let t_bb8a8fb2f5 = t_012fbf8830 * xi3;
+    let t_fa3c135058 = contact_d * pre.k_c00c21955f;
+    let t_1e0c2400ae = pre.k_1c4170b354 + t_11084857d3 + t_1137aa2e42 + t_15f4872a55
+        + t_6356478c6d + t_8ca6b8b3a7 + t_97c6ae9238 + t_bb8a8fb2f5 + t_fa3c135058;
+    let t_5b0a64413a = pre.k_7be4773610 * t_28d52c0f84;
+    let t_8888d248dd = pre.k_2f53519537 * t_d399ca8181;
+    let t_dc3dd3fcc0 = pre.k_208d9998a2 * t_106d3bf6b6;
+    let t_e1cb23cd1a = pre.k_64db83b73c * t_95154e3b0e;
+    let t_5c1df51e54 = t_5b0a64413a + t_8888d248dd + t_dc3dd3fcc0 + t_e1cb23cd1a;
+    let t_25bdd759de = t_5c1df51e54 * t_8693a5ec29;
+    let t_9405793686 = pre.k_c126e08d97 * t_82ade8f879;
+    let t_00077b101a = pre.k_fb92e67597 * t_17be75db08;
+    let t_dcf4a77f4a = pre.k_94b13b2ef1 * t_d3e215357f;
+    let t_2cacb16b9d = t_00077b101a + t_dcf4a77f4a;
+    let t_ce451654fb = t_2cacb16b9d * xi4;
+    let t_426c0135ee = t_9405793686 + t_ce451654fb;
+    let t_b0b597056f = t_426c0135ee * xi3;
+    let t_584c868942 = pre.k_c0e2d36f33 * t_c5e49bd303;
+    let t_f014e42af1 = pre.k_155cf9c2b5 * t_baaa521035;
+    let t_69edd33486 = pre.k_ae6a82fd63 + t_584c868942 + t_f014e42af1;
+    let t_e3d4ddc002 = t_69edd33486 * t_8693a5ec29;
+    let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
+    let t_bcadddad62 = t_ab3b59087c * t_c3aef83d3d;
+    let t_e4463efa38 = pre.k_8731e5ab6e * t_bcadddad62;
+    let t_e83573c568 = pre.k_0dc3157015 * xi2;
+    let t_763145ef16 = pre.k_f462dc8db5 * t_baaa521035;
+    let t_abdbec3791 = pre.k_ad429b9079 * t_c5e49bd303;
+    let t_e696873fce = pre.k_65ef75ff43 + t_763145ef16 + t_abdbec3791;
+    let t_ff0266446e = t_609dea5a76 * t_e696873fce;
+    let t_e8506f9364 = t_b0b597056f + t_e3d4ddc002 + t_e4463efa38 + t_e83573c568
+        + t_ff0266446e;
+    let t_37f93b4b30 = dxi1 * t_e8506f9364;
+    let t_04c9facb43 = pre.k_3a9a0dbf42 * t_106d3bf6b6;
+    let t_0d6b4da076 = pre.k_b1769ca6b3 * t_28d52c0f84;
+    let t_18889d0a6b = pre.k_7f02517671 * t_95154e3b0e;
+    let t_f781c7f64d = pre.k_0395389179 * t_d399ca8181;
+    let t_de63c7a1a5 = t_04c9facb43 + t_0d6b4da076 + t_18889d0a6b + t_f781c7f64d;
+    let t_4f027385db = t_609dea5a76 * t_de63c7a1a5;
+    let t_6a596ba079 = pre.k_fa2f8fc506 * t_95154e3b0e * xi2;
+    let t_d30e2cad87 = pre.k_22cc107304 * t_28d52c0f84 * xi2;
+    let t_db8f93833c = pre.k_e476be9011 * t_d399ca8181 * xi2;
+    let t_f088d7a163 = pre.k_44a1c63e79 * t_106d3bf6b6 * xi2;
+    let t_21801583cd = t_25bdd759de + t_37f93b4b30 + t_4f027385db + t_6a596ba079
+        + t_d30e2cad87 + t_db8f93833c + t_f088d7a163;
+    let t_311cd158bb = pre.k_10eb03e53d * t_0737af42d9 * xi2;
+    let t_bcbe0c5d32 = pre.k_1b6bcf6f54 * t_01acb724ac;
+    let t_1db3e27a8f = pre.k_61d25d8a55 + t_bcbe0c5d32;
+    let t_2acab00460 = t_1db3e27a8f * xi4;
+    let t_f457b38728 = pre.k_4c55fda490 * t_511e3bff32;
+    let t_7d1fe5a672 = pre.k_bcf7bc5820 + t_f457b38728;
+    let t_836988f32c = t_7d1fe5a672 * t_8693a5ec29;
+    let t_fccfeb85ae = pre.k_1b5300ffd6 * t_511e3bff32;
+    let t_b2d7573a76 = pre.k_b44784086f + t_fccfeb85ae;
+    let t_cedb0abc7b = t_609dea5a76 * t_b2d7573a76;
+    let t_5b77e3faa5 = pre.k_8b70eee9e8 * t_eb103ff6da;
+    let t_4dbfc81bfb = pre.k_61d2568a55 + t_5b77e3faa5;
+    let t_f84f6d1cdb = t_4dbfc81bfb * xi3;
+    let t_3a4124c8c8 = t_2acab00460 + t_836988f32c + t_cedb0abc7b + t_f84f6d1cdb;
+    let t_4e3fb3aa21 = dxi1 * t_3a4124c8c8;
+    let t_5f0b2809e9 = pre.k_a882e90d13 * t_dfe4595565;
+    let t_793ee5ddde = pre.k_27a0a2f1c4 * t_d3d305e131;
+    let t_3007d2b79f = t_311cd158bb + t_4e3fb3aa21 + t_5f0b2809e9 + t_793ee5ddde;
+    let t_7e8481764c = pre.k_a202a909b6 * t_57f7a72d21;
+    let t_aa39eaa197 = pre.k_3bb072e67d + t_7e8481764c;
+    let t_2b810118d3 = t_aa39eaa197 * xi4;
+    let t_15071b2ddb = pre.k_3bfbc12419 * t_01acb724ac;
+    let t_1752305dc1 = pre.k_3bb06de67d + t_15071b2ddb;
+    let t_3bf43b3039 = t_1752305dc1 * xi3;
+    let t_483c3a54dd = pre.k_03aff7b719 * t_2f5ada800b;
+    let t_bce27dc54d = pre.k_34e7c329db + t_483c3a54dd;
+    let t_8c3c079684 = t_8693a5ec29 * t_bce27dc54d;
+    let t_00e09e80cc = pre.k_3dabeb7d02 * t_2f5ada800b;
+    let t_0682391296 = pre.k_d9eb3327ea + t_00e09e80cc;
+    let t_cb3070c8da = t_0682391296 * t_609dea5a76;
+    let t_3cac66971b = t_2b810118d3 + t_3bf43b3039 + t_8c3c079684 + t_cb3070c8da;
+    let t_17b84e0ff7 = dxi1 * t_3cac66971b;
+    let t_a1d2fc4475 = pre.k_7463a7dbbc * t_acce5e24da;
+    let t_d946744377 = pre.k_ca4d613a4b * t_414fd2ed29;
+    let t_fd67c4d363 = pre.k_91e645e5d9 * t_91451cf4af * xi2;
+    let t_68052be70a = t_17b84e0ff7 + t_a1d2fc4475 + t_d946744377 + t_fd67c4d363;
+    let t_455c18a2a8 = pre.k_7ccdf5a79d * xi2;
+    let t_7bb9b589b9 = pre.k_d83c1062c1 * t_bcadddad62;
+    let t_afddf6aaa8 = pre.k_e138d48de0 * t_82ade8f879;
+    let t_2bdec734fc = pre.k_bd166a81f9 * t_17be75db08;
+    let t_4e2d30341b = pre.k_6f5f60d382 * t_d3e215357f;
+    let t_1506a3bdd5 = t_2bdec734fc + t_4e2d30341b;
+    let t_d3a32e8342 = t_1506a3bdd5 * xi4;
+    let t_c1aa152e8c = t_afddf6aaa8 + t_d3a32e8342;
+    let t_8c8e808aeb = t_c1aa152e8c * xi3;
+    let t_bc34a96984 = t_455c18a2a8 + t_7bb9b589b9 + t_8c8e808aeb;
+    let t_454cd7c2da = dxi1 * t_bc34a96984;
+    let t_cf423d5c6e = pre.k_00138dbb97 * t_4a58e5b87f;
+    let t_fddfb3e720 = pre.k_4d813f5f4d * t_d0d3e2ca51;
+    let t_a8be14242d = t_454cd7c2da + t_cf423d5c6e + t_fddfb3e720;
+    let t_9a21f50413 = pre.k_8d1b17e257 * t_f4a28a5c29;
+    let t_a633ffc14b = pre.k_490544372e * t_0195b00e0e * t_7f7d139370;
+    let t_bfcb5a74f7 = pre.k_ef90237ced * t_0e0aa5906d;
+    let t_928d758680 = t_9a21f50413 + t_a633ffc14b + t_bfcb5a74f7;
+    let t_7c1087efe8 = t_928d758680 * xi4;
+    let t_2f5d6c84b0 = pre.k_63ac459b54 * t_106d3bf6b6;
+    let t_4c30ff15f0 = pre.k_095b4970cd * t_28d52c0f84;
+    let t_a6e929d7a0 = t_2f5d6c84b0 + t_4c30ff15f0;
+    let t_11a95c5d2c = t_72f1a8122e * t_a6e929d7a0;
+    let t_4502c3eb0d = pre.k_76322cf6ef * t_c0b8c88091;
+    let t_fd65b67fed = pre.k_00136c2002 * t_89dd23f84c;
+    let t_f9b0920780 = t_4502c3eb0d + t_fd65b67fed;
+    let t_cbb07175c5 = t_16e6036332 * t_f9b0920780;
+    let t_ffafb456b5 = pre.h_fdf7bbe19c * t_b20963f024;
+    let t_7869911731 = t_11a95c5d2c + t_cbb07175c5 + t_ffafb456b5;
+    let t_8215410f86 = t_7869911731 * xi3;
+    let t_d9e5af83c5 = t_7c1087efe8 + t_8215410f86;
+    let t_2098bdff78 = dxi1 * t_511e3bff32;
+    let t_460776c95b = pre.k_23476a01ce * t_2098bdff78;
+    let t_555984f636 = pre.k_abe51055e5 * t_0737af42d9 * t_c5e49bd303;
+    let t_6f56a3fa24 = pre.k_9d58266edb * t_16e96b6332 * t_bc3db0bdc4;
+    let t_776c1bd882 = t_460776c95b + t_555984f636 + t_6f56a3fa24;
+    let t_8965de78af = dxi1 * t_2f5ada800b;
+    let t_3c9ed8c55a = pre.k_58eae36bbd * t_8965de78af;
+    let t_c84944d5ca = pre.k_828f3d918b * t_91451cf4af * t_baaa521035;
+    let t_d5be9c4c5d = pre.k_873252be33 * t_16e6036332 * t_435c294df8;
+    let t_f28699871d = t_3c9ed8c55a + t_c84944d5ca + t_d5be9c4c5d;
+    let t_23eef15a85 = pre.k_5411026777 * t_01acb724ac;
+    let t_574e8f5998 = pre.k_f8ee6a3ca6 + t_23eef15a85;
+    let t_83be4dce21 = t_574e8f5998 * xi4;
+    let t_7e4ac28be6 = pre.k_0e0196e318 * t_eb103ff6da;
+    let t_65b6d23e77 = pre.k_f8ee6b3ca6 + t_7e4ac28be6;
+    let t_bca13c46cc = t_65b6d23e77 * xi3;
+    let t_8a14e5aa1b = t_83be4dce21 + t_bca13c46cc;
+    let t_3c33512af1 = dxi1 * t_8a14e5aa1b;
+    let t_fe0558df80 = pre.k_c71ccc2d3c * t_7dba43ba10;
+    let t_79ad615900 = t_3c33512af1 + t_fe0558df80;
+    let t_2a768b5049 = pre.k_123e4cefa7 * t_106d3bf6b6 * t_511e3bff32;
+    let t_4052f9d05f = pre.k_505db2a7d1 * t_2098bdff78;
+    let t_8e416d529b = pre.k_9b117a0543 * t_16e96b6332 * t_d7d6ac0fc8;
+    let t_91f5857e14 = pre.k_89530e7ebc * t_2ef8458676;
+    let t_d692466817 = pre.k_f481f16c4c * t_16e6036332 * t_cdc10868f9;
+    let t_ba7a31fd09 = t_2a768b5049 + t_4052f9d05f + t_8e416d529b + t_91f5857e14
+        + t_d692466817;
+    let t_714a40b002 = pre.k_ea80a59228 * t_0737af42d9 * t_511e3bff32;
+    let t_da0f08febd = pre.k_70630e9c88 + t_714a40b002;
+    let t_1a38af2fc0 = pre.k_058a6f5dd3 * t_511e3bff32 * t_91451cf4af;
+    let t_2aa63d2aed = pre.k_89bc7d9c96 + t_1a38af2fc0;
+    let t_39ef5fd651 = pre.k_5f8efd8a90 * t_c02a9ebdfd;
+    let t_d211495234 = pre.k_b2fc8eb1c2 * t_01acb724ac;
+    let t_7339dbe7a3 = pre.k_a4eb32cb16 + t_d211495234;
+    let t_af5dc7d933 = t_7339dbe7a3 * xi3;
+    let t_e22eeb8149 = pre.k_dc3c867c4c * t_57f7a72d21;
+    let t_3c9d19ae5f = pre.k_a4eb2bcb16 + t_e22eeb8149;
+    let t_c008ced9ef = t_3c9d19ae5f * xi4;
+    let t_5160698735 = t_af5dc7d933 + t_c008ced9ef;
+    let t_ec9f4e5225 = dxi1 * t_5160698735;
+    let t_e3d21067a3 = t_39ef5fd651 + t_ec9f4e5225;
+    let t_1fe03ea48f = pre.k_068a4faf9e * t_16e96b6332 * t_87a53a1ac7;
+    let t_783426f95b = pre.k_1f5cc71c0c * t_ea70b39d21;
+    let t_98fb8c50ca = pre.k_03c84fac75 * t_28d52c0f84 * t_2f5ada800b;
+    let t_b4206e5ee1 = pre.k_ce01f6ceae * t_16e6036332 * t_783bf16d7d;
+    let t_f6e951d24f = pre.k_8686bb2494 * t_8965de78af;
+    let t_44da7e4721 = t_1fe03ea48f + t_783426f95b + t_98fb8c50ca + t_b4206e5ee1
+        + t_f6e951d24f;
+    let t_020dd17c03 = pre.k_335317a7fd * t_0737af42d9 * t_2f5ada800b;
+    let t_a0371282f1 = pre.k_72d4a81f63 + t_020dd17c03;
+    let t_da9fbb7b13 = pre.k_0cd03d855c * t_2f5ada800b * t_91451cf4af;
+    let t_3d5393926c = pre.k_38da1d1f43 + t_da9fbb7b13;
+    [
+        t_f4c368814a,
+        t_f75e041f62,
+        t_dc2e14abac,
+        t_560041c8a7,
+        t_00035eb414,
+        t_01fb451391,
+        t_dc48424bb0,
+        t_4b4daad00e,
+        t_3c9bec2f92,
+        t_9ded2ef6c5,
+        T::c(0.0),
+        t_a57837ee0b,
+        t_d37b631d85,
+        t_4659b7534a,
+        t_a16ba5922d,
+        T::c(0.0),
+        t_78c338e488,
+        t_4a33b70d88,
+        t_65b112ef63,
+        t_092ae89839,
+        T::c(0.0),
+        t_8996870d8a,
+        t_132ce26552,
+        t_62b81554e1,
+        t_1b91e03e72,
+        t_daf8d50d99,
+        t_722a95d919,
+        t_954faff53c,
+        t_64a91ef93d,
+        t_68a109c177,
+        t_2209e440ac,
+        t_1e0c2400ae,
+        t_21801583cd,
+        t_3007d2b79f,
+        t_68052be70a,
+        T::c(0.0),
+        t_a8be14242d,
+        t_d9e5af83c5,
+        t_776c1bd882,
+        t_f28699871d,
+        T::c(0.0),
+        t_79ad615900,
+        t_ba7a31fd09,
+        t_da0f08febd,
+        t_2aa63d2aed,
+        T::c(0.0),
+        t_e3d21067a3,
+        t_44da7e4721,
+        t_a0371282f1,
+        t_3d5393926c,
+    ]
 }
 ///dr/du (row-major: equation, input) of the residual r = f - M a.
 ///
 ///Outputs, by index:
+///- `0`: dr[0]/dthrust
+///- `1`: dr[0]/dsliding
+///- `2`: dr[0]/dcontact_a
+///- `3`: dr[0]/dcontact_d
+///- `4`: dr[1]/dthrust
+///- `5`: dr[1]/dsliding
+///- `6`: dr[1]/dcontact_a
+///- `7`: dr[1]/dcontact_d
+///- `8`: dr[2]/dthrust
+///- `9`: dr[2]/dsliding
+///- `10`: dr[2]/dcontact_a
+///- `11`: dr[2]/dcontact_d
+///- `12`: dr[3]/dthrust
+///- `13`: dr[3]/dsliding
+///- `14`: dr[3]/dcontact_a
+///- `15`: dr[3]/dcontact_d
+///- `16`: dr[4]/dthrust
+///- `17`: dr[4]/dsliding
+///- `18`: dr[4]/dcontact_a
+///- `19`: dr[4]/dcontact_d
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 119 per call (71 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 0] {
-    []
+) -> [T; 20] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_16d03b34e1 = pre.k_eab03f89c5 * xi1;
+    let t_93fe69cec0 = pre.k_eab03e89c5 * xi0;
+    let t_a467dd0ce4 = dxi1 * pre.k_c83a583deb;
+    let t_e7a1036b65 = dxi0 * pre.k_c83a573deb;
+    let t_52ab4f916c = t_16d03b34e1 + t_93fe69cec0 + t_a467dd0ce4 + t_e7a1036b65;
+    let t_5f15e0e0bf = pre.k_18158a8938 * xi0;
+    let t_a0f64b3405 = dxi0 * pre.k_cb5e0306f7;
+    let t_b0ca642689 = pre.k_1815898938 * xi1;
+    let t_d9f64b5930 = dxi1 * pre.k_cb5e0206f7;
+    let t_1a0ffa4c88 = t_5f15e0e0bf + t_a0f64b3405 + t_b0ca642689 + t_d9f64b5930;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_696a881b4e = t_2f5ada800b * xi4;
+    let t_86a0313663 = pre.k_6e9060818a * t_8693a5ec29;
+    let t_9140a70669 = pre.k_00f132f3ba * t_609dea5a76;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_b0f23c9d80 = t_696a881b4e + t_86a0313663 + t_9140a70669 + t_a10ed5bcf8;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_f3340962e1 = xi3 * xi3;
+    let t_c6770f4911 = pre.k_796870e5a7 * t_cfe9eea767 * t_f3340962e1;
+    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
+    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
+    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
+    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
+    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
+    let t_3d74ecc5fc = t_61dd73a590 * xi2;
+    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
+    let t_fae6b50678 = t_6100624c85 * xi2;
+    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
+    let t_799c113e3a = t_ca6962d9a3 * xi3;
+    let t_1a484a71e8 = pre.k_ecf9208f83 * t_799c113e3a;
+    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
+    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
+    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
+    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
+    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
+    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
+    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
+    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
+    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
+    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
+    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
+    let t_e23b54cda9 = t_7243cdce67 * xi4;
+    let t_5c3c545c6e = pre.k_65a31a6ad7 * t_e23b54cda9;
+    let t_0192c04567 = t_1a484a71e8 + t_5c3c545c6e;
+    let t_d87e1af80e = t_0192c04567 * xi4;
+    let t_f34253a5a5 = t_c6770f4911 + t_d87e1af80e;
+    let t_d30a5b7ef3 = t_609dea5a76 * t_f34253a5a5;
+    let t_26f15d4fc3 = dxi0 * pre.k_74d9416e2c;
+    let t_35575e8040 = pre.k_bf6e2368cd * xi1;
+    let t_a4d3af058d = dxi1 * pre.k_74d9406e2c;
+    let t_e45a2dea29 = pre.k_bf6e2468cd * xi0;
+    let t_9e2994707c = t_26f15d4fc3 + t_35575e8040 + t_a4d3af058d + t_e45a2dea29;
+    let t_14980e58b4 = pre.k_e339e0baa8 * xi0;
+    let t_8ad883cc1a = dxi1 * pre.k_25ed18cc3b;
+    let t_bc5937e083 = pre.k_e339e1baa8 * xi1;
+    let t_c6de5a7cae = dxi0 * pre.k_25ed17cc3b;
+    let t_e2d61b2b7f = t_14980e58b4 + t_8ad883cc1a + t_bc5937e083 + t_c6de5a7cae;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_331cefe151 = pre.k_fddf88ba2f * t_eaec3b5d05;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_353d67e601 = pre.k_e5c8c2988d * t_bc3db0bdc4 * t_f3340962e1;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
+    let t_00f8020a7f = pre.k_b2fed9c954 * t_435c294df8 * xi4;
+    let t_6e6d269b89 = pre.k_b741a52463 * t_28e37b45cc * t_72f1a8122e * xi3;
+    let t_0b325de91f = t_00f8020a7f + t_6e6d269b89;
+    let t_5ac4a2a58a = t_0b325de91f * xi4;
+    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_876327a6f0 = pre.k_1413006073 * t_9d412dc3b2;
+    let t_58bc144acd = t_331cefe151 + t_353d67e601 + t_5ac4a2a58a + t_876327a6f0;
+    let t_560acefa3c = t_58bc144acd * t_8693a5ec29;
+    let t_b38067b5c8 = pre.k_c0e0e914ce * t_ca6962d9a3 * xi4;
+    let t_dccddbb0c7 = pre.k_455199191d * t_cfe9eea767 * xi3;
+    let t_d2562957d4 = t_b38067b5c8 + t_dccddbb0c7;
+    let t_f825a271dd = t_8693a5ec29 * t_d2562957d4;
+    let t_0aa415253a = pre.k_f5f82dd17b * t_799c113e3a;
+    let t_ecfb98074d = pre.k_ce4a4f0086 * t_e23b54cda9;
+    let t_23d3d10baa = t_0aa415253a + t_ecfb98074d;
+    let t_58f263299b = t_23d3d10baa * t_8693a5ec29;
+    [
+        t_609dea5a76,
+        T::c(0.0),
+        t_52ab4f916c,
+        t_1a0ffa4c88,
+        t_b0f23c9d80,
+        t_d30a5b7ef3,
+        t_9e2994707c,
+        t_e2d61b2b7f,
+        T::c(1.0),
+        t_560acefa3c,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f825a271dd,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_58f263299b,
+        T::c(0.0),
+        T::c(0.0),
+    ]
 }
 ///dr/dp (row-major: equation, parameter) of the residual r = f - M a.
 ///
 ///Outputs, by index:
+///- `0`: dr[0]/dgravity
+///- `1`: dr[0]/dchassis_mass
+///- `2`: dr[0]/dstabilizer_mass
+///- `3`: dr[0]/dturret_mass
+///- `4`: dr[0]/dcarriage_mass
+///- `5`: dr[0]/dramp_mass_per_length
+///- `6`: dr[0]/drocket_mass
+///- `7`: dr[0]/dground_stiffness
+///- `8`: dr[0]/dgirder_stiffness
+///- `9`: dr[0]/dgirder_arm
+///- `10`: dr[0]/dramp_modulus
+///- `11`: dr[0]/dramp_area_moment
+///- `12`: dr[0]/dfriction
+///- `13`: dr[0]/delevation_deg
+///- `14`: dr[0]/dpivot_x
+///- `15`: dr[0]/dpivot_z
+///- `16`: dr[0]/dturret_x
+///- `17`: dr[0]/dturret_z
+///- `18`: dr[0]/dcarriage_z
+///- `19`: dr[0]/dsupport_a
+///- `20`: dr[0]/dsupport_d
+///- `21`: dr[0]/dcm_height
+///- `22`: dr[0]/dramp_support
+///- `23`: dr[0]/dramp_length
+///- `24`: dr[0]/dchassis_pitch_inertia
+///- `25`: dr[0]/dground_damping
+///- `26`: dr[0]/dgirder_damping
+///- `27`: dr[0]/dramp_damping
+///- `28`: dr[0]/driding_mass
+///- `29`: dr[1]/dgravity
+///- `30`: dr[1]/dchassis_mass
+///- `31`: dr[1]/dstabilizer_mass
+///- `32`: dr[1]/dturret_mass
+///- `33`: dr[1]/dcarriage_mass
+///- `34`: dr[1]/dramp_mass_per_length
+///- `35`: dr[1]/drocket_mass
+///- `36`: dr[1]/dground_stiffness
+///- `37`: dr[1]/dgirder_stiffness
+///- `38`: dr[1]/dgirder_arm
+///- `39`: dr[1]/dramp_modulus
+///- `40`: dr[1]/dramp_area_moment
+///- `41`: dr[1]/dfriction
+///- `42`: dr[1]/delevation_deg
+///- `43`: dr[1]/dpivot_x
+///- `44`: dr[1]/dpivot_z
+///- `45`: dr[1]/dturret_x
+///- `46`: dr[1]/dturret_z
+///- `47`: dr[1]/dcarriage_z
+///- `48`: dr[1]/dsupport_a
+///- `49`: dr[1]/dsupport_d
+///- `50`: dr[1]/dcm_height
+///- `51`: dr[1]/dramp_support
+///- `52`: dr[1]/dramp_length
+///- `53`: dr[1]/dchassis_pitch_inertia
+///- `54`: dr[1]/dground_damping
+///- `55`: dr[1]/dgirder_damping
+///- `56`: dr[1]/dramp_damping
+///- `57`: dr[1]/driding_mass
+///- `58`: dr[2]/dgravity
+///- `59`: dr[2]/dchassis_mass
+///- `60`: dr[2]/dstabilizer_mass
+///- `61`: dr[2]/dturret_mass
+///- `62`: dr[2]/dcarriage_mass
+///- `63`: dr[2]/dramp_mass_per_length
+///- `64`: dr[2]/drocket_mass
+///- `65`: dr[2]/dground_stiffness
+///- `66`: dr[2]/dgirder_stiffness
+///- `67`: dr[2]/dgirder_arm
+///- `68`: dr[2]/dramp_modulus
+///- `69`: dr[2]/dramp_area_moment
+///- `70`: dr[2]/dfriction
+///- `71`: dr[2]/delevation_deg
+///- `72`: dr[2]/dpivot_x
+///- `73`: dr[2]/dpivot_z
+///- `74`: dr[2]/dturret_x
+///- `75`: dr[2]/dturret_z
+///- `76`: dr[2]/dcarriage_z
+///- `77`: dr[2]/dsupport_a
+///- `78`: dr[2]/dsupport_d
+///- `79`: dr[2]/dcm_height
+///- `80`: dr[2]/dramp_support
+///- `81`: dr[2]/dramp_length
+///- `82`: dr[2]/dchassis_pitch_inertia
+///- `83`: dr[2]/dground_damping
+///- `84`: dr[2]/dgirder_damping
+///- `85`: dr[2]/dramp_damping
+///- `86`: dr[2]/driding_mass
+///- `87`: dr[3]/dgravity
+///- `88`: dr[3]/dchassis_mass
+///- `89`: dr[3]/dstabilizer_mass
+///- `90`: dr[3]/dturret_mass
+///- `91`: dr[3]/dcarriage_mass
+///- `92`: dr[3]/dramp_mass_per_length
+///- `93`: dr[3]/drocket_mass
+///- `94`: dr[3]/dground_stiffness
+///- `95`: dr[3]/dgirder_stiffness
+///- `96`: dr[3]/dgirder_arm
+///- `97`: dr[3]/dramp_modulus
+///- `98`: dr[3]/dramp_area_moment
+///- `99`: dr[3]/dfriction
+///- `100`: dr[3]/delevation_deg
+///- `101`: dr[3]/dpivot_x
+///- `102`: dr[3]/dpivot_z
+///- `103`: dr[3]/dturret_x
+///- `104`: dr[3]/dturret_z
+///- `105`: dr[3]/dcarriage_z
+///- `106`: dr[3]/dsupport_a
+///- `107`: dr[3]/dsupport_d
+///- `108`: dr[3]/dcm_height
+///- `109`: dr[3]/dramp_support
+///- `110`: dr[3]/dramp_length
+///- `111`: dr[3]/dchassis_pitch_inertia
+///- `112`: dr[3]/dground_damping
+///- `113`: dr[3]/dgirder_damping
+///- `114`: dr[3]/dramp_damping
+///- `115`: dr[3]/driding_mass
+///- `116`: dr[4]/dgravity
+///- `117`: dr[4]/dchassis_mass
+///- `118`: dr[4]/dstabilizer_mass
+///- `119`: dr[4]/dturret_mass
+///- `120`: dr[4]/dcarriage_mass
+///- `121`: dr[4]/dramp_mass_per_length
+///- `122`: dr[4]/drocket_mass
+///- `123`: dr[4]/dground_stiffness
+///- `124`: dr[4]/dgirder_stiffness
+///- `125`: dr[4]/dgirder_arm
+///- `126`: dr[4]/dramp_modulus
+///- `127`: dr[4]/dramp_area_moment
+///- `128`: dr[4]/dfriction
+///- `129`: dr[4]/delevation_deg
+///- `130`: dr[4]/dpivot_x
+///- `131`: dr[4]/dpivot_z
+///- `132`: dr[4]/dturret_x
+///- `133`: dr[4]/dturret_z
+///- `134`: dr[4]/dcarriage_z
+///- `135`: dr[4]/dsupport_a
+///- `136`: dr[4]/dsupport_d
+///- `137`: dr[4]/dcm_height
+///- `138`: dr[4]/dramp_support
+///- `139`: dr[4]/dramp_length
+///- `140`: dr[4]/dchassis_pitch_inertia
+///- `141`: dr[4]/dground_damping
+///- `142`: dr[4]/dgirder_damping
+///- `143`: dr[4]/dramp_damping
+///- `144`: dr[4]/driding_mass
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 2844 per call (970 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 0] {
-    []
+) -> [T; 145] {
+    let xi0 = q[0];
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi0 = v[0];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let thrust = u[0];
+    let sliding = u[1];
+    let contact_a = u[2];
+    let contact_d = u[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let xi2_past_support_step = (q[2] - pre.ramp_support).step();
+    let t_f41e431ebc = pre.k_2f280a6086 - a0;
+    let t_084e2d1baf = a1 * pre.k_4e5d2de537;
+    let t_422dce0d77 = a0 * T::c(-2.0);
+    let t_89a9f3e002 = pre.k_bf6f5e0e10 + t_084e2d1baf + t_422dce0d77;
+    let t_541d67b818 = a1 * pre.k_d38371205f;
+    let t_d376e2f350 = pre.k_f0d2b85be1 + t_541d67b818 - a0;
+    let t_96017a92d6 = a1 * pre.k_2809d02891;
+    let t_a5110c5a67 = pre.k_e1763dca8a + t_96017a92d6 - a0;
+    let t_3cec7808da = a1 * pre.k_b33f61c544;
+    let t_414f024e4b = a0 * pre.k_b33f62c544;
+    let t_4703060df8 = dxi3 * pre.k_3c67163297;
+    let t_b4740c8b25 = dxi4 * pre.k_817d246ba9;
+    let t_b88d8a3953 = dxi1 * pre.k_4fa2a52961;
+    let t_2ccbc76d9b = t_4703060df8 + t_b4740c8b25 + t_b88d8a3953;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_5c853a5eea = t_2ccbc76d9b * t_c9655670e8;
+    let t_1580640a61 = a1 * pre.k_dd80ce1297;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_a57be5c722 = pre.k_d552f38d08 * t_4169bae1ff * xi4;
+    let t_d16fd70894 = a4 * pre.k_8b1e4a538e;
+    let t_d17959446d = pre.k_174eaa7862 * t_4169bae1ff * xi3;
+    let t_d36da99a77 = a3 * pre.k_26035bd29a;
+    let t_02df75ce20 = t_1580640a61 + t_a57be5c722 + t_d16fd70894 + t_d17959446d
+        + t_d36da99a77;
+    let t_8c47f1b8b9 = t_02df75ce20 * t_8693a5ec29;
+    let t_34242a668f = a1 * t_609dea5a76;
+    let t_e140145f2e = pre.k_cb914c31b3 * t_34242a668f * xi3;
+    let t_efc32becc6 = pre.k_9449b81249 * t_34242a668f * xi4;
+    let t_435a665f11 = pre.k_16362a0947 + t_3cec7808da + t_414f024e4b + t_5c853a5eea
+        + t_8c47f1b8b9 + t_e140145f2e + t_efc32becc6;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_919b162184 = t_106d3bf6b6 + t_28d52c0f84;
+    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
+    let t_21d255f779 = t_919b162184 * t_c2b93ce6ff;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_c96945ab70 = t_16a176ef0e + t_5adf8a1a4c;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_72e809fd34 = t_4169bae1ff * t_511e3bff32;
+    let t_ee90d7ea94 = t_72e809fd34 - t_c96945ab70;
+    let t_40f76710c6 = t_ee90d7ea94 * xi3;
+    let t_7062ff68c5 = a3 * t_511e3bff32;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_e221affcd3 = a4 * t_2f5ada800b;
+    let t_068abbbaad = t_7062ff68c5 + t_e221affcd3;
+    let t_d308c8d9bd = a1 * xi2;
+    let t_415fbae1ff = dxi1 * dxi2;
+    let t_d373e921d3 = T::c(2.0) * t_415fbae1ff;
+    let t_360d5bd109 = t_2f5ada800b * t_4169bae1ff;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_73e5b50fd6 = t_7f7d139370 * t_cf5445d804;
+    let t_9ed8d4f1bc = a2 * t_28e37b45cc;
+    let t_8baec1416f = t_73e5b50fd6 + t_9ed8d4f1bc;
+    let t_19e5d6b98d = t_360d5bd109 - t_8baec1416f;
+    let t_e40b118035 = t_19e5d6b98d * xi4;
+    let t_07fdefb370 = t_21d255f779 + t_40f76710c6 + t_d308c8d9bd + t_d373e921d3
+        + t_e40b118035 - t_068abbbaad;
+    let t_260384aabd = t_07fdefb370 * t_8693a5ec29;
+    let t_004c700a47 = a1 * t_511e3bff32;
+    let t_623ce9b389 = T::c(-2.0) * t_72f1a8122e;
+    let t_7ea85d2787 = t_415fbae1ff * t_623ce9b389;
+    let t_0208a21edc = t_7ea85d2787 - t_004c700a47;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_8e81911ddb = t_0208a21edc * t_144ef0724e;
+    let t_146678724e = t_609dea5a76 * xi4;
+    let t_b3a70b94e9 = t_28e37b45cc * t_415fbae1ff;
+    let t_36e9cbe7a0 = T::c(-2.0) * t_b3a70b94e9;
+    let t_9f33cc3697 = a1 * t_2f5ada800b;
+    let t_d58ab5b85b = t_36e9cbe7a0 - t_9f33cc3697;
+    let t_9dc33ca705 = t_146678724e * t_d58ab5b85b;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_849fc4668a = t_4a58e5b87f + t_d0d3e2ca51;
+    let t_170224b46f = T::c(-2.0) * t_849fc4668a;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_7060160253 = t_170224b46f + t_fdd0c76e0f;
+    let t_2daa82ed67 = dxi1 * t_7060160253;
+    let t_b6a6627897 = t_2daa82ed67 - a2;
+    let t_a959800da7 = t_609dea5a76 * t_b6a6627897;
+    let t_dc8620f102 = a1 * pre.k_f75c08eecb;
+    let t_21f81334f7 = pre.k_21599d2509 + t_260384aabd + t_8e81911ddb + t_9dc33ca705
+        + t_a959800da7 + t_dc8620f102 - a0;
+    let t_0a1e78e474 = contact_a * xi0;
+    let t_d3ba6d1fb7 = contact_d * xi0;
+    let t_16a2b22239 = t_0a1e78e474 + t_d3ba6d1fb7;
+    let t_223ba1ebf4 = contact_d * pre.k_4d4982fcc1;
+    let t_c0317f73e4 = contact_a * pre.k_4d497ffcc1;
+    let t_3253ff8d25 = t_223ba1ebf4 + t_c0317f73e4;
+    let t_1ce26b6877 = t_3253ff8d25 * xi1;
+    let t_8041e6aad8 = t_1ce26b6877 - t_16a2b22239;
+    let t_4da0ec6d09 = pre.k_46792cad53 * t_9ed8d4f1bc;
+    let t_0a9e381226 = pre.k_b118d79969 * t_2f5ada800b;
+    let t_c43e2b7bcd = pre.k_62408605fd + t_0a9e381226;
+    let t_56361ae2b3 = t_4169bae1ff * t_c43e2b7bcd;
+    let t_cfca3a4f79 = pre.k_02e9d1006d * t_73e5b50fd6;
+    let t_bdb4a647b0 = t_4da0ec6d09 + t_56361ae2b3 + t_cfca3a4f79;
+    let t_3e85ca3b4a = t_146678724e * t_bdb4a647b0;
+    let t_7121d60de9 = pre.k_0ba4498729 * t_5adf8a1a4c;
+    let t_94e895c851 = pre.k_375673ee1f * t_16a176ef0e;
+    let t_51c74fb5f0 = pre.k_c6a2992f63 * t_511e3bff32;
+    let t_284e3da4ab = pre.k_5dcaf13574 + t_51c74fb5f0;
+    let t_ce29662bda = t_284e3da4ab * t_4169bae1ff;
+    let t_6708bbe16f = t_7121d60de9 + t_94e895c851 + t_ce29662bda;
+    let t_8a64d228e7 = t_144ef0724e * t_6708bbe16f;
+    let t_c139bfbaa7 = pre.k_86d7a02c01 * xi2;
+    let t_acc99b8fc6 = pre.k_d8f0e42824 + t_c139bfbaa7;
+    let t_06d286178b = a1 * t_acc99b8fc6;
+    let t_8d842448d8 = a3 * pre.k_21394f819f;
+    let t_ac68205b50 = a4 * pre.k_e884b2daf9;
+    let t_ad5a0efa76 = pre.k_5330672101 * t_7062ff68c5;
+    let t_db4fad86a0 = pre.k_f0d8299a92 * t_e221affcd3;
+    let t_e18e9dea4d = pre.k_19ece3fdb3 * t_415fbae1ff;
+    let t_7582fa7716 = pre.k_ab60cfeb1f * t_106d3bf6b6;
+    let t_c5d2af0c0c = pre.k_80b4e729a2 * t_28d52c0f84;
+    let t_17da9879a7 = t_7582fa7716 + t_c5d2af0c0c;
+    let t_e86ebfc211 = dxi2 * t_17da9879a7;
+    let t_52dbb9fcfe = t_06d286178b + t_8d842448d8 + t_ac68205b50 + t_ad5a0efa76
+        + t_db4fad86a0 + t_e18e9dea4d + t_e86ebfc211;
+    let t_8d73c11231 = t_52dbb9fcfe * t_609dea5a76;
+    let t_050ccefb00 = pre.k_09b2710b54 * thrust;
+    let t_538cc4aa04 = pre.k_eacfc2738a * t_b3a70b94e9;
+    let t_b4b85c4eba = pre.k_95f44aef93 * t_2f5ada800b;
+    let t_3d40bec288 = pre.k_253df32616 + t_b4b85c4eba;
+    let t_8d46b86085 = a1 * t_3d40bec288;
+    let t_f2a8dbe5e2 = t_538cc4aa04 + t_8d46b86085;
+    let t_21e5abd38a = t_f2a8dbe5e2 * xi4;
+    let t_3ae3ef9a9c = t_415fbae1ff * t_72f1a8122e;
+    let t_646b1bb9f4 = pre.k_9b0cee8cd1 * t_3ae3ef9a9c;
+    let t_06a468e944 = pre.k_4411fc2e9d * t_511e3bff32;
+    let t_e59f1cad13 = pre.k_802b29b762 + t_06a468e944;
+    let t_87d9420209 = a1 * t_e59f1cad13;
+    let t_614a288e75 = t_646b1bb9f4 + t_87d9420209;
+    let t_2cb2d37adc = t_614a288e75 * xi3;
+    let t_16588cb5e2 = pre.k_afb337c838 * t_4a58e5b87f;
+    let t_8e5a94fa5e = pre.k_690a8531f9 * t_d0d3e2ca51;
+    let t_e658d0c1f5 = dxi3 * pre.k_b94b4a7120;
+    let t_eee87ab950 = dxi4 * pre.k_0b12778584;
+    let t_7792e0c4b0 = pre.k_7d07bfdfcb * xi2;
+    let t_af863c0e3c = pre.k_ff9e007648 + t_7792e0c4b0;
+    let t_f2977e938a = dxi1 * t_af863c0e3c;
+    let t_dc37906a8f = t_16588cb5e2 + t_8e5a94fa5e + t_e658d0c1f5 + t_eee87ab950
+        + t_f2977e938a;
+    let t_a1ce093c4f = dxi1 * t_dc37906a8f;
+    let t_ac8c1e746c = a2 * pre.k_b5f9776518;
+    let t_e574391a4a = t_050ccefb00 + t_21e5abd38a + t_2cb2d37adc + t_a1ce093c4f
+        + t_ac8c1e746c;
+    let t_e5e12d3188 = t_8693a5ec29 * t_e574391a4a;
+    let t_775ae77e2b = t_3e85ca3b4a + t_8a64d228e7 + t_8d73c11231 + t_e5e12d3188;
+    let t_66eb86146f = a1 * pre.k_75808391e9;
+    let t_34da2adce9 = a1 * pre.k_366f1cbeae;
+    let t_0a219ce474 = contact_a * xi1;
+    let t_00cec125d7 = pre.k_3f4152cd11 * t_0a219ce474;
+    let t_8bed408ade = a1 * pre.k_2a6a576d20;
+    let t_303906a6a0 = contact_a * dxi1;
+    let t_cb97de27d1 = pre.k_ab14868754 * t_303906a6a0;
+    let t_1802ac4c9d = t_00cec125d7 + t_8bed408ade + t_cb97de27d1;
+    let t_e49283d356 = contact_d * dxi1;
+    let t_2055c8ca83 = pre.k_1d0010ed76 * t_e49283d356;
+    let t_d3b6c91fb7 = contact_d * xi1;
+    let t_2c9a7f911d = pre.k_2adf09b331 * t_d3b6c91fb7;
+    let t_ff431fa9bb = a1 * pre.k_cfa2dd89f9;
+    let t_3f340a3fdf = t_2055c8ca83 + t_2c9a7f911d + t_ff431fa9bb;
+    let t_b997a1ef7d = pre.k_28414f30d1 * xi2_past_support;
+    let t_572e1f9826 = pre.k_28415030d1 + t_b997a1ef7d;
+    let t_2ce2efde47 = t_572e1f9826 * t_9af291c0e9;
+    let t_4aa000afd1 = pre.k_6465d9e517 * xi2;
+    let t_f66aead526 = pre.k_d101954a8a + t_4aa000afd1;
+    let t_bf205f8a6d = t_f66aead526 * xi2;
+    let t_2ace24ba09 = t_2ce2efde47 + t_bf205f8a6d;
+    let t_98f5045406 = pre.k_e7dfc40726 * t_2ace24ba09;
+    let t_9c4e5d9fa5 = pre.k_dff1810f53 + t_98f5045406;
+    let t_a39046b2cd = a1 * t_9c4e5d9fa5;
+    let t_326d534bec = pre.k_e5dccff5ab * xi2;
+    let t_55305ea5f0 = pre.k_adb7d457ce * xi2_past_support;
+    let t_9d17aa24cd = pre.k_282a5c8aab + t_55305ea5f0;
+    let t_be624fadbe = t_9d17aa24cd * xi2_past_support;
+    let t_5f84814bef = pre.k_fa6d4c7a5e + t_326d534bec + t_be624fadbe;
+    let t_d20287b24e = pre.k_675f477a7b * t_415fbae1ff * t_5f84814bef;
+    let t_9e2e7a583f = t_a39046b2cd + t_d20287b24e;
+    let t_0cdd49a122 = t_146678724e * t_9e2e7a583f;
+    let t_a3b50b57e6 = pre.k_31554978b8 * t_2ace24ba09;
+    let t_93ec9f34cd = pre.k_6c33cc031e + t_a3b50b57e6;
+    let t_ed77e928c8 = dxi4 * t_93ec9f34cd;
+    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
+    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
+    let t_1413dd1c3c = t_ebc33845b2 * xi2;
+    let t_dc7d3e78fa = pre.k_f52e0ab92d * t_1413dd1c3c;
+    let t_582914a39f = pre.k_2ed2b1127b + t_dc7d3e78fa;
+    let t_fb2bcf7192 = dxi3 * t_582914a39f;
+    let t_2efcbe4e81 = t_ed77e928c8 + t_fb2bcf7192;
+    let t_4d78488428 = t_2efcbe4e81 * t_c9655670e8;
+    let t_e22595f7cc = pre.k_69084496f0 * t_1413dd1c3c;
+    let t_6093c0bf8e = pre.k_19f4e40ce2 + t_e22595f7cc;
+    let t_0e34bf8d29 = a1 * t_6093c0bf8e;
+    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
+    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
+    let t_986e6522cf = pre.k_2963e4f124 * t_415fbae1ff * t_6587b5dba6;
+    let t_ca1540356c = t_0e34bf8d29 + t_986e6522cf;
+    let t_8d9869b124 = t_144ef0724e * t_ca1540356c;
+    let t_0a07534bbf = pre.k_51ce0931c4 * t_1413dd1c3c;
+    let t_0d620821f5 = pre.k_11f0c4f9bd + t_0a07534bbf;
+    let t_073686633c = a3 * t_0d620821f5;
+    let t_9316f87f1b = pre.k_57c56a38a2 * t_cf5445d804;
+    let t_3dd354bcd3 = pre.k_944b8e1c8e * t_9316f87f1b;
+    let t_0a33dafe5b = a2 * t_6587b5dba6;
+    let t_7f8fd0f5f2 = pre.k_3273eeedf4 * t_0a33dafe5b;
+    let t_08f1c66415 = pre.k_14c00edfc6 * t_1413dd1c3c;
+    let t_bc751ab322 = pre.k_1124d884a2 + t_08f1c66415;
+    let t_c1119879c1 = t_4169bae1ff * t_bc751ab322;
+    let t_d1fa5778a5 = t_3dd354bcd3 + t_7f8fd0f5f2 + t_c1119879c1;
+    let t_2a08017f5b = t_d1fa5778a5 * xi3;
+    let t_f40e9ade8c = pre.k_9ef8d0f3d6 * t_2ace24ba09;
+    let t_134a906e0e = pre.k_0b24ac7dba + t_f40e9ade8c;
+    let t_acd4b1d921 = a4 * t_134a906e0e;
+    let t_80e4ddcedc = pre.k_6c77e94c7f * xi2_past_support_step;
+    let t_cf912a0574 = pre.k_b2ecc0542e * xi2_past_support;
+    let t_6ac6279cf9 = pre.k_41629608af + t_80e4ddcedc + t_cf912a0574;
+    let t_d8b1451cb0 = t_6ac6279cf9 * t_cf5445d804;
+    let t_0941967544 = pre.k_dd9c545c97 * t_d8b1451cb0;
+    let t_e923a67aa5 = pre.k_8407c2edfe * t_2ace24ba09;
+    let t_c6acc784d6 = pre.k_039a36de9c + t_e923a67aa5;
+    let t_61224d631c = t_4169bae1ff * t_c6acc784d6;
+    let t_32ce627b74 = a2 * t_5f84814bef;
+    let t_88c0f2ea11 = pre.k_f991329d4c * t_32ce627b74;
+    let t_6bc5411c01 = t_0941967544 + t_61224d631c + t_88c0f2ea11;
+    let t_ebb7ebd7e0 = t_6bc5411c01 * xi4;
+    let t_16130176ae = dxi3 * t_6587b5dba6;
+    let t_0bce450222 = pre.k_bfccfa65a9 * t_16130176ae;
+    let t_01bf92e144 = dxi4 * t_5f84814bef;
+    let t_e3de069923 = pre.k_c126a21d62 * t_01bf92e144;
+    let t_01dd96d3ee = t_0bce450222 + t_e3de069923;
+    let t_eebbd6d596 = dxi2 * t_01dd96d3ee;
+    let t_fe33e728c9 = t_073686633c + t_2a08017f5b + t_acd4b1d921 + t_ebb7ebd7e0
+        + t_eebbd6d596;
+    let t_90f1fa2746 = t_8693a5ec29 * t_fe33e728c9;
+    let t_be2f23bd28 = t_0cdd49a122 + t_4d78488428 + t_8d9869b124 + t_90f1fa2746;
+    let t_110043eea7 = pre.k_81f534afe3 * xi2_past_support;
+    let t_0a07ed163a = pre.k_a9ad5181a8 + t_110043eea7;
+    let t_4e9e3db037 = t_0a07ed163a * t_cf5445d804;
+    let t_177418526f = pre.k_1c236563ba * t_4e9e3db037;
+    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
+    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
+    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
+    let t_76e5c0ceea = a2 * t_c2c9e06397;
+    let t_5c3f0673e7 = pre.k_e1125e5175 * t_76e5c0ceea;
+    let t_10dbd36350 = pre.k_b5789f5119 * xi2;
+    let t_bc9defa5a1 = pre.k_f2accf0b2a + t_10dbd36350;
+    let t_75aa8647f1 = t_bc9defa5a1 * xi2;
+    let t_bdd2cf6ab5 = pre.k_5a28f315e9 * t_2057b5de49;
+    let t_344f1174a5 = t_75aa8647f1 + t_bdd2cf6ab5;
+    let t_804120bc80 = pre.k_b9d8adaac8 * t_344f1174a5;
+    let t_ab18829b57 = pre.k_7a8fd201c3 + t_804120bc80;
+    let t_8023fbbde5 = t_4169bae1ff * t_ab18829b57;
+    let t_fe99a4ee4e = t_177418526f + t_5c3f0673e7 + t_8023fbbde5;
+    let t_2fe635ff33 = t_fe99a4ee4e * xi4;
+    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
+    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
+    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_eed676ef52 = pre.k_1b9f444978 * t_f3658f3d18;
+    let t_eb2761bb14 = pre.k_29b6447812 + t_eed676ef52;
+    let t_1b65c014ed = t_4169bae1ff * t_eb2761bb14;
+    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
+    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
+    let t_9452ee3dfa = a2 * t_a35ae4f56e;
+    let t_5fd35b2300 = pre.k_e9e77ca19f * t_9452ee3dfa;
+    let t_541fef862d = pre.k_6a325ff932 * t_cf5445d804;
+    let t_bc48183fb5 = pre.k_aac43bd94f * t_541fef862d;
+    let t_aee274f414 = t_1b65c014ed + t_5fd35b2300 + t_bc48183fb5;
+    let t_46baf4d731 = t_aee274f414 * xi3;
+    let t_851a5044c6 = pre.k_732e11a0ec * t_f3658f3d18;
+    let t_3956fec2e3 = pre.k_3e45914825 + t_851a5044c6;
+    let t_67087049cc = a3 * t_3956fec2e3;
+    let t_fb1da4a6c2 = dxi3 * t_a35ae4f56e;
+    let t_56e2fc0bc3 = pre.k_fa5a40e4c3 * t_fb1da4a6c2;
+    let t_c4a99696dc = dxi4 * t_c2c9e06397;
+    let t_e0a9ac5b35 = pre.k_12b407fbe0 * t_c4a99696dc;
+    let t_28a52fab31 = t_56e2fc0bc3 + t_e0a9ac5b35;
+    let t_7216a48f62 = dxi2 * t_28a52fab31;
+    let t_a5a58c9d96 = a1 * pre.k_bfcc80a37c;
+    let t_c2f64baf37 = pre.k_6e8ae4a0c0 * t_344f1174a5;
+    let t_e5842536f2 = pre.k_62fb838068 + t_c2f64baf37;
+    let t_cd53e992ff = a4 * t_e5842536f2;
+    let t_b8b1996ae9 = t_2fe635ff33 + t_46baf4d731 + t_67087049cc + t_7216a48f62
+        + t_a5a58c9d96 + t_cd53e992ff;
+    let t_345be7f607 = t_8693a5ec29 * t_b8b1996ae9;
+    let t_1f9b9d5eb7 = dxi1 * pre.k_2cb959a95c;
+    let t_9bfd5d6dad = pre.k_f6fadc8113 * t_344f1174a5;
+    let t_31b8a35b28 = pre.k_fbcc1c0f32 + t_9bfd5d6dad;
+    let t_45ae61ca17 = dxi4 * t_31b8a35b28;
+    let t_0ef60926cf = pre.k_51deb77c3b * t_f3658f3d18;
+    let t_f5c19903c5 = pre.k_1be577c05e + t_0ef60926cf;
+    let t_98c6ba2c90 = dxi3 * t_f5c19903c5;
+    let t_d9239a8176 = t_1f9b9d5eb7 + t_45ae61ca17 + t_98c6ba2c90;
+    let t_763eefef0c = t_c9655670e8 * t_d9239a8176;
+    let t_fff3eb4a89 = pre.k_f5501562dc * t_344f1174a5;
+    let t_972b4c7fdf = pre.k_5be0e50aa6 + t_fff3eb4a89;
+    let t_53f6513077 = a1 * t_972b4c7fdf;
+    let t_8532cd42cb = pre.k_fbc8c1a092 * t_415fbae1ff * t_c2c9e06397;
+    let t_37c7365dec = t_53f6513077 + t_8532cd42cb;
+    let t_8b27a275c7 = t_146678724e * t_37c7365dec;
+    let t_b344505c30 = pre.k_4fa845a6b4 * t_f3658f3d18;
+    let t_063e9b93b4 = pre.k_9f0f7284b6 + t_b344505c30;
+    let t_b35d5221ca = a1 * t_063e9b93b4;
+    let t_b92bdae0c6 = pre.k_0b59f6af95 * t_415fbae1ff * t_a35ae4f56e;
+    let t_f5f505b718 = t_b35d5221ca + t_b92bdae0c6;
+    let t_8fae1a1020 = t_144ef0724e * t_f5f505b718;
+    let t_ec33c79478 = a0 * pre.k_adc8cf0794;
+    let t_f47234909c = a1 * pre.k_adc8d00794;
+    let t_4b675c80a4 = pre.k_7e5d74e03c + t_345be7f607 + t_763eefef0c + t_8b27a275c7
+        + t_8fae1a1020 + t_ec33c79478 + t_f47234909c;
+    let t_3035f2a6a0 = contact_a * dxi0;
+    let t_e495e7d356 = contact_d * dxi0;
+    let t_07eecd2e9f = t_3035f2a6a0 + t_e495e7d356;
+    let t_69b012889a = contact_d * pre.k_4f1f8b2d3a;
+    let t_9465566bd4 = contact_a * pre.k_4f1f8e2d3a;
+    let t_7e0d7480da = t_69b012889a + t_9465566bd4;
+    let t_e534748891 = dxi1 * t_7e0d7480da;
+    let t_3ee0bb10cc = t_e534748891 - t_07eecd2e9f;
+    let t_63f6d8e803 = a1 * pre.k_838bc06adb;
+    let t_c169dd94ac = pre.k_af3e07f479 + t_63f6d8e803 - a0;
+    let t_8a1033df83 = pre.k_0f6a3c3c6a * xi2_past_support;
+    let t_2b57496c29 = pre.k_0f6a413c6a + t_8a1033df83;
+    let t_4274fa0ea9 = t_2057b5de49 * t_2b57496c29;
+    let t_4bf2327000 = pre.k_b7640c19ed * xi2;
+    let t_61dd73a590 = pre.k_b7640b19ed + t_4bf2327000;
+    let t_3d74ecc5fc = t_61dd73a590 * xi2;
+    let t_6100624c85 = pre.k_3dfdbef04c + t_3d74ecc5fc;
+    let t_fae6b50678 = t_6100624c85 * xi2;
+    let t_ca6962d9a3 = t_4274fa0ea9 + t_fae6b50678;
+    let t_5089dd0e6f = t_609dea5a76 * t_ca6962d9a3;
+    let t_fc9e4b8cca = sliding * xi4;
+    let t_28d418c35c = t_5089dd0e6f * t_fc9e4b8cca;
+    let t_29cfb729be = pre.k_74e44dbb7a * t_28d418c35c;
+    let t_d31a548d58 = pre.k_d57859f14e * t_511e3bff32;
+    let t_d327ebbd5e = pre.k_5e2078b98f + t_d31a548d58;
+    let t_73bc1b0bf7 = t_609dea5a76 * t_d327ebbd5e;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_1a8a03b414 = t_cfe9eea767 * xi3;
+    let t_db3dd289ea = sliding * t_609dea5a76;
+    let t_858194e6af = t_1a8a03b414 * t_db3dd289ea;
+    let t_aecd96f809 = pre.k_84aaffe701 * t_858194e6af;
+    let t_e5e659eca1 = t_29cfb729be + t_73bc1b0bf7 + t_aecd96f809;
+    let t_3ccc2a43dc = t_e5e659eca1 * xi3;
+    let t_683871f87b = pre.k_70f0f60fed * xi2_past_support;
+    let t_3f2270cfdb = pre.k_70f0f50fed + t_683871f87b;
+    let t_da42223301 = t_3f2270cfdb * xi2_past_support;
+    let t_2ff0ede9e1 = pre.k_70f0f40fed + t_da42223301;
+    let t_1497a1831b = t_2057b5de49 * t_2ff0ede9e1;
+    let t_ed01a1b86a = pre.k_566b0d13a0 * xi2;
+    let t_b1c9ff21a1 = pre.k_566b0e13a0 + t_ed01a1b86a;
+    let t_e793ad4b88 = t_b1c9ff21a1 * xi2;
+    let t_5d0d02fd14 = pre.k_220bd00eb6 + t_e793ad4b88;
+    let t_2d7e49f969 = t_5d0d02fd14 * xi2;
+    let t_7243cdce67 = t_1497a1831b + t_2d7e49f969;
+    let t_b85e8de966 = t_609dea5a76 * t_7243cdce67;
+    let t_d75af521bc = t_b85e8de966 * t_fc9e4b8cca;
+    let t_1a8b0a8414 = pre.k_b08b8d95c8 * t_d75af521bc;
+    let t_544bc5e8a7 = pre.k_e44513955c * t_2f5ada800b;
+    let t_e79a136a94 = pre.k_f7e7ad268b + t_544bc5e8a7;
+    let t_d655b124b6 = t_609dea5a76 * t_e79a136a94;
+    let t_03e1dc3880 = t_1a8b0a8414 + t_d655b124b6;
+    let t_9d80a3985e = t_03e1dc3880 * xi4;
+    let t_69b427c04c = pre.k_c981b1acdf * xi2;
+    let t_e0360a3b32 = pre.k_163dd48aff * xi4;
+    let t_eae8ce9aaa = pre.k_77f7679b02 * xi3;
+    let t_195d5914e1 = t_e0360a3b32 + t_eae8ce9aaa;
+    let t_985bf2bf8c = t_195d5914e1 * xi3;
+    let t_c3aef83d3d = xi4 * xi4;
+    let t_d44a165035 = pre.k_67cae13cda * t_c3aef83d3d;
+    let t_a066e595ed = pre.k_ae84804ede + t_69b427c04c + t_985bf2bf8c + t_d44a165035;
+    let t_e70818d763 = t_8693a5ec29 * t_a066e595ed;
+    let t_80e57959a6 = pre.k_4568c5f441 + t_3ccc2a43dc + t_9d80a3985e + t_e70818d763;
+    let t_61d88bc0c5 = a0 * pre.k_9a64ebc0c6;
+    let t_d2186dbac2 = a1 * pre.k_9a64ecc0c6;
+    let t_a1650c9262 = pre.k_df49d426b2 + t_61d88bc0c5 + t_d2186dbac2;
+    let t_479d3f19b5 = a1 * pre.k_a2f52f790a;
+    let t_bb73d6ddbd = a0 * pre.k_a2f530790a;
+    let t_0ae5d3feb0 = pre.k_5d38c995c2 + t_479d3f19b5 + t_bb73d6ddbd;
+    let t_5200c56833 = a1 * pre.k_dc62cc4f94;
+    let t_ab7ac3f5d6 = a0 * pre.k_dc62cd4f94;
+    let t_382dc63a5f = pre.k_e140668402 + t_5200c56833 + t_ab7ac3f5d6;
+    let t_d30fa4d9bd = a1 * xi4;
+    let t_3f19bd6a8f = pre.k_a3ff2d8f89 * t_d30fa4d9bd;
+    let t_a19e47f619 = dxi4 * pre.k_c7762f04f6;
+    let t_b913dfbdc7 = dxi3 * pre.k_c7763604f6;
+    let t_1ffcd40a5b = t_a19e47f619 + t_b913dfbdc7;
+    let t_c37edae55c = dxi1 * t_1ffcd40a5b;
+    let t_ca4c1d65f2 = a1 * pre.k_6c150237ae * xi3;
+    let t_47bf01b46c = a0 * pre.k_89ef25d351;
+    let t_7484c8ee14 = a1 * pre.k_928f4ea967;
+    let t_a68d3368da = pre.k_097d53c0ec * t_4169bae1ff;
+    let t_0faf673f58 = pre.k_4de704b7aa + t_47bf01b46c + t_7484c8ee14 + t_a68d3368da;
+    let t_ccfdb78fb3 = t_0faf673f58 * t_609dea5a76;
+    let t_2c4db2cbce = t_3f19bd6a8f + t_c37edae55c + t_ca4c1d65f2 + t_ccfdb78fb3;
+    let t_3e477f8389 = t_2c4db2cbce * xi3;
+    let t_77e1bb72a5 = a1 * pre.k_6c8154b728;
+    let t_4bb3ac570f = a1 * pre.k_13c6d893bd;
+    let t_4f580f3991 = pre.k_b9ce2af0b6 * xi4;
+    let t_9465ea69e1 = pre.k_7b2fe9f459 * t_4169bae1ff;
+    let t_27471422f5 = t_4bb3ac570f + t_4f580f3991 + t_9465ea69e1;
+    let t_400df81120 = t_27471422f5 * xi4;
+    let t_5606b12a79 = a0 * pre.k_b21551d3d8;
+    let t_88a17436eb = a3 * pre.k_4ee2bf4931;
+    let t_986a5a1ab4 = a4 * pre.k_c0a371a396;
+    let t_a89485a75d = a1 * pre.k_7ea83b89d7;
+    let t_381a7443c8 = dxi1 * pre.k_e7d62a6cf3;
+    let t_71ff841d32 = dxi3 * pre.k_01d6dc1cc0;
+    let t_cd691f29c3 = dxi4 * pre.k_be423dce0a;
+    let t_953c8736bd = t_381a7443c8 + t_71ff841d32 + t_cd691f29c3;
+    let t_bcdc9cbc79 = dxi1 * t_953c8736bd;
+    let t_73a50dae1d = a1 * pre.k_aa935793f8;
+    let t_966f149b77 = pre.k_2c13cf9cb1 * xi4;
+    let t_a8241f3515 = pre.k_a1a5e5fee9 * t_4169bae1ff;
+    let t_bd6888b347 = pre.k_46810f59c0 * xi3;
+    let t_cc3da11249 = t_73a50dae1d + t_966f149b77 + t_a8241f3515 + t_bd6888b347;
+    let t_f3b1d7f4f3 = t_cc3da11249 * xi3;
+    let t_dcfa0a5ba8 = pre.k_33e575d79f + t_400df81120 + t_5606b12a79 + t_88a17436eb
+        + t_986a5a1ab4 + t_a89485a75d + t_bcdc9cbc79 + t_f3b1d7f4f3;
+    let t_80eb14eed0 = t_8693a5ec29 * t_dcfa0a5ba8;
+    let t_941fdddf82 = a3 * pre.k_6c8156b728;
+    let t_a93892c7a8 = a0 * pre.k_6c8153b728;
+    let t_331c7c696d = pre.k_cb40d305a8 * t_4169bae1ff;
+    let t_90938ed67d = a0 * pre.k_cb3bf594ea;
+    let t_af58800627 = a1 * pre.k_1c0a7fd5e9;
+    let t_49c7392455 = pre.k_46ec6ced32 + t_331c7c696d + t_90938ed67d + t_af58800627;
+    let t_56971f3761 = t_49c7392455 * t_609dea5a76;
+    let t_0d1e3920e3 = dxi4 * pre.k_8cb094992c;
+    let t_d4548c2342 = dxi3 * pre.k_b2da3ae6e5;
+    let t_3a2a51358f = t_0d1e3920e3 + t_d4548c2342;
+    let t_7f686be73f = dxi1 * t_3a2a51358f;
+    let t_c3d9e950a8 = pre.k_efa004798a * t_d30fa4d9bd;
+    let t_b7b688e8fd = t_56971f3761 + t_7f686be73f + t_c3d9e950a8;
+    let t_ab4acfd12d = t_b7b688e8fd * xi4;
+    let t_8761ea6796 = dxi3 * pre.k_0265fcda91;
+    let t_b48ff6c50d = dxi1 * pre.k_048712cbb0;
+    let t_eb10a30b7b = dxi4 * pre.k_1c32eaffad;
+    let t_d4b7b7f0e8 = t_8761ea6796 + t_b48ff6c50d + t_eb10a30b7b;
+    let t_1d2a74f175 = dxi1 * t_d4b7b7f0e8;
+    let t_2266a6be9f = a1 * pre.k_12b6eb606c;
+    let t_a1162a6076 = a3 * pre.k_bcbcb8dbe1;
+    let t_b4c7689eb0 = a4 * pre.k_9c59fe39e1;
+    let t_261c9737cb = t_1d2a74f175 + t_2266a6be9f + t_a1162a6076 + t_b4c7689eb0;
+    let t_c4993a7dee = t_261c9737cb * t_609dea5a76;
+    let t_fa680047e6 = a4 * pre.k_6c814fb728;
+    let t_3c4f423ed5 = pre.k_4bc363dc85 + t_3e477f8389 + t_77e1bb72a5 + t_80eb14eed0
+        + t_941fdddf82 + t_a93892c7a8 + t_ab4acfd12d + t_c4993a7dee + t_fa680047e6;
+    let t_039b771f11 = a0 * pre.k_44e2a4c291;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_c905217eae = pre.k_44e2a3c291 - t_8c4cff8eae;
+    let t_0ca05c1d7c = a1 * t_c905217eae;
+    let t_1f0435e22d = t_9ed8d4f1bc * xi2;
+    let t_037925aedf = T::c(-2.0) * t_415fbae1ff;
+    let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
+    let t_5694e7d98d = t_037925aedf * t_ab3b59087c;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_c4aca5ff6c = (-a1) * t_57f7a72d21;
+    let t_3916e50196 = t_7243cdce67 * t_db3dd289ea;
+    let t_e8700b1ff9 = pre.k_a54f3bba28 * t_3916e50196;
+    let t_03dde88c92 = t_5694e7d98d + t_c4aca5ff6c + t_e8700b1ff9;
+    let t_30eda3ac07 = t_03dde88c92 * xi4;
+    let t_655ef6de3a = t_73e5b50fd6 * xi2;
+    let t_72d7e902cf = a2 * (-t_2f5ada800b);
+    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
+    let t_dc26e2155d = dxi4 * t_57f7a72d21;
+    let t_72f91f0496 = t_00a37e1090 + t_dc26e2155d;
+    let t_c2c35ce6ff = T::c(-2.0) * dxi1;
+    let t_bccb3df735 = t_72f91f0496 * t_c2c35ce6ff;
+    let t_09678876bd = pre.k_53b47fd103 * t_9f33cc3697;
+    let t_5f27e98b3e = pre.k_d8e8c2bc47 * t_73e5b50fd6;
+    let t_8f39af46b4 = pre.k_14e738874e * t_9ed8d4f1bc;
+    let t_41370cba58 = pre.k_68e9e089ca - a0;
+    let t_e986246cba = t_2f5ada800b * t_41370cba58;
+    let t_91451cf4af = dxi2 * t_28e37b45cc;
+    let t_4664d14bfc = pre.k_3c9afb0d24 * t_91451cf4af;
+    let t_8965de78af = dxi1 * t_2f5ada800b;
+    let t_b287319ed6 = pre.k_7611f70bf4 * t_8965de78af;
+    let t_bf55c6b4b6 = t_4664d14bfc + t_b287319ed6;
+    let t_f34982b666 = dxi1 * t_bf55c6b4b6;
+    let t_de946481d0 = t_09678876bd + t_5f27e98b3e + t_8f39af46b4 + t_e986246cba
+        + t_f34982b666;
+    let t_ef69b5bcbd = t_609dea5a76 * t_de946481d0;
+    let t_2881345dde = t_1f0435e22d + t_30eda3ac07 + t_655ef6de3a + t_72d7e902cf
+        + t_bccb3df735 + t_ef69b5bcbd;
+    let t_57f3a34a52 = t_2881345dde * xi4;
+    let t_017907da6b = pre.k_c2a50e8fae * t_4a58e5b87f;
+    let t_5b466da7a3 = pre.k_4a5901f08f * t_fdd0c76e0f;
+    let t_d81065dd5c = pre.k_e2426eaa24 * t_d0d3e2ca51;
+    let t_dc6f78fa80 = dxi2 * pre.k_1821bbe64f;
+    let t_1d018630b5 = t_017907da6b + t_5b466da7a3 + t_d81065dd5c + t_dc6f78fa80;
+    let t_1430b403d3 = dxi1 * t_1d018630b5;
+    let t_4d2ebf6dbc = pre.k_42da32782c * t_e221affcd3;
+    let t_adbb4ecf2c = pre.k_604cf55790 * t_d308c8d9bd;
+    let t_ee7858ff9a = pre.k_0c258457c0 * t_7062ff68c5;
+    let t_f242881b33 = a2 * pre.k_6bc39d48ad;
+    let t_46bbe7e2bf = pre.k_4f6f5dbad0 * t_28d52c0f84;
+    let t_afc1487217 = pre.k_4ba9951d21 * t_106d3bf6b6;
+    let t_311e92d315 = t_46bbe7e2bf + t_afc1487217;
+    let t_f3e7c42160 = dxi2 * t_311e92d315;
+    let t_08200a9687 = t_1430b403d3 + t_4d2ebf6dbc + t_adbb4ecf2c + t_ee7858ff9a
+        + t_f242881b33 + t_f3e7c42160;
+    let t_7878bd8be7 = t_08200a9687 * t_609dea5a76;
+    let t_9cc6a12a4a = t_037925aedf * xi2;
+    let t_bd5b5f7f2a = t_e221affcd3 * xi2;
+    let t_c50158417d = t_7062ff68c5 * xi2;
+    let t_04010a8e31 = t_16a176ef0e * xi2;
+    let t_0680e5f818 = t_511e3bff32 * t_849fc4668a * t_c2c35ce6ff;
+    let t_393a73b621 = t_5adf8a1a4c * xi2;
+    let t_11ca957161 = pre.k_90f85703b1 * t_cfe9eea767 * t_db3dd289ea;
+    let t_2014cf9e9e = t_511e3bff32 * t_7ea85d2787;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_2dce9ad655 = (-a1) * t_eb103ff6da;
+    let t_dd3cbe3895 = t_11ca957161 + t_2014cf9e9e + t_2dce9ad655;
+    let t_61d31c9636 = t_dd3cbe3895 * xi3;
+    let t_02ffa4b68a = pre.k_45eaf43762 * t_16a176ef0e;
+    let t_2098bdff78 = dxi1 * t_511e3bff32;
+    let t_91e0c0db25 = pre.k_8dc68b5a9c * t_2098bdff78;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_a1f85b0a9f = pre.k_640ebbeea6 * t_0737af42d9;
+    let t_3ae37c245f = t_91e0c0db25 + t_a1f85b0a9f;
+    let t_0ec7629b22 = dxi1 * t_3ae37c245f;
+    let t_3d04d5d8e4 = pre.k_071ec94b82 * t_5adf8a1a4c;
+    let t_ff0f39f41b = pre.k_42fffe9eee - a0;
+    let t_931dabd77d = t_511e3bff32 * t_ff0f39f41b;
+    let t_e014a0c402 = pre.k_728035264e * t_004c700a47;
+    let t_4e63ad527e = t_02ffa4b68a + t_0ec7629b22 + t_3d04d5d8e4 + t_931dabd77d
+        + t_e014a0c402;
+    let t_b88fd0becc = t_4e63ad527e * t_609dea5a76;
+    let t_298edb0b89 = t_ca6962d9a3 * t_db3dd289ea;
+    let t_16ac997dcd = pre.k_f9445c85c9 * t_298edb0b89;
+    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
+    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
+    let t_896eb9bfe8 = t_17be75db08 + t_d3e215357f;
+    let t_28af38cadc = t_415fbae1ff * t_896eb9bfe8;
+    let t_fdb1124366 = t_511e3bff32 * t_9f33cc3697;
+    let t_f770c30fed = t_28af38cadc + t_fdb1124366;
+    let t_4242897480 = T::c(-2.0) * t_f770c30fed;
+    let t_60ab9449ef = t_16ac997dcd + t_4242897480;
+    let t_b8efd88b1e = t_60ab9449ef * xi4;
+    let t_d51975baba = a2 * (-t_511e3bff32);
+    let t_2613eea713 = t_04010a8e31 + t_0680e5f818 + t_393a73b621 + t_61d31c9636
+        + t_b88fd0becc + t_b8efd88b1e + t_d51975baba;
+    let t_c5d2fbdcaa = t_2613eea713 * xi3;
+    let t_071dea7e65 = pre.k_1b77d3c03b * xi2;
+    let t_3e766408ff = pre.k_9fad883c4e * t_d308c8d9bd;
+    let t_850e464688 = a2 * pre.k_41872cfa58;
+    let t_6e3ffbcd7d = pre.k_fb1e14e2db * t_106d3bf6b6;
+    let t_bad88da63a = pre.k_b70479e83a * t_28d52c0f84;
+    let t_1f00a4338d = t_6e3ffbcd7d + t_bad88da63a;
+    let t_8544a3e598 = dxi2 * t_1f00a4338d;
+    let t_86ded20147 = pre.k_c660deeb5c * t_e221affcd3;
+    let t_894ba1d358 = a0 * xi2;
+    let t_1b77a34a0c = pre.k_8cba84dc11 * t_9ed8d4f1bc;
+    let t_41bf2a49e5 = pre.k_a309f2331c * t_73e5b50fd6;
+    let t_4eb516445b = pre.k_bd3fec9447 * t_9f33cc3697;
+    let t_ae32af10d9 = pre.k_91bb5a3eb9 * t_8965de78af;
+    let t_da0b9037a3 = pre.k_f39f1d2b94 * t_91451cf4af;
+    let t_a308e56f44 = t_ae32af10d9 + t_da0b9037a3;
+    let t_4ed9561257 = dxi1 * t_a308e56f44;
+    let t_927499a0f5 = t_1b77a34a0c + t_41bf2a49e5 + t_4eb516445b + t_4ed9561257;
+    let t_a9bcaa9f84 = t_927499a0f5 * xi4;
+    let t_533df07816 = pre.k_962eda9e62 * t_4a58e5b87f;
+    let t_886fe9217f = pre.k_2cf5013fe1 * t_fdd0c76e0f;
+    let t_eb4a17628f = dxi2 * pre.k_f0ec9c1c57;
+    let t_edfca28b81 = pre.k_d676156c0b * t_d0d3e2ca51;
+    let t_64be8be504 = t_533df07816 + t_886fe9217f + t_eb4a17628f + t_edfca28b81;
+    let t_bbc7c98597 = dxi1 * t_64be8be504;
+    let t_5153de3450 = pre.k_e32c75d357 * t_0737af42d9;
+    let t_6520e1831b = pre.k_263907c8af * t_2098bdff78;
+    let t_6545d03c7e = t_5153de3450 + t_6520e1831b;
+    let t_2fdfc43df1 = dxi1 * t_6545d03c7e;
+    let t_4f3c79bea7 = pre.k_fffb1deb41 * t_16a176ef0e;
+    let t_6f98fe9ed9 = pre.k_e1b4115480 * t_004c700a47;
+    let t_e57dc685fd = pre.k_5a355819eb * t_5adf8a1a4c;
+    let t_86656c90ac = t_2fdfc43df1 + t_4f3c79bea7 + t_6f98fe9ed9 + t_e57dc685fd;
+    let t_ce63ffa090 = t_86656c90ac * xi3;
+    let t_f12c04a89e = pre.k_e4f0648dc7 * t_7062ff68c5;
+    let t_0efac96484 = t_071dea7e65 + t_3e766408ff + t_850e464688 + t_8544a3e598
+        + t_86ded20147 + t_894ba1d358 + t_a9bcaa9f84 + t_bbc7c98597 + t_ce63ffa090
+        + t_f12c04a89e;
+    let t_e13fb6d561 = t_0efac96484 * t_8693a5ec29;
+    let t_2361e131de = t_106d3bf6b6 * xi2;
+    let t_89a53c54fb = t_28d52c0f84 * xi2;
+    let t_b5c5078502 = t_2361e131de + t_89a53c54fb;
+    let t_f41e7293f8 = T::c(2.0) * dxi2 * t_b5c5078502;
+    let t_d3e6b1b6a3 = pre.k_62fa71db5f + t_039b771f11 + t_0ca05c1d7c + t_57f3a34a52
+        + t_7878bd8be7 + t_9cc6a12a4a + t_bd5b5f7f2a + t_c50158417d + t_c5d2fbdcaa
+        + t_e13fb6d561 + t_f41e7293f8;
+    let t_588a3a7d4b = contact_a * pre.k_c0957c63aa;
+    let t_7c4b310bc1 = contact_d * pre.k_c0958163aa;
+    let t_1d45ab4670 = t_588a3a7d4b + t_7c4b310bc1;
+    let t_1b4a6dcc15 = t_1d45ab4670 * xi1;
+    let t_705ed43e6b = pre.k_6d410f042b * t_0a1e78e474;
+    let t_f5706c7de8 = pre.k_6d410a042b * t_d3ba6d1fb7;
+    let t_87db63ae3c = t_1b4a6dcc15 + t_705ed43e6b + t_f5706c7de8;
+    let t_ed8468e543 = pre.k_f452d84cc4 * xi1;
+    let t_10cb88102a = dxi1 * pre.k_7f8482e8ac;
+    let t_1c407270e7 = pre.k_50e36b2de4 * xi1;
+    let t_91518b3bdb = t_10cb88102a + t_1c407270e7;
+    let t_310cd212d7 = pre.k_d0e9f92459 * t_3916e50196 * t_c3aef83d3d;
+    let t_42557ae378 = pre.k_ed17c00778 * t_858194e6af;
+    let t_f70025a69a = pre.k_66f76f9d98 * t_28d418c35c;
+    let t_8330d4db11 = t_42557ae378 + t_f70025a69a;
+    let t_3f90fe1ef5 = t_8330d4db11 * xi3;
+    let t_d671216fad = t_310cd212d7 + t_3f90fe1ef5;
+    let t_ee2cacdf13 = pre.k_e2906ace47 * xi2;
+    let t_50aa26d253 = pre.k_62092a7191 + t_ee2cacdf13;
+    let t_00293eaf92 = a1 * t_50aa26d253;
+    let t_bfe6c3276d = pre.k_40507d1059 * xi2;
+    let t_5c4d6d52e1 = pre.k_e0079c992d + t_bfe6c3276d;
+    let t_05ffe0f6eb = a0 * t_5c4d6d52e1;
+    let t_0649986615 = a3 * pre.k_6ec4627d78;
+    let t_2d3a4ff172 = a2 * pre.k_4de39f6dfb;
+    let t_974ccafd14 = pre.k_95a811e614 * t_7062ff68c5;
+    let t_5f9706ec04 = pre.k_2f01e83c4d * t_28d52c0f84;
+    let t_a1c47fa2d9 = pre.k_ffc2a30240 * t_106d3bf6b6;
+    let t_f28d145554 = t_5f9706ec04 + t_a1c47fa2d9;
+    let t_a3a6c5953b = dxi2 * t_f28d145554;
+    let t_be5d31bf92 = a4 * pre.k_da44beeaa2;
+    let t_180359d939 = dxi2 * pre.k_97b6bf7afc;
+    let t_5797b0c007 = pre.k_acc842125c * t_4a58e5b87f;
+    let t_d926fb7ddc = pre.k_5a1e5410cc * xi2;
+    let t_c983c0fa13 = pre.k_f4789d183d + t_d926fb7ddc;
+    let t_8532da291f = dxi1 * t_c983c0fa13;
+    let t_8c6d11583c = dxi4 * pre.k_f994c7e8ab;
+    let t_95e881fd06 = dxi3 * pre.k_a3a34a006f;
+    let t_f5f87275ed = pre.k_3a85fcf407 * t_d0d3e2ca51;
+    let t_41d2ab96c5 = t_180359d939 + t_5797b0c007 + t_8532da291f + t_8c6d11583c
+        + t_95e881fd06 + t_f5f87275ed;
+    let t_c1d0b2fdd6 = dxi1 * t_41d2ab96c5;
+    let t_cff4b1c2d2 = pre.k_21e2a01ad8 * t_e221affcd3;
+    let t_e6d4a0f436 = pre.k_be3bf107be * thrust;
+    let t_e97bb968d2 = pre.k_013d960b9e * xi2;
+    let t_3216b9593f = pre.k_a9cb45574e + t_00293eaf92 + t_05ffe0f6eb + t_0649986615
+        + t_2d3a4ff172 + t_974ccafd14 + t_a3a6c5953b + t_be5d31bf92 + t_c1d0b2fdd6
+        + t_cff4b1c2d2 + t_e6d4a0f436 + t_e97bb968d2;
+    let t_03b8688e37 = t_3216b9593f * t_609dea5a76;
+    let t_0cd1e47f09 = pre.k_db7f6af870 * t_9ed8d4f1bc;
+    let t_5b4bd75e2b = pre.k_22098bbf9a * t_2f5ada800b;
+    let t_8eb1edac6a = pre.k_153eabf1c2 + t_5b4bd75e2b;
+    let t_4fd40f99a3 = dxi1 * t_8eb1edac6a;
+    let t_5bb0bf6767 = pre.k_c427c54f13 * t_91451cf4af;
+    let t_956f6d0be2 = t_4fd40f99a3 + t_5bb0bf6767;
+    let t_34b573adcc = dxi1 * t_956f6d0be2;
+    let t_fec223c983 = pre.k_85c4f4ae36 * t_2f5ada800b;
+    let t_e5d16057f7 = pre.k_b0a6a2b435 + t_fec223c983;
+    let t_c65a41b56f = a1 * t_e5d16057f7;
+    let t_dcf5fadfe9 = pre.k_d6a7853a78 * t_73e5b50fd6;
+    let t_2c8e03e9fc = t_0cd1e47f09 + t_34b573adcc + t_c65a41b56f + t_dcf5fadfe9;
+    let t_041a616f99 = t_2c8e03e9fc * t_609dea5a76;
+    let t_a8fcfa7514 = pre.k_2f724773fe * t_146678724e;
+    let t_85e1ccc6d3 = t_041a616f99 + t_a8fcfa7514;
+    let t_285274a2c7 = t_85e1ccc6d3 * xi4;
+    let t_051a927135 = pre.k_5b0cdd82f3 * t_7062ff68c5;
+    let t_05012aa074 = pre.k_1b539f3ccb * t_d0d3e2ca51;
+    let t_333d5d3468 = dxi3 * pre.k_e303dce52c;
+    let t_f15c05c7e2 = pre.k_e5feaeeaca * xi2;
+    let t_3a5d65655c = pre.k_e166a2fc2b + t_f15c05c7e2;
+    let t_90a541b107 = dxi1 * t_3a5d65655c;
+    let t_af31fef917 = pre.k_249b8e671f * t_4a58e5b87f;
+    let t_c9689afa01 = dxi2 * pre.k_482e464ba4;
+    let t_ca1ea7b70a = dxi4 * pre.k_857522c2a9;
+    let t_56d8f0fbda = t_05012aa074 + t_333d5d3468 + t_90a541b107 + t_af31fef917
+        + t_c9689afa01 + t_ca1ea7b70a;
+    let t_081d0aafd2 = dxi1 * t_56d8f0fbda;
+    let t_0b56c548b4 = a3 * pre.k_000dd5caf5;
+    let t_0ec797de8e = pre.k_1c92327cd8 * thrust;
+    let t_18d7b986c8 = a0 * pre.k_f22dcca0a3;
+    let t_fca8cb8cca = sliding * xi3;
+    let t_afea73dfc8 = t_cfe9eea767 * t_fca8cb8cca;
+    let t_288e916e6f = pre.k_5d716373a6 * t_afea73dfc8;
+    let t_5402735928 = pre.k_7653d36ab4 * t_5adf8a1a4c;
+    let t_62837d97e4 = pre.k_0ff7f05493 * t_16a176ef0e;
+    let t_af50fcce4f = pre.k_1ef4c630d1 * t_0737af42d9;
+    let t_a4d1e89663 = pre.k_0f1ec55fc3 * t_511e3bff32;
+    let t_eb8872f82d = pre.k_7603ab86ab + t_a4d1e89663;
+    let t_f4ac3ce681 = dxi1 * t_eb8872f82d;
+    let t_ead1faae9b = t_af50fcce4f + t_f4ac3ce681;
+    let t_6afadddfb7 = dxi1 * t_ead1faae9b;
+    let t_77d34939c0 = t_ca6962d9a3 * t_fc9e4b8cca;
+    let t_8153563741 = pre.k_6c9c9b6db6 * t_77d34939c0;
+    let t_c13c32a090 = pre.k_7bc00746e4 * t_511e3bff32;
+    let t_9b42196d1a = pre.k_1e2fe1d0b6 + t_c13c32a090;
+    let t_a175ff14a4 = a1 * t_9b42196d1a;
+    let t_4089ad1fa4 = a0 * pre.k_1e36a14036;
+    let t_c4abbe29e6 = pre.k_6f37169f8c + t_4089ad1fa4;
+    let t_bd6bc96b25 = t_511e3bff32 * t_c4abbe29e6;
+    let t_8cec9b8b13 = pre.k_d26d899153 + t_18d7b986c8 + t_288e916e6f + t_5402735928
+        + t_62837d97e4 + t_6afadddfb7 + t_8153563741 + t_a175ff14a4 + t_bd6bc96b25;
+    let t_8bae47d607 = t_8cec9b8b13 * xi3;
+    let t_a20bb9a3aa = pre.k_511e4cceaa * t_e221affcd3;
+    let t_11a32a00d7 = pre.k_aa6afb13ee * t_28d52c0f84;
+    let t_21950f7bd7 = pre.k_2d4e48a5fb * t_106d3bf6b6;
+    let t_d2c9c515c7 = t_11a32a00d7 + t_21950f7bd7;
+    let t_b07cccd4b4 = dxi2 * t_d2c9c515c7;
+    let t_72e6e9018b = pre.k_4920df6108 * xi2;
+    let t_8f45b219e3 = pre.k_cb949734d6 + t_72e6e9018b;
+    let t_c184954c9c = a1 * t_8f45b219e3;
+    let t_242d42edfb = pre.k_5f8bcf3eb5 * t_9ed8d4f1bc;
+    let t_fe72d147a3 = pre.k_c43b670236 * t_2f5ada800b;
+    let t_394a5bd340 = pre.k_09234c6c3a + t_fe72d147a3;
+    let t_0ca51b093f = dxi1 * t_394a5bd340;
+    let t_44b42281e8 = pre.k_dfd12881d9 * t_91451cf4af;
+    let t_f2e15ce29f = t_0ca51b093f + t_44b42281e8;
+    let t_8a5fd2c106 = dxi1 * t_f2e15ce29f;
+    let t_a63097a1a8 = t_7243cdce67 * t_fc9e4b8cca;
+    let t_9504b0ea37 = pre.k_2be595a86d * t_a63097a1a8;
+    let t_de4240aaab = a0 * pre.k_648a57f7f6;
+    let t_356bcab654 = pre.k_8cd81fdc15 * t_2f5ada800b;
+    let t_684bf0175a = pre.k_40b9b0d3a1 + t_356bcab654;
+    let t_e6dcfe3d53 = a1 * t_684bf0175a;
+    let t_411fec00b1 = a0 * pre.k_df65dd6e54;
+    let t_4a4648d1ea = pre.k_8d080f6cb7 + t_411fec00b1;
+    let t_ef5f3d7985 = t_2f5ada800b * t_4a4648d1ea;
+    let t_fcea7a0e15 = pre.k_2766ef319f * t_73e5b50fd6;
+    let t_087f59aa20 = pre.k_d1e155618f + t_242d42edfb + t_8a5fd2c106 + t_9504b0ea37
+        + t_de4240aaab + t_e6dcfe3d53 + t_ef5f3d7985 + t_fcea7a0e15;
+    let t_d537f52417 = t_087f59aa20 * xi4;
+    let t_e94eb41d49 = a4 * pre.k_8eda361751;
+    let t_f69c9c7e07 = a2 * pre.k_b3939803c5;
+    let t_2bf0895fb9 = t_051a927135 + t_081d0aafd2 + t_0b56c548b4 + t_0ec797de8e
+        + t_8bae47d607 + t_a20bb9a3aa + t_b07cccd4b4 + t_c184954c9c + t_d537f52417
+        + t_e94eb41d49 + t_f69c9c7e07;
+    let t_3b9a3d8397 = t_2bf0895fb9 * t_8693a5ec29;
+    let t_9333dcf1ee = pre.k_5672f05a11 * t_146678724e;
+    let t_ad9331e340 = pre.k_46da5e665c * t_144ef0724e;
+    let t_0a6ce7dd1b = pre.k_0a5be5937a * t_16a176ef0e;
+    let t_725105ac7a = pre.k_51059c8b6a * t_5adf8a1a4c;
+    let t_2e0ef83dce = pre.k_3982d2f238 * t_0737af42d9;
+    let t_67d3d9c384 = pre.k_0c2cd937be * t_511e3bff32;
+    let t_128e74c35d = pre.k_485a4fccb4 + t_67d3d9c384;
+    let t_ce03df8440 = dxi1 * t_128e74c35d;
+    let t_26c198d336 = t_2e0ef83dce + t_ce03df8440;
+    let t_9ca4fa40ad = dxi1 * t_26c198d336;
+    let t_7c64aa9b52 = pre.k_c72a901a35 * t_511e3bff32;
+    let t_eeafcb861f = pre.k_507ba9f226 + t_7c64aa9b52;
+    let t_b2a3b2ce0c = a1 * t_eeafcb861f;
+    let t_c59fe906f5 = t_0a6ce7dd1b + t_725105ac7a + t_9ca4fa40ad + t_b2a3b2ce0c;
+    let t_d6555cf4c9 = t_609dea5a76 * t_c59fe906f5;
+    let t_f6b4a41008 = t_9333dcf1ee + t_ad9331e340 + t_d6555cf4c9;
+    let t_fa41beb554 = t_f6b4a41008 * xi3;
+    let t_962b9723a3 = t_03b8688e37 + t_285274a2c7 + t_3b9a3d8397 + t_fa41beb554;
+    let t_3a51898ce4 = pre.k_aa5791fe65 * t_b3a70b94e9;
+    let t_3174a5ca75 = pre.k_56ecdbedbc * t_2f5ada800b;
+    let t_8fd45693de = pre.k_40fcb65553 + t_3174a5ca75;
+    let t_7aae8dc103 = a1 * t_8fd45693de;
+    let t_0ebda37a96 = t_3a51898ce4 + t_7aae8dc103;
+    let t_0dd74005c3 = t_0ebda37a96 * t_146678724e;
+    let t_12f716205a = a0 * pre.k_139b7dbc77;
+    let t_0ee4aa69ea = a2 * pre.k_225aa0637c;
+    let t_1e2e8f91bc = dxi4 * pre.k_f3aa530bae;
+    let t_50118842f8 = pre.k_b82f97846f * xi2;
+    let t_2cff5e56fc = pre.k_92a3bd3a48 + t_50118842f8;
+    let t_7c5c9f2826 = dxi1 * t_2cff5e56fc;
+    let t_8410cfc021 = pre.k_7cb1336567 * t_4a58e5b87f;
+    let t_857d6d5967 = dxi3 * pre.k_083236f49a;
+    let t_93ed531d50 = pre.k_dc3d909de6 * t_d0d3e2ca51;
+    let t_9b6e56491b = t_1e2e8f91bc + t_7c5c9f2826 + t_8410cfc021 + t_857d6d5967
+        + t_93ed531d50;
+    let t_6d2efee95d = dxi1 * t_9b6e56491b;
+    let t_8743d5a0eb = t_0ee4aa69ea + t_6d2efee95d + thrust;
+    let t_8a8f227e5e = t_609dea5a76 * t_8743d5a0eb;
+    let t_c968dd1687 = a1 * pre.k_139b7cbc77;
+    let t_057034aeb1 = pre.k_ef84e6b680 * t_511e3bff32;
+    let t_90db99e159 = pre.k_cc79d7b14e + t_057034aeb1;
+    let t_d469fdd382 = a1 * t_90db99e159;
+    let t_fbadb8a361 = pre.k_00ae1df1d9 * t_3ae3ef9a9c;
+    let t_89a4cd3aaf = t_d469fdd382 + t_fbadb8a361;
+    let t_e5244c239b = t_144ef0724e * t_89a4cd3aaf;
+    let t_387623a09f = pre.k_95f19b9157 * t_7062ff68c5;
+    let t_521dd9e2cd = a4 * pre.k_8c34c88e4a;
+    let t_a35883f1bc = pre.k_96a68e2110 * xi2;
+    let t_a26af34fe1 = pre.k_290990e999 + t_a35883f1bc;
+    let t_6cfc91b449 = a1 * t_a26af34fe1;
+    let t_7b5bfd85be = a3 * pre.k_338bfc7629;
+    let t_2ad08492b9 = pre.k_d71e211644 * t_5adf8a1a4c;
+    let t_89d275b73b = pre.k_1c27dc12a5 * t_16a176ef0e;
+    let t_5fa9198208 = pre.k_5f373a5cb0 * t_511e3bff32;
+    let t_6e9b3f2757 = pre.k_b27be09434 + t_5fa9198208;
+    let t_a4d5e80b11 = t_4169bae1ff * t_6e9b3f2757;
+    let t_cb0f19e408 = t_2ad08492b9 + t_89d275b73b + t_a4d5e80b11;
+    let t_7f04697788 = t_cb0f19e408 * xi3;
+    let t_8b7d49a619 = pre.k_6ba578bd70 * t_415fbae1ff;
+    let t_ac52b46f36 = pre.k_4f16b0106e * t_2f5ada800b;
+    let t_70ca247934 = pre.k_01d584e21d + t_ac52b46f36;
+    let t_5ebe8366ac = t_4169bae1ff * t_70ca247934;
+    let t_8de56fced6 = pre.k_6eea2d76ad * t_9ed8d4f1bc;
+    let t_a9d05dbd20 = pre.k_b625d10437 * t_73e5b50fd6;
+    let t_120aef9b7b = t_5ebe8366ac + t_8de56fced6 + t_a9d05dbd20;
+    let t_92bd04ba5e = t_120aef9b7b * xi4;
+    let t_b3aa3a6dae = pre.k_c532b9346b * t_e221affcd3;
+    let t_45c4889589 = pre.k_c25d2f0847 * t_28d52c0f84;
+    let t_91cec460f6 = pre.k_a651fc757f * t_106d3bf6b6;
+    let t_b41d49b9bd = t_45c4889589 + t_91cec460f6;
+    let t_f3d8b56e66 = dxi2 * t_b41d49b9bd;
+    let t_d2437ea70a = t_387623a09f + t_521dd9e2cd + t_6cfc91b449 + t_7b5bfd85be
+        + t_7f04697788 + t_8b7d49a619 + t_92bd04ba5e + t_b3aa3a6dae + t_f3d8b56e66;
+    let t_e8a8ecb90e = t_8693a5ec29 * t_d2437ea70a;
+    let t_d282558844 = pre.k_a30ca48eda + t_0dd74005c3 + t_12f716205a + t_8a8f227e5e
+        + t_c968dd1687 + t_e5244c239b + t_e8a8ecb90e;
+    let t_0eb082b70d = a2 * pre.k_cc5a7416c1;
+    let t_93a64eac78 = dxi3 * pre.k_0acf563111;
+    let t_c4b342084e = pre.k_02d4ad7410 * xi2;
+    let t_4a21f47809 = pre.k_ad2f047c1d + t_c4b342084e;
+    let t_995ea941f0 = dxi1 * t_4a21f47809;
+    let t_9d70af2094 = pre.k_8f09513e65 * t_4a58e5b87f;
+    let t_e765975d76 = dxi4 * pre.k_85adea0059;
+    let t_fb539a231d = pre.k_0528dcc528 * t_d0d3e2ca51;
+    let t_f39d5e1ec2 = t_93a64eac78 + t_995ea941f0 + t_9d70af2094 + t_e765975d76
+        + t_fb539a231d;
+    let t_3c1db84efb = dxi1 * t_f39d5e1ec2;
+    let t_2b4ec8c843 = pre.k_07e7673a7c * t_b3a70b94e9;
+    let t_d95d0e8c4b = pre.k_2a593de77b * t_2f5ada800b;
+    let t_488ba8117a = pre.k_a9957defa4 + t_d95d0e8c4b;
+    let t_ebfd403112 = a1 * t_488ba8117a;
+    let t_f53afed25c = t_2b4ec8c843 + t_ebfd403112;
+    let t_41f72cb6a9 = t_f53afed25c * xi4;
+    let t_d59d5221fb = pre.k_4ecd62a7b4 * t_511e3bff32;
+    let t_f56b46e51a = pre.k_51b13ec9ed + t_d59d5221fb;
+    let t_5724313971 = a1 * t_f56b46e51a;
+    let t_c882feaaec = pre.k_f72814c9b8 * t_3ae3ef9a9c;
+    let t_ecfaf55afc = t_5724313971 + t_c882feaaec;
+    let t_f32489168f = t_ecfaf55afc * xi3;
+    let t_5f5184f4d8 = t_0eb082b70d + t_3c1db84efb + t_41f72cb6a9 + t_f32489168f
+        + thrust;
+    let t_222912576e = t_5f5184f4d8 * t_8693a5ec29;
+    let t_558bf5233b = pre.k_e45bf1d8ab * t_7062ff68c5;
+    let t_5aba90b255 = pre.k_bcf9b8f7f0 * t_415fbae1ff;
+    let t_e068e4d5e7 = a4 * pre.k_2d8cd6c571;
+    let t_e30d29bb60 = a3 * pre.k_442bfc4176;
+    let t_a1855a95a3 = pre.k_316277ccee * xi2;
+    let t_d272e61c1a = pre.k_045e9572d8 + t_a1855a95a3;
+    let t_e401583d2f = a1 * t_d272e61c1a;
+    let t_3bb4eed16d = pre.k_258ff76029 * t_28d52c0f84;
+    let t_b50a74e592 = pre.k_7d77e2a5b2 * t_106d3bf6b6;
+    let t_3c75eaf2ef = t_3bb4eed16d + t_b50a74e592;
+    let t_f6e5c6398b = dxi2 * t_3c75eaf2ef;
+    let t_fe4137e9e4 = pre.k_9d5a1a9978 * t_e221affcd3;
+    let t_3f213ee66b = t_558bf5233b + t_5aba90b255 + t_e068e4d5e7 + t_e30d29bb60
+        + t_e401583d2f + t_f6e5c6398b + t_fe4137e9e4;
+    let t_76d8813d93 = t_3f213ee66b * t_609dea5a76;
+    let t_0293f79279 = pre.k_75ceaccb3f * t_5adf8a1a4c;
+    let t_1c1450ba57 = pre.k_934e43ed29 * t_16a176ef0e;
+    let t_c0aad1120a = pre.k_01b780ed42 * t_511e3bff32;
+    let t_001c62c8cc = pre.k_eba0208398 + t_c0aad1120a;
+    let t_303300d9e5 = t_001c62c8cc * t_4169bae1ff;
+    let t_b1487e324f = t_0293f79279 + t_1c1450ba57 + t_303300d9e5;
+    let t_800ac1958d = t_144ef0724e * t_b1487e324f;
+    let t_8e8e6f67a7 = a1 * pre.k_397d9cce37;
+    let t_8b2ef20da1 = pre.k_ce9fe6f1a0 * t_73e5b50fd6;
+    let t_af952725ec = pre.k_7f9593a441 * t_9ed8d4f1bc;
+    let t_a4cfceff8f = pre.k_07014ced3e * t_2f5ada800b;
+    let t_a0a63da798 = pre.k_27a207a768 + t_a4cfceff8f;
+    let t_f3c95e6881 = t_4169bae1ff * t_a0a63da798;
+    let t_8a74c04c44 = t_8b2ef20da1 + t_af952725ec + t_f3c95e6881;
+    let t_ad07775ce3 = t_146678724e * t_8a74c04c44;
+    let t_816ef865a3 = t_222912576e + t_76d8813d93 + t_800ac1958d + t_8e8e6f67a7
+        + t_ad07775ce3;
+    let t_972f5c9402 = a1 * pre.k_62aba317d1;
+    let t_f763025d0b = a0 * pre.k_62aba417d1;
+    let t_884913ed0d = pre.k_50577989c3 + t_972f5c9402 + t_f763025d0b;
+    let t_a6f29bce2e = a1 * pre.k_888dc32991;
+    let t_f0637d7acc = a1 * pre.k_710bdd553b;
+    let t_08d5efa9af = pre.k_48d3283529 * t_303906a6a0;
+    let t_40c5e402d2 = pre.k_d8d1ddaf3c * t_0a219ce474;
+    let t_224da04201 = pre.k_28ca603269 * xi0;
+    let t_608396fb60 = dxi0 * pre.k_d7a7154e48;
+    let t_6078092cf6 = t_224da04201 + t_608396fb60;
+    let t_c52f5bc579 = contact_a * t_6078092cf6;
+    let t_c9226ecb63 = a1 * pre.k_625f8f21c0;
+    let t_e5e244efb5 = a0 * pre.k_625f9021c0;
+    let t_4291345787 = pre.k_210eb63f0c + t_08d5efa9af + t_40c5e402d2 + t_c52f5bc579
+        + t_c9226ecb63 + t_e5e244efb5;
+    let t_10cbf59005 = a0 * pre.k_bd270804e8;
+    let t_1fa17c16e3 = dxi0 * pre.k_36b413b4a6;
+    let t_fa76bf7127 = pre.k_9d3b9e45f0 * xi0;
+    let t_f5b7240e0e = t_1fa17c16e3 + t_fa76bf7127;
+    let t_2d1c82969c = contact_d * t_f5b7240e0e;
+    let t_58a1ae6fce = pre.k_d6e79dcf08 * t_e49283d356;
+    let t_a8162ab443 = pre.k_ed3426c91d * t_d3b6c91fb7;
+    let t_d49aa7fe71 = a1 * pre.k_bd270904e8;
+    let t_d8acc9cc0f = pre.k_046a533efb + t_10cbf59005 + t_2d1c82969c + t_58a1ae6fce
+        + t_a8162ab443 + t_d49aa7fe71;
+    let t_1e212f6de4 = pre.k_eeaabe681d * t_d8b1451cb0;
+    let t_3a9b3b1e69 = pre.k_fe7d219df6 * t_2ace24ba09;
+    let t_ba80f7c295 = pre.k_c44367a91b + t_3a9b3b1e69;
+    let t_8a7018a41c = a1 * t_ba80f7c295;
+    let t_8ea0cb3d53 = pre.k_f76d65527f * t_32ce627b74;
+    let t_351b952d99 = dxi2 * t_5f84814bef;
+    let t_62b374f682 = pre.k_305bb10919 * t_351b952d99;
+    let t_8fc1ae5a75 = pre.k_57c546ffbe * t_2ace24ba09;
+    let t_50c2b37fad = pre.k_805fe56cce + t_8fc1ae5a75;
+    let t_661d974b6d = dxi1 * t_50c2b37fad;
+    let t_884f79752d = t_62b374f682 + t_661d974b6d;
+    let t_a78ca28470 = dxi1 * t_884f79752d;
+    let t_e6fbac89a0 = pre.k_d5a7b45c0b * xi4;
+    let t_d0ebbc1d28 = t_1e212f6de4 + t_8a7018a41c + t_8ea0cb3d53 + t_a78ca28470
+        + t_e6fbac89a0;
+    let t_1734ca8c7a = t_d0ebbc1d28 * xi4;
+    let t_3246d50a15 = pre.k_4d97d6cd59 * t_9316f87f1b;
+    let t_36f69494bf = pre.k_f256e709e3 * xi3;
+    let t_d3dddbe190 = pre.k_a059391c09 * t_1413dd1c3c;
+    let t_38e9eb38b5 = pre.k_cbed83091f + t_d3dddbe190;
+    let t_4ec8d142cd = a1 * t_38e9eb38b5;
+    let t_5968a6b8ed = pre.k_69865e739b * t_0a33dafe5b;
+    let t_701bce1e51 = pre.k_ccdc161cf5 * t_1413dd1c3c;
+    let t_38c4824100 = pre.k_741ffa8a45 + t_701bce1e51;
+    let t_8d84a354bf = dxi1 * t_38c4824100;
+    let t_0732d4be05 = dxi2 * t_6587b5dba6;
+    let t_93101e33f0 = pre.k_0d62f03501 * t_0732d4be05;
+    let t_467557b90a = t_8d84a354bf + t_93101e33f0;
+    let t_e9b21451ca = dxi1 * t_467557b90a;
+    let t_f3bb335b24 = pre.k_7aa6c5e9f6 * xi4;
+    let t_24ad235e0a = t_3246d50a15 + t_36f69494bf + t_4ec8d142cd + t_5968a6b8ed
+        + t_e9b21451ca + t_f3bb335b24;
+    let t_24c53e8b1f = t_24ad235e0a * xi3;
+    let t_465c8448da = pre.k_5b18a19699 * t_2ace24ba09;
+    let t_0f61f74b47 = pre.k_1fe5ebac43 + t_465c8448da;
+    let t_412ae17338 = a4 * t_0f61f74b47;
+    let t_21b0325663 = pre.k_98ae95fd7e * t_16130176ae;
+    let t_9fdf73325b = pre.k_e4a0171872 * t_01bf92e144;
+    let t_dfb1cd7462 = t_21b0325663 + t_9fdf73325b;
+    let t_7416df37b4 = dxi2 * t_dfb1cd7462;
+    let t_c5ffd8f78f = pre.k_7fb6244dea * t_1413dd1c3c;
+    let t_efc78c2e16 = pre.k_7ec298cb46 + t_c5ffd8f78f;
+    let t_9f54ab7501 = a3 * t_efc78c2e16;
+    let t_0ae31db575 = pre.k_3042464f80 * t_1413dd1c3c;
+    let t_e8f695a85d = pre.k_cdf34a7588 + t_0ae31db575;
+    let t_2203177b43 = dxi3 * t_e8f695a85d;
+    let t_58da841d0c = pre.k_f1cd1bdf1e * t_2ace24ba09;
+    let t_cc2416518a = pre.k_cc4adda2a1 + t_58da841d0c;
+    let t_53f4641527 = dxi4 * t_cc2416518a;
+    let t_6809502833 = t_2203177b43 + t_53f4641527;
+    let t_b4f0965a56 = dxi1 * t_6809502833;
+    let t_955ea16b7b = t_1734ca8c7a + t_24c53e8b1f + t_412ae17338 + t_7416df37b4
+        + t_9f54ab7501 + t_b4f0965a56;
+    let t_38b9120903 = t_8693a5ec29 * t_955ea16b7b;
+    let t_77451dca45 = a3 * pre.k_af56822859;
+    let t_baf0d2dcff = a4 * t_2ace24ba09;
+    let t_9c258df4b3 = pre.k_d50e03bc66 * t_baf0d2dcff;
+    let t_4ca9ca04d3 = a3 * t_1413dd1c3c;
+    let t_de9fba9e3d = pre.k_7bbc54274b * t_4ca9ca04d3;
+    let t_4a36c983ce = t_9c258df4b3 + t_de9fba9e3d;
+    let t_8227bc48df = t_4a36c983ce * xi2;
+    let t_966083a34c = a4 * pre.k_af56872859;
+    let t_6fe5450953 = pre.k_98dcb0c3d6 * t_16130176ae * xi2;
+    let t_e39cb9d18c = pre.k_540d67539c * t_01bf92e144 * xi2;
+    let t_36c2c183ae = t_6fe5450953 + t_e39cb9d18c;
+    let t_a878a7ab7b = dxi2 * t_36c2c183ae;
+    let t_2ffdc5d8b5 = t_1413dd1c3c * t_2f5ada800b;
+    let t_3bdb07bb18 = pre.k_af62244adf * t_2ffdc5d8b5;
+    let t_2c94d9ad66 = t_2ace24ba09 * t_511e3bff32;
+    let t_b1500bf8be = pre.k_939c2e43a7 * t_2c94d9ad66;
+    let t_dc607f4368 = pre.k_03c1092c73 + t_3bdb07bb18 + t_b1500bf8be;
+    let t_3d21fd76f5 = a1 * t_dc607f4368;
+    let t_4528daa20d = pre.k_0c3d0459b3 * xi2_past_support;
+    let t_49b047150a = pre.k_0c3d0359b3 + t_4528daa20d;
+    let t_78ebe38542 = t_49b047150a * xi2_past_support;
+    let t_9c62e67e9f = pre.k_0c3d0259b3 + t_78ebe38542;
+    let t_25825d2abe = t_9af291c0e9 * t_9c62e67e9f;
+    let t_1623fe4405 = pre.k_267de82732 * xi2;
+    let t_84c4207891 = pre.k_267de92732 + t_1623fe4405;
+    let t_110b8705a4 = t_84c4207891 * xi2;
+    let t_305dd6c525 = pre.k_8aff880474 + t_110b8705a4;
+    let t_f150b301f9 = t_305dd6c525 * xi2;
+    let t_599dfa4eaa = t_25825d2abe + t_f150b301f9;
+    let t_78b6bc9dd7 = pre.k_d8424b6c48 * t_599dfa4eaa * t_db3dd289ea;
+    let t_859b69f4bb = t_2f5ada800b * t_6587b5dba6;
+    let t_32fea2fb5e = pre.k_7e8e424097 * t_859b69f4bb;
+    let t_3232f5d2e1 = t_511e3bff32 * t_5f84814bef;
+    let t_8e25706280 = pre.k_713ca937c2 * t_3232f5d2e1;
+    let t_6161a8c5da = t_1413dd1c3c * t_28e37b45cc;
+    let t_9ab232f9ae = pre.k_79c87d766f * t_6161a8c5da;
+    let t_0a006e1e09 = t_2ace24ba09 * t_72f1a8122e;
+    let t_9bd843d644 = pre.k_136b398ee7 * t_0a006e1e09;
+    let t_2b888c6bf6 = t_32fea2fb5e + t_8e25706280 + t_9ab232f9ae + t_9bd843d644;
+    let t_fa57afd23f = t_2b888c6bf6 * t_415fbae1ff;
+    let t_52251ce97f = t_3d21fd76f5 + t_78b6bc9dd7 + t_fa57afd23f;
+    let t_2f59d8760c = t_52251ce97f * xi4;
+    let t_3c11f1c19a = pre.k_783e3818f8 * t_1413dd1c3c;
+    let t_e0c8eff526 = pre.k_b57059a22e + t_3c11f1c19a;
+    let t_02ef85be65 = a1 * t_e0c8eff526;
+    let t_22ca603848 = pre.k_294e6363a5 * t_9316f87f1b;
+    let t_94197d9b1b = pre.k_1a7e25d6e5 * t_1413dd1c3c;
+    let t_3f768e4cd1 = pre.k_ed88b83d99 + t_94197d9b1b;
+    let t_53ead0e9b5 = a0 * t_3f768e4cd1;
+    let t_6e4c5667be = pre.k_bd0efbcf93 * t_0732d4be05;
+    let t_db03bbc98d = pre.k_82ffbb9617 * t_1413dd1c3c;
+    let t_287040e7d2 = pre.k_ad17d30c7e + t_db03bbc98d;
+    let t_f245505f4d = dxi1 * t_287040e7d2;
+    let t_76c96b167d = t_6e4c5667be + t_f245505f4d;
+    let t_68451fe4ca = dxi1 * t_76c96b167d;
+    let t_96cf577923 = pre.k_6aeef0126d * t_1413dd1c3c;
+    let t_a724628991 = pre.k_341af84493 * t_0a33dafe5b;
+    let t_a3339dc035 = pre.k_421c9a74da + t_02ef85be65 + t_22ca603848 + t_53ead0e9b5
+        + t_68451fe4ca + t_96cf577923 + t_a724628991;
+    let t_44ab0beff5 = t_609dea5a76 * t_a3339dc035;
+    let t_5a3a642c5e = dxi3 * pre.k_551002d3be;
+    let t_87e526927d = pre.k_721e0cdbcc * t_1413dd1c3c * t_4a58e5b87f;
+    let t_c0f96470c5 = dxi4 * pre.k_551007d3be;
+    let t_420128b508 = dxi3 * t_1413dd1c3c;
+    let t_d884511227 = pre.k_c2ea205e73 * t_420128b508;
+    let t_ec0aa2efa8 = dxi4 * t_2ace24ba09;
+    let t_ef6743b77c = pre.k_f775dfb9f5 * t_ec0aa2efa8;
+    let t_288b53b1bf = t_d884511227 + t_ef6743b77c;
+    let t_f2e68f0028 = t_288b53b1bf * t_511e3bff32;
+    let t_4d612d117b = t_5a3a642c5e + t_87e526927d + t_c0f96470c5 + t_f2e68f0028;
+    let t_796e674818 = dxi1 * t_4d612d117b;
+    let t_8e2838dca9 = t_1413dd1c3c * thrust;
+    let t_ae7be5982e = t_1413dd1c3c * t_511e3bff32;
+    let t_e81026aead = pre.k_216904da69 * t_ae7be5982e;
+    let t_812f83d3a5 = pre.k_e91bccc471 + t_e81026aead;
+    let t_aa350ec056 = a1 * t_812f83d3a5;
+    let t_9da1b15ba3 = pre.k_d7aa659f92 * xi2;
+    let t_725bb33ddf = pre.k_d7aa649f92 + t_9da1b15ba3;
+    let t_3405e76005 = t_725bb33ddf * xi2;
+    let t_98b56a2f4b = pre.k_6733ea8ba6 + t_3405e76005;
+    let t_6f90de2d99 = t_98b56a2f4b * xi2;
+    let t_c6d1070a2d = pre.k_80e1548e51 * t_6f90de2d99 * t_db3dd289ea;
+    let t_abc397e802 = t_1413dd1c3c * t_72f1a8122e;
+    let t_30decbf6d5 = pre.k_9385deea94 * t_abc397e802;
+    let t_e2c49e5128 = t_511e3bff32 * t_6587b5dba6;
+    let t_d3dcbb3368 = pre.k_5e4eec0a66 * t_e2c49e5128;
+    let t_617c85e606 = t_30decbf6d5 + t_d3dcbb3368;
+    let t_ff5c53e94d = t_415fbae1ff * t_617c85e606;
+    let t_f5b6a8c9a1 = t_aa350ec056 + t_c6d1070a2d + t_ff5c53e94d;
+    let t_deafc1b700 = t_f5b6a8c9a1 * xi3;
+    let t_d580de6ce2 = t_6587b5dba6 * xi2;
+    let t_8bc6369c96 = pre.k_80f6abd740 * t_d580de6ce2;
+    let t_d2b90b1285 = pre.k_99dff20efa * t_1413dd1c3c;
+    let t_4e27ed5803 = t_8bc6369c96 + t_d2b90b1285;
+    let t_e6fc907f78 = a2 * t_4e27ed5803;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_fc037c2a95 = pre.h_5b3cc9a21c * t_8f57f52af0;
+    let t_ad797d3881 = t_2f59d8760c + t_44ab0beff5 + t_796e674818 + t_8e2838dca9
+        + t_deafc1b700 + t_e6fc907f78 + t_fc037c2a95;
+    let t_b9627b33bd = t_ad797d3881 * xi3;
+    let t_13a32c98c2 = pre.k_9efe8eea3f * t_16130176ae;
+    let t_c3b8d3e528 = pre.k_1c5102aa7d * t_01bf92e144;
+    let t_78df255148 = t_13a32c98c2 + t_c3b8d3e528;
+    let t_714ac339e1 = dxi2 * t_78df255148;
+    let t_9584904cff = pre.k_647f1c3361 * t_2ace24ba09;
+    let t_465d149ca2 = pre.k_24ff28798e + t_9584904cff;
+    let t_77a085e3c6 = a4 * t_465d149ca2;
+    let t_bf356ebd7c = pre.k_a7f0c15840 * t_2ace24ba09;
+    let t_d15e31b6b5 = pre.k_f48d5cbf71 + t_bf356ebd7c;
+    let t_6b78d80e6a = dxi4 * t_d15e31b6b5;
+    let t_91b25619ed = pre.k_02b6a0abc5 * t_1413dd1c3c;
+    let t_9f36402795 = pre.k_142f4f076c + t_91b25619ed;
+    let t_a5827d4e64 = dxi3 * t_9f36402795;
+    let t_228f1d270a = t_6b78d80e6a + t_a5827d4e64;
+    let t_bb48ec1ebb = dxi1 * t_228f1d270a;
+    let t_a8637af595 = pre.k_49f4a4f6b6 * t_1413dd1c3c;
+    let t_fefb790fe3 = pre.k_fab6348500 + t_a8637af595;
+    let t_bd81f04dd4 = a3 * t_fefb790fe3;
+    let t_19eaee53f6 = t_714ac339e1 + t_77a085e3c6 + t_bb48ec1ebb + t_bd81f04dd4;
+    let t_e93a22ce1c = t_19eaee53f6 * t_609dea5a76;
+    let t_4691be9b9b = pre.k_d2933c1fe1 * t_2ace24ba09;
+    let t_455a02c07a = pre.k_59cc640dd0 + t_4691be9b9b;
+    let t_400053d2de = a1 * t_455a02c07a;
+    let t_6433e66744 = pre.k_0b9bda0c4c * t_2ace24ba09;
+    let t_83ce55d301 = pre.k_25c01a23ae * t_32ce627b74;
+    let t_372e485685 = pre.k_ddaf6b314a * t_2ace24ba09;
+    let t_e1d8d80394 = pre.k_62716a4367 + t_372e485685;
+    let t_7a3db717fa = dxi1 * t_e1d8d80394;
+    let t_ff88896ff6 = pre.k_943a7b7377 * t_351b952d99;
+    let t_234fc9e402 = t_7a3db717fa + t_ff88896ff6;
+    let t_98b77c4dc9 = dxi1 * t_234fc9e402;
+    let t_99c9057e8c = pre.k_67f377f4ac * t_d8b1451cb0;
+    let t_2f27d584d8 = pre.k_6f280b5413 * t_2ace24ba09;
+    let t_bf11caa5bb = pre.k_c47c2b563a + t_2f27d584d8;
+    let t_f6cafbba84 = a0 * t_bf11caa5bb;
+    let t_b1d33ba0a2 = pre.k_fff80ac497 + t_400053d2de + t_6433e66744 + t_83ce55d301
+        + t_98b77c4dc9 + t_99c9057e8c + t_f6cafbba84;
+    let t_04c2421f69 = t_609dea5a76 * t_b1d33ba0a2;
+    let t_c245f67bb4 = pre.k_3de2242057 * xi2_past_support;
+    let t_583d2f0561 = pre.k_3de2252057 + t_c245f67bb4;
+    let t_5673bc2407 = t_583d2f0561 * xi2_past_support;
+    let t_dabb77cf9e = pre.k_3de2262057 + t_5673bc2407;
+    let t_f4c60aed08 = t_dabb77cf9e * xi2_past_support;
+    let t_e7ccba2a95 = pre.k_3de2272057 + t_f4c60aed08;
+    let t_c490b58a22 = t_9af291c0e9 * t_e7ccba2a95;
+    let t_9f6df3bcb2 = pre.k_ac1e7db866 * xi2;
+    let t_cac66c4f49 = pre.k_ac1e7cb866 + t_9f6df3bcb2;
+    let t_3bdbf0eef4 = t_cac66c4f49 * xi2;
+    let t_0082cb54b6 = pre.k_f69c05683b + t_3bdbf0eef4;
+    let t_c5bd541d6b = t_0082cb54b6 * xi2;
+    let t_8e34807630 = t_c490b58a22 + t_c5bd541d6b;
+    let t_c13b99db12 = pre.k_27f3c2dcd7 * t_8e34807630 * t_db3dd289ea;
+    let t_d5574fd326 = t_2ace24ba09 * t_2f5ada800b;
+    let t_b01b7b03c5 = pre.k_1f3efaba4a * t_d5574fd326;
+    let t_21c661ed5b = pre.k_9d0d029147 + t_b01b7b03c5;
+    let t_c84673ea5d = a1 * t_21c661ed5b;
+    let t_2f38178609 = t_2f5ada800b * t_5f84814bef;
+    let t_0a15b10625 = pre.k_e7a66c54e1 * t_2f38178609;
+    let t_b501268e60 = t_28e37b45cc * t_2ace24ba09;
+    let t_887791ff4e = pre.k_f80ecbd993 * t_b501268e60;
+    let t_92456ec1dc = t_0a15b10625 + t_887791ff4e;
+    let t_e988794f53 = t_415fbae1ff * t_92456ec1dc;
+    let t_1fa298991d = t_c13b99db12 + t_c84673ea5d + t_e988794f53;
+    let t_63d388e2d3 = t_1fa298991d * xi4;
+    let t_4e92b3fc64 = dxi3 * pre.k_b9e6c50ce9;
+    let t_caf98e4b25 = dxi4 * pre.k_ac2f72ebed;
+    let t_884587cf07 = pre.k_335dc18945 * t_420128b508;
+    let t_e2558963fa = pre.k_6a71aacf42 * t_ec0aa2efa8;
+    let t_3cff0c1aab = t_884587cf07 + t_e2558963fa;
+    let t_e6c154d273 = t_2f5ada800b * t_3cff0c1aab;
+    let t_f44111f631 = pre.k_cd00ac04dc * t_2ace24ba09 * t_d0d3e2ca51;
+    let t_2c673ed768 = t_4e92b3fc64 + t_caf98e4b25 + t_e6c154d273 + t_f44111f631;
+    let t_a4feeefa98 = dxi1 * t_2c673ed768;
+    let t_abbb31445c = t_2ace24ba09 * thrust;
+    let t_13ef289334 = pre.k_18dfd96427 * t_2ace24ba09;
+    let t_d3a0d4e768 = t_5f84814bef * xi2;
+    let t_6e9be71f36 = pre.k_111f8b2cba * t_d3a0d4e768;
+    let t_5a6cdd4aad = t_13ef289334 + t_6e9be71f36;
+    let t_dcf7cf887e = a2 * t_5a6cdd4aad;
+    let t_df720eab1d = pre.k_21b0203a2b * t_6ac6279cf9 * t_8f57f52af0;
+    let t_4d23c719a6 = t_04c2421f69 + t_63d388e2d3 + t_a4feeefa98 + t_abbb31445c
+        + t_dcf7cf887e + t_df720eab1d;
+    let t_f66d3763fb = t_4d23c719a6 * xi4;
+    let t_ee822a886e = t_38b9120903 + t_77451dca45 + t_8227bc48df + t_966083a34c
+        + t_a878a7ab7b + t_b9627b33bd + t_e93a22ce1c + t_f66d3763fb;
+    let t_0216ca17df = a0 * pre.k_56fc75ab82;
+    let t_1335effd35 = a1 * pre.k_56fc74ab82;
+    let t_63f540aa41 = pre.k_1762eaaaaa * t_344f1174a5;
+    let t_1d12658724 = pre.k_db7b3e3ba7 + t_63f540aa41;
+    let t_18d83adccb = a4 * t_1d12658724;
+    let t_69153e721b = pre.k_fe4d9b69f3 * t_f3658f3d18;
+    let t_f4ec7e60a8 = pre.k_cdc1970e08 + t_69153e721b;
+    let t_dff01c74d3 = dxi3 * t_f4ec7e60a8;
+    let t_775e6917c2 = pre.k_c6df4f8f74 * t_344f1174a5;
+    let t_c2558cf442 = pre.k_b05592f1bf + t_775e6917c2;
+    let t_ed50b7da5a = dxi4 * t_c2558cf442;
+    let t_fdee7e447e = dxi1 * pre.k_6c83aff199;
+    let t_c8d292a220 = t_dff01c74d3 + t_ed50b7da5a + t_fdee7e447e;
+    let t_561da0ac06 = dxi1 * t_c8d292a220;
+    let t_a823456b69 = a1 * pre.k_8f5fbf74fd;
+    let t_71a16fa753 = pre.k_5926f55465 * t_f3658f3d18;
+    let t_c24b2cd2cb = pre.k_960fae31ce + t_71a16fa753;
+    let t_bb6ae0b252 = a3 * t_c24b2cd2cb;
+    let t_6833877233 = pre.k_9aa0b9ea96 * t_c4a99696dc;
+    let t_92ae4e56e2 = pre.k_6fa8ffa98e * t_fb1da4a6c2;
+    let t_6027401454 = t_6833877233 + t_92ae4e56e2;
+    let t_f4e9c256f2 = dxi2 * t_6027401454;
+    let t_5826f4d923 = t_18d83adccb + t_561da0ac06 + t_a823456b69 + t_bb6ae0b252
+        + t_f4e9c256f2;
+    let t_2fc6e762b6 = t_5826f4d923 * t_609dea5a76;
+    let t_280b1f346a = pre.k_f9907e9651 * t_0a07ed163a * t_8f57f52af0;
+    let t_30fe053c43 = dxi4 * pre.k_36825befcc;
+    let t_558fa9f7c0 = pre.k_1590ba15fe * t_344f1174a5 * t_d0d3e2ca51;
+    let t_e5560c2c22 = dxi3 * t_f3658f3d18;
+    let t_b640f92dec = pre.k_83e3a34f10 * t_e5560c2c22;
+    let t_17fd686062 = dxi4 * t_344f1174a5;
+    let t_d3a6d98ebe = pre.k_7508d3d5eb * t_17fd686062;
+    let t_18967f8f99 = t_b640f92dec + t_d3a6d98ebe;
+    let t_822d8cde15 = t_18967f8f99 * t_2f5ada800b;
+    let t_9c06c8ebb9 = dxi3 * pre.k_d3a41963e0;
+    let t_a87eb1678d = t_30fe053c43 + t_558fa9f7c0 + t_822d8cde15 + t_9c06c8ebb9;
+    let t_54b2798820 = dxi1 * t_a87eb1678d;
+    let t_42cc111a76 = pre.k_018cd78560 * t_344f1174a5;
+    let t_caada97a87 = pre.k_e67781c9a7 + t_42cc111a76;
+    let t_6e47523ded = dxi1 * t_caada97a87;
+    let t_7da985c11e = dxi2 * t_c2c9e06397;
+    let t_df50b204f4 = pre.k_34c59f96a1 * t_7da985c11e;
+    let t_b2c4798de2 = t_6e47523ded + t_df50b204f4;
+    let t_38fa0dd79f = dxi1 * t_b2c4798de2;
+    let t_4c895ee54b = pre.k_daf9189521 * t_76e5c0ceea;
+    let t_602be78bfa = pre.k_00c3399db2 * t_344f1174a5;
+    let t_e3b90b601d = pre.k_a3bd8a6a3f * t_344f1174a5;
+    let t_e8e7ee9888 = pre.k_0aa760376e + t_e3b90b601d;
+    let t_96a0b23b21 = a1 * t_e8e7ee9888;
+    let t_79aa8f6e4f = pre.k_353604766c * t_344f1174a5;
+    let t_734cdf1005 = pre.k_2e36769400 + t_79aa8f6e4f;
+    let t_99efb207ec = a0 * t_734cdf1005;
+    let t_c1ca8fc36f = pre.k_b1cd4638a8 * t_4e9e3db037;
+    let t_df533f7543 = pre.k_581520c282 + t_38fa0dd79f + t_4c895ee54b + t_602be78bfa
+        + t_96a0b23b21 + t_99efb207ec + t_c1ca8fc36f;
+    let t_ae4d7499a5 = t_609dea5a76 * t_df533f7543;
+    let t_6856395cd5 = pre.k_4f06c1a792 * t_344f1174a5;
+    let t_ec854b2772 = t_c2c9e06397 * xi2;
+    let t_97b2ff8b9f = pre.k_ab294a0c35 * t_ec854b2772;
+    let t_164d952ece = t_6856395cd5 + t_97b2ff8b9f;
+    let t_cbf00bb2a7 = a2 * t_164d952ece;
+    let t_cf3afd234e = t_344f1174a5 * thrust;
+    let t_2f7763f4ca = t_2f5ada800b * t_344f1174a5;
+    let t_417e947470 = pre.k_e5bee10670 * t_2f7763f4ca;
+    let t_1125d55266 = pre.k_dd9d8b9d20 + t_417e947470;
+    let t_09dc61834f = a1 * t_1125d55266;
+    let t_303e634e97 = t_2f5ada800b * t_c2c9e06397;
+    let t_65a9da074b = pre.k_26008cda10 * t_303e634e97;
+    let t_aed107637c = t_28e37b45cc * t_344f1174a5;
+    let t_682fb3b2f4 = pre.k_1a0b423731 * t_aed107637c;
+    let t_54756e30d8 = t_65a9da074b + t_682fb3b2f4;
+    let t_732c9d7be6 = t_415fbae1ff * t_54756e30d8;
+    let t_6c3b49dd81 = pre.k_c1e1d137fd * xi2_past_support;
+    let t_c87684d4eb = pre.k_c1e1d237fd + t_6c3b49dd81;
+    let t_5104f73a67 = t_c87684d4eb * xi2_past_support;
+    let t_896cb4c75e = pre.k_c1e1cf37fd + t_5104f73a67;
+    let t_dfd34cf61d = t_2057b5de49 * t_896cb4c75e;
+    let t_d623fb2236 = pre.k_54429a1c4f * xi2;
+    let t_4a3adecaae = pre.k_5442991c4f + t_d623fb2236;
+    let t_5fcd2278ab = t_4a3adecaae * xi2;
+    let t_9bd5cdd59c = pre.k_47cae5edfd + t_5fcd2278ab;
+    let t_fcc0169670 = t_9bd5cdd59c * xi2;
+    let t_a13e613915 = t_dfd34cf61d + t_fcc0169670;
+    let t_e5d7c6666d = pre.k_83919bb631 * t_a13e613915 * t_db3dd289ea;
+    let t_3af3523a66 = t_09dc61834f + t_732c9d7be6 + t_e5d7c6666d;
+    let t_e0551c4908 = t_3af3523a66 * xi4;
+    let t_3072e39a03 = t_280b1f346a + t_54b2798820 + t_ae4d7499a5 + t_cbf00bb2a7
+        + t_cf3afd234e + t_e0551c4908;
+    let t_5bb407bf15 = t_3072e39a03 * xi4;
+    let t_687b02fdc5 = a3 * pre.k_56fc76ab82;
+    let t_dda098e95c = a3 * t_f3658f3d18;
+    let t_644a731e8e = pre.k_5735f342f9 * t_dda098e95c;
+    let t_ce7d5d7042 = a4 * t_344f1174a5;
+    let t_fb2fe7fc4d = pre.k_49de528eb0 * t_ce7d5d7042;
+    let t_b86dfe2a01 = t_644a731e8e + t_fb2fe7fc4d;
+    let t_82c24d570c = t_b86dfe2a01 * xi2;
+    let t_a6994ca40e = t_511e3bff32 * t_f3658f3d18;
+    let t_507bdaa848 = pre.k_b9201926cc * t_a6994ca40e;
+    let t_6b9206e12f = pre.k_c65e243e6d + t_507bdaa848;
+    let t_588de4e019 = a1 * t_6b9206e12f;
+    let t_b9a395f1e3 = pre.k_bc461986ba * xi2;
+    let t_832d7673c9 = pre.k_bc461886ba + t_b9a395f1e3;
+    let t_5e5e870351 = t_832d7673c9 * xi2;
+    let t_320984b72a = pre.k_99ef2ed39d + t_5e5e870351;
+    let t_ca035cf483 = t_320984b72a * xi2;
+    let t_6f6798eca6 = pre.k_e660b975aa * t_ca035cf483 * t_db3dd289ea;
+    let t_87859383eb = t_72f1a8122e * t_f3658f3d18;
+    let t_6923a4f321 = pre.k_7e1655206c * t_87859383eb;
+    let t_bafc2e9351 = t_511e3bff32 * t_a35ae4f56e;
+    let t_87cdd11f01 = pre.k_1217365f8e * t_bafc2e9351;
+    let t_1283219144 = t_6923a4f321 + t_87cdd11f01;
+    let t_a3cde3201b = t_1283219144 * t_415fbae1ff;
+    let t_fe09f64af4 = t_588de4e019 + t_6f6798eca6 + t_a3cde3201b;
+    let t_48096065f0 = t_fe09f64af4 * xi3;
+    let t_825be05c57 = dxi3 * pre.k_5667732957;
+    let t_96349efa71 = pre.k_0fdc8e5768 * t_17fd686062;
+    let t_f8fd28c5d0 = pre.k_b58274e53c * t_e5560c2c22;
+    let t_047e56aa99 = t_96349efa71 + t_f8fd28c5d0;
+    let t_ca63bf36a3 = t_047e56aa99 * t_511e3bff32;
+    let t_db9755225c = pre.k_60e5e211ae * t_4a58e5b87f * t_f3658f3d18;
+    let t_ea5436d9cb = dxi4 * pre.k_56677a2957;
+    let t_2d69abb0e5 = t_825be05c57 + t_ca63bf36a3 + t_db9755225c + t_ea5436d9cb;
+    let t_5f2725b941 = dxi1 * t_2d69abb0e5;
+    let t_10ba1bae56 = pre.k_1d8483f946 * t_f3658f3d18;
+    let t_5dd79aa596 = t_a35ae4f56e * xi2;
+    let t_5f4d88e7af = pre.k_579e22fcdc * t_5dd79aa596;
+    let t_8b120de4f4 = t_10ba1bae56 + t_5f4d88e7af;
+    let t_632246acd7 = a2 * t_8b120de4f4;
+    let t_e41456a9b4 = pre.k_4196e88ddf * xi2;
+    let t_9774712437 = pre.k_4196e98ddf + t_e41456a9b4;
+    let t_f0f41c25bd = t_9774712437 * xi2;
+    let t_3d0701a24b = pre.k_391f6a2c08 + t_f0f41c25bd;
+    let t_7b6f54d11f = t_3d0701a24b * xi2;
+    let t_d433851d02 = pre.k_4b1370c1d2 * xi2_past_support;
+    let t_04c2b0e729 = pre.k_4b1377c1d2 + t_d433851d02;
+    let t_edd6179dba = t_04c2b0e729 * t_2057b5de49;
+    let t_0bbf06129f = t_7b6f54d11f + t_edd6179dba;
+    let t_662415f78e = pre.k_86f485369a * t_0bbf06129f * t_db3dd289ea;
+    let t_dd53b66b9f = t_2f5ada800b * t_a35ae4f56e;
+    let t_002566576f = pre.k_e3d4560fb4 * t_dd53b66b9f;
+    let t_d9f6c12f7c = t_344f1174a5 * t_72f1a8122e;
+    let t_850b91aae1 = pre.k_9f4c7e5be1 * t_d9f6c12f7c;
+    let t_e6966cc8e6 = t_28e37b45cc * t_f3658f3d18;
+    let t_aa59964c56 = pre.k_965699230b * t_e6966cc8e6;
+    let t_c82b776944 = t_511e3bff32 * t_c2c9e06397;
+    let t_edbc9bf483 = pre.k_29644f966c * t_c82b776944;
+    let t_a24aea82da = t_002566576f + t_850b91aae1 + t_aa59964c56 + t_edbc9bf483;
+    let t_8df26a4bcc = t_415fbae1ff * t_a24aea82da;
+    let t_980c5e4ee2 = t_344f1174a5 * t_511e3bff32;
+    let t_0d5e01542f = pre.k_050509afc8 * t_980c5e4ee2;
+    let t_b03e991048 = t_2f5ada800b * t_f3658f3d18;
+    let t_e48b8da2cb = pre.k_c1d139ebd1 * t_b03e991048;
+    let t_6080ac48a7 = pre.k_be88c0a73c + t_0d5e01542f + t_e48b8da2cb;
+    let t_c0e8b2d41c = a1 * t_6080ac48a7;
+    let t_9e10d309bb = t_662415f78e + t_8df26a4bcc + t_c0e8b2d41c;
+    let t_9f25e603df = t_9e10d309bb * xi4;
+    let t_c970aacd7f = pre.h_affcc40b0e * t_8f57f52af0;
+    let t_288deb25a4 = pre.k_37c308d35f * t_f3658f3d18;
+    let t_3dd3514782 = pre.k_919bd6bd5d * t_f3658f3d18;
+    let t_c8f59fea1c = pre.k_240e212f54 + t_3dd3514782;
+    let t_319af020b9 = dxi1 * t_c8f59fea1c;
+    let t_8decedbadb = dxi2 * t_a35ae4f56e;
+    let t_5613c54a00 = pre.k_a344ea744d * t_8decedbadb;
+    let t_5abe1eff20 = t_319af020b9 + t_5613c54a00;
+    let t_45bc3d7849 = dxi1 * t_5abe1eff20;
+    let t_4deedc0d89 = pre.k_97d9b2c0bd * t_9452ee3dfa;
+    let t_b8cc6029e3 = pre.k_46393eabee * t_f3658f3d18;
+    let t_8c95a14d6b = pre.k_e330be218f + t_b8cc6029e3;
+    let t_8676be51e4 = a1 * t_8c95a14d6b;
+    let t_faea3ff6f2 = pre.k_4ee3a65f19 * t_f3658f3d18;
+    let t_30da5ac09c = pre.k_d22d0bf9ef + t_faea3ff6f2;
+    let t_cf92fb4619 = a0 * t_30da5ac09c;
+    let t_cf9dd5509e = pre.k_32701ad5c4 * t_541fef862d;
+    let t_971a605e14 = pre.k_faa54098a7 + t_288deb25a4 + t_45bc3d7849 + t_4deedc0d89
+        + t_8676be51e4 + t_cf92fb4619 + t_cf9dd5509e;
+    let t_ce272d47fa = t_609dea5a76 * t_971a605e14;
+    let t_de77f77c18 = t_f3658f3d18 * thrust;
+    let t_47dfbfd4a0 = t_48096065f0 + t_5f2725b941 + t_632246acd7 + t_9f25e603df
+        + t_c970aacd7f + t_ce272d47fa + t_de77f77c18;
+    let t_8964fdfbc8 = t_47dfbfd4a0 * xi3;
+    let t_09ffc48cf3 = pre.k_688fb4ae0a * xi3;
+    let t_41eaf84c49 = pre.k_f95b2a3a96 * t_f3658f3d18;
+    let t_829062b107 = pre.k_7f51f3b732 + t_41eaf84c49;
+    let t_20d9cb693b = a1 * t_829062b107;
+    let t_4d65443bdf = pre.k_7dabd499a8 * t_9452ee3dfa;
+    let t_76af89f0b1 = pre.k_4c464fec0a * t_541fef862d;
+    let t_7b8af2f732 = pre.k_7da943d889 * t_f3658f3d18;
+    let t_e992398cb2 = pre.k_31808eec74 + t_7b8af2f732;
+    let t_24678a1a3b = dxi1 * t_e992398cb2;
+    let t_bf7990167a = pre.k_e9c22e5aff * t_8decedbadb;
+    let t_6b94212351 = t_24678a1a3b + t_bf7990167a;
+    let t_99bc04a1aa = dxi1 * t_6b94212351;
+    let t_ee0cdc6056 = pre.k_27d0941cac * xi4;
+    let t_fe32236611 = t_09ffc48cf3 + t_20d9cb693b + t_4d65443bdf + t_76af89f0b1
+        + t_99bc04a1aa + t_ee0cdc6056;
+    let t_095031d110 = t_fe32236611 * xi3;
+    let t_545fbfda20 = a0 * pre.k_4bd6c08d79;
+    let t_8a6866d7b6 = pre.k_a0d7c7325e * t_344f1174a5;
+    let t_4f2566b8b7 = pre.k_10d2fabb46 + t_8a6866d7b6;
+    let t_57b17c7eb5 = a4 * t_4f2566b8b7;
+    let t_71bd35df5b = pre.k_8862a20838 * t_f3658f3d18;
+    let t_e950e8bc1b = pre.k_05b47b26c1 + t_71bd35df5b;
+    let t_849bb34692 = a3 * t_e950e8bc1b;
+    let t_2c1f401254 = pre.k_6e2b64f99b * t_344f1174a5;
+    let t_e84d28b29d = pre.k_76fa958393 + t_2c1f401254;
+    let t_2e4d6a0041 = a1 * t_e84d28b29d;
+    let t_47499b764a = pre.k_21c2bdaf8b * xi4;
+    let t_363b46761b = pre.k_aba31e26d0 * t_344f1174a5;
+    let t_1f1f243ab5 = pre.k_2ef28ec7c7 + t_363b46761b;
+    let t_297ee32f82 = dxi1 * t_1f1f243ab5;
+    let t_5c4c8c2521 = pre.k_b84c4c09d1 * t_7da985c11e;
+    let t_8ef8b4769d = t_297ee32f82 + t_5c4c8c2521;
+    let t_779883f433 = dxi1 * t_8ef8b4769d;
+    let t_8ff1459be7 = pre.k_8a98266eaf * t_4e9e3db037;
+    let t_e2b1658ff2 = pre.k_a819444067 * t_76e5c0ceea;
+    let t_d76cb77842 = t_2e4d6a0041 + t_47499b764a + t_779883f433 + t_8ff1459be7
+        + t_e2b1658ff2;
+    let t_b189881019 = t_d76cb77842 * xi4;
+    let t_8c8db9870a = pre.k_c82c5f8e51 * t_c4a99696dc;
+    let t_b25968686b = pre.k_f32fac1cbe * t_fb1da4a6c2;
+    let t_3d1b6a78bc = t_8c8db9870a + t_b25968686b;
+    let t_c39eeeb39b = dxi2 * t_3d1b6a78bc;
+    let t_c7e3ac70c4 = a1 * pre.k_496fe928dc;
+    let t_6ea1479358 = dxi1 * pre.k_d53285e119;
+    let t_fa3409c128 = pre.k_9c1ffaa0e1 * t_f3658f3d18;
+    let t_73c4886efa = pre.k_b3b522e768 + t_fa3409c128;
+    let t_e4cdc5c482 = dxi3 * t_73c4886efa;
+    let t_297964128b = pre.k_c548c2e50c * t_344f1174a5;
+    let t_f89b29401d = pre.k_2b907a6943 + t_297964128b;
+    let t_f169270b38 = dxi4 * t_f89b29401d;
+    let t_559f4924cb = t_6ea1479358 + t_e4cdc5c482 + t_f169270b38;
+    let t_d63609ec0b = dxi1 * t_559f4924cb;
+    let t_9a7059585a = pre.k_87e9f77da9 + t_095031d110 + t_545fbfda20 + t_57b17c7eb5
+        + t_849bb34692 + t_b189881019 + t_c39eeeb39b + t_c7e3ac70c4 + t_d63609ec0b;
+    let t_bd46c6af01 = t_8693a5ec29 * t_9a7059585a;
+    let t_c0f0a1d0d6 = a4 * pre.k_56fc71ab82;
+    let t_85856aa7c6 = pre.k_ae4a09c340 * t_fb1da4a6c2 * xi2;
+    let t_edf075a78d = pre.k_62c12cfdfb * t_c4a99696dc * xi2;
+    let t_d6d259302e = t_85856aa7c6 + t_edf075a78d;
+    let t_c8baa4ec32 = dxi2 * t_d6d259302e;
+    let t_df4dc48f99 = pre.k_14c2ede2f8 + t_0216ca17df + t_1335effd35 + t_2fc6e762b6
+        + t_5bb407bf15 + t_687b02fdc5 + t_82c24d570c + t_8964fdfbc8 + t_bd46c6af01
+        + t_c0f0a1d0d6 + t_c8baa4ec32;
+    let t_22f801b6b1 = pre.k_2101ec5847 * t_3035f2a6a0;
+    let t_6afa4c05fa = pre.k_2101e95847 * t_e495e7d356;
+    let t_085e280676 = contact_a * pre.k_5a80e1380f;
+    let t_92ce80c34e = contact_d * pre.k_5a80e4380f;
+    let t_998ef01eb4 = t_085e280676 + t_92ce80c34e;
+    let t_b19787c568 = dxi1 * t_998ef01eb4;
+    let t_c99a97fdbb = t_22f801b6b1 + t_6afa4c05fa + t_b19787c568;
+    let t_31e0f873fa = dxi1 * pre.k_22423e6478;
+    let t_02635ad39f = a1 * pre.k_9e219fe5cc;
+    let t_4f8d054800 = a0 * pre.k_9e219ee5cc;
+    let t_7b35b5f372 = pre.k_c431804016 + t_02635ad39f + t_4f8d054800;
+    let t_2bd2814403 = pre.k_8d731d9637 * t_609dea5a76;
+    let t_cadcc71fbe = t_28e37b45cc * t_72f1a8122e;
+    let t_8e066d71f8 = t_cadcc71fbe * t_fc9e4b8cca;
+    let t_862bcffb1c = pre.k_78ad321986 * t_8e066d71f8;
+    let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
+    let t_836a819c24 = t_bc3db0bdc4 * t_fca8cb8cca;
+    let t_be80e44407 = pre.k_f02511b46a * t_836a819c24;
+    let t_dd92511638 = pre.k_001bfcc451 * t_72f1a8122e;
+    let t_ccdf53d918 = t_862bcffb1c + t_be80e44407 + t_dd92511638;
+    let t_05b420341f = t_ccdf53d918 * xi3;
+    let t_9d412dc3b2 = t_8693a5ec29 * t_8693a5ec29;
+    let t_04d1eb6d18 = sliding * t_9d412dc3b2;
+    let t_ba1fb5716c = pre.k_31778998b7 * t_04d1eb6d18;
+    let t_7167f82c23 = pre.k_c19cd6e352 * t_28e37b45cc;
+    let t_435c294df8 = t_28e37b45cc * t_28e37b45cc;
+    let t_3e2c338366 = t_435c294df8 * t_fc9e4b8cca;
+    let t_a59f973bcc = pre.k_415df3f155 * t_3e2c338366;
+    let t_8cf747fd24 = t_7167f82c23 + t_a59f973bcc;
+    let t_dcd72393a9 = t_8cf747fd24 * xi4;
+    let t_eaec3b5d05 = t_609dea5a76 * t_609dea5a76;
+    let t_32eb67e36e = sliding * t_eaec3b5d05;
+    let t_f5fcf899e3 = pre.k_0df0afbf0d * t_32eb67e36e;
+    let t_8d923b9709 = t_05b420341f + t_ba1fb5716c + t_dcd72393a9 + t_f5fcf899e3;
+    let t_a6217b7cda = t_8693a5ec29 * t_8d923b9709;
+    let t_703309d473 = t_2bd2814403 + t_a6217b7cda;
+    let t_0e0aa5906d = t_106d3bf6b6 * t_28e37b45cc;
+    let t_f4a28a5c29 = dxi4 * t_435c294df8;
+    let t_5453e26afc = t_0e0aa5906d + t_f4a28a5c29;
+    let t_00bfc1ef29 = t_5453e26afc * t_c2b93ce6ff;
+    let t_13263de023 = t_28e37b45cc * t_e221affcd3;
+    let t_faec2fb395 = t_28e37b45cc * t_7062ff68c5;
+    let t_e4f449e94e = t_13263de023 + t_faec2fb395;
+    let t_c5eba7d303 = t_28e37b45cc * xi2;
+    let t_00fe1a1215 = t_c5eba7d303 - t_2f5ada800b;
+    let t_6bb84d6e2a = a1 * t_00fe1a1215;
+    let t_1d1bbb406a = t_28e37b45cc * t_73e5b50fd6;
+    let t_5605080eca = a2 * t_435c294df8;
+    let t_b1ec45a275 = t_1d1bbb406a + t_5605080eca;
+    let t_c4fc34f291 = t_4169bae1ff * t_ab3b59087c;
+    let t_886cd873ed = t_c4fc34f291 - t_b1ec45a275;
+    let t_ac5b8fdc5d = t_886cd873ed * xi4;
+    let t_aee54cdd74 = pre.k_c790f5df64 * t_28e37b45cc * t_34242a668f;
+    let t_0810ef8c71 = t_00bfc1ef29 + t_6bb84d6e2a + t_ac5b8fdc5d + t_aee54cdd74
+        - t_e4f449e94e;
+    let t_0a5b37caae = t_0810ef8c71 * xi4;
+    let t_6b59843b15 = a1 * pre.k_0200af6105;
+    let t_6d20eaee94 = pre.k_5cd3e4b617 + t_6b59843b15 - a0;
+    let t_1bad402685 = t_609dea5a76 * t_6d20eaee94;
+    let t_baa6fe1035 = t_72f1a8122e * xi2;
+    let t_d43408edf3 = t_baa6fe1035 - t_511e3bff32;
+    let t_5554bb9b32 = a1 * t_d43408edf3;
+    let t_4c8ec3dd2b = t_72f1a8122e * t_e221affcd3;
+    let t_f30775e546 = t_7062ff68c5 * t_72f1a8122e;
+    let t_800e2e51ee = t_4c8ec3dd2b + t_f30775e546;
+    let t_a5fa208e63 = t_72e809fd34 * t_72f1a8122e;
+    let t_edec984dd2 = t_5adf8a1a4c * t_72f1a8122e;
+    let t_f9d77d2bb2 = a2 * t_bc3db0bdc4;
+    let t_50ecbdaf40 = t_edec984dd2 + t_f9d77d2bb2;
+    let t_94724523e5 = t_a5fa208e63 - t_50ecbdaf40;
+    let t_64c698a731 = t_94724523e5 * xi3;
+    let t_89dd23f84c = t_72f1a8122e * t_7f7d139370;
+    let t_c0b8c88091 = pre.k_435fa33984 * t_28e37b45cc;
+    let t_7877962cfa = t_89dd23f84c + t_c0b8c88091;
+    let t_095fe7e889 = -(t_7877962cfa * t_cf5445d804);
+    let t_5df6fad930 = t_623ce9b389 * t_9ed8d4f1bc;
+    let t_e701d0a097 = t_4169bae1ff * t_896eb9bfe8;
+    let t_bb6cd8b201 = t_095fe7e889 + t_5df6fad930 + t_e701d0a097;
+    let t_95579f0231 = t_bb6cd8b201 * xi4;
+    let t_a27e1a2f0c = t_21d255f779 * t_72f1a8122e;
+    let t_517e59471d = t_34242a668f * t_72f1a8122e;
+    let t_d2f92d4b55 = pre.k_f1334615f7 * t_517e59471d;
+    let t_2564b9e153 = t_5554bb9b32 + t_64c698a731 + t_95579f0231 + t_a27e1a2f0c
+        + t_d2f92d4b55 - t_800e2e51ee;
+    let t_361a8b3aca = t_2564b9e153 * xi3;
+    let t_39b2c87362 = pre.k_f85d5bd4c0 * t_836a819c24;
+    let t_93ba1f358c = pre.k_e0bf581901 * t_8e066d71f8;
+    let t_c370dd262c = a1 * t_72f1a8122e;
+    let t_d1ad324ecf = pre.k_cd32288ce2 * t_c370dd262c;
+    let t_48e9a8aeb4 = pre.k_ff950adfe3 - a0;
+    let t_ec48ab79fd = t_48e9a8aeb4 * t_72f1a8122e;
+    let t_7cc8e32f69 = t_39b2c87362 + t_93ba1f358c + t_d1ad324ecf + t_ec48ab79fd;
+    let t_1c7284224b = t_7cc8e32f69 * xi3;
+    let t_217bc8d539 = pre.k_3a5085de2f * t_04d1eb6d18;
+    let t_854832b93b = pre.k_10f799584f - a0;
+    let t_855c19d8ef = t_28e37b45cc * t_854832b93b;
+    let t_105a065f1f = a1 * t_28e37b45cc;
+    let t_92cd5527c3 = pre.k_c140fcf2a3 * t_105a065f1f;
+    let t_94c2fe8b6a = pre.k_cf4feac765 * t_3e2c338366;
+    let t_9e37ac17d2 = t_855c19d8ef + t_92cd5527c3 + t_94c2fe8b6a;
+    let t_616213ba5f = t_9e37ac17d2 * xi4;
+    let t_6dcf829c05 = a1 * pre.k_1651644750;
+    let t_a2ac623170 = pre.k_da2196dc10 * t_32eb67e36e;
+    let t_c190790756 = t_1c7284224b + t_217bc8d539 + t_616213ba5f + t_6dcf829c05
+        + t_a2ac623170;
+    let t_f68580a6db = t_8693a5ec29 * t_c190790756;
+    let t_a172333820 = t_0a5b37caae + t_1bad402685 + t_361a8b3aca + t_b6a6627897
+        + t_f68580a6db;
+    let t_3a0de2f03b = pre.k_d163bf99ba * t_32eb67e36e;
+    let t_85ef266ba1 = pre.k_e545703fc9 * t_04d1eb6d18;
+    let t_84a263576d = pre.k_ca8b00e2bd * t_836a819c24;
+    let t_d29c51baec = pre.k_dd27d4a3e5 * t_8e066d71f8;
+    let t_15f3a9860e = t_84a263576d + t_d29c51baec;
+    let t_b00650249d = t_15f3a9860e * xi3;
+    let t_c637a0690a = pre.k_8ea2adf587 * sliding * t_435c294df8 * t_c3aef83d3d;
+    let t_06742408a8 = t_3a0de2f03b + t_85ef266ba1 + t_b00650249d + t_c637a0690a;
+    let t_93212362df = t_06742408a8 * t_8693a5ec29;
+    let t_24110ba57f = pre.k_2cb9cd8aa1 * t_32eb67e36e;
+    let t_6867a8317c = a1 * pre.k_2a0dbdb68f;
+    let t_04d48fb312 = t_24110ba57f + t_6867a8317c;
+    let t_249774ad2b = t_04d48fb312 * t_609dea5a76;
+    let t_d8fe5baa0d = pre.k_59e8e68344 * t_105a065f1f;
+    let t_75db0380a6 = a0 * pre.k_dfb2632624;
+    let t_b5f48a9d03 = pre.k_2b087e202e + t_75db0380a6;
+    let t_dc9206c9d8 = t_28e37b45cc * t_b5f48a9d03;
+    let t_e825106a08 = t_d8fe5baa0d + t_dc9206c9d8;
+    let t_35f2a50b18 = t_609dea5a76 * t_e825106a08;
+    let t_3f1f712996 = pre.k_652fb87bd5 * t_3e2c338366 * t_609dea5a76;
+    let t_95d73be140 = t_35f2a50b18 + t_3f1f712996;
+    let t_410f6f45cd = t_95d73be140 * xi4;
+    let t_33f00cca81 = a1 * pre.k_dea334e33e;
+    let t_c5e49bd303 = t_28e37b45cc * xi4;
+    let t_0f4b00e629 = a1 * t_c5e49bd303;
+    let t_6332d1007b = pre.k_fc75089655 * t_0f4b00e629;
+    let t_6c0b506b13 = t_c370dd262c * xi3;
+    let t_95ee046b98 = pre.k_1260fca0b3 * t_6c0b506b13;
+    let t_db539df2df = a0 * pre.k_8119cedc90;
+    let t_e2436b67bc = pre.k_dec4c7a86d * t_8693a5ec29 * t_db3dd289ea;
+    let t_78ac19bc3c = pre.k_c24c7e89ef + t_33f00cca81 + t_6332d1007b + t_95ee046b98
+        + t_db539df2df + t_e2436b67bc;
+    let t_b32b1ede4e = t_78ac19bc3c * t_8693a5ec29;
+    let t_40e99223d1 = a0 * pre.k_3fc7549631;
+    let t_4e6e350438 = pre.k_c014cf64cd + t_40e99223d1;
+    let t_9fa314b4e5 = t_4e6e350438 * t_72f1a8122e;
+    let t_a6428d35f4 = pre.k_e4d556fcf9 * t_c370dd262c;
+    let t_56593c3b0a = t_9fa314b4e5 + t_a6428d35f4;
+    let t_4d4fc660fd = t_56593c3b0a * t_609dea5a76;
+    let t_6697b24ff8 = pre.k_02a650e3f0 * t_609dea5a76 * t_8e066d71f8;
+    let t_9d39cd1ad6 = pre.k_dd33d4fa3d * t_bc3db0bdc4 * t_db3dd289ea * xi3;
+    let t_65aad2dbba = t_4d4fc660fd + t_6697b24ff8 + t_9d39cd1ad6;
+    let t_e6b41dc09d = t_65aad2dbba * xi3;
+    let t_c8c9b4923a = t_249774ad2b + t_410f6f45cd + t_b32b1ede4e + t_e6b41dc09d;
+    let t_166b3753f1 = pre.k_aa3f85393a * t_34242a668f;
+    let t_925e9d8e70 = pre.k_a40beeab74 * t_0f4b00e629;
+    let t_a63f0f6069 = pre.k_420a789b31 * t_6c0b506b13;
+    let t_d693567f4d = t_925e9d8e70 + t_a63f0f6069;
+    let t_3a3d4136aa = t_8693a5ec29 * t_d693567f4d;
+    let t_715bfd1245 = t_166b3753f1 + t_3a3d4136aa;
+    let t_1f97f937f2 = a1 * t_8693a5ec29;
+    let t_1a9cf4fef4 = pre.k_441ab92f9c * t_1f97f937f2;
+    let t_6c823ac9ca = pre.k_d8afea4bf0 * t_34242a668f * t_c5e49bd303;
+    let t_81b113fb01 = pre.k_3ebb9b56fa * t_517e59471d * xi3;
+    let t_c70c17fe85 = t_1a9cf4fef4 + t_6c823ac9ca + t_81b113fb01;
+    let t_74de9c703f = pre.k_58a81d85e2 * t_ec0aa2efa8;
+    let t_f65441f269 = pre.k_fc01e1d6d4 * t_420128b508;
+    let t_ac3565bfbc = t_74de9c703f + t_f65441f269;
+    let t_47614307e6 = dxi1 * t_ac3565bfbc;
+    let t_17aa445833 = pre.k_86525b2420 * t_5f84814bef;
+    let t_736a0faad6 = a1 * pre.k_c45d23974b * t_5f84814bef;
+    let t_acbae9cfe3 = a0 * pre.k_489450d390 * t_5f84814bef;
+    let t_99d3f4fe29 = t_28e37b45cc * t_fc9e4b8cca;
+    let t_e8396c10e2 = pre.k_e0dd15f323 * t_5f84814bef * t_99d3f4fe29;
+    let t_3a8c569353 = t_17aa445833 + t_736a0faad6 + t_acbae9cfe3 + t_e8396c10e2;
+    let t_19728e4ca1 = t_3a8c569353 * xi4;
+    let t_363891f9a3 = sliding * t_72f1a8122e;
+    let t_97117b19cd = pre.k_79478fc3a0 * t_363891f9a3 * t_5f84814bef;
+    let t_6063a21fdf = sliding * t_28e37b45cc;
+    let t_fc416d3525 = pre.k_6ac6eca75b * t_6063a21fdf * t_6587b5dba6;
+    let t_b1892414ab = t_97117b19cd + t_fc416d3525;
+    let t_0046c91277 = t_b1892414ab * xi4;
+    let t_622734a0ce = pre.k_0334791b3d * t_6587b5dba6;
+    let t_976ade9bf5 = t_72f1a8122e * t_fca8cb8cca;
+    let t_7cf3eb9c61 = pre.k_f9f086f221 * t_6587b5dba6 * t_976ade9bf5;
+    let t_8034fe5a87 = a0 * pre.k_d1ed0a2b6a * t_6587b5dba6;
+    let t_8a0d96754a = a1 * pre.k_b035ce70bd * t_6587b5dba6;
+    let t_109a33488b = t_0046c91277 + t_622734a0ce + t_7cf3eb9c61 + t_8034fe5a87
+        + t_8a0d96754a;
+    let t_47ea165c2a = t_109a33488b * xi3;
+    let t_263a350f91 = t_19728e4ca1 + t_47ea165c2a;
+    let t_5fc162a155 = t_263a350f91 * t_8693a5ec29;
+    let t_047cfb877e = pre.k_36530a99fc * t_abc397e802;
+    let t_09dfba3e6e = pre.k_0764e04abb * t_e2c49e5128;
+    let t_43188b6a75 = t_047cfb877e + t_09dfba3e6e;
+    let t_ba6c626153 = t_4169bae1ff * t_43188b6a75;
+    let t_bc56e0c527 = pre.k_f9d7c0f3e0 * t_16a176ef0e * t_6587b5dba6;
+    let t_5cb0b81900 = pre.h_5d794f8f3e * t_72f1a8122e;
+    let t_f6cc5deb0a = pre.h_3de501d167 * t_6587b5dba6;
+    let t_0a3f9c4a88 = t_5cb0b81900 + t_f6cc5deb0a;
+    let t_e716bd6bb5 = t_0a3f9c4a88 * t_cf5445d804;
+    let t_1ab9b64092 = t_ba6c626153 + t_bc56e0c527 + t_e716bd6bb5;
+    let t_1bf82d03b6 = t_1ab9b64092 * xi3;
+    let t_4404d89924 = pre.k_f83fd658f4 * t_28d52c0f84 * t_6587b5dba6;
+    let t_73b9c08148 = pre.k_02465a862a * t_01bf92e144;
+    let t_cee647503a = pre.k_b3018ebd1e * t_16130176ae;
+    let t_38e9067647 = t_73b9c08148 + t_cee647503a;
+    let t_c0e166d5f7 = t_38e9067647 * t_72f1a8122e;
+    let t_91c369a32b = t_4404d89924 + t_c0e166d5f7;
+    let t_1bfcd45561 = dxi2 * t_91c369a32b;
+    let t_3a756c3ca2 = pre.k_18c1570563 * t_d580de6ce2;
+    let t_f04690cffb = pre.k_0ec8d59847 * t_1413dd1c3c;
+    let t_044e2c4e59 = t_3a756c3ca2 + t_f04690cffb;
+    let t_7adcbc4b73 = a1 * t_044e2c4e59;
+    let t_b6dc332503 = pre.k_46d0231654 * t_6587b5dba6 * t_7062ff68c5;
+    let t_5b235973a7 = pre.k_735481e73e * t_4ca9ca04d3;
+    let t_f81dde5aa0 = pre.k_f71871217d * t_baf0d2dcff;
+    let t_bf2041be76 = t_5b235973a7 + t_f81dde5aa0;
+    let t_c548160b30 = t_72f1a8122e * t_bf2041be76;
+    let t_d73cb1aa65 = pre.k_8f34df3157 * t_34242a668f * t_6587b5dba6;
+    let t_1cadc84daf = pre.k_0b293ea0c6 * t_6ac6279cf9 * t_72f1a8122e;
+    let t_72ca7b1918 = pre.h_0f0f88ee2f * t_5f84814bef;
+    let t_b4a583685f = pre.h_4180c80eed * t_28e37b45cc;
+    let t_d2ceb9a525 = pre.k_34c11ee3e2 * t_6587b5dba6 * t_7f7d139370;
+    let t_9c42d1a643 = t_1cadc84daf + t_72ca7b1918 + t_b4a583685f + t_d2ceb9a525;
+    let t_6f53dffd3c = t_9c42d1a643 * t_cf5445d804;
+    let t_8c026d3de4 = pre.k_9db4b0ebc5 * t_6587b5dba6 * t_9ed8d4f1bc;
+    let t_b95c6c9d84 = pre.k_2bebb59f16 * t_16a176ef0e * t_5f84814bef;
+    let t_2df7d495c7 = pre.k_a1a5d0597f * t_859b69f4bb;
+    let t_542900ed71 = pre.k_98049da6d1 * t_6161a8c5da;
+    let t_7eb3475690 = pre.k_c2274b5017 * t_3232f5d2e1;
+    let t_e72b14c2f3 = pre.k_0e12852ebf * t_0a006e1e09;
+    let t_25d1c5ddd3 = t_2df7d495c7 + t_542900ed71 + t_7eb3475690 + t_e72b14c2f3;
+    let t_bee13585b3 = t_25d1c5ddd3 * t_4169bae1ff;
+    let t_0d6b86ff13 = t_6f53dffd3c + t_8c026d3de4 + t_b95c6c9d84 + t_bee13585b3;
+    let t_d87f53903f = t_0d6b86ff13 * xi4;
+    let t_ff6bb19bf7 = pre.k_46555bde1a * t_6587b5dba6 * t_e221affcd3;
+    let t_42b5bba455 = t_1bf82d03b6 + t_1bfcd45561 + t_7adcbc4b73 + t_b6dc332503
+        + t_c548160b30 + t_d73cb1aa65 + t_d87f53903f + t_ff6bb19bf7;
+    let t_db8030b412 = t_42b5bba455 * xi3;
+    let t_202e714516 = pre.k_f03d900466 * t_baf0d2dcff;
+    let t_fef56000c7 = pre.k_55d3286d6e * t_4ca9ca04d3;
+    let t_71f638a780 = t_202e714516 + t_fef56000c7;
+    let t_41ecbba7df = t_28e37b45cc * t_71f638a780;
+    let t_6373e564e9 = pre.k_a0940bbd81 * t_34242a668f * t_5f84814bef;
+    let t_7e7b5a09cf = pre.k_2d39e83db4 * t_5f84814bef * t_7062ff68c5;
+    let t_8ca6ae6ff9 = pre.k_6e8c151b16 * t_01bf92e144;
+    let t_a2e2cb93d7 = pre.k_6f8beb77ed * t_16130176ae;
+    let t_87c61708c5 = t_8ca6ae6ff9 + t_a2e2cb93d7;
+    let t_69339a48b0 = t_28e37b45cc * t_87c61708c5;
+    let t_ebcee56ad8 = pre.k_ed932b081a * t_106d3bf6b6 * t_5f84814bef;
+    let t_41d489de8a = t_69339a48b0 + t_ebcee56ad8;
+    let t_8c273c5383 = dxi2 * t_41d489de8a;
+    let t_007ce7c72e = pre.k_516a4d2252 * t_5f84814bef * t_9ed8d4f1bc;
+    let t_13e0edba03 = pre.k_e379a5974d * t_b501268e60;
+    let t_8713f8f403 = pre.k_f2d5fb9113 * t_2f38178609;
+    let t_de435e393c = t_13e0edba03 + t_8713f8f403;
+    let t_4e87feeb71 = t_4169bae1ff * t_de435e393c;
+    let t_04bec3a3cd = pre.k_30567898ce * t_5f84814bef * t_7f7d139370;
+    let t_ca3be58e5f = pre.k_5bd351b7ae * t_28e37b45cc * t_6ac6279cf9;
+    let t_8b0dbc1a9b = t_04bec3a3cd + t_ca3be58e5f;
+    let t_7093669f6d = t_8b0dbc1a9b * t_cf5445d804;
+    let t_a90450a39c = t_007ce7c72e + t_4e87feeb71 + t_7093669f6d;
+    let t_a33e1747a9 = t_a90450a39c * xi4;
+    let t_c9a4da4b4d = pre.k_d0d5c99410 * t_5f84814bef * t_e221affcd3;
+    let t_756adec3fb = pre.k_fdcbffc915 * t_2ace24ba09;
+    let t_a595ac1469 = pre.k_5340ab7ac3 * t_d3a0d4e768;
+    let t_ba45d15fa1 = t_756adec3fb + t_a595ac1469;
+    let t_d21e6a1192 = a1 * t_ba45d15fa1;
+    let t_305e64d477 = t_41ecbba7df + t_6373e564e9 + t_7e7b5a09cf + t_8c273c5383
+        + t_a33e1747a9 + t_c9a4da4b4d + t_d21e6a1192;
+    let t_fb46ee5d83 = t_305e64d477 * xi4;
+    let t_433948e8ef = t_47614307e6 + t_5fc162a155 + t_db8030b412 + t_fb46ee5d83;
+    let t_02efabfe6f = pre.k_c1d3a97da1 * t_9ed8d4f1bc * t_a35ae4f56e;
+    let t_107951f301 = pre.h_0ddc44d2fd * t_28e37b45cc;
+    let t_163ffe0fd2 = pre.k_2d4797f6bb * t_0a07ed163a * t_72f1a8122e;
+    let t_e09e19ca21 = pre.h_7d41df5a06 * t_c2c9e06397;
+    let t_ff55f8cba2 = pre.k_1a4b76a96b * t_7f7d139370 * t_a35ae4f56e;
+    let t_d94cca2904 = t_107951f301 + t_163ffe0fd2 + t_e09e19ca21 + t_ff55f8cba2;
+    let t_1bc3579f91 = t_cf5445d804 * t_d94cca2904;
+    let t_1e1fe78929 = pre.k_a63e287564 * t_16a176ef0e * t_c2c9e06397;
+    let t_1ff4610e2c = pre.k_501077c315 * t_dd53b66b9f;
+    let t_5ee64de646 = pre.k_f4d9b47510 * t_e6966cc8e6;
+    let t_7bbd202430 = pre.k_0fa7cfc20f * t_c82b776944;
+    let t_d8b81e1f88 = pre.k_eb9305c829 * t_d9f6c12f7c;
+    let t_d445c33b17 = t_1ff4610e2c + t_5ee64de646 + t_7bbd202430 + t_d8b81e1f88;
+    let t_e8bdc7ae59 = t_4169bae1ff * t_d445c33b17;
+    let t_b21812b6d5 = t_02efabfe6f + t_1bc3579f91 + t_1e1fe78929 + t_e8bdc7ae59;
+    let t_3bb036fe41 = t_b21812b6d5 * xi4;
+    let t_0c784ea2c0 = pre.k_57cbf2769e * t_28d52c0f84 * t_a35ae4f56e;
+    let t_1406ef9dcc = pre.k_9b855da093 * t_fb1da4a6c2;
+    let t_f3c42ea8a2 = pre.k_ee621a7f93 * t_c4a99696dc;
+    let t_ca35e3c81e = t_1406ef9dcc + t_f3c42ea8a2;
+    let t_6d916a5cea = t_72f1a8122e * t_ca35e3c81e;
+    let t_5f15bc1257 = t_0c784ea2c0 + t_6d916a5cea;
+    let t_47f5bfe5b2 = dxi2 * t_5f15bc1257;
+    let t_0a8a4ce69c = pre.k_80bc3f40d3 * t_5dd79aa596;
+    let t_3783e9a3c8 = pre.k_c1c3c18969 * t_f3658f3d18;
+    let t_9f7ddc5a2d = t_0a8a4ce69c + t_3783e9a3c8;
+    let t_8159cce8da = a1 * t_9f7ddc5a2d;
+    let t_3709563496 = pre.k_3700a64555 * t_16a176ef0e * t_a35ae4f56e;
+    let t_c6368dd3cc = pre.h_3369046376 * t_a35ae4f56e;
+    let t_f455410b4b = pre.h_9b31dcb631 * t_72f1a8122e;
+    let t_321629f763 = t_c6368dd3cc + t_f455410b4b;
+    let t_6bba76f9bf = t_321629f763 * t_cf5445d804;
+    let t_9036e8e75b = pre.k_81d8e4e534 * t_bafc2e9351;
+    let t_c2d4ae3d1d = pre.k_d0ee29b348 * t_87859383eb;
+    let t_342100005f = t_9036e8e75b + t_c2d4ae3d1d;
+    let t_fb443a3e51 = t_342100005f * t_4169bae1ff;
+    let t_1e9c4b2e91 = t_3709563496 + t_6bba76f9bf + t_fb443a3e51;
+    let t_8d3115e37a = t_1e9c4b2e91 * xi3;
+    let t_909a00b2b9 = pre.k_cc6275ea65 * t_34242a668f * t_a35ae4f56e;
+    let t_c9e147cd69 = pre.k_20f4b0fa35 * t_a35ae4f56e * t_e221affcd3;
+    let t_aa1c90e131 = pre.k_1cba38dd21 * t_ce7d5d7042;
+    let t_b19a0f8642 = pre.k_c9818de63b * t_dda098e95c;
+    let t_94ef6c59d2 = t_aa1c90e131 + t_b19a0f8642;
+    let t_d7ecd8d598 = t_72f1a8122e * t_94ef6c59d2;
+    let t_e369620b88 = pre.k_dae44599b9 * t_7062ff68c5 * t_a35ae4f56e;
+    let t_de3faf5f40 = t_3bb036fe41 + t_47f5bfe5b2 + t_8159cce8da + t_8d3115e37a
+        + t_909a00b2b9 + t_c9e147cd69 + t_d7ecd8d598 + t_e369620b88;
+    let t_44a9a24701 = t_de3faf5f40 * xi3;
+    let t_412837738d = pre.k_31fd275254 * t_c2c9e06397;
+    let t_a25d589657 = pre.k_794da9b6b7 * t_99d3f4fe29 * t_c2c9e06397;
+    let t_d3eff48547 = a0 * pre.k_db364cc026 * t_c2c9e06397;
+    let t_d7305b3dad = a1 * pre.k_b4f37a817e * t_c2c9e06397;
+    let t_281a9d52f7 = t_412837738d + t_a25d589657 + t_d3eff48547 + t_d7305b3dad;
+    let t_13f3486866 = t_281a9d52f7 * xi4;
+    let t_491440c4ef = a1 * pre.k_e2df9f5156 * t_a35ae4f56e;
+    let t_4a88f8fc70 = pre.k_fb51c6c610 * t_a35ae4f56e;
+    let t_7bfe22c5de = pre.k_b394c30367 * t_976ade9bf5 * t_a35ae4f56e;
+    let t_7f67e5fd00 = pre.k_6924510c99 * t_363891f9a3 * t_c2c9e06397;
+    let t_ebe586141f = pre.k_41d32b95b6 * t_6063a21fdf * t_a35ae4f56e;
+    let t_cb9a5cab8c = t_7f67e5fd00 + t_ebe586141f;
+    let t_9d2f3dd207 = t_cb9a5cab8c * xi4;
+    let t_e29eb4c638 = a0 * pre.k_dc385568ff * t_a35ae4f56e;
+    let t_e66597e60a = t_491440c4ef + t_4a88f8fc70 + t_7bfe22c5de + t_9d2f3dd207
+        + t_e29eb4c638;
+    let t_f506c10d9e = t_e66597e60a * xi3;
+    let t_133cd74930 = t_13f3486866 + t_f506c10d9e;
+    let t_70d061e66c = t_133cd74930 * t_8693a5ec29;
+    let t_1864e5cd00 = pre.k_2704c67c20 * t_c2c9e06397 * t_e221affcd3;
+    let t_2307f93226 = pre.k_51ac1960c7 * t_34242a668f * t_c2c9e06397;
+    let t_6310e8cd94 = pre.k_a36f8056d8 * t_c4a99696dc;
+    let t_9587b2a042 = pre.k_04ec60aa25 * t_fb1da4a6c2;
+    let t_d48ed2f55e = t_6310e8cd94 + t_9587b2a042;
+    let t_0cc64f9ff6 = t_28e37b45cc * t_d48ed2f55e;
+    let t_e93c0e6cf0 = pre.k_5c37527d04 * t_106d3bf6b6 * t_c2c9e06397;
+    let t_27e6ff97c6 = t_0cc64f9ff6 + t_e93c0e6cf0;
+    let t_2828e4a536 = dxi2 * t_27e6ff97c6;
+    let t_4dee761d04 = pre.k_2fc86fc87a * t_344f1174a5;
+    let t_c3630bcc4a = pre.k_4a724cc60e * t_ec854b2772;
+    let t_7efc2bb4f2 = t_4dee761d04 + t_c3630bcc4a;
+    let t_61e06c1d57 = a1 * t_7efc2bb4f2;
+    let t_8f7fa310dd = pre.k_09fea8b56d * t_7062ff68c5 * t_c2c9e06397;
+    let t_a96c03cfa7 = pre.k_9751aed636 * t_ce7d5d7042;
+    let t_c2ce2beea6 = pre.k_797809a2c7 * t_dda098e95c;
+    let t_236dfa3041 = t_a96c03cfa7 + t_c2ce2beea6;
+    let t_da01981724 = t_236dfa3041 * t_28e37b45cc;
+    let t_d6e08ff633 = pre.k_fa9cfebb16 * t_303e634e97;
+    let t_f0995d5463 = pre.k_e94f56549f * t_aed107637c;
+    let t_07b0e8e91e = t_d6e08ff633 + t_f0995d5463;
+    let t_3cce042831 = t_07b0e8e91e * t_4169bae1ff;
+    let t_8ef7948227 = pre.k_be33c227a8 * t_9ed8d4f1bc * t_c2c9e06397;
+    let t_0b7ed7452c = pre.k_dccc83ccbd * t_0a07ed163a * t_28e37b45cc;
+    let t_fb99c874b2 = pre.k_16e1282e29 * t_7f7d139370 * t_c2c9e06397;
+    let t_52590b7741 = t_0b7ed7452c + t_fb99c874b2;
+    let t_904a74f81e = t_52590b7741 * t_cf5445d804;
+    let t_690d8940ba = t_3cce042831 + t_8ef7948227 + t_904a74f81e;
+    let t_fe628d6fe2 = t_690d8940ba * xi4;
+    let t_ec2fc974fa = t_1864e5cd00 + t_2307f93226 + t_2828e4a536 + t_61e06c1d57
+        + t_8f7fa310dd + t_da01981724 + t_fe628d6fe2;
+    let t_c5ad0759d2 = t_ec2fc974fa * xi4;
+    let t_23fea88e7e = pre.k_54f2d0651d * t_e5560c2c22;
+    let t_8c2f098ea8 = pre.k_808b91aab2 * t_17fd686062;
+    let t_398ee80278 = t_23fea88e7e + t_8c2f098ea8;
+    let t_ef62835173 = dxi1 * t_398ee80278;
+    let t_c907a612ff = t_44a9a24701 + t_70d061e66c + t_c5ad0759d2 + t_ef62835173;
+    let t_8f2740f972 = pre.k_8fd497c83c * t_144ef0724e;
+    let t_8397a371eb = pre.k_97f8acaf6e * t_511e3bff32;
+    let t_a69b2cf01d = pre.k_4dcaed4fc1 * t_afea73dfc8;
+    let t_aed8cfd2cf = pre.k_f691c09c70 * t_77d34939c0;
+    let t_a9c0902a64 = pre.k_c977c8052f + t_8397a371eb + t_a69b2cf01d + t_aed8cfd2cf;
+    let t_bef4b3e10a = t_8693a5ec29 * t_a9c0902a64;
+    let t_fe41400477 = pre.k_ba1d8bbcc9 * t_146678724e;
+    let t_d66726dda1 = t_8f2740f972 + t_bef4b3e10a + t_fe41400477;
+    let t_7b506e8e6a = a0 * pre.k_fd84ac5df1;
+    let t_ea2f9915f9 = a1 * pre.k_e283b1b900;
+    let t_f1ba91dfa3 = pre.k_250818e4da + t_7b506e8e6a + t_ea2f9915f9;
+    let t_2107f6b45b = t_8693a5ec29 * t_f1ba91dfa3;
+    let t_5d7e64a0f3 = pre.k_37dd80258d * t_34242a668f;
+    let t_480849759a = pre.k_f5b4fc9703 * t_4169bae1ff;
+    let t_d5a2046d5e = pre.k_3b5ba7f90f * t_609dea5a76;
+    let t_6bea0d4fdb = t_480849759a + t_d5a2046d5e;
+    let t_6709444abc = t_6bea0d4fdb * xi3;
+    let t_35eadaaef0 = pre.k_f5b5019703 * t_4169bae1ff;
+    let t_3c4592c81d = pre.k_7a44bef380 * t_609dea5a76;
+    let t_0161c4ef5d = t_35eadaaef0 + t_3c4592c81d;
+    let t_aed8381428 = t_0161c4ef5d * xi4;
+    let t_c3820d139a = a1 * pre.k_086ac614e7;
+    let t_c9d08aeee5 = a4 * pre.k_086ac114e7;
+    let t_f3618bce8d = a3 * pre.k_086ac414e7;
+    let t_8430a0a3a0 = t_2107f6b45b + t_5d7e64a0f3 + t_6709444abc + t_aed8381428
+        + t_c3820d139a + t_c9d08aeee5 + t_f3618bce8d;
+    let t_2c241f73cf = t_068abbbaad * (-t_511e3bff32);
+    let t_3c54c22d23 = t_004c700a47 * xi2;
+    let t_7799be2ea6 = t_511e3bff32 * t_d373e921d3;
+    let t_0b2f6f855f = t_511e3bff32 * t_5adf8a1a4c;
+    let t_e1fd2916d0 = t_16a176ef0e * t_511e3bff32;
+    let t_fe8e5ed95a = t_0b2f6f855f + t_e1fd2916d0;
+    let t_13d57b0804 = t_4169bae1ff * t_eb103ff6da;
+    let t_5af4280d1d = t_13d57b0804 - t_fe8e5ed95a;
+    let t_c501007e31 = t_5af4280d1d * xi3;
+    let t_d3a0d24cc3 = t_21d255f779 * t_511e3bff32;
+    let t_e1c7df08ec = t_360d5bd109 * t_511e3bff32;
+    let t_cb20890a48 = t_511e3bff32 * t_73e5b50fd6;
+    let t_ed58df5277 = t_511e3bff32 * t_9ed8d4f1bc;
+    let t_141f463de6 = t_cb20890a48 + t_ed58df5277;
+    let t_211e305fe6 = t_e1c7df08ec - t_141f463de6;
+    let t_def148d074 = t_211e305fe6 * xi4;
+    let t_e5c6bede36 = pre.k_7d72795417 * t_34242a668f * t_511e3bff32;
+    let t_3389008f9d = pre.k_571b4f93d3 * t_afea73dfc8;
+    let t_3d7e1ce9ac = pre.k_fbb6390319 * t_77d34939c0;
+    let t_54d189f0a9 = pre.k_991bdc86dd * t_004c700a47;
+    let t_4c032ebcce = pre.k_c43f863186 - a0;
+    let t_bc03c5ba34 = t_4c032ebcce * t_511e3bff32;
+    let t_bffa7d1c92 = t_3389008f9d + t_3d7e1ce9ac + t_54d189f0a9 + t_bc03c5ba34;
+    let t_f25ee4f24c = t_8693a5ec29 * t_bffa7d1c92;
+    let t_b277a4a149 = t_2c241f73cf + t_3c54c22d23 + t_7799be2ea6 + t_c501007e31
+        + t_d3a0d24cc3 + t_def148d074 + t_e5c6bede36 + t_f25ee4f24c;
+    let t_5e34912f34 = pre.k_1975ece2f7 * xi3;
+    let t_6e07d57f74 = dxi4 * pre.k_315a358706;
+    let t_7ca8428d81 = pre.k_1975ede2f7 * xi4;
+    let t_abadcdec89 = dxi3 * pre.k_315a308706;
+    let t_69357878f0 = t_5e34912f34 + t_6e07d57f74 + t_7ca8428d81 + t_abadcdec89;
+    let t_0aab278d22 = pre.k_70cfd4c719 * xi3;
+    let t_500f62542a = pre.k_70cfcfc719 * xi4;
+    let t_811dc17f1f = dxi4 * pre.k_395bf1b5cb;
+    let t_fd8b474400 = dxi3 * pre.k_395bf6b5cb;
+    let t_b87ea6076c = t_0aab278d22 + t_500f62542a + t_811dc17f1f + t_fd8b474400;
+    let t_b968d13de8 = pre.k_50c4406edd * t_afea73dfc8;
+    let t_bdc5563416 = pre.k_f3490587d4 * t_77d34939c0;
+    let t_607543b827 = t_b968d13de8 + t_bdc5563416;
+    let t_d54f3bbb2d = t_607543b827 * t_8693a5ec29;
+    let t_747e9c5352 = pre.k_3b71230985 * t_511e3bff32;
+    let t_66420ad2c6 = pre.k_d95febe5ad + t_747e9c5352;
+    let t_1815e6c930 = a1 * t_66420ad2c6;
+    let t_3276717946 = pre.k_cfb6379493 * xi3;
+    let t_df284e956a = pre.k_c282a963e5 * xi4;
+    let t_19d3cffabf = t_1815e6c930 + t_3276717946 + t_df284e956a;
+    let t_2529dea8c7 = t_19d3cffabf * t_8693a5ec29;
+    let t_688f590e45 = pre.k_4ee5c6bf08 * t_28d418c35c;
+    let t_2450691c67 = a0 * pre.k_5ac37c3d00;
+    let t_2d87d0fa3d = pre.k_69c3d7dab4 * t_511e3bff32;
+    let t_89722a1bcd = pre.k_4fc1ab325d + t_2d87d0fa3d;
+    let t_47ba80ad0f = a1 * t_89722a1bcd;
+    let t_0958fb6b72 = a0 * pre.k_49e31824a5;
+    let t_0ec124132d = pre.k_09fde0b9b7 + t_0958fb6b72;
+    let t_930ac7e766 = t_0ec124132d * t_511e3bff32;
+    let t_cf306afd48 = pre.k_948bcc3c69 + t_2450691c67 + t_47ba80ad0f + t_930ac7e766;
+    let t_f92bff2407 = t_609dea5a76 * t_cf306afd48;
+    let t_fdce6a73fa = pre.k_176eb4eba2 * t_858194e6af;
+    let t_7cd41cfbd6 = t_2529dea8c7 + t_688f590e45 + t_f92bff2407 + t_fdce6a73fa;
+    let t_a720c0e696 = pre.k_543a5709f6 * t_511e3bff32;
+    let t_78ced79947 = pre.k_a59551a9ec + t_a720c0e696;
+    let t_b58d7a33bb = t_1f97f937f2 * t_78ced79947;
+    let t_d1d8808b3f = pre.k_0fc4ac8521 * t_511e3bff32;
+    let t_4b20bc2f42 = pre.k_aa6b42f245 + t_d1d8808b3f;
+    let t_964a61ad81 = t_34242a668f * t_4b20bc2f42;
+    let t_101f52de3e = dxi4 * pre.k_4d8e32e612;
+    let t_828de401c6 = pre.k_ced685bf52 * t_1413dd1c3c * xi2;
+    let t_a92c21f419 = pre.k_5de0c2a633 + t_828de401c6;
+    let t_1c536b7280 = a1 * t_a92c21f419;
+    let t_308c0f3d6e = pre.k_fa64295840 * t_1413dd1c3c * t_415fbae1ff;
+    let t_381ab7d931 = dxi3 * pre.k_4d8e31e612;
+    let t_1bb5c82385 = pre.k_878129b2ae * t_1413dd1c3c * t_28d52c0f84;
+    let t_b01023c1cc = pre.k_5fed8347fd * t_106d3bf6b6 * t_1413dd1c3c;
+    let t_5a9dc945f7 = pre.k_e446bed51d * t_16130176ae;
+    let t_f81bf07d90 = pre.k_ef0ef0cad8 * t_01bf92e144;
+    let t_3b27a12a83 = t_5a9dc945f7 + t_f81bf07d90;
+    let t_c1a8449281 = t_3b27a12a83 * t_511e3bff32;
+    let t_4812dcbf42 = t_1bb5c82385 + t_b01023c1cc + t_c1a8449281;
+    let t_5c6f5fc6b9 = dxi2 * t_4812dcbf42;
+    let t_14f0ad254c = pre.k_c331f84920 * t_1413dd1c3c * t_9ed8d4f1bc;
+    let t_499c344926 = pre.k_5f5e8ebaa1 * t_32ce627b74 * t_511e3bff32;
+    let t_64dfef6eed = pre.k_1456abc3dc * t_609dea5a76;
+    let t_50a316dae4 = pre.k_4ff3b0cec7 * t_511e3bff32 * t_6ac6279cf9;
+    let t_85816614ad = pre.k_a500a3b0bf * t_1413dd1c3c * t_7f7d139370;
+    let t_4d7b6347d7 = t_50a316dae4 + t_85816614ad;
+    let t_9106792689 = t_4d7b6347d7 * t_cf5445d804;
+    let t_22b1b28b82 = pre.k_77f2e9b05d * t_2c94d9ad66;
+    let t_a9063e5a35 = pre.k_8ed5a64fc0 * t_2ffdc5d8b5;
+    let t_6b35b60170 = pre.k_b6fe006277 + t_22b1b28b82 + t_a9063e5a35;
+    let t_de33f7f00b = t_4169bae1ff * t_6b35b60170;
+    let t_b02160d012 = pre.k_deb73a68ea + t_14f0ad254c + t_499c344926 + t_64dfef6eed
+        + t_9106792689 + t_de33f7f00b;
+    let t_65f8f09b19 = t_b02160d012 * xi4;
+    let t_a7ddc9da8b = pre.k_55b1f1be52 * t_ae7be5982e;
+    let t_13f1d853eb = pre.k_b6fe076277 + t_a7ddc9da8b;
+    let t_1233544bef = t_13f1d853eb * t_4169bae1ff;
+    let t_385bac886d = pre.h_9e6a3dfc18 * t_511e3bff32;
+    let t_6378cae657 = pre.h_fcc87be8ac * t_1413dd1c3c;
+    let t_770f47a43e = t_385bac886d + t_6378cae657;
+    let t_813344fb95 = t_770f47a43e * t_cf5445d804;
+    let t_837e948f09 = pre.k_65bae96618 * t_0a33dafe5b * t_511e3bff32;
+    let t_ae75119610 = pre.k_fe52e33fb0 * t_609dea5a76;
+    let t_c13851462b = pre.k_04b0b7c286 * t_1413dd1c3c * t_16a176ef0e;
+    let t_91a44ca978 = pre.k_deb73568ea + t_1233544bef + t_813344fb95 + t_837e948f09
+        + t_ae75119610 + t_c13851462b;
+    let t_7015e154f6 = t_91a44ca978 * xi3;
+    let t_06c56f7e4f = pre.k_ce5c222995 * t_1413dd1c3c;
+    let t_07403ba177 = pre.k_5524423938 * t_599dfa4eaa * t_fc9e4b8cca;
+    let t_4501bf5e23 = pre.k_96436c3188 * t_1413dd1c3c;
+    let t_3b56e65e84 = pre.k_d4d6b66705 + t_4501bf5e23;
+    let t_3e9050305e = a0 * t_3b56e65e84;
+    let t_e0242608b6 = pre.k_6e053c874c * t_6f90de2d99 * t_fca8cb8cca;
+    let t_5238cad417 = pre.k_7d75ca5424 * t_1413dd1c3c;
+    let t_0f4a126dd6 = pre.k_841e94b5d9 + t_5238cad417;
+    let t_e53b9936fd = a1 * t_0f4a126dd6;
+    let t_7d1b9f0b38 = pre.k_d91bcf94ed + t_06c56f7e4f + t_07403ba177 + t_3e9050305e
+        + t_e0242608b6 + t_e53b9936fd;
+    let t_84fb246e5b = t_7d1b9f0b38 * t_8693a5ec29;
+    let t_8a0d79c9d7 = a4 * pre.k_5de0bda633;
+    let t_993af3e4f1 = pre.k_41ad4cac2b * t_1413dd1c3c * t_e221affcd3;
+    let t_d8db68bf3f = pre.k_9087c47036 * t_1413dd1c3c;
+    let t_54d2e00af9 = pre.k_5b9a5e363e + t_d8db68bf3f;
+    let t_bc6d986298 = t_34242a668f * t_54d2e00af9;
+    let t_dfea872a7e = pre.k_c72f67dd97 * t_4ca9ca04d3;
+    let t_eae534b9d1 = pre.k_cd5d4d8c7a * t_baf0d2dcff;
+    let t_6cc1c6ae6e = t_dfea872a7e + t_eae534b9d1;
+    let t_ef716ac1f8 = t_511e3bff32 * t_6cc1c6ae6e;
+    let t_f05c2ba4c4 = a3 * pre.k_5de0c4a633;
+    let t_1fd258b877 = t_101f52de3e + t_1c536b7280 + t_308c0f3d6e + t_381ab7d931
+        + t_5c6f5fc6b9 + t_65f8f09b19 + t_7015e154f6 + t_84fb246e5b + t_8a0d79c9d7
+        + t_993af3e4f1 + t_bc6d986298 + t_ef716ac1f8 + t_f05c2ba4c4;
+    let t_522a7c011d = pre.k_0541770d8a * t_511e3bff32 * t_76e5c0ceea;
+    let t_98eebff389 = pre.k_09d761f959 * t_b03e991048;
+    let t_ddba0b8925 = pre.k_f7e0626ca5 * t_980c5e4ee2;
+    let t_4572b0a0db = pre.k_68ffff0370 + t_98eebff389 + t_ddba0b8925;
+    let t_5fd8386184 = t_4169bae1ff * t_4572b0a0db;
+    let t_3ced03d878 = pre.k_861e84e9b8 * t_0a07ed163a * t_511e3bff32;
+    let t_d1bd07de13 = pre.k_959c31460a * t_7f7d139370 * t_f3658f3d18;
+    let t_0fd497598a = t_3ced03d878 + t_d1bd07de13;
+    let t_6185c7be9c = t_0fd497598a * t_cf5445d804;
+    let t_c2aa6b9845 = pre.k_68d0619562 * t_609dea5a76;
+    let t_d5adca53b7 = pre.k_d3d89a316a * t_9ed8d4f1bc * t_f3658f3d18;
+    let t_cb611d4c83 = pre.k_d80844bf63 + t_522a7c011d + t_5fd8386184 + t_6185c7be9c
+        + t_c2aa6b9845 + t_d5adca53b7;
+    let t_154b9a98c7 = t_cb611d4c83 * xi4;
+    let t_1d35eaae0b = pre.k_3c5e5b2fb1 * t_415fbae1ff * t_f3658f3d18;
+    let t_26de26c026 = pre.k_1a92bb7e81 * t_e221affcd3 * t_f3658f3d18;
+    let t_2adfc7a5df = dxi3 * pre.k_cb34594d43;
+    let t_b7edf65dbf = pre.k_af314f9152 * t_f3658f3d18 * xi2;
+    let t_ff198bfc54 = pre.k_8dc346a247 + t_b7edf65dbf;
+    let t_3044dce975 = a1 * t_ff198bfc54;
+    let t_3efbcc9fb3 = pre.k_3c0bc60c4a * t_f3658f3d18;
+    let t_644a65ac70 = pre.k_d740fc56c6 + t_3efbcc9fb3;
+    let t_39362706ab = t_34242a668f * t_644a65ac70;
+    let t_42e27718f6 = pre.k_e8adafc70a * t_0bbf06129f * t_fc9e4b8cca;
+    let t_7e1c8eeccc = pre.k_1f596b4fcd * t_f3658f3d18;
+    let t_65bde040e2 = pre.k_2390c21c74 * t_f3658f3d18;
+    let t_ebced45194 = pre.k_a2b0b166cf + t_65bde040e2;
+    let t_b0965e681e = a0 * t_ebced45194;
+    let t_b6d5ad36d1 = pre.k_b14340b226 * t_ca035cf483 * t_fca8cb8cca;
+    let t_62df46bd13 = pre.k_a9ea892cc9 * t_f3658f3d18;
+    let t_3996ee6437 = pre.k_46e5c94bb9 + t_62df46bd13;
+    let t_dafad7244a = a1 * t_3996ee6437;
+    let t_fdb3258103 = pre.k_118313e598 + t_42e27718f6 + t_7e1c8eeccc + t_b0965e681e
+        + t_b6d5ad36d1 + t_dafad7244a;
+    let t_3eb58bdb97 = t_8693a5ec29 * t_fdb3258103;
+    let t_48b09417cb = dxi4 * pre.k_cb34604d43;
+    let t_520aa094ce = a4 * pre.k_8dc343a247;
+    let t_9b4128aebb = a3 * pre.k_8dc344a247;
+    let t_5b4a7d5bda = pre.k_cd8817be5e * t_ce7d5d7042;
+    let t_aeba08320b = pre.k_20c0beb545 * t_dda098e95c;
+    let t_f145481afa = t_5b4a7d5bda + t_aeba08320b;
+    let t_aa17331148 = t_511e3bff32 * t_f145481afa;
+    let t_3c26e9eb72 = pre.h_609791f9bb * t_511e3bff32;
+    let t_f6d8ea0d1f = pre.h_def91b8431 * t_f3658f3d18;
+    let t_f898b65d26 = t_3c26e9eb72 + t_f6d8ea0d1f;
+    let t_2c57f2b531 = t_cf5445d804 * t_f898b65d26;
+    let t_69bace2606 = pre.k_58491316af * t_16a176ef0e * t_f3658f3d18;
+    let t_b40ee3ec4b = pre.k_3fdd470a88 * t_a6994ca40e;
+    let t_b70f455edf = pre.k_6900000370 + t_b40ee3ec4b;
+    let t_a6497ef3de = t_4169bae1ff * t_b70f455edf;
+    let t_d988abd209 = pre.k_029796025e * t_609dea5a76;
+    let t_fe7d10e95b = pre.k_595f39f865 * t_511e3bff32 * t_9452ee3dfa;
+    let t_8de82300a3 = pre.k_d80845bf63 + t_2c57f2b531 + t_69bace2606 + t_a6497ef3de
+        + t_d988abd209 + t_fe7d10e95b;
+    let t_ec82d7f15a = t_8de82300a3 * xi3;
+    let t_09d50b8da6 = pre.k_ba0979ae78 * t_106d3bf6b6 * t_f3658f3d18;
+    let t_260aa8ab35 = pre.k_f06c0e2337 * t_c4a99696dc;
+    let t_7efd5988c4 = pre.k_777493ba3b * t_fb1da4a6c2;
+    let t_717a62036e = t_260aa8ab35 + t_7efd5988c4;
+    let t_277193e3c8 = t_511e3bff32 * t_717a62036e;
+    let t_e8790ee7e2 = pre.k_d7a19167bf * t_28d52c0f84 * t_f3658f3d18;
+    let t_b30ce376e3 = t_09d50b8da6 + t_277193e3c8 + t_e8790ee7e2;
+    let t_ff008580be = dxi2 * t_b30ce376e3;
+    let t_eba105d5ac = t_154b9a98c7 + t_1d35eaae0b + t_26de26c026 + t_2adfc7a5df
+        + t_3044dce975 + t_39362706ab + t_3eb58bdb97 + t_48b09417cb + t_520aa094ce
+        + t_9b4128aebb + t_aa17331148 + t_ec82d7f15a + t_ff008580be;
+    let t_73105771d5 = dxi3 * pre.k_a865f5cd66;
+    let t_8ae9f992ad = dxi4 * pre.k_a865f0cd66;
+    let t_120cf1b189 = t_73105771d5 + t_8ae9f992ad;
+    let t_00eb1de724 = pre.k_b9c39c1b47 * t_a63097a1a8;
+    let t_5b98e07708 = t_ca6962d9a3 * t_fca8cb8cca;
+    let t_8f3a159ee4 = pre.k_37d79fcc36 * t_5b98e07708;
+    let t_e62319dbcd = pre.k_5229b6b3ed * t_2f5ada800b;
+    let t_4b37891f75 = pre.k_72a721ff05 + t_00eb1de724 + t_8f3a159ee4 + t_e62319dbcd;
+    let t_7d766d389e = t_4b37891f75 * t_8693a5ec29;
+    let t_92a79db9a8 = pre.k_1b98c8316e * t_144ef0724e;
+    let t_fc738a7f92 = pre.k_22935ffbe6 * t_146678724e;
+    let t_6b2f69eada = t_7d766d389e + t_92a79db9a8 + t_fc738a7f92;
+    let t_06c96c35f6 = a4 * pre.k_78d93165a4;
+    let t_1d7368fa5b = pre.k_72a4e1b6e7 * t_34242a668f;
+    let t_200a83107c = a1 * pre.k_18ab46a798;
+    let t_670539aefd = a0 * pre.k_43d4d53c9b;
+    let t_f500769437 = pre.k_cd0d81a1ea + t_200a83107c + t_670539aefd;
+    let t_2e4c342995 = t_8693a5ec29 * t_f500769437;
+    let t_b2584c1b15 = pre.k_2c81988852 * t_609dea5a76;
+    let t_d8fd33c64d = pre.k_fe195047fb * t_4169bae1ff;
+    let t_9fe90503df = t_b2584c1b15 + t_d8fd33c64d;
+    let t_30629075e5 = t_9fe90503df * xi4;
+    let t_435daa5696 = a1 * pre.k_78d92c65a4;
+    let t_270c56141b = pre.k_fe195547fb * t_4169bae1ff;
+    let t_9cab1bfbde = pre.k_bd50b31916 * t_609dea5a76;
+    let t_59a31da869 = t_270c56141b + t_9cab1bfbde;
+    let t_52e49c2d1b = t_59a31da869 * xi3;
+    let t_bdc3402271 = a3 * pre.k_78d92e65a4;
+    let t_6e4b003d69 = t_06c96c35f6 + t_1d7368fa5b + t_2e4c342995 + t_30629075e5
+        + t_435daa5696 + t_52e49c2d1b + t_bdc3402271;
+    let t_01470792b9 = pre.k_2a54901bc7 * t_2f5ada800b * t_34242a668f;
+    let t_40c0a76f76 = a4 * t_57f7a72d21;
+    let t_9d7282f255 = t_2f5ada800b * t_7062ff68c5;
+    let t_56472bf483 = t_40c0a76f76 + t_9d7282f255;
+    let t_6d34af3789 = t_2f5ada800b * t_5adf8a1a4c;
+    let t_975cbcdd0a = t_16a176ef0e * t_2f5ada800b;
+    let t_e5af6909c3 = t_6d34af3789 + t_975cbcdd0a;
+    let t_3efee076cb = t_e1c7df08ec - t_e5af6909c3;
+    let t_1621ad39de = t_3efee076cb * xi3;
+    let t_1976674176 = pre.k_4c32be05b9 * t_5b98e07708;
+    let t_519c5652ed = pre.k_6b7e57c305 * t_a63097a1a8;
+    let t_686f404aa3 = pre.k_cce0b22ed8 * t_9f33cc3697;
+    let t_c88abab9c6 = pre.k_1221d396a1 - a0;
+    let t_834a31f931 = t_2f5ada800b * t_c88abab9c6;
+    let t_fc80a06f4d = t_1976674176 + t_519c5652ed + t_686f404aa3 + t_834a31f931;
+    let t_179728c06e = t_8693a5ec29 * t_fc80a06f4d;
+    let t_688f860d50 = t_9f33cc3697 * xi2;
+    let t_6fc235b42e = t_21d255f779 * t_2f5ada800b;
+    let t_9a5f60aa46 = t_2f5ada800b * t_d373e921d3;
+    let t_53754b5e92 = t_2f5ada800b * t_9ed8d4f1bc;
+    let t_6caff80eb0 = t_2f5ada800b * t_73e5b50fd6;
+    let t_585563b096 = t_53754b5e92 + t_6caff80eb0;
+    let t_6ac77541e4 = t_4169bae1ff * t_57f7a72d21;
+    let t_79e18e0e74 = t_6ac77541e4 - t_585563b096;
+    let t_9d958d533b = t_79e18e0e74 * xi4;
+    let t_d00bb62223 = t_01470792b9 + t_1621ad39de + t_179728c06e + t_688f860d50
+        + t_6fc235b42e + t_9a5f60aa46 + t_9d958d533b - t_56472bf483;
+    let t_8835f9c6fa = dxi3 * pre.k_cc3c3f6582;
+    let t_90490c7908 = dxi4 * pre.k_cc3c426582;
+    let t_bdfff6e2d0 = pre.k_9ee4fb3a23 * xi3;
+    let t_fc992b180d = pre.k_9ee4fe3a23 * xi4;
+    let t_acbd3515e4 = t_8835f9c6fa + t_90490c7908 + t_bdfff6e2d0 + t_fc992b180d;
+    let t_38450e5aa7 = dxi3 * pre.k_3561d0bd0f;
+    let t_60df4d7ddc = pre.k_21e437151c * xi4;
+    let t_d90846ca22 = pre.k_21e436151c * xi3;
+    let t_f686cd89d8 = dxi4 * pre.k_3561d5bd0f;
+    let t_5cf46df1cb = t_38450e5aa7 + t_60df4d7ddc + t_d90846ca22 + t_f686cd89d8;
+    let t_7d12e7bcbb = pre.k_364855bf4e * t_a63097a1a8;
+    let t_abe9a8aa8d = pre.k_aba8daf191 * t_5b98e07708;
+    let t_b51f76dce9 = t_7d12e7bcbb + t_abe9a8aa8d;
+    let t_166af66d0e = t_8693a5ec29 * t_b51f76dce9;
+    let t_29d4ece121 = pre.k_cb486d6210 * t_d75af521bc;
+    let t_2cc344b337 = pre.k_a57efde10c * xi3;
+    let t_7271a6dd39 = pre.k_1eb478e84d * t_2f5ada800b;
+    let t_e2ab2ea8b7 = pre.k_e6fdc902ee + t_7271a6dd39;
+    let t_3ae30326ed = a1 * t_e2ab2ea8b7;
+    let t_e815919656 = pre.k_220145937b * xi4;
+    let t_0f5676eb86 = t_2cc344b337 + t_3ae30326ed + t_e815919656;
+    let t_8bb798694b = t_0f5676eb86 * t_8693a5ec29;
+    let t_f189583440 = pre.k_af0fabf35a * t_2f5ada800b;
+    let t_584fad97f7 = pre.k_ec1705d039 + t_f189583440;
+    let t_04445f9ec8 = a1 * t_584fad97f7;
+    let t_f20945ba5d = a0 * pre.k_e31b57363f;
+    let t_e53e947208 = pre.k_51dd838e1a + t_f20945ba5d;
+    let t_5fcafa42fb = t_2f5ada800b * t_e53e947208;
+    let t_e4267d6570 = a0 * pre.k_454ba65471;
+    let t_6e0361dfd7 = pre.k_6a9ee3329b + t_04445f9ec8 + t_5fcafa42fb + t_e4267d6570;
+    let t_8e116a81ba = t_609dea5a76 * t_6e0361dfd7;
+    let t_d7abfa3909 = pre.k_456b6690c7 * t_298edb0b89 * xi3;
+    let t_7475ba8124 = t_29d4ece121 + t_8bb798694b + t_8e116a81ba + t_d7abfa3909;
+    let t_66e3cd3df6 = pre.k_176c69719a * t_2f5ada800b;
+    let t_66140ed43f = pre.k_b4eb5caedf + t_66e3cd3df6;
+    let t_cc3d461308 = t_1f97f937f2 * t_66140ed43f;
+    let t_4ebfdfdd80 = pre.k_3f04b8b4f5 * t_2f5ada800b;
+    let t_66c3d392b8 = pre.k_968967d51d + t_4ebfdfdd80;
+    let t_07a46d9398 = t_34242a668f * t_66c3d392b8;
+    let t_e190be24de = pre.k_f1e7febc43 * t_2ace24ba09 * xi2;
+    let t_8449f3057e = pre.k_45fa96be5f + t_e190be24de;
+    let t_2615def1d0 = a1 * t_8449f3057e;
+    let t_7bb2fba2d1 = pre.h_2ee8a1fd89 * t_2ace24ba09;
+    let t_9cc9a86f2b = pre.h_fc49a76425 * t_2f5ada800b;
+    let t_8f55ec4281 = t_7bb2fba2d1 + t_9cc9a86f2b;
+    let t_2b8e9ee895 = t_8f55ec4281 * t_cf5445d804;
+    let t_75a30c5a82 = pre.k_06aedbb2ab * t_609dea5a76;
+    let t_9d6824f631 = pre.k_9f34b92b01 * t_16a176ef0e * t_2ace24ba09;
+    let t_b2582b747f = pre.k_ec1be793cd * t_0a33dafe5b * t_2f5ada800b;
+    let t_1b2f9c751a = pre.k_bbd1a1bfcc * t_2c94d9ad66;
+    let t_48de75ff67 = pre.k_678d0954a5 * t_2ffdc5d8b5;
+    let t_7ab4fe95b0 = pre.k_141bdaae0f + t_1b2f9c751a + t_48de75ff67;
+    let t_f475331420 = t_4169bae1ff * t_7ab4fe95b0;
+    let t_51d4da5624 = pre.k_b14b717b67 + t_2b8e9ee895 + t_75a30c5a82 + t_9d6824f631
+        + t_b2582b747f + t_f475331420;
+    let t_3591343464 = t_51d4da5624 * xi3;
+    let t_3c72f9de6f = pre.k_f21b7cc79c * t_baf0d2dcff;
+    let t_888dce7978 = pre.k_609dc78ae4 * t_4ca9ca04d3;
+    let t_46a9eb4de6 = t_3c72f9de6f + t_888dce7978;
+    let t_57228029c5 = t_2f5ada800b * t_46a9eb4de6;
+    let t_5afb231713 = pre.k_5cc7c0dc49 * t_2ace24ba09 * t_415fbae1ff;
+    let t_312d9a4166 = pre.k_07fe6dc695 * t_8e34807630 * t_fc9e4b8cca;
+    let t_6affa6777f = pre.k_c6ec790657 * t_2ace24ba09;
+    let t_67672a92bc = pre.k_ccd223ca26 * t_2ace24ba09;
+    let t_eee039d358 = pre.k_a2b847bb21 + t_67672a92bc;
+    let t_7c6fe5f698 = a0 * t_eee039d358;
+    let t_91be3507da = pre.k_3c659976ae * t_599dfa4eaa * t_fca8cb8cca;
+    let t_118a369e3a = pre.k_cfd9b09b92 * t_2ace24ba09;
+    let t_9215982119 = pre.k_f3a75ed9ea + t_118a369e3a;
+    let t_e363db6dfb = a1 * t_9215982119;
+    let t_5fc52f00ca = pre.k_f7e7c13d59 + t_312d9a4166 + t_6affa6777f + t_7c6fe5f698
+        + t_91be3507da + t_e363db6dfb;
+    let t_6bbd747901 = t_5fc52f00ca * t_8693a5ec29;
+    let t_7407d4dacf = dxi3 * pre.k_95477f155b;
+    let t_759ba249bb = pre.k_3efa4d43b0 * t_2ace24ba09 * t_7062ff68c5;
+    let t_4424eeb15d = pre.k_42db836492 * t_106d3bf6b6 * t_2ace24ba09;
+    let t_b19e518435 = pre.k_558da3b62f * t_01bf92e144;
+    let t_f9a6d27dae = pre.k_d6300533bd * t_16130176ae;
+    let t_7761fafaff = t_b19e518435 + t_f9a6d27dae;
+    let t_94b46a4d20 = t_2f5ada800b * t_7761fafaff;
+    let t_f38a82c343 = pre.k_47ccc1a20a * t_28d52c0f84 * t_2ace24ba09;
+    let t_8444d2c585 = t_4424eeb15d + t_94b46a4d20 + t_f38a82c343;
+    let t_79724fd964 = dxi2 * t_8444d2c585;
+    let t_7998395506 = dxi4 * pre.k_95477e155b;
+    let t_a2ae0dff20 = a3 * pre.k_45fa94be5f;
+    let t_ba78f14acc = a4 * pre.k_45fa9bbe5f;
+    let t_02d347b846 = pre.k_505a85066c * t_2ace24ba09 * t_7f7d139370;
+    let t_3325fe83f2 = pre.k_d3b2561438 * t_2f5ada800b * t_6ac6279cf9;
+    let t_195b46cac0 = t_02d347b846 + t_3325fe83f2;
+    let t_264a32637b = t_195b46cac0 * t_cf5445d804;
+    let t_cc3ec8c102 = pre.k_063ecac384 * t_d5574fd326;
+    let t_ffd5e71957 = pre.k_141be1ae0f + t_cc3ec8c102;
+    let t_a6103eec6d = t_4169bae1ff * t_ffd5e71957;
+    let t_d104852211 = pre.k_440ff6a34f * t_609dea5a76;
+    let t_d5e2a15877 = pre.k_4786d7a738 * t_2f5ada800b * t_32ce627b74;
+    let t_da2bd3f83d = pre.k_ecbcc6884d * t_2ace24ba09 * t_9ed8d4f1bc;
+    let t_8b39595f9e = pre.k_b14b787b67 + t_264a32637b + t_a6103eec6d + t_d104852211
+        + t_d5e2a15877 + t_da2bd3f83d;
+    let t_bb7e7ef848 = t_8b39595f9e * xi4;
+    let t_e57685c417 = pre.k_01ae104cf2 * t_2ace24ba09;
+    let t_4bab4596ec = pre.k_0db3d30089 + t_e57685c417;
+    let t_fc896c66d1 = t_34242a668f * t_4bab4596ec;
+    let t_249682b24f = t_2615def1d0 + t_3591343464 + t_57228029c5 + t_5afb231713
+        + t_6bbd747901 + t_7407d4dacf + t_759ba249bb + t_79724fd964 + t_7998395506
+        + t_a2ae0dff20 + t_ba78f14acc + t_bb7e7ef848 + t_fc896c66d1;
+    let t_0b981cf056 = pre.k_83abaa62d2 * t_344f1174a5 * t_7062ff68c5;
+    let t_6fa11bdb06 = pre.k_74a5cfdcd4 * t_106d3bf6b6 * t_344f1174a5;
+    let t_0c6ed3a6b4 = pre.k_3817bf7ea4 * t_c4a99696dc;
+    let t_e5e9a04e4d = pre.k_1b25e16160 * t_fb1da4a6c2;
+    let t_b0dbe10fa6 = t_0c6ed3a6b4 + t_e5e9a04e4d;
+    let t_d01ae2ca14 = t_2f5ada800b * t_b0dbe10fa6;
+    let t_ed8e5a725c = pre.k_a7b6946697 * t_28d52c0f84 * t_344f1174a5;
+    let t_fab7c5bba0 = t_6fa11bdb06 + t_d01ae2ca14 + t_ed8e5a725c;
+    let t_1d8339f4ce = dxi2 * t_fab7c5bba0;
+    let t_0f905db96c = pre.k_b0c0c37cc4 * t_0bbf06129f * t_fca8cb8cca;
+    let t_1330c943ee = pre.k_5c101be8c2 * t_344f1174a5;
+    let t_388d43e412 = pre.k_6d7e0fee99 * t_a13e613915 * t_fc9e4b8cca;
+    let t_2ac9793415 = pre.k_399a461973 * t_344f1174a5;
+    let t_6d9eac2e04 = pre.k_1e70b09540 + t_2ac9793415;
+    let t_48e15eaac0 = a1 * t_6d9eac2e04;
+    let t_47ae9fd98a = pre.k_dcc976a6de * t_344f1174a5;
+    let t_93082fde4a = pre.k_1c047117db + t_47ae9fd98a;
+    let t_5920333cd0 = a0 * t_93082fde4a;
+    let t_70695aa643 = pre.k_b911a908f2 + t_0f905db96c + t_1330c943ee + t_388d43e412
+        + t_48e15eaac0 + t_5920333cd0;
+    let t_25383d52c9 = t_70695aa643 * t_8693a5ec29;
+    let t_2a0b2f3c70 = pre.k_0e5baa7387 * t_344f1174a5 * t_415fbae1ff;
+    let t_2da3d5dda6 = a3 * pre.k_85ca2fbf7f;
+    let t_7761d7c2de = pre.k_79ae375512 * t_344f1174a5 * xi2;
+    let t_4fb24c9d36 = pre.k_85ca31bf7f + t_7761d7c2de;
+    let t_4a49674d40 = a1 * t_4fb24c9d36;
+    let t_7a0c6d047e = dxi3 * pre.k_1fdd9da469;
+    let t_80c666cbd3 = a4 * pre.k_85ca34bf7f;
+    let t_670d5ef230 = pre.k_5020ced537 * t_2f7763f4ca;
+    let t_55007e70b5 = pre.k_aa424611b7 + t_670d5ef230;
+    let t_0a68f6f981 = t_4169bae1ff * t_55007e70b5;
+    let t_1899524d4a = pre.k_be6e527083 * t_2f5ada800b * t_76e5c0ceea;
+    let t_1d13006ca1 = pre.k_a2db053f7d * t_609dea5a76;
+    let t_87844a20fb = pre.k_505110ae66 * t_344f1174a5 * t_7f7d139370;
+    let t_8b27921dde = pre.k_e97ab564ec * t_0a07ed163a * t_2f5ada800b;
+    let t_c12a571aa0 = t_87844a20fb + t_8b27921dde;
+    let t_50104f55b4 = t_c12a571aa0 * t_cf5445d804;
+    let t_5c78b4141a = pre.k_e2a0ee456a * t_344f1174a5 * t_9ed8d4f1bc;
+    let t_9800d1a374 = pre.k_0ad65466bc + t_0a68f6f981 + t_1899524d4a + t_1d13006ca1
+        + t_50104f55b4 + t_5c78b4141a;
+    let t_8ff22a1d0c = t_9800d1a374 * xi4;
+    let t_4c3870cbe6 = pre.k_2722b244a3 * t_ce7d5d7042;
+    let t_7d54da443e = pre.k_bbdc2dd756 * t_dda098e95c;
+    let t_65caab2ddf = t_4c3870cbe6 + t_7d54da443e;
+    let t_9144d95f2c = t_2f5ada800b * t_65caab2ddf;
+    let t_960bdefcbc = dxi4 * pre.k_1fdd9aa469;
+    let t_11598679df = pre.k_2d05b3c5c6 * t_2f5ada800b * t_9452ee3dfa;
+    let t_5b7ba96ed2 = pre.k_421af73b33 * t_980c5e4ee2;
+    let t_d45cc6f3e0 = pre.k_0f08144c4a * t_b03e991048;
+    let t_01e3efa7c9 = pre.k_aa424911b7 + t_5b7ba96ed2 + t_d45cc6f3e0;
+    let t_7d9a0b9de1 = t_01e3efa7c9 * t_4169bae1ff;
+    let t_82d0230287 = pre.k_d5f6a91a70 * t_609dea5a76;
+    let t_a011ea7640 = pre.k_bd12b4ef44 * t_16a176ef0e * t_344f1174a5;
+    let t_65fc757d38 = pre.h_01f6ef0f22 * t_2f5ada800b;
+    let t_a8450d33ef = pre.h_35e0007cb8 * t_344f1174a5;
+    let t_740f93414d = t_65fc757d38 + t_a8450d33ef;
+    let t_b25ab7371c = t_740f93414d * t_cf5445d804;
+    let t_edb50c7af7 = pre.k_0ad65b66bc + t_11598679df + t_7d9a0b9de1 + t_82d0230287
+        + t_a011ea7640 + t_b25ab7371c;
+    let t_e05459f534 = t_edb50c7af7 * xi3;
+    let t_7c88865552 = pre.k_2b21902757 * t_344f1174a5;
+    let t_b5cd801230 = pre.k_121d1862ff + t_7c88865552;
+    let t_f22f009646 = t_34242a668f * t_b5cd801230;
+    let t_91cfe5dbf1 = t_0b981cf056 + t_1d8339f4ce + t_25383d52c9 + t_2a0b2f3c70
+        + t_2da3d5dda6 + t_4a49674d40 + t_7a0c6d047e + t_80c666cbd3 + t_8ff22a1d0c
+        + t_9144d95f2c + t_960bdefcbc + t_e05459f534 + t_f22f009646;
+    let t_63654db038 = dxi3 * pre.k_d4e8d8f242;
+    let t_b4428daad5 = dxi4 * pre.k_d4e8d5f242;
+    let t_f3b9b50823 = t_63654db038 + t_b4428daad5;
+    [
+        pre.k_63007344cc,
+        t_f41e431ebc,
+        t_89a9f3e002,
+        t_d376e2f350,
+        t_a5110c5a67,
+        t_435a665f11,
+        t_21f81334f7,
+        t_8041e6aad8,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_775ae77e2b,
+        t_66eb86146f,
+        T::c(0.0),
+        t_34da2adce9,
+        T::c(0.0),
+        T::c(0.0),
+        t_1802ac4c9d,
+        t_3f340a3fdf,
+        T::c(0.0),
+        t_be2f23bd28,
+        t_4b675c80a4,
+        T::c(0.0),
+        t_3ee0bb10cc,
+        T::c(0.0),
+        T::c(0.0),
+        t_c169dd94ac,
+        t_80e57959a6,
+        T::c(0.0),
+        t_a1650c9262,
+        t_0ae5d3feb0,
+        t_382dc63a5f,
+        t_3c4f423ed5,
+        t_d3e6b1b6a3,
+        t_87db63ae3c,
+        t_ed8468e543,
+        t_91518b3bdb,
+        T::c(0.0),
+        T::c(0.0),
+        t_d671216fad,
+        t_962b9723a3,
+        t_d282558844,
+        t_816ef865a3,
+        t_884913ed0d,
+        t_a6f29bce2e,
+        t_f0637d7acc,
+        t_4291345787,
+        t_d8acc9cc0f,
+        T::c(0.0),
+        t_ee822a886e,
+        t_df4dc48f99,
+        (-a1),
+        t_c99a97fdbb,
+        t_31e0f873fa,
+        T::c(0.0),
+        t_7b35b5f372,
+        t_703309d473,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_a172333820,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_93212362df,
+        t_c8c9b4923a,
+        t_715bfd1245,
+        t_c70c17fe85,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_433948e8ef,
+        t_c907a612ff,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_d66726dda1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_8430a0a3a0,
+        t_b277a4a149,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_69357878f0,
+        t_b87ea6076c,
+        t_d54f3bbb2d,
+        t_7cd41cfbd6,
+        t_b58d7a33bb,
+        t_964a61ad81,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_1fd258b877,
+        t_eba105d5ac,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_120cf1b189,
+        T::c(0.0),
+        t_6b2f69eada,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6e4b003d69,
+        t_d00bb62223,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_acbd3515e4,
+        t_5cf46df1cb,
+        t_166af66d0e,
+        t_7475ba8124,
+        t_cc3d461308,
+        t_07a46d9398,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_249682b24f,
+        t_91cfe5dbf1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_f3b9b50823,
+        T::c(0.0),
+    ]
 }
 ///d(output)/dq then d(output)/ddq, a row per output then per output rate.
 ///
@@ -5556,7 +15294,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `118`: d(d/dt rocket_z)/ddxi3
 ///- `119`: d(d/dt rocket_z)/ddxi4
 ///
-///Total ops: 97 per call (37 hoisted to `Prepared::new`; 649 in the expression trees before elimination).
+///Total ops: 97 per call (38 hoisted to `Prepared::new`; 649 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5787,15 +15525,871 @@ pub fn output_jacobian<T: Real>(
 ///d(output)/dp, a row per output then per output rate.
 ///
 ///Outputs, by index:
+///- `0`: d(ground_compression_a)/dgravity
+///- `1`: d(ground_compression_a)/dchassis_mass
+///- `2`: d(ground_compression_a)/dstabilizer_mass
+///- `3`: d(ground_compression_a)/dturret_mass
+///- `4`: d(ground_compression_a)/dcarriage_mass
+///- `5`: d(ground_compression_a)/dramp_mass_per_length
+///- `6`: d(ground_compression_a)/drocket_mass
+///- `7`: d(ground_compression_a)/dground_stiffness
+///- `8`: d(ground_compression_a)/dgirder_stiffness
+///- `9`: d(ground_compression_a)/dgirder_arm
+///- `10`: d(ground_compression_a)/dramp_modulus
+///- `11`: d(ground_compression_a)/dramp_area_moment
+///- `12`: d(ground_compression_a)/dfriction
+///- `13`: d(ground_compression_a)/delevation_deg
+///- `14`: d(ground_compression_a)/dpivot_x
+///- `15`: d(ground_compression_a)/dpivot_z
+///- `16`: d(ground_compression_a)/dturret_x
+///- `17`: d(ground_compression_a)/dturret_z
+///- `18`: d(ground_compression_a)/dcarriage_z
+///- `19`: d(ground_compression_a)/dsupport_a
+///- `20`: d(ground_compression_a)/dsupport_d
+///- `21`: d(ground_compression_a)/dcm_height
+///- `22`: d(ground_compression_a)/dramp_support
+///- `23`: d(ground_compression_a)/dramp_length
+///- `24`: d(ground_compression_a)/dchassis_pitch_inertia
+///- `25`: d(ground_compression_a)/dground_damping
+///- `26`: d(ground_compression_a)/dgirder_damping
+///- `27`: d(ground_compression_a)/dramp_damping
+///- `28`: d(ground_compression_a)/driding_mass
+///- `29`: d(ground_compression_d)/dgravity
+///- `30`: d(ground_compression_d)/dchassis_mass
+///- `31`: d(ground_compression_d)/dstabilizer_mass
+///- `32`: d(ground_compression_d)/dturret_mass
+///- `33`: d(ground_compression_d)/dcarriage_mass
+///- `34`: d(ground_compression_d)/dramp_mass_per_length
+///- `35`: d(ground_compression_d)/drocket_mass
+///- `36`: d(ground_compression_d)/dground_stiffness
+///- `37`: d(ground_compression_d)/dgirder_stiffness
+///- `38`: d(ground_compression_d)/dgirder_arm
+///- `39`: d(ground_compression_d)/dramp_modulus
+///- `40`: d(ground_compression_d)/dramp_area_moment
+///- `41`: d(ground_compression_d)/dfriction
+///- `42`: d(ground_compression_d)/delevation_deg
+///- `43`: d(ground_compression_d)/dpivot_x
+///- `44`: d(ground_compression_d)/dpivot_z
+///- `45`: d(ground_compression_d)/dturret_x
+///- `46`: d(ground_compression_d)/dturret_z
+///- `47`: d(ground_compression_d)/dcarriage_z
+///- `48`: d(ground_compression_d)/dsupport_a
+///- `49`: d(ground_compression_d)/dsupport_d
+///- `50`: d(ground_compression_d)/dcm_height
+///- `51`: d(ground_compression_d)/dramp_support
+///- `52`: d(ground_compression_d)/dramp_length
+///- `53`: d(ground_compression_d)/dchassis_pitch_inertia
+///- `54`: d(ground_compression_d)/dground_damping
+///- `55`: d(ground_compression_d)/dgirder_damping
+///- `56`: d(ground_compression_d)/dramp_damping
+///- `57`: d(ground_compression_d)/driding_mass
+///- `58`: d(tip_deflection)/dgravity
+///- `59`: d(tip_deflection)/dchassis_mass
+///- `60`: d(tip_deflection)/dstabilizer_mass
+///- `61`: d(tip_deflection)/dturret_mass
+///- `62`: d(tip_deflection)/dcarriage_mass
+///- `63`: d(tip_deflection)/dramp_mass_per_length
+///- `64`: d(tip_deflection)/drocket_mass
+///- `65`: d(tip_deflection)/dground_stiffness
+///- `66`: d(tip_deflection)/dgirder_stiffness
+///- `67`: d(tip_deflection)/dgirder_arm
+///- `68`: d(tip_deflection)/dramp_modulus
+///- `69`: d(tip_deflection)/dramp_area_moment
+///- `70`: d(tip_deflection)/dfriction
+///- `71`: d(tip_deflection)/delevation_deg
+///- `72`: d(tip_deflection)/dpivot_x
+///- `73`: d(tip_deflection)/dpivot_z
+///- `74`: d(tip_deflection)/dturret_x
+///- `75`: d(tip_deflection)/dturret_z
+///- `76`: d(tip_deflection)/dcarriage_z
+///- `77`: d(tip_deflection)/dsupport_a
+///- `78`: d(tip_deflection)/dsupport_d
+///- `79`: d(tip_deflection)/dcm_height
+///- `80`: d(tip_deflection)/dramp_support
+///- `81`: d(tip_deflection)/dramp_length
+///- `82`: d(tip_deflection)/dchassis_pitch_inertia
+///- `83`: d(tip_deflection)/dground_damping
+///- `84`: d(tip_deflection)/dgirder_damping
+///- `85`: d(tip_deflection)/dramp_damping
+///- `86`: d(tip_deflection)/driding_mass
+///- `87`: d(tip_direction)/dgravity
+///- `88`: d(tip_direction)/dchassis_mass
+///- `89`: d(tip_direction)/dstabilizer_mass
+///- `90`: d(tip_direction)/dturret_mass
+///- `91`: d(tip_direction)/dcarriage_mass
+///- `92`: d(tip_direction)/dramp_mass_per_length
+///- `93`: d(tip_direction)/drocket_mass
+///- `94`: d(tip_direction)/dground_stiffness
+///- `95`: d(tip_direction)/dgirder_stiffness
+///- `96`: d(tip_direction)/dgirder_arm
+///- `97`: d(tip_direction)/dramp_modulus
+///- `98`: d(tip_direction)/dramp_area_moment
+///- `99`: d(tip_direction)/dfriction
+///- `100`: d(tip_direction)/delevation_deg
+///- `101`: d(tip_direction)/dpivot_x
+///- `102`: d(tip_direction)/dpivot_z
+///- `103`: d(tip_direction)/dturret_x
+///- `104`: d(tip_direction)/dturret_z
+///- `105`: d(tip_direction)/dcarriage_z
+///- `106`: d(tip_direction)/dsupport_a
+///- `107`: d(tip_direction)/dsupport_d
+///- `108`: d(tip_direction)/dcm_height
+///- `109`: d(tip_direction)/dramp_support
+///- `110`: d(tip_direction)/dramp_length
+///- `111`: d(tip_direction)/dchassis_pitch_inertia
+///- `112`: d(tip_direction)/dground_damping
+///- `113`: d(tip_direction)/dgirder_damping
+///- `114`: d(tip_direction)/dramp_damping
+///- `115`: d(tip_direction)/driding_mass
+///- `116`: d(rocket_x)/dgravity
+///- `117`: d(rocket_x)/dchassis_mass
+///- `118`: d(rocket_x)/dstabilizer_mass
+///- `119`: d(rocket_x)/dturret_mass
+///- `120`: d(rocket_x)/dcarriage_mass
+///- `121`: d(rocket_x)/dramp_mass_per_length
+///- `122`: d(rocket_x)/drocket_mass
+///- `123`: d(rocket_x)/dground_stiffness
+///- `124`: d(rocket_x)/dgirder_stiffness
+///- `125`: d(rocket_x)/dgirder_arm
+///- `126`: d(rocket_x)/dramp_modulus
+///- `127`: d(rocket_x)/dramp_area_moment
+///- `128`: d(rocket_x)/dfriction
+///- `129`: d(rocket_x)/delevation_deg
+///- `130`: d(rocket_x)/dpivot_x
+///- `131`: d(rocket_x)/dpivot_z
+///- `132`: d(rocket_x)/dturret_x
+///- `133`: d(rocket_x)/dturret_z
+///- `134`: d(rocket_x)/dcarriage_z
+///- `135`: d(rocket_x)/dsupport_a
+///- `136`: d(rocket_x)/dsupport_d
+///- `137`: d(rocket_x)/dcm_height
+///- `138`: d(rocket_x)/dramp_support
+///- `139`: d(rocket_x)/dramp_length
+///- `140`: d(rocket_x)/dchassis_pitch_inertia
+///- `141`: d(rocket_x)/dground_damping
+///- `142`: d(rocket_x)/dgirder_damping
+///- `143`: d(rocket_x)/dramp_damping
+///- `144`: d(rocket_x)/driding_mass
+///- `145`: d(rocket_z)/dgravity
+///- `146`: d(rocket_z)/dchassis_mass
+///- `147`: d(rocket_z)/dstabilizer_mass
+///- `148`: d(rocket_z)/dturret_mass
+///- `149`: d(rocket_z)/dcarriage_mass
+///- `150`: d(rocket_z)/dramp_mass_per_length
+///- `151`: d(rocket_z)/drocket_mass
+///- `152`: d(rocket_z)/dground_stiffness
+///- `153`: d(rocket_z)/dgirder_stiffness
+///- `154`: d(rocket_z)/dgirder_arm
+///- `155`: d(rocket_z)/dramp_modulus
+///- `156`: d(rocket_z)/dramp_area_moment
+///- `157`: d(rocket_z)/dfriction
+///- `158`: d(rocket_z)/delevation_deg
+///- `159`: d(rocket_z)/dpivot_x
+///- `160`: d(rocket_z)/dpivot_z
+///- `161`: d(rocket_z)/dturret_x
+///- `162`: d(rocket_z)/dturret_z
+///- `163`: d(rocket_z)/dcarriage_z
+///- `164`: d(rocket_z)/dsupport_a
+///- `165`: d(rocket_z)/dsupport_d
+///- `166`: d(rocket_z)/dcm_height
+///- `167`: d(rocket_z)/dramp_support
+///- `168`: d(rocket_z)/dramp_length
+///- `169`: d(rocket_z)/dchassis_pitch_inertia
+///- `170`: d(rocket_z)/dground_damping
+///- `171`: d(rocket_z)/dgirder_damping
+///- `172`: d(rocket_z)/dramp_damping
+///- `173`: d(rocket_z)/driding_mass
+///- `174`: d(d/dt ground_compression_a)/dgravity
+///- `175`: d(d/dt ground_compression_a)/dchassis_mass
+///- `176`: d(d/dt ground_compression_a)/dstabilizer_mass
+///- `177`: d(d/dt ground_compression_a)/dturret_mass
+///- `178`: d(d/dt ground_compression_a)/dcarriage_mass
+///- `179`: d(d/dt ground_compression_a)/dramp_mass_per_length
+///- `180`: d(d/dt ground_compression_a)/drocket_mass
+///- `181`: d(d/dt ground_compression_a)/dground_stiffness
+///- `182`: d(d/dt ground_compression_a)/dgirder_stiffness
+///- `183`: d(d/dt ground_compression_a)/dgirder_arm
+///- `184`: d(d/dt ground_compression_a)/dramp_modulus
+///- `185`: d(d/dt ground_compression_a)/dramp_area_moment
+///- `186`: d(d/dt ground_compression_a)/dfriction
+///- `187`: d(d/dt ground_compression_a)/delevation_deg
+///- `188`: d(d/dt ground_compression_a)/dpivot_x
+///- `189`: d(d/dt ground_compression_a)/dpivot_z
+///- `190`: d(d/dt ground_compression_a)/dturret_x
+///- `191`: d(d/dt ground_compression_a)/dturret_z
+///- `192`: d(d/dt ground_compression_a)/dcarriage_z
+///- `193`: d(d/dt ground_compression_a)/dsupport_a
+///- `194`: d(d/dt ground_compression_a)/dsupport_d
+///- `195`: d(d/dt ground_compression_a)/dcm_height
+///- `196`: d(d/dt ground_compression_a)/dramp_support
+///- `197`: d(d/dt ground_compression_a)/dramp_length
+///- `198`: d(d/dt ground_compression_a)/dchassis_pitch_inertia
+///- `199`: d(d/dt ground_compression_a)/dground_damping
+///- `200`: d(d/dt ground_compression_a)/dgirder_damping
+///- `201`: d(d/dt ground_compression_a)/dramp_damping
+///- `202`: d(d/dt ground_compression_a)/driding_mass
+///- `203`: d(d/dt ground_compression_d)/dgravity
+///- `204`: d(d/dt ground_compression_d)/dchassis_mass
+///- `205`: d(d/dt ground_compression_d)/dstabilizer_mass
+///- `206`: d(d/dt ground_compression_d)/dturret_mass
+///- `207`: d(d/dt ground_compression_d)/dcarriage_mass
+///- `208`: d(d/dt ground_compression_d)/dramp_mass_per_length
+///- `209`: d(d/dt ground_compression_d)/drocket_mass
+///- `210`: d(d/dt ground_compression_d)/dground_stiffness
+///- `211`: d(d/dt ground_compression_d)/dgirder_stiffness
+///- `212`: d(d/dt ground_compression_d)/dgirder_arm
+///- `213`: d(d/dt ground_compression_d)/dramp_modulus
+///- `214`: d(d/dt ground_compression_d)/dramp_area_moment
+///- `215`: d(d/dt ground_compression_d)/dfriction
+///- `216`: d(d/dt ground_compression_d)/delevation_deg
+///- `217`: d(d/dt ground_compression_d)/dpivot_x
+///- `218`: d(d/dt ground_compression_d)/dpivot_z
+///- `219`: d(d/dt ground_compression_d)/dturret_x
+///- `220`: d(d/dt ground_compression_d)/dturret_z
+///- `221`: d(d/dt ground_compression_d)/dcarriage_z
+///- `222`: d(d/dt ground_compression_d)/dsupport_a
+///- `223`: d(d/dt ground_compression_d)/dsupport_d
+///- `224`: d(d/dt ground_compression_d)/dcm_height
+///- `225`: d(d/dt ground_compression_d)/dramp_support
+///- `226`: d(d/dt ground_compression_d)/dramp_length
+///- `227`: d(d/dt ground_compression_d)/dchassis_pitch_inertia
+///- `228`: d(d/dt ground_compression_d)/dground_damping
+///- `229`: d(d/dt ground_compression_d)/dgirder_damping
+///- `230`: d(d/dt ground_compression_d)/dramp_damping
+///- `231`: d(d/dt ground_compression_d)/driding_mass
+///- `232`: d(d/dt tip_deflection)/dgravity
+///- `233`: d(d/dt tip_deflection)/dchassis_mass
+///- `234`: d(d/dt tip_deflection)/dstabilizer_mass
+///- `235`: d(d/dt tip_deflection)/dturret_mass
+///- `236`: d(d/dt tip_deflection)/dcarriage_mass
+///- `237`: d(d/dt tip_deflection)/dramp_mass_per_length
+///- `238`: d(d/dt tip_deflection)/drocket_mass
+///- `239`: d(d/dt tip_deflection)/dground_stiffness
+///- `240`: d(d/dt tip_deflection)/dgirder_stiffness
+///- `241`: d(d/dt tip_deflection)/dgirder_arm
+///- `242`: d(d/dt tip_deflection)/dramp_modulus
+///- `243`: d(d/dt tip_deflection)/dramp_area_moment
+///- `244`: d(d/dt tip_deflection)/dfriction
+///- `245`: d(d/dt tip_deflection)/delevation_deg
+///- `246`: d(d/dt tip_deflection)/dpivot_x
+///- `247`: d(d/dt tip_deflection)/dpivot_z
+///- `248`: d(d/dt tip_deflection)/dturret_x
+///- `249`: d(d/dt tip_deflection)/dturret_z
+///- `250`: d(d/dt tip_deflection)/dcarriage_z
+///- `251`: d(d/dt tip_deflection)/dsupport_a
+///- `252`: d(d/dt tip_deflection)/dsupport_d
+///- `253`: d(d/dt tip_deflection)/dcm_height
+///- `254`: d(d/dt tip_deflection)/dramp_support
+///- `255`: d(d/dt tip_deflection)/dramp_length
+///- `256`: d(d/dt tip_deflection)/dchassis_pitch_inertia
+///- `257`: d(d/dt tip_deflection)/dground_damping
+///- `258`: d(d/dt tip_deflection)/dgirder_damping
+///- `259`: d(d/dt tip_deflection)/dramp_damping
+///- `260`: d(d/dt tip_deflection)/driding_mass
+///- `261`: d(d/dt tip_direction)/dgravity
+///- `262`: d(d/dt tip_direction)/dchassis_mass
+///- `263`: d(d/dt tip_direction)/dstabilizer_mass
+///- `264`: d(d/dt tip_direction)/dturret_mass
+///- `265`: d(d/dt tip_direction)/dcarriage_mass
+///- `266`: d(d/dt tip_direction)/dramp_mass_per_length
+///- `267`: d(d/dt tip_direction)/drocket_mass
+///- `268`: d(d/dt tip_direction)/dground_stiffness
+///- `269`: d(d/dt tip_direction)/dgirder_stiffness
+///- `270`: d(d/dt tip_direction)/dgirder_arm
+///- `271`: d(d/dt tip_direction)/dramp_modulus
+///- `272`: d(d/dt tip_direction)/dramp_area_moment
+///- `273`: d(d/dt tip_direction)/dfriction
+///- `274`: d(d/dt tip_direction)/delevation_deg
+///- `275`: d(d/dt tip_direction)/dpivot_x
+///- `276`: d(d/dt tip_direction)/dpivot_z
+///- `277`: d(d/dt tip_direction)/dturret_x
+///- `278`: d(d/dt tip_direction)/dturret_z
+///- `279`: d(d/dt tip_direction)/dcarriage_z
+///- `280`: d(d/dt tip_direction)/dsupport_a
+///- `281`: d(d/dt tip_direction)/dsupport_d
+///- `282`: d(d/dt tip_direction)/dcm_height
+///- `283`: d(d/dt tip_direction)/dramp_support
+///- `284`: d(d/dt tip_direction)/dramp_length
+///- `285`: d(d/dt tip_direction)/dchassis_pitch_inertia
+///- `286`: d(d/dt tip_direction)/dground_damping
+///- `287`: d(d/dt tip_direction)/dgirder_damping
+///- `288`: d(d/dt tip_direction)/dramp_damping
+///- `289`: d(d/dt tip_direction)/driding_mass
+///- `290`: d(d/dt rocket_x)/dgravity
+///- `291`: d(d/dt rocket_x)/dchassis_mass
+///- `292`: d(d/dt rocket_x)/dstabilizer_mass
+///- `293`: d(d/dt rocket_x)/dturret_mass
+///- `294`: d(d/dt rocket_x)/dcarriage_mass
+///- `295`: d(d/dt rocket_x)/dramp_mass_per_length
+///- `296`: d(d/dt rocket_x)/drocket_mass
+///- `297`: d(d/dt rocket_x)/dground_stiffness
+///- `298`: d(d/dt rocket_x)/dgirder_stiffness
+///- `299`: d(d/dt rocket_x)/dgirder_arm
+///- `300`: d(d/dt rocket_x)/dramp_modulus
+///- `301`: d(d/dt rocket_x)/dramp_area_moment
+///- `302`: d(d/dt rocket_x)/dfriction
+///- `303`: d(d/dt rocket_x)/delevation_deg
+///- `304`: d(d/dt rocket_x)/dpivot_x
+///- `305`: d(d/dt rocket_x)/dpivot_z
+///- `306`: d(d/dt rocket_x)/dturret_x
+///- `307`: d(d/dt rocket_x)/dturret_z
+///- `308`: d(d/dt rocket_x)/dcarriage_z
+///- `309`: d(d/dt rocket_x)/dsupport_a
+///- `310`: d(d/dt rocket_x)/dsupport_d
+///- `311`: d(d/dt rocket_x)/dcm_height
+///- `312`: d(d/dt rocket_x)/dramp_support
+///- `313`: d(d/dt rocket_x)/dramp_length
+///- `314`: d(d/dt rocket_x)/dchassis_pitch_inertia
+///- `315`: d(d/dt rocket_x)/dground_damping
+///- `316`: d(d/dt rocket_x)/dgirder_damping
+///- `317`: d(d/dt rocket_x)/dramp_damping
+///- `318`: d(d/dt rocket_x)/driding_mass
+///- `319`: d(d/dt rocket_z)/dgravity
+///- `320`: d(d/dt rocket_z)/dchassis_mass
+///- `321`: d(d/dt rocket_z)/dstabilizer_mass
+///- `322`: d(d/dt rocket_z)/dturret_mass
+///- `323`: d(d/dt rocket_z)/dcarriage_mass
+///- `324`: d(d/dt rocket_z)/dramp_mass_per_length
+///- `325`: d(d/dt rocket_z)/drocket_mass
+///- `326`: d(d/dt rocket_z)/dground_stiffness
+///- `327`: d(d/dt rocket_z)/dgirder_stiffness
+///- `328`: d(d/dt rocket_z)/dgirder_arm
+///- `329`: d(d/dt rocket_z)/dramp_modulus
+///- `330`: d(d/dt rocket_z)/dramp_area_moment
+///- `331`: d(d/dt rocket_z)/dfriction
+///- `332`: d(d/dt rocket_z)/delevation_deg
+///- `333`: d(d/dt rocket_z)/dpivot_x
+///- `334`: d(d/dt rocket_z)/dpivot_z
+///- `335`: d(d/dt rocket_z)/dturret_x
+///- `336`: d(d/dt rocket_z)/dturret_z
+///- `337`: d(d/dt rocket_z)/dcarriage_z
+///- `338`: d(d/dt rocket_z)/dsupport_a
+///- `339`: d(d/dt rocket_z)/dsupport_d
+///- `340`: d(d/dt rocket_z)/dcm_height
+///- `341`: d(d/dt rocket_z)/dramp_support
+///- `342`: d(d/dt rocket_z)/dramp_length
+///- `343`: d(d/dt rocket_z)/dchassis_pitch_inertia
+///- `344`: d(d/dt rocket_z)/dground_damping
+///- `345`: d(d/dt rocket_z)/dgirder_damping
+///- `346`: d(d/dt rocket_z)/dramp_damping
+///- `347`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 0 per call (0 hoisted to `Prepared::new`; 0 in the expression trees before elimination).
+///Total ops: 166 per call (70 hoisted to `Prepared::new`; 715 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 0] {
-    []
+) -> [T; 348] {
+    let xi1 = q[1];
+    let xi2 = q[2];
+    let xi3 = q[3];
+    let xi4 = q[4];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let t_232ffcac03 = pre.k_f025c84170 * xi4;
+    let t_8b30bdd4be = pre.k_f025c14170 * xi3;
+    let t_61d1ffab8d = t_232ffcac03 + t_8b30bdd4be;
+    let t_154a0deb19 = pre.k_86eeb402f3 * xi4;
+    let t_6de41fb9ee = pre.k_86eebb02f3 * xi3;
+    let t_f512a55211 = t_154a0deb19 + t_6de41fb9ee;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_696a881b4e = t_2f5ada800b * xi4;
+    let t_48b8d5182d = pre.k_187608de3d * t_696a881b4e;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_cb85517043 = pre.k_0822e36eb2 * t_a10ed5bcf8;
+    let t_7ee9ce179e = t_48b8d5182d + t_cb85517043;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_20e4f6cb1f = t_7ee9ce179e * t_8693a5ec29;
+    let t_31b25a6245 = pre.k_548c054504 * t_609dea5a76 * xi2;
+    let t_dbb269fc08 = t_20e4f6cb1f + t_31b25a6245;
+    let t_0bafecb1ca = pre.k_87228606a6 * xi2;
+    let t_ebc33845b2 = pre.k_bc999acd42 + t_0bafecb1ca;
+    let t_1413dd1c3c = t_ebc33845b2 * xi2;
+    let t_cca9b69c58 = t_1413dd1c3c * xi3;
+    let t_b997a1ef7d = pre.k_28414f30d1 * xi2_past_support;
+    let t_572e1f9826 = pre.k_28415030d1 + t_b997a1ef7d;
+    let t_2ce2efde47 = t_572e1f9826 * t_9af291c0e9;
+    let t_4aa000afd1 = pre.k_6465d9e517 * xi2;
+    let t_f66aead526 = pre.k_d101954a8a + t_4aa000afd1;
+    let t_bf205f8a6d = t_f66aead526 * xi2;
+    let t_2ace24ba09 = t_2ce2efde47 + t_bf205f8a6d;
+    let t_e2e348c695 = t_2ace24ba09 * xi4;
+    let t_7b247d29fb = t_cca9b69c58 + t_e2e348c695;
+    let t_4694a68145 = t_609dea5a76 * t_7b247d29fb;
+    let t_0bb2087e32 = pre.k_e4603299e2 * xi2;
+    let t_c3123e4822 = pre.k_45ab245809 + t_0bb2087e32;
+    let t_f3658f3d18 = t_c3123e4822 * xi2;
+    let t_ab7ecf5b28 = t_f3658f3d18 * xi3;
+    let t_10dbd36350 = pre.k_b5789f5119 * xi2;
+    let t_bc9defa5a1 = pre.k_f2accf0b2a + t_10dbd36350;
+    let t_75aa8647f1 = t_bc9defa5a1 * xi2;
+    let t_bdd2cf6ab5 = pre.k_5a28f315e9 * t_2057b5de49;
+    let t_344f1174a5 = t_75aa8647f1 + t_bdd2cf6ab5;
+    let t_ea368c3c78 = t_344f1174a5 * xi4;
+    let t_78c2401d56 = t_ab7ecf5b28 + t_ea368c3c78;
+    let t_ef61fbed30 = t_609dea5a76 * t_78c2401d56;
+    let t_69d5cb369c = pre.k_bdd509cf08 * t_8693a5ec29 * xi2;
+    let t_0f3dbc4ec4 = pre.k_a544fc8b6a * t_a10ed5bcf8;
+    let t_4297210b35 = pre.k_1a6162effa * t_696a881b4e;
+    let t_41d386f5b8 = t_0f3dbc4ec4 + t_4297210b35;
+    let t_a2bf707421 = t_41d386f5b8 * t_609dea5a76;
+    let t_045e2f9e8b = t_69d5cb369c + t_a2bf707421;
+    let t_20a0bba202 = t_7b247d29fb * t_8693a5ec29;
+    let t_01983066bb = t_78c2401d56 * t_8693a5ec29;
+    let t_1768fcdfe7 = dxi3 * pre.k_deb1e90583;
+    let t_b9971b72b9 = dxi4 * pre.k_deb1e60583;
+    let t_e732931723 = t_1768fcdfe7 + t_b9971b72b9;
+    let t_45f852961d = dxi3 * pre.k_8f4ea1dac8;
+    let t_4f5d390998 = dxi4 * pre.k_8f4ea4dac8;
+    let t_24dc857b5d = t_45f852961d + t_4f5d390998;
+    let t_e10af24d64 = dxi1 * t_a10ed5bcf8;
+    let t_33a4622e92 = pre.k_aeda0001a8 * t_e10af24d64;
+    let t_c32ba7a250 = dxi1 * t_696a881b4e;
+    let t_77d1b6409d = pre.k_f9755d8bf9 * t_c32ba7a250;
+    let t_f97a679d12 = dxi2 * pre.k_1453737f57;
+    let t_f5db006e46 = t_33a4622e92 + t_77d1b6409d + t_f97a679d12;
+    let t_75588bd823 = t_609dea5a76 * t_f5db006e46;
+    let t_16e6036332 = dxi2 * xi4;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_aff7144e5d = t_16e6036332 * t_28e37b45cc;
+    let t_03a261d21d = pre.k_a3f51f8265 * t_aff7144e5d;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_0c757c2466 = pre.k_5d61629a6f * t_4a58e5b87f;
+    let t_16e96b6332 = dxi2 * xi3;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_a8813316e7 = t_16e96b6332 * t_72f1a8122e;
+    let t_3030b47d99 = pre.k_bf5f7d9282 * t_a8813316e7;
+    let t_fdd0c76e0f = dxi1 * xi2;
+    let t_86f6f1752d = pre.k_348b9293e7 * t_fdd0c76e0f;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_da44da484b = pre.k_64b181511c * t_d0d3e2ca51;
+    let t_d8b1aa3b13 = t_03a261d21d + t_0c757c2466 + t_3030b47d99 + t_86f6f1752d
+        + t_da44da484b;
+    let t_fea326d300 = t_8693a5ec29 * t_d8b1aa3b13;
+    let t_6545df26da = t_75588bd823 + t_fea326d300;
+    let t_420128b508 = dxi3 * t_1413dd1c3c;
+    let t_bb9b4aaa0a = pre.k_119bc7c4e3 * xi2;
+    let t_6587b5dba6 = pre.k_25632fe52f + t_bb9b4aaa0a;
+    let t_4ad8c4c324 = t_16e96b6332 * t_6587b5dba6;
+    let t_ec0aa2efa8 = dxi4 * t_2ace24ba09;
+    let t_326d534bec = pre.k_e5dccff5ab * xi2;
+    let t_55305ea5f0 = pre.k_adb7d457ce * xi2_past_support;
+    let t_9d17aa24cd = pre.k_282a5c8aab + t_55305ea5f0;
+    let t_be624fadbe = t_9d17aa24cd * xi2_past_support;
+    let t_5f84814bef = pre.k_fa6d4c7a5e + t_326d534bec + t_be624fadbe;
+    let t_fe8398dec5 = t_16e6036332 * t_5f84814bef;
+    let t_e89d97ad9b = t_420128b508 + t_4ad8c4c324 + t_ec0aa2efa8 + t_fe8398dec5;
+    let t_afdab979cf = t_609dea5a76 * t_e89d97ad9b;
+    let t_fdbc636e0f = dxi1 * xi4;
+    let t_6343c0b2de = t_2ace24ba09 * t_fdbc636e0f;
+    let t_fdd3eb6e0f = dxi1 * xi3;
+    let t_d8b1024cad = t_1413dd1c3c * t_fdd3eb6e0f;
+    let t_a90cd768c9 = t_6343c0b2de + t_d8b1024cad;
+    let t_c399d7dbb7 = (-t_8693a5ec29) * t_a90cd768c9;
+    let t_0f589092cd = t_afdab979cf + t_c399d7dbb7;
+    let t_17fd686062 = dxi4 * t_344f1174a5;
+    let t_4b11483c86 = pre.k_0fe2f9fe82 * xi2;
+    let t_a35ae4f56e = pre.k_4e10a6b380 + t_4b11483c86;
+    let t_3a16d8ebb9 = t_16e96b6332 * t_a35ae4f56e;
+    let t_010b24c8a6 = pre.k_a5938d97f0 * t_9af291c0e9;
+    let t_4ce247a1f0 = pre.k_f615dd67d4 * xi2;
+    let t_c2c9e06397 = pre.k_d04683336b + t_010b24c8a6 + t_4ce247a1f0;
+    let t_ceaac12fc0 = t_16e6036332 * t_c2c9e06397;
+    let t_e5560c2c22 = dxi3 * t_f3658f3d18;
+    let t_d0c4a0cfdf = t_17fd686062 + t_3a16d8ebb9 + t_ceaac12fc0 + t_e5560c2c22;
+    let t_9ada72053f = t_609dea5a76 * t_d0c4a0cfdf;
+    let t_30a86a6e6e = t_f3658f3d18 * t_fdd3eb6e0f;
+    let t_c9dd8833f6 = t_344f1174a5 * t_fdbc636e0f;
+    let t_9a2323cfc9 = t_30a86a6e6e + t_c9dd8833f6;
+    let t_d7a0e66056 = (-t_8693a5ec29) * t_9a2323cfc9;
+    let t_e132a57085 = t_9ada72053f + t_d7a0e66056;
+    let t_023edc7910 = pre.k_54c24b8ce3 * t_4a58e5b87f;
+    let t_21dc1ba65c = pre.k_47a2756a64 * t_d0d3e2ca51;
+    let t_26cc6c1937 = pre.k_3fc923d655 * t_a8813316e7;
+    let t_2c28fbacdf = pre.k_076322f28e * t_aff7144e5d;
+    let t_580ab8589b = pre.k_f70e3de31a * t_fdd0c76e0f;
+    let t_45be33f5f8 = t_023edc7910 + t_21dc1ba65c + t_26cc6c1937 + t_2c28fbacdf
+        + t_580ab8589b;
+    let t_4ed58b7732 = t_45be33f5f8 * t_609dea5a76;
+    let t_4c1187a4e9 = pre.k_955dac3d52 * t_c32ba7a250;
+    let t_64d23bb645 = dxi2 * pre.k_e3eed316fa;
+    let t_80de2de828 = pre.k_3aebc0a07f * t_e10af24d64;
+    let t_dd2a67fb0b = t_4c1187a4e9 + t_64d23bb645 + t_80de2de828;
+    let t_8f49c09e80 = t_8693a5ec29 * t_dd2a67fb0b;
+    let t_ddc4d5d622 = t_4ed58b7732 + t_8f49c09e80;
+    let t_3b52e7ab27 = t_609dea5a76 * t_a90cd768c9;
+    let t_9bf0374647 = t_8693a5ec29 * t_e89d97ad9b;
+    let t_01a2400a2c = t_3b52e7ab27 + t_9bf0374647;
+    let t_401f545e3f = t_8693a5ec29 * t_d0c4a0cfdf;
+    let t_aad9b05612 = t_609dea5a76 * t_9a2323cfc9;
+    let t_724d324480 = t_401f545e3f + t_aad9b05612;
+    [
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        (-xi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        xi1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        pre.k_08f185a030,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_61d1ffab8d,
+        t_f512a55211,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_dbb269fc08,
+        T::c(1.0),
+        (-xi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_4694a68145,
+        t_ef61fbed30,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_045e2f9e8b,
+        xi1,
+        T::c(1.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(1.0),
+        t_20a0bba202,
+        t_01983066bb,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        (-dxi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        dxi1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_e732931723,
+        t_24dc857b5d,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_6545df26da,
+        T::c(0.0),
+        (-dxi1),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_0f589092cd,
+        t_e132a57085,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_ddc4d5d622,
+        dxi1,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        t_01a2400a2c,
+        t_724d324480,
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+        T::c(0.0),
+    ]
 }
 ///The derived defaults, in the order of the derived parameters.
 ///
@@ -6020,51 +16614,65 @@ impl crate::model::Model<5> for Equations {
         let o = output_jacobian(pre, q, v, inputs(u));
         out[..o.len()].copy_from_slice(&o);
     }
+    #[inline(always)]
     fn jacobians<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &[T; N],
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
     ) -> ([[T; N]; N], [[T; N]; N]) {
-        unreachable!(
-            "complete_2: no sensitivities are derived (INFO.sensitivities is false)"
+        let o = jacobians(pre, q, v, inputs(u), a);
+        (
+            [
+                [o[0], o[1], o[2], o[3], o[4]],
+                [o[5], o[6], o[7], o[8], o[9]],
+                [o[10], o[11], o[12], o[13], o[14]],
+                [o[15], o[16], o[17], o[18], o[19]],
+                [o[20], o[21], o[22], o[23], o[24]],
+            ],
+            [
+                [o[25], o[26], o[27], o[28], o[29]],
+                [o[30], o[31], o[32], o[33], o[34]],
+                [o[35], o[36], o[37], o[38], o[39]],
+                [o[40], o[41], o[42], o[43], o[44]],
+                [o[45], o[46], o[47], o[48], o[49]],
+            ],
         )
     }
+    #[inline(always)]
     fn input_jacobian<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &[T; N],
-        _: &mut [T],
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
     ) {
-        unreachable!(
-            "complete_2: no sensitivities are derived (INFO.sensitivities is false)"
-        )
+        let o = input_jacobian(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
     }
+    #[inline(always)]
     fn parameter_jacobian<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &[T; N],
-        _: &mut [T],
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        a: &[T; N],
+        out: &mut [T],
     ) {
-        unreachable!(
-            "complete_2: no sensitivities are derived (INFO.sensitivities is false)"
-        )
+        let o = parameter_jacobian(pre, q, v, inputs(u), a);
+        out[..o.len()].copy_from_slice(&o);
     }
     fn output_parameter_jacobian<T: Real>(
-        _: &Prepared<T>,
-        _: &[T; N],
-        _: &[T; N],
-        _: &[T; MAX_INPUTS],
-        _: &mut [T],
+        pre: &Prepared<T>,
+        q: &[T; N],
+        v: &[T; N],
+        u: &[T; MAX_INPUTS],
+        out: &mut [T],
     ) {
-        unreachable!(
-            "complete_2: no sensitivities are derived (INFO.sensitivities is false)"
-        )
+        let o = output_parameter_jacobian(pre, q, v, inputs(u));
+        out[..o.len()].copy_from_slice(&o);
     }
     fn derived_defaults(p: &mut [f64], given: &[bool]) {
         const DERIVED: [usize; 1] = [24];

@@ -477,7 +477,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 198 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 196 values computed once per launch.
 #[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
     ///A parameter.
@@ -614,7 +614,6 @@ pub struct Prepared<T> {
     pub k_50a048898c: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
-    pub k_52a25929f8: T,
     pub k_53cfebd969: T,
     pub k_553fd90650: T,
     pub k_553fde0650: T,
@@ -669,7 +668,6 @@ pub struct Prepared<T> {
     pub k_a6e9e8c42c: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
-    pub k_aaa8d252c1: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
     pub k_ad58bc26e6: T,
@@ -766,68 +764,57 @@ impl<T: Real> Prepared<T> {
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
         let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
-        let h_bb9fa26f7c = ramp_length * ramp_length;
-        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
-        let h_5a58d6506a = h_a9675d2eb4.recip();
-        let h_a63f819afa = h_5a58d6506a * ramp_mass_per_length;
-        let h_4745e80606 = h_77c8e3be9f * h_a63f819afa;
-        let h_61969f9968 = T::c(0.16666666666666666) * h_4745e80606;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_6fc0cd2daa = h_5a58d6506a * h_9dcd04426b;
-        let h_0dae3ed388 = T::c(-0.25) * h_6fc0cd2daa;
+        let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
         let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_b5671880b7 = h_a272403f70 + ramp_length;
-        let h_48456cd35e = h_b5671880b7 * ramp_length;
-        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
-        let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_cc4d1631c9 = h_1fee1cc90a * h_8848f41800;
-        let h_576d215eac = T::c(0.1) * h_cc4d1631c9;
-        let h_fcda51dd62 = h_0dae3ed388 + h_576d215eac;
-        let h_836c65164c = h_fcda51dd62 * ramp_length;
-        let h_8ef73e2c10 = h_61969f9968 + h_836c65164c;
-        let h_15499ffa13 = h_8ef73e2c10 * ramp_length;
-        let k_00173aa410 = h_15499ffa13;
+        let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
+        let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
+        let h_ab36316764 = h_a69a30e1a3 * ramp_length;
+        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
+        let h_a4c113b7e6 = h_17e0a4b661.recip();
+        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
+        let h_64583edd2a = h_4ec611ead7 * ramp_length;
+        let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
+        let k_00173aa410 = h_70261b61fc;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
+        let h_56b66b8d62 = turret_mass * turret_x;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_f0362c5d3c = -(stabilizer_mass * support_d);
+        let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_e6fef619ed = h_1a3d66ffaa + h_8cf89c6b89;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_56b66b8d62 = turret_mass * turret_x;
-        let h_f2509d9dd4 = h_0ab7e72840 + h_56b66b8d62;
-        let h_ab2273601d = h_e6fef619ed + h_f2509d9dd4;
-        let h_a6d9cc6ebb = h_367da36714 + h_ab2273601d;
-        let h_5cb3138225 = h_64a3138809 + h_a6d9cc6ebb;
-        let k_03cd25e58a = h_5cb3138225;
+        let h_65b2b13107 = h_8cd3e604d2 + h_e6fef619ed;
+        let h_c4de1357eb = h_56b66b8d62 + h_65b2b13107;
+        let h_266a7307c7 = h_64a3138809 + h_c4de1357eb;
+        let k_03cd25e58a = h_266a7307c7;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
         let k_03e14ea735 = h_536bd48556;
         let h_e159fb2b95 = ground_damping * support_a;
         let k_03e153a735 = h_e159fb2b95;
+        let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_046fb40702 = h_e06828c376;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_5fee21deb1 = h_6a512a8187 * ramp_mass_per_length;
-        let h_68ceaf865c = T::c(-0.5) * ramp_support;
-        let h_059d5f6213 = h_5fee21deb1 * h_68ceaf865c;
-        let h_1949de7808 = h_059d5f6213 * pivot_z;
-        let h_9205de02cf = h_6a512a8187 * pivot_z;
-        let h_6590fcf161 = h_1fee1cc90a * h_9205de02cf;
-        let h_a9929960ea = T::c(0.3333333333333333) * h_6590fcf161;
-        let h_d0f336bad3 = h_1949de7808 + h_a9929960ea;
-        let h_b1279d4130 = h_d0f336bad3 * ramp_length;
-        let k_04f60f76bf = h_b1279d4130;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_33745023f6 = h_3bf62ad014 * pivot_z;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
+        let h_6974282898 = h_33745023f6 + h_38c0cf84d2;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_a1c552d9eb = h_6974282898 * h_b2fb01256c;
+        let h_f1d9c2b91d = T::c(0.16666666666666666) * h_a1c552d9eb;
+        let k_04f60f76bf = h_f1d9c2b91d;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
@@ -835,41 +822,39 @@ impl<T: Real> Prepared<T> {
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
-        let h_bbc95514b2 = gravity * h_8848f41800;
-        let h_97aa5f92e8 = h_1fee1cc90a * h_bbc95514b2;
-        let h_56004af250 = T::c(0.3333333333333333) * h_97aa5f92e8;
-        let h_106a37ce01 = h_5a58d6506a * ramp_support;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_fa5a89b899 = h_106a37ce01 * h_7a402b5b5c;
-        let h_e4a3bafd35 = T::c(-0.6666666666666666) * h_fa5a89b899;
-        let h_67388f662e = h_56004af250 + h_e4a3bafd35;
-        let h_94024a8ee6 = h_67388f662e * ramp_length;
-        let h_569a879325 = h_5a58d6506a * h_77c8e3be9f;
-        let h_fd98d52f0c = h_569a879325 * h_7a402b5b5c;
-        let h_df8828cab9 = T::c(0.5) * h_fd98d52f0c;
-        let h_3da93a5ec1 = h_94024a8ee6 + h_df8828cab9;
-        let k_0892c63a17 = h_3da93a5ec1;
+        let h_8f46309e89 = T::c(3.0) * h_7a402b5b5c;
+        let h_20b7b062db = h_77c8e3be9f * h_8f46309e89;
+        let h_5bc971a167 = T::c(-4.0) * h_7a402b5b5c * ramp_support;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
+        let h_fc7ec5c11c = h_5bc971a167 + h_8076f4d16a;
+        let h_7a3ea034db = h_fc7ec5c11c * ramp_length;
+        let h_1786253e21 = h_20b7b062db + h_7a3ea034db;
+        let h_efa1d48382 = h_1786253e21 * h_a4c113b7e6;
+        let h_af785f0161 = T::c(0.16666666666666666) * h_efa1d48382;
+        let k_0892c63a17 = h_af785f0161;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_0a743eb88c = support_d;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_b5671880b7 = h_a272403f70 + ramp_length;
+        let h_48456cd35e = h_b5671880b7 * ramp_length;
+        let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
+        let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_cc670909f4 = h_8848f41800 * h_9ffefc4aa0;
-        let h_1eee1147ef = h_c0a22ca4b2 * h_cc670909f4;
-        let h_5681fa4794 = h_1eee1147ef * ramp_damping;
-        let h_018bbeb4e6 = T::c(4.0) * h_5681fa4794;
-        let k_0c0f4a8fa2 = h_018bbeb4e6;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_ed4874f216 = T::c(-0.3333333333333333) * h_2d68f0464a * h_6a512a8187;
-        let h_f14d3853ae = gravity * ramp_support;
-        let h_59cb8d124d = h_5fee21deb1 * h_f14d3853ae;
-        let h_f23889cab3 = T::c(0.5) * h_59cb8d124d;
-        let h_6e4b128fd6 = h_ed4874f216 + h_f23889cab3;
-        let h_cbc6d2b491 = h_6e4b128fd6 * ramp_length;
-        let k_0c1768a99f = h_cbc6d2b491;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_132969c126 = T::c(4.0) * h_8848f41800 * h_c8f2554d78 * ramp_damping
+            * ramp_modulus;
+        let k_0c0f4a8fa2 = h_132969c126;
+        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
+        let h_ffd96d5ccd = h_8f46309e89 * ramp_support;
+        let h_7b4023691c = h_1cac83880d + h_ffd96d5ccd;
+        let h_300bf4b01c = T::c(-0.16666666666666666) * h_7b4023691c * h_b2fb01256c;
+        let k_0c1768a99f = h_300bf4b01c;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
@@ -887,27 +872,27 @@ impl<T: Real> Prepared<T> {
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
-        let h_1b1b8822fd = T::c(-0.25) * h_62f7252f1e;
-        let h_8fe74ac050 = h_5fee21deb1 * ramp_support;
-        let h_c0b1223a26 = T::c(0.3333333333333333) * h_8fe74ac050;
-        let h_5b4b2ff398 = h_1b1b8822fd + h_c0b1223a26;
-        let h_ccc7c00c68 = h_5b4b2ff398 * h_bb9fa26f7c;
-        let k_12d7460700 = h_ccc7c00c68;
-        let h_95c7683228 = T::c(0.3333333333333333) * h_4745e80606;
-        let h_12b1cbf7d7 = T::c(0.2) * h_cc4d1631c9;
-        let h_74c2ffecb4 = T::c(-0.5) * h_6fc0cd2daa;
-        let h_1b6a230fa7 = h_12b1cbf7d7 + h_74c2ffecb4;
-        let h_c2097e1de3 = h_1b6a230fa7 * ramp_length;
-        let h_8655450a04 = h_95c7683228 + h_c2097e1de3;
-        let h_13835efa2f = h_8655450a04 * ramp_length;
-        let k_148e07b072 = h_13835efa2f;
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_b58b88c0eb = -(h_c57cd3ecdd);
-        let h_2774337ed5 = h_9ffefc4aa0 * h_b58b88c0eb;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_adc827eb81 = h_2774337ed5 + h_e5dce690ee;
-        let k_152656c4a9 = h_adc827eb81;
+        let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
+        let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
+        let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
+        let h_cb03248307 = T::c(-0.08333333333333333) * h_0790dfbda5 * h_17e1e99b4e
+            * h_bb9fa26f7c;
+        let k_12d7460700 = h_cb03248307;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_02e55d5bc1 = h_139461169d + ramp_support;
+        let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
+        let h_a9675d2eb4 = h_97ed1c708f + h_bb9fa26f7c;
+        let h_5a58d6506a = h_a9675d2eb4.recip();
+        let h_0153db1e7b = T::c(0.3333333333333333) * h_5a58d6506a * h_b04482ee9e;
+        let h_6af8f1b44f = T::c(0.2) * h_1fee1cc90a * h_8848f41800;
+        let h_e2c3fa2406 = T::c(-0.5) * h_5a58d6506a * h_9dcd04426b;
+        let h_4fc0fcf891 = h_6af8f1b44f + h_e2c3fa2406;
+        let h_c99e2f92ef = h_4fc0fcf891 * ramp_length;
+        let h_2c7f70e699 = h_0153db1e7b + h_c99e2f92ef;
+        let h_1fd36efe21 = h_2c7f70e699 * ramp_length;
+        let k_148e07b072 = h_1fd36efe21;
+        let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
+        let k_152656c4a9 = h_5edc8c90e6;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let k_1b2fc87421 = h_f49a799b3d;
@@ -917,61 +902,60 @@ impl<T: Real> Prepared<T> {
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
-        let h_920cba02cf = h_6a512a8187 * pivot_x;
-        let h_d1892fc5c8 = h_1fee1cc90a * h_920cba02cf;
-        let h_6ac842612e = T::c(-0.6666666666666666) * h_d1892fc5c8;
-        let h_c6ec67b5a3 = h_8fe74ac050 * pivot_x;
-        let h_47f9c4643a = h_6ac842612e + h_c6ec67b5a3;
-        let h_7bc6c39232 = h_47f9c4643a * ramp_length;
-        let k_1d9296dc30 = h_7bc6c39232;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
-        let k_20166b1629 = h_aa3c533991;
-        let h_ff902f4810 = T::c(2.0) * h_5681fa4794;
-        let k_203b69e24c = h_ff902f4810;
-        let h_4b4b000796 = T::c(0.3333333333333333) * h_6a512a8187;
-        let h_bb3fadde30 = h_1fee1cc90a * h_4b4b000796;
-        let h_37eb34c5c1 = h_059d5f6213 + h_bb3fadde30;
-        let h_0921eaa6a1 = h_37eb34c5c1 * ramp_length;
-        let k_207be83140 = h_0921eaa6a1;
+        let h_336d7423f6 = h_3bf62ad014 * pivot_x;
+        let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
+        let h_db41a93431 = h_336d7423f6 + h_38b9f384d2;
+        let h_ed538514f4 = h_b2fb01256c * h_db41a93431;
+        let h_82098980ab = T::c(-0.3333333333333333) * h_ed538514f4;
+        let k_1d9296dc30 = h_82098980ab;
+        let h_2301d60e2f = gravity * h_5043f15532;
+        let k_20166b1629 = h_2301d60e2f;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_b883e0f0fd = h_10abb4c9a9 * ramp_modulus;
+        let h_fab9832033 = h_b883e0f0fd * h_c8f2554d78;
+        let h_442555e257 = T::c(2.0) * h_fab9832033;
+        let h_1de976eb8d = h_442555e257 * ramp_damping;
+        let k_203b69e24c = h_1de976eb8d;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
+        let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
+        let k_207be83140 = h_07915b0ca8;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
-        let h_3a4126125f = T::c(-0.3333333333333333) * h_6590fcf161;
-        let h_940f4603c4 = pivot_z * ramp_support;
-        let h_0f3d1ff2ec = h_5fee21deb1 * h_940f4603c4;
-        let h_d6f3a72911 = T::c(0.5) * h_0f3d1ff2ec;
-        let h_4bc75c24ce = h_3a4126125f + h_d6f3a72911;
-        let h_81dcaf3943 = h_4bc75c24ce * ramp_length;
-        let k_21ea066c4e = h_81dcaf3943;
-        let h_7ae66814c2 = T::c(2.0) * h_1eee1147ef;
-        let k_244e63b195 = h_7ae66814c2;
-        let k_248f64c65d = h_aa3c533991;
+        let h_6d23824cbe = T::c(-0.16666666666666666) * h_a1c552d9eb;
+        let k_21ea066c4e = h_6d23824cbe;
+        let k_244e63b195 = h_442555e257;
+        let k_248f64c65d = h_2301d60e2f;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_ea62f82ea0 = gravity * pivot_x;
-        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
-        let k_25aeb28550 = h_35b1156087;
+        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
+        let k_25aeb28550 = h_875ef1f1d0;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
         let k_280af17eb8 = h_0ab7e72840;
-        let k_2a86b2f597 = h_3da93a5ec1;
+        let k_2a86b2f597 = h_af785f0161;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_316b92bcb2 = T::c(-0.5) * h_59cb8d124d;
-        let h_fdee166c0e = h_2d68f0464a * h_4b4b000796;
-        let h_28c6cd4cc2 = h_316b92bcb2 + h_fdee166c0e;
-        let h_820ce0f017 = h_28c6cd4cc2 * ramp_length;
-        let k_2d5eb40432 = h_820ce0f017;
+        let h_fba0d3cdf0 = h_37c75d0421 * h_7b4023691c;
+        let k_2d5eb40432 = h_fba0d3cdf0;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_28e5f36f38 = cm_height * gravity;
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
         let k_2e1ca87e88 = h_47a8feae56;
         let k_328873d9ea = h_e06828c376;
-        let k_333bfd77eb = h_adc827eb81;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
+        let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
+        let k_333bfd77eb = h_eb07039ae1;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -979,13 +963,11 @@ impl<T: Real> Prepared<T> {
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_1311133cb4 = -(h_89e613965b * h_bb9fa26f7c);
-        let k_34a5f8cbaf = h_1311133cb4;
-        let k_36ddef2e2f = h_0921eaa6a1;
-        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
-        let h_85babebe71 = gravity * h_df4771bc26;
-        let k_3755bf0b4b = h_85babebe71;
+        let h_227839d674 = -(h_6116794c7e * pivot_x);
+        let k_34a5f8cbaf = h_227839d674;
+        let k_36ddef2e2f = h_07915b0ca8;
+        let h_bb62b76727 = gravity * h_8cd3e604d2;
+        let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
         let k_3847a33c15 = h_f0ab53e620;
@@ -997,11 +979,11 @@ impl<T: Real> Prepared<T> {
         let k_3a207900d8 = h_c383476dc5;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
-        let k_3c2e64d13d = h_0921eaa6a1;
+        let k_3c2e64d13d = h_07915b0ca8;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_3d21fb4ad7 = h_43bde59b47;
-        let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
-        let k_3feb833930 = h_4fac948ad1;
+        let h_e061acc376 = h_5043f15532 * pivot_x;
+        let k_3feb833930 = h_e061acc376;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let h_813c2804ce = cm_height + pivot_z;
@@ -1010,115 +992,97 @@ impl<T: Real> Prepared<T> {
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let k_49eb898936 = h_cbc6d2b491;
-        let k_4b26189766 = h_7ae66814c2;
-        let h_2412579e10 = T::c(-4.0) * h_1eee1147ef;
-        let k_4ca08718d7 = h_2412579e10;
-        let h_1943027808 = h_059d5f6213 * pivot_x;
-        let h_84c7b63e51 = T::c(0.3333333333333333) * h_d1892fc5c8;
-        let h_ceeebd6c9a = h_1943027808 + h_84c7b63e51;
-        let h_c0fc37369f = h_ceeebd6c9a * ramp_length;
-        let k_4f9105feed = h_c0fc37369f;
-        let h_15df016a64 = T::c(-0.6666666666666666) * h_62f7252f1e;
-        let h_2772aee762 = h_15df016a64 + h_8fe74ac050;
-        let h_921ea28e71 = h_2772aee762 * ramp_length;
-        let k_50a048898c = h_921ea28e71;
-        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
-        let h_904919eb98 = gravity * h_a6d9cc6ebb;
-        let h_dbeb9397d9 = h_8bf1641a10 + h_904919eb98;
-        let k_5183c758dd = h_dbeb9397d9;
-        let h_0efc3f958b = h_2d68f0464a + h_8f21f83c47;
-        let h_9da521caa3 = carriage_mass + riding_mass;
-        let h_d99489a052 = h_9da521caa3 + turret_mass;
-        let h_54e5c3f46e = h_15baeaf1c7 + h_d99489a052;
-        let h_d1b8296281 = gravity * h_54e5c3f46e;
-        let h_8e9ac32548 = h_0efc3f958b + h_d1b8296281;
-        let k_5183c858dd = h_8e9ac32548;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
-        let k_52a25929f8 = h_a6ae022208;
+        let k_49eb898936 = h_300bf4b01c;
+        let k_4b26189766 = h_442555e257;
+        let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
+        let k_4ca08718d7 = h_9efaf1ec6d;
+        let h_9b8d7d4ce2 = h_37c75d0421 * h_db41a93431;
+        let k_4f9105feed = h_9b8d7d4ce2;
+        let h_7f09027512 = T::c(-0.3333333333333333) * h_41c798b6b4 * h_b2fb01256c;
+        let k_50a048898c = h_7f09027512;
+        let h_710e70023a = gravity * h_c4de1357eb;
+        let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
+        let h_63970d3c35 = h_710e70023a + h_ad90fb6c23;
+        let k_5183c758dd = h_63970d3c35;
+        let h_77872a87cf = carriage_mass + turret_mass;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_a4c24f3a0a = h_2d68f0464a + h_b2fd87a6f4;
+        let k_5183c858dd = h_a4c24f3a0a;
         let k_53cfebd969 = h_8cf89c6b89;
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_c0fc37369f;
-        let k_56da3c9c18 = h_ff902f4810;
-        let k_58bf854d3f = h_0921eaa6a1;
+        let k_55818fb105 = h_9b8d7d4ce2;
+        let k_56da3c9c18 = h_1de976eb8d;
+        let k_58bf854d3f = h_07915b0ca8;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_091703fc98 = gravity * h_1a3d66ffaa;
         let k_5b05ba6a2c = h_091703fc98;
-        let k_5bca342ef8 = h_cbc6d2b491;
-        let k_5c6da56916 = h_adc827eb81;
+        let k_5bca342ef8 = h_300bf4b01c;
+        let k_5c6da56916 = h_5edc8c90e6;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5e656c378b = h_0921eaa6a1;
-        let k_60e5ca7a14 = h_81dcaf3943;
-        let h_51622695da = h_3d4163b9a1 * h_5fee21deb1;
-        let h_1299fa8b50 = h_51622695da * pivot_x;
-        let h_f65318dc4e = T::c(0.6666666666666666) * h_d1892fc5c8;
-        let h_b4ae9c2916 = h_1299fa8b50 + h_f65318dc4e;
-        let h_4eb96d311e = h_b4ae9c2916 * ramp_length;
-        let k_62028b53d4 = h_4eb96d311e;
-        let k_6359dcd9f7 = h_c0fc37369f;
-        let k_65bcc7a525 = h_c0fc37369f;
-        let k_672b28d3ba = h_5cb3138225;
+        let k_5e656c378b = h_07915b0ca8;
+        let k_60e5ca7a14 = h_6d23824cbe;
+        let h_52c1d32507 = T::c(0.3333333333333333) * h_ed538514f4;
+        let k_62028b53d4 = h_52c1d32507;
+        let k_6359dcd9f7 = h_9b8d7d4ce2;
+        let k_65bcc7a525 = h_9b8d7d4ce2;
+        let k_672b28d3ba = h_266a7307c7;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_6ad68f5eb8 = h_a6ae022208;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
+        let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6ba99c3cee = h_e06828c376;
-        let k_6d608cfb59 = h_820ce0f017;
+        let k_6d608cfb59 = h_fba0d3cdf0;
         let k_6e6828019d = h_43bde59b47;
-        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
-        let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
-        let k_726c3dafea = h_e48d826f7f;
+        let h_c351d7fa59 = h_43bde59b47 * pivot_x;
+        let k_726c3dafea = h_c351d7fa59;
         let k_726ea85237 = h_eeff3ee8e5;
-        let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
-        let k_745805888e = h_66bb09a098;
-        let k_79ac8fede4 = h_367da36714;
-        let k_79af5efc44 = h_0921eaa6a1;
-        let k_7b22dced88 = h_13835efa2f;
+        let h_d7b8f0a90f = gravity * h_43bde59b47;
+        let k_745805888e = h_d7b8f0a90f;
+        let k_79ac8fede4 = h_f0362c5d3c;
+        let k_79af5efc44 = h_07915b0ca8;
+        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
+        let k_7b22dced88 = h_30aedd7e67;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_7b95632626 = h_3a06a777b5;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_7b95682626 = h_aa62610c86;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
-        let k_81ffff7ddf = h_a6ae022208;
-        let h_3351bb74e2 = T::c(-4.0) * h_5681fa4794;
-        let k_83347cd0ab = h_3351bb74e2;
+        let k_81ffff7ddf = h_2baffa2e06;
+        let h_aa668488d5 = h_9efaf1ec6d * ramp_damping;
+        let k_83347cd0ab = h_aa668488d5;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_a9c3dae3c1 = gravity * h_56b66b8d62;
         let k_837080fca4 = h_a9c3dae3c1;
         let k_83aebaf72f = h_43bde59b47;
-        let h_80537bf44e = T::c(4.0) * h_1eee1147ef;
-        let k_86150b2d27 = h_80537bf44e;
+        let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
+        let k_86150b2d27 = h_f6f82e23ca;
         let h_56bd678d62 = turret_mass * turret_z;
         let h_f7ac1ce745 = cm_height * turret_mass;
         let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
         let h_86c0c2746a = gravity * h_c20fe208e3;
         let k_8b29212920 = h_86c0c2746a;
-        let h_95f069b923 = h_1fee1cc90a + turret_mass;
-        let h_de0d2e5fa8 = h_95f069b923 + h_9da521caa3;
-        let h_35a96dc233 = chassis_mass + h_de0d2e5fa8;
-        let h_3d64ce8224 = h_15baeaf1c7 + h_35a96dc233;
-        let k_8f8d6f1dec = h_3d64ce8224;
-        let k_8fac629698 = h_c0fc37369f;
-        let k_90b36d5eee = h_81dcaf3943;
+        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let k_8f8d6f1dec = h_1a1728ca22;
+        let k_8fac629698 = h_9b8d7d4ce2;
+        let k_90b36d5eee = h_6d23824cbe;
         let k_9178336308 = h_8db51cdd4f;
-        let k_9965549067 = h_c0fc37369f;
+        let k_9965549067 = h_9b8d7d4ce2;
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_9be8ab0bd1 = h_f490559b3d;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_9be8b00bd1 = h_0b606b693e;
-        let h_798c886da8 = T::c(-0.3333333333333333) * h_fa5a89b899;
-        let h_ccd3ff8264 = T::c(0.16666666666666666) * h_97aa5f92e8;
-        let h_4ef9765e75 = h_798c886da8 + h_ccd3ff8264;
-        let h_8460b70bd1 = h_4ef9765e75 * ramp_length;
-        let h_a2bda19fda = T::c(0.25) * h_fd98d52f0c;
-        let h_4a5d7b50f6 = h_8460b70bd1 + h_a2bda19fda;
-        let k_9c58f905ed = h_4a5d7b50f6;
+        let h_eb7a024a5c = T::c(0.08333333333333333) * h_efa1d48382;
+        let k_9c58f905ed = h_eb7a024a5c;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a6e9e3c42c = h_5969861719;
@@ -1127,122 +1091,94 @@ impl<T: Real> Prepared<T> {
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
-        let k_aaa8d252c1 = h_a6ae022208;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let h_53e4dc80e1 = T::c(0.3333333333333333) * h_fa5a89b899;
-        let h_a01bf31dfc = T::c(-0.16666666666666666) * h_97aa5f92e8;
-        let h_49a0809d50 = h_53e4dc80e1 + h_a01bf31dfc;
-        let h_4541a8cc8e = h_49a0809d50 * ramp_length;
-        let h_638ee5ef69 = T::c(-0.25) * h_fd98d52f0c;
-        let h_58f23d10f5 = h_4541a8cc8e + h_638ee5ef69;
-        let k_ad58bc26e6 = h_58f23d10f5;
-        let k_ae0f881cf2 = h_adc827eb81;
-        let h_11b6732ae5 = T::c(0.6666666666666666) * h_fa5a89b899;
-        let h_a40fa12947 = T::c(-0.3333333333333333) * h_97aa5f92e8;
-        let h_4f7ed9dd38 = h_11b6732ae5 + h_a40fa12947;
-        let h_85261a0ede = h_4f7ed9dd38 * ramp_length;
-        let h_ea6e4a4cea = T::c(-0.5) * h_fd98d52f0c;
-        let h_0a6e1d6b25 = h_85261a0ede + h_ea6e4a4cea;
-        let k_af9bba298e = h_0a6e1d6b25;
+        let h_4154ea9d32 = T::c(-0.08333333333333333) * h_efa1d48382;
+        let k_ad58bc26e6 = h_4154ea9d32;
+        let k_ae0f881cf2 = h_eb07039ae1;
+        let h_d2fc047e1a = T::c(-0.16666666666666666) * h_efa1d48382;
+        let k_af9bba298e = h_d2fc047e1a;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let h_42f2602eec = pivot_x * pivot_x;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_5b6983f33e = T::c(0.5) * h_5ec9703597;
-        let h_9be85a685e = h_5b6983f33e * riding_mass;
-        let k_b1f52362d2 = h_9be85a685e;
-        let h_9b657783e8 = h_5b6983f33e * ramp_mass_per_length;
-        let h_e6d9ed9b41 = T::c(0.16666666666666666) * h_6116794c7e;
-        let h_a1e9ae62b1 = h_9b657783e8 + h_e6d9ed9b41;
-        let h_0abe5677d1 = h_a1e9ae62b1 * ramp_length;
         let h_45deab066b = h_5ec9703597 * riding_mass;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_dd98c53862 = turret_x * turret_x;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_76d286915f = h_45deab066b + h_ca355debad;
+        let h_3e65567fe2 = T::c(0.5) * h_45deab066b;
+        let k_b1f52362d2 = h_3e65567fe2;
+        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
+        let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
-        let h_78a5f67d07 = h_2738090a83 + h_8ebce7ecc8;
-        let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
-        let h_c06cf1f643 = chassis_pitch_inertia + h_130d0bbd52;
-        let h_dbd8b4dd1e = h_78a5f67d07 + h_c06cf1f643;
-        let h_de121374f1 = h_76d286915f + h_dbd8b4dd1e;
-        let h_a21944ed06 = T::c(0.5) * h_de121374f1;
-        let h_2953915c04 = h_0abe5677d1 + h_a21944ed06;
-        let k_b2a0e46813 = h_2953915c04;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
+        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_c4336c9c9b = chassis_pitch_inertia + h_130d0bbd52 + h_2738090a83
+            + h_45deab066b + h_8ebce7ecc8 + h_ca355debad;
+        let h_9978d5c7e6 = T::c(3.0) * h_c4336c9c9b;
+        let h_4d947571e6 = T::c(3.0) * h_5ec9703597 * ramp_mass_per_length;
+        let h_b258269330 = h_4d947571e6 + h_6116794c7e;
+        let h_f09aa9612d = h_b258269330 * ramp_length;
+        let h_c6c5132cc5 = h_9978d5c7e6 + h_f09aa9612d;
+        let h_8a8f78d164 = T::c(0.16666666666666666) * h_c6c5132cc5;
+        let k_b2a0e46813 = h_8a8f78d164;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
-        let k_b7af367183 = h_0921eaa6a1;
+        let k_b7af367183 = h_07915b0ca8;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
-        let h_ca47755f8c = T::c(0.5) * h_35a96dc233;
-        let h_cde398b435 = h_ca47755f8c + stabilizer_mass;
-        let k_b9f6876817 = h_cde398b435;
+        let h_52e6963550 = T::c(0.5) * h_1a1728ca22;
+        let k_b9f6876817 = h_52e6963550;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
-        let h_1292ee8b50 = h_51622695da * pivot_z;
-        let h_d428cd58c4 = T::c(0.6666666666666666) * h_6590fcf161;
-        let h_fc9d902532 = h_1292ee8b50 + h_d428cd58c4;
-        let h_98972fa380 = h_fc9d902532 * ramp_length;
-        let k_bc0b12be1a = h_98972fa380;
-        let k_bd49000970 = h_58f23d10f5;
+        let h_b65e7044f0 = T::c(0.3333333333333333) * h_a1c552d9eb;
+        let k_bc0b12be1a = h_b65e7044f0;
+        let k_bd49000970 = h_4154ea9d32;
         let k_bf661a5b37 = h_64a3138809;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
-        let k_c180c247f8 = h_81dcaf3943;
-        let k_c21836681c = h_15499ffa13;
-        let k_c58d5f43e2 = h_13835efa2f;
+        let k_c180c247f8 = h_6d23824cbe;
+        let k_c21836681c = h_70261b61fc;
+        let k_c58d5f43e2 = h_30aedd7e67;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c864c5bdd1 = h_967e269873;
-        let k_c96edd14e0 = h_15499ffa13;
+        let k_c96edd14e0 = h_70261b61fc;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let k_d2cfab1501 = support_d;
-        let k_d4ba4f1c86 = h_e48d826f7f;
+        let k_d4ba4f1c86 = h_c351d7fa59;
         let k_db2075f090 = h_56b66b8d62;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
-        let h_e38b5ca32d = T::c(-0.6666666666666666) * h_6590fcf161;
-        let h_bf46975a5d = h_0f3d1ff2ec + h_e38b5ca32d;
-        let h_8da830cac8 = h_bf46975a5d * ramp_length;
-        let k_e40900c3e7 = h_8da830cac8;
-        let h_0da615611b = T::c(0.3333333333333333) * h_6116794c7e;
-        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
-        let h_0b8d6a006e = h_0da615611b + h_97a2065a8d;
-        let h_8c461d9ab9 = h_0b8d6a006e * ramp_length;
-        let h_b26e46740c = h_8c461d9ab9 + h_de121374f1;
-        let k_e4c7ca6ad2 = h_b26e46740c;
-        let h_a41249c0ef = -(h_ab2273601d);
-        let h_f592d775af = h_0aad632840 + h_a41249c0ef;
-        let h_4e83ee04be = gravity * h_f592d775af;
-        let h_c3f408b9d6 = -(h_8bf1641a10);
-        let h_41d6294189 = h_4e83ee04be + h_c3f408b9d6;
-        let k_e5eb0af87c = h_41d6294189;
-        let k_e62889e57c = h_aa3c533991;
-        let k_e6de8be0db = h_58f23d10f5;
+        let h_82d676ce16 = T::c(-0.3333333333333333) * h_a1c552d9eb;
+        let k_e40900c3e7 = h_82d676ce16;
+        let h_8f7137645d = T::c(0.3333333333333333) * h_c6c5132cc5;
+        let k_e4c7ca6ad2 = h_8f7137645d;
+        let h_598744b8f9 = -(h_63970d3c35);
+        let k_e5eb0af87c = h_598744b8f9;
+        let k_e62889e57c = h_2301d60e2f;
+        let k_e6de8be0db = h_4154ea9d32;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let k_ea45958062 = h_5043f15532;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
-        let k_ed0984a74e = h_15499ffa13;
-        let k_eeb39407cd = h_820ce0f017;
-        let k_eeed68a406 = h_0abe5677d1;
-        let k_ef3a37b3f5 = h_b1279d4130;
-        let k_ef839886a3 = h_ccc7c00c68;
+        let k_ed0984a74e = h_70261b61fc;
+        let k_eeb39407cd = h_fba0d3cdf0;
+        let h_7276d1e8d8 = T::c(0.16666666666666666) * h_f09aa9612d;
+        let k_eeed68a406 = h_7276d1e8d8;
+        let k_ef3a37b3f5 = h_f1d9c2b91d;
+        let k_ef839886a3 = h_cb03248307;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
         let k_f21c74fcf0 = h_967e269873;
@@ -1250,31 +1186,21 @@ impl<T: Real> Prepared<T> {
         let k_f41070ea3a = h_c141a87293;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f8905fc6d4 = h_2d68f0464a;
-        let k_f89060c6d4 = h_8bf1641a10;
+        let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let h_e2dd975b77 = cm_height * h_54e5c3f46e;
-        let h_12196d5e2f = h_56bd678d62 + h_78aa5ab5a7 + h_a8f5659d33 + h_e2dd975b77;
-        let h_50e5905d53 = gravity * h_12196d5e2f;
-        let h_577d6c9748 = h_50e5905d53 + h_986b306633 + h_c9de7fa8bb;
-        let k_f9d9faa03c = h_577d6c9748;
-        let h_6946270bef = T::c(-0.4) * h_cc4d1631c9;
-        let h_8a27cf642e = h_6946270bef + h_6fc0cd2daa;
-        let h_0246c1dfbe = h_8a27cf642e * ramp_length;
-        let h_dc74f56687 = T::c(-0.6666666666666666) * h_4745e80606;
-        let h_ee53793eae = h_0246c1dfbe + h_dc74f56687;
-        let h_a7234feeec = h_ee53793eae * ramp_length;
-        let k_fa2a67c523 = h_a7234feeec;
+        let h_1ad58248c8 = cm_height * h_72dd334d0b;
+        let h_a355f11d0c = h_1ad58248c8 + h_56bd678d62 + h_78aa5ab5a7 + h_a8f5659d33;
+        let h_d1da8c0bae = gravity * h_a355f11d0c;
+        let h_4bc4317edd = h_986b306633 + h_d1da8c0bae;
+        let k_f9d9faa03c = h_4bc4317edd;
+        let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
+        let k_fa2a67c523 = h_792752d985;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let h_1f9aac9585 = -(h_0efc3f958b);
-        let h_42d3ff96dd = T::c(-2.0) * stabilizer_mass;
-        let h_95913579a4 = -(h_d99489a052);
-        let h_a723724e12 = h_42d3ff96dd + h_95913579a4;
-        let h_3fbc843053 = gravity * h_a723724e12;
-        let h_4db324edb2 = h_1f9aac9585 + h_3fbc843053;
-        let k_fbef89d92a = h_4db324edb2;
-        let k_fdb3eb3897 = h_ccc7c00c68;
+        let h_0ba0b0178a = -(h_a4c24f3a0a);
+        let k_fbef89d92a = h_0ba0b0178a;
+        let k_fdb3eb3897 = h_cb03248307;
         Prepared {
             gravity,
             chassis_mass,
@@ -1383,7 +1309,6 @@ impl<T: Real> Prepared<T> {
             k_50a048898c,
             k_5183c758dd,
             k_5183c858dd,
-            k_52a25929f8,
             k_53cfebd969,
             k_553fd90650,
             k_553fde0650,
@@ -1438,7 +1363,6 @@ impl<T: Real> Prepared<T> {
             k_a6e9e8c42c,
             k_a729aab06b,
             k_a729adb06b,
-            k_aaa8d252c1,
             k_aac76134ae,
             k_ab790062cf,
             k_ad58bc26e6,
@@ -1517,7 +1441,7 @@ impl<T: Real> Prepared<T> {
 ///- `7`: f[1] (equation of xi1)
 ///- `8`: f[2] (equation of xi3)
 ///
-///Total ops: 110 per call (201 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 110 per call (174 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1632,7 +1556,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 89 per call (186 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
+///Total ops: 89 per call (156 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1740,7 +1664,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 137 per call (182 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
+///Total ops: 137 per call (160 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -1924,7 +1848,7 @@ pub fn forces<T: Real>(
 ///- `4`: K[1][2] = d2V/dxi1dxi3
 ///- `5`: K[2][2] = d2V/dxi3dxi3
 ///
-///Total ops: 26 per call (73 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
+///Total ops: 26 per call (53 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2002,7 +1926,7 @@ pub fn damping<T: Real>(
 ///- `6`: d/dt tip_deflection
 ///- `7`: d/dt tip_direction
 ///
-///Total ops: 15 per call (14 hoisted to `Prepared::new`; 73 in the expression trees before elimination).
+///Total ops: 13 per call (11 hoisted to `Prepared::new`; 73 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2019,24 +1943,22 @@ pub fn outputs<T: Real>(
     let t_44e6a57713 = t_1bd6c1cc6e - xi0;
     let t_1a3bdabb63 = pre.k_d2cfab1501 * xi1;
     let t_6ff3d09e8b = t_1a3bdabb63 - xi0;
-    let t_b02eb4b50c = pre.k_52a25929f8 * xi3;
     let t_14203ccaeb = pre.k_152656c4a9 * xi3;
     let t_88578480f3 = pre.k_06c38d7605 + t_14203ccaeb - xi1;
     let t_c091fc4382 = dxi1 * pre.k_0f801711b1;
     let t_347bc1c425 = t_c091fc4382 - dxi0;
     let t_18c0a6279b = dxi1 * pre.k_0a743eb88c;
     let t_c2c063f1ed = t_18c0a6279b - dxi0;
-    let t_7f65a6a36d = dxi3 * pre.k_aaa8d252c1;
     let t_8ae7be057f = dxi3 * pre.k_5c6da56916;
     let t_8441aa1077 = t_8ae7be057f - dxi1;
     [
         t_44e6a57713,
         t_6ff3d09e8b,
-        t_b02eb4b50c,
+        xi3,
         t_88578480f3,
         t_347bc1c425,
         t_c2c063f1ed,
-        t_7f65a6a36d,
+        dxi3,
         t_8441aa1077,
     ]
 }
@@ -2134,7 +2056,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `46`: d(d/dt tip_direction)/ddxi1
 ///- `47`: d(d/dt tip_direction)/ddxi3
 ///
-///Total ops: 0 per call (12 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+///Total ops: 0 per call (11 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],

@@ -11,8 +11,17 @@ use launcher::studies::modes::linearise;
 use launcher::{simulate, Case, Settings};
 use nalgebra::DMatrix;
 
-/// The models with derived Jacobians that the launches use.
-const MODELS: [&str; 3] = ["paper", "complete", "one_dof"];
+/// Every model with derived Jacobians (every model a launch uses: paper, complete with 1 to 6
+/// ramp functions, one_dof), from the registry.
+fn models() -> Vec<&'static str> {
+    let names: Vec<&str> = registry::models()
+        .iter()
+        .filter(|m| m.sensitivities)
+        .map(|m| m.name)
+        .collect();
+    assert!(names.len() >= 8, "models with sensitivities: {names:?}");
+    names
+}
 
 fn parameters(name: &str, case: &Case) -> Vec<f64> {
     let model = registry::info(name).unwrap();
@@ -89,7 +98,7 @@ fn check_column(what: &str, exact: &[f64], d: &Difference, tol: f64) {
 #[test]
 fn residual_jacobians_match_differences_of_m_and_f() {
     let case = Case::reference();
-    for name in MODELS {
+    for name in models() {
         let p = parameters(name, &case);
         let eq = equations(name, &p).unwrap();
         // Before and past the elevating cylinder (ramp_support = 2.5 m).
@@ -133,7 +142,7 @@ fn residual_jacobians_match_differences_of_m_and_f() {
 #[test]
 fn parameter_jacobians_match_differences_of_m_f_and_outputs() {
     let case = Case::reference();
-    for name in MODELS {
+    for name in models() {
         let p = parameters(name, &case);
         let eq = equations(name, &p).unwrap();
         let info = eq.info();
@@ -164,7 +173,7 @@ fn parameter_jacobians_match_differences_of_m_f_and_outputs() {
 #[test]
 fn output_jacobians_match_differences_of_the_outputs() {
     let case = Case::reference();
-    for name in MODELS
+    for name in models()
         .iter()
         .copied()
         .chain(["complete_free_4", "complete_6"])
@@ -470,12 +479,14 @@ fn sensitivities_match_central_differences_of_launches() {
     ] {
         damped = damped.with(key, value).unwrap();
     }
-    for (name, case, tol) in [
-        ("paper", Case::reference(), 1e-5),
-        ("complete", damped, 1e-5),
-    ] {
-        let worst = worst_disagreement(name, &case);
-        assert!(worst < tol, "{name}: worst {worst:e}");
+    let mut cases = vec![("paper".to_string(), Case::reference())];
+    for n in 1..=6 {
+        let name = registry::resolve("complete", Some(n)).unwrap().name;
+        cases.push((name.to_string(), damped.clone()));
+    }
+    for (name, case) in &cases {
+        let worst = worst_disagreement(name, case);
+        assert!(worst < 1e-5, "{name}: worst {worst:e}");
     }
 }
 

@@ -599,6 +599,15 @@ fn state_functions(e: AtomView, state: &[Symbol], out: &mut Vec<Atom>) {
     }
 }
 
+/// A coefficient (an expression of the parameters) as one fraction in lowest terms, with
+/// numerator and denominator expanded: one written form for every way of arriving at it.
+pub fn canonical(c: &Atom) -> Atom {
+    if matches!(c.as_view(), AtomView::Num(_) | AtomView::Var(_)) {
+        return c.clone();
+    }
+    c.together().cancel()
+}
+
 /// The coefficients κ of a model: expressions of the parameters alone, each computed once
 /// per launch, by which the state monomials of every function are multiplied. Each is named
 /// by where it is used (the function's output and the monomial), so that a model change that
@@ -648,7 +657,14 @@ impl Coefficients {
                 vec![(Atom::num(1), e)]
             });
         }
-        let terms = e.coefficient_list::<u8>(&atoms);
+        // Each coefficient in one canonical form (a single fraction in lowest terms): the
+        // same rational function of the parameters can come out of the expansion as
+        // different sums of fractions, and the emitted code must not depend on which.
+        let terms: Vec<(Atom, Atom)> = e
+            .coefficient_list::<u8>(&atoms)
+            .into_iter()
+            .map(|(m, c)| (m, canonical(&c)))
+            .collect();
         for (_, c) in &terms {
             if self.state.iter().any(|s| c.contains_symbol(*s)) {
                 return Err(format!("a coefficient holds the state: {c}"));
@@ -695,7 +711,7 @@ impl Coefficients {
 /// ∂e/∂p = Σ ∂κ_k/∂p m_k + κ_k ∂m_k/∂p, so only the small parameter expressions and the
 /// monomials are differentiated; a monomial moves with p where it holds p (inside a state
 /// function) and through its auxiliaries and plus variables (`motions`, from
-/// `Model::parameter_motions`).
+/// `Model::declare_parameter_motions`).
 pub fn parameter_derivatives(
     model: &Model,
     motions: &[crate::model::Motion],

@@ -228,11 +228,14 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
     let residual_u = grid(rows, model.inputs.len(), |i, k| {
         simplify(&residual[i].derivative(model.inputs[k].symbol))
     });
-    let motions = model.parameter_motions()?;
+    if model.sensitivities && model.motions.len() != model.parameters.len() {
+        return Err("the parameter motions are not declared (Model::declare_parameter_motions)".into());
+    }
+    let motions = &model.motions;
     let residual_p = residual
         .iter()
         .take(rows)
-        .map(|r| crate::emit::parameter_derivatives(model, &motions, r))
+        .map(|r| crate::emit::parameter_derivatives(model, motions, r))
         .collect::<Result<Vec<_>, _>>()?;
     lap("dr/dp");
     // The outputs' Jacobians, for outcomes read at events and extremes.
@@ -262,7 +265,7 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
     let output_p = observed
         .iter()
         .filter(|_| model.sensitivities)
-        .map(|o| crate::emit::parameter_derivatives(model, &motions, o))
+        .map(|o| crate::emit::parameter_derivatives(model, motions, o))
         .collect::<Result<Vec<_>, _>>()?;
     lap("do/dq, do/ddq, do/dp");
     let defaults = model

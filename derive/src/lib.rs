@@ -66,7 +66,12 @@ pub fn model_file_names(name: &str) -> [String; 4] {
 /// Derive, emit and list one model.
 pub fn generate(entry: &models::Entry) -> Result<Generated, String> {
     let start = std::time::Instant::now();
-    let model = (entry.statement)()?;
+    let mut model = (entry.statement)()?;
+    if model.sensitivities {
+        model
+            .declare_parameter_motions()
+            .map_err(|e| format!("{}: {e}", model.name))?;
+    }
     if model.name != entry.name || model.source_file != entry.source {
         return Err(format!(
             "the entry {} ({}) states the model {} ({}): fix derive/src/models/mod.rs",
@@ -147,6 +152,91 @@ impl Output {
     }
 }
 
+/// Where each model is derived.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Process {
+    /// In this process, one after another (`stats`; the written form of a later model then
+    /// depends on the earlier ones, through the order symbols were first registered in).
+    This,
+    /// Each in a process of its own, started from this `launcher-derive` binary (`one`), one
+    /// at a time: nothing of one derivation reaches another, so the same sources give the
+    /// same bytes whatever else is derived. This process must not hold symbolica meanwhile.
+    Own(PathBuf),
+}
+
+/// Derive one model in a process of its own: `exe one NAME DIR` writes what `write_one`
+/// writes, read back here.
+pub fn generate_in_own_process(exe: &Path, entry: &models::Entry) -> Result<Generated, String> {
+    let dir = workspace_root()
+        .join("target/derive-one")
+        .join(&entry.name);
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = std::process::Command::new(exe)
+        .arg("one")
+        .arg(&entry.name)
+        .arg(&dir)
+        .env("SYMBOLICA_HIDE_BANNER", "1")
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{}: {}",
+            entry.name,
+            String::from_utf8_lossy(&out.stderr).trim()
+        ));
+    }
+    let read = |f: &str| {
+        std::fs::read_to_string(dir.join(f)).map_err(|e| format!("{}: {f}: {e}", entry.name))
+    };
+    let mut g = Generated {
+        name: entry.name.clone(),
+        coordinates: 0,
+        files: vec![],
+        instructions: read("instructions")?,
+        listing: String::new(),
+        costs: vec![],
+        coincidences: vec![],
+        derive_seconds: 0.0,
+        emit_seconds: 0.0,
+    };
+    for f in model_file_names(&entry.name) {
+        let content = read(&f)?;
+        g.files.push((f, content));
+    }
+    g.listing = g.files[1].1.clone();
+    for line in read("meta")?.lines() {
+        let (key, value) = line.split_once(' ').unwrap_or((line, ""));
+        let bad = || format!("{}: bad meta line {line:?}", entry.name);
+        match key {
+            "coordinates" => g.coordinates = value.parse().map_err(|_| bad())?,
+            "derive_seconds" => g.derive_seconds = value.parse().map_err(|_| bad())?,
+            "emit_seconds" => g.emit_seconds = value.parse().map_err(|_| bad())?,
+            "coincides" | "differs" => g.coincidences.push((value.to_string(), key == "coincides")),
+            _ => return Err(bad()),
+        }
+    }
+    Ok(g)
+}
+
+/// Write what `generate_in_own_process` reads: a model's files, instructions and metadata.
+pub fn write_one(g: &Generated, dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    let mut meta = format!(
+        "coordinates {}\nderive_seconds {}\nemit_seconds {}\n",
+        g.coordinates, g.derive_seconds, g.emit_seconds
+    );
+    for (label, same) in &g.coincidences {
+        meta.push_str(&format!("{} {label}\n", if *same { "coincides" } else { "differs" }));
+    }
+    let mut files = g.files.clone();
+    files.push(("instructions".into(), g.instructions.clone()));
+    files.push(("meta".into(), meta));
+    for (f, content) in files {
+        std::fs::write(dir.join(&f), content).map_err(|e| format!("{f}: {e}"))?;
+    }
+    Ok(())
+}
+
 /// Which models to derive.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Selection {
@@ -160,7 +250,7 @@ pub enum Selection {
 }
 
 /// Derive the selected models, and the registry and stamps of all of them.
-pub fn generate_models(selection: Selection) -> Result<Output, String> {
+pub fn generate_models(selection: Selection, process: &Process) -> Result<Output, String> {
     let root = workspace_root();
     let recorded = stamp::recorded(&root);
     let entries = models::all();
@@ -193,7 +283,10 @@ pub fn generate_models(selection: Selection) -> Result<Output, String> {
         let stamp = match record {
             Some(r) if !derive => r.clone(),
             _ => {
-                let g = generate(entry)?;
+                let g = match process {
+                    Process::This => generate(entry)?,
+                    Process::Own(exe) => generate_in_own_process(exe, entry)?,
+                };
                 let coordinates = g.coordinates;
                 models.push(g);
                 stamp::Recorded {
@@ -223,9 +316,9 @@ pub fn generate_models(selection: Selection) -> Result<Output, String> {
     })
 }
 
-/// Derive every model with the current sources' stamps.
-pub fn generate_all() -> Result<Output, String> {
-    generate_models(Selection::All)
+/// Derive every model, each in a process of its own started from `exe`.
+pub fn generate_all(exe: &Path) -> Result<Output, String> {
+    generate_models(Selection::All, &Process::Own(exe.to_path_buf()))
 }
 
 static SYMBOLICA: Mutex<()> = Mutex::new(());

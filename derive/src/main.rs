@@ -3,7 +3,7 @@
 //!   cargo run --release -p launcher-derive -- write          # re-derive the models whose sources changed
 //!   cargo run --release -p launcher-derive -- write --all    # re-derive every model
 //!   cargo run --release -p launcher-derive -- write complete_4  # only it (others stay as stamped)
-//!   cargo run --release -p launcher-derive -- check          # derive every model, compare byte for byte
+//!   cargo run --release -p launcher-derive -- check [MODEL…] # derive, compare byte for byte
 //!   cargo run --release -p launcher-derive -- stats [MODEL…] # times, sizes and costs per model
 
 use std::process::ExitCode;
@@ -11,7 +11,8 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand};
 use launcher_derive::{
-    generate_models, stats, with_symbolica, workspace_root, Output, Selection, REGENERATE,
+    generate, generate_models, models, stats, with_symbolica, workspace_root, write_one, Output,
+    Process, Selection, REGENERATE,
 };
 
 /// Derive the launcher models' equations with symbolica and write them to generated/.
@@ -32,8 +33,16 @@ enum Command {
         /// Re-derive only these models; the others keep their recorded stamps.
         models: Vec<String>,
     },
-    /// Derive every model and compare with generated/ byte for byte (exit 1 if stale).
-    Check,
+    /// Derive every model (or the named ones) and compare with generated/ byte for byte
+    /// (exit 1 if stale).
+    Check {
+        /// Only these models.
+        models: Vec<String>,
+    },
+    /// Derive one model in this process and write its files to DIR (what `write` and
+    /// `check` run for each model, one process per model).
+    #[command(hide = true)]
+    One { model: String, dir: std::path::PathBuf },
     /// Derivation, emission and compile time, lines and operations per call, per model.
     Stats {
         /// Skip compiling each model's generated code.
@@ -52,16 +61,41 @@ fn main() -> ExitCode {
     });
     let (selection, write) = match command {
         Command::Stats { no_compile, models } => return stats::run(&models, !no_compile),
-        Command::Check => (Selection::All, false),
+        Command::One { model, dir } => return one(&model, &dir),
+        Command::Check { models } if models.is_empty() => (Selection::All, false),
+        Command::Check { models } => (Selection::Named(models), false),
         Command::Write { all: true, .. } => (Selection::All, true),
         Command::Write { models, .. } if models.is_empty() => (Selection::Stale, true),
         Command::Write { models, .. } => (Selection::Named(models), true),
     };
     let start = Instant::now();
-    match with_symbolica(|| generate_models(selection)) {
+    let exe = match std::env::current_exe() {
+        Ok(exe) => exe,
+        Err(e) => {
+            eprintln!("error: cannot find this program to run it per model: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    // Each model in a process of its own; this one never runs symbolica.
+    match generate_models(selection, &Process::Own(exe)) {
         Ok(output) => sync(&output, write, start.elapsed().as_secs_f64()),
         Err(e) => {
             eprintln!("error: derivation failed: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Derive one model and write its files for the process that started this one.
+fn one(name: &str, dir: &std::path::Path) -> ExitCode {
+    let Some(entry) = models::all().into_iter().find(|e| e.name == name) else {
+        eprintln!("error: unknown model {name}");
+        return ExitCode::from(2);
+    };
+    match with_symbolica(|| generate(&entry)).and_then(|g| write_one(&g, dir)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
             ExitCode::FAILURE
         }
     }
@@ -90,6 +124,7 @@ fn sync(output: &Output, write: bool, seconds: f64) -> ExitCode {
             stale.push(format!("generated/{file}"));
         }
     }
+    // Files no model produces any more (known only when every model was derived or kept).
     for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
         let name = entry.file_name().to_string_lossy().into_owned();
         if !output.produced.contains(&name) {

@@ -268,6 +268,9 @@ pub struct Model {
     /// Whether to derive the Jacobians of the residual for sensitivities (they are most of
     /// the emitted code; a model used only between launches does without).
     pub sensitivities: bool,
+    /// How the parameter-dependent symbols move with each parameter (declared by
+    /// `declare_parameter_motions`, for sensitivities).
+    pub motions: Vec<Motion>,
 }
 
 impl Model {
@@ -292,6 +295,7 @@ impl Model {
             outputs: vec![],
             coincidences: vec![],
             sensitivities: true,
+            motions: vec![],
         }
     }
 
@@ -449,61 +453,90 @@ impl Model {
 
     /// How the symbols that stand for functions of the parameters too move with each
     /// parameter: for every parameter (in order), each auxiliary whose definition moves
-    /// with it (∂def/∂p, through the auxiliaries it holds as well; shorthands expanded) and
-    /// each plus variable u = (q − offset)₊ whose offset does (∂u/∂p = −h ∂offset/∂p).
-    /// Computed once per model, so that differentiating many monomials reads a table.
-    pub fn parameter_motions(&self) -> Result<Vec<Motion>, String> {
-        self.parameters
-            .iter()
-            .map(|p| {
-                let mut plus = vec![];
-                for v in &self.plus_variables {
-                    let offset =
-                        crate::emit::expand_shorthands(self, &v.offset).derivative(p.symbol);
-                    if offset != Atom::num(0) {
-                        plus.push((
-                            v.symbol,
-                            v.step,
-                            Atom::var(v.step) * (Atom::num(0) - offset),
-                        ));
+    /// with it and each plus variable u = (q − offset)₊ whose offset does (∂u/∂p = −h
+    /// ∂offset/∂p). An auxiliary's motion ∂a/∂p (through the auxiliaries and plus variables
+    /// its definition holds as well; shorthands expanded) is itself an auxiliary, declared
+    /// here as `<a>_d_<p>`: the parameter Jacobians stay products of a few symbols instead
+    /// of holding the expanded rational functions, which are large and whose written form
+    /// is not canonical. Called once per model, before deriving, so that differentiating
+    /// many monomials reads a table and the emitter evaluates the new auxiliaries with the
+    /// others.
+    pub fn declare_parameter_motions(&mut self) -> Result<(), String> {
+        let declared = self.auxiliaries.len();
+        let mut motions = vec![];
+        let mut new_auxiliaries = vec![];
+        for p in &self.parameters {
+            let mut plus = vec![];
+            for v in &self.plus_variables {
+                let offset = crate::emit::expand_shorthands(self, &v.offset).derivative(p.symbol);
+                if offset != Atom::num(0) {
+                    plus.push((
+                        v.symbol,
+                        v.step,
+                        Atom::var(v.step) * (Atom::num(0) - offset),
+                    ));
+                }
+            }
+            // ∂a/∂p as an expression (for the chain through later auxiliaries) and as the
+            // symbol that stands for it.
+            let mut moved_by: Vec<(Symbol, Atom)> = vec![];
+            let mut moving: Vec<(Symbol, Atom)> = vec![];
+            for (i, a) in self.auxiliaries[..declared].iter().enumerate() {
+                let definition = crate::emit::expand_shorthands(self, &a.definition);
+                if let Some(later) = self.auxiliaries[i..declared]
+                    .iter()
+                    .find(|b| definition.contains_symbol(b.symbol))
+                {
+                    return Err(format!(
+                        "auxiliary {} is defined through {}, declared at or after it",
+                        a.symbol.get_stripped_name(),
+                        later.symbol.get_stripped_name()
+                    ));
+                }
+                let mut moved = definition.derivative(p.symbol);
+                for (b, db) in &moved_by {
+                    if definition.contains_symbol(*b) {
+                        moved += definition.derivative(*b) * db;
                     }
                 }
-                let mut moving: Vec<(Symbol, Atom)> = vec![];
-                for (i, a) in self.auxiliaries.iter().enumerate() {
-                    let definition = crate::emit::expand_shorthands(self, &a.definition);
-                    if let Some(later) = self.auxiliaries[i..]
-                        .iter()
-                        .find(|b| definition.contains_symbol(b.symbol))
-                    {
-                        return Err(format!(
-                            "auxiliary {} is defined through {}, declared at or after it",
-                            a.symbol.get_stripped_name(),
-                            later.symbol.get_stripped_name()
-                        ));
-                    }
-                    let mut moved = definition.derivative(p.symbol);
-                    for (b, db) in &moving {
-                        if definition.contains_symbol(*b) {
-                            moved += definition.derivative(*b) * db;
-                        }
-                    }
-                    for (u, _, du) in &plus {
-                        if definition.contains_symbol(*u) {
-                            moved += definition.derivative(*u) * du;
-                        }
-                    }
-                    let moved = self.simplify_steps(&moved);
-                    if moved != Atom::num(0) {
-                        moving.push((a.symbol, moved));
+                for (u, _, du) in &plus {
+                    if definition.contains_symbol(*u) {
+                        moved += definition.derivative(*u) * du;
                     }
                 }
-                Ok(Motion {
-                    parameter: p.symbol,
-                    auxiliaries: moving,
-                    plus,
-                })
-            })
-            .collect()
+                let moved = self.simplify_steps(&moved);
+                if moved == Atom::num(0) {
+                    continue;
+                }
+                let name = format!(
+                    "{}_d_{}",
+                    a.symbol.get_stripped_name(),
+                    p.symbol.get_stripped_name()
+                );
+                let s = symbol!(&name);
+                new_auxiliaries.push(Auxiliary {
+                    symbol: s,
+                    coordinate: a.coordinate,
+                    definition: moved.clone(),
+                    derivative: None,
+                    description: format!(
+                        "d({})/d{}, for the parameter Jacobians",
+                        a.symbol.get_stripped_name(),
+                        p.key
+                    ),
+                });
+                moved_by.push((a.symbol, moved));
+                moving.push((a.symbol, Atom::var(s)));
+            }
+            motions.push(Motion {
+                parameter: p.symbol,
+                auxiliaries: moving,
+                plus,
+            });
+        }
+        self.auxiliaries.extend(new_auxiliaries);
+        self.motions = motions;
+        Ok(())
     }
 
     /// How a monomial of the state (u^k h^j in each plus variable, simplified) moves with

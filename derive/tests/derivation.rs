@@ -1,8 +1,10 @@
 //! Every test that runs symbolica lives in this one test binary, and each goes through
 //! `with_symbolica`, which serialises them: symbolica allows one thread per user at a time.
 //! Cargo runs test binaries one after another, so nothing else overlaps them. The models are
-//! derived once per run of this binary and shared by the tests.
+//! derived once per run of this binary, each in a `launcher-derive` process of its own (which
+//! takes the same lock in turn), and shared by the tests.
 
+use std::path::Path;
 use std::sync::OnceLock;
 
 use launcher_derive::integrate::{integrate, integrate_piecewise, PositivePart};
@@ -16,7 +18,11 @@ const SNAPSHOT_MODELS: [&str; 4] = ["paper", "complete", "complete_free", "one_d
 
 fn generated() -> &'static Output {
     static OUTPUT: OnceLock<Output> = OnceLock::new();
-    OUTPUT.get_or_init(|| with_symbolica(|| generate_all().expect("the models derive")))
+    // Each model in a process of its own, as `-- write` derives it (not under this
+    // process's hold on symbolica: the children take it in turn).
+    OUTPUT.get_or_init(|| {
+        generate_all(Path::new(env!("CARGO_BIN_EXE_launcher-derive"))).expect("the models derive")
+    })
 }
 
 #[test]
@@ -41,6 +47,30 @@ fn generated_folder_is_fresh() {
         stale.is_empty(),
         "generated/ is stale ({stale:?}): run `{REGENERATE}` and commit"
     );
+}
+
+/// The same sources give the same bytes in every process: a model whose written form
+/// depended on hash or registration order would differ between these runs. The freshness
+/// test above is one more process, over every model.
+#[test]
+fn derivation_is_deterministic_across_processes() {
+    // The models whose sensitivities go through the shape functions' parameter derivatives,
+    // where the written form once varied from run to run.
+    let models = ["complete_2", "complete_3"];
+    for run in 1..=5 {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_launcher-derive"))
+            .arg("check")
+            .args(models)
+            .env("SYMBOLICA_HIDE_BANNER", "1")
+            .output()
+            .expect("run launcher-derive");
+        assert!(
+            out.status.success(),
+            "process {run}: {models:?} came out differently from generated/:\n{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
 }
 
 #[test]

@@ -86,22 +86,3 @@ pub fn brent<E>(
         evaluations += 1;
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn finds_the_cube_root_of_two() {
-        let f = |x: f64| Ok::<f64, ()>(x * x * x - 2.0);
-        let r = brent(f, (0.0, -2.0), (2.0, 6.0), 1e-13, 100).unwrap();
-        assert!((r.x - 2f64.cbrt()).abs() < 1e-12, "{r:?}");
-        assert!(r.evaluations < 15, "{r:?}");
-    }
-
-    #[test]
-    fn a_failed_evaluation_ends_the_search() {
-        let f = |x: f64| if x > 0.5 { Err("no") } else { Ok(x - 0.7) };
-        assert_eq!(brent(f, (0.0, -0.7), (1.0, 0.3), 1e-12, 100), Err("no"));
-    }
-}

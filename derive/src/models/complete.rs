@@ -49,13 +49,11 @@ pub fn model(layout: Layout) -> Result<Model, String> {
         "complete_free"
     }
     .into();
-    // Sensitivities are of a launch: the launcher between rockets does without. One ramp
-    // function only: with more, the parameter derivatives through the shape functions
-    // (∂φk/∂l9, ∂φk/∂l10 at the rocket) are huge rational functions whose written form was
-    // seen to change from one derivation run to the next, which the freshness check of
-    // generated/ cannot accept; they need the shape functions' parameter derivatives as
-    // auxiliaries of their own first.
-    m.sensitivities = layout.rocket && layout.ramp_modes == 1;
+    // Sensitivities are of a launch: the launcher between rockets does without. With any
+    // number of ramp functions: the shape functions' parameter derivatives at the rocket
+    // (∂φk/∂l9, ∂φk/∂l10) are auxiliaries of their own and every coefficient is brought to one
+    // canonical fraction, so the derivation is quick and its written form deterministic.
+    m.sensitivities = layout.rocket;
     m.variant = layout.ramp_modes;
     let l = declare(&mut m, layout)?;
     let j_c = m.parameter(
