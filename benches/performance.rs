@@ -83,10 +83,14 @@ fn main() {
     if wants("sensitivity") {
         // Every outcome against every key, against one launch at the same tolerance,
         // interleaved so that the machine's noise falls on both alike.
-        for name in ["one_dof", "paper", "complete"] {
+        let mut names = vec!["one_dof", "paper"];
+        names.extend(
+            (1..=6).map(|n| registry::resolve("complete", Some(n)).unwrap().name),
+        );
+        for name in names {
             let model = registry::info(name).unwrap();
             let settings = Settings::default();
-            let runs = 200;
+            let runs = if model.coordinates.len() > 6 { 20 } else { 200 };
             let (mut launch, mut exact) = (0.0, 0.0);
             for _ in 0..runs {
                 let start = Instant::now();

@@ -417,7 +417,10 @@ fn launch_difference(
                 .collect(),
         )
     };
-    let h = 1e-5 * value.abs();
+    // 1e-4 of the value: small enough that the truncation error stays near 1e-8, large
+    // enough that a step the integrator takes differently (about 1e-11 of an outcome at
+    // rtol 1e-12) does not swamp the difference.
+    let h = 1e-4 * value.abs();
     let (up, down) = (read(value + h)?, read(value - h)?);
     up.iter()
         .zip(&down)
@@ -479,14 +482,17 @@ fn sensitivities_match_central_differences_of_launches() {
     ] {
         damped = damped.with(key, value).unwrap();
     }
-    let mut cases = vec![("paper".to_string(), Case::reference())];
+    // With more ramp functions the worst case is the time of an extreme (a flat minimum),
+    // whose differences are the least accurate: 5e-5 there, 1e-5 for one ramp function.
+    let mut cases = vec![("paper".to_string(), Case::reference(), 1e-5)];
     for n in 1..=6 {
         let name = registry::resolve("complete", Some(n)).unwrap().name;
-        cases.push((name.to_string(), damped.clone()));
+        let tol = if n == 1 { 1e-5 } else { 5e-5 };
+        cases.push((name.to_string(), damped.clone(), tol));
     }
-    for (name, case) in &cases {
+    for (name, case, tol) in &cases {
         let worst = worst_disagreement(name, case);
-        assert!(worst < 1e-5, "{name}: worst {worst:e}");
+        assert!(worst < *tol, "{name}: worst {worst:e}");
     }
 }
 

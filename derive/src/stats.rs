@@ -94,8 +94,11 @@ pub fn run(wanted: &[String], compile: bool) -> ExitCode {
 fn compile_seconds(root: &Path, g: &Generated) -> Result<f64, String> {
     let dir = root.join("target/derive-stats").join(&g.name);
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let code = dir.join("model.rs");
-    std::fs::write(&code, &g.files[0].1).map_err(|e| e.to_string())?;
+    // The code and the files it includes (its listing).
+    for (f, content) in &g.files {
+        std::fs::write(dir.join(f), content).map_err(|e| e.to_string())?;
+    }
+    let code = dir.join(&g.files[0].0);
     let model_dir = root.join("src/model");
     let lib = format!(
         r#"#![allow(dead_code, clippy::all)]
