@@ -545,65 +545,64 @@ pub static INFO: ModelInfo = ModelInfo {
     listing: include_str!("complete_3.txt"),
 };
 ///Everything that depends on the parameters only: the parameters by name and 4058 values computed once per launch.
-#[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
-    ///A parameter.
+    ///gravitational acceleration [m/s^2].
     pub gravity: T,
-    ///A parameter.
+    ///bottom construction: chassis, cab, driving aggregates (G1/g) [kg].
     pub chassis_mass: T,
-    ///A parameter.
+    ///each stabilizer A and D (G6/g) [kg].
     pub stabilizer_mass: T,
-    ///A parameter.
+    ///top construction: bearing, elevating and revolving gear (G2/g) [kg].
     pub turret_mass: T,
-    ///A parameter.
+    ///carriage (G3/g) [kg].
     pub carriage_mass: T,
-    ///A parameter.
+    ///launch ramp, mass per length (q4/g) [kg/m].
     pub ramp_mass_per_length: T,
-    ///A parameter.
+    ///rocket (G5/g) [kg].
     pub rocket_mass: T,
-    ///A parameter.
+    ///ground stiffness under each support [N/m].
     pub ground_stiffness: T,
-    ///A parameter.
+    ///chassis-stabilizer girder connection [N/m].
     pub girder_stiffness: T,
-    ///A parameter.
+    ///girder arm [m].
     pub girder_arm: T,
-    ///A parameter.
+    ///ramp elasticity modulus [Pa].
     pub ramp_modulus: T,
-    ///A parameter.
+    ///ramp area moment of inertia [m^4].
     pub ramp_area_moment: T,
-    ///A parameter.
+    ///rocket-ramp friction coefficient [-].
     pub friction: T,
-    ///A parameter.
+    ///elevation angle of the ramp [deg].
     pub elevation_deg: T,
-    ///A parameter.
+    ///pivot P offset from C along x [m].
     pub pivot_x: T,
-    ///A parameter.
+    ///pivot P height above C [m].
     pub pivot_z: T,
-    ///A parameter.
+    ///top construction E and carriage L offset from C along x [m].
     pub turret_x: T,
-    ///A parameter.
+    ///E height above C [m].
     pub turret_z: T,
-    ///A parameter.
+    ///L height above C [m].
     pub carriage_z: T,
-    ///A parameter.
+    ///C to support A [m].
     pub support_a: T,
-    ///A parameter.
+    ///C to support D [m].
     pub support_d: T,
-    ///A parameter.
+    ///C above the ground [m].
     pub cm_height: T,
-    ///A parameter.
+    ///pivot to the elevating cylinder, along the ramp [m].
     pub ramp_support: T,
-    ///A parameter.
+    ///ramp length [m].
     pub ramp_length: T,
-    ///A parameter.
+    ///pitch inertia of the bottom construction about C (a uniform beam over the supports: m1 (l3 + l4)^2/12 unless given) [kg m^2].
     pub chassis_pitch_inertia: T,
-    ///A parameter.
+    ///dashpot under each support, in parallel with the ground spring [N s/m].
     pub ground_damping: T,
-    ///A parameter.
+    ///dashpot of the chassis-stabilizer girder connection (arm l5) [N s/m].
     pub girder_damping: T,
-    ///A parameter.
+    ///stiffness-proportional damping of the ramp's bending: a mode of angular frequency w gets the damping ratio betar w/2 [s].
     pub ramp_damping: T,
-    ///A parameter.
+    ///unfired rockets riding on the ramp at the pivot P (a salvo) [kg].
     pub riding_mass: T,
     pub h_0062e7ab88: T,
     pub h_01f6ef0f22: T,
@@ -4663,6 +4662,17 @@ pub struct Prepared<T> {
     pub k_ffddcea2f1: T,
     pub k_fff80ac497: T,
     pub k_fffb1deb41: T,
+}
+impl<T: Copy> Clone for Prepared<T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Copy> Copy for Prepared<T> {}
+impl<T> std::fmt::Debug for Prepared<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Prepared {{ {} values }}", 4087)
+    }
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.

@@ -124,17 +124,16 @@ pub static INFO: ModelInfo = ModelInfo {
     listing: include_str!("one_dof.txt"),
 };
 ///Everything that depends on the parameters only: the parameters by name and 28 values computed once per launch.
-#[derive(Clone, Copy, Debug)]
 pub struct Prepared<T> {
-    ///A parameter.
+    ///gravitational acceleration [m/s^2].
     pub gravity: T,
-    ///A parameter.
+    ///rocket (G5/g) [kg].
     pub rocket_mass: T,
-    ///A parameter.
+    ///rocket-ramp friction coefficient [-].
     pub friction: T,
-    ///A parameter.
+    ///elevation angle of the ramp [deg].
     pub elevation_deg: T,
-    ///A parameter.
+    ///ramp length [m].
     pub ramp_length: T,
     pub k_05f57a7dcb: T,
     pub k_09fbddfa54: T,
@@ -164,6 +163,17 @@ pub struct Prepared<T> {
     pub k_e1647b9471: T,
     pub k_e64d8f856c: T,
     pub k_e6e121c9b9: T,
+}
+impl<T: Copy> Clone for Prepared<T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Copy> Copy for Prepared<T> {}
+impl<T> std::fmt::Debug for Prepared<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Prepared {{ {} values }}", 33)
+    }
 }
 impl<T: Real> Prepared<T> {
     /// Evaluate the parameter-only values, from the parameters in the order of `INFO`.

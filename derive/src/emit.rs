@@ -872,12 +872,32 @@ pub fn emit_functions(model: &Model, functions: &[Function]) -> Result<Emission,
         "Everything that depends on the parameters only: the parameters by name and {} values computed once per launch.",
         names.len()
     );
+    let described = model
+        .parameters
+        .iter()
+        .map(|p| format!("{} [{}].", p.description, p.unit));
+    let count = Literal::usize_unsuffixed(keys.len() + names.len());
+    // Clone, Copy and Debug by hand: derived, they would go field by field (thousands of
+    // fields in the larger models), which costs compile time for nothing.
     let prepared = quote! {
         #[doc = #doc]
-        #[derive(Clone, Copy, Debug)]
         pub struct Prepared<T> {
-            #(#[doc = "A parameter."] pub #keys: T,)*
+            #(#[doc = #described] pub #keys: T,)*
             #(pub #names: T,)*
+        }
+
+        impl<T: Copy> Clone for Prepared<T> {
+            fn clone(&self) -> Self {
+                *self
+            }
+        }
+
+        impl<T: Copy> Copy for Prepared<T> {}
+
+        impl<T> std::fmt::Debug for Prepared<T> {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                write!(f, "Prepared {{ {} values }}", #count)
+            }
         }
 
         impl<T: Real> Prepared<T> {
