@@ -84,9 +84,7 @@ fn main() {
         // Every outcome against every key, against one launch at the same tolerance,
         // interleaved so that the machine's noise falls on both alike.
         let mut names = vec!["one_dof", "paper"];
-        names.extend(
-            (1..=6).map(|n| registry::resolve("complete", Some(n)).unwrap().name),
-        );
+        names.extend((1..=6).map(|n| registry::resolve("complete", Some(n)).unwrap().name));
         for name in names {
             let model = registry::info(name).unwrap();
             let settings = Settings::default();

@@ -229,7 +229,9 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         simplify(&residual[i].derivative(model.inputs[k].symbol))
     });
     if model.sensitivities && model.motions.len() != model.parameters.len() {
-        return Err("the parameter motions are not declared (Model::declare_parameter_motions)".into());
+        return Err(
+            "the parameter motions are not declared (Model::declare_parameter_motions)".into(),
+        );
     }
     let motions = &model.motions;
     let residual_p = residual

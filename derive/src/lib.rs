@@ -167,9 +167,7 @@ pub enum Process {
 /// Derive one model in a process of its own: `exe one NAME DIR` writes what `write_one`
 /// writes, read back here.
 pub fn generate_in_own_process(exe: &Path, entry: &models::Entry) -> Result<Generated, String> {
-    let dir = workspace_root()
-        .join("target/derive-one")
-        .join(&entry.name);
+    let dir = workspace_root().join("target/derive-one").join(&entry.name);
     let _ = std::fs::remove_dir_all(&dir);
     let out = std::process::Command::new(exe)
         .arg("one")
@@ -226,7 +224,10 @@ pub fn write_one(g: &Generated, dir: &Path) -> Result<(), String> {
         g.coordinates, g.derive_seconds, g.emit_seconds
     );
     for (label, same) in &g.coincidences {
-        meta.push_str(&format!("{} {label}\n", if *same { "coincides" } else { "differs" }));
+        meta.push_str(&format!(
+            "{} {label}\n",
+            if *same { "coincides" } else { "differs" }
+        ));
     }
     let mut files = g.files.clone();
     files.push(("instructions".into(), g.instructions.clone()));
@@ -255,7 +256,10 @@ pub fn generate_models(selection: Selection, process: &Process) -> Result<Output
     let recorded = stamp::recorded(&root);
     let entries = models::all();
     if let Selection::Named(names) = &selection {
-        if let Some(unknown) = names.iter().find(|n| !entries.iter().any(|e| &e.name == *n)) {
+        if let Some(unknown) = names
+            .iter()
+            .find(|n| !entries.iter().any(|e| &e.name == *n))
+        {
             let known: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
             return Err(format!(
                 "unknown model {unknown}; the models are {}",

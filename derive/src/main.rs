@@ -42,7 +42,10 @@ enum Command {
     /// Derive one model in this process and write its files to DIR (what `write` and
     /// `check` run for each model, one process per model).
     #[command(hide = true)]
-    One { model: String, dir: std::path::PathBuf },
+    One {
+        model: String,
+        dir: std::path::PathBuf,
+    },
     /// Derivation, emission and compile time, lines and operations per call, per model.
     Stats {
         /// Skip compiling each model's generated code.

@@ -52,7 +52,9 @@ pub fn engine_files(workspace: &Path) -> Vec<PathBuf> {
     for entry in std::fs::read_dir(&src).into_iter().flatten().flatten() {
         let path = entry.path();
         let name = entry.file_name();
-        if path.extension().is_some_and(|e| e == "rs") && !NOT_OUTPUT.contains(&name.to_string_lossy().as_ref()) {
+        if path.extension().is_some_and(|e| e == "rs")
+            && !NOT_OUTPUT.contains(&name.to_string_lossy().as_ref())
+        {
             if let Ok(rel) = path.strip_prefix(workspace) {
                 files.push(rel.to_path_buf());
             }
@@ -244,8 +246,8 @@ fn normalised(text: &str) -> String {
 
 /// The models recorded in `generated/STAMP`, in registry order (empty without the file).
 pub fn recorded(workspace: &Path) -> Vec<Recorded> {
-    let text = std::fs::read_to_string(workspace.join("generated").join(STAMP_FILE))
-        .unwrap_or_default();
+    let text =
+        std::fs::read_to_string(workspace.join("generated").join(STAMP_FILE)).unwrap_or_default();
     text.lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .filter_map(|l| {

@@ -15,7 +15,10 @@ pub fn run(wanted: &[String], compile: bool) -> ExitCode {
         .into_iter()
         .filter(|e| wanted.is_empty() || wanted.contains(&e.name))
         .collect();
-    if let Some(unknown) = wanted.iter().find(|w| !entries.iter().any(|e| &e.name == *w)) {
+    if let Some(unknown) = wanted
+        .iter()
+        .find(|w| !entries.iter().any(|e| &e.name == *w))
+    {
         let names: Vec<String> = models::all().into_iter().map(|e| e.name).collect();
         eprintln!(
             "error: unknown model {unknown}; the models are {}",
@@ -35,7 +38,14 @@ pub fn run(wanted: &[String], compile: bool) -> ExitCode {
     let total = start.elapsed().as_secs_f64();
     println!(
         "{:18} {:>5} {:>9} {:>9} {:>10} {:>7} {:>12} {:>13}",
-        "model", "coord", "derive s", "emit s", "compile s", "lines", "ops per call", "ops per launch"
+        "model",
+        "coord",
+        "derive s",
+        "emit s",
+        "compile s",
+        "lines",
+        "ops per call",
+        "ops per launch"
     );
     let mut failures = 0;
     for g in &derived {
