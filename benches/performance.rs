@@ -9,13 +9,10 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use launcher::launch::rest::rest_inputs;
-use launcher::launch::roles::Roles;
 use launcher::launch::sensitivities;
-use launcher::launch::{Context, Mode};
 use launcher::model::generated::paper;
 use launcher::model::{registry, Model};
 use launcher::numerics::linalg::solve_spd;
-use launcher::numerics::vector::Phase;
 use launcher::studies::sweep::{Sweep, Vary};
 use launcher::{simulate, Case, Settings};
 
