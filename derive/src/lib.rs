@@ -67,16 +67,16 @@ pub fn model_file_names(name: &str) -> [String; 4] {
 pub fn generate(entry: &models::Entry) -> Result<Generated, String> {
     let start = std::time::Instant::now();
     let mut model = (entry.statement)()?;
-    if model.sensitivities {
-        model
-            .declare_parameter_motions()
-            .map_err(|e| format!("{}: {e}", model.name))?;
-    }
     if model.name != entry.name || model.source_file != entry.source {
         return Err(format!(
             "the entry {} ({}) states the model {} ({}): fix derive/src/models/mod.rs",
             entry.name, entry.source, model.name, model.source_file
         ));
+    }
+    if model.sensitivities {
+        model
+            .declare_parameter_motions()
+            .map_err(|e| format!("{}: {e}", model.name))?;
     }
     let derived = lagrange::derive(&model).map_err(|e| format!("{}: {e}", model.name))?;
     for c in &derived.coincidences {
@@ -152,20 +152,11 @@ impl Output {
     }
 }
 
-/// Where each model is derived.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Process {
-    /// In this process, one after another (`stats`; the written form of a later model then
-    /// depends on the earlier ones, through the order symbols were first registered in).
-    This,
-    /// Each in a process of its own, started from this `launcher-derive` binary (`one`), one
-    /// at a time: nothing of one derivation reaches another, so the same sources give the
-    /// same bytes whatever else is derived. This process must not hold symbolica meanwhile.
-    Own(PathBuf),
-}
-
-/// Derive one model in a process of its own: `exe one NAME DIR` writes what `write_one`
-/// writes, read back here.
+/// Derive one model in a process of its own, started from the `launcher-derive` binary `exe`
+/// (`exe one NAME DIR` writes what `write_one` writes, read back here): nothing of one
+/// derivation (the order symbols were first registered in, which orders printed terms) reaches
+/// another, so the same sources give the same bytes whatever else is derived. The calling
+/// process must not hold symbolica meanwhile.
 pub fn generate_in_own_process(exe: &Path, entry: &models::Entry) -> Result<Generated, String> {
     let dir = workspace_root().join("target/derive-one").join(&entry.name);
     let _ = std::fs::remove_dir_all(&dir);
@@ -251,22 +242,14 @@ pub enum Selection {
 }
 
 /// Derive the selected models, and the registry and stamps of all of them.
-pub fn generate_models(selection: Selection, process: &Process) -> Result<Output, String> {
+/// Each is derived in a process of its own (`generate_in_own_process`), one at a time.
+pub fn generate_models(selection: Selection, exe: &Path) -> Result<Output, String> {
     let root = workspace_root();
     let recorded = stamp::recorded(&root);
-    let entries = models::all();
     if let Selection::Named(names) = &selection {
-        if let Some(unknown) = names
-            .iter()
-            .find(|n| !entries.iter().any(|e| &e.name == *n))
-        {
-            let known: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
-            return Err(format!(
-                "unknown model {unknown}; the models are {}",
-                known.join(", ")
-            ));
-        }
+        models::select(names)?;
     }
+    let entries = models::all();
     let mut models = vec![];
     let mut stamps = vec![];
     let mut produced = vec![];
@@ -287,10 +270,7 @@ pub fn generate_models(selection: Selection, process: &Process) -> Result<Output
         let stamp = match record {
             Some(r) if !derive => r.clone(),
             _ => {
-                let g = match process {
-                    Process::This => generate(entry)?,
-                    Process::Own(exe) => generate_in_own_process(exe, entry)?,
-                };
+                let g = generate_in_own_process(exe, entry)?;
                 let coordinates = g.coordinates;
                 models.push(g);
                 stamp::Recorded {
@@ -322,7 +302,7 @@ pub fn generate_models(selection: Selection, process: &Process) -> Result<Output
 
 /// Derive every model, each in a process of its own started from `exe`.
 pub fn generate_all(exe: &Path) -> Result<Output, String> {
-    generate_models(Selection::All, &Process::Own(exe.to_path_buf()))
+    generate_models(Selection::All, exe)
 }
 
 static SYMBOLICA: Mutex<()> = Mutex::new(());

@@ -12,7 +12,7 @@ use std::time::Instant;
 use clap::{Parser, Subcommand};
 use launcher_derive::{
     generate, generate_models, models, stats, with_symbolica, workspace_root, write_one, Output,
-    Process, Selection, REGENERATE,
+    Selection, REGENERATE,
 };
 
 /// Derive the launcher models' equations with symbolica and write them to generated/.
@@ -80,7 +80,7 @@ fn main() -> ExitCode {
         }
     };
     // Each model in a process of its own; this one never runs symbolica.
-    match generate_models(selection, &Process::Own(exe)) {
+    match generate_models(selection, &exe) {
         Ok(output) => sync(&output, write, start.elapsed().as_secs_f64()),
         Err(e) => {
             eprintln!("error: derivation failed: {e}");
@@ -91,9 +91,12 @@ fn main() -> ExitCode {
 
 /// Derive one model and write its files for the process that started this one.
 fn one(name: &str, dir: &std::path::Path) -> ExitCode {
-    let Some(entry) = models::all().into_iter().find(|e| e.name == name) else {
-        eprintln!("error: unknown model {name}");
-        return ExitCode::from(2);
+    let entry = match models::select(&[name.to_string()]) {
+        Ok(mut found) => found.remove(0),
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
     };
     match with_symbolica(|| generate(&entry)).and_then(|g| write_one(&g, dir)) {
         Ok(()) => ExitCode::SUCCESS,

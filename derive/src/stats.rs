@@ -11,21 +11,13 @@ use crate::{generate, models, with_symbolica, workspace_root, Generated};
 
 /// Run `stats` on the named models (all if none), compiling each model's code if asked.
 pub fn run(wanted: &[String], compile: bool) -> ExitCode {
-    let entries: Vec<models::Entry> = models::all()
-        .into_iter()
-        .filter(|e| wanted.is_empty() || wanted.contains(&e.name))
-        .collect();
-    if let Some(unknown) = wanted
-        .iter()
-        .find(|w| !entries.iter().any(|e| &e.name == *w))
-    {
-        let names: Vec<String> = models::all().into_iter().map(|e| e.name).collect();
-        eprintln!(
-            "error: unknown model {unknown}; the models are {}",
-            names.join(", ")
-        );
-        return ExitCode::from(2);
-    }
+    let entries = match models::select(wanted) {
+        Ok(entries) => entries,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let start = Instant::now();
     let derived = with_symbolica(|| entries.iter().map(generate).collect::<Result<Vec<_>, _>>());
     let derived = match derived {

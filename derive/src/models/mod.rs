@@ -59,3 +59,23 @@ pub fn all() -> Vec<Entry> {
     models.push(Entry::new("one_dof", ONE_DOF, one_dof::model));
     models
 }
+
+/// The models called `names` (every model if none), in registry order; an unknown name is
+/// refused with the list of known ones.
+pub fn select(names: &[String]) -> Result<Vec<Entry>, String> {
+    let entries = all();
+    if let Some(unknown) = names
+        .iter()
+        .find(|n| !entries.iter().any(|e| &e.name == *n))
+    {
+        let known: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
+        return Err(format!(
+            "unknown model {unknown}; the models are {}",
+            known.join(", ")
+        ));
+    }
+    Ok(entries
+        .into_iter()
+        .filter(|e| names.is_empty() || names.contains(&e.name))
+        .collect())
+}
